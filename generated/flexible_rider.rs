@@ -621,6 +621,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 13100usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 2755usize),
         ("constrained_accelerations", 720usize),
     ],
     components: &["whipple", "flexible_rider"],
@@ -4962,2450 +4963,2450 @@ pub fn dynamics_jacobian(
     let x450 = x2 * pr269;
     let pr270 = id22 * x417;
     let x451 = pr270;
-    let x452 = l6 * pr4;
-    let x453 = x45 - x75 + x452;
-    let x454 = x3 * pr9;
-    let x455 = x50 + x454;
-    let x456 = rr - x46 - x78;
-    let x457 = x3 * x456;
-    let x458 = l6 * x455;
-    let x459 = x457 - x458;
+    let x452 = mc * x93;
+    let x453 = u5 * x41;
+    let x454 = x41.powi(2i32) + x44.powi(2i32);
+    let x455 = l6 * pr4;
+    let x456 = x45 - x75 + x455;
+    let x457 = x3 * pr9;
+    let x458 = x50 + x457;
+    let x459 = rr - x46 - x78;
+    let x460 = x3 * x459;
+    let x461 = l6 * x458;
+    let x462 = x460 - x461;
     let pr33 = x38 * x52;
-    let x460 = x31 * x37 - x32 * pr33;
-    let x461 = x32 * x37 + x31 * pr33;
-    let x462 = x4 * x460 + x5 * x461;
-    let x463 = l7 * x462;
-    let x464 = x45 - x64 + x306 - x463;
-    let x465 = x4 * x461;
-    let x466 = x5 * x460;
-    let x467 = x465 - x466;
-    let x468 = x2 * pr3;
-    let x469 = x3 * x467;
+    let x463 = x31 * x37 - x32 * pr33;
+    let x464 = x32 * x37 + x31 * pr33;
+    let x465 = x4 * x463 + x5 * x464;
+    let x466 = l7 * x465;
+    let x467 = x45 - x64 + x306 - x466;
+    let x468 = x4 * x464;
+    let x469 = x5 * x463;
     let x470 = x468 - x469;
-    let x471 = d5 * x455;
-    let x472 = x458 - x471 + x83 * x455;
-    let x473 = rr - x46;
-    let x474 = x3 * x473;
-    let x475 = l7 * x470;
-    let x476 = bfr01 * x472;
-    let x477 = x65 + x471 - x474 - x475 + x476;
-    let x478 = rr + x26;
-    let x479 = rr + x26 - x129;
-    let x480 = x3 * x479;
-    let x481 = x24 + x118 + x480;
-    let x482 = d1 + pr19;
-    let x483 = x4 * x482;
-    let x484 = x130 + x483;
-    let x485 = x1 * x484;
-    let x486 = rr + x26 - x27;
-    let x487 = x3 * x486;
-    let x488 = x24 + x487;
+    let x471 = x2 * pr3;
+    let x472 = x3 * x470;
+    let x473 = x471 - x472;
+    let x474 = d5 * x458;
+    let x475 = x461 - x474 + x83 * x458;
+    let x476 = rr - x46;
+    let x477 = x3 * x476;
+    let x478 = l7 * x473;
+    let x479 = bfr01 * x475;
+    let x480 = x65 + x474 - x477 - x478 + x479;
+    let x481 = rr + x26;
+    let x482 = rr + x26 - x129;
+    let x483 = x3 * x482;
+    let x484 = x24 + x118 + x483;
+    let x485 = d1 + pr19;
+    let x486 = x4 * x485;
+    let x487 = x130 + x486;
+    let x488 = x1 * x487;
+    let x489 = rr + x26 - x27;
+    let x490 = x3 * x489;
+    let x491 = x24 + x490;
     let pr62 = rr * md;
-    let x489 = pr15 * pr62 - mh * (x1 * x453 - x0 * x459) - mj * (x1 * x464 + x0 * x477)
-        + mc * (x101 + x98 * pr15) + me * (x0 * x481 + x485) + mf * (x324 + x0 * x488);
-    let x490 = x5 * x482;
-    let x491 = rr - x129 + x490;
+    let x492 = pr15 * pr62 - mh * (x1 * x456 - x0 * x462) - mj * (x1 * x467 + x0 * x480)
+        + mc * (x101 + x98 * pr15) + me * (x0 * x484 + x488) + mf * (x324 + x0 * x491);
+    let x493 = x5 * x485;
+    let x494 = rr - x129 + x493;
     let pr191 = x3 * pr13;
-    let x492 = pr191;
-    let pr293 = x2 * x491;
-    let x493 = pr293;
-    let x494 = x492 - x493;
-    let x495 = rr - x27 + x138;
-    let pr294 = x2 * x495;
-    let x496 = pr294;
-    let x497 = x137 - x496;
-    let x498 = l6 * pr9;
-    let x499 = rr - x46 - x78 - x498;
-    let x500 = x2 * x499;
-    let x501 = x151 + x500;
-    let x502 = l7 * x467;
-    let x503 = rr - x46 - x68 - x307 - x502;
-    let x504 = x51 + x67 - x178;
-    let x505 = x2 * x503;
-    let pr299 = x3 * x504;
-    let x506 = pr299;
-    let x507 = x505 + x506;
+    let x495 = pr191;
+    let pr293 = x2 * x494;
+    let x496 = pr293;
+    let x497 = x495 - x496;
+    let x498 = rr - x27 + x138;
+    let pr294 = x2 * x498;
+    let x499 = pr294;
+    let x500 = x137 - x499;
+    let x501 = l6 * pr9;
+    let x502 = rr - x46 - x78 - x501;
+    let x503 = x2 * x502;
+    let x504 = x151 + x503;
+    let x505 = l7 * x470;
+    let x506 = rr - x46 - x68 - x307 - x505;
+    let x507 = x51 + x67 - x178;
+    let x508 = x2 * x506;
+    let pr299 = x3 * x507;
+    let x509 = pr299;
+    let x510 = x508 + x509;
     let pr70 = mc * x98;
-    let x508 = pr70 + pr62;
+    let x511 = pr70 + pr62;
     let pr172 = me * x1;
-    let pr174 = mf * x497;
-    let pr148 = mh * x501;
+    let pr174 = mf * x500;
+    let pr148 = mh * x504;
     let pr135 = x1 * mj;
     let pr90 = x1 * x2;
-    let x509 = x494 * pr172 + x1 * pr174 - x1 * pr148 - x507 * pr135 - x508 * pr90;
-    let x510 = x129 - x490;
-    let x511 = d4 + pr114;
-    let x512 = x31 * x511;
-    let x513 = x81 + x512;
-    let x514 = x32 * x511;
-    let x515 = x79 - x514;
-    let x516 = x4 * x513;
-    let x517 = x5 * x515;
-    let x518 = x516 - x517;
-    let x519 = x5 * x513;
-    let x520 = x4 * x515;
-    let x521 = x519 + x520;
-    let x522 = d4 + x84 + x169;
-    let x523 = x31 * x522;
-    let x524 = l7 * x461;
-    let x525 = x523 + x524;
-    let x526 = x32 * x522;
-    let x527 = l7 * x460;
-    let x528 = x526 - x527;
-    let x529 = x4 * x525;
-    let x530 = x5 * x528;
-    let x531 = x529 + x530;
+    let x512 = x497 * pr172 + x1 * pr174 - x1 * pr148 - x510 * pr135 - x511 * pr90;
+    let x513 = x129 - x493;
+    let x514 = d4 + pr114;
+    let x515 = x31 * x514;
+    let x516 = x81 + x515;
+    let x517 = x32 * x514;
+    let x518 = x79 - x517;
+    let x519 = x4 * x516;
+    let x520 = x5 * x518;
+    let x521 = x519 - x520;
+    let x522 = x5 * x516;
+    let x523 = x4 * x518;
+    let x524 = x522 + x523;
+    let x525 = d4 + x84 + x169;
+    let x526 = x31 * x525;
+    let x527 = l7 * x464;
+    let x528 = x526 + x527;
+    let x529 = x32 * x525;
+    let x530 = l7 * x463;
+    let x531 = x529 - x530;
     let x532 = x4 * x528;
-    let x533 = x5 * x525;
-    let x534 = x532 - x533;
-    let x535 = me * (x0 * x510 - x484 * pr16);
-    let x536 = x113 + x143 + x535 + mh * (x0 * x518 - x521 * pr16)
-        + mj * (x0 * x531 + x534 * pr16);
+    let x533 = x5 * x531;
+    let x534 = x532 + x533;
+    let x535 = x4 * x531;
+    let x536 = x5 * x528;
+    let x537 = x535 - x536;
+    let x538 = me * (x0 * x513 - x487 * pr16);
+    let x539 = x113 + x143 + x538 + mh * (x0 * x521 - x524 * pr16)
+        + mj * (x0 * x534 + x537 * pr16);
     let pr187 = x2 * pr19;
-    let x537 = pr13 * pr34 - pr187;
+    let x540 = pr13 * pr34 - pr187;
     let pr22 = d3 * mf;
-    let x538 = (x0 * pr6 + x1 * x14) * pr22;
-    let x539 = me * (x131 - x1 * x537) + x538;
-    let x540 = x3 * pr5;
-    let x541 = x49 - x540;
-    let x542 = x71 * pr4;
-    let x543 = x156 * pr2;
-    let x544 = x542 - x543;
-    let x545 = x71 * pr9;
-    let x546 = x156 * pr5;
+    let x541 = (x0 * pr6 + x1 * x14) * pr22;
+    let x542 = me * (x131 - x1 * x540) + x541;
+    let x543 = x3 * pr5;
+    let x544 = x49 - x543;
+    let x545 = x71 * pr4;
+    let x546 = x156 * pr2;
     let x547 = x545 - x546;
-    let x548 = x2 * x167 + x3 * x547;
+    let x548 = x71 * pr9;
+    let x549 = x156 * pr5;
+    let x550 = x548 - x549;
+    let x551 = x2 * x167 + x3 * x550;
     let pr17 = l6 * mh;
-    let x549 = (x1 * x541 + x0 * pr2) * pr17;
-    let x550 = x549 + mj * (x1 * x548 - x0 * x544);
-    let x551 = pr2 * pr44;
-    let x552 = x158 - x159 + x551;
-    let x553 = pr5 * pr44;
-    let x554 = x172 - x173 - x553;
-    let x555 = x2 * x174 + x3 * x554;
-    let x556 = x1 * x555 + x0 * x552;
+    let x552 = (x1 * x544 + x0 * pr2) * pr17;
+    let x553 = x552 + mj * (x1 * x551 - x0 * x547);
+    let x554 = pr2 * pr44;
+    let x555 = x158 - x159 + x554;
+    let x556 = pr5 * pr44;
+    let x557 = x172 - x173 - x556;
+    let x558 = x2 * x174 + x3 * x557;
+    let x559 = x1 * x558 + x0 * x555;
     let pr23 = x37 * x52;
-    let x557 = x32 * x38 - x31 * pr23;
-    let x558 = x31 * x38 + x32 * pr23;
-    let x559 = x4 * x558 + x5 * x557;
-    let x560 = bfr01 - 1.0;
-    let x561 = x5 * x558;
-    let x562 = x4 * x557;
-    let x563 = x561 - x562;
-    let x564 = x3 * x563;
+    let x560 = x32 * x38 - x31 * pr23;
+    let x561 = x31 * x38 + x32 * pr23;
+    let x562 = x4 * x561 + x5 * x560;
+    let x563 = bfr01 - 1.0;
+    let x564 = x5 * x561;
+    let x565 = x4 * x560;
+    let x566 = x564 - x565;
+    let x567 = x3 * x566;
     let pr0 = x37 * x55;
-    let x565 = x564 - x2 * pr0;
-    let x566 = x1 * x565 - x0 * x559;
-    let x567 = x0 * x484;
-    let x568 = pr16 * pr62 - mc * (x102 - x98 * pr16) - me * (x567 - x1 * x481)
-        - mf * (x310 - x1 * x488) + mh * (x1 * x459 + x0 * x453)
-        + mj * (x0 * x464 - x1 * x477);
+    let x568 = x567 - x2 * pr0;
+    let x569 = x1 * x568 - x0 * x562;
+    let x570 = x0 * x487;
+    let x571 = pr16 * pr62 - mc * (x102 - x98 * pr16) - me * (x570 - x1 * x484)
+        - mf * (x310 - x1 * x491) + mh * (x1 * x462 + x0 * x456)
+        + mj * (x0 * x467 - x1 * x480);
     let pr89 = x0 * x2;
     let pr134 = x0 * mj;
     let pr171 = me * x0;
-    let x569 = x508 * pr89 + x0 * pr148 + x507 * pr134 - x494 * pr171 - x0 * pr174;
-    let x570 = me * (x1 * x510 + x484 * pr15);
-    let x571 = x114 + x144 + x570 + mh * (x1 * x518 + x521 * pr15)
-        + mj * (x1 * x531 - x534 * pr15);
-    let x572 = (x0 * x14 - x1 * pr6) * pr22;
-    let x573 = x572 - me * (x132 + x0 * x537);
-    let x574 = (x1 * pr2 - x0 * x541) * pr17;
-    let x575 = x574 - mj * (x1 * x544 + x0 * x548);
-    let x576 = x1 * x552 - x0 * x555;
-    let x577 = x1 * x559 + x0 * x565;
-    let x578 = x2 * x373;
-    let x579 = x2 * x371;
-    let x580 = x3 * x34 - x2 * pr9;
-    let x581 = ih11 * pr35 - ih31 * x580;
-    let x582 = x3 * x33 + x2 * pr5;
+    let x572 = x511 * pr89 + x0 * pr148 + x510 * pr134 - x497 * pr171 - x0 * pr174;
+    let x573 = me * (x1 * x513 + x487 * pr15);
+    let x574 = x114 + x144 + x573 + mh * (x1 * x521 + x524 * pr15)
+        + mj * (x1 * x534 - x537 * pr15);
+    let x575 = (x0 * x14 - x1 * pr6) * pr22;
+    let x576 = x575 - me * (x132 + x0 * x540);
+    let x577 = (x1 * pr2 - x0 * x544) * pr17;
+    let x578 = x577 - mj * (x1 * x547 + x0 * x551);
+    let x579 = x1 * x555 - x0 * x558;
+    let x580 = x1 * x562 + x0 * x568;
+    let x581 = x2 * x373;
+    let x582 = x2 * x371;
+    let x583 = x3 * x34 - x2 * pr9;
+    let x584 = ih11 * pr35 - ih31 * x583;
+    let x585 = x3 * x33 + x2 * pr5;
     let pr212 = ih31 * pr35;
-    let x583 = pr212 - ih33 * x580;
-    let x584 = x3 * pr3 + x2 * x467;
-    let x585 = ij31 * x63 + ij11 * x584;
-    let x586 = x3 * pr0 + x2 * x563;
-    let x587 = ij33 * x63 + ij31 * x584;
-    let x588 = x44 * x581;
-    let x589 = ie33 + if11;
-    let x590 = ih31 * pr4;
-    let x591 = x289 - x590;
-    let x592 = ih33 * pr4;
-    let x593 = x290 - x592;
-    let x594 = ij11 * x462;
-    let x595 = x304 + x594;
-    let x596 = ij33 * x56 + ij31 * x462;
-    let x597 = ie22 - if11 + if22;
-    let x598 = ij11 * pr3;
-    let x599 = x305 - x598;
-    let x600 = ij33 * x52 - ij31 * pr3;
-    let x601 = x5 * x142;
-    let x602 = x559.powi(2i32);
-    let x603 = x3 * x96;
+    let x586 = pr212 - ih33 * x583;
+    let x587 = x3 * pr3 + x2 * x470;
+    let x588 = ij31 * x63 + ij11 * x587;
+    let x589 = x3 * pr0 + x2 * x566;
+    let x590 = ij33 * x63 + ij31 * x587;
+    let x591 = x44 * x584;
+    let x592 = ie33 + if11;
+    let x593 = ih31 * pr4;
+    let x594 = x289 - x593;
+    let x595 = ih33 * pr4;
+    let x596 = x290 - x595;
+    let x597 = ij11 * x465;
+    let x598 = x304 + x597;
+    let x599 = ij33 * x56 + ij31 * x465;
+    let x600 = ie22 - if11 + if22;
+    let x601 = ij11 * pr3;
+    let x602 = x305 - x601;
+    let x603 = ij33 * x52 - ij31 * pr3;
+    let x604 = x5 * x142;
+    let x605 = x562.powi(2i32);
+    let x606 = x3 * x96;
     let pr248 = u5 * x96;
-    let x604 = u3 * (x18 - x603) - 2.0 * pr248;
-    let x605 = u4.powi(2i32) * x98;
-    let x606 = x604 * pr7;
-    let x607 = u5.powi(2i32) * x96;
-    let x608 = x605 + x606 - x607;
+    let x607 = u3 * (x18 - x606) - 2.0 * pr248;
+    let x608 = u4.powi(2i32) * x98;
+    let x609 = x607 * pr7;
+    let x610 = u5.powi(2i32) * x96;
+    let x611 = x608 + x609 - x610;
     let pr98 = u4 * rr;
-    let x609 = pr98 + u4 * x98;
-    let x610 = u5.powi(2i32) * x93;
+    let x612 = pr98 + u4 * x98;
+    let x613 = u5.powi(2i32) * x93;
     let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x611 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x609) + x610;
-    let x612 = u5 * pr167;
-    let x613 = x604 * pr10;
-    let x614 = 2.0 * x612 - x613;
-    let x615 = x3 * x608 - x2 * x614;
-    let x616 = u4.powi(2i32);
-    let x617 = u3.powi(2i32) + x616;
-    let x618 = rr - x27 - x122 + x123 + x138;
-    let x619 = u4 * x618;
+    let x614 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x612) + x613;
+    let x615 = u5 * pr167;
+    let x616 = x607 * pr10;
+    let x617 = 2.0 * x615 - x616;
+    let x618 = x3 * x611 - x2 * x617;
+    let x619 = u4.powi(2i32);
+    let x620 = u3.powi(2i32) + x619;
+    let x621 = rr - x27 - x122 + x123 + x138;
+    let x622 = u4 * x621;
     let pr126 = u7 * x128;
-    let x620 = pr126;
-    let x621 = u5 * (x122 - x123);
-    let x622 = x127 * pr12;
-    let x623 = x482 * pr11;
-    let x624 = pr170 + x620;
-    let x625 = x624 * pr6;
-    let x626 = u5 * x139;
-    let x627 = x125 - x621 + u3 * (x24 + x118 - x119 + x487) - x622 + x623 + x625 - x626;
-    let x628 = x387 - 2.0 * x392;
-    let x629 = pr102;
-    let x630 = u4 * (x619 + 2.0 * x629);
-    let x631 = u7.powi(2i32) * pr19;
-    let x632 = u5.powi(2i32) * x482 + x631;
-    let x633 = x5 * x632;
-    let x634 = x627 * pr7;
-    let x635 = x628 * pr12;
-    let x636 = x630 + x633 + x634 - x635;
+    let x623 = pr126;
+    let x624 = u5 * (x122 - x123);
+    let x625 = x127 * pr12;
+    let x626 = x485 * pr11;
+    let x627 = pr170 + x623;
+    let x628 = x627 * pr6;
+    let x629 = u5 * x139;
+    let x630 = x125 - x624 + u3 * (x24 + x118 - x119 + x490) - x625 + x626 + x628 - x629;
+    let x631 = x387 - 2.0 * x392;
+    let x632 = pr102;
+    let x633 = u4 * (x622 + 2.0 * x632);
+    let x634 = u7.powi(2i32) * pr19;
+    let x635 = u5.powi(2i32) * x485 + x634;
+    let x636 = x5 * x635;
+    let x637 = x630 * pr7;
+    let x638 = x631 * pr12;
+    let x639 = x633 + x636 + x637 - x638;
     let pr252 = u7 * x5;
-    let x637 = pr252;
-    let x638 = u4 + x637;
+    let x640 = pr252;
+    let x641 = u4 + x640;
     let pr310 = x6 * pr12;
-    let x639 = pr310 - x7 * x638;
-    let x640 = x3 * x639;
-    let x641 = u7 + x185;
-    let x642 = x641 * pr91;
-    let x643 = x640 + x642;
-    let x644 = l3 * x643;
-    let x645 = x22 + x115 + x116 + x141;
-    let x646 = u4 * pr13;
-    let x647 = x127 * pr11;
-    let x648 = x482 * pr12;
-    let x649 = x647 + x648;
-    let x650 = x2 * x486;
-    let x651 = x486 * pr18;
-    let x652 = x23 * pr46;
-    let x653 = d3 * x643;
-    let x654 = x14 * pr126;
-    let x655 = x4 * x632;
-    let x656 = x628 * pr11;
-    let x657 = u3
-        * (x644 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x645 + x618 * pr18 - pr13 * pr21
-            + x3 * x649 + x651 + x652 + x653 + x654) + x655 + x656;
-    let x658 = u5 * x117;
-    let x659 = u5 * x142;
-    let x660 = x624 * pr109;
-    let x661 = x627 * pr10;
-    let x662 = u7.powi(2i32) * pr13;
-    let x663 = u4 * (x126 + x646 - x647 - x648 - x658 - x659 + x660);
-    let x664 = x661 + x662 + x663;
-    let x665 = x3 * x636 + x2 * x664;
-    let pr159 = u3 * x488;
-    let x666 = x85 - 2.0 * x86 - x388 + x626 - pr159;
-    let x667 = x124 - 2.0 * x135;
-    let x668 = u4 * (2.0 * x134 + u4 * x495);
+    let x642 = pr310 - x7 * x641;
+    let x643 = x3 * x642;
+    let x644 = u7 + x185;
+    let x645 = x644 * pr91;
+    let x646 = x643 + x645;
+    let x647 = l3 * x646;
+    let x648 = x22 + x115 + x116 + x141;
+    let x649 = u4 * pr13;
+    let x650 = x127 * pr11;
+    let x651 = x485 * pr12;
+    let x652 = x650 + x651;
+    let x653 = x2 * x489;
+    let x654 = x489 * pr18;
+    let x655 = x23 * pr46;
+    let x656 = d3 * x646;
+    let x657 = x14 * pr126;
+    let x658 = x4 * x635;
+    let x659 = x631 * pr11;
+    let x660 = u3
+        * (x647 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x648 + x621 * pr18 - pr13 * pr21
+            + x3 * x652 + x654 + x655 + x656 + x657) + x658 + x659;
+    let x661 = u5 * x117;
+    let x662 = u5 * x142;
+    let x663 = x627 * pr109;
+    let x664 = x630 * pr10;
+    let x665 = u7.powi(2i32) * pr13;
+    let x666 = u4 * (x126 + x649 - x650 - x651 - x661 - x662 + x663);
+    let x667 = x664 + x665 + x666;
+    let x668 = x3 * x639 + x2 * x667;
+    let pr159 = u3 * x491;
+    let x669 = x85 - 2.0 * x86 - x388 + x629 - pr159;
+    let x670 = x124 - 2.0 * x135;
+    let x671 = u4 * (2.0 * x134 + u4 * x498);
     let pr253 = u7.powi(2i32) * x6;
-    let x669 = d3 * pr253 + u5.powi(2i32) * x136;
-    let x670 = x5 * x669;
-    let x671 = x666 * pr7;
-    let x672 = x667 * pr12;
-    let x673 = x668 + x670 - x671 - x672;
-    let x674 = x495 * pr18;
-    let x675 = x133 + x390;
-    let x676 = u7 * x14;
-    let x677 = d3 * (x640 + x642 + x676);
-    let x678 = x4 * x669;
-    let x679 = x667 * pr11;
-    let x680 = u3 * (pr14 * pr21 - x651 - x652 - u3 * x142 - x674 - x3 * x675 - x677);
-    let x681 = x678 + x679 - x680;
-    let x682 = u4 + 2.0 * x637;
-    let x683 = u4 * (x133 + x390 + x659 - x682 * pr14);
-    let x684 = x666 * pr10;
-    let x685 = x140 - x683 - x684;
-    let x686 = x3 * x673 + x2 * x685;
-    let x687 = u5 * x41;
-    let x688 = u5 * pr4;
+    let x672 = d3 * pr253 + u5.powi(2i32) * x136;
+    let x673 = x5 * x672;
+    let x674 = x669 * pr7;
+    let x675 = x670 * pr12;
+    let x676 = x671 + x673 - x674 - x675;
+    let x677 = x498 * pr18;
+    let x678 = x133 + x390;
+    let x679 = u7 * x14;
+    let x680 = d3 * (x643 + x645 + x679);
+    let x681 = x4 * x672;
+    let x682 = x670 * pr11;
+    let x683 = u3 * (pr14 * pr21 - x654 - x655 - u3 * x142 - x677 - x3 * x678 - x680);
+    let x684 = x681 + x682 - x683;
+    let x685 = u4 + 2.0 * x640;
+    let x686 = u4 * (x133 + x390 + x662 - x685 * pr14);
+    let x687 = x669 * pr10;
+    let x688 = x140 - x686 - x687;
+    let x689 = x3 * x676 + x2 * x688;
+    let x690 = u5 * pr4;
     let pr94 = u9 * pr5;
-    let x689 = pr94;
-    let x690 = x688 - x689;
-    let x691 = x3 * x690;
-    let x692 = u4 * x580;
-    let x693 = x148 + x691 - x692;
-    let x694 = l6 * x693;
-    let x695 = u4 * x499;
-    let x696 = x149 * pr11;
-    let x697 = x150 * pr12;
-    let x698 = x696 - x697;
-    let x699 = 2.0 * x147 - u5 * x150;
-    let x700 = 2.0 * x146 + u5 * x149;
-    let x701 = x2 * x473;
-    let x702 = x473 * pr18;
-    let x703 = pr46 * pr335;
-    let pr202 = l6 * x541;
-    let x704 = u3
-        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x694 - u3 * x453 + x499 * pr18
-            + x3 * x698 + x702 - u9 * pr202 - x703);
-    let x705 = x699 * pr12;
-    let x706 = x700 * pr11;
+    let x691 = pr94;
+    let x692 = x690 - x691;
+    let x693 = x3 * x692;
+    let x694 = u4 * x583;
+    let x695 = x148 + x693 - x694;
+    let x696 = l6 * x695;
+    let x697 = u4 * x502;
+    let x698 = x149 * pr11;
+    let x699 = x150 * pr12;
+    let x700 = x698 - x699;
+    let x701 = 2.0 * x147 - u5 * x150;
+    let x702 = 2.0 * x146 + u5 * x149;
+    let x703 = x2 * x476;
+    let x704 = x476 * pr18;
+    let x705 = pr46 * pr335;
+    let pr202 = l6 * x544;
+    let x706 = u3
+        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x696 - u3 * x456 + x502 * pr18
+            + x3 * x700 + x704 - u9 * pr202 - x705);
+    let x707 = x701 * pr12;
+    let x708 = x702 * pr11;
     let pr328 = u9.powi(2i32) * l6;
-    let x707 = pr4 * pr328;
-    let x708 = x704 + x705 + x706 - x707;
+    let x709 = pr4 * pr328;
+    let x710 = x706 + x707 + x708 - x709;
     let pr246 = u5 * l5;
-    let x709 = x41 * pr246;
-    let x710 = l6 * x690;
-    let x711 = u5 * pr9;
+    let x711 = x41 * pr246;
+    let x712 = l6 * x692;
+    let x713 = u5 * pr9;
     let pr92 = u9 * pr2;
-    let x712 = pr92;
-    let x713 = x711 + x712;
-    let x714 = l6 * x713;
-    let x715 = x44 * pr246;
-    let x716 = x149 * pr12;
-    let x717 = x150 * pr11;
+    let x714 = pr92;
+    let x715 = x713 + x714;
+    let x716 = l6 * x715;
+    let x717 = x44 * pr246;
+    let x718 = x149 * pr12;
+    let x719 = x150 * pr11;
     let pr169 = u5 * d4;
-    let x718 = x41 * pr169;
+    let x720 = x41 * pr169;
     let pr60 = l6 * pr2;
-    let x719 = u9 * pr60;
-    let x720 = x714 + x715 + u3 * (x76 + x458 - x474) + x716 + x717 + x718 + x719;
-    let x721 = u4 * x34;
-    let x722 = x44 * pr169;
-    let x723 = u4 * (x696 - x697 + x709 - x710 + l6 * (x689 + x721) - x722);
-    let x724 = x720 * pr10;
-    let x725 = x152 + x723 + x724;
-    let x726 = u4 * (2.0 * x145 - x695);
-    let x727 = x720 * pr7;
-    let x728 = x699 * pr11;
-    let x729 = x700 * pr12;
-    let x730 = pr9 * pr328;
-    let x731 = x726 + x727 - x728 + x729 + x730;
-    let x732 = x2 * x725 + x3 * x731;
-    let x733 = u9 * x52;
-    let x734 = u10 * x52;
-    let x735 = x733 + x734;
-    let x736 = u11 * pr0;
-    let x737 = x38 * x735;
-    let x738 = x736 - x737;
-    let x739 = u9 * x55;
-    let x740 = u10 * x55;
-    let x741 = x739 + x740;
-    let x742 = x38 * x741;
-    let x743 = u11 * pr23;
-    let x744 = x742 + x743;
+    let x721 = u9 * pr60;
+    let x722 = x716 + x717 + u3 * (x76 + x461 - x477) + x718 + x719 + x720 + x721;
+    let x723 = u4 * x34;
+    let x724 = x44 * pr169;
+    let x725 = u4 * (x698 - x699 + x711 - x712 + l6 * (x691 + x723) - x724);
+    let x726 = x722 * pr10;
+    let x727 = x152 + x725 + x726;
+    let x728 = u4 * (2.0 * x145 - x697);
+    let x729 = x722 * pr7;
+    let x730 = x701 * pr11;
+    let x731 = x702 * pr12;
+    let x732 = pr9 * pr328;
+    let x733 = x728 + x729 - x730 + x731 + x732;
+    let x734 = x2 * x727 + x3 * x733;
+    let x735 = u9 * x52;
+    let x736 = u10 * x52;
+    let x737 = x735 + x736;
+    let x738 = u11 * pr0;
+    let x739 = x38 * x737;
+    let x740 = x738 - x739;
+    let x741 = u9 * x55;
+    let x742 = u10 * x55;
+    let x743 = x741 + x742;
+    let x744 = x38 * x743;
+    let x745 = u11 * pr23;
+    let x746 = x744 + x745;
     let pr144 = u11 * x38;
-    let x745 = x32 * pr144 - x31 * x744;
-    let x746 = x31 * pr144 + x32 * x744;
-    let x747 = u5 * x462;
-    let x748 = x4 * x745;
-    let x749 = x5 * x746;
-    let x750 = x747 + x748 - x749;
-    let x751 = x2 * x738;
-    let x752 = x3 * x750;
-    let x753 = u4 * x584;
-    let x754 = x735 * pr76;
-    let x755 = x735 * pr73;
-    let x756 = u5 * x56;
-    let x757 = x754 + x755 + x756;
-    let x758 = u4 * x63;
-    let x759 = x2 * x741;
-    let x760 = x3 * x757;
-    let x761 = l7 * (x751 + x752 - x753);
-    let x762 = l8 * (x758 + x759 - x760);
-    let x763 = x83 * pr4;
-    let x764 = x306 - x452 - x763;
-    let x765 = x307 - x498 - x83 * pr9;
-    let x766 = u4 * x503;
+    let x747 = x32 * pr144 - x31 * x746;
+    let x748 = x31 * pr144 + x32 * x746;
+    let x749 = u5 * x465;
+    let x750 = x4 * x747;
+    let x751 = x5 * x748;
+    let x752 = x749 + x750 - x751;
+    let x753 = x2 * x740;
+    let x754 = x3 * x752;
+    let x755 = u4 * x587;
+    let x756 = x737 * pr76;
+    let x757 = x737 * pr73;
+    let x758 = u5 * x56;
+    let x759 = x756 + x757 + x758;
+    let x760 = u4 * x63;
+    let x761 = x2 * x743;
+    let x762 = x3 * x759;
+    let x763 = l7 * (x753 + x754 - x755);
+    let x764 = l8 * (x760 + x761 - x762);
+    let x765 = x83 * pr4;
+    let x766 = x306 - x455 - x765;
+    let x767 = x307 - x501 - x83 * pr9;
+    let x768 = u4 * x506;
     let pr100 = u4 * bfr01;
-    let x767 = x765 * pr100;
-    let x768 = x766 + x767;
-    let x769 = u4 * x504;
-    let x770 = d4 + x84;
-    let x771 = x31 * x770;
-    let x772 = u5 * (x70 + x524 + x771);
+    let x769 = x767 * pr100;
+    let x770 = x768 + x769;
+    let x771 = u4 * x507;
+    let x772 = d4 + x84;
+    let x773 = x31 * x772;
+    let x774 = u5 * (x70 + x527 + x773);
     let pr361 = x33 * x83;
     let pr247 = u5 * bfr01;
-    let x773 = (x31 * pr145 - x82 - x31 * pr361) * pr247;
-    let x774 = x772 - x773;
-    let x775 = x32 * x770;
-    let x776 = u5 * (x69 - x527 + x775);
-    let x777 = (x32 * pr145 - x80 - x32 * pr361) * pr247;
-    let x778 = x776 - x777;
-    let x779 = x5 * x774;
-    let x780 = x4 * x778;
-    let x781 = x779 - x780;
-    let x782 = u10 * pr44;
-    let x783 = x393 + x782;
-    let x784 = x541 * x783;
-    let x785 = x455 * pr78;
-    let x786 = u10 * (x161 + x162);
-    let x787 = x83 * x693;
-    let x788 = d5 * x693;
-    let x789 = l7 * x745;
-    let x790 = x34 * x783;
-    let x791 = x315 - x790;
-    let pr1 = l7 * x560;
+    let x775 = (x31 * pr145 - x82 - x31 * pr361) * pr247;
+    let x776 = x774 - x775;
+    let x777 = x32 * x772;
+    let x778 = u5 * (x69 - x530 + x777);
+    let x779 = (x32 * pr145 - x80 - x32 * pr361) * pr247;
+    let x780 = x778 - x779;
+    let x781 = x5 * x776;
+    let x782 = x4 * x780;
+    let x783 = x781 - x782;
+    let x784 = u10 * pr44;
+    let x785 = x393 + x784;
+    let x786 = x544 * x785;
+    let x787 = x458 * pr78;
+    let x788 = u10 * (x161 + x162);
+    let x789 = x83 * x695;
+    let x790 = d5 * x695;
+    let x791 = l7 * x747;
+    let x792 = x34 * x785;
+    let x793 = x315 - x792;
+    let pr1 = l7 * x563;
     let pr20 = u11 * pr1;
-    let x792 = x557 * pr20;
+    let x794 = x560 * pr20;
     let pr201 = d5 * pr36;
-    let pr207 = l8 * x735;
+    let pr207 = l8 * x737;
     let pr198 = u10 * x31;
-    let x793 = x31 * pr201 - x776 + x777 + x789 + x31 * pr207 - x31 * x791 + x179 * pr198
-        - x792;
-    let x794 = l7 * x746;
-    let x795 = x32 * x179;
-    let x796 = x558 * pr20;
+    let x795 = x31 * pr201 - x778 + x779 + x791 + x31 * pr207 - x31 * x793 + x179 * pr198
+        - x794;
+    let x796 = l7 * x748;
+    let x797 = x32 * x179;
+    let x798 = x561 * pr20;
     let pr199 = u10 * x32;
-    let x797 = x32 * pr201 + x772 - x773 - x794 + x32 * pr207 - x32 * x791 + x179 * pr199
-        + x796;
+    let x799 = x32 * pr201 + x774 - x775 - x796 + x32 * pr207 - x32 * x793 + x179 * pr199
+        + x798;
     let pr364 = x36 * pr20;
-    let x798 = x153 + x36 * pr334 + 2.0 * (u10 * x71) - x37 * pr364;
-    let x799 = u10 * x74;
+    let x800 = x153 + x36 * pr334 + 2.0 * (u10 * x71) - x37 * pr364;
+    let x801 = u10 * x74;
     let pr363 = x35 * pr20;
-    let x800 = x37 * pr363;
-    let x801 = x155 - x393 - x782 - 2.0 * x799 - x800;
-    let x802 = u11 * l7 - pr20;
-    let x803 = x37 * x802;
-    let x804 = x394 - x803;
-    let x805 = x565 * pr20;
+    let x802 = x37 * pr363;
+    let x803 = x155 - x393 - x784 - 2.0 * x801 - x802;
+    let x804 = u11 * l7 - pr20;
+    let x805 = x37 * x804;
+    let x806 = x394 - x805;
+    let x807 = x568 * pr20;
     let pr40 = u3 * bfr01;
-    let x806 = u3
-        * (x702 - x703 + x761 - x762 - u3 * x464 + x764 * pr40 + x2 * x768 + x504 * pr21
-            + x3 * x781 - x784 - x785 - x786 - x788 + x805);
-    let x807 = (x694 + x787 - x788) * pr40;
-    let x808 = x793 * pr12;
-    let x809 = x797 * pr11;
+    let x808 = u3
+        * (x704 - x705 + x763 - x764 - u3 * x467 + x766 * pr40 + x2 * x770 + x507 * pr21
+            + x3 * x783 - x786 - x787 - x788 - x790 + x807);
+    let x809 = (x696 + x789 - x790) * pr40;
+    let x810 = x795 * pr12;
+    let x811 = x799 * pr11;
     let pr93 = u9 * pr4;
-    let x810 = x801 * pr93;
-    let x811 = x798 * pr92;
-    let pr96 = u10 * x804;
-    let x812 = x56 * pr96;
+    let x812 = x803 * pr93;
+    let x813 = x800 * pr92;
+    let pr96 = u10 * x806;
+    let x814 = x56 * pr96;
     let pr63 = u11.powi(2i32) * pr1;
-    let x813 = x462 * pr63;
-    let x814 = x157 + x806 - x807 + x808 + x809 + x810 - x811 + x812 - x813;
-    let x815 = l7 * x750;
-    let x816 = l8 * x757;
-    let x817 = pr9 * pr78;
-    let x818 = x783 * pr5;
-    let x819 = u10 * (x172 - x173);
-    let x820 = d5 * x690;
-    let x821 = x710 + x83 * x690 - x820;
-    let x822 = x4 * x746;
-    let x823 = x5 * x745;
-    let x824 = u5 * x467;
-    let x825 = x822 + x823 - x824;
-    let x826 = u5 * x59;
-    let x827 = x735 * pr75;
-    let x828 = x735 * pr74;
-    let x829 = x826 - x827 + x828;
-    let x830 = l7 * x825;
-    let x831 = l8 * x829;
-    let x832 = x4 * x774;
-    let x833 = x5 * x778;
-    let x834 = pr4 * pr78;
-    let x835 = x783 * pr2;
+    let x815 = x465 * pr63;
+    let x816 = x157 + x808 - x809 + x810 + x811 + x812 - x813 + x814 - x815;
+    let x817 = l7 * x752;
+    let x818 = l8 * x759;
+    let x819 = pr9 * pr78;
+    let x820 = x785 * pr5;
+    let x821 = u10 * (x172 - x173);
+    let x822 = d5 * x692;
+    let x823 = x712 + x83 * x692 - x822;
+    let x824 = x4 * x748;
+    let x825 = x5 * x747;
+    let x826 = u5 * x470;
+    let x827 = x824 + x825 - x826;
+    let x828 = u5 * x59;
+    let x829 = x737 * pr75;
+    let x830 = x737 * pr74;
+    let x831 = x828 - x829 + x830;
+    let x832 = l7 * x827;
+    let x833 = l8 * x831;
+    let x834 = x4 * x776;
+    let x835 = x5 * x780;
+    let x836 = pr4 * pr78;
+    let x837 = x785 * pr2;
     let pr330 = u10 * x160;
-    let x836 = pr330;
-    let x837 = x83 * x713;
-    let x838 = d5 * x713;
-    let x839 = x714 + x837 - x838;
-    let x840 = x559 * pr20;
-    let x841 = u3
-        * (x718 - x830 + x831 + x472 * pr40 + u3 * (x65 + x471 - x474 - x475) + x832
-            + x833 - x834 + x835 + x836 + x838 + x840) + x839 * pr40;
-    let x842 = x563 * pr20;
-    let x843 = x2 * x841;
-    let x844 = x798 * pr42;
-    let x845 = x821 * pr100;
-    let x846 = x801 * pr36;
-    let x847 = x52 * pr96;
-    let x848 = pr3 * pr63;
-    let x849 = u4
-        * (x722 - x769 - x779 + x780 - x815 - x816 + x817 - x818 + x819 + x820 - x842);
-    let x850 = x163 - x843 + x844 + x845 + x846 - x847 - x848 + x849;
-    let x851 = l7 * x738;
-    let x852 = l8 * x741;
-    let x853 = x851 - x852;
-    let x854 = x33 * x783;
-    let x855 = x154 + x854;
-    let x856 = u10 * x171;
+    let x838 = pr330;
+    let x839 = x83 * x715;
+    let x840 = d5 * x715;
+    let x841 = x716 + x839 - x840;
+    let x842 = x562 * pr20;
+    let x843 = u3
+        * (x720 - x832 + x833 + x475 * pr40 + u3 * (x65 + x474 - x477 - x478) + x834
+            + x835 - x836 + x837 + x838 + x840 + x842) + x841 * pr40;
+    let x844 = x566 * pr20;
+    let x845 = x2 * x843;
+    let x846 = x800 * pr42;
+    let x847 = x823 * pr100;
+    let x848 = x803 * pr36;
+    let x849 = x52 * pr96;
+    let x850 = pr3 * pr63;
+    let x851 = u4
+        * (x724 - x771 - x781 + x782 - x817 - x818 + x819 - x820 + x821 + x822 - x844);
+    let x852 = x163 - x845 + x846 + x847 + x848 - x849 - x850 + x851;
+    let x853 = l7 * x740;
+    let x854 = l8 * x743;
+    let x855 = x853 - x854;
+    let x856 = x33 * x785;
+    let x857 = x154 + x856;
+    let x858 = u10 * x171;
     let pr222 = pr0 * pr20;
-    let x857 = pr222;
-    let x858 = u4 * (x154 + x385 - x766 - x767 - x851 + x852 + x854 + x856 + x857);
-    let x859 = x3 * x841;
-    let x860 = x793 * pr11;
-    let x861 = x797 * pr12;
-    let x862 = x798 * pr94;
+    let x859 = pr222;
+    let x860 = u4 * (x154 + x385 - x768 - x769 - x853 + x854 + x856 + x858 + x859);
+    let x861 = x3 * x843;
+    let x862 = x795 * pr11;
+    let x863 = x799 * pr12;
+    let x864 = x800 * pr94;
     let pr95 = u9 * pr9;
-    let x863 = x801 * pr95;
-    let x864 = x59 * pr96;
-    let x865 = x467 * pr63;
-    let x866 = x164 + x858 + x859 - x860 + x861 + x862 - x863 + x864 - x865;
-    let x867 = x3 * x866 - x2 * x850;
-    let x868 = x3 * x195;
-    let x869 = x192 - x868;
-    let x870 = u4 + x189 - x190;
+    let x865 = x803 * pr95;
+    let x866 = x59 * pr96;
+    let x867 = x470 * pr63;
+    let x868 = x164 + x860 + x861 - x862 + x863 + x864 - x865 + x866 - x867;
+    let x869 = x3 * x868 - x2 * x852;
+    let x870 = x3 * x195;
+    let x871 = x192 - x870;
+    let x872 = u4 + x189 - x190;
     let pr86 = u5 * x2;
-    let x871 = pr86;
-    let x872 = x192 - x868 + x871;
-    let x873 = x870 * pr34;
-    let x874 = 2.0 * u5 + x182;
-    let x875 = x196 - u3 * (x4 * x872 - x873) - x874 * pr57;
-    let x876 = x870 * pr26;
-    let x877 = x197 - u3 * (x876 + x5 * x872) + x874 * pr99;
-    let x878 = ic11 * x875;
-    let x879 = ic31 * x877;
-    let x880 = x870 * pr10;
-    let x881 = ic31 * x875;
-    let x882 = ic33 * x877;
-    let x883 = x214 - x868;
-    let x884 = x214 - x868 + x871;
-    let x885 = 2.0 * u5 + u6 + x182;
-    let x886 = x641 * pr296;
-    let x887 = x2 * x639;
-    let x888 = x886 - x887;
-    let x889 = x4 * x238;
-    let x890 = x224 + x889;
-    let x891 = x5 * x238;
-    let x892 = x235 - x891;
-    let x893 = u5 * (2.0 * u7 + x183);
+    let x873 = pr86;
+    let x874 = x192 - x870 + x873;
+    let x875 = x872 * pr34;
+    let x876 = 2.0 * u5 + x182;
+    let x877 = x196 - u3 * (x4 * x874 - x875) - x876 * pr57;
+    let x878 = x872 * pr26;
+    let x879 = x197 - u3 * (x878 + x5 * x874) + x876 * pr99;
+    let x880 = ic11 * x877;
+    let x881 = ic31 * x879;
+    let x882 = x872 * pr10;
+    let x883 = ic31 * x877;
+    let x884 = ic33 * x879;
+    let x885 = x214 - x870;
+    let x886 = x214 - x870 + x873;
+    let x887 = 2.0 * u5 + u6 + x182;
+    let x888 = x644 * pr296;
+    let x889 = x2 * x642;
+    let x890 = x888 - x889;
+    let x891 = x4 * x238;
+    let x892 = x224 + x891;
+    let x893 = x5 * x238;
+    let x894 = x235 - x893;
+    let x895 = u5 * (2.0 * u7 + x183);
     let pr37 = u3 * x4;
-    let x894 = x228 * pr37 + x234 * pr57 - x893;
-    let x895 = x10 * x890;
-    let x896 = u7 * x4;
-    let x897 = x235 - x891 + x896;
+    let x896 = x228 * pr37 + x234 * pr57 - x895;
+    let x897 = x10 * x892;
+    let x898 = u7 * x4;
+    let x899 = x235 - x893 + x898;
     let pr124 = u4 * x7;
-    let x898 = x239 - u3 * (x886 - x887 + x895) + x897 * pr124 + x6 * x894;
-    let x899 = u4 + x224 + x889;
-    let x900 = x225 + x226 - x227 + x871;
-    let x901 = u5 + x232 + x233;
-    let x902 = u5 * x238 + u3 * (x899 * pr26 + x5 * x900) - x901 * pr99;
-    let x903 = ie31 * x902;
-    let x904 = ie11 * x898;
-    let x905 = x248 - x249 - x903 - x904;
-    let x906 = u5 * pr6;
-    let x907 = x6 * x638 + x906;
-    let x908 = x2 * x907;
-    let x909 = x641 * pr297;
-    let x910 = x14 * x890;
+    let x900 = x239 - u3 * (x888 - x889 + x897) + x899 * pr124 + x6 * x896;
+    let x901 = u4 + x224 + x891;
+    let x902 = x225 + x226 - x227 + x873;
+    let x903 = u5 + x232 + x233;
+    let x904 = u5 * x238 + u3 * (x901 * pr26 + x5 * x902) - x903 * pr99;
+    let x905 = ie31 * x904;
+    let x906 = ie11 * x900;
+    let x907 = x248 - x249 - x905 - x906;
+    let x908 = u5 * pr6;
+    let x909 = x6 * x641 + x908;
+    let x910 = x2 * x909;
+    let x911 = x644 * pr297;
+    let x912 = x14 * x892;
     let pr123 = u4 * x6;
-    let x911 = x240 + x7 * x894 + u3 * (x908 - x909 + x910) - x897 * pr123;
-    let x912 = ie22 * x911;
-    let x913 = x250 - x251 + x912;
-    let x914 = ie33 * x902;
-    let x915 = ie31 * x898;
-    let x916 = x4 * x274;
-    let x917 = x224 + x916;
-    let x918 = x5 * x274;
-    let x919 = x235 - x918;
-    let x920 = x269 * pr37 + x272 * pr57 - x893;
-    let x921 = x10 * x917;
-    let x922 = x235 + x896 - x918;
-    let x923 = if11
-        * (u7 * x267 - u3 * (x886 - x887 + x921) + x922 * pr124 + x6 * x920
+    let x913 = x240 + x7 * x896 + u3 * (x910 - x911 + x912) - x899 * pr123;
+    let x914 = ie22 * x913;
+    let x915 = x250 - x251 + x914;
+    let x916 = ie33 * x904;
+    let x917 = ie31 * x900;
+    let x918 = x4 * x274;
+    let x919 = x224 + x918;
+    let x920 = x5 * x274;
+    let x921 = x235 - x920;
+    let x922 = x269 * pr37 + x272 * pr57 - x895;
+    let x923 = x10 * x919;
+    let x924 = x235 + x898 - x920;
+    let x925 = if11
+        * (u7 * x267 - u3 * (x888 - x889 + x923) + x924 * pr124 + x6 * x922
             - x223 * x267);
-    let x924 = x276 + x923;
-    let x925 = x7 * x920;
-    let x926 = x14 * x917;
-    let x927 = u3 * (x908 - x909 + x926);
-    let x928 = x922 * pr123;
-    let x929 = x240 + x925 + x927 - x928;
-    let x930 = u4 + x224 + x916;
-    let x931 = x225 - x227 + x268 + x871;
-    let x932 = u5 + x232 + x271;
-    let x933 = if11
-        * (u5 * x274 + u3 * (x930 * pr26 + x5 * x931) - x932 * pr99 + x221 * x267);
-    let x934 = x2 * x690;
-    let x935 = u4 * x455;
-    let x936 = x286 - x934 + x935;
-    let x937 = u3 * x582;
-    let x938 = x281 - x448 + x937;
-    let x939 = x282 + x449 + u3 * x580;
-    let x940 = x283 * pr58 - x541 * x938 - x455 * x939;
-    let x941 = x939 * pr4;
-    let x942 = x938 * pr2;
-    let x943 = x284 + x941 - x942;
-    let x944 = x938 * pr5;
-    let x945 = x939 * pr9;
-    let x946 = x285 + x944 - x945;
-    let x947 = x33 * x938 + x34 * x939;
-    let pr362 = x34 * x938;
-    let x948 = pr362;
-    let x949 = x33 * x939;
-    let x950 = x948 - x949;
-    let x951 = x32 * x283 + x31 * x950;
-    let x952 = x31 * x283 - x32 * x950;
-    let x953 = x940 * pr4;
-    let x954 = x455 * x943;
-    let x955 = x947 * pr9;
-    let x956 = x32 * x951;
-    let x957 = x31 * x952;
-    let x958 = u9 + x956 + x957;
-    let x959 = u4 * (x711 + x712 + x34 * x946 + x955) + u9 * x938 - x958 * pr101
-        - u3 * (x286 - x934 + x935 + x953 + x954);
-    let x960 = x44 * x943;
-    let x961 = x346 + x960;
-    let x962 = x41 * pr86;
-    let x963 = x41 * x940;
-    let x964 = x44 * x947;
-    let x965 = x31 * x951;
-    let x966 = x32 * x952;
-    let x967 = u3 * (x3 * x961 + x962 - x963) - u4 * (u5 * x44 + x964)
-        - u5 * (x965 - x966);
-    let x968 = x288 - ih33 * x939;
-    let pr209 = ih22 * x938;
-    let x969 = ih31 * x959 - ih11 * x967 + x938 * x968 + x939 * pr209;
-    let x970 = u5 * pr2;
-    let x971 = pr95;
-    let x972 = x970 + x971;
-    let x973 = x2 * x972;
-    let x974 = u5 * pr5;
-    let x975 = pr93;
-    let x976 = x974 - x975;
-    let x977 = x541 * x943;
-    let x978 = x940 * pr2;
-    let x979 = x947 * pr5;
-    let x980 = u4 * (x974 - x975 + x979 - x33 * x946) + u9 * x939 - x958 * pr61
-        - u3 * (x3 * pr36 - u4 * x541 - x973 - x977 + x978);
-    let pr354 = ih31 * x939;
-    let x981 = pr354;
-    let x982 = x287 - x981;
-    let x983 = ih22 * x980;
-    let x984 = x283 * x968;
-    let x985 = x939 * x982;
-    let x986 = x983 - x984 - x985;
-    let x987 = ih33 * x959;
-    let x988 = ih31 * x967;
-    let x989 = x283 * pr209;
-    let x990 = x938 * x982;
-    let x991 = x987 - x988 + x989 - x990;
-    let x992 = u4 * x470;
-    let x993 = x3 * x738;
-    let x994 = x2 * x750;
-    let x995 = u9 + u10;
-    let x996 = u3 * x586;
-    let x997 = u5 * pr0;
-    let x998 = u4 * x559;
-    let x999 = x38 * x995;
-    let x1000 = x996 + x997 - x998 - x999;
-    let x1001 = x37 * x995;
-    let x1002 = x1001 + u3 * x584 + u4 * x462 + u5 * pr3;
-    let x1003 = x462 * x1002;
-    let x1004 = x559 * x1000;
-    let x1005 = x295 + x1003 - x1004;
-    let x1006 = x62 * x294 - x470 * x1002 + x565 * x1000;
-    let x1007 = x1002 * pr3;
-    let x1008 = x1000 * pr0;
-    let x1009 = x296 - x1007 - x1008;
-    let x1010 = x467 * x1002;
-    let x1011 = x563 * x1000;
-    let x1012 = x297 + x1010 + x1011;
-    let x1013 = x294 * pr31 + x461 * x1002 - x557 * x1000;
-    let x1014 = x294 * pr32 - x460 * x1002 + x558 * x1000;
-    let x1015 = x38 * x1002;
-    let x1016 = x37 * x1000;
-    let x1017 = x1015 + x1016;
-    let x1018 = x35 * x1017;
-    let x1019 = x298 - x1018;
-    let x1020 = x36 * x1017;
-    let x1021 = x299 + x1020;
-    let x1022 = x35 * x1021;
-    let x1023 = x36 * x1019;
-    let x1024 = u9 * (u11 + x1022 + x1023) + u10 * (2.0 * u11 + x291 + x292 - x293);
-    let x1025 = x470 * x1005;
-    let x1026 = x462 * x1006;
-    let x1027 = x1012 * pr3;
-    let x1028 = x467 * x1009;
-    let x1029 = x460 * x1013;
-    let x1030 = x461 * x1014;
-    let x1031 = u3 * (x992 + x993 - x994 + x1025 + x1026)
-        + u5 * (x736 - x737 + x1029 + x1030) - u11 * x1000
-        - u4 * (x822 + x823 - x824 + x1027 + x1028) - x38 * x1024;
-    let x1032 = x3 * x741;
-    let x1033 = x2 * x757;
-    let x1034 = u4 * x62;
-    let x1035 = x62 * x1005;
-    let x1036 = x56 * x1006;
-    let x1037 = x52 * x1012;
-    let x1038 = x59 * x1009;
-    let x1039 = x1013 * pr32;
-    let x1040 = x1014 * pr31;
-    let x1041 = x36 * x1021;
-    let x1042 = x35 * x1019;
-    let x1043 = u4 * (x826 - x827 + x828 + x1037 - x1038) + u9 * (x1041 - x1042)
-        + u10 * x1017 - u5 * (x739 + x740 + x1039 - x1040)
-        - u3 * (x1032 + x1033 + x1034 + x1035 - x1036);
-    let pr359 = ij31 * x1002;
-    let x1044 = pr359;
-    let x1045 = x303 + x1044;
-    let x1046 = ij11 * x1031;
-    let x1047 = ij31 * x1043;
-    let x1048 = x1000 * x1045;
+    let x926 = x276 + x925;
+    let x927 = x7 * x922;
+    let x928 = x14 * x919;
+    let x929 = u3 * (x910 - x911 + x928);
+    let x930 = x924 * pr123;
+    let x931 = x240 + x927 + x929 - x930;
+    let x932 = u4 + x224 + x918;
+    let x933 = x225 - x227 + x268 + x873;
+    let x934 = u5 + x232 + x271;
+    let x935 = if11
+        * (u5 * x274 + u3 * (x932 * pr26 + x5 * x933) - x934 * pr99 + x221 * x267);
+    let x936 = x2 * x692;
+    let x937 = u4 * x458;
+    let x938 = x286 - x936 + x937;
+    let x939 = u3 * x585;
+    let x940 = x281 - x448 + x939;
+    let x941 = x282 + x449 + u3 * x583;
+    let x942 = x283 * pr58 - x544 * x940 - x458 * x941;
+    let x943 = x941 * pr4;
+    let x944 = x940 * pr2;
+    let x945 = x284 + x943 - x944;
+    let x946 = x940 * pr5;
+    let x947 = x941 * pr9;
+    let x948 = x285 + x946 - x947;
+    let x949 = x33 * x940 + x34 * x941;
+    let pr362 = x34 * x940;
+    let x950 = pr362;
+    let x951 = x33 * x941;
+    let x952 = x950 - x951;
+    let x953 = x32 * x283 + x31 * x952;
+    let x954 = x31 * x283 - x32 * x952;
+    let x955 = x942 * pr4;
+    let x956 = x458 * x945;
+    let x957 = x949 * pr9;
+    let x958 = x32 * x953;
+    let x959 = x31 * x954;
+    let x960 = u9 + x958 + x959;
+    let x961 = u4 * (x713 + x714 + x34 * x948 + x957) + u9 * x940 - x960 * pr101
+        - u3 * (x286 - x936 + x937 + x955 + x956);
+    let x962 = x44 * x945;
+    let x963 = x346 + x962;
+    let x964 = x41 * pr86;
+    let x965 = x41 * x942;
+    let x966 = x44 * x949;
+    let x967 = x31 * x953;
+    let x968 = x32 * x954;
+    let x969 = u3 * (x3 * x963 + x964 - x965) - u4 * (u5 * x44 + x966)
+        - u5 * (x967 - x968);
+    let x970 = x288 - ih33 * x941;
+    let pr209 = ih22 * x940;
+    let x971 = ih31 * x961 - ih11 * x969 + x940 * x970 + x941 * pr209;
+    let x972 = u5 * pr2;
+    let x973 = pr95;
+    let x974 = x972 + x973;
+    let x975 = x2 * x974;
+    let x976 = u5 * pr5;
+    let x977 = pr93;
+    let x978 = x976 - x977;
+    let x979 = x544 * x945;
+    let x980 = x942 * pr2;
+    let x981 = x949 * pr5;
+    let x982 = u4 * (x976 - x977 + x981 - x33 * x948) + u9 * x941 - x960 * pr61
+        - u3 * (x3 * pr36 - u4 * x544 - x975 - x979 + x980);
+    let pr354 = ih31 * x941;
+    let x983 = pr354;
+    let x984 = x287 - x983;
+    let x985 = ih22 * x982;
+    let x986 = x283 * x970;
+    let x987 = x941 * x984;
+    let x988 = x985 - x986 - x987;
+    let x989 = ih33 * x961;
+    let x990 = ih31 * x969;
+    let x991 = x283 * pr209;
+    let x992 = x940 * x984;
+    let x993 = x989 - x990 + x991 - x992;
+    let x994 = u4 * x473;
+    let x995 = x3 * x740;
+    let x996 = x2 * x752;
+    let x997 = u9 + u10;
+    let x998 = u3 * x589;
+    let x999 = u5 * pr0;
+    let x1000 = u4 * x562;
+    let x1001 = x38 * x997;
+    let x1002 = x998 + x999 - x1000 - x1001;
+    let x1003 = x37 * x997;
+    let x1004 = x1003 + u3 * x587 + u4 * x465 + u5 * pr3;
+    let x1005 = x465 * x1004;
+    let x1006 = x562 * x1002;
+    let x1007 = x295 + x1005 - x1006;
+    let x1008 = x62 * x294 - x473 * x1004 + x568 * x1002;
+    let x1009 = x1004 * pr3;
+    let x1010 = x1002 * pr0;
+    let x1011 = x296 - x1009 - x1010;
+    let x1012 = x470 * x1004;
+    let x1013 = x566 * x1002;
+    let x1014 = x297 + x1012 + x1013;
+    let x1015 = x294 * pr31 + x464 * x1004 - x560 * x1002;
+    let x1016 = x294 * pr32 - x463 * x1004 + x561 * x1002;
+    let x1017 = x38 * x1004;
+    let x1018 = x37 * x1002;
+    let x1019 = x1017 + x1018;
+    let x1020 = x35 * x1019;
+    let x1021 = x298 - x1020;
+    let x1022 = x36 * x1019;
+    let x1023 = x299 + x1022;
+    let x1024 = x35 * x1023;
+    let x1025 = x36 * x1021;
+    let x1026 = u9 * (u11 + x1024 + x1025) + u10 * (2.0 * u11 + x291 + x292 - x293);
+    let x1027 = x473 * x1007;
+    let x1028 = x465 * x1008;
+    let x1029 = x1014 * pr3;
+    let x1030 = x470 * x1011;
+    let x1031 = x463 * x1015;
+    let x1032 = x464 * x1016;
+    let x1033 = u3 * (x994 + x995 - x996 + x1027 + x1028)
+        + u5 * (x738 - x739 + x1031 + x1032) - u11 * x1002
+        - u4 * (x824 + x825 - x826 + x1029 + x1030) - x38 * x1026;
+    let x1034 = x3 * x743;
+    let x1035 = x2 * x759;
+    let x1036 = u4 * x62;
+    let x1037 = x62 * x1007;
+    let x1038 = x56 * x1008;
+    let x1039 = x52 * x1014;
+    let x1040 = x59 * x1011;
+    let x1041 = x1015 * pr32;
+    let x1042 = x1016 * pr31;
+    let x1043 = x36 * x1023;
+    let x1044 = x35 * x1021;
+    let x1045 = u4 * (x828 - x829 + x830 + x1039 - x1040) + u9 * (x1043 - x1044)
+        + u10 * x1019 - u5 * (x741 + x742 + x1041 - x1042)
+        - u3 * (x1034 + x1035 + x1036 + x1037 - x1038);
+    let pr359 = ij31 * x1004;
+    let x1046 = pr359;
+    let x1047 = x303 + x1046;
+    let x1048 = ij11 * x1033;
+    let x1049 = ij31 * x1045;
+    let x1050 = x1002 * x1047;
     let pr213 = ij22 * x294;
-    let x1049 = x1000 * pr213;
-    let x1050 = x1046 + x1047 + x1048 - x1049;
-    let x1051 = x37 * x735;
-    let x1052 = u11 * pr3;
-    let x1053 = x1051 + x1052;
-    let x1054 = x37 * x741;
-    let x1055 = u11 * pr33;
-    let x1056 = x1054 - x1055;
-    let x1057 = x32 * x1056;
-    let x1058 = x300 + x1057;
-    let x1059 = x31 * x1056;
-    let x1060 = x301 - x1059;
-    let x1061 = u5 * x559;
-    let x1062 = x5 * x1058;
-    let x1063 = x4 * x1060;
-    let x1064 = x1061 + x1062 - x1063;
-    let x1065 = x3 * x1053;
-    let x1066 = x2 * x1064;
-    let x1067 = u5 * x563;
-    let x1068 = x4 * x1058;
-    let x1069 = x5 * x1060;
-    let x1070 = x559 * x1006;
-    let x1071 = x565 * x1005;
-    let x1072 = x1012 * pr0;
-    let x1073 = x563 * x1009;
-    let x1074 = x558 * x1013;
-    let x1075 = x557 * x1014;
-    let x1076 = u4 * (x1067 - x1068 - x1069 - x1072 - x1073) + u11 * x1002
-        - u5 * (x1051 + x1052 + x1074 + x1075)
-        - u3 * (x1065 - x1066 + u4 * x565 + x1070 + x1071) - x37 * x1024;
-    let x1077 = ij11 * x1002;
-    let x1078 = x302 + x1077;
-    let x1079 = ij22 * x1076;
-    let x1080 = x294 * x1078;
-    let x1081 = x1002 * x1045;
-    let x1082 = x1079 + x1080 - x1081;
-    let pr357 = ij22 * x1000;
-    let x1083 = ij31 * x1031 + ij33 * x1043 + x1002 * pr357 - x1000 * x1078;
-    let x1084 = x44 * x969;
-    let x1085 = x2 * pr13;
-    let x1086 = x3 * x491 + x1085;
-    let x1087 = x2 * pr14 + x3 * x495;
-    let x1088 = x2 * pr43 - x3 * x499;
-    let x1089 = x3 * x503 - x2 * x504;
-    let x1090 = x15 * ir0;
-    let x1091 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1090;
-    let x1092 = x3 * ir0;
-    let x1093 = pr140 * ir0;
+    let x1051 = x1002 * pr213;
+    let x1052 = x1048 + x1049 + x1050 - x1051;
+    let x1053 = x37 * x737;
+    let x1054 = u11 * pr3;
+    let x1055 = x1053 + x1054;
+    let x1056 = x37 * x743;
+    let x1057 = u11 * pr33;
+    let x1058 = x1056 - x1057;
+    let x1059 = x32 * x1058;
+    let x1060 = x300 + x1059;
+    let x1061 = x31 * x1058;
+    let x1062 = x301 - x1061;
+    let x1063 = u5 * x562;
+    let x1064 = x5 * x1060;
+    let x1065 = x4 * x1062;
+    let x1066 = x1063 + x1064 - x1065;
+    let x1067 = x3 * x1055;
+    let x1068 = x2 * x1066;
+    let x1069 = u5 * x566;
+    let x1070 = x4 * x1060;
+    let x1071 = x5 * x1062;
+    let x1072 = x562 * x1008;
+    let x1073 = x568 * x1007;
+    let x1074 = x1014 * pr0;
+    let x1075 = x566 * x1011;
+    let x1076 = x561 * x1015;
+    let x1077 = x560 * x1016;
+    let x1078 = u4 * (x1069 - x1070 - x1071 - x1074 - x1075) + u11 * x1004
+        - u5 * (x1053 + x1054 + x1076 + x1077)
+        - u3 * (x1067 - x1068 + u4 * x568 + x1072 + x1073) - x37 * x1026;
+    let x1079 = ij11 * x1004;
+    let x1080 = x302 + x1079;
+    let x1081 = ij22 * x1078;
+    let x1082 = x294 * x1080;
+    let x1083 = x1004 * x1047;
+    let x1084 = x1081 + x1082 - x1083;
+    let pr357 = ij22 * x1002;
+    let x1085 = ij31 * x1033 + ij33 * x1045 + x1004 * pr357 - x1002 * x1080;
+    let x1086 = x44 * x971;
+    let x1087 = x2 * pr13;
+    let x1088 = x3 * x494 + x1087;
+    let x1089 = x2 * pr14 + x3 * x498;
+    let x1090 = x2 * pr43 - x3 * x502;
+    let x1091 = x3 * x506 - x2 * x507;
+    let x1092 = x15 * ir0;
+    let x1093 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1092;
+    let x1094 = x3 * ir0;
+    let x1095 = pr140 * ir0;
     let pr316 = x10 * x15;
-    let x1094 = pr316 * ir0;
-    let x1095 = x3 * x907;
-    let x1096 = x641 * pr71;
-    let x1097 = x1095 + x1096;
+    let x1096 = pr316 * ir0;
+    let x1097 = x3 * x909;
+    let x1098 = x644 * pr71;
+    let x1099 = x1097 + x1098;
     let pr183 = x2 * x96;
-    let x1098 = pr183;
-    let x1099 = rr * x2 - x1098;
-    let pr337 = l6 * x580;
-    let x1100 = pr337;
-    let x1101 = x77 - x701 - x1100;
-    let x1102 = l7 * x584;
-    let x1103 = d5 * x580;
-    let x1104 = x66 - x701 + x1102 - x1103;
-    let x1105 = x15.powi(2i32) * ir0;
-    let x1106 = lam_3 + lam_5;
-    let x1107 = lam_2 + lam_4;
+    let x1100 = pr183;
+    let x1101 = rr * x2 - x1100;
+    let pr337 = l6 * x583;
+    let x1102 = pr337;
+    let x1103 = x77 - x703 - x1102;
+    let x1104 = l7 * x587;
+    let x1105 = d5 * x583;
+    let x1106 = x66 - x703 + x1104 - x1105;
+    let x1107 = x15.powi(2i32) * ir0;
+    let x1108 = lam_3 + lam_5;
+    let x1109 = lam_2 + lam_4;
     let pr122 = u3.powi(2i32) * x3;
-    let x1108 = x1099 * pr122;
+    let x1110 = x1101 * pr122;
     let pr374 = x93 * pr86;
-    let x1109 = x96 * pr21 + 2.0 * pr374 - x3 * x609;
+    let x1111 = x96 * pr21 + 2.0 * pr374 - x3 * x612;
     let pr121 = u3.powi(2i32) * x2;
-    let x1110 = x1099 * pr121;
-    let x1111 = x606 - x1110;
-    let x1112 = x2 * (x605 - x607 + x1110) + x3 * (2.0 * x612 + x1108);
-    let x1113 = x25 + x120 + x121 - x650;
-    let x1114 = x1113 * pr122;
-    let x1115 = x661 - x1114;
-    let x1116 = x486 * pr21;
-    let x1117 = x23 * pr86;
-    let x1118 = l3 * x888 - l4 * (x4 * pr21 + x2 * pr11) + x618 * pr21 + pr13 * pr18
-        - x2 * x649 + x1116 + d3 * x888 + x15 * pr126 - x1117;
-    let x1119 = x1113 * pr121;
-    let x1120 = x634 + x1119;
-    let x1121 = x2 * (x630 + x633 - x635 - x1119) - x3 * (x662 + x663 + x1114);
-    let x1122 = x25 - x650;
-    let x1123 = x1122 * pr122;
-    let x1124 = x684 + x1123;
-    let x1125 = pr14 * pr18 + x1116 - x1117 + x495 * pr21 - x2 * x675
-        + d3 * (x398 + x886 - x887);
-    let x1126 = x1122 * pr121;
-    let x1127 = x671 - x1126;
-    let x1128 = x2 * (x668 + x670 - x672 - x1126) - x3 * (x140 - x683 + x1123);
-    let x1129 = l6 * x936;
-    let x1130 = x473 * pr21;
-    let x1131 = pr35 * pr169;
-    let pr327 = u9 * x582;
-    let x1132 = pr18 * pr43 + l5 * (x44 * pr21 + x962) + x1129 - x499 * pr21 + x2 * x698
-        - x1130 + l6 * pr327 - x1131;
-    let x1133 = x1101 * pr121;
-    let x1134 = x727 - x1133;
-    let x1135 = x1101 * pr122;
-    let x1136 = x724 + x1135;
-    let x1137 = x3 * (x152 + x723 - x1135) - x2 * (x726 - x728 + x729 + x730 + x1133);
-    let x1138 = d5 * x936;
-    let x1139 = u3
-        * (x1130 + x1131 + l7 * (x992 + x993 - x994) - l8 * (x1032 + x1033 + x1034)
-            + x3 * x768 - x504 * pr18 - x2 * x781 - x582 * x783 - x580 * pr78
-            + u10 * (x63 * pr24 - l8 * x110) - x1138 - x586 * pr20)
-        - (x1129 + x83 * x936 - x1138) * pr40;
-    let x1140 = (x1100 - x1103 + x83 * x580) * pr40;
-    let x1141 = x1140 - u3 * x1104;
-    let x1142 = x1141 * pr10;
-    let x1143 = x859 + x1142;
-    let x1144 = x1141 * pr7;
-    let x1145 = x843 - x1144;
-    let x1146 = x2 * (x164 + x858 - x860 + x861 + x862 - x863 + x864 - x865 - x1142)
-        + x3 * (x163 + x844 + x845 + x846 - x847 - x848 + x849 - x1144);
-    let x1147 = x1100 + x2 * x456;
-    let x1148 = x25 + x120 - x2 * x479;
-    let pr347 = mh * x1147;
-    let pr351 = mj * x1104;
-    let pr261 = me * x1148;
-    let pr264 = mf * x1122;
-    let x1149 = x2 * pr62 + pr347 + x2 * pr70 - pr351 - pr261 - pr264;
-    let pr263 = mf * x1087;
-    let pr346 = mh * x1088;
-    let x1150 = x508 * pr16 + x1086 * pr172 + x1 * pr263 + x1089 * pr135 - x1 * pr346;
-    let x1151 = mc * x93;
-    let pr173 = me * x484;
-    let x1152 = pr173;
+    let x1112 = x1101 * pr121;
+    let x1113 = x609 - x1112;
+    let x1114 = x2 * (x608 - x610 + x1112) + x3 * (2.0 * x615 + x1110);
+    let x1115 = x25 + x120 + x121 - x653;
+    let x1116 = x1115 * pr122;
+    let x1117 = x664 - x1116;
+    let x1118 = x489 * pr21;
+    let x1119 = x23 * pr86;
+    let x1120 = l3 * x890 - l4 * (x4 * pr21 + x2 * pr11) + x621 * pr21 + pr13 * pr18
+        - x2 * x652 + x1118 + d3 * x890 + x15 * pr126 - x1119;
+    let x1121 = x1115 * pr121;
+    let x1122 = x637 + x1121;
+    let x1123 = x2 * (x633 + x636 - x638 - x1121) - x3 * (x665 + x666 + x1116);
+    let x1124 = x25 - x653;
+    let x1125 = x1124 * pr122;
+    let x1126 = x687 + x1125;
+    let x1127 = pr14 * pr18 + x1118 - x1119 + x498 * pr21 - x2 * x678
+        + d3 * (x398 + x888 - x889);
+    let x1128 = x1124 * pr121;
+    let x1129 = x674 - x1128;
+    let x1130 = x2 * (x671 + x673 - x675 - x1128) - x3 * (x140 - x686 + x1125);
+    let x1131 = l6 * x938;
+    let x1132 = x476 * pr21;
+    let x1133 = pr35 * pr169;
+    let pr327 = u9 * x585;
+    let x1134 = pr18 * pr43 + l5 * (x44 * pr21 + x964) + x1131 - x502 * pr21 + x2 * x700
+        - x1132 + l6 * pr327 - x1133;
+    let x1135 = x1103 * pr121;
+    let x1136 = x729 - x1135;
+    let x1137 = x1103 * pr122;
+    let x1138 = x726 + x1137;
+    let x1139 = x3 * (x152 + x725 - x1137) - x2 * (x728 - x730 + x731 + x732 + x1135);
+    let x1140 = d5 * x938;
+    let x1141 = u3
+        * (x1132 + x1133 + l7 * (x994 + x995 - x996) - l8 * (x1034 + x1035 + x1036)
+            + x3 * x770 - x507 * pr18 - x2 * x783 - x585 * x785 - x583 * pr78
+            + u10 * (x63 * pr24 - l8 * x110) - x1140 - x589 * pr20)
+        - (x1131 + x83 * x938 - x1140) * pr40;
+    let x1142 = (x1102 - x1105 + x83 * x583) * pr40;
+    let x1143 = x1142 - u3 * x1106;
+    let x1144 = x1143 * pr10;
+    let x1145 = x861 + x1144;
+    let x1146 = x1143 * pr7;
+    let x1147 = x845 - x1146;
+    let x1148 = x2 * (x164 + x860 - x862 + x863 + x864 - x865 + x866 - x867 - x1144)
+        + x3 * (x163 + x846 + x847 + x848 - x849 - x850 + x851 - x1146);
+    let x1149 = x1102 + x2 * x459;
+    let x1150 = x25 + x120 - x2 * x482;
+    let pr347 = mh * x1149;
+    let pr351 = mj * x1106;
+    let pr261 = me * x1150;
+    let pr264 = mf * x1124;
+    let x1151 = x2 * pr62 + pr347 + x2 * pr70 - pr351 - pr261 - pr264;
+    let pr263 = mf * x1089;
+    let pr346 = mh * x1090;
+    let x1152 = x511 * pr16 + x1088 * pr172 + x1 * pr263 + x1091 * pr135 - x1 * pr346;
+    let pr173 = me * x487;
+    let x1153 = pr173;
     let pr262 = mf * x142;
-    let x1153 = pr262;
-    let x1154 = x1151 + x1152 + x1153 - mj * x534 + mh * x521;
-    let x1155 = pr13 * pr41 + x3 * pr19;
+    let x1154 = pr262;
+    let x1155 = x452 + x1153 + x1154 - mj * x537 + mh * x524;
+    let x1156 = pr13 * pr41 + x3 * pr19;
     let pr320 = x15 * pr22;
-    let x1156 = x1155 * pr172 + x1 * pr320;
-    let x1157 = x3 * x167 - x2 * x547;
-    let pr386 = x582 * pr17;
-    let x1158 = x1 * pr386;
-    let x1159 = x1158 + x1157 * pr135;
-    let x1160 = x3 * x174 - x2 * x554;
-    let x1161 = x93 * pr7;
-    let x1162 = 2.0 * (u5 * x93) + x1161;
-    let x1163 = u4.powi(2i32) * x93 + x610 + x1162 * pr7;
+    let x1157 = x1156 * pr172 + x1 * pr320;
+    let x1158 = x3 * x167 - x2 * x550;
+    let pr386 = x585 * pr17;
+    let x1159 = x1 * pr386;
+    let x1160 = x1159 + x1158 * pr135;
+    let x1161 = x3 * x174 - x2 * x557;
+    let x1162 = x93 * pr7;
+    let x1163 = 2.0 * (u5 * x93) + x1162;
+    let x1164 = u4.powi(2i32) * x93 + x613 + x1163 * pr7;
     let pr157 = u3 * x96;
-    let x1164 = x607 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
-    let x1165 = 2.0 * (u4 * pr248) - x1162 * pr10;
-    let x1166 = x3 * x1163 - x2 * x1165;
-    let x1167 = x3 * x117;
+    let x1165 = x610 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
+    let x1166 = 2.0 * (u4 * pr248) - x1163 * pr10;
+    let x1167 = x3 * x1164 - x2 * x1166;
+    let x1168 = x3 * x117;
     let pr47 = x3 * x142;
-    let x1168 = pr47;
-    let x1169 = x126 - x647 - x648 - x658 - x659 + x660 - u3 * (x1167 + x1168);
-    let x1170 = x655 + x656 + u4.powi(2i32) * x645 - x1169 * pr7;
-    let x1171 = x6 * pr11 + u7 * pr6;
-    let x1172 = pr18 * pr29 - x3 * x1171;
-    let x1173 = u4 * x23;
-    let x1174 = u5 * (x26 - x27);
-    let x1175 = d3 * x1172;
-    let x1176 = x633 - x635
+    let x1169 = pr47;
+    let x1170 = x126 - x650 - x651 - x661 - x662 + x663 - u3 * (x1168 + x1169);
+    let x1171 = x658 + x659 + u4.powi(2i32) * x648 - x1170 * pr7;
+    let x1172 = x6 * pr11 + u7 * pr6;
+    let x1173 = pr18 * pr29 - x3 * x1172;
+    let x1174 = u4 * x23;
+    let x1175 = u5 * (x26 - x27);
+    let x1176 = d3 * x1173;
+    let x1177 = x636 - x638
         - u3
-            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1172
-                + u3 * (x27 + x122 - x123 - x138) + x3 * (x622 - x623)
-                - x3 * (x1174 + u7 * pr52) + x1175 + x2 * (u4 * x645 + x1173));
-    let x1177 = u4 * (x125 - x621 - x622 + x623 + x625 - x626) - x1169 * pr10;
-    let x1178 = x2 * x1177 + x3 * x1170;
-    let x1179 = x142 * pr7;
-    let x1180 = x133 - 2.0 * (pr14 * pr252) + x390 + x659 + x1179;
-    let x1181 = u4.powi(2i32) * x142;
-    let x1182 = x1180 * pr7;
-    let x1183 = x678 + x679 + x1181 + x1182;
+            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1173
+                + u3 * (x27 + x122 - x123 - x138) + x3 * (x625 - x626)
+                - x3 * (x1175 + u7 * pr52) + x1176 + x2 * (u4 * x648 + x1174));
+    let x1178 = u4 * (x125 - x624 - x625 + x626 + x628 - x629) - x1170 * pr10;
+    let x1179 = x2 * x1178 + x3 * x1171;
+    let x1180 = x142 * pr7;
+    let x1181 = x133 - 2.0 * (pr14 * pr252) + x390 + x662 + x1180;
+    let x1182 = u4.powi(2i32) * x142;
+    let x1183 = x1181 * pr7;
+    let x1184 = x681 + x682 + x1182 + x1183;
     let pr158 = u3 * x139;
-    let x1184 = u3
-        * (pr158 + x1175 + x3 * (x85 - x388) - x3 * (x86 + x1174)
-            + x2 * (u4 * x142 + x1173));
-    let x1185 = x670 - x672 - x1184;
-    let x1186 = x1180 * pr10 - u4 * (x85 - 2.0 * x86 - x388 + x626);
-    let x1187 = x3 * x1183 + x2 * x1186;
-    let x1188 = x3 * x713 - pr4 * pr18;
-    let x1189 = l6 * x1188;
-    let x1190 = x46 + x78 + x498;
-    let x1191 = u3
-        * (l5 * (x41 * pr18 + x44 * pr46) + x1189 + u3 * x1190 + x3 * (x716 + x717)
-            - x2 * (x308 + u4 * x453) + x3 * (x718 + x719));
-    let x1192 = x728 - x729 - x730 - x1191;
-    let x1193 = x3 * (x75 - x452);
+    let x1185 = u3
+        * (pr158 + x1176 + x3 * (x85 - x388) - x3 * (x86 + x1175)
+            + x2 * (u4 * x142 + x1174));
+    let x1186 = x673 - x675 - x1185;
+    let x1187 = x1181 * pr10 - u4 * (x85 - 2.0 * x86 - x388 + x629);
+    let x1188 = x3 * x1184 + x2 * x1187;
+    let x1189 = x3 * x715 - pr4 * pr18;
+    let x1190 = l6 * x1189;
+    let x1191 = x46 + x78 + x501;
+    let x1192 = u3
+        * (l5 * (x41 * pr18 + x44 * pr46) + x1190 + u3 * x1191 + x3 * (x718 + x719)
+            - x2 * (x308 + u4 * x456) + x3 * (x720 + x721));
+    let x1193 = x730 - x731 - x732 - x1192;
+    let x1194 = x3 * (x75 - x455);
     let pr79 = l6 * pr5;
-    let x1194 = x696 - x697 + x709 - x710 - x722 - u3 * (x309 - x1193) + u9 * pr79;
-    let x1195 = u4 * (x714 + x715 + x716 + x717 + x718 + x719) - x1194 * pr10;
-    let x1196 = u4.powi(2i32) * x453;
-    let x1197 = x1194 * pr7;
-    let x1198 = x705 + x706 - x707 - x1196 + x1197;
-    let x1199 = x2 * x1195 - x3 * x1198;
-    let x1200 = x46 + x68 + x307 + x502;
-    let x1201 = x765 * pr40;
-    let x1202 = u4 * x464;
-    let x1203 = x764 * pr100;
-    let x1204 = d5 * x1188;
-    let x1205 = (x1189 + x83 * x1188 - x1204) * pr40;
-    let x1206 = u3
-        * (l7 * (x462 * pr18 - x3 * x825) + l8 * (x56 * pr18 + x3 * x829) + u3 * x1200
-            - x1201 + x3 * (x832 + x833) - x3 * (x834 - x835) + x3 * pr330 + x1204
-            - x2 * (x308 + x1202 - x1203) + x3 * (x718 + x840));
-    let x1207 = x164 - x860 + x861 + x862 - x863 + x864 - x865 + x1205 + x1206;
-    let x1208 = x3 * (x64 + x463);
-    let x1209 = x3 * (x45 + x306);
-    let x1210 = (x1193 - x3 * (x75 + x763) + x3 * pr336) * pr40;
-    let x1211 = x821 * pr40
+    let x1195 = x698 - x699 + x711 - x712 - x724 - u3 * (x309 - x1194) + u9 * pr79;
+    let x1196 = u4 * (x716 + x717 + x718 + x719 + x720 + x721) - x1195 * pr10;
+    let x1197 = u4.powi(2i32) * x456;
+    let x1198 = x1195 * pr7;
+    let x1199 = x707 + x708 - x709 - x1197 + x1198;
+    let x1200 = x2 * x1196 - x3 * x1199;
+    let x1201 = x46 + x68 + x307 + x505;
+    let x1202 = x767 * pr40;
+    let x1203 = u4 * x467;
+    let x1204 = x766 * pr100;
+    let x1205 = d5 * x1189;
+    let x1206 = (x1190 + x83 * x1189 - x1205) * pr40;
+    let x1207 = u3
+        * (l7 * (x465 * pr18 - x3 * x827) + l8 * (x56 * pr18 + x3 * x831) + u3 * x1201
+            - x1202 + x3 * (x834 + x835) - x3 * (x836 - x837) + x3 * pr330 + x1205
+            - x2 * (x308 + x1203 - x1204) + x3 * (x720 + x842));
+    let x1208 = x164 - x862 + x863 + x864 - x865 + x866 - x867 + x1206 + x1207;
+    let x1209 = x3 * (x64 + x466);
+    let x1210 = x3 * (x45 + x306);
+    let x1211 = (x1194 - x3 * (x75 + x765) + x3 * pr336) * pr40;
+    let x1212 = x823 * pr40
         + u3
-            * (x722 - x779 + x780 - x815 - x816 + x817 - x818 + x819 + x820 - x842
-                - x1210 - u3 * (x1208 - x1209));
-    let x1212 = u4
-        * (x718 - x830 + x831 + x832 + x833 - x834 + x835 + x836 + x838 + x840)
-        + x839 * pr100 + x2 * x1211;
-    let x1213 = u4 * (x1202 - x1203);
-    let x1214 = x3 * x1211;
-    let x1215 = x157 + x808 + x809 + x810 - x811 + x812 - x813 - x1213 - x1214;
-    let x1216 = x2 * x1212 - x3 * x1215;
-    let x1217 = x114 + x144 + x570 + mh * (x1 * x1190 - x453 * pr15)
-        + mj * (x1 * x1200 - x464 * pr15);
-    let pr345 = mh * x453;
-    let pr348 = mj * x464;
-    let x1218 = x1151 + x1152 + x1153 - pr345 - pr348;
-    let x1219 = mc * (x102 + x96 * pr16) + mf * (x310 + x139 * pr16)
-        + me * (x567 + x510 * pr16) - mj * (x0 * x534 - x531 * pr16)
-        + mh * (x518 * pr16 + x0 * x521);
+            * (x724 - x781 + x782 - x817 - x818 + x819 - x820 + x821 + x822 - x844
+                - x1211 - u3 * (x1209 - x1210));
+    let x1213 = u4
+        * (x720 - x832 + x833 + x834 + x835 - x836 + x837 + x838 + x840 + x842)
+        + x841 * pr100 + x2 * x1212;
+    let x1214 = u4 * (x1203 - x1204);
+    let x1215 = x3 * x1212;
+    let x1216 = x157 + x810 + x811 + x812 - x813 + x814 - x815 - x1214 - x1215;
+    let x1217 = x2 * x1213 - x3 * x1216;
+    let x1218 = x114 + x144 + x573 + mh * (x1 * x1191 - x456 * pr15)
+        + mj * (x1 * x1201 - x467 * pr15);
+    let pr345 = mh * x456;
+    let pr348 = mj * x467;
+    let x1219 = x452 + x1153 + x1154 - pr345 - pr348;
+    let x1220 = mc * (x102 + x96 * pr16) + mf * (x310 + x139 * pr16)
+        + me * (x570 + x513 * pr16) - mj * (x0 * x537 - x534 * pr16)
+        + mh * (x521 * pr16 + x0 * x524);
     let pr104 = mf * pr14;
-    let x1220 = x99 * pr104;
+    let x1221 = x99 * pr104;
     let pr49 = x4 * x128;
     let pr50 = x5 * x128;
     let pr260 = me * x7;
-    let x1221 = (pr16 * pr49 + x0 * pr50) * pr260 + x1220;
-    let x1222 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x547 + x544 * pr16);
-    let x1223 = x0 * x554 - x552 * pr16;
-    let x1224 = x0 * x563 + x559 * pr16;
-    let x1225 = x426 - x427;
-    let x1226 = x391 + l3 * x1225 + u3 * x312 - pr11 * pr13 + d3 * x1225;
-    let x1227 = x662 + u5.powi(2i32) * pr13;
-    let x1228 = u4 * (pr13 * pr57 + 2.0 * x392) + x5 * x1227 - x1226 * pr7
+    let x1222 = (pr16 * pr49 + x0 * pr50) * pr260 + x1221;
+    let x1223 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x550 + x547 * pr16);
+    let x1224 = x0 * x557 - x555 * pr16;
+    let x1225 = x0 * x566 + x562 * pr16;
+    let x1226 = x426 - x427;
+    let x1227 = x391 + l3 * x1226 + u3 * x312 - pr11 * pr13 + d3 * x1226;
+    let x1228 = x665 + u5.powi(2i32) * pr13;
+    let x1229 = u4 * (pr13 * pr57 + 2.0 * x392) + x5 * x1228 - x1227 * pr7
         - 2.0 * (pr12 * pr102);
     let pr110 = x5 * pr13;
-    let x1229 = u3
-        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x1097 + l3 * x1097 + pr46 * pr52
-            + x10 * pr126) + x4 * x1227 + 2.0 * (pr11 * pr102);
-    let x1230 = u7 * pr54;
-    let x1231 = x906 + x1230;
-    let x1232 = x631
-        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1231 + d3 * x1231 + u5 * pr52)
-        + x1226 * pr10;
-    let x1233 = x3 * x1228 - x2 * x1232;
-    let x1234 = x325 + 2.0 * x426 - 2.0 * x427;
-    let x1235 = d3
-        * (x7 * (x5 * (x616 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x1230 = u3
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x1099 + l3 * x1099 + pr46 * pr52
+            + x10 * pr126) + x4 * x1228 + 2.0 * (pr11 * pr102);
+    let x1231 = u7 * pr54;
+    let x1232 = x908 + x1231;
+    let x1233 = x634
+        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1232 + d3 * x1232 + u5 * pr52)
+        + x1227 * pr10;
+    let x1234 = x3 * x1229 - x2 * x1233;
+    let x1235 = x325 + 2.0 * x426 - 2.0 * x427;
+    let x1236 = d3
+        * (x7 * (x5 * (x619 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr310));
-    let pr258 = d3 * x1234;
-    let x1236 = pr7 * pr258;
-    let x1237 = x1235 - x1236;
-    let x1238 = pr46;
-    let x1239 = u7 * x10;
-    let x1240 = d3
-        * (u3 * (x1095 + x1096 + (u3 + x1238) * pr6 + x1239) + u5 * (x906 + 2.0 * x1230)
+    let pr258 = d3 * x1235;
+    let x1237 = pr7 * pr258;
+    let x1238 = x1236 - x1237;
+    let x1239 = pr46;
+    let x1240 = u7 * x10;
+    let x1241 = d3
+        * (u3 * (x1097 + x1098 + (u3 + x1239) * pr6 + x1240) + u5 * (x908 + 2.0 * x1231)
             + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
-    let x1241 = d3 * (u4 * (2.0 * x906 + x6 * x682) + pr253);
-    let x1242 = pr10 * pr258;
-    let x1243 = x1241 + x1242;
-    let x1244 = x3 * x1237 - x2 * x1243;
-    let x1245 = x572 - me * (x132 - x0 * x312);
+    let x1242 = d3 * (u4 * (2.0 * x908 + x6 * x685) + pr253);
+    let x1243 = pr10 * pr258;
+    let x1244 = x1242 + x1243;
+    let x1245 = x3 * x1238 - x2 * x1244;
+    let x1246 = x575 - me * (x132 - x0 * x312);
     let pr130 = me * pr13;
-    let x1246 = x1220 + x99 * pr130;
-    let x1247 = x1085 + pr19 * pr34;
+    let x1247 = x1221 + x99 * pr130;
+    let x1248 = x1087 + pr19 * pr34;
     let pr305 = x4 * pr19;
-    let x1248 = me * (x0 * pr305 - x1 * x1247) + (x0 * pr29 - x1 * x10) * pr22;
-    let pr241 = u4 * x582;
-    let x1249 = pr241;
-    let x1250 = x3 * x972;
-    let x1251 = x313 + x1249 + x1250;
-    let x1252 = 2.0 * (x31 * pr42) + x32 * pr61;
-    let x1253 = 2.0 * (x32 * pr42) - x31 * pr61;
-    let x1254 = u9 * x455;
+    let x1249 = me * (x0 * pr305 - x1 * x1248) + (x0 * pr29 - x1 * x10) * pr22;
+    let pr241 = u4 * x585;
+    let x1250 = pr241;
+    let x1251 = x3 * x974;
+    let x1252 = x313 + x1250 + x1251;
+    let x1253 = 2.0 * (x31 * pr42) + x32 * pr61;
+    let x1254 = 2.0 * (x32 * pr42) - x31 * pr61;
+    let x1255 = u9 * x458;
     let pr120 = u3 * pr2;
-    let pr338 = l6 * x1252;
-    let pr339 = l6 * x1253;
-    let x1255 = u3
-        * (l6 * pr241 + pr46 * pr60 + l6 * (x313 + x1249 + x1250 + x1254 + pr120))
+    let pr338 = l6 * x1253;
+    let pr339 = l6 * x1254;
+    let x1256 = u3
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x313 + x1250 + x1251 + x1255 + pr120))
         + pr12 * pr338 + pr11 * pr339 + u9.powi(2i32) * pr60;
-    let x1256 = u3 * x541;
-    let x1257 = u5 * pr79 + l6 * (x974 - 2.0 * x975 - x1256);
-    let x1258 = u4 * x33;
-    let x1259 = u9.powi(2i32) * pr114
-        + u4 * (u5 * pr60 + l6 * (x970 + 2.0 * x971 + x1258)) - x1257 * pr10;
-    let x1260 = u4 * pr5;
-    let x1261 = l6 * (u4 * (2.0 * x442 + x1260) + u9.powi(2i32) * pr5) + x1257 * pr7
+    let x1257 = u3 * x544;
+    let x1258 = u5 * pr79 + l6 * (x976 - 2.0 * x977 - x1257);
+    let x1259 = u4 * x33;
+    let x1260 = u9.powi(2i32) * pr114
+        + u4 * (u5 * pr60 + l6 * (x972 + 2.0 * x973 + x1259)) - x1258 * pr10;
+    let x1261 = u4 * pr5;
+    let x1262 = l6 * (u4 * (2.0 * x442 + x1261) + u9.powi(2i32) * pr5) + x1258 * pr7
         + pr11 * pr338 - pr12 * pr339;
-    let x1262 = x2 * x1259 - x3 * x1261;
+    let x1263 = x2 * x1260 - x3 * x1262;
     let pr51 = x44 * pr3;
-    let x1263 = x738 * pr73 + x738 * pr76 + u5 * pr51;
-    let x1264 = x3 * pr33;
+    let x1264 = x740 * pr73 + x740 * pr76 + u5 * pr51;
+    let x1265 = x3 * pr33;
     let pr84 = x41 * pr3;
-    let x1265 = x2 * pr84;
-    let x1266 = x1264 - x1265;
-    let x1267 = x741 * pr76 + x741 * pr73 - u5 * x105;
-    let x1268 = l7 * (x2 * x744 + x3 * x1263 - u4 * x1266);
-    let x1269 = l8 * (u4 * x110 + x2 * x735 + x3 * x1267);
-    let x1270 = l7 * pr51;
-    let x1271 = x159 + x1270;
-    let x1272 = x159 - x368 + x1270;
-    let x1273 = l7 * pr84;
-    let x1274 = x173 - x1273;
-    let x1275 = x173 + x380 - x1273;
-    let x1276 = x84 + x169 + x170;
-    let x1277 = x31 * x179;
-    let x1278 = x317 + x1277;
-    let x1279 = x318 + x795;
-    let x1280 = x1278 * pr11;
-    let x1281 = x1279 * pr12;
-    let x1282 = u10 * (x65 - x107 * pr24);
+    let x1266 = x2 * pr84;
+    let x1267 = x1265 - x1266;
+    let x1268 = x743 * pr76 + x743 * pr73 - u5 * x105;
+    let x1269 = l7 * (x2 * x746 + x3 * x1264 - u4 * x1267);
+    let x1270 = l8 * (u4 * x110 + x2 * x737 + x3 * x1268);
+    let x1271 = l7 * pr51;
+    let x1272 = x159 + x1271;
+    let x1273 = x159 - x368 + x1271;
+    let x1274 = l7 * pr84;
+    let x1275 = x173 - x1274;
+    let x1276 = x173 + x380 - x1274;
+    let x1277 = x84 + x169 + x170;
+    let x1278 = x31 * x179;
+    let x1279 = x317 + x1278;
+    let x1280 = x318 + x797;
+    let x1281 = x1279 * pr11;
+    let x1282 = x1280 * pr12;
+    let x1283 = u10 * (x65 - x107 * pr24);
     let pr45 = x41 * pr0;
-    let x1283 = x2 * pr23 + x3 * pr45;
-    let x1284 = d5 * x1251;
-    let x1285 = x31 * x853;
-    let x1286 = x171 * pr198;
-    let x1287 = x385 + x857;
-    let x1288 = u5 * x1279 - x1285 + x31 * x855 + x1286 + x31 * x1287;
-    let x1289 = x32 * x853;
-    let x1290 = x171 * pr199;
-    let x1291 = u5 * x1278 + x1289 - x32 * x855 - x1290 - x32 * x1287;
-    let x1292 = x1283 * pr20;
-    let x1293 = x798 * pr93;
-    let x1294 = x105 * pr96;
-    let x1295 = pr51 * pr63;
-    let x1296 = x314 + (l6 * x1251 - x1284 + x83 * x1251) * pr40 + x1288 * pr12
-        - x801 * pr92 - x1291 * pr11 - x1293 - x1294 + x1295
+    let x1284 = x2 * pr23 + x3 * pr45;
+    let x1285 = d5 * x1252;
+    let x1286 = x31 * x855;
+    let x1287 = x171 * pr198;
+    let x1288 = x385 + x859;
+    let x1289 = u5 * x1280 - x1286 + x31 * x857 + x1287 + x31 * x1288;
+    let x1290 = x32 * x855;
+    let x1291 = x171 * pr199;
+    let x1292 = u5 * x1279 + x1290 - x32 * x857 - x1291 - x32 * x1288;
+    let x1293 = x1284 * pr20;
+    let x1294 = x800 * pr93;
+    let x1295 = x105 * pr96;
+    let x1296 = pr51 * pr63;
+    let x1297 = x314 + (l6 * x1252 - x1285 + x83 * x1252) * pr40 + x1289 * pr12
+        - x803 * pr92 - x1292 * pr11 - x1294 - x1295 + x1296
         - u3
-            * (x1268 - x1269 + u3 * x1272 - x1275 * pr18 - x1276 * pr21
-                + x3 * (x1280 - x1281) - x455 * x783 + x541 * pr78 - x1282 - x1284
-                - x1292);
-    let x1297 = l8 * x1267;
-    let x1298 = l7 * x1263;
-    let x1299 = pr5 * pr78;
-    let x1300 = u10 * x323;
-    let x1301 = d5 * x972;
-    let x1302 = u5 * pr84;
-    let x1303 = x738 * pr74;
-    let x1304 = x738 * pr75;
-    let x1305 = u5 * x106;
-    let x1306 = x741 * pr75;
-    let x1307 = x741 * pr74;
-    let x1308 = l7 * (x1302 - x1303 + x1304);
-    let x1309 = l8 * (x1305 + x1306 - x1307);
-    let x1310 = x2 * pr33 + x3 * pr84;
-    let x1311 = l7 * x1310;
-    let x1312 = x161 + x1311;
-    let x1313 = d5 * x541;
-    let x1314 = pr202 - x1313 + x83 * x541;
-    let x1315 = x1314 * pr40;
-    let x1316 = pr2 * pr78;
-    let x1317 = u10 * x322;
-    let x1318 = d5 * x976;
+            * (x1269 - x1270 + u3 * x1273 - x1276 * pr18 - x1277 * pr21
+                + x3 * (x1281 - x1282) - x458 * x785 + x544 * pr78 - x1283 - x1285
+                - x1293);
+    let x1298 = l8 * x1268;
+    let x1299 = l7 * x1264;
+    let x1300 = pr5 * pr78;
+    let x1301 = u10 * x323;
+    let x1302 = d5 * x974;
+    let x1303 = u5 * pr84;
+    let x1304 = x740 * pr74;
+    let x1305 = x740 * pr75;
+    let x1306 = u5 * x106;
+    let x1307 = x743 * pr75;
+    let x1308 = x743 * pr74;
+    let x1309 = l7 * (x1303 - x1304 + x1305);
+    let x1310 = l8 * (x1306 + x1307 - x1308);
+    let x1311 = x2 * pr33 + x3 * pr84;
+    let x1312 = l7 * x1311;
+    let x1313 = x161 + x1312;
+    let x1314 = d5 * x544;
+    let x1315 = pr202 - x1314 + x83 * x544;
+    let x1316 = x1315 * pr40;
+    let x1317 = pr2 * pr78;
+    let x1318 = u10 * x322;
+    let x1319 = d5 * x978;
     let pr30 = x44 * pr0;
-    let x1319 = pr20 * pr30;
-    let x1320 = (l6 * x976 - x1318 + x83 * x976) * pr40
+    let x1320 = pr20 * pr30;
+    let x1321 = (l6 * x978 - x1319 + x83 * x978) * pr40
         - u3
-            * (x1308 - x1309 + u3 * (x161 + x1311 + x1313) + x1315 - x1278 * pr12
-                - x1279 * pr11 + x1316 + x783 * pr4 - x1317 - x1318 + x1319);
-    let x1321 = pr20 * pr45;
-    let x1322 = x798 * pr36;
-    let x1323 = x55 * pr96;
-    let x1324 = pr33 * pr63;
-    let x1325 = x175
+            * (x1309 - x1310 + u3 * (x161 + x1312 + x1314) + x1316 - x1279 * pr12
+                - x1280 * pr11 + x1317 + x785 * pr4 - x1318 - x1319 + x1320);
+    let x1322 = pr20 * pr45;
+    let x1323 = x800 * pr36;
+    let x1324 = x55 * pr96;
+    let x1325 = pr33 * pr63;
+    let x1326 = x175
         + u4
-            * (u4 * x1276 - x1280 + x1281 + x1297 - x1298 + x1299 + x783 * pr9 + x1300
-                + x1301 + x1321) + x1322 + (l6 * x972 - x1301 + x83 * x972) * pr100
-        - x2 * x1320 - x801 * pr42 + x1323 - x1324;
-    let x1326 = l7 * x744;
-    let x1327 = pr207;
-    let x1328 = u10 * x179;
-    let x1329 = pr20 * pr23;
-    let x1330 = x798 * pr95;
-    let x1331 = x106 * pr96;
-    let x1332 = pr63 * pr84;
-    let x1333 = x316 - x3 * x1320 - x1288 * pr11 + x1330 - x1291 * pr12 + x801 * pr94
-        - x1331 - x1332
-        + u4 * (x315 - x790 - u4 * x1275 + x1326 - x1327 - x1328 - pr201 - x1329);
-    let x1334 = x2 * x1325 + x3 * x1333;
-    let x1335 = x161 + x1311 + x1313 + bfr01 * x1314;
-    let x1336 = x574 - mj * (x1 * x1272 + x0 * x1335);
-    let x1337 = x2 * x1275 + x3 * x1276;
-    let x1338 = x1158 + x1337 * pr135;
-    let x1339 = x504 * pr73 + x504 * pr76;
-    let x1340 = x504 * pr74 - x504 * pr75;
-    let x1341 = mh * (x0 * pr79 + pr16 * pr60) + mj * (x0 * x1339 + x1340 * pr16);
-    let x1342 = x71 * pr2;
-    let x1343 = x1342 + x156 * pr4;
-    let x1344 = x71 * pr5;
-    let x1345 = x1344 + x156 * pr9;
-    let x1346 = x2 * x177 - x3 * x1345;
-    let x1347 = (x1 * x455 - x0 * pr4) * pr17 - mj * (x0 * x1343 + x1 * x1346);
-    let x1348 = x64 + x319 - pr4 * pr44;
-    let x1349 = x68 + x320 + pr9 * pr44;
-    let x1350 = x2 * x180 + x3 * x1349;
-    let x1351 = x1 * x1350 + x0 * x1348;
-    let x1352 = x1 * x1283 - x0 * pr30;
+            * (u4 * x1277 - x1281 + x1282 + x1298 - x1299 + x1300 + x785 * pr9 + x1301
+                + x1302 + x1322) + x1323 + (l6 * x974 - x1302 + x83 * x974) * pr100
+        - x2 * x1321 - x803 * pr42 + x1324 - x1325;
+    let x1327 = l7 * x746;
+    let x1328 = pr207;
+    let x1329 = u10 * x179;
+    let x1330 = pr20 * pr23;
+    let x1331 = x800 * pr95;
+    let x1332 = x106 * pr96;
+    let x1333 = pr63 * pr84;
+    let x1334 = x316 - x3 * x1321 - x1289 * pr11 + x1331 - x1292 * pr12 + x803 * pr94
+        - x1332 - x1333
+        + u4 * (x315 - x792 - u4 * x1276 + x1327 - x1328 - x1329 - pr201 - x1330);
+    let x1335 = x2 * x1326 + x3 * x1334;
+    let x1336 = x161 + x1312 + x1314 + bfr01 * x1315;
+    let x1337 = x577 - mj * (x1 * x1273 + x0 * x1336);
+    let x1338 = x2 * x1276 + x3 * x1277;
+    let x1339 = x1159 + x1338 * pr135;
+    let x1340 = x507 * pr73 + x507 * pr76;
+    let x1341 = x507 * pr74 - x507 * pr75;
+    let x1342 = mh * (x0 * pr79 + pr16 * pr60) + mj * (x0 * x1340 + x1341 * pr16);
+    let x1343 = x71 * pr2;
+    let x1344 = x1343 + x156 * pr4;
+    let x1345 = x71 * pr5;
+    let x1346 = x1345 + x156 * pr9;
+    let x1347 = x2 * x177 - x3 * x1346;
+    let x1348 = (x1 * x458 - x0 * pr4) * pr17 - mj * (x0 * x1344 + x1 * x1347);
+    let x1349 = x64 + x319 - pr4 * pr44;
+    let x1350 = x68 + x320 + pr9 * pr44;
+    let x1351 = x2 * x180 + x3 * x1350;
+    let x1352 = x1 * x1351 + x0 * x1349;
+    let x1353 = x1 * x1284 - x0 * pr30;
     let pr39 = u11d * pr1;
-    let x1353 = x1352 * pr39;
-    let x1354 = x2 * x1274 + x3 * x171;
-    let x1355 = x179 * pr75 - x179 * pr74;
-    let x1356 = x166 + x33 * x74;
+    let x1354 = x1353 * pr39;
+    let x1355 = x2 * x1275 + x3 * x171;
+    let x1356 = x179 * pr75 - x179 * pr74;
+    let x1357 = x166 + x33 * x74;
     let pr323 = u9 * x31;
     let pr249 = u5 * x179;
-    let x1357 = x1285 - x1286 - x1356 * pr323 - x32 * pr249 - x31 * pr222;
+    let x1358 = x1286 - x1287 - x1357 * pr323 - x32 * pr249 - x31 * pr222;
     let pr324 = u9 * x32;
-    let x1358 = x1289 - x1290 - x1356 * pr324 + x31 * pr249 - x32 * pr222;
-    let x1359 = u9 * x74 - x155 + 2.0 * x799 + x800;
-    let x1360 = x314 - x1293 - x1294 + x1295
+    let x1359 = x1290 - x1291 - x1357 * pr324 + x31 * pr249 - x32 * pr222;
+    let x1360 = u9 * x74 - x155 + 2.0 * x801 + x802;
+    let x1361 = x314 - x1294 - x1295 + x1296
         - u3
-            * (x1268 - x1269 - x1282 - x1292 - u4 * x1354 + x1355 * pr46
-                + u9 * (x71 * x541 - x74 * x455) + u3 * x1271) - x1357 * pr12
-        - x1358 * pr11 + x1359 * pr92;
-    let x1361 = x1344 + x74 * pr9;
-    let x1362 = x179 * pr73 + x179 * pr76;
-    let x1363 = x1342 + x74 * pr4;
-    let x1364 = x1308 - x1309 - x1317 + x1319 - u5 * x1362 + u9 * x1363 + u3 * x1312;
-    let x1365 = x175 + x1322 + x1323 - x1324
-        + u4 * (u4 * x171 + x1297 - x1298 + x1300 + x1321 - u5 * x1355 + u9 * x1361)
-        + x1364 * pr10 + x1359 * pr42;
-    let x1366 = x316 + x1330 - x1331 - x1332
-        + u4 * (x1326 - x1327 - x1328 - x1329 + u9 * x321 - u4 * x1274) + x1364 * pr7
-        + x1357 * pr11 - x1358 * pr12 - x1359 * pr94;
-    let x1367 = x2 * x1365 + x3 * x1366;
-    let x1368 = x1 * x1271 + x0 * x1312;
-    let x1369 = x0 * x1362 - x1355 * pr16;
-    let x1370 = x2 * x321 - x3 * x1361;
-    let x1371 = x0 * x1363 + x1 * x1370;
-    let x1372 = x2 * x179 + x3 * x323;
-    let x1373 = x0 * x322 + x1 * x1372;
-    let x1374 = u4 * x586;
-    let x1375 = x2 * x1053;
-    let x1376 = x3 * x1064;
+            * (x1269 - x1270 - x1283 - x1293 - u4 * x1355 + x1356 * pr46
+                + u9 * (x71 * x544 - x74 * x458) + u3 * x1272) - x1358 * pr12
+        - x1359 * pr11 + x1360 * pr92;
+    let x1362 = x1345 + x74 * pr9;
+    let x1363 = x179 * pr73 + x179 * pr76;
+    let x1364 = x1343 + x74 * pr4;
+    let x1365 = x1309 - x1310 - x1318 + x1320 - u5 * x1363 + u9 * x1364 + u3 * x1313;
+    let x1366 = x175 + x1323 + x1324 - x1325
+        + u4 * (u4 * x171 + x1298 - x1299 + x1301 + x1322 - u5 * x1356 + u9 * x1362)
+        + x1365 * pr10 + x1360 * pr42;
+    let x1367 = x316 + x1331 - x1332 - x1333
+        + u4 * (x1327 - x1328 - x1329 - x1330 + u9 * x321 - u4 * x1275) + x1365 * pr7
+        + x1358 * pr11 - x1359 * pr12 - x1360 * pr94;
+    let x1368 = x2 * x1366 + x3 * x1367;
+    let x1369 = x1 * x1272 + x0 * x1313;
+    let x1370 = x0 * x1363 - x1356 * pr16;
+    let x1371 = x2 * x321 - x3 * x1362;
+    let x1372 = x0 * x1364 + x1 * x1371;
+    let x1373 = x2 * x179 + x3 * x323;
+    let x1374 = x0 * x322 + x1 * x1373;
+    let x1375 = u4 * x589;
+    let x1376 = x2 * x1055;
+    let x1377 = x3 * x1066;
     let pr205 = l7 * pr0;
-    let x1377 = pr205 * pr323 + x461 * pr20
-        - l7 * (x301 - x1059 - u5 * x558 - pr0 * pr198);
-    let x1378 = pr205 * pr324 + l7 * (x300 + x1057 + pr0 * pr199 + u5 * x557)
-        - x460 * pr20;
+    let x1378 = pr205 * pr323 + x464 * pr20
+        - l7 * (x301 - x1061 - u5 * x561 - pr0 * pr198);
+    let x1379 = pr205 * pr324 + l7 * (x300 + x1059 + pr0 * pr199 + u5 * x560)
+        - x463 * pr20;
     let pr112 = u10 * x37;
-    let pr388 = x995 * pr8;
-    let x1379 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr388 + x38 * pr364;
-    let x1380 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr388 - x38 * pr363;
-    let x1381 = x62 * pr112;
+    let pr388 = x997 * pr8;
+    let x1380 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr388 + x38 * pr364;
+    let x1381 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr388 - x38 * pr363;
+    let x1382 = x62 * pr112;
     let pr332 = u10.powi(2i32) * pr8;
-    let pr115 = l7 * x586;
-    let pr56 = l7 * x559;
+    let pr115 = l7 * x589;
+    let pr56 = l7 * x562;
     let pr200 = u10 * x38;
-    let pr387 = x802 * pr200;
-    let x1382 = x105 * pr332
+    let pr387 = x804 * pr200;
+    let x1383 = x105 * pr332
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x541 + x35 * x455) * pr8
-                + l7 * (x1374 + x1375 + x1376 + x1381 + u3 * x559) - x470 * pr20)
-        - x1377 * pr12 - x1378 * pr11 + x56 * pr387 + x559 * pr63 - x1379 * pr92
-        - x1380 * pr93;
-    let x1383 = x35 * pr9 - x36 * pr5;
-    let x1384 = x35 * pr4 - x36 * pr2;
-    let x1385 = x462 * pr20;
-    let pr64 = l7 * x563;
-    let pr66 = x1384 * pr8;
-    let pr160 = u3 * x565;
-    let x1386 = u5 * pr64 - u9 * pr66
-        + l7 * (x56 * pr112 + x1067 - x1068 - x1069 + pr160) + x1385;
-    let x1387 = x467 * pr20;
-    let pr65 = x1383 * pr8;
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x544 + x35 * x458) * pr8
+                + l7 * (x1375 + x1376 + x1377 + x1382 + u3 * x562) - x473 * pr20)
+        - x1378 * pr12 - x1379 * pr11 + x56 * pr387 + x562 * pr63 - x1380 * pr92
+        - x1381 * pr93;
+    let x1384 = x35 * pr9 - x36 * pr5;
+    let x1385 = x35 * pr4 - x36 * pr2;
+    let x1386 = x465 * pr20;
+    let pr64 = l7 * x566;
+    let pr66 = x1385 * pr8;
+    let pr160 = u3 * x568;
+    let x1387 = u5 * pr64 - u9 * pr66
+        + l7 * (x56 * pr112 + x1069 - x1070 - x1071 + pr160) + x1386;
+    let x1388 = x470 * pr20;
+    let pr65 = x1384 * pr8;
     let pr242 = u4 * pr0;
-    let x1388 = u10.powi(2i32) * pr205
+    let x1389 = u10.powi(2i32) * pr205
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x1061 + x1062 - x1063 + pr242 + x59 * pr112)
-                + x1387) - x1386 * pr10 - x1380 * pr36 + x1379 * pr42 - u10 * x802 * pr33
+            * (u5 * pr56 + u9 * pr65 + l7 * (x1063 + x1064 - x1065 + pr242 + x59 * pr112)
+                + x1388) - x1387 * pr10 - x1381 * pr36 + x1380 * pr42 - u10 * x804 * pr33
         - pr0 * pr63;
-    let x1389 = u4 * x563;
-    let x1390 = pr3 * pr20;
+    let x1390 = u4 * x566;
+    let x1391 = pr3 * pr20;
     let pr85 = x52 * pr8;
     let pr331 = u10 * pr23;
-    let x1391 = x106 * pr332
-        + u4 * (u9 * pr85 + l7 * (pr331 + x1051 + x1052 + x1389) - x1390) + x1386 * pr7
-        + x1377 * pr11 - x1378 * pr12 + x1379 * pr94 + x1380 * pr95 + x59 * pr387
-        - x563 * pr63;
-    let x1392 = x2 * x1388 - x3 * x1391;
-    let x1393 = x0 * pr64 + pr16 * pr56;
-    let x1394 = x2 * pr85 + x3 * pr65;
-    let x1395 = x1 * x1394 - x0 * pr66;
-    let x1396 = x0 * x462 - x1 * x470;
-    let x1397 = x508 * pr15 + x1086 * pr171 + x0 * pr263 + x1089 * pr134 - x0 * pr346;
-    let x1398 = x1155 * pr171 + x0 * pr320;
-    let x1399 = x0 * pr386;
-    let x1400 = x1399 + x1157 * pr134;
-    let x1401 = x113 + x143 + x535 + mh * (x0 * x1190 + x453 * pr16)
-        + mj * (x0 * x1200 + x464 * pr16);
-    let x1402 = mc * (x101 - x96 * pr15) + mf * (x324 - x139 * pr15)
-        + me * (x485 - x510 * pr15) - mh * (x518 * pr15 - x1 * x521)
-        - mj * (x1 * x534 + x531 * pr15);
-    let x1403 = x100 * pr104;
-    let x1404 = (x1 * pr50 - pr15 * pr49) * pr260 + x1403;
-    let x1405 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x547 - x544 * pr15);
-    let x1406 = x552 * pr15 + x1 * x554;
-    let x1407 = x1 * x563 - x559 * pr15;
-    let x1408 = x538 + me * (x131 + x1 * x312);
-    let x1409 = x1403 + x100 * pr130;
-    let x1410 = me * (x1 * pr305 + x0 * x1247) + (x1 * pr29 + x0 * x10) * pr22;
-    let x1411 = x549 + mj * (x1 * x1335 - x0 * x1272);
-    let x1412 = x1399 + x1337 * pr134;
-    let x1413 = mh * (x1 * pr79 - pr15 * pr60) + mj * (x1 * x1339 - x1340 * pr15);
-    let x1414 = (x0 * x455 + x1 * pr4) * pr17 - mj * (x0 * x1346 - x1 * x1343);
-    let x1415 = x0 * x1350 - x1 * x1348;
-    let x1416 = x1 * pr30 + x0 * x1283;
-    let x1417 = x1416 * pr39;
-    let x1418 = x1 * x1312 - x0 * x1271;
-    let x1419 = x1 * x1362 + x1355 * pr15;
-    let x1420 = x0 * x1370 - x1 * x1363;
-    let x1421 = x1 * x322 - x0 * x1372;
-    let x1422 = x1 * pr64 - pr15 * pr56;
-    let x1423 = x1 * pr66 + x0 * x1394;
-    let x1424 = x0 * x470 + x1 * x462;
-    let x1425 = x93 * x614;
-    let x1426 = x93 * (x613 + x1108);
-    let x1427 = x484 * x1115;
-    let x1428 = x484 * x664;
-    let x1429 = x142 * x685;
-    let x1430 = x142 * x1124;
-    let x1431 = x453 * x725;
-    let x1432 = x464 * x850;
-    let x1433 = x2 * x195;
-    let x1434 = u3 - x3 * x188 - x1433;
-    let x1435 = x191 * pr41;
-    let x1436 = x1435 - x4 * x1434;
-    let x1437 = x191 * pr28;
-    let x1438 = x5 * x1434 + x1437;
+    let x1392 = x106 * pr332
+        + u4 * (u9 * pr85 + l7 * (pr331 + x1053 + x1054 + x1390) - x1391) + x1387 * pr7
+        + x1378 * pr11 - x1379 * pr12 + x1380 * pr94 + x1381 * pr95 + x59 * pr387
+        - x566 * pr63;
+    let x1393 = x2 * x1389 - x3 * x1392;
+    let x1394 = x0 * pr64 + pr16 * pr56;
+    let x1395 = x2 * pr85 + x3 * pr65;
+    let x1396 = x1 * x1395 - x0 * pr66;
+    let x1397 = x0 * x465 - x1 * x473;
+    let x1398 = x511 * pr15 + x1088 * pr171 + x0 * pr263 + x1091 * pr134 - x0 * pr346;
+    let x1399 = x1156 * pr171 + x0 * pr320;
+    let x1400 = x0 * pr386;
+    let x1401 = x1400 + x1158 * pr134;
+    let x1402 = x113 + x143 + x538 + mh * (x0 * x1191 + x456 * pr16)
+        + mj * (x0 * x1201 + x467 * pr16);
+    let x1403 = mc * (x101 - x96 * pr15) + mf * (x324 - x139 * pr15)
+        + me * (x488 - x513 * pr15) - mh * (x521 * pr15 - x1 * x524)
+        - mj * (x1 * x537 + x534 * pr15);
+    let x1404 = x100 * pr104;
+    let x1405 = (x1 * pr50 - pr15 * pr49) * pr260 + x1404;
+    let x1406 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x550 - x547 * pr15);
+    let x1407 = x555 * pr15 + x1 * x557;
+    let x1408 = x1 * x566 - x562 * pr15;
+    let x1409 = x541 + me * (x131 + x1 * x312);
+    let x1410 = x1404 + x100 * pr130;
+    let x1411 = me * (x1 * pr305 + x0 * x1248) + (x1 * pr29 + x0 * x10) * pr22;
+    let x1412 = x552 + mj * (x1 * x1336 - x0 * x1273);
+    let x1413 = x1400 + x1338 * pr134;
+    let x1414 = mh * (x1 * pr79 - pr15 * pr60) + mj * (x1 * x1340 - x1341 * pr15);
+    let x1415 = (x0 * x458 + x1 * pr4) * pr17 - mj * (x0 * x1347 - x1 * x1344);
+    let x1416 = x0 * x1351 - x1 * x1349;
+    let x1417 = x1 * pr30 + x0 * x1284;
+    let x1418 = x1417 * pr39;
+    let x1419 = x1 * x1313 - x0 * x1272;
+    let x1420 = x1 * x1363 + x1356 * pr15;
+    let x1421 = x0 * x1371 - x1 * x1364;
+    let x1422 = x1 * x322 - x0 * x1373;
+    let x1423 = x1 * pr64 - pr15 * pr56;
+    let x1424 = x1 * pr66 + x0 * x1395;
+    let x1425 = x0 * x473 + x1 * x465;
+    let x1426 = x93 * x617;
+    let x1427 = x93 * (x616 + x1110);
+    let x1428 = x487 * x1117;
+    let x1429 = x487 * x667;
+    let x1430 = x142 * x688;
+    let x1431 = x142 * x1126;
+    let x1432 = x456 * x727;
+    let x1433 = x467 * x852;
+    let x1434 = x2 * x195;
+    let x1435 = u3 - x3 * x188 - x1434;
+    let x1436 = x191 * pr41;
+    let x1437 = x1436 - x4 * x1435;
+    let x1438 = x191 * pr28;
+    let x1439 = x5 * x1435 + x1438;
     let pr291 = x2 * x187;
-    let x1439 = pr291;
-    let x1440 = u3 * (x2 * x203 - ic22 * (x1439 - x188 * pr26));
-    let x1441 = u3 * ic11 * x1436;
+    let x1440 = pr291;
+    let x1441 = u3 * (x2 * x203 - ic22 * (x1440 - x188 * pr26));
+    let x1442 = u3 * ic11 * x1437;
     let pr223 = u3 * ic31;
-    let x1442 = x1438 * pr223;
+    let x1443 = x1439 * pr223;
     let pr378 = x188 * pr7;
-    let x1443 = x373 * pr378;
-    let x1444 = ic22 * x191;
-    let x1445 = x4 * x200;
-    let x1446 = x5 * x203;
-    let x1447 = x1444 + x1445 + x1446;
-    let x1448 = x187 * x371 * pr7;
-    let x1449 = x186 * x373 * pr7;
+    let x1444 = x373 * pr378;
+    let x1445 = ic22 * x191;
+    let x1446 = x4 * x200;
+    let x1447 = x5 * x203;
+    let x1448 = x1445 + x1446 + x1447;
+    let x1449 = x187 * x371 * pr7;
+    let x1450 = x186 * x373 * pr7;
     let pr290 = x2 * x186;
-    let x1450 = pr290;
-    let x1451 = u3 - x3 * x213 - x1433;
-    let x1452 = x1439 - x213 * pr26;
-    let x1453 = u3 * (id11 * x1452 - id22 * x1452);
+    let x1451 = pr290;
+    let x1452 = u3 - x3 * x213 - x1434;
+    let x1453 = x1440 - x213 * pr26;
+    let x1454 = u3 * (id11 * x1453 - id22 * x1453);
     let pr224 = u3 * id11;
-    let x1454 = (x1435 - x4 * x1451) * pr224;
-    let x1455 = x1450 - x213 * pr34;
-    let x1456 = x6 * x10;
-    let x1457 = x7 * x14;
-    let x1458 = x19 - x1456 + x1457;
-    let x1459 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x1460 = x1456 - x1457;
+    let x1455 = (x1436 - x4 * x1452) * pr224;
+    let x1456 = x1451 - x213 * pr34;
+    let x1457 = x6 * x10;
+    let x1458 = x7 * x14;
+    let x1459 = x19 - x1457 + x1458;
+    let x1460 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x1461 = x1457 - x1458;
     let pr108 = x3 * x4.powi(2i32);
-    let x1461 = x5 * x1460 + pr108;
-    let x1462 = x229 + x230 + x231 - x1238 - x1459;
-    let pr389 = x1458 * pr37;
-    let x1463 = x10 * pr389;
-    let pr238 = u3 * x1461;
+    let x1462 = x5 * x1461 + pr108;
+    let x1463 = x229 + x230 + x231 - x1239 - x1460;
+    let pr389 = x1459 * pr37;
+    let x1464 = x10 * pr389;
+    let pr238 = u3 * x1462;
     let pr231 = u3 * x439;
-    let x1464 = u4 * (x7 * pr238 - pr54 * pr231);
-    let x1465 = u3 * (x640 + x642 - x676 + x1462 * pr29 - x11 * x890 - x1463) + x1464;
-    let pr304 = x4 * x1458;
-    let x1466 = pr7 * pr304;
+    let x1465 = u4 * (x7 * pr238 - pr54 * pr231);
+    let x1466 = u3 * (x643 + x645 - x679 + x1463 * pr29 - x11 * x892 - x1464) + x1465;
+    let pr304 = x4 * x1459;
+    let x1467 = pr7 * pr304;
     let pr380 = x439 * pr37;
-    let x1467 = u4 * pr380;
-    let x1468 = u3 * u5 * x1460;
-    let x1469 = u3
-        * (x4 * (x2 * x899 - x1466) - x5 * (x229 + x230 + x231 + x1238 - x1459)) - x1467
-        + x1468;
-    let x1470 = x14 * x223;
-    let x1471 = u3 * (x14 * x247 - ie22 * (x1470 - x222 * pr26));
-    let x1472 = ie11 * x1465;
-    let x1473 = ie31 * x1469;
+    let x1468 = u4 * pr380;
+    let x1469 = u3 * u5 * x1461;
+    let x1470 = u3
+        * (x4 * (x2 * x901 - x1467) - x5 * (x229 + x230 + x231 + x1239 - x1460)) - x1468
+        + x1469;
+    let x1471 = x14 * x223;
+    let x1472 = u3 * (x14 * x247 - ie22 * (x1471 - x222 * pr26));
+    let x1473 = ie11 * x1466;
+    let x1474 = ie31 * x1470;
     let pr230 = u3 * x222;
-    let x1474 = x331 * pr230;
-    let x1475 = x14 * pr389;
-    let x1476 = u4 * (pr109 * pr231 + x6 * pr238);
-    let x1477 = u3 * (x243 * pr26 + x10 * x247);
-    let x1478 = ie22
-        * (u3 * (x1095 + x1096 - x1239 + x1462 * pr6 + x15 * x890 + x1475) - x1476);
-    let x1479 = u3 * x223 * x328;
-    let x1480 = u3 * x221 * x331;
-    let x1481 = ie22 * (x351 + x352);
-    let x1482 = x14 * x243;
-    let x1483 = ie31 * x1465;
-    let x1484 = ie33 * x1469;
-    let x1485 = x328 * pr230;
-    let x1486 = x229 + x231 + x270 - x1238 - x1459;
-    let x1487 = x1470 - x267 * pr26;
-    let x1488 = u3 * (if11 * x1487 - if22 * x1487);
-    let x1489 = if11
-        * (x1464 + u3 * (x640 + x642 - x676 - x1463 + x1486 * pr29 - x11 * x917));
-    let x1490 = u3 * (x1095 + x1096 - x1239 + x1475 + x1486 * pr6 + x15 * x917);
-    let x1491 = x1476 - x1490;
-    let x1492 = if11 * x360;
-    let x1493 = if22 * x360;
-    let x1494 = if11
-        * (x1467 - x1468
+    let x1475 = x331 * pr230;
+    let x1476 = x14 * pr389;
+    let x1477 = u4 * (pr109 * pr231 + x6 * pr238);
+    let x1478 = u3 * (x243 * pr26 + x10 * x247);
+    let x1479 = ie22
+        * (u3 * (x1097 + x1098 - x1240 + x1463 * pr6 + x15 * x892 + x1476) - x1477);
+    let x1480 = u3 * x223 * x328;
+    let x1481 = u3 * x221 * x331;
+    let x1482 = ie22 * (x351 + x352);
+    let x1483 = x14 * x243;
+    let x1484 = ie31 * x1466;
+    let x1485 = ie33 * x1470;
+    let x1486 = x328 * pr230;
+    let x1487 = x229 + x231 + x270 - x1239 - x1460;
+    let x1488 = x1471 - x267 * pr26;
+    let x1489 = u3 * (if11 * x1488 - if22 * x1488);
+    let x1490 = if11
+        * (x1465 + u3 * (x643 + x645 - x679 - x1464 + x1487 * pr29 - x11 * x919));
+    let x1491 = u3 * (x1097 + x1098 - x1240 + x1476 + x1487 * pr6 + x15 * x919);
+    let x1492 = x1477 - x1491;
+    let x1493 = if11 * x360;
+    let x1494 = if22 * x360;
+    let x1495 = if11
+        * (x1468 - x1469
             + u3
-                * (x4 * (x1466 - x2 * x930)
-                    + x5 * (x229 + x231 + x270 + x1238 - x1459)));
-    let x1495 = x283 * pr35 + x582 * x938 + x580 * x939
-        - u3 * (x541.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x455.powi(2i32));
-    let pr381 = x541 * pr2;
-    let x1496 = x41 * pr58 + pr381 - x455 * pr4;
+                * (x4 * (x1467 - x2 * x932)
+                    + x5 * (x229 + x231 + x270 + x1239 - x1460)));
+    let x1496 = x283 * pr35 + x585 * x940 + x583 * x941
+        - u3 * (x544.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x458.powi(2i32));
+    let pr381 = x544 * pr2;
+    let x1497 = x41 * pr58 + pr381 - x458 * pr4;
     let pr138 = x3 * x44.powi(2i32);
-    let x1497 = pr138 - x541 * pr5 + x455 * pr9;
-    let x1498 = x33 * x541;
-    let x1499 = x34 * x455;
-    let x1500 = x1498 + x1499;
-    let x1501 = x34 * x541 - x33 * x455;
-    let x1502 = x32 * pr58 - x31 * x1501;
-    let x1503 = x32 * x1501 + x31 * pr58;
-    let x1504 = u9 * x541;
+    let x1498 = pr138 - x544 * pr5 + x458 * pr9;
+    let x1499 = x33 * x544;
+    let x1500 = x34 * x458;
+    let x1501 = x1499 + x1500;
+    let x1502 = x34 * x544 - x33 * x458;
+    let x1503 = x32 * pr58 - x31 * x1502;
+    let x1504 = x32 * x1502 + x31 * pr58;
+    let x1505 = u9 * x544;
     let pr227 = u3 * x32;
     let pr226 = u3 * x31;
-    let x1505 = x1502 * pr227 + x1503 * pr226;
-    let pr161 = u3 * x1496;
-    let pr239 = u3 * x1497;
-    let pr162 = u3 * x1500;
-    let x1506 = u3
-        * (x148 + x691 - x692 - x1504 - x455 * pr161 + x1495 * pr4 - x580 * x943)
-        + u4 * (x34 * pr239 - pr9 * pr162) - x1505 * pr101;
-    let x1507 = u3 * (x2 * x961 - x41 * x1495 - x3 * (x687 + x44 * pr161))
-        + u5 * (x1502 * pr226 - x1503 * pr227) - pr125 * pr162;
-    let x1508 = ih31 * pr58 + ih33 * x455;
-    let x1509 = ih31 * x1506;
-    let x1510 = ih11 * x1507;
-    let pr236 = u3 * x938;
-    let x1511 = x1508 * pr236;
-    let x1512 = u3 * (x541 * x968 + ih22 * (x455 * x938 + x541 * x939));
-    let x1513 = x1509 + x1510 + x1511 - x1512;
-    let x1514 = ih31 * x455;
-    let x1515 = x332 + x1514;
-    let x1516 = u3 * (x455 * x982 - x968 * pr58)
+    let x1506 = x1503 * pr227 + x1504 * pr226;
+    let pr161 = u3 * x1497;
+    let pr239 = u3 * x1498;
+    let pr162 = u3 * x1501;
+    let x1507 = u3
+        * (x148 + x693 - x694 - x1505 - x458 * pr161 + x1496 * pr4 - x583 * x945)
+        + u4 * (x34 * pr239 - pr9 * pr162) - x1506 * pr101;
+    let x1508 = u3 * (x2 * x963 - x41 * x1496 - x3 * (x453 + x44 * pr161))
+        + u5 * (x1503 * pr226 - x1504 * pr227) - pr125 * pr162;
+    let x1509 = ih31 * pr58 + ih33 * x458;
+    let x1510 = ih31 * x1507;
+    let x1511 = ih11 * x1508;
+    let pr236 = u3 * x940;
+    let x1512 = x1509 * pr236;
+    let x1513 = u3 * (x544 * x970 + ih22 * (x458 * x940 + x544 * x941));
+    let x1514 = x1510 + x1511 + x1512 - x1513;
+    let x1515 = ih31 * x458;
+    let x1516 = x332 + x1515;
+    let x1517 = u3 * (x458 * x984 - x970 * pr58)
         + ih22
             * (u3
-                * (x313 + x1249 + x1250 - x1254 + x582 * x943 + x541 * pr161
-                    + x1495 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1505 * pr61)
-        - u3 * x283 * x1508 - u3 * x939 * x1515;
-    let x1517 = u3 * (x541 * x982 - ih22 * (x283 * x541 - x938 * pr58)) + ih33 * x1506
-        + ih31 * x1507 - x1515 * pr236;
-    let x1518 = x56 * x62 - x462 * x470 - x559 * x565;
-    let x1519 = x63 * x294 + x584 * x1002 + x586 * x1000
-        - u3 * (x470.powi(2i32) + x565.powi(2i32) + x62.powi(2i32));
-    let x1520 = x470 * pr3;
-    let x1521 = x565 * pr0;
-    let x1522 = x443 + x1520 - x1521;
-    let x1523 = x467 * x470 - x59 * x62 - x563 * x565;
-    let x1524 = x461 * x470 + x557 * x565 - x62 * pr31;
-    let x1525 = x460 * x470 + x62 * pr32 + x558 * x565;
-    let x1526 = x38 * x470 - x37 * x565;
-    let x1527 = x35 * x1526 + x36 * x62;
-    let x1528 = x36 * x1526 - x35 * x62;
+                * (x313 + x1250 + x1251 - x1255 + x585 * x945 + x544 * pr161
+                    + x1496 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1506 * pr61)
+        - u3 * x283 * x1509 - u3 * x941 * x1516;
+    let x1518 = u3 * (x544 * x984 - ih22 * (x283 * x544 - x940 * pr58)) + ih33 * x1507
+        + ih31 * x1508 - x1516 * pr236;
+    let x1519 = x56 * x62 - x465 * x473 - x562 * x568;
+    let x1520 = x63 * x294 + x587 * x1004 + x589 * x1002
+        - u3 * (x473.powi(2i32) + x568.powi(2i32) + x62.powi(2i32));
+    let x1521 = x473 * pr3;
+    let x1522 = x568 * pr0;
+    let x1523 = x443 + x1521 - x1522;
+    let x1524 = x470 * x473 - x59 * x62 - x566 * x568;
+    let x1525 = x464 * x473 + x560 * x568 - x62 * pr31;
+    let x1526 = x463 * x473 + x62 * pr32 + x561 * x568;
+    let x1527 = x38 * x473 - x37 * x568;
+    let x1528 = x35 * x1527 + x36 * x62;
+    let x1529 = x36 * x1527 - x35 * x62;
     let pr229 = u3 * x36;
     let pr228 = u3 * x35;
-    let x1529 = x1527 * pr229 - x1528 * pr228;
-    let pr240 = u3 * x1518;
-    let pr163 = u3 * x1522;
-    let pr164 = u3 * x1523;
-    let pr165 = u3 * x1524;
-    let pr166 = u3 * x1525;
+    let x1530 = x1528 * pr229 - x1529 * pr228;
+    let pr240 = u3 * x1519;
+    let pr163 = u3 * x1523;
+    let pr164 = u3 * x1524;
+    let pr165 = u3 * x1525;
+    let pr166 = u3 * x1526;
     let pr326 = u9 * x38;
-    let x1530 = u3
-        * (x751 + x752 - x753 - x584 * x1005 + x462 * x1519 + x62 * pr200 + u11 * x565
-            - x470 * pr240) + u4 * (x467 * pr163 - pr3 * pr164)
-        + u5 * (x460 * pr165 - x461 * pr166) + x1529 * pr326;
-    let x1531 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1528 * pr229 + x1527 * pr228)
-        + u3 * u10 * x1526 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x758 + x759 - x760 - x56 * x1519 + x63 * x1005 - x62 * pr240);
-    let x1532 = ij31 * x470;
-    let x1533 = x333 - x1532;
-    let pr237 = u3 * x1000;
-    let x1534 = u3 * (ij22 * (x62 * x1000 + x294 * x565) - x565 * x1045) + ij11 * x1530
-        + ij31 * x1531 - x1533 * pr237;
-    let x1535 = ij31 * x62 - ij11 * x470;
+    let x1531 = u3
+        * (x753 + x754 - x755 - x587 * x1007 + x465 * x1520 + x62 * pr200 + u11 * x568
+            - x473 * pr240) + u4 * (x470 * pr163 - pr3 * pr164)
+        + u5 * (x463 * pr165 - x464 * pr166) + x1530 * pr326;
+    let x1532 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1529 * pr229 + x1528 * pr228)
+        + u3 * u10 * x1527 - u5 * (pr32 * pr165 + pr31 * pr166)
+        - u3 * (x760 + x761 - x762 - x56 * x1520 + x63 * x1007 - x62 * pr240);
+    let x1533 = ij31 * x473;
+    let x1534 = x333 - x1533;
+    let pr237 = u3 * x1002;
+    let x1535 = u3 * (ij22 * (x62 * x1002 + x294 * x568) - x568 * x1047) + ij11 * x1531
+        + ij31 * x1532 - x1534 * pr237;
+    let x1536 = ij31 * x62 - ij11 * x473;
     let pr325 = u9 * x37;
-    let x1536 = u3 * (x62 * x1078 + x470 * x1045)
+    let x1537 = u3 * (x62 * x1080 + x473 * x1047)
         + ij22
             * (u3
-                * (x1374 + x1375 + x1376 - x1381 - u11 * x470 - x1518 * pr160
-                    + x586 * x1005 + x559 * x1519) + u5 * (x558 * pr165 - x557 * pr166)
-                - x1529 * pr325 - u4 * (x563 * pr163 - pr0 * pr164)) + u3 * x294 * x1535
-        - u3 * x1002 * x1533;
-    let x1537 = u3 * (ij22 * (x470 * x1000 - x565 * x1002) + x565 * x1078);
-    let x1538 = ij31 * x1530;
-    let x1539 = ij33 * x1531;
-    let x1540 = x1535 * pr237;
-    let x1541 = x1537 + x1538 + x1539 + x1540;
-    let x1542 = x329 - x330 + x3 * x373;
-    let x1543 = ie22 * x14 + if22 * x14;
+                * (x1375 + x1376 + x1377 - x1382 - u11 * x473 - x1519 * pr160
+                    + x589 * x1007 + x562 * x1520) + u5 * (x561 * pr165 - x560 * pr166)
+                - x1530 * pr325 - u4 * (x566 * pr163 - pr0 * pr164)) + u3 * x294 * x1536
+        - u3 * x1004 * x1534;
+    let x1538 = u3 * (ij22 * (x473 * x1002 - x568 * x1004) + x568 * x1080);
+    let x1539 = ij31 * x1531;
+    let x1540 = ij33 * x1532;
+    let x1541 = x1536 * pr237;
+    let x1542 = x1538 + x1539 + x1540 + x1541;
+    let x1543 = x329 - x330 + x3 * x373;
+    let x1544 = ie22 * x14 + if22 * x14;
     let pr81 = x3 * x93;
-    let pr48 = x3 * x484;
-    let pr107 = x2 * x484;
+    let pr48 = x3 * x487;
+    let pr107 = x2 * x487;
     let pr106 = x2 * x142;
-    let pr116 = ij22 * x559;
-    let pr53 = x3 * x453;
-    let pr72 = x2 * x453;
-    let pr27 = x3 * x464;
-    let pr38 = x2 * x464;
-    let x1544 = pr70 * pr81
-        + x4 * (x3 * x371 + if11 * (x19 - x1456) + x7 * x1543 - x6 * x328)
-        + me * (x491 * pr48 + pr13 * pr107) + mf * (x495 * pr47 + pr14 * pr106)
-        + x41 * x1515 - x565 * pr116 - mh * (x499 * pr53 - pr43 * pr72)
-        - mj * (x503 * pr27 - x504 * pr38) + ih22 * pr381 - x1508 * pr4 + x462 * x1535
-        + x56 * x1533 - x5 * x1542;
+    let pr116 = ij22 * x562;
+    let pr53 = x3 * x456;
+    let pr72 = x2 * x456;
+    let pr27 = x3 * x467;
+    let pr38 = x2 * x467;
+    let x1545 = pr70 * pr81
+        + x4 * (x3 * x371 + if11 * (x19 - x1457) + x7 * x1544 - x6 * x328)
+        + me * (x494 * pr48 + pr13 * pr107) + mf * (x498 * pr47 + pr14 * pr106)
+        + x41 * x1516 - x568 * pr116 - mh * (x502 * pr53 - pr43 * pr72)
+        - mj * (x506 * pr27 - x507 * pr38) + ih22 * pr381 - x1509 * pr4 + x465 * x1536
+        + x56 * x1534 - x5 * x1543;
     let pr208 = ih22 * x33;
     let pr358 = ij22 * pr0;
-    let x1545 = x2 * (ic22 + id22) + x6 * x1543 + x7 * (x326 - x327 + if11 * x10)
+    let x1546 = x2 * (ic22 + id22) + x6 * x1544 + x7 * (x326 - x327 + if11 * x10)
         + mc * (x2 * x93.powi(2i32) - x98 * pr183)
-        + me * (x2 * x484.powi(2i32) + x510 * x1148)
-        + mf * (x2 * x142.powi(2i32) + x139 * x1122) + mj * (x534 * pr38 + x531 * x1104)
-        + x541 * pr208 + x34 * x1508 - mh * (x518 * x1147 + x521 * pr72) - x1535 * pr3
-        - x565 * pr358 + x52 * x1533;
-    let x1546 = x6 * pr47;
-    let pr219 = x128 * x484;
-    let x1547 = x329 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1148 * pr49))
-        - (x1546 + x7 * (x142 * pr41 + x4 * x1122)) * pr22 - x589 * pr26;
-    let x1548 = x37 * x1535;
+        + me * (x2 * x487.powi(2i32) + x513 * x1150)
+        + mf * (x2 * x142.powi(2i32) + x139 * x1124) + mj * (x537 * pr38 + x534 * x1106)
+        + x544 * pr208 + x34 * x1509 - mh * (x521 * x1149 + x524 * pr72) - x1536 * pr3
+        - x568 * pr358 + x52 * x1534;
+    let x1547 = x6 * pr47;
+    let pr219 = x128 * x487;
+    let x1548 = x329 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1150 * pr49))
+        - (x1547 + x7 * (x142 * pr41 + x4 * x1124)) * pr22 - x592 * pr26;
+    let x1549 = x37 * x1536;
     let pr83 = ij22 * x38;
-    let x1549 = x565 * pr83;
-    let x1550 = x332 + x1514 + mj * (x167 * pr27 - x547 * pr38 + x544 * x1104)
-        + (x33 * pr53 + pr5 * pr72 + x1147 * pr2) * pr17 + x1548 - x1549;
-    let x1551 = x1548 - x1549 - mj * (x552 * x1104 - x174 * pr27 + x554 * pr38);
+    let x1550 = x568 * pr83;
+    let x1551 = x332 + x1515 + mj * (x167 * pr27 - x550 * pr38 + x547 * x1106)
+        + (x33 * pr53 + pr5 * pr72 + x1149 * pr2) * pr17 + x1549 - x1550;
+    let x1552 = x1549 - x1550 - mj * (x555 * x1106 - x174 * pr27 + x557 * pr38);
     let pr25 = mj * pr1;
-    let x1552 = x333 - x1532 + (x563 * pr38 - x559 * x1104 + pr0 * pr27) * pr25;
-    let x1553 = x14.powi(2i32) * ir0;
+    let x1553 = x333 - x1533 + (x566 * pr38 - x562 * x1106 + pr0 * pr27) * pr25;
+    let x1554 = x14.powi(2i32) * ir0;
     let pr319 = x14.powi(2i32) * x15.powi(2i32);
-    let x1554 = pr319 * ir0.powi(3i32);
-    let x1555 = x14 * ir0;
+    let x1555 = pr319 * ir0.powi(3i32);
+    let x1556 = x14 * ir0;
     let pr197 = x14 * x15.powi(2i32);
-    let x1556 = pr197 * ir0.powi(3i32);
-    let x1557 = x1555 + x1556;
-    let x1558 = pr269;
+    let x1557 = pr197 * ir0.powi(3i32);
+    let x1558 = x1556 + x1557;
+    let x1559 = pr269;
     let pr128 = rr.powi(2i32) * md;
     let pr244 = u4 * pr128;
-    let x1559 = x1558 + 2.0 * pr244;
-    let x1560 = x1436 * pr223 - u3 * ic33 * x1438 + x371 * pr378
-        - u3 * (x2 * x200 + ic22 * (x1450 - x188 * pr34))
-        - u3 * (id22 * x1455 - id11 * x1455) - (x1437 + x5 * x1451) * pr224
-        + u3 * (x1481 - x1482) + x1483 - x1484 - x1485 - u3 * (x1492 - x1493) + x1494;
-    let x1561 = x96 * x608;
-    let x1562 = x93 * x1163;
-    let x1563 = x510 * x636;
-    let x1564 = x484 * x1170;
-    let x1565 = x142 * x1183;
-    let x1566 = x139 * x673;
-    let x1567 = ic11 * x877;
-    let x1568 = x2 * x1171;
-    let x1569 = u7 + x183 + x185 - x187;
-    let x1570 = x181 - x184 + x236 - x237;
-    let x1571 = x4 * x1569;
-    let x1572 = x5 * x1570 - x1571;
-    let x1573 = x4 * x1570;
-    let x1574 = x3 * (x224 + x1573);
+    let x1560 = x1559 + 2.0 * pr244;
+    let x1561 = x1437 * pr223 - u3 * ic33 * x1439 + x371 * pr378
+        - u3 * (x2 * x200 + ic22 * (x1451 - x188 * pr34))
+        - u3 * (id22 * x1456 - id11 * x1456) - (x1438 + x5 * x1452) * pr224
+        + u3 * (x1482 - x1483) + x1484 - x1485 - x1486 - u3 * (x1493 - x1494) + x1495;
+    let x1562 = x96 * x611;
+    let x1563 = x93 * x1164;
+    let x1564 = x513 * x639;
+    let x1565 = x487 * x1171;
+    let x1566 = x142 * x1184;
+    let x1567 = x139 * x676;
+    let x1568 = ic11 * x879;
+    let x1569 = x2 * x1172;
+    let x1570 = u7 + x183 + x185 - x187;
+    let x1571 = x181 - x184 + x236 - x237;
+    let x1572 = x4 * x1570;
+    let x1573 = x5 * x1571 - x1572;
+    let x1574 = x4 * x1571;
+    let x1575 = x3 * (x224 + x1574);
     let pr77 = x6 * x187;
-    let x1575 = x10 * pr77;
+    let x1576 = x10 * pr77;
     let pr82 = x7 * x187;
-    let x1576 = x14 * pr82;
-    let x1577 = x5 * x1569;
+    let x1577 = x14 * pr82;
+    let x1578 = x5 * x1570;
     let pr156 = u3 * x5;
-    let x1578 = x197 - x228 * pr156
-        + x4 * (u3 * (x1574 - x1575 + x1576 - x3 * x890) + u4 * x901);
-    let x1579 = x637 + x1573 + x1577;
-    let x1580 = u7 * pr82;
-    let x1581 = u3 * (x343 + x1568 - x10 * x1572) + x1579 * pr124 - x1580 - x6 * x1578;
-    let x1582 = x196
-        - u3 * (x4 * x900 + x5 * (x1574 - x1575 + x1576) - x3 * (x4 * x1572 + x5 * x899))
-        - x901 * pr57;
-    let x1583 = ie33 * x186 + ie31 * pr77;
-    let x1584 = x223 * pr82;
-    let x1585 = ie11 * x1581;
-    let x1586 = x247 * pr82;
-    let x1587 = x222 * x1583;
-    let x1588 = ie31 * x1582;
-    let x1589 = ie22 * (x1584 - x186 * x222);
-    let x1590 = x2 * x1225;
-    let x1591 = u7 * pr77;
-    let x1592 = ie31 * x186 + ie11 * pr77;
-    let x1593 = ie22
-        * (u3 * (x344 - x1590 + x14 * x1572) + x1591 - x1579 * pr123 - x7 * x1578);
-    let x1594 = x223 * x1592;
-    let x1595 = x247 * pr77;
-    let x1596 = x221 * x1583;
-    let x1597 = x221 * pr82;
-    let x1598 = ie31 * x1581;
-    let x1599 = x222 * x1592;
-    let x1600 = ie33 * x1582;
-    let x1601 = x181 - x184 + x236 - x273;
-    let x1602 = x1571 - x5 * x1601;
-    let x1603 = x4 * x1601;
-    let x1604 = x3 * (x224 + x1603);
-    let x1605 = x197 - x269 * pr156
-        - x4 * (u3 * (x1575 - x1576 - x1604 + x3 * x917) - u4 * x932);
-    let x1606 = x637 + x1577 + x1603;
-    let x1607 = x186 * x267;
-    let x1608 = if11
-        * (x1580 - x1584 - u3 * (x343 + x1568 + x10 * x1602) - x1606 * pr124 + x6 * x1605
-            + x1607);
-    let x1609 = if22 * (x1584 - x1607);
-    let x1610 = x1591 + u3 * (x344 - x1590 - x14 * x1602) - x1606 * pr123 - x7 * x1605;
-    let x1611 = u3
-        * (x3 * (x4 * x1602 - x5 * x930) + x4 * x931 - x5 * (x1575 - x1576 - x1604));
-    let x1612 = x932 * pr57;
-    let x1613 = x267 * pr77;
-    let x1614 = pr2 * pr10;
-    let x1615 = x1260 + x1614;
-    let x1616 = u4 * pr9;
-    let x1617 = x1616 + pr4 * pr10;
-    let x1618 = x3 * (x284 + x348 + x941 - x942);
-    let x1619 = x541 * x1615;
-    let x1620 = x455 * x1617;
-    let x1621 = x285 - x41 * x347 + x944 - x945 - x1615 * pr2 - x1617 * pr4;
-    let x1622 = x284 + x348 + x941 - x942 - x1615 * pr5 - x1617 * pr9;
-    let x1623 = x33 * x1615 - x34 * x1617;
-    let x1624 = x34 * x1615 + x33 * x1617;
-    let x1625 = x32 * x347 - x31 * x1624;
-    let x1626 = x31 * x347 + x32 * x1624;
-    let x1627 = x1618 + x1619 - x1620 - x3 * x943;
-    let x1628 = x32 * x1625 + x31 * x1626;
-    let x1629 = u3 * (x2 * x713 + pr4 * pr21 + x455 * x1621 - x940 * pr9 - x1627 * pr4)
-        - u9 * x1615 - x1628 * pr101
-        - u4 * (x688 - x689 - x34 * x1622 + x947 * pr4 + x1623 * pr9);
-    let x1630 = u3
-        * (x3 * (x280 - x44 * x1621 + x41 * x943) - x41 * (x1618 + x1619 - x1620)
-            - u5 * pr35 + x44 * x940) - u4 * (x687 + x41 * x947 - x44 * x1623)
-        - u5 * (x31 * x1625 - x32 * x1626);
-    let x1631 = ih31 * x347 - ih33 * x1617;
-    let x1632 = ih31 * x1629;
-    let x1633 = ih11 * x1630;
-    let x1634 = x938 * x1631;
-    let x1635 = x968 * x1615;
-    let x1636 = ih22 * (x939 * x1615 - x938 * x1617);
-    let x1637 = x1632 - x1633 + x1634 - x1635 - x1636;
-    let x1638 = ih11 * x347 - ih31 * x1617;
-    let x1639 = ih22
-        * (u3 * (x2 * x976 + pr2 * pr21 - x541 * x1621 - x940 * pr5 - x1627 * pr2)
-            + u9 * x1617 - x1628 * pr61
-            - u4 * (x970 + x971 + x33 * x1622 + x947 * pr2 + x1623 * pr5)) - x347 * x968
-        - x283 * x1631 - x982 * x1617 - x939 * x1638;
-    let x1640 = ih22 * (x347 * x938 - x283 * x1615) + ih33 * x1629 - ih31 * x1630
-        - x938 * x1638 + x982 * x1615;
-    let x1641 = x1389 + x559 * pr10;
-    let x1642 = x462 * pr10 - u4 * x467;
-    let x1643 = x297 - x56 * x349 + x1010 + x1011 - x462 * x1642 - x559 * x1641;
-    let x1644 = x470 * x1642;
-    let x1645 = x565 * x1641;
-    let pr190 = x3 * x1005;
-    let x1646 = x350 + pr190 - x1644 - x1645;
-    let x1647 = x52 * x349 - x1642 * pr3 + x1641 * pr0;
-    let x1648 = x295 + x59 * x349 + x1003 - x1004 + x467 * x1642 - x563 * x1641;
-    let x1649 = x349 * pr31 + x461 * x1642 + x557 * x1641;
-    let x1650 = x349 * pr32 - x460 * x1642 - x558 * x1641;
-    let x1651 = x38 * x1642 - x37 * x1641;
-    let x1652 = x36 * x349 - x35 * x1651;
-    let x1653 = x35 * x349 + x36 * x1651;
-    let x1654 = u9 * (x35 * x1653 + x36 * x1652) + u10 * x349;
-    let x1655 = u3
-        * (x462 * pr21 + x2 * x825 + x462 * pr190 + x470 * x1643 - x462 * x1646
-            + x467 * x1006) + x38 * x1654 - u11 * x1641
-        - u5 * (x460 * x1649 + x461 * x1650)
-        - u4 * (x747 + x748 - x749 - x1648 * pr3 - x462 * x1009 - x467 * x1647);
-    let x1656 = u4 * (x754 + x755 + x756 + x52 * x1648 - x56 * x1009 - x59 * x1647)
-        + u9 * (x36 * x1653 - x35 * x1652) + u10 * x1651
-        - u5 * (x1649 * pr32 - x1650 * pr31)
+    let x1579 = x197 - x228 * pr156
+        + x4 * (u3 * (x1575 - x1576 + x1577 - x3 * x892) + u4 * x903);
+    let x1580 = x640 + x1574 + x1578;
+    let x1581 = u7 * pr82;
+    let x1582 = u3 * (x343 + x1569 - x10 * x1573) + x1580 * pr124 - x1581 - x6 * x1579;
+    let x1583 = x196
+        - u3 * (x4 * x902 + x5 * (x1575 - x1576 + x1577) - x3 * (x4 * x1573 + x5 * x901))
+        - x903 * pr57;
+    let x1584 = ie33 * x186 + ie31 * pr77;
+    let x1585 = x223 * pr82;
+    let x1586 = ie11 * x1582;
+    let x1587 = x247 * pr82;
+    let x1588 = x222 * x1584;
+    let x1589 = ie31 * x1583;
+    let x1590 = ie22 * (x1585 - x186 * x222);
+    let x1591 = x2 * x1226;
+    let x1592 = u7 * pr77;
+    let x1593 = ie31 * x186 + ie11 * pr77;
+    let x1594 = ie22
+        * (u3 * (x344 - x1591 + x14 * x1573) + x1592 - x1580 * pr123 - x7 * x1579);
+    let x1595 = x223 * x1593;
+    let x1596 = x247 * pr77;
+    let x1597 = x221 * x1584;
+    let x1598 = x221 * pr82;
+    let x1599 = ie31 * x1582;
+    let x1600 = x222 * x1593;
+    let x1601 = ie33 * x1583;
+    let x1602 = x181 - x184 + x236 - x273;
+    let x1603 = x1572 - x5 * x1602;
+    let x1604 = x4 * x1602;
+    let x1605 = x3 * (x224 + x1604);
+    let x1606 = x197 - x269 * pr156
+        - x4 * (u3 * (x1576 - x1577 - x1605 + x3 * x919) - u4 * x934);
+    let x1607 = x640 + x1578 + x1604;
+    let x1608 = x186 * x267;
+    let x1609 = if11
+        * (x1581 - x1585 - u3 * (x343 + x1569 + x10 * x1603) - x1607 * pr124 + x6 * x1606
+            + x1608);
+    let x1610 = if22 * (x1585 - x1608);
+    let x1611 = x1592 + u3 * (x344 - x1591 - x14 * x1603) - x1607 * pr123 - x7 * x1606;
+    let x1612 = u3
+        * (x3 * (x4 * x1603 - x5 * x932) + x4 * x933 - x5 * (x1576 - x1577 - x1605));
+    let x1613 = x934 * pr57;
+    let x1614 = x267 * pr77;
+    let x1615 = pr2 * pr10;
+    let x1616 = x1261 + x1615;
+    let x1617 = u4 * pr9;
+    let x1618 = x1617 + pr4 * pr10;
+    let x1619 = x3 * (x284 + x348 + x943 - x944);
+    let x1620 = x544 * x1616;
+    let x1621 = x458 * x1618;
+    let x1622 = x285 - x41 * x347 + x946 - x947 - x1616 * pr2 - x1618 * pr4;
+    let x1623 = x284 + x348 + x943 - x944 - x1616 * pr5 - x1618 * pr9;
+    let x1624 = x33 * x1616 - x34 * x1618;
+    let x1625 = x34 * x1616 + x33 * x1618;
+    let x1626 = x32 * x347 - x31 * x1625;
+    let x1627 = x31 * x347 + x32 * x1625;
+    let x1628 = x1619 + x1620 - x1621 - x3 * x945;
+    let x1629 = x32 * x1626 + x31 * x1627;
+    let x1630 = u3 * (x2 * x715 + pr4 * pr21 + x458 * x1622 - x942 * pr9 - x1628 * pr4)
+        - u9 * x1616 - x1629 * pr101
+        - u4 * (x690 - x691 - x34 * x1623 + x949 * pr4 + x1624 * pr9);
+    let x1631 = u3
+        * (x3 * (x280 - x44 * x1622 + x41 * x945) - x41 * (x1619 + x1620 - x1621)
+            - u5 * pr35 + x44 * x942) - u4 * (x453 + x41 * x949 - x44 * x1624)
+        - u5 * (x31 * x1626 - x32 * x1627);
+    let x1632 = ih31 * x347 - ih33 * x1618;
+    let x1633 = ih31 * x1630;
+    let x1634 = ih11 * x1631;
+    let x1635 = x940 * x1632;
+    let x1636 = x970 * x1616;
+    let x1637 = ih22 * (x941 * x1616 - x940 * x1618);
+    let x1638 = x1633 - x1634 + x1635 - x1636 - x1637;
+    let x1639 = ih11 * x347 - ih31 * x1618;
+    let x1640 = ih22
+        * (u3 * (x2 * x978 + pr2 * pr21 - x544 * x1622 - x942 * pr5 - x1628 * pr2)
+            + u9 * x1618 - x1629 * pr61
+            - u4 * (x972 + x973 + x33 * x1623 + x949 * pr2 + x1624 * pr5)) - x347 * x970
+        - x283 * x1632 - x984 * x1618 - x941 * x1639;
+    let x1641 = ih22 * (x347 * x940 - x283 * x1616) + ih33 * x1630 - ih31 * x1631
+        - x940 * x1639 + x984 * x1616;
+    let x1642 = x1390 + x562 * pr10;
+    let x1643 = x465 * pr10 - u4 * x470;
+    let x1644 = x297 - x56 * x349 + x1012 + x1013 - x465 * x1643 - x562 * x1642;
+    let x1645 = x473 * x1643;
+    let x1646 = x568 * x1642;
+    let pr190 = x3 * x1007;
+    let x1647 = x350 + pr190 - x1645 - x1646;
+    let x1648 = x52 * x349 - x1643 * pr3 + x1642 * pr0;
+    let x1649 = x295 + x59 * x349 + x1005 - x1006 + x470 * x1643 - x566 * x1642;
+    let x1650 = x349 * pr31 + x464 * x1643 + x560 * x1642;
+    let x1651 = x349 * pr32 - x463 * x1643 - x561 * x1642;
+    let x1652 = x38 * x1643 - x37 * x1642;
+    let x1653 = x36 * x349 - x35 * x1652;
+    let x1654 = x35 * x349 + x36 * x1652;
+    let x1655 = u9 * (x35 * x1654 + x36 * x1653) + u10 * x349;
+    let x1656 = u3
+        * (x465 * pr21 + x2 * x827 + x465 * pr190 + x473 * x1644 - x465 * x1647
+            + x470 * x1008) + x38 * x1655 - u11 * x1642
+        - u5 * (x463 * x1650 + x464 * x1651)
+        - u4 * (x749 + x750 - x751 - x1649 * pr3 - x465 * x1011 - x470 * x1648);
+    let x1657 = u4 * (x756 + x757 + x758 + x52 * x1649 - x56 * x1011 - x59 * x1648)
+        + u9 * (x36 * x1654 - x35 * x1653) + u10 * x1652
+        - u5 * (x1650 * pr32 - x1651 * pr31)
         - u3
-            * (x56 * pr21 - x2 * x829 - x56 * x1646 - x62 * x1643 + x56 * pr190
-                + x59 * x1006);
-    let x1657 = ij33 * x349 + ij31 * x1642;
-    let x1658 = ij22 * (x349 * x1000 - x294 * x1641) + ij11 * x1655 - ij31 * x1656
-        - x1000 * x1657 + x1045 * x1641;
-    let x1659 = ij31 * x349 + ij11 * x1642;
-    let x1660 = ij22
+            * (x56 * pr21 - x2 * x831 - x56 * x1647 - x62 * x1644 + x56 * pr190
+                + x59 * x1008);
+    let x1658 = ij33 * x349 + ij31 * x1643;
+    let x1659 = ij22 * (x349 * x1002 - x294 * x1642) + ij11 * x1656 - ij31 * x1657
+        - x1002 * x1658 + x1047 * x1642;
+    let x1660 = ij31 * x349 + ij11 * x1643;
+    let x1661 = ij22
         * (u3
-            * (x2 * (x1067 - x1068 - x1069) + x559 * pr21 + x565 * x1643 - x563 * x1006
-                - x559 * (x350 - x1644 - x1645)) + u11 * x1642
-            - u5 * (x558 * x1649 + x557 * x1650) - x37 * x1654
-            - u4 * (x1061 + x1062 - x1063 - x559 * x1009 + x1648 * pr0 + x563 * x1647))
-        + x349 * x1078 + x294 * x1659 - x1045 * x1642 - x1002 * x1657;
-    let x1661 = ij31 * x1655;
-    let x1662 = ij33 * x1656;
-    let x1663 = x1000 * x1659;
-    let x1664 = x1078 * x1641;
-    let x1665 = ij22 * (x1000 * x1642 - x1002 * x1641);
-    let x1666 = x1661 - x1662 + x1663 - x1664 - x1665;
-    let x1667 = x2 * x212;
-    let x1668 = x2 * x209;
-    let x1669 = x2 * x266;
+            * (x2 * (x1069 - x1070 - x1071) + x562 * pr21 + x568 * x1644 - x566 * x1008
+                - x562 * (x350 - x1645 - x1646)) + u11 * x1643
+            - u5 * (x561 * x1650 + x560 * x1651) - x37 * x1655
+            - u4 * (x1063 + x1064 - x1065 - x562 * x1011 + x1649 * pr0 + x566 * x1648))
+        + x349 * x1080 + x294 * x1660 - x1047 * x1643 - x1004 * x1658;
+    let x1662 = ij31 * x1656;
+    let x1663 = ij33 * x1657;
+    let x1664 = x1002 * x1660;
+    let x1665 = x1080 * x1642;
+    let x1666 = ij22 * (x1002 * x1643 - x1004 * x1642);
+    let x1667 = x1662 - x1663 + x1664 - x1665 - x1666;
+    let x1668 = x2 * x212;
+    let x1669 = x2 * x209;
+    let x1670 = x2 * x266;
     let pr289 = x2 * x41;
-    let pr149 = ih22 * x582;
-    let pr136 = x2 * x595;
-    let pr151 = ij22 * x586;
-    let pr137 = x2 * x596;
-    let pr185 = x2 * x593;
+    let pr149 = ih22 * x585;
+    let pr136 = x2 * x598;
+    let pr151 = ij22 * x589;
+    let pr137 = x2 * x599;
+    let pr185 = x2 * x596;
     let pr352 = ih22 * x34.powi(2i32);
-    let x1670 = x588 + x4 * (x258 + x259 - x578 - x1668 - x263 * pr91)
-        + me * (x2 * (x484.powi(2i32) + x491 * x510) - x510 * pr191)
-        + mf * (x2 * (x142.powi(2i32) + x139 * x495) - x139 * pr192) - x591 * pr289
-        + pr5 * pr149 + x583 * pr9 + x467 * x585 - x462 * pr136 + x563 * pr151
-        + x59 * x587 - x56 * pr137
-        + mh * (x2 * (x453.powi(2i32) + x499 * x1190) + x1190 * pr300)
-        + mj * (x2 * (x464.powi(2i32) + x503 * x1200) + x1200 * pr299) + pr4 * pr185
-        - x5 * (x579 - x7 * (x257 + x279) + x1667 + x1669 + x6 * (x254 + x255 + x278))
+    let x1671 = x591 + x4 * (x258 + x259 - x581 - x1669 - x263 * pr91)
+        + me * (x2 * (x487.powi(2i32) + x494 * x513) - x513 * pr191)
+        + mf * (x2 * (x142.powi(2i32) + x139 * x498) - x139 * pr192) - x594 * pr289
+        + pr5 * pr149 + x586 * pr9 + x470 * x588 - x465 * pr136 + x566 * pr151
+        + x59 * x590 - x56 * pr137
+        + mh * (x2 * (x456.powi(2i32) + x502 * x1191) + x1191 * pr300)
+        + mj * (x2 * (x467.powi(2i32) + x506 * x1201) + x1201 * pr299) + pr4 * pr185
+        - x5 * (x582 - x7 * (x257 + x279) + x1668 + x1670 + x6 * (x254 + x255 + x278))
         - x2
-            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr352 + ij22 * x559.powi(2i32)
+            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr352 + ij22 * x562.powi(2i32)
                 - mc * (x93.powi(2i32) + x96 * x98)
                 + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x440 - 1.0)));
-    let x1671 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x597 * pr6)
-        + mc * (x96 * pr81 + x98 * pr81) + me * (x510 * pr48 + x481 * x484)
-        + mf * (x139 * pr47 + x142 * x488)
-        - mh * (x3 * (x453 * x518 - x521 * x1190) - x518 * pr53 - x459 * x521)
-        - mj * (x3 * (x534 * x1200 + x464 * x531) - x531 * pr27 - x477 * x534)
+    let x1672 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x600 * pr6)
+        + mc * (x96 * pr81 + x98 * pr81) + me * (x513 * pr48 + x484 * x487)
+        + mf * (x139 * pr47 + x142 * x491)
+        - mh * (x3 * (x456 * x521 - x524 * x1191) - x521 * pr53 - x462 * x524)
+        - mj * (x3 * (x537 * x1201 + x467 * x534) - x534 * pr27 - x480 * x537)
         - x263 * pr71 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
-    let x1672 = x4 * x142;
-    let x1673 = x5 * x139;
-    let x1674 = x5 * x488;
-    let x1675 = x2 * (x264 + x5 * x589)
+    let x1673 = x4 * x142;
+    let x1674 = x5 * x139;
+    let x1675 = x5 * x491;
+    let x1676 = x2 * (x264 + x5 * x592)
         - me
-            * (x7 * (pr26 * pr219 - x481 * pr50 - x3 * (x484 * pr49 + x510 * pr50))
-                + x510 * pr187)
-        - (x7 * (x142 * pr26 - x1674 - x3 * (x1672 + x1673)) + x139 * pr91) * pr22;
-    let x1676 = x453 * pr2;
-    let x1677 = x37 * pr136;
-    let pr384 = x559 * pr83;
-    let pr186 = x2 * x1200;
-    let x1678 = x2 * (x289 - x590 + pr384)
-        - (x3 * (x1190 * pr5 - x1676) + x459 * pr5 + pr2 * pr53 - x1190 * pr288) * pr17
+            * (x7 * (pr26 * pr219 - x484 * pr50 - x3 * (x487 * pr49 + x513 * pr50))
+                + x513 * pr187)
+        - (x7 * (x142 * pr26 - x1675 - x3 * (x1673 + x1674)) + x139 * pr91) * pr22;
+    let x1677 = x456 * pr2;
+    let x1678 = x37 * pr136;
+    let pr384 = x562 * pr83;
+    let pr186 = x2 * x1201;
+    let x1679 = x2 * (x289 - x593 + pr384)
+        - (x3 * (x1191 * pr5 - x1677) + x462 * pr5 + pr2 * pr53 - x1191 * pr288) * pr17
         + mj
-            * (x3 * (x547 * x1200 - x464 * x544) + x167 * pr186 + x544 * pr27
-                - x477 * x547) + x1677;
-    let x1679 = x1677
+            * (x3 * (x550 * x1201 - x467 * x547) + x167 * pr186 + x547 * pr27
+                - x480 * x550) + x1678;
+    let x1680 = x1678
         - mj
-            * (x552 * pr27 + x477 * x554 - x174 * pr186
-                - x3 * (x554 * x1200 + x464 * x552)) + x2 * pr384;
-    let x1680 = x464 * x559;
-    let x1681 = pr137
-        - (x3 * (x563 * x1200 - x1680) + x559 * pr27 - pr0 * pr186 - x477 * x563) * pr25;
-    let x1682 = x3 * x136;
-    let x1683 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1684 = x17 + x1683;
-    let x1685 = if22 * (u8d + x240 + x925 + x927 - x928);
-    let x1686 = x205 - x188 * x338 + x878 + 2.0 * x879
-        + x6 * (x248 - x249 - x276 - x903 - x904 - x923) - ic33 * x875
-        - ie22 * (x1597 - x222 * pr77) - x1598 + x243 * pr82 - x1599 - x1600
-        - if11 * (x196 - x1597 - x1611 - x1612 + x1613) - if22 * (x1597 - x1613)
-        - x7 * (x250 - x251 + x912 + x1685);
-    let x1687 = x484 * x1228;
-    let x1688 = ie11 * x911;
-    let x1689 = ie22 * x898;
-    let x1690 = x221.powi(2i32);
-    let x1691 = ie22 * (x222.powi(2i32) - x1690);
-    let x1692 = ie31 * x911;
-    let x1693 = 2.0 * u7 + x183 + x185;
+            * (x555 * pr27 + x480 * x557 - x174 * pr186
+                - x3 * (x557 * x1201 + x467 * x555)) + x2 * pr384;
+    let x1681 = x467 * x562;
+    let x1682 = pr137
+        - (x3 * (x566 * x1201 - x1681) + x562 * pr27 - pr0 * pr186 - x480 * x566) * pr25;
+    let x1683 = x3 * x136;
+    let x1684 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1685 = x17 + x1684;
+    let x1686 = if22 * (u8d + x240 + x927 + x929 - x930);
+    let x1687 = x205 - x188 * x338 + x880 + 2.0 * x881
+        + x6 * (x248 - x249 - x276 - x905 - x906 - x925) - ic33 * x877
+        - ie22 * (x1598 - x222 * pr77) - x1599 + x243 * pr82 - x1600 - x1601
+        - if11 * (x196 - x1598 - x1612 - x1613 + x1614) - if22 * (x1598 - x1614)
+        - x7 * (x250 - x251 + x914 + x1686);
+    let x1688 = x487 * x1229;
+    let x1689 = ie11 * x913;
+    let x1690 = ie22 * x900;
+    let x1691 = x221.powi(2i32);
+    let x1692 = ie22 * (x222.powi(2i32) - x1691);
+    let x1693 = ie31 * x913;
+    let x1694 = 2.0 * u7 + x183 + x185;
     let pr195 = x6 * x7;
     let pr315 = x7 * pr54;
     let pr254 = u8 * pr29;
-    let x1694 = if11
-        * (x240 + u4 * (x5 * (x7 * x932 + u8 * pr195) - u8 * pr315 - x6 * x922)
-            + u3 * (x908 - x909 + x926 + x4 * (x7 * x269 - x6 * x361) - x10 * pr254)
-            - x1693 * pr245 - x221 * x223);
-    let x1695 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x932) + u8 * x5 * x6.powi(2i32) - x7 * x922);
-    let x1696 = u3 * (x886 - x887 + x921 + x14 * pr254 - x4 * (x6 * x269 + x7 * x361));
-    let x1697 = x1693 * pr168;
-    let x1698 = x239 - x1695 - x1696 - x1697;
-    let x1699 = x222 * x267;
-    let x1700 = if22 * (x1690 - x1699);
+    let x1695 = if11
+        * (x240 + u4 * (x5 * (x7 * x934 + u8 * pr195) - u8 * pr315 - x6 * x924)
+            + u3 * (x910 - x911 + x928 + x4 * (x7 * x269 - x6 * x361) - x10 * pr254)
+            - x1694 * pr245 - x221 * x223);
+    let x1696 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x934) + u8 * x5 * x6.powi(2i32) - x7 * x924);
+    let x1697 = u3 * (x888 - x889 + x923 + x14 * pr254 - x4 * (x6 * x269 + x7 * x361));
+    let x1698 = x1694 * pr168;
+    let x1699 = x239 - x1696 - x1697 - x1698;
+    let x1700 = x222 * x267;
+    let x1701 = if22 * (x1691 - x1700);
     let pr311 = x6 * pr108;
-    let x1701 = if11
-        * (x1690 - u3 * (x5 * x361 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1699);
-    let x1702 = x484 * pr19;
+    let x1702 = if11
+        * (x1691 - u3 * (x5 * x361 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1700);
+    let x1703 = x487 * pr19;
     let pr302 = x4 * x7.powi(2i32);
-    let x1703 = x128.powi(2i32) * pr302;
-    let x1704 = x257 + x279 - ie11 * x15 - if11 * x15;
-    let x1705 = x254 + x255 + x278 - ie22 * x11 - if22 * x11;
+    let x1704 = x128.powi(2i32) * pr302;
+    let x1705 = x257 + x279 - ie11 * x15 - if11 * x15;
+    let x1706 = x254 + x255 + x278 - ie22 * x11 - if22 * x11;
     let pr259 = d3 * pr6;
-    let x1706 = x15 * pr177 - x4 * (x6 * x1704 + x7 * x1705)
-        - me * (x2 * (x491 * pr52 + x484 * pr110) + x3 * (x1702 - x1703))
-        - (x1546 - x7 * (x3 * pr259 - x2 * (x601 + x4 * x495))) * pr22;
-    let x1707 = 2.0 * x22 + 2.0 * x141;
-    let x1708 = x7 * x1704 + me * (x312 * x510 + x481 * pr110 + 2.0 * (pr48 * pr52))
-        + (x7 * (x1674 + x1707 * pr26) + x14 * x139) * pr22 - x6 * x1705;
+    let x1707 = x15 * pr177 - x4 * (x6 * x1705 + x7 * x1706)
+        - me * (x2 * (x494 * pr52 + x487 * pr110) + x3 * (x1703 - x1704))
+        - (x1547 - x7 * (x3 * pr259 - x2 * (x604 + x4 * x498))) * pr22;
+    let x1708 = 2.0 * x22 + 2.0 * x141;
+    let x1709 = x7 * x1705 + me * (x312 * x513 + x484 * pr110 + 2.0 * (pr48 * pr52))
+        + (x7 * (x1675 + x1708 * pr26) + x14 * x139) * pr22 - x6 * x1706;
     let pr377 = x128.powi(2i32) * pr6;
     let pr308 = x6 * x142;
-    let x1709 = ie31 * x15
+    let x1710 = ie31 * x15
         + me
-            * (x6 * (x481 * pr49 - pr34 * pr219 - x2 * pr377)
+            * (x6 * (x484 * pr49 - pr34 * pr219 - x2 * pr377)
                 + x7 * (x312 * pr49 - x128 * pr107 + pr34 * pr377))
-        - (x142 * pr71 + pr34 * pr308 - x488 * pr29) * pr22;
+        - (x142 * pr71 + pr34 * pr308 - x491 * pr29) * pr22;
     let pr111 = x11 * x14;
-    let x1710 = pr111 * ir0;
+    let x1711 = pr111 * ir0;
     let pr322 = x15.powi(2i32) * pr111;
-    let x1711 = pr322 * ir0.powi(3i32);
-    let x1712 = x11 * ir0;
+    let x1712 = pr322 * ir0.powi(3i32);
+    let x1713 = x11 * ir0;
     let pr317 = x11 * x15.powi(2i32);
-    let x1713 = pr317 * ir0.powi(3i32);
-    let x1714 = x1712 + x1713;
-    let x1715 = x28 - rf * (x1093 - x7 * x1714);
-    let x1716 = x357 - x358 - x1691 - x1692 + x1700 - x1701;
-    let x1717 = ih22 * (x939.powi(2i32) - x938.powi(2i32));
-    let x1718 = ih31 * x980;
-    let x1719 = ih33 * x938.powi(2i32);
-    let x1720 = x939 * x968;
-    let x1721 = x1717 + x1718 + x1719 + x1720;
-    let x1722 = ih22 * x959;
+    let x1714 = pr317 * ir0.powi(3i32);
+    let x1715 = x1713 + x1714;
+    let x1716 = x28 - rf * (x1095 - x7 * x1715);
+    let x1717 = x357 - x358 - x1692 - x1693 + x1701 - x1702;
+    let x1718 = ih22 * (x941.powi(2i32) - x940.powi(2i32));
+    let x1719 = ih31 * x982;
+    let x1720 = ih33 * x940.powi(2i32);
+    let x1721 = x941 * x970;
+    let x1722 = x1718 + x1719 + x1720 + x1721;
+    let x1723 = ih22 * x961;
     let pr353 = ih33 * x283;
-    let x1723 = x938 * pr353;
-    let x1724 = x938 * pr354;
-    let x1725 = x287 - x981 - ih22 * x283;
-    let x1726 = x3 * pr23;
-    let x1727 = x2 * pr45;
-    let x1728 = x1726 - x1727;
-    let x1729 = u3 * x1728 + u5 * pr23 + u4 * pr30;
-    let x1730 = u3 * x1266 + u4 * pr51 + u5 * pr33;
-    let x1731 = x105 * x294 + x56 * x367 + x1002 * pr51 + x462 * x1730 + x1000 * pr30
-        - x559 * x1729;
-    let x1732 = x107 * x294 - x62 * x367 + x1002 * x1310 + x470 * x1730 + x1000 * x1283
-        - x565 * x1729;
-    let x1733 = x55 * x294 - x52 * x367 + x1002 * pr33 + x1730 * pr3 + x1000 * pr23
-        + x1729 * pr0;
-    let x1734 = x106 * x294 + x59 * x367 - x1002 * pr84 + x467 * x1730 - x1000 * pr45
-        + x563 * x1729;
-    let x1735 = x296 - x1007 - x1008 + x55 * x367;
-    let x1736 = x461 * x1730 - x557 * x1729 + x31 * x1735;
-    let x1737 = x460 * x1730 - x558 * x1729 - x32 * x1735;
-    let x1738 = x38 * x1730;
-    let x1739 = x37 * x1729;
-    let x1740 = x1738 + x1739;
-    let x1741 = x36 * x367 - x35 * x1740;
-    let x1742 = x35 * x367 + x36 * x1740;
-    let x1743 = u3
-        * (u4 * x1310 + x3 * x744 - x2 * x1263 + x1005 * x1310 + x470 * x1731
-            - x462 * x1732 + x1006 * pr51);
-    let x1744 = x32 * x1013 - x31 * x1014;
-    let x1745 = u5 * (x742 + x743 + x1744 * pr3 - x461 * x1737 + x460 * x1736);
-    let x1746 = u10 * x367;
-    let x1747 = x1746 + u9 * (x35 * x1742 + x36 * x1741);
-    let x1748 = u11 * x1729;
-    let x1749 = u4
-        * (x1302 - x1303 + x1304 - x467 * x1733 + x1012 * pr33 - x1009 * pr84
-            + x1734 * pr3);
-    let x1750 = x1743 + x1745 - x1748 - x38 * x1747 - x1749;
-    let x1751 = u3
-        * (u4 * x107 + x2 * x1267 - x3 * x735 - x56 * x1732 + x107 * x1005 - x62 * x1731
-            + x105 * x1006);
-    let x1752 = u4
-        * (x1305 + x1306 - x1307 - x55 * x1012 + x59 * x1733 + x52 * x1734
-            - x106 * x1009);
-    let x1753 = u10 * x1740;
-    let x1754 = u5
-        * (x733 + x734 + x32 * (x52 * x1013 + x55 * x1736)
-            + x31 * (x55 * x1737 - x52 * x1014));
-    let x1755 = x1751 + x1752 + u9 * (x36 * x1742 - x35 * x1741) + x1753 - x1754;
-    let x1756 = ij33 * x367 + ij31 * x1730;
-    let x1757 = x1045 * x1729;
-    let x1758 = x1000 * x1756;
-    let x1759 = ij22 * (x294 * x1729 + x367 * x1000);
-    let x1760 = ij11 * x1750 + ij31 * x1755 + x1757 + x1758 - x1759;
-    let x1761 = u3
-        * (u4 * x1283 + x3 * x1056 - x2 * (u5 * pr30 - x1053 * pr76 - x1053 * pr73)
-            + x1005 * x1283 + x1006 * pr30 - x565 * x1731 + x559 * x1732);
-    let x1762 = u5 * (x1054 - x1055 + x1744 * pr0 - x558 * x1736 + x557 * x1737);
-    let x1763 = u11 * x1730;
-    let x1764 = u4
-        * (u5 * pr45 - x1053 * pr75 + x1053 * pr74 - x563 * x1733 + x1012 * pr23
-            - x1009 * pr45 + x1734 * pr0);
-    let x1765 = ij31 * x367 + ij11 * x1730;
-    let x1766 = x367 * x1078;
-    let x1767 = x294 * x1765;
-    let x1768 = x1045 * x1730;
-    let x1769 = x1002 * x1756;
-    let x1770 = ij22 * (x1761 + x1762 + x1763 - x37 * x1747 - x1764) + x1766 + x1767
-        - x1768 - x1769;
-    let x1771 = ij22 * (x1000 * x1730 + x1002 * x1729);
-    let x1772 = ij31 * x1750;
-    let x1773 = ij33 * x1755;
-    let x1774 = x1078 * x1729;
-    let x1775 = x1000 * x1765;
-    let x1776 = x1771 + x1772 + x1773 - x1774 - x1775;
-    let x1777 = ij31 * x110 + ij11 * x1266;
-    let x1778 = ij31 * x1266;
-    let x1779 = x369 + x1778;
-    let x1780 = x585 * x1266;
-    let x1781 = x584 * x1777;
-    let x1782 = x1728 * pr151;
-    let x1783 = x110 * x587;
-    let x1784 = x63 * x1779;
-    let x1785 = x33 * x453;
-    let x1786 = l6 * x34.powi(2i32) * x44;
-    let x1787 = ij22 * (x586 * pr30 - x559 * x1728);
-    let x1788 = x585 * pr51;
-    let x1789 = x462 * x1777;
-    let x1790 = x105 * x587;
-    let x1791 = x56 * x1779;
-    let pr210 = ih33 * x582;
-    let x1792 = x1787 + x582 * pr211 + x1788 + x1789 + x1790 + x1791
-        + (x2 * (x453 * pr5 - x499 * pr2) + x3 * (x1785 - x1786)) * pr17
-        + mj * (x2 * (x503 * x1272 + x464 * x1275) + x3 * (x504 * x1272 + x464 * x1276))
-        - x583 * pr2 - pr4 * pr210 - ih22 * (x580 * pr2 - x582 * pr4);
-    let x1793 = x521 * pr60;
-    let x1794 = x34 * x582;
-    let x1795 = x33 * x580;
-    let x1796 = x585 * pr33;
-    let x1797 = x1777 * pr3;
-    let x1798 = x55 * x587;
-    let x1799 = x52 * x1779;
-    let x1800 = ij22 * (x586 * pr23 + x1728 * pr0);
-    let x1801 = mh * (x3 * (x1793 - x453 * pr60) + x518 * pr202 + x459 * pr79)
-        + mj * (x3 * (x534 * x1272 - x464 * x1340) + x531 * x1335 - x477 * x1339)
-        - x33 * x583 + x34 * pr210 - x1796 - x1797 - x1798 + x1799 - x1800
-        - ih22 * (x1794 + x1795);
-    let x1802 = x37 * x1777;
-    let x1803 = x1728 * pr83;
-    let x1804 = ih31 * x582 + (x34 * pr72 + pr9 * pr53 + x459 * pr4) * pr17
+    let x1724 = x940 * pr353;
+    let x1725 = x940 * pr354;
+    let x1726 = x287 - x983 - ih22 * x283;
+    let x1727 = x3 * pr23;
+    let x1728 = x2 * pr45;
+    let x1729 = x1727 - x1728;
+    let x1730 = u3 * x1729 + u5 * pr23 + u4 * pr30;
+    let x1731 = u3 * x1267 + u4 * pr51 + u5 * pr33;
+    let x1732 = x105 * x294 + x56 * x367 + x1004 * pr51 + x465 * x1731 + x1002 * pr30
+        - x562 * x1730;
+    let x1733 = x107 * x294 - x62 * x367 + x1004 * x1311 + x473 * x1731 + x1002 * x1284
+        - x568 * x1730;
+    let x1734 = x55 * x294 - x52 * x367 + x1004 * pr33 + x1731 * pr3 + x1002 * pr23
+        + x1730 * pr0;
+    let x1735 = x106 * x294 + x59 * x367 - x1004 * pr84 + x470 * x1731 - x1002 * pr45
+        + x566 * x1730;
+    let x1736 = x296 - x1009 - x1010 + x55 * x367;
+    let x1737 = x464 * x1731 - x560 * x1730 + x31 * x1736;
+    let x1738 = x463 * x1731 - x561 * x1730 - x32 * x1736;
+    let x1739 = x38 * x1731;
+    let x1740 = x37 * x1730;
+    let x1741 = x1739 + x1740;
+    let x1742 = x36 * x367 - x35 * x1741;
+    let x1743 = x35 * x367 + x36 * x1741;
+    let x1744 = u3
+        * (u4 * x1311 + x3 * x746 - x2 * x1264 + x1007 * x1311 + x473 * x1732
+            - x465 * x1733 + x1008 * pr51);
+    let x1745 = x32 * x1015 - x31 * x1016;
+    let x1746 = u5 * (x744 + x745 + x1745 * pr3 - x464 * x1738 + x463 * x1737);
+    let x1747 = u10 * x367;
+    let x1748 = x1747 + u9 * (x35 * x1743 + x36 * x1742);
+    let x1749 = u11 * x1730;
+    let x1750 = u4
+        * (x1303 - x1304 + x1305 - x470 * x1734 + x1014 * pr33 - x1011 * pr84
+            + x1735 * pr3);
+    let x1751 = x1744 + x1746 - x1749 - x38 * x1748 - x1750;
+    let x1752 = u3
+        * (u4 * x107 + x2 * x1268 - x3 * x737 - x56 * x1733 + x107 * x1007 - x62 * x1732
+            + x105 * x1008);
+    let x1753 = u4
+        * (x1306 + x1307 - x1308 - x55 * x1014 + x59 * x1734 + x52 * x1735
+            - x106 * x1011);
+    let x1754 = u10 * x1741;
+    let x1755 = u5
+        * (x735 + x736 + x32 * (x52 * x1015 + x55 * x1737)
+            + x31 * (x55 * x1738 - x52 * x1016));
+    let x1756 = x1752 + x1753 + u9 * (x36 * x1743 - x35 * x1742) + x1754 - x1755;
+    let x1757 = ij33 * x367 + ij31 * x1731;
+    let x1758 = x1047 * x1730;
+    let x1759 = x1002 * x1757;
+    let x1760 = ij22 * (x294 * x1730 + x367 * x1002);
+    let x1761 = ij11 * x1751 + ij31 * x1756 + x1758 + x1759 - x1760;
+    let x1762 = u3
+        * (u4 * x1284 + x3 * x1058 - x2 * (u5 * pr30 - x1055 * pr76 - x1055 * pr73)
+            + x1007 * x1284 + x1008 * pr30 - x568 * x1732 + x562 * x1733);
+    let x1763 = u5 * (x1056 - x1057 + x1745 * pr0 - x561 * x1737 + x560 * x1738);
+    let x1764 = u11 * x1731;
+    let x1765 = u4
+        * (u5 * pr45 - x1055 * pr75 + x1055 * pr74 - x566 * x1734 + x1014 * pr23
+            - x1011 * pr45 + x1735 * pr0);
+    let x1766 = ij31 * x367 + ij11 * x1731;
+    let x1767 = x367 * x1080;
+    let x1768 = x294 * x1766;
+    let x1769 = x1047 * x1731;
+    let x1770 = x1004 * x1757;
+    let x1771 = ij22 * (x1762 + x1763 + x1764 - x37 * x1748 - x1765) + x1767 + x1768
+        - x1769 - x1770;
+    let x1772 = ij22 * (x1002 * x1731 + x1004 * x1730);
+    let x1773 = ij31 * x1751;
+    let x1774 = ij33 * x1756;
+    let x1775 = x1080 * x1730;
+    let x1776 = x1002 * x1766;
+    let x1777 = x1772 + x1773 + x1774 - x1775 - x1776;
+    let x1778 = ij31 * x110 + ij11 * x1267;
+    let x1779 = ij31 * x1267;
+    let x1780 = x369 + x1779;
+    let x1781 = x588 * x1267;
+    let x1782 = x587 * x1778;
+    let x1783 = x1729 * pr151;
+    let x1784 = x110 * x590;
+    let x1785 = x63 * x1780;
+    let x1786 = x33 * x456;
+    let x1787 = l6 * x34.powi(2i32) * x44;
+    let x1788 = ij22 * (x589 * pr30 - x562 * x1729);
+    let x1789 = x588 * pr51;
+    let x1790 = x465 * x1778;
+    let x1791 = x105 * x590;
+    let x1792 = x56 * x1780;
+    let pr210 = ih33 * x585;
+    let x1793 = x1788 + x585 * pr211 + x1789 + x1790 + x1791 + x1792
+        + (x2 * (x456 * pr5 - x502 * pr2) + x3 * (x1786 - x1787)) * pr17
+        + mj * (x2 * (x506 * x1273 + x467 * x1276) + x3 * (x507 * x1273 + x467 * x1277))
+        - x586 * pr2 - pr4 * pr210 - ih22 * (x583 * pr2 - x585 * pr4);
+    let x1794 = x524 * pr60;
+    let x1795 = x34 * x585;
+    let x1796 = x33 * x583;
+    let x1797 = x588 * pr33;
+    let x1798 = x1778 * pr3;
+    let x1799 = x55 * x590;
+    let x1800 = x52 * x1780;
+    let x1801 = ij22 * (x589 * pr23 + x1729 * pr0);
+    let x1802 = mh * (x3 * (x1794 - x456 * pr60) + x521 * pr202 + x462 * pr79)
+        + mj * (x3 * (x537 * x1273 - x467 * x1341) + x534 * x1336 - x480 * x1340)
+        - x33 * x586 + x34 * pr210 - x1797 - x1798 - x1799 + x1800 - x1801
+        - ih22 * (x1795 + x1796);
+    let x1803 = x37 * x1778;
+    let x1804 = x1729 * pr83;
+    let x1805 = ih31 * x585 + (x34 * pr72 + pr9 * pr53 + x462 * pr4) * pr17
         - mj
-            * (x2 * (x167 * x1272 + x177 * x464) + x3 * (x547 * x1272 - x464 * x1345)
-                + x477 * x1343 - x544 * x1335) + x1802 - x1803;
-    let x1805 = x1802 - x1803
+            * (x2 * (x167 * x1273 + x177 * x467) + x3 * (x550 * x1273 - x467 * x1346)
+                + x480 * x1344 - x547 * x1336) + x1803 - x1804;
+    let x1806 = x1803 - x1804
         - mj
-            * (x2 * (x174 * x1272 - x180 * x464) - x477 * x1348 + x552 * x1335
-                - x3 * (x464 * x1349 - x554 * x1272));
-    let x1806 = x464 * pr23;
-    let x1807 = x464 * pr45;
-    let x1808 = x477 * pr30;
-    let x1809 = x369 + x1778
-        + (x3 * (x1807 + x563 * x1272) - x1808 - x559 * x1335
-            - x2 * (x1272 * pr0 - x1806)) * pr25;
-    let x1810 = x983 - x984 - x985 - ih33 * x980 + ih31 * x938.powi(2i32) + x939 * x1725;
-    let x1811 = x1050 * x1266;
-    let x1812 = x1082 * x1728;
-    let x1813 = x110 * x1083;
-    let x1814 = u11 + x291 + x292 - x293 + x1738 + x1739;
-    let x1815 = x364 + x365 + x366 - x1015 - x1016;
-    let x1816 = x298 - x1018 - x35 * x1815 - x36 * x1814;
-    let x1817 = x299 + x1020 - x35 * x1814 + x36 * x1815;
-    let x1818 = x1746 - u9 * (x35 * x1816 - x36 * x1817);
-    let x1819 = x1743 + x1745 - x1748 - x1749 - x38 * x1818;
-    let x1820 = x1751 + x1752 + x1753 - x1754 - u9 * (x35 * x1817 + x36 * x1816);
-    let x1821 = x1757 + x1758 - x1759 + ij11 * x1819 + ij31 * x1820;
-    let x1822 = x1766 + x1767 - x1768 - x1769
-        + ij22 * (x1761 + x1762 + x1763 - x1764 - x37 * x1818);
-    let x1823 = ij31 * x1819;
-    let x1824 = ij33 * x1820;
-    let x1825 = x1771 - x1774 - x1775 + x1823 + x1824;
-    let x1826 = x1787 + x1788 + x1789 + x1790 + x1791
-        + mj * (x2 * (x503 * x1271 + x464 * x1274) + x3 * (x504 * x1271 + x171 * x464));
-    let x1827 = x1796 + x1797 + x1798 - x1799 + x1800
-        - mj * (x3 * (x534 * x1271 + x464 * x1355) + x531 * x1312 - x477 * x1362);
-    let x1828 = x1802 - x1803
+            * (x2 * (x174 * x1273 - x180 * x467) - x480 * x1349 + x555 * x1336
+                - x3 * (x467 * x1350 - x557 * x1273));
+    let x1807 = x467 * pr23;
+    let x1808 = x467 * pr45;
+    let x1809 = x480 * pr30;
+    let x1810 = x369 + x1779
+        + (x3 * (x1808 + x566 * x1273) - x1809 - x562 * x1336
+            - x2 * (x1273 * pr0 - x1807)) * pr25;
+    let x1811 = x985 - x986 - x987 - ih33 * x982 + ih31 * x940.powi(2i32) + x941 * x1726;
+    let x1812 = x1052 * x1267;
+    let x1813 = x1084 * x1729;
+    let x1814 = x110 * x1085;
+    let x1815 = u11 + x291 + x292 - x293 + x1739 + x1740;
+    let x1816 = x364 + x365 + x366 - x1017 - x1018;
+    let x1817 = x298 - x1020 - x35 * x1816 - x36 * x1815;
+    let x1818 = x299 + x1022 - x35 * x1815 + x36 * x1816;
+    let x1819 = x1747 - u9 * (x35 * x1817 - x36 * x1818);
+    let x1820 = x1744 + x1746 - x1749 - x1750 - x38 * x1819;
+    let x1821 = x1752 + x1753 + x1754 - x1755 - u9 * (x35 * x1818 + x36 * x1817);
+    let x1822 = x1758 + x1759 - x1760 + ij11 * x1820 + ij31 * x1821;
+    let x1823 = x1767 + x1768 - x1769 - x1770
+        + ij22 * (x1762 + x1763 + x1764 - x1765 - x37 * x1819);
+    let x1824 = ij31 * x1820;
+    let x1825 = ij33 * x1821;
+    let x1826 = x1772 - x1775 - x1776 + x1824 + x1825;
+    let x1827 = x1788 + x1789 + x1790 + x1791 + x1792
+        + mj * (x2 * (x506 * x1272 + x467 * x1275) + x3 * (x507 * x1272 + x171 * x467));
+    let x1828 = x1797 + x1798 + x1799 - x1800 + x1801
+        - mj * (x3 * (x537 * x1272 + x467 * x1356) + x534 * x1313 - x480 * x1363);
+    let x1829 = x1803 - x1804
         - mj
-            * (x2 * (x167 * x1271 + x321 * x464) + x3 * (x547 * x1271 - x464 * x1361)
-                + x477 * x1363 - x544 * x1312);
-    let x1829 = x1802 - x1803
+            * (x2 * (x167 * x1272 + x321 * x467) + x3 * (x550 * x1272 - x467 * x1362)
+                + x480 * x1364 - x547 * x1313);
+    let x1830 = x1803 - x1804
         - mj
-            * (x2 * (x174 * x1271 - x179 * x464) - x322 * x477 + x552 * x1312
-                - x3 * (x323 * x464 - x554 * x1271));
-    let x1830 = x369 + x1778
-        - (x1808 - x2 * (x1806 - x1271 * pr0) - x3 * (x1807 + x563 * x1271)
-            + x559 * x1312) * pr25;
-    let x1831 = ij11 * x1076;
-    let x1832 = ij31 * x1000.powi(2i32);
-    let x1833 = x1002 * pr213;
-    let x1834 = x1081 - x1831 - x1832 - x1833;
-    let x1835 = ij22 * x1031;
+            * (x2 * (x174 * x1272 - x179 * x467) - x322 * x480 + x555 * x1313
+                - x3 * (x323 * x467 - x557 * x1272));
+    let x1831 = x369 + x1779
+        - (x1809 - x2 * (x1807 - x1272 * pr0) - x3 * (x1808 + x566 * x1272)
+            + x562 * x1313) * pr25;
+    let x1832 = ij11 * x1078;
+    let x1833 = ij31 * x1002.powi(2i32);
+    let x1834 = x1004 * pr213;
+    let x1835 = x1083 - x1832 - x1833 - x1834;
+    let x1836 = ij22 * x1033;
     let pr356 = ij11 * x294;
-    let x1836 = x1000 * pr356;
-    let x1837 = x1000 * pr359;
-    let x1838 = ij22 * (x1000.powi(2i32) - x1002.powi(2i32));
-    let x1839 = ij31 * x1076;
-    let x1840 = ij11 * x1000.powi(2i32);
-    let x1841 = x1002 * x1078;
-    let x1842 = x1838 + x1839 - x1840 + x1841;
-    let x1843 = x464 * pr0;
-    let x1844 = x504 * x559;
-    let pr150 = ij11 * x586;
-    let pr152 = ij31 * x586;
+    let x1837 = x1002 * pr356;
+    let x1838 = x1002 * pr359;
+    let x1839 = ij22 * (x1002.powi(2i32) - x1004.powi(2i32));
+    let x1840 = ij31 * x1078;
+    let x1841 = ij11 * x1002.powi(2i32);
+    let x1842 = x1004 * x1080;
+    let x1843 = x1839 + x1840 - x1841 + x1842;
+    let x1844 = x467 * pr0;
+    let x1845 = x507 * x562;
+    let pr150 = ij11 * x589;
+    let pr152 = ij31 * x589;
     let pr97 = l7 * mj;
-    let x1845 = x462 * pr150 + x56 * pr152
-        + (x2 * (x464 * x563 - x503 * x559) + x3 * (x1843 - x1844)) * pr97 - x559 * x585
-        - ij22 * (x462 * x586 - x559 * x584);
-    let x1846 = x534 * pr56;
-    let pr343 = l7 * x565;
-    let x1847 = mj * (x3 * (x464 * pr56 + x1846) + x531 * pr343 + x477 * pr64)
-        + x585 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x586 * pr3 + x584 * pr0);
-    let x1848 = x37 * x586;
-    let x1849 = x38 * x584;
-    let x1850 = x37 * pr150;
-    let x1851 = x38 * x585;
-    let x1852 = ij22 * (x1848 - x1849);
-    let x1853 = mj
-        * (l7 * (x548 * x559 - x544 * x565) + pr38 * pr85 + pr27 * pr65 - x477 * pr66)
-        + x1850 - x1851 - x1852;
-    let x1854 = x1850 - x1851 - x1852
-        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x477) + x555 * x559 + x552 * x565)
+    let x1846 = x465 * pr150 + x56 * pr152
+        + (x2 * (x467 * x566 - x506 * x562) + x3 * (x1844 - x1845)) * pr97 - x562 * x588
+        - ij22 * (x465 * x589 - x562 * x587);
+    let x1847 = x537 * pr56;
+    let pr343 = l7 * x568;
+    let x1848 = mj * (x3 * (x467 * pr56 + x1847) + x534 * pr343 + x480 * pr64)
+        + x588 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x589 * pr3 + x587 * pr0);
+    let x1849 = x37 * x589;
+    let x1850 = x38 * x587;
+    let x1851 = x37 * pr150;
+    let x1852 = x38 * x588;
+    let x1853 = ij22 * (x1849 - x1850);
+    let x1854 = mj
+        * (l7 * (x551 * x562 - x547 * x568) + pr38 * pr85 + pr27 * pr65 - x480 * pr66)
+        + x1851 - x1852 - x1853;
+    let x1855 = x1851 - x1852 - x1853
+        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x480) + x558 * x562 + x555 * x568)
             * pr97;
-    let x1855 = pr152 + (x467 * pr27 - pr3 * pr38 + x462 * x477) * pr25;
-    let x1856 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1857 = x5 * x1557 * pr69;
-    let x1858 = x1471 + x1472 - x1473 + x1474 + x1488 + x1489;
-    let x1859 = x1477 + x1478 - x1479 + x1480 - if22 * x1491;
-    let x1860 = ih31 * pr9;
-    let x1861 = ih33 * pr9;
-    let x1862 = ij31 * x59 + ij11 * x467;
-    let x1863 = ij31 * x467;
-    let x1864 = x379 + x1863;
-    let pr349 = mj * x504;
-    let x1865 = x7 * (x374 - x375 + x139 * pr22 - x597 * pr54)
-        + x34 * (x378 + x1861 - x518 * pr17) - pr5 * pr208 - x1862 * pr3 - x563 * pr358
-        + x52 * x1864 + x510 * pr130 - x531 * pr349;
-    let x1866 = x376 - x4 * x589 - me * (x1702 + x1703) - (pr308 + d3 * pr302) * pr22;
-    let x1867 = x37 * x1862;
-    let x1868 = x563 * pr83;
-    let x1869 = x377 + x1860 + x1867 - x1868 + mj * (x167 * x464 - x504 * x544)
-        + (x1785 + x1786) * pr17;
-    let x1870 = x1867 - x1868 + mj * (x174 * x464 + x504 * x552);
-    let x1871 = x379 + x1863 + (x1843 + x1844) * pr25;
-    let x1872 = x1585 + x1586 - x1587 + x1588 - x1589 - x1608 - x1609;
-    let x1873 = if22 * x1610;
-    let x1874 = x345 + x1593 + x1594 - x1595 - x1596 + x1873;
-    let x1875 = lam_1
+    let x1856 = pr152 + (x470 * pr27 - pr3 * pr38 + x465 * x480) * pr25;
+    let x1857 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1858 = x5 * x1558 * pr69;
+    let x1859 = x1472 + x1473 - x1474 + x1475 + x1489 + x1490;
+    let x1860 = x1478 + x1479 - x1480 + x1481 - if22 * x1492;
+    let x1861 = ih31 * pr9;
+    let x1862 = ih33 * pr9;
+    let x1863 = ij31 * x59 + ij11 * x470;
+    let x1864 = ij31 * x470;
+    let x1865 = x379 + x1864;
+    let pr349 = mj * x507;
+    let x1866 = x7 * (x374 - x375 + x139 * pr22 - x600 * pr54)
+        + x34 * (x378 + x1862 - x521 * pr17) - pr5 * pr208 - x1863 * pr3 - x566 * pr358
+        + x52 * x1865 + x513 * pr130 - x534 * pr349;
+    let x1867 = x376 - x4 * x592 - me * (x1703 + x1704) - (pr308 + d3 * pr302) * pr22;
+    let x1868 = x37 * x1863;
+    let x1869 = x566 * pr83;
+    let x1870 = x377 + x1861 + x1868 - x1869 + mj * (x167 * x467 - x507 * x547)
+        + (x1786 + x1787) * pr17;
+    let x1871 = x1868 - x1869 + mj * (x174 * x467 + x507 * x555);
+    let x1872 = x379 + x1864 + (x1844 + x1845) * pr25;
+    let x1873 = x1586 + x1587 - x1588 + x1589 - x1590 - x1609 - x1610;
+    let x1874 = if22 * x1611;
+    let x1875 = x345 + x1594 + x1595 - x1596 - x1597 + x1874;
+    let x1876 = lam_1
         * (x89
             + x4
-                * (x1682
+                * (x1683
                     - (x2
-                        * (2.0 * x1555 + 5.0 * x1556 - x14 * ir0.powi(3i32)
+                        * (2.0 * x1556 + 5.0 * x1557 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr197 * ir0.powi(5i32))
                             + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x1091) * pr69));
-    let x1876 = x4
-        * (me * x7.powi(2i32) * x128.powi(2i32) - x6.powi(2i32) * x597
+                        + x3 * x1093) * pr69));
+    let x1877 = x4
+        * (me * x7.powi(2i32) * x128.powi(2i32) - x6.powi(2i32) * x600
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x261 + x262 - x142 * pr22) - pr19 * pr173;
-    let x1877 = ie31 * pr6 + me * (x491 * pr13 - x128.powi(2i32) * pr315)
+    let x1878 = ie31 * pr6 + me * (x494 * pr13 - x128.powi(2i32) * pr315)
         + (rr - x27 - d3 * pr54 + x138) * pr104;
-    let x1878 = x6 * x1714;
-    let x1879 = pr312 * ir0;
-    let x1880 = x249 + x276 - x355 + x356 + x903 + x904 + x923 - x1689 - if22 * x1698;
+    let x1879 = x6 * x1715;
+    let x1880 = pr312 * ir0;
+    let x1881 = x249 + x276 - x355 + x356 + x905 + x906 + x925 - x1690 - if22 * x1699;
     let pr257 = d3 * g;
-    let x1881 = x14 * pr257;
-    let x1882 = u1d * x1156;
-    let x1883 = u2d * x1398;
-    let x1884 = lam_1
+    let x1882 = x14 * pr257;
+    let x1883 = u1d * x1157;
+    let x1884 = u2d * x1399;
+    let x1885 = lam_1
         * (x90
             + rf
-                * (2.0 * x1094 + 2.0 * x1710 + 5.0 * x1711 - pr316 * ir0.powi(3i32)
+                * (2.0 * x1096 + 2.0 * x1711 + 5.0 * x1712 - pr316 * ir0.powi(3i32)
                     - pr111 * ir0.powi(3i32) - 3.0 * (pr322 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
-    let x1885 = ij31 * x105 + ij11 * pr51;
-    let x1886 = ij31 * pr51;
-    let x1887 = x381 + x1886;
-    let x1888 = x595 * pr51;
-    let x1889 = x462 * x1885;
-    let x1890 = pr30 * pr116;
-    let x1891 = x105 * x596;
-    let x1892 = x56 * x1887;
-    let x1893 = x595 * pr33;
-    let x1894 = x1885 * pr3;
-    let x1895 = x55 * x596;
-    let x1896 = x52 * x1887;
-    let x1897 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x559 * pr23);
+    let x1886 = ij31 * x105 + ij11 * pr51;
+    let x1887 = ij31 * pr51;
+    let x1888 = x381 + x1887;
+    let x1889 = x598 * pr51;
+    let x1890 = x465 * x1886;
+    let x1891 = pr30 * pr116;
+    let x1892 = x105 * x599;
+    let x1893 = x56 * x1888;
+    let x1894 = x598 * pr33;
+    let x1895 = x1886 * pr3;
+    let x1896 = x55 * x599;
+    let x1897 = x52 * x1888;
+    let x1898 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x562 * pr23);
     let pr341 = l6.powi(2i32) * mh;
-    let x1898 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1893 - x1894 - x1895 + x1896
-        - x1897 - mj * (x534 * x1276 - x504 * x1340)
-        - x33 * (x290 - x592 - x521 * pr17 + ih22 * pr4);
-    let x1899 = x37 * x1885;
-    let x1900 = pr30 * pr83;
-    let x1901 = x34 * x456 * pr17 - x1899
-        - mj * (x167 * x1275 + x177 * x503 + x547 * x1276 - x504 * x1345) + ih31 * pr2
-        + x1900;
-    let x1902 = x1899 - x1900
-        - mj * (x504 * x1349 - x174 * x1275 + x180 * x503 - x554 * x1276);
-    let x1903 = x503 * pr23;
-    let x1904 = x504 * pr45;
-    let x1905 = x381 + x1886 + (x1275 * pr0 - x1903 - x1904 - x563 * x1276) * pr25;
-    let x1906 = x541 * pr17;
-    let x1907 = x987 - x988 + x989 - x1722 - x1723 - x1724;
-    let x1908 = x1050 * pr51;
-    let x1909 = x105 * x1083;
-    let x1910 = x1082 * pr30;
-    let x1911 = x1893 + x1894 + x1895 - x1896 + x1897
-        + mj * (x171 * x534 + x504 * x1355);
-    let x1912 = x1899 - x1900
-        + mj * (x167 * x1274 + x321 * x503 + x171 * x547 - x504 * x1361);
-    let x1913 = x1899 - x1900
-        - mj * (x323 * x504 - x174 * x1274 + x179 * x503 - x171 * x554);
-    let x1914 = x381 + x1886 - (x1903 + x1904 - x1274 * pr0 + x171 * x563) * pr25;
-    let x1915 = ij22 * x462;
-    let x1916 = x559 * (x305 - (ij11 - ij22) * pr3)
-        + (x304 + x594 - x1915 + x534 * pr97) * pr0 - pr56 * pr349;
-    let x1917 = x38 * x462;
-    let x1918 = x37 * x559;
-    let x1919 = ij22 * (x1917 + x1918);
-    let x1920 = x38 * x595;
+    let x1899 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1894 - x1895 - x1896 + x1897
+        - x1898 - mj * (x537 * x1277 - x507 * x1341)
+        - x33 * (x290 - x595 - x524 * pr17 + ih22 * pr4);
+    let x1900 = x37 * x1886;
+    let x1901 = pr30 * pr83;
+    let x1902 = x34 * x459 * pr17 - x1900
+        - mj * (x167 * x1276 + x177 * x506 + x550 * x1277 - x507 * x1346) + ih31 * pr2
+        + x1901;
+    let x1903 = x1900 - x1901
+        - mj * (x507 * x1350 - x174 * x1276 + x180 * x506 - x557 * x1277);
+    let x1904 = x506 * pr23;
+    let x1905 = x507 * pr45;
+    let x1906 = x381 + x1887 + (x1276 * pr0 - x1904 - x1905 - x566 * x1277) * pr25;
+    let x1907 = x544 * pr17;
+    let x1908 = x989 - x990 + x991 - x1723 - x1724 - x1725;
+    let x1909 = x1052 * pr51;
+    let x1910 = x105 * x1085;
+    let x1911 = x1084 * pr30;
+    let x1912 = x1894 + x1895 + x1896 - x1897 + x1898
+        + mj * (x171 * x537 + x507 * x1356);
+    let x1913 = x1900 - x1901
+        + mj * (x167 * x1275 + x321 * x506 + x171 * x550 - x507 * x1362);
+    let x1914 = x1900 - x1901
+        - mj * (x323 * x507 - x174 * x1275 + x179 * x506 - x171 * x557);
+    let x1915 = x381 + x1887 - (x1904 + x1905 - x1275 * pr0 + x171 * x566) * pr25;
+    let x1916 = ij22 * x465;
+    let x1917 = x562 * (x305 - (ij11 - ij22) * pr3)
+        + (x304 + x597 - x1916 + x537 * pr97) * pr0 - pr56 * pr349;
+    let x1918 = x38 * x465;
+    let x1919 = x37 * x562;
+    let x1920 = ij22 * (x1918 + x1919);
+    let x1921 = x38 * x598;
     let pr355 = ij11 * x37;
-    let x1921 = x559 * pr355;
-    let x1922 = x1919 - x1920
-        - mj * (x503 * pr85 + x504 * pr65 - l7 * (x167 * x563 + x547 * pr0)) - x1921;
-    let x1923 = x1919 - x1920 - x1921
-        - (x37 * (x59 * x504 + x52 * x503) - x174 * x563 - x554 * pr0) * pr97;
-    let x1924 = ij31 * x559 - (x503 * pr3 - x467 * x504) * pr25;
-    let x1925 = x1046 + x1047 - x1049 - x1835 + x1836 - x1837;
-    let x1926 = x1444 + x1445 + x1446 + x1558;
-    let x1927 = x704 + x1196 - x1197;
-    let x1928 = d2 + rf * x7.powi(2i32) * x1684 * pr28;
-    let x1929 = ie31 * x6 - me * x6 * (x510 * pr49 + x484 * pr50)
-        - x6 * (x4 * x139 + x601) * pr22;
+    let x1922 = x562 * pr355;
+    let x1923 = x1920 - x1921
+        - mj * (x506 * pr85 + x507 * pr65 - l7 * (x167 * x566 + x550 * pr0)) - x1922;
+    let x1924 = x1920 - x1921 - x1922
+        - (x37 * (x59 * x507 + x52 * x506) - x174 * x566 - x557 * pr0) * pr97;
+    let x1925 = ij31 * x562 - (x506 * pr3 - x470 * x507) * pr25;
+    let x1926 = x1048 + x1049 - x1051 - x1836 + x1837 - x1838;
+    let x1927 = x1445 + x1446 + x1447 + x1559;
+    let x1928 = x706 + x1197 - x1198;
+    let x1929 = d2 + rf * x7.powi(2i32) * x1685 * pr28;
+    let x1930 = ie31 * x6 - me * x6 * (x513 * pr49 + x487 * pr50)
+        - x6 * (x4 * x139 + x604) * pr22;
     let pr105 = g * x2;
-    let x1930 = pr52 * pr105;
-    let x1931 = lam_1
+    let x1931 = pr52 * pr105;
+    let x1932 = lam_1
         * (x28
             + rf
                 * (x7
-                    * (2.0 * x1712 + 5.0 * x1713 - x11 * ir0.powi(3i32)
+                    * (2.0 * x1713 + 5.0 * x1714 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr317 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1091))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1093))
         * pr28;
-    let x1932 = ij31 * x55 + ij11 * pr33;
-    let x1933 = ij31 * pr33;
-    let x1934 = x1932 * pr3;
+    let x1933 = ij31 * x55 + ij11 * pr33;
+    let x1934 = ij31 * pr33;
+    let x1935 = x1933 * pr3;
     let pr117 = x37.powi(2i32) * x55;
     let pr218 = x52 * pr117;
-    let x1935 = ij22 * pr218;
-    let x1936 = x52 * (x382 + x1933);
-    let x1937 = x599 * pr33;
-    let x1938 = x55 * x600;
-    let x1939 = x37 * x1932;
-    let x1940 = pr23 * pr83;
-    let x1941 = ih31 * x33
-        + mj * (x547 * x1340 + x534 * x1345 - x544 * x1339 - x531 * x1343) + x1939
-        - x1940 - (x518 * pr4 + x521 * pr9) * pr17;
-    let x1942 = x1939 - x1940
-        + mj * (x531 * x1348 + x534 * x1349 + x552 * x1339 + x554 * x1340);
-    let x1943 = x534 * pr45;
-    let x1944 = x531 * pr30;
-    let x1945 = x382 + x1933 + (x1943 - x563 * x1340 - x1944 + x559 * x1339) * pr25;
+    let x1936 = ij22 * pr218;
+    let x1937 = x52 * (x382 + x1934);
+    let x1938 = x602 * pr33;
+    let x1939 = x55 * x603;
+    let x1940 = x37 * x1933;
+    let x1941 = pr23 * pr83;
+    let x1942 = ih31 * x33
+        + mj * (x550 * x1341 + x537 * x1346 - x547 * x1340 - x534 * x1344) + x1940
+        - x1941 - (x521 * pr4 + x524 * pr9) * pr17;
+    let x1943 = x1940 - x1941
+        + mj * (x534 * x1349 + x537 * x1350 + x555 * x1340 + x557 * x1341);
+    let x1944 = x537 * pr45;
+    let x1945 = x534 * pr30;
+    let x1946 = x382 + x1934 + (x1944 - x566 * x1341 - x1945 + x562 * x1340) * pr25;
     let pr295 = x2 * pr2;
-    let x1946 = pr17 * pr295;
-    let x1947 = x1050 * pr33;
-    let x1948 = x1082 * pr23;
-    let x1949 = x55 * x1083;
-    let x1950 = x1939 - x1940
-        + mj * (x534 * x1361 - x544 * x1362 - x531 * x1363 - x547 * x1355);
-    let x1951 = x1939 - x1940
-        + mj * (x322 * x531 + x323 * x534 - x554 * x1355 + x552 * x1362);
-    let x1952 = x382 + x1933 + (x1943 - x1944 + x559 * x1362 + x563 * x1355) * pr25;
-    let x1953 = ij11 * pr117;
-    let x1954 = x38 * x599;
-    let x1955 = ij22 * (pr117 - x38.powi(2i32) * x55);
-    let x1956 = mj * (x547 * pr56 + x534 * pr65 - x544 * pr64 - x531 * pr66) + x1953
-        + x1954 - x1955;
-    let x1957 = x1953 + x1954 - x1955
-        + mj * (x552 * pr64 + x554 * pr56 + (x56 * x531 + x59 * x534) * pr8);
-    let x1958 = ij31 * pr0 + (x462 * x531 + x467 * x534) * pr25;
-    let x1959 = x1079 + x1080 - x1831 - x1832 - x1833;
-    let x1960 = x10 * ir0;
-    let x1961 = x241 + x242 + if11 * x221 - x447 - pr176;
-    let x1962 = x244 + x275 - x446;
-    let x1963 = x156 * x541;
-    let x1964 = x71 * x455;
-    let x1965 = x37 * x1534;
-    let x1966 = x38 * x1536;
-    let x1967 = x858 + x859 - x1205 - x1206;
-    let x1968 = x37 * x1658;
-    let x1969 = x38 * x1660;
-    let x1970 = x71 * x582;
-    let x1971 = x174 * x177 - x167 * x180 + x552 * x1343 - x547 * x1349 + x544 * x1348
-        - x554 * x1345;
-    let x1972 = x544 * pr30;
-    let x1973 = x547 * pr45;
-    let x1974 = x167 * pr23;
-    let x1975 = x1972 - x559 * x1343 + x1973 - x563 * x1345 - x177 * pr0 + x1974;
-    let x1976 = x37 * x1760;
-    let x1977 = x38 * x1770;
-    let x1978 = x174 * x321 - x167 * x179 + x552 * x1363 - x323 * x547 + x322 * x544
-        - x554 * x1361;
-    let x1979 = x1972 + x1973 + x1974 - x559 * x1363 - x563 * x1361 - x321 * pr0;
-    let x1980 = x37 * x1821;
-    let x1981 = x38 * x1822;
+    let x1947 = pr17 * pr295;
+    let x1948 = x1052 * pr33;
+    let x1949 = x1084 * pr23;
+    let x1950 = x55 * x1085;
+    let x1951 = x1940 - x1941
+        + mj * (x537 * x1362 - x547 * x1363 - x534 * x1364 - x550 * x1356);
+    let x1952 = x1940 - x1941
+        + mj * (x322 * x534 + x323 * x537 - x557 * x1356 + x555 * x1363);
+    let x1953 = x382 + x1934 + (x1944 - x1945 + x562 * x1363 + x566 * x1356) * pr25;
+    let x1954 = ij11 * pr117;
+    let x1955 = x38 * x602;
+    let x1956 = ij22 * (pr117 - x38.powi(2i32) * x55);
+    let x1957 = mj * (x550 * pr56 + x537 * pr65 - x547 * pr64 - x534 * pr66) + x1954
+        + x1955 - x1956;
+    let x1958 = x1954 + x1955 - x1956
+        + mj * (x555 * pr64 + x557 * pr56 + (x56 * x534 + x59 * x537) * pr8);
+    let x1959 = ij31 * pr0 + (x465 * x534 + x470 * x537) * pr25;
+    let x1960 = x1081 + x1082 - x1832 - x1833 - x1834;
+    let x1961 = x10 * ir0;
+    let x1962 = x241 + x242 + if11 * x221 - x447 - pr176;
+    let x1963 = x244 + x275 - x446;
+    let x1964 = x156 * x544;
+    let x1965 = x71 * x458;
+    let x1966 = x37 * x1535;
+    let x1967 = x38 * x1537;
+    let x1968 = x860 + x861 - x1206 - x1207;
+    let x1969 = x37 * x1659;
+    let x1970 = x38 * x1661;
+    let x1971 = x71 * x585;
+    let x1972 = x174 * x177 - x167 * x180 + x555 * x1344 - x550 * x1350 + x547 * x1349
+        - x557 * x1346;
+    let x1973 = x547 * pr30;
+    let x1974 = x550 * pr45;
+    let x1975 = x167 * pr23;
+    let x1976 = x1973 - x562 * x1344 + x1974 - x566 * x1346 - x177 * pr0 + x1975;
+    let x1977 = x37 * x1761;
+    let x1978 = x38 * x1771;
+    let x1979 = x174 * x321 - x167 * x179 + x555 * x1364 - x323 * x550 + x322 * x547
+        - x557 * x1362;
+    let x1980 = x1973 + x1974 + x1975 - x562 * x1364 - x566 * x1362 - x321 * pr0;
+    let x1981 = x37 * x1822;
+    let x1982 = x38 * x1823;
     let pr365 = x37 * x38;
-    let x1982 = (2.0 * ij11 - 2.0 * ij22) * pr365;
-    let x1983 = x1982
+    let x1983 = (2.0 * ij11 - 2.0 * ij22) * pr365;
+    let x1984 = x1983
         - mj
-            * (x174 * pr85 + (x52 * x167 + x59 * x547 - x56 * x544) * pr8 - x552 * pr66
-                + x554 * pr65);
-    let x1984 = x383
-        + (x559 * pr66 + x563 * pr65 - x467 * x547 - l7 * pr218 + x167 * pr3
-            + x462 * x544) * pr25;
-    let x1985 = x37 * x1959;
-    let x1986 = x38 * x1925;
-    let x1987 = x541 * pr44;
-    let x1988 = x552 * pr30;
-    let x1989 = x174 * pr23;
-    let x1990 = x554 * pr45;
-    let x1991 = x1988 - x1989 - x180 * pr0 + x563 * x1349 - x559 * x1348 - x1990;
-    let x1992 = x1988 - x1989 - x1990 - x179 * pr0 + x323 * x563 - x322 * x559;
-    let x1993 = x383
-        + (x174 * pr3 - x462 * x552 - x467 * x554
-            - (x52 * pr0 - x59 * x563 + x56 * x559) * pr8) * pr25;
-    let x1994 = x866 * pr45;
-    let x1995 = x850 * pr23;
-    let x1996 = x814 * pr30;
+            * (x174 * pr85 + (x52 * x167 + x59 * x550 - x56 * x547) * pr8 - x555 * pr66
+                + x557 * pr65);
+    let x1985 = x383
+        + (x562 * pr66 + x566 * pr65 - x470 * x550 - l7 * pr218 + x167 * pr3
+            + x465 * x547) * pr25;
+    let x1986 = x37 * x1960;
+    let x1987 = x38 * x1926;
+    let x1988 = x544 * pr44;
+    let x1989 = x555 * pr30;
+    let x1990 = x174 * pr23;
+    let x1991 = x557 * pr45;
+    let x1992 = x1989 - x1990 - x180 * pr0 + x566 * x1350 - x562 * x1349 - x1991;
+    let x1993 = x1989 - x1990 - x1991 - x179 * pr0 + x323 * x566 - x322 * x562;
+    let x1994 = x383
+        + (x174 * pr3 - x465 * x555 - x470 * x557
+            - (x52 * pr0 - x59 * x566 + x56 * x562) * pr8) * pr25;
+    let x1995 = x868 * pr45;
+    let x1996 = x852 * pr23;
+    let x1997 = x816 * pr30;
     let pr119 = u2d * pr1;
-    let x1997 = x1416 * pr119;
+    let x1998 = x1417 * pr119;
     let pr344 = l7.powi(2i32) * u11d;
-    let pr385 = x560.powi(2i32) * pr344;
-    let x1998 = (2.0 * (x559 * pr30) - 2.0 * pr218 + 2.0 * (x563 * pr45)) * pr385;
+    let pr385 = x563.powi(2i32) * pr344;
+    let x1999 = (2.0 * (x562 * pr30) - 2.0 * pr218 + 2.0 * (x566 * pr45)) * pr385;
     let pr179 = g * pr1;
-    let x1999 = x1728 * pr179;
+    let x2000 = x1729 * pr179;
     let pr118 = u1d * pr1;
-    let x2000 = x1352 * pr118;
-    let x2001 = u5 * (2.0 * x94 - 2.0 * x95);
+    let x2001 = x1353 * pr118;
+    let x2002 = u5 * (2.0 * x94 - 2.0 * x95);
     let pr139 = x3 * x98;
-    let x2002 = u3 * (x18 + pr139 - x603) - x2001;
-    let x2003 = 2.0 * x91 + 2.0 * x92;
-    let x2004 = 2.0 * x97 + x2003 * pr46 + 2.0 * (x98 * pr18);
-    let x2005 = 2.0 * x623 + u3 * (2.0 * x24 + 2.0 * x118 - x119 + x480 + x3 * x478)
+    let x2003 = u3 * (x18 + pr139 - x606) - x2002;
+    let x2004 = 2.0 * x91 + 2.0 * x92;
+    let x2005 = 2.0 * x97 + x2004 * pr46 + 2.0 * (x98 * pr18);
+    let x2006 = 2.0 * x626 + u3 * (2.0 * x24 + 2.0 * x118 - x119 + x483 + x3 * x481)
         - x4 * (2.0 * x387 - 2.0 * x392 + d2 * pr7);
-    let x2006 = x22 + x115 + x116 + x130 + x141 + x483;
-    let x2007 = x644 + x653 + x654 + u3 * x2006 + x2 * (x619 + u4 * x479)
-        - x3 * (x646 - x647 - x648 - u5 * (x21 + x130));
-    let x2008 = 2.0 * x86 + x388 + u3 * (2.0 * x24 + 2.0 * x487)
+    let x2007 = x22 + x115 + x116 + x130 + x141 + x486;
+    let x2008 = x647 + x656 + x657 + u3 * x2007 + x2 * (x622 + u4 * x482)
+        - x3 * (x649 - x650 - x651 - u5 * (x21 + x130));
+    let x2009 = 2.0 * x86 + x388 + u3 * (2.0 * x24 + 2.0 * x490)
         - u5 * (2.0 * x27 - x138);
-    let x2009 = 2.0 * x22 + x141;
-    let x2010 = 2.0 * (x3 * pr256) + x674 + x677
-        + x4 * (u3 * x136 + x3 * (u5 * d1 + u5 * x136) - d2 * pr18) + u3 * x2009
-        - u4 * (x137 - x2 * x478);
-    let x2011 = x3 * (u4 * pr43 + x696 - x697 + x709 - x722) + x2 * (x695 + u4 * x456)
-        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x452) - l6 * (x148 + x691 - x692 + x1504);
-    let x2012 = x715 + x716 + x717 + x718 + l6 * (x711 + 2.0 * x712)
-        + u3 * (x76 - x457 + 2.0 * x458 - x474);
-    let x2013 = x761 - x762 - x784 - x785 - x786 - x788 + x805
-        + x2 * (x766 + x767 + u4 * x473) - bfr01 * (x694 - u3 * x764 + x787 - x788)
-        - x3 * (x722 - x769 - x779 + x780)
-        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x306 - 2.0 * x463);
-    let x2014 = x718 - x830 + x831 + x832 + x833 - x834 + x835 + x836 + x838 + x840
-        + bfr01 * (x714 + u3 * x472 + x837 - x838)
-        + u3 * (2.0 * x65 + 2.0 * x471 - 2.0 * x474 - 2.0 * x475 + x476);
-    let x2015 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
-    let x2016 = x1098 - x2 * (2.0 * rr - x94 + x95);
-    let pr390 = x2015 * pr21;
-    let x2017 = pr390 - x2003 * pr86;
-    let x2018 = 2.0 * x629 + u4 * (2.0 * rr - x27 - x122 + x123 - x129 + x138 + x490);
-    let x2019 = x25 + x120 + x121 + x492 - x493 - x650;
-    let x2020 = 2.0 * x646 - 2.0 * x648 - x5 * (2.0 * x387 - 2.0 * x392);
-    let x2021 = x3 * x2018 + x2 * x2020;
-    let x2022 = 2.0 * x134 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x138);
-    let x2023 = x25 + x137 - x496 - x650;
-    let x2024 = 2.0 * u4 + 2.0 * x637;
-    let x2025 = x390 - x2024 * pr14 + u5 * x2009;
-    let x2026 = x3 * x2022 - x2 * x2025;
-    let x2027 = x77 - x151 - x500 - x701 - x1100;
-    let x2028 = x696 - x697 + x709 - x722 - l6 * (x688 - 2.0 * x689 - 2.0 * x721);
-    let x2029 = 2.0 * x145 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x498);
-    let x2030 = x2 * x2028 + x3 * x2029;
-    let x2031 = x1140 - u3 * (x66 - x505 - x506 - x701 + x1102 - x1103);
-    let x2032 = x722 - x779 + x780 - x815 - x816 + x817 - x818 + x819 + x820 - x842
-        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x178) + bfr01 * x821;
-    let x2033 = x767 + x851 - x852 - x854 - x856 - x857
-        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x307 - 2.0 * x502)
+    let x2010 = 2.0 * x22 + x141;
+    let x2011 = 2.0 * (x3 * pr256) + x677 + x680
+        + x4 * (u3 * x136 + x3 * (u5 * d1 + u5 * x136) - d2 * pr18) + u3 * x2010
+        - u4 * (x137 - x2 * x481);
+    let x2012 = x3 * (u4 * pr43 + x698 - x699 + x711 - x724) + x2 * (x697 + u4 * x459)
+        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x455) - l6 * (x148 + x693 - x694 + x1505);
+    let x2013 = x717 + x718 + x719 + x720 + l6 * (x713 + 2.0 * x714)
+        + u3 * (x76 - x460 + 2.0 * x461 - x477);
+    let x2014 = x763 - x764 - x786 - x787 - x788 - x790 + x807
+        + x2 * (x768 + x769 + u4 * x476) - bfr01 * (x696 - u3 * x766 + x789 - x790)
+        - x3 * (x724 - x771 - x781 + x782)
+        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x306 - 2.0 * x466);
+    let x2015 = x720 - x832 + x833 + x834 + x835 - x836 + x837 + x838 + x840 + x842
+        + bfr01 * (x716 + u3 * x475 + x839 - x840)
+        + u3 * (2.0 * x65 + 2.0 * x474 - 2.0 * x477 - 2.0 * x478 + x479);
+    let x2016 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
+    let x2017 = x1100 - x2 * (2.0 * rr - x94 + x95);
+    let pr390 = x2016 * pr21;
+    let x2018 = pr390 - x2004 * pr86;
+    let x2019 = 2.0 * x632 + u4 * (2.0 * rr - x27 - x122 + x123 - x129 + x138 + x493);
+    let x2020 = x25 + x120 + x121 + x495 - x496 - x653;
+    let x2021 = 2.0 * x649 - 2.0 * x651 - x5 * (2.0 * x387 - 2.0 * x392);
+    let x2022 = x3 * x2019 + x2 * x2021;
+    let x2023 = 2.0 * x134 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x138);
+    let x2024 = x25 + x137 - x499 - x653;
+    let x2025 = 2.0 * u4 + 2.0 * x640;
+    let x2026 = x390 - x2025 * pr14 + u5 * x2010;
+    let x2027 = x3 * x2023 - x2 * x2026;
+    let x2028 = x77 - x151 - x503 - x703 - x1102;
+    let x2029 = x698 - x699 + x711 - x724 - l6 * (x690 - 2.0 * x691 - 2.0 * x723);
+    let x2030 = 2.0 * x145 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x501);
+    let x2031 = x2 * x2029 + x3 * x2030;
+    let x2032 = x1142 - u3 * (x66 - x508 - x509 - x703 + x1104 - x1105);
+    let x2033 = x724 - x781 + x782 - x817 - x818 + x819 - x820 + x821 + x822 - x844
+        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x178) + bfr01 * x823;
+    let x2034 = x769 + x853 - x854 - x856 - x858 - x859
+        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x307 - 2.0 * x505)
         - u9 * (x84 + x166);
-    let x2034 = x3 * x2033 + x2 * x2032;
-    let x2035 = 2.0 * (x96 * pr7) + x2001;
-    let pr250 = u5 * x2003;
-    let x2036 = 2.0 * x1161 + pr250;
+    let x2035 = x3 * x2034 + x2 * x2033;
+    let x2036 = 2.0 * (x96 * pr7) + x2002;
+    let pr250 = u5 * x2004;
+    let x2037 = 2.0 * x1162 + pr250;
     let pr292 = x2 * x386;
-    let x2037 = x3 * x2035 + pr292;
-    let x2038 = x27 + x122 - x123 + x129 - x138 - x490;
-    let x2039 = 2.0 * x392 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2040 = 2.0 * x623 - x2038 * pr7 + x4 * x2039;
-    let x2041 = 2.0 * x648 + u3 * (x1167 + x1168 + pr48) - x5 * x2039;
-    let x2042 = u4 * x2006 + x2038 * pr10;
-    let x2043 = x3 * x2040 - x2 * x2042;
-    let x2044 = 2.0 * x27 - 2.0 * x138;
-    let x2045 = 2.0 * x388 - x4 * x389 - x2044 * pr7;
-    let x2046 = x5 * x389 + 2.0 * x390 + 2.0 * x1179;
-    let x2047 = u4 * x1707 + x2044 * pr10;
-    let x2048 = x3 * x2045 - x2 * x2047;
-    let x2049 = 2.0 * x147 - u5 * (x47 - 2.0 * x79 + x80 + x514);
-    let x2050 = 2.0 * x146 + u5 * (x48 + 2.0 * x81 + x82 + x512);
-    let pr188 = x3 * x521;
-    let x2051 = u3 * (x309 - x1193 - pr188) - x5 * x2050 - x4 * x2049;
-    let x2052 = x46 + x78 + x498 + x516 - x517;
-    let x2053 = u4 * (x45 - x75 + x452 - x519 - x520) - x2052 * pr10;
-    let x2054 = x2052 * pr7 + x4 * x2050 - x5 * x2049;
-    let x2055 = x2 * x2053 - x3 * x2054;
-    let x2056 = x790 + x1327 + x1328 + u9 * (x51 - x176);
-    let x2057 = x777 + x789 - x792 - u5 * (x69 + x526 - 2.0 * x527 + x775) + x31 * x2056;
-    let x2058 = x773 + x794 - x796 - x32 * x2056 - u5 * (x70 + x523 + 2.0 * x524 + x771);
-    let pr189 = x3 * x534;
-    let x2059 = x1210 + x4 * x2057 - x5 * x2058 + u3 * (x1208 - x1209 - pr189);
-    let x2060 = x1201 - u3 * (x46 + x68 + x307 + x502 + x529 + x530);
-    let x2061 = x1203 - u4 * (x45 - x64 + x306 - x463 + x532 - x533) - x2 * x2060;
-    let x2062 = x3 * x2060 + x5 * x2057 + x4 * x2058;
-    let x2063 = x2 * x2061 - x3 * x2062;
-    let x2064 = 2.0 * d3 + 2.0 * l3;
-    let pr220 = x2064 * pr6;
-    let x2065 = x6 * (u4 * x2064 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
-    let x2066 = 2.0 * x391 + u3 * (x90 + x14 * x128 + x311) - x2064 * pr313;
-    let x2067 = x7 * (2.0 * x620 + x2064 * pr57) + pr10 * pr220;
-    let x2068 = x3 * x2065 + x2 * x2067;
-    let x2069 = (2.0 * u5 + 2.0 * x182) * pr6 + x6 * x2024;
-    let x2070 = 2.0 * x325 + 2.0 * x426 - 2.0 * x427;
-    let x2071 = 2.0 * u7 + 2.0 * x183 + 2.0 * x185;
-    let pr129 = d3 * x2069;
-    let pr155 = x2071 * pr14;
-    let x2072 = x3 * pr129 + x2 * pr155;
-    let x2073 = 2.0 * x975 + 2.0 * x1256 - (2.0 * x39 + 2.0 * x40) * pr61;
-    let x2074 = 2.0 * x442 + 2.0 * x1260 + 2.0 * x1614;
-    let x2075 = 2.0 * x971 + 2.0 * x1258 + (2.0 * x42 - 2.0 * x43) * pr61
+    let x2038 = x3 * x2036 + pr292;
+    let x2039 = x27 + x122 - x123 + x129 - x138 - x493;
+    let x2040 = 2.0 * x392 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2041 = 2.0 * x626 - x2039 * pr7 + x4 * x2040;
+    let x2042 = 2.0 * x651 + u3 * (x1168 + x1169 + pr48) - x5 * x2040;
+    let x2043 = u4 * x2007 + x2039 * pr10;
+    let x2044 = x3 * x2041 - x2 * x2043;
+    let x2045 = 2.0 * x27 - 2.0 * x138;
+    let x2046 = 2.0 * x388 - x4 * x389 - x2045 * pr7;
+    let x2047 = x5 * x389 + 2.0 * x390 + 2.0 * x1180;
+    let x2048 = u4 * x1708 + x2045 * pr10;
+    let x2049 = x3 * x2046 - x2 * x2048;
+    let x2050 = 2.0 * x147 - u5 * (x47 - 2.0 * x79 + x80 + x517);
+    let x2051 = 2.0 * x146 + u5 * (x48 + 2.0 * x81 + x82 + x515);
+    let pr188 = x3 * x524;
+    let x2052 = u3 * (x309 - x1194 - pr188) - x5 * x2051 - x4 * x2050;
+    let x2053 = x46 + x78 + x501 + x519 - x520;
+    let x2054 = u4 * (x45 - x75 + x455 - x522 - x523) - x2053 * pr10;
+    let x2055 = x2053 * pr7 + x4 * x2051 - x5 * x2050;
+    let x2056 = x2 * x2054 - x3 * x2055;
+    let x2057 = x792 + x1328 + x1329 + u9 * (x51 - x176);
+    let x2058 = x779 + x791 - x794 - u5 * (x69 + x529 - 2.0 * x530 + x777) + x31 * x2057;
+    let x2059 = x775 + x796 - x798 - x32 * x2057 - u5 * (x70 + x526 + 2.0 * x527 + x773);
+    let pr189 = x3 * x537;
+    let x2060 = x1211 + x4 * x2058 - x5 * x2059 + u3 * (x1209 - x1210 - pr189);
+    let x2061 = x1202 - u3 * (x46 + x68 + x307 + x505 + x532 + x533);
+    let x2062 = x1204 - u4 * (x45 - x64 + x306 - x466 + x535 - x536) - x2 * x2061;
+    let x2063 = x3 * x2061 + x5 * x2058 + x4 * x2059;
+    let x2064 = x2 * x2062 - x3 * x2063;
+    let x2065 = 2.0 * d3 + 2.0 * l3;
+    let pr220 = x2065 * pr6;
+    let x2066 = x6 * (u4 * x2065 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
+    let x2067 = 2.0 * x391 + u3 * (x90 + x14 * x128 + x311) - x2065 * pr313;
+    let x2068 = x7 * (2.0 * x623 + x2065 * pr57) + pr10 * pr220;
+    let x2069 = x3 * x2066 + x2 * x2068;
+    let x2070 = (2.0 * u5 + 2.0 * x182) * pr6 + x6 * x2025;
+    let x2071 = 2.0 * x325 + 2.0 * x426 - 2.0 * x427;
+    let x2072 = 2.0 * u7 + 2.0 * x183 + 2.0 * x185;
+    let pr129 = d3 * x2070;
+    let pr155 = x2072 * pr14;
+    let x2073 = x3 * pr129 + x2 * pr155;
+    let x2074 = 2.0 * x977 + 2.0 * x1257 - (2.0 * x39 + 2.0 * x40) * pr61;
+    let x2075 = 2.0 * x442 + 2.0 * x1261 + 2.0 * x1615;
+    let x2076 = 2.0 * x973 + 2.0 * x1259 + (2.0 * x42 - 2.0 * x43) * pr61
         + 2.0 * (pr2 * pr7);
-    let pr203 = l6 * x2074;
-    let pr204 = l6 * x2075;
-    let x2076 = x2 * pr203 + x3 * pr204;
-    let x2077 = x317 + x1277 - x31 * x177;
-    let x2078 = x318 + x795 - x32 * x177;
-    let x2079 = 2.0 * x394 - x803;
+    let pr203 = l6 * x2075;
+    let pr204 = l6 * x2076;
+    let x2077 = x2 * pr203 + x3 * pr204;
+    let x2078 = x317 + x1278 - x31 * x177;
+    let x2079 = x318 + x797 - x32 * x177;
+    let x2080 = 2.0 * x394 - x805;
     let pr143 = u10 * pr24;
-    let x2080 = 2.0 * x153 + 2.0 * (x35 * pr143) - x36 * x2079;
-    let x2081 = 2.0 * (x36 * pr143) + x782 + u9 * (2.0 * d5 + 2.0 * x72 + 2.0 * x73)
-        + x35 * x2079;
-    let x2082 = x1315 + u3 * (x161 + x1311 + x1313 + x1963 + x1964) - x2077 * pr12
-        - x2078 * pr11 + x2080 * pr2 + x2081 * pr4;
-    let x2083 = x159 - x368 + x542 - x543 + x1270;
-    let x2084 = u4 * (x173 + x380 - x545 + x546 - x1273) - x2083 * pr10 + x34 * x2081
-        - x33 * x2080;
-    let x2085 = u4 * (x84 + x165 + x166 + x169 + x170) - x2083 * pr7 - x2077 * pr11
-        + x2078 * pr12 + x2080 * pr5 + x2081 * pr9;
-    let x2086 = x2 * x2084 + x3 * x2085;
-    let x2087 = x31 * pr215 + 2.0 * x1277;
-    let x2088 = x32 * pr215 + 2.0 * x795;
-    let x2089 = 2.0 * x72 + 2.0 * x73 + pr44;
-    let x2090 = 2.0 * (x105 * pr143) - 2.0 * x1316
-        - u3 * (2.0 * x161 + x162 + x1311 + x1987) + x2087 * pr12 + x2088 * pr11
-        - x2089 * pr93 + x56 * x2079;
-    let x2091 = x158 - 2.0 * x159 + x551 - x1270;
-    let x2092 = 2.0 * x315 + 2.0 * (u10 * pr206) - x2089 * pr36 - x2091 * pr10
-        - x52 * x2079 + u4 * (x172 - 2.0 * x173 - x553 + x1273);
-    let x2093 = 2.0 * (x106 * pr143) + 2.0 * x1299
-        + u4 * (x168 + 2.0 * x169 + 2.0 * x170) - x2087 * pr11 + x2088 * pr12
-        + x2089 * pr95 + x2091 * pr7 + x59 * x2079;
-    let x2094 = x3 * x2093 - x2 * x2092;
-    let x2095 = l7 - pr1;
-    let x2096 = l7 * x558 - x558 * pr1;
-    let pr80 = x37 * x2095;
+    let x2081 = 2.0 * x153 + 2.0 * (x35 * pr143) - x36 * x2080;
+    let x2082 = 2.0 * (x36 * pr143) + x784 + u9 * (2.0 * d5 + 2.0 * x72 + 2.0 * x73)
+        + x35 * x2080;
+    let x2083 = x1316 + u3 * (x161 + x1312 + x1314 + x1964 + x1965) - x2078 * pr12
+        - x2079 * pr11 + x2081 * pr2 + x2082 * pr4;
+    let x2084 = x159 - x368 + x545 - x546 + x1271;
+    let x2085 = u4 * (x173 + x380 - x548 + x549 - x1274) - x2084 * pr10 + x34 * x2082
+        - x33 * x2081;
+    let x2086 = u4 * (x84 + x165 + x166 + x169 + x170) - x2084 * pr7 - x2078 * pr11
+        + x2079 * pr12 + x2081 * pr5 + x2082 * pr9;
+    let x2087 = x2 * x2085 + x3 * x2086;
+    let x2088 = x31 * pr215 + 2.0 * x1278;
+    let x2089 = x32 * pr215 + 2.0 * x797;
+    let x2090 = 2.0 * x72 + 2.0 * x73 + pr44;
+    let x2091 = 2.0 * (x105 * pr143) - 2.0 * x1317
+        - u3 * (2.0 * x161 + x162 + x1312 + x1988) + x2088 * pr12 + x2089 * pr11
+        - x2090 * pr93 + x56 * x2080;
+    let x2092 = x158 - 2.0 * x159 + x554 - x1271;
+    let x2093 = 2.0 * x315 + 2.0 * (u10 * pr206) - x2090 * pr36 - x2092 * pr10
+        - x52 * x2080 + u4 * (x172 - 2.0 * x173 - x556 + x1274);
+    let x2094 = 2.0 * (x106 * pr143) + 2.0 * x1300
+        + u4 * (x168 + 2.0 * x169 + 2.0 * x170) - x2088 * pr11 + x2089 * pr12
+        + x2090 * pr95 + x2092 * pr7 + x59 * x2080;
+    let x2095 = x3 * x2094 - x2 * x2093;
+    let x2096 = l7 - pr1;
+    let x2097 = l7 * x561 - x561 * pr1;
+    let pr80 = x37 * x2096;
     let pr329 = u10 * x56;
-    let pr382 = x557 * x2095;
+    let pr382 = x560 * x2096;
     let pr217 = x36 * pr80;
     let pr216 = x35 * pr80;
-    let x2097 = 2.0 * x1385 + x2096 * pr11 + pr80 * pr329 - pr12 * pr382 + pr92 * pr217
-        - pr93 * pr216 + x2095 * pr160;
-    let pr383 = x559 * x2095;
-    let x2098 = 2.0 * x1390 - u4 * (pr64 - x563 * pr1) - pr36 * pr216 - pr42 * pr217
-        - x2095 * pr331 - pr10 * pr383;
-    let x2099 = 2.0 * x1387 + x2095 * pr242 + x2096 * pr12 - pr94 * pr217 + pr95 * pr216
+    let x2098 = 2.0 * x1386 + x2097 * pr11 + pr80 * pr329 - pr12 * pr382 + pr92 * pr217
+        - pr93 * pr216 + x2096 * pr160;
+    let pr383 = x562 * x2096;
+    let x2099 = 2.0 * x1391 - u4 * (pr64 - x566 * pr1) - pr36 * pr216 - pr42 * pr217
+        - x2096 * pr331 - pr10 * pr383;
+    let x2100 = 2.0 * x1388 + x2096 * pr242 + x2097 * pr12 - pr94 * pr217 + pr95 * pr216
         + u10 * x59 * pr80 + pr7 * pr383 + pr11 * pr382;
-    let x2100 = x3 * x2099 - x2 * x2098;
-    let x2101 = x395 - x4 * x869;
-    let x2102 = x396 + x5 * x869;
-    let x2103 = x3 * x187;
-    let x2104 = ic11 * x2101;
-    let x2105 = ic31 * x2102;
-    let x2106 = x373 * pr184;
-    let x2107 = ic22 * (x188 * pr28 + x2103);
-    let x2108 = x371 * pr291;
-    let x2109 = x373 * pr290;
-    let x2110 = x3 * x186;
-    let x2111 = x213 * pr28;
-    let x2112 = id11 * (x395 + x2103 - x4 * x883 + x2111);
-    let x2113 = id22 * (x2103 + x2111);
-    let x2114 = x213 * pr41;
-    let x2115 = x20 + x401 - x402;
-    let x2116 = (x3 - x399 - x400) * pr57;
+    let x2101 = x3 * x2100 - x2 * x2099;
+    let x2102 = x395 - x4 * x871;
+    let x2103 = x396 + x5 * x871;
+    let x2104 = x3 * x187;
+    let x2105 = ic11 * x2102;
+    let x2106 = ic31 * x2103;
+    let x2107 = x373 * pr184;
+    let x2108 = ic22 * (x188 * pr28 + x2104);
+    let x2109 = x371 * pr291;
+    let x2110 = x373 * pr290;
+    let x2111 = x3 * x186;
+    let x2112 = x213 * pr28;
+    let x2113 = id11 * (x395 + x2104 - x4 * x885 + x2112);
+    let x2114 = id22 * (x2104 + x2112);
+    let x2115 = x213 * pr41;
+    let x2116 = x20 + x401 - x402;
+    let x2117 = (x3 - x399 - x400) * pr57;
     let pr59 = x14 * x15;
     let pr142 = x10 * x11;
-    let x2117 = u3 * (pr59 - x2 * pr108 + pr142);
-    let x2118 = u7 * x3;
-    let x2119 = x2116 + x2118 - x4 * (x225 + x226 - x227 + x2117);
-    let x2120 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x403) + u7 * pr41;
-    let x2121 = x7 * x2120;
-    let pr221 = x2115 * pr37;
-    let x2122 = x10 * pr221;
-    let x2123 = x398 - x895 - x6 * x2119 - x2121 - x2122;
-    let x2124 = pr221;
-    let x2125 = u4 * (x399 + x400);
-    let x2126 = x404 + x4 * (x3 * (u4 + x224 + x889 + x2124) - x2125)
-        + x5 * (x225 + x226 - x227 + x871 + x2117);
-    let x2127 = x15 * x223;
-    let x2128 = ie31 * x2126;
-    let x2129 = ie11 * x2123;
-    let x2130 = ie22 * (x2127 + x222 * pr28);
-    let x2131 = x6 * x2120;
-    let x2132 = x14 * pr221;
-    let x2133 = ie22 * (x407 + x910 + x2131 + x2132 - x7 * x2119);
-    let x2134 = x15 * x221;
-    let x2135 = ie22 * (x11 * x222 + x2134);
-    let x2136 = ie33 * x2126;
-    let x2137 = ie31 * x2123;
-    let x2138 = x2116 + x2118 - x4 * (x225 - x227 + x268 + x2117);
-    let x2139 = x267 * pr28;
-    let x2140 = if11 * (x398 - x921 - x2121 - x2122 - x2127 - x6 * x2138 - x2139);
-    let x2141 = if22 * (x2127 + x2139);
-    let x2142 = x407 + x926 + x2131 + x2132 - x7 * x2138;
-    let x2143 = x11 * x267;
-    let x2144 = if11
-        * (x404 + x2134 + x5 * (x225 - x227 + x268 + x871 + x2117)
-            - x4 * (x2125 - x3 * (u4 + x224 + x916 + x2124)) + x2143);
-    let x2145 = if22 * (x2134 + x2143);
-    let x2146 = x2 * pr138 - x541 * x582 - x455 * x580;
-    let x2147 = x41 * pr35 + x580 * pr4 - x582 * pr2;
-    let x2148 = x33 * x582;
-    let x2149 = x34 * x580;
-    let x2150 = x1794 - x1795;
-    let x2151 = x32 * pr35 + x31 * x2150;
-    let x2152 = x31 * pr35 - x32 * x2150;
-    let x2153 = x2 - x2 * x44.powi(2i32) - x582 * pr5 + x580 * pr9;
-    let x2154 = x3 - x2148 - x2149;
-    let x2155 = x3 * u9 + u5 * (x32 * x2151 + x31 * x2152);
-    let x2156 = x934 - x953 - x954 + pr327 - u3 * (x2146 * pr4 + x455 * x2147)
-        - x33 * x2155 - u4 * (x34 * x2153 + x2154 * pr9);
-    let x2157 = x962 - x963 + x3 * (x346 + x960 + u3 * x44 * x2147)
-        - (x2148 + x2149) * pr125 - u3 * x41 * x2146 - u5 * (x31 * x2151 - x32 * x2152);
-    let x2158 = ih22 * (x582 * x939 + x580 * x938);
-    let x2159 = ih31 * x2156;
-    let x2160 = ih11 * x2157;
-    let x2161 = x582 * x968;
-    let x2162 = x583 * x938;
-    let x2163 = x2158 + x2159 - x2160 + x2161 + x2162;
-    let x2164 = ih22
-        * (x973 + x977 - x978 + u4 * (x33 * x2153 - x2154 * pr5)
-            + u3 * (x541 * x2147 - x2146 * pr2) + u9 * x580 - x34 * x2155) - x968 * pr35
-        - x283 * x583 - x580 * x982 - x581 * x939;
-    let x2165 = ih22 * (x283 * x582 + x938 * pr35) + ih33 * x2156 - ih31 * x2157
-        - x582 * x982 - x581 * x938;
-    let x2166 = x56 * x63 + x462 * x584 - x559 * x586;
-    let x2167 = x62 * x63 - x470 * x584 + x565 * x586;
-    let x2168 = x52 * x63 - x584 * pr3 - x586 * pr0;
-    let x2169 = x467 * x584;
-    let x2170 = x563 * x586;
-    let x2171 = x63 * pr31 + x461 * x584 - x557 * x586;
-    let x2172 = x63 * pr32 - x460 * x584 + x558 * x586;
-    let x2173 = x1848 + x1849;
-    let x2174 = x36 * x63 - x35 * x2173;
-    let x2175 = x35 * x63 + x36 * x2173;
-    let x2176 = x2 - x414 - x2169 - x2170;
-    let x2177 = u10 * x63 + u9 * (x35 * x2175 + x36 * x2174);
-    let x2178 = x993 - x994 + x1025 + x1026 + u3 * (x470 * x2166 + x462 * x2167)
-        + u5 * (x460 * x2171 + x461 * x2172) - u11 * x586 - x38 * x2177
-        - u4 * (x469 - x2176 * pr3 + x467 * x2168);
-    let x2179 = x1032 + x1033 + x1035 - x1036 - u9 * (x36 * x2175 - x35 * x2174)
-        - u10 * x2173 + u5 * (x2171 * pr32 - x2172 * pr31)
-        + u3 * (x62 * x2166 - x56 * x2167)
-        + u4 * (x60 + x61 - x52 * (x414 + x2169 + x2170) + x59 * x2168);
-    let x2180 = ij11 * x2178 + x586 * x1045 + x587 * x1000 - ij31 * x2179
-        - ij22 * (x294 * x586 + x63 * x1000);
-    let x2181 = x63 * x1078 + x294 * x585 - x584 * x1045 - x587 * x1002
+    let x2118 = u3 * (pr59 - x2 * pr108 + pr142);
+    let x2119 = u7 * x3;
+    let x2120 = x2117 + x2119 - x4 * (x225 + x226 - x227 + x2118);
+    let x2121 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x403) + u7 * pr41;
+    let x2122 = x7 * x2121;
+    let pr221 = x2116 * pr37;
+    let x2123 = x10 * pr221;
+    let x2124 = x398 - x897 - x6 * x2120 - x2122 - x2123;
+    let x2125 = pr221;
+    let x2126 = u4 * (x399 + x400);
+    let x2127 = x404 + x4 * (x3 * (u4 + x224 + x891 + x2125) - x2126)
+        + x5 * (x225 + x226 - x227 + x873 + x2118);
+    let x2128 = x15 * x223;
+    let x2129 = ie31 * x2127;
+    let x2130 = ie11 * x2124;
+    let x2131 = ie22 * (x2128 + x222 * pr28);
+    let x2132 = x6 * x2121;
+    let x2133 = x14 * pr221;
+    let x2134 = ie22 * (x407 + x912 + x2132 + x2133 - x7 * x2120);
+    let x2135 = x15 * x221;
+    let x2136 = ie22 * (x11 * x222 + x2135);
+    let x2137 = ie33 * x2127;
+    let x2138 = ie31 * x2124;
+    let x2139 = x2117 + x2119 - x4 * (x225 - x227 + x268 + x2118);
+    let x2140 = x267 * pr28;
+    let x2141 = if11 * (x398 - x923 - x2122 - x2123 - x2128 - x6 * x2139 - x2140);
+    let x2142 = if22 * (x2128 + x2140);
+    let x2143 = x407 + x928 + x2132 + x2133 - x7 * x2139;
+    let x2144 = x11 * x267;
+    let x2145 = if11
+        * (x404 + x2135 + x5 * (x225 - x227 + x268 + x873 + x2118)
+            - x4 * (x2126 - x3 * (u4 + x224 + x918 + x2125)) + x2144);
+    let x2146 = if22 * (x2135 + x2144);
+    let x2147 = x2 * pr138 - x544 * x585 - x458 * x583;
+    let x2148 = x41 * pr35 + x583 * pr4 - x585 * pr2;
+    let x2149 = x33 * x585;
+    let x2150 = x34 * x583;
+    let x2151 = x1795 - x1796;
+    let x2152 = x32 * pr35 + x31 * x2151;
+    let x2153 = x31 * pr35 - x32 * x2151;
+    let x2154 = x2 - x2 * x44.powi(2i32) - x585 * pr5 + x583 * pr9;
+    let x2155 = x3 - x2149 - x2150;
+    let x2156 = x3 * u9 + u5 * (x32 * x2152 + x31 * x2153);
+    let x2157 = x936 - x955 - x956 + pr327 - u3 * (x2147 * pr4 + x458 * x2148)
+        - x33 * x2156 - u4 * (x34 * x2154 + x2155 * pr9);
+    let x2158 = x964 - x965 + x3 * (x346 + x962 + u3 * x44 * x2148)
+        - (x2149 + x2150) * pr125 - u3 * x41 * x2147 - u5 * (x31 * x2152 - x32 * x2153);
+    let x2159 = ih22 * (x585 * x941 + x583 * x940);
+    let x2160 = ih31 * x2157;
+    let x2161 = ih11 * x2158;
+    let x2162 = x585 * x970;
+    let x2163 = x586 * x940;
+    let x2164 = x2159 + x2160 - x2161 + x2162 + x2163;
+    let x2165 = ih22
+        * (x975 + x979 - x980 + u4 * (x33 * x2154 - x2155 * pr5)
+            + u3 * (x544 * x2148 - x2147 * pr2) + u9 * x583 - x34 * x2156) - x970 * pr35
+        - x283 * x586 - x583 * x984 - x584 * x941;
+    let x2166 = ih22 * (x283 * x585 + x940 * pr35) + ih33 * x2157 - ih31 * x2158
+        - x585 * x984 - x584 * x940;
+    let x2167 = x56 * x63 + x465 * x587 - x562 * x589;
+    let x2168 = x62 * x63 - x473 * x587 + x568 * x589;
+    let x2169 = x52 * x63 - x587 * pr3 - x589 * pr0;
+    let x2170 = x470 * x587;
+    let x2171 = x566 * x589;
+    let x2172 = x63 * pr31 + x464 * x587 - x560 * x589;
+    let x2173 = x63 * pr32 - x463 * x587 + x561 * x589;
+    let x2174 = x1849 + x1850;
+    let x2175 = x36 * x63 - x35 * x2174;
+    let x2176 = x35 * x63 + x36 * x2174;
+    let x2177 = x2 - x414 - x2170 - x2171;
+    let x2178 = u10 * x63 + u9 * (x35 * x2176 + x36 * x2175);
+    let x2179 = x995 - x996 + x1027 + x1028 + u3 * (x473 * x2167 + x465 * x2168)
+        + u5 * (x463 * x2172 + x464 * x2173) - u11 * x589 - x38 * x2178
+        - u4 * (x472 - x2177 * pr3 + x470 * x2169);
+    let x2180 = x1034 + x1035 + x1037 - x1038 - u9 * (x36 * x2176 - x35 * x2175)
+        - u10 * x2174 + u5 * (x2172 * pr32 - x2173 * pr31)
+        + u3 * (x62 * x2167 - x56 * x2168)
+        + u4 * (x60 + x61 - x52 * (x414 + x2170 + x2171) + x59 * x2169);
+    let x2181 = ij11 * x2179 + x589 * x1047 + x590 * x1002 - ij31 * x2180
+        - ij22 * (x294 * x589 + x63 * x1002);
+    let x2182 = x63 * x1080 + x294 * x588 - x587 * x1047 - x590 * x1004
         - ij22
-            * (x1065 - x1066 + x1070 + x1071 - u11 * x584
-                + u5 * (x558 * x2171 + x557 * x2172) + u3 * (x559 * x2167 + x565 * x2166)
-                + x37 * x2177 + u4 * (x564 - x2176 * pr0 + x563 * x2168));
-    let x2182 = ij22 * (x584 * x1000 + x586 * x1002);
-    let x2183 = ij31 * x2178;
-    let x2184 = x586 * x1078;
-    let x2185 = x585 * x1000;
-    let x2186 = ij33 * x2179;
-    let x2187 = x2182 + x2183 - x2184 - x2185 - x2186;
-    let x2188 = x3 * x200 + x412 + x413 - ic31 * x2101 + ic33 * x2102 + x371 * pr184
-        + ic22 * (x188 * pr41 + x2110) + id11 * (x396 - x2110 + x5 * x883 - x2114)
-        + id22 * (x2110 + x2114) - x2135 + x2136 + x2137 + x2144 - x2145;
-    let x2189 = u5 - x182;
-    let x2190 = x2189 * pr265;
-    let x2191 = x2189 * pr267;
-    let x2192 = u5 + u6 - x182;
-    let x2193 = id11 * (x5 * x213 - x5 * x2192);
-    let pr306 = x4.powi(2i32) * x1458;
-    let x2194 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr306);
-    let x2195 = x234 * pr54 - x2194 + x7 * x892;
-    let x2196 = u3 * (2.0 * pr26 - x5 * pr304);
-    let x2197 = x4 * x234 - x2196;
-    let x2198 = x223 * pr6;
-    let x2199 = ie11 * x2195;
-    let x2200 = ie31 * x2197;
-    let x2201 = ie22 * (x5 * x222 - x2198);
-    let x2202 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr306);
-    let x2203 = ie22 * (x234 * pr109 + x2202 - x6 * x892);
-    let x2204 = ie31 * x2195;
-    let x2205 = ie33 * x2197;
-    let x2206 = x5 * x267;
-    let x2207 = if22 * (x2198 - x2206);
-    let x2208 = if11 * (x272 * pr54 - x2194 + x2198 + x7 * x919 - x2206);
-    let x2209 = x272 * pr109 + x2202 - x6 * x919;
-    let x2210 = if11 * (x4 * x272 - x2196);
-    let x2211 = x41.powi(2i32) + x44.powi(2i32);
+            * (x1067 - x1068 + x1072 + x1073 - u11 * x587
+                + u5 * (x561 * x2172 + x560 * x2173) + u3 * (x562 * x2168 + x568 * x2167)
+                + x37 * x2178 + u4 * (x567 - x2177 * pr0 + x566 * x2169));
+    let x2183 = ij22 * (x587 * x1002 + x589 * x1004);
+    let x2184 = ij31 * x2179;
+    let x2185 = x589 * x1080;
+    let x2186 = x588 * x1002;
+    let x2187 = ij33 * x2180;
+    let x2188 = x2183 + x2184 - x2185 - x2186 - x2187;
+    let x2189 = x3 * x200 + x412 + x413 - ic31 * x2102 + ic33 * x2103 + x371 * pr184
+        + ic22 * (x188 * pr41 + x2111) + id11 * (x396 - x2111 + x5 * x885 - x2115)
+        + id22 * (x2111 + x2115) - x2136 + x2137 + x2138 + x2145 - x2146;
+    let x2190 = u5 - x182;
+    let x2191 = x2190 * pr265;
+    let x2192 = x2190 * pr267;
+    let x2193 = u5 + u6 - x182;
+    let x2194 = id11 * (x5 * x213 - x5 * x2193);
+    let pr306 = x4.powi(2i32) * x1459;
+    let x2195 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr306);
+    let x2196 = x234 * pr54 - x2195 + x7 * x894;
+    let x2197 = u3 * (2.0 * pr26 - x5 * pr304);
+    let x2198 = x4 * x234 - x2197;
+    let x2199 = x223 * pr6;
+    let x2200 = ie11 * x2196;
+    let x2201 = ie31 * x2198;
+    let x2202 = ie22 * (x5 * x222 - x2199);
+    let x2203 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr306);
+    let x2204 = ie22 * (x234 * pr109 + x2203 - x6 * x894);
+    let x2205 = ie31 * x2196;
+    let x2206 = ie33 * x2198;
+    let x2207 = x5 * x267;
+    let x2208 = if22 * (x2199 - x2207);
+    let x2209 = if11 * (x272 * pr54 - x2195 + x2199 + x7 * x921 - x2207);
+    let x2210 = x272 * pr109 + x2203 - x6 * x921;
+    let x2211 = if11 * (x4 * x272 - x2197);
     let x2212 = x4 - x31 * x41 - x32 * x44;
     let x2213 = x5 - x32 * x41 + x31 * x44;
     let x2214 = x31 * x2212 + x32 * x2213;
-    let x2215 = x285 + x944 - x945 + u9 * x44;
-    let x2216 = x712 - x955 - x2214 * pr101 - x34 * x2215
-        + u3 * (x50 + x454 + x1496 * pr4 + x455 * x2211);
-    let x2217 = x964 - u5 * (x31 * x2213 - x32 * x2212)
-        - u3 * (x3 * (x42 - x43 + x44 * x2211) - x41 * x1496);
-    let x2218 = x593 * x938;
+    let x2215 = x285 + x946 - x947 + u9 * x44;
+    let x2216 = x714 - x957 - x2214 * pr101 - x34 * x2215
+        + u3 * (x50 + x457 + x1497 * pr4 + x454 * x458);
+    let x2217 = x966 - u5 * (x31 * x2213 - x32 * x2212)
+        - u3 * (x3 * (x42 - x43 + x44 * x454) - x41 * x1497);
+    let x2218 = x596 * x940;
     let x2219 = ih31 * x2216;
     let x2220 = ih11 * x2217;
-    let x2221 = x968 * pr2;
-    let x2222 = ih22 * (x939 * pr2 - x938 * pr4);
+    let x2221 = x970 * pr2;
+    let x2222 = ih22 * (x941 * pr2 - x940 * pr4);
     let x2223 = x2218 - x2219 + x2220 - x2221 - x2222;
     let x2224 = ih22
-        * (x975 + x979 + x2214 * pr61 + u3 * (x49 - x540 + x541 * x2211 - x1496 * pr2)
-            - x33 * x2215) - x41 * x968 - x283 * x593 - x982 * pr4 - x591 * x939;
-    let x2225 = ih22 * (x41 * x938 - x283 * pr2) - x591 * x938 - ih33 * x2216
-        + ih31 * x2217 + x982 * pr2;
-    let x2226 = x462.powi(2i32);
-    let x2227 = x433 + x602 + x2226;
-    let x2228 = x52 * x56 - x462 * pr3 + x559 * pr0;
-    let x2229 = x56 * x59 + x462 * x467 - x559 * x563;
-    let x2230 = x56 * pr31 + x461 * x462 + x557 * x559;
-    let x2231 = x460 * x462;
-    let x2232 = x558 * x559;
+        * (x977 + x981 + x2214 * pr61 + u3 * (x49 - x543 + x454 * x544 - x1497 * pr2)
+            - x33 * x2215) - x41 * x970 - x283 * x596 - x984 * pr4 - x594 * x941;
+    let x2225 = ih22 * (x41 * x940 - x283 * pr2) - x594 * x940 - ih33 * x2216
+        + ih31 * x2217 + x984 * pr2;
+    let x2226 = x465.powi(2i32);
+    let x2227 = x433 + x605 + x2226;
+    let x2228 = x52 * x56 - x465 * pr3 + x562 * pr0;
+    let x2229 = x56 * x59 + x465 * x470 - x562 * x566;
+    let x2230 = x56 * pr31 + x464 * x465 + x560 * x562;
+    let x2231 = x463 * x465;
+    let x2232 = x561 * x562;
     let x2233 = x434 - x2231 - x2232;
-    let x2234 = x1917 - x1918;
+    let x2234 = x1918 - x1919;
     let x2235 = x36 * x56 - x35 * x2234;
     let x2236 = x35 * x56 + x36 * x2234;
     let x2237 = u9 * (x35 * x2236 + x36 * x2235) + pr329;
-    let x2238 = x822 + x823 + x1027 + x1028 + x38 * x2237
-        + u4 * (x2229 * pr3 + x467 * x2228) - u11 * x559
-        - u3 * (x468 - x469 + x470 * x2227 + x462 * x1518)
-        - u5 * (x465 - x466 + x460 * x2230 + x461 * x2233);
-    let x2239 = x827 - x828 - x1037 + x1038
+    let x2238 = x824 + x825 + x1029 + x1030 + x38 * x2237
+        + u4 * (x2229 * pr3 + x470 * x2228) - u11 * x562
+        - u3 * (x471 - x472 + x473 * x2227 + x465 * x1519)
+        - u5 * (x468 - x469 + x463 * x2230 + x464 * x2233);
+    let x2239 = x829 - x830 - x1039 + x1040
         - u5 * (x31 * (x4 * x55 + x55 * x2233) + x32 * (x5 * x55 - x55 * x2230))
         - u4 * (x52 * x2229 - x59 * x2228) - u9 * (x36 * x2236 - x35 * x2235)
-        - u10 * x2234 + u3 * (x60 + x61 + x62 * x2227 - x56 * x1518);
-    let x2240 = ij22 * (x56 * x1000 - x294 * x559) + ij11 * x2238 - x596 * x1000
-        + ij31 * x2239 + x559 * x1045;
-    let x2241 = x56 * x1078 + x294 * x595 - x462 * x1045 - x596 * x1002
+        - u10 * x2234 + u3 * (x60 + x61 + x62 * x2227 - x56 * x1519);
+    let x2240 = ij22 * (x56 * x1002 - x294 * x562) + ij11 * x2238 - x599 * x1002
+        + ij31 * x2239 + x562 * x1047;
+    let x2241 = x56 * x1080 + x294 * x598 - x465 * x1047 - x599 * x1004
         - ij22
-            * (x1068 + x1069 + x1072 + x1073
-                - u5 * (x561 - x558 * x2230 - x557 * (x4 + x434 - x2231 - x2232))
-                - u11 * x462 + u4 * (x2229 * pr0 + x563 * x2228) + x37 * x2237
-                + u3 * (x559 * x1518 + x565 * (1.0 + x433 + x602 + x2226)));
+            * (x1070 + x1071 + x1074 + x1075
+                - u5 * (x564 - x561 * x2230 - x560 * (x4 + x434 - x2231 - x2232))
+                - u11 * x465 + u4 * (x2229 * pr0 + x566 * x2228) + x37 * x2237
+                + u3 * (x562 * x1519 + x568 * (1.0 + x433 + x605 + x2226)));
     let x2242 = ij31 * x2238;
-    let x2243 = x595 * x1000;
+    let x2243 = x598 * x1002;
     let x2244 = ij33 * x2239;
-    let x2245 = x559 * x1078;
-    let x2246 = ij22 * (x462 * x1000 - x559 * x1002);
+    let x2245 = x562 * x1080;
+    let x2246 = ij22 * (x465 * x1002 - x562 * x1004);
     let x2247 = x2242 + x2243 + x2244 - x2245 - x2246;
-    let x2248 = x188 * x209 - x4 * pr131 - x4 * pr132 + x432 + x2189 * pr268
-        - x2189 * pr266 + id11 * (x4 * x213 - x4 * x2192)
-        - x4 * (x7 * x243 - ie22 * (x232 - x233)) + x2204 - x2205
-        + x4 * (if22 * x363 - if11 * x363) - x2210;
+    let x2248 = x188 * x209 - x4 * pr131 - x4 * pr132 + x432 + x2190 * pr268
+        - x2190 * pr266 + id11 * (x4 * x213 - x4 * x2193)
+        - x4 * (x7 * x243 - ie22 * (x232 - x233)) + x2205 - x2206
+        + x4 * (if22 * x363 - if11 * x363) - x2211;
     let x2249 = pr7 * pr128;
     let x2250 = x2 + x437 + x438;
     let x2251 = u7 + x183 - x185 - x2250 * pr37;
@@ -7420,46 +7421,46 @@ pub fn dynamics_jacobian(
     let x2258 = ie31 * pr196;
     let x2259 = ie33 * (2.0 * x184 - x236 + x237 - x2252);
     let x2260 = if11 * (x6 * x223 + pr196);
-    let x2261 = x2 + x1498 + x1499;
-    let x2262 = x956 + x957;
-    let x2263 = 2.0 * x1616 - x33 * x2262 + u3 * x2261 * pr4;
-    let x2264 = u3 * (pr289 + x41 * x1500);
-    let x2265 = x33 * x968;
+    let x2261 = x2 + x1499 + x1500;
+    let x2262 = x958 + x959;
+    let x2263 = 2.0 * x1617 - x33 * x2262 + u3 * x2261 * pr4;
+    let x2264 = u3 * (pr289 + x41 * x1501);
+    let x2265 = x33 * x970;
     let x2266 = ih33 * pr362;
     let x2267 = ih31 * x2263;
-    let x2268 = ih11 * (2.0 * x346 + x965 - x966 - x2264);
-    let x2269 = ih22 * (x948 + x949);
+    let x2268 = ih11 * (2.0 * x346 + x967 - x968 - x2264);
+    let x2269 = ih22 * (x950 + x951);
     let x2270 = x2265 - x2266 + x2267 + x2268 + x2269;
-    let x2271 = x34 * (x287 - 2.0 * x981 - pr353)
-        - ih22 * (2.0 * x1260 - x34 * x2262 + x2261 * pr120);
-    let x2272 = x33 * x1725 - ih33 * x2263
-        - ih31 * (2.0 * x346 + x948 + x965 - x966 - x2264);
+    let x2271 = x34 * (x287 - 2.0 * x983 - pr353)
+        - ih22 * (2.0 * x1261 - x34 * x2262 + x2261 * pr120);
+    let x2272 = x33 * x1726 - ih33 * x2263
+        - ih31 * (2.0 * x346 + x950 + x967 - x968 - x2264);
     let x2273 = x52.powi(2i32) + x55.powi(2i32);
-    let x2274 = x52 * x59 - x467 * pr3 - x563 * pr0;
-    let x2275 = x52 * pr31 - x461 * pr3 + x557 * pr0;
-    let x2276 = x52 * pr32 + x460 * pr3 - x558 * pr0;
+    let x2274 = x52 * x59 - x470 * pr3 - x566 * pr0;
+    let x2275 = x52 * pr31 - x464 * pr3 + x560 * pr0;
+    let x2276 = x52 * pr32 + x463 * pr3 - x561 * pr0;
     let x2277 = x34 - x35 * x52 + x36 * x55;
     let x2278 = x33 - x36 * x52 - x35 * x55;
     let x2279 = x35 * x2277 + x36 * x2278;
-    let x2280 = x1029 + x1030 + u4 * (x465 - x466 + x467 * x2273 + x2274 * pr3)
-        - u5 * (x461 * x2276 + x460 * x2275)
-        - u3 * (x2 * x462 + x462 * x1522 + x470 * x2228) - x2279 * pr326;
-    let x2281 = x1039 - x1040 + u9 * (x35 * x2278 - x36 * x2277)
-        + u3 * (x2 * x56 + x56 * x1522 - x62 * x2228)
+    let x2280 = x1031 + x1032 + u4 * (x468 - x469 + x470 * x2273 + x2274 * pr3)
+        - u5 * (x464 * x2276 + x463 * x2275)
+        - u3 * (x2 * x465 + x465 * x1523 + x473 * x2228) - x2279 * pr326;
+    let x2281 = x1041 - x1042 + u9 * (x35 * x2278 - x36 * x2277)
+        + u3 * (x2 * x56 + x56 * x1523 - x62 * x2228)
         + u5 * (x2276 * pr31 - x2275 * pr32)
         - u4 * (x57 + x58 + x59 * x2273 - x52 * x2274);
-    let x2282 = ij11 * x2280 - ij31 * x2281 + x1045 * pr0 - x600 * x1000
-        - ij22 * (x294 * pr0 - x52 * x1000);
+    let x2282 = ij11 * x2280 - ij31 * x2281 + x1047 * pr0 - x603 * x1002
+        - ij22 * (x294 * pr0 - x52 * x1002);
     let x2283 = ij22
-        * (x1074 + x1075 + x2279 * pr325 - u5 * (x558 * x2275 + x557 * x2276)
-            - u4 * (x561 - x562 + x563 * x2273 + x2274 * pr0)
-            - u3 * (x565 * x2228 + x559 * (x2 + x443 + x1520 - x1521))) + x52 * x1078
-        + x1045 * pr3 + x294 * x599 - x600 * x1002;
-    let x2284 = ij22 * (x1000 * pr3 + x1002 * pr0);
+        * (x1076 + x1077 + x2279 * pr325 - u5 * (x561 * x2275 + x560 * x2276)
+            - u4 * (x564 - x565 + x566 * x2273 + x2274 * pr0)
+            - u3 * (x568 * x2228 + x562 * (x2 + x443 + x1521 - x1522))) + x52 * x1080
+        + x1047 * pr3 + x294 * x602 - x603 * x1004;
+    let x2284 = ij22 * (x1002 * pr3 + x1004 * pr0);
     let x2285 = ij31 * x2280;
     let x2286 = ij33 * x2281;
-    let x2287 = x1078 * pr0;
-    let x2288 = x599 * x1000;
+    let x2287 = x1080 * pr0;
+    let x2288 = x602 * x1002;
     let x2289 = x2284 + x2285 - x2286 - x2287 + x2288;
     let x2290 = 2.0 * x198 - x199 + x334 + ic22 * x186 + id22 * x186 + x6 * x243
         + x7 * pr175 - x2258 - x2259 - ie22 * (x236 + x237)
@@ -7473,68 +7474,68 @@ pub fn dynamics_jacobian(
     let x2297 = if11 * (x216 - 2.0 * x218 + 2.0 * x220 + x2291);
     let x2298 = pr133 - if11 * (x183 - pr380);
     let x2299 = x447 - if11 * (x215 - x2293);
-    let x2300 = u3 * (x41 * x455 + x33 * pr138);
-    let x2301 = x937 - x2300;
-    let x2302 = 2.0 * x288 + x939 * (ih11 - ih33)
-        + ih22 * (x282 + x449 - u3 * (x41 * x541 - x34 * pr138));
-    let x2303 = pr209 - ih33 * (x281 - x448 + x2300) - ih11 * x938;
-    let x2304 = x37 * x462 + x38 * x559;
-    let x2305 = x37 * x470 + x38 * x565;
-    let x2306 = x37 * x467 - x38 * x563;
-    let x2307 = x37 * x461 + x38 * x557;
-    let x2308 = x37 * x460 + x38 * x558;
-    let x2309 = u3 * (x1264 - x1265 - x470 * x2304 + x462 * x2305);
+    let x2300 = u3 * (x41 * x458 + x33 * pr138);
+    let x2301 = x939 - x2300;
+    let x2302 = 2.0 * x288 + x941 * (ih11 - ih33)
+        + ih22 * (x282 + x449 - u3 * (x41 * x544 - x34 * pr138));
+    let x2303 = pr209 - ih33 * (x281 - x448 + x2300) - ih11 * x940;
+    let x2304 = x37 * x465 + x38 * x562;
+    let x2305 = x37 * x473 + x38 * x568;
+    let x2306 = x37 * x470 - x38 * x566;
+    let x2307 = x37 * x464 + x38 * x560;
+    let x2308 = x37 * x463 + x38 * x561;
+    let x2309 = u3 * (x1265 - x1266 - x473 * x2304 + x465 * x2305);
     let x2310 = u4 * (pr51 + x2306 * pr3);
-    let x2311 = u5 * (pr33 - x460 * x2307 + x461 * x2308);
-    let x2312 = x1022 + x1023;
+    let x2311 = u5 * (pr33 - x463 * x2307 + x464 * x2308);
+    let x2312 = x1024 + x1025;
     let x2313 = x2309 + x2310 + x2311 + x38 * x2312;
     let x2314 = u3 * (x108 + x109 + x56 * x2305 + x62 * x2304);
     let x2315 = u4 * (x103 - x104 - x52 * x2306);
     let x2316 = u5 * (x53 - x54 + x2307 * pr32 + x2308 * pr31);
-    let x2317 = x38 * (x303 + x1044 - pr213);
+    let x2317 = x38 * (x303 + x1046 - pr213);
     let x2318 = x2317 + ij11 * x2313
-        - ij31 * (x1016 + x1041 - x1042 - x2314 - x2315 - x2316);
-    let x2319 = u3 * (x1726 - x1727 + x565 * x2304 - x559 * x2305);
+        - ij31 * (x1018 + x1043 - x1044 - x2314 - x2315 - x2316);
+    let x2319 = u3 * (x1727 - x1728 + x568 * x2304 - x562 * x2305);
     let x2320 = u4 * (pr30 + x2306 * pr0);
-    let x2321 = u5 * (pr23 + x558 * x2307 - x557 * x2308);
-    let x2322 = x37 * (x303 + 2.0 * x1044 - pr356);
+    let x2321 = u5 * (pr23 + x561 * x2307 - x560 * x2308);
+    let x2322 = x37 * (x303 + 2.0 * x1046 - pr356);
     let x2323 = x2322 + ij22 * (x2319 + x2320 + x2321 + x37 * x2312);
-    let x2324 = ij22 * (x1015 - x1016);
+    let x2324 = ij22 * (x1017 - x1018);
     let x2325 = ij31 * x2313;
-    let x2326 = x1000 * pr355;
-    let x2327 = x38 * x1078;
-    let x2328 = ij33 * (x1041 - x1042 - x2314 - x2315 - x2316);
+    let x2326 = x1002 * pr355;
+    let x2327 = x38 * x1080;
+    let x2328 = ij33 * (x1043 - x1044 - x2314 - x2315 - x2316);
     let x2329 = x2324 + x2325 + x2326 - x2327 - x2328;
     let x2330 = x38 * x294 + x2309 + x2310 + x2311;
-    let x2331 = x2317 - ij31 * (x1015 + 2.0 * x1016 - x2314 - x2315 - x2316)
+    let x2331 = x2317 - ij31 * (x1017 + 2.0 * x1018 - x2314 - x2315 - x2316)
         + ij11 * x2330;
     let x2332 = x2322 + ij22 * (x37 * x294 + x2319 + x2320 + x2321);
     let x2333 = ij31 * x2330;
-    let x2334 = ij33 * (x1015 + x1016 - x2314 - x2315 - x2316);
+    let x2334 = ij33 * (x1017 + x1018 - x2314 - x2315 - x2316);
     let x2335 = x2324 + x2326 - x2327 + x2333 - x2334;
-    let x2336 = u4 * (x52 * x467 + x59 * pr3);
-    let x2337 = u5 * (x460 * pr31 + x461 * pr32);
-    let x2338 = u3 * (x56 * x470 + x62 * x462);
-    let x2339 = pr357 + ij11 * (x999 + x2336 - x2337 - x2338) - ij33 * x1000;
-    let x2340 = 2.0 * x302 + x1077
+    let x2336 = u4 * (x52 * x470 + x59 * pr3);
+    let x2337 = u5 * (x463 * pr31 + x464 * pr32);
+    let x2338 = u3 * (x56 * x473 + x62 * x465);
+    let x2339 = pr357 + ij11 * (x1001 + x2336 - x2337 - x2338) - ij33 * x1002;
+    let x2340 = 2.0 * x302 + x1079
         - ij22
-            * (x1001 + u3 * (x56 * x565 + x62 * x559) + u4 * (x52 * x563 + x59 * pr0)
-                + u5 * (x558 * pr31 + x557 * pr32)) - ij33 * x1002;
-    let x2341 = x996 + x997 - x998 + x2336 - x2337 - x2338;
-    let x2342 = x405 + x406 - x2128 - x2129 - x2130 - x2140 - x2141;
-    let x2343 = if22 * x2142;
-    let x2344 = x408 + x409 - x410 - x411 + x2133 + x2343;
-    let x2345 = x424 - x425 - x2199 + x2200 - x2201 + x2207 - x2208;
-    let x2346 = if22 * x2209;
-    let x2347 = x428 + x429 - x430 - x431 + x2203 + x2346;
+            * (x1003 + u3 * (x56 * x568 + x62 * x562) + u4 * (x52 * x566 + x59 * pr0)
+                + u5 * (x561 * pr31 + x560 * pr32)) - ij33 * x1004;
+    let x2341 = x998 + x999 - x1000 + x2336 - x2337 - x2338;
+    let x2342 = x405 + x406 - x2129 - x2130 - x2131 - x2141 - x2142;
+    let x2343 = if22 * x2143;
+    let x2344 = x408 + x409 - x410 - x411 + x2134 + x2343;
+    let x2345 = x424 - x425 - x2200 + x2201 - x2202 + x2208 - x2209;
+    let x2346 = if22 * x2210;
+    let x2347 = x428 + x429 - x430 - x431 + x2204 + x2346;
     let x2348 = x441 - x2253 - x2254 - x2255 - x2260;
     let pr275 = if22 * pr141;
     let x2349 = x2256 + x2257 + pr275;
     let x2350 = x244 + x275 - x444 + x2292 - x2297;
     let pr274 = if22 * x2294;
     let x2351 = x241 + 2.0 * x242 - x445 - x2295 - pr274;
-    let x2352 = x37 * x2180;
-    let x2353 = x38 * x2181;
+    let x2352 = x37 * x2181;
+    let x2353 = x38 * x2182;
     let x2354 = x37 * x2240;
     let x2355 = x38 * x2241;
     let x2356 = x37 * x2282;
@@ -7548,269 +7549,269 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr287 = x1 * pr10;
-    let pr87 = rr * x617;
-    dq[2usize] = md * (2.0 * (pr98 * pr287) + pr15 * pr87) - mh * (x0 * x732 - x1 * x708)
-        + mc * (x1 * x611 + x0 * x615) + me * (x1 * x657 + x0 * x665)
-        + mf * (x1 * x681 + x0 * x686)
-        - mj * (x0 * x867 - x1 * x814 + u10d * x576 + x577 * pr39) - u4d * x569
-        - u5d * x571 - u7d * x573 - u9d * x575 + u3d * x568 + x1 * x1107 + x0 * x1106;
-    let pr371 = u10d * x1160;
-    let pr284 = x1 * x586;
+    let pr87 = rr * x620;
+    dq[2usize] = md * (2.0 * (pr98 * pr287) + pr15 * pr87) - mh * (x0 * x734 - x1 * x710)
+        + mc * (x1 * x614 + x0 * x618) + me * (x1 * x660 + x0 * x668)
+        + mf * (x1 * x684 + x0 * x689)
+        - mj * (x0 * x869 - x1 * x816 + u10d * x579 + x580 * pr39) - u4d * x572
+        - u5d * x574 - u7d * x576 - u9d * x578 + u3d * x571 + x1 * x1109 + x0 * x1108;
+    let pr371 = u10d * x1161;
+    let pr284 = x1 * x589;
     let pr67 = u3 * x0;
     let pr281 = x0 * pr7;
-    let pr280 = x0 * x1149;
-    let pr369 = u5d * x1154;
-    dq[3usize] = mj * (x0 * x1139 - x1 * x1146 - x1 * pr371 - pr39 * pr284)
-        + mc * (x1 * x1112 - x1109 * pr67) + md * (2.0 * (pr98 * pr281) + pr87 * pr90)
-        + me * (x1 * x1121 + x1118 * pr67) + mf * (x1 * x1128 + x1125 * pr67)
-        + mh * (x1 * x1137 - x1132 * pr67) - u3d * pr280 + u4d * x1150 - pr90 * pr369
-        + u7d * x1156 - u9d * x1159;
-    let pr368 = u4d * x1218;
-    dq[4usize] = mc * (x1 * x1166 - x0 * x1164) + mf * (x1 * x1187 + x0 * x1185)
-        + mh * (x0 * x1192 - x1 * x1199) - u3d * x1217 - pr90 * pr368 - u5d * x1219
-        + u7d * x1221 - u9d * x1222 + me * (x0 * x1176 + x1 * x1178)
-        - mj * (x0 * x1207 + x1 * x1216 - u10d * x1223 + x1224 * pr39);
+    let pr280 = x0 * x1151;
+    let pr369 = u5d * x1155;
+    dq[3usize] = mj * (x0 * x1141 - x1 * x1148 - x1 * pr371 - pr39 * pr284)
+        + mc * (x1 * x1114 - x1111 * pr67) + md * (2.0 * (pr98 * pr281) + pr87 * pr90)
+        + me * (x1 * x1123 + x1120 * pr67) + mf * (x1 * x1130 + x1127 * pr67)
+        + mh * (x1 * x1139 - x1134 * pr67) - u3d * pr280 + u4d * x1152 - pr90 * pr369
+        + u7d * x1157 - u9d * x1160;
+    let pr368 = u4d * x1219;
+    dq[4usize] = mc * (x1 * x1167 - x0 * x1165) + mf * (x1 * x1188 + x0 * x1186)
+        + mh * (x0 * x1193 - x1 * x1200) - u3d * x1218 - pr90 * pr368 - u5d * x1220
+        + u7d * x1222 - u9d * x1223 + me * (x0 * x1177 + x1 * x1179)
+        - mj * (x0 * x1208 + x1 * x1217 - u10d * x1224 + x1225 * pr39);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x1233 - x0 * x1229) + mf * (x1 * x1244 - x0 * x1240)
-        + u3d * x1245 - u4d * x1156 - u5d * x1246 + u7d * x1248);
+    dq[6usize] = -(me * (x1 * x1234 - x0 * x1230) + mf * (x1 * x1245 - x0 * x1241)
+        + u3d * x1246 - u4d * x1157 - u5d * x1247 + u7d * x1249);
     dq[7usize] = 0.0;
-    dq[8usize] = -(mj * (x1 * x1334 + x0 * x1296 + u10d * x1351 + x1353)
-        + mh * (x1 * x1262 + x0 * x1255) + u4d * x1338 + u5d * x1341 + u9d * x1347
-        + u3d * x1336);
+    dq[8usize] = -(mj * (x1 * x1335 + x0 * x1297 + u10d * x1352 + x1354)
+        + mh * (x1 * x1263 + x0 * x1256) + u4d * x1339 + u5d * x1342 + u9d * x1348
+        + u3d * x1337);
     let pr283 = x1 * u4d;
     dq[9usize] = -(mj
-        * (x1353 + x0 * x1360 + x1 * x1367 - u3d * x1368 + x1354 * pr283 + u5d * x1369
-            + u10d * x1373 - u9d * x1371));
+        * (x1354 + x0 * x1361 + x1 * x1368 - u3d * x1369 + x1355 * pr283 + u5d * x1370
+            + u10d * x1374 - u9d * x1372));
     let pr373 = u10d * pr8;
     let pr342 = l7 * u3d;
     dq[10usize] = mj
-        * (x1 * x1392 - x0 * x1382 + pr115 * pr283 + u5d * x1393 + u9d * x1395
-            + x111 * pr373 + x577 * pr342 + x1396 * pr39);
+        * (x1 * x1393 - x0 * x1383 + pr115 * pr283 + u5d * x1394 + u9d * x1396
+            + x111 * pr373 + x580 * pr342 + x1397 * pr39);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     let pr282 = x0 * pr10;
-    dq[13usize] = mc * (x1 * x615 - x0 * x611)
-        - md * (2.0 * (pr98 * pr282) - pr16 * pr87) + me * (x1 * x665 - x0 * x657)
-        + mf * (x1 * x686 - x0 * x681) - mh * (x1 * x732 + x0 * x708) + x1 * x1106
-        + u4d * x509 + u5d * x536 + u9d * x550 - u3d * x489 - u7d * x539 - x0 * x1107
-        - mj * (x1 * x867 + x0 * x814 - u10d * x556 + x566 * pr39);
-    let pr279 = x0 * x586;
+    dq[13usize] = mc * (x1 * x618 - x0 * x614)
+        - md * (2.0 * (pr98 * pr282) - pr16 * pr87) + me * (x1 * x668 - x0 * x660)
+        + mf * (x1 * x689 - x0 * x684) - mh * (x1 * x734 + x0 * x710) + x1 * x1108
+        + u4d * x512 + u5d * x539 + u9d * x553 - u3d * x492 - u7d * x542 - x0 * x1109
+        - mj * (x1 * x869 + x0 * x816 - u10d * x559 + x569 * pr39);
+    let pr279 = x0 * x589;
     let pr286 = x1 * pr7;
     let pr68 = u3 * x1;
-    let pr285 = x1 * x1149;
-    dq[14usize] = mj * (x1 * x1139 + x0 * x1146 + x0 * pr371 + pr39 * pr279)
-        + md * (2.0 * (pr98 * pr286) - pr87 * pr89) + me * (x1118 * pr68 - x0 * x1121)
-        + mf * (x1125 * pr68 - x0 * x1128) - mh * (x0 * x1137 + x1132 * pr68)
-        - u3d * pr285 - u4d * x1397 + pr89 * pr369 - u7d * x1398 + u9d * x1400
-        - mc * (x1109 * pr68 + x0 * x1112);
-    dq[15usize] = mj * (x0 * x1216 - x1 * x1207 + u10d * x1406 - x1407 * pr39)
-        - me * (x0 * x1178 - x1 * x1176) - mf * (x0 * x1187 - x1 * x1185)
-        + mh * (x0 * x1199 + x1 * x1192) + u3d * x1401 + pr89 * pr368 - u5d * x1402
-        + u7d * x1404 - u9d * x1405 - mc * (x1 * x1164 + x0 * x1166);
+    let pr285 = x1 * x1151;
+    dq[14usize] = mj * (x1 * x1141 + x0 * x1148 + x0 * pr371 + pr39 * pr279)
+        + md * (2.0 * (pr98 * pr286) - pr87 * pr89) + me * (x1120 * pr68 - x0 * x1123)
+        + mf * (x1127 * pr68 - x0 * x1130) - mh * (x0 * x1139 + x1134 * pr68)
+        - u3d * pr285 - u4d * x1398 + pr89 * pr369 - u7d * x1399 + u9d * x1401
+        - mc * (x1111 * pr68 + x0 * x1114);
+    dq[15usize] = mj * (x0 * x1217 - x1 * x1208 + u10d * x1407 - x1408 * pr39)
+        - me * (x0 * x1179 - x1 * x1177) - mf * (x0 * x1188 - x1 * x1186)
+        + mh * (x0 * x1200 + x1 * x1193) + u3d * x1402 + pr89 * pr368 - u5d * x1403
+        + u7d * x1405 - u9d * x1406 - mc * (x1 * x1165 + x0 * x1167);
     dq[16usize] = 0.0;
-    dq[17usize] = -(u3d * x1408 + u4d * x1398 - u5d * x1409 + u7d * x1410
-        - me * (x1 * x1229 + x0 * x1233) - mf * (x1 * x1240 + x0 * x1244));
+    dq[17usize] = -(u3d * x1409 + u4d * x1399 - u5d * x1410 + u7d * x1411
+        - me * (x1 * x1230 + x0 * x1234) - mf * (x1 * x1241 + x0 * x1245));
     dq[18usize] = 0.0;
-    dq[19usize] = mj * (x0 * x1334 - x1 * x1296 + u10d * x1415 + x1417)
-        + mh * (x0 * x1262 - x1 * x1255) + u4d * x1412 - u5d * x1413 + u9d * x1414
-        + u3d * x1411;
+    dq[19usize] = mj * (x0 * x1335 - x1 * x1297 + u10d * x1416 + x1418)
+        + mh * (x0 * x1263 - x1 * x1256) + u4d * x1413 - u5d * x1414 + u9d * x1415
+        + u3d * x1412;
     let pr278 = x0 * u4d;
     dq[20usize] = mj
-        * (x1417 + x0 * x1367 - x1 * x1360 + u3d * x1418 + x1354 * pr278 - u5d * x1419
-            - u9d * x1420 - u10d * x1421);
+        * (x1418 + x0 * x1368 - x1 * x1361 + u3d * x1419 + x1355 * pr278 - u5d * x1420
+            - u9d * x1421 - u10d * x1422);
     dq[21usize] = -(mj
-        * (x0 * x1392 + x1 * x1382 + pr115 * pr278 - u5d * x1422 - x566 * pr342
-            + u9d * x1423 - x112 * pr373 - x1424 * pr39));
+        * (x0 * x1393 + x1 * x1383 + pr115 * pr278 - u5d * x1423 - x569 * pr342
+            + u9d * x1424 - x112 * pr373 - x1425 * pr39));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = u1d * x568 - u2d * x489;
+    dq[24usize] = u1d * x571 - u2d * x492;
     let pr375 = x98 * pr7;
-    let pr232 = u3 * x459;
+    let pr232 = u3 * x462;
     let pr127 = rf * pr6;
-    let pr233 = u3 * x481;
+    let pr233 = u3 * x484;
     dq[25usize] = x2
-        * (x187 * x200 + x186 * x203 - ic22 * (x204 - x880) + x4 * x1560
-            + id22 * (u6d - x204 + x880) - x44 * x1513 + 2.0 * (pr10 * pr244)
-            - x5 * (x1440 + x1441 - x1442 + x1443 + x1453 + x1454))
-        + if22 * (x14 * x929 + x14 * u8d + x15 * x1491)
+        * (x187 * x200 + x186 * x203 - ic22 * (x204 - x882) + x4 * x1561
+            + id22 * (u6d - x204 + x882) - x44 * x1514 + 2.0 * (pr10 * pr244)
+            - x5 * (x1441 + x1442 - x1443 + x1444 + x1454 + x1455))
+        + if22 * (x14 * x931 + x14 * u8d + x15 * x1492)
         + mc
-            * (x2 * x98 * x611 + x1109 * pr375 - x3 * (x1425 + x1426)
-                - x2 * (x93 * x608 - x93 * x1111))
+            * (x2 * x98 * x614 + x1111 * pr375 - x3 * (x1426 + x1427)
+                - x2 * (x93 * x611 - x93 * x1113))
         + mf
-            * (x3 * (x1429 + x1430) - x1125 * pr159 - x681 * x1122
-                - x2 * (x142 * x673 + x142 * x1127))
+            * (x3 * (x1430 + x1431) - x1127 * pr159 - x684 * x1124
+                - x2 * (x142 * x676 + x142 * x1129))
         + mh
-            * (x2 * (x453 * x1134 - x453 * x731) + x3 * (x1431 - x453 * x1136)
-                + x708 * x1147 + x1132 * pr232)
+            * (x2 * (x456 * x1136 - x456 * x733) + x3 * (x1432 - x456 * x1138)
+                + x710 * x1149 + x1134 * pr232)
         + mj
-            * (x2 * (x464 * x1143 - x464 * x866) - x814 * x1104 + x477 * x1139
-                - x3 * (x464 * x1145 + x1432)) + x10 * x905
-        + x11 * (x1471 + x1472 - x1473 + x1474) + x14 * x913
-        - x15 * (x1477 + x1478 - x1479 + x1480) + x11 * (x1488 + x1489) + x541 * x986
-        - x582 * x1516 - x455 * x991 + x470 * x1050 + x584 * x1534 - x586 * x1536
-        + x63 * x1541 - x62 * x1083 - u1d * pr280 - u2d * pr285
+            * (x2 * (x467 * x1145 - x467 * x868) - x816 * x1106 + x480 * x1141
+                - x3 * (x467 * x1147 + x1433)) + x10 * x907
+        + x11 * (x1472 + x1473 - x1474 + x1475) + x14 * x915
+        - x15 * (x1478 + x1479 - x1480 + x1481) + x11 * (x1489 + x1490) + x544 * x988
+        - x585 * x1517 - x458 * x993 + x473 * x1052 + x587 * x1535 - x589 * x1537
+        + x63 * x1542 - x62 * x1085 - u1d * pr280 - u2d * pr285
         + u3d
             * (x10 * x256 + x11 * x328 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1542 + x371 * pr34
-                        - x44 * x1515)
-                + x3 * (x371 * pr41 - x588 - x4 * (x258 + x259 - x578))
-                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x459 * pr347)
-                + 2.0 * (x477 * pr351) + 2.0 * (x541 * pr149) - x455 * x583 + x470 * x585
-                - x62 * x587 - 2.0 * (x481 * pr261) - 2.0 * (x488 * pr264) + x580 * x1508
-                - x584 * x1535 - 2.0 * (x565 * pr151) - x63 * x1533) - u4d * x1544
-        + u5d * x1545 + u7d * x1547 - u9d * x1550 - lam_5 * x1557 * pr127
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1543 + x371 * pr34
+                        - x44 * x1516)
+                + x3 * (x371 * pr41 - x591 - x4 * (x258 + x259 - x581))
+                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x462 * pr347)
+                + 2.0 * (x480 * pr351) + 2.0 * (x544 * pr149) - x458 * x586 + x473 * x588
+                - x62 * x590 - 2.0 * (x484 * pr261) - 2.0 * (x491 * pr264) + x583 * x1509
+                - x587 * x1536 - 2.0 * (x568 * pr151) - x63 * x1534) - u4d * x1545
+        + u5d * x1546 + u7d * x1548 - u9d * x1551 - lam_5 * x1558 * pr127
         - me
-            * (x1118 * pr233 + x657 * x1148 + x3 * (x1427 - x1428)
-                + x2 * (x484 * x636 - x484 * x1120)) - x10 * x924 + x580 * x1517
-        - x565 * x1082 - u10d * x1551 - u11d * x1552
-        - lam_4 * (x25 - x650 - rf * (x1105 - x1553 - x1554))
+            * (x1120 * pr233 + x660 * x1150 + x3 * (x1428 - x1429)
+                + x2 * (x487 * x639 - x487 * x1122)) - x10 * x926 + x583 * x1518
+        - x568 * x1084 - u10d * x1552 - u11d * x1553
+        - lam_4 * (x25 - x653 - rf * (x1107 - x1554 - x1555))
         - x3
-            * (x1084
+            * (x1086
                 - x5
-                    * (x205 - x187 * pr131 - x187 * pr132 + x878 + x879
+                    * (x205 - x187 * pr131 - x187 * pr132 + x880 + x881
                         + id11
-                            * (x196 - x885 * pr57 + u3 * (x873 - x4 * x884)
+                            * (x196 - x887 * pr57 + u3 * (x875 - x4 * x886)
                                 + x187 * x213))
                 - x4
-                    * (x206 + x186 * pr131 + x186 * pr132 - x252 + x253 - x277 - x881
-                        - x882
+                    * (x206 + x186 * pr131 + x186 * pr132 - x252 + x253 - x277 - x883
+                        - x884
                         - id11
-                            * (x197 - u3 * (x876 + x5 * x884) + x885 * pr99
-                                + x186 * x213) + x914 + x915 + x933) + x1447 * pr7 + x1448
-                - x1449 + x1559 * pr7);
+                            * (x197 - u3 * (x878 + x5 * x886) + x887 * pr99
+                                + x186 * x213) + x916 + x917 + x935) + x1448 * pr7 + x1449
+                - x1450 + x1560 * pr7);
     let pr298 = x3 * x15;
     let pr307 = x5 * x15;
     let pr194 = x4.powi(2i32) * pr71;
     dq[26usize] = -(x3 * (x339 + x340 - x341 + x342)
         - mc
-            * (x2 * (x96 * x614 + x93 * x1165) + x611 * pr81 + x1164 * pr139
-                - x3 * (x1561 + x1562))
+            * (x2 * (x96 * x617 + x93 * x1166) + x614 * pr81 + x1165 * pr139
+                - x3 * (x1562 + x1563))
         - me
-            * (x657 * pr48 - x481 * x1176 - x3 * (x1563 + x1564)
-                - x2 * (x510 * x664 + x484 * x1177))
+            * (x660 * pr48 - x484 * x1177 - x3 * (x1564 + x1565)
+                - x2 * (x513 * x667 + x487 * x1178))
         - mf
-            * (x681 * pr47 - x488 * x1185 - x3 * (x1565 + x1566)
-                - x2 * (x139 * x685 + x142 * x1186))
+            * (x684 * pr47 - x491 * x1186 - x3 * (x1566 + x1567)
+                - x2 * (x139 * x688 + x142 * x1187))
         - mh
-            * (x3 * (x731 * x1190 + x453 * x1198) - x459 * x1192 - x708 * pr53
-                - x2 * (x453 * x1195 - x725 * x1190))
+            * (x3 * (x733 * x1191 + x456 * x1199) - x462 * x1193 - x710 * pr53
+                - x2 * (x456 * x1196 - x727 * x1191))
         - mj
-            * (x3 * (x866 * x1200 + x464 * x1215) - x477 * x1207 - x814 * pr27
-                - x2 * (x464 * x1212 + x850 * x1200))
-        - x11 * (x1585 + x1586 - x1587 + x1588 - x1589)
-        + x15 * (x345 + x1593 + x1594 - x1595 - x1596) + x1610 * pr88 + x582 * x1639
-        - x584 * x1658 + x586 * x1660 - x63 * x1666 + u1d * x1217 - u2d * x1401
+            * (x3 * (x868 * x1201 + x467 * x1216) - x480 * x1208 - x816 * pr27
+                - x2 * (x467 * x1213 + x852 * x1201))
+        - x11 * (x1586 + x1587 - x1588 + x1589 - x1590)
+        + x15 * (x345 + x1594 + x1595 - x1596 - x1597) + x1611 * pr88 + x585 * x1640
+        - x587 * x1659 + x589 * x1661 - x63 * x1667 + u1d * x1218 - u2d * x1402
         - u3d
             * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
-                + me * (2.0 * (x481 * pr48) + 2.0 * (x484 * x510))
-                + mf * (2.0 * (x139 * x142) + 2.0 * (x488 * pr47))
-                + mj * (2.0 * (x477 * pr27) - 2.0 * (x464 * x1200)) - x2 * x11 * x263
-                - x584 * pr136 - x63 * pr137
-                - mh * (2.0 * (x453 * x1190) + 2.0 * (x459 * pr53)) + x580 * pr185
+                + me * (2.0 * (x484 * pr48) + 2.0 * (x487 * x513))
+                + mf * (2.0 * (x139 * x142) + 2.0 * (x491 * pr47))
+                + mj * (2.0 * (x480 * pr27) - 2.0 * (x467 * x1201)) - x2 * x11 * x263
+                - x587 * pr136 - x63 * pr137
+                - mh * (2.0 * (x456 * x1191) + 2.0 * (x462 * pr53)) + x583 * pr185
                 - x2
-                    * (x41 * x581 + x462 * x585 + x56 * x587 - 2.0 * (pr2 * pr149)
-                        - x583 * pr4 - 2.0 * (x586 * pr116) + x591 * pr35
-                        + x5 * (x258 + x259 - x578 - x1668)
+                    * (x41 * x584 + x465 * x588 + x56 * x590 - 2.0 * (pr2 * pr149)
+                        - x586 * pr4 - 2.0 * (x589 * pr116) + x594 * pr35
+                        + x5 * (x258 + x259 - x581 - x1669)
                         + x4
-                            * (x6 * x256 + x579 + x1667 + x1669
+                            * (x6 * x256 + x582 + x1668 + x1670
                                 - x7 * (2.0 * x257 + 2.0 * x279)
-                                + if11 * (2.0 * x20 + 2.0 * x401)))) - u4d * x1670
-        - u5d * x1671 + u7d * x1675 + u9d * x1678 + u10d * x1679 + u11d * x1681
-        - lam_4 * (x89 + x4 * ((pr298 * ir0 - x2 * x1557) * pr69 + x1682))
-        + x11 * (x1608 + x1609) - x580 * x1640
-        + lam_5 * (x27 - x138 - (pr307 * ir0 - x1684 * pr194) * pr69)
+                                + if11 * (2.0 * x20 + 2.0 * x401)))) - u4d * x1671
+        - u5d * x1672 + u7d * x1676 + u9d * x1679 + u10d * x1680 + u11d * x1682
+        - lam_4 * (x89 + x4 * ((pr298 * ir0 - x2 * x1558) * pr69 + x1683))
+        + x11 * (x1609 + x1610) - x583 * x1641
+        + lam_5 * (x27 - x138 - (pr307 * ir0 - x1685 * pr194) * pr69)
         + x2
-            * (x41 * x969 + x462 * x1050 + x56 * x1083 - x986 * pr2 - x991 * pr4
-                - x559 * x1082
+            * (x41 * x971 + x465 * x1052 + x56 * x1085 - x988 * pr2 - x993 * pr4
+                - x562 * x1084
                 - x5
-                    * (x206 - x252 + x253 - x277 + x336 - 2.0 * x881 - x882 + x914 + x915
-                        + x933 + x1567) + x44 * x1637 + x4 * x1686));
+                    * (x206 - x252 + x253 - x277 + x336 - 2.0 * x883 - x884 + x916 + x917
+                        + x935 + x1568) + x44 * x1638 + x4 * x1687));
     dq[27usize] = 0.0;
     let pr55 = x11 * x15;
     let pr193 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x636 * pr52 + x1687) + x312 * x657 - x481 * x1229
-            - x2 * (x484 * x1232 - x664 * pr52))
+        * (x3 * (x639 * pr52 + x1688) + x312 * x660 - x484 * x1230
+            - x2 * (x487 * x1233 - x667 * pr52))
         + mf
-            * (d3 * (x686 * pr6 + x14 * x681) - x488 * x1240 - x1243 * pr106
-                + x1237 * pr47) + x15 * x905 - x11 * (x251 - x353 - x354 - x1688)
-        - x11 * x913 - x15 * (x248 - x355 + x356 - x1689) - u1d * x1245 - u2d * x1408
+            * (d3 * (x689 * pr6 + x14 * x684) - x491 * x1241 - x1244 * pr106
+                + x1238 * pr47) + x15 * x907 - x11 * (x251 - x353 - x354 - x1689)
+        - x11 * x915 - x15 * (x248 - x355 + x356 - x1690) - u1d * x1246 - u2d * x1409
         + u3d
             * (x15 * x256 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
-                + me * (2.0 * (x312 * x481) - 2.0 * (x484 * pr52))
-                + (2.0 * (x14 * x488) - 2.0 * (x142 * pr6)) * pr22) - u5d * x1708
-        + u7d * x1709 + lam_4 * (x90 + rf * (x1094 + x1710 + x1711)) - x15 * x924
-        + x11 * (x362 + x1694) + u4d * x1706 + x1715 * pr193 - x1716 * pr28
-        - if22 * (x11 * x929 + x11 * u8d - x15 * x1698);
+                + me * (2.0 * (x312 * x484) - 2.0 * (x487 * pr52))
+                + (2.0 * (x14 * x491) - 2.0 * (x142 * pr6)) * pr22) - u5d * x1709
+        + u7d * x1710 + lam_4 * (x90 + rf * (x1096 + x1711 + x1712)) - x15 * x926
+        + x11 * (x362 + x1695) + u4d * x1707 + x1716 * pr193 - x1717 * pr28
+        - if22 * (x11 * x931 + x11 * u8d - x15 * x1699);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x732 * pr2 - x541 * x708) + x459 * x1255 - x1259 * pr72 + x1261 * pr53)
-        - x582 * (x990 - x1722 - x1723 - x1724) - x582 * x991 - x1811 - x584 * x1760
-        - x1812 - x586 * x1770 - x1813 - x63 * x1776
+        * (l6 * (x734 * pr2 - x544 * x710) + x462 * x1256 - x1260 * pr72 + x1262 * pr53)
+        - x585 * (x992 - x1723 - x1724 - x1725) - x585 * x993 - x1812 - x587 * x1761
+        - x1813 - x589 * x1771 - x1814 - x63 * x1777
         - u3d
-            * (x580 * (2.0 * pr149 - pr210) + (2.0 * x1676 + 2.0 * (x459 * x541)) * pr17
-                + x582 * pr212 + x582 * x583 + x1780 + x1781 + 2.0 * x1782 + x1783
-                + x1784 - mj * (2.0 * (x464 * x1272) + 2.0 * (x477 * x1335)))
-        - u4d * x1792 + u5d * x1801 - u9d * x1804 - u10d * x1805 - u11d * x1809
+            * (x583 * (2.0 * pr149 - pr210) + (2.0 * x1677 + 2.0 * (x462 * x544)) * pr17
+                + x585 * pr212 + x585 * x586 + x1781 + x1782 + 2.0 * x1783 + x1784
+                + x1785 - mj * (2.0 * (x467 * x1273) + 2.0 * (x480 * x1336)))
+        - u4d * x1793 + u5d * x1802 - u9d * x1805 - u10d * x1806 - u11d * x1810
         - mj
-            * (x814 * x1335 + x477 * x1296 + x3 * (x866 * x1272 + x464 * x1333)
-                + x2 * (x464 * x1325 - x850 * x1272)) - u1d * x1336 + u2d * x1411
-        - x580 * x1810 - x1721 * pr35;
-    dq[31usize] = -(x1811 + x1812 + x1813
+            * (x816 * x1336 + x480 * x1297 + x3 * (x868 * x1273 + x467 * x1334)
+                + x2 * (x467 * x1326 - x852 * x1273)) - u1d * x1337 + u2d * x1412
+        - x583 * x1811 - x1722 * pr35;
+    dq[31usize] = -(x1812 + x1813 + x1814
         + mj
-            * (x2 * (x464 * x1365 - x850 * x1271) + x3 * (x866 * x1271 + x464 * x1366)
-                + x814 * x1312 + x477 * x1360 - u1d * x1368 - u2d * x1418) + x584 * x1821
-        + x586 * x1822 + x63 * x1825
+            * (x2 * (x467 * x1366 - x852 * x1272) + x3 * (x868 * x1272 + x467 * x1367)
+                + x816 * x1313 + x480 * x1361 - u1d * x1369 - u2d * x1419) + x587 * x1822
+        + x589 * x1823 + x63 * x1826
         + u3d
-            * (x1780 + x1781 + 2.0 * x1782 + x1783 + x1784
-                - mj * (2.0 * (x464 * x1271) + 2.0 * (x477 * x1312))) + u4d * x1826
-        + u5d * x1827 + u9d * x1828 + u10d * x1829 + u11d * x1830);
-    dq[32usize] = x586 * x1050 - x584 * x1834 - x584 * x1082
-        - x586 * (x1048 + x1835 - x1836 + x1837) + x63 * x1842
+            * (x1781 + x1782 + 2.0 * x1783 + x1784 + x1785
+                - mj * (2.0 * (x467 * x1272) + 2.0 * (x480 * x1313))) + u4d * x1827
+        + u5d * x1828 + u9d * x1829 + u10d * x1830 + u11d * x1831);
+    dq[32usize] = x589 * x1052 - x587 * x1835 - x587 * x1084
+        - x589 * (x1050 + x1836 - x1837 + x1838) + x63 * x1843
         + u3d
-            * ((2.0 * x1680 + 2.0 * (x477 * x565)) * pr97 + x585 * x586 + x584 * pr150
-                - 2.0 * (x584 * pr151) + x63 * pr152) + u4d * x1845 + u5d * x1847
-        + u9d * x1853 + u10d * x1854 + u11d * x1855
+            * ((2.0 * x1681 + 2.0 * (x480 * x568)) * pr97 + x588 * x589 + x587 * pr150
+                - 2.0 * (x587 * pr151) + x63 * pr152) + u4d * x1846 + u5d * x1848
+        + u9d * x1854 + u10d * x1855 + u11d * x1856
         - mj
-            * (x477 * x1382 - x1388 * pr38 + x1391 * pr27
-                + l7 * (x565 * x814 + x559 * x867) - l7 * u1d * x577 - l7 * u2d * x566);
+            * (x480 * x1383 - x1389 * pr38 + x1392 * pr27
+                + l7 * (x568 * x816 + x562 * x869) - l7 * u1d * x580 - l7 * u2d * x569);
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = -(u1d * x569 - u2d * x509);
-    let pr350 = mj * x507;
-    let pr309 = x6 * x1557;
-    dq[36usize] = -(g * (x2 * x508 + pr148 + pr350 - me * x494 - pr174) - x1111 * pr70
+    dq[35usize] = -(u1d * x572 - u2d * x512);
+    let pr350 = mj * x510;
+    let pr309 = x6 * x1558;
+    dq[36usize] = -(g * (x2 * x511 + pr148 + pr350 - me * x497 - pr174) - x1113 * pr70
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr87
-            + x3.powi(2i32) * pr87) * pr62 - me * (x491 * x1120 + x1115 * pr13)
-        + mh * (x499 * x1134 - x1136 * pr43) + mj * (x503 * x1143 - x504 * x1145)
-        + x41 * x1513 - x462 * x1534 - x56 * x1541 - u1d * x1150 + u2d * x1397
-        + u3d * x1544
+            + x3.powi(2i32) * pr87) * pr62 - me * (x494 * x1122 + x1117 * pr13)
+        + mh * (x502 * x1136 - x1138 * pr43) + mj * (x506 * x1145 - x507 * x1147)
+        + x41 * x1514 - x465 * x1535 - x56 * x1542 - u1d * x1152 + u2d * x1398
+        + u3d * x1545
         - lam_5
-            * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1857)
+            * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1858)
                 + x3 * (rr - x27 + x88 - rf * pr309))
-        + mf * (x495 * x1127 + x1124 * pr14) - x1516 * pr2 - x1517 * pr4 - x559 * x1536
+        + mf * (x498 * x1129 + x1126 * pr14) - x1517 * pr2 - x1518 * pr4 - x562 * x1537
         - lam_1
-            * (x25 - x650
+            * (x25 - x653
                 - rf
-                    * (2.0 * x1105 - 2.0 * x1553 - 5.0 * x1554 - x1683
+                    * (2.0 * x1107 - 2.0 * x1554 - 5.0 * x1555 - x1684
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr319 * ir0.powi(5i32)) + x1856
+                        + 3.0 * (pr319 * ir0.powi(5i32)) + x1857
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x1560
+        - x5 * x1561
         - x4
-            * (x1440 + x1441 - x1442 + x1443 + x1453 + x1454 + x7 * x1859 + x6 * x1858));
+            * (x1441 + x1442 - x1443 + x1444 + x1454 + x1455 + x7 * x1860 + x6 * x1859));
     let pr366 = u1d * pr90;
     let pr367 = u2d * pr89;
     let pr301 = x3 * pr127;
-    dq[37usize] = x1084 + mc * (x1425 + x98 * x1165)
-        + mj * (x1432 + x503 * x1212 - x504 * x1215) - x41 * x1637 + x986 * pr5
-        + x991 * pr9 + x467 * x1050 + x462 * x1658 + x563 * x1082 + x59 * x1083
-        + x56 * x1666 - x1218 * pr366 + x1218 * pr367 + u3d * x1670
+    dq[37usize] = x1086 + mc * (x1426 + x98 * x1166)
+        + mj * (x1433 + x506 * x1213 - x507 * x1216) - x41 * x1638 + x988 * pr5
+        + x993 * pr9 + x470 * x1052 + x465 * x1659 + x566 * x1084 + x59 * x1085
+        + x56 * x1667 - x1219 * pr366 + x1219 * pr367 + u3d * x1671
         + u4d
             * (2.0 * (x93 * pr70)
                 + x4
@@ -7818,147 +7819,147 @@ pub fn dynamics_jacobian(
                         - x5
                             * (if11 * (2.0 * x440 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x491 * pr173) + 2.0 * (x495 * pr262) - 2.0 * (x499 * pr345)
-                - 2.0 * (x503 * pr348) + x44 * x591 + x41 * (x377 + x1860) + x593 * pr9
-                + x467 * x595 + x462 * x1862 + x59 * x596 + x56 * x1864
-                - 2.0 * (x41 * x44 * pr352) - (x378 + x1861) * pr4 - 2.0 * (x563 * pr116)
+                + 2.0 * (x494 * pr173) + 2.0 * (x498 * pr262) - 2.0 * (x502 * pr345)
+                - 2.0 * (x506 * pr348) + x44 * x594 + x41 * (x377 + x1861) + x596 * pr9
+                + x470 * x598 + x465 * x1863 + x59 * x599 + x56 * x1865
+                - 2.0 * (x41 * x44 * pr352) - (x378 + x1862) * pr4 - 2.0 * (x566 * pr116)
                 - x5 * (x207 + 2.0 * x208 - x372 + x376 - ie33 * x4 + x6 * x263))
-        - u5d * x1865 - u7d * x1866 + u9d * x1869 + u10d * x1870 + u11d * x1871 - x1875
-        - me * (x1428 + x491 * x1177 - x1170 * pr13)
-        - mf * (x1429 + x495 * x1186 - x1183 * pr14)
-        - mh * (x1431 - x499 * x1195 + x1198 * pr43) + x1639 * pr2 + x1640 * pr4
-        + x559 * x1660
+        - u5d * x1866 - u7d * x1867 + u9d * x1870 + u10d * x1871 + u11d * x1872 - x1876
+        - me * (x1429 + x494 * x1178 - x1171 * pr13)
+        - mf * (x1430 + x498 * x1187 - x1184 * pr14)
+        - mh * (x1432 - x502 * x1196 + x1199 * pr43) + x1640 * pr2 + x1641 * pr4
+        + x562 * x1661
         - lam_5
-            * (x1684 * pr91 * pr301
+            * (x1685 * pr91 * pr301
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x1090 + x1684 * pr314) * pr69)
-                        - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x1218
+                    * (x22 + x4 * (d1 + x29 + (x1092 + x1685 * pr314) * pr69)
+                        - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x1219
         - x4
-            * (x206 - x252 + x253 - x277 + x336 - 2.0 * x881 - x882 + x914 + x915 + x933
-                + x1567 - x6 * x1872 - x7 * x1874) - x5 * x1686;
+            * (x206 - x252 + x253 - x277 + x336 - 2.0 * x883 - x884 + x916 + x917 + x935
+                + x1568 - x6 * x1873 - x7 * x1875) - x5 * x1687;
     dq[38usize] = 0.0;
     let pr255 = rf * pr55;
     dq[39usize] = -(x4
-        * (x6 * (x250 - x353 - x354 - x362 + x912 + x1685 - x1688 - x1694) - x7 * x1880)
-        + me * (x491 * x1232 - x636 * pr19 + x1228 * pr13 - x664 * pr110 - g * x537)
+        * (x6 * (x250 - x353 - x354 - x362 + x914 + x1686 - x1689 - x1695) - x7 * x1881)
+        + me * (x494 * x1233 - x639 * pr19 + x1229 * pr13 - x667 * pr110 - g * x540)
         + mf
-            * (d3 * (x7 * (x1235 - x1236 - x5 * x685) - x6 * x673) + x495 * x1243
-                + x1881) + x5 * x1716 - x1882 + x1883
+            * (d3 * (x7 * (x1236 - x1237 - x5 * x688) - x6 * x676) + x498 * x1244
+                + x1882) + x5 * x1717 - x1883 + x1884
         + u4d
             * ((x261 + 2.0 * x262 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
-                * pr6 + me * (2.0 * (x491 * pr110) - 2.0 * (x128.powi(2i32) * pr195))
-                - (2.0 * x29 - 2.0 * (x5 * x495)) * pr104) - u5d * x1876 + u7d * x1877
-        + x1884
+                * pr6 + me * (2.0 * (x494 * pr110) - 2.0 * (x128.powi(2i32) * pr195))
+                - (2.0 * x29 - 2.0 * (x5 * x498)) * pr104) - u5d * x1877 + u7d * x1878
+        + x1885
         + lam_5
-            * (pr255 * ir0.powi(3i32) - x1715 * pr41 - x3 * (x29 + rf * (x1878 + x1879)))
-        - u3d * x1706);
+            * (pr255 * ir0.powi(3i32) - x1716 * pr41 - x3 * (x29 + rf * (x1879 + x1880)))
+        - u3d * x1707);
     dq[40usize] = 0.0;
-    dq[41usize] = x1907 * pr2
-        + mh * (l6 * (x725 * pr5 + x33 * x731 - x34 * x1261) + x499 * x1259)
-        + mj * (x503 * x1325 + x866 * x1276 - x850 * x1275 + x504 * x1333) - x41 * x1721
-        - x1908 - x462 * x1760 - x1909 - x56 * x1776 - u1d * x1338 + u2d * x1412
-        - u3d * x1792
+    dq[41usize] = x1908 * pr2
+        + mh * (l6 * (x727 * pr5 + x33 * x733 - x34 * x1262) + x502 * x1260)
+        + mj * (x506 * x1326 + x868 * x1277 - x852 * x1276 + x507 * x1334) - x41 * x1722
+        - x1909 - x465 * x1761 - x1910 - x56 * x1777 - u1d * x1339 + u2d * x1413
+        - u3d * x1793
         + u4d
-            * ((2.0 * x290 - x592 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x499 * pr5) + 2.0 * (x33 * pr43)) * pr17
-                + mj * (2.0 * (x503 * x1275) + 2.0 * (x504 * x1276)) - x1888 - x1889
-                + 2.0 * x1890 - x1891 - x1892) + u5d * x1898 - u10d * x1902
-        - u11d * x1905 - x1910 + x559 * x1770 + u9d * x1901 - x1810 * pr4
-        - g * (mj * (x3 * x1275 - x2 * x1276) - x1906);
+            * ((2.0 * x290 - x595 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x502 * pr5) + 2.0 * (x33 * pr43)) * pr17
+                + mj * (2.0 * (x506 * x1276) + 2.0 * (x507 * x1277)) - x1889 - x1890
+                + 2.0 * x1891 - x1892 - x1893) + u5d * x1899 - u10d * x1903
+        - u11d * x1906 - x1911 + x562 * x1771 + u9d * x1902 - x1811 * pr4
+        - g * (mj * (x3 * x1276 - x2 * x1277) - x1907);
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
-    dq[42usize] = -(x1908 + x1909 + x1910 + x462 * x1821 + x56 * x1825 + u3d * x1826
+    dq[42usize] = -(x1909 + x1910 + x1911 + x465 * x1822 + x56 * x1826 + u3d * x1827
         + u4d
-            * (x1888 + x1889 - 2.0 * x1890 + x1891 + x1892
-                - mj * (2.0 * (x503 * x1274) + 2.0 * (x171 * x504))) + u5d * x1911
-        + u9d * x1912 + u10d * x1913 + u11d * x1914 - x559 * x1822
+            * (x1889 + x1890 - 2.0 * x1891 + x1892 + x1893
+                - mj * (2.0 * (x506 * x1275) + 2.0 * (x171 * x507))) + u5d * x1912
+        + u9d * x1913 + u10d * x1914 + u11d * x1915 - x562 * x1823
         - mj
-            * (x503 * x1365 + x171 * x866 + x504 * x1366 - x850 * x1274
-                - g * (x3 * x1274 - x2 * x171) - x1354 * pr181 + x1354 * pr180));
+            * (x506 * x1366 + x171 * x868 + x507 * x1367 - x852 * x1275
+                - g * (x3 * x1275 - x2 * x171) - x1355 * pr181 + x1355 * pr180));
     dq[43usize] = -(mj
-        * (l7 * (x866 * pr0 - x563 * x850) + x503 * x1388 - x504 * x1391 - g * pr343
-            - pr115 * pr181 + pr115 * pr180) + x559 * x1925 + x462 * x1834 + x462 * x1082
-        - x56 * x1842 - u3d * x1845
+        * (l7 * (x868 * pr0 - x566 * x852) + x506 * x1389 - x507 * x1392 - g * pr343
+            - pr115 * pr181 + pr115 * pr180) + x562 * x1926 + x465 * x1835 + x465 * x1084
+        - x56 * x1843 - u3d * x1846
         + u4d
-            * (x559 * (2.0 * x304 + 2.0 * x594 - 2.0 * x1915)
-                + (2.0 * (x503 * x563) + 2.0 * (x504 * pr0)) * pr97) - u5d * x1916
-        - u9d * x1922 - u10d * x1923 + u11d * x1924);
+            * (x562 * (2.0 * x304 + 2.0 * x597 - 2.0 * x1916)
+                + (2.0 * (x506 * x566) + 2.0 * (x507 * pr0)) * pr97) - u5d * x1917
+        - u9d * x1923 - u10d * x1924 + u11d * x1925);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = -(u1d * x571 - u2d * x536);
-    let pr234 = u3 * x510;
-    let pr235 = u3 * x518;
-    dq[47usize] = -(x1448 - x1449 + x1875
-        + g * (mc * pr81 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1926 * pr7
-        + x6 * x1859 - mf * (x1430 + x1125 * pr158) - mj * (x531 * x1139 - x534 * x1145)
-        + x33 * x1516 - x34 * x1517 - x1534 * pr3 + x1536 * pr0 + x52 * x1541
-        + x1154 * pr366 - x1154 * pr367 - u3d * x1545
-        + lam_5 * (x2 * (x22 + x4 * x87) + x1557 * pr301) + mc * (x1426 + x1109 * pr157)
-        + me * (x1427 - x1118 * pr234) + mh * (x1132 * pr235 - x521 * x1136)
-        - lam_4 * (x1857 + rf * (x1092 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1858);
+    dq[46usize] = -(u1d * x574 - u2d * x539);
+    let pr234 = u3 * x513;
+    let pr235 = u3 * x521;
+    dq[47usize] = -(x1449 - x1450 + x1876
+        + g * (mc * pr81 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1927 * pr7
+        + x6 * x1860 - mf * (x1431 + x1127 * pr158) - mj * (x534 * x1141 - x537 * x1147)
+        + x33 * x1517 - x34 * x1518 - x1535 * pr3 + x1537 * pr0 + x52 * x1542
+        + x1155 * pr366 - x1155 * pr367 - u3d * x1546
+        + lam_5 * (x2 * (x22 + x4 * x87) + x1558 * pr301) + mc * (x1427 + x1111 * pr157)
+        + me * (x1428 - x1120 * pr234) + mh * (x1134 * pr235 - x524 * x1138)
+        - lam_4 * (x1858 + rf * (x1094 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1859);
     let pr182 = x2 * mj;
-    dq[48usize] = -(x339 + x340 - x341 + x342 + x6 * x1874
-        + mj * (x534 * x814 - x534 * x1215 - x531 * x866 + x531 * x1207) + x33 * x1639
-        - x34 * x1640 - x1658 * pr3 + x1660 * pr0 + x52 * x1666 + u1d * x1219
-        + u2d * x1402 - u3d * x1671 + u4d * x1865
+    dq[48usize] = -(x339 + x340 - x341 + x342 + x6 * x1875
+        + mj * (x537 * x816 - x537 * x1216 - x534 * x868 + x534 * x1208) + x33 * x1640
+        - x34 * x1641 - x1659 * pr3 + x1661 * pr0 + x52 * x1667 + u1d * x1220
+        + u2d * x1403 - u3d * x1672 + u4d * x1866
         - x2 * lam_1
             * (x27 - x138
-                + ((2.0 * x17 + 5.0 * x1683 - ir0.powi(3i32)
+                + ((2.0 * x17 + 5.0 * x1684 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x1091)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x1093)
                     * pr69)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr321 * ir0.powi(3i32))
-                + x5 * x1928) + mc * (x1561 + x1562 - x93 * x611 + x96 * x1164)
-        + me * (x1563 + x1564 - x510 * x1176 - x484 * x657)
-        + mf * (x1565 + x1566 - x139 * x1185 - x142 * x681)
-        - mh * (x518 * x1192 + x518 * x731 + x521 * x1927)
-        - x3 * lam_5 * (x88 - x4 * x1928) - x7 * x1872
+                + x5 * x1929) + mc * (x1562 + x1563 - x93 * x614 + x96 * x1165)
+        + me * (x1564 + x1565 - x513 * x1177 - x487 * x660)
+        + mf * (x1566 + x1567 - x139 * x1186 - x142 * x684)
+        - mh * (x521 * x1193 + x521 * x733 + x524 * x1928)
+        - x3 * lam_5 * (x88 - x4 * x1929) - x7 * x1873
         - g
-            * (mc * pr183 + me * x2 * x510 + mf * x2 * x139 + x2 * mh * x518
-                + x531 * pr182));
+            * (mc * pr183 + me * x2 * x513 + mf * x2 * x139 + x2 * mh * x521
+                + x534 * pr182));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x250 - x353 - x354 - x362 + x912 + x1685 - x1688 - x1694 + g * pr22 * pr28)
-        + x6 * x1880
-        + mf * ((x5 * x681 - x4 * x673) * pr14 - x139 * x1240 - x142 * x1237)
-        - u1d * x1246 - u2d * x1409 + u3d * x1708 - u4d * x1876
+        * (x250 - x353 - x354 - x362 + x914 + x1686 - x1689 - x1695 + g * pr22 * pr28)
+        + x6 * x1881
+        + mf * ((x5 * x684 - x4 * x676) * pr14 - x139 * x1241 - x142 * x1238)
+        - u1d * x1247 - u2d * x1410 + u3d * x1709 - u4d * x1877
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
-                + (2.0 * (x5 * x510) - 2.0 * (x4 * x484)) * pr130
-                - (2.0 * x1672 - 2.0 * x1673) * pr104) - u7d * x1929 + x1931
-        - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1715) - lam_5 * x1715 * pr26
-        - me * (x1687 - (x5 * x657 - x4 * x636) * pr13 + x510 * x1229 - x1930));
+                + (2.0 * (x5 * x513) - 2.0 * (x4 * x487)) * pr130
+                - (2.0 * x1673 - 2.0 * x1674) * pr104) - u7d * x1930 + x1932
+        - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1716) - lam_5 * x1716 * pr26
+        - me * (x1688 - (x5 * x660 - x4 * x639) * pr13 + x513 * x1230 - x1931));
     dq[51usize] = 0.0;
     let pr154 = x33 * x34;
-    dq[52usize] = -(x33 * x1907 + x34 * x1810
-        + mh * (x518 * x1255 - x708 * pr79 - x731 * pr60 + x521 * x1261)
-        + mj * (x531 * x1296 - x814 * x1339 - x866 * x1340 + x534 * x1333) + x1947
-        + x1760 * pr3 + x1948 + x1770 * pr0 + x1949 - x52 * x1776 + u1d * x1341
-        + u2d * x1413 - u3d * x1801 - u4d * x1898
+    dq[52usize] = -(x33 * x1908 + x34 * x1811
+        + mh * (x521 * x1256 - x710 * pr79 - x733 * pr60 + x524 * x1262)
+        + mj * (x534 * x1297 - x816 * x1340 - x868 * x1341 + x537 * x1334) + x1948
+        + x1761 * pr3 + x1949 + x1771 * pr0 + x1950 - x52 * x1777 + u1d * x1342
+        + u2d * x1414 - u3d * x1802 - u4d * x1899
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
-                + mj * (2.0 * (x531 * x1339) + 2.0 * (x534 * x1340)) + x1934
-                + 2.0 * x1935 - x1936 - mh * (2.0 * x1793 - 2.0 * (x518 * pr79)) - x1937
-                - x1938) + u9d * x1941 + u10d * x1942 + u11d * x1945
-        - g * (x1946 + x1340 * pr182));
-    dq[53usize] = -(x1947 + x1948 + x1949 + x1821 * pr3 + x1822 * pr0 - x52 * x1825
-        + u3d * x1827 + u4d * x1911
+                + mj * (2.0 * (x534 * x1340) + 2.0 * (x537 * x1341)) + x1935
+                + 2.0 * x1936 - x1937 - mh * (2.0 * x1794 - 2.0 * (x521 * pr79)) - x1938
+                - x1939) + u9d * x1942 + u10d * x1943 + u11d * x1946
+        - g * (x1947 + x1341 * pr182));
+    dq[53usize] = -(x1948 + x1949 + x1950 + x1822 * pr3 + x1823 * pr0 - x52 * x1826
+        + u3d * x1828 + u4d * x1912
         + u5d
-            * (x1934 + 2.0 * x1935 - x1936 - x1937 - x1938
-                + mj * (2.0 * (x531 * x1362) - 2.0 * (x534 * x1355))) + u9d * x1950
-        + u10d * x1951 + u11d * x1952
+            * (x1935 + 2.0 * x1936 - x1937 - x1938 - x1939
+                + mj * (2.0 * (x534 * x1363) - 2.0 * (x537 * x1356))) + u9d * x1951
+        + u10d * x1952 + u11d * x1953
         - mj
-            * (x814 * x1362 - x534 * x1366 - x531 * x1360 - x866 * x1355 - u1d * x1369
-                - u2d * x1419 - x1355 * pr105));
+            * (x816 * x1363 - x537 * x1367 - x534 * x1361 - x868 * x1356 - u1d * x1370
+                - u2d * x1420 - x1356 * pr105));
     dq[54usize] = -(mj
-        * (x814 * pr64 + x534 * x1391 + x866 * pr56 + x531 * x1382 + pr56 * pr105
-            - u1d * x1393 - u2d * x1422) + x1959 * pr3 + x52 * x1842 - u3d * x1847
-        - u4d * x1916
+        * (x816 * pr64 + x537 * x1392 + x868 * pr56 + x534 * x1383 + pr56 * pr105
+            - u1d * x1394 - u2d * x1423) + x1960 * pr3 + x52 * x1843 - u3d * x1848
+        - u4d * x1917
         - u5d
-            * (mj * (2.0 * x1846 + 2.0 * (x531 * pr64))
-                - (2.0 * x305 - x598 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1956
-        - u10d * x1957 - u11d * x1958 - x1925 * pr0);
+            * (mj * (2.0 * x1847 + 2.0 * (x534 * pr64))
+                - (2.0 * x305 - x601 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1957
+        - u10d * x1958 - u11d * x1959 - x1926 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
@@ -7972,69 +7973,69 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x573 + u2d * x539);
+    dq[68usize] = -(u1d * x576 + u2d * x542);
     let pr303 = x4 * lam_4;
     let pr376 = x128 * pr37;
     let pr276 = g * x128;
-    dq[69usize] = x1483 - x1484 - x1485 + x1494 + x1882 - x1883 - x1884
-        + u3 * (x1481 - x1482 - x1492 + x1493) + u3d * x1547
+    dq[69usize] = x1484 - x1485 - x1486 + x1495 + x1883 - x1884 - x1885
+        + u3 * (x1482 - x1483 - x1493 + x1494) + u3d * x1548
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr55 * ir0 + x5 * pr59 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr197 * ir0.powi(3i32)))
         - rf * (pr309 - x2 * ir0 - x3 * pr59 * ir0.powi(3i32)) * pr303
-        - mf * (x1881 + d3 * (x7 * (x1125 * pr37 + x5 * x1124) + x6 * x1127))
-        - me * (x7 * (x1118 * pr376 - x1115 * pr50) - x1120 * pr19 + x14 * pr276);
-    dq[70usize] = x1598 + x1599 + x1600 - x1931 + u1d * x1221 + u2d * x1404 - u3d * x1675
-        - u4d * x1866
+        - mf * (x1882 + d3 * (x7 * (x1127 * pr37 + x5 * x1126) + x6 * x1129))
+        - me * (x7 * (x1120 * pr376 - x1117 * pr50) - x1122 * pr19 + x14 * pr276);
+    dq[70usize] = x1599 + x1600 + x1601 - x1932 + u1d * x1222 + u2d * x1405 - u3d * x1676
+        - u4d * x1867
         - lam_4
             * (x5 * pr14
                 + rf
-                    * ((x6 * x1684 - pr298 * ir0.powi(3i32)) * pr194
-                        + x5 * (x1092 - x1093)))
+                    * ((x6 * x1685 - pr298 * ir0.powi(3i32)) * pr194
+                        + x5 * (x1094 - x1095)))
         + (x137
             + rf
                 * (x17
-                    + (pr307 * ir0.powi(3i32) - x1960
+                    + (pr307 * ir0.powi(3i32) - x1961
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr71
-                    - x3 * pr140 * ir0)) * pr193 + if11 * (x196 - x1611 - x1612)
+                    - x3 * pr140 * ir0)) * pr193 + if11 * (x196 - x1612 - x1613)
         - mf
             * (d3
-                * (x6 * x1186
-                    - x7 * (x4 * (x668 - x671 + x1184) + x5 * (x680 + x1181 + x1182)))
+                * (x6 * x1187
+                    - x7 * (x4 * (x671 - x674 + x1185) + x5 * (x683 + x1182 + x1183)))
                 + pr105 * pr259)
         - me
-            * (x1930
+            * (x1931
                 + x7
-                    * (x4 * (x128 * x1176 - x128 * x636)
-                        + x5 * (x128 * x657 - x128 * x1170)) + x1177 * pr19)
-        - x1962 * pr77 - x1961 * pr82;
+                    * (x4 * (x128 * x1177 - x128 * x639)
+                        + x5 * (x128 * x660 - x128 * x1171)) + x1178 * pr19)
+        - x1963 * pr77 - x1962 * pr82;
     dq[71usize] = 0.0;
     let pr318 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x357 - x358 - x1691 - x1692 + x1700 - x1701
+    dq[72usize] = -(x357 - x358 - x1692 - x1693 + x1701 - x1702
         - me
-            * (x6 * (x657 * pr49 + x636 * pr50 - x128 * x1232)
-                - x7 * (x1229 * pr49 + x1228 * pr50 - x128 * x664) + x11 * pr276)
+            * (x6 * (x660 * pr49 + x639 * pr50 - x128 * x1233)
+                - x7 * (x1230 * pr49 + x1229 * pr50 - x128 * x667) + x11 * pr276)
         - mf
             * (x11 * pr257
                 + d3
-                    * (x6 * (x4 * x681 + x5 * x673 - x1241 - x1242)
-                        + x7 * (x140 - x683 - x684 - x4 * x1240 - x5 * x1237)))
-        + u2d * x1410 - u3d * x1709 + u4d * x1877 - u5d * x1929
+                    * (x6 * (x4 * x684 + x5 * x676 - x1242 - x1243)
+                        + x7 * (x140 - x686 - x687 - x4 * x1241 - x5 * x1238)))
+        + u2d * x1411 - u3d * x1710 + u4d * x1878 - u5d * x1930
         - lam_1
             * (x25
                 - rf
-                    * (2.0 * x1105 - x1683 + x1856 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x1107 - x1684 + x1857 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr318 * ir0.powi(5i32)) - 5.0 * (pr318 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x29 + rf * (x1878 + x1879 - x3 * pr55 * ir0.powi(3i32))) * pr303
+        - (x29 + rf * (x1879 + x1880 - x3 * pr55 * ir0.powi(3i32))) * pr303
         - lam_5
             * (x24
                 - rf
                     * (pr59 * ir0 + x5 * pr55 * ir0.powi(3i32) - pr142 * ir0
-                        - x15.powi(2i32) * pr142 * ir0.powi(3i32))) + u1d * x1248);
+                        - x15.powi(2i32) * pr142 * ir0.powi(3i32))) + u1d * x1249);
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -8045,9 +8046,9 @@ pub fn dynamics_jacobian(
     let pr379 = lam_5 * pr6;
     dq[80usize] = -(rf
         * (pr59 * pr379 * ir0.powi(3i32)
-            - lam_4 * (x1090 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x1476 - x1490 + x14 * u3d));
-    dq[81usize] = -(x1873
+            - lam_4 * (x1092 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x1477 - x1491 + x14 * u3d));
+    dq[81usize] = -(x1874
         + x7
             * (rf
                 * (x4
@@ -8058,280 +8059,280 @@ pub fn dynamics_jacobian(
     dq[82usize] = 0.0;
     dq[83usize] = -(rf
         * ((x6 * ir0 - x7 * pr55 * ir0.powi(3i32)) * pr193
-            - lam_4 * (x1960 + x14 * pr55 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x239 + x1695 + x1696 + x1697));
+            - lam_4 * (x1961 + x14 * pr55 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x239 + x1696 + x1697 + x1698));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
     dq[86usize] = 0.0;
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x575 - u2d * x550);
-    dq[91usize] = -(x1509 + x1510 + x1511 - x1512
-        + (x1132 * pr120 - x1136 * pr5 - x33 * x1134) * pr17
-        - mj * (x167 * x1143 - x547 * x1145 - x544 * x1139) - x1965 - x1966 + u1d * x1159
-        - u2d * x1400 + u3d * x1550 - g * (x1906 + mj * (x1963 + x1964)));
-    dq[92usize] = -(x1632 - x1633 + x1634 - x1635 - x1636
-        - ((x726 + x727 - x1191) * pr2 + x1927 * pr5 - x33 * x1195) * pr17
-        + mj * (x544 * x1967 + x547 * x814 + x167 * x1212 - x547 * x1215) - x1968 - x1969
-        + u1d * x1222 + u2d * x1405 + u3d * x1678 - u4d * x1869
-        - g * (x1946 - x544 * pr182));
+    dq[90usize] = -(u1d * x578 - u2d * x553);
+    dq[91usize] = -(x1510 + x1511 + x1512 - x1513
+        + (x1134 * pr120 - x1138 * pr5 - x33 * x1136) * pr17
+        - mj * (x167 * x1145 - x550 * x1147 - x547 * x1141) - x1966 - x1967 + u1d * x1160
+        - u2d * x1401 + u3d * x1551 - g * (x1907 + mj * (x1964 + x1965)));
+    dq[92usize] = -(x1633 - x1634 + x1635 - x1636 - x1637
+        - ((x728 + x729 - x1192) * pr2 + x1928 * pr5 - x33 * x1196) * pr17
+        + mj * (x547 * x1968 + x550 * x816 + x167 * x1213 - x550 * x1216) - x1969 - x1970
+        + u1d * x1223 + u2d * x1406 + u3d * x1679 - u4d * x1870
+        - g * (x1947 - x547 * pr182));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
     let pr360 = k9 * stiffness_factor;
     let pr214 = c9 * damping_factor;
-    dq[96usize] = -(x1717 + x1718 + x1719 + x1720
+    dq[96usize] = -(x1718 + x1719 + x1720 + x1721
         + mj
-            * (x167 * x1325 - x866 * x1345 - x544 * x1296 + x814 * x1343 - x177 * x850
-                + x547 * x1333 - g * (x1970 - x156 * x580) - u10d * x1971 + x1975 * pr39)
-        + x1976 - x1977 + u1d * x1347 - u2d * x1414 + u3d * x1804 + u5d * x1941
+            * (x167 * x1326 - x868 * x1346 - x547 * x1297 + x816 * x1344 - x177 * x852
+                + x550 * x1334 - g * (x1971 - x156 * x583) - u10d * x1972 + x1976 * pr39)
+        + x1977 - x1978 + u1d * x1348 - u2d * x1415 + u3d * x1805 + u5d * x1942
         + u9d
             * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
                 - 2.0 * (x41.powi(2i32) * pr154)) * pr341
                 - mj
-                    * (2.0 * (x167 * x177) - 2.0 * (x544 * x1343)
-                        - 2.0 * (x547 * x1345))) - u4d * x1901
+                    * (2.0 * (x167 * x177) - 2.0 * (x547 * x1344)
+                        - 2.0 * (x550 * x1346))) - u4d * x1902
         - mh
             * (l6
-                * (x731 * pr9 - x1261 * pr5 - x33 * x1259 + x34 * x725 - x708 * pr4
-                    - x1255 * pr2) - g * pr337)
+                * (x733 * pr9 - x1262 * pr5 - x33 * x1260 + x34 * x727 - x710 * pr4
+                    - x1256 * pr2) - g * pr337)
         - d5
             * ((x33 * pr360 - pr36 * pr214) * pr145
                 - (x34 * pr360 + pr42 * pr214) * pr146));
     dq[97usize] = mj
-        * (x544 * x1360 - x167 * x1365 - x547 * x1366 + x866 * x1361 - x814 * x1363
-            + x321 * x850 + g * (x1970 - x74 * x580) - u2d * x1420 + u10d * x1978
-            + u1d * x1371
-            + u9d * (2.0 * (x167 * x321) - 2.0 * (x544 * x1363) - 2.0 * (x547 * x1361))
-            - x1979 * pr39) - x1980 + x1981 - u3d * x1828 - u4d * x1912 - u5d * x1950;
+        * (x547 * x1361 - x167 * x1366 - x550 * x1367 + x868 * x1362 - x816 * x1364
+            + x321 * x852 + g * (x1971 - x74 * x583) - u2d * x1421 + u10d * x1979
+            + u1d * x1372
+            + u9d * (2.0 * (x167 * x321) - 2.0 * (x547 * x1364) - 2.0 * (x550 * x1362))
+            - x1980 * pr39) - x1981 + x1982 - u3d * x1829 - u4d * x1913 - u5d * x1951;
     let pr277 = g * pr8;
-    dq[98usize] = -(x1985 + x1986 - u3d * x1853 - u4d * x1922 - u5d * x1956
+    dq[98usize] = -(x1986 + x1987 - u3d * x1854 - u4d * x1923 - u5d * x1957
         - u9d
-            * (mj * (2.0 * (x167 * pr85) + 2.0 * (x544 * pr66) + 2.0 * (x547 * pr65))
-                - x1982) + u10d * x1983 + u11d * x1984
+            * (mj * (2.0 * (x167 * pr85) + 2.0 * (x547 * pr66) + 2.0 * (x550 * pr65))
+                - x1983) + u10d * x1984 + u11d * x1985
         - mj
-            * (x544 * x1382 + x167 * x1388 - x547 * x1391 - x866 * pr65 + x814 * pr66
-                + x850 * pr85 + u1d * x1395 + (x36 * x582 + x35 * x580) * pr277
-                - u2d * x1423));
+            * (x547 * x1383 + x167 * x1389 - x550 * x1392 - x868 * pr65 + x816 * pr66
+                + x852 * pr85 + u1d * x1396 + (x36 * x585 + x35 * x583) * pr277
+                - u2d * x1424));
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x576 - u2d * x556));
-    dq[102usize] = x1965 + x1966
+    dq[101usize] = -(mj * (u1d * x579 - u2d * x559));
+    dq[102usize] = x1966 + x1967
         + mj
-            * (x174 * x1143 + x552 * x1139 - x554 * x1145 + g * (x161 + x162 + x1987)
-                - x1160 * pr181 + x1160 * pr180) - u3d * x1551;
-    dq[103usize] = x1968 + x1969
+            * (x174 * x1145 + x555 * x1141 - x557 * x1147 + g * (x161 + x162 + x1988)
+                - x1161 * pr181 + x1161 * pr180) - u3d * x1552;
+    dq[103usize] = x1969 + x1970
         + mj
-            * (x552 * x1967 - x174 * x1212 - x554 * (x806 - x807 + x1213 + x1214)
-                + g * (x2 * x160 + pr44 * pr295) + u1d * x1223 + u2d * x1406)
-        - u3d * x1679 + u4d * x1870;
+            * (x555 * x1968 - x174 * x1213 - x557 * (x808 - x809 + x1214 + x1215)
+                + g * (x2 * x160 + pr44 * pr295) + u1d * x1224 + u2d * x1407)
+        - u3d * x1680 + u4d * x1871;
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
-    dq[107usize] = -(x1976 - x1977 + u3d * x1805 + u4d * x1902 + u5d * x1942
+    dq[107usize] = -(x1977 - x1978 + u3d * x1806 + u4d * x1903 + u5d * x1943
         - mj
-            * (x814 * x1348 + x866 * x1349 - x554 * x1333 - x174 * x1325 - x552 * x1296
-                - x180 * x850 - u1d * x1351 + u2d * x1415 + u9d * x1971
+            * (x816 * x1349 + x868 * x1350 - x557 * x1334 - x174 * x1326 - x555 * x1297
+                - x180 * x852 - u1d * x1352 + u2d * x1416 + u9d * x1972
                 - u10d
-                    * (2.0 * (x174 * x180) + 2.0 * (x552 * x1348) + 2.0 * (x554 * x1349))
-                + x1991 * pr39 + g * (x66 + x384 - x580 * pr44)));
-    dq[108usize] = k10 * stiffness_factor - x1980 + x1981
+                    * (2.0 * (x174 * x180) + 2.0 * (x555 * x1349) + 2.0 * (x557 * x1350))
+                + x1992 * pr39 + g * (x66 + x384 - x583 * pr44)));
+    dq[108usize] = k10 * stiffness_factor - x1981 + x1982
         + mj
-            * (x322 * x814 - x552 * x1360 + x323 * x866 - x174 * x1365 - x554 * x1366
-                - x179 * x850 + g * (x66 + x384) - u1d * x1373 + u9d * x1978
-                - u2d * x1421
+            * (x322 * x816 - x555 * x1361 + x323 * x868 - x174 * x1366 - x557 * x1367
+                - x179 * x852 + g * (x66 + x384) - u1d * x1374 + u9d * x1979
+                - u2d * x1422
                 - u10d
-                    * (2.0 * (x174 * x179) + 2.0 * (x322 * x552) + 2.0 * (x323 * x554))
-                + x1992 * pr39) - u3d * x1829 - u4d * x1913 - u5d * x1951;
-    dq[109usize] = -(x1985 + x1986
+                    * (2.0 * (x174 * x179) + 2.0 * (x322 * x555) + 2.0 * (x323 * x557))
+                + x1993 * pr39) - u3d * x1830 - u4d * x1914 - u5d * x1952;
+    dq[109usize] = -(x1986 + x1987
         + mj
-            * ((x56 * x814 + x59 * x866 - x52 * x850) * pr8 + x552 * x1382 - x174 * x1388
-                + x554 * x1391 + x63 * pr277 - u1d * x111 * pr8 - u2d * x112 * pr8)
-        - u3d * x1854 - u4d * x1923 - u5d * x1957 + u9d * x1983
+            * ((x56 * x816 + x59 * x868 - x52 * x852) * pr8 + x555 * x1383 - x174 * x1389
+                + x557 * x1392 + x63 * pr277 - u1d * x111 * pr8 - u2d * x112 * pr8)
+        - u3d * x1855 - u4d * x1924 - u5d * x1958 + u9d * x1984
         + u10d
-            * (x1982
-                - mj * (2.0 * (x52 * x174) + 2.0 * (x56 * x552) + 2.0 * (x59 * x554))
-                    * pr8) + u11d * x1993);
+            * (x1983
+                - mj * (2.0 * (x52 * x174) + 2.0 * (x56 * x555) + 2.0 * (x59 * x557))
+                    * pr8) + u11d * x1994);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = -(mj * (x577 * pr118 + x566 * pr119));
-    dq[113usize] = x1537 + x1538 + x1539 + x1540
+    dq[112usize] = -(mj * (x580 * pr118 + x569 * pr119));
+    dq[113usize] = x1538 + x1539 + x1540 + x1541
         + mj
-            * ((x1143 * pr0 + x563 * x1145 + x559 * x1139) * pr1 - x565 * pr179
-                - pr118 * pr284 + pr119 * pr279) - u3d * x1552;
-    dq[114usize] = x1661 - x1662 + x1663 - x1664 - x1665 - u3d * x1681 + u4d * x1871
+            * ((x1145 * pr0 + x566 * x1147 + x562 * x1141) * pr1 - x568 * pr179
+                - pr118 * pr284 + pr119 * pr279) - u3d * x1553;
+    dq[114usize] = x1662 - x1663 + x1664 - x1665 - x1666 - u3d * x1682 + u4d * x1872
         - mj
-            * ((x1212 * pr0 - x563 * x814 + x563 * x1215 - x559 * x1967) * pr1
-                - x559 * pr1 * pr105 + x1224 * pr118 + x1407 * pr119);
+            * ((x1213 * pr0 - x566 * x816 + x566 * x1216 - x562 * x1968) * pr1
+                - x562 * pr1 * pr105 + x1225 * pr118 + x1408 * pr119);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
     let pr370 = u9d * pr1;
     let pr372 = u10d * pr1;
-    dq[118usize] = -(x1771 + x1772 + x1773 - x1774 - x1775
+    dq[118usize] = -(x1772 + x1773 + x1774 - x1775 - x1776
         + mj
-            * ((x1325 * pr0 - x1994 + x1995 + x1996 + x559 * x1296 - x563 * x1333) * pr1
-                - x1997 - x1998 + x1999 + x2000 + x1975 * pr370 - x1991 * pr372)
-        + u3d * x1809 + u4d * x1905 + u5d * x1945);
-    dq[119usize] = -(x1771 - x1774 - x1775 + x1823 + x1824 + u3d * x1830 + u4d * x1914
-        + u5d * x1952
+            * ((x1326 * pr0 - x1995 + x1996 + x1997 + x562 * x1297 - x566 * x1334) * pr1
+                - x1998 - x1999 + x2000 + x2001 + x1976 * pr370 - x1992 * pr372)
+        + u3d * x1810 + u4d * x1906 + u5d * x1946);
+    dq[119usize] = -(x1772 - x1775 - x1776 + x1824 + x1825 + u3d * x1831 + u4d * x1915
+        + u5d * x1953
         - mj
-            * (x1997 + x1998 - x1999 - x2000
-                + (x1994 - x1995 - x1996 - x1365 * pr0 - x559 * x1360 + x563 * x1366)
-                    * pr1 - x1979 * pr370 + x1992 * pr372));
-    dq[120usize] = k11 * stiffness_factor + x1838 + x1839 - x1840 + x1841
+            * (x1998 + x1999 - x2000 - x2001
+                + (x1995 - x1996 - x1997 - x1366 * pr0 - x562 * x1361 + x566 * x1367)
+                    * pr1 - x1980 * pr370 + x1993 * pr372));
+    dq[120usize] = k11 * stiffness_factor + x1839 + x1840 - x1841 + x1842
         + mj
-            * ((x1388 * pr0 - x462 * x814 - x559 * x1382 + x563 * x1391 - x467 * x866
-                - x850 * pr3) * pr1
-                - (2.0 * (x55.powi(2i32) * pr365) + 2.0 * (x467 * x563)
-                    - 2.0 * (x462 * x559)) * pr385 - x584 * pr179 + x1396 * pr118
-                + x1424 * pr119) + u3d * x1855 + u5d * x1958 - u10d * x1993 - u4d * x1924
-        - u9d * x1984;
+            * ((x1389 * pr0 - x465 * x816 - x562 * x1383 + x566 * x1392 - x470 * x868
+                - x852 * pr3) * pr1
+                - (2.0 * (x55.powi(2i32) * pr365) + 2.0 * (x470 * x566)
+                    - 2.0 * (x465 * x562)) * pr385 - x587 * pr179 + x1397 * pr118
+                + x1425 * pr119) + u3d * x1856 + u5d * x1959 - u10d * x1994 - u4d * x1925
+        - u9d * x1985;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x2002 - x0 * x2004)
-        - (2.0 * (x0 * pr18) - 2.0 * pr286) * pr62 + me * (x1 * x2005 - x0 * x2007)
-        + mf * (x1 * x2008 - x0 * x2010) - mh * (x0 * x2011 + x1 * x2012)
-        - mj * (x0 * x2013 + x1 * x2014);
-    du[3usize] = mc * (x1 * x2017 + x2016 * pr67)
-        - (2.0 * pr282 - 2.0 * (u4 * pr16)) * pr62 + me * (x1 * x2021 + x2019 * pr67)
-        + mf * (x1 * x2026 + x2023 * pr67) - mh * (x1 * x2030 - x2027 * pr67)
-        - mj * (x0 * x2031 - x1 * x2034);
-    du[4usize] = -(mc * (x1 * x2037 + x0 * x2036) - me * (x1 * x2043 - x0 * x2041)
-        - mf * (x1 * x2048 - x0 * x2046) - mh * (x1 * x2055 + x0 * x2051)
-        + mj * (x0 * x2059 + x1 * x2063));
+    du[2usize] = mc * (x1 * x2003 - x0 * x2005)
+        - (2.0 * (x0 * pr18) - 2.0 * pr286) * pr62 + me * (x1 * x2006 - x0 * x2008)
+        + mf * (x1 * x2009 - x0 * x2011) - mh * (x0 * x2012 + x1 * x2013)
+        - mj * (x0 * x2014 + x1 * x2015);
+    du[3usize] = mc * (x1 * x2018 + x2017 * pr67)
+        - (2.0 * pr282 - 2.0 * (u4 * pr16)) * pr62 + me * (x1 * x2022 + x2020 * pr67)
+        + mf * (x1 * x2027 + x2024 * pr67) - mh * (x1 * x2031 - x2028 * pr67)
+        - mj * (x0 * x2032 - x1 * x2035);
+    du[4usize] = -(mc * (x1 * x2038 + x0 * x2037) - me * (x1 * x2044 - x0 * x2042)
+        - mf * (x1 * x2049 - x0 * x2047) - mh * (x1 * x2056 + x0 * x2052)
+        + mj * (x0 * x2060 + x1 * x2064));
     du[5usize] = 0.0;
-    let pr103 = d3 * x2070;
-    du[6usize] = me * (x1 * x2068 - x0 * x2066) + mf * (x1 * x2072 - x0 * pr103);
+    let pr103 = d3 * x2071;
+    du[6usize] = me * (x1 * x2069 - x0 * x2067) + mf * (x1 * x2073 - x0 * pr103);
     du[7usize] = 0.0;
-    let pr147 = l6 * x2073;
-    du[8usize] = mh * (x0 * pr147 - x1 * x2076) + mj * (x0 * x2082 - x1 * x2086);
-    du[9usize] = -(mj * (x0 * x2090 + x1 * x2094));
-    du[10usize] = mj * (x0 * x2097 + x1 * x2100);
+    let pr147 = l6 * x2074;
+    du[8usize] = mh * (x0 * pr147 - x1 * x2077) + mj * (x0 * x2083 - x1 * x2087);
+    du[9usize] = -(mj * (x0 * x2091 + x1 * x2095));
+    du[10usize] = mj * (x0 * x2098 + x1 * x2101);
     du[11usize] = 0.0;
     du[12usize] = 0.0;
-    du[13usize] = -(mc * (x1 * x2004 + x0 * x2002)
-        + (2.0 * (x1 * pr18) + 2.0 * pr281) * pr62 + me * (x1 * x2007 + x0 * x2005)
-        + mf * (x1 * x2010 + x0 * x2008) + mh * (x1 * x2011 - x0 * x2012)
-        + mj * (x1 * x2013 - x0 * x2014));
-    du[14usize] = mc * (x2016 * pr68 - x0 * x2017)
-        - (2.0 * pr287 + 2.0 * (u4 * pr15)) * pr62 - me * (x0 * x2021 - x2019 * pr68)
-        - mf * (x0 * x2026 - x2023 * pr68) + mh * (x2027 * pr68 + x0 * x2030)
-        - mj * (x1 * x2031 + x0 * x2034);
-    du[15usize] = mc * (x0 * x2037 - x1 * x2036) - mh * (x0 * x2055 - x1 * x2051)
-        - mj * (x1 * x2059 - x0 * x2063) - me * (x1 * x2041 + x0 * x2043)
-        - mf * (x1 * x2046 + x0 * x2048);
+    du[13usize] = -(mc * (x1 * x2005 + x0 * x2003)
+        + (2.0 * (x1 * pr18) + 2.0 * pr281) * pr62 + me * (x1 * x2008 + x0 * x2006)
+        + mf * (x1 * x2011 + x0 * x2009) + mh * (x1 * x2012 - x0 * x2013)
+        + mj * (x1 * x2014 - x0 * x2015));
+    du[14usize] = mc * (x2017 * pr68 - x0 * x2018)
+        - (2.0 * pr287 + 2.0 * (u4 * pr15)) * pr62 - me * (x0 * x2022 - x2020 * pr68)
+        - mf * (x0 * x2027 - x2024 * pr68) + mh * (x2028 * pr68 + x0 * x2031)
+        - mj * (x1 * x2032 + x0 * x2035);
+    du[15usize] = mc * (x0 * x2038 - x1 * x2037) - mh * (x0 * x2056 - x1 * x2052)
+        - mj * (x1 * x2060 - x0 * x2064) - me * (x1 * x2042 + x0 * x2044)
+        - mf * (x1 * x2047 + x0 * x2049);
     du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2068 + x1 * x2066) + mf * (x0 * x2072 + x1 * pr103));
+    du[17usize] = -(me * (x0 * x2069 + x1 * x2067) + mf * (x0 * x2073 + x1 * pr103));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2076 + x1 * pr147) + mj * (x0 * x2086 + x1 * x2082);
-    du[20usize] = mj * (x0 * x2094 - x1 * x2090);
-    du[21usize] = -(mj * (x0 * x2100 - x1 * x2097));
+    du[19usize] = mh * (x0 * x2077 + x1 * pr147) + mj * (x0 * x2087 + x1 * x2083);
+    du[20usize] = mj * (x0 * x2095 - x1 * x2091);
+    du[21usize] = -(mj * (x0 * x2101 - x1 * x2098));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
-        * (x3 * x1559 + x44 * x2163
-            - x5 * (x397 + x2104 - x2105 - x2106 - x2107 + x2112 - x2113) - x4 * x2188)
-        + mc * (x2004 * pr139 - x93 * x2002) + me * (x481 * x2007 - x484 * x2005)
-        + mf * (x488 * x2010 - x142 * x2008) + mh * (x459 * x2011 - x453 * x2012)
-        + x3 * (x2 * x1447 + x2108 - x2109) + x11 * (x405 + x406 - x2128 - x2129 - x2130)
-        + x15 * (x408 + x409 - x410 - x411 + x2133) + x2142 * pr88 + x582 * x2164
-        + x584 * x2180 + x586 * x2181 + x63 * x2187 - mj * (x477 * x2013 + x464 * x2014)
-        - x11 * (x2140 + x2141) - x580 * x2165;
+        * (x3 * x1560 + x44 * x2164
+            - x5 * (x397 + x2105 - x2106 - x2107 - x2108 + x2113 - x2114) - x4 * x2189)
+        + mc * (x2005 * pr139 - x93 * x2003) + me * (x484 * x2008 - x487 * x2006)
+        + mf * (x491 * x2011 - x142 * x2009) + mh * (x462 * x2012 - x456 * x2013)
+        + x3 * (x2 * x1448 + x2109 - x2110) + x11 * (x405 + x406 - x2129 - x2130 - x2131)
+        + x15 * (x408 + x409 - x410 - x411 + x2134) + x2143 * pr88 + x585 * x2165
+        + x587 * x2181 + x589 * x2182 + x63 * x2188 - mj * (x480 * x2014 + x467 * x2015)
+        - x11 * (x2141 + x2142) - x583 * x2166;
     du[25usize] = x2
-        * (x44 * x2223 + 2.0 * x2249 - x5 * (x415 - x416 - x423 - x2190 + x2191 + x2193)
-            - x4 * x2248) + mc * (x2003 * pr374 - x93 * pr390 - x2016 * pr375)
-        + mj * (x2033 * pr27 - x477 * x2031 + x2032 * pr38)
-        + x11 * (x424 - x425 - x2199 + x2200 - x2201)
-        + x15 * (x428 + x429 - x430 - x431 + x2203) + x11 * (x2207 - x2208)
-        + x2209 * pr88 + x582 * x2224 - x584 * x2240 + x586 * x2241 - x63 * x2247
-        - me * (x2020 * pr107 + x2018 * pr48 + x2019 * pr233)
-        - mf * (x2022 * pr47 + x2023 * pr159 - x2025 * pr106)
-        - mh * (x2027 * pr232 + x2028 * pr72 + x2029 * pr53) - x580 * x2225
+        * (x44 * x2223 + 2.0 * x2249 - x5 * (x415 - x416 - x423 - x2191 + x2192 + x2194)
+            - x4 * x2248) + mc * (x2004 * pr374 - x93 * pr390 - x2017 * pr375)
+        + mj * (x2034 * pr27 - x480 * x2032 + x2033 * pr38)
+        + x11 * (x424 - x425 - x2200 + x2201 - x2202)
+        + x15 * (x428 + x429 - x430 - x431 + x2204) + x11 * (x2208 - x2209)
+        + x2210 * pr88 + x585 * x2224 - x587 * x2240 + x589 * x2241 - x63 * x2247
+        - me * (x2021 * pr107 + x2019 * pr48 + x2020 * pr233)
+        - mf * (x2023 * pr47 + x2024 * pr159 - x2026 * pr106)
+        - mh * (x2028 * pr232 + x2029 * pr72 + x2030 * pr53) - x583 * x2225
         - x3 * (x418 - x419 - x420 - x421 + x422 + x451);
     du[26usize] = x2
         * (x44 * x2270 - x5 * (x201 - 2.0 * x202 - x337 - x435 - x436) - x4 * x2290)
-        + mc * (x93 * pr292 + x2036 * pr139 + x2035 * pr81)
-        + me * (x481 * x2041 + x2042 * pr107 - x2040 * pr48)
-        + mf * (x488 * x2046 + x2047 * pr106 - x2045 * pr47)
-        - mh * (x459 * x2051 - x2053 * pr72 + x2054 * pr53)
-        - mj * (x477 * x2059 + x2061 * pr38 - x2062 * pr27) - x11 * (x441 - x2260)
-        - x582 * x2271 + x584 * x2282 - x586 * x2283 + x63 * x2289
+        + mc * (x93 * pr292 + x2037 * pr139 + x2036 * pr81)
+        + me * (x484 * x2042 + x2043 * pr107 - x2041 * pr48)
+        + mf * (x491 * x2047 + x2048 * pr106 - x2046 * pr47)
+        - mh * (x462 * x2052 - x2054 * pr72 + x2055 * pr53)
+        - mj * (x480 * x2060 + x2062 * pr38 - x2063 * pr27) - x11 * (x441 - x2260)
+        - x585 * x2271 + x587 * x2282 - x589 * x2283 + x63 * x2289
         + x11 * (x2253 + x2254 + x2255) - x15 * (x2256 + x2257) - pr88 * pr141
-        + x580 * x2272;
+        + x583 * x2272;
     du[27usize] = x450;
-    du[28usize] = me * (x481 * x2066 - x2067 * pr107 - x2065 * pr48)
-        + mf * (x488 * pr103 - pr106 * pr155 - pr47 * pr129)
+    du[28usize] = me * (x484 * x2067 - x2068 * pr107 - x2066 * pr48)
+        + mf * (x491 * pr103 - pr106 * pr155 - pr47 * pr129)
         - x11 * (x244 - x444 + x2292) + x15 * (x241 + 2.0 * x242 - x445 - x2295)
         - x2296 * pr178 - x11 * (x275 - x2297) - x2294 * pr88;
     du[29usize] = -(x11 * x2298 - x2299 * pr28);
-    du[30usize] = -(mh * (x459 * pr147 + pr72 * pr203 + pr53 * pr204)
-        + mj * (x2084 * pr38 + x2085 * pr27 - x477 * x2082) + x582 * x2302 + x584 * x2318
-        + x586 * x2323 + x63 * x2329 + x580 * x2303 - x2301 * pr212);
-    du[31usize] = -(mj * (x477 * x2090 + x2093 * pr27 - x2092 * pr38) + x584 * x2331
-        + x586 * x2332 + x63 * x2335);
+    du[30usize] = -(mh * (x462 * pr147 + pr72 * pr203 + pr53 * pr204)
+        + mj * (x2085 * pr38 + x2086 * pr27 - x480 * x2083) + x585 * x2302 + x587 * x2318
+        + x589 * x2323 + x63 * x2329 + x583 * x2303 - x2301 * pr212);
+    du[31usize] = -(mj * (x480 * x2091 + x2094 * pr27 - x2093 * pr38) + x587 * x2331
+        + x589 * x2332 + x63 * x2335);
     let pr153 = ij31 * x2341;
-    du[32usize] = mj * (x477 * x2097 + x2099 * pr27 - x2098 * pr38) - x584 * x2339
-        + x586 * x2340 - x63 * pr153;
+    du[32usize] = mj * (x480 * x2098 + x2100 * pr27 - x2099 * pr38) - x587 * x2339
+        + x589 * x2340 - x63 * pr153;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2188 + x2 * (2.0 * x2249 + x2002 * pr70)
-        + me * (x2005 * pr293 - x2005 * pr191) + mf * (x2008 * pr294 - x2008 * pr192)
-        - x41 * x2163 - x462 * x2180 - x56 * x2187 - x2012 * pr148 - x2014 * pr350
-        + x2164 * pr2 + x2165 * pr4 + x559 * x2181
+    du[35usize] = -(x5 * x2189 + x2 * (2.0 * x2249 + x2003 * pr70)
+        + me * (x2006 * pr293 - x2006 * pr191) + mf * (x2009 * pr294 - x2009 * pr192)
+        - x41 * x2164 - x465 * x2181 - x56 * x2188 - x2013 * pr148 - x2015 * pr350
+        + x2165 * pr2 + x2166 * pr4 + x562 * x2182
         - x4
-            * (x397 + x2104 - x2105 - x2106 - x2107 + x2112 - x2113 - x7 * x2344
+            * (x397 + x2105 - x2106 - x2107 - x2108 + x2113 - x2114 - x7 * x2344
                 + x6 * x2342));
     du[36usize] = x4
-        * (x415 - x416 - x423 - x2190 + x2191 + x2193 + x6 * x2345 - x7 * x2347)
-        + pr70 * pr250 - me * (x491 * x2020 - x2018 * pr13) + x41 * x2223 - x462 * x2240
-        - x56 * x2247 + mf * (x2022 * pr14 + x495 * x2025)
-        + mh * (x499 * x2028 + x2029 * pr43) - mj * (x504 * x2033 + x503 * x2032)
-        - x2224 * pr2 - x2225 * pr4 - x559 * x2241 - x5 * x2248;
+        * (x415 - x416 - x423 - x2191 + x2192 + x2194 + x6 * x2345 - x7 * x2347)
+        + pr70 * pr250 - me * (x494 * x2021 - x2019 * pr13) + x41 * x2223 - x465 * x2240
+        - x56 * x2247 + mf * (x2023 * pr14 + x498 * x2026)
+        + mh * (x502 * x2029 + x2030 * pr43) - mj * (x507 * x2034 + x506 * x2033)
+        - x2224 * pr2 - x2225 * pr4 - x562 * x2241 - x5 * x2248;
     du[37usize] = x386 * pr70
         + x4 * (x201 - 2.0 * x202 - x337 - x435 - x436 + x7 * x2349 - x6 * x2348)
-        + me * (x491 * x2042 + x2040 * pr13) + mf * (x495 * x2047 + x2045 * pr14)
-        - mh * (x499 * x2053 - x2054 * pr43) + x462 * x2282 + x56 * x2289
-        + mj * (x503 * x2061 - x504 * x2062) + x41 * x2270 + x2271 * pr2 + x2272 * pr4
-        + x559 * x2283 - x5 * x2290;
+        + me * (x494 * x2043 + x2041 * pr13) + mf * (x498 * x2048 + x2046 * pr14)
+        - mh * (x502 * x2054 - x2055 * pr43) + x465 * x2282 + x56 * x2289
+        + mj * (x506 * x2062 - x507 * x2063) + x41 * x2270 + x2271 * pr2 + x2272 * pr4
+        + x562 * x2283 - x5 * x2290;
     du[38usize] = -(id22 * x195);
-    du[39usize] = -(x4 * (x6 * x2350 + x7 * x2351) + me * (x491 * x2067 - x2065 * pr13)
-        + mf * (x495 * pr155 - d3.powi(2i32) * x7 * x2069) + x2296 * pr177);
+    du[39usize] = -(x4 * (x6 * x2350 + x7 * x2351) + me * (x494 * x2068 - x2066 * pr13)
+        + mf * (x498 * pr155 - d3.powi(2i32) * x7 * x2070) + x2296 * pr177);
     du[40usize] = -(x2298 * pr29 - x5 * x2299);
-    du[41usize] = mh * (x499 * pr203 + l6.powi(2i32) * x34 * x2075)
-        + mj * (x503 * x2084 + x504 * x2085) + x2301 * pr211 - x462 * x2318 - x56 * x2329
-        + x2302 * pr2 - x2303 * pr4 + x559 * x2323;
-    du[42usize] = mj * (x504 * x2093 - x503 * x2092) + x559 * x2332 - x462 * x2331
+    du[41usize] = mh * (x502 * pr203 + l6.powi(2i32) * x34 * x2076)
+        + mj * (x506 * x2085 + x507 * x2086) + x2301 * pr211 - x465 * x2318 - x56 * x2329
+        + x2302 * pr2 - x2303 * pr4 + x562 * x2323;
+    du[42usize] = mj * (x507 * x2094 - x506 * x2093) + x562 * x2332 - x465 * x2331
         - x56 * x2335;
-    du[43usize] = -(mj * (x504 * x2099 - x503 * x2098) + x462 * x2339 + x56 * pr153
-        + x559 * x2340);
+    du[43usize] = -(mj * (x507 * x2100 - x506 * x2099) + x465 * x2339 + x56 * pr153
+        + x562 * x2340);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
-    du[46usize] = x2108 - x2109 + x2 * x1926 + x6 * x2344 + x7 * x2342
-        - mc * (x96 * x2004 + x2002 * pr81) - me * (x510 * x2007 + x2005 * pr48)
-        - mf * (x139 * x2010 + x2008 * pr47) - mh * (x518 * x2011 - x2012 * pr188)
-        - mj * (x531 * x2013 + x2014 * pr189) + x33 * x2164 - x34 * x2165 + x2180 * pr3
-        + x2181 * pr0 - x52 * x2187;
+    du[46usize] = x2109 - x2110 + x2 * x1927 + x6 * x2344 + x7 * x2342
+        - mc * (x96 * x2005 + x2003 * pr81) - me * (x513 * x2008 + x2006 * pr48)
+        - mf * (x139 * x2011 + x2009 * pr47) - mh * (x521 * x2012 - x2013 * pr188)
+        - mj * (x534 * x2014 + x2015 * pr189) + x33 * x2165 - x34 * x2166 + x2181 * pr3
+        + x2182 * pr0 - x52 * x2188;
     du[47usize] = -(x418 - x419 - x420 - x421 + x422 + x451
-        + mc * (x2015 * pr167 - x2016 * pr157) + me * (x484 * x2018 - x2019 * pr234)
-        + mf * (x142 * x2022 - x2023 * pr158) + mj * (x531 * x2031 - x534 * x2033)
+        + mc * (x2016 * pr167 - x2017 * pr157) + me * (x487 * x2019 - x2020 * pr234)
+        + mf * (x142 * x2023 - x2024 * pr158) + mj * (x534 * x2032 - x537 * x2034)
         - x33 * x2224 + x34 * x2225 + x2240 * pr3 - x2241 * pr0 - x52 * x2247
-        - mh * (x521 * x2029 + x2027 * pr235) - x7 * x2345 - x6 * x2347);
-    du[48usize] = -(x6 * x2349 + x7 * x2348 + mc * (x96 * x2036 - x93 * x2035)
-        + me * (x510 * x2041 + x484 * x2040) + mf * (x139 * x2046 + x142 * x2045)
-        - mh * (x518 * x2051 + x521 * x2054) + x33 * x2271 - x34 * x2272 - x2282 * pr3
-        + x2283 * pr0 + x52 * x2289 + mj * (x531 * x2059 - x534 * x2062));
+        - mh * (x524 * x2030 + x2028 * pr235) - x7 * x2345 - x6 * x2347);
+    du[48usize] = -(x6 * x2349 + x7 * x2348 + mc * (x96 * x2037 - x93 * x2036)
+        + me * (x513 * x2042 + x487 * x2041) + mf * (x139 * x2047 + x142 * x2046)
+        - mh * (x521 * x2052 + x524 * x2055) + x33 * x2271 - x34 * x2272 - x2282 * pr3
+        + x2283 * pr0 + x52 * x2289 + mj * (x534 * x2060 - x537 * x2063));
     du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2350 + me * (x510 * x2066 + x484 * x2065)
+    du[50usize] = -(x7 * x2350 + me * (x513 * x2067 + x487 * x2066)
         + mf * (x139 * pr103 + x142 * pr129) - x6 * x2351);
     du[51usize] = -(x7 * x2298);
-    du[52usize] = mh * (x518 * pr147 + x521 * pr204) + mj * (x531 * x2082 - x534 * x2085)
+    du[52usize] = mh * (x521 * pr147 + x524 * pr204) + mj * (x534 * x2083 - x537 * x2086)
         - x33 * x2302 - x34 * x2303 - x2318 * pr3 - x2323 * pr0 + x52 * x2329;
-    du[53usize] = -(mj * (x534 * x2093 + x531 * x2090) + x2331 * pr3 + x2332 * pr0
+    du[53usize] = -(mj * (x537 * x2094 + x534 * x2091) + x2331 * pr3 + x2332 * pr0
         - x52 * x2335);
     du[54usize] = -(x2339 * pr3 - x2340 * pr0 - x52 * pr153
-        - mj * (x534 * x2099 + x531 * x2097));
+        - mj * (x537 * x2100 + x534 * x2098));
     du[55usize] = 0.0;
     du[56usize] = 0.0;
     du[57usize] = x450;
@@ -8345,19 +8346,19 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = -(x412 + x413 - x2135 + x2136 + x2137 + x2144 - x2145
-        - me * (x7 * (x2007 * pr49 + x128 * x2005 * pr34) - x2005 * pr187)
-        - (x7 * (x4 * x2010 + x2008 * pr34) - x2008 * pr91) * pr22);
-    du[69usize] = -(x432 + x2204 - x2205 - x2210 - x4 * (x7 * x1961 + x6 * x1962)
-        - me * (x7 * (x2018 * pr50 - x2019 * pr376) - x2020 * pr19)
-        - (x7 * (x5 * x2022 - x2023 * pr37) + x6 * x2025) * pr22);
-    du[70usize] = x2258 + x2259 - x6 * x1961
-        + me * (x7 * (x2041 * pr49 + x2040 * pr50) + x2042 * pr19)
-        + (x7 * (x4 * x2046 + x5 * x2045) + x6 * x2047) * pr22
+    du[68usize] = -(x412 + x413 - x2136 + x2137 + x2138 + x2145 - x2146
+        - me * (x7 * (x2008 * pr49 + x128 * x2006 * pr34) - x2006 * pr187)
+        - (x7 * (x4 * x2011 + x2009 * pr34) - x2009 * pr91) * pr22);
+    du[69usize] = -(x432 + x2205 - x2206 - x2211 - x4 * (x7 * x1962 + x6 * x1963)
+        - me * (x7 * (x2019 * pr50 - x2020 * pr376) - x2021 * pr19)
+        - (x7 * (x5 * x2023 - x2024 * pr37) + x6 * x2026) * pr22);
+    du[70usize] = x2258 + x2259 - x6 * x1962
+        + me * (x7 * (x2042 * pr49 + x2041 * pr50) + x2043 * pr19)
+        + (x7 * (x4 * x2047 + x5 * x2046) + x6 * x2048) * pr22
         + if11 * (2.0 * x184 - x236 + x273 - x2252) + x7 * (x244 + x275 - pr175 - x446);
     du[71usize] = 0.0;
     du[72usize] = -(ie31 * x2296
-        - me * (x7 * (x2066 * pr49 + x2065 * pr50) - x2067 * pr19)
+        - me * (x7 * (x2067 * pr49 + x2066 * pr50) - x2068 * pr19)
         - (x7 * (x4 * pr103 + x5 * pr129) - x6 * pr155) * pr22);
     du[73usize] = x2299;
     du[74usize] = 0.0;
@@ -8376,52 +8377,52 @@ pub fn dynamics_jacobian(
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
-    du[90usize] = x2158 + x2159 - x2160 + x2161 + x2162
-        - mj * (x548 * x2014 - x544 * x2013) + x2352 - x2353
-        - (x2011 * pr2 + x541 * x2012) * pr17;
+    du[90usize] = x2159 + x2160 - x2161 + x2162 + x2163
+        - mj * (x551 * x2015 - x547 * x2014) + x2352 - x2353
+        - (x2012 * pr2 + x544 * x2013) * pr17;
     du[91usize] = x2218 - x2219 + x2220 - x2221 - x2222
-        + (x2027 * pr120 + x2029 * pr5 - x33 * x2028) * pr17 - x2354 - x2355
-        + mj * (x547 * x2033 + x544 * x2031 + x167 * x2032);
+        + (x2028 * pr120 + x2030 * pr5 - x33 * x2029) * pr17 - x2354 - x2355
+        + mj * (x550 * x2034 + x547 * x2032 + x167 * x2033);
     du[92usize] = x2265 - x2266 + x2267 + x2268 + x2269
-        + mj * (x544 * x2059 - x167 * x2061 + x547 * x2062) + x2356 + x2357
-        + (x2054 * pr5 + x33 * x2053 + x2051 * pr2) * pr17;
+        + mj * (x547 * x2060 - x167 * x2062 + x550 * x2063) + x2356 + x2357
+        + (x2055 * pr5 + x33 * x2054 + x2052 * pr2) * pr17;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
     du[96usize] = d5.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2301 - x2358 + x2359
-        + (x2075 * pr79 - x2074 * pr114 + x2073 * pr60) * pr17
-        - mj * (x167 * x2084 + x547 * x2085 + x544 * x2082);
-    du[97usize] = mj * (x544 * x2090 - x547 * x2093 + x167 * x2092) - x2360 + x2361;
-    du[98usize] = -(mj * (x544 * x2097 - x547 * x2099 + x167 * x2098) + x2362 + x2363);
+        + (x2076 * pr79 - x2075 * pr114 + x2074 * pr60) * pr17
+        - mj * (x167 * x2085 + x550 * x2086 + x547 * x2083);
+    du[97usize] = mj * (x547 * x2091 - x550 * x2094 + x167 * x2093) - x2360 + x2361;
+    du[98usize] = -(mj * (x547 * x2098 - x550 * x2100 + x167 * x2099) + x2362 + x2363);
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2352 - x2353 - mj * (x552 * x2013 + x555 * x2014);
-    du[102usize] = -(x2354 + x2355 + mj * (x552 * x2031 - x554 * x2033 - x174 * x2032));
-    du[103usize] = x2356 + x2357 - mj * (x552 * x2059 - x554 * x2062 + x174 * x2061);
+    du[101usize] = x2352 - x2353 - mj * (x555 * x2014 + x558 * x2015);
+    du[102usize] = -(x2354 + x2355 + mj * (x555 * x2032 - x557 * x2034 - x174 * x2033));
+    du[103usize] = x2356 + x2357 - mj * (x555 * x2060 - x557 * x2063 + x174 * x2062);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = -(x2358 - x2359 + mj * (x174 * x2084 - x552 * x2082 + x554 * x2085));
+    du[107usize] = -(x2358 - x2359 + mj * (x174 * x2085 - x555 * x2083 + x557 * x2086));
     du[108usize] = c10 * damping_factor - x2360 + x2361
-        - mj * (x552 * x2090 + x554 * x2093 - x174 * x2092);
-    du[109usize] = -(x2362 + x2363 - mj * (x552 * x2097 + x554 * x2099 - x174 * x2098));
+        - mj * (x555 * x2091 + x557 * x2094 - x174 * x2093);
+    du[109usize] = -(x2362 + x2363 - mj * (x555 * x2098 + x557 * x2100 - x174 * x2099));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
-    du[112usize] = x2182 + x2183 - x2184 - x2185 - x2186
-        + (x565 * x2014 - x559 * x2013) * pr25;
+    du[112usize] = x2183 + x2184 - x2185 - x2186 - x2187
+        + (x568 * x2015 - x562 * x2014) * pr25;
     du[113usize] = -(x2242 + x2243 + x2244 - x2245 - x2246
-        + (x563 * x2033 - x2032 * pr0 + x559 * x2031) * pr25);
+        + (x566 * x2034 - x2033 * pr0 + x562 * x2032) * pr25);
     du[114usize] = x2284 + x2285 - x2286 - x2287 + x2288
-        - (x559 * x2059 + x2061 * pr0 + x563 * x2062) * pr25;
+        - (x562 * x2060 + x2062 * pr0 + x566 * x2063) * pr25;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
     du[118usize] = -(x2324 + x2325 + x2326 - x2327 - x2328
-        + (x2084 * pr0 - x563 * x2085 - x559 * x2082) * pr25);
+        + (x2085 * pr0 - x566 * x2086 - x562 * x2083) * pr25);
     du[119usize] = -(x2324 + x2326 - x2327 + x2333 - x2334
-        + (x559 * x2090 - x563 * x2093 - x2092 * pr0) * pr25);
+        + (x562 * x2091 - x566 * x2094 - x2093 * pr0) * pr25);
     du[120usize] = c11 * damping_factor - pr153
-        + (x559 * x2097 - x563 * x2099 - x2098 * pr0) * pr25;
+        + (x562 * x2098 - x566 * x2100 - x2099 * pr0) * pr25;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -9439,6 +9440,1585 @@ pub fn acceleration_constraint_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 2755 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 121usize],
+    k_u: &mut [f64; 121usize],
+    r_q: &mut [f64; 121usize],
+    r_u: &mut [f64; 121usize],
+    r_r: &mut [f64; 66usize],
+    g_q: &mut [f64; 55usize],
+    c_q: &mut [f64; 55usize],
+    c_u: &mut [f64; 55usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let lam_ = p[26usize];
+    let d4 = p[27usize];
+    let d5 = p[28usize];
+    let l5 = p[29usize];
+    let l6 = p[30usize];
+    let l7 = p[31usize];
+    let l8 = p[32usize];
+    let mh = p[33usize];
+    let mj = p[34usize];
+    let ih11 = p[35usize];
+    let ih22 = p[36usize];
+    let ih33 = p[37usize];
+    let ih31 = p[38usize];
+    let ij11 = p[39usize];
+    let ij22 = p[40usize];
+    let ij33 = p[41usize];
+    let ij31 = p[42usize];
+    let k9 = p[43usize];
+    let c9 = p[44usize];
+    let k10 = p[45usize];
+    let c10 = p[46usize];
+    let k11 = p[47usize];
+    let c11 = p[48usize];
+    let stiffness_factor = p[49usize];
+    let damping_factor = p[50usize];
+    let bfr01 = p[51usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let u9d = a[8usize];
+    let u10d = a[9usize];
+    let u11d = a[10usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = x0 * x4;
+    let x7 = x1 * x5;
+    let x8 = x6 + x7;
+    let x9 = x0 * x5;
+    let x10 = x1 * x4;
+    let x11 = x9 - x10;
+    let x12 = d4 * x11;
+    let x13 = d4 * x8;
+    let x14 = d4 * x5;
+    let x15 = d4 * x4;
+    let x16 = l5 * x8;
+    let x17 = l5 * x11;
+    let x18 = l5 * x4;
+    let x19 = l5 * x5;
+    let x20 = d5 - l6;
+    let pr13 = u5 * x0;
+    let x21 = d2 * pr13;
+    let x22 = l1 * x0;
+    let x23 = l2 * x1;
+    let x24 = x22 + x23;
+    let x25 = l2 * x0;
+    let x26 = l1 * x1;
+    let x27 = x25 - x26;
+    let x28 = rr - x25 + x26;
+    let x29 = x24.powi(2i32);
+    let x30 = l4 * x1;
+    let x31 = l4 * x0;
+    let x32 = d2 + l4;
+    let x33 = d3 + l3;
+    let x34 = x0 * x32;
+    let x35 = x1 * x32;
+    let pr9 = u5 * x1;
+    let x36 = d2 * pr9;
+    let pr59 = bfr01 * x20;
+    let x37 = pr59;
+    let x38 = ic11 * x0;
+    let x39 = ic31 * x1;
+    let x40 = ic31 * x0;
+    let x41 = ic33 * x1;
+    let x42 = ie31 * x1;
+    let x43 = ie33 * x1;
+    let x44 = ih11 * x8;
+    let x45 = ih31 * x8;
+    let x46 = if22 * u8d;
+    let x47 = ic11 * x1;
+    let x48 = ic33 * x0;
+    let x49 = ie31 * x0;
+    let x50 = ie33 * x0;
+    let x51 = ih11 * x11;
+    let x52 = ih31 * x11;
+    let x53 = ie11 * x0;
+    let x54 = x5 * x8;
+    let x55 = x4 * x8;
+    let x56 = l3 * x0;
+    let x57 = l3 * x1;
+    let x58 = l6 * x5;
+    let x59 = l6 * x4;
+    let x60 = l6 * x8;
+    let x61 = l6 * x11;
+    let x62 = l7 * x4;
+    let x63 = l8 * x5;
+    let x64 = l7 * x5;
+    let x65 = l8 * x4;
+    let x66 = l7 * x11;
+    let x67 = l8 * x8;
+    let x68 = l7 * x8;
+    let x69 = l8 * x11;
+    let pr52 = mc * x24;
+    let x70 = pr52;
+    let x71 = x12 - x16 + x61;
+    let x72 = d5 * x11;
+    let x73 = x61 + x11 * x20 - x72;
+    let x74 = bfr01 * x73;
+    let x75 = x12 - x68 + x69 + x72 + x74;
+    let x76 = rr - x13 - x17 - x60;
+    let x77 = d5 * x8;
+    let x78 = x60 + x8 * x20 - x77;
+    let x79 = bfr01 * x78;
+    let x80 = rr - x13 - x66 - x67 - x77 - x79;
+    let x81 = d1 + d3 + l3;
+    let x82 = x1 * x81;
+    let x83 = x34 - x82;
+    let x84 = x0 * x81;
+    let x85 = x35 + x84;
+    let x86 = d1 + d3;
+    let x87 = x1 * x86;
+    let x88 = x3 - x87;
+    let x89 = x0 * x86;
+    let x90 = x2 + x89;
+    let x91 = x15 + x19 + x59;
+    let x92 = x14 - x18 + x58;
+    let pr39 = me * x33;
+    let pr18 = d3 * mf;
+    let x93 = pr39 + pr18;
+    let x94 = d5 + l8;
+    let pr2 = l6 * mh;
+    let pr8 = mj * x94;
+    let x95 = pr2 + pr8;
+    let x96 = l8 + x37;
+    let x97 = x13 + x17 + x60;
+    let x98 = x13 + x66 + x67 + x77 + x79;
+    let pr21 = me * x85;
+    let x99 = pr21;
+    let pr26 = mf * x90;
+    let x100 = pr26;
+    let x101 = x11 * pr2 + x11 * pr8;
+    let x102 = x69 + x11 * pr59;
+    let x103 = x67 + x8 * pr59;
+    let pr89 = mc * x27;
+    let x104 = pr89;
+    let x105 = me * x83;
+    let x106 = mf * x88;
+    let x107 = u5 + u8;
+    let pr4 = u3 * x11;
+    let x108 = pr4;
+    let pr1 = u3 * x8;
+    let x109 = pr1;
+    let x110 = ie11 * x1;
+    let x111 = x49 - x110;
+    let x112 = x42 - x50;
+    let x113 = x45 + x51;
+    let x114 = ih33 * x8;
+    let x115 = x52 + x114;
+    let x116 = ij11 * x11;
+    let x117 = ij31 * x8;
+    let x118 = x116 + x117;
+    let x119 = ij31 * x11;
+    let x120 = ij33 * x8;
+    let x121 = x119 + x120;
+    let x122 = x27 * x28;
+    let x123 = x42 + x53;
+    let x124 = x8 * x113;
+    let x125 = x44 - x52;
+    let x126 = x11 * x125;
+    let x127 = ih33 * x11;
+    let x128 = x45 - x127;
+    let x129 = x8 * x128;
+    let x130 = x8 * x118;
+    let x131 = ij11 * x8;
+    let x132 = x119 - x131;
+    let x133 = ij33 * x11;
+    let x134 = x117 - x133;
+    let x135 = x8 * x134;
+    let x136 = x27 * pr52;
+    let x137 = x11 * x115;
+    let x138 = x11 * x132;
+    let x139 = x11 * x121;
+    let x140 = x8 * x125;
+    let x141 = x11 * x128;
+    let x142 = x8 * x132;
+    let x143 = x11 * x134;
+    let x144 = x44 - x52 - x119 + x131 + x98 * pr8 + x97 * pr2;
+    let pr14 = mj * x96;
+    let x145 = x119 - x131 - x98 * pr14;
+    let x146 = x83 * pr39;
+    let x147 = x88 * pr18;
+    let x148 = d3 - rf * x1;
+    let x149 = u5.powi(2i32) * ij31;
+    let x150 = u1d * x95;
+    let x151 = ih22 * x8;
+    let x152 = ij22 * x8;
+    let pr95 = ij22 * x11;
+    let x153 = pr95;
+    let x154 = x45 + x51 + x116 + x117 + x75 * pr8 + x71 * pr2;
+    let x155 = x116 + x117 + x75 * pr14;
+    let x156 = x33 * pr21;
+    let x157 = x90 * pr18;
+    let pr100 = lam_1 * x148;
+    let x158 = pr100;
+    let pr94 = ih22 * x11;
+    let x159 = pr94;
+    let x160 = lam_5 * x90;
+    let pr37 = rf * x0;
+    let x161 = lam_5 * pr37;
+    let x162 = x81 * pr9;
+    let x163 = x81 * pr13;
+    let pr43 = u3 * x88;
+    let x164 = pr43;
+    let x165 = x86 * pr9;
+    let x166 = x86 * pr13;
+    let pr6 = u3 * mf;
+    let pr38 = d3 * pr6;
+    let x167 = pr38;
+    let pr46 = u3 * pr2;
+    let x168 = pr46;
+    let pr55 = if22 * x107;
+    let x169 = x0 * pr55;
+    let x170 = x5 * x11;
+    let x171 = x55 + x170;
+    let x172 = x4 * x11;
+    let x173 = x54 - x172;
+    let x174 = x113 * pr1;
+    let x175 = x115 * pr4;
+    let x176 = x118 * pr1;
+    let x177 = x121 * pr4;
+    let x178 = -u3;
+    let x179 = pr55;
+    let x180 = id22 * (u5 + u6);
+    let x181 = ih22 * pr1;
+    let x182 = ih22 * pr4;
+    let x183 = ij22 * pr1;
+    let x184 = ij22 * pr4;
+    let x185 = -u1;
+    let pr35 = u5 * x90;
+    let x186 = pr35;
+    let x187 = -(u3 * x148);
+    let x188 = u2d - u1 * u3;
+    let x189 = -(u1d + u2 * u3);
+    let x190 = bfr01 - 1.0;
+    let x191 = ie33 + if11;
+    let x192 = u5.powi(2i32) * x27;
+    let x193 = x32 * pr13;
+    let x194 = x32 * pr9;
+    let pr5 = u5 * x8;
+    let x195 = l5 * pr5;
+    let pr7 = u5 * x11;
+    let x196 = l5 * pr7;
+    let x197 = 2.0 * x25 - 2.0 * x26;
+    let x198 = 2.0 * x22 + 2.0 * x23;
+    let x199 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
+    let x200 = 2.0 * d2 + 2.0 * l4;
+    let x201 = 2.0 * d3 + 2.0 * l3;
+    let pr0 = l7 * x190;
+    let x202 = l7 - pr0;
+    let x203 = x0 - x55 - x170;
+    let x204 = x1 - x54 + x172;
+    let x205 = l6 * pr5;
+    let x206 = x91 * pr13;
+    let x207 = x92 * pr9;
+    let x208 = x206 + x207;
+    let x209 = x196 + d4 * pr5 + x205 + x206 + x207;
+    let x210 = l7 * pr7;
+    let x211 = d4 + d5;
+    let x212 = x4 * x211;
+    let pr83 = u5 * bfr01;
+    let x213 = (x59 + x4 * x20 - d5 * x4) * pr83;
+    let x214 = u5 * (x64 + x65 + x212) + x213;
+    let x215 = x5 * x211;
+    let x216 = (x58 + x5 * x20 - d5 * x5) * pr83;
+    let x217 = x216 - u5 * (x62 - x63 - x215);
+    let x218 = x0 * x214;
+    let x219 = x1 * x217;
+    let x220 = x218 + x219;
+    let x221 = u3 * (l8 * pr5 + x210 + x218 + x219 + x211 * pr5);
+    let pr30 = u3 * bfr01;
+    let x222 = (x205 + x20 * pr5 - d5 * pr5) * pr30;
+    let x223 = x221 + x222;
+    let pr27 = mh * x71;
+    let pr22 = mj * x75;
+    let x224 = x70 - pr27 - pr22 + x99 + x100;
+    let x225 = rr - x34 + x82;
+    let x226 = rr - x3 + x87;
+    let pr51 = rr * md;
+    let pr58 = mh * x76;
+    let pr28 = mj * x80;
+    let pr53 = me * x225;
+    let pr54 = mf * x226;
+    let x227 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
+    let x228 = x162 - x193;
+    let pr49 = u5 * x88;
+    let x229 = pr49;
+    let x230 = x162 - x193 - u5 * (x31 - x57) - x229;
+    let x231 = x21 - x165;
+    let x232 = x21 - x165 + x229;
+    let x233 = x163 + x194;
+    let x234 = x163 + x186 + x194 + u5 * (x30 + x56);
+    let x235 = x36 + x166;
+    let x236 = x36 + x166 + x186;
+    let x237 = l6 * pr7;
+    let x238 = x92 * pr13;
+    let x239 = x91 * pr9;
+    let x240 = x238 - x239;
+    let x241 = x195 - d4 * pr7 - x237 - x238 + x239;
+    let x242 = x0 * x217;
+    let x243 = x1 * x214;
+    let x244 = l7 * pr5;
+    let x245 = (x237 + x20 * pr7 - d5 * pr7) * pr30
+        + u3 * (x242 - x243 - x244 + l8 * pr7 + x211 * pr7);
+    let pr11 = u3 * mc;
+    let pr34 = u5 * x24;
+    let x246 = pr11 * pr34;
+    let pr3 = u3 * me;
+    let x247 = x234 * pr3;
+    let x248 = x236 * pr6;
+    let pr12 = u3 * mh;
+    let x249 = x241 * pr12;
+    let x250 = mj * x245;
+    let x251 = u3.powi(2i32) * x27 + x192;
+    let x252 = d4 + l6;
+    let x253 = x5 * x252;
+    let x254 = x18 - x253;
+    let x255 = x4 * x252;
+    let x256 = x19 + x255;
+    let x257 = x1 * x256 + x0 * x254;
+    let x258 = d4 + d5 + l8;
+    let x259 = x5 * x258;
+    let x260 = x62 - x259;
+    let x261 = x4 * x258;
+    let x262 = x64 + x261;
+    let x263 = x1 * x262 + x0 * x260;
+    let x264 = x70 + x99 + x100 + mh * x257 + mj * x263;
+    let pr36 = u5 * x228;
+    let x265 = pr36;
+    let x266 = x265 - u3.powi(2i32) * (x3 + x31 - x57 - x87);
+    let x267 = u5 * x231;
+    let x268 = x267 + u3.powi(2i32) * x88;
+    let pr50 = u5 * x208;
+    let x269 = pr50;
+    let x270 = x269 + u3.powi(2i32) * x97;
+    let x271 = x78 * pr30;
+    let pr25 = u5 * x220;
+    let x272 = pr25;
+    let x273 = x272 + u3 * (u3 * (x13 + x66 + x67 + x77) + x271);
+    let x274 = u5d * x264;
+    let pr62 = u11d * pr0;
+    let x275 = x11 * pr62;
+    let x276 = u3d + x11 * u9d + x11 * u10d;
+    let x277 = x0 * x256;
+    let x278 = x1 * x254;
+    let x279 = x277 - x278;
+    let x280 = x0 * x262;
+    let x281 = x1 * x260;
+    let x282 = x280 - x281;
+    let pr19 = mj * x282;
+    let x283 = x104 + x105 + x106 + mh * x279 + pr19;
+    let pr78 = u3.powi(2i32) * x24;
+    let pr88 = u5.powi(2i32) * x24;
+    let x284 = pr78 + pr88;
+    let x285 = u5 * x233 + u3.powi(2i32) * (x2 + x30 + x56 + x89);
+    let pr85 = u5 * x235;
+    let pr80 = u3.powi(2i32) * x90;
+    let x286 = pr85 + pr80;
+    let pr86 = u5 * x240;
+    let pr48 = u3.powi(2i32) * x71;
+    let x287 = pr86 + pr48;
+    let x288 = x73 * pr30;
+    let x289 = u3 * (x12 - x68 + x69 + x72) + x288;
+    let x290 = u5 * (x242 - x243);
+    let pr76 = u3 * x289;
+    let x291 = pr76;
+    let x292 = x290 + x291;
+    let x293 = u3.powi(2i32) * x226;
+    let x294 = rr - x3 - x31 + x57 + x87;
+    let x295 = u3.powi(2i32) * x76;
+    let x296 = x271 - u3 * (rr - x13 - x66 - x67 - x77);
+    let x297 = x104 + x105 + x106 + mh * x97 + mj * x98;
+    let x298 = u3 * (x39 - x48);
+    let x299 = u3 * (x40 - x47);
+    let x300 = id11 - id22;
+    let x301 = u3 * x111;
+    let x302 = u3 * x112;
+    let x303 = if11 - if22;
+    let x304 = x8.powi(2i32) - 1.0 + x11.powi(2i32);
+    let x305 = u3 * x115;
+    let pr24 = u3 * x304;
+    let x306 = x181 - x305 - x125 * pr24;
+    let x307 = u3 * x113;
+    let x308 = x182 - x307 + x128 * pr24;
+    let x309 = u3 * x121;
+    let x310 = x132 * pr24;
+    let x311 = x183 - x309 + x310;
+    let x312 = u3 * x118;
+    let x313 = x134 * pr24;
+    let x314 = x184 - x312 + x313;
+    let x315 = x85.powi(2i32);
+    let x316 = x83 * x225;
+    let x317 = x90.powi(2i32);
+    let x318 = x88 * x226;
+    let x319 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x122)
+        + me * (x315 - x316) + mf * (x317 - x318) - mh * (x76 * x279 + x71 * x257)
+        - mj * (x80 * x282 + x75 * x263);
+    let pr29 = u3 * x0;
+    let x320 = ie22 * pr29 + x302;
+    let pr15 = u3 * x1;
+    let x321 = ie22 * pr15 + x301;
+    let x322 = rf - rr + x3 - x87;
+    let x323 = x299 + x301;
+    let x324 = x0 * x323;
+    let x325 = x298 + x302;
+    let x326 = x1 * x325;
+    let pr82 = u3.powi(2i32) * x300;
+    let pr33 = u3.powi(2i32) * x303;
+    let x327 = x1 * pr82 + x1 * pr33 - u3 * (ic22 * pr15 + x299) - u3 * x321;
+    let pr92 = x0 * pr33;
+    let x328 = u3 * (ic22 * pr29 + x298) - x0 * pr82 + u3 * x320 - pr92;
+    let x329 = ic11 + ic22;
+    let x330 = x0 * x329;
+    let x331 = u3 * (x40 + x41);
+    let x332 = x1 * x329;
+    let x333 = ic22 + ic33;
+    let x334 = x1 * x333;
+    let x335 = u3 * (x38 + x39);
+    let x336 = x0 * x333;
+    let x337 = u3 * (x43 + x49);
+    let x338 = ie11 + ie22;
+    let x339 = x1 * x338;
+    let x340 = u3 * x123;
+    let x341 = ie22 + ie33;
+    let x342 = x0 * x341;
+    let x343 = x42 - x342;
+    let pr72 = u3 * x4;
+    let x344 = x171 * pr72;
+    let pr73 = u3 * x5;
+    let x345 = x173 * pr73;
+    let x346 = u5 * pr1 + u5 * (x109 - x344 - x345);
+    let x347 = x171 * pr73;
+    let x348 = x173 * pr72;
+    let x349 = u5 * pr4 + u5 * (x108 - x347 + x348);
+    let x350 = u3 * x128;
+    let x351 = ih31 * x346;
+    let x352 = u5 * (x182 + x350) + x351 + ih11 * x349;
+    let x353 = x351 - ih33 * x349 - u5 * (x182 - x307);
+    let x354 = ih31 * x349;
+    let x355 = u5 * (x181 - u3 * x125) + ih33 * x346 + x354;
+    let x356 = ij11 * x346;
+    let x357 = ij31 * x349;
+    let x358 = x356 - x357 + u5 * (x183 - x309);
+    let x359 = x49 - x146 - x147 + x1 * x191;
+    let pr10 = mj * pr0;
+    let x360 = x117 - x133 + x98 * pr10;
+    let x361 = x0 * x338;
+    let x362 = x1 * x341;
+    let x363 = x354 - u5 * (x181 - x305) - ih11 * x346;
+    let x364 = u3 * x134;
+    let x365 = u5 * (x184 + x364);
+    let x366 = ij31 * x346;
+    let x367 = ij11 * x349;
+    let x368 = x365 + x366 + x367;
+    let x369 = u5 * (x183 + u3 * x132);
+    let x370 = ij33 * x346;
+    let x371 = x357 + x369 + x370;
+    let x372 = x366 - u5 * (x184 - x312) - ij33 * x349;
+    let x373 = 2.0 * x40 + x41 + x43 - x47 + 2.0 * x49 - x110;
+    let x374 = x0 * x373;
+    let x375 = x38 + 2.0 * x39 + 2.0 * x42 - x48 - x50 + x53;
+    let x376 = x1 * x375;
+    let x377 = x11 * x113 - x140 + x8 * x115 + x11 * x118 + x8 * x121
+        + mh * (x76 * x97 + x71.powi(2i32)) + mj * (x80 * x98 + x75.powi(2i32)) + x141
+        + x142 + x143 + mc * (x29 + x122) - x0 * x375 - x1 * x373 + me * (x315 + x316)
+        + mf * (x317 + x318);
+    let x378 = u5 * (x298 + u3 * (x39 + x330)) + u5 * (x335 + u3 * (x39 - x336))
+        + u5 * (x340 + u3 * x343) + u5 * (x302 + u3 * (x42 + x361));
+    let x379 = u5 * (x331 + u3 * (x40 - x332)) + u5 * (x299 + u3 * (x40 + x334))
+        + u5 * (x337 + u3 * (x49 - x339)) + u5 * (x301 + u3 * (x49 + x362));
+    let x380 = ie11 - ie22 + if11 - if22;
+    let x381 = x49 - x146 - x147 - x1 * x380;
+    let x382 = ie11 - ie22;
+    let x383 = u5 * if11;
+    let x384 = x46 - u5.powi(2i32) * ie31 + x320 * pr15 - x1 * pr92
+        + u3 * (x111 * pr29 - x112 * pr15);
+    let x385 = x321 * pr15 + u5.powi(2i32) * x382 - u5 * (x179 - x383)
+        - x1.powi(2i32) * pr33;
+    let x386 = x174 - x175;
+    let x387 = u5.powi(2i32) * ih31 - u3 * (x174 - pr1 * pr94);
+    let x388 = pr1 * pr95;
+    let x389 = u3 * (x176 - x388);
+    let x390 = x149 - x389;
+    let x391 = x115 * pr1;
+    let pr93 = ih22 * x8.powi(2i32);
+    let x392 = u3 * (x391 - u3 * pr93) + u5.powi(2i32) * (ih22 - ih33);
+    let x393 = x121 * pr1;
+    let pr71 = u3 * ij22;
+    let x394 = u3 * (x393 - x8.powi(2i32) * pr71);
+    let x395 = ij22 - ij33;
+    let x396 = u5.powi(2i32) * x395;
+    let x397 = x394 + x396;
+    let x398 = x176 - x177;
+    let x399 = x279 * pr2;
+    let x400 = x52 + x114 + x119 + x120 - x151 - x152 - x399 - x282 * pr8;
+    let x401 = x11 * x397;
+    let x402 = x398 * pr1;
+    let x403 = x8 * x390;
+    let x404 = x290 + x291 - u3.powi(2i32) * x75;
+    let x405 = x119 + x120 - x152 - l8 * pr19;
+    let x406 = x149 - u3 * (x177 - x388);
+    let x407 = x118 * pr4;
+    let x408 = u3 * (x407 - x11.powi(2i32) * pr71);
+    let x409 = u5.powi(2i32) * (ij11 - ij22);
+    let x410 = x408 - x409;
+    let x411 = x116 + x117 - x153 - l7 * pr19;
+    let x412 = x398 * pr4;
+    let x413 = x42 - x156 - x157 - x0 * x191;
+    let x414 = x119 + x120 + x75 * pr10;
+    let pr75 = u3 * x230;
+    let x415 = x85 * pr75;
+    let pr74 = u3 * x90;
+    let x416 = x232 * pr74;
+    let x417 = x42 - x156 - x157 + x0 * x380;
+    let x418 = x45 + x117 - x127 - x133 + x153 + x159 - x257 * pr2 - x263 * pr8;
+    let x419 = x8 * x397;
+    let x420 = x11 * x390;
+    let x421 = g * x95;
+    let x422 = x272 + u3.powi(2i32) * x80;
+    let pr57 = l8 * mj;
+    let x423 = x117 - x133 + x153 - x263 * pr57;
+    let pr56 = l7 * mj;
+    let x424 = x119 - x131 + x152 + x263 * pr56;
+    let x425 = x113 * pr4;
+    let pr91 = x0 * x33;
+    let x426 = ie31 - me * (x83 * pr91 + x1 * x33 * x85) - (x0 * x88 + x1 * x90) * pr18;
+    let x427 = u3 * (x0 * x107 - u8 * x0);
+    let pr97 = x11 * x94;
+    let pr96 = x8 * x263;
+    let x428 = ih31 + ij31 - mj * (x282 * pr97 + x94 * pr96)
+        - (x11 * x279 + x8 * x257) * pr2;
+    let x429 = ij31 - mj * (x102 * x282 + x103 * x263);
+    let x430 = x11 * x282 + pr96;
+    let x431 = ij33 - x430 * pr10;
+    let x432 = x45 + x117 - x127 - x133 + x153 + x159;
+    let x433 = ih22 - ih33 + ij22 - ij33;
+    let x434 = u11d * x431;
+    let x435 = ij31 - x430 * pr57;
+    let x436 = x117 - x133 + x153;
+    let x437 = u5 * x436;
+    let x438 = ij11 - ij22 - x430 * pr56;
+    let x439 = ij31 + (x8 * x282 - x11 * x263) * pr10;
+    let x440 = x119 - x131 + x152;
+    let x441 = u5 * x440;
+    let x442 = (ie22 - if11 + if22) * pr15;
+    let x443 = g * x93;
+    let x444 = ih11 + ij11;
+    let x445 = x11 * x292;
+    let pr103 = x220 * pr5;
+    let x446 = pr103;
+    let pr32 = u3.powi(2i32) * x94;
+    let x447 = x445 - pr32 + x446;
+    let x448 = g * x8 + x11 * u1d;
+    let x449 = l8 * x448;
+    let x450 = u5d * x435;
+    let x451 = l7 * x448;
+    let x452 = u5d * x438;
+    let x453 = x445 + x446 - u3.powi(2i32) * x96;
+    let x454 = x448 * pr0;
+    let x455 = u5d * x431;
+    let x456 = x2 + x30 + x35 + x56 + x84 + x89;
+    let x457 = 2.0 * x2 + 2.0 * x89;
+    let x458 = 2.0 * x12 - 2.0 * x16 + 2.0 * x61;
+    let x459 = x288 + u3 * (2.0 * x12 - 2.0 * x68 + 2.0 * x69 + 2.0 * x72 + x74);
+    let x460 = 2.0 * rr - x3 - x31 - x34 + x57 + x82 + x87;
+    let x461 = 2.0 * rr - 2.0 * x3 + 2.0 * x87;
+    let x462 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x60;
+    let x463 = x271
+        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x66 - 2.0 * x67 - 2.0 * x77 - x79);
+    let x464 = x14 - 2.0 * x18 + x58 + x253;
+    let x465 = x15 + 2.0 * x19 + x59 + x255;
+    let x466 = x464 * pr13 - x465 * pr9;
+    let x467 = x216 - u5 * (2.0 * x62 - x63 - x215 - x259);
+    let x468 = x213 + u5 * (2.0 * x64 + x65 + x212 + x261);
+    let x469 = x0 * x467 - x1 * x468;
+    let x470 = 2.0 * x163 + x200 * pr9;
+    let x471 = x166 + u5 * (2.0 * x2 + x89);
+    let pr20 = u5 * mc;
+    let pr65 = x198 * pr20;
+    let x472 = pr65;
+    let x473 = mf * x471;
+    let x474 = 2.0 * d5 + 2.0 * l8;
+    let x475 = 2.0 * l8 + x37;
+    let x476 = x196 + x206 + x207 + x252 * pr5;
+    let x477 = x162 - x193 - u5 * x83;
+    let x478 = x165 - u5 * (2.0 * x3 - x87);
+    let x479 = x210 + x218 + x219 + x258 * pr5;
+    let x480 = x242 - x243 - x244 + x258 * pr7;
+    let pr84 = u5 * x85;
+    let x481 = x163 + x194 + pr84;
+    let x482 = x195 - x238 + x239 - x252 * pr7;
+    let x483 = x3 + x31 + x34 - x57 - x82 - x87;
+    let x484 = 2.0 * x3 - 2.0 * x87;
+    let x485 = x13 + x17 + x60 + x277 - x278;
+    let x486 = x271 + u3 * (x13 + x66 + x67 + x77 + x280 - x281);
+    let x487 = x6 + x7 + x4 * x203 + x5 * x204;
+    let x488 = x9 - x10 - x4 * x204 + x5 * x203;
+    let x489 = x119 + x120 - x152;
+    let x490 = u5 * x489;
+    let pr16 = u5 * x487;
+    let x491 = ij11 * pr16;
+    let pr17 = u5 * x488;
+    let x492 = ij31 * pr17;
+    let x493 = x490 - x491 + x492;
+    let x494 = x116 + x117 - x153;
+    let x495 = ij31 * pr16;
+    let x496 = ij33 * pr17;
+    let x497 = u5 * x494;
+    let x498 = x495 - x496 + x497;
+    let x499 = u5 * (2.0 * x49 - x110 + x362);
+    let x500 = x52 + x114 - x151;
+    let x501 = ih31 * pr17;
+    let x502 = ih11 * pr16 - x501 - u5 * x500;
+    let x503 = x45 + x51 - x159;
+    let x504 = ih31 * pr16;
+    let x505 = u5 * x503 + x504 - ih33 * pr17;
+    let x506 = u5 * (2.0 * x40 - x47 + x334) + x499;
+    let x507 = u5 * (2.0 * x42 - x50 + x361) + u5 * (2.0 * x39 - x48 + x330);
+    let x508 = x504 + u5 * (x45 - x127 + x159) + ih11 * pr17;
+    let x509 = x501 + ih33 * pr16 - u5 * (x44 - x52 - x151);
+    let x510 = u5 * (2.0 * x42 + x53 - x342);
+    let x511 = ij11 * pr17;
+    let x512 = x437 + x495 + x511;
+    let x513 = ij33 * pr16;
+    let x514 = x441 + x492 + x513;
+    let x515 = u5 * (x38 + 2.0 * x39 - x336) + x510;
+    let x516 = u5 * (2.0 * x40 + x41 - x332) + u5 * (x43 + 2.0 * x49 - x339);
+    let x517 = 2.0 * x109 - x344 - x345;
+    let x518 = 2.0 * x108 - x347 + x348;
+    let x519 = u3 * x503 + ih31 * x517 - ih33 * x518;
+    let x520 = u3 * x489;
+    let x521 = ij11 * x517;
+    let x522 = ij31 * x518;
+    let x523 = x520 - x521 + x522;
+    let x524 = ih11 * x517;
+    let x525 = ih31 * x518;
+    let x526 = u3 * x500 - x524 + x525;
+    let x527 = u3 * x494;
+    let x528 = ij31 * x517;
+    let x529 = ij33 * x518;
+    let x530 = x527 + x528 - x529;
+    let x531 = u3 * (2.0 * x40 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x49 - x1 * (ie11 - ie22 - ie33));
+    let x532 = u3 * (2.0 * x39 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x42 + x0 * (ie11 + ie22 - ie33));
+    let x533 = x179 - 2.0 * x383 - u5 * (ie11 - ie22 + ie33);
+    let x534 = ih11 - ih22 + ih33;
+    let x535 = ij11 - ij22 + ij33;
+    let pr87 = u5 * x535;
+    let x536 = pr87;
+    let pr105 = x535 * pr5;
+    let x537 = pr105;
+    let x538 = x535 * pr7;
+    let x539 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x540 = x52 + x114 + x119 + x120 - x151 - x152;
+    let x541 = ih31 + ij31;
+    let x542 = -pr87;
+    let x543 = u3 * x322;
+    let pr23 = u3 * u5;
+    let x544 = x90 * pr23;
+    let x545 = u5d * x90 + x267;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_q[64usize] = 0.0;
+    k_q[65usize] = 0.0;
+    k_q[66usize] = 0.0;
+    k_q[67usize] = 0.0;
+    k_q[68usize] = 0.0;
+    k_q[69usize] = 0.0;
+    k_q[70usize] = 0.0;
+    k_q[71usize] = 0.0;
+    k_q[72usize] = 0.0;
+    k_q[73usize] = 0.0;
+    k_q[74usize] = 0.0;
+    k_q[75usize] = 0.0;
+    k_q[76usize] = 0.0;
+    k_q[77usize] = 0.0;
+    k_q[78usize] = 0.0;
+    k_q[79usize] = 0.0;
+    k_q[80usize] = 0.0;
+    k_q[81usize] = 0.0;
+    k_q[82usize] = 0.0;
+    k_q[83usize] = 0.0;
+    k_q[84usize] = 0.0;
+    k_q[85usize] = 0.0;
+    k_q[86usize] = 0.0;
+    k_q[87usize] = 0.0;
+    k_q[88usize] = 0.0;
+    k_q[89usize] = 0.0;
+    k_q[90usize] = 0.0;
+    k_q[91usize] = 0.0;
+    k_q[92usize] = 0.0;
+    k_q[93usize] = 0.0;
+    k_q[94usize] = 0.0;
+    k_q[95usize] = 0.0;
+    k_q[96usize] = 0.0;
+    k_q[97usize] = 0.0;
+    k_q[98usize] = 0.0;
+    k_q[99usize] = 0.0;
+    k_q[100usize] = 0.0;
+    k_q[101usize] = 0.0;
+    k_q[102usize] = 0.0;
+    k_q[103usize] = 0.0;
+    k_q[104usize] = 0.0;
+    k_q[105usize] = 0.0;
+    k_q[106usize] = 0.0;
+    k_q[107usize] = 0.0;
+    k_q[108usize] = 0.0;
+    k_q[109usize] = 0.0;
+    k_q[110usize] = 0.0;
+    k_q[111usize] = 0.0;
+    k_q[112usize] = 0.0;
+    k_q[113usize] = 0.0;
+    k_q[114usize] = 0.0;
+    k_q[115usize] = 0.0;
+    k_q[116usize] = 0.0;
+    k_q[117usize] = 0.0;
+    k_q[118usize] = 0.0;
+    k_q[119usize] = 0.0;
+    k_q[120usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 0.0;
+    k_u[10usize] = 0.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 1.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 0.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 0.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 1.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 0.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 0.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 1.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 0.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 0.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 1.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 0.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 0.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 1.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 0.0;
+    k_u[64usize] = 0.0;
+    k_u[65usize] = 0.0;
+    k_u[66usize] = 0.0;
+    k_u[67usize] = 0.0;
+    k_u[68usize] = 0.0;
+    k_u[69usize] = 0.0;
+    k_u[70usize] = 0.0;
+    k_u[71usize] = 0.0;
+    k_u[72usize] = 1.0;
+    k_u[73usize] = 0.0;
+    k_u[74usize] = 0.0;
+    k_u[75usize] = 0.0;
+    k_u[76usize] = 0.0;
+    k_u[77usize] = 0.0;
+    k_u[78usize] = 0.0;
+    k_u[79usize] = 0.0;
+    k_u[80usize] = 0.0;
+    k_u[81usize] = 0.0;
+    k_u[82usize] = 0.0;
+    k_u[83usize] = 0.0;
+    k_u[84usize] = 1.0;
+    k_u[85usize] = 0.0;
+    k_u[86usize] = 0.0;
+    k_u[87usize] = 0.0;
+    k_u[88usize] = 0.0;
+    k_u[89usize] = 0.0;
+    k_u[90usize] = 0.0;
+    k_u[91usize] = 0.0;
+    k_u[92usize] = 0.0;
+    k_u[93usize] = 0.0;
+    k_u[94usize] = 0.0;
+    k_u[95usize] = 0.0;
+    k_u[96usize] = 1.0;
+    k_u[97usize] = 0.0;
+    k_u[98usize] = 0.0;
+    k_u[99usize] = 0.0;
+    k_u[100usize] = 0.0;
+    k_u[101usize] = 0.0;
+    k_u[102usize] = 0.0;
+    k_u[103usize] = 0.0;
+    k_u[104usize] = 0.0;
+    k_u[105usize] = 0.0;
+    k_u[106usize] = 0.0;
+    k_u[107usize] = 0.0;
+    k_u[108usize] = 1.0;
+    k_u[109usize] = 0.0;
+    k_u[110usize] = 0.0;
+    k_u[111usize] = 0.0;
+    k_u[112usize] = 0.0;
+    k_u[113usize] = 0.0;
+    k_u[114usize] = 0.0;
+    k_u[115usize] = 0.0;
+    k_u[116usize] = 0.0;
+    k_u[117usize] = 0.0;
+    k_u[118usize] = 0.0;
+    k_u[119usize] = 0.0;
+    k_u[120usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr99 = u7d * x93;
+    let pr40 = x27 * pr11;
+    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x95 - x209 * pr12 - u3d * x224
+        - u4d * x227 - 2.0 * (u5 * pr40) + x230 * pr3 - x232 * pr6
+        - mj * (x221 + x222 - u10d * x96 - pr62);
+    r_q[3usize] = -(u3d * x227 + 2.0 * x246 + x247 + x248 + x249 - x250);
+    r_q[4usize] = -(x274 - me * x266 + mf * x268 + mh * x270 + mj * x273 + mc * x251);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x93 + x0 * pr99);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = u3d * x95 + u9d * x101 + mj * (u10d * x102 + x275);
+    r_q[9usize] = mj * (x275 + l8 * x276);
+    r_q[10usize] = -(mj * (l7 * x276 - x8 * pr62));
+    r_q[11usize] = 0.0;
+    r_q[12usize] = 0.0;
+    r_q[13usize] = -(lam_2 + lam_4 - u5d * x283 + mc * x284 + me * x285 + mf * x286
+        - mh * x287 - mj * x292);
+    let pr81 = u3.powi(2i32) * x294;
+    let pr77 = u3 * x296;
+    r_q[14usize] = -(u3.powi(2i32) * pr51 - x274 - mf * (x267 - x293)
+        + me * (x265 + pr81) - mh * (x269 - x295) - mj * (x272 + pr77)
+        - mc * (x192 - u3.powi(2i32) * x28));
+    r_q[15usize] = -(2.0 * x246 + x247 + x248 + x249 - x250 - u3d * x297 - u4d * x224);
+    r_q[16usize] = 0.0;
+    let pr41 = x33 * pr3;
+    r_q[17usize] = -(u3 * (x167 + pr41));
+    r_q[18usize] = 0.0;
+    r_q[19usize] = u3 * (x168 + u3 * pr8);
+    r_q[20usize] = u3.powi(2i32) * pr57;
+    r_q[21usize] = -(u3.powi(2i32) * pr56);
+    r_q[22usize] = 0.0;
+    r_q[23usize] = 0.0;
+    r_q[24usize] = -(u1d * x224);
+    let pr98 = u1d * x227;
+    r_q[25usize] = id22 * u6d + x46 + u3 * (x174 - x175 + x176 - x177 + x324 - x326)
+        + x0 * x327 + x1 * x328 + mc * (x28 * x284 - x28 * pr78 + x27 * pr88)
+        + me * (x225 * x285 - x85 * pr36 - x85 * pr81)
+        + mf * (x226 * x286 - x226 * pr80 + x231 * pr35) - x306 * pr4 + x314 * pr1 - pr98
+        + u5d * x319 - mh * (x71 * pr50 + x76 * x287 - x76 * pr48)
+        - mj * (x75 * pr25 + x80 * x292 + x75 * pr77) - lam_4 * x322 + x308 * pr1
+        - x311 * pr4;
+    let pr44 = u3 * x209;
+    let pr31 = u3 * x241;
+    let pr45 = u3 * x234;
+    r_q[26usize] = -(u9d * x144 - u10d * x145 - x0 * x378 - x1 * x379
+        - (2.0 * (u5 * x27.powi(2i32)) - 2.0 * (u5 * x24.powi(2i32))) * pr11
+        - mh * (x97 * pr44 + x71 * pr31) - mj * (x98 * x223 - x75 * x245) + x11 * x352
+        + x11 * x353 + x8 * x355 - u2d * x297 + u7d * x359 + u11d * x360
+        + me * (x85 * pr45 + x83 * pr75) + mf * (x236 * pr74 - x232 * pr43) + x11 * x368
+        + x8 * x371
+        + u3d
+            * (x124 + x126 + x129 + x130 + x135 - 2.0 * x136 + 2.0 * (x97 * pr27)
+                + 2.0 * (x98 * pr22) - x137 - x138 - x139 + x374 - 2.0 * (x83 * pr21)
+                - 2.0 * (x88 * pr26) - x376) - x8 * x358 + lam_5 * x88 + x8 * x363
+        + x11 * x372 - u4d * x377);
+    r_q[27usize] = 0.0;
+    let pr60 = u1d * x93;
+    let pr101 = lam_4 * x148;
+    let pr79 = u3.powi(2i32) * x33;
+    r_q[28usize] = -(pr60 - pr101 - x1 * x384 - me * (x33 * x285 - x85 * pr79)
+        - pr18 * pr85 - u5d * x381 + x0 * x385);
+    r_q[29usize] = 0.0;
+    r_q[30usize] = x150 + x386 * pr1 - mj * (x75 * pr32 - x94 * x292) + x11 * x392 + x401
+        + x402 - u5d * x400 + x8 * x387 + x403 + pr2 * pr86;
+    r_q[31usize] = x401 + x402 + x403 - u5d * x405 + mj * (l8 * x404 + l8 * u1d);
+    r_q[32usize] = -(x412 - x8 * x410 - u5d * x411 - x11 * x406
+        + mj * (l7 * x404 + l7 * u1d));
+    r_q[33usize] = 0.0;
+    r_q[34usize] = 0.0;
+    r_q[35usize] = -pr98;
+    r_q[36usize] = -(u3
+        * (u3 * rr.powi(2i32) * md + x225 * x294 * pr3 + x226.powi(2i32) * pr6
+            - x296 * pr28 + x28.powi(2i32) * pr11 + x76.powi(2i32) * pr12) + g * x227
+        + x0 * x328 + x306 * pr1 + x314 * pr4 - lam_1 * x322 + x311 * pr1 + x308 * pr4
+        - x1 * x327);
+    r_q[37usize] = u9d * x154 + u10d * x155 - x160 - x0 * x379 - x8 * x352 + x11 * x371
+        + u2d * x224
+        + u4d
+            * (2.0 * (x28 * pr52) + x124 + x126 + x129 + x130 + x135 - x137 - x138 - x139
+                - 2.0 * (x76 * pr27) - 2.0 * (x80 * pr22) + x374 - x376
+                + 2.0 * (x225 * pr21) + 2.0 * (x226 * pr26)) - u7d * x413 + u11d * x414
+        - me * (x225 * pr45 + x415) - mf * (u3 * x226 * x236 - x416)
+        - mh * (x71 * pr44 + x76 * pr31) - mj * (x75 * x223 - x80 * x245) - x8 * x353
+        + x11 * x355 - x8 * x368 - x11 * x358 - x8 * x372 + x11 * x363 + u3d * x377
+        + (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 + x1 * x378;
+    r_q[38usize] = 0.0;
+    r_q[39usize] = -(x158 + x0 * x384 + me * (x225 * pr79 - x33 * pr36 + g * x33)
+        + mf * (d3 * (x267 + x293) + d3 * g) + x1 * x385 - u5d * x417);
+    r_q[40usize] = 0.0;
+    r_q[41usize] = -(x412 - (x269 + x295) * pr2 - mj * (x80 * pr32 + x94 * pr25)
+        - x8 * x392 + x386 * pr4 - x419 + u5d * x418 + x11 * x387 + x420 - x421);
+    r_q[42usize] = -(x412 - x419 + x420 + u5d * x423 - mj * (l8 * x422 + g * l8));
+    r_q[43usize] = -(x402 + mj * (l7 * x422 + g * l7) + x11 * x410 + u5d * x424
+        - x8 * x406);
+    r_q[44usize] = 0.0;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = u2d * x283;
+    r_q[47usize] = -(x160 - u2d * x264 - u3d * x319 + me * (x415 + x83 * pr45)
+        + mh * (x279 * pr31 - x257 * pr44) - mf * (x416 - x236 * pr43)
+        - mj * (x223 * x263 + x245 * x282));
+    r_q[48usize] = lam_4 * x90
+        - u3
+            * (x125 * pr1 - x128 * pr4 - x134 * pr4 - x132 * pr1 - x391 - x393 - x407
+                + x0 * (x298 + x302 + x335 + x340) + x1 * (x299 + x301 + x331 + x337)
+                - x425)
+        + mc
+            * (x24 * x284 - u5.powi(2i32) * x24.powi(2i32) - x27 * x251
+                + u5.powi(2i32) * x27.powi(2i32))
+        + me * (x83 * x266 + x85 * x285 - x83 * pr36 - x233 * pr84)
+        + mf * (x90 * x286 - x235 * pr35 - x88 * x268 + x231 * pr49) - u1d * x264
+        + mh * (x279 * pr50 - x270 * x279 - x257 * pr48)
+        + mj * (x282 * pr25 - x273 * x282 - x263 * pr76) + lam_1 * x88 + g * x283;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = -(if22 * (x107 * pr29 - x427) - u4d * x417 - u7d * x426 - u3d * x381);
+    r_q[51usize] = 0.0;
+    r_q[52usize] = x351 + x366 + x349 * x433 - u9d * x428 - u10d * x429 - x434
+        - u3d * x400 - u4d * x418 - x432 * pr23;
+    r_q[53usize] = x366 - x434 - x436 * pr23 - u3d * x405 - u4d * x423 - u9d * x435
+        - u10d * x435 + x349 * x395;
+    r_q[54usize] = -(x356 - x357 + x440 * pr23 - ij22 * x346 - u3d * x411 - u9d * x438
+        - u10d * x438 - u11d * x439 + u4d * x424);
+    r_q[55usize] = 0.0;
+    r_q[56usize] = 0.0;
+    r_q[57usize] = 0.0;
+    r_q[58usize] = id22 * u3d;
+    r_q[59usize] = 0.0;
+    r_q[60usize] = 0.0;
+    r_q[61usize] = 0.0;
+    r_q[62usize] = 0.0;
+    r_q[63usize] = 0.0;
+    r_q[64usize] = 0.0;
+    r_q[65usize] = 0.0;
+    r_q[66usize] = 0.0;
+    r_q[67usize] = 0.0;
+    r_q[68usize] = -pr60;
+    r_q[69usize] = -(x158 + u3 * (x301 + x442 + x294 * pr41 + x226 * pr38) + x443);
+    r_q[70usize] = x161 + x123 * pr23 - x234 * pr41 - x236 * pr38 - u3d * x359
+        - u4d * x413 - u3 * (x169 - u5 * x343);
+    r_q[71usize] = 0.0;
+    r_q[72usize] = -(x1 * (x443 + u3 * (x301 + x442))
+        - me * (x285 * pr91 - u3.powi(2i32) * x33.powi(2i32) + x33 * x228 * pr9)
+        - u5d * x426 - x0 * pr101 + x0 * pr60 + x1 * pr100
+        + (u3.powi(2i32) * d3 - x0 * x286 + x231 * pr9) * pr18
+        - u5 * (x179 - u5 * x382 - x383));
+    r_q[73usize] = 0.0;
+    r_q[74usize] = 0.0;
+    r_q[75usize] = 0.0;
+    r_q[76usize] = 0.0;
+    r_q[77usize] = 0.0;
+    r_q[78usize] = 0.0;
+    r_q[79usize] = 0.0;
+    r_q[80usize] = if22 * u3d;
+    r_q[81usize] = 0.0;
+    r_q[82usize] = 0.0;
+    r_q[83usize] = -(x161 + if22 * (x0 * u4d - x427 - x1 * u3d));
+    r_q[84usize] = 0.0;
+    r_q[85usize] = 0.0;
+    r_q[86usize] = 0.0;
+    r_q[87usize] = 0.0;
+    r_q[88usize] = 0.0;
+    r_q[89usize] = 0.0;
+    r_q[90usize] = x150;
+    r_q[91usize] = x421
+        + u3
+            * (x305 + x309 - u3 * (x151 + x152) - x296 * pr8 + x76 * pr46
+                + (x44 - x52 - x119 + x131) * pr24);
+    r_q[92usize] = -(u3d * x144 - u4d * x154 + x351 + x366
+        + u5 * (x350 + x364 + u3 * (x153 + x159)) + x349 * x444 - pr2 * pr31
+        + x245 * pr8);
+    r_q[93usize] = 0.0;
+    r_q[94usize] = 0.0;
+    r_q[95usize] = 0.0;
+    r_q[96usize] = d5.powi(2i32) * k9 * stiffness_factor + u1d * x101
+        + u3 * (x391 + x393 - u3 * (pr93 + ij22 * x8.powi(2i32))) + u5.powi(2i32) * x433
+        + g * (x8 * pr2 + x8 * pr8) - u5d * x428
+        + mj * (x292 * pr97 - u3.powi(2i32) * x94.powi(2i32) + x94 * pr103)
+        - (u3.powi(2i32) * l6 - x11 * x287 - x208 * pr5) * pr2;
+    r_q[97usize] = x394 + x396 + mj * (l8 * x447 + x449) - x450;
+    r_q[98usize] = x149 - x389 - mj * (l7 * x447 + x451) + x452;
+    r_q[99usize] = 0.0;
+    r_q[100usize] = 0.0;
+    r_q[101usize] = u1d * pr14;
+    r_q[102usize] = g * pr14 - u3 * (x183 - x309 + x310 + x296 * pr14);
+    r_q[103usize] = u4d * x155 + u3d * x145 - x365 - x366 - x367 - x245 * pr14;
+    r_q[104usize] = 0.0;
+    r_q[105usize] = 0.0;
+    r_q[106usize] = 0.0;
+    r_q[107usize] = x394 + x396
+        + mj * (x102 * x292 + x103 * pr25 - x96 * pr32 + g * x103 + u1d * x102)
+        - u5d * x429;
+    r_q[108usize] = k10 * stiffness_factor + x394 + x396 - x450
+        + mj * (x449 + l8 * x453);
+    r_q[109usize] = x149 - x389 + x452 - mj * (x451 + l7 * x453);
+    r_q[110usize] = 0.0;
+    r_q[111usize] = 0.0;
+    r_q[112usize] = u1d * pr10;
+    r_q[113usize] = u3 * (x184 - x312 + x313 - x296 * pr10) + g * pr10;
+    r_q[114usize] = -(x357 + x369 + x370 + u3d * x360 - u4d * x414 + x245 * pr10);
+    r_q[115usize] = 0.0;
+    r_q[116usize] = 0.0;
+    r_q[117usize] = 0.0;
+    r_q[118usize] = x149 - x389 - x455 + mj * (x447 * pr0 + x454);
+    r_q[119usize] = x149 - x389 - x455
+        + mj * (x454 - (u3.powi(2i32) * l8 - x445 - x446) * pr0);
+    r_q[120usize] = k11 * stiffness_factor + x408 - x409
+        + mj
+            * ((u3.powi(2i32) * l7 - x220 * pr7 + x8 * x292) * pr0
+                - (g * x11 - x8 * u1d) * pr0) + u5d * x439;
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x24 * pr11) + x456 * pr3 + x457 * pr6 - x458 * pr12
+        - mj * x459);
+    r_u[3usize] = -(2.0 * (u3 * pr51) + x460 * pr3 + x461 * pr6 - mj * x463 + x199 * pr11
+        + x462 * pr12);
+    r_u[4usize] = -(x472 - mh * x466 - mj * x469 + me * x470 + x473);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(2.0 * x167 + x201 * pr3);
+    r_u[7usize] = 0.0;
+    let pr42 = u3 * mj;
+    r_u[8usize] = 2.0 * x168 + x474 * pr42;
+    r_u[9usize] = x475 * pr42;
+    r_u[10usize] = -(x202 * pr42);
+    r_u[11usize] = 0.0;
+    r_u[12usize] = 0.0;
+    let pr64 = x197 * pr20;
+    r_u[13usize] = pr64 + mj * x479 + mh * x476 - me * x477 - mf * x478;
+    r_u[14usize] = x472 + x473 + me * x481 + mh * x482 - mj * x480;
+    let pr68 = x485 * pr12;
+    let pr66 = x483 * pr3;
+    let pr67 = x484 * pr6;
+    r_u[15usize] = 2.0 * pr40 + pr68 + mj * x486 + pr66 + pr67;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = 0.0;
+    r_u[19usize] = 0.0;
+    r_u[20usize] = 0.0;
+    r_u[21usize] = 0.0;
+    r_u[22usize] = 0.0;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = x1 * x507 + x24 * pr64 + x11 * x493 - x479 * pr22 - x11 * x502
+        - x8 * x505 - x477 * pr21 - x478 * pr26 - x476 * pr27 - x8 * x498 - x0 * x506;
+    r_u[25usize] = x179 + x180 + x24 * pr65 + x481 * pr21 + x471 * pr26 + x11 * x508
+        + x8 * x509 - x482 * pr27 + x11 * x512 + x8 * x514 + x480 * pr22 - x1 * x516
+        - x0 * x515;
+    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x531 - x71 * pr68 - x486 * pr22 - x8 * x519
+        + x11 * x523 + x11 * x526 - x8 * x530 + x85 * pr66 + x90 * pr67 + x1 * x532;
+    r_u[27usize] = 0.0;
+    r_u[28usize] = x1 * x533;
+    r_u[29usize] = 0.0;
+    r_u[30usize] = -(x537 + x534 * pr5);
+    r_u[31usize] = -pr105;
+    r_u[32usize] = x538;
+    r_u[33usize] = 0.0;
+    r_u[34usize] = 0.0;
+    r_u[35usize] = -(x179 + x180 + x0 * x507 + x1 * x506 - x11 * x505 - x8 * x493
+        - x28 * pr64 - x479 * pr28 + x8 * x502 - x476 * pr58 + x477 * pr53 + x478 * pr54
+        - x11 * x498);
+    r_u[36usize] = x28 * pr65 + x0 * x516 + x8 * x508 - x11 * x514 + x481 * pr53
+        + x471 * pr54 + x482 * pr58 - x11 * x509 + x8 * x512 - x480 * pr28 - x1 * x515;
+    r_u[37usize] = x8 * x523 + x11 * x530 + x76 * pr68 + x486 * pr28 + x8 * x526
+        + x11 * x519 + x225 * pr66 + x226 * pr67 - x1 * x531 - x0 * x532
+        - u3 * (id22 + if22 - 2.0 * (x28 * pr89));
+    let pr69 = u3 * id22;
+    r_u[38usize] = -pr69;
+    r_u[39usize] = -(x0 * x533);
+    let pr70 = u3 * if22;
+    r_u[40usize] = -pr70;
+    r_u[41usize] = x538 + x534 * pr7;
+    r_u[42usize] = x538;
+    r_u[43usize] = x537;
+    r_u[44usize] = 0.0;
+    r_u[45usize] = 0.0;
+    let pr63 = x83 * pr3;
+    let pr102 = x88 * pr6;
+    let pr104 = x279 * pr12;
+    r_u[46usize] = x174 - x175 + x176 - x177 + x324 - x326
+        + u3
+            * (x124 + x130 - 2.0 * x136 - x137 - x139 + x0 * (x40 - x47 + x49 - x110)
+                - x1 * (x39 + x42 - x48 - x50)) - x456 * pr63 - x457 * pr102
+        + x458 * pr104 + x459 * pr19;
+    r_u[47usize] = -(x391 + x393 + x407 + x425
+        - u3
+            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x140 - x141 - x142 - x143
+                + x0 * (x38 + x39 + x42 + x53) + x1 * (x40 + x41 + x43 + x49))
+        - x0 * x325 - x1 * x323 + x460 * pr63 + x461 * pr102 - x463 * pr19 + x199 * pr40
+        + x462 * pr104);
+    r_u[48usize] = -(me * (x83 * x470 + x85 * (2.0 * x162 - x200 * pr13))
+        + mf * (x88 * x471 + x90 * x478)
+        - mh * (x279 * x466 + x257 * (x464 * pr9 + x465 * pr13))
+        - mj * (x282 * x469 + x263 * (x1 * x467 + x0 * x468))
+        - mc * (x197 * pr34 - u5 * x27 * x198));
+    r_u[49usize] = 0.0;
+    r_u[50usize] = u3 * (2.0 * x49 - 2.0 * x147 - x539) - x201 * pr63;
+    r_u[51usize] = 0.0;
+    let pr47 = u3 * pr19;
+    r_u[52usize] = x474 * pr47
+        + u3
+            * (x44 - 2.0 * x52 - x114 - 2.0 * x119 - x120 + x131 + x151 + x152
+                + 2.0 * x399);
+    r_u[53usize] = -(u3 * (2.0 * x119 + x120 - x131 - x152) - x475 * pr47);
+    r_u[54usize] = u3 * (x116 + 2.0 * x117 - x133 - x153) - x202 * pr47;
+    r_u[55usize] = 0.0;
+    r_u[56usize] = 0.0;
+    r_u[57usize] = 0.0;
+    r_u[58usize] = pr69;
+    r_u[59usize] = 0.0;
+    r_u[60usize] = 0.0;
+    r_u[61usize] = 0.0;
+    r_u[62usize] = 0.0;
+    r_u[63usize] = 0.0;
+    r_u[64usize] = 0.0;
+    r_u[65usize] = 0.0;
+    r_u[66usize] = 0.0;
+    r_u[67usize] = 0.0;
+    r_u[68usize] = -(x1 * pr55 + x499 + x477 * pr39 + x478 * pr18);
+    r_u[69usize] = x169 - x510 + x481 * pr39 + x471 * pr18;
+    r_u[70usize] = -(u3 * (2.0 * x49 - x539) - x483 * pr41 - x484 * pr38);
+    r_u[71usize] = 0.0;
+    r_u[72usize] = 0.0;
+    let pr90 = if22 * pr15;
+    r_u[73usize] = -pr90;
+    r_u[74usize] = 0.0;
+    r_u[75usize] = 0.0;
+    r_u[76usize] = 0.0;
+    r_u[77usize] = 0.0;
+    r_u[78usize] = 0.0;
+    r_u[79usize] = 0.0;
+    r_u[80usize] = pr70;
+    r_u[81usize] = 0.0;
+    r_u[82usize] = 0.0;
+    r_u[83usize] = pr90;
+    r_u[84usize] = 0.0;
+    r_u[85usize] = 0.0;
+    r_u[86usize] = 0.0;
+    r_u[87usize] = 0.0;
+    r_u[88usize] = 0.0;
+    r_u[89usize] = 0.0;
+    r_u[90usize] = -(x444 * pr16 + x479 * pr8 + x476 * pr2 - x541 * pr17 - u5 * x540);
+    r_u[91usize] = u5 * x432 + x541 * pr16 + x444 * pr17 - x482 * pr2 + x480 * pr8;
+    r_u[92usize] = -(x521 - x522 + x524 - x525 - u3 * x540 + x485 * pr46 + x486 * pr8);
+    r_u[93usize] = 0.0;
+    r_u[94usize] = 0.0;
+    r_u[95usize] = 0.0;
+    r_u[96usize] = d5.powi(2i32) * c9 * damping_factor;
+    r_u[97usize] = 0.0;
+    r_u[98usize] = x536;
+    r_u[99usize] = 0.0;
+    r_u[100usize] = 0.0;
+    r_u[101usize] = x490 - x491 + x492 - x479 * pr14;
+    r_u[102usize] = x437 + x495 + x511 + x480 * pr14;
+    r_u[103usize] = x520 - x521 + x522 - x486 * pr14;
+    r_u[104usize] = 0.0;
+    r_u[105usize] = 0.0;
+    r_u[106usize] = 0.0;
+    r_u[107usize] = 0.0;
+    r_u[108usize] = c10 * damping_factor;
+    r_u[109usize] = x536;
+    r_u[110usize] = 0.0;
+    r_u[111usize] = 0.0;
+    r_u[112usize] = -(x495 - x496 + x497 + x479 * pr10);
+    r_u[113usize] = x441 + x492 + x513 + x480 * pr10;
+    r_u[114usize] = -(x527 + x528 - x529 + x486 * pr10);
+    r_u[115usize] = 0.0;
+    r_u[116usize] = 0.0;
+    r_u[117usize] = 0.0;
+    r_u[118usize] = x542;
+    r_u[119usize] = x542;
+    r_u[120usize] = c11 * damping_factor;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = 0.0;
+    r_r[8usize] = 0.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = 0.0;
+    r_r[12usize] = 0.0;
+    r_r[13usize] = 0.0;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = 0.0;
+    r_r[16usize] = 0.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = -1.0;
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = 0.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = 0.0;
+    r_r[25usize] = 0.0;
+    r_r[26usize] = 0.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = -1.0;
+    r_r[32usize] = 0.0;
+    r_r[33usize] = 0.0;
+    r_r[34usize] = 0.0;
+    r_r[35usize] = 0.0;
+    r_r[36usize] = 0.0;
+    r_r[37usize] = 0.0;
+    r_r[38usize] = -1.0;
+    r_r[39usize] = 0.0;
+    r_r[40usize] = 0.0;
+    r_r[41usize] = 0.0;
+    r_r[42usize] = 0.0;
+    r_r[43usize] = 0.0;
+    r_r[44usize] = 0.0;
+    r_r[45usize] = 0.0;
+    r_r[46usize] = 0.0;
+    r_r[47usize] = 0.0;
+    r_r[48usize] = 0.0;
+    r_r[49usize] = 0.0;
+    r_r[50usize] = 0.0;
+    r_r[51usize] = -1.0;
+    r_r[52usize] = 0.0;
+    r_r[53usize] = 0.0;
+    r_r[54usize] = 0.0;
+    r_r[55usize] = 0.0;
+    r_r[56usize] = 0.0;
+    r_r[57usize] = 0.0;
+    r_r[58usize] = -1.0;
+    r_r[59usize] = 0.0;
+    r_r[60usize] = 0.0;
+    r_r[61usize] = 0.0;
+    r_r[62usize] = 0.0;
+    r_r[63usize] = 0.0;
+    r_r[64usize] = 0.0;
+    r_r[65usize] = -1.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr49;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = 0.0;
+    g_q[11usize] = 0.0;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = u2;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = 0.0;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = 0.0;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = x185;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = 0.0;
+    g_q[27usize] = 0.0;
+    g_q[28usize] = 0.0;
+    g_q[29usize] = 0.0;
+    g_q[30usize] = 0.0;
+    g_q[31usize] = 0.0;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = 0.0;
+    g_q[34usize] = 0.0;
+    g_q[35usize] = u2;
+    g_q[36usize] = x543;
+    g_q[37usize] = -pr35;
+    g_q[38usize] = 0.0;
+    g_q[39usize] = x187;
+    g_q[40usize] = 0.0;
+    g_q[41usize] = 0.0;
+    g_q[42usize] = 0.0;
+    g_q[43usize] = 0.0;
+    g_q[44usize] = 0.0;
+    g_q[45usize] = 0.0;
+    g_q[46usize] = x185;
+    g_q[47usize] = x186;
+    g_q[48usize] = x164;
+    g_q[49usize] = 0.0;
+    g_q[50usize] = u8 * pr37;
+    g_q[51usize] = 0.0;
+    g_q[52usize] = 0.0;
+    g_q[53usize] = 0.0;
+    g_q[54usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr61 = u7d * x148;
+    c_q[3usize] = pr61 - u4d * x322;
+    c_q[4usize] = u5.powi(2i32) * x90 - u5d * x88;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x148 + x1 * pr61;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = 0.0;
+    c_q[11usize] = 0.0;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = x188;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = 0.0;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = 0.0;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = 0.0;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = x189;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = 0.0;
+    c_q[27usize] = 0.0;
+    c_q[28usize] = 0.0;
+    c_q[29usize] = 0.0;
+    c_q[30usize] = 0.0;
+    c_q[31usize] = 0.0;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = 0.0;
+    c_q[34usize] = 0.0;
+    c_q[35usize] = x188;
+    c_q[36usize] = -(x544 - u3d * x322);
+    c_q[37usize] = -x545;
+    c_q[38usize] = 0.0;
+    c_q[39usize] = -(u3d * x148 - u3 * rf * pr13 + x0 * pr61);
+    c_q[40usize] = 0.0;
+    c_q[41usize] = 0.0;
+    c_q[42usize] = 0.0;
+    c_q[43usize] = 0.0;
+    c_q[44usize] = 0.0;
+    c_q[45usize] = 0.0;
+    c_q[46usize] = x189;
+    c_q[47usize] = x545;
+    c_q[48usize] = -(u7d * pr37 + x544 - u4d * x90 - u3d * x88);
+    c_q[49usize] = 0.0;
+    c_q[50usize] = rf * (x0 * u8d - u8 * pr9);
+    c_q[51usize] = 0.0;
+    c_q[52usize] = 0.0;
+    c_q[53usize] = 0.0;
+    c_q[54usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = 0.0;
+    c_u[10usize] = 0.0;
+    c_u[11usize] = 0.0;
+    c_u[12usize] = u3;
+    c_u[13usize] = u2;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = 0.0;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = 0.0;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = 0.0;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = x178;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = x185;
+    c_u[25usize] = 0.0;
+    c_u[26usize] = 0.0;
+    c_u[27usize] = 0.0;
+    c_u[28usize] = 0.0;
+    c_u[29usize] = 0.0;
+    c_u[30usize] = 0.0;
+    c_u[31usize] = 0.0;
+    c_u[32usize] = 0.0;
+    c_u[33usize] = 0.0;
+    c_u[34usize] = u3;
+    c_u[35usize] = u2;
+    c_u[36usize] = x543;
+    c_u[37usize] = -x471;
+    c_u[38usize] = 0.0;
+    c_u[39usize] = x187;
+    c_u[40usize] = 0.0;
+    c_u[41usize] = 0.0;
+    c_u[42usize] = 0.0;
+    c_u[43usize] = 0.0;
+    c_u[44usize] = x178;
+    c_u[45usize] = 0.0;
+    c_u[46usize] = -(u1 - x229);
+    c_u[47usize] = x471;
+    c_u[48usize] = x164;
+    c_u[49usize] = 0.0;
+    c_u[50usize] = -((u5 - u8) * pr37);
+    c_u[51usize] = 0.0;
+    c_u[52usize] = 0.0;
+    c_u[53usize] = 0.0;
+    c_u[54usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 720 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -10050,5 +11630,40 @@ impl Model for FlexibleRider {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

@@ -418,6 +418,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 5698usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 1296usize),
         ("constrained_accelerations", 541usize),
     ],
     components: &["whipple", "gyro"],
@@ -3072,703 +3073,703 @@ pub fn dynamics_jacobian(
     let x306 = x2 * pr142;
     let pr143 = id22 * x275;
     let x307 = pr143;
-    let x308 = rr + x24;
-    let x309 = rr + x24 - x62;
-    let x310 = x3 * x309;
-    let x311 = x22 + x51 + x310;
+    let x308 = u8 + u9;
+    let x309 = rr + x24;
+    let x310 = rr + x24 - x62;
+    let x311 = x3 * x310;
+    let x312 = x22 + x51 + x311;
     let pr8 = x6 * x61;
-    let x312 = d1 + pr8;
-    let x313 = x4 * x312;
-    let x314 = x63 + x313;
-    let x315 = x1 * x314;
-    let x316 = rr + x24 - x25;
-    let x317 = x3 * x316;
-    let x318 = x22 + x317;
-    let x319 = x196 + x0 * x318;
+    let x313 = d1 + pr8;
+    let x314 = x4 * x313;
+    let x315 = x63 + x314;
+    let x316 = x1 * x315;
+    let x317 = rr + x24 - x25;
+    let x318 = x3 * x317;
+    let x319 = x22 + x318;
+    let x320 = x196 + x0 * x319;
     let pr26 = rr * md;
-    let x320 = pr26 * pr31 + mc * (x45 + x42 * pr31) + me * (x0 * x311 + x315)
-        + mf * x319 + mg * x319;
-    let x321 = x5 * x312;
-    let x322 = rr - x62 + x321;
+    let x321 = pr26 * pr31 + mc * (x45 + x42 * pr31) + me * (x0 * x312 + x316)
+        + mf * x320 + mg * x320;
+    let x322 = x5 * x313;
+    let x323 = rr - x62 + x322;
     let pr100 = x3 * pr2;
-    let x323 = pr100;
-    let pr159 = x2 * x322;
-    let x324 = pr159;
-    let x325 = x323 - x324;
-    let x326 = rr - x25 + x71;
-    let pr160 = x2 * x326;
-    let x327 = pr160;
-    let x328 = x70 - x327;
+    let x324 = pr100;
+    let pr159 = x2 * x323;
+    let x325 = pr159;
+    let x326 = x324 - x325;
+    let x327 = rr - x25 + x71;
+    let pr160 = x2 * x327;
+    let x328 = pr160;
+    let x329 = x70 - x328;
     let pr30 = mc * x42;
-    let x329 = pr30 + pr26;
-    let x330 = mf + mg;
-    let pr110 = x328 * x330;
+    let x330 = pr30 + pr26;
+    let x331 = mf + mg;
+    let pr110 = x329 * x331;
     let pr86 = me * x1;
-    let pr97 = x2 * x329;
-    let x331 = x1 * pr110 + x325 * pr86 - x1 * pr97;
-    let x332 = x62 - x321;
-    let pr14 = x3 * x314;
-    let x333 = me * (x0 * x332 - x1 * pr14);
-    let x334 = x47 + mf * x76 + mg * x76 + x333;
+    let pr97 = x2 * x330;
+    let x332 = x1 * pr110 + x326 * pr86 - x1 * pr97;
+    let x333 = x62 - x322;
+    let pr14 = x3 * x315;
+    let x334 = me * (x0 * x333 - x1 * pr14);
+    let x335 = x47 + mf * x76 + mg * x76 + x334;
     let pr98 = x2 * pr8;
-    let x335 = pr2 * pr10 - pr98;
-    let pr4 = d3 * x330;
-    let x336 = (x0 * pr0 + x1 * x14) * pr4;
-    let x337 = me * (x64 - x1 * x335) + x336;
-    let x338 = x0 * x314;
-    let x339 = x192 - x1 * x318;
-    let x340 = pr26 * pr32 - mc * (x46 - x42 * pr32) - me * (x338 - x1 * x311)
-        - mf * x339 - mg * x339;
+    let x336 = pr2 * pr10 - pr98;
+    let pr4 = d3 * x331;
+    let x337 = (x0 * pr0 + x1 * x14) * pr4;
+    let x338 = me * (x64 - x1 * x336) + x337;
+    let x339 = x0 * x315;
+    let x340 = x192 - x1 * x319;
+    let x341 = pr26 * pr32 - mc * (x46 - x42 * pr32) - me * (x339 - x1 * x312)
+        - mf * x340 - mg * x340;
     let pr85 = me * x0;
-    let x341 = x0 * pr97 - x325 * pr85 - x0 * pr110;
-    let x342 = mc * (x1 * x40 + x0 * pr24) + mf * x77 + mg * x77
-        + me * (x1 * x332 + x0 * pr14);
-    let x343 = (x0 * x14 - x1 * pr0) * pr4;
-    let x344 = x343 - me * (x65 + x0 * x335);
-    let x345 = x2 * x243;
-    let x346 = x2 * x241;
-    let x347 = if11 + ig11;
-    let x348 = ie33 + if11 + ig11;
-    let x349 = ie22 - if11 + if22 - ig11 + ig22;
+    let x342 = x0 * pr97 - x326 * pr85 - x0 * pr110;
+    let x343 = mc * (x1 * x40 + x0 * pr24) + mf * x77 + mg * x77
+        + me * (x1 * x333 + x0 * pr14);
+    let x344 = (x0 * x14 - x1 * pr0) * pr4;
+    let x345 = x344 - me * (x65 + x0 * x336);
+    let x346 = x2 * x243;
+    let x347 = x2 * x241;
+    let x348 = if11 + ig11;
+    let x349 = ie33 + if11 + ig11;
+    let x350 = ie22 - if11 + if22 - ig11 + ig22;
     let pr137 = mf * x75;
-    let x350 = pr137;
+    let x351 = pr137;
     let pr183 = mg * x75;
-    let x351 = pr183;
-    let x352 = x5 * x75;
-    let x353 = x3 * x40;
+    let x352 = pr183;
+    let x353 = x5 * x75;
+    let x354 = x3 * x40;
     let pr125 = u5 * x40;
-    let x354 = u3 * (x18 - x353) - 2.0 * pr125;
-    let x355 = u4.powi(2i32) * x42;
-    let x356 = x354 * pr1;
-    let x357 = u5.powi(2i32) * x40;
-    let x358 = x355 + x356 - x357;
+    let x355 = u3 * (x18 - x354) - 2.0 * pr125;
+    let x356 = u4.powi(2i32) * x42;
+    let x357 = x355 * pr1;
+    let x358 = u5.powi(2i32) * x40;
+    let x359 = x356 + x357 - x358;
     let pr45 = u4 * rr;
-    let x359 = pr45 + u4 * x42;
-    let x360 = u5.powi(2i32) * x37;
+    let x360 = pr45 + u4 * x42;
+    let x361 = u5.powi(2i32) * x37;
     let pr18 = u4 * x2;
-    let x361 = u3 * (x41 + 2.0 * (u5 * pr24) - x40 * pr18 + x2 * x359) + x360;
-    let x362 = u5 * pr80;
-    let x363 = x354 * pr9;
-    let x364 = 2.0 * x362 - x363;
-    let x365 = x3 * x358 - x2 * x364;
-    let x366 = u4.powi(2i32);
-    let x367 = u3.powi(2i32) + x366;
-    let x368 = rr - x25 - x55 + x56 + x71;
-    let x369 = u4 * x368;
-    let x370 = pr42;
-    let x371 = u5 * (x55 - x56);
-    let x372 = x60 * pr41;
-    let x373 = x312 * pr28;
-    let x374 = pr83 + x370;
-    let x375 = x374 * pr0;
-    let x376 = u5 * x72;
-    let x377 = x58 - x371 + u3 * (x22 + x51 - x52 + x317) - x372 + x373 + x375 - x376;
-    let x378 = x248 - 2.0 * x253;
+    let x362 = u3 * (x41 + 2.0 * (u5 * pr24) - x40 * pr18 + x2 * x360) + x361;
+    let x363 = u5 * pr80;
+    let x364 = x355 * pr9;
+    let x365 = 2.0 * x363 - x364;
+    let x366 = x3 * x359 - x2 * x365;
+    let x367 = u4.powi(2i32);
+    let x368 = u3.powi(2i32) + x367;
+    let x369 = rr - x25 - x55 + x56 + x71;
+    let x370 = u4 * x369;
+    let x371 = pr42;
+    let x372 = u5 * (x55 - x56);
+    let x373 = x60 * pr41;
+    let x374 = x313 * pr28;
+    let x375 = pr83 + x371;
+    let x376 = x375 * pr0;
+    let x377 = u5 * x72;
+    let x378 = x58 - x372 + u3 * (x22 + x51 - x52 + x318) - x373 + x374 + x376 - x377;
+    let x379 = x248 - 2.0 * x253;
     let pr129 = u7 * pr8;
-    let x379 = pr129;
-    let x380 = u4 * (x369 + 2.0 * x379);
-    let x381 = u7.powi(2i32) * pr8;
-    let x382 = u5.powi(2i32) * x312 + x381;
-    let x383 = x5 * x382;
-    let x384 = x377 * pr1;
-    let x385 = x378 * pr41;
-    let x386 = x380 + x383 + x384 - x385;
+    let x380 = pr129;
+    let x381 = u4 * (x370 + 2.0 * x380);
+    let x382 = u7.powi(2i32) * pr8;
+    let x383 = u5.powi(2i32) * x313 + x382;
+    let x384 = x5 * x383;
+    let x385 = x378 * pr1;
+    let x386 = x379 * pr41;
+    let x387 = x381 + x384 + x385 - x386;
     let pr84 = u7 * x5;
-    let x387 = pr84;
-    let x388 = u4 + x387;
+    let x388 = pr84;
+    let x389 = u4 + x388;
     let pr82 = u5 * pr3;
-    let x389 = pr82 - x7 * x388;
-    let x390 = x3 * x389;
-    let x391 = u7 + x82;
-    let x392 = x391 * pr50;
-    let x393 = x390 + x392;
-    let x394 = l3 * x393;
-    let x395 = x20 + x48 + x49 + x74;
+    let x390 = pr82 - x7 * x389;
+    let x391 = x3 * x390;
+    let x392 = u7 + x82;
+    let x393 = x392 * pr50;
+    let x394 = x391 + x393;
+    let x395 = l3 * x394;
+    let x396 = x20 + x48 + x49 + x74;
     let pr121 = u4 * pr2;
-    let x396 = pr121;
-    let x397 = x60 * pr28;
-    let x398 = x312 * pr41;
-    let x399 = x397 + x398;
-    let x400 = x2 * x316;
-    let x401 = x316 * pr18;
+    let x397 = pr121;
+    let x398 = x60 * pr28;
+    let x399 = x313 * pr41;
+    let x400 = x398 + x399;
+    let x401 = x2 * x317;
+    let x402 = x317 * pr18;
     let pr47 = u5 * x3;
-    let x402 = x21 * pr47;
-    let x403 = d3 * x393;
-    let x404 = x14 * pr42;
-    let x405 = x4 * x382;
-    let x406 = x378 * pr28;
-    let x407 = u3
-        * (x394 - l4 * (u4 * pr7 - u5 * pr10) + u3 * x395 + x368 * pr18 - pr2 * pr16
-            + x3 * x399 + x401 + x402 + x403 + x404) + x405 + x406;
-    let x408 = u5 * x50;
-    let x409 = u5 * x75;
-    let x410 = x374 * pr22;
-    let x411 = x377 * pr9;
-    let x412 = u7.powi(2i32) * pr2;
-    let x413 = u4 * (x59 + x396 - x397 - x398 - x408 - x409 + x410);
-    let x414 = x411 + x412 + x413;
-    let x415 = x3 * x386 + x2 * x414;
-    let pr77 = u3 * x318;
-    let x416 = x29 - 2.0 * x30 - x249 + x376 - pr77;
-    let x417 = x57 - 2.0 * x68;
-    let x418 = u4 * (2.0 * x67 + u4 * x326);
+    let x403 = x21 * pr47;
+    let x404 = d3 * x394;
+    let x405 = x14 * pr42;
+    let x406 = x4 * x383;
+    let x407 = x379 * pr28;
+    let x408 = u3
+        * (x395 - l4 * (u4 * pr7 - u5 * pr10) + u3 * x396 + x369 * pr18 - pr2 * pr16
+            + x3 * x400 + x402 + x403 + x404 + x405) + x406 + x407;
+    let x409 = u5 * x50;
+    let x410 = u5 * x75;
+    let x411 = x375 * pr22;
+    let x412 = x378 * pr9;
+    let x413 = u7.powi(2i32) * pr2;
+    let x414 = u4 * (x59 + x397 - x398 - x399 - x409 - x410 + x411);
+    let x415 = x412 + x413 + x414;
+    let x416 = x3 * x387 + x2 * x415;
+    let pr77 = u3 * x319;
+    let x417 = x29 - 2.0 * x30 - x249 + x377 - pr77;
+    let x418 = x57 - 2.0 * x68;
+    let x419 = u4 * (2.0 * x67 + u4 * x327);
     let pr130 = u7.powi(2i32) * x6;
-    let x419 = d3 * pr130 + u5.powi(2i32) * x69;
-    let x420 = x5 * x419;
-    let x421 = x416 * pr1;
-    let x422 = x417 * pr41;
-    let x423 = x418 + x420 - x421 - x422;
-    let x424 = x326 * pr18;
-    let x425 = x66 + x251;
-    let x426 = u7 * x14;
-    let x427 = d3 * (x390 + x392 + x426);
-    let x428 = x4 * x419;
-    let x429 = x417 * pr28;
-    let x430 = u3 * (pr6 * pr16 - x401 - x402 - u3 * x75 - x424 - x3 * x425 - x427);
-    let x431 = x428 + x429 - x430;
-    let x432 = u4 + 2.0 * x387;
-    let x433 = u4 * (x66 + x251 + x409 - x432 * pr6);
-    let x434 = x416 * pr9;
-    let x435 = x73 - x433 - x434;
-    let x436 = x3 * x423 + x2 * x435;
-    let x437 = x1 * x436 - x0 * x431;
-    let x438 = x3 * x92;
-    let x439 = x89 - x438;
-    let x440 = u4 + x86 - x87;
+    let x420 = d3 * pr130 + u5.powi(2i32) * x69;
+    let x421 = x5 * x420;
+    let x422 = x417 * pr1;
+    let x423 = x418 * pr41;
+    let x424 = x419 + x421 - x422 - x423;
+    let x425 = x327 * pr18;
+    let x426 = x66 + x251;
+    let x427 = u7 * x14;
+    let x428 = d3 * (x391 + x393 + x427);
+    let x429 = x4 * x420;
+    let x430 = x418 * pr28;
+    let x431 = u3 * (pr6 * pr16 - x402 - x403 - u3 * x75 - x425 - x3 * x426 - x428);
+    let x432 = x429 + x430 - x431;
+    let x433 = u4 + 2.0 * x388;
+    let x434 = u4 * (x66 + x251 + x410 - x433 * pr6);
+    let x435 = x417 * pr9;
+    let x436 = x73 - x434 - x435;
+    let x437 = x3 * x424 + x2 * x436;
+    let x438 = x1 * x437 - x0 * x432;
+    let x439 = x3 * x92;
+    let x440 = x89 - x439;
+    let x441 = u4 + x86 - x87;
     let pr46 = u5 * x2;
-    let x441 = pr46;
-    let x442 = x89 - x438 + x441;
-    let x443 = x440 * pr10;
-    let x444 = 2.0 * u5 + x79;
-    let x445 = x93 - u3 * (x4 * x442 - x443) - x444 * pr19;
-    let x446 = x440 * pr5;
-    let x447 = x94 - u3 * (x446 + x5 * x442) + x444 * pr38;
-    let x448 = ic11 * x445;
-    let x449 = ic31 * x447;
-    let x450 = x440 * pr9;
-    let x451 = ic31 * x445;
-    let x452 = ic33 * x447;
-    let x453 = x111 - x438;
-    let x454 = x111 - x438 + x441;
-    let x455 = 2.0 * u5 + u6 + x79;
-    let x456 = x391 * pr34;
-    let x457 = x2 * x389;
-    let x458 = x456 - x457;
-    let x459 = x4 * x135;
-    let x460 = x121 + x459;
-    let x461 = x5 * x135;
-    let x462 = x132 - x461;
-    let x463 = u5 * (2.0 * u7 + x80);
+    let x442 = pr46;
+    let x443 = x89 - x439 + x442;
+    let x444 = x441 * pr10;
+    let x445 = 2.0 * u5 + x79;
+    let x446 = x93 - u3 * (x4 * x443 - x444) - x445 * pr19;
+    let x447 = x441 * pr5;
+    let x448 = x94 - u3 * (x447 + x5 * x443) + x445 * pr38;
+    let x449 = ic11 * x446;
+    let x450 = ic31 * x448;
+    let x451 = x441 * pr9;
+    let x452 = ic31 * x446;
+    let x453 = ic33 * x448;
+    let x454 = x111 - x439;
+    let x455 = x111 - x439 + x442;
+    let x456 = 2.0 * u5 + u6 + x79;
+    let x457 = x392 * pr34;
+    let x458 = x2 * x390;
+    let x459 = x457 - x458;
+    let x460 = x4 * x135;
+    let x461 = x121 + x460;
+    let x462 = x5 * x135;
+    let x463 = x132 - x462;
+    let x464 = u5 * (2.0 * u7 + x80);
     let pr12 = u3 * x4;
-    let x464 = x125 * pr12 + x131 * pr19 - x463;
-    let x465 = x10 * x460;
-    let x466 = u7 * x4;
-    let x467 = x132 - x461 + x466;
+    let x465 = x125 * pr12 + x131 * pr19 - x464;
+    let x466 = x10 * x461;
+    let x467 = u7 * x4;
+    let x468 = x132 - x462 + x467;
     let pr40 = u4 * x7;
-    let x468 = x136 - u3 * (x456 - x457 + x465) + x467 * pr40 + x6 * x464;
-    let x469 = u4 + x121 + x459;
-    let x470 = x122 + x123 - x124 + x441;
-    let x471 = u5 + x129 + x130;
-    let x472 = u5 * x135 + u3 * (x469 * pr5 + x5 * x470) - x471 * pr38;
-    let x473 = ie31 * x472;
-    let x474 = ie11 * x468;
-    let x475 = x145 - x146 - x473 - x474;
-    let x476 = u5 * pr0;
-    let x477 = x6 * x388 + x476;
-    let x478 = x2 * x477;
-    let x479 = x391 * pr162;
-    let x480 = x14 * x460;
+    let x469 = x136 - u3 * (x457 - x458 + x466) + x468 * pr40 + x6 * x465;
+    let x470 = u4 + x121 + x460;
+    let x471 = x122 + x123 - x124 + x442;
+    let x472 = u5 + x129 + x130;
+    let x473 = u5 * x135 + u3 * (x470 * pr5 + x5 * x471) - x472 * pr38;
+    let x474 = ie31 * x473;
+    let x475 = ie11 * x469;
+    let x476 = x145 - x146 - x474 - x475;
+    let x477 = u5 * pr0;
+    let x478 = x6 * x389 + x477;
+    let x479 = x2 * x478;
+    let x480 = x392 * pr162;
+    let x481 = x14 * x461;
     let pr39 = u4 * x6;
-    let x481 = x137 + x7 * x464 + u3 * (x478 - x479 + x480) - x467 * pr39;
-    let x482 = ie22 * x481;
-    let x483 = x147 - x148 + x482;
-    let x484 = ie33 * x472;
-    let x485 = ie31 * x468;
-    let x486 = x4 * x171;
-    let x487 = x121 + x486;
-    let x488 = x5 * x171;
-    let x489 = x132 - x488;
-    let x490 = x166 * pr12 + x169 * pr19 - x463;
-    let x491 = x10 * x487;
-    let x492 = x132 + x466 - x488;
-    let x493 = if11
-        * (u7 * x164 - u3 * (x456 - x457 + x491) + x492 * pr40 + x6 * x490
+    let x482 = x137 + x7 * x465 + u3 * (x479 - x480 + x481) - x468 * pr39;
+    let x483 = ie22 * x482;
+    let x484 = x147 - x148 + x483;
+    let x485 = ie33 * x473;
+    let x486 = ie31 * x469;
+    let x487 = x4 * x171;
+    let x488 = x121 + x487;
+    let x489 = x5 * x171;
+    let x490 = x132 - x489;
+    let x491 = x166 * pr12 + x169 * pr19 - x464;
+    let x492 = x10 * x488;
+    let x493 = x132 + x467 - x489;
+    let x494 = if11
+        * (u7 * x164 - u3 * (x457 - x458 + x492) + x493 * pr40 + x6 * x491
             - x120 * x164);
-    let x494 = x173 + x493;
-    let x495 = x14 * x487;
-    let x496 = x137 + x7 * x490 + u3 * (x478 - x479 + x495) - x492 * pr39;
-    let x497 = u4 + x121 + x486;
-    let x498 = x122 - x124 + x165 + x441;
-    let x499 = u5 + x129 + x168;
-    let x500 = if11
-        * (u5 * x171 + u3 * (x497 * pr5 + x5 * x498) - x499 * pr38 + x118 * x164);
-    let x501 = x4 * x184;
-    let x502 = x121 + x501;
-    let x503 = x5 * x184;
-    let x504 = x132 - x503;
-    let x505 = x179 * pr12 + x182 * pr19 - x463;
-    let x506 = x10 * x502;
-    let x507 = x132 + x466 - x503;
-    let x508 = ig11
-        * (u7 * x177 - u3 * (x456 - x457 + x506) + x507 * pr40 + x6 * x505
+    let x495 = x173 + x494;
+    let x496 = x14 * x488;
+    let x497 = x137 + x7 * x491 + u3 * (x479 - x480 + x496) - x493 * pr39;
+    let x498 = u4 + x121 + x487;
+    let x499 = x122 - x124 + x165 + x442;
+    let x500 = u5 + x129 + x168;
+    let x501 = if11
+        * (u5 * x171 + u3 * (x498 * pr5 + x5 * x499) - x500 * pr38 + x118 * x164);
+    let x502 = x4 * x184;
+    let x503 = x121 + x502;
+    let x504 = x5 * x184;
+    let x505 = x132 - x504;
+    let x506 = x179 * pr12 + x182 * pr19 - x464;
+    let x507 = x10 * x503;
+    let x508 = x132 + x467 - x504;
+    let x509 = ig11
+        * (u7 * x177 - u3 * (x457 - x458 + x507) + x508 * pr40 + x6 * x506
             - x120 * x177);
-    let x509 = x187 + x508;
-    let x510 = x7 * x505;
-    let x511 = x14 * x502;
-    let x512 = u3 * (x478 - x479 + x511);
-    let x513 = x507 * pr39;
-    let x514 = x137 + x510 + x512 - x513;
-    let x515 = u4 + x121 + x501;
-    let x516 = x122 - x124 + x178 + x441;
-    let x517 = u5 + x129 + x181;
-    let x518 = ig11
-        * (u5 * x184 + u3 * (x515 * pr5 + x5 * x516) - x517 * pr38 + x118 * x177);
-    let x519 = x2 * pr2;
-    let x520 = x3 * x322 + x519;
-    let x521 = x2 * pr6 + x3 * x326;
-    let x522 = if22 * x496;
-    let x523 = x15 * ir0;
-    let x524 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x523;
-    let x525 = x3 * ir0;
-    let x526 = pr105 * ir0;
+    let x510 = x187 + x509;
+    let x511 = x7 * x506;
+    let x512 = x14 * x503;
+    let x513 = u3 * (x479 - x480 + x512);
+    let x514 = x508 * pr39;
+    let x515 = x137 + x511 + x513 - x514;
+    let x516 = u4 + x121 + x502;
+    let x517 = x122 - x124 + x178 + x442;
+    let x518 = u5 + x129 + x181;
+    let x519 = ig11
+        * (u5 * x184 + u3 * (x516 * pr5 + x5 * x517) - x518 * pr38 + x118 * x177);
+    let x520 = x2 * pr2;
+    let x521 = x3 * x323 + x520;
+    let x522 = x2 * pr6 + x3 * x327;
+    let x523 = if22 * x497;
+    let x524 = x15 * ir0;
+    let x525 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x524;
+    let x526 = x3 * ir0;
+    let x527 = pr105 * ir0;
     let pr175 = x10 * x15;
-    let x527 = pr175 * ir0;
-    let x528 = x3 * x477;
-    let x529 = x391 * pr33;
-    let x530 = x528 + x529;
+    let x528 = pr175 * ir0;
+    let x529 = x3 * x478;
+    let x530 = x392 * pr33;
+    let x531 = x529 + x530;
     let pr95 = x2 * x40;
-    let x531 = pr95;
-    let x532 = rr * x2 - x531;
-    let x533 = x15.powi(2i32) * ir0;
-    let x534 = lam_3 + lam_5;
-    let x535 = lam_2 + lam_4;
+    let x532 = pr95;
+    let x533 = rr * x2 - x532;
+    let x534 = x15.powi(2i32) * ir0;
+    let x535 = lam_3 + lam_5;
+    let x536 = lam_2 + lam_4;
     let pr79 = u3.powi(2i32) * x3;
-    let x536 = x532 * pr79;
+    let x537 = x533 * pr79;
     let pr187 = x37 * pr46;
-    let x537 = x40 * pr16 + 2.0 * pr187 - x3 * x359;
+    let x538 = x40 * pr16 + 2.0 * pr187 - x3 * x360;
     let pr78 = u3.powi(2i32) * x2;
-    let x538 = x532 * pr78;
-    let x539 = x356 - x538;
-    let x540 = x2 * (x355 - x357 + x538) + x3 * (2.0 * x362 + x536);
-    let x541 = x23 + x53 + x54 - x400;
-    let x542 = x541 * pr79;
-    let x543 = x411 - x542;
-    let x544 = x316 * pr16;
-    let x545 = x21 * pr46;
-    let x546 = l3 * x458 - l4 * (u4 * pr5 + u5 * pr11) + x368 * pr16 + pr2 * pr18
-        - x2 * x399 + x544 + d3 * x458 + x15 * pr42 - x545;
-    let x547 = x541 * pr78;
-    let x548 = x384 + x547;
-    let x549 = x2 * (x380 + x383 - x385 - x547) - x3 * (x412 + x413 + x542);
-    let x550 = x23 - x400;
-    let x551 = x550 * pr79;
-    let x552 = x434 + x551;
-    let x553 = pr6 * pr18 + x544 - x545 + x326 * pr16 - x2 * x425
-        + d3 * (x257 + x456 - x457);
-    let x554 = x550 * pr78;
-    let x555 = x421 - x554;
-    let x556 = x2 * (x418 + x420 - x422 - x554) - x3 * (x73 - x433 + x551);
+    let x539 = x533 * pr78;
+    let x540 = x357 - x539;
+    let x541 = x2 * (x356 - x358 + x539) + x3 * (2.0 * x363 + x537);
+    let x542 = x23 + x53 + x54 - x401;
+    let x543 = x542 * pr79;
+    let x544 = x412 - x543;
+    let x545 = x317 * pr16;
+    let x546 = x21 * pr46;
+    let x547 = l3 * x459 - l4 * (u4 * pr5 + u5 * pr11) + x369 * pr16 + pr2 * pr18
+        - x2 * x400 + x545 + d3 * x459 + x15 * pr42 - x546;
+    let x548 = x542 * pr78;
+    let x549 = x385 + x548;
+    let x550 = x2 * (x381 + x384 - x386 - x548) - x3 * (x413 + x414 + x543);
+    let x551 = x23 - x401;
+    let x552 = x551 * pr79;
+    let x553 = x435 + x552;
+    let x554 = pr6 * pr18 + x545 - x546 + x327 * pr16 - x2 * x426
+        + d3 * (x257 + x457 - x458);
+    let x555 = x551 * pr78;
+    let x556 = x422 - x555;
+    let x557 = x2 * (x419 + x421 - x423 - x555) - x3 * (x73 - x434 + x552);
     let pr36 = u3 * x0;
-    let x557 = x1 * x556 + x553 * pr36;
-    let pr193 = x330 * x521;
-    let x558 = x329 * pr32 + x1 * pr193 + x520 * pr86;
-    let pr88 = me * x314;
-    let x559 = x350 + x351 + mc * x37 + pr88;
-    let x560 = pr2 * pr11 + x3 * pr8;
+    let x558 = x1 * x557 + x554 * pr36;
+    let pr194 = x331 * x522;
+    let x559 = x330 * pr32 + x1 * pr194 + x521 * pr86;
+    let pr88 = me * x315;
+    let x560 = mc * x37 + x351 + x352 + pr88;
+    let x561 = pr2 * pr11 + x3 * pr8;
     let pr180 = x15 * pr4;
-    let x561 = x1 * pr180 + x560 * pr86;
-    let x562 = x23 + x53 - x2 * x309;
-    let pr136 = me * x562;
-    let x563 = x2 * pr26 + x2 * pr30 - pr136 - x330 * x550;
-    let x564 = x37 * pr1;
-    let x565 = 2.0 * (u5 * x37) + x564;
-    let x566 = u4.powi(2i32) * x37 + x360 + x565 * pr1;
+    let x562 = x1 * pr180 + x561 * pr86;
+    let x563 = x23 + x53 - x2 * x310;
+    let pr136 = me * x563;
+    let x564 = x2 * pr26 + x2 * pr30 - pr136 - x331 * x551;
+    let x565 = x37 * pr1;
+    let x566 = 2.0 * (u5 * x37) + x565;
+    let x567 = u4.powi(2i32) * x37 + x361 + x566 * pr1;
     let pr75 = u3 * x40;
-    let x567 = x357 + u3 * (pr75 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr47));
-    let x568 = 2.0 * (u4 * pr125) - x565 * pr9;
-    let x569 = x3 * x566 - x2 * x568;
-    let x570 = x3 * x50;
-    let x571 = pr13;
-    let x572 = x59 - x397 - x398 - x408 - x409 + x410 - u3 * (x570 + x571);
-    let x573 = x405 + x406 + u4.powi(2i32) * x395 - x572 * pr1;
-    let x574 = u5 * pr15 + u7 * pr0;
-    let x575 = pr3 * pr18 - x3 * x574;
-    let x576 = u4 * x21;
-    let x577 = u5 * (x24 - x25);
-    let x578 = d3 * x575;
-    let x579 = x383 - x385
+    let x568 = x358 + u3 * (pr75 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr47));
+    let x569 = 2.0 * (u4 * pr125) - x566 * pr9;
+    let x570 = x3 * x567 - x2 * x569;
+    let x571 = x3 * x50;
+    let x572 = pr13;
+    let x573 = x59 - x398 - x399 - x409 - x410 + x411 - u3 * (x571 + x572);
+    let x574 = x406 + x407 + u4.powi(2i32) * x396 - x573 * pr1;
+    let x575 = u5 * pr15 + u7 * pr0;
+    let x576 = pr3 * pr18 - x3 * x575;
+    let x577 = u4 * x21;
+    let x578 = u5 * (x24 - x25);
+    let x579 = d3 * x576;
+    let x580 = x384 - x386
         - u3
-            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x575 + u3 * (x25 + x55 - x56 - x71)
-                + x3 * (x372 - x373) - x3 * (x577 + u7 * pr21) + x578
-                + x2 * (u4 * x395 + x576));
-    let x580 = u4 * (x58 - x371 - x372 + x373 + x375 - x376) - x572 * pr9;
-    let x581 = x2 * x580 + x3 * x573;
-    let x582 = x75 * pr1;
-    let x583 = x66 - 2.0 * (pr6 * pr84) + x251 + x409 + x582;
-    let x584 = u4.powi(2i32) * x75;
-    let x585 = x583 * pr1;
-    let x586 = x428 + x429 + x584 + x585;
+            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x576 + u3 * (x25 + x55 - x56 - x71)
+                + x3 * (x373 - x374) - x3 * (x578 + u7 * pr21) + x579
+                + x2 * (u4 * x396 + x577));
+    let x581 = u4 * (x58 - x372 - x373 + x374 + x376 - x377) - x573 * pr9;
+    let x582 = x2 * x581 + x3 * x574;
+    let x583 = x75 * pr1;
+    let x584 = x66 - 2.0 * (pr6 * pr84) + x251 + x410 + x583;
+    let x585 = u4.powi(2i32) * x75;
+    let x586 = x584 * pr1;
+    let x587 = x429 + x430 + x585 + x586;
     let pr76 = u3 * x72;
-    let x587 = u3
-        * (pr76 + x578 + x3 * (x29 - x249) - x3 * (x30 + x577) + x2 * (u4 * x75 + x576));
-    let x588 = x420 - x422 - x587;
-    let x589 = x583 * pr9 - u4 * (x29 - 2.0 * x30 - x249 + x376);
-    let x590 = x3 * x586 + x2 * x589;
-    let x591 = x1 * x590 + x0 * x588;
-    let x592 = mc * (x46 + x40 * pr32) + mf * x193 + mg * x193
-        + me * (x338 + x332 * pr32);
+    let x588 = u3
+        * (pr76 + x579 + x3 * (x29 - x249) - x3 * (x30 + x578) + x2 * (u4 * x75 + x577));
+    let x589 = x421 - x423 - x588;
+    let x590 = x584 * pr9 - u4 * (x29 - 2.0 * x30 - x249 + x377);
+    let x591 = x3 * x587 + x2 * x590;
+    let x592 = x1 * x591 + x0 * x589;
+    let x593 = mc * (x46 + x40 * pr32) + mf * x193 + mg * x193
+        + me * (x339 + x333 * pr32);
     let pr55 = x7 * pr4;
-    let x593 = x43 * pr55;
+    let x594 = x43 * pr55;
     let pr151 = x1 * x61;
     let pr20 = x5 * x61;
     let pr135 = me * x7;
-    let x594 = x593 + (pr5 * pr151 + x0 * pr20) * pr135;
-    let x595 = x284 - x285;
-    let x596 = x252 + l3 * x595 + u3 * x195 - pr2 * pr28 + d3 * x595;
-    let x597 = x412 + u5.powi(2i32) * pr2;
-    let x598 = u4 * (pr2 * pr19 + 2.0 * x253) + x5 * x597 - x596 * pr1
+    let x595 = x594 + (pr5 * pr151 + x0 * pr20) * pr135;
+    let x596 = x284 - x285;
+    let x597 = x252 + l3 * x596 + u3 * x195 - pr2 * pr28 + d3 * x596;
+    let x598 = x413 + u5.powi(2i32) * pr2;
+    let x599 = u4 * (pr2 * pr19 + 2.0 * x253) + x5 * x598 - x597 * pr1
         - 2.0 * (pr42 * pr82);
-    let x599 = u3
-        * (u3 * pr21 + pr11 * pr121 + pr8 * pr16 + d3 * x530 + l3 * x530 + pr21 * pr47
-            + x10 * pr42) + x4 * x597 + 2.0 * (pr28 * pr129);
-    let x600 = u7 * pr15;
-    let x601 = x476 + x600;
-    let x602 = x381 + u4 * (u4 * pr8 + pr8 * pr84 + l3 * x601 + d3 * x601 + u5 * pr21)
-        + x596 * pr9;
-    let x603 = x3 * x598 - x2 * x602;
-    let x604 = x198 + 2.0 * x284 - 2.0 * x285;
-    let x605 = d3
-        * (x7 * (x5 * (x366 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x600 = u3
+        * (u3 * pr21 + pr11 * pr121 + pr8 * pr16 + d3 * x531 + l3 * x531 + pr21 * pr47
+            + x10 * pr42) + x4 * x598 + 2.0 * (pr28 * pr129);
+    let x601 = u7 * pr15;
+    let x602 = x477 + x601;
+    let x603 = x382 + u4 * (u4 * pr8 + pr8 * pr84 + l3 * x602 + d3 * x602 + u5 * pr21)
+        + x597 * pr9;
+    let x604 = x3 * x599 - x2 * x603;
+    let x605 = x198 + 2.0 * x284 - 2.0 * x285;
+    let x606 = d3
+        * (x7 * (x5 * (x367 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr82));
-    let pr134 = d3 * x604;
-    let x606 = pr1 * pr134;
-    let x607 = x605 - x606;
-    let x608 = pr47;
-    let x609 = u7 * x10;
-    let x610 = d3
-        * (u3 * (x528 + x529 + (u3 + x608) * pr0 + x609) + u5 * (x476 + 2.0 * x600)
+    let pr134 = d3 * x605;
+    let x607 = pr1 * pr134;
+    let x608 = x606 - x607;
+    let x609 = pr47;
+    let x610 = u7 * x10;
+    let x611 = d3
+        * (u3 * (x529 + x530 + (u3 + x609) * pr0 + x610) + u5 * (x477 + 2.0 * x601)
             + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
-    let x611 = d3 * (u4 * (2.0 * x476 + x6 * x432) + pr130);
-    let x612 = pr9 * pr134;
-    let x613 = x611 + x612;
-    let x614 = x3 * x607 - x2 * x613;
-    let x615 = x1 * x614 - x0 * x610;
+    let x612 = d3 * (u4 * (2.0 * x477 + x6 * x433) + pr130);
+    let x613 = pr9 * pr134;
+    let x614 = x612 + x613;
+    let x615 = x3 * x608 - x2 * x614;
+    let x616 = x1 * x615 - x0 * x611;
     let pr64 = me * pr2;
-    let x616 = x593 + x43 * pr64;
-    let x617 = x519 + pr8 * pr10;
+    let x617 = x594 + x43 * pr64;
+    let x618 = x520 + pr8 * pr10;
     let pr147 = x0 * x61;
-    let x618 = me * (pr3 * pr147 - x1 * x617) + (x0 * pr3 - x1 * x10) * pr4;
-    let x619 = x343 - me * (x65 - x0 * x195);
+    let x619 = me * (pr3 * pr147 - x1 * x618) + (x0 * pr3 - x1 * x10) * pr4;
+    let x620 = x344 - me * (x65 - x0 * x195);
     let pr37 = u3 * x1;
-    let x620 = x553 * pr37 - x0 * x556;
-    let x621 = x329 * pr31 + x0 * pr193 + x520 * pr85;
-    let x622 = x0 * pr180 + x560 * pr85;
-    let x623 = x0 * x590 - x1 * x588;
-    let x624 = x47 + x333 + x76 * x330;
-    let x625 = mc * (x45 - x40 * pr31) + mf * x197 + mg * x197
-        + me * (x315 - x332 * pr31);
-    let x626 = x44 * pr55;
-    let x627 = x626 + (x1 * pr20 - pr5 * pr147) * pr135;
-    let x628 = x336 + me * (x64 + x1 * x195);
-    let x629 = x626 + x44 * pr64;
-    let x630 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x617);
-    let x631 = x37 * x364;
-    let x632 = x37 * (x363 + x536);
-    let x633 = x314 * x543;
-    let x634 = x314 * x414;
-    let x635 = x75 * x435;
-    let x636 = x75 * x552;
-    let x637 = x3 * (x635 + x636) - x553 * pr77 - x431 * x550
-        - x2 * (x75 * x423 + x75 * x555);
-    let x638 = x2 * x92;
-    let x639 = u3 - x3 * x85 - x638;
-    let x640 = x88 * pr11;
-    let x641 = x640 - x4 * x639;
-    let x642 = x88 * pr7;
-    let x643 = x5 * x639 + x642;
+    let x621 = x554 * pr37 - x0 * x557;
+    let x622 = x330 * pr31 + x0 * pr194 + x521 * pr85;
+    let x623 = x0 * pr180 + x561 * pr85;
+    let x624 = x0 * x591 - x1 * x589;
+    let x625 = x47 + x334 + x76 * x331;
+    let x626 = mc * (x45 - x40 * pr31) + mf * x197 + mg * x197
+        + me * (x316 - x333 * pr31);
+    let x627 = x44 * pr55;
+    let x628 = x627 + (x1 * pr20 - pr5 * pr147) * pr135;
+    let x629 = x337 + me * (x64 + x1 * x195);
+    let x630 = x627 + x44 * pr64;
+    let x631 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x618);
+    let x632 = x37 * x365;
+    let x633 = x37 * (x364 + x537);
+    let x634 = x315 * x544;
+    let x635 = x315 * x415;
+    let x636 = x75 * x436;
+    let x637 = x75 * x553;
+    let x638 = x3 * (x636 + x637) - x554 * pr77 - x432 * x551
+        - x2 * (x75 * x424 + x75 * x556);
+    let x639 = x2 * x92;
+    let x640 = u3 - x3 * x85 - x639;
+    let x641 = x88 * pr11;
+    let x642 = x641 - x4 * x640;
+    let x643 = x88 * pr7;
+    let x644 = x5 * x640 + x643;
     let pr156 = x2 * x84;
-    let x644 = pr156;
-    let x645 = u3 * (x2 * x100 - ic22 * (x644 - x85 * pr5));
-    let x646 = u3 * ic11 * x641;
+    let x645 = pr156;
+    let x646 = u3 * (x2 * x100 - ic22 * (x645 - x85 * pr5));
+    let x647 = u3 * ic11 * x642;
     let pr113 = u3 * ic31;
-    let x647 = x643 * pr113;
+    let x648 = x644 * pr113;
     let pr190 = x85 * pr1;
-    let x648 = x243 * pr190;
-    let x649 = ic22 * x88;
-    let x650 = x4 * x97;
-    let x651 = x5 * x100;
-    let x652 = x649 + x650 + x651;
-    let x653 = x84 * x241 * pr1;
-    let x654 = x83 * x243 * pr1;
+    let x649 = x243 * pr190;
+    let x650 = ic22 * x88;
+    let x651 = x4 * x97;
+    let x652 = x5 * x100;
+    let x653 = x650 + x651 + x652;
+    let x654 = x84 * x241 * pr1;
+    let x655 = x83 * x243 * pr1;
     let pr155 = x2 * x83;
-    let x655 = pr155;
-    let x656 = u3 - x3 * x110 - x638;
-    let x657 = x644 - x110 * pr5;
-    let x658 = u3 * (id11 * x657 - id22 * x657);
+    let x656 = pr155;
+    let x657 = u3 - x3 * x110 - x639;
+    let x658 = x645 - x110 * pr5;
+    let x659 = u3 * (id11 * x658 - id22 * x658);
     let pr114 = u3 * id11;
-    let x659 = (x640 - x4 * x656) * pr114;
-    let x660 = x655 - x110 * pr10;
-    let x661 = x6 * x10;
-    let x662 = x7 * x14;
-    let x663 = pr10 - x661 + x662;
-    let x664 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x665 = x661 - x662;
+    let x660 = (x641 - x4 * x657) * pr114;
+    let x661 = x656 - x110 * pr10;
+    let x662 = x6 * x10;
+    let x663 = x7 * x14;
+    let x664 = pr10 - x662 + x663;
+    let x665 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x666 = x662 - x663;
     let pr99 = x3 * x4.powi(2i32);
-    let x666 = x5 * x665 + pr99;
-    let x667 = x126 + x127 + x128 - x608 - x664;
-    let pr194 = x663 * pr12;
-    let x668 = x10 * pr194;
-    let pr120 = u3 * x666;
+    let x667 = x5 * x666 + pr99;
+    let x668 = x126 + x127 + x128 - x609 - x665;
+    let pr195 = x664 * pr12;
+    let x669 = x10 * pr195;
+    let pr120 = u3 * x667;
     let pr117 = u3 * x295;
-    let x669 = u4 * (x7 * pr120 - pr15 * pr117);
-    let x670 = u3 * (x390 + x392 - x426 + x667 * pr3 - x11 * x460 - x668) + x669;
-    let pr167 = x4 * x663;
-    let x671 = pr1 * pr167;
+    let x670 = u4 * (x7 * pr120 - pr15 * pr117);
+    let x671 = u3 * (x391 + x393 - x427 + x668 * pr3 - x11 * x461 - x669) + x670;
+    let pr167 = x4 * x664;
+    let x672 = pr1 * pr167;
     let pr192 = x295 * pr12;
-    let x672 = u4 * pr192;
-    let x673 = u3 * u5 * x665;
-    let x674 = u3 * (x4 * (x2 * x469 - x671) - x5 * (x126 + x127 + x128 + x608 - x664))
-        - x672 + x673;
+    let x673 = u4 * pr192;
+    let x674 = u3 * u5 * x666;
+    let x675 = u3 * (x4 * (x2 * x470 - x672) - x5 * (x126 + x127 + x128 + x609 - x665))
+        - x673 + x674;
     let pr178 = x14 * x120;
-    let x675 = pr178;
-    let x676 = u3 * (x14 * x144 - ie22 * (x675 - x119 * pr5));
-    let x677 = ie11 * x670;
-    let x678 = ie31 * x674;
+    let x676 = pr178;
+    let x677 = u3 * (x14 * x144 - ie22 * (x676 - x119 * pr5));
+    let x678 = ie11 * x671;
+    let x679 = ie31 * x675;
     let pr116 = u3 * x119;
-    let x679 = x204 * pr116;
-    let x680 = x14 * pr194;
-    let x681 = u4 * (pr22 * pr117 + x6 * pr120);
-    let x682 = u3 * (x140 * pr5 + x10 * x144);
-    let x683 = ie22
-        * (u3 * (x528 + x529 - x609 + x667 * pr0 + x15 * x460 + x680) - x681);
-    let x684 = u3 * x120 * x201;
-    let x685 = u3 * x118 * x204;
-    let x686 = ie22 * (x220 + x221);
-    let x687 = x14 * x140;
-    let x688 = ie31 * x670;
-    let x689 = ie33 * x674;
-    let x690 = x201 * pr116;
-    let x691 = x126 + x128 + x167 - x608 - x664;
-    let x692 = x675 - x164 * pr5;
-    let x693 = u3 * (if11 * x692 - if22 * x692);
-    let x694 = if11
-        * (x669 + u3 * (x390 + x392 - x426 - x668 + x691 * pr3 - x11 * x487));
-    let x695 = x681 - u3 * (x528 + x529 - x609 + x680 + x691 * pr0 + x15 * x487);
-    let x696 = if11 * x229;
-    let x697 = if22 * x229;
-    let x698 = if11
-        * (x672 - x673
-            + u3 * (x4 * (x671 - x2 * x497) + x5 * (x126 + x128 + x167 + x608 - x664)));
-    let x699 = x126 + x128 + x180 - x608 - x664;
-    let x700 = x186 - x301;
-    let x701 = u3 * (x700 * pr5 + ig11 * pr178 - x14 * pr72);
-    let x702 = ig11
-        * (x669 + u3 * (x390 + x392 - x426 - x668 + x699 * pr3 - x11 * x502));
-    let x703 = u3 * (x528 + x529 - x609 + x680 + x699 * pr0 + x15 * x502);
-    let x704 = x681 - x703;
-    let x705 = ig11 * x234;
-    let x706 = ig22 * x234;
-    let x707 = ig11
-        * (x672 - x673
-            + u3 * (x4 * (x671 - x2 * x515) + x5 * (x126 + x128 + x180 + x608 - x664)));
-    let x708 = 2.0 * if11 + 2.0 * ig11;
-    let x709 = x202 - x203 + x3 * x243;
+    let x680 = x204 * pr116;
+    let x681 = x14 * pr195;
+    let x682 = u4 * (pr22 * pr117 + x6 * pr120);
+    let x683 = u3 * (x140 * pr5 + x10 * x144);
+    let x684 = ie22
+        * (u3 * (x529 + x530 - x610 + x668 * pr0 + x15 * x461 + x681) - x682);
+    let x685 = u3 * x120 * x201;
+    let x686 = u3 * x118 * x204;
+    let x687 = ie22 * (x220 + x221);
+    let x688 = x14 * x140;
+    let x689 = ie31 * x671;
+    let x690 = ie33 * x675;
+    let x691 = x201 * pr116;
+    let x692 = x126 + x128 + x167 - x609 - x665;
+    let x693 = x676 - x164 * pr5;
+    let x694 = u3 * (if11 * x693 - if22 * x693);
+    let x695 = if11
+        * (x670 + u3 * (x391 + x393 - x427 - x669 + x692 * pr3 - x11 * x488));
+    let x696 = x682 - u3 * (x529 + x530 - x610 + x681 + x692 * pr0 + x15 * x488);
+    let x697 = if11 * x229;
+    let x698 = if22 * x229;
+    let x699 = if11
+        * (x673 - x674
+            + u3 * (x4 * (x672 - x2 * x498) + x5 * (x126 + x128 + x167 + x609 - x665)));
+    let x700 = x126 + x128 + x180 - x609 - x665;
+    let x701 = x186 - x301;
+    let x702 = u3 * (x701 * pr5 + ig11 * pr178 - x14 * pr72);
+    let x703 = ig11
+        * (x670 + u3 * (x391 + x393 - x427 - x669 + x700 * pr3 - x11 * x503));
+    let x704 = u3 * (x529 + x530 - x610 + x681 + x700 * pr0 + x15 * x503);
+    let x705 = x682 - x704;
+    let x706 = ig11 * x234;
+    let x707 = ig22 * x234;
+    let x708 = ig11
+        * (x673 - x674
+            + u3 * (x4 * (x672 - x2 * x516) + x5 * (x126 + x128 + x180 + x609 - x665)));
+    let x709 = 2.0 * if11 + 2.0 * ig11;
+    let x710 = x202 - x203 + x3 * x243;
     let pr51 = x2 * x75;
-    let x710 = x326 * pr13 + pr6 * pr51;
-    let x711 = x199 - x200 + if11 * x10 + x10 * ig11;
-    let x712 = x205 + x206 + ie22 * x14;
-    let pr52 = x2 * x314;
-    let x713 = pr24 * pr30 + x4 * (x3 * x241 + x7 * x712 + x347 * pr10 - x6 * x711)
-        + me * (x322 * pr14 + pr2 * pr52) + mf * x710 + mg * x710 - x5 * x709;
-    let x714 = x2 * x75.powi(2i32) + x72 * x550;
-    let x715 = x6 * x712 + x7 * x711 + x2 * (ic22 + id22)
+    let x711 = x327 * pr13 + pr6 * pr51;
+    let x712 = x199 - x200 + if11 * x10 + x10 * ig11;
+    let x713 = x205 + x206 + ie22 * x14;
+    let pr52 = x2 * x315;
+    let x714 = pr24 * pr30 + x4 * (x3 * x241 + x7 * x713 + x348 * pr10 - x6 * x712)
+        + me * (x323 * pr14 + pr2 * pr52) + mf * x711 + mg * x711 - x5 * x710;
+    let x715 = x2 * x75.powi(2i32) + x72 * x551;
+    let x716 = x6 * x713 + x7 * x712 + x2 * (ic22 + id22)
         + mc * (x2 * x37.powi(2i32) - x42 * pr95)
-        + me * (x2 * x314.powi(2i32) + x332 * x562) + mf * x714 + mg * x714;
-    let x716 = x6 * pr13;
-    let pr108 = x61 * x314;
+        + me * (x2 * x315.powi(2i32) + x333 * x563) + mf * x715 + mg * x715;
+    let x717 = x6 * pr13;
+    let pr108 = x61 * x315;
     let pr25 = x4 * x61;
-    let x717 = x202 - me * (pr8 * pr14 + x7 * (pr11 * pr108 + x562 * pr25))
-        - (x716 + x7 * (x75 * pr11 + x4 * x550)) * pr4 - x348 * pr5;
-    let x718 = x14.powi(2i32) * ir0;
+    let x718 = x202 - me * (pr8 * pr14 + x7 * (pr11 * pr108 + x563 * pr25))
+        - (x717 + x7 * (x75 * pr11 + x4 * x551)) * pr4 - x349 * pr5;
+    let x719 = x14.powi(2i32) * ir0;
     let pr179 = x14.powi(2i32) * x15.powi(2i32);
-    let x719 = pr179 * ir0.powi(3i32);
-    let x720 = x14 * ir0;
+    let x720 = pr179 * ir0.powi(3i32);
+    let x721 = x14 * ir0;
     let pr107 = x14 * x15.powi(2i32);
-    let x721 = pr107 * ir0.powi(3i32);
-    let x722 = x720 + x721;
-    let x723 = x641 * pr113 - u3 * ic33 * x643 + x241 * pr190
-        - u3 * (x2 * x97 + ic22 * (x655 - x85 * pr10)) - u3 * (id22 * x660 - id11 * x660)
-        - (x642 + x5 * x656) * pr114 + u3 * (x686 - x687) + x688 - x689 - x690
-        - u3 * (x696 - x697) + x698 - u3 * (x705 - x706) + x707;
-    let x724 = pr142;
+    let x722 = pr107 * ir0.powi(3i32);
+    let x723 = x721 + x722;
+    let x724 = x642 * pr113 - u3 * ic33 * x644 + x241 * pr190
+        - u3 * (x2 * x97 + ic22 * (x656 - x85 * pr10)) - u3 * (id22 * x661 - id11 * x661)
+        - (x643 + x5 * x657) * pr114 + u3 * (x687 - x688) + x689 - x690 - x691
+        - u3 * (x697 - x698) + x699 - u3 * (x706 - x707) + x708;
+    let x725 = pr142;
     let pr62 = rr.powi(2i32) * md;
     let pr122 = u4 * pr62;
-    let x725 = x724 + 2.0 * pr122;
-    let x726 = x40 * x358;
-    let x727 = x37 * x566;
-    let x728 = x332 * x386;
-    let x729 = x314 * x573;
-    let x730 = x75 * x586;
-    let x731 = x72 * x423;
-    let x732 = x431 * pr13 - x318 * x588 - x3 * (x730 + x731)
-        - x2 * (x72 * x435 + x75 * x589);
-    let x733 = ic11 * x447;
-    let x734 = x2 * x574;
-    let x735 = u7 + x80 + x82 - x84;
-    let x736 = x78 - x81 + x133 - x134;
-    let x737 = x4 * x735;
-    let x738 = x5 * x736 - x737;
-    let x739 = x4 * x736;
-    let x740 = x3 * (x121 + x739);
+    let x726 = x725 + 2.0 * pr122;
+    let x727 = x40 * x359;
+    let x728 = x37 * x567;
+    let x729 = x333 * x387;
+    let x730 = x315 * x574;
+    let x731 = x75 * x587;
+    let x732 = x72 * x424;
+    let x733 = x432 * pr13 - x319 * x589 - x3 * (x731 + x732)
+        - x2 * (x72 * x436 + x75 * x590);
+    let x734 = ic11 * x448;
+    let x735 = x2 * x575;
+    let x736 = u7 + x80 + x82 - x84;
+    let x737 = x78 - x81 + x133 - x134;
+    let x738 = x4 * x736;
+    let x739 = x5 * x737 - x738;
+    let x740 = x4 * x737;
+    let x741 = x3 * (x121 + x740);
     let pr27 = x6 * x84;
-    let x741 = x10 * pr27;
+    let x742 = x10 * pr27;
     let pr35 = x7 * x84;
-    let x742 = x14 * pr35;
-    let x743 = x5 * x735;
+    let x743 = x14 * pr35;
+    let x744 = x5 * x736;
     let pr59 = u3 * x5;
-    let x744 = x94 - x125 * pr59
-        + x4 * (u3 * (x740 - x741 + x742 - x3 * x460) + u4 * x471);
-    let x745 = x387 + x739 + x743;
-    let x746 = u7 * pr35;
-    let x747 = u3 * (x217 + x734 - x10 * x738) + x745 * pr40 - x746 - x6 * x744;
-    let x748 = x93
-        - u3 * (x4 * x470 + x5 * (x740 - x741 + x742) - x3 * (x4 * x738 + x5 * x469))
-        - x471 * pr19;
-    let x749 = ie33 * x83 + ie31 * pr27;
-    let x750 = x120 * pr35;
-    let x751 = ie11 * x747;
-    let x752 = x144 * pr35;
-    let x753 = x119 * x749;
-    let x754 = ie31 * x748;
-    let x755 = ie22 * (x750 - x83 * x119);
-    let x756 = x2 * x595;
-    let x757 = u7 * pr27;
-    let x758 = ie31 * x83 + ie11 * pr27;
-    let x759 = ie22 * (u3 * (x218 - x756 + x14 * x738) + x757 - x745 * pr39 - x7 * x744);
-    let x760 = x120 * x758;
-    let x761 = x144 * pr27;
-    let x762 = x118 * x749;
-    let x763 = x118 * pr35;
-    let x764 = ie31 * x747;
-    let x765 = x119 * x758;
-    let x766 = ie33 * x748;
-    let x767 = x78 - x81 + x133 - x170;
-    let x768 = x737 - x5 * x767;
-    let x769 = x4 * x767;
-    let x770 = x3 * (x121 + x769);
-    let x771 = x94 - x166 * pr59
-        - x4 * (u3 * (x741 - x742 - x770 + x3 * x487) - u4 * x499);
-    let x772 = x387 + x743 + x769;
-    let x773 = x83 * x164;
-    let x774 = if11
-        * (x746 - x750 - u3 * (x217 + x734 + x10 * x768) - x772 * pr40 + x6 * x771
-            + x773);
-    let x775 = if22 * (x750 - x773);
-    let x776 = x757 + u3 * (x218 - x756 - x14 * x768) - x772 * pr39 - x7 * x771;
-    let x777 = u3
-        * (x3 * (x4 * x768 - x5 * x497) + x4 * x498 - x5 * (x741 - x742 - x770));
-    let x778 = x499 * pr19;
-    let x779 = x164 * pr27;
-    let x780 = x78 - x81 + x133 - x183;
-    let x781 = x737 - x5 * x780;
-    let x782 = x4 * x780;
-    let x783 = x3 * (x121 + x782);
-    let x784 = x94 - x179 * pr59
-        - x4 * (u3 * (x741 - x742 - x783 + x3 * x502) - u4 * x517);
-    let x785 = x387 + x743 + x782;
-    let x786 = x83 * x177;
-    let x787 = ig11
-        * (x746 - x750 - u3 * (x217 + x734 + x10 * x781) - x785 * pr40 + x6 * x784
-            + x786);
-    let x788 = ig22 * (x750 - x786);
-    let x789 = u3 * (x218 - x756 - x14 * x781);
-    let x790 = x785 * pr39;
-    let x791 = x7 * x784;
-    let x792 = x757 + x789 - x790 - x791;
-    let x793 = u3
-        * (x3 * (x4 * x781 - x5 * x515) + x4 * x516 - x5 * (x741 - x742 - x783));
-    let x794 = x517 * pr19;
-    let x795 = x177 * pr27;
-    let x796 = 2.0 * (x72 * x75) + 2.0 * (x318 * pr13);
-    let x797 = x2 * x109;
-    let x798 = x2 * x106;
-    let x799 = x2 * x163;
-    let x800 = x2 * (x75.powi(2i32) + x72 * x326) - x72 * pr101;
-    let x801 = x296 - 1.0;
-    let x802 = x2
-        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x347
+    let x745 = x94 - x125 * pr59
+        + x4 * (u3 * (x741 - x742 + x743 - x3 * x461) + u4 * x472);
+    let x746 = x388 + x740 + x744;
+    let x747 = u7 * pr35;
+    let x748 = u3 * (x217 + x735 - x10 * x739) + x746 * pr40 - x747 - x6 * x745;
+    let x749 = x93
+        - u3 * (x4 * x471 + x5 * (x741 - x742 + x743) - x3 * (x4 * x739 + x5 * x470))
+        - x472 * pr19;
+    let x750 = ie33 * x83 + ie31 * pr27;
+    let x751 = x120 * pr35;
+    let x752 = ie11 * x748;
+    let x753 = x144 * pr35;
+    let x754 = x119 * x750;
+    let x755 = ie31 * x749;
+    let x756 = ie22 * (x751 - x83 * x119);
+    let x757 = x2 * x596;
+    let x758 = u7 * pr27;
+    let x759 = ie31 * x83 + ie11 * pr27;
+    let x760 = ie22 * (u3 * (x218 - x757 + x14 * x739) + x758 - x746 * pr39 - x7 * x745);
+    let x761 = x120 * x759;
+    let x762 = x144 * pr27;
+    let x763 = x118 * x750;
+    let x764 = x118 * pr35;
+    let x765 = ie31 * x748;
+    let x766 = x119 * x759;
+    let x767 = ie33 * x749;
+    let x768 = x78 - x81 + x133 - x170;
+    let x769 = x738 - x5 * x768;
+    let x770 = x4 * x768;
+    let x771 = x3 * (x121 + x770);
+    let x772 = x94 - x166 * pr59
+        - x4 * (u3 * (x742 - x743 - x771 + x3 * x488) - u4 * x500);
+    let x773 = x388 + x744 + x770;
+    let x774 = x83 * x164;
+    let x775 = if11
+        * (x747 - x751 - u3 * (x217 + x735 + x10 * x769) - x773 * pr40 + x6 * x772
+            + x774);
+    let x776 = if22 * (x751 - x774);
+    let x777 = x758 + u3 * (x218 - x757 - x14 * x769) - x773 * pr39 - x7 * x772;
+    let x778 = u3
+        * (x3 * (x4 * x769 - x5 * x498) + x4 * x499 - x5 * (x742 - x743 - x771));
+    let x779 = x500 * pr19;
+    let x780 = x164 * pr27;
+    let x781 = x78 - x81 + x133 - x183;
+    let x782 = x738 - x5 * x781;
+    let x783 = x4 * x781;
+    let x784 = x3 * (x121 + x783);
+    let x785 = x94 - x179 * pr59
+        - x4 * (u3 * (x742 - x743 - x784 + x3 * x503) - u4 * x518);
+    let x786 = x388 + x744 + x783;
+    let x787 = x83 * x177;
+    let x788 = ig11
+        * (x747 - x751 - u3 * (x217 + x735 + x10 * x782) - x786 * pr40 + x6 * x785
+            + x787);
+    let x789 = ig22 * (x751 - x787);
+    let x790 = u3 * (x218 - x757 - x14 * x782);
+    let x791 = x786 * pr39;
+    let x792 = x7 * x785;
+    let x793 = x758 + x790 - x791 - x792;
+    let x794 = u3
+        * (x3 * (x4 * x782 - x5 * x516) + x4 * x517 - x5 * (x742 - x743 - x784));
+    let x795 = x518 * pr19;
+    let x796 = x177 * pr27;
+    let x797 = 2.0 * (x72 * x75) + 2.0 * (x319 * pr13);
+    let x798 = x2 * x109;
+    let x799 = x2 * x106;
+    let x800 = x2 * x163;
+    let x801 = x2 * (x75.powi(2i32) + x72 * x327) - x72 * pr101;
+    let x802 = x296 - 1.0;
+    let x803 = x2
+        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x348
             - x4.powi(2i32)
-                * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x801 + ig11 * x801))
-        + x4 * (x155 + x156 - x345 - x798 - x160 * pr50)
-        + me * (x2 * (x314.powi(2i32) + x322 * x332) - x332 * pr100) + mf * x800
-        + mg * x800
+                * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x802 + ig11 * x802))
+        + x4 * (x155 + x156 - x346 - x799 - x160 * pr50)
+        + me * (x2 * (x315.powi(2i32) + x323 * x333) - x333 * pr100) + mf * x801
+        + mg * x801
         - x5
-            * (x346 + x6 * (x151 + x152 + x175 + x189) - x7 * (x154 + x176 + x190) + x797
-                + x799);
-    let x803 = x72 * pr13 + x75 * x318;
+            * (x347 + x6 * (x151 + x152 + x175 + x189) - x7 * (x154 + x176 + x190) + x798
+                + x800);
+    let x804 = x72 * pr13 + x75 * x319;
     let pr157 = x2 * x160;
-    let x804 = mc * (x40 * pr24 + x42 * pr24) + me * (x332 * pr14 + x311 * x314)
-        + mf * x803 + mg * x803 - x7 * (pr157 - x2 * x349 * pr3);
-    let x805 = x4 * x75;
-    let x806 = x5 * x72;
-    let x807 = x5 * x318;
-    let x808 = x2 * (x161 + x5 * x348)
+    let x805 = mc * (x40 * pr24 + x42 * pr24) + me * (x333 * pr14 + x312 * x315)
+        + mf * x804 + mg * x804 - x7 * (pr157 - x2 * x350 * pr3);
+    let x806 = x4 * x75;
+    let x807 = x5 * x72;
+    let x808 = x5 * x319;
+    let x809 = x2 * (x161 + x5 * x349)
         - me
-            * (x7 * (pr5 * pr108 - x311 * pr20 - x3 * (x314 * pr25 + x332 * pr20))
-                + x332 * pr98)
-        - (x7 * (x75 * pr5 - x807 - x3 * (x805 + x806)) + x72 * pr50) * pr4;
-    let x809 = x3 * x69;
-    let x810 = x15.powi(2i32) * ir0.powi(3i32);
-    let x811 = x17 + x810;
-    let x812 = ig22 * (u9d + x137 + x510 + x512 - x513);
-    let x813 = x102 - x85 * x212 + x448 + 2.0 * x449
-        + x6 * (x145 - x146 - x173 - x187 - x473 - x474 - x493 - x508) - ic33 * x445
-        - ie22 * (x763 - x119 * pr27) - x764 + x140 * pr35 - x765 - x766
-        - if11 * (x93 - x763 - x777 - x778 + x779) - if22 * (x763 - x779)
-        - ig11 * (x93 - x763 - x793 - x794 + x795) - ig22 * (x763 - x795)
-        - x7 * (x147 - x148 + x482 + x522 + x812);
-    let x814 = u1d * x342;
-    let x815 = x314 * x598;
-    let x816 = d3 * (x436 * pr0 + x14 * x431) - x318 * x610 - x613 * pr51 + x607 * pr13;
-    let x817 = ie11 * x481;
-    let x818 = ie22 * x468;
-    let x819 = x118.powi(2i32);
-    let x820 = ie22 * (x119.powi(2i32) - x819);
-    let x821 = ie31 * x481;
-    let x822 = 2.0 * u7 + x80 + x82;
-    let x823 = x822 * pr124;
-    let x824 = x118 * x120;
+            * (x7 * (pr5 * pr108 - x312 * pr20 - x3 * (x315 * pr25 + x333 * pr20))
+                + x333 * pr98)
+        - (x7 * (x75 * pr5 - x808 - x3 * (x806 + x807)) + x72 * pr50) * pr4;
+    let x810 = x3 * x69;
+    let x811 = x15.powi(2i32) * ir0.powi(3i32);
+    let x812 = x17 + x811;
+    let x813 = ig22 * (u9d + x137 + x511 + x513 - x514);
+    let x814 = x102 - x85 * x212 + x449 + 2.0 * x450
+        + x6 * (x145 - x146 - x173 - x187 - x474 - x475 - x494 - x509) - ic33 * x446
+        - ie22 * (x764 - x119 * pr27) - x765 + x140 * pr35 - x766 - x767
+        - if11 * (x93 - x764 - x778 - x779 + x780) - if22 * (x764 - x780)
+        - ig11 * (x93 - x764 - x794 - x795 + x796) - ig22 * (x764 - x796)
+        - x7 * (x147 - x148 + x483 + x523 + x813);
+    let x815 = u1d * x343;
+    let x816 = x315 * x599;
+    let x817 = d3 * (x437 * pr0 + x14 * x432) - x319 * x611 - x614 * pr51 + x608 * pr13;
+    let x818 = ie11 * x482;
+    let x819 = ie22 * x469;
+    let x820 = x118.powi(2i32);
+    let x821 = ie22 * (x119.powi(2i32) - x820);
+    let x822 = ie31 * x482;
+    let x823 = 2.0 * u7 + x80 + x82;
+    let x824 = x823 * pr124;
+    let x825 = x118 * x120;
     let pr70 = x6 * x7;
     let pr106 = x7 * pr15;
     let pr131 = u8 * pr3;
-    let x825 = if11
-        * (x137 + u4 * (x5 * (x7 * x499 + u8 * pr70) - u8 * pr106 - x6 * x492)
-            + u3 * (x478 - x479 + x495 + x4 * (x7 * x166 - x6 * x230) - x10 * pr131)
-            - x823 - x824);
-    let x826 = x822 * pr60;
+    let x826 = if11
+        * (x137 + u4 * (x5 * (x7 * x500 + u8 * pr70) - u8 * pr106 - x6 * x493)
+            + u3 * (x479 - x480 + x496 + x4 * (x7 * x166 - x6 * x230) - x10 * pr131)
+            - x824 - x825);
+    let x827 = x823 * pr60;
     let pr169 = x5 * x6.powi(2i32);
-    let x827 = x136
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x499) + u8 * pr169 - x7 * x492)
-        - u3 * (x456 - x457 + x491 + x14 * pr131 - x4 * (x6 * x166 + x7 * x230)) - x826;
-    let x828 = x119 * x164;
-    let x829 = if22 * (x819 - x828);
+    let x828 = x136
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x500) + u8 * pr169 - x7 * x493)
+        - u3 * (x457 - x458 + x492 + x14 * pr131 - x4 * (x6 * x166 + x7 * x230)) - x827;
+    let x829 = x119 * x164;
+    let x830 = if22 * (x820 - x829);
     let pr104 = x4.powi(2i32) * pr34;
-    let x830 = if11
-        * (x819 - u3 * (x5 * x230 - u8 * pr104) - u8 * pr81 + u8 * pr60 - x828);
-    let x831 = u8 + u9;
-    let pr195 = x831 * pr3;
+    let x831 = if11
+        * (x820 - u3 * (x5 * x230 - u8 * pr104) - u8 * pr81 + u8 * pr60 - x829);
+    let pr193 = x308 * pr3;
     let x832 = ig11
-        * (x137 - x823 - x824
-            + u4 * (x5 * (x7 * x517 + x831 * pr70) - x831 * pr106 - x6 * x507)
-            + u3 * (x478 - x479 + x511 + x4 * (x7 * x179 - x6 * x235) - x10 * pr195));
-    let x833 = u4 * (x5 * (x7.powi(2i32) * x831 - x6 * x517) + x831 * pr169 - x7 * x507);
-    let x834 = u3 * (x456 - x457 + x506 + x14 * pr195 - x4 * (x6 * x179 + x7 * x235));
-    let x835 = x136 - x826 - x833 - x834;
+        * (x137 - x824 - x825
+            + u4 * (x5 * (x7 * x518 + x308 * pr70) - x308 * pr106 - x6 * x508)
+            + u3 * (x479 - x480 + x512 + x4 * (x7 * x179 - x6 * x235) - x10 * pr193));
+    let x833 = u4 * (x5 * (x7.powi(2i32) * x308 - x6 * x518) + x308 * pr169 - x7 * x508);
+    let x834 = u3 * (x457 - x458 + x507 + x14 * pr193 - x4 * (x6 * x179 + x7 * x235));
+    let x835 = x136 - x827 - x833 - x834;
     let x836 = x119 * x177;
-    let x837 = ig22 * (x819 - x836);
+    let x837 = ig22 * (x820 - x836);
     let x838 = ig11
-        * (x819 - u3 * (x5 * x235 - x831 * pr104) - x831 * pr81 + x831 * pr60 - x836);
-    let x839 = x314 * pr8;
+        * (x820 - u3 * (x5 * x235 - x308 * pr104) - x308 * pr81 + x308 * pr60 - x836);
+    let x839 = x315 * pr8;
     let pr165 = x4 * x7.powi(2i32);
     let x840 = x61.powi(2i32) * pr165;
     let x841 = x154 + x176 + x190 - ie11 * x15 - if11 * x15 - x15 * ig11;
@@ -3776,18 +3777,18 @@ pub fn dynamics_jacobian(
     let pr164 = x3 * pr0;
     let pr69 = x5 * pr2;
     let x843 = x15 * pr91 - x4 * (x6 * x841 + x7 * x842)
-        - (x716 - x7 * (d3 * pr164 - x2 * (x352 + x4 * x326))) * pr4
-        - me * (x2 * (x322 * pr21 + x314 * pr69) + x3 * (x839 - x840));
+        - (x717 - x7 * (d3 * pr164 - x2 * (x353 + x4 * x327))) * pr4
+        - me * (x2 * (x323 * pr21 + x315 * pr69) + x3 * (x839 - x840));
     let x844 = 2.0 * x20 + 2.0 * x74;
-    let x845 = x7 * x841 + (x7 * (x807 + x844 * pr5) + x14 * x72) * pr4
-        + me * (x195 * x332 + x311 * pr69 + 2.0 * (pr14 * pr21)) - x6 * x842;
+    let x845 = x7 * x841 + (x7 * (x808 + x844 * pr5) + x14 * x72) * pr4
+        + me * (x195 * x333 + x312 * pr69 + 2.0 * (pr14 * pr21)) - x6 * x842;
     let pr53 = x2 * pr0;
     let pr171 = x6 * x75;
     let x846 = ie31 * x15
         + me
-            * (x6 * (x311 * pr25 - pr10 * pr108 - x61.powi(2i32) * pr53)
+            * (x6 * (x312 * pr25 - pr10 * pr108 - x61.powi(2i32) * pr53)
                 + x7 * (x195 * pr25 - x61 * pr52 + x61.powi(2i32) * pr0 * pr10))
-        - (x75 * pr33 + pr10 * pr171 - x318 * pr3) * pr4;
+        - (x75 * pr33 + pr10 * pr171 - x319 * pr3) * pr4;
     let pr57 = x11 * x14;
     let x847 = pr57 * ir0;
     let pr182 = x15.powi(2i32) * pr57;
@@ -3796,24 +3797,24 @@ pub fn dynamics_jacobian(
     let pr176 = x11 * x15.powi(2i32);
     let x850 = pr176 * ir0.powi(3i32);
     let x851 = x849 + x850;
-    let x852 = x26 - rf * (x526 - x7 * x851);
-    let x853 = x226 - x227 - x820 - x821 + x829 - x830 + x837 - x838;
+    let x852 = x26 - rf * (x527 - x7 * x851);
+    let x853 = x226 - x227 - x821 - x822 + x830 - x831 + x837 - x838;
     let x854 = x15.powi(4i32) * ir0.powi(3i32);
-    let pr61 = rf * x722;
+    let pr61 = rf * x723;
     let x855 = pr22 * pr61;
-    let x856 = x676 + x677 - x678 + x679 + x693 + x694 + x701 + x702;
-    let x857 = if22 * x695;
-    let x858 = ig22 * x704;
-    let x859 = x682 + x683 - x684 + x685 - x857 - x858;
+    let x856 = x677 + x678 - x679 + x680 + x694 + x695 + x702 + x703;
+    let x857 = if22 * x696;
+    let x858 = ig22 * x705;
+    let x859 = x683 + x684 - x685 + x686 - x857 - x858;
     let x860 = 2.0 * x296 - 2.0;
-    let x861 = x7 * (x244 - x245 + d3 * (mf * x72 + mg * x72) - x349 * pr15)
-        + x332 * pr64;
-    let x862 = x246 - x4 * x348 - me * (x839 + x840) - (pr171 + d3 * pr165) * pr4;
-    let x863 = x751 + x752 - x753 + x754 - x755 - x774 - x775 - x787 - x788;
-    let x864 = if22 * x776;
-    let x865 = ig22 * x792;
-    let x866 = x219 + x759 + x760 - x761 - x762 + x864 + x865;
-    let pr44 = x2 * x559;
+    let x861 = x7 * (x244 - x245 + d3 * (mf * x72 + mg * x72) - x350 * pr15)
+        + x333 * pr64;
+    let x862 = x246 - x4 * x349 - me * (x839 + x840) - (pr171 + d3 * pr165) * pr4;
+    let x863 = x752 + x753 - x754 + x755 - x756 - x775 - x776 - x788 - x789;
+    let x864 = if22 * x777;
+    let x865 = ig22 * x793;
+    let x866 = x219 + x760 + x761 - x762 - x763 + x864 + x865;
+    let pr44 = x2 * x560;
     let pr94 = x1 * pr44;
     let x867 = u1d * pr94;
     let pr93 = x0 * pr44;
@@ -3821,97 +3822,97 @@ pub fn dynamics_jacobian(
     let x869 = lam_1
         * (x33
             + x4
-                * (x809
+                * (x810
                     - (x2
-                        * (2.0 * x720 + 5.0 * x721 - x14 * ir0.powi(3i32)
+                        * (2.0 * x721 + 5.0 * x722 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr107 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x524)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x525)
                         * pr29));
-    let x870 = d3 * (x7 * (x605 - x606 - x5 * x435) - x6 * x423) + x326 * x613;
+    let x870 = d3 * (x7 * (x606 - x607 - x5 * x436) - x6 * x424) + x327 * x614;
     let x871 = x4
-        * (me * x7.powi(2i32) * x61.powi(2i32) - x6.powi(2i32) * x349
+        * (me * x7.powi(2i32) * x61.powi(2i32) - x6.powi(2i32) * x350
             - x7.powi(2i32)
-                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x330))
-        + x6 * (x158 + x159 - d3 * (x350 + x351)) - pr8 * pr88;
+                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x331))
+        + x6 * (x158 + x159 - d3 * (x351 + x352)) - pr8 * pr88;
     let x872 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x71) * pr55
-        + me * (x322 * pr2 - x61.powi(2i32) * pr106);
+        + me * (x323 * pr2 - x61.powi(2i32) * pr106);
     let x873 = x6 * x851;
     let x874 = pr172 * ir0;
-    let x875 = if22 * x827;
+    let x875 = if22 * x828;
     let x876 = ig22 * x835;
-    let x877 = x146 + x173 + x187 - x224 + x225 + x473 + x474 + x493 + x508 - x818 - x875
+    let x877 = x146 + x173 + x187 - x224 + x225 + x474 + x475 + x494 + x509 - x819 - x875
         - x876;
-    let x878 = u1d * x561;
-    let x879 = u2d * x622;
+    let x878 = u1d * x562;
+    let x879 = u2d * x623;
     let x880 = lam_1
         * (x34
             + rf
-                * (2.0 * x527 + 2.0 * x847 + 5.0 * x848 - pr175 * ir0.powi(3i32)
+                * (2.0 * x528 + 2.0 * x847 + 5.0 * x848 - pr175 * ir0.powi(3i32)
                     - pr57 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr57 * ir0.powi(5i32))));
-    let x881 = x636 + x553 * pr76;
-    let x882 = x649 + x650 + x651 + x724;
-    let pr132 = rf * x811;
+    let x881 = x637 + x554 * pr76;
+    let x882 = x650 + x651 + x652 + x725;
+    let pr132 = rf * x812;
     let x883 = d2 + x7.powi(2i32) * pr7 * pr132;
-    let x884 = (x5 * x431 - x4 * x423) * pr6 - x72 * x610 - x75 * x607;
-    let x885 = ie31 * x6 - me * x6 * (x332 * pr25 + x314 * pr20)
-        - x6 * (x4 * x72 + x352) * pr4;
+    let x884 = (x5 * x432 - x4 * x424) * pr6 - x72 * x611 - x75 * x608;
+    let x885 = ie31 * x6 - me * x6 * (x333 * pr25 + x315 * pr20)
+        - x6 * (x4 * x72 + x353) * pr4;
     let x886 = lam_1
         * (x26
             + rf
                 * (x7
                     * (2.0 * x849 + 5.0 * x850 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr176 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x524))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x525))
         * pr7;
     let x887 = x10 * ir0;
     let x888 = x138 + x139 + if11 * x118 + x185 - x303 - x305 - pr90;
     let x889 = x141 + x172 + x186 - x300 - x301;
     let x890 = u5 * (2.0 * x38 - 2.0 * x39);
     let pr68 = x3 * x42;
-    let x891 = u3 * (x18 + pr68 - x353) - x890;
+    let x891 = u3 * (x18 + pr68 - x354) - x890;
     let x892 = 2.0 * x35 + 2.0 * x36;
     let x893 = 2.0 * x41 + x892 * pr47 + 2.0 * (x42 * pr18);
-    let x894 = 2.0 * x373 + u3 * (2.0 * x22 + 2.0 * x51 - x52 + x310 + x3 * x308)
+    let x894 = 2.0 * x374 + u3 * (2.0 * x22 + 2.0 * x51 - x52 + x311 + x3 * x309)
         - x4 * (2.0 * x248 - 2.0 * x253 + d2 * pr1);
-    let x895 = x20 + x48 + x49 + x63 + x74 + x313;
-    let x896 = x394 + x403 + x404 + u3 * x895 + x2 * (x369 + u4 * x309)
-        - x3 * (x396 - x397 - x398 - u5 * (x19 + x63));
-    let x897 = 2.0 * x30 + x249 + u3 * (2.0 * x22 + 2.0 * x317) - u5 * (2.0 * x25 - x71);
+    let x895 = x20 + x48 + x49 + x63 + x74 + x314;
+    let x896 = x395 + x404 + x405 + u3 * x895 + x2 * (x370 + u4 * x310)
+        - x3 * (x397 - x398 - x399 - u5 * (x19 + x63));
+    let x897 = 2.0 * x30 + x249 + u3 * (2.0 * x22 + 2.0 * x318) - u5 * (2.0 * x25 - x71);
     let x898 = 2.0 * x20 + x74;
-    let x899 = 2.0 * (pr10 * pr123) + x424 + x427
+    let x899 = 2.0 * (pr10 * pr123) + x425 + x428
         + x4 * (u3 * x69 + x3 * (u5 * d1 + u5 * x69) - d2 * pr18) + u3 * x898
-        - u4 * (x70 - x2 * x308);
+        - u4 * (x70 - x2 * x309);
     let x900 = x1 * x897 - x0 * x899;
     let x901 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
-    let x902 = x531 - x2 * (2.0 * rr - x38 + x39);
+    let x902 = x532 - x2 * (2.0 * rr - x38 + x39);
     let pr196 = x901 * pr16;
     let x903 = pr196 - x892 * pr46;
-    let x904 = 2.0 * x379 + u4 * (2.0 * rr - x25 - x55 + x56 - x62 + x71 + x321);
-    let x905 = x23 + x53 + x54 + x323 - x324 - x400;
-    let x906 = 2.0 * x396 - 2.0 * x398 - x5 * (2.0 * x248 - 2.0 * x253);
+    let x904 = 2.0 * x380 + u4 * (2.0 * rr - x25 - x55 + x56 - x62 + x71 + x322);
+    let x905 = x23 + x53 + x54 + x324 - x325 - x401;
+    let x906 = 2.0 * x397 - 2.0 * x399 - x5 * (2.0 * x248 - 2.0 * x253);
     let x907 = x3 * x904 + x2 * x906;
     let x908 = 2.0 * x67 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x71);
-    let x909 = x23 + x70 - x327 - x400;
-    let x910 = 2.0 * u4 + 2.0 * x387;
+    let x909 = x23 + x70 - x328 - x401;
+    let x910 = 2.0 * u4 + 2.0 * x388;
     let x911 = x251 - x910 * pr6 + u5 * x898;
     let x912 = x3 * x908 - x2 * x911;
     let x913 = x1 * x912 + x909 * pr36;
     let x914 = 2.0 * (x40 * pr1) + x890;
     let pr126 = u5 * x892;
-    let x915 = 2.0 * x564 + pr126;
+    let x915 = 2.0 * x565 + pr126;
     let pr158 = x2 * x247;
     let x916 = x3 * x914 + pr158;
-    let x917 = x25 + x55 - x56 + x62 - x71 - x321;
+    let x917 = x25 + x55 - x56 + x62 - x71 - x322;
     let x918 = 2.0 * x253 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x919 = 2.0 * x373 - x917 * pr1 + x4 * x918;
-    let x920 = 2.0 * x398 + u3 * (x570 + x571 + pr14) - x5 * x918;
+    let x919 = 2.0 * x374 - x917 * pr1 + x4 * x918;
+    let x920 = 2.0 * x399 + u3 * (x571 + x572 + pr14) - x5 * x918;
     let x921 = u4 * x895 + x917 * pr9;
     let x922 = x3 * x919 - x2 * x921;
     let x923 = 2.0 * x25 - 2.0 * x71;
     let x924 = 2.0 * x249 - x4 * x250 - x923 * pr1;
-    let x925 = x5 * x250 + 2.0 * x251 + 2.0 * x582;
+    let x925 = x5 * x250 + 2.0 * x251 + 2.0 * x583;
     let x926 = u4 * x844 + x923 * pr9;
     let x927 = x3 * x924 - x2 * x926;
     let x928 = x1 * x927 - x0 * x925;
@@ -3919,7 +3920,7 @@ pub fn dynamics_jacobian(
     let pr111 = x929 * pr0;
     let x930 = x6 * (u4 * x929 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
     let x931 = 2.0 * x252 + u3 * (x34 + x14 * x61 + x194) - x929 * pr127;
-    let x932 = x7 * (2.0 * x370 + x929 * pr19) + pr9 * pr111;
+    let x932 = x7 * (2.0 * x371 + x929 * pr19) + pr9 * pr111;
     let x933 = x3 * x930 + x2 * x932;
     let x934 = (2.0 * u5 + 2.0 * x79) * pr0 + x6 * x910;
     let x935 = 2.0 * x198 + 2.0 * x284 - 2.0 * x285;
@@ -3932,9 +3933,9 @@ pub fn dynamics_jacobian(
     let x939 = x1 * x899 + x0 * x897;
     let x940 = x0 * x912 - x909 * pr37;
     let x941 = x0 * x937 + x1 * pr48;
-    let x942 = x318 * x899 - x75 * x897;
-    let x943 = x254 - x4 * x439;
-    let x944 = x255 + x5 * x439;
+    let x942 = x319 * x899 - x75 * x897;
+    let x943 = x254 - x4 * x440;
+    let x944 = x255 + x5 * x440;
     let x945 = x3 * x84;
     let x946 = ic11 * x943;
     let x947 = ic31 * x944;
@@ -3944,7 +3945,7 @@ pub fn dynamics_jacobian(
     let x951 = x243 * pr155;
     let x952 = x3 * x83;
     let x953 = x110 * pr7;
-    let x954 = id11 * (x254 + x945 - x4 * x453 + x953);
+    let x954 = id11 * (x254 + x945 - x4 * x454 + x953);
     let x955 = id22 * (x945 + x953);
     let x956 = x110 * pr11;
     let x957 = pr11 + x260 - x261;
@@ -3958,53 +3959,53 @@ pub fn dynamics_jacobian(
     let x963 = x7 * x962;
     let pr112 = x957 * pr12;
     let x964 = x10 * pr112;
-    let x965 = x257 - x465 - x6 * x961 - x963 - x964;
+    let x965 = x257 - x466 - x6 * x961 - x963 - x964;
     let x966 = pr112;
     let x967 = u4 * (x258 + x259);
-    let x968 = x263 + x4 * (x3 * (u4 + x121 + x459 + x966) - x967)
-        + x5 * (x122 + x123 - x124 + x441 + x959);
+    let x968 = x263 + x4 * (x3 * (u4 + x121 + x460 + x966) - x967)
+        + x5 * (x122 + x123 - x124 + x442 + x959);
     let x969 = x15 * x120;
     let x970 = ie31 * x968;
     let x971 = ie11 * x965;
     let x972 = ie22 * (x969 + x119 * pr7);
     let x973 = x6 * x962;
     let x974 = x14 * pr112;
-    let x975 = ie22 * (x266 + x480 + x973 + x974 - x7 * x961);
+    let x975 = ie22 * (x266 + x481 + x973 + x974 - x7 * x961);
     let x976 = x15 * x118;
     let x977 = ie22 * (x11 * x119 + x976);
     let x978 = ie33 * x968;
     let x979 = ie31 * x965;
     let x980 = x958 + x960 - x4 * (x122 - x124 + x165 + x959);
     let x981 = x164 * pr7;
-    let x982 = if11 * (x257 - x491 - x963 - x964 - x969 - x6 * x980 - x981);
+    let x982 = if11 * (x257 - x492 - x963 - x964 - x969 - x6 * x980 - x981);
     let x983 = if22 * (x969 + x981);
-    let x984 = x266 + x495 + x973 + x974 - x7 * x980;
+    let x984 = x266 + x496 + x973 + x974 - x7 * x980;
     let x985 = x11 * x164;
     let x986 = if11
-        * (x263 + x976 + x5 * (x122 - x124 + x165 + x441 + x959)
-            - x4 * (x967 - x3 * (u4 + x121 + x486 + x966)) + x985);
+        * (x263 + x976 + x5 * (x122 - x124 + x165 + x442 + x959)
+            - x4 * (x967 - x3 * (u4 + x121 + x487 + x966)) + x985);
     let x987 = if22 * (x976 + x985);
     let x988 = x958 + x960 - x4 * (x122 - x124 + x178 + x959);
     let x989 = x177 * pr7;
-    let x990 = ig11 * (x257 - x506 - x963 - x964 - x969 - x6 * x988 - x989);
+    let x990 = ig11 * (x257 - x507 - x963 - x964 - x969 - x6 * x988 - x989);
     let x991 = ig22 * (x969 + x989);
-    let x992 = x266 + x511 + x973 + x974 - x7 * x988;
+    let x992 = x266 + x512 + x973 + x974 - x7 * x988;
     let x993 = x11 * x177;
     let x994 = ig11
-        * (x263 + x976 + x5 * (x122 - x124 + x178 + x441 + x959)
-            - x4 * (x967 - x3 * (u4 + x121 + x501 + x966)) + x993);
+        * (x263 + x976 + x5 * (x122 - x124 + x178 + x442 + x959)
+            - x4 * (x967 - x3 * (u4 + x121 + x502 + x966)) + x993);
     let x995 = ig22 * (x976 + x993);
     let x996 = x3 * x97 + x271 + x272 - ic31 * x943 + ic33 * x944 + x241 * pr96
-        + ic22 * (x85 * pr11 + x952) + id11 * (x255 - x952 + x5 * x453 - x956)
+        + ic22 * (x85 * pr11 + x952) + id11 * (x255 - x952 + x5 * x454 - x956)
         + id22 * (x952 + x956) - x977 + x978 + x979 + x986 - x987 + x994 - x995;
     let x997 = u5 - x79;
     let x998 = x997 * pr138;
     let x999 = x997 * pr140;
     let x1000 = u5 + u6 - x79;
     let x1001 = id11 * (x5 * x110 - x5 * x1000);
-    let pr168 = x4.powi(2i32) * x663;
+    let pr168 = x4.powi(2i32) * x664;
     let x1002 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr168);
-    let x1003 = x131 * pr15 - x1002 + x7 * x462;
+    let x1003 = x131 * pr15 - x1002 + x7 * x463;
     let x1004 = u3 * (2.0 * pr5 - x5 * pr167);
     let x1005 = x4 * x131 - x1004;
     let x1006 = x120 * pr0;
@@ -4012,25 +4013,25 @@ pub fn dynamics_jacobian(
     let x1008 = ie31 * x1005;
     let x1009 = ie22 * (x5 * x119 - x1006);
     let x1010 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr168);
-    let x1011 = ie22 * (x131 * pr22 + x1010 - x6 * x462);
+    let x1011 = ie22 * (x131 * pr22 + x1010 - x6 * x463);
     let x1012 = ie31 * x1003;
     let x1013 = ie33 * x1005;
     let x1014 = x5 * x164;
     let x1015 = if22 * (x1006 - x1014);
-    let x1016 = if11 * (x169 * pr15 - x1002 + x1006 + x7 * x489 - x1014);
-    let x1017 = x169 * pr22 + x1010 - x6 * x489;
+    let x1016 = if11 * (x169 * pr15 - x1002 + x1006 + x7 * x490 - x1014);
+    let x1017 = x169 * pr22 + x1010 - x6 * x490;
     let x1018 = if11 * (x4 * x169 - x1004);
     let x1019 = x5 * x177;
     let x1020 = ig22 * (x1006 - x1019);
-    let x1021 = ig11 * (x182 * pr15 - x1002 + x1006 + x7 * x504 - x1019);
-    let x1022 = x182 * pr22 + x1010 - x6 * x504;
+    let x1021 = ig11 * (x182 * pr15 - x1002 + x1006 + x7 * x505 - x1019);
+    let x1022 = x182 * pr22 + x1010 - x6 * x505;
     let x1023 = ig11 * (x4 * x182 - x1004);
     let x1024 = x85 * x106 - x4 * pr65 - x4 * pr66 + x290 + x997 * pr141 - x997 * pr139
         + id11 * (x4 * x110 - x4 * x1000) - x4 * (x7 * x140 - ie22 * (x129 - x130))
         + x1012 - x1013 + x4 * (if22 * x232 - if11 * x232) - x1018 - x1023
-        - x4 * (x6 * x700 + x7 * (x185 - x305));
+        - x4 * (x6 * x701 + x7 * (x185 - x305));
     let x1025 = pr1 * pr62;
-    let x1026 = x318 * x925 + x926 * pr51 - x924 * pr13;
+    let x1026 = x319 * x925 + x926 * pr51 - x924 * pr13;
     let x1027 = x2 + x293 + x294;
     let x1028 = u7 + x80 - x82 - x1027 * pr12;
     let x1029 = x1027 * pr59;
@@ -4050,7 +4051,7 @@ pub fn dynamics_jacobian(
     let x1041 = 2.0 * x95 - x96 + x208 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr89
         - x1035 - x1036 - ie22 * (x133 + x134) - if11 * x1038 - if22 * (x133 + x170)
         - ig11 * x1038 - ig22 * (x133 + x183);
-    let x1042 = x318 * pr48 - pr51 * pr74 - pr13 * pr63;
+    let x1042 = x319 * pr48 - pr51 * pr74 - pr13 * pr63;
     let x1043 = u3 * (x5 * x10 + pr104);
     let x1044 = ie11 * (x115 - x117 - x1043);
     let x1045 = u3 * (x7 * pr99 - x5 * x14);
@@ -4078,11 +4079,11 @@ pub fn dynamics_jacobian(
     let x1067 = if22 * x1017;
     let x1068 = ig22 * x1022;
     let x1069 = x286 + x287 - x288 - x289 + x1011 + x1067 + x1068;
-    let x1070 = x326 * x926 + x924 * pr6;
+    let x1070 = x327 * x926 + x924 * pr6;
     let x1071 = x297 - x1030 - x1031 - x1032 - x1037 - x1039 - x1040;
     let pr191 = x191 * pr54;
     let x1072 = x1033 + x1034 + pr191;
-    let x1073 = x326 * pr74 - d3.powi(2i32) * x7 * x934;
+    let x1073 = x327 * pr74 - d3.powi(2i32) * x7 * x934;
     let x1074 = x141 + x172 + x186 - x298 + x1044 - x1050 - x1051;
     let x1075 = if22 * x1046;
     let pr185 = ig22 * x1046;
@@ -4096,70 +4097,70 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr154 = x1 * pr9;
-    let pr43 = rr * x367;
-    dq[2usize] = md * (2.0 * (pr45 * pr154) + pr31 * pr43) + mc * (x1 * x361 + x0 * x365)
-        + me * (x1 * x407 + x0 * x415) + x330 * (x1 * x431 + x0 * x436) - u4d * x341
-        - u5d * x342 - u7d * x344 + u3d * x340 + x1 * x535 + x0 * x534;
+    let pr43 = rr * x368;
+    dq[2usize] = md * (2.0 * (pr45 * pr154) + pr31 * pr43) + mc * (x1 * x362 + x0 * x366)
+        + me * (x1 * x408 + x0 * x416) + x331 * (x1 * x432 + x0 * x437) - u4d * x342
+        - u5d * x343 - u7d * x345 + u3d * x341 + x1 * x536 + x0 * x535;
     let pr149 = x0 * pr1;
     let pr161 = x2 * pr43;
-    let pr148 = x0 * x563;
-    dq[3usize] = mc * (x1 * x540 - x537 * pr36)
-        + md * (2.0 * (pr45 * pr149) + x1 * pr161) + me * (x1 * x549 + x546 * pr36)
-        + mf * x557 + mg * x557 + u4d * x558 - u5d * pr94 + u7d * x561 - u3d * pr148;
-    dq[4usize] = mc * (x1 * x569 - x0 * x567) + mf * x591 + mg * x591 - u4d * pr94
-        - u5d * x592 + u7d * x594 - u3d * x342 + me * (x0 * x579 + x1 * x581);
+    let pr148 = x0 * x564;
+    dq[3usize] = mc * (x1 * x541 - x538 * pr36)
+        + md * (2.0 * (pr45 * pr149) + x1 * pr161) + me * (x1 * x550 + x547 * pr36)
+        + mf * x558 + mg * x558 + u4d * x559 - u5d * pr94 + u7d * x562 - u3d * pr148;
+    dq[4usize] = mc * (x1 * x570 - x0 * x568) + mf * x592 + mg * x592 - u4d * pr94
+        - u5d * x593 + u7d * x595 - u3d * x343 + me * (x0 * x580 + x1 * x582);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x603 - x0 * x599) + mf * x615 + mg * x615 - u4d * x561
-        - u5d * x616 + u3d * x619 + u7d * x618);
+    dq[6usize] = -(me * (x1 * x604 - x0 * x600) + mf * x616 + mg * x616 - u4d * x562
+        - u5d * x617 + u3d * x620 + u7d * x619);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr150 = x0 * pr9;
-    dq[11usize] = mc * (x1 * x365 - x0 * x361)
-        - md * (2.0 * (pr45 * pr150) - pr32 * pr43) + me * (x1 * x415 - x0 * x407)
-        + mf * x437 + mg * x437 + x1 * x534 + u4d * x331 + u5d * x334 - u3d * x320
-        - u7d * x337 - x0 * x535;
+    dq[11usize] = mc * (x1 * x366 - x0 * x362)
+        - md * (2.0 * (pr45 * pr150) - pr32 * pr43) + me * (x1 * x416 - x0 * x408)
+        + mf * x438 + mg * x438 + x1 * x535 + u4d * x332 + u5d * x335 - u3d * x321
+        - u7d * x338 - x0 * x536;
     let pr153 = x1 * pr1;
-    let pr152 = x1 * x563;
+    let pr152 = x1 * x564;
     dq[12usize] = md * (2.0 * (pr45 * pr153) - x0 * pr161)
-        + me * (x546 * pr37 - x0 * x549) + mf * x620 + mg * x620 - u3d * pr152
-        - u4d * x621 + u5d * pr93 - u7d * x622 - mc * (x537 * pr37 + x0 * x540);
-    dq[13usize] = -(me * (x0 * x581 - x1 * x579) + mf * x623 + mg * x623 - u3d * x624
-        - u4d * pr93 + u5d * x625 - u7d * x627 + mc * (x1 * x567 + x0 * x569));
+        + me * (x547 * pr37 - x0 * x550) + mf * x621 + mg * x621 - u3d * pr152
+        - u4d * x622 + u5d * pr93 - u7d * x623 - mc * (x538 * pr37 + x0 * x541);
+    dq[13usize] = -(me * (x0 * x582 - x1 * x580) + mf * x624 + mg * x624 - u3d * x625
+        - u4d * pr93 + u5d * x626 - u7d * x628 + mc * (x1 * x568 + x0 * x570));
     dq[14usize] = 0.0;
-    dq[15usize] = -(u3d * x628 + u4d * x622 - u5d * x629 + u7d * x630
-        - me * (x1 * x599 + x0 * x603) - x330 * (x1 * x610 + x0 * x614));
+    dq[15usize] = -(u3d * x629 + u4d * x623 - u5d * x630 + u7d * x631
+        - me * (x1 * x600 + x0 * x604) - x331 * (x1 * x611 + x0 * x615));
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = -(u2d * x320 - u1d * x340);
+    dq[20usize] = -(u2d * x321 - u1d * x341);
     let pr188 = x42 * pr1;
     let pr109 = lam_5 * pr0;
-    let pr118 = u3 * x311;
+    let pr118 = u3 * x312;
     dq[21usize] = u8d * x207
         + x2
-            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x450) + x4 * x723
-                + id22 * (u6d - x101 + x450) + 2.0 * (pr9 * pr122)
-                - x5 * (x645 + x646 - x647 + x648 + x658 + x659))
+            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x451) + x4 * x724
+                + id22 * (u6d - x101 + x451) + 2.0 * (pr9 * pr122)
+                - x5 * (x646 + x647 - x648 + x649 + x659 + x660))
         + x3
             * (x5
-                * (x102 - x84 * pr65 - x84 * pr66 + x448 + x449
-                    + id11 * (x93 - x455 * pr19 + u3 * (x443 - x4 * x454) + x84 * x110))
+                * (x102 - x84 * pr65 - x84 * pr66 + x449 + x450
+                    + id11 * (x93 - x456 * pr19 + u3 * (x444 - x4 * x455) + x84 * x110))
                 + x4
-                    * (x103 + x83 * pr65 + x83 * pr66 - x149 + x150 - x174 - x188 - x451
-                        - x452
+                    * (x103 + x83 * pr65 + x83 * pr66 - x149 + x150 - x174 - x188 - x452
+                        - x453
                         - id11
-                            * (x94 - u3 * (x446 + x5 * x454) + x455 * pr38 + x83 * x110)
-                        + x484 + x485 + x500 + x518) - x652 * pr1 - x653 + x654
-                - x725 * pr1) + ig22 * (x14 * x514 + x14 * u9d + x15 * x704)
-        + if22 * (x14 * x496 + x15 * x695)
+                            * (x94 - u3 * (x447 + x5 * x455) + x456 * pr38 + x83 * x110)
+                        + x485 + x486 + x501 + x519) - x653 * pr1 - x654 + x655
+                - x726 * pr1) + ig22 * (x14 * x515 + x14 * u9d + x15 * x705)
+        + if22 * (x14 * x497 + x15 * x696)
         + mc
-            * (x2 * x42 * x361 + x537 * pr188 - x3 * (x631 + x632)
-                - x2 * (x37 * x358 - x37 * x539)) + mf * x637 + mg * x637 + x10 * x475
-        + x11 * (x676 + x677 - x678 + x679) + x14 * x483
-        - x15 * (x682 + x683 - x684 + x685) + x11 * (x693 + x694) + x11 * (x701 + x702)
+            * (x2 * x42 * x362 + x538 * pr188 - x3 * (x632 + x633)
+                - x2 * (x37 * x359 - x37 * x540)) + mf * x638 + mg * x638 + x10 * x476
+        + x11 * (x677 + x678 - x679 + x680) + x14 * x484
+        - x15 * (x683 + x684 - x685 + x686) + x11 * (x694 + x695) + x11 * (x702 + x703)
         - u2d * pr152
         + u3d
             * (x10 * x153 + x11 * x201 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr56)
@@ -4167,15 +4168,15 @@ pub fn dynamics_jacobian(
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr62
-                            - x4.powi(2i32) * x708) + x4 * x709 + x241 * pr10)
-                + x3 * (x241 * pr11 - x4 * (x155 + x156 - x345))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x311 * pr136)
-                - x550 * (2.0 * (mf * x318) + 2.0 * (mg * x318))) - u4d * x713
-        + u5d * x715 + u7d * x717 - pr61 * pr109 - u1d * pr148
+                            - x4.powi(2i32) * x709) + x4 * x710 + x241 * pr10)
+                + x3 * (x241 * pr11 - x4 * (x155 + x156 - x346))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x312 * pr136)
+                - x551 * (2.0 * (mf * x319) + 2.0 * (mg * x319))) - u4d * x714
+        + u5d * x716 + u7d * x718 - pr61 * pr109 - u1d * pr148
         - me
-            * (x546 * pr118 + x407 * x562 + x3 * (x633 - x634)
-                + x2 * (x314 * x386 - x314 * x548)) - x10 * x494 - x10 * x509
-        - lam_4 * (x23 - x400 - rf * (x533 - x718 - x719));
+            * (x547 * pr118 + x408 * x563 + x3 * (x634 - x635)
+                + x2 * (x315 * x387 - x315 * x549)) - x10 * x495 - x10 * x510
+        - lam_4 * (x23 - x401 - rf * (x534 - x719 - x720));
     let pr73 = u8d * x191;
     let pr163 = x3 * x15;
     let pr170 = x5 * x15;
@@ -4183,72 +4184,72 @@ pub fn dynamics_jacobian(
     dq[22usize] = -(x3 * (x213 + x214 - x215 + x216)
         - x2
             * (x5
-                * (x103 - x149 + x150 - x174 - x188 + x210 - 2.0 * x451 - x452 + x484
-                    + x485 + x500 + x518 + x733) - x4 * x813)
+                * (x103 - x149 + x150 - x174 - x188 + x210 - 2.0 * x452 - x453 + x485
+                    + x486 + x501 + x519 + x734) - x4 * x814)
         - mc
-            * (x2 * (x40 * x364 + x37 * x568) + x361 * pr24 + x567 * pr68
-                - x3 * (x726 + x727))
+            * (x2 * (x40 * x365 + x37 * x569) + x362 * pr24 + x568 * pr68
+                - x3 * (x727 + x728))
         - me
-            * (x407 * pr14 - x311 * x579 - x3 * (x728 + x729)
-                - x2 * (x332 * x414 + x314 * x580)) - mf * x732 - mg * x732
-        - x11 * (x751 + x752 - x753 + x754 - x755)
-        + x15 * (x219 + x759 + x760 - x761 - x762) + x776 * pr49 + x792 * pr58
-        - u2d * x624
+            * (x408 * pr14 - x312 * x580 - x3 * (x729 + x730)
+                - x2 * (x333 * x415 + x315 * x581)) - mf * x733 - mg * x733
+        - x11 * (x752 + x753 - x754 + x755 - x756)
+        + x15 * (x219 + x760 + x761 - x762 - x763) + x777 * pr49 + x793 * pr58
+        - u2d * x625
         - u3d
             * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x311 * pr14) + 2.0 * (x314 * x332)) + mf * x796
-                + mg * x796 - x11 * pr157
+                + me * (2.0 * (x312 * pr14) + 2.0 * (x315 * x333)) + mf * x797
+                + mg * x797 - x11 * pr157
                 - x2
                     * (x4
-                        * (x346 + x797 + x799
-                            - x7 * (2.0 * x154 + 2.0 * x176 + 2.0 * x190) + x708 * pr11
+                        * (x347 + x798 + x800
+                            - x7 * (2.0 * x154 + 2.0 * x176 + 2.0 * x190) + x709 * pr11
                             + x6 * (x151 + x152 + 2.0 * x175 + 2.0 * x189))
-                        + x5 * (x155 + x156 - x345 - x798))) - u4d * x802 - u5d * x804
-        + u7d * x808 - pr53 * pr73
-        - lam_4 * (x33 + x4 * ((pr163 * ir0 - x2 * x722) * pr29 + x809)) + x814
-        + x11 * (x774 + x775) + x11 * (x787 + x788)
-        + lam_5 * (x25 - x71 - (pr170 * ir0 - x811 * pr103) * pr29));
+                        + x5 * (x155 + x156 - x346 - x799))) - u4d * x803 - u5d * x805
+        + u7d * x809 - pr53 * pr73
+        - lam_4 * (x33 + x4 * ((pr163 * ir0 - x2 * x723) * pr29 + x810)) + x815
+        + x11 * (x775 + x776) + x11 * (x788 + x789)
+        + lam_5 * (x25 - x71 - (pr170 * ir0 - x812 * pr103) * pr29));
     dq[23usize] = 0.0;
     let pr17 = x11 * x15;
     let pr102 = x4 * lam_5;
     dq[24usize] = -(u8d * x239
         - me
-            * (x3 * (x386 * pr21 + x815) + x195 * x407 - x311 * x599
-                - x2 * (x314 * x602 - x414 * pr21)) - mf * x816 - mg * x816 - x15 * x475
-        + x11 * (x148 - x222 - x223 - x817) + x11 * x483
-        + x15 * (x145 - x224 + x225 - x818) + u2d * x628
+            * (x3 * (x387 * pr21 + x816) + x195 * x408 - x312 * x600
+                - x2 * (x315 * x603 - x415 * pr21)) - mf * x817 - mg * x817 - x15 * x476
+        + x11 * (x148 - x222 - x223 - x818) + x11 * x484
+        + x15 * (x145 - x224 + x225 - x819) + u2d * x629
         - u3d
             * (x15 * x153 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr92
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
-                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x318) - 2.0 * (x75 * pr0)) * pr4
-                + me * (2.0 * (x195 * x311) - 2.0 * (x314 * pr21))) + u5d * x845
-        - u7d * x846 - lam_4 * (x34 + rf * (x527 + x847 + x848)) + u1d * x619
-        + x15 * x494 - x11 * (x231 + x825) + x15 * x509 - x11 * (x236 + x832)
-        - u4d * x843 - x852 * pr102 + if22 * (x11 * x496 - x15 * x827)
-        + ig22 * (x11 * x514 + x11 * u9d - x15 * x835) + x853 * pr7);
+                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x319) - 2.0 * (x75 * pr0)) * pr4
+                + me * (2.0 * (x195 * x312) - 2.0 * (x315 * pr21))) + u5d * x845
+        - u7d * x846 - lam_4 * (x34 + rf * (x528 + x847 + x848)) + u1d * x620
+        + x15 * x495 - x11 * (x231 + x826) + x15 * x510 - x11 * (x236 + x832)
+        - u4d * x843 - x852 * pr102 + if22 * (x11 * x497 - x15 * x828)
+        + ig22 * (x11 * x515 + x11 * u9d - x15 * x835) + x853 * pr7);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = -(u1d * x341 - u2d * x331);
-    dq[30usize] = -(g * (pr97 - me * x325 - pr110) + x330 * (x326 * x555 + x552 * pr6)
-        - x539 * pr30
+    dq[29usize] = -(u1d * x342 - u2d * x332);
+    dq[30usize] = -(g * (pr97 - me * x326 - pr110) + x331 * (x327 * x556 + x553 * pr6)
+        - x540 * pr30
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr43
-            + x3.powi(2i32) * pr43) * pr26 - me * (x322 * x548 + x543 * pr2) - u1d * x558
-        + u2d * x621 + u3d * x713
+            + x3.powi(2i32) * pr43) * pr26 - me * (x323 * x549 + x544 * pr2) - u1d * x559
+        + u2d * x622 + u3d * x714
         - lam_5
             * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr105 * ir0 - x855)
                 + x3 * (rr - x25 + x32 - x6 * pr61))
         - lam_1
-            * (x23 - x400
+            * (x23 - x401
                 - rf
-                    * (2.0 * x533 - 2.0 * x718 - 5.0 * x719 - x810
+                    * (2.0 * x534 - 2.0 * x719 - 5.0 * x720 - x811
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr179 * ir0.powi(5i32)) + x854
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x723
-        - x4 * (x645 + x646 - x647 + x648 + x658 + x659 + x7 * x859 + x6 * x856));
-    dq[31usize] = mc * (x631 + x42 * x568) - x867 + x868 + u3d * x802
+        - x5 * x724
+        - x4 * (x646 + x647 - x648 + x649 + x659 + x660 + x7 * x859 + x6 * x856));
+    dq[31usize] = mc * (x632 + x42 * x569) - x867 + x868 + u3d * x803
         + u4d
             * (2.0 * (x37 * pr30)
                 + x4
@@ -4256,33 +4257,33 @@ pub fn dynamics_jacobian(
                         - x5
                             * (if11 * x860 + ig11 * x860
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (x322 * pr88) + 2.0 * (x326 * pr137) + 2.0 * (x326 * pr183)
+                + 2.0 * (x323 * pr88) + 2.0 * (x327 * pr137) + 2.0 * (x327 * pr183)
                 - x5 * (x104 + 2.0 * x105 - x242 + x246 - ie33 * x4 + x6 * x160))
         - u5d * x861 - u7d * x862 - x869 + pr22 * pr73
-        - me * (x634 + x322 * x580 - x573 * pr2)
+        - me * (x635 + x323 * x581 - x574 * pr2)
         - lam_5
             * (pr34 * pr53 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + (x523 + x811 * pr174) * pr29)
+                    * (x20 + x4 * (d1 + x27 + (x524 + x812 * pr174) * pr29)
                         - rf * x15 * pr0 * ir0.powi(3i32)))
-        - x330 * (x635 + x326 * x589 - x586 * pr6) - g * x3 * x559
+        - x331 * (x636 + x327 * x590 - x587 * pr6) - g * x3 * x560
         - x4
-            * (x103 - x149 + x150 - x174 - x188 + x210 - 2.0 * x451 - x452 + x484 + x485
-                + x500 + x518 + x733 - x6 * x863 - x7 * x866) - x5 * x813;
+            * (x103 - x149 + x150 - x174 - x188 + x210 - 2.0 * x452 - x453 + x485 + x486
+                + x501 + x519 + x734 - x6 * x863 - x7 * x866) - x5 * x814;
     dq[32usize] = 0.0;
     let pr133 = rf * pr17;
     dq[33usize] = -(x4
         * (x6
-            * (x147 - x222 - x223 - x231 - x236 + x482 + x522 + x812 - x817 - x825
-                - x832) - x7 * x877) + g * (x14 * pr4 - me * x335) + x5 * x853
-        + me * (x322 * x602 - x386 * pr8 + x598 * pr2 - x414 * pr69) + mf * x870
+            * (x147 - x222 - x223 - x231 - x236 + x483 + x523 + x813 - x818 - x826
+                - x832) - x7 * x877) + g * (x14 * pr4 - me * x336) + x5 * x853
+        + me * (x323 * x603 - x387 * pr8 + x599 * pr2 - x415 * pr69) + mf * x870
         + mg * x870 - x878 + x879
         + u4d
             * ((x158 + 2.0 * x159
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
                     * pr3) * pr0
-                + me * (2.0 * (x322 * pr69) - 2.0 * (x61.powi(2i32) * pr70))
-                - (2.0 * x27 - 2.0 * (x5 * x326)) * pr55) - u5d * x871 + u7d * x872
+                + me * (2.0 * (x323 * pr69) - 2.0 * (x61.powi(2i32) * pr70))
+                - (2.0 * x27 - 2.0 * (x5 * x327)) * pr55) - u5d * x871 + u7d * x872
         + x880
         + lam_5
             * (pr133 * ir0.powi(3i32) - x852 * pr11 - x3 * (x27 + rf * (x873 + x874)))
@@ -4291,38 +4292,38 @@ pub fn dynamics_jacobian(
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(x814 - u2d * x334);
-    let pr119 = u3 * x332;
-    dq[39usize] = -(x653 - x654 + x867 - x868 + x869 + x882 * pr1
-        + g * (x330 * pr13 + mc * pr24 + me * pr14) + x6 * x859 - mf * x881 - mg * x881
-        - u3d * x715 + lam_5 * (x2 * (x20 + x4 * x31) + pr61 * pr164)
-        + mc * (x632 + x537 * pr75) + me * (x633 - x546 * pr119)
-        - lam_4 * (x855 + rf * (x525 - x2 * pr23 * ir0.powi(3i32))) - x7 * x856);
+    dq[38usize] = -(x815 - u2d * x335);
+    let pr119 = u3 * x333;
+    dq[39usize] = -(x654 - x655 + x867 - x868 + x869 + x882 * pr1
+        + g * (x331 * pr13 + mc * pr24 + me * pr14) + x6 * x859 - mf * x881 - mg * x881
+        - u3d * x716 + lam_5 * (x2 * (x20 + x4 * x31) + pr61 * pr164)
+        + mc * (x633 + x538 * pr75) + me * (x634 - x547 * pr119)
+        - lam_4 * (x855 + rf * (x526 - x2 * pr23 * ir0.powi(3i32))) - x7 * x856);
     dq[40usize] = -(x213 + x214 - x215 + x216 + x6 * x866
-        + x330 * (x730 + x731 - x72 * x588 - x75 * x431) + u1d * x592 + u2d * x625
-        - u3d * x804 + u4d * x861
+        + x331 * (x731 + x732 - x72 * x589 - x75 * x432) + u1d * x593 + u2d * x626
+        - u3d * x805 + u4d * x861
         - x2 * lam_1
             * (x25 - x71
-                + ((2.0 * x17 + 5.0 * x810 - ir0.powi(3i32)
+                + ((2.0 * x17 + 5.0 * x811 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr103 + x5 * x524)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr103 + x5 * x525)
                     * pr29)
         - lam_4
             * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
-                + x5 * x883) + mc * (x726 + x727 - x37 * x361 + x40 * x567)
-        + me * (x728 + x729 - x332 * x579 - x314 * x407) - x3 * lam_5 * (x32 - x4 * x883)
-        - x7 * x863 - g * (mc * pr95 + me * x2 * x332 + x2 * x72 * x330));
+                + x5 * x883) + mc * (x727 + x728 - x37 * x362 + x40 * x568)
+        + me * (x729 + x730 - x333 * x580 - x315 * x408) - x3 * lam_5 * (x32 - x4 * x883)
+        - x7 * x863 - g * (mc * pr95 + me * x2 * x333 + x2 * x72 * x331));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x147 - x222 - x223 - x231 - x236 + x482 + x522 + x812 - x817 - x825 - x832
-            + g * pr4 * pr7) + x6 * x877 + mf * x884 + mg * x884 - u1d * x616
-        - u2d * x629 + u3d * x845 - u4d * x871
+        * (x147 - x222 - x223 - x231 - x236 + x483 + x523 + x813 - x818 - x826 - x832
+            + g * pr4 * pr7) + x6 * x877 + mf * x884 + mg * x884 - u1d * x617
+        - u2d * x630 + u3d * x845 - u4d * x871
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                - 2.0 * ig22) * pr70 + (2.0 * (x5 * x332) - 2.0 * (x4 * x314)) * pr64
-                - (2.0 * x805 - 2.0 * x806) * pr55) - u7d * x885 + x7 * pr73 + x886
+                - 2.0 * ig22) * pr70 + (2.0 * (x5 * x333) - 2.0 * (x4 * x315)) * pr64
+                - (2.0 * x806 - 2.0 * x807) * pr55) - u7d * x885 + x7 * pr73 + x886
         - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x852) - lam_5 * x852 * pr5
-        - me * (x815 - (x5 * x407 - x4 * x386) * pr2 + x332 * x599 - g * x2 * pr21));
+        - me * (x816 - (x5 * x408 - x4 * x387) * pr2 + x333 * x600 - g * x2 * pr21));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
@@ -4336,53 +4337,53 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x344 + u2d * x337);
+    dq[56usize] = -(u1d * x345 + u2d * x338);
     let pr189 = x61 * pr12;
     let pr166 = x4 * lam_4;
     let pr87 = me * x61;
-    dq[57usize] = x688 - x689 - x690 + x698 + x707 + x878 - x879 - x880
-        + u3 * (x686 - x687 - x696 + x697 - x705 + x706)
-        - me * (x7 * (x546 * pr189 - x543 * pr20) - x548 * pr8) + u3d * x717
+    dq[57usize] = x689 - x690 - x691 + x699 + x708 + x878 - x879 - x880
+        + u3 * (x687 - x688 - x697 + x698 - x706 + x707)
+        - me * (x7 * (x547 * pr189 - x544 * pr20) - x549 * pr8) + u3d * x718
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr17 * ir0 + x5 * pr23 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr107 * ir0.powi(3i32)))
-        - rf * (x6 * x722 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr166
-        - (x7 * (x553 * pr12 + x5 * x552) + x6 * x555) * pr4
+        - rf * (x6 * x723 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr166
+        - (x7 * (x554 * pr12 + x5 * x553) + x6 * x556) * pr4
         - g * (x14 * pr87 + d3 * (mf * x14 + x14 * mg));
-    dq[58usize] = x764 + x765 + x766 - x886
+    dq[58usize] = x765 + x766 + x767 - x886
         - me
-            * (x7 * (x4 * (x61 * x579 - x61 * x386) + x5 * (x61 * x407 - x61 * x573))
-                + x580 * pr8) + u1d * x594 + u2d * x627 - u3d * x808 - u4d * x862
+            * (x7 * (x4 * (x61 * x580 - x61 * x387) + x5 * (x61 * x408 - x61 * x574))
+                + x581 * pr8) + u1d * x595 + u2d * x628 - u3d * x809 - u4d * x862
         - lam_4
             * (x5 * pr6
                 + rf
-                    * ((x6 * x811 - pr163 * ir0.powi(3i32)) * pr103
-                        + x5 * (x525 - x526)))
+                    * ((x6 * x812 - pr163 * ir0.powi(3i32)) * pr103
+                        + x5 * (x526 - x527)))
         + (x70
             + rf
                 * (x17
                     + (pr170 * ir0.powi(3i32) - x887
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr33
-                    - x15 * pr34 * ir0)) * pr102 + if11 * (x93 - x777 - x778)
-        + ig11 * (x93 - x793 - x794)
-        - (x6 * x589 - x7 * (x4 * (x418 - x421 + x587) + x5 * (x430 + x584 + x585)))
-            * pr4 - g * (pr4 + pr87) * pr53 - x889 * pr27 - x888 * pr35;
+                    - x15 * pr34 * ir0)) * pr102 + if11 * (x93 - x778 - x779)
+        + ig11 * (x93 - x794 - x795)
+        - (x6 * x590 - x7 * (x4 * (x419 - x422 + x588) + x5 * (x431 + x585 + x586)))
+            * pr4 - g * (pr87 + pr4) * pr53 - x889 * pr27 - x888 * pr35;
     dq[59usize] = 0.0;
     let pr177 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x226 - x227 - x820 - x821 + x829 - x830 + x837 - x838
+    dq[60usize] = -(x226 - x227 - x821 - x822 + x830 - x831 + x837 - x838
         - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr87)
-        - (x6 * (x4 * x431 + x5 * x423 - x611 - x612)
-            + x7 * (x73 - x433 - x434 - x4 * x610 - x5 * x607)) * pr4
+        - (x6 * (x4 * x432 + x5 * x424 - x612 - x613)
+            + x7 * (x73 - x434 - x435 - x4 * x611 - x5 * x608)) * pr4
         - me
-            * (x6 * (x407 * pr25 + x386 * pr20 - x61 * x602)
-                - x7 * (x599 * pr25 + x598 * pr20 - x61 * x414)) + u2d * x630
+            * (x6 * (x408 * pr25 + x387 * pr20 - x61 * x603)
+                - x7 * (x600 * pr25 + x599 * pr20 - x61 * x415)) + u2d * x631
         - u3d * x846 + u4d * x872 - u5d * x885
         - lam_1
             * (x23
                 - rf
-                    * (2.0 * x533 - x810 + x854 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x534 - x811 + x854 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr177 * ir0.powi(5i32)) - 5.0 * (pr177 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -4391,7 +4392,7 @@ pub fn dynamics_jacobian(
             * (x22
                 - rf
                     * (pr23 * ir0 + x5 * pr17 * ir0.powi(3i32) - pr56 * ir0
-                        - x15.powi(2i32) * pr56 * ir0.powi(3i32))) + u1d * x618);
+                        - x15.powi(2i32) * pr56 * ir0.powi(3i32))) + u1d * x619);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
@@ -4400,7 +4401,7 @@ pub fn dynamics_jacobian(
     dq[66usize] = u3d * x207 + x857 + x858
         - rf
             * (pr23 * pr109 * ir0.powi(3i32)
-                - lam_4 * (x523 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+                - lam_4 * (x524 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
     let pr186 = u4d * x191;
     dq[67usize] = -(x864 + x865
         + (x4
@@ -4419,10 +4420,10 @@ pub fn dynamics_jacobian(
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
-    dq[75usize] = ig22 * (x681 - x703 + x14 * u3d);
-    dq[76usize] = -(ig22 * (x757 + x789 - x790 - x791 - x7 * (u3d * pr7 + x5 * u4d)));
+    dq[75usize] = ig22 * (x682 - x704 + x14 * u3d);
+    dq[76usize] = -(ig22 * (x758 + x790 - x791 - x792 - x7 * (u3d * pr7 + x5 * u4d)));
     dq[77usize] = 0.0;
-    dq[78usize] = -(ig22 * (x11 * u3d + u4d * pr3 + pr173 - x136 + x826 + x833 + x834));
+    dq[78usize] = -(ig22 * (x11 * u3d + u4d * pr3 + pr173 - x136 + x827 + x833 + x834));
     dq[79usize] = 0.0;
     dq[80usize] = 0.0;
     du[0usize] = 0.0;
@@ -4447,7 +4448,7 @@ pub fn dynamics_jacobian(
         - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr26 - me * (x0 * x907 - x905 * pr37)
         - mf * x940 - mg * x940;
     du[13usize] = mc * (x0 * x916 - x1 * x915) - me * (x1 * x920 + x0 * x922)
-        - x330 * (x1 * x925 + x0 * x927);
+        - x331 * (x1 * x925 + x0 * x927);
     du[14usize] = 0.0;
     du[15usize] = -(me * (x0 * x933 + x1 * x931) + mf * x941 + mg * x941);
     du[16usize] = 0.0;
@@ -4455,9 +4456,9 @@ pub fn dynamics_jacobian(
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x3 * x725 - x5 * (x256 + x946 - x947 - x948 - x949 + x954 - x955) - x4 * x996)
-        + mc * (x893 * pr68 - x37 * x891) + me * (x311 * x896 - x314 * x894) + mf * x942
-        + mg * x942 + x3 * (x2 * x652 + x950 - x951)
+        * (x3 * x726 - x5 * (x256 + x946 - x947 - x948 - x949 + x954 - x955) - x4 * x996)
+        + mc * (x893 * pr68 - x37 * x891) + me * (x312 * x896 - x315 * x894) + mf * x942
+        + mg * x942 + x3 * (x2 * x653 + x950 - x951)
         + x11 * (x264 + x265 - x970 - x971 - x972)
         + x15 * (x267 + x268 - x269 - x270 + x975) + x984 * pr49 + x992 * pr58
         - x11 * (x982 + x983) - x11 * (x990 + x991);
@@ -4468,15 +4469,15 @@ pub fn dynamics_jacobian(
         + x15 * (x286 + x287 - x288 - x289 + x1011) + x11 * (x1015 - x1016)
         + x1017 * pr49 + x11 * (x1020 - x1021) + x1022 * pr58
         - me * (x906 * pr52 + x904 * pr14 + x905 * pr118)
-        - x330 * (x908 * pr13 + x909 * pr77 - x911 * pr51)
+        - x331 * (x908 * pr13 + x909 * pr77 - x911 * pr51)
         - x3 * (x276 - x277 - x278 - x279 + x280 + x307);
     du[22usize] = mc * (x37 * pr158 + x915 * pr68 + x914 * pr24)
-        + me * (x311 * x920 + x921 * pr52 - x919 * pr14) + mf * x1026 + mg * x1026
+        + me * (x312 * x920 + x921 * pr52 - x919 * pr14) + mf * x1026 + mg * x1026
         - x11 * (x297 - x1037) + x11 * (x1030 + x1031 + x1032) - x15 * (x1033 + x1034)
         + x11 * (x1039 + x1040) - (x176 + x190) * pr54
         - x2 * (x4 * x1041 + x5 * (x98 - 2.0 * x99 - x211 - x291 - x292));
     du[23usize] = x306;
-    du[24usize] = me * (x311 * x931 - x932 * pr52 - x930 * pr14) + mf * x1042
+    du[24usize] = me * (x312 * x931 - x932 * pr52 - x930 * pr14) + mf * x1042
         + mg * x1042 - x11 * (x141 - x298 + x1044)
         + x15 * (x138 + 2.0 * x139 - x299 - x1047) - x1048 * pr92 - x11 * (x172 - x1050)
         - x1046 * pr49 - x11 * (x186 - x1051) - x1046 * pr58;
@@ -4491,28 +4492,28 @@ pub fn dynamics_jacobian(
                 + x6 * x1062));
     du[30usize] = x4
         * (x273 - x274 - x281 - x998 + x999 + x1001 + x6 * x1066 - x7 * x1069)
-        + x330 * (x908 * pr6 + x326 * x911) + pr30 * pr126
-        - me * (x322 * x906 - x904 * pr2) - x5 * x1024;
+        + x331 * (x908 * pr6 + x327 * x911) + pr30 * pr126
+        - me * (x323 * x906 - x904 * pr2) - x5 * x1024;
     du[31usize] = x247 * pr30
         + x4 * (x98 - 2.0 * x99 - x211 - x291 - x292 + x7 * x1072 - x6 * x1071)
-        + me * (x322 * x921 + x919 * pr2) + mf * x1070 + mg * x1070 - x5 * x1041;
+        + me * (x323 * x921 + x919 * pr2) + mf * x1070 + mg * x1070 - x5 * x1041;
     du[32usize] = -(id22 * x92);
-    du[33usize] = -(x4 * (x6 * x1074 + x7 * x1077) + me * (x322 * x932 - x930 * pr2)
+    du[33usize] = -(x4 * (x6 * x1074 + x7 * x1077) + me * (x323 * x932 - x930 * pr2)
         + mf * x1073 + mg * x1073 + x1048 * pr91);
     du[34usize] = x5 * x1059 - x1078 * pr3;
     du[35usize] = -(x1056 * pr3 - x5 * x1058);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x950 - x951 + x2 * x882 + x6 * x1065 + x7 * x1062
-        - mc * (x40 * x893 + x891 * pr24) - me * (x332 * x896 + x894 * pr14) - mf * x1079
+        - mc * (x40 * x893 + x891 * pr24) - me * (x333 * x896 + x894 * pr14) - mf * x1079
         - mg * x1079;
     du[39usize] = -(x276 - x277 - x278 - x279 + x280 + x307
-        + mc * (x901 * pr80 - x902 * pr75) + me * (x314 * x904 - x905 * pr119)
+        + mc * (x901 * pr80 - x902 * pr75) + me * (x315 * x904 - x905 * pr119)
         + mf * x1080 + mg * x1080 - x7 * x1066 - x6 * x1069);
     du[40usize] = -(x6 * x1072 + x7 * x1071 + mc * (x40 * x915 - x37 * x914)
-        + me * (x332 * x920 + x314 * x919) + mf * x1081 + mg * x1081);
+        + me * (x333 * x920 + x315 * x919) + mf * x1081 + mg * x1081);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1074 + me * (x332 * x931 + x314 * x930) + mf * x1082
+    du[42usize] = -(x7 * x1074 + me * (x333 * x931 + x315 * x930) + mf * x1082
         + mg * x1082 - x6 * x1077);
     du[43usize] = -(x7 * x1078);
     du[44usize] = -(x7 * x1056);
@@ -5519,6 +5520,919 @@ pub fn acceleration_constraint_jacobian(
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1296 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 81usize],
+    k_u: &mut [f64; 81usize],
+    r_q: &mut [f64; 81usize],
+    r_u: &mut [f64; 81usize],
+    r_r: &mut [f64; 36usize],
+    g_q: &mut [f64; 45usize],
+    c_q: &mut [f64; 45usize],
+    c_u: &mut [f64; 45usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let u9 = u[8usize];
+    let mg = p[26usize];
+    let ig11 = p[27usize];
+    let ig22 = p[28usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let u9d = a[8usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let pr6 = u5 * x0;
+    let x4 = d2 * pr6;
+    let x5 = l1 * x0;
+    let x6 = l2 * x1;
+    let x7 = x5 + x6;
+    let x8 = l2 * x0;
+    let x9 = l1 * x1;
+    let x10 = x8 - x9;
+    let x11 = rr - x8 + x9;
+    let x12 = x7.powi(2i32);
+    let x13 = l4 * x1;
+    let x14 = l4 * x0;
+    let x15 = d2 + l4;
+    let x16 = d3 + l3;
+    let x17 = x0 * x15;
+    let x18 = x1 * x15;
+    let pr4 = u5 * x1;
+    let x19 = d2 * pr4;
+    let x20 = ic11 * x0;
+    let x21 = ic31 * x1;
+    let x22 = ic31 * x0;
+    let x23 = ic33 * x1;
+    let x24 = ie31 * x1;
+    let x25 = ie33 * x1;
+    let x26 = if22 + ig22;
+    let x27 = ig22 * u9d;
+    let x28 = ic11 * x1;
+    let x29 = ic33 * x0;
+    let x30 = ie31 * x0;
+    let x31 = ie33 * x0;
+    let x32 = ie11 * x0;
+    let x33 = l3 * x0;
+    let x34 = l3 * x1;
+    let x35 = d1 + d3 + l3;
+    let x36 = x1 * x35;
+    let x37 = x17 - x36;
+    let x38 = x0 * x35;
+    let x39 = x18 + x38;
+    let x40 = d1 + d3;
+    let x41 = x1 * x40;
+    let x42 = x3 - x41;
+    let x43 = x0 * x40;
+    let x44 = x2 + x43;
+    let pr27 = mf * x44;
+    let x45 = pr27;
+    let pr28 = mg * x44;
+    let x46 = pr28;
+    let pr25 = mc * x7;
+    let pr7 = me * x39;
+    let x47 = pr25 + pr7 + x45 + x46;
+    let x48 = u5d * x47;
+    let pr51 = mc * x10;
+    let x49 = pr51;
+    let x50 = me * x37;
+    let x51 = mf * x42;
+    let x52 = mg * x42;
+    let x53 = x49 + x50 + x51 + x52;
+    let x54 = u5 + u8;
+    let x55 = u5 + u8 + u9;
+    let x56 = ie11 * x1;
+    let x57 = x30 - x56;
+    let x58 = x24 - x31;
+    let x59 = x10 * x11;
+    let x60 = x24 + x32;
+    let x61 = x10 * pr25;
+    let pr16 = me * x16;
+    let x62 = x37 * pr16;
+    let x63 = d3 - rf * x1;
+    let x64 = x16 * pr7;
+    let pr63 = lam_1 * x63;
+    let x65 = pr63;
+    let x66 = u2d * x47;
+    let x67 = lam_5 * x44;
+    let pr15 = rf * x0;
+    let x68 = lam_5 * pr15;
+    let x69 = x35 * pr4;
+    let x70 = x35 * pr6;
+    let pr38 = u3 * x42;
+    let x71 = pr38;
+    let x72 = x40 * pr4;
+    let x73 = x40 * pr6;
+    let x74 = -u3;
+    let x75 = if22 * x54;
+    let x76 = ig22 * x55;
+    let x77 = id22 * (u5 + u6);
+    let x78 = -u1;
+    let pr10 = u5 * x44;
+    let x79 = pr10;
+    let x80 = -(u3 * x63);
+    let x81 = u2d - u1 * u3;
+    let x82 = -(u1d + u2 * u3);
+    let x83 = mf + mg;
+    let x84 = ie33 + if11 + ig11;
+    let x85 = u5.powi(2i32) * x10;
+    let x86 = x15 * pr6;
+    let x87 = x15 * pr4;
+    let x88 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
+    let pr1 = d3 * x83;
+    let x89 = pr16 + pr1;
+    let x90 = 2.0 * x8 - 2.0 * x9;
+    let x91 = 2.0 * x5 + 2.0 * x6;
+    let x92 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
+    let x93 = 2.0 * d2 + 2.0 * l4;
+    let x94 = 2.0 * d3 + 2.0 * l3;
+    let x95 = rr - x17 + x36;
+    let x96 = rr - x3 + x41;
+    let pr52 = mf * x96;
+    let x97 = pr52;
+    let pr57 = mg * x96;
+    let x98 = pr57;
+    let pr24 = rr * md;
+    let pr26 = me * x95;
+    let x99 = mc * x11 + pr24 + pr26 + x97 + x98;
+    let x100 = x69 - x86;
+    let pr23 = u5 * x42;
+    let x101 = pr23;
+    let x102 = x69 - x86 - u5 * (x14 - x34) - x101;
+    let x103 = x4 - x72;
+    let x104 = x4 - x72 + x101;
+    let x105 = x70 + x87;
+    let x106 = x70 + x79 + x87 + u5 * (x13 + x33);
+    let x107 = x19 + x73;
+    let x108 = x19 + x73 + x79;
+    let pr8 = u3 * x83;
+    let x109 = x108 * pr8;
+    let pr2 = u3 * mc;
+    let pr13 = u5 * x7;
+    let x110 = pr2 * pr13;
+    let pr0 = u3 * me;
+    let x111 = x106 * pr0;
+    let x112 = u3.powi(2i32) * x10 + x85;
+    let pr14 = u5 * x100;
+    let x113 = pr14;
+    let x114 = x113 - u3.powi(2i32) * (x3 + x14 - x34 - x41);
+    let x115 = u5 * x103;
+    let x116 = x115 + u3.powi(2i32) * x42;
+    let pr44 = u3.powi(2i32) * x7;
+    let pr50 = u5.powi(2i32) * x7;
+    let x117 = pr44 + pr50;
+    let x118 = u5 * x105 + u3.powi(2i32) * (x2 + x13 + x33 + x43);
+    let pr49 = u5 * x107;
+    let pr46 = u3.powi(2i32) * x44;
+    let x119 = pr49 + pr46;
+    let x120 = u3.powi(2i32) * x96;
+    let x121 = x115 - x120;
+    let x122 = rr - x3 - x14 + x34 + x41;
+    let x123 = x49 + x50 + x42 * x83;
+    let x124 = x96 * x119 - x96 * pr46 + x103 * pr10;
+    let x125 = u3 * (x21 - x29);
+    let pr11 = u3 * x0;
+    let x126 = u3 * (ic22 * pr11 + x125);
+    let x127 = u3 * (x22 - x28);
+    let x128 = id11 - id22;
+    let pr9 = u3.powi(2i32) * x0;
+    let x129 = x128 * pr9;
+    let pr22 = u3.powi(2i32) * x1;
+    let x130 = x128 * pr22;
+    let x131 = u3 * x57;
+    let x132 = u3 * x58;
+    let x133 = if11 - if22;
+    let x134 = x133 * pr22;
+    let x135 = ig11 - ig22;
+    let x136 = x135 * pr22;
+    let x137 = x39.powi(2i32);
+    let x138 = x37 * x95;
+    let x139 = x44.powi(2i32);
+    let x140 = x42 * x96;
+    let x141 = x139 - x140;
+    let x142 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x59) + me * (x137 - x138)
+        + mf * x141 + mg * x141;
+    let pr3 = u3 * x1;
+    let x143 = u3 * (ic22 * pr3 + x127);
+    let x144 = ie22 * pr11 + x132;
+    let x145 = u3 * x144;
+    let x146 = ie22 * pr3 + x131;
+    let x147 = u3 * x146;
+    let x148 = x133 * pr9;
+    let x149 = x135 * pr9;
+    let x150 = rf - rr + x3 - x41;
+    let x151 = x127 + x131;
+    let x152 = x125 + x132;
+    let x153 = ic11 + ic22;
+    let x154 = x0 * x153;
+    let x155 = u3 * (x22 + x23);
+    let x156 = x1 * x153;
+    let x157 = ic22 + ic33;
+    let x158 = x1 * x157;
+    let x159 = u3 * (x20 + x21);
+    let x160 = x0 * x157;
+    let x161 = u3 * (x25 + x30);
+    let x162 = ie11 + ie22;
+    let x163 = x1 * x162;
+    let pr39 = u3 * x60;
+    let x164 = pr39;
+    let x165 = ie22 + ie33;
+    let x166 = x0 * x165;
+    let x167 = x30 - x62 + x1 * x84 - x42 * pr1;
+    let pr12 = u3 * x108;
+    let x168 = x44 * pr12 - x104 * pr38;
+    let x169 = x0 * x162;
+    let x170 = x1 * x165;
+    let x171 = 2.0 * x22 + x23 + x25 - x28 + 2.0 * x30 - x56;
+    let x172 = x0 * x171;
+    let x173 = x20 + 2.0 * x21 + 2.0 * x24 - x29 - x31 + x32;
+    let x174 = x1 * x173;
+    let x175 = x139 + x140;
+    let x176 = mc * (x12 + x59) - x0 * x173 - x1 * x171 + me * (x137 + x138) + mf * x175
+        + mg * x175;
+    let x177 = u5 * (x125 + u3 * (x21 + x154)) + u5 * (x159 + u3 * (x21 - x160))
+        + u5 * (x164 + u3 * (x24 - x166)) + u5 * (x132 + u3 * (x24 + x169));
+    let x178 = u5 * (x155 + u3 * (x22 - x156)) + u5 * (x127 + u3 * (x22 + x158))
+        + u5 * (x161 + u3 * (x30 - x163)) + u5 * (x131 + u3 * (x30 + x170));
+    let x179 = x51 + x52;
+    let x180 = x30 - x62 - x1 * x88 - d3 * x179;
+    let x181 = ie11 - ie22;
+    let x182 = u5 * if11;
+    let x183 = u5 * ig11;
+    let pr56 = x1 * pr9;
+    let x184 = x27 - u5.powi(2i32) * ie31 + x144 * pr3 - x133 * pr56 - x135 * pr56
+        + u3 * (x57 * pr11 - x58 * pr3);
+    let pr43 = u3.powi(2i32) * x1.powi(2i32);
+    let x185 = x146 * pr3 + u5.powi(2i32) * x181 - u5 * (x75 - x182) - x133 * pr43
+        - u5 * (x76 - x183) - x135 * pr43;
+    let x186 = x97 + x98;
+    let x187 = x45 + x46;
+    let x188 = d3 * x187;
+    let x189 = x24 - x64 - x0 * x84 - x188;
+    let pr41 = u3 * x102;
+    let x190 = x39 * pr41;
+    let x191 = u3 * x44 * x104;
+    let x192 = x96 * pr12 - x191;
+    let x193 = x24 - x64 - x188 + x0 * x88;
+    let x194 = g * x89;
+    let x195 = x44 * x119 - x107 * pr10 - x42 * x116 + x103 * pr23;
+    let pr54 = x0 * x16;
+    let x196 = ie31 - me * (x37 * pr54 + x1 * x16 * x39) - (x0 * x42 + x1 * x44) * pr1;
+    let x197 = x0 * x55 - x0 * (u8 + u9);
+    let x198 = x75 + x76;
+    let x199 = u3 * if22 * (x0 * x54 - u8 * x0);
+    let pr19 = u3 * ig22;
+    let x200 = x197 * pr19;
+    let x201 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
+    let x202 = x2 + x13 + x18 + x33 + x38 + x43;
+    let x203 = 2.0 * x2 + 2.0 * x43;
+    let x204 = 2.0 * rr - x3 - x14 - x17 + x34 + x36 + x41;
+    let x205 = 2.0 * rr - 2.0 * x3 + 2.0 * x41;
+    let x206 = 2.0 * x70 + x93 * pr4;
+    let x207 = x73 + u5 * (2.0 * x2 + x43);
+    let pr5 = u5 * mc;
+    let pr34 = x91 * pr5;
+    let x208 = pr34;
+    let x209 = mf * x207;
+    let x210 = mg * x207;
+    let x211 = x69 - x86 - u5 * x37;
+    let x212 = x72 - u5 * (2.0 * x3 - x41);
+    let pr48 = u5 * x39;
+    let x213 = x70 + x87 + pr48;
+    let x214 = x3 + x14 + x17 - x34 - x36 - x41;
+    let x215 = 2.0 * x3 - 2.0 * x41;
+    let x216 = u5 * (2.0 * x30 - x56 + x170);
+    let x217 = u5 * (2.0 * x22 - x28 + x158) + x216;
+    let x218 = u5 * (2.0 * x24 - x31 + x169) + u5 * (2.0 * x21 - x29 + x154);
+    let x219 = u5 * (2.0 * x24 + x32 - x166);
+    let x220 = u5 * (x20 + 2.0 * x21 - x160) + x219;
+    let x221 = u5 * (2.0 * x22 + x23 - x156) + u5 * (x25 + 2.0 * x30 - x163);
+    let x222 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x30 - x1 * (ie11 - ie22 - ie33));
+    let x223 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
+    let x224 = x75 + x76 - 2.0 * x182 - 2.0 * x183 - u5 * (ie11 - ie22 + ie33);
+    let x225 = x42 * x207 + x44 * x212;
+    let x226 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
+    let x227 = u3 * x150;
+    let x228 = u3 * pr10;
+    let x229 = u5d * x44 + x115;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_q[64usize] = 0.0;
+    k_q[65usize] = 0.0;
+    k_q[66usize] = 0.0;
+    k_q[67usize] = 0.0;
+    k_q[68usize] = 0.0;
+    k_q[69usize] = 0.0;
+    k_q[70usize] = 0.0;
+    k_q[71usize] = 0.0;
+    k_q[72usize] = 0.0;
+    k_q[73usize] = 0.0;
+    k_q[74usize] = 0.0;
+    k_q[75usize] = 0.0;
+    k_q[76usize] = 0.0;
+    k_q[77usize] = 0.0;
+    k_q[78usize] = 0.0;
+    k_q[79usize] = 0.0;
+    k_q[80usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 0.0;
+    k_u[10usize] = 1.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 0.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 0.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 1.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 0.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 0.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 1.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 0.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 1.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 0.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 0.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 1.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 0.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 1.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 0.0;
+    k_u[64usize] = 0.0;
+    k_u[65usize] = 0.0;
+    k_u[66usize] = 0.0;
+    k_u[67usize] = 0.0;
+    k_u[68usize] = 0.0;
+    k_u[69usize] = 0.0;
+    k_u[70usize] = 1.0;
+    k_u[71usize] = 0.0;
+    k_u[72usize] = 0.0;
+    k_u[73usize] = 0.0;
+    k_u[74usize] = 0.0;
+    k_u[75usize] = 0.0;
+    k_u[76usize] = 0.0;
+    k_u[77usize] = 0.0;
+    k_u[78usize] = 0.0;
+    k_u[79usize] = 0.0;
+    k_u[80usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr61 = u7d * x89;
+    let pr17 = x10 * pr2;
+    r_q[2usize] = lam_3 + lam_5 - u3d * x47 - u4d * x99 - pr61 - 2.0 * (u5 * pr17)
+        + x102 * pr0 - x104 * pr8;
+    r_q[3usize] = -(x109 + u3d * x99 + 2.0 * x110 + x111);
+    r_q[4usize] = -(x48 - me * x114 + mf * x116 + mg * x116 + mc * x112);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x89 + x0 * pr61);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = 0.0;
+    r_q[9usize] = 0.0;
+    r_q[10usize] = 0.0;
+    r_q[11usize] = -(lam_2 + lam_4 - u5d * x53 + mc * x117 + me * x118 + mf * x119
+        + mg * x119);
+    let pr47 = u3.powi(2i32) * x122;
+    r_q[12usize] = x48 - u3.powi(2i32) * pr24 + mf * x121 + mg * x121
+        - me * (x113 + pr47) + mc * (x85 - u3.powi(2i32) * x11);
+    r_q[13usize] = -(x109 + 2.0 * x110 + x111 - u3d * x123 - u4d * x47);
+    r_q[14usize] = 0.0;
+    let pr18 = x16 * pr0;
+    r_q[15usize] = -(u3 * (u3 * pr1 + pr18));
+    r_q[16usize] = 0.0;
+    r_q[17usize] = 0.0;
+    r_q[18usize] = 0.0;
+    r_q[19usize] = 0.0;
+    let pr59 = u1d * x47;
+    r_q[20usize] = -pr59;
+    let pr31 = u8d * x26;
+    let pr60 = u1d * x99;
+    r_q[21usize] = id22 * u6d + pr31 + x27
+        + x0 * (x130 + x134 + x136 - x143 - x147 + u3 * x151)
+        + x1 * (x126 - x129 + x145 - x148 - x149 - u3 * x152)
+        + mc * (x11 * x117 - x11 * pr44 + x10 * pr50)
+        + me * (x95 * x118 - x39 * pr14 - x39 * pr47) + mf * x124 + mg * x124
+        + u5d * x142 - pr60 - lam_4 * x150;
+    let pr20 = u3 * x106;
+    r_q[22usize] = x0 * x177 + x1 * x178
+        + (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 + u2d * x123
+        - u7d * x167 - me * (x39 * pr20 + x37 * pr41) - mf * x168 - mg * x168
+        - lam_5 * x42
+        + u3d
+            * (2.0 * x61 - x172 + 2.0 * (x37 * pr7) + x42 * (2.0 * x45 + 2.0 * x46)
+                + x174) + u4d * x176;
+    r_q[23usize] = 0.0;
+    let pr64 = lam_4 * x63;
+    let pr45 = u3.powi(2i32) * x16;
+    let pr29 = u1d * x89;
+    r_q[24usize] = pr64 + x1 * x184 + pr1 * pr49 + me * (x16 * x118 - x39 * pr45) - pr29
+        + x1 * pr31 + u5d * x180 - x0 * x185;
+    r_q[25usize] = 0.0;
+    r_q[26usize] = 0.0;
+    r_q[27usize] = 0.0;
+    r_q[28usize] = 0.0;
+    r_q[29usize] = -pr60;
+    let pr40 = u3 * x96;
+    r_q[30usize] = -(u3
+        * (x186 * pr40 + u3 * rr.powi(2i32) * md + x95 * x122 * pr0
+            + x11.powi(2i32) * pr2) + g * x99 + x0 * (x126 - x129 + x145 - x148 - x149)
+        - lam_1 * x150 - x1 * (x130 + x134 + x136 - x143 - x147));
+    r_q[31usize] = x66 - x67 - x0 * x178
+        + u4d
+            * (2.0 * (x11 * pr25) + x172 - x174 + 2.0 * (x95 * pr7) + 2.0 * (x96 * pr27)
+                + 2.0 * (x96 * pr28)) - u7d * x189 - me * (x95 * pr20 + x190) - mf * x192
+        - mg * x192 + u3d * x176 + (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2
+        + x1 * x177;
+    r_q[32usize] = 0.0;
+    r_q[33usize] = -(x65 + x0 * x184 + x194 + x1 * x185 + (x115 + x120) * pr1
+        + me * (x95 * pr45 - x16 * pr14) - u5d * x193 + x0 * pr31);
+    r_q[34usize] = 0.0;
+    r_q[35usize] = 0.0;
+    r_q[36usize] = 0.0;
+    r_q[37usize] = 0.0;
+    r_q[38usize] = u2d * x53;
+    r_q[39usize] = x66 - x67 + x83 * (x191 - x42 * pr12) + u3d * x142
+        - me * (x190 + x37 * pr20);
+    r_q[40usize] = -(pr59 - lam_4 * x44
+        + u3 * (x0 * (x125 + x132 + x159 + x164) + x1 * (x127 + x131 + x155 + x161))
+        - mc
+            * (x7 * x117 - u5.powi(2i32) * x7.powi(2i32) - x10 * x112
+                + u5.powi(2i32) * x10.powi(2i32))
+        - me * (x37 * x114 + x39 * x118 - x37 * pr14 - x105 * pr48) - mf * x195
+        - mg * x195 - lam_1 * x42 - g * x53);
+    r_q[41usize] = 0.0;
+    r_q[42usize] = -(x198 * pr11 - u4d * x193 - u7d * x196 - x199 - x200 - u3d * x180);
+    r_q[43usize] = 0.0;
+    r_q[44usize] = 0.0;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = 0.0;
+    r_q[47usize] = 0.0;
+    r_q[48usize] = id22 * u3d;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = 0.0;
+    r_q[51usize] = 0.0;
+    r_q[52usize] = 0.0;
+    r_q[53usize] = 0.0;
+    r_q[54usize] = 0.0;
+    r_q[55usize] = 0.0;
+    r_q[56usize] = -pr29;
+    r_q[57usize] = -(x65 + x194 + u3 * (x131 + x201 + pr1 * pr40 + x122 * pr18));
+    r_q[58usize] = x68 + u3 * (ie31 * pr4 - x0 * (x75 + x76 + u5 * x165)) + u5 * pr39
+        - x106 * pr18 - u3d * x167 - u4d * x189 - pr1 * pr12;
+    r_q[59usize] = 0.0;
+    r_q[60usize] = -(x1 * (x194 + u3 * (x131 + x201))
+        + (u3.powi(2i32) * d3 - x0 * x119 + x103 * pr4) * pr1
+        - me * (x118 * pr54 - u3.powi(2i32) * x16.powi(2i32) + x16 * x100 * pr4)
+        - u5d * x196 - x0 * pr64 + x0 * pr29 + x1 * pr63
+        - u5 * (x75 + x76 - u5 * x181 - x182 - x183));
+    r_q[61usize] = 0.0;
+    r_q[62usize] = 0.0;
+    r_q[63usize] = 0.0;
+    r_q[64usize] = 0.0;
+    r_q[65usize] = 0.0;
+    r_q[66usize] = u3d * x26;
+    r_q[67usize] = 0.0;
+    r_q[68usize] = 0.0;
+    let pr53 = x0 * u4d;
+    let pr55 = x1 * u3d;
+    r_q[69usize] = -(x68 - x199 - x200 + x26 * pr53 - x26 * pr55);
+    r_q[70usize] = 0.0;
+    r_q[71usize] = 0.0;
+    r_q[72usize] = 0.0;
+    r_q[73usize] = 0.0;
+    r_q[74usize] = 0.0;
+    r_q[75usize] = ig22 * u3d;
+    r_q[76usize] = 0.0;
+    r_q[77usize] = 0.0;
+    r_q[78usize] = -(ig22 * (pr53 - u3 * x197 - pr55));
+    r_q[79usize] = 0.0;
+    r_q[80usize] = 0.0;
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x7 * pr2) + x203 * pr8 + x202 * pr0);
+    r_u[3usize] = -(2.0 * (u3 * pr24) + x204 * pr0 + x92 * pr2 + x205 * pr8);
+    r_u[4usize] = -(x208 + me * x206 + x209 + x210);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(u3 * d3 * (2.0 * mf + 2.0 * mg) + x94 * pr0);
+    r_u[7usize] = 0.0;
+    r_u[8usize] = 0.0;
+    r_u[9usize] = 0.0;
+    r_u[10usize] = 0.0;
+    let pr33 = x90 * pr5;
+    r_u[11usize] = pr33 - me * x211 - x83 * x212;
+    r_u[12usize] = x208 + x209 + x210 + me * x213;
+    let pr35 = x214 * pr0;
+    r_u[13usize] = 2.0 * pr17 + x215 * pr8 + pr35;
+    r_u[14usize] = 0.0;
+    r_u[15usize] = 0.0;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = 0.0;
+    r_u[19usize] = 0.0;
+    r_u[20usize] = x1 * x218 + x7 * pr33 - x211 * pr7 - x187 * x212 - x0 * x217;
+    r_u[21usize] = x75 + x76 + x77 + x7 * pr34 + x213 * pr7 + x207 * pr27 + x207 * pr28
+        - x1 * x221 - x0 * x220;
+    let pr21 = u3 * x215;
+    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x222 + x39 * pr35 + x187 * pr21 + x1 * x223;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = x1 * x224;
+    r_u[25usize] = 0.0;
+    r_u[26usize] = 0.0;
+    r_u[27usize] = 0.0;
+    r_u[28usize] = 0.0;
+    r_u[29usize] = -(x75 + x76 + x77 + x0 * x218 + x1 * x217 + x186 * x212 - x11 * pr33
+        + x211 * pr26);
+    r_u[30usize] = x11 * pr34 + x0 * x221 + x213 * pr26 + x207 * pr52 + x207 * pr57
+        - x1 * x220;
+    r_u[31usize] = x186 * pr21 + x95 * pr35 - x1 * x222 - x0 * x223
+        - u3 * (id22 + if22 + ig22 - 2.0 * (x11 * pr51));
+    let pr36 = u3 * id22;
+    r_u[32usize] = -pr36;
+    r_u[33usize] = -(x0 * x224);
+    let pr37 = u3 * x26;
+    r_u[34usize] = -pr37;
+    r_u[35usize] = -pr19;
+    r_u[36usize] = 0.0;
+    r_u[37usize] = 0.0;
+    let pr32 = x37 * pr0;
+    let pr42 = u3 * x179;
+    r_u[38usize] = x0 * x151 - x202 * pr32 - x203 * pr42 - x1 * x152
+        - u3 * (2.0 * x61 - x0 * (x22 - x28 + x30 - x56) + x1 * (x21 + x24 - x29 - x31));
+    r_u[39usize] = u3
+        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x32)
+            + x1 * (x22 + x23 + x25 + x30)) + x0 * x152 + x1 * x151 - x204 * pr32
+        - x92 * pr17 - x205 * pr42;
+    r_u[40usize] = -(me * (x37 * x206 + x39 * (2.0 * x69 - x93 * pr6)) + mf * x225
+        + mg * x225 - mc * (x90 * pr13 - u5 * x10 * x91));
+    r_u[41usize] = 0.0;
+    r_u[42usize] = u3 * (2.0 * x30 - d3 * (2.0 * x51 + 2.0 * x52) - x226) - x94 * pr32;
+    r_u[43usize] = 0.0;
+    r_u[44usize] = 0.0;
+    r_u[45usize] = 0.0;
+    r_u[46usize] = 0.0;
+    r_u[47usize] = 0.0;
+    r_u[48usize] = pr36;
+    r_u[49usize] = 0.0;
+    r_u[50usize] = 0.0;
+    r_u[51usize] = 0.0;
+    r_u[52usize] = 0.0;
+    r_u[53usize] = 0.0;
+    r_u[54usize] = 0.0;
+    r_u[55usize] = 0.0;
+    r_u[56usize] = -(x216 + x212 * pr1 + x1 * x198 + x211 * pr16);
+    r_u[57usize] = x0 * x198 - x219 + x213 * pr16 + d3 * (x209 + x210);
+    r_u[58usize] = -(u3 * (2.0 * x30 - x226) - x214 * pr18 - pr1 * pr21);
+    r_u[59usize] = 0.0;
+    r_u[60usize] = 0.0;
+    let pr62 = x26 * pr3;
+    r_u[61usize] = -pr62;
+    let pr58 = ig22 * pr3;
+    r_u[62usize] = -pr58;
+    r_u[63usize] = 0.0;
+    r_u[64usize] = 0.0;
+    r_u[65usize] = 0.0;
+    r_u[66usize] = pr37;
+    r_u[67usize] = 0.0;
+    r_u[68usize] = 0.0;
+    r_u[69usize] = pr62;
+    r_u[70usize] = 0.0;
+    r_u[71usize] = 0.0;
+    r_u[72usize] = 0.0;
+    r_u[73usize] = 0.0;
+    r_u[74usize] = 0.0;
+    r_u[75usize] = pr19;
+    r_u[76usize] = 0.0;
+    r_u[77usize] = 0.0;
+    r_u[78usize] = pr58;
+    r_u[79usize] = 0.0;
+    r_u[80usize] = 0.0;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = 0.0;
+    r_r[8usize] = 0.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = 0.0;
+    r_r[12usize] = -1.0;
+    r_r[13usize] = 0.0;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = 0.0;
+    r_r[16usize] = 0.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = 0.0;
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = -1.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = 0.0;
+    r_r[25usize] = 0.0;
+    r_r[26usize] = -1.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = 0.0;
+    r_r[32usize] = 0.0;
+    r_r[33usize] = 0.0;
+    r_r[34usize] = 0.0;
+    r_r[35usize] = -1.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr23;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = 0.0;
+    g_q[11usize] = u2;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = 0.0;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = 0.0;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = x78;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = 0.0;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = 0.0;
+    g_q[27usize] = 0.0;
+    g_q[28usize] = 0.0;
+    g_q[29usize] = u2;
+    g_q[30usize] = x227;
+    g_q[31usize] = -pr10;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = x80;
+    g_q[34usize] = 0.0;
+    g_q[35usize] = 0.0;
+    g_q[36usize] = 0.0;
+    g_q[37usize] = 0.0;
+    g_q[38usize] = x78;
+    g_q[39usize] = x79;
+    g_q[40usize] = x71;
+    g_q[41usize] = 0.0;
+    g_q[42usize] = u8 * pr15;
+    g_q[43usize] = 0.0;
+    g_q[44usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr30 = u7d * x63;
+    c_q[3usize] = pr30 - u4d * x150;
+    c_q[4usize] = u5.powi(2i32) * x44 - u5d * x42;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x63 + x1 * pr30;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = 0.0;
+    c_q[11usize] = x81;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = 0.0;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = 0.0;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = x82;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = 0.0;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = 0.0;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = 0.0;
+    c_q[27usize] = 0.0;
+    c_q[28usize] = 0.0;
+    c_q[29usize] = x81;
+    c_q[30usize] = -(x228 - u3d * x150);
+    c_q[31usize] = -x229;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = -(u3d * x63 - u3 * rf * pr6 + x0 * pr30);
+    c_q[34usize] = 0.0;
+    c_q[35usize] = 0.0;
+    c_q[36usize] = 0.0;
+    c_q[37usize] = 0.0;
+    c_q[38usize] = x82;
+    c_q[39usize] = x229;
+    c_q[40usize] = -(u7d * pr15 + x228 - u4d * x44 - u3d * x42);
+    c_q[41usize] = 0.0;
+    c_q[42usize] = rf * (x0 * u8d - u8 * pr4);
+    c_q[43usize] = 0.0;
+    c_q[44usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = 0.0;
+    c_u[10usize] = u3;
+    c_u[11usize] = u2;
+    c_u[12usize] = 0.0;
+    c_u[13usize] = 0.0;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = 0.0;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = x74;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = x78;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = 0.0;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = 0.0;
+    c_u[25usize] = 0.0;
+    c_u[26usize] = 0.0;
+    c_u[27usize] = 0.0;
+    c_u[28usize] = u3;
+    c_u[29usize] = u2;
+    c_u[30usize] = x227;
+    c_u[31usize] = -x207;
+    c_u[32usize] = 0.0;
+    c_u[33usize] = x80;
+    c_u[34usize] = 0.0;
+    c_u[35usize] = 0.0;
+    c_u[36usize] = x74;
+    c_u[37usize] = 0.0;
+    c_u[38usize] = -(u1 - x101);
+    c_u[39usize] = x207;
+    c_u[40usize] = x71;
+    c_u[41usize] = 0.0;
+    c_u[42usize] = -((u5 - u8) * pr15);
+    c_u[43usize] = 0.0;
+    c_u[44usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 541 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -6047,5 +6961,40 @@ impl Model for Gyro {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

@@ -516,6 +516,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 7866usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 1881usize),
         ("constrained_accelerations", 618usize),
     ],
     components: &["whipple", "gyro", "lean"],
@@ -3829,1399 +3830,1398 @@ pub fn dynamics_jacobian(
     let x360 = x2 * pr188;
     let pr189 = id22 * x326;
     let x361 = pr189;
-    let x362 = rr + x25;
-    let x363 = rr + x25 - x78;
-    let x364 = x3 * x363;
-    let x365 = x23 + x67 + x364;
+    let x362 = mc * x44;
+    let x363 = u8 + u9;
+    let x364 = x56.powi(2i32) + x59.powi(2i32);
+    let pr171 = u5 * x56;
+    let x365 = pr171;
+    let x366 = rr + x25;
+    let x367 = rr + x25 - x78;
+    let x368 = x3 * x367;
+    let x369 = x23 + x67 + x368;
     let pr13 = x6 * x77;
-    let x366 = d1 + pr13;
-    let x367 = x4 * x366;
-    let x368 = x79 + x367;
-    let x369 = x1 * x368;
-    let x370 = rr + x25 - x26;
-    let x371 = x3 * x370;
-    let x372 = x23 + x371;
-    let x373 = x241 + x0 * x372;
+    let x370 = d1 + pr13;
+    let x371 = x4 * x370;
+    let x372 = x79 + x371;
+    let x373 = x1 * x372;
+    let x374 = rr + x25 - x26;
+    let x375 = x3 * x374;
+    let x376 = x23 + x375;
+    let x377 = x241 + x0 * x376;
     let pr10 = x32 * x56;
-    let x374 = x3 * pr10;
-    let x375 = x61 + x374;
+    let x378 = x3 * pr10;
+    let x379 = x61 + x378;
     let pr95 = d4 * x56;
-    let x376 = pr95;
-    let x377 = rr - x99 - x376;
-    let x378 = x3 * x377;
-    let x379 = l6 * x375;
-    let x380 = x378 - x379;
-    let x381 = l6 * pr2;
-    let x382 = d4 * x59;
-    let x383 = x96 - x381 - x382;
+    let x380 = pr95;
+    let x381 = rr - x99 - x380;
+    let x382 = x3 * x381;
+    let x383 = l6 * x379;
+    let x384 = x382 - x383;
+    let x385 = l6 * pr2;
+    let x386 = d4 * x59;
+    let x387 = x96 - x385 - x386;
     let pr40 = rr * md;
-    let x384 = pr20 * pr40 + mc * (x52 + x49 * pr20) + me * (x0 * x365 + x369)
-        + mf * x373 + mg_gyro * x373 + mg_lean * (x0 * x380 + x1 * x383);
-    let x385 = x5 * x366;
-    let x386 = rr - x78 + x385;
+    let x388 = pr20 * pr40 + mc * (x52 + x49 * pr20) + me * (x0 * x369 + x373)
+        + mf * x377 + mg_gyro * x377 + mg_lean * (x0 * x384 + x1 * x387);
+    let x389 = x5 * x370;
+    let x390 = rr - x78 + x389;
     let pr128 = x3 * pr5;
-    let x387 = pr128;
-    let pr208 = x2 * x386;
-    let x388 = pr208;
-    let x389 = x387 - x388;
-    let x390 = rr - x26 + x87;
-    let pr209 = x2 * x390;
-    let x391 = pr209;
-    let x392 = x86 - x391;
-    let x393 = l6 * pr10;
-    let x394 = rr - x99 - x376 - x393;
-    let x395 = x2 * x394;
-    let x396 = x110 + x395;
+    let x391 = pr128;
+    let pr208 = x2 * x390;
+    let x392 = pr208;
+    let x393 = x391 - x392;
+    let x394 = rr - x26 + x87;
+    let pr209 = x2 * x394;
+    let x395 = pr209;
+    let x396 = x86 - x395;
+    let x397 = l6 * pr10;
+    let x398 = rr - x99 - x380 - x397;
+    let x399 = x2 * x398;
+    let x400 = x110 + x399;
     let pr45 = mc * x49;
-    let x397 = pr45 + pr40;
-    let x398 = mf + mg_gyro;
-    let pr148 = x392 * x398;
+    let x401 = pr45 + pr40;
+    let x402 = mf + mg_gyro;
+    let pr148 = x396 * x402;
     let pr114 = me * x1;
-    let pr97 = mg_lean * x396;
+    let pr97 = mg_lean * x400;
     let pr61 = x1 * x2;
-    let x399 = x1 * pr148 + x389 * pr114 - x1 * pr97 - x397 * pr61;
-    let x400 = x78 - x385;
-    let x401 = d4 + pr62;
-    let x402 = x30 * x401;
-    let x403 = x102 + x402;
-    let x404 = x31 * x401;
-    let x405 = x100 - x404;
-    let x406 = x4 * x403;
-    let x407 = x5 * x405;
-    let x408 = x406 - x407;
-    let x409 = x5 * x403;
-    let x410 = x4 * x405;
-    let x411 = x409 + x410;
-    let x412 = me * (x0 * x400 - x368 * pr21);
-    let x413 = x62 + mf * x92 + mg_gyro * x92 + x412
-        + mg_lean * (x0 * x408 - x411 * pr21);
+    let x403 = x1 * pr148 + x393 * pr114 - x1 * pr97 - x401 * pr61;
+    let x404 = x78 - x389;
+    let x405 = d4 + pr62;
+    let x406 = x30 * x405;
+    let x407 = x102 + x406;
+    let x408 = x31 * x405;
+    let x409 = x100 - x408;
+    let x410 = x4 * x407;
+    let x411 = x5 * x409;
+    let x412 = x410 - x411;
+    let x413 = x5 * x407;
+    let x414 = x4 * x409;
+    let x415 = x413 + x414;
+    let x416 = me * (x0 * x404 - x372 * pr21);
+    let x417 = x62 + mf * x92 + mg_gyro * x92 + x416
+        + mg_lean * (x0 * x412 - x415 * pr21);
     let pr125 = x2 * pr13;
-    let x414 = pr5 * pr17 - pr125;
-    let pr8 = d3 * x398;
-    let x415 = (x0 * pr1 + x1 * x14) * pr8;
-    let x416 = me * (x80 - x1 * x414) + x415;
+    let x418 = pr5 * pr17 - pr125;
+    let pr8 = d3 * x402;
+    let x419 = (x0 * pr1 + x1 * x14) * pr8;
+    let x420 = me * (x80 - x1 * x418) + x419;
     let pr3 = x33 * x56;
-    let x417 = x3 * pr3;
-    let x418 = x60 - x417;
-    let x419 = x1 * x418 + x0 * pr0;
-    let x420 = x0 * x368;
-    let x421 = x236 - x1 * x372;
-    let x422 = pr21 * pr40 - mc * (x53 - x49 * pr21) - me * (x420 - x1 * x365)
-        - mf * x421 - mg_gyro * x421 - mg_lean * (x0 * x383 - x1 * x380);
+    let x421 = x3 * pr3;
+    let x422 = x60 - x421;
+    let x423 = x1 * x422 + x0 * pr0;
+    let x424 = x0 * x372;
+    let x425 = x236 - x1 * x376;
+    let x426 = pr21 * pr40 - mc * (x53 - x49 * pr21) - me * (x424 - x1 * x369)
+        - mf * x425 - mg_gyro * x425 - mg_lean * (x0 * x387 - x1 * x384);
     let pr60 = x0 * x2;
     let pr113 = me * x0;
-    let x423 = x397 * pr60 + x0 * pr97 - x389 * pr113 - x0 * pr148;
-    let x424 = me * (x1 * x400 + x368 * pr20);
-    let x425 = x63 + x94 + x95 + x424 + mg_lean * (x1 * x408 + x411 * pr20);
-    let x426 = (x0 * x14 - x1 * pr1) * pr8;
-    let x427 = x426 - me * (x81 + x0 * x414);
-    let x428 = x1 * pr0 - x0 * x418;
-    let x429 = x2 * x292;
-    let x430 = x2 * x290;
-    let x431 = x3 * x33 - x2 * pr10;
-    let x432 = ig11_lean * pr23 - ig31 * x431;
-    let x433 = x3 * x32 + x2 * pr3;
+    let x427 = x401 * pr60 + x0 * pr97 - x393 * pr113 - x0 * pr148;
+    let x428 = me * (x1 * x404 + x372 * pr20);
+    let x429 = x63 + x94 + x95 + x428 + mg_lean * (x1 * x412 + x415 * pr20);
+    let x430 = (x0 * x14 - x1 * pr1) * pr8;
+    let x431 = x430 - me * (x81 + x0 * x418);
+    let x432 = x1 * pr0 - x0 * x422;
+    let x433 = x2 * x292;
+    let x434 = x2 * x290;
+    let x435 = x3 * x33 - x2 * pr10;
+    let x436 = ig11_lean * pr23 - ig31 * x435;
+    let x437 = x3 * x32 + x2 * pr3;
     let pr145 = ig31 * pr23;
-    let x434 = pr145 - ig33 * x431;
-    let x435 = if11 + ig11_gyro;
-    let x436 = x59 * x432;
-    let x437 = ie33 + if11 + ig11_gyro;
-    let x438 = ig11_lean * x56 - ig31 * pr2;
-    let x439 = ig33 * pr2;
-    let x440 = x234 - x439;
-    let x441 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
+    let x438 = pr145 - ig33 * x435;
+    let x439 = if11 + ig11_gyro;
+    let x440 = x59 * x436;
+    let x441 = ie33 + if11 + ig11_gyro;
+    let x442 = ig11_lean * x56 - ig31 * pr2;
+    let x443 = ig33 * pr2;
+    let x444 = x234 - x443;
+    let x445 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
     let pr183 = mf * x91;
-    let x442 = pr183;
+    let x446 = pr183;
     let pr234 = mg_gyro * x91;
-    let x443 = pr234;
-    let x444 = x5 * x91;
-    let x445 = x3 * x47;
+    let x447 = pr234;
+    let x448 = x5 * x91;
+    let x449 = x3 * x47;
     let pr170 = u5 * x47;
-    let x446 = u3 * (x18 - x445) - 2.0 * pr170;
-    let x447 = u4.powi(2i32) * x49;
-    let x448 = x446 * pr4;
-    let x449 = u5.powi(2i32) * x47;
-    let x450 = x447 + x448 - x449;
+    let x450 = u3 * (x18 - x449) - 2.0 * pr170;
+    let x451 = u4.powi(2i32) * x49;
+    let x452 = x450 * pr4;
+    let x453 = u5.powi(2i32) * x47;
+    let x454 = x451 + x452 - x453;
     let pr64 = u4 * rr;
-    let x451 = pr64 + u4 * x49;
-    let x452 = u5.powi(2i32) * x44;
+    let x455 = pr64 + u4 * x49;
+    let x456 = u5.powi(2i32) * x44;
     let pr44 = u5 * x3;
     let pr12 = u4 * x2;
-    let x453 = u3 * (x48 + 2.0 * (x44 * pr44) - x47 * pr12 + x2 * x451) + x452;
-    let x454 = u5 * pr106;
-    let x455 = x446 * pr7;
-    let x456 = 2.0 * x454 - x455;
-    let x457 = x3 * x450 - x2 * x456;
-    let x458 = u4.powi(2i32);
-    let x459 = u3.powi(2i32) + x458;
-    let x460 = rr - x26 - x71 + x72 + x87;
-    let x461 = u4 * x460;
-    let x462 = pr58;
-    let x463 = u5 * (x71 - x72);
-    let x464 = x76 * pr28;
-    let x465 = x366 * pr15;
-    let x466 = pr110 + x462;
-    let x467 = x466 * pr1;
-    let x468 = u5 * x88;
-    let x469 = x74 - x463 + u3 * (x23 + x67 - x68 + x371) - x464 + x465 + x467 - x468;
-    let x470 = x299 - 2.0 * x304;
+    let x457 = u3 * (x48 + 2.0 * (x44 * pr44) - x47 * pr12 + x2 * x455) + x456;
+    let x458 = u5 * pr106;
+    let x459 = x450 * pr7;
+    let x460 = 2.0 * x458 - x459;
+    let x461 = x3 * x454 - x2 * x460;
+    let x462 = u4.powi(2i32);
+    let x463 = u3.powi(2i32) + x462;
+    let x464 = rr - x26 - x71 + x72 + x87;
+    let x465 = u4 * x464;
+    let x466 = pr58;
+    let x467 = u5 * (x71 - x72);
+    let x468 = x76 * pr28;
+    let x469 = x370 * pr15;
+    let x470 = pr110 + x466;
+    let x471 = x470 * pr1;
+    let x472 = u5 * x88;
+    let x473 = x74 - x467 + u3 * (x23 + x67 - x68 + x375) - x468 + x469 + x471 - x472;
+    let x474 = x299 - 2.0 * x304;
     let pr174 = u7 * pr13;
-    let x471 = pr174;
-    let x472 = u4 * (x461 + 2.0 * x471);
-    let x473 = u7.powi(2i32) * pr13;
-    let x474 = u5.powi(2i32) * x366 + x473;
-    let x475 = x5 * x474;
-    let x476 = x469 * pr4;
-    let x477 = x470 * pr28;
-    let x478 = x472 + x475 + x476 - x477;
+    let x475 = pr174;
+    let x476 = u4 * (x465 + 2.0 * x475);
+    let x477 = u7.powi(2i32) * pr13;
+    let x478 = u5.powi(2i32) * x370 + x477;
+    let x479 = x5 * x478;
+    let x480 = x473 * pr4;
+    let x481 = x474 * pr28;
+    let x482 = x476 + x479 + x480 - x481;
     let pr111 = u7 * x5;
-    let x479 = pr111;
-    let x480 = u4 + x479;
+    let x483 = pr111;
+    let x484 = u4 + x483;
     let pr109 = u5 * pr6;
-    let x481 = pr109 - x7 * x480;
-    let x482 = x3 * x481;
-    let x483 = u7 + x116;
-    let x484 = x483 * pr68;
-    let x485 = x482 + x484;
-    let x486 = l3 * x485;
-    let x487 = x21 + x64 + x65 + x90;
-    let x488 = u4 * pr5;
-    let x489 = x76 * pr15;
-    let x490 = x366 * pr28;
-    let x491 = x489 + x490;
-    let x492 = x2 * x370;
-    let x493 = x370 * pr12;
-    let x494 = x22 * pr44;
-    let x495 = d3 * x485;
-    let x496 = x14 * pr58;
-    let x497 = x4 * x474;
-    let x498 = x470 * pr15;
-    let x499 = u3
-        * (x486 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x487 + x460 * pr12 - pr5 * pr14
-            + x3 * x491 + x493 + x494 + x495 + x496) + x497 + x498;
-    let x500 = u5 * x66;
-    let x501 = u5 * x91;
-    let x502 = x466 * pr48;
-    let x503 = x469 * pr7;
-    let x504 = u7.powi(2i32) * pr5;
-    let x505 = u4 * (x75 + x488 - x489 - x490 - x500 - x501 + x502);
-    let x506 = x503 + x504 + x505;
-    let x507 = x3 * x478 + x2 * x506;
-    let pr105 = u3 * x372;
-    let x508 = x36 - 2.0 * x37 - x300 + x468 - pr105;
-    let x509 = x73 - 2.0 * x84;
-    let x510 = u4 * (2.0 * x83 + u4 * x390);
+    let x485 = pr109 - x7 * x484;
+    let x486 = x3 * x485;
+    let x487 = u7 + x116;
+    let x488 = x487 * pr68;
+    let x489 = x486 + x488;
+    let x490 = l3 * x489;
+    let x491 = x21 + x64 + x65 + x90;
+    let x492 = u4 * pr5;
+    let x493 = x76 * pr15;
+    let x494 = x370 * pr28;
+    let x495 = x493 + x494;
+    let x496 = x2 * x374;
+    let x497 = x374 * pr12;
+    let x498 = x22 * pr44;
+    let x499 = d3 * x489;
+    let x500 = x14 * pr58;
+    let x501 = x4 * x478;
+    let x502 = x474 * pr15;
+    let x503 = u3
+        * (x490 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x491 + x464 * pr12 - pr5 * pr14
+            + x3 * x495 + x497 + x498 + x499 + x500) + x501 + x502;
+    let x504 = u5 * x66;
+    let x505 = u5 * x91;
+    let x506 = x470 * pr48;
+    let x507 = x473 * pr7;
+    let x508 = u7.powi(2i32) * pr5;
+    let x509 = u4 * (x75 + x492 - x493 - x494 - x504 - x505 + x506);
+    let x510 = x507 + x508 + x509;
+    let x511 = x3 * x482 + x2 * x510;
+    let pr105 = u3 * x376;
+    let x512 = x36 - 2.0 * x37 - x300 + x472 - pr105;
+    let x513 = x73 - 2.0 * x84;
+    let x514 = u4 * (2.0 * x83 + u4 * x394);
     let pr175 = u7.powi(2i32) * x6;
-    let x511 = d3 * pr175 + u5.powi(2i32) * x85;
-    let x512 = x5 * x511;
-    let x513 = x508 * pr4;
-    let x514 = x509 * pr28;
-    let x515 = x510 + x512 - x513 - x514;
-    let x516 = x390 * pr12;
-    let x517 = x82 + x302;
-    let x518 = u7 * x14;
-    let x519 = d3 * (x482 + x484 + x518);
-    let x520 = x4 * x511;
-    let x521 = x509 * pr15;
-    let x522 = u3 * (pr11 * pr14 - x493 - x494 - u3 * x91 - x516 - x3 * x517 - x519);
-    let x523 = x520 + x521 - x522;
-    let x524 = u4 + 2.0 * x479;
-    let x525 = u4 * (x82 + x302 + x501 - x524 * pr11);
-    let x526 = x508 * pr7;
-    let x527 = x89 - x525 - x526;
-    let x528 = x3 * x515 + x2 * x527;
-    let x529 = x1 * x528 - x0 * x523;
+    let x515 = d3 * pr175 + u5.powi(2i32) * x85;
+    let x516 = x5 * x515;
+    let x517 = x512 * pr4;
+    let x518 = x513 * pr28;
+    let x519 = x514 + x516 - x517 - x518;
+    let x520 = x394 * pr12;
+    let x521 = x82 + x302;
+    let x522 = u7 * x14;
+    let x523 = d3 * (x486 + x488 + x522);
+    let x524 = x4 * x515;
+    let x525 = x513 * pr15;
+    let x526 = u3 * (pr11 * pr14 - x497 - x498 - u3 * x91 - x520 - x3 * x521 - x523);
+    let x527 = x524 + x525 - x526;
+    let x528 = u4 + 2.0 * x483;
+    let x529 = u4 * (x82 + x302 + x505 - x528 * pr11);
+    let x530 = x512 * pr7;
+    let x531 = x89 - x529 - x530;
+    let x532 = x3 * x519 + x2 * x531;
+    let x533 = x1 * x532 - x0 * x527;
     let pr108 = u5 * x59;
-    let x530 = d4 * pr108;
-    let pr171 = u5 * x56;
-    let x531 = pr171;
-    let x532 = u5 * pr2;
-    let x533 = u10 * pr3;
-    let x534 = x532 - x533;
-    let x535 = l5 * pr171;
-    let x536 = l6 * x534;
-    let x537 = x109 * pr28;
-    let x538 = x108 * pr15;
-    let x539 = x537 - x538;
-    let x540 = u5 * pr95;
-    let x541 = u5 * pr10;
-    let x542 = u10 * pr0;
-    let x543 = x541 + x542;
-    let x544 = l6 * x543;
-    let x545 = l5 * pr108;
-    let x546 = x3 * pr95;
-    let x547 = x108 * pr28;
-    let x548 = x109 * pr15;
+    let x534 = d4 * pr108;
+    let x535 = u5 * pr2;
+    let x536 = u10 * pr3;
+    let x537 = x535 - x536;
+    let x538 = l5 * pr171;
+    let x539 = l6 * x537;
+    let x540 = x109 * pr28;
+    let x541 = x108 * pr15;
+    let x542 = x540 - x541;
+    let x543 = u5 * pr95;
+    let x544 = u5 * pr10;
+    let x545 = u10 * pr0;
+    let x546 = x544 + x545;
+    let x547 = l6 * x546;
+    let x548 = l5 * pr108;
+    let x549 = x3 * pr95;
+    let x550 = x108 * pr28;
+    let x551 = x109 * pr15;
     let pr32 = l6 * pr0;
-    let x549 = u10 * pr32;
-    let x550 = x540 + x544 + x545 - u3 * (x18 - x97 - x379 - x546) + x547 + x548 + x549;
-    let x551 = u4 * x33;
-    let x552 = u4 * (x530 - x535 + x536 + x537 - x538 - l6 * (x533 + x551));
-    let x553 = x550 * pr7;
-    let x554 = x111 - x552 + x553;
-    let x555 = x56 * pr12 + u5 * pr34;
-    let x556 = x3 * x534;
-    let x557 = u4 * x431;
-    let x558 = x59 * pr12 - x56 * pr44;
-    let x559 = u4 * x394;
-    let x560 = 2.0 * x106 - u5 * x109;
-    let x561 = 2.0 * x105 + u5 * x108;
-    let pr138 = l6 * x418;
-    let x562 = u3
-        * (rr * pr12 + pr14 * pr18 - d4 * x555 - l5 * x558 - l6 * (x107 + x556 - x557)
-            + u3 * x383 + x394 * pr12 - x3 * x539 - u10 * pr138);
-    let x563 = x560 * pr28;
-    let x564 = x561 * pr15;
+    let x552 = u10 * pr32;
+    let x553 = x543 + x547 + x548 - u3 * (x18 - x97 - x383 - x549) + x550 + x551 + x552;
+    let x554 = u4 * x33;
+    let x555 = u4 * (x534 - x538 + x539 + x540 - x541 - l6 * (x536 + x554));
+    let x556 = x553 * pr7;
+    let x557 = x111 - x555 + x556;
+    let x558 = x56 * pr12 + u5 * pr34;
+    let x559 = x3 * x537;
+    let x560 = u4 * x435;
+    let x561 = x59 * pr12 - x56 * pr44;
+    let x562 = u4 * x398;
+    let x563 = 2.0 * x106 - u5 * x109;
+    let x564 = 2.0 * x105 + u5 * x108;
+    let pr138 = l6 * x422;
+    let x565 = u3
+        * (rr * pr12 + pr14 * pr18 - d4 * x558 - l5 * x561 - l6 * (x107 + x559 - x560)
+            + u3 * x387 + x398 * pr12 - x3 * x542 - u10 * pr138);
+    let x566 = x563 * pr28;
+    let x567 = x564 * pr15;
     let pr239 = u10.powi(2i32) * l6;
-    let x565 = pr2 * pr239;
-    let x566 = x562 + x563 + x564 - x565;
-    let x567 = u4 * (2.0 * x104 - x559);
-    let x568 = x550 * pr4;
-    let x569 = x560 * pr15;
-    let x570 = x561 * pr28;
-    let x571 = pr10 * pr239;
-    let x572 = x567 + x568 - x569 + x570 + x571;
-    let x573 = x3 * x572 + x2 * x554;
-    let x574 = x3 * x126;
-    let x575 = x123 - x574;
-    let x576 = u4 + x120 - x121;
+    let x568 = pr2 * pr239;
+    let x569 = x565 + x566 + x567 - x568;
+    let x570 = u4 * (2.0 * x104 - x562);
+    let x571 = x553 * pr4;
+    let x572 = x563 * pr15;
+    let x573 = x564 * pr28;
+    let x574 = pr10 * pr239;
+    let x575 = x570 + x571 - x572 + x573 + x574;
+    let x576 = x3 * x575 + x2 * x557;
+    let x577 = x3 * x126;
+    let x578 = x123 - x577;
+    let x579 = u4 + x120 - x121;
     let pr57 = u5 * x2;
-    let x577 = pr57;
-    let x578 = x123 - x574 + x577;
-    let x579 = x576 * pr17;
-    let x580 = 2.0 * u5 + x113;
-    let x581 = x127 - u3 * (x4 * x578 - x579) - x580 * pr27;
-    let x582 = x576 * pr9;
-    let x583 = x128 - u3 * (x582 + x5 * x578) + x580 * pr54;
-    let x584 = ic11 * x581;
-    let x585 = ic31 * x583;
-    let x586 = x576 * pr7;
-    let x587 = ic31 * x581;
-    let x588 = ic33 * x583;
-    let x589 = x145 - x574;
-    let x590 = x145 - x574 + x577;
-    let x591 = 2.0 * u5 + u6 + x113;
-    let x592 = x483 * pr51;
-    let x593 = x2 * x481;
-    let x594 = x592 - x593;
-    let x595 = x4 * x169;
-    let x596 = x155 + x595;
-    let x597 = x5 * x169;
-    let x598 = x166 - x597;
-    let x599 = u5 * (2.0 * u7 + x114);
+    let x580 = pr57;
+    let x581 = x123 - x577 + x580;
+    let x582 = x579 * pr17;
+    let x583 = 2.0 * u5 + x113;
+    let x584 = x127 - u3 * (x4 * x581 - x582) - x583 * pr27;
+    let x585 = x579 * pr9;
+    let x586 = x128 - u3 * (x585 + x5 * x581) + x583 * pr54;
+    let x587 = ic11 * x584;
+    let x588 = ic31 * x586;
+    let x589 = x579 * pr7;
+    let x590 = ic31 * x584;
+    let x591 = ic33 * x586;
+    let x592 = x145 - x577;
+    let x593 = x145 - x577 + x580;
+    let x594 = 2.0 * u5 + u6 + x113;
+    let x595 = x487 * pr51;
+    let x596 = x2 * x485;
+    let x597 = x595 - x596;
+    let x598 = x4 * x169;
+    let x599 = x155 + x598;
+    let x600 = x5 * x169;
+    let x601 = x166 - x600;
+    let x602 = u5 * (2.0 * u7 + x114);
     let pr19 = u3 * x4;
-    let x600 = x159 * pr19 + x165 * pr27 - x599;
-    let x601 = x10 * x596;
-    let x602 = u7 * x4;
-    let x603 = x166 - x597 + x602;
+    let x603 = x159 * pr19 + x165 * pr27 - x602;
+    let x604 = x10 * x599;
+    let x605 = u7 * x4;
+    let x606 = x166 - x600 + x605;
     let pr56 = u4 * x7;
-    let x604 = x170 - u3 * (x592 - x593 + x601) + x603 * pr56 + x6 * x600;
-    let x605 = u4 + x155 + x595;
-    let x606 = x156 + x157 - x158 + x577;
-    let x607 = u5 + x163 + x164;
-    let x608 = u5 * x169 + u3 * (x605 * pr9 + x5 * x606) - x607 * pr54;
-    let x609 = ie31 * x608;
-    let x610 = ie11 * x604;
-    let x611 = x179 - x180 - x609 - x610;
-    let x612 = u5 * pr1;
-    let x613 = x6 * x480 + x612;
-    let x614 = x2 * x613;
-    let x615 = x483 * pr211;
-    let x616 = x14 * x596;
+    let x607 = x170 - u3 * (x595 - x596 + x604) + x606 * pr56 + x6 * x603;
+    let x608 = u4 + x155 + x598;
+    let x609 = x156 + x157 - x158 + x580;
+    let x610 = u5 + x163 + x164;
+    let x611 = u5 * x169 + u3 * (x608 * pr9 + x5 * x609) - x610 * pr54;
+    let x612 = ie31 * x611;
+    let x613 = ie11 * x607;
+    let x614 = x179 - x180 - x612 - x613;
+    let x615 = u5 * pr1;
+    let x616 = x6 * x484 + x615;
+    let x617 = x2 * x616;
+    let x618 = x487 * pr211;
+    let x619 = x14 * x599;
     let pr55 = u4 * x6;
-    let x617 = x171 + x7 * x600 + u3 * (x614 - x615 + x616) - x603 * pr55;
-    let x618 = ie22 * x617;
-    let x619 = x181 - x182 + x618;
-    let x620 = ie33 * x608;
-    let x621 = ie31 * x604;
-    let x622 = x4 * x205;
-    let x623 = x155 + x622;
-    let x624 = x5 * x205;
-    let x625 = x166 - x624;
-    let x626 = x200 * pr19 + x203 * pr27 - x599;
-    let x627 = x10 * x623;
-    let x628 = x166 + x602 - x624;
-    let x629 = if11
-        * (u7 * x198 - u3 * (x592 - x593 + x627) + x628 * pr56 + x6 * x626
+    let x620 = x171 + x7 * x603 + u3 * (x617 - x618 + x619) - x606 * pr55;
+    let x621 = ie22 * x620;
+    let x622 = x181 - x182 + x621;
+    let x623 = ie33 * x611;
+    let x624 = ie31 * x607;
+    let x625 = x4 * x205;
+    let x626 = x155 + x625;
+    let x627 = x5 * x205;
+    let x628 = x166 - x627;
+    let x629 = x200 * pr19 + x203 * pr27 - x602;
+    let x630 = x10 * x626;
+    let x631 = x166 + x605 - x627;
+    let x632 = if11
+        * (u7 * x198 - u3 * (x595 - x596 + x630) + x631 * pr56 + x6 * x629
             - x154 * x198);
-    let x630 = x207 + x629;
-    let x631 = x14 * x623;
-    let x632 = x171 + x7 * x626 + u3 * (x614 - x615 + x631) - x628 * pr55;
-    let x633 = u4 + x155 + x622;
-    let x634 = x156 - x158 + x199 + x577;
-    let x635 = u5 + x163 + x202;
-    let x636 = if11
-        * (u5 * x205 + u3 * (x633 * pr9 + x5 * x634) - x635 * pr54 + x152 * x198);
-    let x637 = x4 * x218;
-    let x638 = x155 + x637;
-    let x639 = x5 * x218;
-    let x640 = x166 - x639;
-    let x641 = x213 * pr19 + x216 * pr27 - x599;
-    let x642 = x10 * x638;
-    let x643 = x166 + x602 - x639;
-    let x644 = ig11_gyro
-        * (u7 * x211 - u3 * (x592 - x593 + x642) + x643 * pr56 + x6 * x641
+    let x633 = x207 + x632;
+    let x634 = x14 * x626;
+    let x635 = x171 + x7 * x629 + u3 * (x617 - x618 + x634) - x631 * pr55;
+    let x636 = u4 + x155 + x625;
+    let x637 = x156 - x158 + x199 + x580;
+    let x638 = u5 + x163 + x202;
+    let x639 = if11
+        * (u5 * x205 + u3 * (x636 * pr9 + x5 * x637) - x638 * pr54 + x152 * x198);
+    let x640 = x4 * x218;
+    let x641 = x155 + x640;
+    let x642 = x5 * x218;
+    let x643 = x166 - x642;
+    let x644 = x213 * pr19 + x216 * pr27 - x602;
+    let x645 = x10 * x641;
+    let x646 = x166 + x605 - x642;
+    let x647 = ig11_gyro
+        * (u7 * x211 - u3 * (x595 - x596 + x645) + x646 * pr56 + x6 * x644
             - x154 * x211);
-    let x645 = x221 + x644;
-    let x646 = x7 * x641;
-    let x647 = x14 * x638;
-    let x648 = u3 * (x614 - x615 + x647);
-    let x649 = x643 * pr55;
-    let x650 = x171 + x646 + x648 - x649;
-    let x651 = u4 + x155 + x637;
-    let x652 = x156 - x158 + x212 + x577;
-    let x653 = u5 + x163 + x215;
-    let x654 = ig11_gyro
-        * (u5 * x218 + u3 * (x651 * pr9 + x5 * x652) - x653 * pr54 + x152 * x211);
-    let x655 = x2 * x534;
-    let x656 = u4 * x375;
-    let x657 = u3 * x433;
-    let x658 = x226 - x358 + x657;
-    let x659 = x227 + x359 + u3 * x431;
-    let x660 = x228 * pr34 - x418 * x658 - x375 * x659;
-    let x661 = x659 * pr2;
-    let x662 = x658 * pr0;
-    let x663 = x229 + x661 - x662;
-    let x664 = x658 * pr3;
-    let x665 = x659 * pr10;
-    let x666 = x230 + x664 - x665;
-    let x667 = x32 * x658 + x33 * x659;
-    let pr250 = x33 * x658;
-    let x668 = pr250;
-    let x669 = x32 * x659;
-    let x670 = x668 - x669;
-    let x671 = x31 * x228 + x30 * x670;
-    let x672 = x30 * x228 - x31 * x670;
-    let x673 = x660 * pr2;
-    let x674 = x375 * x663;
-    let x675 = x667 * pr10;
-    let x676 = x31 * x671;
-    let x677 = x30 * x672;
-    let x678 = u10 + x676 + x677;
-    let x679 = u4 * (x541 + x542 + x33 * x666 + x675) + u10 * x658 - x678 * pr65
-        - u3 * (x231 - x655 + x656 + x673 + x674);
-    let x680 = x59 * x663;
-    let x681 = x266 + x680;
-    let x682 = x56 * pr57;
-    let x683 = x56 * x660;
-    let x684 = x59 * x667;
-    let x685 = x30 * x671;
-    let x686 = x31 * x672;
-    let x687 = u3 * (x3 * x681 + x682 - x683) - u4 * (pr108 + x684) - u5 * (x685 - x686);
-    let x688 = x233 - ig33 * x659;
-    let pr142 = ig22_lean * x658;
-    let x689 = ig31 * x679 - ig11_lean * x687 + x658 * x688 + x659 * pr142;
-    let x690 = u5 * pr0;
-    let x691 = u10 * pr10;
-    let x692 = x690 + x691;
-    let x693 = x2 * x692;
-    let x694 = u5 * pr3;
-    let x695 = u10 * pr2;
-    let x696 = x418 * x663;
-    let x697 = x660 * pr0;
-    let x698 = x667 * pr3;
-    let x699 = u4 * (x694 - x695 + x698 - x32 * x666) + u10 * x659 - x678 * pr38
-        - u3 * (x33 * pr89 - u4 * x418 - x693 - x696 + x697);
-    let pr249 = ig31 * x659;
-    let x700 = pr249;
-    let x701 = x232 - x700;
-    let x702 = ig22_lean * x699;
-    let x703 = x228 * x688;
-    let x704 = x659 * x701;
-    let x705 = x702 - x703 - x704;
-    let x706 = ig33 * x679;
-    let x707 = ig31 * x687;
-    let x708 = x228 * pr142;
-    let x709 = x658 * x701;
-    let x710 = x706 - x707 + x708 - x709;
-    let x711 = x59 * x689;
-    let x712 = x2 * pr5;
-    let x713 = x3 * x386 + x712;
-    let x714 = x2 * pr11 + x3 * x390;
-    let x715 = x2 * pr18 - x3 * x394;
-    let x716 = if22 * x632;
-    let x717 = x15 * ir0;
-    let x718 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x717;
-    let x719 = x3 * ir0;
-    let x720 = pr133 * ir0;
+    let x648 = x221 + x647;
+    let x649 = x7 * x644;
+    let x650 = x14 * x641;
+    let x651 = u3 * (x617 - x618 + x650);
+    let x652 = x646 * pr55;
+    let x653 = x171 + x649 + x651 - x652;
+    let x654 = u4 + x155 + x640;
+    let x655 = x156 - x158 + x212 + x580;
+    let x656 = u5 + x163 + x215;
+    let x657 = ig11_gyro
+        * (u5 * x218 + u3 * (x654 * pr9 + x5 * x655) - x656 * pr54 + x152 * x211);
+    let x658 = x2 * x537;
+    let x659 = u4 * x379;
+    let x660 = u3 * x437;
+    let x661 = x226 - x358 + x660;
+    let x662 = x227 + x359 + u3 * x435;
+    let x663 = x228 * pr34 - x422 * x661 - x379 * x662;
+    let x664 = x662 * pr2;
+    let x665 = x661 * pr0;
+    let x666 = x229 + x664 - x665;
+    let x667 = x661 * pr3;
+    let x668 = x662 * pr10;
+    let x669 = x230 + x667 - x668;
+    let x670 = x32 * x661 + x33 * x662;
+    let pr250 = x33 * x661;
+    let x671 = pr250;
+    let x672 = x32 * x662;
+    let x673 = x671 - x672;
+    let x674 = x31 * x228 + x30 * x673;
+    let x675 = x30 * x228 - x31 * x673;
+    let x676 = x663 * pr2;
+    let x677 = x379 * x666;
+    let x678 = x670 * pr10;
+    let x679 = x31 * x674;
+    let x680 = x30 * x675;
+    let x681 = u10 + x679 + x680;
+    let x682 = u4 * (x544 + x545 + x33 * x669 + x678) + u10 * x661 - x681 * pr65
+        - u3 * (x231 - x658 + x659 + x676 + x677);
+    let x683 = x59 * x666;
+    let x684 = x266 + x683;
+    let x685 = x56 * pr57;
+    let x686 = x56 * x663;
+    let x687 = x59 * x670;
+    let x688 = x30 * x674;
+    let x689 = x31 * x675;
+    let x690 = u3 * (x3 * x684 + x685 - x686) - u4 * (pr108 + x687) - u5 * (x688 - x689);
+    let x691 = x233 - ig33 * x662;
+    let pr142 = ig22_lean * x661;
+    let x692 = ig31 * x682 - ig11_lean * x690 + x661 * x691 + x662 * pr142;
+    let x693 = u5 * pr0;
+    let x694 = u10 * pr10;
+    let x695 = x693 + x694;
+    let x696 = x2 * x695;
+    let x697 = u5 * pr3;
+    let x698 = u10 * pr2;
+    let x699 = x422 * x666;
+    let x700 = x663 * pr0;
+    let x701 = x670 * pr3;
+    let x702 = u4 * (x697 - x698 + x701 - x32 * x669) + u10 * x662 - x681 * pr38
+        - u3 * (x33 * pr89 - u4 * x422 - x696 - x699 + x700);
+    let pr249 = ig31 * x662;
+    let x703 = pr249;
+    let x704 = x232 - x703;
+    let x705 = ig22_lean * x702;
+    let x706 = x228 * x691;
+    let x707 = x662 * x704;
+    let x708 = x705 - x706 - x707;
+    let x709 = ig33 * x682;
+    let x710 = ig31 * x690;
+    let x711 = x228 * pr142;
+    let x712 = x661 * x704;
+    let x713 = x709 - x710 + x711 - x712;
+    let x714 = x59 * x692;
+    let x715 = x2 * pr5;
+    let x716 = x3 * x390 + x715;
+    let x717 = x2 * pr11 + x3 * x394;
+    let x718 = x2 * pr18 - x3 * x398;
+    let x719 = if22 * x635;
+    let x720 = x15 * ir0;
+    let x721 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x720;
+    let x722 = x3 * ir0;
+    let x723 = pr133 * ir0;
     let pr226 = x10 * x15;
-    let x721 = pr226 * ir0;
-    let x722 = x3 * x613;
-    let x723 = x483 * pr46;
-    let x724 = x722 + x723;
+    let x724 = pr226 * ir0;
+    let x725 = x3 * x616;
+    let x726 = x487 * pr46;
+    let x727 = x725 + x726;
     let pr123 = x2 * x47;
-    let x725 = pr123;
-    let x726 = x19 - x725;
-    let x727 = x2 * pr95;
-    let pr241 = l6 * x431;
-    let x728 = pr241;
-    let x729 = x19 - x98 - x727 + x728;
-    let x730 = x15.powi(2i32) * ir0;
-    let x731 = lam_3 + lam_5;
-    let x732 = lam_2 + lam_4;
+    let x728 = pr123;
+    let x729 = x19 - x728;
+    let x730 = x2 * pr95;
+    let pr241 = l6 * x435;
+    let x731 = pr241;
+    let x732 = x19 - x98 - x730 + x731;
+    let x733 = x15.powi(2i32) * ir0;
+    let x734 = lam_3 + lam_5;
+    let x735 = lam_2 + lam_4;
     let pr81 = u3.powi(2i32) * x3;
-    let x733 = x726 * pr81;
+    let x736 = x729 * pr81;
     let pr256 = x44 * pr57;
-    let x734 = x47 * pr14 + 2.0 * pr256 - x3 * x451;
+    let x737 = x47 * pr14 + 2.0 * pr256 - x3 * x455;
     let pr80 = u3.powi(2i32) * x2;
-    let x735 = x726 * pr80;
-    let x736 = x448 - x735;
-    let x737 = x2 * (x447 - x449 + x735) + x3 * (2.0 * x454 + x733);
-    let x738 = x24 + x69 + x70 - x492;
-    let x739 = x738 * pr81;
-    let x740 = x503 - x739;
-    let x741 = x370 * pr14;
-    let x742 = x22 * pr57;
-    let x743 = l3 * x594 - l4 * (u4 * pr9 + x2 * pr15) + x460 * pr14 + pr5 * pr12
-        - x2 * x491 + x741 + d3 * x594 + x15 * pr58 - x742;
-    let x744 = x738 * pr80;
-    let x745 = x476 + x744;
-    let x746 = x2 * (x472 + x475 - x477 - x744) - x3 * (x504 + x505 + x739);
-    let x747 = x24 - x492;
-    let x748 = x747 * pr81;
-    let x749 = x526 + x748;
-    let x750 = pr11 * pr12 + x741 - x742 + x390 * pr14 - x2 * x517
-        + d3 * (x308 + x592 - x593);
-    let x751 = x747 * pr80;
-    let x752 = x513 - x751;
-    let x753 = x2 * (x510 + x512 - x514 - x751) - x3 * (x89 - x525 + x748);
+    let x738 = x729 * pr80;
+    let x739 = x452 - x738;
+    let x740 = x2 * (x451 - x453 + x738) + x3 * (2.0 * x458 + x736);
+    let x741 = x24 + x69 + x70 - x496;
+    let x742 = x741 * pr81;
+    let x743 = x507 - x742;
+    let x744 = x374 * pr14;
+    let x745 = x22 * pr57;
+    let x746 = l3 * x597 - l4 * (u4 * pr9 + x2 * pr15) + x464 * pr14 + pr5 * pr12
+        - x2 * x495 + x744 + d3 * x597 + x15 * pr58 - x745;
+    let x747 = x741 * pr80;
+    let x748 = x480 + x747;
+    let x749 = x2 * (x476 + x479 - x481 - x747) - x3 * (x508 + x509 + x742);
+    let x750 = x24 - x496;
+    let x751 = x750 * pr81;
+    let x752 = x530 + x751;
+    let x753 = pr11 * pr12 + x744 - x745 + x394 * pr14 - x2 * x521
+        + d3 * (x308 + x595 - x596);
+    let x754 = x750 * pr80;
+    let x755 = x517 - x754;
+    let x756 = x2 * (x514 + x516 - x518 - x754) - x3 * (x89 - x529 + x751);
     let pr42 = u3 * x0;
-    let x754 = x1 * x753 + x750 * pr42;
-    let x755 = x729 * pr80;
-    let x756 = x568 + x755;
-    let x757 = u5 * pr23;
-    let pr63 = l6 * x433;
-    let x758 = rr * pr14 - pr12 * pr18 - d4 * (x56 * pr14 - x757)
-        - l5 * (x59 * pr14 + x682) - l6 * (x231 - x655 + x656) + x394 * pr14 + x2 * x539
+    let x757 = x1 * x756 + x753 * pr42;
+    let x758 = x732 * pr80;
+    let x759 = x571 + x758;
+    let x760 = u5 * pr23;
+    let pr63 = l6 * x437;
+    let x761 = rr * pr14 - pr12 * pr18 - d4 * (x56 * pr14 - x760)
+        - l5 * (x59 * pr14 + x685) - l6 * (x231 - x658 + x659) + x398 * pr14 + x2 * x542
         - u10 * pr63;
-    let x759 = x729 * pr81;
-    let x760 = x553 - x759;
-    let x761 = x3 * (x111 - x552 + x759) - x2 * (x567 - x569 + x570 + x571 - x755);
-    let pr262 = x398 * x714;
-    let pr245 = mg_lean * x715;
-    let x762 = x397 * pr21 + x1 * pr262 + x713 * pr114 - x1 * pr245;
-    let x763 = mc * x44;
-    let pr116 = me * x368;
-    let x764 = pr116;
-    let x765 = x442 + x443 + x763 + x764 + mg_lean * x411;
-    let x766 = pr5 * pr22 + x3 * pr13;
+    let x762 = x732 * pr81;
+    let x763 = x556 - x762;
+    let x764 = x3 * (x111 - x555 + x762) - x2 * (x570 - x572 + x573 + x574 - x758);
+    let pr263 = x402 * x717;
+    let pr245 = mg_lean * x718;
+    let x765 = x401 * pr21 + x1 * pr263 + x716 * pr114 - x1 * pr245;
+    let pr116 = me * x372;
+    let x766 = pr116;
+    let x767 = x362 + x446 + x447 + x766 + mg_lean * x415;
+    let x768 = pr5 * pr22 + x3 * pr13;
     let pr231 = x15 * pr8;
-    let x767 = x1 * pr231 + x766 * pr114;
-    let x768 = x24 + x69 - x2 * x363;
-    let x769 = x728 + x2 * x377;
-    let pr246 = mg_lean * x769;
-    let pr182 = me * x768;
-    let x770 = x2 * pr40 + x2 * pr45 + pr246 - pr182 - x398 * x747;
-    let x771 = x44 * pr4;
-    let x772 = 2.0 * (u5 * x44) + x771;
-    let x773 = u4.powi(2i32) * x44 + x452 + x772 * pr4;
+    let x769 = x1 * pr231 + x768 * pr114;
+    let x770 = x24 + x69 - x2 * x367;
+    let x771 = x731 + x2 * x381;
+    let pr246 = mg_lean * x771;
+    let pr182 = me * x770;
+    let x772 = x2 * pr40 + x2 * pr45 + pr246 - pr182 - x402 * x750;
+    let x773 = x44 * pr4;
+    let x774 = 2.0 * (u5 * x44) + x773;
+    let x775 = u4.powi(2i32) * x44 + x456 + x774 * pr4;
     let pr102 = u3 * x47;
-    let x774 = x449 + u3 * (pr102 + 2.0 * (x44 * pr12) + 2.0 * (x47 * pr44));
-    let x775 = 2.0 * (u4 * pr170) - x772 * pr7;
-    let x776 = x3 * x773 - x2 * x775;
-    let x777 = x3 * x66;
+    let x776 = x453 + u3 * (pr102 + 2.0 * (x44 * pr12) + 2.0 * (x47 * pr44));
+    let x777 = 2.0 * (u4 * pr170) - x774 * pr7;
+    let x778 = x3 * x775 - x2 * x777;
+    let x779 = x3 * x66;
     let pr29 = x3 * x91;
-    let x778 = pr29;
-    let x779 = x75 - x489 - x490 - x500 - x501 + x502 - u3 * (x777 + x778);
-    let x780 = x497 + x498 + u4.powi(2i32) * x487 - x779 * pr4;
-    let x781 = x6 * pr15 + u7 * pr1;
-    let x782 = pr6 * pr12 - x3 * x781;
-    let x783 = u4 * x22;
-    let x784 = u5 * (x25 - x26);
-    let x785 = d3 * x782;
-    let x786 = x475 - x477
+    let x780 = pr29;
+    let x781 = x75 - x493 - x494 - x504 - x505 + x506 - u3 * (x779 + x780);
+    let x782 = x501 + x502 + u4.powi(2i32) * x491 - x781 * pr4;
+    let x783 = x6 * pr15 + u7 * pr1;
+    let x784 = pr6 * pr12 - x3 * x783;
+    let x785 = u4 * x22;
+    let x786 = u5 * (x25 - x26);
+    let x787 = d3 * x784;
+    let x788 = x479 - x481
         - u3
-            * (l4 * (x5 * pr12 + u5 * pr9) + l3 * x782 + u3 * (x26 + x71 - x72 - x87)
-                + x3 * (x464 - x465) - x3 * (x784 + u7 * pr33) + x785
-                + x2 * (u4 * x487 + x783));
-    let x787 = u4 * (x74 - x463 - x464 + x465 + x467 - x468) - x779 * pr7;
-    let x788 = x2 * x787 + x3 * x780;
-    let x789 = x91 * pr4;
-    let x790 = x82 - 2.0 * (pr11 * pr111) + x302 + x501 + x789;
-    let x791 = u4.powi(2i32) * x91;
-    let x792 = x790 * pr4;
-    let x793 = x520 + x521 + x791 + x792;
+            * (l4 * (x5 * pr12 + u5 * pr9) + l3 * x784 + u3 * (x26 + x71 - x72 - x87)
+                + x3 * (x468 - x469) - x3 * (x786 + u7 * pr33) + x787
+                + x2 * (u4 * x491 + x785));
+    let x789 = u4 * (x74 - x467 - x468 + x469 + x471 - x472) - x781 * pr7;
+    let x790 = x2 * x789 + x3 * x782;
+    let x791 = x91 * pr4;
+    let x792 = x82 - 2.0 * (pr11 * pr111) + x302 + x505 + x791;
+    let x793 = u4.powi(2i32) * x91;
+    let x794 = x792 * pr4;
+    let x795 = x524 + x525 + x793 + x794;
     let pr104 = u3 * x88;
-    let x794 = u3
-        * (pr104 + x785 + x3 * (x36 - x300) - x3 * (x37 + x784)
-            + x2 * (u4 * x91 + x783));
-    let x795 = x512 - x514 - x794;
-    let x796 = x790 * pr7 - u4 * (x36 - 2.0 * x37 - x300 + x468);
-    let x797 = x3 * x793 + x2 * x796;
-    let x798 = x1 * x797 + x0 * x795;
-    let x799 = d4 * pr34;
-    let x800 = x3 * (x96 - x381);
+    let x796 = u3
+        * (pr104 + x787 + x3 * (x36 - x300) - x3 * (x37 + x786)
+            + x2 * (u4 * x91 + x785));
+    let x797 = x516 - x518 - x796;
+    let x798 = x792 * pr7 - u4 * (x36 - 2.0 * x37 - x300 + x472);
+    let x799 = x3 * x795 + x2 * x798;
+    let x800 = x1 * x799 + x0 * x797;
+    let x801 = d4 * pr34;
+    let x802 = x3 * (x96 - x385);
     let pr50 = l6 * pr3;
-    let x801 = x530 - x535 + x536 + x537 - x538 + u3 * (x799 - x800) - u10 * pr50;
-    let x802 = u4 * (x540 + x544 + x545 + x547 + x548 + x549) + x801 * pr7;
-    let x803 = x99 + x376 + x393;
-    let x804 = u3
-        * (d4 * x558 - l5 * x555 - l6 * (x3 * x543 - pr2 * pr12) - u3 * x803
-            - x3 * (x547 + x548) - x383 * pr12 - pr32 * pr89);
-    let x805 = x569 - x570 - x571 + x804;
-    let x806 = u4.powi(2i32) * x383;
-    let x807 = x801 * pr4;
-    let x808 = x563 + x564 - x565 + x806 - x807;
-    let x809 = x2 * x802 - x3 * x808;
-    let pr244 = mg_lean * x383;
-    let x810 = x442 + x443 + x763 + x764 + pr244;
-    let x811 = mc * (x53 + x47 * pr21) + mf * x237 + mg_gyro * x237
-        + me * (x420 + x400 * pr21) + mg_lean * (x408 * pr21 + x0 * x411);
+    let x803 = x534 - x538 + x539 + x540 - x541 + u3 * (x801 - x802) - u10 * pr50;
+    let x804 = u4 * (x543 + x547 + x548 + x550 + x551 + x552) + x803 * pr7;
+    let x805 = x99 + x380 + x397;
+    let x806 = u3
+        * (d4 * x561 - l5 * x558 - l6 * (x3 * x546 - pr2 * pr12) - u3 * x805
+            - x3 * (x550 + x551) - x387 * pr12 - pr32 * pr89);
+    let x807 = x572 - x573 - x574 + x806;
+    let x808 = u4.powi(2i32) * x387;
+    let x809 = x803 * pr4;
+    let x810 = x566 + x567 - x568 + x808 - x809;
+    let x811 = x2 * x804 - x3 * x810;
+    let pr244 = mg_lean * x387;
+    let x812 = x362 + x446 + x447 + x766 + pr244;
+    let x813 = mc * (x53 + x47 * pr21) + mf * x237 + mg_gyro * x237
+        + me * (x424 + x404 * pr21) + mg_lean * (x412 * pr21 + x0 * x415);
     let pr74 = x7 * pr8;
-    let x812 = x50 * pr74;
+    let x814 = x50 * pr74;
     let pr199 = x1 * x77;
     let pr31 = x5 * x77;
     let pr181 = me * x7;
-    let x813 = x812 + (pr9 * pr199 + x0 * pr31) * pr181;
-    let x814 = x0 * pr3 + pr0 * pr21;
-    let x815 = x63 + x94 + x95 + x424 + mg_lean * (x1 * x803 + x383 * pr20);
-    let x816 = x335 - x336;
-    let x817 = x303 + l3 * x816 + u3 * x239 - pr5 * pr15 + d3 * x816;
-    let x818 = x504 + u5.powi(2i32) * pr5;
-    let x819 = u4 * (pr5 * pr27 + 2.0 * x304) + x5 * x818 - x817 * pr4
+    let x815 = x814 + (pr9 * pr199 + x0 * pr31) * pr181;
+    let x816 = x0 * pr3 + pr0 * pr21;
+    let x817 = x63 + x94 + x95 + x428 + mg_lean * (x1 * x805 + x387 * pr20);
+    let x818 = x335 - x336;
+    let x819 = x303 + l3 * x818 + u3 * x239 - pr5 * pr15 + d3 * x818;
+    let x820 = x508 + u5.powi(2i32) * pr5;
+    let x821 = u4 * (pr5 * pr27 + 2.0 * x304) + x5 * x820 - x819 * pr4
         - 2.0 * (pr58 * pr109);
     let pr72 = x5 * pr5;
-    let x820 = u3
-        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x724 + l3 * x724 + pr33 * pr44
-            + x10 * pr58) + x4 * x818 + 2.0 * (pr15 * pr174);
-    let x821 = u7 * pr25;
-    let x822 = x612 + x821;
-    let x823 = x473 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x822 + d3 * x822 + u5 * pr33)
-        + x817 * pr7;
-    let x824 = x3 * x819 - x2 * x823;
-    let x825 = x243 + 2.0 * x335 - 2.0 * x336;
-    let x826 = d3
-        * (x7 * (x5 * (x458 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x822 = u3
+        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x727 + l3 * x727 + pr33 * pr44
+            + x10 * pr58) + x4 * x820 + 2.0 * (pr15 * pr174);
+    let x823 = u7 * pr25;
+    let x824 = x615 + x823;
+    let x825 = x477 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x824 + d3 * x824 + u5 * pr33)
+        + x819 * pr7;
+    let x826 = x3 * x821 - x2 * x825;
+    let x827 = x243 + 2.0 * x335 - 2.0 * x336;
+    let x828 = d3
+        * (x7 * (x5 * (x462 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr109));
-    let pr180 = d3 * x825;
-    let x827 = pr4 * pr180;
-    let x828 = x826 - x827;
-    let x829 = pr44;
-    let x830 = u7 * x10;
-    let x831 = d3
-        * (u3 * (x722 + x723 + (u3 + x829) * pr1 + x830) + u5 * (x612 + 2.0 * x821)
+    let pr180 = d3 * x827;
+    let x829 = pr4 * pr180;
+    let x830 = x828 - x829;
+    let x831 = pr44;
+    let x832 = u7 * x10;
+    let x833 = d3
+        * (u3 * (x725 + x726 + (u3 + x831) * pr1 + x832) + u5 * (x615 + 2.0 * x823)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr153;
-    let x832 = d3 * (u4 * (2.0 * x612 + x6 * x524) + pr175);
-    let x833 = pr7 * pr180;
-    let x834 = x832 + x833;
-    let x835 = x3 * x828 - x2 * x834;
-    let x836 = x1 * x835 - x0 * x831;
+    let x834 = d3 * (u4 * (2.0 * x615 + x6 * x528) + pr175);
+    let x835 = pr7 * pr180;
+    let x836 = x834 + x835;
+    let x837 = x3 * x830 - x2 * x836;
+    let x838 = x1 * x837 - x0 * x833;
     let pr85 = me * pr5;
-    let x837 = x812 + x50 * pr85;
-    let x838 = x712 + pr13 * pr17;
+    let x839 = x814 + x50 * pr85;
+    let x840 = x715 + pr13 * pr17;
     let pr194 = x0 * x77;
-    let x839 = me * (pr6 * pr194 - x1 * x838) + (x0 * pr6 - x1 * x10) * pr8;
-    let x840 = x426 - me * (x81 - x0 * x239);
-    let pr162 = u3 * x418;
-    let x841 = pr162;
-    let x842 = u5 * pr50 + l6 * (x694 - 2.0 * x695 - x841);
-    let x843 = u4 * x32;
-    let x844 = u10.powi(2i32) * pr62 + u4 * (u5 * pr32 + l6 * (x690 + 2.0 * x691 + x843))
-        - x842 * pr7;
-    let x845 = u4 * x433;
-    let x846 = x3 * x692;
-    let x847 = 2.0 * (x32 * pr237) + x31 * pr38;
-    let x848 = 2.0 * (x32 * pr238) - x30 * pr38;
-    let x849 = u10 * x375;
+    let x841 = me * (pr6 * pr194 - x1 * x840) + (x0 * pr6 - x1 * x10) * pr8;
+    let x842 = x430 - me * (x81 - x0 * x239);
+    let pr162 = u3 * x422;
+    let x843 = pr162;
+    let x844 = u5 * pr50 + l6 * (x697 - 2.0 * x698 - x843);
+    let x845 = u4 * x32;
+    let x846 = u10.powi(2i32) * pr62 + u4 * (u5 * pr32 + l6 * (x693 + 2.0 * x694 + x845))
+        - x844 * pr7;
+    let x847 = u4 * x437;
+    let x848 = x3 * x695;
+    let x849 = 2.0 * (x32 * pr237) + x31 * pr38;
+    let x850 = 2.0 * (x32 * pr238) - x30 * pr38;
+    let x851 = u10 * x379;
     let pr79 = u3 * pr0;
-    let pr242 = l6 * x847;
-    let pr243 = l6 * x848;
-    let x850 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x240 + x845 + x846 + x849 + pr79))
+    let pr242 = l6 * x849;
+    let pr243 = l6 * x850;
+    let x852 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x240 + x847 + x848 + x851 + pr79))
         + pr28 * pr242 + pr15 * pr243 + u10.powi(2i32) * pr32;
-    let x851 = u4 * pr3;
-    let x852 = l6 * (u4 * (2.0 * x349 + x851) + u10.powi(2i32) * pr3) + x842 * pr4
+    let x853 = u4 * pr3;
+    let x854 = l6 * (u4 * (2.0 * x349 + x853) + u10.powi(2i32) * pr3) + x844 * pr4
         + pr15 * pr242 - pr28 * pr243;
-    let x853 = x2 * x844 - x3 * x852;
-    let x854 = x0 * pr50 + pr21 * pr32;
-    let x855 = x1 * x375 - x0 * pr2;
+    let x855 = x2 * x846 - x3 * x854;
+    let x856 = x0 * pr50 + pr21 * pr32;
+    let x857 = x1 * x379 - x0 * pr2;
     let pr43 = u3 * x1;
-    let x856 = x750 * pr43 - x0 * x753;
-    let x857 = x397 * pr20 + x0 * pr262 + x713 * pr113 - x0 * pr245;
-    let x858 = x0 * pr231 + x766 * pr113;
-    let x859 = x0 * x797 - x1 * x795;
-    let x860 = x62 + x412 + x92 * x398 + mg_lean * (x0 * x803 - x383 * pr21);
-    let x861 = mc * (x52 - x47 * pr20) + mf * x242 + mg_gyro * x242
-        + me * (x369 - x400 * pr20) - mg_lean * (x408 * pr20 - x1 * x411);
-    let x862 = x51 * pr74;
-    let x863 = x862 + (x1 * pr31 - pr9 * pr194) * pr181;
-    let x864 = x1 * pr3 - pr0 * pr20;
-    let x865 = x415 + me * (x80 + x1 * x239);
-    let x866 = x862 + x51 * pr85;
-    let x867 = (x1 * pr6 + x0 * x10) * pr8 + me * (pr6 * pr199 + x0 * x838);
-    let x868 = x1 * pr50 - pr20 * pr32;
-    let x869 = x0 * x375 + x1 * pr2;
-    let x870 = x44 * x456;
-    let x871 = x44 * (x455 + x733);
-    let x872 = x368 * x740;
-    let x873 = x368 * x506;
-    let x874 = x91 * x527;
-    let x875 = x91 * x749;
-    let x876 = x3 * (x874 + x875) - x750 * pr105 - x523 * x747
-        - x2 * (x91 * x515 + x91 * x752);
-    let x877 = x383 * x554;
-    let x878 = x2 * x126;
-    let x879 = u3 - x3 * x119 - x878;
-    let x880 = x122 * pr22;
-    let x881 = x880 - x4 * x879;
-    let x882 = x122 * pr16;
-    let x883 = x5 * x879 + x882;
+    let x858 = x753 * pr43 - x0 * x756;
+    let x859 = x401 * pr20 + x0 * pr263 + x716 * pr113 - x0 * pr245;
+    let x860 = x0 * pr231 + x768 * pr113;
+    let x861 = x0 * x799 - x1 * x797;
+    let x862 = x62 + x416 + x92 * x402 + mg_lean * (x0 * x805 - x387 * pr21);
+    let x863 = mc * (x52 - x47 * pr20) + mf * x242 + mg_gyro * x242
+        + me * (x373 - x404 * pr20) - mg_lean * (x412 * pr20 - x1 * x415);
+    let x864 = x51 * pr74;
+    let x865 = x864 + (x1 * pr31 - pr9 * pr194) * pr181;
+    let x866 = x1 * pr3 - pr0 * pr20;
+    let x867 = x419 + me * (x80 + x1 * x239);
+    let x868 = x864 + x51 * pr85;
+    let x869 = (x1 * pr6 + x0 * x10) * pr8 + me * (pr6 * pr199 + x0 * x840);
+    let x870 = x1 * pr50 - pr20 * pr32;
+    let x871 = x0 * x379 + x1 * pr2;
+    let x872 = x44 * x460;
+    let x873 = x44 * (x459 + x736);
+    let x874 = x372 * x743;
+    let x875 = x372 * x510;
+    let x876 = x91 * x531;
+    let x877 = x91 * x752;
+    let x878 = x3 * (x876 + x877) - x753 * pr105 - x527 * x750
+        - x2 * (x91 * x519 + x91 * x755);
+    let x879 = x387 * x557;
+    let x880 = x2 * x126;
+    let x881 = u3 - x3 * x119 - x880;
+    let x882 = x122 * pr22;
+    let x883 = x882 - x4 * x881;
+    let x884 = x122 * pr16;
+    let x885 = x5 * x881 + x884;
     let pr206 = x2 * x118;
-    let x884 = pr206;
-    let x885 = u3 * (x2 * x134 - ic22 * (x884 - x119 * pr9));
-    let x886 = u3 * ic11 * x881;
+    let x886 = pr206;
+    let x887 = u3 * (x2 * x134 - ic22 * (x886 - x119 * pr9));
+    let x888 = u3 * ic11 * x883;
     let pr151 = u3 * ic31;
-    let x887 = x883 * pr151;
+    let x889 = x885 * pr151;
     let pr259 = x119 * pr4;
-    let x888 = x292 * pr259;
-    let x889 = ic22 * x122;
-    let x890 = x4 * x131;
-    let x891 = x5 * x134;
-    let x892 = x889 + x890 + x891;
-    let x893 = x118 * x290 * pr4;
-    let x894 = x117 * x292 * pr4;
+    let x890 = x292 * pr259;
+    let x891 = ic22 * x122;
+    let x892 = x4 * x131;
+    let x893 = x5 * x134;
+    let x894 = x891 + x892 + x893;
+    let x895 = x118 * x290 * pr4;
+    let x896 = x117 * x292 * pr4;
     let pr205 = x2 * x117;
-    let x895 = pr205;
-    let x896 = u3 - x3 * x144 - x878;
-    let x897 = x884 - x144 * pr9;
-    let x898 = u3 * (id11 * x897 - id22 * x897);
+    let x897 = pr205;
+    let x898 = u3 - x3 * x144 - x880;
+    let x899 = x886 - x144 * pr9;
+    let x900 = u3 * (id11 * x899 - id22 * x899);
     let pr152 = u3 * id11;
-    let x899 = (x880 - x4 * x896) * pr152;
-    let x900 = x895 - x144 * pr17;
-    let x901 = x6 * x10;
-    let x902 = x7 * x14;
-    let x903 = pr17 - x901 + x902;
-    let x904 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x905 = x901 - x902;
+    let x901 = (x882 - x4 * x898) * pr152;
+    let x902 = x897 - x144 * pr17;
+    let x903 = x6 * x10;
+    let x904 = x7 * x14;
+    let x905 = pr17 - x903 + x904;
+    let x906 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x907 = x903 - x904;
     let pr126 = x3 * x4.powi(2i32);
-    let x906 = x5 * x905 + pr126;
-    let x907 = x160 + x161 + x162 - x829 - x904;
-    let pr265 = x903 * pr19;
-    let x908 = x10 * pr265;
-    let pr164 = u3 * x906;
+    let x908 = x5 * x907 + pr126;
+    let x909 = x160 + x161 + x162 - x831 - x906;
+    let pr266 = x905 * pr19;
+    let x910 = x10 * pr266;
+    let pr164 = u3 * x908;
     let pr157 = u3 * x346;
-    let x909 = u4 * (x7 * pr164 - pr25 * pr157);
-    let x910 = u3 * (x482 + x484 - x518 + x907 * pr6 - x11 * x596 - x908) + x909;
-    let pr217 = x4 * x903;
-    let x911 = pr4 * pr217;
+    let x911 = u4 * (x7 * pr164 - pr25 * pr157);
+    let x912 = u3 * (x486 + x488 - x522 + x909 * pr6 - x11 * x599 - x910) + x911;
+    let pr217 = x4 * x905;
+    let x913 = pr4 * pr217;
     let pr261 = x346 * pr19;
-    let x912 = u4 * pr261;
-    let x913 = u3 * u5 * x905;
-    let x914 = u3 * (x4 * (x2 * x605 - x911) - x5 * (x160 + x161 + x162 + x829 - x904))
-        - x912 + x913;
+    let x914 = u4 * pr261;
+    let x915 = u3 * u5 * x907;
+    let x916 = u3 * (x4 * (x2 * x608 - x913) - x5 * (x160 + x161 + x162 + x831 - x906))
+        - x914 + x915;
     let pr229 = x14 * x154;
-    let x915 = pr229;
-    let x916 = u3 * (x14 * x178 - ie22 * (x915 - x153 * pr9));
-    let x917 = ie11 * x910;
-    let x918 = ie31 * x914;
+    let x917 = pr229;
+    let x918 = u3 * (x14 * x178 - ie22 * (x917 - x153 * pr9));
+    let x919 = ie11 * x912;
+    let x920 = ie31 * x916;
     let pr156 = u3 * x153;
-    let x919 = x249 * pr156;
-    let x920 = x14 * pr265;
-    let x921 = u4 * (pr48 * pr157 + x6 * pr164);
-    let x922 = u3 * (x174 * pr9 + x10 * x178);
-    let x923 = ie22
-        * (u3 * (x722 + x723 - x830 + x907 * pr1 + x15 * x596 + x920) - x921);
-    let x924 = u3 * x154 * x246;
-    let x925 = u3 * x152 * x249;
-    let x926 = ie22 * (x269 + x270);
-    let x927 = x14 * x174;
-    let x928 = ie31 * x910;
-    let x929 = ie33 * x914;
-    let x930 = x246 * pr156;
-    let x931 = x160 + x162 + x201 - x829 - x904;
-    let x932 = x915 - x198 * pr9;
-    let x933 = u3 * (if11 * x932 - if22 * x932);
-    let x934 = if11
-        * (x909 + u3 * (x482 + x484 - x518 - x908 + x931 * pr6 - x11 * x623));
-    let x935 = x921 - u3 * (x722 + x723 - x830 + x920 + x931 * pr1 + x15 * x623);
-    let x936 = if11 * x278;
-    let x937 = if22 * x278;
-    let x938 = if11
-        * (x912 - x913
-            + u3 * (x4 * (x911 - x2 * x633) + x5 * (x160 + x162 + x201 + x829 - x904)));
-    let x939 = x160 + x162 + x214 - x829 - x904;
-    let x940 = x220 - x353;
-    let x941 = u3 * (x940 * pr9 + ig11_gyro * pr229 - x14 * pr94);
-    let x942 = ig11_gyro
-        * (x909 + u3 * (x482 + x484 - x518 - x908 + x939 * pr6 - x11 * x638));
-    let x943 = u3 * (x722 + x723 - x830 + x920 + x939 * pr1 + x15 * x638);
-    let x944 = x921 - x943;
-    let x945 = ig11_gyro * x283;
-    let x946 = ig22_gyro * x283;
-    let x947 = ig11_gyro
-        * (x912 - x913
-            + u3 * (x4 * (x911 - x2 * x651) + x5 * (x160 + x162 + x214 + x829 - x904)));
-    let x948 = x228 * pr23 + x433 * x658 + x431 * x659
-        - u3 * (x418.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x375.powi(2i32));
-    let pr263 = x418 * pr0;
-    let x949 = x56 * pr34 + pr263 - x375 * pr2;
+    let x921 = x249 * pr156;
+    let x922 = x14 * pr266;
+    let x923 = u4 * (pr48 * pr157 + x6 * pr164);
+    let x924 = u3 * (x174 * pr9 + x10 * x178);
+    let x925 = ie22
+        * (u3 * (x725 + x726 - x832 + x909 * pr1 + x15 * x599 + x922) - x923);
+    let x926 = u3 * x154 * x246;
+    let x927 = u3 * x152 * x249;
+    let x928 = ie22 * (x269 + x270);
+    let x929 = x14 * x174;
+    let x930 = ie31 * x912;
+    let x931 = ie33 * x916;
+    let x932 = x246 * pr156;
+    let x933 = x160 + x162 + x201 - x831 - x906;
+    let x934 = x917 - x198 * pr9;
+    let x935 = u3 * (if11 * x934 - if22 * x934);
+    let x936 = if11
+        * (x911 + u3 * (x486 + x488 - x522 - x910 + x933 * pr6 - x11 * x626));
+    let x937 = x923 - u3 * (x725 + x726 - x832 + x922 + x933 * pr1 + x15 * x626);
+    let x938 = if11 * x278;
+    let x939 = if22 * x278;
+    let x940 = if11
+        * (x914 - x915
+            + u3 * (x4 * (x913 - x2 * x636) + x5 * (x160 + x162 + x201 + x831 - x906)));
+    let x941 = x160 + x162 + x214 - x831 - x906;
+    let x942 = x220 - x353;
+    let x943 = u3 * (x942 * pr9 + ig11_gyro * pr229 - x14 * pr94);
+    let x944 = ig11_gyro
+        * (x911 + u3 * (x486 + x488 - x522 - x910 + x941 * pr6 - x11 * x641));
+    let x945 = u3 * (x725 + x726 - x832 + x922 + x941 * pr1 + x15 * x641);
+    let x946 = x923 - x945;
+    let x947 = ig11_gyro * x283;
+    let x948 = ig22_gyro * x283;
+    let x949 = ig11_gyro
+        * (x914 - x915
+            + u3 * (x4 * (x913 - x2 * x654) + x5 * (x160 + x162 + x214 + x831 - x906)));
+    let x950 = x228 * pr23 + x437 * x661 + x435 * x662
+        - u3 * (x422.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x379.powi(2i32));
+    let pr264 = x422 * pr0;
+    let x951 = x56 * pr34 + pr264 - x379 * pr2;
     let pr91 = x3 * x59.powi(2i32);
-    let x950 = pr91 - x418 * pr3 + x375 * pr10;
-    let x951 = x32 * x418;
-    let x952 = x33 * x375;
-    let x953 = x951 + x952;
-    let x954 = x33 * x418 - x32 * x375;
-    let x955 = x31 * pr34 - x30 * x954;
-    let x956 = x31 * x954 + x30 * pr34;
-    let x957 = u10 * x418;
+    let x952 = pr91 - x422 * pr3 + x379 * pr10;
+    let x953 = x32 * x422;
+    let x954 = x33 * x379;
+    let x955 = x953 + x954;
+    let x956 = x33 * x422 - x32 * x379;
+    let x957 = x31 * pr34 - x30 * x956;
+    let x958 = x31 * x956 + x30 * pr34;
+    let x959 = u10 * x422;
     let pr155 = u3 * x31;
     let pr154 = u3 * x30;
-    let x958 = x955 * pr155 + x956 * pr154;
-    let pr165 = u3 * x950;
-    let pr166 = u3 * x953;
-    let x959 = u3
-        * (x107 + x556 - x557 - x957 - u3 * x375 * x949 + x948 * pr2 - x431 * x663)
-        + u4 * (x33 * pr165 - pr10 * pr166) - x958 * pr65;
+    let x960 = x957 * pr155 + x958 * pr154;
+    let pr165 = u3 * x952;
+    let pr166 = u3 * x955;
+    let x961 = u3
+        * (x107 + x559 - x560 - x959 - u3 * x379 * x951 + x950 * pr2 - x435 * x666)
+        + u4 * (x33 * pr165 - pr10 * pr166) - x960 * pr65;
     let pr103 = u3 * x59;
-    let x960 = u3 * (x2 * x681 - x56 * x948 - x3 * (x531 + x949 * pr103))
-        + u5 * (x955 * pr154 - x956 * pr155) - u4 * x953 * pr103;
-    let x961 = ig31 * pr34 + ig33 * x375;
-    let x962 = ig31 * x959;
-    let x963 = ig11_lean * x960;
-    let pr163 = u3 * x658;
-    let x964 = x961 * pr163;
-    let x965 = u3 * (x418 * x688 + ig22_lean * (x375 * x658 + x418 * x659));
-    let x966 = x962 + x963 + x964 - x965;
-    let x967 = ig31 * x375;
-    let x968 = x250 + x967;
-    let x969 = u3 * (x375 * x701 - x688 * pr34)
+    let x962 = u3 * (x2 * x684 - x56 * x950 - x3 * (x365 + x951 * pr103))
+        + u5 * (x957 * pr154 - x958 * pr155) - u4 * x955 * pr103;
+    let x963 = ig31 * pr34 + ig33 * x379;
+    let x964 = ig31 * x961;
+    let x965 = ig11_lean * x962;
+    let pr163 = u3 * x661;
+    let x966 = x963 * pr163;
+    let x967 = u3 * (x422 * x691 + ig22_lean * (x379 * x661 + x422 * x662));
+    let x968 = x964 + x965 + x966 - x967;
+    let x969 = ig31 * x379;
+    let x970 = x250 + x969;
+    let x971 = u3 * (x379 * x704 - x691 * pr34)
         + ig22_lean
-            * (u3 * (x240 + x845 + x846 - x849 + x433 * x663 + x949 * pr162 + x948 * pr0)
-                - u4 * (pr3 * pr166 + x32 * pr165) - x958 * pr38) - u3 * x228 * x961
-        - u3 * x659 * x968;
-    let x970 = u3 * (x418 * x701 - ig22_lean * (x228 * x418 - x658 * pr34)) + ig33 * x959
-        + ig31 * x960 - x968 * pr163;
-    let x971 = 2.0 * if11 + 2.0 * ig11_gyro;
-    let x972 = x247 - x248 + x3 * x292;
+            * (u3 * (x240 + x847 + x848 - x851 + x437 * x666 + x951 * pr162 + x950 * pr0)
+                - u4 * (pr3 * pr166 + x32 * pr165) - x960 * pr38) - u3 * x228 * x963
+        - u3 * x662 * x970;
+    let x972 = u3 * (x422 * x704 - ig22_lean * (x228 * x422 - x661 * pr34)) + ig33 * x961
+        + ig31 * x962 - x970 * pr163;
+    let x973 = 2.0 * if11 + 2.0 * ig11_gyro;
+    let x974 = x247 - x248 + x3 * x292;
     let pr69 = x2 * x91;
-    let x973 = x390 * pr29 + pr11 * pr69;
-    let x974 = x244 - x245 + if11 * x10 + x10 * ig11_gyro;
-    let x975 = x251 + x252 + ie22 * x14;
+    let x975 = x394 * pr29 + pr11 * pr69;
+    let x976 = x244 - x245 + if11 * x10 + x10 * ig11_gyro;
+    let x977 = x251 + x252 + ie22 * x14;
     let pr52 = x3 * x44;
-    let pr30 = x3 * x368;
-    let pr70 = x2 * x368;
-    let pr35 = x3 * x383;
-    let pr47 = x2 * x383;
-    let x976 = pr45 * pr52 + x4 * (x3 * x290 + x7 * x975 + x435 * pr17 - x6 * x974)
-        + me * (x386 * pr30 + pr5 * pr70) + mf * x973 + mg_gyro * x973
-        + mg_lean * (x394 * pr35 - pr18 * pr47) + x56 * x968 + ig22_lean * pr263
-        - x961 * pr2 - x5 * x972;
-    let x977 = x2 * x91.powi(2i32) + x88 * x747;
+    let pr30 = x3 * x372;
+    let pr70 = x2 * x372;
+    let pr35 = x3 * x387;
+    let pr47 = x2 * x387;
+    let x978 = pr45 * pr52 + x4 * (x3 * x290 + x7 * x977 + x439 * pr17 - x6 * x976)
+        + me * (x390 * pr30 + pr5 * pr70) + mf * x975 + mg_gyro * x975
+        + mg_lean * (x398 * pr35 - pr18 * pr47) + x56 * x970 + ig22_lean * pr264
+        - x963 * pr2 - x5 * x974;
+    let x979 = x2 * x91.powi(2i32) + x88 * x750;
     let pr141 = ig22_lean * x32;
-    let x978 = x6 * x975 + x7 * x974 + x2 * (ic22 + id22)
+    let x980 = x6 * x977 + x7 * x976 + x2 * (ic22 + id22)
         + mc * (x2 * x44.powi(2i32) - x49 * pr123)
-        + me * (x2 * x368.powi(2i32) + x400 * x768) + mf * x977 + mg_gyro * x977
-        + x418 * pr141 + x33 * x961 - mg_lean * (x408 * x769 - x411 * pr47);
-    let x979 = x6 * pr29;
-    let pr146 = x77 * x368;
+        + me * (x2 * x372.powi(2i32) + x404 * x770) + mf * x979 + mg_gyro * x979
+        + x422 * pr141 + x33 * x963 - mg_lean * (x412 * x771 - x415 * pr47);
+    let x981 = x6 * pr29;
+    let pr146 = x77 * x372;
     let pr37 = x4 * x77;
-    let x980 = x247 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x768 * pr37))
-        - (x979 + x7 * (x91 * pr22 + x4 * x747)) * pr8 - x437 * pr9;
+    let x982 = x247 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x770 * pr37))
+        - (x981 + x7 * (x91 * pr22 + x4 * x750)) * pr8 - x441 * pr9;
     let pr24 = l6 * mg_lean;
-    let x981 = x250 + x967 - (pr3 * pr47 + x32 * pr35 - x769 * pr0) * pr24;
-    let x982 = x14.powi(2i32) * ir0;
+    let x983 = x250 + x969 - (pr3 * pr47 + x32 * pr35 - x771 * pr0) * pr24;
+    let x984 = x14.powi(2i32) * ir0;
     let pr230 = x14.powi(2i32) * x15.powi(2i32);
-    let x983 = pr230 * ir0.powi(3i32);
-    let x984 = x14 * ir0;
+    let x985 = pr230 * ir0.powi(3i32);
+    let x986 = x14 * ir0;
     let pr135 = x14 * x15.powi(2i32);
-    let x985 = pr135 * ir0.powi(3i32);
-    let x986 = x984 + x985;
-    let x987 = x881 * pr151 - u3 * ic33 * x883 + x290 * pr259
-        - u3 * (x2 * x131 + ic22 * (x895 - x119 * pr17))
-        - u3 * (id22 * x900 - id11 * x900) - (x882 + x5 * x896) * pr152
-        + u3 * (x926 - x927) + x928 - x929 - x930 - u3 * (x936 - x937) + x938
-        - u3 * (x945 - x946) + x947;
-    let x988 = pr188;
+    let x987 = pr135 * ir0.powi(3i32);
+    let x988 = x986 + x987;
+    let x989 = x883 * pr151 - u3 * ic33 * x885 + x290 * pr259
+        - u3 * (x2 * x131 + ic22 * (x897 - x119 * pr17))
+        - u3 * (id22 * x902 - id11 * x902) - (x884 + x5 * x898) * pr152
+        + u3 * (x928 - x929) + x930 - x931 - x932 - u3 * (x938 - x939) + x940
+        - u3 * (x947 - x948) + x949;
+    let x990 = pr188;
     let pr83 = rr.powi(2i32) * md;
     let pr168 = u4 * pr83;
-    let x989 = x988 + 2.0 * pr168;
-    let x990 = x47 * x450;
-    let x991 = x44 * x773;
-    let x992 = x400 * x478;
-    let x993 = x368 * x780;
-    let x994 = x91 * x793;
-    let x995 = x88 * x515;
-    let x996 = x523 * pr29 - x372 * x795 - x3 * (x994 + x995)
-        - x2 * (x88 * x527 + x91 * x796);
-    let x997 = ic11 * x583;
-    let x998 = x2 * x781;
-    let x999 = u7 + x114 + x116 - x118;
-    let x1000 = x112 - x115 + x167 - x168;
-    let x1001 = x4 * x999;
-    let x1002 = x5 * x1000 - x1001;
-    let x1003 = x4 * x1000;
-    let x1004 = x3 * (x155 + x1003);
+    let x991 = x990 + 2.0 * pr168;
+    let x992 = x47 * x454;
+    let x993 = x44 * x775;
+    let x994 = x404 * x482;
+    let x995 = x372 * x782;
+    let x996 = x91 * x795;
+    let x997 = x88 * x519;
+    let x998 = x527 * pr29 - x376 * x797 - x3 * (x996 + x997)
+        - x2 * (x88 * x531 + x91 * x798);
+    let x999 = ic11 * x586;
+    let x1000 = x2 * x783;
+    let x1001 = u7 + x114 + x116 - x118;
+    let x1002 = x112 - x115 + x167 - x168;
+    let x1003 = x4 * x1001;
+    let x1004 = x5 * x1002 - x1003;
+    let x1005 = x4 * x1002;
+    let x1006 = x3 * (x155 + x1005);
     let pr41 = x6 * x118;
-    let x1005 = x10 * pr41;
+    let x1007 = x10 * pr41;
     let pr53 = x7 * x118;
-    let x1006 = x14 * pr53;
-    let x1007 = x5 * x999;
+    let x1008 = x14 * pr53;
+    let x1009 = x5 * x1001;
     let pr78 = u3 * x5;
-    let x1008 = x128 - x159 * pr78
-        + x4 * (u3 * (x1004 - x1005 + x1006 - x3 * x596) + u4 * x607);
-    let x1009 = x479 + x1003 + x1007;
-    let x1010 = u7 * pr53;
-    let x1011 = u3 * (x263 + x998 - x10 * x1002) + x1009 * pr56 - x1010 - x6 * x1008;
-    let x1012 = x127
-        - u3 * (x4 * x606 + x5 * (x1004 - x1005 + x1006) - x3 * (x4 * x1002 + x5 * x605))
-        - x607 * pr27;
-    let x1013 = ie33 * x117 + ie31 * pr41;
-    let x1014 = x154 * pr53;
-    let x1015 = ie11 * x1011;
-    let x1016 = x178 * pr53;
-    let x1017 = x153 * x1013;
-    let x1018 = ie31 * x1012;
-    let x1019 = ie22 * (x1014 - x117 * x153);
-    let x1020 = x2 * x816;
-    let x1021 = u7 * pr41;
-    let x1022 = ie31 * x117 + ie11 * pr41;
-    let x1023 = ie22
-        * (u3 * (x264 - x1020 + x14 * x1002) + x1021 - x1009 * pr55 - x7 * x1008);
-    let x1024 = x154 * x1022;
-    let x1025 = x178 * pr41;
-    let x1026 = x152 * x1013;
-    let x1027 = x152 * pr53;
-    let x1028 = ie31 * x1011;
-    let x1029 = x153 * x1022;
-    let x1030 = ie33 * x1012;
-    let x1031 = x112 - x115 + x167 - x204;
-    let x1032 = x1001 - x5 * x1031;
-    let x1033 = x4 * x1031;
-    let x1034 = x3 * (x155 + x1033);
-    let x1035 = x128 - x200 * pr78
-        - x4 * (u3 * (x1005 - x1006 - x1034 + x3 * x623) - u4 * x635);
-    let x1036 = x479 + x1007 + x1033;
-    let x1037 = x117 * x198;
-    let x1038 = if11
-        * (x1010 - x1014 - u3 * (x263 + x998 + x10 * x1032) - x1036 * pr56 + x6 * x1035
-            + x1037);
-    let x1039 = if22 * (x1014 - x1037);
-    let x1040 = x1021 + u3 * (x264 - x1020 - x14 * x1032) - x1036 * pr55 - x7 * x1035;
-    let x1041 = u3
-        * (x3 * (x4 * x1032 - x5 * x633) + x4 * x634 - x5 * (x1005 - x1006 - x1034));
-    let x1042 = x635 * pr27;
-    let x1043 = x198 * pr41;
-    let x1044 = x112 - x115 + x167 - x217;
-    let x1045 = x1001 - x5 * x1044;
-    let x1046 = x4 * x1044;
-    let x1047 = x3 * (x155 + x1046);
-    let x1048 = x128 - x213 * pr78
-        - x4 * (u3 * (x1005 - x1006 - x1047 + x3 * x638) - u4 * x653);
-    let x1049 = x479 + x1007 + x1046;
-    let x1050 = x117 * x211;
-    let x1051 = ig11_gyro
-        * (x1010 - x1014 - u3 * (x263 + x998 + x10 * x1045) - x1049 * pr56 + x6 * x1048
-            + x1050);
-    let x1052 = ig22_gyro * (x1014 - x1050);
-    let x1053 = u3 * (x264 - x1020 - x14 * x1045);
-    let x1054 = x1049 * pr55;
-    let x1055 = x7 * x1048;
-    let x1056 = x1021 + x1053 - x1054 - x1055;
-    let x1057 = u3
-        * (x3 * (x4 * x1045 - x5 * x651) + x4 * x652 - x5 * (x1005 - x1006 - x1047));
-    let x1058 = x653 * pr27;
-    let x1059 = x211 * pr41;
-    let x1060 = pr0 * pr7;
-    let x1061 = x851 + x1060;
-    let x1062 = u4 * pr10;
-    let x1063 = x1062 + pr2 * pr7;
-    let x1064 = x3 * (x229 + x268 + x661 - x662);
-    let x1065 = x418 * x1061;
-    let x1066 = x375 * x1063;
-    let x1067 = x230 - x56 * x267 + x664 - x665 - x1061 * pr0 - x1063 * pr2;
-    let x1068 = x229 + x268 + x661 - x662 - x1061 * pr3 - x1063 * pr10;
-    let x1069 = x32 * x1061 - x33 * x1063;
-    let x1070 = x33 * x1061 + x32 * x1063;
-    let x1071 = x31 * x267 - x30 * x1070;
-    let x1072 = x30 * x267 + x31 * x1070;
-    let x1073 = x1064 + x1065 - x1066 - x3 * x663;
-    let x1074 = x31 * x1071 + x30 * x1072;
-    let x1075 = u3 * (x2 * x543 + pr2 * pr14 + x375 * x1067 - x660 * pr10 - x1073 * pr2)
-        - u10 * x1061 - x1074 * pr65
-        - u4 * (x532 - x533 - x33 * x1068 + x667 * pr2 + x1069 * pr10);
-    let x1076 = u4 * (x531 + x56 * x667 - x59 * x1069) + u5 * (x30 * x1071 - x31 * x1072)
+    let x1010 = x128 - x159 * pr78
+        + x4 * (u3 * (x1006 - x1007 + x1008 - x3 * x599) + u4 * x610);
+    let x1011 = x483 + x1005 + x1009;
+    let x1012 = u7 * pr53;
+    let x1013 = u3 * (x263 + x1000 - x10 * x1004) + x1011 * pr56 - x1012 - x6 * x1010;
+    let x1014 = x127
+        - u3 * (x4 * x609 + x5 * (x1006 - x1007 + x1008) - x3 * (x4 * x1004 + x5 * x608))
+        - x610 * pr27;
+    let x1015 = ie33 * x117 + ie31 * pr41;
+    let x1016 = x154 * pr53;
+    let x1017 = ie11 * x1013;
+    let x1018 = x178 * pr53;
+    let x1019 = x153 * x1015;
+    let x1020 = ie31 * x1014;
+    let x1021 = ie22 * (x1016 - x117 * x153);
+    let x1022 = x2 * x818;
+    let x1023 = u7 * pr41;
+    let x1024 = ie31 * x117 + ie11 * pr41;
+    let x1025 = ie22
+        * (u3 * (x264 - x1022 + x14 * x1004) + x1023 - x1011 * pr55 - x7 * x1010);
+    let x1026 = x154 * x1024;
+    let x1027 = x178 * pr41;
+    let x1028 = x152 * x1015;
+    let x1029 = x152 * pr53;
+    let x1030 = ie31 * x1013;
+    let x1031 = x153 * x1024;
+    let x1032 = ie33 * x1014;
+    let x1033 = x112 - x115 + x167 - x204;
+    let x1034 = x1003 - x5 * x1033;
+    let x1035 = x4 * x1033;
+    let x1036 = x3 * (x155 + x1035);
+    let x1037 = x128 - x200 * pr78
+        - x4 * (u3 * (x1007 - x1008 - x1036 + x3 * x626) - u4 * x638);
+    let x1038 = x483 + x1009 + x1035;
+    let x1039 = x117 * x198;
+    let x1040 = if11
+        * (x1012 - x1016 - u3 * (x263 + x1000 + x10 * x1034) - x1038 * pr56 + x6 * x1037
+            + x1039);
+    let x1041 = if22 * (x1016 - x1039);
+    let x1042 = x1023 + u3 * (x264 - x1022 - x14 * x1034) - x1038 * pr55 - x7 * x1037;
+    let x1043 = u3
+        * (x3 * (x4 * x1034 - x5 * x636) + x4 * x637 - x5 * (x1007 - x1008 - x1036));
+    let x1044 = x638 * pr27;
+    let x1045 = x198 * pr41;
+    let x1046 = x112 - x115 + x167 - x217;
+    let x1047 = x1003 - x5 * x1046;
+    let x1048 = x4 * x1046;
+    let x1049 = x3 * (x155 + x1048);
+    let x1050 = x128 - x213 * pr78
+        - x4 * (u3 * (x1007 - x1008 - x1049 + x3 * x641) - u4 * x656);
+    let x1051 = x483 + x1009 + x1048;
+    let x1052 = x117 * x211;
+    let x1053 = ig11_gyro
+        * (x1012 - x1016 - u3 * (x263 + x1000 + x10 * x1047) - x1051 * pr56 + x6 * x1050
+            + x1052);
+    let x1054 = ig22_gyro * (x1016 - x1052);
+    let x1055 = u3 * (x264 - x1022 - x14 * x1047);
+    let x1056 = x1051 * pr55;
+    let x1057 = x7 * x1050;
+    let x1058 = x1023 + x1055 - x1056 - x1057;
+    let x1059 = u3
+        * (x3 * (x4 * x1047 - x5 * x654) + x4 * x655 - x5 * (x1007 - x1008 - x1049));
+    let x1060 = x656 * pr27;
+    let x1061 = x211 * pr41;
+    let x1062 = pr0 * pr7;
+    let x1063 = x853 + x1062;
+    let x1064 = u4 * pr10;
+    let x1065 = x1064 + pr2 * pr7;
+    let x1066 = x3 * (x229 + x268 + x664 - x665);
+    let x1067 = x422 * x1063;
+    let x1068 = x379 * x1065;
+    let x1069 = x230 - x56 * x267 + x667 - x668 - x1063 * pr0 - x1065 * pr2;
+    let x1070 = x229 + x268 + x664 - x665 - x1063 * pr3 - x1065 * pr10;
+    let x1071 = x32 * x1063 - x33 * x1065;
+    let x1072 = x33 * x1063 + x32 * x1065;
+    let x1073 = x31 * x267 - x30 * x1072;
+    let x1074 = x30 * x267 + x31 * x1072;
+    let x1075 = x1066 + x1067 - x1068 - x3 * x666;
+    let x1076 = x31 * x1073 + x30 * x1074;
+    let x1077 = u3 * (x2 * x546 + pr2 * pr14 + x379 * x1069 - x663 * pr10 - x1075 * pr2)
+        - u10 * x1063 - x1076 * pr65
+        - u4 * (x535 - x536 - x33 * x1070 + x670 * pr2 + x1071 * pr10);
+    let x1078 = u4 * (x365 + x56 * x670 - x59 * x1071) + u5 * (x30 * x1073 - x31 * x1074)
         + u3
-            * (x757 - x3 * (x225 - x59 * x1067 + x56 * x663)
-                + x56 * (x1064 + x1065 - x1066) - x59 * x660);
-    let x1077 = ig31 * x267 - ig33 * x1063;
-    let x1078 = ig31 * x1075;
-    let x1079 = x658 * x1077;
-    let x1080 = ig11_lean * x1076;
-    let x1081 = x688 * x1061;
-    let x1082 = ig22_lean * (x659 * x1061 - x658 * x1063);
-    let x1083 = x1078 + x1079 + x1080 - x1081 - x1082;
-    let x1084 = ig11_lean * x267 - ig31 * x1063;
-    let x1085 = ig22_lean
+            * (x760 - x3 * (x225 - x59 * x1069 + x56 * x666)
+                + x56 * (x1066 + x1067 - x1068) - x59 * x663);
+    let x1079 = ig31 * x267 - ig33 * x1065;
+    let x1080 = ig31 * x1077;
+    let x1081 = x661 * x1079;
+    let x1082 = ig11_lean * x1078;
+    let x1083 = x691 * x1063;
+    let x1084 = ig22_lean * (x662 * x1063 - x661 * x1065);
+    let x1085 = x1080 + x1081 + x1082 - x1083 - x1084;
+    let x1086 = ig11_lean * x267 - ig31 * x1065;
+    let x1087 = ig22_lean
         * (u3
-            * (x2 * (x694 - x695) + pr0 * pr14 - x418 * x1067 - x660 * pr3 - x1073 * pr0)
-            + u10 * x1063 - x1074 * pr38
-            - u4 * (x690 + x691 + x32 * x1068 + x667 * pr0 + x1069 * pr3)) - x267 * x688
-        - x228 * x1077 - x701 * x1063 - x659 * x1084;
-    let x1086 = ig22_lean * (x267 * x658 - x228 * x1061) + ig33 * x1075 - x658 * x1084
-        + ig31 * x1076 + x701 * x1061;
-    let x1087 = 2.0 * (x88 * x91) + 2.0 * (x372 * pr29);
-    let x1088 = x2 * x143;
-    let x1089 = x2 * x140;
-    let x1090 = x2 * x197;
-    let x1091 = x2 * (x91.powi(2i32) + x88 * x390) - x88 * pr129;
-    let x1092 = x347 - 1.0;
+            * (x2 * (x697 - x698) + pr0 * pr14 - x422 * x1069 - x663 * pr3 - x1075 * pr0)
+            + u10 * x1065 - x1076 * pr38
+            - u4 * (x693 + x694 + x32 * x1070 + x670 * pr0 + x1071 * pr3)) - x267 * x691
+        - x228 * x1079 - x704 * x1065 - x662 * x1086;
+    let x1088 = ig22_lean * (x267 * x661 - x228 * x1063) + ig33 * x1077 - x661 * x1086
+        + ig31 * x1078 + x704 * x1063;
+    let x1089 = 2.0 * (x88 * x91) + 2.0 * (x376 * pr29);
+    let x1090 = x2 * x143;
+    let x1091 = x2 * x140;
+    let x1092 = x2 * x197;
+    let x1093 = x2 * (x91.powi(2i32) + x88 * x394) - x88 * pr129;
+    let x1094 = x347 - 1.0;
     let pr204 = x2 * x56;
-    let pr98 = ig22_lean * x433;
-    let pr210 = x2 * x440;
+    let pr98 = ig22_lean * x437;
+    let pr210 = x2 * x444;
     let pr247 = ig22_lean * x33.powi(2i32);
-    let x1093 = x436 + x4 * (x189 + x190 - x429 - x1089 - x194 * pr68)
-        + me * (x2 * (x368.powi(2i32) + x386 * x400) - x400 * pr128) + mf * x1091
-        + mg_gyro * x1091
-        + mg_lean * (x2 * (x383.powi(2i32) + x394 * x803) + x803 * pr214) - x438 * pr204
-        + pr3 * pr98 + x434 * pr10 + pr2 * pr210
+    let x1095 = x440 + x4 * (x189 + x190 - x433 - x1091 - x194 * pr68)
+        + me * (x2 * (x372.powi(2i32) + x390 * x404) - x404 * pr128) + mf * x1093
+        + mg_gyro * x1093
+        + mg_lean * (x2 * (x387.powi(2i32) + x398 * x805) + x805 * pr214) - x442 * pr204
+        + pr3 * pr98 + x438 * pr10 + pr2 * pr210
         - x5
-            * (x430 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
-                + x1088 + x1090)
+            * (x434 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
+                + x1090 + x1092)
         - x2
             * (x59.powi(2i32) * pr247 - mc * (x44.powi(2i32) + x47 * x49)
-                + x5.powi(2i32) * x435
+                + x5.powi(2i32) * x439
                 + x4.powi(2i32)
-                    * (x7.powi(2i32) * (ie22 + if22 + ig22_gyro) + if11 * x1092
-                        + ig11_gyro * x1092));
-    let x1094 = x88 * pr29 + x91 * x372;
-    let x1095 = x2 * (pr0 * pr141 + x6 * x441 * pr1) + mc * (x47 * pr52 + x49 * pr52)
-        + me * (x400 * pr30 + x365 * x368) + mf * x1094 + mg_gyro * x1094 - x194 * pr46
-        + x440 * pr122
-        + mg_lean * (x380 * x411 - x408 * pr35 + x3 * (x383 * x408 + x411 * x803));
-    let x1096 = x4 * x91;
-    let x1097 = x5 * x88;
-    let x1098 = x5 * x372;
-    let x1099 = x2 * (x195 + x5 * x437)
+                    * (x7.powi(2i32) * (ie22 + if22 + ig22_gyro) + if11 * x1094
+                        + ig11_gyro * x1094));
+    let x1096 = x88 * pr29 + x91 * x376;
+    let x1097 = x2 * (pr0 * pr141 + x6 * x445 * pr1) + mc * (x47 * pr52 + x49 * pr52)
+        + me * (x404 * pr30 + x369 * x372) + mf * x1096 + mg_gyro * x1096 - x194 * pr46
+        + x444 * pr122
+        + mg_lean * (x384 * x415 - x412 * pr35 + x3 * (x387 * x412 + x415 * x805));
+    let x1098 = x4 * x91;
+    let x1099 = x5 * x88;
+    let x1100 = x5 * x376;
+    let x1101 = x2 * (x195 + x5 * x441)
         - me
-            * (x7 * (pr9 * pr146 - x365 * pr31 - x3 * (x368 * pr37 + x400 * pr31))
-                + x400 * pr125)
-        - (x7 * (x91 * pr9 - x1098 - x3 * (x1096 + x1097)) + x88 * pr68) * pr8;
-    let x1100 = x383 * pr0;
-    let x1101 = x2 * x438
-        - (x3 * (x803 * pr3 + x1100) + x380 * pr3 - pr0 * pr35 - x803 * pr121) * pr24;
-    let x1102 = x3 * x85;
-    let x1103 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1104 = x17 + x1103;
-    let x1105 = ig22_gyro * (u9d + x171 + x646 + x648 - x649);
-    let x1106 = x136 - x119 * x258 + x584 + 2.0 * x585
-        + x6 * (x179 - x180 - x207 - x221 - x609 - x610 - x629 - x644) - ic33 * x581
-        - ie22 * (x1027 - x153 * pr41) - x1028 + x174 * pr53 - x1029 - x1030
-        - if11 * (x127 - x1027 - x1041 - x1042 + x1043) - if22 * (x1027 - x1043)
-        - ig11_gyro * (x127 - x1027 - x1057 - x1058 + x1059)
-        - ig22_gyro * (x1027 - x1059) - x7 * (x181 - x182 + x618 + x716 + x1105);
-    let x1107 = x368 * x819;
-    let x1108 = d3 * (x528 * pr1 + x14 * x523) - x372 * x831 - x834 * pr69 + x828 * pr29;
-    let x1109 = ie11 * x617;
-    let x1110 = ie22 * x604;
-    let x1111 = x152.powi(2i32);
-    let x1112 = ie22 * (x153.powi(2i32) - x1111);
-    let x1113 = ie31 * x617;
-    let x1114 = 2.0 * u7 + x114 + x116;
-    let x1115 = x1114 * pr169;
-    let x1116 = x152 * x154;
+            * (x7 * (pr9 * pr146 - x369 * pr31 - x3 * (x372 * pr37 + x404 * pr31))
+                + x404 * pr125)
+        - (x7 * (x91 * pr9 - x1100 - x3 * (x1098 + x1099)) + x88 * pr68) * pr8;
+    let x1102 = x387 * pr0;
+    let x1103 = x2 * x442
+        - (x3 * (x805 * pr3 + x1102) + x384 * pr3 - pr0 * pr35 - x805 * pr121) * pr24;
+    let x1104 = x3 * x85;
+    let x1105 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1106 = x17 + x1105;
+    let x1107 = ig22_gyro * (u9d + x171 + x649 + x651 - x652);
+    let x1108 = x136 - x119 * x258 + x587 + 2.0 * x588
+        + x6 * (x179 - x180 - x207 - x221 - x612 - x613 - x632 - x647) - ic33 * x584
+        - ie22 * (x1029 - x153 * pr41) - x1030 + x174 * pr53 - x1031 - x1032
+        - if11 * (x127 - x1029 - x1043 - x1044 + x1045) - if22 * (x1029 - x1045)
+        - ig11_gyro * (x127 - x1029 - x1059 - x1060 + x1061)
+        - ig22_gyro * (x1029 - x1061) - x7 * (x181 - x182 + x621 + x719 + x1107);
+    let x1109 = x372 * x821;
+    let x1110 = d3 * (x532 * pr1 + x14 * x527) - x376 * x833 - x836 * pr69 + x830 * pr29;
+    let x1111 = ie11 * x620;
+    let x1112 = ie22 * x607;
+    let x1113 = x152.powi(2i32);
+    let x1114 = ie22 * (x153.powi(2i32) - x1113);
+    let x1115 = ie31 * x620;
+    let x1116 = 2.0 * u7 + x114 + x116;
+    let x1117 = x1116 * pr169;
+    let x1118 = x152 * x154;
     let pr92 = x6 * x7;
     let pr134 = x7 * pr25;
     let pr176 = u8 * pr6;
-    let x1117 = if11
-        * (x171 + u4 * (x5 * (x7 * x635 + u8 * pr92) - u8 * pr134 - x6 * x628)
-            + u3 * (x614 - x615 + x631 + x4 * (x7 * x200 - x6 * x279) - x10 * pr176)
-            - x1115 - x1116);
-    let x1118 = x1114 * pr82;
+    let x1119 = if11
+        * (x171 + u4 * (x5 * (x7 * x638 + u8 * pr92) - u8 * pr134 - x6 * x631)
+            + u3 * (x617 - x618 + x634 + x4 * (x7 * x200 - x6 * x279) - x10 * pr176)
+            - x1117 - x1118);
+    let x1120 = x1116 * pr82;
     let pr219 = x5 * x6.powi(2i32);
-    let x1119 = x170
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x635) + u8 * pr219 - x7 * x628)
-        - u3 * (x592 - x593 + x627 + x14 * pr176 - x4 * (x6 * x200 + x7 * x279)) - x1118;
-    let x1120 = x153 * x198;
-    let x1121 = if22 * (x1111 - x1120);
+    let x1121 = x170
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x638) + u8 * pr219 - x7 * x631)
+        - u3 * (x595 - x596 + x630 + x14 * pr176 - x4 * (x6 * x200 + x7 * x279)) - x1120;
+    let x1122 = x153 * x198;
+    let x1123 = if22 * (x1113 - x1122);
     let pr132 = x4.powi(2i32) * pr51;
-    let x1122 = if11
-        * (x1111 - u3 * (x5 * x279 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1120);
-    let x1123 = u8 + u9;
-    let pr266 = x1123 * pr6;
-    let x1124 = ig11_gyro
-        * (x171 - x1115 - x1116
-            + u4 * (x5 * (x7 * x653 + x1123 * pr92) - x1123 * pr134 - x6 * x643)
-            + u3 * (x614 - x615 + x647 + x4 * (x7 * x213 - x6 * x284) - x10 * pr266));
-    let x1125 = u4
-        * (x5 * (x7.powi(2i32) * x1123 - x6 * x653) + x1123 * pr219 - x7 * x643);
-    let x1126 = u3 * (x592 - x593 + x642 + x14 * pr266 - x4 * (x6 * x213 + x7 * x284));
-    let x1127 = x170 - x1118 - x1125 - x1126;
-    let x1128 = x153 * x211;
-    let x1129 = ig22_gyro * (x1111 - x1128);
-    let x1130 = ig11_gyro
-        * (x1111 - u3 * (x5 * x284 - x1123 * pr132) - x1123 * pr107 + x1123 * pr82
-            - x1128);
-    let x1131 = x368 * pr13;
+    let x1124 = if11
+        * (x1113 - u3 * (x5 * x279 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1122);
+    let pr262 = x363 * pr6;
+    let x1125 = ig11_gyro
+        * (x171 - x1117 - x1118
+            + u4 * (x5 * (x7 * x656 + x363 * pr92) - x363 * pr134 - x6 * x646)
+            + u3 * (x617 - x618 + x650 + x4 * (x7 * x213 - x6 * x284) - x10 * pr262));
+    let x1126 = u4
+        * (x5 * (x7.powi(2i32) * x363 - x6 * x656) + x363 * pr219 - x7 * x646);
+    let x1127 = u3 * (x595 - x596 + x645 + x14 * pr262 - x4 * (x6 * x213 + x7 * x284));
+    let x1128 = x170 - x1120 - x1126 - x1127;
+    let x1129 = x153 * x211;
+    let x1130 = ig22_gyro * (x1113 - x1129);
+    let x1131 = ig11_gyro
+        * (x1113 - u3 * (x5 * x284 - x363 * pr132) - x363 * pr107 + x363 * pr82 - x1129);
+    let x1132 = x372 * pr13;
     let pr215 = x4 * x7.powi(2i32);
-    let x1132 = x77.powi(2i32) * pr215;
-    let x1133 = x188 + x210 + x224 - ie11 * x15 - if11 * x15 - x15 * ig11_gyro;
-    let x1134 = x185 + x186 + x209 + x223 - x286 - x287 - ie22 * x11;
+    let x1133 = x77.powi(2i32) * pr215;
+    let x1134 = x188 + x210 + x224 - ie11 * x15 - if11 * x15 - x15 * ig11_gyro;
+    let x1135 = x185 + x186 + x209 + x223 - x286 - x287 - ie22 * x11;
     let pr213 = x3 * pr1;
-    let x1135 = x15 * pr119 - x4 * (x6 * x1133 + x7 * x1134)
-        - (x979 - x7 * (d3 * pr213 - x2 * (x444 + x4 * x390))) * pr8
-        - me * (x2 * (x386 * pr33 + x368 * pr72) + x3 * (x1131 - x1132));
-    let x1136 = 2.0 * x21 + 2.0 * x90;
-    let x1137 = x7 * x1133 + (x7 * (x1098 + x1136 * pr9) + x14 * x88) * pr8
-        + me * (x239 * x400 + x365 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1134;
+    let x1136 = x15 * pr119 - x4 * (x6 * x1134 + x7 * x1135)
+        - (x981 - x7 * (d3 * pr213 - x2 * (x448 + x4 * x394))) * pr8
+        - me * (x2 * (x390 * pr33 + x372 * pr72) + x3 * (x1132 - x1133));
+    let x1137 = 2.0 * x21 + 2.0 * x90;
+    let x1138 = x7 * x1134 + (x7 * (x1100 + x1137 * pr9) + x14 * x88) * pr8
+        + me * (x239 * x404 + x369 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1135;
     let pr71 = x2 * pr1;
     let pr221 = x6 * x91;
-    let x1138 = ie31 * x15
+    let x1139 = ie31 * x15
         + me
-            * (x6 * (x365 * pr37 - pr17 * pr146 - x77.powi(2i32) * pr71)
+            * (x6 * (x369 * pr37 - pr17 * pr146 - x77.powi(2i32) * pr71)
                 + x7 * (x239 * pr37 - x77 * pr70 + x77.powi(2i32) * pr1 * pr17))
-        - (x91 * pr46 + pr17 * pr221 - x372 * pr6) * pr8;
+        - (x91 * pr46 + pr17 * pr221 - x376 * pr6) * pr8;
     let pr76 = x11 * x14;
-    let x1139 = pr76 * ir0;
+    let x1140 = pr76 * ir0;
     let pr233 = x15.powi(2i32) * pr76;
-    let x1140 = pr233 * ir0.powi(3i32);
-    let x1141 = x11 * ir0;
+    let x1141 = pr233 * ir0.powi(3i32);
+    let x1142 = x11 * ir0;
     let pr227 = x11 * x15.powi(2i32);
-    let x1142 = pr227 * ir0.powi(3i32);
-    let x1143 = x1141 + x1142;
-    let x1144 = x27 - rf * (x720 - x7 * x1143);
-    let x1145 = x275 - x276 - x1112 - x1113 + x1121 - x1122 + x1129 - x1130;
-    let x1146 = ig22_lean * (x659.powi(2i32) - x658.powi(2i32));
-    let x1147 = ig31 * x699;
-    let x1148 = ig33 * x658.powi(2i32);
-    let x1149 = x659 * x688;
-    let x1150 = x1146 + x1147 + x1148 + x1149;
-    let x1151 = ig22_lean * x679;
+    let x1143 = pr227 * ir0.powi(3i32);
+    let x1144 = x1142 + x1143;
+    let x1145 = x27 - rf * (x723 - x7 * x1144);
+    let x1146 = x275 - x276 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131;
+    let x1147 = ig22_lean * (x662.powi(2i32) - x661.powi(2i32));
+    let x1148 = ig31 * x702;
+    let x1149 = ig33 * x661.powi(2i32);
+    let x1150 = x662 * x691;
+    let x1151 = x1147 + x1148 + x1149 + x1150;
+    let x1152 = ig22_lean * x682;
     let pr248 = ig33 * x228;
-    let x1152 = x658 * pr248;
-    let x1153 = x658 * pr249;
-    let x1154 = x232 - x700 - ig22_lean * x228;
-    let x1155 = x32 * x383;
-    let x1156 = l6 * x33.powi(2i32) * x59;
-    let pr143 = ig33 * x433;
-    let x1157 = ig22_lean * (x431 * pr0 - x433 * pr2)
-        + (x2 * (x383 * pr3 + x394 * pr0) + x3 * (x1155 + x1156)) * pr24 - x433 * pr144
-        + x434 * pr0 + pr2 * pr143;
-    let x1158 = x411 * pr32;
-    let x1159 = x33 * x433;
-    let x1160 = x32 * x431;
-    let x1161 = x32 * x434 - x33 * pr143
-        - mg_lean * (x3 * (x1158 + x383 * pr32) + x408 * pr138 + x380 * pr50)
-        + ig22_lean * (x1159 + x1160);
-    let x1162 = ig31 * x433 - (x33 * pr47 + pr10 * pr35 - x380 * pr2) * pr24;
+    let x1153 = x661 * pr248;
+    let x1154 = x661 * pr249;
+    let x1155 = x232 - x703 - ig22_lean * x228;
+    let x1156 = x32 * x387;
+    let x1157 = l6 * x33.powi(2i32) * x59;
+    let pr143 = ig33 * x437;
+    let x1158 = ig22_lean * (x435 * pr0 - x437 * pr2)
+        + (x2 * (x387 * pr3 + x398 * pr0) + x3 * (x1156 + x1157)) * pr24 - x437 * pr144
+        + x438 * pr0 + pr2 * pr143;
+    let x1159 = x415 * pr32;
+    let x1160 = x33 * x437;
+    let x1161 = x32 * x435;
+    let x1162 = x32 * x438 - x33 * pr143
+        - mg_lean * (x3 * (x1159 + x387 * pr32) + x412 * pr138 + x384 * pr50)
+        + ig22_lean * (x1160 + x1161);
+    let x1163 = ig31 * x437 - (x33 * pr47 + pr10 * pr35 - x384 * pr2) * pr24;
     let pr137 = l6 * u2d;
-    let x1163 = x419 * pr137;
+    let x1164 = x423 * pr137;
     let pr136 = l6 * u1d;
-    let x1164 = x428 * pr136;
-    let x1165 = x702 - x703 - x704 - ig33 * x699 + ig31 * x658.powi(2i32) + x659 * x1154;
-    let x1166 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1167 = x5 * x986 * pr39;
-    let x1168 = x916 + x917 - x918 + x919 + x933 + x934 + x941 + x942;
-    let x1169 = if22 * x935;
-    let x1170 = ig22_gyro * x944;
-    let x1171 = x922 + x923 - x924 + x925 - x1169 - x1170;
-    let x1172 = ig31 * pr10;
-    let x1173 = ig33 * pr10;
-    let x1174 = 2.0 * x347 - 2.0;
-    let x1175 = x7 * (x293 - x294 + d3 * (mf * x88 + mg_gyro * x88) - x441 * pr25)
-        + x33 * (x297 + x1173 - x408 * pr24) - pr3 * pr141 + x400 * pr85;
-    let x1176 = x295 - x4 * x437 - me * (x1131 + x1132) - (pr221 + d3 * pr215) * pr8;
-    let x1177 = x296 + x1172 - (x1155 - x1156) * pr24;
-    let x1178 = x1015 + x1016 - x1017 + x1018 - x1019 - x1038 - x1039 - x1051 - x1052;
-    let x1179 = if22 * x1040;
-    let x1180 = ig22_gyro * x1056;
-    let x1181 = x265 + x1023 + x1024 - x1025 - x1026 + x1179 + x1180;
-    let x1182 = lam_1
+    let x1165 = x432 * pr136;
+    let x1166 = x705 - x706 - x707 - ig33 * x702 + ig31 * x661.powi(2i32) + x662 * x1155;
+    let x1167 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1168 = x5 * x988 * pr39;
+    let x1169 = x918 + x919 - x920 + x921 + x935 + x936 + x943 + x944;
+    let x1170 = if22 * x937;
+    let x1171 = ig22_gyro * x946;
+    let x1172 = x924 + x925 - x926 + x927 - x1170 - x1171;
+    let x1173 = ig31 * pr10;
+    let x1174 = ig33 * pr10;
+    let x1175 = 2.0 * x347 - 2.0;
+    let x1176 = x7 * (x293 - x294 + d3 * (mf * x88 + mg_gyro * x88) - x445 * pr25)
+        + x33 * (x297 + x1174 - x412 * pr24) - pr3 * pr141 + x404 * pr85;
+    let x1177 = x295 - x4 * x441 - me * (x1132 + x1133) - (pr221 + d3 * pr215) * pr8;
+    let x1178 = x296 + x1173 - (x1156 - x1157) * pr24;
+    let x1179 = x1017 + x1018 - x1019 + x1020 - x1021 - x1040 - x1041 - x1053 - x1054;
+    let x1180 = if22 * x1042;
+    let x1181 = ig22_gyro * x1058;
+    let x1182 = x265 + x1025 + x1026 - x1027 - x1028 + x1180 + x1181;
+    let x1183 = lam_1
         * (x40
             + x4
-                * (x1102
+                * (x1104
                     - (x2
-                        * (2.0 * x984 + 5.0 * x985 - x14 * ir0.powi(3i32)
+                        * (2.0 * x986 + 5.0 * x987 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr135 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x718)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x721)
                         * pr39));
-    let x1183 = d3 * (x7 * (x826 - x827 - x5 * x527) - x6 * x515) + x390 * x834;
-    let x1184 = x4
-        * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x441
+    let x1184 = d3 * (x7 * (x828 - x829 - x5 * x531) - x6 * x519) + x394 * x836;
+    let x1185 = x4
+        * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x445
             - x7.powi(2i32)
                 * (ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro
-                    - d3.powi(2i32) * x398)) + x6 * (x192 + x193 - d3 * (x442 + x443))
+                    - d3.powi(2i32) * x402)) + x6 * (x192 + x193 - d3 * (x446 + x447))
         - pr13 * pr116;
-    let x1185 = ie31 * pr1 + (rr - x26 - d3 * pr25 + x87) * pr74
-        + me * (x386 * pr5 - x77.powi(2i32) * pr134);
-    let x1186 = x6 * x1143;
-    let x1187 = pr222 * ir0;
-    let x1188 = if22 * x1119;
-    let x1189 = ig22_gyro * x1127;
-    let x1190 = x180 + x207 + x221 - x273 + x274 + x609 + x610 + x629 + x644 - x1110
-        - x1188 - x1189;
-    let x1191 = u1d * x767;
-    let x1192 = u2d * x858;
-    let x1193 = lam_1
+    let x1186 = ie31 * pr1 + (rr - x26 - d3 * pr25 + x87) * pr74
+        + me * (x390 * pr5 - x77.powi(2i32) * pr134);
+    let x1187 = x6 * x1144;
+    let x1188 = pr222 * ir0;
+    let x1189 = if22 * x1121;
+    let x1190 = ig22_gyro * x1128;
+    let x1191 = x180 + x207 + x221 - x273 + x274 + x612 + x613 + x632 + x647 - x1112
+        - x1189 - x1190;
+    let x1192 = u1d * x769;
+    let x1193 = u2d * x860;
+    let x1194 = lam_1
         * (x41
             + rf
-                * (2.0 * x721 + 2.0 * x1139 + 5.0 * x1140 - pr226 * ir0.powi(3i32)
+                * (2.0 * x724 + 2.0 * x1140 + 5.0 * x1141 - pr226 * ir0.powi(3i32)
                     - pr76 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr76 * ir0.powi(5i32))));
-    let x1194 = x33 * ((ig22_lean - ig33) * pr0 + l6.powi(2i32) * mg_lean * pr0)
-        - x32 * (x234 - x439 - x411 * pr24 + ig22_lean * pr2);
-    let x1195 = mg_lean * x377 * pr18 + ig31 * pr0;
+    let x1195 = x33 * ((ig22_lean - ig33) * pr0 + l6.powi(2i32) * mg_lean * pr0)
+        - x32 * (x234 - x443 - x415 * pr24 + ig22_lean * pr2);
+    let x1196 = mg_lean * x381 * pr18 + ig31 * pr0;
     let pr203 = x1 * pr63;
-    let x1196 = u1d * pr203;
+    let x1197 = u1d * pr203;
     let pr198 = x0 * pr63;
-    let x1197 = u2d * pr198;
-    let x1198 = g * pr138;
-    let x1199 = x706 - x707 + x708 - x1151 - x1152 - x1153;
-    let x1200 = x875 + x750 * pr104;
-    let x1201 = x889 + x890 + x891 + x988;
-    let x1202 = x562 - x806 + x807;
-    let pr177 = rf * x1104;
-    let x1203 = d2 + x7.powi(2i32) * pr16 * pr177;
-    let x1204 = (x5 * x523 - x4 * x515) * pr11 - x88 * x831 - x91 * x828;
-    let x1205 = ie31 * x6 - me * x6 * (x400 * pr37 + x368 * pr31)
-        - x6 * (x4 * x88 + x444) * pr8;
-    let x1206 = lam_1
+    let x1198 = u2d * pr198;
+    let x1199 = g * pr138;
+    let x1200 = x709 - x710 + x711 - x1152 - x1153 - x1154;
+    let x1201 = x877 + x753 * pr104;
+    let x1202 = x891 + x892 + x893 + x990;
+    let x1203 = x565 - x808 + x809;
+    let pr177 = rf * x1106;
+    let x1204 = d2 + x7.powi(2i32) * pr16 * pr177;
+    let x1205 = (x5 * x527 - x4 * x519) * pr11 - x88 * x833 - x91 * x830;
+    let x1206 = ie31 * x6 - me * x6 * (x404 * pr37 + x372 * pr31)
+        - x6 * (x4 * x88 + x448) * pr8;
+    let x1207 = lam_1
         * (x27
             + rf
                 * (x7
-                    * (2.0 * x1141 + 5.0 * x1142 - x11 * ir0.powi(3i32)
+                    * (2.0 * x1142 + 5.0 * x1143 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr227 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x718))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x721))
         * pr16;
-    let x1207 = ig31 * x32 - (x408 * pr2 + x411 * pr10) * pr24;
+    let x1208 = ig31 * x32 - (x412 * pr2 + x415 * pr10) * pr24;
     let pr193 = g * x2;
-    let x1208 = pr32 * pr193;
-    let x1209 = x10 * ir0;
-    let x1210 = x172 + x173 + if11 * x152 + x219 - x355 - x357 - pr118;
-    let x1211 = x175 + x206 + x220 - x352 - x353;
-    let x1212 = u5 * (2.0 * x45 - 2.0 * x46);
+    let x1209 = pr32 * pr193;
+    let x1210 = x10 * ir0;
+    let x1211 = x172 + x173 + if11 * x152 + x219 - x355 - x357 - pr118;
+    let x1212 = x175 + x206 + x220 - x352 - x353;
+    let x1213 = u5 * (2.0 * x45 - 2.0 * x46);
     let pr90 = x3 * x49;
-    let x1213 = u3 * (x18 + pr90 - x445) - x1212;
-    let x1214 = 2.0 * x42 + 2.0 * x43;
-    let x1215 = 2.0 * x48 + x1214 * pr44 + 2.0 * (x49 * pr12);
-    let x1216 = 2.0 * x465 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x364 + x3 * x362)
+    let x1214 = u3 * (x18 + pr90 - x449) - x1213;
+    let x1215 = 2.0 * x42 + 2.0 * x43;
+    let x1216 = 2.0 * x48 + x1215 * pr44 + 2.0 * (x49 * pr12);
+    let x1217 = 2.0 * x469 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x368 + x3 * x366)
         - x4 * (2.0 * x299 - 2.0 * x304 + d2 * pr4);
-    let x1217 = x21 + x64 + x65 + x79 + x90 + x367;
-    let x1218 = x486 + x495 + x496 + u3 * x1217 + x2 * (x461 + u4 * x363)
-        - x3 * (x488 - x489 - x490 - u5 * (x20 + x79));
-    let x1219 = 2.0 * x37 + x300 + u3 * (2.0 * x23 + 2.0 * x371)
+    let x1218 = x21 + x64 + x65 + x79 + x90 + x371;
+    let x1219 = x490 + x499 + x500 + u3 * x1218 + x2 * (x465 + u4 * x367)
+        - x3 * (x492 - x493 - x494 - u5 * (x20 + x79));
+    let x1220 = 2.0 * x37 + x300 + u3 * (2.0 * x23 + 2.0 * x375)
         - u5 * (2.0 * x26 - x87);
-    let x1220 = 2.0 * x21 + x90;
-    let x1221 = 2.0 * (x3 * pr179) + x516 + x519
-        + x4 * (u3 * x85 + x3 * (u5 * d1 + u5 * x85) - d2 * pr12) + u3 * x1220
-        - u4 * (x86 - x2 * x362);
-    let x1222 = x1 * x1219 - x0 * x1221;
-    let x1223 = x3 * (u4 * pr18 - x530 + x535 - x537 + x538) + x2 * (x559 + u4 * x377)
-        + u3 * (2.0 * x96 - 2.0 * x381 - 2.0 * x382) - l6 * (x107 + x556 - x557 + x957);
-    let x1224 = x540 + x545 + x547 + x548 - u3 * (x18 - x97 + x378 - 2.0 * x379 - x546)
-        + l6 * (x541 + 2.0 * x542);
-    let x1225 = 2.0 * rr - 2.0 * x45 + 2.0 * x46;
-    let x1226 = x725 - x2 * (2.0 * rr - x45 + x46);
-    let pr267 = x1225 * pr14;
-    let x1227 = pr267 - x1214 * pr57;
-    let x1228 = 2.0 * x471 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x385);
-    let x1229 = x24 + x69 + x70 + x387 - x388 - x492;
-    let x1230 = 2.0 * x488 - 2.0 * x490 - x5 * (2.0 * x299 - 2.0 * x304);
-    let x1231 = x3 * x1228 + x2 * x1230;
-    let x1232 = 2.0 * x83 + u4 * (2.0 * rr - 2.0 * x26 + 2.0 * x87);
-    let x1233 = x24 + x86 - x391 - x492;
-    let x1234 = 2.0 * u4 + 2.0 * x479;
-    let x1235 = x302 - x1234 * pr11 + u5 * x1220;
-    let x1236 = x3 * x1232 - x2 * x1235;
-    let x1237 = x1 * x1236 + x1233 * pr42;
-    let x1238 = x530 - x535 + x537 - x538 + l6 * (x532 - 2.0 * x533 - 2.0 * x551);
-    let x1239 = x19 - x98 + x110 + x395 - x727 + x728;
-    let x1240 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x376 - 2.0 * x393);
-    let x1241 = x2 * x1238 - x3 * x1240;
-    let x1242 = 2.0 * (x47 * pr4) + x1212;
-    let pr172 = u5 * x1214;
-    let x1243 = 2.0 * x771 + pr172;
+    let x1221 = 2.0 * x21 + x90;
+    let x1222 = 2.0 * (x3 * pr179) + x520 + x523
+        + x4 * (u3 * x85 + x3 * (u5 * d1 + u5 * x85) - d2 * pr12) + u3 * x1221
+        - u4 * (x86 - x2 * x366);
+    let x1223 = x1 * x1220 - x0 * x1222;
+    let x1224 = x3 * (u4 * pr18 - x534 + x538 - x540 + x541) + x2 * (x562 + u4 * x381)
+        + u3 * (2.0 * x96 - 2.0 * x385 - 2.0 * x386) - l6 * (x107 + x559 - x560 + x959);
+    let x1225 = x543 + x548 + x550 + x551 - u3 * (x18 - x97 + x382 - 2.0 * x383 - x549)
+        + l6 * (x544 + 2.0 * x545);
+    let x1226 = 2.0 * rr - 2.0 * x45 + 2.0 * x46;
+    let x1227 = x728 - x2 * (2.0 * rr - x45 + x46);
+    let pr267 = x1226 * pr14;
+    let x1228 = pr267 - x1215 * pr57;
+    let x1229 = 2.0 * x475 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x389);
+    let x1230 = x24 + x69 + x70 + x391 - x392 - x496;
+    let x1231 = 2.0 * x492 - 2.0 * x494 - x5 * (2.0 * x299 - 2.0 * x304);
+    let x1232 = x3 * x1229 + x2 * x1231;
+    let x1233 = 2.0 * x83 + u4 * (2.0 * rr - 2.0 * x26 + 2.0 * x87);
+    let x1234 = x24 + x86 - x395 - x496;
+    let x1235 = 2.0 * u4 + 2.0 * x483;
+    let x1236 = x302 - x1235 * pr11 + u5 * x1221;
+    let x1237 = x3 * x1233 - x2 * x1236;
+    let x1238 = x1 * x1237 + x1234 * pr42;
+    let x1239 = x534 - x538 + x540 - x541 + l6 * (x535 - 2.0 * x536 - 2.0 * x554);
+    let x1240 = x19 - x98 + x110 + x399 - x730 + x731;
+    let x1241 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x380 - 2.0 * x397);
+    let x1242 = x2 * x1239 - x3 * x1241;
+    let x1243 = 2.0 * (x47 * pr4) + x1213;
+    let pr172 = u5 * x1215;
+    let x1244 = 2.0 * x773 + pr172;
     let pr207 = x2 * x298;
-    let x1244 = x3 * x1242 + pr207;
-    let x1245 = x26 + x71 - x72 + x78 - x87 - x385;
-    let x1246 = 2.0 * x304 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1247 = 2.0 * x465 - x1245 * pr4 + x4 * x1246;
-    let x1248 = 2.0 * x490 + u3 * (x777 + x778 + pr30) - x5 * x1246;
-    let x1249 = u4 * x1217 + x1245 * pr7;
-    let x1250 = x3 * x1247 - x2 * x1249;
-    let x1251 = 2.0 * x26 - 2.0 * x87;
-    let x1252 = 2.0 * x300 - x4 * x301 - x1251 * pr4;
-    let x1253 = x5 * x301 + 2.0 * x302 + 2.0 * x789;
-    let x1254 = u4 * x1136 + x1251 * pr7;
-    let x1255 = x3 * x1252 - x2 * x1254;
-    let x1256 = x1 * x1255 - x0 * x1253;
-    let x1257 = x99 + x376 + x393 + x406 - x407;
-    let x1258 = u4 * (x96 - x381 - x382 + x409 + x410) + x1257 * pr7;
-    let x1259 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x404);
-    let x1260 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x402);
-    let pr127 = x3 * x411;
-    let x1261 = u3 * (x799 - x800 - pr127) - x5 * x1260 - x4 * x1259;
-    let x1262 = x1257 * pr4 + x4 * x1260 - x5 * x1259;
-    let x1263 = x2 * x1258 + x3 * x1262;
-    let x1264 = 2.0 * d3 + 2.0 * l3;
-    let pr149 = x1264 * pr1;
-    let x1265 = x6 * (u4 * x1264 + 2.0 * (u7 * pr31)) + pr4 * pr149 + u5 * pr149;
-    let x1266 = 2.0 * x303 + u3 * (x41 + x14 * x77 + x238) - x1264 * pr224;
-    let x1267 = x7 * (2.0 * x462 + x1264 * pr27) + pr7 * pr149;
-    let x1268 = x3 * x1265 + x2 * x1267;
-    let x1269 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1234;
-    let x1270 = 2.0 * x243 + 2.0 * x335 - 2.0 * x336;
-    let x1271 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
-    let pr84 = d3 * x1269;
-    let pr101 = x1271 * pr11;
-    let x1272 = x3 * pr84 + x2 * pr101;
-    let pr66 = d3 * x1270;
-    let x1273 = x1 * x1272 - x0 * pr66;
-    let x1274 = 2.0 * x349 + 2.0 * x851 + 2.0 * x1060;
-    let x1275 = 2.0 * x695 + 2.0 * x841 - (2.0 * x54 + 2.0 * x55) * pr38;
-    let x1276 = 2.0 * x691 + 2.0 * x843 + (2.0 * x57 - 2.0 * x58) * pr38
+    let x1245 = x3 * x1243 + pr207;
+    let x1246 = x26 + x71 - x72 + x78 - x87 - x389;
+    let x1247 = 2.0 * x304 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1248 = 2.0 * x469 - x1246 * pr4 + x4 * x1247;
+    let x1249 = 2.0 * x494 + u3 * (x779 + x780 + pr30) - x5 * x1247;
+    let x1250 = u4 * x1218 + x1246 * pr7;
+    let x1251 = x3 * x1248 - x2 * x1250;
+    let x1252 = 2.0 * x26 - 2.0 * x87;
+    let x1253 = 2.0 * x300 - x4 * x301 - x1252 * pr4;
+    let x1254 = x5 * x301 + 2.0 * x302 + 2.0 * x791;
+    let x1255 = u4 * x1137 + x1252 * pr7;
+    let x1256 = x3 * x1253 - x2 * x1255;
+    let x1257 = x1 * x1256 - x0 * x1254;
+    let x1258 = x99 + x380 + x397 + x410 - x411;
+    let x1259 = u4 * (x96 - x385 - x386 + x413 + x414) + x1258 * pr7;
+    let x1260 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x408);
+    let x1261 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x406);
+    let pr127 = x3 * x415;
+    let x1262 = u3 * (x801 - x802 - pr127) - x5 * x1261 - x4 * x1260;
+    let x1263 = x1258 * pr4 + x4 * x1261 - x5 * x1260;
+    let x1264 = x2 * x1259 + x3 * x1263;
+    let x1265 = 2.0 * d3 + 2.0 * l3;
+    let pr149 = x1265 * pr1;
+    let x1266 = x6 * (u4 * x1265 + 2.0 * (u7 * pr31)) + pr4 * pr149 + u5 * pr149;
+    let x1267 = 2.0 * x303 + u3 * (x41 + x14 * x77 + x238) - x1265 * pr224;
+    let x1268 = x7 * (2.0 * x466 + x1265 * pr27) + pr7 * pr149;
+    let x1269 = x3 * x1266 + x2 * x1268;
+    let x1270 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1235;
+    let x1271 = 2.0 * x243 + 2.0 * x335 - 2.0 * x336;
+    let x1272 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
+    let pr84 = d3 * x1270;
+    let pr101 = x1272 * pr11;
+    let x1273 = x3 * pr84 + x2 * pr101;
+    let pr66 = d3 * x1271;
+    let x1274 = x1 * x1273 - x0 * pr66;
+    let x1275 = 2.0 * x349 + 2.0 * x853 + 2.0 * x1062;
+    let x1276 = 2.0 * x698 + 2.0 * x843 - (2.0 * x54 + 2.0 * x55) * pr38;
+    let x1277 = 2.0 * x694 + 2.0 * x845 + (2.0 * x57 - 2.0 * x58) * pr38
         + 2.0 * (pr0 * pr4);
-    let pr139 = l6 * x1274;
-    let pr140 = l6 * x1276;
-    let x1277 = x2 * pr139 + x3 * pr140;
-    let x1278 = x1 * x1221 + x0 * x1219;
-    let x1279 = x0 * x1236 - x1233 * pr43;
-    let x1280 = x0 * x1272 + x1 * pr66;
-    let x1281 = x372 * x1221 - x91 * x1219;
-    let x1282 = x305 - x4 * x575;
-    let x1283 = x306 + x5 * x575;
-    let x1284 = x3 * x118;
-    let x1285 = ic11 * x1282;
-    let x1286 = ic31 * x1283;
-    let x1287 = x292 * pr124;
-    let x1288 = ic22 * (x119 * pr16 + x1284);
-    let x1289 = x290 * pr206;
-    let x1290 = x292 * pr205;
-    let x1291 = x3 * x117;
-    let x1292 = x144 * pr16;
-    let x1293 = id11 * (x305 + x1284 - x4 * x589 + x1292);
-    let x1294 = id22 * (x1284 + x1292);
-    let x1295 = x144 * pr22;
-    let x1296 = pr22 + x311 - x312;
-    let x1297 = (x3 - x309 - x310) * pr27;
+    let pr139 = l6 * x1275;
+    let pr140 = l6 * x1277;
+    let x1278 = x2 * pr139 + x3 * pr140;
+    let x1279 = x1 * x1222 + x0 * x1220;
+    let x1280 = x0 * x1237 - x1234 * pr43;
+    let x1281 = x0 * x1273 + x1 * pr66;
+    let x1282 = x376 * x1222 - x91 * x1220;
+    let x1283 = x305 - x4 * x578;
+    let x1284 = x306 + x5 * x578;
+    let x1285 = x3 * x118;
+    let x1286 = ic11 * x1283;
+    let x1287 = ic31 * x1284;
+    let x1288 = x292 * pr124;
+    let x1289 = ic22 * (x119 * pr16 + x1285);
+    let x1290 = x290 * pr206;
+    let x1291 = x292 * pr205;
+    let x1292 = x3 * x117;
+    let x1293 = x144 * pr16;
+    let x1294 = id11 * (x305 + x1285 - x4 * x592 + x1293);
+    let x1295 = id22 * (x1285 + x1293);
+    let x1296 = x144 * pr22;
+    let x1297 = pr22 + x311 - x312;
+    let x1298 = (x3 - x309 - x310) * pr27;
     let pr36 = x14 * x15;
     let pr75 = x10 * x11;
-    let x1298 = u3 * (pr36 - x2 * pr126 + pr75);
-    let x1299 = u7 * x3;
-    let x1300 = x1297 + x1299 - x4 * (x156 + x157 - x158 + x1298);
-    let x1301 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x313) + u7 * pr22;
-    let x1302 = x7 * x1301;
-    let pr150 = x1296 * pr19;
-    let x1303 = x10 * pr150;
-    let x1304 = x308 - x601 - x6 * x1300 - x1302 - x1303;
-    let x1305 = pr150;
-    let x1306 = u4 * (x309 + x310);
-    let x1307 = x314 + x4 * (x3 * (u4 + x155 + x595 + x1305) - x1306)
-        + x5 * (x156 + x157 - x158 + x577 + x1298);
-    let x1308 = x15 * x154;
-    let x1309 = ie31 * x1307;
-    let x1310 = ie11 * x1304;
-    let x1311 = ie22 * (x1308 + x153 * pr16);
-    let x1312 = x6 * x1301;
-    let x1313 = x14 * pr150;
-    let x1314 = ie22 * (x317 + x616 + x1312 + x1313 - x7 * x1300);
-    let x1315 = x15 * x152;
-    let x1316 = ie22 * (x11 * x153 + x1315);
-    let x1317 = ie33 * x1307;
-    let x1318 = ie31 * x1304;
-    let x1319 = x1297 + x1299 - x4 * (x156 - x158 + x199 + x1298);
-    let x1320 = x198 * pr16;
-    let x1321 = if11 * (x308 - x627 - x1302 - x1303 - x1308 - x6 * x1319 - x1320);
-    let x1322 = if22 * (x1308 + x1320);
-    let x1323 = x317 + x631 + x1312 + x1313 - x7 * x1319;
-    let x1324 = x11 * x198;
-    let x1325 = if11
-        * (x314 + x1315 + x5 * (x156 - x158 + x199 + x577 + x1298)
-            - x4 * (x1306 - x3 * (u4 + x155 + x622 + x1305)) + x1324);
-    let x1326 = if22 * (x1315 + x1324);
-    let x1327 = x1297 + x1299 - x4 * (x156 - x158 + x212 + x1298);
-    let x1328 = x211 * pr16;
-    let x1329 = ig11_gyro * (x308 - x642 - x1302 - x1303 - x1308 - x6 * x1327 - x1328);
-    let x1330 = ig22_gyro * (x1308 + x1328);
-    let x1331 = x317 + x647 + x1312 + x1313 - x7 * x1327;
-    let x1332 = x11 * x211;
-    let x1333 = ig11_gyro
-        * (x314 + x1315 + x5 * (x156 - x158 + x212 + x577 + x1298)
-            - x4 * (x1306 - x3 * (u4 + x155 + x637 + x1305)) + x1332);
-    let x1334 = ig22_gyro * (x1315 + x1332);
-    let x1335 = x2 * pr91 - x418 * x433 - x375 * x431;
-    let x1336 = x56 * pr23 + x431 * pr2 - x433 * pr0;
-    let x1337 = x32 * x433;
-    let x1338 = x33 * x431;
-    let x1339 = x1159 - x1160;
-    let x1340 = x31 * pr23 + x30 * x1339;
-    let x1341 = x30 * pr23 - x31 * x1339;
-    let x1342 = x2 - x2 * x59.powi(2i32) - x433 * pr3 + x431 * pr10;
-    let x1343 = x3 - x1337 - x1338;
-    let x1344 = pr89 + u5 * (x31 * x1340 + x30 * x1341);
-    let x1345 = x655 - x673 - x674 + u10 * x433 - u3 * (x1335 * pr2 + x375 * x1336)
-        - x32 * x1344 - u4 * (x33 * x1342 + x1343 * pr10);
-    let x1346 = x682 - x683 + x3 * (x266 + x680 + x1336 * pr103)
-        - (x1337 + x1338) * pr167 - u3 * x56 * x1335 - u5 * (x30 * x1340 - x31 * x1341);
-    let x1347 = ig22_lean * (x433 * x659 + x431 * x658);
-    let x1348 = ig31 * x1345;
-    let x1349 = ig11_lean * x1346;
-    let x1350 = x433 * x688;
-    let x1351 = x434 * x658;
-    let x1352 = x1347 + x1348 - x1349 + x1350 + x1351;
-    let x1353 = ig22_lean
-        * (x693 + x696 - x697 + u4 * (x32 * x1342 - x1343 * pr3)
-            + u3 * (x418 * x1336 - x1335 * pr0) + u10 * x431 - x33 * x1344) - x688 * pr23
-        - x228 * x434 - x431 * x701 - x432 * x659;
-    let x1354 = ig22_lean * (x228 * x433 + x658 * pr23) + ig33 * x1345 - ig31 * x1346
-        - x433 * x701 - x432 * x658;
-    let x1355 = x3 * x131 + x322 + x323 - ic31 * x1282 + ic33 * x1283 + x290 * pr124
-        + ic22 * (x119 * pr22 + x1291) + id11 * (x306 - x1291 + x5 * x589 - x1295)
-        + id22 * (x1291 + x1295) - x1316 + x1317 + x1318 + x1325 - x1326 + x1333 - x1334;
-    let x1356 = u5 - x113;
-    let x1357 = x1356 * pr184;
-    let x1358 = x1356 * pr186;
-    let x1359 = u5 + u6 - x113;
-    let x1360 = id11 * (x5 * x144 - x5 * x1359);
-    let pr218 = x4.powi(2i32) * x903;
-    let x1361 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
-    let x1362 = x165 * pr25 - x1361 + x7 * x598;
-    let x1363 = u3 * (2.0 * pr9 - x5 * pr217);
-    let x1364 = x4 * x165 - x1363;
-    let x1365 = x154 * pr1;
-    let x1366 = ie11 * x1362;
-    let x1367 = ie31 * x1364;
-    let x1368 = ie22 * (x5 * x153 - x1365);
-    let x1369 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
-    let x1370 = ie22 * (x165 * pr48 + x1369 - x6 * x598);
-    let x1371 = ie31 * x1362;
-    let x1372 = ie33 * x1364;
-    let x1373 = x5 * x198;
-    let x1374 = if22 * (x1365 - x1373);
-    let x1375 = if11 * (x203 * pr25 - x1361 + x1365 + x7 * x625 - x1373);
-    let x1376 = x203 * pr48 + x1369 - x6 * x625;
-    let x1377 = if11 * (x4 * x203 - x1363);
-    let x1378 = x5 * x211;
-    let x1379 = ig22_gyro * (x1365 - x1378);
-    let x1380 = ig11_gyro * (x216 * pr25 - x1361 + x1365 + x7 * x640 - x1378);
-    let x1381 = x216 * pr48 + x1369 - x6 * x640;
-    let x1382 = ig11_gyro * (x4 * x216 - x1363);
-    let x1383 = x56.powi(2i32) + x59.powi(2i32);
+    let x1299 = u3 * (pr36 - x2 * pr126 + pr75);
+    let x1300 = u7 * x3;
+    let x1301 = x1298 + x1300 - x4 * (x156 + x157 - x158 + x1299);
+    let x1302 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x313) + u7 * pr22;
+    let x1303 = x7 * x1302;
+    let pr150 = x1297 * pr19;
+    let x1304 = x10 * pr150;
+    let x1305 = x308 - x604 - x6 * x1301 - x1303 - x1304;
+    let x1306 = pr150;
+    let x1307 = u4 * (x309 + x310);
+    let x1308 = x314 + x4 * (x3 * (u4 + x155 + x598 + x1306) - x1307)
+        + x5 * (x156 + x157 - x158 + x580 + x1299);
+    let x1309 = x15 * x154;
+    let x1310 = ie31 * x1308;
+    let x1311 = ie11 * x1305;
+    let x1312 = ie22 * (x1309 + x153 * pr16);
+    let x1313 = x6 * x1302;
+    let x1314 = x14 * pr150;
+    let x1315 = ie22 * (x317 + x619 + x1313 + x1314 - x7 * x1301);
+    let x1316 = x15 * x152;
+    let x1317 = ie22 * (x11 * x153 + x1316);
+    let x1318 = ie33 * x1308;
+    let x1319 = ie31 * x1305;
+    let x1320 = x1298 + x1300 - x4 * (x156 - x158 + x199 + x1299);
+    let x1321 = x198 * pr16;
+    let x1322 = if11 * (x308 - x630 - x1303 - x1304 - x1309 - x6 * x1320 - x1321);
+    let x1323 = if22 * (x1309 + x1321);
+    let x1324 = x317 + x634 + x1313 + x1314 - x7 * x1320;
+    let x1325 = x11 * x198;
+    let x1326 = if11
+        * (x314 + x1316 + x5 * (x156 - x158 + x199 + x580 + x1299)
+            - x4 * (x1307 - x3 * (u4 + x155 + x625 + x1306)) + x1325);
+    let x1327 = if22 * (x1316 + x1325);
+    let x1328 = x1298 + x1300 - x4 * (x156 - x158 + x212 + x1299);
+    let x1329 = x211 * pr16;
+    let x1330 = ig11_gyro * (x308 - x645 - x1303 - x1304 - x1309 - x6 * x1328 - x1329);
+    let x1331 = ig22_gyro * (x1309 + x1329);
+    let x1332 = x317 + x650 + x1313 + x1314 - x7 * x1328;
+    let x1333 = x11 * x211;
+    let x1334 = ig11_gyro
+        * (x314 + x1316 + x5 * (x156 - x158 + x212 + x580 + x1299)
+            - x4 * (x1307 - x3 * (u4 + x155 + x640 + x1306)) + x1333);
+    let x1335 = ig22_gyro * (x1316 + x1333);
+    let x1336 = x2 * pr91 - x422 * x437 - x379 * x435;
+    let x1337 = x56 * pr23 + x435 * pr2 - x437 * pr0;
+    let x1338 = x32 * x437;
+    let x1339 = x33 * x435;
+    let x1340 = x1160 - x1161;
+    let x1341 = x31 * pr23 + x30 * x1340;
+    let x1342 = x30 * pr23 - x31 * x1340;
+    let x1343 = x2 - x2 * x59.powi(2i32) - x437 * pr3 + x435 * pr10;
+    let x1344 = x3 - x1338 - x1339;
+    let x1345 = pr89 + u5 * (x31 * x1341 + x30 * x1342);
+    let x1346 = x658 - x676 - x677 + u10 * x437 - u3 * (x1336 * pr2 + x379 * x1337)
+        - x32 * x1345 - u4 * (x33 * x1343 + x1344 * pr10);
+    let x1347 = x685 - x686 + x3 * (x266 + x683 + x1337 * pr103)
+        - (x1338 + x1339) * pr167 - u3 * x56 * x1336 - u5 * (x30 * x1341 - x31 * x1342);
+    let x1348 = ig22_lean * (x437 * x662 + x435 * x661);
+    let x1349 = ig31 * x1346;
+    let x1350 = ig11_lean * x1347;
+    let x1351 = x437 * x691;
+    let x1352 = x438 * x661;
+    let x1353 = x1348 + x1349 - x1350 + x1351 + x1352;
+    let x1354 = ig22_lean
+        * (x696 + x699 - x700 + u4 * (x32 * x1343 - x1344 * pr3)
+            + u3 * (x422 * x1337 - x1336 * pr0) + u10 * x435 - x33 * x1345) - x691 * pr23
+        - x228 * x438 - x435 * x704 - x436 * x662;
+    let x1355 = ig22_lean * (x228 * x437 + x661 * pr23) + ig33 * x1346 - ig31 * x1347
+        - x437 * x704 - x436 * x661;
+    let x1356 = x3 * x131 + x322 + x323 - ic31 * x1283 + ic33 * x1284 + x290 * pr124
+        + ic22 * (x119 * pr22 + x1292) + id11 * (x306 - x1292 + x5 * x592 - x1296)
+        + id22 * (x1292 + x1296) - x1317 + x1318 + x1319 + x1326 - x1327 + x1334 - x1335;
+    let x1357 = u5 - x113;
+    let x1358 = x1357 * pr184;
+    let x1359 = x1357 * pr186;
+    let x1360 = u5 + u6 - x113;
+    let x1361 = id11 * (x5 * x144 - x5 * x1360);
+    let pr218 = x4.powi(2i32) * x905;
+    let x1362 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
+    let x1363 = x165 * pr25 - x1362 + x7 * x601;
+    let x1364 = u3 * (2.0 * pr9 - x5 * pr217);
+    let x1365 = x4 * x165 - x1364;
+    let x1366 = x154 * pr1;
+    let x1367 = ie11 * x1363;
+    let x1368 = ie31 * x1365;
+    let x1369 = ie22 * (x5 * x153 - x1366);
+    let x1370 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
+    let x1371 = ie22 * (x165 * pr48 + x1370 - x6 * x601);
+    let x1372 = ie31 * x1363;
+    let x1373 = ie33 * x1365;
+    let x1374 = x5 * x198;
+    let x1375 = if22 * (x1366 - x1374);
+    let x1376 = if11 * (x203 * pr25 - x1362 + x1366 + x7 * x628 - x1374);
+    let x1377 = x203 * pr48 + x1370 - x6 * x628;
+    let x1378 = if11 * (x4 * x203 - x1364);
+    let x1379 = x5 * x211;
+    let x1380 = ig22_gyro * (x1366 - x1379);
+    let x1381 = ig11_gyro * (x216 * pr25 - x1362 + x1366 + x7 * x643 - x1379);
+    let x1382 = x216 * pr48 + x1370 - x6 * x643;
+    let x1383 = ig11_gyro * (x4 * x216 - x1364);
     let x1384 = x4 - x30 * x56 - x31 * x59;
     let x1385 = x5 - x31 * x56 + x30 * x59;
     let x1386 = x30 * x1384 + x31 * x1385;
-    let x1387 = x230 + x664 - x665 + u10 * x59;
-    let x1388 = x542 - x675 - x1386 * pr65 - x33 * x1387
-        + u3 * (x61 + x374 + x949 * pr2 + x375 * x1383);
-    let x1389 = x684 - u5 * (x30 * x1385 - x31 * x1384)
-        - u3 * (x3 * (x57 - x58 + x59 * x1383) - x56 * x949);
-    let x1390 = x440 * x658;
+    let x1387 = x230 + x667 - x668 + u10 * x59;
+    let x1388 = x545 - x678 - x1386 * pr65 - x33 * x1387
+        + u3 * (x61 + x378 + x951 * pr2 + x364 * x379);
+    let x1389 = x687 - u5 * (x30 * x1385 - x31 * x1384)
+        - u3 * (x3 * (x57 - x58 + x59 * x364) - x56 * x951);
+    let x1390 = x444 * x661;
     let x1391 = ig31 * x1388;
     let x1392 = ig11_lean * x1389;
-    let x1393 = x688 * pr0;
-    let x1394 = ig22_lean * (x659 * pr0 - x658 * pr2);
+    let x1393 = x691 * pr0;
+    let x1394 = ig22_lean * (x662 * pr0 - x661 * pr2);
     let x1395 = x1390 - x1391 + x1392 - x1393 - x1394;
     let x1396 = ig22_lean
-        * (x695 + x698 + x1386 * pr38 + u3 * (x60 - x417 + x418 * x1383 - x949 * pr0)
-            - x32 * x1387) - x56 * x688 - x228 * x440 - x701 * pr2 - x438 * x659;
-    let x1397 = ig22_lean * (x56 * x658 - x228 * pr0) - x438 * x658 - ig33 * x1388
-        + ig31 * x1389 + x701 * pr0;
-    let x1398 = x119 * x140 - x4 * pr86 - x4 * pr87 + x341 + x1356 * pr187
-        - x1356 * pr185 + id11 * (x4 * x144 - x4 * x1359)
-        - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1371 - x1372
-        + x4 * (if22 * x281 - if11 * x281) - x1377 - x1382
-        - x4 * (x6 * x940 + x7 * (x219 - x357));
+        * (x698 + x701 + x1386 * pr38 + u3 * (x60 - x421 + x364 * x422 - x951 * pr0)
+            - x32 * x1387) - x56 * x691 - x228 * x444 - x704 * pr2 - x442 * x662;
+    let x1397 = ig22_lean * (x56 * x661 - x228 * pr0) - x442 * x661 - ig33 * x1388
+        + ig31 * x1389 + x704 * pr0;
+    let x1398 = x119 * x140 - x4 * pr86 - x4 * pr87 + x341 + x1357 * pr187
+        - x1357 * pr185 + id11 * (x4 * x144 - x4 * x1360)
+        - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1372 - x1373
+        + x4 * (if22 * x281 - if11 * x281) - x1378 - x1383
+        - x4 * (x6 * x942 + x7 * (x219 - x357));
     let x1399 = pr4 * pr83;
-    let x1400 = x372 * x1253 + x1254 * pr69 - x1252 * pr29;
+    let x1400 = x376 * x1254 + x1255 * pr69 - x1253 * pr29;
     let x1401 = x2 + x344 + x345;
     let x1402 = u7 + x114 - x116 - x1401 * pr19;
     let x1403 = x1401 * pr78;
@@ -5238,24 +5238,24 @@ pub fn dynamics_jacobian(
     let x1412 = 2.0 * x115 - 2.0 * x167 - x1403;
     let x1413 = ig11_gyro * pr93;
     let x1414 = x6 * (ig11_gyro * x154 - x356);
-    let x1415 = x2 + x951 + x952;
-    let x1416 = x676 + x677;
-    let x1417 = 2.0 * x1062 - x32 * x1416 + u3 * x1415 * pr2;
-    let x1418 = u3 * (pr204 + x56 * x953);
-    let x1419 = x32 * x688;
+    let x1415 = x2 + x953 + x954;
+    let x1416 = x679 + x680;
+    let x1417 = 2.0 * x1064 - x32 * x1416 + u3 * x1415 * pr2;
+    let x1418 = u3 * (pr204 + x56 * x955);
+    let x1419 = x32 * x691;
     let x1420 = ig33 * pr250;
     let x1421 = ig31 * x1417;
-    let x1422 = ig11_lean * (2.0 * x266 + x685 - x686 - x1418);
-    let x1423 = ig22_lean * (x668 + x669);
+    let x1422 = ig11_lean * (2.0 * x266 + x688 - x689 - x1418);
+    let x1423 = ig22_lean * (x671 + x672);
     let x1424 = x1419 - x1420 + x1421 + x1422 + x1423;
-    let x1425 = x33 * (x232 - 2.0 * x700 - pr248)
-        - ig22_lean * (2.0 * x851 - x33 * x1416 + x1415 * pr79);
-    let x1426 = x32 * x1154 - ig33 * x1417
-        - ig31 * (2.0 * x266 + x668 + x685 - x686 - x1418);
+    let x1425 = x33 * (x232 - 2.0 * x703 - pr248)
+        - ig22_lean * (2.0 * x853 - x33 * x1416 + x1415 * pr79);
+    let x1426 = x32 * x1155 - ig33 * x1417
+        - ig31 * (2.0 * x266 + x671 + x688 - x689 - x1418);
     let x1427 = 2.0 * x129 - x130 + x254 + ic22 * x117 + id22 * x117 + x6 * x174
         + x7 * pr117 - x1409 - x1410 - ie22 * (x167 + x168) - if11 * x1412
         - if22 * (x167 + x204) - ig11_gyro * x1412 - ig22_gyro * (x167 + x217);
-    let x1428 = x372 * pr66 - pr69 * pr101 - pr29 * pr84;
+    let x1428 = x376 * pr66 - pr69 * pr101 - pr29 * pr84;
     let x1429 = u3 * (x5 * x10 + pr132);
     let x1430 = ie11 * (x149 - x151 - x1429);
     let x1431 = u3 * (x7 * pr126 - x5 * x14);
@@ -5274,112 +5274,112 @@ pub fn dynamics_jacobian(
     let x1444 = x357 - x1443;
     let x1445 = x355 + x357 - if11 * x1440 - x1443;
     let x1446 = x11 * x1442;
-    let x1447 = u3 * (x56 * x375 + x32 * pr91);
-    let x1448 = x657 - x1447;
-    let x1449 = 2.0 * x233 + x659 * (ig11_lean - ig33)
-        + ig22_lean * (x227 + x359 - u3 * (x56 * x418 - x33 * pr91));
-    let x1450 = pr142 - ig33 * (x226 - x358 + x1447) - ig11_lean * x658;
-    let x1451 = x1219 * pr209 - x1219 * pr129;
-    let x1452 = x315 + x316 - x1309 - x1310 - x1311 - x1321 - x1322 - x1329 - x1330;
-    let x1453 = if22 * x1323;
-    let x1454 = ig22_gyro * x1331;
-    let x1455 = x318 + x319 - x320 - x321 + x1314 + x1453 + x1454;
-    let x1456 = x333 - x334 - x1366 + x1367 - x1368 + x1374 - x1375 + x1379 - x1380;
-    let x1457 = if22 * x1376;
-    let x1458 = ig22_gyro * x1381;
-    let x1459 = x337 + x338 - x339 - x340 + x1370 + x1457 + x1458;
-    let x1460 = x390 * x1254 + x1252 * pr11;
+    let x1447 = u3 * (x56 * x379 + x32 * pr91);
+    let x1448 = x660 - x1447;
+    let x1449 = 2.0 * x233 + x662 * (ig11_lean - ig33)
+        + ig22_lean * (x227 + x359 - u3 * (x56 * x422 - x33 * pr91));
+    let x1450 = pr142 - ig33 * (x226 - x358 + x1447) - ig11_lean * x661;
+    let x1451 = x1220 * pr209 - x1220 * pr129;
+    let x1452 = x315 + x316 - x1310 - x1311 - x1312 - x1322 - x1323 - x1330 - x1331;
+    let x1453 = if22 * x1324;
+    let x1454 = ig22_gyro * x1332;
+    let x1455 = x318 + x319 - x320 - x321 + x1315 + x1453 + x1454;
+    let x1456 = x333 - x334 - x1367 + x1368 - x1369 + x1375 - x1376 + x1380 - x1381;
+    let x1457 = if22 * x1377;
+    let x1458 = ig22_gyro * x1382;
+    let x1459 = x337 + x338 - x339 - x340 + x1371 + x1457 + x1458;
+    let x1460 = x394 * x1255 + x1253 * pr11;
     let x1461 = x348 - x1404 - x1405 - x1406 - x1411 - x1413 - x1414;
     let pr260 = x235 * pr73;
     let x1462 = x1407 + x1408 + pr260;
-    let x1463 = x390 * pr101 - d3.powi(2i32) * x7 * x1269;
+    let x1463 = x394 * pr101 - d3.powi(2i32) * x7 * x1270;
     let x1464 = x175 + x206 + x220 - x350 + x1430 - x1436 - x1437;
     let x1465 = if22 * x1432;
     let pr236 = ig22_gyro * x1432;
     let x1466 = pr236;
     let x1467 = x172 + 2.0 * x173 - x351 - x1433 - x1465 - x1466;
     let x1468 = x354 + x356 - x1439 - x1441;
-    let x1469 = x88 * x1221 + x1219 * pr29;
-    let x1470 = x91 * x1232 - x1233 * pr104;
-    let x1471 = x88 * x1253 + x91 * x1252;
+    let x1469 = x88 * x1222 + x1220 * pr29;
+    let x1470 = x91 * x1233 - x1234 * pr104;
+    let x1471 = x88 * x1254 + x91 * x1253;
     let x1472 = x88 * pr66 + x91 * pr84;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr202 = x1 * pr7;
-    let pr59 = rr * x459;
+    let pr59 = rr * x463;
     let pr49 = l6 * u10d;
-    dq[2usize] = md * (2.0 * (pr64 * pr202) + pr20 * pr59) + mc * (x1 * x453 + x0 * x457)
-        + me * (x1 * x499 + x0 * x507) + x398 * (x1 * x523 + x0 * x528)
-        - mg_lean * (x0 * x573 - x1 * x566 + x428 * pr49) - u4d * x423 - u5d * x425
-        - u7d * x427 + u3d * x422 + x1 * x732 + x0 * x731;
-    let pr264 = x433 * pr49;
+    dq[2usize] = md * (2.0 * (pr64 * pr202) + pr20 * pr59) + mc * (x1 * x457 + x0 * x461)
+        + me * (x1 * x503 + x0 * x511) + x402 * (x1 * x527 + x0 * x532)
+        - mg_lean * (x0 * x576 - x1 * x569 + x432 * pr49) - u4d * x427 - u5d * x429
+        - u7d * x431 + u3d * x426 + x1 * x735 + x0 * x734;
+    let pr265 = x437 * pr49;
     let pr196 = x0 * pr4;
-    let pr255 = u5d * x765;
-    let pr195 = x0 * x770;
-    dq[3usize] = mg_lean * (x1 * x761 + x758 * pr42 - x1 * pr264)
-        + mc * (x1 * x737 - x734 * pr42) + md * (2.0 * (pr64 * pr196) + pr59 * pr61)
-        + me * (x1 * x746 + x743 * pr42) + mf * x754 + mg_gyro * x754 + u4d * x762
-        - pr61 * pr255 + u7d * x767 - u3d * pr195;
-    let pr254 = u4d * x810;
-    dq[4usize] = mc * (x1 * x776 - x0 * x774) + mf * x798 + mg_gyro * x798 - pr61 * pr254
-        - u5d * x811 + u7d * x813 - u3d * x815 + me * (x0 * x786 + x1 * x788)
-        - mg_lean * (x1 * x809 - x0 * x805 + x814 * pr49);
+    let pr255 = u5d * x767;
+    let pr195 = x0 * x772;
+    dq[3usize] = mg_lean * (x1 * x764 + x761 * pr42 - x1 * pr265)
+        + mc * (x1 * x740 - x737 * pr42) + md * (2.0 * (pr64 * pr196) + pr59 * pr61)
+        + me * (x1 * x749 + x746 * pr42) + mf * x757 + mg_gyro * x757 + u4d * x765
+        - pr61 * pr255 + u7d * x769 - u3d * pr195;
+    let pr254 = u4d * x812;
+    dq[4usize] = mc * (x1 * x778 - x0 * x776) + mf * x800 + mg_gyro * x800 - pr61 * pr254
+        - u5d * x813 + u7d * x815 - u3d * x817 + me * (x0 * x788 + x1 * x790)
+        - mg_lean * (x1 * x811 - x0 * x807 + x816 * pr49);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x824 - x0 * x820) + mf * x836 + mg_gyro * x836 - u4d * x767
-        - u5d * x837 + u3d * x840 + u7d * x839);
+    dq[6usize] = -(me * (x1 * x826 - x0 * x822) + mf * x838 + mg_gyro * x838 - u4d * x769
+        - u5d * x839 + u3d * x842 + u7d * x841);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     let pr240 = l6 * u3d;
     dq[9usize] = -(mg_lean
-        * (x1 * x853 + x0 * x850 + u4d * pr203 + u5d * x854 + x855 * pr49
-            + x428 * pr240));
+        * (x1 * x855 + x0 * x852 + u4d * pr203 + u5d * x856 + x857 * pr49
+            + x432 * pr240));
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
     let pr197 = x0 * pr7;
-    dq[12usize] = mc * (x1 * x457 - x0 * x453)
-        - md * (2.0 * (pr64 * pr197) - pr21 * pr59) + me * (x1 * x507 - x0 * x499)
-        + mf * x529 + mg_gyro * x529 + x1 * x731 + u4d * x399 + u5d * x413 - u3d * x384
-        - u7d * x416 - mg_lean * (x0 * x566 + x1 * x573 - x419 * pr49) - x0 * x732;
+    dq[12usize] = mc * (x1 * x461 - x0 * x457)
+        - md * (2.0 * (pr64 * pr197) - pr21 * pr59) + me * (x1 * x511 - x0 * x503)
+        + mf * x533 + mg_gyro * x533 + x1 * x734 + u4d * x403 + u5d * x417 - u3d * x388
+        - u7d * x420 - mg_lean * (x0 * x569 + x1 * x576 - x423 * pr49) - x0 * x735;
     let pr201 = x1 * pr4;
-    let pr200 = x1 * x770;
-    dq[13usize] = mg_lean * (x758 * pr43 - x0 * x761 + x0 * pr264)
-        + md * (2.0 * (pr64 * pr201) - pr59 * pr60) + me * (x743 * pr43 - x0 * x746)
-        + mf * x856 + mg_gyro * x856 - u3d * pr200 - u4d * x857 + pr60 * pr255
-        - u7d * x858 - mc * (x734 * pr43 + x0 * x737);
-    dq[14usize] = mg_lean * (x1 * x805 + x0 * x809 - x864 * pr49)
-        - me * (x0 * x788 - x1 * x786) - mf * x859 - mg_gyro * x859 + u3d * x860
-        + pr60 * pr254 - u5d * x861 + u7d * x863 - mc * (x1 * x774 + x0 * x776);
+    let pr200 = x1 * x772;
+    dq[13usize] = mg_lean * (x761 * pr43 - x0 * x764 + x0 * pr265)
+        + md * (2.0 * (pr64 * pr201) - pr59 * pr60) + me * (x746 * pr43 - x0 * x749)
+        + mf * x858 + mg_gyro * x858 - u3d * pr200 - u4d * x859 + pr60 * pr255
+        - u7d * x860 - mc * (x737 * pr43 + x0 * x740);
+    dq[14usize] = mg_lean * (x1 * x807 + x0 * x811 - x866 * pr49)
+        - me * (x0 * x790 - x1 * x788) - mf * x861 - mg_gyro * x861 + u3d * x862
+        + pr60 * pr254 - u5d * x863 + u7d * x865 - mc * (x1 * x776 + x0 * x778);
     dq[15usize] = 0.0;
-    dq[16usize] = -(u3d * x865 + u4d * x858 - u5d * x866 + u7d * x867
-        - me * (x1 * x820 + x0 * x824) - x398 * (x1 * x831 + x0 * x835));
+    dq[16usize] = -(u3d * x867 + u4d * x860 - u5d * x868 + u7d * x869
+        - me * (x1 * x822 + x0 * x826) - x402 * (x1 * x833 + x0 * x837));
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = -(mg_lean
-        * (x1 * x850 - x0 * x853 - u4d * pr198 + u5d * x868 - x869 * pr49
-            - x419 * pr240));
+        * (x1 * x852 - x0 * x855 - u4d * pr198 + u5d * x870 - x871 * pr49
+            - x423 * pr240));
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
-    dq[22usize] = -(u2d * x384 - u1d * x422);
+    dq[22usize] = -(u2d * x388 - u1d * x426);
     let pr257 = x49 * pr4;
-    let pr159 = u3 * x380;
-    let pr112 = rf * x986;
+    let pr159 = u3 * x384;
+    let pr112 = rf * x988;
     let pr147 = lam_5 * pr1;
-    let pr158 = u3 * x365;
+    let pr158 = u3 * x369;
     dq[23usize] = u8d * x253
         + x2
-            * (x118 * x131 + x117 * x134 - ic22 * (x135 - x586) + x4 * x987
-                + id22 * (u6d - x135 + x586) - x59 * x966 + 2.0 * (pr7 * pr168)
-                - x5 * (x885 + x886 - x887 + x888 + x898 + x899))
-        + ig22_gyro * (x14 * x650 + x14 * u9d + x15 * x944)
-        + if22 * (x14 * x632 + x15 * x935)
+            * (x118 * x131 + x117 * x134 - ic22 * (x135 - x589) + x4 * x989
+                + id22 * (u6d - x135 + x589) - x59 * x968 + 2.0 * (pr7 * pr168)
+                - x5 * (x887 + x888 - x889 + x890 + x900 + x901))
+        + ig22_gyro * (x14 * x653 + x14 * u9d + x15 * x946)
+        + if22 * (x14 * x635 + x15 * x937)
         + mc
-            * (x2 * x49 * x453 + x734 * pr257 - x3 * (x870 + x871)
-                - x2 * (x44 * x450 - x44 * x736)) + mf * x876 + mg_gyro * x876
+            * (x2 * x49 * x457 + x737 * pr257 - x3 * (x872 + x873)
+                - x2 * (x44 * x454 - x44 * x739)) + mf * x878 + mg_gyro * x878
         + mg_lean
-            * (x2 * (x383 * x572 - x383 * x756) + x3 * (x383 * x760 - x877) + x566 * x769
-                - x758 * pr159) + x10 * x611 + x11 * (x916 + x917 - x918 + x919)
-        + x14 * x619 - x15 * (x922 + x923 - x924 + x925) + x11 * (x933 + x934)
-        + x11 * (x941 + x942) + x418 * x705 - x433 * x969 - x375 * x710 - u2d * pr200
+            * (x2 * (x387 * x575 - x387 * x759) + x3 * (x387 * x763 - x879) + x569 * x771
+                - x761 * pr159) + x10 * x614 + x11 * (x918 + x919 - x920 + x921)
+        + x14 * x622 - x15 * (x924 + x925 - x926 + x927) + x11 * (x935 + x936)
+        + x11 * (x943 + x944) + x422 * x708 - x437 * x971 - x379 * x713 - u2d * pr200
         + u3d
             * (x10 * x187 + x11 * x246 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr75)
                 + 2.0 * (if22 * pr36) + 2.0 * (ig11_gyro * pr75)
@@ -5387,224 +5387,224 @@ pub fn dynamics_jacobian(
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr83
-                            - x4.powi(2i32) * x971) + x4 * x972 + x290 * pr17
-                        - x59 * x968)
-                + x3 * (x290 * pr22 - x436 - x4 * (x189 + x190 - x429))
-                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (x380 * pr246)
-                + 2.0 * (x418 * pr98) - x375 * x434 - 2.0 * (x365 * pr182) + x431 * x961
-                - x747 * (2.0 * (mf * x372) + 2.0 * (mg_gyro * x372))) - u4d * x976
-        + u5d * x978 + u7d * x980 - u10d * x981 - pr112 * pr147 - u1d * pr195
+                            - x4.powi(2i32) * x973) + x4 * x974 + x290 * pr17
+                        - x59 * x970)
+                + x3 * (x290 * pr22 - x440 - x4 * (x189 + x190 - x433))
+                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (x384 * pr246)
+                + 2.0 * (x422 * pr98) - x379 * x438 - 2.0 * (x369 * pr182) + x435 * x963
+                - x750 * (2.0 * (mf * x376) + 2.0 * (mg_gyro * x376))) - u4d * x978
+        + u5d * x980 + u7d * x982 - u10d * x983 - pr112 * pr147 - u1d * pr195
         - me
-            * (x743 * pr158 + x499 * x768 + x3 * (x872 - x873)
-                + x2 * (x368 * x478 - x368 * x745)) - x10 * x630 - x10 * x645
-        + x431 * x970 - lam_4 * (x24 - x492 - rf * (x730 - x982 - x983))
+            * (x746 * pr158 + x503 * x770 + x3 * (x874 - x875)
+                + x2 * (x372 * x482 - x372 * x748)) - x10 * x633 - x10 * x648
+        + x435 * x972 - lam_4 * (x24 - x496 - rf * (x733 - x984 - x985))
         - x3
-            * (x711
+            * (x714
                 - x5
-                    * (x136 - x118 * pr86 - x118 * pr87 + x584 + x585
+                    * (x136 - x118 * pr86 - x118 * pr87 + x587 + x588
                         + id11
-                            * (x127 - x591 * pr27 + u3 * (x579 - x4 * x590)
+                            * (x127 - x594 * pr27 + u3 * (x582 - x4 * x593)
                                 + x118 * x144))
                 - x4
                     * (x137 + x117 * pr86 + x117 * pr87 - x183 + x184 - x208 - x222
-                        - x587 - x588
+                        - x590 - x591
                         - id11
-                            * (x128 - u3 * (x582 + x5 * x590) + x591 * pr54
-                                + x117 * x144) + x620 + x621 + x636 + x654) + x892 * pr4
-                + x893 - x894 + x989 * pr4);
+                            * (x128 - u3 * (x585 + x5 * x593) + x594 * pr54
+                                + x117 * x144) + x623 + x624 + x639 + x657) + x894 * pr4
+                + x895 - x896 + x991 * pr4);
     let pr100 = u8d * x235;
     let pr212 = x3 * x15;
     let pr220 = x5 * x15;
     let pr131 = x4.powi(2i32) * pr46;
     dq[24usize] = -(x3 * (x259 + x260 - x261 + x262)
         - mc
-            * (x2 * (x47 * x456 + x44 * x775) + x453 * pr52 + x774 * pr90
-                - x3 * (x990 + x991))
+            * (x2 * (x47 * x460 + x44 * x777) + x457 * pr52 + x776 * pr90
+                - x3 * (x992 + x993))
         - me
-            * (x499 * pr30 - x365 * x786 - x3 * (x992 + x993)
-                - x2 * (x400 * x506 + x368 * x787)) - mf * x996 - mg_gyro * x996
+            * (x503 * pr30 - x369 * x788 - x3 * (x994 + x995)
+                - x2 * (x404 * x510 + x372 * x789)) - mf * x998 - mg_gyro * x998
         + mg_lean
-            * (x380 * x805 - x566 * pr35 - x3 * (x572 * x803 - x383 * x808)
-                - x2 * (x383 * x802 + x554 * x803))
-        - x11 * (x1015 + x1016 - x1017 + x1018 - x1019)
-        + x15 * (x265 + x1023 + x1024 - x1025 - x1026) + x1040 * pr67 + x1056 * pr77
-        + x433 * x1085 - u2d * x860
+            * (x384 * x807 - x569 * pr35 - x3 * (x575 * x805 - x387 * x810)
+                - x2 * (x387 * x804 + x557 * x805))
+        - x11 * (x1017 + x1018 - x1019 + x1020 - x1021)
+        + x15 * (x265 + x1025 + x1026 - x1027 - x1028) + x1042 * pr67 + x1058 * pr77
+        + x437 * x1087 - u2d * x862
         - u3d
             * (mc * (2.0 * (x44 * x47) + 2.0 * (x3.powi(2i32) * x44 * x49))
-                + me * (2.0 * (x365 * pr30) + 2.0 * (x368 * x400)) + mf * x1087
-                + mg_gyro * x1087 - x2 * x11 * x194
-                + mg_lean * (2.0 * (x383 * x803) + 2.0 * (x380 * pr35)) + x431 * pr210
+                + me * (2.0 * (x369 * pr30) + 2.0 * (x372 * x404)) + mf * x1089
+                + mg_gyro * x1089 - x2 * x11 * x194
+                + mg_lean * (2.0 * (x387 * x805) + 2.0 * (x384 * pr35)) + x435 * pr210
                 - x2
-                    * (x56 * x432 - 2.0 * (pr0 * pr98) - x434 * pr2 + x438 * pr23
-                        + x5 * (x189 + x190 - x429 - x1089)
+                    * (x56 * x436 - 2.0 * (pr0 * pr98) - x438 * pr2 + x442 * pr23
+                        + x5 * (x189 + x190 - x433 - x1091)
                         + x4
-                            * (x430 + x1088 + x1090
-                                - x7 * (2.0 * x188 + 2.0 * x210 + 2.0 * x224) + x971 * pr22
+                            * (x434 + x1090 + x1092
+                                - x7 * (2.0 * x188 + 2.0 * x210 + 2.0 * x224) + x973 * pr22
                                 + x6 * (x185 + x186 + 2.0 * x209 + 2.0 * x223))))
-        - u4d * x1093 - u5d * x1095 + u7d * x1099 - pr71 * pr100 + u10d * x1101
-        - lam_4 * (x40 + x4 * ((pr212 * ir0 - x2 * x986) * pr39 + x1102)) + u1d * x815
-        + x11 * (x1038 + x1039) + x11 * (x1051 + x1052) - x431 * x1086
-        + lam_5 * (x26 - x87 - (pr220 * ir0 - x1104 * pr131) * pr39)
+        - u4d * x1095 - u5d * x1097 + u7d * x1101 - pr71 * pr100 + u10d * x1103
+        - lam_4 * (x40 + x4 * ((pr212 * ir0 - x2 * x988) * pr39 + x1104)) + u1d * x817
+        + x11 * (x1040 + x1041) + x11 * (x1053 + x1054) - x435 * x1088
+        + lam_5 * (x26 - x87 - (pr220 * ir0 - x1106 * pr131) * pr39)
         + x2
-            * (x56 * x689 - x705 * pr0 - x710 * pr2
+            * (x56 * x692 - x708 * pr0 - x713 * pr2
                 - x5
-                    * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x587 - x588 + x620
-                        + x621 + x636 + x654 + x997) + x59 * x1083 + x4 * x1106));
+                    * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x590 - x591 + x623
+                        + x624 + x639 + x657 + x999) + x59 * x1085 + x4 * x1108));
     dq[25usize] = 0.0;
     let pr26 = x11 * x15;
     let pr130 = x4 * lam_5;
     dq[26usize] = -(u8d * x288
         - me
-            * (x3 * (x478 * pr33 + x1107) + x239 * x499 - x365 * x820
-                - x2 * (x368 * x823 - x506 * pr33)) - mf * x1108 - mg_gyro * x1108
-        - x15 * x611 + x11 * (x182 - x271 - x272 - x1109) + x11 * x619
-        + x15 * (x179 - x273 + x274 - x1110) + u2d * x865
+            * (x3 * (x482 * pr33 + x1109) + x239 * x503 - x369 * x822
+                - x2 * (x372 * x825 - x510 * pr33)) - mf * x1110 - mg_gyro * x1110
+        - x15 * x614 + x11 * (x182 - x271 - x272 - x1111) + x11 * x622
+        + x15 * (x179 - x273 + x274 - x1112) + u2d * x867
         - u3d
             * (x15 * x187 + ie11 * pr26 - 2.0 * (ie22 * pr26) + x15 * pr120
                 + 2.0 * (if11 * pr26) - 2.0 * (if22 * pr26) + 2.0 * (ig11_gyro * pr26)
                 - 2.0 * (ig22_gyro * pr26)
-                + (2.0 * (x14 * x372) - 2.0 * (x91 * pr1)) * pr8
-                + me * (2.0 * (x239 * x365) - 2.0 * (x368 * pr33))) + u5d * x1137
-        - u7d * x1138 - lam_4 * (x41 + rf * (x721 + x1139 + x1140)) + u1d * x840
-        + x15 * x630 - x11 * (x280 + x1117) + x15 * x645 - x11 * (x285 + x1124)
-        - u4d * x1135 - x1144 * pr130 + if22 * (x11 * x632 - x15 * x1119)
-        + ig22_gyro * (x11 * x650 + x11 * u9d - x15 * x1127) + x1145 * pr16);
+                + (2.0 * (x14 * x376) - 2.0 * (x91 * pr1)) * pr8
+                + me * (2.0 * (x239 * x369) - 2.0 * (x372 * pr33))) + u5d * x1138
+        - u7d * x1139 - lam_4 * (x41 + rf * (x724 + x1140 + x1141)) + u1d * x842
+        + x15 * x633 - x11 * (x280 + x1119) + x15 * x648 - x11 * (x285 + x1125)
+        - u4d * x1136 - x1145 * pr130 + if22 * (x11 * x635 - x15 * x1121)
+        + ig22_gyro * (x11 * x653 + x11 * u9d - x15 * x1128) + x1146 * pr16);
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = mg_lean
-        * (l6 * (x573 * pr0 - x418 * x566) + x380 * x850 - x852 * pr35 + x844 * pr47
-            + x1163 - x1164) - x1150 * pr23 - x433 * (x709 - x1151 - x1152 - x1153)
-        - x433 * x710
+        * (l6 * (x576 * pr0 - x422 * x569) + x384 * x852 - x854 * pr35 + x846 * pr47
+            + x1164 - x1165) - x1151 * pr23 - x437 * (x712 - x1152 - x1153 - x1154)
+        - x437 * x713
         - u3d
-            * (x431 * (2.0 * pr98 - pr143) + x433 * pr145 + x433 * x434
-                - (2.0 * x1100 - 2.0 * (x380 * x418)) * pr24) + u4d * x1157
-        - u10d * x1162 - u5d * x1161 - x431 * x1165;
+            * (x435 * (2.0 * pr98 - pr143) + x437 * pr145 + x437 * x438
+                - (2.0 * x1102 - 2.0 * (x384 * x422)) * pr24) + u4d * x1158
+        - u10d * x1163 - u5d * x1162 - x435 * x1166;
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
-    dq[32usize] = -(u1d * x423 - u2d * x399);
-    dq[33usize] = -(g * (x2 * x397 + pr97 - me * x389 - pr148)
-        + x398 * (x390 * x752 + x749 * pr11) - x736 * pr45
+    dq[32usize] = -(u1d * x427 - u2d * x403);
+    dq[33usize] = -(g * (x2 * x401 + pr97 - me * x393 - pr148)
+        + x402 * (x394 * x755 + x752 * pr11) - x739 * pr45
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr59
-            + x3.powi(2i32) * pr59) * pr40 - me * (x386 * x745 + x740 * pr5)
-        - mg_lean * (x760 * pr18 - x394 * x756) + x56 * x966 - u1d * x762 + u2d * x857
-        + u3d * x976
+            + x3.powi(2i32) * pr59) * pr40 - me * (x390 * x748 + x743 * pr5)
+        - mg_lean * (x763 * pr18 - x398 * x759) + x56 * x968 - u1d * x765 + u2d * x859
+        + u3d * x978
         - lam_5
-            * (rf * pr36 * ir0.powi(3i32) + x2 * (x27 - rf * pr133 * ir0 - x1167)
-                + x3 * (rr - x26 + x39 - x6 * pr112)) - x969 * pr0 - x970 * pr2
+            * (rf * pr36 * ir0.powi(3i32) + x2 * (x27 - rf * pr133 * ir0 - x1168)
+                + x3 * (rr - x26 + x39 - x6 * pr112)) - x971 * pr0 - x972 * pr2
         - lam_1
-            * (x24 - x492
+            * (x24 - x496
                 - rf
-                    * (2.0 * x730 - 2.0 * x982 - 5.0 * x983 - x1103
+                    * (2.0 * x733 - 2.0 * x984 - 5.0 * x985 - x1105
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr230 * ir0.powi(5i32)) + x1166
+                        + 3.0 * (pr230 * ir0.powi(5i32)) + x1167
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x987
-        - x4 * (x885 + x886 - x887 + x888 + x898 + x899 + x7 * x1171 + x6 * x1168));
+        - x5 * x989
+        - x4 * (x887 + x888 - x889 + x890 + x900 + x901 + x7 * x1172 + x6 * x1169));
     let pr251 = u1d * pr61;
     let pr252 = u2d * pr60;
-    dq[34usize] = x711 + mc * (x870 + x49 * x775) - x56 * x1083 + x705 * pr3
-        + x710 * pr10 - x810 * pr251 + x810 * pr252 + u3d * x1093
+    dq[34usize] = x714 + mc * (x872 + x49 * x777) - x56 * x1085 + x708 * pr3
+        + x713 * pr10 - x812 * pr251 + x812 * pr252 + u3d * x1095
         + u4d
             * (2.0 * (x44 * pr45)
                 + x4
                     * (2.0 * x141 + x142 + x195 + x196 - x289 - x6 * (x293 - x294)
                         - x5
-                            * (if11 * x1174 + ig11_gyro * x1174
+                            * (if11 * x1175 + ig11_gyro * x1175
                                 + x7.powi(2i32)
                                     * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22_gyro)))
-                + 2.0 * (x386 * pr116) + 2.0 * (x390 * pr183) + 2.0 * (x390 * pr234)
-                + 2.0 * (x394 * pr244) + x59 * x438 + x56 * (x296 + x1172) + x440 * pr10
-                - 2.0 * (x56 * x59 * pr247) - (x297 + x1173) * pr2
+                + 2.0 * (x390 * pr116) + 2.0 * (x394 * pr183) + 2.0 * (x394 * pr234)
+                + 2.0 * (x398 * pr244) + x59 * x442 + x56 * (x296 + x1173) + x444 * pr10
+                - 2.0 * (x56 * x59 * pr247) - (x297 + x1174) * pr2
                 - x5 * (x138 + 2.0 * x139 - x291 + x295 - ie33 * x4 + x6 * x194))
-        - u5d * x1175 - u7d * x1176 + u10d * x1177 - x1182 + pr48 * pr100
-        - me * (x873 + x386 * x787 - x780 * pr5)
-        + mg_lean * (x877 - x808 * pr18 + x394 * x802) + x1085 * pr0 + x1086 * pr2
+        - u5d * x1176 - u7d * x1177 + u10d * x1178 - x1183 + pr48 * pr100
+        - me * (x875 + x390 * x789 - x782 * pr5)
+        + mg_lean * (x879 - x810 * pr18 + x398 * x804) + x1087 * pr0 + x1088 * pr2
         - lam_5
             * (pr51 * pr71 * pr177
                 + x2
-                    * (x21 + x4 * (d1 + x28 + (x717 + x1104 * pr225) * pr39)
+                    * (x21 + x4 * (d1 + x28 + (x720 + x1106 * pr225) * pr39)
                         - rf * x15 * pr1 * ir0.powi(3i32)))
-        - x398 * (x874 + x390 * x796 - x793 * pr11) - g * x3 * x810
+        - x402 * (x876 + x394 * x798 - x795 * pr11) - g * x3 * x812
         - x4
-            * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x587 - x588 + x620 + x621
-                + x636 + x654 + x997 - x6 * x1178 - x7 * x1181) - x5 * x1106;
+            * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x590 - x591 + x623 + x624
+                + x639 + x657 + x999 - x6 * x1179 - x7 * x1182) - x5 * x1108;
     dq[35usize] = 0.0;
     let pr178 = rf * pr26;
     dq[36usize] = -(x4
         * (x6
-            * (x181 - x271 - x272 - x280 - x285 + x618 + x716 + x1105 - x1109 - x1117
-                - x1124) - x7 * x1190) + g * (x14 * pr8 - me * x414) + x5 * x1145
-        + me * (x386 * x823 - x478 * pr13 + x819 * pr5 - x506 * pr72) + mf * x1183
-        + mg_gyro * x1183 - x1191 + x1192
+            * (x181 - x271 - x272 - x280 - x285 + x621 + x719 + x1107 - x1111 - x1119
+                - x1125) - x7 * x1191) + g * (x14 * pr8 - me * x418) + x5 * x1146
+        + me * (x390 * x825 - x482 * pr13 + x821 * pr5 - x510 * pr72) + mf * x1184
+        + mg_gyro * x1184 - x1192 + x1193
         + u4d
             * ((x192 + 2.0 * x193
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                     - 2.0 * ig22_gyro) * pr6) * pr1
-                + me * (2.0 * (x386 * pr72) - 2.0 * (x77.powi(2i32) * pr92))
-                - (2.0 * x28 - 2.0 * (x5 * x390)) * pr74) - u5d * x1184 + u7d * x1185
-        + x1193
+                + me * (2.0 * (x390 * pr72) - 2.0 * (x77.powi(2i32) * pr92))
+                - (2.0 * x28 - 2.0 * (x5 * x394)) * pr74) - u5d * x1185 + u7d * x1186
+        + x1194
         + lam_5
-            * (pr178 * ir0.powi(3i32) - x1144 * pr22 - x3 * (x28 + rf * (x1186 + x1187)))
-        + pr6 * pr100 - u3d * x1135);
+            * (pr178 * ir0.powi(3i32) - x1145 * pr22 - x3 * (x28 + rf * (x1187 + x1188)))
+        + pr6 * pr100 - u3d * x1136);
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = mg_lean
-        * (l6 * (x32 * x572 - x33 * x852 + x554 * pr3) + x394 * x844 - x1196 + x1197
-            + x1198) + x1199 * pr0 - x56 * x1150 + u3d * x1157
+        * (l6 * (x32 * x575 - x33 * x854 + x557 * pr3) + x398 * x846 - x1197 + x1198
+            + x1199) + x1200 * pr0 - x56 * x1151 + u3d * x1158
         + u4d
-            * ((2.0 * x234 - x439 + (2.0 * ig22_lean - ig33) * pr2) * pr0
-                + (2.0 * (x394 * pr3) + 2.0 * (x32 * pr18)) * pr24) + u5d * x1194
-        + u10d * x1195 - x1165 * pr2;
+            * ((2.0 * x234 - x443 + (2.0 * ig22_lean - ig33) * pr2) * pr0
+                + (2.0 * (x398 * pr3) + 2.0 * (x32 * pr18)) * pr24) + u5d * x1195
+        + u10d * x1196 - x1166 * pr2;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
-    dq[42usize] = -(u1d * x425 - u2d * x413);
-    let pr161 = u3 * x408;
-    let pr160 = u3 * x400;
-    dq[43usize] = -(x893 - x894 + x1182
-        + g * (x398 * pr29 + mc * pr52 + me * pr30 + mg_lean * pr127) + x1201 * pr4
-        + x6 * x1171 - mf * x1200 - mg_gyro * x1200
-        - mg_lean * (x758 * pr161 + x411 * x760) + x32 * x969 - x33 * x970 + x765 * pr251
-        - x765 * pr252 - u3d * x978 + lam_5 * (x2 * (x21 + x4 * x38) + pr112 * pr213)
-        + mc * (x871 + x734 * pr102) + me * (x872 - x743 * pr160)
-        - lam_4 * (x1167 + rf * (x719 - x2 * pr36 * ir0.powi(3i32))) - x7 * x1168);
-    dq[44usize] = -(x259 + x260 - x261 + x262 + x6 * x1181
-        + x398 * (x994 + x995 - x88 * x795 - x91 * x523) + x32 * x1085 - x33 * x1086
-        + u1d * x811 + u2d * x861 - u3d * x1095 + u4d * x1175
+    dq[42usize] = -(u1d * x429 - u2d * x417);
+    let pr161 = u3 * x412;
+    let pr160 = u3 * x404;
+    dq[43usize] = -(x895 - x896 + x1183
+        + g * (x402 * pr29 + mc * pr52 + me * pr30 + mg_lean * pr127) + x1202 * pr4
+        + x6 * x1172 - mf * x1201 - mg_gyro * x1201
+        - mg_lean * (x761 * pr161 + x415 * x763) + x32 * x971 - x33 * x972 + x767 * pr251
+        - x767 * pr252 - u3d * x980 + lam_5 * (x2 * (x21 + x4 * x38) + pr112 * pr213)
+        + mc * (x873 + x737 * pr102) + me * (x874 - x746 * pr160)
+        - lam_4 * (x1168 + rf * (x722 - x2 * pr36 * ir0.powi(3i32))) - x7 * x1169);
+    dq[44usize] = -(x259 + x260 - x261 + x262 + x6 * x1182
+        + x402 * (x996 + x997 - x88 * x797 - x91 * x527) + x32 * x1087 - x33 * x1088
+        + u1d * x813 + u2d * x863 - u3d * x1097 + u4d * x1176
         - x2 * lam_1
             * (x26 - x87
-                + ((2.0 * x17 + 5.0 * x1103 - ir0.powi(3i32)
+                + ((2.0 * x17 + 5.0 * x1105 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr131 + x5 * x718)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr131 + x5 * x721)
                     * pr39)
         - lam_4
             * (x4 * (d1 + x28 + x29 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
-                + x5 * x1203) + mc * (x990 + x991 - x44 * x453 + x47 * x774)
-        + me * (x992 + x993 - x400 * x786 - x368 * x499)
-        - mg_lean * (x408 * x805 + x408 * x572 + x411 * x1202)
-        - x3 * lam_5 * (x39 - x4 * x1203) - x7 * x1178
-        - g * (mc * pr123 + me * x2 * x400 + x2 * mg_lean * x408 + x2 * x88 * x398));
+                + x5 * x1204) + mc * (x992 + x993 - x44 * x457 + x47 * x776)
+        + me * (x994 + x995 - x404 * x788 - x372 * x503)
+        - mg_lean * (x412 * x807 + x412 * x575 + x415 * x1203)
+        - x3 * lam_5 * (x39 - x4 * x1204) - x7 * x1179
+        - g * (mc * pr123 + me * x2 * x404 + x2 * mg_lean * x412 + x2 * x88 * x402));
     dq[45usize] = 0.0;
     dq[46usize] = -(x7
-        * (x181 - x271 - x272 - x280 - x285 + x618 + x716 + x1105 - x1109 - x1117 - x1124
-            + g * pr8 * pr16) + x6 * x1190 + mf * x1204 + mg_gyro * x1204 - u1d * x837
-        - u2d * x866 + u3d * x1137 - u4d * x1184
+        * (x181 - x271 - x272 - x280 - x285 + x621 + x719 + x1107 - x1111 - x1119 - x1125
+            + g * pr8 * pr16) + x6 * x1191 + mf * x1205 + mg_gyro * x1205 - u1d * x839
+        - u2d * x868 + u3d * x1138 - u4d * x1185
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                 - 2.0 * ig22_gyro) * pr92
-                + (2.0 * (x5 * x400) - 2.0 * (x4 * x368)) * pr85
-                - (2.0 * x1096 - 2.0 * x1097) * pr74) - u7d * x1205 + x7 * pr100 + x1206
-        - lam_4 * (x2 * pr178 * ir0.powi(3i32) - x5 * x1144) - lam_5 * x1144 * pr9
-        - me * (x1107 - (x5 * x499 - x4 * x478) * pr5 + x400 * x820 - pr33 * pr193));
+                + (2.0 * (x5 * x404) - 2.0 * (x4 * x372)) * pr85
+                - (2.0 * x1098 - 2.0 * x1099) * pr74) - u7d * x1206 + x7 * pr100 + x1207
+        - lam_4 * (x2 * pr178 * ir0.powi(3i32) - x5 * x1145) - lam_5 * x1145 * pr9
+        - me * (x1109 - (x5 * x503 - x4 * x482) * pr5 + x404 * x822 - pr33 * pr193));
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     let pr99 = x32 * x33;
     dq[49usize] = -(mg_lean
-        * (x408 * x850 - x566 * pr50 - x572 * pr32 + x411 * x852 - x1208 + u1d * x854
-            + u2d * x868) + x32 * x1199 + x33 * x1165 - u4d * x1194
+        * (x412 * x852 - x569 * pr50 - x575 * pr32 + x415 * x854 - x1209 + u1d * x856
+            + u2d * x870) + x32 * x1200 + x33 * x1166 - u4d * x1195
         + u5d
             * ((2.0 * ig22_lean - 2.0 * ig33) * pr99
-                - mg_lean * (2.0 * x1158 - 2.0 * (x408 * pr50))) + u10d * x1207
-        + u3d * x1161);
+                - mg_lean * (2.0 * x1159 - 2.0 * (x412 * pr50))) + u10d * x1208
+        + u3d * x1162);
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
@@ -5617,84 +5617,84 @@ pub fn dynamics_jacobian(
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
-    dq[62usize] = -(u1d * x427 + u2d * x416);
+    dq[62usize] = -(u1d * x431 + u2d * x420);
     let pr258 = x77 * pr19;
     let pr216 = x4 * lam_4;
     let pr115 = me * x77;
-    dq[63usize] = x928 - x929 - x930 + x938 + x947 + x1191 - x1192 - x1193
-        + u3 * (x926 - x927 - x936 + x937 - x945 + x946)
-        - me * (x7 * (x743 * pr258 - x740 * pr31) - x745 * pr13) + u3d * x980
+    dq[63usize] = x930 - x931 - x932 + x940 + x949 + x1192 - x1193 - x1194
+        + u3 * (x928 - x929 - x938 + x939 - x947 + x948)
+        - me * (x7 * (x746 * pr258 - x743 * pr31) - x748 * pr13) + u3d * x982
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr26 * ir0 + x5 * pr36 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr135 * ir0.powi(3i32)))
-        - rf * (x6 * x986 - x2 * ir0 - x3 * pr36 * ir0.powi(3i32)) * pr216
-        - (x7 * (x750 * pr19 + x5 * x749) + x6 * x752) * pr8
+        - rf * (x6 * x988 - x2 * ir0 - x3 * pr36 * ir0.powi(3i32)) * pr216
+        - (x7 * (x753 * pr19 + x5 * x752) + x6 * x755) * pr8
         - g * (x14 * pr115 + d3 * (mf * x14 + x14 * mg_gyro));
-    dq[64usize] = x1028 + x1029 + x1030 - x1206
+    dq[64usize] = x1030 + x1031 + x1032 - x1207
         - me
-            * (x7 * (x4 * (x77 * x786 - x77 * x478) + x5 * (x77 * x499 - x77 * x780))
-                + x787 * pr13) + u1d * x813 + u2d * x863 - u3d * x1099 - u4d * x1176
+            * (x7 * (x4 * (x77 * x788 - x77 * x482) + x5 * (x77 * x503 - x77 * x782))
+                + x789 * pr13) + u1d * x815 + u2d * x865 - u3d * x1101 - u4d * x1177
         - lam_4
             * (x5 * pr11
                 + rf
-                    * ((x6 * x1104 - pr212 * ir0.powi(3i32)) * pr131
-                        + x5 * (x719 - x720)))
+                    * ((x6 * x1106 - pr212 * ir0.powi(3i32)) * pr131
+                        + x5 * (x722 - x723)))
         + (x86
             + rf
                 * (x17
-                    + (pr220 * ir0.powi(3i32) - x1209
+                    + (pr220 * ir0.powi(3i32) - x1210
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
-                    - x15 * pr51 * ir0)) * pr130 + if11 * (x127 - x1041 - x1042)
-        + ig11_gyro * (x127 - x1057 - x1058)
-        - (x6 * x796 - x7 * (x4 * (x510 - x513 + x794) + x5 * (x522 + x791 + x792)))
-            * pr8 - g * (pr8 + pr115) * pr71 - x1211 * pr41 - x1210 * pr53;
+                    - x15 * pr51 * ir0)) * pr130 + if11 * (x127 - x1043 - x1044)
+        + ig11_gyro * (x127 - x1059 - x1060)
+        - (x6 * x798 - x7 * (x4 * (x514 - x517 + x796) + x5 * (x526 + x793 + x794)))
+            * pr8 - g * (pr115 + pr8) * pr71 - x1212 * pr41 - x1211 * pr53;
     dq[65usize] = 0.0;
     let pr228 = x11.powi(2i32) * x15.powi(2i32);
-    dq[66usize] = -(x275 - x276 - x1112 - x1113 + x1121 - x1122 + x1129 - x1130
+    dq[66usize] = -(x275 - x276 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131
         - g * (d3 * (mf * x11 + x11 * mg_gyro) + x11 * pr115)
-        - (x6 * (x4 * x523 + x5 * x515 - x832 - x833)
-            + x7 * (x89 - x525 - x526 - x4 * x831 - x5 * x828)) * pr8
+        - (x6 * (x4 * x527 + x5 * x519 - x834 - x835)
+            + x7 * (x89 - x529 - x530 - x4 * x833 - x5 * x830)) * pr8
         - me
-            * (x6 * (x499 * pr37 + x478 * pr31 - x77 * x823)
-                - x7 * (x820 * pr37 + x819 * pr31 - x77 * x506)) + u2d * x867
-        - u3d * x1138 + u4d * x1185 - u5d * x1205
+            * (x6 * (x503 * pr37 + x482 * pr31 - x77 * x825)
+                - x7 * (x822 * pr37 + x821 * pr31 - x77 * x510)) + u2d * x869
+        - u3d * x1139 + u4d * x1186 - u5d * x1206
         - lam_1
             * (x24
                 - rf
-                    * (2.0 * x730 - x1103 + x1166 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x733 - x1105 + x1167 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr228 * ir0.powi(5i32)) - 5.0 * (pr228 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x28 + rf * (x1186 + x1187 - x3 * pr26 * ir0.powi(3i32))) * pr216
+        - (x28 + rf * (x1187 + x1188 - x3 * pr26 * ir0.powi(3i32))) * pr216
         - lam_5
             * (x23
                 - rf
                     * (pr36 * ir0 + x5 * pr26 * ir0.powi(3i32) - pr75 * ir0
-                        - x15.powi(2i32) * pr75 * ir0.powi(3i32))) + u1d * x839);
+                        - x15.powi(2i32) * pr75 * ir0.powi(3i32))) + u1d * x841);
     dq[67usize] = 0.0;
     dq[68usize] = 0.0;
     dq[69usize] = 0.0;
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
-    dq[73usize] = u3d * x253 + x1169 + x1170
+    dq[73usize] = u3d * x253 + x1170 + x1171
         - rf
             * (pr36 * pr147 * ir0.powi(3i32)
-                - lam_4 * (x717 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+                - lam_4 * (x720 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
     let pr253 = u4d * x235;
-    dq[74usize] = -(x1179 + x1180
+    dq[74usize] = -(x1180 + x1181
         + (x4
             * (x2 * (lam_4 * pr36 * ir0.powi(3i32) + x15 * pr147 * ir0.powi(3i32))
                 - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr39 - u3d * x235 * pr71
         - pr48 * pr253);
     dq[75usize] = 0.0;
     let pr223 = x7 * u5d;
-    dq[76usize] = -(u3d * x288 - x1188 - x1189
+    dq[76usize] = -(u3d * x288 - x1189 - x1190
         + rf
             * ((x6 * ir0 - x7 * pr26 * ir0.powi(3i32)) * pr130
-                - lam_4 * (x1209 + x14 * pr26 * ir0.powi(3i32))) + x235 * pr223
+                - lam_4 * (x1210 + x14 * pr26 * ir0.powi(3i32))) + x235 * pr223
         + pr6 * pr253);
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
@@ -5702,151 +5702,151 @@ pub fn dynamics_jacobian(
     dq[80usize] = 0.0;
     dq[81usize] = 0.0;
     dq[82usize] = 0.0;
-    dq[83usize] = ig22_gyro * (x921 - x943 + x14 * u3d);
+    dq[83usize] = ig22_gyro * (x923 - x945 + x14 * u3d);
     dq[84usize] = -(ig22_gyro
-        * (x1021 + x1053 - x1054 - x1055 - x7 * (u3d * pr16 + x5 * u4d)));
+        * (x1023 + x1055 - x1056 - x1057 - x7 * (u3d * pr16 + x5 * u4d)));
     dq[85usize] = 0.0;
     dq[86usize] = -(ig22_gyro
-        * (x11 * u3d + u4d * pr6 + pr223 - x170 + x1118 + x1125 + x1126));
+        * (x11 * u3d + u4d * pr6 + pr223 - x170 + x1120 + x1126 + x1127));
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
     dq[90usize] = 0.0;
     dq[91usize] = 0.0;
-    dq[92usize] = mg_lean * (x1163 - x1164);
-    dq[93usize] = -(x962 + x963 + x964 - x965
+    dq[92usize] = mg_lean * (x1164 - x1165);
+    dq[93usize] = -(x964 + x965 + x966 - x967
         + mg_lean
-            * (x1196 - x1197 - x1198 - l6 * (x32 * x756 + x760 * pr3 + x758 * pr79))
-        + u3d * x981);
-    dq[94usize] = -(x1078 + x1079 + x1080 - x1081 - x1082 + u3d * x1101 - u4d * x1177
+            * (x1197 - x1198 - x1199 - l6 * (x32 * x759 + x763 * pr3 + x761 * pr79))
+        + u3d * x983);
+    dq[94usize] = -(x1080 + x1081 + x1082 - x1083 - x1084 + u3d * x1103 - u4d * x1178
         - mg_lean
-            * (x1208 + l6 * ((x567 + x568 + x804) * pr0 + x1202 * pr3 - x32 * x802)
-                - x814 * pr136 - x864 * pr137));
+            * (x1209 + l6 * ((x570 + x571 + x806) * pr0 + x1203 * pr3 - x32 * x804)
+                - x816 * pr136 - x866 * pr137));
     dq[95usize] = 0.0;
     dq[96usize] = 0.0;
     dq[97usize] = 0.0;
     dq[98usize] = 0.0;
-    dq[99usize] = k9 - x1146 - x1147 - x1148 - x1149 - u3d * x1162 - u5d * x1207
-        + u4d * x1195
+    dq[99usize] = k9 - x1147 - x1148 - x1149 - x1150 - u3d * x1163 - u5d * x1208
+        + u4d * x1196
         - mg_lean
             * (l6
-                * (x32 * x844 - x572 * pr10 + x852 * pr3 + x566 * pr2 + x850 * pr0
-                    - x33 * x554) + x855 * pr136 - x869 * pr137
+                * (x32 * x846 - x575 * pr10 + x854 * pr3 + x569 * pr2 + x852 * pr0
+                    - x33 * x557) + x857 * pr136 - x871 * pr137
                 + l6.powi(2i32) * u10d
                     * (2.0 * pr99 - 2.0 * (x59.powi(2i32) * pr99)
                         - 2.0 * (x56.powi(2i32) * pr99)) + g * pr241);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x1213 - x0 * x1215)
-        - (2.0 * (x0 * pr12) - 2.0 * pr201) * pr40 + me * (x1 * x1216 - x0 * x1218)
-        + mf * x1222 + mg_gyro * x1222 - mg_lean * (x0 * x1223 + x1 * x1224);
-    du[3usize] = mc * (x1 * x1227 + x1226 * pr42)
-        - (2.0 * pr197 - 2.0 * (x1 * pr14)) * pr40 + me * (x1 * x1231 + x1229 * pr42)
-        + mf * x1237 + mg_gyro * x1237 + mg_lean * (x1 * x1241 - x1239 * pr42);
-    du[4usize] = -(mc * (x1 * x1244 + x0 * x1243) - me * (x1 * x1250 - x0 * x1248)
-        - mf * x1256 - mg_gyro * x1256 + mg_lean * (x1 * x1263 - x0 * x1261));
+    du[2usize] = mc * (x1 * x1214 - x0 * x1216)
+        - (2.0 * (x0 * pr12) - 2.0 * pr201) * pr40 + me * (x1 * x1217 - x0 * x1219)
+        + mf * x1223 + mg_gyro * x1223 - mg_lean * (x0 * x1224 + x1 * x1225);
+    du[3usize] = mc * (x1 * x1228 + x1227 * pr42)
+        - (2.0 * pr197 - 2.0 * (x1 * pr14)) * pr40 + me * (x1 * x1232 + x1230 * pr42)
+        + mf * x1238 + mg_gyro * x1238 + mg_lean * (x1 * x1242 - x1240 * pr42);
+    du[4usize] = -(mc * (x1 * x1245 + x0 * x1244) - me * (x1 * x1251 - x0 * x1249)
+        - mf * x1257 - mg_gyro * x1257 + mg_lean * (x1 * x1264 - x0 * x1262));
     du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x1268 - x0 * x1266) + mf * x1273 + mg_gyro * x1273;
+    du[6usize] = me * (x1 * x1269 - x0 * x1267) + mf * x1274 + mg_gyro * x1274;
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    let pr96 = l6 * x1275;
-    du[9usize] = -(mg_lean * (x1 * x1277 - x0 * pr96));
+    let pr96 = l6 * x1276;
+    du[9usize] = -(mg_lean * (x1 * x1278 - x0 * pr96));
     du[10usize] = 0.0;
     du[11usize] = 0.0;
-    du[12usize] = -(mc * (x1 * x1215 + x0 * x1213)
-        + (2.0 * (x1 * pr12) + 2.0 * pr196) * pr40 + me * (x1 * x1218 + x0 * x1216)
-        + mf * x1278 + mg_gyro * x1278 + mg_lean * (x1 * x1223 - x0 * x1224));
-    du[13usize] = mc * (x1226 * pr43 - x0 * x1227)
-        - (2.0 * pr202 + 2.0 * (x0 * pr14)) * pr40 - me * (x0 * x1231 - x1229 * pr43)
-        - mf * x1279 - mg_gyro * x1279 - mg_lean * (x0 * x1241 + x1239 * pr43);
-    du[14usize] = mc * (x0 * x1244 - x1 * x1243) + mg_lean * (x0 * x1263 + x1 * x1261)
-        - me * (x1 * x1248 + x0 * x1250) - x398 * (x1 * x1253 + x0 * x1255);
+    du[12usize] = -(mc * (x1 * x1216 + x0 * x1214)
+        + (2.0 * (x1 * pr12) + 2.0 * pr196) * pr40 + me * (x1 * x1219 + x0 * x1217)
+        + mf * x1279 + mg_gyro * x1279 + mg_lean * (x1 * x1224 - x0 * x1225));
+    du[13usize] = mc * (x1227 * pr43 - x0 * x1228)
+        - (2.0 * pr202 + 2.0 * (x0 * pr14)) * pr40 - me * (x0 * x1232 - x1230 * pr43)
+        - mf * x1280 - mg_gyro * x1280 - mg_lean * (x0 * x1242 + x1240 * pr43);
+    du[14usize] = mc * (x0 * x1245 - x1 * x1244) + mg_lean * (x0 * x1264 + x1 * x1262)
+        - me * (x1 * x1249 + x0 * x1251) - x402 * (x1 * x1254 + x0 * x1256);
     du[15usize] = 0.0;
-    du[16usize] = -(me * (x0 * x1268 + x1 * x1266) + mf * x1280 + mg_gyro * x1280);
+    du[16usize] = -(me * (x0 * x1269 + x1 * x1267) + mf * x1281 + mg_gyro * x1281);
     du[17usize] = 0.0;
     du[18usize] = 0.0;
-    du[19usize] = mg_lean * (x0 * x1277 + x1 * pr96);
+    du[19usize] = mg_lean * (x0 * x1278 + x1 * pr96);
     du[20usize] = 0.0;
     du[21usize] = 0.0;
     du[22usize] = x2
-        * (x3 * x989 + x59 * x1352
-            - x5 * (x307 + x1285 - x1286 - x1287 - x1288 + x1293 - x1294) - x4 * x1355)
-        + mc * (x1215 * pr90 - x44 * x1213) + me * (x365 * x1218 - x368 * x1216)
-        + mf * x1281 + mg_gyro * x1281 + mg_lean * (x380 * x1223 + x383 * x1224)
-        + x3 * (x2 * x892 + x1289 - x1290) + x11 * (x315 + x316 - x1309 - x1310 - x1311)
-        + x15 * (x318 + x319 - x320 - x321 + x1314) + x1323 * pr67 + x1331 * pr77
-        + x433 * x1353 - x11 * (x1321 + x1322) - x11 * (x1329 + x1330) - x431 * x1354;
+        * (x3 * x991 + x59 * x1353
+            - x5 * (x307 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295) - x4 * x1356)
+        + mc * (x1216 * pr90 - x44 * x1214) + me * (x369 * x1219 - x372 * x1217)
+        + mf * x1282 + mg_gyro * x1282 + mg_lean * (x384 * x1224 + x387 * x1225)
+        + x3 * (x2 * x894 + x1290 - x1291) + x11 * (x315 + x316 - x1310 - x1311 - x1312)
+        + x15 * (x318 + x319 - x320 - x321 + x1315) + x1324 * pr67 + x1332 * pr77
+        + x437 * x1354 - x11 * (x1322 + x1323) - x11 * (x1330 + x1331) - x435 * x1355;
     du[23usize] = x2
-        * (x59 * x1395 + 2.0 * x1399 - x5 * (x324 - x325 - x332 - x1357 + x1358 + x1360)
-            - x4 * x1398) + mc * (x1214 * pr256 - x44 * pr267 - x1226 * pr257)
-        + mg_lean * (x1239 * pr159 - x1238 * pr47 + x1240 * pr35)
-        + x11 * (x333 - x334 - x1366 + x1367 - x1368)
-        + x15 * (x337 + x338 - x339 - x340 + x1370) + x11 * (x1374 - x1375)
-        + x1376 * pr67 + x11 * (x1379 - x1380) + x1381 * pr77 + x433 * x1396
-        - me * (x1230 * pr70 + x1228 * pr30 + x1229 * pr158) - x431 * x1397
-        - x398 * (x1232 * pr29 + x1233 * pr105 - x1235 * pr69)
+        * (x59 * x1395 + 2.0 * x1399 - x5 * (x324 - x325 - x332 - x1358 + x1359 + x1361)
+            - x4 * x1398) + mc * (x1215 * pr256 - x44 * pr267 - x1227 * pr257)
+        + mg_lean * (x1240 * pr159 - x1239 * pr47 + x1241 * pr35)
+        + x11 * (x333 - x334 - x1367 + x1368 - x1369)
+        + x15 * (x337 + x338 - x339 - x340 + x1371) + x11 * (x1375 - x1376)
+        + x1377 * pr67 + x11 * (x1380 - x1381) + x1382 * pr77 + x437 * x1396
+        - me * (x1231 * pr70 + x1229 * pr30 + x1230 * pr158) - x435 * x1397
+        - x402 * (x1233 * pr29 + x1234 * pr105 - x1236 * pr69)
         - x3 * (x327 - x328 - x329 - x330 + x331 + x361);
     du[24usize] = x2
         * (x59 * x1424 - x5 * (x132 - 2.0 * x133 - x257 - x342 - x343) - x4 * x1427)
-        + mc * (x44 * pr207 + x1243 * pr90 + x1242 * pr52)
-        + me * (x365 * x1248 + x1249 * pr70 - x1247 * pr30) + mf * x1400
-        + mg_gyro * x1400 - mg_lean * (x380 * x1261 - x1262 * pr35 - x1258 * pr47)
-        - x11 * (x348 - x1411) - x433 * x1425 + x11 * (x1404 + x1405 + x1406)
-        - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x431 * x1426
+        + mc * (x44 * pr207 + x1244 * pr90 + x1243 * pr52)
+        + me * (x369 * x1249 + x1250 * pr70 - x1248 * pr30) + mf * x1400
+        + mg_gyro * x1400 - mg_lean * (x384 * x1262 - x1263 * pr35 - x1259 * pr47)
+        - x11 * (x348 - x1411) - x437 * x1425 + x11 * (x1404 + x1405 + x1406)
+        - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x435 * x1426
         - (x210 + x224) * pr73;
     du[25usize] = x360;
-    du[26usize] = me * (x365 * x1266 - x1267 * pr70 - x1265 * pr30) + mf * x1428
+    du[26usize] = me * (x369 * x1267 - x1268 * pr70 - x1266 * pr30) + mf * x1428
         + mg_gyro * x1428 - x11 * (x175 - x350 + x1430)
         + x15 * (x172 + 2.0 * x173 - x351 - x1433) - x1434 * pr120 - x11 * (x206 - x1436)
         - x1432 * pr67 - x11 * (x220 - x1437) - x1432 * pr77;
     du[27usize] = x1445 * pr16 - x11 * (x354 - x1439) - x1446;
     du[28usize] = -(x1446 - x1444 * pr16);
-    du[29usize] = -(mg_lean * (x380 * pr96 - pr35 * pr140 - pr47 * pr139) - x1448 * pr145
-        + x433 * x1449 + x431 * x1450);
+    du[29usize] = -(mg_lean * (x384 * pr96 - pr35 * pr140 - pr47 * pr139) - x1448 * pr145
+        + x437 * x1449 + x435 * x1450);
     du[30usize] = 0.0;
     du[31usize] = 0.0;
-    du[32usize] = -(x5 * x1355 + x2 * (2.0 * x1399 + x1213 * pr45)
-        + me * (x1216 * pr208 - x1216 * pr128) + mf * x1451 + mg_gyro * x1451
-        - x56 * x1352 - x1224 * pr97 + x1353 * pr0 + x1354 * pr2
+    du[32usize] = -(x5 * x1356 + x2 * (2.0 * x1399 + x1214 * pr45)
+        + me * (x1217 * pr208 - x1217 * pr128) + mf * x1451 + mg_gyro * x1451
+        - x56 * x1353 - x1225 * pr97 + x1354 * pr0 + x1355 * pr2
         - x4
-            * (x307 + x1285 - x1286 - x1287 - x1288 + x1293 - x1294 - x7 * x1455
+            * (x307 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295 - x7 * x1455
                 + x6 * x1452));
     du[33usize] = x4
-        * (x324 - x325 - x332 - x1357 + x1358 + x1360 + x6 * x1456 - x7 * x1459)
-        + x398 * (x1232 * pr11 + x390 * x1235) + pr45 * pr172
-        - me * (x386 * x1230 - x1228 * pr5) - mg_lean * (x394 * x1238 - x1240 * pr18)
+        * (x324 - x325 - x332 - x1358 + x1359 + x1361 + x6 * x1456 - x7 * x1459)
+        + x402 * (x1233 * pr11 + x394 * x1236) + pr45 * pr172
+        - me * (x390 * x1231 - x1229 * pr5) - mg_lean * (x398 * x1239 - x1241 * pr18)
         + x56 * x1395 - x1396 * pr0 - x1397 * pr2 - x5 * x1398;
     du[34usize] = x298 * pr45
         + x4 * (x132 - 2.0 * x133 - x257 - x342 - x343 + x7 * x1462 - x6 * x1461)
-        + me * (x386 * x1249 + x1247 * pr5) + mf * x1460 + mg_gyro * x1460
-        + mg_lean * (x1262 * pr18 + x394 * x1258) + x56 * x1424 + x1425 * pr0
+        + me * (x390 * x1250 + x1248 * pr5) + mf * x1460 + mg_gyro * x1460
+        + mg_lean * (x1263 * pr18 + x398 * x1259) + x56 * x1424 + x1425 * pr0
         + x1426 * pr2 - x5 * x1427;
     du[35usize] = -(id22 * x126);
-    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467) + me * (x386 * x1267 - x1265 * pr5)
+    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467) + me * (x390 * x1268 - x1266 * pr5)
         + mf * x1463 + mg_gyro * x1463 + x1434 * pr119);
     du[37usize] = x5 * x1445 - x1468 * pr6;
     du[38usize] = -(x1442 * pr6 - x5 * x1444);
-    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1276 + x394 * pr139) + x1448 * pr144
+    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1277 + x398 * pr139) + x1448 * pr144
         + x1449 * pr0 - x1450 * pr2;
     du[40usize] = 0.0;
     du[41usize] = 0.0;
-    du[42usize] = x1289 - x1290 + x2 * x1201 + x6 * x1455 + x7 * x1452
-        - mc * (x47 * x1215 + x1213 * pr52) - me * (x400 * x1218 + x1216 * pr30)
-        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x408 * x1223 - x1224 * pr127)
-        + x32 * x1353 - x33 * x1354;
+    du[42usize] = x1290 - x1291 + x2 * x1202 + x6 * x1455 + x7 * x1452
+        - mc * (x47 * x1216 + x1214 * pr52) - me * (x404 * x1219 + x1217 * pr30)
+        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x412 * x1224 - x1225 * pr127)
+        + x32 * x1354 - x33 * x1355;
     du[43usize] = -(x327 - x328 - x329 - x330 + x331 + x361
-        + mc * (x1225 * pr106 - x1226 * pr102) + me * (x368 * x1228 - x1229 * pr160)
-        + mf * x1470 + mg_gyro * x1470 + mg_lean * (x1239 * pr161 - x411 * x1240)
+        + mc * (x1226 * pr106 - x1227 * pr102) + me * (x372 * x1229 - x1230 * pr160)
+        + mf * x1470 + mg_gyro * x1470 + mg_lean * (x1240 * pr161 - x415 * x1241)
         - x32 * x1396 + x33 * x1397 - x7 * x1456 - x6 * x1459);
-    du[44usize] = -(x6 * x1462 + x7 * x1461 + mc * (x47 * x1243 - x44 * x1242)
-        + me * (x400 * x1248 + x368 * x1247) + mf * x1471 + mg_gyro * x1471
-        - mg_lean * (x408 * x1261 + x411 * x1262) + x32 * x1425 - x33 * x1426);
+    du[44usize] = -(x6 * x1462 + x7 * x1461 + mc * (x47 * x1244 - x44 * x1243)
+        + me * (x404 * x1249 + x372 * x1248) + mf * x1471 + mg_gyro * x1471
+        - mg_lean * (x412 * x1262 + x415 * x1263) + x32 * x1425 - x33 * x1426);
     du[45usize] = 0.0;
-    du[46usize] = -(x7 * x1464 + me * (x400 * x1266 + x368 * x1265) + mf * x1472
+    du[46usize] = -(x7 * x1464 + me * (x404 * x1267 + x372 * x1266) + mf * x1472
         + mg_gyro * x1472 - x6 * x1467);
     du[47usize] = -(x7 * x1468);
     du[48usize] = -(x7 * x1442);
-    du[49usize] = mg_lean * (x408 * pr96 + x411 * pr140) - x32 * x1449 - x33 * x1450;
+    du[49usize] = mg_lean * (x412 * pr96 + x415 * pr140) - x32 * x1449 - x33 * x1450;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
     du[52usize] = x360;
@@ -5859,21 +5859,21 @@ pub fn dynamics_jacobian(
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
-    du[62usize] = -(x322 + x323 - x1316 + x1317 + x1318 + x1325 - x1326 + x1333 - x1334
-        - (x7 * (x4 * x1221 + x1219 * pr17) - x1219 * pr68) * pr8
-        - me * (x7 * (x1218 * pr37 + x77 * x1216 * pr17) - x1216 * pr125));
-    du[63usize] = -(x341 + x1371 - x1372 - x1377 - x1382 - x4 * (x7 * x1210 + x6 * x1211)
-        - (x7 * (x5 * x1232 - x1233 * pr19) + x6 * x1235) * pr8
-        - me * (x7 * (x1228 * pr31 - x1229 * pr258) - x1230 * pr13));
-    du[64usize] = x1409 + x1410 - x6 * x1210
-        + me * (x7 * (x1248 * pr37 + x1247 * pr31) + x1249 * pr13)
+    du[62usize] = -(x322 + x323 - x1317 + x1318 + x1319 + x1326 - x1327 + x1334 - x1335
+        - (x7 * (x4 * x1222 + x1220 * pr17) - x1220 * pr68) * pr8
+        - me * (x7 * (x1219 * pr37 + x77 * x1217 * pr17) - x1217 * pr125));
+    du[63usize] = -(x341 + x1372 - x1373 - x1378 - x1383 - x4 * (x7 * x1211 + x6 * x1212)
+        - (x7 * (x5 * x1233 - x1234 * pr19) + x6 * x1236) * pr8
+        - me * (x7 * (x1229 * pr31 - x1230 * pr258) - x1231 * pr13));
+    du[64usize] = x1409 + x1410 - x6 * x1211
+        + me * (x7 * (x1249 * pr37 + x1248 * pr31) + x1250 * pr13)
         + if11 * (2.0 * x115 - x167 + x204 - x1403)
         + ig11_gyro * (2.0 * x115 - x167 + x217 - x1403)
-        + (x7 * (x4 * x1253 + x5 * x1252) + x6 * x1254) * pr8
+        + (x7 * (x4 * x1254 + x5 * x1253) + x6 * x1255) * pr8
         + x7 * (x175 + x206 + x220 - pr117 - x352 - x353);
     du[65usize] = 0.0;
     du[66usize] = -(ie31 * x1434
-        - me * (x7 * (x1266 * pr37 + x1265 * pr31) - x1267 * pr13)
+        - me * (x7 * (x1267 * pr37 + x1266 * pr31) - x1268 * pr13)
         - (x7 * (x4 * pr66 + x5 * pr84) - x6 * pr101) * pr8);
     du[67usize] = x1445;
     du[68usize] = x1444;
@@ -5900,18 +5900,18 @@ pub fn dynamics_jacobian(
     du[89usize] = 0.0;
     du[90usize] = 0.0;
     du[91usize] = 0.0;
-    du[92usize] = x1347 + x1348 - x1349 + x1350 + x1351
-        - (x1223 * pr0 + x418 * x1224) * pr24;
+    du[92usize] = x1348 + x1349 - x1350 + x1351 + x1352
+        - (x1224 * pr0 + x422 * x1225) * pr24;
     du[93usize] = x1390 - x1391 + x1392 - x1393 - x1394
-        + (x32 * x1238 - x1239 * pr79 + x1240 * pr3) * pr24;
+        + (x32 * x1239 - x1240 * pr79 + x1241 * pr3) * pr24;
     du[94usize] = x1419 - x1420 + x1421 + x1422 + x1423
-        - (x32 * x1258 - x1262 * pr3 - x1261 * pr0) * pr24;
+        - (x32 * x1259 - x1263 * pr3 - x1262 * pr0) * pr24;
     du[95usize] = 0.0;
     du[96usize] = 0.0;
     du[97usize] = 0.0;
     du[98usize] = 0.0;
     du[99usize] = c9 + ig31 * x1448
-        - (x1274 * pr62 - x1276 * pr50 - x1275 * pr32) * pr24;
+        - (x1275 * pr62 - x1277 * pr50 - x1276 * pr32) * pr24;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -6898,6 +6898,1230 @@ pub fn acceleration_constraint_jacobian(
     du[48usize] = 0.0;
     du[49usize] = 0.0;
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1881 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 100usize],
+    k_u: &mut [f64; 100usize],
+    r_q: &mut [f64; 100usize],
+    r_u: &mut [f64; 100usize],
+    r_r: &mut [f64; 50usize],
+    g_q: &mut [f64; 50usize],
+    c_q: &mut [f64; 50usize],
+    c_u: &mut [f64; 50usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let u9 = u[8usize];
+    let mg_gyro = p[26usize];
+    let ig11_gyro = p[27usize];
+    let ig22_gyro = p[28usize];
+    let d4 = p[29usize];
+    let l5 = p[30usize];
+    let l6 = p[31usize];
+    let lam_ = p[32usize];
+    let mg_lean = p[33usize];
+    let ig11_lean = p[34usize];
+    let ig22_lean = p[35usize];
+    let ig33 = p[36usize];
+    let ig31 = p[37usize];
+    let k9 = p[38usize];
+    let c9 = p[39usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let u9d = a[8usize];
+    let u10d = a[9usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = d4 * x5;
+    let x7 = d4 * x4;
+    let pr7 = u5 * x0;
+    let x8 = d2 * pr7;
+    let x9 = l1 * x0;
+    let x10 = l2 * x1;
+    let x11 = x9 + x10;
+    let x12 = l2 * x0;
+    let x13 = l1 * x1;
+    let x14 = x12 - x13;
+    let x15 = rr - x12 + x13;
+    let x16 = x0 * x4;
+    let x17 = x1 * x5;
+    let x18 = x16 + x17;
+    let x19 = x0 * x5;
+    let x20 = x1 * x4;
+    let x21 = x19 - x20;
+    let x22 = x11.powi(2i32);
+    let x23 = l4 * x1;
+    let x24 = l4 * x0;
+    let x25 = d2 + l4;
+    let x26 = d3 + l3;
+    let x27 = x0 * x25;
+    let x28 = x1 * x25;
+    let pr2 = u5 * x1;
+    let x29 = d2 * pr2;
+    let x30 = l5 * x18;
+    let x31 = l5 * x21;
+    let x32 = l5 * x4;
+    let x33 = l5 * x5;
+    let x34 = ic11 * x0;
+    let x35 = ic31 * x1;
+    let x36 = ic31 * x0;
+    let x37 = ic33 * x1;
+    let x38 = ie31 * x1;
+    let x39 = ie33 * x1;
+    let x40 = ig11_lean * x18;
+    let x41 = ig31 * x18;
+    let x42 = if22 + ig22_gyro;
+    let x43 = ig22_gyro * u9d;
+    let x44 = ic11 * x1;
+    let x45 = ic33 * x0;
+    let x46 = ie31 * x0;
+    let x47 = ie33 * x0;
+    let x48 = ig11_lean * x21;
+    let x49 = ig31 * x21;
+    let x50 = ie11 * x0;
+    let x51 = x5 * x18;
+    let x52 = x4 * x18;
+    let x53 = l3 * x0;
+    let x54 = l3 * x1;
+    let x55 = l6 * x18;
+    let x56 = l6 * x4;
+    let x57 = l6 * x5;
+    let x58 = l6 * x21;
+    let pr39 = mc * x11;
+    let x59 = pr39;
+    let x60 = d1 + d3 + l3;
+    let x61 = x1 * x60;
+    let x62 = x27 - x61;
+    let x63 = x0 * x60;
+    let x64 = x28 + x63;
+    let x65 = d1 + d3;
+    let x66 = x1 * x65;
+    let x67 = x3 - x66;
+    let x68 = x0 * x65;
+    let x69 = x2 + x68;
+    let x70 = x7 + x33 + x56;
+    let x71 = x6 - x32 + x57;
+    let pr11 = me * x64;
+    let x72 = pr11;
+    let pr41 = mf * x69;
+    let x73 = pr41;
+    let pr42 = mg_gyro * x69;
+    let x74 = pr42;
+    let pr72 = mc * x14;
+    let x75 = pr72;
+    let x76 = me * x62;
+    let x77 = mf * x67;
+    let x78 = mg_gyro * x67;
+    let x79 = u5 + u8;
+    let x80 = u5 + u8 + u9;
+    let pr9 = u3 * x21;
+    let x81 = pr9;
+    let pr6 = u3 * x18;
+    let x82 = pr6;
+    let x83 = ie11 * x1;
+    let x84 = x46 - x83;
+    let x85 = x38 - x47;
+    let x86 = x41 + x48;
+    let x87 = ig33 * x18;
+    let x88 = x49 + x87;
+    let x89 = x14 * x15;
+    let x90 = x38 + x50;
+    let x91 = x18 * x86;
+    let x92 = x40 - x49;
+    let x93 = x21 * x92;
+    let x94 = ig33 * x21;
+    let x95 = x41 - x94;
+    let x96 = x18 * x95;
+    let x97 = x14 * pr39;
+    let x98 = x21 * x88;
+    let x99 = x18 * x92;
+    let x100 = x21 * x95;
+    let pr25 = me * x26;
+    let x101 = x62 * pr25;
+    let x102 = d3 - rf * x1;
+    let x103 = ig22_lean * x18;
+    let x104 = x26 * pr11;
+    let pr84 = lam_1 * x102;
+    let x105 = pr84;
+    let pr80 = ig22_lean * x21;
+    let x106 = pr80;
+    let x107 = lam_5 * x69;
+    let pr24 = rf * x0;
+    let x108 = lam_5 * pr24;
+    let x109 = x60 * pr2;
+    let x110 = x60 * pr7;
+    let pr57 = u3 * x67;
+    let x111 = pr57;
+    let x112 = x65 * pr2;
+    let x113 = x65 * pr7;
+    let x114 = x5 * x21;
+    let x115 = x52 + x114;
+    let x116 = x4 * x21;
+    let x117 = x51 - x116;
+    let x118 = x86 * pr6;
+    let x119 = x88 * pr9;
+    let x120 = -u3;
+    let x121 = if22 * x79;
+    let x122 = ig22_gyro * x80;
+    let x123 = id22 * (u5 + u6);
+    let x124 = ig22_lean * pr6;
+    let x125 = ig22_lean * pr9;
+    let x126 = -u1;
+    let pr15 = u5 * x69;
+    let x127 = pr15;
+    let x128 = -(u3 * x102);
+    let x129 = u2d - u1 * u3;
+    let x130 = -(u1d + u2 * u3);
+    let x131 = d4 * x18;
+    let x132 = d4 * x21;
+    let x133 = mf + mg_gyro;
+    let x134 = ie33 + if11 + ig11_gyro;
+    let x135 = u5.powi(2i32) * x14;
+    let x136 = x25 * pr7;
+    let x137 = x25 * pr2;
+    let x138 = ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro;
+    let x139 = ig22_lean - ig33;
+    let pr3 = d3 * x133;
+    let x140 = pr25 + pr3;
+    let x141 = 2.0 * x12 - 2.0 * x13;
+    let x142 = 2.0 * x9 + 2.0 * x10;
+    let x143 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
+    let x144 = 2.0 * d2 + 2.0 * l4;
+    let x145 = 2.0 * d3 + 2.0 * l3;
+    let x146 = x0 - x52 - x114;
+    let x147 = x1 - x51 + x116;
+    let x148 = x70 * pr7;
+    let x149 = x71 * pr2;
+    let x150 = x148 + x149;
+    let pr14 = u5 * x18;
+    let pr22 = u5 * x21;
+    let x151 = d4 * pr14 + l5 * pr22 + l6 * pr14 + x148 + x149;
+    let x152 = x30 - x58 - x132;
+    let pr16 = mg_lean * x152;
+    let x153 = x59 + x72 + x73 + x74 + pr16;
+    let x154 = rr - x27 + x61;
+    let x155 = rr - x3 + x66;
+    let x156 = rr - x31 - x55 - x131;
+    let pr73 = mf * x155;
+    let x157 = pr73;
+    let pr78 = mg_gyro * x155;
+    let x158 = pr78;
+    let pr38 = rr * md;
+    let pr40 = me * x154;
+    let pr43 = mg_lean * x156;
+    let x159 = mc * x15 + pr38 + pr40 + x157 + x158 + pr43;
+    let x160 = x109 - x136;
+    let pr34 = u5 * x67;
+    let x161 = pr34;
+    let x162 = x109 - x136 - u5 * (x24 - x54) - x161;
+    let x163 = x8 - x112;
+    let x164 = x8 - x112 + x161;
+    let x165 = x71 * pr7;
+    let x166 = x70 * pr2;
+    let x167 = x165 - x166;
+    let x168 = d4 * pr22 - l5 * pr14 + l6 * pr22 + x165 - x166;
+    let x169 = x110 + x137;
+    let x170 = x110 + x127 + x137 + u5 * (x23 + x53);
+    let x171 = x29 + x113;
+    let x172 = x29 + x113 + x127;
+    let pr8 = u3 * mg_lean;
+    let x173 = x168 * pr8;
+    let pr4 = u3 * mc;
+    let pr21 = u5 * x11;
+    let x174 = pr4 * pr21;
+    let pr0 = u3 * me;
+    let x175 = x170 * pr0;
+    let pr12 = u3 * x133;
+    let x176 = x172 * pr12;
+    let x177 = u3.powi(2i32) * x14 + x135;
+    let x178 = x31 + x55 + x131;
+    let pr35 = u5 * x150;
+    let x179 = pr35;
+    let x180 = x179 + u3.powi(2i32) * x178;
+    let x181 = d4 + l6;
+    let x182 = x5 * x181;
+    let x183 = x32 - x182;
+    let x184 = x4 * x181;
+    let x185 = x33 + x184;
+    let x186 = x1 * x185 + x0 * x183;
+    let x187 = x59 + x72 + x73 + x74 + mg_lean * x186;
+    let pr23 = u5 * x160;
+    let x188 = pr23;
+    let x189 = x188 - u3.powi(2i32) * (x3 + x24 - x54 - x66);
+    let x190 = u5 * x163;
+    let x191 = x190 + u3.powi(2i32) * x67;
+    let x192 = u5d * x187;
+    let x193 = x0 * x185;
+    let x194 = x1 * x183;
+    let x195 = x193 - x194;
+    let x196 = x75 + x76 + x77 + x78 + mg_lean * x195;
+    let pr64 = u3.powi(2i32) * x11;
+    let pr71 = u5.powi(2i32) * x11;
+    let x197 = pr64 + pr71;
+    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x53 + x68);
+    let pr70 = u5 * x171;
+    let pr66 = u3.powi(2i32) * x69;
+    let x199 = pr70 + pr66;
+    let pr33 = u3.powi(2i32) * x152;
+    let pr69 = u5 * x167;
+    let x200 = pr33 - pr69;
+    let x201 = u3.powi(2i32) * x155;
+    let x202 = x190 - x201;
+    let x203 = u3.powi(2i32) * x156;
+    let x204 = rr - x3 - x24 + x54 + x66;
+    let x205 = x75 + x76 + x67 * x133 + mg_lean * x178;
+    let x206 = x155 * x199 - x155 * pr66 + x163 * pr15;
+    let x207 = u3 * (x35 - x45);
+    let pr17 = u3 * x0;
+    let x208 = u3 * (ic22 * pr17 + x207);
+    let x209 = u3 * (x36 - x44);
+    let x210 = id11 - id22;
+    let pr13 = u3.powi(2i32) * x0;
+    let x211 = x210 * pr13;
+    let pr32 = u3.powi(2i32) * x1;
+    let x212 = x210 * pr32;
+    let x213 = u3 * x84;
+    let x214 = u3 * x85;
+    let x215 = if11 - if22;
+    let x216 = x215 * pr32;
+    let x217 = ig11_gyro - ig22_gyro;
+    let x218 = x217 * pr32;
+    let x219 = x18.powi(2i32) - 1.0 + x21.powi(2i32);
+    let x220 = u3 * x88;
+    let pr58 = u3 * x92;
+    let x221 = x219 * pr58;
+    let x222 = x124 - x220 - x221;
+    let x223 = u3 * x86;
+    let pr59 = u3 * x95;
+    let x224 = x125 - x223 + x219 * pr59;
+    let x225 = x64.powi(2i32);
+    let x226 = x62 * x154;
+    let x227 = x69.powi(2i32);
+    let x228 = x67 * x155;
+    let x229 = x227 - x228;
+    let x230 = ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + mc * (x22 - x89)
+        + me * (x225 - x226) + mf * x229 + mg_gyro * x229
+        - mg_lean * (x156 * x195 - x152 * x186);
+    let pr5 = u3 * x1;
+    let x231 = u3 * (ic22 * pr5 + x209);
+    let x232 = ie22 * pr17 + x214;
+    let x233 = u3 * x232;
+    let x234 = ie22 * pr5 + x213;
+    let x235 = u3 * x234;
+    let x236 = x215 * pr13;
+    let x237 = x217 * pr13;
+    let x238 = rf - rr + x3 - x66;
+    let x239 = x209 + x213;
+    let x240 = x207 + x214;
+    let x241 = x118 - x119;
+    let x242 = ic11 + ic22;
+    let x243 = x0 * x242;
+    let x244 = u3 * (x36 + x37);
+    let x245 = x1 * x242;
+    let x246 = ic22 + ic33;
+    let x247 = x1 * x246;
+    let x248 = u3 * (x34 + x35);
+    let x249 = x0 * x246;
+    let x250 = u3 * (x39 + x46);
+    let x251 = ie11 + ie22;
+    let x252 = x1 * x251;
+    let x253 = u3 * x90;
+    let x254 = ie22 + ie33;
+    let x255 = x0 * x254;
+    let pr54 = u3 * x4;
+    let x256 = x115 * pr54;
+    let pr55 = u3 * x5;
+    let x257 = x117 * pr55;
+    let x258 = u5 * pr6 + u5 * (x82 - x256 - x257);
+    let x259 = x115 * pr55;
+    let x260 = x117 * pr54;
+    let x261 = u5 * pr9 + u5 * (x81 - x259 + x260);
+    let x262 = u5 * (x125 + pr59);
+    let x263 = ig31 * x258;
+    let x264 = ig11_lean * x261;
+    let x265 = x262 + x263 + x264;
+    let x266 = x263 - ig33 * x261 - u5 * (x125 - x223);
+    let x267 = ig31 * x261;
+    let x268 = u5 * (x124 - pr58) + ig33 * x258 + x267;
+    let x269 = x46 - x101 + x1 * x134 - x67 * pr3;
+    let pr1 = l6 * mg_lean;
+    let x270 = x40 - x49 + x178 * pr1;
+    let pr20 = u3 * x172;
+    let x271 = x69 * pr20 - x164 * pr57;
+    let x272 = x0 * x251;
+    let x273 = x1 * x254;
+    let x274 = x267 - u5 * (x124 - x220) - ig11_lean * x258;
+    let x275 = 2.0 * x36 + x37 + x39 - x44 + 2.0 * x46 - x83;
+    let x276 = x0 * x275;
+    let x277 = x34 + 2.0 * x35 + 2.0 * x38 - x45 - x47 + x50;
+    let x278 = x1 * x277;
+    let x279 = x227 + x228;
+    let x280 = x21 * x86 - x99 + x18 * x88 + x100 + mc * (x22 + x89) - x0 * x277
+        - x1 * x275 + me * (x225 + x226) + mf * x279 + mg_gyro * x279
+        + mg_lean * (x156 * x178 + x152.powi(2i32));
+    let x281 = u5 * (x207 + u3 * (x35 + x243)) + u5 * (x248 + u3 * (x35 - x249))
+        + u5 * (x253 + u3 * (x38 - x255)) + u5 * (x214 + u3 * (x38 + x272));
+    let x282 = u5 * (x244 + u3 * (x36 - x245)) + u5 * (x209 + u3 * (x36 + x247))
+        + u5 * (x250 + u3 * (x46 - x252)) + u5 * (x213 + u3 * (x46 + x273));
+    let x283 = x77 + x78;
+    let x284 = x46 - x101 - x1 * x138 - d3 * x283;
+    let x285 = ie11 - ie22;
+    let x286 = u5 * if11;
+    let x287 = u5 * ig11_gyro;
+    let pr77 = x1 * pr13;
+    let x288 = x43 - u5.powi(2i32) * ie31 + x232 * pr5 - x215 * pr77 - x217 * pr77
+        + u3 * (x84 * pr17 - x85 * pr5);
+    let pr63 = u3.powi(2i32) * x1.powi(2i32);
+    let x289 = x234 * pr5 + u5.powi(2i32) * x285 - u5 * (x121 - x286) - x215 * pr63
+        - u5 * (x122 - x287) - x217 * pr63;
+    let x290 = u5.powi(2i32) * ig31 - u3 * (x118 - pr6 * pr80);
+    let x291 = x88 * pr6;
+    let x292 = u3 * (x291 - u3 * ig22_lean * x18.powi(2i32));
+    let x293 = u5.powi(2i32) * x139;
+    let x294 = x292 + x293;
+    let x295 = x195 * pr1;
+    let x296 = x49 + x87 - x103 - x295;
+    let x297 = x157 + x158;
+    let x298 = x73 + x74;
+    let x299 = d3 * x298;
+    let x300 = x38 - x104 - x0 * x134 - x299;
+    let x301 = x41 + x48 - x152 * pr1;
+    let pr61 = u3 * x162;
+    let x302 = x64 * pr61;
+    let x303 = u3 * x69 * x164;
+    let x304 = x155 * pr20 - x303;
+    let x305 = x38 - x104 - x299 + x0 * x138;
+    let x306 = g * x140;
+    let x307 = x41 - x94 + x106 - x186 * pr1;
+    let x308 = x69 * x199 - x171 * pr15 - x67 * x191 + x163 * pr34;
+    let x309 = x86 * pr9;
+    let pr75 = x0 * x26;
+    let x310 = ie31 - me * (x62 * pr75 + x1 * x26 * x64) - (x0 * x67 + x1 * x69) * pr3;
+    let x311 = x0 * x80 - x0 * (u8 + u9);
+    let x312 = x121 + x122;
+    let x313 = u3 * if22 * (x0 * x79 - u8 * x0);
+    let pr28 = u3 * ig22_gyro;
+    let x314 = x311 * pr28;
+    let x315 = ig31 - (x21 * x195 + x18 * x186) * pr1;
+    let x316 = x41 - x94 + x106;
+    let x317 = (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr5;
+    let x318 = 2.0 * x30 - 2.0 * x58 - 2.0 * x132;
+    let x319 = x2 + x23 + x28 + x53 + x63 + x68;
+    let x320 = 2.0 * x2 + 2.0 * x68;
+    let x321 = 2.0 * rr - 2.0 * x31 - 2.0 * x55 - 2.0 * x131;
+    let x322 = 2.0 * rr - x3 - x24 - x27 + x54 + x61 + x66;
+    let x323 = 2.0 * rr - 2.0 * x3 + 2.0 * x66;
+    let x324 = 2.0 * x110 + x144 * pr2;
+    let x325 = x113 + u5 * (2.0 * x2 + x68);
+    let x326 = x6 - 2.0 * x32 + x57 + x182;
+    let x327 = x7 + 2.0 * x33 + x56 + x184;
+    let x328 = x326 * pr7 - x327 * pr2;
+    let pr10 = u5 * mc;
+    let pr49 = x142 * pr10;
+    let x329 = pr49;
+    let x330 = mf * x325;
+    let x331 = mg_gyro * x325;
+    let x332 = x109 - x136 - u5 * x62;
+    let x333 = x112 - u5 * (2.0 * x3 - x66);
+    let pr68 = u5 * x64;
+    let x334 = x110 + x137 + pr68;
+    let x335 = x31 + x55 + x131 + x193 - x194;
+    let x336 = x3 + x24 + x27 - x54 - x61 - x66;
+    let x337 = 2.0 * x3 - 2.0 * x66;
+    let x338 = u5 * (2.0 * x46 - x83 + x273);
+    let x339 = x16 + x17 + x4 * x146 + x5 * x147;
+    let x340 = x19 - x20 - x4 * x147 + x5 * x146;
+    let x341 = x49 + x87 - x103;
+    let pr36 = u5 * x339;
+    let x342 = ig11_lean * pr36;
+    let pr37 = u5 * x340;
+    let x343 = ig31 * pr37;
+    let x344 = u5 * x341;
+    let x345 = x342 - x343 - x344;
+    let x346 = x41 + x48 - x106;
+    let x347 = ig31 * pr36;
+    let x348 = u5 * x346 + x347 - ig33 * pr37;
+    let x349 = u5 * (2.0 * x36 - x44 + x247) + x338;
+    let x350 = u5 * (2.0 * x38 - x47 + x272) + u5 * (2.0 * x35 - x45 + x243);
+    let x351 = u5 * x316;
+    let x352 = ig11_lean * pr37;
+    let x353 = x347 + x351 + x352;
+    let x354 = x343 + ig33 * pr36 - u5 * (x40 - x49 - x103);
+    let x355 = u5 * (2.0 * x38 + x50 - x255);
+    let x356 = u5 * (x34 + 2.0 * x35 - x249) + x355;
+    let x357 = u5 * (2.0 * x36 + x37 - x245) + u5 * (x39 + 2.0 * x46 - x252);
+    let x358 = 2.0 * x82 - x256 - x257;
+    let x359 = 2.0 * x81 - x259 + x260;
+    let x360 = u3 * x346 + ig31 * x358 - ig33 * x359;
+    let x361 = u3 * x341;
+    let x362 = ig11_lean * x358;
+    let x363 = ig31 * x359;
+    let x364 = x361 - x362 + x363;
+    let x365 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x46 - x1 * (ie11 - ie22 - ie33));
+    let x366 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
+    let x367 = x121 + x122 - 2.0 * x286 - 2.0 * x287 - u5 * (ie11 - ie22 + ie33);
+    let x368 = ig11_lean - ig22_lean + ig33;
+    let x369 = x67 * x325 + x69 * x333;
+    let x370 = x1 * (ie11 - ie22 - ie33 - if22 - ig22_gyro);
+    let x371 = u3 * x238;
+    let x372 = u3 * pr15;
+    let x373 = u5d * x69 + x190;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_q[64usize] = 0.0;
+    k_q[65usize] = 0.0;
+    k_q[66usize] = 0.0;
+    k_q[67usize] = 0.0;
+    k_q[68usize] = 0.0;
+    k_q[69usize] = 0.0;
+    k_q[70usize] = 0.0;
+    k_q[71usize] = 0.0;
+    k_q[72usize] = 0.0;
+    k_q[73usize] = 0.0;
+    k_q[74usize] = 0.0;
+    k_q[75usize] = 0.0;
+    k_q[76usize] = 0.0;
+    k_q[77usize] = 0.0;
+    k_q[78usize] = 0.0;
+    k_q[79usize] = 0.0;
+    k_q[80usize] = 0.0;
+    k_q[81usize] = 0.0;
+    k_q[82usize] = 0.0;
+    k_q[83usize] = 0.0;
+    k_q[84usize] = 0.0;
+    k_q[85usize] = 0.0;
+    k_q[86usize] = 0.0;
+    k_q[87usize] = 0.0;
+    k_q[88usize] = 0.0;
+    k_q[89usize] = 0.0;
+    k_q[90usize] = 0.0;
+    k_q[91usize] = 0.0;
+    k_q[92usize] = 0.0;
+    k_q[93usize] = 0.0;
+    k_q[94usize] = 0.0;
+    k_q[95usize] = 0.0;
+    k_q[96usize] = 0.0;
+    k_q[97usize] = 0.0;
+    k_q[98usize] = 0.0;
+    k_q[99usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 0.0;
+    k_u[10usize] = 0.0;
+    k_u[11usize] = 1.0;
+    k_u[12usize] = 0.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 0.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 0.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 1.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 0.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 0.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 0.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 1.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 0.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 0.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 1.0;
+    k_u[45usize] = 0.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 0.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 0.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 0.0;
+    k_u[55usize] = 1.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 0.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 0.0;
+    k_u[64usize] = 0.0;
+    k_u[65usize] = 0.0;
+    k_u[66usize] = 1.0;
+    k_u[67usize] = 0.0;
+    k_u[68usize] = 0.0;
+    k_u[69usize] = 0.0;
+    k_u[70usize] = 0.0;
+    k_u[71usize] = 0.0;
+    k_u[72usize] = 0.0;
+    k_u[73usize] = 0.0;
+    k_u[74usize] = 0.0;
+    k_u[75usize] = 0.0;
+    k_u[76usize] = 0.0;
+    k_u[77usize] = 1.0;
+    k_u[78usize] = 0.0;
+    k_u[79usize] = 0.0;
+    k_u[80usize] = 0.0;
+    k_u[81usize] = 0.0;
+    k_u[82usize] = 0.0;
+    k_u[83usize] = 0.0;
+    k_u[84usize] = 0.0;
+    k_u[85usize] = 0.0;
+    k_u[86usize] = 0.0;
+    k_u[87usize] = 0.0;
+    k_u[88usize] = 1.0;
+    k_u[89usize] = 0.0;
+    k_u[90usize] = 0.0;
+    k_u[91usize] = 0.0;
+    k_u[92usize] = 0.0;
+    k_u[93usize] = 0.0;
+    k_u[94usize] = 0.0;
+    k_u[95usize] = 0.0;
+    k_u[96usize] = 0.0;
+    k_u[97usize] = 0.0;
+    k_u[98usize] = 0.0;
+    k_u[99usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr18 = u3 * x151;
+    let pr82 = u7d * x140;
+    let pr26 = x14 * pr4;
+    r_q[2usize] = lam_3 + lam_5 + mg_lean * (l6 * u10d - pr18) - u3d * x153 - u4d * x159
+        - pr82 - 2.0 * (u5 * pr26) + x162 * pr0 - x164 * pr12;
+    r_q[3usize] = x173 - u3d * x159 - 2.0 * x174 - x175 - x176;
+    r_q[4usize] = -(mg_lean * x180 + x192 - me * x189 + mf * x191 + mg_gyro * x191
+        + mc * x177);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x140 + x0 * pr82);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = 0.0;
+    r_q[9usize] = (u3d + u10d * x21) * pr1;
+    r_q[10usize] = 0.0;
+    r_q[11usize] = 0.0;
+    r_q[12usize] = -(lam_2 + lam_4 - u5d * x196 + mc * x197 + me * x198 + mf * x199
+        + mg_gyro * x199 + mg_lean * x200);
+    let pr67 = u3.powi(2i32) * x204;
+    r_q[13usize] = -(u3.powi(2i32) * pr38 - x192 - mf * x202 - mg_gyro * x202
+        - mg_lean * (x179 - x203) + me * (x188 + pr67)
+        - mc * (x135 - u3.powi(2i32) * x15));
+    r_q[14usize] = x173 - 2.0 * x174 - x175 - x176 + u3d * x205 + u4d * x153;
+    r_q[15usize] = 0.0;
+    let pr27 = x26 * pr0;
+    r_q[16usize] = -(u3 * (u3 * pr3 + pr27));
+    r_q[17usize] = 0.0;
+    r_q[18usize] = 0.0;
+    r_q[19usize] = u3.powi(2i32) * pr1;
+    r_q[20usize] = 0.0;
+    r_q[21usize] = 0.0;
+    r_q[22usize] = -(u1d * x153);
+    let pr46 = u8d * x42;
+    let pr81 = u1d * x159;
+    r_q[23usize] = id22 * u6d + pr46 + x43
+        + x0 * (x212 + x216 + x218 - x231 - x235 + u3 * x239)
+        + x1 * (x208 - x211 + x233 - x236 - x237 - u3 * x240) + u3 * x241
+        + mc * (x15 * x197 - x15 * pr64 + x14 * pr71)
+        + me * (x154 * x198 - x64 * pr23 - x64 * pr67) + mf * x206 + mg_gyro * x206
+        + mg_lean * (x156 * x200 + x152 * pr35 - x156 * pr33) - x222 * pr9 + u5d * x230
+        - pr81 - lam_4 * x238 + x224 * pr6;
+    let pr29 = u3 * x170;
+    let pr19 = u3 * x168;
+    r_q[24usize] = x0 * x281 + x1 * x282
+        + (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 - x21 * x265
+        - x21 * x266 - x18 * x268 + u2d * x205 - u7d * x269 - u10d * x270
+        - me * (x64 * pr29 + x62 * pr61) - mf * x271 - mg_gyro * x271
+        + mg_lean * (x152 * pr19 + x178 * pr18)
+        - u3d
+            * (x91 + x93 + x96 - 2.0 * x97 - x98 + x276 - 2.0 * (x178 * pr16)
+                - 2.0 * (x62 * pr11) - x67 * (2.0 * x73 + 2.0 * x74) - x278)
+        - lam_5 * x67 - x18 * x274 + u4d * x280;
+    r_q[25usize] = 0.0;
+    let pr85 = lam_4 * x102;
+    let pr65 = u3.powi(2i32) * x26;
+    let pr44 = u1d * x140;
+    r_q[26usize] = pr85 + x1 * x288 + pr3 * pr70 + me * (x26 * x198 - x64 * pr65) - pr44
+        + x1 * pr46 + u5d * x284 - x0 * x289;
+    r_q[27usize] = 0.0;
+    r_q[28usize] = 0.0;
+    r_q[29usize] = mg_lean * (l6 * pr69 + l6 * u1d) + x241 * pr6 + x21 * x294
+        - u5d * x296 + x18 * x290;
+    r_q[30usize] = 0.0;
+    r_q[31usize] = 0.0;
+    r_q[32usize] = -pr81;
+    let pr60 = u3 * x155;
+    r_q[33usize] = -(u3
+        * (x297 * pr60 + u3 * rr.powi(2i32) * md + x154 * x204 * pr0
+            + x15.powi(2i32) * pr4 + x156.powi(2i32) * pr8) + g * x159
+        + x0 * (x208 - x211 + x233 - x236 - x237) + x222 * pr6 - lam_1 * x238
+        + x224 * pr9 - x1 * (x212 + x216 + x218 - x231 - x235));
+    r_q[34usize] = -(x107 + x0 * x282 + x18 * x265 - u2d * x153
+        - u4d
+            * (2.0 * (x15 * pr39) + x91 + x93 + x96 - x98 + x276 - x278
+                + 2.0 * (x154 * pr11) + 2.0 * (x155 * pr41) + 2.0 * (x155 * pr42)
+                + 2.0 * (x156 * pr16)) + u7d * x300 - u10d * x301
+        + me * (x154 * pr29 + x302) + mf * x304 + mg_gyro * x304
+        - mg_lean * (x156 * pr19 + x152 * pr18) + x18 * x266 - x21 * x268 - x21 * x274
+        - u3d * x280 - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x281);
+    r_q[35usize] = 0.0;
+    r_q[36usize] = -(x105 + x0 * x288 + x306 + x1 * x289 + (x190 + x201) * pr3
+        + me * (x154 * pr65 - x26 * pr23) - u5d * x305 + x0 * pr46);
+    r_q[37usize] = 0.0;
+    r_q[38usize] = 0.0;
+    r_q[39usize] = mg_lean * (l6 * (x179 + x203) + g * l6) + x18 * x294 - x241 * pr9
+        - u5d * x307 - x21 * x290;
+    r_q[40usize] = 0.0;
+    r_q[41usize] = 0.0;
+    r_q[42usize] = u2d * x196;
+    r_q[43usize] = -(x107 - x133 * (x303 - x67 * pr20)
+        - mg_lean * (x195 * pr19 + x186 * pr18) - u2d * x187 - u3d * x230
+        + me * (x302 + x62 * pr29));
+    r_q[44usize] = lam_4 * x69
+        - u3
+            * (x92 * pr6 - x95 * pr9 - x291 + x0 * (x207 + x214 + x248 + x253)
+                + x1 * (x209 + x213 + x244 + x250) - x309)
+        + mc
+            * (x11 * x197 - u5.powi(2i32) * x11.powi(2i32) - x14 * x177
+                + u5.powi(2i32) * x14.powi(2i32))
+        + me * (x62 * x189 + x64 * x198 - x62 * pr23 - x169 * pr68) + mf * x308
+        + mg_gyro * x308 - u1d * x187
+        + mg_lean * (x195 * pr35 - x180 * x195 + x186 * pr33) + lam_1 * x67 + g * x196;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = -(x312 * pr17 - u4d * x305 - u7d * x310 - x313 - x314 - u3d * x284);
+    r_q[47usize] = 0.0;
+    r_q[48usize] = 0.0;
+    let pr52 = u3 * u5;
+    r_q[49usize] = x263 + x139 * x261 - u10d * x315 - u3d * x296 - u4d * x307
+        - x316 * pr52;
+    r_q[50usize] = 0.0;
+    r_q[51usize] = 0.0;
+    r_q[52usize] = 0.0;
+    r_q[53usize] = id22 * u3d;
+    r_q[54usize] = 0.0;
+    r_q[55usize] = 0.0;
+    r_q[56usize] = 0.0;
+    r_q[57usize] = 0.0;
+    r_q[58usize] = 0.0;
+    r_q[59usize] = 0.0;
+    r_q[60usize] = 0.0;
+    r_q[61usize] = 0.0;
+    r_q[62usize] = -pr44;
+    r_q[63usize] = -(x105 + x306 + u3 * (x213 + x317 + pr3 * pr60 + x204 * pr27));
+    r_q[64usize] = x108 + u3 * (ie31 * pr2 - x0 * (x121 + x122 + u5 * x254)) + x90 * pr52
+        - x170 * pr27 - u3d * x269 - u4d * x300 - pr3 * pr20;
+    r_q[65usize] = 0.0;
+    r_q[66usize] = -(x1 * (x306 + u3 * (x213 + x317))
+        + (u3.powi(2i32) * d3 - x0 * x199 + x163 * pr2) * pr3
+        - me * (x198 * pr75 - u3.powi(2i32) * x26.powi(2i32) + x26 * x160 * pr2)
+        - u5d * x310 - x0 * pr85 + x0 * pr44 + x1 * pr84
+        - u5 * (x121 + x122 - u5 * x285 - x286 - x287));
+    r_q[67usize] = 0.0;
+    r_q[68usize] = 0.0;
+    r_q[69usize] = 0.0;
+    r_q[70usize] = 0.0;
+    r_q[71usize] = 0.0;
+    r_q[72usize] = 0.0;
+    r_q[73usize] = u3d * x42;
+    r_q[74usize] = 0.0;
+    r_q[75usize] = 0.0;
+    let pr74 = x0 * u4d;
+    let pr76 = x1 * u3d;
+    r_q[76usize] = -(x108 - x313 - x314 + x42 * pr74 - x42 * pr76);
+    r_q[77usize] = 0.0;
+    r_q[78usize] = 0.0;
+    r_q[79usize] = 0.0;
+    r_q[80usize] = 0.0;
+    r_q[81usize] = 0.0;
+    r_q[82usize] = 0.0;
+    r_q[83usize] = ig22_gyro * u3d;
+    r_q[84usize] = 0.0;
+    r_q[85usize] = 0.0;
+    r_q[86usize] = -(ig22_gyro * (pr74 - u3 * x311 - pr76));
+    r_q[87usize] = 0.0;
+    r_q[88usize] = 0.0;
+    r_q[89usize] = 0.0;
+    r_q[90usize] = 0.0;
+    r_q[91usize] = 0.0;
+    r_q[92usize] = u1d * pr1;
+    let pr31 = u3 * pr1;
+    r_q[93usize] = g * pr1 - u3 * (x124 - x220 - x221 - x156 * pr31);
+    r_q[94usize] = -(x262 + x263 + x264 + u3d * x270 - u4d * x301 + pr1 * pr19);
+    r_q[95usize] = 0.0;
+    r_q[96usize] = 0.0;
+    r_q[97usize] = 0.0;
+    r_q[98usize] = 0.0;
+    r_q[99usize] = k9 + x292 + x293 - u5d * x315
+        - mg_lean
+            * (l6 * (u3.powi(2i32) * l6 - x150 * pr14 + x21 * x200)
+                - l6 * (g * x18 + u1d * x21));
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x11 * pr4) + x320 * pr12 + x318 * pr8 + x319 * pr0);
+    r_u[3usize] = -(2.0 * (u3 * pr38) + x322 * pr0 + x143 * pr4 + x321 * pr8
+        + x323 * pr12);
+    r_u[4usize] = -(x329 + me * x324 + x330 + x331 - mg_lean * x328);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(u3 * d3 * (2.0 * mf + 2.0 * mg_gyro) + x145 * pr0);
+    r_u[7usize] = 0.0;
+    r_u[8usize] = 0.0;
+    r_u[9usize] = 2.0 * pr31;
+    r_u[10usize] = 0.0;
+    r_u[11usize] = 0.0;
+    let pr48 = x141 * pr10;
+    r_u[12usize] = pr48 + mg_lean * x151 - me * x332 - x133 * x333;
+    r_u[13usize] = x329 + x330 + x331 - mg_lean * x168 + me * x334;
+    let pr50 = x335 * pr8;
+    let pr51 = x336 * pr0;
+    r_u[14usize] = 2.0 * pr26 + x337 * pr12 + pr50 + pr51;
+    r_u[15usize] = 0.0;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = 0.0;
+    r_u[19usize] = 0.0;
+    r_u[20usize] = 0.0;
+    r_u[21usize] = 0.0;
+    r_u[22usize] = x1 * x350 + x11 * pr48 + x151 * pr16 - x21 * x345 - x18 * x348
+        - x332 * pr11 - x298 * x333 - x0 * x349;
+    r_u[23usize] = x121 + x122 + x123 + x11 * pr49 + x334 * pr11 + x325 * pr41
+        + x325 * pr42 + x21 * x353 + x18 * x354 - x168 * pr16 - x1 * x357 - x0 * x356;
+    let pr30 = u3 * x337;
+    r_u[24usize] = 2.0 * (x11 * pr26) - x0 * x365 - x18 * x360 + x152 * pr50 + x21 * x364
+        + x64 * pr51 + x298 * pr30 + x1 * x366;
+    r_u[25usize] = 0.0;
+    r_u[26usize] = x1 * x367;
+    r_u[27usize] = 0.0;
+    r_u[28usize] = 0.0;
+    r_u[29usize] = -(x368 * pr14);
+    r_u[30usize] = 0.0;
+    r_u[31usize] = 0.0;
+    r_u[32usize] = -(x121 + x122 + x123 + x0 * x350 + x1 * x349 + x297 * x333
+        - x21 * x348 - x15 * pr48 - x151 * pr43 + x18 * x345 + x332 * pr40);
+    r_u[33usize] = x15 * pr49 + x0 * x357 - x168 * pr43 + x18 * x353 + x334 * pr40
+        + x325 * pr73 + x325 * pr78 - x21 * x354 - x1 * x356;
+    r_u[34usize] = x297 * pr30 + x156 * pr50 + x18 * x364 + x21 * x360 + x154 * pr51
+        - x1 * x365 - x0 * x366 - u3 * (id22 + if22 + ig22_gyro - 2.0 * (x15 * pr72));
+    let pr53 = u3 * id22;
+    r_u[35usize] = -pr53;
+    r_u[36usize] = -(x0 * x367);
+    let pr56 = u3 * x42;
+    r_u[37usize] = -pr56;
+    r_u[38usize] = -pr28;
+    r_u[39usize] = x368 * pr22;
+    r_u[40usize] = 0.0;
+    r_u[41usize] = 0.0;
+    let pr47 = x62 * pr0;
+    let pr86 = x195 * pr8;
+    let pr62 = u3 * x283;
+    r_u[42usize] = x118 - x119
+        + u3
+            * (x91 - 2.0 * x97 - x98 + x0 * (x36 - x44 + x46 - x83)
+                - x1 * (x35 + x38 - x45 - x47)) + x0 * x239 - x319 * pr47 - x318 * pr86
+        - x320 * pr62 - x1 * x240;
+    r_u[43usize] = -(x291 + x309
+        - u3
+            * (ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + x99 - x100
+                + x0 * (x34 + x35 + x38 + x50) + x1 * (x36 + x37 + x39 + x46))
+        - x0 * x240 - x1 * x239 + x322 * pr47 + x143 * pr26 + x321 * pr86 + x323 * pr62);
+    r_u[44usize] = -(me * (x62 * x324 + x64 * (2.0 * x109 - x144 * pr7)) + mf * x369
+        + mg_gyro * x369 - mg_lean * (x195 * x328 + x186 * (x326 * pr2 + x327 * pr7))
+        - mc * (x141 * pr21 - u5 * x14 * x142));
+    r_u[45usize] = 0.0;
+    r_u[46usize] = u3 * (2.0 * x46 - d3 * (2.0 * x77 + 2.0 * x78) - x370) - x145 * pr47;
+    r_u[47usize] = 0.0;
+    r_u[48usize] = 0.0;
+    r_u[49usize] = u3 * (x40 - 2.0 * x49 - x87 + x103 + 2.0 * x295);
+    r_u[50usize] = 0.0;
+    r_u[51usize] = 0.0;
+    r_u[52usize] = 0.0;
+    r_u[53usize] = pr53;
+    r_u[54usize] = 0.0;
+    r_u[55usize] = 0.0;
+    r_u[56usize] = 0.0;
+    r_u[57usize] = 0.0;
+    r_u[58usize] = 0.0;
+    r_u[59usize] = 0.0;
+    r_u[60usize] = 0.0;
+    r_u[61usize] = 0.0;
+    r_u[62usize] = -(x338 + x333 * pr3 + x1 * x312 + x332 * pr25);
+    r_u[63usize] = x0 * x312 - x355 + x334 * pr25 + d3 * (x330 + x331);
+    r_u[64usize] = -(u3 * (2.0 * x46 - x370) - x336 * pr27 - pr3 * pr30);
+    r_u[65usize] = 0.0;
+    r_u[66usize] = 0.0;
+    let pr83 = x42 * pr5;
+    r_u[67usize] = -pr83;
+    let pr79 = ig22_gyro * pr5;
+    r_u[68usize] = -pr79;
+    r_u[69usize] = 0.0;
+    r_u[70usize] = 0.0;
+    r_u[71usize] = 0.0;
+    r_u[72usize] = 0.0;
+    r_u[73usize] = pr56;
+    r_u[74usize] = 0.0;
+    r_u[75usize] = 0.0;
+    r_u[76usize] = pr83;
+    r_u[77usize] = 0.0;
+    r_u[78usize] = 0.0;
+    r_u[79usize] = 0.0;
+    r_u[80usize] = 0.0;
+    r_u[81usize] = 0.0;
+    r_u[82usize] = 0.0;
+    r_u[83usize] = pr28;
+    r_u[84usize] = 0.0;
+    r_u[85usize] = 0.0;
+    r_u[86usize] = pr79;
+    r_u[87usize] = 0.0;
+    r_u[88usize] = 0.0;
+    r_u[89usize] = 0.0;
+    r_u[90usize] = 0.0;
+    r_u[91usize] = 0.0;
+    r_u[92usize] = -(x342 - x343 - x344 + x151 * pr1);
+    r_u[93usize] = x347 + x351 + x352 + x168 * pr1;
+    r_u[94usize] = x361 - x362 + x363 - x335 * pr31;
+    r_u[95usize] = 0.0;
+    r_u[96usize] = 0.0;
+    r_u[97usize] = 0.0;
+    r_u[98usize] = 0.0;
+    r_u[99usize] = c9;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = 0.0;
+    r_r[8usize] = 0.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = 0.0;
+    r_r[12usize] = 0.0;
+    r_r[13usize] = 0.0;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = -1.0;
+    r_r[16usize] = 0.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = 0.0;
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = 0.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = 0.0;
+    r_r[25usize] = 0.0;
+    r_r[26usize] = -1.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = 0.0;
+    r_r[32usize] = -1.0;
+    r_r[33usize] = 0.0;
+    r_r[34usize] = 0.0;
+    r_r[35usize] = 0.0;
+    r_r[36usize] = 0.0;
+    r_r[37usize] = 0.0;
+    r_r[38usize] = 0.0;
+    r_r[39usize] = 0.0;
+    r_r[40usize] = 0.0;
+    r_r[41usize] = 0.0;
+    r_r[42usize] = 0.0;
+    r_r[43usize] = -1.0;
+    r_r[44usize] = 0.0;
+    r_r[45usize] = 0.0;
+    r_r[46usize] = 0.0;
+    r_r[47usize] = 0.0;
+    r_r[48usize] = 0.0;
+    r_r[49usize] = -1.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr34;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = 0.0;
+    g_q[11usize] = 0.0;
+    g_q[12usize] = u2;
+    g_q[13usize] = 0.0;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = 0.0;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = 0.0;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = x126;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = 0.0;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = 0.0;
+    g_q[27usize] = 0.0;
+    g_q[28usize] = 0.0;
+    g_q[29usize] = 0.0;
+    g_q[30usize] = 0.0;
+    g_q[31usize] = 0.0;
+    g_q[32usize] = u2;
+    g_q[33usize] = x371;
+    g_q[34usize] = -pr15;
+    g_q[35usize] = 0.0;
+    g_q[36usize] = x128;
+    g_q[37usize] = 0.0;
+    g_q[38usize] = 0.0;
+    g_q[39usize] = 0.0;
+    g_q[40usize] = 0.0;
+    g_q[41usize] = 0.0;
+    g_q[42usize] = x126;
+    g_q[43usize] = x127;
+    g_q[44usize] = x111;
+    g_q[45usize] = 0.0;
+    g_q[46usize] = u8 * pr24;
+    g_q[47usize] = 0.0;
+    g_q[48usize] = 0.0;
+    g_q[49usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr45 = u7d * x102;
+    c_q[3usize] = pr45 - u4d * x238;
+    c_q[4usize] = u5.powi(2i32) * x69 - u5d * x67;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x102 + x1 * pr45;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = 0.0;
+    c_q[11usize] = 0.0;
+    c_q[12usize] = x129;
+    c_q[13usize] = 0.0;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = 0.0;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = 0.0;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = x130;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = 0.0;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = 0.0;
+    c_q[27usize] = 0.0;
+    c_q[28usize] = 0.0;
+    c_q[29usize] = 0.0;
+    c_q[30usize] = 0.0;
+    c_q[31usize] = 0.0;
+    c_q[32usize] = x129;
+    c_q[33usize] = -(x372 - u3d * x238);
+    c_q[34usize] = -x373;
+    c_q[35usize] = 0.0;
+    c_q[36usize] = -(u3d * x102 - u3 * rf * pr7 + x0 * pr45);
+    c_q[37usize] = 0.0;
+    c_q[38usize] = 0.0;
+    c_q[39usize] = 0.0;
+    c_q[40usize] = 0.0;
+    c_q[41usize] = 0.0;
+    c_q[42usize] = x130;
+    c_q[43usize] = x373;
+    c_q[44usize] = -(u7d * pr24 + x372 - u4d * x69 - u3d * x67);
+    c_q[45usize] = 0.0;
+    c_q[46usize] = rf * (x0 * u8d - u8 * pr2);
+    c_q[47usize] = 0.0;
+    c_q[48usize] = 0.0;
+    c_q[49usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = 0.0;
+    c_u[10usize] = 0.0;
+    c_u[11usize] = u3;
+    c_u[12usize] = u2;
+    c_u[13usize] = 0.0;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = 0.0;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = 0.0;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = x120;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = x126;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = 0.0;
+    c_u[25usize] = 0.0;
+    c_u[26usize] = 0.0;
+    c_u[27usize] = 0.0;
+    c_u[28usize] = 0.0;
+    c_u[29usize] = 0.0;
+    c_u[30usize] = 0.0;
+    c_u[31usize] = u3;
+    c_u[32usize] = u2;
+    c_u[33usize] = x371;
+    c_u[34usize] = -x325;
+    c_u[35usize] = 0.0;
+    c_u[36usize] = x128;
+    c_u[37usize] = 0.0;
+    c_u[38usize] = 0.0;
+    c_u[39usize] = 0.0;
+    c_u[40usize] = x120;
+    c_u[41usize] = 0.0;
+    c_u[42usize] = -(u1 - x161);
+    c_u[43usize] = x325;
+    c_u[44usize] = x111;
+    c_u[45usize] = 0.0;
+    c_u[46usize] = -((u5 - u8) * pr24);
+    c_u[47usize] = 0.0;
+    c_u[48usize] = 0.0;
+    c_u[49usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 618 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -7462,5 +8686,40 @@ impl Model for GyroLean {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

@@ -397,6 +397,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 5086usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 1197usize),
         ("constrained_accelerations", 487usize),
     ],
     components: &["whipple", "lateral"],
@@ -5065,6 +5066,796 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x221 + pr4 * pr29);
     du[39usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1197 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 64usize],
+    k_u: &mut [f64; 64usize],
+    r_q: &mut [f64; 64usize],
+    r_u: &mut [f64; 64usize],
+    r_r: &mut [f64; 32usize],
+    g_q: &mut [f64; 40usize],
+    c_q: &mut [f64; 40usize],
+    c_u: &mut [f64; 40usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4 = p[26usize];
+    let d5 = p[27usize];
+    let fcl = r[3usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let pr7 = u5 * x0;
+    let x4 = d2 * pr7;
+    let x5 = l1 * x0;
+    let x6 = l2 * x1;
+    let x7 = x5 + x6;
+    let x8 = l2 * x0;
+    let x9 = l1 * x1;
+    let x10 = x8 - x9;
+    let x11 = rr - x8 + x9;
+    let x12 = x7.powi(2i32);
+    let x13 = l4 * x1;
+    let x14 = l4 * x0;
+    let x15 = d2 + l4;
+    let x16 = d3 + l3;
+    let x17 = x0 * x15;
+    let x18 = x1 * x15;
+    let pr4 = u5 * x1;
+    let x19 = d2 * pr4;
+    let x20 = ic11 * x0;
+    let x21 = ic31 * x1;
+    let x22 = ic31 * x0;
+    let x23 = ic33 * x1;
+    let x24 = ie31 * x1;
+    let x25 = ie33 * x1;
+    let x26 = x0 * d4 + x1 * d5;
+    let x27 = x0 * d5;
+    let x28 = x1 * d4;
+    let x29 = if22 * u8d;
+    let x30 = ic11 * x1;
+    let x31 = ic33 * x0;
+    let x32 = ie31 * x0;
+    let x33 = ie33 * x0;
+    let x34 = ie11 * x0;
+    let x35 = l3 * x0;
+    let x36 = l3 * x1;
+    let x37 = d1 + d3 + l3;
+    let x38 = x1 * x37;
+    let x39 = x17 - x38;
+    let x40 = x0 * x37;
+    let x41 = x18 + x40;
+    let x42 = d1 + d3;
+    let x43 = x1 * x42;
+    let x44 = x3 - x43;
+    let x45 = x0 * x42;
+    let x46 = x2 + x45;
+    let pr17 = me * x16;
+    let pr5 = d3 * mf;
+    let x47 = pr17 + pr5;
+    let pr24 = mc * x7;
+    let pr8 = me * x41;
+    let pr10 = mf * x46;
+    let x48 = pr24 + pr8 + pr10;
+    let x49 = u5d * x48;
+    let pr48 = mc * x10;
+    let x50 = pr48 + me * x39 + mf * x44;
+    let x51 = u5 + u8;
+    let x52 = ie11 * x1;
+    let x53 = x32 - x52;
+    let x54 = x24 - x33;
+    let x55 = x10 * x11;
+    let x56 = fcl * (x27 - x28);
+    let x57 = x24 + x34;
+    let x58 = x10 * pr24;
+    let x59 = x39 * pr17;
+    let x60 = x44 * pr5;
+    let x61 = d3 - rf * x1;
+    let x62 = fcl * x26;
+    let x63 = x16 * pr8;
+    let x64 = x46 * pr5;
+    let pr55 = lam_1 * x61;
+    let x65 = pr55;
+    let x66 = u2d * x50;
+    let x67 = u2d * x48;
+    let x68 = lam_5 * x46;
+    let pr15 = rf * x0;
+    let x69 = lam_5 * pr15;
+    let x70 = x37 * pr4;
+    let x71 = x37 * pr7;
+    let pr20 = u3 * x44;
+    let x72 = pr20;
+    let x73 = x42 * pr4;
+    let x74 = x42 * pr7;
+    let pr1 = u3 * mf;
+    let pr16 = d3 * pr1;
+    let x75 = pr16;
+    let pr27 = if22 * x51;
+    let x76 = x0 * pr27;
+    let x77 = -u3;
+    let x78 = pr27;
+    let x79 = id22 * (u5 + u6);
+    let x80 = -u1;
+    let pr9 = u5 * x46;
+    let x81 = pr9;
+    let x82 = -(u3 * x61);
+    let x83 = u2d - u1 * u3;
+    let x84 = -(u1d + u2 * u3);
+    let x85 = ie33 + if11;
+    let x86 = u5.powi(2i32) * x10;
+    let x87 = x15 * pr7;
+    let x88 = x15 * pr4;
+    let x89 = 2.0 * x8 - 2.0 * x9;
+    let x90 = 2.0 * x5 + 2.0 * x6;
+    let x91 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
+    let x92 = 2.0 * d2 + 2.0 * l4;
+    let x93 = 2.0 * d3 + 2.0 * l3;
+    let x94 = rr - x17 + x38;
+    let x95 = rr - x3 + x43;
+    let pr23 = rr * md;
+    let pr25 = me * x94;
+    let pr26 = mf * x95;
+    let x96 = mc * x11 + pr23 + pr25 + pr26;
+    let x97 = x70 - x87;
+    let pr22 = u5 * x44;
+    let x98 = pr22;
+    let x99 = x70 - x87 - u5 * (x14 - x36) - x98;
+    let x100 = x4 - x73;
+    let x101 = x4 - x73 + x98;
+    let x102 = x71 + x88;
+    let x103 = x71 + x81 + x88 + u5 * (x13 + x35);
+    let x104 = x19 + x74;
+    let x105 = x19 + x74 + x81;
+    let pr2 = u3 * mc;
+    let pr13 = u5 * x7;
+    let x106 = pr2 * pr13;
+    let pr0 = u3 * me;
+    let x107 = x103 * pr0;
+    let x108 = x105 * pr1;
+    let x109 = u3.powi(2i32) * x10 + x86;
+    let pr14 = u5 * x97;
+    let x110 = pr14;
+    let x111 = x110 - u3.powi(2i32) * (x3 + x14 - x36 - x43);
+    let x112 = u5 * x100;
+    let x113 = x112 + u3.powi(2i32) * x44;
+    let pr40 = u3.powi(2i32) * x7;
+    let pr47 = u5.powi(2i32) * x7;
+    let x114 = pr40 + pr47;
+    let x115 = u5 * x102 + u3.powi(2i32) * (x2 + x13 + x35 + x45);
+    let pr46 = u5 * x104;
+    let pr42 = u3.powi(2i32) * x46;
+    let x116 = pr46 + pr42;
+    let x117 = u3.powi(2i32) * x95;
+    let x118 = rr - x3 - x14 + x36 + x43;
+    let x119 = u3 * (x21 - x31);
+    let pr11 = u3 * x0;
+    let x120 = u3 * (ic22 * pr11 + x119);
+    let x121 = u3 * (x22 - x30);
+    let x122 = id11 - id22;
+    let pr44 = u3.powi(2i32) * x122;
+    let x123 = x0 * pr44;
+    let x124 = x1 * pr44;
+    let x125 = u3 * x53;
+    let x126 = u3 * x54;
+    let x127 = if11 - if22;
+    let pr12 = u3.powi(2i32) * x127;
+    let x128 = x1 * pr12;
+    let x129 = x41.powi(2i32);
+    let x130 = x39 * x94;
+    let x131 = x46.powi(2i32);
+    let x132 = x44 * x95;
+    let x133 = ic22 + id22 + ie22 + if22 + mc * (x12 - x55) + me * (x129 - x130)
+        + mf * (x131 - x132);
+    let pr3 = u3 * x1;
+    let x134 = u3 * (ic22 * pr3 + x121);
+    let x135 = ie22 * pr11 + x126;
+    let x136 = u3 * x135;
+    let x137 = ie22 * pr3 + x125;
+    let x138 = u3 * x137;
+    let pr51 = x0 * pr12;
+    let x139 = pr51;
+    let x140 = rf - rr + x3 - x43;
+    let x141 = x121 + x125;
+    let x142 = x119 + x126;
+    let x143 = ic11 + ic22;
+    let x144 = x0 * x143;
+    let x145 = u3 * (x22 + x23);
+    let x146 = x1 * x143;
+    let x147 = ic22 + ic33;
+    let x148 = x1 * x147;
+    let x149 = u3 * (x20 + x21);
+    let x150 = x0 * x147;
+    let x151 = u3 * (x25 + x32);
+    let x152 = ie11 + ie22;
+    let x153 = x1 * x152;
+    let pr38 = u3 * x57;
+    let x154 = pr38;
+    let x155 = ie22 + ie33;
+    let x156 = x0 * x155;
+    let x157 = x24 - x156;
+    let x158 = x32 - x59 - x60 + x1 * x85;
+    let x159 = x0 * x152;
+    let x160 = x1 * x155;
+    let x161 = 2.0 * x22 + x23 + x25 - x30 + 2.0 * x32 - x52;
+    let x162 = x0 * x161;
+    let x163 = x20 + 2.0 * x21 + 2.0 * x24 - x31 - x33 + x34;
+    let x164 = x1 * x163;
+    let x165 = x0 * x163 + x1 * x161 - me * (x129 + x130) - mf * (x131 + x132)
+        - mc * (x12 + x55);
+    let x166 = u5 * (x119 + u3 * (x21 + x144)) + u5 * (x149 + u3 * (x21 - x150))
+        + u5 * (x154 + u3 * x157) + u5 * (x126 + u3 * (x24 + x159));
+    let x167 = u5 * (x145 + u3 * (x22 - x146)) + u5 * (x121 + u3 * (x22 + x148))
+        + u5 * (x151 + u3 * (x32 - x153)) + u5 * (x125 + u3 * (x32 + x160));
+    let x168 = ie11 - ie22 + if11 - if22;
+    let x169 = x32 - x59 - x60 - x1 * x168;
+    let x170 = ie11 - ie22;
+    let x171 = u5 * if11;
+    let x172 = x29 - u5.powi(2i32) * ie31 + x135 * pr3 - x1 * pr51
+        + u3 * (x53 * pr11 - x54 * pr3);
+    let x173 = x137 * pr3 + u5.powi(2i32) * x170 - u5 * (x78 - x171)
+        - x1.powi(2i32) * pr12;
+    let x174 = x24 - x63 - x64 - x0 * x85;
+    let pr39 = u3 * x99;
+    let x175 = x41 * pr39;
+    let pr37 = u3 * x46;
+    let x176 = x101 * pr37;
+    let x177 = x24 - x63 - x64 + x0 * x168;
+    let pr50 = x0 * x16;
+    let x178 = ie31 - me * (x39 * pr50 + x1 * x16 * x41) - (x0 * x44 + x1 * x46) * pr5;
+    let x179 = u3 * (x0 * x51 - u8 * x0);
+    let x180 = (ie22 - if11 + if22) * pr3;
+    let x181 = g * x47;
+    let x182 = x2 + x13 + x18 + x35 + x40 + x45;
+    let x183 = 2.0 * x2 + 2.0 * x45;
+    let x184 = 2.0 * rr - x3 - x14 - x17 + x36 + x38 + x43;
+    let x185 = 2.0 * rr - 2.0 * x3 + 2.0 * x43;
+    let x186 = 2.0 * x71 + x92 * pr4;
+    let x187 = x74 + u5 * (2.0 * x2 + x45);
+    let pr6 = u5 * mc;
+    let pr32 = x90 * pr6;
+    let x188 = pr32;
+    let x189 = mf * x187;
+    let x190 = x70 - x87 - u5 * x39;
+    let x191 = x73 - u5 * (2.0 * x3 - x43);
+    let pr45 = u5 * x41;
+    let x192 = x71 + x88 + pr45;
+    let x193 = x3 + x14 + x17 - x36 - x38 - x43;
+    let x194 = 2.0 * x3 - 2.0 * x43;
+    let x195 = u5 * (2.0 * x32 - x52 + x160);
+    let x196 = u5 * (2.0 * x22 - x30 + x148) + x195;
+    let x197 = u5 * (2.0 * x24 - x33 + x159) + u5 * (2.0 * x21 - x31 + x144);
+    let x198 = u5 * (2.0 * x24 + x34 - x156);
+    let x199 = u5 * (x20 + 2.0 * x21 - x150) + x198;
+    let x200 = u5 * (2.0 * x22 + x23 - x146) + u5 * (x25 + 2.0 * x32 - x153);
+    let x201 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x32 - x1 * (ie11 - ie22 - ie33));
+    let x202 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
+    let x203 = x78 - 2.0 * x171 - u5 * (ie11 - ie22 + ie33);
+    let x204 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x205 = u3 * x140;
+    let x206 = u3 * pr9;
+    let x207 = u5d * x46 + x112;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 1.0;
+    k_u[10usize] = 0.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 0.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 1.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 0.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 0.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 1.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 0.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 1.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 0.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 1.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 0.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 0.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 1.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 0.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr54 = u7d * x47;
+    let pr18 = x10 * pr2;
+    r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x48 - u4d * x96 - 2.0 * (u5 * pr18)
+        + x99 * pr0 - x101 * pr1;
+    r_q[3usize] = -(u3d * x96 + 2.0 * x106 + x107 + x108);
+    r_q[4usize] = -(x49 - me * x111 + mf * x113 + mc * x109);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x47 + x0 * pr54);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = 0.0;
+    r_q[9usize] = 0.0;
+    r_q[10usize] = -(lam_2 + lam_4 - u5d * x50 + mc * x114 + me * x115 + mf * x116);
+    let pr43 = u3.powi(2i32) * x118;
+    r_q[11usize] = x49 - u3.powi(2i32) * pr23 + mf * (x112 - x117) - me * (x110 + pr43)
+        + mc * (x86 - u3.powi(2i32) * x11);
+    r_q[12usize] = -(2.0 * x106 + x107 + x108 - u3d * x50 - u4d * x48);
+    r_q[13usize] = 0.0;
+    let pr19 = x16 * pr0;
+    r_q[14usize] = -(u3 * (x75 + pr19));
+    r_q[15usize] = 0.0;
+    r_q[16usize] = 0.0;
+    r_q[17usize] = 0.0;
+    let pr52 = u1d * x48;
+    r_q[18usize] = -pr52;
+    let pr53 = u1d * x96;
+    r_q[19usize] = id22 * u6d + x29 + x0 * (x124 + x128 - x134 - x138 + u3 * x141)
+        + x1 * (x120 - x123 + x136 - x139 - u3 * x142)
+        + mc * (x11 * x114 - x11 * pr40 + x10 * pr47)
+        + me * (x94 * x115 - x41 * pr14 - x41 * pr43)
+        + mf * (x95 * x116 - x95 * pr42 + x100 * pr9) + u5d * x133 - pr53 - lam_4 * x140;
+    let pr21 = u3 * x103;
+    r_q[20usize] = -(x56 - x66 - x0 * x166 - x1 * x167
+        - (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 + u7d * x158
+        + me * (x41 * pr21 + x39 * pr39) + mf * (x105 * pr37 - x101 * pr20) + u4d * x165
+        + lam_5 * x44
+        - u3d * (2.0 * x58 - x162 + 2.0 * (x39 * pr8) + 2.0 * (x44 * pr10) + x164));
+    r_q[21usize] = 0.0;
+    let pr56 = lam_4 * x61;
+    let pr28 = u1d * x47;
+    let pr41 = u3.powi(2i32) * x16;
+    r_q[22usize] = pr56 - pr28 + x1 * x172 + me * (x16 * x115 - x41 * pr41) + pr5 * pr46
+        + u5d * x169 - x0 * x173;
+    r_q[23usize] = 0.0;
+    r_q[24usize] = 0.0;
+    r_q[25usize] = 0.0;
+    r_q[26usize] = -pr53;
+    r_q[27usize] = -(u3
+        * (u3 * rr.powi(2i32) * md + x94 * x118 * pr0 + x95.powi(2i32) * pr1
+            + x11.powi(2i32) * pr2) + g * x96 + x0 * (x120 - x123 + x136 - x139)
+        - lam_1 * x140 - x1 * (x124 + x128 - x134 - x138));
+    r_q[28usize] = -(x62 - x67 + x68 + x0 * x167
+        - u4d
+            * (2.0 * (x11 * pr24) + x162 - x164 + 2.0 * (x94 * pr8) + 2.0 * (x95 * pr10))
+        + u7d * x174 + me * (x94 * pr21 + x175) + mf * (u3 * x95 * x105 - x176)
+        + u3d * x165 - (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 - x1 * x166);
+    r_q[29usize] = 0.0;
+    r_q[30usize] = -(x65 + x0 * x172 + me * (x94 * pr41 - x16 * pr14 + g * x16)
+        + mf * (d3 * (x112 + x117) + d3 * g) + x1 * x173 - u5d * x177);
+    r_q[31usize] = 0.0;
+    r_q[32usize] = 0.0;
+    r_q[33usize] = 0.0;
+    r_q[34usize] = -(x56 - x66);
+    r_q[35usize] = -(x62 - x67 + x68 - u3d * x133 + me * (x175 + x39 * pr21)
+        - mf * (x176 - x105 * pr20));
+    r_q[36usize] = -(pr52 - lam_4 * x46
+        + u3 * (x0 * (x119 + x126 + x149 + x154) + x1 * (x121 + x125 + x145 + x151))
+        - mc
+            * (x7 * x114 - u5.powi(2i32) * x7.powi(2i32) - x10 * x109
+                + u5.powi(2i32) * x10.powi(2i32))
+        - me * (x39 * x111 + x41 * x115 - x39 * pr14 - x102 * pr45)
+        - mf * (x46 * x116 - x104 * pr9 - x44 * x113 + x100 * pr22) - lam_1 * x44
+        - g * x50);
+    r_q[37usize] = 0.0;
+    r_q[38usize] = -(if22 * (x51 * pr11 - x179) - u4d * x177 - u7d * x178 - u3d * x169);
+    r_q[39usize] = 0.0;
+    r_q[40usize] = 0.0;
+    r_q[41usize] = 0.0;
+    r_q[42usize] = 0.0;
+    r_q[43usize] = id22 * u3d;
+    r_q[44usize] = 0.0;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = 0.0;
+    r_q[47usize] = 0.0;
+    r_q[48usize] = 0.0;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = -pr28;
+    r_q[51usize] = -(x65 + u3 * (x125 + x180 + x118 * pr19 + x95 * pr16) + x181);
+    r_q[52usize] = x69 + u5 * pr38 - x103 * pr19 - x105 * pr16 - u3d * x158 - u4d * x174
+        - u3 * (x76 - u5 * x157);
+    r_q[53usize] = 0.0;
+    r_q[54usize] = -(x1 * (x181 + u3 * (x125 + x180))
+        - me * (x115 * pr50 - u3.powi(2i32) * x16.powi(2i32) + x16 * x97 * pr4)
+        - u5d * x178 - x0 * pr56 + x0 * pr28 + x1 * pr55
+        + (u3.powi(2i32) * d3 - x0 * x116 + x100 * pr4) * pr5
+        - u5 * (x78 - u5 * x170 - x171));
+    r_q[55usize] = 0.0;
+    r_q[56usize] = 0.0;
+    r_q[57usize] = 0.0;
+    r_q[58usize] = 0.0;
+    r_q[59usize] = if22 * u3d;
+    r_q[60usize] = 0.0;
+    r_q[61usize] = 0.0;
+    r_q[62usize] = -(x69 + if22 * (x0 * u4d - x179 - x1 * u3d));
+    r_q[63usize] = 0.0;
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x7 * pr2) + x182 * pr0 + x183 * pr1);
+    r_u[3usize] = -(2.0 * (u3 * pr23) + x184 * pr0 + x185 * pr1 + x91 * pr2);
+    r_u[4usize] = -(x188 + me * x186 + x189);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(2.0 * x75 + x93 * pr0);
+    r_u[7usize] = 0.0;
+    r_u[8usize] = 0.0;
+    r_u[9usize] = 0.0;
+    let pr31 = x89 * pr6;
+    r_u[10usize] = pr31 - me * x190 - mf * x191;
+    r_u[11usize] = x188 + x189 + me * x192;
+    let pr33 = x193 * pr0;
+    let pr34 = x194 * pr1;
+    r_u[12usize] = 2.0 * pr18 + pr33 + pr34;
+    r_u[13usize] = 0.0;
+    r_u[14usize] = 0.0;
+    r_u[15usize] = 0.0;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = x1 * x197 + x7 * pr31 - x190 * pr8 - x191 * pr10 - x0 * x196;
+    r_u[19usize] = x78 + x79 + x7 * pr32 + x192 * pr8 + x187 * pr10 - x1 * x200
+        - x0 * x199;
+    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x201 + x41 * pr33 + x46 * pr34 + x1 * x202;
+    r_u[21usize] = 0.0;
+    r_u[22usize] = x1 * x203;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = 0.0;
+    r_u[25usize] = 0.0;
+    r_u[26usize] = -(x78 + x79 + x0 * x197 + x1 * x196 - x11 * pr31 + x190 * pr25
+        + x191 * pr26);
+    r_u[27usize] = x11 * pr32 + x0 * x200 + x192 * pr25 + x187 * pr26 - x1 * x199;
+    r_u[28usize] = x94 * pr33 + x95 * pr34 - x1 * x201 - x0 * x202
+        - u3 * (id22 + if22 - 2.0 * (x11 * pr48));
+    let pr35 = u3 * id22;
+    r_u[29usize] = -pr35;
+    r_u[30usize] = -(x0 * x203);
+    let pr36 = u3 * if22;
+    r_u[31usize] = -pr36;
+    r_u[32usize] = 0.0;
+    r_u[33usize] = 0.0;
+    let pr30 = x39 * pr0;
+    let pr57 = x44 * pr1;
+    r_u[34usize] = x0 * x141 - x182 * pr30 - x183 * pr57 - x1 * x142
+        - u3 * (2.0 * x58 - x0 * (x22 - x30 + x32 - x52) + x1 * (x21 + x24 - x31 - x33));
+    r_u[35usize] = u3
+        * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x34)
+            + x1 * (x22 + x23 + x25 + x32)) + x0 * x142 + x1 * x141 - x184 * pr30
+        - x185 * pr57 - x91 * pr18;
+    r_u[36usize] = -(me * (x39 * x186 + x41 * (2.0 * x70 - x92 * pr7))
+        + mf * (x44 * x187 + x46 * x191) - mc * (x89 * pr13 - u5 * x10 * x90));
+    r_u[37usize] = 0.0;
+    r_u[38usize] = u3 * (2.0 * x32 - 2.0 * x60 - x204) - x93 * pr30;
+    r_u[39usize] = 0.0;
+    r_u[40usize] = 0.0;
+    r_u[41usize] = 0.0;
+    r_u[42usize] = 0.0;
+    r_u[43usize] = pr35;
+    r_u[44usize] = 0.0;
+    r_u[45usize] = 0.0;
+    r_u[46usize] = 0.0;
+    r_u[47usize] = 0.0;
+    r_u[48usize] = 0.0;
+    r_u[49usize] = 0.0;
+    r_u[50usize] = -(x1 * pr27 + x195 + x190 * pr17 + x191 * pr5);
+    r_u[51usize] = x76 - x198 + x192 * pr17 + x187 * pr5;
+    r_u[52usize] = -(u3 * (2.0 * x32 - x204) - x193 * pr19 - x194 * pr16);
+    r_u[53usize] = 0.0;
+    r_u[54usize] = 0.0;
+    let pr49 = if22 * pr3;
+    r_u[55usize] = -pr49;
+    r_u[56usize] = 0.0;
+    r_u[57usize] = 0.0;
+    r_u[58usize] = 0.0;
+    r_u[59usize] = pr36;
+    r_u[60usize] = 0.0;
+    r_u[61usize] = 0.0;
+    r_u[62usize] = pr49;
+    r_u[63usize] = 0.0;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = -1.0;
+    r_r[8usize] = 0.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = -x26;
+    r_r[12usize] = -1.0;
+    r_r[13usize] = 0.0;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = -(rr - x27 + x28);
+    r_r[16usize] = 0.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = 0.0;
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = -1.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = 0.0;
+    r_r[25usize] = 0.0;
+    r_r[26usize] = -1.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = 0.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr22;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = u2;
+    g_q[11usize] = 0.0;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = 0.0;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = x80;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = 0.0;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = 0.0;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = u2;
+    g_q[27usize] = x205;
+    g_q[28usize] = -pr9;
+    g_q[29usize] = 0.0;
+    g_q[30usize] = x82;
+    g_q[31usize] = 0.0;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = 0.0;
+    g_q[34usize] = x80;
+    g_q[35usize] = x81;
+    g_q[36usize] = x72;
+    g_q[37usize] = 0.0;
+    g_q[38usize] = u8 * pr15;
+    g_q[39usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr29 = u7d * x61;
+    c_q[3usize] = pr29 - u4d * x140;
+    c_q[4usize] = u5.powi(2i32) * x46 - u5d * x44;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x61 + x1 * pr29;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = x83;
+    c_q[11usize] = 0.0;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = 0.0;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = x84;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = 0.0;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = 0.0;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = 0.0;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = x83;
+    c_q[27usize] = -(x206 - u3d * x140);
+    c_q[28usize] = -x207;
+    c_q[29usize] = 0.0;
+    c_q[30usize] = -(u3d * x61 - u3 * rf * pr7 + x0 * pr29);
+    c_q[31usize] = 0.0;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = 0.0;
+    c_q[34usize] = x84;
+    c_q[35usize] = x207;
+    c_q[36usize] = -(u7d * pr15 + x206 - u4d * x46 - u3d * x44);
+    c_q[37usize] = 0.0;
+    c_q[38usize] = rf * (x0 * u8d - u8 * pr4);
+    c_q[39usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = u3;
+    c_u[10usize] = u2;
+    c_u[11usize] = 0.0;
+    c_u[12usize] = 0.0;
+    c_u[13usize] = 0.0;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = x77;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = x80;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = 0.0;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = 0.0;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = 0.0;
+    c_u[25usize] = u3;
+    c_u[26usize] = u2;
+    c_u[27usize] = x205;
+    c_u[28usize] = -x187;
+    c_u[29usize] = 0.0;
+    c_u[30usize] = x82;
+    c_u[31usize] = 0.0;
+    c_u[32usize] = x77;
+    c_u[33usize] = 0.0;
+    c_u[34usize] = -(u1 - x98);
+    c_u[35usize] = x187;
+    c_u[36usize] = x72;
+    c_u[37usize] = 0.0;
+    c_u[38usize] = -((u5 - u8) * pr15);
+    c_u[39usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 487 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -5565,5 +6356,40 @@ impl Model for Lateral {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

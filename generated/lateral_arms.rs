@@ -668,6 +668,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 30912usize),
         ("velocity_constraint_jacobian", 982usize),
         ("acceleration_constraint_jacobian", 3769usize),
+        ("upright_jacobians", 22286usize),
         ("constrained_accelerations", 1495usize),
     ],
     components: &["whipple", "lateral", "arms"],
@@ -2881,241 +2882,241 @@ pub fn forcing(
     let x307 = x18 * pr32;
     let x308 = u13 * pr10;
     let x309 = x42 * pr37;
+    let x310 = x306 - x307;
+    let x311 = x308 - x309;
+    let x312 = u9 * pr2;
+    let x313 = x17 * pr32;
+    let x314 = x312 + x313;
+    let x315 = u13 * pr3;
+    let x316 = x41 * pr37;
+    let x317 = x315 + x316;
     let pr31 = x6 * x105;
-    let x310 = d1 + pr31;
-    let x311 = x5 * x104 + x4 * x310;
-    let x312 = rr + x15 - x16;
-    let x313 = x3 * x312;
-    let x314 = x14 + x313;
-    let x315 = x3 * (rr - x118 + x119);
-    let x316 = x5 * x310;
-    let x317 = rr - x106 + x316;
-    let x318 = rr - x16 + x109;
-    let x319 = d12 + pr99;
-    let x320 = d12 * pr12 + l6 * x29;
-    let x321 = d12 + pr100;
-    let x322 = d12 * pr13 + l6 * x53;
-    let x323 = u3 * (x12 - x3 * x68) - 2.0 * (u5 * x68);
-    let x324 = u4.powi(2i32) * x69 + x323 * pr14 - u5.powi(2i32) * x68;
+    let x318 = d1 + pr31;
+    let x319 = x5 * x104 + x4 * x318;
+    let x320 = rr + x15 - x16;
+    let x321 = x3 * x320;
+    let x322 = x14 + x321;
+    let x323 = x3 * (rr - x118 + x119);
+    let x324 = x5 * x318;
+    let x325 = rr - x106 + x324;
+    let x326 = rr - x16 + x109;
+    let x327 = d12 + pr99;
+    let x328 = d12 * pr12 + l6 * x29;
+    let x329 = d12 + pr100;
+    let x330 = d12 * pr13 + l6 * x53;
+    let x331 = u3 * (x12 - x3 * x68) - 2.0 * (u5 * x68);
+    let x332 = u4.powi(2i32) * x69 + x331 * pr14 - u5.powi(2i32) * x68;
     let pr45 = u5 * x3;
     let pr44 = u4 * rr;
-    let x325 = u3 * (u3 * x65 + 2.0 * (x65 * pr45) - x68 * pr11 + x2 * (pr44 + u4 * x69))
+    let x333 = u3 * (u3 * x65 + 2.0 * (x65 * pr45) - x68 * pr11 + x2 * (pr44 + u4 * x69))
         + u5.powi(2i32) * x65;
-    let x326 = 2.0 * (u4 * u5 * x65) - x323 * pr8;
-    let pr92 = x3 * x324;
-    let x327 = pr92 - x2 * x326;
-    let x328 = u3.powi(2i32) + u4.powi(2i32);
-    let x329 = rr - x16 - x102 + x103 + x109;
-    let x330 = u7 * d3 + u7 * x105;
-    let x331 = u5 * x110;
+    let x334 = 2.0 * (u4 * u5 * x65) - x331 * pr8;
+    let pr92 = x3 * x332;
+    let x335 = pr92 - x2 * x334;
+    let x336 = u3.powi(2i32) + u4.powi(2i32);
+    let x337 = rr - x16 - x102 + x103 + x109;
+    let x338 = u7 * d3 + u7 * x105;
+    let x339 = u5 * x110;
     let pr46 = u7 * x4;
-    let x332 = l3 * x7 * pr46 - u5 * (x102 - x103) + u3 * (x14 + x101 - l4 * pr18 + x313)
-        - x104 * pr0 + x310 * pr1 + x4 * x7 * x330 - x331;
+    let x340 = l3 * x7 * pr46 - u5 * (x102 - x103) + u3 * (x14 + x101 - l4 * pr18 + x321)
+        - x104 * pr0 + x318 * pr1 + x4 * x7 * x338 - x339;
     let pr19 = x7 * x105;
-    let x333 = u5 * x104 - 2.0 * (u7 * pr19);
-    let x334 = u5.powi(2i32) * x310 + u7.powi(2i32) * pr31;
-    let x335 = u4 * (u4 * x329 + 2.0 * (u7 * pr31)) + x5 * x334 + x332 * pr14
-        - x333 * pr0;
-    let x336 = u7 * x5;
-    let x337 = u4 + x336;
-    let x338 = x6 * pr0 - x7 * x337;
-    let x339 = x3 * x338;
-    let x340 = u7 + x177;
-    let x341 = x340 * pr49;
-    let x342 = x339 + x341;
-    let x343 = x104 * pr1;
-    let x344 = x310 * pr0;
-    let x345 = x312 * pr11;
-    let x346 = (d1 * x4 + x13) * pr45;
+    let x341 = u5 * x104 - 2.0 * (u7 * pr19);
+    let x342 = u5.powi(2i32) * x318 + u7.powi(2i32) * pr31;
+    let x343 = u4 * (u4 * x337 + 2.0 * (u7 * pr31)) + x5 * x342 + x340 * pr14
+        - x341 * pr0;
+    let x344 = u7 * x5;
+    let x345 = u4 + x344;
+    let x346 = x6 * pr0 - x7 * x345;
+    let x347 = x3 * x346;
+    let x348 = u7 + x177;
+    let x349 = x348 * pr49;
+    let x350 = x347 + x349;
+    let x351 = x104 * pr1;
+    let x352 = x318 * pr0;
+    let x353 = x320 * pr11;
+    let x354 = (d1 * x4 + x13) * pr45;
     let pr17 = u4 * x3;
     let pr73 = u7 * x10;
-    let x347 = u3
-        * (l3 * x342 - l4 * (x4 * pr11 - x3 * pr1) + u3 * (x13 + x99 + x100 + x111)
-            + x329 * pr11 - pr17 * pr19 + x3 * (x343 + x344) + x345 + x346 + d3 * x342
-            + x105 * pr73) + x4 * x334 + x333 * pr1;
-    let x348 = u5 * x112;
-    let x349 = x332 * pr8 + u7.powi(2i32) * pr19
+    let x355 = u3
+        * (l3 * x350 - l4 * (x4 * pr11 - x3 * pr1) + u3 * (x13 + x99 + x100 + x111)
+            + x337 * pr11 - pr17 * pr19 + x3 * (x351 + x352) + x353 + x354 + d3 * x350
+            + x105 * pr73) + x4 * x342 + x341 * pr1;
+    let x356 = u5 * x112;
+    let x357 = x340 * pr8 + u7.powi(2i32) * pr19
         + u4
-            * (u7 * l3 * pr50 + u4 * pr19 - x343 - x344 - u5 * (x99 + x100) - x348
-                + x330 * pr50);
-    let pr93 = x3 * x335;
-    let x350 = pr93 + x2 * x349;
+            * (u7 * l3 * pr50 + u4 * pr19 - x351 - x352 - u5 * (x99 + x100) - x356
+                + x338 * pr50);
+    let pr93 = x3 * x343;
+    let x358 = pr93 + x2 * x357;
     let pr16 = d3 * x7;
-    let x351 = d2 * pr0 - 2.0 * (pr16 * pr46) - x108 * pr1 + x331 - u3 * x314;
-    let x352 = u5 * d2 - 2.0 * (u7 * pr16);
-    let x353 = u7.powi(2i32) * pr47 + u5.powi(2i32) * x108;
-    let x354 = u4 * (2.0 * (u7 * pr47) + u4 * x318) + x5 * x353 - x351 * pr14
-        - x352 * pr0;
-    let x355 = x4 * x353 + x352 * pr1
+    let x359 = d2 * pr0 - 2.0 * (pr16 * pr46) - x108 * pr1 + x339 - u3 * x322;
+    let x360 = u5 * d2 - 2.0 * (u7 * pr16);
+    let x361 = u7.powi(2i32) * pr47 + u5.powi(2i32) * x108;
+    let x362 = u4 * (2.0 * (u7 * pr47) + u4 * x326) + x5 * x361 - x359 * pr14
+        - x360 * pr0;
+    let x363 = x4 * x361 + x360 * pr1
         - u3
-            * (pr16 * pr17 - x345 - x346 - u3 * x112 - x318 * pr11 - x3 * (x107 + x297)
-                - d3 * (x339 + x341 + pr73));
-    let x356 = u7.powi(2i32) * pr16
-        - u4 * (x107 + x297 + x348 - (u4 + 2.0 * x336) * pr16) - x351 * pr8;
-    let pr94 = x3 * x354;
-    let x357 = pr94 + x2 * x356;
-    let x358 = x2 * x120;
-    let x359 = x115 * pr45;
-    let x360 = u4 * (1.0 * x117 + x358);
-    let x361 = u9 * pr2;
-    let x362 = x20 * (u5 + u10 * x17) + x361;
-    let x363 = x4 * x362;
-    let x364 = u10 + u5 * x17;
-    let pr108 = x19 * x364;
-    let x365 = x5 * pr108;
-    let x366 = x363 + x365;
-    let x367 = u4 * x40 + x306 - x307;
-    let x368 = x363 + x365 + u4 * pr2;
-    let x369 = x2 * x367 - x3 * x368;
-    let x370 = x135 * pr1;
-    let x371 = x136 * pr0;
-    let x372 = x17 * pr32;
-    let x373 = x361 + x372;
-    let x374 = u5 * x136 + l5 * (x24 * x124 + x26 * x127) + l5 * x373;
+            * (pr16 * pr17 - x353 - x354 - u3 * x112 - x326 * pr11 - x3 * (x107 + x297)
+                - d3 * (x347 + x349 + pr73));
+    let x364 = u7.powi(2i32) * pr16
+        - u4 * (x107 + x297 + x356 - (u4 + 2.0 * x344) * pr16) - x359 * pr8;
+    let pr94 = x3 * x362;
+    let x365 = pr94 + x2 * x364;
+    let x366 = x2 * x120;
+    let x367 = x115 * pr45;
+    let x368 = u4 * (1.0 * x117 + x366);
+    let x369 = x312 + x20 * (u5 + u10 * x17);
+    let x370 = x4 * x369;
+    let x371 = u10 + u5 * x17;
+    let pr108 = x19 * x371;
+    let x372 = x5 * pr108;
+    let x373 = x370 + x372;
+    let x374 = u4 * x40 + x306 - x307;
+    let x375 = x370 + x372 + u4 * pr2;
+    let x376 = x2 * x374 - x3 * x375;
+    let x377 = x135 * pr1;
+    let x378 = x136 * pr0;
+    let x379 = u5 * x136 + l5 * (x24 * x124 + x26 * x127) + l5 * x314;
     let pr20 = l5 * x19;
-    let x375 = u10 * pr20 + u5 * x135 + (x22 * x127 - x21 * x124) * pr20;
-    let x376 = u9 * (x298 - x299);
-    let x377 = x128 + x376;
-    let x378 = x128 + x376 - x127 * x130;
-    let x379 = u9 * (x300 + x301);
-    let x380 = x131 - x379 + x124 * x130;
-    let x381 = x124.powi(2i32);
-    let x382 = x381 + x127.powi(2i32);
-    let pr52 = l5 * x380;
-    let pr53 = l5 * x382;
-    let pr51 = l5 * x378;
-    let x383 = u3
-        * (x98 + u3 * x132 + x359 - x360 + x133 * pr11 - x134 * pr17 + x3 * (x370 + x371)
-            - l5 * (x70 * x124 + x72 * x127) - l5 * x369) + x374 * pr0 + x375 * pr1
+    let x380 = u10 * pr20 + u5 * x135 + (x22 * x127 - x21 * x124) * pr20;
+    let x381 = u9 * (x298 - x299);
+    let x382 = x128 + x381;
+    let x383 = x128 + x381 - x127 * x130;
+    let x384 = u9 * (x300 + x301);
+    let x385 = x131 - x384 + x124 * x130;
+    let x386 = x124.powi(2i32);
+    let x387 = x386 + x127.powi(2i32);
+    let pr52 = l5 * x385;
+    let pr53 = l5 * x387;
+    let pr51 = l5 * x383;
+    let x388 = u3
+        * (x98 + u3 * x132 + x367 - x368 + x133 * pr11 - x134 * pr17 + x3 * (x377 + x378)
+            - l5 * (x70 * x124 + x72 * x127) - l5 * x376) + x379 * pr0 + x380 * pr1
         + x37 * pr52 + x39 * pr53 + x35 * pr51;
-    let x384 = u5 * x115;
-    let x385 = u5 * x120;
-    let x386 = x4 * pr108;
-    let x387 = x5 * x362;
-    let x388 = x386 - x387;
-    let x389 = x3 * x120;
-    let x390 = x385 - u3 * (x12 + 1.0 * x116 - x121 - x389) + x135 * pr0 - x136 * pr1
-        - l5 * (x37 * x127 + x35 * x124) + l5 * x388;
-    let x391 = pr2 * pr53 - x25 * pr52 + x390 * pr8 - x23 * pr51
+    let x389 = u5 * x115;
+    let x390 = u5 * x120;
+    let x391 = x4 * pr108;
+    let x392 = x5 * x369;
+    let x393 = x391 - x392;
+    let x394 = x3 * x120;
+    let x395 = x390 - u3 * (x12 + 1.0 * x116 - x121 - x394) + x135 * pr0 - x136 * pr1
+        - l5 * (x37 * x127 + x35 * x124) + l5 * x393;
+    let x396 = pr2 * pr53 - x25 * pr52 + x395 * pr8 - x23 * pr51
         - u4
-            * (u4 * x134 - x370 - x371 - x384 - l5 * (x36 * x124 + x38 * x127)
-                - l5 * x366);
-    let x392 = x306 - x307;
-    let x393 = x374 * pr1 - x375 * pr0 - x38 * pr52 - x40 * pr53 - x390 * pr14
-        - x36 * pr51 + u4 * (u4 * x133 - l5 * (x25 * x127 + x23 * x124) - l5 * x392);
-    let pr86 = x2 * x391;
-    let pr95 = x3 * x393;
-    let x394 = pr86 - pr95;
-    let x395 = u9 + u11 * x20;
-    let x396 = u10 * pr12 - x22 * x395;
-    let x397 = x18 * x396;
-    let x398 = x130 * pr60;
-    let x399 = x306 - x307 - u12 * x23;
-    let x400 = x397 + x398 + u12 * pr2;
-    let x401 = x28 * x400;
-    let x402 = x27 * x399;
-    let x403 = x401 - x402;
-    let x404 = x130 * pr62;
-    let x405 = x17 * x396;
-    let x406 = x361 + x372 - u12 * x24;
-    let x407 = x404 - x405 - u12 * pr9;
-    let x408 = x28 * x407;
-    let x409 = x27 * x406;
-    let x410 = x408 - x409;
-    let x411 = u10 + u12 * x21;
-    let x412 = x19 * (x27 * x411 - x28 * pr59);
-    let x413 = u12 + x123;
-    let x414 = x413 * pr110;
-    let x415 = x412 - x414;
-    let x416 = x4 * x410;
-    let x417 = x5 * x415;
-    let x418 = u5 * x78;
-    let x419 = x416 - x417 - x418;
-    let x420 = x145 * pr1;
-    let x421 = x146 * pr0;
-    let x422 = d12 * x127 + l6 * (x245 - x246);
+            * (u4 * x134 - x377 - x378 - x389 - l5 * (x38 * x127 + x36 * x124)
+                - l5 * x373);
+    let x397 = x379 * pr1 - x380 * pr0 - x38 * pr52 - x40 * pr53 - x395 * pr14
+        - x36 * pr51 + u4 * (u4 * x133 - l5 * x310 - l5 * (x25 * x127 + x23 * x124));
+    let pr86 = x2 * x396;
+    let pr95 = x3 * x397;
+    let x398 = pr86 - pr95;
+    let x399 = u9 + u11 * x20;
+    let x400 = u10 * pr12 - x22 * x399;
+    let x401 = x18 * x400;
+    let x402 = x130 * pr60;
+    let x403 = x306 - x307 - u12 * x23;
+    let x404 = x401 + x402 + u12 * pr2;
+    let x405 = x28 * x404;
+    let x406 = x27 * x403;
+    let x407 = x405 - x406;
+    let x408 = x130 * pr62;
+    let x409 = x17 * x400;
+    let x410 = x312 + x313 - u12 * x24;
+    let x411 = x408 - x409 - u12 * pr9;
+    let x412 = x28 * x411;
+    let x413 = x27 * x410;
+    let x414 = x412 - x413;
+    let x415 = u10 + u12 * x21;
+    let x416 = x19 * (x27 * x415 - x28 * pr59);
+    let x417 = u12 + x123;
+    let x418 = x417 * pr110;
+    let x419 = x416 - x418;
+    let x420 = x4 * x414;
+    let x421 = x5 * x419;
+    let x422 = u5 * x78;
+    let x423 = x420 - x421 - x422;
+    let x424 = x145 * pr1;
+    let x425 = x146 * pr0;
+    let x426 = d12 * x127 + l6 * (x245 - x246);
     let pr4 = l6 * x28;
     let pr24 = x124 * pr4;
-    let x423 = pr9 * pr24 - x24 * x140 - u5 * x146 - x26 * x422 - d12 * x373
-        + l6 * (x408 - x409 + u12 * x31);
-    let x424 = d12 * pr105 + x20 * pr24 + u5 * x145 - x19 * (x21 * x140 - x22 * x422)
-        + l6 * (u12 * x29 + x412 - x414);
+    let x427 = pr9 * pr24 - x24 * x140 - u5 * x146 - x26 * x426 - d12 * x314
+        + l6 * (x412 - x413 + u12 * x31);
+    let x428 = d12 * pr105 + x20 * pr24 + u5 * x145 - x19 * (x21 * x140 - x22 * x426)
+        + l6 * (u12 * x29 + x416 - x418);
     let pr107 = u12 * x124;
-    let x425 = x130 * x422 - d12 * x377 - l6 * (x27 * x377 + x28 * (x381 - 2.0 * pr107));
-    let x426 = x130 * x140
+    let x429 = x130 * x426 - d12 * x382 - l6 * (x27 * x382 + x28 * (x386 - 2.0 * pr107));
+    let x430 = x130 * x140
         - l6
             * (x28 * (x141 + 2.0 * (u12 * x127) - x124 * x127)
-                - x27 * (x131 - x379 - 2.0 * (u12 * x130))) + d12 * (x131 - x379);
-    let x427 = x124 * x140 - l6 * (2.0 * (x27 * pr107) + x28 * x377) + x127 * x422;
+                - x27 * (x131 - x384 - 2.0 * (u12 * x130))) + d12 * (x131 - x384);
+    let x431 = x124 * x140 - l6 * (2.0 * (x27 * pr107) + x28 * x382) + x127 * x426;
     let pr57 = l6 * u12.powi(2i32);
-    let x428 = x78 * pr57
+    let x432 = x78 * pr57
         + u3
-            * (x98 - x70 * x140 - x74 * pr24 + u3 * x142 + x359 - x360 + x143 * pr11
-                - x144 * pr17 + x3 * (x420 + x421) - x72 * x422
-                + l6 * (x2 * x403 - x3 * x419 - u4 * x83 + u12 * x80) - d12 * x369)
-        + x424 * pr1 - x35 * x425 - x423 * pr0 + x37 * x426 + x39 * x427;
-    let x429 = u5 * x79;
-    let x430 = x4 * x415;
-    let x431 = x5 * x410;
-    let x432 = x39 * pr24 - x35 * x140 + x385
-        - u3 * (x12 + 1.0 * x116 - x138 + x139 - x389) + x145 * pr0 - x146 * pr1
-        - x37 * x422 + d12 * x388 + l6 * (u12 * x76 + x429 + x430 + x431);
-    let x433 = x33 * pr57 - x23 * x425 - x432 * pr8 + x25 * x426 - x427 * pr2
+            * (x98 - x70 * x140 - x74 * pr24 + u3 * x142 + x367 - x368 + x143 * pr11
+                - x144 * pr17 + x3 * (x424 + x425) - x72 * x426
+                + l6 * (x2 * x407 - x3 * x423 - u4 * x83 + u12 * x80) - d12 * x376)
+        + x428 * pr1 - x35 * x429 - x427 * pr0 + x37 * x430 + x39 * x431;
+    let x433 = u5 * x79;
+    let x434 = x4 * x419;
+    let x435 = x5 * x414;
+    let x436 = x39 * pr24 - x35 * x140 + x390
+        - u3 * (x12 + 1.0 * x116 - x138 + x139 - x394) + x145 * pr0 - x146 * pr1
+        - x37 * x426 + d12 * x393 + l6 * (u12 * x76 + x433 + x434 + x435);
+    let x437 = x33 * pr57 - x23 * x429 - x436 * pr8 + x25 * x430 - x431 * pr2
         + u4
-            * (x40 * pr24 - x36 * x140 + u4 * x144 - x384 - x420 - x421 - x38 * x422
-                - d12 * x366 + l6 * (x416 - x417 - x418 + u12 * x77));
-    let x434 = x79 * pr57
+            * (x40 * pr24 - x36 * x140 + u4 * x144 - x389 - x424 - x425 - x38 * x426
+                - d12 * x373 + l6 * (u12 * x77 + x420 - x421 - x422));
+    let x438 = x79 * pr57
         + u4
-            * (x23 * x140 + pr2 * pr24 - u4 * x143 + x25 * x422 + d12 * x392
-                - l6 * (u12 * x30 + x401 - x402)) + x424 * pr0 - x36 * x425 + x432 * pr14
-        + x423 * pr1 + x38 * x426 + x40 * x427;
-    let pr96 = x3 * x434;
-    let pr87 = x2 * x433;
-    let x435 = pr96 - pr87;
-    let x436 = u4 * (1.0 * x117 - x358);
-    let x437 = u13 * pr3;
-    let x438 = x44 * (u5 + u14 * x41) + x437;
-    let x439 = x4 * x438;
-    let x440 = u14 + u5 * x41;
-    let pr114 = x43 * x440;
-    let x441 = x5 * pr114;
-    let x442 = x439 + x441;
-    let x443 = u4 * x64 + x308 - x309;
-    let x444 = x439 + x441 + u4 * pr3;
-    let x445 = x2 * x443 - x3 * x444;
-    let x446 = x162 * pr1;
-    let x447 = x163 * pr0;
-    let x448 = x41 * pr37;
-    let x449 = x437 + x448;
-    let x450 = u5 * x163 + l5 * (x48 * x151 + x50 * x154) + l5 * x449;
+            * (x23 * x140 + pr2 * pr24 - u4 * x143 + d12 * x310 + x25 * x426
+                - l6 * (u12 * x30 + x405 - x406)) + x428 * pr0 - x36 * x429 + x436 * pr14
+        + x427 * pr1 + x38 * x430 + x40 * x431;
+    let pr96 = x3 * x438;
+    let pr87 = x2 * x437;
+    let x439 = pr96 - pr87;
+    let x440 = u4 * (1.0 * x117 - x366);
+    let x441 = x315 + x44 * (u5 + u14 * x41);
+    let x442 = x4 * x441;
+    let x443 = u14 + u5 * x41;
+    let pr114 = x43 * x443;
+    let x444 = x5 * pr114;
+    let x445 = x442 + x444;
+    let x446 = u4 * x64 + x308 - x309;
+    let x447 = x442 + x444 + u4 * pr3;
+    let x448 = x2 * x446 - x3 * x447;
+    let x449 = x162 * pr1;
+    let x450 = x163 * pr0;
+    let x451 = u5 * x163 + l5 * (x48 * x151 + x50 * x154) + l5 * x317;
     let pr21 = l5 * x43;
-    let x451 = u14 * pr21 + u5 * x162 + (x46 * x154 - x45 * x151) * pr21;
-    let x452 = u13 * (x302 - x303);
-    let x453 = x155 + x452;
-    let x454 = x155 + x452 - x154 * x157;
-    let x455 = u13 * (x304 + x305);
-    let x456 = x158 - x455 + x151 * x157;
-    let x457 = x151.powi(2i32);
-    let x458 = x457 + x154.powi(2i32);
-    let pr55 = l5 * x456;
-    let pr56 = l5 * x458;
-    let pr54 = l5 * x454;
-    let x459 = u3
-        * (x98 + u3 * x159 + x359 + x436 + x160 * pr11 + x161 * pr17 + x3 * (x446 + x447)
-            - l5 * (x84 * x151 + x86 * x154) - l5 * x445) + x450 * pr0 + x451 * pr1
+    let x452 = u14 * pr21 + u5 * x162 + (x46 * x154 - x45 * x151) * pr21;
+    let x453 = u13 * (x302 - x303);
+    let x454 = x155 + x453;
+    let x455 = x155 + x453 - x154 * x157;
+    let x456 = u13 * (x304 + x305);
+    let x457 = x158 - x456 + x151 * x157;
+    let x458 = x151.powi(2i32);
+    let x459 = x458 + x154.powi(2i32);
+    let pr55 = l5 * x457;
+    let pr56 = l5 * x459;
+    let pr54 = l5 * x455;
+    let x460 = u3
+        * (x98 + u3 * x159 + x367 + x440 + x160 * pr11 + x161 * pr17 + x3 * (x449 + x450)
+            - l5 * (x84 * x151 + x86 * x154) - l5 * x448) + x451 * pr0 + x452 * pr1
         + x61 * pr55 + x63 * pr56 + x59 * pr54;
-    let x460 = x4 * pr114;
-    let x461 = x5 * x438;
-    let x462 = x460 - x461;
-    let x463 = x385 - u3 * (x12 - 1.0 * x116 - x148 - x389) + x162 * pr0 - x163 * pr1
-        - l5 * (x61 * x154 + x59 * x151) + l5 * x462;
-    let x464 = u4
-        * (u4 * x161 + x384 + x446 + x447 + l5 * (x60 * x151 + x62 * x154) + l5 * x442)
-        + pr3 * pr56 - x49 * pr55 + x463 * pr8 - x47 * pr54;
-    let x465 = x308 - x309;
-    let x466 = x450 * pr1 - x451 * pr0 - x62 * pr55 - x64 * pr56 - x463 * pr14
-        - x60 * pr54 + u4 * (u4 * x160 - l5 * (x49 * x154 + x47 * x151) - l5 * x465);
-    let pr88 = x2 * x464;
+    let x461 = x4 * pr114;
+    let x462 = x5 * x441;
+    let x463 = x461 - x462;
+    let x464 = x390 - u3 * (x12 - 1.0 * x116 - x148 - x394) + x162 * pr0 - x163 * pr1
+        - l5 * (x61 * x154 + x59 * x151) + l5 * x463;
+    let x465 = u4
+        * (u4 * x161 + x389 + x449 + x450 + l5 * (x62 * x154 + x60 * x151) + l5 * x445)
+        + pr3 * pr56 - x49 * pr55 + x464 * pr8 - x47 * pr54;
+    let x466 = x451 * pr1 - x452 * pr0 - x62 * pr55 - x64 * pr56 - x464 * pr14
+        - x60 * pr54 + u4 * (u4 * x160 - l5 * x311 - l5 * (x49 * x154 + x47 * x151));
+    let pr88 = x2 * x465;
     let pr97 = x3 * x466;
     let x467 = pr88 - pr97;
     let x468 = u13 + u15 * x44;
@@ -3129,7 +3130,7 @@ pub fn forcing(
     let x476 = x474 - x475;
     let x477 = x157 * pr66;
     let x478 = x41 * x469;
-    let x479 = x437 + x448 - u16 * x48;
+    let x479 = x315 + x316 - u16 * x48;
     let x480 = x477 - x478 - u16 * pr10;
     let x481 = x52 * x480;
     let x482 = x51 * x479;
@@ -3148,37 +3149,37 @@ pub fn forcing(
     let x495 = d12 * x154 + l6 * (x282 - x283);
     let pr5 = l6 * x52;
     let pr25 = x151 * pr5;
-    let x496 = pr10 * pr25 - x48 * x167 - u5 * x173 - x50 * x495 - d12 * x449
+    let x496 = pr10 * pr25 - x48 * x167 - u5 * x173 - x50 * x495 - d12 * x317
         + l6 * (x481 - x482 + u16 * x55);
     let x497 = d12 * pr111 + x44 * pr25 + u5 * x172 - x43 * (x45 * x167 - x46 * x495)
         + l6 * (u16 * x53 + x485 - x487);
     let pr113 = u16 * x151;
-    let x498 = x157 * x495 - d12 * x453 - l6 * (x51 * x453 + x52 * (x457 - 2.0 * pr113));
+    let x498 = x157 * x495 - d12 * x454 - l6 * (x51 * x454 + x52 * (x458 - 2.0 * pr113));
     let x499 = x157 * x167
         - l6
             * (x52 * (x168 + 2.0 * (u16 * x154) - x151 * x154)
-                - x51 * (x158 - x455 - 2.0 * (u16 * x157))) + d12 * (x158 - x455);
-    let x500 = x151 * x167 - l6 * (2.0 * (x51 * pr113) + x52 * x453) + x154 * x495;
+                - x51 * (x158 - x456 - 2.0 * (u16 * x157))) + d12 * (x158 - x456);
+    let x500 = x151 * x167 - l6 * (2.0 * (x51 * pr113) + x52 * x454) + x154 * x495;
     let pr58 = l6 * u16.powi(2i32);
     let x501 = x92 * pr58
         + u3
-            * (x98 - x84 * x167 - x88 * pr25 + u3 * x169 + x359 + x436 + x170 * pr11
+            * (x98 - x84 * x167 - x88 * pr25 + u3 * x169 + x367 + x440 + x170 * pr11
                 + x171 * pr17 + x3 * (x493 + x494) - x86 * x495
-                + l6 * (x2 * x476 - x3 * x492 - u4 * x97 + u16 * x94) - d12 * x445)
+                + l6 * (x2 * x476 - x3 * x492 - u4 * x97 + u16 * x94) - d12 * x448)
         + x497 * pr1 - x59 * x498 - x496 * pr0 + x61 * x499 + x63 * x500;
     let x502 = u5 * x93;
     let x503 = x4 * x488;
     let x504 = x5 * x483;
-    let x505 = x63 * pr25 - x59 * x167 + x385
-        - u3 * (x12 - 1.0 * x116 - x165 + x166 - x389) + x172 * pr0 - x173 * pr1
-        - x61 * x495 + d12 * x462 + l6 * (u16 * x90 + x502 + x503 + x504);
+    let x505 = x63 * pr25 - x59 * x167 + x390
+        - u3 * (x12 - 1.0 * x116 - x165 + x166 - x394) + x172 * pr0 - x173 * pr1
+        - x61 * x495 + d12 * x463 + l6 * (u16 * x90 + x502 + x503 + x504);
     let x506 = x57 * pr58 - x47 * x498 - x505 * pr8 + x49 * x499 - x500 * pr3
         + u4
-            * (x64 * pr25 - x60 * x167 - u4 * x171 - x384 - x493 - x494 - x62 * x495
-                - d12 * x442 + l6 * (x489 - x490 - x491 + u16 * x91));
+            * (x64 * pr25 - x60 * x167 - u4 * x171 - x389 - x493 - x494 - x62 * x495
+                - d12 * x445 + l6 * (u16 * x91 + x489 - x490 - x491));
     let x507 = x93 * pr58
         + u4
-            * (x47 * x167 + pr3 * pr25 - u4 * x170 + x49 * x495 + d12 * x465
+            * (x47 * x167 + pr3 * pr25 - u4 * x170 + d12 * x311 + x49 * x495
                 - l6 * (u16 * x54 + x474 - x475)) + x497 * pr0 - x60 * x498 + x505 * pr14
         + x496 * pr1 + x62 * x499 + x64 * x500;
     let pr98 = x3 * x507;
@@ -3199,8 +3200,8 @@ pub fn forcing(
     let x521 = x2 * x190 - x509 + x511;
     let x522 = 2.0 * u5 + u6 + x175;
     let x523 = id11 * (x182 - x522 * pr26 + u3 * (x513 - x4 * x521) + x179 * x190);
-    let x524 = x340 * pr90;
-    let x525 = x2 * x338;
+    let x524 = x348 * pr90;
+    let x525 = x2 * x346;
     let x526 = x4 * x206;
     let x527 = x198 + x526;
     let x528 = u5 * (2.0 * u7 + x176);
@@ -3215,8 +3216,8 @@ pub fn forcing(
         - (u5 + x202 + x203) * pr15;
     let x534 = ie31 * x533;
     let x535 = ie11 * x532;
-    let x536 = x2 * (x6 * x337 + x7 * pr0);
-    let x537 = x340 * pr91;
+    let x536 = x2 * (x6 * x345 + x7 * pr0);
+    let x537 = x348 * pr91;
     let pr71 = u4 * x6;
     let x538 = ie22 * (x207 + x7 * x529 + u3 * (x536 - x537 + x10 * x527) - x531 * pr71);
     let x539 = ie33 * x533;
@@ -3237,19 +3238,19 @@ pub fn forcing(
     let x549 = x232 + x548;
     let x550 = x141 - x127 * x226 + x124 * x225
         + u5 * (x20 * (x233 + x234 - x235 + u10 * x18) - (u9 + x232 + x548) * pr9)
-        + u4 * (x231 * pr2 + x40 * x230 + x386 - x387)
-        - u3 * (x39 * x229 + x74 * x228 + x3 * x367 + x2 * x368);
+        + u4 * (x231 * pr2 + x40 * x230 + x391 - x392)
+        - u3 * (x39 * x229 + x74 * x228 + x3 * x374 + x2 * x375);
     let x551 = u5 * x24 - x300 - x301;
-    let x552 = x404 - x405 - u5 * pr12;
+    let x552 = x408 - x409 - u5 * pr12;
     let x553 = ig11
-        * (x131 - x124 * x227 + x130 * x226 - x379
-            + u5 * (x236 * pr12 + x397 + x398 - x24 * x549)
+        * (x131 - x124 * x227 + x130 * x226 - x384
+            + u5 * (x236 * pr12 + x401 + x402 - x24 * x549)
             + u4 * (x36 * x230 - x23 * x231 + x4 * x551 + x5 * x552)
             + u3
-                * (x70 * x228 - x35 * x229 + u4 * x70 + x3 * (x397 + x398)
+                * (x70 * x228 - x35 * x229 + u4 * x70 + x3 * (x401 + x402)
                     + x2 * (x4 * x552 - x5 * x551)) + x226 * x227);
     let x554 = x237 - x553;
-    let x555 = x21 * x395 + u10 * pr6;
+    let x555 = x21 * x399 + u10 * pr6;
     let x556 = x18 * x555;
     let x557 = x130 * pr61;
     let x558 = u5 * x26 - x298 + x299;
@@ -3260,16 +3261,16 @@ pub fn forcing(
     let x563 = x4 * x558;
     let x564 = x5 * x559;
     let x565 = ig11
-        * (x128 - x130 * x225 + x127 * x227 + x376
+        * (x128 - x130 * x225 + x127 * x227 + x381
             + u5 * (x236 * pr6 + x556 + x557 + x26 * x549)
             - u4 * (x38 * x230 - x25 * x231 + x563 + x564)
             - u3 * (x72 * x228 - x37 * x229 + x560 - x561 + x562) - x225 * x227);
     let x566 = x238 + x565;
-    let x567 = x28 * x399;
-    let x568 = x27 * x400;
-    let x569 = x28 * x406 + x27 * x407;
-    let x570 = x19 * (x28 * x411 + x27 * pr59) + x413 * pr109;
-    let x571 = x131 - x130 * x249 - x124 * x257 - x379;
+    let x567 = x28 * x403;
+    let x568 = x27 * x404;
+    let x569 = x28 * x410 + x27 * x411;
+    let x570 = x19 * (x28 * x415 + x27 * pr59) + x417 * pr109;
+    let x571 = x131 - x130 * x249 - x124 * x257 - x384;
     let x572 = x141 + x127 * x249 + x124 * x256;
     let x573 = x249 * pr102
         + ih11
@@ -3279,12 +3280,12 @@ pub fn forcing(
                 + u4 * (x77 * x252 - x30 * x253 - x4 * x570 + x5 * x569 + u5 * x77)
                 + u5 * (x29 * x255 - x31 * x254 + x567 + x568)
                 + u12 * (x240 + x242 + x244) + x27 * x571 - x28 * x572 - x248 * x249);
-    let x574 = u3 * (x82 * x250 - x78 * x251 + u4 * x82 + x3 * x403 + x2 * x419)
-        + u4 * (x79 * x252 - x33 * x253 + x429 + x430 + x431)
-        + u5 * (x32 * x255 - x34 * x254 + x401 - x402) + x27 * x572 + x28 * x571
+    let x574 = u3 * (x82 * x250 - x78 * x251 + u4 * x82 + x3 * x407 + x2 * x423)
+        + u4 * (x79 * x252 - x33 * x253 + x433 + x434 + x435)
+        + u5 * (x32 * x255 - x34 * x254 + x405 - x406) + x27 * x572 + x28 * x571
         - u12 * (x239 + x241 + x243);
     let x575 = ih11
-        * (x128 - x130 * x256 + x127 * x257 + x376
+        * (x128 - x130 * x256 + x127 * x257 + x381
             + u5 * (x255 * pr6 + x26 * x254 + x556 + x557)
             - u4 * (x38 * x252 - x25 * x253 + x563 + x564)
             - u3 * (x72 * x250 - x37 * x251 + x560 - x561 + x562) - x247 * x248);
@@ -3293,12 +3294,12 @@ pub fn forcing(
     let x578 = x269 + x577;
     let x579 = x168 - x154 * x263 + x151 * x262
         + u5 * (x44 * (x270 + x271 - x272 + u14 * x42) - (u13 + x269 + x577) * pr10)
-        + u4 * (x268 * pr3 + x64 * x267 + x460 - x461)
-        - u3 * (x63 * x266 + x88 * x265 + x3 * x443 + x2 * x444);
+        + u4 * (x268 * pr3 + x64 * x267 + x461 - x462)
+        - u3 * (x63 * x266 + x88 * x265 + x3 * x446 + x2 * x447);
     let x580 = u5 * x48 - x304 - x305;
     let x581 = x477 - x478 - u5 * pr13;
     let x582 = ii11
-        * (x158 - x151 * x264 + x157 * x263 - x455
+        * (x158 - x151 * x264 + x157 * x263 - x456
             + u5 * (x273 * pr13 + x470 + x471 - x48 * x578)
             + u4 * (x60 * x267 - x47 * x268 + x4 * x580 + x5 * x581)
             + u3
@@ -3316,7 +3317,7 @@ pub fn forcing(
     let x592 = x4 * x587;
     let x593 = x5 * x588;
     let x594 = ii11
-        * (x155 - x157 * x262 + x154 * x264 + x452
+        * (x155 - x157 * x262 + x154 * x264 + x453
             + u5 * (x273 * pr7 + x585 + x586 + x50 * x578)
             - u4 * (x62 * x267 - x49 * x268 + x592 + x593)
             - u3 * (x86 * x265 - x61 * x266 + x589 - x590 + x591) - x262 * x264);
@@ -3325,7 +3326,7 @@ pub fn forcing(
     let x597 = x51 * x473;
     let x598 = x52 * x479 + x51 * x480;
     let x599 = x43 * (x52 * x484 + x51 * pr63) + x486 * pr115;
-    let x600 = x158 - x157 * x286 - x151 * x294 - x455;
+    let x600 = x158 - x157 * x286 - x151 * x294 - x456;
     let x601 = x168 + x154 * x286 + x151 * x293;
     let x602 = x286 * pr104
         + ij11
@@ -3340,7 +3341,7 @@ pub fn forcing(
         + u5 * (x56 * x292 - x58 * x291 + x474 - x475) + x51 * x601 + x52 * x600
         - u16 * (x276 + x278 + x280);
     let x604 = ij11
-        * (x155 - x157 * x293 + x154 * x294 + x452
+        * (x155 - x157 * x293 + x154 * x294 + x453
             + u5 * (x292 * pr7 + x50 * x291 + x585 + x586)
             - u4 * (x62 * x289 - x49 * x290 + x592 + x593)
             - u3 * (x86 * x287 - x61 * x288 + x589 - x590 + x591) - x284 * x285);
@@ -3356,18 +3357,18 @@ pub fn forcing(
     let x610 = x238 + x258 + x565 + x575;
     let x611 = x275 + x295 + x594 + x604;
     let pr117 = pr8 * pr44;
-    let pr67 = x328 * pr27;
-    f[0usize] = -(mc * (x1 * x327 - x0 * x325) - md * (2.0 * (x0 * pr117) - x1 * pr67)
-        + me * (x1 * x350 - x0 * x347) + mf * (x1 * x357 - x0 * x355)
-        - mg * (x1 * x394 + x0 * x383) - mh * (x1 * x435 + x0 * x428)
-        - mi * (x1 * x467 + x0 * x459) - mj * (x1 * x508 + x0 * x501));
+    let pr67 = x336 * pr27;
+    f[0usize] = -(mc * (x1 * x335 - x0 * x333) - md * (2.0 * (x0 * pr117) - x1 * pr67)
+        + me * (x1 * x358 - x0 * x355) + mf * (x1 * x365 - x0 * x363)
+        - mg * (x1 * x398 + x0 * x388) - mh * (x1 * x439 + x0 * x432)
+        - mi * (x1 * x467 + x0 * x460) - mj * (x1 * x508 + x0 * x501));
     f[1usize] = fcl + md * (2.0 * (x1 * pr117) + x0 * pr67)
-        - mg * (x0 * x394 - x1 * x383) - mh * (x0 * x435 - x1 * x428)
-        - mi * (x0 * x467 - x1 * x459) - mj * (x0 * x508 - x1 * x501)
-        + mc * (x1 * x325 + x0 * x327) + me * (x1 * x347 + x0 * x350)
-        + mf * (x1 * x355 + x0 * x357);
+        - mg * (x0 * x398 - x1 * x388) - mh * (x0 * x439 - x1 * x432)
+        - mi * (x0 * x467 - x1 * x460) - mj * (x0 * x508 - x1 * x501)
+        + mc * (x1 * x333 + x0 * x335) + me * (x1 * x355 + x0 * x358)
+        + mf * (x1 * x363 + x0 * x365);
     let pr83 = x2 * x65;
-    let pr85 = x2 * x311;
+    let pr85 = x2 * x319;
     let pr84 = x2 * x112;
     let pr28 = ig33 * x550;
     let pr22 = ih33 * x574;
@@ -3377,13 +3378,13 @@ pub fn forcing(
         * (2.0 * (u4 * rr.powi(2i32) * md * pr14)
             - x5 * (x186 - x187 - x191 + x518 + x519 + x523) - x4 * x606)
         + x3 * (x188 + x189 - ic22 * x520 - x607)
-        + mc * (x3 * x69 * x325 + x326 * pr83 - x65 * pr92)
-        + me * ((x14 + x101 + x3 * (rr + x15 - x106)) * x347 - x311 * pr93 - x349 * pr85)
-        + mf * (x314 * x355 - x112 * pr94 - x356 * pr84)
-        + mg * ((1.0 * x116 - x121 + x315) * x383 + x132 * pr86 - x132 * pr95)
-        + mh * ((1.0 * x116 - x138 + x139 + x315) * x428 + x142 * pr96 - x142 * pr87)
-        + mi * (x159 * pr88 - (1.0 * x116 + x148 - x315) * x459 - x159 * pr97)
-        + mj * (x169 * pr98 - (1.0 * x116 + x165 - x166 - x315) * x501 - x169 * pr89)
+        + mc * (x3 * x69 * x333 + x334 * pr83 - x65 * pr92)
+        + me * ((x14 + x101 + x3 * (rr + x15 - x106)) * x355 - x319 * pr93 - x357 * pr85)
+        + mf * (x322 * x363 - x112 * pr94 - x364 * pr84)
+        + mg * ((1.0 * x116 - x121 + x323) * x388 + x132 * pr86 - x132 * pr95)
+        + mh * ((1.0 * x116 - x138 + x139 + x323) * x432 + x142 * pr96 - x142 * pr87)
+        + mi * (x159 * pr88 - (1.0 * x116 + x148 - x323) * x460 - x159 * pr97)
+        + mj * (x169 * pr98 - (1.0 * x116 + x165 - x166 - x323) * x501 - x169 * pr89)
         + x9 * (x210 - x211 - x534 - x535) + x11 * (x212 - x213 + x538) + x11 * pr48
         + x75 * pr28 - x71 * x554 - x73 * x566 + x81 * x573 + x83 * pr22 - x73 * x576
         + x89 * pr29 - x85 * x583 - x87 * x595 + x95 * x602 + x97 * pr23 - x87 * x605
@@ -3392,90 +3393,90 @@ pub fn forcing(
     let pr74 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x296
         + g
-            * (x3 * (pr76 + pr74) + me * (x3 * x317 + x2 * pr19)
-                + mf * (x2 * pr16 + x3 * x318) + mg * (x3 * x133 + x2 * x134)
+            * (x3 * (pr76 + pr74) + me * (x3 * x325 + x2 * pr19)
+                + mf * (x2 * pr16 + x3 * x326) + mg * (x3 * x133 + x2 * x134)
                 + mh * (x3 * x143 + x2 * x144) + mi * (x3 * x160 - x2 * x161)
-                + mj * (x3 * x170 - x2 * x171)) + x5 * x606 - x326 * pr76
-        - x2 * (u4.powi(2i32) * pr27 - pr67) * pr74 - me * (x335 * pr19 - x317 * x349)
-        - mf * (x354 * pr16 - x318 * x356) - mg * (x133 * x391 + x134 * x393)
-        - mi * (x160 * x464 - x161 * x466) - mj * (x171 * x507 - x170 * x506)
+                + mj * (x3 * x170 - x2 * x171)) + x5 * x606 - x334 * pr76
+        - x2 * (u4.powi(2i32) * pr27 - pr67) * pr74 - me * (x343 * pr19 - x325 * x357)
+        - mf * (x362 * pr16 - x326 * x364) - mg * (x133 * x396 + x134 * x397)
+        - mi * (x160 * x465 - x161 * x466) - mj * (x171 * x507 - x170 * x506)
         - x39 * pr28 + x35 * x554 + x37 * x566 - x76 * x573 - x78 * pr22 + x37 * x576
         - x63 * pr29 + x59 * x583 + x61 * x595 - x90 * x602 - x92 * pr23 + x61 * x605
-        + mh * (x144 * x434 + x143 * x433)
+        + mh * (x144 * x438 + x143 * x437)
         - x4 * (x186 - x187 - x191 + x518 + x519 + x523 - x7 * x609 + x6 * x608);
     f[4usize] = -(x188 + x189
         - fcl * (d5 * (x1 * x4 + x0 * pr30) - d4 * (x1 * x5 - x0 * pr18))
-        - (ic22 + id22) * x520 - mc * (x68 * x325 + x65 * x324)
-        - me * ((x106 - x316) * x347 + x311 * x335) - mf * (x110 * x355 + x112 * x354)
-        + mh * (x147 * x434 - (x4 * x145 - x5 * x146) * x428)
+        - (ic22 + id22) * x520 - mc * (x68 * x333 + x65 * x332)
+        - me * ((x106 - x324) * x355 + x319 * x343) - mf * (x110 * x363 + x112 * x362)
+        + mh * (x147 * x438 - (x4 * x145 - x5 * x146) * x432)
         + mj * (x174 * x507 - (x4 * x172 - x5 * x173) * x501) - x23 * x554 - x25 * x566
         - pr2 * pr28 + x30 * x573 + x33 * pr22 - x25 * x576 - x47 * x583 - x49 * x595
         - pr3 * pr29 + x54 * x602 + x57 * pr23 - x49 * x605
-        - mg * ((x4 * x135 - x5 * x136) * x383 + x137 * x393)
-        - mi * ((x4 * x162 - x5 * x163) * x459 + x164 * x466) + x7 * x608 + x6 * x609
+        - mg * ((x4 * x135 - x5 * x136) * x388 + x137 * x397)
+        - mi * ((x4 * x162 - x5 * x163) * x460 + x164 * x466) + x7 * x608 + x6 * x609
         + g
             * (mc * pr83 + me * pr85 + mf * pr84 + x2 * mg * x137 + x2 * mh * x147
                 + x2 * mi * x164 + x2 * mj * x174));
     f[5usize] = t6 + x607;
     let pr81 = g * x11;
     f[6usize] = t7 - x214 + x215 - x221 + x539 + x540 + x547
-        - mf * (d3 * (x7 * (x4 * x355 + x5 * x354) - x6 * x356) - d3 * pr81)
-        - me * (x7 * (x4 * x105 * x347 + x5 * x105 * x335) - x349 * pr31 - x105 * pr81);
+        - mf * (d3 * (x7 * (x4 * x363 + x5 * x362) - x6 * x364) - d3 * pr81)
+        - me * (x7 * (x4 * x105 * x355 + x5 * x105 * x343) - x357 * pr31 - x105 * pr81);
     f[7usize] = -pr48;
     let pr68 = pr4 * pr6;
-    let pr42 = x319 * pr6;
+    let pr42 = x327 * pr6;
     f[8usize] = -(x19 * (x22 * x610 - x21 * x554)
         + g
             * (mg * (x22 * x71 + x21 * x73) * pr20
-                - mh * (x75 * pr68 - x71 * pr42 - x73 * x320))
+                - mh * (x75 * pr68 - x71 * pr42 - x73 * x328))
         + mg
-            * ((x22 * x35 + x21 * x37) * x383 * pr20
-                - (x22 * x23 + x21 * x25) * x391 * pr20
-                - (x22 * x36 + x21 * x38) * x393 * pr20)
+            * ((x22 * x35 + x21 * x37) * x388 * pr20
+                - (x22 * x23 + x21 * x25) * x396 * pr20
+                - (x22 * x36 + x21 * x38) * x397 * pr20)
         - mh
-            * ((x39 * pr68 - x35 * pr42 - x37 * x320) * x428
-                + (x40 * pr68 - x36 * pr42 - x38 * x320) * x434
-                - (x19.powi(2i32) * pr4 * pr33 + x23 * pr42 + x25 * x320) * x433)
+            * ((x39 * pr68 - x35 * pr42 - x37 * x328) * x432
+                + (x40 * pr68 - x36 * pr42 - x38 * x328) * x438
+                - (x19.powi(2i32) * pr4 * pr33 + x23 * pr42 + x25 * x328) * x437)
         + x20 * pr28 + x29 * x573 + x32 * pr22);
     let pr35 = x21 * pr4;
-    let pr34 = x21 * x319;
-    let pr36 = x22 * x319;
+    let pr34 = x21 * x327;
+    let pr36 = x22 * x327;
     f[9usize] = -(mg
-        * (l5 * (x21 * x23 - x22 * x25) * x391 - l5 * (x21 * x35 - x22 * x37) * x383
-            + l5 * (x21 * x36 - x22 * x38) * x393)
+        * (l5 * (x21 * x23 - x22 * x25) * x396 - l5 * (x21 * x35 - x22 * x37) * x388
+            + l5 * (x21 * x36 - x22 * x38) * x397)
         - mh
-            * ((pr2 * pr35 + x23 * pr34 - x25 * pr36) * x433
-                - (x39 * pr35 - x35 * pr34 + x37 * pr36) * x428
-                - (x40 * pr35 - x36 * pr34 + x38 * pr36) * x434) - x21 * x610
+            * ((pr2 * pr35 + x23 * pr34 - x25 * pr36) * x437
+                - (x39 * pr35 - x35 * pr34 + x37 * pr36) * x432
+                - (x40 * pr35 - x36 * pr34 + x38 * pr36) * x438) - x21 * x610
         - g
             * (l5 * mg * (x21 * x71 - x22 * x73)
                 - mh * (x75 * pr35 - x71 * pr34 + x73 * pr36))
         - x22 * (x237 - x553 - x27 * x573 - x28 * pr22));
     f[10usize] = -(pr28 + x27 * pr22 - x28 * x573
-        - mh * ((x37 * x428 + x38 * x434 + x25 * x433) * pr4 + g * x73 * pr4));
+        - mh * ((x37 * x432 + x38 * x438 + x25 * x437) * pr4 + g * x73 * pr4));
     let pr82 = g * l6;
     f[11usize] = x258 + x575
-        + mh * (l6 * (x76 * x428 + x77 * x434 + x30 * x433) + x81 * pr82);
+        + mh * (l6 * (x76 * x432 + x77 * x438 + x30 * x437) + x81 * pr82);
     let pr69 = pr5 * pr7;
-    let pr43 = x321 * pr7;
+    let pr43 = x329 * pr7;
     f[12usize] = -(x43 * (x46 * x611 - x45 * x583)
         + g
             * (mi * (x46 * x85 + x45 * x87) * pr21
-                - mj * (x89 * pr69 - x85 * pr43 - x87 * x322))
+                - mj * (x89 * pr69 - x85 * pr43 - x87 * x330))
         + mi
-            * ((x46 * x59 + x45 * x61) * x459 * pr21
-                - (x46 * x47 + x45 * x49) * x464 * pr21
+            * ((x46 * x59 + x45 * x61) * x460 * pr21
+                - (x46 * x47 + x45 * x49) * x465 * pr21
                 - (x46 * x60 + x45 * x62) * x466 * pr21)
         - mj
-            * ((x63 * pr69 - x59 * pr43 - x61 * x322) * x501
-                + (x64 * pr69 - x60 * pr43 - x62 * x322) * x507
-                - (x43.powi(2i32) * pr5 * pr38 + x47 * pr43 + x49 * x322) * x506)
+            * ((x63 * pr69 - x59 * pr43 - x61 * x330) * x501
+                + (x64 * pr69 - x60 * pr43 - x62 * x330) * x507
+                - (x43.powi(2i32) * pr5 * pr38 + x47 * pr43 + x49 * x330) * x506)
         + x44 * pr29 + x53 * x602 + x56 * pr23);
     let pr40 = x45 * pr5;
-    let pr39 = x45 * x321;
-    let pr41 = x46 * x321;
+    let pr39 = x45 * x329;
+    let pr41 = x46 * x329;
     f[13usize] = -(mi
-        * (l5 * (x45 * x47 - x46 * x49) * x464 - l5 * (x45 * x59 - x46 * x61) * x459
+        * (l5 * (x45 * x47 - x46 * x49) * x465 - l5 * (x45 * x59 - x46 * x61) * x460
             + l5 * (x45 * x60 - x46 * x62) * x466)
         - mj
             * ((pr3 * pr40 + x47 * pr39 - x49 * pr41) * x506
@@ -3942,27 +3943,27 @@ pub fn constraint_bias(
     let x59 = x34 * pr41;
     let pr0 = u5 * x4;
     let x60 = x48 * pr0;
-    let x61 = u7 * x5;
-    let x62 = u4 + x61;
-    let x63 = x6 * pr0;
-    let x64 = u7 + x55;
-    let x65 = x3 * (x63 - x7 * x62) + x64 * pr2;
-    let pr23 = u4 * x2;
-    let x66 = (rr + x14 - x15) * pr23;
-    let x67 = u4 + 2.0 * x61;
     let pr19 = x18 * x19;
-    let x68 = u9 * pr19;
-    let x69 = u10 * pr7;
+    let x61 = u9 * pr19;
+    let x62 = u10 * pr7;
+    let pr22 = x34 * x35;
+    let x63 = u13 * pr22;
+    let x64 = u14 * pr10;
+    let x65 = u7 * x5;
+    let x66 = u4 + x65;
+    let x67 = x6 * pr0;
+    let x68 = u7 + x55;
+    let x69 = x3 * (x67 - x7 * x66) + x68 * pr2;
+    let pr23 = u4 * x2;
+    let x70 = (rr + x14 - x15) * pr23;
+    let x71 = u4 + 2.0 * x65;
     let pr36 = u11 * x20;
-    let x70 = pr36;
-    let x71 = u9 + x70;
+    let x72 = pr36;
+    let x73 = u9 + x72;
     let pr9 = x19 * x21;
     let pr33 = u10 * pr9;
-    let x72 = pr33;
-    let x73 = x72 - x22 * x71;
-    let pr22 = x34 * x35;
-    let x74 = u13 * pr22;
-    let x75 = u14 * pr10;
+    let x74 = pr33;
+    let x75 = x74 - x22 * x73;
     let pr45 = u15 * x36;
     let x76 = pr45;
     let x77 = u13 + x76;
@@ -3971,8 +3972,8 @@ pub fn constraint_bias(
     let x78 = pr42;
     let x79 = x78 - x38 * x77;
     let x80 = x7 * pr0;
-    let x81 = x6 * x62 + x80;
-    let x82 = x2 * x81 - x64 * pr15;
+    let x81 = x6 * x66 + x80;
+    let x82 = x2 * x81 - x68 * pr15;
     let pr5 = x19 * x22;
     let pr17 = u10 * pr5;
     let x83 = pr17;
@@ -3982,19 +3983,19 @@ pub fn constraint_bias(
     let x85 = 2.0 * u7 + x55;
     let pr25 = u5.powi(2i32) * x5;
     let pr14 = u7 * x10;
-    let x86 = pr3 * pr25 + u4 * (x3 * (2.0 * x80 + x6 * x67) + x85 * pr3)
+    let x86 = pr3 * pr25 + u4 * (x3 * (2.0 * x80 + x6 * x71) + x85 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr14);
-    let x87 = u9 + 2.0 * x70;
-    let x88 = 2.0 * x72 - x22 * x87;
+    let x87 = u9 + 2.0 * x72;
+    let x88 = 2.0 * x74 - x22 * x87;
     let x89 = 2.0 * u11 + x51;
-    let x90 = u9 * (x68 + 2.0 * x69) + u10.powi(2i32) * pr19;
+    let x90 = u9 * (x61 + 2.0 * x62) + u10.powi(2i32) * pr19;
     let x91 = u10.powi(2i32) * pr18 + u9 * (x56 - 2.0 * x57);
     let x92 = u13 + 2.0 * x76;
     let x93 = 2.0 * x78 - x38 * x92;
     let x94 = 2.0 * u15 + x53;
-    let x95 = u13 * (x74 + 2.0 * x75) + u14.powi(2i32) * pr22;
+    let x95 = u13 * (x63 + 2.0 * x64) + u14.powi(2i32) * pr22;
     let x96 = u14.powi(2i32) * pr21 + u13 * (x58 - 2.0 * x59);
-    let x97 = x3 * x81 + x64 * pr3;
+    let x97 = x3 * x81 + x68 * pr3;
     let pr16 = x10.powi(2i32) * x82;
     let x98 = x82 * ir0 + pr16 * ir0.powi(3i32);
     let x99 = rf * (x6 * pr14 * ir0 + x7 * x98);
@@ -4005,9 +4006,9 @@ pub fn constraint_bias(
     let pr31 = x10.powi(2i32) * x82.powi(2i32);
     let pr30 = x10 * x86;
     bias[0usize] = d3
-        * (pr2 * pr25 + u4 * (x3 * (2.0 * x63 - x7 * x67) + x85 * pr2)
+        * (pr2 * pr25 + u4 * (x3 * (2.0 * x67 - x7 * x71) + x85 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr15 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x66 + (2.0 * x12 + 2.0 * x13) * pr24)
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x70 + (2.0 * x12 + 2.0 * x13) * pr24)
         + rf
             * (x82.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr31 * ir0.powi(5i32))
                 - 5.0 * (pr31 * ir0.powi(3i32))
@@ -4030,7 +4031,7 @@ pub fn constraint_bias(
         + d13
             * (u12
                 * (x27 * (2.0 * x56 - 2.0 * x57 - u12 * x23)
-                    + x26 * (2.0 * (x18 * x73) + 2.0 * (x52 * pr37) + u12 * pr19))
+                    + x26 * (2.0 * (x18 * x75) + 2.0 * (x52 * pr37) + u12 * pr19))
                 + x26 * x90
                 - x27
                     * (pr8 * pr34 - u9 * (x17 * x88 - x89 * pr8)
@@ -4039,8 +4040,8 @@ pub fn constraint_bias(
     bias[3usize] = -(d12 * x91
         - d13
             * (u12
-                * (x27 * (2.0 * x68 + 2.0 * x69 - u12 * x24)
-                    + x26 * (2.0 * (x52 * pr8) - 2.0 * (x17 * x73) - u12 * pr18))
+                * (x27 * (2.0 * x61 + 2.0 * x62 - u12 * x24)
+                    + x26 * (2.0 * (x52 * pr8) - 2.0 * (x17 * x75) - u12 * pr18))
                 + x27
                     * (x21 * pr35 + u9 * (x18 * x88 + x89 * pr37)
                         + u11 * (2.0 * (x17 * pr17) - u11 * x24)) - x26 * x91));
@@ -4051,7 +4052,7 @@ pub fn constraint_bias(
         + u5
             * (x4 * (u5 * x25 - 2.0 * (u11 * pr9) + 2.0 * (x22 * pr32))
                 + x5
-                    * (2.0 * (x17 * (x21 * x71 + x83)) - 2.0 * (x52 * pr39)
+                    * (2.0 * (x17 * (x21 * x73 + x83)) - 2.0 * (x52 * pr39)
                         + u5 * pr5)));
     let pr43 = u14.powi(2i32) * x36;
     let pr49 = x43 * pr12;
@@ -4078,7 +4079,7 @@ pub fn constraint_bias(
     bias[7usize] = -(d12 * x96
         - d13
             * (u16
-                * (x43 * (2.0 * x74 + 2.0 * x75 - u16 * x40)
+                * (x43 * (2.0 * x63 + 2.0 * x64 - u16 * x40)
                     + x42 * (2.0 * (x54 * pr11) - 2.0 * (x33 * x79) - u16 * pr21))
                 + x43
                     * (x37 * pr44 + u13 * (x34 * x93 + x94 * pr46)
@@ -4105,11 +4106,11 @@ pub fn constraint_bias(
                 - u8 * (x9 * pr4 * ir0.powi(3i32) - x97 * ir0)
                 - u3 * (x9 * x82 * ir0 + x9 * pr16 * ir0.powi(3i32) - x10 * x97 * ir0))
         + u5 * (x60 + x5 * (x49 - x50)) - x100 * pr1
-        - u3 * (x46 - x47 - x66 - (x12 + x13) * pr24 - d3 * x65));
+        - u3 * (x46 - x47 - x70 - (x12 + x13) * pr24 - d3 * x69));
     bias[12usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x65 * ir0 - x8 * x82 * ir0
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x69 * ir0 - x8 * x82 * ir0
                 - x8 * pr16 * ir0.powi(3i32))
             + x7
                 * (u3 * (x10 * pr1 * ir0 - x4 * x98)
@@ -4687,142 +4688,152 @@ pub fn state_terms(
     let x393 = x60 * x78 + x59 * x80;
     let x394 = x60 * x61 + x59 * x63;
     let x395 = x89 * pr0;
-    let x396 = x17 + x130 + x4 * (rr + x18 - x136);
+    let x396 = x381 - x382;
+    let x397 = x385 - x386;
+    let x398 = u9 * pr4;
+    let pr75 = u10 * x22;
+    let x399 = x25 * pr75;
+    let x400 = x398 + x399;
+    let x401 = u13 * pr5;
+    let pr81 = u14 * x55;
+    let x402 = x58 * pr81;
+    let x403 = x401 + x402;
+    let x404 = x17 + x130 + x4 * (rr + x18 - x136);
     let pr48 = x7 * x135;
-    let x397 = d1 + pr48;
-    let x398 = x6 * x134 + x5 * x397;
-    let x399 = rr + x18 - x19;
-    let x400 = x4 * x399;
-    let x401 = x17 + x400;
-    let x402 = x4 * (rr - x151 + x152);
-    let x403 = 1.0 * x149 - x154 + x402;
-    let x404 = 1.0 * x149 - x173 + x174 + x402;
-    let x405 = 1.0 * x149 + x185 - x402;
-    let x406 = 1.0 * x149 + x204 - x205 - x402;
+    let x405 = d1 + pr48;
+    let x406 = x6 * x134 + x5 * x405;
+    let x407 = rr + x18 - x19;
+    let x408 = x4 * x407;
+    let x409 = x17 + x408;
+    let x410 = x4 * (rr - x151 + x152);
+    let x411 = 1.0 * x149 - x154 + x410;
+    let x412 = 1.0 * x149 - x173 + x174 + x410;
+    let x413 = 1.0 * x149 + x185 - x410;
+    let x414 = 1.0 * x149 + x204 - x205 - x410;
     let pr13 = x0 * x4;
     let pr64 = rr * md;
-    let x407 = -(pr13 * pr64 + mc * (x1 * x92 + x96 * pr13)
-        + me * (x0 * x396 + x1 * x398) + mf * (x1 * x144 + x0 * x401)
-        + mg * (x1 * x165 + x0 * x403) + mh * (x1 * x177 + x0 * x404)
-        + mi * (x1 * x196 - x0 * x405) + mj * (x1 * x208 - x0 * x406));
-    let x408 = x6 * x397;
-    let x409 = rr - x136 + x408;
+    let x415 = -(pr13 * pr64 + mc * (x1 * x92 + x96 * pr13)
+        + me * (x0 * x404 + x1 * x406) + mf * (x1 * x144 + x0 * x409)
+        + mg * (x1 * x165 + x0 * x411) + mh * (x1 * x177 + x0 * x412)
+        + mi * (x1 * x196 - x0 * x413) + mj * (x1 * x208 - x0 * x414));
+    let x416 = x6 * x405;
+    let x417 = rr - x136 + x416;
     let pr14 = x8 * x135;
-    let x410 = x4 * pr14 - x3 * x409;
-    let x411 = rr - x19 + x141;
-    let x412 = x4 * pr15 - x3 * x411;
+    let x418 = x4 * pr14 - x3 * x417;
+    let x419 = rr - x19 + x141;
+    let x420 = x4 * pr15 - x3 * x419;
     let pr96 = mc * x96;
-    let x413 = pr96 + pr64;
-    let pr151 = me * x410;
-    let pr152 = mf * x412;
+    let x421 = pr96 + pr64;
+    let pr151 = me * x418;
+    let pr152 = mf * x420;
     let pr189 = mi * x201;
     let pr193 = mj * x213;
     let pr181 = mg * x170;
     let pr185 = mh * x182;
-    let x414 = x1 * pr151 + x1 * pr152 - x1 * pr189 - x1 * pr193 - x1 * pr181
-        - x1 * pr185 - x1 * x3 * x413;
-    let x415 = x136 - x408;
+    let x422 = x1 * pr151 + x1 * pr152 - x1 * pr189 - x1 * pr193 - x1 * pr181
+        - x1 * pr185 - x1 * x3 * x421;
+    let x423 = x136 - x416;
     let pr16 = x1 * x4;
-    let x416 = mc * (x0 * x95 - x92 * pr16) + mf * (x0 * x142 - x144 * pr16)
+    let x424 = mc * (x0 * x95 - x92 * pr16) + mf * (x0 * x142 - x144 * pr16)
         + mg * (x0 * x171 - x172 * pr16) + mh * (x0 * x183 - x184 * pr16)
         + mi * (x0 * x202 - x203 * pr16) + mj * (x0 * x214 - x215 * pr16)
-        + me * (x0 * x415 - x398 * pr16);
-    let x417 = pr14 * pr35 - x135 * pr21;
+        + me * (x0 * x423 - x406 * pr16);
+    let x425 = pr14 * pr35 - x135 * pr21;
     let pr43 = d3 * mf;
-    let x418 = -(me * (x0 * x5 * pr14 - x1 * x417) + (x0 * pr36 + x1 * x11) * pr43);
+    let x426 = -(me * (x0 * x5 * pr14 - x1 * x425) + (x0 * pr36 + x1 * x11) * pr43);
     let pr87 = x391 * pr8;
     let pr60 = x390 * pr8;
-    let x419 = x3 * pr87 - x4 * pr60;
-    let x420 = d12 + pr179;
-    let x421 = d12 * pr11 + l6 * x43;
+    let x427 = x3 * pr87 - x4 * pr60;
+    let x428 = d12 + pr179;
+    let x429 = d12 * pr11 + l6 * x43;
     let pr2 = l6 * x33;
     let pr136 = pr2 * pr6;
-    let pr89 = x420 * pr6;
-    let x422 = x53 * pr136 - x49 * pr89 - x51 * x421;
-    let x423 = x24.powi(2i32) * pr2 * pr77 + x28 * pr89 + x30 * x421;
-    let x424 = x54 * pr136 - x50 * pr89 - x52 * x421;
-    let x425 = x3 * x423 + x4 * x424;
+    let pr89 = x428 * pr6;
+    let x430 = x53 * pr136 - x49 * pr89 - x51 * x429;
+    let x431 = x24.powi(2i32) * pr2 * pr77 + x28 * pr89 + x30 * x429;
+    let x432 = x54 * pr136 - x50 * pr89 - x52 * x429;
+    let x433 = x3 * x431 + x4 * x432;
     let pr59 = x389 * pr8;
-    let x426 = mg * (x1 * x419 - x0 * pr59) + mh * (x1 * x425 + x0 * x422);
-    let x427 = x26 * x49 - x27 * x51;
-    let x428 = x26 * x50 - x27 * x52;
-    let x429 = x26 * x28 - x27 * x30;
-    let pr50 = l5 * x428;
+    let x434 = mg * (x1 * x427 - x0 * pr59) + mh * (x1 * x433 + x0 * x430);
+    let x435 = x26 * x49 - x27 * x51;
+    let x436 = x26 * x50 - x27 * x52;
+    let x437 = x26 * x28 - x27 * x30;
+    let pr50 = l5 * x436;
     let pr66 = x3 * l5;
-    let pr219 = x429 * pr66;
-    let x430 = x4 * pr50 - pr219;
+    let pr219 = x437 * pr66;
+    let x438 = x4 * pr50 - pr219;
     let pr79 = x26 * pr2;
-    let pr78 = x26 * x420;
-    let pr80 = x27 * x420;
-    let x431 = x53 * pr79 - x49 * pr78 + x51 * pr80;
-    let x432 = x54 * pr79 - x50 * pr78 + x52 * pr80;
-    let x433 = pr4 * pr79 + x28 * pr78 - x30 * pr80;
-    let x434 = x3 * x433 + x4 * x432;
-    let pr49 = l5 * x427;
-    let x435 = mg * (x1 * x430 + x0 * pr49) - mh * (x0 * x431 + x1 * x434);
+    let pr78 = x26 * x428;
+    let pr80 = x27 * x428;
+    let x439 = x53 * pr79 - x49 * pr78 + x51 * pr80;
+    let x440 = x54 * pr79 - x50 * pr78 + x52 * pr80;
+    let x441 = pr4 * pr79 + x28 * pr78 - x30 * pr80;
+    let x442 = x3 * x441 + x4 * x440;
+    let pr49 = l5 * x435;
+    let x443 = mg * (x1 * x438 + x0 * pr49) - mh * (x0 * x439 + x1 * x442);
     let pr28 = mh * pr2;
-    let x436 = (x0 * x51 - x1 * x99) * pr28;
+    let x444 = (x0 * x51 - x1 * x99) * pr28;
     let pr26 = l6 * mh;
-    let x437 = (x0 * x103 - x1 * x107) * pr26;
+    let x445 = (x0 * x103 - x1 * x107) * pr26;
     let pr88 = x394 * pr9;
     let pr62 = x393 * pr9;
-    let x438 = x3 * pr88 - x4 * pr62;
-    let x439 = d12 + pr180;
-    let x440 = d12 * pr12 + l6 * x71;
+    let x446 = x3 * pr88 - x4 * pr62;
+    let x447 = d12 + pr180;
+    let x448 = d12 * pr12 + l6 * x71;
     let pr3 = l6 * x66;
     let pr137 = pr3 * pr7;
-    let pr90 = x439 * pr7;
-    let x441 = x81 * pr137 - x77 * pr90 - x79 * x440;
-    let x442 = x57.powi(2i32) * pr3 * pr83 + x61 * pr90 + x63 * x440;
-    let x443 = x82 * pr137 - x78 * pr90 - x80 * x440;
-    let x444 = x3 * x442 + x4 * x443;
+    let pr90 = x447 * pr7;
+    let x449 = x81 * pr137 - x77 * pr90 - x79 * x448;
+    let x450 = x57.powi(2i32) * pr3 * pr83 + x61 * pr90 + x63 * x448;
+    let x451 = x82 * pr137 - x78 * pr90 - x80 * x448;
+    let x452 = x3 * x450 + x4 * x451;
     let pr61 = x392 * pr9;
-    let x445 = mi * (x1 * x438 - x0 * pr61) + mj * (x1 * x444 + x0 * x441);
-    let x446 = x59 * x77 - x60 * x79;
-    let x447 = x59 * x78 - x60 * x80;
-    let x448 = x59 * x61 - x60 * x63;
-    let pr52 = l5 * x447;
-    let pr220 = x448 * pr66;
-    let x449 = x4 * pr52 - pr220;
+    let x453 = mi * (x1 * x446 - x0 * pr61) + mj * (x1 * x452 + x0 * x449);
+    let x454 = x59 * x77 - x60 * x79;
+    let x455 = x59 * x78 - x60 * x80;
+    let x456 = x59 * x61 - x60 * x63;
+    let pr52 = l5 * x455;
+    let pr220 = x456 * pr66;
+    let x457 = x4 * pr52 - pr220;
     let pr85 = x59 * pr3;
-    let pr84 = x59 * x439;
-    let pr86 = x60 * x439;
-    let x450 = x81 * pr85 - x77 * pr84 + x79 * pr86;
-    let x451 = x82 * pr85 - x78 * pr84 + x80 * pr86;
-    let x452 = pr5 * pr85 + x61 * pr84 - x63 * pr86;
-    let x453 = x3 * x452 + x4 * x451;
-    let pr51 = l5 * x446;
-    let x454 = mi * (x1 * x449 + x0 * pr51) - mj * (x0 * x450 + x1 * x453);
+    let pr84 = x59 * x447;
+    let pr86 = x60 * x447;
+    let x458 = x81 * pr85 - x77 * pr84 + x79 * pr86;
+    let x459 = x82 * pr85 - x78 * pr84 + x80 * pr86;
+    let x460 = pr5 * pr85 + x61 * pr84 - x63 * pr86;
+    let x461 = x3 * x460 + x4 * x459;
+    let pr51 = l5 * x454;
+    let x462 = mi * (x1 * x457 + x0 * pr51) - mj * (x0 * x458 + x1 * x461);
     let pr29 = mj * pr3;
-    let x455 = (x0 * x79 - x1 * x113) * pr29;
+    let x463 = (x0 * x79 - x1 * x113) * pr29;
     let pr27 = l6 * mj;
-    let x456 = (x0 * x117 - x1 * x121) * pr27;
-    let x457 = -(pr16 * pr64 - mc * (x0 * x92 - x96 * pr16)
-        - me * (x0 * x398 - x1 * x396) - mf * (x0 * x144 - x1 * x401)
-        - mg * (x0 * x165 - x1 * x403) - mh * (x0 * x177 - x1 * x404)
-        - mi * (x0 * x196 + x1 * x405) - mj * (x0 * x208 + x1 * x406));
+    let x464 = (x0 * x117 - x1 * x121) * pr27;
+    let x465 = -(pr16 * pr64 - mc * (x0 * x92 - x96 * pr16)
+        - me * (x0 * x406 - x1 * x404) - mf * (x0 * x144 - x1 * x409)
+        - mg * (x0 * x165 - x1 * x411) - mh * (x0 * x177 - x1 * x412)
+        - mi * (x0 * x196 + x1 * x413) - mj * (x0 * x208 + x1 * x414));
     let pr158 = x0 * x3;
-    let x458 = x413 * pr158 + x0 * pr181 + x0 * pr185 + x0 * pr189 + x0 * pr193
+    let x466 = x421 * pr158 + x0 * pr181 + x0 * pr185 + x0 * pr189 + x0 * pr193
         - x0 * pr151 - x0 * pr152;
-    let x459 = mc * (x1 * x95 + x92 * pr13) + mf * (x1 * x142 + x144 * pr13)
+    let x467 = mc * (x1 * x95 + x92 * pr13) + mf * (x1 * x142 + x144 * pr13)
         + mg * (x1 * x171 + x172 * pr13) + mh * (x1 * x183 + x184 * pr13)
         + mi * (x1 * x202 + x203 * pr13) + mj * (x1 * x214 + x215 * pr13)
-        + me * (x1 * x415 + x398 * pr13);
+        + me * (x1 * x423 + x406 * pr13);
     let pr159 = x1 * x5;
-    let x460 = (x0 * x11 - x1 * pr36) * pr43 - me * (pr14 * pr159 + x0 * x417);
-    let x461 = mh * (x1 * x422 - x0 * x425) - mg * (x1 * pr59 + x0 * x419);
-    let x462 = mg * (x1 * pr49 - x0 * x430) + mh * (x0 * x434 - x1 * x431);
-    let x463 = (x1 * x51 + x0 * x99) * pr28;
-    let x464 = (x1 * x103 + x0 * x107) * pr26;
-    let x465 = mj * (x1 * x441 - x0 * x444) - mi * (x1 * pr61 + x0 * x438);
-    let x466 = mi * (x1 * pr51 - x0 * x449) + mj * (x0 * x453 - x1 * x450);
-    let x467 = (x1 * x79 + x0 * x113) * pr29;
-    let x468 = (x1 * x117 + x0 * x121) * pr27;
-    let x469 = x398.powi(2i32);
-    let x470 = x3 * (x231 - ic33 * x5);
-    let x471 = x100.powi(2i32);
-    let x472 = x114.powi(2i32);
-    let x473 = ie22 * x12 + x274;
+    let x468 = (x0 * x11 - x1 * pr36) * pr43 - me * (pr14 * pr159 + x0 * x425);
+    let x469 = mh * (x1 * x430 - x0 * x433) - mg * (x1 * pr59 + x0 * x427);
+    let x470 = mg * (x1 * pr49 - x0 * x438) + mh * (x0 * x442 - x1 * x439);
+    let x471 = (x1 * x51 + x0 * x99) * pr28;
+    let x472 = (x1 * x103 + x0 * x107) * pr26;
+    let x473 = mj * (x1 * x449 - x0 * x452) - mi * (x1 * pr61 + x0 * x446);
+    let x474 = mi * (x1 * pr51 - x0 * x457) + mj * (x0 * x461 - x1 * x458);
+    let x475 = (x1 * x79 + x0 * x113) * pr29;
+    let x476 = (x1 * x117 + x0 * x121) * pr27;
+    let x477 = x406.powi(2i32);
+    let x478 = x3 * (x231 - ic33 * x5);
+    let x479 = x100.powi(2i32);
+    let x480 = x114.powi(2i32);
+    let x481 = ie22 * x12 + x274;
     let pr98 = x3 * x92;
     let pr100 = x3 * x165;
     let pr45 = x4 * x165;
@@ -4837,370 +4848,360 @@ pub fn state_terms(
     let pr72 = ii33 * x81;
     let pr74 = ij33 * x119;
     let pr160 = x3 * x6;
-    let pr102 = x3 * x398;
-    let pr165 = x4 * x398;
+    let pr102 = x3 * x406;
+    let pr165 = x4 * x406;
     let pr99 = x3 * x144;
     let pr164 = x4 * x144;
-    let x474 = pr96 * pr98 + mg * (x166 * pr100 - x167 * pr45)
+    let x482 = pr96 * pr98 + mg * (x166 * pr100 - x167 * pr45)
         + mh * (x178 * pr33 - x179 * pr24) + mi * (x197 * pr101 + x198 * pr46)
         + mj * (x209 * pr34 + x210 * pr25) + x102 * pr69 + x110 * pr71 + x116 * pr72
         + x124 * pr74
-        + x5 * (x7 * x262 + x3 * x361 + if11 * (pr160 + x7 * x10) - x8 * x473)
-        + x6 * (x263 + x264 - x470) + ig11 * (x49 * x98 + x371)
+        + x5 * (x7 * x262 + x3 * x361 + if11 * (pr160 + x7 * x10) - x8 * x481)
+        + x6 * (x263 + x264 - x478) + ig11 * (x49 * x98 + x371)
         + ih11 * (x371 + x103 * x108) + ii11 * (x77 * x112 + x373)
-        + ij11 * (x373 + x117 * x122) + me * (x409 * pr102 - pr14 * pr165)
-        + mf * (x411 * pr99 - pr15 * pr164);
-    let x475 = ic22 + id22;
+        + ij11 * (x373 + x117 * x122) + me * (x417 * pr102 - pr14 * pr165)
+        + mf * (x419 * pr99 - pr15 * pr164);
+    let x483 = ic22 + id22;
     let pr121 = ig33 * x102;
     let pr54 = ih33 * x47;
     let pr126 = ii33 * x116;
     let pr56 = ij33 * x75;
     let pr163 = x4 * x95;
-    let x476 = -(pr4 * pr121 - x110 * pr54 + pr5 * pr126 - x124 * pr56 - x4 * x475
-        - x7 * x473 - x8 * (x260 + x261 + if11 * x10) - ig11 * (x28 * x98 + x372)
+    let x484 = -(pr4 * pr121 - x110 * pr54 + pr5 * pr126 - x124 * pr56 - x4 * x483
+        - x7 * x481 - x8 * (x260 + x261 + if11 * x10) - ig11 * (x28 * x98 + x372)
         - ih11 * (x372 + x44 * x108) - ii11 * (x61 * x112 + x374)
         - ij11 * (x374 + x72 * x122) - mc * (x4 * x92.powi(2i32) - x96 * pr163)
-        - me * (x4 * x398.powi(2i32) - x396 * x415)
-        - mf * (x4 * x144.powi(2i32) - x142 * x401) - mg * (x172 * pr45 - x171 * x403)
-        - mh * (x184 * pr24 - x183 * x404) - mi * (x203 * pr46 + x202 * x405)
-        - mj * (x215 * pr25 + x214 * x406));
-    let x477 = ie33 + if11;
+        - me * (x4 * x406.powi(2i32) - x404 * x423)
+        - mf * (x4 * x144.powi(2i32) - x142 * x409) - mg * (x172 * pr45 - x171 * x411)
+        - mh * (x184 * pr24 - x183 * x412) - mi * (x203 * pr46 + x202 * x413)
+        - mj * (x215 * pr25 + x214 * x414));
+    let x485 = ie33 + if11;
     let pr103 = x5 * x135;
-    let pr135 = x135 * x398;
-    let x478 = x263 + x477 * pr65
-        + me * (x8 * (x396 * pr103 - pr35 * pr135) + pr21 * pr135)
-        + (x8 * (x5 * x401 - x144 * pr35) + x144 * pr21) * pr43;
-    let x479 = x26 * x98 - x27 * x100;
+    let pr135 = x135 * x406;
+    let x486 = x263 + x485 * pr65
+        + me * (x8 * (x404 * pr103 - pr35 * pr135) + pr21 * pr135)
+        + (x8 * (x5 * x409 - x144 * pr35) + x144 * pr21) * pr43;
+    let x487 = x26 * x98 - x27 * x100;
     let pr53 = ig33 * x25;
     let pr124 = ih11 * x43;
     let pr38 = ih33 * x46;
     let pr122 = ih11 * x27;
-    let x480 = x102 * pr53 + x108 * pr124 + x110 * pr38
-        + mg * (x403 * pr59 + pr45 * pr60 - pr87 * pr100)
-        - mh * (x404 * x422 + x423 * pr33 + x424 * pr24)
-        - x24 * (x100 * pr122 - ig11 * x479);
+    let x488 = x102 * pr53 + x108 * pr124 + x110 * pr38
+        + mg * (x411 * pr59 + pr45 * pr60 - pr87 * pr100)
+        - mh * (x412 * x430 + x431 * pr33 + x432 * pr24)
+        - x24 * (x100 * pr122 - ig11 * x487);
     let pr125 = ih33 * x110;
     let pr123 = ih11 * x32;
-    let x481 = x27 * (ig11 * x98 + x33 * pr125 + x108 * pr123)
-        + x26 * (ig11 * x100 + x314) + mg * (x165 * pr219 - x403 * pr49 - pr45 * pr50)
-        + mh * (x433 * pr33 + x404 * x431 + x432 * pr24);
+    let x489 = x27 * (ig11 * x98 + x33 * pr125 + x108 * pr123)
+        + x26 * (ig11 * x100 + x314) + mg * (x165 * pr219 - x411 * pr49 - pr45 * pr50)
+        + mh * (x441 * pr33 + x412 * x439 + x440 * pr24);
     let pr70 = ih11 * x33;
-    let x482 = pr121 + x32 * pr125 - x108 * pr70
-        + (x30 * pr33 - x51 * x404 - x52 * pr24) * pr28;
-    let x483 = x314 + (x44 * pr33 - x103 * x404 - x104 * pr24) * pr26;
-    let x484 = x59 * x112 - x60 * x114;
+    let x490 = pr121 + x32 * pr125 - x108 * pr70
+        + (x30 * pr33 - x51 * x412 - x52 * pr24) * pr28;
+    let x491 = x314 + (x44 * pr33 - x103 * x412 - x104 * pr24) * pr26;
+    let x492 = x59 * x112 - x60 * x114;
     let pr55 = ii33 * x58;
     let pr129 = ij11 * x71;
     let pr39 = ij33 * x74;
     let pr127 = ij11 * x60;
-    let x485 = x116 * pr55 + x122 * pr129 + x124 * pr39
-        + mi * (pr46 * pr62 - pr88 * pr101 - x405 * pr61)
-        - mj * (x442 * pr34 + x443 * pr25 - x406 * x441)
-        - x57 * (x114 * pr127 - ii11 * x484);
+    let x493 = x116 * pr55 + x122 * pr129 + x124 * pr39
+        + mi * (pr46 * pr62 - pr88 * pr101 - x413 * pr61)
+        - mj * (x450 * pr34 + x451 * pr25 - x414 * x449)
+        - x57 * (x114 * pr127 - ii11 * x492);
     let pr130 = ij33 * x124;
     let pr128 = ij11 * x65;
-    let x486 = x60 * (ii11 * x112 + x66 * pr130 + x122 * pr128)
-        + x59 * (ii11 * x114 + x354) + mi * (x196 * pr220 - pr46 * pr52 + x405 * pr51)
-        + mj * (x452 * pr34 - x406 * x450 + x451 * pr25);
+    let x494 = x60 * (ii11 * x112 + x66 * pr130 + x122 * pr128)
+        + x59 * (ii11 * x114 + x354) + mi * (x196 * pr220 - pr46 * pr52 + x413 * pr51)
+        + mj * (x460 * pr34 - x414 * x458 + x459 * pr25);
     let pr73 = ij11 * x66;
-    let x487 = pr126 + x65 * pr130 - x122 * pr73
-        + (x63 * pr34 - x80 * pr25 + x79 * x406) * pr29;
-    let x488 = x354 + (x72 * pr34 - x118 * pr25 + x117 * x406) * pr27;
-    let x489 = ie22 + if22;
+    let x495 = pr126 + x65 * pr130 - x122 * pr73
+        + (x63 * pr34 - x80 * pr25 + x79 * x414) * pr29;
+    let x496 = x354 + (x72 * pr34 - x118 * pr25 + x117 * x414) * pr27;
+    let x497 = ie22 + if22;
     let pr190 = mi * x203;
     let pr194 = mj * x215;
     let pr182 = mg * x172;
     let pr186 = mh * x184;
-    let x490 = x198 * pr190 + x210 * pr194 - pr4 * pr69 + x105 * pr54 - pr5 * pr72
+    let x498 = x198 * pr190 + x210 * pr194 - pr4 * pr69 + x105 * pr54 - pr5 * pr72
         + x119 * pr56 - x167 * pr182 - x179 * pr186
         + x8 * (x265 + x266 - x144 * pr43 - (ie22 - if11 + if22) * pr47)
         + ig11 * (x28 * x49 + x376) + ih11 * (x376 + x44 * x103)
-        + ii11 * (x61 * x77 + x379) + ij11 * (x379 + x72 * x117) - me * x398 * pr14;
+        + ii11 * (x61 * x77 + x379) + ij11 * (x379 + x72 * x117) - me * x406 * pr14;
     let pr168 = x6 * x8.powi(2i32);
-    let x491 = x267 + x6 * x477 + me * (x409 * pr48 + x135.powi(2i32) * pr168)
-        + (d3 * pr168 + x7 * x411) * pr43;
-    let x492 = x53 * pr53 + x103 * pr124 + x105 * pr38 + mh * (x179 * x424 - x178 * x423)
-        - mg * (x166 * pr87 + x167 * pr60) - x24 * (x51 * pr122 - ig11 * x427);
-    let pr177 = l5 * x429;
-    let x493 = x27 * (ig11 * x49 + x33 * pr71 + x103 * pr123) + x26 * (ig11 * x51 + x315)
-        + mg * (x166 * pr177 + x167 * pr50) + mh * (x178 * x433 - x179 * x432);
-    let x494 = pr69 + x32 * pr71 - x103 * pr70 + (x30 * x178 + x52 * x179) * pr28;
-    let x495 = x315 + (x44 * x178 + x104 * x179) * pr26;
-    let x496 = x81 * pr55 + x117 * pr129 + x119 * pr39 + mi * (x198 * pr62 - x197 * pr88)
-        - mj * (x209 * x442 + x210 * x443) - x57 * (x79 * pr127 - ii11 * x446);
-    let pr178 = l5 * x448;
-    let x497 = x60 * (ii11 * x77 + x66 * pr74 + x117 * pr128) + x59 * (ii11 * x79 + x355)
-        + mi * (x197 * pr178 - x198 * pr52) + mj * (x209 * x452 + x210 * x451);
-    let x498 = pr72 + x65 * pr74 - x117 * pr73 + (x63 * x209 - x80 * x210) * pr29;
-    let x499 = x355 + (x72 * x209 - x118 * x210) * pr27;
-    let x500 = ie31 * x8 - me * x8 * (x415 * pr103 + x6 * pr135)
+    let x499 = x267 + x6 * x485 + me * (x417 * pr48 + x135.powi(2i32) * pr168)
+        + (d3 * pr168 + x7 * x419) * pr43;
+    let x500 = x53 * pr53 + x103 * pr124 + x105 * pr38 + mh * (x179 * x432 - x178 * x431)
+        - mg * (x166 * pr87 + x167 * pr60) - x24 * (x51 * pr122 - ig11 * x435);
+    let pr177 = l5 * x437;
+    let x501 = x27 * (ig11 * x49 + x33 * pr71 + x103 * pr123) + x26 * (ig11 * x51 + x315)
+        + mg * (x166 * pr177 + x167 * pr50) + mh * (x178 * x441 - x179 * x440);
+    let x502 = pr69 + x32 * pr71 - x103 * pr70 + (x30 * x178 + x52 * x179) * pr28;
+    let x503 = x315 + (x44 * x178 + x104 * x179) * pr26;
+    let x504 = x81 * pr55 + x117 * pr129 + x119 * pr39 + mi * (x198 * pr62 - x197 * pr88)
+        - mj * (x209 * x450 + x210 * x451) - x57 * (x79 * pr127 - ii11 * x454);
+    let pr178 = l5 * x456;
+    let x505 = x60 * (ii11 * x77 + x66 * pr74 + x117 * pr128) + x59 * (ii11 * x79 + x355)
+        + mi * (x197 * pr178 - x198 * pr52) + mj * (x209 * x460 + x210 * x459);
+    let x506 = pr72 + x65 * pr74 - x117 * pr73 + (x63 * x209 - x80 * x210) * pr29;
+    let x507 = x355 + (x72 * x209 - x118 * x210) * pr27;
+    let x508 = ie31 * x8 - me * x8 * (x423 * pr103 + x6 * pr135)
         - mf * (x5 * x142 + x6 * x144) * pr15;
-    let x501 = x44 * pr124 + x47 * pr38 + mg * (x172 * pr60 - x171 * pr59)
-        + mh * (x183 * x422 - x184 * x424)
-        - x24 * (x23 * pr53 + x30 * pr122 - ig11 * x429);
-    let x502 = x27 * (ig11 * x28 + x33 * pr54 + x44 * pr123) + x26 * (ig11 * x30 + x316)
-        + mg * (x171 * pr49 - x172 * pr50) - mh * (x183 * x431 - x184 * x432);
-    let x503 = -(ig33 * pr4 - x32 * pr54 + x44 * pr70
+    let x509 = x44 * pr124 + x47 * pr38 + mg * (x172 * pr60 - x171 * pr59)
+        + mh * (x183 * x430 - x184 * x432)
+        - x24 * (x23 * pr53 + x30 * pr122 - ig11 * x437);
+    let x510 = x27 * (ig11 * x28 + x33 * pr54 + x44 * pr123) + x26 * (ig11 * x30 + x316)
+        + mg * (x171 * pr49 - x172 * pr50) - mh * (x183 * x439 - x184 * x440);
+    let x511 = -(ig33 * pr4 - x32 * pr54 + x44 * pr70
         - (x51 * x183 - x52 * x184) * pr28);
-    let x504 = x316 + (x103 * x183 - x104 * x184) * pr26;
-    let x505 = x72 * pr129 + x75 * pr39 + mi * (x203 * pr62 - x202 * pr61)
-        + mj * (x214 * x441 - x215 * x443)
-        - x57 * (x56 * pr55 + x63 * pr127 - ii11 * x448);
-    let x506 = x60 * (ii11 * x61 + x66 * pr56 + x72 * pr128) + x59 * (ii11 * x63 + x356)
-        + mi * (x202 * pr51 - x203 * pr52) - mj * (x214 * x450 - x215 * x451);
-    let x507 = -(ii33 * pr5 - x65 * pr56 + x72 * pr73
+    let x512 = x316 + (x103 * x183 - x104 * x184) * pr26;
+    let x513 = x72 * pr129 + x75 * pr39 + mi * (x203 * pr62 - x202 * pr61)
+        + mj * (x214 * x449 - x215 * x451)
+        - x57 * (x56 * pr55 + x63 * pr127 - ii11 * x456);
+    let x514 = x60 * (ii11 * x61 + x66 * pr56 + x72 * pr128) + x59 * (ii11 * x63 + x356)
+        + mi * (x202 * pr51 - x203 * pr52) - mj * (x214 * x458 - x215 * x459);
+    let x515 = -(ii33 * pr5 - x65 * pr56 + x72 * pr73
         - (x79 * x214 - x80 * x215) * pr29);
-    let x508 = x356 + (x117 * x214 - x118 * x215) * pr27;
+    let x516 = x356 + (x117 * x214 - x118 * x215) * pr27;
     let pr113 = l5.powi(2i32) * x24;
-    let x509 = x27 * (x33 * pr38 - ih11 * (pr11 - x32 * x43))
-        - mg * (x389 * x427 * pr113 + x391 * x429 * pr113 + x390 * x428 * pr113)
-        - mh * (x423 * x433 + x422 * x431 + x424 * x432);
-    let x510 = pr53 + x32 * pr38 - x43 * pr70
-        + (x51 * x422 + x52 * x424 - x30 * x423) * pr28;
-    let x511 = -(ih11 * pr6 - (x103 * x422 + x104 * x424 - x44 * x423) * pr26);
-    let x512 = (x30 * x433 - x51 * x431 - x52 * x432) * pr28
+    let x517 = x27 * (x33 * pr38 - ih11 * (pr11 - x32 * x43))
+        - mg * (x389 * x435 * pr113 + x391 * x437 * pr113 + x390 * x436 * pr113)
+        - mh * (x431 * x441 + x430 * x439 + x432 * x440);
+    let x518 = pr53 + x32 * pr38 - x43 * pr70
+        + (x51 * x430 + x52 * x432 - x30 * x431) * pr28;
+    let x519 = -(ih11 * pr6 - (x103 * x430 + x104 * x432 - x44 * x431) * pr26);
+    let x520 = (x30 * x441 - x51 * x439 - x52 * x440) * pr28
         - x27 * x32 * x33 * (ih11 - ih33);
-    let x513 = ih11 * x26 + (x44 * x433 - x103 * x431 - x104 * x432) * pr26;
+    let x521 = ih11 * x26 + (x44 * x441 - x103 * x439 - x104 * x440) * pr26;
     let pr119 = l6.powi(2i32) * mh;
-    let x514 = x33 * (x51 * x103 + x30 * x44 + x52 * x104) * pr119;
+    let x522 = x33 * (x51 * x103 + x30 * x44 + x52 * x104) * pr119;
     let pr115 = l5.powi(2i32) * x57;
-    let x515 = x60 * (x66 * pr39 - ij11 * (pr12 - x65 * x71))
-        - mi * (x392 * x446 * pr115 + x394 * x448 * pr115 + x393 * x447 * pr115)
-        - mj * (x442 * x452 + x441 * x450 + x443 * x451);
-    let x516 = pr55 + x65 * pr39 - x71 * pr73
-        + (x79 * x441 + x80 * x443 - x63 * x442) * pr29;
-    let x517 = -(ij11 * pr7 - (x117 * x441 + x118 * x443 - x72 * x442) * pr27);
-    let x518 = (x63 * x452 - x79 * x450 - x80 * x451) * pr29
+    let x523 = x60 * (x66 * pr39 - ij11 * (pr12 - x65 * x71))
+        - mi * (x392 * x454 * pr115 + x394 * x456 * pr115 + x393 * x455 * pr115)
+        - mj * (x450 * x460 + x449 * x458 + x451 * x459);
+    let x524 = pr55 + x65 * pr39 - x71 * pr73
+        + (x79 * x449 + x80 * x451 - x63 * x450) * pr29;
+    let x525 = -(ij11 * pr7 - (x117 * x449 + x118 * x451 - x72 * x450) * pr27);
+    let x526 = (x63 * x460 - x79 * x458 - x80 * x459) * pr29
         - x60 * x65 * x66 * (ij11 - ij33);
-    let x519 = ij11 * x59 + (x72 * x452 - x117 * x450 - x118 * x451) * pr27;
+    let x527 = ij11 * x59 + (x72 * x460 - x117 * x458 - x118 * x459) * pr27;
     let pr120 = l6.powi(2i32) * mj;
-    let x520 = x66 * (x79 * x117 + x63 * x72 + x80 * x118) * pr120;
-    let x521 = u3 * (x14 - pr163) - 2.0 * (u5 * x95);
-    let x522 = u4.powi(2i32) * x96 + x521 * pr20 - u5.powi(2i32) * x95;
+    let x528 = x66 * (x79 * x117 + x63 * x72 + x80 * x118) * pr120;
+    let x529 = u3 * (x14 - pr163) - 2.0 * (u5 * x95);
+    let x530 = u4.powi(2i32) * x96 + x529 * pr20 - u5.powi(2i32) * x95;
     let pr63 = u5 * x4;
-    let x523 = u3
+    let x531 = u3
         * (u3 * x92 + 2.0 * (x92 * pr63) - x95 * pr10 + x3 * (u4 * rr + u4 * x96))
         + u5.powi(2i32) * x92;
-    let x524 = 2.0 * (u4 * u5 * x92) - x521 * pr19;
-    let pr166 = x4 * x522;
-    let x525 = pr166 - x3 * x524;
-    let x526 = u3.powi(2i32) + u4.powi(2i32);
-    let x527 = rr - x19 - x131 + x132 + x141;
-    let x528 = pr91 + u7 * x135;
-    let x529 = u5 * x142;
+    let x532 = 2.0 * (u4 * u5 * x92) - x529 * pr19;
+    let pr166 = x4 * x530;
+    let x533 = pr166 - x3 * x532;
+    let x534 = u3.powi(2i32) + u4.powi(2i32);
+    let x535 = rr - x19 - x131 + x132 + x141;
+    let x536 = pr91 + u7 * x135;
+    let x537 = u5 * x142;
     let pr144 = u7 * l3;
-    let x530 = pr36 * pr144 - u5 * (x131 - x132) + u3 * (x17 + x130 - l4 * pr44 + x400)
-        - x134 * pr0 + x397 * pr1 + x528 * pr36 - x529;
-    let x531 = u5 * x134 - 2.0 * (u7 * pr14);
-    let x532 = u5.powi(2i32) * x397 + u7.powi(2i32) * pr48;
-    let x533 = u4 * (u4 * x527 + 2.0 * (u7 * pr48)) + x6 * x532 + x530 * pr20
-        - x531 * pr0;
-    let x534 = u7 * x6;
-    let x535 = u4 + x534;
-    let x536 = x7 * pr0;
-    let x537 = x536 - x8 * x535;
-    let x538 = x4 * x537;
-    let x539 = u7 + x218;
-    let x540 = x539 * pr21;
-    let x541 = x538 + x540;
-    let x542 = x134 * pr1;
-    let x543 = x397 * pr0;
-    let x544 = x399 * pr10;
-    let x545 = (x15 + x16) * pr63;
-    let x546 = d3 * x541;
+    let x538 = pr36 * pr144 - u5 * (x131 - x132) + u3 * (x17 + x130 - l4 * pr44 + x408)
+        - x134 * pr0 + x405 * pr1 + x536 * pr36 - x537;
+    let x539 = u5 * x134 - 2.0 * (u7 * pr14);
+    let x540 = u5.powi(2i32) * x405 + u7.powi(2i32) * pr48;
+    let x541 = u4 * (u4 * x535 + 2.0 * (u7 * pr48)) + x6 * x540 + x538 * pr20
+        - x539 * pr0;
+    let x542 = u7 * x6;
+    let x543 = u4 + x542;
+    let x544 = x7 * pr0;
+    let x545 = x544 - x8 * x543;
+    let x546 = x4 * x545;
+    let x547 = u7 + x218;
+    let x548 = x547 * pr21;
+    let x549 = x546 + x548;
+    let x550 = x134 * pr1;
+    let x551 = x405 * pr0;
+    let x552 = x407 * pr10;
+    let x553 = (x15 + x16) * pr63;
+    let x554 = d3 * x549;
     let pr22 = u4 * x4;
     let pr146 = u7 * x11;
-    let x547 = u3
-        * (l3 * x541 - l4 * (x5 * pr10 - x4 * pr1) + u3 * (x16 + x128 + x129 + x143)
-            + x527 * pr10 - pr14 * pr22 + x4 * (x542 + x543) + x544 + x545 + x546
-            + x135 * pr146) + x5 * x532 + x531 * pr1;
-    let x548 = u5 * x144;
+    let x555 = u3
+        * (l3 * x549 - l4 * (x5 * pr10 - x4 * pr1) + u3 * (x16 + x128 + x129 + x143)
+            + x535 * pr10 - pr14 * pr22 + x4 * (x550 + x551) + x552 + x553 + x554
+            + x135 * pr146) + x5 * x540 + x539 * pr1;
+    let x556 = u5 * x144;
     let pr167 = x6 * x8;
-    let x549 = x530 * pr19 + u7.powi(2i32) * pr14
+    let x557 = x538 * pr19 + u7.powi(2i32) * pr14
         + u4
-            * (pr144 * pr167 + u4 * pr14 - x542 - x543 - u5 * (x128 + x129) - x548
-                + x528 * pr167);
-    let x550 = x4 * x533 + x3 * x549;
-    let x551 = x87 - 2.0 * x88 - x140 * pr1 + x529 - u3 * x401;
-    let x552 = x133 - 2.0 * x139;
+            * (pr144 * pr167 + u4 * pr14 - x550 - x551 - u5 * (x128 + x129) - x556
+                + x536 * pr167);
+    let x558 = x4 * x541 + x3 * x557;
+    let x559 = x87 - 2.0 * x88 - x140 * pr1 + x537 - u3 * x409;
+    let x560 = x133 - 2.0 * x139;
     let pr147 = u7.powi(2i32) * d3;
-    let x553 = x7 * pr147 + u5.powi(2i32) * x140;
-    let x554 = u4 * (2.0 * x138 + u4 * x411) + x6 * x553 - x551 * pr20 - x552 * pr0;
-    let x555 = x5 * x553 + x552 * pr1
+    let x561 = x7 * pr147 + u5.powi(2i32) * x140;
+    let x562 = u4 * (2.0 * x138 + u4 * x419) + x6 * x561 - x559 * pr20 - x560 * pr0;
+    let x563 = x5 * x561 + x560 * pr1
         - u3
-            * (pr15 * pr22 - x544 - x545 - u3 * x144 - x411 * pr10 - x4 * (x137 + x362)
-                - d3 * (x538 + x540 + pr146));
-    let x556 = u4 + 2.0 * x534;
-    let x557 = u7.powi(2i32) * pr15 - u4 * (x137 + x362 + x548 - x556 * pr15)
-        - x551 * pr19;
-    let x558 = x4 * x554 + x3 * x557;
-    let x559 = x3 * x153;
-    let x560 = x148 * pr63;
-    let x561 = u4 * (1.0 * x150 + x559);
-    let x562 = u9 * pr4;
-    let pr75 = u10 * x22;
-    let x563 = x25 * (u5 + pr75) + x562;
-    let x564 = x5 * x563;
-    let x565 = u10 + u5 * x22;
-    let pr203 = x24 * x565;
-    let x566 = x6 * pr203;
-    let x567 = x564 + x566;
-    let x568 = u4 * x54 + x381 - x382;
-    let x569 = x564 + x566 + u4 * pr4;
-    let x570 = x3 * x568 - x4 * x569;
-    let x571 = x168 * pr1;
-    let x572 = x169 * pr0;
-    let x573 = x25 * pr75;
-    let x574 = x562 + x573;
-    let x575 = u5 * x169 + l5 * (x29 * x157 + x31 * x160) + l5 * x574;
-    let x576 = u10 * pr8 + u5 * x168 + (x27 * x160 - x26 * x157) * pr8;
-    let x577 = u9 * (x363 - x364);
-    let x578 = x161 + x577;
-    let x579 = x161 + x577 - x160 * x163;
-    let x580 = u9 * (x365 + x366);
-    let x581 = x164 - x580 + x157 * x163;
-    let x582 = x157.powi(2i32);
-    let x583 = x582 + x160.powi(2i32);
-    let pr108 = l5 * x581;
-    let pr109 = l5 * x583;
-    let pr107 = l5 * x579;
-    let x584 = u3
-        * (x126 + u3 * x165 + x560 - x561 + x166 * pr10 - x167 * pr22
-            + x4 * (x571 + x572) - l5 * (x97 * x157 + x99 * x160) - l5 * x570)
-        + x575 * pr0 + x576 * pr1 + x51 * pr108 + x53 * pr109 + x49 * pr107;
-    let x585 = u5 * x148;
-    let x586 = u5 * x153;
-    let x587 = x5 * pr203;
-    let x588 = x6 * x563;
-    let x589 = x587 - x588;
-    let x590 = x4 * x153;
-    let x591 = x586 - u3 * (x14 + 1.0 * x149 - x154 - x590) + x168 * pr0 - x169 * pr1
-        - l5 * (x51 * x160 + x49 * x157) + l5 * x589;
-    let x592 = pr4 * pr109 - x30 * pr108 + x591 * pr19 - x28 * pr107
+            * (pr15 * pr22 - x552 - x553 - u3 * x144 - x419 * pr10 - x4 * (x137 + x362)
+                - d3 * (x546 + x548 + pr146));
+    let x564 = u4 + 2.0 * x542;
+    let x565 = u7.powi(2i32) * pr15 - u4 * (x137 + x362 + x556 - x564 * pr15)
+        - x559 * pr19;
+    let x566 = x4 * x562 + x3 * x565;
+    let x567 = x3 * x153;
+    let x568 = x148 * pr63;
+    let x569 = u4 * (1.0 * x150 + x567);
+    let x570 = x398 + x25 * (u5 + pr75);
+    let x571 = x5 * x570;
+    let x572 = u10 + u5 * x22;
+    let pr203 = x24 * x572;
+    let x573 = x6 * pr203;
+    let x574 = x571 + x573;
+    let x575 = u4 * x54 + x381 - x382;
+    let x576 = x571 + x573 + u4 * pr4;
+    let x577 = x3 * x575 - x4 * x576;
+    let x578 = x168 * pr1;
+    let x579 = x169 * pr0;
+    let x580 = u5 * x169 + l5 * (x29 * x157 + x31 * x160) + l5 * x400;
+    let x581 = u10 * pr8 + u5 * x168 + (x27 * x160 - x26 * x157) * pr8;
+    let x582 = u9 * (x363 - x364);
+    let x583 = x161 + x582;
+    let x584 = x161 + x582 - x160 * x163;
+    let x585 = u9 * (x365 + x366);
+    let x586 = x164 - x585 + x157 * x163;
+    let x587 = x157.powi(2i32);
+    let x588 = x587 + x160.powi(2i32);
+    let pr108 = l5 * x586;
+    let pr109 = l5 * x588;
+    let pr107 = l5 * x584;
+    let x589 = u3
+        * (x126 + u3 * x165 + x568 - x569 + x166 * pr10 - x167 * pr22
+            + x4 * (x578 + x579) - l5 * (x97 * x157 + x99 * x160) - l5 * x577)
+        + x580 * pr0 + x581 * pr1 + x51 * pr108 + x53 * pr109 + x49 * pr107;
+    let x590 = u5 * x148;
+    let x591 = u5 * x153;
+    let x592 = x5 * pr203;
+    let x593 = x6 * x570;
+    let x594 = x592 - x593;
+    let x595 = x4 * x153;
+    let x596 = x591 - u3 * (x14 + 1.0 * x149 - x154 - x595) + x168 * pr0 - x169 * pr1
+        - l5 * (x51 * x160 + x49 * x157) + l5 * x594;
+    let x597 = pr4 * pr109 - x30 * pr108 + x596 * pr19 - x28 * pr107
         - u4
-            * (u4 * x167 - x571 - x572 - x585 - l5 * (x50 * x157 + x52 * x160)
-                - l5 * x567);
-    let x593 = x381 - x382;
-    let x594 = x575 * pr1 - x576 * pr0 - x52 * pr108 - x54 * pr109 - x591 * pr20
-        - x50 * pr107 + u4 * (u4 * x166 - l5 * (x30 * x160 + x28 * x157) - l5 * x593);
-    let x595 = x3 * x592 - x4 * x594;
-    let x596 = u11 * x25;
-    let x597 = u9 + x596;
-    let x598 = u10 * pr11;
-    let x599 = x598 - x27 * x597;
-    let x600 = x23 * x599;
-    let x601 = x163 * pr131;
-    let x602 = u12 * x28;
-    let x603 = x381 - x382 - x602;
-    let x604 = u12 * pr4;
-    let x605 = x600 + x601 + x604;
-    let x606 = x33 * x605;
-    let x607 = x32 * x603;
-    let x608 = x606 - x607;
-    let x609 = x163 * pr132;
-    let x610 = x22 * x599;
-    let x611 = u12 * x29;
-    let x612 = x562 + x573 - x611;
-    let x613 = u12 * pr17;
-    let x614 = x609 - x610 - x613;
-    let x615 = x33 * x614;
-    let x616 = x32 * x612;
-    let x617 = x615 - x616;
-    let x618 = u12 * x26;
-    let x619 = u10 + x618;
+            * (u4 * x167 - x578 - x579 - x590 - l5 * (x52 * x160 + x50 * x157)
+                - l5 * x574);
+    let x598 = x580 * pr1 - x581 * pr0 - x52 * pr108 - x54 * pr109 - x596 * pr20
+        - x50 * pr107 + u4 * (u4 * x166 - l5 * x396 - l5 * (x30 * x160 + x28 * x157));
+    let x599 = x3 * x597 - x4 * x598;
+    let x600 = u11 * x25;
+    let x601 = u9 + x600;
+    let x602 = u10 * pr11;
+    let x603 = x602 - x27 * x601;
+    let x604 = x23 * x603;
+    let x605 = x163 * pr131;
+    let x606 = u12 * x28;
+    let x607 = x381 - x382 - x606;
+    let x608 = u12 * pr4;
+    let x609 = x604 + x605 + x608;
+    let x610 = x33 * x609;
+    let x611 = x32 * x607;
+    let x612 = x610 - x611;
+    let x613 = x163 * pr132;
+    let x614 = x22 * x603;
+    let x615 = u12 * x29;
+    let x616 = x398 + x399 - x615;
+    let x617 = u12 * pr17;
+    let x618 = x613 - x614 - x617;
+    let x619 = x33 * x618;
+    let x620 = x32 * x616;
+    let x621 = x619 - x620;
+    let x622 = u12 * x26;
+    let x623 = u10 + x622;
     let pr200 = u11 * x27;
-    let x620 = x33 * pr200;
-    let x621 = x24 * (x32 * x619 - x620);
-    let x622 = u12 + x156;
-    let x623 = x622 * pr205;
-    let x624 = x621 - x623;
-    let x625 = x5 * x617;
-    let x626 = x6 * x624;
-    let x627 = u5 * x105;
-    let x628 = x625 - x626 - x627;
-    let x629 = x180 * pr1;
-    let x630 = x181 * pr0;
-    let x631 = d12 * x160 + l6 * (x300 - x301);
+    let x624 = x33 * pr200;
+    let x625 = x24 * (x32 * x623 - x624);
+    let x626 = u12 + x156;
+    let x627 = x626 * pr205;
+    let x628 = x625 - x627;
+    let x629 = x5 * x621;
+    let x630 = x6 * x628;
+    let x631 = u5 * x105;
+    let x632 = x629 - x630 - x631;
+    let x633 = x180 * pr1;
+    let x634 = x181 * pr0;
+    let x635 = d12 * x160 + l6 * (x300 - x301);
     let pr40 = x157 * pr2;
-    let x632 = pr17 * pr40 - x29 * x175 - u5 * x181 - x31 * x631 - d12 * x574
-        + l6 * (x615 - x616 + u12 * x45);
+    let x636 = pr17 * pr40 - x29 * x175 - u5 * x181 - x31 * x635 - d12 * x400
+        + l6 * (x619 - x620 + u12 * x45);
     let pr173 = d12 * x24;
-    let x633 = u10 * pr173 + x25 * pr40 + u5 * x180 - x24 * (x26 * x175 - x27 * x631)
-        + l6 * (u12 * x43 + x621 - x623);
+    let x637 = u10 * pr173 + x25 * pr40 + u5 * x180 - x24 * (x26 * x175 - x27 * x635)
+        + l6 * (u12 * x43 + x625 - x627);
     let pr202 = u12 * x157;
-    let x634 = x163 * x631 - d12 * x578 - l6 * (x32 * x578 + x33 * (x582 - 2.0 * pr202));
-    let x635 = x163 * x175
+    let x638 = x163 * x635 - d12 * x583 - l6 * (x32 * x583 + x33 * (x587 - 2.0 * pr202));
+    let x639 = x163 * x175
         - l6
             * (x33 * (x176 + 2.0 * (u12 * x160) - x157 * x160)
-                - x32 * (x164 - x580 - 2.0 * (u12 * x163))) + d12 * (x164 - x580);
-    let x636 = x157 * x175 - l6 * (2.0 * (x32 * pr202) + x33 * x578) + x160 * x631;
+                - x32 * (x164 - x585 - 2.0 * (u12 * x163))) + d12 * (x164 - x585);
+    let x640 = x157 * x175 - l6 * (2.0 * (x32 * pr202) + x33 * x583) + x160 * x635;
     let pr117 = l6 * u12.powi(2i32);
-    let x637 = x105 * pr117
+    let x641 = x105 * pr117
         + u3
-            * (x126 - x97 * x175 - x101 * pr40 + u3 * x177 + x560 - x561 + x178 * pr10
-                - x179 * pr22 + x4 * (x629 + x630) - x99 * x631
-                + l6 * (x3 * x608 - x4 * x628 - u4 * x110 + u12 * x107) - d12 * x570)
-        + x633 * pr1 - x49 * x634 - x632 * pr0 + x51 * x635 + x53 * x636;
-    let x638 = u5 * x106;
-    let x639 = x5 * x624;
-    let x640 = x6 * x617;
-    let x641 = x53 * pr40 - x49 * x175 + x586
-        - u3 * (x14 + 1.0 * x149 - x173 + x174 - x590) + x180 * pr0 - x181 * pr1
-        - x51 * x631 + d12 * x589 + l6 * (u12 * x103 + x638 + x639 + x640);
-    let x642 = x47 * pr117 - x28 * x634 - x641 * pr19 + x30 * x635 - x636 * pr4
+            * (x126 - x97 * x175 - x101 * pr40 + u3 * x177 + x568 - x569 + x178 * pr10
+                - x179 * pr22 + x4 * (x633 + x634) - x99 * x635
+                + l6 * (x3 * x612 - x4 * x632 - u4 * x110 + u12 * x107) - d12 * x577)
+        + x637 * pr1 - x49 * x638 - x636 * pr0 + x51 * x639 + x53 * x640;
+    let x642 = u5 * x106;
+    let x643 = x5 * x628;
+    let x644 = x6 * x621;
+    let x645 = x53 * pr40 - x49 * x175 + x591
+        - u3 * (x14 + 1.0 * x149 - x173 + x174 - x595) + x180 * pr0 - x181 * pr1
+        - x51 * x635 + d12 * x594 + l6 * (u12 * x103 + x642 + x643 + x644);
+    let x646 = x47 * pr117 - x28 * x638 - x645 * pr19 + x30 * x639 - x640 * pr4
         + u4
-            * (x54 * pr40 - x50 * x175 + u4 * x179 - x585 - x629 - x630 - x52 * x631
-                - d12 * x567 + l6 * (x625 - x626 - x627 + u12 * x104));
-    let x643 = x106 * pr117
+            * (x54 * pr40 - x50 * x175 + u4 * x179 - x590 - x633 - x634 - x52 * x635
+                - d12 * x574 + l6 * (u12 * x104 + x629 - x630 - x631));
+    let x647 = x106 * pr117
         + u4
-            * (x28 * x175 + pr4 * pr40 - u4 * x178 + x30 * x631 + d12 * x593
-                - l6 * (u12 * x44 + x606 - x607)) + x633 * pr0 - x50 * x634 + x641 * pr20
-        + x632 * pr1 + x52 * x635 + x54 * x636;
-    let x644 = x4 * x643 - x3 * x642;
-    let x645 = u4 * (1.0 * x150 - x559);
-    let x646 = u13 * pr5;
-    let pr81 = u14 * x55;
-    let x647 = x58 * (u5 + pr81) + x646;
-    let x648 = x5 * x647;
-    let x649 = u14 + u5 * x55;
-    let pr214 = x57 * x649;
-    let x650 = x6 * pr214;
-    let x651 = x648 + x650;
-    let x652 = u4 * x82 + x385 - x386;
-    let x653 = x648 + x650 + u4 * pr5;
-    let x654 = x3 * x652 - x4 * x653;
-    let x655 = x199 * pr1;
-    let x656 = x200 * pr0;
-    let x657 = x58 * pr81;
-    let x658 = x646 + x657;
-    let x659 = u5 * x200 + l5 * (x62 * x188 + x64 * x191) + l5 * x658;
-    let x660 = u14 * pr9 + u5 * x199 + (x60 * x191 - x59 * x188) * pr9;
-    let x661 = u13 * (x367 - x368);
-    let x662 = x192 + x661;
-    let x663 = x192 + x661 - x191 * x194;
-    let x664 = u13 * (x369 + x370);
-    let x665 = x195 - x664 + x188 * x194;
-    let x666 = x188.powi(2i32);
-    let x667 = x666 + x191.powi(2i32);
-    let pr111 = l5 * x665;
-    let pr112 = l5 * x667;
-    let pr110 = l5 * x663;
-    let x668 = u3
-        * (x126 + u3 * x196 + x560 + x645 + x197 * pr10 + x198 * pr22
-            + x4 * (x655 + x656) - l5 * (x111 * x188 + x113 * x191) - l5 * x654)
-        + x659 * pr0 + x660 * pr1 + x79 * pr111 + x81 * pr112 + x77 * pr110;
-    let x669 = x5 * pr214;
-    let x670 = x6 * x647;
-    let x671 = x669 - x670;
-    let x672 = x586 - u3 * (x14 - 1.0 * x149 - x185 - x590) + x199 * pr0 - x200 * pr1
-        - l5 * (x79 * x191 + x77 * x188) + l5 * x671;
-    let x673 = u4
-        * (u4 * x198 + x585 + x655 + x656 + l5 * (x78 * x188 + x80 * x191) + l5 * x651)
-        + pr5 * pr112 - x63 * pr111 + x672 * pr19 - x61 * pr110;
-    let x674 = x385 - x386;
-    let x675 = x659 * pr1 - x660 * pr0 - x80 * pr111 - x82 * pr112 - x672 * pr20
-        - x78 * pr110 + u4 * (u4 * x197 - l5 * (x63 * x191 + x61 * x188) - l5 * x674);
-    let x676 = x3 * x673 - x4 * x675;
+            * (x28 * x175 + pr4 * pr40 - u4 * x178 + d12 * x396 + x30 * x635
+                - l6 * (u12 * x44 + x610 - x611)) + x637 * pr0 - x50 * x638 + x645 * pr20
+        + x636 * pr1 + x52 * x639 + x54 * x640;
+    let x648 = x4 * x647 - x3 * x646;
+    let x649 = u4 * (1.0 * x150 - x567);
+    let x650 = x401 + x58 * (u5 + pr81);
+    let x651 = x5 * x650;
+    let x652 = u14 + u5 * x55;
+    let pr214 = x57 * x652;
+    let x653 = x6 * pr214;
+    let x654 = x651 + x653;
+    let x655 = u4 * x82 + x385 - x386;
+    let x656 = x651 + x653 + u4 * pr5;
+    let x657 = x3 * x655 - x4 * x656;
+    let x658 = x199 * pr1;
+    let x659 = x200 * pr0;
+    let x660 = u5 * x200 + l5 * (x62 * x188 + x64 * x191) + l5 * x403;
+    let x661 = u14 * pr9 + u5 * x199 + (x60 * x191 - x59 * x188) * pr9;
+    let x662 = u13 * (x367 - x368);
+    let x663 = x192 + x662;
+    let x664 = x192 + x662 - x191 * x194;
+    let x665 = u13 * (x369 + x370);
+    let x666 = x195 - x665 + x188 * x194;
+    let x667 = x188.powi(2i32);
+    let x668 = x667 + x191.powi(2i32);
+    let pr111 = l5 * x666;
+    let pr112 = l5 * x668;
+    let pr110 = l5 * x664;
+    let x669 = u3
+        * (x126 + u3 * x196 + x568 + x649 + x197 * pr10 + x198 * pr22
+            + x4 * (x658 + x659) - l5 * (x111 * x188 + x113 * x191) - l5 * x657)
+        + x660 * pr0 + x661 * pr1 + x79 * pr111 + x81 * pr112 + x77 * pr110;
+    let x670 = x5 * pr214;
+    let x671 = x6 * x650;
+    let x672 = x670 - x671;
+    let x673 = x591 - u3 * (x14 - 1.0 * x149 - x185 - x595) + x199 * pr0 - x200 * pr1
+        - l5 * (x79 * x191 + x77 * x188) + l5 * x672;
+    let x674 = u4
+        * (u4 * x198 + x590 + x658 + x659 + l5 * (x80 * x191 + x78 * x188) + l5 * x654)
+        + pr5 * pr112 - x63 * pr111 + x673 * pr19 - x61 * pr110;
+    let x675 = x660 * pr1 - x661 * pr0 - x80 * pr111 - x82 * pr112 - x673 * pr20
+        - x78 * pr110 + u4 * (u4 * x197 - l5 * x397 - l5 * (x63 * x191 + x61 * x188));
+    let x676 = x3 * x674 - x4 * x675;
     let x677 = u15 * x58;
     let x678 = u13 + x677;
     let x679 = u14 * pr12;
@@ -5217,7 +5218,7 @@ pub fn state_terms(
     let x690 = x194 * pr134;
     let x691 = x55 * x680;
     let x692 = u16 * x62;
-    let x693 = x646 + x657 - x692;
+    let x693 = x401 + x402 - x692;
     let x694 = u16 * pr18;
     let x695 = x690 - x691 - x694;
     let x696 = x66 * x695;
@@ -5239,38 +5240,38 @@ pub fn state_terms(
     let x711 = x212 * pr0;
     let x712 = d12 * x191 + l6 * (x340 - x341);
     let pr41 = x188 * pr3;
-    let x713 = pr18 * pr41 - x62 * x206 - u5 * x212 - x64 * x712 - d12 * x658
+    let x713 = pr18 * pr41 - x62 * x206 - u5 * x212 - x64 * x712 - d12 * x403
         + l6 * (x696 - x697 + u16 * x73);
     let pr174 = d12 * x57;
     let x714 = u14 * pr174 + x58 * pr41 + u5 * x211 - x57 * (x59 * x206 - x60 * x712)
         + l6 * (u16 * x71 + x702 - x704);
     let pr213 = u16 * x188;
-    let x715 = x194 * x712 - d12 * x662 - l6 * (x65 * x662 + x66 * (x666 - 2.0 * pr213));
+    let x715 = x194 * x712 - d12 * x663 - l6 * (x65 * x663 + x66 * (x667 - 2.0 * pr213));
     let x716 = x194 * x206
         - l6
             * (x66 * (x207 + 2.0 * (u16 * x191) - x188 * x191)
-                - x65 * (x195 - x664 - 2.0 * (u16 * x194))) + d12 * (x195 - x664);
-    let x717 = x188 * x206 - l6 * (2.0 * (x65 * pr213) + x66 * x662) + x191 * x712;
+                - x65 * (x195 - x665 - 2.0 * (u16 * x194))) + d12 * (x195 - x665);
+    let x717 = x188 * x206 - l6 * (2.0 * (x65 * pr213) + x66 * x663) + x191 * x712;
     let pr118 = l6 * u16.powi(2i32);
     let x718 = x119 * pr118
         + u3
-            * (x126 - x111 * x206 - x115 * pr41 + u3 * x208 + x560 + x645 + x209 * pr10
+            * (x126 - x111 * x206 - x115 * pr41 + u3 * x208 + x568 + x649 + x209 * pr10
                 + x210 * pr22 + x4 * (x710 + x711) - x113 * x712
-                + l6 * (x3 * x689 - x4 * x709 - u4 * x124 + u16 * x121) - d12 * x654)
+                + l6 * (x3 * x689 - x4 * x709 - u4 * x124 + u16 * x121) - d12 * x657)
         + x714 * pr1 - x77 * x715 - x713 * pr0 + x79 * x716 + x81 * x717;
     let x719 = u5 * x120;
     let x720 = x5 * x705;
     let x721 = x6 * x698;
-    let x722 = x81 * pr41 - x77 * x206 + x586
-        - u3 * (x14 - 1.0 * x149 - x204 + x205 - x590) + x211 * pr0 - x212 * pr1
-        - x79 * x712 + d12 * x671 + l6 * (u16 * x117 + x719 + x720 + x721);
+    let x722 = x81 * pr41 - x77 * x206 + x591
+        - u3 * (x14 - 1.0 * x149 - x204 + x205 - x595) + x211 * pr0 - x212 * pr1
+        - x79 * x712 + d12 * x672 + l6 * (u16 * x117 + x719 + x720 + x721);
     let x723 = x75 * pr118 - x61 * x715 - x722 * pr19 + x63 * x716 - x717 * pr5
         + u4
-            * (x82 * pr41 - x78 * x206 - u4 * x210 - x585 - x710 - x711 - x80 * x712
-                - d12 * x651 + l6 * (x706 - x707 - x708 + u16 * x118));
+            * (x82 * pr41 - x78 * x206 - u4 * x210 - x590 - x710 - x711 - x80 * x712
+                - d12 * x654 + l6 * (u16 * x118 + x706 - x707 - x708));
     let x724 = x120 * pr118
         + u4
-            * (x61 * x206 + pr5 * pr41 - u4 * x209 + x63 * x712 + d12 * x674
+            * (x61 * x206 + pr5 * pr41 - u4 * x209 + d12 * x397 + x63 * x712
                 - l6 * (u16 * x72 + x687 - x688)) + x714 * pr0 - x78 * x715 + x722 * pr20
         + x713 * pr1 + x80 * x716 + x82 * x717;
     let x725 = x4 * x724 - x3 * x723;
@@ -5289,8 +5290,8 @@ pub fn state_terms(
     let x738 = x3 * x233 - x726 + x728;
     let x739 = 2.0 * u5 + u6 + x216;
     let x740 = id11 * (x223 - x739 * pr42 + u3 * (x730 - x5 * x738) + x220 * x233);
-    let x741 = x539 * pr161;
-    let x742 = x3 * x537;
+    let x741 = x547 * pr161;
+    let x742 = x3 * x545;
     let x743 = x5 * x250;
     let x744 = x242 + x743;
     let x745 = u5 * (2.0 * u7 + x217);
@@ -5306,9 +5307,9 @@ pub fn state_terms(
     let x751 = ie31 * x750;
     let x752 = ie11 * x749;
     let x753 = x8 * pr0;
-    let x754 = x7 * x535 + x753;
+    let x754 = x7 * x543 + x753;
     let x755 = x3 * x754;
-    let x756 = x539 * pr162;
+    let x756 = x547 * pr162;
     let x757 = x755 - x756;
     let pr141 = u4 * x7;
     let x758 = ie22
@@ -5331,20 +5332,20 @@ pub fn state_terms(
     let x769 = x287 + x768;
     let x770 = x176 - x160 * x281 + x157 * x280
         + u5 * (x25 * (x288 + x289 - x290 + pr197) - (u9 + x287 + x768) * pr17)
-        + u4 * (x286 * pr4 + x54 * x285 + x587 - x588)
-        - u3 * (x53 * x284 + x101 * x283 + x4 * x568 + x3 * x569);
+        + u4 * (x286 * pr4 + x54 * x285 + x592 - x593)
+        - u3 * (x53 * x284 + x101 * x283 + x4 * x575 + x3 * x576);
     let x771 = u5 * x29 - x365 - x366;
-    let x772 = x609 - x610 - u5 * pr11;
+    let x772 = x613 - x614 - u5 * pr11;
     let x773 = ig11
-        * (x164 - x157 * x282 + x163 * x281 - x580
-            + u5 * (x291 * pr11 + x600 + x601 - x29 * x769)
+        * (x164 - x157 * x282 + x163 * x281 - x585
+            + u5 * (x291 * pr11 + x604 + x605 - x29 * x769)
             + u4 * (x50 * x285 - x28 * x286 + x5 * x771 + x6 * x772)
             + u3
-                * (x97 * x283 - x49 * x284 + u4 * x97 + x4 * (x600 + x601)
+                * (x97 * x283 - x49 * x284 + u4 * x97 + x4 * (x604 + x605)
                     + x3 * (x5 * x772 - x6 * x771)) + x281 * x282);
     let x774 = x292 - x773;
     let x775 = u10 * pr6;
-    let x776 = x26 * x597 + x775;
+    let x776 = x26 * x601 + x775;
     let x777 = x23 * x776;
     let x778 = x163 * pr57;
     let x779 = x22 * x776;
@@ -5358,16 +5359,16 @@ pub fn state_terms(
     let x787 = x5 * x781;
     let x788 = x6 * x783;
     let x789 = ig11
-        * (x161 - x163 * x280 + x160 * x282 + x577
+        * (x161 - x163 * x280 + x160 * x282 + x582
             + u5 * (x291 * pr6 + x777 + x778 + x31 * x769)
             - u4 * (x52 * x285 - x30 * x286 + x787 + x788)
             - u3 * (x99 * x283 - x51 * x284 + x784 - x785 + x786) - x280 * x282);
     let x790 = x293 + x789;
-    let x791 = x33 * x603;
-    let x792 = x32 * x605;
-    let x793 = x33 * x612 + x32 * x614;
-    let x794 = x24 * (x33 * x619 + x32 * pr200) + x622 * pr204;
-    let x795 = x164 - x163 * x304 - x157 * x312 - x580;
+    let x791 = x33 * x607;
+    let x792 = x32 * x609;
+    let x793 = x33 * x616 + x32 * x618;
+    let x794 = x24 * (x33 * x623 + x32 * pr200) + x626 * pr204;
+    let x795 = x164 - x163 * x304 - x157 * x312 - x585;
     let x796 = x176 + x160 * x304 + x157 * x311;
     let x797 = x304 * pr187
         + ih11
@@ -5377,12 +5378,12 @@ pub fn state_terms(
                 + u4 * (x104 * x307 - x44 * x308 - x5 * x794 + x6 * x793 + u5 * x104)
                 + u5 * (x43 * x310 - x45 * x309 + x791 + x792)
                 + u12 * (x295 + x297 + x299) + x32 * x795 - x33 * x796 - x303 * x304);
-    let x798 = u3 * (x109 * x305 - x105 * x306 + u4 * x109 + x4 * x608 + x3 * x628)
-        + u4 * (x106 * x307 - x47 * x308 + x638 + x639 + x640)
-        + u5 * (x46 * x310 - x48 * x309 + x606 - x607) + x32 * x796 + x33 * x795
+    let x798 = u3 * (x109 * x305 - x105 * x306 + u4 * x109 + x4 * x612 + x3 * x632)
+        + u4 * (x106 * x307 - x47 * x308 + x642 + x643 + x644)
+        + u5 * (x46 * x310 - x48 * x309 + x610 - x611) + x32 * x796 + x33 * x795
         - u12 * (x294 + x296 + x298);
     let x799 = ih11
-        * (x161 - x163 * x311 + x160 * x312 + x577
+        * (x161 - x163 * x311 + x160 * x312 + x582
             + u5 * (x310 * pr6 + x31 * x309 + x777 + x778)
             - u4 * (x52 * x307 - x30 * x308 + x787 + x788)
             - u3 * (x99 * x305 - x51 * x306 + x784 - x785 + x786) - x302 * x303);
@@ -5391,12 +5392,12 @@ pub fn state_terms(
     let x802 = x327 + x801;
     let x803 = x207 - x191 * x321 + x188 * x320
         + u5 * (x58 * (x328 + x329 - x330 + pr208) - (u13 + x327 + x801) * pr18)
-        + u4 * (x326 * pr5 + x82 * x325 + x669 - x670)
-        - u3 * (x81 * x324 + x115 * x323 + x4 * x652 + x3 * x653);
+        + u4 * (x326 * pr5 + x82 * x325 + x670 - x671)
+        - u3 * (x81 * x324 + x115 * x323 + x4 * x655 + x3 * x656);
     let x804 = u5 * x62 - x369 - x370;
     let x805 = x690 - x691 - u5 * pr12;
     let x806 = ii11
-        * (x195 - x188 * x322 + x194 * x321 - x664
+        * (x195 - x188 * x322 + x194 * x321 - x665
             + u5 * (x331 * pr12 + x681 + x682 - x62 * x802)
             + u4 * (x78 * x325 - x61 * x326 + x5 * x804 + x6 * x805)
             + u3
@@ -5418,7 +5419,7 @@ pub fn state_terms(
     let x820 = x5 * x814;
     let x821 = x6 * x816;
     let x822 = ii11
-        * (x192 - x194 * x320 + x191 * x322 + x661
+        * (x192 - x194 * x320 + x191 * x322 + x662
             + u5 * (x331 * pr7 + x810 + x811 + x64 * x802)
             - u4 * (x80 * x325 - x63 * x326 + x820 + x821)
             - u3 * (x113 * x323 - x79 * x324 + x817 - x818 + x819) - x320 * x322);
@@ -5427,7 +5428,7 @@ pub fn state_terms(
     let x825 = x65 * x686;
     let x826 = x66 * x693 + x65 * x695;
     let x827 = x57 * (x66 * x700 + x65 * pr211) + x703 * pr215;
-    let x828 = x195 - x194 * x344 - x188 * x352 - x664;
+    let x828 = x195 - x194 * x344 - x188 * x352 - x665;
     let x829 = x207 + x191 * x344 + x188 * x351;
     let x830 = x344 * pr195
         + ij11
@@ -5442,7 +5443,7 @@ pub fn state_terms(
         + u5 * (x74 * x350 - x76 * x349 + x687 - x688) + x65 * x829 + x66 * x828
         - u16 * (x334 + x336 + x338);
     let x832 = ij11
-        * (x192 - x194 * x351 + x191 * x352 + x661
+        * (x192 - x194 * x351 + x191 * x352 + x662
             + u5 * (x350 * pr7 + x64 * x349 + x810 + x811)
             - u4 * (x80 * x347 - x63 * x348 + x820 + x821)
             - u3 * (x113 * x345 - x79 * x346 + x817 - x818 + x819) - x342 * x343);
@@ -5463,19 +5464,19 @@ pub fn state_terms(
     let x843 = 2.0 * u7 + x218;
     let pr143 = u5.powi(2i32) * x6;
     let pr92 = u7 * x12;
-    let x844 = pr32 * pr143 + u4 * (x4 * (2.0 * x753 + x7 * x556) + x843 * pr32)
+    let x844 = pr32 * pr143 + u4 * (x4 * (2.0 * x753 + x7 * x564) + x843 * pr32)
         - u7 * (2.0 * (pr0 * pr21) - pr92);
-    let x845 = u9 + 2.0 * x596;
-    let x846 = 2.0 * x598 - x27 * x845;
+    let x845 = u9 + 2.0 * x600;
+    let x846 = 2.0 * x602 - x27 * x845;
     let x847 = 2.0 * u11 + x162;
-    let x848 = u9 * (x562 + 2.0 * x573) + u10.powi(2i32) * pr4;
+    let x848 = u9 * (x398 + 2.0 * x399) + u10.powi(2i32) * pr4;
     let x849 = u10.powi(2i32) * pr17 + u9 * (x381 - 2.0 * x382);
     let x850 = u13 + 2.0 * x677;
     let x851 = 2.0 * x679 - x60 * x850;
     let x852 = 2.0 * u15 + x193;
-    let x853 = u13 * (x646 + 2.0 * x657) + u14.powi(2i32) * pr5;
+    let x853 = u13 * (x401 + 2.0 * x402) + u14.powi(2i32) * pr5;
     let x854 = u14.powi(2i32) * pr18 + u13 * (x385 - 2.0 * x386);
-    let x855 = x4 * x754 + x539 * pr32;
+    let x855 = x4 * x754 + x547 * pr32;
     let pr104 = x12.powi(2i32) * x757;
     let x856 = x757 * ir0 + pr104 * ir0.powi(3i32);
     let x857 = rf * (x7 * pr92 * ir0 + x8 * x856);
@@ -5484,66 +5485,66 @@ pub fn state_terms(
     let x860 = x7 * x856;
     m[0usize] = x358;
     m[1usize] = 0.0;
-    m[2usize] = x407;
-    m[3usize] = x414;
-    m[4usize] = x416;
+    m[2usize] = x415;
+    m[3usize] = x422;
+    m[4usize] = x424;
     m[5usize] = 0.0;
-    m[6usize] = x418;
+    m[6usize] = x426;
     m[7usize] = 0.0;
-    m[8usize] = x426;
-    m[9usize] = x435;
-    m[10usize] = x436;
-    m[11usize] = x437;
-    m[12usize] = x445;
-    m[13usize] = x454;
-    m[14usize] = x455;
-    m[15usize] = x456;
+    m[8usize] = x434;
+    m[9usize] = x443;
+    m[10usize] = x444;
+    m[11usize] = x445;
+    m[12usize] = x453;
+    m[13usize] = x462;
+    m[14usize] = x463;
+    m[15usize] = x464;
     m[16usize] = 0.0;
     m[17usize] = x358;
-    m[18usize] = x457;
-    m[19usize] = x458;
-    m[20usize] = x459;
+    m[18usize] = x465;
+    m[19usize] = x466;
+    m[20usize] = x467;
     m[21usize] = 0.0;
-    m[22usize] = x460;
+    m[22usize] = x468;
     m[23usize] = 0.0;
-    m[24usize] = x461;
-    m[25usize] = x462;
-    m[26usize] = x463;
-    m[27usize] = x464;
-    m[28usize] = x465;
-    m[29usize] = x466;
-    m[30usize] = x467;
-    m[31usize] = x468;
-    m[32usize] = x407;
-    m[33usize] = x457;
+    m[24usize] = x469;
+    m[25usize] = x470;
+    m[26usize] = x471;
+    m[27usize] = x472;
+    m[28usize] = x473;
+    m[29usize] = x474;
+    m[30usize] = x475;
+    m[31usize] = x476;
+    m[32usize] = x415;
+    m[33usize] = x465;
     m[34usize] = x10 * x262 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + ig33 * x102.powi(2i32) + ih33 * x110.powi(2i32)
         + ii33 * x116.powi(2i32) + ij33 * x124.powi(2i32)
-        + x3 * (x5 * (x263 + x264 + if11 * pr65 - x470) - x361 * pr160 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x127) + ig11 * (x98.powi(2i32) + x471)
-        + ih11 * (x471 + x108.powi(2i32)) + ii11 * (x112.powi(2i32) + x472)
-        + ij11 * (x472 + x122.powi(2i32)) + mc * (x125 + x4.powi(2i32) * x96.powi(2i32))
-        + me * (x396.powi(2i32) + x469) + mf * (x145 + x401.powi(2i32))
-        + mg * (x165.powi(2i32) + x403.powi(2i32))
-        + mh * (x177.powi(2i32) + x404.powi(2i32))
-        + mi * (x196.powi(2i32) + x405.powi(2i32))
-        + mj * (x208.powi(2i32) + x406.powi(2i32));
-    m[35usize] = x474;
-    m[36usize] = x476;
+        + x3 * (x5 * (x263 + x264 + if11 * pr65 - x478) - x361 * pr160 + id11 * x3)
+        + x4.powi(2i32) * (ic22 + id22 + x127) + ig11 * (x98.powi(2i32) + x479)
+        + ih11 * (x479 + x108.powi(2i32)) + ii11 * (x112.powi(2i32) + x480)
+        + ij11 * (x480 + x122.powi(2i32)) + mc * (x125 + x4.powi(2i32) * x96.powi(2i32))
+        + me * (x404.powi(2i32) + x477) + mf * (x145 + x409.powi(2i32))
+        + mg * (x165.powi(2i32) + x411.powi(2i32))
+        + mh * (x177.powi(2i32) + x412.powi(2i32))
+        + mi * (x196.powi(2i32) + x413.powi(2i32))
+        + mj * (x208.powi(2i32) + x414.powi(2i32));
+    m[35usize] = x482;
+    m[36usize] = x484;
     m[37usize] = x235;
-    m[38usize] = x478;
+    m[38usize] = x486;
     m[39usize] = x274;
-    m[40usize] = x480;
-    m[41usize] = x481;
-    m[42usize] = x482;
-    m[43usize] = x483;
-    m[44usize] = x485;
-    m[45usize] = x486;
-    m[46usize] = x487;
-    m[47usize] = x488;
-    m[48usize] = x414;
-    m[49usize] = x458;
-    m[50usize] = x474;
+    m[40usize] = x488;
+    m[41usize] = x489;
+    m[42usize] = x490;
+    m[43usize] = x491;
+    m[44usize] = x493;
+    m[45usize] = x494;
+    m[46usize] = x495;
+    m[47usize] = x496;
+    m[48usize] = x422;
+    m[49usize] = x466;
+    m[50usize] = x482;
     m[51usize] = id11 + mc * x96.powi(2i32) + x127
         + mg * (x166.powi(2i32) + x167.powi(2i32))
         + mh * (x178.powi(2i32) + x179.powi(2i32))
@@ -5552,28 +5553,28 @@ pub fn state_terms(
         + ih33 * x105.powi(2i32) + ii33 * x81.powi(2i32) + ij33 * x119.powi(2i32)
         + x5
             * (ic11 * x5 + x231 + x7 * (x265 + x266)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x489))
+                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x497))
         + x6 * (x232 + ic33 * x6 + x267 + ie33 * x6 + if11 * x6)
         + ig11 * (x49.powi(2i32) + x375) + ih11 * (x375 + x377)
         + ii11 * (x77.powi(2i32) + x378) + ij11 * (x378 + x380)
-        + me * (x8.powi(2i32) * x135.powi(2i32) + x409.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x411.powi(2i32));
-    m[52usize] = x490;
+        + me * (x8.powi(2i32) * x135.powi(2i32) + x417.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x419.powi(2i32));
+    m[52usize] = x498;
     m[53usize] = 0.0;
-    m[54usize] = x491;
+    m[54usize] = x499;
     m[55usize] = x275;
-    m[56usize] = x492;
-    m[57usize] = x493;
-    m[58usize] = x494;
-    m[59usize] = x495;
-    m[60usize] = x496;
-    m[61usize] = x497;
-    m[62usize] = x498;
-    m[63usize] = x499;
-    m[64usize] = x416;
-    m[65usize] = x459;
-    m[66usize] = x476;
-    m[67usize] = x490;
+    m[56usize] = x500;
+    m[57usize] = x501;
+    m[58usize] = x502;
+    m[59usize] = x503;
+    m[60usize] = x504;
+    m[61usize] = x505;
+    m[62usize] = x506;
+    m[63usize] = x507;
+    m[64usize] = x424;
+    m[65usize] = x467;
+    m[66usize] = x484;
+    m[67usize] = x498;
     m[68usize] = ic22 + id22 + mc * (x125 + x95.powi(2i32))
         + mf * (x142.powi(2i32) + x145) + mg * (x171.powi(2i32) + x172.powi(2i32))
         + mh * (x183.powi(2i32) + x184.powi(2i32))
@@ -5581,21 +5582,21 @@ pub fn state_terms(
         + mj * (x214.powi(2i32) + x215.powi(2i32))
         + ig33 * x23.powi(2i32) * x24.powi(2i32) + ih33 * x47.powi(2i32)
         + ii33 * x56.powi(2i32) * x57.powi(2i32) + ij33 * x75.powi(2i32)
-        + x7.powi(2i32) * x489 + x8.powi(2i32) * (ie11 + if11)
+        + x7.powi(2i32) * x497 + x8.powi(2i32) * (ie11 + if11)
         + ig11 * (x28.powi(2i32) + x383) + ih11 * (x383 + x384)
         + ii11 * (x61.powi(2i32) + x387) + ij11 * (x387 + x388)
-        + me * (x469 + x415.powi(2i32));
+        + me * (x477 + x423.powi(2i32));
     m[69usize] = id22;
-    m[70usize] = x500;
+    m[70usize] = x508;
     m[71usize] = x276;
-    m[72usize] = x501;
-    m[73usize] = x502;
-    m[74usize] = x503;
-    m[75usize] = x504;
-    m[76usize] = x505;
-    m[77usize] = x506;
-    m[78usize] = x507;
-    m[79usize] = x508;
+    m[72usize] = x509;
+    m[73usize] = x510;
+    m[74usize] = x511;
+    m[75usize] = x512;
+    m[76usize] = x513;
+    m[77usize] = x514;
+    m[78usize] = x515;
+    m[79usize] = x516;
     m[80usize] = 0.0;
     m[81usize] = 0.0;
     m[82usize] = x235;
@@ -5612,11 +5613,11 @@ pub fn state_terms(
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
-    m[96usize] = x418;
-    m[97usize] = x460;
-    m[98usize] = x478;
-    m[99usize] = x491;
-    m[100usize] = x500;
+    m[96usize] = x426;
+    m[97usize] = x468;
+    m[98usize] = x486;
+    m[99usize] = x499;
+    m[100usize] = x508;
     m[101usize] = 0.0;
     m[102usize] = ie33 + if11 + me * x135.powi(2i32) + d3.powi(2i32) * mf;
     m[103usize] = 0.0;
@@ -5644,11 +5645,11 @@ pub fn state_terms(
     m[125usize] = 0.0;
     m[126usize] = 0.0;
     m[127usize] = 0.0;
-    m[128usize] = x426;
-    m[129usize] = x461;
-    m[130usize] = x480;
-    m[131usize] = x492;
-    m[132usize] = x501;
+    m[128usize] = x434;
+    m[129usize] = x469;
+    m[130usize] = x488;
+    m[131usize] = x500;
+    m[132usize] = x509;
     m[133usize] = 0.0;
     m[134usize] = 0.0;
     m[135usize] = 0.0;
@@ -5658,73 +5659,73 @@ pub fn state_terms(
         + mg
             * (x389.powi(2i32) * pr114 + x391.powi(2i32) * pr114
                 + x390.powi(2i32) * pr114)
-        + mh * (x422.powi(2i32) + x423.powi(2i32) + x424.powi(2i32));
-    m[137usize] = x509;
-    m[138usize] = x510;
-    m[139usize] = x511;
+        + mh * (x430.powi(2i32) + x431.powi(2i32) + x432.powi(2i32));
+    m[137usize] = x517;
+    m[138usize] = x518;
+    m[139usize] = x519;
     m[140usize] = 0.0;
     m[141usize] = 0.0;
     m[142usize] = 0.0;
     m[143usize] = 0.0;
-    m[144usize] = x435;
-    m[145usize] = x462;
-    m[146usize] = x481;
-    m[147usize] = x493;
-    m[148usize] = x502;
+    m[144usize] = x443;
+    m[145usize] = x470;
+    m[146usize] = x489;
+    m[147usize] = x501;
+    m[148usize] = x510;
     m[149usize] = 0.0;
     m[150usize] = 0.0;
     m[151usize] = 0.0;
-    m[152usize] = x509;
+    m[152usize] = x517;
     m[153usize] = ig11 + ih33 * x27.powi(2i32) * x33.powi(2i32)
         + ih11 * (x27.powi(2i32) * x32.powi(2i32) + x26.powi(2i32))
         + mg
-            * (l5.powi(2i32) * x427.powi(2i32) + l5.powi(2i32) * x429.powi(2i32)
-                + l5.powi(2i32) * x428.powi(2i32))
-        + mh * (x431.powi(2i32) + x433.powi(2i32) + x432.powi(2i32));
-    m[154usize] = x512;
-    m[155usize] = x513;
+            * (l5.powi(2i32) * x435.powi(2i32) + l5.powi(2i32) * x437.powi(2i32)
+                + l5.powi(2i32) * x436.powi(2i32))
+        + mh * (x439.powi(2i32) + x441.powi(2i32) + x440.powi(2i32));
+    m[154usize] = x520;
+    m[155usize] = x521;
     m[156usize] = 0.0;
     m[157usize] = 0.0;
     m[158usize] = 0.0;
     m[159usize] = 0.0;
-    m[160usize] = x436;
-    m[161usize] = x463;
-    m[162usize] = x482;
-    m[163usize] = x494;
-    m[164usize] = x503;
+    m[160usize] = x444;
+    m[161usize] = x471;
+    m[162usize] = x490;
+    m[163usize] = x502;
+    m[164usize] = x511;
     m[165usize] = 0.0;
     m[166usize] = 0.0;
     m[167usize] = 0.0;
-    m[168usize] = x510;
-    m[169usize] = x512;
+    m[168usize] = x518;
+    m[169usize] = x520;
     m[170usize] = ig33 + ih11 * x33.powi(2i32) + ih33 * x32.powi(2i32)
         + x33.powi(2i32) * (x375 + x383 + x52.powi(2i32)) * pr119;
-    m[171usize] = x514;
+    m[171usize] = x522;
     m[172usize] = 0.0;
     m[173usize] = 0.0;
     m[174usize] = 0.0;
     m[175usize] = 0.0;
-    m[176usize] = x437;
-    m[177usize] = x464;
-    m[178usize] = x483;
-    m[179usize] = x495;
-    m[180usize] = x504;
+    m[176usize] = x445;
+    m[177usize] = x472;
+    m[178usize] = x491;
+    m[179usize] = x503;
+    m[180usize] = x512;
     m[181usize] = 0.0;
     m[182usize] = 0.0;
     m[183usize] = 0.0;
-    m[184usize] = x511;
-    m[185usize] = x513;
-    m[186usize] = x514;
+    m[184usize] = x519;
+    m[185usize] = x521;
+    m[186usize] = x522;
     m[187usize] = ih11 + (x377 + x384 + x104.powi(2i32)) * pr119;
     m[188usize] = 0.0;
     m[189usize] = 0.0;
     m[190usize] = 0.0;
     m[191usize] = 0.0;
-    m[192usize] = x445;
-    m[193usize] = x465;
-    m[194usize] = x485;
-    m[195usize] = x496;
-    m[196usize] = x505;
+    m[192usize] = x453;
+    m[193usize] = x473;
+    m[194usize] = x493;
+    m[195usize] = x504;
+    m[196usize] = x513;
     m[197usize] = 0.0;
     m[198usize] = 0.0;
     m[199usize] = 0.0;
@@ -5738,15 +5739,15 @@ pub fn state_terms(
         + mi
             * (x392.powi(2i32) * pr116 + x394.powi(2i32) * pr116
                 + x393.powi(2i32) * pr116)
-        + mj * (x441.powi(2i32) + x442.powi(2i32) + x443.powi(2i32));
-    m[205usize] = x515;
-    m[206usize] = x516;
-    m[207usize] = x517;
-    m[208usize] = x454;
-    m[209usize] = x466;
-    m[210usize] = x486;
-    m[211usize] = x497;
-    m[212usize] = x506;
+        + mj * (x449.powi(2i32) + x450.powi(2i32) + x451.powi(2i32));
+    m[205usize] = x523;
+    m[206usize] = x524;
+    m[207usize] = x525;
+    m[208usize] = x462;
+    m[209usize] = x474;
+    m[210usize] = x494;
+    m[211usize] = x505;
+    m[212usize] = x514;
     m[213usize] = 0.0;
     m[214usize] = 0.0;
     m[215usize] = 0.0;
@@ -5754,20 +5755,20 @@ pub fn state_terms(
     m[217usize] = 0.0;
     m[218usize] = 0.0;
     m[219usize] = 0.0;
-    m[220usize] = x515;
+    m[220usize] = x523;
     m[221usize] = ii11 + ij33 * x60.powi(2i32) * x66.powi(2i32)
         + ij11 * (x60.powi(2i32) * x65.powi(2i32) + x59.powi(2i32))
         + mi
-            * (l5.powi(2i32) * x446.powi(2i32) + l5.powi(2i32) * x448.powi(2i32)
-                + l5.powi(2i32) * x447.powi(2i32))
-        + mj * (x450.powi(2i32) + x452.powi(2i32) + x451.powi(2i32));
-    m[222usize] = x518;
-    m[223usize] = x519;
-    m[224usize] = x455;
-    m[225usize] = x467;
-    m[226usize] = x487;
-    m[227usize] = x498;
-    m[228usize] = x507;
+            * (l5.powi(2i32) * x454.powi(2i32) + l5.powi(2i32) * x456.powi(2i32)
+                + l5.powi(2i32) * x455.powi(2i32))
+        + mj * (x458.powi(2i32) + x460.powi(2i32) + x459.powi(2i32));
+    m[222usize] = x526;
+    m[223usize] = x527;
+    m[224usize] = x463;
+    m[225usize] = x475;
+    m[226usize] = x495;
+    m[227usize] = x506;
+    m[228usize] = x515;
     m[229usize] = 0.0;
     m[230usize] = 0.0;
     m[231usize] = 0.0;
@@ -5775,16 +5776,16 @@ pub fn state_terms(
     m[233usize] = 0.0;
     m[234usize] = 0.0;
     m[235usize] = 0.0;
-    m[236usize] = x516;
-    m[237usize] = x518;
+    m[236usize] = x524;
+    m[237usize] = x526;
     m[238usize] = ii33 + ij11 * x66.powi(2i32) + ij33 * x65.powi(2i32)
         + x66.powi(2i32) * (x378 + x387 + x80.powi(2i32)) * pr120;
-    m[239usize] = x520;
-    m[240usize] = x456;
-    m[241usize] = x468;
-    m[242usize] = x488;
-    m[243usize] = x499;
-    m[244usize] = x508;
+    m[239usize] = x528;
+    m[240usize] = x464;
+    m[241usize] = x476;
+    m[242usize] = x496;
+    m[243usize] = x507;
+    m[244usize] = x516;
     m[245usize] = 0.0;
     m[246usize] = 0.0;
     m[247usize] = 0.0;
@@ -5792,31 +5793,31 @@ pub fn state_terms(
     m[249usize] = 0.0;
     m[250usize] = 0.0;
     m[251usize] = 0.0;
-    m[252usize] = x517;
-    m[253usize] = x519;
-    m[254usize] = x520;
+    m[252usize] = x525;
+    m[253usize] = x527;
+    m[254usize] = x528;
     m[255usize] = ij11 + (x380 + x388 + x118.powi(2i32)) * pr120;
     let pr140 = u3 * pr95;
-    let pr148 = rr * x526;
-    f[0usize] = -(mc * (x1 * x525 - x0 * x523) - md * (2.0 * (x0 * pr140) - pr16 * pr148)
-        + me * (x1 * x550 - x0 * x547) + mf * (x1 * x558 - x0 * x555)
-        - mg * (x1 * x595 + x0 * x584) - mh * (x1 * x644 + x0 * x637)
-        - mi * (x1 * x676 + x0 * x668) - mj * (x1 * x725 + x0 * x718));
+    let pr148 = rr * x534;
+    f[0usize] = -(mc * (x1 * x533 - x0 * x531) - md * (2.0 * (x0 * pr140) - pr16 * pr148)
+        + me * (x1 * x558 - x0 * x555) + mf * (x1 * x566 - x0 * x563)
+        - mg * (x1 * x599 + x0 * x589) - mh * (x1 * x648 + x0 * x641)
+        - mi * (x1 * x676 + x0 * x669) - mj * (x1 * x725 + x0 * x718));
     f[1usize] = fcl + md * (2.0 * (x1 * pr140) + pr13 * pr148)
-        - mg * (x0 * x595 - x1 * x584) - mh * (x0 * x644 - x1 * x637)
-        - mi * (x0 * x676 - x1 * x668) - mj * (x0 * x725 - x1 * x718)
-        + mc * (x1 * x523 + x0 * x525) + me * (x1 * x547 + x0 * x550)
-        + mf * (x1 * x555 + x0 * x558);
+        - mg * (x0 * x599 - x1 * x589) - mh * (x0 * x648 - x1 * x641)
+        - mi * (x0 * x676 - x1 * x669) - mj * (x0 * x725 - x1 * x718)
+        + mc * (x1 * x531 + x0 * x533) + me * (x1 * x555 + x0 * x558)
+        + mf * (x1 * x563 + x0 * x566);
     f[2usize] = -(x3
         * (2.0 * (u4 * pr20 * pr149) - x6 * (x227 - x228 - x234 + x735 + x736 + x740)
             - x5 * x834) + x4 * (x229 + x230 - ic22 * x737 - x835)
-        + mc * (x4 * x96 * x523 + x524 * pr98 - x92 * pr166)
-        + me * (x396 * x547 - x533 * pr165 - x549 * pr102)
-        + mf * (x401 * x555 - x554 * pr164 - x557 * pr99)
-        + mg * (x403 * x584 + x592 * pr100 - x594 * pr45)
-        + mh * (x404 * x637 + x643 * pr24 - x642 * pr33)
-        + mi * (x673 * pr101 - x405 * x668 - x675 * pr46)
-        + mj * (x724 * pr25 - x406 * x718 - x723 * pr34)
+        + mc * (x4 * x96 * x531 + x532 * pr98 - x92 * pr166)
+        + me * (x404 * x555 - x541 * pr165 - x557 * pr102)
+        + mf * (x409 * x563 - x562 * pr164 - x565 * pr99)
+        + mg * (x411 * x589 + x597 * pr100 - x598 * pr45)
+        + mh * (x412 * x641 + x647 * pr24 - x646 * pr33)
+        + mi * (x674 * pr101 - x413 * x669 - x675 * pr46)
+        + mj * (x724 * pr25 - x414 * x718 - x723 * pr34)
         + x10 * (x254 - x255 - x751 - x752) + x12 * (x256 - x257 + x758) + x12 * pr97
         + x770 * pr121 - x98 * x774 - x100 * x790 + x108 * x797 + x798 * pr125
         - x100 * x800 + x803 * pr126 - x112 * x807 - x114 * x823 + x122 * x830
@@ -5824,63 +5825,63 @@ pub fn state_terms(
         - x10 * (x272 + x765));
     f[3usize] = t4 + fcl * x357 * pr158
         + g
-            * (x4 * x413 + me * (x4 * x409 + x3 * pr14) + mf * (x3 * pr15 + x4 * x411)
+            * (x4 * x421 + me * (x4 * x417 + x3 * pr14) + mf * (x3 * pr15 + x4 * x419)
                 + mg * (x4 * x166 + x3 * x167) + mh * (x4 * x178 + x3 * x179)
                 + mi * (x4 * x197 - x3 * x198) + mj * (x4 * x209 - x3 * x210))
-        + x6 * x834 - x524 * pr96 - x3 * (u4.powi(2i32) * pr94 - x526 * pr94) * pr64
-        - me * (x533 * pr14 - x409 * x549) - mf * (x554 * pr15 - x411 * x557)
-        - mg * (x166 * x592 + x167 * x594) - mi * (x197 * x673 - x198 * x675)
+        + x6 * x834 - x532 * pr96 - x3 * (u4.powi(2i32) * pr94 - x534 * pr94) * pr64
+        - me * (x541 * pr14 - x417 * x557) - mf * (x562 * pr15 - x419 * x565)
+        - mg * (x166 * x597 + x167 * x598) - mi * (x197 * x674 - x198 * x675)
         - mj * (x210 * x724 - x209 * x723) - x770 * pr69 + x49 * x774 + x51 * x790
         - x103 * x797 - x798 * pr71 + x51 * x800 - x803 * pr72 + x77 * x807 + x79 * x823
-        - x117 * x830 - x831 * pr74 + x79 * x833 + mh * (x179 * x643 + x178 * x642)
+        - x117 * x830 - x831 * pr74 + x79 * x833 + mh * (x179 * x647 + x178 * x646)
         - x5 * (x227 - x228 - x234 + x735 + x736 + x740 - x8 * x837 + x7 * x836);
     let pr184 = ig33 * x770;
     let pr192 = ii33 * x803;
     f[4usize] = -(x229 + x230
-        - fcl * (d5 * (pr159 + x6 * pr13) - d4 * (x1 * x6 - x5 * pr13)) - x475 * x737
-        - mc * (x95 * x523 + x92 * x522) - me * (x415 * x547 + x398 * x533)
-        - mf * (x142 * x555 + x144 * x554) + mh * (x184 * x643 - x183 * x637)
+        - fcl * (d5 * (pr159 + x6 * pr13) - d4 * (x1 * x6 - x5 * pr13)) - x483 * x737
+        - mc * (x95 * x531 + x92 * x530) - me * (x423 * x555 + x406 * x541)
+        - mf * (x142 * x563 + x144 * x562) + mh * (x184 * x647 - x183 * x641)
         + mj * (x215 * x724 - x214 * x718) - x28 * x774 - x30 * x790 - pr4 * pr184
         + x44 * x797 + x798 * pr54 - x30 * x800 - x61 * x807 - x63 * x823 - pr5 * pr192
-        + x72 * x830 + x831 * pr56 - x63 * x833 - mg * (x171 * x584 + x172 * x594)
-        - mi * (x202 * x668 + x203 * x675) + x8 * x836 + x7 * x837
+        + x72 * x830 + x831 * pr56 - x63 * x833 - mg * (x171 * x589 + x172 * x598)
+        - mi * (x202 * x669 + x203 * x675) + x8 * x836 + x7 * x837
         + g
             * (mc * pr98 + me * pr102 + mf * pr99 + x3 * pr182 + x3 * pr186 + x3 * pr190
                 + x3 * pr194));
     f[5usize] = t6 + x835;
     let pr150 = d3 * x12;
     f[6usize] = t7 - x258 + x259 - x273 + x759 + x760 + x767
-        - mf * (d3 * (x8 * (x5 * x555 + x6 * x554) - x7 * x557) - g * pr150)
-        - me * (x8 * (x547 * pr103 + x6 * x135 * x533) - x549 * pr48 - g * x12 * x135);
+        - mf * (d3 * (x8 * (x5 * x563 + x6 * x562) - x7 * x565) - g * pr150)
+        - me * (x8 * (x555 * pr103 + x6 * x135 * x541) - x557 * pr48 - g * x12 * x135);
     f[7usize] = -pr97;
     f[8usize] = -(x24 * (x27 * x838 - x26 * x774)
         + g
             * (mg * (x27 * x98 + x26 * x100) * pr8
-                - mh * (x102 * pr136 - x98 * pr89 - x100 * x421))
-        + mg * (x584 * pr59 - x592 * pr87 - x594 * pr60)
-        - mh * (x422 * x637 + x424 * x643 - x423 * x642) + x770 * pr53 + x43 * x797
+                - mh * (x102 * pr136 - x98 * pr89 - x100 * x429))
+        + mg * (x589 * pr59 - x597 * pr87 - x598 * pr60)
+        - mh * (x430 * x641 + x432 * x647 - x431 * x646) + x770 * pr53 + x43 * x797
         + x798 * pr38);
     let pr188 = ih33 * x798;
-    f[9usize] = -(mg * (x592 * pr177 - x584 * pr49 + x594 * pr50)
-        - mh * (x433 * x642 - x431 * x637 - x432 * x643) - x26 * x838
-        - g * (l5 * mg * x479 - mh * (x102 * pr79 - x98 * pr78 + x100 * pr80))
+    f[9usize] = -(mg * (x597 * pr177 - x589 * pr49 + x598 * pr50)
+        - mh * (x441 * x646 - x439 * x641 - x440 * x647) - x26 * x838
+        - g * (l5 * mg * x487 - mh * (x102 * pr79 - x98 * pr78 + x100 * pr80))
         - x27 * (x292 - x773 - x32 * x797 - x33 * pr188));
     f[10usize] = -(pr184 + x32 * pr188 - x33 * x797
-        - mh * ((x51 * x637 + x52 * x643 + x30 * x642) * pr2 + g * x100 * pr2));
+        - mh * ((x51 * x641 + x52 * x647 + x30 * x646) * pr2 + g * x100 * pr2));
     let pr157 = g * l6;
     f[11usize] = x313 + x799
-        + mh * (l6 * (x103 * x637 + x104 * x643 + x44 * x642) + x108 * pr157);
+        + mh * (l6 * (x103 * x641 + x104 * x647 + x44 * x646) + x108 * pr157);
     f[12usize] = -(x57 * (x60 * x839 - x59 * x807)
         + g
             * (mi * (x60 * x112 + x59 * x114) * pr9
-                - mj * (x116 * pr137 - x112 * pr90 - x114 * x440))
-        + mi * (x668 * pr61 - x673 * pr88 - x675 * pr62)
-        - mj * (x441 * x718 + x443 * x724 - x442 * x723) + x803 * pr55 + x71 * x830
+                - mj * (x116 * pr137 - x112 * pr90 - x114 * x448))
+        + mi * (x669 * pr61 - x674 * pr88 - x675 * pr62)
+        - mj * (x449 * x718 + x451 * x724 - x450 * x723) + x803 * pr55 + x71 * x830
         + x831 * pr39);
     let pr196 = ij33 * x831;
-    f[13usize] = -(mi * (x673 * pr178 - x668 * pr51 + x675 * pr52)
-        - mj * (x452 * x723 - x450 * x718 - x451 * x724) - x59 * x839
-        - g * (l5 * mi * x484 - mj * (x116 * pr85 - x112 * pr84 + x114 * pr86))
+    f[13usize] = -(mi * (x674 * pr178 - x669 * pr51 + x675 * pr52)
+        - mj * (x460 * x723 - x458 * x718 - x459 * x724) - x59 * x839
+        - g * (l5 * mi * x492 - mj * (x116 * pr85 - x112 * pr84 + x114 * pr86))
         - x60 * (x332 - x806 - x65 * x830 - x66 * pr196));
     f[14usize] = -(pr192 + x65 * pr196 - x66 * x830
         - mj * ((x79 * x718 + x80 * x724 + x63 * x723) * pr3 + g * x114 * pr3));
@@ -5890,7 +5891,7 @@ pub fn state_terms(
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr170 = x11 * x12;
-    b[3usize] = x17 + x400
+    b[3usize] = x17 + x408
         - rf
             * (2.0 * (pr170 * ir0) - pr170 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -6082,7 +6083,7 @@ pub fn state_terms(
     b[175usize] = 0.0;
     b[176usize] = x0;
     b[177usize] = x1;
-    b[178usize] = -(x17 - x11 * pr93 * ir0 + x400);
+    b[178usize] = -(x17 - x11 * pr93 * ir0 + x408);
     b[179usize] = 0.0;
     b[180usize] = x19 + rf * x3 * ir0 - x90;
     b[181usize] = 0.0;
@@ -6115,9 +6116,9 @@ pub fn state_terms(
     let pr172 = x12.powi(2i32) * x757.powi(2i32);
     let pr171 = x12 * x844;
     bias[0usize] = d3
-        * (pr21 * pr143 + u4 * (x4 * (2.0 * x536 - x8 * x556) + x843 * pr21)
+        * (pr21 * pr143 + u4 * (x4 * (2.0 * x544 - x8 * x564) + x843 * pr21)
             + u7 * (2.0 * (pr0 * pr32) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x544 + (2.0 * x15 + 2.0 * x16) * pr63)
+        + u4 * (x552 + (2.0 * x15 + 2.0 * x16) * pr63)
         + rf
             * (x757.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr172 * ir0.powi(5i32))
                 - 5.0 * (pr172 * ir0.powi(3i32))
@@ -6129,22 +6130,22 @@ pub fn state_terms(
             * (u11.powi(2i32) * pr207
                 + u10
                     * (x24 * x33 * (2.0 * u12 + x156)
-                        - x25 * (2.0 * x620 - x32 * (u10 + 2.0 * x618)))
+                        - x25 * (2.0 * x624 - x32 * (u10 + 2.0 * x622)))
                 + u12 * (2.0 * (x32 * pr201) + u12 * x46)));
     let pr199 = u10.powi(2i32) * pr30;
     bias[2usize] = d12 * x848 + u7.powi(2i32) * x40
         + d13
             * (u12
-                * (x33 * (2.0 * x381 - 2.0 * x382 - x602)
-                    + x32 * (2.0 * x600 + 2.0 * x601 + x604)) + x32 * x848
+                * (x33 * (2.0 * x381 - 2.0 * x382 - x606)
+                    + x32 * (2.0 * x604 + 2.0 * x605 + x608)) + x32 * x848
                 - x33
                     * (x23 * pr199 - u9 * (x22 * x846 - x847 * pr132)
                         + u11 * (2.0 * (pr4 * pr76) + u11 * x28)));
     bias[3usize] = -(d12 * x849
         - d13
             * (u12
-                * (x33 * (2.0 * x562 + 2.0 * x573 - x611)
-                    + x32 * (2.0 * x609 - 2.0 * x610 - x613))
+                * (x33 * (2.0 * x398 + 2.0 * x399 - x615)
+                    + x32 * (2.0 * x613 - 2.0 * x614 - x617))
                 + x33
                     * (x22 * pr199 + u9 * (x23 * x846 + x847 * pr131)
                         + u11 * (2.0 * (pr6 * pr75) - u11 * x29)) - x32 * x849));
@@ -6174,7 +6175,7 @@ pub fn state_terms(
     bias[7usize] = -(d12 * x854
         - d13
             * (u16
-                * (x66 * (2.0 * x646 + 2.0 * x657 - x692)
+                * (x66 * (2.0 * x401 + 2.0 * x402 - x692)
                     + x65 * (2.0 * x690 - 2.0 * x691 - x694))
                 + x66
                     * (x55 * pr210 + u13 * (x56 * x851 + x852 * pr133)
@@ -6198,16 +6199,16 @@ pub fn state_terms(
                 - u3
                     * (x11 * x757 * ir0 + x11 * pr104 * ir0.powi(3i32)
                         - x12 * x855 * ir0)) + u5 * (x395 + x6 * (x133 - x139))
-        - x858 * pr1 - u3 * (x85 - x86 - x544 - x545 - x546));
+        - x858 * pr1 - u3 * (x85 - x86 - x552 - x553 - x554));
     bias[12usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr139 * ir0 + u8 * ir0))
-                + x6 * pr37 * ir0.powi(3i32) - x12 * x541 * ir0 - x9 * x757 * ir0
+                + x6 * pr37 * ir0.powi(3i32) - x12 * x549 * ir0 - x9 * x757 * ir0
                 - x9 * pr104 * ir0.powi(3i32))
             + x8
                 * (u3 * (x12 * pr1 * ir0 - x5 * x856)
                     - u8 * (x5 * pr37 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr37 * ir0.powi(3i32)) + u3 * (x83 + x84 + x88 - x529)
+            + u4 * pr37 * ir0.powi(3i32)) + u3 * (x83 + x84 + x88 - x537)
         + x4
             * (u4 * (x138 + rf * (x859 - x860)) + u4.powi(2i32) * x842 + x858 * pr0
                 - u5 * (x87 - x89 * pr1)) + x855 * pr91
@@ -9166,1957 +9167,1957 @@ pub fn dynamics_jacobian(
     let x1533 = x2 * pr570;
     let pr571 = id22 * x1240;
     let x1534 = pr571;
-    let x1535 = rr + x27;
-    let x1536 = rr + x27 - x267;
-    let x1537 = x3 * x1536;
-    let x1538 = x25 + x256 + x1537;
-    let x1539 = d1 + pr39;
-    let x1540 = x4 * x1539;
-    let x1541 = x268 + x1540;
-    let x1542 = x1 * x1541;
-    let x1543 = rr + x27 - x28;
-    let x1544 = x3 * x1543;
-    let x1545 = x25 + x1544;
-    let x1546 = rr - x288 + x289;
-    let x1547 = x3 * x1546;
-    let x1548 = 1.0 * x286 - x292 + x1547;
-    let x1549 = 1.0 * x286 - x325 + x329 + x1547;
-    let x1550 = 1.0 * x286 + x386 - x1547;
-    let x1551 = 1.0 * x286 + x418 - x422 - x1547;
+    let x1535 = x1369 - x1370;
+    let x1536 = x1409 - x1410;
+    let x1537 = mc * x150;
+    let x1538 = u9 * pr4;
+    let x1539 = u10 * pr312;
+    let x1540 = x1538 + x1539;
+    let x1541 = pr488;
+    let x1542 = u10 * pr4;
+    let x1543 = u13 * pr5;
+    let x1544 = u14 * pr316;
+    let x1545 = x1543 + x1544;
+    let x1546 = pr506;
+    let x1547 = u14 * pr5;
+    let x1548 = l5 * x1535;
+    let x1549 = d12 * x1535;
+    let x1550 = l5 * x1536;
+    let x1551 = d12 * x1536;
+    let x1552 = x80 * x304;
+    let x1553 = x74 * x301;
+    let x1554 = u12 * x193;
+    let x1555 = u12 * x189;
+    let x1556 = x128 * x397;
+    let x1557 = x122 * x394;
+    let x1558 = u16 * x237;
+    let x1559 = u16 * x233;
+    let x1560 = rr + x27;
+    let x1561 = rr + x27 - x267;
+    let x1562 = x3 * x1561;
+    let x1563 = x25 + x256 + x1562;
+    let x1564 = d1 + pr39;
+    let x1565 = x4 * x1564;
+    let x1566 = x268 + x1565;
+    let x1567 = x1 * x1566;
+    let x1568 = rr + x27 - x28;
+    let x1569 = x3 * x1568;
+    let x1570 = x25 + x1569;
+    let x1571 = rr - x288 + x289;
+    let x1572 = x3 * x1571;
+    let x1573 = 1.0 * x286 - x292 + x1572;
+    let x1574 = 1.0 * x286 - x325 + x329 + x1572;
+    let x1575 = 1.0 * x286 + x386 - x1572;
+    let x1576 = 1.0 * x286 + x418 - x422 - x1572;
     let pr168 = rr * md;
-    let x1552 = pr13 * pr168 + mc * (x160 + x155 * pr13) + me * (x0 * x1538 + x1542)
-        + mf * (x822 + x0 * x1545) + mg * (x1 * x309 + x0 * x1548)
-        + mh * (x1 * x352 + x0 * x1549) + mi * (x1 * x402 - x0 * x1550)
-        + mj * (x1 * x445 - x0 * x1551);
-    let x1553 = x5 * x1539;
-    let x1554 = rr - x267 + x1553;
+    let x1577 = pr13 * pr168 + mc * (x160 + x155 * pr13) + me * (x0 * x1563 + x1567)
+        + mf * (x822 + x0 * x1570) + mg * (x1 * x309 + x0 * x1573)
+        + mh * (x1 * x352 + x0 * x1574) + mi * (x1 * x402 - x0 * x1575)
+        + mj * (x1 * x445 - x0 * x1576);
+    let x1578 = x5 * x1564;
+    let x1579 = rr - x267 + x1578;
     let pr361 = x3 * pr15;
-    let x1555 = pr361;
-    let pr601 = x2 * x1554;
-    let x1556 = pr601;
-    let x1557 = x1555 - x1556;
-    let x1558 = rr - x28 + x276;
-    let pr602 = x2 * x1558;
-    let x1559 = pr602;
-    let x1560 = x275 - x1559;
+    let x1580 = pr361;
+    let pr601 = x2 * x1579;
+    let x1581 = pr601;
+    let x1582 = x1580 - x1581;
+    let x1583 = rr - x28 + x276;
+    let pr602 = x2 * x1583;
+    let x1584 = pr602;
+    let x1585 = x275 - x1584;
     let pr181 = mc * x155;
-    let x1561 = pr181 + pr168;
+    let x1586 = pr181 + pr168;
     let pr420 = me * x1;
-    let pr422 = mf * x1560;
+    let pr422 = mf * x1585;
     let pr350 = x1 * mi;
     let pr262 = x1 * mj;
     let pr349 = x1 * mg;
     let pr261 = x1 * mh;
-    let x1562 = x1557 * pr420 + x1 * pr422 - x410 * pr350 - x456 * pr262 - x317 * pr349
-        - x363 * pr261 - x1561 * pr225;
-    let x1563 = x267 - x1553;
-    let x1564 = me * (x0 * x1563 - x1541 * pr14);
-    let x1565 = x250 + x281 + mg * (x0 * x320 - x323 * pr14)
+    let x1587 = x1582 * pr420 + x1 * pr422 - x410 * pr350 - x456 * pr262 - x317 * pr349
+        - x363 * pr261 - x1586 * pr225;
+    let x1588 = x267 - x1578;
+    let x1589 = me * (x0 * x1588 - x1566 * pr14);
+    let x1590 = x250 + x281 + mg * (x0 * x320 - x323 * pr14)
         + mh * (x0 * x366 - x375 * pr14) + mi * (x0 * x413 - x416 * pr14)
-        + mj * (x0 * x459 - x468 * pr14) + x1564;
+        + mj * (x0 * x459 - x468 * pr14) + x1589;
     let pr434 = x2 * pr39;
-    let x1566 = pr15 * pr72 - pr434;
+    let x1591 = pr15 * pr72 - pr434;
     let pr50 = d3 * mf;
-    let x1567 = (x0 * pr38 + x1 * x14) * pr50;
-    let x1568 = me * (x269 - x1 * x1566) + x1567;
+    let x1592 = (x0 * pr38 + x1 * x14) * pr50;
+    let x1593 = me * (x269 - x1 * x1591) + x1592;
     let pr34 = x1481 * pr2;
     let pr70 = x1479 * pr2;
-    let x1569 = x2 * pr34 - x3 * pr70;
-    let x1570 = d12 + pr371;
-    let x1571 = x357 + x383;
-    let pr139 = x1570 * pr8;
-    let x1572 = x71 * pr139;
-    let x1573 = x77 * x1571;
-    let x1574 = x367 - x1572 - x1573;
-    let x1575 = x41 * pr139;
-    let x1576 = x45 * x1571;
-    let x1577 = x376 + x1575 + x1576;
-    let x1578 = x74 * pr139;
-    let x1579 = x80 * x1571;
-    let x1580 = x377 - x1578 - x1579;
-    let x1581 = x2 * x1577 + x3 * x1580;
+    let x1594 = x2 * pr34 - x3 * pr70;
+    let x1595 = d12 + pr371;
+    let x1596 = x357 + x383;
+    let pr139 = x1595 * pr8;
+    let x1597 = x71 * pr139;
+    let x1598 = x77 * x1596;
+    let x1599 = x367 - x1597 - x1598;
+    let x1600 = x41 * pr139;
+    let x1601 = x45 * x1596;
+    let x1602 = x376 + x1600 + x1601;
+    let x1603 = x74 * pr139;
+    let x1604 = x80 * x1596;
+    let x1605 = x377 - x1603 - x1604;
+    let x1606 = x2 * x1602 + x3 * x1605;
     let pr57 = x1477 * pr2;
-    let x1582 = mg * (x1 * x1569 - x0 * pr57) + mh * (x1 * x1581 + x0 * x1574);
-    let x1583 = x36 * x71 - x37 * x77;
-    let x1584 = x36 * x74 - x37 * x80;
-    let x1585 = x36 * x41;
-    let x1586 = x37 * x45;
-    let x1587 = x1585 - x1586;
-    let pr73 = l5 * x1584;
-    let pr30 = l5 * x1587;
-    let x1588 = x3 * pr73 - x2 * pr30;
-    let pr175 = x36 * x1570;
-    let x1589 = x71 * pr175;
-    let pr54 = x37 * x1570;
-    let x1590 = x77 * pr54;
-    let x1591 = x369 - x1589 + x1590;
-    let x1592 = x74 * pr175;
-    let x1593 = x80 * pr54;
-    let x1594 = x379 - x1592 + x1593;
-    let x1595 = x41 * pr175;
-    let x1596 = x45 * pr54;
-    let x1597 = x378 + x1595 - x1596;
-    let x1598 = x2 * x1597 + x3 * x1594;
-    let pr51 = l5 * x1583;
-    let x1599 = mg * (x1 * x1588 + x0 * pr51) - mh * (x0 * x1591 + x1 * x1598);
+    let x1607 = mg * (x1 * x1594 - x0 * pr57) + mh * (x1 * x1606 + x0 * x1599);
+    let x1608 = x36 * x71 - x37 * x77;
+    let x1609 = x36 * x74 - x37 * x80;
+    let x1610 = x36 * x41;
+    let x1611 = x37 * x45;
+    let x1612 = x1610 - x1611;
+    let pr73 = l5 * x1609;
+    let pr30 = l5 * x1612;
+    let x1613 = x3 * pr73 - x2 * pr30;
+    let pr175 = x36 * x1595;
+    let x1614 = x71 * pr175;
+    let pr54 = x37 * x1595;
+    let x1615 = x77 * pr54;
+    let x1616 = x369 - x1614 + x1615;
+    let x1617 = x74 * pr175;
+    let x1618 = x80 * pr54;
+    let x1619 = x379 - x1617 + x1618;
+    let x1620 = x41 * pr175;
+    let x1621 = x45 * pr54;
+    let x1622 = x378 + x1620 - x1621;
+    let x1623 = x2 * x1622 + x3 * x1619;
+    let pr51 = l5 * x1608;
+    let x1624 = mg * (x1 * x1613 + x0 * pr51) - mh * (x0 * x1616 + x1 * x1623);
     let pr35 = x1521 * pr3;
     let pr71 = x1519 * pr3;
-    let x1600 = x2 * pr35 - x3 * pr71;
-    let x1601 = d12 + pr372;
-    let x1602 = x450 + x476;
-    let pr140 = x1601 * pr9;
-    let x1603 = x119 * pr140;
-    let x1604 = x125 * x1602;
-    let x1605 = x460 - x1603 - x1604;
-    let x1606 = x94 * pr140;
-    let x1607 = x98 * x1602;
-    let x1608 = x469 + x1606 + x1607;
-    let x1609 = x122 * pr140;
-    let x1610 = x128 * x1602;
-    let x1611 = x470 - x1609 - x1610;
-    let x1612 = x2 * x1608 + x3 * x1611;
+    let x1625 = x2 * pr35 - x3 * pr71;
+    let x1626 = d12 + pr372;
+    let x1627 = x450 + x476;
+    let pr140 = x1626 * pr9;
+    let x1628 = x119 * pr140;
+    let x1629 = x125 * x1627;
+    let x1630 = x460 - x1628 - x1629;
+    let x1631 = x94 * pr140;
+    let x1632 = x98 * x1627;
+    let x1633 = x469 + x1631 + x1632;
+    let x1634 = x122 * pr140;
+    let x1635 = x128 * x1627;
+    let x1636 = x470 - x1634 - x1635;
+    let x1637 = x2 * x1633 + x3 * x1636;
     let pr58 = x1517 * pr3;
-    let x1613 = mi * (x1 * x1600 - x0 * pr58) + mj * (x1 * x1612 + x0 * x1605);
-    let x1614 = x89 * x119 - x90 * x125;
-    let x1615 = x89 * x122 - x90 * x128;
-    let x1616 = x89 * x94;
-    let x1617 = x90 * x98;
-    let x1618 = x1616 - x1617;
-    let pr74 = l5 * x1615;
-    let pr31 = l5 * x1618;
-    let x1619 = x3 * pr74 - x2 * pr31;
-    let pr177 = x89 * x1601;
-    let x1620 = x119 * pr177;
-    let pr56 = x90 * x1601;
-    let x1621 = x125 * pr56;
-    let x1622 = x462 - x1620 + x1621;
-    let x1623 = x122 * pr177;
-    let x1624 = x128 * pr56;
-    let x1625 = x472 - x1623 + x1624;
-    let x1626 = x94 * pr177;
-    let x1627 = x98 * pr56;
-    let x1628 = x471 + x1626 - x1627;
-    let x1629 = x2 * x1628 + x3 * x1625;
-    let pr52 = l5 * x1614;
-    let x1630 = mi * (x1 * x1619 + x0 * pr52) - mj * (x0 * x1622 + x1 * x1629);
-    let x1631 = x0 * x1541;
-    let x1632 = pr14 * pr168 - mc * (x161 - x155 * pr14) - me * (x1631 - x1 * x1538)
-        - mf * (x741 - x1 * x1545) - mg * (x0 * x309 - x1 * x1548)
-        - mh * (x0 * x352 - x1 * x1549) - mi * (x0 * x402 + x1 * x1550)
-        - mj * (x0 * x445 + x1 * x1551);
+    let x1638 = mi * (x1 * x1625 - x0 * pr58) + mj * (x1 * x1637 + x0 * x1630);
+    let x1639 = x89 * x119 - x90 * x125;
+    let x1640 = x89 * x122 - x90 * x128;
+    let x1641 = x89 * x94;
+    let x1642 = x90 * x98;
+    let x1643 = x1641 - x1642;
+    let pr74 = l5 * x1640;
+    let pr31 = l5 * x1643;
+    let x1644 = x3 * pr74 - x2 * pr31;
+    let pr177 = x89 * x1626;
+    let x1645 = x119 * pr177;
+    let pr56 = x90 * x1626;
+    let x1646 = x125 * pr56;
+    let x1647 = x462 - x1645 + x1646;
+    let x1648 = x122 * pr177;
+    let x1649 = x128 * pr56;
+    let x1650 = x472 - x1648 + x1649;
+    let x1651 = x94 * pr177;
+    let x1652 = x98 * pr56;
+    let x1653 = x471 + x1651 - x1652;
+    let x1654 = x2 * x1653 + x3 * x1650;
+    let pr52 = l5 * x1639;
+    let x1655 = mi * (x1 * x1644 + x0 * pr52) - mj * (x0 * x1647 + x1 * x1654);
+    let x1656 = x0 * x1566;
+    let x1657 = pr14 * pr168 - mc * (x161 - x155 * pr14) - me * (x1656 - x1 * x1563)
+        - mf * (x741 - x1 * x1570) - mg * (x0 * x309 - x1 * x1573)
+        - mh * (x0 * x352 - x1 * x1574) - mi * (x0 * x402 + x1 * x1575)
+        - mj * (x0 * x445 + x1 * x1576);
     let pr345 = x0 * mg;
     let pr259 = x0 * mh;
     let pr346 = x0 * mi;
     let pr260 = x0 * mj;
     let pr419 = me * x0;
-    let x1633 = x1561 * pr182 + x317 * pr345 + x363 * pr259 + x410 * pr346 + x456 * pr260
-        - x1557 * pr419 - x0 * pr422;
-    let x1634 = me * (x1 * x1563 + x1541 * pr13);
-    let x1635 = x251 + x282 + mg * (x1 * x320 + x323 * pr13)
+    let x1658 = x1586 * pr182 + x317 * pr345 + x363 * pr259 + x410 * pr346 + x456 * pr260
+        - x1582 * pr419 - x0 * pr422;
+    let x1659 = me * (x1 * x1588 + x1566 * pr13);
+    let x1660 = x251 + x282 + mg * (x1 * x320 + x323 * pr13)
         + mh * (x1 * x366 + x375 * pr13) + mi * (x1 * x413 + x416 * pr13)
-        + mj * (x1 * x459 + x468 * pr13) + x1634;
-    let x1636 = (x0 * x14 - x1 * pr38) * pr50;
-    let x1637 = x1636 - me * (x270 + x0 * x1566);
-    let x1638 = mh * (x1 * x1574 - x0 * x1581) - mg * (x1 * pr57 + x0 * x1569);
-    let x1639 = mg * (x1 * pr51 - x0 * x1588) + mh * (x0 * x1598 - x1 * x1591);
-    let x1640 = mj * (x1 * x1605 - x0 * x1612) - mi * (x1 * pr58 + x0 * x1600);
-    let x1641 = mi * (x1 * pr52 - x0 * x1619) + mj * (x0 * x1629 - x1 * x1622);
-    let x1642 = x2 * x1056;
-    let x1643 = x2 * x1054;
-    let x1644 = ie33 + if11;
-    let x1645 = x36 * x167 - x37 * x173;
-    let x1646 = x89 * x211 - x90 * x217;
-    let x1647 = ie22 - if11 + if22;
-    let x1648 = ig11 * x1583;
-    let x1649 = ii11 * x1614;
-    let x1650 = x5 * x280;
-    let x1651 = ih11 - ih33;
-    let x1652 = ij11 - ij33;
-    let x1653 = x3 * x153;
+        + mj * (x1 * x459 + x468 * pr13) + x1659;
+    let x1661 = (x0 * x14 - x1 * pr38) * pr50;
+    let x1662 = x1661 - me * (x270 + x0 * x1591);
+    let x1663 = mh * (x1 * x1599 - x0 * x1606) - mg * (x1 * pr57 + x0 * x1594);
+    let x1664 = mg * (x1 * pr51 - x0 * x1613) + mh * (x0 * x1623 - x1 * x1616);
+    let x1665 = mj * (x1 * x1630 - x0 * x1637) - mi * (x1 * pr58 + x0 * x1625);
+    let x1666 = mi * (x1 * pr52 - x0 * x1644) + mj * (x0 * x1654 - x1 * x1647);
+    let x1667 = x2 * x1056;
+    let x1668 = x2 * x1054;
+    let x1669 = ie33 + if11;
+    let x1670 = x36 * x167 - x37 * x173;
+    let x1671 = x89 * x211 - x90 * x217;
+    let x1672 = ie22 - if11 + if22;
+    let x1673 = ig11 * x1608;
+    let x1674 = ii11 * x1639;
+    let x1675 = x5 * x280;
+    let x1676 = ih11 - ih33;
+    let x1677 = ij11 - ij33;
+    let x1678 = x3 * x153;
     let pr551 = u5 * x153;
-    let x1654 = u3 * (x18 - x1653) - 2.0 * pr551;
-    let x1655 = u4.powi(2i32) * x155;
-    let x1656 = x1654 * pr10;
-    let x1657 = u5.powi(2i32) * x153;
-    let x1658 = x1655 + x1656 - x1657;
+    let x1679 = u3 * (x18 - x1678) - 2.0 * pr551;
+    let x1680 = u4.powi(2i32) * x155;
+    let x1681 = x1679 * pr10;
+    let x1682 = u5.powi(2i32) * x153;
+    let x1683 = x1680 + x1681 - x1682;
     let pr284 = u4 * rr;
-    let x1659 = pr284 + u4 * x155;
-    let x1660 = u5.powi(2i32) * x150;
+    let x1684 = pr284 + u4 * x155;
+    let x1685 = u5.powi(2i32) * x150;
     let pr120 = u5 * x3;
-    let x1661 = u3 * (x154 + 2.0 * (x150 * pr120) - x153 * pr16 + x2 * x1659) + x1660;
-    let x1662 = u5 * pr413;
-    let x1663 = x1654 * pr11;
-    let x1664 = 2.0 * x1662 - x1663;
-    let x1665 = x3 * x1658 - x2 * x1664;
-    let x1666 = u4.powi(2i32);
-    let x1667 = u3.powi(2i32) + x1666;
-    let x1668 = rr - x28 - x260 + x261 + x276;
-    let x1669 = u4 * x1668;
+    let x1686 = u3 * (x154 + 2.0 * (x150 * pr120) - x153 * pr16 + x2 * x1684) + x1685;
+    let x1687 = u5 * pr413;
+    let x1688 = x1679 * pr11;
+    let x1689 = 2.0 * x1687 - x1688;
+    let x1690 = x3 * x1683 - x2 * x1689;
+    let x1691 = u4.powi(2i32);
+    let x1692 = u3.powi(2i32) + x1691;
+    let x1693 = rr - x28 - x260 + x261 + x276;
+    let x1694 = u4 * x1693;
     let pr334 = u7 * x266;
-    let x1670 = pr334;
-    let x1671 = u5 * (x260 - x261);
-    let x1672 = x265 * pr7;
-    let x1673 = x1539 * pr6;
-    let x1674 = u7 * d3 + x1670;
-    let x1675 = x1674 * pr38;
-    let x1676 = u5 * x277;
-    let x1677 = x263 - x1671 + u3 * (x25 + x256 - x257 + x1544) - x1672 + x1673 + x1675
-        - x1676;
-    let x1678 = x1093 - 2.0 * x1098;
-    let x1679 = pr294;
-    let x1680 = u4 * (x1669 + 2.0 * x1679);
-    let x1681 = u7.powi(2i32) * pr39;
-    let x1682 = u5.powi(2i32) * x1539 + x1681;
-    let x1683 = x5 * x1682;
-    let x1684 = x1677 * pr10;
-    let x1685 = x1678 * pr7;
-    let x1686 = x1680 + x1683 + x1684 - x1685;
-    let x1687 = u7 * x5;
-    let x1688 = u4 + x1687;
+    let x1695 = pr334;
+    let x1696 = u5 * (x260 - x261);
+    let x1697 = x265 * pr7;
+    let x1698 = x1564 * pr6;
+    let x1699 = u7 * d3 + x1695;
+    let x1700 = x1699 * pr38;
+    let x1701 = u5 * x277;
+    let x1702 = x263 - x1696 + u3 * (x25 + x256 - x257 + x1569) - x1697 + x1698 + x1700
+        - x1701;
+    let x1703 = x1093 - 2.0 * x1098;
+    let x1704 = pr294;
+    let x1705 = u4 * (x1694 + 2.0 * x1704);
+    let x1706 = u7.powi(2i32) * pr39;
+    let x1707 = u5.powi(2i32) * x1564 + x1706;
+    let x1708 = x5 * x1707;
+    let x1709 = x1702 * pr10;
+    let x1710 = x1703 * pr7;
+    let x1711 = x1705 + x1708 + x1709 - x1710;
+    let x1712 = u7 * x5;
+    let x1713 = u4 + x1712;
     let pr637 = x6 * pr7;
-    let x1689 = pr637 - x7 * x1688;
-    let x1690 = x3 * x1689;
-    let x1691 = u7 + x482;
-    let x1692 = x1691 * pr263;
-    let x1693 = x1690 + x1692;
-    let x1694 = l3 * x1693;
-    let x1695 = x23 + x253 + x254 + x279;
-    let x1696 = u4 * pr15;
-    let x1697 = x265 * pr6;
-    let x1698 = x1539 * pr7;
-    let x1699 = x1697 + x1698;
-    let x1700 = x2 * x1543;
-    let x1701 = x1543 * pr16;
-    let x1702 = x24 * pr120;
-    let x1703 = d3 * x1693;
-    let x1704 = x14 * pr334;
-    let x1705 = x4 * x1682;
-    let x1706 = x1678 * pr6;
+    let x1714 = pr637 - x7 * x1713;
+    let x1715 = x3 * x1714;
+    let x1716 = u7 + x482;
+    let x1717 = x1716 * pr263;
+    let x1718 = x1715 + x1717;
+    let x1719 = l3 * x1718;
+    let x1720 = x23 + x253 + x254 + x279;
+    let x1721 = u4 * pr15;
+    let x1722 = x265 * pr6;
+    let x1723 = x1564 * pr7;
+    let x1724 = x1722 + x1723;
+    let x1725 = x2 * x1568;
+    let x1726 = x1568 * pr16;
+    let x1727 = x24 * pr120;
+    let x1728 = d3 * x1718;
+    let x1729 = x14 * pr334;
+    let x1730 = x4 * x1707;
+    let x1731 = x1703 * pr6;
     let pr360 = x3 * pr6;
-    let x1707 = u3
-        * (x1694 - l4 * (x4 * pr16 - pr360) + u3 * x1695 + x1668 * pr16 - pr15 * pr22
-            + x3 * x1699 + x1701 + x1702 + x1703 + x1704) + x1705 + x1706;
-    let x1708 = u5 * x255;
-    let x1709 = u5 * x280;
-    let x1710 = x1674 * pr304;
-    let x1711 = x1677 * pr11;
-    let x1712 = u7.powi(2i32) * pr15;
-    let x1713 = u4 * (x264 + x1696 - x1697 - x1698 - x1708 - x1709 + x1710);
-    let x1714 = x1711 + x1712 + x1713;
-    let x1715 = x3 * x1686 + x2 * x1714;
-    let pr402 = u3 * x1545;
-    let x1716 = x134 - 2.0 * x135 - x1094 + x1676 - pr402;
-    let x1717 = x262 - 2.0 * x273;
-    let x1718 = u4 * (2.0 * x272 + u4 * x1558);
-    let x1719 = u7.powi(2i32) * pr418 + u5.powi(2i32) * x274;
-    let x1720 = x5 * x1719;
-    let x1721 = x1716 * pr10;
-    let x1722 = x1717 * pr7;
-    let x1723 = x1718 + x1720 - x1721 - x1722;
-    let x1724 = x1558 * pr16;
-    let x1725 = x271 + x1096;
-    let x1726 = u7 * x14;
-    let x1727 = d3 * (x1690 + x1692 + x1726);
-    let x1728 = x4 * x1719;
-    let x1729 = x1717 * pr6;
-    let x1730 = u3
-        * (pr22 * pr23 - x1701 - x1702 - u3 * x280 - x1724 - x3 * x1725 - x1727);
-    let x1731 = x1728 + x1729 - x1730;
-    let x1732 = u4 + 2.0 * x1687;
-    let x1733 = u4 * (x271 + x1096 + x1709 - x1732 * pr23);
-    let x1734 = x1716 * pr11;
-    let x1735 = x278 - x1733 - x1734;
-    let x1736 = x3 * x1723 + x2 * x1735;
-    let x1737 = x2 * x290;
-    let x1738 = x3 * x285;
-    let x1739 = x285 * pr120;
-    let x1740 = u4 * (1.0 * x287 + x1737);
+    let x1732 = u3
+        * (x1719 - l4 * (x4 * pr16 - pr360) + u3 * x1720 + x1693 * pr16 - pr15 * pr22
+            + x3 * x1724 + x1726 + x1727 + x1728 + x1729) + x1730 + x1731;
+    let x1733 = u5 * x255;
+    let x1734 = u5 * x280;
+    let x1735 = x1699 * pr304;
+    let x1736 = x1702 * pr11;
+    let x1737 = u7.powi(2i32) * pr15;
+    let x1738 = u4 * (x264 + x1721 - x1722 - x1723 - x1733 - x1734 + x1735);
+    let x1739 = x1736 + x1737 + x1738;
+    let x1740 = x3 * x1711 + x2 * x1739;
+    let pr402 = u3 * x1570;
+    let x1741 = x134 - 2.0 * x135 - x1094 + x1701 - pr402;
+    let x1742 = x262 - 2.0 * x273;
+    let x1743 = u4 * (2.0 * x272 + u4 * x1583);
+    let x1744 = u7.powi(2i32) * pr418 + u5.powi(2i32) * x274;
+    let x1745 = x5 * x1744;
+    let x1746 = x1741 * pr10;
+    let x1747 = x1742 * pr7;
+    let x1748 = x1743 + x1745 - x1746 - x1747;
+    let x1749 = x1583 * pr16;
+    let x1750 = x271 + x1096;
+    let x1751 = u7 * x14;
+    let x1752 = d3 * (x1715 + x1717 + x1751);
+    let x1753 = x4 * x1744;
+    let x1754 = x1742 * pr6;
+    let x1755 = u3
+        * (pr22 * pr23 - x1726 - x1727 - u3 * x280 - x1749 - x3 * x1750 - x1752);
+    let x1756 = x1753 + x1754 - x1755;
+    let x1757 = u4 + 2.0 * x1712;
+    let x1758 = u4 * (x271 + x1096 + x1734 - x1757 * pr23);
+    let x1759 = x1741 * pr11;
+    let x1760 = x278 - x1758 - x1759;
+    let x1761 = x3 * x1748 + x2 * x1760;
+    let x1762 = x2 * x290;
+    let x1763 = x3 * x285;
+    let x1764 = x285 * pr120;
+    let x1765 = u4 * (1.0 * x287 + x1762);
     let pr685 = u10 * x32;
-    let x1741 = pr685;
-    let x1742 = u5 + x1741;
-    let x1743 = x35 * x1742;
-    let x1744 = u9 * pr4;
-    let x1745 = x1743 + x1744;
-    let x1746 = x4 * x1745;
+    let x1766 = pr685;
+    let x1767 = u5 + x1766;
+    let x1768 = x35 * x1767;
+    let x1769 = x1538 + x1768;
+    let x1770 = x4 * x1769;
     let pr332 = u5 * x32;
-    let x1747 = pr332;
-    let x1748 = u10 + x1747;
-    let x1749 = x1748 * pr626;
-    let x1750 = x1746 + x1749;
-    let x1751 = x856 + x1369 - x1370;
-    let x1752 = x2 * x1751;
-    let x1753 = u4 * pr4;
-    let x1754 = x1746 + x1749 + x1753;
-    let x1755 = x3 * x1754;
-    let x1756 = x1752 - x1755;
-    let x1757 = x312 * pr6;
-    let x1758 = x313 * pr7;
-    let x1759 = x1757 + x1758;
-    let x1760 = x164 * x301;
-    let x1761 = x170 * x304;
-    let x1762 = x42 * x301;
-    let x1763 = x48 * x304;
-    let x1764 = l5 * (x1762 + x1763);
-    let x1765 = u10 * pr312;
-    let x1766 = x1744 + x1765;
-    let x1767 = l5 * x1766;
-    let x1768 = u5 * x313 + x1764 + x1767;
-    let x1769 = x37 * x304;
-    let x1770 = x36 * x301;
-    let x1771 = x1769 - x1770;
-    let x1772 = u10 * pr2 + u5 * x312 + x1771 * pr2;
-    let x1773 = u9 * x1101;
-    let x1774 = x305 + x1773;
-    let x1775 = x305 + x1773 - x304 * x307;
-    let x1776 = u9 * x1104;
-    let x1777 = x308 - x1776;
-    let x1778 = x301 * x307;
-    let x1779 = x308 - x1776 + x1778;
-    let x1780 = x301.powi(2i32);
-    let x1781 = x304.powi(2i32);
-    let x1782 = x1780 + x1781;
-    let x1783 = l5 * x1782;
-    let x1784 = u3
-        * (x252 + u3 * x309 + x1739 - x1740 + x310 * pr16 - x311 * pr22 + x3 * x1759
-            - l5 * (x1760 + x1761) - l5 * x1756);
-    let x1785 = x1768 * pr7;
-    let x1786 = x1772 * pr6;
-    let pr238 = l5 * x1779;
-    let x1787 = x77 * pr238;
-    let x1788 = x1782 * pr156;
-    let pr237 = l5 * x1775;
-    let x1789 = x71 * pr237;
-    let x1790 = x1784 + x1785 + x1786 + x1787 + x1788 + x1789;
-    let x1791 = u5 * x285;
-    let x1792 = x74 * x301;
-    let x1793 = x80 * x304;
-    let x1794 = l5 * (x1792 + x1793);
-    let x1795 = u5 * x290;
-    let x1796 = x1748 * pr612;
-    let x1797 = x5 * x1745;
-    let x1798 = x1796 - x1797;
-    let x1799 = x3 * x290;
-    let x1800 = x312 * pr7;
-    let x1801 = x313 * pr6;
-    let x1802 = x1256 + x1257;
-    let x1803 = l5 * x1802;
-    let x1804 = l5 * x1798;
-    let x1805 = x1795 - u3 * (x18 + 1.0 * x286 - x292 - x1799) + x1800 - x1801 - x1803
-        + x1804;
-    let x1806 = l5 * x1750;
-    let x1807 = x1782 * pr115;
-    let x1808 = x45 * pr238;
-    let x1809 = x1805 * pr11;
-    let x1810 = x41 * pr237;
-    let x1811 = u4 * (x1084 - x1757 - x1758 - x1791 - x1794 - x1806);
-    let x1812 = x1807 - x1808 + x1809 - x1810 - x1811;
-    let x1813 = x1371 + x1372;
-    let pr469 = l5 * x1813;
-    let x1814 = pr469;
-    let x1815 = x1369 - x1370;
-    let x1816 = l5 * x1815;
-    let x1817 = x1768 * pr6;
-    let x1818 = x1772 * pr7;
-    let x1819 = x80 * pr238;
-    let x1820 = x1782 * pr169;
-    let x1821 = x1805 * pr10;
-    let x1822 = x74 * pr237;
-    let x1823 = u4 * (x1085 - x1814 - x1816);
-    let x1824 = x1817 - x1818 - x1819 - x1820 - x1821 - x1822 + x1823;
-    let x1825 = x2 * x1812 - x3 * x1824;
-    let x1826 = u9 + u11 * x35;
-    let x1827 = u10 * pr19;
-    let x1828 = x37 * x1826;
-    let x1829 = x1827 - x1828;
-    let x1830 = x33 * x1829;
-    let pr487 = x32 * x307;
-    let x1831 = x36 * pr487;
-    let x1832 = x1830 + x1831;
-    let x1833 = u12 * x41;
-    let x1834 = x1369 - x1370 - x1833;
-    let x1835 = u12 * pr4;
-    let x1836 = x1830 + x1831 + x1835;
-    let x1837 = x50 * x1836;
-    let x1838 = x49 * x1834;
-    let x1839 = x1837 - x1838;
-    let x1840 = x307 * pr489;
-    let x1841 = x32 * x1829;
-    let x1842 = x1840 - x1841;
-    let x1843 = x1744 + x1765 - u12 * x42;
-    let x1844 = x1840 - x1841 - u12 * pr36;
-    let x1845 = x50 * x1844;
-    let x1846 = x49 * x1843;
+    let x1771 = pr332;
+    let x1772 = u10 + x1771;
+    let x1773 = x1772 * pr626;
+    let x1774 = x1770 + x1773;
+    let x1775 = x856 + x1369 - x1370;
+    let x1776 = x2 * x1775;
+    let x1777 = u4 * pr4;
+    let x1778 = x1770 + x1773 + x1777;
+    let x1779 = x3 * x1778;
+    let x1780 = x1776 - x1779;
+    let x1781 = x312 * pr6;
+    let x1782 = x313 * pr7;
+    let x1783 = x1781 + x1782;
+    let x1784 = x164 * x301;
+    let x1785 = x170 * x304;
+    let x1786 = x42 * x301;
+    let x1787 = x48 * x304;
+    let x1788 = l5 * (x1786 + x1787);
+    let x1789 = l5 * x1540;
+    let x1790 = u5 * x313 + x1788 + x1789;
+    let x1791 = x37 * x304;
+    let x1792 = x36 * x301;
+    let x1793 = x1791 - x1792;
+    let x1794 = u10 * pr2 + u5 * x312 + x1793 * pr2;
+    let x1795 = u9 * x1101;
+    let x1796 = x305 + x1795;
+    let x1797 = x305 + x1795 - x304 * x307;
+    let x1798 = u9 * x1104;
+    let x1799 = x308 - x1798;
+    let x1800 = x301 * x307;
+    let x1801 = x308 - x1798 + x1800;
+    let x1802 = x301.powi(2i32);
+    let x1803 = x304.powi(2i32);
+    let x1804 = x1802 + x1803;
+    let x1805 = l5 * x1804;
+    let x1806 = u3
+        * (x252 + u3 * x309 + x1764 - x1765 + x310 * pr16 - x311 * pr22 + x3 * x1783
+            - l5 * (x1784 + x1785) - l5 * x1780);
+    let x1807 = x1790 * pr7;
+    let x1808 = x1794 * pr6;
+    let pr238 = l5 * x1801;
+    let x1809 = x77 * pr238;
+    let x1810 = x1804 * pr156;
+    let pr237 = l5 * x1797;
+    let x1811 = x71 * pr237;
+    let x1812 = x1806 + x1807 + x1808 + x1809 + x1810 + x1811;
+    let x1813 = u5 * x285;
+    let x1814 = l5 * (x1552 + x1553);
+    let x1815 = u5 * x290;
+    let x1816 = x1772 * pr612;
+    let x1817 = x5 * x1769;
+    let x1818 = x1816 - x1817;
+    let x1819 = x3 * x290;
+    let x1820 = x312 * pr7;
+    let x1821 = x313 * pr6;
+    let x1822 = x1256 + x1257;
+    let x1823 = l5 * x1822;
+    let x1824 = l5 * x1818;
+    let x1825 = x1815 - u3 * (x18 + 1.0 * x286 - x292 - x1819) + x1820 - x1821 - x1823
+        + x1824;
+    let x1826 = l5 * x1774;
+    let x1827 = x1804 * pr115;
+    let x1828 = x45 * pr238;
+    let x1829 = x1825 * pr11;
+    let x1830 = x41 * pr237;
+    let x1831 = u4 * (x1084 - x1781 - x1782 - x1813 - x1814 - x1826);
+    let x1832 = x1827 - x1828 + x1829 - x1830 - x1831;
+    let x1833 = x1371 + x1372;
+    let pr469 = l5 * x1833;
+    let x1834 = pr469;
+    let x1835 = x1790 * pr6;
+    let x1836 = x1794 * pr7;
+    let x1837 = x80 * pr238;
+    let x1838 = x1804 * pr169;
+    let x1839 = x1825 * pr10;
+    let x1840 = x74 * pr237;
+    let x1841 = u4 * (x1085 - x1548 - x1834);
+    let x1842 = x1835 - x1836 - x1837 - x1838 - x1839 - x1840 + x1841;
+    let x1843 = x2 * x1832 - x3 * x1842;
+    let x1844 = u9 + u11 * x35;
+    let x1845 = u10 * pr19;
+    let x1846 = x37 * x1844;
     let x1847 = x1845 - x1846;
-    let x1848 = u10 + u12 * x36;
+    let x1848 = x33 * x1847;
+    let pr487 = x32 * x307;
+    let x1849 = x36 * pr487;
+    let x1850 = x1848 + x1849;
+    let x1851 = u12 * x41;
+    let x1852 = x1369 - x1370 - x1851;
+    let x1853 = u12 * pr4;
+    let x1854 = x1848 + x1849 + x1853;
+    let x1855 = x50 * x1854;
+    let x1856 = x49 * x1852;
+    let x1857 = x1855 - x1856;
+    let x1858 = x307 * pr489;
+    let x1859 = x32 * x1847;
+    let x1860 = x1858 - x1859;
+    let x1861 = x1538 + x1539 - u12 * x42;
+    let x1862 = x1858 - x1859 - u12 * pr36;
+    let x1863 = x50 * x1862;
+    let x1864 = x49 * x1861;
+    let x1865 = x1863 - x1864;
+    let x1866 = u10 + u12 * x36;
     let pr247 = x37 * x50;
-    let x1849 = x49 * x1848 - u11 * pr247;
-    let x1850 = x34 * x1849;
-    let x1851 = u12 + x300;
-    let x1852 = x1851 * pr381;
-    let x1853 = x1850 - x1852;
-    let x1854 = x4 * x1847;
-    let x1855 = x5 * x1853;
-    let x1856 = u5 * x190;
-    let x1857 = x1854 - x1855 - x1856;
-    let x1858 = x2 * x1839;
-    let x1859 = x3 * x1857;
-    let x1860 = u4 * x201;
-    let x1861 = x355 * pr6;
-    let x1862 = x356 * pr7;
-    let x1863 = x1861 + x1862;
-    let x1864 = l6 * (x619 - x620);
-    let x1865 = x338 + x1864;
-    let x1866 = x170 * x1865;
-    let x1867 = x48 * x1865;
-    let x1868 = d12 * x1766;
-    let x1869 = u12 * x63;
-    let x1870 = l6 * (x1845 - x1846 + x1869);
-    let x1871 = x348 - x349 - u5 * x356 - x1867 - x1868 + x1870;
-    let x1872 = x37 * x1865;
-    let x1873 = d12 * pr311 + x347 + u5 * x355 - x34 * (x1105 - x1872)
-        + l6 * (x1470 + x1850 - x1852);
-    let x1874 = u12 * x301;
-    let x1875 = x1780 - 2.0 * x1874;
-    let x1876 = x49 * x1774;
-    let x1877 = d12 * x1774;
-    let x1878 = l6 * (x1876 + x50 * x1875);
-    let x1879 = x307 * x1865 - x1877 - x1878;
-    let x1880 = u12 * x304;
-    let x1881 = x301 * x304;
-    let x1882 = x350 + 2.0 * x1880 - x1881;
-    let x1883 = u12 * x307;
-    let x1884 = d12 * x1777;
-    let x1885 = x351 - l6 * (x50 * x1882 - x49 * (x308 - x1776 - 2.0 * x1883)) + x1884;
-    let x1886 = x50 * x1774;
-    let x1887 = x301 * x337 - l6 * (2.0 * (u12 * pr176) + x1886) + x304 * x1865;
-    let x1888 = u12 * x196;
-    let x1889 = d12 * x1756;
-    let x1890 = u3
-        * (x252 - x342 - x176 * pr179 + u3 * x352 + x1739 - x1740 + x353 * pr16
-            - x354 * pr22 + x3 * x1863 - x1866 + l6 * (x1858 - x1859 - x1860 + x1888)
-            - x1889);
-    let x1891 = x1873 * pr6;
-    let x1892 = x71 * x1879;
-    let x1893 = x1871 * pr7;
-    let x1894 = x77 * x1885;
-    let x1895 = x81 * x1887;
-    let x1896 = x360 + x1890 + x1891 - x1892 - x1893 + x1894 + x1895;
-    let x1897 = x80 * x1865;
-    let x1898 = u5 * x193;
-    let x1899 = x4 * x1853;
-    let x1900 = x5 * x1847;
-    let x1901 = x1898 + x1899 + x1900;
-    let x1902 = x355 * pr7;
-    let x1903 = x356 * pr6;
-    let x1904 = x77 * x1865;
-    let x1905 = d12 * x1798;
-    let x1906 = l6 * (x1304 + x1898 + x1899 + x1900);
-    let x1907 = x340 - x341 + x1795 - u3 * (x18 + 1.0 * x286 - x325 + x329 - x1799)
-        + x1902 - x1903 - x1904 + x1905 + x1906;
-    let x1908 = u12 * x189;
-    let x1909 = d12 * x1750;
-    let x1910 = l6 * (x1854 - x1855 - x1856 + x1908);
-    let x1911 = x41 * x1879;
-    let x1912 = x1907 * pr11;
-    let x1913 = x45 * x1885;
-    let x1914 = x1887 * pr4;
-    let x1915 = u4
-        * (x345 - x346 + x1086 - x1791 - x1861 - x1862 - x1897 - x1909 + x1910);
-    let x1916 = x371 - x1911 - x1912 + x1913 - x1914 + x1915;
-    let x1917 = x45 * x1865;
-    let x1918 = x343 + x344 + x1917;
-    let x1919 = d12 * x1815;
-    let x1920 = l6 * (x1404 + x1837 - x1838);
-    let x1921 = u4 * (x343 + x344 - x1087 + x1917 + x1919 - x1920);
-    let x1922 = x1873 * pr7;
-    let x1923 = x74 * x1879;
-    let x1924 = x1907 * pr10;
-    let x1925 = x1871 * pr6;
-    let x1926 = x80 * x1885;
-    let x1927 = x84 * x1887;
-    let x1928 = x372 + x1921 + x1922 - x1923 + x1924 + x1925 + x1926 + x1927;
-    let x1929 = x3 * x1928 - x2 * x1916;
-    let x1930 = u4 * (1.0 * x287 - x1737);
+    let x1867 = x49 * x1866 - u11 * pr247;
+    let x1868 = x34 * x1867;
+    let x1869 = u12 + x300;
+    let x1870 = x1869 * pr381;
+    let x1871 = x1868 - x1870;
+    let x1872 = x4 * x1865;
+    let x1873 = x5 * x1871;
+    let x1874 = u5 * x190;
+    let x1875 = x1872 - x1873 - x1874;
+    let x1876 = x2 * x1857;
+    let x1877 = x3 * x1875;
+    let x1878 = u4 * x201;
+    let x1879 = x355 * pr6;
+    let x1880 = x356 * pr7;
+    let x1881 = x1879 + x1880;
+    let x1882 = l6 * (x619 - x620);
+    let x1883 = x338 + x1882;
+    let x1884 = x170 * x1883;
+    let x1885 = x48 * x1883;
+    let x1886 = d12 * x1540;
+    let x1887 = u12 * x63;
+    let x1888 = l6 * (x1863 - x1864 + x1887);
+    let x1889 = x348 - x349 - u5 * x356 - x1885 - x1886 + x1888;
+    let x1890 = x37 * x1883;
+    let x1891 = d12 * pr311 + x347 + u5 * x355 - x34 * (x1105 - x1890)
+        + l6 * (x1470 + x1868 - x1870);
+    let x1892 = u12 * x301;
+    let x1893 = x1802 - 2.0 * x1892;
+    let x1894 = x49 * x1796;
+    let x1895 = d12 * x1796;
+    let x1896 = l6 * (x1894 + x50 * x1893);
+    let x1897 = x307 * x1883 - x1895 - x1896;
+    let x1898 = u12 * x304;
+    let x1899 = x301 * x304;
+    let x1900 = x350 + 2.0 * x1898 - x1899;
+    let x1901 = u12 * x307;
+    let x1902 = d12 * x1799;
+    let x1903 = x351 - l6 * (x50 * x1900 - x49 * (x308 - x1798 - 2.0 * x1901)) + x1902;
+    let x1904 = x50 * x1796;
+    let x1905 = x301 * x337 - l6 * (2.0 * (u12 * pr176) + x1904) + x304 * x1883;
+    let x1906 = u12 * x196;
+    let x1907 = d12 * x1780;
+    let x1908 = u3
+        * (x252 - x342 - x176 * pr179 + u3 * x352 + x1764 - x1765 + x353 * pr16
+            - x354 * pr22 + x3 * x1881 - x1884 + l6 * (x1876 - x1877 - x1878 + x1906)
+            - x1907);
+    let x1909 = x1891 * pr6;
+    let x1910 = x71 * x1897;
+    let x1911 = x1889 * pr7;
+    let x1912 = x77 * x1903;
+    let x1913 = x81 * x1905;
+    let x1914 = x360 + x1908 + x1909 - x1910 - x1911 + x1912 + x1913;
+    let x1915 = x80 * x1883;
+    let x1916 = u5 * x193;
+    let x1917 = x4 * x1871;
+    let x1918 = x5 * x1865;
+    let x1919 = x1916 + x1917 + x1918;
+    let x1920 = x355 * pr7;
+    let x1921 = x356 * pr6;
+    let x1922 = x77 * x1883;
+    let x1923 = d12 * x1818;
+    let x1924 = l6 * (x1304 + x1916 + x1917 + x1918);
+    let x1925 = x340 - x341 + x1815 - u3 * (x18 + 1.0 * x286 - x325 + x329 - x1819)
+        + x1920 - x1921 - x1922 + x1923 + x1924;
+    let x1926 = d12 * x1774;
+    let x1927 = l6 * (x1555 + x1872 - x1873 - x1874);
+    let x1928 = x41 * x1897;
+    let x1929 = x1925 * pr11;
+    let x1930 = x45 * x1903;
+    let x1931 = x1905 * pr4;
+    let x1932 = u4
+        * (x345 - x346 + x1086 - x1813 - x1879 - x1880 - x1915 - x1926 + x1927);
+    let x1933 = x371 - x1928 - x1929 + x1930 - x1931 + x1932;
+    let x1934 = x45 * x1883;
+    let x1935 = x343 + x344 + x1934;
+    let x1936 = l6 * (x1404 + x1855 - x1856);
+    let x1937 = u4 * (x343 + x344 - x1087 + x1549 + x1934 - x1936);
+    let x1938 = x1891 * pr7;
+    let x1939 = x74 * x1897;
+    let x1940 = x1925 * pr10;
+    let x1941 = x1889 * pr6;
+    let x1942 = x80 * x1903;
+    let x1943 = x84 * x1905;
+    let x1944 = x372 + x1937 + x1938 - x1939 + x1940 + x1941 + x1942 + x1943;
+    let x1945 = x3 * x1944 - x2 * x1933;
+    let x1946 = u4 * (1.0 * x287 - x1762);
     let pr703 = u14 * x85;
-    let x1931 = pr703;
-    let x1932 = u5 + x1931;
-    let x1933 = x88 * x1932;
-    let x1934 = u13 * pr5;
-    let x1935 = x1933 + x1934;
-    let x1936 = x4 * x1935;
+    let x1947 = pr703;
+    let x1948 = u5 + x1947;
+    let x1949 = x88 * x1948;
+    let x1950 = x1543 + x1949;
+    let x1951 = x4 * x1950;
     let pr333 = u5 * x85;
-    let x1937 = pr333;
-    let x1938 = u14 + x1937;
-    let x1939 = x1938 * pr630;
-    let x1940 = x1936 + x1939;
-    let x1941 = x887 + x1409 - x1410;
-    let x1942 = x2 * x1941;
-    let x1943 = u4 * pr5;
-    let x1944 = x1936 + x1939 + x1943;
-    let x1945 = x3 * x1944;
-    let x1946 = x1942 - x1945;
-    let x1947 = x405 * pr6;
-    let x1948 = x406 * pr7;
-    let x1949 = x1947 + x1948;
-    let x1950 = x208 * x394;
-    let x1951 = x214 * x397;
-    let x1952 = x95 * x394;
-    let x1953 = x101 * x397;
-    let x1954 = l5 * (x1952 + x1953);
-    let x1955 = u14 * pr316;
-    let x1956 = x1934 + x1955;
-    let x1957 = l5 * x1956;
-    let x1958 = u5 * x406 + x1954 + x1957;
-    let x1959 = x90 * x397;
-    let x1960 = x89 * x394;
-    let x1961 = x1959 - x1960;
-    let x1962 = u14 * pr3 + u5 * x405 + x1961 * pr3;
-    let x1963 = u13 * x1108;
-    let x1964 = x398 + x1963;
-    let x1965 = x398 + x1963 - x397 * x400;
-    let x1966 = u13 * x1111;
-    let x1967 = x401 - x1966;
-    let x1968 = x394 * x400;
-    let x1969 = x401 - x1966 + x1968;
-    let x1970 = x394.powi(2i32);
-    let x1971 = x397.powi(2i32);
-    let x1972 = x1970 + x1971;
-    let x1973 = l5 * x1972;
-    let x1974 = u3
-        * (x252 + u3 * x402 + x1739 + x1930 + x403 * pr16 + x404 * pr22 + x3 * x1949
-            - l5 * (x1950 + x1951) - l5 * x1946);
-    let x1975 = x1958 * pr7;
-    let x1976 = x1962 * pr6;
-    let pr240 = l5 * x1969;
-    let x1977 = x125 * pr240;
-    let x1978 = x1972 * pr157;
-    let pr239 = l5 * x1965;
-    let x1979 = x119 * pr239;
-    let x1980 = x1974 + x1975 + x1976 + x1977 + x1978 + x1979;
-    let x1981 = x122 * x394;
-    let x1982 = x128 * x397;
-    let x1983 = l5 * (x1981 + x1982);
-    let x1984 = x1938 * pr614;
-    let x1985 = x5 * x1935;
-    let x1986 = x1984 - x1985;
-    let x1987 = x405 * pr7;
-    let x1988 = x406 * pr6;
-    let x1989 = x1309 + x1310;
-    let x1990 = l5 * x1989;
-    let x1991 = l5 * x1986;
-    let x1992 = x1795 - u3 * (x18 - 1.0 * x286 - x386 - x1799) + x1987 - x1988 - x1990
-        + x1991;
-    let x1993 = l5 * x1940;
-    let x1994 = u4 * (x1088 + x1791 + x1947 + x1948 + x1983 + x1993);
-    let x1995 = x1972 * pr118;
-    let x1996 = x98 * pr240;
-    let x1997 = x1992 * pr11;
-    let x1998 = x94 * pr239;
-    let x1999 = x1994 + x1995 - x1996 + x1997 - x1998;
-    let x2000 = x1411 + x1412;
-    let pr470 = l5 * x2000;
-    let x2001 = pr470;
-    let x2002 = x1409 - x1410;
-    let x2003 = l5 * x2002;
-    let x2004 = x1958 * pr6;
-    let x2005 = x1962 * pr7;
-    let x2006 = x128 * pr240;
-    let x2007 = x1972 * pr170;
-    let x2008 = x1992 * pr10;
-    let x2009 = x122 * pr239;
-    let x2010 = u4 * (x1089 - x2001 - x2003);
-    let x2011 = x2004 - x2005 - x2006 - x2007 - x2008 - x2009 + x2010;
-    let x2012 = x2 * x1999 - x3 * x2011;
-    let x2013 = u13 + u15 * x88;
-    let x2014 = u14 * pr20;
-    let x2015 = x90 * x2013;
-    let x2016 = x2014 - x2015;
-    let x2017 = x86 * x2016;
+    let x1952 = pr333;
+    let x1953 = u14 + x1952;
+    let x1954 = x1953 * pr630;
+    let x1955 = x1951 + x1954;
+    let x1956 = x887 + x1409 - x1410;
+    let x1957 = x2 * x1956;
+    let x1958 = u4 * pr5;
+    let x1959 = x1951 + x1954 + x1958;
+    let x1960 = x3 * x1959;
+    let x1961 = x1957 - x1960;
+    let x1962 = x405 * pr6;
+    let x1963 = x406 * pr7;
+    let x1964 = x1962 + x1963;
+    let x1965 = x208 * x394;
+    let x1966 = x214 * x397;
+    let x1967 = x95 * x394;
+    let x1968 = x101 * x397;
+    let x1969 = l5 * (x1967 + x1968);
+    let x1970 = l5 * x1545;
+    let x1971 = u5 * x406 + x1969 + x1970;
+    let x1972 = x90 * x397;
+    let x1973 = x89 * x394;
+    let x1974 = x1972 - x1973;
+    let x1975 = u14 * pr3 + u5 * x405 + x1974 * pr3;
+    let x1976 = u13 * x1108;
+    let x1977 = x398 + x1976;
+    let x1978 = x398 + x1976 - x397 * x400;
+    let x1979 = u13 * x1111;
+    let x1980 = x401 - x1979;
+    let x1981 = x394 * x400;
+    let x1982 = x401 - x1979 + x1981;
+    let x1983 = x394.powi(2i32);
+    let x1984 = x397.powi(2i32);
+    let x1985 = x1983 + x1984;
+    let x1986 = l5 * x1985;
+    let x1987 = u3
+        * (x252 + u3 * x402 + x1764 + x1946 + x403 * pr16 + x404 * pr22 + x3 * x1964
+            - l5 * (x1965 + x1966) - l5 * x1961);
+    let x1988 = x1971 * pr7;
+    let x1989 = x1975 * pr6;
+    let pr240 = l5 * x1982;
+    let x1990 = x125 * pr240;
+    let x1991 = x1985 * pr157;
+    let pr239 = l5 * x1978;
+    let x1992 = x119 * pr239;
+    let x1993 = x1987 + x1988 + x1989 + x1990 + x1991 + x1992;
+    let x1994 = l5 * (x1556 + x1557);
+    let x1995 = x1953 * pr614;
+    let x1996 = x5 * x1950;
+    let x1997 = x1995 - x1996;
+    let x1998 = x405 * pr7;
+    let x1999 = x406 * pr6;
+    let x2000 = x1309 + x1310;
+    let x2001 = l5 * x2000;
+    let x2002 = l5 * x1997;
+    let x2003 = x1815 - u3 * (x18 - 1.0 * x286 - x386 - x1819) + x1998 - x1999 - x2001
+        + x2002;
+    let x2004 = l5 * x1955;
+    let x2005 = u4 * (x1088 + x1813 + x1962 + x1963 + x1994 + x2004);
+    let x2006 = x1985 * pr118;
+    let x2007 = x98 * pr240;
+    let x2008 = x2003 * pr11;
+    let x2009 = x94 * pr239;
+    let x2010 = x2005 + x2006 - x2007 + x2008 - x2009;
+    let x2011 = x1411 + x1412;
+    let pr470 = l5 * x2011;
+    let x2012 = pr470;
+    let x2013 = x1971 * pr6;
+    let x2014 = x1975 * pr7;
+    let x2015 = x128 * pr240;
+    let x2016 = x1985 * pr170;
+    let x2017 = x2003 * pr10;
+    let x2018 = x122 * pr239;
+    let x2019 = u4 * (x1089 - x1550 - x2012);
+    let x2020 = x2013 - x2014 - x2015 - x2016 - x2017 - x2018 + x2019;
+    let x2021 = x2 * x2010 - x3 * x2020;
+    let x2022 = u13 + u15 * x88;
+    let x2023 = u14 * pr20;
+    let x2024 = x90 * x2022;
+    let x2025 = x2023 - x2024;
+    let x2026 = x86 * x2025;
     let pr505 = x85 * x400;
-    let x2018 = x89 * pr505;
-    let x2019 = x2017 + x2018;
-    let x2020 = u16 * x94;
-    let x2021 = x1409 - x1410 - x2020;
-    let x2022 = u16 * pr5;
-    let x2023 = x2017 + x2018 + x2022;
-    let x2024 = x103 * x2023;
-    let x2025 = x102 * x2021;
-    let x2026 = x2024 - x2025;
-    let x2027 = x400 * pr507;
-    let x2028 = x85 * x2016;
-    let x2029 = x2027 - x2028;
-    let x2030 = x1934 + x1955 - u16 * x95;
-    let x2031 = x2027 - x2028 - u16 * pr37;
-    let x2032 = x103 * x2031;
-    let x2033 = x102 * x2030;
-    let x2034 = x2032 - x2033;
-    let x2035 = u14 + u16 * x89;
+    let x2027 = x89 * pr505;
+    let x2028 = x2026 + x2027;
+    let x2029 = u16 * x94;
+    let x2030 = x1409 - x1410 - x2029;
+    let x2031 = u16 * pr5;
+    let x2032 = x2026 + x2027 + x2031;
+    let x2033 = x103 * x2032;
+    let x2034 = x102 * x2030;
+    let x2035 = x2033 - x2034;
+    let x2036 = x400 * pr507;
+    let x2037 = x85 * x2025;
+    let x2038 = x2036 - x2037;
+    let x2039 = x1543 + x1544 - u16 * x95;
+    let x2040 = x2036 - x2037 - u16 * pr37;
+    let x2041 = x103 * x2040;
+    let x2042 = x102 * x2039;
+    let x2043 = x2041 - x2042;
+    let x2044 = u14 + u16 * x89;
     let pr250 = x90 * x103;
-    let x2036 = x102 * x2035 - u15 * pr250;
-    let x2037 = x87 * x2036;
-    let x2038 = u16 + x393;
-    let x2039 = x2038 * pr386;
-    let x2040 = x2037 - x2039;
-    let x2041 = x4 * x2034;
-    let x2042 = x5 * x2040;
-    let x2043 = u5 * x234;
-    let x2044 = x2041 - x2042 - x2043;
-    let x2045 = x2 * x2026;
-    let x2046 = x3 * x2044;
-    let x2047 = u4 * x245;
-    let x2048 = x448 * pr6;
-    let x2049 = x449 * pr7;
-    let x2050 = x2048 + x2049;
-    let x2051 = l6 * (x699 - x700);
-    let x2052 = x431 + x2051;
-    let x2053 = x214 * x2052;
-    let x2054 = x101 * x2052;
-    let x2055 = d12 * x1956;
-    let x2056 = u16 * x111;
-    let x2057 = l6 * (x2032 - x2033 + x2056);
-    let x2058 = x441 - x442 - u5 * x449 - x2054 - x2055 + x2057;
-    let x2059 = x90 * x2052;
-    let x2060 = d12 * pr315 + x440 + u5 * x448 - x87 * (x1112 - x2059)
-        + l6 * (x1510 + x2037 - x2039);
-    let x2061 = u16 * x394;
-    let x2062 = x1970 - 2.0 * x2061;
-    let x2063 = x102 * x1964;
-    let x2064 = d12 * x1964;
-    let x2065 = l6 * (x2063 + x103 * x2062);
-    let x2066 = x400 * x2052 - x2064 - x2065;
-    let x2067 = u16 * x397;
-    let x2068 = x394 * x397;
-    let x2069 = x443 + 2.0 * x2067 - x2068;
-    let x2070 = u16 * x400;
-    let x2071 = d12 * x1967;
-    let x2072 = x444 - l6 * (x103 * x2069 - x102 * (x401 - x1966 - 2.0 * x2070)) + x2071;
-    let x2073 = x103 * x1964;
-    let x2074 = x394 * x430 - l6 * (2.0 * (u16 * pr178) + x2073) + x397 * x2052;
-    let x2075 = u16 * x240;
-    let x2076 = d12 * x1946;
-    let x2077 = u3
-        * (x252 - x435 - x220 * pr180 + u3 * x445 + x1739 + x1930 + x446 * pr16
-            + x447 * pr22 + x3 * x2050 - x2053 + l6 * (x2045 - x2046 - x2047 + x2075)
-            - x2076);
-    let x2078 = x2060 * pr6;
-    let x2079 = x119 * x2066;
-    let x2080 = x2058 * pr7;
-    let x2081 = x125 * x2072;
-    let x2082 = x129 * x2074;
-    let x2083 = x453 + x2077 + x2078 - x2079 - x2080 + x2081 + x2082;
-    let x2084 = x128 * x2052;
-    let x2085 = u5 * x237;
-    let x2086 = x4 * x2040;
-    let x2087 = x5 * x2034;
-    let x2088 = x2085 + x2086 + x2087;
-    let x2089 = x448 * pr7;
-    let x2090 = x449 * pr6;
-    let x2091 = x125 * x2052;
-    let x2092 = d12 * x1986;
-    let x2093 = l6 * (x1357 + x2085 + x2086 + x2087);
-    let x2094 = x433 - x434 + x1795 - u3 * (x18 - 1.0 * x286 - x418 + x422 - x1799)
-        + x2089 - x2090 - x2091 + x2092 + x2093;
-    let x2095 = u16 * x233;
-    let x2096 = d12 * x1940;
-    let x2097 = l6 * (x2041 - x2042 - x2043 + x2095);
-    let x2098 = x94 * x2066;
-    let x2099 = x2094 * pr11;
-    let x2100 = x98 * x2072;
-    let x2101 = x2074 * pr5;
-    let x2102 = u4
-        * (x438 - x439 - x1090 - x1791 - x2048 - x2049 - x2084 - x2096 + x2097);
-    let x2103 = x464 - x2098 - x2099 + x2100 - x2101 + x2102;
-    let x2104 = x98 * x2052;
-    let x2105 = x436 + x437 + x2104;
-    let x2106 = d12 * x2002;
-    let x2107 = l6 * (x1444 + x2024 - x2025);
-    let x2108 = u4 * (x436 + x437 - x1091 + x2104 + x2106 - x2107);
-    let x2109 = x2060 * pr7;
-    let x2110 = x122 * x2066;
-    let x2111 = x2094 * pr10;
-    let x2112 = x2058 * pr6;
-    let x2113 = x128 * x2072;
-    let x2114 = x132 * x2074;
-    let x2115 = x465 + x2108 + x2109 - x2110 + x2111 + x2112 + x2113 + x2114;
-    let x2116 = x3 * x2115 - x2 * x2103;
-    let x2117 = x3 * x492;
-    let x2118 = x489 - x2117;
-    let x2119 = u4 + x486 - x487;
+    let x2045 = x102 * x2044 - u15 * pr250;
+    let x2046 = x87 * x2045;
+    let x2047 = u16 + x393;
+    let x2048 = x2047 * pr386;
+    let x2049 = x2046 - x2048;
+    let x2050 = x4 * x2043;
+    let x2051 = x5 * x2049;
+    let x2052 = u5 * x234;
+    let x2053 = x2050 - x2051 - x2052;
+    let x2054 = x2 * x2035;
+    let x2055 = x3 * x2053;
+    let x2056 = u4 * x245;
+    let x2057 = x448 * pr6;
+    let x2058 = x449 * pr7;
+    let x2059 = x2057 + x2058;
+    let x2060 = l6 * (x699 - x700);
+    let x2061 = x431 + x2060;
+    let x2062 = x214 * x2061;
+    let x2063 = x101 * x2061;
+    let x2064 = d12 * x1545;
+    let x2065 = u16 * x111;
+    let x2066 = l6 * (x2041 - x2042 + x2065);
+    let x2067 = x441 - x442 - u5 * x449 - x2063 - x2064 + x2066;
+    let x2068 = x90 * x2061;
+    let x2069 = d12 * pr315 + x440 + u5 * x448 - x87 * (x1112 - x2068)
+        + l6 * (x1510 + x2046 - x2048);
+    let x2070 = u16 * x394;
+    let x2071 = x1983 - 2.0 * x2070;
+    let x2072 = x102 * x1977;
+    let x2073 = d12 * x1977;
+    let x2074 = l6 * (x2072 + x103 * x2071);
+    let x2075 = x400 * x2061 - x2073 - x2074;
+    let x2076 = u16 * x397;
+    let x2077 = x394 * x397;
+    let x2078 = x443 + 2.0 * x2076 - x2077;
+    let x2079 = u16 * x400;
+    let x2080 = d12 * x1980;
+    let x2081 = x444 - l6 * (x103 * x2078 - x102 * (x401 - x1979 - 2.0 * x2079)) + x2080;
+    let x2082 = x103 * x1977;
+    let x2083 = x394 * x430 - l6 * (2.0 * (u16 * pr178) + x2082) + x397 * x2061;
+    let x2084 = u16 * x240;
+    let x2085 = d12 * x1961;
+    let x2086 = u3
+        * (x252 - x435 - x220 * pr180 + u3 * x445 + x1764 + x1946 + x446 * pr16
+            + x447 * pr22 + x3 * x2059 - x2062 + l6 * (x2054 - x2055 - x2056 + x2084)
+            - x2085);
+    let x2087 = x2069 * pr6;
+    let x2088 = x119 * x2075;
+    let x2089 = x2067 * pr7;
+    let x2090 = x125 * x2081;
+    let x2091 = x129 * x2083;
+    let x2092 = x453 + x2086 + x2087 - x2088 - x2089 + x2090 + x2091;
+    let x2093 = x128 * x2061;
+    let x2094 = u5 * x237;
+    let x2095 = x4 * x2049;
+    let x2096 = x5 * x2043;
+    let x2097 = x2094 + x2095 + x2096;
+    let x2098 = x448 * pr7;
+    let x2099 = x449 * pr6;
+    let x2100 = x125 * x2061;
+    let x2101 = d12 * x1997;
+    let x2102 = l6 * (x1357 + x2094 + x2095 + x2096);
+    let x2103 = x433 - x434 + x1815 - u3 * (x18 - 1.0 * x286 - x418 + x422 - x1819)
+        + x2098 - x2099 - x2100 + x2101 + x2102;
+    let x2104 = d12 * x1955;
+    let x2105 = l6 * (x1559 + x2050 - x2051 - x2052);
+    let x2106 = x94 * x2075;
+    let x2107 = x2103 * pr11;
+    let x2108 = x98 * x2081;
+    let x2109 = x2083 * pr5;
+    let x2110 = u4
+        * (x438 - x439 - x1090 - x1813 - x2057 - x2058 - x2093 - x2104 + x2105);
+    let x2111 = x464 - x2106 - x2107 + x2108 - x2109 + x2110;
+    let x2112 = x98 * x2061;
+    let x2113 = x436 + x437 + x2112;
+    let x2114 = l6 * (x1444 + x2033 - x2034);
+    let x2115 = u4 * (x436 + x437 - x1091 + x1551 + x2112 - x2114);
+    let x2116 = x2069 * pr7;
+    let x2117 = x122 * x2075;
+    let x2118 = x2103 * pr10;
+    let x2119 = x2067 * pr6;
+    let x2120 = x128 * x2081;
+    let x2121 = x132 * x2083;
+    let x2122 = x465 + x2115 + x2116 - x2117 + x2118 + x2119 + x2120 + x2121;
+    let x2123 = x3 * x2122 - x2 * x2111;
+    let x2124 = x3 * x492;
+    let x2125 = x489 - x2124;
+    let x2126 = u4 + x486 - x487;
     let pr256 = u5 * x2;
-    let x2120 = pr256;
-    let x2121 = x489 - x2117 + x2120;
-    let x2122 = x2119 * pr72;
-    let x2123 = 2.0 * u5 + x479;
-    let x2124 = x493 - u3 * (x4 * x2121 - x2122) - x2123 * pr59;
-    let x2125 = x2119 * pr12;
-    let x2126 = x494 - u3 * (x2125 + x5 * x2121) + x2123 * pr285;
-    let x2127 = ic11 * x2124;
-    let x2128 = ic31 * x2126;
-    let x2129 = x2119 * pr11;
-    let x2130 = ic31 * x2124;
-    let x2131 = ic33 * x2126;
-    let x2132 = x511 - x2117;
-    let x2133 = x511 - x2117 + x2120;
-    let x2134 = 2.0 * u5 + u6 + x479;
-    let x2135 = x1691 * pr603;
-    let x2136 = x2 * x1689;
-    let x2137 = x2135 - x2136;
-    let x2138 = x4 * x535;
-    let x2139 = x521 + x2138;
-    let x2140 = x5 * x535;
-    let x2141 = x532 - x2140;
-    let x2142 = u5 * (2.0 * u7 + x480);
+    let x2127 = pr256;
+    let x2128 = x489 - x2124 + x2127;
+    let x2129 = x2126 * pr72;
+    let x2130 = 2.0 * u5 + x479;
+    let x2131 = x493 - u3 * (x4 * x2128 - x2129) - x2130 * pr59;
+    let x2132 = x2126 * pr12;
+    let x2133 = x494 - u3 * (x2132 + x5 * x2128) + x2130 * pr285;
+    let x2134 = ic11 * x2131;
+    let x2135 = ic31 * x2133;
+    let x2136 = x2126 * pr11;
+    let x2137 = ic31 * x2131;
+    let x2138 = ic33 * x2133;
+    let x2139 = x511 - x2124;
+    let x2140 = x511 - x2124 + x2127;
+    let x2141 = 2.0 * u5 + u6 + x479;
+    let x2142 = x1716 * pr603;
+    let x2143 = x2 * x1714;
+    let x2144 = x2142 - x2143;
+    let x2145 = x4 * x535;
+    let x2146 = x521 + x2145;
+    let x2147 = x5 * x535;
+    let x2148 = x532 - x2147;
+    let x2149 = u5 * (2.0 * u7 + x480);
     let pr95 = u3 * x4;
-    let x2143 = x525 * pr95 + x531 * pr59 - x2142;
-    let x2144 = x10 * x2139;
-    let x2145 = u7 * x4;
-    let x2146 = x532 - x2140 + x2145;
-    let x2147 = x536 - u3 * (x2135 - x2136 + x2144) + x2146 * pr287 + x6 * x2143;
-    let x2148 = u4 + x521 + x2138;
-    let x2149 = x522 + x523 - x524 + x2120;
-    let x2150 = u5 + x529 + x530;
-    let x2151 = u5 * x535 + u3 * (x2148 * pr12 + x5 * x2149) - x2150 * pr285;
-    let x2152 = ie31 * x2151;
-    let x2153 = ie11 * x2147;
-    let x2154 = x545 - x546 - x2152 - x2153;
-    let x2155 = x7 * pr7;
-    let x2156 = x6 * x1688 + x2155;
-    let x2157 = x2 * x2156;
-    let x2158 = x1691 * pr604;
-    let x2159 = x14 * x2139;
-    let x2160 = x537 + x7 * x2143 + u3 * (x2157 - x2158 + x2159) - x2146 * pr286;
-    let x2161 = ie22 * x2160;
-    let x2162 = x547 - x548 + x2161;
-    let x2163 = ie33 * x2151;
-    let x2164 = ie31 * x2147;
-    let x2165 = x4 * x571;
-    let x2166 = x521 + x2165;
-    let x2167 = x5 * x571;
-    let x2168 = x532 - x2167;
-    let x2169 = x566 * pr95 + x569 * pr59 - x2142;
-    let x2170 = x10 * x2166;
-    let x2171 = x532 + x2145 - x2167;
-    let x2172 = if11
-        * (u7 * x564 - u3 * (x2135 - x2136 + x2170) + x2171 * pr287 + x6 * x2169
+    let x2150 = x525 * pr95 + x531 * pr59 - x2149;
+    let x2151 = x10 * x2146;
+    let x2152 = u7 * x4;
+    let x2153 = x532 - x2147 + x2152;
+    let x2154 = x536 - u3 * (x2142 - x2143 + x2151) + x2153 * pr287 + x6 * x2150;
+    let x2155 = u4 + x521 + x2145;
+    let x2156 = x522 + x523 - x524 + x2127;
+    let x2157 = u5 + x529 + x530;
+    let x2158 = u5 * x535 + u3 * (x2155 * pr12 + x5 * x2156) - x2157 * pr285;
+    let x2159 = ie31 * x2158;
+    let x2160 = ie11 * x2154;
+    let x2161 = x545 - x546 - x2159 - x2160;
+    let x2162 = x7 * pr7;
+    let x2163 = x6 * x1713 + x2162;
+    let x2164 = x2 * x2163;
+    let x2165 = x1716 * pr604;
+    let x2166 = x14 * x2146;
+    let x2167 = x537 + x7 * x2150 + u3 * (x2164 - x2165 + x2166) - x2153 * pr286;
+    let x2168 = ie22 * x2167;
+    let x2169 = x547 - x548 + x2168;
+    let x2170 = ie33 * x2158;
+    let x2171 = ie31 * x2154;
+    let x2172 = x4 * x571;
+    let x2173 = x521 + x2172;
+    let x2174 = x5 * x571;
+    let x2175 = x532 - x2174;
+    let x2176 = x566 * pr95 + x569 * pr59 - x2149;
+    let x2177 = x10 * x2173;
+    let x2178 = x532 + x2152 - x2174;
+    let x2179 = if11
+        * (u7 * x564 - u3 * (x2142 - x2143 + x2177) + x2178 * pr287 + x6 * x2176
             - x520 * x564);
-    let x2173 = x573 + x2172;
-    let x2174 = x7 * x2169;
-    let x2175 = x14 * x2166;
-    let x2176 = u3 * (x2157 - x2158 + x2175);
-    let x2177 = x2171 * pr286;
-    let x2178 = x537 + x2174 + x2176 - x2177;
-    let x2179 = u4 + x521 + x2165;
-    let x2180 = x522 - x524 + x565 + x2120;
-    let x2181 = u5 + x529 + x568;
-    let x2182 = if11
-        * (u5 * x571 + u3 * (x2179 * pr12 + x5 * x2180) - x2181 * pr285 + x518 * x564);
-    let x2183 = x3 * x1751;
-    let x2184 = x2 * x1754;
-    let x2185 = x2183 + x2184;
-    let x2186 = x34 * (x1471 + x1473);
-    let x2187 = x603 + x2186;
-    let x2188 = u9 + x603 + x2186;
-    let x2189 = u10 * x33;
-    let x2190 = x350 - x304 * x589 + x301 * x588
-        + u5 * (x35 * (x604 + x605 - x606 + x2189) - x2188 * pr36)
-        + u4 * (x602 * pr4 + x1267 + x1796 - x1797)
-        - u3 * (x1134 + x1138 + x2183 + x2184);
-    let x2191 = x934 - x1102 - x1103;
-    let x2192 = x1840 - x1841 - u5 * pr19;
-    let x2193 = x4 * x2192;
-    let x2194 = x5 * x2191;
-    let x2195 = x2193 - x2194;
-    let x2196 = u4 * x164;
-    let x2197 = x3 * x1832;
-    let x2198 = x2 * x2195;
-    let x2199 = x4 * x2191;
-    let x2200 = x5 * x2192;
-    let x2201 = x42 * x2187;
-    let x2202 = x589 * pr376
+    let x2180 = x573 + x2179;
+    let x2181 = x7 * x2176;
+    let x2182 = x14 * x2173;
+    let x2183 = u3 * (x2164 - x2165 + x2182);
+    let x2184 = x2178 * pr286;
+    let x2185 = x537 + x2181 + x2183 - x2184;
+    let x2186 = u4 + x521 + x2172;
+    let x2187 = x522 - x524 + x565 + x2127;
+    let x2188 = u5 + x529 + x568;
+    let x2189 = if11
+        * (u5 * x571 + u3 * (x2186 * pr12 + x5 * x2187) - x2188 * pr285 + x518 * x564);
+    let x2190 = x3 * x1775;
+    let x2191 = x2 * x1778;
+    let x2192 = x2190 + x2191;
+    let x2193 = x34 * (x1471 + x1473);
+    let x2194 = x603 + x2193;
+    let x2195 = u9 + x603 + x2193;
+    let x2196 = u10 * x33;
+    let x2197 = x350 - x304 * x589 + x301 * x588
+        + u5 * (x35 * (x604 + x605 - x606 + x2196) - x2195 * pr36)
+        + u4 * (x602 * pr4 + x1267 + x1816 - x1817)
+        - u3 * (x1134 + x1138 + x2190 + x2191);
+    let x2198 = x934 - x1102 - x1103;
+    let x2199 = x1858 - x1859 - u5 * pr19;
+    let x2200 = x4 * x2199;
+    let x2201 = x5 * x2198;
+    let x2202 = x2200 - x2201;
+    let x2203 = u4 * x164;
+    let x2204 = x3 * x1850;
+    let x2205 = x2 * x2202;
+    let x2206 = x4 * x2198;
+    let x2207 = x5 * x2199;
+    let x2208 = x42 * x2194;
+    let x2209 = x589 * pr376
         - ig11
-            * (x308 - x301 * x590 + x307 * x589 - x1776
-                + u5 * (x607 * pr19 + x1830 + x1831 - x2201)
-                + u4 * (x1275 - x1276 + x2199 + x2200)
-                + u3 * (x1154 - x1155 + x2196 + x2197 + x2198) + x589 * x590);
-    let x2203 = x36 * x1826;
-    let x2204 = u10 * pr8;
-    let x2205 = x2203 + x2204;
-    let x2206 = x33 * x2205;
-    let x2207 = x37 * pr487;
-    let x2208 = x2206 + x2207;
-    let x2209 = x32 * x2205;
-    let x2210 = x307 * pr689;
-    let x2211 = x2209 - x2210;
-    let x2212 = x928 - x1099 + x1100;
-    let x2213 = x2209 - x2210 + u5 * pr8;
-    let x2214 = x4 * x2213;
-    let x2215 = x5 * x2212;
-    let x2216 = x2214 - x2215;
-    let x2217 = u4 * x170;
-    let x2218 = x3 * x2208;
-    let x2219 = x2 * x2216;
-    let x2220 = x4 * x2212;
-    let x2221 = x5 * x2213;
-    let x2222 = x48 * x2187;
-    let x2223 = ig11
-        * (x305 - x608 + x304 * x590 + x1773 + u5 * (x607 * pr8 + x2206 + x2207 + x2222)
-            - u4 * (x1279 - x1280 + x2220 + x2221)
-            - u3 * (x1156 - x1157 + x2217 - x2218 + x2219) - x588 * x590);
-    let x2224 = x609 + x2223;
-    let x2225 = x50 * x1834;
-    let x2226 = x49 * x1836;
-    let x2227 = x2225 + x2226;
-    let x2228 = x50 * x1843;
-    let x2229 = x49 * x1844;
-    let x2230 = x2228 + x2229;
-    let x2231 = x50 * x1848 + u11 * x37 * x49;
-    let x2232 = x34 * x2231;
-    let x2233 = x1851 * pr493;
+            * (x308 - x301 * x590 + x307 * x589 - x1798
+                + u5 * (x607 * pr19 + x1848 + x1849 - x2208)
+                + u4 * (x1275 - x1276 + x2206 + x2207)
+                + u3 * (x1154 - x1155 + x2203 + x2204 + x2205) + x589 * x590);
+    let x2210 = x36 * x1844;
+    let x2211 = u10 * pr8;
+    let x2212 = x2210 + x2211;
+    let x2213 = x33 * x2212;
+    let x2214 = x37 * pr487;
+    let x2215 = x2213 + x2214;
+    let x2216 = x32 * x2212;
+    let x2217 = x307 * pr689;
+    let x2218 = x2216 - x2217;
+    let x2219 = x928 - x1099 + x1100;
+    let x2220 = x2216 - x2217 + u5 * pr8;
+    let x2221 = x4 * x2220;
+    let x2222 = x5 * x2219;
+    let x2223 = x2221 - x2222;
+    let x2224 = u4 * x170;
+    let x2225 = x3 * x2215;
+    let x2226 = x2 * x2223;
+    let x2227 = x4 * x2219;
+    let x2228 = x5 * x2220;
+    let x2229 = x48 * x2194;
+    let x2230 = ig11
+        * (x305 - x608 + x304 * x590 + x1795 + u5 * (x607 * pr8 + x2213 + x2214 + x2229)
+            - u4 * (x1279 - x1280 + x2227 + x2228)
+            - u3 * (x1156 - x1157 + x2224 - x2225 + x2226) - x588 * x590);
+    let x2231 = x609 + x2230;
+    let x2232 = x50 * x1852;
+    let x2233 = x49 * x1854;
     let x2234 = x2232 + x2233;
-    let x2235 = x4 * x2230;
-    let x2236 = x5 * x2234;
-    let x2237 = u5 * x186;
-    let x2238 = x2235 + x2236 - x2237;
-    let x2239 = x3 * x2227;
-    let x2240 = x2 * x2238;
-    let x2241 = x4 * x2234;
-    let x2242 = x5 * x2230;
-    let x2243 = u5 * x189;
-    let x2244 = u3 * (x1158 - x1161 + u4 * x196 + x2239 + x2240);
-    let x2245 = u4 * (x1286 - x1289 - x2241 + x2242 + x2243);
-    let x2246 = u5 * (x1393 - x1396 + x2225 + x2226);
-    let x2247 = u12 * (x614 + x616 + x618);
-    let x2248 = x308 - x307 * x626 - x651 - x1776;
-    let x2249 = x49 * x2248;
-    let x2250 = x350 + x304 * x626 + x301 * x647;
-    let x2251 = x50 * x2250;
-    let x2252 = x2244 + x2245 + x2246 + x2247 + x2249 - x2251;
-    let x2253 = ih11 * (x2244 + x2245 + x2246 + x2247 + x2249 - x2251 - x625 * x626);
-    let x2254 = x653 + x2253;
-    let x2255 = u4 * x200;
-    let x2256 = x3 * x1839;
-    let x2257 = x2 * x1857;
-    let x2258 = u3 * (x1181 - x1182 + x2255 + x2256 + x2257);
-    let x2259 = u4 * (x1305 - x1306 + x1898 + x1899 + x1900);
-    let x2260 = u5 * (x1405 - x1406 + x1837 - x1838);
-    let x2261 = x49 * x2250;
-    let x2262 = x50 * x2248;
-    let x2263 = u12 * (x613 + x615 + x617);
-    let x2264 = x2258 + x2259 + x2260 + x2261 + x2262 - x2263;
-    let x2265 = ih11
-        * (x305 - x307 * x647 + x652 + x1773 + u5 * (x1407 + x1408 + x2206 + x2207)
-            - u4 * (x1307 - x1308 + x2220 + x2221)
-            - u3 * (x1183 - x1184 + x2217 - x2218 + x2219) - x624 * x625);
-    let x2266 = x654 + x2265;
-    let x2267 = x3 * x1941;
-    let x2268 = x2 * x1944;
-    let x2269 = x2267 + x2268;
-    let x2270 = x87 * (x1511 + x1513);
-    let x2271 = x683 + x2270;
-    let x2272 = u13 + x683 + x2270;
-    let x2273 = u14 * x86;
-    let x2274 = x443 - x397 * x669 + x394 * x668
-        + u5 * (x88 * (x684 + x685 - x686 + x2273) - x2272 * pr37)
-        + u4 * (x682 * pr5 + x1320 + x1984 - x1985)
-        - u3 * (x1187 + x1191 + x2267 + x2268);
-    let x2275 = x997 - x1109 - x1110;
-    let x2276 = x2027 - x2028 - u5 * pr20;
-    let x2277 = x4 * x2276;
-    let x2278 = x5 * x2275;
-    let x2279 = x2277 - x2278;
-    let x2280 = u4 * x208;
-    let x2281 = x3 * x2019;
-    let x2282 = x2 * x2279;
-    let x2283 = x4 * x2275;
-    let x2284 = x5 * x2276;
-    let x2285 = x95 * x2271;
-    let x2286 = x669 * pr378
+    let x2235 = x50 * x1861;
+    let x2236 = x49 * x1862;
+    let x2237 = x2235 + x2236;
+    let x2238 = x50 * x1866 + u11 * x37 * x49;
+    let x2239 = x34 * x2238;
+    let x2240 = x1869 * pr493;
+    let x2241 = x2239 + x2240;
+    let x2242 = x4 * x2237;
+    let x2243 = x5 * x2241;
+    let x2244 = u5 * x186;
+    let x2245 = x2242 + x2243 - x2244;
+    let x2246 = x3 * x2234;
+    let x2247 = x2 * x2245;
+    let x2248 = x4 * x2241;
+    let x2249 = x5 * x2237;
+    let x2250 = u5 * x189;
+    let x2251 = u3 * (x1158 - x1161 + u4 * x196 + x2246 + x2247);
+    let x2252 = u4 * (x1286 - x1289 - x2248 + x2249 + x2250);
+    let x2253 = u5 * (x1393 - x1396 + x2232 + x2233);
+    let x2254 = u12 * (x614 + x616 + x618);
+    let x2255 = x308 - x307 * x626 - x651 - x1798;
+    let x2256 = x49 * x2255;
+    let x2257 = x350 + x304 * x626 + x301 * x647;
+    let x2258 = x50 * x2257;
+    let x2259 = x2251 + x2252 + x2253 + x2254 + x2256 - x2258;
+    let x2260 = ih11 * (x2251 + x2252 + x2253 + x2254 + x2256 - x2258 - x625 * x626);
+    let x2261 = x653 + x2260;
+    let x2262 = u4 * x200;
+    let x2263 = x3 * x1857;
+    let x2264 = x2 * x1875;
+    let x2265 = u3 * (x1181 - x1182 + x2262 + x2263 + x2264);
+    let x2266 = u4 * (x1305 - x1306 + x1916 + x1917 + x1918);
+    let x2267 = u5 * (x1405 - x1406 + x1855 - x1856);
+    let x2268 = x49 * x2257;
+    let x2269 = x50 * x2255;
+    let x2270 = u12 * (x613 + x615 + x617);
+    let x2271 = x2265 + x2266 + x2267 + x2268 + x2269 - x2270;
+    let x2272 = ih11
+        * (x305 - x307 * x647 + x652 + x1795 + u5 * (x1407 + x1408 + x2213 + x2214)
+            - u4 * (x1307 - x1308 + x2227 + x2228)
+            - u3 * (x1183 - x1184 + x2224 - x2225 + x2226) - x624 * x625);
+    let x2273 = x654 + x2272;
+    let x2274 = x3 * x1956;
+    let x2275 = x2 * x1959;
+    let x2276 = x2274 + x2275;
+    let x2277 = x87 * (x1511 + x1513);
+    let x2278 = x683 + x2277;
+    let x2279 = u13 + x683 + x2277;
+    let x2280 = u14 * x86;
+    let x2281 = x443 - x397 * x669 + x394 * x668
+        + u5 * (x88 * (x684 + x685 - x686 + x2280) - x2279 * pr37)
+        + u4 * (x682 * pr5 + x1320 + x1995 - x1996)
+        - u3 * (x1187 + x1191 + x2274 + x2275);
+    let x2282 = x997 - x1109 - x1110;
+    let x2283 = x2036 - x2037 - u5 * pr20;
+    let x2284 = x4 * x2283;
+    let x2285 = x5 * x2282;
+    let x2286 = x2284 - x2285;
+    let x2287 = u4 * x208;
+    let x2288 = x3 * x2028;
+    let x2289 = x2 * x2286;
+    let x2290 = x4 * x2282;
+    let x2291 = x5 * x2283;
+    let x2292 = x95 * x2278;
+    let x2293 = x669 * pr378
         - ii11
-            * (x401 - x394 * x670 + x400 * x669 - x1966
-                + u5 * (x687 * pr20 + x2017 + x2018 - x2285)
-                + u4 * (x1328 - x1329 + x2283 + x2284)
-                + u3 * (x1207 - x1208 + x2280 + x2281 + x2282) + x669 * x670);
-    let x2287 = x89 * x2013;
-    let x2288 = u14 * pr9;
-    let x2289 = x2287 + x2288;
-    let x2290 = x86 * x2289;
-    let x2291 = x90 * pr505;
-    let x2292 = x2290 + x2291;
-    let x2293 = x85 * x2289;
-    let x2294 = x400 * pr707;
-    let x2295 = x2293 - x2294;
-    let x2296 = x991 - x1106 + x1107;
-    let x2297 = x2293 - x2294 + u5 * pr9;
-    let x2298 = x4 * x2297;
-    let x2299 = x5 * x2296;
-    let x2300 = x2298 - x2299;
-    let x2301 = u4 * x214;
-    let x2302 = x3 * x2292;
-    let x2303 = x2 * x2300;
-    let x2304 = x4 * x2296;
-    let x2305 = x5 * x2297;
-    let x2306 = x101 * x2271;
-    let x2307 = ii11
-        * (x398 - x688 + x397 * x670 + x1963 + u5 * (x687 * pr9 + x2290 + x2291 + x2306)
-            - u4 * (x1332 - x1333 + x2304 + x2305)
-            - u3 * (x1209 - x1210 + x2301 - x2302 + x2303) - x668 * x670);
-    let x2308 = x689 + x2307;
-    let x2309 = x103 * x2021;
-    let x2310 = x102 * x2023;
-    let x2311 = x2309 + x2310;
-    let x2312 = x103 * x2030;
-    let x2313 = x102 * x2031;
-    let x2314 = x2312 + x2313;
-    let x2315 = x103 * x2035 + u15 * x90 * x102;
-    let x2316 = x87 * x2315;
-    let x2317 = x2038 * pr511;
+            * (x401 - x394 * x670 + x400 * x669 - x1979
+                + u5 * (x687 * pr20 + x2026 + x2027 - x2292)
+                + u4 * (x1328 - x1329 + x2290 + x2291)
+                + u3 * (x1207 - x1208 + x2287 + x2288 + x2289) + x669 * x670);
+    let x2294 = x89 * x2022;
+    let x2295 = u14 * pr9;
+    let x2296 = x2294 + x2295;
+    let x2297 = x86 * x2296;
+    let x2298 = x90 * pr505;
+    let x2299 = x2297 + x2298;
+    let x2300 = x85 * x2296;
+    let x2301 = x400 * pr707;
+    let x2302 = x2300 - x2301;
+    let x2303 = x991 - x1106 + x1107;
+    let x2304 = x2300 - x2301 + u5 * pr9;
+    let x2305 = x4 * x2304;
+    let x2306 = x5 * x2303;
+    let x2307 = x2305 - x2306;
+    let x2308 = u4 * x214;
+    let x2309 = x3 * x2299;
+    let x2310 = x2 * x2307;
+    let x2311 = x4 * x2303;
+    let x2312 = x5 * x2304;
+    let x2313 = x101 * x2278;
+    let x2314 = ii11
+        * (x398 - x688 + x397 * x670 + x1976 + u5 * (x687 * pr9 + x2297 + x2298 + x2313)
+            - u4 * (x1332 - x1333 + x2311 + x2312)
+            - u3 * (x1209 - x1210 + x2308 - x2309 + x2310) - x668 * x670);
+    let x2315 = x689 + x2314;
+    let x2316 = x103 * x2030;
+    let x2317 = x102 * x2032;
     let x2318 = x2316 + x2317;
-    let x2319 = x4 * x2314;
-    let x2320 = x5 * x2318;
-    let x2321 = u5 * x230;
-    let x2322 = x2319 + x2320 - x2321;
-    let x2323 = x3 * x2311;
-    let x2324 = x2 * x2322;
-    let x2325 = x4 * x2318;
-    let x2326 = x5 * x2314;
-    let x2327 = u5 * x233;
-    let x2328 = u3 * (x1211 - x1214 + u4 * x240 + x2323 + x2324);
-    let x2329 = u4 * (x1339 - x1342 - x2325 + x2326 + x2327);
-    let x2330 = u5 * (x1433 - x1436 + x2309 + x2310);
-    let x2331 = u16 * (x694 + x696 + x698);
-    let x2332 = x401 - x400 * x706 - x731 - x1966;
-    let x2333 = x102 * x2332;
-    let x2334 = x443 + x397 * x706 + x394 * x727;
-    let x2335 = x103 * x2334;
-    let x2336 = x2328 + x2329 + x2330 + x2331 + x2333 - x2335;
-    let x2337 = ij11 * (x2328 + x2329 + x2330 + x2331 + x2333 - x2335 - x705 * x706);
-    let x2338 = x733 + x2337;
-    let x2339 = u4 * x244;
-    let x2340 = x3 * x2026;
-    let x2341 = x2 * x2044;
-    let x2342 = u3 * (x1234 - x1235 + x2339 + x2340 + x2341);
-    let x2343 = u4 * (x1358 - x1359 + x2085 + x2086 + x2087);
-    let x2344 = u5 * (x1445 - x1446 + x2024 - x2025);
-    let x2345 = x102 * x2334;
-    let x2346 = x103 * x2332;
-    let x2347 = u16 * (x693 + x695 + x697);
-    let x2348 = x2342 + x2343 + x2344 + x2345 + x2346 - x2347;
-    let x2349 = ij11
-        * (x398 - x400 * x727 + x732 + x1963 + u5 * (x1447 + x1448 + x2290 + x2291)
-            - u4 * (x1360 - x1361 + x2304 + x2305)
-            - u3 * (x1236 - x1237 + x2301 - x2302 + x2303) - x704 * x705);
-    let x2350 = x734 + x2349;
-    let x2351 = x2 * pr15;
-    let x2352 = x3 * x1554 + x2351;
-    let x2353 = x2 * pr23 + x3 * x1558;
-    let x2354 = x36 * x173;
-    let x2355 = x609 + x654 + x2223 + x2265;
-    let x2356 = x89 * x217;
-    let x2357 = x689 + x734 + x2307 + x2349;
-    let x2358 = x15 * ir0;
-    let x2359 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x2358;
-    let x2360 = x3 * ir0;
-    let x2361 = pr364 * ir0;
+    let x2319 = x103 * x2039;
+    let x2320 = x102 * x2040;
+    let x2321 = x2319 + x2320;
+    let x2322 = x103 * x2044 + u15 * x90 * x102;
+    let x2323 = x87 * x2322;
+    let x2324 = x2047 * pr511;
+    let x2325 = x2323 + x2324;
+    let x2326 = x4 * x2321;
+    let x2327 = x5 * x2325;
+    let x2328 = u5 * x230;
+    let x2329 = x2326 + x2327 - x2328;
+    let x2330 = x3 * x2318;
+    let x2331 = x2 * x2329;
+    let x2332 = x4 * x2325;
+    let x2333 = x5 * x2321;
+    let x2334 = u5 * x233;
+    let x2335 = u3 * (x1211 - x1214 + u4 * x240 + x2330 + x2331);
+    let x2336 = u4 * (x1339 - x1342 - x2332 + x2333 + x2334);
+    let x2337 = u5 * (x1433 - x1436 + x2316 + x2317);
+    let x2338 = u16 * (x694 + x696 + x698);
+    let x2339 = x401 - x400 * x706 - x731 - x1979;
+    let x2340 = x102 * x2339;
+    let x2341 = x443 + x397 * x706 + x394 * x727;
+    let x2342 = x103 * x2341;
+    let x2343 = x2335 + x2336 + x2337 + x2338 + x2340 - x2342;
+    let x2344 = ij11 * (x2335 + x2336 + x2337 + x2338 + x2340 - x2342 - x705 * x706);
+    let x2345 = x733 + x2344;
+    let x2346 = u4 * x244;
+    let x2347 = x3 * x2035;
+    let x2348 = x2 * x2053;
+    let x2349 = u3 * (x1234 - x1235 + x2346 + x2347 + x2348);
+    let x2350 = u4 * (x1358 - x1359 + x2094 + x2095 + x2096);
+    let x2351 = u5 * (x1445 - x1446 + x2033 - x2034);
+    let x2352 = x102 * x2341;
+    let x2353 = x103 * x2339;
+    let x2354 = u16 * (x693 + x695 + x697);
+    let x2355 = x2349 + x2350 + x2351 + x2352 + x2353 - x2354;
+    let x2356 = ij11
+        * (x398 - x400 * x727 + x732 + x1976 + u5 * (x1447 + x1448 + x2297 + x2298)
+            - u4 * (x1360 - x1361 + x2311 + x2312)
+            - u3 * (x1236 - x1237 + x2308 - x2309 + x2310) - x704 * x705);
+    let x2357 = x734 + x2356;
+    let x2358 = x2 * pr15;
+    let x2359 = x3 * x1579 + x2358;
+    let x2360 = x2 * pr23 + x3 * x1583;
+    let x2361 = x36 * x173;
+    let x2362 = x609 + x654 + x2230 + x2272;
+    let x2363 = x89 * x217;
+    let x2364 = x689 + x734 + x2314 + x2356;
+    let x2365 = x15 * ir0;
+    let x2366 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x2365;
+    let x2367 = x3 * ir0;
+    let x2368 = pr364 * ir0;
     let pr643 = x10 * x15;
-    let x2362 = pr643 * ir0;
-    let x2363 = u11 * pr137;
-    let x2364 = u15 * pr138;
-    let x2365 = x3 * x2156;
-    let x2366 = x1691 * pr183;
-    let x2367 = x2365 + x2366;
+    let x2369 = pr643 * ir0;
+    let x2370 = u11 * pr137;
+    let x2371 = u15 * pr138;
+    let x2372 = x3 * x2163;
+    let x2373 = x1716 * pr183;
+    let x2374 = x2372 + x2373;
     let pr430 = x2 * x153;
-    let x2368 = pr430;
-    let x2369 = x19 - x2368;
-    let x2370 = x19 - 1.0 * x287 - x293 - x1737;
-    let x2371 = x19 - 1.0 * x287 - x326 - x330 - x1737;
-    let x2372 = x19 + 1.0 * x287 - x387 - x1737;
-    let x2373 = x19 + 1.0 * x287 - x419 - x423 - x1737;
-    let x2374 = x15.powi(2i32) * ir0;
-    let x2375 = lam_11 + lam_13;
-    let x2376 = lam_10 + lam_12;
+    let x2375 = pr430;
+    let x2376 = x19 - x2375;
+    let x2377 = x19 - 1.0 * x287 - x293 - x1762;
+    let x2378 = x19 - 1.0 * x287 - x326 - x330 - x1762;
+    let x2379 = x19 + 1.0 * x287 - x387 - x1762;
+    let x2380 = x19 + 1.0 * x287 - x419 - x423 - x1762;
+    let x2381 = x15.powi(2i32) * ir0;
+    let x2382 = lam_11 + lam_13;
+    let x2383 = lam_10 + lam_12;
     let pr222 = u3.powi(2i32) * x3;
-    let x2377 = x2369 * pr222;
+    let x2384 = x2376 * pr222;
     let pr730 = x150 * pr256;
-    let x2378 = x153 * pr22 + 2.0 * pr730 - x3 * x1659;
+    let x2385 = x153 * pr22 + 2.0 * pr730 - x3 * x1684;
     let pr221 = u3.powi(2i32) * x2;
-    let x2379 = x2369 * pr221;
-    let x2380 = x1656 - x2379;
-    let x2381 = x2 * (x1655 - x1657 + x2379) + x3 * (2.0 * x1662 + x2377);
-    let x2382 = x26 + x258 + x259 - x1700;
-    let x2383 = x2382 * pr222;
-    let x2384 = x1711 - x2383;
-    let x2385 = x1543 * pr22;
-    let x2386 = x24 * pr256;
-    let x2387 = l3 * x2137 - l4 * (u4 * pr12 + x2 * pr6) + x1668 * pr22 + pr15 * pr16
-        - x2 * x1699 + x2385 + d3 * x2137 + x15 * pr334 - x2386;
-    let x2388 = x2382 * pr221;
-    let x2389 = x1684 + x2388;
-    let x2390 = x2 * (x1680 + x1683 - x1685 - x2388) - x3 * (x1712 + x1713 + x2383);
-    let x2391 = x26 - x1700;
-    let x2392 = x2391 * pr222;
-    let x2393 = x1734 + x2392;
-    let x2394 = pr16 * pr23 + x2385 - x2386 + x1558 * pr22 - x2 * x1725
-        + d3 * (x1116 + x2135 - x2136);
-    let x2395 = x2391 * pr221;
-    let x2396 = x1721 - x2395;
-    let x2397 = x2 * (x1718 + x1720 - x1722 - x2395) - x3 * (x278 - x1733 + x2392);
-    let x2398 = u4 * (1.0 * x286 - x1799);
-    let x2399 = x285 * pr256;
-    let x2400 = x133 + x2398 - x2399 + x310 * pr22 + x311 * pr16 - x2 * x1759
-        - l5 * (x1132 + x1133) - l5 * x2185;
-    let x2401 = x2370 * pr221;
-    let x2402 = x1821 + x2401;
-    let x2403 = x2370 * pr222;
-    let x2404 = x1809 - x2403;
-    let x2405 = x2 * (x1817 - x1818 - x1819 - x1820 - x1822 + x1823 + x2401)
-        + x3 * (x1807 - x1808 - x1810 - x1811 + x2403);
-    let x2406 = x133 + x177 * pr179 - x167 * x337 + x2398 - x2399 + x353 * pr22
-        + x354 * pr16 - x2 * x1863 - x173 * x1865 + l6 * (x1180 + x2255 + x2256 + x2257)
-        - d12 * x2185;
-    let x2407 = x2371 * pr221;
-    let x2408 = x1924 + x2407;
-    let x2409 = x2371 * pr222;
-    let x2410 = x1912 - x2409;
-    let x2411 = x2 * (x372 + x1921 + x1922 - x1923 + x1925 + x1926 + x1927 - x2407)
-        + x3 * (x371 - x1911 + x1913 - x1914 + x1915 - x2409);
-    let x2412 = u4 * (1.0 * x286 + x1799);
-    let x2413 = x133 - x2399 - x2412 + x403 * pr22 - x404 * pr16 - x2 * x1949
-        - l5 * (x1185 + x1186) - l5 * x2269;
-    let x2414 = x2372 * pr221;
-    let x2415 = x2008 + x2414;
-    let x2416 = x2372 * pr222;
-    let x2417 = x1997 - x2416;
-    let x2418 = x2 * (x2004 - x2005 - x2006 - x2007 - x2009 + x2010 + x2414)
-        + x3 * (x1994 + x1995 - x1996 - x1998 + x2416);
-    let x2419 = x133 + x221 * pr180 - x211 * x430 - x2399 - x2412 + x446 * pr22
-        - x447 * pr16 - x2 * x2050 - x217 * x2052 + l6 * (x1233 + x2339 + x2340 + x2341)
-        - d12 * x2269;
-    let x2420 = x2373 * pr221;
-    let x2421 = x2111 + x2420;
-    let x2422 = x2373 * pr222;
-    let x2423 = x2099 - x2422;
-    let x2424 = x2 * (x465 + x2108 + x2109 - x2110 + x2112 + x2113 + x2114 - x2420)
-        + x3 * (x464 - x2098 + x2100 - x2101 + x2102 - x2422);
-    let pr564 = mf * x2353;
-    let x2425 = x1561 * pr14 + x2352 * pr420 + x1 * pr564 + x314 * pr349 + x359 * pr261
+    let x2386 = x2376 * pr221;
+    let x2387 = x1681 - x2386;
+    let x2388 = x2 * (x1680 - x1682 + x2386) + x3 * (2.0 * x1687 + x2384);
+    let x2389 = x26 + x258 + x259 - x1725;
+    let x2390 = x2389 * pr222;
+    let x2391 = x1736 - x2390;
+    let x2392 = x1568 * pr22;
+    let x2393 = x24 * pr256;
+    let x2394 = l3 * x2144 - l4 * (u4 * pr12 + x2 * pr6) + x1693 * pr22 + pr15 * pr16
+        - x2 * x1724 + x2392 + d3 * x2144 + x15 * pr334 - x2393;
+    let x2395 = x2389 * pr221;
+    let x2396 = x1709 + x2395;
+    let x2397 = x2 * (x1705 + x1708 - x1710 - x2395) - x3 * (x1737 + x1738 + x2390);
+    let x2398 = x26 - x1725;
+    let x2399 = x2398 * pr222;
+    let x2400 = x1759 + x2399;
+    let x2401 = pr16 * pr23 + x2392 - x2393 + x1583 * pr22 - x2 * x1750
+        + d3 * (x1116 + x2142 - x2143);
+    let x2402 = x2398 * pr221;
+    let x2403 = x1746 - x2402;
+    let x2404 = x2 * (x1743 + x1745 - x1747 - x2402) - x3 * (x278 - x1758 + x2399);
+    let x2405 = u4 * (1.0 * x286 - x1819);
+    let x2406 = x285 * pr256;
+    let x2407 = x133 + x2405 - x2406 + x310 * pr22 + x311 * pr16 - x2 * x1783
+        - l5 * (x1132 + x1133) - l5 * x2192;
+    let x2408 = x2377 * pr221;
+    let x2409 = x1839 + x2408;
+    let x2410 = x2377 * pr222;
+    let x2411 = x1829 - x2410;
+    let x2412 = x2 * (x1835 - x1836 - x1837 - x1838 - x1840 + x1841 + x2408)
+        + x3 * (x1827 - x1828 - x1830 - x1831 + x2410);
+    let x2413 = x133 + x177 * pr179 - x167 * x337 + x2405 - x2406 + x353 * pr22
+        + x354 * pr16 - x2 * x1881 - x173 * x1883 + l6 * (x1180 + x2262 + x2263 + x2264)
+        - d12 * x2192;
+    let x2414 = x2378 * pr221;
+    let x2415 = x1940 + x2414;
+    let x2416 = x2378 * pr222;
+    let x2417 = x1929 - x2416;
+    let x2418 = x2 * (x372 + x1937 + x1938 - x1939 + x1941 + x1942 + x1943 - x2414)
+        + x3 * (x371 - x1928 + x1930 - x1931 + x1932 - x2416);
+    let x2419 = u4 * (1.0 * x286 + x1819);
+    let x2420 = x133 - x2406 - x2419 + x403 * pr22 - x404 * pr16 - x2 * x1964
+        - l5 * (x1185 + x1186) - l5 * x2276;
+    let x2421 = x2379 * pr221;
+    let x2422 = x2017 + x2421;
+    let x2423 = x2379 * pr222;
+    let x2424 = x2008 - x2423;
+    let x2425 = x2 * (x2013 - x2014 - x2015 - x2016 - x2018 + x2019 + x2421)
+        + x3 * (x2005 + x2006 - x2007 - x2009 + x2423);
+    let x2426 = x133 + x221 * pr180 - x211 * x430 - x2406 - x2419 + x446 * pr22
+        - x447 * pr16 - x2 * x2059 - x217 * x2061 + l6 * (x1233 + x2346 + x2347 + x2348)
+        - d12 * x2276;
+    let x2427 = x2380 * pr221;
+    let x2428 = x2118 + x2427;
+    let x2429 = x2380 * pr222;
+    let x2430 = x2107 - x2429;
+    let x2431 = x2 * (x465 + x2115 + x2116 - x2117 + x2119 + x2120 + x2121 - x2427)
+        + x3 * (x464 - x2106 + x2108 - x2109 + x2110 - x2429);
+    let pr564 = mf * x2360;
+    let x2432 = x1586 * pr14 + x2359 * pr420 + x1 * pr564 + x314 * pr349 + x359 * pr261
         + x407 * pr350 + x452 * pr262;
-    let x2426 = mc * x150;
-    let pr421 = me * x1541;
-    let x2427 = pr421;
+    let pr421 = me * x1566;
+    let x2433 = pr421;
     let pr563 = mf * x280;
-    let x2428 = pr563;
+    let x2434 = pr563;
     let pr478 = mh * x375;
     let pr481 = mj * x468;
-    let x2429 = x2426 + x2427 + x2428 + mg * x323 + pr478 + mi * x416 + pr481;
-    let x2430 = pr15 * pr121 + x3 * pr39;
+    let x2435 = x1537 + mg * x323 + pr478 + mi * x416 + pr481 + x2433 + x2434;
+    let x2436 = pr15 * pr121 + x3 * pr39;
     let pr647 = x15 * pr50;
-    let x2431 = x2430 * pr420 + x1 * pr647;
-    let x2432 = x3 * pr34 + x2 * pr70;
-    let x2433 = x3 * x1577 - x2 * x1580;
-    let x2434 = x2432 * pr349 + x2433 * pr261;
-    let x2435 = x2 * pr73 + x3 * pr30;
-    let x2436 = x3 * x1597 - x2 * x1594;
-    let x2437 = x2435 * pr349 + x2436 * pr261;
-    let x2438 = x3 * pr35 + x2 * pr71;
-    let x2439 = x3 * x1608 - x2 * x1611;
-    let x2440 = x2438 * pr350 + x2439 * pr262;
-    let x2441 = x2 * pr74 + x3 * pr31;
-    let x2442 = x3 * x1628 - x2 * x1625;
-    let x2443 = x2441 * pr350 + x2442 * pr262;
-    let x2444 = x26 + x258 - x2 * x1536;
-    let x2445 = x2 * x1546;
-    let x2446 = 1.0 * x287 + x293 - x2445;
-    let x2447 = 1.0 * x287 + x326 + x330 - x2445;
-    let x2448 = 1.0 * x287 - x387 + x2445;
-    let x2449 = 1.0 * x287 - x419 - x423 + x2445;
-    let pr679 = mi * x2448;
-    let pr682 = mj * x2449;
-    let pr562 = me * x2444;
-    let pr565 = mf * x2391;
-    let pr672 = mg * x2446;
-    let pr675 = mh * x2447;
-    let x2450 = x2 * pr168 + x2 * pr181 + pr679 + pr682 - pr562 - pr565 - pr672 - pr675;
-    let x2451 = x150 * pr10;
-    let x2452 = 2.0 * (u5 * x150) + x2451;
-    let x2453 = u4.powi(2i32) * x150 + x1660 + x2452 * pr10;
+    let x2437 = x2436 * pr420 + x1 * pr647;
+    let x2438 = x3 * pr34 + x2 * pr70;
+    let x2439 = x3 * x1602 - x2 * x1605;
+    let x2440 = x2438 * pr349 + x2439 * pr261;
+    let x2441 = x2 * pr73 + x3 * pr30;
+    let x2442 = x3 * x1622 - x2 * x1619;
+    let x2443 = x2441 * pr349 + x2442 * pr261;
+    let x2444 = x3 * pr35 + x2 * pr71;
+    let x2445 = x3 * x1633 - x2 * x1636;
+    let x2446 = x2444 * pr350 + x2445 * pr262;
+    let x2447 = x2 * pr74 + x3 * pr31;
+    let x2448 = x3 * x1653 - x2 * x1650;
+    let x2449 = x2447 * pr350 + x2448 * pr262;
+    let x2450 = x26 + x258 - x2 * x1561;
+    let x2451 = x2 * x1571;
+    let x2452 = 1.0 * x287 + x293 - x2451;
+    let x2453 = 1.0 * x287 + x326 + x330 - x2451;
+    let x2454 = 1.0 * x287 - x387 + x2451;
+    let x2455 = 1.0 * x287 - x419 - x423 + x2451;
+    let pr679 = mi * x2454;
+    let pr682 = mj * x2455;
+    let pr562 = me * x2450;
+    let pr565 = mf * x2398;
+    let pr672 = mg * x2452;
+    let pr675 = mh * x2453;
+    let x2456 = x2 * pr168 + x2 * pr181 + pr679 + pr682 - pr562 - pr565 - pr672 - pr675;
+    let x2457 = x150 * pr10;
+    let x2458 = 2.0 * (u5 * x150) + x2457;
+    let x2459 = u4.powi(2i32) * x150 + x1685 + x2458 * pr10;
     let pr394 = u3 * x153;
-    let x2454 = x1657 + u3 * (pr394 + 2.0 * (x150 * pr16) + 2.0 * (x153 * pr120));
-    let x2455 = 2.0 * (u4 * pr551) - x2452 * pr11;
-    let x2456 = x3 * x2453 - x2 * x2455;
-    let x2457 = x3 * x255;
+    let x2460 = x1682 + u3 * (pr394 + 2.0 * (x150 * pr16) + 2.0 * (x153 * pr120));
+    let x2461 = 2.0 * (u4 * pr551) - x2458 * pr11;
+    let x2462 = x3 * x2459 - x2 * x2461;
+    let x2463 = x3 * x255;
     let pr134 = x3 * x280;
-    let x2458 = pr134;
-    let x2459 = x264 - x1697 - x1698 - x1708 - x1709 + x1710 - u3 * (x2457 + x2458);
-    let x2460 = x1705 + x1706 + u4.powi(2i32) * x1695 - x2459 * pr10;
-    let x2461 = x6 * pr6 + u7 * pr38;
-    let x2462 = pr16 * pr83 - x3 * x2461;
-    let x2463 = u4 * x24;
-    let x2464 = u5 * (x27 - x28);
-    let x2465 = d3 * x2462;
-    let x2466 = x1683 - x1685
+    let x2464 = pr134;
+    let x2465 = x264 - x1722 - x1723 - x1733 - x1734 + x1735 - u3 * (x2463 + x2464);
+    let x2466 = x1730 + x1731 + u4.powi(2i32) * x1720 - x2465 * pr10;
+    let x2467 = x6 * pr6 + u7 * pr38;
+    let x2468 = pr16 * pr83 - x3 * x2467;
+    let x2469 = u4 * x24;
+    let x2470 = u5 * (x27 - x28);
+    let x2471 = d3 * x2468;
+    let x2472 = x1708 - x1710
         - u3
-            * (l4 * (x5 * pr16 + x3 * pr7) + l3 * x2462 + u3 * (x28 + x260 - x261 - x276)
-                + x3 * (x1672 - x1673) - x3 * (x2464 + u7 * pr231) + x2465
-                + x2 * (u4 * x1695 + x2463));
-    let x2467 = u4 * (x263 - x1671 - x1672 + x1673 + x1675 - x1676) - x2459 * pr11;
-    let x2468 = x2 * x2467 + x3 * x2460;
-    let x2469 = x280 * pr10;
-    let x2470 = x271 - 2.0 * (x5 * pr417) + x1096 + x1709 + x2469;
-    let x2471 = u4.powi(2i32) * x280;
-    let x2472 = x2470 * pr10;
-    let x2473 = x1728 + x1729 + x2471 + x2472;
+            * (l4 * (x5 * pr16 + x3 * pr7) + l3 * x2468 + u3 * (x28 + x260 - x261 - x276)
+                + x3 * (x1697 - x1698) - x3 * (x2470 + u7 * pr231) + x2471
+                + x2 * (u4 * x1720 + x2469));
+    let x2473 = u4 * (x263 - x1696 - x1697 + x1698 + x1700 - x1701) - x2465 * pr11;
+    let x2474 = x2 * x2473 + x3 * x2466;
+    let x2475 = x280 * pr10;
+    let x2476 = x271 - 2.0 * (x5 * pr417) + x1096 + x1734 + x2475;
+    let x2477 = u4.powi(2i32) * x280;
+    let x2478 = x2476 * pr10;
+    let x2479 = x1753 + x1754 + x2477 + x2478;
     let pr395 = u3 * x277;
-    let x2474 = u3
-        * (pr395 + x2465 + x3 * (x134 - x1094) - x3 * (x135 + x2464)
-            + x2 * (u4 * x280 + x2463));
-    let x2475 = x1720 - x1722 - x2474;
-    let x2476 = x2470 * pr11 - u4 * (x134 - 2.0 * x135 - x1094 + x1676);
-    let x2477 = x3 * x2473 + x2 * x2476;
-    let x2478 = x285 * pr16;
-    let x2479 = x290 * pr120;
-    let x2480 = x81 * pr16 + x3 * x1798;
+    let x2480 = u3
+        * (pr395 + x2471 + x3 * (x134 - x1094) - x3 * (x135 + x2470)
+            + x2 * (u4 * x280 + x2469));
+    let x2481 = x1745 - x1747 - x2480;
+    let x2482 = x2476 * pr11 - u4 * (x134 - 2.0 * x135 - x1094 + x1701);
+    let x2483 = x3 * x2479 + x2 * x2482;
+    let x2484 = x285 * pr16;
+    let x2485 = x290 * pr120;
+    let x2486 = x81 * pr16 + x3 * x1818;
     let pr606 = x3 * l5;
-    let x2481 = u3
-        * (x2478 + x2479 + u3 * x747 + x3 * (x1800 - x1801) - x1802 * pr606 + l5 * x2480
+    let x2487 = u3
+        * (x2484 + x2485 + u3 * x747 + x3 * (x1820 - x1821) - x1822 * pr606 + l5 * x2486
             + x309 * pr16);
-    let x2482 = x1817 - x1818 - x1819 - x1820 - x1822 - x2481;
-    let x2483 = x1757 + x1758 + x1791 + x1794 + x1806 + u3 * (x746 + x1738);
-    let x2484 = x2483 * pr11 - u4 * (x1795 + x1800 - x1801 - x1803 + x1804);
-    let x2485 = u4.powi(2i32) * x309;
-    let x2486 = x2483 * pr10;
-    let x2487 = x1785 + x1786 + x1787 + x1788 + x1789 + x2485 + x2486;
-    let x2488 = x2 * x2484 + x3 * x2487;
+    let x2488 = x1835 - x1836 - x1837 - x1838 - x1840 - x2487;
+    let x2489 = x1781 + x1782 + x1813 + x1814 + x1826 + u3 * (x746 + x1763);
+    let x2490 = x2489 * pr11 - u4 * (x1815 + x1820 - x1821 - x1823 + x1824);
+    let x2491 = u4.powi(2i32) * x309;
+    let x2492 = x2489 * pr10;
+    let x2493 = x1807 + x1808 + x1809 + x1810 + x1811 + x2491 + x2492;
+    let x2494 = x2 * x2490 + x3 * x2493;
     let pr229 = x3 * x186;
-    let x2489 = u3
-        * (x2478 + x2479 + u3 * x748 + x3 * (x1902 - x1903) + x3 * (x340 - x341 - x1904)
-            + d12 * x2480 + x352 * pr16 + l6 * (x190 * pr16 + x3 * x1901 + u12 * pr229));
-    let x2490 = x372 + x1922 - x1923 + x1925 + x1926 + x1927 + x2489;
-    let x2491 = x3 * (x324 + x328);
-    let x2492 = x345 - x346 - x1791 - x1861 - x1862 - x1897 - x1909 + x1910
-        - u3 * (x1738 + x2491);
-    let x2493 = x2492 * pr11
-        + u4 * (x340 - x341 + x1795 + x1902 - x1903 - x1904 + x1905 + x1906);
-    let x2494 = u4.powi(2i32) * x352;
-    let x2495 = x2492 * pr10;
-    let x2496 = x360 + x1891 - x1892 - x1893 + x1894 + x1895 + x2494 - x2495;
-    let x2497 = x3 * x2496 - x2 * x2493;
-    let x2498 = x129 * pr16 + x3 * x1986;
-    let x2499 = u3
-        * (x2478 + x2479 + u3 * x750 + x3 * (x1987 - x1988) - x1989 * pr606 + l5 * x2498
+    let x2495 = u3
+        * (x2484 + x2485 + u3 * x748 + x3 * (x1920 - x1921) + x3 * (x340 - x341 - x1922)
+            + d12 * x2486 + x352 * pr16 + l6 * (x190 * pr16 + x3 * x1919 + u12 * pr229));
+    let x2496 = x372 + x1938 - x1939 + x1941 + x1942 + x1943 + x2495;
+    let x2497 = x3 * (x324 + x328);
+    let x2498 = x345 - x346 - x1813 - x1879 - x1880 - x1915 - x1926 + x1927
+        - u3 * (x1763 + x2497);
+    let x2499 = x2498 * pr11
+        + u4 * (x340 - x341 + x1815 + x1920 - x1921 - x1922 + x1923 + x1924);
+    let x2500 = u4.powi(2i32) * x352;
+    let x2501 = x2498 * pr10;
+    let x2502 = x360 + x1909 - x1910 - x1911 + x1912 + x1913 + x2500 - x2501;
+    let x2503 = x3 * x2502 - x2 * x2499;
+    let x2504 = x129 * pr16 + x3 * x1997;
+    let x2505 = u3
+        * (x2484 + x2485 + u3 * x750 + x3 * (x1998 - x1999) - x2000 * pr606 + l5 * x2504
             + x402 * pr16);
-    let x2500 = x2004 - x2005 - x2006 - x2007 - x2009 - x2499;
-    let x2501 = x1791 + x1947 + x1948 + x1983 + x1993 + u3 * (x749 + x1738);
-    let x2502 = x2501 * pr11 - u4 * (x1795 + x1987 - x1988 - x1990 + x1991);
-    let x2503 = u4.powi(2i32) * x402;
-    let x2504 = x2501 * pr10;
-    let x2505 = x1975 + x1976 + x1977 + x1978 + x1979 + x2503 + x2504;
-    let x2506 = x2 * x2502 + x3 * x2505;
+    let x2506 = x2013 - x2014 - x2015 - x2016 - x2018 - x2505;
+    let x2507 = x1813 + x1962 + x1963 + x1994 + x2004 + u3 * (x749 + x1763);
+    let x2508 = x2507 * pr11 - u4 * (x1815 + x1998 - x1999 - x2001 + x2002);
+    let x2509 = u4.powi(2i32) * x402;
+    let x2510 = x2507 * pr10;
+    let x2511 = x1988 + x1989 + x1990 + x1991 + x1992 + x2509 + x2510;
+    let x2512 = x2 * x2508 + x3 * x2511;
     let pr230 = x3 * x230;
-    let x2507 = u3
-        * (x2478 + x2479 + u3 * x751 + x3 * (x2089 - x2090) + x3 * (x433 - x434 - x2091)
-            + d12 * x2498 + x445 * pr16 + l6 * (x234 * pr16 + x3 * x2088 + u16 * pr230));
-    let x2508 = x465 + x2109 - x2110 + x2112 + x2113 + x2114 + x2507;
-    let x2509 = x3 * (x417 + x421);
-    let x2510 = x438 - x439 - x1791 - x2048 - x2049 - x2084 - x2096 + x2097
-        - u3 * (x1738 + x2509);
-    let x2511 = x2510 * pr11
-        + u4 * (x433 - x434 + x1795 + x2089 - x2090 - x2091 + x2092 + x2093);
-    let x2512 = u4.powi(2i32) * x445;
-    let x2513 = x2510 * pr10;
-    let x2514 = x453 + x2078 - x2079 - x2080 + x2081 + x2082 + x2512 - x2513;
-    let x2515 = x3 * x2514 - x2 * x2511;
+    let x2513 = u3
+        * (x2484 + x2485 + u3 * x751 + x3 * (x2098 - x2099) + x3 * (x433 - x434 - x2100)
+            + d12 * x2504 + x445 * pr16 + l6 * (x234 * pr16 + x3 * x2097 + u16 * pr230));
+    let x2514 = x465 + x2116 - x2117 + x2119 + x2120 + x2121 + x2513;
+    let x2515 = x3 * (x417 + x421);
+    let x2516 = x438 - x439 - x1813 - x2057 - x2058 - x2093 - x2104 + x2105
+        - u3 * (x1763 + x2515);
+    let x2517 = x2516 * pr11
+        + u4 * (x433 - x434 + x1815 + x2098 - x2099 - x2100 + x2101 + x2102);
+    let x2518 = u4.powi(2i32) * x445;
+    let x2519 = x2516 * pr10;
+    let x2520 = x453 + x2087 - x2088 - x2089 + x2090 + x2091 + x2518 - x2519;
+    let x2521 = x3 * x2520 - x2 * x2517;
     let pr670 = mg * x309;
     let pr673 = mh * x352;
     let pr677 = mi * x402;
     let pr680 = mj * x445;
-    let x2516 = x2426 + x2427 + x2428 + pr670 + pr673 + pr677 + pr680;
-    let x2517 = mc * (x161 + x153 * pr14) + mf * (x741 + x277 * pr14)
+    let x2522 = x1537 + pr670 + pr673 + pr677 + pr680 + x2433 + x2434;
+    let x2523 = mc * (x161 + x153 * pr14) + mf * (x741 + x277 * pr14)
         + mg * (x0 * x323 + x320 * pr14) + mh * (x0 * x375 + x366 * pr14)
         + mi * (x0 * x416 + x413 * pr14) + mj * (x0 * x468 + x459 * pr14)
-        + me * (x1631 + x1563 * pr14);
+        + me * (x1656 + x1588 * pr14);
     let pr296 = mf * pr23;
-    let x2518 = x158 * pr296;
+    let x2524 = x158 * pr296;
     let pr561 = me * x7;
-    let x2519 = (x266 * pr593 + x266 * pr87) * pr561 + x2518;
-    let x2520 = mg * (x0 * pr70 - pr14 * pr57) - mh * (x0 * x1580 - x1574 * pr14);
-    let x2521 = mg * (x0 * pr73 - pr14 * pr51) - mh * (x0 * x1594 - x1591 * pr14);
-    let x2522 = x0 * x80 - x77 * pr14;
-    let x2523 = x0 * x189 - x186 * pr14;
-    let x2524 = mi * (x0 * pr71 - pr14 * pr58) - mj * (x0 * x1611 - x1605 * pr14);
-    let x2525 = mi * (x0 * pr74 - pr14 * pr52) - mj * (x0 * x1625 - x1622 * pr14);
-    let x2526 = x0 * x128 - x125 * pr14;
-    let x2527 = x0 * x233 - x230 * pr14;
-    let x2528 = x251 + x282 + x1634 + mg * (x1 * x747 + x309 * pr13)
+    let x2525 = (x266 * pr593 + x266 * pr87) * pr561 + x2524;
+    let x2526 = mg * (x0 * pr70 - pr14 * pr57) - mh * (x0 * x1605 - x1599 * pr14);
+    let x2527 = mg * (x0 * pr73 - pr14 * pr51) - mh * (x0 * x1619 - x1616 * pr14);
+    let x2528 = x0 * x80 - x77 * pr14;
+    let x2529 = x0 * x189 - x186 * pr14;
+    let x2530 = mi * (x0 * pr71 - pr14 * pr58) - mj * (x0 * x1636 - x1630 * pr14);
+    let x2531 = mi * (x0 * pr74 - pr14 * pr52) - mj * (x0 * x1650 - x1647 * pr14);
+    let x2532 = x0 * x128 - x125 * pr14;
+    let x2533 = x0 * x233 - x230 * pr14;
+    let x2534 = x251 + x282 + x1659 + mg * (x1 * x747 + x309 * pr13)
         + mh * (x1 * x748 + x352 * pr13) + mi * (x1 * x750 + x402 * pr13)
         + mj * (x1 * x751 + x445 * pr13);
-    let x2529 = x1249 - x1250;
-    let x2530 = x1097 + l3 * x2529 + u3 * x753 - pr6 * pr15 + d3 * x2529;
-    let x2531 = x1712 + u5.powi(2i32) * pr15;
-    let x2532 = u4 * (pr15 * pr59 + 2.0 * x1098) + x5 * x2531 - x2530 * pr10
+    let x2535 = x1249 - x1250;
+    let x2536 = x1097 + l3 * x2535 + u3 * x753 - pr6 * pr15 + d3 * x2535;
+    let x2537 = x1737 + u5.powi(2i32) * pr15;
+    let x2538 = u4 * (pr15 * pr59 + 2.0 * x1098) + x5 * x2537 - x2536 * pr10
         - 2.0 * (pr7 * pr294);
     let pr305 = x5 * pr15;
-    let x2533 = u3
-        * (pr15 * pr95 + pr16 * pr305 + pr22 * pr39 + d3 * x2367 + l3 * x2367
-            + pr7 * pr361 + x10 * pr334) + x4 * x2531 + 2.0 * (pr6 * pr294);
-    let x2534 = u7 * pr142;
-    let x2535 = x2155 + x2534;
-    let x2536 = x1681
-        + u4 * (u4 * pr39 + x5 * pr294 + l3 * x2535 + d3 * x2535 + pr7 * pr15)
-        + x2530 * pr11;
-    let x2537 = x3 * x2532 - x2 * x2536;
-    let x2538 = x827 + 2.0 * x1249 - 2.0 * x1250;
-    let x2539 = u5.powi(2i32);
-    let x2540 = d3
-        * (x7 * (x5 * (x1666 + x2539 + u7.powi(2i32)) + 2.0 * (u4 * u7))
-            - 2.0 * (u7 * pr637));
-    let pr560 = d3 * x2538;
-    let x2541 = pr10 * pr560;
-    let x2542 = x2540 - x2541;
-    let x2543 = pr120;
-    let x2544 = u3 + x2543;
-    let x2545 = u7 * x10;
+    let x2539 = u3
+        * (pr15 * pr95 + pr16 * pr305 + pr22 * pr39 + d3 * x2374 + l3 * x2374
+            + pr7 * pr361 + x10 * pr334) + x4 * x2537 + 2.0 * (pr6 * pr294);
+    let x2540 = u7 * pr142;
+    let x2541 = x2162 + x2540;
+    let x2542 = x1706
+        + u4 * (u4 * pr39 + x5 * pr294 + l3 * x2541 + d3 * x2541 + pr7 * pr15)
+        + x2536 * pr11;
+    let x2543 = x3 * x2538 - x2 * x2542;
+    let x2544 = x827 + 2.0 * x1249 - 2.0 * x1250;
+    let x2545 = u5.powi(2i32);
     let x2546 = d3
-        * (u3 * (x2365 + x2366 + x2544 * pr38 + x2545) + u5 * (x2155 + 2.0 * x2534)
+        * (x7 * (x5 * (x1691 + x2545 + u7.powi(2i32)) + 2.0 * (u4 * u7))
+            - 2.0 * (u7 * pr637));
+    let pr560 = d3 * x2544;
+    let x2547 = pr10 * pr560;
+    let x2548 = x2546 - x2547;
+    let x2549 = pr120;
+    let x2550 = u3 + x2549;
+    let x2551 = u7 * x10;
+    let x2552 = d3
+        * (u3 * (x2372 + x2373 + x2550 * pr38 + x2551) + u5 * (x2162 + 2.0 * x2540)
             + u7.powi(2i32) * pr38) + u4 * d3 * pr536;
-    let x2547 = d3 * (u4 * (2.0 * x2155 + x6 * x1732) + u7.powi(2i32) * x6);
-    let x2548 = pr11 * pr560;
-    let x2549 = x2547 + x2548;
-    let x2550 = x3 * x2542 - x2 * x2549;
+    let x2553 = d3 * (u4 * (2.0 * x2162 + x6 * x1757) + u7.powi(2i32) * x6);
+    let x2554 = pr11 * pr560;
+    let x2555 = x2553 + x2554;
+    let x2556 = x3 * x2548 - x2 * x2555;
     let pr337 = me * pr15;
-    let x2551 = x2518 + x158 * pr337;
-    let x2552 = x2351 + pr39 * pr72;
-    let x2553 = me * (pr39 * pr580 - x1 * x2552) + (x0 * pr83 - x1 * x10) * pr50;
-    let x2554 = x1636 - me * (x270 - x0 * x753);
-    let x2555 = x4 * x1815;
-    let x2556 = x1765 + (u9 + x481) * pr4;
-    let x2557 = x754 - x2555 - u4 * pr36;
-    let x2558 = x2 * x2556 - x3 * x2557;
-    let x2559 = x33 * pr21 + x3 * x32;
-    let x2560 = x1814 + x1816;
-    let x2561 = l5 * (x2539 + u3 * x2544);
-    let x2562 = x5 * (x1808 + x1810 - (x1783 + x2561) * pr4)
-        + u3 * (u4 * x2559 * pr2 + l5 * (x301 * x755 + x304 * x756) + l5 * x2558)
-        + x2560 * pr7;
-    let x2563 = x5 * x1815;
-    let x2564 = x2 * x32 - x33 * pr12;
-    let pr162 = x34 * x2564;
-    let x2565 = x5 * pr469 + l5 * (2.0 * x758 + x2563 - u3 * pr162);
-    let x2566 = x48 * pr238 + x1782 * pr687 - x2565 * pr11 + x42 * pr237
-        + u4 * (x4 * pr469 - l5 * (x754 - x2555 - x34 * (u4 * x32 - x33 * pr6)));
-    let x2567 = l5 * (x1666 + x2539);
-    let x2568 = u4 * (x1764 + x1767) + x2565 * pr10 + x2560 * pr6
-        - x4 * (x1808 + x1810 - (x1783 + x2567) * pr4);
-    let x2569 = x3 * x2568 - x2 * x2566;
-    let x2570 = x4 * x1839;
-    let x2571 = x759 - x2570;
-    let x2572 = x343 + x344 + x1917 + x1919 - x1920;
-    let x2573 = x371 - x1911 + x1913 - x1914 - u5.powi(2i32) * x764;
+    let x2557 = x2524 + x158 * pr337;
+    let x2558 = x2358 + pr39 * pr72;
+    let x2559 = me * (pr39 * pr580 - x1 * x2558) + (x0 * pr83 - x1 * x10) * pr50;
+    let x2560 = x1661 - me * (x270 - x0 * x753);
+    let x2561 = x4 * x1535;
+    let x2562 = x1539 + (u9 + x481) * pr4;
+    let x2563 = x754 - x2561 - u4 * pr36;
+    let x2564 = x2 * x2562 - x3 * x2563;
+    let x2565 = x33 * pr21 + x3 * x32;
+    let x2566 = x1548 + x1834;
+    let x2567 = l5 * (x2545 + u3 * x2550);
+    let x2568 = x5 * (x1828 + x1830 - (x1805 + x2567) * pr4)
+        + u3 * (u4 * x2565 * pr2 + l5 * (x301 * x755 + x304 * x756) + l5 * x2564)
+        + x2566 * pr7;
+    let x2569 = x5 * x1535;
+    let x2570 = x2 * x32 - x33 * pr12;
+    let pr162 = x34 * x2570;
+    let x2571 = x5 * pr469 + l5 * (2.0 * x758 + x2569 - u3 * pr162);
+    let x2572 = x48 * pr238 + x1804 * pr687 - x2571 * pr11 + x42 * pr237
+        + u4 * (x4 * pr469 - l5 * (x754 - x2561 - x34 * (u4 * x32 - x33 * pr6)));
+    let x2573 = l5 * (x1691 + x2545);
+    let x2574 = u4 * (x1788 + x1789) + x2571 * pr10 + x2566 * pr6
+        - x4 * (x1828 + x1830 - (x1805 + x2573) * pr4);
+    let x2575 = x3 * x2574 - x2 * x2572;
+    let x2576 = x4 * x1857;
+    let x2577 = x759 - x2576;
+    let x2578 = x343 + x344 + x1549 + x1934 - x1936;
+    let x2579 = x371 - x1928 + x1930 - x1931 - u5.powi(2i32) * x764;
     let pr84 = x4 * x764;
-    let x2574 = u3
-        * (x337 * x755 - u3 * pr60 + pr16 * pr84 + x763 * pr22 + x756 * x1865
-            - pr162 * pr179 + d12 * x2558 - x764 * pr360
-            - l6 * (x2 * x1847 - x3 * x2571 - u4 * x950 + u12 * x760)) + x5 * x2573
-        + x2572 * pr7;
-    let x2575 = x5 * x1839;
-    let x2576 = d12 * pr162;
-    let x2577 = x765 + x2576;
+    let x2580 = u3
+        * (x337 * x755 - u3 * pr60 + pr16 * pr84 + x763 * pr22 + x756 * x1883
+            - pr162 * pr179 + d12 * x2564 - x764 * pr360
+            - l6 * (x2 * x1865 - x3 * x2577 - u4 * x950 + u12 * x760)) + x5 * x2579
+        + x2578 * pr7;
+    let x2581 = x5 * x1857;
+    let x2582 = d12 * pr162;
+    let x2583 = x765 + x2582;
     let pr192 = x5 * x60;
-    let x2578 = u3 * x2577 - x5 * x1918 - d12 * (x758 + x2563) - x764 * pr7
-        + l6 * (x761 + x2575 + u12 * pr192);
+    let x2584 = u3 * x2583 - x5 * x1935 - d12 * (x758 + x2569) - x764 * pr7
+        + l6 * (x761 + x2581 + u12 * pr192);
     let pr185 = x4 * x60;
-    let x2579 = x68 * pr197 - x42 * x1879 + x48 * x1885 + x1887 * pr36 + x2578 * pr11
+    let x2585 = x68 * pr197 - x42 * x1897 + x48 * x1903 + x1905 * pr36 + x2584 * pr11
         + u4
-            * (u4 * x763 + x4 * x1918 - d12 * (x754 - x2555) - x764 * pr6
-                + l6 * (x759 - x2570 - u12 * pr185));
-    let x2580 = x2572 * pr6 - x2578 * pr10 - x4 * x2573
-        - u4 * (x348 - x349 - x1867 - x1868 + x1870 - u4 * pr84);
-    let x2581 = x3 * x2580 - x2 * x2579;
-    let x2582 = x3 * x763 + x764 * pr21;
+            * (u4 * x763 + x4 * x1935 - d12 * (x754 - x2561) - x764 * pr6
+                + l6 * (x759 - x2576 - u12 * pr185));
+    let x2586 = x2578 * pr6 - x2584 * pr10 - x4 * x2579
+        - u4 * (x348 - x349 - x1885 - x1886 + x1888 - u4 * pr84);
+    let x2587 = x3 * x2586 - x2 * x2585;
+    let x2588 = x3 * x763 + x764 * pr21;
     let pr268 = mg * pr2;
-    let pr751 = x2559 * pr268;
-    let x2583 = x1 * pr751 + x2582 * pr261;
+    let pr751 = x2565 * pr268;
+    let x2589 = x1 * pr751 + x2588 * pr261;
     let pr375 = mg * pr115;
-    let x2584 = mh * (x0 * pr84 - pr14 * pr60) + x156 * pr375;
+    let x2590 = mh * (x0 * pr84 - pr14 * pr60) + x156 * pr375;
     let pr321 = x1484 * pr2;
-    let x2585 = x2 * pr321 + pr12 * pr34;
-    let x2586 = x42 * pr139;
-    let x2587 = x48 * x1571;
-    let x2588 = x380 - x2586 - x2587;
-    let x2589 = x2 * x2588 - x1577 * pr12;
-    let x2590 = mg * (x1 * x2585 + pr34 * pr87) + mh * (x1577 * pr87 - x1 * x2589);
-    let x2591 = x36 * x42;
-    let x2592 = x37 * x48;
-    let x2593 = x2591 - x2592;
-    let pr307 = l5 * x2593;
-    let x2594 = pr12 * pr30 + x2 * pr307;
-    let x2595 = x42 * pr175;
-    let x2596 = x48 * pr54;
-    let x2597 = x382 - x2595 + x2596;
-    let x2598 = x1597 * pr12 - x2 * x2597;
-    let x2599 = mg * (x1 * x2594 + pr30 * pr87) + mh * (x1 * x2598 + x1597 * pr87);
-    let x2600 = x1 * x756 + x45 * pr87;
-    let x2601 = x1 * x760 + x60 * pr87;
+    let x2591 = x2 * pr321 + pr12 * pr34;
+    let x2592 = x42 * pr139;
+    let x2593 = x48 * x1596;
+    let x2594 = x380 - x2592 - x2593;
+    let x2595 = x2 * x2594 - x1602 * pr12;
+    let x2596 = mg * (x1 * x2591 + pr34 * pr87) + mh * (x1602 * pr87 - x1 * x2595);
+    let x2597 = x36 * x42;
+    let x2598 = x37 * x48;
+    let x2599 = x2597 - x2598;
+    let pr307 = l5 * x2599;
+    let x2600 = pr12 * pr30 + x2 * pr307;
+    let x2601 = x42 * pr175;
+    let x2602 = x48 * pr54;
+    let x2603 = x382 - x2601 + x2602;
+    let x2604 = x1622 * pr12 - x2 * x2603;
+    let x2605 = mg * (x1 * x2600 + pr30 * pr87) + mh * (x1 * x2604 + x1622 * pr87);
+    let x2606 = x1 * x756 + x45 * pr87;
+    let x2607 = x1 * x760 + x60 * pr87;
     let pr77 = l5 * mg;
-    let x2602 = (x0 * pr162 + pr4 * pr88) * pr77 + mh * (x0 * x2577 + x1 * pr60);
-    let x2603 = pr490;
-    let x2604 = x2603 - x34 * x1742;
-    let x2605 = x4 * x2604;
-    let x2606 = x1748 * pr627;
-    let x2607 = x2605 + x2606;
-    let x2608 = pr488;
-    let x2609 = u10 * pr4;
-    let x2610 = x2608 + x2609 + u4 * x766;
-    let x2611 = x2 * x2610;
-    let x2612 = x2605 + x2606 + u4 * pr126;
-    let x2613 = x3 * x2612;
-    let x2614 = x2 * pr314 + x3 * pr148;
+    let x2608 = (x0 * pr162 + pr4 * pr88) * pr77 + mh * (x0 * x2583 + x1 * pr60);
+    let x2609 = pr490;
+    let x2610 = x2609 - x34 * x1767;
+    let x2611 = x4 * x2610;
+    let x2612 = x1772 * pr627;
+    let x2613 = x2611 + x2612;
+    let x2614 = x1541 + x1542 + u4 * x766;
+    let x2615 = x2 * x2614;
+    let x2616 = x2611 + x2612 + u4 * pr126;
+    let x2617 = x3 * x2616;
+    let x2618 = x2 * pr314 + x3 * pr148;
     let pr68 = x37 * x84;
-    let x2615 = x2 * pr116 + x3 * pr68;
-    let x2616 = l5 * (x1484 * pr26 - x1771 * pr36) + l5 * x2604;
-    let x2617 = x1771 * pr62 + x1748 * pr62;
-    let x2618 = x2204 + x2363;
-    let x2619 = x34 * x304;
-    let pr379 = u9 * x2618;
-    let x2620 = pr379 + u9 * (x2619 - x307 * pr137);
+    let x2619 = x2 * pr116 + x3 * pr68;
+    let x2620 = l5 * (x1484 * pr26 - x1793 * pr36) + l5 * x2610;
+    let x2621 = x1793 * pr62 + x1772 * pr62;
+    let x2622 = x2211 + x2370;
+    let x2623 = x34 * x304;
+    let pr379 = u9 * x2622;
+    let x2624 = pr379 + u9 * (x2623 - x307 * pr137);
     let pr32 = x37 * x81;
-    let x2621 = pr32;
-    let x2622 = u11 * pr163;
-    let x2623 = x1827 - x2622;
-    let pr484 = u9 * x2623;
-    let x2624 = pr484;
-    let x2625 = x34 * x301;
-    let x2626 = x2624 - u9 * (x2625 - x307 * pr163);
-    let x2627 = 2.0 * x1472 + 2.0 * (x37 * x301);
+    let x2625 = pr32;
+    let x2626 = u11 * pr163;
+    let x2627 = x1845 - x2626;
+    let pr484 = u9 * x2627;
+    let x2628 = pr484;
+    let x2629 = x34 * x301;
+    let x2630 = x2628 - u9 * (x2629 - x307 * pr163);
+    let x2631 = 2.0 * x1472 + 2.0 * (x37 * x301);
     let pr547 = u4 * l5;
     let pr171 = l5 * x769;
     let pr459 = l5 * x71;
-    let pr527 = x2627 * pr26;
+    let pr527 = x2631 * pr26;
     let pr461 = l5 * x77;
-    let x2628 = u3
+    let x2632 = u3
         * (x965 * pr547 + pr120 * pr171
-            - l5 * (x301 * x2614 - x304 * x2615 - x1475 * pr26)
-            + l5 * (x2611 - x2613 + u3 * x769)) - x2616 * pr7 - x2617 * pr6
-        - x2620 * pr459 + pr32 * pr238 + x1782 * pr171 - pr156 * pr527 - pr100 * pr237
-        - x2626 * pr461;
-    let x2629 = x1748 * pr613;
-    let x2630 = x5 * x2604;
+            - l5 * (x301 * x2618 - x304 * x2619 - x1475 * pr26)
+            + l5 * (x2615 - x2617 + u3 * x769)) - x2620 * pr7 - x2621 * pr6
+        - x2624 * pr459 + pr32 * pr238 + x1804 * pr171 - pr156 * pr527 - pr100 * pr237
+        - x2630 * pr461;
+    let x2633 = x1772 * pr613;
+    let x2634 = x5 * x2610;
     let pr195 = l5 * x766;
-    let x2631 = u5 * pr195 - l5 * (x1477 * pr26 + x301 * pr100 - x304 * pr32)
-        + l5 * (x2629 - x2630 + u3 * x771);
-    let x2632 = u4.powi(2i32) * l5;
+    let x2635 = u5 * pr195 - l5 * (x1477 * pr26 + x301 * pr100 - x304 * pr32)
+        + l5 * (x2633 - x2634 + u3 * x771);
+    let x2636 = u4.powi(2i32) * l5;
     let pr457 = l5 * x41;
     let pr458 = l5 * x45;
-    let x2633 = x33
-        * (x34 * (l5 * pr527 - x37 * pr238 + x36 * pr237) + x35 * (x1783 + x2632))
-        + x2631 * pr11 - x2620 * pr457 - x2626 * pr458
+    let x2637 = x33
+        * (x34 * (l5 * pr527 - x37 * pr238 + x36 * pr237) + x35 * (x1805 + x2636))
+        + x2635 * pr11 - x2624 * pr457 - x2630 * pr458
         - u4
             * (u5 * pr171 - l5 * (x1479 * pr26 + x301 * pr148 - x304 * pr68)
-                - l5 * x2607);
+                - l5 * x2613);
     let pr460 = l5 * x74;
     let pr462 = l5 * x80;
-    let x2634 = u4 * (l5 * (x1481 * pr26 + x1771 * pr4) + l5 * x2610) + x2631 * pr10
-        - x2616 * pr6 + x2617 * pr7 + x2620 * pr460 + x1782 * pr195 + pr169 * pr527
-        + pr148 * pr237 + x2626 * pr462 - pr68 * pr238;
-    let x2635 = x2 * x2633 + x3 * x2634;
-    let x2636 = x33 * x1104;
-    let x2637 = x772 - x2636;
-    let x2638 = x49 * pr311 + x1470;
-    let x2639 = x33 * x2638;
-    let x2640 = x50 * x2637;
-    let x2641 = x773 + x2639 + x2640;
+    let x2638 = u4 * (l5 * (x1481 * pr26 + x1793 * pr4) + l5 * x2614) + x2635 * pr10
+        - x2620 * pr6 + x2621 * pr7 + x2624 * pr460 + x1804 * pr195 + pr169 * pr527
+        + pr148 * pr237 + x2630 * pr462 - pr68 * pr238;
+    let x2639 = x2 * x2637 + x3 * x2638;
+    let x2640 = x33 * x1104;
+    let x2641 = x772 - x2640;
+    let x2642 = x49 * pr311 + x1470;
+    let x2643 = x33 * x2642;
+    let x2644 = x50 * x2641;
+    let x2645 = x773 + x2643 + x2644;
     let pr313 = x32 * x64;
-    let x2642 = x5 * x137 - x4 * pr313;
-    let x2643 = x32 * x1104;
-    let x2644 = x774 + x2643;
-    let x2645 = x50 * x2644;
-    let x2646 = x32 * x2638;
-    let x2647 = x775 + x2645 - x2646;
-    let x2648 = x35 * x1849;
-    let x2649 = x1851 * pr380;
-    let x2650 = x2648 + x2649;
-    let x2651 = x5 * pr313;
-    let x2652 = x776 + x2651;
-    let x2653 = u5 * x2652;
-    let x2654 = x4 * x2647;
-    let x2655 = x5 * x2650;
-    let x2656 = x2653 + x2654 + x2655;
+    let x2646 = x5 * x137 - x4 * pr313;
+    let x2647 = x32 * x1104;
+    let x2648 = x774 + x2647;
+    let x2649 = x50 * x2648;
+    let x2650 = x32 * x2642;
+    let x2651 = x775 + x2649 - x2650;
+    let x2652 = x35 * x1867;
+    let x2653 = x1869 * pr380;
+    let x2654 = x2652 + x2653;
+    let x2655 = x5 * pr313;
+    let x2656 = x776 + x2655;
+    let x2657 = u5 * x2656;
+    let x2658 = x4 * x2651;
+    let x2659 = x5 * x2654;
+    let x2660 = x2657 + x2658 + x2659;
     let pr114 = x33 * x64;
-    let x2657 = x3 * pr114;
-    let x2658 = x2 * x2642;
-    let x2659 = x2657 + x2658;
-    let x2660 = l6 * x2652;
-    let x2661 = x783 - x2660;
-    let x2662 = l6 * x2642;
-    let x2663 = x779 - x2662;
-    let x2664 = l6 * pr114;
-    let x2665 = x138 + x2664;
-    let x2666 = x32 * pr266;
-    let x2667 = x139 + x2666;
-    let x2668 = x2667 * pr6;
-    let x2669 = x781 * pr7;
-    let x2670 = d12 * pr137 + l6 * x777;
+    let x2661 = x3 * pr114;
+    let x2662 = x2 * x2646;
+    let x2663 = x2661 + x2662;
+    let x2664 = l6 * x2656;
+    let x2665 = x783 - x2664;
+    let x2666 = l6 * x2646;
+    let x2667 = x779 - x2666;
+    let x2668 = l6 * pr114;
+    let x2669 = x138 + x2668;
+    let x2670 = x32 * pr266;
+    let x2671 = x139 + x2670;
+    let x2672 = x2671 * pr6;
+    let x2673 = x781 * pr7;
+    let x2674 = d12 * pr137 + l6 * x777;
     let pr270 = x32 * x59;
-    let x2671 = x5 * x777 - x4 * pr270;
+    let x2675 = x5 * x777 - x4 * pr270;
     let pr53 = x33 * x59;
-    let x2672 = x2 * pr53 - x3 * x2671;
-    let x2673 = x1105 - x37 * (x338 + x1864 + pr0 * pr26);
-    let x2674 = x347 - x34 * x2673;
+    let x2676 = x2 * pr53 - x3 * x2675;
+    let x2677 = x1105 - x37 * (x338 + x1882 + pr0 * pr26);
+    let x2678 = x347 - x34 * x2677;
     let pr219 = pr26 * pr54;
-    let pr213 = u9 * x2670;
-    let x2675 = u5 * x781 + x32 * x2674 - x42 * pr219 - x48 * pr213
-        - d12 * (x2603 - u10 * pr36) - l6 * (x775 + x2645 - x2646 - u12 * pr270);
-    let x2676 = u12 * x777;
+    let pr213 = u9 * x2674;
+    let x2679 = u5 * x781 + x32 * x2678 - x42 * pr219 - x48 * pr213
+        - d12 * (x2609 - u10 * pr36) - l6 * (x775 + x2649 - x2650 - u12 * pr270);
+    let x2680 = u12 * x777;
     let pr651 = d12 * u10;
-    let x2677 = x35 * pr651 + u5 * x2667 - x34 * (pr179 - x37 * pr213 + x36 * pr219)
-        - x35 * x2673 + l6 * (x2648 + x2649 + x2676);
-    let x2678 = 2.0 * u12 - 2.0 * x299 + 2.0 * x300;
-    let x2679 = l6 * (x2678 * pr26 * pr247 - x49 * pr379) - x1865 * pr483 + x307 * pr213
+    let x2681 = x35 * pr651 + u5 * x2671 - x34 * (pr179 - x37 * pr213 + x36 * pr219)
+        - x35 * x2677 + l6 * (x2652 + x2653 + x2680);
+    let x2682 = 2.0 * u12 - 2.0 * x299 + 2.0 * x300;
+    let x2683 = l6 * (x2682 * pr26 * pr247 - x49 * pr379) - x1883 * pr483 + x307 * pr213
         - d12 * pr379;
-    let x2680 = 2.0 * u12 - x299 + x300;
-    let x2681 = u10 - x1769 + x36 * x2680;
-    let x2682 = x337 * pr483
-        - l6 * (u9 * (2.0 * (x34 * pr245) - x2681 * pr381) + x49 * pr484) - x307 * pr219
+    let x2684 = 2.0 * u12 - x299 + x300;
+    let x2685 = u10 - x1791 + x36 * x2684;
+    let x2686 = x337 * pr483
+        - l6 * (u9 * (2.0 * (x34 * pr245) - x2685 * pr381) + x49 * pr484) - x307 * pr219
         - d12 * pr484;
-    let x2683 = x36 * x1865 + x37 * (x335 + x336 - 2.0 * (l6 * pr245));
-    let x2684 = x301 * pr219;
-    let x2685 = x304 * pr213;
-    let x2686 = pr0 * pr379;
-    let x2687 = x2683 * pr26;
-    let x2688 = x2684 + x2685 - x2686 + x2687;
-    let x2689 = u3
-        * (u3 * x2661 + x2663 * pr16 - x2665 * pr22 - x3 * (x2668 - x2669) - x337 * x2614
-            + x164 * pr219 + x1865 * x2615 + x170 * pr213
+    let x2687 = x36 * x1883 + x37 * (x335 + x336 - 2.0 * (l6 * pr245));
+    let x2688 = x301 * pr219;
+    let x2689 = x304 * pr213;
+    let x2690 = pr0 * pr379;
+    let x2691 = x2687 * pr26;
+    let x2692 = x2688 + x2689 - x2690 + x2691;
+    let x2693 = u3
+        * (u3 * x2665 + x2667 * pr16 - x2669 * pr22 - x3 * (x2672 - x2673) - x337 * x2618
+            + x164 * pr219 + x1883 * x2619 + x170 * pr213
             + (x301 * x771 + x37 * x176 * pr26) * pr0
-            + l6 * (x2 * x2641 - x3 * x2656 - u4 * x2659 + u12 * x2672)
-            + d12 * (x2611 - x2613)) - x2677 * pr6 + x1879 * pr100 + x71 * x2679
-        - x2652 * pr197 + x2675 * pr7 + x1885 * pr32 + x77 * x2682 + x769 * x1887
-        - x81 * x2688;
-    let x2690 = x4 * x2650;
-    let x2691 = x5 * x2647;
-    let x2692 = u5 * x2642;
-    let x2693 = x2 * pr114 - x3 * x2642;
-    let x2694 = l6 * x2693;
-    let x2695 = x782 + x2694;
-    let x2696 = x5 * pr270;
-    let x2697 = x778 + x2696;
-    let x2698 = u3 * x2695 + x2667 * pr7 + x781 * pr6 - (x301 * x769 - pr26 * pr32) * pr0
-        - x337 * pr100 - x71 * pr219 + x1865 * pr32 - x77 * pr213
-        + l6 * (x2690 - x2691 - x2692 + u12 * x2697) + d12 * (x2629 - x2630);
-    let x2699 = u4
-        * (u4 * x2665 + x2668 - x2669 - (x301 * x766 + pr26 * pr68) * pr0 + x337 * pr148
-            + x74 * pr219 + x80 * pr213 - x1865 * pr68
-            + l6 * (x2653 + x2654 + x2655 + u12 * x2671) + d12 * x2607)
+            + l6 * (x2 * x2645 - x3 * x2660 - u4 * x2663 + u12 * x2676)
+            + d12 * (x2615 - x2617)) - x2681 * pr6 + x1897 * pr100 + x71 * x2683
+        - x2656 * pr197 + x2679 * pr7 + x1903 * pr32 + x77 * x2686 + x769 * x1905
+        - x81 * x2692;
+    let x2694 = x4 * x2654;
+    let x2695 = x5 * x2651;
+    let x2696 = u5 * x2646;
+    let x2697 = x2 * pr114 - x3 * x2646;
+    let x2698 = l6 * x2697;
+    let x2699 = x782 + x2698;
+    let x2700 = x5 * pr270;
+    let x2701 = x778 + x2700;
+    let x2702 = u3 * x2699 + x2671 * pr7 + x781 * pr6 - (x301 * x769 - pr26 * pr32) * pr0
+        - x337 * pr100 - x71 * pr219 + x1883 * pr32 - x77 * pr213
+        + l6 * (x2694 - x2695 - x2696 + u12 * x2701) + d12 * (x2633 - x2634);
+    let x2703 = u4
+        * (u4 * x2669 + x2672 - x2673 - (x301 * x766 + pr26 * pr68) * pr0 + x337 * pr148
+            + x74 * pr219 + x80 * pr213 - x1883 * pr68
+            + l6 * (x2657 + x2658 + x2659 + u12 * x2675) + d12 * x2613)
         + x33
-            * (x34 * (x2684 + x2685 - x2686 + x2687 - x36 * x1879 - x37 * x1885)
-                + x35 * x1887) + x2698 * pr11 + x41 * x2679 + pr114 * pr197
-        + x45 * x2682;
-    let x2700 = u4
-        * (u4 * x2663 + x41 * pr219 + x45 * pr213 + x33 * x2674 + d12 * (x2608 + x2609)
-            + l6 * (x773 + x2639 + x2640 + u12 * pr53)) + x2698 * pr10 + x2677 * pr7
-        - x1879 * pr148 - x74 * x2679 - x1885 * pr68 + x2675 * pr6 - x80 * x2682
-        + x766 * x1887 + x84 * x2688 - x2642 * pr197;
-    let x2701 = x2 * x2699 + x3 * x2700;
-    let x2702 = x3 * x2665 - x2 * x2663;
+            * (x34 * (x2688 + x2689 - x2690 + x2691 - x36 * x1897 - x37 * x1903)
+                + x35 * x1905) + x2702 * pr11 + x41 * x2683 + pr114 * pr197
+        + x45 * x2686;
+    let x2704 = u4
+        * (u4 * x2667 + x41 * pr219 + x45 * pr213 + x33 * x2678 + d12 * (x1541 + x1542)
+            + l6 * (x773 + x2643 + x2644 + u12 * pr53)) + x2702 * pr10 + x2681 * pr7
+        - x1897 * pr148 - x74 * x2683 - x1903 * pr68 + x2679 * pr6 - x80 * x2686
+        + x766 * x1905 + x84 * x2692 - x2646 * pr197;
+    let x2705 = x2 * x2703 + x3 * x2704;
+    let x2706 = x3 * x2669 - x2 * x2667;
     let pr746 = x965 * pr77;
-    let x2703 = x2702 * pr261 - x1 * pr746;
-    let x2704 = x5 * x781 + x4 * x2667;
-    let x2705 = x4 * x781 - x5 * x2667;
-    let x2706 = mg * (x0 * pr195 + pr14 * pr171) + mh * (x0 * x2704 + x2705 * pr14);
+    let x2707 = x2706 * pr261 - x1 * pr746;
+    let x2708 = x5 * x781 + x4 * x2671;
+    let x2709 = x4 * x781 - x5 * x2671;
+    let x2710 = mg * (x0 * pr195 + pr14 * pr171) + mh * (x0 * x2708 + x2709 * pr14);
     let pr389 = x1481 * pr62;
     let pr320 = x1479 * pr62;
-    let x2707 = x2 * pr389 - x3 * pr320;
+    let x2711 = x2 * pr389 - x3 * pr320;
     let pr382 = x35 * pr54;
-    let x2708 = pr100 * pr139 + x71 * pr382 - x1571 * pr32 + x77 * x2670
+    let x2712 = pr100 * pr139 + x71 * pr382 - x1596 * pr32 + x77 * x2674
         - (x1273 - x34 * x769) * pr101;
-    let x2709 = x36 * pr139;
-    let x2710 = (x2709 - x37 * (x357 + 2.0 * x358 + x383)) * pr4 - x41 * pr382
-        - x45 * x2670;
-    let x2711 = (x1453 + x34 * x766) * pr101 - pr139 * pr148 - x74 * pr382 - x80 * x2670
-        + x1571 * pr68;
-    let x2712 = x2 * x2710 - x3 * x2711;
+    let x2713 = x36 * pr139;
+    let x2714 = (x2713 - x37 * (x357 + 2.0 * x358 + x383)) * pr4 - x41 * pr382
+        - x45 * x2674;
+    let x2715 = (x1453 + x34 * x766) * pr101 - pr139 * pr148 - x74 * pr382 - x80 * x2674
+        + x1596 * pr68;
+    let x2716 = x2 * x2714 - x3 * x2715;
     let pr319 = x1477 * pr62;
-    let x2713 = mg * (x1 * x2707 - x0 * pr319) - mh * (x1 * x2712 + x0 * x2708);
-    let x2714 = x3 * pr169 + x2 * pr115;
-    let x2715 = x769 * pr271 + x81 * x1570;
-    let x2716 = x766 * pr271 - x84 * x1570;
-    let x2717 = x34 * x1570;
-    let x2718 = x381 - x2717;
-    let pr215 = x33 * x2718;
-    let x2719 = x3 * x2716 + x2 * pr215;
-    let x2720 = mg * (x1 * x2714 + x0 * pr156) + mh * (x0 * x2715 - x1 * x2719);
-    let x2721 = x1 * x2615 + x0 * pr32;
-    let x2722 = x1 * x2672 + x0 * x2697;
-    let x2723 = (x0 * x771 + x1 * x769) * pr77 + mh * (x0 * x2695 + x1 * x2661);
-    let x2724 = x50 * x2208;
-    let x2725 = x784 - x2724;
-    let x2726 = x50 * x2211;
-    let x2727 = x785 + x2726;
-    let x2728 = x34 * (x37 * pr245 + x50 * pr486);
-    let x2729 = x786 - x2728;
-    let x2730 = x4 * x2727;
-    let x2731 = x5 * x2729;
+    let x2717 = mg * (x1 * x2711 - x0 * pr319) - mh * (x1 * x2716 + x0 * x2712);
+    let x2718 = x3 * pr169 + x2 * pr115;
+    let x2719 = x769 * pr271 + x81 * x1595;
+    let x2720 = x766 * pr271 - x84 * x1595;
+    let x2721 = x34 * x1595;
+    let x2722 = x381 - x2721;
+    let pr215 = x33 * x2722;
+    let x2723 = x3 * x2720 + x2 * pr215;
+    let x2724 = mg * (x1 * x2718 + x0 * pr156) + mh * (x0 * x2719 - x1 * x2723);
+    let x2725 = x1 * x2619 + x0 * pr32;
+    let x2726 = x1 * x2676 + x0 * x2701;
+    let x2727 = (x0 * x771 + x1 * x769) * pr77 + mh * (x0 * x2699 + x1 * x2665);
+    let x2728 = x50 * x2215;
+    let x2729 = x784 - x2728;
+    let x2730 = x50 * x2218;
+    let x2731 = x785 + x2730;
+    let x2732 = x34 * (x37 * pr245 + x50 * pr486);
+    let x2733 = x786 - x2732;
+    let x2734 = x4 * x2731;
+    let x2735 = x5 * x2733;
     let pr48 = x50 * x77;
-    let x2732 = u5 * pr48;
-    let x2733 = x2730 - x2731 - x2732;
+    let x2736 = u5 * pr48;
+    let x2737 = x2734 - x2735 - x2736;
     let pr128 = x50 * x80;
-    let x2734 = x2 * pr128;
-    let x2735 = x978 + x2734;
+    let x2738 = x2 * pr128;
+    let x2739 = x978 + x2738;
     let pr127 = x49 * x80;
-    let x2736 = x2 * pr91 - x3 * pr127;
+    let x2740 = x2 * pr91 - x3 * pr127;
     let pr280 = x304 * pr0;
     let pr383 = x50 * pr8;
-    let x2737 = pr36 * pr280 - x42 * x787 + x42 * x1865
-        + l6 * (2.0 * x785 + x2726 + u5 * pr383);
-    let x2738 = x35 * pr280 - (x339 - x1864) * pr19
-        - l6 * (pr8 * pr245 - x786 + x2728 - x50 * pr292);
-    let x2739 = x351 + x1884 - l6 * (x50 * (2.0 * x1880 - 2.0 * x1881) - x49 * x1777);
-    let x2740 = x307 * x787 - x1877 - l6 * (x1876 + x50 * (x1780 - x1781 - 2.0 * x1874));
-    let x2741 = x301 * x787 - l6 * (2.0 * (x304 * pr245) + x50 * x1777) - x301 * x1865;
+    let x2741 = pr36 * pr280 - x42 * x787 + x42 * x1883
+        + l6 * (2.0 * x785 + x2730 + u5 * pr383);
+    let x2742 = x35 * pr280 - (x339 - x1882) * pr19
+        - l6 * (pr8 * pr245 - x786 + x2732 - x50 * pr292);
+    let x2743 = x351 + x1902 - l6 * (x50 * (2.0 * x1898 - 2.0 * x1899) - x49 * x1799);
+    let x2744 = x307 * x787 - x1895 - l6 * (x1894 + x50 * (x1802 - x1803 - 2.0 * x1892));
+    let x2745 = x301 * x787 - l6 * (2.0 * (x304 * pr245) + x50 * x1799) - x301 * x1883;
     let pr331 = u4 * l6;
-    let x2742 = u3
-        * (x164 * x787 + x176 * pr280 + x2735 * pr331 - pr102 * pr120 - x164 * x1865
-            + l6 * (u4 * x2735 + x3 * x2733 - x2 * x2725 - u12 * x2736 - u3 * pr48))
-        + x2737 * pr7 + x77 * x1879 - x77 * x2740 - x2738 * pr6 - x71 * x2739
-        + x71 * x1885 - x81 * x2741 - u12.powi(2i32) * pr102;
-    let x2743 = x5 * x2727;
-    let x2744 = x4 * x2729;
-    let x2745 = u5 * pr128;
-    let x2746 = x2 * pr92 - x3 * pr128;
-    let x2747 = u3 * x2746;
+    let x2746 = u3
+        * (x164 * x787 + x176 * pr280 + x2739 * pr331 - pr102 * pr120 - x164 * x1883
+            + l6 * (u4 * x2739 + x3 * x2737 - x2 * x2729 - u12 * x2740 - u3 * pr48))
+        + x2741 * pr7 + x77 * x1897 - x77 * x2744 - x2742 * pr6 - x71 * x2743
+        + x71 * x1903 - x81 * x2745 - u12.powi(2i32) * pr102;
+    let x2747 = x5 * x2731;
+    let x2748 = x4 * x2733;
+    let x2749 = u5 * pr128;
+    let x2750 = x2 * pr92 - x3 * pr128;
+    let x2751 = u3 * x2750;
     let pr75 = x49 * x77;
-    let x2748 = u12 * pr75;
-    let x2749 = x81 * pr280 - x71 * x787 + u5 * pr164 + x71 * x1865
-        + l6 * (x2743 + x2744 + x2745 - x2747 + x2748);
-    let x2750 = u12 * pr127;
-    let x2751 = u12.powi(2i32) * x45 * pr0
+    let x2752 = u12 * pr75;
+    let x2753 = x81 * pr280 - x71 * x787 + u5 * pr164 + x71 * x1883
+        + l6 * (x2747 + x2748 + x2749 - x2751 + x2752);
+    let x2754 = u12 * pr127;
+    let x2755 = u12.powi(2i32) * x45 * pr0
         + u4
-            * (x84 * pr280 - x74 * x787 - u5 * pr102 + x74 * x1865
-                + l6 * (x2730 - x2731 - x2732 + u4 * pr92 + x2750)) - x45 * x1879
-        + x45 * x2740 - x2749 * pr11 + x41 * x2739 - x41 * x1885 - x2741 * pr4;
-    let x2752 = u4 * pr128;
-    let x2753 = u4
-        * (x41 * x787 + pr4 * pr280 - x41 * x1865 - l6 * (2.0 * x784 - x2724 - x2752))
-        + x2737 * pr6 - x80 * x1879 + x80 * x2740 + u12.powi(2i32) * pr164 + x2749 * pr10
-        + x2738 * pr7 + x74 * x2739 - x74 * x1885 + x84 * x2741;
-    let x2754 = x2 * x2751 - x3 * x2753;
-    let pr391 = x1570 * pr19;
-    let x2755 = x81 * pr325 - x71 * pr391 + x71 * x1571;
-    let x2756 = pr214 * pr271 + x41 * pr391 - x41 * x1571;
-    let x2757 = x84 * pr325 - x74 * pr391 + x74 * x1571;
-    let x2758 = x2 * x2756 + x3 * x2757;
-    let x2759 = x1 * x2758 + x0 * x2755;
-    let x2760 = x1 * x2736 - x0 * pr75;
-    let x2761 = x0 * x2746 + x1 * pr48;
-    let x2762 = x2 * x2227;
-    let x2763 = x3 * x2238;
-    let x2764 = u4 * x197;
+            * (x84 * pr280 - x74 * x787 - u5 * pr102 + x74 * x1883
+                + l6 * (x2734 - x2735 - x2736 + u4 * pr92 + x2754)) - x45 * x1897
+        + x45 * x2744 - x2753 * pr11 + x41 * x2743 - x41 * x1903 - x2745 * pr4;
+    let x2756 = u4 * pr128;
+    let x2757 = u4
+        * (x41 * x787 + pr4 * pr280 - x41 * x1883 - l6 * (2.0 * x784 - x2728 - x2756))
+        + x2741 * pr6 - x80 * x1897 + x80 * x2744 + u12.powi(2i32) * pr164 + x2753 * pr10
+        + x2742 * pr7 + x74 * x2743 - x74 * x1903 + x84 * x2745;
+    let x2758 = x2 * x2755 - x3 * x2757;
+    let pr391 = x1595 * pr19;
+    let x2759 = x81 * pr325 - x71 * pr391 + x71 * x1596;
+    let x2760 = pr214 * pr271 + x41 * pr391 - x41 * x1596;
+    let x2761 = x84 * pr325 - x74 * pr391 + x74 * x1596;
+    let x2762 = x2 * x2760 + x3 * x2761;
+    let x2763 = x1 * x2762 + x0 * x2759;
+    let x2764 = x1 * x2740 - x0 * pr75;
+    let x2765 = x0 * x2750 + x1 * pr48;
+    let x2766 = x2 * x2234;
+    let x2767 = x3 * x2245;
+    let x2768 = u4 * x197;
     let pr129 = x50 * x301;
     let pr199 = l6 * x623;
-    let x2765 = l6 * (pr36 * pr176 + x42 * pr129) + x48 * pr199
-        + l6 * (x2228 + x2229 - u5 * x59 - u12 * x68);
-    let x2766 = pr8 * pr199 - l6 * (x35 * pr176 + pr19 * pr129)
-        - l6 * (x952 - x1458 - x2232 - x2233);
-    let x2767 = l6 * (x1886 - x49 * x1875) - x307 * pr199;
-    let x2768 = x49 * x1882 + x50 * (x308 - x1776 + x1778 - 2.0 * x1883);
-    let x2769 = x1878 + x304 * pr199;
-    let x2770 = u12 * x200;
-    let pr473 = l6 * x2768;
-    let x2771 = u12.powi(2i32) * pr110 - x2765 * pr7 - x2766 * pr6 - x71 * x2767
-        - x77 * pr473 - x81 * x2769
+    let x2769 = l6 * (pr36 * pr176 + x42 * pr129) + x48 * pr199
+        + l6 * (x2235 + x2236 - u5 * x59 - u12 * x68);
+    let x2770 = pr8 * pr199 - l6 * (x35 * pr176 + pr19 * pr129)
+        - l6 * (x952 - x1458 - x2239 - x2240);
+    let x2771 = l6 * (x1904 - x49 * x1893) - x307 * pr199;
+    let x2772 = x49 * x1900 + x50 * (x308 - x1798 + x1800 - 2.0 * x1901);
+    let x2773 = x1896 + x304 * pr199;
+    let x2774 = u12 * x200;
+    let pr473 = l6 * x2772;
+    let x2775 = u12.powi(2i32) * pr110 - x2769 * pr7 - x2770 * pr6 - x71 * x2771
+        - x77 * pr473 - x81 * x2773
         - u3
             * (x197 * pr331 - pr110 * pr120 - l6 * (x164 * pr129 - x176 * pr176)
-                - x170 * pr199 - l6 * (x2762 - x2763 - x2764 + u3 * x186 - x2770));
-    let x2772 = x84 * pr176;
-    let x2773 = x74 * pr129;
-    let x2774 = x81 * pr176;
-    let x2775 = x71 * pr129;
-    let x2776 = u5 * pr144 + l6 * (x2774 + x2775) + x77 * pr199
-        - l6 * (x828 + x1281 + x2241 - x2242 - x2243);
-    let x2777 = u4 * x60;
-    let x2778 = u12 * x193;
-    let x2779 = x60 * pr197 - x41 * x2767 - x45 * pr473 - x2776 * pr11 + x2769 * pr4
+                - x170 * pr199 - l6 * (u3 * x186 + x2766 - x2767 - x2768 - x2774));
+    let x2776 = x84 * pr176;
+    let x2777 = x74 * pr129;
+    let x2778 = x81 * pr176;
+    let x2779 = x71 * pr129;
+    let x2780 = u5 * pr144 + l6 * (x2778 + x2779) + x77 * pr199
+        - l6 * (x828 + x1281 + x2248 - x2249 - x2250);
+    let x2781 = u4 * x60;
+    let x2782 = x60 * pr197 - x41 * x2771 - x45 * pr473 - x2780 * pr11 + x2773 * pr4
         - u4
-            * (u5 * pr110 - l6 * (x2772 + x2773) - x80 * pr199
-                - l6 * (x2235 + x2236 - x2237 + x2777 - x2778));
-    let x2780 = x41 * pr129;
-    let x2781 = pr4 * pr176;
-    let x2782 = u12.powi(2i32) * pr144
-        - u4 * (l6 * (x2780 - x2781) + x45 * pr199 - l6 * (x870 + x1386 - x2225 - x2226))
-        + x2765 * pr6 - x2766 * pr7 - x74 * x2767 - x80 * pr473 + x2776 * pr10
-        - x84 * x2769;
-    let x2783 = x2 * x2779 - x3 * x2782;
-    let x2784 = x49 * x81 + x50 * x71;
+            * (u5 * pr110 - l6 * (x2776 + x2777) - x80 * pr199
+                + l6 * (x1554 - x2242 - x2243 + x2244 - x2781));
+    let x2783 = x41 * pr129;
+    let x2784 = pr4 * pr176;
+    let x2785 = u12.powi(2i32) * pr144
+        - u4 * (l6 * (x2783 - x2784) + x45 * pr199 - l6 * (x870 + x1386 - x2232 - x2233))
+        + x2769 * pr6 - x2770 * pr7 - x74 * x2771 - x80 * pr473 + x2780 * pr10
+        - x84 * x2773;
+    let x2786 = x2 * x2782 - x3 * x2785;
+    let x2787 = x49 * x81 + x50 * x71;
     let pr373 = l6 * pr8;
-    let x2785 = x2784 * pr373 + x77 * pr266;
-    let x2786 = x65 * pr373 + x45 * pr266;
-    let x2787 = x49 * x84 + x50 * x74;
-    let x2788 = x2787 * pr373 + x80 * pr266;
-    let x2789 = x2 * x2786 - x3 * x2788;
-    let x2790 = x0 * x2785 - x1 * x2789;
-    let x2791 = x37 * pr48;
-    let x2792 = x36 * x2784 - x2791;
-    let x2793 = x36 * x2787 - x37 * pr128;
-    let x2794 = x36 * x65;
-    let x2795 = x37 * pr92;
-    let x2796 = x2794 - x2795;
-    let pr202 = l6 * x2793;
-    let pr203 = l6 * x2796;
-    let x2797 = x3 * pr202 - x2 * pr203;
-    let pr201 = l6 * x2792;
-    let x2798 = x1 * x2797 + x0 * pr201;
-    let x2799 = x4 * x2002;
-    let x2800 = x1955 + (u13 + x481) * pr5;
-    let x2801 = x788 - x2799 - u4 * pr37;
-    let x2802 = x2 * x2800 - x3 * x2801;
-    let x2803 = x86 * pr21 + x3 * x85;
-    let x2804 = x2001 + x2003;
-    let x2805 = x5 * (x1996 + x1998 - (x1973 + x2561) * pr5)
-        + u3 * (u4 * x2803 * pr3 + l5 * (x394 * x789 + x397 * x790) + l5 * x2802)
-        + x2804 * pr7;
-    let x2806 = x5 * x2002;
-    let x2807 = x2 * x85 - x86 * pr12;
-    let pr165 = x87 * x2807;
-    let x2808 = x5 * pr470 + l5 * (2.0 * x792 + x2806 - u3 * pr165);
-    let x2809 = x101 * pr240 + x1972 * pr705 - x2808 * pr11 + x95 * pr239
-        + u4 * (x4 * pr470 - l5 * (x788 - x2799 - x87 * (u4 * x85 - x86 * pr6)));
-    let x2810 = u4 * (x1954 + x1957) + x2808 * pr10 + x2804 * pr6
-        - x4 * (x1996 + x1998 - (x1973 + x2567) * pr5);
-    let x2811 = x3 * x2810 - x2 * x2809;
-    let x2812 = x4 * x2026;
-    let x2813 = x793 - x2812;
-    let x2814 = x436 + x437 + x2104 + x2106 - x2107;
-    let x2815 = x464 - x2098 + x2100 - x2101 - u5.powi(2i32) * x798;
+    let x2788 = x2787 * pr373 + x77 * pr266;
+    let x2789 = x65 * pr373 + x45 * pr266;
+    let x2790 = x49 * x84 + x50 * x74;
+    let x2791 = x2790 * pr373 + x80 * pr266;
+    let x2792 = x2 * x2789 - x3 * x2791;
+    let x2793 = x0 * x2788 - x1 * x2792;
+    let x2794 = x37 * pr48;
+    let x2795 = x36 * x2787 - x2794;
+    let x2796 = x36 * x2790 - x37 * pr128;
+    let x2797 = x36 * x65;
+    let x2798 = x37 * pr92;
+    let x2799 = x2797 - x2798;
+    let pr202 = l6 * x2796;
+    let pr203 = l6 * x2799;
+    let x2800 = x3 * pr202 - x2 * pr203;
+    let pr201 = l6 * x2795;
+    let x2801 = x1 * x2800 + x0 * pr201;
+    let x2802 = x4 * x1536;
+    let x2803 = x1544 + (u13 + x481) * pr5;
+    let x2804 = x788 - x2802 - u4 * pr37;
+    let x2805 = x2 * x2803 - x3 * x2804;
+    let x2806 = x86 * pr21 + x3 * x85;
+    let x2807 = x1550 + x2012;
+    let x2808 = x5 * (x2007 + x2009 - (x1986 + x2567) * pr5)
+        + u3 * (u4 * x2806 * pr3 + l5 * (x394 * x789 + x397 * x790) + l5 * x2805)
+        + x2807 * pr7;
+    let x2809 = x5 * x1536;
+    let x2810 = x2 * x85 - x86 * pr12;
+    let pr165 = x87 * x2810;
+    let x2811 = x5 * pr470 + l5 * (2.0 * x792 + x2809 - u3 * pr165);
+    let x2812 = x101 * pr240 + x1985 * pr705 - x2811 * pr11 + x95 * pr239
+        + u4 * (x4 * pr470 - l5 * (x788 - x2802 - x87 * (u4 * x85 - x86 * pr6)));
+    let x2813 = u4 * (x1969 + x1970) + x2811 * pr10 + x2807 * pr6
+        - x4 * (x2007 + x2009 - (x1986 + x2573) * pr5);
+    let x2814 = x3 * x2813 - x2 * x2812;
+    let x2815 = x4 * x2035;
+    let x2816 = x793 - x2815;
+    let x2817 = x436 + x437 + x1551 + x2112 - x2114;
+    let x2818 = x464 - x2106 + x2108 - x2109 - u5.powi(2i32) * x798;
     let pr85 = x4 * x798;
-    let x2816 = u3
-        * (x430 * x789 - u3 * pr61 + pr16 * pr85 + x797 * pr22 + x790 * x2052
-            - pr165 * pr180 + d12 * x2802 - x798 * pr360
-            - l6 * (x2 * x2034 - x3 * x2813 - u4 * x1013 + u16 * x794)) + x5 * x2815
-        + x2814 * pr7;
-    let x2817 = x5 * x2026;
-    let x2818 = d12 * pr165;
-    let x2819 = x799 + x2818;
+    let x2819 = u3
+        * (x430 * x789 - u3 * pr61 + pr16 * pr85 + x797 * pr22 + x790 * x2061
+            - pr165 * pr180 + d12 * x2805 - x798 * pr360
+            - l6 * (x2 * x2043 - x3 * x2816 - u4 * x1013 + u16 * x794)) + x5 * x2818
+        + x2817 * pr7;
+    let x2820 = x5 * x2035;
+    let x2821 = d12 * pr165;
+    let x2822 = x799 + x2821;
     let pr193 = x5 * x108;
-    let x2820 = u3 * x2819 - x5 * x2105 - d12 * (x792 + x2806) - x798 * pr7
-        + l6 * (x795 + x2817 + u16 * pr193);
+    let x2823 = u3 * x2822 - x5 * x2113 - d12 * (x792 + x2809) - x798 * pr7
+        + l6 * (x795 + x2820 + u16 * pr193);
     let pr187 = x4 * x108;
-    let x2821 = x116 * pr198 - x95 * x2066 + x101 * x2072 + x2074 * pr37 + x2820 * pr11
+    let x2824 = x116 * pr198 - x95 * x2075 + x101 * x2081 + x2083 * pr37 + x2823 * pr11
         + u4
-            * (u4 * x797 + x4 * x2105 - d12 * (x788 - x2799) - x798 * pr6
-                + l6 * (x793 - x2812 - u16 * pr187));
-    let x2822 = x2814 * pr6 - x2820 * pr10 - x4 * x2815
-        - u4 * (x441 - x442 - x2054 - x2055 + x2057 - u4 * pr85);
-    let x2823 = x3 * x2822 - x2 * x2821;
-    let x2824 = x798 * pr21 + x3 * x797;
+            * (u4 * x797 + x4 * x2113 - d12 * (x788 - x2802) - x798 * pr6
+                + l6 * (x793 - x2815 - u16 * pr187));
+    let x2825 = x2817 * pr6 - x2823 * pr10 - x4 * x2818
+        - u4 * (x441 - x442 - x2063 - x2064 + x2066 - u4 * pr85);
+    let x2826 = x3 * x2825 - x2 * x2824;
+    let x2827 = x798 * pr21 + x3 * x797;
     let pr269 = mi * pr3;
-    let pr754 = x2803 * pr269;
-    let x2825 = x1 * pr754 + x2824 * pr262;
+    let pr754 = x2806 * pr269;
+    let x2828 = x1 * pr754 + x2827 * pr262;
     let pr377 = mi * pr118;
-    let x2826 = mj * (x0 * pr85 - pr14 * pr61) + x156 * pr377;
+    let x2829 = mj * (x0 * pr85 - pr14 * pr61) + x156 * pr377;
     let pr324 = x1524 * pr3;
-    let x2827 = x2 * pr324 + pr12 * pr35;
-    let x2828 = x95 * pr140;
-    let x2829 = x101 * x1602;
-    let x2830 = x473 - x2828 - x2829;
-    let x2831 = x2 * x2830 - x1608 * pr12;
-    let x2832 = mi * (x1 * x2827 + pr35 * pr87) + mj * (x1608 * pr87 - x1 * x2831);
-    let x2833 = x89 * x95;
-    let x2834 = x90 * x101;
-    let x2835 = x2833 - x2834;
-    let pr308 = l5 * x2835;
-    let x2836 = pr12 * pr31 + x2 * pr308;
-    let x2837 = x95 * pr177;
-    let x2838 = x101 * pr56;
-    let x2839 = x475 - x2837 + x2838;
-    let x2840 = x1628 * pr12 - x2 * x2839;
-    let x2841 = mi * (x1 * x2836 + pr31 * pr87) + mj * (x1 * x2840 + x1628 * pr87);
-    let x2842 = x1 * x790 + x98 * pr87;
-    let x2843 = x1 * x794 + x108 * pr87;
+    let x2830 = x2 * pr324 + pr12 * pr35;
+    let x2831 = x95 * pr140;
+    let x2832 = x101 * x1627;
+    let x2833 = x473 - x2831 - x2832;
+    let x2834 = x2 * x2833 - x1633 * pr12;
+    let x2835 = mi * (x1 * x2830 + pr35 * pr87) + mj * (x1633 * pr87 - x1 * x2834);
+    let x2836 = x89 * x95;
+    let x2837 = x90 * x101;
+    let x2838 = x2836 - x2837;
+    let pr308 = l5 * x2838;
+    let x2839 = pr12 * pr31 + x2 * pr308;
+    let x2840 = x95 * pr177;
+    let x2841 = x101 * pr56;
+    let x2842 = x475 - x2840 + x2841;
+    let x2843 = x1653 * pr12 - x2 * x2842;
+    let x2844 = mi * (x1 * x2839 + pr31 * pr87) + mj * (x1 * x2843 + x1653 * pr87);
+    let x2845 = x1 * x790 + x98 * pr87;
+    let x2846 = x1 * x794 + x108 * pr87;
     let pr78 = l5 * mi;
-    let x2844 = (x0 * pr165 + pr5 * pr88) * pr78 + mj * (x0 * x2819 + x1 * pr61);
-    let x2845 = pr508;
-    let x2846 = x2845 - x87 * x1932;
-    let x2847 = x4 * x2846;
-    let x2848 = x1938 * pr631;
-    let x2849 = x2847 + x2848;
-    let x2850 = pr506;
-    let x2851 = u14 * pr5;
-    let x2852 = x2850 + x2851 + u4 * x800;
-    let x2853 = x2 * x2852;
-    let x2854 = x2847 + x2848 + u4 * pr130;
-    let x2855 = x3 * x2854;
-    let x2856 = x2 * pr318 + x3 * pr149;
+    let x2847 = (x0 * pr165 + pr5 * pr88) * pr78 + mj * (x0 * x2822 + x1 * pr61);
+    let x2848 = pr508;
+    let x2849 = x2848 - x87 * x1948;
+    let x2850 = x4 * x2849;
+    let x2851 = x1953 * pr631;
+    let x2852 = x2850 + x2851;
+    let x2853 = x1546 + x1547 + u4 * x800;
+    let x2854 = x2 * x2853;
+    let x2855 = x2850 + x2851 + u4 * pr130;
+    let x2856 = x3 * x2855;
+    let x2857 = x2 * pr318 + x3 * pr149;
     let pr69 = x90 * x132;
-    let x2857 = x2 * pr119 + x3 * pr69;
-    let x2858 = l5 * (x1524 * pr27 - x1961 * pr37) + l5 * x2846;
-    let x2859 = x1961 * pr63 + x1938 * pr63;
-    let x2860 = x2288 + x2364;
-    let x2861 = x87 * x397;
-    let pr384 = u13 * x2860;
-    let x2862 = pr384 + u13 * (x2861 - x400 * pr138);
+    let x2858 = x2 * pr119 + x3 * pr69;
+    let x2859 = l5 * (x1524 * pr27 - x1974 * pr37) + l5 * x2849;
+    let x2860 = x1974 * pr63 + x1953 * pr63;
+    let x2861 = x2295 + x2371;
+    let x2862 = x87 * x397;
+    let pr384 = u13 * x2861;
+    let x2863 = pr384 + u13 * (x2862 - x400 * pr138);
     let pr33 = x90 * x129;
-    let x2863 = pr33;
-    let x2864 = u15 * pr166;
-    let x2865 = x2014 - x2864;
-    let pr502 = u13 * x2865;
-    let x2866 = pr502;
-    let x2867 = x87 * x394;
-    let x2868 = x2866 - u13 * (x2867 - x400 * pr166);
-    let x2869 = 2.0 * x1512 + 2.0 * (x90 * x394);
+    let x2864 = pr33;
+    let x2865 = u15 * pr166;
+    let x2866 = x2023 - x2865;
+    let pr502 = u13 * x2866;
+    let x2867 = pr502;
+    let x2868 = x87 * x394;
+    let x2869 = x2867 - u13 * (x2868 - x400 * pr166);
+    let x2870 = 2.0 * x1512 + 2.0 * (x90 * x394);
     let pr172 = l5 * x803;
     let pr465 = l5 * x119;
-    let pr528 = x2869 * pr27;
+    let pr528 = x2870 * pr27;
     let pr467 = l5 * x125;
-    let x2870 = u3
+    let x2871 = u3
         * (x1028 * pr547 + pr120 * pr172
-            - l5 * (x394 * x2856 - x397 * x2857 - x1515 * pr27)
-            + l5 * (x2853 - x2855 + u3 * x803)) - x2858 * pr7 - x2859 * pr6
-        - x2862 * pr465 + pr33 * pr240 + x1972 * pr172 - pr157 * pr528 - pr103 * pr239
-        - x2868 * pr467;
-    let x2871 = x1938 * pr615;
-    let x2872 = x5 * x2846;
+            - l5 * (x394 * x2857 - x397 * x2858 - x1515 * pr27)
+            + l5 * (x2854 - x2856 + u3 * x803)) - x2859 * pr7 - x2860 * pr6
+        - x2863 * pr465 + pr33 * pr240 + x1985 * pr172 - pr157 * pr528 - pr103 * pr239
+        - x2869 * pr467;
+    let x2872 = x1953 * pr615;
+    let x2873 = x5 * x2849;
     let pr196 = l5 * x800;
-    let x2873 = u5 * pr196 - l5 * (x1517 * pr27 + x394 * pr103 - x397 * pr33)
-        + l5 * (x2871 - x2872 + u3 * x805);
+    let x2874 = u5 * pr196 - l5 * (x1517 * pr27 + x394 * pr103 - x397 * pr33)
+        + l5 * (x2872 - x2873 + u3 * x805);
     let pr463 = l5 * x94;
     let pr464 = l5 * x98;
-    let x2874 = x86
-        * (x87 * (l5 * pr528 - x90 * pr240 + x89 * pr239) + x88 * (x1973 + x2632))
-        + x2873 * pr11 - x2862 * pr463 - x2868 * pr464
+    let x2875 = x86
+        * (x87 * (l5 * pr528 - x90 * pr240 + x89 * pr239) + x88 * (x1986 + x2636))
+        + x2874 * pr11 - x2863 * pr463 - x2869 * pr464
         - u4
             * (u5 * pr172 - l5 * (x1519 * pr27 + x394 * pr149 - x397 * pr69)
-                - l5 * x2849);
+                - l5 * x2852);
     let pr466 = l5 * x122;
     let pr468 = l5 * x128;
-    let x2875 = u4 * (l5 * (x1521 * pr27 + x1961 * pr5) + l5 * x2852) + x2873 * pr10
-        - x2858 * pr6 + x2859 * pr7 + x2862 * pr466 + x1972 * pr196 + pr170 * pr528
-        + pr149 * pr239 + x2868 * pr468 - pr69 * pr240;
-    let x2876 = x2 * x2874 + x3 * x2875;
-    let x2877 = x86 * x1111;
-    let x2878 = x806 - x2877;
-    let x2879 = x102 * pr315 + x1510;
-    let x2880 = x86 * x2879;
-    let x2881 = x103 * x2878;
-    let x2882 = x807 + x2880 + x2881;
+    let x2876 = u4 * (l5 * (x1521 * pr27 + x1974 * pr5) + l5 * x2853) + x2874 * pr10
+        - x2859 * pr6 + x2860 * pr7 + x2863 * pr466 + x1985 * pr196 + pr170 * pr528
+        + pr149 * pr239 + x2869 * pr468 - pr69 * pr240;
+    let x2877 = x2 * x2875 + x3 * x2876;
+    let x2878 = x86 * x1111;
+    let x2879 = x806 - x2878;
+    let x2880 = x102 * pr315 + x1510;
+    let x2881 = x86 * x2880;
+    let x2882 = x103 * x2879;
+    let x2883 = x807 + x2881 + x2882;
     let pr317 = x85 * x112;
-    let x2883 = x5 * x141 - x4 * pr317;
-    let x2884 = x85 * x1111;
-    let x2885 = x808 + x2884;
-    let x2886 = x103 * x2885;
-    let x2887 = x85 * x2879;
-    let x2888 = x809 + x2886 - x2887;
-    let x2889 = x88 * x2036;
-    let x2890 = x2038 * pr385;
-    let x2891 = x2889 + x2890;
-    let x2892 = x5 * pr317;
-    let x2893 = x810 + x2892;
-    let x2894 = u5 * x2893;
-    let x2895 = x4 * x2888;
-    let x2896 = x5 * x2891;
-    let x2897 = x2894 + x2895 + x2896;
+    let x2884 = x5 * x141 - x4 * pr317;
+    let x2885 = x85 * x1111;
+    let x2886 = x808 + x2885;
+    let x2887 = x103 * x2886;
+    let x2888 = x85 * x2880;
+    let x2889 = x809 + x2887 - x2888;
+    let x2890 = x88 * x2045;
+    let x2891 = x2047 * pr385;
+    let x2892 = x2890 + x2891;
+    let x2893 = x5 * pr317;
+    let x2894 = x810 + x2893;
+    let x2895 = u5 * x2894;
+    let x2896 = x4 * x2889;
+    let x2897 = x5 * x2892;
+    let x2898 = x2895 + x2896 + x2897;
     let pr117 = x86 * x112;
-    let x2898 = x3 * pr117;
-    let x2899 = x2 * x2883;
-    let x2900 = x2898 + x2899;
-    let x2901 = l6 * x2893;
-    let x2902 = x817 - x2901;
-    let x2903 = l6 * x2883;
-    let x2904 = x813 - x2903;
-    let x2905 = l6 * pr117;
-    let x2906 = x142 + x2905;
-    let x2907 = x85 * pr267;
-    let x2908 = x143 + x2907;
-    let x2909 = x2908 * pr6;
-    let x2910 = x815 * pr7;
-    let x2911 = d12 * pr138 + l6 * x811;
+    let x2899 = x3 * pr117;
+    let x2900 = x2 * x2884;
+    let x2901 = x2899 + x2900;
+    let x2902 = l6 * x2894;
+    let x2903 = x817 - x2902;
+    let x2904 = l6 * x2884;
+    let x2905 = x813 - x2904;
+    let x2906 = l6 * pr117;
+    let x2907 = x142 + x2906;
+    let x2908 = x85 * pr267;
+    let x2909 = x143 + x2908;
+    let x2910 = x2909 * pr6;
+    let x2911 = x815 * pr7;
+    let x2912 = d12 * pr138 + l6 * x811;
     let pr273 = x85 * x107;
-    let x2912 = x5 * x811 - x4 * pr273;
+    let x2913 = x5 * x811 - x4 * pr273;
     let pr55 = x86 * x107;
-    let x2913 = x2 * pr55 - x3 * x2912;
-    let x2914 = x1112 - x90 * (x431 + x2051 + pr1 * pr27);
-    let x2915 = x440 - x87 * x2914;
+    let x2914 = x2 * pr55 - x3 * x2913;
+    let x2915 = x1112 - x90 * (x431 + x2060 + pr1 * pr27);
+    let x2916 = x440 - x87 * x2915;
     let pr220 = pr27 * pr56;
-    let pr216 = u13 * x2911;
-    let x2916 = u5 * x815 + x85 * x2915 - x95 * pr220 - x101 * pr216
-        - d12 * (x2845 - u14 * pr37) - l6 * (x809 + x2886 - x2887 - u16 * pr273);
-    let x2917 = u16 * x811;
+    let pr216 = u13 * x2912;
+    let x2917 = u5 * x815 + x85 * x2916 - x95 * pr220 - x101 * pr216
+        - d12 * (x2848 - u14 * pr37) - l6 * (x809 + x2887 - x2888 - u16 * pr273);
+    let x2918 = u16 * x811;
     let pr652 = d12 * u14;
-    let x2918 = x88 * pr652 + u5 * x2908 - x87 * (pr180 - x90 * pr216 + x89 * pr220)
-        - x88 * x2914 + l6 * (x2889 + x2890 + x2917);
-    let x2919 = 2.0 * u16 - 2.0 * x392 + 2.0 * x393;
-    let x2920 = l6 * (x2919 * pr27 * pr250 - x102 * pr384) - x2052 * pr501 + x400 * pr216
+    let x2919 = x88 * pr652 + u5 * x2909 - x87 * (pr180 - x90 * pr216 + x89 * pr220)
+        - x88 * x2915 + l6 * (x2890 + x2891 + x2918);
+    let x2920 = 2.0 * u16 - 2.0 * x392 + 2.0 * x393;
+    let x2921 = l6 * (x2920 * pr27 * pr250 - x102 * pr384) - x2061 * pr501 + x400 * pr216
         - d12 * pr384;
-    let x2921 = 2.0 * u16 - x392 + x393;
-    let x2922 = u14 - x1959 + x89 * x2921;
-    let x2923 = x430 * pr501
-        - l6 * (u13 * (2.0 * (x87 * pr248) - x2922 * pr386) + x102 * pr502)
+    let x2922 = 2.0 * u16 - x392 + x393;
+    let x2923 = u14 - x1972 + x89 * x2922;
+    let x2924 = x430 * pr501
+        - l6 * (u13 * (2.0 * (x87 * pr248) - x2923 * pr386) + x102 * pr502)
         - x400 * pr220 - d12 * pr502;
-    let x2924 = x89 * x2052 + x90 * (x428 + x429 - 2.0 * (l6 * pr248));
-    let x2925 = x394 * pr220;
-    let x2926 = x397 * pr216;
-    let x2927 = pr1 * pr384;
-    let x2928 = x2924 * pr27;
-    let x2929 = x2925 + x2926 - x2927 + x2928;
-    let x2930 = u3
-        * (u3 * x2902 + x2904 * pr16 - x2906 * pr22 - x3 * (x2909 - x2910) - x430 * x2856
-            + x208 * pr220 + x2052 * x2857 + x214 * pr216
+    let x2925 = x89 * x2061 + x90 * (x428 + x429 - 2.0 * (l6 * pr248));
+    let x2926 = x394 * pr220;
+    let x2927 = x397 * pr216;
+    let x2928 = pr1 * pr384;
+    let x2929 = x2925 * pr27;
+    let x2930 = x2926 + x2927 - x2928 + x2929;
+    let x2931 = u3
+        * (u3 * x2903 + x2905 * pr16 - x2907 * pr22 - x3 * (x2910 - x2911) - x430 * x2857
+            + x208 * pr220 + x2061 * x2858 + x214 * pr216
             + (x394 * x805 + x90 * x220 * pr27) * pr1
-            + l6 * (x2 * x2882 - x3 * x2897 - u4 * x2900 + u16 * x2913)
-            + d12 * (x2853 - x2855)) - x2918 * pr6 + x2066 * pr103 + x119 * x2920
-        - x2893 * pr198 + x2916 * pr7 + x2072 * pr33 + x125 * x2923 + x803 * x2074
-        - x129 * x2929;
-    let x2931 = x4 * x2891;
-    let x2932 = x5 * x2888;
-    let x2933 = u5 * x2883;
-    let x2934 = x2 * pr117 - x3 * x2883;
-    let x2935 = l6 * x2934;
-    let x2936 = x816 + x2935;
-    let x2937 = x5 * pr273;
-    let x2938 = x812 + x2937;
-    let x2939 = u3 * x2936 + x2908 * pr7 + x815 * pr6 - (x394 * x803 - pr27 * pr33) * pr1
-        - x430 * pr103 - x119 * pr220 + x2052 * pr33 - x125 * pr216
-        + l6 * (x2931 - x2932 - x2933 + u16 * x2938) + d12 * (x2871 - x2872);
-    let x2940 = u4
-        * (u4 * x2906 + x2909 - x2910 - (x394 * x800 + pr27 * pr69) * pr1 + x430 * pr149
-            + x122 * pr220 + x128 * pr216 - x2052 * pr69
-            + l6 * (x2894 + x2895 + x2896 + u16 * x2912) + d12 * x2849)
-        + x86
-            * (x87 * (x2925 + x2926 - x2927 + x2928 - x89 * x2066 - x90 * x2072)
-                + x88 * x2074) + x2939 * pr11 + x94 * x2920 + pr117 * pr198
-        + x98 * x2923;
+            + l6 * (x2 * x2883 - x3 * x2898 - u4 * x2901 + u16 * x2914)
+            + d12 * (x2854 - x2856)) - x2919 * pr6 + x2075 * pr103 + x119 * x2921
+        - x2894 * pr198 + x2917 * pr7 + x2081 * pr33 + x125 * x2924 + x803 * x2083
+        - x129 * x2930;
+    let x2932 = x4 * x2892;
+    let x2933 = x5 * x2889;
+    let x2934 = u5 * x2884;
+    let x2935 = x2 * pr117 - x3 * x2884;
+    let x2936 = l6 * x2935;
+    let x2937 = x816 + x2936;
+    let x2938 = x5 * pr273;
+    let x2939 = x812 + x2938;
+    let x2940 = u3 * x2937 + x2909 * pr7 + x815 * pr6 - (x394 * x803 - pr27 * pr33) * pr1
+        - x430 * pr103 - x119 * pr220 + x2061 * pr33 - x125 * pr216
+        + l6 * (x2932 - x2933 - x2934 + u16 * x2939) + d12 * (x2872 - x2873);
     let x2941 = u4
-        * (u4 * x2904 + x94 * pr220 + x98 * pr216 + x86 * x2915 + d12 * (x2850 + x2851)
-            + l6 * (x807 + x2880 + x2881 + u16 * pr55)) + x2939 * pr10 + x2918 * pr7
-        - x2066 * pr149 - x122 * x2920 - x2072 * pr69 + x2916 * pr6 - x128 * x2923
-        + x800 * x2074 + x132 * x2929 - x2883 * pr198;
-    let x2942 = x2 * x2940 + x3 * x2941;
-    let x2943 = x2 * x2904 - x3 * x2906;
+        * (u4 * x2907 + x2910 - x2911 - (x394 * x800 + pr27 * pr69) * pr1 + x430 * pr149
+            + x122 * pr220 + x128 * pr216 - x2061 * pr69
+            + l6 * (x2895 + x2896 + x2897 + u16 * x2913) + d12 * x2852)
+        + x86
+            * (x87 * (x2926 + x2927 - x2928 + x2929 - x89 * x2075 - x90 * x2081)
+                + x88 * x2083) + x2940 * pr11 + x94 * x2921 + pr117 * pr198
+        + x98 * x2924;
+    let x2942 = u4
+        * (u4 * x2905 + x94 * pr220 + x98 * pr216 + x86 * x2916 + d12 * (x1546 + x1547)
+            + l6 * (x807 + x2881 + x2882 + u16 * pr55)) + x2940 * pr10 + x2919 * pr7
+        - x2075 * pr149 - x122 * x2921 - x2081 * pr69 + x2917 * pr6 - x128 * x2924
+        + x800 * x2083 + x132 * x2930 - x2884 * pr198;
+    let x2943 = x2 * x2941 + x3 * x2942;
+    let x2944 = x2 * x2905 - x3 * x2907;
     let pr747 = x1028 * pr78;
-    let x2944 = x1 * pr747 + x2943 * pr262;
-    let x2945 = x5 * x815 + x4 * x2908;
-    let x2946 = x4 * x815 - x5 * x2908;
-    let x2947 = mi * (x0 * pr196 + pr14 * pr172) + mj * (x0 * x2945 + x2946 * pr14);
+    let x2945 = x1 * pr747 + x2944 * pr262;
+    let x2946 = x5 * x815 + x4 * x2909;
+    let x2947 = x4 * x815 - x5 * x2909;
+    let x2948 = mi * (x0 * pr196 + pr14 * pr172) + mj * (x0 * x2946 + x2947 * pr14);
     let pr390 = x1521 * pr63;
     let pr323 = x1519 * pr63;
-    let x2948 = x2 * pr390 - x3 * pr323;
+    let x2949 = x2 * pr390 - x3 * pr323;
     let pr387 = x88 * pr56;
-    let x2949 = pr103 * pr140 + x119 * pr387 - x1602 * pr33 + x125 * x2911
+    let x2950 = pr103 * pr140 + x119 * pr387 - x1627 * pr33 + x125 * x2912
         - (x1326 - x87 * x803) * pr104;
-    let x2950 = x89 * pr140;
-    let x2951 = (x2950 - x90 * (x450 + 2.0 * x451 + x476)) * pr5 - x94 * pr387
-        - x98 * x2911;
-    let x2952 = (x1493 + x87 * x800) * pr104 - pr140 * pr149 - x122 * pr387
-        - x128 * x2911 + x1602 * pr69;
-    let x2953 = x2 * x2951 - x3 * x2952;
+    let x2951 = x89 * pr140;
+    let x2952 = (x2951 - x90 * (x450 + 2.0 * x451 + x476)) * pr5 - x94 * pr387
+        - x98 * x2912;
+    let x2953 = (x1493 + x87 * x800) * pr104 - pr140 * pr149 - x122 * pr387
+        - x128 * x2912 + x1627 * pr69;
+    let x2954 = x2 * x2952 - x3 * x2953;
     let pr322 = x1517 * pr63;
-    let x2954 = mi * (x1 * x2948 - x0 * pr322) - mj * (x1 * x2953 + x0 * x2949);
-    let x2955 = x3 * pr170 + x2 * pr118;
-    let x2956 = x803 * pr274 + x129 * x1601;
-    let x2957 = x800 * pr274 - x132 * x1601;
-    let x2958 = x87 * x1601;
-    let x2959 = x474 - x2958;
-    let pr218 = x86 * x2959;
-    let x2960 = x3 * x2957 + x2 * pr218;
-    let x2961 = mi * (x1 * x2955 + x0 * pr157) + mj * (x0 * x2956 - x1 * x2960);
-    let x2962 = x1 * x2857 + x0 * pr33;
-    let x2963 = x1 * x2913 + x0 * x2938;
-    let x2964 = (x0 * x805 + x1 * x803) * pr78 + mj * (x0 * x2936 + x1 * x2902);
-    let x2965 = x103 * x2292;
-    let x2966 = x818 - x2965;
-    let x2967 = x103 * x2295;
-    let x2968 = x819 + x2967;
-    let x2969 = x87 * (x90 * pr248 + x103 * pr504);
-    let x2970 = x820 - x2969;
-    let x2971 = x4 * x2968;
-    let x2972 = x5 * x2970;
+    let x2955 = mi * (x1 * x2949 - x0 * pr322) - mj * (x1 * x2954 + x0 * x2950);
+    let x2956 = x3 * pr170 + x2 * pr118;
+    let x2957 = x803 * pr274 + x129 * x1626;
+    let x2958 = x800 * pr274 - x132 * x1626;
+    let x2959 = x87 * x1626;
+    let x2960 = x474 - x2959;
+    let pr218 = x86 * x2960;
+    let x2961 = x3 * x2958 + x2 * pr218;
+    let x2962 = mi * (x1 * x2956 + x0 * pr157) + mj * (x0 * x2957 - x1 * x2961);
+    let x2963 = x1 * x2858 + x0 * pr33;
+    let x2964 = x1 * x2914 + x0 * x2939;
+    let x2965 = (x0 * x805 + x1 * x803) * pr78 + mj * (x0 * x2937 + x1 * x2903);
+    let x2966 = x103 * x2299;
+    let x2967 = x818 - x2966;
+    let x2968 = x103 * x2302;
+    let x2969 = x819 + x2968;
+    let x2970 = x87 * (x90 * pr248 + x103 * pr504);
+    let x2971 = x820 - x2970;
+    let x2972 = x4 * x2969;
+    let x2973 = x5 * x2971;
     let pr49 = x103 * x125;
-    let x2973 = u5 * pr49;
-    let x2974 = x2971 - x2972 - x2973;
+    let x2974 = u5 * pr49;
+    let x2975 = x2972 - x2973 - x2974;
     let pr132 = x103 * x128;
-    let x2975 = x2 * pr132;
-    let x2976 = x1041 + x2975;
+    let x2976 = x2 * pr132;
+    let x2977 = x1041 + x2976;
     let pr131 = x102 * x128;
-    let x2977 = x2 * pr93 - x3 * pr131;
+    let x2978 = x2 * pr93 - x3 * pr131;
     let pr281 = x397 * pr1;
     let pr388 = x103 * pr9;
-    let x2978 = pr37 * pr281 - x95 * x821 + x95 * x2052
-        + l6 * (2.0 * x819 + x2967 + u5 * pr388);
-    let x2979 = x88 * pr281 - (x432 - x2051) * pr20
-        - l6 * (pr9 * pr248 - x820 + x2969 - x103 * pr293);
-    let x2980 = x444 + x2071 - l6 * (x103 * (2.0 * x2067 - 2.0 * x2068) - x102 * x1967);
-    let x2981 = x400 * x821 - x2064
-        - l6 * (x2063 + x103 * (x1970 - x1971 - 2.0 * x2061));
-    let x2982 = x394 * x821 - l6 * (2.0 * (x397 * pr248) + x103 * x1967) - x394 * x2052;
-    let x2983 = u3
-        * (x208 * x821 + x220 * pr281 + x2976 * pr331 - pr105 * pr120 - x208 * x2052
-            + l6 * (u4 * x2976 + x3 * x2974 - x2 * x2966 - u16 * x2977 - u3 * pr49))
-        + x2978 * pr7 + x125 * x2066 - x125 * x2981 - x2979 * pr6 - x119 * x2980
-        + x119 * x2072 - x129 * x2982 - u16.powi(2i32) * pr105;
-    let x2984 = x5 * x2968;
-    let x2985 = x4 * x2970;
-    let x2986 = u5 * pr132;
-    let x2987 = x2 * pr94 - x3 * pr132;
-    let x2988 = u3 * x2987;
+    let x2979 = pr37 * pr281 - x95 * x821 + x95 * x2061
+        + l6 * (2.0 * x819 + x2968 + u5 * pr388);
+    let x2980 = x88 * pr281 - (x432 - x2060) * pr20
+        - l6 * (pr9 * pr248 - x820 + x2970 - x103 * pr293);
+    let x2981 = x444 + x2080 - l6 * (x103 * (2.0 * x2076 - 2.0 * x2077) - x102 * x1980);
+    let x2982 = x400 * x821 - x2073
+        - l6 * (x2072 + x103 * (x1983 - x1984 - 2.0 * x2070));
+    let x2983 = x394 * x821 - l6 * (2.0 * (x397 * pr248) + x103 * x1980) - x394 * x2061;
+    let x2984 = u3
+        * (x208 * x821 + x220 * pr281 + x2977 * pr331 - pr105 * pr120 - x208 * x2061
+            + l6 * (u4 * x2977 + x3 * x2975 - x2 * x2967 - u16 * x2978 - u3 * pr49))
+        + x2979 * pr7 + x125 * x2075 - x125 * x2982 - x2980 * pr6 - x119 * x2981
+        + x119 * x2081 - x129 * x2983 - u16.powi(2i32) * pr105;
+    let x2985 = x5 * x2969;
+    let x2986 = x4 * x2971;
+    let x2987 = u5 * pr132;
+    let x2988 = x2 * pr94 - x3 * pr132;
+    let x2989 = u3 * x2988;
     let pr76 = x102 * x125;
-    let x2989 = u16 * pr76;
-    let x2990 = x129 * pr281 - x119 * x821 + u5 * pr167 + x119 * x2052
-        + l6 * (x2984 + x2985 + x2986 - x2988 + x2989);
-    let x2991 = u16 * pr131;
-    let x2992 = u16.powi(2i32) * x98 * pr1
+    let x2990 = u16 * pr76;
+    let x2991 = x129 * pr281 - x119 * x821 + u5 * pr167 + x119 * x2061
+        + l6 * (x2985 + x2986 + x2987 - x2989 + x2990);
+    let x2992 = u16 * pr131;
+    let x2993 = u16.powi(2i32) * x98 * pr1
         + u4
-            * (x132 * pr281 - x122 * x821 - u5 * pr105 + x122 * x2052
-                + l6 * (x2971 - x2972 - x2973 + u4 * pr94 + x2991)) - x98 * x2066
-        + x98 * x2981 - x2990 * pr11 + x94 * x2980 - x94 * x2072 - x2982 * pr5;
-    let x2993 = u4 * pr132;
-    let x2994 = u4
-        * (x94 * x821 + pr5 * pr281 - x94 * x2052 - l6 * (2.0 * x818 - x2965 - x2993))
-        + x2978 * pr6 - x128 * x2066 + x128 * x2981 + u16.powi(2i32) * pr167
-        + x2990 * pr10 + x2979 * pr7 + x122 * x2980 - x122 * x2072 + x132 * x2982;
-    let x2995 = x2 * x2992 - x3 * x2994;
-    let pr392 = x1601 * pr20;
-    let x2996 = x129 * pr326 - x119 * pr392 + x119 * x1602;
-    let x2997 = pr217 * pr274 + x94 * pr392 - x94 * x1602;
-    let x2998 = x132 * pr326 - x122 * pr392 + x122 * x1602;
-    let x2999 = x2 * x2997 + x3 * x2998;
-    let x3000 = x1 * x2999 + x0 * x2996;
-    let x3001 = x1 * x2977 - x0 * pr76;
-    let x3002 = x0 * x2987 + x1 * pr49;
-    let x3003 = x2 * x2311;
-    let x3004 = x3 * x2322;
-    let x3005 = u4 * x241;
+            * (x132 * pr281 - x122 * x821 - u5 * pr105 + x122 * x2061
+                + l6 * (x2972 - x2973 - x2974 + u4 * pr94 + x2992)) - x98 * x2075
+        + x98 * x2982 - x2991 * pr11 + x94 * x2981 - x94 * x2081 - x2983 * pr5;
+    let x2994 = u4 * pr132;
+    let x2995 = u4
+        * (x94 * x821 + pr5 * pr281 - x94 * x2061 - l6 * (2.0 * x818 - x2966 - x2994))
+        + x2979 * pr6 - x128 * x2075 + x128 * x2982 + u16.powi(2i32) * pr167
+        + x2991 * pr10 + x2980 * pr7 + x122 * x2981 - x122 * x2081 + x132 * x2983;
+    let x2996 = x2 * x2993 - x3 * x2995;
+    let pr392 = x1626 * pr20;
+    let x2997 = x129 * pr326 - x119 * pr392 + x119 * x1627;
+    let x2998 = pr217 * pr274 + x94 * pr392 - x94 * x1627;
+    let x2999 = x132 * pr326 - x122 * pr392 + x122 * x1627;
+    let x3000 = x2 * x2998 + x3 * x2999;
+    let x3001 = x1 * x3000 + x0 * x2997;
+    let x3002 = x1 * x2978 - x0 * pr76;
+    let x3003 = x0 * x2988 + x1 * pr49;
+    let x3004 = x2 * x2318;
+    let x3005 = x3 * x2329;
+    let x3006 = u4 * x241;
     let pr133 = x103 * x394;
     let pr200 = l6 * x703;
-    let x3006 = l6 * (pr37 * pr178 + x95 * pr133) + x101 * pr200
-        + l6 * (x2312 + x2313 - u5 * x107 - u16 * x116);
-    let x3007 = pr9 * pr200 - l6 * (x88 * pr178 + pr20 * pr133)
-        - l6 * (x1015 - x1498 - x2316 - x2317);
-    let x3008 = l6 * (x2073 - x102 * x2062) - x400 * pr200;
-    let x3009 = x102 * x2069 + x103 * (x401 - x1966 + x1968 - 2.0 * x2070);
-    let x3010 = x2065 + x397 * pr200;
-    let x3011 = u16 * x244;
-    let pr474 = l6 * x3009;
-    let x3012 = u16.powi(2i32) * pr111 - x3006 * pr7 - x3007 * pr6 - x119 * x3008
-        - x125 * pr474 - x129 * x3010
+    let x3007 = l6 * (pr37 * pr178 + x95 * pr133) + x101 * pr200
+        + l6 * (x2319 + x2320 - u5 * x107 - u16 * x116);
+    let x3008 = pr9 * pr200 - l6 * (x88 * pr178 + pr20 * pr133)
+        - l6 * (x1015 - x1498 - x2323 - x2324);
+    let x3009 = l6 * (x2082 - x102 * x2071) - x400 * pr200;
+    let x3010 = x102 * x2078 + x103 * (x401 - x1979 + x1981 - 2.0 * x2079);
+    let x3011 = x2074 + x397 * pr200;
+    let x3012 = u16 * x244;
+    let pr474 = l6 * x3010;
+    let x3013 = u16.powi(2i32) * pr111 - x3007 * pr7 - x3008 * pr6 - x119 * x3009
+        - x125 * pr474 - x129 * x3011
         - u3
             * (x241 * pr331 - pr111 * pr120 - l6 * (x208 * pr133 - x220 * pr178)
-                - x214 * pr200 - l6 * (x3003 - x3004 - x3005 + u3 * x230 - x3011));
-    let x3013 = x132 * pr178;
-    let x3014 = x122 * pr133;
-    let x3015 = x129 * pr178;
-    let x3016 = x119 * pr133;
-    let x3017 = u5 * pr145 + l6 * (x3015 + x3016) + x125 * pr200
-        - l6 * (x829 + x1334 + x2325 - x2326 - x2327);
-    let x3018 = u4 * x108;
-    let x3019 = u16 * x237;
-    let x3020 = x108 * pr198 - x94 * x3008 - x98 * pr474 - x3017 * pr11 + x3010 * pr5
+                - x214 * pr200 - l6 * (u3 * x230 + x3004 - x3005 - x3006 - x3012));
+    let x3014 = x132 * pr178;
+    let x3015 = x122 * pr133;
+    let x3016 = x129 * pr178;
+    let x3017 = x119 * pr133;
+    let x3018 = u5 * pr145 + l6 * (x3016 + x3017) + x125 * pr200
+        - l6 * (x829 + x1334 + x2332 - x2333 - x2334);
+    let x3019 = u4 * x108;
+    let x3020 = x108 * pr198 - x94 * x3009 - x98 * pr474 - x3018 * pr11 + x3011 * pr5
         - u4
-            * (u5 * pr111 - l6 * (x3013 + x3014) - x128 * pr200
-                - l6 * (x2319 + x2320 - x2321 + x3018 - x3019));
+            * (u5 * pr111 - l6 * (x3014 + x3015) - x128 * pr200
+                + l6 * (x1558 - x2326 - x2327 + x2328 - x3019));
     let x3021 = x94 * pr133;
     let x3022 = pr5 * pr178;
     let x3023 = u16.powi(2i32) * pr145
-        - u4 * (l6 * (x3021 - x3022) + x98 * pr200 - l6 * (x901 + x1426 - x2309 - x2310))
-        + x3006 * pr6 - x3007 * pr7 - x122 * x3008 - x128 * pr474 + x3017 * pr10
-        - x132 * x3010;
+        - u4 * (l6 * (x3021 - x3022) + x98 * pr200 - l6 * (x901 + x1426 - x2316 - x2317))
+        + x3007 * pr6 - x3008 * pr7 - x122 * x3009 - x128 * pr474 + x3018 * pr10
+        - x132 * x3011;
     let x3024 = x2 * x3020 - x3 * x3023;
     let x3025 = x102 * x129 + x103 * x119;
     let pr374 = l6 * pr9;
@@ -11137,81 +11138,81 @@ pub fn dynamics_jacobian(
     let x3038 = x3 * pr205 - x2 * pr206;
     let pr204 = l6 * x3033;
     let x3039 = x1 * x3038 + x0 * pr204;
-    let x3040 = x1561 * pr13 + x2352 * pr419 + x0 * pr564 + x314 * pr345 + x359 * pr259
+    let x3040 = x1586 * pr13 + x2359 * pr419 + x0 * pr564 + x314 * pr345 + x359 * pr259
         + x407 * pr346 + x452 * pr260;
-    let x3041 = x2430 * pr419 + x0 * pr647;
-    let x3042 = x2432 * pr345 + x2433 * pr259;
-    let x3043 = x2435 * pr345 + x2436 * pr259;
-    let x3044 = x2438 * pr346 + x2439 * pr260;
-    let x3045 = x2441 * pr346 + x2442 * pr260;
-    let x3046 = x250 + x281 + x1564 + mg * (x0 * x747 - x309 * pr14)
+    let x3041 = x2436 * pr419 + x0 * pr647;
+    let x3042 = x2438 * pr345 + x2439 * pr259;
+    let x3043 = x2441 * pr345 + x2442 * pr259;
+    let x3044 = x2444 * pr346 + x2445 * pr260;
+    let x3045 = x2447 * pr346 + x2448 * pr260;
+    let x3046 = x250 + x281 + x1589 + mg * (x0 * x747 - x309 * pr14)
         + mh * (x0 * x748 - x352 * pr14) + mi * (x0 * x750 - x402 * pr14)
         + mj * (x0 * x751 - x445 * pr14);
     let x3047 = mc * (x160 - x153 * pr13) + mf * (x822 - x277 * pr13)
         + mg * (x1 * x323 - x320 * pr13) + mh * (x1 * x375 - x366 * pr13)
         + mi * (x1 * x416 - x413 * pr13) + mj * (x1 * x468 - x459 * pr13)
-        + me * (x1542 - x1563 * pr13);
+        + me * (x1567 - x1588 * pr13);
     let x3048 = x159 * pr296;
     let x3049 = (x266 * pr88 - x266 * pr586) * pr561 + x3048;
-    let x3050 = mg * (pr13 * pr57 + x1 * pr70) - mh * (x1 * x1580 + x1574 * pr13);
-    let x3051 = mg * (x1 * pr73 + pr13 * pr51) - mh * (x1 * x1594 + x1591 * pr13);
+    let x3050 = mg * (pr13 * pr57 + x1 * pr70) - mh * (x1 * x1605 + x1599 * pr13);
+    let x3051 = mg * (x1 * pr73 + pr13 * pr51) - mh * (x1 * x1619 + x1616 * pr13);
     let x3052 = x1 * x80 + x77 * pr13;
     let x3053 = x1 * x189 + x186 * pr13;
-    let x3054 = mi * (pr13 * pr58 + x1 * pr71) - mj * (x1 * x1611 + x1605 * pr13);
-    let x3055 = mi * (x1 * pr74 + pr13 * pr52) - mj * (x1 * x1625 + x1622 * pr13);
+    let x3054 = mi * (pr13 * pr58 + x1 * pr71) - mj * (x1 * x1636 + x1630 * pr13);
+    let x3055 = mi * (x1 * pr74 + pr13 * pr52) - mj * (x1 * x1650 + x1647 * pr13);
     let x3056 = x1 * x128 + x125 * pr13;
     let x3057 = x1 * x233 + x230 * pr13;
-    let x3058 = x1567 + me * (x269 + x1 * x753);
+    let x3058 = x1592 + me * (x269 + x1 * x753);
     let x3059 = x3048 + x159 * pr337;
-    let x3060 = me * (pr39 * pr587 + x0 * x2552) + (x1 * pr83 + x0 * x10) * pr50;
-    let x3061 = (pr4 * pr87 - x1 * pr162) * pr77 + mh * (x0 * pr60 - x1 * x2577);
-    let x3062 = x0 * pr751 + x2582 * pr259;
+    let x3060 = me * (pr39 * pr587 + x0 * x2558) + (x1 * pr83 + x0 * x10) * pr50;
+    let x3061 = (pr4 * pr87 - x1 * pr162) * pr77 + mh * (x0 * pr60 - x1 * x2583);
+    let x3062 = x0 * pr751 + x2588 * pr259;
     let x3063 = mh * (x1 * pr84 + pr13 * pr60) + x157 * pr375;
-    let x3064 = mg * (x0 * x2585 - pr34 * pr88) - mh * (x0 * x2589 + x1577 * pr88);
-    let x3065 = mg * (pr30 * pr88 - x0 * x2594) + mh * (x1597 * pr88 - x0 * x2598);
+    let x3064 = mg * (x0 * x2591 - pr34 * pr88) - mh * (x0 * x2595 + x1602 * pr88);
+    let x3065 = mg * (pr30 * pr88 - x0 * x2600) + mh * (x1622 * pr88 - x0 * x2604);
     let x3066 = x45 * pr88 - x0 * x756;
     let x3067 = x60 * pr88 - x0 * x760;
-    let x3068 = (x0 * x769 - x1 * x771) * pr77 + mh * (x0 * x2661 - x1 * x2695);
-    let x3069 = x0 * pr746 - x2702 * pr259;
-    let x3070 = mg * (x1 * pr195 - pr13 * pr171) + mh * (x1 * x2704 - x2705 * pr13);
-    let x3071 = mh * (x1 * x2708 - x0 * x2712) + mg * (x1 * pr319 + x0 * x2707);
-    let x3072 = mg * (x1 * pr156 - x0 * x2714) + mh * (x0 * x2719 + x1 * x2715);
-    let x3073 = x1 * pr32 - x0 * x2615;
-    let x3074 = x1 * x2697 - x0 * x2672;
-    let x3075 = x1 * x2746 - x0 * pr48;
-    let x3076 = x1 * x2755 - x0 * x2758;
-    let x3077 = x1 * pr75 + x0 * x2736;
-    let x3078 = x0 * x2789 + x1 * x2785;
-    let x3079 = x1 * pr201 - x0 * x2797;
-    let x3080 = (pr5 * pr87 - x1 * pr165) * pr78 + mj * (x0 * pr61 - x1 * x2819);
-    let x3081 = x0 * pr754 + x2824 * pr260;
+    let x3068 = (x0 * x769 - x1 * x771) * pr77 + mh * (x0 * x2665 - x1 * x2699);
+    let x3069 = x0 * pr746 - x2706 * pr259;
+    let x3070 = mg * (x1 * pr195 - pr13 * pr171) + mh * (x1 * x2708 - x2709 * pr13);
+    let x3071 = mh * (x1 * x2712 - x0 * x2716) + mg * (x1 * pr319 + x0 * x2711);
+    let x3072 = mg * (x1 * pr156 - x0 * x2718) + mh * (x0 * x2723 + x1 * x2719);
+    let x3073 = x1 * pr32 - x0 * x2619;
+    let x3074 = x1 * x2701 - x0 * x2676;
+    let x3075 = x1 * x2750 - x0 * pr48;
+    let x3076 = x1 * x2759 - x0 * x2762;
+    let x3077 = x1 * pr75 + x0 * x2740;
+    let x3078 = x0 * x2792 + x1 * x2788;
+    let x3079 = x1 * pr201 - x0 * x2800;
+    let x3080 = (pr5 * pr87 - x1 * pr165) * pr78 + mj * (x0 * pr61 - x1 * x2822);
+    let x3081 = x0 * pr754 + x2827 * pr260;
     let x3082 = mj * (x1 * pr85 + pr13 * pr61) + x157 * pr377;
-    let x3083 = mi * (x0 * x2827 - pr35 * pr88) - mj * (x0 * x2831 + x1608 * pr88);
-    let x3084 = mi * (pr31 * pr88 - x0 * x2836) + mj * (x1628 * pr88 - x0 * x2840);
+    let x3083 = mi * (x0 * x2830 - pr35 * pr88) - mj * (x0 * x2834 + x1633 * pr88);
+    let x3084 = mi * (pr31 * pr88 - x0 * x2839) + mj * (x1653 * pr88 - x0 * x2843);
     let x3085 = x98 * pr88 - x0 * x790;
     let x3086 = x108 * pr88 - x0 * x794;
-    let x3087 = (x0 * x803 - x1 * x805) * pr78 + mj * (x0 * x2902 - x1 * x2936);
-    let x3088 = x0 * pr747 + x2943 * pr260;
-    let x3089 = mi * (x1 * pr196 - pr13 * pr172) + mj * (x1 * x2945 - x2946 * pr13);
-    let x3090 = mj * (x1 * x2949 - x0 * x2953) + mi * (x1 * pr322 + x0 * x2948);
-    let x3091 = mi * (x1 * pr157 - x0 * x2955) + mj * (x0 * x2960 + x1 * x2956);
-    let x3092 = x1 * pr33 - x0 * x2857;
-    let x3093 = x1 * x2938 - x0 * x2913;
-    let x3094 = x1 * x2987 - x0 * pr49;
-    let x3095 = x1 * x2996 - x0 * x2999;
-    let x3096 = x1 * pr76 + x0 * x2977;
+    let x3087 = (x0 * x803 - x1 * x805) * pr78 + mj * (x0 * x2903 - x1 * x2937);
+    let x3088 = x0 * pr747 + x2944 * pr260;
+    let x3089 = mi * (x1 * pr196 - pr13 * pr172) + mj * (x1 * x2946 - x2947 * pr13);
+    let x3090 = mj * (x1 * x2950 - x0 * x2954) + mi * (x1 * pr322 + x0 * x2949);
+    let x3091 = mi * (x1 * pr157 - x0 * x2956) + mj * (x0 * x2961 + x1 * x2957);
+    let x3092 = x1 * pr33 - x0 * x2858;
+    let x3093 = x1 * x2939 - x0 * x2914;
+    let x3094 = x1 * x2988 - x0 * pr49;
+    let x3095 = x1 * x2997 - x0 * x3000;
+    let x3096 = x1 * pr76 + x0 * x2978;
     let x3097 = x0 * x3030 + x1 * x3026;
     let x3098 = x1 * pr204 - x0 * x3038;
-    let x3099 = x150 * x1664;
-    let x3100 = x150 * (x1663 + x2377);
-    let x3101 = x1541 * x2384;
-    let x3102 = x1541 * x1714;
-    let x3103 = x280 * x1735;
-    let x3104 = x280 * x2393;
-    let x3105 = x309 * x1812;
-    let x3106 = x352 * x1916;
-    let x3107 = x402 * x1999;
-    let x3108 = x445 * x2103;
+    let x3099 = x150 * x1689;
+    let x3100 = x150 * (x1688 + x2384);
+    let x3101 = x1566 * x2391;
+    let x3102 = x1566 * x1739;
+    let x3103 = x280 * x1760;
+    let x3104 = x280 * x2400;
+    let x3105 = x309 * x1832;
+    let x3106 = x352 * x1933;
+    let x3107 = x402 * x2010;
+    let x3108 = x445 * x2111;
     let x3109 = x2 * x492;
     let x3110 = u3 - x3 * x485 - x3109;
     let x3111 = x488 * pr121;
@@ -11247,12 +11248,12 @@ pub fn dynamics_jacobian(
     let x3136 = x3132 - x3133;
     let pr301 = x3 * x4.powi(2i32);
     let x3137 = x5 * x3136 + pr301;
-    let x3138 = x526 + x527 + x528 - x2543 - x3135;
+    let x3138 = x526 + x527 + x528 - x2549 - x3135;
     let pr757 = x3134 * pr95;
     let x3139 = x10 * pr757;
     let pr546 = u3 * x3137;
     let x3140 = u4 * (x7 * pr546 - u3 * x1366 * pr142);
-    let x3141 = u3 * (x1690 + x1692 - x1726 + x3138 * pr83 - x11 * x2139 - x3139)
+    let x3141 = u3 * (x1715 + x1717 - x1751 + x3138 * pr83 - x11 * x2146 - x3139)
         + x3140;
     let pr623 = x4 * x3134;
     let x3142 = pr10 * pr623;
@@ -11260,7 +11261,7 @@ pub fn dynamics_jacobian(
     let x3143 = u4 * pr748;
     let x3144 = u3 * u5 * x3136;
     let x3145 = u3
-        * (x4 * (x2 * x2148 - x3142) - x5 * (x526 + x527 + x528 + x2543 - x3135)) - x3143
+        * (x4 * (x2 * x2155 - x3142) - x5 * (x526 + x527 + x528 + x2549 - x3135)) - x3143
         + x3144;
     let x3146 = x14 * x520;
     let x3147 = u3 * (x14 * x544 - ie22 * (x3146 - x519 * pr12));
@@ -11273,7 +11274,7 @@ pub fn dynamics_jacobian(
     let x3152 = u4 * (x7 * x1366 * pr251 + x6 * pr546);
     let x3153 = u3 * (x540 * pr12 + x10 * x544);
     let x3154 = ie22
-        * (u3 * (x2365 + x2366 - x2545 + x3138 * pr38 + x15 * x2139 + x3151) - x3152);
+        * (u3 * (x2372 + x2373 - x2551 + x3138 * pr38 + x15 * x2146 + x3151) - x3152);
     let x3155 = u3 * x520 * x832;
     let x3156 = u3 * x518 * x835;
     let x3157 = ie22 * (x912 + x913);
@@ -11281,20 +11282,20 @@ pub fn dynamics_jacobian(
     let x3159 = ie31 * x3141;
     let x3160 = ie33 * x3145;
     let x3161 = x832 * pr541;
-    let x3162 = x526 + x528 + x567 - x2543 - x3135;
+    let x3162 = x526 + x528 + x567 - x2549 - x3135;
     let x3163 = x3146 - x564 * pr12;
     let x3164 = u3 * (if11 * x3163 - if22 * x3163);
     let x3165 = if11
-        * (x3140 + u3 * (x1690 + x1692 - x1726 - x3139 + x3162 * pr83 - x11 * x2166));
-    let x3166 = u3 * (x2365 + x2366 - x2545 + x3151 + x3162 * pr38 + x15 * x2166);
+        * (x3140 + u3 * (x1715 + x1717 - x1751 - x3139 + x3162 * pr83 - x11 * x2173));
+    let x3166 = u3 * (x2372 + x2373 - x2551 + x3151 + x3162 * pr38 + x15 * x2173);
     let x3167 = x3152 - x3166;
     let x3168 = if11 * x921;
     let x3169 = if22 * x921;
     let x3170 = if11
         * (x3143 - x3144
             + u3
-                * (x4 * (x3142 - x2 * x2179)
-                    + x5 * (x526 + x528 + x567 + x2543 - x3135)));
+                * (x4 * (x3142 - x2 * x2186)
+                    + x5 * (x526 + x528 + x567 + x2549 - x3135)));
     let x3171 = x170.powi(2i32);
     let x3172 = x167 * x588 + x177 * x590 - x173 * x589
         - u3 * (x164.powi(2i32) + x3171 + x176.powi(2i32));
@@ -11310,19 +11311,19 @@ pub fn dynamics_jacobian(
     let pr404 = u3 * x3176;
     let pr405 = u3 * x3178;
     let x3179 = u3
-        * (x1752 - x1755 - x1760 - x1761 - x81 * x3172 + x177 * x594 + x176 * pr542)
+        * (x1776 - x1779 - x1784 - x1785 - x81 * x3172 + x177 * x594 + x176 * pr542)
         - u4 * (pr4 * pr403 + x84 * pr396) - u5 * (x35 * pr404 + pr36 * pr405);
     let x3180 = x170 * x590 + x176 * x589;
     let x3181 = u3 * (ig11 * x3180 - ig33 * x3180);
     let x3182 = ig11
         * (u3
-            * (u4 * x167 - x2 * x1832 + x3 * x2195 - x176 * x301 + x170 * x307
+            * (u4 * x167 - x2 * x1850 + x3 * x2202 - x176 * x301 + x170 * x307
                 - x164 * pr542 + x167 * x594 - x71 * x3172)
             - u4 * (x74 * pr396 - x41 * pr403) - u5 * (pr19 * pr404 + x42 * pr405));
     let x3183 = x3181 + x3182;
     let x3184 = u4 * x173;
-    let x3185 = x2 * x2208;
-    let x3186 = x3 * x2216;
+    let x3185 = x2 * x2215;
+    let x3186 = x3 * x2223;
     let x3187 = x164 * x590 - x176 * x588;
     let x3188 = u3 * (ig33 * x3187 - ig11 * x3187);
     let pr282 = u3 * x170;
@@ -11348,11 +11349,11 @@ pub fn dynamics_jacobian(
     let x3198 = u3 * (ih33 * x3197 - ih11 * x3197)
         + ih11
             * (u3
-                * (x2762 - x2763 - x2764 + x2770 + x1285 * pr537 - x197 * x630
+                * (x2766 - x2767 - x2768 + x2774 + x1285 * pr537 - x197 * x630
                     + x186 * x3191) + u4 * (x189 * pr397 - x60 * pr406)
                 + u5 * (x59 * pr407 + x63 * pr400) - x49 * x3194 - x50 * x3196);
     let x3199 = u3
-        * (x1858 - x1859 - x1860 - x1888 + u3 * x200 * x1285 - x201 * x630
+        * (x1876 - x1877 - x1878 - x1906 + u3 * x200 * x1285 - x201 * x630
             + x190 * x3191) + u4 * (x193 * pr397 - x65 * pr406)
         + u5 * (x64 * pr407 + x68 * pr400) + x49 * x3196 - x50 * x3194;
     let x3200 = u3 * (ih33 * x981 - ih11 * x981);
@@ -11376,19 +11377,19 @@ pub fn dynamics_jacobian(
     let pr409 = u3 * x3208;
     let pr410 = u3 * x3210;
     let x3211 = u3
-        * (x1942 - x1945 - x1950 - x1951 - x129 * x3204 + x221 * x674 + x220 * pr543)
+        * (x1957 - x1960 - x1965 - x1966 - x129 * x3204 + x221 * x674 + x220 * pr543)
         - u4 * (pr5 * pr408 + x132 * pr398) - u5 * (x88 * pr409 + pr37 * pr410);
     let x3212 = x214 * x670 + x220 * x669;
     let x3213 = u3 * (ii11 * x3212 - ii33 * x3212);
     let x3214 = ii11
         * (u3
-            * (u4 * x211 - x2 * x2019 + x3 * x2279 - x220 * x394 + x214 * x400
+            * (u4 * x211 - x2 * x2028 + x3 * x2286 - x220 * x394 + x214 * x400
                 - x208 * pr543 + x211 * x674 - x119 * x3204)
             - u4 * (x122 * pr398 - x94 * pr408) - u5 * (pr20 * pr409 + x95 * pr410));
     let x3215 = x3213 + x3214;
     let x3216 = u4 * x217;
-    let x3217 = x2 * x2292;
-    let x3218 = x3 * x2300;
+    let x3217 = x2 * x2299;
+    let x3218 = x3 * x2307;
     let x3219 = x208 * x670 - x220 * x668;
     let x3220 = u3 * (ii33 * x3219 - ii11 * x3219);
     let pr283 = u3 * x214;
@@ -11414,11 +11415,11 @@ pub fn dynamics_jacobian(
     let x3230 = u3 * (ij33 * x3229 - ij11 * x3229)
         + ij11
             * (u3
-                * (x3003 - x3004 - x3005 + x3011 + x1338 * pr538 - x241 * x710
+                * (x3004 - x3005 - x3006 + x3012 + x1338 * pr538 - x241 * x710
                     + x230 * x3223) + u4 * (x233 * pr399 - x108 * pr411)
                 + u5 * (x107 * pr412 + x111 * pr401) - x102 * x3226 - x103 * x3228);
     let x3231 = u3
-        * (x2045 - x2046 - x2047 - x2075 + u3 * x244 * x1338 - x245 * x710
+        * (x2054 - x2055 - x2056 - x2084 + u3 * x244 * x1338 - x245 * x710
             + x234 * x3223) + u4 * (x237 * pr399 - x113 * pr411)
         + u5 * (x112 * pr412 + x116 * pr401) + x102 * x3228 - x103 * x3226;
     let x3232 = u3 * (ij33 * x1044 - ij11 * x1044);
@@ -11438,14 +11439,14 @@ pub fn dynamics_jacobian(
     let pr123 = x2 * x402;
     let pr29 = x3 * x445;
     let pr45 = x2 * x445;
-    let pr141 = x3 * x1541;
-    let pr298 = x2 * x1541;
+    let pr141 = x3 * x1566;
+    let pr298 = x2 * x1566;
     let pr297 = x2 * x280;
     let x3237 = pr181 * pr228 + mg * (x310 * pr81 + x311 * pr122)
         + mh * (x353 * pr28 + x354 * pr44) + mi * (x403 * pr82 - x404 * pr123)
         + mj * (x446 * pr29 - x447 * pr45) + x176 * pr96 - x200 * pr79 + x220 * pr98
         - x244 * pr80 + x4 * (x3 * x1054 + if11 * (x20 - x3132) + x7 * x3236 - x6 * x832)
-        + me * (x1554 * pr141 + pr15 * pr298) + mf * (x1558 * pr134 + pr23 * pr297)
+        + me * (x1579 * pr141 + pr15 * pr298) + mf * (x1583 * pr134 + pr23 * pr297)
         - ij11 * (x1312 + x1337) - ii11 * (x1311 + x1312) - ih11 * (x1259 + x1284)
         - ig11 * (x1258 + x1259) - x5 * x3235;
     let pr97 = ih33 * x65;
@@ -11454,51 +11455,51 @@ pub fn dynamics_jacobian(
         + x2 * (ic22 + id22) + x6 * x3236 + x7 * (x830 - x831 + if11 * x10)
         + ig11 * (x1373 + x1374) + ih11 * (x1374 + x1387) + ii11 * (x1413 + x1414)
         + ij11 * (x1414 + x1427) + mc * (x2 * x150.powi(2i32) - x155 * pr430)
-        + me * (x2 * x1541.powi(2i32) + x1563 * x2444)
-        + mf * (x2 * x280.powi(2i32) + x277 * x2391) + mg * (x323 * pr122 + x320 * x2446)
-        + mh * (x375 * pr44 + x366 * x2447) + mi * (x416 * pr123 - x413 * x2448)
-        + mj * (x468 * pr45 - x459 * x2449);
+        + me * (x2 * x1566.powi(2i32) + x1588 * x2450)
+        + mf * (x2 * x280.powi(2i32) + x277 * x2398) + mg * (x323 * pr122 + x320 * x2452)
+        + mh * (x375 * pr44 + x366 * x2453) + mi * (x416 * pr123 - x413 * x2454)
+        + mj * (x468 * pr45 - x459 * x2455);
     let x3239 = x6 * pr134;
-    let pr519 = x266 * x1541;
+    let pr519 = x266 * x1566;
     let pr151 = x4 * x266;
-    let x3240 = x833 - me * (pr39 * pr141 + x7 * (pr121 * pr519 + x2444 * pr151))
-        - (x3239 + x7 * (x280 * pr121 + x4 * x2391)) * pr50 - x1644 * pr12;
+    let x3240 = x833 - me * (pr39 * pr141 + x7 * (pr121 * pr519 + x2450 * pr151))
+        - (x3239 + x7 * (x280 * pr121 + x4 * x2398)) * pr50 - x1669 * pr12;
     let pr210 = ih11 * x59;
     let pr66 = ih33 * x64;
     let x3241 = x176 * pr89 - x196 * pr210 - x200 * pr66
         - x34 * (ig11 * x3177 - x170 * pr209)
-        - mg * (pr70 * pr122 + pr34 * pr81 - x2446 * pr57)
-        - mh * (x1577 * pr28 - x1580 * pr44 + x1574 * x2447);
+        - mg * (pr70 * pr122 + pr34 * pr81 - x2452 * pr57)
+        - mh * (x1602 * pr28 - x1605 * pr44 + x1599 * x2453);
     let pr173 = ih11 * x49;
     let pr24 = ih33 * x50;
-    let x3242 = mg * (pr30 * pr81 + pr73 * pr122 - x2446 * pr51)
-        + mh * (x1597 * pr28 + x1591 * x2447 - x1594 * pr44) - x36 * (x836 + ig11 * x170)
+    let x3242 = mg * (pr30 * pr81 + pr73 * pr122 - x2452 * pr51)
+        + mh * (x1622 * pr28 + x1616 * x2453 - x1619 * pr44) - x36 * (x836 + ig11 * x170)
         - x37 * (ig11 * x164 + x196 * pr173 + x200 * pr24);
     let pr40 = ih33 * x49;
     let pr146 = ih11 * x50;
     let pr42 = mh * pr0;
     let x3243 = ig33 * x176 - x200 * pr40 + x196 * pr146
-        + (x45 * pr28 + x80 * pr44 - x77 * x2447) * pr42;
+        + (x45 * pr28 + x80 * pr44 - x77 * x2453) * pr42;
     let pr17 = l6 * mh;
-    let x3244 = x836 - (x60 * pr28 + x189 * pr44 - x186 * x2447) * pr17;
+    let x3244 = x836 - (x60 * pr28 + x189 * pr44 - x186 * x2453) * pr17;
     let pr212 = ij11 * x107;
     let pr67 = ij33 * x112;
     let x3245 = x220 * pr90 - x240 * pr212 - x244 * pr67
         - x87 * (ii11 * x3209 - x214 * pr211)
-        - mi * (x2448 * pr58 + pr71 * pr123 + pr35 * pr82)
-        + mj * (x1605 * x2449 - x1608 * pr29 + x1611 * pr45);
+        - mi * (x2454 * pr58 + pr71 * pr123 + pr35 * pr82)
+        + mj * (x1630 * x2455 - x1633 * pr29 + x1636 * pr45);
     let pr174 = ij11 * x102;
     let pr25 = ij33 * x103;
-    let x3246 = mi * (pr31 * pr82 + x2448 * pr52 + pr74 * pr123)
-        + mj * (x1628 * pr29 - x1622 * x2449 - x1625 * pr45) - x89 * (x837 + ii11 * x214)
+    let x3246 = mi * (pr31 * pr82 + x2454 * pr52 + pr74 * pr123)
+        + mj * (x1653 * pr29 - x1647 * x2455 - x1650 * pr45) - x89 * (x837 + ii11 * x214)
         - x90 * (ii11 * x208 + x240 * pr174 + x244 * pr25);
     let pr41 = ij33 * x102;
     let pr147 = ij11 * x103;
     let pr43 = mj * pr1;
     let x3247 = ii33 * x220 - x244 * pr41 + x240 * pr147
-        + (x98 * pr29 + x125 * x2449 + x128 * pr45) * pr43;
+        + (x98 * pr29 + x125 * x2455 + x128 * pr45) * pr43;
     let pr18 = l6 * mj;
-    let x3248 = x837 - (x108 * pr29 + x230 * x2449 + x233 * pr45) * pr18;
+    let x3248 = x837 - (x108 * pr29 + x230 * x2455 + x233 * pr45) * pr18;
     let x3249 = x14.powi(2i32) * ir0;
     let pr646 = x14.powi(2i32) * x15.powi(2i32);
     let x3250 = pr646 * ir0.powi(3i32);
@@ -11514,14 +11515,14 @@ pub fn dynamics_jacobian(
     let pr335 = rr.powi(2i32) * md;
     let pr549 = u4 * pr335;
     let x3256 = x3255 + 2.0 * pr549;
-    let x3257 = x153 * x1658;
-    let x3258 = x150 * x2453;
-    let x3259 = x1563 * x1686;
-    let x3260 = x1541 * x2460;
-    let x3261 = x280 * x2473;
-    let x3262 = x277 * x1723;
-    let x3263 = ic11 * x2126;
-    let x3264 = x2 * x2461;
+    let x3257 = x153 * x1683;
+    let x3258 = x150 * x2459;
+    let x3259 = x1588 * x1711;
+    let x3260 = x1566 * x2466;
+    let x3261 = x280 * x2479;
+    let x3262 = x277 * x1748;
+    let x3263 = ic11 * x2133;
+    let x3264 = x2 * x2467;
     let x3265 = u7 + x480 + x482 - x484;
     let x3266 = x478 - x481 + x533 - x534;
     let x3267 = x4 * x3265;
@@ -11534,14 +11535,14 @@ pub fn dynamics_jacobian(
     let x3272 = x14 * pr236;
     let x3273 = x5 * x3265;
     let x3274 = x494 - x525 * pr251
-        + x4 * (u3 * (x3270 - x3271 + x3272 - x3 * x2139) + u4 * x2150);
-    let x3275 = x1687 + x3269 + x3273;
+        + x4 * (u3 * (x3270 - x3271 + x3272 - x3 * x2146) + u4 * x2157);
+    let x3275 = x1712 + x3269 + x3273;
     let x3276 = u7 * pr236;
     let x3277 = u3 * (x847 + x3264 - x10 * x3268) + x3275 * pr287 - x3276 - x6 * x3274;
     let x3278 = x493
         - u3
-            * (x4 * x2149 + x5 * (x3270 - x3271 + x3272)
-                - x3 * (x4 * x3268 + x5 * x2148)) - x2150 * pr59;
+            * (x4 * x2156 + x5 * (x3270 - x3271 + x3272)
+                - x3 * (x4 * x3268 + x5 * x2155)) - x2157 * pr59;
     let x3279 = ie33 * x483 + ie31 * pr194;
     let x3280 = x520 * pr236;
     let x3281 = ie11 * x3277;
@@ -11549,7 +11550,7 @@ pub fn dynamics_jacobian(
     let x3283 = x519 * x3279;
     let x3284 = ie31 * x3278;
     let x3285 = ie22 * (x3280 - x483 * x519);
-    let x3286 = x2 * x2529;
+    let x3286 = x2 * x2535;
     let x3287 = u7 * pr194;
     let x3288 = ie31 * x483 + ie11 * pr194;
     let x3289 = ie22
@@ -11566,8 +11567,8 @@ pub fn dynamics_jacobian(
     let x3299 = x4 * x3297;
     let x3300 = x3 * (x521 + x3299);
     let x3301 = x494 - x566 * pr251
-        - x4 * (u3 * (x3271 - x3272 - x3300 + x3 * x2166) - u4 * x2181);
-    let x3302 = x1687 + x3273 + x3299;
+        - x4 * (u3 * (x3271 - x3272 - x3300 + x3 * x2173) - u4 * x2188);
+    let x3302 = x1712 + x3273 + x3299;
     let x3303 = x483 * x564;
     let x3304 = if11
         * (x3276 - x3280 - u3 * (x847 + x3264 + x10 * x3298) - x3302 * pr287 + x6 * x3301
@@ -11575,34 +11576,34 @@ pub fn dynamics_jacobian(
     let x3305 = if22 * (x3280 - x3303);
     let x3306 = x3287 + u3 * (x848 - x3286 - x14 * x3298) - x3302 * pr286 - x7 * x3301;
     let x3307 = u3
-        * (x3 * (x4 * x3298 - x5 * x2179) + x4 * x2180 - x5 * (x3271 - x3272 - x3300));
-    let x3308 = x2181 * pr59;
+        * (x3 * (x4 * x3298 - x5 * x2186) + x4 * x2187 - x5 * (x3271 - x3272 - x3300));
+    let x3308 = x2188 * pr59;
     let x3309 = x564 * pr194;
     let pr358 = x3 * x594;
     let x3310 = x164 * x854 + x855 - x176 * x857 - pr358;
     let x3311 = x35 * x857 + x34 * (x36 * x854 - x37 * x852);
     let x3312 = x853 + x301 * x854
         - u3
-            * (x81 * pr22 - x2 * x1798 - x84 * x595 - x176 * x859 + x81 * pr358
+            * (x81 * pr22 - x2 * x1818 - x84 * x595 - x176 * x859 + x81 * pr358
                 + x81 * x3310) + u5 * (x35 * x865 - x3311 * pr36)
-        + u4 * (x1746 + x1749 + x861 * pr4 + x81 * x598 + x84 * x863);
+        + u4 * (x1770 + x1773 + x861 * pr4 + x81 * x598 + x84 * x863);
     let x3313 = x590 * x852;
     let x3314 = x589 * x857;
     let x3315 = ig11
         * (x301 * x857 + x866
             + u3
-                * (x71 * pr22 - x2 * (x2199 + x2200) + x71 * pr358 + x164 * x859
+                * (x71 * pr22 - x2 * (x2206 + x2207) + x71 * pr358 + x164 * x859
                     - x74 * x595 + x71 * x3310)
-            + u4 * (x2193 - x2194 - x71 * x598 - x74 * x863 + x41 * x861)
+            + u4 * (x2200 - x2201 - x71 * x598 - x74 * x863 + x41 * x861)
             - u5 * (x865 * pr19 - x42 * x3311) + x3313 - x3314);
     let x3316 = ig33 * (x3313 - x3314);
     let x3317 = x3315 - x3316;
-    let x3318 = x2 * (x2220 + x2221);
+    let x3318 = x2 * (x2227 + x2228);
     let x3319 = x590 * x854;
     let x3320 = x588 * x857;
     let x3321 = ig11
         * (x307 * x854 - x304 * x857 - u5 * (x865 * pr8 + x48 * x3311)
-            - u4 * (x2214 - x2215 - x77 * x598 - x80 * x863 + x45 * x861)
+            - u4 * (x2221 - x2222 - x77 * x598 - x80 * x863 + x45 * x861)
             - u3 * (x867 - x3318 + x77 * pr358 + x170 * x859 - x80 * x595 + x77 * x3310)
             + x3319 + x3320);
     let x3322 = ig33 * (x3319 + x3320);
@@ -11614,20 +11615,20 @@ pub fn dynamics_jacobian(
     let x3327 = ih11
         * (u12 * x868 - x49 * x878 - x50 * x880
             - u3
-                * (x186 * pr22 + x2 * (x2241 - x2242 - x2243) + x630 * pr229
+                * (x186 * pr22 + x2 * (x2248 - x2249 - x2250) + x630 * pr229
                     + x196 * x872 - x189 * x631 + x186 * x3324)
-            - u4 * (x2235 + x2236 - x2237 - x186 * x635 - x189 * x873 + x60 * x874)
+            - u4 * (x2242 + x2243 - x2244 - x186 * x635 - x189 * x873 + x60 * x874)
             + u5 * (x59 * x875 + x63 * x876) - x3325 - x3326) + ih33 * (x3325 + x3326);
     let x3328 = u12 * x871 - x49 * x880 + x50 * x878 - u5 * (x64 * x875 + x68 * x876)
-        + u4 * (x1854 - x1855 - x1856 - x190 * x635 - x193 * x873 + x65 * x874)
+        + u4 * (x1872 - x1873 - x1874 - x190 * x635 - x193 * x873 + x65 * x874)
         + u3
-            * (x190 * pr22 - x2 * x1901 + x190 * pr437 + x200 * x872 - x193 * x631
+            * (x190 * pr22 - x2 * x1919 + x190 * pr437 + x200 * x872 - x193 * x631
                 + x190 * x3324);
     let x3329 = x625 * x871;
     let x3330 = x624 * x868;
     let x3331 = ih11
         * (x307 * x879 - x304 * x877 - u5 * (x875 * pr8 - x48 * x876)
-            - u4 * (x2214 - x2215 - x77 * x635 - x80 * x873 + x45 * x874)
+            - u4 * (x2221 - x2222 - x77 * x635 - x80 * x873 + x45 * x874)
             - u3 * (x867 - x3318 + x77 * pr437 + x170 * x872 - x80 * x631 + x77 * x3324)
             + x3329 + x3330);
     let x3332 = ih33 * (x3329 + x3330);
@@ -11637,26 +11638,26 @@ pub fn dynamics_jacobian(
     let x3335 = x88 * x888 + x87 * (x89 * x885 - x90 * x883);
     let x3336 = x884 + x394 * x885
         - u3
-            * (x129 * pr22 - x2 * x1986 - x132 * x675 - x220 * x890 + x129 * pr359
+            * (x129 * pr22 - x2 * x1997 - x132 * x675 - x220 * x890 + x129 * pr359
                 + x129 * x3334) + u5 * (x88 * x896 - x3335 * pr37)
-        + u4 * (x1936 + x1939 + x892 * pr5 + x129 * x678 + x132 * x894);
+        + u4 * (x1951 + x1954 + x892 * pr5 + x129 * x678 + x132 * x894);
     let x3337 = x670 * x883;
     let x3338 = x669 * x888;
     let x3339 = ii11
         * (x394 * x888 + x897
             + u3
-                * (x119 * pr22 - x2 * (x2283 + x2284) + x119 * pr359 + x208 * x890
+                * (x119 * pr22 - x2 * (x2290 + x2291) + x119 * pr359 + x208 * x890
                     - x122 * x675 + x119 * x3334)
-            + u4 * (x2277 - x2278 - x119 * x678 - x122 * x894 + x94 * x892)
+            + u4 * (x2284 - x2285 - x119 * x678 - x122 * x894 + x94 * x892)
             - u5 * (x896 * pr20 - x95 * x3335) + x3337 - x3338);
     let x3340 = ii33 * (x3337 - x3338);
     let x3341 = x3339 - x3340;
-    let x3342 = x2 * (x2304 + x2305);
+    let x3342 = x2 * (x2311 + x2312);
     let x3343 = x670 * x885;
     let x3344 = x668 * x888;
     let x3345 = ii11
         * (x400 * x885 - x397 * x888 - u5 * (x896 * pr9 + x101 * x3335)
-            - u4 * (x2298 - x2299 - x125 * x678 - x128 * x894 + x98 * x892)
+            - u4 * (x2305 - x2306 - x125 * x678 - x128 * x894 + x98 * x892)
             - u3
                 * (x898 - x3342 + x125 * pr359 + x214 * x890 - x128 * x675
                     + x125 * x3334) + x3343 + x3344);
@@ -11669,20 +11670,20 @@ pub fn dynamics_jacobian(
     let x3351 = ij11
         * (u16 * x899 - x102 * x909 - x103 * x911
             - u3
-                * (x230 * pr22 + x2 * (x2325 - x2326 - x2327) + x710 * pr230
+                * (x230 * pr22 + x2 * (x2332 - x2333 - x2334) + x710 * pr230
                     + x240 * x903 - x233 * x711 + x230 * x3348)
-            - u4 * (x2319 + x2320 - x2321 - x230 * x715 - x233 * x904 + x108 * x905)
+            - u4 * (x2326 + x2327 - x2328 - x230 * x715 - x233 * x904 + x108 * x905)
             + u5 * (x107 * x906 + x111 * x907) - x3349 - x3350) + ij33 * (x3349 + x3350);
     let x3352 = u16 * x902 - x102 * x911 + x103 * x909 - u5 * (x112 * x906 + x116 * x907)
-        + u4 * (x2041 - x2042 - x2043 - x234 * x715 - x237 * x904 + x113 * x905)
+        + u4 * (x2050 - x2051 - x2052 - x234 * x715 - x237 * x904 + x113 * x905)
         + u3
-            * (x234 * pr22 - x2 * x2088 + x234 * pr438 + x244 * x903 - x237 * x711
+            * (x234 * pr22 - x2 * x2097 + x234 * pr438 + x244 * x903 - x237 * x711
                 + x234 * x3348);
     let x3353 = x705 * x902;
     let x3354 = x704 * x899;
     let x3355 = ij11
         * (x400 * x910 - x397 * x908 - u5 * (x906 * pr9 - x101 * x907)
-            - u4 * (x2298 - x2299 - x125 * x715 - x128 * x904 + x98 * x905)
+            - u4 * (x2305 - x2306 - x125 * x715 - x128 * x904 + x98 * x905)
             - u3
                 * (x898 - x3342 + x125 * pr438 + x214 * x903 - x128 * x711
                     + x125 * x3348) + x3353 + x3354);
@@ -11696,15 +11697,15 @@ pub fn dynamics_jacobian(
     let pr161 = ii33 * x221;
     let pr113 = ij33 * x245;
     let x3361 = x84 * pr160 + x193 * pr112 + x132 * pr161 + x237 * pr113
-        + x4 * (x555 + x556 - x1642 - x3359 - x560 * pr263) + ig11 * (x1142 + x1144)
+        + x4 * (x555 + x556 - x1667 - x3359 - x560 * pr263) + ig11 * (x1142 + x1144)
         + ih11 * (x1144 + x1166) + ii11 * (x1195 + x1197) + ij11 * (x1197 + x1219)
-        + me * (x2 * (x1541.powi(2i32) + x1554 * x1563) - x1563 * pr361)
-        + mf * (x2 * (x280.powi(2i32) + x277 * x1558) - x277 * pr441)
+        + me * (x2 * (x1566.powi(2i32) + x1579 * x1588) - x1588 * pr361)
+        + mf * (x2 * (x280.powi(2i32) + x277 * x1583) - x277 * pr441)
         + mi * (x750 * pr609 + x2 * (x402.powi(2i32) + x403 * x750))
         + mj * (x751 * pr610 + x2 * (x445.powi(2i32) + x446 * x751))
         - mg * (x747 * pr607 - x2 * (x309.powi(2i32) + x310 * x747))
         - mh * (x748 * pr608 - x2 * (x352.powi(2i32) + x353 * x748))
-        - x5 * (x1643 - x7 * (x554 + x576) + x3358 + x3360 + x6 * (x551 + x552 + x575))
+        - x5 * (x1668 - x7 * (x554 + x576) + x3358 + x3360 + x6 * (x551 + x552 + x575))
         - x2
             * (if11 * x5.powi(2i32) + ig33 * x81.powi(2i32) + ih33 * x190.powi(2i32)
                 + ii33 * x129.powi(2i32) + ij33 * x234.powi(2i32)
@@ -11715,93 +11716,93 @@ pub fn dynamics_jacobian(
                     * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1367 - 1.0)));
     let x3362 = x2
         * (x611 - x655 + x691 - x735 - ig11 * (x1268 + x1269) - ih11 * (x1269 + x1287)
-            - ii11 * (x1321 + x1322) - ij11 * (x1322 + x1340) + x6 * x1647 * pr38)
-        + mc * (x153 * pr228 + x155 * pr228) + me * (x1563 * pr141 + x1538 * x1541)
-        + mf * (x277 * pr134 + x280 * x1545) - x560 * pr183
-        - mg * (x320 * pr81 - x3 * (x323 * x747 + x309 * x320) - x323 * x1548)
-        - mh * (x366 * pr28 - x3 * (x375 * x748 + x352 * x366) - x375 * x1549)
-        - mi * (x413 * pr82 - x3 * (x416 * x750 + x402 * x413) + x416 * x1550)
-        - mj * (x459 * pr29 - x3 * (x468 * x751 + x445 * x459) + x468 * x1551);
+            - ii11 * (x1321 + x1322) - ij11 * (x1322 + x1340) + x6 * x1672 * pr38)
+        + mc * (x153 * pr228 + x155 * pr228) + me * (x1588 * pr141 + x1563 * x1566)
+        + mf * (x277 * pr134 + x280 * x1570) - x560 * pr183
+        - mg * (x320 * pr81 - x3 * (x323 * x747 + x309 * x320) - x323 * x1573)
+        - mh * (x366 * pr28 - x3 * (x375 * x748 + x352 * x366) - x375 * x1574)
+        - mi * (x413 * pr82 - x3 * (x416 * x750 + x402 * x413) + x416 * x1575)
+        - mj * (x459 * pr29 - x3 * (x468 * x751 + x445 * x459) + x468 * x1576);
     let x3363 = x4 * x280;
     let x3364 = x5 * x277;
-    let x3365 = x5 * x1545;
+    let x3365 = x5 * x1570;
     let pr154 = x5 * x266;
-    let x3366 = x2 * (x561 + x5 * x1644)
+    let x3366 = x2 * (x561 + x5 * x1669)
         - me
-            * (x7 * (pr12 * pr519 - x1538 * pr154 - x3 * (x1541 * pr151 + x1563 * pr154))
-                + x1563 * pr434)
+            * (x7 * (pr12 * pr519 - x1563 * pr154 - x3 * (x1566 * pr151 + x1588 * pr154))
+                + x1588 * pr434)
         - (x7 * (x280 * pr12 - x3365 - x3 * (x3363 + x3364)) + x277 * pr263) * pr50;
     let pr598 = x2 * x747;
     let pr355 = x2 * x748;
     let x3367 = mg
-        * (x3 * (x747 * pr70 - x309 * pr57) + pr57 * pr81 + x1548 * pr70 - pr34 * pr598)
+        * (x3 * (x747 * pr70 - x309 * pr57) + pr57 * pr81 + x1573 * pr70 - pr34 * pr598)
         - mh
-            * (x3 * (x748 * x1580 - x352 * x1574) + x1574 * pr28 + x1549 * x1580
-                + x1577 * pr355)
-        - x2 * (x81 * pr89 + x186 * pr210 + x190 * pr66 - x34 * (x1063 - x1648));
+            * (x3 * (x748 * x1605 - x352 * x1599) + x1599 * pr28 + x1574 * x1605
+                + x1602 * pr355)
+        - x2 * (x81 * pr89 + x186 * pr210 + x190 * pr66 - x34 * (x1063 - x1673));
     let x3368 = mg
-        * (pr30 * pr598 - pr51 * pr81 - x1548 * pr73 - x3 * (x747 * pr73 - x309 * pr51))
+        * (pr30 * pr598 - pr51 * pr81 - x1573 * pr73 - x3 * (x747 * pr73 - x309 * pr51))
         + mh
-            * (x3 * (x748 * x1594 - x352 * x1591) + x1597 * pr355 + x1591 * pr28
-                + x1549 * x1594)
+            * (x3 * (x748 * x1619 - x352 * x1616) + x1622 * pr355 + x1616 * pr28
+                + x1574 * x1619)
         - x2
             * (x37 * (ig11 * x71 + x190 * pr24 + x186 * pr173)
                 + x36 * (ig11 * x77 + ih11 * x77));
-    let x3369 = (x45 * pr355 - x80 * x1549 - x77 * pr28 - x3 * (x80 * x748 - x77 * x352))
+    let x3369 = (x45 * pr355 - x80 * x1574 - x77 * pr28 - x3 * (x80 * x748 - x77 * x352))
         * pr42 - x2 * (x610 + x190 * pr40 - x186 * pr146);
     let x3370 = x186 * x352;
     let x3371 = ih11 * pr594
-        - (x60 * pr355 - x189 * x1549 - x186 * pr28 - x3 * (x189 * x748 - x3370)) * pr17;
+        - (x60 * pr355 - x189 * x1574 - x186 * pr28 - x3 * (x189 * x748 - x3370)) * pr17;
     let pr599 = x2 * x750;
     let pr356 = x2 * x751;
     let x3372 = mi
-        * (x3 * (x750 * pr71 - x402 * pr58) + pr58 * pr82 - pr35 * pr599 - x1550 * pr71)
+        * (x3 * (x750 * pr71 - x402 * pr58) + pr58 * pr82 - pr35 * pr599 - x1575 * pr71)
         - mj
-            * (x3 * (x751 * x1611 - x445 * x1605) + x1605 * pr29 + x1608 * pr356
-                - x1551 * x1611)
-        - x2 * (x129 * pr90 + x230 * pr212 + x234 * pr67 - x87 * (x1065 - x1649));
+            * (x3 * (x751 * x1636 - x445 * x1630) + x1630 * pr29 + x1633 * pr356
+                - x1576 * x1636)
+        - x2 * (x129 * pr90 + x230 * pr212 + x234 * pr67 - x87 * (x1065 - x1674));
     let x3373 = mi
-        * (pr31 * pr599 - pr52 * pr82 + x1550 * pr74 - x3 * (x750 * pr74 - x402 * pr52))
+        * (pr31 * pr599 - pr52 * pr82 + x1575 * pr74 - x3 * (x750 * pr74 - x402 * pr52))
         + mj
-            * (x3 * (x751 * x1625 - x445 * x1622) + x1628 * pr356 - x1551 * x1625
-                + x1622 * pr29)
+            * (x3 * (x751 * x1650 - x445 * x1647) + x1653 * pr356 - x1576 * x1650
+                + x1647 * pr29)
         - x2
             * (x90 * (ii11 * x119 + x234 * pr25 + x230 * pr174)
                 + x89 * (ii11 * x125 + ij11 * x125));
-    let x3374 = (x98 * pr356 - x125 * pr29 + x128 * x1551
+    let x3374 = (x98 * pr356 - x125 * pr29 + x128 * x1576
         - x3 * (x128 * x751 - x125 * x445)) * pr43
         - x2 * (x690 + x234 * pr41 - x230 * pr147);
     let x3375 = x230 * x445;
     let x3376 = ij11 * pr595
-        - (x108 * pr356 - x230 * pr29 + x233 * x1551 - x3 * (x233 * x751 - x3375))
+        - (x108 * pr356 - x230 * pr29 + x233 * x1576 - x3 * (x233 * x751 - x3375))
             * pr18;
     let x3377 = x3 * x274;
     let x3378 = x15.powi(2i32) * ir0.powi(3i32);
     let x3379 = x17 + x3378;
-    let x3380 = if22 * (u8d + x537 + x2174 + x2176 - x2177);
-    let x3381 = x502 - x485 * x842 + x2127 + 2.0 * x2128
-        + x6 * (x545 - x546 - x573 - x2152 - x2153 - x2172) - ic33 * x2124
+    let x3380 = if22 * (u8d + x537 + x2181 + x2183 - x2184);
+    let x3381 = x502 - x485 * x842 + x2134 + 2.0 * x2135
+        + x6 * (x545 - x546 - x573 - x2159 - x2160 - x2179) - ic33 * x2131
         - ie22 * (x3293 - x519 * pr194) - x3294 + x540 * pr236 - x3295 - x3296
         - if11 * (x493 - x3293 - x3307 - x3308 + x3309) - if22 * (x3293 - x3309)
-        - x7 * (x547 - x548 + x2161 + x3380);
-    let x3382 = x1541 * x2532;
-    let x3383 = ie11 * x2160;
-    let x3384 = ie22 * x2147;
+        - x7 * (x547 - x548 + x2168 + x3380);
+    let x3382 = x1566 * x2538;
+    let x3383 = ie11 * x2167;
+    let x3384 = ie22 * x2154;
     let x3385 = x518.powi(2i32);
     let x3386 = ie22 * (x519.powi(2i32) - x3385);
-    let x3387 = ie31 * x2160;
+    let x3387 = ie31 * x2167;
     let x3388 = 2.0 * u7 + x480 + x482;
     let pr454 = x6 * x7;
     let pr556 = u8 * pr83;
     let x3389 = if11
-        * (x537 + u4 * (x5 * (x7 * x2181 + u8 * pr454) - u8 * x7 * pr142 - x6 * x2171)
-            + u3 * (x2157 - x2158 + x2175 + x4 * (x7 * x566 - x6 * x922) - x10 * pr556)
+        * (x537 + u4 * (x5 * (x7 * x2188 + u8 * pr454) - u8 * x7 * pr142 - x6 * x2178)
+            + u3 * (x2164 - x2165 + x2182 + x4 * (x7 * x566 - x6 * x922) - x10 * pr556)
             - x3388 * pr550 - x518 * x520);
     let x3390 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x2181) + u8 * x5 * x6.powi(2i32)
-            - x7 * x2171);
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x2188) + u8 * x5 * x6.powi(2i32)
+            - x7 * x2178);
     let x3391 = u3
-        * (x2135 - x2136 + x2170 + x14 * pr556 - x4 * (x6 * x566 + x7 * x922));
+        * (x2142 - x2143 + x2177 + x14 * pr556 - x4 * (x6 * x566 + x7 * x922));
     let x3392 = x3388 * pr414;
     let x3393 = x536 - x3390 - x3391 - x3392;
     let x3394 = x519 * x564;
@@ -11809,25 +11810,25 @@ pub fn dynamics_jacobian(
     let pr638 = x6 * pr301;
     let x3396 = if11
         * (x3385 - u3 * (x5 * x922 - u8 * pr638) - u8 * pr548 + u8 * pr414 - x3394);
-    let x3397 = x1541 * pr39;
+    let x3397 = x1566 * pr39;
     let pr611 = x4 * x7.powi(2i32);
     let x3398 = x266.powi(2i32) * pr611;
     let x3399 = x554 + x576 - ie11 * x15 - if11 * x15;
     let x3400 = x551 + x552 + x575 - ie22 * x11 - if22 * x11;
     let x3401 = x15 * pr425 - x4 * (x6 * x3399 + x7 * x3400)
-        - me * (x2 * (x1554 * pr231 + x1541 * pr305) + x3 * (x3397 - x3398))
-        - (x3239 - x7 * (pr12 * pr23 - x2 * (x1650 + x4 * x1558))) * pr50;
+        - me * (x2 * (x1579 * pr231 + x1566 * pr305) + x3 * (x3397 - x3398))
+        - (x3239 - x7 * (pr12 * pr23 - x2 * (x1675 + x4 * x1583))) * pr50;
     let x3402 = 2.0 * x23 + 2.0 * x279;
     let x3403 = x7 * x3399
-        + me * (x753 * x1563 + x1538 * pr305 + 2.0 * (x1541 * pr12 * pr15))
+        + me * (x753 * x1588 + x1563 * pr305 + 2.0 * (x1566 * pr12 * pr15))
         + (x7 * (x3365 + x3402 * pr12) + x14 * x277) * pr50 - x6 * x3400;
     let pr640 = x7 * x266.powi(2i32);
     let pr636 = x6 * x280;
     let x3404 = ie31 * x15
         + me
-            * (x6 * (x1538 * pr151 - pr72 * pr519 - pr21 * pr640)
+            * (x6 * (x1563 * pr151 - pr72 * pr519 - pr21 * pr640)
                 + x7 * (x753 * pr151 - x266 * pr298 + x266.powi(2i32) * pr12 * pr304))
-        - (x280 * pr183 + pr72 * pr636 - x1545 * pr83) * pr50;
+        - (x280 * pr183 + pr72 * pr636 - x1570 * pr83) * pr50;
     let pr306 = x11 * x14;
     let x3405 = pr306 * ir0;
     let pr649 = x15.powi(2i32) * pr306;
@@ -11836,11 +11837,11 @@ pub fn dynamics_jacobian(
     let pr644 = x11 * x15.powi(2i32);
     let x3408 = pr644 * ir0.powi(3i32);
     let x3409 = x3407 + x3408;
-    let x3410 = x29 - rf * (x2361 - x7 * x3409);
+    let x3410 = x29 - rf * (x2368 - x7 * x3409);
     let x3411 = x918 - x919 - x3386 - x3387 + x3395 - x3396;
-    let x3412 = x1928 * pr60;
-    let pr246 = x34 * x2559;
-    let x3413 = x34 * (x1747 + x33 * pr59) + u3 * pr246;
+    let x3412 = x1944 * pr60;
+    let pr246 = x34 * x2565;
+    let x3413 = x34 * (x1771 + x33 * pr59) + u3 * pr246;
     let x3414 = x588 * x755 + x164 * x935 + x936 - x589 * x756 + x590 * pr162
         - x176 * x3413;
     let x3415 = x71 * x935 + x937 - x5 * x598 + x81 * x3413;
@@ -11854,11 +11855,11 @@ pub fn dynamics_jacobian(
     let pr415 = u5 * x35;
     let x3422 = x930 + x301 * x935
         - x34
-            * (x33 * (u5 * x2188 + x595 * pr251 - u4 * (x938 + x939 + x3416))
+            * (x33 * (u5 * x2195 + x595 * pr251 - u4 * (x938 + x939 + x3416))
                 + x32 * (u4 * x602 + u5 * x3421))
-        - u3 * (x3 * x2556 + x2 * x2557 + x81 * x3414 - x594 * pr162 + x176 * x3415)
-        - (x596 - x597 - x941 - x942 + x1741 - x3419) * pr415
-        + u4 * (x758 + x2563 + x84 * x3418);
+        - u3 * (x3 * x2562 + x2 * x2563 + x81 * x3414 - x594 * pr162 + x176 * x3415)
+        - (x596 - x597 - x941 - x942 + x1766 - x3419) * pr415
+        + u4 * (x758 + x2569 + x84 * x3418);
     let x3423 = x590 * x929;
     let x3424 = x589 * x3413;
     let x3425 = ig33 * (x3423 - x3424);
@@ -11866,18 +11867,18 @@ pub fn dynamics_jacobian(
     let x3426 = ig11
         * (x943
             - u3
-                * (u4 * x755 + x3 * x1842 + x2 * (x41 * pr6 - x4 * x1832) + x594 * x755
+                * (u4 * x755 + x3 * x1860 + x2 * (x41 * pr6 - x4 * x1850) + x594 * x755
                     + x595 * pr628 - x71 * x3414 + x164 * x3415)
-            - u5 * (x1840 - x1841 - x3420 * pr19 + x41 * x2187 - x42 * x3421)
+            - u5 * (x1858 - x1859 - x3420 * pr19 + x41 * x2194 - x42 * x3421)
             + x301 * x3413
             + u4
-                * (x41 * pr7 + x5 * x1832 + x41 * pr616 - x74 * x3418 + x42 * x602
+                * (x41 * pr7 + x5 * x1850 + x41 * pr616 - x74 * x3418 + x42 * x602
                     + x41 * x3417) + x3423 - x3424);
     let x3427 = x3425 - x3426;
     let x3428 = u4 * x756;
-    let x3429 = x3 * x2211;
-    let x3430 = x2 * (x45 * pr6 + x4 * x2208);
-    let x3431 = x5 * x2208;
+    let x3429 = x3 * x2218;
+    let x3430 = x2 * (x45 * pr6 + x4 * x2215);
+    let x3431 = x5 * x2215;
     let x3432 = x590 * x935;
     let x3433 = x588 * x3413;
     let pr184 = x4 * x45;
@@ -11886,7 +11887,7 @@ pub fn dynamics_jacobian(
             + u3
                 * (x3428 + x3429 + x3430 + x594 * x756 + x595 * pr152 - x77 * x3414
                     + x170 * x3415)
-            + u5 * (x2209 - x2210 + x3420 * pr8 + x45 * x2187 - x48 * x3421)
+            + u5 * (x2216 - x2217 + x3420 * pr8 + x45 * x2194 - x48 * x3421)
             - x304 * x3413
             - u4 * (x944 - x3431 + x598 * pr184 - x80 * x3418 + x48 * x602 + x45 * x3417)
             + x3432 + x3433);
@@ -11900,21 +11901,21 @@ pub fn dynamics_jacobian(
     let x3441 = ih11
         * (u12 * x951 - x49 * x959 - x50 * x961
             + u3
-                * (u4 * x760 + x3 * x2230 + x2 * (x60 * pr6 - x4 * x2227) + x630 * x760
+                * (u4 * x760 + x3 * x2237 + x2 * (x60 * pr6 - x4 * x2234) + x630 * x760
                     + x196 * x3437 + x631 * pr192 - x186 * x954)
-            + u5 * (x2228 + x2229 - x59 * x956 + x60 * x640 + x63 * x957)
+            + u5 * (x2235 + x2236 - x59 * x956 + x60 * x640 + x63 * x957)
             - u4
-                * (x60 * pr7 + x5 * x2227 + x635 * pr185 - x189 * x955 + x63 * x639
+                * (x60 * pr7 + x5 * x2234 + x635 * pr185 - x189 * x955 + x63 * x639
                     + x60 * x3438) - x3439 - x3440);
     let x3442 = ih33 * (x3439 + x3440);
     let x3443 = x3441 + x3442;
     let pr629 = x5 * x65;
     let x3444 = u12 * x953 - x49 * x961 + x50 * x959
         - u3
-            * (u4 * x762 + x3 * x1847 + x2 * x2571 + x630 * x762 + x200 * x3437
+            * (u4 * x762 + x3 * x1865 + x2 * x2577 + x630 * x762 + x200 * x3437
                 + x631 * pr629 - x190 * x954)
-        - u5 * (x1845 - x1846 - x64 * x956 + x65 * x640 + x68 * x957)
-        + u4 * (x761 + x2575 + x65 * pr617 - x193 * x955 + x68 * x639 + x65 * x3438);
+        - u5 * (x1863 - x1864 - x64 * x956 + x65 * x640 + x68 * x957)
+        + u4 * (x761 + x2581 + x65 * pr617 - x193 * x955 + x68 * x639 + x65 * x3438);
     let x3445 = x625 * x953;
     let x3446 = x624 * x951;
     let x3447 = ih11
@@ -11922,7 +11923,7 @@ pub fn dynamics_jacobian(
             + u3
                 * (x3428 + x3429 + x3430 + x630 * x756 + x170 * x3437 + x631 * pr152
                     - x77 * x954)
-            + u5 * (x2209 - x2210 + x956 * pr8 + x45 * x640 + x48 * x957)
+            + u5 * (x2216 - x2217 + x956 * pr8 + x45 * x640 + x48 * x957)
             - u4 * (x944 - x3431 + x635 * pr184 - x80 * x955 + x48 * x639 + x45 * x3438)
             + x3445 + x3446);
     let x3448 = ih33 * (x3445 + x3446);
@@ -11942,42 +11943,42 @@ pub fn dynamics_jacobian(
     let pr477 = ig33 * x34;
     let x3456 = ig11 * (x1149 + x1150 + x41 * x933 + x3455)
         + ih11 * (x1150 + x1168 + x3455 + x60 * x947)
-        + (x32 * x177 - x2559 * pr4) * pr477 + ih33 * (x1169 + x65 * x950)
-        + ((x3454 * pr72 - x4 * x1548) * pr4 - x320 * pr162) * pr77
-        + mh * (x3 * (x1072 + x3450) - x366 * x2577 - x1549 * pr84);
-    let x3457 = x1580 * pr60;
+        + (x32 * x177 - x2565 * pr4) * pr477 + ih33 * (x1169 + x65 * x950)
+        + ((x3454 * pr72 - x4 * x1573) * pr4 - x320 * pr162) * pr77
+        + mh * (x3 * (x1072 + x3450) - x366 * x2583 - x1574 * pr84);
+    let x3457 = x1605 * pr60;
     let x3458 = x36 * x933 - x37 * x927;
     let pr362 = x5 * pr4;
     let pr452 = x5 * pr34;
     let pr737 = x309 * pr12;
-    let pr188 = x4 * x1577;
-    let pr232 = x5 * x1577;
+    let pr188 = x4 * x1602;
+    let pr232 = x5 * x1602;
     let x3459 = x947 * pr210 + x950 * pr66 - x34 * (x927 * pr209 - ig11 * x3458)
         - mg
-            * (l5 * (x1569 * pr362 - l5 * x34.powi(2i32) * x1477 * x2564) + x1548 * pr452
+            * (l5 * (x1594 * pr362 - l5 * x34.powi(2i32) * x1477 * x2570) + x1573 * pr452
                 + pr34 * pr737 + pr122 * pr321) + pr89 * pr246
         - mh
-            * (x3 * (x3457 + x352 * pr188) + x1574 * x2577 + x1549 * pr232
-                - x2 * (x352 * x2588 - x1577 * pr60));
-    let x3460 = x1594 * pr60;
+            * (x3 * (x3457 + x352 * pr188) + x1599 * x2583 + x1574 * pr232
+                - x2 * (x352 * x2594 - x1602 * pr60));
+    let x3460 = x1619 * pr60;
     let pr450 = x5 * pr30;
-    let pr752 = x2564 * pr2;
-    let pr189 = x4 * x1597;
-    let pr233 = x5 * x1597;
+    let pr752 = x2570 * pr2;
+    let pr189 = x4 * x1622;
+    let pr233 = x5 * x1622;
     let x3461 = x37 * (ig11 * x933 + x947 * pr173 + x950 * pr24)
         + x36 * (x962 + ig11 * x927)
         + mg
-            * (pr122 * pr307 + x1548 * pr450 + pr30 * pr737
-                - l5 * (x1583 * pr752 + x1588 * pr362))
+            * (pr122 * pr307 + x1573 * pr450 + pr30 * pr737
+                - l5 * (x1608 * pr752 + x1613 * pr362))
         + mh
-            * (x2 * (x1597 * pr60 - x352 * x2597) + x3 * (x352 * pr189 + x3460)
-                + x1549 * pr233 + x1591 * x2577);
+            * (x2 * (x1622 * pr60 - x352 * x2603) + x3 * (x352 * pr189 + x3460)
+                + x1574 * pr233 + x1616 * x2583);
     let x3462 = x950 * pr40 - x947 * pr146
         + (x2 * (x48 * x352 + x45 * pr60) + x3 * (x352 * pr184 - x80 * pr60)
-            + x1549 * pr152 - x77 * x2577) * pr42 + ig33 * pr246;
+            + x1574 * pr152 - x77 * x2583) * pr42 + ig33 * pr246;
     let x3463 = x962
         + (x2 * (x63 * x352 + x60 * pr60) + x3 * (x352 * pr185 - x189 * pr60)
-            + x1549 * pr192 - x186 * x2577) * pr17;
+            + x1574 * pr192 - x186 * x2583) * pr17;
     let x3464 = x2 * pr68;
     let x3465 = x966 - x3464;
     let x3466 = x306 - x585;
@@ -11986,7 +11987,7 @@ pub fn dynamics_jacobian(
     let x3469 = x967 - x3468;
     let x3470 = x36 * x3466 - u3 * x3469 + u4 * pr100;
     let x3471 = x170 * x3467;
-    let x3472 = x176 * x971 - x590 * x771 - x588 * x2614 + x164 * x3470 - x589 * x2615
+    let x3472 = x176 * x971 - x590 * x771 - x588 * x2618 + x164 * x3470 - x589 * x2619
         - x3471;
     let x3473 = x77 * x3467;
     let x3474 = x590 * x769 + x81 * x971 - x588 * pr100 - x71 * x3470 - x589 * pr32
@@ -12001,19 +12002,19 @@ pub fn dynamics_jacobian(
     let x3481 = x48 * x3467;
     let x3482 = x34 * (u11 + x306 + x579 + x582 - x585 - x36 * x3470 - x37 * x3467)
         + x35 * x3477;
-    let x3483 = x32 * x3478 + x42 * x3470 - x3481 - x32 * x2187;
+    let x3483 = x32 * x3478 + x42 * x3470 - x3481 - x32 * x2194;
     let x3484 = x304 * x3467;
     let pr288 = u4 * x33;
     let pr223 = u5 * x34;
     let x3485 = x35
-        * (u9 * (u10 - x1747 - x36 * x589 + x37 * x588) + u5 * x3483 + x602 * pr288)
-        + u4 * (x2629 - x2630 - x84 * x3480 + x598 * x766 - x3476 * pr4) - x3484
-        + x301 * x3470 - (x604 + x605 - x606 + x2189 - x32 * x3482) * pr223
+        * (u9 * (u10 - x1771 - x36 * x589 + x37 * x588) + u5 * x3483 + x602 * pr288)
+        + u4 * (x2633 - x2634 - x84 * x3480 + x598 * x766 - x3476 * pr4) - x3484
+        + x301 * x3470 - (x604 + x605 - x606 + x2196 - x32 * x3482) * pr223
         - u3
-            * (x3 * x2610 + x2 * x2612 - x595 * x769 + x594 * x771 + x81 * x3472
+            * (x3 * x2614 + x2 * x2616 - x595 * x769 + x594 * x771 + x81 * x3472
                 - x176 * x3474);
-    let x3486 = x2622 - x1748 * pr19;
-    let x3487 = x774 + x2643 + u5 * pr137;
+    let x3486 = x2626 - x1772 * pr19;
+    let x3487 = x774 + x2647 + u5 * pr137;
     let x3488 = x35 * x607 + x34 * x3483;
     let x3489 = 2.0 * u11 + x306 + x579 + x582 - x585;
     let x3490 = x307 * x3467;
@@ -12022,20 +12023,20 @@ pub fn dynamics_jacobian(
     let x3493 = ig11
         * (x301 * x971 + x3490
             - u9 * (x34 * (x299 - 2.0 * x300 - x578 - x581 - x584) + x3489 * pr163)
-            - u5 * (x772 - x2636 - x36 * x3488 - x42 * x3482)
+            - u5 * (x772 - x2640 - x36 * x3488 - x42 * x3482)
             - u4
                 * (x4 * x3486 + x5 * x3487 + x74 * x3480 - x598 * pr148 - x602 * pr314
                     - x41 * x3476)
             - u3
-                * (u4 * x2614 + x3 * x2637 + x2 * (x4 * x3487 - x5 * x3486)
-                    + x594 * x2614 + x595 * pr100 + x164 * x3474 + x71 * x3472) - x3491
+                * (u4 * x2618 + x3 * x2641 + x2 * (x4 * x3487 - x5 * x3486)
+                    + x594 * x2618 + x595 * pr100 + x164 * x3474 + x71 * x3472) - x3491
             + x3492);
     let x3494 = ig33 * (x3491 - x3492);
     let x3495 = x3493 + x3494;
     let x3496 = x33 * x1101;
-    let x3497 = x2363 + x1748 * pr8;
+    let x3497 = x2370 + x1772 * pr8;
     let x3498 = u9 * pr116 - x32 * x1101 + u5 * pr163;
-    let x3499 = u4 * x2615;
+    let x3499 = u4 * x2619;
     let x3500 = x3 * (x972 + x3496);
     let x3501 = x2 * (x5 * x3497 + x4 * x3498);
     let x3502 = x4 * x3497;
@@ -12050,28 +12051,28 @@ pub fn dynamics_jacobian(
             - u9 * (x34 * (x302 + 2.0 * x303 + x577 + x580 + x583) + x3489 * pr137)
             + x307 * x3470 + u5 * (x972 + x3496 - x37 * x3488 + x48 * x3482)
             + u3
-                * (x3499 + x3500 + x3501 + x594 * x2615 + x595 * pr32 - x170 * x3474
+                * (x3499 + x3500 + x3501 + x594 * x2619 + x595 * pr32 - x170 * x3474
                     - x77 * x3472) - x3504 + x3505);
     let x3507 = ig33 * (x3504 - x3505);
     let x3508 = x3506 + x3507;
     let x3509 = x3 * pr53;
-    let x3510 = x2 * x2671;
+    let x3510 = x2 * x2675;
     let x3511 = x3509 + x3510;
     let x3512 = x50 * pr311 + x1458;
-    let x3513 = x49 * x2637;
+    let x3513 = x49 * x2641;
     let x3514 = x33 * x3512;
-    let x3515 = x50 * pr490 - x32 * x3512 - x49 * x2644;
-    let x3516 = x1851 * pr690 - x35 * x2231;
-    let x3517 = u3 * x2659 - u4 * x2652 + u5 * pr114 - u9 * x137;
-    let x3518 = u3 * x3511 - u4 * x2697 + u5 * pr53 - u9 * x777;
-    let x3519 = x3473 + x186 * x3518 - x624 * x2697 + x626 * pr32 + x190 * x3517
-        - x625 * x2652;
-    let x3520 = x3471 + x624 * x2672 + x196 * x3518 - x626 * x2615 + x625 * x2693
+    let x3515 = x50 * pr490 - x32 * x3512 - x49 * x2648;
+    let x3516 = x1869 * pr690 - x35 * x2238;
+    let x3517 = u3 * x2663 - u4 * x2656 + u5 * pr114 - u9 * x137;
+    let x3518 = u3 * x3511 - u4 * x2701 + u5 * pr53 - u9 * x777;
+    let x3519 = x3473 + x186 * x3518 - x624 * x2701 + x626 * pr32 + x190 * x3517
+        - x625 * x2656;
+    let x3520 = x3471 + x624 * x2676 + x196 * x3518 - x626 * x2619 + x625 * x2697
         + x200 * x3517;
     let x3521 = x626 * pr116 - x3479 - x624 * pr53 - x60 * x3518 - x625 * pr114
         - x65 * x3517;
-    let x3522 = x3475 + x189 * x3518 + x193 * x3517 + x624 * x2671 + x626 * pr68
-        + x625 * x2642;
+    let x3522 = x3475 + x189 * x3518 + x193 * x3517 + x624 * x2675 + x626 * pr68
+        + x625 * x2646;
     let x3523 = x63 * x3518;
     let x3524 = x624 * pr270;
     let x3525 = x68 * x3517;
@@ -12083,17 +12084,17 @@ pub fn dynamics_jacobian(
     let x3530 = x49 * x3518 + x50 * x3517;
     let x3531 = x36 * x626;
     let x3532 = x3484 + x301 * x3530 - (x3531 + x37 * x647) * pr26;
-    let x3533 = x2624 + x3490 + u9 * (x34 * x626 - x650 * pr163) + x301 * x3529;
+    let x3533 = x2628 + x3490 + u9 * (x34 * x626 - x650 * pr163) + x301 * x3529;
     let x3534 = x626 * x3517;
     let x3535 = x625 * x3467;
     let x3536 = ih11
         * (u3
-            * (u4 * x2672 + x2 * (u5 * x2697 + x5 * x3516 - x4 * x3515)
-                - x3 * (x973 - x3513 + x3514) + x630 * x2672 + x196 * x3519
-                - x186 * x3520 + x631 * x2697)
+            * (u4 * x2676 + x2 * (u5 * x2701 + x5 * x3516 - x4 * x3515)
+                - x3 * (x973 - x3513 + x3514) + x630 * x2676 + x196 * x3519
+                - x186 * x3520 + x631 * x2701)
             + u4
-                * (u5 * x2671 - x4 * x3516 - x5 * x3515 - x639 * pr53 - x60 * x3522
-                    - x189 * x3521 + x635 * x2671) + u9 * (u10 * pr381 + u12 * x137)
+                * (u5 * x2675 - x4 * x3516 - x5 * x3515 - x639 * pr53 - x60 * x3522
+                    - x189 * x3521 + x635 * x2675) + u9 * (u10 * pr381 + u12 * x137)
             + u12 * x3517 - x50 * x3532 - x49 * x3533
             - u5
                 * (x973 - x3513 + x3514 - x59 * x3527 + x644 * x777 - x640 * pr270
@@ -12101,15 +12102,15 @@ pub fn dynamics_jacobian(
     let x3537 = ih33 * (x3534 + x3535);
     let x3538 = x3536 + x3537;
     let x3539 = u3
-        * (u4 * x2693 + x3 * x2641 + x2 * x2656 + x630 * x2693 + x200 * x3519
-            - x190 * x3520 + x631 * x2652)
+        * (u4 * x2697 + x3 * x2645 + x2 * x2660 + x630 * x2697 + x200 * x3519
+            - x190 * x3520 + x631 * x2656)
         + u5
-            * (x773 + x2639 + x2640 + x64 * x3527 - x137 * x644 + x640 * pr313
+            * (x773 + x2643 + x2644 + x64 * x3527 - x137 * x644 + x640 * pr313
                 + x68 * x3528) - u12 * x3518 + x49 * x3532 - x50 * x3533
-        - u9 * (u10 * pr493 + x2676)
+        - u9 * (u10 * pr493 + x2680)
         - u4
-            * (x2690 - x2691 - x2692 + x639 * pr114 + x65 * x3522 + x193 * x3521
-                - x635 * x2642);
+            * (x2694 - x2695 - x2696 + x639 * pr114 + x65 * x3522 + x193 * x3521
+                - x635 * x2646);
     let x3540 = x303 + x645 + x646;
     let x3541 = u11 + x648 - x649;
     let x3542 = x625 * x3518;
@@ -12125,7 +12126,7 @@ pub fn dynamics_jacobian(
                                 * (x974 + x3481 + x3523 - x3524 + x3525 - x3526
                                     + x32 * x640)) - x48 * x3528)
             - u3
-                * (x3499 + x3500 + x3501 - x170 * x3519 + x630 * x2615 + x631 * pr32
+                * (x3499 + x3500 + x3501 - x170 * x3519 + x630 * x2619 + x631 * pr32
                     + x77 * x3520) + x3542 + x3543);
     let x3545 = ih33 * (x3542 + x3543);
     let x3546 = x3544 - x3545;
@@ -12134,53 +12135,53 @@ pub fn dynamics_jacobian(
     let x3549 = x77 * x3465;
     let pr738 = x311 * x769;
     let x3550 = ig11 * (x71 * x3469 - x167 * pr100 + x3548 - x3549)
-        + ih11 * (x3548 - x3549 + x186 * x3511 - x197 * x2697)
-        + ig33 * (x177 * x769 - x81 * x965) + ih33 * (x190 * x2659 - x201 * x2652)
+        + ih11 * (x3548 - x3549 + x186 * x3511 - x197 * x2701)
+        + ig33 * (x177 * x769 - x81 * x965) + ih33 * (x190 * x2663 - x201 * x2656)
         + (x2 * (x310 * x769 + x309 * x766) - x3 * (pr738 + x309 * pr126)) * pr77
-        + mh * (x2 * (x353 * x2661 + x352 * x2663) - x3 * (x354 * x2661 + x352 * x2665));
+        + mh * (x2 * (x353 * x2665 + x352 * x2667) - x3 * (x354 * x2665 + x352 * x2669));
     let x3551 = x323 * pr171;
     let x3552 = x45 * x3465;
     let pr661 = l5 * x771;
-    let x3553 = x33 * (x177 * pr89 + x34 * (x975 - x173 * pr209 + ig11 * x1645))
+    let x3553 = x33 * (x177 * pr89 + x34 * (x975 - x173 * pr209 + ig11 * x1670))
         + ih11 * (x197 * pr53 + x60 * x3511 - x3552)
-        + ih33 * (x201 * pr114 + x65 * x2659)
-        + mh * (x3 * (x375 * x2661 + x352 * x2705) - x366 * x2695 + x1549 * x2704)
-        - mg * (x320 * pr661 - x3 * (x309 * pr171 + x3551) - x1548 * pr195)
+        + ih33 * (x201 * pr114 + x65 * x2663)
+        + mh * (x3 * (x375 * x2665 + x352 * x2709) - x366 * x2699 + x1574 * x2708)
+        - mg * (x320 * pr661 - x3 * (x309 * pr171 + x3551) - x1573 * pr195)
         - ig11 * (x3552 - x41 * x3469);
     let x3554 = x36 * x3469 + x37 * x3465;
     let pr439 = x3 * x769;
     let pr432 = x2 * x769;
-    let x3555 = ig11 * (x34 * x3554 - x35 * x1645)
+    let x3555 = ig11 * (x34 * x3554 - x35 * x1670)
         + ih11 * (x37 * (x35 * x173 + x34 * x3465) + x59 * x3511 - x197 * x777)
-        + ig33 * (x34 * x177 - x35 * x965) + ih33 * (x64 * x2659 - x137 * x201)
+        + ig33 * (x34 * x177 - x35 * x965) + ih33 * (x64 * x2663 - x137 * x201)
         + mg
-            * (l5 * (x771 * pr57 + pr70 * pr439 - pr34 * pr432) - x1548 * pr319
+            * (l5 * (x771 * pr57 + pr70 * pr439 - pr34 * pr432) - x1573 * pr319
                 - pr81 * pr320 + pr122 * pr389)
         - mh
-            * (x2 * (x1577 * x2661 + x352 * x2710) + x3 * (x1580 * x2661 - x352 * x2711)
-                + x1574 * x2695 + x1549 * x2708);
+            * (x2 * (x1602 * x2665 + x352 * x2714) + x3 * (x1605 * x2665 - x352 * x2715)
+                + x1599 * x2699 + x1574 * x2712);
     let x3556 = ih11 * x3465;
-    let x3557 = x37 * (ig11 * x3469 + x3511 * pr173 + x2659 * pr24)
+    let x3557 = x37 * (ig11 * x3469 + x3511 * pr173 + x2663 * pr24)
         + mg
             * (l5 * (x2 * (x769 * pr30 + x309 * pr4) - x771 * pr51 - pr73 * pr439)
-                + x1548 * pr156 + pr81 * pr169)
+                + x1573 * pr156 + pr81 * pr169)
         + mh
-            * (x2 * (x1597 * x2661 - x352 * pr215) + x3 * (x1594 * x2661 - x352 * x2716)
-                + x1549 * x2715 + x1591 * x2695) - x36 * (ig11 * x3465 + x3556);
+            * (x2 * (x1622 * x2665 - x352 * pr215) + x3 * (x1619 * x2665 - x352 * x2720)
+                + x1574 * x2719 + x1616 * x2699) - x36 * (ig11 * x3465 + x3556);
     let x3558 = x975
-        - (x2 * (x45 * x2661 - x352 * pr116) - x1549 * pr32 - x77 * x2695
-            - x3 * (x80 * x2661 + x352 * pr68)) * pr42 - x2659 * pr40 + x3511 * pr146;
+        - (x2 * (x45 * x2665 - x352 * pr116) - x1574 * pr32 - x77 * x2699
+            - x3 * (x80 * x2665 + x352 * pr68)) * pr42 - x2663 * pr40 + x3511 * pr146;
     let x3559 = x3556
-        - (x2 * (x352 * pr53 + x60 * x2661) - x186 * x2695 + x1549 * x2697
-            - x3 * (x189 * x2661 + x352 * x2671)) * pr17;
+        - (x2 * (x352 * pr53 + x60 * x2665) - x186 * x2699 + x1574 * x2701
+            - x3 * (x189 * x2665 + x352 * x2675)) * pr17;
     let x3560 = x2 * pr127;
     let x3561 = x976 + x3560;
-    let x3562 = x49 * x2208;
+    let x3562 = x49 * x2215;
     let pr696 = x48 * x50;
-    let x3563 = u12 * pr696 - x49 * x2211;
+    let x3563 = u12 * pr696 - x49 * x2218;
     let x3564 = x49 * pr485 + x34 * (u12 * pr247 - x49 * pr486);
     let x3565 = x299 - x300 - x584;
-    let x3566 = u3 * x2735;
+    let x3566 = u3 * x2739;
     let x3567 = u4 * pr48;
     let x3568 = x50 * x3565;
     let x3569 = x3566 + x3567 - x3568;
@@ -12190,7 +12191,7 @@ pub fn dynamics_jacobian(
     let x3573 = x3570 + x3571 - x3572;
     let x3574 = x77 * x588 + x71 * x626 - x186 * x3573 - x190 * x3569 - x624 * pr75
         - x625 * pr48;
-    let x3575 = x170 * x588 + x164 * x626 - x624 * x2736 - x196 * x3573 - x625 * x2746
+    let x3575 = x170 * x588 + x164 * x626 - x624 * x2740 - x196 * x3573 - x625 * x2750
         - x200 * x3569;
     let x3576 = x45 * x588 - x624 * pr91 + x41 * x626 - x625 * pr92 - x60 * x3573
         - x65 * x3569;
@@ -12204,13 +12205,13 @@ pub fn dynamics_jacobian(
     let x3581 = x49 * x3573 + x50 * x3569;
     let x3582 = x304 * x588 + x301 * x626 - x304 * x647 - x301 * x3581;
     let x3583 = x1407 + x1408;
-    let x3584 = x305 - x608 + x652 + x1773 + x301 * x3580;
+    let x3584 = x305 - x608 + x652 + x1795 + x301 * x3580;
     let x3585 = x626 * x3569;
     let x3586 = x588 * x625;
     let x3587 = ih11
         * (u3
-            * (u4 * x2736 - x3 * (x977 + x3562)
-                - x2 * (x5 * x3564 + x4 * x3563 + u5 * pr75) + x630 * x2736
+            * (u4 * x2740 - x3 * (x977 + x3562)
+                - x2 * (x5 * x3564 + x4 * x3563 + u5 * pr75) + x630 * x2740
                 - x196 * x3574 + x186 * x3575 - x631 * pr75)
             + u4
                 * (u5 * pr127 + x4 * x3564 - x5 * x3563 + x635 * pr127 - x189 * x3576
@@ -12221,48 +12222,48 @@ pub fn dynamics_jacobian(
     let x3588 = ih33 * (x3585 - x3586);
     let x3589 = x3587 + x3588;
     let x3590 = u3
-        * (u4 * x2746 + x2 * x2733 + x3 * x2725 + x630 * x2746 - x200 * x3574
+        * (u4 * x2750 + x2 * x2737 + x3 * x2729 + x630 * x2750 - x200 * x3574
             + x190 * x3575 - x631 * pr48)
         + u4
-            * (x2743 + x2744 + x2745 + x635 * pr128 - x193 * x3576 - x639 * pr92
+            * (x2747 + x2748 + x2749 + x635 * pr128 - x193 * x3576 - x639 * pr92
                 + x65 * x3577)
-        + u5 * (x784 - x2724 - x64 * x3578 - x68 * x3579 - x50 * x3583) - x49 * x3582
+        + u5 * (x784 - x2728 - x64 * x3578 - x68 * x3579 - x50 * x3583) - x49 * x3582
         - x50 * x3584 - u12 * (pr176 + x3570 + x3571 - x3572);
     let x3591 = x625 * x3573;
     let x3592 = x624 * x3569;
     let x3593 = ih11
-        * (x308 - x651 - x1776 - x307 * x3581 + x304 * x3580
+        * (x308 - x651 - x1798 - x307 * x3581 + x304 * x3580
             + u5
-                * (x1830 + x1831 + x48 * x3579 - x42 * x640
+                * (x1848 + x1849 + x48 * x3579 - x42 * x640
                     + x34 * (x36 * x644 - x37 * x3578))
-            + u4 * (x2199 + x2200 + x74 * x635 + x80 * x3576 - x41 * x639 - x45 * x3577)
+            + u4 * (x2206 + x2207 + x74 * x635 + x80 * x3576 - x41 * x639 - x45 * x3577)
             + u3
-                * (x2196 + x2197 + x2198 + x164 * x630 + x170 * x3574 - x71 * x631
+                * (x2203 + x2204 + x2205 + x164 * x630 + x170 * x3574 - x71 * x631
                     - x77 * x3575) - x3591 - x3592);
     let x3594 = ih33 * (x3591 + x3592);
     let x3595 = x3593 + x3594;
     let x3596 = (x2 * (x352 * pr128 - x353 * pr48) + x3 * (x352 * pr92 + x354 * pr48))
-        * pr17 - ih33 * (x190 * x2735 + x201 * pr48)
+        * pr17 - ih33 * (x190 * x2739 + x201 * pr48)
         - ih11 * (x186 * x3561 - x71 * x173 - x77 * x167 + x197 * pr75);
     let pr668 = l6 * x366;
     let x3597 = ih11 * (x197 * pr91 + x60 * x3561 - x41 * x173 - x45 * x167)
-        + ih33 * (x201 * pr92 + x65 * x2735)
-        + mh * (x3 * (x1066 + x352 * pr102) - x2746 * pr668 - x1549 * pr164);
+        + ih33 * (x201 * pr92 + x65 * x2739)
+        + mh * (x3 * (x1066 + x352 * pr102) - x2750 * pr668 - x1574 * pr164);
     let x3598 = x165 + x166 - x1176;
-    let x3599 = ih11 * (x59 * x3561 - x34 * (x2354 - x37 * x3598))
-        + ih33 * (x64 * x2735 - x201 * pr383)
+    let x3599 = ih11 * (x59 * x3561 - x34 * (x2361 - x37 * x3598))
+        + ih33 * (x64 * x2739 - x201 * pr383)
         - mh
-            * (l6 * (x1581 * pr48 + x1574 * x2746) + x1549 * x2755 + x2756 * pr44
-                + x2757 * pr28);
+            * (l6 * (x1606 * pr48 + x1599 * x2750) + x1574 * x2759 + x2760 * pr44
+                + x2761 * pr28);
     let x3600 = ih11 * (x36 * x3598 + x37 * (x171 + x172 - x49 * x3561))
-        + ((pr4 * pr44 + x81 * x1549 + x84 * pr28) * pr247 - x1591 * x2746
-            - x1598 * pr48) * pr17 - (x36 * x201 + x37 * x2735) * pr24;
-    let x3601 = (l6 * (x77 * x2746 - x170 * pr48) + x41 * pr44 - x71 * x1549
-        - x74 * pr28) * pr42 - x2735 * pr40 + x3561 * pr146;
+        + ((pr4 * pr44 + x81 * x1574 + x84 * pr28) * pr247 - x1616 * x2750
+            - x1623 * pr48) * pr17 - (x36 * x201 + x37 * x2739) * pr24;
+    let x3601 = (l6 * (x77 * x2750 - x170 * pr48) + x41 * pr44 - x71 * x1574
+        - x74 * pr28) * pr42 - x2739 * pr40 + x3561 * pr146;
     let x3602 = ih11 * x167
-        - (l6 * (x196 * pr48 - x186 * x2746) + pr44 * pr91 - pr28 * pr127 - x1549 * pr75)
+        - (l6 * (x196 * pr48 - x186 * x2750) + pr44 * pr91 - pr28 * pr127 - x1574 * pr75)
             * pr17;
-    let x3603 = ih11 * (x2258 + x2259 + x2260 + x2261 + x2262 - x2263 + pr742);
+    let x3603 = ih11 * (x2265 + x2266 + x2267 + x2268 + x2269 - x2270 + pr742);
     let x3604 = x987 - x3603;
     let x3605 = x624.powi(2i32) - x625.powi(2i32);
     let x3606 = ih11 * x3605;
@@ -12276,33 +12277,33 @@ pub fn dynamics_jacobian(
         - ih33 * x3611;
     let x3613 = x65 * x197 + x60 * x201;
     let x3614 = ih33 * x3613
-        - mh * (x196 * pr668 - x3 * (x352 * pr110 + x1067) + x1549 * pr144)
+        - mh * (x196 * pr668 - x3 * (x352 * pr110 + x1067) + x1574 * pr144)
         - ih11 * x3613;
     let x3615 = x64 * x197 + x59 * x201;
     let pr226 = x2 * x186;
     let x3616 = ih11 * x3615
         + mh
-            * (l6 * (x196 * x1574 + x1577 * pr226 + x1580 * pr229) + x1549 * x2785
-                - x2786 * pr44 + x2788 * pr28) - ih33 * x3615;
+            * (l6 * (x196 * x1599 + x1602 * pr226 + x1605 * pr229) + x1574 * x2788
+                - x2789 * pr44 + x2791 * pr28) - ih33 * x3615;
     let x3617 = x1172 + x1173;
     let x3618 = x37 * (ih33 * x3617 - ih11 * x3617)
         + mh
-            * (l6 * (x1597 * pr226 + x196 * x1591 + x1594 * pr229) - pr44 * pr203
-                + x1549 * pr201 + pr28 * pr202);
+            * (l6 * (x1622 * pr226 + x196 * x1616 + x1619 * pr229) - pr44 * pr203
+                + x1574 * pr201 + pr28 * pr202);
     let x3619 = x77 * x196;
     let x3620 = x1176 - x1177;
     let x3621 = ih33 * x3620
         + ((x45 * pr226 - x3619 - x80 * pr229) * pr0
-            + x49 * (x45 * pr44 - x77 * x1549 - x80 * pr28)) * pr17 - ih11 * x3620;
-    let x3622 = x65 * pr44 - x190 * x1549 - x193 * pr28
+            + x49 * (x45 * pr44 - x77 * x1574 - x80 * pr28)) * pr17 - ih11 * x3620;
+    let x3622 = x65 * pr44 - x190 * x1574 - x193 * pr28
         + l6 * (x1284 - x60 * pr226 + x189 * pr229);
     let pr65 = l6 * u2d;
     let x3623 = x202 * pr65;
     let pr64 = l6 * u1d;
     let x3624 = x203 * pr64;
-    let x3625 = x2115 * pr61;
-    let pr249 = x87 * x2803;
-    let x3626 = x87 * (x1937 + x86 * pr59) + u3 * pr249;
+    let x3625 = x2122 * pr61;
+    let pr249 = x87 * x2806;
+    let x3626 = x87 * (x1952 + x86 * pr59) + u3 * pr249;
     let x3627 = x668 * x789 + x208 * x998 + x999 - x669 * x790 + x670 * pr165
         - x220 * x3626;
     let x3628 = x119 * x998 + x1000 - x5 * x678 + x129 * x3626;
@@ -12316,11 +12317,11 @@ pub fn dynamics_jacobian(
     let pr416 = u5 * x88;
     let x3635 = x993 + x394 * x998
         - x87
-            * (x86 * (u5 * x2272 + x675 * pr251 - u4 * (x1001 + x1002 + x3629))
+            * (x86 * (u5 * x2279 + x675 * pr251 - u4 * (x1001 + x1002 + x3629))
                 + x85 * (u4 * x682 + u5 * x3634))
-        - u3 * (x3 * x2800 + x2 * x2801 + x129 * x3627 - x674 * pr165 + x220 * x3628)
-        - (x676 - x677 - x1004 - x1005 + x1931 - x3632) * pr416
-        + u4 * (x792 + x2806 + x132 * x3631);
+        - u3 * (x3 * x2803 + x2 * x2804 + x129 * x3627 - x674 * pr165 + x220 * x3628)
+        - (x676 - x677 - x1004 - x1005 + x1947 - x3632) * pr416
+        + u4 * (x792 + x2809 + x132 * x3631);
     let x3636 = x670 * x992;
     let x3637 = x669 * x3626;
     let x3638 = ii33 * (x3636 - x3637);
@@ -12328,18 +12329,18 @@ pub fn dynamics_jacobian(
     let x3639 = ii11
         * (x1006
             - u3
-                * (u4 * x789 + x3 * x2029 + x2 * (x94 * pr6 - x4 * x2019) + x674 * x789
+                * (u4 * x789 + x3 * x2038 + x2 * (x94 * pr6 - x4 * x2028) + x674 * x789
                     + x675 * pr632 - x119 * x3627 + x208 * x3628)
-            - u5 * (x2027 - x2028 - x3633 * pr20 + x94 * x2271 - x95 * x3634)
+            - u5 * (x2036 - x2037 - x3633 * pr20 + x94 * x2278 - x95 * x3634)
             + x394 * x3626
             + u4
-                * (x94 * pr7 + x5 * x2019 + x94 * pr618 - x122 * x3631 + x95 * x682
+                * (x94 * pr7 + x5 * x2028 + x94 * pr618 - x122 * x3631 + x95 * x682
                     + x94 * x3630) + x3636 - x3637);
     let x3640 = x3638 - x3639;
     let x3641 = u4 * x790;
-    let x3642 = x3 * x2295;
-    let x3643 = x2 * (x98 * pr6 + x4 * x2292);
-    let x3644 = x5 * x2292;
+    let x3642 = x3 * x2302;
+    let x3643 = x2 * (x98 * pr6 + x4 * x2299);
+    let x3644 = x5 * x2299;
     let x3645 = x670 * x998;
     let x3646 = x668 * x3626;
     let pr186 = x4 * x98;
@@ -12348,7 +12349,7 @@ pub fn dynamics_jacobian(
             + u3
                 * (x3641 + x3642 + x3643 + x674 * x790 + x675 * pr153 - x125 * x3627
                     + x214 * x3628)
-            + u5 * (x2293 - x2294 + x3633 * pr9 + x98 * x2271 - x101 * x3634)
+            + u5 * (x2300 - x2301 + x3633 * pr9 + x98 * x2278 - x101 * x3634)
             - x397 * x3626
             - u4
                 * (x1007 - x3644 + x678 * pr186 - x128 * x3631 + x101 * x682
@@ -12363,21 +12364,21 @@ pub fn dynamics_jacobian(
     let x3654 = ij11
         * (u16 * x1014 - x102 * x1022 - x103 * x1024
             + u3
-                * (u4 * x794 + x3 * x2314 + x2 * (x108 * pr6 - x4 * x2311) + x710 * x794
+                * (u4 * x794 + x3 * x2321 + x2 * (x108 * pr6 - x4 * x2318) + x710 * x794
                     + x240 * x3650 + x711 * pr193 - x230 * x1017)
-            + u5 * (x2312 + x2313 - x107 * x1019 + x108 * x720 + x111 * x1020)
+            + u5 * (x2319 + x2320 - x107 * x1019 + x108 * x720 + x111 * x1020)
             - u4
-                * (x108 * pr7 + x5 * x2311 + x715 * pr187 - x233 * x1018 + x111 * x719
+                * (x108 * pr7 + x5 * x2318 + x715 * pr187 - x233 * x1018 + x111 * x719
                     + x108 * x3651) - x3652 - x3653);
     let x3655 = ij33 * (x3652 + x3653);
     let x3656 = x3654 + x3655;
     let pr633 = x5 * x113;
     let x3657 = u16 * x1016 - x102 * x1024 + x103 * x1022
         - u3
-            * (u4 * x796 + x3 * x2034 + x2 * x2813 + x710 * x796 + x244 * x3650
+            * (u4 * x796 + x3 * x2043 + x2 * x2816 + x710 * x796 + x244 * x3650
                 + x711 * pr633 - x234 * x1017)
-        - u5 * (x2032 - x2033 - x112 * x1019 + x113 * x720 + x116 * x1020)
-        + u4 * (x795 + x2817 + x113 * pr619 - x237 * x1018 + x116 * x719 + x113 * x3651);
+        - u5 * (x2041 - x2042 - x112 * x1019 + x113 * x720 + x116 * x1020)
+        + u4 * (x795 + x2820 + x113 * pr619 - x237 * x1018 + x116 * x719 + x113 * x3651);
     let x3658 = x705 * x1016;
     let x3659 = x704 * x1014;
     let x3660 = ij11
@@ -12385,7 +12386,7 @@ pub fn dynamics_jacobian(
             + u3
                 * (x3641 + x3642 + x3643 + x710 * x790 + x214 * x3650 + x711 * pr153
                     - x125 * x1017)
-            + u5 * (x2293 - x2294 + x1019 * pr9 + x98 * x720 + x101 * x1020)
+            + u5 * (x2300 - x2301 + x1019 * pr9 + x98 * x720 + x101 * x1020)
             - u4
                 * (x1007 - x3644 + x715 * pr186 - x128 * x1018 + x101 * x719
                     + x98 * x3651) + x3658 + x3659);
@@ -12406,42 +12407,42 @@ pub fn dynamics_jacobian(
     let pr480 = ii33 * x87;
     let x3669 = ii11 * (x1202 + x1203 + x94 * x996 + x3668)
         + ij11 * (x1203 + x1221 + x3668 + x108 * x1010)
-        + (x85 * x221 - x2803 * pr5) * pr480 + ij33 * (x1222 + x113 * x1013)
-        + ((x3667 * pr72 + x4 * x1550) * pr5 - x413 * pr165) * pr78
-        + mj * (x3 * (x1077 + x3663) - x459 * x2819 + x1551 * pr85);
-    let x3670 = x1611 * pr61;
+        + (x85 * x221 - x2806 * pr5) * pr480 + ij33 * (x1222 + x113 * x1013)
+        + ((x3667 * pr72 + x4 * x1575) * pr5 - x413 * pr165) * pr78
+        + mj * (x3 * (x1077 + x3663) - x459 * x2822 + x1576 * pr85);
+    let x3670 = x1636 * pr61;
     let x3671 = x89 * x996 - x90 * x990;
     let pr363 = x5 * pr5;
     let pr739 = x402 * pr12;
     let pr453 = x5 * pr35;
-    let pr190 = x4 * x1608;
-    let pr234 = x5 * x1608;
+    let pr190 = x4 * x1633;
+    let pr234 = x5 * x1633;
     let x3672 = x1010 * pr212 + x1013 * pr67 - x87 * (x990 * pr211 - ii11 * x3671)
         - mi
-            * (l5 * (x1600 * pr363 - l5 * x87.powi(2i32) * x1517 * x2807) + pr35 * pr739
-                + pr123 * pr324 - x1550 * pr453) + pr90 * pr249
+            * (l5 * (x1625 * pr363 - l5 * x87.powi(2i32) * x1517 * x2810) + pr35 * pr739
+                + pr123 * pr324 - x1575 * pr453) + pr90 * pr249
         - mj
-            * (x3 * (x3670 + x445 * pr190) + x1605 * x2819 - x1551 * pr234
-                - x2 * (x445 * x2830 - x1608 * pr61));
-    let x3673 = x1625 * pr61;
+            * (x3 * (x3670 + x445 * pr190) + x1630 * x2822 - x1576 * pr234
+                - x2 * (x445 * x2833 - x1633 * pr61));
+    let x3673 = x1650 * pr61;
     let pr451 = x5 * pr31;
-    let pr755 = x2807 * pr3;
-    let pr191 = x4 * x1628;
-    let pr235 = x5 * x1628;
+    let pr755 = x2810 * pr3;
+    let pr191 = x4 * x1653;
+    let pr235 = x5 * x1653;
     let x3674 = x90 * (ii11 * x996 + x1010 * pr174 + x1013 * pr25)
         + x89 * (x1025 + ii11 * x990)
         + mi
-            * (pr123 * pr308 + pr31 * pr739 - x1550 * pr451
-                - l5 * (x1614 * pr755 + x1619 * pr363))
+            * (pr123 * pr308 + pr31 * pr739 - x1575 * pr451
+                - l5 * (x1639 * pr755 + x1644 * pr363))
         + mj
-            * (x2 * (x1628 * pr61 - x445 * x2839) + x3 * (x445 * pr191 + x3673)
-                - x1551 * pr235 + x1622 * x2819);
+            * (x2 * (x1653 * pr61 - x445 * x2842) + x3 * (x445 * pr191 + x3673)
+                - x1576 * pr235 + x1647 * x2822);
     let x3675 = x1013 * pr41 - x1010 * pr147
         + (x2 * (x101 * x445 + x98 * pr61) + x3 * (x445 * pr186 - x128 * pr61)
-            - x125 * x2819 - x1551 * pr153) * pr43 + ii33 * pr249;
+            - x125 * x2822 - x1576 * pr153) * pr43 + ii33 * pr249;
     let x3676 = x1025
         + (x2 * (x111 * x445 + x108 * pr61) + x3 * (x445 * pr187 - x233 * pr61)
-            - x230 * x2819 - x1551 * pr193) * pr18;
+            - x230 * x2822 - x1576 * pr193) * pr18;
     let x3677 = x2 * pr69;
     let x3678 = x1029 - x3677;
     let x3679 = x399 - x665;
@@ -12450,7 +12451,7 @@ pub fn dynamics_jacobian(
     let x3682 = x1030 - x3681;
     let x3683 = x89 * x3679 - u3 * x3682 + u4 * pr103;
     let x3684 = x214 * x3680;
-    let x3685 = x220 * x1034 - x670 * x805 - x668 * x2856 + x208 * x3683 - x669 * x2857
+    let x3685 = x220 * x1034 - x670 * x805 - x668 * x2857 + x208 * x3683 - x669 * x2858
         - x3684;
     let x3686 = x125 * x3680;
     let x3687 = x670 * x803 + x129 * x1034 - x668 * pr103 - x119 * x3683 - x669 * pr33
@@ -12465,19 +12466,19 @@ pub fn dynamics_jacobian(
     let x3694 = x101 * x3680;
     let x3695 = x87 * (u15 + x399 + x659 + x662 - x665 - x89 * x3683 - x90 * x3680)
         + x88 * x3690;
-    let x3696 = x85 * x3691 + x95 * x3683 - x3694 - x85 * x2271;
+    let x3696 = x85 * x3691 + x95 * x3683 - x3694 - x85 * x2278;
     let x3697 = x397 * x3680;
     let pr290 = u4 * x86;
     let pr224 = u5 * x87;
     let x3698 = x88
-        * (u13 * (u14 - x1937 - x89 * x669 + x90 * x668) + u5 * x3696 + x682 * pr290)
-        + u4 * (x2871 - x2872 - x132 * x3693 + x678 * x800 - x3689 * pr5) - x3697
-        + x394 * x3683 - (x684 + x685 - x686 + x2273 - x85 * x3695) * pr224
+        * (u13 * (u14 - x1952 - x89 * x669 + x90 * x668) + u5 * x3696 + x682 * pr290)
+        + u4 * (x2872 - x2873 - x132 * x3693 + x678 * x800 - x3689 * pr5) - x3697
+        + x394 * x3683 - (x684 + x685 - x686 + x2280 - x85 * x3695) * pr224
         - u3
-            * (x3 * x2852 + x2 * x2854 - x675 * x803 + x674 * x805 + x129 * x3685
+            * (x3 * x2853 + x2 * x2855 - x675 * x803 + x674 * x805 + x129 * x3685
                 - x220 * x3687);
-    let x3699 = x2864 - x1938 * pr20;
-    let x3700 = x808 + x2884 + u5 * pr138;
+    let x3699 = x2865 - x1953 * pr20;
+    let x3700 = x808 + x2885 + u5 * pr138;
     let x3701 = x88 * x687 + x87 * x3696;
     let x3702 = 2.0 * u15 + x399 + x659 + x662 - x665;
     let x3703 = x400 * x3680;
@@ -12486,20 +12487,20 @@ pub fn dynamics_jacobian(
     let x3706 = ii11
         * (x394 * x1034 + x3703
             - u13 * (x87 * (x392 - 2.0 * x393 - x658 - x661 - x664) + x3702 * pr166)
-            - u5 * (x806 - x2877 - x89 * x3701 - x95 * x3695)
+            - u5 * (x806 - x2878 - x89 * x3701 - x95 * x3695)
             - u4
                 * (x4 * x3699 + x5 * x3700 + x122 * x3693 - x678 * pr149 - x682 * pr318
                     - x94 * x3689)
             - u3
-                * (u4 * x2856 + x3 * x2878 + x2 * (x4 * x3700 - x5 * x3699)
-                    + x674 * x2856 + x675 * pr103 + x208 * x3687 + x119 * x3685) - x3704
+                * (u4 * x2857 + x3 * x2879 + x2 * (x4 * x3700 - x5 * x3699)
+                    + x674 * x2857 + x675 * pr103 + x208 * x3687 + x119 * x3685) - x3704
             + x3705);
     let x3707 = ii33 * (x3704 - x3705);
     let x3708 = x3706 + x3707;
     let x3709 = x86 * x1108;
-    let x3710 = x2364 + x1938 * pr9;
+    let x3710 = x2371 + x1953 * pr9;
     let x3711 = u13 * pr119 - x85 * x1108 + u5 * pr166;
-    let x3712 = u4 * x2857;
+    let x3712 = u4 * x2858;
     let x3713 = x3 * (x1035 + x3709);
     let x3714 = x2 * (x5 * x3710 + x4 * x3711);
     let x3715 = x4 * x3710;
@@ -12514,28 +12515,28 @@ pub fn dynamics_jacobian(
             - u13 * (x87 * (x395 + 2.0 * x396 + x657 + x660 + x663) + x3702 * pr138)
             + x400 * x3683 + u5 * (x1035 + x3709 - x90 * x3701 + x101 * x3695)
             + u3
-                * (x3712 + x3713 + x3714 + x674 * x2857 + x675 * pr33 - x214 * x3687
+                * (x3712 + x3713 + x3714 + x674 * x2858 + x675 * pr33 - x214 * x3687
                     - x125 * x3685) - x3717 + x3718);
     let x3720 = ii33 * (x3717 - x3718);
     let x3721 = x3719 + x3720;
     let x3722 = x3 * pr55;
-    let x3723 = x2 * x2912;
+    let x3723 = x2 * x2913;
     let x3724 = x3722 + x3723;
     let x3725 = x103 * pr315 + x1498;
-    let x3726 = x102 * x2878;
+    let x3726 = x102 * x2879;
     let x3727 = x86 * x3725;
-    let x3728 = x103 * pr508 - x85 * x3725 - x102 * x2885;
-    let x3729 = x2038 * pr708 - x88 * x2315;
-    let x3730 = u3 * x2900 - u4 * x2893 + u5 * pr117 - u13 * x141;
-    let x3731 = u3 * x3724 - u4 * x2938 + u5 * pr55 - u13 * x811;
-    let x3732 = x3686 + x230 * x3731 - x704 * x2938 + x706 * pr33 + x234 * x3730
-        - x705 * x2893;
-    let x3733 = x3684 + x704 * x2913 + x240 * x3731 - x706 * x2857 + x705 * x2934
+    let x3728 = x103 * pr508 - x85 * x3725 - x102 * x2886;
+    let x3729 = x2047 * pr708 - x88 * x2322;
+    let x3730 = u3 * x2901 - u4 * x2894 + u5 * pr117 - u13 * x141;
+    let x3731 = u3 * x3724 - u4 * x2939 + u5 * pr55 - u13 * x811;
+    let x3732 = x3686 + x230 * x3731 - x704 * x2939 + x706 * pr33 + x234 * x3730
+        - x705 * x2894;
+    let x3733 = x3684 + x704 * x2914 + x240 * x3731 - x706 * x2858 + x705 * x2935
         + x244 * x3730;
     let x3734 = x706 * pr119 - x3692 - x704 * pr55 - x108 * x3731 - x705 * pr117
         - x113 * x3730;
-    let x3735 = x3688 + x233 * x3731 + x237 * x3730 + x704 * x2912 + x706 * pr69
-        + x705 * x2883;
+    let x3735 = x3688 + x233 * x3731 + x237 * x3730 + x704 * x2913 + x706 * pr69
+        + x705 * x2884;
     let x3736 = x111 * x3731;
     let x3737 = x704 * pr273;
     let x3738 = x116 * x3730;
@@ -12547,17 +12548,17 @@ pub fn dynamics_jacobian(
     let x3743 = x102 * x3731 + x103 * x3730;
     let x3744 = x89 * x706;
     let x3745 = x3697 + x394 * x3743 - (x3744 + x90 * x727) * pr27;
-    let x3746 = x2866 + x3703 + u13 * (x87 * x706 - x730 * pr166) + x394 * x3742;
+    let x3746 = x2867 + x3703 + u13 * (x87 * x706 - x730 * pr166) + x394 * x3742;
     let x3747 = x706 * x3730;
     let x3748 = x705 * x3680;
     let x3749 = ij11
         * (u3
-            * (u4 * x2913 + x2 * (u5 * x2938 + x5 * x3729 - x4 * x3728)
-                - x3 * (x1036 - x3726 + x3727) + x710 * x2913 + x240 * x3732
-                - x230 * x3733 + x711 * x2938)
+            * (u4 * x2914 + x2 * (u5 * x2939 + x5 * x3729 - x4 * x3728)
+                - x3 * (x1036 - x3726 + x3727) + x710 * x2914 + x240 * x3732
+                - x230 * x3733 + x711 * x2939)
             + u4
-                * (u5 * x2912 - x4 * x3729 - x5 * x3728 - x719 * pr55 - x108 * x3735
-                    - x233 * x3734 + x715 * x2912) + u13 * (u14 * pr386 + u16 * x141)
+                * (u5 * x2913 - x4 * x3729 - x5 * x3728 - x719 * pr55 - x108 * x3735
+                    - x233 * x3734 + x715 * x2913) + u13 * (u14 * pr386 + u16 * x141)
             + u16 * x3730 - x103 * x3745 - x102 * x3746
             - u5
                 * (x1036 - x3726 + x3727 - x107 * x3740 + x724 * x811 - x720 * pr273
@@ -12565,15 +12566,15 @@ pub fn dynamics_jacobian(
     let x3750 = ij33 * (x3747 + x3748);
     let x3751 = x3749 + x3750;
     let x3752 = u3
-        * (u4 * x2934 + x3 * x2882 + x2 * x2897 + x710 * x2934 + x244 * x3732
-            - x234 * x3733 + x711 * x2893)
+        * (u4 * x2935 + x3 * x2883 + x2 * x2898 + x710 * x2935 + x244 * x3732
+            - x234 * x3733 + x711 * x2894)
         + u5
-            * (x807 + x2880 + x2881 + x112 * x3740 - x141 * x724 + x720 * pr317
+            * (x807 + x2881 + x2882 + x112 * x3740 - x141 * x724 + x720 * pr317
                 + x116 * x3741) - u16 * x3731 + x102 * x3745 - x103 * x3746
-        - u13 * (u14 * pr511 + x2917)
+        - u13 * (u14 * pr511 + x2918)
         - u4
-            * (x2931 - x2932 - x2933 + x719 * pr117 + x113 * x3735 + x237 * x3734
-                - x715 * x2883);
+            * (x2932 - x2933 - x2934 + x719 * pr117 + x113 * x3735 + x237 * x3734
+                - x715 * x2884);
     let x3753 = x396 + x725 + x726;
     let x3754 = u15 + x728 - x729;
     let x3755 = x705 * x3731;
@@ -12589,7 +12590,7 @@ pub fn dynamics_jacobian(
                                 * (x1037 + x3694 + x3736 - x3737 + x3738 - x3739
                                     + x85 * x720)) - x101 * x3741)
             - u3
-                * (x3712 + x3713 + x3714 - x214 * x3732 + x710 * x2857 + x711 * pr33
+                * (x3712 + x3713 + x3714 - x214 * x3732 + x710 * x2858 + x711 * pr33
                     + x125 * x3733) + x3755 + x3756);
     let x3758 = ij33 * (x3755 + x3756);
     let x3759 = x3757 - x3758;
@@ -12598,53 +12599,53 @@ pub fn dynamics_jacobian(
     let x3762 = x125 * x3678;
     let pr740 = x404 * x803;
     let x3763 = ii11 * (x119 * x3682 - x211 * pr103 + x3761 - x3762)
-        + ij11 * (x3761 - x3762 + x230 * x3724 - x241 * x2938)
-        + ii33 * (x221 * x803 - x129 * x1028) + ij33 * (x234 * x2900 - x245 * x2893)
+        + ij11 * (x3761 - x3762 + x230 * x3724 - x241 * x2939)
+        + ii33 * (x221 * x803 - x129 * x1028) + ij33 * (x234 * x2901 - x245 * x2894)
         + (x2 * (x403 * x803 + x402 * x800) + x3 * (pr740 - x402 * pr130)) * pr78
-        + mj * (x2 * (x446 * x2902 + x445 * x2904) + x3 * (x447 * x2902 - x445 * x2906));
+        + mj * (x2 * (x446 * x2903 + x445 * x2905) + x3 * (x447 * x2903 - x445 * x2907));
     let x3764 = x416 * pr172;
     let x3765 = x98 * x3678;
     let pr662 = l5 * x805;
-    let x3766 = x86 * (x221 * pr90 + x87 * (x1038 - x217 * pr211 + ii11 * x1646))
+    let x3766 = x86 * (x221 * pr90 + x87 * (x1038 - x217 * pr211 + ii11 * x1671))
         + ij11 * (x241 * pr55 + x108 * x3724 - x3765)
-        + ij33 * (x245 * pr117 + x113 * x2900)
-        + mj * (x3 * (x468 * x2902 + x445 * x2946) - x459 * x2936 - x1551 * x2945)
-        - mi * (x413 * pr662 - x3 * (x402 * pr172 + x3764) + x1550 * pr196)
+        + ij33 * (x245 * pr117 + x113 * x2901)
+        + mj * (x3 * (x468 * x2903 + x445 * x2947) - x459 * x2937 - x1576 * x2946)
+        - mi * (x413 * pr662 - x3 * (x402 * pr172 + x3764) + x1575 * pr196)
         - ii11 * (x3765 - x94 * x3682);
     let x3767 = x89 * x3682 + x90 * x3678;
     let pr440 = x3 * x803;
     let pr433 = x2 * x803;
-    let x3768 = ii11 * (x87 * x3767 - x88 * x1646)
+    let x3768 = ii11 * (x87 * x3767 - x88 * x1671)
         + ij11 * (x90 * (x88 * x217 + x87 * x3678) + x107 * x3724 - x241 * x811)
-        + ii33 * (x87 * x221 - x88 * x1028) + ij33 * (x112 * x2900 - x141 * x245)
+        + ii33 * (x87 * x221 - x88 * x1028) + ij33 * (x112 * x2901 - x141 * x245)
         + mi
             * (l5 * (x805 * pr58 + pr71 * pr440 - pr35 * pr433) - pr82 * pr323
-                + pr123 * pr390 + x1550 * pr322)
+                + pr123 * pr390 + x1575 * pr322)
         - mj
-            * (x2 * (x1608 * x2902 + x445 * x2951) + x3 * (x1611 * x2902 - x445 * x2952)
-                + x1605 * x2936 - x1551 * x2949);
+            * (x2 * (x1633 * x2903 + x445 * x2952) + x3 * (x1636 * x2903 - x445 * x2953)
+                + x1630 * x2937 - x1576 * x2950);
     let x3769 = ij11 * x3678;
-    let x3770 = x90 * (ii11 * x3682 + x3724 * pr174 + x2900 * pr25)
+    let x3770 = x90 * (ii11 * x3682 + x3724 * pr174 + x2901 * pr25)
         + mi
             * (l5 * (x2 * (x803 * pr31 + x402 * pr5) - x805 * pr52 - pr74 * pr440)
-                + pr82 * pr170 - x1550 * pr157)
+                + pr82 * pr170 - x1575 * pr157)
         + mj
-            * (x2 * (x1628 * x2902 - x445 * pr218) + x3 * (x1625 * x2902 - x445 * x2957)
-                + x1622 * x2936 - x1551 * x2956) - x89 * (ii11 * x3678 + x3769);
+            * (x2 * (x1653 * x2903 - x445 * pr218) + x3 * (x1650 * x2903 - x445 * x2958)
+                + x1647 * x2937 - x1576 * x2957) - x89 * (ii11 * x3678 + x3769);
     let x3771 = x1038
-        - (x2 * (x98 * x2902 - x445 * pr119) - x125 * x2936 + x1551 * pr33
-            - x3 * (x128 * x2902 + x445 * pr69)) * pr43 - x2900 * pr41 + x3724 * pr147;
+        - (x2 * (x98 * x2903 - x445 * pr119) - x125 * x2937 + x1576 * pr33
+            - x3 * (x128 * x2903 + x445 * pr69)) * pr43 - x2901 * pr41 + x3724 * pr147;
     let x3772 = x3769
-        - (x2 * (x445 * pr55 + x108 * x2902) - x230 * x2936 - x1551 * x2938
-            - x3 * (x233 * x2902 + x445 * x2912)) * pr18;
+        - (x2 * (x445 * pr55 + x108 * x2903) - x230 * x2937 - x1576 * x2939
+            - x3 * (x233 * x2903 + x445 * x2913)) * pr18;
     let x3773 = x2 * pr131;
     let x3774 = x1039 + x3773;
-    let x3775 = x102 * x2292;
+    let x3775 = x102 * x2299;
     let pr714 = x101 * x103;
-    let x3776 = u16 * pr714 - x102 * x2295;
+    let x3776 = u16 * pr714 - x102 * x2302;
     let x3777 = x102 * pr503 + x87 * (u16 * pr250 - x102 * pr504);
     let x3778 = x392 - x393 - x664;
-    let x3779 = u3 * x2976;
+    let x3779 = u3 * x2977;
     let x3780 = u4 * pr49;
     let x3781 = x103 * x3778;
     let x3782 = x3779 + x3780 - x3781;
@@ -12654,7 +12655,7 @@ pub fn dynamics_jacobian(
     let x3786 = x3783 + x3784 - x3785;
     let x3787 = x125 * x668 + x119 * x706 - x230 * x3786 - x234 * x3782 - x704 * pr76
         - x705 * pr49;
-    let x3788 = x214 * x668 + x208 * x706 - x704 * x2977 - x240 * x3786 - x705 * x2987
+    let x3788 = x214 * x668 + x208 * x706 - x704 * x2978 - x240 * x3786 - x705 * x2988
         - x244 * x3782;
     let x3789 = x98 * x668 - x704 * pr93 + x94 * x706 - x705 * pr94 - x108 * x3786
         - x113 * x3782;
@@ -12668,13 +12669,13 @@ pub fn dynamics_jacobian(
     let x3794 = x102 * x3786 + x103 * x3782;
     let x3795 = x397 * x668 + x394 * x706 - x397 * x727 - x394 * x3794;
     let x3796 = x1447 + x1448;
-    let x3797 = x398 - x688 + x732 + x1963 + x394 * x3793;
+    let x3797 = x398 - x688 + x732 + x1976 + x394 * x3793;
     let x3798 = x706 * x3782;
     let x3799 = x668 * x705;
     let x3800 = ij11
         * (u3
-            * (u4 * x2977 - x3 * (x1040 + x3775)
-                - x2 * (x5 * x3777 + x4 * x3776 + u5 * pr76) + x710 * x2977
+            * (u4 * x2978 - x3 * (x1040 + x3775)
+                - x2 * (x5 * x3777 + x4 * x3776 + u5 * pr76) + x710 * x2978
                 - x240 * x3787 + x230 * x3788 - x711 * pr76)
             + u4
                 * (u5 * pr131 + x4 * x3777 - x5 * x3776 + x715 * pr131 - x233 * x3789
@@ -12685,49 +12686,49 @@ pub fn dynamics_jacobian(
     let x3801 = ij33 * (x3798 - x3799);
     let x3802 = x3800 + x3801;
     let x3803 = u3
-        * (u4 * x2987 + x2 * x2974 + x3 * x2966 + x710 * x2987 - x244 * x3787
+        * (u4 * x2988 + x2 * x2975 + x3 * x2967 + x710 * x2988 - x244 * x3787
             + x234 * x3788 - x711 * pr49)
         + u4
-            * (x2984 + x2985 + x2986 + x715 * pr132 - x237 * x3789 - x719 * pr94
+            * (x2985 + x2986 + x2987 + x715 * pr132 - x237 * x3789 - x719 * pr94
                 + x113 * x3790)
-        + u5 * (x818 - x2965 - x112 * x3791 - x116 * x3792 - x103 * x3796) - x102 * x3795
+        + u5 * (x818 - x2966 - x112 * x3791 - x116 * x3792 - x103 * x3796) - x102 * x3795
         - x103 * x3797 - u16 * (pr178 + x3783 + x3784 - x3785);
     let x3804 = x705 * x3786;
     let x3805 = x704 * x3782;
     let x3806 = ij11
-        * (x401 - x731 - x1966 - x400 * x3794 + x397 * x3793
+        * (x401 - x731 - x1979 - x400 * x3794 + x397 * x3793
             + u5
-                * (x2017 + x2018 + x101 * x3792 - x95 * x720
+                * (x2026 + x2027 + x101 * x3792 - x95 * x720
                     + x87 * (x89 * x724 - x90 * x3791))
             + u4
-                * (x2283 + x2284 + x122 * x715 + x128 * x3789 - x94 * x719 - x98 * x3790)
+                * (x2290 + x2291 + x122 * x715 + x128 * x3789 - x94 * x719 - x98 * x3790)
             + u3
-                * (x2280 + x2281 + x2282 + x208 * x710 + x214 * x3787 - x119 * x711
+                * (x2287 + x2288 + x2289 + x208 * x710 + x214 * x3787 - x119 * x711
                     - x125 * x3788) - x3804 - x3805);
     let x3807 = ij33 * (x3804 + x3805);
     let x3808 = x3806 + x3807;
     let x3809 = (x2 * (x445 * pr132 - x446 * pr49) + x3 * (x445 * pr94 - x447 * pr49))
-        * pr18 - ij33 * (x234 * x2976 + x245 * pr49)
+        * pr18 - ij33 * (x234 * x2977 + x245 * pr49)
         - ij11 * (x230 * x3774 - x119 * x217 - x125 * x211 + x241 * pr76);
     let pr669 = l6 * x459;
     let x3810 = ij11 * (x241 * pr93 + x108 * x3774 - x94 * x217 - x98 * x211)
-        + ij33 * (x245 * pr94 + x113 * x2976)
-        + mj * (x3 * (x1068 + x445 * pr105) - x2987 * pr669 + x1551 * pr167);
+        + ij33 * (x245 * pr94 + x113 * x2977)
+        + mj * (x3 * (x1068 + x445 * pr105) - x2988 * pr669 + x1576 * pr167);
     let x3811 = x209 + x210 - x1229;
-    let x3812 = ij11 * (x107 * x3774 - x87 * (x2356 - x90 * x3811))
-        + ij33 * (x112 * x2976 - x245 * pr388)
+    let x3812 = ij11 * (x107 * x3774 - x87 * (x2363 - x90 * x3811))
+        + ij33 * (x112 * x2977 - x245 * pr388)
         - mj
-            * (l6 * (x1612 * pr49 + x1605 * x2987) + x2997 * pr45 + x2998 * pr29
-                - x1551 * x2996);
+            * (l6 * (x1637 * pr49 + x1630 * x2988) + x2998 * pr45 + x2999 * pr29
+                - x1576 * x2997);
     let x3813 = ij11 * (x89 * x3811 + x90 * (x215 + x216 - x102 * x3774))
-        + ((pr5 * pr45 + x132 * pr29 - x129 * x1551) * pr250 - x1622 * x2987
-            - x1629 * pr49) * pr18 - (x89 * x245 + x90 * x2976) * pr25;
-    let x3814 = (l6 * (x125 * x2987 - x214 * pr49) + x94 * pr45 - x122 * pr29
-        + x119 * x1551) * pr43 - x2976 * pr41 + x3774 * pr147;
+        + ((pr5 * pr45 + x132 * pr29 - x129 * x1576) * pr250 - x1647 * x2988
+            - x1654 * pr49) * pr18 - (x89 * x245 + x90 * x2977) * pr25;
+    let x3814 = (l6 * (x125 * x2988 - x214 * pr49) + x94 * pr45 - x122 * pr29
+        + x119 * x1576) * pr43 - x2977 * pr41 + x3774 * pr147;
     let x3815 = ij11 * x211
-        - (l6 * (x240 * pr49 - x230 * x2987) + pr45 * pr93 + x1551 * pr76 - pr29 * pr131)
+        - (l6 * (x240 * pr49 - x230 * x2988) + pr45 * pr93 + x1576 * pr76 - pr29 * pr131)
             * pr18;
-    let x3816 = ij11 * (x2342 + x2343 + x2344 + x2345 + x2346 - x2347 + pr744);
+    let x3816 = ij11 * (x2349 + x2350 + x2351 + x2352 + x2353 - x2354 + pr744);
     let x3817 = x1050 - x3816;
     let x3818 = x704.powi(2i32) - x705.powi(2i32);
     let x3819 = ij11 * x3818;
@@ -12741,25 +12742,25 @@ pub fn dynamics_jacobian(
         - ij33 * x3824;
     let x3826 = x113 * x241 + x108 * x245;
     let x3827 = ij33 * x3826
-        - mj * (x240 * pr669 - x3 * (x445 * pr111 + x1069) - x1551 * pr145)
+        - mj * (x240 * pr669 - x3 * (x445 * pr111 + x1069) - x1576 * pr145)
         - ij11 * x3826;
     let x3828 = x112 * x241 + x107 * x245;
     let pr227 = x2 * x230;
     let x3829 = ij11 * x3828
         + mj
-            * (l6 * (x240 * x1605 + x1608 * pr227 + x1611 * pr230) - x3027 * pr45
-                + x3029 * pr29 - x1551 * x3026) - ij33 * x3828;
+            * (l6 * (x240 * x1630 + x1633 * pr227 + x1636 * pr230) - x3027 * pr45
+                + x3029 * pr29 - x1576 * x3026) - ij33 * x3828;
     let x3830 = x1225 + x1226;
     let x3831 = x90 * (ij33 * x3830 - ij11 * x3830)
         + mj
-            * (l6 * (x1628 * pr227 + x240 * x1622 + x1625 * pr230) - pr45 * pr206
-                + pr29 * pr205 - x1551 * pr204);
+            * (l6 * (x1653 * pr227 + x240 * x1647 + x1650 * pr230) - pr45 * pr206
+                + pr29 * pr205 - x1576 * pr204);
     let x3832 = x125 * x240;
     let x3833 = x1229 - x1230;
     let x3834 = ij33 * x3833
         + ((x98 * pr227 - x3832 - x128 * pr230) * pr1
-            + x102 * (x98 * pr45 - x128 * pr29 + x125 * x1551)) * pr18 - ij11 * x3833;
-    let x3835 = x113 * pr45 - x237 * pr29 + x234 * x1551
+            + x102 * (x98 * pr45 - x128 * pr29 + x125 * x1576)) * pr18 - ij11 * x3833;
+    let x3835 = x113 * pr45 - x237 * pr29 + x234 * x1576
         + l6 * (x1337 - x108 * pr227 + x233 * pr230);
     let x3836 = x246 * pr65;
     let x3837 = x247 * pr64;
@@ -12773,24 +12774,24 @@ pub fn dynamics_jacobian(
     let x3842 = mi * x404 * x413 + x459 * pr681 - x84 * pr135 + x193 * pr97
         - x132 * pr136 + x237 * pr99 - mg * x311 * x320 - x366 * pr674
         + ig11 * (x1376 + x1377) + ih11 * (x1377 + x1391) + ii11 * (x1416 + x1417)
-        + ij11 * (x1417 + x1431) - x1563 * pr337
-        - x7 * (x1057 - x1058 - x1647 * pr142 + x277 * pr50);
-    let x3843 = x1059 - x4 * x1644 - me * (x3397 + x3398) - (pr636 + d3 * pr611) * pr50;
+        + ij11 * (x1417 + x1431) - x1588 * pr337
+        - x7 * (x1057 - x1058 - x1672 * pr142 + x277 * pr50);
+    let x3843 = x1059 - x4 * x1669 - me * (x3397 + x3398) - (pr636 + d3 * pr611) * pr50;
     let x3844 = x84 * pr89 + x189 * pr210 + x193 * pr66
-        - x34 * (x80 * pr209 - ig11 * x1584) - mh * (x354 * x1574 + x352 * x1577)
+        - x34 * (x80 * pr209 - ig11 * x1609) - mh * (x354 * x1599 + x352 * x1602)
         - mg * (x309 * pr34 - x311 * pr57);
-    let x3845 = x37 * (ig11 * x74 + x189 * pr173 + x193 * pr24)
+    let x3845 = x37 * (x193 * pr24 + x189 * pr173 + ig11 * x74)
         + x36 * (x1060 + ig11 * x80) + mg * (x309 * pr30 - x311 * pr51)
-        + mh * (x352 * x1597 + x354 * x1591);
+        + mh * (x352 * x1622 + x354 * x1616);
     let x3846 = ig33 * x84 + x193 * pr40 - x189 * pr146
         + (x45 * x352 - x77 * x354) * pr42;
     let x3847 = x1060 + (x3609 - x3610) * pr17;
     let x3848 = x132 * pr90 + x233 * pr212 + x237 * pr67
-        - x87 * (x128 * pr211 - ii11 * x1615) - mi * (x404 * pr58 + x402 * pr35)
-        - mj * (x445 * x1608 - x447 * x1605);
-    let x3849 = x90 * (ii11 * x122 + x233 * pr174 + x237 * pr25)
+        - x87 * (x128 * pr211 - ii11 * x1640) - mi * (x404 * pr58 + x402 * pr35)
+        - mj * (x445 * x1633 - x447 * x1630);
+    let x3849 = x90 * (x237 * pr25 + x233 * pr174 + ii11 * x122)
         + x89 * (x1061 + ii11 * x128) + mi * (x402 * pr31 + x404 * pr52)
-        + mj * (x445 * x1628 - x447 * x1622);
+        + mj * (x445 * x1653 - x447 * x1647);
     let x3850 = ii33 * x132 + x237 * pr41 - x233 * pr147
         + (x98 * x445 + x125 * x447) * pr43;
     let x3851 = x1061 + (x3822 + x3823) * pr18;
@@ -12805,24 +12806,24 @@ pub fn dynamics_jacobian(
                         * (2.0 * x3251 + 5.0 * x3252 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr456 * ir0.powi(5i32))
                             + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x2359) * pr150));
+                        + x3 * x2366) * pr150));
     let x3856 = x4
-        * (me * x7.powi(2i32) * x266.powi(2i32) - x6.powi(2i32) * x1647
+        * (me * x7.powi(2i32) * x266.powi(2i32) - x6.powi(2i32) * x1672
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x558 + x559 - x280 * pr50) - pr39 * pr421;
-    let x3857 = ie31 * pr38 + me * (x1554 * pr15 - pr142 * pr640)
+    let x3857 = ie31 * pr38 + me * (x1579 * pr15 - pr142 * pr640)
         + (rr - x28 - d3 * pr142 + x276) * pr296;
     let x3858 = x6 * x3409;
     let x3859 = pr639 * ir0;
-    let x3860 = x546 + x573 - x916 + x917 + x2152 + x2153 + x2172 - x3384 - if22 * x3393;
+    let x3860 = x546 + x573 - x916 + x917 + x2159 + x2160 + x2179 - x3384 - if22 * x3393;
     let pr559 = d3 * g;
     let x3861 = x14 * pr559;
-    let x3862 = u1d * x2431;
+    let x3862 = u1d * x2437;
     let x3863 = u2d * x3041;
     let x3864 = lam_1
         * (x147
             + rf
-                * (2.0 * x2362 + 2.0 * x3405 + 5.0 * x3406 - pr643 * ir0.powi(3i32)
+                * (2.0 * x2369 + 2.0 * x3405 + 5.0 * x3406 - pr643 * ir0.powi(3i32)
                     - pr306 * ir0.powi(3i32) - 3.0 * (pr649 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr306 * ir0.powi(5i32))));
@@ -12835,39 +12836,39 @@ pub fn dynamics_jacobian(
     let pr302 = x4 * x33;
     let pr447 = x4 * pr34;
     let pr700 = x65 * pr66;
-    let x3867 = mh * (x763 * x1580 + x354 * pr188 + x1577 * pr84 + x353 * x2588)
+    let x3867 = mh * (x763 * x1605 + x354 * pr188 + x1602 * pr84 + x353 * x2594)
         + mg * ((pr34 * pr302 - x32 * pr70) * pr2 - x310 * pr321 + x311 * pr447)
-        - x5 * (x60 * pr210 + pr700 - x34 * (x1074 + x1075 - ig11 * x1587));
+        - x5 * (x60 * pr210 + pr700 - x34 * (x1074 + x1075 - ig11 * x1612));
     let pr445 = x4 * pr30;
     let x3868 = x5
         * (x37 * (ig11 * x41 + x65 * pr24 + x60 * pr173) + x36 * (ig11 * x45 + x656))
         + mg * ((pr30 * pr302 - x32 * pr73) * pr2 - x310 * pr307 + x311 * pr445)
-        + mh * (x1597 * pr84 + x354 * pr189 + x353 * x2597 + x763 * x1594);
+        + mh * (x1622 * pr84 + x354 * pr189 + x353 * x2603 + x763 * x1619);
     let x3869 = (x45 * pr84 - x48 * x353 + x354 * pr184 - x80 * x763) * pr42
         - x5 * (x612 - x65 * pr40 + x60 * pr146);
     let x3870 = ih11 * pr152
         + (x60 * pr84 - x63 * x353 + x354 * pr185 - x189 * x763) * pr17;
     let x3871 = x77 * pr32;
-    let x3872 = x186 * x2697;
+    let x3872 = x186 * x2701;
     let x3873 = x45 * pr32;
-    let x3874 = x33 * (x35 * x3865 - x34 * (x1062 + x1063 - x1648))
-        + ih11 * (x186 * pr53 - x60 * x2697 + x3873) + ig11 * (x3873 - x41 * pr100)
-        + ih33 * (x190 * pr114 - x65 * x2652) - pr77 * pr738
-        - mh * (x375 * x2665 + x354 * x2705);
+    let x3874 = x33 * (x35 * x3865 - x34 * (x1062 + x1063 - x1673))
+        + ih11 * (x186 * pr53 - x60 * x2701 + x3873) + ig11 * (x3873 - x41 * pr100)
+        + ih33 * (x190 * pr114 - x65 * x2656) - pr77 * pr738
+        - mh * (x375 * x2669 + x354 * x2709);
     let x3875 = x34 * x81;
     let x3876 = ig33 * (x3875 + x35 * x769)
-        + mh * (x1580 * x2665 - x354 * x2711 - x1577 * x2663 - x353 * x2710)
+        + mh * (x1605 * x2669 - x354 * x2715 - x1602 * x2667 - x353 * x2714)
         - mg * (l5 * (x766 * pr34 + pr70 * pr126) - x310 * pr389 - x311 * pr320)
-        - ih33 * (x137 * x190 + x64 * x2652)
-        - ih11 * (x186 * x777 + x59 * x2697 + x37 * (x81 * pr8 - x35 * x77))
-        - ig11 * (x3875 + x35 * x1583);
+        - ih33 * (x137 * x190 + x64 * x2656)
+        - ih11 * (x186 * x777 + x59 * x2701 + x37 * (x81 * pr8 - x35 * x77))
+        - ig11 * (x3875 + x35 * x1608);
     let x3877 = x36 * (ig11 + ih11) * pr32
-        + mg * (l5 * (x33 * (x34 * x310 + x1584 * pr62) + x766 * pr30) - x311 * pr169)
-        + mh * (x1597 * x2663 - x353 * pr215 - x1594 * x2665 + x354 * x2716)
-        - x37 * (ig11 * pr100 + x2697 * pr173 + x2652 * pr24);
-    let x3878 = x1062 + (x45 * x2663 - x353 * pr116 + x80 * x2665 + x354 * pr68) * pr42
-        - x2652 * pr40 + x2697 * pr146;
-    let x3879 = (x353 * pr53 + x60 * x2663 + x189 * x2665 + x354 * x2671) * pr17
+        + mg * (l5 * (x33 * (x34 * x310 + x1609 * pr62) + x766 * pr30) - x311 * pr169)
+        + mh * (x1622 * x2667 - x353 * pr215 - x1619 * x2669 + x354 * x2720)
+        - x37 * (ig11 * pr100 + x2701 * pr173 + x2656 * pr24);
+    let x3878 = x1062 + (x45 * x2667 - x353 * pr116 + x80 * x2669 + x354 * pr68) * pr42
+        - x2656 * pr40 + x2701 * pr146;
+    let x3879 = (x353 * pr53 + x60 * x2667 + x189 * x2669 + x354 * x2675) * pr17
         + ih11 * pr32;
     let x3880 = x71 * x77;
     let x3881 = x186 * pr75;
@@ -12876,11 +12877,11 @@ pub fn dynamics_jacobian(
         + ih33 * (x190 * pr92 + x65 * pr48) - mh * (x354 * pr102 + pr0 * pr695);
     let x3883 = x69 + x70 - x1300;
     let x3884 = ih11 * (x59 * pr75 - x34 * (x1476 - x37 * x3883))
-        + mh * (l6 * (x1580 * pr92 + x1577 * pr128) + x354 * x2757 - x353 * x2756)
+        + mh * (l6 * (x1605 * pr92 + x1602 * pr128) + x354 * x2761 - x353 * x2760)
         - ih33 * (x190 * pr383 - x64 * pr48);
     let x3885 = ih11 * (x36 * x3883 + x37 * (x75 - x76 - x49.powi(2i32) * x77))
-        + (x50 * (x45 * x1594 - x37 * (x84 * x354 - x353 * pr4)) + x1597 * pr128) * pr17
-        - (x2791 + x36 * x190) * pr24;
+        + (x50 * (x45 * x1619 - x37 * (x84 * x354 - x353 * pr4)) + x1622 * pr128) * pr17
+        - (x2794 + x36 * x190) * pr24;
     let x3886 = (x41 * x353 + x74 * x354) * pr42 - pr24 * pr75 + pr48 * pr173;
     let x3887 = ih11 * x71
         - (x353 * pr91 + x354 * pr127 - l6 * (x60 * pr128 - x189 * pr92)) * pr17;
@@ -12889,11 +12890,11 @@ pub fn dynamics_jacobian(
     let x3889 = mh * (x354 * pr110 + l6 * pr699) + ih11 * x3888 - ih33 * x3888;
     let x3890 = x64 * x186 + x59 * x190;
     let x3891 = ih33 * x3890
-        + mh * (l6 * (x60 * x1580 + x189 * x1577) + x354 * x2788 + x353 * x2786)
+        + mh * (l6 * (x60 * x1605 + x189 * x1602) + x354 * x2791 + x353 * x2789)
         - ih11 * x3890;
     let x3892 = x1296 + x1297;
     let x3893 = x37 * (ih11 * x3892 - ih33 * x3892)
-        + mh * (l6 * (x189 * x1597 + x60 * x1594) + x353 * pr203 + x354 * pr202);
+        + mh * (l6 * (x189 * x1622 + x60 * x1619) + x353 * pr203 + x354 * pr202);
     let x3894 = x45 * x189;
     let x3895 = x60 * x80;
     let x3896 = x3894 - x3895;
@@ -12915,39 +12916,39 @@ pub fn dynamics_jacobian(
     let pr718 = x113 * pr67;
     let pr303 = x4 * x86;
     let pr448 = x4 * pr35;
-    let x3904 = x5 * (x108 * pr212 + pr718 - x87 * (x1079 + x1080 - ii11 * x1618))
+    let x3904 = x5 * (x108 * pr212 + pr718 - x87 * (x1079 + x1080 - ii11 * x1643))
         + mi * ((x85 * pr71 - pr35 * pr303) * pr3 + x404 * pr448 + x403 * pr324)
-        - mj * (x1608 * pr85 + x446 * x2830 + x797 * x1611 - x447 * pr190);
+        - mj * (x1633 * pr85 + x446 * x2833 + x797 * x1636 - x447 * pr190);
     let pr446 = x4 * pr31;
     let x3905 = x5
         * (x90 * (ii11 * x94 + x113 * pr25 + x108 * pr174) + x89 * (ii11 * x98 + x736))
         + mi * ((pr31 * pr303 - x85 * pr74) * pr3 - x403 * pr308 - x404 * pr446)
-        + mj * (x1628 * pr85 - x447 * pr191 + x446 * x2839 + x797 * x1625);
+        + mj * (x1653 * pr85 - x447 * pr191 + x446 * x2842 + x797 * x1650);
     let x3906 = (x98 * pr85 - x101 * x446 - x447 * pr186 - x128 * x797) * pr43
         - x5 * (x692 - x113 * pr41 + x108 * pr147);
     let x3907 = ij11 * pr153
         + (x108 * pr85 - x111 * x446 - x447 * pr187 - x233 * x797) * pr18;
     let x3908 = x125 * pr33;
-    let x3909 = x230 * x2938;
+    let x3909 = x230 * x2939;
     let x3910 = x98 * pr33;
-    let x3911 = x86 * (x87 * (x1064 + x1065 - x1649) - x88 * x3902)
-        + mj * (x468 * x2906 - x447 * x2946) - pr78 * pr740
-        - ij33 * (x234 * pr117 - x113 * x2893) - ii11 * (x3910 - x94 * pr103)
-        - ij11 * (x230 * pr55 - x108 * x2938 + x3910);
+    let x3911 = x86 * (x87 * (x1064 + x1065 - x1674) - x88 * x3902)
+        + mj * (x468 * x2907 - x447 * x2947) - pr78 * pr740
+        - ij33 * (x234 * pr117 - x113 * x2894) - ii11 * (x3910 - x94 * pr103)
+        - ij11 * (x230 * pr55 - x108 * x2939 + x3910);
     let x3912 = x87 * x129;
-    let x3913 = ii11 * (x3912 + x88 * x1614)
-        + ij11 * (x90 * (x129 * pr9 - x88 * x125) + x230 * x811 + x107 * x2938)
-        + ij33 * (x141 * x234 + x112 * x2893)
+    let x3913 = ii11 * (x3912 + x88 * x1639)
+        + ij11 * (x90 * (x129 * pr9 - x88 * x125) + x230 * x811 + x107 * x2939)
+        + ij33 * (x141 * x234 + x112 * x2894)
         + mi * (l5 * (pr71 * pr130 + x800 * pr35) + x404 * pr323 - x403 * pr390)
-        + mj * (x1608 * x2904 + x446 * x2951 - x1611 * x2906 - x447 * x2952)
+        + mj * (x1633 * x2905 + x446 * x2952 - x1636 * x2907 - x447 * x2953)
         - ii33 * (x3912 + x88 * x803);
     let x3914 = x89 * (ii11 + ij11) * pr33
-        + mi * (l5 * (x86 * (x87 * x403 + x1615 * pr63) + x800 * pr31) + x404 * pr170)
-        + mj * (x1628 * x2904 - x446 * pr218 - x1625 * x2906 - x447 * x2957)
-        - x90 * (ii11 * pr103 + x2938 * pr174 + x2893 * pr25);
-    let x3915 = x1064 + (x98 * x2904 - x446 * pr119 + x128 * x2906 - x447 * pr69) * pr43
-        - x2893 * pr41 + x2938 * pr147;
-    let x3916 = (x446 * pr55 + x108 * x2904 + x233 * x2906 - x447 * x2912) * pr18
+        + mi * (l5 * (x86 * (x87 * x403 + x1640 * pr63) + x800 * pr31) + x404 * pr170)
+        + mj * (x1653 * x2905 - x446 * pr218 - x1650 * x2907 - x447 * x2958)
+        - x90 * (ii11 * pr103 + x2939 * pr174 + x2894 * pr25);
+    let x3915 = x1064 + (x98 * x2905 - x446 * pr119 + x128 * x2907 - x447 * pr69) * pr43
+        - x2894 * pr41 + x2939 * pr147;
+    let x3916 = (x446 * pr55 + x108 * x2905 + x233 * x2907 - x447 * x2913) * pr18
         + ij11 * pr33;
     let x3917 = x119 * x125;
     let x3918 = x230 * pr76;
@@ -12957,9 +12958,9 @@ pub fn dynamics_jacobian(
     let x3920 = x117 + x118 - x1353;
     let x3921 = ij11 * (x87 * (x1516 - x90 * x3920) - x107 * pr76)
         + ij33 * (x234 * pr388 - x112 * pr49)
-        + mj * (x446 * x2997 + x447 * x2998 - l6 * (x1608 * pr132 + x1611 * pr94));
+        + mj * (x446 * x2998 + x447 * x2999 - l6 * (x1633 * pr132 + x1636 * pr94));
     let x3922 = ij11 * (x89 * x3920 + x90 * (x123 - x124 - x102.powi(2i32) * x125))
-        + (x103 * (x90 * (x446 * pr5 + x132 * x447) + x98 * x1625) + x1628 * pr132)
+        + (x103 * (x90 * (x446 * pr5 + x132 * x447) + x98 * x1650) + x1653 * pr132)
             * pr18 - (x3032 + x89 * x234) * pr25;
     let x3923 = (x94 * x446 - x122 * x447) * pr43 - pr25 * pr76 + pr49 * pr174;
     let x3924 = ij11 * x119
@@ -12969,11 +12970,11 @@ pub fn dynamics_jacobian(
     let x3926 = mj * (x447 * pr111 - l6 * pr717) + ij33 * x3925 - ij11 * x3925;
     let x3927 = x112 * x230 + x107 * x234;
     let x3928 = ij11 * x3927
-        - mj * (l6 * (x233 * x1608 + x108 * x1611) + x446 * x3027 - x447 * x3029)
+        - mj * (l6 * (x233 * x1633 + x108 * x1636) + x446 * x3027 - x447 * x3029)
         - ij33 * x3927;
     let x3929 = x1349 + x1350;
     let x3930 = x90 * (ij11 * x3929 - ij33 * x3929)
-        + mj * (l6 * (x233 * x1628 + x108 * x1625) + x446 * pr206 - x447 * pr205);
+        + mj * (l6 * (x233 * x1653 + x108 * x1650) + x446 * pr206 - x447 * pr205);
     let x3931 = x98 * x233;
     let x3932 = x108 * x128;
     let x3933 = x3931 - x3932;
@@ -12985,8 +12986,8 @@ pub fn dynamics_jacobian(
     let x3938 = x240 * pr86;
     let x3939 = x3120 + x3121 + x3122 + x3255;
     let x3940 = d2 + rf * x7.powi(2i32) * x3379 * pr21;
-    let x3941 = ie31 * x6 - me * x6 * (x1563 * pr151 + x1541 * pr154)
-        - x6 * (x4 * x277 + x1650) * pr50;
+    let x3941 = ie31 * x6 - me * x6 * (x1588 * pr151 + x1566 * pr154)
+        - x6 * (x4 * x277 + x1675) * pr50;
     let pr427 = g * pr21;
     let x3942 = pr15 * pr427;
     let x3943 = lam_1
@@ -12995,48 +12996,48 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x3407 + 5.0 * x3408 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr644 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x2359))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x2366))
         * pr21;
     let x3944 = x63 * pr210 + x68 * pr66
         - mg * (x323 * pr447 - x320 * pr452 - (x5 * pr70 - x4 * pr57) * pr115)
-        - mh * (x3457 - x1574 * pr84 - x366 * pr232 + x375 * pr188)
-        + x34 * (x32 * pr89 - x48 * pr209 + ig11 * x2593);
+        - mh * (x3457 - x1599 * pr84 - x366 * pr232 + x375 * pr188)
+        + x34 * (x32 * pr89 - x48 * pr209 + ig11 * x2599);
     let x3945 = mg * (x320 * pr450 - x323 * pr445 - (x4 * pr51 - x5 * pr73) * pr115)
-        - mh * (x3460 - x366 * pr233 + x375 * pr189 - x1591 * pr84)
+        - mh * (x3460 - x366 * pr233 + x375 * pr189 - x1616 * pr84)
         - x36 * (x1073 + ig11 * x48) - x37 * (ig11 * x42 + x63 * pr173 + x68 * pr24);
     let x3946 = ig33 * pr36 + x68 * pr40 - x63 * pr146
         - (x5 * (x45 * x366 + x80 * x764) - x4 * (x77 * x764 + pr695)) * pr42;
     let x3947 = x1073
         - (x5 * (x60 * x366 + x189 * x764) - x4 * (x186 * x764 + pr699)) * pr17;
-    let pr693 = x35 * x1587;
+    let pr693 = x35 * x1612;
     let pr124 = l5.powi(2i32) * x34;
     let pr521 = x1477 * pr124;
     let pr522 = x1479 * pr124;
     let x3948 = ig11 * (pr693 - pr214) + ig33 * x33 * (x34.powi(2i32) - x35.powi(2i32))
         + mg * (x323 * pr320 - x766 * pr521 - x320 * pr319 - x769 * pr522)
-        - mh * (x366 * x2708 - x1574 * x2704 + x375 * x2711 - x1580 * x2705)
+        - mh * (x366 * x2712 - x1599 * x2708 + x375 * x2715 - x1605 * x2709)
         - ih33 * (x33 * x64.powi(2i32) - x65 * x137)
         - ih11 * (x33 * x59.powi(2i32) - x60 * x777 + x37 * (x35 * x45 + x37 * pr214));
-    let pr367 = l5.powi(2i32) * x1583;
-    let pr368 = l5.powi(2i32) * x1584;
+    let pr367 = l5.powi(2i32) * x1608;
+    let pr368 = l5.powi(2i32) * x1609;
     let x3949 = x37 * (ih11 * (pr314 - x49 * pr53) - pr24 * pr114)
         + mg * (x766 * pr367 + x320 * pr156 - x323 * pr169 + x769 * pr368)
-        + mh * (x366 * x2715 - x1594 * x2705 - x1591 * x2704 + x375 * x2716);
-    let x3950 = x1074 + (x366 * pr32 - x77 * x2704 - x375 * pr68 - x80 * x2705) * pr42
+        + mh * (x366 * x2719 - x1619 * x2709 - x1616 * x2708 + x375 * x2720);
+    let x3950 = x1074 + (x366 * pr32 - x77 * x2708 - x375 * pr68 - x80 * x2709) * pr42
         + pr40 * pr114 - pr53 * pr146;
     let x3951 = ih11 * pr116
-        + (x366 * x2697 + x186 * x2704 + x375 * x2671 + x189 * x2705) * pr17;
+        + (x366 * x2701 + x186 * x2708 + x375 * x2675 + x189 * x2709) * pr17;
     let x3952 = ig33 * x3485;
-    let x3953 = x37 * x2355 - x36 * x2202 + x3952;
+    let x3953 = x37 * x2362 - x36 * x2209 + x3952;
     let x3954 = lam_5 * pr32;
     let x3955 = x60 * pr91;
     let x3956 = x41 * x45;
     let x3957 = x39 + x40 - x1401;
     let x3958 = ih11 * (x59 * pr91 - x34 * (x1480 - x37 * x3957))
-        + mh * (x1574 * pr164 + x366 * x2755 - x1580 * pr102 - x375 * x2757)
+        + mh * (x1599 * pr164 + x366 * x2759 - x1605 * pr102 - x375 * x2761)
         - (x65 * pr8 - x45 * x64) * pr24;
-    let x3959 = (x2794 + x2795) * pr24
-        + mh * ((x81 * x366 - x84 * x375) * pr101 - x1591 * pr164 + x1594 * pr102)
+    let x3959 = (x2797 + x2798) * pr24
+        + mh * ((x81 * x366 - x84 * x375) * pr101 - x1616 * pr164 + x1619 * pr102)
         - ih11 * (x36 * x3957 + x37 * (x43 - x44 - x45 * x49.powi(2i32)));
     let pr272 = x49 * x50;
     let x3960 = (x71 * x366 - x74 * x375) * pr42 + (x656 - ih33 * x45) * pr272;
@@ -13046,11 +13047,11 @@ pub fn dynamics_jacobian(
     let x3962 = pr102 * pr341;
     let x3963 = x60 * x64 + x59 * x65;
     let x3964 = ih33 * x3963
-        + mh * (x1574 * pr144 + x366 * x2785 - x1580 * pr110 - x375 * x2788)
+        + mh * (x1599 * pr144 + x366 * x2788 - x1605 * pr110 - x375 * x2791)
         - ih11 * x3963;
     let x3965 = x1398 + x1399;
     let x3966 = x37 * (ih33 * x3965 - ih11 * x3965)
-        - mh * (x366 * pr201 - x375 * pr202 + x1591 * pr144 - x1594 * pr110);
+        - mh * (x366 * pr201 - x375 * pr202 + x1616 * pr144 - x1619 * pr110);
     let x3967 = x1401 - x1402;
     let x3968 = ih33 * x3967
         + (x49 * (x77 * x366 - x80 * x375) + x50 * (x77 * pr144 - x80 * pr110)) * pr17
@@ -13059,44 +13060,44 @@ pub fn dynamics_jacobian(
     let x3970 = pr86 * pr226;
     let x3971 = x111 * pr212 + x116 * pr67
         - mi * (x416 * pr448 - x413 * pr453 - (x5 * pr71 - x4 * pr58) * pr118)
-        - mj * (x3670 - x1605 * pr85 - x459 * pr234 + x468 * pr190)
-        + x87 * (x85 * pr90 - x101 * pr211 + ii11 * x2835);
+        - mj * (x3670 - x1630 * pr85 - x459 * pr234 + x468 * pr190)
+        + x87 * (x85 * pr90 - x101 * pr211 + ii11 * x2838);
     let x3972 = mi * (x413 * pr451 - x416 * pr446 - (x4 * pr52 - x5 * pr74) * pr118)
-        - mj * (x3673 - x459 * pr235 + x468 * pr191 - x1622 * pr85)
+        - mj * (x3673 - x459 * pr235 + x468 * pr191 - x1647 * pr85)
         - x89 * (x1078 + ii11 * x101) - x90 * (ii11 * x95 + x111 * pr174 + x116 * pr25);
     let x3973 = ii33 * pr37 + x116 * pr41 - x111 * pr147
         - (x5 * (x98 * x459 + x128 * x798) - x4 * (x125 * x798 + pr713)) * pr43;
     let x3974 = x1078
         - (x5 * (x108 * x459 + x233 * x798) - x4 * (x230 * x798 + pr717)) * pr18;
-    let pr711 = x88 * x1618;
+    let pr711 = x88 * x1643;
     let pr125 = l5.powi(2i32) * x87;
     let pr524 = x1517 * pr125;
     let pr525 = x1519 * pr125;
     let x3975 = ii11 * (pr711 - pr217) + ii33 * x86 * (x87.powi(2i32) - x88.powi(2i32))
         + mi * (x416 * pr323 - x800 * pr524 - x413 * pr322 - x803 * pr525)
-        - mj * (x459 * x2949 - x1605 * x2945 + x468 * x2952 - x1611 * x2946)
+        - mj * (x459 * x2950 - x1630 * x2946 + x468 * x2953 - x1636 * x2947)
         - ij33 * (x86 * x112.powi(2i32) - x113 * x141)
         - ij11 * (x86 * x107.powi(2i32) - x108 * x811 + x90 * (x88 * x98 + x90 * pr217));
-    let pr369 = l5.powi(2i32) * x1614;
-    let pr370 = l5.powi(2i32) * x1615;
+    let pr369 = l5.powi(2i32) * x1639;
+    let pr370 = l5.powi(2i32) * x1640;
     let x3976 = x90 * (ij11 * (pr318 - x102 * pr55) - pr25 * pr117)
         + mi * (x800 * pr369 + x413 * pr157 - x416 * pr170 + x803 * pr370)
-        + mj * (x459 * x2956 - x1625 * x2946 - x1622 * x2945 + x468 * x2957);
-    let x3977 = x1079 + (x459 * pr33 - x125 * x2945 - x468 * pr69 - x128 * x2946) * pr43
+        + mj * (x459 * x2957 - x1650 * x2947 - x1647 * x2946 + x468 * x2958);
+    let x3977 = x1079 + (x459 * pr33 - x125 * x2946 - x468 * pr69 - x128 * x2947) * pr43
         + pr41 * pr117 - pr55 * pr147;
     let x3978 = ij11 * pr119
-        + (x459 * x2938 + x230 * x2945 + x468 * x2912 + x233 * x2946) * pr18;
+        + (x459 * x2939 + x230 * x2946 + x468 * x2913 + x233 * x2947) * pr18;
     let x3979 = ii33 * x3698;
-    let x3980 = x90 * x2357 - x89 * x2286 + x3979;
+    let x3980 = x90 * x2364 - x89 * x2293 + x3979;
     let x3981 = lam_9 * pr33;
     let x3982 = x108 * pr93;
     let x3983 = x94 * x98;
     let x3984 = x92 + x93 - x1441;
     let x3985 = ij11 * (x107 * pr93 - x87 * (x1520 - x90 * x3984))
-        + mj * (x1605 * pr167 + x459 * x2996 - x1611 * pr105 - x468 * x2998)
+        + mj * (x1630 * pr167 + x459 * x2997 - x1636 * pr105 - x468 * x2999)
         - (x113 * pr9 - x98 * x112) * pr25;
     let x3986 = (x3035 + x3036) * pr25
-        + mj * ((x129 * x459 - x132 * x468) * pr104 - x1622 * pr167 + x1625 * pr105)
+        + mj * ((x129 * x459 - x132 * x468) * pr104 - x1647 * pr167 + x1650 * pr105)
         - ij11 * (x89 * x3984 + x90 * (x96 - x97 - x98 * x102.powi(2i32)));
     let pr275 = x102 * x103;
     let x3987 = (x119 * x459 - x122 * x468) * pr43 + (x736 - ij33 * x98) * pr275;
@@ -13105,11 +13106,11 @@ pub fn dynamics_jacobian(
     let x3989 = pr105 * pr341;
     let x3990 = x108 * x112 + x107 * x113;
     let x3991 = ij33 * x3990
-        + mj * (x1605 * pr145 + x459 * x3026 - x1611 * pr111 - x468 * x3029)
+        + mj * (x1630 * pr145 + x459 * x3026 - x1636 * pr111 - x468 * x3029)
         - ij11 * x3990;
     let x3992 = x1438 + x1439;
     let x3993 = x90 * (ij33 * x3992 - ij11 * x3992)
-        - mj * (x459 * pr204 - x468 * pr205 + x1622 * pr145 - x1625 * pr111);
+        - mj * (x459 * pr204 - x468 * pr205 + x1647 * pr145 - x1650 * pr111);
     let x3994 = x1441 - x1442;
     let x3995 = ij33 * x3994
         + (x102 * (x125 * x459 - x128 * x468) + x103 * (x125 * pr145 - x128 * pr111))
@@ -13120,98 +13121,98 @@ pub fn dynamics_jacobian(
     let x3999 = x538 + x539 + if11 * x518 - x1452 - pr424;
     let x4000 = x541 + x572 - x1451;
     let x4001 = x164 * pr139;
-    let x4002 = x170 * x1571;
+    let x4002 = x170 * x1596;
     let x4003 = x3188 + x3189 + x3200 + x3201;
-    let x4004 = x1821 - x1823 - x2481;
-    let x4005 = x1784 - x2485 - x2486;
+    let x4004 = x1839 - x1841 - x2487;
+    let x4005 = x1806 - x2491 - x2492;
     let x4006 = x3321 - x3322 + x3331 - x3332;
     let pr523 = x1481 * pr124;
-    let pr634 = x5 * x1587;
-    let pr621 = x4 * x1587;
+    let pr634 = x5 * x1612;
+    let pr621 = x4 * x1612;
     let x4007 = mh
-        * (x1574 * pr233 + x1580 * pr189 - x1597 * x2588 + x1591 * pr232 + x1594 * pr188
-            - x1577 * x2597)
+        * (x1599 * pr233 + x1605 * pr189 - x1622 * x2594 + x1616 * pr232 + x1619 * pr188
+            - x1602 * x2603)
         - mg
-            * (x5 * x1583 * pr523 + pr521 * pr634 - x1484 * x1587 * pr124 - x2593 * pr523
-                + x4 * x1584 * pr523 + pr522 * pr621);
-    let x4008 = x1574 * pr152 - x77 * pr232 + x1580 * pr184 - x80 * pr188 - x45 * x2588
-        + x48 * x1577;
-    let x4009 = x1574 * pr192 - x186 * pr232 + x1580 * pr185 - x189 * pr188 - x60 * x2588
-        + x63 * x1577;
+            * (x5 * x1608 * pr523 + pr521 * pr634 - x1484 * x1612 * pr124 - x2599 * pr523
+                + x4 * x1609 * pr523 + pr522 * pr621);
+    let x4008 = x1599 * pr152 - x77 * pr232 + x1605 * pr184 - x80 * pr188 - x45 * x2594
+        + x48 * x1602;
+    let x4009 = x1599 * pr192 - x186 * pr232 + x1605 * pr185 - x189 * pr188 - x60 * x2594
+        + x63 * x1602;
     let x4010 = x3434 - x3435 + x3447 - x3448;
     let pr309 = l5.powi(2i32) * x1481;
     let x4011 = mg
         * (x35 * x1477 * pr367 + x81 * pr521 - pr214 * pr309 + pr309 * pr693
             + x35 * x1479 * pr368 + x84 * pr522)
         - mh
-            * (x1574 * x2715 + x1597 * x2710 + x1591 * x2708 - x1594 * x2711
-                - x1580 * x2716 - x1577 * pr215)
+            * (x1599 * x2719 + x1622 * x2714 + x1616 * x2712 - x1619 * x2715
+                - x1605 * x2720 - x1602 * pr215)
         - x37 * (x137 * pr24 + ih11 * (x49 * x777 - pr137));
     let x4012 = pr477 - x137 * pr40 + x777 * pr146
-        + (x1574 * pr32 + x77 * x2708 - x80 * x2711 - x45 * x2710 + x1577 * pr116
-            + x1580 * pr68) * pr42;
+        + (x1599 * pr32 + x77 * x2712 - x80 * x2715 - x45 * x2714 + x1602 * pr116
+            + x1605 * pr68) * pr42;
     let x4013 = ih11 * pr163
-        + (x186 * x2708 - x1574 * x2697 - x189 * x2711 - x1577 * pr53 - x60 * x2710
-            + x1580 * x2671) * pr17;
+        + (x186 * x2712 - x1599 * x2701 - x189 * x2715 - x1602 * pr53 - x60 * x2714
+            + x1605 * x2675) * pr17;
     let x4014 = lam_3 * (x139 + d13 * pr313);
     let x4015 = lam_4 * (x138 + d13 * pr114);
     let x4016 = ih11
         * (x36 * pr697 - x34 * (x36.powi(2i32) + x37.powi(2i32) * (x1492 - 1.0)))
         + (x36 * x64 - x37.powi(2i32) * pr380) * pr24
         + mh
-            * ((x1577 * pr4 + x81 * x1574 + x84 * x1580) * pr101 - x1597 * x2756
-                - x1591 * x2755 - x1594 * x2757);
-    let pr749 = x1651 * pr272;
+            * ((x1602 * pr4 + x81 * x1599 + x84 * x1605) * pr101 - x1622 * x2760
+                - x1616 * x2759 - x1619 * x2761);
+    let pr749 = x1676 * pr272;
     let x4017 = pr8 * pr749
-        + (x77 * x2755 - x71 * x1574 + x80 * x2757 - x74 * x1580 - x45 * x2756
-            + x41 * x1577) * pr42;
+        + (x77 * x2759 - x71 * x1599 + x80 * x2761 - x74 * x1605 - x45 * x2760
+            + x41 * x1602) * pr42;
     let x4018 = ih11 * pr19
-        - (x186 * x2755 + x1580 * pr127 + x189 * x2757 - x1577 * pr91 - x60 * x2756
-            + x1574 * pr75) * pr17;
-    let x4019 = x49 * x2254 + x2264 * pr24 - x3593 - x3594;
+        - (x186 * x2759 + x1605 * pr127 + x189 * x2761 - x1602 * pr91 - x60 * x2760
+            + x1599 * pr75) * pr17;
+    let x4019 = x49 * x2261 + x2271 * pr24 - x3593 - x3594;
     let x4020 = x48 * lam_3 - x45 * lam_4;
     let x4021 = x49 * x177 + x50 * x167;
     let x4022 = x1464 + x1465;
     let x4023 = x37 * (ih33 * x4022 - ih11 * x4022)
         - mh
-            * (x1574 * pr201 + x1580 * pr202 - x1597 * x2786 - x1577 * pr203
-                + x1591 * x2785 + x1594 * x2788);
+            * (x1599 * pr201 + x1605 * pr202 - x1622 * x2789 - x1602 * pr203
+                + x1616 * x2788 + x1619 * x2791);
     let x4024 = x1467 - x1468;
     let x4025 = ih11 * x4024
-        - (x49 * (x77 * x1574 + x80 * x1580 - x45 * x1577)
-            + x50 * (x77 * x2785 + x80 * x2788 + x45 * x2786)) * pr17 - ih33 * x4024;
-    let x4026 = x186 * x2785 - x190 * x1574 + x189 * x2788 - x193 * x1580 + x65 * x1577
-        + x60 * x2786;
+        - (x49 * (x77 * x1599 + x80 * x1605 - x45 * x1602)
+            + x50 * (x77 * x2788 + x80 * x2791 + x45 * x2789)) * pr17 - ih33 * x4024;
+    let x4026 = x186 * x2788 - x190 * x1599 + x189 * x2791 - x193 * x1605 + x65 * x1602
+        + x60 * x2789;
     let x4027 = d13 * (x63 * lam_3 - x60 * lam_4);
     let x4028 = x164 * pr175;
     let x4029 = x170 * pr54;
-    let x4030 = x77 * pr233 - x48 * x1597 + x80 * pr189 - x1591 * pr152 + x45 * x2597
-        - x1594 * pr184;
-    let x4031 = x186 * pr233 - x63 * x1597 + x189 * pr189 - x1591 * pr192 + x60 * x2597
-        - x1594 * pr185;
-    let x4032 = x77 * x2715 + x1597 * pr116 + x1594 * pr68 + x1591 * pr32 + x45 * pr215
-        - x80 * x2716;
-    let x4033 = x186 * x2715 - x1597 * pr53 + x1594 * x2671 - x1591 * x2697 + x60 * pr215
-        - x189 * x2716;
-    let x4034 = ((x77 * x81 - x45 * pr4 + x80 * x84) * pr101 - x41 * x1597 + x71 * x1591
-        + x74 * x1594) * pr42 - x36 * pr749;
+    let x4030 = x77 * pr233 - x48 * x1622 + x80 * pr189 - x1616 * pr152 + x45 * x2603
+        - x1619 * pr184;
+    let x4031 = x186 * pr233 - x63 * x1622 + x189 * pr189 - x1616 * pr192 + x60 * x2603
+        - x1619 * pr185;
+    let x4032 = x77 * x2719 + x1622 * pr116 + x1619 * pr68 + x1616 * pr32 + x45 * pr215
+        - x80 * x2720;
+    let x4033 = x186 * x2719 - x1622 * pr53 + x1619 * x2675 - x1616 * x2701 + x60 * pr215
+        - x189 * x2720;
+    let x4034 = ((x77 * x81 - x45 * pr4 + x80 * x84) * pr101 - x41 * x1622 + x71 * x1616
+        + x74 * x1619) * pr42 - x36 * pr749;
     let x4035 = pr209
-        - ((x81 * x186 - x60 * pr4 + x84 * x189) * pr101 - x1591 * pr75 + x1597 * pr91
-            - x1594 * pr127) * pr17;
+        - ((x81 * x186 - x60 * pr4 + x84 * x189) * pr101 - x1616 * pr75 + x1622 * pr91
+            - x1619 * pr127) * pr17;
     let x4036 = x35 * lam_2 - x34 * (x33 * lam_3 - x32 * lam_4);
     let x4037 = lam_5 * pr148;
     let x4038 = 2.0 * ih11 - 2.0 * ih33;
     let x4039 = x1492 - x50.powi(2i32);
     let x4040 = x37 * (ih33 * x4039 - ih11 * x4039)
-        + (x49 * (x45 * x1597 - x77 * x1591 - x80 * x1594)
+        + (x49 * (x45 * x1622 - x77 * x1616 - x80 * x1619)
             - x50 * (x77 * pr201 + x45 * pr203 + x80 * pr202)) * pr17;
-    let x4041 = x2792 * pr110 + x65 * x1597 + x60 * pr203 + x2793 * pr144 - x190 * x1591
-        - x193 * x1594;
+    let x4041 = x2795 * pr110 + x65 * x1622 + x60 * pr203 + x2796 * pr144 - x190 * x1616
+        - x193 * x1619;
     let x4042 = d13 * (lam_2 * x777 - lam_3 * pr53 + lam_4 * pr270);
     let x4043 = x4 * (x3894 + x3895) + x5 * (x45 * x186 + x60 * x77) - x48 * x60
         - x45 * x63;
-    let x4044 = x60 * pr116 - x186 * pr32 + x77 * x2697 - x45 * pr53 - x189 * pr68
-        - x80 * x2671;
+    let x4044 = x60 * pr116 - x186 * pr32 + x77 * x2701 - x45 * pr53 - x189 * pr68
+        - x80 * x2675;
     let x4045 = x71 * x186 - x45.powi(2i32) * x49 + x41 * x60 - x49 * x80.powi(2i32)
         + x74 * x189 - x49 * x77.powi(2i32);
     let pr701 = x77 * x190;
@@ -13220,98 +13221,98 @@ pub fn dynamics_jacobian(
         - x50 * (pr701 + pr694 + x80 * x193);
     let x4047 = lam_2 * pr8 - x45 * lam_3 - x48 * lam_4;
     let x4048 = x208 * pr140;
-    let x4049 = x214 * x1602;
+    let x4049 = x214 * x1627;
     let x4050 = x3220 + x3221 + x3232 + x3233;
-    let x4051 = x2008 - x2010 - x2499;
-    let x4052 = x1974 - x2503 - x2504;
+    let x4051 = x2017 - x2019 - x2505;
+    let x4052 = x1987 - x2509 - x2510;
     let x4053 = x3345 - x3346 + x3355 - x3356;
     let pr526 = x1521 * pr125;
-    let pr635 = x5 * x1618;
-    let pr622 = x4 * x1618;
+    let pr635 = x5 * x1643;
+    let pr622 = x4 * x1643;
     let x4054 = mj
-        * (x1605 * pr235 + x1611 * pr191 - x1628 * x2830 + x1622 * pr234 + x1625 * pr190
-            - x1608 * x2839)
+        * (x1630 * pr235 + x1636 * pr191 - x1653 * x2833 + x1647 * pr234 + x1650 * pr190
+            - x1633 * x2842)
         - mi
-            * (x5 * x1614 * pr526 + pr524 * pr635 - x1524 * x1618 * pr125 - x2835 * pr526
-                + x4 * x1615 * pr526 + pr525 * pr622);
-    let x4055 = x1605 * pr153 - x125 * pr234 + x1611 * pr186 - x128 * pr190 - x98 * x2830
-        + x101 * x1608;
-    let x4056 = x1605 * pr193 - x230 * pr234 + x1611 * pr187 - x233 * pr190
-        - x108 * x2830 + x111 * x1608;
+            * (x5 * x1639 * pr526 + pr524 * pr635 - x1524 * x1643 * pr125 - x2838 * pr526
+                + x4 * x1640 * pr526 + pr525 * pr622);
+    let x4055 = x1630 * pr153 - x125 * pr234 + x1636 * pr186 - x128 * pr190 - x98 * x2833
+        + x101 * x1633;
+    let x4056 = x1630 * pr193 - x230 * pr234 + x1636 * pr187 - x233 * pr190
+        - x108 * x2833 + x111 * x1633;
     let x4057 = x3647 - x3648 + x3660 - x3661;
     let pr310 = l5.powi(2i32) * x1521;
     let x4058 = mi
         * (x88 * x1517 * pr369 + x129 * pr524 - pr217 * pr310 + pr310 * pr711
             + x88 * x1519 * pr370 + x132 * pr525)
         - mj
-            * (x1605 * x2956 + x1628 * x2951 + x1622 * x2949 - x1625 * x2952
-                - x1611 * x2957 - x1608 * pr218)
+            * (x1630 * x2957 + x1653 * x2952 + x1647 * x2950 - x1650 * x2953
+                - x1636 * x2958 - x1633 * pr218)
         - x90 * (x141 * pr25 + ij11 * (x102 * x811 - pr138));
     let x4059 = pr480 - x141 * pr41 + x811 * pr147
-        + (x1605 * pr33 + x125 * x2949 - x128 * x2952 - x98 * x2951 + x1608 * pr119
-            + x1611 * pr69) * pr43;
+        + (x1630 * pr33 + x125 * x2950 - x128 * x2953 - x98 * x2952 + x1633 * pr119
+            + x1636 * pr69) * pr43;
     let x4060 = ij11 * pr166
-        + (x230 * x2949 - x1605 * x2938 - x233 * x2952 - x1608 * pr55 - x108 * x2951
-            + x1611 * x2912) * pr18;
+        + (x230 * x2950 - x1630 * x2939 - x233 * x2953 - x1633 * pr55 - x108 * x2952
+            + x1636 * x2913) * pr18;
     let x4061 = lam_7 * (x143 + d13 * pr317);
     let x4062 = lam_8 * (x142 + d13 * pr117);
     let x4063 = ij11
         * (x89 * pr715 - x87 * (x89.powi(2i32) + x90.powi(2i32) * (x1532 - 1.0)))
         + (x89 * x112 - x90.powi(2i32) * pr385) * pr25
         + mj
-            * ((x1608 * pr5 + x129 * x1605 + x132 * x1611) * pr104 - x1628 * x2997
-                - x1622 * x2996 - x1625 * x2998);
-    let pr750 = x1652 * pr275;
+            * ((x1633 * pr5 + x129 * x1630 + x132 * x1636) * pr104 - x1653 * x2998
+                - x1647 * x2997 - x1650 * x2999);
+    let pr750 = x1677 * pr275;
     let x4064 = pr9 * pr750
-        + (x125 * x2996 - x119 * x1605 + x128 * x2998 - x122 * x1611 - x98 * x2997
-            + x94 * x1608) * pr43;
+        + (x125 * x2997 - x119 * x1630 + x128 * x2999 - x122 * x1636 - x98 * x2998
+            + x94 * x1633) * pr43;
     let x4065 = ij11 * pr20
-        - (x230 * x2996 + x1611 * pr131 + x233 * x2998 - x1608 * pr93 - x108 * x2997
-            + x1605 * pr76) * pr18;
-    let x4066 = x102 * x2338 + x2348 * pr25 - x3806 - x3807;
+        - (x230 * x2997 + x1636 * pr131 + x233 * x2999 - x1633 * pr93 - x108 * x2998
+            + x1630 * pr76) * pr18;
+    let x4066 = x102 * x2345 + x2355 * pr25 - x3806 - x3807;
     let x4067 = x101 * lam_7 - x98 * lam_8;
     let x4068 = x102 * x221 + x103 * x211;
     let x4069 = x1504 + x1505;
     let x4070 = x90 * (ij33 * x4069 - ij11 * x4069)
         - mj
-            * (x1605 * pr204 + x1611 * pr205 - x1628 * x3027 - x1608 * pr206
-                + x1622 * x3026 + x1625 * x3029);
+            * (x1630 * pr204 + x1636 * pr205 - x1653 * x3027 - x1633 * pr206
+                + x1647 * x3026 + x1650 * x3029);
     let x4071 = x1507 - x1508;
     let x4072 = ij11 * x4071
-        - (x102 * (x125 * x1605 + x128 * x1611 - x98 * x1608)
+        - (x102 * (x125 * x1630 + x128 * x1636 - x98 * x1633)
             + x103 * (x125 * x3026 + x128 * x3029 + x98 * x3027)) * pr18 - ij33 * x4071;
-    let x4073 = x230 * x3026 - x234 * x1605 + x233 * x3029 - x237 * x1611 + x113 * x1608
+    let x4073 = x230 * x3026 - x234 * x1630 + x233 * x3029 - x237 * x1636 + x113 * x1633
         + x108 * x3027;
     let x4074 = d13 * (x111 * lam_7 - x108 * lam_8);
     let x4075 = x208 * pr177;
     let x4076 = x214 * pr56;
-    let x4077 = x125 * pr235 - x101 * x1628 + x128 * pr191 - x1622 * pr153 + x98 * x2839
-        - x1625 * pr186;
-    let x4078 = x230 * pr235 - x111 * x1628 + x233 * pr191 - x1622 * pr193 + x108 * x2839
-        - x1625 * pr187;
-    let x4079 = x125 * x2956 + x1628 * pr119 + x1625 * pr69 + x1622 * pr33 + x98 * pr218
-        - x128 * x2957;
-    let x4080 = x230 * x2956 - x1628 * pr55 + x1625 * x2912 - x1622 * x2938
-        + x108 * pr218 - x233 * x2957;
-    let x4081 = ((x125 * x129 - x98 * pr5 + x128 * x132) * pr104 - x94 * x1628
-        + x119 * x1622 + x122 * x1625) * pr43 - x89 * pr750;
+    let x4077 = x125 * pr235 - x101 * x1653 + x128 * pr191 - x1647 * pr153 + x98 * x2842
+        - x1650 * pr186;
+    let x4078 = x230 * pr235 - x111 * x1653 + x233 * pr191 - x1647 * pr193 + x108 * x2842
+        - x1650 * pr187;
+    let x4079 = x125 * x2957 + x1653 * pr119 + x1650 * pr69 + x1647 * pr33 + x98 * pr218
+        - x128 * x2958;
+    let x4080 = x230 * x2957 - x1653 * pr55 + x1650 * x2913 - x1647 * x2939
+        + x108 * pr218 - x233 * x2958;
+    let x4081 = ((x125 * x129 - x98 * pr5 + x128 * x132) * pr104 - x94 * x1653
+        + x119 * x1647 + x122 * x1650) * pr43 - x89 * pr750;
     let x4082 = pr211
-        - ((x129 * x230 - x108 * pr5 + x132 * x233) * pr104 - x1622 * pr76 + x1628 * pr93
-            - x1625 * pr131) * pr18;
+        - ((x129 * x230 - x108 * pr5 + x132 * x233) * pr104 - x1647 * pr76 + x1653 * pr93
+            - x1650 * pr131) * pr18;
     let x4083 = x88 * lam_6 - x87 * (x86 * lam_7 - x85 * lam_8);
     let x4084 = lam_9 * pr149;
     let x4085 = 2.0 * ij11 - 2.0 * ij33;
     let x4086 = x1532 - x103.powi(2i32);
     let x4087 = x90 * (ij33 * x4086 - ij11 * x4086)
-        + (x102 * (x98 * x1628 - x125 * x1622 - x128 * x1625)
+        + (x102 * (x98 * x1653 - x125 * x1647 - x128 * x1650)
             - x103 * (x125 * pr204 + x98 * pr206 + x128 * pr205)) * pr18;
-    let x4088 = x3033 * pr111 + x113 * x1628 + x108 * pr206 + x3034 * pr145
-        - x234 * x1622 - x237 * x1625;
+    let x4088 = x3033 * pr111 + x113 * x1653 + x108 * pr206 + x3034 * pr145
+        - x234 * x1647 - x237 * x1650;
     let x4089 = d13 * (lam_6 * x811 - lam_7 * pr55 + lam_8 * pr273);
     let x4090 = x4 * (x3931 + x3932) + x5 * (x98 * x230 + x108 * x125) - x101 * x108
         - x98 * x111;
-    let x4091 = x108 * pr119 - x230 * pr33 + x125 * x2938 - x98 * pr55 - x233 * pr69
-        - x128 * x2912;
+    let x4091 = x108 * pr119 - x230 * pr33 + x125 * x2939 - x98 * pr55 - x233 * pr69
+        - x128 * x2913;
     let x4092 = x119 * x230 - x98.powi(2i32) * x102 + x94 * x108 - x102 * x128.powi(2i32)
         + x122 * x233 - x102 * x125.powi(2i32);
     let pr719 = x125 * x234;
@@ -13321,131 +13322,131 @@ pub fn dynamics_jacobian(
     let x4094 = lam_6 * pr9 - x98 * lam_7 - x101 * lam_8;
     let x4095 = u5 * (2.0 * x151 - 2.0 * x152);
     let pr357 = x3 * x155;
-    let x4096 = u3 * (x18 + pr357 - x1653) - x4095;
+    let x4096 = u3 * (x18 + pr357 - x1678) - x4095;
     let x4097 = 2.0 * x148 + 2.0 * x149;
     let x4098 = 2.0 * x154 + x4097 * pr120 + 2.0 * (x155 * pr16);
-    let x4099 = 2.0 * x1673 + u3 * (2.0 * x25 + 2.0 * x256 - x257 + x1537 + x3 * x1535)
+    let x4099 = 2.0 * x1698 + u3 * (2.0 * x25 + 2.0 * x256 - x257 + x1562 + x3 * x1560)
         - x4 * (2.0 * x1093 - 2.0 * x1098 + d2 * pr10);
-    let x4100 = x23 + x253 + x254 + x268 + x279 + x1540;
-    let x4101 = x1694 + x1703 + x1704 + u3 * x4100 + x2 * (x1669 + u4 * x1536)
-        - x3 * (x1696 - x1697 - x1698 - u5 * (x22 + x268));
-    let x4102 = 2.0 * x135 + x1094 + u3 * (2.0 * x25 + 2.0 * x1544)
+    let x4100 = x23 + x253 + x254 + x268 + x279 + x1565;
+    let x4101 = x1719 + x1728 + x1729 + u3 * x4100 + x2 * (x1694 + u4 * x1561)
+        - x3 * (x1721 - x1722 - x1723 - u5 * (x22 + x268));
+    let x4102 = 2.0 * x135 + x1094 + u3 * (2.0 * x25 + 2.0 * x1569)
         - u5 * (2.0 * x28 - x276);
     let x4103 = 2.0 * x23 + x279;
-    let x4104 = 2.0 * (d2 * pr360) + x1724 + x1727
+    let x4104 = 2.0 * (d2 * pr360) + x1749 + x1752
         + x4 * (u3 * x274 + x3 * (u5 * d1 + u5 * x274) - d2 * pr16) + u3 * x4103
-        - u4 * (x275 - x2 * x1535);
-    let x4105 = u4 * x1546;
-    let x4106 = x2 * (x1085 + x4105) + u3 * (2.0 * x283 + 2.0 * x284 + x291)
-        - l5 * (x1752 - x1755 + x1760 + x1761 - u3 * x81)
-        - x3 * (1.0 * x298 + x1084 - x1757 - x1758 - x1791);
-    let x4107 = x1795 + x1800 - x1801
-        - u3 * (x18 + 2.0 * x286 - 2.0 * x292 + x1547 - x1799)
-        - l5 * (x1256 + x1257 - x1796 + x1797);
-    let x4108 = x342 + x1866 + x1889
+        - u4 * (x275 - x2 * x1560);
+    let x4105 = u4 * x1571;
+    let x4106 = x2 * (x1085 + x4105) + l5 * (u3 * x81 - x1776 + x1779 - x1784 - x1785)
+        + u3 * (2.0 * x283 + 2.0 * x284 + x291)
+        - x3 * (1.0 * x298 + x1084 - x1781 - x1782 - x1813);
+    let x4107 = x1815 + x1820 - x1821
+        - u3 * (x18 + 2.0 * x286 - 2.0 * x292 + x1572 - x1819)
+        - l5 * (x1256 + x1257 - x1816 + x1817);
+    let x4108 = x342 + x1884 + x1907
         - u3 * (2.0 * x283 + 2.0 * x284 + 2.0 * x324 + 2.0 * x328) - x2 * (x1087 + x4105)
-        - l6 * (x1858 - x1859 - x1860 + x1888 - x176 * pr129)
-        + x3 * (1.0 * x298 + x1086 - x1791 - x1861 - x1862);
-    let x4109 = x341 - x1795 - x1902 + x1903 + x1904 - x1905
-        + u3 * (x18 + 2.0 * x286 - 2.0 * x325 + 2.0 * x329 + x1547 - x1799)
-        - l6 * (x1304 + x1898 + x1899 + x1900 + x81 * pr129);
-    let x4110 = x3 * (1.0 * x298 + x1088 + x1791 + x1947 + x1948) + x2 * (x1089 + x4105)
-        + u3 * (2.0 * x283 + 2.0 * x284 + x385)
-        - l5 * (x1942 - x1945 + x1950 + x1951 - u3 * x129);
-    let x4111 = x1795 + x1987 - x1988
-        - u3 * (x18 - 2.0 * x286 - 2.0 * x386 + x1547 - x1799)
-        - l5 * (x1309 + x1310 - x1984 + x1985);
-    let x4112 = x435 + x2053 + x2076 - x3 * (1.0 * x298 + x1090 + x1791 + x2048 + x2049)
+        - l6 * (x1876 - x1877 - x1878 + x1906 - x176 * pr129)
+        + x3 * (1.0 * x298 + x1086 - x1813 - x1879 - x1880);
+    let x4109 = x341 - x1815 - x1920 + x1921 + x1922 - x1923
+        + u3 * (x18 + 2.0 * x286 - 2.0 * x325 + 2.0 * x329 + x1572 - x1819)
+        - l6 * (x1304 + x1916 + x1917 + x1918 + x81 * pr129);
+    let x4110 = x3 * (1.0 * x298 + x1088 + x1813 + x1962 + x1963) + x2 * (x1089 + x4105)
+        + l5 * (u3 * x129 - x1957 + x1960 - x1965 - x1966)
+        + u3 * (2.0 * x283 + 2.0 * x284 + x385);
+    let x4111 = x1815 + x1998 - x1999
+        - u3 * (x18 - 2.0 * x286 - 2.0 * x386 + x1572 - x1819)
+        - l5 * (x1309 + x1310 - x1995 + x1996);
+    let x4112 = x435 + x2062 + x2085 - x3 * (1.0 * x298 + x1090 + x1813 + x2057 + x2058)
         - u3 * (2.0 * x283 + 2.0 * x284 + 2.0 * x417 + 2.0 * x421) - x2 * (x1091 + x4105)
-        - l6 * (x2045 - x2046 - x2047 + x2075 - x220 * pr133);
-    let x4113 = x434 - x1795 - x2089 + x2090 + x2091 - x2092
-        + u3 * (x18 - 2.0 * x286 - 2.0 * x418 + 2.0 * x422 + x1547 - x1799)
-        - l6 * (x1357 + x2085 + x2086 + x2087 + x129 * pr133);
+        - l6 * (x2054 - x2055 - x2056 + x2084 - x220 * pr133);
+    let x4113 = x434 - x1815 - x2098 + x2099 + x2100 - x2101
+        + u3 * (x18 - 2.0 * x286 - 2.0 * x418 + 2.0 * x422 + x1572 - x1819)
+        - l6 * (x1357 + x2094 + x2095 + x2096 + x129 * pr133);
     let x4114 = 2.0 * rr - 2.0 * x151 + 2.0 * x152;
-    let x4115 = x2368 - x2 * (2.0 * rr - x151 + x152);
+    let x4115 = x2375 - x2 * (2.0 * rr - x151 + x152);
     let pr761 = x4114 * pr22;
     let x4116 = pr761 - x4097 * pr256;
-    let x4117 = 2.0 * x1679 + u4 * (2.0 * rr - x28 - x260 + x261 - x267 + x276 + x1553);
-    let x4118 = x26 + x258 + x259 + x1555 - x1556 - x1700;
-    let x4119 = 2.0 * x1696 - 2.0 * x1698 - x5 * (2.0 * x1093 - 2.0 * x1098);
+    let x4117 = 2.0 * x1704 + u4 * (2.0 * rr - x28 - x260 + x261 - x267 + x276 + x1578);
+    let x4118 = x26 + x258 + x259 + x1580 - x1581 - x1725;
+    let x4119 = 2.0 * x1721 - 2.0 * x1723 - x5 * (2.0 * x1093 - 2.0 * x1098);
     let x4120 = x3 * x4117 + x2 * x4119;
     let x4121 = 2.0 * x272 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x276);
-    let x4122 = x26 + x275 - x1559 - x1700;
-    let x4123 = 2.0 * u4 + 2.0 * x1687;
+    let x4122 = x26 + x275 - x1584 - x1725;
+    let x4123 = 2.0 * u4 + 2.0 * x1712;
     let x4124 = x1096 - x4123 * pr23 + u5 * x4103;
     let x4125 = x3 * x4121 - x2 * x4124;
-    let x4126 = x19 - 1.0 * x287 - x293 + x315 - x316 - x1737;
-    let x4127 = x1757 + x1758 + x1791 - u4 * (2.0 * d7 - x294)
-        + l5 * (x1746 + x1749 + x1753 + x1792 + x1793);
+    let x4126 = x19 - 1.0 * x287 - x293 + x315 - x316 - x1762;
+    let x4127 = x1781 + x1782 + x1813 - u4 * (2.0 * d7 - x294)
+        + l5 * (x1552 + x1553 + x1770 + x1773 + x1777);
     let x4128 = u4 * (2.0 * rr - 2.0 * x288 + 2.0 * x289 - x295)
         - l5 * (x856 + x1369 - x1370 + x1371 + x1372);
     let x4129 = x3 * x4128 - x2 * x4127;
-    let x4130 = x19 - 1.0 * x287 - x326 - x330 + x361 - x362 - x1737;
-    let x4131 = x346 + x1791 + x1861 + x1862 + x1897 + x1909
+    let x4130 = x19 - 1.0 * x287 - x326 - x330 + x361 - x362 - x1762;
+    let x4131 = x346 + x1813 + x1879 + x1880 + x1915 + x1926
         - u4 * (2.0 * d7 - 2.0 * x57 + 2.0 * x331)
-        - l6 * (x1854 - x1855 - x1856 + x1908 + x84 * pr129);
-    let x4132 = x343 + x1917 + x1919 - l6 * (x1404 + x1837 - x1838 - pr4 * pr129)
+        - l6 * (x1555 + x1872 - x1873 - x1874 + x84 * pr129);
+    let x4132 = x343 + x1549 + x1934 - l6 * (x1404 + x1855 - x1856 - pr4 * pr129)
         - u4 * (2.0 * rr - 2.0 * x288 + 2.0 * x289 - 2.0 * x327 - 2.0 * x332);
     let x4133 = x3 * x4132 + x2 * x4131;
-    let x4134 = x19 + 1.0 * x287 - x387 + x408 + x409 - x1737;
-    let x4135 = x1791 + x1947 + x1948 + l5 * (x1936 + x1939 + x1943 + x1981 + x1982)
+    let x4134 = x19 + 1.0 * x287 - x387 + x408 + x409 - x1762;
+    let x4135 = x1813 + x1962 + x1963 + l5 * (x1556 + x1557 + x1951 + x1954 + x1958)
         + u4 * (2.0 * d7 + x388);
     let x4136 = u4 * (2.0 * rr - 2.0 * x288 + 2.0 * x289 - x389)
         - l5 * (x887 + x1409 - x1410 + x1411 + x1412);
     let x4137 = x2 * x4135 - x3 * x4136;
-    let x4138 = x19 + 1.0 * x287 - x419 - x423 + x454 + x455 - x1737;
-    let x4139 = x439 + x1791 + x2048 + x2049 + x2084 + x2096
+    let x4138 = x19 + 1.0 * x287 - x419 - x423 + x454 + x455 - x1762;
+    let x4139 = x439 + x1813 + x2057 + x2058 + x2093 + x2104
         + u4 * (2.0 * d7 + 2.0 * x105 - 2.0 * x424)
-        - l6 * (x2041 - x2042 - x2043 + x2095 + x132 * pr133);
-    let x4140 = x436 + x2104 + x2106 - l6 * (x1444 + x2024 - x2025 - pr5 * pr133)
+        - l6 * (x1559 + x2050 - x2051 - x2052 + x132 * pr133);
+    let x4140 = x436 + x1551 + x2112 - l6 * (x1444 + x2033 - x2034 - pr5 * pr133)
         - u4 * (2.0 * rr - 2.0 * x288 + 2.0 * x289 - 2.0 * x420 - 2.0 * x425);
     let x4141 = x2 * x4139 + x3 * x4140;
     let x4142 = 2.0 * (x153 * pr10) + x4095;
     let pr552 = u5 * x4097;
-    let x4143 = 2.0 * x2451 + pr552;
+    let x4143 = 2.0 * x2457 + pr552;
     let pr600 = x2 * x1092;
     let x4144 = x3 * x4142 + pr600;
-    let x4145 = x28 + x260 - x261 + x267 - x276 - x1553;
+    let x4145 = x28 + x260 - x261 + x267 - x276 - x1578;
     let x4146 = 2.0 * x1098 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x4147 = 2.0 * x1673 - x4145 * pr10 + x4 * x4146;
-    let x4148 = 2.0 * x1698 + u3 * (x2457 + x2458 + pr141) - x5 * x4146;
+    let x4147 = 2.0 * x1698 - x4145 * pr10 + x4 * x4146;
+    let x4148 = 2.0 * x1723 + u3 * (x2463 + x2464 + pr141) - x5 * x4146;
     let x4149 = u4 * x4100 + x4145 * pr11;
     let x4150 = x3 * x4147 - x2 * x4149;
     let x4151 = 2.0 * x28 - 2.0 * x276;
     let x4152 = 2.0 * x1094 - x4 * x1095 - x4151 * pr10;
-    let x4153 = x5 * x1095 + 2.0 * x1096 + 2.0 * x2469;
+    let x4153 = x5 * x1095 + 2.0 * x1096 + 2.0 * x2475;
     let x4154 = u4 * x3402 + x4151 * pr11;
     let x4155 = x3 * x4152 - x2 * x4154;
-    let x4156 = l5 * (x1743 + x1744 + x1762 + x1763) + u5 * (2.0 * d6 + x296);
-    let x4157 = (u10 + x1747 + x1769 - x1770) * pr2 + u5 * (2.0 * d8 + x297);
+    let x4156 = l5 * (x1538 + x1768 + x1786 + x1787) + u5 * (2.0 * d6 + x296);
+    let x4157 = (u10 + x1771 + x1791 - x1792) * pr2 + u5 * (2.0 * d8 + x297);
     let pr435 = x3 * x323;
-    let x4158 = u3 * (x746 + x1738 + pr435) + x4 * x4156 + x5 * x4157;
+    let x4158 = u3 * (x746 + x1763 + pr435) + x4 * x4156 + x5 * x4157;
     let x4159 = x288 - x289 + x295 + x318 - x319;
     let x4160 = u4 * x3454 + x4159 * pr11;
     let x4161 = x4159 * pr10 - x5 * x4156 + x4 * x4157;
     let x4162 = x2 * x4160 + x3 * x4161;
-    let x4163 = x349 + x1867 + x1868 + u5 * (2.0 * d6 + 2.0 * x56 + 2.0 * x333)
-        - l6 * (x1845 - x1846 + x1869 + pr36 * pr129);
+    let x4163 = x349 + x1885 + x1886 + u5 * (2.0 * d6 + 2.0 * x56 + 2.0 * x333)
+        - l6 * (x1863 - x1864 + x1887 + pr36 * pr129);
     let x4164 = u5 * (2.0 * d8 + 2.0 * x58 + 2.0 * x334)
-        + l6 * (x1470 + x1850 - x1852 + x35 * pr129) - x34 * (x1105 - x1872 - pr651);
-    let x4165 = u3 * (x1738 + x2491 + x3 * x375) + x4 * x4163 + x5 * x4164;
+        + l6 * (x1470 + x1868 - x1870 + x35 * pr129) - x34 * (x1105 - x1890 - pr651);
+    let x4165 = u3 * (x1763 + x2497 + x3 * x375) + x4 * x4163 + x5 * x4164;
     let x4166 = x288 - x289 + x327 + x332 + x364 - x365;
     let x4167 = u4 * (x283 + x284 + x324 + x328 + x373 + x374) + x4166 * pr11;
     let x4168 = x4166 * pr10 - x5 * x4163 + x4 * x4164;
     let x4169 = x2 * x4167 + x3 * x4168;
-    let x4170 = l5 * (x1933 + x1934 + x1952 + x1953) + u5 * (2.0 * d6 + x390);
-    let x4171 = (u14 + x1937 + x1959 - x1960) * pr3 + u5 * (2.0 * d8 + x391);
+    let x4170 = l5 * (x1543 + x1949 + x1967 + x1968) + u5 * (2.0 * d6 + x390);
+    let x4171 = (u14 + x1952 + x1972 - x1973) * pr3 + u5 * (2.0 * d8 + x391);
     let pr436 = x3 * x416;
-    let x4172 = u3 * (x749 + x1738 + pr436) + x4 * x4170 + x5 * x4171;
+    let x4172 = u3 * (x749 + x1763 + pr436) + x4 * x4170 + x5 * x4171;
     let x4173 = x288 - x289 + x389 + x411 - x412;
     let x4174 = u4 * x3667 + x4173 * pr11;
     let x4175 = x4173 * pr10 - x5 * x4170 + x4 * x4171;
     let x4176 = x2 * x4174 + x3 * x4175;
-    let x4177 = x442 + x2054 + x2055 + u5 * (2.0 * d6 + 2.0 * x104 + 2.0 * x426)
-        - l6 * (x2032 - x2033 + x2056 + pr37 * pr133);
+    let x4177 = x442 + x2063 + x2064 + u5 * (2.0 * d6 + 2.0 * x104 + 2.0 * x426)
+        - l6 * (x2041 - x2042 + x2065 + pr37 * pr133);
     let x4178 = u5 * (2.0 * d8 + 2.0 * x106 + 2.0 * x427)
-        + l6 * (x1510 + x2037 - x2039 + x88 * pr133) - x87 * (x1112 - x2059 - pr652);
-    let x4179 = u3 * (x1738 + x2509 + x3 * x468) + x4 * x4177 + x5 * x4178;
+        + l6 * (x1510 + x2046 - x2048 + x88 * pr133) - x87 * (x1112 - x2068 - pr652);
+    let x4179 = u3 * (x1763 + x2515 + x3 * x468) + x4 * x4177 + x5 * x4178;
     let x4180 = x288 - x289 + x420 + x425 + x457 - x458;
     let x4181 = u4 * (x283 + x284 + x417 + x421 + x466 + x467) + x4180 * pr11;
     let x4182 = x4180 * pr10 - x5 * x4177 + x4 * x4178;
@@ -13455,7 +13456,7 @@ pub fn dynamics_jacobian(
     let pr641 = x7 * x4184;
     let x4185 = x6 * (u4 * x4184 + 2.0 * (u7 * pr154)) + pr10 * pr762 + pr7 * pr641;
     let x4186 = 2.0 * x1097 + u3 * (x147 + x14 * x266 + x752) - pr6 * pr641;
-    let x4187 = x7 * (2.0 * x1670 + x4184 * pr59) + pr11 * pr762;
+    let x4187 = x7 * (2.0 * x1695 + x4184 * pr59) + pr11 * pr762;
     let x4188 = x3 * x4185 + x2 * x4187;
     let x4189 = (2.0 * u5 + 2.0 * x479) * pr38 + x6 * x4123;
     let x4190 = 2.0 * x827 + 2.0 * x1249 - 2.0 * x1250;
@@ -13466,29 +13467,29 @@ pub fn dynamics_jacobian(
     let x4193 = x294 + pr321;
     let x4194 = x1099 - x1100 - x307 * pr19 - x35 * x304;
     let x4195 = x1102 + x1103 - x35 * x301 - x307 * pr8;
-    let pr753 = x2627 * pr2;
+    let pr753 = x2631 * pr2;
     let x4196 = u3 * (pr752 + x1475 * pr2) - x4193 * pr7 - x81 * pr753 - x4194 * pr459
         + x4195 * pr461;
     let x4197 = x5 * pr115 + pr57;
-    let x4198 = u4 * (x4 * pr115 + pr70) - x4197 * pr11 + l5 * x2627 * pr214
+    let x4198 = u4 * (x4 * pr115 + pr70) - x4197 * pr11 + l5 * x2631 * pr214
         - x4194 * pr457 + x4195 * pr458;
     let x4199 = u4 * (x297 + pr34) - x4197 * pr10 - x4193 * pr6 + x84 * pr753
         + x4194 * pr460 - x4195 * pr462;
     let x4200 = x2 * x4198 + x3 * x4199;
-    let x4201 = x57 - x331 - x380 + x2586 + x2587;
-    let x4202 = x2709 - x37 * (x357 + x358 + x383);
-    let x4203 = d12 * x1101 - l6 * (x2678 * pr383 - x49 * x1101) - x35 * x1865
-        - x307 * x1571;
+    let x4201 = x57 - x331 - x380 + x2592 + x2593;
+    let x4202 = x2713 - x37 * (x357 + x358 + x383);
+    let x4203 = d12 * x1101 - l6 * (x2682 * pr383 - x49 * x1101) - x35 * x1883
+        - x307 * x1596;
     let x4204 = x35 * x337 - d12 * x1104 + x307 * pr139
-        - l6 * (x2681 * pr380 + x49 * (x1102 + x1103 + 2.0 * (u12 * x35)));
-    let x4205 = x1101 * pr0 - x34 * x2683 - x301 * pr139 - x304 * x1571;
+        - l6 * (x2685 * pr380 + x49 * (x1102 + x1103 + 2.0 * (u12 * x35)));
+    let x4205 = x1101 * pr0 - x34 * x2687 - x301 * pr139 - x304 * x1596;
     let pr691 = x34 * x4202;
-    let x4206 = u3 * (x368 + x765 + x2576 + x4001 + x4002) - x4201 * pr7 - x77 * x4204
+    let x4206 = u3 * (x368 + x765 + x2582 + x4001 + x4002) - x4201 * pr7 - x77 * x4204
         + pr6 * pr691 - x71 * x4203 + x81 * x4205;
-    let x4207 = x367 - pr60 - x1572 - x1573;
+    let x4207 = x367 - pr60 - x1597 - x1598;
     let x4208 = x45 * x4204 - x4207 * pr11 + x41 * x4203 + x4205 * pr4
-        + u4 * (x377 - pr84 - x1578 - x1579);
-    let x4209 = u4 * (x58 + x334 + x376 + x1575 + x1576) - x4201 * pr6 + x80 * x4204
+        + u4 * (x377 - pr84 - x1603 - x1604);
+    let x4209 = u4 * (x58 + x334 + x376 + x1600 + x1601) - x4201 * pr6 + x80 * x4204
         + x4207 * pr10 - pr7 * pr691 + x74 * x4203 - x84 * x4205;
     let x4210 = x3 * x4209 - x2 * x4208;
     let x4211 = x32 * pr62 - pr307;
@@ -13498,7 +13499,7 @@ pub fn dynamics_jacobian(
     let pr495 = x36 * x4212;
     let x4214 = pr495;
     let x4215 = x36 * x307 - x4214;
-    let x4216 = 2.0 * x1769 - 2.0 * x1770;
+    let x4216 = 2.0 * x1791 - 2.0 * x1792;
     let x4217 = 2.0 * (pr2 * pr6) + u3 * (pr661 + l5 * x3177) + x4211 * pr7
         - x4213 * pr459 - x4215 * pr461 + x4216 * pr156;
     let x4218 = pr171 + pr51;
@@ -13507,68 +13508,69 @@ pub fn dynamics_jacobian(
     let x4220 = 2.0 * (pr2 * pr7) - u4 * (x33 * pr62 + pr30) + x4218 * pr10 - x4211 * pr6
         - x4213 * pr460 - x4215 * pr462 + x4216 * pr169;
     let x4221 = x2 * x4219 + x3 * x4220;
-    let x4222 = x139 + x382 - x2595 + x2596 + x2666;
-    let x4223 = x136 - x381 - x780 + x2717;
-    let x4224 = l6 * (x36 * x50 * x2678 + x49 * pr496) - x307 * pr54 + d12 * pr496;
-    let x4225 = l6 * (x50 * (x770 + x1472 + x37 * x2680) - x49 * pr495) + x307 * pr175
+    let x4222 = x139 + x382 - x2601 + x2602 + x2670;
+    let x4223 = x136 - x381 - x780 + x2721;
+    let x4224 = l6 * (x36 * x50 * x2682 + x49 * pr496) - x307 * pr54 + d12 * pr496;
+    let x4225 = l6 * (x50 * (x770 + x1472 + x37 * x2684) - x49 * pr495) + x307 * pr175
         - d12 * pr495;
-    let x4226 = x1105 - x1872 - l6 * (2.0 * (x36 * pr245) - x4212 * pr247) + x301 * pr175
+    let x4226 = x1105 - x1890 - l6 * (2.0 * (x36 * pr245) - x4212 * pr247) + x301 * pr175
         - x304 * pr54;
-    let x4227 = u3 * (x370 + x782 + x2694 + x4028 - x4029) + x4222 * pr7 + x4223 * pr6
+    let x4227 = u3 * (x370 + x782 + x2698 + x4028 - x4029) + x4222 * pr7 + x4223 * pr6
         + x71 * x4224 - x77 * x4225 - x81 * x4226;
-    let x4228 = x369 - x783 - x1589 + x1590 + x2660;
-    let x4229 = u4 * (x379 + x779 - x1592 + x1593 - x2662) - x41 * x4224 + x45 * x4225
+    let x4228 = x369 - x783 - x1614 + x1615 + x2664;
+    let x4229 = u4 * (x379 + x779 - x1617 + x1618 - x2666) - x41 * x4224 + x45 * x4225
         - x4228 * pr11 - x4226 * pr4;
-    let x4230 = u4 * (x138 + x378 + x1595 - x1596 + x2664) + x4222 * pr6 - x4223 * pr7
+    let x4230 = u4 * (x138 + x378 + x1620 - x1621 + x2668) + x4222 * pr6 - x4223 * pr7
         - x74 * x4224 + x80 * x4225 + x4228 * pr10 + x84 * x4226;
     let x4231 = x2 * x4229 - x3 * x4230;
-    let x4232 = x2747 - 2.0 * x2748
+    let x4232 = x2751 - 2.0 * x2752
         + x50 * (pr282 + 2.0 * x1277 - 2.0 * x1278 - u5 * (2.0 * x78 + 2.0 * x79));
     let x4233 = 2.0 * (pr11 * pr102)
-        + l6 * (2.0 * x784 - x2752 - x50 * (x851 + 2.0 * x1385 + 2.0 * (x304 * pr4)));
+        + l6 * (2.0 * x784 - x2756 - x50 * (x851 + 2.0 * x1385 + 2.0 * (x304 * pr4)));
     let x4234 = l6
-        * (2.0 * x2750
-            + x50
-                * (2.0 * (u4 * x45) + 2.0 * (x84 * x304) - 2.0 * (x74 * x307)
-                    - u5 * (2.0 * x75 - 2.0 * x76))) - 2.0 * (pr10 * pr102);
+        * (2.0 * x2754
+            - x50
+                * (2.0 * (x74 * x307) - 2.0 * (x84 * x304) - 2.0 * (u4 * x45)
+                    + u5 * (2.0 * x75 - 2.0 * x76))) - 2.0 * (pr10 * pr102);
     let x4235 = x3 * x4234 - x2 * x4233;
     let x4236 = 2.0 * x621 + 2.0 * x622;
     let pr475 = l6 * x4236;
     let x4237 = l6
-        * (2.0 * x828 + 2.0 * x1281 - 2.0 * x2774 - 2.0 * x2775
+        * (2.0 * x828 + 2.0 * x1281 - 2.0 * x2778 - 2.0 * x2779
             - u5 * (2.0 * x187 - 2.0 * x188)) - x77 * pr475;
     let x4238 = x45 * pr475
-        + l6 * (2.0 * x869 - 2.0 * x870 - 2.0 * x1386 + 2.0 * x2780 - 2.0 * x2781);
-    let x4239 = l6
-        * (2.0 * x2772 + 2.0 * x2773 + 2.0 * x2777 - 2.0 * x2778 - 2.0 * (x186 * pr10)
-            - u5 * (2.0 * x184 + 2.0 * x185)) + x80 * pr475;
+        + l6 * (2.0 * x869 - 2.0 * x870 - 2.0 * x1386 + 2.0 * x2783 - 2.0 * x2784);
+    let x4239 = x80 * pr475
+        - l6
+            * (2.0 * x1554 - 2.0 * x2776 - 2.0 * x2777 - 2.0 * x2781
+                + 2.0 * (x186 * pr10) + u5 * (2.0 * x184 + 2.0 * x185));
     let x4240 = x3 * x4239 - x2 * x4238;
     let x4241 = x388 + pr324;
     let x4242 = x1106 - x1107 - x400 * pr20 - x88 * x397;
     let x4243 = x1109 + x1110 - x88 * x394 - x400 * pr9;
-    let pr756 = x2869 * pr3;
+    let pr756 = x2870 * pr3;
     let x4244 = u3 * (pr755 + x1515 * pr3) - x4241 * pr7 - x129 * pr756 - x4242 * pr465
         + x4243 * pr467;
     let x4245 = x5 * pr118 + pr58;
-    let x4246 = u4 * (x4 * pr118 + pr71) - x4245 * pr11 + l5 * x2869 * pr217
+    let x4246 = u4 * (x4 * pr118 + pr71) - x4245 * pr11 + l5 * x2870 * pr217
         - x4242 * pr463 + x4243 * pr464;
     let x4247 = u4 * (x391 + pr35) - x4245 * pr10 - x4241 * pr6 + x132 * pr756
         + x4242 * pr466 - x4243 * pr468;
     let x4248 = x2 * x4246 + x3 * x4247;
-    let x4249 = x105 - x424 - x473 + x2828 + x2829;
-    let x4250 = x2950 - x90 * (x450 + x451 + x476);
-    let x4251 = d12 * x1108 - l6 * (x2919 * pr388 - x102 * x1108) - x88 * x2052
-        - x400 * x1602;
+    let x4249 = x105 - x424 - x473 + x2831 + x2832;
+    let x4250 = x2951 - x90 * (x450 + x451 + x476);
+    let x4251 = d12 * x1108 - l6 * (x2920 * pr388 - x102 * x1108) - x88 * x2061
+        - x400 * x1627;
     let x4252 = x88 * x430 - d12 * x1111 + x400 * pr140
-        - l6 * (x2922 * pr385 + x102 * (x1109 + x1110 + 2.0 * (u16 * x88)));
-    let x4253 = x1108 * pr1 - x87 * x2924 - x394 * pr140 - x397 * x1602;
+        - l6 * (x2923 * pr385 + x102 * (x1109 + x1110 + 2.0 * (u16 * x88)));
+    let x4253 = x1108 * pr1 - x87 * x2925 - x394 * pr140 - x397 * x1627;
     let pr709 = x87 * x4250;
-    let x4254 = u3 * (x461 + x799 + x2818 + x4048 + x4049) - x4249 * pr7 - x125 * x4252
+    let x4254 = u3 * (x461 + x799 + x2821 + x4048 + x4049) - x4249 * pr7 - x125 * x4252
         + pr6 * pr709 - x119 * x4251 + x129 * x4253;
-    let x4255 = x460 - pr61 - x1603 - x1604;
+    let x4255 = x460 - pr61 - x1628 - x1629;
     let x4256 = x98 * x4252 - x4255 * pr11 + x94 * x4251 + x4253 * pr5
-        + u4 * (x470 - pr85 - x1609 - x1610);
-    let x4257 = u4 * (x106 + x427 + x469 + x1606 + x1607) - x4249 * pr6 + x128 * x4252
+        + u4 * (x470 - pr85 - x1634 - x1635);
+    let x4257 = u4 * (x106 + x427 + x469 + x1631 + x1632) - x4249 * pr6 + x128 * x4252
         + x4255 * pr10 - pr7 * pr709 + x122 * x4251 - x132 * x4253;
     let x4258 = x3 * x4257 - x2 * x4256;
     let x4259 = x85 * pr63 - pr308;
@@ -13578,7 +13580,7 @@ pub fn dynamics_jacobian(
     let pr513 = x89 * x4260;
     let x4262 = pr513;
     let x4263 = x89 * x400 - x4262;
-    let x4264 = 2.0 * x1959 - 2.0 * x1960;
+    let x4264 = 2.0 * x1972 - 2.0 * x1973;
     let x4265 = 2.0 * (pr3 * pr6) + u3 * (pr662 + l5 * x3209) + x4259 * pr7
         - x4261 * pr465 - x4263 * pr467 + x4264 * pr157;
     let x4266 = pr172 + pr52;
@@ -13587,44 +13589,45 @@ pub fn dynamics_jacobian(
     let x4268 = 2.0 * (pr3 * pr7) - u4 * (x86 * pr63 + pr31) + x4266 * pr10 - x4259 * pr6
         - x4261 * pr466 - x4263 * pr468 + x4264 * pr170;
     let x4269 = x2 * x4267 + x3 * x4268;
-    let x4270 = x143 + x475 - x2837 + x2838 + x2907;
-    let x4271 = x140 - x474 - x814 + x2958;
-    let x4272 = l6 * (x89 * x103 * x2919 + x102 * pr514) - x400 * pr56 + d12 * pr514;
-    let x4273 = l6 * (x103 * (x804 + x1512 + x90 * x2921) - x102 * pr513) + x400 * pr177
+    let x4270 = x143 + x475 - x2840 + x2841 + x2908;
+    let x4271 = x140 - x474 - x814 + x2959;
+    let x4272 = l6 * (x89 * x103 * x2920 + x102 * pr514) - x400 * pr56 + d12 * pr514;
+    let x4273 = l6 * (x103 * (x804 + x1512 + x90 * x2922) - x102 * pr513) + x400 * pr177
         - d12 * pr513;
-    let x4274 = x1112 - x2059 - l6 * (2.0 * (x89 * pr248) - x4260 * pr250) + x394 * pr177
+    let x4274 = x1112 - x2068 - l6 * (2.0 * (x89 * pr248) - x4260 * pr250) + x394 * pr177
         - x397 * pr56;
-    let x4275 = u3 * (x463 + x816 + x2935 + x4075 - x4076) + x4270 * pr7 + x4271 * pr6
+    let x4275 = u3 * (x463 + x816 + x2936 + x4075 - x4076) + x4270 * pr7 + x4271 * pr6
         + x119 * x4272 - x125 * x4273 - x129 * x4274;
-    let x4276 = x462 - x817 - x1620 + x1621 + x2901;
-    let x4277 = u4 * (x472 + x813 - x1623 + x1624 - x2903) - x94 * x4272 + x98 * x4273
+    let x4276 = x462 - x817 - x1645 + x1646 + x2902;
+    let x4277 = u4 * (x472 + x813 - x1648 + x1649 - x2904) - x94 * x4272 + x98 * x4273
         - x4276 * pr11 - x4274 * pr5;
-    let x4278 = u4 * (x142 + x471 + x1626 - x1627 + x2905) + x4270 * pr6 - x4271 * pr7
+    let x4278 = u4 * (x142 + x471 + x1651 - x1652 + x2906) + x4270 * pr6 - x4271 * pr7
         - x122 * x4272 + x128 * x4273 + x4276 * pr10 + x132 * x4274;
     let x4279 = x2 * x4277 - x3 * x4278;
-    let x4280 = x2988 - 2.0 * x2989
+    let x4280 = x2989 - 2.0 * x2990
         + x103 * (pr283 + 2.0 * x1330 - 2.0 * x1331 - u5 * (2.0 * x126 + 2.0 * x127));
     let x4281 = 2.0 * (pr11 * pr105)
-        + l6 * (2.0 * x818 - x2993 - x103 * (x882 + 2.0 * x1425 + 2.0 * (x397 * pr5)));
+        + l6 * (2.0 * x818 - x2994 - x103 * (x882 + 2.0 * x1425 + 2.0 * (x397 * pr5)));
     let x4282 = l6
-        * (2.0 * x2991
-            + x103
-                * (2.0 * (u4 * x98) + 2.0 * (x132 * x397) - 2.0 * (x122 * x400)
-                    - u5 * (2.0 * x123 - 2.0 * x124))) - 2.0 * (pr10 * pr105);
+        * (2.0 * x2992
+            - x103
+                * (2.0 * (x122 * x400) - 2.0 * (x132 * x397) - 2.0 * (u4 * x98)
+                    + u5 * (2.0 * x123 - 2.0 * x124))) - 2.0 * (pr10 * pr105);
     let x4283 = x3 * x4282 - x2 * x4281;
     let x4284 = 2.0 * x701 + 2.0 * x702;
     let pr476 = l6 * x4284;
     let x4285 = l6
-        * (2.0 * x829 + 2.0 * x1334 - 2.0 * x3015 - 2.0 * x3016
+        * (2.0 * x829 + 2.0 * x1334 - 2.0 * x3016 - 2.0 * x3017
             - u5 * (2.0 * x231 - 2.0 * x232)) - x125 * pr476;
     let x4286 = x98 * pr476
         + l6 * (2.0 * x900 - 2.0 * x901 - 2.0 * x1426 + 2.0 * x3021 - 2.0 * x3022);
-    let x4287 = l6
-        * (2.0 * x3013 + 2.0 * x3014 + 2.0 * x3018 - 2.0 * x3019 - 2.0 * (x230 * pr10)
-            - u5 * (2.0 * x228 + 2.0 * x229)) + x128 * pr476;
+    let x4287 = x128 * pr476
+        - l6
+            * (2.0 * x1558 - 2.0 * x3014 - 2.0 * x3015 - 2.0 * x3019
+                + 2.0 * (x230 * pr10) + u5 * (2.0 * x228 + 2.0 * x229));
     let x4288 = x3 * x4287 - x2 * x4286;
-    let x4289 = x1113 - x4 * x2118;
-    let x4290 = x1114 + x5 * x2118;
+    let x4289 = x1113 - x4 * x2125;
+    let x4290 = x1114 + x5 * x2125;
     let x4291 = x3 * x484;
     let x4292 = ic11 * x4289;
     let x4293 = ic31 * x4290;
@@ -13634,7 +13637,7 @@ pub fn dynamics_jacobian(
     let x4297 = x1056 * pr596;
     let x4298 = x3 * x483;
     let x4299 = x510 * pr21;
-    let x4300 = id11 * (x1113 + x4291 - x4 * x2132 + x4299);
+    let x4300 = id11 * (x1113 + x4291 - x4 * x2139 + x4299);
     let x4301 = id22 * (x4291 + x4299);
     let x4302 = x510 * pr121;
     let x4303 = x21 + x1119 - x1120;
@@ -13648,41 +13651,41 @@ pub fn dynamics_jacobian(
     let x4309 = x7 * x4308;
     let pr529 = x4303 * pr95;
     let x4310 = x10 * pr529;
-    let x4311 = x1116 - x2144 - x6 * x4307 - x4309 - x4310;
+    let x4311 = x1116 - x2151 - x6 * x4307 - x4309 - x4310;
     let x4312 = pr529;
     let x4313 = u4 * (x1117 + x1118);
-    let x4314 = x1122 + x4 * (x3 * (u4 + x521 + x2138 + x4312) - x4313)
-        + x5 * (x522 + x523 - x524 + x2120 + x4305);
+    let x4314 = x1122 + x4 * (x3 * (u4 + x521 + x2145 + x4312) - x4313)
+        + x5 * (x522 + x523 - x524 + x2127 + x4305);
     let x4315 = x15 * x520;
     let x4316 = ie31 * x4314;
     let x4317 = ie11 * x4311;
     let x4318 = ie22 * (x4315 + x519 * pr21);
     let x4319 = x6 * x4308;
     let x4320 = x14 * pr529;
-    let x4321 = ie22 * (x1125 + x2159 + x4319 + x4320 - x7 * x4307);
+    let x4321 = ie22 * (x1125 + x2166 + x4319 + x4320 - x7 * x4307);
     let x4322 = x15 * x518;
     let x4323 = ie22 * (x11 * x519 + x4322);
     let x4324 = ie33 * x4314;
     let x4325 = ie31 * x4311;
     let x4326 = x4304 + x4306 - x4 * (x522 - x524 + x565 + x4305);
     let x4327 = x564 * pr21;
-    let x4328 = if11 * (x1116 - x2170 - x4309 - x4310 - x4315 - x6 * x4326 - x4327);
+    let x4328 = if11 * (x1116 - x2177 - x4309 - x4310 - x4315 - x6 * x4326 - x4327);
     let x4329 = if22 * (x4315 + x4327);
-    let x4330 = x1125 + x2175 + x4319 + x4320 - x7 * x4326;
+    let x4330 = x1125 + x2182 + x4319 + x4320 - x7 * x4326;
     let x4331 = x11 * x564;
     let x4332 = if11
-        * (x1122 + x4322 + x5 * (x522 - x524 + x565 + x2120 + x4305)
-            - x4 * (x4313 - x3 * (u4 + x521 + x2165 + x4312)) + x4331);
+        * (x1122 + x4322 + x5 * (x522 - x524 + x565 + x2127 + x4305)
+            - x4 * (x4313 - x3 * (u4 + x521 + x2172 + x4312)) + x4331);
     let x4333 = if22 * (x4322 + x4331);
-    let x4334 = x1152 + x34 * x1645;
+    let x4334 = x1152 + x34 * x1670;
     let x4335 = x1132 + x1133 - x1134 - x1138
         - u4 * (x175 + (x2 - x1142 - x1143 - x1144) * pr4 - x84 * x1148)
-        - u3 * (x81 * x1137 + x176 * x1141) - x3 * x1815 - x2 * x1750
+        - u3 * (x81 * x1137 + x176 * x1141) - x3 * x1535 - x2 * x1774
         + u5 * (x35 * x1151 - x4334 * pr36);
     let x4336 = x177 * x589;
     let x4337 = x173 * x590;
     let x4338 = ig11
-        * (x177 * x301 + x1153 - x1154 + x1155 - x2197 - x2198
+        * (x177 * x301 + x1153 - x1154 + x1155 - x2204 - x2205
             - u4 * (x162 - x163 + x74 * x1148 - x41 * x1145)
             - u3 * (x164 * x1141 - x71 * x1137) - u5 * (x1151 * pr19 - x42 * x4334)
             - x4336 + x4337);
@@ -13691,7 +13694,7 @@ pub fn dynamics_jacobian(
     let x4341 = x167 * x590;
     let x4342 = x177 * x588;
     let x4343 = ig11
-        * (x167 * x307 - x177 * x304 + x1156 - x1157 - x2218 + x2219
+        * (x167 * x307 - x177 * x304 + x1156 - x1157 - x2225 + x2226
             + u4 * (x168 - x169 + x80 * x1148 - x45 * x1145)
             + u3 * (x170 * x1141 - x77 * x1137) - u5 * (x1151 * pr8 + x48 * x4334)
             + x4341 + x4342);
@@ -13700,31 +13703,31 @@ pub fn dynamics_jacobian(
     let x4346 = x201 * x626;
     let x4347 = x173 * x625;
     let x4348 = ih11
-        * (u12 * x201 + x1158 - x1161 - x49 * x1175 - x50 * x1179 + x2239 + x2240
+        * (u12 * x201 + x1158 - x1161 - x49 * x1175 - x50 * x1179 + x2246 + x2247
             + u4 * (x194 - x195 + x189 * x1165 - x60 * x1167)
             + u3 * (x196 * x1160 - x186 * x1163) + u5 * (x59 * x1170 + x63 * x1171)
             - x4346 - x4347) + ih33 * (x4346 + x4347);
-    let x4349 = x1180 - x1181 + x1182 - x49 * x1179 + x50 * x1175 - x2256 - x2257
+    let x4349 = x1180 - x1181 + x1182 - x49 * x1179 + x50 * x1175 - x2263 - x2264
         - u4 * (x198 - x199 + x193 * x1165 - x65 * x1167)
         - u3 * (x200 * x1160 - x190 * x1163) - u5 * (x64 * x1170 + x68 * x1171);
     let x4350 = x197 * x625;
     let x4351 = x201 * x624;
     let x4352 = ih11
-        * (x307 * x1178 - x304 * x1174 + x1183 - x1184 - x2218 + x2219
+        * (x307 * x1178 - x304 * x1174 + x1183 - x1184 - x2225 + x2226
             + u4 * (x168 - x169 + x80 * x1165 - x45 * x1167)
             + u3 * (x170 * x1160 - x77 * x1163) - u5 * (x1170 * pr8 - x48 * x1171)
             + x4350 + x4351);
     let x4353 = ih33 * (x4350 + x4351);
     let x4354 = x4352 - x4353;
-    let x4355 = x1205 + x87 * x1646;
+    let x4355 = x1205 + x87 * x1671;
     let x4356 = x1185 + x1186 - x1187 - x1191
         - u4 * (x219 + (x2 - x1195 - x1196 - x1197) * pr5 - x132 * x1201)
-        - u3 * (x129 * x1190 + x220 * x1194) - x3 * x2002 - x2 * x1940
+        - u3 * (x129 * x1190 + x220 * x1194) - x3 * x1536 - x2 * x1955
         + u5 * (x88 * x1204 - x4355 * pr37);
     let x4357 = x221 * x669;
     let x4358 = x217 * x670;
     let x4359 = ii11
-        * (x221 * x394 + x1206 - x1207 + x1208 - x2281 - x2282
+        * (x221 * x394 + x1206 - x1207 + x1208 - x2288 - x2289
             - u4 * (x206 - x207 + x122 * x1201 - x94 * x1198)
             - u3 * (x208 * x1194 - x119 * x1190) - u5 * (x1204 * pr20 - x95 * x4355)
             - x4357 + x4358);
@@ -13733,7 +13736,7 @@ pub fn dynamics_jacobian(
     let x4362 = x211 * x670;
     let x4363 = x221 * x668;
     let x4364 = ii11
-        * (x211 * x400 - x221 * x397 + x1209 - x1210 - x2302 + x2303
+        * (x211 * x400 - x221 * x397 + x1209 - x1210 - x2309 + x2310
             + u4 * (x212 - x213 + x128 * x1201 - x98 * x1198)
             + u3 * (x214 * x1194 - x125 * x1190) - u5 * (x1204 * pr9 + x101 * x4355)
             + x4362 + x4363);
@@ -13742,24 +13745,24 @@ pub fn dynamics_jacobian(
     let x4367 = x245 * x706;
     let x4368 = x217 * x705;
     let x4369 = ij11
-        * (u16 * x245 + x1211 - x1214 - x102 * x1228 - x103 * x1232 + x2323 + x2324
+        * (u16 * x245 + x1211 - x1214 - x102 * x1228 - x103 * x1232 + x2330 + x2331
             + u4 * (x238 - x239 + x233 * x1218 - x108 * x1220)
             + u3 * (x240 * x1213 - x230 * x1216) + u5 * (x107 * x1223 + x111 * x1224)
             - x4367 - x4368) + ij33 * (x4367 + x4368);
-    let x4370 = x1233 - x1234 + x1235 - x102 * x1232 + x103 * x1228 - x2340 - x2341
+    let x4370 = x1233 - x1234 + x1235 - x102 * x1232 + x103 * x1228 - x2347 - x2348
         - u4 * (x242 - x243 + x237 * x1218 - x113 * x1220)
         - u3 * (x244 * x1213 - x234 * x1216) - u5 * (x112 * x1223 + x116 * x1224);
     let x4371 = x241 * x705;
     let x4372 = x245 * x704;
     let x4373 = ij11
-        * (x400 * x1231 - x397 * x1227 + x1236 - x1237 - x2302 + x2303
+        * (x400 * x1231 - x397 * x1227 + x1236 - x1237 - x2309 + x2310
             + u4 * (x212 - x213 + x128 * x1218 - x98 * x1220)
             + u3 * (x214 * x1213 - x125 * x1216) - u5 * (x1223 * pr9 - x101 * x1224)
             + x4371 + x4372);
     let x4374 = ij33 * (x4371 + x4372);
     let x4375 = x4373 - x4374;
     let x4376 = x3 * x497 + x1130 + x1131 - ic31 * x4289 + ic33 * x4290 + x1054 * pr431
-        + ic22 * (x485 * pr121 + x4298) + id11 * (x1114 - x4298 + x5 * x2132 - x4302)
+        + ic22 * (x485 * pr121 + x4298) + id11 * (x1114 - x4298 + x5 * x2139 - x4302)
         + id22 * (x4298 + x4302) - x4323 + x4324 + x4325 + x4332 - x4333;
     let x4377 = u5 - x479;
     let x4378 = x4377 * pr566;
@@ -13768,7 +13771,7 @@ pub fn dynamics_jacobian(
     let x4381 = id11 * (x5 * x510 - x5 * x4380);
     let pr624 = x4.powi(2i32) * x3134;
     let x4382 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr624);
-    let x4383 = x531 * pr142 - x4382 + x7 * x2141;
+    let x4383 = x531 * pr142 - x4382 + x7 * x2148;
     let x4384 = u3 * (2.0 * pr12 - x5 * pr623);
     let x4385 = x4 * x531 - x4384;
     let x4386 = x520 * pr38;
@@ -13776,15 +13779,15 @@ pub fn dynamics_jacobian(
     let x4388 = ie31 * x4385;
     let x4389 = ie22 * (x5 * x519 - x4386);
     let x4390 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr624);
-    let x4391 = ie22 * (x531 * pr304 + x4390 - x6 * x2141);
+    let x4391 = ie22 * (x531 * pr304 + x4390 - x6 * x2148);
     let x4392 = ie31 * x4383;
     let x4393 = ie33 * x4385;
     let x4394 = x5 * x564;
     let x4395 = if22 * (x4386 - x4394);
-    let x4396 = if11 * (x569 * pr142 - x4382 + x4386 + x7 * x2168 - x4394);
-    let x4397 = x569 * pr304 + x4390 - x6 * x2168;
+    let x4396 = if11 * (x569 * pr142 - x4382 + x4386 + x7 * x2175 - x4394);
+    let x4397 = x569 * pr304 + x4390 - x6 * x2175;
     let x4398 = if11 * (x4 * x569 - x4384);
-    let x4399 = x34 * x1583;
+    let x4399 = x34 * x1608;
     let x4400 = x1273 + x4399;
     let x4401 = x5 - x1271 - x81 * pr36 - x1272;
     let x4402 = x1256 + x1257 + x1267 + x1270 * pr289
@@ -13796,13 +13799,13 @@ pub fn dynamics_jacobian(
     let x4403 = x81 * x589;
     let x4404 = x77 * x590;
     let x4405 = ig11
-        * (x81 * x301 + x1274 - x1275 + x1276 + x4 * x1104 - x5 * x1842
+        * (x81 * x301 + x1274 - x1275 + x1276 + x4 * x1104 - x5 * x1860
             - u4 * (x74 * x1270 - x41 * x1266)
             - u3 * (x162 - x163 + x164 * x1263 - x71 * x1260)
             - u5 * (x72 - x4401 * pr19 - x42 * x4400) - x4403 + x4404);
     let x4406 = ig33 * (x4403 - x4404);
     let x4407 = x4405 + x4406;
-    let x4408 = x5 * x2211;
+    let x4408 = x5 * x2218;
     let x4409 = x4 * x1101;
     let x4410 = x71 * x590;
     let x4411 = x81 * x588;
@@ -13815,12 +13818,12 @@ pub fn dynamics_jacobian(
     let x4415 = x190 * x626;
     let x4416 = x77 * x625;
     let x4417 = ih11
-        * (x1281 + x1286 - x1289 - x49 * x1299 - x50 * x1303 - x2241 + x2242
+        * (x1281 + x1286 - x1289 - x49 * x1299 - x50 * x1303 - x2248 + x2249
             + u4 * (x189 * x1288 - x60 * x1291)
             + u3 * (x194 - x195 + x196 * x1283 - x186 * x1285)
             + u5 * (x187 - x188 + x59 * x1294 + x63 * x1295) - x4415 - x4416)
         + ih33 * (x4415 + x4416);
-    let x4418 = x1304 - x1305 + x1306 - x49 * x1303 + x50 * x1299 - x1899 - x1900
+    let x4418 = x1304 - x1305 + x1306 - x49 * x1303 + x50 * x1299 - x1917 - x1918
         - u5 * (x191 - x192 + x64 * x1294 + x68 * x1295)
         - u3 * (x198 - x199 + x200 * x1283 - x190 * x1285)
         - u4 * (x193 * x1288 - x65 * x1291);
@@ -13831,7 +13834,7 @@ pub fn dynamics_jacobian(
             + u4 * (x80 * x1288 - x45 * x1291));
     let x4420 = ih33 * (x979 + x980);
     let x4421 = x4419 - x4420;
-    let x4422 = x87 * x1614;
+    let x4422 = x87 * x1639;
     let x4423 = x1326 + x4422;
     let x4424 = x5 - x1324 - x129 * pr37 - x1325;
     let x4425 = x1309 + x1310 + x1320 + x1323 * pr291
@@ -13843,13 +13846,13 @@ pub fn dynamics_jacobian(
     let x4426 = x129 * x669;
     let x4427 = x125 * x670;
     let x4428 = ii11
-        * (x129 * x394 + x1327 - x1328 + x1329 + x4 * x1111 - x5 * x2029
+        * (x129 * x394 + x1327 - x1328 + x1329 + x4 * x1111 - x5 * x2038
             - u4 * (x122 * x1323 - x94 * x1319)
             - u3 * (x206 - x207 + x208 * x1316 - x119 * x1313)
             - u5 * (x120 - x4424 * pr20 - x95 * x4423) - x4426 + x4427);
     let x4429 = ii33 * (x4426 - x4427);
     let x4430 = x4428 + x4429;
-    let x4431 = x5 * x2295;
+    let x4431 = x5 * x2302;
     let x4432 = x4 * x1108;
     let x4433 = x119 * x670;
     let x4434 = x129 * x668;
@@ -13862,12 +13865,12 @@ pub fn dynamics_jacobian(
     let x4438 = x234 * x706;
     let x4439 = x125 * x705;
     let x4440 = ij11
-        * (x1334 + x1339 - x1342 - x102 * x1352 - x103 * x1356 - x2325 + x2326
+        * (x1334 + x1339 - x1342 - x102 * x1352 - x103 * x1356 - x2332 + x2333
             + u4 * (x233 * x1341 - x108 * x1344)
             + u3 * (x238 - x239 + x240 * x1336 - x230 * x1338)
             + u5 * (x231 - x232 + x107 * x1347 + x111 * x1348) - x4438 - x4439)
         + ij33 * (x4438 + x4439);
-    let x4441 = x1357 - x1358 + x1359 - x102 * x1356 + x103 * x1352 - x2086 - x2087
+    let x4441 = x1357 - x1358 + x1359 - x102 * x1356 + x103 * x1352 - x2095 - x2096
         - u5 * (x235 - x236 + x112 * x1347 + x116 * x1348)
         - u3 * (x242 - x243 + x244 * x1336 - x234 * x1338)
         - u4 * (x237 * x1341 - x113 * x1344);
@@ -13896,11 +13899,11 @@ pub fn dynamics_jacobian(
     let x4455 = ie31 * pr455;
     let x4456 = ie33 * (2.0 * x481 - x533 + x534 - x4449);
     let x4457 = if11 * (x6 * x520 + pr455);
-    let x4458 = pr126 - x1585 + x1586;
+    let x4458 = pr126 - x1610 + x1611;
     let pr688 = x32 * pr214;
-    let x4459 = x604 + x605 - x606 + x2189 + u5 * (x1382 - pr688 + x1383);
+    let x4459 = x604 + x605 - x606 + x2196 + u5 * (x1382 - pr688 + x1383);
     let pr530 = x4458 * pr223;
-    let x4460 = x1371 + x1372 - x34 * (x32 * (u9 + x603 + x2186 - pr530) - x1378 * pr288)
+    let x4460 = x1371 + x1372 - x34 * (x32 * (u9 + x603 + x2193 - pr530) - x1378 * pr288)
         - u3 * (x2 * x81 + x81 * x1375 + x176 * x1270) + u4 * (x82 - x83 + x84 * x1381)
         + x35 * x4459;
     let x4461 = pr487;
@@ -13909,20 +13912,20 @@ pub fn dynamics_jacobian(
     let x4464 = x589 * pr4;
     let x4465 = ig33 * (x4463 + x4464);
     let x4466 = ig11
-        * (x1384 + x2201 - x36 * x4462 - u4 * (x72 - x73 + x74 * x1381 - x41 * x1378)
-            - x42 * pr530 + x33 * (x1828 - x2625)
+        * (x1384 + x2208 - x36 * x4462 - u4 * (x72 - x73 + x74 * x1381 - x41 * x1378)
+            - x42 * pr530 + x33 * (x1846 - x2629)
             + u3 * (x2 * x71 - x164 * x1270 + x71 * x1375) + x4463 + x4464);
     let x4467 = x4465 - x4466;
     let x4468 = x41 * x590;
     let x4469 = x588 * pr4;
     let x4470 = ig33 * (x4468 - x4469);
     let x4471 = ig11
-        * (x1385 - x2222 - x37 * x4462 - u3 * (x850 - x170 * x1270 + x77 * x1375)
-            - x33 * (x2203 - x2619) + x48 * pr530
+        * (x1385 - x2229 - x37 * x4462 - u3 * (x850 - x170 * x1270 + x77 * x1375)
+            - x33 * (x2210 - x2623) + x48 * pr530
             + u4 * (x78 + x79 + x80 * x1381 - x45 * x1378) + x4468 - x4469);
     let x4472 = x4470 - x4471;
-    let x4473 = x1369 - x1370 - x1371 - x301 * x1403 - x1833;
-    let x4474 = x1384 + x301 * x1400 - x1830 - x1831 - x1835;
+    let x4473 = x1369 - x1370 - x1371 - x301 * x1403 - x1851;
+    let x4474 = x1384 + x301 * x1400 - x1848 - x1849 - x1853;
     let x4475 = x65 * x626;
     let x4476 = x45 * x625;
     let x4477 = ih11
@@ -13937,16 +13940,16 @@ pub fn dynamics_jacobian(
     let x4479 = ih33 * (x982 + x983);
     let x4480 = ih11
         * (x982 + x983 + x307 * x1403 - x304 * x1400 - x1408 + x1397 * pr292
-            - x37 * (x4461 + x34 * (x641 + x642 + x643 + x2189 + u5 * x1395))
-            - u3 * (x850 - x170 * x1288 + x77 * x1388) - x1826 * pr489
+            - x37 * (x4461 + x34 * (x641 + x642 + x643 + x2196 + u5 * x1395))
+            - u3 * (x850 - x170 * x1288 + x77 * x1388) - x1844 * pr489
             + u4 * (x78 + x79 + x80 * x1390 - x45 * x1392));
     let x4481 = x4479 - x4480;
-    let x4482 = pr130 - x1616 + x1617;
+    let x4482 = pr130 - x1641 + x1642;
     let pr706 = x85 * pr217;
-    let x4483 = x684 + x685 - x686 + x2273 + u5 * (x1422 - pr706 + x1423);
+    let x4483 = x684 + x685 - x686 + x2280 + u5 * (x1422 - pr706 + x1423);
     let pr531 = x4482 * pr224;
     let x4484 = x1411 + x1412
-        - x87 * (x85 * (u13 + x683 + x2270 - pr531) - x1418 * pr290)
+        - x87 * (x85 * (u13 + x683 + x2277 - pr531) - x1418 * pr290)
         - u3 * (x2 * x129 + x129 * x1415 + x220 * x1323)
         + u4 * (x130 - x131 + x132 * x1421) + x88 * x4483;
     let x4485 = pr505;
@@ -13955,20 +13958,20 @@ pub fn dynamics_jacobian(
     let x4488 = x669 * pr5;
     let x4489 = ii33 * (x4487 + x4488);
     let x4490 = ii11
-        * (x1424 + x2285 - x89 * x4486 - u4 * (x120 - x121 + x122 * x1421 - x94 * x1418)
-            - x95 * pr531 + x86 * (x2015 - x2867)
+        * (x1424 + x2292 - x89 * x4486 - u4 * (x120 - x121 + x122 * x1421 - x94 * x1418)
+            - x95 * pr531 + x86 * (x2024 - x2868)
             + u3 * (x2 * x119 - x208 * x1323 + x119 * x1415) + x4487 + x4488);
     let x4491 = x4489 - x4490;
     let x4492 = x94 * x670;
     let x4493 = x668 * pr5;
     let x4494 = ii33 * (x4492 - x4493);
     let x4495 = ii11
-        * (x1425 - x2306 - x90 * x4486 - u3 * (x881 - x214 * x1323 + x125 * x1415)
-            - x86 * (x2287 - x2861) + x101 * pr531
+        * (x1425 - x2313 - x90 * x4486 - u3 * (x881 - x214 * x1323 + x125 * x1415)
+            - x86 * (x2294 - x2862) + x101 * pr531
             + u4 * (x126 + x127 + x128 * x1421 - x98 * x1418) + x4492 - x4493);
     let x4496 = x4494 - x4495;
-    let x4497 = x1409 - x1410 - x1411 - x394 * x1443 - x2020;
-    let x4498 = x1424 + x394 * x1440 - x2017 - x2018 - x2022;
+    let x4497 = x1409 - x1410 - x1411 - x394 * x1443 - x2029;
+    let x4498 = x1424 + x394 * x1440 - x2026 - x2027 - x2031;
     let x4499 = x113 * x706;
     let x4500 = x98 * x705;
     let x4501 = ij11
@@ -13983,8 +13986,8 @@ pub fn dynamics_jacobian(
     let x4503 = ij33 * (x1045 + x1046);
     let x4504 = ij11
         * (x1045 + x1046 + x400 * x1443 - x397 * x1440 - x1448 + x1437 * pr293
-            - x90 * (x4485 + x87 * (x721 + x722 + x723 + x2273 + u5 * x1435))
-            - u3 * (x881 - x214 * x1341 + x125 * x1428) - x2013 * pr507
+            - x90 * (x4485 + x87 * (x721 + x722 + x723 + x2280 + u5 * x1435))
+            - u3 * (x881 - x214 * x1341 + x125 * x1428) - x2022 * pr507
             + u4 * (x126 + x127 + x128 * x1430 - x98 * x1432));
     let x4505 = x4503 - x4504;
     let x4506 = 2.0 * x495 - x496 + x838 + ic22 * x483 + id22 * x483 + x6 * x540
@@ -13999,14 +14002,14 @@ pub fn dynamics_jacobian(
     let x4513 = if11 * (x513 - 2.0 * x515 + 2.0 * x517 + x4507);
     let x4514 = pr340 - if11 * (x480 - pr748);
     let x4515 = x1452 - if11 * (x512 - x4509);
-    let x4516 = x34 * x1584;
+    let x4516 = x34 * x1609;
     let x4517 = x1453 + x4516;
-    let x4518 = pr312 + x2591 - x2592;
+    let x4518 = pr312 + x2597 - x2598;
     let pr491 = x34 * x4458;
     let x4519 = u3 * (pr246 + x176 * x4400 - x81 * x3178) - x35 * x4518 * pr223
         + pr289 * pr491
         - x34
-            * (u10 - 2.0 * x1747 - (x5 - x1453 - x4516) * pr288 + x37 * x586
+            * (u10 - 2.0 * x1771 - (x5 - x1453 - x4516) * pr288 + x37 * x586
                 + x36 * x587);
     let x4520 = u11 + x579 + x582 - x585;
     let pr553 = u5 * x4518;
@@ -14054,7 +14057,7 @@ pub fn dynamics_jacobian(
             - u3 * (x967 - x3468 + x164 * x1477 - x71 * x1475) - x36 * x4540);
     let x4542 = x1485 - x4541;
     let x4543 = ig11
-        * (x37 * x590 + u4 * (x2621 + x80 * x1481 - x45 * x1479)
+        * (x37 * x590 + u4 * (x2625 + x80 * x1481 - x45 * x1479)
             - u3 * (x966 - x3464 - x170 * x1477 + x77 * x1475) - x37 * x4540);
     let x4544 = x1486 - x4543;
     let x4545 = x1476 + x37 * x1302;
@@ -14072,15 +14075,15 @@ pub fn dynamics_jacobian(
     let x4556 = ih11
         * (u3 * (x3509 + x3510 + x196 * x4545 - x186 * x4546)
             + u5 * (pr53 + x59 * x4550 + x63 * pr497) + x49 * x4552 - x50 * x4553
-            - u4 * (x778 + x2696 - x189 * x4547 + x60 * x4548) - x4554 - x4555)
+            - u4 * (x778 + x2700 - x189 * x4547 + x60 * x4548) - x4554 - x4555)
         + ih33 * (x4554 + x4555);
-    let x4557 = u3 * (x2657 + x2658 + x200 * x4545 - x190 * x4546)
+    let x4557 = u3 * (x2661 + x2662 + x200 * x4545 - x190 * x4546)
         + u5 * (pr114 + x64 * x4550 + x68 * pr497) + x49 * x4553 + x50 * x4552
-        - u4 * (x776 + x2651 - x193 * x4547 + x65 * x4548);
+        - u4 * (x776 + x2655 - x193 * x4547 + x65 * x4548);
     let x4558 = x37 * (ih11 * x986 - ih33 * x986);
     let x4559 = ih11
         * (x37 * (2.0 * x306 - x648 + x649 - (x33 + x1483 + x4549) * pr223)
-            + u4 * (x2621 + x80 * x4547 - x45 * x4548) + pr292 * pr497
+            + u4 * (x2625 + x80 * x4547 - x45 * x4548) + pr292 * pr497
             - u3 * (x966 - x3464 - x170 * x4545 + x77 * x4546));
     let x4560 = x4558 + x4559;
     let x4561 = ig11
@@ -14099,7 +14102,7 @@ pub fn dynamics_jacobian(
             * (u3 * (x976 + x3560 + x196 * x1298 + x186 * x1489)
                 + u4 * (pr75 + x189 * x1400 + x60 * x1490)
                 + u5 * (pr91 - x59 * x1491 - x63 * x1466) - x49 * x4565 - x49 * x626);
-    let x4567 = u3 * (x978 + x2734 + x200 * x1298 + x190 * x1489)
+    let x4567 = u3 * (x978 + x2738 + x200 * x1298 + x190 * x1489)
         + u4 * (pr48 + x193 * x1400 + x65 * x1490)
         + u5 * (pr92 - x64 * x1491 - x68 * x1466) - x50 * x4565;
     let x4568 = ih11
@@ -14116,14 +14119,14 @@ pub fn dynamics_jacobian(
                 - u3 * (x3619 - x170 * x186));
     let x4572 = x619 - x620 + u3 * (x77 * x200 - x170 * x190)
         + u4 * (x45 * x193 - x65 * x80) + u5 * (x48 * x64 + x68 * pr8);
-    let x4573 = x87 * x1615;
+    let x4573 = x87 * x1640;
     let x4574 = x1493 + x4573;
-    let x4575 = pr316 + x2833 - x2834;
+    let x4575 = pr316 + x2836 - x2837;
     let pr509 = x87 * x4482;
     let x4576 = u3 * (pr249 + x220 * x4423 - x129 * x3210) - x88 * x4575 * pr224
         + pr291 * pr509
         - x87
-            * (u14 - 2.0 * x1937 - (x5 - x1493 - x4573) * pr290 + x90 * x666
+            * (u14 - 2.0 * x1952 - (x5 - x1493 - x4573) * pr290 + x90 * x666
                 + x89 * x667);
     let x4577 = u15 + x659 + x662 - x665;
     let pr554 = u5 * x4575;
@@ -14171,7 +14174,7 @@ pub fn dynamics_jacobian(
             - u3 * (x1030 - x3681 + x208 * x1517 - x119 * x1515) - x89 * x4597);
     let x4599 = x1525 - x4598;
     let x4600 = ii11
-        * (x90 * x670 + u4 * (x2863 + x128 * x1521 - x98 * x1519)
+        * (x90 * x670 + u4 * (x2864 + x128 * x1521 - x98 * x1519)
             - u3 * (x1029 - x3677 - x214 * x1517 + x125 * x1515) - x90 * x4597);
     let x4601 = x1526 - x4600;
     let x4602 = x1516 + x90 * x1355;
@@ -14189,15 +14192,15 @@ pub fn dynamics_jacobian(
     let x4613 = ij11
         * (u3 * (x3722 + x3723 + x240 * x4602 - x230 * x4603)
             + u5 * (pr55 + x107 * x4607 + x111 * pr515) + x102 * x4609 - x103 * x4610
-            - u4 * (x812 + x2937 - x233 * x4604 + x108 * x4605) - x4611 - x4612)
+            - u4 * (x812 + x2938 - x233 * x4604 + x108 * x4605) - x4611 - x4612)
         + ij33 * (x4611 + x4612);
-    let x4614 = u3 * (x2898 + x2899 + x244 * x4602 - x234 * x4603)
+    let x4614 = u3 * (x2899 + x2900 + x244 * x4602 - x234 * x4603)
         + u5 * (pr117 + x112 * x4607 + x116 * pr515) + x102 * x4610 + x103 * x4609
-        - u4 * (x810 + x2892 - x237 * x4604 + x113 * x4605);
+        - u4 * (x810 + x2893 - x237 * x4604 + x113 * x4605);
     let x4615 = x90 * (ij11 * x1049 - ij33 * x1049);
     let x4616 = ij11
         * (x90 * (2.0 * x399 - x728 + x729 - (x86 + x1523 + x4606) * pr224)
-            + u4 * (x2863 + x128 * x4604 - x98 * x4605) + pr293 * pr515
+            + u4 * (x2864 + x128 * x4604 - x98 * x4605) + pr293 * pr515
             - u3 * (x1029 - x3677 - x214 * x4602 + x125 * x4603));
     let x4617 = x4615 + x4616;
     let x4618 = ii11
@@ -14217,7 +14220,7 @@ pub fn dynamics_jacobian(
                 + u4 * (pr76 + x233 * x1440 + x108 * x1530)
                 + u5 * (pr93 - x107 * x1531 - x111 * x1506) - x102 * x4622
                 - x102 * x706);
-    let x4624 = u3 * (x1041 + x2975 + x244 * x1351 + x234 * x1529)
+    let x4624 = u3 * (x1041 + x2976 + x244 * x1351 + x234 * x1529)
         + u4 * (pr49 + x237 * x1440 + x113 * x1530)
         + u5 * (pr94 - x112 * x1531 - x116 * x1506) - x103 * x4622;
     let x4625 = ij11
@@ -14261,186 +14264,186 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr592 = x1 * pr11;
-    let pr257 = rr * x1667;
+    let pr257 = rr * x1692;
     let pr106 = u11d * pr0;
     let pr46 = l6 * u12d;
     let pr107 = u15d * pr1;
     let pr47 = l6 * u16d;
     dq[2usize] = md * (2.0 * (pr284 * pr592) + pr13 * pr257)
-        - mg * (x0 * x1825 - x1 * x1790) - mi * (x0 * x2012 - x1 * x1980)
-        + mc * (x1 * x1661 + x0 * x1665) + me * (x1 * x1707 + x0 * x1715)
-        + mf * (x1 * x1731 + x0 * x1736)
-        - mh * (x0 * x1929 - x1 * x1896 + x181 * pr106 + x203 * pr46)
-        - mj * (x0 * x2116 - x1 * x2083 + x225 * pr107 + x247 * pr47) - u4d * x1633
-        - u5d * x1635 - u7d * x1637 - u9d * x1638 - u10d * x1639 - u13d * x1640
-        - u14d * x1641 + u3d * x1632 + x1 * x2376 + x0 * x2375;
+        - mg * (x0 * x1843 - x1 * x1812) - mi * (x0 * x2021 - x1 * x1993)
+        + mc * (x1 * x1686 + x0 * x1690) + me * (x1 * x1732 + x0 * x1740)
+        + mf * (x1 * x1756 + x0 * x1761)
+        - mh * (x0 * x1945 - x1 * x1914 + x181 * pr106 + x203 * pr46)
+        - mj * (x0 * x2123 - x1 * x2092 + x225 * pr107 + x247 * pr47) - u4d * x1658
+        - u5d * x1660 - u7d * x1662 - u9d * x1663 - u10d * x1664 - u13d * x1665
+        - u14d * x1666 + u3d * x1657 + x1 * x2383 + x0 * x2382;
     let pr108 = u3 * x0;
     let pr588 = x1 * x173;
     let pr733 = x197 * pr46;
     let pr589 = x1 * x217;
     let pr735 = x241 * pr47;
     let pr584 = x0 * pr10;
-    let pr723 = u5d * x2429;
-    let pr583 = x0 * x2450;
-    dq[3usize] = mh * (x2406 * pr108 - x1 * x2411 + pr106 * pr588 + x1 * pr733)
-        + mj * (x2419 * pr108 - x1 * x2424 + pr107 * pr589 + x1 * pr735)
-        + mc * (x1 * x2381 - x2378 * pr108)
+    let pr723 = u5d * x2435;
+    let pr583 = x0 * x2456;
+    dq[3usize] = mh * (x2413 * pr108 - x1 * x2418 + pr106 * pr588 + x1 * pr733)
+        + mj * (x2426 * pr108 - x1 * x2431 + pr107 * pr589 + x1 * pr735)
+        + mc * (x1 * x2388 - x2385 * pr108)
         + md * (2.0 * (pr284 * pr584) + pr225 * pr257)
-        + me * (x1 * x2390 + x2387 * pr108) + mf * (x1 * x2397 + x2394 * pr108)
-        + mg * (x1 * x2405 + x2400 * pr108) + mi * (x1 * x2418 + x2413 * pr108)
-        + u4d * x2425 - pr225 * pr723 + u7d * x2431 - u9d * x2434 + u10d * x2437
-        - u13d * x2440 + u14d * x2443 - u3d * pr583;
-    let pr722 = u4d * x2516;
-    dq[4usize] = mh * (x1 * x2497 - x0 * x2490 + x2522 * pr106 + x2523 * pr46)
-        + mj * (x1 * x2515 - x0 * x2508 + x2526 * pr107 + x2527 * pr47)
-        + mc * (x1 * x2456 - x0 * x2454) + mf * (x1 * x2477 + x0 * x2475)
-        + mg * (x1 * x2488 + x0 * x2482) + mi * (x1 * x2506 + x0 * x2500) - pr225 * pr722
-        - u5d * x2517 + u7d * x2519 - u9d * x2520 + u10d * x2521 - u13d * x2524
-        + u14d * x2525 - u3d * x2528 + me * (x0 * x2466 + x1 * x2468);
+        + me * (x1 * x2397 + x2394 * pr108) + mf * (x1 * x2404 + x2401 * pr108)
+        + mg * (x1 * x2412 + x2407 * pr108) + mi * (x1 * x2425 + x2420 * pr108)
+        + u4d * x2432 - pr225 * pr723 + u7d * x2437 - u9d * x2440 + u10d * x2443
+        - u13d * x2446 + u14d * x2449 - u3d * pr583;
+    let pr722 = u4d * x2522;
+    dq[4usize] = mh * (x1 * x2503 - x0 * x2496 + x2528 * pr106 + x2529 * pr46)
+        + mj * (x1 * x2521 - x0 * x2514 + x2532 * pr107 + x2533 * pr47)
+        + mc * (x1 * x2462 - x0 * x2460) + mf * (x1 * x2483 + x0 * x2481)
+        + mg * (x1 * x2494 + x0 * x2488) + mi * (x1 * x2512 + x0 * x2506) - pr225 * pr722
+        - u5d * x2523 + u7d * x2525 - u9d * x2526 + u10d * x2527 - u13d * x2530
+        + u14d * x2531 - u3d * x2534 + me * (x0 * x2472 + x1 * x2474);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x2537 - x0 * x2533) + mf * (x1 * x2550 - x0 * x2546)
-        - u4d * x2431 - u5d * x2551 + u3d * x2554 + u7d * x2553);
+    dq[6usize] = -(me * (x1 * x2543 - x0 * x2539) + mf * (x1 * x2556 - x0 * x2552)
+        - u4d * x2437 - u5d * x2557 + u3d * x2560 + u7d * x2559);
     dq[7usize] = 0.0;
-    dq[8usize] = -(mh * (x0 * x2574 - x1 * x2581 - x2600 * pr106 - x2601 * pr46)
-        + mg * (x0 * x2562 - x1 * x2569) + u4d * x2583 + u5d * x2584 + u9d * x2590
-        - u10d * x2599 - u3d * x2602);
-    dq[9usize] = -(mh * (x0 * x2689 - x1 * x2701 - x2721 * pr106 + x2722 * pr46)
-        + mg * (x0 * x2628 - x1 * x2635) - u4d * x2703 + u5d * x2706 + u9d * x2713
-        + u10d * x2720 + u3d * x2723);
+    dq[8usize] = -(mh * (x0 * x2580 - x1 * x2587 - x2606 * pr106 - x2607 * pr46)
+        + mg * (x0 * x2568 - x1 * x2575) + u4d * x2589 + u5d * x2590 + u9d * x2596
+        - u10d * x2605 - u3d * x2608);
+    dq[9usize] = -(mh * (x0 * x2693 - x1 * x2705 - x2725 * pr106 + x2726 * pr46)
+        + mg * (x0 * x2632 - x1 * x2639) - u4d * x2707 + u5d * x2710 + u9d * x2717
+        + u10d * x2724 + u3d * x2727);
     let pr159 = l6 * u4d;
     let pr352 = x1 * pr159;
     let pr725 = u10d * pr101;
     let pr158 = l6 * u3d;
     dq[10usize] = mh
-        * (x1 * x2754 + x0 * x2742 + x2735 * pr352 + u5d * x742 + u9d * x2759
-            + x182 * pr725 - x178 * pr106 - x2760 * pr46 - x2761 * pr158);
+        * (x1 * x2758 + x0 * x2746 + x2739 * pr352 + u5d * x742 + u9d * x2763
+            + x182 * pr725 - x178 * pr106 - x2764 * pr46 - x2765 * pr158);
     let pr726 = u11d * pr371;
     dq[11usize] = -(mh
-        * (x0 * x2771 - x1 * x2783 - x197 * pr352 - u5d * x743 - u9d * x2790
-            + u10d * x2798 + x204 * pr46 + x203 * pr158 - x180 * pr726));
-    dq[12usize] = -(mj * (x0 * x2816 - x1 * x2823 - x2842 * pr107 - x2843 * pr47)
-        + mi * (x0 * x2805 - x1 * x2811) + u4d * x2825 + u5d * x2826 + u13d * x2832
-        - u14d * x2841 - u3d * x2844);
-    dq[13usize] = -(mj * (x0 * x2930 - x1 * x2942 - x2962 * pr107 + x2963 * pr47)
-        + mi * (x0 * x2870 - x1 * x2876) + u4d * x2944 + u5d * x2947 + u13d * x2954
-        + u14d * x2961 + u3d * x2964);
+        * (x0 * x2775 - x1 * x2786 - x197 * pr352 - u5d * x743 - u9d * x2793
+            + u10d * x2801 + x204 * pr46 + x203 * pr158 - x180 * pr726));
+    dq[12usize] = -(mj * (x0 * x2819 - x1 * x2826 - x2845 * pr107 - x2846 * pr47)
+        + mi * (x0 * x2808 - x1 * x2814) + u4d * x2828 + u5d * x2829 + u13d * x2835
+        - u14d * x2844 - u3d * x2847);
+    dq[13usize] = -(mj * (x0 * x2931 - x1 * x2943 - x2963 * pr107 + x2964 * pr47)
+        + mi * (x0 * x2871 - x1 * x2877) + u4d * x2945 + u5d * x2948 + u13d * x2955
+        + u14d * x2962 + u3d * x2965);
     let pr728 = u14d * pr104;
     dq[14usize] = mj
-        * (x1 * x2995 + x0 * x2983 + x2976 * pr352 + u5d * x744 + u13d * x3000
-            + x226 * pr728 - x222 * pr107 - x3001 * pr47 - x3002 * pr158);
+        * (x1 * x2996 + x0 * x2984 + x2977 * pr352 + u5d * x744 + u13d * x3001
+            + x226 * pr728 - x222 * pr107 - x3002 * pr47 - x3003 * pr158);
     let pr729 = u15d * pr372;
     dq[15usize] = -(mj
-        * (x0 * x3012 - x1 * x3024 - x241 * pr352 - u5d * x745 - u13d * x3031
+        * (x0 * x3013 - x1 * x3024 - x241 * pr352 - u5d * x745 - u13d * x3031
             + u14d * x3039 + x248 * pr47 + x247 * pr158 - x224 * pr729));
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     let pr585 = x0 * pr11;
-    dq[18usize] = mc * (x1 * x1665 - x0 * x1661)
-        - md * (2.0 * (pr284 * pr585) - pr14 * pr257) + me * (x1 * x1715 - x0 * x1707)
-        + mf * (x1 * x1736 - x0 * x1731) - mg * (x1 * x1825 + x0 * x1790)
-        - mi * (x1 * x2012 + x0 * x1980) + x1 * x2375 + u4d * x1562 + u5d * x1565
-        + u9d * x1582 + u10d * x1599 + u13d * x1613 + u14d * x1630 - u3d * x1552
-        - u7d * x1568 - x0 * x2376
-        - mj * (x1 * x2116 + x0 * x2083 - x224 * pr107 - x246 * pr47)
-        - mh * (x1 * x1929 + x0 * x1896 - x180 * pr106 - x202 * pr46);
+    dq[18usize] = mc * (x1 * x1690 - x0 * x1686)
+        - md * (2.0 * (pr284 * pr585) - pr14 * pr257) + me * (x1 * x1740 - x0 * x1732)
+        + mf * (x1 * x1761 - x0 * x1756) - mg * (x1 * x1843 + x0 * x1812)
+        - mi * (x1 * x2021 + x0 * x1993) + x1 * x2382 + u4d * x1587 + u5d * x1590
+        + u9d * x1607 + u10d * x1624 + u13d * x1638 + u14d * x1655 - u3d * x1577
+        - u7d * x1593 - x0 * x2383
+        - mj * (x1 * x2123 + x0 * x2092 - x224 * pr107 - x246 * pr47)
+        - mh * (x1 * x1945 + x0 * x1914 - x180 * pr106 - x202 * pr46);
     let pr109 = u3 * x1;
     let pr581 = x0 * x173;
     let pr582 = x0 * x217;
     let pr591 = x1 * pr10;
-    let pr590 = x1 * x2450;
-    dq[19usize] = mh * (x0 * x2411 + x2406 * pr109 - pr106 * pr581 - x0 * pr733)
-        + mj * (x0 * x2424 + x2419 * pr109 - pr107 * pr582 - x0 * pr735)
+    let pr590 = x1 * x2456;
+    dq[19usize] = mh * (x0 * x2418 + x2413 * pr109 - pr106 * pr581 - x0 * pr733)
+        + mj * (x0 * x2431 + x2426 * pr109 - pr107 * pr582 - x0 * pr735)
         + md * (2.0 * (pr284 * pr591) - pr182 * pr257)
-        + me * (x2387 * pr109 - x0 * x2390) + mf * (x2394 * pr109 - x0 * x2397)
-        + mg * (x2400 * pr109 - x0 * x2405) + mi * (x2413 * pr109 - x0 * x2418)
+        + me * (x2394 * pr109 - x0 * x2397) + mf * (x2401 * pr109 - x0 * x2404)
+        + mg * (x2407 * pr109 - x0 * x2412) + mi * (x2420 * pr109 - x0 * x2425)
         - u3d * pr590 - u4d * x3040 + pr182 * pr723 - u7d * x3041 + u9d * x3042
-        - u10d * x3043 + u13d * x3044 - u14d * x3045 - mc * (x2378 * pr109 + x0 * x2381);
-    dq[20usize] = -(me * (x0 * x2468 - x1 * x2466) + mf * (x0 * x2477 - x1 * x2475)
-        + mg * (x0 * x2488 - x1 * x2482) + mi * (x0 * x2506 - x1 * x2500) - u3d * x3046
+        - u10d * x3043 + u13d * x3044 - u14d * x3045 - mc * (x2385 * pr109 + x0 * x2388);
+    dq[20usize] = -(me * (x0 * x2474 - x1 * x2472) + mf * (x0 * x2483 - x1 * x2481)
+        + mg * (x0 * x2494 - x1 * x2488) + mi * (x0 * x2512 - x1 * x2506) - u3d * x3046
         - pr182 * pr722 + u5d * x3047 - u7d * x3049 + u9d * x3050 - u10d * x3051
-        + u13d * x3054 - u14d * x3055 + mc * (x1 * x2454 + x0 * x2456)
-        + mj * (x0 * x2515 + x1 * x2508 - x3056 * pr107 - x3057 * pr47)
-        + mh * (x0 * x2497 + x1 * x2490 - x3052 * pr106 - x3053 * pr46));
+        + u13d * x3054 - u14d * x3055 + mc * (x1 * x2460 + x0 * x2462)
+        + mj * (x0 * x2521 + x1 * x2514 - x3056 * pr107 - x3057 * pr47)
+        + mh * (x0 * x2503 + x1 * x2496 - x3052 * pr106 - x3053 * pr46));
     dq[21usize] = 0.0;
     dq[22usize] = -(u3d * x3058 + u4d * x3041 - u5d * x3059 + u7d * x3060
-        - me * (x1 * x2533 + x0 * x2537) - mf * (x1 * x2546 + x0 * x2550));
+        - me * (x1 * x2539 + x0 * x2543) - mf * (x1 * x2552 + x0 * x2556));
     dq[23usize] = 0.0;
-    dq[24usize] = -(mh * (x0 * x2581 + x1 * x2574 - x3066 * pr106 - x3067 * pr46)
-        + mg * (x0 * x2569 + x1 * x2562) + u3d * x3061 - u4d * x3062 + u5d * x3063
+    dq[24usize] = -(mh * (x0 * x2587 + x1 * x2580 - x3066 * pr106 - x3067 * pr46)
+        + mg * (x0 * x2575 + x1 * x2568) + u3d * x3061 - u4d * x3062 + u5d * x3063
         - u9d * x3064 - u10d * x3065);
-    dq[25usize] = -(mh * (x0 * x2701 + x1 * x2689 - x3073 * pr106 + x3074 * pr46)
-        + mg * (x0 * x2635 + x1 * x2628) - u3d * x3068 - u4d * x3069 + u5d * x3070
+    dq[25usize] = -(mh * (x0 * x2705 + x1 * x2693 - x3073 * pr106 + x3074 * pr46)
+        + mg * (x0 * x2639 + x1 * x2632) - u3d * x3068 - u4d * x3069 + u5d * x3070
         + u10d * x3072 - u9d * x3071);
     let pr348 = x0 * pr159;
     dq[26usize] = -(mh
-        * (x0 * x2754 - x1 * x2742 + x3075 * pr158 + x2735 * pr348 - u5d * x823
+        * (x0 * x2758 - x1 * x2746 + x3075 * pr158 + x2739 * pr348 - u5d * x823
             - u9d * x3076 + x179 * pr106 - x183 * pr725 - x3077 * pr46));
     dq[27usize] = -(mh
-        * (x0 * x2783 + x1 * x2771 - x202 * pr158 + x197 * pr348 - u5d * x824
+        * (x0 * x2786 + x1 * x2775 - x202 * pr158 + x197 * pr348 - u5d * x824
             - u9d * x3078 + u10d * x3079 - x181 * pr726 + x205 * pr46));
-    dq[28usize] = -(mj * (x0 * x2823 + x1 * x2816 - x3085 * pr107 - x3086 * pr47)
-        + mi * (x0 * x2811 + x1 * x2805) + u3d * x3080 - u4d * x3081 + u5d * x3082
+    dq[28usize] = -(mj * (x0 * x2826 + x1 * x2819 - x3085 * pr107 - x3086 * pr47)
+        + mi * (x0 * x2814 + x1 * x2808) + u3d * x3080 - u4d * x3081 + u5d * x3082
         - u13d * x3083 - u14d * x3084);
-    dq[29usize] = -(mj * (x0 * x2942 + x1 * x2930 - x3092 * pr107 + x3093 * pr47)
-        + mi * (x0 * x2876 + x1 * x2870) - u3d * x3087 - u4d * x3088 + u5d * x3089
+    dq[29usize] = -(mj * (x0 * x2943 + x1 * x2931 - x3092 * pr107 + x3093 * pr47)
+        + mi * (x0 * x2877 + x1 * x2871) - u3d * x3087 - u4d * x3088 + u5d * x3089
         + u14d * x3091 - u13d * x3090);
     dq[30usize] = -(mj
-        * (x0 * x2995 - x1 * x2983 + x3094 * pr158 + x2976 * pr348 - u5d * x825
+        * (x0 * x2996 - x1 * x2984 + x3094 * pr158 + x2977 * pr348 - u5d * x825
             - u13d * x3095 + x223 * pr107 - x227 * pr728 - x3096 * pr47));
     dq[31usize] = -(mj
-        * (x0 * x3024 + x1 * x3012 - x246 * pr158 + x241 * pr348 - u5d * x826
+        * (x0 * x3024 + x1 * x3013 - x246 * pr158 + x241 * pr348 - u5d * x826
             - u13d * x3097 + u14d * x3098 - x225 * pr729 + x249 * pr47));
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = fcl * (x1 * x737 + x740 * pr13) - u2d * x1552 + u1d * x1632;
+    dq[34usize] = fcl * (x1 * x737 + x740 * pr13) - u2d * x1577 + u1d * x1657;
     let pr731 = x155 * pr10;
-    let pr252 = u3 * x2406;
-    let pr328 = u3 * x2413;
-    let pr253 = u3 * x2419;
+    let pr252 = u3 * x2413;
+    let pr328 = u3 * x2420;
+    let pr253 = u3 * x2426;
     let pr520 = lam_13 * pr38;
     let pr557 = rf * x3253;
-    let pr544 = u3 * x1538;
-    let pr327 = u3 * x2400;
+    let pr544 = u3 * x1563;
+    let pr327 = u3 * x2407;
     dq[35usize] = x1051
         + x2
-            * (x484 * x497 + x483 * x500 - ic22 * (x501 - x2129) + x4 * x3254
-                + id22 * (u6d - x501 + x2129) + 2.0 * (pr11 * pr549)
+            * (x484 * x497 + x483 * x500 - ic22 * (x501 - x2136) + x4 * x3254
+                + id22 * (u6d - x501 + x2136) + 2.0 * (pr11 * pr549)
                 - x5 * (x3116 + x3117 - x3118 + x3119 + x3129 + x3130))
         + x3
             * (x5
-                * (x502 - x484 * pr338 - x484 * pr339 + x2127 + x2128
+                * (x502 - x484 * pr338 - x484 * pr339 + x2134 + x2135
                     + id11
-                        * (x493 - x2134 * pr59 + u3 * (x2122 - x4 * x2133)
+                        * (x493 - x2141 * pr59 + u3 * (x2129 - x4 * x2140)
                             + x484 * x510))
                 + x4
-                    * (x503 + x483 * pr338 + x483 * pr339 - x549 + x550 - x574 - x2130
-                        - x2131
+                    * (x503 + x483 * pr338 + x483 * pr339 - x549 + x550 - x574 - x2137
+                        - x2138
                         - id11
-                            * (x494 - u3 * (x2125 + x5 * x2133) + x2134 * pr285
-                                + x483 * x510) + x2163 + x2164 + x2182) - x3123 * pr10
+                            * (x494 - u3 * (x2132 + x5 * x2140) + x2141 * pr285
+                                + x483 * x510) + x2170 + x2171 + x2189) - x3123 * pr10
                 - x3124 + x3125 - x3256 * pr10)
-        + if22 * (x14 * x2178 + x14 * u8d + x15 * x3167)
-        + ih33 * (x200 * x2264 + x201 * x3199) + ij33 * (x244 * x2348 + x245 * x3231)
+        + if22 * (x14 * x2185 + x14 * u8d + x15 * x3167)
+        + ih33 * (x200 * x2271 + x201 * x3199) + ij33 * (x244 * x2355 + x245 * x3231)
         + mc
-            * (x2 * x155 * x1661 + x2378 * pr731 - x3 * (x3099 + x3100)
-                - x2 * (x150 * x1658 - x150 * x2380))
+            * (x2 * x155 * x1686 + x2385 * pr731 - x3 * (x3099 + x3100)
+                - x2 * (x150 * x1683 - x150 * x2387))
         + mf
-            * (x3 * (x3103 + x3104) - x2394 * pr402 - x1731 * x2391
-                - x2 * (x280 * x1723 + x280 * x2396))
+            * (x3 * (x3103 + x3104) - x2401 * pr402 - x1756 * x2398
+                - x2 * (x280 * x1748 + x280 * x2403))
         + mh
-            * (x2 * (x352 * x1928 - x352 * x2408) + x3 * (x3106 + x352 * x2410)
-                - x1549 * pr252 - x1896 * x2447)
+            * (x2 * (x352 * x1944 - x352 * x2415) + x3 * (x3106 + x352 * x2417)
+                - x1574 * pr252 - x1914 * x2453)
         + mi
-            * (x1980 * x2448 + x1550 * pr328 - x3 * (x3107 - x402 * x2417)
-                - x2 * (x402 * x2415 + x402 * x2011))
+            * (x1993 * x2454 + x1575 * pr328 - x3 * (x3107 - x402 * x2424)
+                - x2 * (x402 * x2422 + x402 * x2020))
         + mj
-            * (x2 * (x445 * x2115 - x445 * x2421) + x3 * (x3108 + x445 * x2423)
-                + x2083 * x2449 + x1551 * pr253) + x10 * x2154
-        + x11 * (x3147 + x3148 - x3149 + x3150) + x14 * x2162
-        - x15 * (x3153 + x3154 - x3155 + x3156) + x11 * (x3164 + x3165) - x164 * x2202
-        - x167 * x3183 - x170 * x2224 - x173 * x3190 + x196 * x2254 + x197 * x3198
-        - x170 * x2266 - x173 * x3202 - x208 * x2286 - x211 * x3215 - x214 * x2308
-        - x217 * x3222 + x240 * x2338 + x241 * x3230 - x214 * x2350 - x217 * x3234
+            * (x2 * (x445 * x2122 - x445 * x2428) + x3 * (x3108 + x445 * x2430)
+                + x2092 * x2455 + x1576 * pr253) + x10 * x2161
+        + x11 * (x3147 + x3148 - x3149 + x3150) + x14 * x2169
+        - x15 * (x3153 + x3154 - x3155 + x3156) + x11 * (x3164 + x3165) - x164 * x2209
+        - x167 * x3183 - x170 * x2231 - x173 * x3190 + x196 * x2261 + x197 * x3198
+        - x170 * x2273 - x173 * x3202 - x208 * x2293 - x211 * x3215 - x214 * x2315
+        - x217 * x3222 + x240 * x2345 + x241 * x3230 - x214 * x2357 - x217 * x3234
         - u2d * pr590
         + u3d
             * (x10 * x553 + x11 * x832 + 2.0 * (ie22 * pr155) + 2.0 * (if11 * pr366)
@@ -14450,228 +14453,228 @@ pub fn dynamics_jacobian(
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr335
                             - 2.0 * (if11 * x4.powi(2i32))) + x4 * x3235 + x1054 * pr72)
-                + x3 * (x1054 * pr121 - x4 * (x555 + x556 - x1642))
+                + x3 * (x1054 * pr121 - x4 * (x555 + x556 - x1667))
                 + ig11 * (2.0 * x1135 + 2.0 * x1136) + ih11 * (2.0 * x1136 + 2.0 * x1162)
                 + ii11 * (2.0 * x1188 + 2.0 * x1189) + ij11 * (2.0 * x1189 + 2.0 * x1215)
-                + 2.0 * (mc * x2 * x3 * x155.powi(2i32)) - 2.0 * (x1538 * pr562)
-                - 2.0 * (x1545 * pr565) - 2.0 * (x1548 * pr672) - 2.0 * (x1549 * pr675)
-                - 2.0 * (x1550 * pr679) - 2.0 * (x1551 * pr682)) - u4d * x3237
+                + 2.0 * (mc * x2 * x3 * x155.powi(2i32)) - 2.0 * (x1563 * pr562)
+                - 2.0 * (x1570 * pr565) - 2.0 * (x1573 * pr672) - 2.0 * (x1574 * pr675)
+                - 2.0 * (x1575 * pr679) - 2.0 * (x1576 * pr682)) - u4d * x3237
         + u5d * x3238 + u7d * x3240 - u10d * x3242 - u11d * x3243 - u14d * x3246
         - u15d * x3247 - pr520 * pr557 - u1d * pr583
         - me
-            * (x2387 * pr544 + x1707 * x2444 + x3 * (x3101 - x3102)
-                + x2 * (x1541 * x1686 - x1541 * x2389))
+            * (x2394 * pr544 + x1732 * x2450 + x3 * (x3101 - x3102)
+                + x2 * (x1566 * x1711 - x1566 * x2396))
         - mg
-            * (x1548 * pr327 + x1790 * x2446 + x3 * (x3105 - x309 * x2404)
-                + x2 * (x309 * x2402 + x309 * x1824)) - x10 * x2173 - u9d * x3241
+            * (x1573 * pr327 + x1812 * x2452 + x3 * (x3105 - x309 * x2411)
+                + x2 * (x309 * x2409 + x309 * x1842)) - x10 * x2180 - u9d * x3241
         + u12d * x3244 - u13d * x3245 + u16d * x3248
-        - lam_12 * (x26 - x1700 - rf * (x2374 - x3249 - x3250))
-        - ii33 * (x220 * x2274 + x221 * x3211) - ig33 * (x176 * x2190 + x177 * x3179);
+        - lam_12 * (x26 - x1725 - rf * (x2381 - x3249 - x3250))
+        - ii33 * (x220 * x2281 + x221 * x3211) - ig33 * (x176 * x2197 + x177 * x3179);
     let pr605 = x3 * x15;
     let pr625 = x5 * x15;
     let pr449 = x4.powi(2i32) * pr183;
     dq[36usize] = -(x3 * (x843 + x844 - x845 + x846)
         - mc
-            * (x2 * (x153 * x1664 + x150 * x2455) + x1661 * pr228 + x2454 * pr357
+            * (x2 * (x153 * x1689 + x150 * x2461) + x1686 * pr228 + x2460 * pr357
                 - x3 * (x3257 + x3258))
         - me
-            * (x1707 * pr141 - x1538 * x2466 - x3 * (x3259 + x3260)
-                - x2 * (x1563 * x1714 + x1541 * x2467))
+            * (x1732 * pr141 - x1563 * x2472 - x3 * (x3259 + x3260)
+                - x2 * (x1588 * x1739 + x1566 * x2473))
         - mf
-            * (x1731 * pr134 - x1545 * x2475 - x3 * (x3261 + x3262)
-                - x2 * (x277 * x1735 + x280 * x2476))
+            * (x1756 * pr134 - x1570 * x2481 - x3 * (x3261 + x3262)
+                - x2 * (x277 * x1760 + x280 * x2482))
         - mg
-            * (x2 * (x747 * x1812 - x309 * x2484) + x1790 * pr81 - x1548 * x2482
-                - x3 * (x309 * x2487 + x747 * x1824))
+            * (x2 * (x747 * x1832 - x309 * x2490) + x1812 * pr81 - x1573 * x2488
+                - x3 * (x309 * x2493 + x747 * x1842))
         - mh
-            * (x3 * (x748 * x1928 - x352 * x2496) + x1896 * pr28 + x1549 * x2490
-                - x2 * (x748 * x1916 - x352 * x2493))
+            * (x3 * (x748 * x1944 - x352 * x2502) + x1914 * pr28 + x1574 * x2496
+                - x2 * (x748 * x1933 - x352 * x2499))
         - mi
-            * (x2 * (x750 * x1999 - x402 * x2502) + x1980 * pr82 + x1550 * x2500
-                - x3 * (x402 * x2505 + x750 * x2011))
+            * (x2 * (x750 * x2010 - x402 * x2508) + x1993 * pr82 + x1575 * x2506
+                - x3 * (x402 * x2511 + x750 * x2020))
         - mj
-            * (x3 * (x751 * x2115 - x445 * x2514) + x2083 * pr29 - x1551 * x2508
-                - x2 * (x751 * x2103 - x445 * x2511))
+            * (x3 * (x751 * x2122 - x445 * x2520) + x2092 * pr29 - x1576 * x2514
+                - x2 * (x751 * x2111 - x445 * x2517))
         - x11 * (x3281 + x3282 - x3283 + x3284 - x3285)
         + x15 * (x849 + x3289 + x3290 - x3291 - x3292) + x3306 * pr258 - x167 * x3317
         + x173 * x3323 + x173 * x3333 - x211 * x3341 + x217 * x3347 + x217 * x3357
         + fcl * (x0 * (x738 - x739) - x737 * pr14) - u2d * x3046
         - u3d
             * (mc * (2.0 * (x150 * x153) + 2.0 * (x3.powi(2i32) * x150 * x155))
-                + me * (2.0 * (x1538 * pr141) + 2.0 * (x1541 * x1563))
-                + mf * (2.0 * (x277 * x280) + 2.0 * (x1545 * pr134))
-                + mg * (2.0 * (x309 * x747) + 2.0 * (x1548 * pr81))
-                + mh * (2.0 * (x352 * x748) + 2.0 * (x1549 * pr28))
-                + mi * (2.0 * (x402 * x750) - 2.0 * (x1550 * pr82))
-                + mj * (2.0 * (x445 * x751) - 2.0 * (x1551 * pr29)) - x2 * x11 * x560
+                + me * (2.0 * (x1563 * pr141) + 2.0 * (x1566 * x1588))
+                + mf * (2.0 * (x277 * x280) + 2.0 * (x1570 * pr134))
+                + mg * (2.0 * (x309 * x747) + 2.0 * (x1573 * pr81))
+                + mh * (2.0 * (x352 * x748) + 2.0 * (x1574 * pr28))
+                + mi * (2.0 * (x402 * x750) - 2.0 * (x1575 * pr82))
+                + mj * (2.0 * (x445 * x751) - 2.0 * (x1576 * pr29)) - x2 * x11 * x560
                 - x2
                     * (2.0 * (x177 * pr96) + 2.0 * (x201 * pr79) + 2.0 * (x221 * pr98)
                         + 2.0 * (x245 * pr80) + ij11 * (2.0 * x1193 + 2.0 * x1212)
                         + ii11 * (2.0 * x1192 + 2.0 * x1193)
                         + ih11 * (2.0 * x1140 + 2.0 * x1159)
                         + ig11 * (2.0 * x1139 + 2.0 * x1140)
-                        + x5 * (x555 + x556 - x1642 - x3359)
+                        + x5 * (x555 + x556 - x1667 - x3359)
                         + x4
-                            * (x6 * x553 + x1643 + x3358 + x3360
+                            * (x6 * x553 + x1668 + x3358 + x3360
                                 - x7 * (2.0 * x554 + 2.0 * x576)
                                 + if11 * (2.0 * x21 + 2.0 * x1119)))) - u4d * x3361
         - u5d * x3362 + u7d * x3366 - u9d * x3367 - u10d * x3368 - u11d * x3369
         - u13d * x3372 - u14d * x3373 - u15d * x3374
         - lam_12 * (x146 + x4 * ((pr605 * ir0 - x2 * x3253) * pr150 + x3377))
-        + u1d * x2528 + x11 * (x3304 + x3305) + x3312 * pr160 + x197 * x3327
+        + u1d * x2534 + x11 * (x3304 + x3305) + x3312 * pr160 + x197 * x3327
         - x3328 * pr112 + x3336 * pr161 + x241 * x3351 - x3352 * pr113 + u12d * x3371
         + u16d * x3376 + lam_13 * (x28 - x276 - (pr625 * ir0 - x3379 * pr449) * pr150)
         + x2
-            * (x2190 * pr96 - x71 * x2202 - x77 * x2224 + x186 * x2254 + x2264 * pr79
-                - x77 * x2266 + x2274 * pr98 - x119 * x2286 - x125 * x2308 + x230 * x2338
-                + x2348 * pr80 - x125 * x2350
+            * (x2197 * pr96 - x71 * x2209 - x77 * x2231 + x186 * x2261 + x2271 * pr79
+                - x77 * x2273 + x2281 * pr98 - x119 * x2293 - x125 * x2315 + x230 * x2345
+                + x2355 * pr80 - x125 * x2357
                 - x5
-                    * (x503 - x549 + x550 - x574 + x840 - 2.0 * x2130 - x2131 + x2163
-                        + x2164 + x2182 + x3263) + x4 * x3381));
+                    * (x503 - x549 + x550 - x574 + x840 - 2.0 * x2137 - x2138 + x2170
+                        + x2171 + x2189 + x3263) + x4 * x3381));
     dq[37usize] = 0.0;
     let pr143 = x11 * x15;
     let pr444 = x4 * lam_13;
     dq[38usize] = me
-        * (x3 * (x1686 * pr231 + x3382) + x753 * x1707 - x1538 * x2533
-            - x2 * (x1541 * x2536 - x1714 * pr231))
+        * (x3 * (x1711 * pr231 + x3382) + x753 * x1732 - x1563 * x2539
+            - x2 * (x1566 * x2542 - x1739 * pr231))
         + mf
-            * (d3 * (x1736 * pr38 + x14 * x1731) - x1545 * x2546 - x2549 * pr297
-                + x2542 * pr134) + x15 * x2154 - x11 * (x548 - x914 - x915 - x3383)
-        - x11 * x2162 - x15 * (x545 - x916 + x917 - x3384) - u2d * x3058
+            * (d3 * (x1761 * pr38 + x14 * x1756) - x1570 * x2552 - x2555 * pr297
+                + x2548 * pr134) + x15 * x2161 - x11 * (x548 - x914 - x915 - x3383)
+        - x11 * x2169 - x15 * (x545 - x916 + x917 - x3384) - u2d * x3058
         + u3d
             * (x15 * x553 + ie11 * pr143 - 2.0 * (ie22 * pr143) + x15 * pr426
                 + 2.0 * (if11 * pr143) - 2.0 * (if22 * pr143)
-                + me * (2.0 * (x753 * x1538) - 2.0 * (x1541 * pr231))
-                + (2.0 * (x14 * x1545) - 2.0 * (x280 * pr38)) * pr50) - u5d * x3403
-        + u7d * x3404 + lam_12 * (x147 + rf * (x2362 + x3405 + x3406)) - u1d * x2554
-        - x15 * x2173 + x11 * (x923 + x3389) + u4d * x3401 + x3410 * pr444 - x3411 * pr21
-        - if22 * (x11 * x2178 + x11 * u8d - x15 * x3393);
+                + me * (2.0 * (x753 * x1563) - 2.0 * (x1566 * pr231))
+                + (2.0 * (x14 * x1570) - 2.0 * (x280 * pr38)) * pr50) - u5d * x3403
+        + u7d * x3404 + lam_12 * (x147 + rf * (x2369 + x3405 + x3406)) - u1d * x2560
+        - x15 * x2180 + x11 * (x923 + x3389) + u4d * x3401 + x3410 * pr444 - x3411 * pr21
+        - if22 * (x11 * x2185 + x11 * u8d - x15 * x3393);
     dq[39usize] = 0.0;
     dq[40usize] = mg
-        * (x1548 * x2562 - x2568 * pr81 + x2566 * pr122
-            - l5 * (x1790 * pr162 + x1825 * pr362))
+        * (x1573 * x2568 - x2574 * pr81 + x2572 * pr122
+            - l5 * (x1812 * pr162 + x1843 * pr362))
         + mh
-            * (x2 * (x1916 * pr60 + x352 * x2579) + x1549 * x2574 - x1896 * x2577
-                - x3 * (x3412 + x352 * x2580)) - x167 * x3427 + x933 * x2202
-        - x173 * x3436 + x927 * x2224 - x947 * x2254 - x197 * x3443 - x173 * x3449
-        + x927 * x2266 - u2d * x3061
+            * (x2 * (x1933 * pr60 + x352 * x2585) + x1574 * x2580 - x1914 * x2583
+                - x3 * (x3412 + x352 * x2586)) - x167 * x3427 + x933 * x2209
+        - x173 * x3436 + x927 * x2231 - x947 * x2261 - x197 * x3443 - x173 * x3449
+        + x927 * x2273 - u2d * x3061
         - u3d
             * (2.0 * (x950 * pr112) + ig11 * (2.0 * (x167 * x933) + 2.0 * x3451)
                 + ih11 * (2.0 * x3451 + 2.0 * (x197 * x947))
-                + (2.0 * (x1548 * pr162) + 2.0 * (x309 * pr362)) * pr77
-                + mh * (2.0 * (x1549 * x2577) + 2.0 * x3450) + 2.0 * (pr160 * pr246))
-        - u5d * x3456 - u10d * x3461 - u11d * x3462 - u12d * x3463 + u1d * x2602
-        - u4d * x3453 - u9d * x3459 - ih33 * (x950 * x2264 - x201 * x3444)
-        - ig33 * (x2190 * pr246 + x177 * x3422);
-    dq[41usize] = ih33 * (x2264 * x2659 + x201 * x3539)
+                + (2.0 * (x1573 * pr162) + 2.0 * (x309 * pr362)) * pr77
+                + mh * (2.0 * (x1574 * x2583) + 2.0 * x3450) + 2.0 * (pr160 * pr246))
+        - u5d * x3456 - u10d * x3461 - u11d * x3462 - u12d * x3463 + u1d * x2608
+        - u4d * x3453 - u9d * x3459 - ih33 * (x950 * x2271 - x201 * x3444)
+        - ig33 * (x2197 * pr246 + x177 * x3422);
+    dq[41usize] = ih33 * (x2271 * x2663 + x201 * x3539)
         + mg
-            * (l5 * (x771 * x1790 + x1812 * pr432 - x1824 * pr439) + x1548 * x2628
-                - x2633 * pr122 - x2634 * pr81)
+            * (l5 * (x771 * x1812 + x1832 * pr432 - x1842 * pr439) + x1573 * x2632
+                - x2637 * pr122 - x2638 * pr81)
         + mh
-            * (x3 * (x1928 * x2661 - x352 * x2700) + x1896 * x2695 + x1549 * x2689
-                - x2 * (x352 * x2699 + x1916 * x2661)) - x2202 * x3469 - x167 * x3495
-        + x2224 * x3465 + x2254 * x3511 + x197 * x3538 + x2266 * x3465 + x173 * x3546
+            * (x3 * (x1944 * x2665 - x352 * x2704) + x1914 * x2699 + x1574 * x2693
+                - x2 * (x352 * x2703 + x1933 * x2665)) - x2209 * x3469 - x167 * x3495
+        + x2231 * x3465 + x2261 * x3511 + x197 * x3538 + x2273 * x3465 + x173 * x3546
         + u2d * x3068 + u4d * x3550 + u5d * x3553 + u9d * x3555 + u10d * x3557
-        - u1d * x2723 - x173 * x3508
+        - u1d * x2727 - x173 * x3508
         - u3d
             * (2.0 * (x965 * pr160) - ig11 * (2.0 * (x167 * x3469) - 2.0 * x3547)
-                - (2.0 * (x771 * x1548) + 2.0 * (x309 * x769)) * pr77
-                - mh * (2.0 * (x1549 * x2695) + 2.0 * (x352 * x2661))
-                - 2.0 * (x2659 * pr112) + ih11 * (2.0 * x3547 - 2.0 * (x197 * x3511)))
-        - u11d * x3558 - u12d * x3559 - ig33 * (x965 * x2190 + x177 * x3485);
+                - (2.0 * (x771 * x1573) + 2.0 * (x309 * x769)) * pr77
+                - mh * (2.0 * (x1574 * x2699) + 2.0 * (x352 * x2665))
+                - 2.0 * (x2663 * pr112) + ih11 * (2.0 * x3547 - 2.0 * (x197 * x3511)))
+        - u11d * x3558 - u12d * x3559 - ig33 * (x965 * x2197 + x177 * x3485);
     dq[42usize] = mh
-        * (l6 * (x1929 * pr48 + x1896 * x2746) - x1549 * x2742 - x2751 * pr44
-            + x2753 * pr28 - x3075 * pr65 - x2761 * pr64)
-        + ih33 * (x2264 * x2735 + x201 * x3590) + x2254 * x3561 + x197 * x3589
-        + x167 * x2266
+        * (l6 * (x1945 * pr48 + x1914 * x2750) - x1574 * x2746 - x2755 * pr44
+            + x2757 * pr28 - x3075 * pr65 - x2765 * pr64)
+        + ih33 * (x2271 * x2739 + x201 * x3590) + x2261 * x3561 + x197 * x3589
+        + x167 * x2273
         + u3d
             * (ih11 * (2.0 * (x197 * x3561) - 2.0 * (x167 * x173))
-                + (2.0 * (x1549 * x2746) + 2.0 * (x352 * pr48)) * pr17
-                + 2.0 * (x2735 * pr112)) - u4d * x3596 + u5d * x3597 + u9d * x3599
+                + (2.0 * (x1574 * x2750) + 2.0 * (x352 * pr48)) * pr17
+                + 2.0 * (x2739 * pr112)) - u4d * x3596 + u5d * x3597 + u9d * x3599
         - u10d * x3600 - u11d * x3601 - x173 * x3595 - u12d * x3602;
     dq[43usize] = mh
-        * (l6 * (x196 * x1896 + x1928 * pr229 - x1916 * pr226) + x1549 * x2771
-            - x2779 * pr44 + x2782 * pr28 + x3623 - x3624 - x3622 * pr46)
-        + ih33 * (x197 * x2264 + x201 * x2252) - x201 * x2254 + x173 * x3608
+        * (l6 * (x196 * x1914 + x1944 * pr229 - x1933 * pr226) + x1574 * x2775
+            - x2782 * pr44 + x2785 * pr28 + x3623 - x3624 - x3622 * pr46)
+        + ih33 * (x197 * x2271 + x201 * x2259) - x201 * x2261 + x173 * x3608
         - u4d * x3612 + u5d * x3614 - u9d * x3616 + u10d * x3618 + u11d * x3621
         + x197 * x3604
         - u3d
             * (2.0 * (ih11 * x197 * x201) - 2.0 * (x197 * pr112)
-                - (2.0 * x3370 + 2.0 * (x196 * x1549)) * pr17);
+                - (2.0 * x3370 + 2.0 * (x196 * x1574)) * pr17);
     dq[44usize] = mj
-        * (x2 * (x2103 * pr61 + x445 * x2821) - x2083 * x2819 - x1551 * x2816
-            - x3 * (x3625 + x445 * x2822)) - x211 * x3640 + x996 * x2286 - x217 * x3649
-        + x990 * x2308 - x1010 * x2338 - x241 * x3656 - x217 * x3662 + x990 * x2350
+        * (x2 * (x2111 * pr61 + x445 * x2824) - x2092 * x2822 - x1576 * x2819
+            - x3 * (x3625 + x445 * x2825)) - x211 * x3640 + x996 * x2293 - x217 * x3649
+        + x990 * x2315 - x1010 * x2345 - x241 * x3656 - x217 * x3662 + x990 * x2357
         - u2d * x3080
         - u3d
             * (2.0 * (x1013 * pr113) + ii11 * (2.0 * (x211 * x996) + 2.0 * x3664)
                 + ij11 * (2.0 * x3664 + 2.0 * (x241 * x1010))
-                + (2.0 * (x402 * pr363) - 2.0 * (x1550 * pr165)) * pr78
-                + mj * (2.0 * x3663 - 2.0 * (x1551 * x2819)) + 2.0 * (pr161 * pr249))
-        - u5d * x3669 - u14d * x3674 - u15d * x3675 - u16d * x3676 + u1d * x2844
+                + (2.0 * (x402 * pr363) - 2.0 * (x1575 * pr165)) * pr78
+                + mj * (2.0 * x3663 - 2.0 * (x1576 * x2822)) + 2.0 * (pr161 * pr249))
+        - u5d * x3669 - u14d * x3674 - u15d * x3675 - u16d * x3676 + u1d * x2847
         - mi
-            * (x2810 * pr82 + x1550 * x2805 - x2809 * pr123
-                + l5 * (x1980 * pr165 + x2012 * pr363)) - u4d * x3666 - u13d * x3672
-        - ij33 * (x1013 * x2348 - x245 * x3657) - ii33 * (x2274 * pr249 + x221 * x3635);
-    dq[45usize] = ij33 * (x2348 * x2900 + x245 * x3752)
+            * (x2813 * pr82 + x1575 * x2808 - x2812 * pr123
+                + l5 * (x1993 * pr165 + x2021 * pr363)) - u4d * x3666 - u13d * x3672
+        - ij33 * (x1013 * x2355 - x245 * x3657) - ii33 * (x2281 * pr249 + x221 * x3635);
+    dq[45usize] = ij33 * (x2355 * x2901 + x245 * x3752)
         + mi
-            * (l5 * (x805 * x1980 + x1999 * pr433 - x2011 * pr440) - x2874 * pr123
-                - x2875 * pr82 - x1550 * x2870)
+            * (l5 * (x805 * x1993 + x2010 * pr433 - x2020 * pr440) - x2875 * pr123
+                - x2876 * pr82 - x1575 * x2871)
         + mj
-            * (x3 * (x2115 * x2902 - x445 * x2941) + x2083 * x2936 - x1551 * x2930
-                - x2 * (x445 * x2940 + x2103 * x2902)) - x2286 * x3682 - x211 * x3708
-        + x2308 * x3678 + x2338 * x3724 + x241 * x3751 + x2350 * x3678 + x217 * x3759
+            * (x3 * (x2122 * x2903 - x445 * x2942) + x2092 * x2937 - x1576 * x2931
+                - x2 * (x445 * x2941 + x2111 * x2903)) - x2293 * x3682 - x211 * x3708
+        + x2315 * x3678 + x2345 * x3724 + x241 * x3751 + x2357 * x3678 + x217 * x3759
         + u2d * x3087 + u4d * x3763 + u5d * x3766 + u13d * x3768 + u14d * x3770
-        - u1d * x2964 - x217 * x3721
+        - u1d * x2965 - x217 * x3721
         - u3d
             * (2.0 * (x1028 * pr161) - ii11 * (2.0 * (x211 * x3682) - 2.0 * x3760)
-                - (2.0 * (x402 * x803) - 2.0 * (x805 * x1550)) * pr78
-                - mj * (2.0 * (x445 * x2902) - 2.0 * (x1551 * x2936))
-                - 2.0 * (x2900 * pr113) + ij11 * (2.0 * x3760 - 2.0 * (x241 * x3724)))
-        - u15d * x3771 - u16d * x3772 - ii33 * (x1028 * x2274 + x221 * x3698);
+                - (2.0 * (x402 * x803) - 2.0 * (x805 * x1575)) * pr78
+                - mj * (2.0 * (x445 * x2903) - 2.0 * (x1576 * x2937))
+                - 2.0 * (x2901 * pr113) + ij11 * (2.0 * x3760 - 2.0 * (x241 * x3724)))
+        - u15d * x3771 - u16d * x3772 - ii33 * (x1028 * x2281 + x221 * x3698);
     dq[46usize] = mj
-        * (l6 * (x2116 * pr49 + x2083 * x2987) - x2992 * pr45 + x2994 * pr29
-            + x1551 * x2983 - x3094 * pr65 - x3002 * pr64)
-        + ij33 * (x2348 * x2976 + x245 * x3803) + x2338 * x3774 + x241 * x3802
-        + x211 * x2350
+        * (l6 * (x2123 * pr49 + x2092 * x2988) - x2993 * pr45 + x2995 * pr29
+            + x1576 * x2984 - x3094 * pr65 - x3003 * pr64)
+        + ij33 * (x2355 * x2977 + x245 * x3803) + x2345 * x3774 + x241 * x3802
+        + x211 * x2357
         + u3d
             * (ij11 * (2.0 * (x241 * x3774) - 2.0 * (x211 * x217))
-                + 2.0 * (x2976 * pr113)
-                - (2.0 * (x1551 * x2987) - 2.0 * (x445 * pr49)) * pr18) - u4d * x3809
+                + 2.0 * (x2977 * pr113)
+                - (2.0 * (x1576 * x2988) - 2.0 * (x445 * pr49)) * pr18) - u4d * x3809
         + u5d * x3810 + u13d * x3812 - u14d * x3813 - u15d * x3814 - x217 * x3808
         - u16d * x3815;
     dq[47usize] = mj
-        * (l6 * (x240 * x2083 + x2115 * pr230 - x2103 * pr227) - x3020 * pr45
-            - x1551 * x3012 + x3023 * pr29 + x3836 - x3837 - x3835 * pr47)
-        + ij33 * (x241 * x2348 + x245 * x2336) - x245 * x2338 + x217 * x3821
+        * (l6 * (x240 * x2092 + x2122 * pr230 - x2111 * pr227) - x3020 * pr45
+            - x1576 * x3013 + x3023 * pr29 + x3836 - x3837 - x3835 * pr47)
+        + ij33 * (x241 * x2355 + x245 * x2343) - x245 * x2345 + x217 * x3821
         - u4d * x3825 + u5d * x3827 - u13d * x3829 + u14d * x3831 + u15d * x3834
         + x241 * x3817
         - u3d
             * (2.0 * (ij11 * x241 * x245) - 2.0 * (x241 * pr113)
-                - (2.0 * x3375 - 2.0 * (x240 * x1551)) * pr18);
+                - (2.0 * x3375 - 2.0 * (x240 * x1576)) * pr18);
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
-    dq[50usize] = x1051 - u1d * x1633 + u2d * x1562;
+    dq[50usize] = x1051 - u1d * x1658 + u2d * x1587;
     let pr671 = mg * x317;
     let pr678 = mi * x410;
     dq[51usize] = pr13 * pr650
-        - g * (x2 * x1561 + pr671 + mh * x363 + pr678 + mj * x456 - me * x1557 - pr422)
-        + x2380 * pr181
+        - g * (x2 * x1586 + pr671 + mh * x363 + pr678 + mj * x456 - me * x1582 - pr422)
+        + x2387 * pr181
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr257
-            + x3.powi(2i32) * pr257) * pr168 + me * (x1554 * x2389 + x2384 * pr15)
+            + x3.powi(2i32) * pr257) * pr168 + me * (x1579 * x2396 + x2391 * pr15)
         - x3179 * pr96 - x71 * x3183 - x77 * x3190 + x186 * x3198 + x3199 * pr79
         - x77 * x3202 - x3211 * pr98 - x119 * x3215 - x125 * x3222 + x230 * x3230
-        + x3231 * pr80 - x125 * x3234 + u1d * x2425 - u2d * x3040 - u3d * x3237
+        + x3231 * pr80 - x125 * x3234 + u1d * x2432 - u2d * x3040 - u3d * x3237
         + lam_13
             * (rf * pr155 * ir0.powi(3i32) + x2 * (x29 - rf * pr364 * ir0 - x3839)
                 + x3 * (rr - x28 + x145 - x6 * pr557))
-        - mf * (x1558 * x2396 + x2393 * pr23) - mg * (x310 * x2402 + x311 * x2404)
-        - mh * (x353 * x2408 + x354 * x2410) - mi * (x403 * x2415 - x404 * x2417)
-        - mj * (x446 * x2421 - x447 * x2423)
+        - mf * (x1583 * x2403 + x2400 * pr23) - mg * (x310 * x2409 + x311 * x2411)
+        - mh * (x353 * x2415 + x354 * x2417) - mi * (x403 * x2422 - x404 * x2424)
+        - mj * (x446 * x2428 - x447 * x2430)
         + lam_1
-            * (x26 - x1700
+            * (x26 - x1725
                 - rf
-                    * (2.0 * x2374 - 2.0 * x3249 - 5.0 * x3250 - x3378
+                    * (2.0 * x2381 - 2.0 * x3249 - 5.0 * x3250 - x3378
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr646 * ir0.powi(5i32)) + x3838
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
@@ -14679,14 +14682,14 @@ pub fn dynamics_jacobian(
         + x4 * (x3116 + x3117 - x3118 + x3119 + x3129 + x3130 + x7 * x3841 + x6 * x3840);
     let pr720 = u1d * pr225;
     let pr721 = u2d * pr182;
-    dq[52usize] = -(x1052 - mc * (x3099 + x155 * x2455)
-        - ig33 * (x84 * x2190 - x81 * x3312) - ih33 * (x193 * x2264 + x190 * x3328)
-        - ii33 * (x132 * x2274 - x129 * x3336) - ij33 * (x237 * x2348 + x234 * x3352)
-        - mg * (x3105 - x310 * x2484 + x311 * x2487)
-        - mi * (x3107 - x403 * x2502 - x404 * x2505) + x74 * x2202 - x71 * x3317
-        + x80 * x2224 + x77 * x3323 - x189 * x2254 + x80 * x2266 + x77 * x3333
-        + x122 * x2286 - x119 * x3341 + x128 * x2308 + x125 * x3347 - x233 * x2338
-        + x128 * x2350 + x125 * x3357 + x2516 * pr720 - x2516 * pr721 - u3d * x3361
+    dq[52usize] = -(x1052 - mc * (x3099 + x155 * x2461)
+        - ig33 * (x84 * x2197 - x81 * x3312) - ih33 * (x193 * x2271 + x190 * x3328)
+        - ii33 * (x132 * x2281 - x129 * x3336) - ij33 * (x237 * x2355 + x234 * x3352)
+        - mg * (x3105 - x310 * x2490 + x311 * x2493)
+        - mi * (x3107 - x403 * x2508 - x404 * x2511) + x74 * x2209 - x71 * x3317
+        + x80 * x2231 + x77 * x3323 - x189 * x2261 + x80 * x2273 + x77 * x3333
+        + x122 * x2293 - x119 * x3341 + x128 * x2315 + x125 * x3347 - x233 * x2345
+        + x128 * x2357 + x125 * x3357 + x2522 * pr720 - x2522 * pr721 - u3d * x3361
         - u4d
             * (2.0 * (x150 * pr181) + 2.0 * (x310 * pr670) + 2.0 * (x353 * pr673)
                 + 2.0 * (x403 * pr677) + 2.0 * (x446 * pr680) + 2.0 * (x84 * pr96)
@@ -14698,44 +14701,44 @@ pub fn dynamics_jacobian(
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
                 + ig11 * (2.0 * x1264 + 2.0 * x1265) + ih11 * (2.0 * x1265 + 2.0 * x1290)
                 + ii11 * (2.0 * x1317 + 2.0 * x1318) + ij11 * (2.0 * x1318 + 2.0 * x1343)
-                + 2.0 * (x1554 * pr421) + 2.0 * (x1558 * pr563)
+                + 2.0 * (x1579 * pr421) + 2.0 * (x1583 * pr563)
                 - x5 * (x504 + 2.0 * x505 - x1055 + x1059 - ie33 * x4 + x6 * x560))
         - u5d * x3842 + u7d * x3843 - u10d * x3845 - u11d * x3846 - u12d * x3847
         - u14d * x3849 - u15d * x3850 - u16d * x3851 + x3855
-        + me * (x3102 + x1554 * x2467 - x2460 * pr15)
-        + mf * (x3103 + x1558 * x2476 - x2473 * pr23)
-        + mh * (x3106 - x354 * x2496 - x353 * x2493)
-        + mj * (x3108 + x447 * x2514 - x446 * x2511) + x186 * x3327 + x230 * x3351
+        + me * (x3102 + x1579 * x2473 - x2466 * pr15)
+        + mf * (x3103 + x1583 * x2482 - x2479 * pr23)
+        + mh * (x3106 - x354 * x2502 - x353 * x2499)
+        + mj * (x3108 + x447 * x2520 - x446 * x2517) + x186 * x3327 + x230 * x3351
         - u9d * x3844 - u13d * x3848
         + lam_13
             * (x3379 * pr12 * pr150 * pr263
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x2358 + x3379 * pr642) * pr150)
-                        - rf * x15 * pr38 * ir0.powi(3i32))) + g * x3 * x2516
+                    * (x23 + x4 * (d1 + x30 + (x2365 + x3379 * pr642) * pr150)
+                        - rf * x15 * pr38 * ir0.powi(3i32))) + g * x3 * x2522
         + x4
-            * (x503 - x549 + x550 - x574 + x840 - 2.0 * x2130 - x2131 + x2163 + x2164
-                + x2182 + x3263 - x6 * x3852 - x7 * x3854) + x5 * x3381);
+            * (x503 - x549 + x550 - x574 + x840 - 2.0 * x2137 - x2138 + x2170 + x2171
+                + x2189 + x3263 - x6 * x3852 - x7 * x3854) + x5 * x3381);
     dq[53usize] = 0.0;
     let pr558 = rf * pr143;
     dq[54usize] = -(x4
-        * (x6 * (x547 - x914 - x915 - x923 + x2161 + x3380 - x3383 - x3389) - x7 * x3860)
-        + me * (x1554 * x2536 - x1686 * pr39 + x2532 * pr15 - x1714 * pr305 - g * x1566)
+        * (x6 * (x547 - x914 - x915 - x923 + x2168 + x3380 - x3383 - x3389) - x7 * x3860)
+        + me * (x1579 * x2542 - x1711 * pr39 + x2538 * pr15 - x1739 * pr305 - g * x1591)
         + mf
-            * (d3 * (x7 * (x2540 - x2541 - x5 * x1735) - x6 * x1723) + x1558 * x2549
+            * (d3 * (x7 * (x2546 - x2547 - x5 * x1760) - x6 * x1748) + x1583 * x2555
                 + x3861) + x5 * x3411 - x3862 + x3863
         + u4d
             * ((x558 + 2.0 * x559 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr83)
-                * pr38 + me * (2.0 * (x1554 * pr305) - 2.0 * (x266.powi(2i32) * pr454))
-                - (2.0 * x30 - 2.0 * (x5 * x1558)) * pr296) - u5d * x3856 + u7d * x3857
+                * pr38 + me * (2.0 * (x1579 * pr305) - 2.0 * (x266.powi(2i32) * pr454))
+                - (2.0 * x30 - 2.0 * (x5 * x1583)) * pr296) - u5d * x3856 + u7d * x3857
         + x3864
         + lam_13
             * (pr558 * ir0.powi(3i32) - x3410 * pr121
                 - x3 * (x30 + rf * (x3858 + x3859))) - u3d * x3401);
     dq[55usize] = 0.0;
-    dq[56usize] = g * (x2564 * pr268 + mh * (x2 * x763 - x764 * pr12))
-        + mg * ((x1812 * pr302 - x32 * x1824) * pr2 + x311 * x2568 + x310 * x2566)
-        + mh * (x763 * x1928 + x354 * x2580 - x1916 * pr84 + x353 * x2579) - x71 * x3427
-        - x77 * x3436 - x186 * x3443 - x77 * x3449 - u1d * x2583 + u2d * x3062
+    dq[56usize] = g * (x2570 * pr268 + mh * (x2 * x763 - x764 * pr12))
+        + mg * ((x1832 * pr302 - x32 * x1842) * pr2 + x311 * x2574 + x310 * x2572)
+        + mh * (x763 * x1944 + x354 * x2586 - x1933 * pr84 + x353 * x2585) - x71 * x3427
+        - x77 * x3436 - x186 * x3443 - x77 * x3449 - u1d * x2589 + u2d * x3062
         + u4d
             * ((2.0 * (x310 * pr302) - 2.0 * (x32 * x311)) * pr268
                 - mh * (2.0 * (x354 * x763) - 2.0 * (x353 * pr84))
@@ -14745,45 +14748,45 @@ pub fn dynamics_jacobian(
         + u10d * x3868 + u11d * x3869 + u12d * x3870 - x3422 * pr96 + x3444 * pr79
         - u3d * x3453 - u5d * x3866
         - x5
-            * (x41 * x2202 + x45 * x2224 + x2190 * pr135 - x60 * x2254 - x2264 * pr97
-                + x45 * x2266);
-    dq[57usize] = ig33 * (x769 * x2190 - x81 * x3485)
-        + ih33 * (x190 * x3539 - x2264 * x2652)
-        + mg * (l5 * (x766 * x1812 + x1824 * pr126) - x310 * x2633 + x311 * x2634)
-        - x71 * x3495 + x2202 * pr100 + x186 * x3538 - x2254 * x2697 + x77 * x3546
-        + u1d * x2703 + u2d * x3069 + u3d * x3550
+            * (x41 * x2209 + x45 * x2231 + x2197 * pr135 - x60 * x2261 - x2271 * pr97
+                + x45 * x2273);
+    dq[57usize] = ig33 * (x769 * x2197 - x81 * x3485)
+        + ih33 * (x190 * x3539 - x2271 * x2656)
+        + mg * (l5 * (x766 * x1832 + x1842 * pr126) - x310 * x2637 + x311 * x2638)
+        - x71 * x3495 + x2209 * pr100 + x186 * x3538 - x2261 * x2701 + x77 * x3546
+        + u1d * x2707 + u2d * x3069 + u3d * x3550
         + u4d
             * (2.0 * (x769 * pr96) + ih11 * (2.0 * x3871 - 2.0 * x3872)
                 + (2.0 * (x310 * x766) + 2.0 * (x311 * pr126)) * pr77
-                + mh * (2.0 * (x353 * x2663) + 2.0 * (x354 * x2665))
-                - 2.0 * (x2652 * pr79) - ig11 * (2.0 * (x71 * pr100) - 2.0 * x3871))
+                + mh * (2.0 * (x353 * x2667) + 2.0 * (x354 * x2669))
+                - 2.0 * (x2656 * pr79) - ig11 * (2.0 * (x71 * pr100) - 2.0 * x3871))
         + u5d * x3874 + u9d * x3876 + u10d * x3877 + u11d * x3878 + u12d * x3879
-        - mh * (x353 * x2699 + x1928 * x2665 - x354 * x2700 + x1916 * x2663)
-        - x77 * x3508 - x2355 * pr32
-        - g * (x771 * pr77 + mh * (x3 * x2663 + x2 * x2665));
+        - mh * (x353 * x2703 + x1944 * x2669 - x354 * x2704 + x1933 * x2667)
+        - x77 * x3508 - x2362 * pr32
+        - g * (x771 * pr77 + mh * (x3 * x2667 + x2 * x2669));
     dq[58usize] = -(mh
-        * (l6 * (x1928 * pr92 - x1916 * pr128) + x353 * x2751 + x354 * x2753
-            - x2735 * pr351 + x2735 * pr347 + x2746 * pr86) - x186 * x3589 - x71 * x2266
+        * (l6 * (x1944 * pr92 - x1933 * pr128) + x353 * x2755 + x354 * x2757
+            - x2739 * pr351 + x2739 * pr347 + x2750 * pr86) - x186 * x3589 - x71 * x2273
         + u3d * x3596
         + u4d
             * (ih11 * (2.0 * x3880 - 2.0 * x3881)
                 + (2.0 * (x353 * pr128) - 2.0 * (x354 * pr92)) * pr17
                 - 2.0 * (pr24 * pr701)) - u5d * x3882 - u9d * x3884 + u10d * x3885
-        + u11d * x3886 - x2254 * pr75 + x77 * x3595 + u12d * x3887
-        - ih33 * (x190 * x3590 + x2264 * pr48));
+        + u11d * x3886 - x2261 * pr75 + x77 * x3595 + u12d * x3887
+        - ih33 * (x190 * x3590 + x2271 * pr48));
     let pr732 = x186 * x190;
     dq[59usize] = -(mh
-        * (l6 * (x60 * x1928 - x189 * x1916) + x353 * x2779 + x354 * x2782 - x3899
-            + x3900 + x384 * pr46 + x3901) + x190 * x2254 - x77 * x3608 + u3d * x3612
+        * (l6 * (x60 * x1944 - x189 * x1933) + x353 * x2782 + x354 * x2785 - x3899
+            + x3900 + x384 * pr46 + x3901) + x190 * x2261 - x77 * x3608 + u3d * x3612
         + u4d
             * (2.0 * (ih11 * pr732) - 2.0 * (x186 * pr79)
                 + (2.0 * (x189 * x353) - 2.0 * (x60 * x354)) * pr17) + u5d * x3889
         - u9d * x3891 + u10d * x3893 - u11d * x3898 - x186 * x3604
-        - ih33 * (x186 * x2264 + x190 * x2252));
-    dq[60usize] = g * (x2807 * pr269 + mj * (x2 * x797 - x798 * pr12))
-        + mi * ((x1999 * pr303 - x85 * x2011) * pr3 - x404 * x2810 + x403 * x2809)
-        + mj * (x797 * x2115 - x447 * x2822 - x2103 * pr85 + x446 * x2821) - x119 * x3640
-        - x125 * x3649 - x230 * x3656 - x125 * x3662 - u1d * x2825 + u2d * x3081
+        - ih33 * (x186 * x2271 + x190 * x2259));
+    dq[60usize] = g * (x2810 * pr269 + mj * (x2 * x797 - x798 * pr12))
+        + mi * ((x2010 * pr303 - x85 * x2020) * pr3 - x404 * x2813 + x403 * x2812)
+        + mj * (x797 * x2122 - x447 * x2825 - x2111 * pr85 + x446 * x2824) - x119 * x3640
+        - x125 * x3649 - x230 * x3656 - x125 * x3662 - u1d * x2828 + u2d * x3081
         + u4d
             * ((2.0 * (x403 * pr303) + 2.0 * (x85 * x404)) * pr269
                 + mj * (2.0 * (x447 * x797) + 2.0 * (x446 * pr85))
@@ -14793,104 +14796,104 @@ pub fn dynamics_jacobian(
         + u13d * x3904 + u14d * x3905 + u15d * x3906 + u16d * x3907 - x3635 * pr98
         + x3657 * pr80 - u3d * x3666
         - x5
-            * (x94 * x2286 + x98 * x2308 + x2274 * pr136 - x108 * x2338 - x2348 * pr99
-                + x98 * x2350);
-    dq[61usize] = ii33 * (x803 * x2274 - x129 * x3698)
-        + ij33 * (x234 * x3752 - x2348 * x2893)
-        + mi * (l5 * (x800 * x1999 + x2011 * pr130) - x403 * x2874 - x404 * x2875)
-        - x119 * x3708 + x2286 * pr103 + x230 * x3751 - x2338 * x2938 + x125 * x3759
-        - u1d * x2944 + u2d * x3088 + u3d * x3763
+            * (x94 * x2293 + x98 * x2315 + x2281 * pr136 - x108 * x2345 - x2355 * pr99
+                + x98 * x2357);
+    dq[61usize] = ii33 * (x803 * x2281 - x129 * x3698)
+        + ij33 * (x234 * x3752 - x2355 * x2894)
+        + mi * (l5 * (x800 * x2010 + x2020 * pr130) - x403 * x2875 - x404 * x2876)
+        - x119 * x3708 + x2293 * pr103 + x230 * x3751 - x2345 * x2939 + x125 * x3759
+        - u1d * x2945 + u2d * x3088 + u3d * x3763
         + u4d
             * (2.0 * (x803 * pr98) + ij11 * (2.0 * x3908 - 2.0 * x3909)
                 + (2.0 * (x403 * x800) - 2.0 * (x404 * pr130)) * pr78
-                + mj * (2.0 * (x446 * x2904) - 2.0 * (x447 * x2906))
-                - 2.0 * (x2893 * pr80) - ii11 * (2.0 * (x119 * pr103) - 2.0 * x3908))
+                + mj * (2.0 * (x446 * x2905) - 2.0 * (x447 * x2907))
+                - 2.0 * (x2894 * pr80) - ii11 * (2.0 * (x119 * pr103) - 2.0 * x3908))
         - u5d * x3911 - u13d * x3913 + u14d * x3914 + u15d * x3915 + u16d * x3916
-        - mj * (x446 * x2940 + x2115 * x2906 + x447 * x2941 + x2103 * x2904)
-        - x125 * x3721 - x2357 * pr33
-        - g * (x805 * pr78 + mj * (x3 * x2904 + x2 * x2906));
+        - mj * (x446 * x2941 + x2122 * x2907 + x447 * x2942 + x2111 * x2905)
+        - x125 * x3721 - x2364 * pr33
+        - g * (x805 * pr78 + mj * (x3 * x2905 + x2 * x2907));
     dq[62usize] = -(mj
-        * (l6 * (x2115 * pr94 - x2103 * pr132) + x446 * x2992 - x447 * x2994
-            - x2976 * pr351 + x2976 * pr347 + x2987 * pr86) - x230 * x3802 - x119 * x2350
+        * (l6 * (x2122 * pr94 - x2111 * pr132) + x446 * x2993 - x447 * x2995
+            - x2977 * pr351 + x2977 * pr347 + x2988 * pr86) - x230 * x3802 - x119 * x2357
         + u3d * x3809
         + u4d
             * (ij11 * (2.0 * x3917 - 2.0 * x3918)
                 + (2.0 * (x446 * pr132) + 2.0 * (x447 * pr94)) * pr18
                 - 2.0 * (pr25 * pr719)) - u5d * x3919 + u13d * x3921 + u14d * x3922
-        + u15d * x3923 - x2338 * pr76 + x125 * x3808 + u16d * x3924
-        - ij33 * (x234 * x3803 + x2348 * pr49));
+        + u15d * x3923 - x2345 * pr76 + x125 * x3808 + u16d * x3924
+        - ij33 * (x234 * x3803 + x2355 * pr49));
     let pr734 = x230 * x234;
     dq[63usize] = -(mj
-        * (l6 * (x108 * x2115 - x233 * x2103) + x446 * x3020 - x447 * x3023 - x3936
-            + x3937 + x477 * pr47 + x3938) + x234 * x2338 - x125 * x3821 + u3d * x3825
+        * (l6 * (x108 * x2122 - x233 * x2111) + x446 * x3020 - x447 * x3023 - x3936
+            + x3937 + x477 * pr47 + x3938) + x234 * x2345 - x125 * x3821 + u3d * x3825
         + u4d
             * (2.0 * (ij11 * pr734) - 2.0 * (x230 * pr80)
                 + (2.0 * (x233 * x446) + 2.0 * (x108 * x447)) * pr18) - u5d * x3926
         + u13d * x3928 + u14d * x3930 - u15d * x3935 - x230 * x3817
-        - ij33 * (x230 * x2348 + x234 * x2336));
+        - ij33 * (x230 * x2355 + x234 * x2343));
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    dq[66usize] = -(fcl * (d5 * x156 - d4 * x158) + u1d * x1635 - u2d * x1565);
-    let pr545 = u3 * x1563;
+    dq[66usize] = -(fcl * (d5 * x156 - d4 * x158) + u1d * x1660 - u2d * x1590);
+    let pr545 = u3 * x1588;
     dq[67usize] = -(x1052 + x3124 - x3125 + x3855
         + g
             * (mc * pr228 + me * pr141 + mf * pr134 + mg * pr435 + x3 * pr478
                 + mi * pr436 + x3 * pr481) + x3939 * pr10 + x6 * x3841
-        - mf * (x3104 + x2394 * pr395) + x41 * x3183 + x45 * x3190 - x3179 * pr135
+        - mf * (x3104 + x2401 * pr395) + x41 * x3183 + x45 * x3190 - x3179 * pr135
         - x60 * x3198 - x3199 * pr97 + x45 * x3202 + x94 * x3215 + x98 * x3222
-        - x3211 * pr136 - x108 * x3230 - x3231 * pr99 + x98 * x3234 + x2429 * pr720
-        - x2429 * pr721 - u3d * x3238 + lam_13 * (x2 * (x23 + x4 * x144) + pr12 * pr758)
-        + mc * (x3100 + x2378 * pr394) + me * (x3101 - x2387 * pr545)
-        - mg * (x320 * pr327 + x323 * x2404) - mh * (x366 * pr252 + x375 * x2410)
-        - mi * (x413 * pr328 + x416 * x2417) - mj * (x459 * pr253 + x468 * x2423)
-        - lam_12 * (x3839 + rf * (x2360 - x2 * pr155 * ir0.powi(3i32))) - x7 * x3840);
+        - x3211 * pr136 - x108 * x3230 - x3231 * pr99 + x98 * x3234 + x2435 * pr720
+        - x2435 * pr721 - u3d * x3238 + lam_13 * (x2 * (x23 + x4 * x144) + pr12 * pr758)
+        + mc * (x3100 + x2385 * pr394) + me * (x3101 - x2394 * pr545)
+        - mg * (x320 * pr327 + x323 * x2411) - mh * (x366 * pr252 + x375 * x2417)
+        - mi * (x413 * pr328 + x416 * x2424) - mj * (x459 * pr253 + x468 * x2430)
+        - lam_12 * (x3839 + rf * (x2367 - x2 * pr155 * ir0.powi(3i32))) - x7 * x3840);
     let pr428 = x2 * mg;
     let pr353 = x2 * mh;
     let pr429 = x2 * mi;
     let pr354 = x2 * mj;
     dq[68usize] = -(x843 + x844 - x845 + x846 - fcl * (d5 * x159 + d4 * x157) - x1070
         - x1071 + x6 * x3854
-        - mh * (x366 * x1928 - x375 * x2496 + x375 * x1896 - x366 * x2490)
-        - mj * (x459 * x2115 - x468 * x2514 + x468 * x2083 - x459 * x2508) - x41 * x3317
+        - mh * (x366 * x1944 - x375 * x2502 + x375 * x1914 - x366 * x2496)
+        - mj * (x459 * x2122 - x468 * x2520 + x468 * x2092 - x459 * x2514) - x41 * x3317
         + x45 * x3323 + x45 * x3333 - x94 * x3341 + x98 * x3347 + x98 * x3357
-        + u1d * x2517 + u2d * x3047 - u3d * x3362 - u4d * x3842
+        + u1d * x2523 + u2d * x3047 - u3d * x3362 - u4d * x3842
         - x2 * lam_1
             * (x28 - x276
                 + ((2.0 * x17 + 5.0 * x3378 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr449 + x5 * x2359)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr449 + x5 * x2366)
                     * pr150)
         - lam_12
             * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr648 * ir0.powi(3i32))
-                + x5 * x3940) + mc * (x3257 + x3258 - x150 * x1661 + x153 * x2454)
-        + me * (x3259 + x3260 - x1563 * x2466 - x1541 * x1707)
-        + mf * (x3261 + x3262 - x277 * x2475 - x280 * x1731)
-        + mg * (x323 * x2487 - x320 * x2482 - x323 * x1790 + x320 * x1824)
-        + mi * (x416 * x2505 - x413 * x2500 - x416 * x1980 + x413 * x2011)
+                + x5 * x3940) + mc * (x3257 + x3258 - x150 * x1686 + x153 * x2460)
+        + me * (x3259 + x3260 - x1588 * x2472 - x1566 * x1732)
+        + mf * (x3261 + x3262 - x277 * x2481 - x280 * x1756)
+        + mg * (x323 * x2493 - x320 * x2488 - x323 * x1812 + x320 * x1842)
+        + mi * (x416 * x2511 - x413 * x2506 - x416 * x1993 + x413 * x2020)
         - x3312 * pr135 + x60 * x3327 - x3328 * pr97 - x3336 * pr136 + x108 * x3351
         - x3352 * pr99 - x3 * lam_13 * (x145 - x4 * x3940) - x7 * x3852
         - g
-            * (mc * pr430 + me * x2 * x1563 + mf * x2 * x277 + x320 * pr428
+            * (mc * pr430 + me * x2 * x1588 + mf * x2 * x277 + x320 * pr428
                 + x366 * pr353 + x413 * pr429 + x459 * pr354));
     dq[69usize] = 0.0;
     dq[70usize] = -(x7
-        * (x547 - x914 - x915 - x923 + x2161 + x3380 - x3383 - x3389 + pr50 * pr427)
+        * (x547 - x914 - x915 - x923 + x2168 + x3380 - x3383 - x3389 + pr50 * pr427)
         + x6 * x3860
-        + mf * ((x5 * x1731 - x4 * x1723) * pr23 - x277 * x2546 - x280 * x2542)
-        - u1d * x2551 - u2d * x3059 + u3d * x3403 - u4d * x3856
+        + mf * ((x5 * x1756 - x4 * x1748) * pr23 - x277 * x2552 - x280 * x2548)
+        - u1d * x2557 - u2d * x3059 + u3d * x3403 - u4d * x3856
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr454
-                + (2.0 * (x5 * x1563) - 2.0 * (x4 * x1541)) * pr337
+                + (2.0 * (x5 * x1588) - 2.0 * (x4 * x1566)) * pr337
                 - (2.0 * x3363 - 2.0 * x3364) * pr296) - u7d * x3941 + x3943
         - lam_12 * (x2 * pr558 * ir0.powi(3i32) - x5 * x3410) - lam_13 * x3410 * pr12
-        - me * (x3382 - (x5 * x1707 - x4 * x1686) * pr15 + x1563 * x2533 - x3942));
+        - me * (x3382 - (x5 * x1732 - x4 * x1711) * pr15 + x1588 * x2539 - x3942));
     dq[71usize] = 0.0;
     dq[72usize] = -(x5 * ((pr375 + mh * x764) * pr341 - x45 * lam_5)
-        + (x32 * x2190 - x33 * x3422) * pr477 + ih33 * (x68 * x2264 - x65 * x3444)
-        + mg * (x323 * x2568 + x320 * x2562 - (x4 * x1790 + x5 * x1824) * pr115)
-        + mh * (x3412 + x375 * x2580 + x366 * x2574 - x1896 * pr84) + x41 * x3427
-        - x42 * x2202 + x45 * x3436 - x48 * x2224 + x63 * x2254 + x60 * x3443
-        + x45 * x3449 - x48 * x2266 + u1d * x2584 + u2d * x3063 + u3d * x3456
+        + (x32 * x2197 - x33 * x3422) * pr477 + ih33 * (x68 * x2271 - x65 * x3444)
+        + mg * (x323 * x2574 + x320 * x2568 - (x4 * x1812 + x5 * x1842) * pr115)
+        + mh * (x3412 + x375 * x2586 + x366 * x2580 - x1914 * pr84) + x41 * x3427
+        - x42 * x2209 + x45 * x3436 - x48 * x2231 + x63 * x2261 + x60 * x3443
+        + x45 * x3449 - x48 * x2273 + u1d * x2590 + u2d * x3063 + u3d * x3456
         + u5d
             * (mh * (2.0 * (x366 * pr84) + 2.0 * x1072) - 2.0 * (ig33 * pr688)
                 + 2.0 * (x68 * pr97) + ig11 * (2.0 * x1382 + 2.0 * x1383)
@@ -14898,41 +14901,41 @@ pub fn dynamics_jacobian(
                 + (2.0 * (x4 * x320) + 2.0 * (x5 * x323)) * pr375) - u10d * x3945
         + u4d * x3866 + u9d * x3944 + u11d * x3946 + u12d * x3947);
     let pr676 = ih11 * x60;
-    dq[73usize] = -(mg * (x323 * x2634 + x1824 * pr171 + x320 * x2628 - x1790 * pr195)
-        + mh * (x375 * x2700 + x366 * x2689 - x1896 * x2704 - x1928 * x2705)
-        + x41 * x3495 - x2254 * pr53 - x60 * x3538 - x45 * x3546 + u1d * x2706
+    dq[73usize] = -(mg * (x323 * x2638 + x1842 * pr171 + x320 * x2632 - x1812 * pr195)
+        + mh * (x375 * x2704 + x366 * x2693 - x1914 * x2708 - x1944 * x2709)
+        + x41 * x3495 - x2261 * pr53 - x60 * x3538 - x45 * x3546 + u1d * x2710
         + u2d * x3070 - u3d * x3553 - u4d * x3874
         + u5d
-            * ((2.0 * x1074 + 2.0 * x1075 - ig11 * (2.0 * x1585 - 2.0 * x1586)) * pr4
-                + mh * (2.0 * (x366 * x2704) - 2.0 * (x375 * x2705))
+            * ((2.0 * x1074 + 2.0 * x1075 - ig11 * (2.0 * x1610 - 2.0 * x1611)) * pr4
+                + mh * (2.0 * (x366 * x2708) - 2.0 * (x375 * x2709))
                 - 2.0 * (pr53 * pr676) - 2.0 * (x33 * pr700)
                 - mg * (2.0 * x3551 - 2.0 * (x320 * pr195))) + u9d * x3948 + u10d * x3949
         - u11d * x3950 + u12d * x3951 - x3954 + x45 * x3508
-        - ih33 * (x2264 * pr114 + x65 * x3539) - g * (pr77 * pr432 + x2705 * pr353)
-        - x33 * (x2190 * pr89 + x34 * x3953));
+        - ih33 * (x2271 * pr114 + x65 * x3539) - g * (pr77 * pr432 + x2709 * pr353)
+        - x33 * (x2197 * pr89 + x34 * x3953));
     dq[74usize] = -(x1076
         - mh
-            * (x375 * x2753 + x1928 * pr102 - x1896 * pr164 + x366 * x2742 + x3962
-                + u1d * x742 + u2d * x823) - ih33 * (x2264 * pr92 + x65 * x3590)
-        - x2254 * pr91 - x60 * x3589 - x41 * x2266 - u3d * x3597 - u4d * x3882
+            * (x375 * x2757 + x1944 * pr102 - x1914 * pr164 + x366 * x2746 + x3962
+                + u1d * x742 + u2d * x823) - ih33 * (x2271 * pr92 + x65 * x3590)
+        - x2261 * pr91 - x60 * x3589 - x41 * x2273 - u3d * x3597 - u4d * x3882
         - u5d
             * (2.0 * (pr24 * pr694) + ih11 * (2.0 * x3955 - 2.0 * x3956)
                 + mh * (2.0 * (x366 * pr164) + 2.0 * x1066)) - u9d * x3958 - u10d * x3959
         + x45 * x3595 + u11d * x3960 + u12d * x3961);
     dq[75usize] = mh
-        * (x1928 * pr110 - x366 * x2771 - x1896 * pr144 + x375 * x2782 + x3970
+        * (x1944 * pr110 - x366 * x2775 - x1914 * pr144 + x375 * x2785 + x3970
             + u1d * x743 + u2d * x824 - x3969 * pr46)
-        + ih33 * (x60 * x2264 + x65 * x2252) - x65 * x2254 + x45 * x3608 + u3d * x3614
+        + ih33 * (x60 * x2271 + x65 * x2259) - x65 * x2261 + x45 * x3608 + u3d * x3614
         - u4d * x3889 + u9d * x3964 + u10d * x3966 + u11d * x3968 + x60 * x3604
         - u5d
             * (2.0 * (x65 * pr676) - 2.0 * (x60 * pr97)
                 - mh * (2.0 * (x366 * pr144) + 2.0 * x1067));
     dq[76usize] = -(x5 * ((pr377 + mj * x798) * pr341 - x98 * lam_9)
-        + (x85 * x2274 - x86 * x3635) * pr480 + ij33 * (x116 * x2348 - x113 * x3657)
-        + mi * (x416 * x2810 + x413 * x2805 - (x4 * x1980 + x5 * x2011) * pr118)
-        + mj * (x3625 + x468 * x2822 + x459 * x2816 - x2083 * pr85) + x94 * x3640
-        - x95 * x2286 + x98 * x3649 - x101 * x2308 + x111 * x2338 + x108 * x3656
-        + x98 * x3662 - x101 * x2350 + u1d * x2826 + u2d * x3082 + u3d * x3669
+        + (x85 * x2281 - x86 * x3635) * pr480 + ij33 * (x116 * x2355 - x113 * x3657)
+        + mi * (x416 * x2813 + x413 * x2808 - (x4 * x1993 + x5 * x2020) * pr118)
+        + mj * (x3625 + x468 * x2825 + x459 * x2819 - x2092 * pr85) + x94 * x3640
+        - x95 * x2293 + x98 * x3649 - x101 * x2315 + x111 * x2345 + x108 * x3656
+        + x98 * x3662 - x101 * x2357 + u1d * x2829 + u2d * x3082 + u3d * x3669
         - u4d * x3903
         + u5d
             * (mj * (2.0 * (x459 * pr85) + 2.0 * x1077) - 2.0 * (ii33 * pr706)
@@ -14941,31 +14944,31 @@ pub fn dynamics_jacobian(
                 + (2.0 * (x4 * x413) + 2.0 * (x5 * x416)) * pr377) - u14d * x3972
         + u13d * x3971 + u15d * x3973 + u16d * x3974);
     let pr683 = ij11 * x108;
-    dq[77usize] = -(mi * (x416 * x2875 + x2011 * pr172 + x413 * x2870 - x1980 * pr196)
-        + mj * (x468 * x2941 + x459 * x2930 - x2083 * x2945 - x2115 * x2946)
-        + x94 * x3708 - x2338 * pr55 - x108 * x3751 - x98 * x3759 + u1d * x2947
+    dq[77usize] = -(mi * (x416 * x2876 + x2020 * pr172 + x413 * x2871 - x1993 * pr196)
+        + mj * (x468 * x2942 + x459 * x2931 - x2092 * x2946 - x2122 * x2947)
+        + x94 * x3708 - x2345 * pr55 - x108 * x3751 - x98 * x3759 + u1d * x2948
         + u2d * x3089 - u3d * x3766 + u4d * x3911
         + u5d
-            * ((2.0 * x1079 + 2.0 * x1080 - ii11 * (2.0 * x1616 - 2.0 * x1617)) * pr5
-                + mj * (2.0 * (x459 * x2945) - 2.0 * (x468 * x2946))
+            * ((2.0 * x1079 + 2.0 * x1080 - ii11 * (2.0 * x1641 - 2.0 * x1642)) * pr5
+                + mj * (2.0 * (x459 * x2946) - 2.0 * (x468 * x2947))
                 - 2.0 * (pr55 * pr683) - 2.0 * (x86 * pr718)
                 - mi * (2.0 * x3764 - 2.0 * (x413 * pr196))) + u13d * x3975
         + u14d * x3976 - u15d * x3977 + u16d * x3978 - x3981 + x98 * x3721
-        - ij33 * (x2348 * pr117 + x113 * x3752) - g * (pr78 * pr433 + x2946 * pr354)
-        - x86 * (x2274 * pr90 + x87 * x3980));
+        - ij33 * (x2355 * pr117 + x113 * x3752) - g * (pr78 * pr433 + x2947 * pr354)
+        - x86 * (x2281 * pr90 + x87 * x3980));
     dq[78usize] = -(x1081
         - mj
-            * (x468 * x2994 + x2115 * pr105 - x2083 * pr167 + x459 * x2983 + x3989
-                + u1d * x744 + u2d * x825) - ij33 * (x2348 * pr94 + x113 * x3803)
-        - x2338 * pr93 - x108 * x3802 - x94 * x2350 - u3d * x3810 - u4d * x3919
+            * (x468 * x2995 + x2122 * pr105 - x2092 * pr167 + x459 * x2984 + x3989
+                + u1d * x744 + u2d * x825) - ij33 * (x2355 * pr94 + x113 * x3803)
+        - x2345 * pr93 - x108 * x3802 - x94 * x2357 - u3d * x3810 - u4d * x3919
         - u5d
             * (2.0 * (pr25 * pr712) + ij11 * (2.0 * x3982 - 2.0 * x3983)
                 + mj * (2.0 * (x459 * pr167) + 2.0 * x1068)) - u13d * x3985
         - u14d * x3986 + x98 * x3808 + u15d * x3987 + u16d * x3988);
     dq[79usize] = mj
-        * (x2115 * pr111 - x459 * x3012 - x2083 * pr145 + x468 * x3023 + x3997
+        * (x2122 * pr111 - x459 * x3013 - x2092 * pr145 + x468 * x3023 + x3997
             + u1d * x745 + u2d * x826 - x3996 * pr47)
-        + ij33 * (x108 * x2348 + x113 * x2336) - x113 * x2338 + x98 * x3821 + u3d * x3827
+        + ij33 * (x108 * x2355 + x113 * x2343) - x113 * x2345 + x98 * x3821 + u3d * x3827
         + u4d * x3926 + u13d * x3991 + u14d * x3993 + u15d * x3995 + x108 * x3817
         - u5d
             * (2.0 * (x113 * pr683) - 2.0 * (x108 * pr99)
@@ -14988,7 +14991,7 @@ pub fn dynamics_jacobian(
     dq[95usize] = 0.0;
     dq[96usize] = 0.0;
     dq[97usize] = 0.0;
-    dq[98usize] = -(u1d * x1637 + u2d * x1568);
+    dq[98usize] = -(u1d * x1662 + u2d * x1593);
     let pr620 = x4 * lam_12;
     let pr736 = x266 * pr95;
     let pr577 = g * x266;
@@ -15000,15 +15003,15 @@ pub fn dynamics_jacobian(
                     * (pr143 * ir0 + x5 * pr155 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr456 * ir0.powi(3i32)))
         - rf * (x6 * x3253 - x2 * ir0 - x3 * pr155 * ir0.powi(3i32)) * pr620
-        - mf * (x3861 + d3 * (x7 * (x2394 * pr95 + x5 * x2393) + x6 * x2396))
-        - me * (x7 * (x2387 * pr736 - x2384 * pr154) - x2389 * pr39 + x14 * pr577);
-    dq[100usize] = x3294 + x3295 + x3296 - x3943 + u1d * x2519 + u2d * x3049
+        - mf * (x3861 + d3 * (x7 * (x2401 * pr95 + x5 * x2400) + x6 * x2403))
+        - me * (x7 * (x2394 * pr736 - x2391 * pr154) - x2396 * pr39 + x14 * pr577);
+    dq[100usize] = x3294 + x3295 + x3296 - x3943 + u1d * x2525 + u2d * x3049
         - u3d * x3366 - u4d * x3843
         - lam_12
             * (x5 * pr23
                 + rf
                     * ((x6 * x3379 - pr605 * ir0.powi(3i32)) * pr449
-                        + x5 * (x2360 - x2361)))
+                        + x5 * (x2367 - x2368)))
         + (x275
             + rf
                 * (x17
@@ -15017,14 +15020,14 @@ pub fn dynamics_jacobian(
                     - x3 * pr364 * ir0)) * pr444 + if11 * (x493 - x3307 - x3308)
         - mf
             * (d3
-                * (x6 * x2476
-                    - x7 * (x4 * (x1718 - x1721 + x2474) + x5 * (x1730 + x2471 + x2472)))
+                * (x6 * x2482
+                    - x7 * (x4 * (x1743 - x1746 + x2480) + x5 * (x1755 + x2477 + x2478)))
                 + pr23 * pr427)
         - me
             * (x3942
                 + x7
-                    * (x4 * (x266 * x2466 - x266 * x1686)
-                        + x5 * (x266 * x1707 - x266 * x2460)) + x2467 * pr39)
+                    * (x4 * (x266 * x2472 - x266 * x1711)
+                        + x5 * (x266 * x1732 - x266 * x2466)) + x2473 * pr39)
         - x4000 * pr194 - x3999 * pr236;
     dq[101usize] = 0.0;
     let pr645 = x11.powi(2i32) * x15.powi(2i32);
@@ -15032,18 +15035,18 @@ pub fn dynamics_jacobian(
         + (x52 + 1.0 * x53) * lam_6 + (x54 - 1.0 * x55) * lam_7 - x3386 - x3387 + x3395
         - x3396
         - me
-            * (x6 * (x1707 * pr151 + x1686 * pr154 - x266 * x2536)
-                - x7 * (x2533 * pr151 + x2532 * pr154 - x266 * x1714) + x11 * pr577)
+            * (x6 * (x1732 * pr151 + x1711 * pr154 - x266 * x2542)
+                - x7 * (x2539 * pr151 + x2538 * pr154 - x266 * x1739) + x11 * pr577)
         - mf
             * (x11 * pr559
                 + d3
-                    * (x6 * (x4 * x1731 + x5 * x1723 - x2547 - x2548)
-                        + x7 * (x278 - x1733 - x1734 - x4 * x2546 - x5 * x2542)))
+                    * (x6 * (x4 * x1756 + x5 * x1748 - x2553 - x2554)
+                        + x7 * (x278 - x1758 - x1759 - x4 * x2552 - x5 * x2548)))
         + u2d * x3060 - u3d * x3404 + u4d * x3857 - u5d * x3941
         - lam_1
             * (x26
                 - rf
-                    * (2.0 * x2374 - x3378 + x3838 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x2381 - x3378 + x3838 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr645 * ir0.powi(5i32)) - 5.0 * (pr645 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -15052,7 +15055,7 @@ pub fn dynamics_jacobian(
             * (x25
                 - rf
                     * (pr155 * ir0 + x5 * pr143 * ir0.powi(3i32) - pr366 * ir0
-                        - x15.powi(2i32) * pr366 * ir0.powi(3i32))) + u1d * x2553);
+                        - x15.powi(2i32) * pr366 * ir0.powi(3i32))) + u1d * x2559);
     dq[103usize] = 0.0;
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
@@ -15067,7 +15070,7 @@ pub fn dynamics_jacobian(
     dq[114usize] = 0.0;
     dq[115usize] = -(rf
         * (pr155 * pr520 * ir0.powi(3i32)
-            - lam_12 * (x2358 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+            - lam_12 * (x2365 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x3152 - x3166 + x14 * u3d));
     dq[116usize] = -(x3853
         + x7
@@ -15093,18 +15096,18 @@ pub fn dynamics_jacobian(
     dq[127usize] = 0.0;
     dq[128usize] = 0.0;
     dq[129usize] = 0.0;
-    dq[130usize] = -(u1d * x1638 - u2d * x1582);
+    dq[130usize] = -(u1d * x1663 - u2d * x1607);
     dq[131usize] = -(x34 * (x36 * x3183 - x37 * x4003)
-        + mg * (pr57 * pr327 - x2404 * pr70 - x2402 * pr34)
-        - mh * (x1574 * pr252 + x1577 * x2408 - x1580 * x2410) + x3179 * pr89
-        - x59 * x3198 - x3199 * pr66 + u1d * x2434 - u2d * x3042 + u3d * x3241
+        + mg * (pr57 * pr327 - x2411 * pr70 - x2409 * pr34)
+        - mh * (x1599 * pr252 + x1602 * x2415 - x1605 * x2417) + x3179 * pr89
+        - x59 * x3198 - x3199 * pr66 + u1d * x2440 - u2d * x3042 + u3d * x3241
         - g * (x1475 * pr268 + mh * (x368 + x4001 + x4002)));
     dq[132usize] = lam_5 * pr152 + x34 * (x37 * x4006 + x36 * x3317)
-        + mg * (x4005 * pr70 + x2484 * pr34 - x4004 * pr57)
+        + mg * (x4005 * pr70 + x2490 * pr34 - x4004 * pr57)
         - mh
-            * (x1580 * x1896 - x1580 * x2496 - x1574 * x1928 + x1574 * x2490
-                + x1577 * x2493) - u1d * x2520 - u2d * x3050 + u3d * x3367 - x3312 * pr89
-        - x59 * x3327 + x3328 * pr66 + u4d * x3844 - g * (pr57 * pr428 - x1574 * pr353);
+            * (x1605 * x1914 - x1605 * x2502 - x1599 * x1944 + x1599 * x2496
+                + x1602 * x2499) - u1d * x2526 - u2d * x3050 + u3d * x3367 - x3312 * pr89
+        - x59 * x3327 + x3328 * pr66 + u4d * x3844 - g * (pr57 * pr428 - x1599 * pr353);
     dq[133usize] = 0.0;
     dq[134usize] = 0.0;
     dq[135usize] = 0.0;
@@ -15112,39 +15115,39 @@ pub fn dynamics_jacobian(
     dq[136usize] = -((x57 - d13 * x65) * lam_3 - (x58 + d13 * x68) * lam_4 - x48 * pr442
         - x34 * (x37 * x4010 - x36 * x3427)
         - mg
-            * (x2562 * pr57 + x1790 * pr452 - x2568 * pr70 + x1812 * pr321
-                - x1824 * pr447 - x2566 * pr34 - g * (x37 * x933 + x36 * x927) * pr2)
-        + x59 * x3443 + u1d * x2590 - u2d * x3064 + u4d * x3867
+            * (x2568 * pr57 + x1812 * pr452 - x2574 * pr70 + x1832 * pr321
+                - x1842 * pr447 - x2572 * pr34 - g * (x37 * x933 + x36 * x927) * pr2)
+        + x59 * x3443 + u1d * x2596 - u2d * x3064 + u4d * x3867
         - u9d
             * (mg
                 * (2.0 * (x5 * x1477 * pr492) - 2.0 * (x1484 * pr492)
                     + 2.0 * (x4 * x1479 * pr492))
                 - mh
-                    * (2.0 * (x1574 * pr232) - 2.0 * (x1577 * x2588)
-                        + 2.0 * (x1580 * pr188))) - u10d * x4007 + x3422 * pr89
+                    * (2.0 * (x1599 * pr232) - 2.0 * (x1602 * x2594)
+                        + 2.0 * (x1605 * pr188))) - u10d * x4007 + x3422 * pr89
         - x3444 * pr66 + u3d * x3459 + u5d * x3944
         + mh
-            * (x1574 * x2574 - x1896 * pr232 - x1580 * x2580 - x1928 * pr188
-                - x1916 * x2588 + x1577 * x2579
-                - g * (x2559 * pr692 - x933 * pr139 - x927 * x1571) - x4008 * pr106
+            * (x1599 * x2580 - x1914 * pr232 - x1605 * x2586 - x1944 * pr188
+                - x1933 * x2594 + x1602 * x2585
+                - g * (x2565 * pr692 - x933 * pr139 - x927 * x1596) - x4008 * pr106
                 - x4009 * pr46));
     let pr494 = x35 * pr124;
     dq[137usize] = x34
-        * (ig33 * x2190 + x37 * (x3506 + x3507 - x3544 + x3545 + lam_5 * pr302)
+        * (ig33 * x2197 + x37 * (x3506 + x3507 - x3544 + x3545 + lam_5 * pr302)
             - x36 * x3495)
         + g
-            * ((x34 * (x37 * x3469 - x36 * x3465) - x35 * (x37 * x167 + x2354)) * pr77
+            * ((x34 * (x37 * x3469 - x36 * x3465) - x35 * (x37 * x167 + x2361)) * pr77
                 + mh
                     * ((x1152 + x34 * x965) * pr101 + x3469 * pr139 - x167 * pr382
-                        - x1571 * x3465 - x173 * x2670))
-        + ih33 * (x64 * x3539 - x137 * x2264)
+                        - x1596 * x3465 - x173 * x2674))
+        + ih33 * (x64 * x3539 - x137 * x2271)
         + mg
-            * (x2628 * pr57 - x1790 * pr319 - x2634 * pr70 + x2633 * pr34 + x1812 * pr389
-                + x1824 * pr320)
+            * (x2632 * pr57 - x1812 * pr319 - x2638 * pr70 + x2637 * pr34 + x1832 * pr389
+                + x1842 * pr320)
         - mh
-            * (x1574 * x2689 + x1896 * x2708 - x1577 * x2699 - x1580 * x2700
-                - x1928 * x2711 - x1916 * x2710) + x59 * x3538 - x777 * x2254
-        - u1d * x2713 + u3d * x3555 + u4d * x3876 - u5d * x3948 + u10d * x4011
+            * (x1599 * x2693 + x1914 * x2712 - x1602 * x2703 - x1605 * x2704
+                - x1944 * x2715 - x1933 * x2714) + x59 * x3538 - x777 * x2261
+        - u1d * x2717 + u3d * x3555 + u4d * x3876 - u5d * x3948 + u10d * x4011
         + u11d * x4012 + u12d * x4013 - x4014 - x4015 + u2d * x3071
         - u9d
             * (2.0 * (x777 * pr210) + 2.0 * (x137 * pr66)
@@ -15153,33 +15156,33 @@ pub fn dynamics_jacobian(
                         + 2.0 * (x1481.powi(2i32) * pr494)
                         + 2.0 * (x1479.powi(2i32) * pr494))
                 - mh
-                    * (2.0 * (x1574 * x2708) + 2.0 * (x1577 * x2710)
-                        - 2.0 * (x1580 * x2711))
+                    * (2.0 * (x1599 * x2712) + 2.0 * (x1602 * x2714)
+                        - 2.0 * (x1605 * x2715))
                 + x34 * x35 * (2.0 * ig11 - 2.0 * ig33 + 2.0 * (ih11 * x37.powi(2i32))))
         - x35 * x3953;
     let pr655 = d13 * x4020;
     dq[138usize] = x1082
         - mh
-            * (x1896 * x2755 - x1574 * x2742 - x1577 * x2751 + x1580 * x2753
-                + x1928 * x2757 - x1916 * x2756
-                + g * (x177 * pr325 - x167 * pr391 + x167 * x1571) - u1d * x2759
-                - u2d * x3076) - x34 * (x37 * x4019 - x36 * x2266) + x59 * x3589
+            * (x1914 * x2759 - x1599 * x2746 - x1602 * x2755 + x1605 * x2757
+                + x1944 * x2761 - x1933 * x2760
+                + g * (x177 * pr325 - x167 * pr391 + x167 * x1596) - u1d * x2763
+                - u2d * x3076) - x34 * (x37 * x4019 - x36 * x2273) + x59 * x3589
         + x3590 * pr66 + u3d * x3599 + u4d * x3884 + u5d * x3958
         + u9d
             * (mh
-                * (2.0 * (x1574 * x2755) + 2.0 * (x1577 * x2756) + 2.0 * (x1580 * x2757))
+                * (2.0 * (x1599 * x2759) + 2.0 * (x1602 * x2760) + 2.0 * (x1605 * x2761))
                 - (2.0 * (x64 * pr24) - ih11 * (2.0 * x38 - 2.0 * x1467)) * pr8)
         + u10d * x4016 + u11d * x4017 - u12d * x4018 + x50 * pr655;
     dq[139usize] = -(mh
-        * (x1574 * x2771 + x1896 * x2785 - x1577 * x2779 + x1928 * x2788 + x1916 * x2786
-            + x1580 * x2782 + g * (x4021 * pr373 + x173 * pr266) - u1d * x2790
-            - u2d * x3078 - x4026 * pr46) + x64 * x2254 + x3608 * pr8 + u3d * x3616
+        * (x1599 * x2775 + x1914 * x2788 - x1602 * x2782 + x1944 * x2791 + x1933 * x2789
+            + x1605 * x2785 + g * (x4021 * pr373 + x173 * pr266) - u1d * x2793
+            - u2d * x3078 - x4026 * pr46) + x64 * x2261 + x3608 * pr8 + u3d * x3616
         - u4d * x3891 - u5d * x3964 - u10d * x4023 + u11d * x4025 - x59 * x3604
         + u9d
             * (2.0 * (x64 * pr210) - 2.0 * (x59 * pr66)
                 - mh
-                    * (2.0 * (x1574 * x2785) - 2.0 * (x1577 * x2786)
-                        + 2.0 * (x1580 * x2788))) - ih33 * (x59 * x2264 + x64 * x2252)
+                    * (2.0 * (x1599 * x2788) - 2.0 * (x1602 * x2789)
+                        + 2.0 * (x1605 * x2791))) - ih33 * (x59 * x2271 + x64 * x2259)
         - x4027);
     dq[140usize] = 0.0;
     dq[141usize] = 0.0;
@@ -15187,87 +15190,87 @@ pub fn dynamics_jacobian(
     dq[143usize] = 0.0;
     dq[144usize] = 0.0;
     dq[145usize] = 0.0;
-    dq[146usize] = -(u1d * x1639 - u2d * x1599);
-    dq[147usize] = mg * (pr51 * pr327 - x2402 * pr30 - x2404 * pr73)
-        + mh * (x1594 * x2410 - x1597 * x2408 - x1591 * pr252) + u1d * x2437
+    dq[146usize] = -(u1d * x1664 - u2d * x1624);
+    dq[147usize] = mg * (pr51 * pr327 - x2409 * pr30 - x2411 * pr73)
+        + mh * (x1619 * x2417 - x1622 * x2415 - x1616 * pr252) + u1d * x2443
         - u2d * x3043 - u3d * x3242 - x36 * x4003
         - g * (x3177 * pr77 + mh * (x370 + x4028 - x4029))
         - x37 * (x3181 + x3182 - x49 * x3198 - x3199 * pr24);
     dq[148usize] = x3954 + x37 * (x3315 - x3316 - x49 * x3327 + x3328 * pr24)
-        + g * (pr51 * pr428 - x1591 * pr353)
-        - mg * (x4005 * pr73 + x2484 * pr30 - x4004 * pr51)
+        + g * (pr51 * pr428 - x1616 * pr353)
+        - mg * (x4005 * pr73 + x2490 * pr30 - x4004 * pr51)
         - mh
-            * (x1591 * (x1921 + x1924 - x2489) - x1597 * x2493
-                - x1594 * (x1890 - x2494 + x2495)) + u1d * x2521 + u2d * x3051
+            * (x1616 * (x1937 + x1940 - x2495) - x1622 * x2499
+                - x1619 * (x1908 - x2500 + x2501)) + u1d * x2527 + u2d * x3051
         + u3d * x3368 + u4d * x3845 - x36 * x4006;
     dq[149usize] = 0.0;
     dq[150usize] = 0.0;
     dq[151usize] = 0.0;
     let pr342 = g * l5;
-    let pr663 = l5.powi(2i32) * x1587;
+    let pr663 = l5.powi(2i32) * x1612;
     dq[152usize] = -(x4014 + x4015
         + mh
-            * (x1916 * x2597 + x1896 * pr233 + x1928 * pr189 - x1597 * x2579
-                - x1591 * x2574 + x1594 * x2580
-                - g * (x933 * pr175 - x927 * pr54 - x2559 * pr325) - x4030 * pr106
+            * (x1933 * x2603 + x1914 * pr233 + x1944 * pr189 - x1622 * x2585
+                - x1616 * x2580 + x1619 * x2586
+                - g * (x933 * pr175 - x927 * pr54 - x2565 * pr325) - x4030 * pr106
                 - x4031 * pr46)
         + x37 * (x3425 - x3426 - pr4 * pr442 + x49 * x3443 - x3444 * pr24)
         + mg
-            * (x1812 * pr307 + x2562 * pr51 + x1790 * pr450 - x2568 * pr73 - x2566 * pr30
-                - x1824 * pr445 - x3458 * pr342) + x36 * x4010 - u1d * x2599
+            * (x1832 * pr307 + x2568 * pr51 + x1812 * pr450 - x2574 * pr73 - x2572 * pr30
+                - x1842 * pr445 - x3458 * pr342) + x36 * x4010 - u1d * x2605
         - u2d * x3065 + u3d * x3461 - u4d * x3868 - u5d * x3945 - u9d * x4007
         - u10d
             * (mg
-                * (2.0 * (pr367 * pr634) - 2.0 * (x2593 * pr663) + 2.0 * (pr368 * pr621))
+                * (2.0 * (pr367 * pr634) - 2.0 * (x2599 * pr663) + 2.0 * (pr368 * pr621))
                 - mh
-                    * (2.0 * (x1591 * pr233) - 2.0 * (x1597 * x2597)
-                        + 2.0 * (x1594 * pr189))));
+                    * (2.0 * (x1616 * pr233) - 2.0 * (x1622 * x2603)
+                        + 2.0 * (x1619 * pr189))));
     let pr653 = d13 * x137;
     dq[153usize] = lam_2 * (x56 + d13 * x64)
         + mh
-            * (x1916 * pr215 - x1597 * x2699 + x1896 * x2715 + x1591 * x2689
-                - x1594 * x2700 - x1928 * x2716
+            * (x1933 * pr215 - x1622 * x2703 + x1914 * x2719 + x1616 * x2693
+                - x1619 * x2704 - x1944 * x2720
                 - g * (x965 * pr271 + x3469 * pr175 + x3465 * pr54) - x4033 * pr46
                 - x4032 * pr106)
         + mg
-            * (x1812 * pr115 - x2633 * pr30 - x2628 * pr51 + x1790 * pr156 + x2634 * pr73
-                - x1824 * pr169 - x3554 * pr342) - u1d * x2720 - u2d * x3072
+            * (x1832 * pr115 - x2637 * pr30 - x2632 * pr51 + x1812 * pr156 + x2638 * pr73
+                - x1842 * pr169 - x3554 * pr342) - u1d * x2724 - u2d * x3072
         + u3d * x3557 + u4d * x3877 - u5d * x3949 + u9d * x4011
         - u10d
             * (mg * (2.0 * (x81 * pr367) - 2.0 * (pr4 * pr663) + 2.0 * (x84 * pr368))
                 + mh
-                    * (2.0 * (x1594 * x2716) - 2.0 * (x1591 * x2715)
-                        + 2.0 * (x1597 * pr215))) - lam_3 * (x57 - x33 * pr653)
+                    * (2.0 * (x1619 * x2720) - 2.0 * (x1616 * x2719)
+                        + 2.0 * (x1622 * pr215))) - lam_3 * (x57 - x33 * pr653)
         + lam_4 * (x58 - x32 * pr653) + x37 * lam_5 * x766
         - x36 * (x3506 + x3507 - x3544 + x3545)
         - x37 * (x3493 + x3494 - x49 * x3538 - x3539 * pr24);
     let pr656 = d13 * x4036;
     let pr578 = g * pr17;
     dq[154usize] = -(mh
-        * ((x81 * x1896 + x84 * x1928 - x1916 * pr4) * pr101 + x1597 * x2751
-            + x1591 * x2742 - x1594 * x2753 - u1d * x182 * pr101 - u2d * x183 * pr101)
+        * ((x81 * x1914 + x84 * x1944 - x1933 * pr4) * pr101 + x1622 * x2755
+            + x1616 * x2746 - x1619 * x2757 - u1d * x182 * pr101 - u2d * x183 * pr101)
         + u3d * x3600 + u4d * x3885 - u5d * x3959 - u9d * x4016
         + u10d
-            * (x37 * (2.0 * (x1597 * pr4) + 2.0 * (x81 * x1591) + 2.0 * (x84 * x1594))
+            * (x37 * (2.0 * (x1622 * pr4) + 2.0 * (x81 * x1616) + 2.0 * (x84 * x1619))
                 * pr42
                 - x36 * x37
                     * (2.0 * (ih33 * x50.powi(2i32)) + ih11 * (2.0 * x1492 - 2.0)))
         - u11d * x4034 + x4037 + u12d * x4035 - x36 * x4019
         - x37
-            * (x654 + x2265 - x50 * (pr656 - ih33 * x3590 + x177 * pr578)
+            * (x654 + x2272 - x50 * (pr656 - ih33 * x3590 + x177 * pr578)
                 + x49 * x3589));
     let pr759 = x4038 * pr272;
     dq[155usize] = -(mh
-        * (x1597 * x2779 - x1896 * pr201 - x1594 * x2782 - x1928 * pr202 - x1916 * pr203
-            - x1591 * x2771 - (x36 * x4021 - x173 * pr247) * pr86 + u1d * x2798
+        * (x1622 * x2782 - x1914 * pr201 - x1619 * x2785 - x1944 * pr202 - x1933 * pr203
+            - x1616 * x2775 - (x36 * x4021 - x173 * pr247) * pr86 + u1d * x2801
             + u2d * x3079 + x4041 * pr46)
-        + x37 * (x50 * x2254 - x49 * x3604 - ih33 * (x49 * x2264 + x50 * x2252))
+        + x37 * (x50 * x2261 - x49 * x3604 - ih33 * (x49 * x2271 + x50 * x2259))
         - x36 * x3608 - u3d * x3618 + u4d * x3893 - u5d * x3966 - u9d * x4023
         + u10d
             * (x37.powi(2i32) * pr759
                 + mh
-                    * (2.0 * (x1597 * pr203) - 2.0 * (x1591 * pr201)
-                        - 2.0 * (x1594 * pr202))) - u11d * x4040 - x4042);
+                    * (2.0 * (x1622 * pr203) - 2.0 * (x1616 * pr201)
+                        - 2.0 * (x1619 * pr202))) - u11d * x4040 - x4042);
     dq[156usize] = 0.0;
     dq[157usize] = 0.0;
     dq[158usize] = 0.0;
@@ -15279,14 +15282,14 @@ pub fn dynamics_jacobian(
     dq[162usize] = -(mh * (x181 * pr276 - x180 * pr278));
     let pr343 = g * pr0;
     dq[163usize] = mh
-        * ((x77 * pr252 - x45 * x2408 - x80 * x2410) * pr0 - x170 * pr343 + pr276 * pr588
+        * ((x77 * pr252 - x45 * x2415 - x80 * x2417) * pr0 - x170 * pr343 + pr276 * pr588
             - pr278 * pr581) - ig33 * x3179 + x3199 * pr40 - x50 * x3198 - u3d * x3243;
     dq[164usize] = -(x1076 - u3d * x3369 - u4d * x3846 + ig33 * x3312 - x3328 * pr40
         - x50 * x3327
         - mh
             * (x3962
-                - (x80 * x1896 - x77 * x1928 - x80 * x2496 - x45 * x2493 + x77 * x2490)
-                    * pr0 + x2522 * pr276 + x3052 * pr278));
+                - (x80 * x1914 - x77 * x1944 - x80 * x2502 - x45 * x2499 + x77 * x2496)
+                    * pr0 + x2528 * pr276 + x3052 * pr278));
     dq[165usize] = 0.0;
     dq[166usize] = 0.0;
     dq[167usize] = 0.0;
@@ -15298,14 +15301,14 @@ pub fn dynamics_jacobian(
     dq[168usize] = x1082 + x50 * (x3441 + x3442 + pr655) - u3d * x3462 + u4d * x3869
         - ig33 * x3422 + x3444 * pr40 - u5d * x3946
         - mh
-            * ((x1896 * pr152 + x77 * x2574 + x1928 * pr184 - x80 * x2580 - x48 * x1916
-                - x45 * x2579) * pr0 - x927 * pr343 - x2600 * pr276 - x3066 * pr278
+            * ((x1914 * pr152 + x77 * x2580 + x1944 * pr184 - x80 * x2586 - x48 * x1933
+                - x45 * x2585) * pr0 - x927 * pr343 - x2606 * pr276 - x3066 * pr278
                 - u9d * x4008 * pr0 - x4030 * pr724 - x4043 * pr498
                 + (2.0 * x1383 - 2.0 * (x77 * pr152) - 2.0 * (x80 * pr184)) * pr500);
     dq[169usize] = -(x3952 + x4037
         + mh
-            * ((x45 * x2699 + x1896 * pr32 + x77 * x2689 - x80 * x2700 - x1916 * pr116
-                + x1928 * pr68) * pr0 - x3465 * pr343 - x2721 * pr276 - x3073 * pr278
+            * ((x45 * x2703 + x1914 * pr32 + x77 * x2693 - x80 * x2704 - x1933 * pr116
+                + x1944 * pr68) * pr0 - x3465 * pr343 - x2725 * pr276 - x3073 * pr278
                 + x4044 * pr498 + x4032 * pr724
                 - (2.0 * x3871 - 2.0 * (x45 * pr116) + 2.0 * (x80 * pr68)) * pr500)
         + x50 * (x3536 + x3537 + x37 * pr656) - x3539 * pr40 - u4d * x3878 - u5d * x3950
@@ -15314,8 +15317,8 @@ pub fn dynamics_jacobian(
         + u10d * x4034 - u5d * x3960
         - x50 * (x3587 + x3588 - d13 * (lam_2 * pr19 + x41 * lam_3 + x42 * lam_4))
         - mh
-            * ((x45 * x2751 - x71 * x1896 - x77 * x2742 + x80 * x2753 - x74 * x1928
-                - x41 * x1916) * pr0 - x167 * pr343 + x178 * pr276 + x179 * pr278
+            * ((x45 * x2755 - x71 * x1914 - x77 * x2746 + x80 * x2757 - x74 * x1944
+                - x41 * x1933) * pr0 - x167 * pr343 + x178 * pr276 + x179 * pr278
                 + (2.0 * x3880 + 2.0 * x3956 + 2.0 * (x74 * x80)) * pr500
                 + x4045 * pr498);
     let pr657 = d13 * x4047;
@@ -15323,13 +15326,13 @@ pub fn dynamics_jacobian(
         + u11d
             * (pr759
                 + l6.powi(2i32) * mh * (2.0 * x1262 + 2.0 * x1380 + 2.0 * x80.powi(2i32))
-                    * pr272) - x50 * (x987 - x3603 + ih33 * x2264)
+                    * pr272) - x50 * (x987 - x3603 + ih33 * x2271)
         - mh
             * (l6
-                * (x49 * (x77 * x1896 + x80 * x1928 + x45 * x1916)
-                    + x50 * (x45 * x2779 + x77 * x2771 + x80 * x2782))
+                * (x49 * (x77 * x1914 + x80 * x1944 + x45 * x1933)
+                    + x50 * (x45 * x2782 + x77 * x2775 + x80 * x2785))
                 - x49 * x181 * pr65 - x4046 * pr207 - x49 * x180 * pr64)
-        - x49 * (x653 + x2253 - pr657 - ih33 * x2252 + x173 * pr578);
+        - x49 * (x653 + x2260 - pr657 - ih33 * x2259 + x173 * pr578);
     dq[172usize] = 0.0;
     dq[173usize] = 0.0;
     dq[174usize] = 0.0;
@@ -15340,13 +15343,13 @@ pub fn dynamics_jacobian(
     dq[179usize] = -(x3200 + x3201 - u3d * x3244
         - mh
             * (x3899 - x3900 - x3901
-                + l6 * (x186 * pr252 - x60 * x2408 - x189 * x2410)));
+                + l6 * (x186 * pr252 - x60 * x2415 - x189 * x2417)));
     dq[180usize] = -(x3331 - x3332 - u4d * x3847 + u3d * x3371
         - mh
             * (x3970
                 - l6
-                    * (x189 * x1896 - x186 * x1928 - x189 * x2496 - x60 * x2493
-                        + x186 * x2490) + x2523 * pr64 + x3053 * pr65));
+                    * (x189 * x1914 - x186 * x1944 - x189 * x2502 - x60 * x2499
+                        + x186 * x2496) + x2529 * pr64 + x3053 * pr65));
     dq[181usize] = 0.0;
     dq[182usize] = 0.0;
     dq[183usize] = 0.0;
@@ -15356,8 +15359,8 @@ pub fn dynamics_jacobian(
     dq[184usize] = -(x3447 - x3448 - x4027
         + mh
             * (l6
-                * (x1896 * pr192 + x186 * x2574 + x1928 * pr185 - x189 * x2580
-                    - x63 * x1916 - x60 * x2579) - x947 * pr86 - x2601 * pr64
+                * (x1914 * pr192 + x186 * x2580 + x1944 * pr185 - x189 * x2586
+                    - x63 * x1933 - x60 * x2585) - x947 * pr86 - x2607 * pr64
                 - x3067 * pr65 - x4009 * pr666 - x4031 * pr471 - x4043 * pr499
                 + (2.0 * x1394 - 2.0 * (x186 * pr192) - 2.0 * (x189 * pr185)) * pr207)
         + u3d * x3463 - u4d * x3870 + u5d * x3947);
@@ -15365,16 +15368,16 @@ pub fn dynamics_jacobian(
         - u3d * x3559
         - mh
             * (l6
-                * (x60 * x2699 + x186 * x2689 - x1896 * x2697 - x189 * x2700
-                    + x1916 * pr53 + x1928 * x2671) + x3511 * pr86 + x2722 * pr64
+                * (x60 * x2703 + x186 * x2693 - x1914 * x2701 - x189 * x2704
+                    + x1933 * pr53 + x1944 * x2675) + x3511 * pr86 + x2726 * pr64
                 + x3074 * pr65 + x4033 * pr471 + x4044 * pr499
-                + (2.0 * x3872 - 2.0 * (x60 * pr53) - 2.0 * (x189 * x2671)) * pr207);
+                + (2.0 * x3872 - 2.0 * (x60 * pr53) - 2.0 * (x189 * x2675)) * pr207);
     dq[186usize] = -(x3593 + x3594 - x49 * pr657 + u3d * x3602 + u4d * x3887
         + u5d * x3961 + u9d * x4018 + u10d * x4035
         + mh
             * (l6
-                * (x60 * x2751 - x186 * x2742 + x1928 * pr127 + x189 * x2753
-                    + x1916 * pr91 + x1896 * pr75) + x3561 * pr86 + x2760 * pr64
+                * (x60 * x2755 - x186 * x2746 + x1944 * pr127 + x189 * x2757
+                    + x1933 * pr91 + x1914 * pr75) + x3561 * pr86 + x2764 * pr64
                 + x4045 * pr499
                 - (2.0 * x3881 + 2.0 * x3955 + 2.0 * (x189 * pr127)) * pr207
                 - x3077 * pr65));
@@ -15383,8 +15386,8 @@ pub fn dynamics_jacobian(
         + mh
             * (x201 * pr86
                 - l6
-                    * (x60 * x2779 + x186 * x2771 - x190 * x1896 - x193 * x1928
-                        - x65 * x1916 + x189 * x2782) - x204 * pr64 - x205 * pr65
+                    * (x60 * x2782 + x186 * x2775 - x190 * x1914 - x193 * x1944
+                        - x65 * x1933 + x189 * x2785) - x204 * pr64 - x205 * pr65
                 - x384 * pr159 + x4026 * pr666 - x4041 * pr471 + x4046 * pr243
                 - (2.0 * pr732 + 2.0 * (x60 * x65) + 2.0 * (x189 * x193)) * pr207
                 - x3622 * pr158 - x3969 * pr665)
@@ -15395,18 +15398,18 @@ pub fn dynamics_jacobian(
     dq[191usize] = 0.0;
     dq[192usize] = 0.0;
     dq[193usize] = 0.0;
-    dq[194usize] = -(u1d * x1640 - u2d * x1613);
+    dq[194usize] = -(u1d * x1665 - u2d * x1638);
     dq[195usize] = -(x87 * (x89 * x3215 - x90 * x4050)
-        + mi * (pr58 * pr328 - x2417 * pr71 - x2415 * pr35)
-        - mj * (x1605 * pr253 + x1608 * x2421 - x1611 * x2423) + x3211 * pr90
-        - x107 * x3230 - x3231 * pr67 + u1d * x2440 - u2d * x3044 + u3d * x3245
+        + mi * (pr58 * pr328 - x2424 * pr71 - x2422 * pr35)
+        - mj * (x1630 * pr253 + x1633 * x2428 - x1636 * x2430) + x3211 * pr90
+        - x107 * x3230 - x3231 * pr67 + u1d * x2446 - u2d * x3044 + u3d * x3245
         - g * (x1515 * pr269 + mj * (x461 + x4048 + x4049)));
     dq[196usize] = lam_9 * pr153 + x87 * (x90 * x4053 + x89 * x3341)
-        + mi * (x4052 * pr71 + x2502 * pr35 - x4051 * pr58)
+        + mi * (x4052 * pr71 + x2508 * pr35 - x4051 * pr58)
         - mj
-            * (x1611 * x2083 - x1611 * x2514 - x1605 * x2115 + x1605 * x2508
-                + x1608 * x2511) - u1d * x2524 - u2d * x3054 + u3d * x3372 - x3336 * pr90
-        - x107 * x3351 + x3352 * pr67 + u4d * x3848 - g * (pr58 * pr429 - x1605 * pr354);
+            * (x1636 * x2092 - x1636 * x2520 - x1630 * x2122 + x1630 * x2514
+                + x1633 * x2517) - u1d * x2530 - u2d * x3054 + u3d * x3372 - x3336 * pr90
+        - x107 * x3351 + x3352 * pr67 + u4d * x3848 - g * (pr58 * pr429 - x1630 * pr354);
     dq[197usize] = 0.0;
     dq[198usize] = 0.0;
     dq[199usize] = 0.0;
@@ -15418,39 +15421,39 @@ pub fn dynamics_jacobian(
     dq[204usize] = -((x105 - d13 * x113) * lam_7 - (x106 + d13 * x116) * lam_8
         - x101 * pr443 - x87 * (x90 * x4057 - x89 * x3640)
         - mi
-            * (x2805 * pr58 + x1980 * pr453 - x2810 * pr71 + x1999 * pr324
-                - x2011 * pr448 - x2809 * pr35 - g * (x90 * x996 + x89 * x990) * pr3)
-        + x107 * x3656 + u1d * x2832 - u2d * x3083 - u4d * x3904
+            * (x2808 * pr58 + x1993 * pr453 - x2813 * pr71 + x2010 * pr324
+                - x2020 * pr448 - x2812 * pr35 - g * (x90 * x996 + x89 * x990) * pr3)
+        + x107 * x3656 + u1d * x2835 - u2d * x3083 - u4d * x3904
         - u13d
             * (mi
                 * (2.0 * (x5 * x1517 * pr510) - 2.0 * (x1524 * pr510)
                     + 2.0 * (x4 * x1519 * pr510))
                 - mj
-                    * (2.0 * (x1605 * pr234) - 2.0 * (x1608 * x2830)
-                        + 2.0 * (x1611 * pr190))) - u14d * x4054 + x3635 * pr90
+                    * (2.0 * (x1630 * pr234) - 2.0 * (x1633 * x2833)
+                        + 2.0 * (x1636 * pr190))) - u14d * x4054 + x3635 * pr90
         - x3657 * pr67 + u3d * x3672 + u5d * x3971
         + mj
-            * (x1605 * x2816 - x2083 * pr234 - x1611 * x2822 - x2115 * pr190
-                - x2103 * x2830 + x1608 * x2821
-                - g * (x2803 * pr710 - x996 * pr140 - x990 * x1602) - x4055 * pr107
+            * (x1630 * x2819 - x2092 * pr234 - x1636 * x2825 - x2122 * pr190
+                - x2111 * x2833 + x1633 * x2824
+                - g * (x2806 * pr710 - x996 * pr140 - x990 * x1627) - x4055 * pr107
                 - x4056 * pr47));
     let pr512 = x88 * pr125;
     dq[205usize] = x87
-        * (ii33 * x2274 + x90 * (x3719 + x3720 - x3757 + x3758 + lam_9 * pr303)
+        * (ii33 * x2281 + x90 * (x3719 + x3720 - x3757 + x3758 + lam_9 * pr303)
             - x89 * x3708)
         + g
-            * ((x87 * (x90 * x3682 - x89 * x3678) - x88 * (x90 * x211 + x2356)) * pr78
+            * ((x87 * (x90 * x3682 - x89 * x3678) - x88 * (x90 * x211 + x2363)) * pr78
                 + mj
                     * ((x1205 + x87 * x1028) * pr104 + x3682 * pr140 - x211 * pr387
-                        - x1602 * x3678 - x217 * x2911))
-        + ij33 * (x112 * x3752 - x141 * x2348)
+                        - x1627 * x3678 - x217 * x2912))
+        + ij33 * (x112 * x3752 - x141 * x2355)
         + mi
-            * (x2870 * pr58 - x1980 * pr322 - x2875 * pr71 + x2874 * pr35 + x1999 * pr390
-                + x2011 * pr323)
+            * (x2871 * pr58 - x1993 * pr322 - x2876 * pr71 + x2875 * pr35 + x2010 * pr390
+                + x2020 * pr323)
         - mj
-            * (x1605 * x2930 + x2083 * x2949 - x1608 * x2940 - x1611 * x2941
-                - x2115 * x2952 - x2103 * x2951) + x107 * x3751 - x811 * x2338
-        - u1d * x2954 + u3d * x3768 - u4d * x3913 - u5d * x3975 + u14d * x4058
+            * (x1630 * x2931 + x2092 * x2950 - x1633 * x2941 - x1636 * x2942
+                - x2122 * x2953 - x2111 * x2952) + x107 * x3751 - x811 * x2345
+        - u1d * x2955 + u3d * x3768 - u4d * x3913 - u5d * x3975 + u14d * x4058
         + u15d * x4059 + u16d * x4060 - x4061 - x4062 + u2d * x3090
         - u13d
             * (2.0 * (x811 * pr212) + 2.0 * (x141 * pr67)
@@ -15459,48 +15462,48 @@ pub fn dynamics_jacobian(
                         + 2.0 * (x1521.powi(2i32) * pr512)
                         + 2.0 * (x1519.powi(2i32) * pr512))
                 - mj
-                    * (2.0 * (x1605 * x2949) + 2.0 * (x1608 * x2951)
-                        - 2.0 * (x1611 * x2952))
+                    * (2.0 * (x1630 * x2950) + 2.0 * (x1633 * x2952)
+                        - 2.0 * (x1636 * x2953))
                 + x87 * x88 * (2.0 * ii11 - 2.0 * ii33 + 2.0 * (ij11 * x90.powi(2i32))))
         - x88 * x3980;
     let pr658 = d13 * x4067;
     dq[206usize] = x1083
         - mj
-            * (x2083 * x2996 - x1605 * x2983 - x1608 * x2992 + x1611 * x2994
-                + x2115 * x2998 - x2103 * x2997
-                + g * (x221 * pr326 - x211 * pr392 + x211 * x1602) - u1d * x3000
-                - u2d * x3095) - x87 * (x90 * x4066 - x89 * x2350) + x107 * x3802
+            * (x2092 * x2997 - x1630 * x2984 - x1633 * x2993 + x1636 * x2995
+                + x2122 * x2999 - x2111 * x2998
+                + g * (x221 * pr326 - x211 * pr392 + x211 * x1627) - u1d * x3001
+                - u2d * x3095) - x87 * (x90 * x4066 - x89 * x2357) + x107 * x3802
         + x3803 * pr67 + u3d * x3812 - u4d * x3921 + u5d * x3985
         + u13d
             * (mj
-                * (2.0 * (x1605 * x2996) + 2.0 * (x1608 * x2997) + 2.0 * (x1611 * x2998))
+                * (2.0 * (x1630 * x2997) + 2.0 * (x1633 * x2998) + 2.0 * (x1636 * x2999))
                 - (2.0 * (x112 * pr25) - ij11 * (2.0 * x91 - 2.0 * x1507)) * pr9)
         + u14d * x4063 + u15d * x4064 - u16d * x4065 + x103 * pr658;
     dq[207usize] = -(mj
-        * (x1605 * x3012 + x2083 * x3026 - x1608 * x3020 + x2115 * x3029 + x2103 * x3027
-            + x1611 * x3023 + g * (x4068 * pr374 + x217 * pr267) - u1d * x3031
-            - u2d * x3097 - x4073 * pr47) + x112 * x2338 + x3821 * pr9 + u3d * x3829
+        * (x1630 * x3013 + x2092 * x3026 - x1633 * x3020 + x2122 * x3029 + x2111 * x3027
+            + x1636 * x3023 + g * (x4068 * pr374 + x217 * pr267) - u1d * x3031
+            - u2d * x3097 - x4073 * pr47) + x112 * x2345 + x3821 * pr9 + u3d * x3829
         + u4d * x3928 - u5d * x3991 - u14d * x4070 + u15d * x4072 - x107 * x3817
         + u13d
             * (2.0 * (x112 * pr212) - 2.0 * (x107 * pr67)
                 - mj
-                    * (2.0 * (x1605 * x3026) - 2.0 * (x1608 * x3027)
-                        + 2.0 * (x1611 * x3029))) - ij33 * (x107 * x2348 + x112 * x2336)
+                    * (2.0 * (x1630 * x3026) - 2.0 * (x1633 * x3027)
+                        + 2.0 * (x1636 * x3029))) - ij33 * (x107 * x2355 + x112 * x2343)
         - x4074);
     dq[208usize] = 0.0;
     dq[209usize] = 0.0;
-    dq[210usize] = -(u1d * x1641 - u2d * x1630);
-    dq[211usize] = mi * (pr52 * pr328 - x2415 * pr31 - x2417 * pr74)
-        + mj * (x1625 * x2423 - x1628 * x2421 - x1622 * pr253) + u1d * x2443
+    dq[210usize] = -(u1d * x1666 - u2d * x1655);
+    dq[211usize] = mi * (pr52 * pr328 - x2422 * pr31 - x2424 * pr74)
+        + mj * (x1650 * x2430 - x1653 * x2428 - x1647 * pr253) + u1d * x2449
         - u2d * x3045 - u3d * x3246 - x89 * x4050
         - g * (x3209 * pr78 + mj * (x463 + x4075 - x4076))
         - x90 * (x3213 + x3214 - x102 * x3230 - x3231 * pr25);
     dq[212usize] = x3981 + x90 * (x3339 - x3340 - x102 * x3351 + x3352 * pr25)
-        + g * (pr52 * pr429 - x1622 * pr354)
-        - mi * (x4052 * pr74 + x2502 * pr31 - x4051 * pr52)
+        + g * (pr52 * pr429 - x1647 * pr354)
+        - mi * (x4052 * pr74 + x2508 * pr31 - x4051 * pr52)
         - mj
-            * (x1622 * (x2108 + x2111 - x2507) - x1628 * x2511
-                - x1625 * (x2077 - x2512 + x2513)) + u1d * x2525 + u2d * x3055
+            * (x1647 * (x2115 + x2118 - x2513) - x1653 * x2517
+                - x1650 * (x2086 - x2518 + x2519)) + u1d * x2531 + u2d * x3055
         + u3d * x3373 + u4d * x3849 - x89 * x4053;
     dq[213usize] = 0.0;
     dq[214usize] = 0.0;
@@ -15509,70 +15512,70 @@ pub fn dynamics_jacobian(
     dq[217usize] = 0.0;
     dq[218usize] = 0.0;
     dq[219usize] = 0.0;
-    let pr664 = l5.powi(2i32) * x1618;
+    let pr664 = l5.powi(2i32) * x1643;
     dq[220usize] = -(x4061 + x4062
         + mj
-            * (x2103 * x2839 + x2083 * pr235 + x2115 * pr191 - x1628 * x2821
-                - x1622 * x2816 + x1625 * x2822
-                - g * (x996 * pr177 - x990 * pr56 - x2803 * pr326) - x4077 * pr107
+            * (x2111 * x2842 + x2092 * pr235 + x2122 * pr191 - x1653 * x2824
+                - x1647 * x2819 + x1650 * x2825
+                - g * (x996 * pr177 - x990 * pr56 - x2806 * pr326) - x4077 * pr107
                 - x4078 * pr47)
         + x90 * (x3638 - x3639 - pr5 * pr443 + x102 * x3656 - x3657 * pr25)
         + mi
-            * (x1999 * pr308 + x2805 * pr52 + x1980 * pr451 - x2810 * pr74 - x2809 * pr31
-                - x2011 * pr446 - x3671 * pr342) + x89 * x4057 - u1d * x2841
+            * (x2010 * pr308 + x2808 * pr52 + x1993 * pr451 - x2813 * pr74 - x2812 * pr31
+                - x2020 * pr446 - x3671 * pr342) + x89 * x4057 - u1d * x2844
         - u2d * x3084 + u3d * x3674 - u4d * x3905 - u5d * x3972 - u13d * x4054
         - u14d
             * (mi
-                * (2.0 * (pr369 * pr635) - 2.0 * (x2835 * pr664) + 2.0 * (pr370 * pr622))
+                * (2.0 * (pr369 * pr635) - 2.0 * (x2838 * pr664) + 2.0 * (pr370 * pr622))
                 - mj
-                    * (2.0 * (x1622 * pr235) - 2.0 * (x1628 * x2839)
-                        + 2.0 * (x1625 * pr191))));
+                    * (2.0 * (x1647 * pr235) - 2.0 * (x1653 * x2842)
+                        + 2.0 * (x1650 * pr191))));
     let pr654 = d13 * x141;
     dq[221usize] = lam_6 * (x104 + d13 * x112)
         + mj
-            * (x2103 * pr218 - x1628 * x2940 + x2083 * x2956 + x1622 * x2930
-                - x1625 * x2941 - x2115 * x2957
+            * (x2111 * pr218 - x1653 * x2941 + x2092 * x2957 + x1647 * x2931
+                - x1650 * x2942 - x2122 * x2958
                 - g * (x1028 * pr274 + x3682 * pr177 + x3678 * pr56) - x4080 * pr47
                 - x4079 * pr107)
         + mi
-            * (x1999 * pr118 - x2874 * pr31 - x2870 * pr52 + x1980 * pr157 + x2875 * pr74
-                - x2011 * pr170 - x3767 * pr342) - u1d * x2961 - u2d * x3091
+            * (x2010 * pr118 - x2875 * pr31 - x2871 * pr52 + x1993 * pr157 + x2876 * pr74
+                - x2020 * pr170 - x3767 * pr342) - u1d * x2962 - u2d * x3091
         + u3d * x3770 + u4d * x3914 - u5d * x3976 + u13d * x4058
         - u14d
             * (mi * (2.0 * (x129 * pr369) - 2.0 * (pr5 * pr664) + 2.0 * (x132 * pr370))
                 + mj
-                    * (2.0 * (x1625 * x2957) - 2.0 * (x1622 * x2956)
-                        + 2.0 * (x1628 * pr218))) - lam_7 * (x105 - x86 * pr654)
+                    * (2.0 * (x1650 * x2958) - 2.0 * (x1647 * x2957)
+                        + 2.0 * (x1653 * pr218))) - lam_7 * (x105 - x86 * pr654)
         + lam_8 * (x106 - x85 * pr654) + x90 * lam_9 * x800
         - x89 * (x3719 + x3720 - x3757 + x3758)
         - x90 * (x3706 + x3707 - x102 * x3751 - x3752 * pr25);
     let pr659 = d13 * x4083;
     let pr579 = g * pr18;
     dq[222usize] = -(mj
-        * ((x129 * x2083 + x132 * x2115 - x2103 * pr5) * pr104 + x1628 * x2992
-            + x1622 * x2983 - x1625 * x2994 - u1d * x226 * pr104 - u2d * x227 * pr104)
+        * ((x129 * x2092 + x132 * x2122 - x2111 * pr5) * pr104 + x1653 * x2993
+            + x1647 * x2984 - x1650 * x2995 - u1d * x226 * pr104 - u2d * x227 * pr104)
         + u3d * x3813 + u4d * x3922 - u5d * x3986 - u13d * x4063
         + u14d
-            * (x90 * (2.0 * (x1628 * pr5) + 2.0 * (x129 * x1622) + 2.0 * (x132 * x1625))
+            * (x90 * (2.0 * (x1653 * pr5) + 2.0 * (x129 * x1647) + 2.0 * (x132 * x1650))
                 * pr43
                 - x89 * x90
                     * (2.0 * (ij33 * x103.powi(2i32)) + ij11 * (2.0 * x1532 - 2.0)))
         - u15d * x4081 + x4084 + u16d * x4082 - x89 * x4066
         - x90
-            * (x734 + x2349 - x103 * (pr659 - ij33 * x3803 + x221 * pr579)
+            * (x734 + x2356 - x103 * (pr659 - ij33 * x3803 + x221 * pr579)
                 + x102 * x3802));
     let pr760 = x4085 * pr275;
     dq[223usize] = -(mj
-        * (x1628 * x3020 - x2083 * pr204 - x1625 * x3023 - x2115 * pr205 - x2103 * pr206
-            - x1622 * x3012 - (x89 * x4068 - x217 * pr250) * pr86 + u1d * x3039
+        * (x1653 * x3020 - x2092 * pr204 - x1650 * x3023 - x2122 * pr205 - x2111 * pr206
+            - x1647 * x3013 - (x89 * x4068 - x217 * pr250) * pr86 + u1d * x3039
             + u2d * x3098 + x4088 * pr47)
-        + x90 * (x103 * x2338 - x102 * x3817 - ij33 * (x102 * x2348 + x103 * x2336))
+        + x90 * (x103 * x2345 - x102 * x3817 - ij33 * (x102 * x2355 + x103 * x2343))
         - x89 * x3821 - u3d * x3831 + u4d * x3930 - u5d * x3993 - u13d * x4070
         + u14d
             * (x90.powi(2i32) * pr760
                 + mj
-                    * (2.0 * (x1628 * pr206) - 2.0 * (x1622 * pr204)
-                        - 2.0 * (x1625 * pr205))) - u15d * x4087 - x4089);
+                    * (2.0 * (x1653 * pr206) - 2.0 * (x1647 * pr204)
+                        - 2.0 * (x1650 * pr205))) - u15d * x4087 - x4089);
     dq[224usize] = 0.0;
     dq[225usize] = 0.0;
     let pr277 = u1d * pr1;
@@ -15580,15 +15583,15 @@ pub fn dynamics_jacobian(
     dq[226usize] = -(mj * (x225 * pr277 - x224 * pr279));
     let pr344 = g * pr1;
     dq[227usize] = mj
-        * ((x125 * pr253 - x98 * x2421 - x128 * x2423) * pr1 - x214 * pr344
+        * ((x125 * pr253 - x98 * x2428 - x128 * x2430) * pr1 - x214 * pr344
             + pr277 * pr589 - pr279 * pr582) - ii33 * x3211 + x3231 * pr41 - x103 * x3230
         - u3d * x3247;
     dq[228usize] = -(x1081 - u3d * x3374 - u4d * x3850 + ii33 * x3336 - x3352 * pr41
         - x103 * x3351
         - mj
             * (x3989
-                - (x128 * x2083 - x125 * x2115 - x128 * x2514 - x98 * x2511
-                    + x125 * x2508) * pr1 + x2526 * pr277 + x3056 * pr279));
+                - (x128 * x2092 - x125 * x2122 - x128 * x2520 - x98 * x2517
+                    + x125 * x2514) * pr1 + x2532 * pr277 + x3056 * pr279));
     dq[229usize] = 0.0;
     dq[230usize] = 0.0;
     dq[231usize] = 0.0;
@@ -15604,14 +15607,14 @@ pub fn dynamics_jacobian(
     dq[236usize] = x1083 + x103 * (x3654 + x3655 + pr658) - u3d * x3675 + u4d * x3906
         - ii33 * x3635 + x3657 * pr41 - u5d * x3973
         - mj
-            * ((x2083 * pr153 + x125 * x2816 + x2115 * pr186 - x128 * x2822
-                - x101 * x2103 - x98 * x2821) * pr1 - x990 * pr344 - x2842 * pr277
+            * ((x2092 * pr153 + x125 * x2819 + x2122 * pr186 - x128 * x2825
+                - x101 * x2111 - x98 * x2824) * pr1 - x990 * pr344 - x2845 * pr277
                 - x3085 * pr279 - u13d * x4055 * pr1 - x4077 * pr727 - x4090 * pr516
                 + (2.0 * x1423 - 2.0 * (x125 * pr153) - 2.0 * (x128 * pr186)) * pr518);
     dq[237usize] = -(x3979 + x4084
         + mj
-            * ((x98 * x2940 + x2083 * pr33 + x125 * x2930 - x128 * x2941 - x2103 * pr119
-                + x2115 * pr69) * pr1 - x3678 * pr344 - x2962 * pr277 - x3092 * pr279
+            * ((x98 * x2941 + x2092 * pr33 + x125 * x2931 - x128 * x2942 - x2111 * pr119
+                + x2122 * pr69) * pr1 - x3678 * pr344 - x2963 * pr277 - x3092 * pr279
                 + x4091 * pr516 + x4079 * pr727
                 - (2.0 * x3908 - 2.0 * (x98 * pr119) + 2.0 * (x128 * pr69)) * pr518)
         + x103 * (x3749 + x3750 + x90 * pr659) - x3752 * pr41 - u4d * x3915 - u5d * x3977
@@ -15620,8 +15623,8 @@ pub fn dynamics_jacobian(
         + u14d * x4081 - u5d * x3987
         - x103 * (x3800 + x3801 - d13 * (lam_6 * pr20 + x94 * lam_7 + x95 * lam_8))
         - mj
-            * ((x98 * x2992 - x119 * x2083 - x125 * x2983 + x128 * x2994 - x122 * x2115
-                - x94 * x2103) * pr1 - x211 * pr344 + x222 * pr277 + x223 * pr279
+            * ((x98 * x2993 - x119 * x2092 - x125 * x2984 + x128 * x2995 - x122 * x2122
+                - x94 * x2111) * pr1 - x211 * pr344 + x222 * pr277 + x223 * pr279
                 + (2.0 * x3917 + 2.0 * x3983 + 2.0 * (x122 * x128)) * pr518
                 + x4092 * pr516);
     let pr660 = d13 * x4094;
@@ -15630,26 +15633,26 @@ pub fn dynamics_jacobian(
             * (pr760
                 + l6.powi(2i32) * mj
                     * (2.0 * x1315 + 2.0 * x1420 + 2.0 * x128.powi(2i32)) * pr275)
-        - x103 * (x1050 - x3816 + ij33 * x2348)
+        - x103 * (x1050 - x3816 + ij33 * x2355)
         - mj
             * (l6
-                * (x102 * (x125 * x2083 + x128 * x2115 + x98 * x2103)
-                    + x103 * (x98 * x3020 + x125 * x3012 + x128 * x3023))
+                * (x102 * (x125 * x2092 + x128 * x2122 + x98 * x2111)
+                    + x103 * (x98 * x3020 + x125 * x3013 + x128 * x3023))
                 - x102 * x225 * pr65 - x4093 * pr208 - x102 * x224 * pr64)
-        - x102 * (x733 + x2337 - pr660 - ij33 * x2336 + x217 * pr579);
+        - x102 * (x733 + x2344 - pr660 - ij33 * x2343 + x217 * pr579);
     dq[240usize] = 0.0;
     dq[241usize] = 0.0;
     dq[242usize] = mj * (x3836 - x3837);
     dq[243usize] = -(x3232 + x3233 - u3d * x3248
         - mj
             * (x3936 - x3937 - x3938
-                + l6 * (x230 * pr253 - x108 * x2421 - x233 * x2423)));
+                + l6 * (x230 * pr253 - x108 * x2428 - x233 * x2430)));
     dq[244usize] = -(x3355 - x3356 - u4d * x3851 + u3d * x3376
         - mj
             * (x3997
                 - l6
-                    * (x233 * x2083 - x230 * x2115 - x233 * x2514 - x108 * x2511
-                        + x230 * x2508) + x2527 * pr64 + x3057 * pr65));
+                    * (x233 * x2092 - x230 * x2122 - x233 * x2520 - x108 * x2517
+                        + x230 * x2514) + x2533 * pr64 + x3057 * pr65));
     dq[245usize] = 0.0;
     dq[246usize] = 0.0;
     dq[247usize] = 0.0;
@@ -15663,8 +15666,8 @@ pub fn dynamics_jacobian(
     dq[252usize] = -(x3660 - x3661 - x4074
         + mj
             * (l6
-                * (x2083 * pr193 + x230 * x2816 + x2115 * pr187 - x233 * x2822
-                    - x111 * x2103 - x108 * x2821) - x1010 * pr86 - x2843 * pr64
+                * (x2092 * pr193 + x230 * x2819 + x2122 * pr187 - x233 * x2825
+                    - x111 * x2111 - x108 * x2824) - x1010 * pr86 - x2846 * pr64
                 - x3086 * pr65 - x4056 * pr667 - x4078 * pr472 - x4090 * pr517
                 + (2.0 * x1434 - 2.0 * (x230 * pr193) - 2.0 * (x233 * pr187)) * pr208)
         + u3d * x3676 - u4d * x3907 + u5d * x3974);
@@ -15672,16 +15675,16 @@ pub fn dynamics_jacobian(
         - u3d * x3772
         - mj
             * (l6
-                * (x108 * x2940 + x230 * x2930 - x2083 * x2938 - x233 * x2941
-                    + x2103 * pr55 + x2115 * x2912) + x3724 * pr86 + x2963 * pr64
+                * (x108 * x2941 + x230 * x2931 - x2092 * x2939 - x233 * x2942
+                    + x2111 * pr55 + x2122 * x2913) + x3724 * pr86 + x2964 * pr64
                 + x3093 * pr65 + x4080 * pr472 + x4091 * pr517
-                + (2.0 * x3909 - 2.0 * (x108 * pr55) - 2.0 * (x233 * x2912)) * pr208);
+                + (2.0 * x3909 - 2.0 * (x108 * pr55) - 2.0 * (x233 * x2913)) * pr208);
     dq[254usize] = -(x3806 + x3807 - x102 * pr660 + u3d * x3815 + u4d * x3924
         + u5d * x3988 + u13d * x4065 + u14d * x4082
         + mj
             * (l6
-                * (x108 * x2992 - x230 * x2983 + x2115 * pr131 + x233 * x2994
-                    + x2103 * pr93 + x2083 * pr76) + x3774 * pr86 + x3001 * pr64
+                * (x108 * x2993 - x230 * x2984 + x2122 * pr131 + x233 * x2995
+                    + x2111 * pr93 + x2092 * pr76) + x3774 * pr86 + x3002 * pr64
                 + x4092 * pr517
                 - (2.0 * x3918 + 2.0 * x3982 + 2.0 * (x233 * pr131)) * pr208
                 - x3096 * pr65));
@@ -15689,8 +15692,8 @@ pub fn dynamics_jacobian(
         + mj
             * (x245 * pr86
                 - l6
-                    * (x108 * x3020 + x230 * x3012 - x234 * x2083 - x237 * x2115
-                        - x113 * x2103 + x233 * x3023) - x248 * pr64 - x249 * pr65
+                    * (x108 * x3020 + x230 * x3013 - x234 * x2092 - x237 * x2122
+                        - x113 * x2111 + x233 * x3023) - x248 * pr64 - x249 * pr65
                 - x477 * pr159 + x4073 * pr667 - x4088 * pr472 + x4093 * pr244
                 - (2.0 * pr734 + 2.0 * (x108 * x113) + 2.0 * (x233 * x237)) * pr208
                 - x3835 * pr158 - x3996 * pr665)
@@ -15757,13 +15760,13 @@ pub fn dynamics_jacobian(
     du[34usize] = x2
         * (x3 * x3256 - x5 * (x1115 + x4292 - x4293 - x4294 - x4295 + x4300 - x4301)
             - x4 * x4376) + mc * (x4098 * pr357 - x150 * x4096)
-        + me * (x1538 * x4101 - x1541 * x4099) + mf * (x1545 * x4104 - x280 * x4102)
-        + mg * (x1548 * x4106 + x309 * x4107) + mj * (x1551 * x4112 - x445 * x4113)
+        + me * (x1563 * x4101 - x1566 * x4099) + mf * (x1570 * x4104 - x280 * x4102)
+        + mg * (x1573 * x4106 + x309 * x4107) + mj * (x1576 * x4112 - x445 * x4113)
         + x3 * (x2 * x3123 + x4296 - x4297)
         + x11 * (x1123 + x1124 - x4316 - x4317 - x4318)
         + x15 * (x1126 + x1127 - x1128 - x1129 + x4321) + x4330 * pr258 + x173 * x4345
         + x197 * x4348 + x173 * x4354 + x217 * x4366 + x241 * x4369 + x217 * x4375
-        - mh * (x352 * x4109 + x1549 * x4108) - mi * (x1550 * x4110 - x402 * x4111)
+        - mh * (x352 * x4109 + x1574 * x4108) - mi * (x1575 * x4110 - x402 * x4111)
         - x11 * (x4328 + x4329) + x4335 * pr160 - x167 * x4340 - x4349 * pr112
         + x4356 * pr161 - x211 * x4361 - x4370 * pr113;
     let pr329 = u3 * x4126;
@@ -15773,10 +15776,10 @@ pub fn dynamics_jacobian(
     du[35usize] = x2
         * (2.0 * x4446 - x5 * (x1238 - x1239 - x1246 - x4378 + x4379 + x4381)
             - x4 * x4445) + mc * (x4097 * pr730 - x150 * pr761 - x4115 * pr731)
-        + mg * (x1548 * pr329 - x4128 * pr81 + x4127 * pr122)
-        + mh * (x1549 * pr254 + x4132 * pr28 + x4131 * pr44)
-        + mi * (x4135 * pr123 - x4136 * pr82 - x1550 * pr330)
-        + mj * (x4139 * pr45 + x4140 * pr29 - x1551 * pr255)
+        + mg * (x1573 * pr329 - x4128 * pr81 + x4127 * pr122)
+        + mh * (x1574 * pr254 + x4132 * pr28 + x4131 * pr44)
+        + mi * (x4135 * pr123 - x4136 * pr82 - x1575 * pr330)
+        + mj * (x4139 * pr45 + x4140 * pr29 - x1576 * pr255)
         + x11 * (x1247 - x1248 - x4387 + x4388 - x4389)
         + x15 * (x1251 + x1252 - x1253 - x1254 + x4391) + x11 * (x4395 - x4396)
         + x4397 * pr258 + x4402 * pr160 - x167 * x4407 + x173 * x4414 + x173 * x4421
@@ -15786,45 +15789,45 @@ pub fn dynamics_jacobian(
         - x4418 * pr112 + x241 * x4440 - x4441 * pr113
         - x3 * (x1241 - x1242 - x1243 - x1244 + x1245 + x1534);
     du[36usize] = mc * (x150 * pr600 + x4143 * pr357 + x4142 * pr228)
-        + me * (x1538 * x4148 + x4149 * pr298 - x4147 * pr141)
-        + mf * (x1545 * x4153 + x4154 * pr297 - x4152 * pr134)
-        + mg * (x1548 * x4158 + x4160 * pr122 + x4161 * pr81)
-        + mh * (x1549 * x4165 + x4167 * pr44 + x4168 * pr28)
-        + mi * (x4174 * pr123 + x4175 * pr82 - x1550 * x4172)
-        + mj * (x4181 * pr45 + x4182 * pr29 - x1551 * x4179) - x11 * (x1368 - x4457)
+        + me * (x1563 * x4148 + x4149 * pr298 - x4147 * pr141)
+        + mf * (x1570 * x4153 + x4154 * pr297 - x4152 * pr134)
+        + mg * (x1573 * x4158 + x4160 * pr122 + x4161 * pr81)
+        + mh * (x1574 * x4165 + x4167 * pr44 + x4168 * pr28)
+        + mi * (x4174 * pr123 + x4175 * pr82 - x1575 * x4172)
+        + mj * (x4181 * pr45 + x4182 * pr29 - x1576 * x4179) - x11 * (x1368 - x4457)
         + x167 * x4467 - x173 * x4472 + x197 * x4477 - x173 * x4481 + x211 * x4491
         - x217 * x4496 + x241 * x4501 - x217 * x4505 + x11 * (x4450 + x4451 + x4452)
         - x15 * (x4453 + x4454) - pr258 * pr365 + x4460 * pr160 - x4478 * pr112
         + x4484 * pr161 - x4502 * pr113
         - x2 * (x4 * x4506 + x5 * (x498 - 2.0 * x499 - x841 - x1362 - x1363));
     du[37usize] = x1533;
-    du[38usize] = me * (x1538 * x4186 - x4187 * pr298 - x4185 * pr141)
-        + mf * (x1545 * pr295 - pr297 * pr393 - pr134 * pr336)
+    du[38usize] = me * (x1563 * x4186 - x4187 * pr298 - x4185 * pr141)
+        + mf * (x1570 * pr295 - pr297 * pr393 - pr134 * pr336)
         - x11 * (x541 - x1449 + x4508) + x15 * (x538 + 2.0 * x539 - x1450 - x4511)
         - x4512 * pr426 - x11 * (x572 - x4513) - x4510 * pr258;
     du[39usize] = -(x11 * x4514 - x4515 * pr21);
-    du[40usize] = -(mg * (x1548 * x4196 - x4198 * pr122 - x4199 * pr81)
-        + mh * (x1549 * x4206 - x4209 * pr28 + x4208 * pr44) + x4519 * pr160
+    du[40usize] = -(mg * (x1573 * x4196 - x4198 * pr122 - x4199 * pr81)
+        + mh * (x1574 * x4206 - x4209 * pr28 + x4208 * pr44) + x4519 * pr160
         + x167 * x4523 + x173 * x4526 + x197 * x4533 - x4534 * pr112 + x173 * x4537);
-    du[41usize] = mg * (x1548 * x4217 + x4219 * pr122 + x4220 * pr81)
-        + mh * (x1549 * x4227 + x4229 * pr44 - x4230 * pr28) + x4539 * pr160
+    du[41usize] = mg * (x1573 * x4217 + x4219 * pr122 + x4220 * pr81)
+        + mh * (x1574 * x4227 + x4229 * pr44 - x4230 * pr28) + x4539 * pr160
         + x197 * x4556 + x4557 * pr112 + x173 * x4560 + x167 * x4542 - x173 * x4544;
-    du[42usize] = mh * (x1549 * pr241 - x4234 * pr28 + x4233 * pr44) + x197 * x4566
+    du[42usize] = mh * (x1574 * pr241 - x4234 * pr28 + x4233 * pr44) + x197 * x4566
         + x4567 * pr112 - x173 * x4570 - x167 * x4562 - x173 * x4564;
-    du[43usize] = mh * (x1549 * x4237 - x4239 * pr28 + x4238 * pr44) + x197 * x4571
+    du[43usize] = mh * (x1574 * x4237 - x4239 * pr28 + x4238 * pr44) + x197 * x4571
         + x4572 * pr112;
     du[44usize] = -(x4576 * pr161 + x211 * x4580 + x217 * x4583 + x241 * x4590
         - x4591 * pr113 + x217 * x4594
-        - mi * (x4246 * pr123 + x4247 * pr82 + x1550 * x4244)
-        - mj * (x4257 * pr29 + x1551 * x4254 - x4256 * pr45));
-    du[45usize] = mi * (x4267 * pr123 - x1550 * x4265 + x4268 * pr82)
-        + mj * (x4277 * pr45 - x4278 * pr29 - x1551 * x4275) + x4596 * pr161
+        - mi * (x4246 * pr123 + x4247 * pr82 + x1575 * x4244)
+        - mj * (x4257 * pr29 + x1576 * x4254 - x4256 * pr45));
+    du[45usize] = mi * (x4267 * pr123 - x1575 * x4265 + x4268 * pr82)
+        + mj * (x4277 * pr45 - x4278 * pr29 - x1576 * x4275) + x4596 * pr161
         + x241 * x4613 + x4614 * pr113 + x217 * x4617 + x211 * x4599 - x217 * x4601;
     du[46usize] = x241 * x4623 + x4624 * pr113 - x217 * x4627
-        - mj * (x4282 * pr29 + x1551 * pr242 - x4281 * pr45) - x211 * x4619
+        - mj * (x4282 * pr29 + x1576 * pr242 - x4281 * pr45) - x211 * x4619
         - x217 * x4621;
     du[47usize] = x241 * x4628 + x4629 * pr113
-        - mj * (x4287 * pr29 + x1551 * x4285 - x4286 * pr45);
+        - mj * (x4287 * pr29 + x1576 * x4285 - x4286 * pr45);
     du[48usize] = 0.0;
     du[49usize] = 0.0;
     let pr299 = x2 * x4109;
@@ -15842,23 +15845,23 @@ pub fn dynamics_jacobian(
                 + x6 * x4630));
     du[51usize] = x4
         * (x1238 - x1239 - x1246 - x4378 + x4379 + x4381 + x6 * x4633 - x7 * x4635)
-        + pr181 * pr552 - me * (x1554 * x4119 - x4117 * pr15)
+        + pr181 * pr552 - me * (x1579 * x4119 - x4117 * pr15)
         - mh * (x354 * x4132 - x353 * x4131) + mi * (x403 * x4135 - x404 * x4136)
         + mj * (x446 * x4139 + x447 * x4140) + x4402 * pr96 - x71 * x4407 + x77 * x4414
         + x77 * x4421 + x4425 * pr98 - x119 * x4430 + x125 * x4437 + x125 * x4444
-        + mf * (x4121 * pr23 + x1558 * x4124) + mg * (x311 * x4128 + x310 * x4127)
+        + mf * (x4121 * pr23 + x1583 * x4124) + mg * (x311 * x4128 + x310 * x4127)
         + x186 * x4417 - x4418 * pr79 + x230 * x4440 - x4441 * pr80 - x5 * x4445;
     du[52usize] = x1092 * pr181
         + x4 * (x498 - 2.0 * x499 - x841 - x1362 - x1363 + x7 * x4637 - x6 * x4636)
-        + me * (x1554 * x4149 + x4147 * pr15) + mf * (x1558 * x4154 + x4152 * pr23)
+        + me * (x1579 * x4149 + x4147 * pr15) + mf * (x1583 * x4154 + x4152 * pr23)
         + mg * (x310 * x4160 - x311 * x4161) + mh * (x353 * x4167 - x354 * x4168)
         + mi * (x403 * x4174 + x404 * x4175) + mj * (x446 * x4181 + x447 * x4182)
         + x71 * x4467 - x77 * x4472 + x186 * x4477 - x77 * x4481 + x119 * x4491
         - x125 * x4496 + x230 * x4501 - x125 * x4505 + x4460 * pr96 - x4478 * pr79
         + x4484 * pr98 - x4502 * pr80 - x5 * x4506;
     du[53usize] = -(id22 * x492);
-    du[54usize] = -(x4 * (x6 * x4638 + x7 * x4639) + me * (x1554 * x4187 - x4185 * pr15)
-        + mf * (x1558 * pr393 - d3.powi(2i32) * x7 * x4189) + x4512 * pr425);
+    du[54usize] = -(x4 * (x6 * x4638 + x7 * x4639) + me * (x1579 * x4187 - x4185 * pr15)
+        + mf * (x1583 * pr393 - d3.powi(2i32) * x7 * x4189) + x4512 * pr425);
     du[55usize] = -(x4514 * pr83 - x5 * x4515);
     du[56usize] = mg * (x310 * x4198 - x311 * x4199) - x4519 * pr96 - x71 * x4523
         - x77 * x4526 - x186 * x4533 + x4534 * pr79 - x77 * x4537
@@ -15881,14 +15884,14 @@ pub fn dynamics_jacobian(
     du[64usize] = 0.0;
     du[65usize] = 0.0;
     du[66usize] = x4296 - x4297 + x2 * x3939 + x6 * x4632 + x7 * x4630
-        - mc * (x153 * x4098 + x4096 * pr228) - me * (x1563 * x4101 + x4099 * pr141)
+        - mc * (x153 * x4098 + x4096 * pr228) - me * (x1588 * x4101 + x4099 * pr141)
         - mf * (x277 * x4104 + x4102 * pr134) - mg * (x320 * x4106 - x4107 * pr435)
         - mh * (x375 * pr264 - x366 * x4108) - mi * (x413 * x4110 - x4111 * pr436)
         - mj * (x468 * pr265 - x459 * x4112) + x45 * x4345 + x60 * x4348 + x45 * x4354
         + x98 * x4366 + x108 * x4369 + x98 * x4375 - x41 * x4340 - x4335 * pr135
         - x4349 * pr97 - x94 * x4361 - x4356 * pr136 - x4370 * pr99;
     du[67usize] = -(x1241 - x1242 - x1243 - x1244 + x1245 + x1534
-        + mc * (x4114 * pr413 - x4115 * pr394) + me * (x1541 * x4117 - x4118 * pr545)
+        + mc * (x4114 * pr413 - x4115 * pr394) + me * (x1566 * x4117 - x4118 * pr545)
         + mf * (x280 * x4121 - x4122 * pr395) + mg * (x323 * x4128 + x320 * pr329)
         - mh * (x375 * x4132 - x366 * pr254) + mi * (x416 * x4136 + x413 * pr330)
         - mj * (x468 * x4140 - x459 * pr255) + x41 * x4407 - x45 * x4414 + x4402 * pr135
@@ -15896,14 +15899,14 @@ pub fn dynamics_jacobian(
         - x60 * x4417 + x4418 * pr97 - x108 * x4440 + x4441 * pr99 - x7 * x4633
         - x6 * x4635);
     du[68usize] = -(x6 * x4637 + x7 * x4636 + mc * (x153 * x4143 - x150 * x4142)
-        + me * (x1563 * x4148 + x1541 * x4147) + mf * (x277 * x4153 + x280 * x4152)
+        + me * (x1588 * x4148 + x1566 * x4147) + mf * (x277 * x4153 + x280 * x4152)
         - mg * (x323 * x4161 - x320 * x4158) - mh * (x375 * x4168 - x366 * x4165)
         - mi * (x416 * x4175 - x413 * x4172) - mj * (x468 * x4182 - x459 * x4179)
         - x41 * x4467 + x45 * x4472 - x60 * x4477 + x45 * x4481 - x94 * x4491
         + x98 * x4496 - x108 * x4501 + x98 * x4505 + x4460 * pr135 + x4478 * pr97
         + x4484 * pr136 + x4502 * pr99);
     du[69usize] = 0.0;
-    du[70usize] = -(x7 * x4638 + me * (x1563 * x4186 + x1541 * x4185)
+    du[70usize] = -(x7 * x4638 + me * (x1588 * x4186 + x1566 * x4185)
         + mf * (x277 * pr295 + x280 * pr336) - x6 * x4639);
     du[71usize] = -(x7 * x4514);
     du[72usize] = mg * (x323 * x4199 + x320 * x4196) + mh * (x375 * x4209 + x366 * x4206)
@@ -15983,31 +15986,31 @@ pub fn dynamics_jacobian(
     du[127usize] = 0.0;
     du[128usize] = 0.0;
     du[129usize] = 0.0;
-    du[130usize] = mg * (x4106 * pr57 - x1569 * x4107) + x59 * x4348
-        + mh * (x1577 * pr299 + x1580 * pr264 + x1574 * x4108) + x4335 * pr89
+    du[130usize] = mg * (x4106 * pr57 - x1594 * x4107) + x59 * x4348
+        + mh * (x1602 * pr299 + x1605 * pr264 + x1599 * x4108) + x4335 * pr89
         - x4349 * pr66 - x34 * (x36 * x4340 + x37 * x4640);
     du[131usize] = mg * (pr57 * pr329 - x4128 * pr70 - x4127 * pr34)
-        - mh * (x1574 * pr254 + x1580 * x4132 + x1577 * x4131) + x4402 * pr89
+        - mh * (x1599 * pr254 + x1605 * x4132 + x1602 * x4131) + x4402 * pr89
         + x59 * x4417 - x4418 * pr66 - x34 * (x36 * x4407 + x37 * x4641);
     du[132usize] = x34 * (x37 * x4642 + x36 * x4467)
         + mg * (x4158 * pr57 + x4161 * pr70 - x4160 * pr34)
-        - mh * (x1574 * x4165 + x1577 * x4167 + x1580 * x4168) + x59 * x4477
+        - mh * (x1599 * x4165 + x1602 * x4167 + x1605 * x4168) + x59 * x4477
         + x4460 * pr89 - x4478 * pr66;
     du[133usize] = 0.0;
     du[134usize] = 0.0;
     du[135usize] = 0.0;
     du[136usize] = -(x34 * (x36 * x4523 - x37 * x4643)
         + mg * (x4196 * pr57 - x4199 * pr70 + x4198 * pr34)
-        - mh * (x1574 * x4206 - x1580 * x4209 + x1577 * x4208) + x4519 * pr89
+        - mh * (x1599 * x4206 - x1605 * x4209 + x1602 * x4208) + x4519 * pr89
         + x59 * x4533 - x4534 * pr66);
     du[137usize] = x34 * (x37 * x4644 + x36 * x4542)
         + mg * (x4217 * pr57 - x4219 * pr34 + x4220 * pr70)
-        - mh * (x1574 * x4227 + x1577 * x4229 - x1580 * x4230) + x4539 * pr89
+        - mh * (x1599 * x4227 + x1602 * x4229 - x1605 * x4230) + x4539 * pr89
         + x59 * x4556 + x4557 * pr66;
     du[138usize] = -(x34 * (x36 * x4562 - x37 * x4645)
-        + mh * (x1574 * pr241 - x1580 * x4234 + x1577 * x4233) - x59 * x4566
+        + mh * (x1599 * pr241 - x1605 * x4234 + x1602 * x4233) - x59 * x4566
         - x4567 * pr66);
-    du[139usize] = -(mh * (x1574 * x4237 - x1580 * x4239 + x1577 * x4238) - x59 * x4571
+    du[139usize] = -(mh * (x1599 * x4237 - x1605 * x4239 + x1602 * x4238) - x59 * x4571
         - x4572 * pr66);
     du[140usize] = 0.0;
     du[141usize] = 0.0;
@@ -16016,26 +16019,26 @@ pub fn dynamics_jacobian(
     du[144usize] = 0.0;
     du[145usize] = 0.0;
     du[146usize] = -(x37 * (x4338 + x4339 - x49 * x4348 + x4349 * pr24)
-        + mg * (x1588 * x4107 + x4106 * pr51)
-        + mh * (x1597 * pr299 + x1591 * x4108 + x1594 * pr264) - x36 * x4640);
+        + mg * (x1613 * x4107 + x4106 * pr51)
+        + mh * (x1622 * pr299 + x1616 * x4108 + x1619 * pr264) - x36 * x4640);
     du[147usize] = -(x37 * (x4405 + x4406 - x49 * x4417 + x4418 * pr24)
         + mg * (pr51 * pr329 - x4128 * pr73 - x4127 * pr30)
-        - mh * (x1597 * x4131 + x1591 * pr254 + x1594 * x4132) - x36 * x4641);
+        - mh * (x1622 * x4131 + x1616 * pr254 + x1619 * x4132) - x36 * x4641);
     du[148usize] = x37 * (x4465 - x4466 + x49 * x4477 - x4478 * pr24)
         + mg * (x4160 * pr30 - x4158 * pr51 - x4161 * pr73)
-        + mh * (x1597 * x4167 + x1591 * x4165 + x1594 * x4168) - x36 * x4642;
+        + mh * (x1622 * x4167 + x1616 * x4165 + x1619 * x4168) - x36 * x4642;
     du[149usize] = 0.0;
     du[150usize] = 0.0;
     du[151usize] = 0.0;
     du[152usize] = mg * (x4198 * pr30 + x4196 * pr51 - x4199 * pr73)
-        - mh * (x1597 * x4208 + x1591 * x4206 - x1594 * x4209) - x36 * x4643
+        - mh * (x1622 * x4208 + x1616 * x4206 - x1619 * x4209) - x36 * x4643
         - x37 * (x4521 + x4522 + x49 * x4533 - x4534 * pr24);
     du[153usize] = x37 * (x1485 - x4541 + x49 * x4556 + x4557 * pr24)
         + mg * (x4219 * pr30 - x4217 * pr51 - x4220 * pr73)
-        + mh * (x1597 * x4229 + x1591 * x4227 - x1594 * x4230) - x36 * x4644;
+        + mh * (x1622 * x4229 + x1616 * x4227 - x1619 * x4230) - x36 * x4644;
     du[154usize] = -(x37 * (x1487 - x4561 - x49 * x4566 - x4567 * pr24) + x36 * x4645
-        - mh * (x1597 * x4233 + x1591 * pr241 - x1594 * x4234));
-    du[155usize] = mh * (x1597 * x4238 + x1591 * x4237 - x1594 * x4239)
+        - mh * (x1622 * x4233 + x1616 * pr241 - x1619 * x4234));
+    du[155usize] = mh * (x1622 * x4238 + x1616 * x4237 - x1619 * x4239)
         + x37 * (x49 * x4571 + x4572 * pr24);
     du[156usize] = 0.0;
     du[157usize] = 0.0;
@@ -16083,15 +16086,15 @@ pub fn dynamics_jacobian(
     du[191usize] = 0.0;
     du[192usize] = 0.0;
     du[193usize] = 0.0;
-    du[194usize] = mi * (x4110 * pr58 - x1600 * x4111) + x107 * x4369
-        + mj * (x1608 * pr300 + x1611 * pr265 + x1605 * x4112) + x4356 * pr90
+    du[194usize] = mi * (x4110 * pr58 - x1625 * x4111) + x107 * x4369
+        + mj * (x1633 * pr300 + x1636 * pr265 + x1630 * x4112) + x4356 * pr90
         - x4370 * pr67 - x87 * (x89 * x4361 + x90 * x4646);
     du[195usize] = mi * (pr58 * pr330 - x4136 * pr71 - x4135 * pr35)
-        - mj * (x1605 * pr255 + x1608 * x4139 + x1611 * x4140) + x4425 * pr90
+        - mj * (x1630 * pr255 + x1633 * x4139 + x1636 * x4140) + x4425 * pr90
         + x107 * x4440 - x4441 * pr67 - x87 * (x89 * x4430 + x90 * x4647);
     du[196usize] = x87 * (x90 * x4648 + x89 * x4491)
         + mi * (x4172 * pr58 + x4175 * pr71 - x4174 * pr35)
-        - mj * (x1605 * x4179 + x1608 * x4181 + x1611 * x4182) + x107 * x4501
+        - mj * (x1630 * x4179 + x1633 * x4181 + x1636 * x4182) + x107 * x4501
         + x4484 * pr90 - x4502 * pr67;
     du[197usize] = 0.0;
     du[198usize] = 0.0;
@@ -16102,28 +16105,28 @@ pub fn dynamics_jacobian(
     du[203usize] = 0.0;
     du[204usize] = -(x87 * (x89 * x4580 - x90 * x4649)
         + mi * (x4244 * pr58 - x4247 * pr71 + x4246 * pr35)
-        - mj * (x1605 * x4254 - x1611 * x4257 + x1608 * x4256) + x4576 * pr90
+        - mj * (x1630 * x4254 - x1636 * x4257 + x1633 * x4256) + x4576 * pr90
         + x107 * x4590 - x4591 * pr67);
     du[205usize] = x87 * (x90 * x4650 + x89 * x4599)
         + mi * (x4265 * pr58 - x4267 * pr35 + x4268 * pr71)
-        - mj * (x1605 * x4275 + x1608 * x4277 - x1611 * x4278) + x4596 * pr90
+        - mj * (x1630 * x4275 + x1633 * x4277 - x1636 * x4278) + x4596 * pr90
         + x107 * x4613 + x4614 * pr67;
     du[206usize] = -(x87 * (x89 * x4619 - x90 * x4651)
-        + mj * (x1605 * pr242 - x1611 * x4282 + x1608 * x4281) - x107 * x4623
+        + mj * (x1630 * pr242 - x1636 * x4282 + x1633 * x4281) - x107 * x4623
         - x4624 * pr67);
-    du[207usize] = -(mj * (x1605 * x4285 - x1611 * x4287 + x1608 * x4286) - x107 * x4628
+    du[207usize] = -(mj * (x1630 * x4285 - x1636 * x4287 + x1633 * x4286) - x107 * x4628
         - x4629 * pr67);
     du[208usize] = 0.0;
     du[209usize] = 0.0;
     du[210usize] = -(x90 * (x4359 + x4360 - x102 * x4369 + x4370 * pr25)
-        + mi * (x1619 * x4111 + x4110 * pr52)
-        + mj * (x1628 * pr300 + x1622 * x4112 + x1625 * pr265) - x89 * x4646);
+        + mi * (x1644 * x4111 + x4110 * pr52)
+        + mj * (x1653 * pr300 + x1647 * x4112 + x1650 * pr265) - x89 * x4646);
     du[211usize] = x89 * x4647 + mi * (x4135 * pr31 - pr52 * pr330 + x4136 * pr74)
-        + mj * (x1628 * x4139 + x1622 * pr255 + x1625 * x4140)
+        + mj * (x1653 * x4139 + x1647 * pr255 + x1650 * x4140)
         - x90 * (x4428 + x4429 - x102 * x4440 + x4441 * pr25);
     du[212usize] = x90 * (x4489 - x4490 + x102 * x4501 - x4502 * pr25)
         + mi * (x4174 * pr31 - x4172 * pr52 - x4175 * pr74)
-        + mj * (x1628 * x4181 + x1622 * x4179 + x1625 * x4182) - x89 * x4648;
+        + mj * (x1653 * x4181 + x1647 * x4179 + x1650 * x4182) - x89 * x4648;
     du[213usize] = 0.0;
     du[214usize] = 0.0;
     du[215usize] = 0.0;
@@ -16132,14 +16135,14 @@ pub fn dynamics_jacobian(
     du[218usize] = 0.0;
     du[219usize] = 0.0;
     du[220usize] = mi * (x4246 * pr31 + x4244 * pr52 - x4247 * pr74)
-        - mj * (x1628 * x4256 + x1622 * x4254 - x1625 * x4257) - x89 * x4649
+        - mj * (x1653 * x4256 + x1647 * x4254 - x1650 * x4257) - x89 * x4649
         - x90 * (x4578 + x4579 + x102 * x4590 - x4591 * pr25);
     du[221usize] = x90 * (x1525 - x4598 + x102 * x4613 + x4614 * pr25)
         + mi * (x4267 * pr31 - x4265 * pr52 - x4268 * pr74)
-        + mj * (x1628 * x4277 + x1622 * x4275 - x1625 * x4278) - x89 * x4650;
+        + mj * (x1653 * x4277 + x1647 * x4275 - x1650 * x4278) - x89 * x4650;
     du[222usize] = -(x90 * (x1527 - x4618 - x102 * x4623 - x4624 * pr25) + x89 * x4651
-        - mj * (x1628 * x4281 + x1622 * pr242 - x1625 * x4282));
-    du[223usize] = mj * (x1628 * x4286 + x1622 * x4285 - x1625 * x4287)
+        - mj * (x1653 * x4281 + x1647 * pr242 - x1650 * x4282));
+    du[223usize] = mj * (x1653 * x4286 + x1647 * x4285 - x1650 * x4287)
         + x90 * (x102 * x4628 + x4629 * pr25);
     du[224usize] = 0.0;
     du[225usize] = 0.0;
@@ -17058,212 +17061,212 @@ pub fn acceleration_constraint_jacobian(
     let x151 = x85 + x86;
     let pr26 = u5 * x4;
     let x152 = x96 * pr26;
-    let x153 = rr + x18 - x19;
-    let pr66 = u7 * x5;
-    let x154 = pr66;
-    let x155 = u4 + x154;
-    let x156 = x6 * pr26;
-    let x157 = x156 - x7 * x155;
-    let x158 = u7 + x113;
-    let x159 = x3 * x157 + x158 * pr37;
-    let x160 = x2 * x153;
-    let x161 = u4 + 2.0 * x154;
-    let x162 = x26 * pr27;
+    let x153 = x26 * pr27;
     let pr31 = x24 * x27;
-    let x163 = u10 * pr31;
-    let x164 = u11 * x27;
-    let x165 = u9 + x164;
-    let pr50 = u10 * pr8;
-    let x166 = pr50;
-    let x167 = x166 - x29 * x165;
-    let x168 = x25 * x167;
-    let x169 = x108 * pr52;
-    let x170 = u12 * x30;
-    let x171 = u12 * pr32;
-    let x172 = x108 * pr54;
-    let x173 = x24 * x167;
-    let x174 = u12 * x31;
-    let x175 = u12 * pr24;
-    let x176 = u12 * x28;
-    let pr88 = u11 * x35;
-    let x177 = x29 * pr88;
-    let x178 = x59 * pr28;
+    let x154 = u10 * pr31;
+    let pr83 = u9 * pr31;
+    let x155 = pr83;
+    let x156 = u10 * pr32;
+    let x157 = x59 * pr28;
     let pr33 = x57 * x60;
-    let x179 = u14 * pr33;
-    let x180 = u15 * x60;
-    let x181 = u13 + x180;
+    let x158 = u14 * pr33;
+    let pr94 = u13 * pr33;
+    let x159 = pr94;
+    let x160 = u14 * pr34;
+    let x161 = rr + x18 - x19;
+    let pr66 = u7 * x5;
+    let x162 = pr66;
+    let x163 = u4 + x162;
+    let x164 = x6 * pr26;
+    let x165 = x164 - x7 * x163;
+    let x166 = u7 + x113;
+    let x167 = x3 * x165 + x166 * pr37;
+    let x168 = x2 * x161;
+    let x169 = u4 + 2.0 * x162;
+    let x170 = u11 * x27;
+    let x171 = u9 + x170;
+    let pr50 = u10 * pr8;
+    let x172 = pr50;
+    let x173 = x172 - x29 * x171;
+    let x174 = x25 * x173;
+    let x175 = x108 * pr52;
+    let x176 = u12 * x30;
+    let x177 = u12 * pr32;
+    let x178 = x108 * pr54;
+    let x179 = x24 * x173;
+    let x180 = u12 * x31;
+    let x181 = u12 * pr24;
+    let x182 = u12 * x28;
+    let pr88 = u11 * x35;
+    let x183 = x29 * pr88;
+    let x184 = u15 * x60;
+    let x185 = u13 + x184;
     let pr56 = u14 * pr9;
-    let x182 = pr56;
-    let x183 = x182 - x62 * x181;
-    let x184 = x58 * x183;
-    let x185 = x111 * pr58;
-    let x186 = u16 * x63;
-    let x187 = u16 * pr34;
-    let x188 = x111 * pr60;
-    let x189 = x57 * x183;
-    let x190 = u16 * x64;
-    let x191 = u16 * pr25;
-    let x192 = u16 * x61;
+    let x186 = pr56;
+    let x187 = x186 - x62 * x185;
+    let x188 = x58 * x187;
+    let x189 = x111 * pr58;
+    let x190 = u16 * x63;
+    let x191 = u16 * pr34;
+    let x192 = x111 * pr60;
+    let x193 = x57 * x187;
+    let x194 = u16 * x64;
+    let x195 = u16 * pr25;
+    let x196 = u16 * x61;
     let pr99 = u15 * x68;
-    let x193 = x62 * pr99;
-    let x194 = x158 * pr12 - x2 * x157;
+    let x197 = x62 * pr99;
+    let x198 = x166 * pr12 - x2 * x165;
     let pr65 = u5 * pr0;
-    let x195 = pr65;
-    let x196 = x6 * x155 + x195;
-    let x197 = x2 * x196 - x158 * pr29;
-    let x198 = u5 * pr8;
+    let x199 = pr65;
+    let x200 = x6 * x163 + x199;
+    let x201 = x2 * x200 - x166 * pr29;
+    let x202 = u5 * pr8;
     let pr85 = u10 * pr4;
-    let x199 = pr85;
-    let x200 = x28 * x165 + x199;
-    let x201 = x25 * x200 + x108 * pr53;
-    let x202 = x24 * x200;
-    let x203 = x108 * pr55;
-    let x204 = u5 * pr4;
+    let x203 = pr85;
+    let x204 = x28 * x171 + x203;
+    let x205 = x25 * x204 + x108 * pr53;
+    let x206 = x24 * x204;
+    let x207 = x108 * pr55;
+    let x208 = u5 * pr4;
     let pr152 = u11 * x34;
-    let x205 = x29 * pr152;
-    let x206 = u5 * pr9;
+    let x209 = x29 * pr152;
+    let x210 = u5 * pr9;
     let pr96 = u14 * pr5;
-    let x207 = pr96;
-    let x208 = x61 * x181 + x207;
-    let x209 = x58 * x208 + x111 * pr59;
-    let x210 = x57 * x208;
-    let x211 = x111 * pr61;
-    let x212 = u5 * pr5;
+    let x211 = pr96;
+    let x212 = x61 * x185 + x211;
+    let x213 = x58 * x212 + x111 * pr59;
+    let x214 = x57 * x212;
+    let x215 = x111 * pr61;
+    let x216 = u5 * pr5;
     let pr167 = u15 * x67;
-    let x213 = x62 * pr167;
-    let x214 = x11 * ir0;
-    let x215 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x214;
+    let x217 = x62 * pr167;
+    let x218 = x11 * ir0;
+    let x219 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x218;
     let pr79 = d12 * x27;
     let pr81 = d13 * x50;
-    let x216 = x25 * pr79 + x25 * pr81;
-    let x217 = d12 * pr31 + x24 * pr81;
+    let x220 = x25 * pr79 + x25 * pr81;
+    let x221 = d12 * pr31 + x24 * pr81;
     let pr80 = d12 * x60;
     let pr82 = d13 * x78;
-    let x218 = x58 * pr80 + x58 * pr82;
-    let x219 = d12 * pr33 + x57 * pr82;
-    let x220 = x3 * ir0;
-    let x221 = pr126 * ir0;
-    let x222 = x220 - x221;
+    let x222 = x58 * pr80 + x58 * pr82;
+    let x223 = d12 * pr33 + x57 * pr82;
+    let x224 = x3 * ir0;
+    let x225 = pr126 * ir0;
+    let x226 = x224 - x225;
     let pr128 = x8 * x11;
-    let x223 = pr128 * ir0;
-    let x224 = 2.0 * x156 - x7 * x161;
-    let x225 = 2.0 * u7 + x113;
+    let x227 = pr128 * ir0;
+    let x228 = 2.0 * x164 - x7 * x169;
+    let x229 = 2.0 * u7 + x113;
     let pr36 = u5.powi(2i32) * x5;
     let pr15 = u5 * x2;
     let pr190 = pr0 * pr15;
-    let x226 = pr36 * pr37 + u4 * (x3 * x224 + x225 * pr37)
+    let x230 = pr36 * pr37 + u4 * (x3 * x228 + x229 * pr37)
         + u7 * (2.0 * pr190 - u7 * x9);
-    let x227 = 2.0 * x195 + x6 * x161;
+    let x231 = 2.0 * x199 + x6 * x169;
     let pr69 = x4 * x6;
     let pr112 = u7 * x11;
-    let x228 = pr11 * pr36 + u4 * (x3 * x227 + x225 * pr11)
+    let x232 = pr11 * pr36 + u4 * (x3 * x231 + x229 * pr11)
         - u7 * (2.0 * (pr15 * pr69) - pr112);
-    let x229 = 2.0 * x14 + 2.0 * x15;
-    let x230 = u10 + 2.0 * x176;
-    let x231 = 2.0 * u12 + x106;
-    let x232 = u9 + 2.0 * x164;
-    let x233 = 2.0 * x166 - x29 * x232;
-    let x234 = 2.0 * u11 + x107;
-    let x235 = pr17 * pr87 - u9 * (x24 * x233 - x234 * pr54)
+    let x233 = 2.0 * x14 + 2.0 * x15;
+    let x234 = u10 + 2.0 * x182;
+    let x235 = 2.0 * u12 + x106;
+    let x236 = u9 + 2.0 * x170;
+    let x237 = 2.0 * x172 - x29 * x236;
+    let x238 = 2.0 * u11 + x107;
+    let x239 = pr17 * pr87 - u9 * (x24 * x237 - x238 * pr54)
         + u11 * (2.0 * (x25 * pr85) + u11 * x30);
-    let x236 = 2.0 * x141 - 2.0 * x142 - x170;
-    let x237 = 2.0 * x168 + 2.0 * x169 + x171;
-    let x238 = u9 * (x162 + 2.0 * x163) + u10.powi(2i32) * pr32;
-    let x239 = u9 * (x25 * x233 + x234 * pr52);
-    let x240 = u11 * (2.0 * (x24 * pr85) - u11 * x31);
-    let x241 = x91 + x239 + x240;
-    let x242 = 2.0 * x162 + 2.0 * x163 - x174;
-    let x243 = 2.0 * x172 - 2.0 * x173 - x175;
-    let x244 = u10.powi(2i32) * pr24 + u9 * (x141 - 2.0 * x142);
-    let x245 = 2.0 * x199 + x28 * x232;
-    let x246 = u11 * (2.0 * (x24 * pr50) - u11 * x33);
-    let x247 = u9 * (x25 * x245 + x234 * pr53);
+    let x240 = 2.0 * x141 - 2.0 * x142 - x176;
+    let x241 = 2.0 * x174 + 2.0 * x175 + x177;
+    let x242 = u9 * (x153 + 2.0 * x154) + u10.powi(2i32) * pr32;
+    let x243 = u9 * (x25 * x237 + x238 * pr52);
+    let x244 = u11 * (2.0 * (x24 * pr85) - u11 * x31);
+    let x245 = x91 + x243 + x244;
+    let x246 = 2.0 * x153 + 2.0 * x154 - x180;
+    let x247 = 2.0 * x178 - 2.0 * x179 - x181;
+    let x248 = u10.powi(2i32) * pr24 + u9 * (x141 - 2.0 * x142);
+    let x249 = 2.0 * x203 + x28 * x236;
+    let x250 = u11 * (2.0 * (x24 * pr50) - u11 * x33);
+    let x251 = u9 * (x25 * x249 + x238 * pr53);
     let pr89 = u11 * pr17;
-    let x248 = pr89;
-    let x249 = u14 + 2.0 * x192;
-    let x250 = 2.0 * u16 + x109;
-    let x251 = u13 + 2.0 * x180;
-    let x252 = 2.0 * x182 - x62 * x251;
-    let x253 = 2.0 * u15 + x110;
-    let x254 = pr18 * pr98 - u13 * (x57 * x252 - x253 * pr60)
+    let x252 = pr89;
+    let x253 = u14 + 2.0 * x196;
+    let x254 = 2.0 * u16 + x109;
+    let x255 = u13 + 2.0 * x184;
+    let x256 = 2.0 * x186 - x62 * x255;
+    let x257 = 2.0 * u15 + x110;
+    let x258 = pr18 * pr98 - u13 * (x57 * x256 - x257 * pr60)
         + u15 * (2.0 * (x58 * pr96) + u15 * x63);
-    let x255 = 2.0 * x143 - 2.0 * x144 - x186;
-    let x256 = 2.0 * x184 + 2.0 * x185 + x187;
-    let x257 = u13 * (x178 + 2.0 * x179) + u14.powi(2i32) * pr34;
-    let x258 = u13 * (x58 * x252 + x253 * pr58);
-    let x259 = u15 * (2.0 * (x57 * pr96) - u15 * x64);
-    let x260 = x94 + x258 + x259;
-    let x261 = 2.0 * x178 + 2.0 * x179 - x190;
-    let x262 = 2.0 * x188 - 2.0 * x189 - x191;
-    let x263 = u14.powi(2i32) * pr25 + u13 * (x143 - 2.0 * x144);
-    let x264 = 2.0 * x207 + x61 * x251;
-    let x265 = u15 * (2.0 * (x57 * pr56) - u15 * x66);
-    let x266 = u13 * (x58 * x264 + x253 * pr59);
+    let x259 = 2.0 * x143 - 2.0 * x144 - x190;
+    let x260 = 2.0 * x188 + 2.0 * x189 + x191;
+    let x261 = u13 * (x157 + 2.0 * x158) + u14.powi(2i32) * pr34;
+    let x262 = u13 * (x58 * x256 + x257 * pr58);
+    let x263 = u15 * (2.0 * (x57 * pr96) - u15 * x64);
+    let x264 = x94 + x262 + x263;
+    let x265 = 2.0 * x157 + 2.0 * x158 - x194;
+    let x266 = 2.0 * x192 - 2.0 * x193 - x195;
+    let x267 = u14.powi(2i32) * pr25 + u13 * (x143 - 2.0 * x144);
+    let x268 = 2.0 * x211 + x61 * x255;
+    let x269 = u15 * (2.0 * (x57 * pr56) - u15 * x66);
+    let x270 = u13 * (x58 * x268 + x257 * pr59);
     let pr100 = u15 * pr18;
-    let x267 = pr100;
-    let x268 = x3 * x196;
-    let x269 = x158 * pr11;
-    let x270 = x268 + x269;
-    let x271 = u5 * x96;
-    let x272 = x197 * ir0;
-    let pr7 = x11.powi(2i32) * x197;
-    let x273 = pr7 * ir0.powi(3i32);
+    let x271 = pr100;
+    let x272 = x3 * x200;
+    let x273 = x166 * pr11;
     let x274 = x272 + x273;
-    let x275 = x11 * pr20 * ir0;
-    let x276 = rf * (x275 + x7 * x274);
-    let x277 = x103 - x276;
-    let x278 = pr6 * ir0;
-    let pr22 = x11 * x197;
-    let x279 = x3 * pr22 * ir0.powi(3i32);
+    let x275 = u5 * x96;
+    let x276 = x201 * ir0;
+    let pr7 = x11.powi(2i32) * x201;
+    let x277 = pr7 * ir0.powi(3i32);
+    let x278 = x276 + x277;
+    let x279 = x11 * pr20 * ir0;
+    let x280 = rf * (x279 + x7 * x278);
+    let x281 = x103 - x280;
+    let x282 = pr6 * ir0;
+    let pr22 = x11 * x201;
+    let x283 = x3 * pr22 * ir0.powi(3i32);
     let pr45 = u7 * x7;
-    let x280 = x11 * pr45 * ir0;
-    let x281 = x6 * x274;
-    let pr75 = x10 * x197;
-    let x282 = pr75 * ir0;
+    let x284 = x11 * pr45 * ir0;
+    let x285 = x6 * x278;
+    let pr75 = x10 * x201;
+    let x286 = pr75 * ir0;
     let pr134 = x10 * pr7;
-    let x283 = pr134 * ir0.powi(3i32);
-    let pr140 = x11 * x270;
-    let x284 = pr140 * ir0;
+    let x287 = pr134 * ir0.powi(3i32);
+    let pr140 = x11 * x274;
+    let x288 = pr140 * ir0;
     let pr3 = x10 * x11;
-    let x285 = x197 * pr3 * ir0.powi(3i32);
-    let x286 = x270 * ir0;
-    let x287 = u4 * (rr - x19 + x97);
-    let x288 = u4 * (x20 - x22);
-    let x289 = x100 - x103 + x276;
-    let x290 = u3 * x11 * ir0 + u8 * ir0;
-    let x291 = u5 * ir0;
-    let x292 = x11 * x159 * ir0;
-    let pr72 = x8 * x197;
-    let x293 = pr72 * ir0;
-    let x294 = x8 * pr7 * ir0.powi(3i32);
-    let x295 = x96 * pr1;
-    let x296 = x277 * pr26;
-    let x297 = x11.powi(2i32) * ir0;
-    let x298 = x153 * pr19;
-    let x299 = x137 + x138;
-    let x300 = pr6 * pr69 - x3 * x299;
-    let x301 = x139 - x140;
-    let x302 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x303 = u7 * x8;
-    let x304 = x27 * pr27;
-    let pr83 = u9 * pr31;
-    let x305 = pr83;
-    let x306 = u10 * pr32;
-    let x307 = u10 * pr24;
-    let x308 = x60 * pr28;
-    let pr94 = u13 * pr33;
-    let x309 = pr94;
-    let x310 = u14 * pr34;
+    let x289 = x201 * pr3 * ir0.powi(3i32);
+    let x290 = x274 * ir0;
+    let x291 = u4 * (rr - x19 + x97);
+    let x292 = u4 * (x20 - x22);
+    let x293 = x100 - x103 + x280;
+    let x294 = u3 * x11 * ir0 + u8 * ir0;
+    let x295 = u5 * ir0;
+    let x296 = x11 * x167 * ir0;
+    let pr72 = x8 * x201;
+    let x297 = pr72 * ir0;
+    let x298 = x8 * pr7 * ir0.powi(3i32);
+    let x299 = x96 * pr1;
+    let x300 = x281 * pr26;
+    let x301 = x11.powi(2i32) * ir0;
+    let x302 = x161 * pr19;
+    let x303 = x137 + x138;
+    let x304 = pr6 * pr69 - x3 * x303;
+    let x305 = x139 - x140;
+    let x306 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x307 = u7 * x8;
+    let x308 = x27 * pr27;
+    let x309 = u10 * pr24;
+    let x310 = x60 * pr28;
     let x311 = u14 * pr25;
     let x312 = x10.powi(2i32) * ir0;
     let pr136 = x10.powi(2i32) * x11.powi(2i32);
     let x313 = pr136 * ir0.powi(3i32);
-    let x314 = x297 - x312 - x313;
+    let x314 = x301 - x312 - x313;
     let x315 = x10 * ir0;
     let pr16 = x10 * x11.powi(2i32);
     let x316 = pr16 * ir0.powi(3i32);
     let x317 = x315 + x316;
-    let x318 = x120 - x2 * x301;
+    let x318 = x120 - x2 * x305;
     let x319 = x3 * x104;
     let x320 = x11.powi(2i32) * ir0.powi(3i32);
     let x321 = x13 + x320;
@@ -17271,12 +17274,12 @@ pub fn acceleration_constraint_jacobian(
     let x322 = pr38 * ir0;
     let pr131 = x9 * pr16;
     let x323 = pr131 * ir0.powi(3i32);
-    let x324 = x223 + x322 + x323;
+    let x324 = x227 + x322 + x323;
     let x325 = x9 * ir0;
     let pr30 = x9 * x11.powi(2i32);
     let x326 = pr30 * ir0.powi(3i32);
     let x327 = x325 + x326;
-    let x328 = x221 - x7 * x327;
+    let x328 = x225 - x7 * x327;
     let x329 = x20 - rf * x328;
     let x330 = x11.powi(4i32) * ir0.powi(3i32);
     let pr62 = x317 * pr10;
@@ -17287,13 +17290,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x315 + 5.0 * x316 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr16 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x215)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x219)
                     * pr10);
-    let x333 = x4 * (d1 + x21 + (x214 + x321 * pr125) * pr10);
+    let x333 = x4 * (d1 + x21 + (x218 + x321 * pr125) * pr10);
     let x334 = x15 + x333;
     let x335 = x99
         + rf
-            * (2.0 * x223 + 2.0 * x322 + 5.0 * x323 - pr128 * ir0.powi(3i32)
+            * (2.0 * x227 + 2.0 * x322 + 5.0 * x323 - pr128 * ir0.powi(3i32)
                 - pr38 * ir0.powi(3i32) - 3.0 * (pr131 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr38 * ir0.powi(5i32)));
@@ -17301,7 +17304,7 @@ pub fn acceleration_constraint_jacobian(
     let x337 = x7 * x11 * ir0;
     let x338 = x336 + x337;
     let x339 = x21 + rf * x338;
-    let x340 = x220 - x2 * pr3 * ir0.powi(3i32);
+    let x340 = x224 - x2 * pr3 * ir0.powi(3i32);
     let pr46 = rf * x4;
     let pr48 = x7.powi(2i32) * x321;
     let x341 = d2 + x2 * pr46 * pr48;
@@ -17310,7 +17313,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x325 + 5.0 * x326 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr30 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x215);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x219);
     let pr71 = x6 * x317;
     let x343 = pr71 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr2 = x9 * x11;
@@ -17318,7 +17321,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr16 * ir0.powi(3i32);
     let pr118 = x3 * x11;
     let x345 = x6 * x321 - pr118 * ir0.powi(3i32);
-    let x346 = x5 * x222;
+    let x346 = x5 * x226;
     let x347 = x8 * ir0;
     let pr122 = x5 * x11;
     let pr49 = x8 * x11.powi(2i32);
@@ -17328,13 +17331,13 @@ pub fn acceleration_constraint_jacobian(
     let x351 = x336 + x337 - x350;
     let x352 = pr3 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr30 * ir0.powi(3i32);
-    let x353 = x214 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x353 = x218 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x354 = x347 + x10 * pr2 * ir0.powi(3i32);
     let x355 = d2 * pr6;
-    let x356 = 2.0 * u4 + 2.0 * x154;
+    let x356 = 2.0 * u4 + 2.0 * x162;
     let x357 = 2.0 * x137 + 2.0 * x138;
     let x358 = 2.0 * x139 - 2.0 * x140;
-    let x359 = x2 * (x302 * pr0 + 2.0 * (pr1 * pr20)) + x358 * pr19;
+    let x359 = x2 * (x306 * pr0 + 2.0 * (pr1 * pr20)) + x358 * pr19;
     let x360 = x16 * pr6;
     let x361 = 2.0 * x18 - 2.0 * x19;
     let x362 = u10.powi(2i32);
@@ -17346,14 +17349,14 @@ pub fn acceleration_constraint_jacobian(
     let x367 = 2.0 * x129 + 2.0 * x130;
     let pr84 = u10 * x26;
     let x368 = 2.0 * (x35 * pr84) + u12 * x50;
-    let x369 = x27 * pr87 + u9 * (x304 - 2.0 * x307);
-    let x370 = u9 * (x24 * x245 - x234 * pr55);
+    let x369 = x27 * pr87 + u9 * (x308 - 2.0 * x309);
+    let x370 = u9 * (x24 * x249 - x238 * pr55);
     let x371 = u11 * (2.0 * (x25 * pr50) + u11 * x32);
     let pr158 = x25 * pr4;
     let x372 = u10d * pr158;
     let x373 = x30 * u11d;
     let x374 = x33 * u9d;
-    let x375 = u9 * (x305 + 2.0 * x306) + u10.powi(2i32) * pr31;
+    let x375 = u9 * (x155 + 2.0 * x156) + u10.powi(2i32) * pr31;
     let x376 = x32 * u9d;
     let x377 = 2.0 * x127 - 2.0 * x128;
     let x378 = u14.powi(2i32);
@@ -17365,21 +17368,21 @@ pub fn acceleration_constraint_jacobian(
     let x383 = 2.0 * x134 + 2.0 * x135;
     let pr95 = u14 * x59;
     let x384 = 2.0 * (x68 * pr95) + u16 * x78;
-    let x385 = x60 * pr98 + u13 * (x308 - 2.0 * x311);
-    let x386 = u13 * (x57 * x264 - x253 * pr61);
+    let x385 = x60 * pr98 + u13 * (x310 - 2.0 * x311);
+    let x386 = u13 * (x57 * x268 - x257 * pr61);
     let x387 = u15 * (2.0 * (x58 * pr56) + u15 * x65);
     let pr173 = x58 * pr5;
     let x388 = u14d * pr173;
     let x389 = x63 * u15d;
     let x390 = x66 * u13d;
-    let x391 = u13 * (x309 + 2.0 * x310) + u14.powi(2i32) * pr33;
+    let x391 = u13 * (x159 + 2.0 * x160) + u14.powi(2i32) * pr33;
     let x392 = x65 * u13d;
     let x393 = 2.0 * x132 - 2.0 * x133;
     let x394 = x0 * u2d - x1 * u1d - u3 * x151;
     let x395 = -(x0 * u1d + x1 * u2d + u3 * x89);
-    let pr23 = x11.powi(3i32) * x197;
-    let x396 = 3.0 * x285 - x286 + 3.0 * (x10 * pr23 * ir0.powi(5i32))
-        - x11.powi(2i32) * x270 * ir0.powi(3i32);
+    let pr23 = x11.powi(3i32) * x201;
+    let x396 = 3.0 * x289 - x290 + 3.0 * (x10 * pr23 * ir0.powi(5i32))
+        - x11.powi(2i32) * x274 * ir0.powi(3i32);
     let x397 = x7 * x396 + x317 * pr20;
     let x398 = pr75 * ir0.powi(3i32);
     let x399 = pr134 * ir0.powi(5i32);
@@ -17390,7 +17393,7 @@ pub fn acceleration_constraint_jacobian(
     let x404 = pr22 * ir0.powi(3i32);
     let x405 = x403 + x404;
     let x406 = x317 * pr45;
-    let x407 = x3 * x301;
+    let x407 = x3 * x305;
     let x408 = x147 + x407;
     let x409 = 3.0 * x404 + 3.0 * (pr23 * ir0.powi(5i32));
     let x410 = x321 * pr20 + x7 * x409;
@@ -17398,7 +17401,7 @@ pub fn acceleration_constraint_jacobian(
     let x412 = x11.powi(2i32) * x318 * ir0.powi(3i32);
     let pr67 = x2 * x4;
     let x413 = x410 * pr67 - x411 - x412;
-    let x414 = x197 * ir0.powi(3i32);
+    let x414 = x201 * ir0.powi(3i32);
     let x415 = pr7 * ir0.powi(5i32);
     let x416 = x414 + 3.0 * x415;
     let x417 = x6 * x409;
@@ -17407,30 +17410,30 @@ pub fn acceleration_constraint_jacobian(
     let x420 = x398 + 3.0 * x399 - x400;
     let x421 = u8 * x420;
     let x422 = u8d * pr3 * ir0.powi(3i32);
-    let x423 = u8d * ir0 + u8 * pr22 * ir0.powi(3i32) + u3 * x274;
+    let x423 = u8d * ir0 + u8 * pr22 * ir0.powi(3i32) + u3 * x278;
     let pr109 = u5 * x11;
     let x424 = x411 + x412 + pr109 * ir0;
     let pr77 = x11 * x318;
     let x425 = pr77 * ir0.powi(3i32);
-    let x426 = x291 + x425;
-    let x427 = x197 * pr2 * ir0.powi(3i32);
-    let x428 = x194 * ir0;
+    let x426 = x295 + x425;
+    let x427 = x201 * pr2 * ir0.powi(3i32);
+    let x428 = x198 * ir0;
     let x429 = x9 * pr23 * ir0.powi(5i32);
-    let x430 = x11.powi(2i32) * x194 * ir0.powi(3i32);
+    let x430 = x11.powi(2i32) * x198 * ir0.powi(3i32);
     let x431 = pr112 * ir0 + 3.0 * x427 + x428 + 3.0 * x429 + x430;
-    let x432 = x272 + x273 - u7 * x327;
+    let x432 = x276 + x277 - u7 * x327;
     let x433 = x7 * x431 - x6 * x432;
     let x434 = x102 + rf * x433;
-    let pr129 = x9 * x197;
+    let pr129 = x9 * x201;
     let x435 = pr129 * ir0.powi(3i32);
     let pr130 = x9 * pr7;
     let x436 = pr130 * ir0.powi(5i32);
-    let pr137 = x11 * x194;
+    let pr137 = x11 * x198;
     let x437 = x435 + 3.0 * x436 + pr137 * ir0.powi(3i32);
     let x438 = x7 * x432;
     let x439 = x6 * x431;
     let x440 = x8 * pr22 * ir0.powi(3i32);
-    let x441 = x159 * ir0;
+    let x441 = x167 * ir0;
     let x442 = u3 * x317;
     let x443 = u8 * pr3 * ir0.powi(3i32);
     let x444 = x442 + x443;
@@ -17445,76 +17448,76 @@ pub fn acceleration_constraint_jacobian(
     let x450 = u3 * x328;
     let x451 = u8 * (x6 * ir0 - x7 * pr2 * ir0.powi(3i32));
     let x452 = u4 * x339 + x329 * pr26;
-    let x453 = 2.0 * x156 - x7 * x356;
+    let x453 = 2.0 * x164 - x7 * x356;
     let x454 = 2.0 * u7 + 2.0 * x113;
-    let x455 = 2.0 * x195 + x6 * x356;
+    let x455 = 2.0 * x199 + x6 * x356;
     let x456 = x3 * x455 + x454 * pr11;
     let x457 = 2.0 * x120 - x2 * x358;
     let x458 = x454 * pr12 - x2 * x453;
-    let x459 = 2.0 * u10 + 2.0 * x176;
+    let x459 = 2.0 * u10 + 2.0 * x182;
     let x460 = 2.0 * u12 + 2.0 * x106;
-    let x461 = 2.0 * u9 + 2.0 * x164;
-    let x462 = 2.0 * x166 - x29 * x461;
+    let x461 = 2.0 * u9 + 2.0 * x170;
+    let x462 = 2.0 * x172 - x29 * x461;
     let x463 = 2.0 * u11 + 2.0 * x107;
     let x464 = x463 * pr54;
     let x465 = x24 * x462;
-    let x466 = 2.0 * x162 + 2.0 * x163 - 2.0 * x174;
+    let x466 = 2.0 * x153 + 2.0 * x154 - 2.0 * x180;
     let x467 = 2.0 * (x34 * pr84) + u12 * (2.0 * x45 - 2.0 * x46);
-    let x468 = 2.0 * x199 + x28 * x461;
+    let x468 = 2.0 * x203 + x28 * x461;
     let x469 = x25 * x468 + x463 * pr53;
-    let x470 = 2.0 * x141 - 2.0 * x142 - 2.0 * x170;
-    let x471 = 2.0 * u14 + 2.0 * x192;
+    let x470 = 2.0 * x141 - 2.0 * x142 - 2.0 * x176;
+    let x471 = 2.0 * u14 + 2.0 * x196;
     let x472 = 2.0 * u16 + 2.0 * x109;
-    let x473 = 2.0 * u13 + 2.0 * x180;
-    let x474 = 2.0 * x182 - x62 * x473;
+    let x473 = 2.0 * u13 + 2.0 * x184;
+    let x474 = 2.0 * x186 - x62 * x473;
     let x475 = 2.0 * u15 + 2.0 * x110;
     let x476 = x475 * pr60;
     let x477 = x57 * x474;
-    let x478 = 2.0 * x178 + 2.0 * x179 - 2.0 * x190;
+    let x478 = 2.0 * x157 + 2.0 * x158 - 2.0 * x194;
     let x479 = 2.0 * (x67 * pr95) + u16 * (2.0 * x73 - 2.0 * x74);
-    let x480 = 2.0 * x207 + x61 * x473;
+    let x480 = 2.0 * x211 + x61 * x473;
     let x481 = x58 * x480 + x475 * pr59;
-    let x482 = 2.0 * x143 - 2.0 * x144 - 2.0 * x186;
-    let x483 = rf * (x275 + x7 * (x272 + x273 + x321 * pr190));
-    let x484 = x272 + x273 + u4 * x317;
+    let x482 = 2.0 * x143 - 2.0 * x144 - 2.0 * x190;
+    let x483 = rf * (x279 + x7 * (x276 + x277 + x321 * pr190));
+    let x484 = x276 + x277 + u4 * x317;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr184 = x197.powi(2i32) * pr3;
-    let pr181 = x197 * x270;
-    let pr39 = x11.powi(3i32) * x197.powi(2i32);
+    let pr184 = x201.powi(2i32) * pr3;
+    let pr181 = x201 * x274;
+    let pr39 = x11.powi(3i32) * x201.powi(2i32);
     let pr135 = x10 * pr39;
-    let pr187 = x270 * pr7;
-    let pr78 = x11.powi(5i32) * x197.powi(2i32);
-    let pr40 = x11.powi(4i32) * x197;
-    let pr76 = x10 * x228;
-    let pr185 = x228 * pr16;
+    let pr187 = x274 * pr7;
+    let pr78 = x11.powi(5i32) * x201.powi(2i32);
+    let pr40 = x11.powi(4i32) * x201;
+    let pr76 = x10 * x232;
+    let pr185 = x232 * pr16;
     dq[3usize] = rf
-        * (x215
-            * (pr29 * pr36 - u4 * (x2 * x227 - x225 * pr29)
+        * (x219
+            * (pr29 * pr36 - u4 * (x2 * x231 - x229 * pr29)
                 - u7 * (2.0 * (pr12 * pr26) + u7 * x10)) + 9.0 * (pr184 * ir0.powi(5i32))
             - 2.0 * (pr181 * ir0.powi(3i32)) + 15.0 * (pr135 * ir0.powi(7i32))
             - 6.0 * (pr187 * ir0.powi(5i32)) - 12.0 * (pr184 * ir0.powi(3i32))
             - 27.0 * (pr135 * ir0.powi(5i32)) + 10.0 * (pr187 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr78 * ir0.powi(7i32)) + 6.0 * (x270 * pr40 * ir0.powi(5i32))
+            - 15.0 * (x10 * pr78 * ir0.powi(7i32)) + 6.0 * (x274 * pr40 * ir0.powi(5i32))
             + 4.0 * (pr181 * ir0) - pr76 * ir0.powi(3i32)
             - 3.0 * (pr185 * ir0.powi(5i32)) + 5.0 * (pr185 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr76 * ir0.powi(5i32)) + 2.0 * (pr76 * ir0))
         - d3
-            * (pr12 * pr36 + u4 * (x225 * pr12 - x2 * x224)
-                + u7 * (2.0 * (pr0 * pr35) + x303)) + u5d * x332 + u7d * x335
+            * (pr12 * pr36 + u4 * (x229 * pr12 - x2 * x228)
+                + u7 * (2.0 * (pr0 * pr35) + x307)) + u5d * x332 + u7d * x335
         - u4d
-            * (x17 - x160
+            * (x17 - x168
                 - rf
-                    * (2.0 * x297 - 2.0 * x312 - 5.0 * x313 - x320
+                    * (2.0 * x301 - 2.0 * x312 - 5.0 * x313 - x320
                         + x10.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr136 * ir0.powi(5i32)) + x330
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x298 - x229 * pr15);
-    let pr138 = x11 * x197.powi(2i32);
-    let pr146 = x11.powi(2i32) * x228;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x302 - x233 * pr15);
+    let pr138 = x11 * x201.powi(2i32);
+    let pr146 = x11.powi(2i32) * x232;
     let pr68 = x2 * pr0;
-    let pr182 = x197 * x318;
+    let pr182 = x201 * x318;
     let pr188 = x318 * pr7;
     let pr141 = x11 * x359;
     let pr70 = x4.powi(2i32) * pr11;
@@ -17522,45 +17525,45 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr138 * ir0.powi(5i32)) + 15.0 * (pr39 * ir0.powi(7i32))
             - 12.0 * (pr138 * ir0.powi(3i32)) - 27.0 * (pr39 * ir0.powi(5i32))
-            - 15.0 * (pr78 * ir0.powi(7i32)) - x228 * ir0.powi(3i32)
+            - 15.0 * (pr78 * ir0.powi(7i32)) - x232 * ir0.powi(3i32)
             - 3.0 * (pr146 * ir0.powi(5i32)) + 5.0 * (pr146 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x228 * ir0.powi(5i32)) + 2.0 * (x228 * ir0)) * pr68
+            + 3.0 * (x11.powi(4i32) * x232 * ir0.powi(5i32)) + 2.0 * (x232 * ir0)) * pr68
             - 2.0 * (pr182 * ir0.powi(3i32)) - 6.0 * (pr188 * ir0.powi(5i32))
             + 10.0 * (pr188 * ir0.powi(3i32)) + 6.0 * (x318 * pr40 * ir0.powi(5i32))
             + 4.0 * (pr182 * ir0) - pr141 * ir0.powi(3i32)
             + x11.powi(3i32) * x359 * ir0.powi(3i32) + 2.0 * (pr141 * ir0))
         + u4 * (x360 - x361 * pr35) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr1 * pr45) - x302 * pr69) + x357 * pr19) + u4d * x332
+        - d3 * (x2 * (2.0 * (pr1 * pr45) - x306 * pr69) + x357 * pr19) + u4d * x332
         - x2 * u5d
             * (x19 - x105
                 + ((2.0 * x13 + 5.0 * x320 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr70 + x5 * x215)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr70 + x5 * x219)
                     * pr10) + u7d * pr189;
     dq[5usize] = 0.0;
-    let pr183 = x197.powi(2i32) * pr2;
-    let pr179 = x194 * x197;
+    let pr183 = x201.powi(2i32) * pr2;
+    let pr179 = x198 * x201;
     let pr132 = x9 * pr39;
-    let pr180 = x194 * pr7;
-    let pr139 = x11 * x226;
-    let pr74 = x9 * x228;
-    let pr186 = x228 * pr30;
+    let pr180 = x198 * pr7;
+    let pr139 = x11 * x230;
+    let pr74 = x9 * x232;
+    let pr186 = x232 * pr30;
     let pr133 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr183 * ir0.powi(5i32)) + 2.0 * (pr179 * ir0.powi(3i32))
             + 15.0 * (pr132 * ir0.powi(7i32)) + 6.0 * (pr180 * ir0.powi(5i32))
             - 12.0 * (pr183 * ir0.powi(3i32)) - 27.0 * (pr132 * ir0.powi(5i32))
             - 10.0 * (pr180 * ir0.powi(3i32)) - 15.0 * (x9 * pr78 * ir0.powi(7i32))
-            - 6.0 * (x194 * pr40 * ir0.powi(5i32)) - 4.0 * (pr179 * ir0)
+            - 6.0 * (x198 * pr40 * ir0.powi(5i32)) - 4.0 * (pr179 * ir0)
             + pr139 * ir0.powi(3i32) - pr74 * ir0.powi(3i32)
-            - 3.0 * (pr186 * ir0.powi(5i32)) - x11.powi(3i32) * x226 * ir0.powi(3i32)
+            - 3.0 * (pr186 * ir0.powi(5i32)) - x11.powi(3i32) * x230 * ir0.powi(3i32)
             + 5.0 * (pr186 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr74 * ir0.powi(5i32)) - 2.0 * (pr139 * ir0)
-            + 2.0 * (pr74 * ir0)) + d3 * x228 - u4d * x335 - u5d * pr189
+            + 2.0 * (pr74 * ir0)) + d3 * x232 - u4d * x335 - u5d * pr189
         + u7d
             * (x17
                 - rf
-                    * (2.0 * x297 - x320 + x330 + x9.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x301 - x320 + x330 + x9.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr133 * ir0.powi(5i32)) - 5.0 * (pr133 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
@@ -17586,7 +17589,7 @@ pub fn acceleration_constraint_jacobian(
     dq[25usize] = -(d12 * u10.powi(2i32) * x26 + u10d * (pr79 + pr81)
         - d13
             * (u11.powi(2i32) * pr163 + u12 * (2.0 * (pr13 * pr152) + u12 * x90)
-                + u10 * (x26 * (2.0 * x177 - x34 * x230) + x231 * pr91) - u12d * x116
+                + u10 * (x26 * (2.0 * x183 - x34 * x234) + x235 * pr91) - u12d * x116
                 + pr13 * pr41));
     let pr93 = x34 * u12d;
     dq[26usize] = d13
@@ -17595,7 +17598,7 @@ pub fn acceleration_constraint_jacobian(
     let pr153 = u11.powi(2i32) * pr8;
     let pr92 = x34 * u11d;
     dq[27usize] = -(d13
-        * (x34 * pr153 - u10 * (x27 * (2.0 * x205 + x35 * x230) - x231 * pr159)
+        * (x34 * pr153 - u10 * (x27 * (2.0 * x209 + x35 * x234) - x235 * pr159)
             - u12 * (2.0 * (pr4 * pr88) - u12 * x47) + u10d * x116 + x50 * u12d
             + pr4 * pr92));
     dq[28usize] = 0.0;
@@ -17610,9 +17613,9 @@ pub fn acceleration_constraint_jacobian(
     dq[37usize] = 0.0;
     dq[38usize] = x42 * u7d + u7.powi(2i32) * x39;
     dq[39usize] = 0.0;
-    dq[40usize] = u9d * (x43 - d13 * x51) + d12 * x244 + u10d * x217
+    dq[40usize] = u9d * (x43 - d13 * x51) + d12 * x248 + u10d * x221
         - d13
-            * (u12 * (x35 * x242 + x34 * x243) + x35 * x241 - x34 * x244 + x33 * pr41
+            * (u12 * (x35 * x246 + x34 * x247) + x35 * x245 - x34 * x248 + x33 * pr41
                 + x49 * u12d);
     let pr157 = x25 * x47;
     let pr147 = d13 * x90;
@@ -17622,13 +17625,13 @@ pub fn acceleration_constraint_jacobian(
                 + u12
                     * (2.0 * (x35 * pr83) - 2.0 * (x34 * (x114 - x25 * x131))
                         + x25 * x368) + pr41 * pr158 - u12d * pr157)
-        - u10d * (x43 - x25 * pr147) - u9d * x217);
+        - u10d * (x43 - x25 * pr147) - u9d * x221);
     let pr154 = u12 * x35;
     dq[42usize] = -(d13
-        * (u12 * (x32 * pr154 + 2.0 * (x34 * x201)) - x35 * (x145 - x370 - x371)
+        * (u12 * (x32 * pr154 + 2.0 * (x34 * x205)) - x35 * (x145 - x370 - x371)
             + x35 * (x372 + x373 + x374) - x32 * pr93));
     dq[43usize] = -(d13
-        * (u12 * (x35 * x237 - x34 * x236) + x35 * x238 + x34 * x235 - u10d * pr157
+        * (u12 * (x35 * x241 - x34 * x240) + x35 * x242 + x34 * x239 - u10d * pr157
             - x32 * pr92 + x51 * u12d + x49 * u9d));
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
@@ -17642,10 +17645,10 @@ pub fn acceleration_constraint_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u9d * (x44 + d13 * x52) - d12 * x238
+    dq[56usize] = -(u9d * (x44 + d13 * x52) - d12 * x242
         - d13
-            * (u12 * (x35 * x236 + x34 * x237) + x34 * x238 - x35 * x235 + x32 * pr41
-                + x48 * u12d) - u10d * x216);
+            * (u12 * (x35 * x240 + x34 * x241) + x34 * x242 - x35 * x239 + x32 * pr41
+                + x48 * u12d) - u10d * x220);
     let pr156 = x24 * pr4;
     let pr155 = x24 * x47;
     dq[57usize] = d12 * x375
@@ -17653,13 +17656,13 @@ pub fn acceleration_constraint_jacobian(
             * (x34 * x375 - x35 * (x367 * pr27 - x24 * x366)
                 - u12
                     * (2.0 * (pr27 * pr91) - 2.0 * (x34 * (x115 + x24 * x131))
-                        - x24 * x368) + pr41 * pr156 - u12d * pr155) + u9d * x216
+                        - x24 * x368) + pr41 * pr156 - u12d * pr155) + u9d * x220
         - u10d * (x44 - x24 * pr147);
     dq[58usize] = -(d13
-        * (x35 * (x92 - x246 + x247) + u12 * (x33 * pr154 - 2.0 * (x34 * (x202 - x203)))
+        * (x35 * (x92 - x250 + x251) + u12 * (x33 * pr154 - 2.0 * (x34 * (x206 - x207)))
             - x35 * (u10d * pr156 - x31 * u11d + x376) - x33 * pr93));
     dq[59usize] = -(d13
-        * (u12 * (x35 * x243 - x34 * x242) - x34 * x241 - x35 * x244 - x33 * pr92
+        * (u12 * (x35 * x247 - x34 * x246) - x34 * x245 - x35 * x248 - x33 * pr92
             + x52 * u12d - x48 * u9d + u10d * pr155));
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
@@ -17672,15 +17675,15 @@ pub fn acceleration_constraint_jacobian(
     let pr162 = x29 * x55;
     dq[68usize] = -(x54 * u5d - x53 * u11d
         + u5
-            * (x4 * (2.0 * x202 - 2.0 * x203 + x204)
+            * (x4 * (2.0 * x206 - 2.0 * x207 + x208)
                 - x5 * (x121 - 2.0 * x127 + 2.0 * x128))
-        + x4 * (u11.powi(2i32) * pr4 + u10 * (x199 + 2.0 * x248)) + u10d * pr162
-        - x5 * (x92 - x246 + x247 - x376));
+        + x4 * (u11.powi(2i32) * pr4 + u10 * (x203 + 2.0 * x252)) + u10d * pr162
+        - x5 * (x92 - x250 + x251 - x376));
     dq[69usize] = 0.0;
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = x4 * (x145 - x370 - x371 - x372 - x373 - x374 - u5.powi(2i32) * x32)
-        - x5 * (x32 * u5d - 2.0 * (u5 * x201));
+        - x5 * (x32 * u5d - 2.0 * (u5 * x205));
     let pr161 = x28 * x56;
     dq[73usize] = -(2.0 * (x5 * u11 * pr50)
         + x29
@@ -17690,11 +17693,11 @@ pub fn acceleration_constraint_jacobian(
         + x4 * (x24 * (x365 * pr4 + 2.0 * (u10 * pr89)) + x377 * pr27) + u5d * pr162
         + x29 * u10d * (x4 * pr31 + x5 * x26) - u11d * pr161);
     dq[74usize] = x53 * u5d - x54 * u11d
-        - x5 * (u10 * (x166 - 2.0 * (u11 * pr13)) + pr153)
-        - x4 * (x91 + x239 + x240 + x30 * u9d) + u10d * pr161
+        - x5 * (u10 * (x172 - 2.0 * (u11 * pr13)) + pr153)
+        - x4 * (x91 + x243 + x244 + x30 * u9d) + u10d * pr161
         + u5
             * (x4 * (x122 - 2.0 * x129 - 2.0 * x130)
-                + x5 * (2.0 * x172 - 2.0 * x173 - x198));
+                + x5 * (2.0 * x178 - 2.0 * x179 - x202));
     dq[75usize] = 0.0;
     dq[76usize] = 0.0;
     dq[77usize] = 0.0;
@@ -17717,7 +17720,7 @@ pub fn acceleration_constraint_jacobian(
     dq[93usize] = -(d12 * u14.powi(2i32) * x59 + u14d * (pr80 + pr82)
         - d13
             * (u15.powi(2i32) * pr178 + u16 * (2.0 * (pr14 * pr167) + u16 * x93)
-                + u14 * (x59 * (2.0 * x193 - x67 * x249) + x250 * pr102) - u16d * x119
+                + u14 * (x59 * (2.0 * x197 - x67 * x253) + x254 * pr102) - u16d * x119
                 + pr14 * pr42));
     let pr104 = x67 * u16d;
     dq[94usize] = d13
@@ -17726,7 +17729,7 @@ pub fn acceleration_constraint_jacobian(
     let pr168 = u15.powi(2i32) * pr9;
     let pr103 = x67 * u15d;
     dq[95usize] = -(d13
-        * (x67 * pr168 - u14 * (x60 * (2.0 * x213 + x68 * x249) - x250 * pr174)
+        * (x67 * pr168 - u14 * (x60 * (2.0 * x217 + x68 * x253) - x254 * pr174)
             - u16 * (2.0 * (pr5 * pr99) - u16 * x75) + u14d * x119 + x78 * u16d
             + pr5 * pr103));
     dq[96usize] = 0.0;
@@ -17741,9 +17744,9 @@ pub fn acceleration_constraint_jacobian(
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
     dq[107usize] = 0.0;
-    dq[108usize] = u13d * (x71 - d13 * x79) + d12 * x263 + u14d * x219
+    dq[108usize] = u13d * (x71 - d13 * x79) + d12 * x267 + u14d * x223
         - d13
-            * (u16 * (x68 * x261 + x67 * x262) + x68 * x260 - x67 * x263 + x66 * pr42
+            * (u16 * (x68 * x265 + x67 * x266) + x68 * x264 - x67 * x267 + x66 * pr42
                 + x77 * u16d);
     let pr172 = x58 * x75;
     let pr148 = d13 * x93;
@@ -17753,13 +17756,13 @@ pub fn acceleration_constraint_jacobian(
                 + u16
                     * (2.0 * (x68 * pr94) - 2.0 * (x67 * (x117 - x58 * x136))
                         + x58 * x384) + pr42 * pr173 - u16d * pr172)
-        - u14d * (x71 - x58 * pr148) - u13d * x219);
+        - u14d * (x71 - x58 * pr148) - u13d * x223);
     let pr169 = u16 * x68;
     dq[110usize] = -(d13
-        * (u16 * (x65 * pr169 + 2.0 * (x67 * x209)) - x68 * (x146 - x386 - x387)
+        * (u16 * (x65 * pr169 + 2.0 * (x67 * x213)) - x68 * (x146 - x386 - x387)
             + x68 * (x388 + x389 + x390) - x65 * pr104));
     dq[111usize] = -(d13
-        * (u16 * (x68 * x256 - x67 * x255) + x68 * x257 + x67 * x254 - u14d * pr172
+        * (u16 * (x68 * x260 - x67 * x259) + x68 * x261 + x67 * x258 - u14d * pr172
             - x65 * pr103 + x79 * u16d + x77 * u13d));
     dq[112usize] = 0.0;
     dq[113usize] = 0.0;
@@ -17773,10 +17776,10 @@ pub fn acceleration_constraint_jacobian(
     dq[121usize] = 0.0;
     dq[122usize] = 0.0;
     dq[123usize] = 0.0;
-    dq[124usize] = -(u13d * (x72 + d13 * x80) - d12 * x257
+    dq[124usize] = -(u13d * (x72 + d13 * x80) - d12 * x261
         - d13
-            * (u16 * (x68 * x255 + x67 * x256) + x67 * x257 - x68 * x254 + x65 * pr42
-                + x76 * u16d) - u14d * x218);
+            * (u16 * (x68 * x259 + x67 * x260) + x67 * x261 - x68 * x258 + x65 * pr42
+                + x76 * u16d) - u14d * x222);
     let pr171 = x57 * pr5;
     let pr170 = x57 * x75;
     dq[125usize] = d12 * x391
@@ -17784,13 +17787,13 @@ pub fn acceleration_constraint_jacobian(
             * (x67 * x391 - x68 * (x383 * pr28 - x57 * x382)
                 - u16
                     * (2.0 * (pr28 * pr102) - 2.0 * (x67 * (x118 + x57 * x136))
-                        - x57 * x384) + pr42 * pr171 - u16d * pr170) + u13d * x218
+                        - x57 * x384) + pr42 * pr171 - u16d * pr170) + u13d * x222
         - u14d * (x72 - x57 * pr148);
     dq[126usize] = -(d13
-        * (x68 * (x95 - x265 + x266) + u16 * (x66 * pr169 - 2.0 * (x67 * (x210 - x211)))
+        * (x68 * (x95 - x269 + x270) + u16 * (x66 * pr169 - 2.0 * (x67 * (x214 - x215)))
             - x68 * (u14d * pr171 - x64 * u15d + x392) - x66 * pr104));
     dq[127usize] = -(d13
-        * (u16 * (x68 * x262 - x67 * x261) - x67 * x260 - x68 * x263 - x66 * pr103
+        * (u16 * (x68 * x266 - x67 * x265) - x67 * x264 - x68 * x267 - x66 * pr103
             + x80 * u16d - x76 * u13d + u14d * pr170));
     dq[128usize] = 0.0;
     dq[129usize] = 0.0;
@@ -17799,10 +17802,10 @@ pub fn acceleration_constraint_jacobian(
     let pr177 = x62 * x83;
     dq[132usize] = -(x82 * u5d - x81 * u15d
         + u5
-            * (x4 * (2.0 * x210 - 2.0 * x211 + x212)
+            * (x4 * (2.0 * x214 - 2.0 * x215 + x216)
                 - x5 * (x124 - 2.0 * x132 + 2.0 * x133))
-        + x4 * (u15.powi(2i32) * pr5 + u14 * (x207 + 2.0 * x267)) + u14d * pr177
-        - x5 * (x95 - x265 + x266 - x392));
+        + x4 * (u15.powi(2i32) * pr5 + u14 * (x211 + 2.0 * x271)) + u14d * pr177
+        - x5 * (x95 - x269 + x270 - x392));
     dq[133usize] = 0.0;
     dq[134usize] = 0.0;
     dq[135usize] = 0.0;
@@ -17811,7 +17814,7 @@ pub fn acceleration_constraint_jacobian(
     dq[138usize] = 0.0;
     dq[139usize] = 0.0;
     dq[140usize] = x4 * (x146 - x386 - x387 - x388 - x389 - x390 - u5.powi(2i32) * x65)
-        - x5 * (x65 * u5d - 2.0 * (u5 * x209));
+        - x5 * (x65 * u5d - 2.0 * (u5 * x213));
     let pr176 = x61 * x84;
     dq[141usize] = -(2.0 * (x5 * u15 * pr56)
         + x62
@@ -17821,11 +17824,11 @@ pub fn acceleration_constraint_jacobian(
         + x4 * (x57 * (x381 * pr5 + 2.0 * (u14 * pr100)) + x393 * pr28) + u5d * pr177
         + x62 * u14d * (x4 * pr33 + x5 * x59) - u15d * pr176);
     dq[142usize] = x81 * u5d - x82 * u15d
-        - x5 * (u14 * (x182 - 2.0 * (u15 * pr14)) + pr168)
-        - x4 * (x94 + x258 + x259 + x63 * u13d) + u14d * pr176
+        - x5 * (u14 * (x186 - 2.0 * (u15 * pr14)) + pr168)
+        - x4 * (x94 + x262 + x263 + x63 * u13d) + u14d * pr176
         + u5
             * (x4 * (x125 - 2.0 * x134 - 2.0 * x135)
-                + x5 * (2.0 * x188 - 2.0 * x189 - x206));
+                + x5 * (2.0 * x192 - 2.0 * x193 - x210));
     dq[143usize] = 0.0;
     dq[144usize] = 0.0;
     dq[145usize] = 0.0;
@@ -17867,20 +17870,20 @@ pub fn acceleration_constraint_jacobian(
         * (u7 * (x4 * (x3 * x401 + x402 - x406 - x2 * x405) - x343 * pr1)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr22 * ir0.powi(3i32)) - 2.0 * (pr22 * ir0)
-                    - 2.0 * (x10 * x270 * ir0) - pr23 * ir0.powi(3i32)
+                    - 2.0 * (x10 * x274 * ir0) - pr23 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr23 * ir0.powi(5i32))
-                    - 2.0 * (x270 * pr16 * ir0.powi(3i32)))
+                    - 2.0 * (x274 * pr16 * ir0.powi(3i32)))
             - u8
-                * (x272 + x273 - x10.powi(2i32) * x197 * ir0.powi(3i32)
+                * (x276 + x277 - x10.powi(2i32) * x201 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr7 * ir0.powi(5i32))
-                    + 2.0 * (x270 * pr3 * ir0.powi(3i32))) - u8d * x353
-            - u5 * (x2 * x401 + x3 * x405)) + u3 * (x298 + d3 * x194 - x16 * pr15)
+                    + 2.0 * (x274 * pr3 * ir0.powi(3i32))) - u8d * x353
+            - u5 * (x2 * x401 + x3 * x405)) + u3 * (x302 + d3 * x198 - x16 * pr15)
         - u5.powi(2i32) * pr63 - pr1 * pr113 - u5d * (x331 + rf * x340)
-        + u3d * (x17 - x160 - rf * x314) + u7d * x343 * pr46;
+        + u3d * (x17 - x168 - rf * x314) + u7d * x343 * pr46;
     let pr106 = pr15 * pr48;
     let pr192 = pr46 * pr106;
     let pr110 = u5 * x413;
-    dq[180usize] = x296
+    dq[180usize] = x300
         + rf
             * (x4
                 * (x7
@@ -17891,18 +17894,18 @@ pub fn acceleration_constraint_jacobian(
                                 - x345 * pr1) + x419
                             + u5 * (x2 * x416 - x11 * pr19 * ir0.powi(3i32)) + x421
                             + x422) - x3 * x423) + u7 * (x3 * x426 - x6 * x424))
-                + (x278 + x279 + x280 - x281) * pr66 - pr15 * pr77 * ir0.powi(3i32)
+                + (x282 + x283 + x284 - x285) * pr66 - pr15 * pr77 * ir0.powi(3i32)
                 - u8 * (x318 * pr3 * ir0.powi(3i32) + x408 * ir0)
                 - u3
                     * (x10 * x318 * ir0 + x318 * pr16 * ir0.powi(3i32)
                         + x11 * x408 * ir0))
-        + u5 * (x4 * (x103 - pr192 - d2 * (u5 + x112)) + x5 * (x271 + d1 * pr64))
+        + u5 * (x4 * (x103 - pr192 - d2 * (u5 + x112)) + x5 * (x275 + d1 * pr64))
         + x5 * (u7.powi(2i32) * pr116 - pr10 * pr110)
         - u5d
             * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr145 * ir0.powi(3i32))
                 + x5 * x341)
         - u3d * (x98 + x4 * ((pr118 * ir0 - x2 * x317) * pr10 + x319))
-        + u7d * (x5 * pr117 + rf * (x345 * pr70 + x346)) - u3 * (d3 * x300 + x360);
+        + u7d * (x5 * pr117 + rf * (x345 * pr70 + x346)) - u3 * (d3 * x304 + x360);
     dq[181usize] = 0.0;
     let pr120 = x4 * x329;
     let pr114 = rf * pr2;
@@ -17913,14 +17916,14 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x437 + pr2 * pr6 * ir0.powi(3i32) - x438 - x439) + x351 * pr1)
             + u5 * (pr2 * pr19 * ir0.powi(3i32) - x2 * x437) - u8d * x354
             - u8
-                * (x440 + x197 * pr38 * ir0.powi(3i32)
-                    + 3.0 * (pr7 * pr38 * ir0.powi(5i32)) + x194 * pr3 * ir0.powi(3i32)
-                    + x441 - x270 * pr2 * ir0.powi(3i32))
+                * (x440 + x201 * pr38 * ir0.powi(3i32)
+                    + 3.0 * (pr7 * pr38 * ir0.powi(5i32)) + x198 * pr3 * ir0.powi(3i32)
+                    + x441 - x274 * pr2 * ir0.powi(3i32))
             - u3
-                * (x292 + x293 + x294 + 3.0 * (pr2 * pr75 * ir0.powi(3i32))
-                    + x10 * x194 * ir0 + 3.0 * (pr23 * pr38 * ir0.powi(5i32))
-                    + x194 * pr16 * ir0.powi(3i32) - x9 * x270 * ir0
-                    - x270 * pr30 * ir0.powi(3i32))) + d3 * (u7 * x299 + u3 * x270)
+                * (x296 + x297 + x298 + 3.0 * (pr2 * pr75 * ir0.powi(3i32))
+                    + x10 * x198 * ir0 + 3.0 * (pr23 * pr38 * ir0.powi(5i32))
+                    + x198 * pr16 * ir0.powi(3i32) - x9 * x274 * ir0
+                    - x274 * pr30 * ir0.powi(3i32))) + d3 * (u7 * x303 + u3 * x274)
         + u5.powi(2i32) * pr120 + x434 * pr1 - u5d * (x2 * pr114 * ir0.powi(3i32) - pr47)
         - u3d * (x99 + rf * x324) - (x21 + rf * x351) * pr119;
     dq[183usize] = 0.0;
@@ -17939,21 +17942,21 @@ pub fn acceleration_constraint_jacobian(
     let pr44 = u4 * rf;
     dq[195usize] = rf
         * (u7
-            * (x4 * (x6 * x444 - u5 * pr3 * ir0.powi(3i32)) + x10 * x159 * ir0
-                + x159 * pr16 * ir0.powi(3i32) - pr137 * ir0
-                + 3.0 * (pr3 * pr72 * ir0.powi(3i32)) - x445 - x8 * x270 * ir0 - x446
-                + 3.0 * (x10 * pr73 * ir0.powi(5i32)) - x270 * pr49 * ir0.powi(3i32)
+            * (x4 * (x6 * x444 - u5 * pr3 * ir0.powi(3i32)) + x10 * x167 * ir0
+                + x167 * pr16 * ir0.powi(3i32) - pr137 * ir0
+                + 3.0 * (pr3 * pr72 * ir0.powi(3i32)) - x445 - x8 * x274 * ir0 - x446
+                + 3.0 * (x10 * pr73 * ir0.powi(5i32)) - x274 * pr49 * ir0.powi(3i32)
                 - x5 * x420) + x7 * (x4 * (x419 + x421 + x422) - x444 * pr1) - u4 * x420)
-        - x197 * pr43 + u3d * pr63 + u5d * (x2 * (x15 + x4 * x96) + x3 * pr63)
+        - x201 * pr43 + u3d * pr63 + u5d * (x2 * (x15 + x4 * x96) + x3 * pr63)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x331)
                 + x3 * (rr - x19 + x97 - rf * pr71)) - u7d * (d3 * x11 + rf * x344)
         - x3
-            * (u4 * (x152 + x5 * x289) - (x402 - x406) * pr44 + pr36 * pr62
-                - pr26 * pr113 + u4 * (x101 + x152 - x288 + pr62 * pr108))
+            * (u4 * (x152 + x5 * x293) - (x402 - x406) * pr44 + pr36 * pr62
+                - pr26 * pr113 + u4 * (x101 + x152 - x292 + pr62 * pr108))
         - x2
-            * (u4 * (x102 + rf * (x280 - x281)) + x296 - u5 * (d2 * pr26 - x295)
-                - (x5 * x397 + x317 * pr65) * pr44 + u4 * (x287 - pr44 * pr71 - x447));
+            * (u4 * (x102 + rf * (x284 - x285)) + x300 - u5 * (d2 * pr26 - x299)
+                - (x5 * x397 + x317 * pr65) * pr44 + u4 * (x291 - pr44 * pr71 - x447));
     let pr105 = x321 * pr21;
     let pr191 = pr6 * pr105;
     dq[196usize] = -(rf
@@ -17967,37 +17970,37 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x440 + x441
                                 - x4 * (pr109 * ir0.powi(3i32) - x6 * x448) - x5 * x416
-                                + x11.powi(2i32) * x159 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x167 * ir0.powi(3i32)
                                 + 3.0 * (pr73 * ir0.powi(5i32)))) + u3 * x424 + u8 * x426)
                 + x5 * x423)
             + u7
-                * (x4 * (x404 - x274 * pr12) - x11 * x300 * ir0 + x8 * x318 * ir0
-                    + x318 * pr49 * ir0.powi(3i32) - x5 * (x291 - x6 * x290 + x425))
+                * (x4 * (x404 - x278 * pr12) - x11 * x304 * ir0 + x8 * x318 * ir0
+                    + x318 * pr49 * ir0.powi(3i32) - x5 * (x295 - x6 * x294 + x425))
             - u4 * pr77 * ir0.powi(3i32))
         + u5 * (x4 * (u3 * x104 - x355 + x449) + x5 * (d2 * (u3 + pr35) + x3 * pr192))
-        + u4 * (x2 * (x295 - x6 * pr191 - rf * x4.powi(2i32) * pr106) + x334 * pr19)
+        + u4 * (x2 * (x299 - x6 * pr191 - rf * x4.powi(2i32) * pr106) + x334 * pr19)
         + (x147 + x407 - u3 * x5 * x7) * pr43
         + (pr0 * pr43 - u5 * (x19 - x105)
             + rf
-                * (x7 * (x5 * x424 - x4 * (x272 + x273 + x2 * (x5 * x410 + x321 * pr65)))
+                * (x7 * (x5 * x424 - x4 * (x276 + x277 + x2 * (x5 * x410 + x321 * pr65)))
                     - x11 * pr121 * ir0)) * pr6
         + (d3 * pr29 + rf * (x13 + x348 * pr11 - x349)) * pr119
         - u3d * (x19 - x105 - (pr122 * ir0 - x321 * pr70) * pr10)
         + x3 * u5d * (x97 - x4 * x341)
         - u4d * (x2 * pr12 * pr105 + x2 * (x15 + x333 - x11 * pr21 * ir0.powi(3i32)))
         - x3
-            * (x277 * pr1 + ((x417 - x418) * pr68 - x6 * (x411 + x412)) * pr44
+            * (x281 * pr1 + ((x417 - x418) * pr68 - x6 * (x411 + x412)) * pr44
                 + pr21 * pr110));
     dq[197usize] = 0.0;
     dq[198usize] = rf
         * (u7
-            * (x282 + x283 - x284
+            * (x286 + x287 - x288
                 + x4
                     * (u5 * pr2 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr2 * ir0.powi(3i32)) - u3 * x338)
-                + x5 * x437 - x9 * x159 * ir0 - x159 * pr30 * ir0.powi(3i32)
-                - 3.0 * (pr2 * pr72 * ir0.powi(3i32)) - x8 * x194 * ir0
-                - 3.0 * (x9 * pr73 * ir0.powi(5i32)) - x194 * pr49 * ir0.powi(3i32))
+                + x5 * x437 - x9 * x167 * ir0 - x167 * pr30 * ir0.powi(3i32)
+                - 3.0 * (pr2 * pr72 * ir0.powi(3i32)) - x8 * x198 * ir0
+                - 3.0 * (x9 * pr73 * ir0.powi(5i32)) - x198 * pr49 * ir0.powi(3i32))
             + x4
                 * (x6 * x423
                     - x7
@@ -18010,8 +18013,8 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr114 * ir0.powi(3i32) - x2 * pr47 - x3 * x339)
         - u7d * (d3 * x8 - rf * x352) - u3d * pr120
         - x2
-            * (u4 * (d3 * (x195 + x5 * pr20) + rf * (x5 * x433 - x328 * pr26))
-                + u4 * x452) - d3 * (u7 * x159 + u3 * x301);
+            * (u4 * (d3 * (x199 + x5 * pr20) + rf * (x5 * x433 - x328 * pr26))
+                + u4 * x452) - d3 * (u7 * x167 + u3 * x305);
     dq[199usize] = 0.0;
     dq[200usize] = 0.0;
     dq[201usize] = 0.0;
@@ -18025,18 +18028,18 @@ pub fn acceleration_constraint_jacobian(
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr142 = x11 * x456;
-    du[3usize] = x229 * pr35 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr6
+    du[3usize] = x233 * pr35 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr6
         + d3 * (x3 * x453 + x454 * pr37)
         - rf
-            * (4.0 * x282 + 10.0 * x283 - 2.0 * x398 - 6.0 * x399
+            * (4.0 * x286 + 10.0 * x287 - 2.0 * x398 - 6.0 * x399
                 + 6.0 * (x10 * pr40 * ir0.powi(5i32)) + pr142 * ir0.powi(3i32)
                 - x11.powi(3i32) * x456 * ir0.powi(3i32) - 2.0 * (pr142 * ir0));
     let pr143 = x11 * x457;
     du[4usize] = -(rf
-        * ((4.0 * x272 + 10.0 * x273 - 2.0 * x414 - 6.0 * x415
+        * ((4.0 * x276 + 10.0 * x277 - 2.0 * x414 - 6.0 * x415
             + 6.0 * (pr40 * ir0.powi(5i32))) * pr68 + pr143 * ir0.powi(3i32)
             - x11.powi(3i32) * x457 * ir0.powi(3i32) - 2.0 * (pr143 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr12) + x2 * x357) - x361 * pr15 - x229 * pr19);
+        - d3 * (2.0 * (u4 * x4 * pr12) + x2 * x357) - x361 * pr15 - x233 * pr19);
     du[5usize] = 0.0;
     let pr144 = x11 * x458;
     du[6usize] = -(rf
@@ -18063,9 +18066,9 @@ pub fn acceleration_constraint_jacobian(
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = -(2.0 * (u10 * pr79)
-        + d13 * (x460 * pr160 - x27 * (2.0 * x177 - x34 * x459)));
+        + d13 * (x460 * pr160 - x27 * (2.0 * x183 - x34 * x459)));
     du[26usize] = d13 * (2.0 * (x35 * pr86) - x26 * x364);
-    du[27usize] = -(d13 * (x26 * (2.0 * x205 + x35 * x459) + x460 * pr90));
+    du[27usize] = -(d13 * (x26 * (2.0 * x209 + x35 * x459) + x460 * pr90));
     du[28usize] = 0.0;
     du[29usize] = 0.0;
     du[30usize] = 0.0;
@@ -18078,12 +18081,12 @@ pub fn acceleration_constraint_jacobian(
     du[37usize] = 0.0;
     du[38usize] = u7 * (2.0 * x40 + 2.0 * x41);
     du[39usize] = 0.0;
-    du[40usize] = d12 * (2.0 * x162 + 2.0 * x163)
-        + d13 * (x34 * x466 + x35 * (2.0 * x175 - x464 + x465));
-    du[41usize] = d12 * (2.0 * x305 + 2.0 * x306)
+    du[40usize] = d12 * (2.0 * x153 + 2.0 * x154)
+        + d13 * (x34 * x466 + x35 * (2.0 * x181 - x464 + x465));
+    du[41usize] = d12 * (2.0 * x155 + 2.0 * x156)
         + d13 * (2.0 * (x34 * pr83) + x25 * x467 + x35 * (2.0 * x114 - x25 * x367));
     du[42usize] = d13 * (2.0 * (x32 * pr51) - x35 * x469);
-    du[43usize] = d13 * (x35 * x470 + x34 * (2.0 * x168 + 2.0 * x169 + 2.0 * x171));
+    du[43usize] = d13 * (x35 * x470 + x34 * (2.0 * x174 + 2.0 * x175 + 2.0 * x177));
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
@@ -18097,11 +18100,11 @@ pub fn acceleration_constraint_jacobian(
     du[54usize] = 0.0;
     du[55usize] = 0.0;
     du[56usize] = -(d12 * (2.0 * x141 - 2.0 * x142)
-        - d13 * (x35 * (2.0 * x171 + x25 * x462 + x463 * pr52) - x34 * x470));
-    du[57usize] = d12 * (2.0 * x304 - 2.0 * x307)
+        - d13 * (x35 * (2.0 * x177 + x25 * x462 + x463 * pr52) - x34 * x470));
+    du[57usize] = d12 * (2.0 * x308 - 2.0 * x309)
         + d13 * (2.0 * (pr27 * pr90) - x24 * x467 + x35 * (2.0 * x115 + x24 * x367));
     du[58usize] = d13 * (2.0 * (x33 * pr51) + x35 * (x24 * x468 - x463 * pr55));
-    du[59usize] = d13 * (x35 * x466 + x34 * (2.0 * x172 - 2.0 * x173 - 2.0 * x175));
+    du[59usize] = d13 * (x35 * x466 + x34 * (2.0 * x178 - 2.0 * x179 - 2.0 * x181));
     du[60usize] = 0.0;
     du[61usize] = 0.0;
     du[62usize] = 0.0;
@@ -18111,15 +18114,15 @@ pub fn acceleration_constraint_jacobian(
     du[66usize] = 0.0;
     du[67usize] = 0.0;
     du[68usize] = -(x4 * (2.0 * x121 - 2.0 * x127 + 2.0 * x128)
-        + x5 * (2.0 * x202 - 2.0 * x203 + 2.0 * x204));
+        + x5 * (2.0 * x206 - 2.0 * x207 + 2.0 * x208));
     du[69usize] = 0.0;
     du[70usize] = 0.0;
     du[71usize] = 0.0;
     du[72usize] = -(2.0 * (x32 * pr1) + x4 * x469);
-    du[73usize] = -(x5 * (2.0 * x248 + (2.0 * u10 + 2.0 * (u5 * x24)) * pr4)
+    du[73usize] = -(x5 * (2.0 * x252 + (2.0 * u10 + 2.0 * (u5 * x24)) * pr4)
         + x4 * (2.0 * x123 + 2.0 * (u5 * pr13) - x24 * x377));
     du[74usize] = x5 * (2.0 * x122 - 2.0 * x129 - 2.0 * x130)
-        + x4 * (2.0 * x198 - x464 + x465);
+        + x4 * (2.0 * x202 - x464 + x465);
     du[75usize] = 0.0;
     du[76usize] = 0.0;
     du[77usize] = 0.0;
@@ -18139,9 +18142,9 @@ pub fn acceleration_constraint_jacobian(
     du[91usize] = 0.0;
     du[92usize] = 0.0;
     du[93usize] = -(2.0 * (u14 * pr80)
-        + d13 * (x472 * pr175 - x60 * (2.0 * x193 - x67 * x471)));
+        + d13 * (x472 * pr175 - x60 * (2.0 * x197 - x67 * x471)));
     du[94usize] = d13 * (2.0 * (x68 * pr97) - x59 * x380);
-    du[95usize] = -(d13 * (x59 * (2.0 * x213 + x68 * x471) + x472 * pr101));
+    du[95usize] = -(d13 * (x59 * (2.0 * x217 + x68 * x471) + x472 * pr101));
     du[96usize] = 0.0;
     du[97usize] = 0.0;
     du[98usize] = 0.0;
@@ -18154,12 +18157,12 @@ pub fn acceleration_constraint_jacobian(
     du[105usize] = 0.0;
     du[106usize] = 0.0;
     du[107usize] = 0.0;
-    du[108usize] = d12 * (2.0 * x178 + 2.0 * x179)
-        + d13 * (x67 * x478 + x68 * (2.0 * x191 - x476 + x477));
-    du[109usize] = d12 * (2.0 * x309 + 2.0 * x310)
+    du[108usize] = d12 * (2.0 * x157 + 2.0 * x158)
+        + d13 * (x67 * x478 + x68 * (2.0 * x195 - x476 + x477));
+    du[109usize] = d12 * (2.0 * x159 + 2.0 * x160)
         + d13 * (2.0 * (x67 * pr94) + x58 * x479 + x68 * (2.0 * x117 - x58 * x383));
     du[110usize] = d13 * (2.0 * (x65 * pr57) - x68 * x481);
-    du[111usize] = d13 * (x68 * x482 + x67 * (2.0 * x184 + 2.0 * x185 + 2.0 * x187));
+    du[111usize] = d13 * (x68 * x482 + x67 * (2.0 * x188 + 2.0 * x189 + 2.0 * x191));
     du[112usize] = 0.0;
     du[113usize] = 0.0;
     du[114usize] = 0.0;
@@ -18173,17 +18176,17 @@ pub fn acceleration_constraint_jacobian(
     du[122usize] = 0.0;
     du[123usize] = 0.0;
     du[124usize] = -(d12 * (2.0 * x143 - 2.0 * x144)
-        - d13 * (x68 * (2.0 * x187 + x58 * x474 + x475 * pr58) - x67 * x482));
-    du[125usize] = d12 * (2.0 * x308 - 2.0 * x311)
+        - d13 * (x68 * (2.0 * x191 + x58 * x474 + x475 * pr58) - x67 * x482));
+    du[125usize] = d12 * (2.0 * x310 - 2.0 * x311)
         + d13 * (2.0 * (pr28 * pr101) - x57 * x479 + x68 * (2.0 * x118 + x57 * x383));
     du[126usize] = d13 * (2.0 * (x66 * pr57) + x68 * (x57 * x480 - x475 * pr61));
-    du[127usize] = d13 * (x68 * x478 + x67 * (2.0 * x188 - 2.0 * x189 - 2.0 * x191));
+    du[127usize] = d13 * (x68 * x478 + x67 * (2.0 * x192 - 2.0 * x193 - 2.0 * x195));
     du[128usize] = 0.0;
     du[129usize] = 0.0;
     du[130usize] = 0.0;
     du[131usize] = 0.0;
     du[132usize] = -(x4 * (2.0 * x124 - 2.0 * x132 + 2.0 * x133)
-        + x5 * (2.0 * x210 - 2.0 * x211 + 2.0 * x212));
+        + x5 * (2.0 * x214 - 2.0 * x215 + 2.0 * x216));
     du[133usize] = 0.0;
     du[134usize] = 0.0;
     du[135usize] = 0.0;
@@ -18192,10 +18195,10 @@ pub fn acceleration_constraint_jacobian(
     du[138usize] = 0.0;
     du[139usize] = 0.0;
     du[140usize] = -(2.0 * (x65 * pr1) + x4 * x481);
-    du[141usize] = -(x5 * (2.0 * x267 + (2.0 * u14 + 2.0 * (u5 * x57)) * pr5)
+    du[141usize] = -(x5 * (2.0 * x271 + (2.0 * u14 + 2.0 * (u5 * x57)) * pr5)
         + x4 * (2.0 * x126 + 2.0 * (u5 * pr14) - x57 * x393));
     du[142usize] = x5 * (2.0 * x125 - 2.0 * x134 - 2.0 * x135)
-        + x4 * (2.0 * x206 - x476 + x477);
+        + x4 * (2.0 * x210 - x476 + x477);
     du[143usize] = 0.0;
     du[144usize] = x148;
     du[145usize] = x149;
@@ -18231,24 +18234,24 @@ pub fn acceleration_constraint_jacobian(
     du[175usize] = 0.0;
     du[176usize] = x148;
     du[177usize] = x149;
-    du[178usize] = x87 - x88 - x153 * pr6 - x16 * pr35 - d3 * x159
-        + rf * (x282 + x283 - x284);
+    du[178usize] = x87 - x88 - x161 * pr6 - x16 * pr35 - d3 * x167
+        + rf * (x286 + x287 - x288);
     let pr111 = u7 * x4;
-    du[179usize] = u3 * (x17 - x160)
+    du[179usize] = u3 * (x17 - x168)
         - rf * (u3 * x314 + u5 * x340 + u8 * x353 - x343 * pr111) - pr1 * pr62;
-    du[180usize] = -(x4 * (2.0 * x271 + x104 * pr64)
+    du[180usize] = -(x4 * (2.0 * x275 + x104 * pr64)
         - x5 * (2.0 * x103 - x483 - d2 * (2.0 * u5 + x112))
         - rf
             * (x2 * pr22 * ir0.powi(3i32) - pr19 * ir0
-                - (x3 * x290
+                - (x3 * x294
                     - x2 * (x442 + x443 + x11 * pr15 * ir0.powi(3i32) + x345 * pr111))
-                    * pr0 + x222 * pr66));
+                    * pr0 + x226 * pr66));
     du[181usize] = 0.0;
     du[182usize] = -(rf
-        * (x4 * (x278 + x279 - x281 + u7 * (x336 + 2.0 * x337 - x350)) + u3 * x324
+        * (x4 * (x282 + x283 - x285 + u7 * (x336 + 2.0 * x337 - x350)) + u3 * x324
             + u8 * x354 - u5 * (x346 - x2 * pr2 * ir0.powi(3i32)))
         + d3 * (u3 * x10 + 2.0 * x139 - x140) - x329 * pr1);
-    du[183usize] = rf * (x285 - x286);
+    du[183usize] = rf * (x289 - x290);
     du[184usize] = 0.0;
     du[185usize] = 0.0;
     du[186usize] = 0.0;
@@ -18259,12 +18262,12 @@ pub fn acceleration_constraint_jacobian(
     du[191usize] = 0.0;
     du[192usize] = x150;
     du[193usize] = x148;
-    du[194usize] = -(x85 + x86 + x295 - x4 * x289);
+    du[194usize] = -(x85 + x86 + x299 - x4 * x293);
     du[195usize] = -(x11 * pr43
         - x2
-            * (x101 + 2.0 * x152 - 2.0 * x288
-                + x5 * (x100 - x103 + rf * (x275 + x7 * x484)))
-        + x3 * (x102 + 2.0 * x287 - x447 + rf * (x280 - x6 * x484))
+            * (x101 + 2.0 * x152 - 2.0 * x292
+                + x5 * (x100 - x103 + rf * (x279 + x7 * x484)))
+        + x3 * (x102 + 2.0 * x291 - x447 + rf * (x284 - x6 * x484))
         + rf * (x403 + x404 - x444 * pr0 + u7 * x344));
     du[196usize] = -(x4
         * (rf
@@ -18274,9 +18277,9 @@ pub fn acceleration_constraint_jacobian(
         - x5 * (x355 - 2.0 * x449 - u3 * x96 - u8 * pr10 * ir0));
     du[197usize] = 0.0;
     du[198usize] = -(rf
-        * (x5 * pr22 * ir0.powi(3i32) - x292 - x293 - x294 + x4 * (x291 - x450 - x451)
+        * (x5 * pr22 * ir0.powi(3i32) - x296 - x297 - x298 + x4 * (x295 - x450 - x451)
             - u4 * pr2 * ir0.powi(3i32) - u7 * x352)
-        + d3 * (x268 + x269 + x303 + u3 * pr0) + x3 * x452 + pr6 * pr47);
+        + d3 * (x272 + x273 + x307 + u3 * pr0) + x3 * x452 + pr6 * pr47);
     du[199usize] = rf * (x4 * (pr20 * ir0 + x7 * pr22 * ir0.powi(3i32)) - pr127 * ir0);
     du[200usize] = 0.0;
     du[201usize] = 0.0;
@@ -18286,6 +18289,7706 @@ pub fn acceleration_constraint_jacobian(
     du[205usize] = 0.0;
     du[206usize] = 0.0;
     du[207usize] = 0.0;
+}
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 22286 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 256usize],
+    k_u: &mut [f64; 256usize],
+    r_q: &mut [f64; 256usize],
+    r_u: &mut [f64; 256usize],
+    r_r: &mut [f64; 64usize],
+    g_q: &mut [f64; 208usize],
+    c_q: &mut [f64; 208usize],
+    c_u: &mut [f64; 208usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4 = p[26usize];
+    let d5 = p[27usize];
+    let fcl = r[3usize];
+    let d6 = p[28usize];
+    let d7 = p[29usize];
+    let d8 = p[30usize];
+    let d9 = p[31usize];
+    let d10 = p[32usize];
+    let d12 = p[34usize];
+    let d13 = p[35usize];
+    let l5 = p[36usize];
+    let l6 = p[37usize];
+    let mg = p[38usize];
+    let ig11 = p[39usize];
+    let ig33 = p[40usize];
+    let mh = p[41usize];
+    let ih11 = p[42usize];
+    let ih33 = p[43usize];
+    let mi = p[44usize];
+    let ii11 = p[45usize];
+    let ii33 = p[46usize];
+    let mj = p[47usize];
+    let ij11 = p[48usize];
+    let ij33 = p[49usize];
+    let q9 = q[8usize];
+    let u9 = u[8usize];
+    let q10 = q[9usize];
+    let u10 = u[9usize];
+    let q11 = q[10usize];
+    let u11 = u[10usize];
+    let q12 = q[11usize];
+    let u12 = u[11usize];
+    let q13 = q[12usize];
+    let u13 = u[12usize];
+    let q14 = q[13usize];
+    let u14 = u[13usize];
+    let q15 = q[14usize];
+    let u15 = u[14usize];
+    let q16 = q[15usize];
+    let u16 = u[15usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let u9d = a[8usize];
+    let u10d = a[9usize];
+    let u11d = a[10usize];
+    let u12d = a[11usize];
+    let u13d = a[12usize];
+    let u14d = a[13usize];
+    let u15d = a[14usize];
+    let u16d = a[15usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let lam_6 = lam[5usize];
+    let lam_7 = lam[6usize];
+    let lam_8 = lam[7usize];
+    let lam_9 = lam[8usize];
+    let lam_10 = lam[9usize];
+    let lam_11 = lam[10usize];
+    let lam_12 = lam[11usize];
+    let lam_13 = lam[12usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = q9.cos();
+    let x5 = q9.sin();
+    let x6 = q10.cos();
+    let x7 = q10.sin();
+    let x8 = q11.cos();
+    let x9 = q11.sin();
+    let pr12 = x6 * x8;
+    let x10 = pr12;
+    let pr40 = x7 * x8;
+    let x11 = x5 * pr40;
+    let pr312 = x4 * x9;
+    let x12 = pr312;
+    let x13 = x11 + x12;
+    let pr313 = x5 * x9;
+    let x14 = pr313 - x4 * pr40;
+    let pr311 = x4 * x8;
+    let x15 = pr311;
+    let pr16 = x7 * x9;
+    let x16 = x5 * pr16;
+    let x17 = x15 - x16;
+    let x18 = x4 * pr16;
+    let pr257 = x5 * x8;
+    let x19 = pr257;
+    let x20 = x18 + x19;
+    let x21 = q12.cos();
+    let x22 = q12.sin();
+    let x23 = d3 + d9;
+    let x24 = d12 * x7;
+    let pr0 = x5 * x6;
+    let x25 = d12 * pr0;
+    let pr26 = x4 * x6;
+    let x26 = d12 * pr26;
+    let x27 = x21 * pr12;
+    let pr259 = x7 * x22;
+    let x28 = pr259;
+    let x29 = x27 - x28;
+    let x30 = x13 * x21;
+    let x31 = x22 * pr0;
+    let x32 = x30 + x31;
+    let x33 = x14 * x21;
+    let x34 = x22 * pr26;
+    let x35 = x33 - x34;
+    let pr314 = x7 * x21;
+    let x36 = x22 * pr12 + pr314;
+    let x37 = x13 * x22;
+    let x38 = x21 * pr0;
+    let x39 = x37 - x38;
+    let x40 = x14 * x22;
+    let x41 = x21 * pr26;
+    let x42 = x40 + x41;
+    let x43 = x0 * pr12;
+    let x44 = x1 * x14;
+    let x45 = x43 + x44;
+    let x46 = x0 * x14;
+    let pr510 = x1 * pr12;
+    let x47 = pr510;
+    let x48 = x46 - x47;
+    let x49 = x1 * x20;
+    let pr6 = x6 * x9;
+    let x50 = x0 * pr6;
+    let x51 = x49 - x50;
+    let x52 = x1 * pr6;
+    let x53 = x0 * x20;
+    let x54 = x52 + x53;
+    let pr490 = x0 * x7;
+    let x55 = pr490;
+    let x56 = x1 * pr26;
+    let x57 = x55 + x56;
+    let pr360 = x1 * x7;
+    let x58 = x0 * pr26 - pr360;
+    let x59 = q13.cos();
+    let x60 = q13.sin();
+    let x61 = q14.cos();
+    let x62 = q14.sin();
+    let x63 = q15.cos();
+    let x64 = q15.sin();
+    let pr13 = x61 * x63;
+    let x65 = pr13;
+    let pr46 = x62 * x63;
+    let x66 = x60 * pr46;
+    let pr320 = x59 * x64;
+    let x67 = pr320;
+    let x68 = x66 + x67;
+    let pr321 = x60 * x64;
+    let x69 = pr321 - x59 * pr46;
+    let pr319 = x59 * x63;
+    let x70 = pr319;
+    let pr17 = x62 * x64;
+    let x71 = x60 * pr17;
+    let x72 = x70 - x71;
+    let x73 = x59 * pr17;
+    let pr263 = x60 * x63;
+    let x74 = pr263;
+    let x75 = x73 + x74;
+    let x76 = q16.cos();
+    let x77 = q16.sin();
+    let x78 = d12 * x62;
+    let pr1 = x60 * x61;
+    let x79 = d12 * pr1;
+    let pr27 = x59 * x61;
+    let x80 = d12 * pr27;
+    let x81 = x76 * pr13;
+    let pr265 = x62 * x77;
+    let x82 = pr265;
+    let x83 = x81 - x82;
+    let x84 = x68 * x76;
+    let x85 = x77 * pr1;
+    let x86 = x84 + x85;
+    let x87 = x69 * x76;
+    let x88 = x77 * pr27;
+    let x89 = x87 - x88;
+    let pr322 = x62 * x76;
+    let x90 = x77 * pr13 + pr322;
+    let x91 = x68 * x77;
+    let x92 = x76 * pr1;
+    let x93 = x91 - x92;
+    let x94 = x69 * x77;
+    let x95 = x76 * pr27;
+    let x96 = x94 + x95;
+    let x97 = x0 * pr13;
+    let x98 = x1 * x69;
+    let x99 = x97 + x98;
+    let x100 = x0 * x69;
+    let pr511 = x1 * pr13;
+    let x101 = pr511;
+    let x102 = x100 - x101;
+    let x103 = x1 * x75;
+    let pr7 = x61 * x64;
+    let x104 = x0 * pr7;
+    let x105 = x103 - x104;
+    let x106 = x1 * pr7;
+    let x107 = x0 * x75;
+    let x108 = x106 + x107;
+    let pr492 = x0 * x62;
+    let x109 = pr492;
+    let x110 = x1 * pr27;
+    let x111 = x109 + x110;
+    let pr361 = x1 * x62;
+    let x112 = x0 * pr27 - pr361;
+    let pr207 = u10 * x6;
+    let x113 = x21 * pr207;
+    let pr178 = x4 * pr6;
+    let x114 = u10 * pr178;
+    let pr216 = u14 * x61;
+    let x115 = x76 * pr216;
+    let pr181 = x59 * pr7;
+    let x116 = u14 * pr181;
+    let pr9 = u5 * x0;
+    let x117 = d2 * pr9;
+    let pr516 = d12 * x6;
+    let x118 = pr516;
+    let pr572 = x22 * pr40;
+    let pr397 = x6 * x21;
+    let x119 = pr572 - pr397;
+    let x120 = x26 + d13 * x42;
+    let pr146 = x5 * x7;
+    let x121 = d12 * pr146;
+    let x122 = x25 - d13 * x39;
+    let pr208 = x4 * x7;
+    let x123 = d12 * pr208;
+    let pr557 = u10.powi(2i32) * x4;
+    let x124 = pr40 * pr557;
+    let pr161 = x0 * x17;
+    let x125 = pr161;
+    let x126 = pr16 * pr557;
+    let pr518 = d12 * x61;
+    let x127 = pr518;
+    let pr596 = x77 * pr46;
+    let pr416 = x61 * x76;
+    let x128 = pr596 - pr416;
+    let x129 = x80 + d13 * x96;
+    let pr151 = x60 * x62;
+    let x130 = d12 * pr151;
+    let x131 = x79 - d13 * x93;
+    let pr217 = x59 * x62;
+    let x132 = d12 * pr217;
+    let pr581 = u14.powi(2i32) * x59;
+    let x133 = pr46 * pr581;
+    let pr162 = x0 * x72;
+    let x134 = pr162;
+    let x135 = pr17 * pr581;
+    let x136 = l1 * x0;
+    let x137 = l2 * x1;
+    let x138 = x136 + x137;
+    let x139 = l2 * x0;
+    let x140 = l1 * x1;
+    let x141 = x139 - x140;
+    let x142 = rr - x139 + x140;
+    let x143 = x0 * x29;
+    let x144 = x1 * x35;
+    let x145 = x143 + x144;
+    let x146 = x0 * x35;
+    let x147 = x1 * x29;
+    let x148 = x146 - x147;
+    let x149 = x0 * x36;
+    let x150 = x1 * x42;
+    let x151 = x149 + x150;
+    let x152 = x0 * x42;
+    let x153 = x1 * x36;
+    let x154 = x152 - x153;
+    let x155 = x0 * x83;
+    let x156 = x1 * x89;
+    let x157 = x155 + x156;
+    let x158 = x0 * x89;
+    let x159 = x1 * x83;
+    let x160 = x158 - x159;
+    let x161 = x0 * x90;
+    let x162 = x1 * x96;
+    let x163 = x161 + x162;
+    let x164 = x0 * x96;
+    let x165 = x1 * x90;
+    let x166 = x164 - x165;
+    let x167 = x138.powi(2i32);
+    let x168 = l4 * x1;
+    let x169 = l4 * x0;
+    let x170 = d2 + l4;
+    let x171 = d3 + l3;
+    let x172 = x0 * x170;
+    let x173 = x1 * x170;
+    let pr8 = u5 * x1;
+    let x174 = d2 * pr8;
+    let x175 = x0 * d6;
+    let x176 = x1 * d8;
+    let x177 = x0 * d8;
+    let x178 = x1 * d6;
+    let pr195 = l5 * x57;
+    let x179 = pr195;
+    let pr101 = l5 * pr0;
+    let x180 = pr101;
+    let pr167 = l5 * x58;
+    let x181 = pr167;
+    let pr20 = l5 * x7;
+    let x182 = pr20;
+    let pr4 = l5 * x6;
+    let pr561 = x4 * pr4;
+    let x183 = pr561;
+    let x184 = u9 * pr6;
+    let x185 = u10 * x8;
+    let x186 = x184 - x185;
+    let x187 = u9 * pr12;
+    let x188 = u10 * x9;
+    let x189 = x187 + x188;
+    let pr255 = u10 * u11;
+    let x190 = x9 * pr255;
+    let pr79 = u9 * x7;
+    let x191 = pr79;
+    let x192 = u11 + x191;
+    let x193 = x8 * pr255;
+    let x194 = x175 + x176 + x179;
+    let x195 = rr - x177 + x178 - x181;
+    let x196 = 1.0 * d7 - x180;
+    let x197 = d8 + x183;
+    let x198 = d6 + x182;
+    let x199 = x0 * x197;
+    let x200 = x1 * x198;
+    let x201 = x199 - x200;
+    let x202 = x1 * x197 + x0 * x198;
+    let x203 = d12 * x57;
+    let x204 = d12 * x58;
+    let x205 = l6 * x151;
+    let x206 = l6 * x39;
+    let x207 = l6 * x154;
+    let pr303 = l6 * x36;
+    let x208 = pr303;
+    let x209 = l6 * x42;
+    let x210 = d12 * x186;
+    let pr179 = x21 * x186;
+    let x211 = l6 * pr179;
+    let x212 = x210 + x211;
+    let x213 = d12 * x189;
+    let pr531 = l6 * x21;
+    let x214 = x189 * pr531;
+    let x215 = x45 * x212;
+    let x216 = x13 * x212;
+    let pr2 = l6 * x22;
+    let pr223 = x186 * pr2;
+    let x217 = pr0 * pr223;
+    let x218 = x48 * x212;
+    let x219 = x7 * pr223;
+    let x220 = pr26 * pr223;
+    let x221 = x14 * x212;
+    let x222 = u9 * pr207;
+    let x223 = x192 * x212;
+    let x224 = x175 + x176 + x203 + x205;
+    let x225 = rr - x177 + x178 - x204 - x207;
+    let x226 = 1.0 * d7 - x25 + x206;
+    let x227 = d8 + x26 + x209;
+    let x228 = d6 + x24 + x208;
+    let x229 = d12 * pr12;
+    let x230 = x7 * pr2;
+    let pr137 = l6 * u12.powi(2i32);
+    let x231 = x151 * pr137;
+    let x232 = x0 * x227;
+    let x233 = x1 * x228;
+    let x234 = x232 - x233;
+    let pr576 = x57 * pr6;
+    let x235 = pr2 * pr576;
+    let pr80 = x8 * x57;
+    let x236 = pr2 * pr80;
+    let x237 = x39 * pr137;
+    let x238 = x154 * pr137;
+    let x239 = x1 * x227 + x0 * x228;
+    let pr119 = x9 * pr2;
+    let pr145 = x5 * x6.powi(2i32);
+    let x240 = pr119 * pr145;
+    let pr260 = x8 * pr0;
+    let x241 = pr2 * pr260;
+    let x242 = x42 * pr137;
+    let x243 = x4 * x6.powi(2i32) * pr119;
+    let x244 = pr2 * pr40;
+    let pr442 = pr2 * pr12;
+    let x245 = x4 * pr442;
+    let x246 = l6 * x29;
+    let x247 = x54 * x226;
+    let x248 = x39 * x225 + x154 * x226;
+    let pr196 = l5 * x111;
+    let x249 = pr196;
+    let pr102 = l5 * pr1;
+    let x250 = pr102;
+    let pr168 = l5 * x112;
+    let x251 = pr168;
+    let pr21 = l5 * x62;
+    let x252 = pr21;
+    let pr5 = l5 * x61;
+    let pr585 = x59 * pr5;
+    let x253 = pr585;
+    let x254 = u13 * pr7;
+    let x255 = u14 * x63;
+    let x256 = x254 - x255;
+    let x257 = u13 * pr13;
+    let x258 = u14 * x64;
+    let x259 = x257 + x258;
+    let pr261 = u14 * u15;
+    let x260 = x64 * pr261;
+    let pr81 = u13 * x62;
+    let x261 = pr81;
+    let x262 = u15 + x261;
+    let x263 = x63 * pr261;
+    let x264 = x175 + x176 + x249;
+    let x265 = rr - x177 + x178 - x251;
+    let x266 = 1.0 * d7 + x250;
+    let x267 = d8 + x253;
+    let x268 = d6 + x252;
+    let x269 = x0 * x267;
+    let x270 = x1 * x268;
+    let x271 = x269 - x270;
+    let x272 = x1 * x267 + x0 * x268;
+    let x273 = d12 * x111;
+    let x274 = d12 * x112;
+    let x275 = l6 * x163;
+    let x276 = l6 * x93;
+    let x277 = l6 * x166;
+    let pr304 = l6 * x90;
+    let x278 = pr304;
+    let x279 = l6 * x96;
+    let x280 = d12 * x256;
+    let pr182 = x76 * x256;
+    let x281 = l6 * pr182;
+    let x282 = x280 + x281;
+    let x283 = d12 * x259;
+    let pr533 = l6 * x76;
+    let x284 = x259 * pr533;
+    let x285 = x99 * x282;
+    let x286 = x68 * x282;
+    let pr3 = l6 * x77;
+    let pr224 = x256 * pr3;
+    let x287 = pr1 * pr224;
+    let x288 = x102 * x282;
+    let x289 = x62 * pr224;
+    let x290 = pr27 * pr224;
+    let x291 = x69 * x282;
+    let x292 = u13 * pr216;
+    let x293 = x262 * x282;
+    let x294 = x175 + x176 + x273 + x275;
+    let x295 = rr - x177 + x178 - x274 - x277;
+    let x296 = 1.0 * d7 + x79 - x276;
+    let x297 = d8 + x80 + x279;
+    let x298 = d6 + x78 + x278;
+    let x299 = d12 * pr13;
+    let x300 = x62 * pr3;
+    let pr138 = l6 * u16.powi(2i32);
+    let x301 = x163 * pr138;
+    let x302 = x0 * x297;
+    let x303 = x1 * x298;
+    let x304 = x302 - x303;
+    let pr600 = x111 * pr7;
+    let x305 = pr3 * pr600;
+    let pr82 = x63 * x111;
+    let x306 = pr3 * pr82;
+    let x307 = x93 * pr138;
+    let x308 = x166 * pr138;
+    let x309 = x1 * x297 + x0 * x298;
+    let pr123 = x64 * pr3;
+    let pr150 = x60 * x61.powi(2i32);
+    let x310 = pr123 * pr150;
+    let pr266 = x63 * pr1;
+    let x311 = pr3 * pr266;
+    let x312 = x96 * pr138;
+    let x313 = x59 * x61.powi(2i32) * pr123;
+    let x314 = pr3 * pr46;
+    let pr443 = pr3 * pr13;
+    let x315 = x59 * pr443;
+    let x316 = l6 * x83;
+    let x317 = x108 * x296;
+    let x318 = x93 * x295 - x166 * x296;
+    let x319 = ic11 * x0;
+    let x320 = ic31 * x1;
+    let x321 = ic31 * x0;
+    let x322 = ic33 * x1;
+    let x323 = ie31 * x1;
+    let x324 = ie33 * x1;
+    let x325 = u5 * x13;
+    let x326 = u5 * x17;
+    let x327 = u5 * pr0;
+    let pr42 = x9 * pr0;
+    let x328 = u10 * pr42;
+    let pr94 = ig33 * x57;
+    let x329 = pr94;
+    let x330 = pr0 * pr94;
+    let pr113 = ig33 * pr0;
+    let x331 = pr113;
+    let pr563 = x5.powi(2i32) * x6.powi(2i32);
+    let x332 = ig33 * pr563;
+    let x333 = u5 * x32;
+    let x334 = u5 * x39;
+    let x335 = x21 * x189;
+    let x336 = x22 * x192;
+    let x337 = x22 * x189;
+    let x338 = x21 * x192;
+    let x339 = x337 + x338;
+    let x340 = x22 * pr207;
+    let x341 = ih11 * x51;
+    let pr69 = ih33 * x39;
+    let x342 = x151 * pr69;
+    let x343 = ih11 * x17;
+    let x344 = ih33 * x39.powi(2i32);
+    let pr202 = ih11 * x29;
+    let x345 = x32 * pr202;
+    let pr38 = ih33 * x36;
+    let pr573 = x39 * pr38;
+    let x346 = pr573;
+    let pr32 = ih33 * x21;
+    let x347 = x39 * pr32;
+    let pr114 = ih11 * x22;
+    let x348 = x32 * pr114;
+    let x349 = u5 * x68;
+    let x350 = u5 * x72;
+    let x351 = u5 * pr1;
+    let pr48 = x64 * pr1;
+    let x352 = u14 * pr48;
+    let pr96 = ii33 * x111;
+    let x353 = pr96;
+    let x354 = pr1 * pr96;
+    let pr115 = ii33 * pr1;
+    let x355 = pr115;
+    let pr587 = x60.powi(2i32) * x61.powi(2i32);
+    let x356 = ii33 * pr587;
+    let x357 = u5 * x86;
+    let x358 = u5 * x93;
+    let x359 = x76 * x259;
+    let x360 = x77 * x262;
+    let x361 = x77 * x259;
+    let x362 = x76 * x262;
+    let x363 = x361 + x362;
+    let x364 = x77 * pr216;
+    let x365 = ij11 * x105;
+    let pr70 = ij33 * x93;
+    let x366 = x163 * pr70;
+    let x367 = ij11 * x72;
+    let x368 = ij33 * x93.powi(2i32);
+    let pr204 = ij11 * x83;
+    let x369 = x86 * pr204;
+    let pr39 = ij33 * x90;
+    let pr597 = x93 * pr39;
+    let x370 = pr597;
+    let pr33 = ij33 * x76;
+    let x371 = x93 * pr33;
+    let pr116 = ij11 * x77;
+    let x372 = x86 * pr116;
+    let x373 = x0 * d4 + x1 * d5;
+    let x374 = x0 * d5;
+    let x375 = x1 * d4;
+    let x376 = if22 * u8d;
+    let x377 = x177 - x178 + x181;
+    let x378 = x177 - x178 + x204 + x207;
+    let x379 = x177 - x178 + x251;
+    let x380 = x177 - x178 + x274 + x277;
+    let x381 = pr0 * pr9;
+    let x382 = x26 + x209;
+    let x383 = x25 - x206;
+    let x384 = x0 * pr208;
+    let pr501 = x1 * x6;
+    let x385 = pr501;
+    let x386 = x384 + x385;
+    let pr489 = x0 * x6;
+    let x387 = pr489 - x1 * pr208;
+    let pr390 = u9 * x6;
+    let x388 = pr390;
+    let pr554 = u9 * x4;
+    let x389 = pr12 * pr554;
+    let pr394 = x4 * pr79;
+    let x390 = x21 * pr394;
+    let x391 = x1 * x119;
+    let x392 = u9 * pr260;
+    let pr396 = x5 * pr79;
+    let x393 = x21 * pr396;
+    let pr258 = x6 * x22;
+    let x394 = x21 * pr40 + pr258;
+    let x395 = x1 * x394;
+    let x396 = l6 * x119;
+    let x397 = x118 - x396;
+    let x398 = d12 * x387;
+    let pr43 = x17 * x21;
+    let x399 = u12 * pr43;
+    let pr117 = u12 * x21;
+    let x400 = x20 * pr117;
+    let pr393 = u10 * pr16;
+    let x401 = x22 * pr393;
+    let x402 = x213 + x214;
+    let pr405 = x17 * pr2;
+    let x403 = u12.powi(2i32) * pr405;
+    let pr103 = l6 * x145;
+    let x404 = u12.powi(2i32) * pr103;
+    let x405 = x32 * pr137;
+    let x406 = pr1 * pr9;
+    let x407 = x80 + x279;
+    let x408 = x79 - x276;
+    let x409 = x0 * pr217;
+    let pr503 = x1 * x61;
+    let x410 = pr503;
+    let x411 = x409 + x410;
+    let pr491 = x0 * x61;
+    let x412 = pr491 - x1 * pr217;
+    let pr409 = u13 * x61;
+    let x413 = pr409;
+    let pr578 = u13 * x59;
+    let x414 = pr13 * pr578;
+    let pr413 = x59 * pr81;
+    let x415 = x76 * pr413;
+    let x416 = x1 * x128;
+    let x417 = u13 * pr266;
+    let pr415 = x60 * pr81;
+    let x418 = x76 * pr415;
+    let pr264 = x61 * x77;
+    let x419 = x76 * pr46 + pr264;
+    let x420 = x1 * x419;
+    let x421 = l6 * x128;
+    let x422 = x127 - x421;
+    let x423 = d12 * x412;
+    let pr49 = x72 * x76;
+    let x424 = u16 * pr49;
+    let pr121 = u16 * x76;
+    let x425 = x75 * pr121;
+    let pr412 = u14 * pr17;
+    let x426 = x77 * pr412;
+    let x427 = x283 + x284;
+    let pr424 = x72 * pr3;
+    let x428 = u16.powi(2i32) * pr424;
+    let pr104 = l6 * x157;
+    let x429 = u16.powi(2i32) * pr104;
+    let x430 = x86 * pr138;
+    let pr190 = u5 * x20;
+    let x431 = pr190;
+    let pr480 = u5 * x14;
+    let x432 = pr480;
+    let x433 = x17 * pr8;
+    let x434 = u5 * x35;
+    let x435 = u5 * pr146;
+    let x436 = u9 * pr178;
+    let x437 = u9 * pr42;
+    let x438 = x22 * pr394;
+    let x439 = x22 * pr396;
+    let pr34 = x17 * x22;
+    let x440 = u12 * pr34;
+    let pr569 = x20 * x22;
+    let x441 = u12 * pr569;
+    let pr191 = u5 * x75;
+    let x442 = pr191;
+    let pr481 = u5 * x69;
+    let x443 = pr481;
+    let x444 = x72 * pr8;
+    let x445 = u5 * x89;
+    let x446 = u5 * pr151;
+    let x447 = u13 * pr181;
+    let x448 = u13 * pr48;
+    let x449 = x77 * pr413;
+    let x450 = x77 * pr415;
+    let pr35 = x72 * x77;
+    let x451 = u16 * pr35;
+    let pr593 = x75 * x77;
+    let x452 = u16 * pr593;
+    let x453 = ic11 * x1;
+    let x454 = ic33 * x0;
+    let x455 = ie31 * x0;
+    let x456 = ie33 * x0;
+    let x457 = x58 * pr94;
+    let pr76 = ih33 * x151;
+    let x458 = x154 * pr76;
+    let x459 = x112 * pr96;
+    let pr78 = ij33 * x163;
+    let x460 = x166 * pr78;
+    let pr105 = ig33 * x58;
+    let x461 = pr0 * pr105;
+    let x462 = x154 * pr69;
+    let pr106 = ii33 * x112;
+    let x463 = pr1 * pr106;
+    let x464 = x166 * pr70;
+    let pr75 = ig33 * x7;
+    let x465 = x58 * pr75;
+    let x466 = ih11 * x54;
+    let pr77 = ii33 * x62;
+    let x467 = x112 * pr77;
+    let x468 = ij11 * x108;
+    let x469 = ie11 * x0;
+    let x470 = x226 * x382;
+    let x471 = ig33 * x387;
+    let pr251 = ih11 * x9;
+    let x472 = x51 * pr251;
+    let x473 = x296 * x407;
+    let x474 = ii33 * x412;
+    let pr254 = ij11 * x64;
+    let x475 = x105 * pr254;
+    let x476 = x54 * lam_5;
+    let x477 = x108 * lam_9;
+    let x478 = ih11 * x20;
+    let x479 = x5 * pr75;
+    let x480 = x17 * pr251;
+    let x481 = x45 * lam_5;
+    let x482 = ij11 * x75;
+    let x483 = x60 * pr77;
+    let x484 = x72 * pr254;
+    let x485 = x99 * lam_9;
+    let pr354 = x0 * lam_5;
+    let x486 = x13 * pr354;
+    let x487 = x24 + d13 * x36;
+    let pr355 = x0 * lam_9;
+    let x488 = x68 * pr355;
+    let x489 = x78 + d13 * x90;
+    let x490 = u11 * pr12;
+    let x491 = pr393;
+    let x492 = x490 - x491;
+    let x493 = u10 * pr40;
+    let x494 = u11 * pr6;
+    let x495 = x493 + x494;
+    let x496 = x8 * x212;
+    let x497 = u15 * pr13;
+    let x498 = pr412;
+    let x499 = x497 - x498;
+    let x500 = u14 * pr46;
+    let x501 = u15 * pr7;
+    let x502 = x500 + x501;
+    let x503 = x63 * x282;
+    let x504 = x51 * x189;
+    let x505 = x45 * x186;
+    let x506 = x45.powi(2i32);
+    let x507 = x57.powi(2i32);
+    let x508 = x51.powi(2i32);
+    let x509 = x506 + x507 + x508;
+    let x510 = x45 * x48;
+    let x511 = x51 * x54;
+    let x512 = x510 + x57 * x58 + x511;
+    let x513 = x13 * x45;
+    let x514 = x17 * x51;
+    let x515 = x513 + x514 - x57 * pr0;
+    let x516 = x14 * x45;
+    let x517 = x57 * pr26;
+    let x518 = x20 * x51;
+    let x519 = x516 + x517 + x518;
+    let x520 = x7 * x57;
+    let x521 = x57 * x186;
+    let x522 = x51 * x192;
+    let x523 = x45 * x192;
+    let x524 = x57 * x189;
+    let x525 = u12 * x151;
+    let x526 = x145.powi(2i32);
+    let x527 = x151.powi(2i32);
+    let x528 = x508 + x526 + x527;
+    let x529 = x32 * x145;
+    let x530 = x514 + x529 + x39 * x151;
+    let x531 = x145 * x148;
+    let x532 = x511 + x531 + x151 * x154;
+    let x533 = x35 * x145;
+    let x534 = x42 * x151;
+    let x535 = x518 + x533 + x534;
+    let x536 = x51 * pr6 - x29 * x145 - x36 * x151;
+    let x537 = x21 * x151;
+    let x538 = x22 * x145;
+    let x539 = x537 - x538;
+    let x540 = x522 + x186 * x539;
+    let x541 = x21 * x145;
+    let x542 = x22 * x151;
+    let x543 = x541 + x542;
+    let x544 = x504 + x186 * x543;
+    let x545 = u12 * x145;
+    let x546 = x105 * x259;
+    let x547 = x99 * x256;
+    let x548 = x99.powi(2i32);
+    let x549 = x111.powi(2i32);
+    let x550 = x105.powi(2i32);
+    let x551 = x548 + x549 + x550;
+    let x552 = x99 * x102;
+    let x553 = x105 * x108;
+    let x554 = x552 + x111 * x112 + x553;
+    let x555 = x68 * x99;
+    let x556 = x72 * x105;
+    let x557 = x555 + x556 - x111 * pr1;
+    let x558 = x69 * x99;
+    let x559 = x111 * pr27;
+    let x560 = x75 * x105;
+    let x561 = x558 + x559 + x560;
+    let x562 = x62 * x111;
+    let x563 = x111 * x256;
+    let x564 = x105 * x262;
+    let x565 = x99 * x262;
+    let x566 = x111 * x259;
+    let x567 = u16 * x163;
+    let x568 = x157.powi(2i32);
+    let x569 = x163.powi(2i32);
+    let x570 = x550 + x568 + x569;
+    let x571 = x86 * x157;
+    let x572 = x556 + x571 + x93 * x163;
+    let x573 = x157 * x160;
+    let x574 = x553 + x573 + x163 * x166;
+    let x575 = x89 * x157;
+    let x576 = x96 * x163;
+    let x577 = x560 + x575 + x576;
+    let x578 = x105 * pr7 - x83 * x157 - x90 * x163;
+    let x579 = x76 * x163;
+    let x580 = x77 * x157;
+    let x581 = x579 - x580;
+    let x582 = x564 + x256 * x581;
+    let x583 = x76 * x157;
+    let x584 = x77 * x163;
+    let x585 = x583 + x584;
+    let x586 = x546 + x256 * x585;
+    let x587 = u16 * x157;
+    let x588 = u9 * pr26;
+    let x589 = u10 * pr146;
+    let x590 = x17 * x189;
+    let x591 = x13 * x186;
+    let x592 = x13 * x48;
+    let x593 = x17 * x54;
+    let x594 = x592 - x58 * pr0 + x593;
+    let x595 = x13.powi(2i32);
+    let x596 = x17.powi(2i32);
+    let x597 = x595 + x596 + pr563;
+    let x598 = x13 * x14;
+    let x599 = x17 * x20;
+    let pr562 = x4 * pr145;
+    let x600 = x598 - pr562 + x599;
+    let x601 = x17 * x192;
+    let x602 = x13 * x192;
+    let x603 = x189 * pr0;
+    let x604 = u12 * x39;
+    let x605 = x32.powi(2i32);
+    let x606 = x596 + x605 + x39.powi(2i32);
+    let x607 = x32 * x148;
+    let x608 = x593 + x607 + x39 * x154;
+    let x609 = x32 * x35;
+    let x610 = x599 + x609 + x39 * x42;
+    let x611 = x17 * pr6 - x29 * x32 - x36 * x39;
+    let x612 = x21 * x39;
+    let x613 = x22 * x32;
+    let x614 = x612 - x613;
+    let x615 = x21 * x32;
+    let x616 = x22 * x39;
+    let x617 = x615 + x616;
+    let x618 = u12 * x32;
+    let x619 = u13 * pr27;
+    let x620 = u14 * pr151;
+    let x621 = x72 * x259;
+    let x622 = x68 * x256;
+    let x623 = x68 * x102;
+    let x624 = x72 * x108;
+    let x625 = x623 - x112 * pr1 + x624;
+    let x626 = x68.powi(2i32);
+    let x627 = x72.powi(2i32);
+    let x628 = x626 + x627 + pr587;
+    let x629 = x68 * x69;
+    let x630 = x72 * x75;
+    let pr586 = x59 * pr150;
+    let x631 = x629 - pr586 + x630;
+    let x632 = x72 * x262;
+    let x633 = x68 * x262;
+    let x634 = x259 * pr1;
+    let x635 = u16 * x93;
+    let x636 = x86.powi(2i32);
+    let x637 = x627 + x636 + x93.powi(2i32);
+    let x638 = x86 * x160;
+    let x639 = x624 + x638 + x93 * x166;
+    let x640 = x86 * x89;
+    let x641 = x630 + x640 + x93 * x96;
+    let x642 = x72 * pr7 - x83 * x86 - x90 * x93;
+    let x643 = x76 * x93;
+    let x644 = x77 * x86;
+    let x645 = x643 - x644;
+    let x646 = x76 * x86;
+    let x647 = x77 * x93;
+    let x648 = x646 + x647;
+    let x649 = u16 * x86;
+    let x650 = x7 * x58;
+    let x651 = u12 * x36;
+    let x652 = x54 * pr6 - x29 * x148 - x36 * x154;
+    let x653 = x20 * pr6 - x29 * x35 - x36 * x42;
+    let x654 = x6.powi(2i32) * x9.powi(2i32) + x29.powi(2i32) + x36.powi(2i32);
+    let x655 = x21 * x36;
+    let x656 = x22 * x29;
+    let x657 = x655 - x656;
+    let pr570 = x21 * x29;
+    let x658 = pr570;
+    let x659 = x22 * x36;
+    let x660 = x658 + x659;
+    let x661 = u12 * x29;
+    let x662 = x8 * x189;
+    let x663 = x8 * x51;
+    let x664 = x9 * x45 + x663;
+    let x665 = x8 * x54;
+    let x666 = x9 * x48 + x665;
+    let x667 = x8 * x17;
+    let x668 = x9 * x13 + x667;
+    let x669 = x9 * x14;
+    let x670 = x8 * x20;
+    let x671 = x669 + x670;
+    let x672 = x9 * pr117;
+    let x673 = x22 * x148;
+    let x674 = x21 * x154;
+    let x675 = x673 - x674;
+    let x676 = x22 * x35 - x21 * x42;
+    let x677 = x21.powi(2i32);
+    let x678 = x62 * x112;
+    let x679 = u16 * x90;
+    let x680 = x108 * pr7 - x83 * x160 - x90 * x166;
+    let x681 = x75 * pr7 - x83 * x89 - x90 * x96;
+    let x682 = x61.powi(2i32) * x64.powi(2i32) + x83.powi(2i32) + x90.powi(2i32);
+    let x683 = x76 * x90;
+    let x684 = x77 * x83;
+    let x685 = x683 - x684;
+    let pr594 = x76 * x83;
+    let x686 = pr594;
+    let x687 = x77 * x90;
+    let x688 = x686 + x687;
+    let x689 = u16 * x83;
+    let x690 = x63 * x259;
+    let x691 = x63 * x105;
+    let x692 = x64 * x99 + x691;
+    let x693 = x63 * x108;
+    let x694 = x64 * x102 + x693;
+    let x695 = x63 * x72;
+    let x696 = x64 * x68 + x695;
+    let x697 = x64 * x69;
+    let x698 = x63 * x75;
+    let x699 = x697 + x698;
+    let x700 = x64 * pr121;
+    let x701 = x77 * x160;
+    let x702 = x76 * x166;
+    let x703 = x701 - x702;
+    let x704 = x77 * x89 - x76 * x96;
+    let x705 = x76.powi(2i32);
+    let pr558 = u10.powi(2i32) * x5;
+    let x706 = pr16 * pr558;
+    let x707 = x45 * u11d;
+    let pr582 = u14.powi(2i32) * x60;
+    let x708 = pr17 * pr582;
+    let x709 = x99 * u15d;
+    let pr515 = d12 * u10;
+    let x710 = x7 * pr515;
+    let pr517 = d12 * u14;
+    let x711 = x62 * pr517;
+    let x712 = l3 * x0;
+    let x713 = l3 * x1;
+    let x714 = x588 - x589;
+    let x715 = x619 - x620;
+    let pr347 = mc * x138;
+    let x716 = pr347;
+    let x717 = d1 + d3 + l3;
+    let x718 = x1 * x717;
+    let x719 = x172 - x718;
+    let x720 = x0 * x717;
+    let x721 = x173 + x720;
+    let x722 = d1 + d3;
+    let x723 = x1 * x722;
+    let x724 = x3 - x723;
+    let x725 = x0 * x722;
+    let x726 = x2 + x725;
+    let pr294 = me * x171;
+    let pr130 = d3 * mf;
+    let x727 = pr294 + pr130;
+    let pr192 = me * x721;
+    let x728 = pr192;
+    let pr234 = mf * x726;
+    let x729 = pr234;
+    let pr545 = mh * x239;
+    let pr552 = mj * x309;
+    let x730 = x716 + x728 + x729 + mg * x202 + pr545 + mi * x272 + pr552;
+    let x731 = u5d * x730;
+    let x732 = u9 * pr0;
+    let x733 = u10 * pr208;
+    let x734 = x732 + x733;
+    let pr52 = l5 * mg;
+    let pr271 = pr0 * pr52;
+    let pr73 = x0 * x383;
+    let x735 = x0 * pr271 + mh * pr73;
+    let pr250 = mg * pr4;
+    let x736 = x4 * pr250 + mh * x382;
+    let x737 = pr394;
+    let x738 = u10 * pr0;
+    let x739 = u13 * pr1;
+    let x740 = u14 * pr217;
+    let x741 = x739 + x740;
+    let pr53 = l5 * mi;
+    let pr272 = pr1 * pr53;
+    let pr74 = x0 * x408;
+    let x742 = x0 * pr272 + mj * pr74;
+    let pr253 = mi * pr5;
+    let x743 = x59 * pr253 + mj * x407;
+    let x744 = pr413;
+    let x745 = u14 * pr1;
+    let pr487 = mc * x141;
+    let x746 = pr487;
+    let x747 = me * x719;
+    let x748 = mf * x724;
+    let pr541 = mg * x201;
+    let pr544 = mh * x234;
+    let pr548 = mi * x271;
+    let pr551 = mj * x304;
+    let x749 = x746 + x747 + x748 + pr541 + pr544 + pr548 + pr551;
+    let pr249 = mg * x196;
+    let pr201 = mh * x226;
+    let pr252 = mi * x266;
+    let pr203 = mj * x296;
+    let x750 = pr249 + pr201 - pr252 - pr203;
+    let x751 = x387 * pr52;
+    let x752 = x386 * pr52;
+    let x753 = pr271;
+    let x754 = x412 * pr53;
+    let x755 = x411 * pr53;
+    let x756 = pr272;
+    let x757 = u2d * x750;
+    let x758 = u5 + u8;
+    let x759 = u3 * x54;
+    let x760 = x184 - x185 - x326 - x759;
+    let x761 = u3 * x48;
+    let x762 = x187 + x188 + x325 + x761;
+    let x763 = x13 * x762;
+    let x764 = x17 * x760;
+    let x765 = u3 * x58;
+    let x766 = u11 + x191 - x327 + x765;
+    let x767 = x763 - x764 - x766 * pr0;
+    let x768 = x45 * x762;
+    let x769 = x57 * x766;
+    let x770 = x51 * x760;
+    let x771 = x768 + x769 - x770;
+    let x772 = x48 * x762;
+    let x773 = x58 * x766;
+    let x774 = x54 * x760;
+    let x775 = x772 + x773 - x774;
+    let x776 = x14 * x762;
+    let x777 = x766 * pr26;
+    let x778 = x20 * x760;
+    let x779 = x776 + x777 - x778;
+    let x780 = x7 * x766;
+    let x781 = x192 * x762;
+    let pr307 = ig33 * x766;
+    let x782 = x762 * pr307;
+    let x783 = u3 * x154;
+    let x784 = x334 + x337 + x338 + x783;
+    let x785 = u3 * x148;
+    let x786 = x333 + x335 - x336 + x785;
+    let x787 = u12 - x184 + x185 + x326 + x759;
+    let x788 = x145 * x786 + x51 * x787 + x151 * x784;
+    let x789 = x32 * x786;
+    let x790 = x17 * x787;
+    let x791 = x39 * x784;
+    let x792 = x789 + x790 + x791;
+    let x793 = x148 * x786;
+    let x794 = x54 * x787;
+    let x795 = x154 * x784;
+    let x796 = x793 + x794 + x795;
+    let x797 = x35 * x786;
+    let x798 = x20 * x787;
+    let x799 = x42 * x784;
+    let x800 = x797 + x798 + x799;
+    let x801 = x29 * x786 + x36 * x784 - x787 * pr6;
+    let x802 = x21 * x784;
+    let x803 = x22 * x786;
+    let x804 = x802 - x803;
+    let x805 = x186 * x804;
+    let x806 = x21 * x786;
+    let x807 = x22 * x784;
+    let x808 = x806 + x807;
+    let pr386 = ih33 * x784;
+    let x809 = x787 * pr386;
+    let x810 = x189 * x804;
+    let x811 = x786 * pr386;
+    let x812 = u3 * x108;
+    let x813 = x254 - x255 - x350 - x812;
+    let x814 = u3 * x102;
+    let x815 = x257 + x258 + x349 + x814;
+    let x816 = x68 * x815;
+    let x817 = x72 * x813;
+    let x818 = u3 * x112;
+    let x819 = u15 + x261 - x351 + x818;
+    let x820 = x816 - x817 - x819 * pr1;
+    let x821 = x99 * x815;
+    let x822 = x111 * x819;
+    let x823 = x105 * x813;
+    let x824 = x821 + x822 - x823;
+    let x825 = x102 * x815;
+    let x826 = x112 * x819;
+    let x827 = x108 * x813;
+    let x828 = x825 + x826 - x827;
+    let x829 = x69 * x815;
+    let x830 = x819 * pr27;
+    let x831 = x75 * x813;
+    let x832 = x829 + x830 - x831;
+    let x833 = x62 * x819;
+    let x834 = x262 * x815;
+    let pr308 = ii33 * x819;
+    let x835 = x815 * pr308;
+    let x836 = u3 * x166;
+    let x837 = x358 + x361 + x362 + x836;
+    let x838 = u3 * x160;
+    let x839 = x357 + x359 - x360 + x838;
+    let x840 = u16 - x254 + x255 + x350 + x812;
+    let x841 = x157 * x839 + x105 * x840 + x163 * x837;
+    let x842 = x86 * x839;
+    let x843 = x72 * x840;
+    let x844 = x93 * x837;
+    let x845 = x842 + x843 + x844;
+    let x846 = x160 * x839;
+    let x847 = x108 * x840;
+    let x848 = x166 * x837;
+    let x849 = x846 + x847 + x848;
+    let x850 = x89 * x839;
+    let x851 = x75 * x840;
+    let x852 = x96 * x837;
+    let x853 = x850 + x851 + x852;
+    let x854 = x83 * x839 + x90 * x837 - x840 * pr7;
+    let x855 = x76 * x837;
+    let x856 = x77 * x839;
+    let x857 = x855 - x856;
+    let x858 = x256 * x857;
+    let x859 = x76 * x839;
+    let x860 = x77 * x837;
+    let x861 = x859 + x860;
+    let pr389 = ij33 * x837;
+    let x862 = x840 * pr389;
+    let x863 = x259 * x857;
+    let x864 = x839 * pr389;
+    let x865 = ie11 * x1;
+    let x866 = x455 - x865;
+    let x867 = x323 - x456;
+    let x868 = x141 * x142;
+    let x869 = u3 * x145;
+    let x870 = u3 * x157;
+    let x871 = fcl * (x374 - x375);
+    let x872 = x323 + x469;
+    let x873 = x141 * pr347;
+    let x874 = x719 * pr294;
+    let x875 = x724 * pr130;
+    let x876 = d3 - rf * x1;
+    let pr62 = u3 * x0;
+    let x877 = x431 - x17 * pr62;
+    let x878 = x189 * x877;
+    let x879 = x432 - x13 * pr62;
+    let x880 = x17 * x877;
+    let x881 = x45 * x879;
+    let x882 = x51 * x877;
+    let x883 = x14 * x879;
+    let x884 = x20 * x877;
+    let x885 = x192 * x877;
+    let x886 = u5 * x42 - x39 * pr62;
+    let x887 = x434 - x32 * pr62;
+    let x888 = x797 + x798 + x799 + x880 + x32 * x887 + x39 * x886;
+    let x889 = x789 + x790 + x791 - x884 - x35 * x887 - x42 * x886;
+    let x890 = x877 * pr6 - x29 * x887 - x36 * x886;
+    let x891 = x21 * x886 - x22 * x887;
+    let x892 = x885 + x186 * x891;
+    let x893 = x21 * x887 + x22 * x886;
+    let x894 = x878 + x186 * x893;
+    let x895 = u3 * x386;
+    let x896 = x388 + x435 - x895;
+    let x897 = x787 * pr178;
+    let x898 = ig33 * x386;
+    let x899 = x54 * pr251;
+    let pr616 = x786 * x787;
+    let x900 = ih33 * pr616;
+    let x901 = x442 - x72 * pr62;
+    let x902 = x259 * x901;
+    let x903 = x443 - x68 * pr62;
+    let x904 = x72 * x901;
+    let x905 = x99 * x903;
+    let x906 = x105 * x901;
+    let x907 = x69 * x903;
+    let x908 = x75 * x901;
+    let x909 = x262 * x901;
+    let x910 = u5 * x96 - x93 * pr62;
+    let x911 = x445 - x86 * pr62;
+    let x912 = x850 + x851 + x852 + x904 + x86 * x911 + x93 * x910;
+    let x913 = x842 + x843 + x844 - x908 - x89 * x911 - x96 * x910;
+    let x914 = x901 * pr7 - x83 * x911 - x90 * x910;
+    let x915 = x76 * x910 - x77 * x911;
+    let x916 = x909 + x256 * x915;
+    let x917 = x76 * x911 + x77 * x910;
+    let x918 = x902 + x256 * x917;
+    let x919 = u3 * x411;
+    let x920 = x413 + x446 - x919;
+    let x921 = x840 * pr181;
+    let x922 = ii33 * x411;
+    let x923 = x108 * pr254;
+    let pr617 = x839 * x840;
+    let x924 = ij33 * pr617;
+    let x925 = fcl * x373;
+    let x926 = x171 * pr192;
+    let x927 = x726 * pr130;
+    let pr613 = lam_1 * x876;
+    let x928 = pr613;
+    let x929 = lam_13 * x726;
+    let pr292 = rf * x0;
+    let x930 = lam_13 * pr292;
+    let x931 = l5 * x714;
+    let x932 = d12 * x714;
+    let x933 = l5 * x715;
+    let x934 = d12 * x715;
+    let x935 = x717 * pr8;
+    let x936 = x717 * pr9;
+    let pr337 = u3 * x724;
+    let x937 = pr337;
+    let x938 = x722 * pr8;
+    let x939 = x722 * pr9;
+    let pr61 = u3 * mf;
+    let pr293 = d3 * pr61;
+    let x940 = pr293;
+    let pr350 = if22 * x758;
+    let x941 = x0 * pr350;
+    let x942 = x54 * x189;
+    let x943 = x48 * x186;
+    let x944 = x57 * x767;
+    let x945 = x54.powi(2i32);
+    let x946 = x14 * x48;
+    let x947 = x20 * x54;
+    let x948 = x54 * x192;
+    let x949 = x13 * x771;
+    let x950 = x45 * x767;
+    let x951 = x48 * x192;
+    let x952 = x58 * x189;
+    let x953 = x17 * x771;
+    let x954 = x51 * x767;
+    let x955 = u12 * x154;
+    let x956 = x32 * x788;
+    let x957 = x145 * x792;
+    let x958 = x35 * x148;
+    let x959 = x42 * x154;
+    let x960 = x947 + x958 + x959;
+    let x961 = x948 - x186 * x675;
+    let x962 = x21 * x148;
+    let x963 = x22 * x154;
+    let x964 = x962 + x963;
+    let x965 = x942 + x186 * x964;
+    let x966 = u12 * x148;
+    let x967 = x39 * x788;
+    let x968 = x151 * x792;
+    let x969 = x17 * x788;
+    let x970 = x51 * x792;
+    let x971 = x108 * x259;
+    let x972 = x102 * x256;
+    let x973 = x111 * x820;
+    let x974 = x108.powi(2i32);
+    let x975 = x69 * x102;
+    let x976 = x75 * x108;
+    let x977 = x108 * x262;
+    let x978 = x68 * x824;
+    let x979 = x99 * x820;
+    let x980 = x102 * x262;
+    let x981 = x112 * x259;
+    let x982 = x72 * x824;
+    let x983 = x105 * x820;
+    let x984 = u16 * x166;
+    let x985 = x86 * x841;
+    let x986 = x157 * x845;
+    let x987 = x89 * x160;
+    let x988 = x96 * x166;
+    let x989 = x976 + x987 + x988;
+    let x990 = x977 - x256 * x703;
+    let x991 = x76 * x160;
+    let x992 = x77 * x166;
+    let x993 = x991 + x992;
+    let x994 = x971 + x256 * x993;
+    let x995 = u16 * x160;
+    let x996 = x93 * x841;
+    let x997 = x163 * x845;
+    let x998 = x72 * x841;
+    let x999 = x105 * x845;
+    let x1000 = -u3;
+    let pr225 = u3 * x57;
+    let x1001 = x515 * pr225;
+    let x1002 = x58 * x767;
+    let x1003 = x48 * x767;
+    let x1004 = x54 * x767;
+    let x1005 = u3 * x32;
+    let x1006 = x148 * x792;
+    let x1007 = x154 * x792;
+    let x1008 = x54 * x792;
+    let pr226 = u3 * x111;
+    let x1009 = x557 * pr226;
+    let x1010 = x112 * x820;
+    let x1011 = x102 * x820;
+    let x1012 = x108 * x820;
+    let x1013 = u3 * x86;
+    let x1014 = x160 * x845;
+    let x1015 = x166 * x845;
+    let x1016 = x108 * x845;
+    let x1017 = pr350;
+    let x1018 = id22 * (u5 + u6);
+    let x1019 = x29 * x800;
+    let x1020 = x35 * x801;
+    let x1021 = x36 * x800;
+    let x1022 = x42 * x801;
+    let x1023 = x800 * pr6;
+    let x1024 = x20 * x801;
+    let x1025 = x83 * x853;
+    let x1026 = x89 * x854;
+    let x1027 = x90 * x853;
+    let x1028 = x96 * x854;
+    let x1029 = x853 * pr7;
+    let x1030 = x75 * x854;
+    let x1031 = x766 * pr6;
+    let x1032 = x7 * x760;
+    let x1033 = x7 * x762;
+    let x1034 = x766 * pr12;
+    let x1035 = x7 * x787;
+    let x1036 = x9 * x760;
+    let x1037 = x8 * x762;
+    let x1038 = x8 * pr307;
+    let x1039 = x9 * pr307;
+    let x1040 = ig33 * x760;
+    let x1041 = ig33 * x762;
+    let x1042 = x819 * pr7;
+    let x1043 = x62 * x813;
+    let x1044 = x62 * x815;
+    let x1045 = x819 * pr13;
+    let x1046 = x62 * x840;
+    let x1047 = x64 * x813;
+    let x1048 = x63 * x815;
+    let x1049 = x63 * pr308;
+    let x1050 = x64 * pr308;
+    let x1051 = ii33 * x813;
+    let x1052 = ii33 * x815;
+    let x1053 = -u1;
+    let pr233 = u5 * x726;
+    let x1054 = pr233;
+    let x1055 = -(u3 * x876);
+    let x1056 = x23 * u7d;
+    let x1057 = u2d - u1 * u3;
+    let x1058 = -(u1d + u2 * u3);
+    let x1059 = d12 + pr531;
+    let x1060 = x229 + x246;
+    let pr125 = x1059 * pr6;
+    let x1061 = x45 * pr125;
+    let x1062 = x51 * x1060;
+    let x1063 = x235 - x1061 - x1062;
+    let x1064 = x13 * pr125;
+    let x1065 = x17 * x1060;
+    let x1066 = x240 + x1064 + x1065;
+    let pr577 = x58 * pr6;
+    let x1067 = pr2 * pr577 - x48 * pr125 - x54 * x1060;
+    let x1068 = x8 * x45 - x9 * x51;
+    let x1069 = x8 * x48 - x9 * x54;
+    let x1070 = x8 * x13;
+    let x1071 = x9 * x17;
+    let x1072 = x1070 - x1071;
+    let pr211 = x8 * x1059;
+    let x1073 = x45 * pr211;
+    let pr212 = x9 * x1059;
+    let x1074 = x51 * pr212;
+    let x1075 = x236 - x1073 + x1074;
+    let pr55 = x8 * x58;
+    let x1076 = pr2 * pr55 - x48 * pr211 + x54 * pr212;
+    let x1077 = x13 * pr211;
+    let x1078 = x17 * pr212;
+    let x1079 = x241 + x1077 - x1078;
+    let x1080 = d12 + pr533;
+    let x1081 = x299 + x316;
+    let pr127 = x1080 * pr7;
+    let x1082 = x99 * pr127;
+    let x1083 = x105 * x1081;
+    let x1084 = x305 - x1082 - x1083;
+    let x1085 = x68 * pr127;
+    let x1086 = x72 * x1081;
+    let x1087 = x310 + x1085 + x1086;
+    let pr601 = x112 * pr7;
+    let x1088 = pr3 * pr601 - x102 * pr127 - x108 * x1081;
+    let x1089 = x63 * x99 - x64 * x105;
+    let x1090 = x63 * x102 - x64 * x108;
+    let x1091 = x63 * x68;
+    let x1092 = x64 * x72;
+    let x1093 = x1091 - x1092;
+    let pr220 = x63 * x1080;
+    let x1094 = x99 * pr220;
+    let pr221 = x64 * x1080;
+    let x1095 = x105 * pr221;
+    let x1096 = x306 - x1094 + x1095;
+    let pr56 = x63 * x112;
+    let x1097 = pr3 * pr56 - x102 * pr220 + x108 * pr221;
+    let x1098 = x68 * pr220;
+    let x1099 = x72 * pr221;
+    let x1100 = x311 + x1098 - x1099;
+    let x1101 = ie33 + if11;
+    let x1102 = ig11 * (x513 + x514);
+    let x1103 = ih11 * (x514 + x529);
+    let x1104 = ii11 * (x555 + x556);
+    let x1105 = ij11 * (x556 + x571);
+    let x1106 = ig11 * x1068;
+    let x1107 = ii11 * x1089;
+    let x1108 = ig11 * (x595 + x596);
+    let x1109 = ih11 * (x596 + x605);
+    let x1110 = ii11 * (x626 + x627);
+    let x1111 = ij11 * (x627 + x636);
+    let x1112 = x6 * (x479 + x480 - ig11 * x1072);
+    let pr14 = ih33 * x22;
+    let pr175 = ih11 * x21;
+    let x1113 = x9 * (ig11 * x13 + x39 * pr14 + x32 * pr175);
+    let x1114 = x8 * (ig11 * x17 + x343);
+    let x1115 = x61 * (x483 + x484 - ii11 * x1093);
+    let pr15 = ij33 * x77;
+    let pr176 = ij11 * x76;
+    let x1116 = x64 * (ii11 * x68 + x93 * pr15 + x86 * pr176);
+    let x1117 = x63 * (ii11 * x72 + x367);
+    let x1118 = ih11 - ih33;
+    let x1119 = ij11 - ij33;
+    let x1120 = u5.powi(2i32) * x141;
+    let x1121 = x170 * pr9;
+    let x1122 = x170 * pr8;
+    let pr310 = u10 * x4;
+    let x1123 = pr310;
+    let x1124 = u5 + x1123;
+    let x1125 = x7 * x1124;
+    let x1126 = x732 + x1125;
+    let x1127 = x0 * x1126;
+    let pr286 = u5 * x4;
+    let x1128 = pr286;
+    let x1129 = u10 + x1128;
+    let x1130 = x1129 * pr501;
+    let x1131 = x1127 + x1130;
+    let x1132 = x197 * pr8;
+    let x1133 = x198 * pr9;
+    let x1134 = x14 * x186;
+    let x1135 = x20 * x189;
+    let x1136 = l5 * (x1134 + x1135);
+    let x1137 = l5 * x734;
+    let x1138 = u5 * x198 + x1136 + x1137;
+    let x1139 = x9 * x189;
+    let x1140 = x8 * x186;
+    let x1141 = x1139 - x1140;
+    let x1142 = u10 * pr4 + u5 * x197 + x1141 * pr4;
+    let x1143 = u9 * x492;
+    let x1144 = x190 + x1143;
+    let x1145 = x190 + x1143 - x189 * x192;
+    let x1146 = u9 * x495;
+    let x1147 = x193 - x1146;
+    let x1148 = x186 * x192;
+    let x1149 = x193 - x1146 + x1148;
+    let x1150 = x186.powi(2i32);
+    let x1151 = x189.powi(2i32);
+    let x1152 = x1150 + x1151;
+    let x1153 = l5 * x1152;
+    let x1154 = x1138 * pr9;
+    let x1155 = x1142 * pr8;
+    let pr170 = l5 * x1149;
+    let x1156 = x51 * pr170;
+    let x1157 = x1152 * pr195;
+    let pr169 = l5 * x1145;
+    let x1158 = x45 * pr169;
+    let x1159 = x1154 + x1155 + x1156 + x1157 + x1158;
+    let x1160 = u5 * (x175 + x176);
+    let x1161 = u5 * (x177 - x178);
+    let x1162 = x1129 * pr489;
+    let x1163 = x1 * x1126;
+    let x1164 = x1162 - x1163;
+    let x1165 = x197 * pr9;
+    let x1166 = x198 * pr8;
+    let x1167 = x17 * pr170;
+    let x1168 = x13 * pr169;
+    let x1169 = x590 + x591;
+    let x1170 = l5 * x1169;
+    let x1171 = x1138 * pr8;
+    let x1172 = x1142 * pr9;
+    let x1173 = x54 * pr170;
+    let x1174 = x1152 * pr167;
+    let x1175 = x48 * pr169;
+    let x1176 = u11 * x7;
+    let x1177 = u9 + x1176;
+    let x1178 = u10 * pr12;
+    let x1179 = x9 * x1177;
+    let x1180 = x1178 - x1179;
+    let x1181 = x5 * x1180;
+    let x1182 = x192 * pr311;
+    let x1183 = u12 * x13;
+    let x1184 = x588 - x589 - x1183;
+    let x1185 = u12 * pr0;
+    let x1186 = x1181 + x1182 + x1185;
+    let x1187 = x22 * x1186;
+    let x1188 = x21 * x1184;
+    let x1189 = x1187 - x1188;
+    let x1190 = x192 * pr257;
+    let x1191 = x4 * x1180;
+    let x1192 = x1190 - x1191;
+    let x1193 = u12 * x14;
+    let x1194 = x732 + x733 - x1193;
+    let x1195 = u12 * pr26;
+    let x1196 = x1190 - x1191 - x1195;
+    let x1197 = x22 * x1196;
+    let x1198 = x21 * x1194;
+    let x1199 = x1197 - x1198;
+    let x1200 = u12 * x8;
+    let x1201 = u10 + x1200;
+    let pr177 = u11 * x22;
+    let x1202 = x9 * pr177;
+    let x1203 = x21 * x1201 - x1202;
+    let x1204 = x6 * x1203;
+    let x1205 = u12 + x185;
+    let x1206 = x1205 * pr259;
+    let x1207 = x1204 - x1206;
+    let x1208 = x0 * x1199;
+    let x1209 = x1 * x1207;
+    let x1210 = u5 * x151;
+    let x1211 = x227 * pr8;
+    let x1212 = x228 * pr9;
+    let x1213 = l6 * (x335 - x336);
+    let x1214 = x213 + x1213;
+    let x1215 = x20 * x1214;
+    let x1216 = d12 * x734;
+    let x1217 = u12 * x35;
+    let x1218 = l6 * (x1197 - x1198 + x1217);
+    let x1219 = x220 - x221 - u5 * x228 - x1215 - x1216 + x1218;
+    let x1220 = x9 * x1214;
+    let x1221 = d12 * pr207 + x219 + u5 * x227 - x6 * (x496 - x1220)
+        + l6 * (x661 + x1204 - x1206);
+    let x1222 = u12 * x186;
+    let x1223 = x1150 - 2.0 * x1222;
+    let x1224 = x21 * x1144;
+    let x1225 = d12 * x1144;
+    let x1226 = l6 * (x1224 + x22 * x1223);
+    let x1227 = x192 * x1214 - x1225 - x1226;
+    let x1228 = u12 * x189;
+    let x1229 = x186 * x189;
+    let x1230 = x222 + 2.0 * x1228 - x1229;
+    let x1231 = u12 * x192;
+    let x1232 = d12 * x1147;
+    let x1233 = x223 - l6 * (x22 * x1230 - x21 * (x193 - x1146 - 2.0 * x1231)) + x1232;
+    let x1234 = x22 * x1144;
+    let x1235 = x186 * x212 - l6 * (2.0 * (x186 * pr117) + x1234) + x189 * x1214;
+    let x1236 = x1221 * pr8;
+    let x1237 = x45 * x1227;
+    let x1238 = x1219 * pr9;
+    let x1239 = x51 * x1233;
+    let x1240 = x57 * x1235;
+    let x1241 = x231 + x1236 - x1237 - x1238 + x1239 + x1240;
+    let x1242 = x54 * x1214;
+    let x1243 = u5 * x154;
+    let x1244 = x0 * x1207;
+    let x1245 = x1 * x1199;
+    let x1246 = x227 * pr9;
+    let x1247 = x228 * pr8;
+    let x1248 = x51 * x1214;
+    let x1249 = d12 * x1164;
+    let x1250 = d12 * x1131;
+    let x1251 = x13 * x1227;
+    let x1252 = x17 * x1233;
+    let x1253 = x1235 * pr0;
+    let x1254 = x17 * x1214;
+    let x1255 = l6 * (x618 + x1187 - x1188);
+    let x1256 = x1221 * pr9;
+    let x1257 = x48 * x1227;
+    let x1258 = x1219 * pr8;
+    let x1259 = x54 * x1233;
+    let x1260 = x58 * x1235;
+    let pr318 = u14 * x59;
+    let x1261 = pr318;
+    let x1262 = u5 + x1261;
+    let x1263 = x62 * x1262;
+    let x1264 = x739 + x1263;
+    let x1265 = x0 * x1264;
+    let pr288 = u5 * x59;
+    let x1266 = pr288;
+    let x1267 = u14 + x1266;
+    let x1268 = x1267 * pr503;
+    let x1269 = x1265 + x1268;
+    let x1270 = x267 * pr8;
+    let x1271 = x268 * pr9;
+    let x1272 = x69 * x256;
+    let x1273 = x75 * x259;
+    let x1274 = l5 * (x1272 + x1273);
+    let x1275 = l5 * x741;
+    let x1276 = u5 * x268 + x1274 + x1275;
+    let x1277 = x64 * x259;
+    let x1278 = x63 * x256;
+    let x1279 = x1277 - x1278;
+    let x1280 = u14 * pr5 + u5 * x267 + x1279 * pr5;
+    let x1281 = u13 * x499;
+    let x1282 = x260 + x1281;
+    let x1283 = x260 + x1281 - x259 * x262;
+    let x1284 = u13 * x502;
+    let x1285 = x263 - x1284;
+    let x1286 = x256 * x262;
+    let x1287 = x263 - x1284 + x1286;
+    let x1288 = x256.powi(2i32);
+    let x1289 = x259.powi(2i32);
+    let x1290 = x1288 + x1289;
+    let x1291 = l5 * x1290;
+    let x1292 = x1276 * pr9;
+    let x1293 = x1280 * pr8;
+    let pr172 = l5 * x1287;
+    let x1294 = x105 * pr172;
+    let x1295 = x1290 * pr196;
+    let pr171 = l5 * x1283;
+    let x1296 = x99 * pr171;
+    let x1297 = x1292 + x1293 + x1294 + x1295 + x1296;
+    let x1298 = x1267 * pr491;
+    let x1299 = x1 * x1264;
+    let x1300 = x1298 - x1299;
+    let x1301 = x267 * pr9;
+    let x1302 = x268 * pr8;
+    let x1303 = x72 * pr172;
+    let x1304 = x68 * pr171;
+    let x1305 = x621 + x622;
+    let x1306 = l5 * x1305;
+    let x1307 = x1276 * pr8;
+    let x1308 = x1280 * pr9;
+    let x1309 = x108 * pr172;
+    let x1310 = x1290 * pr168;
+    let x1311 = x102 * pr171;
+    let x1312 = u15 * x62;
+    let x1313 = u13 + x1312;
+    let x1314 = u14 * pr13;
+    let x1315 = x64 * x1313;
+    let x1316 = x1314 - x1315;
+    let x1317 = x60 * x1316;
+    let x1318 = x262 * pr319;
+    let x1319 = u16 * x68;
+    let x1320 = x619 - x620 - x1319;
+    let x1321 = u16 * pr1;
+    let x1322 = x1317 + x1318 + x1321;
+    let x1323 = x77 * x1322;
+    let x1324 = x76 * x1320;
+    let x1325 = x1323 - x1324;
+    let x1326 = x262 * pr263;
+    let x1327 = x59 * x1316;
+    let x1328 = x1326 - x1327;
+    let x1329 = u16 * x69;
+    let x1330 = x739 + x740 - x1329;
+    let x1331 = u16 * pr27;
+    let x1332 = x1326 - x1327 - x1331;
+    let x1333 = x77 * x1332;
+    let x1334 = x76 * x1330;
+    let x1335 = x1333 - x1334;
+    let x1336 = u16 * x63;
+    let x1337 = u14 + x1336;
+    let pr180 = u15 * x77;
+    let x1338 = x64 * pr180;
+    let x1339 = x76 * x1337 - x1338;
+    let x1340 = x61 * x1339;
+    let x1341 = u16 + x255;
+    let x1342 = x1341 * pr265;
+    let x1343 = x1340 - x1342;
+    let x1344 = x0 * x1335;
+    let x1345 = x1 * x1343;
+    let x1346 = u5 * x163;
+    let x1347 = x297 * pr8;
+    let x1348 = x298 * pr9;
+    let x1349 = l6 * (x359 - x360);
+    let x1350 = x283 + x1349;
+    let x1351 = x75 * x1350;
+    let x1352 = d12 * x741;
+    let x1353 = u16 * x89;
+    let x1354 = l6 * (x1333 - x1334 + x1353);
+    let x1355 = x290 - x291 - u5 * x298 - x1351 - x1352 + x1354;
+    let x1356 = x64 * x1350;
+    let x1357 = d12 * pr216 + x289 + u5 * x297 - x61 * (x503 - x1356)
+        + l6 * (x689 + x1340 - x1342);
+    let x1358 = u16 * x256;
+    let x1359 = x1288 - 2.0 * x1358;
+    let x1360 = x76 * x1282;
+    let x1361 = d12 * x1282;
+    let x1362 = l6 * (x1360 + x77 * x1359);
+    let x1363 = x262 * x1350 - x1361 - x1362;
+    let x1364 = u16 * x259;
+    let x1365 = x256 * x259;
+    let x1366 = x292 + 2.0 * x1364 - x1365;
+    let x1367 = u16 * x262;
+    let x1368 = d12 * x1285;
+    let x1369 = x293 - l6 * (x77 * x1366 - x76 * (x263 - x1284 - 2.0 * x1367)) + x1368;
+    let x1370 = x77 * x1282;
+    let x1371 = x256 * x282 - l6 * (2.0 * (x256 * pr121) + x1370) + x259 * x1350;
+    let x1372 = x1357 * pr8;
+    let x1373 = x99 * x1363;
+    let x1374 = x1355 * pr9;
+    let x1375 = x105 * x1369;
+    let x1376 = x111 * x1371;
+    let x1377 = x301 + x1372 - x1373 - x1374 + x1375 + x1376;
+    let x1378 = x108 * x1350;
+    let x1379 = u5 * x166;
+    let x1380 = x0 * x1343;
+    let x1381 = x1 * x1335;
+    let x1382 = x297 * pr9;
+    let x1383 = x298 * pr8;
+    let x1384 = x105 * x1350;
+    let x1385 = d12 * x1300;
+    let x1386 = d12 * x1269;
+    let x1387 = x68 * x1363;
+    let x1388 = x72 * x1369;
+    let x1389 = x1371 * pr1;
+    let x1390 = x72 * x1350;
+    let x1391 = l6 * (x649 + x1323 - x1324);
+    let x1392 = x1357 * pr9;
+    let x1393 = x102 * x1363;
+    let x1394 = x1355 * pr8;
+    let x1395 = x108 * x1369;
+    let x1396 = x112 * x1371;
+    let x1397 = u10 * x5;
+    let x1398 = x432 - x493 - x494;
+    let x1399 = u5 * pr12;
+    let x1400 = x1190 - x1191 - x1399;
+    let x1401 = x0 * x1400;
+    let x1402 = x1 * x1398;
+    let x1403 = x8 * x1177;
+    let x1404 = u10 * pr6;
+    let x1405 = x1403 + x1404;
+    let x1406 = x5 * x1405;
+    let x1407 = x192 * pr312;
+    let x1408 = x1406 + x1407;
+    let x1409 = x4 * x1405;
+    let x1410 = x192 * pr313;
+    let x1411 = x1409 - x1410;
+    let x1412 = x431 - x490 + x491;
+    let x1413 = u5 * pr6;
+    let x1414 = x1409 - x1410 + x1413;
+    let x1415 = x0 * x1414;
+    let x1416 = x1 * x1412;
+    let x1417 = x0 * x1412;
+    let x1418 = x1 * x1414;
+    let x1419 = x22 * x1184;
+    let x1420 = x21 * x1186;
+    let x1421 = x22 * x1194;
+    let x1422 = x21 * x1196;
+    let x1423 = x1421 + x1422;
+    let pr256 = u11 * x21;
+    let x1424 = x9 * pr256;
+    let x1425 = x22 * x1201 + x1424;
+    let x1426 = x6 * x1425;
+    let x1427 = x1205 * pr314;
+    let x1428 = x1426 + x1427;
+    let x1429 = x0 * x1423;
+    let x1430 = x1 * x1428;
+    let x1431 = x0 * x1428;
+    let x1432 = x1 * x1423;
+    let x1433 = u5 * x148;
+    let x1434 = u14 * x60;
+    let x1435 = x443 - x500 - x501;
+    let x1436 = u5 * pr13;
+    let x1437 = x1326 - x1327 - x1436;
+    let x1438 = x0 * x1437;
+    let x1439 = x1 * x1435;
+    let x1440 = x63 * x1313;
+    let x1441 = u14 * pr7;
+    let x1442 = x1440 + x1441;
+    let x1443 = x60 * x1442;
+    let x1444 = x262 * pr320;
+    let x1445 = x1443 + x1444;
+    let x1446 = x59 * x1442;
+    let x1447 = x262 * pr321;
+    let x1448 = x1446 - x1447;
+    let x1449 = x442 - x497 + x498;
+    let x1450 = u5 * pr7;
+    let x1451 = x1446 - x1447 + x1450;
+    let x1452 = x0 * x1451;
+    let x1453 = x1 * x1449;
+    let x1454 = x0 * x1449;
+    let x1455 = x1 * x1451;
+    let x1456 = x77 * x1320;
+    let x1457 = x76 * x1322;
+    let x1458 = x77 * x1330;
+    let x1459 = x76 * x1332;
+    let x1460 = x1458 + x1459;
+    let pr262 = u15 * x76;
+    let x1461 = x64 * pr262;
+    let x1462 = x77 * x1337 + x1461;
+    let x1463 = x61 * x1462;
+    let x1464 = x1341 * pr322;
+    let x1465 = x1463 + x1464;
+    let x1466 = x0 * x1460;
+    let x1467 = x1 * x1465;
+    let x1468 = x0 * x1465;
+    let x1469 = x1 * x1460;
+    let x1470 = u5 * x160;
+    let pr86 = x5 * x36;
+    let x1471 = x121 + d13 * pr86;
+    let pr209 = x4 * x36;
+    let x1472 = x123 + d13 * pr209;
+    let pr41 = x9 * x58;
+    let x1473 = pr41;
+    let pr87 = x60 * x90;
+    let x1474 = x130 + d13 * pr87;
+    let pr218 = x59 * x90;
+    let x1475 = x132 + d13 * pr218;
+    let pr47 = x64 * x112;
+    let x1476 = pr47;
+    let x1477 = u10 + 2.0 * x1200;
+    let x1478 = 2.0 * u12 + x185;
+    let x1479 = u9 + 2.0 * x1176;
+    let x1480 = 2.0 * x1178 - x9 * x1479;
+    let x1481 = 2.0 * u11 + x191;
+    let x1482 = u11 * x13;
+    let x1483 = pr40 * pr558 - u9 * (x4 * x1480 - x1481 * pr257)
+        + u11 * (2.0 * x328 + x1482);
+    let x1484 = 2.0 * x588 - 2.0 * x589 - x1183;
+    let x1485 = 2.0 * x1181 + 2.0 * x1182 + x1185;
+    let x1486 = u9 * (x732 + 2.0 * x733) + u10.powi(2i32) * pr0;
+    let x1487 = u9 * (x5 * x1480 + x1481 * pr311);
+    let x1488 = u11 * x14;
+    let x1489 = u11 * (2.0 * x114 - x1488);
+    let x1490 = x124 + x1487 + x1489;
+    let x1491 = 2.0 * x732 + 2.0 * x733 - x1193;
+    let x1492 = 2.0 * x1190 - 2.0 * x1191 - x1195;
+    let x1493 = u10.powi(2i32) * pr26 + u9 * (x588 - 2.0 * x589);
+    let x1494 = 2.0 * x1404 + x8 * x1479;
+    let x1495 = u11 * (2.0 * (pr12 * pr310) - u11 * x20);
+    let x1496 = u9 * (x5 * x1494 + x1481 * pr312);
+    let pr559 = u11 * pr40;
+    let x1497 = pr559;
+    let x1498 = u14 + 2.0 * x1336;
+    let x1499 = 2.0 * u16 + x255;
+    let x1500 = u13 + 2.0 * x1312;
+    let x1501 = 2.0 * x1314 - x64 * x1500;
+    let x1502 = 2.0 * u15 + x261;
+    let x1503 = u15 * x68;
+    let x1504 = pr46 * pr582 - u13 * (x59 * x1501 - x1502 * pr263)
+        + u15 * (2.0 * x352 + x1503);
+    let x1505 = 2.0 * x619 - 2.0 * x620 - x1319;
+    let x1506 = 2.0 * x1317 + 2.0 * x1318 + x1321;
+    let x1507 = u13 * (x739 + 2.0 * x740) + u14.powi(2i32) * pr1;
+    let x1508 = u13 * (x60 * x1501 + x1502 * pr319);
+    let x1509 = u15 * x69;
+    let x1510 = u15 * (2.0 * x116 - x1509);
+    let x1511 = x133 + x1508 + x1510;
+    let x1512 = 2.0 * x739 + 2.0 * x740 - x1329;
+    let x1513 = 2.0 * x1326 - 2.0 * x1327 - x1331;
+    let x1514 = u14.powi(2i32) * pr27 + u13 * (x619 - 2.0 * x620);
+    let x1515 = 2.0 * x1441 + x63 * x1500;
+    let x1516 = u15 * (2.0 * (pr13 * pr318) - u15 * x75);
+    let x1517 = u13 * (x60 * x1515 + x1502 * pr320);
+    let pr583 = u15 * pr46;
+    let x1518 = pr583;
+    let x1519 = x1171 - x1172 - x1173 - x1174 - x1175;
+    let x1520 = x238 + x1256 - x1257 + x1258 + x1259 + x1260;
+    let x1521 = x1307 - x1308 - x1309 - x1310 - x1311;
+    let x1522 = x308 + x1392 - x1393 + x1394 + x1395 + x1396;
+    let x1523 = x931 + x1170;
+    let x1524 = x1 * x714;
+    let x1525 = x216 + x217 + x932 + x1254 - x1255;
+    let x1526 = x237 - x1251 + x1252 - x1253 - u5.powi(2i32) * x383;
+    let x1527 = x1 * x1526;
+    let x1528 = x1525 * pr9;
+    let x1529 = x14 * x1227;
+    let x1530 = x20 * x1233;
+    let x1531 = x1235 * pr26;
+    let x1532 = x14 * pr125;
+    let x1533 = x20 * x1060;
+    let x1534 = x243 - x1532 - x1533;
+    let x1535 = x8 * x14;
+    let x1536 = x9 * x20;
+    let x1537 = x1535 - x1536;
+    let x1538 = x14 * pr211;
+    let x1539 = x20 * pr212;
+    let x1540 = x245 - x1538 + x1539;
+    let x1541 = pr396;
+    let x1542 = x1541 - x6 * x1124;
+    let x1543 = l5 * (x671 * pr79 - x1141 * pr26) + l5 * x1542;
+    let x1544 = x1141 * pr20 + x1129 * pr20;
+    let x1545 = x1404 + x1497;
+    let x1546 = x6 * x189;
+    let pr309 = u9 * x1545;
+    let x1547 = pr309 + u9 * (x1546 - x192 * pr40);
+    let x1548 = u11 * pr16;
+    let x1549 = x1178 - x1548;
+    let pr391 = u9 * x1549;
+    let x1550 = pr391;
+    let x1551 = x6 * x186;
+    let x1552 = x1550 - u9 * (x1551 - x192 * pr16);
+    let x1553 = 2.0 * x662 + 2.0 * (x9 * x186);
+    let x1554 = x1129 * pr490 - x1 * x1542;
+    let x1555 = x5 * x495;
+    let x1556 = x389 - x1555;
+    let x1557 = x113 + x661;
+    let x1558 = x5 * x1557;
+    let x1559 = x22 * x1556;
+    let x1560 = x0 * pr209;
+    let x1561 = x391 - x1560;
+    let x1562 = x4 * x495;
+    let x1563 = x392 + x1562;
+    let x1564 = x22 * x1563;
+    let x1565 = x4 * x1557;
+    let x1566 = x393 + x1564 - x1565;
+    let x1567 = x7 * x1203;
+    let x1568 = x1205 * pr258;
+    let x1569 = x1567 + x1568;
+    let x1570 = x0 * x119 + x1 * pr209;
+    let x1571 = l6 * x1570;
+    let x1572 = x398 - x1571;
+    let x1573 = d12 * x386 - l6 * x1561;
+    let x1574 = l6 * pr86;
+    let x1575 = x121 + x1574;
+    let x1576 = l6 * pr209;
+    let x1577 = x123 + x1576;
+    let x1578 = d12 * pr40 + l6 * x394;
+    let pr118 = x4 * x29;
+    let x1579 = x0 * pr118;
+    let x1580 = x395 - x1579;
+    let x1581 = x496 - x9 * (x213 + x1213 + pr2 * pr79);
+    let x1582 = x219 - x6 * x1581;
+    let x1583 = u10 * pr26;
+    let x1584 = u12 * pr118;
+    let pr126 = x1059 * pr16;
+    let pr206 = u9 * pr126;
+    let pr205 = u9 * x1578;
+    let x1585 = u5 * x397 + x4 * x1582 - x14 * pr206 - x20 * pr205
+        - d12 * (x1541 - x1583) - l6 * (x393 + x1564 - x1565 - x1584);
+    let x1586 = u12 * x394;
+    let x1587 = x710 + u5 * x1577 - x6 * (pr223 - x9 * pr205 + x8 * pr206) - x7 * x1581
+        + l6 * (x1567 + x1568 + x1586);
+    let x1588 = 2.0 * u12 - 2.0 * x184 + 2.0 * x185;
+    let pr556 = u9 * pr16;
+    let pr571 = x22 * x1588;
+    let x1589 = l6 * (pr556 * pr571 - x21 * pr309) - x1214 * pr390 + x192 * pr205
+        - d12 * pr309;
+    let x1590 = 2.0 * u12 - x184 + x185;
+    let x1591 = u10 - x1139 + x8 * x1590;
+    let x1592 = x212 * pr390
+        - l6 * (u9 * (2.0 * (x6 * pr117) - x1591 * pr259) + x21 * pr391) - x192 * pr206
+        - d12 * pr391;
+    let x1593 = x8 * x1214 + x9 * (x210 + x211 - 2.0 * (l6 * pr117));
+    let x1594 = x186 * pr206;
+    let x1595 = x189 * pr205;
+    let x1596 = pr2 * pr309;
+    let x1597 = x1593 * pr79;
+    let x1598 = x1594 + x1595 - x1596 + x1597;
+    let x1599 = x1587 * pr8;
+    let x1600 = x1227 * pr80;
+    let x1601 = x45 * x1589;
+    let x1602 = x1570 * pr137;
+    let x1603 = x1585 * pr9;
+    let pr18 = x9 * x57;
+    let x1604 = x1233 * pr18;
+    let x1605 = x51 * x1592;
+    let x1606 = x387 * x1235;
+    let x1607 = x57 * x1598;
+    let x1608 = x0 * x394 + x1 * pr118;
+    let x1609 = x5
+        * (x6 * (x1594 + x1595 - x1596 + x1597 - x8 * x1227 - x9 * x1233) + x7 * x1235);
+    let x1610 = x13 * x1589;
+    let x1611 = pr86 * pr137;
+    let x1612 = x17 * x1592;
+    let pr28 = x5 * x29;
+    let x1613 = u12 * pr28;
+    let x1614 = x1 * x397 + x0 * x1577;
+    let x1615 = x0 * x397 - x1 * x1577;
+    let x1616 = pr80 * pr125 + x45 * pr126 - x1060 * pr18 + x51 * x1578
+        - (x520 - x6 * x387) * pr119;
+    let x1617 = x8 * pr125;
+    let x1618 = (x1617 - x9 * (x229 + 2.0 * x230 + x246)) * pr0 - x13 * pr126
+        - x17 * x1578;
+    let x1619 = (x650 + x6 * x386) * pr119 - pr55 * pr125 - x48 * pr126 - x54 * x1578
+        + x1060 * pr41;
+    let pr401 = x8 * pr2;
+    let x1620 = x387 * pr401 + x57 * x1059;
+    let x1621 = x386 * pr401 - x58 * x1059;
+    let x1622 = x6 * x1059;
+    let x1623 = x244 - x1622;
+    let x1624 = x22 * x1408;
+    let x1625 = x22 * x1411;
+    let x1626 = x400 + x1625;
+    let x1627 = x8 * pr177;
+    let x1628 = x6 * (x672 + x1627);
+    let x1629 = x401 - x1628;
+    let pr327 = x189 * pr2;
+    let pr316 = x22 * pr6;
+    let x1630 = pr26 * pr327 - x14 * x402 + x14 * x1214
+        + l6 * (2.0 * x400 + x1625 + u5 * pr316);
+    let x1631 = x7 * pr327 - (x214 - x1213) * pr12
+        - l6 * (pr6 * pr117 - x401 + x1628 - x22 * pr190);
+    let x1632 = x223 + x1232 - l6 * (x22 * (2.0 * x1228 - 2.0 * x1229) - x21 * x1147);
+    let x1633 = x192 * x402 - x1225 - l6 * (x1224 + x22 * (x1150 - x1151 - 2.0 * x1222));
+    let x1634 = x186 * x402 - l6 * (2.0 * (x189 * pr117) + x22 * x1147) - x186 * x1214;
+    let pr44 = x22 * x51;
+    let x1635 = u3 * pr44;
+    let x1636 = x1630 * pr9;
+    let x1637 = x51 * x1227;
+    let x1638 = x51 * x1633;
+    let x1639 = x1631 * pr8;
+    let x1640 = x45 * x1632;
+    let x1641 = x45 * x1233;
+    let x1642 = x57 * x1634;
+    let pr149 = x51 * pr2;
+    let x1643 = u12.powi(2i32) * pr149;
+    let pr36 = x21 * x51;
+    let x1644 = u12 * pr36;
+    let x1645 = x17 * x1227;
+    let x1646 = x17 * x1633;
+    let x1647 = x13 * x1632;
+    let x1648 = x13 * x1233;
+    let x1649 = x1634 * pr0;
+    let pr436 = x1059 * pr12;
+    let x1650 = x57 * pr442 - x45 * pr436 + x45 * x1060;
+    let x1651 = pr145 * pr401 + x13 * pr436 - x13 * x1060;
+    let x1652 = x58 * pr442 - x48 * pr436 + x48 * x1060;
+    let x1653 = u12 * x42;
+    let pr98 = x22 * x186;
+    let pr197 = l6 * x339;
+    let x1654 = l6 * (pr26 * pr179 + x14 * pr98) + x20 * pr197
+        + l6 * (x1421 + x1422 - u5 * x29 - x1653);
+    let x1655 = pr6 * pr197 - l6 * (x7 * pr179 + pr12 * pr98)
+        - l6 * (x434 - x651 - x1426 - x1427);
+    let x1656 = l6 * (x1234 - x21 * x1223) - x192 * pr197;
+    let x1657 = x21 * x1230 + x22 * (x193 - x1146 + x1148 - 2.0 * x1231);
+    let x1658 = x1226 + x189 * pr197;
+    let x1659 = x1654 * pr9;
+    let x1660 = x1655 * pr8;
+    let x1661 = x45 * x1656;
+    let pr376 = l6 * x1657;
+    let x1662 = x51 * pr376;
+    let x1663 = x57 * x1658;
+    let x1664 = x57 * pr179;
+    let x1665 = x45 * pr98;
+    let x1666 = x13 * x1656;
+    let x1667 = x17 * pr376;
+    let x1668 = x1658 * pr0;
+    let x1669 = x13 * pr98;
+    let x1670 = pr0 * pr179;
+    let x1671 = x21 * x57 + x22 * x45;
+    let pr380 = l6 * pr6;
+    let x1672 = x1671 * pr380 + x51 * pr303;
+    let x1673 = x39 * pr380 + x17 * pr303;
+    let x1674 = x21 * x58 + x22 * x48;
+    let x1675 = x1674 * pr380 + x54 * pr303;
+    let x1676 = x9 * pr44;
+    let x1677 = x8 * x1671 - x1676;
+    let pr45 = x22 * x54;
+    let x1678 = x9 * pr45;
+    let x1679 = x8 * x1674 - x1678;
+    let x1680 = x8 * x39;
+    let x1681 = x9 * pr34;
+    let x1682 = x1680 - x1681;
+    let x1683 = x933 + x1306;
+    let x1684 = x1 * x715;
+    let x1685 = x286 + x287 + x934 + x1390 - x1391;
+    let x1686 = x307 - x1387 + x1388 - x1389 - u5.powi(2i32) * x408;
+    let x1687 = x1 * x1686;
+    let x1688 = x1685 * pr9;
+    let x1689 = x69 * x1363;
+    let x1690 = x75 * x1369;
+    let x1691 = x1371 * pr27;
+    let x1692 = x69 * pr127;
+    let x1693 = x75 * x1081;
+    let x1694 = x313 - x1692 - x1693;
+    let x1695 = x63 * x69;
+    let x1696 = x64 * x75;
+    let x1697 = x1695 - x1696;
+    let x1698 = x69 * pr220;
+    let x1699 = x75 * pr221;
+    let x1700 = x315 - x1698 + x1699;
+    let x1701 = pr415;
+    let x1702 = x1701 - x61 * x1262;
+    let x1703 = l5 * (x699 * pr81 - x1279 * pr27) + l5 * x1702;
+    let x1704 = x1279 * pr21 + x1267 * pr21;
+    let x1705 = x1441 + x1518;
+    let x1706 = x61 * x259;
+    let pr317 = u13 * x1705;
+    let x1707 = pr317 + u13 * (x1706 - x262 * pr46);
+    let x1708 = u15 * pr17;
+    let x1709 = x1314 - x1708;
+    let pr410 = u13 * x1709;
+    let x1710 = pr410;
+    let x1711 = x61 * x256;
+    let x1712 = x1710 - u13 * (x1711 - x262 * pr17);
+    let x1713 = 2.0 * x690 + 2.0 * (x64 * x256);
+    let x1714 = x1267 * pr492 - x1 * x1702;
+    let x1715 = x60 * x502;
+    let x1716 = x414 - x1715;
+    let x1717 = x115 + x689;
+    let x1718 = x60 * x1717;
+    let x1719 = x77 * x1716;
+    let x1720 = x0 * pr218;
+    let x1721 = x416 - x1720;
+    let x1722 = x59 * x502;
+    let x1723 = x417 + x1722;
+    let x1724 = x77 * x1723;
+    let x1725 = x59 * x1717;
+    let x1726 = x418 + x1724 - x1725;
+    let x1727 = x62 * x1339;
+    let x1728 = x1341 * pr264;
+    let x1729 = x1727 + x1728;
+    let x1730 = x0 * x128 + x1 * pr218;
+    let x1731 = l6 * x1730;
+    let x1732 = x423 - x1731;
+    let x1733 = d12 * x411 - l6 * x1721;
+    let x1734 = l6 * pr87;
+    let x1735 = x130 + x1734;
+    let x1736 = l6 * pr218;
+    let x1737 = x132 + x1736;
+    let x1738 = d12 * pr46 + l6 * x419;
+    let pr122 = x59 * x83;
+    let x1739 = x0 * pr122;
+    let x1740 = x420 - x1739;
+    let x1741 = x503 - x64 * (x283 + x1349 + pr3 * pr81);
+    let x1742 = x289 - x61 * x1741;
+    let x1743 = u14 * pr27;
+    let x1744 = u16 * pr122;
+    let pr128 = x1080 * pr17;
+    let pr215 = u13 * pr128;
+    let pr214 = u13 * x1738;
+    let x1745 = u5 * x422 + x59 * x1742 - x69 * pr215 - x75 * pr214
+        - d12 * (x1701 - x1743) - l6 * (x418 + x1724 - x1725 - x1744);
+    let x1746 = u16 * x419;
+    let x1747 = x711 + u5 * x1737 - x61 * (pr224 - x64 * pr214 + x63 * pr215)
+        - x62 * x1741 + l6 * (x1727 + x1728 + x1746);
+    let x1748 = 2.0 * u16 - 2.0 * x254 + 2.0 * x255;
+    let pr580 = u13 * pr17;
+    let pr595 = x77 * x1748;
+    let x1749 = l6 * (pr580 * pr595 - x76 * pr317) - x1350 * pr409 + x262 * pr214
+        - d12 * pr317;
+    let x1750 = 2.0 * u16 - x254 + x255;
+    let x1751 = u14 - x1277 + x63 * x1750;
+    let x1752 = x282 * pr409
+        - l6 * (u13 * (2.0 * (x61 * pr121) - x1751 * pr265) + x76 * pr410) - x262 * pr215
+        - d12 * pr410;
+    let x1753 = x63 * x1350 + x64 * (x280 + x281 - 2.0 * (l6 * pr121));
+    let x1754 = x256 * pr215;
+    let x1755 = x259 * pr214;
+    let x1756 = pr3 * pr317;
+    let x1757 = x1753 * pr81;
+    let x1758 = x1754 + x1755 - x1756 + x1757;
+    let x1759 = x1747 * pr8;
+    let x1760 = x1363 * pr82;
+    let x1761 = x99 * x1749;
+    let x1762 = x1730 * pr138;
+    let x1763 = x1745 * pr9;
+    let pr19 = x64 * x111;
+    let x1764 = x1369 * pr19;
+    let x1765 = x105 * x1752;
+    let x1766 = x412 * x1371;
+    let x1767 = x111 * x1758;
+    let x1768 = x0 * x419 + x1 * pr122;
+    let x1769 = x60
+        * (x61 * (x1754 + x1755 - x1756 + x1757 - x63 * x1363 - x64 * x1369)
+            + x62 * x1371);
+    let x1770 = x68 * x1749;
+    let x1771 = pr87 * pr138;
+    let x1772 = x72 * x1752;
+    let pr29 = x60 * x83;
+    let x1773 = u16 * pr29;
+    let x1774 = x1 * x422 + x0 * x1737;
+    let x1775 = x0 * x422 - x1 * x1737;
+    let x1776 = pr82 * pr127 + x99 * pr128 - x1081 * pr19 + x105 * x1738
+        - (x562 - x61 * x412) * pr123;
+    let x1777 = x63 * pr127;
+    let x1778 = (x1777 - x64 * (x299 + 2.0 * x300 + x316)) * pr1 - x68 * pr128
+        - x72 * x1738;
+    let x1779 = (x678 + x61 * x411) * pr123 - pr56 * pr127 - x102 * pr128 - x108 * x1738
+        + x1081 * pr47;
+    let pr420 = x63 * pr3;
+    let x1780 = x412 * pr420 + x111 * x1080;
+    let x1781 = x411 * pr420 - x112 * x1080;
+    let x1782 = x61 * x1080;
+    let x1783 = x314 - x1782;
+    let x1784 = x77 * x1445;
+    let x1785 = x77 * x1448;
+    let x1786 = x425 + x1785;
+    let x1787 = x63 * pr180;
+    let x1788 = x61 * (x700 + x1787);
+    let x1789 = x426 - x1788;
+    let pr328 = x259 * pr3;
+    let pr324 = x77 * pr7;
+    let x1790 = pr27 * pr328 - x69 * x427 + x69 * x1350
+        + l6 * (2.0 * x425 + x1785 + u5 * pr324);
+    let x1791 = x62 * pr328 - (x284 - x1349) * pr13
+        - l6 * (pr7 * pr121 - x426 + x1788 - x77 * pr191);
+    let x1792 = x293 + x1368 - l6 * (x77 * (2.0 * x1364 - 2.0 * x1365) - x76 * x1285);
+    let x1793 = x262 * x427 - x1361 - l6 * (x1360 + x77 * (x1288 - x1289 - 2.0 * x1358));
+    let x1794 = x256 * x427 - l6 * (2.0 * (x259 * pr121) + x77 * x1285) - x256 * x1350;
+    let pr50 = x77 * x105;
+    let x1795 = u3 * pr50;
+    let x1796 = x1790 * pr9;
+    let x1797 = x105 * x1363;
+    let x1798 = x105 * x1793;
+    let x1799 = x1791 * pr8;
+    let x1800 = x99 * x1792;
+    let x1801 = x99 * x1369;
+    let x1802 = x111 * x1794;
+    let pr154 = x105 * pr3;
+    let x1803 = u16.powi(2i32) * pr154;
+    let pr37 = x76 * x105;
+    let x1804 = u16 * pr37;
+    let x1805 = x72 * x1363;
+    let x1806 = x72 * x1793;
+    let x1807 = x68 * x1792;
+    let x1808 = x68 * x1369;
+    let x1809 = x1794 * pr1;
+    let pr437 = x1080 * pr13;
+    let x1810 = x111 * pr443 - x99 * pr437 + x99 * x1081;
+    let x1811 = pr150 * pr420 + x68 * pr437 - x68 * x1081;
+    let x1812 = x112 * pr443 - x102 * pr437 + x102 * x1081;
+    let x1813 = u16 * x96;
+    let pr99 = x77 * x256;
+    let pr198 = l6 * x363;
+    let x1814 = l6 * (pr27 * pr182 + x69 * pr99) + x75 * pr198
+        + l6 * (x1458 + x1459 - u5 * x83 - x1813);
+    let x1815 = pr7 * pr198 - l6 * (x62 * pr182 + pr13 * pr99)
+        - l6 * (x445 - x679 - x1463 - x1464);
+    let x1816 = l6 * (x1370 - x76 * x1359) - x262 * pr198;
+    let x1817 = x76 * x1366 + x77 * (x263 - x1284 + x1286 - 2.0 * x1367);
+    let x1818 = x1362 + x259 * pr198;
+    let x1819 = x1814 * pr9;
+    let x1820 = x1815 * pr8;
+    let x1821 = x99 * x1816;
+    let pr377 = l6 * x1817;
+    let x1822 = x105 * pr377;
+    let x1823 = x111 * x1818;
+    let x1824 = x111 * pr182;
+    let x1825 = x99 * pr99;
+    let x1826 = x68 * x1816;
+    let x1827 = x72 * pr377;
+    let x1828 = x1818 * pr1;
+    let x1829 = x68 * pr99;
+    let x1830 = pr1 * pr182;
+    let x1831 = x76 * x111 + x77 * x99;
+    let pr381 = l6 * pr7;
+    let x1832 = x1831 * pr381 + x105 * pr304;
+    let x1833 = x93 * pr381 + x72 * pr304;
+    let x1834 = x76 * x112 + x77 * x102;
+    let x1835 = x1834 * pr381 + x108 * pr304;
+    let x1836 = x64 * pr50;
+    let x1837 = x63 * x1831 - x1836;
+    let pr51 = x77 * x108;
+    let x1838 = x64 * pr51;
+    let x1839 = x63 * x1834 - x1838;
+    let x1840 = x63 * x93;
+    let x1841 = x64 * pr35;
+    let x1842 = x1840 - x1841;
+    let x1843 = x0 * x1408;
+    let x1844 = x191 - x327;
+    let x1845 = x5 * x492;
+    let x1846 = x4 * x492;
+    let x1847 = x1 * (x1497 + x1129 * pr6);
+    let x1848 = u5 * pr16;
+    let x1849 = x0 * (x437 - x1846 + x1848);
+    let x1850 = x340 + x651;
+    let x1851 = x21 * x1556;
+    let x1852 = x21 * x1563;
+    let x1853 = u12 * x119;
+    let x1854 = x21 * x1408;
+    let x1855 = x21 * x1411;
+    let x1856 = x184 - x185 - x326;
+    let x1857 = x22 * x1856;
+    let x1858 = x21 * x1856;
+    let x1859 = x148 * x224;
+    let x1860 = x145 * x225;
+    let x1861 = x0 * x1445;
+    let x1862 = x261 - x351;
+    let x1863 = x60 * x499;
+    let x1864 = x59 * x499;
+    let x1865 = x1 * (x1518 + x1267 * pr7);
+    let x1866 = u5 * pr17;
+    let x1867 = x0 * (x448 - x1864 + x1866);
+    let x1868 = x364 + x679;
+    let x1869 = x76 * x1716;
+    let x1870 = x76 * x1723;
+    let x1871 = u16 * x128;
+    let x1872 = x76 * x1445;
+    let x1873 = x76 * x1448;
+    let x1874 = x254 - x255 - x350;
+    let x1875 = x77 * x1874;
+    let x1876 = x76 * x1874;
+    let x1877 = x160 * x294;
+    let x1878 = x157 * x295;
+    let x1879 = ig11 * (2.0 * x510 + 2.0 * x511);
+    let x1880 = ih11 * (2.0 * x511 + 2.0 * x531);
+    let x1881 = ii11 * (2.0 * x552 + 2.0 * x553);
+    let x1882 = ij11 * (2.0 * x553 + 2.0 * x573);
+    let x1883 = ig11 * (x592 + x593);
+    let x1884 = ih11 * (x593 + x607);
+    let x1885 = ii11 * (x623 + x624);
+    let x1886 = ij11 * (x624 + x638);
+    let x1887 = ig11 * x1069;
+    let pr30 = x668 * pr4;
+    let pr59 = x664 * pr4;
+    let x1888 = x465 + x148 * pr202 + x154 * pr38 - x6 * (x899 - x1887)
+        - mh * (x226 * x1063 + x224 * x1066) - mg * (x194 * pr30 - x196 * pr59);
+    let pr22 = l5 * x1072;
+    let pr65 = l5 * x1068;
+    let x1889 = x9 * (x154 * pr14 + x148 * pr175 + ig11 * x48) + x8 * (x466 + ig11 * x54)
+        + mg * (x194 * pr22 - x196 * pr65) + mh * (x224 * x1079 + x226 * x1075);
+    let x1890 = x17 * x224 - x51 * x226;
+    let pr24 = mh * pr2;
+    let x1891 = pr105 + x154 * pr32 - x148 * pr114 + x1890 * pr24;
+    let pr10 = l6 * mh;
+    let x1892 = x466 + (x32 * x224 - x145 * x226) * pr10;
+    let x1893 = ii11 * x1090;
+    let pr60 = x692 * pr5;
+    let pr31 = x696 * pr5;
+    let x1894 = x467 + x160 * pr204 + x166 * pr39 - x61 * (x923 - x1893)
+        - mi * (x266 * pr60 + x264 * pr31) - mj * (x294 * x1087 - x296 * x1084);
+    let pr23 = l5 * x1093;
+    let pr66 = l5 * x1089;
+    let x1895 = x64 * (x166 * pr15 + x160 * pr176 + ii11 * x102)
+        + x63 * (x468 + ii11 * x108) + mi * (x264 * pr23 + x266 * pr66)
+        + mj * (x294 * x1100 - x296 * x1096);
+    let x1896 = x72 * x294 + x105 * x296;
+    let pr25 = mj * pr3;
+    let x1897 = pr106 + x166 * pr33 - x160 * pr116 + x1896 * pr25;
+    let pr11 = l6 * mj;
+    let x1898 = x468 + (x86 * x294 + x157 * x296) * pr11;
+    let x1899 = x4 * x196;
+    let x1900 = x329 - x202 * pr52;
+    let pr611 = x196 * pr52;
+    let x1901 = x42 * pr76 - x382 * pr545
+        - x1 * (x344 + x1108 + x1109 + (x331 + pr611) * pr0 + x383 * pr201)
+        + x1900 * pr26 + ih11 * (x518 + x533) + ig11 * (x516 + x518);
+    let x1902 = x345 + x346 - x1112;
+    let pr163 = x0 * x1066;
+    let pr88 = x666 * pr4;
+    let pr331 = x671 * pr4;
+    let pr358 = x0 * pr30;
+    let x1903 = mh * (x382 * x1067 + x226 * pr163 + x1066 * pr73 + x225 * x1534)
+        + mg * ((x0 * x668 * pr101 - x4 * pr88) * pr4 - x195 * pr331 + x196 * pr358)
+        - x1 * x1902;
+    let x1904 = x1113 + x1114;
+    let pr235 = x0 * x5;
+    let pr92 = l5 * x1069;
+    let pr299 = l5 * x1537;
+    let pr356 = x0 * pr22;
+    let pr164 = x0 * x1079;
+    let x1905 = x1 * x1904
+        + mg * ((pr22 * pr235 - x4 * pr92) * pr4 - x195 * pr299 + x196 * pr356)
+        + mh * (x1079 * pr73 + x226 * pr164 + x225 * x1540 + x382 * x1076);
+    let x1906 = x331 - x347 + x348;
+    let x1907 = (x17 * pr73 - x20 * x225 + x226 * pr161 - x54 * x382) * pr24
+        - x1 * x1906;
+    let pr90 = x1 * x17;
+    let pr193 = x0 * x32;
+    let x1908 = ih11 * pr90
+        + (x32 * pr73 - x35 * x225 + x226 * pr193 - x148 * x382) * pr10;
+    let x1909 = x196 * pr146;
+    let x1910 = x226 * x1575;
+    let x1911 = x51 * pr18;
+    let x1912 = x145 * x1608;
+    let x1913 = x17 * pr18;
+    let x1914 = x5 * (x7 * x1900 - x6 * (x471 + x472 - x1106))
+        + ih11 * (x145 * pr28 - x32 * x1608 + x1913) + ig11 * (x1913 - x13 * pr80)
+        + ih33 * (x151 * pr86 - x39 * x1570) - x387 * pr611
+        - mh * (x239 * x1575 + x226 * x1615);
+    let x1915 = x6 * x57;
+    let pr268 = x666 * pr20;
+    let pr330 = x668 * pr20;
+    let x1916 = ig33 * (x1915 + x7 * x387)
+        + mh * (x1067 * x1575 - x226 * x1619 - x1066 * x1573 - x225 * x1618)
+        - mg * (l5 * (x386 * pr30 + pr0 * pr268) - x195 * pr330 - x196 * pr268)
+        - ih33 * (x119 * x151 + x36 * x1570)
+        - ih11 * (x145 * x394 + x29 * x1608 + x9 * (pr576 - x7 * x51))
+        - ig11 * (x1915 + x7 * x1068);
+    let x1917 = ig11 + ih11;
+    let pr566 = x8 * x1917;
+    let pr147 = x5 * x1623;
+    let x1918 = pr18 * pr566
+        + mg * (l5 * (x5 * (x6 * x195 + x1069 * pr20) + x386 * pr22) - x196 * pr167)
+        + mh * (x1079 * x1573 - x225 * pr147 - x1076 * x1575 + x226 * x1621)
+        - x9 * (ig11 * pr80 + x1608 * pr175 + x1570 * pr14);
+    let x1919 = x471 + (x17 * x1573 - x225 * pr42 + x54 * x1575 + x226 * pr41) * pr24
+        - x1570 * pr32 + x1608 * pr114;
+    let x1920 = (x225 * pr28 + x32 * x1573 + x148 * x1575 + x226 * x1580) * pr10
+        + ih11 * pr18;
+    let x1921 = x226 * pr34;
+    let x1922 = x45 * x51;
+    let x1923 = x145 * pr36;
+    let x1924 = ih11 * (x145 * pr43 - x13 * x51 - x17 * x45 + x32 * pr36)
+        + ih33 * (x151 * pr34 + x39 * pr44) - mh * (x226 * pr149 + x239 * pr405);
+    let x1925 = x43 + x44 - x541;
+    let x1926 = ih11 * (x29 * pr36 - x6 * (x663 - x9 * x1925))
+        + mh * (l6 * (x1067 * pr34 + x1066 * pr45) + x226 * x1652 - x225 * x1651)
+        - ih33 * (x151 * pr316 - x36 * pr44);
+    let x1927 = ih11 * (x8 * x1925 + x9 * (x49 - x50 - x21.powi(2i32) * x51))
+        + (x22 * (x17 * x1076 - x9 * (x58 * x226 - x225 * pr0)) + x1079 * pr45) * pr10
+        - (x1676 + x8 * x151) * pr14;
+    let x1928 = (x13 * x225 + x48 * x226) * pr24 - pr14 * pr36 + pr36 * pr114;
+    let pr57 = x21 * x54;
+    let x1929 = ih11 * x45
+        - (x225 * pr43 + x226 * pr57 - l6 * (x32 * pr45 - x148 * pr34)) * pr10;
+    let x1930 = x32 * x226;
+    let x1931 = x39 * x145 + x32 * x151;
+    let pr532 = l6 * x32;
+    let x1932 = mh * (x226 * pr103 + x239 * pr532) + ih11 * x1931 - ih33 * x1931;
+    let x1933 = x36 * x145 + x29 * x151;
+    let x1934 = ih33 * x1933
+        + mh * (l6 * (x32 * x1067 + x148 * x1066) + x226 * x1675 + x225 * x1673)
+        - ih11 * x1933;
+    let x1935 = x537 + x538;
+    let pr111 = l6 * x1682;
+    let pr173 = l6 * x1679;
+    let x1936 = x9 * (ih11 * x1935 - ih33 * x1935)
+        + mh * (l6 * (x148 * x1079 + x32 * x1076) + x225 * pr111 + x226 * pr173);
+    let x1937 = x17 * x148;
+    let x1938 = x32 * x54;
+    let x1939 = x541 - x542;
+    let x1940 = ih33 * x1939 + (x21 * (x17 * x225 + x247) - (x1937 - x1938) * pr2) * pr10
+        - ih11 * x1939;
+    let x1941 = x59 * x266;
+    let x1942 = x353 - x272 * pr53;
+    let pr612 = x266 * pr53;
+    let x1943 = x407 * pr552 - x96 * pr78
+        + x1 * (x368 + x1110 + x1111 + (x355 - pr612) * pr1 - x408 * pr203)
+        - x1942 * pr27 - ij11 * (x560 + x575) - ii11 * (x558 + x560);
+    let x1944 = x369 + x370 - x1115;
+    let pr89 = x694 * pr5;
+    let pr359 = x0 * pr31;
+    let pr334 = x699 * pr5;
+    let pr165 = x0 * x1087;
+    let x1945 = x1 * x1944
+        + mi * ((x59 * pr89 - x0 * x696 * pr102) * pr5 + x266 * pr359 + x265 * pr334)
+        - mj * (x1087 * pr74 + x295 * x1694 + x407 * x1088 - x296 * pr165);
+    let x1946 = x1116 + x1117;
+    let pr236 = x0 * x60;
+    let pr93 = l5 * x1090;
+    let pr300 = l5 * x1697;
+    let pr357 = x0 * pr23;
+    let pr166 = x0 * x1100;
+    let x1947 = x1 * x1946
+        + mi * ((pr23 * pr236 - x59 * pr93) * pr5 - x265 * pr300 - x266 * pr357)
+        + mj * (x1100 * pr74 - x296 * pr166 + x295 * x1700 + x407 * x1097);
+    let x1948 = x355 - x371 + x372;
+    let x1949 = (x72 * pr74 - x75 * x295 - x296 * pr162 - x108 * x407) * pr25
+        - x1 * x1948;
+    let pr91 = x1 * x72;
+    let pr194 = x0 * x86;
+    let x1950 = ij11 * pr91
+        + (x86 * pr74 - x89 * x295 - x296 * pr194 - x160 * x407) * pr11;
+    let x1951 = x266 * pr151;
+    let x1952 = x296 * x1735;
+    let x1953 = x105 * pr19;
+    let x1954 = x157 * x1768;
+    let x1955 = x72 * pr19;
+    let x1956 = x60 * (x61 * (x474 + x475 - x1107) - x62 * x1942)
+        + mj * (x309 * x1735 - x296 * x1775) - x412 * pr612
+        - ij33 * (x163 * pr87 - x93 * x1730) - ii11 * (x1955 - x68 * pr82)
+        - ij11 * (x157 * pr29 - x86 * x1768 + x1955);
+    let x1957 = x61 * x111;
+    let pr270 = x694 * pr21;
+    let pr333 = x696 * pr21;
+    let x1958 = ii11 * (x1957 + x62 * x1089)
+        + ij11 * (x64 * (pr600 - x62 * x105) + x157 * x419 + x83 * x1768)
+        + ij33 * (x128 * x163 + x90 * x1730)
+        + mi * (l5 * (pr1 * pr270 + x411 * pr31) + x266 * pr270 - x265 * pr333)
+        + mj * (x1087 * x1733 + x295 * x1778 - x1088 * x1735 - x296 * x1779)
+        - ii33 * (x1957 + x62 * x412);
+    let x1959 = ii11 + ij11;
+    let pr590 = x63 * x1959;
+    let pr152 = x60 * x1783;
+    let x1960 = pr19 * pr590
+        + mi * (l5 * (x60 * (x61 * x265 + x1090 * pr21) + x411 * pr23) + x266 * pr168)
+        + mj * (x1100 * x1733 - x295 * pr152 - x1097 * x1735 - x296 * x1781)
+        - x64 * (ii11 * pr82 + x1768 * pr176 + x1730 * pr15);
+    let x1961 = x474 + (x72 * x1733 - x295 * pr48 + x108 * x1735 - x296 * pr47) * pr25
+        - x1730 * pr33 + x1768 * pr116;
+    let x1962 = (x295 * pr29 + x86 * x1733 + x160 * x1735 - x296 * x1740) * pr11
+        + ij11 * pr19;
+    let x1963 = x296 * pr35;
+    let x1964 = x99 * x105;
+    let x1965 = x157 * pr37;
+    let x1966 = ij11 * (x157 * pr49 - x68 * x105 - x72 * x99 + x86 * pr37)
+        + mj * (x296 * pr154 - x309 * pr424) + ij33 * (x163 * pr35 + x93 * pr50);
+    let x1967 = x97 + x98 - x583;
+    let x1968 = ij11 * (x61 * (x691 - x64 * x1967) - x83 * pr37)
+        + ij33 * (x163 * pr324 - x90 * pr50)
+        + mj * (x295 * x1811 + x296 * x1812 - l6 * (x1087 * pr51 + x1088 * pr35));
+    let x1969 = ij11 * (x63 * x1967 + x64 * (x103 - x104 - x76.powi(2i32) * x105))
+        + (x77 * (x64 * (x295 * pr1 + x112 * x296) + x72 * x1097) + x1100 * pr51) * pr11
+        - (x1836 + x63 * x163) * pr15;
+    let x1970 = (x68 * x295 - x102 * x296) * pr25 - pr15 * pr37 + pr37 * pr116;
+    let pr58 = x76 * x108;
+    let x1971 = ij11 * x99
+        - (x295 * pr49 - x296 * pr58 - l6 * (x86 * pr51 - x160 * pr35)) * pr11;
+    let x1972 = x86 * x296;
+    let x1973 = x93 * x157 + x86 * x163;
+    let pr534 = l6 * x86;
+    let x1974 = mj * (x296 * pr104 - x309 * pr534) + ij33 * x1973 - ij11 * x1973;
+    let x1975 = x90 * x157 + x83 * x163;
+    let x1976 = ij11 * x1975
+        - mj * (l6 * (x160 * x1087 + x86 * x1088) + x295 * x1833 - x296 * x1835)
+        - ij33 * x1975;
+    let x1977 = x579 + x580;
+    let pr112 = l6 * x1842;
+    let pr174 = l6 * x1839;
+    let x1978 = x64 * (ij11 * x1977 - ij33 * x1977)
+        + mj * (l6 * (x160 * x1100 + x86 * x1097) + x295 * pr112 - x296 * pr174);
+    let x1979 = x72 * x160;
+    let x1980 = x86 * x108;
+    let x1981 = x583 - x584;
+    let x1982 = ij33 * x1981 + (x76 * (x72 * x295 - x317) - (x1979 - x1980) * pr3) * pr11
+        - ij11 * x1981;
+    let pr295 = x1 * pr30;
+    let pr63 = x1 * x383;
+    let pr133 = x1 * x1066;
+    let x1983 = x35 * pr202 + x42 * pr38
+        - mg * (x202 * pr358 - x201 * pr295 - (x1 * pr88 - x0 * pr59) * pr101)
+        - mh * (x1067 * pr63 - x1063 * pr73 - x234 * pr133 + x239 * pr163)
+        + x6 * (x4 * pr75 - x20 * pr251 + ig11 * x1537);
+    let pr237 = x1 * pr22;
+    let pr134 = x1 * x1079;
+    let x1984 = mg * (x201 * pr237 - x202 * pr356 - (x0 * pr65 - x1 * pr92) * pr101)
+        - mh * (x1076 * pr63 - x234 * pr134 + x239 * pr164 - x1075 * pr73)
+        - x8 * (x478 + ig11 * x20) - x9 * (ig11 * x14 + x35 * pr175 + x42 * pr14);
+    let x1985 = ig33 * pr26 + x42 * pr32 - x35 * pr114
+        - (x1 * (x17 * x234 + x54 * x383) - x0 * (x51 * x383 + x17 * x239)) * pr24;
+    let x1986 = x478
+        - (x1 * (x32 * x234 + x148 * x383) - x0 * (x145 * x383 + x32 * x239)) * pr10;
+    let x1987 = x753 + mh * x383;
+    let pr565 = x7 * x1072;
+    let pr67 = l5.powi(2i32) * x6;
+    let pr431 = x664 * pr67;
+    let pr267 = x664 * pr20;
+    let pr329 = x666 * pr67;
+    let x1988 = ig11 * (pr565 - pr145) + ig33 * x5 * (x6.powi(2i32) - x7.powi(2i32))
+        + mg * (x202 * pr268 - x386 * pr431 - x201 * pr267 - x387 * pr329)
+        - mh * (x234 * x1616 - x1063 * x1614 + x239 * x1619 - x1067 * x1615)
+        - ih33 * (x5 * x36.powi(2i32) - x39 * x119)
+        - ih11 * (x5 * x29.powi(2i32) - x32 * x394 + x9 * (x7 * x17 + x9 * pr145));
+    let pr301 = l5.powi(2i32) * x1068;
+    let pr243 = l5.powi(2i32) * x1069;
+    let x1989 = x9 * (ih11 * (pr260 - x21 * pr28) - pr14 * pr86)
+        + mg * (x386 * pr301 + x201 * pr195 - x202 * pr167 + x387 * pr243)
+        + mh * (x234 * x1620 - x1076 * x1615 - x1075 * x1614 + x239 * x1621);
+    let x1990 = x479 + (x234 * pr18 - x51 * x1614 - x239 * pr41 - x54 * x1615) * pr24
+        + pr32 * pr86 - pr28 * pr114;
+    let x1991 = ih11 * pr42
+        + (x234 * x1608 + x145 * x1614 + x239 * x1580 + x148 * x1615) * pr10;
+    let x1992 = lam_5 * pr18;
+    let x1993 = x32 * pr43;
+    let x1994 = x13 * x17;
+    let x1995 = x11 + x12 - x615;
+    let pr107 = x54 * pr2;
+    let x1996 = ih11 * (x29 * pr43 - x6 * (x667 - x9 * x1995))
+        + mh * (x1063 * pr107 + x234 * x1650 - x1067 * pr149 - x239 * x1652)
+        - (x39 * pr6 - x17 * x36) * pr14;
+    let x1997 = (x1680 + x1681) * pr14
+        + mh * ((x57 * x234 - x58 * x239) * pr119 - x1075 * pr107 + x1076 * pr149)
+        - ih11 * (x8 * x1995 + x9 * (x15 - x16 - x17 * x21.powi(2i32)));
+    let pr213 = x21 * x22;
+    let x1998 = (x45 * x234 - x48 * x239) * pr24 + (x343 - ih33 * x17) * pr213;
+    let x1999 = ih11 * x13
+        - (x145 * pr107 - x239 * pr57 - x148 * pr149 + x234 * pr36) * pr10;
+    let x2000 = x32 * x36 + x29 * x39;
+    let pr84 = l6 * x148;
+    let x2001 = ih33 * x2000
+        + mh * (x1063 * pr84 + x234 * x1672 - x1067 * pr103 - x239 * x1675)
+        - ih11 * x2000;
+    let x2002 = x612 + x613;
+    let pr141 = l6 * x1677;
+    let x2003 = x9 * (ih33 * x2002 - ih11 * x2002)
+        - mh * (x234 * pr141 - x239 * pr173 + x1075 * pr84 - x1076 * pr103);
+    let x2004 = x615 - x616;
+    let x2005 = ih33 * x2004
+        + (x21 * (x51 * x234 - x54 * x239) + x22 * (x51 * pr84 - x54 * pr103)) * pr10
+        - ih11 * x2004;
+    let x2006 = x151 * x234 - x154 * x239;
+    let pr296 = x1 * pr31;
+    let pr64 = x1 * x408;
+    let pr135 = x1 * x1087;
+    let x2007 = x89 * pr204 + x96 * pr39
+        - mi * (x272 * pr359 - x271 * pr296 - (x1 * pr89 - x0 * pr60) * pr102)
+        - mj * (x1088 * pr64 - x1084 * pr74 - x304 * pr135 + x309 * pr165)
+        + x61 * (x59 * pr77 - x75 * pr254 + ii11 * x1697);
+    let pr238 = x1 * pr23;
+    let pr136 = x1 * x1100;
+    let x2008 = mi * (x271 * pr238 - x272 * pr357 - (x0 * pr66 - x1 * pr93) * pr102)
+        - mj * (x1097 * pr64 - x304 * pr136 + x309 * pr166 - x1096 * pr74)
+        - x63 * (x482 + ii11 * x75) - x64 * (ii11 * x69 + x89 * pr176 + x96 * pr15);
+    let x2009 = ii33 * pr27 + x96 * pr33 - x89 * pr116
+        - (x1 * (x72 * x304 + x108 * x408) - x0 * (x105 * x408 + x72 * x309)) * pr25;
+    let x2010 = x482
+        - (x1 * (x86 * x304 + x160 * x408) - x0 * (x157 * x408 + x86 * x309)) * pr11;
+    let x2011 = x756 + mj * x408;
+    let pr589 = x62 * x1093;
+    let pr68 = l5.powi(2i32) * x61;
+    let pr433 = x692 * pr68;
+    let pr269 = x692 * pr21;
+    let pr332 = x694 * pr68;
+    let x2012 = ii11 * (pr589 - pr150) + ii33 * x60 * (x61.powi(2i32) - x62.powi(2i32))
+        + mi * (x272 * pr270 - x411 * pr433 - x271 * pr269 - x412 * pr332)
+        - mj * (x304 * x1776 - x1084 * x1774 + x309 * x1779 - x1088 * x1775)
+        - ij33 * (x60 * x90.powi(2i32) - x93 * x128)
+        - ij11 * (x60 * x83.powi(2i32) - x86 * x419 + x64 * (x62 * x72 + x64 * pr150));
+    let pr302 = l5.powi(2i32) * x1089;
+    let pr244 = l5.powi(2i32) * x1090;
+    let x2013 = x64 * (ij11 * (pr266 - x76 * pr29) - pr15 * pr87)
+        + mi * (x411 * pr302 + x271 * pr196 - x272 * pr168 + x412 * pr244)
+        + mj * (x304 * x1780 - x1097 * x1775 - x1096 * x1774 + x309 * x1781);
+    let x2014 = x483 + (x304 * pr19 - x105 * x1774 - x309 * pr47 - x108 * x1775) * pr25
+        + pr33 * pr87 - pr29 * pr116;
+    let x2015 = ij11 * pr48
+        + (x304 * x1768 + x157 * x1774 + x309 * x1740 + x160 * x1775) * pr11;
+    let x2016 = lam_9 * pr19;
+    let x2017 = x86 * pr49;
+    let x2018 = x68 * x72;
+    let x2019 = x66 + x67 - x646;
+    let pr108 = x108 * pr3;
+    let x2020 = ij11 * (x83 * pr49 - x61 * (x695 - x64 * x2019))
+        + mj * (x1084 * pr108 + x304 * x1810 - x1088 * pr154 - x309 * x1812)
+        - (x93 * pr7 - x72 * x90) * pr15;
+    let x2021 = (x1840 + x1841) * pr15
+        + mj * ((x111 * x304 - x112 * x309) * pr123 - x1096 * pr108 + x1097 * pr154)
+        - ij11 * (x63 * x2019 + x64 * (x70 - x71 - x72 * x76.powi(2i32)));
+    let pr222 = x76 * x77;
+    let x2022 = (x99 * x304 - x102 * x309) * pr25 + (x367 - ij33 * x72) * pr222;
+    let x2023 = ij11 * x68
+        - (x157 * pr108 - x309 * pr58 - x160 * pr154 + x304 * pr37) * pr11;
+    let x2024 = x86 * x90 + x83 * x93;
+    let pr85 = l6 * x160;
+    let x2025 = ij33 * x2024
+        + mj * (x1084 * pr85 + x304 * x1832 - x1088 * pr104 - x309 * x1835)
+        - ij11 * x2024;
+    let x2026 = x643 + x644;
+    let pr142 = l6 * x1837;
+    let x2027 = x64 * (ij33 * x2026 - ij11 * x2026)
+        - mj * (x304 * pr142 - x309 * pr174 + x1096 * pr85 - x1097 * pr104);
+    let x2028 = x646 - x647;
+    let x2029 = ij33 * x2028
+        + (x76 * (x105 * x304 - x108 * x309) + x77 * (x105 * pr85 - x108 * pr104)) * pr11
+        - ij11 * x2028;
+    let x2030 = x163 * x304 - x166 * x309;
+    let pr432 = x668 * pr67;
+    let pr508 = x1 * x1072;
+    let pr495 = x0 * x1072;
+    let x2031 = mh
+        * (x1063 * pr134 + x1067 * pr164 - x1079 * x1534 + x1075 * pr133 + x1076 * pr163
+            - x1066 * x1540)
+        - mg
+            * (x1 * x1068 * pr432 + pr431 * pr508 - x671 * x1072 * pr67 - x1537 * pr432
+                + x0 * x1069 * pr432 + pr329 * pr495);
+    let x2032 = x1063 * pr90 - x51 * pr133 + x1067 * pr161 - x54 * pr163 - x17 * x1534
+        + x20 * x1066;
+    let pr131 = x1 * x32;
+    let x2033 = x1063 * pr131 - x145 * pr133 + x1067 * pr193 - x148 * pr163 - x32 * x1534
+        + x35 * x1066;
+    let pr241 = l5.powi(2i32) * x668;
+    let x2034 = mg
+        * (x7 * x664 * pr301 + x57 * pr431 - pr145 * pr241 + pr241 * pr565
+            + x7 * x666 * pr243 + x58 * pr329)
+        - mh
+            * (x1063 * x1620 + x1079 * x1618 + x1075 * x1616 - x1076 * x1619
+                - x1067 * x1621 - x1066 * pr147)
+        - x9 * (x119 * pr14 + ih11 * (x21 * x394 - pr40));
+    let pr542 = ig33 * x6;
+    let x2035 = pr542 - x119 * pr32 + x394 * pr114
+        + (x1063 * pr18 + x51 * x1616 - x54 * x1619 - x17 * x1618 + x1066 * pr42
+            + x1067 * pr41) * pr24;
+    let x2036 = ih11 * pr16
+        + (x145 * x1616 - x1063 * x1608 - x148 * x1619 - x1066 * pr28 - x32 * x1618
+            + x1067 * x1580) * pr10;
+    let x2037 = lam_3 * x1472;
+    let x2038 = lam_4 * x1471;
+    let x2039 = ih11 * (x8 * pr570 - x6 * (x8.powi(2i32) + x9.powi(2i32) * (x677 - 1.0)))
+        + (x8 * x36 - x9.powi(2i32) * pr258) * pr14
+        + mh
+            * ((x1066 * pr0 + x57 * x1063 + x58 * x1067) * pr119 - x1079 * x1651
+                - x1075 * x1650 - x1076 * x1652);
+    let pr618 = x1118 * pr213;
+    let x2040 = pr6 * pr618
+        + (x51 * x1650 - x45 * x1063 + x54 * x1652 - x48 * x1067 - x17 * x1651
+            + x13 * x1066) * pr24;
+    let x2041 = ih11 * pr12
+        - (x145 * x1650 + x1067 * pr57 + x148 * x1652 - x1066 * pr43 - x32 * x1651
+            + x1063 * pr36) * pr10;
+    let x2042 = x20 * lam_3 - x17 * lam_4;
+    let x2043 = x655 + x656;
+    let x2044 = x9 * (ih33 * x2043 - ih11 * x2043)
+        - mh
+            * (x1063 * pr141 + x1067 * pr173 - x1079 * x1673 - x1066 * pr111
+                + x1075 * x1672 + x1076 * x1675);
+    let x2045 = x658 - x659;
+    let x2046 = ih11 * x2045
+        - (x21 * (x51 * x1063 + x54 * x1067 - x17 * x1066)
+            + x22 * (x51 * x1672 + x54 * x1675 + x17 * x1673)) * pr10 - ih33 * x2045;
+    let x2047 = x145 * x1672 - x151 * x1063 + x148 * x1675 - x154 * x1067 + x39 * x1066
+        + x32 * x1673;
+    let x2048 = d13 * (x35 * lam_3 - x32 * lam_4);
+    let x2049 = x51 * pr134 - x20 * x1079 + x54 * pr164 - x1075 * pr90 + x17 * x1540
+        - x1076 * pr161;
+    let x2050 = x145 * pr134 - x35 * x1079 + x148 * pr164 - x1075 * pr131 + x32 * x1540
+        - x1076 * pr193;
+    let x2051 = x51 * x1620 + x1079 * pr42 + x1076 * pr41 + x1075 * pr18 + x17 * pr147
+        - x54 * x1621;
+    let x2052 = x145 * x1620 - x1079 * pr28 + x1076 * x1580 - x1075 * x1608 + x32 * pr147
+        - x148 * x1621;
+    let pr519 = d13 * x119;
+    let x2053 = x25 - x5 * pr519;
+    let x2054 = x26 - x4 * pr519;
+    let x2055 = ((x51 * x57 - x17 * pr0 + x54 * x58) * pr119 - x13 * x1079 + x45 * x1075
+        + x48 * x1076) * pr24 - x8 * pr618;
+    let x2056 = pr251
+        - ((x57 * x145 - x32 * pr0 + x58 * x148) * pr119 - x1075 * pr36 + x1079 * pr43
+            - x1076 * pr57) * pr10;
+    let x2057 = x7 * lam_2 - x6 * (x5 * lam_3 - x4 * lam_4);
+    let x2058 = lam_5 * pr55;
+    let x2059 = 2.0 * ih11 - 2.0 * ih33;
+    let x2060 = x677 - x22.powi(2i32);
+    let x2061 = x9 * (ih33 * x2060 - ih11 * x2060)
+        + (x21 * (x17 * x1079 - x51 * x1075 - x54 * x1076)
+            - x22 * (x51 * pr141 + x17 * pr111 + x54 * pr173)) * pr10;
+    let x2062 = x1677 * pr103 + x39 * x1079 + x32 * pr111 + x1679 * pr84 - x151 * x1075
+        - x154 * x1076;
+    let x2063 = d13 * (lam_2 * x394 - lam_3 * pr28 + lam_4 * pr118);
+    let x2064 = x17 * x145;
+    let x2065 = x32 * x51;
+    let x2066 = x0 * (x1937 + x1938) + x1 * (x2064 + x2065) - x20 * x32 - x17 * x35;
+    let x2067 = x54 * pr41;
+    let x2068 = x32 * pr42 - x145 * pr18 + x51 * x1608 - x17 * pr28 - x148 * pr41
+        - x54 * x1580;
+    let x2069 = x48 * x54;
+    let x2070 = x45 * x145 - x17.powi(2i32) * x21 + x13 * x32 - x21 * x54.powi(2i32)
+        + x48 * x148 - x21 * x51.powi(2i32);
+    let pr574 = x51 * x151;
+    let pr568 = x17 * x39;
+    let pr575 = x54 * x154;
+    let x2071 = x21 * (x51 * x145 + x17 * x32 + x54 * x148)
+        - x22 * (pr574 + pr568 + pr575);
+    let x2072 = lam_2 * pr6 - x17 * lam_3 - x20 * lam_4;
+    let x2073 = x148 * x1580;
+    let x2074 = x148 * pr57;
+    let pr434 = x696 * pr68;
+    let pr509 = x1 * x1093;
+    let pr496 = x0 * x1093;
+    let x2075 = mj
+        * (x1084 * pr136 + x1088 * pr166 - x1100 * x1694 + x1096 * pr135 + x1097 * pr165
+            - x1087 * x1700)
+        - mi
+            * (x1 * x1089 * pr434 + pr433 * pr509 - x699 * x1093 * pr68 - x1697 * pr434
+                + x0 * x1090 * pr434 + pr332 * pr496);
+    let x2076 = x1084 * pr91 - x105 * pr135 + x1088 * pr162 - x108 * pr165 - x72 * x1694
+        + x75 * x1087;
+    let pr132 = x1 * x86;
+    let x2077 = x1084 * pr132 - x157 * pr135 + x1088 * pr194 - x160 * pr165 - x86 * x1694
+        + x89 * x1087;
+    let pr242 = l5.powi(2i32) * x696;
+    let x2078 = mi
+        * (x62 * x692 * pr302 + x111 * pr433 - pr150 * pr242 + pr242 * pr589
+            + x62 * x694 * pr244 + x112 * pr332)
+        - mj
+            * (x1084 * x1780 + x1100 * x1778 + x1096 * x1776 - x1097 * x1779
+                - x1088 * x1781 - x1087 * pr152)
+        - x64 * (x128 * pr15 + ij11 * (x76 * x419 - pr46));
+    let pr549 = ii33 * x61;
+    let x2079 = pr549 - x128 * pr33 + x419 * pr116
+        + (x1084 * pr19 + x105 * x1776 - x108 * x1779 - x72 * x1778 + x1087 * pr48
+            + x1088 * pr47) * pr25;
+    let x2080 = ij11 * pr17
+        + (x157 * x1776 - x1084 * x1768 - x160 * x1779 - x1087 * pr29 - x86 * x1778
+            + x1088 * x1740) * pr11;
+    let x2081 = lam_7 * x1475;
+    let x2082 = lam_8 * x1474;
+    let x2083 = ij11
+        * (x63 * pr594 - x61 * (x63.powi(2i32) + x64.powi(2i32) * (x705 - 1.0)))
+        + (x63 * x90 - x64.powi(2i32) * pr264) * pr15
+        + mj
+            * ((x1087 * pr1 + x111 * x1084 + x112 * x1088) * pr123 - x1100 * x1811
+                - x1096 * x1810 - x1097 * x1812);
+    let pr619 = x1119 * pr222;
+    let x2084 = pr7 * pr619
+        + (x105 * x1810 - x99 * x1084 + x108 * x1812 - x102 * x1088 - x72 * x1811
+            + x68 * x1087) * pr25;
+    let x2085 = ij11 * pr13
+        - (x157 * x1810 + x1088 * pr58 + x160 * x1812 - x1087 * pr49 - x86 * x1811
+            + x1084 * pr37) * pr11;
+    let x2086 = x75 * lam_7 - x72 * lam_8;
+    let x2087 = x683 + x684;
+    let x2088 = x64 * (ij33 * x2087 - ij11 * x2087)
+        - mj
+            * (x1084 * pr142 + x1088 * pr174 - x1100 * x1833 - x1087 * pr112
+                + x1096 * x1832 + x1097 * x1835);
+    let x2089 = x686 - x687;
+    let x2090 = ij11 * x2089
+        - (x76 * (x105 * x1084 + x108 * x1088 - x72 * x1087)
+            + x77 * (x105 * x1832 + x108 * x1835 + x72 * x1833)) * pr11 - ij33 * x2089;
+    let x2091 = x157 * x1832 - x163 * x1084 + x160 * x1835 - x166 * x1088 + x93 * x1087
+        + x86 * x1833;
+    let x2092 = d13 * (x89 * lam_7 - x86 * lam_8);
+    let x2093 = x105 * pr136 - x75 * x1100 + x108 * pr166 - x1096 * pr91 + x72 * x1700
+        - x1097 * pr162;
+    let x2094 = x157 * pr136 - x89 * x1100 + x160 * pr166 - x1096 * pr132 + x86 * x1700
+        - x1097 * pr194;
+    let x2095 = x105 * x1780 + x1100 * pr48 + x1097 * pr47 + x1096 * pr19 + x72 * pr152
+        - x108 * x1781;
+    let x2096 = x157 * x1780 - x1100 * pr29 + x1097 * x1740 - x1096 * x1768 + x86 * pr152
+        - x160 * x1781;
+    let pr520 = d13 * x128;
+    let x2097 = x79 - x60 * pr520;
+    let x2098 = x80 - x59 * pr520;
+    let x2099 = ((x105 * x111 - x72 * pr1 + x108 * x112) * pr123 - x68 * x1100
+        + x99 * x1096 + x102 * x1097) * pr25 - x63 * pr619;
+    let x2100 = pr254
+        - ((x111 * x157 - x86 * pr1 + x112 * x160) * pr123 - x1096 * pr37 + x1100 * pr49
+            - x1097 * pr58) * pr11;
+    let x2101 = x62 * lam_6 - x61 * (x60 * lam_7 - x59 * lam_8);
+    let x2102 = lam_9 * pr56;
+    let x2103 = 2.0 * ij11 - 2.0 * ij33;
+    let x2104 = x705 - x77.powi(2i32);
+    let x2105 = x64 * (ij33 * x2104 - ij11 * x2104)
+        + (x76 * (x72 * x1100 - x105 * x1096 - x108 * x1097)
+            - x77 * (x105 * pr142 + x72 * pr112 + x108 * pr174)) * pr11;
+    let x2106 = x1837 * pr104 + x93 * x1100 + x86 * pr112 + x1839 * pr85 - x163 * x1096
+        - x166 * x1097;
+    let x2107 = d13 * (lam_6 * x419 - lam_7 * pr29 + lam_8 * pr122);
+    let x2108 = x72 * x157;
+    let x2109 = x86 * x105;
+    let x2110 = x0 * (x1979 + x1980) + x1 * (x2108 + x2109) - x75 * x86 - x72 * x89;
+    let x2111 = x108 * pr47;
+    let x2112 = x86 * pr48 - x157 * pr19 + x105 * x1768 - x72 * pr29 - x160 * pr47
+        - x108 * x1740;
+    let x2113 = x102 * x108;
+    let x2114 = x99 * x157 - x72.powi(2i32) * x76 + x68 * x86 - x76 * x108.powi(2i32)
+        + x102 * x160 - x76 * x105.powi(2i32);
+    let pr598 = x105 * x163;
+    let pr592 = x72 * x93;
+    let pr599 = x108 * x166;
+    let x2115 = x76 * (x105 * x157 + x72 * x86 + x108 * x160)
+        - x77 * (pr598 + pr592 + pr599);
+    let x2116 = lam_6 * pr7 - x72 * lam_7 - x75 * lam_8;
+    let x2117 = x160 * x1740;
+    let x2118 = x160 * pr58;
+    let x2119 = 2.0 * x139 - 2.0 * x140;
+    let x2120 = 2.0 * x136 + 2.0 * x137;
+    let x2121 = 2.0 * rr - 2.0 * x139 + 2.0 * x140;
+    let x2122 = x218 + x1160 + x1211 + x1212 + x1242 + x1250
+        - l6 * (x966 + x1208 - x1209 - x1210 + x58 * pr98);
+    let x2123 = 2.0 * rr - 2.0 * x177 + 2.0 * x178 - 2.0 * x204 - 2.0 * x207;
+    let x2124 = l6 * (x618 + x1187 - x1188 - pr0 * pr98);
+    let x2125 = x216 + x932 + x1254 - x2124;
+    let x2126 = x288 + x1160 + x1347 + x1348 + x1378 + x1386
+        - l6 * (x995 + x1344 - x1345 - x1346 + x112 * pr99);
+    let x2127 = 2.0 * rr - 2.0 * x177 + 2.0 * x178 - 2.0 * x274 - 2.0 * x277;
+    let x2128 = l6 * (x649 + x1323 - x1324 - pr1 * pr99);
+    let x2129 = x286 + x934 + x1390 - x2128;
+    let x2130 = 2.0 * d2 + 2.0 * l4;
+    let x2131 = l5 * (x732 + x1125 + x1134 + x1135) + u5 * (2.0 * d6 + x182);
+    let x2132 = (u10 + x1128 + x1139 - x1140) * pr4 + u5 * (2.0 * d8 + x183);
+    let x2133 = x0 * x2131 + x1 * x2132;
+    let x2134 = x177 - x178 + x181 + x199 - x200;
+    let x2135 = x221 + x1215 + x1216 + u5 * (2.0 * d6 + 2.0 * x24 + 2.0 * x208)
+        - l6 * (x1197 - x1198 + x1217 + pr26 * pr98);
+    let x2136 = u5 * (2.0 * d8 + 2.0 * x26 + 2.0 * x209)
+        + l6 * (x661 + x1204 - x1206 + x7 * pr98) - x6 * (x496 - x1220 - pr515);
+    let x2137 = x0 * x2135 + x1 * x2136;
+    let x2138 = x177 - x178 + x204 + x207 + x232 - x233;
+    let x2139 = l5 * (x739 + x1263 + x1272 + x1273) + u5 * (2.0 * d6 + x252);
+    let x2140 = (u14 + x1266 + x1277 - x1278) * pr5 + u5 * (2.0 * d8 + x253);
+    let x2141 = x0 * x2139 + x1 * x2140;
+    let x2142 = x177 - x178 + x251 + x269 - x270;
+    let x2143 = x291 + x1351 + x1352 + u5 * (2.0 * d6 + 2.0 * x78 + 2.0 * x278)
+        - l6 * (x1333 - x1334 + x1353 + pr27 * pr99);
+    let x2144 = u5 * (2.0 * d8 + 2.0 * x80 + 2.0 * x279)
+        + l6 * (x689 + x1340 - x1342 + x62 * pr99) - x61 * (x503 - x1356 - pr517);
+    let x2145 = x0 * x2143 + x1 * x2144;
+    let x2146 = x177 - x178 + x274 + x277 + x302 - x303;
+    let x2147 = 2.0 * d3 + 2.0 * l3;
+    let x2148 = x180 + pr331;
+    let x2149 = x490 - x491 - x192 * pr12 - x7 * x189;
+    let x2150 = x493 + x494 - x7 * x186 - x192 * pr6;
+    let x2151 = x25 - x206 - x243 + x1532 + x1533;
+    let x2152 = x1617 - x9 * (x229 + x230 + x246);
+    let x2153 = d12 * x492 - l6 * (x1588 * pr316 - x21 * x492) - x7 * x1214
+        - x192 * x1060;
+    let x2154 = x7 * x212 - d12 * x495 + x192 * pr125
+        - l6 * (x1591 * pr258 + x21 * (x493 + x494 + 2.0 * (u12 * x7)));
+    let x2155 = x492 * pr2 - x6 * x1593 - x186 * pr125 - x189 * x1060;
+    let x2156 = x4 * pr20 - pr299;
+    let x2157 = u11 - x191;
+    let pr403 = x9 * x2157;
+    let x2158 = x9 * x192 - pr403;
+    let pr400 = x8 * x2157;
+    let x2159 = pr400;
+    let x2160 = x8 * x192 - x2159;
+    let x2161 = 2.0 * x1139 - 2.0 * x1140;
+    let x2162 = x123 + x245 - x1538 + x1539 + x1576;
+    let x2163 = x118 - x244 - x396 + x1622;
+    let x2164 = l6 * (x8 * pr571 + x21 * pr403) - x192 * pr212 + d12 * pr403;
+    let x2165 = l6 * (x22 * (x388 + x662 + x9 * x1590) - x21 * pr400) + x192 * pr211
+        - d12 * pr400;
+    let pr567 = x8 * pr117;
+    let pr315 = x9 * x22;
+    let x2166 = x496 - x1220 - l6 * (2.0 * pr567 - x2157 * pr315) + x186 * pr211
+        - x189 * pr212;
+    let x2167 = 2.0 * x337 + 2.0 * x338;
+    let x2168 = x250 + pr334;
+    let x2169 = x497 - x498 - x262 * pr13 - x62 * x259;
+    let x2170 = x500 + x501 - x62 * x256 - x262 * pr7;
+    let x2171 = x79 - x276 - x313 + x1692 + x1693;
+    let x2172 = x1777 - x64 * (x299 + x300 + x316);
+    let x2173 = d12 * x499 - l6 * (x1748 * pr324 - x76 * x499) - x62 * x1350
+        - x262 * x1081;
+    let x2174 = x62 * x282 - d12 * x502 + x262 * pr127
+        - l6 * (x1751 * pr264 + x76 * (x500 + x501 + 2.0 * (u16 * x62)));
+    let x2175 = x499 * pr3 - x61 * x1753 - x256 * pr127 - x259 * x1081;
+    let x2176 = x59 * pr21 - pr300;
+    let x2177 = u15 - x261;
+    let pr422 = x64 * x2177;
+    let x2178 = x64 * x262 - pr422;
+    let pr419 = x63 * x2177;
+    let x2179 = pr419;
+    let x2180 = x63 * x262 - x2179;
+    let x2181 = 2.0 * x1277 - 2.0 * x1278;
+    let x2182 = x132 + x315 - x1698 + x1699 + x1736;
+    let x2183 = x127 - x314 - x421 + x1782;
+    let x2184 = l6 * (x63 * pr595 + x76 * pr422) - x262 * pr221 + d12 * pr422;
+    let x2185 = l6 * (x77 * (x413 + x690 + x64 * x1750) - x76 * pr419) + x262 * pr220
+        - d12 * pr419;
+    let pr591 = x63 * pr121;
+    let pr323 = x64 * x77;
+    let x2186 = x503 - x1356 - l6 * (2.0 * pr591 - x2177 * pr323) + x256 * pr220
+        - x259 * pr221;
+    let x2187 = 2.0 * x361 + 2.0 * x362;
+    let x2188 = x6 * x1068;
+    let x2189 = x520 + x2188;
+    let x2190 = x1 - x516 - x517 - x518;
+    let x2191 = x1 * x1411;
+    let x2192 = x0 * x492;
+    let x2193 = x61 * x1089;
+    let x2194 = x562 + x2193;
+    let x2195 = x1 - x558 - x559 - x560;
+    let x2196 = x1 * x1448;
+    let x2197 = x0 * x499;
+    let x2198 = pr146 - x1070 + x1071;
+    let x2199 = x4 * x192;
+    let x2200 = x588 - x589 - x590 - x186 * x617 - x1183;
+    let x2201 = x601 + x186 * x614 - x1181 - x1182 - x1185;
+    let x2202 = pr151 - x1091 + x1092;
+    let x2203 = x59 * x262;
+    let x2204 = x619 - x620 - x621 - x256 * x648 - x1319;
+    let x2205 = x632 + x256 * x645 - x1317 - x1318 - x1321;
+    let x2206 = x6 * x1069;
+    let x2207 = x650 + x2206;
+    let x2208 = pr208 + x1535 - x1536;
+    let x2209 = x5 + x669 + x670;
+    let x2210 = x663 + x9 * x543;
+    let x2211 = x667 + x9 * x617;
+    let x2212 = x9 * (x21 * x35 + x22 * x42);
+    let x2213 = x670 + x2212;
+    let x2214 = x10 - x658 - x659;
+    let x2215 = x61 * x1090;
+    let x2216 = x678 + x2215;
+    let x2217 = pr217 + x1695 - x1696;
+    let x2218 = x60 + x697 + x698;
+    let x2219 = x691 + x64 * x585;
+    let x2220 = x695 + x64 * x648;
+    let x2221 = x64 * (x76 * x89 + x77 * x96);
+    let x2222 = x698 + x2221;
+    let x2223 = x65 - x686 - x687;
+    let x2224 = x328 + x1482 + u9 * x20;
+    let x2225 = x352 + x1503 + u13 * x75;
+    let x2226 = u10.powi(2i32);
+    let x2227 = u11.powi(2i32);
+    let x2228 = 2.0 * x672 + 2.0 * x1627;
+    let pr120 = x22 * u11d;
+    let x2229 = x20 * pr120;
+    let x2230 = x35 * u12d;
+    let x2231 = x2226 + x2227 + u9.powi(2i32);
+    let x2232 = x2231 * pr12 - 2.0 * (pr16 * pr255);
+    let x2233 = 2.0 * x493 + 2.0 * x494;
+    let x2234 = 2.0 * x340 + x651;
+    let x2235 = u10.powi(2i32) * pr146 + u9 * (x1541 - 2.0 * x1583);
+    let x2236 = pr42 * pr120;
+    let x2237 = u12d * pr28;
+    let x2238 = u9 * (x4 * x1494 - x1481 * pr313);
+    let x2239 = u11 * (2.0 * (u10 * pr260) + u11 * x17);
+    let x2240 = u10d * pr42;
+    let x2241 = x13 * u11d;
+    let x2242 = x20 * u9d;
+    let x2243 = u12d * pr43;
+    let x2244 = u11d * pr43;
+    let x2245 = x39 * u12d;
+    let x2246 = u11d * pr34;
+    let x2247 = x32 * u12d;
+    let x2248 = u9 * (x737 + 2.0 * x738) + u10.powi(2i32) * pr208;
+    let x2249 = x17 * u9d;
+    let x2250 = u10d * pr18;
+    let x2251 = 2.0 * x490 - 2.0 * x491;
+    let x2252 = u14.powi(2i32);
+    let x2253 = u15.powi(2i32);
+    let x2254 = 2.0 * x700 + 2.0 * x1787;
+    let pr124 = x77 * u15d;
+    let x2255 = x75 * pr124;
+    let x2256 = x89 * u16d;
+    let x2257 = x2252 + x2253 + u13.powi(2i32);
+    let x2258 = x2257 * pr13 - 2.0 * (pr17 * pr261);
+    let x2259 = 2.0 * x500 + 2.0 * x501;
+    let x2260 = 2.0 * x364 + x679;
+    let x2261 = u14.powi(2i32) * pr151 + u13 * (x1701 - 2.0 * x1743);
+    let x2262 = pr48 * pr124;
+    let x2263 = u16d * pr29;
+    let x2264 = u13 * (x59 * x1515 - x1502 * pr321);
+    let x2265 = u15 * (2.0 * (u14 * pr266) + u15 * x72);
+    let x2266 = u14d * pr48;
+    let x2267 = x68 * u15d;
+    let x2268 = x75 * u13d;
+    let x2269 = u16d * pr49;
+    let x2270 = u15d * pr49;
+    let x2271 = x93 * u16d;
+    let x2272 = u15d * pr35;
+    let x2273 = x86 * u16d;
+    let x2274 = u13 * (x744 + 2.0 * x745) + u14.powi(2i32) * pr217;
+    let x2275 = x72 * u13d;
+    let x2276 = u14d * pr19;
+    let x2277 = 2.0 * x497 - 2.0 * x498;
+    let x2278 = 2.0 * u10 + 2.0 * x1200;
+    let x2279 = 2.0 * u12 + 2.0 * x185;
+    let x2280 = 2.0 * u9 + 2.0 * x1176;
+    let x2281 = 2.0 * x1178 - x9 * x2280;
+    let x2282 = 2.0 * u11 + 2.0 * x191;
+    let x2283 = x2282 * pr257;
+    let x2284 = x4 * x2281;
+    let x2285 = 2.0 * x732 + 2.0 * x733 - 2.0 * x1193;
+    let x2286 = 2.0 * x113 + u12 * (2.0 * x27 - 2.0 * x28);
+    let x2287 = 2.0 * x1404 + x8 * x2280;
+    let x2288 = x5 * x2287 + x2282 * pr312;
+    let x2289 = 2.0 * x588 - 2.0 * x589 - 2.0 * x1183;
+    let x2290 = 2.0 * u14 + 2.0 * x1336;
+    let x2291 = 2.0 * u16 + 2.0 * x255;
+    let x2292 = 2.0 * u13 + 2.0 * x1312;
+    let x2293 = 2.0 * x1314 - x64 * x2292;
+    let x2294 = 2.0 * u15 + 2.0 * x261;
+    let x2295 = x2294 * pr263;
+    let x2296 = x59 * x2293;
+    let x2297 = 2.0 * x739 + 2.0 * x740 - 2.0 * x1329;
+    let x2298 = 2.0 * x115 + u16 * (2.0 * x81 - 2.0 * x82);
+    let x2299 = 2.0 * x1441 + x63 * x2292;
+    let x2300 = x60 * x2299 + x2294 * pr320;
+    let x2301 = 2.0 * x619 - 2.0 * x620 - 2.0 * x1319;
+    let pr384 = mg * x194;
+    let pr385 = mh * x224;
+    let pr387 = mi * x264;
+    let pr388 = mj * x294;
+    let x2302 = x716 + pr384 + pr385 + pr387 + pr388 + x728 + x729;
+    let x2303 = rr - x172 + x718;
+    let x2304 = rr - x3 + x723;
+    let pr346 = rr * md;
+    let pr540 = mg * x195;
+    let pr543 = mh * x225;
+    let pr547 = mi * x265;
+    let pr550 = mj * x295;
+    let pr348 = me * x2303;
+    let pr349 = mf * x2304;
+    let x2305 = mc * x142 + pr346 + pr540 + pr543 + pr547 + pr550 + pr348 + pr349;
+    let x2306 = mg * pr22 + mh * x1079;
+    let x2307 = mi * pr23 + mj * x1100;
+    let x2308 = x935 - x1121;
+    let pr345 = u5 * x724;
+    let x2309 = pr345;
+    let x2310 = x935 - x1121 - u5 * (x169 - x713) - x2309;
+    let x2311 = x117 - x938;
+    let x2312 = x117 - x938 + x2309;
+    let x2313 = u3 * x196 - x1161 - x1165 + x1166 + l5 * (x504 + x505) - l5 * x1164;
+    let pr229 = u3 * x2313;
+    let x2314 = x1152 * pr101 - x1167 - x1168 - pr229;
+    let x2315 = x57 * pr223 - x215 - u3 * x226 + x1161 + x1246 - x1247 - x1248 + x1249
+        + l6 * (x545 + x1243 + x1244 + x1245);
+    let pr159 = u3 * x2315;
+    let x2316 = x237 - x1251 + x1252 - x1253 - pr159;
+    let x2317 = u3 * x266 + x1161 + x1301 - x1302 - l5 * (x546 + x547) + l5 * x1300;
+    let pr230 = u3 * x2317;
+    let x2318 = x1290 * pr102 - x1303 - x1304 + pr230;
+    let x2319 = x111 * pr224 - x285 + u3 * x296 + x1161 + x1382 - x1383 - x1384 + x1385
+        + l6 * (x587 + x1379 + x1380 + x1381);
+    let pr160 = u3 * x2319;
+    let x2320 = x307 - x1387 + x1388 - x1389 - pr160;
+    let x2321 = mg * pr30 + mh * x1066;
+    let x2322 = mi * pr31 + mj * x1087;
+    let x2323 = x2246 + x2247;
+    let x2324 = x2272 + x2273;
+    let x2325 = x936 + x1122;
+    let x2326 = x936 + x1054 + x1122 + u5 * (x168 + x712);
+    let x2327 = x174 + x939;
+    let x2328 = x174 + x939 + x1054;
+    let x2329 = x1132 + x1133 + x1160 + l5 * (x942 + x943) + l5 * x1131;
+    let x2330 = x58 * pr223 - x218 - x1160 - x1211 - x1212 - x1242 - x1250
+        + l6 * (x966 + x1208 - x1209 - x1210);
+    let x2331 = x1160 + x1270 + x1271 + l5 * (x971 + x972) + l5 * x1269;
+    let x2332 = x112 * pr224 - x288 - x1160 - x1347 - x1348 - x1378 - x1386
+        + l6 * (x995 + x1344 - x1345 - x1346);
+    let pr100 = u3 * mc;
+    let pr290 = u5 * x138;
+    let x2333 = pr100 * pr290;
+    let pr54 = u3 * me;
+    let x2334 = x2326 * pr54;
+    let x2335 = x2328 * pr61;
+    let pr109 = u3 * x2329;
+    let x2336 = mg * pr109;
+    let pr110 = u3 * x2331;
+    let x2337 = mi * pr110;
+    let pr71 = u3 * x2330;
+    let x2338 = mh * pr71;
+    let pr72 = u3 * x2332;
+    let x2339 = mj * pr72;
+    let x2340 = u3.powi(2i32) * x141 + x1120;
+    let pr341 = u3.powi(2i32) * x377;
+    let x2341 = x1171 - x1172 - x1173 - x1174 - x1175 - pr341;
+    let pr475 = u3.powi(2i32) * x378;
+    let x2342 = x238 + x1256 - x1257 + x1258 + x1259 + x1260 + pr475;
+    let pr342 = u3.powi(2i32) * x379;
+    let x2343 = x1307 - x1308 - x1309 - x1310 - x1311 - pr342;
+    let pr476 = u3.powi(2i32) * x380;
+    let x2344 = x308 + x1392 - x1393 + x1394 + x1395 + x1396 + pr476;
+    let x2345 = mg * pr88 - mh * x1067;
+    let x2346 = x1069 * pr52 - mh * x1076;
+    let x2347 = mi * pr89 - mj * x1088;
+    let x2348 = x1090 * pr53 - mj * x1097;
+    let pr291 = u5 * x2308;
+    let x2349 = pr291;
+    let x2350 = x2349 - u3.powi(2i32) * (x3 + x169 - x713 - x723);
+    let x2351 = u5 * x2311;
+    let x2352 = x2351 + u3.powi(2i32) * x724;
+    let x2353 = l6
+        * (mh * (u11d * pr45 + u12d * x148) + mj * (u15d * pr51 + u16d * x160));
+    let x2354 = u9d * x2345;
+    let x2355 = u10d * x2346;
+    let x2356 = u13d * x2347;
+    let x2357 = u14d * x2348;
+    let x2358 = mg * pr295 + mh * pr133;
+    let x2359 = mg * pr237 + mh * pr134;
+    let x2360 = l5 * (u3.powi(2i32) + u5.powi(2i32));
+    let x2361 = x1523 * pr9 + u3 * (x1136 + x1137)
+        + x1 * (x1167 + x1168 - (x1153 + x2360) * pr0);
+    let x2362 = u3 * (x220 - x221 - x1215 - x1216 + x1218 + u3 * pr63);
+    let x2363 = x1527 + x1528 - x2362;
+    let pr364 = l5 * x45;
+    let pr297 = l5 * x387;
+    let pr392 = u9 * x1553;
+    let pr444 = pr20 * pr392;
+    let pr366 = l5 * x51;
+    let x2364 = x1543 * pr9 + x1544 * pr8 + x1547 * pr364 - pr18 * pr170 - x1152 * pr297
+        + x57 * pr444 + pr80 * pr169 + x1552 * pr366
+        - u3 * (l5 * (x668 * pr79 + x1141 * pr0) + l5 * (x737 + x738 + u3 * x387));
+    let x2365 = u3
+        * (u3 * x1572 + x13 * pr206 + x17 * pr205 + x5 * x1582 + d12 * (x737 + x738)
+            + l6 * (x390 + x1558 + x1559 + x1613));
+    let x2366 = x1599 - x1600 - x1601 + x1602 - x1603 - x1604 - x1605 - x1606 + x1607
+        - x2365;
+    let x2367 = x752 + mh * x1614;
+    let x2368 = x57 * pr52 + mh * x1620;
+    let pr395 = x5 * pr20;
+    let x2369 = mg * pr395 + mh * x1575;
+    let x2370 = mh * x1616 + mg * pr267;
+    let x2371 = u3
+        * (x13 * x402 + pr0 * pr327 - x13 * x1214 - l6 * (2.0 * x399 - x1624 + x1635));
+    let x2372 = x1636 + x1637 - x1638 - x1639 - x1640 + x1641 - x1642 - x1643 + x2371;
+    let x2373 = u3
+        * (l6 * (x1669 - x1670) + x17 * pr197 - l6 * (x604 - x869 - x1419 - x1420));
+    let x2374 = x404 - x1659 - x1660 - x1661 - x1662 - x1663 + x2373;
+    let x2375 = mi * pr296 + mj * pr135;
+    let x2376 = mi * pr238 + mj * pr136;
+    let x2377 = x1683 * pr9 + u3 * (x1274 + x1275)
+        + x1 * (x1303 + x1304 - (x1291 + x2360) * pr1);
+    let x2378 = u3 * (x290 - x291 - x1351 - x1352 + x1354 + u3 * pr64);
+    let x2379 = x1687 + x1688 - x2378;
+    let pr370 = l5 * x99;
+    let pr298 = l5 * x412;
+    let pr411 = u13 * x1713;
+    let pr445 = pr21 * pr411;
+    let pr372 = l5 * x105;
+    let x2380 = x1703 * pr9 + x1704 * pr8 + x1707 * pr370 - pr19 * pr172 - x1290 * pr298
+        + x111 * pr445 + pr82 * pr171 + x1712 * pr372
+        - u3 * (l5 * (x696 * pr81 + x1279 * pr1) + l5 * (x744 + x745 + u3 * x412));
+    let x2381 = u3
+        * (u3 * x1732 + x68 * pr215 + x72 * pr214 + x60 * x1742 + d12 * (x744 + x745)
+            + l6 * (x415 + x1718 + x1719 + x1773));
+    let x2382 = x1759 - x1760 - x1761 + x1762 - x1763 - x1764 - x1765 - x1766 + x1767
+        - x2381;
+    let x2383 = x755 + mj * x1774;
+    let x2384 = x111 * pr53 + mj * x1780;
+    let pr414 = x60 * pr21;
+    let x2385 = mi * pr414 + mj * x1735;
+    let x2386 = mj * x1776 + mi * pr269;
+    let x2387 = u3
+        * (x68 * x427 + pr1 * pr328 - x68 * x1350 - l6 * (2.0 * x424 - x1784 + x1795));
+    let x2388 = x1796 + x1797 - x1798 - x1799 - x1800 + x1801 - x1802 - x1803 + x2387;
+    let x2389 = u3
+        * (l6 * (x1829 - x1830) + x72 * pr198 - l6 * (x635 - x870 - x1456 - x1457));
+    let x2390 = x429 - x1819 - x1820 - x1821 - x1822 - x1823 + x2389;
+    let x2391 = u3 * x194 - x931 - x1170;
+    let pr339 = u3 * x2391;
+    let x2392 = x1154 + x1155 + x1156 + x1157 + x1158 + pr339;
+    let x2393 = x216 + x217 - u3 * x224 + x932 + x1254 - x1255;
+    let pr469 = u3 * x2393;
+    let x2394 = x231 + x1236 - x1237 - x1238 + x1239 + x1240 - pr469;
+    let x2395 = u3 * x264 - x933 - x1306;
+    let pr340 = u3 * x2395;
+    let x2396 = x1292 + x1293 + x1294 + x1295 + x1296 + pr340;
+    let x2397 = x286 + x287 - u3 * x294 + x934 + x1390 - x1391;
+    let pr470 = u3 * x2397;
+    let x2398 = x301 + x1372 - x1373 - x1374 + x1375 + x1376 - pr470;
+    let x2399 = mh * x1063 - mg * pr59;
+    let x2400 = x1068 * pr52 - mh * x1075;
+    let x2401 = mj * x1084 - mi * pr60;
+    let x2402 = x1089 * pr53 - mj * x1096;
+    let pr473 = u3.powi(2i32) * x138;
+    let pr486 = u5.powi(2i32) * x138;
+    let x2403 = pr473 + pr486;
+    let x2404 = u5 * x2325 + u3.powi(2i32) * (x2 + x168 + x712 + x725);
+    let pr485 = u5 * x2327;
+    let pr477 = u3.powi(2i32) * x726;
+    let x2405 = pr485 + pr477;
+    let x2406 = u3.powi(2i32) * x2304;
+    let x2407 = rr - x3 - x169 + x713 + x723;
+    let x2408 = x746 + x747 + x748 + mg * x377 + mh * x378 + mi * x379 + mj * x380;
+    let pr498 = x1 * l5;
+    let pr448 = u3 * x4;
+    let x2409 = x20 * pr170 + x1152 * pr561 + x14 * pr169
+        - u3 * (x1169 * pr498 + l5 * (x381 + x1524 + x6 * (x5 * pr9 - pr448)));
+    let x2410 = u3
+        * (x1 * (x216 + x217 + x1254) + d12 * (x381 + x1524) + x383 * pr9
+            - l6 * (x39 * pr9 + x1 * x1189 + u12 * pr131) - u3 * x382);
+    let x2411 = x242 - x1529 + x1530 + x1531 - x2410;
+    let x2412 = x1 * pr271 + mh * pr63;
+    let x2413 = x671 * pr250 - mh * x1534;
+    let x2414 = x1537 * pr52 - mh * x1540;
+    let x2415 = u3.powi(2i32) * l5;
+    let pr362 = l5 * x13;
+    let pr363 = l5 * x17;
+    let pr239 = l5 * x386;
+    let x2416 = x1547 * pr362 + x1552 * pr363
+        - x5 * (x6 * (pr444 - x9 * pr170 + x8 * pr169) + x7 * (x1153 + x2415))
+        - u3
+            * (u5 * pr239 - l5 * (x664 * pr79 + x186 * pr80 - x189 * pr18) + l5 * x1554);
+    let x2417 = u3
+        * (x1577 * pr9 + x397 * pr8 - (x186 * x387 - x57 * pr556) * pr2 - x212 * pr80
+            - x45 * pr206 + x1214 * pr18 - x51 * pr205
+            + l6 * (x0 * x1569 - x1 * x1566 - u5 * x1561 + u12 * x1608) + d12 * x1554
+            + u3 * x1575);
+    let x2418 = x1609 + x1610 + x1611 + x1612 + x2417;
+    let x2419 = x751 + mh * x1572;
+    let x2420 = x752 + mh * x1573;
+    let x2421 = mg * pr330 - mh * x1618;
+    let x2422 = x753 - mh * pr147;
+    let x2423 = u3
+        * (x57 * pr327 - x45 * x402 + u5 * pr107 + x45 * x1214
+            + l6 * (x1 * x1626 + x0 * x1629 + u5 * pr45 + x1644 - u3 * pr34));
+    let x2424 = x403 - x1645 + x1646 + x1647 - x1648 - x1649 - x2423;
+    let x2425 = u3
+        * (u5 * pr84 + l6 * (x1664 + x1665) + x51 * pr197
+            - l6 * (x525 + x1005 + x1431 - x1432 - x1433));
+    let x2426 = x405 - x1666 - x1667 + x1668 - x2425;
+    let pr455 = u3 * x59;
+    let x2427 = x75 * pr172 + x1290 * pr585 + x69 * pr171
+        - u3 * (x1305 * pr498 + l5 * (x406 + x1684 + x61 * (x60 * pr9 - pr455)));
+    let x2428 = u3
+        * (x1 * (x286 + x287 + x1390) + d12 * (x406 + x1684) + x408 * pr9
+            - l6 * (x93 * pr9 + x1 * x1325 + u16 * pr132) - u3 * x407);
+    let x2429 = x312 - x1689 + x1690 + x1691 - x2428;
+    let x2430 = x1 * pr272 + mj * pr64;
+    let x2431 = x699 * pr253 - mj * x1694;
+    let x2432 = x1697 * pr53 - mj * x1700;
+    let pr368 = l5 * x68;
+    let pr369 = l5 * x72;
+    let pr240 = l5 * x411;
+    let x2433 = x1707 * pr368 + x1712 * pr369
+        - x60 * (x61 * (pr445 - x64 * pr172 + x63 * pr171) + x62 * (x1291 + x2415))
+        - u3
+            * (u5 * pr240 - l5 * (x692 * pr81 + x256 * pr82 - x259 * pr19) + l5 * x1714);
+    let x2434 = u3
+        * (x1737 * pr9 + x422 * pr8 - (x256 * x412 - x111 * pr580) * pr3 - x282 * pr82
+            - x99 * pr215 + x1350 * pr19 - x105 * pr214
+            + l6 * (x0 * x1729 - x1 * x1726 - u5 * x1721 + u16 * x1768) + d12 * x1714
+            + u3 * x1735);
+    let x2435 = x1769 + x1770 + x1771 + x1772 + x2434;
+    let x2436 = x754 + mj * x1732;
+    let x2437 = x755 + mj * x1733;
+    let x2438 = mi * pr333 - mj * x1778;
+    let x2439 = x756 - mj * pr152;
+    let x2440 = u3
+        * (x111 * pr328 - x99 * x427 + u5 * pr108 + x99 * x1350
+            + l6 * (x1 * x1786 + x0 * x1789 + u5 * pr51 + x1804 - u3 * pr35));
+    let x2441 = x428 - x1805 + x1806 + x1807 - x1808 - x1809 - x2440;
+    let x2442 = u3
+        * (u5 * pr85 + l6 * (x1824 + x1825) + x105 * pr198
+            - l6 * (x567 + x1013 + x1468 - x1469 - x1470));
+    let x2443 = x430 - x1826 - x1827 + x1828 - x2442;
+    let x2444 = u3 * (x320 - x454);
+    let x2445 = u3 * (ic22 * pr62 + x2444);
+    let x2446 = u3 * (x321 - x453);
+    let x2447 = id11 - id22;
+    let pr479 = u3.powi(2i32) * x2447;
+    let x2448 = x0 * pr479;
+    let x2449 = x1 * pr479;
+    let x2450 = u3 * x866;
+    let x2451 = u3 * x867;
+    let x2452 = if11 - if22;
+    let pr285 = u3.powi(2i32) * x2452;
+    let x2453 = x1 * pr285;
+    let x2454 = x6 * (x1036 + x1037);
+    let x2455 = x780 + x2454;
+    let x2456 = u9 + x780 + x2454;
+    let x2457 = x222 - x189 * x760 + x186 * x762
+        + u5 * (x7 * (x776 + x777 - x778 + x1397) - x2456 * pr26)
+        - u3 * (x944 + x771 * pr0 + x1127 + x1130);
+    let x2458 = x772 + x773 - x774 - u3 * x597;
+    let pr335 = u3 * x515;
+    let pr449 = u3 * x7;
+    let x2459 = u3 * (x588 - x589 - x590 - x591 + pr0 * pr335 - x57 * x2458 + x58 * x771)
+        - u5 * (x600 * pr449 + x6.powi(2i32) * x2198 * pr448);
+    let x2460 = x14 * x2455;
+    let x2461 = x760 * pr307
+        - ig11
+            * (x193 - x186 * x766 + x192 * x760 - x1146
+                + u5 * (x779 * pr12 + x1181 + x1182 - x2460)
+                + u3 * (x949 - x950 + x1401 - x1402) + x760 * x766);
+    let x2462 = x20 * x2455;
+    let x2463 = ig11
+        * (x190 - x781 + x189 * x766 + x1143 + u5 * (x779 * pr6 + x1406 + x1407 + x2462)
+            - u3 * (x953 - x954 + x1415 - x1416) - x762 * x766);
+    let x2464 = x782 + x2463;
+    let x2465 = x13 * x766;
+    let x2466 = x762 * pr0;
+    let x2467 = x2465 - x2466;
+    let x2468 = ig33 * x2467;
+    let x2469 = u3 * (x2468 - ig11 * x2467);
+    let pr281 = u3 * pr6;
+    let pr148 = x6 * x2198;
+    let pr274 = u3 * x20;
+    let pr155 = u3 * x17;
+    let x2470 = ig11
+        * (u5 * (x600 * pr281 - pr148 * pr274)
+            - u3
+                * (x602 + x603 + x515 * pr155 - x1406 - x1407 - x54 * x771
+                    + x51 * x2458));
+    let x2471 = x2469 + x2470;
+    let x2472 = u3 * (x956 - x957 + x1429 + x1430 - u5 * x145);
+    let x2473 = u5 * (x1019 - x1020 + x1419 + x1420);
+    let x2474 = u12 * (x334 + x783);
+    let x2475 = x193 - x192 * x787 - x805 - x1146;
+    let x2476 = x21 * x2475;
+    let x2477 = x222 + x189 * x787 + x186 * x808;
+    let x2478 = x22 * x2477;
+    let x2479 = x2472 + x2473 + x2474 + x2476 - x2478;
+    let x2480 = ih11 * (x2472 + x2473 + x2474 + x2476 - x2478 - x784 * x787);
+    let x2481 = x809 + x2480;
+    let pr277 = u3 * x186;
+    let x2482 = x192 * pr155 + x614 * pr277;
+    let x2483 = x189 * pr155 + x617 * pr277;
+    let x2484 = x793 + x794 + x795 - u3 * x606;
+    let x2485 = x39 * x787;
+    let x2486 = x17 * x784;
+    let x2487 = x2485 + x2486;
+    let x2488 = ih33 * x2487;
+    let pr279 = u3 * x530;
+    let pr451 = u3 * x29;
+    let pr452 = u3 * x35;
+    let x2489 = u3 * (x2488 - ih11 * x2487)
+        + ih11
+            * (u3 * (x604 + x32 * pr279 + x1419 + x1420 - x148 * x788 + x145 * x2484)
+                + u5 * (x610 * pr451 + x611 * pr452) - x21 * x2482 - x22 * x2483);
+    let x2490 = u3 * (x967 - x968 + x1208 - x1209 - x1210);
+    let x2491 = u5 * (x1021 - x1022 + x1187 - x1188);
+    let x2492 = x21 * x2477;
+    let x2493 = x22 * x2475;
+    let x2494 = u12 * (x333 + x785);
+    let x2495 = x2490 + x2491 + x2492 + x2493 - x2494;
+    let pr453 = u3 * x36;
+    let pr454 = u3 * x42;
+    let x2496 = u5 * (x610 * pr453 + x611 * pr454) + x21 * x2483 - x22 * x2482
+        - u3 * (x618 - x39 * pr279 - x1187 + x1188 + x154 * x788 - x151 * x2484);
+    let x2497 = ih11
+        * (x190 - x192 * x808 + x810 + x1143 + u5 * (x1023 + x1024 + x1406 + x1407)
+            - u3 * (x969 - x970 + x1415 - x1416) - x784 * x786);
+    let x2498 = x811 + x2497;
+    let x2499 = x32 * x784;
+    let x2500 = x39 * x786;
+    let x2501 = x2499 + x2500;
+    let x2502 = ih33 * x2501;
+    let x2503 = u3 * (x2502 - ih11 * x2501);
+    let pr463 = u3 * x192;
+    let pr462 = u3 * x189;
+    let x2504 = ih11
+        * (u5 * (x610 * pr281 - x611 * pr274) - x617 * pr463 + x614 * pr462
+            - u3 * (x530 * pr155 - x1406 - x1407 - x54 * x788 + x51 * x2484));
+    let x2505 = x2503 + x2504;
+    let x2506 = x61 * (x1047 + x1048);
+    let x2507 = x833 + x2506;
+    let x2508 = u13 + x833 + x2506;
+    let x2509 = x292 - x259 * x813 + x256 * x815
+        + u5 * (x62 * (x829 + x830 - x831 + x1434) - x2508 * pr27)
+        - u3 * (x973 + x824 * pr1 + x1265 + x1268);
+    let x2510 = x825 + x826 - x827 - u3 * x628;
+    let pr336 = u3 * x557;
+    let pr456 = u3 * x62;
+    let x2511 = u3
+        * (x619 - x620 - x621 - x622 + pr1 * pr336 - x111 * x2510 + x112 * x824)
+        - u5 * (x631 * pr456 + x61.powi(2i32) * x2202 * pr455);
+    let x2512 = x69 * x2507;
+    let x2513 = x813 * pr308
+        - ii11
+            * (x263 - x256 * x819 + x262 * x813 - x1284
+                + u5 * (x832 * pr13 + x1317 + x1318 - x2512)
+                + u3 * (x978 - x979 + x1438 - x1439) + x813 * x819);
+    let x2514 = x75 * x2507;
+    let x2515 = ii11
+        * (x260 - x834 + x259 * x819 + x1281 + u5 * (x832 * pr7 + x1443 + x1444 + x2514)
+            - u3 * (x982 - x983 + x1452 - x1453) - x815 * x819);
+    let x2516 = x835 + x2515;
+    let x2517 = x68 * x819;
+    let x2518 = x815 * pr1;
+    let x2519 = x2517 - x2518;
+    let x2520 = ii33 * x2519;
+    let x2521 = u3 * (x2520 - ii11 * x2519);
+    let pr282 = u3 * pr7;
+    let pr153 = x61 * x2202;
+    let pr276 = u3 * x75;
+    let pr157 = u3 * x72;
+    let x2522 = ii11
+        * (u5 * (x631 * pr282 - pr153 * pr276)
+            - u3
+                * (x633 + x634 + x557 * pr157 - x1443 - x1444 - x108 * x824
+                    + x105 * x2510));
+    let x2523 = x2521 + x2522;
+    let x2524 = u3 * (x985 - x986 + x1466 + x1467 - u5 * x157);
+    let x2525 = u5 * (x1025 - x1026 + x1456 + x1457);
+    let x2526 = u16 * (x358 + x836);
+    let x2527 = x263 - x262 * x840 - x858 - x1284;
+    let x2528 = x76 * x2527;
+    let x2529 = x292 + x259 * x840 + x256 * x861;
+    let x2530 = x77 * x2529;
+    let x2531 = x2524 + x2525 + x2526 + x2528 - x2530;
+    let x2532 = ij11 * (x2524 + x2525 + x2526 + x2528 - x2530 - x837 * x840);
+    let x2533 = x862 + x2532;
+    let pr278 = u3 * x256;
+    let x2534 = x262 * pr157 + x645 * pr278;
+    let x2535 = x259 * pr157 + x648 * pr278;
+    let x2536 = x846 + x847 + x848 - u3 * x637;
+    let x2537 = x93 * x840;
+    let x2538 = x72 * x837;
+    let x2539 = x2537 + x2538;
+    let x2540 = ij33 * x2539;
+    let pr280 = u3 * x572;
+    let pr458 = u3 * x83;
+    let pr459 = u3 * x89;
+    let x2541 = u3 * (x2540 - ij11 * x2539)
+        + ij11
+            * (u3 * (x635 + x86 * pr280 + x1456 + x1457 - x160 * x841 + x157 * x2536)
+                + u5 * (x641 * pr458 + x642 * pr459) - x76 * x2534 - x77 * x2535);
+    let x2542 = u3 * (x996 - x997 + x1344 - x1345 - x1346);
+    let x2543 = u5 * (x1027 - x1028 + x1323 - x1324);
+    let x2544 = x76 * x2529;
+    let x2545 = x77 * x2527;
+    let x2546 = u16 * (x357 + x838);
+    let x2547 = x2542 + x2543 + x2544 + x2545 - x2546;
+    let pr460 = u3 * x90;
+    let pr461 = u3 * x96;
+    let x2548 = u5 * (x641 * pr460 + x642 * pr461) + x76 * x2535 - x77 * x2534
+        - u3 * (x649 - x93 * pr280 - x1323 + x1324 + x166 * x841 - x163 * x2536);
+    let x2549 = ij11
+        * (x260 - x262 * x861 + x863 + x1281 + u5 * (x1029 + x1030 + x1443 + x1444)
+            - u3 * (x998 - x999 + x1452 - x1453) - x837 * x839);
+    let x2550 = x864 + x2549;
+    let x2551 = x86 * x837;
+    let x2552 = x93 * x839;
+    let x2553 = x2551 + x2552;
+    let x2554 = ij33 * x2553;
+    let x2555 = u3 * (x2554 - ij11 * x2553);
+    let pr465 = u3 * x262;
+    let pr464 = u3 * x259;
+    let x2556 = ij11
+        * (u5 * (x641 * pr282 - x642 * pr276) - x648 * pr465 + x645 * pr464
+            - u3 * (x572 * pr157 - x1443 - x1444 - x108 * x841 + x105 * x2536));
+    let x2557 = x2555 + x2556;
+    let x2558 = ig11 * (2.0 * x592 + 2.0 * x593);
+    let x2559 = ih11 * (2.0 * x593 + 2.0 * x607);
+    let x2560 = ii11 * (2.0 * x623 + 2.0 * x624);
+    let x2561 = ij11 * (2.0 * x624 + 2.0 * x638);
+    let x2562 = x721.powi(2i32);
+    let x2563 = x719 * x2303;
+    let x2564 = x726.powi(2i32);
+    let x2565 = x724 * x2304;
+    let x2566 = ic22 + id22 + ie22 + if22 + x332 + x344 + x356 + x368
+        + mc * (x167 - x868) + mg * (x194 * x202 - x195 * x201)
+        + mh * (x224 * x239 - x225 * x234) + mi * (x264 * x272 - x265 * x271)
+        + mj * (x294 * x309 - x295 * x304) + x1108 + x1109 + x1110 + x1111
+        + me * (x2562 - x2563) + mf * (x2564 - x2565);
+    let x2567 = x345 + x346 - x1112 + mg * (x195 * pr59 + x194 * pr88)
+        - mh * (x225 * x1063 + x224 * x1067);
+    let x2568 = x331 - x347 + x348 + (x51 * x225 + x54 * x224) * pr24;
+    let x2569 = x369 + x370 - x1115 + mi * (x265 * pr60 + x264 * pr89)
+        - mj * (x295 * x1084 + x294 * x1088);
+    let x2570 = x355 - x371 + x372 + (x105 * x295 + x108 * x294) * pr25;
+    let pr129 = u3 * x1;
+    let x2571 = u3 * (ic22 * pr129 + x2446);
+    let x2572 = ie22 * pr62 + x2451;
+    let x2573 = u3 * x2572;
+    let x2574 = ie22 * pr129 + x2450;
+    let x2575 = u3 * x2574;
+    let pr497 = x0 * pr285;
+    let x2576 = pr497;
+    let x2577 = x17 * x766;
+    let x2578 = x760 * pr0;
+    let x2579 = x2577 + x2578;
+    let x2580 = ig33 * x2579;
+    let x2581 = u3 * (x2580 - ig11 * x2579);
+    let pr471 = u3 * pr12;
+    let pr450 = u3 * x14;
+    let x2582 = ig11
+        * (u3
+            * (x186 * pr0 - x601 + x13 * pr335 + x1181 + x1182 - x48 * x771
+                + x45 * x2458) + u5 * (x600 * pr471 + pr148 * pr450));
+    let x2583 = x2581 + x2582;
+    let x2584 = x72 * x819;
+    let x2585 = x813 * pr1;
+    let x2586 = x2584 + x2585;
+    let x2587 = ii33 * x2586;
+    let x2588 = u3 * (x2587 - ii11 * x2586);
+    let pr472 = u3 * pr13;
+    let pr457 = u3 * x69;
+    let x2589 = ii11
+        * (u3
+            * (x256 * pr1 - x632 + x68 * pr336 + x1317 + x1318 - x102 * x824
+                + x99 * x2510) + u5 * (x631 * pr472 + pr153 * pr457));
+    let x2590 = x2588 + x2589;
+    let x2591 = x330 - x342 + x354 - x366 + x194 * pr249 + x224 * pr201 - x264 * pr252
+        - x294 * pr203 - x1102 - x1103 - x1104 - x1105;
+    let x2592 = x1113 + x1114 - mg * (x195 * pr65 + x194 * pr92)
+        + mh * (x225 * x1075 + x224 * x1076);
+    let x2593 = x343 - (x1859 + x1860) * pr10;
+    let x2594 = x1116 + x1117 - mi * (x265 * pr66 + x264 * pr93)
+        + mj * (x295 * x1096 + x294 * x1097);
+    let x2595 = x367 - (x1877 + x1878) * pr11;
+    let x2596 = rf - rr + x3 - x723;
+    let x2597 = x2446 + x2450;
+    let x2598 = x2444 + x2451;
+    let x2599 = x13 * x2461;
+    let x2600 = x17 * x2464;
+    let x2601 = x32 * x2481;
+    let x2602 = x17 * x2498;
+    let x2603 = x68 * x2513;
+    let x2604 = x72 * x2516;
+    let x2605 = x86 * x2533;
+    let x2606 = x72 * x2550;
+    let x2607 = ic11 + ic22;
+    let x2608 = x0 * x2607;
+    let x2609 = u3 * (x321 + x322);
+    let x2610 = x1 * x2607;
+    let x2611 = ic22 + ic33;
+    let x2612 = x1 * x2611;
+    let x2613 = u3 * (x319 + x320);
+    let x2614 = x0 * x2611;
+    let x2615 = u3 * (x324 + x455);
+    let x2616 = ie11 + ie22;
+    let x2617 = x1 * x2616;
+    let pr467 = u3 * x872;
+    let x2618 = pr467;
+    let x2619 = ie22 + ie33;
+    let x2620 = x0 * x2619;
+    let x2621 = x323 - x2620;
+    let x2622 = x772 + x773 - x774 - u3 * x509;
+    let x2623 = x51 * x766;
+    let x2624 = x57 * x760;
+    let x2625 = x2623 - x2624;
+    let x2626 = ig33 * x2625;
+    let x2627 = u3 * (ig11 * x2625 - x2626);
+    let x2628 = ig11
+        * (u3
+            * (x521 + x522 + x45 * pr335 - x1003 - x0 * x1398 - x1 * x1400 + x13 * x2622)
+            - u5 * (x519 * pr471 - x2189 * pr450));
+    let x2629 = x2627 + x2628;
+    let x2630 = x45 * x766;
+    let x2631 = x57 * x762;
+    let x2632 = x2630 + x2631;
+    let x2633 = ig33 * x2632;
+    let x2634 = u3 * (ig11 * x2632 - x2633);
+    let pr156 = u3 * x51;
+    let x2635 = ig11
+        * (u3 * (x523 - x524 - x515 * pr156 + x1004 + x1417 + x1418 - x17 * x2622)
+            - u5 * (x519 * pr281 + x2189 * pr274));
+    let x2636 = x2634 + x2635;
+    let x2637 = x793 + x794 + x795 - u3 * x528;
+    let x2638 = x192 * pr156 + x539 * pr277;
+    let x2639 = x189 * pr156 + x543 * pr277;
+    let x2640 = x151 * x787;
+    let x2641 = x51 * x784;
+    let x2642 = x2640 + x2641;
+    let x2643 = ih33 * x2642;
+    let x2644 = u3 * (ih11 * x2642 - x2643)
+        + ih11
+            * (x21 * x2638 + x22 * x2639 - u5 * (x535 * pr451 + x536 * pr452)
+                - u3
+                    * (x525 - x145 * pr279 + x1006 - x1431 + x1432 + x1433
+                        - x32 * x2637));
+    let x2645 = u5 * (x535 * pr453 + x536 * pr454) + x21 * x2639 - x22 * x2638
+        - u3 * (x545 + x151 * pr279 - x1007 - x1243 - x1244 - x1245 + x39 * x2637);
+    let x2646 = x145 * x784;
+    let x2647 = x151 * x786;
+    let x2648 = x2646 + x2647;
+    let x2649 = ih33 * x2648;
+    let x2650 = u3 * (ih11 * x2648 - x2649);
+    let x2651 = ih11
+        * (x543 * pr463 - x539 * pr462 - u5 * (x535 * pr281 - x536 * pr274)
+            - u3 * (x530 * pr156 - x1008 - x1417 - x1418 + x17 * x2637));
+    let x2652 = x2650 + x2651;
+    let x2653 = x825 + x826 - x827 - u3 * x551;
+    let x2654 = x105 * x819;
+    let x2655 = x111 * x813;
+    let x2656 = x2654 - x2655;
+    let x2657 = ii33 * x2656;
+    let x2658 = u3 * (ii11 * x2656 - x2657);
+    let x2659 = ii11
+        * (u3
+            * (x563 + x564 + x99 * pr336 - x1011 - x0 * x1435 - x1 * x1437 + x68 * x2653)
+            - u5 * (x561 * pr472 - x2194 * pr457));
+    let x2660 = x2658 + x2659;
+    let x2661 = x99 * x819;
+    let x2662 = x111 * x815;
+    let x2663 = x2661 + x2662;
+    let x2664 = ii33 * x2663;
+    let x2665 = u3 * (ii11 * x2663 - x2664);
+    let pr158 = u3 * x105;
+    let x2666 = ii11
+        * (u3 * (x565 - x566 - x557 * pr158 + x1012 + x1454 + x1455 - x72 * x2653)
+            - u5 * (x561 * pr282 + x2194 * pr276));
+    let x2667 = x2665 + x2666;
+    let x2668 = x846 + x847 + x848 - u3 * x570;
+    let x2669 = x262 * pr158 + x581 * pr278;
+    let x2670 = x259 * pr158 + x585 * pr278;
+    let x2671 = x163 * x840;
+    let x2672 = x105 * x837;
+    let x2673 = x2671 + x2672;
+    let x2674 = ij33 * x2673;
+    let x2675 = u3 * (ij11 * x2673 - x2674)
+        + ij11
+            * (x76 * x2669 + x77 * x2670 - u5 * (x577 * pr458 + x578 * pr459)
+                - u3
+                    * (x567 - x157 * pr280 + x1014 - x1468 + x1469 + x1470
+                        - x86 * x2668));
+    let x2676 = u5 * (x577 * pr460 + x578 * pr461) + x76 * x2670 - x77 * x2669
+        - u3 * (x587 + x163 * pr280 - x1015 - x1379 - x1380 - x1381 + x93 * x2668);
+    let x2677 = x157 * x837;
+    let x2678 = x163 * x839;
+    let x2679 = x2677 + x2678;
+    let x2680 = ij33 * x2679;
+    let x2681 = u3 * (ij11 * x2679 - x2680);
+    let x2682 = ij11
+        * (x585 * pr465 - x581 * pr464 - u5 * (x577 * pr282 - x578 * pr276)
+            - u3 * (x572 * pr158 - x1016 - x1454 - x1455 + x72 * x2668));
+    let x2683 = x2681 + x2682;
+    let x2684 = x455 - x874 - x875 + x1 * x1101;
+    let x2685 = x0 * x2616;
+    let x2686 = x1 * x2619;
+    let x2687 = u3 * (x504 + x505 - x1001 + x1002 + x1162 - x1163 + x2622 * pr0)
+        + u5 * (x519 * pr449 - u3 * x2189 * pr26);
+    let x2688 = u3 * (x546 + x547 - x1009 + x1010 + x1298 - x1299 + x2653 * pr1)
+        + u5 * (x561 * pr456 - u3 * x2194 * pr27);
+    let x2689 = 2.0 * x321 + x322 + x324 - x453 + 2.0 * x455 - x865;
+    let x2690 = x0 * x2689;
+    let x2691 = x319 + 2.0 * x320 + 2.0 * x323 - x454 - x456 + x469;
+    let x2692 = x1 * x2691;
+    let x2693 = mg * (x194.powi(2i32) + x195 * x377)
+        + mh * (x224.powi(2i32) + x225 * x378) + mi * (x264.powi(2i32) + x265 * x379)
+        + mj * (x294.powi(2i32) + x295 * x380) + mc * (x167 + x868) - x0 * x2691
+        - x1 * x2689 - ig11 * (x506 + x508 - x48.powi(2i32) - x945)
+        - ih11 * (x508 + x526 - x945 - x148.powi(2i32))
+        - ii11 * (x548 + x550 - x102.powi(2i32) - x974)
+        - ij11 * (x550 + x568 - x974 - x160.powi(2i32)) - ig33 * (x507 - x58.powi(2i32))
+        - ih33 * (x527 - x154.powi(2i32)) - ii33 * (x549 - x112.powi(2i32))
+        - ij33 * (x569 - x166.powi(2i32)) + me * (x2562 + x2563) + mf * (x2564 + x2565);
+    let x2694 = x272 * pr252 + x309 * pr203 - x330 + x342 - x354 + x366 - x202 * pr249
+        - x239 * pr201 + x1102 + x1103 + x1104 + x1105;
+    let x2695 = x57 * pr75 + x145 * pr202 + x151 * pr38 - x6 * (x472 - x1106)
+        - mg * (x196 * pr88 - x377 * pr30) + mh * (x226 * x1067 + x378 * x1066);
+    let x2696 = x9 * (ig11 * x45 + x151 * pr14 + x145 * pr175) + x8 * (ig11 * x51 + x341)
+        + mg * (x196 * pr92 - x377 * pr22) - mh * (x226 * x1076 + x378 * x1079);
+    let x2697 = x329 + x151 * pr32 - x145 * pr114 + (x247 - x17 * x378) * pr24;
+    let x2698 = x341 + (x148 * x226 - x32 * x378) * pr10;
+    let x2699 = x111 * pr77 + x157 * pr204 + x163 * pr39 - x61 * (x475 - x1107)
+        + mi * (x266 * pr89 + x379 * pr31) - mj * (x296 * x1088 - x380 * x1087);
+    let x2700 = x64 * (ii11 * x99 + x163 * pr15 + x157 * pr176)
+        + x63 * (ii11 * x105 + x365) - mi * (x266 * pr93 + x379 * pr23)
+        + mj * (x296 * x1097 - x380 * x1100);
+    let x2701 = x353 + x163 * pr33 - x157 * pr116 - (x317 + x72 * x380) * pr25;
+    let x2702 = x365 - (x160 * x296 + x86 * x380) * pr11;
+    let x2703 = u5 * (x2444 + u3 * (x320 + x2608)) + u5 * (x2613 + u3 * (x320 - x2614))
+        + u5 * (x2618 + u3 * x2621) + u5 * (x2451 + u3 * (x323 + x2685));
+    let x2704 = u5 * (x2609 + u3 * (x321 - x2610)) + u5 * (x2446 + u3 * (x321 + x2612))
+        + u5 * (x2615 + u3 * (x455 - x2617)) + u5 * (x2450 + u3 * (x455 + x2686));
+    let x2705 = ie11 - ie22 + if11 - if22;
+    let x2706 = x455 - x874 - x875 - x1 * x2705;
+    let x2707 = ie11 - ie22;
+    let x2708 = u5 * if11;
+    let x2709 = x376 - u5.powi(2i32) * ie31 + x2572 * pr129 - x1 * pr497
+        + u3 * (x866 * pr62 - x867 * pr129);
+    let x2710 = x2574 * pr129 + u5.powi(2i32) * x2707 - u5 * (x1017 - x2708)
+        - x1.powi(2i32) * pr285;
+    let x2711 = x1128 + x5 * pr62;
+    let x2712 = x776 - x778 + x13 * x879 + x880 + x6 * (x4 * x766 - x2711 * pr0);
+    let pr210 = x6 * x2711;
+    let x2713 = x57 * pr210;
+    let pr504 = x1 * x767;
+    let x2714 = x881 + x882 - pr504 + x2713;
+    let x2715 = x6 * (x5 * x766 + x2711 * pr26);
+    let x2716 = x763 - x764 - x883 - x884 - x2715;
+    let x2717 = x6 * (x8 * x879 - x9 * x877) + x7 * pr210;
+    let pr343 = u5 * x7;
+    let x2718 = x878 + x186 * x879
+        - x6
+            * (x5 * (u3 * (x881 + x882 + x2713) + u5 * x2456)
+                - x4 * (u3 * x771 - u5 * x2717))
+        - u3 * (pr0 * pr8 - x0 * x714 + x57 * x2712)
+        - (x763 - x764 - x883 - x884 + x1123 - x2715) * pr343;
+    let x2719 = x766 * x877;
+    let x2720 = x760 * pr210;
+    let x2721 = ig33 * (x2719 - x2720);
+    let x2722 = ig11
+        * (x885
+            - u3
+                * (x13 * pr8 - x0 * (x1181 + x1182) + x14 * x771 + x13 * pr504
+                    - x45 * x2712 + x13 * x2714)
+            - u5 * (x1190 - x1191 - x2716 * pr12 + x13 * x2455 - x14 * x2717)
+            + x186 * pr210 + x2719 - x2720);
+    let x2723 = x2721 - x2722;
+    let x2724 = x766 * x879;
+    let x2725 = x762 * pr210;
+    let x2726 = ig11
+        * (x192 * x879
+            + u3 * (x433 + x1843 + x20 * x771 + x767 * pr90 - x51 * x2712 + x17 * x2714)
+            + u5 * (x1409 - x1410 + x2716 * pr6 + x17 * x2455 - x20 * x2717)
+            - x189 * pr210 + x2724 + x2725);
+    let x2727 = ig33 * (x2724 + x2725);
+    let x2728 = x2726 - x2727;
+    let pr505 = x1 * x792;
+    let x2729 = x882 + x145 * x887 + x151 * x886 - pr505;
+    let x2730 = x787 * x886;
+    let x2731 = x784 * x877;
+    let x2732 = ih11
+        * (u12 * x886 - x21 * x892 - x22 * x894
+            + u3
+                * (x32 * pr8 - x0 * (x1419 + x1420) + x35 * x788 + x32 * x2729
+                    + x792 * pr131 - x145 * x888)
+            + u5 * (x1421 + x1422 - x29 * x889 + x32 * x801 + x35 * x890) - x2730
+            - x2731);
+    let x2733 = ih33 * (x2730 + x2731);
+    let x2734 = x2732 + x2733;
+    let x2735 = u12 * x887 - x21 * x894 + x22 * x892
+        - u3
+            * (x39 * pr8 - x0 * x1189 + x42 * x788 + x39 * x2729 + x39 * pr505
+                - x151 * x888)
+        - u5 * (x1197 - x1198 - x36 * x889 + x39 * x801 + x42 * x890);
+    let x2736 = x784 * x887;
+    let x2737 = x786 * x886;
+    let x2738 = ih11
+        * (x192 * x893 - x189 * x891
+            + u3 * (x433 + x1843 + x20 * x788 + x17 * x2729 + x792 * pr90 - x51 * x888)
+            + u5 * (x1409 - x1410 + x889 * pr6 + x17 * x801 + x20 * x890) + x2736
+            + x2737);
+    let x2739 = ih33 * (x2736 + x2737);
+    let x2740 = x2738 - x2739;
+    let x2741 = (x0 * x194 - x1 * x195) * pr271 + mh * (x224 * pr73 - x225 * pr63)
+        - x1 * (x461 - x462 - x1883 - x1884) - x0 * (x330 - x342 - x1102 - x1103);
+    let pr95 = ih33 * x154;
+    let x2742 = pr26 * pr105 + x42 * pr95 - mh * (x234 * x382 + x226 * pr73)
+        + ig11 * (x946 + x947) + ih11 * (x947 + x958)
+        - (x4 * x201 + x196 * pr235) * pr250 - x0 * (x332 + x344 + x1108 + x1109);
+    let pr512 = x1 * pr101;
+    let x2743 = x0 * x1902
+        + mg * (x196 * pr295 + x194 * pr331 - (x4 * pr59 - x668 * pr512) * pr4)
+        - mh * (x224 * x1534 - x1066 * pr63 - x382 * x1063 - x226 * pr133);
+    let x2744 = mg * ((x5 * pr237 - x4 * pr65) * pr4 + x194 * pr299 + x196 * pr237)
+        + mh * (x1079 * pr63 - x224 * x1540 + x226 * pr134 + x382 * x1075) - x0 * x1904;
+    let x2745 = x0 * x1906 + (x20 * x224 + x17 * pr63 + x226 * pr90 - x51 * x382) * pr24;
+    let x2746 = ih11 * pr161
+        - (x35 * x224 + x32 * pr63 + x226 * pr131 - x145 * x382) * pr10;
+    let x2747 = x2599 + x2600 - x2601 + x2602 + x2457 * pr113 - x2495 * pr69;
+    let x2748 = x9 * x1844 + u3 * pr41;
+    let x2749 = x8 * x1844 + u3 * pr55;
+    let x2750 = x388 + x435 - x895 - x1036 - x1037;
+    let x2751 = x780 - x6 * x2750;
+    let x2752 = x17 * x2748;
+    let x2753 = x5 * x2751 - x13 * x2749 + x2752;
+    let x2754 = x51 * x2748;
+    let x2755 = x387 * x766 + x57 * x896 - x762 * pr80 - x45 * x2749 - x760 * pr18
+        + x2754;
+    let x2756 = x20 * x2748;
+    let x2757 = x6 * (u11 + x191 - x327 + x765 - x8 * x2749 - x9 * x2748) + x7 * x2750;
+    let x2758 = x4 * x2751 + x14 * x2749 - x2756 - x4 * x2455;
+    let x2759 = x189 * x2748;
+    let pr273 = u3 * x5;
+    let pr287 = u5 * x6;
+    let x2760 = x7
+        * (u9 * (u10 - x1128 - x8 * x760 + x9 * x762) + u5 * x2758 - x771 * pr273)
+        - x2759 + x186 * x2749 - (x776 + x777 - x778 + x1397 - x4 * x2757) * pr287
+        - u3 * (x0 * x1542 + x1129 * pr360 - x387 * x767 - x57 * x2753 - x2755 * pr0);
+    let x2761 = x7 * x779 + x6 * x2758;
+    let x2762 = 2.0 * u11 + x191 - x327 + x765;
+    let x2763 = x192 * x2748;
+    let x2764 = x760 * x896;
+    let x2765 = x766 * x2748;
+    let x2766 = ig11
+        * (x186 * x896 + x2763
+            - u9 * (x6 * (x184 - 2.0 * x185 - x326 - x759) + x2762 * pr16)
+            - u5 * (x389 - x1555 - x8 * x2761 - x14 * x2757)
+            - u3
+                * (x0 * (x392 + x1562 + u5 * pr40) - x1 * (x1548 - x1129 * pr12)
+                    + x771 * pr260 - x45 * x2753 + x767 * pr80 + x13 * x2755) - x2764
+            + x2765);
+    let x2767 = ig33 * (x2764 - x2765);
+    let x2768 = x2766 + x2767;
+    let x2769 = x762 * x896;
+    let x2770 = x766 * x2749;
+    let x2771 = ig11
+        * (x189 * x896 - u9 * (x6 * (x187 + 2.0 * x188 + x325 + x761) + x2762 * pr40)
+            + x192 * x2749 + u5 * (x436 + x1845 - x9 * x2761 + x20 * x2757)
+            + u3
+                * (x1847 + x1849 + x771 * pr42 + x767 * pr18 + x51 * x2753 - x17 * x2755)
+            - x2769 + x2770);
+    let x2772 = ig33 * (x2769 - x2770);
+    let x2773 = x2771 + x2772;
+    let x2774 = u5 * pr86 - u9 * x119 + u3 * x1561;
+    let x2775 = u5 * pr28 - u9 * x394 + u3 * x1580;
+    let x2776 = x2754 + x145 * x2775 - x786 * x1608 + x787 * pr18 + x151 * x2774
+        - x784 * x1570;
+    let x2777 = x787 * pr42 - x2752 - x786 * pr28 - x32 * x2775 - x784 * pr86
+        - x39 * x2774;
+    let x2778 = x35 * x2775;
+    let x2779 = x786 * pr118;
+    let x2780 = x42 * x2774;
+    let x2781 = x784 * pr209;
+    let x2782 = x897 + x2756 + x2778 - x2779 + x2780 - x2781;
+    let x2783 = x394 * x786 + x119 * x784 - x29 * x2775 - x36 * x2774
+        - x9 * (x1035 - x6 * x2748);
+    let x2784 = x21 * x2774 - x22 * x2775;
+    let x2785 = x21 * x2775 + x22 * x2774;
+    let x2786 = x8 * x787;
+    let x2787 = x2759 + x186 * x2785 - (x2786 + x9 * x808) * pr79;
+    let x2788 = x1550 + x2763 + u9 * (x6 * x787 - x804 * pr16) + x186 * x2784;
+    let x2789 = x787 * x2774;
+    let x2790 = x784 * x2748;
+    let x2791 = ih11
+        * (u9 * (u10 * pr259 + x1853)
+            + u3
+                * (u5 * x1608 + x1 * (x1205 * pr397 - x7 * x1425)
+                    - x0 * (x439 - x4 * x1850 - x1852) + x788 * pr28 + x32 * x2776
+                    + x792 * x1608 + x145 * x2777) + u12 * x2774 - x22 * x2787
+            - x21 * x2788
+            - u5
+                * (x438 - x1851 + x5 * x1850 - x29 * x2782 + x394 * x800 - x801 * pr118
+                    - x35 * x2783) - x2789 - x2790);
+    let x2792 = ih33 * (x2789 + x2790);
+    let x2793 = x2791 + x2792;
+    let x2794 = u9 * (u10 * pr314 + x1586)
+        - u3
+            * (u5 * x1570 + x0 * x1566 + x1 * x1569 + x788 * pr86 + x39 * x2776
+                + x792 * x1570 + x151 * x2777)
+        - u5
+            * (x390 + x1558 + x1559 + x36 * x2782 - x119 * x800 + x801 * pr209
+                + x42 * x2783) + u12 * x2775 - x21 * x2787 + x22 * x2788;
+    let x2795 = x188 + x806 + x807;
+    let x2796 = u11 + x802 - x803;
+    let x2797 = x784 * x2775;
+    let x2798 = x786 * x2774;
+    let x2799 = ih11
+        * (u9 * (x6 * x2795 + x2796 * pr40) + x192 * x2785 - x189 * x2784
+            - u5
+                * (x436 + x1845
+                    - x9
+                        * (x7 * x800
+                            - x6
+                                * (x897 + x2756 + x2778 - x2779 + x2780 - x2781
+                                    + x4 * x801)) - x20 * x2783)
+            - u3
+                * (x1847 + x1849 - x17 * x2776 + x788 * pr42 + x792 * pr18 - x51 * x2777)
+            + x2797 + x2798);
+    let x2800 = ih33 * (x2797 + x2798);
+    let x2801 = x2799 - x2800;
+    let x2802 = x54 * pr18;
+    let x2803 = x51 * pr41;
+    let x2804 = ih11 * (x2802 + x2803 - x148 * x1608 + x145 * x1580)
+        + ig33 * (x58 * x387 - x57 * x386) + (x195 * x387 + x194 * x386) * pr52
+        + mh * (x225 * x1572 + x224 * x1573) - ih33 * (x154 * x1570 - x151 * x1561)
+        - ig11 * (x48 * pr80 - x2802 + x45 * pr55 - x2803);
+    let x2805 = x17 * pr41;
+    let x2806 = x5 * (x465 + x6 * (x898 - x899 + x1887))
+        + ih11 * (x148 * pr28 + x2805 + x32 * x1580) + ig11 * (x2805 - x13 * pr55)
+        + ih33 * (x154 * pr86 + x39 * x1561) - mg * (x201 * pr395 - x196 * pr239)
+        - mh * (x234 * x1575 - x226 * x1614);
+    let x2807 = x6 * x58;
+    let x2808 = ih11 * (x9 * (x7 * x54 - pr577) - x148 * x394 + x29 * x1580)
+        + ig33 * (x2807 - x7 * x386)
+        + mg * (l5 * (pr0 * pr267 - x387 * pr30) - x196 * pr267 + x194 * pr330)
+        - mh * (x1066 * x1572 + x224 * x1618 + x1063 * x1575 + x226 * x1616)
+        - ih33 * (x119 * x154 - x36 * x1561) - ig11 * (x2807 + x7 * x1069);
+    let x2809 = pr41 * pr566
+        + mg * (l5 * (x387 * pr22 + x5 * (x6 * x194 - x1068 * pr20)) + x196 * pr195)
+        + mh * (x1079 * x1572 - x224 * pr147 + x226 * x1620 + x1075 * x1575)
+        - x9 * (ig11 * pr55 - x1580 * pr175 - x1561 * pr14);
+    let x2810 = x898 - (x17 * x1572 - x224 * pr42 - x226 * pr18 - x51 * x1575) * pr24
+        - x1561 * pr32 + x1580 * pr114;
+    let x2811 = (x224 * pr28 + x32 * x1572 - x145 * x1575 + x226 * x1608) * pr10
+        + ih11 * pr41;
+    let x2812 = x782 + x811 + x2463 + x2497;
+    let x2813 = u3 * pr45;
+    let x2814 = x1857 - x2813;
+    let x2815 = u3 * pr57;
+    let x2816 = x1858 - x2815;
+    let x2817 = x51 * x762 + x45 * x787 + x145 * x2816 - x786 * pr36 + x151 * x2814
+        - x784 * pr44;
+    let x2818 = x17 * x762 - x786 * pr43 + x13 * x787 - x784 * pr34 + x32 * x2816
+        + x39 * x2814;
+    let pr406 = x20 * x21;
+    let x2819 = x20 * x762 - x786 * pr406 + x14 * x787 - x784 * pr569 + x35 * x2816
+        + x42 * x2814;
+    let x2820 = x29 * x2816 + x36 * x2814
+        + x6 * (x2786 - x9 * (x187 + x188 + x325 + x761 - x806 - x807));
+    let x2821 = x21 * x2814 - x22 * x2816;
+    let x2822 = x21 * x2816 + x22 * x2814;
+    let x2823 = x189 * x762 + x186 * x787 - x189 * x808 + x186 * x2822;
+    let x2824 = x1023 + x1024;
+    let x2825 = x190 - x781 + x810 + x1143 - x186 * x2821;
+    let x2826 = x762 * x784;
+    let x2827 = x787 * x2814;
+    let x2828 = ih11
+        * (u3
+            * (x1 * (x21 * pr393 + x6 * (u12 * pr315 - x8 * pr256)) + x0 * (x441 - x1855)
+                + u5 * pr36 - x788 * pr43 + x32 * x2817 - x145 * x2818 + x792 * pr36)
+            + u5 * (x440 + x1854 + x21 * x2824 + x29 * x2819 - x35 * x2820) + x21 * x2825
+            - x22 * x2823 - u12 * (pr98 - x1857 + x2813) - x2826 - x2827);
+    let x2829 = ih33 * (x2826 + x2827);
+    let x2830 = x2828 + x2829;
+    let x2831 = x784 * x2816;
+    let x2832 = x786 * x2814;
+    let x2833 = ih33 * (x2831 + x2832);
+    let x2834 = ih11
+        * (x193 - x805 - x1146 + x192 * x2822 - x189 * x2821
+            + u5
+                * (x1181 + x1182 - x14 * x801 - x20 * x2820
+                    + x6 * (x8 * x800 - x9 * x2819))
+            + u3 * (x1401 - x1402 + x13 * x788 + x17 * x2817 - x45 * x792 - x51 * x2818)
+            + x2831 + x2832);
+    let x2835 = x2833 - x2834;
+    let x2836 = (x224 * pr45 - x225 * pr44) * pr10 - ih33 * (x151 * pr45 + x154 * pr44)
+        - ih11 * (x145 * pr57 - x45 * x54 - x48 * x51 + x148 * pr36);
+    let x2837 = ih11 * (x148 * pr43 + x32 * pr57 - x13 * x54 - x17 * x48)
+        + ih33 * (x154 * pr34 + x39 * pr45) - mh * (x226 * pr107 + x234 * pr405);
+    let x2838 = x46 - x47 - x962;
+    let x2839 = ih11 * (x29 * pr57 - x6 * (x665 - x9 * x2838))
+        + ih33 * (x36 * pr45 - x154 * pr316)
+        - mh * (l6 * (x1063 * pr34 + x1066 * pr44) + x226 * x1650 + x224 * x1651);
+    let x2840 = ih11 * (x8 * x2838 + x9 * (x52 + x53 - x21.powi(2i32) * x54))
+        + (x22 * (x9 * (x224 * pr0 + x57 * x226) - x17 * x1075) - x1079 * pr44) * pr10
+        - (x1678 + x8 * x154) * pr14;
+    let x2841 = (x13 * x224 - x45 * x226) * pr24 - pr14 * pr57 + pr45 * pr175;
+    let x2842 = ih11 * x48
+        - (x224 * pr43 - x226 * pr36 - l6 * (x145 * pr34 - x32 * pr44)) * pr10;
+    let x2843 = u12 * (pr179 - x1858 + x2815) + x22 * x2825 + x21 * x2823
+        - u5 * (x399 - x1624 - x22 * x2824 - x36 * x2819 + x42 * x2820)
+        - u3
+            * (x0 * x1626 - x1 * x1629 - u5 * pr44 + x788 * pr34 - x39 * x2817
+                + x151 * x2818 - x792 * pr44);
+    let x2844 = ih11 * (x2490 + x2491 + x2492 + x2493 - x2494 + pr616);
+    let x2845 = x900 - x2844;
+    let x2846 = x786.powi(2i32) - x784.powi(2i32);
+    let x2847 = ih11 * x2846;
+    let x2848 = ih33 * x2846;
+    let x2849 = x2847 - x2848;
+    let x2850 = x148 * x151 + x145 * x154;
+    let x2851 = ih11 * x2850 + (x1859 - x1860) * pr10 - ih33 * x2850;
+    let x2852 = x36 * x148 + x29 * x154;
+    let x2853 = ih11 * x2852
+        + mh * (l6 * (x32 * x1063 + x145 * x1066) + x226 * x1672 - x224 * x1673)
+        - ih33 * x2852;
+    let x2854 = x673 + x674;
+    let x2855 = x9 * (ih33 * x2854 - ih11 * x2854)
+        + mh * (l6 * (x145 * x1079 + x32 * x1075) - x224 * pr111 + x226 * pr141);
+    let x2856 = x2064 - x2065;
+    let x2857 = x962 - x963;
+    let x2858 = ih33 * x2857 + (x2856 * pr2 + x21 * x1890) * pr10 - ih11 * x2857;
+    let x2859 = x39 * x148 + x32 * x154;
+    let x2860 = ih11 * x2859 + mh * (x226 * pr84 + x234 * pr532) - ih33 * x2859;
+    let x2861 = x39 * x224 - x151 * x226;
+    let x2862 = u2d * x145 - x32 * u1d;
+    let x2863 = x1266 + x60 * pr62;
+    let x2864 = x829 - x831 + x68 * x903 + x904 + x61 * (x59 * x819 - x2863 * pr1);
+    let pr219 = x61 * x2863;
+    let x2865 = x111 * pr219;
+    let pr506 = x1 * x820;
+    let x2866 = x905 + x906 - pr506 + x2865;
+    let x2867 = x61 * (x60 * x819 + x2863 * pr27);
+    let x2868 = x816 - x817 - x907 - x908 - x2867;
+    let x2869 = x61 * (x63 * x903 - x64 * x901) + x62 * pr219;
+    let pr344 = u5 * x62;
+    let x2870 = x902 + x256 * x903
+        - x61
+            * (x60 * (u3 * (x905 + x906 + x2865) + u5 * x2508)
+                - x59 * (u3 * x824 - u5 * x2869))
+        - u3 * (pr1 * pr8 - x0 * x715 + x111 * x2864)
+        - (x816 - x817 - x907 - x908 + x1261 - x2867) * pr344;
+    let x2871 = x819 * x901;
+    let x2872 = x813 * pr219;
+    let x2873 = ii33 * (x2871 - x2872);
+    let x2874 = ii11
+        * (x909
+            - u3
+                * (x68 * pr8 - x0 * (x1317 + x1318) + x69 * x824 + x68 * pr506
+                    - x99 * x2864 + x68 * x2866)
+            - u5 * (x1326 - x1327 - x2868 * pr13 + x68 * x2507 - x69 * x2869)
+            + x256 * pr219 + x2871 - x2872);
+    let x2875 = x2873 - x2874;
+    let x2876 = x819 * x903;
+    let x2877 = x815 * pr219;
+    let x2878 = ii11
+        * (x262 * x903
+            + u3 * (x444 + x1861 + x75 * x824 + x820 * pr91 - x105 * x2864 + x72 * x2866)
+            + u5 * (x1446 - x1447 + x2868 * pr7 + x72 * x2507 - x75 * x2869)
+            - x259 * pr219 + x2876 + x2877);
+    let x2879 = ii33 * (x2876 + x2877);
+    let x2880 = x2878 - x2879;
+    let pr507 = x1 * x845;
+    let x2881 = x906 + x157 * x911 + x163 * x910 - pr507;
+    let x2882 = x840 * x910;
+    let x2883 = x837 * x901;
+    let x2884 = ij11
+        * (u16 * x910 - x76 * x916 - x77 * x918
+            + u3
+                * (x86 * pr8 - x0 * (x1456 + x1457) + x89 * x841 + x86 * x2881
+                    + x845 * pr132 - x157 * x912)
+            + u5 * (x1458 + x1459 - x83 * x913 + x86 * x854 + x89 * x914) - x2882
+            - x2883);
+    let x2885 = ij33 * (x2882 + x2883);
+    let x2886 = x2884 + x2885;
+    let x2887 = u16 * x911 - x76 * x918 + x77 * x916
+        - u3
+            * (x93 * pr8 - x0 * x1325 + x96 * x841 + x93 * x2881 + x93 * pr507
+                - x163 * x912)
+        - u5 * (x1333 - x1334 - x90 * x913 + x93 * x854 + x96 * x914);
+    let x2888 = x837 * x911;
+    let x2889 = x839 * x910;
+    let x2890 = ij11
+        * (x262 * x917 - x259 * x915
+            + u3 * (x444 + x1861 + x75 * x841 + x72 * x2881 + x845 * pr91 - x105 * x912)
+            + u5 * (x1446 - x1447 + x913 * pr7 + x72 * x854 + x75 * x914) + x2888
+            + x2889);
+    let x2891 = ij33 * (x2888 + x2889);
+    let x2892 = x2890 - x2891;
+    let x2893 = (x0 * x264 - x1 * x265) * pr272 + mj * (x294 * pr74 - x295 * pr64)
+        - x1 * (x463 - x464 - x1885 - x1886) - x0 * (x354 - x366 - x1104 - x1105);
+    let pr97 = ij33 * x166;
+    let x2894 = pr27 * pr106 + x96 * pr97 - mj * (x304 * x407 - x296 * pr74)
+        + ii11 * (x975 + x976) + ij11 * (x976 + x987)
+        - (x59 * x271 - x266 * pr236) * pr253 - x0 * (x356 + x368 + x1110 + x1111);
+    let x2895 = mi * ((x60 * pr238 - x59 * pr66) * pr5 + x264 * pr300 - x266 * pr238)
+        + mj * (x1100 * pr64 - x294 * x1700 - x296 * pr136 + x407 * x1096) - x0 * x1946;
+    let x2896 = x0 * x1948
+        + (x75 * x294 + x72 * pr64 - x105 * x407 - x296 * pr91) * pr25;
+    let x2897 = ij11 * pr162
+        - (x89 * x294 + x86 * pr64 - x157 * x407 - x296 * pr132) * pr11;
+    let pr513 = x1 * pr102;
+    let x2898 = mi * ((x59 * pr60 - x696 * pr513) * pr5 - x264 * pr334 + x266 * pr296)
+        + mj * (x294 * x1694 - x1087 * pr64 - x407 * x1084 + x296 * pr135) - x0 * x1944;
+    let x2899 = x2603 + x2604 - x2605 + x2606 + x2509 * pr115 - x2547 * pr70;
+    let x2900 = x64 * x1862 + u3 * pr47;
+    let x2901 = x63 * x1862 + u3 * pr56;
+    let x2902 = x413 + x446 - x919 - x1047 - x1048;
+    let x2903 = x833 - x61 * x2902;
+    let x2904 = x72 * x2900;
+    let x2905 = x60 * x2903 - x68 * x2901 + x2904;
+    let x2906 = x105 * x2900;
+    let x2907 = x412 * x819 + x111 * x920 - x815 * pr82 - x99 * x2901 - x813 * pr19
+        + x2906;
+    let x2908 = x75 * x2900;
+    let x2909 = x61 * (u15 + x261 - x351 + x818 - x63 * x2901 - x64 * x2900)
+        + x62 * x2902;
+    let x2910 = x59 * x2903 + x69 * x2901 - x2908 - x59 * x2507;
+    let x2911 = x259 * x2900;
+    let pr275 = u3 * x60;
+    let pr289 = u5 * x61;
+    let x2912 = x62
+        * (u13 * (u14 - x1266 - x63 * x813 + x64 * x815) + u5 * x2910 - x824 * pr275)
+        - x2911 + x256 * x2901 - (x829 + x830 - x831 + x1434 - x59 * x2909) * pr289
+        - u3 * (x0 * x1702 + x1267 * pr361 - x412 * x820 - x111 * x2905 - x2907 * pr1);
+    let x2913 = x62 * x832 + x61 * x2910;
+    let x2914 = 2.0 * u15 + x261 - x351 + x818;
+    let x2915 = x262 * x2900;
+    let x2916 = x813 * x920;
+    let x2917 = x819 * x2900;
+    let x2918 = ii11
+        * (x256 * x920 + x2915
+            - u13 * (x61 * (x254 - 2.0 * x255 - x350 - x812) + x2914 * pr17)
+            - u5 * (x414 - x1715 - x63 * x2913 - x69 * x2909)
+            - u3
+                * (x0 * (x417 + x1722 + u5 * pr46) - x1 * (x1708 - x1267 * pr13)
+                    + x824 * pr266 - x99 * x2905 + x820 * pr82 + x68 * x2907) - x2916
+            + x2917);
+    let x2919 = ii33 * (x2916 - x2917);
+    let x2920 = x2918 + x2919;
+    let x2921 = x815 * x920;
+    let x2922 = x819 * x2901;
+    let x2923 = ii11
+        * (x259 * x920 - u13 * (x61 * (x257 + 2.0 * x258 + x349 + x814) + x2914 * pr46)
+            + x262 * x2901 + u5 * (x447 + x1863 - x64 * x2913 + x75 * x2909)
+            + u3
+                * (x1865 + x1867 + x824 * pr48 + x820 * pr19 + x105 * x2905
+                    - x72 * x2907) - x2921 + x2922);
+    let x2924 = ii33 * (x2921 - x2922);
+    let x2925 = x2923 + x2924;
+    let x2926 = u5 * pr87 - u13 * x128 + u3 * x1721;
+    let x2927 = u5 * pr29 - u13 * x419 + u3 * x1740;
+    let x2928 = x2906 + x157 * x2927 - x839 * x1768 + x840 * pr19 + x163 * x2926
+        - x837 * x1730;
+    let x2929 = x840 * pr48 - x2904 - x839 * pr29 - x86 * x2927 - x837 * pr87
+        - x93 * x2926;
+    let x2930 = x89 * x2927;
+    let x2931 = x839 * pr122;
+    let x2932 = x96 * x2926;
+    let x2933 = x837 * pr218;
+    let x2934 = x921 + x2908 + x2930 - x2931 + x2932 - x2933;
+    let x2935 = x419 * x839 + x128 * x837 - x83 * x2927 - x90 * x2926
+        - x64 * (x1046 - x61 * x2900);
+    let x2936 = x76 * x2926 - x77 * x2927;
+    let x2937 = x76 * x2927 + x77 * x2926;
+    let x2938 = x63 * x840;
+    let x2939 = x2911 + x256 * x2937 - (x2938 + x64 * x861) * pr81;
+    let x2940 = x1710 + x2915 + u13 * (x61 * x840 - x857 * pr17) + x256 * x2936;
+    let x2941 = x840 * x2926;
+    let x2942 = x837 * x2900;
+    let x2943 = ij11
+        * (u13 * (u14 * pr265 + x1871)
+            + u3
+                * (u5 * x1768 + x1 * (x1341 * pr416 - x62 * x1462)
+                    - x0 * (x450 - x59 * x1868 - x1870) + x841 * pr29 + x86 * x2928
+                    + x845 * x1768 + x157 * x2929) + u16 * x2926 - x77 * x2939
+            - x76 * x2940
+            - u5
+                * (x449 - x1869 + x60 * x1868 - x83 * x2934 + x419 * x853 - x854 * pr122
+                    - x89 * x2935) - x2941 - x2942);
+    let x2944 = ij33 * (x2941 + x2942);
+    let x2945 = x2943 + x2944;
+    let x2946 = u13 * (u14 * pr322 + x1746)
+        - u3
+            * (u5 * x1730 + x0 * x1726 + x1 * x1729 + x841 * pr87 + x93 * x2928
+                + x845 * x1730 + x163 * x2929)
+        - u5
+            * (x415 + x1718 + x1719 + x90 * x2934 - x128 * x853 + x854 * pr218
+                + x96 * x2935) + u16 * x2927 - x76 * x2939 + x77 * x2940;
+    let x2947 = x258 + x859 + x860;
+    let x2948 = u15 + x855 - x856;
+    let x2949 = x837 * x2927;
+    let x2950 = x839 * x2926;
+    let x2951 = ij11
+        * (u13 * (x61 * x2947 + x2948 * pr46) + x262 * x2937 - x259 * x2936
+            - u5
+                * (x447 + x1863
+                    - x64
+                        * (x62 * x853
+                            - x61
+                                * (x921 + x2908 + x2930 - x2931 + x2932 - x2933
+                                    + x59 * x854)) - x75 * x2935)
+            - u3
+                * (x1865 + x1867 - x72 * x2928 + x841 * pr48 + x845 * pr19
+                    - x105 * x2929) + x2949 + x2950);
+    let x2952 = ij33 * (x2949 + x2950);
+    let x2953 = x2951 - x2952;
+    let x2954 = x108 * pr19;
+    let x2955 = x105 * pr47;
+    let x2956 = ij11 * (x2954 + x2955 - x160 * x1768 + x157 * x1740)
+        + ii33 * (x112 * x412 - x111 * x411) + (x265 * x412 + x264 * x411) * pr53
+        + mj * (x295 * x1732 + x294 * x1733) - ij33 * (x166 * x1730 - x163 * x1721)
+        - ii11 * (x102 * pr82 - x2954 + x99 * pr56 - x2955);
+    let x2957 = x72 * pr47;
+    let x2958 = x60 * (x467 + x61 * (x922 - x923 + x1893))
+        + ij11 * (x160 * pr29 + x2957 + x86 * x1740) + ii11 * (x2957 - x68 * pr56)
+        + ij33 * (x166 * pr87 + x93 * x1721) - mi * (x271 * pr414 + x266 * pr240)
+        - mj * (x304 * x1735 + x296 * x1774);
+    let x2959 = x61 * x112;
+    let x2960 = ij11 * (x64 * (x62 * x108 - pr601) - x160 * x419 + x83 * x1740)
+        + ii33 * (x2959 - x62 * x411)
+        + mi * (l5 * (pr1 * pr269 - x412 * pr31) + x264 * pr333 + x266 * pr269)
+        - mj * (x1087 * x1732 + x294 * x1778 + x1084 * x1735 - x296 * x1776)
+        - ij33 * (x128 * x166 - x90 * x1721) - ii11 * (x2959 + x62 * x1090);
+    let x2961 = pr47 * pr590
+        + mi * (l5 * (x412 * pr23 + x60 * (x61 * x264 - x1089 * pr21)) - x266 * pr196)
+        + mj * (x1100 * x1732 - x294 * pr152 - x296 * x1780 + x1096 * x1735)
+        - x64 * (ii11 * pr56 - x1740 * pr176 - x1721 * pr15);
+    let x2962 = x922 - (x72 * x1732 - x294 * pr48 - x105 * x1735 + x296 * pr19) * pr25
+        - x1721 * pr33 + x1740 * pr116;
+    let x2963 = (x294 * pr29 + x86 * x1732 - x157 * x1735 - x296 * x1768) * pr11
+        + ij11 * pr47;
+    let x2964 = x835 + x864 + x2515 + x2549;
+    let x2965 = u3 * pr51;
+    let x2966 = x1875 - x2965;
+    let x2967 = u3 * pr58;
+    let x2968 = x1876 - x2967;
+    let x2969 = x105 * x815 + x99 * x840 + x157 * x2968 - x839 * pr37 + x163 * x2966
+        - x837 * pr50;
+    let x2970 = x72 * x815 - x839 * pr49 + x68 * x840 - x837 * pr35 + x86 * x2968
+        + x93 * x2966;
+    let pr425 = x75 * x76;
+    let x2971 = x75 * x815 - x839 * pr425 + x69 * x840 - x837 * pr593 + x89 * x2968
+        + x96 * x2966;
+    let x2972 = x83 * x2968 + x90 * x2966
+        + x61 * (x2938 - x64 * (x257 + x258 + x349 + x814 - x859 - x860));
+    let x2973 = x76 * x2966 - x77 * x2968;
+    let x2974 = x76 * x2968 + x77 * x2966;
+    let x2975 = x259 * x815 + x256 * x840 - x259 * x861 + x256 * x2974;
+    let x2976 = x1029 + x1030;
+    let x2977 = x260 - x834 + x863 + x1281 - x256 * x2973;
+    let x2978 = x815 * x837;
+    let x2979 = x840 * x2966;
+    let x2980 = ij11
+        * (u3
+            * (x1 * (x76 * pr412 + x61 * (u16 * pr323 - x63 * pr262))
+                + x0 * (x452 - x1873) + u5 * pr37 - x841 * pr49 + x86 * x2969
+                - x157 * x2970 + x845 * pr37)
+            + u5 * (x451 + x1872 + x76 * x2976 + x83 * x2971 - x89 * x2972) + x76 * x2977
+            - x77 * x2975 - u16 * (pr99 - x1875 + x2965) - x2978 - x2979);
+    let x2981 = ij33 * (x2978 + x2979);
+    let x2982 = x2980 + x2981;
+    let x2983 = x837 * x2968;
+    let x2984 = x839 * x2966;
+    let x2985 = ij33 * (x2983 + x2984);
+    let x2986 = ij11
+        * (x263 - x858 - x1284 + x262 * x2974 - x259 * x2973
+            + u5
+                * (x1317 + x1318 - x69 * x854 - x75 * x2972
+                    + x61 * (x63 * x853 - x64 * x2971))
+            + u3 * (x1438 - x1439 + x68 * x841 + x72 * x2969 - x99 * x845 - x105 * x2970)
+            + x2983 + x2984);
+    let x2987 = x2985 - x2986;
+    let x2988 = (x294 * pr51 - x295 * pr50) * pr11 - ij33 * (x163 * pr51 + x166 * pr50)
+        - ij11 * (x157 * pr58 - x99 * x108 - x102 * x105 + x160 * pr37);
+    let x2989 = ij11 * (x160 * pr49 + x86 * pr58 - x68 * x108 - x72 * x102)
+        + ij33 * (x166 * pr35 + x93 * pr51) + mj * (x296 * pr108 - x304 * pr424);
+    let x2990 = x100 - x101 - x991;
+    let x2991 = ij11 * (x83 * pr58 - x61 * (x693 - x64 * x2990))
+        + ij33 * (x90 * pr51 - x166 * pr324)
+        - mj * (l6 * (x1084 * pr35 + x1087 * pr50) + x294 * x1811 - x296 * x1810);
+    let x2992 = ij11 * (x63 * x2990 + x64 * (x106 + x107 - x76.powi(2i32) * x108))
+        + (x77 * (x64 * (x294 * pr1 - x111 * x296) - x72 * x1096) - x1100 * pr50) * pr11
+        - (x1838 + x63 * x166) * pr15;
+    let x2993 = (x68 * x294 + x99 * x296) * pr25 - pr15 * pr58 + pr51 * pr176;
+    let x2994 = ij11 * x102
+        - (x294 * pr49 + x296 * pr37 - l6 * (x157 * pr35 - x86 * pr50)) * pr11;
+    let x2995 = u16 * (pr182 - x1876 + x2967) + x77 * x2977 + x76 * x2975
+        - u5 * (x424 - x1784 - x77 * x2976 - x90 * x2971 + x96 * x2972)
+        - u3
+            * (x0 * x1786 - x1 * x1789 - u5 * pr50 + x841 * pr35 - x93 * x2969
+                + x163 * x2970 - x845 * pr50);
+    let x2996 = ij11 * (x2542 + x2543 + x2544 + x2545 - x2546 + pr617);
+    let x2997 = x924 - x2996;
+    let x2998 = x839.powi(2i32) - x837.powi(2i32);
+    let x2999 = ij11 * x2998;
+    let x3000 = ij33 * x2998;
+    let x3001 = x2999 - x3000;
+    let x3002 = x160 * x163 + x157 * x166;
+    let x3003 = ij11 * x3002 + (x1877 - x1878) * pr11 - ij33 * x3002;
+    let x3004 = x90 * x160 + x83 * x166;
+    let x3005 = ij11 * x3004
+        + mj * (l6 * (x86 * x1084 + x157 * x1087) - x294 * x1833 - x296 * x1832)
+        - ij33 * x3004;
+    let x3006 = x701 + x702;
+    let x3007 = x64 * (ij33 * x3006 - ij11 * x3006)
+        + mj * (l6 * (x157 * x1100 + x86 * x1096) - x294 * pr112 - x296 * pr142);
+    let x3008 = x2108 - x2109;
+    let x3009 = x991 - x992;
+    let x3010 = ij33 * x3009 + (x3008 * pr3 + x76 * x1896) * pr11 - ij11 * x3009;
+    let x3011 = x93 * x160 + x86 * x166;
+    let x3012 = ij11 * x3011 - mj * (x296 * pr85 - x304 * pr534) - ij33 * x3011;
+    let x3013 = x93 * x294 + x163 * x296;
+    let x3014 = u2d * x157 - x86 * u1d;
+    let x3015 = x271 * pr252 + x304 * pr203 - x461 + x462 - x463 + x464 - x201 * pr249
+        - x234 * pr201 + x1883 + x1884 + x1885 + x1886;
+    let x3016 = x323 - x926 - x927 - x0 * x1101;
+    let pr468 = u3 * x2310;
+    let x3017 = x721 * pr468;
+    let pr466 = u3 * x726;
+    let x3018 = x2312 * pr466;
+    let x3019 = x323 - x926 - x927 + x0 * x2705;
+    let x3020 = u5.powi(2i32) * l5;
+    let x3021 = x1523 * pr8 - x0 * (x1167 + x1168 - (x1153 + x3020) * pr0);
+    let x3022 = x1525 * pr8 - x0 * x1526;
+    let pr365 = l5 * x48;
+    let pr367 = l5 * x54;
+    let x3023 = x1543 * pr8 - x1544 * pr9 - x1547 * pr365 - x1152 * pr239 - x58 * pr444
+        - pr55 * pr169 - x1552 * pr367 + pr41 * pr170;
+    let x3024 = x1587 * pr9 - x1227 * pr55 - x48 * x1589 - x1233 * pr41 + x1585 * pr8
+        - x54 * x1592 + x386 * x1235 + x58 * x1598 - x1561 * pr137;
+    let x3025 = x1630 * pr8 - x54 * x1227 + x54 * x1633 + u12.powi(2i32) * pr107
+        + x1631 * pr9 + x48 * x1632 - x48 * x1233 + x58 * x1634;
+    let x3026 = u12.powi(2i32) * pr84 + x1654 * pr8 - x1655 * pr9 - x48 * x1656
+        - x54 * pr376 - x58 * x1658;
+    let x3027 = l6 * (u2d * x148 + g * x32);
+    let x3028 = x1683 * pr8 - x0 * (x1303 + x1304 - (x1291 + x3020) * pr1);
+    let x3029 = x1685 * pr8 - x0 * x1686;
+    let pr371 = l5 * x102;
+    let pr373 = l5 * x108;
+    let x3030 = x1703 * pr8 - x1704 * pr9 - x1707 * pr371 - x1290 * pr240 - x112 * pr445
+        - pr56 * pr171 - x1712 * pr373 + pr47 * pr172;
+    let x3031 = x1747 * pr9 - x1363 * pr56 - x102 * x1749 - x1369 * pr47 + x1745 * pr8
+        - x108 * x1752 + x411 * x1371 + x112 * x1758 - x1721 * pr138;
+    let x3032 = x1790 * pr8 - x108 * x1363 + x108 * x1793 + u16.powi(2i32) * pr108
+        + x1791 * pr9 + x102 * x1792 - x102 * x1369 + x112 * x1794;
+    let x3033 = u16.powi(2i32) * pr85 + x1814 * pr8 - x1815 * pr9 - x102 * x1816
+        - x108 * pr377 - x112 * x1818;
+    let x3034 = l6 * (u2d * x160 + g * x86);
+    let pr494 = x0 * x171;
+    let x3035 = ie31 - me * (x719 * pr494 + x1 * x171 * x721)
+        - (x0 * x724 + x1 * x726) * pr130;
+    let x3036 = u3 * (x0 * x758 - u8 * x0);
+    let x3037 = ig33 * x2760;
+    let x3038 = x9 * x2812 - x8 * x2461 + x3037;
+    let x3039 = ii33 * x2912;
+    let x3040 = x63 * x2513 - x3039 - x64 * x2964;
+    let x3041 = (ie22 - if11 + if22) * pr129;
+    let x3042 = g * x727;
+    let x3043 = x2469 + x2470 + x2503 + x2504;
+    let x3044 = x2634 + x2635 + x2650 + x2651;
+    let x3045 = x2726 - x2727 + x2738 - x2739;
+    let x3046 = x2833 - x2834 + x21 * x2481 + x2495 * pr14;
+    let x3047 = x2521 + x2522 + x2555 + x2556;
+    let x3048 = x2665 + x2666 + x2681 + x2682;
+    let x3049 = x2878 - x2879 + x2890 - x2891;
+    let x3050 = x2985 - x2986 + x76 * x2533 + x2547 * pr15;
+    let x3051 = u3 * (2.0 * x175 + 2.0 * x176 + x179)
+        - l5 * (x588 - x589 + x590 + x591 - pr225);
+    let x3052 = x216 + x932 + x1254
+        - u3 * (2.0 * x175 + 2.0 * x176 + 2.0 * x203 + 2.0 * x205) - x2124;
+    let x3053 = u3 * (2.0 * x175 + 2.0 * x176 + x249)
+        - l5 * (x619 - x620 + x621 + x622 - pr226);
+    let x3054 = x286 + x934 + x1390
+        - u3 * (2.0 * x175 + 2.0 * x176 + 2.0 * x273 + 2.0 * x275) - x2128;
+    let x3055 = x2 + x168 + x173 + x712 + x720 + x725;
+    let x3056 = 2.0 * x2 + 2.0 * x725;
+    let x3057 = 2.0 * rr - x3 - x169 - x172 + x713 + x718 + x723;
+    let x3058 = 2.0 * rr - 2.0 * x3 + 2.0 * x723;
+    let x3059 = 2.0 * rr - 2.0 * x177 + 2.0 * x178 - 2.0 * x181;
+    let x3060 = 2.0 * rr - 2.0 * x177 + 2.0 * x178 - 2.0 * x251;
+    let x3061 = 2.0 * x936 + x2130 * pr8;
+    let x3062 = x939 + u5 * (2.0 * x2 + x725);
+    let pr189 = u5 * mc;
+    let pr439 = x2120 * pr189;
+    let x3063 = pr439;
+    let x3064 = mf * x3062;
+    let pr620 = x1553 * pr4;
+    let x3065 = x2148 * pr9 + x57 * pr620 + x2149 * pr364 - x2150 * pr366
+        - u3 * (x183 + pr30);
+    let pr564 = x6 * x2152;
+    let x3066 = x2151 * pr9 + x51 * x2154 - pr8 * pr564 + x45 * x2153 - x57 * x2155
+        - u3 * (x26 + x209 + x240 + x1064 + x1065);
+    let x3067 = 2.0 * (pr4 * pr8) + x2156 * pr9 - x2158 * pr364 - x2160 * pr366
+        + x2161 * pr195 + u3 * (pr395 + pr22);
+    let x3068 = x2162 * pr9 + x2163 * pr8 + x45 * x2164 - x51 * x2165 - x57 * x2166
+        + u3 * (x121 + x241 + x1077 - x1078 + x1574);
+    let x3069 = 2.0 * x1644
+        - x22 * (2.0 * x523 - 2.0 * x524 + 2.0 * pr155 - u5 * (2.0 * x52 + 2.0 * x53));
+    let pr378 = l6 * x2167;
+    let x3070 = x51 * pr378
+        - l6
+            * (2.0 * x525 + 2.0 * x1005 - 2.0 * x1664 - 2.0 * x1665
+                - u5 * (2.0 * x146 - 2.0 * x147));
+    let pr621 = x1713 * pr5;
+    let x3071 = x2168 * pr9 + x111 * pr621 + x2169 * pr370 - x2170 * pr372
+        - u3 * (x253 + pr31);
+    let pr588 = x61 * x2172;
+    let x3072 = x2171 * pr9 + x105 * x2174 - pr8 * pr588 + x99 * x2173 - x111 * x2175
+        - u3 * (x80 + x279 + x310 + x1085 + x1086);
+    let x3073 = 2.0 * (pr5 * pr8) + x2176 * pr9 - x2178 * pr370 - x2180 * pr372
+        + x2181 * pr196 + u3 * (pr414 + pr23);
+    let x3074 = x2182 * pr9 + x2183 * pr8 + x99 * x2184 - x105 * x2185 - x111 * x2186
+        + u3 * (x130 + x311 + x1098 - x1099 + x1734);
+    let x3075 = 2.0 * x1804
+        - x77 * (2.0 * x565 - 2.0 * x566 + 2.0 * pr157 - u5 * (2.0 * x106 + 2.0 * x107));
+    let pr379 = l6 * x2187;
+    let x3076 = x105 * pr379
+        - l6
+            * (2.0 * x567 + 2.0 * x1013 - 2.0 * x1824 - 2.0 * x1825
+                - u5 * (2.0 * x158 - 2.0 * x159));
+    let x3077 = x215 - x1161 - x1246 + x1247 + x1248 - x1249
+        - l6 * (x545 + x1243 + x1244 + x1245 + x57 * pr98)
+        + u3 * (2.0 * d7 - 2.0 * x25 + 2.0 * x206);
+    let x3078 = x1161 + x1301 - x1302 - l5 * (x546 + x547 - u3 * pr1 - x1298 + x1299)
+        + u3 * (2.0 * d7 + x250);
+    let x3079 = x285 - x1161 - x1382 + x1383 + x1384 - x1385
+        - l6 * (x587 + x1379 + x1380 + x1381 + x111 * pr99)
+        - u3 * (2.0 * d7 + 2.0 * x79 - 2.0 * x276);
+    let x3080 = x935 - x1121 - u5 * x719;
+    let x3081 = x938 - u5 * (2.0 * x3 - x723);
+    let x3082 = x1161 + x1165 - x1166 - u3 * (2.0 * d7 - x180)
+        - l5 * (x504 + x505 - u3 * pr0 - x1162 + x1163);
+    let x3083 = x1160 + x1270 + x1271 + l5 * (x971 + x972 + x1265 + x1268);
+    let pr482 = u5 * x721;
+    let x3084 = x936 + x1122 + pr482;
+    let x3085 = x1132 + x1133 + x1160 + l5 * (x942 + x943 + x1127 + x1130);
+    let x3086 = x3 + x169 + x172 - x713 - x718 - x723;
+    let x3087 = 2.0 * x3 - 2.0 * x723;
+    let x3088 = u3 * (pr512 + pr59) - l5 * x1553 * pr145 + x2149 * pr362 - x2150 * pr363;
+    let x3089 = u3 * (x235 - pr63 - x1061 - x1062) - x17 * x2154 - x13 * x2153
+        - x2155 * pr0;
+    let x3090 = u3 * (pr297 + pr65) + x2158 * pr362 + x2160 * pr363 + x2161 * pr101;
+    let x3091 = u3 * (x236 - x398 - x1073 + x1074 + x1571) + x13 * x2164 - x17 * x2165
+        + x2166 * pr0;
+    let x3092 = 2.0 * x399 + x1635 - x22 * (2.0 * x602 + 2.0 * x603 - pr156);
+    let x3093 = x17 * pr378 - l6 * (2.0 * x604 - 2.0 * x869 - 2.0 * x1669 + 2.0 * x1670);
+    let x3094 = u3 * (pr513 + pr60) - l5 * x1713 * pr150 + x2169 * pr368 - x2170 * pr369;
+    let x3095 = u3 * (x305 - pr64 - x1082 - x1083) - x72 * x2174 - x68 * x2173
+        - x2175 * pr1;
+    let x3096 = u3 * (pr298 + pr66) + x2178 * pr368 + x2180 * pr369 + x2181 * pr102;
+    let x3097 = u3 * (x306 - x423 - x1094 + x1095 + x1731) + x68 * x2184 - x72 * x2185
+        + x2186 * pr1;
+    let x3098 = 2.0 * x424 + x1795 - x77 * (2.0 * x633 + 2.0 * x634 - pr158);
+    let x3099 = x72 * pr379 - l6 * (2.0 * x635 - 2.0 * x870 - 2.0 * x1829 + 2.0 * x1830);
+    let x3100 = x0 - x946 - x58 * pr26 - x947;
+    let pr351 = x0 * u9;
+    let x3101 = x942 + x943 - x944 - x594 * pr225
+        - x6
+            * (x5 * (x768 + x769 - x770 + pr351 + u3 * x512)
+                + (x1 + x650 + x2206) * pr286 + x1 * u10)
+        - x7 * (u5 * x3100 + x0 * pr310);
+    let x3102 = x58 * x760;
+    let x3103 = x54 * x766;
+    let x3104 = ig11
+        * (x58 * x186 + x948 - x949 + x950 - u3 * (x13 * x512 - x45 * x594) - x1 * x495
+            - x0 * x1192 + u5 * (x44 + x14 * x2207 + x3100 * pr12) - x3102 + x3103);
+    let x3105 = ig33 * (x3102 - x3103);
+    let x3106 = x3104 + x3105;
+    let x3107 = x1 * x492;
+    let x3108 = x0 * x1411;
+    let x3109 = x48 * x766;
+    let x3110 = x58 * x762;
+    let x3111 = ig11
+        * (x951 - x952 + x953 - x954 + u3 * (x17 * x512 - x51 * x594) + x3107 + x3108
+            - u5 * (x49 - x3100 * pr6 + x20 * x2207) + x3109 + x3110);
+    let x3112 = ig33 * (x3109 + x3110);
+    let x3113 = x3111 - x3112;
+    let x3114 = x154 * x787;
+    let x3115 = x54 * x784;
+    let x3116 = ih11
+        * (x955 + x956 - x957 - x21 * x961 - x22 * x965 + x1429 + x1430
+            + u3 * (x32 * x532 - x145 * x608)
+            - u5 * (x143 + x144 - x29 * x960 - x35 * x652) - x3114 - x3115)
+        + ih33 * (x3114 + x3115);
+    let x3117 = x966 - x967 + x968 - x21 * x965 + x22 * x961 - x1208 + x1209
+        - u3 * (x39 * x532 - x151 * x608) + u5 * (x149 + x150 - x36 * x960 - x42 * x652);
+    let x3118 = x148 * x784;
+    let x3119 = x154 * x786;
+    let x3120 = ih11
+        * (x192 * x964 + x969 - x970 + x189 * x675 + x3107 + x3108
+            + u3 * (x17 * x532 - x51 * x608)
+            - u5 * (x49 - (x0 - x947 - x958 - x959) * pr6 - x20 * x652) + x3118 + x3119);
+    let x3121 = ih33 * (x3118 + x3119);
+    let x3122 = x3120 - x3121;
+    let x3123 = x0 - x975 - x112 * pr27 - x976;
+    let pr352 = x0 * u13;
+    let x3124 = x971 + x972 - x973 - x625 * pr226
+        - x61
+            * (x60 * (x821 + x822 - x823 + pr352 + u3 * x554)
+                + (x1 + x678 + x2215) * pr288 + x1 * u14)
+        - x62 * (u5 * x3123 + x0 * pr318);
+    let x3125 = x112 * x813;
+    let x3126 = x108 * x819;
+    let x3127 = ii11
+        * (x112 * x256 + x977 - x978 + x979 - u3 * (x68 * x554 - x99 * x625) - x1 * x502
+            - x0 * x1328 + u5 * (x98 + x69 * x2216 + x3123 * pr13) - x3125 + x3126);
+    let x3128 = ii33 * (x3125 - x3126);
+    let x3129 = x3127 + x3128;
+    let x3130 = x1 * x499;
+    let x3131 = x0 * x1448;
+    let x3132 = x102 * x819;
+    let x3133 = x112 * x815;
+    let x3134 = ii11
+        * (x980 - x981 + x982 - x983 + u3 * (x72 * x554 - x105 * x625) + x3130 + x3131
+            - u5 * (x103 - x3123 * pr7 + x75 * x2216) + x3132 + x3133);
+    let x3135 = ii33 * (x3132 + x3133);
+    let x3136 = x3134 - x3135;
+    let x3137 = x166 * x840;
+    let x3138 = x108 * x837;
+    let x3139 = ij11
+        * (x984 + x985 - x986 - x76 * x990 - x77 * x994 + x1466 + x1467
+            + u3 * (x86 * x574 - x157 * x639)
+            - u5 * (x155 + x156 - x83 * x989 - x89 * x680) - x3137 - x3138)
+        + ij33 * (x3137 + x3138);
+    let x3140 = x995 - x996 + x997 - x76 * x994 + x77 * x990 - x1344 + x1345
+        - u3 * (x93 * x574 - x163 * x639) + u5 * (x161 + x162 - x90 * x989 - x96 * x680);
+    let x3141 = x160 * x837;
+    let x3142 = x166 * x839;
+    let x3143 = ij11
+        * (x262 * x993 + x998 - x999 + x259 * x703 + x3130 + x3131
+            + u3 * (x72 * x574 - x105 * x639)
+            - u5 * (x103 - (x0 - x976 - x987 - x988) * pr7 - x75 * x680) + x3141
+            + x3142);
+    let x3144 = ij33 * (x3141 + x3142);
+    let x3145 = x3143 - x3144;
+    let x3146 = u5 * (2.0 * x455 - x865 + x2686);
+    let x3147 = u5 * (2.0 * x321 - x453 + x2612) + x3146;
+    let x3148 = u5 * (2.0 * x323 - x456 + x2685) + u5 * (2.0 * x320 - x454 + x2608);
+    let x3149 = x504 + x505 - x1001 + x1002 - x7 * (x1 * pr310 + u5 * x2190)
+        + x6
+            * ((x0 - x520 - x2188) * pr286 + x0 * u10
+                + x5 * (x772 + x773 - x774 - x1 * u9 - u3 * (1.0 + x506 + x507 + x508)));
+    let x3150 = ig11
+        * (x521 + x522 - x1003 + x13 * x775 + x0 * x495 - x1 * x1192
+            - u5 * (x46 - x2190 * pr12 - x14 * x2189) + x2623 - x2624
+            - u3 * (x11 + x12 + x13 * x509 - x45 * x515));
+    let x3151 = x2626 - x3150;
+    let x3152 = ig11
+        * (x523 - x524 + x1004 - x17 * x775 + u5 * (x53 + x2190 * pr6 - x20 * x2189)
+            + x2191 - x2192 + x2630 + x2631
+            + u3 * (x15 - x16 + x17 * x509 - x51 * x515));
+    let x3153 = x2633 - x3152;
+    let x3154 = x2643
+        + ih11
+            * (x525 - x21 * x540 - x22 * x544 + x1006 - x32 * x796 - x1431 + x1432
+                + u5 * (x146 - x147 + x29 * x535 + x35 * x536) - x2640 - x2641
+                + u3 * (x30 + x31 + x32 * x528 - x145 * x530));
+    let x3155 = x545 - x21 * x544 + x22 * x540 - x1007 + x39 * x796 - x1244 - x1245
+        - u5 * (x152 - x153 + x36 * x535 + x42 * x536)
+        - u3 * (x37 - x38 + x39 * x528 - x151 * x530);
+    let x3156 = ih11
+        * (x192 * x543 - x189 * x539 + x1008 - x17 * x796 + x2191 - x2192
+            + u5 * (x53 + (x1 - x518 - x533 - x534) * pr6 + x20 * x536) + x2646 + x2647
+            + u3 * (x15 - x16 + x17 * x528 - x51 * x530));
+    let x3157 = x2649 - x3156;
+    let x3158 = x546 + x547 - x1009 + x1010 - x62 * (x1 * pr318 + u5 * x2195)
+        + x61
+            * ((x0 - x562 - x2193) * pr288 + x0 * u14
+                + x60
+                    * (x825 + x826 - x827 - x1 * u13 - u3 * (1.0 + x548 + x549 + x550)));
+    let x3159 = ii11
+        * (x563 + x564 - x1011 + x68 * x828 + x0 * x502 - x1 * x1328
+            - u5 * (x100 - x2195 * pr13 - x69 * x2194) + x2654 - x2655
+            - u3 * (x66 + x67 + x68 * x551 - x99 * x557));
+    let x3160 = x2657 - x3159;
+    let x3161 = ii11
+        * (x565 - x566 + x1012 - x72 * x828 + u5 * (x107 + x2195 * pr7 - x75 * x2194)
+            + x2196 - x2197 + x2661 + x2662
+            + u3 * (x70 - x71 + x72 * x551 - x105 * x557));
+    let x3162 = x2664 - x3161;
+    let x3163 = x2674
+        + ij11
+            * (x567 - x76 * x582 - x77 * x586 + x1014 - x86 * x849 - x1468 + x1469
+                + u5 * (x158 - x159 + x83 * x577 + x89 * x578) - x2671 - x2672
+                + u3 * (x84 + x85 + x86 * x570 - x157 * x572));
+    let x3164 = x587 - x76 * x586 + x77 * x582 - x1015 + x93 * x849 - x1380 - x1381
+        - u5 * (x164 - x165 + x90 * x577 + x96 * x578)
+        - u3 * (x91 - x92 + x93 * x570 - x163 * x572);
+    let x3165 = ij11
+        * (x262 * x585 - x259 * x581 + x1016 - x72 * x849 + x2196 - x2197
+            + u5 * (x107 + (x1 - x560 - x575 - x576) * pr7 + x75 * x578) + x2677 + x2678
+            + u3 * (x70 - x71 + x72 * x570 - x105 * x572));
+    let x3166 = x2680 - x3165;
+    let x3167 = u5 * (2.0 * x323 + x469 - x2620);
+    let x3168 = u5 * (x319 + 2.0 * x320 - x2614) + x3167;
+    let x3169 = u5 * (2.0 * x321 + x322 - x2610) + u5 * (x324 + 2.0 * x455 - x2617);
+    let x3170 = x776 + x777 - x778 + x1397 + u5 * x600;
+    let x3171 = x590 + x591 - x6 * (x4 * (u9 + x780 - u5 * pr148 + x2454) + x515 * pr273)
+        - u3 * (x55 + x56 + x57 * x597) + x7 * x3170;
+    let x3172 = x2199 + x6 * x3170;
+    let x3173 = ig11
+        * (x601 - pr148 * pr480 + x5 * (x1179 - x1551) + x2460 + x2577 + x2578
+            - x8 * x3172 + u3 * (x43 + x44 - x13 * x515 + x45 * x597));
+    let x3174 = x2580 - x3173;
+    let x3175 = ig11
+        * (x602 - x5 * (x1403 - x1546) + pr148 * pr190 - x2462 + x2465 - x2466
+            - x9 * x3172 - u3 * (x49 - x50 - x17 * x515 + x51 * x597));
+    let x3176 = x2468 - x3175;
+    let x3177 = x2488
+        + ih11
+            * (x604 + x1019 - x1020 + x22 * x2200 + u5 * (x29 * x610 + x35 * x611)
+                - x21 * x2201 - x2485 - x2486
+                - u3 * (x143 + x144 - x32 * x530 + x145 * x606));
+    let x3178 = x618 - x1021 + x1022 - u5 * (x36 * x610 + x42 * x611) + x22 * x2201
+        + x21 * x2200 + u3 * (x149 + x150 - x39 * x530 + x151 * x606);
+    let x3179 = ih11
+        * (x192 * x617 - x189 * x614 + x611 * pr190 - x1024 - x1177 * pr257 + x2499
+            + x2500 - x9 * (x2199 + x6 * (x797 + x798 + x799 + x1397 + u5 * x610))
+            - u3 * (x49 - x50 - x17 * x530 + x51 * x606));
+    let x3180 = x2502 - x3179;
+    let x3181 = x829 + x830 - x831 + x1434 + u5 * x631;
+    let x3182 = x621 + x622
+        - x61 * (x59 * (u13 + x833 - u5 * pr153 + x2506) + x557 * pr275)
+        - u3 * (x109 + x110 + x111 * x628) + x62 * x3181;
+    let x3183 = x2203 + x61 * x3181;
+    let x3184 = ii11
+        * (x632 - pr153 * pr481 + x60 * (x1315 - x1711) + x2512 + x2584 + x2585
+            - x63 * x3183 + u3 * (x97 + x98 - x68 * x557 + x99 * x628));
+    let x3185 = x2587 - x3184;
+    let x3186 = ii11
+        * (x633 - x60 * (x1440 - x1706) + pr153 * pr191 - x2514 + x2517 - x2518
+            - x64 * x3183 - u3 * (x103 - x104 - x72 * x557 + x105 * x628));
+    let x3187 = x2520 - x3186;
+    let x3188 = x2540
+        + ij11
+            * (x635 + x1025 - x1026 + x77 * x2204 + u5 * (x83 * x641 + x89 * x642)
+                - x76 * x2205 - x2537 - x2538
+                - u3 * (x155 + x156 - x86 * x572 + x157 * x637));
+    let x3189 = x649 - x1027 + x1028 - u5 * (x90 * x641 + x96 * x642) + x77 * x2205
+        + x76 * x2204 + u3 * (x161 + x162 - x93 * x572 + x163 * x637);
+    let x3190 = ij11
+        * (x262 * x648 - x259 * x645 + x642 * pr191 - x1030 - x1313 * pr263 + x2551
+            + x2552 - x64 * (x2203 + x61 * (x850 + x851 + x852 + x1434 + u5 * x641))
+            - u3 * (x103 - x104 - x72 * x572 + x105 * x637));
+    let x3191 = x2554 - x3190;
+    let x3192 = u3 * (2.0 * x321 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x455 - x1 * (ie11 - ie22 - ie33));
+    let x3193 = u3 * (2.0 * x320 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x323 + x0 * (ie11 + ie22 - ie33));
+    let x3194 = x1017 - 2.0 * x2708 - u5 * (ie11 - ie22 + ie33);
+    let x3195 = x326 + x759;
+    let x3196 = x325 + x761;
+    let x3197 = x7 * x2208 * pr287 + pr148 * pr225
+        + x6
+            * (u10 - 2.0 * x1128 - (x0 + x520 + x2188) * pr273 + x9 * x3196
+                + x8 * x3195);
+    let x3198 = u11 - x327 + x765;
+    let pr483 = u5 * x2208;
+    let x3199 = ig11
+        * (2.0 * x432 - x1031 - x1032 + x7 * (x185 + x326 + x759)
+            - u3 * (x0 * x13 + x13 * x2189 + x45 * pr148)
+            - x6 * (pr12 * pr483 - x9 * x3198));
+    let x3200 = ig33 * (x1031 + x1032);
+    let x3201 = x3199 + x3200;
+    let x3202 = ig11
+        * (2.0 * x431 - x1033 - x1034 + x6 * (pr6 * pr483 + x8 * x3198)
+            - x7 * (x188 + x325 + x761) - u3 * (x125 + x17 * x2189 + x51 * pr148));
+    let x3203 = ig33 * (x1033 + x1034);
+    let x3204 = x3202 + x3203;
+    let x3205 = u11 + x191 - x802 + x803;
+    let x3206 = x187 + x188 - x806 - x807;
+    let x3207 = x493 + x494 + x186 * x657 + x1035 - x3205 * pr6;
+    let x3208 = pr207 + x186 * x660 + x6 * (x2786 - x9 * x3206);
+    let x3209 = x36 * x787;
+    let x3210 = x784 * pr6;
+    let x3211 = ih11
+        * (u5 * (x33 - x34 + x29 * x653 + x35 * x654) + x21 * x3207 + x22 * x3208
+            - u3 * (pr193 - x32 * x536 + x145 * x611) + x3209 - x3210)
+        - ih33 * (x3209 - x3210);
+    let x3212 = u5 * (x40 + x41 + x36 * x653 + x42 * x654)
+        - u3 * (x0 * x39 - x39 * x536 + x151 * x611) - x21 * x3208 + x22 * x3207;
+    let x3213 = x29 * x784;
+    let x3214 = x36 * x786;
+    let x3215 = ih33 * (x3213 + x3214);
+    let x3216 = ih11
+        * (x192 * x660 - x189 * x657 - u5 * (x18 + x19 - x653 * pr6 + x20 * x654)
+            - x2796 * pr12 + x7 * x2795 + u3 * (x125 - x17 * x536 + x51 * x611) + x3213
+            + x3214);
+    let x3217 = x3215 - x3216;
+    let x3218 = x388 + x2209 * pr343 + x9 * x3195 - x8 * x3196
+        - u3 * (x384 + x385 + x57 * x668 + x664 * pr0);
+    let x3219 = u11 - x191 - x327 + x765 + x2209 * pr287;
+    let x3220 = ig11 * (x8 * x766 + u3 * (pr55 - x13 * x664 + x45 * x668) - x8 * x3219);
+    let x3221 = x1038 - x3220;
+    let x3222 = ig11 * (x9 * x766 + u3 * (x1473 + x17 * x664 - x51 * x668) - x9 * x3219);
+    let x3223 = x1039 - x3222;
+    let x3224 = x2159 - x8 * x3205;
+    let x3225 = x388 + x8 * x3206 + x9 * (u12 + x326 + x759);
+    let x3226 = x787 * pr315;
+    let x3227 = x8 * x784;
+    let pr404 = x9 * x2214;
+    let x3228 = ih11
+        * (u5 * (pr28 + x29 * x2213 + x35 * pr404)
+            + u3 * (x395 - x1579 + x32 * x2210 - x145 * x2211) + x21 * x3224
+            - x22 * x3225 - x3226 - x3227) + ih33 * (x3226 + x3227);
+    let x3229 = u5 * (pr86 + x36 * x2213 + x42 * pr404)
+        + u3 * (x391 - x1560 + x39 * x2210 - x151 * x2211) + x21 * x3225 + x22 * x3224;
+    let x3230 = x802 + x803;
+    let x3231 = x9 * (ih11 * x3230 - ih33 * x3230);
+    let x3232 = ih11
+        * (pr190 * pr404 + x9 * (2.0 * x191 - x802 + x803 - (x5 + x670 + x2212) * pr287)
+            + u3 * (x1473 + x17 * x2210 - x51 * x2211));
+    let x3233 = x3231 + x3232;
+    let x3234 = ig11
+        * (x184 - x326 - x14 * pr343 - x759 + x13 * pr225
+            - x6 * (u9 * x9 - pr12 * pr286 - x45 * pr273));
+    let x3235 = x1040 - x3234;
+    let x3236 = ig11
+        * (x187 + x325 - x7 * pr190 + x761 + x57 * pr155
+            - x6 * (u9 * x8 + u5 * pr178 - x5 * pr156));
+    let x3237 = x1041 - x3236;
+    let x3238 = u12 + x184 - x185 + x326 + x759;
+    let x3239 = x787 * pr32
+        + ih11
+            * (u5 * (pr43 - x29 * x676 - x35 * x657)
+                + u3 * (pr57 + x32 * x539 - x145 * x614) - x21 * x3238 - x21 * x787);
+    let x3240 = u5 * (pr34 - x36 * x676 - x42 * x657)
+        + u3 * (pr45 + x39 * x539 - x151 * x614) - x22 * x3238;
+    let x3241 = ih11
+        * (2.0 * x187 + 2.0 * x188 - 2.0 * x806
+            + u5 * (x11 + x12 - x676 * pr6 + x20 * x657)
+            + u3 * (x46 - x47 - x17 * x539 + x51 * x614));
+    let x3242 = ih33 * (x806 - x807);
+    let x3243 = x3241 + x3242;
+    let x3244 = pr386
+        - ih11
+            * (x334 + 2.0 * x337 + 2.0 * x338 + x783 - u5 * (x20 * x29 + x35 * pr6)
+                + u3 * x2856);
+    let x3245 = x335 - x336 + u5 * (x20 * x36 + x42 * pr6)
+        + u3 * (x39 * x51 - x17 * x151);
+    let x3246 = x350 + x812;
+    let x3247 = x349 + x814;
+    let x3248 = x62 * x2217 * pr289 + pr153 * pr226
+        + x61
+            * (u14 - 2.0 * x1266 - (x0 + x562 + x2193) * pr275 + x64 * x3247
+                + x63 * x3246);
+    let x3249 = u15 - x351 + x818;
+    let pr484 = u5 * x2217;
+    let x3250 = ii11
+        * (2.0 * x443 - x1042 - x1043 + x62 * (x255 + x350 + x812)
+            - u3 * (x0 * x68 + x68 * x2194 + x99 * pr153)
+            - x61 * (pr13 * pr484 - x64 * x3249));
+    let x3251 = ii33 * (x1042 + x1043);
+    let x3252 = x3250 + x3251;
+    let x3253 = ii11
+        * (2.0 * x442 - x1044 - x1045 + x61 * (pr7 * pr484 + x63 * x3249)
+            - x62 * (x258 + x349 + x814) - u3 * (x134 + x72 * x2194 + x105 * pr153));
+    let x3254 = ii33 * (x1044 + x1045);
+    let x3255 = x3253 + x3254;
+    let x3256 = u15 + x261 - x855 + x856;
+    let x3257 = x257 + x258 - x859 - x860;
+    let x3258 = x500 + x501 + x256 * x685 + x1046 - x3256 * pr7;
+    let x3259 = pr216 + x256 * x688 + x61 * (x2938 - x64 * x3257);
+    let x3260 = x90 * x840;
+    let x3261 = x837 * pr7;
+    let x3262 = ij11
+        * (u5 * (x87 - x88 + x83 * x681 + x89 * x682) + x76 * x3258 + x77 * x3259
+            - u3 * (pr194 - x86 * x578 + x157 * x642) + x3260 - x3261)
+        - ij33 * (x3260 - x3261);
+    let x3263 = u5 * (x94 + x95 + x90 * x681 + x96 * x682)
+        - u3 * (x0 * x93 - x93 * x578 + x163 * x642) - x76 * x3259 + x77 * x3258;
+    let x3264 = x83 * x837;
+    let x3265 = x90 * x839;
+    let x3266 = ij33 * (x3264 + x3265);
+    let x3267 = ij11
+        * (x262 * x688 - x259 * x685 - u5 * (x73 + x74 - x681 * pr7 + x75 * x682)
+            - x2948 * pr13 + x62 * x2947 + u3 * (x134 - x72 * x578 + x105 * x642) + x3264
+            + x3265);
+    let x3268 = x3266 - x3267;
+    let x3269 = x413 + x2218 * pr344 + x64 * x3246 - x63 * x3247
+        - u3 * (x409 + x410 + x111 * x696 + x692 * pr1);
+    let x3270 = u15 - x261 - x351 + x818 + x2218 * pr289;
+    let x3271 = ii11
+        * (x63 * x819 + u3 * (pr56 - x68 * x692 + x99 * x696) - x63 * x3270);
+    let x3272 = x1049 - x3271;
+    let x3273 = ii11
+        * (x64 * x819 + u3 * (x1476 + x72 * x692 - x105 * x696) - x64 * x3270);
+    let x3274 = x1050 - x3273;
+    let x3275 = x2179 - x63 * x3256;
+    let x3276 = x413 + x63 * x3257 + x64 * (u16 + x350 + x812);
+    let x3277 = x840 * pr323;
+    let x3278 = x63 * x837;
+    let pr423 = x64 * x2223;
+    let x3279 = ij11
+        * (u5 * (pr29 + x83 * x2222 + x89 * pr423)
+            + u3 * (x420 - x1739 + x86 * x2219 - x157 * x2220) + x76 * x3275
+            - x77 * x3276 - x3277 - x3278) + ij33 * (x3277 + x3278);
+    let x3280 = u5 * (pr87 + x90 * x2222 + x96 * pr423)
+        + u3 * (x416 - x1720 + x93 * x2219 - x163 * x2220) + x76 * x3276 + x77 * x3275;
+    let x3281 = x855 + x856;
+    let x3282 = x64 * (ij11 * x3281 - ij33 * x3281);
+    let x3283 = ij11
+        * (pr191 * pr423
+            + x64 * (2.0 * x261 - x855 + x856 - (x60 + x698 + x2221) * pr289)
+            + u3 * (x1476 + x72 * x2219 - x105 * x2220));
+    let x3284 = x3282 + x3283;
+    let x3285 = ii11
+        * (x254 - x350 - x69 * pr344 - x812 + x68 * pr226
+            - x61 * (u13 * x64 - pr13 * pr288 - x99 * pr275));
+    let x3286 = x1051 - x3285;
+    let x3287 = ii11
+        * (x257 + x349 - x62 * pr191 + x814 + x111 * pr157
+            - x61 * (u13 * x63 + u5 * pr181 - x60 * pr158));
+    let x3288 = x1052 - x3287;
+    let x3289 = u16 + x254 - x255 + x350 + x812;
+    let x3290 = x840 * pr33
+        + ij11
+            * (u5 * (pr49 - x83 * x704 - x89 * x685)
+                + u3 * (pr58 + x86 * x581 - x157 * x645) - x76 * x3289 - x76 * x840);
+    let x3291 = u5 * (pr35 - x90 * x704 - x96 * x685)
+        + u3 * (pr51 + x93 * x581 - x163 * x645) - x77 * x3289;
+    let x3292 = ij11
+        * (2.0 * x257 + 2.0 * x258 - 2.0 * x859
+            + u5 * (x66 + x67 - x704 * pr7 + x75 * x685)
+            + u3 * (x100 - x101 - x72 * x581 + x105 * x645));
+    let x3293 = ij33 * (x859 - x860);
+    let x3294 = x3292 + x3293;
+    let x3295 = pr389
+        - ij11
+            * (x358 + 2.0 * x361 + 2.0 * x362 + x836 - u5 * (x75 * x83 + x89 * pr7)
+                + u3 * x3008);
+    let x3296 = x359 - x360 + u5 * (x75 * x90 + x96 * pr7)
+        + u3 * (x93 * x105 - x72 * x163);
+    let x3297 = x619 - x620 + x621 + x622;
+    let x3298 = x588 - x589 + x590 + x591;
+    let x3299 = x1 * x2131 - x0 * x2132;
+    let x3300 = x1 * x2135 - x0 * x2136;
+    let x3301 = x1 * x2139 - x0 * x2140;
+    let x3302 = x1 * x2143 - x0 * x2144;
+    let x3303 = x2148 * pr8 - x58 * pr620 - x2149 * pr365 + x2150 * pr367;
+    let x3304 = x2151 * pr8 - x54 * x2154 + pr9 * pr564 - x48 * x2153 + x58 * x2155;
+    let x3305 = 2.0 * (pr4 * pr9) - x2156 * pr8 - x2158 * pr365 - x2160 * pr367
+        + x2161 * pr167;
+    let x3306 = x2162 * pr8 - x2163 * pr9 - x48 * x2164 + x54 * x2165 + x58 * x2166;
+    let x3307 = 2.0 * (u12 * pr57)
+        - x22 * (2.0 * x951 - 2.0 * x952 + u5 * (2.0 * x49 - 2.0 * x50));
+    let x3308 = x54 * pr378
+        - l6
+            * (2.0 * x955 - 2.0 * (x58 * pr179) - 2.0 * (x48 * pr98)
+                + u5 * (2.0 * x143 + 2.0 * x144));
+    let x3309 = x2168 * pr8 - x112 * pr621 - x2169 * pr371 + x2170 * pr373;
+    let x3310 = x2171 * pr8 - x108 * x2174 + pr9 * pr588 - x102 * x2173 + x112 * x2175;
+    let x3311 = 2.0 * (pr5 * pr9) - x2176 * pr8 - x2178 * pr371 - x2180 * pr373
+        + x2181 * pr168;
+    let x3312 = x2182 * pr8 - x2183 * pr9 - x102 * x2184 + x108 * x2185 + x112 * x2186;
+    let x3313 = 2.0 * (u16 * pr58)
+        - x77 * (2.0 * x980 - 2.0 * x981 + u5 * (2.0 * x103 - 2.0 * x104));
+    let x3314 = x108 * pr379
+        - l6
+            * (2.0 * x984 - 2.0 * (x112 * pr182) - 2.0 * (x102 * pr99)
+                + u5 * (2.0 * x155 + 2.0 * x156));
+    let x3315 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x3316 = x3111 - x3112 + x3120 - x3121;
+    let x3317 = x2633 + x2649 - x3152 - x3156;
+    let x3318 = x2468 + x2502 - x3175 - x3179;
+    let x3319 = x3202 + x3203 + x3215 - x3216;
+    let x3320 = x1039 - x3222 - x3231 - x3232;
+    let x3321 = x1041 - x3236 + x3241 + x3242;
+    let x3322 = x3134 - x3135 + x3143 - x3144;
+    let x3323 = x2664 + x2680 - x3161 - x3165;
+    let x3324 = x2520 + x2554 - x3186 - x3190;
+    let x3325 = x3253 + x3254 + x3266 - x3267;
+    let x3326 = x1050 - x3273 - x3282 - x3283;
+    let x3327 = x1052 - x3287 + x3292 + x3293;
+    let x3328 = u3 * x2596;
+    let x3329 = u3 * pr233;
+    let x3330 = u5d * x726 + x2351;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_q[64usize] = 0.0;
+    k_q[65usize] = 0.0;
+    k_q[66usize] = 0.0;
+    k_q[67usize] = 0.0;
+    k_q[68usize] = 0.0;
+    k_q[69usize] = 0.0;
+    k_q[70usize] = 0.0;
+    k_q[71usize] = 0.0;
+    k_q[72usize] = 0.0;
+    k_q[73usize] = 0.0;
+    k_q[74usize] = 0.0;
+    k_q[75usize] = 0.0;
+    k_q[76usize] = 0.0;
+    k_q[77usize] = 0.0;
+    k_q[78usize] = 0.0;
+    k_q[79usize] = 0.0;
+    k_q[80usize] = 0.0;
+    k_q[81usize] = 0.0;
+    k_q[82usize] = 0.0;
+    k_q[83usize] = 0.0;
+    k_q[84usize] = 0.0;
+    k_q[85usize] = 0.0;
+    k_q[86usize] = 0.0;
+    k_q[87usize] = 0.0;
+    k_q[88usize] = 0.0;
+    k_q[89usize] = 0.0;
+    k_q[90usize] = 0.0;
+    k_q[91usize] = 0.0;
+    k_q[92usize] = 0.0;
+    k_q[93usize] = 0.0;
+    k_q[94usize] = 0.0;
+    k_q[95usize] = 0.0;
+    k_q[96usize] = 0.0;
+    k_q[97usize] = 0.0;
+    k_q[98usize] = 0.0;
+    k_q[99usize] = 0.0;
+    k_q[100usize] = 0.0;
+    k_q[101usize] = 0.0;
+    k_q[102usize] = 0.0;
+    k_q[103usize] = 0.0;
+    k_q[104usize] = 0.0;
+    k_q[105usize] = 0.0;
+    k_q[106usize] = 0.0;
+    k_q[107usize] = 0.0;
+    k_q[108usize] = 0.0;
+    k_q[109usize] = 0.0;
+    k_q[110usize] = 0.0;
+    k_q[111usize] = 0.0;
+    k_q[112usize] = 0.0;
+    k_q[113usize] = 0.0;
+    k_q[114usize] = 0.0;
+    k_q[115usize] = 0.0;
+    k_q[116usize] = 0.0;
+    k_q[117usize] = 0.0;
+    k_q[118usize] = 0.0;
+    k_q[119usize] = 0.0;
+    k_q[120usize] = 0.0;
+    k_q[121usize] = 0.0;
+    k_q[122usize] = 0.0;
+    k_q[123usize] = 0.0;
+    k_q[124usize] = 0.0;
+    k_q[125usize] = 0.0;
+    k_q[126usize] = 0.0;
+    k_q[127usize] = 0.0;
+    k_q[128usize] = 0.0;
+    k_q[129usize] = 0.0;
+    k_q[130usize] = 0.0;
+    k_q[131usize] = 0.0;
+    k_q[132usize] = 0.0;
+    k_q[133usize] = 0.0;
+    k_q[134usize] = 0.0;
+    k_q[135usize] = 0.0;
+    k_q[136usize] = 0.0;
+    k_q[137usize] = 0.0;
+    k_q[138usize] = 0.0;
+    k_q[139usize] = 0.0;
+    k_q[140usize] = 0.0;
+    k_q[141usize] = 0.0;
+    k_q[142usize] = 0.0;
+    k_q[143usize] = 0.0;
+    k_q[144usize] = 0.0;
+    k_q[145usize] = 0.0;
+    k_q[146usize] = 0.0;
+    k_q[147usize] = 0.0;
+    k_q[148usize] = 0.0;
+    k_q[149usize] = 0.0;
+    k_q[150usize] = 0.0;
+    k_q[151usize] = 0.0;
+    k_q[152usize] = 0.0;
+    k_q[153usize] = 0.0;
+    k_q[154usize] = 0.0;
+    k_q[155usize] = 0.0;
+    k_q[156usize] = 0.0;
+    k_q[157usize] = 0.0;
+    k_q[158usize] = 0.0;
+    k_q[159usize] = 0.0;
+    k_q[160usize] = 0.0;
+    k_q[161usize] = 0.0;
+    k_q[162usize] = 0.0;
+    k_q[163usize] = 0.0;
+    k_q[164usize] = 0.0;
+    k_q[165usize] = 0.0;
+    k_q[166usize] = 0.0;
+    k_q[167usize] = 0.0;
+    k_q[168usize] = 0.0;
+    k_q[169usize] = 0.0;
+    k_q[170usize] = 0.0;
+    k_q[171usize] = 0.0;
+    k_q[172usize] = 0.0;
+    k_q[173usize] = 0.0;
+    k_q[174usize] = 0.0;
+    k_q[175usize] = 0.0;
+    k_q[176usize] = 0.0;
+    k_q[177usize] = 0.0;
+    k_q[178usize] = 0.0;
+    k_q[179usize] = 0.0;
+    k_q[180usize] = 0.0;
+    k_q[181usize] = 0.0;
+    k_q[182usize] = 0.0;
+    k_q[183usize] = 0.0;
+    k_q[184usize] = 0.0;
+    k_q[185usize] = 0.0;
+    k_q[186usize] = 0.0;
+    k_q[187usize] = 0.0;
+    k_q[188usize] = 0.0;
+    k_q[189usize] = 0.0;
+    k_q[190usize] = 0.0;
+    k_q[191usize] = 0.0;
+    k_q[192usize] = 0.0;
+    k_q[193usize] = 0.0;
+    k_q[194usize] = 0.0;
+    k_q[195usize] = 0.0;
+    k_q[196usize] = 0.0;
+    k_q[197usize] = 0.0;
+    k_q[198usize] = 0.0;
+    k_q[199usize] = 0.0;
+    k_q[200usize] = 0.0;
+    k_q[201usize] = 0.0;
+    k_q[202usize] = 0.0;
+    k_q[203usize] = 0.0;
+    k_q[204usize] = 0.0;
+    k_q[205usize] = 0.0;
+    k_q[206usize] = 0.0;
+    k_q[207usize] = 0.0;
+    k_q[208usize] = 0.0;
+    k_q[209usize] = 0.0;
+    k_q[210usize] = 0.0;
+    k_q[211usize] = 0.0;
+    k_q[212usize] = 0.0;
+    k_q[213usize] = 0.0;
+    k_q[214usize] = 0.0;
+    k_q[215usize] = 0.0;
+    k_q[216usize] = 0.0;
+    k_q[217usize] = 0.0;
+    k_q[218usize] = 0.0;
+    k_q[219usize] = 0.0;
+    k_q[220usize] = 0.0;
+    k_q[221usize] = 0.0;
+    k_q[222usize] = 0.0;
+    k_q[223usize] = 0.0;
+    k_q[224usize] = 0.0;
+    k_q[225usize] = 0.0;
+    k_q[226usize] = 0.0;
+    k_q[227usize] = 0.0;
+    k_q[228usize] = 0.0;
+    k_q[229usize] = 0.0;
+    k_q[230usize] = 0.0;
+    k_q[231usize] = 0.0;
+    k_q[232usize] = 0.0;
+    k_q[233usize] = 0.0;
+    k_q[234usize] = 0.0;
+    k_q[235usize] = 0.0;
+    k_q[236usize] = 0.0;
+    k_q[237usize] = 0.0;
+    k_q[238usize] = 0.0;
+    k_q[239usize] = 0.0;
+    k_q[240usize] = 0.0;
+    k_q[241usize] = 0.0;
+    k_q[242usize] = 0.0;
+    k_q[243usize] = 0.0;
+    k_q[244usize] = 0.0;
+    k_q[245usize] = 0.0;
+    k_q[246usize] = 0.0;
+    k_q[247usize] = 0.0;
+    k_q[248usize] = 0.0;
+    k_q[249usize] = 0.0;
+    k_q[250usize] = 0.0;
+    k_q[251usize] = 0.0;
+    k_q[252usize] = 0.0;
+    k_q[253usize] = 0.0;
+    k_q[254usize] = 0.0;
+    k_q[255usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 0.0;
+    k_u[10usize] = 0.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 0.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 1.0;
+    k_u[18usize] = 0.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 0.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 0.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 0.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 0.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 1.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 0.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 0.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 0.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 0.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 0.0;
+    k_u[51usize] = 1.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 0.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 0.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 0.0;
+    k_u[64usize] = 0.0;
+    k_u[65usize] = 0.0;
+    k_u[66usize] = 0.0;
+    k_u[67usize] = 0.0;
+    k_u[68usize] = 1.0;
+    k_u[69usize] = 0.0;
+    k_u[70usize] = 0.0;
+    k_u[71usize] = 0.0;
+    k_u[72usize] = 0.0;
+    k_u[73usize] = 0.0;
+    k_u[74usize] = 0.0;
+    k_u[75usize] = 0.0;
+    k_u[76usize] = 0.0;
+    k_u[77usize] = 0.0;
+    k_u[78usize] = 0.0;
+    k_u[79usize] = 0.0;
+    k_u[80usize] = 0.0;
+    k_u[81usize] = 0.0;
+    k_u[82usize] = 0.0;
+    k_u[83usize] = 0.0;
+    k_u[84usize] = 0.0;
+    k_u[85usize] = 1.0;
+    k_u[86usize] = 0.0;
+    k_u[87usize] = 0.0;
+    k_u[88usize] = 0.0;
+    k_u[89usize] = 0.0;
+    k_u[90usize] = 0.0;
+    k_u[91usize] = 0.0;
+    k_u[92usize] = 0.0;
+    k_u[93usize] = 0.0;
+    k_u[94usize] = 0.0;
+    k_u[95usize] = 0.0;
+    k_u[96usize] = 0.0;
+    k_u[97usize] = 0.0;
+    k_u[98usize] = 0.0;
+    k_u[99usize] = 0.0;
+    k_u[100usize] = 0.0;
+    k_u[101usize] = 0.0;
+    k_u[102usize] = 1.0;
+    k_u[103usize] = 0.0;
+    k_u[104usize] = 0.0;
+    k_u[105usize] = 0.0;
+    k_u[106usize] = 0.0;
+    k_u[107usize] = 0.0;
+    k_u[108usize] = 0.0;
+    k_u[109usize] = 0.0;
+    k_u[110usize] = 0.0;
+    k_u[111usize] = 0.0;
+    k_u[112usize] = 0.0;
+    k_u[113usize] = 0.0;
+    k_u[114usize] = 0.0;
+    k_u[115usize] = 0.0;
+    k_u[116usize] = 0.0;
+    k_u[117usize] = 0.0;
+    k_u[118usize] = 0.0;
+    k_u[119usize] = 1.0;
+    k_u[120usize] = 0.0;
+    k_u[121usize] = 0.0;
+    k_u[122usize] = 0.0;
+    k_u[123usize] = 0.0;
+    k_u[124usize] = 0.0;
+    k_u[125usize] = 0.0;
+    k_u[126usize] = 0.0;
+    k_u[127usize] = 0.0;
+    k_u[128usize] = 0.0;
+    k_u[129usize] = 0.0;
+    k_u[130usize] = 0.0;
+    k_u[131usize] = 0.0;
+    k_u[132usize] = 0.0;
+    k_u[133usize] = 0.0;
+    k_u[134usize] = 0.0;
+    k_u[135usize] = 0.0;
+    k_u[136usize] = 1.0;
+    k_u[137usize] = 0.0;
+    k_u[138usize] = 0.0;
+    k_u[139usize] = 0.0;
+    k_u[140usize] = 0.0;
+    k_u[141usize] = 0.0;
+    k_u[142usize] = 0.0;
+    k_u[143usize] = 0.0;
+    k_u[144usize] = 0.0;
+    k_u[145usize] = 0.0;
+    k_u[146usize] = 0.0;
+    k_u[147usize] = 0.0;
+    k_u[148usize] = 0.0;
+    k_u[149usize] = 0.0;
+    k_u[150usize] = 0.0;
+    k_u[151usize] = 0.0;
+    k_u[152usize] = 0.0;
+    k_u[153usize] = 1.0;
+    k_u[154usize] = 0.0;
+    k_u[155usize] = 0.0;
+    k_u[156usize] = 0.0;
+    k_u[157usize] = 0.0;
+    k_u[158usize] = 0.0;
+    k_u[159usize] = 0.0;
+    k_u[160usize] = 0.0;
+    k_u[161usize] = 0.0;
+    k_u[162usize] = 0.0;
+    k_u[163usize] = 0.0;
+    k_u[164usize] = 0.0;
+    k_u[165usize] = 0.0;
+    k_u[166usize] = 0.0;
+    k_u[167usize] = 0.0;
+    k_u[168usize] = 0.0;
+    k_u[169usize] = 0.0;
+    k_u[170usize] = 1.0;
+    k_u[171usize] = 0.0;
+    k_u[172usize] = 0.0;
+    k_u[173usize] = 0.0;
+    k_u[174usize] = 0.0;
+    k_u[175usize] = 0.0;
+    k_u[176usize] = 0.0;
+    k_u[177usize] = 0.0;
+    k_u[178usize] = 0.0;
+    k_u[179usize] = 0.0;
+    k_u[180usize] = 0.0;
+    k_u[181usize] = 0.0;
+    k_u[182usize] = 0.0;
+    k_u[183usize] = 0.0;
+    k_u[184usize] = 0.0;
+    k_u[185usize] = 0.0;
+    k_u[186usize] = 0.0;
+    k_u[187usize] = 1.0;
+    k_u[188usize] = 0.0;
+    k_u[189usize] = 0.0;
+    k_u[190usize] = 0.0;
+    k_u[191usize] = 0.0;
+    k_u[192usize] = 0.0;
+    k_u[193usize] = 0.0;
+    k_u[194usize] = 0.0;
+    k_u[195usize] = 0.0;
+    k_u[196usize] = 0.0;
+    k_u[197usize] = 0.0;
+    k_u[198usize] = 0.0;
+    k_u[199usize] = 0.0;
+    k_u[200usize] = 0.0;
+    k_u[201usize] = 0.0;
+    k_u[202usize] = 0.0;
+    k_u[203usize] = 0.0;
+    k_u[204usize] = 1.0;
+    k_u[205usize] = 0.0;
+    k_u[206usize] = 0.0;
+    k_u[207usize] = 0.0;
+    k_u[208usize] = 0.0;
+    k_u[209usize] = 0.0;
+    k_u[210usize] = 0.0;
+    k_u[211usize] = 0.0;
+    k_u[212usize] = 0.0;
+    k_u[213usize] = 0.0;
+    k_u[214usize] = 0.0;
+    k_u[215usize] = 0.0;
+    k_u[216usize] = 0.0;
+    k_u[217usize] = 0.0;
+    k_u[218usize] = 0.0;
+    k_u[219usize] = 0.0;
+    k_u[220usize] = 0.0;
+    k_u[221usize] = 1.0;
+    k_u[222usize] = 0.0;
+    k_u[223usize] = 0.0;
+    k_u[224usize] = 0.0;
+    k_u[225usize] = 0.0;
+    k_u[226usize] = 0.0;
+    k_u[227usize] = 0.0;
+    k_u[228usize] = 0.0;
+    k_u[229usize] = 0.0;
+    k_u[230usize] = 0.0;
+    k_u[231usize] = 0.0;
+    k_u[232usize] = 0.0;
+    k_u[233usize] = 0.0;
+    k_u[234usize] = 0.0;
+    k_u[235usize] = 0.0;
+    k_u[236usize] = 0.0;
+    k_u[237usize] = 0.0;
+    k_u[238usize] = 1.0;
+    k_u[239usize] = 0.0;
+    k_u[240usize] = 0.0;
+    k_u[241usize] = 0.0;
+    k_u[242usize] = 0.0;
+    k_u[243usize] = 0.0;
+    k_u[244usize] = 0.0;
+    k_u[245usize] = 0.0;
+    k_u[246usize] = 0.0;
+    k_u[247usize] = 0.0;
+    k_u[248usize] = 0.0;
+    k_u[249usize] = 0.0;
+    k_u[250usize] = 0.0;
+    k_u[251usize] = 0.0;
+    k_u[252usize] = 0.0;
+    k_u[253usize] = 0.0;
+    k_u[254usize] = 0.0;
+    k_u[255usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr604 = u7d * x727;
+    let pr325 = x141 * pr100;
+    r_q[2usize] = lam_11 + lam_13 - pr604 - u3d * x2302 - u4d * x2305 - u10d * x2306
+        - u14d * x2307 - 2.0 * (u5 * pr325) + x2310 * pr54 + mh * x2316 + mj * x2320
+        + u9d * x2321 + u13d * x2322 - x2312 * pr61 - mg * x2314 - mi * x2318
+        - l6 * (mh * x2323 + mj * x2324);
+    r_q[3usize] = -(u3d * x2305 + 2.0 * x2333 + x2334 + x2335 + x2336 + x2337 - x2338
+        - x2339);
+    r_q[4usize] = -(x731 - x2353 - mg * x2341 - mi * x2343 + x2354 - x2355 + x2356
+        - x2357 - me * x2350 + mf * x2352 + mc * x2340 + mh * x2342 + mj * x2344);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x727 + x0 * pr604);
+    r_q[7usize] = 0.0;
+    let pr499 = x1 * l6;
+    let pr493 = x0 * u5d;
+    r_q[8usize] = u3d * x736 - mh * (x1527 + x1528 - x2362 - x2323 * pr499)
+        - x1987 * pr493 - u9d * x2358 + u10d * x2359 - mg * x2361;
+    r_q[9usize] = -(u5d * x2367 + u10d * x2368 + u3d * x2369 - u9d * x2370 - mg * x2364
+        - mh
+            * (x1599 - x1600 - x1601 + x1602 - x1603 - x1604 - x1605 - x1606 + x1607
+                - x2365 + l6 * (pr18 * pr120 - u12d * x1608)));
+    r_q[10usize] = mh
+        * (x1636 + x1637 - x1638 - x1639 - x1640 + x1641 - x1642 - x1643 + x2371
+            + l6 * (u12d * pr36 - x22 * (x707 - x2250 + x17 * u3d)) + u5d * pr107
+            + u9d * x1650);
+    r_q[11usize] = -(mh
+        * (x404 - x1659 - x1660 - x1661 - x1662 - x1663 + x2373
+            + l6 * (u12d * x151 + x32 * u3d - u11d * pr36) - u5d * pr84 - u9d * x1672
+            + u10d * pr141));
+    r_q[12usize] = u3d * x743 - mj * (x1687 + x1688 - x2378 - x2324 * pr499)
+        - x2011 * pr493 - u13d * x2375 + u14d * x2376 - mi * x2377;
+    r_q[13usize] = -(u5d * x2383 + u14d * x2384 + u3d * x2385 - u13d * x2386 - mi * x2380
+        - mj
+            * (x1759 - x1760 - x1761 + x1762 - x1763 - x1764 - x1765 - x1766 + x1767
+                - x2381 + l6 * (pr19 * pr124 - u16d * x1768)));
+    r_q[14usize] = mj
+        * (x1796 + x1797 - x1798 - x1799 - x1800 + x1801 - x1802 - x1803 + x2387
+            + l6 * (u16d * pr37 - x77 * (x709 - x2276 + x72 * u3d)) + u5d * pr108
+            + u13d * x1810);
+    r_q[15usize] = -(mj
+        * (x429 - x1819 - x1820 - x1821 - x1822 - x1823 + x2389
+            + l6 * (u16d * x163 + x86 * u3d - u15d * pr37) - u5d * pr85 - u13d * x1832
+            + u14d * pr142));
+    r_q[16usize] = 0.0;
+    r_q[17usize] = 0.0;
+    r_q[18usize] = -(lam_10 + lam_12 - u5d * x749 + u3d * x750 + mg * x2392 + mh * x2394
+        + mi * x2396 + mj * x2398 - u9d * x2399 - u10d * x2400 - u13d * x2401
+        - u14d * x2402 + mc * x2403 + me * x2404 + mf * x2405
+        - l6 * (mh * (u11d * pr44 + u12d * x145) + mj * (u15d * pr50 + u16d * x157)));
+    let pr478 = u3.powi(2i32) * x2407;
+    let pr283 = u3.powi(2i32) * x195;
+    let pr284 = u3.powi(2i32) * x265;
+    let pr187 = u3.powi(2i32) * x225;
+    let pr188 = u3.powi(2i32) * x295;
+    r_q[19usize] = x731 - u4d * x750 - u3.powi(2i32) * pr346 - x2353 + x2354 - x2355
+        + x2356 - x2357 + mf * (x2351 - x2406) - me * (x2349 + pr478)
+        - mg * (x1171 - x1172 - x1173 - x1174 - x1175 + pr283)
+        - mi * (x1307 - x1308 - x1309 - x1310 - x1311 + pr284)
+        + mc * (x1120 - u3.powi(2i32) * x142)
+        + mh * (x238 + x1256 - x1257 + x1258 + x1259 + x1260 - pr187)
+        + mj * (x308 + x1392 - x1393 + x1394 + x1395 + x1396 - pr188);
+    r_q[20usize] = -(2.0 * x2333 + x2334 + x2335 + x2336 + x2337 - x2338 - x2339
+        - u3d * x2408 - u4d * x2302);
+    r_q[21usize] = 0.0;
+    let pr326 = x171 * pr54;
+    r_q[22usize] = -(u3 * (x940 + pr326));
+    r_q[23usize] = 0.0;
+    r_q[24usize] = -(u3d * x2412 - u4d * x735 - u9d * x2413 + u10d * x2414 - mg * x2409
+        - mh * (x242 - x1529 + x1530 + x1531 - x2410 - l6 * (x2229 + x2230)));
+    r_q[25usize] = -(mh * (x1609 + x1610 + x1611 + x1612 + x2417 + l6 * (x2236 - x2237))
+        - u3d * x2419 - u4d * x2420 - u9d * x2421 - u10d * x2422 - mg * x2416);
+    r_q[26usize] = -(mh
+        * (x403 - x1645 + x1646 + x1647 - x1648 - x1649 - x2423 + u9d * x1651
+            - l6 * (x2243 - x22 * (x2240 + x2241) - u4d * pr45 + u3d * pr44)));
+    r_q[27usize] = -(mh
+        * (x405 - x1666 - x1667 + x1668 - x2425 - u9d * x1673 + u10d * pr111
+            - l6 * (x2244 - x2245 + u3d * x145 - u4d * x148)));
+    r_q[28usize] = -(u3d * x2430 - u4d * x742 - u13d * x2431 + u14d * x2432 - mi * x2427
+        - mj * (x312 - x1689 + x1690 + x1691 - x2428 - l6 * (x2255 + x2256)));
+    r_q[29usize] = -(mj * (x1769 + x1770 + x1771 + x1772 + x2434 + l6 * (x2262 - x2263))
+        - u3d * x2436 - u4d * x2437 - u13d * x2438 - u14d * x2439 - mi * x2433);
+    r_q[30usize] = -(mj
+        * (x428 - x1805 + x1806 + x1807 - x1808 - x1809 - x2440 + u13d * x1811
+            - l6 * (x2269 - x77 * (x2266 + x2267) - u4d * pr51 + u3d * pr50)));
+    r_q[31usize] = -(mj
+        * (x430 - x1826 - x1827 + x1828 - x2442 - u13d * x1833 + u14d * pr112
+            - l6 * (x2270 - x2271 + u3d * x157 - u4d * x160)));
+    r_q[32usize] = 0.0;
+    r_q[33usize] = 0.0;
+    r_q[34usize] = -(x757 + u1d * x2302);
+    let pr603 = u1d * x2305;
+    r_q[35usize] = id22 * u6d + x376 + x0 * (x2449 + x2453 - x2571 - x2575 + u3 * x2597)
+        + x1 * (x2445 - x2448 + x2573 - x2576 - u3 * x2598)
+        + ih33 * (x39 * x2495 + x154 * x2496) + ij33 * (x93 * x2547 + x166 * x2548)
+        + mc * (x142 * x2403 - x142 * pr473 + x141 * pr486)
+        + me * (x2303 * x2404 - x721 * pr291 - x721 * pr478)
+        + mf * (x2304 * x2405 - x2304 * pr477 + x2311 * pr233)
+        + mg * (x195 * x2392 + x196 * pr109 - x194 * x1519 - x194 * pr283)
+        + mh * (x225 * x2394 - x224 * pr187 - x226 * pr71 + x224 * x1520)
+        + mi * (x265 * x2396 - x266 * pr110 - x264 * x1521 - x264 * pr284)
+        + mj * (x295 * x2398 + x296 * pr72 - x294 * pr188 + x294 * x1522) - x2599 - x2600
+        - x54 * x2471 + x2601 + x148 * x2489 - x2602 - x54 * x2505 - x2603 - x2604
+        - x108 * x2523 + x2605 + x160 * x2541 - x2606 - x108 * x2557 + u5d * x2566
+        + u9d * x2567 - u11d * x2568 + u13d * x2569 - u15d * x2570 - pr603 + x48 * x2583
+        + x102 * x2590 + u10d * x2592 + u12d * x2593 + u14d * x2594 + u16d * x2595
+        - lam_12 * x2596
+        - u3d
+            * (2.0 * x461 - 2.0 * x462 + 2.0 * x463 - 2.0 * x464 - 2.0 * (x195 * pr249)
+                - 2.0 * (x225 * pr201) + 2.0 * (x265 * pr252) + 2.0 * (x295 * pr203)
+                - x2558 - x2559 - x2560 - x2561) - u4d * x2591
+        - ii33 * (x2509 * pr1 + x112 * x2511) - ig33 * (x2457 * pr0 + x58 * x2459);
+    let pr338 = u3 * x2326;
+    r_q[36usize] = -(x871 - x0 * x2703 - x1 * x2704
+        - (2.0 * (u5 * x141.powi(2i32)) - 2.0 * (u5 * x138.powi(2i32))) * pr100
+        - x45 * x2461 - x48 * x2629 + x54 * x2636 - x51 * x2464 - x148 * x2644
+        + x145 * x2481 + x54 * x2652 - x51 * x2498 - x99 * x2513 - x102 * x2660
+        + x108 * x2667 - x105 * x2516 - x160 * x2675 + x157 * x2533 + x108 * x2683
+        - x105 * x2550 - u2d * x2408 + u7d * x2684 + me * (x721 * pr338 + x719 * pr468)
+        + mf * (x2328 * pr466 - x2312 * pr337)
+        + mg * (x196 * x2341 + x194 * pr109 - x377 * x2314)
+        + mh * (x378 * x2316 - x226 * x2342 - x224 * pr71)
+        + mi * (x264 * pr110 - x266 * x2343 - x379 * x2318)
+        + mj * (x380 * x2320 - x294 * pr72 + x296 * x2344)
+        + u3d
+            * (2.0 * x457 + 2.0 * x458 + 2.0 * x459 + 2.0 * x460 - 2.0 * x873
+                - 2.0 * (x377 * pr384) - 2.0 * (x378 * pr385) - 2.0 * (x379 * pr387)
+                - 2.0 * (x380 * pr388) + x1879 + x1880 + x1881 + x1882 + x2690
+                - 2.0 * (x719 * pr192) - 2.0 * (x724 * pr234) - x2692) + u5d * x2694
+        + u9d * x2695 + u10d * x2696 + u11d * x2697 + u12d * x2698 + u13d * x2699
+        + u14d * x2700 + u15d * x2701 + u16d * x2702 + lam_13 * x724 - u4d * x2693
+        + ij33 * (x163 * x2547 + x166 * x2676) + ii33 * (x111 * x2509 + x112 * x2688)
+        + ih33 * (x151 * x2495 + x154 * x2645) + ig33 * (x57 * x2457 + x58 * x2687));
+    r_q[37usize] = 0.0;
+    let pr614 = lam_12 * x876;
+    let pr602 = u1d * x727;
+    let pr474 = u3.powi(2i32) * x171;
+    r_q[38usize] = pr614 - pr602 + x1 * x2709 + me * (x171 * x2404 - x721 * pr474)
+        + pr130 * pr485 + u5d * x2706 - x0 * x2710;
+    r_q[39usize] = 0.0;
+    let pr500 = x1 * x5;
+    r_q[40usize] = u1d * x736 - x48 * x2723 - x54 * x2728 - x148 * x2734 - x54 * x2740
+        - u2d * x2412
+        - u3d
+            * (x0 * (2.0 * x461 - 2.0 * x462 - x2558 - x2559)
+                + (2.0 * x1899 + 2.0 * (x194 * pr500)) * pr250
+                + mh * (2.0 * x470 + 2.0 * (x224 * pr63))) + u4d * x2741 - u5d * x2742
+        + u9d * x2743 - u10d * x2744 - u11d * x2745
+        - mg * ((x4 * x2392 + x2314 * pr500) * pr4 - x194 * x2409 - x196 * x2361)
+        - mh * (x382 * x2394 - x2316 * pr63 - x224 * x2411 - x226 * x2363)
+        - x2718 * pr105 + x2735 * pr95 + u12d * x2746 - x0 * x2747;
+    r_q[41usize] = mg
+        * (l5 * (x2392 * pr146 + x387 * x2314) - x196 * x2364 + x194 * x2416)
+        + mh * (x1575 * x2394 - x224 * x2418 - x1572 * x2316 - x226 * x2366)
+        - x48 * x2768 + x148 * x2793 + x54 * x2801 + u2d * x2419 + u4d * x2804
+        + u5d * x2806 + u9d * x2808 + u10d * x2809 + u12d * x2811 - u1d * x2369
+        + x2461 * pr55 - x54 * x2773
+        - u3d
+            * (2.0 * (x386 * pr105) - ig11 * (2.0 * x2067 - 2.0 * (x48 * pr55))
+                - ih11 * (2.0 * x2067 + 2.0 * x2073)
+                - (2.0 * (x194 * x387) + 2.0 * x1909) * pr52
+                - mh * (2.0 * (x224 * x1572) + 2.0 * x1910) - 2.0 * (x1561 * pr95))
+        - u11d * x2810 + x1580 * x2481 - x2812 * pr41
+        - ih33 * (x154 * x2794 - x1561 * x2495) - ig33 * (x386 * x2457 + x58 * x2760);
+    r_q[42usize] = mh
+        * (l6 * (x2394 * pr34 - x2316 * pr44) - x226 * x2372 - x224 * x2424
+            - l6 * (u1d * pr34 - u2d * pr44)) + ih33 * (x2495 * pr45 - x154 * x2843)
+        + x2481 * pr57 + x48 * x2498 + x54 * x2835
+        + u3d
+            * (2.0 * (pr14 * pr575) + (2.0 * (x224 * pr44) + 2.0 * x1921) * pr10
+                - ih11 * (2.0 * x2069 - 2.0 * x2074)) - u4d * x2836 + u5d * x2837
+        + u9d * x2839 - u10d * x2840 - u11d * x2841 - x148 * x2830 - u12d * x2842;
+    let pr139 = l6 * u12d;
+    let pr608 = x148 * x154;
+    r_q[43usize] = mh
+        * (l6 * (x32 * x2394 - x145 * x2316) + x226 * x2374 - x224 * x2426 + l6 * x2862
+            - x2861 * pr139) + ih33 * (x148 * x2495 + x154 * x2479) - x154 * x2481
+        + x54 * x2849 - u4d * x2851 - u9d * x2853 + u10d * x2855 + u11d * x2858
+        - u5d * x2860 + x148 * x2845
+        - u3d
+            * (2.0 * (ih11 * pr608) - 2.0 * (x148 * pr95)
+                - (2.0 * (x145 * x224) + 2.0 * x1930) * pr10);
+    let pr502 = x1 * x60;
+    r_q[44usize] = u1d * x743 - x102 * x2875 - x108 * x2880 - x160 * x2886 - x108 * x2892
+        - u2d * x2430
+        - u3d
+            * (x0 * (2.0 * x463 - 2.0 * x464 - x2560 - x2561)
+                - (2.0 * x1941 - 2.0 * (x264 * pr502)) * pr253
+                - mj * (2.0 * x473 - 2.0 * (x294 * pr64))) + u4d * x2893 - u5d * x2894
+        - u14d * x2895 - u15d * x2896 - u13d * x2898
+        - mi * (x266 * x2377 - x264 * x2427 + (x59 * x2396 + x2318 * pr502) * pr5)
+        - mj * (x407 * x2398 - x2320 * pr64 + x296 * x2379 - x294 * x2429)
+        - x2870 * pr106 + x2887 * pr97 + u16d * x2897 - x0 * x2899;
+    r_q[45usize] = mi
+        * (l5 * (x2396 * pr151 + x412 * x2318) + x264 * x2433 + x266 * x2380)
+        + mj * (x1735 * x2398 - x294 * x2435 - x1732 * x2320 + x296 * x2382)
+        - x102 * x2920 + x160 * x2945 + x108 * x2953 + u2d * x2436 + u4d * x2956
+        + u5d * x2958 + u13d * x2960 + u14d * x2961 + u16d * x2963 - u1d * x2385
+        + x2513 * pr56 - x108 * x2925
+        - u3d
+            * (2.0 * (x411 * pr106) - ii11 * (2.0 * x2111 - 2.0 * (x102 * pr56))
+                - ij11 * (2.0 * x2111 + 2.0 * x2117)
+                - (2.0 * (x264 * x412) - 2.0 * x1951) * pr53
+                - mj * (2.0 * (x294 * x1732) - 2.0 * x1952) - 2.0 * (x1721 * pr97))
+        - u15d * x2962 + x1740 * x2533 - x2964 * pr47
+        - ij33 * (x166 * x2946 - x1721 * x2547) - ii33 * (x411 * x2509 + x112 * x2912);
+    r_q[46usize] = mj
+        * (l6 * (x2398 * pr35 - x2320 * pr50) - x294 * x2441 + x296 * x2388
+            - l6 * (u1d * pr35 - u2d * pr50)) + ij33 * (x2547 * pr51 - x166 * x2995)
+        + x2533 * pr58 + x102 * x2550 + x108 * x2987
+        + u3d
+            * (2.0 * (pr15 * pr599) + (2.0 * (x294 * pr50) - 2.0 * x1963) * pr11
+                - ij11 * (2.0 * x2113 - 2.0 * x2118)) - u4d * x2988 + u5d * x2989
+        + u13d * x2991 - u14d * x2992 - u15d * x2993 - x160 * x2982 - u16d * x2994;
+    let pr140 = l6 * u16d;
+    let pr610 = x160 * x166;
+    r_q[47usize] = mj
+        * (l6 * (x86 * x2398 - x157 * x2320) - x294 * x2443 - x296 * x2390 + l6 * x3014
+            - x3013 * pr140) + ij33 * (x160 * x2547 + x166 * x2531) - x166 * x2533
+        + x108 * x3001 - u4d * x3003 - u13d * x3005 + u14d * x3007 + u15d * x3010
+        - u5d * x3012 + x160 * x2997
+        - u3d
+            * (2.0 * (ij11 * pr610) - 2.0 * (x160 * pr97)
+                - (2.0 * (x157 * x294) - 2.0 * x1972) * pr11);
+    r_q[48usize] = 0.0;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = -pr603;
+    r_q[51usize] = -(x757 + g * x2305
+        + u3
+            * (u3 * rr.powi(2i32) * md + x2303 * x2407 * pr54 + x2304.powi(2i32) * pr61
+                + x142.powi(2i32) * pr100) + x0 * (x2445 - x2448 + x2573 - x2576)
+        - mg * (x196 * pr229 - u3.powi(2i32) * x195.powi(2i32)) + x2459 * pr94
+        + x51 * x2471 - x145 * x2489 - x2496 * pr76 + x51 * x2505 + x2511 * pr96
+        + x105 * x2523 - x157 * x2541 - x2548 * pr78 + x105 * x2557 - x45 * x2583
+        - x99 * x2590 - lam_1 * x2596
+        + mh * (u3.powi(2i32) * x225.powi(2i32) + x226 * pr159)
+        + mi * (u3.powi(2i32) * x265.powi(2i32) - x266 * pr230)
+        + mj * (u3.powi(2i32) * x295.powi(2i32) - x296 * pr160) + u3d * x2591
+        - x1 * (x2449 + x2453 - x2571 - x2575));
+    r_q[52usize] = -(x925 + x929 - u10d * x1889 - u11d * x1891 - u12d * x1892
+        - u14d * x1895 - u15d * x1897 - u16d * x1898 - u9d * x1888 - u13d * x1894
+        + x0 * x2704 + x48 * x2461 - x45 * x2629 + x54 * x2464 + x51 * x2636
+        - x148 * x2481 - x145 * x2644 + x54 * x2498 + x51 * x2652 + x102 * x2513
+        - x99 * x2660 + x108 * x2516 + x105 * x2667 - x160 * x2533 - x157 * x2675
+        + x108 * x2550 + x105 * x2683 - u2d * x2302
+        - u4d
+            * (2.0 * (x142 * pr347) + 2.0 * (x195 * pr384) + 2.0 * (x225 * pr385)
+                + 2.0 * (x265 * pr387) + 2.0 * (x295 * pr388) + 2.0 * x457 + 2.0 * x458
+                + 2.0 * x459 + 2.0 * x460 + x1879 + x1880 + x1881 + x1882 + x2690 - x2692
+                + 2.0 * (x2303 * pr192) + 2.0 * (x2304 * pr234)) - u5d * x3015
+        + u7d * x3016 + me * (x2303 * pr338 + x3017) + mf * (u3 * x2304 * x2328 - x3018)
+        + mg * (x195 * pr109 - x196 * x1159 - x194 * x2314)
+        + mi * (x265 * pr110 + x266 * x1297 - x264 * x2318)
+        + mj * (x296 * x1377 + x294 * x2320 - x295 * pr72)
+        - mh * (x226 * x1241 - x224 * x2316 + x225 * pr71) - u3d * x2693
+        - ij33 * (x166 * x2547 - x163 * x2676) - ii33 * (x112 * x2509 - x111 * x2688)
+        - ih33 * (x154 * x2495 - x151 * x2645) - ig33 * (x58 * x2457 - x57 * x2687)
+        - (2.0 * (x141 * pr290) - 2.0 * (x142 * pr290)) * pr100 - x1 * x2703);
+    r_q[53usize] = 0.0;
+    r_q[54usize] = -(x928 + x0 * x2709 + me * (x2303 * pr474 - x171 * pr291 + g * x171)
+        + mf * (d3 * (x2351 + x2406) + d3 * g) + x1 * x2710 - u5d * x3019);
+    r_q[55usize] = 0.0;
+    r_q[56usize] = u4d
+        * ((2.0 * (x195 * pr235) - 2.0 * x1899) * pr250
+            - mh * (2.0 * x470 - 2.0 * (x225 * pr73))
+            - x1
+                * (2.0 * x330 - 2.0 * x342 - ig11 * (2.0 * x513 + 2.0 * x514)
+                    - ih11 * (2.0 * x514 + 2.0 * x529))) - u9d * x1903 + u10d * x1905
+        + u11d * x1907 + u12d * x1908 - u5d * x1901 + g * x736 - x45 * x2723
+        - x51 * x2728 - x145 * x2734 - x51 * x2740 + u2d * x735 + u3d * x2741
+        - mg * ((x4 * x1519 - x2314 * pr235) * pr4 - x196 * x3021 - x195 * x2409)
+        - x2718 * pr94 + x2735 * pr76
+        + mh * (x226 * x3022 - x2316 * pr73 + x225 * x2411 + x382 * x1520) - x1 * x2747;
+    r_q[57usize] = u4d
+        * (2.0 * (x387 * pr94) + ih11 * (2.0 * x1911 - 2.0 * x1912)
+            + (2.0 * (x195 * x386) + 2.0 * x1909) * pr52
+            + mh * (2.0 * (x225 * x1573) + 2.0 * x1910) - 2.0 * (x1570 * pr76)
+            - ig11 * (2.0 * (x45 * pr80) - 2.0 * x1911)) + u5d * x1914 + u9d * x1916
+        + u10d * x1918 + u11d * x1919 + u12d * x1920
+        + ig33 * (x387 * x2457 - x57 * x2760) - x45 * x2768 + x2461 * pr80 + x145 * x2793
+        - x1608 * x2481 + x51 * x2801 + u2d * x2420 + u3d * x2804
+        - mg * (x196 * x3023 - x195 * x2416 - l5 * (x1519 * pr146 + x386 * x2314))
+        - mh * (x225 * x2418 + x1573 * x2316 + x1520 * x1575 - x226 * x3024)
+        - x51 * x2773 - x2812 * pr18 - ih33 * (x1570 * x2495 + x151 * x2794) - g * x2369;
+    r_q[58usize] = -(u4d
+        * (ih11 * (2.0 * x1922 - 2.0 * x1923)
+            + (2.0 * (x225 * pr45) - 2.0 * x1921) * pr10 - 2.0 * (pr14 * pr574))
+        - u5d * x1924 - u9d * x1926 + u10d * x1927 + u11d * x1928 + u12d * x1929
+        + mh
+            * (x225 * x2424 + x226 * x3025 - l6 * (x2316 * pr45 - x1520 * pr34)
+                + l6 * (u2d * pr45 + g * pr34)) + ih33 * (x151 * x2843 - x2495 * pr44)
+        - x45 * x2498 - x51 * x2835 + u3d * x2836 + x145 * x2830 - x2481 * pr36);
+    let pr607 = x145 * x151;
+    r_q[59usize] = -(u4d
+        * (2.0 * (ih11 * pr607) - 2.0 * (x145 * pr76)
+            + (2.0 * (x148 * x225) - 2.0 * x1930) * pr10) + u5d * x1932 - u9d * x1934
+        + u10d * x1936 - u11d * x1940
+        + mh
+            * (x248 * pr139 + x225 * x2426 + x226 * x3026
+                - l6 * (x148 * x2316 - x32 * x1520) + x3027) + x151 * x2481 - x51 * x2849
+        + u3d * x2851 - x145 * x2845 - ih33 * (x145 * x2495 + x151 * x2479));
+    r_q[60usize] = u4d
+        * ((2.0 * (x265 * pr236) + 2.0 * x1941) * pr253
+            + mj * (2.0 * x473 + 2.0 * (x295 * pr74))
+            - x1
+                * (2.0 * x354 - 2.0 * x366 - ii11 * (2.0 * x555 + 2.0 * x556)
+                    - ij11 * (2.0 * x556 + 2.0 * x571))) + u5d * x1943 + u13d * x1945
+        + u14d * x1947 + u15d * x1949 + u16d * x1950 + g * x743 - x99 * x2875
+        - x105 * x2880 - x157 * x2886 - x105 * x2892 + u2d * x742 + u3d * x2893
+        - mi * ((x59 * x1521 - x2318 * pr236) * pr5 + x266 * x3028 - x265 * x2427)
+        - mj * (x296 * x3029 + x2320 * pr74 - x295 * x2429 - x407 * x1522) - x2870 * pr96
+        + x2887 * pr78 - x1 * x2899;
+    r_q[61usize] = u4d
+        * (2.0 * (x412 * pr96) + ij11 * (2.0 * x1953 - 2.0 * x1954)
+            + (2.0 * (x265 * x411) - 2.0 * x1951) * pr53
+            + mj * (2.0 * (x295 * x1733) - 2.0 * x1952) - 2.0 * (x1730 * pr78)
+            - ii11 * (2.0 * (x99 * pr82) - 2.0 * x1953)) - u5d * x1956 - u13d * x1958
+        + u14d * x1960 + u15d * x1961 + u16d * x1962
+        + ii33 * (x412 * x2509 - x111 * x2912) - x99 * x2920 + x2513 * pr82
+        + x157 * x2945 - x1768 * x2533 + x105 * x2953 + u2d * x2437 + u3d * x2956
+        - mj * (x295 * x2435 + x1733 * x2320 + x1522 * x1735 + x296 * x3031)
+        - x105 * x2925
+        + mi * (x266 * x3030 + x265 * x2433 + l5 * (x1521 * pr151 + x411 * x2318))
+        - x2964 * pr19 - ij33 * (x1730 * x2547 + x163 * x2946) - g * x2385;
+    r_q[62usize] = -(u4d
+        * (ij11 * (2.0 * x1964 - 2.0 * x1965)
+            + (2.0 * (x295 * pr51) + 2.0 * x1963) * pr11 - 2.0 * (pr15 * pr598))
+        - u5d * x1966 + u13d * x1968 + u14d * x1969 + u15d * x1970 + u16d * x1971
+        + mj
+            * (x295 * x2441 - x296 * x3032 - l6 * (x2320 * pr51 - x1522 * pr35)
+                + l6 * (u2d * pr51 + g * pr35)) + ij33 * (x163 * x2995 - x2547 * pr50)
+        - x99 * x2550 - x105 * x2987 + u3d * x2988 + x157 * x2982 - x2533 * pr37);
+    let pr609 = x157 * x163;
+    r_q[63usize] = -(u4d
+        * (2.0 * (ij11 * pr609) - 2.0 * (x157 * pr78)
+            + (2.0 * (x160 * x295) + 2.0 * x1972) * pr11) - u5d * x1974 + u13d * x1976
+        + u14d * x1978 - u15d * x1982
+        + mj
+            * (x318 * pr140 + x295 * x2443 - x296 * x3033
+                - l6 * (x160 * x2320 - x86 * x1522) + x3034) + x163 * x2533
+        - x105 * x3001 + u3d * x3003 - x157 * x2997
+        - ij33 * (x157 * x2547 + x163 * x2531));
+    r_q[64usize] = 0.0;
+    r_q[65usize] = 0.0;
+    r_q[66usize] = -(x871 - u2d * x749);
+    r_q[67usize] = -(x925 - u2d * x730 + x929 + mg * (x202 * pr229 + x201 * pr109)
+        + mi * (x271 * pr110 - x272 * pr230) + x17 * x2471 - x2459 * pr113 - x32 * x2489
+        - x2496 * pr69 + x17 * x2505 + x72 * x2523 - x2511 * pr115 - x86 * x2541
+        - x2548 * pr70 + x72 * x2557 - u3d * x2566 + me * (x3017 + x719 * pr338)
+        - x13 * x2583 - x68 * x2590 - mh * (x239 * pr159 + x234 * pr71)
+        - mj * (x309 * pr160 + x304 * pr72) - mf * (x3018 - x2328 * pr337));
+    r_q[68usize] = x476 + x477 - u1d * x730 + lam_12 * x726 + g * x749
+        + mc
+            * (x138 * x2403 - u5.powi(2i32) * x138.powi(2i32) - x141 * x2340
+                + u5.powi(2i32) * x141.powi(2i32))
+        + me * (x719 * x2350 + x721 * x2404 - x719 * pr291 - x2325 * pr482)
+        + mf * (x726 * x2405 - x2327 * pr233 - x724 * x2352 + x2311 * pr345)
+        + x13 * x2629 - x17 * x2636 + x32 * x2644 - x2645 * pr69 - x17 * x2652
+        + x68 * x2660 - x72 * x2667 + x86 * x2675 - x2676 * pr70 - x72 * x2683
+        + u4d * x3015 - mg * (x202 * x1159 - x201 * x2341 - x202 * x2392 + x201 * x1519)
+        - mh * (x239 * x1241 - x239 * x2394 + x234 * x2342 - x234 * x1520)
+        - mi * (x272 * x1297 - x271 * x2343 - x272 * x2396 + x271 * x1521)
+        - mj * (x309 * x1377 - x309 * x2398 + x304 * x2344 - x304 * x1522)
+        + x2687 * pr113 + x2688 * pr115 - u3d * x2694 + lam_1 * x724
+        - u3
+            * (x0 * (x2444 + x2451 + x2613 + x2618)
+                + x1 * (x2446 + x2450 + x2609 + x2615));
+    r_q[69usize] = 0.0;
+    r_q[70usize] = -(if22 * (x758 * pr62 - x3036) - u4d * x3019 - u7d * x3035
+        - u3d * x2706);
+    r_q[71usize] = 0.0;
+    let pr353 = x0 * u1d;
+    r_q[72usize] = -(u5d
+        * (mh * (2.0 * (x234 * pr73) + 2.0 * (x239 * pr63)) - 2.0 * (ig33 * pr562)
+            + 2.0 * (x42 * pr69) + ig11 * (2.0 * x598 + 2.0 * x599)
+            + ih11 * (2.0 * x599 + 2.0 * x609)
+            + (2.0 * (x0 * x201) + 2.0 * (x1 * x202)) * pr271) - u10d * x1984
+        + u4d * x1901 + u9d * x1983 + u11d * x1985 + u12d * x1986
+        - x1 * (x17 * lam_5 - g * x1987)
+        + mg * (x202 * x3021 + x201 * x2361 - (x0 * x2392 + x1 * x1519) * pr101)
+        + mh * (x239 * x3022 - x2394 * pr73 + x1520 * pr63 + x234 * x2363) + x13 * x2723
+        - x14 * x2461 + x17 * x2728 - x20 * x2464 + x35 * x2481 + x32 * x2734
+        + x17 * x2740 - x20 * x2498 + x1987 * pr353 + u3d * x2742
+        + ih33 * (x42 * x2495 - x39 * x2735) + (x4 * x2457 - x5 * x2718) * pr542);
+    let pr546 = ih11 * x32;
+    r_q[73usize] = u4d * x1914
+        - u5d
+            * ((2.0 * x479 + 2.0 * x480 - ig11 * (2.0 * x1070 - 2.0 * x1071)) * pr0
+                + mh * (2.0 * (x234 * x1614) - 2.0 * (x239 * x1615))
+                - 2.0 * (pr28 * pr546) - 2.0 * (x5 * pr573)
+                - mg * (2.0 * (x202 * pr297) - 2.0 * (x201 * pr239))) - u9d * x1988
+        - u10d * x1989 + u11d * x1990 - u12d * x1991 + x1992
+        + x5 * (x6 * x3038 + x2457 * pr75) + g * (x751 + mh * x1615)
+        + ih33 * (x2495 * pr86 - x39 * x2794) - x13 * x2768 + x2481 * pr28 + x32 * x2793
+        + x17 * x2801 - u1d * x2367 + u3d * x2806
+        + mg * (x2392 * pr239 + x202 * x3023 + x201 * x2364 - x1519 * pr297)
+        + mh * (x1614 * x2394 + x1520 * x1615 + x234 * x2366 - x239 * x3024)
+        - x17 * x2773;
+    r_q[74usize] = -(x481 - u4d * x1924
+        - u5d
+            * (2.0 * (pr14 * pr568) + ih11 * (2.0 * x1993 - 2.0 * x1994)
+                + mh * (2.0 * (x234 * pr107) + 2.0 * (x239 * pr149))) - u9d * x1996
+        - u10d * x1997 + u11d * x1998 + u12d * x1999
+        - mh
+            * (x239 * x3025 - x2394 * pr107 + x234 * x2372 + x1520 * pr149 + g * pr149
+                + u1d * pr107) - ih33 * (x2495 * pr34 - x39 * x2843) - x2481 * pr43
+        - x13 * x2498 - x17 * x2835 - u3d * x2837 + x32 * x2830);
+    r_q[75usize] = -(u4d * x1932 - u9d * x2001 - u10d * x2003 - u11d * x2005
+        + u5d
+            * (2.0 * (x39 * pr546) - 2.0 * (x32 * pr69)
+                - mh * (2.0 * (x234 * pr84) + 2.0 * (x239 * pr103)))
+        + mh
+            * (x2006 * pr139 + x234 * x2374 + x2394 * pr84 - x239 * x3026 - x1520 * pr103
+                - g * pr103 - u1d * pr84) + x39 * x2481 - x17 * x2849 + u3d * x2860
+        - x32 * x2845 - ih33 * (x32 * x2495 + x39 * x2479));
+    r_q[76usize] = u4d * x1943
+        - u5d
+            * (mj * (2.0 * (x304 * pr74) + 2.0 * (x309 * pr64)) - 2.0 * (ii33 * pr586)
+                + 2.0 * (x96 * pr70) + ii11 * (2.0 * x629 + 2.0 * x630)
+                + ij11 * (2.0 * x630 + 2.0 * x640)
+                + (2.0 * (x0 * x271) + 2.0 * (x1 * x272)) * pr272) + u14d * x2008
+        - u13d * x2007 - u15d * x2009 - u16d * x2010 + x1 * (x72 * lam_9 - g * x2011)
+        - mi * (x272 * x3028 + x271 * x2377 - (x0 * x2396 + x1 * x1521) * pr102)
+        - mj * (x309 * x3029 - x2398 * pr74 + x1522 * pr64 + x304 * x2379) - x68 * x2875
+        + x69 * x2513 - x72 * x2880 + x75 * x2516 - x89 * x2533 - x86 * x2886
+        - x72 * x2892 + x75 * x2550 - x2011 * pr353 - u3d * x2894
+        - ij33 * (x96 * x2547 - x93 * x2887) - (x59 * x2509 - x60 * x2870) * pr549;
+    let pr553 = ij11 * x86;
+    r_q[77usize] = -(u4d * x1956
+        + u5d
+            * ((2.0 * x483 + 2.0 * x484 - ii11 * (2.0 * x1091 - 2.0 * x1092)) * pr1
+                + mj * (2.0 * (x304 * x1774) - 2.0 * (x309 * x1775))
+                - 2.0 * (pr29 * pr553) - 2.0 * (x60 * pr597)
+                - mi * (2.0 * (x272 * pr298) - 2.0 * (x271 * pr240))) + u13d * x2012
+        + u14d * x2013 - u15d * x2014 + u16d * x2015 - x2016
+        + x60 * (x61 * x3040 - x2509 * pr77) + x68 * x2920 - x2533 * pr29 - x86 * x2945
+        - x72 * x2953 + u1d * x2383 - u3d * x2958
+        - mi * (x2396 * pr240 + x272 * x3030 + x271 * x2380 - x1521 * pr298)
+        - mj * (x1774 * x2398 + x1522 * x1775 + x304 * x2382 - x309 * x3031)
+        + x72 * x2925 - ij33 * (x2547 * pr87 - x93 * x2946) - g * (x754 + mj * x1775));
+    r_q[78usize] = -(x485 - u4d * x1966
+        - u5d
+            * (2.0 * (pr15 * pr592) + ij11 * (2.0 * x2017 - 2.0 * x2018)
+                + mj * (2.0 * (x304 * pr108) + 2.0 * (x309 * pr154))) - u13d * x2020
+        - u14d * x2021 + u15d * x2022 + u16d * x2023
+        - mj
+            * (x309 * x3032 - x2398 * pr108 + x304 * x2388 + x1522 * pr154 + g * pr154
+                + u1d * pr108) - ij33 * (x2547 * pr35 - x93 * x2995) - x2533 * pr49
+        - x68 * x2550 - x72 * x2987 - u3d * x2989 + x86 * x2982);
+    r_q[79usize] = u4d * x1974 + u13d * x2025 + u14d * x2027 + u15d * x2029
+        - u5d
+            * (2.0 * (x93 * pr553) - 2.0 * (x86 * pr70)
+                - mj * (2.0 * (x304 * pr85) + 2.0 * (x309 * pr104)))
+        + ij33 * (x86 * x2547 + x93 * x2531) - x93 * x2533 + x72 * x3001 - u3d * x3012
+        + x86 * x2997
+        - mj
+            * (x2030 * pr140 + x304 * x2390 + x2398 * pr85 - x309 * x3033 - x1522 * pr104
+                - g * pr104 - u1d * pr85);
+    r_q[80usize] = 0.0;
+    r_q[81usize] = 0.0;
+    r_q[82usize] = 0.0;
+    r_q[83usize] = id22 * u3d;
+    r_q[84usize] = 0.0;
+    r_q[85usize] = 0.0;
+    r_q[86usize] = 0.0;
+    r_q[87usize] = 0.0;
+    r_q[88usize] = 0.0;
+    r_q[89usize] = 0.0;
+    r_q[90usize] = 0.0;
+    r_q[91usize] = 0.0;
+    r_q[92usize] = 0.0;
+    r_q[93usize] = 0.0;
+    r_q[94usize] = 0.0;
+    r_q[95usize] = 0.0;
+    r_q[96usize] = 0.0;
+    r_q[97usize] = 0.0;
+    r_q[98usize] = -pr602;
+    r_q[99usize] = -(x928 + u3 * (x2450 + x3041 + x2407 * pr326 + x2304 * pr293)
+        + x3042);
+    r_q[100usize] = x930 + u5 * pr467 - x2326 * pr326 - x2328 * pr293 - u3d * x2684
+        - u4d * x3016 - u3 * (x941 - u5 * x2621);
+    r_q[101usize] = 0.0;
+    r_q[102usize] = -(x23 * lam_2 + x23 * lam_6 + x1 * (x3042 + u3 * (x2450 + x3041))
+        + d10 * (1.0 * lam_3 - 1.0 * lam_7)
+        - me * (x2404 * pr494 - u3.powi(2i32) * x171.powi(2i32) + x171 * x2308 * pr8)
+        - u5d * x3035 - x0 * pr614 + x727 * pr353 + x1 * pr613
+        + (u3.powi(2i32) * d3 - x0 * x2405 + x2311 * pr8) * pr130
+        - u5 * (x1017 - u5 * x2707 - x2708));
+    r_q[103usize] = 0.0;
+    r_q[104usize] = 0.0;
+    r_q[105usize] = 0.0;
+    r_q[106usize] = 0.0;
+    r_q[107usize] = 0.0;
+    r_q[108usize] = 0.0;
+    r_q[109usize] = 0.0;
+    r_q[110usize] = 0.0;
+    r_q[111usize] = 0.0;
+    r_q[112usize] = 0.0;
+    r_q[113usize] = 0.0;
+    r_q[114usize] = 0.0;
+    r_q[115usize] = if22 * u3d;
+    r_q[116usize] = 0.0;
+    r_q[117usize] = 0.0;
+    r_q[118usize] = -(x930 + if22 * (x0 * u4d - x3036 - x1 * u3d));
+    r_q[119usize] = 0.0;
+    r_q[120usize] = 0.0;
+    r_q[121usize] = 0.0;
+    r_q[122usize] = 0.0;
+    r_q[123usize] = 0.0;
+    r_q[124usize] = 0.0;
+    r_q[125usize] = 0.0;
+    r_q[126usize] = 0.0;
+    r_q[127usize] = 0.0;
+    r_q[128usize] = 0.0;
+    r_q[129usize] = 0.0;
+    r_q[130usize] = u2d * x2399 + u1d * x2321;
+    r_q[131usize] = -(mg * (pr88 * pr229 - pr59 * pr109 - pr30 * pr283) + x2459 * pr75
+        - x29 * x2489 - x2496 * pr38 - u2d * x2345 - u3d * x2567
+        - mh * (x1066 * pr187 - x1067 * pr159 + x1063 * pr71) - g * x2321
+        - x6 * (x8 * x2583 + x9 * x3043));
+    r_q[132usize] = lam_5 * pr90 + u4d * x1888 + x6 * (x9 * x3044 + x8 * x2629)
+        + g * x2399 + mg * (pr59 * pr341 + pr88 * pr339 + pr30 * pr109)
+        - mh
+            * (x1067 * x2394 - x1067 * x1241 + x1063 * x2342 + x1066 * pr71
+                - x1063 * x1520) + x29 * x2644 - x2645 * pr38 - u1d * x2345
+        - x2687 * pr75 - u3d * x2695;
+    r_q[133usize] = 0.0;
+    r_q[134usize] = 0.0;
+    r_q[135usize] = 0.0;
+    let pr398 = x6.powi(2i32) * pr241;
+    let pr83 = g * x0;
+    let pr429 = u11d * pr2;
+    r_q[136usize] = -(x122 * lam_3 - x120 * lam_4 - x20 * pr354 + u4d * x1903
+        - u9d
+            * (mg
+                * (2.0 * (x1 * x664 * pr398) - 2.0 * (x671 * pr398)
+                    + 2.0 * (x0 * x666 * pr398))
+                - mh
+                    * (2.0 * (x1063 * pr133) - 2.0 * (x1066 * x1534)
+                        + 2.0 * (x1067 * pr163))) - u10d * x2031 + u5d * x1983
+        + x6 * (x8 * x2723 - x9 * x3045) + x29 * x2734 + u1d * x2358 - u2d * x2413
+        - u3d * x2743 + x2718 * pr75 - x2735 * pr38
+        - mg
+            * (x2392 * pr295 - x3021 * pr88 - x1519 * pr358 - x2409 * pr30 + x2361 * pr59
+                + x2314 * pr331 + pr30 * pr83)
+        - mh
+            * (x2032 * pr429 + x2033 * pr139 + x2394 * pr133 + x1067 * x3022
+                + x1534 * x2316 - x1066 * x2411 - x1063 * x2363 + x1520 * pr163
+                + x1066 * pr83));
+    let pr399 = x7 * pr67;
+    r_q[137usize] = u4d * x1916 - u5d * x1988 + u10d * x2034 + u11d * x2035
+        + u12d * x2036 - x2037 - x2038
+        - u9d
+            * (2.0 * (x394 * pr202) + 2.0 * (x119 * pr38)
+                + mg
+                    * (2.0 * (x664.powi(2i32) * pr399) + 2.0 * (x668.powi(2i32) * pr399)
+                        + 2.0 * (x666.powi(2i32) * pr399))
+                - mh
+                    * (2.0 * (x1063 * x1616) + 2.0 * (x1066 * x1618)
+                        - 2.0 * (x1067 * x1619))
+                + x6 * x7 * (2.0 * ig11 - 2.0 * ig33 + 2.0 * (ih11 * x9.powi(2i32))))
+        + x6
+            * (x9 * (lam_5 * pr235 + x2771 + x2772 - x2799 + x2800) + ig33 * x2457
+                - x8 * x2768) + g * (mh * x1619 - mg * pr268)
+        - mh
+            * (x1616 * x2394 - x1066 * x2418 - x1618 * x2316 - x1063 * x2366
+                - x1067 * x3024 - x1520 * x1619) + x29 * x2793 - x394 * x2481
+        + u3d * x2808 + u1d * x2370 + u2d * x2421
+        - mg
+            * (x2392 * pr267 - x3023 * pr88 - x1519 * pr268 + x2364 * pr59 + x2416 * pr30
+                - x2314 * pr330) - ih33 * (x119 * x2495 + x36 * x2794) - x7 * x3038;
+    let pr521 = d13 * x2042;
+    r_q[138usize] = x486 + u4d * x1926 + u5d * x1996
+        + u9d
+            * (mh
+                * (2.0 * (x1063 * x1650) + 2.0 * (x1066 * x1651) + 2.0 * (x1067 * x1652))
+                - (2.0 * (x36 * pr14) - ih11 * (2.0 * x10 - 2.0 * x658)) * pr6)
+        + u10d * x2039 + u11d * x2040 - u12d * x2041 + x22 * pr521
+        + x6 * (x8 * x2498 - x9 * x3046) + u3d * x2839 - x2843 * pr38 - x29 * x2830
+        - mh
+            * (x1650 * x2394 - x1063 * x2372 - x1066 * x2424 + x1067 * x3025
+                - x1651 * x2316 + x1520 * x1652 + g * x1652 - u1d * x1650 + u2d * x1651);
+    r_q[139usize] = u4d * x1934 + u5d * x2001 + u10d * x2044 - u11d * x2046
+        - u9d
+            * (2.0 * (x36 * pr202) - 2.0 * (x29 * pr38)
+                - mh
+                    * (2.0 * (x1063 * x1672) - 2.0 * (x1066 * x1673)
+                        + 2.0 * (x1067 * x1675))) + x2048
+        + mh
+            * (x2047 * pr139 - x1063 * x2374 - x1672 * x2394 + x1066 * x2426
+                - x1673 * x2316 - x1067 * x3026 - x1520 * x1675 - g * x1675 + u1d * x1672
+                + u2d * x1673) + ih33 * (x29 * x2495 + x36 * x2479) - x36 * x2481
+        - x2849 * pr6 - u3d * x2853 + x29 * x2845;
+    r_q[140usize] = 0.0;
+    r_q[141usize] = 0.0;
+    r_q[142usize] = 0.0;
+    r_q[143usize] = 0.0;
+    r_q[144usize] = 0.0;
+    r_q[145usize] = 0.0;
+    r_q[146usize] = -(u1d * x2306 - u2d * x2400);
+    r_q[147usize] = x9 * (x2581 + x2582 + x21 * x2489 + x2496 * pr14)
+        + mg * (pr92 * pr229 - pr65 * pr109 - pr22 * pr283)
+        + mh * (x1076 * pr159 - x1075 * pr71 - x1079 * pr187) - u2d * x2346 + u3d * x2592
+        - x8 * x3043 - g * x2306;
+    r_q[148usize] = x1992 + u4d * x1889
+        + x9 * (x2627 + x2628 + x21 * x2644 - x2645 * pr14) + g * x2400
+        - mg * (pr65 * pr341 + pr92 * pr339 + pr22 * pr109)
+        - mh * (x1076 * pr469 - x1079 * pr71 - x1075 * pr475) + u1d * x2346 - u3d * x2696
+        - x8 * x3044;
+    r_q[149usize] = 0.0;
+    r_q[150usize] = 0.0;
+    r_q[151usize] = 0.0;
+    let pr529 = l5.powi(2i32) * x1072;
+    r_q[152usize] = -(x2037 + x2038 - u4d * x1905 - u5d * x1984 - u9d * x2031
+        - u10d
+            * (mg
+                * (2.0 * (pr301 * pr508) - 2.0 * (x1537 * pr529) + 2.0 * (pr243 * pr495))
+                - mh
+                    * (2.0 * (x1075 * pr134) - 2.0 * (x1079 * x1540)
+                        + 2.0 * (x1076 * pr164)))
+        + mg
+            * (x2392 * pr237 - x3021 * pr92 - x1519 * pr356 - x2409 * pr22
+                + x2314 * pr299 + x2361 * pr65 + pr22 * pr83) + x8 * x3045 - u1d * x2359
+        + u3d * x2744 + u2d * x2414
+        - x9 * (pr0 * pr354 - x2721 + x2722 - x21 * x2734 + x2735 * pr14)
+        - mh
+            * (x2049 * pr429 + x2050 * pr139 - x2394 * pr134 + x1075 * x2363
+                + x1079 * x2411 - x1076 * x3022 - x1540 * x2316 - x1520 * pr164
+                - x1079 * pr83));
+    let pr402 = x9 * x386;
+    r_q[153usize] = lam_2 * x487 + u4d * x1918 - u5d * x1989 + u9d * x2034
+        - u10d
+            * (mg * (2.0 * (x57 * pr301) - 2.0 * (pr0 * pr529) + 2.0 * (x58 * pr243))
+                + mh
+                    * (2.0 * (x1076 * x1621) - 2.0 * (x1075 * x1620)
+                        + 2.0 * (x1079 * pr147))) - lam_3 * x2053 + lam_4 * x2054
+        + lam_5 * pr402
+        + mg
+            * (x2392 * pr195 - x3023 * pr92 - x1519 * pr167 + x2416 * pr22 + x2364 * pr65
+                + x2314 * pr101 + g * pr167) - u1d * x2368 + u3d * x2809 + u2d * x2422
+        - x8 * (x2771 + x2772 - x2799 + x2800)
+        - x9 * (x2766 + x2767 - x21 * x2793 + x2794 * pr14)
+        - mh
+            * (x2052 * pr139 + x2051 * pr429 + x1079 * x2418 + x1075 * x2366
+                - x1620 * x2394 + x1076 * x3024 + x1520 * x1621 - x2316 * pr147
+                + g * x1621);
+    let pr522 = d13 * x2057;
+    r_q[154usize] = -(u4d * x1927 - u5d * x1997 - u9d * x2039
+        + u10d
+            * (x9 * (2.0 * (x1079 * pr0) + 2.0 * (x57 * x1075) + 2.0 * (x58 * x1076))
+                * pr24
+                - x8 * x9 * (2.0 * (ih33 * x22.powi(2i32)) + ih11 * (2.0 * x677 - 2.0)))
+        - u11d * x2055 + x2058 + u12d * x2056
+        + mh
+            * ((x57 * x2394 - x2316 * pr0 + x58 * x1520) * pr119 + x1079 * x2424
+                + x1075 * x2372 - x1076 * x3025) + u3d * x2840 - x8 * x3046
+        - x9
+            * (x811 + x2497
+                - x22 * (pr522 + (g * x58 - x57 * u1d + u2d * pr0) * pr10 + ih33 * x2843)
+                - x21 * x2830));
+    let pr622 = x2059 * pr213;
+    r_q[155usize] = -(u4d * x1936 - u5d * x2003 - u9d * x2044
+        + u10d
+            * (x9.powi(2i32) * pr622
+                + mh
+                    * (2.0 * (x1079 * pr111) - 2.0 * (x1075 * pr141)
+                        - 2.0 * (x1076 * pr173))) - u11d * x2061 - x2063
+        + mh
+            * (x2062 * pr139 + x1079 * x2426 - x2394 * pr141 - x2316 * pr111
+                - x1075 * x2374 - x1076 * x3026 - x1520 * pr173 - g * pr173 + u1d * pr141
+                + u2d * pr111)
+        + x9 * (x22 * x2481 - x21 * x2845 - ih33 * (x21 * x2495 + x22 * x2479))
+        - x8 * x2849 - u3d * x2855);
+    r_q[156usize] = 0.0;
+    r_q[157usize] = 0.0;
+    r_q[158usize] = 0.0;
+    r_q[159usize] = 0.0;
+    r_q[160usize] = 0.0;
+    r_q[161usize] = 0.0;
+    r_q[162usize] = -((x17 * u1d - x51 * u2d) * pr24);
+    r_q[163usize] = -(mh
+        * ((x17 * pr187 + x54 * pr159 - x51 * pr71) * pr2 + (g * x17 + x54 * u2d) * pr2)
+        + ig33 * x2459 - x2496 * pr32 + x22 * x2489 + u3d * x2568);
+    r_q[164usize] = -(x481 - u4d * x1891
+        + mh
+            * ((x54 * x2394 - x54 * x1241 - x17 * pr71 + x51 * x2342 - x51 * x1520) * pr2
+                - (g * x51 + x54 * u1d) * pr2) + x2645 * pr32 + x22 * x2644
+        + ig33 * x2687 + u3d * x2697);
+    r_q[165usize] = 0.0;
+    r_q[166usize] = 0.0;
+    r_q[167usize] = 0.0;
+    let pr605 = u10d * pr2;
+    let pr143 = l6.powi(2i32) * u12d;
+    let pr407 = x22 * pr143;
+    let pr305 = l6.powi(2i32) * u11d;
+    let pr408 = x22.powi(2i32) * pr305;
+    r_q[168usize] = x486 + u4d * x1907 - u5d * x1985
+        + mh
+            * (u9d * x2032 * pr2 + x2049 * pr605 + x2066 * pr407
+                - (2.0 * x599 - 2.0 * (x51 * pr90) - 2.0 * (x54 * pr161)) * pr408
+                - (x2394 * pr90 - x54 * x3022 - x20 * x2316 - x17 * x2411 + x51 * x2363
+                    + x1520 * pr161) * pr2 + (u1d * pr90 - x17 * pr83 - x20 * u2d) * pr2)
+        + x22 * (pr521 + x2732 + x2733) - u3d * x2745 - ig33 * x2718 + x2735 * pr32;
+    r_q[169usize] = -(x2058 - u4d * x1919 - u5d * x1990 - u9d * x2035 + x3037
+        + mh
+            * (x2068 * pr407 + x2051 * pr605
+                - (2.0 * x1911 - 2.0 * (x17 * pr42) + 2.0 * x2067) * pr408
+                - (x2316 * pr42 - x17 * x2418 - x2394 * pr18 - x1520 * pr41 + x51 * x2366
+                    + x54 * x3024) * pr2 + (u2d * pr42 - u1d * pr18 + g * pr41) * pr2)
+        + x22 * (x9 * pr522 + x2791 + x2792) + x2794 * pr32 + u3d * x2810);
+    r_q[170usize] = x476 - u4d * x1928 + u9d * x2040 + u10d * x2055 - u5d * x1998
+        + x22
+            * (d13 * (lam_2 * pr12 + x13 * lam_3 + x14 * lam_4) + x2828 + x2829
+                + (g * x48 - x45 * u1d - x13 * u2d) * pr10) - u3d * x2841 - x2843 * pr32
+        - mh
+            * ((2.0 * x1922 + 2.0 * x1994 + 2.0 * x2069) * pr408 + x2070 * pr407
+                + (x17 * x2424 - x45 * x2394 - x51 * x2372 + x54 * x3025 - x13 * x2316
+                    - x48 * x1520) * pr2);
+    let pr523 = d13 * x2072;
+    r_q[171usize] = u4d * x1940 + u5d * x2005 - u9d * x2046 + u10d * x2061
+        + u11d
+            * (pr622
+                + l6.powi(2i32) * mh * (2.0 * x508 + 2.0 * x596 + 2.0 * x945) * pr213)
+        + mh
+            * (x2071 * pr143
+                - l6
+                    * (x21 * (x51 * x2394 + x17 * x2316 + x54 * x1520)
+                        + x22 * (x17 * x2426 + x51 * x2374 + x54 * x3026))) + u3d * x2858
+        - x22 * (x900 - x2844 + ih33 * x2495)
+        - x21
+            * (x809 - pr523 + x2480 - ih33 * x2479
+                + (g * x54 - x17 * u2d - x51 * u1d) * pr10);
+    r_q[172usize] = 0.0;
+    r_q[173usize] = 0.0;
+    r_q[174usize] = 0.0;
+    r_q[175usize] = 0.0;
+    r_q[176usize] = 0.0;
+    r_q[177usize] = 0.0;
+    r_q[178usize] = x2862 * pr10;
+    r_q[179usize] = -(x2503 + x2504
+        + mh * (x3027 + l6 * (x32 * pr187 + x148 * pr159 - x145 * pr71)) - u3d * x2593);
+    r_q[180usize] = u4d * x1892 - x2650 - x2651 - u3d * x2698
+        - mh
+            * (l6
+                * (x148 * x2394 - x148 * x1241 - x32 * pr71 + x145 * x2342
+                    - x145 * x1520) - l6 * (g * x145 + u1d * x148));
+    r_q[181usize] = 0.0;
+    r_q[182usize] = 0.0;
+    r_q[183usize] = 0.0;
+    let pr538 = l6 * u9d;
+    let pr374 = l6 * u10d;
+    let pr382 = l6.powi(2i32) * pr120;
+    r_q[184usize] = x2048 + u4d * x1908 - u5d * x1986 - x2738 + x2739
+        + mh
+            * (x2033 * pr538 + x2050 * pr374 + x2066 * pr382
+                - (2.0 * x609 - 2.0 * (x145 * pr131) - 2.0 * (x148 * pr193)) * pr143
+                - l6
+                    * (x2394 * pr131 - x148 * x3022 - x35 * x2316 - x32 * x2411
+                        + x145 * x2363 + x1520 * pr193)
+                + l6 * (u1d * pr131 - x32 * pr83 - x35 * u2d)) + u3d * x2746;
+    r_q[185usize] = x2063 + u4d * x1920 - u5d * x1991 + u9d * x2036 + x2799 - x2800
+        + u3d * x2811
+        - mh
+            * (x2052 * pr374 + x2068 * pr382
+                + (2.0 * x1912 - 2.0 * (x32 * pr28) - 2.0 * x2073) * pr143
+                + l6
+                    * (x32 * x2418 - x1608 * x2394 + x2316 * pr28 + x1520 * x1580
+                        - x145 * x2366 - x148 * x3024)
+                + l6 * (u1d * x1608 - u2d * pr28 + g * x1580));
+    r_q[186usize] = x21 * pr523 - u4d * x1929 - u5d * x1999 - u9d * x2041 - u10d * x2056
+        + x2833 - x2834 - u3d * x2842
+        - mh
+            * (x2070 * pr382 - (2.0 * x1923 + 2.0 * x1993 + 2.0 * x2074) * pr143
+                + l6
+                    * (x2316 * pr43 + x32 * x2424 - x145 * x2372 + x148 * x3025
+                        + x2394 * pr36 + x1520 * pr57)
+                - l6 * (u2d * pr43 - g * pr57 + u1d * pr36));
+    let pr536 = l6 * u4d;
+    let pr537 = l6 * u5d;
+    let pr535 = l6 * u3d;
+    r_q[187usize] = d13 * (x36 * lam_2 + x39 * lam_3 + x42 * lam_4) + x2847 - x2848
+        - mh
+            * (x248 * pr536 - x2047 * pr538 + x2062 * pr374 - x2071 * pr305
+                + (2.0 * pr607 + 2.0 * (x32 * x39) + 2.0 * pr608) * pr143 + x2006 * pr537
+                + l6
+                    * (x32 * x2426 + x145 * x2374 - x151 * x2394 - x39 * x2316
+                        + x148 * x3026 - x154 * x1520) + x2861 * pr535
+                - l6 * (g * x154 - u1d * x151 - x39 * u2d));
+    r_q[188usize] = 0.0;
+    r_q[189usize] = 0.0;
+    r_q[190usize] = 0.0;
+    r_q[191usize] = 0.0;
+    r_q[192usize] = 0.0;
+    r_q[193usize] = 0.0;
+    r_q[194usize] = u2d * x2401 + u1d * x2322;
+    r_q[195usize] = -(x2511 * pr77 - x83 * x2541 - x2548 * pr39 - u2d * x2347
+        - u3d * x2569 - mi * (pr60 * pr110 + pr89 * pr230 + pr31 * pr284)
+        - mj * (x1087 * pr188 - x1088 * pr160 + x1084 * pr72) - g * x2322
+        - x61 * (x63 * x2590 + x64 * x3047));
+    r_q[196usize] = lam_9 * pr91 + u4d * x1894 + x61 * (x64 * x3048 + x63 * x2660)
+        + g * x2401 + mi * (pr60 * pr342 + pr89 * pr340 + pr31 * pr110)
+        - mj
+            * (x1088 * x2398 - x1088 * x1377 + x1084 * x2344 + x1087 * pr72
+                - x1084 * x1522) + x83 * x2675 - x2676 * pr39 - u1d * x2347
+        - x2688 * pr77 - u3d * x2699;
+    r_q[197usize] = 0.0;
+    r_q[198usize] = 0.0;
+    r_q[199usize] = 0.0;
+    r_q[200usize] = 0.0;
+    r_q[201usize] = 0.0;
+    r_q[202usize] = 0.0;
+    r_q[203usize] = 0.0;
+    let pr417 = x61.powi(2i32) * pr242;
+    let pr430 = u15d * pr3;
+    r_q[204usize] = -(x131 * lam_7 - x129 * lam_8 - x75 * pr355 - u4d * x1945
+        - u13d
+            * (mi
+                * (2.0 * (x1 * x692 * pr417) - 2.0 * (x699 * pr417)
+                    + 2.0 * (x0 * x694 * pr417))
+                - mj
+                    * (2.0 * (x1084 * pr135) - 2.0 * (x1087 * x1694)
+                        + 2.0 * (x1088 * pr165))) - u14d * x2075 + u5d * x2007
+        - mj
+            * (x2076 * pr430 + x2077 * pr140 + x2398 * pr135 + x1088 * x3029
+                + x1694 * x2320 - x1087 * x2429 - x1084 * x2379 + x1522 * pr165
+                + x1087 * pr83) - x61 * (x64 * x3049 - x63 * x2875)
+        - mi
+            * (x2396 * pr296 - x3028 * pr89 - x1521 * pr359 - x2427 * pr31 + x2377 * pr60
+                + x2318 * pr334 + pr31 * pr83) + x83 * x2886 + u1d * x2375 - u2d * x2431
+        + u3d * x2898 + x2870 * pr77 - x2887 * pr39);
+    let pr418 = x62 * pr68;
+    r_q[205usize] = -(u4d * x1958 + u5d * x2012 - u14d * x2078 - u15d * x2079
+        - u16d * x2080 + x2081 + x2082
+        + u13d
+            * (2.0 * (x419 * pr204) + 2.0 * (x128 * pr39)
+                + mi
+                    * (2.0 * (x692.powi(2i32) * pr418) + 2.0 * (x696.powi(2i32) * pr418)
+                        + 2.0 * (x694.powi(2i32) * pr418))
+                - mj
+                    * (2.0 * (x1084 * x1776) + 2.0 * (x1087 * x1778)
+                        - 2.0 * (x1088 * x1779))
+                + x61 * x62 * (2.0 * ii11 - 2.0 * ii33 + 2.0 * (ij11 * x64.powi(2i32))))
+        + ij33 * (x128 * x2547 + x90 * x2946)
+        + mj
+            * (x1776 * x2398 - x1087 * x2435 - x1778 * x2320 - x1084 * x2382
+                - x1088 * x3031 - x1522 * x1779) - x83 * x2945 + x419 * x2533
+        - u3d * x2960 - u1d * x2386 - u2d * x2438
+        + mi
+            * (x2396 * pr269 - x3030 * pr89 - x1521 * pr270 + x2380 * pr60 + x2433 * pr31
+                - x2318 * pr333) - g * (mj * x1779 - mi * pr270) - x62 * x3040
+        - x61
+            * (ii33 * x2509 - x63 * x2920
+                + x64 * (lam_9 * pr236 + x2923 + x2924 - x2951 + x2952)));
+    let pr524 = d13 * x2086;
+    r_q[206usize] = x488 - u4d * x1968 + u5d * x2020
+        + u13d
+            * (mj
+                * (2.0 * (x1084 * x1810) + 2.0 * (x1087 * x1811) + 2.0 * (x1088 * x1812))
+                - (2.0 * (x90 * pr15) - ij11 * (2.0 * x65 - 2.0 * x686)) * pr7)
+        + u14d * x2083 + u15d * x2084 - u16d * x2085 + x77 * pr524
+        - mj
+            * (x1810 * x2398 - x1084 * x2388 - x1087 * x2441 + x1088 * x3032
+                - x1811 * x2320 + x1522 * x1812 + g * x1812 - u1d * x1810 + u2d * x1811)
+        - x61 * (x64 * x3050 - x63 * x2550) + u3d * x2991 - x2995 * pr39 - x83 * x2982;
+    r_q[207usize] = -(u4d * x1976 - u5d * x2025 - u14d * x2088 + u15d * x2090
+        + u13d
+            * (2.0 * (x90 * pr204) - 2.0 * (x83 * pr39)
+                - mj
+                    * (2.0 * (x1084 * x1832) - 2.0 * (x1087 * x1833)
+                        + 2.0 * (x1088 * x1835))) - x2092 + x90 * x2533 + x3001 * pr7
+        + u3d * x3005 - x83 * x2997 - ij33 * (x83 * x2547 + x90 * x2531)
+        - mj
+            * (x2091 * pr140 - x1084 * x2390 - x1832 * x2398 + x1087 * x2443
+                - x1833 * x2320 - x1088 * x3033 - x1522 * x1835 - g * x1835 + u1d * x1832
+                + u2d * x1833));
+    r_q[208usize] = 0.0;
+    r_q[209usize] = 0.0;
+    r_q[210usize] = -(u1d * x2307 - u2d * x2402);
+    r_q[211usize] = x64 * (x2588 + x2589 + x76 * x2541 + x2548 * pr15)
+        + mj * (x1097 * pr160 - x1096 * pr72 - x1100 * pr188) - u2d * x2348 + u3d * x2594
+        - mi * (pr66 * pr110 + pr23 * pr284 + pr93 * pr230) - x63 * x3047 - g * x2307;
+    r_q[212usize] = x2016 + u4d * x1895
+        + x64 * (x2658 + x2659 + x76 * x2675 - x2676 * pr15) + g * x2402
+        - mi * (pr66 * pr342 + pr93 * pr340 + pr23 * pr110)
+        - mj * (x1097 * pr470 - x1100 * pr72 - x1096 * pr476) + u1d * x2348 - u3d * x2700
+        - x63 * x3048;
+    r_q[213usize] = 0.0;
+    r_q[214usize] = 0.0;
+    r_q[215usize] = 0.0;
+    r_q[216usize] = 0.0;
+    r_q[217usize] = 0.0;
+    r_q[218usize] = 0.0;
+    r_q[219usize] = 0.0;
+    let pr530 = l5.powi(2i32) * x1093;
+    r_q[220usize] = -(x2081 + x2082 - u4d * x1947 - u5d * x2008 - u13d * x2075
+        - u14d
+            * (mi
+                * (2.0 * (pr302 * pr509) - 2.0 * (x1697 * pr530) + 2.0 * (pr244 * pr496))
+                - mj
+                    * (2.0 * (x1096 * pr136) - 2.0 * (x1100 * x1700)
+                        + 2.0 * (x1097 * pr166)))
+        + mi
+            * (x2396 * pr238 - x3028 * pr93 - x1521 * pr357 - x2427 * pr23
+                + x2318 * pr300 + x2377 * pr66 + pr23 * pr83) + x63 * x3049 - u1d * x2376
+        + u3d * x2895 + u2d * x2432
+        - x64 * (pr1 * pr355 - x2873 + x2874 - x76 * x2886 + x2887 * pr15)
+        - mj
+            * (x2093 * pr430 + x2094 * pr140 - x2398 * pr136 + x1096 * x2379
+                + x1100 * x2429 - x1097 * x3029 - x1700 * x2320 - x1522 * pr166
+                - x1100 * pr83));
+    let pr421 = x64 * x411;
+    r_q[221usize] = lam_6 * x489 + u4d * x1960 - u5d * x2013 + u13d * x2078
+        - u14d
+            * (mi * (2.0 * (x111 * pr302) - 2.0 * (pr1 * pr530) + 2.0 * (x112 * pr244))
+                + mj
+                    * (2.0 * (x1097 * x1781) - 2.0 * (x1096 * x1780)
+                        + 2.0 * (x1100 * pr152))) - lam_7 * x2097 + lam_8 * x2098
+        + lam_9 * pr421
+        + mi
+            * (x2396 * pr196 - x3030 * pr93 - x1521 * pr168 + x2433 * pr23 + x2380 * pr66
+                + x2318 * pr102 + g * pr168) - u1d * x2384 + u3d * x2961 + u2d * x2439
+        - x63 * (x2923 + x2924 - x2951 + x2952)
+        - x64 * (x2918 + x2919 - x76 * x2945 + x2946 * pr15)
+        - mj
+            * (x2096 * pr140 + x2095 * pr430 + x1100 * x2435 + x1096 * x2382
+                - x1780 * x2398 + x1097 * x3031 + x1522 * x1781 - x2320 * pr152
+                + g * x1781);
+    let pr525 = d13 * x2101;
+    r_q[222usize] = -(u4d * x1969 - u5d * x2021 - u13d * x2083
+        + u14d
+            * (x64 * (2.0 * (x1100 * pr1) + 2.0 * (x111 * x1096) + 2.0 * (x112 * x1097))
+                * pr25
+                - x63 * x64
+                    * (2.0 * (ij33 * x77.powi(2i32)) + ij11 * (2.0 * x705 - 2.0)))
+        - u15d * x2099 + x2102 + u16d * x2100
+        + mj
+            * ((x111 * x2398 - x2320 * pr1 + x112 * x1522) * pr123 + x1100 * x2441
+                + x1096 * x2388 - x1097 * x3032) + u3d * x2992 - x63 * x3050
+        - x64
+            * (x864 + x2549
+                - x77
+                    * (pr525 + (g * x112 - x111 * u1d + u2d * pr1) * pr11 + ij33 * x2995)
+                - x76 * x2982));
+    let pr623 = x2103 * pr222;
+    r_q[223usize] = -(u4d * x1978 - u5d * x2027 - u13d * x2088
+        + u14d
+            * (x64.powi(2i32) * pr623
+                + mj
+                    * (2.0 * (x1100 * pr112) - 2.0 * (x1096 * pr142)
+                        - 2.0 * (x1097 * pr174))) - u15d * x2105 - x2107
+        + mj
+            * (x2106 * pr140 + x1100 * x2443 - x2398 * pr142 - x2320 * pr112
+                - x1096 * x2390 - x1097 * x3033 - x1522 * pr174 - g * pr174 + u1d * pr142
+                + u2d * pr112)
+        + x64 * (x77 * x2533 - x76 * x2997 - ij33 * (x76 * x2547 + x77 * x2531))
+        - x63 * x3001 - u3d * x3007);
+    r_q[224usize] = 0.0;
+    r_q[225usize] = 0.0;
+    r_q[226usize] = -((x72 * u1d - x105 * u2d) * pr25);
+    r_q[227usize] = -(mj
+        * ((x72 * pr188 + x108 * pr160 - x105 * pr72) * pr3
+            + (g * x72 + x108 * u2d) * pr3) + ii33 * x2511 - x2548 * pr33 + x77 * x2541
+        + u3d * x2570);
+    r_q[228usize] = -(x485 - u4d * x1897
+        + mj
+            * ((x108 * x2398 - x108 * x1377 - x72 * pr72 + x105 * x2344 - x105 * x1522)
+                * pr3 - (g * x105 + x108 * u1d) * pr3) + x2676 * pr33 + x77 * x2675
+        + ii33 * x2688 + u3d * x2701);
+    r_q[229usize] = 0.0;
+    r_q[230usize] = 0.0;
+    r_q[231usize] = 0.0;
+    r_q[232usize] = 0.0;
+    r_q[233usize] = 0.0;
+    r_q[234usize] = 0.0;
+    r_q[235usize] = 0.0;
+    let pr606 = u14d * pr3;
+    let pr144 = l6.powi(2i32) * u16d;
+    let pr426 = x77 * pr144;
+    let pr306 = l6.powi(2i32) * u15d;
+    let pr427 = x77.powi(2i32) * pr306;
+    r_q[236usize] = x488 + u4d * x1949 - u5d * x2009
+        + mj
+            * (u13d * x2076 * pr3 + x2093 * pr606 + x2110 * pr426
+                - (2.0 * x630 - 2.0 * (x105 * pr91) - 2.0 * (x108 * pr162)) * pr427
+                - (x2398 * pr91 - x108 * x3029 - x75 * x2320 - x72 * x2429 + x105 * x2379
+                    + x1522 * pr162) * pr3 + (u1d * pr91 - x72 * pr83 - x75 * u2d) * pr3)
+        + x77 * (pr524 + x2884 + x2885) - u3d * x2896 - ii33 * x2870 + x2887 * pr33;
+    r_q[237usize] = -(x2102 - u4d * x1961 - u5d * x2014 - u13d * x2079 + x3039
+        + mj
+            * (x2112 * pr426 + x2095 * pr606
+                - (2.0 * x1953 - 2.0 * (x72 * pr48) + 2.0 * x2111) * pr427
+                - (x2320 * pr48 - x72 * x2435 - x2398 * pr19 - x1522 * pr47
+                    + x105 * x2382 + x108 * x3031) * pr3
+                + (u2d * pr48 - u1d * pr19 + g * pr47) * pr3)
+        + x77 * (x64 * pr525 + x2943 + x2944) + x2946 * pr33 + u3d * x2962);
+    r_q[238usize] = x477 - u4d * x1970 + u13d * x2084 + u14d * x2099 - u5d * x2022
+        + x77
+            * (d13 * (lam_6 * pr13 + x68 * lam_7 + x69 * lam_8) + x2980 + x2981
+                + (g * x102 - x99 * u1d - x68 * u2d) * pr11) - u3d * x2993 - x2995 * pr33
+        - mj
+            * ((2.0 * x1964 + 2.0 * x2018 + 2.0 * x2113) * pr427 + x2114 * pr426
+                + (x72 * x2441 - x99 * x2398 - x105 * x2388 + x108 * x3032 - x68 * x2320
+                    - x102 * x1522) * pr3);
+    let pr526 = d13 * x2116;
+    r_q[239usize] = u4d * x1982 + u5d * x2029 - u13d * x2090 + u14d * x2105
+        + u15d
+            * (pr623
+                + l6.powi(2i32) * mj * (2.0 * x550 + 2.0 * x627 + 2.0 * x974) * pr222)
+        + mj
+            * (x2115 * pr144
+                - l6
+                    * (x76 * (x105 * x2398 + x72 * x2320 + x108 * x1522)
+                        + x77 * (x72 * x2443 + x105 * x2390 + x108 * x3033)))
+        + u3d * x3010 - x77 * (x924 - x2996 + ij33 * x2547)
+        - x76
+            * (x862 - pr526 + x2532 - ij33 * x2531
+                + (g * x108 - x72 * u2d - x105 * u1d) * pr11);
+    r_q[240usize] = 0.0;
+    r_q[241usize] = 0.0;
+    r_q[242usize] = x3014 * pr11;
+    r_q[243usize] = -(x2555 + x2556
+        + mj * (x3034 + l6 * (x86 * pr188 + x160 * pr160 - x157 * pr72)) - u3d * x2595);
+    r_q[244usize] = u4d * x1898 - x2681 - x2682 - u3d * x2702
+        - mj
+            * (l6
+                * (x160 * x2398 - x160 * x1377 - x86 * pr72 + x157 * x2344
+                    - x157 * x1522) - l6 * (g * x157 + u1d * x160));
+    r_q[245usize] = 0.0;
+    r_q[246usize] = 0.0;
+    r_q[247usize] = 0.0;
+    r_q[248usize] = 0.0;
+    r_q[249usize] = 0.0;
+    r_q[250usize] = 0.0;
+    r_q[251usize] = 0.0;
+    let pr539 = l6 * u13d;
+    let pr375 = l6 * u14d;
+    let pr383 = l6.powi(2i32) * pr124;
+    r_q[252usize] = x2092 + u4d * x1950 - u5d * x2010 - x2890 + x2891
+        + mj
+            * (x2077 * pr539 + x2094 * pr375 + x2110 * pr383
+                - (2.0 * x640 - 2.0 * (x157 * pr132) - 2.0 * (x160 * pr194)) * pr144
+                - l6
+                    * (x2398 * pr132 - x160 * x3029 - x89 * x2320 - x86 * x2429
+                        + x157 * x2379 + x1522 * pr194)
+                + l6 * (u1d * pr132 - x86 * pr83 - x89 * u2d)) + u3d * x2897;
+    r_q[253usize] = x2107 + u4d * x1962 - u5d * x2015 + u13d * x2080 + x2951 - x2952
+        + u3d * x2963
+        - mj
+            * (x2096 * pr375 + x2112 * pr383
+                + (2.0 * x1954 - 2.0 * (x86 * pr29) - 2.0 * x2117) * pr144
+                + l6
+                    * (x86 * x2435 - x1768 * x2398 + x2320 * pr29 + x1522 * x1740
+                        - x157 * x2382 - x160 * x3031)
+                + l6 * (u1d * x1768 - u2d * pr29 + g * x1740));
+    r_q[254usize] = x76 * pr526 - u4d * x1971 - u5d * x2023 - u13d * x2085 - u14d * x2100
+        + x2985 - x2986 - u3d * x2994
+        - mj
+            * (x2114 * pr383 - (2.0 * x1965 + 2.0 * x2017 + 2.0 * x2118) * pr144
+                + l6
+                    * (x2320 * pr49 + x86 * x2441 - x157 * x2388 + x160 * x3032
+                        + x2398 * pr37 + x1522 * pr58)
+                - l6 * (u2d * pr49 - g * pr58 + u1d * pr37));
+    r_q[255usize] = d13 * (x90 * lam_6 + x93 * lam_7 + x96 * lam_8) + x2999 - x3000
+        - mj
+            * (x318 * pr536 - x2091 * pr539 + x2106 * pr375 - x2115 * pr306
+                + (2.0 * pr609 + 2.0 * (x86 * x93) + 2.0 * pr610) * pr144 + x2030 * pr537
+                + l6
+                    * (x86 * x2443 + x157 * x2390 - x163 * x2398 - x93 * x2320
+                        + x160 * x3033 - x166 * x1522) + x3013 * pr535
+                - l6 * (g * x166 - u1d * x163 - x93 * u2d));
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x138 * pr100) + mg * x3051 + mi * x3053 + x3055 * pr54
+        + x3056 * pr61 - mh * x3052 - mj * x3054);
+    let pr231 = u3 * x3059;
+    let pr183 = u3 * x2123;
+    let pr232 = u3 * x3060;
+    let pr184 = u3 * x2127;
+    r_u[3usize] = -(2.0 * (u3 * pr346) + x3057 * pr54 + x3058 * pr61 + x2121 * pr100
+        + mg * pr231 + mh * pr183 + mi * pr232 + mj * pr184);
+    r_u[4usize] = -(x3063 + mg * x2133 + mh * x2137 + mi * x2141 + mj * x2145
+        + me * x3061 + x3064);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(2.0 * x940 + x2147 * pr54);
+    r_u[7usize] = 0.0;
+    r_u[8usize] = -(mg * x3065 + mh * x3066);
+    r_u[9usize] = -(mg * x3067 + mh * x3068);
+    r_u[10usize] = x3069 * pr10;
+    r_u[11usize] = mh * x3070;
+    r_u[12usize] = -(mi * x3071 + mj * x3072);
+    r_u[13usize] = -(mi * x3073 + mj * x3074);
+    r_u[14usize] = x3075 * pr11;
+    r_u[15usize] = mj * x3076;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    let pr438 = x2119 * pr189;
+    r_u[18usize] = -(mh * x3077 + mj * x3079 - pr438 - mg * x3082 - mi * x3078
+        + me * x3080 + mf * x3081);
+    r_u[19usize] = x3063 + x3064 + mi * x3083 + mj * x2126 + me * x3084 + mg * x3085
+        + mh * x2122;
+    let pr227 = u3 * x2134;
+    let pr185 = u3 * x2138;
+    let pr228 = u3 * x2142;
+    let pr186 = u3 * x2146;
+    let pr440 = x3086 * pr54;
+    let pr441 = x3087 * pr61;
+    r_u[20usize] = 2.0 * pr325 + mg * pr227 + mh * pr185 + mi * pr228 + mj * pr186
+        + pr440 + pr441;
+    r_u[21usize] = 0.0;
+    r_u[22usize] = 0.0;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = -(mg * x3088 - mh * x3089);
+    r_u[25usize] = mg * x3090 - mh * x3091;
+    r_u[26usize] = x3092 * pr10;
+    r_u[27usize] = mh * x3093;
+    r_u[28usize] = -(mi * x3094 - mj * x3095);
+    r_u[29usize] = mi * x3096 - mj * x3097;
+    r_u[30usize] = x3098 * pr11;
+    r_u[31usize] = mj * x3099;
+    r_u[32usize] = 0.0;
+    r_u[33usize] = 0.0;
+    r_u[34usize] = x1 * x3148 + x138 * pr438 + mg * (x196 * x3051 + x194 * x3082)
+        + x54 * x3113 + x148 * x3116 + x54 * x3122 + x108 * x3136 + x160 * x3139
+        + x108 * x3145 - mi * (x266 * x3053 - x264 * x3078)
+        - mj * (x294 * x3079 - x296 * x3054) - x3080 * pr192 - x3081 * pr234
+        - mh * (x224 * x3077 + x226 * x3052) + x3101 * pr105 - x48 * x3106 - x3117 * pr95
+        + x3124 * pr106 - x102 * x3129 - x3140 * pr97 - x0 * x3147;
+    r_u[35usize] = x1017 + x1018 + x138 * pr439 + x3084 * pr192 + x3062 * pr234
+        + mi * (x264 * x3083 - x266 * pr232) + mj * (x294 * x2126 - x296 * pr184)
+        + x3149 * pr105 + x3158 * pr106 + x48 * x3151 - x54 * x3153 + x148 * x3154
+        - x3155 * pr95 - x54 * x3157 + x102 * x3160 - x108 * x3162 + x160 * x3163
+        - x3164 * pr97 - x108 * x3166 + mg * (x194 * x3085 + x196 * pr231)
+        + mh * (x224 * x2122 + x226 * pr183) - x1 * x3169 - x0 * x3168;
+    r_u[36usize] = 2.0 * (x138 * pr325) + x1 * x3193 + mg * (x196 * x2133 + x194 * pr227)
+        + mh * (x226 * x2137 + x224 * pr185) + mi * (x264 * pr228 - x266 * x2141)
+        + mj * (x294 * pr186 - x296 * x2145) + x48 * x3174 - x54 * x3176 + x148 * x3177
+        - x54 * x3180 + x102 * x3185 - x108 * x3187 + x160 * x3188 - x108 * x3191
+        + x3171 * pr105 - x3178 * pr95 + x3182 * pr106 - x3189 * pr97 + x721 * pr440
+        + x726 * pr441 - x0 * x3192;
+    r_u[37usize] = 0.0;
+    r_u[38usize] = x1 * x3194;
+    r_u[39usize] = 0.0;
+    r_u[40usize] = -(x48 * x3201 + x54 * x3204 + x148 * x3211 + x54 * x3217
+        - mg * (x196 * x3065 - x194 * x3088) - mh * (x226 * x3066 + x224 * x3089)
+        - x3197 * pr105 + x3212 * pr95);
+    r_u[41usize] = mg * (x196 * x3067 + x194 * x3090)
+        + mh * (x226 * x3068 - x224 * x3091) + x3218 * pr105 + x148 * x3228
+        + x3229 * pr95 + x54 * x3233 + x48 * x3221 - x54 * x3223;
+    let pr245 = l6 * x3069;
+    let pr199 = l6 * x3092;
+    r_u[42usize] = x148 * x3239 + x3240 * pr95 - x54 * x3243
+        - mh * (x226 * pr245 - x224 * pr199) - x48 * x3235 - x54 * x3237;
+    r_u[43usize] = x148 * x3244 + x3245 * pr95 - mh * (x226 * x3070 - x224 * x3093);
+    r_u[44usize] = -(mi * (x266 * x3071 + x264 * x3094)
+        + mj * (x296 * x3072 - x294 * x3095) + x102 * x3252 + x108 * x3255 + x160 * x3262
+        + x108 * x3268 - x3248 * pr106 + x3263 * pr97);
+    r_u[45usize] = mi * (x264 * x3096 - x266 * x3073) + x3269 * pr106 + x160 * x3279
+        + x3280 * pr97 + x108 * x3284 - mj * (x296 * x3074 + x294 * x3097) + x102 * x3272
+        - x108 * x3274;
+    let pr246 = l6 * x3075;
+    let pr200 = l6 * x3098;
+    r_u[46usize] = mj * (x296 * pr246 + x294 * pr200) + x160 * x3290 + x3291 * pr97
+        - x108 * x3294 - x102 * x3286 - x108 * x3288;
+    r_u[47usize] = mj * (x296 * x3076 + x294 * x3099) + x160 * x3295 + x3296 * pr97;
+    r_u[48usize] = 0.0;
+    r_u[49usize] = 0.0;
+    r_u[50usize] = -(x1017 + x1018 + x0 * x3148 + x1 * x3147 + x3077 * pr543
+        + x3079 * pr550 - x51 * x3113 - x145 * x3116 - x51 * x3122 - x105 * x3136
+        - x157 * x3139 - x105 * x3145 - x142 * pr438 - x3082 * pr540 - x3078 * pr547
+        - x3101 * pr94 + x45 * x3106 + x3117 * pr76 - x3124 * pr96 + x99 * x3129
+        + x3140 * pr78 + x3080 * pr348 + x3081 * pr349);
+    let pr527 = l5 * x3297;
+    let pr528 = l5 * x3298;
+    r_u[51usize] = x142 * pr439 + x0 * x3169 - mh * (x226 * x2125 - x225 * x2122)
+        + mi * (x265 * x3083 + x266 * pr527) + mj * (x295 * x2126 + x296 * x2129)
+        + x3149 * pr94 + x3158 * pr96 + x3084 * pr348 + x3062 * pr349
+        + mg * (x195 * x3085 - x196 * pr528) + x45 * x3151 - x51 * x3153 + x145 * x3154
+        - x3155 * pr76 - x51 * x3157 + x99 * x3160 - x105 * x3162 + x157 * x3163
+        - x3164 * pr78 - x105 * x3166 - x1 * x3168;
+    r_u[52usize] = mg * (x195 * pr227 + x196 * x3299)
+        + mh * (x225 * pr185 + x226 * x3300) + mi * (x265 * pr228 - x266 * x3301)
+        + mj * (x295 * pr186 - x296 * x3302) + x45 * x3174 - x51 * x3176 + x145 * x3177
+        - x51 * x3180 + x99 * x3185 - x105 * x3187 + x157 * x3188 - x105 * x3191
+        + x3171 * pr94 - x3178 * pr76 + x3182 * pr96 - x3189 * pr78 + x2303 * pr440
+        + x2304 * pr441 - x1 * x3192 - x0 * x3193
+        - u3 * (id22 + if22 - 2.0 * (x142 * pr487));
+    let pr446 = u3 * id22;
+    r_u[53usize] = -pr446;
+    r_u[54usize] = -(x0 * x3194);
+    let pr447 = u3 * if22;
+    r_u[55usize] = -pr447;
+    r_u[56usize] = -(x45 * x3201 + x51 * x3204 + x145 * x3211 + x51 * x3217
+        + mg * (x195 * x3088 - x196 * x3303) - x3197 * pr94 + x3212 * pr76
+        - mh * (x226 * x3304 + x225 * x3089));
+    r_u[57usize] = mg * (x195 * x3090 - x196 * x3305)
+        + mh * (x226 * x3306 - x225 * x3091) + x3218 * pr94 + x145 * x3228 + x3229 * pr76
+        + x51 * x3233 + x45 * x3221 - x51 * x3223;
+    let pr247 = l6 * x3307;
+    r_u[58usize] = x145 * x3239 + x3240 * pr76 - x51 * x3243
+        + mh * (x225 * pr199 + x226 * pr247) - x45 * x3235 - x51 * x3237;
+    r_u[59usize] = x145 * x3244 + x3245 * pr76 + mh * (x225 * x3093 + x226 * x3308);
+    r_u[60usize] = -(x99 * x3252 + x105 * x3255 + x157 * x3262 + x105 * x3268
+        + mi * (x265 * x3094 + x266 * x3309) + mj * (x296 * x3310 - x295 * x3095)
+        - x3248 * pr96 + x3263 * pr78);
+    r_u[61usize] = mi * (x265 * x3096 + x266 * x3311) + x3269 * pr96 + x157 * x3279
+        + x3280 * pr78 + x105 * x3284 - mj * (x296 * x3312 + x295 * x3097) + x99 * x3272
+        - x105 * x3274;
+    let pr248 = l6 * x3313;
+    r_u[62usize] = x157 * x3290 + x3291 * pr78 - x105 * x3294
+        + mj * (x295 * pr200 - x296 * pr248) - x99 * x3286 - x105 * x3288;
+    r_u[63usize] = x157 * x3295 + x3296 * pr78 + mj * (x295 * x3099 - x296 * x3314);
+    r_u[64usize] = 0.0;
+    r_u[65usize] = 0.0;
+    let pr435 = x719 * pr54;
+    let pr615 = x724 * pr61;
+    r_u[66usize] = x0 * x2597 - x3055 * pr435 - x3056 * pr615 - x3051 * pr541
+        - x3053 * pr548 + x17 * x3113 + x32 * x3116 + x17 * x3122 + x72 * x3136
+        + x86 * x3139 + x72 * x3145 + x3052 * pr544 + x3054 * pr551 - x13 * x3106
+        - x3101 * pr113 - x3117 * pr69 - x68 * x3129 - x3124 * pr115 - x3140 * pr70
+        - x1 * x2598
+        - u3
+            * (2.0 * x873 - x0 * (x321 - x453 + x455 - x865)
+                + x1 * (x320 + x323 - x454 - x456));
+    r_u[67usize] = u3
+        * (ic22 + id22 + ie22 + if22 + x0 * (x319 + x320 + x323 + x469)
+            + x1 * (x321 + x322 + x324 + x455)) + x0 * x2598 + x1 * x2597 - x3057 * pr435
+        - x3058 * pr615 + mh * (x239 * x2125 - x234 * pr183)
+        + mj * (x309 * x2129 - x304 * pr184) - x3149 * pr113 - x3158 * pr115
+        + mg * (x202 * pr528 - x201 * pr231) + mi * (x272 * pr527 - x271 * pr232)
+        + x13 * x3151 - x17 * x3153 + x32 * x3154 - x3155 * pr69 - x17 * x3157
+        + x68 * x3160 - x72 * x3162 + x86 * x3163 - x3164 * pr70 - x72 * x3166
+        - x2121 * pr325;
+    r_u[68usize] = -(me * (x719 * x3061 + x721 * (2.0 * x935 - x2130 * pr9))
+        + mf * (x724 * x3062 + x726 * x3081) - x13 * x3174 + x17 * x3176 - x32 * x3177
+        + x17 * x3180 - x68 * x3185 + x72 * x3187 - x86 * x3188 + x72 * x3191
+        - mc * (x2119 * pr290 - u5 * x141 * x2120) + mg * (x201 * x2133 + x202 * x3299)
+        + mh * (x234 * x2137 + x239 * x3300) + mi * (x271 * x2141 + x272 * x3301)
+        + mj * (x304 * x2145 + x309 * x3302) + x3171 * pr113 + x3178 * pr69
+        + x3182 * pr115 + x3189 * pr70);
+    r_u[69usize] = 0.0;
+    r_u[70usize] = u3 * (2.0 * x455 - 2.0 * x875 - x3315) - x2147 * pr435;
+    r_u[71usize] = 0.0;
+    r_u[72usize] = -(x13 * x3201 + x17 * x3204 + x32 * x3211 + x17 * x3217
+        + mg * (x202 * x3303 + x201 * x3065) + mh * (x239 * x3304 + x234 * x3066)
+        + x3197 * pr113 + x3212 * pr69);
+    r_u[73usize] = -(mg * (x201 * x3067 - x202 * x3305)
+        + mh * (x239 * x3306 + x234 * x3068) + x3218 * pr113 - x32 * x3228 - x3229 * pr69
+        - x17 * x3233 - x13 * x3221 + x17 * x3223);
+    r_u[74usize] = x32 * x3239 + x3240 * pr69 - x17 * x3243
+        + mh * (x234 * pr245 - x239 * pr247) - x13 * x3235 - x17 * x3237;
+    r_u[75usize] = x32 * x3244 + x3245 * pr69 + mh * (x234 * x3070 - x239 * x3308);
+    r_u[76usize] = -(x68 * x3252 + x72 * x3255 + x86 * x3262 + x72 * x3268
+        + mi * (x272 * x3309 + x271 * x3071) + mj * (x309 * x3310 + x304 * x3072)
+        + x3248 * pr115 + x3263 * pr70);
+    r_u[77usize] = -(mi * (x271 * x3073 - x272 * x3311)
+        + mj * (x309 * x3312 + x304 * x3074) + x3269 * pr115 - x86 * x3279 - x3280 * pr70
+        - x72 * x3284 - x68 * x3272 + x72 * x3274);
+    r_u[78usize] = x86 * x3290 + x3291 * pr70 - x72 * x3294
+        + mj * (x304 * pr246 - x309 * pr248) - x68 * x3286 - x72 * x3288;
+    r_u[79usize] = x86 * x3295 + x3296 * pr70 + mj * (x304 * x3076 - x309 * x3314);
+    r_u[80usize] = 0.0;
+    r_u[81usize] = 0.0;
+    r_u[82usize] = 0.0;
+    r_u[83usize] = pr446;
+    r_u[84usize] = 0.0;
+    r_u[85usize] = 0.0;
+    r_u[86usize] = 0.0;
+    r_u[87usize] = 0.0;
+    r_u[88usize] = 0.0;
+    r_u[89usize] = 0.0;
+    r_u[90usize] = 0.0;
+    r_u[91usize] = 0.0;
+    r_u[92usize] = 0.0;
+    r_u[93usize] = 0.0;
+    r_u[94usize] = 0.0;
+    r_u[95usize] = 0.0;
+    r_u[96usize] = 0.0;
+    r_u[97usize] = 0.0;
+    r_u[98usize] = -(x1 * pr350 + x3146 + x3080 * pr294 + x3081 * pr130);
+    r_u[99usize] = x941 - x3167 + x3084 * pr294 + x3062 * pr130;
+    r_u[100usize] = -(u3 * (2.0 * x455 - x3315) - x3086 * pr326 - x3087 * pr293);
+    r_u[101usize] = 0.0;
+    r_u[102usize] = 0.0;
+    let pr488 = if22 * pr129;
+    r_u[103usize] = -pr488;
+    r_u[104usize] = 0.0;
+    r_u[105usize] = 0.0;
+    r_u[106usize] = 0.0;
+    r_u[107usize] = 0.0;
+    r_u[108usize] = 0.0;
+    r_u[109usize] = 0.0;
+    r_u[110usize] = 0.0;
+    r_u[111usize] = 0.0;
+    r_u[112usize] = 0.0;
+    r_u[113usize] = 0.0;
+    r_u[114usize] = 0.0;
+    r_u[115usize] = pr447;
+    r_u[116usize] = 0.0;
+    r_u[117usize] = 0.0;
+    r_u[118usize] = pr488;
+    r_u[119usize] = 0.0;
+    r_u[120usize] = 0.0;
+    r_u[121usize] = 0.0;
+    r_u[122usize] = 0.0;
+    r_u[123usize] = 0.0;
+    r_u[124usize] = 0.0;
+    r_u[125usize] = 0.0;
+    r_u[126usize] = 0.0;
+    r_u[127usize] = 0.0;
+    r_u[128usize] = 0.0;
+    r_u[129usize] = 0.0;
+    r_u[130usize] = mg * (x3051 * pr59 - x3082 * pr30) + x29 * x3116
+        + mh * (x1066 * x3077 + x1063 * x3052) + x3101 * pr75 - x3117 * pr38
+        - x6 * (x8 * x3106 + x9 * x3316);
+    r_u[131usize] = -(mh * (x1067 * x2125 + x1066 * x2122 + x1063 * pr183) - x3149 * pr75
+        - x29 * x3154 + x3155 * pr38 - mg * (x3298 * pr329 - x3085 * pr30 + pr59 * pr231)
+        - x6 * (x8 * x3151 + x9 * x3317));
+    r_u[132usize] = x6 * (x9 * x3318 + x8 * x3174)
+        + mg * (x2133 * pr59 - pr30 * pr227 - x3299 * pr88)
+        - mh * (x1063 * x2137 + x1066 * pr185 - x1067 * x3300) + x29 * x3177
+        + x3171 * pr75 - x3178 * pr38;
+    r_u[133usize] = 0.0;
+    r_u[134usize] = 0.0;
+    r_u[135usize] = 0.0;
+    r_u[136usize] = x6 * (x9 * x3319 - x8 * x3201) - x29 * x3211
+        + mg * (x3065 * pr59 - x3303 * pr88 + x3088 * pr30)
+        - mh * (x1063 * x3066 - x1067 * x3304 + x1066 * x3089) + x3197 * pr75
+        - x3212 * pr38;
+    r_u[137usize] = x6 * (x9 * x3320 + x8 * x3221)
+        + mg * (x3067 * pr59 - x3090 * pr30 + x3305 * pr88)
+        - mh * (x1063 * x3068 - x1067 * x3306 - x1066 * x3091) + x3218 * pr75
+        + x29 * x3228 + x3229 * pr38;
+    r_u[138usize] = -(x6 * (x8 * x3235 - x9 * x3321) - x29 * x3239 - x3240 * pr38
+        - mh * (x1063 * pr245 - x1066 * pr199 + x1067 * pr247));
+    r_u[139usize] = x29 * x3244 + x3245 * pr38
+        + mh * (x1063 * x3070 - x1066 * x3093 + x1067 * x3308);
+    r_u[140usize] = 0.0;
+    r_u[141usize] = 0.0;
+    r_u[142usize] = 0.0;
+    r_u[143usize] = 0.0;
+    r_u[144usize] = 0.0;
+    r_u[145usize] = 0.0;
+    r_u[146usize] = -(x9 * (x3104 + x3105 - x21 * x3116 + x3117 * pr14)
+        + mg * (x3051 * pr65 - x3082 * pr22) + mh * (x1079 * x3077 + x1075 * x3052)
+        - x8 * x3316);
+    r_u[147usize] = -(x8 * x3317 - mg * (x3085 * pr22 - x3298 * pr243 - pr65 * pr231)
+        - mh * (x1079 * x2122 + x1075 * pr183 + x1076 * x2125)
+        - x9 * (x2626 - x3150 + x21 * x3154 - x3155 * pr14));
+    r_u[148usize] = x9 * (x2580 - x3173 + x21 * x3177 - x3178 * pr14)
+        + mg * (pr22 * pr227 - x2133 * pr65 + x3299 * pr92)
+        + mh * (x1079 * pr185 + x1075 * x2137 - x1076 * x3300) - x8 * x3318;
+    r_u[149usize] = 0.0;
+    r_u[150usize] = 0.0;
+    r_u[151usize] = 0.0;
+    r_u[152usize] = -(x9 * (x3199 + x3200 + x21 * x3211 + x3212 * pr14) + x8 * x3319
+        + mg * (x3088 * pr22 + x3065 * pr65 - x3303 * pr92)
+        - mh * (x1079 * x3089 + x1075 * x3066 - x1076 * x3304));
+    r_u[153usize] = x9 * (x1038 - x3220 + x21 * x3228 + x3229 * pr14)
+        + mg * (x3090 * pr22 - x3067 * pr65 - x3305 * pr92)
+        - mh * (x1079 * x3091 - x1075 * x3068 + x1076 * x3306) - x8 * x3320;
+    r_u[154usize] = -(x9 * (x1040 - x3234 - x21 * x3239 - x3240 * pr14) + x8 * x3321
+        + mh * (x1076 * pr247 - x1079 * pr199 + x1075 * pr245));
+    r_u[155usize] = x9 * (x21 * x3244 + x3245 * pr14)
+        + mh * (x1079 * x3093 - x1076 * x3308 - x1075 * x3070);
+    r_u[156usize] = 0.0;
+    r_u[157usize] = 0.0;
+    r_u[158usize] = 0.0;
+    r_u[159usize] = 0.0;
+    r_u[160usize] = 0.0;
+    r_u[161usize] = 0.0;
+    r_u[162usize] = -((x17 * x3077 - x51 * x3052) * pr24 + x22 * x3116 - ig33 * x3101
+        + x3117 * pr32);
+    r_u[163usize] = -((x54 * x2125 - x17 * x2122 + x2123 * pr156) * pr24 - ig33 * x3149
+        + x3155 * pr32 + x22 * x3154);
+    r_u[164usize] = (x2138 * pr155 - x51 * x2137 + x54 * x3300) * pr24 - x22 * x3177
+        + ig33 * x3171 - x3178 * pr32;
+    r_u[165usize] = 0.0;
+    r_u[166usize] = 0.0;
+    r_u[167usize] = 0.0;
+    r_u[168usize] = x22 * x3211 - (x51 * x3066 - x54 * x3304 - x17 * x3089) * pr24
+        + ig33 * x3197 - x3212 * pr32;
+    r_u[169usize] = ig33 * x3218 + x3229 * pr32 - x22 * x3228
+        - (x51 * x3068 - x54 * x3306 + x17 * x3091) * pr24;
+    r_u[170usize] = x3240 * pr32 - x22 * x3239
+        + (x51 * pr245 + x17 * pr199 + x54 * pr247) * pr24;
+    r_u[171usize] = x3245 * pr32 - x22 * x3244
+        + (x17 * x3093 + x51 * x3070 + x54 * x3308) * pr24;
+    r_u[172usize] = 0.0;
+    r_u[173usize] = 0.0;
+    r_u[174usize] = 0.0;
+    r_u[175usize] = 0.0;
+    r_u[176usize] = 0.0;
+    r_u[177usize] = 0.0;
+    r_u[178usize] = x3120 - x3121 - (x32 * x3077 - x145 * x3052) * pr10;
+    r_u[179usize] = -(x2649 - x3156
+        + (x148 * x2125 - x32 * x2122 + x145 * pr183) * pr10);
+    r_u[180usize] = -(x2502 - x3179
+        - (x32 * pr185 - x145 * x2137 + x148 * x3300) * pr10);
+    r_u[181usize] = 0.0;
+    r_u[182usize] = 0.0;
+    r_u[183usize] = 0.0;
+    r_u[184usize] = -(x3215 - x3216
+        + (x145 * x3066 - x148 * x3304 - x32 * x3089) * pr10);
+    r_u[185usize] = x3231 + x3232 - (x145 * x3068 - x148 * x3306 + x32 * x3091) * pr10;
+    r_u[186usize] = -(x3241 + x3242
+        - (x3069 * pr103 + x32 * pr199 + x3307 * pr84) * pr10);
+    r_u[187usize] = (x32 * x3093 + x145 * x3070 + x148 * x3308) * pr10;
+    r_u[188usize] = 0.0;
+    r_u[189usize] = 0.0;
+    r_u[190usize] = 0.0;
+    r_u[191usize] = 0.0;
+    r_u[192usize] = 0.0;
+    r_u[193usize] = 0.0;
+    r_u[194usize] = mi * (x3053 * pr60 - x3078 * pr31) + x83 * x3139
+        + mj * (x1087 * x3079 + x1084 * x3054) + x3124 * pr77 - x3140 * pr39
+        - x61 * (x63 * x3129 + x64 * x3322);
+    r_u[195usize] = -(mj * (x1087 * x2126 + x1088 * x2129 + x1084 * pr184) - x3158 * pr77
+        + mi * (x3083 * pr31 - x3297 * pr332 - pr60 * pr232) - x83 * x3163 + x3164 * pr39
+        - x61 * (x63 * x3160 + x64 * x3323));
+    r_u[196usize] = x61 * (x64 * x3324 + x63 * x3185)
+        + mi * (x2141 * pr60 - pr31 * pr228 - x3301 * pr89)
+        - mj * (x1084 * x2145 + x1087 * pr186 - x1088 * x3302) + x83 * x3188
+        + x3182 * pr77 - x3189 * pr39;
+    r_u[197usize] = 0.0;
+    r_u[198usize] = 0.0;
+    r_u[199usize] = 0.0;
+    r_u[200usize] = 0.0;
+    r_u[201usize] = 0.0;
+    r_u[202usize] = 0.0;
+    r_u[203usize] = 0.0;
+    r_u[204usize] = x61 * (x64 * x3325 - x63 * x3252) - x83 * x3262
+        + mi * (x3071 * pr60 - x3309 * pr89 + x3094 * pr31)
+        - mj * (x1084 * x3072 - x1088 * x3310 + x1087 * x3095) + x3248 * pr77
+        - x3263 * pr39;
+    r_u[205usize] = x61 * (x64 * x3326 + x63 * x3272)
+        + mi * (x3073 * pr60 - x3096 * pr31 + x3311 * pr89)
+        - mj * (x1084 * x3074 - x1088 * x3312 - x1087 * x3097) + x3269 * pr77
+        + x83 * x3279 + x3280 * pr39;
+    r_u[206usize] = -(x61 * (x63 * x3286 - x64 * x3327) - x83 * x3290 - x3291 * pr39
+        - mj * (x1084 * pr246 - x1087 * pr200 + x1088 * pr248));
+    r_u[207usize] = x83 * x3295 + x3296 * pr39
+        + mj * (x1084 * x3076 - x1087 * x3099 + x1088 * x3314);
+    r_u[208usize] = 0.0;
+    r_u[209usize] = 0.0;
+    r_u[210usize] = -(x64 * (x3127 + x3128 - x76 * x3139 + x3140 * pr15)
+        + mi * (x3053 * pr66 - x3078 * pr23) + mj * (x1100 * x3079 + x1096 * x3054)
+        - x63 * x3322);
+    r_u[211usize] = x64 * (x2657 - x3159 + x76 * x3163 - x3164 * pr15)
+        + mi * (x3083 * pr23 - x3297 * pr244 - pr66 * pr232)
+        + mj * (x1100 * x2126 + x1096 * pr184 + x1097 * x2129) - x63 * x3323;
+    r_u[212usize] = x64 * (x2587 - x3184 + x76 * x3188 - x3189 * pr15)
+        + mi * (pr23 * pr228 - x2141 * pr66 + x3301 * pr93)
+        + mj * (x1100 * pr186 + x1096 * x2145 - x1097 * x3302) - x63 * x3324;
+    r_u[213usize] = 0.0;
+    r_u[214usize] = 0.0;
+    r_u[215usize] = 0.0;
+    r_u[216usize] = 0.0;
+    r_u[217usize] = 0.0;
+    r_u[218usize] = 0.0;
+    r_u[219usize] = 0.0;
+    r_u[220usize] = -(x64 * (x3250 + x3251 + x76 * x3262 + x3263 * pr15) + x63 * x3325
+        + mi * (x3094 * pr23 + x3071 * pr66 - x3309 * pr93)
+        - mj * (x1100 * x3095 + x1096 * x3072 - x1097 * x3310));
+    r_u[221usize] = x64 * (x1049 - x3271 + x76 * x3279 + x3280 * pr15)
+        + mi * (x3096 * pr23 - x3073 * pr66 - x3311 * pr93)
+        - mj * (x1100 * x3097 - x1096 * x3074 + x1097 * x3312) - x63 * x3326;
+    r_u[222usize] = -(x64 * (x1051 - x3285 - x76 * x3290 - x3291 * pr15) + x63 * x3327
+        + mj * (x1097 * pr248 - x1100 * pr200 + x1096 * pr246));
+    r_u[223usize] = x64 * (x76 * x3295 + x3296 * pr15)
+        + mj * (x1100 * x3099 - x1097 * x3314 - x1096 * x3076);
+    r_u[224usize] = 0.0;
+    r_u[225usize] = 0.0;
+    r_u[226usize] = -((x72 * x3079 - x105 * x3054) * pr25 + x77 * x3139 - ii33 * x3124
+        + x3140 * pr33);
+    r_u[227usize] = (x72 * x2126 - x108 * x2129 - x2127 * pr158) * pr25 + ii33 * x3158
+        - x3164 * pr33 - x77 * x3163;
+    r_u[228usize] = (x2146 * pr157 - x105 * x2145 + x108 * x3302) * pr25 - x77 * x3188
+        + ii33 * x3182 - x3189 * pr33;
+    r_u[229usize] = 0.0;
+    r_u[230usize] = 0.0;
+    r_u[231usize] = 0.0;
+    r_u[232usize] = 0.0;
+    r_u[233usize] = 0.0;
+    r_u[234usize] = 0.0;
+    r_u[235usize] = 0.0;
+    r_u[236usize] = x77 * x3262 - (x105 * x3072 - x108 * x3310 - x72 * x3095) * pr25
+        + ii33 * x3248 - x3263 * pr33;
+    r_u[237usize] = ii33 * x3269 + x3280 * pr33 - x77 * x3279
+        - (x105 * x3074 - x108 * x3312 + x72 * x3097) * pr25;
+    r_u[238usize] = x3291 * pr33 - x77 * x3290
+        + (x105 * pr246 + x72 * pr200 + x108 * pr248) * pr25;
+    r_u[239usize] = x3296 * pr33 - x77 * x3295
+        + (x72 * x3099 + x105 * x3076 + x108 * x3314) * pr25;
+    r_u[240usize] = 0.0;
+    r_u[241usize] = 0.0;
+    r_u[242usize] = x3143 - x3144 - (x86 * x3079 - x157 * x3054) * pr11;
+    r_u[243usize] = -(x2680 - x3165
+        - (x86 * x2126 - x160 * x2129 - x157 * pr184) * pr11);
+    r_u[244usize] = -(x2554 - x3190
+        - (x86 * pr186 - x157 * x2145 + x160 * x3302) * pr11);
+    r_u[245usize] = 0.0;
+    r_u[246usize] = 0.0;
+    r_u[247usize] = 0.0;
+    r_u[248usize] = 0.0;
+    r_u[249usize] = 0.0;
+    r_u[250usize] = 0.0;
+    r_u[251usize] = 0.0;
+    r_u[252usize] = -(x3266 - x3267
+        + (x157 * x3072 - x160 * x3310 - x86 * x3095) * pr11);
+    r_u[253usize] = x3282 + x3283 - (x157 * x3074 - x160 * x3312 + x86 * x3097) * pr11;
+    r_u[254usize] = -(x3292 + x3293
+        - (x3075 * pr104 + x86 * pr200 + x3313 * pr85) * pr11);
+    r_u[255usize] = (x86 * x3099 + x157 * x3076 + x160 * x3314) * pr11;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = -1.0;
+    r_r[8usize] = 0.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = -x373;
+    r_r[12usize] = -1.0;
+    r_r[13usize] = 0.0;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = -(rr - x374 + x375);
+    r_r[16usize] = 0.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = 0.0;
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = -1.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = 0.0;
+    r_r[25usize] = 0.0;
+    r_r[26usize] = -1.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = 0.0;
+    r_r[32usize] = 0.0;
+    r_r[33usize] = 0.0;
+    r_r[34usize] = 0.0;
+    r_r[35usize] = 0.0;
+    r_r[36usize] = 0.0;
+    r_r[37usize] = 0.0;
+    r_r[38usize] = 0.0;
+    r_r[39usize] = 0.0;
+    r_r[40usize] = 0.0;
+    r_r[41usize] = 0.0;
+    r_r[42usize] = 0.0;
+    r_r[43usize] = 0.0;
+    r_r[44usize] = 0.0;
+    r_r[45usize] = 0.0;
+    r_r[46usize] = 0.0;
+    r_r[47usize] = 0.0;
+    r_r[48usize] = 0.0;
+    r_r[49usize] = 0.0;
+    r_r[50usize] = 0.0;
+    r_r[51usize] = 0.0;
+    r_r[52usize] = 0.0;
+    r_r[53usize] = 0.0;
+    r_r[54usize] = 0.0;
+    r_r[55usize] = 0.0;
+    r_r[56usize] = 0.0;
+    r_r[57usize] = 0.0;
+    r_r[58usize] = 0.0;
+    r_r[59usize] = 0.0;
+    r_r[60usize] = 0.0;
+    r_r[61usize] = 0.0;
+    r_r[62usize] = 0.0;
+    r_r[63usize] = 0.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr345;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = 0.0;
+    g_q[11usize] = 0.0;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = 0.0;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = 0.0;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = 0.0;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = 0.0;
+    g_q[25usize] = -(u10 * x487 - d13 * (pr16 * pr177 - x1586));
+    g_q[26usize] = d13 * x1629;
+    g_q[27usize] = -(d13 * (pr6 * pr256 + x651 + u10 * x394));
+    g_q[28usize] = 0.0;
+    g_q[29usize] = 0.0;
+    g_q[30usize] = 0.0;
+    g_q[31usize] = 0.0;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = 0.0;
+    g_q[34usize] = 0.0;
+    g_q[35usize] = 0.0;
+    g_q[36usize] = 0.0;
+    g_q[37usize] = 0.0;
+    g_q[38usize] = 0.0;
+    g_q[39usize] = 0.0;
+    g_q[40usize] = u9 * x122 - d13 * (x1217 + x20 * pr177) + u10 * x1472;
+    g_q[41usize] = d13 * (x1613 - pr42 * pr177) + u10 * x2053 + u9 * x1472;
+    g_q[42usize] = d13 * (x399 - x22 * x2224);
+    g_q[43usize] = -(d13 * (x604 - u10 * pr28 - u11 * pr43 + u9 * x35));
+    g_q[44usize] = 0.0;
+    g_q[45usize] = 0.0;
+    g_q[46usize] = 0.0;
+    g_q[47usize] = 0.0;
+    g_q[48usize] = 0.0;
+    g_q[49usize] = 0.0;
+    g_q[50usize] = 0.0;
+    g_q[51usize] = 0.0;
+    g_q[52usize] = 0.0;
+    g_q[53usize] = 0.0;
+    g_q[54usize] = 0.0;
+    g_q[55usize] = 0.0;
+    g_q[56usize] = -(u9 * x120 - d13 * (x618 + u11 * pr34) - u10 * x1471);
+    g_q[57usize] = u9 * x1471 - u10 * x2054 - d13 * (x1584 - pr177 * pr178);
+    g_q[58usize] = d13 * (x400 + x22 * (x114 - x1488 + u9 * x17));
+    g_q[59usize] = -(d13 * (x1653 - x20 * pr256 - u9 * x32 + u10 * pr118));
+    g_q[60usize] = 0.0;
+    g_q[61usize] = 0.0;
+    g_q[62usize] = 0.0;
+    g_q[63usize] = 0.0;
+    g_q[64usize] = 0.0;
+    g_q[65usize] = 0.0;
+    g_q[66usize] = 0.0;
+    g_q[67usize] = 0.0;
+    g_q[68usize] = -(u9 * pr90 + u5 * x54 - u11 * x45 + u10 * pr18);
+    g_q[69usize] = 0.0;
+    g_q[70usize] = 0.0;
+    g_q[71usize] = 0.0;
+    g_q[72usize] = -(x433 + x0 * x2224);
+    g_q[73usize] = -(pr42 * pr351 + u5 * pr18 + u10 * pr402 - u11 * pr55);
+    g_q[74usize] = -(x13 * pr351 - u5 * x45 + u11 * x54 - u10 * pr55);
+    g_q[75usize] = 0.0;
+    g_q[76usize] = 0.0;
+    g_q[77usize] = 0.0;
+    g_q[78usize] = 0.0;
+    g_q[79usize] = 0.0;
+    g_q[80usize] = 0.0;
+    g_q[81usize] = 0.0;
+    g_q[82usize] = 0.0;
+    g_q[83usize] = 0.0;
+    g_q[84usize] = 0.0;
+    g_q[85usize] = 0.0;
+    g_q[86usize] = 0.0;
+    g_q[87usize] = 0.0;
+    g_q[88usize] = 0.0;
+    g_q[89usize] = 0.0;
+    g_q[90usize] = 0.0;
+    g_q[91usize] = 0.0;
+    g_q[92usize] = 0.0;
+    g_q[93usize] = -(u14 * x489 - d13 * (pr17 * pr180 - x1746));
+    g_q[94usize] = d13 * x1789;
+    g_q[95usize] = -(d13 * (pr7 * pr262 + x679 + u14 * x419));
+    g_q[96usize] = 0.0;
+    g_q[97usize] = 0.0;
+    g_q[98usize] = 0.0;
+    g_q[99usize] = 0.0;
+    g_q[100usize] = 0.0;
+    g_q[101usize] = 0.0;
+    g_q[102usize] = 0.0;
+    g_q[103usize] = 0.0;
+    g_q[104usize] = 0.0;
+    g_q[105usize] = 0.0;
+    g_q[106usize] = 0.0;
+    g_q[107usize] = 0.0;
+    g_q[108usize] = u13 * x131 - d13 * (x1353 + x75 * pr180) + u14 * x1475;
+    g_q[109usize] = d13 * (x1773 - pr48 * pr180) + u14 * x2097 + u13 * x1475;
+    g_q[110usize] = d13 * (x424 - x77 * x2225);
+    g_q[111usize] = -(d13 * (x635 - u14 * pr29 - u15 * pr49 + u13 * x89));
+    g_q[112usize] = 0.0;
+    g_q[113usize] = 0.0;
+    g_q[114usize] = 0.0;
+    g_q[115usize] = 0.0;
+    g_q[116usize] = 0.0;
+    g_q[117usize] = 0.0;
+    g_q[118usize] = 0.0;
+    g_q[119usize] = 0.0;
+    g_q[120usize] = 0.0;
+    g_q[121usize] = 0.0;
+    g_q[122usize] = 0.0;
+    g_q[123usize] = 0.0;
+    g_q[124usize] = -(u13 * x129 - d13 * (x649 + u15 * pr35) - u14 * x1474);
+    g_q[125usize] = u13 * x1474 - u14 * x2098 - d13 * (x1744 - pr180 * pr181);
+    g_q[126usize] = d13 * (x425 + x77 * (x116 - x1509 + u13 * x72));
+    g_q[127usize] = -(d13 * (x1813 - x75 * pr262 - u13 * x86 + u14 * pr122));
+    g_q[128usize] = 0.0;
+    g_q[129usize] = 0.0;
+    g_q[130usize] = 0.0;
+    g_q[131usize] = 0.0;
+    g_q[132usize] = -(u13 * pr91 + u5 * x108 - u15 * x99 + u14 * pr19);
+    g_q[133usize] = 0.0;
+    g_q[134usize] = 0.0;
+    g_q[135usize] = 0.0;
+    g_q[136usize] = 0.0;
+    g_q[137usize] = 0.0;
+    g_q[138usize] = 0.0;
+    g_q[139usize] = 0.0;
+    g_q[140usize] = -(x444 + x0 * x2225);
+    g_q[141usize] = -(pr48 * pr352 + u5 * pr19 + u14 * pr421 - u15 * pr56);
+    g_q[142usize] = -(x68 * pr352 - u5 * x99 + u15 * x108 - u14 * pr56);
+    g_q[143usize] = 0.0;
+    g_q[144usize] = 0.0;
+    g_q[145usize] = 0.0;
+    g_q[146usize] = u2;
+    g_q[147usize] = 0.0;
+    g_q[148usize] = 0.0;
+    g_q[149usize] = 0.0;
+    g_q[150usize] = 0.0;
+    g_q[151usize] = 0.0;
+    g_q[152usize] = 0.0;
+    g_q[153usize] = 0.0;
+    g_q[154usize] = 0.0;
+    g_q[155usize] = 0.0;
+    g_q[156usize] = 0.0;
+    g_q[157usize] = 0.0;
+    g_q[158usize] = 0.0;
+    g_q[159usize] = 0.0;
+    g_q[160usize] = 0.0;
+    g_q[161usize] = 0.0;
+    g_q[162usize] = x1053;
+    g_q[163usize] = 0.0;
+    g_q[164usize] = 0.0;
+    g_q[165usize] = 0.0;
+    g_q[166usize] = 0.0;
+    g_q[167usize] = 0.0;
+    g_q[168usize] = 0.0;
+    g_q[169usize] = 0.0;
+    g_q[170usize] = 0.0;
+    g_q[171usize] = 0.0;
+    g_q[172usize] = 0.0;
+    g_q[173usize] = 0.0;
+    g_q[174usize] = 0.0;
+    g_q[175usize] = 0.0;
+    g_q[176usize] = 0.0;
+    g_q[177usize] = 0.0;
+    g_q[178usize] = u2;
+    g_q[179usize] = x3328;
+    g_q[180usize] = -pr233;
+    g_q[181usize] = 0.0;
+    g_q[182usize] = x1055;
+    g_q[183usize] = 0.0;
+    g_q[184usize] = 0.0;
+    g_q[185usize] = 0.0;
+    g_q[186usize] = 0.0;
+    g_q[187usize] = 0.0;
+    g_q[188usize] = 0.0;
+    g_q[189usize] = 0.0;
+    g_q[190usize] = 0.0;
+    g_q[191usize] = 0.0;
+    g_q[192usize] = 0.0;
+    g_q[193usize] = 0.0;
+    g_q[194usize] = x1053;
+    g_q[195usize] = x1054;
+    g_q[196usize] = x937;
+    g_q[197usize] = 0.0;
+    g_q[198usize] = u8 * pr292;
+    g_q[199usize] = 0.0;
+    g_q[200usize] = 0.0;
+    g_q[201usize] = 0.0;
+    g_q[202usize] = 0.0;
+    g_q[203usize] = 0.0;
+    g_q[204usize] = 0.0;
+    g_q[205usize] = 0.0;
+    g_q[206usize] = 0.0;
+    g_q[207usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr428 = u7d * x876;
+    c_q[3usize] = pr428 - u4d * x2596;
+    c_q[4usize] = u5.powi(2i32) * x726 - u5d * x724;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x876 + x1 * pr428;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = 0.0;
+    c_q[11usize] = 0.0;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = 0.0;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = 0.0;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = 0.0;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = x1056;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = 0.0;
+    c_q[25usize] = -(u10.powi(2i32) * pr516 + u10d * x487
+        - d13
+            * (u11.powi(2i32) * pr572 + u12 * (2.0 * (pr16 * pr256) + x1853)
+                + u10 * (x6 * (2.0 * x1202 - x21 * x1477) + x1478 * pr259) - u12d * x394
+                + pr16 * pr120));
+    c_q[26usize] = d13
+        * (x6 * ((u12.powi(2i32) + x2226 + x2227) * pr315 - 2.0 * (u11 * pr567))
+            + u10 * x7 * x2228 + x22 * u10d * pr16
+            - x6 * (x9 * x21 * u12d + x8 * pr120));
+    let pr560 = u11.powi(2i32) * pr12;
+    c_q[27usize] = -(d13
+        * (x21 * pr560 - u10 * (x7 * (2.0 * x1424 + x22 * x1477) - x1478 * pr397)
+            - u12 * (2.0 * (pr6 * pr177) - x661) + u10d * x394 + x36 * u12d
+            + x21 * u11d * pr6));
+    c_q[28usize] = 0.0;
+    c_q[29usize] = 0.0;
+    c_q[30usize] = 0.0;
+    c_q[31usize] = 0.0;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = 0.0;
+    c_q[34usize] = 0.0;
+    c_q[35usize] = 0.0;
+    c_q[36usize] = 0.0;
+    c_q[37usize] = 0.0;
+    let pr514 = d10 * u7d;
+    c_q[38usize] = 1.0 * pr514;
+    c_q[39usize] = 0.0;
+    c_q[40usize] = u9d * x122 + d12 * x1493 + u10d * x1472
+        - d13
+            * (u12 * (x22 * x1491 + x21 * x1492) + x22 * x1490 - x21 * x1493 + x2229
+                + x2230);
+    c_q[41usize] = -(d12 * x2235
+        + d13
+            * (x22 * (x5 * x2232 + x2233 * pr554) + x21 * x2235
+                + u12 * (2.0 * x438 - 2.0 * x1851 + x5 * x2234) + x2236 - x2237)
+        - u10d * x2053 - u9d * x1472);
+    c_q[42usize] = -(d13
+        * (u12 * (x440 + 2.0 * x1854) - x22 * (x706 - x2238 - x2239)
+            + x22 * (x2240 + x2241 + x2242) - x2243));
+    c_q[43usize] = -(d13
+        * (u12 * (x22 * x1485 - x21 * x1484) + x22 * x1486 + x21 * x1483 - u10d * pr28
+            - x2244 + x2245 + x35 * u9d));
+    c_q[44usize] = 0.0;
+    c_q[45usize] = 0.0;
+    c_q[46usize] = 0.0;
+    c_q[47usize] = 0.0;
+    c_q[48usize] = 0.0;
+    c_q[49usize] = 0.0;
+    c_q[50usize] = 0.0;
+    c_q[51usize] = 0.0;
+    c_q[52usize] = 0.0;
+    c_q[53usize] = 0.0;
+    c_q[54usize] = 0.0;
+    c_q[55usize] = 0.0;
+    c_q[56usize] = -(u9d * x120 - d12 * x1486
+        - d13
+            * (u12 * (x22 * x1484 + x21 * x1485) + x21 * x1486 - x22 * x1483 + x2246
+                + x2247) - u10d * x1471);
+    let pr555 = u9 * x5;
+    c_q[57usize] = d12 * x2248
+        + d13
+            * (x21 * x2248 - x22 * (x2233 * pr555 - x4 * x2232)
+                - u12 * (2.0 * x439 - 2.0 * x1852 - x4 * x2234) + pr120 * pr178
+                - u12d * pr118) + u9d * x1471 - u10d * x2054;
+    c_q[58usize] = -(d13
+        * (x22 * (x126 - x1495 + x1496) + u12 * (x441 - 2.0 * x1855)
+            - x22 * (u10d * pr178 - x14 * u11d + x2249) - u12d * pr406));
+    c_q[59usize] = -(d13
+        * (u12 * (x22 * x1492 - x21 * x1491) - x21 * x1490 - x22 * x1493 - u11d * pr406
+            + x42 * u12d - x32 * u9d + u10d * pr118));
+    c_q[60usize] = 0.0;
+    c_q[61usize] = 0.0;
+    c_q[62usize] = 0.0;
+    c_q[63usize] = 0.0;
+    c_q[64usize] = 0.0;
+    c_q[65usize] = 0.0;
+    c_q[66usize] = 0.0;
+    c_q[67usize] = 0.0;
+    c_q[68usize] = -(x54 * u5d - x707
+        + u5
+            * (x0 * (2.0 * x1409 - 2.0 * x1410 + x1413)
+                - x1 * (x431 - 2.0 * x490 + 2.0 * x491))
+        + x0 * (u11.powi(2i32) * pr6 + u10 * (x1404 + 2.0 * x1497)) + x2250
+        - x1 * (x126 - x1495 + x1496 - x2249));
+    c_q[69usize] = 0.0;
+    c_q[70usize] = 0.0;
+    c_q[71usize] = 0.0;
+    c_q[72usize] = x0
+        * (x706 - x2238 - x2239 - x2240 - x2241 - x2242 - u5.powi(2i32) * x17)
+        - x1 * (x17 * u5d - 2.0 * (u5 * x1408));
+    c_q[73usize] = -(2.0 * (pr255 * pr510)
+        + x9
+            * (u5 * (2.0 * (x0 * pr207) + u5 * x58) + x0 * u9d * pr0
+                - (x2226 + x2227) * pr360)
+        + u5 * (2.0 * (x0 * pr559) - 2.0 * (x1 * (x437 - x1846)))
+        + x0 * (x4 * (x2231 * pr6 + 2.0 * (pr40 * pr255)) + x2251 * pr555) + u5d * pr18
+        + u10d * pr402 - u11d * pr55);
+    c_q[74usize] = x45 * u5d - x54 * u11d - x1 * (u10 * (x1178 - 2.0 * x1548) + pr560)
+        - x0 * (x124 + x1487 + x1489 + x13 * u9d) + u10d * pr55
+        + u5
+            * (x0 * (x432 - 2.0 * x493 - 2.0 * x494)
+                + x1 * (2.0 * x1190 - 2.0 * x1191 - x1399));
+    c_q[75usize] = 0.0;
+    c_q[76usize] = 0.0;
+    c_q[77usize] = 0.0;
+    c_q[78usize] = 0.0;
+    c_q[79usize] = 0.0;
+    c_q[80usize] = 0.0;
+    c_q[81usize] = 0.0;
+    c_q[82usize] = 0.0;
+    c_q[83usize] = 0.0;
+    c_q[84usize] = 0.0;
+    c_q[85usize] = 0.0;
+    c_q[86usize] = x1056;
+    c_q[87usize] = 0.0;
+    c_q[88usize] = 0.0;
+    c_q[89usize] = 0.0;
+    c_q[90usize] = 0.0;
+    c_q[91usize] = 0.0;
+    c_q[92usize] = 0.0;
+    c_q[93usize] = -(u14.powi(2i32) * pr518 + u14d * x489
+        - d13
+            * (u15.powi(2i32) * pr596 + u16 * (2.0 * (pr17 * pr262) + x1871)
+                + u14 * (x61 * (2.0 * x1338 - x76 * x1498) + x1499 * pr265) - u16d * x419
+                + pr17 * pr124));
+    c_q[94usize] = d13
+        * (x61 * ((u16.powi(2i32) + x2252 + x2253) * pr323 - 2.0 * (u15 * pr591))
+            + u14 * x62 * x2254 + x77 * u14d * pr17
+            - x61 * (x64 * x76 * u16d + x63 * pr124));
+    let pr584 = u15.powi(2i32) * pr13;
+    c_q[95usize] = -(d13
+        * (x76 * pr584 - u14 * (x62 * (2.0 * x1461 + x77 * x1498) - x1499 * pr416)
+            - u16 * (2.0 * (pr7 * pr180) - x689) + u14d * x419 + x90 * u16d
+            + x76 * u15d * pr7));
+    c_q[96usize] = 0.0;
+    c_q[97usize] = 0.0;
+    c_q[98usize] = 0.0;
+    c_q[99usize] = 0.0;
+    c_q[100usize] = 0.0;
+    c_q[101usize] = 0.0;
+    c_q[102usize] = -(1.0 * pr514);
+    c_q[103usize] = 0.0;
+    c_q[104usize] = 0.0;
+    c_q[105usize] = 0.0;
+    c_q[106usize] = 0.0;
+    c_q[107usize] = 0.0;
+    c_q[108usize] = u13d * x131 + d12 * x1514 + u14d * x1475
+        - d13
+            * (u16 * (x77 * x1512 + x76 * x1513) + x77 * x1511 - x76 * x1514 + x2255
+                + x2256);
+    c_q[109usize] = -(d12 * x2261
+        + d13
+            * (x77 * (x60 * x2258 + x2259 * pr578) + x76 * x2261
+                + u16 * (2.0 * x449 - 2.0 * x1869 + x60 * x2260) + x2262 - x2263)
+        - u14d * x2097 - u13d * x1475);
+    c_q[110usize] = -(d13
+        * (u16 * (x451 + 2.0 * x1872) - x77 * (x708 - x2264 - x2265)
+            + x77 * (x2266 + x2267 + x2268) - x2269));
+    c_q[111usize] = -(d13
+        * (u16 * (x77 * x1506 - x76 * x1505) + x77 * x1507 + x76 * x1504 - u14d * pr29
+            - x2270 + x2271 + x89 * u13d));
+    c_q[112usize] = 0.0;
+    c_q[113usize] = 0.0;
+    c_q[114usize] = 0.0;
+    c_q[115usize] = 0.0;
+    c_q[116usize] = 0.0;
+    c_q[117usize] = 0.0;
+    c_q[118usize] = 0.0;
+    c_q[119usize] = 0.0;
+    c_q[120usize] = 0.0;
+    c_q[121usize] = 0.0;
+    c_q[122usize] = 0.0;
+    c_q[123usize] = 0.0;
+    c_q[124usize] = -(u13d * x129 - d12 * x1507
+        - d13
+            * (u16 * (x77 * x1505 + x76 * x1506) + x76 * x1507 - x77 * x1504 + x2272
+                + x2273) - u14d * x1474);
+    let pr579 = u13 * x60;
+    c_q[125usize] = d12 * x2274
+        + d13
+            * (x76 * x2274 - x77 * (x2259 * pr579 - x59 * x2258)
+                - u16 * (2.0 * x450 - 2.0 * x1870 - x59 * x2260) + pr124 * pr181
+                - u16d * pr122) + u13d * x1474 - u14d * x2098;
+    c_q[126usize] = -(d13
+        * (x77 * (x135 - x1516 + x1517) + u16 * (x452 - 2.0 * x1873)
+            - x77 * (u14d * pr181 - x69 * u15d + x2275) - u16d * pr425));
+    c_q[127usize] = -(d13
+        * (u16 * (x77 * x1513 - x76 * x1512) - x76 * x1511 - x77 * x1514 - u15d * pr425
+            + x96 * u16d - x86 * u13d + u14d * pr122));
+    c_q[128usize] = 0.0;
+    c_q[129usize] = 0.0;
+    c_q[130usize] = 0.0;
+    c_q[131usize] = 0.0;
+    c_q[132usize] = -(x108 * u5d - x709
+        + u5
+            * (x0 * (2.0 * x1446 - 2.0 * x1447 + x1450)
+                - x1 * (x442 - 2.0 * x497 + 2.0 * x498))
+        + x0 * (u15.powi(2i32) * pr7 + u14 * (x1441 + 2.0 * x1518)) + x2276
+        - x1 * (x135 - x1516 + x1517 - x2275));
+    c_q[133usize] = 0.0;
+    c_q[134usize] = 0.0;
+    c_q[135usize] = 0.0;
+    c_q[136usize] = 0.0;
+    c_q[137usize] = 0.0;
+    c_q[138usize] = 0.0;
+    c_q[139usize] = 0.0;
+    c_q[140usize] = x0
+        * (x708 - x2264 - x2265 - x2266 - x2267 - x2268 - u5.powi(2i32) * x72)
+        - x1 * (x72 * u5d - 2.0 * (u5 * x1445));
+    c_q[141usize] = -(2.0 * (pr261 * pr511)
+        + x64
+            * (u5 * (2.0 * (x0 * pr216) + u5 * x112) + x0 * u13d * pr1
+                - (x2252 + x2253) * pr361)
+        + u5 * (2.0 * (x0 * pr583) - 2.0 * (x1 * (x448 - x1864)))
+        + x0 * (x59 * (x2257 * pr7 + 2.0 * (pr46 * pr261)) + x2277 * pr579) + u5d * pr19
+        + u14d * pr421 - u15d * pr56);
+    c_q[142usize] = x99 * u5d - x108 * u15d - x1 * (u14 * (x1314 - 2.0 * x1708) + pr584)
+        - x0 * (x133 + x1508 + x1510 + x68 * u13d) + u14d * pr56
+        + u5
+            * (x0 * (x443 - 2.0 * x500 - 2.0 * x501)
+                + x1 * (2.0 * x1326 - 2.0 * x1327 - x1436));
+    c_q[143usize] = 0.0;
+    c_q[144usize] = 0.0;
+    c_q[145usize] = 0.0;
+    c_q[146usize] = x1057;
+    c_q[147usize] = 0.0;
+    c_q[148usize] = 0.0;
+    c_q[149usize] = 0.0;
+    c_q[150usize] = 0.0;
+    c_q[151usize] = 0.0;
+    c_q[152usize] = 0.0;
+    c_q[153usize] = 0.0;
+    c_q[154usize] = 0.0;
+    c_q[155usize] = 0.0;
+    c_q[156usize] = 0.0;
+    c_q[157usize] = 0.0;
+    c_q[158usize] = 0.0;
+    c_q[159usize] = 0.0;
+    c_q[160usize] = 0.0;
+    c_q[161usize] = 0.0;
+    c_q[162usize] = x1058;
+    c_q[163usize] = 0.0;
+    c_q[164usize] = 0.0;
+    c_q[165usize] = 0.0;
+    c_q[166usize] = 0.0;
+    c_q[167usize] = 0.0;
+    c_q[168usize] = 0.0;
+    c_q[169usize] = 0.0;
+    c_q[170usize] = 0.0;
+    c_q[171usize] = 0.0;
+    c_q[172usize] = 0.0;
+    c_q[173usize] = 0.0;
+    c_q[174usize] = 0.0;
+    c_q[175usize] = 0.0;
+    c_q[176usize] = 0.0;
+    c_q[177usize] = 0.0;
+    c_q[178usize] = x1057;
+    c_q[179usize] = -(x3329 - u3d * x2596);
+    c_q[180usize] = -x3330;
+    c_q[181usize] = 0.0;
+    c_q[182usize] = -(u3d * x876 - u3 * rf * pr9 + x0 * pr428);
+    c_q[183usize] = 0.0;
+    c_q[184usize] = 0.0;
+    c_q[185usize] = 0.0;
+    c_q[186usize] = 0.0;
+    c_q[187usize] = 0.0;
+    c_q[188usize] = 0.0;
+    c_q[189usize] = 0.0;
+    c_q[190usize] = 0.0;
+    c_q[191usize] = 0.0;
+    c_q[192usize] = 0.0;
+    c_q[193usize] = 0.0;
+    c_q[194usize] = x1058;
+    c_q[195usize] = x3330;
+    c_q[196usize] = -(u7d * pr292 + x3329 - u4d * x726 - u3d * x724);
+    c_q[197usize] = 0.0;
+    c_q[198usize] = rf * (x0 * u8d - u8 * pr8);
+    c_q[199usize] = 0.0;
+    c_q[200usize] = 0.0;
+    c_q[201usize] = 0.0;
+    c_q[202usize] = 0.0;
+    c_q[203usize] = 0.0;
+    c_q[204usize] = 0.0;
+    c_q[205usize] = 0.0;
+    c_q[206usize] = 0.0;
+    c_q[207usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = 0.0;
+    c_u[10usize] = 0.0;
+    c_u[11usize] = 0.0;
+    c_u[12usize] = 0.0;
+    c_u[13usize] = 0.0;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = 0.0;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = 0.0;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = 0.0;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = 0.0;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = 0.0;
+    c_u[25usize] = -(2.0 * x710
+        + d13 * (x2279 * pr258 - x7 * (2.0 * x1202 - x21 * x2278)));
+    c_u[26usize] = d13 * (2.0 * x401 - x6 * x2228);
+    c_u[27usize] = -(d13 * (x6 * (2.0 * x1424 + x22 * x2278) + x2279 * pr314));
+    c_u[28usize] = 0.0;
+    c_u[29usize] = 0.0;
+    c_u[30usize] = 0.0;
+    c_u[31usize] = 0.0;
+    c_u[32usize] = 0.0;
+    c_u[33usize] = 0.0;
+    c_u[34usize] = 0.0;
+    c_u[35usize] = 0.0;
+    c_u[36usize] = 0.0;
+    c_u[37usize] = 0.0;
+    c_u[38usize] = 0.0;
+    c_u[39usize] = 0.0;
+    c_u[40usize] = d12 * (2.0 * x732 + 2.0 * x733)
+        + d13 * (x21 * x2285 + x22 * (2.0 * x1195 - x2283 + x2284));
+    c_u[41usize] = d12 * (2.0 * x737 + 2.0 * x738)
+        + d13 * (2.0 * x390 + x5 * x2286 + x22 * (2.0 * x389 - x5 * x2233));
+    c_u[42usize] = d13 * (2.0 * x399 - x22 * x2288);
+    c_u[43usize] = d13 * (x22 * x2289 + x21 * (2.0 * x1181 + 2.0 * x1182 + 2.0 * x1185));
+    c_u[44usize] = 0.0;
+    c_u[45usize] = 0.0;
+    c_u[46usize] = 0.0;
+    c_u[47usize] = 0.0;
+    c_u[48usize] = 0.0;
+    c_u[49usize] = 0.0;
+    c_u[50usize] = 0.0;
+    c_u[51usize] = 0.0;
+    c_u[52usize] = 0.0;
+    c_u[53usize] = 0.0;
+    c_u[54usize] = 0.0;
+    c_u[55usize] = 0.0;
+    c_u[56usize] = -(d12 * (2.0 * x588 - 2.0 * x589)
+        - d13 * (x22 * (2.0 * x1185 + x5 * x2281 + x2282 * pr311) - x21 * x2289));
+    c_u[57usize] = d12 * (2.0 * x1541 - 2.0 * x1583)
+        + d13 * (2.0 * x393 - x4 * x2286 + x22 * (2.0 * x392 + x4 * x2233));
+    c_u[58usize] = d13 * (2.0 * x400 + x22 * (x4 * x2287 - x2282 * pr313));
+    c_u[59usize] = d13 * (x22 * x2285 + x21 * (2.0 * x1190 - 2.0 * x1191 - 2.0 * x1195));
+    c_u[60usize] = 0.0;
+    c_u[61usize] = 0.0;
+    c_u[62usize] = 0.0;
+    c_u[63usize] = 0.0;
+    c_u[64usize] = 0.0;
+    c_u[65usize] = 0.0;
+    c_u[66usize] = 0.0;
+    c_u[67usize] = 0.0;
+    c_u[68usize] = -(x0 * (2.0 * x431 - 2.0 * x490 + 2.0 * x491)
+        + x1 * (2.0 * x1409 - 2.0 * x1410 + 2.0 * x1413));
+    c_u[69usize] = 0.0;
+    c_u[70usize] = 0.0;
+    c_u[71usize] = 0.0;
+    c_u[72usize] = -(2.0 * x433 + x0 * x2288);
+    c_u[73usize] = -(x1 * (2.0 * x1497 + (2.0 * u10 + 2.0 * x1128) * pr6)
+        + x0 * (2.0 * x437 + 2.0 * x1848 - x4 * x2251));
+    c_u[74usize] = x1 * (2.0 * x432 - 2.0 * x493 - 2.0 * x494)
+        + x0 * (2.0 * x1399 - x2283 + x2284);
+    c_u[75usize] = 0.0;
+    c_u[76usize] = 0.0;
+    c_u[77usize] = 0.0;
+    c_u[78usize] = 0.0;
+    c_u[79usize] = 0.0;
+    c_u[80usize] = 0.0;
+    c_u[81usize] = 0.0;
+    c_u[82usize] = 0.0;
+    c_u[83usize] = 0.0;
+    c_u[84usize] = 0.0;
+    c_u[85usize] = 0.0;
+    c_u[86usize] = 0.0;
+    c_u[87usize] = 0.0;
+    c_u[88usize] = 0.0;
+    c_u[89usize] = 0.0;
+    c_u[90usize] = 0.0;
+    c_u[91usize] = 0.0;
+    c_u[92usize] = 0.0;
+    c_u[93usize] = -(2.0 * x711
+        + d13 * (x2291 * pr264 - x62 * (2.0 * x1338 - x76 * x2290)));
+    c_u[94usize] = d13 * (2.0 * x426 - x61 * x2254);
+    c_u[95usize] = -(d13 * (x61 * (2.0 * x1461 + x77 * x2290) + x2291 * pr322));
+    c_u[96usize] = 0.0;
+    c_u[97usize] = 0.0;
+    c_u[98usize] = 0.0;
+    c_u[99usize] = 0.0;
+    c_u[100usize] = 0.0;
+    c_u[101usize] = 0.0;
+    c_u[102usize] = 0.0;
+    c_u[103usize] = 0.0;
+    c_u[104usize] = 0.0;
+    c_u[105usize] = 0.0;
+    c_u[106usize] = 0.0;
+    c_u[107usize] = 0.0;
+    c_u[108usize] = d12 * (2.0 * x739 + 2.0 * x740)
+        + d13 * (x76 * x2297 + x77 * (2.0 * x1331 - x2295 + x2296));
+    c_u[109usize] = d12 * (2.0 * x744 + 2.0 * x745)
+        + d13 * (2.0 * x415 + x60 * x2298 + x77 * (2.0 * x414 - x60 * x2259));
+    c_u[110usize] = d13 * (2.0 * x424 - x77 * x2300);
+    c_u[111usize] = d13
+        * (x77 * x2301 + x76 * (2.0 * x1317 + 2.0 * x1318 + 2.0 * x1321));
+    c_u[112usize] = 0.0;
+    c_u[113usize] = 0.0;
+    c_u[114usize] = 0.0;
+    c_u[115usize] = 0.0;
+    c_u[116usize] = 0.0;
+    c_u[117usize] = 0.0;
+    c_u[118usize] = 0.0;
+    c_u[119usize] = 0.0;
+    c_u[120usize] = 0.0;
+    c_u[121usize] = 0.0;
+    c_u[122usize] = 0.0;
+    c_u[123usize] = 0.0;
+    c_u[124usize] = -(d12 * (2.0 * x619 - 2.0 * x620)
+        - d13 * (x77 * (2.0 * x1321 + x60 * x2293 + x2294 * pr319) - x76 * x2301));
+    c_u[125usize] = d12 * (2.0 * x1701 - 2.0 * x1743)
+        + d13 * (2.0 * x418 - x59 * x2298 + x77 * (2.0 * x417 + x59 * x2259));
+    c_u[126usize] = d13 * (2.0 * x425 + x77 * (x59 * x2299 - x2294 * pr321));
+    c_u[127usize] = d13
+        * (x77 * x2297 + x76 * (2.0 * x1326 - 2.0 * x1327 - 2.0 * x1331));
+    c_u[128usize] = 0.0;
+    c_u[129usize] = 0.0;
+    c_u[130usize] = 0.0;
+    c_u[131usize] = 0.0;
+    c_u[132usize] = -(x0 * (2.0 * x442 - 2.0 * x497 + 2.0 * x498)
+        + x1 * (2.0 * x1446 - 2.0 * x1447 + 2.0 * x1450));
+    c_u[133usize] = 0.0;
+    c_u[134usize] = 0.0;
+    c_u[135usize] = 0.0;
+    c_u[136usize] = 0.0;
+    c_u[137usize] = 0.0;
+    c_u[138usize] = 0.0;
+    c_u[139usize] = 0.0;
+    c_u[140usize] = -(2.0 * x444 + x0 * x2300);
+    c_u[141usize] = -(x1 * (2.0 * x1518 + (2.0 * u14 + 2.0 * x1266) * pr7)
+        + x0 * (2.0 * x448 + 2.0 * x1866 - x59 * x2277));
+    c_u[142usize] = x1 * (2.0 * x443 - 2.0 * x500 - 2.0 * x501)
+        + x0 * (2.0 * x1436 - x2295 + x2296);
+    c_u[143usize] = 0.0;
+    c_u[144usize] = 0.0;
+    c_u[145usize] = u3;
+    c_u[146usize] = u2;
+    c_u[147usize] = 0.0;
+    c_u[148usize] = 0.0;
+    c_u[149usize] = 0.0;
+    c_u[150usize] = 0.0;
+    c_u[151usize] = 0.0;
+    c_u[152usize] = 0.0;
+    c_u[153usize] = 0.0;
+    c_u[154usize] = 0.0;
+    c_u[155usize] = 0.0;
+    c_u[156usize] = 0.0;
+    c_u[157usize] = 0.0;
+    c_u[158usize] = 0.0;
+    c_u[159usize] = 0.0;
+    c_u[160usize] = x1000;
+    c_u[161usize] = 0.0;
+    c_u[162usize] = x1053;
+    c_u[163usize] = 0.0;
+    c_u[164usize] = 0.0;
+    c_u[165usize] = 0.0;
+    c_u[166usize] = 0.0;
+    c_u[167usize] = 0.0;
+    c_u[168usize] = 0.0;
+    c_u[169usize] = 0.0;
+    c_u[170usize] = 0.0;
+    c_u[171usize] = 0.0;
+    c_u[172usize] = 0.0;
+    c_u[173usize] = 0.0;
+    c_u[174usize] = 0.0;
+    c_u[175usize] = 0.0;
+    c_u[176usize] = 0.0;
+    c_u[177usize] = u3;
+    c_u[178usize] = u2;
+    c_u[179usize] = x3328;
+    c_u[180usize] = -x3062;
+    c_u[181usize] = 0.0;
+    c_u[182usize] = x1055;
+    c_u[183usize] = 0.0;
+    c_u[184usize] = 0.0;
+    c_u[185usize] = 0.0;
+    c_u[186usize] = 0.0;
+    c_u[187usize] = 0.0;
+    c_u[188usize] = 0.0;
+    c_u[189usize] = 0.0;
+    c_u[190usize] = 0.0;
+    c_u[191usize] = 0.0;
+    c_u[192usize] = x1000;
+    c_u[193usize] = 0.0;
+    c_u[194usize] = -(u1 - x2309);
+    c_u[195usize] = x3062;
+    c_u[196usize] = x937;
+    c_u[197usize] = 0.0;
+    c_u[198usize] = -((u5 - u8) * pr292);
+    c_u[199usize] = 0.0;
+    c_u[200usize] = 0.0;
+    c_u[201usize] = 0.0;
+    c_u[202usize] = 0.0;
+    c_u[203usize] = 0.0;
+    c_u[204usize] = 0.0;
+    c_u[205usize] = 0.0;
+    c_u[206usize] = 0.0;
+    c_u[207usize] = 0.0;
 }
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 1495 operations.
 #[inline(never)]
@@ -19260,5 +26963,40 @@ impl Model for LateralArms {
                 ],
             ),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

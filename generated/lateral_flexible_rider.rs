@@ -642,6 +642,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 13153usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 2774usize),
         ("constrained_accelerations", 720usize),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
@@ -5026,2448 +5027,2448 @@ pub fn dynamics_jacobian(
     let x457 = x2 * pr269;
     let pr270 = id22 * x424;
     let x458 = pr270;
-    let x459 = l6 * pr4;
-    let x460 = x45 - x75 + x459;
-    let x461 = x3 * pr9;
-    let x462 = x50 + x461;
-    let x463 = rr - x46 - x78;
-    let x464 = x3 * x463;
-    let x465 = l6 * x462;
-    let x466 = x464 - x465;
+    let x459 = mc * x93;
+    let x460 = u5 * x41;
+    let x461 = x41.powi(2i32) + x44.powi(2i32);
+    let x462 = l6 * pr4;
+    let x463 = x45 - x75 + x462;
+    let x464 = x3 * pr9;
+    let x465 = x50 + x464;
+    let x466 = rr - x46 - x78;
+    let x467 = x3 * x466;
+    let x468 = l6 * x465;
+    let x469 = x467 - x468;
     let pr33 = x38 * x52;
-    let x467 = x31 * x37 - x32 * pr33;
-    let x468 = x32 * x37 + x31 * pr33;
-    let x469 = x4 * x467 + x5 * x468;
-    let x470 = l7 * x469;
-    let x471 = x45 - x64 + x311 - x470;
-    let x472 = x4 * x468;
-    let x473 = x5 * x467;
-    let x474 = x472 - x473;
-    let x475 = x2 * pr3;
-    let x476 = x3 * x474;
+    let x470 = x31 * x37 - x32 * pr33;
+    let x471 = x32 * x37 + x31 * pr33;
+    let x472 = x4 * x470 + x5 * x471;
+    let x473 = l7 * x472;
+    let x474 = x45 - x64 + x311 - x473;
+    let x475 = x4 * x471;
+    let x476 = x5 * x470;
     let x477 = x475 - x476;
-    let x478 = d5_flexible_rider * x462;
-    let x479 = x465 - x478 + x83 * x462;
-    let x480 = rr - x46;
-    let x481 = x3 * x480;
-    let x482 = l7 * x477;
-    let x483 = bfr01 * x479;
-    let x484 = x65 + x478 - x481 - x482 + x483;
-    let x485 = rr + x26;
-    let x486 = rr + x26 - x130;
-    let x487 = x3 * x486;
-    let x488 = x24 + x119 + x487;
-    let x489 = d1 + pr19;
-    let x490 = x4 * x489;
-    let x491 = x131 + x490;
-    let x492 = x1 * x491;
-    let x493 = rr + x26 - x27;
-    let x494 = x3 * x493;
-    let x495 = x24 + x494;
+    let x478 = x2 * pr3;
+    let x479 = x3 * x477;
+    let x480 = x478 - x479;
+    let x481 = d5_flexible_rider * x465;
+    let x482 = x468 - x481 + x83 * x465;
+    let x483 = rr - x46;
+    let x484 = x3 * x483;
+    let x485 = l7 * x480;
+    let x486 = bfr01 * x482;
+    let x487 = x65 + x481 - x484 - x485 + x486;
+    let x488 = rr + x26;
+    let x489 = rr + x26 - x130;
+    let x490 = x3 * x489;
+    let x491 = x24 + x119 + x490;
+    let x492 = d1 + pr19;
+    let x493 = x4 * x492;
+    let x494 = x131 + x493;
+    let x495 = x1 * x494;
+    let x496 = rr + x26 - x27;
+    let x497 = x3 * x496;
+    let x498 = x24 + x497;
     let pr62 = rr * md;
-    let x496 = pr14 * pr62 - mh * (x1 * x460 - x0 * x466) - mj * (x1 * x471 + x0 * x484)
-        + mc * (x102 + x98 * pr14) + me * (x0 * x488 + x492) + mf * (x329 + x0 * x495);
-    let x497 = x5 * x489;
-    let x498 = rr - x130 + x497;
+    let x499 = pr14 * pr62 - mh * (x1 * x463 - x0 * x469) - mj * (x1 * x474 + x0 * x487)
+        + mc * (x102 + x98 * pr14) + me * (x0 * x491 + x495) + mf * (x329 + x0 * x498);
+    let x500 = x5 * x492;
+    let x501 = rr - x130 + x500;
     let pr191 = x3 * pr13;
-    let x499 = pr191;
-    let pr295 = x2 * x498;
-    let x500 = pr295;
-    let x501 = x499 - x500;
-    let x502 = rr - x27 + x139;
-    let pr296 = x2 * x502;
-    let x503 = pr296;
-    let x504 = x138 - x503;
-    let x505 = l6 * pr9;
-    let x506 = rr - x46 - x78 - x505;
-    let x507 = x2 * x506;
-    let x508 = x152 + x507;
-    let x509 = l7 * x474;
-    let x510 = rr - x46 - x68 - x312 - x509;
-    let x511 = x51 + x67 - x179;
-    let x512 = x2 * x510;
-    let pr301 = x3 * x511;
-    let x513 = pr301;
-    let x514 = x512 + x513;
+    let x502 = pr191;
+    let pr295 = x2 * x501;
+    let x503 = pr295;
+    let x504 = x502 - x503;
+    let x505 = rr - x27 + x139;
+    let pr296 = x2 * x505;
+    let x506 = pr296;
+    let x507 = x138 - x506;
+    let x508 = l6 * pr9;
+    let x509 = rr - x46 - x78 - x508;
+    let x510 = x2 * x509;
+    let x511 = x152 + x510;
+    let x512 = l7 * x477;
+    let x513 = rr - x46 - x68 - x312 - x512;
+    let x514 = x51 + x67 - x179;
+    let x515 = x2 * x513;
+    let pr301 = x3 * x514;
+    let x516 = pr301;
+    let x517 = x515 + x516;
     let pr70 = mc * x98;
-    let x515 = pr70 + pr62;
+    let x518 = pr70 + pr62;
     let pr172 = me * x1;
-    let pr174 = mf * x504;
-    let pr148 = mh * x508;
+    let pr174 = mf * x507;
+    let pr148 = mh * x511;
     let pr135 = x1 * mj;
-    let x516 = x501 * pr172 + x1 * pr174 - x1 * pr148 - x514 * pr135 - x515 * pr82;
-    let x517 = x130 - x497;
-    let x518 = d4_flexible_rider + pr114;
-    let x519 = x31 * x518;
-    let x520 = x81 + x519;
-    let x521 = x32 * x518;
-    let x522 = x79 - x521;
-    let x523 = x4 * x520;
-    let x524 = x5 * x522;
-    let x525 = x523 - x524;
-    let x526 = x5 * x520;
-    let x527 = x4 * x522;
-    let x528 = x526 + x527;
-    let x529 = d4_flexible_rider + x84 + x170;
-    let x530 = x31 * x529;
-    let x531 = l7 * x468;
-    let x532 = x530 + x531;
-    let x533 = x32 * x529;
-    let x534 = l7 * x467;
-    let x535 = x533 - x534;
-    let x536 = x4 * x532;
-    let x537 = x5 * x535;
-    let x538 = x536 + x537;
+    let x519 = x504 * pr172 + x1 * pr174 - x1 * pr148 - x517 * pr135 - x518 * pr82;
+    let x520 = x130 - x500;
+    let x521 = d4_flexible_rider + pr114;
+    let x522 = x31 * x521;
+    let x523 = x81 + x522;
+    let x524 = x32 * x521;
+    let x525 = x79 - x524;
+    let x526 = x4 * x523;
+    let x527 = x5 * x525;
+    let x528 = x526 - x527;
+    let x529 = x5 * x523;
+    let x530 = x4 * x525;
+    let x531 = x529 + x530;
+    let x532 = d4_flexible_rider + x84 + x170;
+    let x533 = x31 * x532;
+    let x534 = l7 * x471;
+    let x535 = x533 + x534;
+    let x536 = x32 * x532;
+    let x537 = l7 * x470;
+    let x538 = x536 - x537;
     let x539 = x4 * x535;
-    let x540 = x5 * x532;
-    let x541 = x539 - x540;
-    let x542 = me * (x0 * x517 - x491 * pr15);
-    let x543 = x114 + x144 + x542 + mh * (x0 * x525 - x528 * pr15)
-        + mj * (x0 * x538 + x541 * pr15);
+    let x540 = x5 * x538;
+    let x541 = x539 + x540;
+    let x542 = x4 * x538;
+    let x543 = x5 * x535;
+    let x544 = x542 - x543;
+    let x545 = me * (x0 * x520 - x494 * pr15);
+    let x546 = x114 + x144 + x545 + mh * (x0 * x528 - x531 * pr15)
+        + mj * (x0 * x541 + x544 * pr15);
     let pr187 = x2 * pr19;
-    let x544 = pr13 * pr34 - pr187;
+    let x547 = pr13 * pr34 - pr187;
     let pr22 = d3 * mf;
-    let x545 = (x0 * pr6 + x1 * x14) * pr22;
-    let x546 = me * (x132 - x1 * x544) + x545;
-    let x547 = x3 * pr5;
-    let x548 = x49 - x547;
-    let x549 = x71 * pr4;
-    let x550 = x157 * pr2;
-    let x551 = x549 - x550;
-    let x552 = x71 * pr9;
-    let x553 = x157 * pr5;
+    let x548 = (x0 * pr6 + x1 * x14) * pr22;
+    let x549 = me * (x132 - x1 * x547) + x548;
+    let x550 = x3 * pr5;
+    let x551 = x49 - x550;
+    let x552 = x71 * pr4;
+    let x553 = x157 * pr2;
     let x554 = x552 - x553;
-    let x555 = x2 * x168 + x3 * x554;
+    let x555 = x71 * pr9;
+    let x556 = x157 * pr5;
+    let x557 = x555 - x556;
+    let x558 = x2 * x168 + x3 * x557;
     let pr17 = l6 * mh;
-    let x556 = (x1 * x548 + x0 * pr2) * pr17;
-    let x557 = x556 + mj * (x1 * x555 - x0 * x551);
-    let x558 = pr2 * pr44;
-    let x559 = x159 - x160 + x558;
-    let x560 = pr5 * pr44;
-    let x561 = x173 - x174 - x560;
-    let x562 = x2 * x175 + x3 * x561;
-    let x563 = x1 * x562 + x0 * x559;
+    let x559 = (x1 * x551 + x0 * pr2) * pr17;
+    let x560 = x559 + mj * (x1 * x558 - x0 * x554);
+    let x561 = pr2 * pr44;
+    let x562 = x159 - x160 + x561;
+    let x563 = pr5 * pr44;
+    let x564 = x173 - x174 - x563;
+    let x565 = x2 * x175 + x3 * x564;
+    let x566 = x1 * x565 + x0 * x562;
     let pr23 = x37 * x52;
-    let x564 = x32 * x38 - x31 * pr23;
-    let x565 = x31 * x38 + x32 * pr23;
-    let x566 = x4 * x565 + x5 * x564;
-    let x567 = bfr01 - 1.0;
-    let x568 = x5 * x565;
-    let x569 = x4 * x564;
-    let x570 = x568 - x569;
-    let x571 = x3 * x570;
+    let x567 = x32 * x38 - x31 * pr23;
+    let x568 = x31 * x38 + x32 * pr23;
+    let x569 = x4 * x568 + x5 * x567;
+    let x570 = bfr01 - 1.0;
+    let x571 = x5 * x568;
+    let x572 = x4 * x567;
+    let x573 = x571 - x572;
+    let x574 = x3 * x573;
     let pr0 = x37 * x55;
-    let x572 = x571 - x2 * pr0;
-    let x573 = x1 * x572 - x0 * x566;
-    let x574 = x0 * x491;
-    let x575 = pr15 * pr62 - mc * (x103 - x98 * pr15) - me * (x574 - x1 * x488)
-        - mf * (x315 - x1 * x495) + mh * (x1 * x466 + x0 * x460)
-        + mj * (x0 * x471 - x1 * x484);
+    let x575 = x574 - x2 * pr0;
+    let x576 = x1 * x575 - x0 * x569;
+    let x577 = x0 * x494;
+    let x578 = pr15 * pr62 - mc * (x103 - x98 * pr15) - me * (x577 - x1 * x491)
+        - mf * (x315 - x1 * x498) + mh * (x1 * x469 + x0 * x463)
+        + mj * (x0 * x474 - x1 * x487);
     let pr134 = x0 * mj;
     let pr171 = me * x0;
-    let x576 = x515 * pr71 + x0 * pr148 + x514 * pr134 - x501 * pr171 - x0 * pr174;
-    let x577 = me * (x1 * x517 + x491 * pr14);
-    let x578 = x115 + x145 + x577 + mh * (x1 * x525 + x528 * pr14)
-        + mj * (x1 * x538 - x541 * pr14);
-    let x579 = (x0 * x14 - x1 * pr6) * pr22;
-    let x580 = x579 - me * (x133 + x0 * x544);
-    let x581 = (x1 * pr2 - x0 * x548) * pr17;
-    let x582 = x581 - mj * (x1 * x551 + x0 * x555);
-    let x583 = x1 * x559 - x0 * x562;
-    let x584 = x1 * x566 + x0 * x572;
-    let x585 = x2 * x380;
-    let x586 = x2 * x378;
-    let x587 = x3 * x34 - x2 * pr9;
-    let x588 = ih11 * pr35 - ih31 * x587;
-    let x589 = x3 * x33 + x2 * pr5;
+    let x579 = x518 * pr71 + x0 * pr148 + x517 * pr134 - x504 * pr171 - x0 * pr174;
+    let x580 = me * (x1 * x520 + x494 * pr14);
+    let x581 = x115 + x145 + x580 + mh * (x1 * x528 + x531 * pr14)
+        + mj * (x1 * x541 - x544 * pr14);
+    let x582 = (x0 * x14 - x1 * pr6) * pr22;
+    let x583 = x582 - me * (x133 + x0 * x547);
+    let x584 = (x1 * pr2 - x0 * x551) * pr17;
+    let x585 = x584 - mj * (x1 * x554 + x0 * x558);
+    let x586 = x1 * x562 - x0 * x565;
+    let x587 = x1 * x569 + x0 * x575;
+    let x588 = x2 * x380;
+    let x589 = x2 * x378;
+    let x590 = x3 * x34 - x2 * pr9;
+    let x591 = ih11 * pr35 - ih31 * x590;
+    let x592 = x3 * x33 + x2 * pr5;
     let pr212 = ih31 * pr35;
-    let x590 = pr212 - ih33 * x587;
-    let x591 = x3 * pr3 + x2 * x474;
-    let x592 = ij31 * x63 + ij11 * x591;
-    let x593 = x3 * pr0 + x2 * x570;
-    let x594 = ij33 * x63 + ij31 * x591;
-    let x595 = x44 * x588;
-    let x596 = ie33 + if11;
-    let x597 = ih31 * pr4;
-    let x598 = x290 - x597;
-    let x599 = ih33 * pr4;
-    let x600 = x291 - x599;
-    let x601 = ij11 * x469;
-    let x602 = x305 + x601;
-    let x603 = ij33 * x56 + ij31 * x469;
-    let x604 = ie22 - if11 + if22;
-    let x605 = ij11 * pr3;
-    let x606 = x306 - x605;
-    let x607 = ij33 * x52 - ij31 * pr3;
-    let x608 = x5 * x143;
-    let x609 = x566.powi(2i32);
-    let x610 = x3 * x96;
+    let x593 = pr212 - ih33 * x590;
+    let x594 = x3 * pr3 + x2 * x477;
+    let x595 = ij31 * x63 + ij11 * x594;
+    let x596 = x3 * pr0 + x2 * x573;
+    let x597 = ij33 * x63 + ij31 * x594;
+    let x598 = x44 * x591;
+    let x599 = ie33 + if11;
+    let x600 = ih31 * pr4;
+    let x601 = x290 - x600;
+    let x602 = ih33 * pr4;
+    let x603 = x291 - x602;
+    let x604 = ij11 * x472;
+    let x605 = x305 + x604;
+    let x606 = ij33 * x56 + ij31 * x472;
+    let x607 = ie22 - if11 + if22;
+    let x608 = ij11 * pr3;
+    let x609 = x306 - x608;
+    let x610 = ij33 * x52 - ij31 * pr3;
+    let x611 = x5 * x143;
+    let x612 = x569.powi(2i32);
+    let x613 = x3 * x96;
     let pr248 = u5 * x96;
-    let x611 = u3 * (x18 - x610) - 2.0 * pr248;
-    let x612 = u4.powi(2i32) * x98;
-    let x613 = x611 * pr7;
-    let x614 = u5.powi(2i32) * x96;
-    let x615 = x612 + x613 - x614;
+    let x614 = u3 * (x18 - x613) - 2.0 * pr248;
+    let x615 = u4.powi(2i32) * x98;
+    let x616 = x614 * pr7;
+    let x617 = u5.powi(2i32) * x96;
+    let x618 = x615 + x616 - x617;
     let pr98 = u4 * rr;
-    let x616 = pr98 + u4 * x98;
-    let x617 = u5.powi(2i32) * x93;
+    let x619 = pr98 + u4 * x98;
+    let x620 = u5.powi(2i32) * x93;
     let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x618 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x616) + x617;
-    let x619 = u5 * pr167;
-    let x620 = x611 * pr10;
-    let x621 = 2.0 * x619 - x620;
-    let x622 = x3 * x615 - x2 * x621;
-    let x623 = u4.powi(2i32);
-    let x624 = u3.powi(2i32) + x623;
-    let x625 = rr - x27 - x123 + x124 + x139;
-    let x626 = u4 * x625;
+    let x621 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x619) + x620;
+    let x622 = u5 * pr167;
+    let x623 = x614 * pr10;
+    let x624 = 2.0 * x622 - x623;
+    let x625 = x3 * x618 - x2 * x624;
+    let x626 = u4.powi(2i32);
+    let x627 = u3.powi(2i32) + x626;
+    let x628 = rr - x27 - x123 + x124 + x139;
+    let x629 = u4 * x628;
     let pr126 = u7 * x129;
-    let x627 = pr126;
-    let x628 = u5 * (x123 - x124);
-    let x629 = x128 * pr12;
-    let x630 = x489 * pr11;
-    let x631 = pr170 + x627;
-    let x632 = x631 * pr6;
-    let x633 = u5 * x140;
-    let x634 = x126 - x628 + u3 * (x24 + x119 - x120 + x494) - x629 + x630 + x632 - x633;
-    let x635 = x394 - 2.0 * x399;
-    let x636 = pr102;
-    let x637 = u4 * (x626 + 2.0 * x636);
-    let x638 = u7.powi(2i32) * pr19;
-    let x639 = u5.powi(2i32) * x489 + x638;
-    let x640 = x5 * x639;
-    let x641 = x634 * pr7;
-    let x642 = x635 * pr12;
-    let x643 = x637 + x640 + x641 - x642;
+    let x630 = pr126;
+    let x631 = u5 * (x123 - x124);
+    let x632 = x128 * pr12;
+    let x633 = x492 * pr11;
+    let x634 = pr170 + x630;
+    let x635 = x634 * pr6;
+    let x636 = u5 * x140;
+    let x637 = x126 - x631 + u3 * (x24 + x119 - x120 + x497) - x632 + x633 + x635 - x636;
+    let x638 = x394 - 2.0 * x399;
+    let x639 = pr102;
+    let x640 = u4 * (x629 + 2.0 * x639);
+    let x641 = u7.powi(2i32) * pr19;
+    let x642 = u5.powi(2i32) * x492 + x641;
+    let x643 = x5 * x642;
+    let x644 = x637 * pr7;
+    let x645 = x638 * pr12;
+    let x646 = x640 + x643 + x644 - x645;
     let pr252 = u7 * x5;
-    let x644 = pr252;
-    let x645 = u4 + x644;
+    let x647 = pr252;
+    let x648 = u4 + x647;
     let pr311 = x6 * pr12;
-    let x646 = pr311 - x7 * x645;
-    let x647 = x3 * x646;
-    let x648 = u7 + x186;
-    let x649 = x648 * pr91;
-    let x650 = x647 + x649;
-    let x651 = l3 * x650;
-    let x652 = x22 + x116 + x117 + x142;
-    let x653 = u4 * pr13;
-    let x654 = x128 * pr11;
-    let x655 = x489 * pr12;
-    let x656 = x654 + x655;
-    let x657 = x2 * x493;
-    let x658 = x493 * pr18;
-    let x659 = x23 * pr46;
-    let x660 = d3 * x650;
-    let x661 = x14 * pr126;
-    let x662 = x4 * x639;
-    let x663 = x635 * pr11;
-    let x664 = u3
-        * (x651 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x652 + x625 * pr18 - pr13 * pr21
-            + x3 * x656 + x658 + x659 + x660 + x661) + x662 + x663;
-    let x665 = u5 * x118;
-    let x666 = u5 * x143;
-    let x667 = x631 * pr109;
-    let x668 = x634 * pr10;
-    let x669 = u7.powi(2i32) * pr13;
-    let x670 = u4 * (x127 + x653 - x654 - x655 - x665 - x666 + x667);
-    let x671 = x668 + x669 + x670;
-    let x672 = x3 * x643 + x2 * x671;
-    let pr159 = u3 * x495;
-    let x673 = x85 - 2.0 * x86 - x395 + x633 - pr159;
-    let x674 = x125 - 2.0 * x136;
-    let x675 = u4 * (2.0 * x135 + u4 * x502);
+    let x649 = pr311 - x7 * x648;
+    let x650 = x3 * x649;
+    let x651 = u7 + x186;
+    let x652 = x651 * pr91;
+    let x653 = x650 + x652;
+    let x654 = l3 * x653;
+    let x655 = x22 + x116 + x117 + x142;
+    let x656 = u4 * pr13;
+    let x657 = x128 * pr11;
+    let x658 = x492 * pr12;
+    let x659 = x657 + x658;
+    let x660 = x2 * x496;
+    let x661 = x496 * pr18;
+    let x662 = x23 * pr46;
+    let x663 = d3 * x653;
+    let x664 = x14 * pr126;
+    let x665 = x4 * x642;
+    let x666 = x638 * pr11;
+    let x667 = u3
+        * (x654 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x655 + x628 * pr18 - pr13 * pr21
+            + x3 * x659 + x661 + x662 + x663 + x664) + x665 + x666;
+    let x668 = u5 * x118;
+    let x669 = u5 * x143;
+    let x670 = x634 * pr109;
+    let x671 = x637 * pr10;
+    let x672 = u7.powi(2i32) * pr13;
+    let x673 = u4 * (x127 + x656 - x657 - x658 - x668 - x669 + x670);
+    let x674 = x671 + x672 + x673;
+    let x675 = x3 * x646 + x2 * x674;
+    let pr159 = u3 * x498;
+    let x676 = x85 - 2.0 * x86 - x395 + x636 - pr159;
+    let x677 = x125 - 2.0 * x136;
+    let x678 = u4 * (2.0 * x135 + u4 * x505);
     let pr253 = u7.powi(2i32) * x6;
-    let x676 = d3 * pr253 + u5.powi(2i32) * x137;
-    let x677 = x5 * x676;
-    let x678 = x673 * pr7;
-    let x679 = x674 * pr12;
-    let x680 = x675 + x677 - x678 - x679;
-    let x681 = x502 * pr18;
-    let x682 = x134 + x397;
-    let x683 = u7 * x14;
-    let x684 = d3 * (x647 + x649 + x683);
-    let x685 = x4 * x676;
-    let x686 = x674 * pr11;
-    let x687 = u3 * (pr16 * pr21 - x658 - x659 - u3 * x143 - x681 - x3 * x682 - x684);
-    let x688 = x685 + x686 - x687;
-    let x689 = u4 + 2.0 * x644;
-    let x690 = u4 * (x134 + x397 + x666 - x689 * pr16);
-    let x691 = x673 * pr10;
-    let x692 = x141 - x690 - x691;
-    let x693 = x3 * x680 + x2 * x692;
-    let x694 = u5 * x41;
-    let x695 = u5 * pr4;
+    let x679 = d3 * pr253 + u5.powi(2i32) * x137;
+    let x680 = x5 * x679;
+    let x681 = x676 * pr7;
+    let x682 = x677 * pr12;
+    let x683 = x678 + x680 - x681 - x682;
+    let x684 = x505 * pr18;
+    let x685 = x134 + x397;
+    let x686 = u7 * x14;
+    let x687 = d3 * (x650 + x652 + x686);
+    let x688 = x4 * x679;
+    let x689 = x677 * pr11;
+    let x690 = u3 * (pr16 * pr21 - x661 - x662 - u3 * x143 - x684 - x3 * x685 - x687);
+    let x691 = x688 + x689 - x690;
+    let x692 = u4 + 2.0 * x647;
+    let x693 = u4 * (x134 + x397 + x669 - x692 * pr16);
+    let x694 = x676 * pr10;
+    let x695 = x141 - x693 - x694;
+    let x696 = x3 * x683 + x2 * x695;
+    let x697 = u5 * pr4;
     let pr94 = u9 * pr5;
-    let x696 = pr94;
-    let x697 = x695 - x696;
-    let x698 = x3 * x697;
-    let x699 = u4 * x587;
-    let x700 = x149 + x698 - x699;
-    let x701 = l6 * x700;
-    let x702 = u4 * x506;
-    let x703 = x150 * pr11;
-    let x704 = x151 * pr12;
-    let x705 = x703 - x704;
-    let x706 = 2.0 * x148 - u5 * x151;
-    let x707 = 2.0 * x147 + u5 * x150;
-    let x708 = x2 * x480;
-    let x709 = x480 * pr18;
-    let x710 = pr46 * pr337;
-    let pr202 = l6 * x548;
-    let x711 = u3
-        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x701 - u3 * x460 + x506 * pr18
-            + x3 * x705 + x709 - u9 * pr202 - x710);
-    let x712 = x706 * pr12;
-    let x713 = x707 * pr11;
+    let x698 = pr94;
+    let x699 = x697 - x698;
+    let x700 = x3 * x699;
+    let x701 = u4 * x590;
+    let x702 = x149 + x700 - x701;
+    let x703 = l6 * x702;
+    let x704 = u4 * x509;
+    let x705 = x150 * pr11;
+    let x706 = x151 * pr12;
+    let x707 = x705 - x706;
+    let x708 = 2.0 * x148 - u5 * x151;
+    let x709 = 2.0 * x147 + u5 * x150;
+    let x710 = x2 * x483;
+    let x711 = x483 * pr18;
+    let x712 = pr46 * pr337;
+    let pr202 = l6 * x551;
+    let x713 = u3
+        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x703 - u3 * x463 + x509 * pr18
+            + x3 * x707 + x711 - u9 * pr202 - x712);
+    let x714 = x708 * pr12;
+    let x715 = x709 * pr11;
     let pr330 = u9.powi(2i32) * l6;
-    let x714 = pr4 * pr330;
-    let x715 = x711 + x712 + x713 - x714;
+    let x716 = pr4 * pr330;
+    let x717 = x713 + x714 + x715 - x716;
     let pr246 = u5 * l5;
-    let x716 = x41 * pr246;
-    let x717 = l6 * x697;
-    let x718 = u5 * pr9;
+    let x718 = x41 * pr246;
+    let x719 = l6 * x699;
+    let x720 = u5 * pr9;
     let pr92 = u9 * pr2;
-    let x719 = pr92;
-    let x720 = x718 + x719;
-    let x721 = l6 * x720;
-    let x722 = x44 * pr246;
-    let x723 = x150 * pr12;
-    let x724 = x151 * pr11;
+    let x721 = pr92;
+    let x722 = x720 + x721;
+    let x723 = l6 * x722;
+    let x724 = x44 * pr246;
+    let x725 = x150 * pr12;
+    let x726 = x151 * pr11;
     let pr169 = u5 * d4_flexible_rider;
-    let x725 = x41 * pr169;
+    let x727 = x41 * pr169;
     let pr60 = l6 * pr2;
-    let x726 = u9 * pr60;
-    let x727 = x721 + x722 + u3 * (x76 + x465 - x481) + x723 + x724 + x725 + x726;
-    let x728 = u4 * x34;
-    let x729 = x44 * pr169;
-    let x730 = u4 * (x703 - x704 + x716 - x717 + l6 * (x696 + x728) - x729);
-    let x731 = x727 * pr10;
-    let x732 = x153 + x730 + x731;
-    let x733 = u4 * (2.0 * x146 - x702);
-    let x734 = x727 * pr7;
-    let x735 = x706 * pr11;
-    let x736 = x707 * pr12;
-    let x737 = pr9 * pr330;
-    let x738 = x733 + x734 - x735 + x736 + x737;
-    let x739 = x2 * x732 + x3 * x738;
-    let x740 = u9 * x52;
-    let x741 = u10 * x52;
-    let x742 = x740 + x741;
-    let x743 = u11 * pr0;
-    let x744 = x38 * x742;
-    let x745 = x743 - x744;
-    let x746 = u9 * x55;
-    let x747 = u10 * x55;
-    let x748 = x746 + x747;
-    let x749 = x38 * x748;
-    let x750 = u11 * pr23;
-    let x751 = x749 + x750;
+    let x728 = u9 * pr60;
+    let x729 = x723 + x724 + u3 * (x76 + x468 - x484) + x725 + x726 + x727 + x728;
+    let x730 = u4 * x34;
+    let x731 = x44 * pr169;
+    let x732 = u4 * (x705 - x706 + x718 - x719 + l6 * (x698 + x730) - x731);
+    let x733 = x729 * pr10;
+    let x734 = x153 + x732 + x733;
+    let x735 = u4 * (2.0 * x146 - x704);
+    let x736 = x729 * pr7;
+    let x737 = x708 * pr11;
+    let x738 = x709 * pr12;
+    let x739 = pr9 * pr330;
+    let x740 = x735 + x736 - x737 + x738 + x739;
+    let x741 = x2 * x734 + x3 * x740;
+    let x742 = u9 * x52;
+    let x743 = u10 * x52;
+    let x744 = x742 + x743;
+    let x745 = u11 * pr0;
+    let x746 = x38 * x744;
+    let x747 = x745 - x746;
+    let x748 = u9 * x55;
+    let x749 = u10 * x55;
+    let x750 = x748 + x749;
+    let x751 = x38 * x750;
+    let x752 = u11 * pr23;
+    let x753 = x751 + x752;
     let pr144 = u11 * x38;
-    let x752 = x32 * pr144 - x31 * x751;
-    let x753 = x31 * pr144 + x32 * x751;
-    let x754 = u5 * x469;
-    let x755 = x4 * x752;
-    let x756 = x5 * x753;
-    let x757 = x754 + x755 - x756;
-    let x758 = x2 * x745;
-    let x759 = x3 * x757;
-    let x760 = u4 * x591;
-    let x761 = x742 * pr77;
-    let x762 = x742 * pr74;
-    let x763 = u5 * x56;
-    let x764 = x761 + x762 + x763;
-    let x765 = u4 * x63;
-    let x766 = x2 * x748;
-    let x767 = x3 * x764;
-    let x768 = l7 * (x758 + x759 - x760);
-    let x769 = l8 * (x765 + x766 - x767);
-    let x770 = x83 * pr4;
-    let x771 = x311 - x459 - x770;
-    let x772 = x312 - x505 - x83 * pr9;
-    let x773 = u4 * x510;
+    let x754 = x32 * pr144 - x31 * x753;
+    let x755 = x31 * pr144 + x32 * x753;
+    let x756 = u5 * x472;
+    let x757 = x4 * x754;
+    let x758 = x5 * x755;
+    let x759 = x756 + x757 - x758;
+    let x760 = x2 * x747;
+    let x761 = x3 * x759;
+    let x762 = u4 * x594;
+    let x763 = x744 * pr77;
+    let x764 = x744 * pr74;
+    let x765 = u5 * x56;
+    let x766 = x763 + x764 + x765;
+    let x767 = u4 * x63;
+    let x768 = x2 * x750;
+    let x769 = x3 * x766;
+    let x770 = l7 * (x760 + x761 - x762);
+    let x771 = l8 * (x767 + x768 - x769);
+    let x772 = x83 * pr4;
+    let x773 = x311 - x462 - x772;
+    let x774 = x312 - x508 - x83 * pr9;
+    let x775 = u4 * x513;
     let pr100 = u4 * bfr01;
-    let x774 = x772 * pr100;
-    let x775 = x773 + x774;
-    let x776 = u4 * x511;
-    let x777 = d4_flexible_rider + x84;
-    let x778 = x31 * x777;
-    let x779 = u5 * (x70 + x531 + x778);
+    let x776 = x774 * pr100;
+    let x777 = x775 + x776;
+    let x778 = u4 * x514;
+    let x779 = d4_flexible_rider + x84;
+    let x780 = x31 * x779;
+    let x781 = u5 * (x70 + x534 + x780);
     let pr363 = x33 * x83;
     let pr247 = u5 * bfr01;
-    let x780 = (x31 * pr145 - x82 - x31 * pr363) * pr247;
-    let x781 = x779 - x780;
-    let x782 = x32 * x777;
-    let x783 = u5 * (x69 - x534 + x782);
-    let x784 = (x32 * pr145 - x80 - x32 * pr363) * pr247;
-    let x785 = x783 - x784;
-    let x786 = x5 * x781;
-    let x787 = x4 * x785;
-    let x788 = x786 - x787;
-    let x789 = u10 * pr44;
-    let x790 = x400 + x789;
-    let x791 = x548 * x790;
-    let x792 = x462 * pr79;
-    let x793 = u10 * (x162 + x163);
-    let x794 = x83 * x700;
-    let x795 = d5_flexible_rider * x700;
-    let x796 = l7 * x752;
-    let x797 = x34 * x790;
-    let x798 = x320 - x797;
-    let pr1 = l7 * x567;
+    let x782 = (x31 * pr145 - x82 - x31 * pr363) * pr247;
+    let x783 = x781 - x782;
+    let x784 = x32 * x779;
+    let x785 = u5 * (x69 - x537 + x784);
+    let x786 = (x32 * pr145 - x80 - x32 * pr363) * pr247;
+    let x787 = x785 - x786;
+    let x788 = x5 * x783;
+    let x789 = x4 * x787;
+    let x790 = x788 - x789;
+    let x791 = u10 * pr44;
+    let x792 = x400 + x791;
+    let x793 = x551 * x792;
+    let x794 = x465 * pr79;
+    let x795 = u10 * (x162 + x163);
+    let x796 = x83 * x702;
+    let x797 = d5_flexible_rider * x702;
+    let x798 = l7 * x754;
+    let x799 = x34 * x792;
+    let x800 = x320 - x799;
+    let pr1 = l7 * x570;
     let pr20 = u11 * pr1;
-    let x799 = x564 * pr20;
+    let x801 = x567 * pr20;
     let pr201 = d5_flexible_rider * pr36;
-    let pr207 = l8 * x742;
+    let pr207 = l8 * x744;
     let pr198 = u10 * x31;
-    let x800 = x31 * pr201 - x783 + x784 + x796 + x31 * pr207 - x31 * x798 + x180 * pr198
-        - x799;
-    let x801 = l7 * x753;
-    let x802 = x32 * x180;
-    let x803 = x565 * pr20;
+    let x802 = x31 * pr201 - x785 + x786 + x798 + x31 * pr207 - x31 * x800 + x180 * pr198
+        - x801;
+    let x803 = l7 * x755;
+    let x804 = x32 * x180;
+    let x805 = x568 * pr20;
     let pr199 = u10 * x32;
-    let x804 = x32 * pr201 + x779 - x780 - x801 + x32 * pr207 - x32 * x798 + x180 * pr199
-        + x803;
+    let x806 = x32 * pr201 + x781 - x782 - x803 + x32 * pr207 - x32 * x800 + x180 * pr199
+        + x805;
     let pr366 = x36 * pr20;
-    let x805 = x154 + x36 * pr336 + 2.0 * (u10 * x71) - x37 * pr366;
-    let x806 = u10 * x74;
+    let x807 = x154 + x36 * pr336 + 2.0 * (u10 * x71) - x37 * pr366;
+    let x808 = u10 * x74;
     let pr365 = x35 * pr20;
-    let x807 = x37 * pr365;
-    let x808 = x156 - x400 - x789 - 2.0 * x806 - x807;
-    let x809 = u11 * l7 - pr20;
-    let x810 = x37 * x809;
-    let x811 = x401 - x810;
-    let x812 = x572 * pr20;
+    let x809 = x37 * pr365;
+    let x810 = x156 - x400 - x791 - 2.0 * x808 - x809;
+    let x811 = u11 * l7 - pr20;
+    let x812 = x37 * x811;
+    let x813 = x401 - x812;
+    let x814 = x575 * pr20;
     let pr40 = u3 * bfr01;
-    let x813 = u3
-        * (x709 - x710 + x768 - x769 - u3 * x471 + x771 * pr40 + x2 * x775 + x511 * pr21
-            + x3 * x788 - x791 - x792 - x793 - x795 + x812);
-    let x814 = (x701 + x794 - x795) * pr40;
-    let x815 = x800 * pr12;
-    let x816 = x804 * pr11;
+    let x815 = u3
+        * (x711 - x712 + x770 - x771 - u3 * x474 + x773 * pr40 + x2 * x777 + x514 * pr21
+            + x3 * x790 - x793 - x794 - x795 - x797 + x814);
+    let x816 = (x703 + x796 - x797) * pr40;
+    let x817 = x802 * pr12;
+    let x818 = x806 * pr11;
     let pr93 = u9 * pr4;
-    let x817 = x808 * pr93;
-    let x818 = x805 * pr92;
-    let pr96 = u10 * x811;
-    let x819 = x56 * pr96;
+    let x819 = x810 * pr93;
+    let x820 = x807 * pr92;
+    let pr96 = u10 * x813;
+    let x821 = x56 * pr96;
     let pr63 = u11.powi(2i32) * pr1;
-    let x820 = x469 * pr63;
-    let x821 = x158 + x813 - x814 + x815 + x816 + x817 - x818 + x819 - x820;
-    let x822 = l7 * x757;
-    let x823 = l8 * x764;
-    let x824 = pr9 * pr79;
-    let x825 = x790 * pr5;
-    let x826 = u10 * (x173 - x174);
-    let x827 = d5_flexible_rider * x697;
-    let x828 = x717 + x83 * x697 - x827;
-    let x829 = x4 * x753;
-    let x830 = x5 * x752;
-    let x831 = u5 * x474;
-    let x832 = x829 + x830 - x831;
-    let x833 = u5 * x59;
-    let x834 = x742 * pr76;
-    let x835 = x742 * pr75;
-    let x836 = x833 - x834 + x835;
-    let x837 = l7 * x832;
-    let x838 = l8 * x836;
-    let x839 = x4 * x781;
-    let x840 = x5 * x785;
-    let x841 = pr4 * pr79;
-    let x842 = x790 * pr2;
+    let x822 = x472 * pr63;
+    let x823 = x158 + x815 - x816 + x817 + x818 + x819 - x820 + x821 - x822;
+    let x824 = l7 * x759;
+    let x825 = l8 * x766;
+    let x826 = pr9 * pr79;
+    let x827 = x792 * pr5;
+    let x828 = u10 * (x173 - x174);
+    let x829 = d5_flexible_rider * x699;
+    let x830 = x719 + x83 * x699 - x829;
+    let x831 = x4 * x755;
+    let x832 = x5 * x754;
+    let x833 = u5 * x477;
+    let x834 = x831 + x832 - x833;
+    let x835 = u5 * x59;
+    let x836 = x744 * pr76;
+    let x837 = x744 * pr75;
+    let x838 = x835 - x836 + x837;
+    let x839 = l7 * x834;
+    let x840 = l8 * x838;
+    let x841 = x4 * x783;
+    let x842 = x5 * x787;
+    let x843 = pr4 * pr79;
+    let x844 = x792 * pr2;
     let pr332 = u10 * x161;
-    let x843 = pr332;
-    let x844 = x83 * x720;
-    let x845 = d5_flexible_rider * x720;
-    let x846 = x721 + x844 - x845;
-    let x847 = x566 * pr20;
-    let x848 = u3
-        * (x725 - x837 + x838 + x479 * pr40 + u3 * (x65 + x478 - x481 - x482) + x839
-            + x840 - x841 + x842 + x843 + x845 + x847) + x846 * pr40;
-    let x849 = x570 * pr20;
-    let x850 = x2 * x848;
-    let x851 = x805 * pr42;
-    let x852 = x828 * pr100;
-    let x853 = x808 * pr36;
-    let x854 = x52 * pr96;
-    let x855 = pr3 * pr63;
-    let x856 = u4
-        * (x729 - x776 - x786 + x787 - x822 - x823 + x824 - x825 + x826 + x827 - x849);
-    let x857 = x164 - x850 + x851 + x852 + x853 - x854 - x855 + x856;
-    let x858 = l7 * x745;
-    let x859 = l8 * x748;
-    let x860 = x858 - x859;
-    let x861 = x33 * x790;
-    let x862 = x155 + x861;
-    let x863 = u10 * x172;
+    let x845 = pr332;
+    let x846 = x83 * x722;
+    let x847 = d5_flexible_rider * x722;
+    let x848 = x723 + x846 - x847;
+    let x849 = x569 * pr20;
+    let x850 = u3
+        * (x727 - x839 + x840 + x482 * pr40 + u3 * (x65 + x481 - x484 - x485) + x841
+            + x842 - x843 + x844 + x845 + x847 + x849) + x848 * pr40;
+    let x851 = x573 * pr20;
+    let x852 = x2 * x850;
+    let x853 = x807 * pr42;
+    let x854 = x830 * pr100;
+    let x855 = x810 * pr36;
+    let x856 = x52 * pr96;
+    let x857 = pr3 * pr63;
+    let x858 = u4
+        * (x731 - x778 - x788 + x789 - x824 - x825 + x826 - x827 + x828 + x829 - x851);
+    let x859 = x164 - x852 + x853 + x854 + x855 - x856 - x857 + x858;
+    let x860 = l7 * x747;
+    let x861 = l8 * x750;
+    let x862 = x860 - x861;
+    let x863 = x33 * x792;
+    let x864 = x155 + x863;
+    let x865 = u10 * x172;
     let pr222 = pr0 * pr20;
-    let x864 = pr222;
-    let x865 = u4 * (x155 + x392 - x773 - x774 - x858 + x859 + x861 + x863 + x864);
-    let x866 = x3 * x848;
-    let x867 = x800 * pr11;
-    let x868 = x804 * pr12;
-    let x869 = x805 * pr94;
+    let x866 = pr222;
+    let x867 = u4 * (x155 + x392 - x775 - x776 - x860 + x861 + x863 + x865 + x866);
+    let x868 = x3 * x850;
+    let x869 = x802 * pr11;
+    let x870 = x806 * pr12;
+    let x871 = x807 * pr94;
     let pr95 = u9 * pr9;
-    let x870 = x808 * pr95;
-    let x871 = x59 * pr96;
-    let x872 = x474 * pr63;
-    let x873 = x165 + x865 + x866 - x867 + x868 + x869 - x870 + x871 - x872;
-    let x874 = x3 * x873 - x2 * x857;
-    let x875 = x3 * x196;
-    let x876 = x193 - x875;
-    let x877 = u4 + x190 - x191;
+    let x872 = x810 * pr95;
+    let x873 = x59 * pr96;
+    let x874 = x477 * pr63;
+    let x875 = x165 + x867 + x868 - x869 + x870 + x871 - x872 + x873 - x874;
+    let x876 = x3 * x875 - x2 * x859;
+    let x877 = x3 * x196;
+    let x878 = x193 - x877;
+    let x879 = u4 + x190 - x191;
     let pr88 = u5 * x2;
-    let x878 = pr88;
-    let x879 = x193 - x875 + x878;
-    let x880 = x877 * pr34;
-    let x881 = 2.0 * u5 + x183;
-    let x882 = x197 - u3 * (x4 * x879 - x880) - x881 * pr57;
-    let x883 = x877 * pr26;
-    let x884 = x198 - u3 * (x883 + x5 * x879) + x881 * pr99;
-    let x885 = ic11 * x882;
-    let x886 = ic31 * x884;
-    let x887 = x877 * pr10;
-    let x888 = ic31 * x882;
-    let x889 = ic33 * x884;
-    let x890 = x215 - x875;
-    let x891 = x215 - x875 + x878;
-    let x892 = 2.0 * u5 + u6 + x183;
-    let x893 = x648 * pr298;
-    let x894 = x2 * x646;
-    let x895 = x893 - x894;
-    let x896 = x4 * x239;
-    let x897 = x225 + x896;
-    let x898 = x5 * x239;
-    let x899 = x236 - x898;
-    let x900 = u5 * (2.0 * u7 + x184);
+    let x880 = pr88;
+    let x881 = x193 - x877 + x880;
+    let x882 = x879 * pr34;
+    let x883 = 2.0 * u5 + x183;
+    let x884 = x197 - u3 * (x4 * x881 - x882) - x883 * pr57;
+    let x885 = x879 * pr26;
+    let x886 = x198 - u3 * (x885 + x5 * x881) + x883 * pr99;
+    let x887 = ic11 * x884;
+    let x888 = ic31 * x886;
+    let x889 = x879 * pr10;
+    let x890 = ic31 * x884;
+    let x891 = ic33 * x886;
+    let x892 = x215 - x877;
+    let x893 = x215 - x877 + x880;
+    let x894 = 2.0 * u5 + u6 + x183;
+    let x895 = x651 * pr298;
+    let x896 = x2 * x649;
+    let x897 = x895 - x896;
+    let x898 = x4 * x239;
+    let x899 = x225 + x898;
+    let x900 = x5 * x239;
+    let x901 = x236 - x900;
+    let x902 = u5 * (2.0 * u7 + x184);
     let pr37 = u3 * x4;
-    let x901 = x229 * pr37 + x235 * pr57 - x900;
-    let x902 = x10 * x897;
-    let x903 = u7 * x4;
-    let x904 = x236 - x898 + x903;
+    let x903 = x229 * pr37 + x235 * pr57 - x902;
+    let x904 = x10 * x899;
+    let x905 = u7 * x4;
+    let x906 = x236 - x900 + x905;
     let pr124 = u4 * x7;
-    let x905 = x240 - u3 * (x893 - x894 + x902) + x904 * pr124 + x6 * x901;
-    let x906 = u4 + x225 + x896;
-    let x907 = x226 + x227 - x228 + x878;
-    let x908 = u5 + x233 + x234;
-    let x909 = u5 * x239 + u3 * (x906 * pr26 + x5 * x907) - x908 * pr99;
-    let x910 = ie31 * x909;
-    let x911 = ie11 * x905;
-    let x912 = x249 - x250 - x910 - x911;
-    let x913 = u5 * pr6;
-    let x914 = x6 * x645 + x913;
-    let x915 = x2 * x914;
-    let x916 = x648 * pr299;
-    let x917 = x14 * x897;
+    let x907 = x240 - u3 * (x895 - x896 + x904) + x906 * pr124 + x6 * x903;
+    let x908 = u4 + x225 + x898;
+    let x909 = x226 + x227 - x228 + x880;
+    let x910 = u5 + x233 + x234;
+    let x911 = u5 * x239 + u3 * (x908 * pr26 + x5 * x909) - x910 * pr99;
+    let x912 = ie31 * x911;
+    let x913 = ie11 * x907;
+    let x914 = x249 - x250 - x912 - x913;
+    let x915 = u5 * pr6;
+    let x916 = x6 * x648 + x915;
+    let x917 = x2 * x916;
+    let x918 = x651 * pr299;
+    let x919 = x14 * x899;
     let pr123 = u4 * x6;
-    let x918 = x241 + x7 * x901 + u3 * (x915 - x916 + x917) - x904 * pr123;
-    let x919 = ie22 * x918;
-    let x920 = x251 - x252 + x919;
-    let x921 = ie33 * x909;
-    let x922 = ie31 * x905;
-    let x923 = x4 * x275;
-    let x924 = x225 + x923;
-    let x925 = x5 * x275;
-    let x926 = x236 - x925;
-    let x927 = x270 * pr37 + x273 * pr57 - x900;
-    let x928 = x10 * x924;
-    let x929 = x236 + x903 - x925;
-    let x930 = if11
-        * (u7 * x268 - u3 * (x893 - x894 + x928) + x929 * pr124 + x6 * x927
+    let x920 = x241 + x7 * x903 + u3 * (x917 - x918 + x919) - x906 * pr123;
+    let x921 = ie22 * x920;
+    let x922 = x251 - x252 + x921;
+    let x923 = ie33 * x911;
+    let x924 = ie31 * x907;
+    let x925 = x4 * x275;
+    let x926 = x225 + x925;
+    let x927 = x5 * x275;
+    let x928 = x236 - x927;
+    let x929 = x270 * pr37 + x273 * pr57 - x902;
+    let x930 = x10 * x926;
+    let x931 = x236 + x905 - x927;
+    let x932 = if11
+        * (u7 * x268 - u3 * (x895 - x896 + x930) + x931 * pr124 + x6 * x929
             - x224 * x268);
-    let x931 = x277 + x930;
-    let x932 = x7 * x927;
-    let x933 = x14 * x924;
-    let x934 = u3 * (x915 - x916 + x933);
-    let x935 = x929 * pr123;
-    let x936 = x241 + x932 + x934 - x935;
-    let x937 = u4 + x225 + x923;
-    let x938 = x226 - x228 + x269 + x878;
-    let x939 = u5 + x233 + x272;
-    let x940 = if11
-        * (u5 * x275 + u3 * (x937 * pr26 + x5 * x938) - x939 * pr99 + x222 * x268);
-    let x941 = x2 * x697;
-    let x942 = u4 * x462;
-    let x943 = x287 - x941 + x942;
-    let x944 = u3 * x589;
-    let x945 = x282 - x455 + x944;
-    let x946 = x283 + x456 + u3 * x587;
-    let x947 = x284 * pr58 - x548 * x945 - x462 * x946;
-    let x948 = x946 * pr4;
-    let x949 = x945 * pr2;
-    let x950 = x285 + x948 - x949;
-    let x951 = x945 * pr5;
-    let x952 = x946 * pr9;
-    let x953 = x286 + x951 - x952;
-    let x954 = x33 * x945 + x34 * x946;
-    let pr364 = x34 * x945;
-    let x955 = pr364;
-    let x956 = x33 * x946;
-    let x957 = x955 - x956;
-    let x958 = x32 * x284 + x31 * x957;
-    let x959 = x31 * x284 - x32 * x957;
-    let x960 = x947 * pr4;
-    let x961 = x462 * x950;
-    let x962 = x954 * pr9;
-    let x963 = x32 * x958;
-    let x964 = x31 * x959;
-    let x965 = u9 + x963 + x964;
-    let x966 = u4 * (x718 + x719 + x34 * x953 + x962) + u9 * x945 - x965 * pr101
-        - u3 * (x287 - x941 + x942 + x960 + x961);
-    let x967 = x44 * x950;
-    let x968 = x351 + x967;
-    let x969 = x41 * pr88;
-    let x970 = x41 * x947;
-    let x971 = x44 * x954;
-    let x972 = x31 * x958;
-    let x973 = x32 * x959;
-    let x974 = u3 * (x3 * x968 + x969 - x970) - u4 * (u5 * x44 + x971)
-        - u5 * (x972 - x973);
-    let x975 = x289 - ih33 * x946;
-    let pr209 = ih22 * x945;
-    let x976 = ih31 * x966 - ih11 * x974 + x945 * x975 + x946 * pr209;
-    let x977 = u5 * pr2;
-    let x978 = pr95;
-    let x979 = x977 + x978;
-    let x980 = x2 * x979;
-    let x981 = u5 * pr5;
-    let x982 = pr93;
-    let x983 = x981 - x982;
-    let x984 = x548 * x950;
-    let x985 = x947 * pr2;
-    let x986 = x954 * pr5;
-    let x987 = u4 * (x981 - x982 + x986 - x33 * x953) + u9 * x946 - x965 * pr61
-        - u3 * (x3 * pr36 - u4 * x548 - x980 - x984 + x985);
-    let pr356 = ih31 * x946;
-    let x988 = pr356;
-    let x989 = x288 - x988;
-    let x990 = ih22 * x987;
-    let x991 = x284 * x975;
-    let x992 = x946 * x989;
-    let x993 = x990 - x991 - x992;
-    let x994 = ih33 * x966;
-    let x995 = ih31 * x974;
-    let x996 = x284 * pr209;
-    let x997 = x945 * x989;
-    let x998 = x994 - x995 + x996 - x997;
-    let x999 = u4 * x477;
-    let x1000 = x3 * x745;
-    let x1001 = x2 * x757;
-    let x1002 = u9 + u10;
-    let x1003 = u3 * x593;
-    let x1004 = u5 * pr0;
-    let x1005 = u4 * x566;
-    let x1006 = x38 * x1002;
-    let x1007 = x1003 + x1004 - x1005 - x1006;
-    let x1008 = x37 * x1002;
-    let x1009 = x1008 + u3 * x591 + u4 * x469 + u5 * pr3;
-    let x1010 = x469 * x1009;
-    let x1011 = x566 * x1007;
-    let x1012 = x296 + x1010 - x1011;
-    let x1013 = x62 * x295 - x477 * x1009 + x572 * x1007;
-    let x1014 = x1009 * pr3;
-    let x1015 = x1007 * pr0;
-    let x1016 = x297 - x1014 - x1015;
-    let x1017 = x474 * x1009;
-    let x1018 = x570 * x1007;
-    let x1019 = x298 + x1017 + x1018;
-    let x1020 = x295 * pr31 + x468 * x1009 - x564 * x1007;
-    let x1021 = x295 * pr32 - x467 * x1009 + x565 * x1007;
-    let x1022 = x38 * x1009;
-    let x1023 = x37 * x1007;
-    let x1024 = x1022 + x1023;
-    let x1025 = x35 * x1024;
-    let x1026 = x299 - x1025;
-    let x1027 = x36 * x1024;
-    let x1028 = x300 + x1027;
-    let x1029 = x35 * x1028;
-    let x1030 = x36 * x1026;
-    let x1031 = u9 * (u11 + x1029 + x1030) + u10 * (2.0 * u11 + x292 + x293 - x294);
-    let x1032 = x477 * x1012;
-    let x1033 = x469 * x1013;
-    let x1034 = x1019 * pr3;
-    let x1035 = x474 * x1016;
-    let x1036 = x467 * x1020;
-    let x1037 = x468 * x1021;
-    let x1038 = u3 * (x999 + x1000 - x1001 + x1032 + x1033)
-        + u5 * (x743 - x744 + x1036 + x1037) - u11 * x1007
-        - u4 * (x829 + x830 - x831 + x1034 + x1035) - x38 * x1031;
-    let x1039 = x3 * x748;
-    let x1040 = x2 * x764;
-    let x1041 = u4 * x62;
-    let x1042 = x62 * x1012;
-    let x1043 = x56 * x1013;
-    let x1044 = x52 * x1019;
-    let x1045 = x59 * x1016;
-    let x1046 = x1020 * pr32;
-    let x1047 = x1021 * pr31;
-    let x1048 = x36 * x1028;
-    let x1049 = x35 * x1026;
-    let x1050 = u4 * (x833 - x834 + x835 + x1044 - x1045) + u9 * (x1048 - x1049)
-        + u10 * x1024 - u5 * (x746 + x747 + x1046 - x1047)
-        - u3 * (x1039 + x1040 + x1041 + x1042 - x1043);
-    let pr361 = ij31 * x1009;
-    let x1051 = pr361;
-    let x1052 = x304 + x1051;
-    let x1053 = ij11 * x1038;
-    let x1054 = ij31 * x1050;
-    let x1055 = x1007 * x1052;
+    let x933 = x277 + x932;
+    let x934 = x7 * x929;
+    let x935 = x14 * x926;
+    let x936 = u3 * (x917 - x918 + x935);
+    let x937 = x931 * pr123;
+    let x938 = x241 + x934 + x936 - x937;
+    let x939 = u4 + x225 + x925;
+    let x940 = x226 - x228 + x269 + x880;
+    let x941 = u5 + x233 + x272;
+    let x942 = if11
+        * (u5 * x275 + u3 * (x939 * pr26 + x5 * x940) - x941 * pr99 + x222 * x268);
+    let x943 = x2 * x699;
+    let x944 = u4 * x465;
+    let x945 = x287 - x943 + x944;
+    let x946 = u3 * x592;
+    let x947 = x282 - x455 + x946;
+    let x948 = x283 + x456 + u3 * x590;
+    let x949 = x284 * pr58 - x551 * x947 - x465 * x948;
+    let x950 = x948 * pr4;
+    let x951 = x947 * pr2;
+    let x952 = x285 + x950 - x951;
+    let x953 = x947 * pr5;
+    let x954 = x948 * pr9;
+    let x955 = x286 + x953 - x954;
+    let x956 = x33 * x947 + x34 * x948;
+    let pr364 = x34 * x947;
+    let x957 = pr364;
+    let x958 = x33 * x948;
+    let x959 = x957 - x958;
+    let x960 = x32 * x284 + x31 * x959;
+    let x961 = x31 * x284 - x32 * x959;
+    let x962 = x949 * pr4;
+    let x963 = x465 * x952;
+    let x964 = x956 * pr9;
+    let x965 = x32 * x960;
+    let x966 = x31 * x961;
+    let x967 = u9 + x965 + x966;
+    let x968 = u4 * (x720 + x721 + x34 * x955 + x964) + u9 * x947 - x967 * pr101
+        - u3 * (x287 - x943 + x944 + x962 + x963);
+    let x969 = x44 * x952;
+    let x970 = x351 + x969;
+    let x971 = x41 * pr88;
+    let x972 = x41 * x949;
+    let x973 = x44 * x956;
+    let x974 = x31 * x960;
+    let x975 = x32 * x961;
+    let x976 = u3 * (x3 * x970 + x971 - x972) - u4 * (u5 * x44 + x973)
+        - u5 * (x974 - x975);
+    let x977 = x289 - ih33 * x948;
+    let pr209 = ih22 * x947;
+    let x978 = ih31 * x968 - ih11 * x976 + x947 * x977 + x948 * pr209;
+    let x979 = u5 * pr2;
+    let x980 = pr95;
+    let x981 = x979 + x980;
+    let x982 = x2 * x981;
+    let x983 = u5 * pr5;
+    let x984 = pr93;
+    let x985 = x983 - x984;
+    let x986 = x551 * x952;
+    let x987 = x949 * pr2;
+    let x988 = x956 * pr5;
+    let x989 = u4 * (x983 - x984 + x988 - x33 * x955) + u9 * x948 - x967 * pr61
+        - u3 * (x3 * pr36 - u4 * x551 - x982 - x986 + x987);
+    let pr356 = ih31 * x948;
+    let x990 = pr356;
+    let x991 = x288 - x990;
+    let x992 = ih22 * x989;
+    let x993 = x284 * x977;
+    let x994 = x948 * x991;
+    let x995 = x992 - x993 - x994;
+    let x996 = ih33 * x968;
+    let x997 = ih31 * x976;
+    let x998 = x284 * pr209;
+    let x999 = x947 * x991;
+    let x1000 = x996 - x997 + x998 - x999;
+    let x1001 = u4 * x480;
+    let x1002 = x3 * x747;
+    let x1003 = x2 * x759;
+    let x1004 = u9 + u10;
+    let x1005 = u3 * x596;
+    let x1006 = u5 * pr0;
+    let x1007 = u4 * x569;
+    let x1008 = x38 * x1004;
+    let x1009 = x1005 + x1006 - x1007 - x1008;
+    let x1010 = x37 * x1004;
+    let x1011 = x1010 + u3 * x594 + u4 * x472 + u5 * pr3;
+    let x1012 = x472 * x1011;
+    let x1013 = x569 * x1009;
+    let x1014 = x296 + x1012 - x1013;
+    let x1015 = x62 * x295 - x480 * x1011 + x575 * x1009;
+    let x1016 = x1011 * pr3;
+    let x1017 = x1009 * pr0;
+    let x1018 = x297 - x1016 - x1017;
+    let x1019 = x477 * x1011;
+    let x1020 = x573 * x1009;
+    let x1021 = x298 + x1019 + x1020;
+    let x1022 = x295 * pr31 + x471 * x1011 - x567 * x1009;
+    let x1023 = x295 * pr32 - x470 * x1011 + x568 * x1009;
+    let x1024 = x38 * x1011;
+    let x1025 = x37 * x1009;
+    let x1026 = x1024 + x1025;
+    let x1027 = x35 * x1026;
+    let x1028 = x299 - x1027;
+    let x1029 = x36 * x1026;
+    let x1030 = x300 + x1029;
+    let x1031 = x35 * x1030;
+    let x1032 = x36 * x1028;
+    let x1033 = u9 * (u11 + x1031 + x1032) + u10 * (2.0 * u11 + x292 + x293 - x294);
+    let x1034 = x480 * x1014;
+    let x1035 = x472 * x1015;
+    let x1036 = x1021 * pr3;
+    let x1037 = x477 * x1018;
+    let x1038 = x470 * x1022;
+    let x1039 = x471 * x1023;
+    let x1040 = u3 * (x1001 + x1002 - x1003 + x1034 + x1035)
+        + u5 * (x745 - x746 + x1038 + x1039) - u11 * x1009
+        - u4 * (x831 + x832 - x833 + x1036 + x1037) - x38 * x1033;
+    let x1041 = x3 * x750;
+    let x1042 = x2 * x766;
+    let x1043 = u4 * x62;
+    let x1044 = x62 * x1014;
+    let x1045 = x56 * x1015;
+    let x1046 = x52 * x1021;
+    let x1047 = x59 * x1018;
+    let x1048 = x1022 * pr32;
+    let x1049 = x1023 * pr31;
+    let x1050 = x36 * x1030;
+    let x1051 = x35 * x1028;
+    let x1052 = u4 * (x835 - x836 + x837 + x1046 - x1047) + u9 * (x1050 - x1051)
+        + u10 * x1026 - u5 * (x748 + x749 + x1048 - x1049)
+        - u3 * (x1041 + x1042 + x1043 + x1044 - x1045);
+    let pr361 = ij31 * x1011;
+    let x1053 = pr361;
+    let x1054 = x304 + x1053;
+    let x1055 = ij11 * x1040;
+    let x1056 = ij31 * x1052;
+    let x1057 = x1009 * x1054;
     let pr213 = ij22 * x295;
-    let x1056 = x1007 * pr213;
-    let x1057 = x1053 + x1054 + x1055 - x1056;
-    let x1058 = x37 * x742;
-    let x1059 = u11 * pr3;
-    let x1060 = x1058 + x1059;
-    let x1061 = x37 * x748;
-    let x1062 = u11 * pr33;
-    let x1063 = x1061 - x1062;
-    let x1064 = x32 * x1063;
-    let x1065 = x301 + x1064;
-    let x1066 = x31 * x1063;
-    let x1067 = x302 - x1066;
-    let x1068 = u5 * x566;
-    let x1069 = x5 * x1065;
-    let x1070 = x4 * x1067;
-    let x1071 = x1068 + x1069 - x1070;
-    let x1072 = x3 * x1060;
-    let x1073 = x2 * x1071;
-    let x1074 = u5 * x570;
-    let x1075 = x4 * x1065;
-    let x1076 = x5 * x1067;
-    let x1077 = x566 * x1013;
-    let x1078 = x572 * x1012;
-    let x1079 = x1019 * pr0;
-    let x1080 = x570 * x1016;
-    let x1081 = x565 * x1020;
-    let x1082 = x564 * x1021;
-    let x1083 = u4 * (x1074 - x1075 - x1076 - x1079 - x1080) + u11 * x1009
-        - u5 * (x1058 + x1059 + x1081 + x1082)
-        - u3 * (x1072 - x1073 + u4 * x572 + x1077 + x1078) - x37 * x1031;
-    let x1084 = ij11 * x1009;
-    let x1085 = x303 + x1084;
-    let x1086 = ij22 * x1083;
-    let x1087 = x295 * x1085;
-    let x1088 = x1009 * x1052;
-    let x1089 = x1086 + x1087 - x1088;
-    let pr359 = ij22 * x1007;
-    let x1090 = ij31 * x1038 + ij33 * x1050 + x1009 * pr359 - x1007 * x1085;
-    let x1091 = x44 * x976;
-    let x1092 = x2 * pr13;
-    let x1093 = x3 * x498 + x1092;
-    let x1094 = x2 * pr16 + x3 * x502;
-    let x1095 = x2 * pr43 - x3 * x506;
-    let x1096 = x3 * x510 - x2 * x511;
-    let x1097 = x15 * ir0;
-    let x1098 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1097;
-    let x1099 = x3 * ir0;
-    let x1100 = pr140 * ir0;
+    let x1058 = x1009 * pr213;
+    let x1059 = x1055 + x1056 + x1057 - x1058;
+    let x1060 = x37 * x744;
+    let x1061 = u11 * pr3;
+    let x1062 = x1060 + x1061;
+    let x1063 = x37 * x750;
+    let x1064 = u11 * pr33;
+    let x1065 = x1063 - x1064;
+    let x1066 = x32 * x1065;
+    let x1067 = x301 + x1066;
+    let x1068 = x31 * x1065;
+    let x1069 = x302 - x1068;
+    let x1070 = u5 * x569;
+    let x1071 = x5 * x1067;
+    let x1072 = x4 * x1069;
+    let x1073 = x1070 + x1071 - x1072;
+    let x1074 = x3 * x1062;
+    let x1075 = x2 * x1073;
+    let x1076 = u5 * x573;
+    let x1077 = x4 * x1067;
+    let x1078 = x5 * x1069;
+    let x1079 = x569 * x1015;
+    let x1080 = x575 * x1014;
+    let x1081 = x1021 * pr0;
+    let x1082 = x573 * x1018;
+    let x1083 = x568 * x1022;
+    let x1084 = x567 * x1023;
+    let x1085 = u4 * (x1076 - x1077 - x1078 - x1081 - x1082) + u11 * x1011
+        - u5 * (x1060 + x1061 + x1083 + x1084)
+        - u3 * (x1074 - x1075 + u4 * x575 + x1079 + x1080) - x37 * x1033;
+    let x1086 = ij11 * x1011;
+    let x1087 = x303 + x1086;
+    let x1088 = ij22 * x1085;
+    let x1089 = x295 * x1087;
+    let x1090 = x1011 * x1054;
+    let x1091 = x1088 + x1089 - x1090;
+    let pr359 = ij22 * x1009;
+    let x1092 = ij31 * x1040 + ij33 * x1052 + x1011 * pr359 - x1009 * x1087;
+    let x1093 = x44 * x978;
+    let x1094 = x2 * pr13;
+    let x1095 = x3 * x501 + x1094;
+    let x1096 = x2 * pr16 + x3 * x505;
+    let x1097 = x2 * pr43 - x3 * x509;
+    let x1098 = x3 * x513 - x2 * x514;
+    let x1099 = x15 * ir0;
+    let x1100 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1099;
+    let x1101 = x3 * ir0;
+    let x1102 = pr140 * ir0;
     let pr317 = x10 * x15;
-    let x1101 = pr317 * ir0;
-    let x1102 = x3 * x914;
-    let x1103 = x648 * pr72;
-    let x1104 = x1102 + x1103;
+    let x1103 = pr317 * ir0;
+    let x1104 = x3 * x916;
+    let x1105 = x651 * pr72;
+    let x1106 = x1104 + x1105;
     let pr183 = x2 * x96;
-    let x1105 = pr183;
-    let x1106 = rr * x2 - x1105;
-    let pr339 = l6 * x587;
-    let x1107 = pr339;
-    let x1108 = x77 - x708 - x1107;
-    let x1109 = l7 * x591;
-    let x1110 = d5_flexible_rider * x587;
-    let x1111 = x66 - x708 + x1109 - x1110;
-    let x1112 = x15.powi(2i32) * ir0;
-    let x1113 = lam_3 + lam_5;
-    let x1114 = lam_2 + lam_4;
+    let x1107 = pr183;
+    let x1108 = rr * x2 - x1107;
+    let pr339 = l6 * x590;
+    let x1109 = pr339;
+    let x1110 = x77 - x710 - x1109;
+    let x1111 = l7 * x594;
+    let x1112 = d5_flexible_rider * x590;
+    let x1113 = x66 - x710 + x1111 - x1112;
+    let x1114 = x15.powi(2i32) * ir0;
+    let x1115 = lam_3 + lam_5;
+    let x1116 = lam_2 + lam_4;
     let pr122 = u3.powi(2i32) * x3;
-    let x1115 = x1106 * pr122;
+    let x1117 = x1108 * pr122;
     let pr376 = x93 * pr88;
-    let x1116 = x96 * pr21 + 2.0 * pr376 - x3 * x616;
+    let x1118 = x96 * pr21 + 2.0 * pr376 - x3 * x619;
     let pr121 = u3.powi(2i32) * x2;
-    let x1117 = x1106 * pr121;
-    let x1118 = x613 - x1117;
-    let x1119 = x2 * (x612 - x614 + x1117) + x3 * (2.0 * x619 + x1115);
-    let x1120 = x25 + x121 + x122 - x657;
-    let x1121 = x1120 * pr122;
-    let x1122 = x668 - x1121;
-    let x1123 = x493 * pr21;
-    let x1124 = x23 * pr88;
-    let x1125 = l3 * x895 - l4 * (x4 * pr21 + x2 * pr11) + x625 * pr21 + pr13 * pr18
-        - x2 * x656 + x1123 + d3 * x895 + x15 * pr126 - x1124;
-    let x1126 = x1120 * pr121;
-    let x1127 = x641 + x1126;
-    let x1128 = x2 * (x637 + x640 - x642 - x1126) - x3 * (x669 + x670 + x1121);
-    let x1129 = x25 - x657;
-    let x1130 = x1129 * pr122;
-    let x1131 = x691 + x1130;
-    let x1132 = pr16 * pr18 + x1123 - x1124 + x502 * pr21 - x2 * x682
-        + d3 * (x405 + x893 - x894);
-    let x1133 = x1129 * pr121;
-    let x1134 = x678 - x1133;
-    let x1135 = x2 * (x675 + x677 - x679 - x1133) - x3 * (x141 - x690 + x1130);
-    let x1136 = l6 * x943;
-    let x1137 = x480 * pr21;
-    let x1138 = pr35 * pr169;
-    let pr329 = u9 * x589;
-    let x1139 = pr18 * pr43 + l5 * (x44 * pr21 + x969) + x1136 - x506 * pr21 + x2 * x705
-        - x1137 + l6 * pr329 - x1138;
-    let x1140 = x1108 * pr121;
-    let x1141 = x734 - x1140;
-    let x1142 = x1108 * pr122;
-    let x1143 = x731 + x1142;
-    let x1144 = x3 * (x153 + x730 - x1142) - x2 * (x733 - x735 + x736 + x737 + x1140);
-    let x1145 = d5_flexible_rider * x943;
-    let x1146 = u3
-        * (x1137 + x1138 + l7 * (x999 + x1000 - x1001) - l8 * (x1039 + x1040 + x1041)
-            + x3 * x775 - x511 * pr18 - x2 * x788 - x589 * x790 - x587 * pr79
-            + u10 * (x63 * pr24 - l8 * x111) - x1145 - x593 * pr20)
-        - (x1136 + x83 * x943 - x1145) * pr40;
-    let x1147 = (x1107 - x1110 + x83 * x587) * pr40;
-    let x1148 = x1147 - u3 * x1111;
-    let x1149 = x1148 * pr10;
-    let x1150 = x866 + x1149;
-    let x1151 = x1148 * pr7;
-    let x1152 = x850 - x1151;
-    let x1153 = x2 * (x165 + x865 - x867 + x868 + x869 - x870 + x871 - x872 - x1149)
-        + x3 * (x164 + x851 + x852 + x853 - x854 - x855 + x856 - x1151);
-    let x1154 = x1107 + x2 * x463;
-    let x1155 = x25 + x121 - x2 * x486;
-    let pr349 = mh * x1154;
-    let pr353 = mj * x1111;
-    let pr261 = me * x1155;
-    let pr264 = mf * x1129;
-    let x1156 = x2 * pr62 + pr349 + x2 * pr70 - pr353 - pr261 - pr264;
-    let pr263 = mf * x1094;
-    let pr348 = mh * x1095;
-    let x1157 = x515 * pr15 + x1093 * pr172 + x1 * pr263 + x1096 * pr135 - x1 * pr348;
-    let x1158 = mc * x93;
-    let pr173 = me * x491;
-    let x1159 = pr173;
+    let x1119 = x1108 * pr121;
+    let x1120 = x616 - x1119;
+    let x1121 = x2 * (x615 - x617 + x1119) + x3 * (2.0 * x622 + x1117);
+    let x1122 = x25 + x121 + x122 - x660;
+    let x1123 = x1122 * pr122;
+    let x1124 = x671 - x1123;
+    let x1125 = x496 * pr21;
+    let x1126 = x23 * pr88;
+    let x1127 = l3 * x897 - l4 * (x4 * pr21 + x2 * pr11) + x628 * pr21 + pr13 * pr18
+        - x2 * x659 + x1125 + d3 * x897 + x15 * pr126 - x1126;
+    let x1128 = x1122 * pr121;
+    let x1129 = x644 + x1128;
+    let x1130 = x2 * (x640 + x643 - x645 - x1128) - x3 * (x672 + x673 + x1123);
+    let x1131 = x25 - x660;
+    let x1132 = x1131 * pr122;
+    let x1133 = x694 + x1132;
+    let x1134 = pr16 * pr18 + x1125 - x1126 + x505 * pr21 - x2 * x685
+        + d3 * (x405 + x895 - x896);
+    let x1135 = x1131 * pr121;
+    let x1136 = x681 - x1135;
+    let x1137 = x2 * (x678 + x680 - x682 - x1135) - x3 * (x141 - x693 + x1132);
+    let x1138 = l6 * x945;
+    let x1139 = x483 * pr21;
+    let x1140 = pr35 * pr169;
+    let pr329 = u9 * x592;
+    let x1141 = pr18 * pr43 + l5 * (x44 * pr21 + x971) + x1138 - x509 * pr21 + x2 * x707
+        - x1139 + l6 * pr329 - x1140;
+    let x1142 = x1110 * pr121;
+    let x1143 = x736 - x1142;
+    let x1144 = x1110 * pr122;
+    let x1145 = x733 + x1144;
+    let x1146 = x3 * (x153 + x732 - x1144) - x2 * (x735 - x737 + x738 + x739 + x1142);
+    let x1147 = d5_flexible_rider * x945;
+    let x1148 = u3
+        * (x1139 + x1140 + l7 * (x1001 + x1002 - x1003) - l8 * (x1041 + x1042 + x1043)
+            + x3 * x777 - x514 * pr18 - x2 * x790 - x592 * x792 - x590 * pr79
+            + u10 * (x63 * pr24 - l8 * x111) - x1147 - x596 * pr20)
+        - (x1138 + x83 * x945 - x1147) * pr40;
+    let x1149 = (x1109 - x1112 + x83 * x590) * pr40;
+    let x1150 = x1149 - u3 * x1113;
+    let x1151 = x1150 * pr10;
+    let x1152 = x868 + x1151;
+    let x1153 = x1150 * pr7;
+    let x1154 = x852 - x1153;
+    let x1155 = x2 * (x165 + x867 - x869 + x870 + x871 - x872 + x873 - x874 - x1151)
+        + x3 * (x164 + x853 + x854 + x855 - x856 - x857 + x858 - x1153);
+    let x1156 = x1109 + x2 * x466;
+    let x1157 = x25 + x121 - x2 * x489;
+    let pr349 = mh * x1156;
+    let pr353 = mj * x1113;
+    let pr261 = me * x1157;
+    let pr264 = mf * x1131;
+    let x1158 = x2 * pr62 + pr349 + x2 * pr70 - pr353 - pr261 - pr264;
+    let pr263 = mf * x1096;
+    let pr348 = mh * x1097;
+    let x1159 = x518 * pr15 + x1095 * pr172 + x1 * pr263 + x1098 * pr135 - x1 * pr348;
+    let pr173 = me * x494;
+    let x1160 = pr173;
     let pr262 = mf * x143;
-    let x1160 = pr262;
-    let x1161 = x1158 + x1159 + x1160 - mj * x541 + mh * x528;
-    let x1162 = pr13 * pr41 + x3 * pr19;
+    let x1161 = pr262;
+    let x1162 = x459 + x1160 + x1161 - mj * x544 + mh * x531;
+    let x1163 = pr13 * pr41 + x3 * pr19;
     let pr321 = x15 * pr22;
-    let x1163 = x1162 * pr172 + x1 * pr321;
-    let x1164 = x3 * x168 - x2 * x554;
-    let pr388 = x589 * pr17;
-    let x1165 = x1 * pr388;
-    let x1166 = x1165 + x1164 * pr135;
-    let x1167 = x3 * x175 - x2 * x561;
-    let x1168 = x93 * pr7;
-    let x1169 = 2.0 * (u5 * x93) + x1168;
-    let x1170 = u4.powi(2i32) * x93 + x617 + x1169 * pr7;
+    let x1164 = x1163 * pr172 + x1 * pr321;
+    let x1165 = x3 * x168 - x2 * x557;
+    let pr388 = x592 * pr17;
+    let x1166 = x1 * pr388;
+    let x1167 = x1166 + x1165 * pr135;
+    let x1168 = x3 * x175 - x2 * x564;
+    let x1169 = x93 * pr7;
+    let x1170 = 2.0 * (u5 * x93) + x1169;
+    let x1171 = u4.powi(2i32) * x93 + x620 + x1170 * pr7;
     let pr157 = u3 * x96;
-    let x1171 = x614 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
-    let x1172 = 2.0 * (u4 * pr248) - x1169 * pr10;
-    let x1173 = x3 * x1170 - x2 * x1172;
-    let x1174 = x3 * x118;
+    let x1172 = x617 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
+    let x1173 = 2.0 * (u4 * pr248) - x1170 * pr10;
+    let x1174 = x3 * x1171 - x2 * x1173;
+    let x1175 = x3 * x118;
     let pr47 = x3 * x143;
-    let x1175 = pr47;
-    let x1176 = x127 - x654 - x655 - x665 - x666 + x667 - u3 * (x1174 + x1175);
-    let x1177 = x662 + x663 + u4.powi(2i32) * x652 - x1176 * pr7;
-    let x1178 = x6 * pr11 + u7 * pr6;
-    let x1179 = pr18 * pr29 - x3 * x1178;
-    let x1180 = u4 * x23;
-    let x1181 = u5 * (x26 - x27);
-    let x1182 = d3 * x1179;
-    let x1183 = x640 - x642
+    let x1176 = pr47;
+    let x1177 = x127 - x657 - x658 - x668 - x669 + x670 - u3 * (x1175 + x1176);
+    let x1178 = x665 + x666 + u4.powi(2i32) * x655 - x1177 * pr7;
+    let x1179 = x6 * pr11 + u7 * pr6;
+    let x1180 = pr18 * pr29 - x3 * x1179;
+    let x1181 = u4 * x23;
+    let x1182 = u5 * (x26 - x27);
+    let x1183 = d3 * x1180;
+    let x1184 = x643 - x645
         - u3
-            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1179
-                + u3 * (x27 + x123 - x124 - x139) + x3 * (x629 - x630)
-                - x3 * (x1181 + u7 * pr52) + x1182 + x2 * (u4 * x652 + x1180));
-    let x1184 = u4 * (x126 - x628 - x629 + x630 + x632 - x633) - x1176 * pr10;
-    let x1185 = x2 * x1184 + x3 * x1177;
-    let x1186 = x143 * pr7;
-    let x1187 = x134 - 2.0 * (pr16 * pr252) + x397 + x666 + x1186;
-    let x1188 = u4.powi(2i32) * x143;
-    let x1189 = x1187 * pr7;
-    let x1190 = x685 + x686 + x1188 + x1189;
+            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1180
+                + u3 * (x27 + x123 - x124 - x139) + x3 * (x632 - x633)
+                - x3 * (x1182 + u7 * pr52) + x1183 + x2 * (u4 * x655 + x1181));
+    let x1185 = u4 * (x126 - x631 - x632 + x633 + x635 - x636) - x1177 * pr10;
+    let x1186 = x2 * x1185 + x3 * x1178;
+    let x1187 = x143 * pr7;
+    let x1188 = x134 - 2.0 * (pr16 * pr252) + x397 + x669 + x1187;
+    let x1189 = u4.powi(2i32) * x143;
+    let x1190 = x1188 * pr7;
+    let x1191 = x688 + x689 + x1189 + x1190;
     let pr158 = u3 * x140;
-    let x1191 = u3
-        * (pr158 + x1182 + x3 * (x85 - x395) - x3 * (x86 + x1181)
-            + x2 * (u4 * x143 + x1180));
-    let x1192 = x677 - x679 - x1191;
-    let x1193 = x1187 * pr10 - u4 * (x85 - 2.0 * x86 - x395 + x633);
-    let x1194 = x3 * x1190 + x2 * x1193;
-    let x1195 = x3 * x720 - pr4 * pr18;
-    let x1196 = l6 * x1195;
-    let x1197 = x46 + x78 + x505;
-    let x1198 = u3
-        * (l5 * (x41 * pr18 + x44 * pr46) + x1196 + u3 * x1197 + x3 * (x723 + x724)
-            - x2 * (x313 + u4 * x460) + x3 * (x725 + x726));
-    let x1199 = x735 - x736 - x737 - x1198;
-    let x1200 = x3 * (x75 - x459);
+    let x1192 = u3
+        * (pr158 + x1183 + x3 * (x85 - x395) - x3 * (x86 + x1182)
+            + x2 * (u4 * x143 + x1181));
+    let x1193 = x680 - x682 - x1192;
+    let x1194 = x1188 * pr10 - u4 * (x85 - 2.0 * x86 - x395 + x636);
+    let x1195 = x3 * x1191 + x2 * x1194;
+    let x1196 = x3 * x722 - pr4 * pr18;
+    let x1197 = l6 * x1196;
+    let x1198 = x46 + x78 + x508;
+    let x1199 = u3
+        * (l5 * (x41 * pr18 + x44 * pr46) + x1197 + u3 * x1198 + x3 * (x725 + x726)
+            - x2 * (x313 + u4 * x463) + x3 * (x727 + x728));
+    let x1200 = x737 - x738 - x739 - x1199;
+    let x1201 = x3 * (x75 - x462);
     let pr80 = l6 * pr5;
-    let x1201 = x703 - x704 + x716 - x717 - x729 - u3 * (x314 - x1200) + u9 * pr80;
-    let x1202 = u4 * (x721 + x722 + x723 + x724 + x725 + x726) - x1201 * pr10;
-    let x1203 = u4.powi(2i32) * x460;
-    let x1204 = x1201 * pr7;
-    let x1205 = x712 + x713 - x714 - x1203 + x1204;
-    let x1206 = x2 * x1202 - x3 * x1205;
-    let x1207 = x46 + x68 + x312 + x509;
-    let x1208 = x772 * pr40;
-    let x1209 = u4 * x471;
-    let x1210 = x771 * pr100;
-    let x1211 = d5_flexible_rider * x1195;
-    let x1212 = (x1196 + x83 * x1195 - x1211) * pr40;
-    let x1213 = u3
-        * (l7 * (x469 * pr18 - x3 * x832) + l8 * (x56 * pr18 + x3 * x836) + u3 * x1207
-            - x1208 + x3 * (x839 + x840) - x3 * (x841 - x842) + x3 * pr332 + x1211
-            - x2 * (x313 + x1209 - x1210) + x3 * (x725 + x847));
-    let x1214 = x165 - x867 + x868 + x869 - x870 + x871 - x872 + x1212 + x1213;
-    let x1215 = x3 * (x64 + x470);
-    let x1216 = x3 * (x45 + x311);
-    let x1217 = (x1200 - x3 * (x75 + x770) + x3 * pr338) * pr40;
-    let x1218 = x828 * pr40
+    let x1202 = x705 - x706 + x718 - x719 - x731 - u3 * (x314 - x1201) + u9 * pr80;
+    let x1203 = u4 * (x723 + x724 + x725 + x726 + x727 + x728) - x1202 * pr10;
+    let x1204 = u4.powi(2i32) * x463;
+    let x1205 = x1202 * pr7;
+    let x1206 = x714 + x715 - x716 - x1204 + x1205;
+    let x1207 = x2 * x1203 - x3 * x1206;
+    let x1208 = x46 + x68 + x312 + x512;
+    let x1209 = x774 * pr40;
+    let x1210 = u4 * x474;
+    let x1211 = x773 * pr100;
+    let x1212 = d5_flexible_rider * x1196;
+    let x1213 = (x1197 + x83 * x1196 - x1212) * pr40;
+    let x1214 = u3
+        * (l7 * (x472 * pr18 - x3 * x834) + l8 * (x56 * pr18 + x3 * x838) + u3 * x1208
+            - x1209 + x3 * (x841 + x842) - x3 * (x843 - x844) + x3 * pr332 + x1212
+            - x2 * (x313 + x1210 - x1211) + x3 * (x727 + x849));
+    let x1215 = x165 - x869 + x870 + x871 - x872 + x873 - x874 + x1213 + x1214;
+    let x1216 = x3 * (x64 + x473);
+    let x1217 = x3 * (x45 + x311);
+    let x1218 = (x1201 - x3 * (x75 + x772) + x3 * pr338) * pr40;
+    let x1219 = x830 * pr40
         + u3
-            * (x729 - x786 + x787 - x822 - x823 + x824 - x825 + x826 + x827 - x849
-                - x1217 - u3 * (x1215 - x1216));
-    let x1219 = u4
-        * (x725 - x837 + x838 + x839 + x840 - x841 + x842 + x843 + x845 + x847)
-        + x846 * pr100 + x2 * x1218;
-    let x1220 = u4 * (x1209 - x1210);
-    let x1221 = x3 * x1218;
-    let x1222 = x158 + x815 + x816 + x817 - x818 + x819 - x820 - x1220 - x1221;
-    let x1223 = x2 * x1219 - x3 * x1222;
-    let x1224 = x115 + x145 + x577 + mh * (x1 * x1197 - x460 * pr14)
-        + mj * (x1 * x1207 - x471 * pr14);
-    let pr347 = mh * x460;
-    let pr350 = mj * x471;
-    let x1225 = x1158 + x1159 + x1160 - pr347 - pr350;
-    let x1226 = mc * (x103 + x96 * pr15) + mf * (x315 + x140 * pr15)
-        + me * (x574 + x517 * pr15) - mj * (x0 * x541 - x538 * pr15)
-        + mh * (x525 * pr15 + x0 * x528);
+            * (x731 - x788 + x789 - x824 - x825 + x826 - x827 + x828 + x829 - x851
+                - x1218 - u3 * (x1216 - x1217));
+    let x1220 = u4
+        * (x727 - x839 + x840 + x841 + x842 - x843 + x844 + x845 + x847 + x849)
+        + x848 * pr100 + x2 * x1219;
+    let x1221 = u4 * (x1210 - x1211);
+    let x1222 = x3 * x1219;
+    let x1223 = x158 + x817 + x818 + x819 - x820 + x821 - x822 - x1221 - x1222;
+    let x1224 = x2 * x1220 - x3 * x1223;
+    let x1225 = x115 + x145 + x580 + mh * (x1 * x1198 - x463 * pr14)
+        + mj * (x1 * x1208 - x474 * pr14);
+    let pr347 = mh * x463;
+    let pr350 = mj * x474;
+    let x1226 = x459 + x1160 + x1161 - pr347 - pr350;
+    let x1227 = mc * (x103 + x96 * pr15) + mf * (x315 + x140 * pr15)
+        + me * (x577 + x520 * pr15) - mj * (x0 * x544 - x541 * pr15)
+        + mh * (x528 * pr15 + x0 * x531);
     let pr104 = mf * pr16;
-    let x1227 = x100 * pr104;
+    let x1228 = x100 * pr104;
     let pr49 = x4 * x129;
     let pr50 = x5 * x129;
     let pr260 = me * x7;
-    let x1228 = (pr15 * pr49 + x0 * pr50) * pr260 + x1227;
-    let x1229 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x554 + x551 * pr15);
-    let x1230 = x0 * x561 - x559 * pr15;
-    let x1231 = x0 * x570 + x566 * pr15;
-    let x1232 = x433 - x434;
-    let x1233 = x398 + l3 * x1232 + u3 * x317 - pr11 * pr13 + d3 * x1232;
-    let x1234 = x669 + u5.powi(2i32) * pr13;
-    let x1235 = u4 * (pr13 * pr57 + 2.0 * x399) + x5 * x1234 - x1233 * pr7
+    let x1229 = (pr15 * pr49 + x0 * pr50) * pr260 + x1228;
+    let x1230 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x557 + x554 * pr15);
+    let x1231 = x0 * x564 - x562 * pr15;
+    let x1232 = x0 * x573 + x569 * pr15;
+    let x1233 = x433 - x434;
+    let x1234 = x398 + l3 * x1233 + u3 * x317 - pr11 * pr13 + d3 * x1233;
+    let x1235 = x672 + u5.powi(2i32) * pr13;
+    let x1236 = u4 * (pr13 * pr57 + 2.0 * x399) + x5 * x1235 - x1234 * pr7
         - 2.0 * (pr12 * pr102);
     let pr110 = x5 * pr13;
-    let x1236 = u3
-        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x1104 + l3 * x1104 + pr46 * pr52
-            + x10 * pr126) + x4 * x1234 + 2.0 * (pr11 * pr102);
-    let x1237 = u7 * pr54;
-    let x1238 = x913 + x1237;
-    let x1239 = x638
-        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1238 + d3 * x1238 + u5 * pr52)
-        + x1233 * pr10;
-    let x1240 = x3 * x1235 - x2 * x1239;
-    let x1241 = x330 + 2.0 * x433 - 2.0 * x434;
-    let x1242 = d3
-        * (x7 * (x5 * (x623 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x1237 = u3
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x1106 + l3 * x1106 + pr46 * pr52
+            + x10 * pr126) + x4 * x1235 + 2.0 * (pr11 * pr102);
+    let x1238 = u7 * pr54;
+    let x1239 = x915 + x1238;
+    let x1240 = x641
+        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1239 + d3 * x1239 + u5 * pr52)
+        + x1234 * pr10;
+    let x1241 = x3 * x1236 - x2 * x1240;
+    let x1242 = x330 + 2.0 * x433 - 2.0 * x434;
+    let x1243 = d3
+        * (x7 * (x5 * (x626 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr311));
-    let pr258 = d3 * x1241;
-    let x1243 = pr7 * pr258;
-    let x1244 = x1242 - x1243;
-    let x1245 = pr46;
-    let x1246 = u7 * x10;
-    let x1247 = d3
-        * (u3 * (x1102 + x1103 + (u3 + x1245) * pr6 + x1246) + u5 * (x913 + 2.0 * x1237)
+    let pr258 = d3 * x1242;
+    let x1244 = pr7 * pr258;
+    let x1245 = x1243 - x1244;
+    let x1246 = pr46;
+    let x1247 = u7 * x10;
+    let x1248 = d3
+        * (u3 * (x1104 + x1105 + (u3 + x1246) * pr6 + x1247) + u5 * (x915 + 2.0 * x1238)
             + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
-    let x1248 = d3 * (u4 * (2.0 * x913 + x6 * x689) + pr253);
-    let x1249 = pr10 * pr258;
-    let x1250 = x1248 + x1249;
-    let x1251 = x3 * x1244 - x2 * x1250;
-    let x1252 = x579 - me * (x133 - x0 * x317);
+    let x1249 = d3 * (u4 * (2.0 * x915 + x6 * x692) + pr253);
+    let x1250 = pr10 * pr258;
+    let x1251 = x1249 + x1250;
+    let x1252 = x3 * x1245 - x2 * x1251;
+    let x1253 = x582 - me * (x133 - x0 * x317);
     let pr130 = me * pr13;
-    let x1253 = x1227 + x100 * pr130;
-    let x1254 = x1092 + pr19 * pr34;
+    let x1254 = x1228 + x100 * pr130;
+    let x1255 = x1094 + pr19 * pr34;
     let pr278 = x0 * x4;
-    let x1255 = me * (pr19 * pr278 - x1 * x1254) + (x0 * pr29 - x1 * x10) * pr22;
-    let pr241 = u4 * x589;
-    let x1256 = pr241;
-    let x1257 = x3 * x979;
-    let x1258 = x318 + x1256 + x1257;
-    let x1259 = 2.0 * (x31 * pr42) + x32 * pr61;
-    let x1260 = 2.0 * (x32 * pr42) - x31 * pr61;
-    let x1261 = u9 * x462;
+    let x1256 = me * (pr19 * pr278 - x1 * x1255) + (x0 * pr29 - x1 * x10) * pr22;
+    let pr241 = u4 * x592;
+    let x1257 = pr241;
+    let x1258 = x3 * x981;
+    let x1259 = x318 + x1257 + x1258;
+    let x1260 = 2.0 * (x31 * pr42) + x32 * pr61;
+    let x1261 = 2.0 * (x32 * pr42) - x31 * pr61;
+    let x1262 = u9 * x465;
     let pr120 = u3 * pr2;
-    let pr340 = l6 * x1259;
-    let pr341 = l6 * x1260;
-    let x1262 = u3
-        * (l6 * pr241 + pr46 * pr60 + l6 * (x318 + x1256 + x1257 + x1261 + pr120))
+    let pr340 = l6 * x1260;
+    let pr341 = l6 * x1261;
+    let x1263 = u3
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x318 + x1257 + x1258 + x1262 + pr120))
         + pr12 * pr340 + pr11 * pr341 + u9.powi(2i32) * pr60;
-    let x1263 = u3 * x548;
-    let x1264 = u5 * pr80 + l6 * (x981 - 2.0 * x982 - x1263);
-    let x1265 = u4 * x33;
-    let x1266 = u9.powi(2i32) * pr114
-        + u4 * (u5 * pr60 + l6 * (x977 + 2.0 * x978 + x1265)) - x1264 * pr10;
-    let x1267 = u4 * pr5;
-    let x1268 = l6 * (u4 * (2.0 * x449 + x1267) + u9.powi(2i32) * pr5) + x1264 * pr7
+    let x1264 = u3 * x551;
+    let x1265 = u5 * pr80 + l6 * (x983 - 2.0 * x984 - x1264);
+    let x1266 = u4 * x33;
+    let x1267 = u9.powi(2i32) * pr114
+        + u4 * (u5 * pr60 + l6 * (x979 + 2.0 * x980 + x1266)) - x1265 * pr10;
+    let x1268 = u4 * pr5;
+    let x1269 = l6 * (u4 * (2.0 * x449 + x1268) + u9.powi(2i32) * pr5) + x1265 * pr7
         + pr11 * pr340 - pr12 * pr341;
-    let x1269 = x2 * x1266 - x3 * x1268;
+    let x1270 = x2 * x1267 - x3 * x1269;
     let pr51 = x44 * pr3;
-    let x1270 = x745 * pr74 + x745 * pr77 + u5 * pr51;
-    let x1271 = x3 * pr33;
+    let x1271 = x747 * pr74 + x747 * pr77 + u5 * pr51;
+    let x1272 = x3 * pr33;
     let pr86 = x41 * pr3;
-    let x1272 = x2 * pr86;
-    let x1273 = x1271 - x1272;
-    let x1274 = x748 * pr77 + x748 * pr74 - u5 * x106;
-    let x1275 = l7 * (x2 * x751 + x3 * x1270 - u4 * x1273);
-    let x1276 = l8 * (u4 * x111 + x2 * x742 + x3 * x1274);
-    let x1277 = l7 * pr51;
-    let x1278 = x160 + x1277;
-    let x1279 = x160 - x373 + x1277;
-    let x1280 = l7 * pr86;
-    let x1281 = x174 - x1280;
-    let x1282 = x174 + x387 - x1280;
-    let x1283 = x84 + x170 + x171;
-    let x1284 = x31 * x180;
-    let x1285 = x322 + x1284;
-    let x1286 = x323 + x802;
-    let x1287 = x1285 * pr11;
-    let x1288 = x1286 * pr12;
-    let x1289 = u10 * (x65 - x108 * pr24);
+    let x1273 = x2 * pr86;
+    let x1274 = x1272 - x1273;
+    let x1275 = x750 * pr77 + x750 * pr74 - u5 * x106;
+    let x1276 = l7 * (x2 * x753 + x3 * x1271 - u4 * x1274);
+    let x1277 = l8 * (u4 * x111 + x2 * x744 + x3 * x1275);
+    let x1278 = l7 * pr51;
+    let x1279 = x160 + x1278;
+    let x1280 = x160 - x373 + x1278;
+    let x1281 = l7 * pr86;
+    let x1282 = x174 - x1281;
+    let x1283 = x174 + x387 - x1281;
+    let x1284 = x84 + x170 + x171;
+    let x1285 = x31 * x180;
+    let x1286 = x322 + x1285;
+    let x1287 = x323 + x804;
+    let x1288 = x1286 * pr11;
+    let x1289 = x1287 * pr12;
+    let x1290 = u10 * (x65 - x108 * pr24);
     let pr45 = x41 * pr0;
-    let x1290 = x2 * pr23 + x3 * pr45;
-    let x1291 = d5_flexible_rider * x1258;
-    let x1292 = x31 * x860;
-    let x1293 = x172 * pr198;
-    let x1294 = x392 + x864;
-    let x1295 = u5 * x1286 - x1292 + x31 * x862 + x1293 + x31 * x1294;
-    let x1296 = x32 * x860;
-    let x1297 = x172 * pr199;
-    let x1298 = u5 * x1285 + x1296 - x32 * x862 - x1297 - x32 * x1294;
-    let x1299 = x1290 * pr20;
-    let x1300 = x805 * pr93;
-    let x1301 = x106 * pr96;
-    let x1302 = pr51 * pr63;
-    let x1303 = x319 + (l6 * x1258 - x1291 + x83 * x1258) * pr40 + x1295 * pr12
-        - x808 * pr92 - x1298 * pr11 - x1300 - x1301 + x1302
+    let x1291 = x2 * pr23 + x3 * pr45;
+    let x1292 = d5_flexible_rider * x1259;
+    let x1293 = x31 * x862;
+    let x1294 = x172 * pr198;
+    let x1295 = x392 + x866;
+    let x1296 = u5 * x1287 - x1293 + x31 * x864 + x1294 + x31 * x1295;
+    let x1297 = x32 * x862;
+    let x1298 = x172 * pr199;
+    let x1299 = u5 * x1286 + x1297 - x32 * x864 - x1298 - x32 * x1295;
+    let x1300 = x1291 * pr20;
+    let x1301 = x807 * pr93;
+    let x1302 = x106 * pr96;
+    let x1303 = pr51 * pr63;
+    let x1304 = x319 + (l6 * x1259 - x1292 + x83 * x1259) * pr40 + x1296 * pr12
+        - x810 * pr92 - x1299 * pr11 - x1301 - x1302 + x1303
         - u3
-            * (x1275 - x1276 + u3 * x1279 - x1282 * pr18 - x1283 * pr21
-                + x3 * (x1287 - x1288) - x462 * x790 + x548 * pr79 - x1289 - x1291
-                - x1299);
-    let x1304 = l8 * x1274;
-    let x1305 = l7 * x1270;
-    let x1306 = pr5 * pr79;
-    let x1307 = u10 * x328;
-    let x1308 = d5_flexible_rider * x979;
-    let x1309 = u5 * pr86;
-    let x1310 = x745 * pr75;
-    let x1311 = x745 * pr76;
-    let x1312 = u5 * x107;
-    let x1313 = x748 * pr76;
-    let x1314 = x748 * pr75;
-    let x1315 = l7 * (x1309 - x1310 + x1311);
-    let x1316 = l8 * (x1312 + x1313 - x1314);
-    let x1317 = x2 * pr33 + x3 * pr86;
-    let x1318 = l7 * x1317;
-    let x1319 = x162 + x1318;
-    let x1320 = d5_flexible_rider * x548;
-    let x1321 = pr202 - x1320 + x83 * x548;
-    let x1322 = x1321 * pr40;
-    let x1323 = pr2 * pr79;
-    let x1324 = u10 * x327;
-    let x1325 = d5_flexible_rider * x983;
+            * (x1276 - x1277 + u3 * x1280 - x1283 * pr18 - x1284 * pr21
+                + x3 * (x1288 - x1289) - x465 * x792 + x551 * pr79 - x1290 - x1292
+                - x1300);
+    let x1305 = l8 * x1275;
+    let x1306 = l7 * x1271;
+    let x1307 = pr5 * pr79;
+    let x1308 = u10 * x328;
+    let x1309 = d5_flexible_rider * x981;
+    let x1310 = u5 * pr86;
+    let x1311 = x747 * pr75;
+    let x1312 = x747 * pr76;
+    let x1313 = u5 * x107;
+    let x1314 = x750 * pr76;
+    let x1315 = x750 * pr75;
+    let x1316 = l7 * (x1310 - x1311 + x1312);
+    let x1317 = l8 * (x1313 + x1314 - x1315);
+    let x1318 = x2 * pr33 + x3 * pr86;
+    let x1319 = l7 * x1318;
+    let x1320 = x162 + x1319;
+    let x1321 = d5_flexible_rider * x551;
+    let x1322 = pr202 - x1321 + x83 * x551;
+    let x1323 = x1322 * pr40;
+    let x1324 = pr2 * pr79;
+    let x1325 = u10 * x327;
+    let x1326 = d5_flexible_rider * x985;
     let pr30 = x44 * pr0;
-    let x1326 = pr20 * pr30;
-    let x1327 = (l6 * x983 - x1325 + x83 * x983) * pr40
+    let x1327 = pr20 * pr30;
+    let x1328 = (l6 * x985 - x1326 + x83 * x985) * pr40
         - u3
-            * (x1315 - x1316 + u3 * (x162 + x1318 + x1320) + x1322 - x1285 * pr12
-                - x1286 * pr11 + x1323 + x790 * pr4 - x1324 - x1325 + x1326);
-    let x1328 = pr20 * pr45;
-    let x1329 = x805 * pr36;
-    let x1330 = x55 * pr96;
-    let x1331 = pr33 * pr63;
-    let x1332 = x176
+            * (x1316 - x1317 + u3 * (x162 + x1319 + x1321) + x1323 - x1286 * pr12
+                - x1287 * pr11 + x1324 + x792 * pr4 - x1325 - x1326 + x1327);
+    let x1329 = pr20 * pr45;
+    let x1330 = x807 * pr36;
+    let x1331 = x55 * pr96;
+    let x1332 = pr33 * pr63;
+    let x1333 = x176
         + u4
-            * (u4 * x1283 - x1287 + x1288 + x1304 - x1305 + x1306 + x790 * pr9 + x1307
-                + x1308 + x1328) + x1329 + (l6 * x979 - x1308 + x83 * x979) * pr100
-        - x2 * x1327 - x808 * pr42 + x1330 - x1331;
-    let x1333 = l7 * x751;
-    let x1334 = pr207;
-    let x1335 = u10 * x180;
-    let x1336 = pr20 * pr23;
-    let x1337 = x805 * pr95;
-    let x1338 = x107 * pr96;
-    let x1339 = pr63 * pr86;
-    let x1340 = x321 - x3 * x1327 - x1295 * pr11 + x1337 - x1298 * pr12 + x808 * pr94
-        - x1338 - x1339
-        + u4 * (x320 - x797 - u4 * x1282 + x1333 - x1334 - x1335 - pr201 - x1336);
-    let x1341 = x2 * x1332 + x3 * x1340;
-    let x1342 = x162 + x1318 + x1320 + bfr01 * x1321;
-    let x1343 = x581 - mj * (x1 * x1279 + x0 * x1342);
-    let x1344 = x2 * x1282 + x3 * x1283;
-    let x1345 = x1165 + x1344 * pr135;
-    let x1346 = x511 * pr74 + x511 * pr77;
-    let x1347 = x511 * pr75 - x511 * pr76;
-    let x1348 = mh * (x0 * pr80 + pr15 * pr60) + mj * (x0 * x1346 + x1347 * pr15);
-    let x1349 = x71 * pr2;
-    let x1350 = x1349 + x157 * pr4;
-    let x1351 = x71 * pr5;
-    let x1352 = x1351 + x157 * pr9;
-    let x1353 = x2 * x178 - x3 * x1352;
-    let x1354 = (x1 * x462 - x0 * pr4) * pr17 - mj * (x0 * x1350 + x1 * x1353);
-    let x1355 = x64 + x324 - pr4 * pr44;
-    let x1356 = x68 + x325 + pr9 * pr44;
-    let x1357 = x2 * x181 + x3 * x1356;
-    let x1358 = x1 * x1357 + x0 * x1355;
-    let x1359 = x1 * x1290 - x0 * pr30;
+            * (u4 * x1284 - x1288 + x1289 + x1305 - x1306 + x1307 + x792 * pr9 + x1308
+                + x1309 + x1329) + x1330 + (l6 * x981 - x1309 + x83 * x981) * pr100
+        - x2 * x1328 - x810 * pr42 + x1331 - x1332;
+    let x1334 = l7 * x753;
+    let x1335 = pr207;
+    let x1336 = u10 * x180;
+    let x1337 = pr20 * pr23;
+    let x1338 = x807 * pr95;
+    let x1339 = x107 * pr96;
+    let x1340 = pr63 * pr86;
+    let x1341 = x321 - x3 * x1328 - x1296 * pr11 + x1338 - x1299 * pr12 + x810 * pr94
+        - x1339 - x1340
+        + u4 * (x320 - x799 - u4 * x1283 + x1334 - x1335 - x1336 - pr201 - x1337);
+    let x1342 = x2 * x1333 + x3 * x1341;
+    let x1343 = x162 + x1319 + x1321 + bfr01 * x1322;
+    let x1344 = x584 - mj * (x1 * x1280 + x0 * x1343);
+    let x1345 = x2 * x1283 + x3 * x1284;
+    let x1346 = x1166 + x1345 * pr135;
+    let x1347 = x514 * pr74 + x514 * pr77;
+    let x1348 = x514 * pr75 - x514 * pr76;
+    let x1349 = mh * (x0 * pr80 + pr15 * pr60) + mj * (x0 * x1347 + x1348 * pr15);
+    let x1350 = x71 * pr2;
+    let x1351 = x1350 + x157 * pr4;
+    let x1352 = x71 * pr5;
+    let x1353 = x1352 + x157 * pr9;
+    let x1354 = x2 * x178 - x3 * x1353;
+    let x1355 = (x1 * x465 - x0 * pr4) * pr17 - mj * (x0 * x1351 + x1 * x1354);
+    let x1356 = x64 + x324 - pr4 * pr44;
+    let x1357 = x68 + x325 + pr9 * pr44;
+    let x1358 = x2 * x181 + x3 * x1357;
+    let x1359 = x1 * x1358 + x0 * x1356;
+    let x1360 = x1 * x1291 - x0 * pr30;
     let pr39 = u11d * pr1;
-    let x1360 = x1359 * pr39;
-    let x1361 = x2 * x1281 + x3 * x172;
-    let x1362 = x180 * pr76 - x180 * pr75;
-    let x1363 = x167 + x33 * x74;
+    let x1361 = x1360 * pr39;
+    let x1362 = x2 * x1282 + x3 * x172;
+    let x1363 = x180 * pr76 - x180 * pr75;
+    let x1364 = x167 + x33 * x74;
     let pr325 = u9 * x31;
     let pr249 = u5 * x180;
-    let x1364 = x1292 - x1293 - x1363 * pr325 - x32 * pr249 - x31 * pr222;
+    let x1365 = x1293 - x1294 - x1364 * pr325 - x32 * pr249 - x31 * pr222;
     let pr326 = u9 * x32;
-    let x1365 = x1296 - x1297 - x1363 * pr326 + x31 * pr249 - x32 * pr222;
-    let x1366 = u9 * x74 - x156 + 2.0 * x806 + x807;
-    let x1367 = x319 - x1300 - x1301 + x1302
+    let x1366 = x1297 - x1298 - x1364 * pr326 + x31 * pr249 - x32 * pr222;
+    let x1367 = u9 * x74 - x156 + 2.0 * x808 + x809;
+    let x1368 = x319 - x1301 - x1302 + x1303
         - u3
-            * (x1275 - x1276 - x1289 - x1299 - u4 * x1361 + x1362 * pr46
-                + u9 * (x71 * x548 - x74 * x462) + u3 * x1278) - x1364 * pr12
-        - x1365 * pr11 + x1366 * pr92;
-    let x1368 = x1351 + x74 * pr9;
-    let x1369 = x180 * pr74 + x180 * pr77;
-    let x1370 = x1349 + x74 * pr4;
-    let x1371 = x1315 - x1316 - x1324 + x1326 - u5 * x1369 + u9 * x1370 + u3 * x1319;
-    let x1372 = x176 + x1329 + x1330 - x1331
-        + u4 * (u4 * x172 + x1304 - x1305 + x1307 + x1328 - u5 * x1362 + u9 * x1368)
-        + x1371 * pr10 + x1366 * pr42;
-    let x1373 = x321 + x1337 - x1338 - x1339
-        + u4 * (x1333 - x1334 - x1335 - x1336 + u9 * x326 - u4 * x1281) + x1371 * pr7
-        + x1364 * pr11 - x1365 * pr12 - x1366 * pr94;
-    let x1374 = x2 * x1372 + x3 * x1373;
-    let x1375 = x1 * x1278 + x0 * x1319;
-    let x1376 = x0 * x1369 - x1362 * pr15;
-    let x1377 = x2 * x326 - x3 * x1368;
-    let x1378 = x0 * x1370 + x1 * x1377;
-    let x1379 = x2 * x180 + x3 * x328;
-    let x1380 = x0 * x327 + x1 * x1379;
-    let x1381 = u4 * x593;
-    let x1382 = x2 * x1060;
-    let x1383 = x3 * x1071;
+            * (x1276 - x1277 - x1290 - x1300 - u4 * x1362 + x1363 * pr46
+                + u9 * (x71 * x551 - x74 * x465) + u3 * x1279) - x1365 * pr12
+        - x1366 * pr11 + x1367 * pr92;
+    let x1369 = x1352 + x74 * pr9;
+    let x1370 = x180 * pr74 + x180 * pr77;
+    let x1371 = x1350 + x74 * pr4;
+    let x1372 = x1316 - x1317 - x1325 + x1327 - u5 * x1370 + u9 * x1371 + u3 * x1320;
+    let x1373 = x176 + x1330 + x1331 - x1332
+        + u4 * (u4 * x172 + x1305 - x1306 + x1308 + x1329 - u5 * x1363 + u9 * x1369)
+        + x1372 * pr10 + x1367 * pr42;
+    let x1374 = x321 + x1338 - x1339 - x1340
+        + u4 * (x1334 - x1335 - x1336 - x1337 + u9 * x326 - u4 * x1282) + x1372 * pr7
+        + x1365 * pr11 - x1366 * pr12 - x1367 * pr94;
+    let x1375 = x2 * x1373 + x3 * x1374;
+    let x1376 = x1 * x1279 + x0 * x1320;
+    let x1377 = x0 * x1370 - x1363 * pr15;
+    let x1378 = x2 * x326 - x3 * x1369;
+    let x1379 = x0 * x1371 + x1 * x1378;
+    let x1380 = x2 * x180 + x3 * x328;
+    let x1381 = x0 * x327 + x1 * x1380;
+    let x1382 = u4 * x596;
+    let x1383 = x2 * x1062;
+    let x1384 = x3 * x1073;
     let pr205 = l7 * pr0;
-    let x1384 = pr205 * pr325 + x468 * pr20
-        - l7 * (x302 - x1066 - u5 * x565 - pr0 * pr198);
-    let x1385 = pr205 * pr326 + l7 * (x301 + x1064 + pr0 * pr199 + u5 * x564)
-        - x467 * pr20;
+    let x1385 = pr205 * pr325 + x471 * pr20
+        - l7 * (x302 - x1068 - u5 * x568 - pr0 * pr198);
+    let x1386 = pr205 * pr326 + l7 * (x301 + x1066 + pr0 * pr199 + u5 * x567)
+        - x470 * pr20;
     let pr112 = u10 * x37;
-    let pr390 = x1002 * pr8;
-    let x1386 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr390 + x38 * pr366;
-    let x1387 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr390 - x38 * pr365;
-    let x1388 = x62 * pr112;
+    let pr390 = x1004 * pr8;
+    let x1387 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr390 + x38 * pr366;
+    let x1388 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr390 - x38 * pr365;
+    let x1389 = x62 * pr112;
     let pr334 = u10.powi(2i32) * pr8;
-    let pr115 = l7 * x593;
-    let pr56 = l7 * x566;
+    let pr115 = l7 * x596;
+    let pr56 = l7 * x569;
     let pr200 = u10 * x38;
-    let pr389 = x809 * pr200;
-    let x1389 = x106 * pr334
+    let pr389 = x811 * pr200;
+    let x1390 = x106 * pr334
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x548 + x35 * x462) * pr8
-                + l7 * (x1381 + x1382 + x1383 + x1388 + u3 * x566) - x477 * pr20)
-        - x1384 * pr12 - x1385 * pr11 + x56 * pr389 + x566 * pr63 - x1386 * pr92
-        - x1387 * pr93;
-    let x1390 = x35 * pr9 - x36 * pr5;
-    let x1391 = x35 * pr4 - x36 * pr2;
-    let x1392 = x469 * pr20;
-    let pr64 = l7 * x570;
-    let pr66 = x1391 * pr8;
-    let pr160 = u3 * x572;
-    let x1393 = u5 * pr64 - u9 * pr66
-        + l7 * (x56 * pr112 + x1074 - x1075 - x1076 + pr160) + x1392;
-    let x1394 = x474 * pr20;
-    let pr65 = x1390 * pr8;
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x551 + x35 * x465) * pr8
+                + l7 * (x1382 + x1383 + x1384 + x1389 + u3 * x569) - x480 * pr20)
+        - x1385 * pr12 - x1386 * pr11 + x56 * pr389 + x569 * pr63 - x1387 * pr92
+        - x1388 * pr93;
+    let x1391 = x35 * pr9 - x36 * pr5;
+    let x1392 = x35 * pr4 - x36 * pr2;
+    let x1393 = x472 * pr20;
+    let pr64 = l7 * x573;
+    let pr66 = x1392 * pr8;
+    let pr160 = u3 * x575;
+    let x1394 = u5 * pr64 - u9 * pr66
+        + l7 * (x56 * pr112 + x1076 - x1077 - x1078 + pr160) + x1393;
+    let x1395 = x477 * pr20;
+    let pr65 = x1391 * pr8;
     let pr242 = u4 * pr0;
-    let x1395 = u10.powi(2i32) * pr205
+    let x1396 = u10.powi(2i32) * pr205
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x1068 + x1069 - x1070 + pr242 + x59 * pr112)
-                + x1394) - x1393 * pr10 - x1387 * pr36 + x1386 * pr42 - u10 * x809 * pr33
+            * (u5 * pr56 + u9 * pr65 + l7 * (x1070 + x1071 - x1072 + pr242 + x59 * pr112)
+                + x1395) - x1394 * pr10 - x1388 * pr36 + x1387 * pr42 - u10 * x811 * pr33
         - pr0 * pr63;
-    let x1396 = u4 * x570;
-    let x1397 = pr3 * pr20;
+    let x1397 = u4 * x573;
+    let x1398 = pr3 * pr20;
     let pr87 = x52 * pr8;
     let pr333 = u10 * pr23;
-    let x1398 = x107 * pr334
-        + u4 * (u9 * pr87 + l7 * (pr333 + x1058 + x1059 + x1396) - x1397) + x1393 * pr7
-        + x1384 * pr11 - x1385 * pr12 + x1386 * pr94 + x1387 * pr95 + x59 * pr389
-        - x570 * pr63;
-    let x1399 = x2 * x1395 - x3 * x1398;
-    let x1400 = x0 * pr64 + pr15 * pr56;
-    let x1401 = x2 * pr87 + x3 * pr65;
-    let x1402 = x1 * x1401 - x0 * pr66;
-    let x1403 = x0 * x469 - x1 * x477;
-    let x1404 = x515 * pr14 + x1093 * pr171 + x0 * pr263 + x1096 * pr134 - x0 * pr348;
-    let x1405 = x1162 * pr171 + x0 * pr321;
-    let x1406 = x0 * pr388;
-    let x1407 = x1406 + x1164 * pr134;
-    let x1408 = x114 + x144 + x542 + mh * (x0 * x1197 + x460 * pr15)
-        + mj * (x0 * x1207 + x471 * pr15);
-    let x1409 = mc * (x102 - x96 * pr14) + mf * (x329 - x140 * pr14)
-        + me * (x492 - x517 * pr14) - mh * (x525 * pr14 - x1 * x528)
-        - mj * (x1 * x541 + x538 * pr14);
-    let x1410 = x101 * pr104;
-    let x1411 = (x1 * pr50 - pr14 * pr49) * pr260 + x1410;
-    let x1412 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x554 - x551 * pr14);
-    let x1413 = x559 * pr14 + x1 * x561;
-    let x1414 = x1 * x570 - x566 * pr14;
-    let x1415 = x545 + me * (x132 + x1 * x317);
-    let x1416 = x1410 + x101 * pr130;
-    let x1417 = me * (pr19 * pr284 + x0 * x1254) + (x1 * pr29 + x0 * x10) * pr22;
-    let x1418 = x556 + mj * (x1 * x1342 - x0 * x1279);
-    let x1419 = x1406 + x1344 * pr134;
-    let x1420 = mh * (x1 * pr80 - pr14 * pr60) + mj * (x1 * x1346 - x1347 * pr14);
-    let x1421 = (x0 * x462 + x1 * pr4) * pr17 - mj * (x0 * x1353 - x1 * x1350);
-    let x1422 = x0 * x1357 - x1 * x1355;
-    let x1423 = x1 * pr30 + x0 * x1290;
-    let x1424 = x1423 * pr39;
-    let x1425 = x1 * x1319 - x0 * x1278;
-    let x1426 = x1 * x1369 + x1362 * pr14;
-    let x1427 = x0 * x1377 - x1 * x1370;
-    let x1428 = x1 * x327 - x0 * x1379;
-    let x1429 = x1 * pr64 - pr14 * pr56;
-    let x1430 = x1 * pr66 + x0 * x1401;
-    let x1431 = x0 * x477 + x1 * x469;
-    let x1432 = x93 * x621;
-    let x1433 = x93 * (x620 + x1115);
-    let x1434 = x491 * x1122;
-    let x1435 = x491 * x671;
-    let x1436 = x143 * x692;
-    let x1437 = x143 * x1131;
-    let x1438 = x460 * x732;
-    let x1439 = x471 * x857;
-    let x1440 = x2 * x196;
-    let x1441 = u3 - x3 * x189 - x1440;
-    let x1442 = x192 * pr41;
-    let x1443 = x1442 - x4 * x1441;
-    let x1444 = x192 * pr28;
-    let x1445 = x5 * x1441 + x1444;
+    let x1399 = x107 * pr334
+        + u4 * (u9 * pr87 + l7 * (pr333 + x1060 + x1061 + x1397) - x1398) + x1394 * pr7
+        + x1385 * pr11 - x1386 * pr12 + x1387 * pr94 + x1388 * pr95 + x59 * pr389
+        - x573 * pr63;
+    let x1400 = x2 * x1396 - x3 * x1399;
+    let x1401 = x0 * pr64 + pr15 * pr56;
+    let x1402 = x2 * pr87 + x3 * pr65;
+    let x1403 = x1 * x1402 - x0 * pr66;
+    let x1404 = x0 * x472 - x1 * x480;
+    let x1405 = x518 * pr14 + x1095 * pr171 + x0 * pr263 + x1098 * pr134 - x0 * pr348;
+    let x1406 = x1163 * pr171 + x0 * pr321;
+    let x1407 = x0 * pr388;
+    let x1408 = x1407 + x1165 * pr134;
+    let x1409 = x114 + x144 + x545 + mh * (x0 * x1198 + x463 * pr15)
+        + mj * (x0 * x1208 + x474 * pr15);
+    let x1410 = mc * (x102 - x96 * pr14) + mf * (x329 - x140 * pr14)
+        + me * (x495 - x520 * pr14) - mh * (x528 * pr14 - x1 * x531)
+        - mj * (x1 * x544 + x541 * pr14);
+    let x1411 = x101 * pr104;
+    let x1412 = (x1 * pr50 - pr14 * pr49) * pr260 + x1411;
+    let x1413 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x557 - x554 * pr14);
+    let x1414 = x562 * pr14 + x1 * x564;
+    let x1415 = x1 * x573 - x569 * pr14;
+    let x1416 = x548 + me * (x132 + x1 * x317);
+    let x1417 = x1411 + x101 * pr130;
+    let x1418 = me * (pr19 * pr284 + x0 * x1255) + (x1 * pr29 + x0 * x10) * pr22;
+    let x1419 = x559 + mj * (x1 * x1343 - x0 * x1280);
+    let x1420 = x1407 + x1345 * pr134;
+    let x1421 = mh * (x1 * pr80 - pr14 * pr60) + mj * (x1 * x1347 - x1348 * pr14);
+    let x1422 = (x0 * x465 + x1 * pr4) * pr17 - mj * (x0 * x1354 - x1 * x1351);
+    let x1423 = x0 * x1358 - x1 * x1356;
+    let x1424 = x1 * pr30 + x0 * x1291;
+    let x1425 = x1424 * pr39;
+    let x1426 = x1 * x1320 - x0 * x1279;
+    let x1427 = x1 * x1370 + x1363 * pr14;
+    let x1428 = x0 * x1378 - x1 * x1371;
+    let x1429 = x1 * x327 - x0 * x1380;
+    let x1430 = x1 * pr64 - pr14 * pr56;
+    let x1431 = x1 * pr66 + x0 * x1402;
+    let x1432 = x0 * x480 + x1 * x472;
+    let x1433 = x93 * x624;
+    let x1434 = x93 * (x623 + x1117);
+    let x1435 = x494 * x1124;
+    let x1436 = x494 * x674;
+    let x1437 = x143 * x695;
+    let x1438 = x143 * x1133;
+    let x1439 = x463 * x734;
+    let x1440 = x474 * x859;
+    let x1441 = x2 * x196;
+    let x1442 = u3 - x3 * x189 - x1441;
+    let x1443 = x192 * pr41;
+    let x1444 = x1443 - x4 * x1442;
+    let x1445 = x192 * pr28;
+    let x1446 = x5 * x1442 + x1445;
     let pr293 = x2 * x188;
-    let x1446 = pr293;
-    let x1447 = u3 * (x2 * x204 - ic22 * (x1446 - x189 * pr26));
-    let x1448 = u3 * ic11 * x1443;
+    let x1447 = pr293;
+    let x1448 = u3 * (x2 * x204 - ic22 * (x1447 - x189 * pr26));
+    let x1449 = u3 * ic11 * x1444;
     let pr223 = u3 * ic31;
-    let x1449 = x1445 * pr223;
+    let x1450 = x1446 * pr223;
     let pr380 = x189 * pr7;
-    let x1450 = x380 * pr380;
-    let x1451 = ic22 * x192;
-    let x1452 = x4 * x201;
-    let x1453 = x5 * x204;
-    let x1454 = x1451 + x1452 + x1453;
-    let x1455 = x188 * x378 * pr7;
-    let x1456 = x187 * x380 * pr7;
+    let x1451 = x380 * pr380;
+    let x1452 = ic22 * x192;
+    let x1453 = x4 * x201;
+    let x1454 = x5 * x204;
+    let x1455 = x1452 + x1453 + x1454;
+    let x1456 = x188 * x378 * pr7;
+    let x1457 = x187 * x380 * pr7;
     let pr292 = x2 * x187;
-    let x1457 = pr292;
-    let x1458 = u3 - x3 * x214 - x1440;
-    let x1459 = x1446 - x214 * pr26;
-    let x1460 = u3 * (id11 * x1459 - id22 * x1459);
+    let x1458 = pr292;
+    let x1459 = u3 - x3 * x214 - x1441;
+    let x1460 = x1447 - x214 * pr26;
+    let x1461 = u3 * (id11 * x1460 - id22 * x1460);
     let pr224 = u3 * id11;
-    let x1461 = (x1442 - x4 * x1458) * pr224;
-    let x1462 = x1457 - x214 * pr34;
-    let x1463 = x6 * x10;
-    let x1464 = x7 * x14;
-    let x1465 = x19 - x1463 + x1464;
-    let x1466 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x1467 = x1463 - x1464;
+    let x1462 = (x1443 - x4 * x1459) * pr224;
+    let x1463 = x1458 - x214 * pr34;
+    let x1464 = x6 * x10;
+    let x1465 = x7 * x14;
+    let x1466 = x19 - x1464 + x1465;
+    let x1467 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x1468 = x1464 - x1465;
     let pr108 = x3 * x4.powi(2i32);
-    let x1468 = x5 * x1467 + pr108;
-    let x1469 = x230 + x231 + x232 - x1245 - x1466;
-    let pr391 = x1465 * pr37;
-    let x1470 = x10 * pr391;
-    let pr238 = u3 * x1468;
+    let x1469 = x5 * x1468 + pr108;
+    let x1470 = x230 + x231 + x232 - x1246 - x1467;
+    let pr391 = x1466 * pr37;
+    let x1471 = x10 * pr391;
+    let pr238 = u3 * x1469;
     let pr231 = u3 * x446;
-    let x1471 = u4 * (x7 * pr238 - pr54 * pr231);
-    let x1472 = u3 * (x647 + x649 - x683 + x1469 * pr29 - x11 * x897 - x1470) + x1471;
-    let pr306 = x4 * x1465;
-    let x1473 = pr7 * pr306;
+    let x1472 = u4 * (x7 * pr238 - pr54 * pr231);
+    let x1473 = u3 * (x650 + x652 - x686 + x1470 * pr29 - x11 * x899 - x1471) + x1472;
+    let pr306 = x4 * x1466;
+    let x1474 = pr7 * pr306;
     let pr382 = x446 * pr37;
-    let x1474 = u4 * pr382;
-    let x1475 = u3 * u5 * x1467;
-    let x1476 = u3
-        * (x4 * (x2 * x906 - x1473) - x5 * (x230 + x231 + x232 + x1245 - x1466)) - x1474
-        + x1475;
-    let x1477 = x14 * x224;
-    let x1478 = u3 * (x14 * x248 - ie22 * (x1477 - x223 * pr26));
-    let x1479 = ie11 * x1472;
-    let x1480 = ie31 * x1476;
+    let x1475 = u4 * pr382;
+    let x1476 = u3 * u5 * x1468;
+    let x1477 = u3
+        * (x4 * (x2 * x908 - x1474) - x5 * (x230 + x231 + x232 + x1246 - x1467)) - x1475
+        + x1476;
+    let x1478 = x14 * x224;
+    let x1479 = u3 * (x14 * x248 - ie22 * (x1478 - x223 * pr26));
+    let x1480 = ie11 * x1473;
+    let x1481 = ie31 * x1477;
     let pr230 = u3 * x223;
-    let x1481 = x336 * pr230;
-    let x1482 = x14 * pr391;
-    let x1483 = u4 * (pr109 * pr231 + x6 * pr238);
-    let x1484 = u3 * (x244 * pr26 + x10 * x248);
-    let x1485 = ie22
-        * (u3 * (x1102 + x1103 - x1246 + x1469 * pr6 + x15 * x897 + x1482) - x1483);
-    let x1486 = u3 * x224 * x333;
-    let x1487 = u3 * x222 * x336;
-    let x1488 = ie22 * (x356 + x357);
-    let x1489 = x14 * x244;
-    let x1490 = ie31 * x1472;
-    let x1491 = ie33 * x1476;
-    let x1492 = x333 * pr230;
-    let x1493 = x230 + x232 + x271 - x1245 - x1466;
-    let x1494 = x1477 - x268 * pr26;
-    let x1495 = u3 * (if11 * x1494 - if22 * x1494);
-    let x1496 = if11
-        * (x1471 + u3 * (x647 + x649 - x683 - x1470 + x1493 * pr29 - x11 * x924));
-    let x1497 = u3 * (x1102 + x1103 - x1246 + x1482 + x1493 * pr6 + x15 * x924);
-    let x1498 = x1483 - x1497;
-    let x1499 = if11 * x365;
-    let x1500 = if22 * x365;
-    let x1501 = if11
-        * (x1474 - x1475
+    let x1482 = x336 * pr230;
+    let x1483 = x14 * pr391;
+    let x1484 = u4 * (pr109 * pr231 + x6 * pr238);
+    let x1485 = u3 * (x244 * pr26 + x10 * x248);
+    let x1486 = ie22
+        * (u3 * (x1104 + x1105 - x1247 + x1470 * pr6 + x15 * x899 + x1483) - x1484);
+    let x1487 = u3 * x224 * x333;
+    let x1488 = u3 * x222 * x336;
+    let x1489 = ie22 * (x356 + x357);
+    let x1490 = x14 * x244;
+    let x1491 = ie31 * x1473;
+    let x1492 = ie33 * x1477;
+    let x1493 = x333 * pr230;
+    let x1494 = x230 + x232 + x271 - x1246 - x1467;
+    let x1495 = x1478 - x268 * pr26;
+    let x1496 = u3 * (if11 * x1495 - if22 * x1495);
+    let x1497 = if11
+        * (x1472 + u3 * (x650 + x652 - x686 - x1471 + x1494 * pr29 - x11 * x926));
+    let x1498 = u3 * (x1104 + x1105 - x1247 + x1483 + x1494 * pr6 + x15 * x926);
+    let x1499 = x1484 - x1498;
+    let x1500 = if11 * x365;
+    let x1501 = if22 * x365;
+    let x1502 = if11
+        * (x1475 - x1476
             + u3
-                * (x4 * (x1473 - x2 * x937)
-                    + x5 * (x230 + x232 + x271 + x1245 - x1466)));
-    let x1502 = x284 * pr35 + x589 * x945 + x587 * x946
-        - u3 * (x548.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x462.powi(2i32));
-    let pr383 = x548 * pr2;
-    let x1503 = x41 * pr58 + pr383 - x462 * pr4;
+                * (x4 * (x1474 - x2 * x939)
+                    + x5 * (x230 + x232 + x271 + x1246 - x1467)));
+    let x1503 = x284 * pr35 + x592 * x947 + x590 * x948
+        - u3 * (x551.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x465.powi(2i32));
+    let pr383 = x551 * pr2;
+    let x1504 = x41 * pr58 + pr383 - x465 * pr4;
     let pr138 = x3 * x44.powi(2i32);
-    let x1504 = pr138 - x548 * pr5 + x462 * pr9;
-    let x1505 = x33 * x548;
-    let x1506 = x34 * x462;
-    let x1507 = x1505 + x1506;
-    let x1508 = x34 * x548 - x33 * x462;
-    let x1509 = x32 * pr58 - x31 * x1508;
-    let x1510 = x32 * x1508 + x31 * pr58;
-    let x1511 = u9 * x548;
+    let x1505 = pr138 - x551 * pr5 + x465 * pr9;
+    let x1506 = x33 * x551;
+    let x1507 = x34 * x465;
+    let x1508 = x1506 + x1507;
+    let x1509 = x34 * x551 - x33 * x465;
+    let x1510 = x32 * pr58 - x31 * x1509;
+    let x1511 = x32 * x1509 + x31 * pr58;
+    let x1512 = u9 * x551;
     let pr227 = u3 * x32;
     let pr226 = u3 * x31;
-    let x1512 = x1509 * pr227 + x1510 * pr226;
-    let pr161 = u3 * x1503;
-    let pr239 = u3 * x1504;
-    let pr162 = u3 * x1507;
-    let x1513 = u3
-        * (x149 + x698 - x699 - x1511 - x462 * pr161 + x1502 * pr4 - x587 * x950)
-        + u4 * (x34 * pr239 - pr9 * pr162) - x1512 * pr101;
-    let x1514 = u3 * (x2 * x968 - x41 * x1502 - x3 * (x694 + x44 * pr161))
-        + u5 * (x1509 * pr226 - x1510 * pr227) - pr125 * pr162;
-    let x1515 = ih31 * pr58 + ih33 * x462;
-    let x1516 = ih31 * x1513;
-    let x1517 = ih11 * x1514;
-    let pr236 = u3 * x945;
-    let x1518 = x1515 * pr236;
-    let x1519 = u3 * (x548 * x975 + ih22 * (x462 * x945 + x548 * x946));
-    let x1520 = x1516 + x1517 + x1518 - x1519;
-    let x1521 = ih31 * x462;
-    let x1522 = x337 + x1521;
-    let x1523 = u3 * (x462 * x989 - x975 * pr58)
+    let x1513 = x1510 * pr227 + x1511 * pr226;
+    let pr161 = u3 * x1504;
+    let pr239 = u3 * x1505;
+    let pr162 = u3 * x1508;
+    let x1514 = u3
+        * (x149 + x700 - x701 - x1512 - x465 * pr161 + x1503 * pr4 - x590 * x952)
+        + u4 * (x34 * pr239 - pr9 * pr162) - x1513 * pr101;
+    let x1515 = u3 * (x2 * x970 - x41 * x1503 - x3 * (x460 + x44 * pr161))
+        + u5 * (x1510 * pr226 - x1511 * pr227) - pr125 * pr162;
+    let x1516 = ih31 * pr58 + ih33 * x465;
+    let x1517 = ih31 * x1514;
+    let x1518 = ih11 * x1515;
+    let pr236 = u3 * x947;
+    let x1519 = x1516 * pr236;
+    let x1520 = u3 * (x551 * x977 + ih22 * (x465 * x947 + x551 * x948));
+    let x1521 = x1517 + x1518 + x1519 - x1520;
+    let x1522 = ih31 * x465;
+    let x1523 = x337 + x1522;
+    let x1524 = u3 * (x465 * x991 - x977 * pr58)
         + ih22
             * (u3
-                * (x318 + x1256 + x1257 - x1261 + x589 * x950 + x548 * pr161
-                    + x1502 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1512 * pr61)
-        - u3 * x284 * x1515 - u3 * x946 * x1522;
-    let x1524 = u3 * (x548 * x989 - ih22 * (x284 * x548 - x945 * pr58)) + ih33 * x1513
-        + ih31 * x1514 - x1522 * pr236;
-    let x1525 = x56 * x62 - x469 * x477 - x566 * x572;
-    let x1526 = x63 * x295 + x591 * x1009 + x593 * x1007
-        - u3 * (x477.powi(2i32) + x572.powi(2i32) + x62.powi(2i32));
-    let x1527 = x477 * pr3;
-    let x1528 = x572 * pr0;
-    let x1529 = x450 + x1527 - x1528;
-    let x1530 = x474 * x477 - x59 * x62 - x570 * x572;
-    let x1531 = x468 * x477 + x564 * x572 - x62 * pr31;
-    let x1532 = x467 * x477 + x62 * pr32 + x565 * x572;
-    let x1533 = x38 * x477 - x37 * x572;
-    let x1534 = x35 * x1533 + x36 * x62;
-    let x1535 = x36 * x1533 - x35 * x62;
+                * (x318 + x1257 + x1258 - x1262 + x592 * x952 + x551 * pr161
+                    + x1503 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1513 * pr61)
+        - u3 * x284 * x1516 - u3 * x948 * x1523;
+    let x1525 = u3 * (x551 * x991 - ih22 * (x284 * x551 - x947 * pr58)) + ih33 * x1514
+        + ih31 * x1515 - x1523 * pr236;
+    let x1526 = x56 * x62 - x472 * x480 - x569 * x575;
+    let x1527 = x63 * x295 + x594 * x1011 + x596 * x1009
+        - u3 * (x480.powi(2i32) + x575.powi(2i32) + x62.powi(2i32));
+    let x1528 = x480 * pr3;
+    let x1529 = x575 * pr0;
+    let x1530 = x450 + x1528 - x1529;
+    let x1531 = x477 * x480 - x59 * x62 - x573 * x575;
+    let x1532 = x471 * x480 + x567 * x575 - x62 * pr31;
+    let x1533 = x470 * x480 + x62 * pr32 + x568 * x575;
+    let x1534 = x38 * x480 - x37 * x575;
+    let x1535 = x35 * x1534 + x36 * x62;
+    let x1536 = x36 * x1534 - x35 * x62;
     let pr229 = u3 * x36;
     let pr228 = u3 * x35;
-    let x1536 = x1534 * pr229 - x1535 * pr228;
-    let pr240 = u3 * x1525;
-    let pr163 = u3 * x1529;
-    let pr164 = u3 * x1530;
-    let pr165 = u3 * x1531;
-    let pr166 = u3 * x1532;
+    let x1537 = x1535 * pr229 - x1536 * pr228;
+    let pr240 = u3 * x1526;
+    let pr163 = u3 * x1530;
+    let pr164 = u3 * x1531;
+    let pr165 = u3 * x1532;
+    let pr166 = u3 * x1533;
     let pr328 = u9 * x38;
-    let x1537 = u3
-        * (x758 + x759 - x760 - x591 * x1012 + x469 * x1526 + x62 * pr200 + u11 * x572
-            - x477 * pr240) + u4 * (x474 * pr163 - pr3 * pr164)
-        + u5 * (x467 * pr165 - x468 * pr166) + x1536 * pr328;
-    let x1538 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1535 * pr229 + x1534 * pr228)
-        + u3 * u10 * x1533 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x765 + x766 - x767 - x56 * x1526 + x63 * x1012 - x62 * pr240);
-    let x1539 = ij31 * x477;
-    let x1540 = x338 - x1539;
-    let pr237 = u3 * x1007;
-    let x1541 = u3 * (ij22 * (x62 * x1007 + x295 * x572) - x572 * x1052) + ij11 * x1537
-        + ij31 * x1538 - x1540 * pr237;
-    let x1542 = ij31 * x62 - ij11 * x477;
+    let x1538 = u3
+        * (x760 + x761 - x762 - x594 * x1014 + x472 * x1527 + x62 * pr200 + u11 * x575
+            - x480 * pr240) + u4 * (x477 * pr163 - pr3 * pr164)
+        + u5 * (x470 * pr165 - x471 * pr166) + x1537 * pr328;
+    let x1539 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1536 * pr229 + x1535 * pr228)
+        + u3 * u10 * x1534 - u5 * (pr32 * pr165 + pr31 * pr166)
+        - u3 * (x767 + x768 - x769 - x56 * x1527 + x63 * x1014 - x62 * pr240);
+    let x1540 = ij31 * x480;
+    let x1541 = x338 - x1540;
+    let pr237 = u3 * x1009;
+    let x1542 = u3 * (ij22 * (x62 * x1009 + x295 * x575) - x575 * x1054) + ij11 * x1538
+        + ij31 * x1539 - x1541 * pr237;
+    let x1543 = ij31 * x62 - ij11 * x480;
     let pr327 = u9 * x37;
-    let x1543 = u3 * (x62 * x1085 + x477 * x1052)
+    let x1544 = u3 * (x62 * x1087 + x480 * x1054)
         + ij22
             * (u3
-                * (x1381 + x1382 + x1383 - x1388 - u11 * x477 - x1525 * pr160
-                    + x593 * x1012 + x566 * x1526) + u5 * (x565 * pr165 - x564 * pr166)
-                - x1536 * pr327 - u4 * (x570 * pr163 - pr0 * pr164)) + u3 * x295 * x1542
-        - u3 * x1009 * x1540;
-    let x1544 = u3 * (ij22 * (x477 * x1007 - x572 * x1009) + x572 * x1085);
-    let x1545 = ij31 * x1537;
-    let x1546 = ij33 * x1538;
-    let x1547 = x1542 * pr237;
-    let x1548 = x1544 + x1545 + x1546 + x1547;
-    let x1549 = x334 - x335 + x3 * x380;
-    let x1550 = ie22 * x14 + if22 * x14;
+                * (x1382 + x1383 + x1384 - x1389 - u11 * x480 - x1526 * pr160
+                    + x596 * x1014 + x569 * x1527) + u5 * (x568 * pr165 - x567 * pr166)
+                - x1537 * pr327 - u4 * (x573 * pr163 - pr0 * pr164)) + u3 * x295 * x1543
+        - u3 * x1011 * x1541;
+    let x1545 = u3 * (ij22 * (x480 * x1009 - x575 * x1011) + x575 * x1087);
+    let x1546 = ij31 * x1538;
+    let x1547 = ij33 * x1539;
+    let x1548 = x1543 * pr237;
+    let x1549 = x1545 + x1546 + x1547 + x1548;
+    let x1550 = x334 - x335 + x3 * x380;
+    let x1551 = ie22 * x14 + if22 * x14;
     let pr83 = x3 * x93;
-    let pr48 = x3 * x491;
-    let pr107 = x2 * x491;
+    let pr48 = x3 * x494;
+    let pr107 = x2 * x494;
     let pr106 = x2 * x143;
-    let pr116 = ij22 * x566;
-    let pr53 = x3 * x460;
-    let pr73 = x2 * x460;
-    let pr27 = x3 * x471;
-    let pr38 = x2 * x471;
-    let x1551 = pr70 * pr83
-        + x4 * (x3 * x378 + if11 * (x19 - x1463) + x7 * x1550 - x6 * x333)
-        + me * (x498 * pr48 + pr13 * pr107) + mf * (x502 * pr47 + pr16 * pr106)
-        + x41 * x1522 - x572 * pr116 - mh * (x506 * pr53 - pr43 * pr73)
-        - mj * (x510 * pr27 - x511 * pr38) + ih22 * pr383 - x1515 * pr4 + x469 * x1542
-        + x56 * x1540 - x5 * x1549;
+    let pr116 = ij22 * x569;
+    let pr53 = x3 * x463;
+    let pr73 = x2 * x463;
+    let pr27 = x3 * x474;
+    let pr38 = x2 * x474;
+    let x1552 = pr70 * pr83
+        + x4 * (x3 * x378 + if11 * (x19 - x1464) + x7 * x1551 - x6 * x333)
+        + me * (x501 * pr48 + pr13 * pr107) + mf * (x505 * pr47 + pr16 * pr106)
+        + x41 * x1523 - x575 * pr116 - mh * (x509 * pr53 - pr43 * pr73)
+        - mj * (x513 * pr27 - x514 * pr38) + ih22 * pr383 - x1516 * pr4 + x472 * x1543
+        + x56 * x1541 - x5 * x1550;
     let pr208 = ih22 * x33;
     let pr360 = ij22 * pr0;
-    let x1552 = x2 * (ic22 + id22) + x6 * x1550 + x7 * (x331 - x332 + if11 * x10)
+    let x1553 = x2 * (ic22 + id22) + x6 * x1551 + x7 * (x331 - x332 + if11 * x10)
         + mc * (x2 * x93.powi(2i32) - x98 * pr183)
-        + me * (x2 * x491.powi(2i32) + x517 * x1155)
-        + mf * (x2 * x143.powi(2i32) + x140 * x1129) + mj * (x541 * pr38 + x538 * x1111)
-        + x548 * pr208 + x34 * x1515 - mh * (x525 * x1154 + x528 * pr73) - x1542 * pr3
-        - x572 * pr360 + x52 * x1540;
-    let x1553 = x6 * pr47;
-    let pr219 = x129 * x491;
-    let x1554 = x334 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1155 * pr49))
-        - (x1553 + x7 * (x143 * pr41 + x4 * x1129)) * pr22 - x596 * pr26;
-    let x1555 = x37 * x1542;
+        + me * (x2 * x494.powi(2i32) + x520 * x1157)
+        + mf * (x2 * x143.powi(2i32) + x140 * x1131) + mj * (x544 * pr38 + x541 * x1113)
+        + x551 * pr208 + x34 * x1516 - mh * (x528 * x1156 + x531 * pr73) - x1543 * pr3
+        - x575 * pr360 + x52 * x1541;
+    let x1554 = x6 * pr47;
+    let pr219 = x129 * x494;
+    let x1555 = x334 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1157 * pr49))
+        - (x1554 + x7 * (x143 * pr41 + x4 * x1131)) * pr22 - x599 * pr26;
+    let x1556 = x37 * x1543;
     let pr85 = ij22 * x38;
-    let x1556 = x572 * pr85;
-    let x1557 = x337 + x1521 + mj * (x168 * pr27 - x554 * pr38 + x551 * x1111)
-        + (x33 * pr53 + pr5 * pr73 + x1154 * pr2) * pr17 + x1555 - x1556;
-    let x1558 = x1555 - x1556 - mj * (x559 * x1111 - x175 * pr27 + x561 * pr38);
+    let x1557 = x575 * pr85;
+    let x1558 = x337 + x1522 + mj * (x168 * pr27 - x557 * pr38 + x554 * x1113)
+        + (x33 * pr53 + pr5 * pr73 + x1156 * pr2) * pr17 + x1556 - x1557;
+    let x1559 = x1556 - x1557 - mj * (x562 * x1113 - x175 * pr27 + x564 * pr38);
     let pr25 = mj * pr1;
-    let x1559 = x338 - x1539 + (x570 * pr38 - x566 * x1111 + pr0 * pr27) * pr25;
-    let x1560 = x14.powi(2i32) * ir0;
+    let x1560 = x338 - x1540 + (x573 * pr38 - x569 * x1113 + pr0 * pr27) * pr25;
+    let x1561 = x14.powi(2i32) * ir0;
     let pr320 = x14.powi(2i32) * x15.powi(2i32);
-    let x1561 = pr320 * ir0.powi(3i32);
-    let x1562 = x14 * ir0;
+    let x1562 = pr320 * ir0.powi(3i32);
+    let x1563 = x14 * ir0;
     let pr197 = x14 * x15.powi(2i32);
-    let x1563 = pr197 * ir0.powi(3i32);
-    let x1564 = x1562 + x1563;
-    let x1565 = pr269;
+    let x1564 = pr197 * ir0.powi(3i32);
+    let x1565 = x1563 + x1564;
+    let x1566 = pr269;
     let pr128 = rr.powi(2i32) * md;
     let pr244 = u4 * pr128;
-    let x1566 = x1565 + 2.0 * pr244;
-    let x1567 = x1443 * pr223 - u3 * ic33 * x1445 + x378 * pr380
-        - u3 * (x2 * x201 + ic22 * (x1457 - x189 * pr34))
-        - u3 * (id22 * x1462 - id11 * x1462) - (x1444 + x5 * x1458) * pr224
-        + u3 * (x1488 - x1489) + x1490 - x1491 - x1492 - u3 * (x1499 - x1500) + x1501;
-    let x1568 = x96 * x615;
-    let x1569 = x93 * x1170;
-    let x1570 = x517 * x643;
-    let x1571 = x491 * x1177;
-    let x1572 = x143 * x1190;
-    let x1573 = x140 * x680;
-    let x1574 = ic11 * x884;
-    let x1575 = x2 * x1178;
-    let x1576 = u7 + x184 + x186 - x188;
-    let x1577 = x182 - x185 + x237 - x238;
-    let x1578 = x4 * x1576;
-    let x1579 = x5 * x1577 - x1578;
-    let x1580 = x4 * x1577;
-    let x1581 = x3 * (x225 + x1580);
+    let x1567 = x1566 + 2.0 * pr244;
+    let x1568 = x1444 * pr223 - u3 * ic33 * x1446 + x378 * pr380
+        - u3 * (x2 * x201 + ic22 * (x1458 - x189 * pr34))
+        - u3 * (id22 * x1463 - id11 * x1463) - (x1445 + x5 * x1459) * pr224
+        + u3 * (x1489 - x1490) + x1491 - x1492 - x1493 - u3 * (x1500 - x1501) + x1502;
+    let x1569 = x96 * x618;
+    let x1570 = x93 * x1171;
+    let x1571 = x520 * x646;
+    let x1572 = x494 * x1178;
+    let x1573 = x143 * x1191;
+    let x1574 = x140 * x683;
+    let x1575 = ic11 * x886;
+    let x1576 = x2 * x1179;
+    let x1577 = u7 + x184 + x186 - x188;
+    let x1578 = x182 - x185 + x237 - x238;
+    let x1579 = x4 * x1577;
+    let x1580 = x5 * x1578 - x1579;
+    let x1581 = x4 * x1578;
+    let x1582 = x3 * (x225 + x1581);
     let pr78 = x6 * x188;
-    let x1582 = x10 * pr78;
+    let x1583 = x10 * pr78;
     let pr84 = x7 * x188;
-    let x1583 = x14 * pr84;
-    let x1584 = x5 * x1576;
+    let x1584 = x14 * pr84;
+    let x1585 = x5 * x1577;
     let pr156 = u3 * x5;
-    let x1585 = x198 - x229 * pr156
-        + x4 * (u3 * (x1581 - x1582 + x1583 - x3 * x897) + u4 * x908);
-    let x1586 = x644 + x1580 + x1584;
-    let x1587 = u7 * pr84;
-    let x1588 = u3 * (x348 + x1575 - x10 * x1579) + x1586 * pr124 - x1587 - x6 * x1585;
-    let x1589 = x197
-        - u3 * (x4 * x907 + x5 * (x1581 - x1582 + x1583) - x3 * (x4 * x1579 + x5 * x906))
-        - x908 * pr57;
-    let x1590 = ie33 * x187 + ie31 * pr78;
-    let x1591 = x224 * pr84;
-    let x1592 = ie11 * x1588;
-    let x1593 = x248 * pr84;
-    let x1594 = x223 * x1590;
-    let x1595 = ie31 * x1589;
-    let x1596 = ie22 * (x1591 - x187 * x223);
-    let x1597 = x2 * x1232;
-    let x1598 = u7 * pr78;
-    let x1599 = ie31 * x187 + ie11 * pr78;
-    let x1600 = ie22
-        * (u3 * (x349 - x1597 + x14 * x1579) + x1598 - x1586 * pr123 - x7 * x1585);
-    let x1601 = x224 * x1599;
-    let x1602 = x248 * pr78;
-    let x1603 = x222 * x1590;
-    let x1604 = x222 * pr84;
-    let x1605 = ie31 * x1588;
-    let x1606 = x223 * x1599;
-    let x1607 = ie33 * x1589;
-    let x1608 = x182 - x185 + x237 - x274;
-    let x1609 = x1578 - x5 * x1608;
-    let x1610 = x4 * x1608;
-    let x1611 = x3 * (x225 + x1610);
-    let x1612 = x198 - x270 * pr156
-        - x4 * (u3 * (x1582 - x1583 - x1611 + x3 * x924) - u4 * x939);
-    let x1613 = x644 + x1584 + x1610;
-    let x1614 = x187 * x268;
-    let x1615 = if11
-        * (x1587 - x1591 - u3 * (x348 + x1575 + x10 * x1609) - x1613 * pr124 + x6 * x1612
-            + x1614);
-    let x1616 = if22 * (x1591 - x1614);
-    let x1617 = x1598 + u3 * (x349 - x1597 - x14 * x1609) - x1613 * pr123 - x7 * x1612;
-    let x1618 = u3
-        * (x3 * (x4 * x1609 - x5 * x937) + x4 * x938 - x5 * (x1582 - x1583 - x1611));
-    let x1619 = x939 * pr57;
-    let x1620 = x268 * pr78;
-    let x1621 = pr2 * pr10;
-    let x1622 = x1267 + x1621;
-    let x1623 = u4 * pr9;
-    let x1624 = x1623 + pr4 * pr10;
-    let x1625 = x3 * (x285 + x353 + x948 - x949);
-    let x1626 = x548 * x1622;
-    let x1627 = x462 * x1624;
-    let x1628 = x286 - x41 * x352 + x951 - x952 - x1622 * pr2 - x1624 * pr4;
-    let x1629 = x285 + x353 + x948 - x949 - x1622 * pr5 - x1624 * pr9;
-    let x1630 = x33 * x1622 - x34 * x1624;
-    let x1631 = x34 * x1622 + x33 * x1624;
-    let x1632 = x32 * x352 - x31 * x1631;
-    let x1633 = x31 * x352 + x32 * x1631;
-    let x1634 = x1625 + x1626 - x1627 - x3 * x950;
-    let x1635 = x32 * x1632 + x31 * x1633;
-    let x1636 = u3 * (x2 * x720 + pr4 * pr21 + x462 * x1628 - x947 * pr9 - x1634 * pr4)
-        - u9 * x1622 - x1635 * pr101
-        - u4 * (x695 - x696 - x34 * x1629 + x954 * pr4 + x1630 * pr9);
-    let x1637 = u3
-        * (x3 * (x281 - x44 * x1628 + x41 * x950) - x41 * (x1625 + x1626 - x1627)
-            - u5 * pr35 + x44 * x947) - u4 * (x694 + x41 * x954 - x44 * x1630)
-        - u5 * (x31 * x1632 - x32 * x1633);
-    let x1638 = ih31 * x352 - ih33 * x1624;
-    let x1639 = ih31 * x1636;
-    let x1640 = ih11 * x1637;
-    let x1641 = x945 * x1638;
-    let x1642 = x975 * x1622;
-    let x1643 = ih22 * (x946 * x1622 - x945 * x1624);
-    let x1644 = x1639 - x1640 + x1641 - x1642 - x1643;
-    let x1645 = ih11 * x352 - ih31 * x1624;
-    let x1646 = ih22
-        * (u3 * (x2 * x983 + pr2 * pr21 - x548 * x1628 - x947 * pr5 - x1634 * pr2)
-            + u9 * x1624 - x1635 * pr61
-            - u4 * (x977 + x978 + x33 * x1629 + x954 * pr2 + x1630 * pr5)) - x352 * x975
-        - x284 * x1638 - x989 * x1624 - x946 * x1645;
-    let x1647 = ih22 * (x352 * x945 - x284 * x1622) + ih33 * x1636 - ih31 * x1637
-        - x945 * x1645 + x989 * x1622;
-    let x1648 = x1396 + x566 * pr10;
-    let x1649 = x469 * pr10 - u4 * x474;
-    let x1650 = x298 - x56 * x354 + x1017 + x1018 - x469 * x1649 - x566 * x1648;
-    let x1651 = x477 * x1649;
-    let x1652 = x572 * x1648;
-    let pr190 = x3 * x1012;
-    let x1653 = x355 + pr190 - x1651 - x1652;
-    let x1654 = x52 * x354 - x1649 * pr3 + x1648 * pr0;
-    let x1655 = x296 + x59 * x354 + x1010 - x1011 + x474 * x1649 - x570 * x1648;
-    let x1656 = x354 * pr31 + x468 * x1649 + x564 * x1648;
-    let x1657 = x354 * pr32 - x467 * x1649 - x565 * x1648;
-    let x1658 = x38 * x1649 - x37 * x1648;
-    let x1659 = x36 * x354 - x35 * x1658;
-    let x1660 = x35 * x354 + x36 * x1658;
-    let x1661 = u9 * (x35 * x1660 + x36 * x1659) + u10 * x354;
-    let x1662 = u3
-        * (x469 * pr21 + x2 * x832 + x469 * pr190 + x477 * x1650 - x469 * x1653
-            + x474 * x1013) + x38 * x1661 - u11 * x1648
-        - u5 * (x467 * x1656 + x468 * x1657)
-        - u4 * (x754 + x755 - x756 - x1655 * pr3 - x469 * x1016 - x474 * x1654);
-    let x1663 = u4 * (x761 + x762 + x763 + x52 * x1655 - x56 * x1016 - x59 * x1654)
-        + u9 * (x36 * x1660 - x35 * x1659) + u10 * x1658
-        - u5 * (x1656 * pr32 - x1657 * pr31)
+    let x1586 = x198 - x229 * pr156
+        + x4 * (u3 * (x1582 - x1583 + x1584 - x3 * x899) + u4 * x910);
+    let x1587 = x647 + x1581 + x1585;
+    let x1588 = u7 * pr84;
+    let x1589 = u3 * (x348 + x1576 - x10 * x1580) + x1587 * pr124 - x1588 - x6 * x1586;
+    let x1590 = x197
+        - u3 * (x4 * x909 + x5 * (x1582 - x1583 + x1584) - x3 * (x4 * x1580 + x5 * x908))
+        - x910 * pr57;
+    let x1591 = ie33 * x187 + ie31 * pr78;
+    let x1592 = x224 * pr84;
+    let x1593 = ie11 * x1589;
+    let x1594 = x248 * pr84;
+    let x1595 = x223 * x1591;
+    let x1596 = ie31 * x1590;
+    let x1597 = ie22 * (x1592 - x187 * x223);
+    let x1598 = x2 * x1233;
+    let x1599 = u7 * pr78;
+    let x1600 = ie31 * x187 + ie11 * pr78;
+    let x1601 = ie22
+        * (u3 * (x349 - x1598 + x14 * x1580) + x1599 - x1587 * pr123 - x7 * x1586);
+    let x1602 = x224 * x1600;
+    let x1603 = x248 * pr78;
+    let x1604 = x222 * x1591;
+    let x1605 = x222 * pr84;
+    let x1606 = ie31 * x1589;
+    let x1607 = x223 * x1600;
+    let x1608 = ie33 * x1590;
+    let x1609 = x182 - x185 + x237 - x274;
+    let x1610 = x1579 - x5 * x1609;
+    let x1611 = x4 * x1609;
+    let x1612 = x3 * (x225 + x1611);
+    let x1613 = x198 - x270 * pr156
+        - x4 * (u3 * (x1583 - x1584 - x1612 + x3 * x926) - u4 * x941);
+    let x1614 = x647 + x1585 + x1611;
+    let x1615 = x187 * x268;
+    let x1616 = if11
+        * (x1588 - x1592 - u3 * (x348 + x1576 + x10 * x1610) - x1614 * pr124 + x6 * x1613
+            + x1615);
+    let x1617 = if22 * (x1592 - x1615);
+    let x1618 = x1599 + u3 * (x349 - x1598 - x14 * x1610) - x1614 * pr123 - x7 * x1613;
+    let x1619 = u3
+        * (x3 * (x4 * x1610 - x5 * x939) + x4 * x940 - x5 * (x1583 - x1584 - x1612));
+    let x1620 = x941 * pr57;
+    let x1621 = x268 * pr78;
+    let x1622 = pr2 * pr10;
+    let x1623 = x1268 + x1622;
+    let x1624 = u4 * pr9;
+    let x1625 = x1624 + pr4 * pr10;
+    let x1626 = x3 * (x285 + x353 + x950 - x951);
+    let x1627 = x551 * x1623;
+    let x1628 = x465 * x1625;
+    let x1629 = x286 - x41 * x352 + x953 - x954 - x1623 * pr2 - x1625 * pr4;
+    let x1630 = x285 + x353 + x950 - x951 - x1623 * pr5 - x1625 * pr9;
+    let x1631 = x33 * x1623 - x34 * x1625;
+    let x1632 = x34 * x1623 + x33 * x1625;
+    let x1633 = x32 * x352 - x31 * x1632;
+    let x1634 = x31 * x352 + x32 * x1632;
+    let x1635 = x1626 + x1627 - x1628 - x3 * x952;
+    let x1636 = x32 * x1633 + x31 * x1634;
+    let x1637 = u3 * (x2 * x722 + pr4 * pr21 + x465 * x1629 - x949 * pr9 - x1635 * pr4)
+        - u9 * x1623 - x1636 * pr101
+        - u4 * (x697 - x698 - x34 * x1630 + x956 * pr4 + x1631 * pr9);
+    let x1638 = u3
+        * (x3 * (x281 - x44 * x1629 + x41 * x952) - x41 * (x1626 + x1627 - x1628)
+            - u5 * pr35 + x44 * x949) - u4 * (x460 + x41 * x956 - x44 * x1631)
+        - u5 * (x31 * x1633 - x32 * x1634);
+    let x1639 = ih31 * x352 - ih33 * x1625;
+    let x1640 = ih31 * x1637;
+    let x1641 = ih11 * x1638;
+    let x1642 = x947 * x1639;
+    let x1643 = x977 * x1623;
+    let x1644 = ih22 * (x948 * x1623 - x947 * x1625);
+    let x1645 = x1640 - x1641 + x1642 - x1643 - x1644;
+    let x1646 = ih11 * x352 - ih31 * x1625;
+    let x1647 = ih22
+        * (u3 * (x2 * x985 + pr2 * pr21 - x551 * x1629 - x949 * pr5 - x1635 * pr2)
+            + u9 * x1625 - x1636 * pr61
+            - u4 * (x979 + x980 + x33 * x1630 + x956 * pr2 + x1631 * pr5)) - x352 * x977
+        - x284 * x1639 - x991 * x1625 - x948 * x1646;
+    let x1648 = ih22 * (x352 * x947 - x284 * x1623) + ih33 * x1637 - ih31 * x1638
+        - x947 * x1646 + x991 * x1623;
+    let x1649 = x1397 + x569 * pr10;
+    let x1650 = x472 * pr10 - u4 * x477;
+    let x1651 = x298 - x56 * x354 + x1019 + x1020 - x472 * x1650 - x569 * x1649;
+    let x1652 = x480 * x1650;
+    let x1653 = x575 * x1649;
+    let pr190 = x3 * x1014;
+    let x1654 = x355 + pr190 - x1652 - x1653;
+    let x1655 = x52 * x354 - x1650 * pr3 + x1649 * pr0;
+    let x1656 = x296 + x59 * x354 + x1012 - x1013 + x477 * x1650 - x573 * x1649;
+    let x1657 = x354 * pr31 + x471 * x1650 + x567 * x1649;
+    let x1658 = x354 * pr32 - x470 * x1650 - x568 * x1649;
+    let x1659 = x38 * x1650 - x37 * x1649;
+    let x1660 = x36 * x354 - x35 * x1659;
+    let x1661 = x35 * x354 + x36 * x1659;
+    let x1662 = u9 * (x35 * x1661 + x36 * x1660) + u10 * x354;
+    let x1663 = u3
+        * (x472 * pr21 + x2 * x834 + x472 * pr190 + x480 * x1651 - x472 * x1654
+            + x477 * x1015) + x38 * x1662 - u11 * x1649
+        - u5 * (x470 * x1657 + x471 * x1658)
+        - u4 * (x756 + x757 - x758 - x1656 * pr3 - x472 * x1018 - x477 * x1655);
+    let x1664 = u4 * (x763 + x764 + x765 + x52 * x1656 - x56 * x1018 - x59 * x1655)
+        + u9 * (x36 * x1661 - x35 * x1660) + u10 * x1659
+        - u5 * (x1657 * pr32 - x1658 * pr31)
         - u3
-            * (x56 * pr21 - x2 * x836 - x56 * x1653 - x62 * x1650 + x56 * pr190
-                + x59 * x1013);
-    let x1664 = ij33 * x354 + ij31 * x1649;
-    let x1665 = ij22 * (x354 * x1007 - x295 * x1648) + ij11 * x1662 - ij31 * x1663
-        - x1007 * x1664 + x1052 * x1648;
-    let x1666 = ij31 * x354 + ij11 * x1649;
-    let x1667 = ij22
+            * (x56 * pr21 - x2 * x838 - x56 * x1654 - x62 * x1651 + x56 * pr190
+                + x59 * x1015);
+    let x1665 = ij33 * x354 + ij31 * x1650;
+    let x1666 = ij22 * (x354 * x1009 - x295 * x1649) + ij11 * x1663 - ij31 * x1664
+        - x1009 * x1665 + x1054 * x1649;
+    let x1667 = ij31 * x354 + ij11 * x1650;
+    let x1668 = ij22
         * (u3
-            * (x2 * (x1074 - x1075 - x1076) + x566 * pr21 + x572 * x1650 - x570 * x1013
-                - x566 * (x355 - x1651 - x1652)) + u11 * x1649
-            - u5 * (x565 * x1656 + x564 * x1657) - x37 * x1661
-            - u4 * (x1068 + x1069 - x1070 - x566 * x1016 + x1655 * pr0 + x570 * x1654))
-        + x354 * x1085 + x295 * x1666 - x1052 * x1649 - x1009 * x1664;
-    let x1668 = ij31 * x1662;
-    let x1669 = ij33 * x1663;
-    let x1670 = x1007 * x1666;
-    let x1671 = x1085 * x1648;
-    let x1672 = ij22 * (x1007 * x1649 - x1009 * x1648);
-    let x1673 = x1668 - x1669 + x1670 - x1671 - x1672;
-    let x1674 = x2 * x213;
-    let x1675 = x2 * x210;
-    let x1676 = x2 * x267;
+            * (x2 * (x1076 - x1077 - x1078) + x569 * pr21 + x575 * x1651 - x573 * x1015
+                - x569 * (x355 - x1652 - x1653)) + u11 * x1650
+            - u5 * (x568 * x1657 + x567 * x1658) - x37 * x1662
+            - u4 * (x1070 + x1071 - x1072 - x569 * x1018 + x1656 * pr0 + x573 * x1655))
+        + x354 * x1087 + x295 * x1667 - x1054 * x1650 - x1011 * x1665;
+    let x1669 = ij31 * x1663;
+    let x1670 = ij33 * x1664;
+    let x1671 = x1009 * x1667;
+    let x1672 = x1087 * x1649;
+    let x1673 = ij22 * (x1009 * x1650 - x1011 * x1649);
+    let x1674 = x1669 - x1670 + x1671 - x1672 - x1673;
+    let x1675 = x2 * x213;
+    let x1676 = x2 * x210;
+    let x1677 = x2 * x267;
     let pr291 = x2 * x41;
-    let pr149 = ih22 * x589;
-    let pr136 = x2 * x602;
-    let pr151 = ij22 * x593;
-    let pr137 = x2 * x603;
-    let pr185 = x2 * x600;
+    let pr149 = ih22 * x592;
+    let pr136 = x2 * x605;
+    let pr151 = ij22 * x596;
+    let pr137 = x2 * x606;
+    let pr185 = x2 * x603;
     let pr354 = ih22 * x34.powi(2i32);
-    let x1677 = x595 + x4 * (x259 + x260 - x585 - x1675 - x264 * pr91)
-        + me * (x2 * (x491.powi(2i32) + x498 * x517) - x517 * pr191)
-        + mf * (x2 * (x143.powi(2i32) + x140 * x502) - x140 * pr192) - x598 * pr291
-        + pr5 * pr149 + x590 * pr9 + x474 * x592 - x469 * pr136 + x570 * pr151
-        + x59 * x594 - x56 * pr137
-        + mh * (x2 * (x460.powi(2i32) + x506 * x1197) + x1197 * pr302)
-        + mj * (x2 * (x471.powi(2i32) + x510 * x1207) + x1207 * pr301) + pr4 * pr185
-        - x5 * (x586 - x7 * (x258 + x280) + x1674 + x1676 + x6 * (x255 + x256 + x279))
+    let x1678 = x598 + x4 * (x259 + x260 - x588 - x1676 - x264 * pr91)
+        + me * (x2 * (x494.powi(2i32) + x501 * x520) - x520 * pr191)
+        + mf * (x2 * (x143.powi(2i32) + x140 * x505) - x140 * pr192) - x601 * pr291
+        + pr5 * pr149 + x593 * pr9 + x477 * x595 - x472 * pr136 + x573 * pr151
+        + x59 * x597 - x56 * pr137
+        + mh * (x2 * (x463.powi(2i32) + x509 * x1198) + x1198 * pr302)
+        + mj * (x2 * (x474.powi(2i32) + x513 * x1208) + x1208 * pr301) + pr4 * pr185
+        - x5 * (x589 - x7 * (x258 + x280) + x1675 + x1677 + x6 * (x255 + x256 + x279))
         - x2
-            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr354 + ij22 * x566.powi(2i32)
+            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr354 + ij22 * x569.powi(2i32)
                 - mc * (x93.powi(2i32) + x96 * x98)
                 + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x447 - 1.0)));
-    let x1678 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x604 * pr6)
-        + mc * (x96 * pr83 + x98 * pr83) + me * (x517 * pr48 + x488 * x491)
-        + mf * (x140 * pr47 + x143 * x495)
-        - mh * (x3 * (x460 * x525 - x528 * x1197) - x525 * pr53 - x466 * x528)
-        - mj * (x3 * (x541 * x1207 + x471 * x538) - x538 * pr27 - x484 * x541)
+    let x1679 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x607 * pr6)
+        + mc * (x96 * pr83 + x98 * pr83) + me * (x520 * pr48 + x491 * x494)
+        + mf * (x140 * pr47 + x143 * x498)
+        - mh * (x3 * (x463 * x528 - x531 * x1198) - x528 * pr53 - x469 * x531)
+        - mj * (x3 * (x544 * x1208 + x474 * x541) - x541 * pr27 - x487 * x544)
         - x264 * pr72 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
-    let x1679 = x4 * x143;
-    let x1680 = x5 * x140;
-    let x1681 = x5 * x495;
-    let x1682 = x2 * (x265 + x5 * x596)
+    let x1680 = x4 * x143;
+    let x1681 = x5 * x140;
+    let x1682 = x5 * x498;
+    let x1683 = x2 * (x265 + x5 * x599)
         - me
-            * (x7 * (pr26 * pr219 - x488 * pr50 - x3 * (x491 * pr49 + x517 * pr50))
-                + x517 * pr187)
-        - (x7 * (x143 * pr26 - x1681 - x3 * (x1679 + x1680)) + x140 * pr91) * pr22;
-    let x1683 = x460 * pr2;
-    let x1684 = x37 * pr136;
-    let pr386 = x566 * pr85;
-    let pr186 = x2 * x1207;
-    let x1685 = x2 * (x290 - x597 + pr386)
-        - (x3 * (x1197 * pr5 - x1683) + x466 * pr5 + pr2 * pr53 - x1197 * pr290) * pr17
+            * (x7 * (pr26 * pr219 - x491 * pr50 - x3 * (x494 * pr49 + x520 * pr50))
+                + x520 * pr187)
+        - (x7 * (x143 * pr26 - x1682 - x3 * (x1680 + x1681)) + x140 * pr91) * pr22;
+    let x1684 = x463 * pr2;
+    let x1685 = x37 * pr136;
+    let pr386 = x569 * pr85;
+    let pr186 = x2 * x1208;
+    let x1686 = x2 * (x290 - x600 + pr386)
+        - (x3 * (x1198 * pr5 - x1684) + x469 * pr5 + pr2 * pr53 - x1198 * pr290) * pr17
         + mj
-            * (x3 * (x554 * x1207 - x471 * x551) + x168 * pr186 + x551 * pr27
-                - x484 * x554) + x1684;
-    let x1686 = x1684
+            * (x3 * (x557 * x1208 - x474 * x554) + x168 * pr186 + x554 * pr27
+                - x487 * x557) + x1685;
+    let x1687 = x1685
         - mj
-            * (x559 * pr27 + x484 * x561 - x175 * pr186
-                - x3 * (x561 * x1207 + x471 * x559)) + x2 * pr386;
-    let x1687 = x471 * x566;
-    let x1688 = pr137
-        - (x3 * (x570 * x1207 - x1687) + x566 * pr27 - pr0 * pr186 - x484 * x570) * pr25;
-    let x1689 = x3 * x137;
-    let x1690 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1691 = x17 + x1690;
-    let x1692 = if22 * (u8d + x241 + x932 + x934 - x935);
-    let x1693 = x206 - x189 * x343 + x885 + 2.0 * x886
-        + x6 * (x249 - x250 - x277 - x910 - x911 - x930) - ic33 * x882
-        - ie22 * (x1604 - x223 * pr78) - x1605 + x244 * pr84 - x1606 - x1607
-        - if11 * (x197 - x1604 - x1618 - x1619 + x1620) - if22 * (x1604 - x1620)
-        - x7 * (x251 - x252 + x919 + x1692);
-    let x1694 = x491 * x1235;
-    let x1695 = ie11 * x918;
-    let x1696 = ie22 * x905;
-    let x1697 = x222.powi(2i32);
-    let x1698 = ie22 * (x223.powi(2i32) - x1697);
-    let x1699 = ie31 * x918;
-    let x1700 = 2.0 * u7 + x184 + x186;
+            * (x562 * pr27 + x487 * x564 - x175 * pr186
+                - x3 * (x564 * x1208 + x474 * x562)) + x2 * pr386;
+    let x1688 = x474 * x569;
+    let x1689 = pr137
+        - (x3 * (x573 * x1208 - x1688) + x569 * pr27 - pr0 * pr186 - x487 * x573) * pr25;
+    let x1690 = x3 * x137;
+    let x1691 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1692 = x17 + x1691;
+    let x1693 = if22 * (u8d + x241 + x934 + x936 - x937);
+    let x1694 = x206 - x189 * x343 + x887 + 2.0 * x888
+        + x6 * (x249 - x250 - x277 - x912 - x913 - x932) - ic33 * x884
+        - ie22 * (x1605 - x223 * pr78) - x1606 + x244 * pr84 - x1607 - x1608
+        - if11 * (x197 - x1605 - x1619 - x1620 + x1621) - if22 * (x1605 - x1621)
+        - x7 * (x251 - x252 + x921 + x1693);
+    let x1695 = x494 * x1236;
+    let x1696 = ie11 * x920;
+    let x1697 = ie22 * x907;
+    let x1698 = x222.powi(2i32);
+    let x1699 = ie22 * (x223.powi(2i32) - x1698);
+    let x1700 = ie31 * x920;
+    let x1701 = 2.0 * u7 + x184 + x186;
     let pr195 = x6 * x7;
     let pr316 = x7 * pr54;
     let pr254 = u8 * pr29;
-    let x1701 = if11
-        * (x241 + u4 * (x5 * (x7 * x939 + u8 * pr195) - u8 * pr316 - x6 * x929)
-            + u3 * (x915 - x916 + x933 + x4 * (x7 * x270 - x6 * x366) - x10 * pr254)
-            - x1700 * pr245 - x222 * x224);
-    let x1702 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x939) + u8 * x5 * x6.powi(2i32) - x7 * x929);
-    let x1703 = u3 * (x893 - x894 + x928 + x14 * pr254 - x4 * (x6 * x270 + x7 * x366));
-    let x1704 = x1700 * pr168;
-    let x1705 = x240 - x1702 - x1703 - x1704;
-    let x1706 = x223 * x268;
-    let x1707 = if22 * (x1697 - x1706);
+    let x1702 = if11
+        * (x241 + u4 * (x5 * (x7 * x941 + u8 * pr195) - u8 * pr316 - x6 * x931)
+            + u3 * (x917 - x918 + x935 + x4 * (x7 * x270 - x6 * x366) - x10 * pr254)
+            - x1701 * pr245 - x222 * x224);
+    let x1703 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x941) + u8 * x5 * x6.powi(2i32) - x7 * x931);
+    let x1704 = u3 * (x895 - x896 + x930 + x14 * pr254 - x4 * (x6 * x270 + x7 * x366));
+    let x1705 = x1701 * pr168;
+    let x1706 = x240 - x1703 - x1704 - x1705;
+    let x1707 = x223 * x268;
+    let x1708 = if22 * (x1698 - x1707);
     let pr312 = x6 * pr108;
-    let x1708 = if11
-        * (x1697 - u3 * (x5 * x366 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1706);
-    let x1709 = x491 * pr19;
+    let x1709 = if11
+        * (x1698 - u3 * (x5 * x366 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1707);
+    let x1710 = x494 * pr19;
     let pr304 = x4 * x7.powi(2i32);
-    let x1710 = x129.powi(2i32) * pr304;
-    let x1711 = x258 + x280 - ie11 * x15 - if11 * x15;
-    let x1712 = x255 + x256 + x279 - ie22 * x11 - if22 * x11;
+    let x1711 = x129.powi(2i32) * pr304;
+    let x1712 = x258 + x280 - ie11 * x15 - if11 * x15;
+    let x1713 = x255 + x256 + x279 - ie22 * x11 - if22 * x11;
     let pr259 = d3 * pr6;
-    let x1713 = x15 * pr177 - x4 * (x6 * x1711 + x7 * x1712)
-        - me * (x2 * (x498 * pr52 + x491 * pr110) + x3 * (x1709 - x1710))
-        - (x1553 - x7 * (x3 * pr259 - x2 * (x608 + x4 * x502))) * pr22;
-    let x1714 = 2.0 * x22 + 2.0 * x142;
-    let x1715 = x7 * x1711 + me * (x317 * x517 + x488 * pr110 + 2.0 * (pr48 * pr52))
-        + (x7 * (x1681 + x1714 * pr26) + x14 * x140) * pr22 - x6 * x1712;
+    let x1714 = x15 * pr177 - x4 * (x6 * x1712 + x7 * x1713)
+        - me * (x2 * (x501 * pr52 + x494 * pr110) + x3 * (x1710 - x1711))
+        - (x1554 - x7 * (x3 * pr259 - x2 * (x611 + x4 * x505))) * pr22;
+    let x1715 = 2.0 * x22 + 2.0 * x142;
+    let x1716 = x7 * x1712 + me * (x317 * x520 + x491 * pr110 + 2.0 * (pr48 * pr52))
+        + (x7 * (x1682 + x1715 * pr26) + x14 * x140) * pr22 - x6 * x1713;
     let pr379 = x129.powi(2i32) * pr6;
     let pr309 = x6 * x143;
-    let x1716 = ie31 * x15
+    let x1717 = ie31 * x15
         + me
-            * (x6 * (x488 * pr49 - pr34 * pr219 - x2 * pr379)
+            * (x6 * (x491 * pr49 - pr34 * pr219 - x2 * pr379)
                 + x7 * (x317 * pr49 - x129 * pr107 + pr34 * pr379))
-        - (x143 * pr72 + pr34 * pr309 - x495 * pr29) * pr22;
+        - (x143 * pr72 + pr34 * pr309 - x498 * pr29) * pr22;
     let pr111 = x11 * x14;
-    let x1717 = pr111 * ir0;
+    let x1718 = pr111 * ir0;
     let pr323 = x15.powi(2i32) * pr111;
-    let x1718 = pr323 * ir0.powi(3i32);
-    let x1719 = x11 * ir0;
+    let x1719 = pr323 * ir0.powi(3i32);
+    let x1720 = x11 * ir0;
     let pr318 = x11 * x15.powi(2i32);
-    let x1720 = pr318 * ir0.powi(3i32);
-    let x1721 = x1719 + x1720;
-    let x1722 = x28 - rf * (x1100 - x7 * x1721);
-    let x1723 = x362 - x363 - x1698 - x1699 + x1707 - x1708;
-    let x1724 = ih22 * (x946.powi(2i32) - x945.powi(2i32));
-    let x1725 = ih31 * x987;
-    let x1726 = ih33 * x945.powi(2i32);
-    let x1727 = x946 * x975;
-    let x1728 = x1724 + x1725 + x1726 + x1727;
-    let x1729 = ih22 * x966;
+    let x1721 = pr318 * ir0.powi(3i32);
+    let x1722 = x1720 + x1721;
+    let x1723 = x28 - rf * (x1102 - x7 * x1722);
+    let x1724 = x362 - x363 - x1699 - x1700 + x1708 - x1709;
+    let x1725 = ih22 * (x948.powi(2i32) - x947.powi(2i32));
+    let x1726 = ih31 * x989;
+    let x1727 = ih33 * x947.powi(2i32);
+    let x1728 = x948 * x977;
+    let x1729 = x1725 + x1726 + x1727 + x1728;
+    let x1730 = ih22 * x968;
     let pr355 = ih33 * x284;
-    let x1730 = x945 * pr355;
-    let x1731 = x945 * pr356;
-    let x1732 = x288 - x988 - ih22 * x284;
-    let x1733 = x3 * pr23;
-    let x1734 = x2 * pr45;
-    let x1735 = x1733 - x1734;
-    let x1736 = u3 * x1735 + u5 * pr23 + u4 * pr30;
-    let x1737 = u3 * x1273 + u4 * pr51 + u5 * pr33;
-    let x1738 = x106 * x295 + x56 * x372 + x1009 * pr51 + x469 * x1737 + x1007 * pr30
-        - x566 * x1736;
-    let x1739 = x108 * x295 - x62 * x372 + x1009 * x1317 + x477 * x1737 + x1007 * x1290
-        - x572 * x1736;
-    let x1740 = x55 * x295 - x52 * x372 + x1009 * pr33 + x1737 * pr3 + x1007 * pr23
-        + x1736 * pr0;
-    let x1741 = x107 * x295 + x59 * x372 - x1009 * pr86 + x474 * x1737 - x1007 * pr45
-        + x570 * x1736;
-    let x1742 = x297 - x1014 - x1015 + x55 * x372;
-    let x1743 = x468 * x1737 - x564 * x1736 + x31 * x1742;
-    let x1744 = x467 * x1737 - x565 * x1736 - x32 * x1742;
-    let x1745 = x38 * x1737;
-    let x1746 = x37 * x1736;
-    let x1747 = x1745 + x1746;
-    let x1748 = x36 * x372 - x35 * x1747;
-    let x1749 = x35 * x372 + x36 * x1747;
-    let x1750 = u3
-        * (u4 * x1317 + x3 * x751 - x2 * x1270 + x1012 * x1317 + x477 * x1738
-            - x469 * x1739 + x1013 * pr51);
-    let x1751 = x32 * x1020 - x31 * x1021;
-    let x1752 = u5 * (x749 + x750 + x1751 * pr3 - x468 * x1744 + x467 * x1743);
-    let x1753 = u10 * x372;
-    let x1754 = x1753 + u9 * (x35 * x1749 + x36 * x1748);
-    let x1755 = u11 * x1736;
-    let x1756 = u4
-        * (x1309 - x1310 + x1311 - x474 * x1740 + x1019 * pr33 - x1016 * pr86
-            + x1741 * pr3);
-    let x1757 = x1750 + x1752 - x1755 - x38 * x1754 - x1756;
-    let x1758 = u3
-        * (u4 * x108 + x2 * x1274 - x3 * x742 - x56 * x1739 + x108 * x1012 - x62 * x1738
-            + x106 * x1013);
-    let x1759 = u4
-        * (x1312 + x1313 - x1314 - x55 * x1019 + x59 * x1740 + x52 * x1741
-            - x107 * x1016);
-    let x1760 = u10 * x1747;
-    let x1761 = u5
-        * (x740 + x741 + x32 * (x52 * x1020 + x55 * x1743)
-            + x31 * (x55 * x1744 - x52 * x1021));
-    let x1762 = x1758 + x1759 + u9 * (x36 * x1749 - x35 * x1748) + x1760 - x1761;
-    let x1763 = ij33 * x372 + ij31 * x1737;
-    let x1764 = x1052 * x1736;
-    let x1765 = x1007 * x1763;
-    let x1766 = ij22 * (x295 * x1736 + x372 * x1007);
-    let x1767 = ij11 * x1757 + ij31 * x1762 + x1764 + x1765 - x1766;
-    let x1768 = u3
-        * (u4 * x1290 + x3 * x1063 - x2 * (u5 * pr30 - x1060 * pr77 - x1060 * pr74)
-            + x1012 * x1290 + x1013 * pr30 - x572 * x1738 + x566 * x1739);
-    let x1769 = u5 * (x1061 - x1062 + x1751 * pr0 - x565 * x1743 + x564 * x1744);
-    let x1770 = u11 * x1737;
-    let x1771 = u4
-        * (u5 * pr45 - x1060 * pr76 + x1060 * pr75 - x570 * x1740 + x1019 * pr23
-            - x1016 * pr45 + x1741 * pr0);
-    let x1772 = ij31 * x372 + ij11 * x1737;
-    let x1773 = x372 * x1085;
-    let x1774 = x295 * x1772;
-    let x1775 = x1052 * x1737;
-    let x1776 = x1009 * x1763;
-    let x1777 = ij22 * (x1768 + x1769 + x1770 - x37 * x1754 - x1771) + x1773 + x1774
-        - x1775 - x1776;
-    let x1778 = ij22 * (x1007 * x1737 + x1009 * x1736);
-    let x1779 = ij31 * x1757;
-    let x1780 = ij33 * x1762;
-    let x1781 = x1085 * x1736;
-    let x1782 = x1007 * x1772;
-    let x1783 = x1778 + x1779 + x1780 - x1781 - x1782;
-    let x1784 = ij31 * x111 + ij11 * x1273;
-    let x1785 = ij31 * x1273;
-    let x1786 = x374 + x1785;
-    let x1787 = x592 * x1273;
-    let x1788 = x591 * x1784;
-    let x1789 = x1735 * pr151;
-    let x1790 = x111 * x594;
-    let x1791 = x63 * x1786;
-    let x1792 = x33 * x460;
-    let x1793 = l6 * x34.powi(2i32) * x44;
-    let x1794 = ij22 * (x593 * pr30 - x566 * x1735);
-    let x1795 = x592 * pr51;
-    let x1796 = x469 * x1784;
-    let x1797 = x106 * x594;
-    let x1798 = x56 * x1786;
-    let pr210 = ih33 * x589;
-    let x1799 = x1794 + x589 * pr211 + x1795 + x1796 + x1797 + x1798
-        + (x2 * (x460 * pr5 - x506 * pr2) + x3 * (x1792 - x1793)) * pr17
-        + mj * (x2 * (x510 * x1279 + x471 * x1282) + x3 * (x511 * x1279 + x471 * x1283))
-        - x590 * pr2 - pr4 * pr210 - ih22 * (x587 * pr2 - x589 * pr4);
-    let x1800 = x528 * pr60;
-    let x1801 = x34 * x589;
-    let x1802 = x33 * x587;
-    let x1803 = x592 * pr33;
-    let x1804 = x1784 * pr3;
-    let x1805 = x55 * x594;
-    let x1806 = x52 * x1786;
-    let x1807 = ij22 * (x593 * pr23 + x1735 * pr0);
-    let x1808 = mh * (x3 * (x1800 - x460 * pr60) + x525 * pr202 + x466 * pr80)
-        + mj * (x3 * (x541 * x1279 - x471 * x1347) + x538 * x1342 - x484 * x1346)
-        - x33 * x590 + x34 * pr210 - x1803 - x1804 - x1805 + x1806 - x1807
-        - ih22 * (x1801 + x1802);
-    let x1809 = x37 * x1784;
-    let x1810 = x1735 * pr85;
-    let x1811 = ih31 * x589 + (x34 * pr73 + pr9 * pr53 + x466 * pr4) * pr17
+    let x1731 = x947 * pr355;
+    let x1732 = x947 * pr356;
+    let x1733 = x288 - x990 - ih22 * x284;
+    let x1734 = x3 * pr23;
+    let x1735 = x2 * pr45;
+    let x1736 = x1734 - x1735;
+    let x1737 = u3 * x1736 + u5 * pr23 + u4 * pr30;
+    let x1738 = u3 * x1274 + u4 * pr51 + u5 * pr33;
+    let x1739 = x106 * x295 + x56 * x372 + x1011 * pr51 + x472 * x1738 + x1009 * pr30
+        - x569 * x1737;
+    let x1740 = x108 * x295 - x62 * x372 + x1011 * x1318 + x480 * x1738 + x1009 * x1291
+        - x575 * x1737;
+    let x1741 = x55 * x295 - x52 * x372 + x1011 * pr33 + x1738 * pr3 + x1009 * pr23
+        + x1737 * pr0;
+    let x1742 = x107 * x295 + x59 * x372 - x1011 * pr86 + x477 * x1738 - x1009 * pr45
+        + x573 * x1737;
+    let x1743 = x297 - x1016 - x1017 + x55 * x372;
+    let x1744 = x471 * x1738 - x567 * x1737 + x31 * x1743;
+    let x1745 = x470 * x1738 - x568 * x1737 - x32 * x1743;
+    let x1746 = x38 * x1738;
+    let x1747 = x37 * x1737;
+    let x1748 = x1746 + x1747;
+    let x1749 = x36 * x372 - x35 * x1748;
+    let x1750 = x35 * x372 + x36 * x1748;
+    let x1751 = u3
+        * (u4 * x1318 + x3 * x753 - x2 * x1271 + x1014 * x1318 + x480 * x1739
+            - x472 * x1740 + x1015 * pr51);
+    let x1752 = x32 * x1022 - x31 * x1023;
+    let x1753 = u5 * (x751 + x752 + x1752 * pr3 - x471 * x1745 + x470 * x1744);
+    let x1754 = u10 * x372;
+    let x1755 = x1754 + u9 * (x35 * x1750 + x36 * x1749);
+    let x1756 = u11 * x1737;
+    let x1757 = u4
+        * (x1310 - x1311 + x1312 - x477 * x1741 + x1021 * pr33 - x1018 * pr86
+            + x1742 * pr3);
+    let x1758 = x1751 + x1753 - x1756 - x38 * x1755 - x1757;
+    let x1759 = u3
+        * (u4 * x108 + x2 * x1275 - x3 * x744 - x56 * x1740 + x108 * x1014 - x62 * x1739
+            + x106 * x1015);
+    let x1760 = u4
+        * (x1313 + x1314 - x1315 - x55 * x1021 + x59 * x1741 + x52 * x1742
+            - x107 * x1018);
+    let x1761 = u10 * x1748;
+    let x1762 = u5
+        * (x742 + x743 + x32 * (x52 * x1022 + x55 * x1744)
+            + x31 * (x55 * x1745 - x52 * x1023));
+    let x1763 = x1759 + x1760 + u9 * (x36 * x1750 - x35 * x1749) + x1761 - x1762;
+    let x1764 = ij33 * x372 + ij31 * x1738;
+    let x1765 = x1054 * x1737;
+    let x1766 = x1009 * x1764;
+    let x1767 = ij22 * (x295 * x1737 + x372 * x1009);
+    let x1768 = ij11 * x1758 + ij31 * x1763 + x1765 + x1766 - x1767;
+    let x1769 = u3
+        * (u4 * x1291 + x3 * x1065 - x2 * (u5 * pr30 - x1062 * pr77 - x1062 * pr74)
+            + x1014 * x1291 + x1015 * pr30 - x575 * x1739 + x569 * x1740);
+    let x1770 = u5 * (x1063 - x1064 + x1752 * pr0 - x568 * x1744 + x567 * x1745);
+    let x1771 = u11 * x1738;
+    let x1772 = u4
+        * (u5 * pr45 - x1062 * pr76 + x1062 * pr75 - x573 * x1741 + x1021 * pr23
+            - x1018 * pr45 + x1742 * pr0);
+    let x1773 = ij31 * x372 + ij11 * x1738;
+    let x1774 = x372 * x1087;
+    let x1775 = x295 * x1773;
+    let x1776 = x1054 * x1738;
+    let x1777 = x1011 * x1764;
+    let x1778 = ij22 * (x1769 + x1770 + x1771 - x37 * x1755 - x1772) + x1774 + x1775
+        - x1776 - x1777;
+    let x1779 = ij22 * (x1009 * x1738 + x1011 * x1737);
+    let x1780 = ij31 * x1758;
+    let x1781 = ij33 * x1763;
+    let x1782 = x1087 * x1737;
+    let x1783 = x1009 * x1773;
+    let x1784 = x1779 + x1780 + x1781 - x1782 - x1783;
+    let x1785 = ij31 * x111 + ij11 * x1274;
+    let x1786 = ij31 * x1274;
+    let x1787 = x374 + x1786;
+    let x1788 = x595 * x1274;
+    let x1789 = x594 * x1785;
+    let x1790 = x1736 * pr151;
+    let x1791 = x111 * x597;
+    let x1792 = x63 * x1787;
+    let x1793 = x33 * x463;
+    let x1794 = l6 * x34.powi(2i32) * x44;
+    let x1795 = ij22 * (x596 * pr30 - x569 * x1736);
+    let x1796 = x595 * pr51;
+    let x1797 = x472 * x1785;
+    let x1798 = x106 * x597;
+    let x1799 = x56 * x1787;
+    let pr210 = ih33 * x592;
+    let x1800 = x1795 + x592 * pr211 + x1796 + x1797 + x1798 + x1799
+        + (x2 * (x463 * pr5 - x509 * pr2) + x3 * (x1793 - x1794)) * pr17
+        + mj * (x2 * (x513 * x1280 + x474 * x1283) + x3 * (x514 * x1280 + x474 * x1284))
+        - x593 * pr2 - pr4 * pr210 - ih22 * (x590 * pr2 - x592 * pr4);
+    let x1801 = x531 * pr60;
+    let x1802 = x34 * x592;
+    let x1803 = x33 * x590;
+    let x1804 = x595 * pr33;
+    let x1805 = x1785 * pr3;
+    let x1806 = x55 * x597;
+    let x1807 = x52 * x1787;
+    let x1808 = ij22 * (x596 * pr23 + x1736 * pr0);
+    let x1809 = mh * (x3 * (x1801 - x463 * pr60) + x528 * pr202 + x469 * pr80)
+        + mj * (x3 * (x544 * x1280 - x474 * x1348) + x541 * x1343 - x487 * x1347)
+        - x33 * x593 + x34 * pr210 - x1804 - x1805 - x1806 + x1807 - x1808
+        - ih22 * (x1802 + x1803);
+    let x1810 = x37 * x1785;
+    let x1811 = x1736 * pr85;
+    let x1812 = ih31 * x592 + (x34 * pr73 + pr9 * pr53 + x469 * pr4) * pr17
         - mj
-            * (x2 * (x168 * x1279 + x178 * x471) + x3 * (x554 * x1279 - x471 * x1352)
-                + x484 * x1350 - x551 * x1342) + x1809 - x1810;
-    let x1812 = x1809 - x1810
+            * (x2 * (x168 * x1280 + x178 * x474) + x3 * (x557 * x1280 - x474 * x1353)
+                + x487 * x1351 - x554 * x1343) + x1810 - x1811;
+    let x1813 = x1810 - x1811
         - mj
-            * (x2 * (x175 * x1279 - x181 * x471) - x484 * x1355 + x559 * x1342
-                - x3 * (x471 * x1356 - x561 * x1279));
-    let x1813 = x471 * pr23;
-    let x1814 = x471 * pr45;
-    let x1815 = x484 * pr30;
-    let x1816 = x374 + x1785
-        + (x3 * (x1814 + x570 * x1279) - x1815 - x566 * x1342
-            - x2 * (x1279 * pr0 - x1813)) * pr25;
-    let x1817 = x990 - x991 - x992 - ih33 * x987 + ih31 * x945.powi(2i32) + x946 * x1732;
-    let x1818 = x1057 * x1273;
-    let x1819 = x1089 * x1735;
-    let x1820 = x111 * x1090;
-    let x1821 = u11 + x292 + x293 - x294 + x1745 + x1746;
-    let x1822 = x369 + x370 + x371 - x1022 - x1023;
-    let x1823 = x299 - x1025 - x35 * x1822 - x36 * x1821;
-    let x1824 = x300 + x1027 - x35 * x1821 + x36 * x1822;
-    let x1825 = x1753 - u9 * (x35 * x1823 - x36 * x1824);
-    let x1826 = x1750 + x1752 - x1755 - x1756 - x38 * x1825;
-    let x1827 = x1758 + x1759 + x1760 - x1761 - u9 * (x35 * x1824 + x36 * x1823);
-    let x1828 = x1764 + x1765 - x1766 + ij11 * x1826 + ij31 * x1827;
-    let x1829 = x1773 + x1774 - x1775 - x1776
-        + ij22 * (x1768 + x1769 + x1770 - x1771 - x37 * x1825);
-    let x1830 = ij31 * x1826;
-    let x1831 = ij33 * x1827;
-    let x1832 = x1778 - x1781 - x1782 + x1830 + x1831;
-    let x1833 = x1794 + x1795 + x1796 + x1797 + x1798
-        + mj * (x2 * (x510 * x1278 + x471 * x1281) + x3 * (x511 * x1278 + x172 * x471));
-    let x1834 = x1803 + x1804 + x1805 - x1806 + x1807
-        - mj * (x3 * (x541 * x1278 + x471 * x1362) + x538 * x1319 - x484 * x1369);
-    let x1835 = x1809 - x1810
+            * (x2 * (x175 * x1280 - x181 * x474) - x487 * x1356 + x562 * x1343
+                - x3 * (x474 * x1357 - x564 * x1280));
+    let x1814 = x474 * pr23;
+    let x1815 = x474 * pr45;
+    let x1816 = x487 * pr30;
+    let x1817 = x374 + x1786
+        + (x3 * (x1815 + x573 * x1280) - x1816 - x569 * x1343
+            - x2 * (x1280 * pr0 - x1814)) * pr25;
+    let x1818 = x992 - x993 - x994 - ih33 * x989 + ih31 * x947.powi(2i32) + x948 * x1733;
+    let x1819 = x1059 * x1274;
+    let x1820 = x1091 * x1736;
+    let x1821 = x111 * x1092;
+    let x1822 = u11 + x292 + x293 - x294 + x1746 + x1747;
+    let x1823 = x369 + x370 + x371 - x1024 - x1025;
+    let x1824 = x299 - x1027 - x35 * x1823 - x36 * x1822;
+    let x1825 = x300 + x1029 - x35 * x1822 + x36 * x1823;
+    let x1826 = x1754 - u9 * (x35 * x1824 - x36 * x1825);
+    let x1827 = x1751 + x1753 - x1756 - x1757 - x38 * x1826;
+    let x1828 = x1759 + x1760 + x1761 - x1762 - u9 * (x35 * x1825 + x36 * x1824);
+    let x1829 = x1765 + x1766 - x1767 + ij11 * x1827 + ij31 * x1828;
+    let x1830 = x1774 + x1775 - x1776 - x1777
+        + ij22 * (x1769 + x1770 + x1771 - x1772 - x37 * x1826);
+    let x1831 = ij31 * x1827;
+    let x1832 = ij33 * x1828;
+    let x1833 = x1779 - x1782 - x1783 + x1831 + x1832;
+    let x1834 = x1795 + x1796 + x1797 + x1798 + x1799
+        + mj * (x2 * (x513 * x1279 + x474 * x1282) + x3 * (x514 * x1279 + x172 * x474));
+    let x1835 = x1804 + x1805 + x1806 - x1807 + x1808
+        - mj * (x3 * (x544 * x1279 + x474 * x1363) + x541 * x1320 - x487 * x1370);
+    let x1836 = x1810 - x1811
         - mj
-            * (x2 * (x168 * x1278 + x326 * x471) + x3 * (x554 * x1278 - x471 * x1368)
-                + x484 * x1370 - x551 * x1319);
-    let x1836 = x1809 - x1810
+            * (x2 * (x168 * x1279 + x326 * x474) + x3 * (x557 * x1279 - x474 * x1369)
+                + x487 * x1371 - x554 * x1320);
+    let x1837 = x1810 - x1811
         - mj
-            * (x2 * (x175 * x1278 - x180 * x471) - x327 * x484 + x559 * x1319
-                - x3 * (x328 * x471 - x561 * x1278));
-    let x1837 = x374 + x1785
-        - (x1815 - x2 * (x1813 - x1278 * pr0) - x3 * (x1814 + x570 * x1278)
-            + x566 * x1319) * pr25;
-    let x1838 = ij11 * x1083;
-    let x1839 = ij31 * x1007.powi(2i32);
-    let x1840 = x1009 * pr213;
-    let x1841 = x1088 - x1838 - x1839 - x1840;
-    let x1842 = ij22 * x1038;
+            * (x2 * (x175 * x1279 - x180 * x474) - x327 * x487 + x562 * x1320
+                - x3 * (x328 * x474 - x564 * x1279));
+    let x1838 = x374 + x1786
+        - (x1816 - x2 * (x1814 - x1279 * pr0) - x3 * (x1815 + x573 * x1279)
+            + x569 * x1320) * pr25;
+    let x1839 = ij11 * x1085;
+    let x1840 = ij31 * x1009.powi(2i32);
+    let x1841 = x1011 * pr213;
+    let x1842 = x1090 - x1839 - x1840 - x1841;
+    let x1843 = ij22 * x1040;
     let pr358 = ij11 * x295;
-    let x1843 = x1007 * pr358;
-    let x1844 = x1007 * pr361;
-    let x1845 = ij22 * (x1007.powi(2i32) - x1009.powi(2i32));
-    let x1846 = ij31 * x1083;
-    let x1847 = ij11 * x1007.powi(2i32);
-    let x1848 = x1009 * x1085;
-    let x1849 = x1845 + x1846 - x1847 + x1848;
-    let x1850 = x471 * pr0;
-    let x1851 = x511 * x566;
-    let pr150 = ij11 * x593;
-    let pr152 = ij31 * x593;
+    let x1844 = x1009 * pr358;
+    let x1845 = x1009 * pr361;
+    let x1846 = ij22 * (x1009.powi(2i32) - x1011.powi(2i32));
+    let x1847 = ij31 * x1085;
+    let x1848 = ij11 * x1009.powi(2i32);
+    let x1849 = x1011 * x1087;
+    let x1850 = x1846 + x1847 - x1848 + x1849;
+    let x1851 = x474 * pr0;
+    let x1852 = x514 * x569;
+    let pr150 = ij11 * x596;
+    let pr152 = ij31 * x596;
     let pr97 = l7 * mj;
-    let x1852 = x469 * pr150 + x56 * pr152
-        + (x2 * (x471 * x570 - x510 * x566) + x3 * (x1850 - x1851)) * pr97 - x566 * x592
-        - ij22 * (x469 * x593 - x566 * x591);
-    let x1853 = x541 * pr56;
-    let pr345 = l7 * x572;
-    let x1854 = mj * (x3 * (x471 * pr56 + x1853) + x538 * pr345 + x484 * pr64)
-        + x592 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x593 * pr3 + x591 * pr0);
-    let x1855 = x37 * x593;
-    let x1856 = x38 * x591;
-    let x1857 = x37 * pr150;
-    let x1858 = x38 * x592;
-    let x1859 = ij22 * (x1855 - x1856);
-    let x1860 = mj
-        * (l7 * (x555 * x566 - x551 * x572) + pr38 * pr87 + pr27 * pr65 - x484 * pr66)
-        + x1857 - x1858 - x1859;
-    let x1861 = x1857 - x1858 - x1859
-        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x484) + x562 * x566 + x559 * x572)
+    let x1853 = x472 * pr150 + x56 * pr152
+        + (x2 * (x474 * x573 - x513 * x569) + x3 * (x1851 - x1852)) * pr97 - x569 * x595
+        - ij22 * (x472 * x596 - x569 * x594);
+    let x1854 = x544 * pr56;
+    let pr345 = l7 * x575;
+    let x1855 = mj * (x3 * (x474 * pr56 + x1854) + x541 * pr345 + x487 * pr64)
+        + x595 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x596 * pr3 + x594 * pr0);
+    let x1856 = x37 * x596;
+    let x1857 = x38 * x594;
+    let x1858 = x37 * pr150;
+    let x1859 = x38 * x595;
+    let x1860 = ij22 * (x1856 - x1857);
+    let x1861 = mj
+        * (l7 * (x558 * x569 - x554 * x575) + pr38 * pr87 + pr27 * pr65 - x487 * pr66)
+        + x1858 - x1859 - x1860;
+    let x1862 = x1858 - x1859 - x1860
+        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x487) + x565 * x569 + x562 * x575)
             * pr97;
-    let x1862 = pr152 + (x474 * pr27 - pr3 * pr38 + x469 * x484) * pr25;
-    let x1863 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1864 = x5 * x1564 * pr69;
-    let x1865 = x1478 + x1479 - x1480 + x1481 + x1495 + x1496;
-    let x1866 = x1484 + x1485 - x1486 + x1487 - if22 * x1498;
-    let x1867 = ih31 * pr9;
-    let x1868 = ih33 * pr9;
-    let x1869 = ij31 * x59 + ij11 * x474;
-    let x1870 = ij31 * x474;
-    let x1871 = x386 + x1870;
-    let pr351 = mj * x511;
-    let x1872 = x7 * (x381 - x382 + x140 * pr22 - x604 * pr54)
-        + x34 * (x385 + x1868 - x525 * pr17) - pr5 * pr208 - x1869 * pr3 - x570 * pr360
-        + x52 * x1871 + x517 * pr130 - x538 * pr351;
-    let x1873 = x383 - x4 * x596 - me * (x1709 + x1710) - (pr309 + d3 * pr304) * pr22;
-    let x1874 = x37 * x1869;
-    let x1875 = x570 * pr85;
-    let x1876 = x384 + x1867 + x1874 - x1875 + mj * (x168 * x471 - x511 * x551)
-        + (x1792 + x1793) * pr17;
-    let x1877 = x1874 - x1875 + mj * (x175 * x471 + x511 * x559);
-    let x1878 = x386 + x1870 + (x1850 + x1851) * pr25;
-    let x1879 = x1592 + x1593 - x1594 + x1595 - x1596 - x1615 - x1616;
-    let x1880 = if22 * x1617;
-    let x1881 = x350 + x1600 + x1601 - x1602 - x1603 + x1880;
-    let x1882 = lam_1
+    let x1863 = pr152 + (x477 * pr27 - pr3 * pr38 + x472 * x487) * pr25;
+    let x1864 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1865 = x5 * x1565 * pr69;
+    let x1866 = x1479 + x1480 - x1481 + x1482 + x1496 + x1497;
+    let x1867 = x1485 + x1486 - x1487 + x1488 - if22 * x1499;
+    let x1868 = ih31 * pr9;
+    let x1869 = ih33 * pr9;
+    let x1870 = ij31 * x59 + ij11 * x477;
+    let x1871 = ij31 * x477;
+    let x1872 = x386 + x1871;
+    let pr351 = mj * x514;
+    let x1873 = x7 * (x381 - x382 + x140 * pr22 - x607 * pr54)
+        + x34 * (x385 + x1869 - x528 * pr17) - pr5 * pr208 - x1870 * pr3 - x573 * pr360
+        + x52 * x1872 + x520 * pr130 - x541 * pr351;
+    let x1874 = x383 - x4 * x599 - me * (x1710 + x1711) - (pr309 + d3 * pr304) * pr22;
+    let x1875 = x37 * x1870;
+    let x1876 = x573 * pr85;
+    let x1877 = x384 + x1868 + x1875 - x1876 + mj * (x168 * x474 - x514 * x554)
+        + (x1793 + x1794) * pr17;
+    let x1878 = x1875 - x1876 + mj * (x175 * x474 + x514 * x562);
+    let x1879 = x386 + x1871 + (x1851 + x1852) * pr25;
+    let x1880 = x1593 + x1594 - x1595 + x1596 - x1597 - x1616 - x1617;
+    let x1881 = if22 * x1618;
+    let x1882 = x350 + x1601 + x1602 - x1603 - x1604 + x1881;
+    let x1883 = lam_1
         * (x89
             + x4
-                * (x1689
+                * (x1690
                     - (x2
-                        * (2.0 * x1562 + 5.0 * x1563 - x14 * ir0.powi(3i32)
+                        * (2.0 * x1563 + 5.0 * x1564 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr197 * ir0.powi(5i32))
                             + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x1098) * pr69));
-    let x1883 = x4
-        * (me * x7.powi(2i32) * x129.powi(2i32) - x6.powi(2i32) * x604
+                        + x3 * x1100) * pr69));
+    let x1884 = x4
+        * (me * x7.powi(2i32) * x129.powi(2i32) - x6.powi(2i32) * x607
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x262 + x263 - x143 * pr22) - pr19 * pr173;
-    let x1884 = ie31 * pr6 + me * (x498 * pr13 - x129.powi(2i32) * pr316)
+    let x1885 = ie31 * pr6 + me * (x501 * pr13 - x129.powi(2i32) * pr316)
         + (rr - x27 - d3 * pr54 + x139) * pr104;
-    let x1885 = x6 * x1721;
-    let x1886 = pr313 * ir0;
-    let x1887 = x250 + x277 - x360 + x361 + x910 + x911 + x930 - x1696 - if22 * x1705;
+    let x1886 = x6 * x1722;
+    let x1887 = pr313 * ir0;
+    let x1888 = x250 + x277 - x360 + x361 + x912 + x913 + x932 - x1697 - if22 * x1706;
     let pr257 = d3 * g;
-    let x1888 = x14 * pr257;
-    let x1889 = u1d * x1163;
-    let x1890 = u2d * x1405;
-    let x1891 = lam_1
+    let x1889 = x14 * pr257;
+    let x1890 = u1d * x1164;
+    let x1891 = u2d * x1406;
+    let x1892 = lam_1
         * (x90
             + rf
-                * (2.0 * x1101 + 2.0 * x1717 + 5.0 * x1718 - pr317 * ir0.powi(3i32)
+                * (2.0 * x1103 + 2.0 * x1718 + 5.0 * x1719 - pr317 * ir0.powi(3i32)
                     - pr111 * ir0.powi(3i32) - 3.0 * (pr323 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
-    let x1892 = ij31 * x106 + ij11 * pr51;
-    let x1893 = ij31 * pr51;
-    let x1894 = x388 + x1893;
-    let x1895 = x602 * pr51;
-    let x1896 = x469 * x1892;
-    let x1897 = pr30 * pr116;
-    let x1898 = x106 * x603;
-    let x1899 = x56 * x1894;
-    let x1900 = x602 * pr33;
-    let x1901 = x1892 * pr3;
-    let x1902 = x55 * x603;
-    let x1903 = x52 * x1894;
-    let x1904 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x566 * pr23);
+    let x1893 = ij31 * x106 + ij11 * pr51;
+    let x1894 = ij31 * pr51;
+    let x1895 = x388 + x1894;
+    let x1896 = x605 * pr51;
+    let x1897 = x472 * x1893;
+    let x1898 = pr30 * pr116;
+    let x1899 = x106 * x606;
+    let x1900 = x56 * x1895;
+    let x1901 = x605 * pr33;
+    let x1902 = x1893 * pr3;
+    let x1903 = x55 * x606;
+    let x1904 = x52 * x1895;
+    let x1905 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x569 * pr23);
     let pr343 = l6.powi(2i32) * mh;
-    let x1905 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1900 - x1901 - x1902 + x1903
-        - x1904 - mj * (x541 * x1283 - x511 * x1347)
-        - x33 * (x291 - x599 - x528 * pr17 + ih22 * pr4);
-    let x1906 = x37 * x1892;
-    let x1907 = pr30 * pr85;
-    let x1908 = x34 * x463 * pr17 - x1906
-        - mj * (x168 * x1282 + x178 * x510 + x554 * x1283 - x511 * x1352) + ih31 * pr2
-        + x1907;
-    let x1909 = x1906 - x1907
-        - mj * (x511 * x1356 - x175 * x1282 + x181 * x510 - x561 * x1283);
-    let x1910 = x510 * pr23;
-    let x1911 = x511 * pr45;
-    let x1912 = x388 + x1893 + (x1282 * pr0 - x1910 - x1911 - x570 * x1283) * pr25;
-    let x1913 = x548 * pr17;
-    let x1914 = x994 - x995 + x996 - x1729 - x1730 - x1731;
-    let x1915 = x1057 * pr51;
-    let x1916 = x106 * x1090;
-    let x1917 = x1089 * pr30;
-    let x1918 = x1900 + x1901 + x1902 - x1903 + x1904
-        + mj * (x172 * x541 + x511 * x1362);
-    let x1919 = x1906 - x1907
-        + mj * (x168 * x1281 + x326 * x510 + x172 * x554 - x511 * x1368);
-    let x1920 = x1906 - x1907
-        - mj * (x328 * x511 - x175 * x1281 + x180 * x510 - x172 * x561);
-    let x1921 = x388 + x1893 - (x1910 + x1911 - x1281 * pr0 + x172 * x570) * pr25;
-    let x1922 = ij22 * x469;
-    let x1923 = x566 * (x306 - (ij11 - ij22) * pr3)
-        + (x305 + x601 - x1922 + x541 * pr97) * pr0 - pr56 * pr351;
-    let x1924 = x38 * x469;
-    let x1925 = x37 * x566;
-    let x1926 = ij22 * (x1924 + x1925);
-    let x1927 = x38 * x602;
+    let x1906 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1901 - x1902 - x1903 + x1904
+        - x1905 - mj * (x544 * x1284 - x514 * x1348)
+        - x33 * (x291 - x602 - x531 * pr17 + ih22 * pr4);
+    let x1907 = x37 * x1893;
+    let x1908 = pr30 * pr85;
+    let x1909 = x34 * x466 * pr17 - x1907
+        - mj * (x168 * x1283 + x178 * x513 + x557 * x1284 - x514 * x1353) + ih31 * pr2
+        + x1908;
+    let x1910 = x1907 - x1908
+        - mj * (x514 * x1357 - x175 * x1283 + x181 * x513 - x564 * x1284);
+    let x1911 = x513 * pr23;
+    let x1912 = x514 * pr45;
+    let x1913 = x388 + x1894 + (x1283 * pr0 - x1911 - x1912 - x573 * x1284) * pr25;
+    let x1914 = x551 * pr17;
+    let x1915 = x996 - x997 + x998 - x1730 - x1731 - x1732;
+    let x1916 = x1059 * pr51;
+    let x1917 = x106 * x1092;
+    let x1918 = x1091 * pr30;
+    let x1919 = x1901 + x1902 + x1903 - x1904 + x1905
+        + mj * (x172 * x544 + x514 * x1363);
+    let x1920 = x1907 - x1908
+        + mj * (x168 * x1282 + x326 * x513 + x172 * x557 - x514 * x1369);
+    let x1921 = x1907 - x1908
+        - mj * (x328 * x514 - x175 * x1282 + x180 * x513 - x172 * x564);
+    let x1922 = x388 + x1894 - (x1911 + x1912 - x1282 * pr0 + x172 * x573) * pr25;
+    let x1923 = ij22 * x472;
+    let x1924 = x569 * (x306 - (ij11 - ij22) * pr3)
+        + (x305 + x604 - x1923 + x544 * pr97) * pr0 - pr56 * pr351;
+    let x1925 = x38 * x472;
+    let x1926 = x37 * x569;
+    let x1927 = ij22 * (x1925 + x1926);
+    let x1928 = x38 * x605;
     let pr357 = ij11 * x37;
-    let x1928 = x566 * pr357;
-    let x1929 = x1926 - x1927
-        - mj * (x510 * pr87 + x511 * pr65 - l7 * (x168 * x570 + x554 * pr0)) - x1928;
-    let x1930 = x1926 - x1927 - x1928
-        - (x37 * (x59 * x511 + x52 * x510) - x175 * x570 - x561 * pr0) * pr97;
-    let x1931 = ij31 * x566 - (x510 * pr3 - x474 * x511) * pr25;
-    let x1932 = x1053 + x1054 - x1056 - x1842 + x1843 - x1844;
-    let x1933 = x1451 + x1452 + x1453 + x1565;
-    let x1934 = x711 + x1203 - x1204;
-    let x1935 = d2 + rf * x7.powi(2i32) * x1691 * pr28;
-    let x1936 = ie31 * x6 - me * x6 * (x517 * pr49 + x491 * pr50)
-        - x6 * (x4 * x140 + x608) * pr22;
+    let x1929 = x569 * pr357;
+    let x1930 = x1927 - x1928
+        - mj * (x513 * pr87 + x514 * pr65 - l7 * (x168 * x573 + x557 * pr0)) - x1929;
+    let x1931 = x1927 - x1928 - x1929
+        - (x37 * (x59 * x514 + x52 * x513) - x175 * x573 - x564 * pr0) * pr97;
+    let x1932 = ij31 * x569 - (x513 * pr3 - x477 * x514) * pr25;
+    let x1933 = x1055 + x1056 - x1058 - x1843 + x1844 - x1845;
+    let x1934 = x1452 + x1453 + x1454 + x1566;
+    let x1935 = x713 + x1204 - x1205;
+    let x1936 = d2 + rf * x7.powi(2i32) * x1692 * pr28;
+    let x1937 = ie31 * x6 - me * x6 * (x520 * pr49 + x494 * pr50)
+        - x6 * (x4 * x140 + x611) * pr22;
     let pr105 = g * x2;
-    let x1937 = pr52 * pr105;
-    let x1938 = lam_1
+    let x1938 = pr52 * pr105;
+    let x1939 = lam_1
         * (x28
             + rf
                 * (x7
-                    * (2.0 * x1719 + 5.0 * x1720 - x11 * ir0.powi(3i32)
+                    * (2.0 * x1720 + 5.0 * x1721 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr318 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1098))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1100))
         * pr28;
-    let x1939 = ij31 * x55 + ij11 * pr33;
-    let x1940 = ij31 * pr33;
-    let x1941 = x1939 * pr3;
+    let x1940 = ij31 * x55 + ij11 * pr33;
+    let x1941 = ij31 * pr33;
+    let x1942 = x1940 * pr3;
     let pr117 = x37.powi(2i32) * x55;
     let pr218 = x52 * pr117;
-    let x1942 = ij22 * pr218;
-    let x1943 = x52 * (x389 + x1940);
-    let x1944 = x606 * pr33;
-    let x1945 = x55 * x607;
-    let x1946 = x37 * x1939;
-    let x1947 = pr23 * pr85;
-    let x1948 = ih31 * x33
-        + mj * (x554 * x1347 + x541 * x1352 - x551 * x1346 - x538 * x1350) + x1946
-        - x1947 - (x525 * pr4 + x528 * pr9) * pr17;
-    let x1949 = x1946 - x1947
-        + mj * (x538 * x1355 + x541 * x1356 + x559 * x1346 + x561 * x1347);
-    let x1950 = x541 * pr45;
-    let x1951 = x538 * pr30;
-    let x1952 = x389 + x1940 + (x1950 - x570 * x1347 - x1951 + x566 * x1346) * pr25;
+    let x1943 = ij22 * pr218;
+    let x1944 = x52 * (x389 + x1941);
+    let x1945 = x609 * pr33;
+    let x1946 = x55 * x610;
+    let x1947 = x37 * x1940;
+    let x1948 = pr23 * pr85;
+    let x1949 = ih31 * x33
+        + mj * (x557 * x1348 + x544 * x1353 - x554 * x1347 - x541 * x1351) + x1947
+        - x1948 - (x528 * pr4 + x531 * pr9) * pr17;
+    let x1950 = x1947 - x1948
+        + mj * (x541 * x1356 + x544 * x1357 + x562 * x1347 + x564 * x1348);
+    let x1951 = x544 * pr45;
+    let x1952 = x541 * pr30;
+    let x1953 = x389 + x1941 + (x1951 - x573 * x1348 - x1952 + x569 * x1347) * pr25;
     let pr297 = x2 * pr2;
-    let x1953 = pr17 * pr297;
-    let x1954 = x1057 * pr33;
-    let x1955 = x1089 * pr23;
-    let x1956 = x55 * x1090;
-    let x1957 = x1946 - x1947
-        + mj * (x541 * x1368 - x551 * x1369 - x538 * x1370 - x554 * x1362);
-    let x1958 = x1946 - x1947
-        + mj * (x327 * x538 + x328 * x541 - x561 * x1362 + x559 * x1369);
-    let x1959 = x389 + x1940 + (x1950 - x1951 + x566 * x1369 + x570 * x1362) * pr25;
-    let x1960 = ij11 * pr117;
-    let x1961 = x38 * x606;
-    let x1962 = ij22 * (pr117 - x38.powi(2i32) * x55);
-    let x1963 = mj * (x554 * pr56 + x541 * pr65 - x551 * pr64 - x538 * pr66) + x1960
-        + x1961 - x1962;
-    let x1964 = x1960 + x1961 - x1962
-        + mj * (x559 * pr64 + x561 * pr56 + (x56 * x538 + x59 * x541) * pr8);
-    let x1965 = ij31 * pr0 + (x469 * x538 + x474 * x541) * pr25;
-    let x1966 = x1086 + x1087 - x1838 - x1839 - x1840;
-    let x1967 = x10 * ir0;
-    let x1968 = x242 + x243 + if11 * x222 - x454 - pr176;
-    let x1969 = x245 + x276 - x453;
-    let x1970 = x157 * x548;
-    let x1971 = x71 * x462;
-    let x1972 = x37 * x1541;
-    let x1973 = x38 * x1543;
-    let x1974 = x865 + x866 - x1212 - x1213;
-    let x1975 = x37 * x1665;
-    let x1976 = x38 * x1667;
-    let x1977 = x71 * x589;
-    let x1978 = x175 * x178 - x168 * x181 + x559 * x1350 - x554 * x1356 + x551 * x1355
-        - x561 * x1352;
-    let x1979 = x551 * pr30;
-    let x1980 = x554 * pr45;
-    let x1981 = x168 * pr23;
-    let x1982 = x1979 - x566 * x1350 + x1980 - x570 * x1352 - x178 * pr0 + x1981;
-    let x1983 = x37 * x1767;
-    let x1984 = x38 * x1777;
-    let x1985 = x175 * x326 - x168 * x180 + x559 * x1370 - x328 * x554 + x327 * x551
-        - x561 * x1368;
-    let x1986 = x1979 + x1980 + x1981 - x566 * x1370 - x570 * x1368 - x326 * pr0;
-    let x1987 = x37 * x1828;
-    let x1988 = x38 * x1829;
+    let x1954 = pr17 * pr297;
+    let x1955 = x1059 * pr33;
+    let x1956 = x1091 * pr23;
+    let x1957 = x55 * x1092;
+    let x1958 = x1947 - x1948
+        + mj * (x544 * x1369 - x554 * x1370 - x541 * x1371 - x557 * x1363);
+    let x1959 = x1947 - x1948
+        + mj * (x327 * x541 + x328 * x544 - x564 * x1363 + x562 * x1370);
+    let x1960 = x389 + x1941 + (x1951 - x1952 + x569 * x1370 + x573 * x1363) * pr25;
+    let x1961 = ij11 * pr117;
+    let x1962 = x38 * x609;
+    let x1963 = ij22 * (pr117 - x38.powi(2i32) * x55);
+    let x1964 = mj * (x557 * pr56 + x544 * pr65 - x554 * pr64 - x541 * pr66) + x1961
+        + x1962 - x1963;
+    let x1965 = x1961 + x1962 - x1963
+        + mj * (x562 * pr64 + x564 * pr56 + (x56 * x541 + x59 * x544) * pr8);
+    let x1966 = ij31 * pr0 + (x472 * x541 + x477 * x544) * pr25;
+    let x1967 = x1088 + x1089 - x1839 - x1840 - x1841;
+    let x1968 = x10 * ir0;
+    let x1969 = x242 + x243 + if11 * x222 - x454 - pr176;
+    let x1970 = x245 + x276 - x453;
+    let x1971 = x157 * x551;
+    let x1972 = x71 * x465;
+    let x1973 = x37 * x1542;
+    let x1974 = x38 * x1544;
+    let x1975 = x867 + x868 - x1213 - x1214;
+    let x1976 = x37 * x1666;
+    let x1977 = x38 * x1668;
+    let x1978 = x71 * x592;
+    let x1979 = x175 * x178 - x168 * x181 + x562 * x1351 - x557 * x1357 + x554 * x1356
+        - x564 * x1353;
+    let x1980 = x554 * pr30;
+    let x1981 = x557 * pr45;
+    let x1982 = x168 * pr23;
+    let x1983 = x1980 - x569 * x1351 + x1981 - x573 * x1353 - x178 * pr0 + x1982;
+    let x1984 = x37 * x1768;
+    let x1985 = x38 * x1778;
+    let x1986 = x175 * x326 - x168 * x180 + x562 * x1371 - x328 * x557 + x327 * x554
+        - x564 * x1369;
+    let x1987 = x1980 + x1981 + x1982 - x569 * x1371 - x573 * x1369 - x326 * pr0;
+    let x1988 = x37 * x1829;
+    let x1989 = x38 * x1830;
     let pr367 = x37 * x38;
-    let x1989 = (2.0 * ij11 - 2.0 * ij22) * pr367;
-    let x1990 = x1989
+    let x1990 = (2.0 * ij11 - 2.0 * ij22) * pr367;
+    let x1991 = x1990
         - mj
-            * (x175 * pr87 + (x52 * x168 + x59 * x554 - x56 * x551) * pr8 - x559 * pr66
-                + x561 * pr65);
-    let x1991 = x390
-        + (x566 * pr66 + x570 * pr65 - x474 * x554 - l7 * pr218 + x168 * pr3
-            + x469 * x551) * pr25;
-    let x1992 = x37 * x1966;
-    let x1993 = x38 * x1932;
-    let x1994 = x548 * pr44;
-    let x1995 = x559 * pr30;
-    let x1996 = x175 * pr23;
-    let x1997 = x561 * pr45;
-    let x1998 = x1995 - x1996 - x181 * pr0 + x570 * x1356 - x566 * x1355 - x1997;
-    let x1999 = x1995 - x1996 - x1997 - x180 * pr0 + x328 * x570 - x327 * x566;
-    let x2000 = x390
-        + (x175 * pr3 - x469 * x559 - x474 * x561
-            - (x52 * pr0 - x59 * x570 + x56 * x566) * pr8) * pr25;
-    let x2001 = x873 * pr45;
-    let x2002 = x857 * pr23;
-    let x2003 = x821 * pr30;
+            * (x175 * pr87 + (x52 * x168 + x59 * x557 - x56 * x554) * pr8 - x562 * pr66
+                + x564 * pr65);
+    let x1992 = x390
+        + (x569 * pr66 + x573 * pr65 - x477 * x557 - l7 * pr218 + x168 * pr3
+            + x472 * x554) * pr25;
+    let x1993 = x37 * x1967;
+    let x1994 = x38 * x1933;
+    let x1995 = x551 * pr44;
+    let x1996 = x562 * pr30;
+    let x1997 = x175 * pr23;
+    let x1998 = x564 * pr45;
+    let x1999 = x1996 - x1997 - x181 * pr0 + x573 * x1357 - x569 * x1356 - x1998;
+    let x2000 = x1996 - x1997 - x1998 - x180 * pr0 + x328 * x573 - x327 * x569;
+    let x2001 = x390
+        + (x175 * pr3 - x472 * x562 - x477 * x564
+            - (x52 * pr0 - x59 * x573 + x56 * x569) * pr8) * pr25;
+    let x2002 = x875 * pr45;
+    let x2003 = x859 * pr23;
+    let x2004 = x823 * pr30;
     let pr119 = u2d * pr1;
-    let x2004 = x1423 * pr119;
+    let x2005 = x1424 * pr119;
     let pr346 = l7.powi(2i32) * u11d;
-    let pr387 = x567.powi(2i32) * pr346;
-    let x2005 = (2.0 * (x566 * pr30) - 2.0 * pr218 + 2.0 * (x570 * pr45)) * pr387;
+    let pr387 = x570.powi(2i32) * pr346;
+    let x2006 = (2.0 * (x569 * pr30) - 2.0 * pr218 + 2.0 * (x573 * pr45)) * pr387;
     let pr179 = g * pr1;
-    let x2006 = x1735 * pr179;
+    let x2007 = x1736 * pr179;
     let pr118 = u1d * pr1;
-    let x2007 = x1359 * pr118;
-    let x2008 = u5 * (2.0 * x94 - 2.0 * x95);
+    let x2008 = x1360 * pr118;
+    let x2009 = u5 * (2.0 * x94 - 2.0 * x95);
     let pr139 = x3 * x98;
-    let x2009 = u3 * (x18 + pr139 - x610) - x2008;
-    let x2010 = 2.0 * x91 + 2.0 * x92;
-    let x2011 = 2.0 * x97 + x2010 * pr46 + 2.0 * (x98 * pr18);
-    let x2012 = 2.0 * x630 + u3 * (2.0 * x24 + 2.0 * x119 - x120 + x487 + x3 * x485)
+    let x2010 = u3 * (x18 + pr139 - x613) - x2009;
+    let x2011 = 2.0 * x91 + 2.0 * x92;
+    let x2012 = 2.0 * x97 + x2011 * pr46 + 2.0 * (x98 * pr18);
+    let x2013 = 2.0 * x633 + u3 * (2.0 * x24 + 2.0 * x119 - x120 + x490 + x3 * x488)
         - x4 * (2.0 * x394 - 2.0 * x399 + d2 * pr7);
-    let x2013 = x22 + x116 + x117 + x131 + x142 + x490;
-    let x2014 = x651 + x660 + x661 + u3 * x2013 + x2 * (x626 + u4 * x486)
-        - x3 * (x653 - x654 - x655 - u5 * (x21 + x131));
-    let x2015 = 2.0 * x86 + x395 + u3 * (2.0 * x24 + 2.0 * x494)
+    let x2014 = x22 + x116 + x117 + x131 + x142 + x493;
+    let x2015 = x654 + x663 + x664 + u3 * x2014 + x2 * (x629 + u4 * x489)
+        - x3 * (x656 - x657 - x658 - u5 * (x21 + x131));
+    let x2016 = 2.0 * x86 + x395 + u3 * (2.0 * x24 + 2.0 * x497)
         - u5 * (2.0 * x27 - x139);
-    let x2016 = 2.0 * x22 + x142;
-    let x2017 = 2.0 * (x3 * pr256) + x681 + x684
-        + x4 * (u3 * x137 + x3 * (u5 * d1 + u5 * x137) - d2 * pr18) + u3 * x2016
-        - u4 * (x138 - x2 * x485);
-    let x2018 = x3 * (u4 * pr43 + x703 - x704 + x716 - x729) + x2 * (x702 + u4 * x463)
-        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x459) - l6 * (x149 + x698 - x699 + x1511);
-    let x2019 = x722 + x723 + x724 + x725 + l6 * (x718 + 2.0 * x719)
-        + u3 * (x76 - x464 + 2.0 * x465 - x481);
-    let x2020 = x768 - x769 - x791 - x792 - x793 - x795 + x812
-        + x2 * (x773 + x774 + u4 * x480) - bfr01 * (x701 - u3 * x771 + x794 - x795)
-        - x3 * (x729 - x776 - x786 + x787)
-        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x311 - 2.0 * x470);
-    let x2021 = x725 - x837 + x838 + x839 + x840 - x841 + x842 + x843 + x845 + x847
-        + bfr01 * (x721 + u3 * x479 + x844 - x845)
-        + u3 * (2.0 * x65 + 2.0 * x478 - 2.0 * x481 - 2.0 * x482 + x483);
-    let x2022 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
-    let x2023 = x1105 - x2 * (2.0 * rr - x94 + x95);
-    let pr392 = x2022 * pr21;
-    let x2024 = pr392 - x2010 * pr88;
-    let x2025 = 2.0 * x636 + u4 * (2.0 * rr - x27 - x123 + x124 - x130 + x139 + x497);
-    let x2026 = x25 + x121 + x122 + x499 - x500 - x657;
-    let x2027 = 2.0 * x653 - 2.0 * x655 - x5 * (2.0 * x394 - 2.0 * x399);
-    let x2028 = x3 * x2025 + x2 * x2027;
-    let x2029 = 2.0 * x135 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x139);
-    let x2030 = x25 + x138 - x503 - x657;
-    let x2031 = 2.0 * u4 + 2.0 * x644;
-    let x2032 = x397 - x2031 * pr16 + u5 * x2016;
-    let x2033 = x3 * x2029 - x2 * x2032;
-    let x2034 = x77 - x152 - x507 - x708 - x1107;
-    let x2035 = x703 - x704 + x716 - x729 - l6 * (x695 - 2.0 * x696 - 2.0 * x728);
-    let x2036 = 2.0 * x146 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x505);
-    let x2037 = x2 * x2035 + x3 * x2036;
-    let x2038 = x1147 - u3 * (x66 - x512 - x513 - x708 + x1109 - x1110);
-    let x2039 = x729 - x786 + x787 - x822 - x823 + x824 - x825 + x826 + x827 - x849
-        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x179) + bfr01 * x828;
-    let x2040 = x774 + x858 - x859 - x861 - x863 - x864
-        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x312 - 2.0 * x509)
+    let x2017 = 2.0 * x22 + x142;
+    let x2018 = 2.0 * (x3 * pr256) + x684 + x687
+        + x4 * (u3 * x137 + x3 * (u5 * d1 + u5 * x137) - d2 * pr18) + u3 * x2017
+        - u4 * (x138 - x2 * x488);
+    let x2019 = x3 * (u4 * pr43 + x705 - x706 + x718 - x731) + x2 * (x704 + u4 * x466)
+        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x462) - l6 * (x149 + x700 - x701 + x1512);
+    let x2020 = x724 + x725 + x726 + x727 + l6 * (x720 + 2.0 * x721)
+        + u3 * (x76 - x467 + 2.0 * x468 - x484);
+    let x2021 = x770 - x771 - x793 - x794 - x795 - x797 + x814
+        + x2 * (x775 + x776 + u4 * x483) - bfr01 * (x703 - u3 * x773 + x796 - x797)
+        - x3 * (x731 - x778 - x788 + x789)
+        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x311 - 2.0 * x473);
+    let x2022 = x727 - x839 + x840 + x841 + x842 - x843 + x844 + x845 + x847 + x849
+        + bfr01 * (x723 + u3 * x482 + x846 - x847)
+        + u3 * (2.0 * x65 + 2.0 * x481 - 2.0 * x484 - 2.0 * x485 + x486);
+    let x2023 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
+    let x2024 = x1107 - x2 * (2.0 * rr - x94 + x95);
+    let pr392 = x2023 * pr21;
+    let x2025 = pr392 - x2011 * pr88;
+    let x2026 = 2.0 * x639 + u4 * (2.0 * rr - x27 - x123 + x124 - x130 + x139 + x500);
+    let x2027 = x25 + x121 + x122 + x502 - x503 - x660;
+    let x2028 = 2.0 * x656 - 2.0 * x658 - x5 * (2.0 * x394 - 2.0 * x399);
+    let x2029 = x3 * x2026 + x2 * x2028;
+    let x2030 = 2.0 * x135 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x139);
+    let x2031 = x25 + x138 - x506 - x660;
+    let x2032 = 2.0 * u4 + 2.0 * x647;
+    let x2033 = x397 - x2032 * pr16 + u5 * x2017;
+    let x2034 = x3 * x2030 - x2 * x2033;
+    let x2035 = x77 - x152 - x510 - x710 - x1109;
+    let x2036 = x705 - x706 + x718 - x731 - l6 * (x697 - 2.0 * x698 - 2.0 * x730);
+    let x2037 = 2.0 * x146 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x508);
+    let x2038 = x2 * x2036 + x3 * x2037;
+    let x2039 = x1149 - u3 * (x66 - x515 - x516 - x710 + x1111 - x1112);
+    let x2040 = x731 - x788 + x789 - x824 - x825 + x826 - x827 + x828 + x829 - x851
+        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x179) + bfr01 * x830;
+    let x2041 = x776 + x860 - x861 - x863 - x865 - x866
+        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x312 - 2.0 * x512)
         - u9 * (x84 + x167);
-    let x2041 = x3 * x2040 + x2 * x2039;
-    let x2042 = 2.0 * (x96 * pr7) + x2008;
-    let pr250 = u5 * x2010;
-    let x2043 = 2.0 * x1168 + pr250;
+    let x2042 = x3 * x2041 + x2 * x2040;
+    let x2043 = 2.0 * (x96 * pr7) + x2009;
+    let pr250 = u5 * x2011;
+    let x2044 = 2.0 * x1169 + pr250;
     let pr294 = x2 * x393;
-    let x2044 = x3 * x2042 + pr294;
-    let x2045 = x27 + x123 - x124 + x130 - x139 - x497;
-    let x2046 = 2.0 * x399 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2047 = 2.0 * x630 - x2045 * pr7 + x4 * x2046;
-    let x2048 = 2.0 * x655 + u3 * (x1174 + x1175 + pr48) - x5 * x2046;
-    let x2049 = u4 * x2013 + x2045 * pr10;
-    let x2050 = x3 * x2047 - x2 * x2049;
-    let x2051 = 2.0 * x27 - 2.0 * x139;
-    let x2052 = 2.0 * x395 - x4 * x396 - x2051 * pr7;
-    let x2053 = x5 * x396 + 2.0 * x397 + 2.0 * x1186;
-    let x2054 = u4 * x1714 + x2051 * pr10;
-    let x2055 = x3 * x2052 - x2 * x2054;
-    let x2056 = 2.0 * x148 - u5 * (x47 - 2.0 * x79 + x80 + x521);
-    let x2057 = 2.0 * x147 + u5 * (x48 + 2.0 * x81 + x82 + x519);
-    let pr188 = x3 * x528;
-    let x2058 = u3 * (x314 - x1200 - pr188) - x5 * x2057 - x4 * x2056;
-    let x2059 = x46 + x78 + x505 + x523 - x524;
-    let x2060 = u4 * (x45 - x75 + x459 - x526 - x527) - x2059 * pr10;
-    let x2061 = x2059 * pr7 + x4 * x2057 - x5 * x2056;
-    let x2062 = x2 * x2060 - x3 * x2061;
-    let x2063 = x797 + x1334 + x1335 + u9 * (x51 - x177);
-    let x2064 = x784 + x796 - x799 - u5 * (x69 + x533 - 2.0 * x534 + x782) + x31 * x2063;
-    let x2065 = x780 + x801 - x803 - x32 * x2063 - u5 * (x70 + x530 + 2.0 * x531 + x778);
-    let pr189 = x3 * x541;
-    let x2066 = x1217 + x4 * x2064 - x5 * x2065 + u3 * (x1215 - x1216 - pr189);
-    let x2067 = x1208 - u3 * (x46 + x68 + x312 + x509 + x536 + x537);
-    let x2068 = x1210 - u4 * (x45 - x64 + x311 - x470 + x539 - x540) - x2 * x2067;
-    let x2069 = x3 * x2067 + x5 * x2064 + x4 * x2065;
-    let x2070 = x2 * x2068 - x3 * x2069;
-    let x2071 = 2.0 * d3 + 2.0 * l3;
-    let pr220 = x2071 * pr6;
-    let x2072 = x6 * (u4 * x2071 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
-    let x2073 = 2.0 * x398 + u3 * (x90 + x14 * x129 + x316) - x2071 * pr314;
-    let x2074 = x7 * (2.0 * x627 + x2071 * pr57) + pr10 * pr220;
-    let x2075 = x3 * x2072 + x2 * x2074;
-    let x2076 = (2.0 * u5 + 2.0 * x183) * pr6 + x6 * x2031;
-    let x2077 = 2.0 * x330 + 2.0 * x433 - 2.0 * x434;
-    let x2078 = 2.0 * u7 + 2.0 * x184 + 2.0 * x186;
-    let pr129 = d3 * x2076;
-    let pr155 = x2078 * pr16;
-    let x2079 = x3 * pr129 + x2 * pr155;
-    let x2080 = 2.0 * x982 + 2.0 * x1263 - (2.0 * x39 + 2.0 * x40) * pr61;
-    let x2081 = 2.0 * x449 + 2.0 * x1267 + 2.0 * x1621;
-    let x2082 = 2.0 * x978 + 2.0 * x1265 + (2.0 * x42 - 2.0 * x43) * pr61
+    let x2045 = x3 * x2043 + pr294;
+    let x2046 = x27 + x123 - x124 + x130 - x139 - x500;
+    let x2047 = 2.0 * x399 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2048 = 2.0 * x633 - x2046 * pr7 + x4 * x2047;
+    let x2049 = 2.0 * x658 + u3 * (x1175 + x1176 + pr48) - x5 * x2047;
+    let x2050 = u4 * x2014 + x2046 * pr10;
+    let x2051 = x3 * x2048 - x2 * x2050;
+    let x2052 = 2.0 * x27 - 2.0 * x139;
+    let x2053 = 2.0 * x395 - x4 * x396 - x2052 * pr7;
+    let x2054 = x5 * x396 + 2.0 * x397 + 2.0 * x1187;
+    let x2055 = u4 * x1715 + x2052 * pr10;
+    let x2056 = x3 * x2053 - x2 * x2055;
+    let x2057 = 2.0 * x148 - u5 * (x47 - 2.0 * x79 + x80 + x524);
+    let x2058 = 2.0 * x147 + u5 * (x48 + 2.0 * x81 + x82 + x522);
+    let pr188 = x3 * x531;
+    let x2059 = u3 * (x314 - x1201 - pr188) - x5 * x2058 - x4 * x2057;
+    let x2060 = x46 + x78 + x508 + x526 - x527;
+    let x2061 = u4 * (x45 - x75 + x462 - x529 - x530) - x2060 * pr10;
+    let x2062 = x2060 * pr7 + x4 * x2058 - x5 * x2057;
+    let x2063 = x2 * x2061 - x3 * x2062;
+    let x2064 = x799 + x1335 + x1336 + u9 * (x51 - x177);
+    let x2065 = x786 + x798 - x801 - u5 * (x69 + x536 - 2.0 * x537 + x784) + x31 * x2064;
+    let x2066 = x782 + x803 - x805 - x32 * x2064 - u5 * (x70 + x533 + 2.0 * x534 + x780);
+    let pr189 = x3 * x544;
+    let x2067 = x1218 + x4 * x2065 - x5 * x2066 + u3 * (x1216 - x1217 - pr189);
+    let x2068 = x1209 - u3 * (x46 + x68 + x312 + x512 + x539 + x540);
+    let x2069 = x1211 - u4 * (x45 - x64 + x311 - x473 + x542 - x543) - x2 * x2068;
+    let x2070 = x3 * x2068 + x5 * x2065 + x4 * x2066;
+    let x2071 = x2 * x2069 - x3 * x2070;
+    let x2072 = 2.0 * d3 + 2.0 * l3;
+    let pr220 = x2072 * pr6;
+    let x2073 = x6 * (u4 * x2072 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
+    let x2074 = 2.0 * x398 + u3 * (x90 + x14 * x129 + x316) - x2072 * pr314;
+    let x2075 = x7 * (2.0 * x630 + x2072 * pr57) + pr10 * pr220;
+    let x2076 = x3 * x2073 + x2 * x2075;
+    let x2077 = (2.0 * u5 + 2.0 * x183) * pr6 + x6 * x2032;
+    let x2078 = 2.0 * x330 + 2.0 * x433 - 2.0 * x434;
+    let x2079 = 2.0 * u7 + 2.0 * x184 + 2.0 * x186;
+    let pr129 = d3 * x2077;
+    let pr155 = x2079 * pr16;
+    let x2080 = x3 * pr129 + x2 * pr155;
+    let x2081 = 2.0 * x984 + 2.0 * x1264 - (2.0 * x39 + 2.0 * x40) * pr61;
+    let x2082 = 2.0 * x449 + 2.0 * x1268 + 2.0 * x1622;
+    let x2083 = 2.0 * x980 + 2.0 * x1266 + (2.0 * x42 - 2.0 * x43) * pr61
         + 2.0 * (pr2 * pr7);
-    let pr203 = l6 * x2081;
-    let pr204 = l6 * x2082;
-    let x2083 = x2 * pr203 + x3 * pr204;
-    let x2084 = x322 + x1284 - x31 * x178;
-    let x2085 = x323 + x802 - x32 * x178;
-    let x2086 = 2.0 * x401 - x810;
+    let pr203 = l6 * x2082;
+    let pr204 = l6 * x2083;
+    let x2084 = x2 * pr203 + x3 * pr204;
+    let x2085 = x322 + x1285 - x31 * x178;
+    let x2086 = x323 + x804 - x32 * x178;
+    let x2087 = 2.0 * x401 - x812;
     let pr143 = u10 * pr24;
-    let x2087 = 2.0 * x154 + 2.0 * (x35 * pr143) - x36 * x2086;
-    let x2088 = 2.0 * (x36 * pr143) + x789
-        + u9 * (2.0 * d5_flexible_rider + 2.0 * x72 + 2.0 * x73) + x35 * x2086;
-    let x2089 = x1322 + u3 * (x162 + x1318 + x1320 + x1970 + x1971) - x2084 * pr12
-        - x2085 * pr11 + x2087 * pr2 + x2088 * pr4;
-    let x2090 = x160 - x373 + x549 - x550 + x1277;
-    let x2091 = u4 * (x174 + x387 - x552 + x553 - x1280) - x2090 * pr10 + x34 * x2088
-        - x33 * x2087;
-    let x2092 = u4 * (x84 + x166 + x167 + x170 + x171) - x2090 * pr7 - x2084 * pr11
-        + x2085 * pr12 + x2087 * pr5 + x2088 * pr9;
-    let x2093 = x2 * x2091 + x3 * x2092;
-    let x2094 = x31 * pr215 + 2.0 * x1284;
-    let x2095 = x32 * pr215 + 2.0 * x802;
-    let x2096 = 2.0 * x72 + 2.0 * x73 + pr44;
-    let x2097 = 2.0 * (x106 * pr143) - 2.0 * x1323
-        - u3 * (2.0 * x162 + x163 + x1318 + x1994) + x2094 * pr12 + x2095 * pr11
-        - x2096 * pr93 + x56 * x2086;
-    let x2098 = x159 - 2.0 * x160 + x558 - x1277;
-    let x2099 = 2.0 * x320 + 2.0 * (u10 * pr206) - x2096 * pr36 - x2098 * pr10
-        - x52 * x2086 + u4 * (x173 - 2.0 * x174 - x560 + x1280);
-    let x2100 = 2.0 * (x107 * pr143) + 2.0 * x1306
-        + u4 * (x169 + 2.0 * x170 + 2.0 * x171) - x2094 * pr11 + x2095 * pr12
-        + x2096 * pr95 + x2098 * pr7 + x59 * x2086;
-    let x2101 = x3 * x2100 - x2 * x2099;
-    let x2102 = l7 - pr1;
-    let x2103 = l7 * x565 - x565 * pr1;
-    let pr81 = x37 * x2102;
+    let x2088 = 2.0 * x154 + 2.0 * (x35 * pr143) - x36 * x2087;
+    let x2089 = 2.0 * (x36 * pr143) + x791
+        + u9 * (2.0 * d5_flexible_rider + 2.0 * x72 + 2.0 * x73) + x35 * x2087;
+    let x2090 = x1323 + u3 * (x162 + x1319 + x1321 + x1971 + x1972) - x2085 * pr12
+        - x2086 * pr11 + x2088 * pr2 + x2089 * pr4;
+    let x2091 = x160 - x373 + x552 - x553 + x1278;
+    let x2092 = u4 * (x174 + x387 - x555 + x556 - x1281) - x2091 * pr10 + x34 * x2089
+        - x33 * x2088;
+    let x2093 = u4 * (x84 + x166 + x167 + x170 + x171) - x2091 * pr7 - x2085 * pr11
+        + x2086 * pr12 + x2088 * pr5 + x2089 * pr9;
+    let x2094 = x2 * x2092 + x3 * x2093;
+    let x2095 = x31 * pr215 + 2.0 * x1285;
+    let x2096 = x32 * pr215 + 2.0 * x804;
+    let x2097 = 2.0 * x72 + 2.0 * x73 + pr44;
+    let x2098 = 2.0 * (x106 * pr143) - 2.0 * x1324
+        - u3 * (2.0 * x162 + x163 + x1319 + x1995) + x2095 * pr12 + x2096 * pr11
+        - x2097 * pr93 + x56 * x2087;
+    let x2099 = x159 - 2.0 * x160 + x561 - x1278;
+    let x2100 = 2.0 * x320 + 2.0 * (u10 * pr206) - x2097 * pr36 - x2099 * pr10
+        - x52 * x2087 + u4 * (x173 - 2.0 * x174 - x563 + x1281);
+    let x2101 = 2.0 * (x107 * pr143) + 2.0 * x1307
+        + u4 * (x169 + 2.0 * x170 + 2.0 * x171) - x2095 * pr11 + x2096 * pr12
+        + x2097 * pr95 + x2099 * pr7 + x59 * x2087;
+    let x2102 = x3 * x2101 - x2 * x2100;
+    let x2103 = l7 - pr1;
+    let x2104 = l7 * x568 - x568 * pr1;
+    let pr81 = x37 * x2103;
     let pr331 = u10 * x56;
-    let pr384 = x564 * x2102;
+    let pr384 = x567 * x2103;
     let pr217 = x36 * pr81;
     let pr216 = x35 * pr81;
-    let x2104 = 2.0 * x1392 + x2103 * pr11 + pr81 * pr331 - pr12 * pr384 + pr92 * pr217
-        - pr93 * pr216 + x2102 * pr160;
-    let pr385 = x566 * x2102;
-    let x2105 = 2.0 * x1397 - u4 * (pr64 - x570 * pr1) - pr36 * pr216 - pr42 * pr217
-        - x2102 * pr333 - pr10 * pr385;
-    let x2106 = 2.0 * x1394 + x2102 * pr242 + x2103 * pr12 - pr94 * pr217 + pr95 * pr216
+    let x2105 = 2.0 * x1393 + x2104 * pr11 + pr81 * pr331 - pr12 * pr384 + pr92 * pr217
+        - pr93 * pr216 + x2103 * pr160;
+    let pr385 = x569 * x2103;
+    let x2106 = 2.0 * x1398 - u4 * (pr64 - x573 * pr1) - pr36 * pr216 - pr42 * pr217
+        - x2103 * pr333 - pr10 * pr385;
+    let x2107 = 2.0 * x1395 + x2103 * pr242 + x2104 * pr12 - pr94 * pr217 + pr95 * pr216
         + u10 * x59 * pr81 + pr7 * pr385 + pr11 * pr384;
-    let x2107 = x3 * x2106 - x2 * x2105;
-    let x2108 = x402 - x4 * x876;
-    let x2109 = x403 + x5 * x876;
-    let x2110 = x3 * x188;
-    let x2111 = ic11 * x2108;
-    let x2112 = ic31 * x2109;
-    let x2113 = x380 * pr184;
-    let x2114 = ic22 * (x189 * pr28 + x2110);
-    let x2115 = x378 * pr293;
-    let x2116 = x380 * pr292;
-    let x2117 = x3 * x187;
-    let x2118 = x214 * pr28;
-    let x2119 = id11 * (x402 + x2110 - x4 * x890 + x2118);
-    let x2120 = id22 * (x2110 + x2118);
-    let x2121 = x214 * pr41;
-    let x2122 = x20 + x408 - x409;
-    let x2123 = (x3 - x406 - x407) * pr57;
+    let x2108 = x3 * x2107 - x2 * x2106;
+    let x2109 = x402 - x4 * x878;
+    let x2110 = x403 + x5 * x878;
+    let x2111 = x3 * x188;
+    let x2112 = ic11 * x2109;
+    let x2113 = ic31 * x2110;
+    let x2114 = x380 * pr184;
+    let x2115 = ic22 * (x189 * pr28 + x2111);
+    let x2116 = x378 * pr293;
+    let x2117 = x380 * pr292;
+    let x2118 = x3 * x187;
+    let x2119 = x214 * pr28;
+    let x2120 = id11 * (x402 + x2111 - x4 * x892 + x2119);
+    let x2121 = id22 * (x2111 + x2119);
+    let x2122 = x214 * pr41;
+    let x2123 = x20 + x408 - x409;
+    let x2124 = (x3 - x406 - x407) * pr57;
     let pr59 = x14 * x15;
     let pr142 = x10 * x11;
-    let x2124 = u3 * (pr59 - x2 * pr108 + pr142);
-    let x2125 = u7 * x3;
-    let x2126 = x2123 + x2125 - x4 * (x226 + x227 - x228 + x2124);
-    let x2127 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x410) + u7 * pr41;
-    let x2128 = x7 * x2127;
-    let pr221 = x2122 * pr37;
-    let x2129 = x10 * pr221;
-    let x2130 = x405 - x902 - x6 * x2126 - x2128 - x2129;
-    let x2131 = pr221;
-    let x2132 = u4 * (x406 + x407);
-    let x2133 = x411 + x4 * (x3 * (u4 + x225 + x896 + x2131) - x2132)
-        + x5 * (x226 + x227 - x228 + x878 + x2124);
-    let x2134 = x15 * x224;
-    let x2135 = ie31 * x2133;
-    let x2136 = ie11 * x2130;
-    let x2137 = ie22 * (x2134 + x223 * pr28);
-    let x2138 = x6 * x2127;
-    let x2139 = x14 * pr221;
-    let x2140 = ie22 * (x414 + x917 + x2138 + x2139 - x7 * x2126);
-    let x2141 = x15 * x222;
-    let x2142 = ie22 * (x11 * x223 + x2141);
-    let x2143 = ie33 * x2133;
-    let x2144 = ie31 * x2130;
-    let x2145 = x2123 + x2125 - x4 * (x226 - x228 + x269 + x2124);
-    let x2146 = x268 * pr28;
-    let x2147 = if11 * (x405 - x928 - x2128 - x2129 - x2134 - x6 * x2145 - x2146);
-    let x2148 = if22 * (x2134 + x2146);
-    let x2149 = x414 + x933 + x2138 + x2139 - x7 * x2145;
-    let x2150 = x11 * x268;
-    let x2151 = if11
-        * (x411 + x2141 + x5 * (x226 - x228 + x269 + x878 + x2124)
-            - x4 * (x2132 - x3 * (u4 + x225 + x923 + x2131)) + x2150);
-    let x2152 = if22 * (x2141 + x2150);
-    let x2153 = x2 * pr138 - x548 * x589 - x462 * x587;
-    let x2154 = x41 * pr35 + x587 * pr4 - x589 * pr2;
-    let x2155 = x33 * x589;
-    let x2156 = x34 * x587;
-    let x2157 = x1801 - x1802;
-    let x2158 = x32 * pr35 + x31 * x2157;
-    let x2159 = x31 * pr35 - x32 * x2157;
-    let x2160 = x2 - x2 * x44.powi(2i32) - x589 * pr5 + x587 * pr9;
-    let x2161 = x3 - x2155 - x2156;
-    let x2162 = x3 * u9 + u5 * (x32 * x2158 + x31 * x2159);
-    let x2163 = x941 - x960 - x961 + pr329 - u3 * (x2153 * pr4 + x462 * x2154)
-        - x33 * x2162 - u4 * (x34 * x2160 + x2161 * pr9);
-    let x2164 = x969 - x970 + x3 * (x351 + x967 + u3 * x44 * x2154)
-        - (x2155 + x2156) * pr125 - u3 * x41 * x2153 - u5 * (x31 * x2158 - x32 * x2159);
-    let x2165 = ih22 * (x589 * x946 + x587 * x945);
-    let x2166 = ih31 * x2163;
-    let x2167 = ih11 * x2164;
-    let x2168 = x589 * x975;
-    let x2169 = x590 * x945;
-    let x2170 = x2165 + x2166 - x2167 + x2168 + x2169;
-    let x2171 = ih22
-        * (x980 + x984 - x985 + u4 * (x33 * x2160 - x2161 * pr5)
-            + u3 * (x548 * x2154 - x2153 * pr2) + u9 * x587 - x34 * x2162) - x975 * pr35
-        - x284 * x590 - x587 * x989 - x588 * x946;
-    let x2172 = ih22 * (x284 * x589 + x945 * pr35) + ih33 * x2163 - ih31 * x2164
-        - x589 * x989 - x588 * x945;
-    let x2173 = x56 * x63 + x469 * x591 - x566 * x593;
-    let x2174 = x62 * x63 - x477 * x591 + x572 * x593;
-    let x2175 = x52 * x63 - x591 * pr3 - x593 * pr0;
-    let x2176 = x474 * x591;
-    let x2177 = x570 * x593;
-    let x2178 = x63 * pr31 + x468 * x591 - x564 * x593;
-    let x2179 = x63 * pr32 - x467 * x591 + x565 * x593;
-    let x2180 = x1855 + x1856;
-    let x2181 = x36 * x63 - x35 * x2180;
-    let x2182 = x35 * x63 + x36 * x2180;
-    let x2183 = x2 - x421 - x2176 - x2177;
-    let x2184 = u10 * x63 + u9 * (x35 * x2182 + x36 * x2181);
-    let x2185 = x1000 - x1001 + x1032 + x1033 + u3 * (x477 * x2173 + x469 * x2174)
-        + u5 * (x467 * x2178 + x468 * x2179) - u11 * x593 - x38 * x2184
-        - u4 * (x476 - x2183 * pr3 + x474 * x2175);
-    let x2186 = x1039 + x1040 + x1042 - x1043 - u9 * (x36 * x2182 - x35 * x2181)
-        - u10 * x2180 + u5 * (x2178 * pr32 - x2179 * pr31)
-        + u3 * (x62 * x2173 - x56 * x2174)
-        + u4 * (x60 + x61 - x52 * (x421 + x2176 + x2177) + x59 * x2175);
-    let x2187 = ij11 * x2185 + x593 * x1052 + x594 * x1007 - ij31 * x2186
-        - ij22 * (x295 * x593 + x63 * x1007);
-    let x2188 = x63 * x1085 + x295 * x592 - x591 * x1052 - x594 * x1009
+    let x2125 = u3 * (pr59 - x2 * pr108 + pr142);
+    let x2126 = u7 * x3;
+    let x2127 = x2124 + x2126 - x4 * (x226 + x227 - x228 + x2125);
+    let x2128 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x410) + u7 * pr41;
+    let x2129 = x7 * x2128;
+    let pr221 = x2123 * pr37;
+    let x2130 = x10 * pr221;
+    let x2131 = x405 - x904 - x6 * x2127 - x2129 - x2130;
+    let x2132 = pr221;
+    let x2133 = u4 * (x406 + x407);
+    let x2134 = x411 + x4 * (x3 * (u4 + x225 + x898 + x2132) - x2133)
+        + x5 * (x226 + x227 - x228 + x880 + x2125);
+    let x2135 = x15 * x224;
+    let x2136 = ie31 * x2134;
+    let x2137 = ie11 * x2131;
+    let x2138 = ie22 * (x2135 + x223 * pr28);
+    let x2139 = x6 * x2128;
+    let x2140 = x14 * pr221;
+    let x2141 = ie22 * (x414 + x919 + x2139 + x2140 - x7 * x2127);
+    let x2142 = x15 * x222;
+    let x2143 = ie22 * (x11 * x223 + x2142);
+    let x2144 = ie33 * x2134;
+    let x2145 = ie31 * x2131;
+    let x2146 = x2124 + x2126 - x4 * (x226 - x228 + x269 + x2125);
+    let x2147 = x268 * pr28;
+    let x2148 = if11 * (x405 - x930 - x2129 - x2130 - x2135 - x6 * x2146 - x2147);
+    let x2149 = if22 * (x2135 + x2147);
+    let x2150 = x414 + x935 + x2139 + x2140 - x7 * x2146;
+    let x2151 = x11 * x268;
+    let x2152 = if11
+        * (x411 + x2142 + x5 * (x226 - x228 + x269 + x880 + x2125)
+            - x4 * (x2133 - x3 * (u4 + x225 + x925 + x2132)) + x2151);
+    let x2153 = if22 * (x2142 + x2151);
+    let x2154 = x2 * pr138 - x551 * x592 - x465 * x590;
+    let x2155 = x41 * pr35 + x590 * pr4 - x592 * pr2;
+    let x2156 = x33 * x592;
+    let x2157 = x34 * x590;
+    let x2158 = x1802 - x1803;
+    let x2159 = x32 * pr35 + x31 * x2158;
+    let x2160 = x31 * pr35 - x32 * x2158;
+    let x2161 = x2 - x2 * x44.powi(2i32) - x592 * pr5 + x590 * pr9;
+    let x2162 = x3 - x2156 - x2157;
+    let x2163 = x3 * u9 + u5 * (x32 * x2159 + x31 * x2160);
+    let x2164 = x943 - x962 - x963 + pr329 - u3 * (x2154 * pr4 + x465 * x2155)
+        - x33 * x2163 - u4 * (x34 * x2161 + x2162 * pr9);
+    let x2165 = x971 - x972 + x3 * (x351 + x969 + u3 * x44 * x2155)
+        - (x2156 + x2157) * pr125 - u3 * x41 * x2154 - u5 * (x31 * x2159 - x32 * x2160);
+    let x2166 = ih22 * (x592 * x948 + x590 * x947);
+    let x2167 = ih31 * x2164;
+    let x2168 = ih11 * x2165;
+    let x2169 = x592 * x977;
+    let x2170 = x593 * x947;
+    let x2171 = x2166 + x2167 - x2168 + x2169 + x2170;
+    let x2172 = ih22
+        * (x982 + x986 - x987 + u4 * (x33 * x2161 - x2162 * pr5)
+            + u3 * (x551 * x2155 - x2154 * pr2) + u9 * x590 - x34 * x2163) - x977 * pr35
+        - x284 * x593 - x590 * x991 - x591 * x948;
+    let x2173 = ih22 * (x284 * x592 + x947 * pr35) + ih33 * x2164 - ih31 * x2165
+        - x592 * x991 - x591 * x947;
+    let x2174 = x56 * x63 + x472 * x594 - x569 * x596;
+    let x2175 = x62 * x63 - x480 * x594 + x575 * x596;
+    let x2176 = x52 * x63 - x594 * pr3 - x596 * pr0;
+    let x2177 = x477 * x594;
+    let x2178 = x573 * x596;
+    let x2179 = x63 * pr31 + x471 * x594 - x567 * x596;
+    let x2180 = x63 * pr32 - x470 * x594 + x568 * x596;
+    let x2181 = x1856 + x1857;
+    let x2182 = x36 * x63 - x35 * x2181;
+    let x2183 = x35 * x63 + x36 * x2181;
+    let x2184 = x2 - x421 - x2177 - x2178;
+    let x2185 = u10 * x63 + u9 * (x35 * x2183 + x36 * x2182);
+    let x2186 = x1002 - x1003 + x1034 + x1035 + u3 * (x480 * x2174 + x472 * x2175)
+        + u5 * (x470 * x2179 + x471 * x2180) - u11 * x596 - x38 * x2185
+        - u4 * (x479 - x2184 * pr3 + x477 * x2176);
+    let x2187 = x1041 + x1042 + x1044 - x1045 - u9 * (x36 * x2183 - x35 * x2182)
+        - u10 * x2181 + u5 * (x2179 * pr32 - x2180 * pr31)
+        + u3 * (x62 * x2174 - x56 * x2175)
+        + u4 * (x60 + x61 - x52 * (x421 + x2177 + x2178) + x59 * x2176);
+    let x2188 = ij11 * x2186 + x596 * x1054 + x597 * x1009 - ij31 * x2187
+        - ij22 * (x295 * x596 + x63 * x1009);
+    let x2189 = x63 * x1087 + x295 * x595 - x594 * x1054 - x597 * x1011
         - ij22
-            * (x1072 - x1073 + x1077 + x1078 - u11 * x591
-                + u5 * (x565 * x2178 + x564 * x2179) + u3 * (x566 * x2174 + x572 * x2173)
-                + x37 * x2184 + u4 * (x571 - x2183 * pr0 + x570 * x2175));
-    let x2189 = ij22 * (x591 * x1007 + x593 * x1009);
-    let x2190 = ij31 * x2185;
-    let x2191 = x593 * x1085;
-    let x2192 = x592 * x1007;
-    let x2193 = ij33 * x2186;
-    let x2194 = x2189 + x2190 - x2191 - x2192 - x2193;
-    let x2195 = x3 * x201 + x419 + x420 - ic31 * x2108 + ic33 * x2109 + x378 * pr184
-        + ic22 * (x189 * pr41 + x2117) + id11 * (x403 - x2117 + x5 * x890 - x2121)
-        + id22 * (x2117 + x2121) - x2142 + x2143 + x2144 + x2151 - x2152;
-    let x2196 = u5 - x183;
-    let x2197 = x2196 * pr265;
-    let x2198 = x2196 * pr267;
-    let x2199 = u5 + u6 - x183;
-    let x2200 = id11 * (x5 * x214 - x5 * x2199);
-    let pr307 = x4.powi(2i32) * x1465;
-    let x2201 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr307);
-    let x2202 = x235 * pr54 - x2201 + x7 * x899;
-    let x2203 = u3 * (2.0 * pr26 - x5 * pr306);
-    let x2204 = x4 * x235 - x2203;
-    let x2205 = x224 * pr6;
-    let x2206 = ie11 * x2202;
-    let x2207 = ie31 * x2204;
-    let x2208 = ie22 * (x5 * x223 - x2205);
-    let x2209 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr307);
-    let x2210 = ie22 * (x235 * pr109 + x2209 - x6 * x899);
-    let x2211 = ie31 * x2202;
-    let x2212 = ie33 * x2204;
-    let x2213 = x5 * x268;
-    let x2214 = if22 * (x2205 - x2213);
-    let x2215 = if11 * (x273 * pr54 - x2201 + x2205 + x7 * x926 - x2213);
-    let x2216 = x273 * pr109 + x2209 - x6 * x926;
-    let x2217 = if11 * (x4 * x273 - x2203);
-    let x2218 = x41.powi(2i32) + x44.powi(2i32);
+            * (x1074 - x1075 + x1079 + x1080 - u11 * x594
+                + u5 * (x568 * x2179 + x567 * x2180) + u3 * (x569 * x2175 + x575 * x2174)
+                + x37 * x2185 + u4 * (x574 - x2184 * pr0 + x573 * x2176));
+    let x2190 = ij22 * (x594 * x1009 + x596 * x1011);
+    let x2191 = ij31 * x2186;
+    let x2192 = x596 * x1087;
+    let x2193 = x595 * x1009;
+    let x2194 = ij33 * x2187;
+    let x2195 = x2190 + x2191 - x2192 - x2193 - x2194;
+    let x2196 = x3 * x201 + x419 + x420 - ic31 * x2109 + ic33 * x2110 + x378 * pr184
+        + ic22 * (x189 * pr41 + x2118) + id11 * (x403 - x2118 + x5 * x892 - x2122)
+        + id22 * (x2118 + x2122) - x2143 + x2144 + x2145 + x2152 - x2153;
+    let x2197 = u5 - x183;
+    let x2198 = x2197 * pr265;
+    let x2199 = x2197 * pr267;
+    let x2200 = u5 + u6 - x183;
+    let x2201 = id11 * (x5 * x214 - x5 * x2200);
+    let pr307 = x4.powi(2i32) * x1466;
+    let x2202 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr307);
+    let x2203 = x235 * pr54 - x2202 + x7 * x901;
+    let x2204 = u3 * (2.0 * pr26 - x5 * pr306);
+    let x2205 = x4 * x235 - x2204;
+    let x2206 = x224 * pr6;
+    let x2207 = ie11 * x2203;
+    let x2208 = ie31 * x2205;
+    let x2209 = ie22 * (x5 * x223 - x2206);
+    let x2210 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr307);
+    let x2211 = ie22 * (x235 * pr109 + x2210 - x6 * x901);
+    let x2212 = ie31 * x2203;
+    let x2213 = ie33 * x2205;
+    let x2214 = x5 * x268;
+    let x2215 = if22 * (x2206 - x2214);
+    let x2216 = if11 * (x273 * pr54 - x2202 + x2206 + x7 * x928 - x2214);
+    let x2217 = x273 * pr109 + x2210 - x6 * x928;
+    let x2218 = if11 * (x4 * x273 - x2204);
     let x2219 = x4 - x31 * x41 - x32 * x44;
     let x2220 = x5 - x32 * x41 + x31 * x44;
     let x2221 = x31 * x2219 + x32 * x2220;
-    let x2222 = x286 + x951 - x952 + u9 * x44;
-    let x2223 = x719 - x962 - x2221 * pr101 - x34 * x2222
-        + u3 * (x50 + x461 + x1503 * pr4 + x462 * x2218);
-    let x2224 = x971 - u5 * (x31 * x2220 - x32 * x2219)
-        - u3 * (x3 * (x42 - x43 + x44 * x2218) - x41 * x1503);
-    let x2225 = x600 * x945;
+    let x2222 = x286 + x953 - x954 + u9 * x44;
+    let x2223 = x721 - x964 - x2221 * pr101 - x34 * x2222
+        + u3 * (x50 + x464 + x1504 * pr4 + x461 * x465);
+    let x2224 = x973 - u5 * (x31 * x2220 - x32 * x2219)
+        - u3 * (x3 * (x42 - x43 + x44 * x461) - x41 * x1504);
+    let x2225 = x603 * x947;
     let x2226 = ih31 * x2223;
     let x2227 = ih11 * x2224;
-    let x2228 = x975 * pr2;
-    let x2229 = ih22 * (x946 * pr2 - x945 * pr4);
+    let x2228 = x977 * pr2;
+    let x2229 = ih22 * (x948 * pr2 - x947 * pr4);
     let x2230 = x2225 - x2226 + x2227 - x2228 - x2229;
     let x2231 = ih22
-        * (x982 + x986 + x2221 * pr61 + u3 * (x49 - x547 + x548 * x2218 - x1503 * pr2)
-            - x33 * x2222) - x41 * x975 - x284 * x600 - x989 * pr4 - x598 * x946;
-    let x2232 = ih22 * (x41 * x945 - x284 * pr2) - x598 * x945 - ih33 * x2223
-        + ih31 * x2224 + x989 * pr2;
-    let x2233 = x469.powi(2i32);
-    let x2234 = x440 + x609 + x2233;
-    let x2235 = x52 * x56 - x469 * pr3 + x566 * pr0;
-    let x2236 = x56 * x59 + x469 * x474 - x566 * x570;
-    let x2237 = x56 * pr31 + x468 * x469 + x564 * x566;
-    let x2238 = x467 * x469;
-    let x2239 = x565 * x566;
+        * (x984 + x988 + x2221 * pr61 + u3 * (x49 - x550 + x461 * x551 - x1504 * pr2)
+            - x33 * x2222) - x41 * x977 - x284 * x603 - x991 * pr4 - x601 * x948;
+    let x2232 = ih22 * (x41 * x947 - x284 * pr2) - x601 * x947 - ih33 * x2223
+        + ih31 * x2224 + x991 * pr2;
+    let x2233 = x472.powi(2i32);
+    let x2234 = x440 + x612 + x2233;
+    let x2235 = x52 * x56 - x472 * pr3 + x569 * pr0;
+    let x2236 = x56 * x59 + x472 * x477 - x569 * x573;
+    let x2237 = x56 * pr31 + x471 * x472 + x567 * x569;
+    let x2238 = x470 * x472;
+    let x2239 = x568 * x569;
     let x2240 = x441 - x2238 - x2239;
-    let x2241 = x1924 - x1925;
+    let x2241 = x1925 - x1926;
     let x2242 = x36 * x56 - x35 * x2241;
     let x2243 = x35 * x56 + x36 * x2241;
     let x2244 = u9 * (x35 * x2243 + x36 * x2242) + pr331;
-    let x2245 = x829 + x830 + x1034 + x1035 + x38 * x2244
-        + u4 * (x2236 * pr3 + x474 * x2235) - u11 * x566
-        - u3 * (x475 - x476 + x477 * x2234 + x469 * x1525)
-        - u5 * (x472 - x473 + x467 * x2237 + x468 * x2240);
-    let x2246 = x834 - x835 - x1044 + x1045
+    let x2245 = x831 + x832 + x1036 + x1037 + x38 * x2244
+        + u4 * (x2236 * pr3 + x477 * x2235) - u11 * x569
+        - u3 * (x478 - x479 + x480 * x2234 + x472 * x1526)
+        - u5 * (x475 - x476 + x470 * x2237 + x471 * x2240);
+    let x2246 = x836 - x837 - x1046 + x1047
         - u5 * (x31 * (x4 * x55 + x55 * x2240) + x32 * (x5 * x55 - x55 * x2237))
         - u4 * (x52 * x2236 - x59 * x2235) - u9 * (x36 * x2243 - x35 * x2242)
-        - u10 * x2241 + u3 * (x60 + x61 + x62 * x2234 - x56 * x1525);
-    let x2247 = ij22 * (x56 * x1007 - x295 * x566) + ij11 * x2245 - x603 * x1007
-        + ij31 * x2246 + x566 * x1052;
-    let x2248 = x56 * x1085 + x295 * x602 - x469 * x1052 - x603 * x1009
+        - u10 * x2241 + u3 * (x60 + x61 + x62 * x2234 - x56 * x1526);
+    let x2247 = ij22 * (x56 * x1009 - x295 * x569) + ij11 * x2245 - x606 * x1009
+        + ij31 * x2246 + x569 * x1054;
+    let x2248 = x56 * x1087 + x295 * x605 - x472 * x1054 - x606 * x1011
         - ij22
-            * (x1075 + x1076 + x1079 + x1080
-                - u5 * (x568 - x565 * x2237 - x564 * (x4 + x441 - x2238 - x2239))
-                - u11 * x469 + u4 * (x2236 * pr0 + x570 * x2235) + x37 * x2244
-                + u3 * (x566 * x1525 + x572 * (1.0 + x440 + x609 + x2233)));
+            * (x1077 + x1078 + x1081 + x1082
+                - u5 * (x571 - x568 * x2237 - x567 * (x4 + x441 - x2238 - x2239))
+                - u11 * x472 + u4 * (x2236 * pr0 + x573 * x2235) + x37 * x2244
+                + u3 * (x569 * x1526 + x575 * (1.0 + x440 + x612 + x2233)));
     let x2249 = ij31 * x2245;
-    let x2250 = x602 * x1007;
+    let x2250 = x605 * x1009;
     let x2251 = ij33 * x2246;
-    let x2252 = x566 * x1085;
-    let x2253 = ij22 * (x469 * x1007 - x566 * x1009);
+    let x2252 = x569 * x1087;
+    let x2253 = ij22 * (x472 * x1009 - x569 * x1011);
     let x2254 = x2249 + x2250 + x2251 - x2252 - x2253;
-    let x2255 = x189 * x210 - x4 * pr131 - x4 * pr132 + x439 + x2196 * pr268
-        - x2196 * pr266 + id11 * (x4 * x214 - x4 * x2199)
-        - x4 * (x7 * x244 - ie22 * (x233 - x234)) + x2211 - x2212
-        + x4 * (if22 * x368 - if11 * x368) - x2217;
+    let x2255 = x189 * x210 - x4 * pr131 - x4 * pr132 + x439 + x2197 * pr268
+        - x2197 * pr266 + id11 * (x4 * x214 - x4 * x2200)
+        - x4 * (x7 * x244 - ie22 * (x233 - x234)) + x2212 - x2213
+        + x4 * (if22 * x368 - if11 * x368) - x2218;
     let x2256 = pr7 * pr128;
     let x2257 = x2 + x444 + x445;
     let x2258 = u7 + x184 - x186 - x2257 * pr37;
@@ -7482,46 +7483,46 @@ pub fn dynamics_jacobian(
     let x2265 = ie31 * pr196;
     let x2266 = ie33 * (2.0 * x185 - x237 + x238 - x2259);
     let x2267 = if11 * (x6 * x224 + pr196);
-    let x2268 = x2 + x1505 + x1506;
-    let x2269 = x963 + x964;
-    let x2270 = 2.0 * x1623 - x33 * x2269 + u3 * x2268 * pr4;
-    let x2271 = u3 * (pr291 + x41 * x1507);
-    let x2272 = x33 * x975;
+    let x2268 = x2 + x1506 + x1507;
+    let x2269 = x965 + x966;
+    let x2270 = 2.0 * x1624 - x33 * x2269 + u3 * x2268 * pr4;
+    let x2271 = u3 * (pr291 + x41 * x1508);
+    let x2272 = x33 * x977;
     let x2273 = ih33 * pr364;
     let x2274 = ih31 * x2270;
-    let x2275 = ih11 * (2.0 * x351 + x972 - x973 - x2271);
-    let x2276 = ih22 * (x955 + x956);
+    let x2275 = ih11 * (2.0 * x351 + x974 - x975 - x2271);
+    let x2276 = ih22 * (x957 + x958);
     let x2277 = x2272 - x2273 + x2274 + x2275 + x2276;
-    let x2278 = x34 * (x288 - 2.0 * x988 - pr355)
-        - ih22 * (2.0 * x1267 - x34 * x2269 + x2268 * pr120);
-    let x2279 = x33 * x1732 - ih33 * x2270
-        - ih31 * (2.0 * x351 + x955 + x972 - x973 - x2271);
+    let x2278 = x34 * (x288 - 2.0 * x990 - pr355)
+        - ih22 * (2.0 * x1268 - x34 * x2269 + x2268 * pr120);
+    let x2279 = x33 * x1733 - ih33 * x2270
+        - ih31 * (2.0 * x351 + x957 + x974 - x975 - x2271);
     let x2280 = x52.powi(2i32) + x55.powi(2i32);
-    let x2281 = x52 * x59 - x474 * pr3 - x570 * pr0;
-    let x2282 = x52 * pr31 - x468 * pr3 + x564 * pr0;
-    let x2283 = x52 * pr32 + x467 * pr3 - x565 * pr0;
+    let x2281 = x52 * x59 - x477 * pr3 - x573 * pr0;
+    let x2282 = x52 * pr31 - x471 * pr3 + x567 * pr0;
+    let x2283 = x52 * pr32 + x470 * pr3 - x568 * pr0;
     let x2284 = x34 - x35 * x52 + x36 * x55;
     let x2285 = x33 - x36 * x52 - x35 * x55;
     let x2286 = x35 * x2284 + x36 * x2285;
-    let x2287 = x1036 + x1037 + u4 * (x472 - x473 + x474 * x2280 + x2281 * pr3)
-        - u5 * (x468 * x2283 + x467 * x2282)
-        - u3 * (x2 * x469 + x469 * x1529 + x477 * x2235) - x2286 * pr328;
-    let x2288 = x1046 - x1047 + u9 * (x35 * x2285 - x36 * x2284)
-        + u3 * (x2 * x56 + x56 * x1529 - x62 * x2235)
+    let x2287 = x1038 + x1039 + u4 * (x475 - x476 + x477 * x2280 + x2281 * pr3)
+        - u5 * (x471 * x2283 + x470 * x2282)
+        - u3 * (x2 * x472 + x472 * x1530 + x480 * x2235) - x2286 * pr328;
+    let x2288 = x1048 - x1049 + u9 * (x35 * x2285 - x36 * x2284)
+        + u3 * (x2 * x56 + x56 * x1530 - x62 * x2235)
         + u5 * (x2283 * pr31 - x2282 * pr32)
         - u4 * (x57 + x58 + x59 * x2280 - x52 * x2281);
-    let x2289 = ij11 * x2287 - ij31 * x2288 + x1052 * pr0 - x607 * x1007
-        - ij22 * (x295 * pr0 - x52 * x1007);
+    let x2289 = ij11 * x2287 - ij31 * x2288 + x1054 * pr0 - x610 * x1009
+        - ij22 * (x295 * pr0 - x52 * x1009);
     let x2290 = ij22
-        * (x1081 + x1082 + x2286 * pr327 - u5 * (x565 * x2282 + x564 * x2283)
-            - u4 * (x568 - x569 + x570 * x2280 + x2281 * pr0)
-            - u3 * (x572 * x2235 + x566 * (x2 + x450 + x1527 - x1528))) + x52 * x1085
-        + x1052 * pr3 + x295 * x606 - x607 * x1009;
-    let x2291 = ij22 * (x1007 * pr3 + x1009 * pr0);
+        * (x1083 + x1084 + x2286 * pr327 - u5 * (x568 * x2282 + x567 * x2283)
+            - u4 * (x571 - x572 + x573 * x2280 + x2281 * pr0)
+            - u3 * (x575 * x2235 + x569 * (x2 + x450 + x1528 - x1529))) + x52 * x1087
+        + x1054 * pr3 + x295 * x609 - x610 * x1011;
+    let x2291 = ij22 * (x1009 * pr3 + x1011 * pr0);
     let x2292 = ij31 * x2287;
     let x2293 = ij33 * x2288;
-    let x2294 = x1085 * pr0;
-    let x2295 = x606 * x1007;
+    let x2294 = x1087 * pr0;
+    let x2295 = x609 * x1009;
     let x2296 = x2291 + x2292 - x2293 - x2294 + x2295;
     let x2297 = 2.0 * x199 - x200 + x339 + ic22 * x187 + id22 * x187 + x6 * x244
         + x7 * pr175 - x2265 - x2266 - ie22 * (x237 + x238)
@@ -7535,68 +7536,68 @@ pub fn dynamics_jacobian(
     let x2304 = if11 * (x217 - 2.0 * x219 + 2.0 * x221 + x2298);
     let x2305 = pr133 - if11 * (x184 - pr382);
     let x2306 = x454 - if11 * (x216 - x2300);
-    let x2307 = u3 * (x41 * x462 + x33 * pr138);
-    let x2308 = x944 - x2307;
-    let x2309 = 2.0 * x289 + x946 * (ih11 - ih33)
-        + ih22 * (x283 + x456 - u3 * (x41 * x548 - x34 * pr138));
-    let x2310 = pr209 - ih33 * (x282 - x455 + x2307) - ih11 * x945;
-    let x2311 = x37 * x469 + x38 * x566;
-    let x2312 = x37 * x477 + x38 * x572;
-    let x2313 = x37 * x474 - x38 * x570;
-    let x2314 = x37 * x468 + x38 * x564;
-    let x2315 = x37 * x467 + x38 * x565;
-    let x2316 = u3 * (x1271 - x1272 - x477 * x2311 + x469 * x2312);
+    let x2307 = u3 * (x41 * x465 + x33 * pr138);
+    let x2308 = x946 - x2307;
+    let x2309 = 2.0 * x289 + x948 * (ih11 - ih33)
+        + ih22 * (x283 + x456 - u3 * (x41 * x551 - x34 * pr138));
+    let x2310 = pr209 - ih33 * (x282 - x455 + x2307) - ih11 * x947;
+    let x2311 = x37 * x472 + x38 * x569;
+    let x2312 = x37 * x480 + x38 * x575;
+    let x2313 = x37 * x477 - x38 * x573;
+    let x2314 = x37 * x471 + x38 * x567;
+    let x2315 = x37 * x470 + x38 * x568;
+    let x2316 = u3 * (x1272 - x1273 - x480 * x2311 + x472 * x2312);
     let x2317 = u4 * (pr51 + x2313 * pr3);
-    let x2318 = u5 * (pr33 - x467 * x2314 + x468 * x2315);
-    let x2319 = x1029 + x1030;
+    let x2318 = u5 * (pr33 - x470 * x2314 + x471 * x2315);
+    let x2319 = x1031 + x1032;
     let x2320 = x2316 + x2317 + x2318 + x38 * x2319;
     let x2321 = u3 * (x109 + x110 + x56 * x2312 + x62 * x2311);
     let x2322 = u4 * (x104 - x105 - x52 * x2313);
     let x2323 = u5 * (x53 - x54 + x2314 * pr32 + x2315 * pr31);
-    let x2324 = x38 * (x304 + x1051 - pr213);
+    let x2324 = x38 * (x304 + x1053 - pr213);
     let x2325 = x2324 + ij11 * x2320
-        - ij31 * (x1023 + x1048 - x1049 - x2321 - x2322 - x2323);
-    let x2326 = u3 * (x1733 - x1734 + x572 * x2311 - x566 * x2312);
+        - ij31 * (x1025 + x1050 - x1051 - x2321 - x2322 - x2323);
+    let x2326 = u3 * (x1734 - x1735 + x575 * x2311 - x569 * x2312);
     let x2327 = u4 * (pr30 + x2313 * pr0);
-    let x2328 = u5 * (pr23 + x565 * x2314 - x564 * x2315);
-    let x2329 = x37 * (x304 + 2.0 * x1051 - pr358);
+    let x2328 = u5 * (pr23 + x568 * x2314 - x567 * x2315);
+    let x2329 = x37 * (x304 + 2.0 * x1053 - pr358);
     let x2330 = x2329 + ij22 * (x2326 + x2327 + x2328 + x37 * x2319);
-    let x2331 = ij22 * (x1022 - x1023);
+    let x2331 = ij22 * (x1024 - x1025);
     let x2332 = ij31 * x2320;
-    let x2333 = x1007 * pr357;
-    let x2334 = x38 * x1085;
-    let x2335 = ij33 * (x1048 - x1049 - x2321 - x2322 - x2323);
+    let x2333 = x1009 * pr357;
+    let x2334 = x38 * x1087;
+    let x2335 = ij33 * (x1050 - x1051 - x2321 - x2322 - x2323);
     let x2336 = x2331 + x2332 + x2333 - x2334 - x2335;
     let x2337 = x38 * x295 + x2316 + x2317 + x2318;
-    let x2338 = x2324 - ij31 * (x1022 + 2.0 * x1023 - x2321 - x2322 - x2323)
+    let x2338 = x2324 - ij31 * (x1024 + 2.0 * x1025 - x2321 - x2322 - x2323)
         + ij11 * x2337;
     let x2339 = x2329 + ij22 * (x37 * x295 + x2326 + x2327 + x2328);
     let x2340 = ij31 * x2337;
-    let x2341 = ij33 * (x1022 + x1023 - x2321 - x2322 - x2323);
+    let x2341 = ij33 * (x1024 + x1025 - x2321 - x2322 - x2323);
     let x2342 = x2331 + x2333 - x2334 + x2340 - x2341;
-    let x2343 = u4 * (x52 * x474 + x59 * pr3);
-    let x2344 = u5 * (x467 * pr31 + x468 * pr32);
-    let x2345 = u3 * (x56 * x477 + x62 * x469);
-    let x2346 = pr359 + ij11 * (x1006 + x2343 - x2344 - x2345) - ij33 * x1007;
-    let x2347 = 2.0 * x303 + x1084
+    let x2343 = u4 * (x52 * x477 + x59 * pr3);
+    let x2344 = u5 * (x470 * pr31 + x471 * pr32);
+    let x2345 = u3 * (x56 * x480 + x62 * x472);
+    let x2346 = pr359 + ij11 * (x1008 + x2343 - x2344 - x2345) - ij33 * x1009;
+    let x2347 = 2.0 * x303 + x1086
         - ij22
-            * (x1008 + u3 * (x56 * x572 + x62 * x566) + u4 * (x52 * x570 + x59 * pr0)
-                + u5 * (x565 * pr31 + x564 * pr32)) - ij33 * x1009;
-    let x2348 = x1003 + x1004 - x1005 + x2343 - x2344 - x2345;
-    let x2349 = x412 + x413 - x2135 - x2136 - x2137 - x2147 - x2148;
-    let x2350 = if22 * x2149;
-    let x2351 = x415 + x416 - x417 - x418 + x2140 + x2350;
-    let x2352 = x431 - x432 - x2206 + x2207 - x2208 + x2214 - x2215;
-    let x2353 = if22 * x2216;
-    let x2354 = x435 + x436 - x437 - x438 + x2210 + x2353;
+            * (x1010 + u3 * (x56 * x575 + x62 * x569) + u4 * (x52 * x573 + x59 * pr0)
+                + u5 * (x568 * pr31 + x567 * pr32)) - ij33 * x1011;
+    let x2348 = x1005 + x1006 - x1007 + x2343 - x2344 - x2345;
+    let x2349 = x412 + x413 - x2136 - x2137 - x2138 - x2148 - x2149;
+    let x2350 = if22 * x2150;
+    let x2351 = x415 + x416 - x417 - x418 + x2141 + x2350;
+    let x2352 = x431 - x432 - x2207 + x2208 - x2209 + x2215 - x2216;
+    let x2353 = if22 * x2217;
+    let x2354 = x435 + x436 - x437 - x438 + x2211 + x2353;
     let x2355 = x448 - x2260 - x2261 - x2262 - x2267;
     let pr275 = if22 * pr141;
     let x2356 = x2263 + x2264 + pr275;
     let x2357 = x245 + x276 - x451 + x2299 - x2304;
     let pr274 = if22 * x2301;
     let x2358 = x242 + 2.0 * x243 - x452 - x2302 - pr274;
-    let x2359 = x37 * x2187;
-    let x2360 = x38 * x2188;
+    let x2359 = x37 * x2188;
+    let x2360 = x38 * x2189;
     let x2361 = x37 * x2247;
     let x2362 = x38 * x2248;
     let x2363 = x37 * x2289;
@@ -7610,271 +7611,271 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr289 = x1 * pr10;
-    let pr89 = rr * x624;
-    dq[2usize] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x739 - x1 * x715)
-        + mc * (x1 * x618 + x0 * x622) + me * (x1 * x664 + x0 * x672)
-        + mf * (x1 * x688 + x0 * x693)
-        - mj * (x0 * x874 - x1 * x821 + u10d * x583 + x584 * pr39) - u4d * x576
-        - u5d * x578 - u7d * x580 - u9d * x582 + u3d * x575 + x1 * x1114 + x0 * x1113;
-    let pr373 = u10d * x1167;
-    let pr286 = x1 * x593;
+    let pr89 = rr * x627;
+    dq[2usize] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x741 - x1 * x717)
+        + mc * (x1 * x621 + x0 * x625) + me * (x1 * x667 + x0 * x675)
+        + mf * (x1 * x691 + x0 * x696)
+        - mj * (x0 * x876 - x1 * x823 + u10d * x586 + x587 * pr39) - u4d * x579
+        - u5d * x581 - u7d * x583 - u9d * x585 + u3d * x578 + x1 * x1116 + x0 * x1115;
+    let pr373 = u10d * x1168;
+    let pr286 = x1 * x596;
     let pr67 = u3 * x0;
     let pr282 = x0 * pr7;
-    let pr281 = x0 * x1156;
-    let pr371 = u5d * x1161;
-    dq[3usize] = mj * (x0 * x1146 - x1 * x1153 - x1 * pr373 - pr39 * pr286)
-        + mc * (x1 * x1119 - x1116 * pr67) + md * (2.0 * (pr98 * pr282) + pr82 * pr89)
-        + me * (x1 * x1128 + x1125 * pr67) + mf * (x1 * x1135 + x1132 * pr67)
-        + mh * (x1 * x1144 - x1139 * pr67) - u3d * pr281 + u4d * x1157 - pr82 * pr371
-        + u7d * x1163 - u9d * x1166;
-    let pr370 = u4d * x1225;
-    dq[4usize] = mc * (x1 * x1173 - x0 * x1171) + mf * (x1 * x1194 + x0 * x1192)
-        + mh * (x0 * x1199 - x1 * x1206) - u3d * x1224 - pr82 * pr370 - u5d * x1226
-        + u7d * x1228 - u9d * x1229 + me * (x0 * x1183 + x1 * x1185)
-        - mj * (x0 * x1214 + x1 * x1223 - u10d * x1230 + x1231 * pr39);
+    let pr281 = x0 * x1158;
+    let pr371 = u5d * x1162;
+    dq[3usize] = mj * (x0 * x1148 - x1 * x1155 - x1 * pr373 - pr39 * pr286)
+        + mc * (x1 * x1121 - x1118 * pr67) + md * (2.0 * (pr98 * pr282) + pr82 * pr89)
+        + me * (x1 * x1130 + x1127 * pr67) + mf * (x1 * x1137 + x1134 * pr67)
+        + mh * (x1 * x1146 - x1141 * pr67) - u3d * pr281 + u4d * x1159 - pr82 * pr371
+        + u7d * x1164 - u9d * x1167;
+    let pr370 = u4d * x1226;
+    dq[4usize] = mc * (x1 * x1174 - x0 * x1172) + mf * (x1 * x1195 + x0 * x1193)
+        + mh * (x0 * x1200 - x1 * x1207) - u3d * x1225 - pr82 * pr370 - u5d * x1227
+        + u7d * x1229 - u9d * x1230 + me * (x0 * x1184 + x1 * x1186)
+        - mj * (x0 * x1215 + x1 * x1224 - u10d * x1231 + x1232 * pr39);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x1240 - x0 * x1236) + mf * (x1 * x1251 - x0 * x1247)
-        + u3d * x1252 - u4d * x1163 - u5d * x1253 + u7d * x1255);
+    dq[6usize] = -(me * (x1 * x1241 - x0 * x1237) + mf * (x1 * x1252 - x0 * x1248)
+        + u3d * x1253 - u4d * x1164 - u5d * x1254 + u7d * x1256);
     dq[7usize] = 0.0;
-    dq[8usize] = -(mj * (x1 * x1341 + x0 * x1303 + u10d * x1358 + x1360)
-        + mh * (x1 * x1269 + x0 * x1262) + u4d * x1345 + u5d * x1348 + u9d * x1354
-        + u3d * x1343);
+    dq[8usize] = -(mj * (x1 * x1342 + x0 * x1304 + u10d * x1359 + x1361)
+        + mh * (x1 * x1270 + x0 * x1263) + u4d * x1346 + u5d * x1349 + u9d * x1355
+        + u3d * x1344);
     let pr285 = x1 * u4d;
     dq[9usize] = -(mj
-        * (x1360 + x0 * x1367 + x1 * x1374 - u3d * x1375 + x1361 * pr285 + u5d * x1376
-            + u10d * x1380 - u9d * x1378));
+        * (x1361 + x0 * x1368 + x1 * x1375 - u3d * x1376 + x1362 * pr285 + u5d * x1377
+            + u10d * x1381 - u9d * x1379));
     let pr375 = u10d * pr8;
     let pr344 = l7 * u3d;
     dq[10usize] = mj
-        * (x1 * x1399 - x0 * x1389 + pr115 * pr285 + u5d * x1400 + u9d * x1402
-            + x112 * pr375 + x584 * pr344 + x1403 * pr39);
+        * (x1 * x1400 - x0 * x1390 + pr115 * pr285 + u5d * x1401 + u9d * x1403
+            + x112 * pr375 + x587 * pr344 + x1404 * pr39);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     let pr283 = x0 * pr10;
-    dq[13usize] = mc * (x1 * x622 - x0 * x618)
-        - md * (2.0 * (pr98 * pr283) - pr15 * pr89) + me * (x1 * x672 - x0 * x664)
-        + mf * (x1 * x693 - x0 * x688) - mh * (x1 * x739 + x0 * x715) + x1 * x1113
-        + u4d * x516 + u5d * x543 + u9d * x557 - u3d * x496 - u7d * x546 - x0 * x1114
-        - mj * (x1 * x874 + x0 * x821 - u10d * x563 + x573 * pr39);
-    let pr280 = x0 * x593;
+    dq[13usize] = mc * (x1 * x625 - x0 * x621)
+        - md * (2.0 * (pr98 * pr283) - pr15 * pr89) + me * (x1 * x675 - x0 * x667)
+        + mf * (x1 * x696 - x0 * x691) - mh * (x1 * x741 + x0 * x717) + x1 * x1115
+        + u4d * x519 + u5d * x546 + u9d * x560 - u3d * x499 - u7d * x549 - x0 * x1116
+        - mj * (x1 * x876 + x0 * x823 - u10d * x566 + x576 * pr39);
+    let pr280 = x0 * x596;
     let pr288 = x1 * pr7;
     let pr68 = u3 * x1;
-    let pr287 = x1 * x1156;
-    dq[14usize] = mj * (x1 * x1146 + x0 * x1153 + x0 * pr373 + pr39 * pr280)
-        + md * (2.0 * (pr98 * pr288) - pr71 * pr89) + me * (x1125 * pr68 - x0 * x1128)
-        + mf * (x1132 * pr68 - x0 * x1135) - mh * (x0 * x1144 + x1139 * pr68)
-        - u3d * pr287 - u4d * x1404 + pr71 * pr371 - u7d * x1405 + u9d * x1407
-        - mc * (x1116 * pr68 + x0 * x1119);
-    dq[15usize] = mj * (x0 * x1223 - x1 * x1214 + u10d * x1413 - x1414 * pr39)
-        - me * (x0 * x1185 - x1 * x1183) - mf * (x0 * x1194 - x1 * x1192)
-        + mh * (x0 * x1206 + x1 * x1199) + u3d * x1408 + pr71 * pr370 - u5d * x1409
-        + u7d * x1411 - u9d * x1412 - mc * (x1 * x1171 + x0 * x1173);
+    let pr287 = x1 * x1158;
+    dq[14usize] = mj * (x1 * x1148 + x0 * x1155 + x0 * pr373 + pr39 * pr280)
+        + md * (2.0 * (pr98 * pr288) - pr71 * pr89) + me * (x1127 * pr68 - x0 * x1130)
+        + mf * (x1134 * pr68 - x0 * x1137) - mh * (x0 * x1146 + x1141 * pr68)
+        - u3d * pr287 - u4d * x1405 + pr71 * pr371 - u7d * x1406 + u9d * x1408
+        - mc * (x1118 * pr68 + x0 * x1121);
+    dq[15usize] = mj * (x0 * x1224 - x1 * x1215 + u10d * x1414 - x1415 * pr39)
+        - me * (x0 * x1186 - x1 * x1184) - mf * (x0 * x1195 - x1 * x1193)
+        + mh * (x0 * x1207 + x1 * x1200) + u3d * x1409 + pr71 * pr370 - u5d * x1410
+        + u7d * x1412 - u9d * x1413 - mc * (x1 * x1172 + x0 * x1174);
     dq[16usize] = 0.0;
-    dq[17usize] = -(u3d * x1415 + u4d * x1405 - u5d * x1416 + u7d * x1417
-        - me * (x1 * x1236 + x0 * x1240) - mf * (x1 * x1247 + x0 * x1251));
+    dq[17usize] = -(u3d * x1416 + u4d * x1406 - u5d * x1417 + u7d * x1418
+        - me * (x1 * x1237 + x0 * x1241) - mf * (x1 * x1248 + x0 * x1252));
     dq[18usize] = 0.0;
-    dq[19usize] = mj * (x0 * x1341 - x1 * x1303 + u10d * x1422 + x1424)
-        + mh * (x0 * x1269 - x1 * x1262) + u4d * x1419 - u5d * x1420 + u9d * x1421
-        + u3d * x1418;
+    dq[19usize] = mj * (x0 * x1342 - x1 * x1304 + u10d * x1423 + x1425)
+        + mh * (x0 * x1270 - x1 * x1263) + u4d * x1420 - u5d * x1421 + u9d * x1422
+        + u3d * x1419;
     let pr279 = x0 * u4d;
     dq[20usize] = mj
-        * (x1424 + x0 * x1374 - x1 * x1367 + u3d * x1425 + x1361 * pr279 - u5d * x1426
-            - u9d * x1427 - u10d * x1428);
+        * (x1425 + x0 * x1375 - x1 * x1368 + u3d * x1426 + x1362 * pr279 - u5d * x1427
+            - u9d * x1428 - u10d * x1429);
     dq[21usize] = -(mj
-        * (x0 * x1399 + x1 * x1389 + pr115 * pr279 - u5d * x1429 - x573 * pr344
-            + u9d * x1430 - x113 * pr375 - x1431 * pr39));
+        * (x0 * x1400 + x1 * x1390 + pr115 * pr279 - u5d * x1430 - x576 * pr344
+            + u9d * x1431 - x113 * pr375 - x1432 * pr39));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = fcl * (x1 * x307 + x310 * pr14) + u1d * x575 - u2d * x496;
+    dq[24usize] = fcl * (x1 * x307 + x310 * pr14) + u1d * x578 - u2d * x499;
     let pr377 = x98 * pr7;
-    let pr232 = u3 * x466;
+    let pr232 = u3 * x469;
     let pr127 = rf * pr6;
-    let pr233 = u3 * x488;
+    let pr233 = u3 * x491;
     dq[25usize] = x375
         + x2
-            * (x188 * x201 + x187 * x204 - ic22 * (x205 - x887) + x4 * x1567
-                + id22 * (u6d - x205 + x887) - x44 * x1520 + 2.0 * (pr10 * pr244)
-                - x5 * (x1447 + x1448 - x1449 + x1450 + x1460 + x1461))
-        + if22 * (x14 * x936 + x14 * u8d + x15 * x1498)
+            * (x188 * x201 + x187 * x204 - ic22 * (x205 - x889) + x4 * x1568
+                + id22 * (u6d - x205 + x889) - x44 * x1521 + 2.0 * (pr10 * pr244)
+                - x5 * (x1448 + x1449 - x1450 + x1451 + x1461 + x1462))
+        + if22 * (x14 * x938 + x14 * u8d + x15 * x1499)
         + mc
-            * (x2 * x98 * x618 + x1116 * pr377 - x3 * (x1432 + x1433)
-                - x2 * (x93 * x615 - x93 * x1118))
+            * (x2 * x98 * x621 + x1118 * pr377 - x3 * (x1433 + x1434)
+                - x2 * (x93 * x618 - x93 * x1120))
         + mf
-            * (x3 * (x1436 + x1437) - x1132 * pr159 - x688 * x1129
-                - x2 * (x143 * x680 + x143 * x1134))
+            * (x3 * (x1437 + x1438) - x1134 * pr159 - x691 * x1131
+                - x2 * (x143 * x683 + x143 * x1136))
         + mh
-            * (x2 * (x460 * x1141 - x460 * x738) + x3 * (x1438 - x460 * x1143)
-                + x715 * x1154 + x1139 * pr232)
+            * (x2 * (x463 * x1143 - x463 * x740) + x3 * (x1439 - x463 * x1145)
+                + x717 * x1156 + x1141 * pr232)
         + mj
-            * (x2 * (x471 * x1150 - x471 * x873) - x821 * x1111 + x484 * x1146
-                - x3 * (x471 * x1152 + x1439)) + x10 * x912
-        + x11 * (x1478 + x1479 - x1480 + x1481) + x14 * x920
-        - x15 * (x1484 + x1485 - x1486 + x1487) + x11 * (x1495 + x1496) + x548 * x993
-        - x589 * x1523 - x462 * x998 + x477 * x1057 + x591 * x1541 - x593 * x1543
-        + x63 * x1548 - x62 * x1090 - u1d * pr281 - u2d * pr287
+            * (x2 * (x474 * x1152 - x474 * x875) - x823 * x1113 + x487 * x1148
+                - x3 * (x474 * x1154 + x1440)) + x10 * x914
+        + x11 * (x1479 + x1480 - x1481 + x1482) + x14 * x922
+        - x15 * (x1485 + x1486 - x1487 + x1488) + x11 * (x1496 + x1497) + x551 * x995
+        - x592 * x1524 - x465 * x1000 + x480 * x1059 + x594 * x1542 - x596 * x1544
+        + x63 * x1549 - x62 * x1092 - u1d * pr281 - u2d * pr287
         + u3d
             * (x10 * x257 + x11 * x333 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1549 + x378 * pr34
-                        - x44 * x1522)
-                + x3 * (x378 * pr41 - x595 - x4 * (x259 + x260 - x585))
-                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x466 * pr349)
-                + 2.0 * (x484 * pr353) + 2.0 * (x548 * pr149) - x462 * x590 + x477 * x592
-                - x62 * x594 - 2.0 * (x488 * pr261) - 2.0 * (x495 * pr264) + x587 * x1515
-                - x591 * x1542 - 2.0 * (x572 * pr151) - x63 * x1540) - u4d * x1551
-        + u5d * x1552 + u7d * x1554 - u9d * x1557 - lam_5 * x1564 * pr127
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1550 + x378 * pr34
+                        - x44 * x1523)
+                + x3 * (x378 * pr41 - x598 - x4 * (x259 + x260 - x588))
+                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x469 * pr349)
+                + 2.0 * (x487 * pr353) + 2.0 * (x551 * pr149) - x465 * x593 + x480 * x595
+                - x62 * x597 - 2.0 * (x491 * pr261) - 2.0 * (x498 * pr264) + x590 * x1516
+                - x594 * x1543 - 2.0 * (x575 * pr151) - x63 * x1541) - u4d * x1552
+        + u5d * x1553 + u7d * x1555 - u9d * x1558 - lam_5 * x1565 * pr127
         - me
-            * (x1125 * pr233 + x664 * x1155 + x3 * (x1434 - x1435)
-                + x2 * (x491 * x643 - x491 * x1127)) - x10 * x931 + x587 * x1524
-        - x572 * x1089 - u10d * x1558 - u11d * x1559
-        - lam_4 * (x25 - x657 - rf * (x1112 - x1560 - x1561))
+            * (x1127 * pr233 + x667 * x1157 + x3 * (x1435 - x1436)
+                + x2 * (x494 * x646 - x494 * x1129)) - x10 * x933 + x590 * x1525
+        - x575 * x1091 - u10d * x1559 - u11d * x1560
+        - lam_4 * (x25 - x660 - rf * (x1114 - x1561 - x1562))
         - x3
-            * (x1091
+            * (x1093
                 - x5
-                    * (x206 - x188 * pr131 - x188 * pr132 + x885 + x886
+                    * (x206 - x188 * pr131 - x188 * pr132 + x887 + x888
                         + id11
-                            * (x197 - x892 * pr57 + u3 * (x880 - x4 * x891)
+                            * (x197 - x894 * pr57 + u3 * (x882 - x4 * x893)
                                 + x188 * x214))
                 - x4
-                    * (x207 + x187 * pr131 + x187 * pr132 - x253 + x254 - x278 - x888
-                        - x889
+                    * (x207 + x187 * pr131 + x187 * pr132 - x253 + x254 - x278 - x890
+                        - x891
                         - id11
-                            * (x198 - u3 * (x883 + x5 * x891) + x892 * pr99
-                                + x187 * x214) + x921 + x922 + x940) + x1454 * pr7 + x1455
-                - x1456 + x1566 * pr7);
+                            * (x198 - u3 * (x885 + x5 * x893) + x894 * pr99
+                                + x187 * x214) + x923 + x924 + x942) + x1455 * pr7 + x1456
+                - x1457 + x1567 * pr7);
     let pr300 = x3 * x15;
     let pr308 = x5 * x15;
     let pr194 = x4.powi(2i32) * pr72;
     dq[26usize] = -(x3 * (x344 + x345 - x346 + x347)
         - mc
-            * (x2 * (x96 * x621 + x93 * x1172) + x618 * pr83 + x1171 * pr139
-                - x3 * (x1568 + x1569))
+            * (x2 * (x96 * x624 + x93 * x1173) + x621 * pr83 + x1172 * pr139
+                - x3 * (x1569 + x1570))
         - me
-            * (x664 * pr48 - x488 * x1183 - x3 * (x1570 + x1571)
-                - x2 * (x517 * x671 + x491 * x1184))
+            * (x667 * pr48 - x491 * x1184 - x3 * (x1571 + x1572)
+                - x2 * (x520 * x674 + x494 * x1185))
         - mf
-            * (x688 * pr47 - x495 * x1192 - x3 * (x1572 + x1573)
-                - x2 * (x140 * x692 + x143 * x1193))
+            * (x691 * pr47 - x498 * x1193 - x3 * (x1573 + x1574)
+                - x2 * (x140 * x695 + x143 * x1194))
         - mh
-            * (x3 * (x738 * x1197 + x460 * x1205) - x466 * x1199 - x715 * pr53
-                - x2 * (x460 * x1202 - x732 * x1197))
+            * (x3 * (x740 * x1198 + x463 * x1206) - x469 * x1200 - x717 * pr53
+                - x2 * (x463 * x1203 - x734 * x1198))
         - mj
-            * (x3 * (x873 * x1207 + x471 * x1222) - x484 * x1214 - x821 * pr27
-                - x2 * (x471 * x1219 + x857 * x1207))
-        - x11 * (x1592 + x1593 - x1594 + x1595 - x1596)
-        + x15 * (x350 + x1600 + x1601 - x1602 - x1603) + x1617 * pr90 + x589 * x1646
-        - x591 * x1665 + x593 * x1667 - x63 * x1673
-        + fcl * (x0 * (x308 - x309) - x307 * pr15) + u1d * x1224 - u2d * x1408
+            * (x3 * (x875 * x1208 + x474 * x1223) - x487 * x1215 - x823 * pr27
+                - x2 * (x474 * x1220 + x859 * x1208))
+        - x11 * (x1593 + x1594 - x1595 + x1596 - x1597)
+        + x15 * (x350 + x1601 + x1602 - x1603 - x1604) + x1618 * pr90 + x592 * x1647
+        - x594 * x1666 + x596 * x1668 - x63 * x1674
+        + fcl * (x0 * (x308 - x309) - x307 * pr15) + u1d * x1225 - u2d * x1409
         - u3d
             * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
-                + me * (2.0 * (x488 * pr48) + 2.0 * (x491 * x517))
-                + mf * (2.0 * (x140 * x143) + 2.0 * (x495 * pr47))
-                + mj * (2.0 * (x484 * pr27) - 2.0 * (x471 * x1207)) - x2 * x11 * x264
-                - x591 * pr136 - x63 * pr137
-                - mh * (2.0 * (x460 * x1197) + 2.0 * (x466 * pr53)) + x587 * pr185
+                + me * (2.0 * (x491 * pr48) + 2.0 * (x494 * x520))
+                + mf * (2.0 * (x140 * x143) + 2.0 * (x498 * pr47))
+                + mj * (2.0 * (x487 * pr27) - 2.0 * (x474 * x1208)) - x2 * x11 * x264
+                - x594 * pr136 - x63 * pr137
+                - mh * (2.0 * (x463 * x1198) + 2.0 * (x469 * pr53)) + x590 * pr185
                 - x2
-                    * (x41 * x588 + x469 * x592 + x56 * x594 - 2.0 * (pr2 * pr149)
-                        - x590 * pr4 - 2.0 * (x593 * pr116) + x598 * pr35
-                        + x5 * (x259 + x260 - x585 - x1675)
+                    * (x41 * x591 + x472 * x595 + x56 * x597 - 2.0 * (pr2 * pr149)
+                        - x593 * pr4 - 2.0 * (x596 * pr116) + x601 * pr35
+                        + x5 * (x259 + x260 - x588 - x1676)
                         + x4
-                            * (x6 * x257 + x586 + x1674 + x1676
+                            * (x6 * x257 + x589 + x1675 + x1677
                                 - x7 * (2.0 * x258 + 2.0 * x280)
-                                + if11 * (2.0 * x20 + 2.0 * x408)))) - u4d * x1677
-        - u5d * x1678 + u7d * x1682 + u9d * x1685 + u10d * x1686 + u11d * x1688
-        - lam_4 * (x89 + x4 * ((pr300 * ir0 - x2 * x1564) * pr69 + x1689))
-        + x11 * (x1615 + x1616) - x587 * x1647
-        + lam_5 * (x27 - x139 - (pr308 * ir0 - x1691 * pr194) * pr69)
+                                + if11 * (2.0 * x20 + 2.0 * x408)))) - u4d * x1678
+        - u5d * x1679 + u7d * x1683 + u9d * x1686 + u10d * x1687 + u11d * x1689
+        - lam_4 * (x89 + x4 * ((pr300 * ir0 - x2 * x1565) * pr69 + x1690))
+        + x11 * (x1616 + x1617) - x590 * x1648
+        + lam_5 * (x27 - x139 - (pr308 * ir0 - x1692 * pr194) * pr69)
         + x2
-            * (x41 * x976 + x469 * x1057 + x56 * x1090 - x993 * pr2 - x998 * pr4
-                - x566 * x1089
+            * (x41 * x978 + x472 * x1059 + x56 * x1092 - x995 * pr2 - x1000 * pr4
+                - x569 * x1091
                 - x5
-                    * (x207 - x253 + x254 - x278 + x341 - 2.0 * x888 - x889 + x921 + x922
-                        + x940 + x1574) + x44 * x1644 + x4 * x1693));
+                    * (x207 - x253 + x254 - x278 + x341 - 2.0 * x890 - x891 + x923 + x924
+                        + x942 + x1575) + x44 * x1645 + x4 * x1694));
     dq[27usize] = 0.0;
     let pr55 = x11 * x15;
     let pr193 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x643 * pr52 + x1694) + x317 * x664 - x488 * x1236
-            - x2 * (x491 * x1239 - x671 * pr52))
+        * (x3 * (x646 * pr52 + x1695) + x317 * x667 - x491 * x1237
+            - x2 * (x494 * x1240 - x674 * pr52))
         + mf
-            * (d3 * (x693 * pr6 + x14 * x688) - x495 * x1247 - x1250 * pr106
-                + x1244 * pr47) + x15 * x912 - x11 * (x252 - x358 - x359 - x1695)
-        - x11 * x920 - x15 * (x249 - x360 + x361 - x1696) - u1d * x1252 - u2d * x1415
+            * (d3 * (x696 * pr6 + x14 * x691) - x498 * x1248 - x1251 * pr106
+                + x1245 * pr47) + x15 * x914 - x11 * (x252 - x358 - x359 - x1696)
+        - x11 * x922 - x15 * (x249 - x360 + x361 - x1697) - u1d * x1253 - u2d * x1416
         + u3d
             * (x15 * x257 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
-                + me * (2.0 * (x317 * x488) - 2.0 * (x491 * pr52))
-                + (2.0 * (x14 * x495) - 2.0 * (x143 * pr6)) * pr22) - u5d * x1715
-        + u7d * x1716 + lam_4 * (x90 + rf * (x1101 + x1717 + x1718)) - x15 * x931
-        + x11 * (x367 + x1701) + u4d * x1713 + x1722 * pr193 - x1723 * pr28
-        - if22 * (x11 * x936 + x11 * u8d - x15 * x1705);
+                + me * (2.0 * (x317 * x491) - 2.0 * (x494 * pr52))
+                + (2.0 * (x14 * x498) - 2.0 * (x143 * pr6)) * pr22) - u5d * x1716
+        + u7d * x1717 + lam_4 * (x90 + rf * (x1103 + x1718 + x1719)) - x15 * x933
+        + x11 * (x367 + x1702) + u4d * x1714 + x1723 * pr193 - x1724 * pr28
+        - if22 * (x11 * x938 + x11 * u8d - x15 * x1706);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x739 * pr2 - x548 * x715) + x466 * x1262 - x1266 * pr73 + x1268 * pr53)
-        - x589 * (x997 - x1729 - x1730 - x1731) - x589 * x998 - x1818 - x591 * x1767
-        - x1819 - x593 * x1777 - x1820 - x63 * x1783
+        * (l6 * (x741 * pr2 - x551 * x717) + x469 * x1263 - x1267 * pr73 + x1269 * pr53)
+        - x592 * (x999 - x1730 - x1731 - x1732) - x592 * x1000 - x1819 - x594 * x1768
+        - x1820 - x596 * x1778 - x1821 - x63 * x1784
         - u3d
-            * (x587 * (2.0 * pr149 - pr210) + (2.0 * x1683 + 2.0 * (x466 * x548)) * pr17
-                + x589 * pr212 + x589 * x590 + x1787 + x1788 + 2.0 * x1789 + x1790
-                + x1791 - mj * (2.0 * (x471 * x1279) + 2.0 * (x484 * x1342)))
-        - u4d * x1799 + u5d * x1808 - u9d * x1811 - u10d * x1812 - u11d * x1816
+            * (x590 * (2.0 * pr149 - pr210) + (2.0 * x1684 + 2.0 * (x469 * x551)) * pr17
+                + x592 * pr212 + x592 * x593 + x1788 + x1789 + 2.0 * x1790 + x1791
+                + x1792 - mj * (2.0 * (x474 * x1280) + 2.0 * (x487 * x1343)))
+        - u4d * x1800 + u5d * x1809 - u9d * x1812 - u10d * x1813 - u11d * x1817
         - mj
-            * (x821 * x1342 + x484 * x1303 + x3 * (x873 * x1279 + x471 * x1340)
-                + x2 * (x471 * x1332 - x857 * x1279)) - u1d * x1343 + u2d * x1418
-        - x587 * x1817 - x1728 * pr35;
-    dq[31usize] = -(x1818 + x1819 + x1820
+            * (x823 * x1343 + x487 * x1304 + x3 * (x875 * x1280 + x474 * x1341)
+                + x2 * (x474 * x1333 - x859 * x1280)) - u1d * x1344 + u2d * x1419
+        - x590 * x1818 - x1729 * pr35;
+    dq[31usize] = -(x1819 + x1820 + x1821
         + mj
-            * (x2 * (x471 * x1372 - x857 * x1278) + x3 * (x873 * x1278 + x471 * x1373)
-                + x821 * x1319 + x484 * x1367 - u1d * x1375 - u2d * x1425) + x591 * x1828
-        + x593 * x1829 + x63 * x1832
+            * (x2 * (x474 * x1373 - x859 * x1279) + x3 * (x875 * x1279 + x474 * x1374)
+                + x823 * x1320 + x487 * x1368 - u1d * x1376 - u2d * x1426) + x594 * x1829
+        + x596 * x1830 + x63 * x1833
         + u3d
-            * (x1787 + x1788 + 2.0 * x1789 + x1790 + x1791
-                - mj * (2.0 * (x471 * x1278) + 2.0 * (x484 * x1319))) + u4d * x1833
-        + u5d * x1834 + u9d * x1835 + u10d * x1836 + u11d * x1837);
-    dq[32usize] = x593 * x1057 - x591 * x1841 - x591 * x1089
-        - x593 * (x1055 + x1842 - x1843 + x1844) + x63 * x1849
+            * (x1788 + x1789 + 2.0 * x1790 + x1791 + x1792
+                - mj * (2.0 * (x474 * x1279) + 2.0 * (x487 * x1320))) + u4d * x1834
+        + u5d * x1835 + u9d * x1836 + u10d * x1837 + u11d * x1838);
+    dq[32usize] = x596 * x1059 - x594 * x1842 - x594 * x1091
+        - x596 * (x1057 + x1843 - x1844 + x1845) + x63 * x1850
         + u3d
-            * ((2.0 * x1687 + 2.0 * (x484 * x572)) * pr97 + x592 * x593 + x591 * pr150
-                - 2.0 * (x591 * pr151) + x63 * pr152) + u4d * x1852 + u5d * x1854
-        + u9d * x1860 + u10d * x1861 + u11d * x1862
+            * ((2.0 * x1688 + 2.0 * (x487 * x575)) * pr97 + x595 * x596 + x594 * pr150
+                - 2.0 * (x594 * pr151) + x63 * pr152) + u4d * x1853 + u5d * x1855
+        + u9d * x1861 + u10d * x1862 + u11d * x1863
         - mj
-            * (x484 * x1389 - x1395 * pr38 + x1398 * pr27
-                + l7 * (x572 * x821 + x566 * x874) - l7 * u1d * x584 - l7 * u2d * x573);
+            * (x487 * x1390 - x1396 * pr38 + x1399 * pr27
+                + l7 * (x575 * x823 + x569 * x876) - l7 * u1d * x587 - l7 * u2d * x576);
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x375 - u1d * x576 + u2d * x516;
-    let pr352 = mj * x514;
-    let pr310 = x6 * x1564;
-    dq[36usize] = pr14 * pr324 - g * (x2 * x515 + pr148 + pr352 - me * x501 - pr174)
-        + x1118 * pr70
+    dq[35usize] = x375 - u1d * x579 + u2d * x519;
+    let pr352 = mj * x517;
+    let pr310 = x6 * x1565;
+    dq[36usize] = pr14 * pr324 - g * (x2 * x518 + pr148 + pr352 - me * x504 - pr174)
+        + x1120 * pr70
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr89
-            + x3.powi(2i32) * pr89) * pr62 + me * (x498 * x1127 + x1122 * pr13)
-        - mh * (x506 * x1141 - x1143 * pr43) - mj * (x510 * x1150 - x511 * x1152)
-        - x41 * x1520 + x469 * x1541 + x56 * x1548 + u1d * x1157 - u2d * x1404
-        - u3d * x1551
+            + x3.powi(2i32) * pr89) * pr62 + me * (x501 * x1129 + x1124 * pr13)
+        - mh * (x509 * x1143 - x1145 * pr43) - mj * (x513 * x1152 - x514 * x1154)
+        - x41 * x1521 + x472 * x1542 + x56 * x1549 + u1d * x1159 - u2d * x1405
+        - u3d * x1552
         + lam_5
-            * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1864)
+            * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1865)
                 + x3 * (rr - x27 + x88 - rf * pr310))
-        - mf * (x502 * x1134 + x1131 * pr16) + x1523 * pr2 + x1524 * pr4 + x566 * x1543
+        - mf * (x505 * x1136 + x1133 * pr16) + x1524 * pr2 + x1525 * pr4 + x569 * x1544
         + lam_1
-            * (x25 - x657
+            * (x25 - x660
                 - rf
-                    * (2.0 * x1112 - 2.0 * x1560 - 5.0 * x1561 - x1690
+                    * (2.0 * x1114 - 2.0 * x1561 - 5.0 * x1562 - x1691
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr320 * ir0.powi(5i32)) + x1863
+                        + 3.0 * (pr320 * ir0.powi(5i32)) + x1864
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        + x5 * x1567
-        + x4 * (x1447 + x1448 - x1449 + x1450 + x1460 + x1461 + x7 * x1866 + x6 * x1865);
+        + x5 * x1568
+        + x4 * (x1448 + x1449 - x1450 + x1451 + x1461 + x1462 + x7 * x1867 + x6 * x1866);
     let pr368 = u1d * pr82;
     let pr369 = u2d * pr71;
     let pr303 = x3 * pr127;
-    dq[37usize] = -(x376 - x1091 - mc * (x1432 + x98 * x1172)
-        - mj * (x1439 + x510 * x1219 - x511 * x1222) + x41 * x1644 - x993 * pr5
-        - x998 * pr9 - x474 * x1057 - x469 * x1665 - x570 * x1089 - x59 * x1090
-        - x56 * x1673 + x1225 * pr368 - x1225 * pr369 - u3d * x1677
+    dq[37usize] = -(x376 - x1093 - mc * (x1433 + x98 * x1173)
+        - mj * (x1440 + x513 * x1220 - x514 * x1223) + x41 * x1645 - x995 * pr5
+        - x1000 * pr9 - x477 * x1059 - x472 * x1666 - x573 * x1091 - x59 * x1092
+        - x56 * x1674 + x1226 * pr368 - x1226 * pr369 - u3d * x1678
         - u4d
             * (2.0 * (x93 * pr70)
                 + x4
@@ -7882,149 +7883,149 @@ pub fn dynamics_jacobian(
                         - x5
                             * (if11 * (2.0 * x447 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x498 * pr173) + 2.0 * (x502 * pr262) - 2.0 * (x506 * pr347)
-                - 2.0 * (x510 * pr350) + x44 * x598 + x41 * (x384 + x1867) + x600 * pr9
-                + x474 * x602 + x469 * x1869 + x59 * x603 + x56 * x1871
-                - 2.0 * (x41 * x44 * pr354) - (x385 + x1868) * pr4 - 2.0 * (x570 * pr116)
+                + 2.0 * (x501 * pr173) + 2.0 * (x505 * pr262) - 2.0 * (x509 * pr347)
+                - 2.0 * (x513 * pr350) + x44 * x601 + x41 * (x384 + x1868) + x603 * pr9
+                + x477 * x605 + x472 * x1870 + x59 * x606 + x56 * x1872
+                - 2.0 * (x41 * x44 * pr354) - (x385 + x1869) * pr4 - 2.0 * (x573 * pr116)
                 - x5 * (x208 + 2.0 * x209 - x379 + x383 - ie33 * x4 + x6 * x264))
-        + u5d * x1872 + u7d * x1873 - u9d * x1876 - u10d * x1877 - u11d * x1878 + x1882
-        + me * (x1435 + x498 * x1184 - x1177 * pr13)
-        + mf * (x1436 + x502 * x1193 - x1190 * pr16)
-        + mh * (x1438 - x506 * x1202 + x1205 * pr43) - x1646 * pr2 - x1647 * pr4
-        - x566 * x1667
+        + u5d * x1873 + u7d * x1874 - u9d * x1877 - u10d * x1878 - u11d * x1879 + x1883
+        + me * (x1436 + x501 * x1185 - x1178 * pr13)
+        + mf * (x1437 + x505 * x1194 - x1191 * pr16)
+        + mh * (x1439 - x509 * x1203 + x1206 * pr43) - x1647 * pr2 - x1648 * pr4
+        - x569 * x1668
         + lam_5
-            * (x1691 * pr91 * pr303
+            * (x1692 * pr91 * pr303
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x1097 + x1691 * pr315) * pr69)
-                        - x15 * pr127 * ir0.powi(3i32))) + g * x3 * x1225
+                    * (x22 + x4 * (d1 + x29 + (x1099 + x1692 * pr315) * pr69)
+                        - x15 * pr127 * ir0.powi(3i32))) + g * x3 * x1226
         + x4
-            * (x207 - x253 + x254 - x278 + x341 - 2.0 * x888 - x889 + x921 + x922 + x940
-                + x1574 - x6 * x1879 - x7 * x1881) + x5 * x1693);
+            * (x207 - x253 + x254 - x278 + x341 - 2.0 * x890 - x891 + x923 + x924 + x942
+                + x1575 - x6 * x1880 - x7 * x1882) + x5 * x1694);
     dq[38usize] = 0.0;
     let pr255 = rf * pr55;
     dq[39usize] = -(x4
-        * (x6 * (x251 - x358 - x359 - x367 + x919 + x1692 - x1695 - x1701) - x7 * x1887)
-        + me * (x498 * x1239 - x643 * pr19 + x1235 * pr13 - x671 * pr110 - g * x544)
+        * (x6 * (x251 - x358 - x359 - x367 + x921 + x1693 - x1696 - x1702) - x7 * x1888)
+        + me * (x501 * x1240 - x646 * pr19 + x1236 * pr13 - x674 * pr110 - g * x547)
         + mf
-            * (d3 * (x7 * (x1242 - x1243 - x5 * x692) - x6 * x680) + x502 * x1250
-                + x1888) + x5 * x1723 - x1889 + x1890
+            * (d3 * (x7 * (x1243 - x1244 - x5 * x695) - x6 * x683) + x505 * x1251
+                + x1889) + x5 * x1724 - x1890 + x1891
         + u4d
             * ((x262 + 2.0 * x263 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
-                * pr6 + me * (2.0 * (x498 * pr110) - 2.0 * (x129.powi(2i32) * pr195))
-                - (2.0 * x29 - 2.0 * (x5 * x502)) * pr104) - u5d * x1883 + u7d * x1884
-        + x1891
+                * pr6 + me * (2.0 * (x501 * pr110) - 2.0 * (x129.powi(2i32) * pr195))
+                - (2.0 * x29 - 2.0 * (x5 * x505)) * pr104) - u5d * x1884 + u7d * x1885
+        + x1892
         + lam_5
-            * (pr255 * ir0.powi(3i32) - x1722 * pr41 - x3 * (x29 + rf * (x1885 + x1886)))
-        - u3d * x1713);
+            * (pr255 * ir0.powi(3i32) - x1723 * pr41 - x3 * (x29 + rf * (x1886 + x1887)))
+        - u3d * x1714);
     dq[40usize] = 0.0;
-    dq[41usize] = x1914 * pr2
-        + mh * (l6 * (x732 * pr5 + x33 * x738 - x34 * x1268) + x506 * x1266)
-        + mj * (x510 * x1332 + x873 * x1283 - x857 * x1282 + x511 * x1340) - x41 * x1728
-        - x1915 - x469 * x1767 - x1916 - x56 * x1783 - u1d * x1345 + u2d * x1419
-        - u3d * x1799
+    dq[41usize] = x1915 * pr2
+        + mh * (l6 * (x734 * pr5 + x33 * x740 - x34 * x1269) + x509 * x1267)
+        + mj * (x513 * x1333 + x875 * x1284 - x859 * x1283 + x514 * x1341) - x41 * x1729
+        - x1916 - x472 * x1768 - x1917 - x56 * x1784 - u1d * x1346 + u2d * x1420
+        - u3d * x1800
         + u4d
-            * ((2.0 * x291 - x599 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x506 * pr5) + 2.0 * (x33 * pr43)) * pr17
-                + mj * (2.0 * (x510 * x1282) + 2.0 * (x511 * x1283)) - x1895 - x1896
-                + 2.0 * x1897 - x1898 - x1899) + u5d * x1905 - u10d * x1909
-        - u11d * x1912 - x1917 + x566 * x1777 + u9d * x1908 - x1817 * pr4
-        - g * (mj * (x3 * x1282 - x2 * x1283) - x1913);
+            * ((2.0 * x291 - x602 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x509 * pr5) + 2.0 * (x33 * pr43)) * pr17
+                + mj * (2.0 * (x513 * x1283) + 2.0 * (x514 * x1284)) - x1896 - x1897
+                + 2.0 * x1898 - x1899 - x1900) + u5d * x1906 - u10d * x1910
+        - u11d * x1913 - x1918 + x569 * x1778 + u9d * x1909 - x1818 * pr4
+        - g * (mj * (x3 * x1283 - x2 * x1284) - x1914);
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
-    dq[42usize] = -(x1915 + x1916 + x1917 + x469 * x1828 + x56 * x1832 + u3d * x1833
+    dq[42usize] = -(x1916 + x1917 + x1918 + x472 * x1829 + x56 * x1833 + u3d * x1834
         + u4d
-            * (x1895 + x1896 - 2.0 * x1897 + x1898 + x1899
-                - mj * (2.0 * (x510 * x1281) + 2.0 * (x172 * x511))) + u5d * x1918
-        + u9d * x1919 + u10d * x1920 + u11d * x1921 - x566 * x1829
+            * (x1896 + x1897 - 2.0 * x1898 + x1899 + x1900
+                - mj * (2.0 * (x513 * x1282) + 2.0 * (x172 * x514))) + u5d * x1919
+        + u9d * x1920 + u10d * x1921 + u11d * x1922 - x569 * x1830
         - mj
-            * (x510 * x1372 + x172 * x873 + x511 * x1373 - x857 * x1281
-                - g * (x3 * x1281 - x2 * x172) - x1361 * pr181 + x1361 * pr180));
+            * (x513 * x1373 + x172 * x875 + x514 * x1374 - x859 * x1282
+                - g * (x3 * x1282 - x2 * x172) - x1362 * pr181 + x1362 * pr180));
     dq[43usize] = -(mj
-        * (l7 * (x873 * pr0 - x570 * x857) + x510 * x1395 - x511 * x1398 - g * pr345
-            - pr115 * pr181 + pr115 * pr180) + x566 * x1932 + x469 * x1841 + x469 * x1089
-        - x56 * x1849 - u3d * x1852
+        * (l7 * (x875 * pr0 - x573 * x859) + x513 * x1396 - x514 * x1399 - g * pr345
+            - pr115 * pr181 + pr115 * pr180) + x569 * x1933 + x472 * x1842 + x472 * x1091
+        - x56 * x1850 - u3d * x1853
         + u4d
-            * (x566 * (2.0 * x305 + 2.0 * x601 - 2.0 * x1922)
-                + (2.0 * (x510 * x570) + 2.0 * (x511 * pr0)) * pr97) - u5d * x1923
-        - u9d * x1929 - u10d * x1930 + u11d * x1931);
+            * (x569 * (2.0 * x305 + 2.0 * x604 - 2.0 * x1923)
+                + (2.0 * (x513 * x573) + 2.0 * (x514 * pr0)) * pr97) - u5d * x1924
+        - u9d * x1930 - u10d * x1931 + u11d * x1932);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = -(fcl * (d5_lateral * (pr278 - x5 * pr15) - d4_lateral * x100)
-        + u1d * x578 - u2d * x543);
-    let pr234 = u3 * x517;
-    let pr235 = u3 * x525;
-    dq[47usize] = -(x376 + x1455 - x1456 + x1882
-        + g * (mc * pr83 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1933 * pr7
-        + x6 * x1866 - mf * (x1437 + x1132 * pr158) - mj * (x538 * x1146 - x541 * x1152)
-        + x33 * x1523 - x34 * x1524 - x1541 * pr3 + x1543 * pr0 + x52 * x1548
-        + x1161 * pr368 - x1161 * pr369 - u3d * x1552
-        + lam_5 * (x2 * (x22 + x4 * x87) + x1564 * pr303) + mc * (x1433 + x1116 * pr157)
-        + me * (x1434 - x1125 * pr234) + mh * (x1139 * pr235 - x528 * x1143)
-        - lam_4 * (x1864 + rf * (x1099 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1865);
+        + u1d * x581 - u2d * x546);
+    let pr234 = u3 * x520;
+    let pr235 = u3 * x528;
+    dq[47usize] = -(x376 + x1456 - x1457 + x1883
+        + g * (mc * pr83 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1934 * pr7
+        + x6 * x1867 - mf * (x1438 + x1134 * pr158) - mj * (x541 * x1148 - x544 * x1154)
+        + x33 * x1524 - x34 * x1525 - x1542 * pr3 + x1544 * pr0 + x52 * x1549
+        + x1162 * pr368 - x1162 * pr369 - u3d * x1553
+        + lam_5 * (x2 * (x22 + x4 * x87) + x1565 * pr303) + mc * (x1434 + x1118 * pr157)
+        + me * (x1435 - x1127 * pr234) + mh * (x1141 * pr235 - x531 * x1145)
+        - lam_4 * (x1865 + rf * (x1101 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1866);
     let pr182 = x2 * mj;
     dq[48usize] = -(x344 + x345 - x346 + x347
-        - fcl * (d5_lateral * x101 + d4_lateral * x99) + x6 * x1881
-        + mj * (x541 * x821 - x541 * x1222 - x538 * x873 + x538 * x1214) + x33 * x1646
-        - x34 * x1647 - x1665 * pr3 + x1667 * pr0 + x52 * x1673 + u1d * x1226
-        + u2d * x1409 - u3d * x1678 + u4d * x1872
+        - fcl * (d5_lateral * x101 + d4_lateral * x99) + x6 * x1882
+        + mj * (x544 * x823 - x544 * x1223 - x541 * x875 + x541 * x1215) + x33 * x1647
+        - x34 * x1648 - x1666 * pr3 + x1668 * pr0 + x52 * x1674 + u1d * x1227
+        + u2d * x1410 - u3d * x1679 + u4d * x1873
         - x2 * lam_1
             * (x27 - x139
-                + ((2.0 * x17 + 5.0 * x1690 - ir0.powi(3i32)
+                + ((2.0 * x17 + 5.0 * x1691 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x1098)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x1100)
                     * pr69)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr322 * ir0.powi(3i32))
-                + x5 * x1935) + mc * (x1568 + x1569 - x93 * x618 + x96 * x1171)
-        + me * (x1570 + x1571 - x517 * x1183 - x491 * x664)
-        + mf * (x1572 + x1573 - x140 * x1192 - x143 * x688)
-        - mh * (x525 * x1199 + x525 * x738 + x528 * x1934)
-        - x3 * lam_5 * (x88 - x4 * x1935) - x7 * x1879
+                + x5 * x1936) + mc * (x1569 + x1570 - x93 * x621 + x96 * x1172)
+        + me * (x1571 + x1572 - x520 * x1184 - x494 * x667)
+        + mf * (x1573 + x1574 - x140 * x1193 - x143 * x691)
+        - mh * (x528 * x1200 + x528 * x740 + x531 * x1935)
+        - x3 * lam_5 * (x88 - x4 * x1936) - x7 * x1880
         - g
-            * (mc * pr183 + me * x2 * x517 + mf * x2 * x140 + x2 * mh * x525
-                + x538 * pr182));
+            * (mc * pr183 + me * x2 * x520 + mf * x2 * x140 + x2 * mh * x528
+                + x541 * pr182));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x251 - x358 - x359 - x367 + x919 + x1692 - x1695 - x1701 + g * pr22 * pr28)
-        + x6 * x1887
-        + mf * ((x5 * x688 - x4 * x680) * pr16 - x140 * x1247 - x143 * x1244)
-        - u1d * x1253 - u2d * x1416 + u3d * x1715 - u4d * x1883
+        * (x251 - x358 - x359 - x367 + x921 + x1693 - x1696 - x1702 + g * pr22 * pr28)
+        + x6 * x1888
+        + mf * ((x5 * x691 - x4 * x683) * pr16 - x140 * x1248 - x143 * x1245)
+        - u1d * x1254 - u2d * x1417 + u3d * x1716 - u4d * x1884
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
-                + (2.0 * (x5 * x517) - 2.0 * (x4 * x491)) * pr130
-                - (2.0 * x1679 - 2.0 * x1680) * pr104) - u7d * x1936 + x1938
-        - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1722) - lam_5 * x1722 * pr26
-        - me * (x1694 - (x5 * x664 - x4 * x643) * pr13 + x517 * x1236 - x1937));
+                + (2.0 * (x5 * x520) - 2.0 * (x4 * x494)) * pr130
+                - (2.0 * x1680 - 2.0 * x1681) * pr104) - u7d * x1937 + x1939
+        - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1723) - lam_5 * x1723 * pr26
+        - me * (x1695 - (x5 * x667 - x4 * x646) * pr13 + x520 * x1237 - x1938));
     dq[51usize] = 0.0;
     let pr154 = x33 * x34;
-    dq[52usize] = -(x33 * x1914 + x34 * x1817
-        + mh * (x525 * x1262 - x715 * pr80 - x738 * pr60 + x528 * x1268)
-        + mj * (x538 * x1303 - x821 * x1346 - x873 * x1347 + x541 * x1340) + x1954
-        + x1767 * pr3 + x1955 + x1777 * pr0 + x1956 - x52 * x1783 + u1d * x1348
-        + u2d * x1420 - u3d * x1808 - u4d * x1905
+    dq[52usize] = -(x33 * x1915 + x34 * x1818
+        + mh * (x528 * x1263 - x717 * pr80 - x740 * pr60 + x531 * x1269)
+        + mj * (x541 * x1304 - x823 * x1347 - x875 * x1348 + x544 * x1341) + x1955
+        + x1768 * pr3 + x1956 + x1778 * pr0 + x1957 - x52 * x1784 + u1d * x1349
+        + u2d * x1421 - u3d * x1809 - u4d * x1906
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
-                + mj * (2.0 * (x538 * x1346) + 2.0 * (x541 * x1347)) + x1941
-                + 2.0 * x1942 - x1943 - mh * (2.0 * x1800 - 2.0 * (x525 * pr80)) - x1944
-                - x1945) + u9d * x1948 + u10d * x1949 + u11d * x1952
-        - g * (x1953 + x1347 * pr182));
-    dq[53usize] = -(x1954 + x1955 + x1956 + x1828 * pr3 + x1829 * pr0 - x52 * x1832
-        + u3d * x1834 + u4d * x1918
+                + mj * (2.0 * (x541 * x1347) + 2.0 * (x544 * x1348)) + x1942
+                + 2.0 * x1943 - x1944 - mh * (2.0 * x1801 - 2.0 * (x528 * pr80)) - x1945
+                - x1946) + u9d * x1949 + u10d * x1950 + u11d * x1953
+        - g * (x1954 + x1348 * pr182));
+    dq[53usize] = -(x1955 + x1956 + x1957 + x1829 * pr3 + x1830 * pr0 - x52 * x1833
+        + u3d * x1835 + u4d * x1919
         + u5d
-            * (x1941 + 2.0 * x1942 - x1943 - x1944 - x1945
-                + mj * (2.0 * (x538 * x1369) - 2.0 * (x541 * x1362))) + u9d * x1957
-        + u10d * x1958 + u11d * x1959
+            * (x1942 + 2.0 * x1943 - x1944 - x1945 - x1946
+                + mj * (2.0 * (x541 * x1370) - 2.0 * (x544 * x1363))) + u9d * x1958
+        + u10d * x1959 + u11d * x1960
         - mj
-            * (x821 * x1369 - x541 * x1373 - x538 * x1367 - x873 * x1362 - u1d * x1376
-                - u2d * x1426 - x1362 * pr105));
+            * (x823 * x1370 - x544 * x1374 - x541 * x1368 - x875 * x1363 - u1d * x1377
+                - u2d * x1427 - x1363 * pr105));
     dq[54usize] = -(mj
-        * (x821 * pr64 + x541 * x1398 + x873 * pr56 + x538 * x1389 + pr56 * pr105
-            - u1d * x1400 - u2d * x1429) + x1966 * pr3 + x52 * x1849 - u3d * x1854
-        - u4d * x1923
+        * (x823 * pr64 + x544 * x1399 + x875 * pr56 + x541 * x1390 + pr56 * pr105
+            - u1d * x1401 - u2d * x1430) + x1967 * pr3 + x52 * x1850 - u3d * x1855
+        - u4d * x1924
         - u5d
-            * (mj * (2.0 * x1853 + 2.0 * (x538 * pr64))
-                - (2.0 * x306 - x605 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1963
-        - u10d * x1964 - u11d * x1965 - x1932 * pr0);
+            * (mj * (2.0 * x1854 + 2.0 * (x541 * pr64))
+                - (2.0 * x306 - x608 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1964
+        - u10d * x1965 - u11d * x1966 - x1933 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
@@ -8038,69 +8039,69 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x580 + u2d * x546);
+    dq[68usize] = -(u1d * x583 + u2d * x549);
     let pr305 = x4 * lam_4;
     let pr378 = x129 * pr37;
     let pr276 = g * x129;
-    dq[69usize] = x1490 - x1491 - x1492 + x1501 + x1889 - x1890 - x1891
-        + u3 * (x1488 - x1489 - x1499 + x1500) + u3d * x1554
+    dq[69usize] = x1491 - x1492 - x1493 + x1502 + x1890 - x1891 - x1892
+        + u3 * (x1489 - x1490 - x1500 + x1501) + u3d * x1555
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr55 * ir0 + x5 * pr59 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr197 * ir0.powi(3i32)))
         - rf * (pr310 - x2 * ir0 - x3 * pr59 * ir0.powi(3i32)) * pr305
-        - mf * (x1888 + d3 * (x7 * (x1132 * pr37 + x5 * x1131) + x6 * x1134))
-        - me * (x7 * (x1125 * pr378 - x1122 * pr50) - x1127 * pr19 + x14 * pr276);
-    dq[70usize] = x1605 + x1606 + x1607 - x1938 + u1d * x1228 + u2d * x1411 - u3d * x1682
-        - u4d * x1873
+        - mf * (x1889 + d3 * (x7 * (x1134 * pr37 + x5 * x1133) + x6 * x1136))
+        - me * (x7 * (x1127 * pr378 - x1124 * pr50) - x1129 * pr19 + x14 * pr276);
+    dq[70usize] = x1606 + x1607 + x1608 - x1939 + u1d * x1229 + u2d * x1412 - u3d * x1683
+        - u4d * x1874
         - lam_4
             * (x5 * pr16
                 + rf
-                    * ((x6 * x1691 - pr300 * ir0.powi(3i32)) * pr194
-                        + x5 * (x1099 - x1100)))
+                    * ((x6 * x1692 - pr300 * ir0.powi(3i32)) * pr194
+                        + x5 * (x1101 - x1102)))
         + (x138
             + rf
                 * (x17
-                    + (pr308 * ir0.powi(3i32) - x1967
+                    + (pr308 * ir0.powi(3i32) - x1968
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr72
-                    - x3 * pr140 * ir0)) * pr193 + if11 * (x197 - x1618 - x1619)
+                    - x3 * pr140 * ir0)) * pr193 + if11 * (x197 - x1619 - x1620)
         - mf
             * (d3
-                * (x6 * x1193
-                    - x7 * (x4 * (x675 - x678 + x1191) + x5 * (x687 + x1188 + x1189)))
+                * (x6 * x1194
+                    - x7 * (x4 * (x678 - x681 + x1192) + x5 * (x690 + x1189 + x1190)))
                 + pr105 * pr259)
         - me
-            * (x1937
+            * (x1938
                 + x7
-                    * (x4 * (x129 * x1183 - x129 * x643)
-                        + x5 * (x129 * x664 - x129 * x1177)) + x1184 * pr19)
-        - x1969 * pr78 - x1968 * pr84;
+                    * (x4 * (x129 * x1184 - x129 * x646)
+                        + x5 * (x129 * x667 - x129 * x1178)) + x1185 * pr19)
+        - x1970 * pr78 - x1969 * pr84;
     dq[71usize] = 0.0;
     let pr319 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x362 - x363 - x1698 - x1699 + x1707 - x1708
+    dq[72usize] = -(x362 - x363 - x1699 - x1700 + x1708 - x1709
         - me
-            * (x6 * (x664 * pr49 + x643 * pr50 - x129 * x1239)
-                - x7 * (x1236 * pr49 + x1235 * pr50 - x129 * x671) + x11 * pr276)
+            * (x6 * (x667 * pr49 + x646 * pr50 - x129 * x1240)
+                - x7 * (x1237 * pr49 + x1236 * pr50 - x129 * x674) + x11 * pr276)
         - mf
             * (x11 * pr257
                 + d3
-                    * (x6 * (x4 * x688 + x5 * x680 - x1248 - x1249)
-                        + x7 * (x141 - x690 - x691 - x4 * x1247 - x5 * x1244)))
-        + u2d * x1417 - u3d * x1716 + u4d * x1884 - u5d * x1936
+                    * (x6 * (x4 * x691 + x5 * x683 - x1249 - x1250)
+                        + x7 * (x141 - x693 - x694 - x4 * x1248 - x5 * x1245)))
+        + u2d * x1418 - u3d * x1717 + u4d * x1885 - u5d * x1937
         - lam_1
             * (x25
                 - rf
-                    * (2.0 * x1112 - x1690 + x1863 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x1114 - x1691 + x1864 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr319 * ir0.powi(5i32)) - 5.0 * (pr319 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x29 + rf * (x1885 + x1886 - x3 * pr55 * ir0.powi(3i32))) * pr305
+        - (x29 + rf * (x1886 + x1887 - x3 * pr55 * ir0.powi(3i32))) * pr305
         - lam_5
             * (x24
                 - rf
                     * (pr59 * ir0 + x5 * pr55 * ir0.powi(3i32) - pr142 * ir0
-                        - x15.powi(2i32) * pr142 * ir0.powi(3i32))) + u1d * x1255);
+                        - x15.powi(2i32) * pr142 * ir0.powi(3i32))) + u1d * x1256);
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
     dq[75usize] = 0.0;
@@ -8111,9 +8112,9 @@ pub fn dynamics_jacobian(
     let pr381 = lam_5 * pr6;
     dq[80usize] = -(rf
         * (pr59 * pr381 * ir0.powi(3i32)
-            - lam_4 * (x1097 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x1483 - x1497 + x14 * u3d));
-    dq[81usize] = -(x1880
+            - lam_4 * (x1099 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x1484 - x1498 + x14 * u3d));
+    dq[81usize] = -(x1881
         + x7
             * (rf
                 * (x4
@@ -8124,280 +8125,280 @@ pub fn dynamics_jacobian(
     dq[82usize] = 0.0;
     dq[83usize] = -(rf
         * ((x6 * ir0 - x7 * pr55 * ir0.powi(3i32)) * pr193
-            - lam_4 * (x1967 + x14 * pr55 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x240 + x1702 + x1703 + x1704));
+            - lam_4 * (x1968 + x14 * pr55 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x240 + x1703 + x1704 + x1705));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
     dq[86usize] = 0.0;
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x582 - u2d * x557);
-    dq[91usize] = -(x1516 + x1517 + x1518 - x1519
-        + (x1139 * pr120 - x1143 * pr5 - x33 * x1141) * pr17
-        - mj * (x168 * x1150 - x554 * x1152 - x551 * x1146) - x1972 - x1973 + u1d * x1166
-        - u2d * x1407 + u3d * x1557 - g * (x1913 + mj * (x1970 + x1971)));
-    dq[92usize] = -(x1639 - x1640 + x1641 - x1642 - x1643
-        - ((x733 + x734 - x1198) * pr2 + x1934 * pr5 - x33 * x1202) * pr17
-        + mj * (x551 * x1974 + x554 * x821 + x168 * x1219 - x554 * x1222) - x1975 - x1976
-        + u1d * x1229 + u2d * x1412 + u3d * x1685 - u4d * x1876
-        - g * (x1953 - x551 * pr182));
+    dq[90usize] = -(u1d * x585 - u2d * x560);
+    dq[91usize] = -(x1517 + x1518 + x1519 - x1520
+        + (x1141 * pr120 - x1145 * pr5 - x33 * x1143) * pr17
+        - mj * (x168 * x1152 - x557 * x1154 - x554 * x1148) - x1973 - x1974 + u1d * x1167
+        - u2d * x1408 + u3d * x1558 - g * (x1914 + mj * (x1971 + x1972)));
+    dq[92usize] = -(x1640 - x1641 + x1642 - x1643 - x1644
+        - ((x735 + x736 - x1199) * pr2 + x1935 * pr5 - x33 * x1203) * pr17
+        + mj * (x554 * x1975 + x557 * x823 + x168 * x1220 - x557 * x1223) - x1976 - x1977
+        + u1d * x1230 + u2d * x1413 + u3d * x1686 - u4d * x1877
+        - g * (x1954 - x554 * pr182));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
     let pr362 = k9 * stiffness_factor;
     let pr214 = c9 * damping_factor;
-    dq[96usize] = -(x1724 + x1725 + x1726 + x1727
+    dq[96usize] = -(x1725 + x1726 + x1727 + x1728
         + mj
-            * (x168 * x1332 - x873 * x1352 - x551 * x1303 + x821 * x1350 - x178 * x857
-                + x554 * x1340 - g * (x1977 - x157 * x587) - u10d * x1978 + x1982 * pr39)
-        + x1983 - x1984 + u1d * x1354 - u2d * x1421 + u3d * x1811 + u5d * x1948
+            * (x168 * x1333 - x875 * x1353 - x554 * x1304 + x823 * x1351 - x178 * x859
+                + x557 * x1341 - g * (x1978 - x157 * x590) - u10d * x1979 + x1983 * pr39)
+        + x1984 - x1985 + u1d * x1355 - u2d * x1422 + u3d * x1812 + u5d * x1949
         + u9d
             * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
                 - 2.0 * (x41.powi(2i32) * pr154)) * pr343
                 - mj
-                    * (2.0 * (x168 * x178) - 2.0 * (x551 * x1350)
-                        - 2.0 * (x554 * x1352))) - u4d * x1908
+                    * (2.0 * (x168 * x178) - 2.0 * (x554 * x1351)
+                        - 2.0 * (x557 * x1353))) - u4d * x1909
         - mh
             * (l6
-                * (x738 * pr9 - x1268 * pr5 - x33 * x1266 + x34 * x732 - x715 * pr4
-                    - x1262 * pr2) - g * pr339)
+                * (x740 * pr9 - x1269 * pr5 - x33 * x1267 + x34 * x734 - x717 * pr4
+                    - x1263 * pr2) - g * pr339)
         - d5_flexible_rider
             * ((x33 * pr362 - pr36 * pr214) * pr145
                 - (x34 * pr362 + pr42 * pr214) * pr146));
     dq[97usize] = mj
-        * (x551 * x1367 - x168 * x1372 - x554 * x1373 + x873 * x1368 - x821 * x1370
-            + x326 * x857 + g * (x1977 - x74 * x587) - u2d * x1427 + u10d * x1985
-            + u1d * x1378
-            + u9d * (2.0 * (x168 * x326) - 2.0 * (x551 * x1370) - 2.0 * (x554 * x1368))
-            - x1986 * pr39) - x1987 + x1988 - u3d * x1835 - u4d * x1919 - u5d * x1957;
+        * (x554 * x1368 - x168 * x1373 - x557 * x1374 + x875 * x1369 - x823 * x1371
+            + x326 * x859 + g * (x1978 - x74 * x590) - u2d * x1428 + u10d * x1986
+            + u1d * x1379
+            + u9d * (2.0 * (x168 * x326) - 2.0 * (x554 * x1371) - 2.0 * (x557 * x1369))
+            - x1987 * pr39) - x1988 + x1989 - u3d * x1836 - u4d * x1920 - u5d * x1958;
     let pr277 = g * pr8;
-    dq[98usize] = -(x1992 + x1993 - u3d * x1860 - u4d * x1929 - u5d * x1963
+    dq[98usize] = -(x1993 + x1994 - u3d * x1861 - u4d * x1930 - u5d * x1964
         - u9d
-            * (mj * (2.0 * (x168 * pr87) + 2.0 * (x551 * pr66) + 2.0 * (x554 * pr65))
-                - x1989) + u10d * x1990 + u11d * x1991
+            * (mj * (2.0 * (x168 * pr87) + 2.0 * (x554 * pr66) + 2.0 * (x557 * pr65))
+                - x1990) + u10d * x1991 + u11d * x1992
         - mj
-            * (x551 * x1389 + x168 * x1395 - x554 * x1398 - x873 * pr65 + x821 * pr66
-                + x857 * pr87 + u1d * x1402 + (x36 * x589 + x35 * x587) * pr277
-                - u2d * x1430));
+            * (x554 * x1390 + x168 * x1396 - x557 * x1399 - x875 * pr65 + x823 * pr66
+                + x859 * pr87 + u1d * x1403 + (x36 * x592 + x35 * x590) * pr277
+                - u2d * x1431));
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x583 - u2d * x563));
-    dq[102usize] = x1972 + x1973
+    dq[101usize] = -(mj * (u1d * x586 - u2d * x566));
+    dq[102usize] = x1973 + x1974
         + mj
-            * (x175 * x1150 + x559 * x1146 - x561 * x1152 + g * (x162 + x163 + x1994)
-                - x1167 * pr181 + x1167 * pr180) - u3d * x1558;
-    dq[103usize] = x1975 + x1976
+            * (x175 * x1152 + x562 * x1148 - x564 * x1154 + g * (x162 + x163 + x1995)
+                - x1168 * pr181 + x1168 * pr180) - u3d * x1559;
+    dq[103usize] = x1976 + x1977
         + mj
-            * (x559 * x1974 - x175 * x1219 - x561 * (x813 - x814 + x1220 + x1221)
-                + g * (x2 * x161 + pr44 * pr297) + u1d * x1230 + u2d * x1413)
-        - u3d * x1686 + u4d * x1877;
+            * (x562 * x1975 - x175 * x1220 - x564 * (x815 - x816 + x1221 + x1222)
+                + g * (x2 * x161 + pr44 * pr297) + u1d * x1231 + u2d * x1414)
+        - u3d * x1687 + u4d * x1878;
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
-    dq[107usize] = -(x1983 - x1984 + u3d * x1812 + u4d * x1909 + u5d * x1949
+    dq[107usize] = -(x1984 - x1985 + u3d * x1813 + u4d * x1910 + u5d * x1950
         - mj
-            * (x821 * x1355 + x873 * x1356 - x561 * x1340 - x175 * x1332 - x559 * x1303
-                - x181 * x857 - u1d * x1358 + u2d * x1422 + u9d * x1978
+            * (x823 * x1356 + x875 * x1357 - x564 * x1341 - x175 * x1333 - x562 * x1304
+                - x181 * x859 - u1d * x1359 + u2d * x1423 + u9d * x1979
                 - u10d
-                    * (2.0 * (x175 * x181) + 2.0 * (x559 * x1355) + 2.0 * (x561 * x1356))
-                + x1998 * pr39 + g * (x66 + x391 - x587 * pr44)));
-    dq[108usize] = k10 * stiffness_factor - x1987 + x1988
+                    * (2.0 * (x175 * x181) + 2.0 * (x562 * x1356) + 2.0 * (x564 * x1357))
+                + x1999 * pr39 + g * (x66 + x391 - x590 * pr44)));
+    dq[108usize] = k10 * stiffness_factor - x1988 + x1989
         + mj
-            * (x327 * x821 - x559 * x1367 + x328 * x873 - x175 * x1372 - x561 * x1373
-                - x180 * x857 + g * (x66 + x391) - u1d * x1380 + u9d * x1985
-                - u2d * x1428
+            * (x327 * x823 - x562 * x1368 + x328 * x875 - x175 * x1373 - x564 * x1374
+                - x180 * x859 + g * (x66 + x391) - u1d * x1381 + u9d * x1986
+                - u2d * x1429
                 - u10d
-                    * (2.0 * (x175 * x180) + 2.0 * (x327 * x559) + 2.0 * (x328 * x561))
-                + x1999 * pr39) - u3d * x1836 - u4d * x1920 - u5d * x1958;
-    dq[109usize] = -(x1992 + x1993
+                    * (2.0 * (x175 * x180) + 2.0 * (x327 * x562) + 2.0 * (x328 * x564))
+                + x2000 * pr39) - u3d * x1837 - u4d * x1921 - u5d * x1959;
+    dq[109usize] = -(x1993 + x1994
         + mj
-            * ((x56 * x821 + x59 * x873 - x52 * x857) * pr8 + x559 * x1389 - x175 * x1395
-                + x561 * x1398 + x63 * pr277 - u1d * x112 * pr8 - u2d * x113 * pr8)
-        - u3d * x1861 - u4d * x1930 - u5d * x1964 + u9d * x1990
+            * ((x56 * x823 + x59 * x875 - x52 * x859) * pr8 + x562 * x1390 - x175 * x1396
+                + x564 * x1399 + x63 * pr277 - u1d * x112 * pr8 - u2d * x113 * pr8)
+        - u3d * x1862 - u4d * x1931 - u5d * x1965 + u9d * x1991
         + u10d
-            * (x1989
-                - mj * (2.0 * (x52 * x175) + 2.0 * (x56 * x559) + 2.0 * (x59 * x561))
-                    * pr8) + u11d * x2000);
+            * (x1990
+                - mj * (2.0 * (x52 * x175) + 2.0 * (x56 * x562) + 2.0 * (x59 * x564))
+                    * pr8) + u11d * x2001);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = -(mj * (x584 * pr118 + x573 * pr119));
-    dq[113usize] = x1544 + x1545 + x1546 + x1547
+    dq[112usize] = -(mj * (x587 * pr118 + x576 * pr119));
+    dq[113usize] = x1545 + x1546 + x1547 + x1548
         + mj
-            * ((x1150 * pr0 + x570 * x1152 + x566 * x1146) * pr1 - x572 * pr179
-                - pr118 * pr286 + pr119 * pr280) - u3d * x1559;
-    dq[114usize] = x1668 - x1669 + x1670 - x1671 - x1672 - u3d * x1688 + u4d * x1878
+            * ((x1152 * pr0 + x573 * x1154 + x569 * x1148) * pr1 - x575 * pr179
+                - pr118 * pr286 + pr119 * pr280) - u3d * x1560;
+    dq[114usize] = x1669 - x1670 + x1671 - x1672 - x1673 - u3d * x1689 + u4d * x1879
         - mj
-            * ((x1219 * pr0 - x570 * x821 + x570 * x1222 - x566 * x1974) * pr1
-                - x566 * pr1 * pr105 + x1231 * pr118 + x1414 * pr119);
+            * ((x1220 * pr0 - x573 * x823 + x573 * x1223 - x569 * x1975) * pr1
+                - x569 * pr1 * pr105 + x1232 * pr118 + x1415 * pr119);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
     let pr372 = u9d * pr1;
     let pr374 = u10d * pr1;
-    dq[118usize] = -(x1778 + x1779 + x1780 - x1781 - x1782
+    dq[118usize] = -(x1779 + x1780 + x1781 - x1782 - x1783
         + mj
-            * ((x1332 * pr0 - x2001 + x2002 + x2003 + x566 * x1303 - x570 * x1340) * pr1
-                - x2004 - x2005 + x2006 + x2007 + x1982 * pr372 - x1998 * pr374)
-        + u3d * x1816 + u4d * x1912 + u5d * x1952);
-    dq[119usize] = -(x1778 - x1781 - x1782 + x1830 + x1831 + u3d * x1837 + u4d * x1921
-        + u5d * x1959
+            * ((x1333 * pr0 - x2002 + x2003 + x2004 + x569 * x1304 - x573 * x1341) * pr1
+                - x2005 - x2006 + x2007 + x2008 + x1983 * pr372 - x1999 * pr374)
+        + u3d * x1817 + u4d * x1913 + u5d * x1953);
+    dq[119usize] = -(x1779 - x1782 - x1783 + x1831 + x1832 + u3d * x1838 + u4d * x1922
+        + u5d * x1960
         - mj
-            * (x2004 + x2005 - x2006 - x2007
-                + (x2001 - x2002 - x2003 - x1372 * pr0 - x566 * x1367 + x570 * x1373)
-                    * pr1 - x1986 * pr372 + x1999 * pr374));
-    dq[120usize] = k11 * stiffness_factor + x1845 + x1846 - x1847 + x1848
+            * (x2005 + x2006 - x2007 - x2008
+                + (x2002 - x2003 - x2004 - x1373 * pr0 - x569 * x1368 + x573 * x1374)
+                    * pr1 - x1987 * pr372 + x2000 * pr374));
+    dq[120usize] = k11 * stiffness_factor + x1846 + x1847 - x1848 + x1849
         + mj
-            * ((x1395 * pr0 - x469 * x821 - x566 * x1389 + x570 * x1398 - x474 * x873
-                - x857 * pr3) * pr1
-                - (2.0 * (x55.powi(2i32) * pr367) + 2.0 * (x474 * x570)
-                    - 2.0 * (x469 * x566)) * pr387 - x591 * pr179 + x1403 * pr118
-                + x1431 * pr119) + u3d * x1862 + u5d * x1965 - u10d * x2000 - u4d * x1931
-        - u9d * x1991;
+            * ((x1396 * pr0 - x472 * x823 - x569 * x1390 + x573 * x1399 - x477 * x875
+                - x859 * pr3) * pr1
+                - (2.0 * (x55.powi(2i32) * pr367) + 2.0 * (x477 * x573)
+                    - 2.0 * (x472 * x569)) * pr387 - x594 * pr179 + x1404 * pr118
+                + x1432 * pr119) + u3d * x1863 + u5d * x1966 - u10d * x2001 - u4d * x1932
+        - u9d * x1992;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x2009 - x0 * x2011)
-        - (2.0 * (x0 * pr18) - 2.0 * pr288) * pr62 + me * (x1 * x2012 - x0 * x2014)
-        + mf * (x1 * x2015 - x0 * x2017) - mh * (x0 * x2018 + x1 * x2019)
-        - mj * (x0 * x2020 + x1 * x2021);
-    du[3usize] = mc * (x1 * x2024 + x2023 * pr67)
-        - (2.0 * pr283 - 2.0 * (u4 * pr15)) * pr62 + me * (x1 * x2028 + x2026 * pr67)
-        + mf * (x1 * x2033 + x2030 * pr67) - mh * (x1 * x2037 - x2034 * pr67)
-        - mj * (x0 * x2038 - x1 * x2041);
-    du[4usize] = -(mc * (x1 * x2044 + x0 * x2043) - me * (x1 * x2050 - x0 * x2048)
-        - mf * (x1 * x2055 - x0 * x2053) - mh * (x1 * x2062 + x0 * x2058)
-        + mj * (x0 * x2066 + x1 * x2070));
+    du[2usize] = mc * (x1 * x2010 - x0 * x2012)
+        - (2.0 * (x0 * pr18) - 2.0 * pr288) * pr62 + me * (x1 * x2013 - x0 * x2015)
+        + mf * (x1 * x2016 - x0 * x2018) - mh * (x0 * x2019 + x1 * x2020)
+        - mj * (x0 * x2021 + x1 * x2022);
+    du[3usize] = mc * (x1 * x2025 + x2024 * pr67)
+        - (2.0 * pr283 - 2.0 * (u4 * pr15)) * pr62 + me * (x1 * x2029 + x2027 * pr67)
+        + mf * (x1 * x2034 + x2031 * pr67) - mh * (x1 * x2038 - x2035 * pr67)
+        - mj * (x0 * x2039 - x1 * x2042);
+    du[4usize] = -(mc * (x1 * x2045 + x0 * x2044) - me * (x1 * x2051 - x0 * x2049)
+        - mf * (x1 * x2056 - x0 * x2054) - mh * (x1 * x2063 + x0 * x2059)
+        + mj * (x0 * x2067 + x1 * x2071));
     du[5usize] = 0.0;
-    let pr103 = d3 * x2077;
-    du[6usize] = me * (x1 * x2075 - x0 * x2073) + mf * (x1 * x2079 - x0 * pr103);
+    let pr103 = d3 * x2078;
+    du[6usize] = me * (x1 * x2076 - x0 * x2074) + mf * (x1 * x2080 - x0 * pr103);
     du[7usize] = 0.0;
-    let pr147 = l6 * x2080;
-    du[8usize] = mh * (x0 * pr147 - x1 * x2083) + mj * (x0 * x2089 - x1 * x2093);
-    du[9usize] = -(mj * (x0 * x2097 + x1 * x2101));
-    du[10usize] = mj * (x0 * x2104 + x1 * x2107);
+    let pr147 = l6 * x2081;
+    du[8usize] = mh * (x0 * pr147 - x1 * x2084) + mj * (x0 * x2090 - x1 * x2094);
+    du[9usize] = -(mj * (x0 * x2098 + x1 * x2102));
+    du[10usize] = mj * (x0 * x2105 + x1 * x2108);
     du[11usize] = 0.0;
     du[12usize] = 0.0;
-    du[13usize] = -(mc * (x1 * x2011 + x0 * x2009)
-        + (2.0 * (x1 * pr18) + 2.0 * pr282) * pr62 + me * (x1 * x2014 + x0 * x2012)
-        + mf * (x1 * x2017 + x0 * x2015) + mh * (x1 * x2018 - x0 * x2019)
-        + mj * (x1 * x2020 - x0 * x2021));
-    du[14usize] = mc * (x2023 * pr68 - x0 * x2024)
-        - (2.0 * pr289 + 2.0 * (u4 * pr14)) * pr62 - me * (x0 * x2028 - x2026 * pr68)
-        - mf * (x0 * x2033 - x2030 * pr68) + mh * (x2034 * pr68 + x0 * x2037)
-        - mj * (x1 * x2038 + x0 * x2041);
-    du[15usize] = mc * (x0 * x2044 - x1 * x2043) - mh * (x0 * x2062 - x1 * x2058)
-        - mj * (x1 * x2066 - x0 * x2070) - me * (x1 * x2048 + x0 * x2050)
-        - mf * (x1 * x2053 + x0 * x2055);
+    du[13usize] = -(mc * (x1 * x2012 + x0 * x2010)
+        + (2.0 * (x1 * pr18) + 2.0 * pr282) * pr62 + me * (x1 * x2015 + x0 * x2013)
+        + mf * (x1 * x2018 + x0 * x2016) + mh * (x1 * x2019 - x0 * x2020)
+        + mj * (x1 * x2021 - x0 * x2022));
+    du[14usize] = mc * (x2024 * pr68 - x0 * x2025)
+        - (2.0 * pr289 + 2.0 * (u4 * pr14)) * pr62 - me * (x0 * x2029 - x2027 * pr68)
+        - mf * (x0 * x2034 - x2031 * pr68) + mh * (x2035 * pr68 + x0 * x2038)
+        - mj * (x1 * x2039 + x0 * x2042);
+    du[15usize] = mc * (x0 * x2045 - x1 * x2044) - mh * (x0 * x2063 - x1 * x2059)
+        - mj * (x1 * x2067 - x0 * x2071) - me * (x1 * x2049 + x0 * x2051)
+        - mf * (x1 * x2054 + x0 * x2056);
     du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2075 + x1 * x2073) + mf * (x0 * x2079 + x1 * pr103));
+    du[17usize] = -(me * (x0 * x2076 + x1 * x2074) + mf * (x0 * x2080 + x1 * pr103));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2083 + x1 * pr147) + mj * (x0 * x2093 + x1 * x2089);
-    du[20usize] = mj * (x0 * x2101 - x1 * x2097);
-    du[21usize] = -(mj * (x0 * x2107 - x1 * x2104));
+    du[19usize] = mh * (x0 * x2084 + x1 * pr147) + mj * (x0 * x2094 + x1 * x2090);
+    du[20usize] = mj * (x0 * x2102 - x1 * x2098);
+    du[21usize] = -(mj * (x0 * x2108 - x1 * x2105));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
-        * (x3 * x1566 + x44 * x2170
-            - x5 * (x404 + x2111 - x2112 - x2113 - x2114 + x2119 - x2120) - x4 * x2195)
-        + mc * (x2011 * pr139 - x93 * x2009) + me * (x488 * x2014 - x491 * x2012)
-        + mf * (x495 * x2017 - x143 * x2015) + mh * (x466 * x2018 - x460 * x2019)
-        + x3 * (x2 * x1454 + x2115 - x2116) + x11 * (x412 + x413 - x2135 - x2136 - x2137)
-        + x15 * (x415 + x416 - x417 - x418 + x2140) + x2149 * pr90 + x589 * x2171
-        + x591 * x2187 + x593 * x2188 + x63 * x2194 - mj * (x484 * x2020 + x471 * x2021)
-        - x11 * (x2147 + x2148) - x587 * x2172;
+        * (x3 * x1567 + x44 * x2171
+            - x5 * (x404 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121) - x4 * x2196)
+        + mc * (x2012 * pr139 - x93 * x2010) + me * (x491 * x2015 - x494 * x2013)
+        + mf * (x498 * x2018 - x143 * x2016) + mh * (x469 * x2019 - x463 * x2020)
+        + x3 * (x2 * x1455 + x2116 - x2117) + x11 * (x412 + x413 - x2136 - x2137 - x2138)
+        + x15 * (x415 + x416 - x417 - x418 + x2141) + x2150 * pr90 + x592 * x2172
+        + x594 * x2188 + x596 * x2189 + x63 * x2195 - mj * (x487 * x2021 + x474 * x2022)
+        - x11 * (x2148 + x2149) - x590 * x2173;
     du[25usize] = x2
-        * (x44 * x2230 + 2.0 * x2256 - x5 * (x422 - x423 - x430 - x2197 + x2198 + x2200)
-            - x4 * x2255) + mc * (x2010 * pr376 - x93 * pr392 - x2023 * pr377)
-        + mj * (x2040 * pr27 - x484 * x2038 + x2039 * pr38)
-        + x11 * (x431 - x432 - x2206 + x2207 - x2208)
-        + x15 * (x435 + x436 - x437 - x438 + x2210) + x11 * (x2214 - x2215)
-        + x2216 * pr90 + x589 * x2231 - x591 * x2247 + x593 * x2248 - x63 * x2254
-        - me * (x2027 * pr107 + x2025 * pr48 + x2026 * pr233)
-        - mf * (x2029 * pr47 + x2030 * pr159 - x2032 * pr106)
-        - mh * (x2034 * pr232 + x2035 * pr73 + x2036 * pr53) - x587 * x2232
+        * (x44 * x2230 + 2.0 * x2256 - x5 * (x422 - x423 - x430 - x2198 + x2199 + x2201)
+            - x4 * x2255) + mc * (x2011 * pr376 - x93 * pr392 - x2024 * pr377)
+        + mj * (x2041 * pr27 - x487 * x2039 + x2040 * pr38)
+        + x11 * (x431 - x432 - x2207 + x2208 - x2209)
+        + x15 * (x435 + x436 - x437 - x438 + x2211) + x11 * (x2215 - x2216)
+        + x2217 * pr90 + x592 * x2231 - x594 * x2247 + x596 * x2248 - x63 * x2254
+        - me * (x2028 * pr107 + x2026 * pr48 + x2027 * pr233)
+        - mf * (x2030 * pr47 + x2031 * pr159 - x2033 * pr106)
+        - mh * (x2035 * pr232 + x2036 * pr73 + x2037 * pr53) - x590 * x2232
         - x3 * (x425 - x426 - x427 - x428 + x429 + x458);
     du[26usize] = x2
         * (x44 * x2277 - x5 * (x202 - 2.0 * x203 - x342 - x442 - x443) - x4 * x2297)
-        + mc * (x93 * pr294 + x2043 * pr139 + x2042 * pr83)
-        + me * (x488 * x2048 + x2049 * pr107 - x2047 * pr48)
-        + mf * (x495 * x2053 + x2054 * pr106 - x2052 * pr47)
-        - mh * (x466 * x2058 - x2060 * pr73 + x2061 * pr53)
-        - mj * (x484 * x2066 + x2068 * pr38 - x2069 * pr27) - x11 * (x448 - x2267)
-        - x589 * x2278 + x591 * x2289 - x593 * x2290 + x63 * x2296
+        + mc * (x93 * pr294 + x2044 * pr139 + x2043 * pr83)
+        + me * (x491 * x2049 + x2050 * pr107 - x2048 * pr48)
+        + mf * (x498 * x2054 + x2055 * pr106 - x2053 * pr47)
+        - mh * (x469 * x2059 - x2061 * pr73 + x2062 * pr53)
+        - mj * (x487 * x2067 + x2069 * pr38 - x2070 * pr27) - x11 * (x448 - x2267)
+        - x592 * x2278 + x594 * x2289 - x596 * x2290 + x63 * x2296
         + x11 * (x2260 + x2261 + x2262) - x15 * (x2263 + x2264) - pr90 * pr141
-        + x587 * x2279;
+        + x590 * x2279;
     du[27usize] = x457;
-    du[28usize] = me * (x488 * x2073 - x2074 * pr107 - x2072 * pr48)
-        + mf * (x495 * pr103 - pr106 * pr155 - pr47 * pr129)
+    du[28usize] = me * (x491 * x2074 - x2075 * pr107 - x2073 * pr48)
+        + mf * (x498 * pr103 - pr106 * pr155 - pr47 * pr129)
         - x11 * (x245 - x451 + x2299) + x15 * (x242 + 2.0 * x243 - x452 - x2302)
         - x2303 * pr178 - x11 * (x276 - x2304) - x2301 * pr90;
     du[29usize] = -(x11 * x2305 - x2306 * pr28);
-    du[30usize] = -(mh * (x466 * pr147 + pr73 * pr203 + pr53 * pr204)
-        + mj * (x2091 * pr38 + x2092 * pr27 - x484 * x2089) + x589 * x2309 + x591 * x2325
-        + x593 * x2330 + x63 * x2336 + x587 * x2310 - x2308 * pr212);
-    du[31usize] = -(mj * (x484 * x2097 + x2100 * pr27 - x2099 * pr38) + x591 * x2338
-        + x593 * x2339 + x63 * x2342);
+    du[30usize] = -(mh * (x469 * pr147 + pr73 * pr203 + pr53 * pr204)
+        + mj * (x2092 * pr38 + x2093 * pr27 - x487 * x2090) + x592 * x2309 + x594 * x2325
+        + x596 * x2330 + x63 * x2336 + x590 * x2310 - x2308 * pr212);
+    du[31usize] = -(mj * (x487 * x2098 + x2101 * pr27 - x2100 * pr38) + x594 * x2338
+        + x596 * x2339 + x63 * x2342);
     let pr153 = ij31 * x2348;
-    du[32usize] = mj * (x484 * x2104 + x2106 * pr27 - x2105 * pr38) - x591 * x2346
-        + x593 * x2347 - x63 * pr153;
+    du[32usize] = mj * (x487 * x2105 + x2107 * pr27 - x2106 * pr38) - x594 * x2346
+        + x596 * x2347 - x63 * pr153;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2195 + x2 * (2.0 * x2256 + x2009 * pr70)
-        + me * (x2012 * pr295 - x2012 * pr191) + mf * (x2015 * pr296 - x2015 * pr192)
-        - x41 * x2170 - x469 * x2187 - x56 * x2194 - x2019 * pr148 - x2021 * pr352
-        + x2171 * pr2 + x2172 * pr4 + x566 * x2188
+    du[35usize] = -(x5 * x2196 + x2 * (2.0 * x2256 + x2010 * pr70)
+        + me * (x2013 * pr295 - x2013 * pr191) + mf * (x2016 * pr296 - x2016 * pr192)
+        - x41 * x2171 - x472 * x2188 - x56 * x2195 - x2020 * pr148 - x2022 * pr352
+        + x2172 * pr2 + x2173 * pr4 + x569 * x2189
         - x4
-            * (x404 + x2111 - x2112 - x2113 - x2114 + x2119 - x2120 - x7 * x2351
+            * (x404 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121 - x7 * x2351
                 + x6 * x2349));
     du[36usize] = x4
-        * (x422 - x423 - x430 - x2197 + x2198 + x2200 + x6 * x2352 - x7 * x2354)
-        + pr70 * pr250 - me * (x498 * x2027 - x2025 * pr13) + x41 * x2230 - x469 * x2247
-        - x56 * x2254 + mf * (x2029 * pr16 + x502 * x2032)
-        + mh * (x506 * x2035 + x2036 * pr43) - mj * (x511 * x2040 + x510 * x2039)
-        - x2231 * pr2 - x2232 * pr4 - x566 * x2248 - x5 * x2255;
+        * (x422 - x423 - x430 - x2198 + x2199 + x2201 + x6 * x2352 - x7 * x2354)
+        + pr70 * pr250 - me * (x501 * x2028 - x2026 * pr13) + x41 * x2230 - x472 * x2247
+        - x56 * x2254 + mf * (x2030 * pr16 + x505 * x2033)
+        + mh * (x509 * x2036 + x2037 * pr43) - mj * (x514 * x2041 + x513 * x2040)
+        - x2231 * pr2 - x2232 * pr4 - x569 * x2248 - x5 * x2255;
     du[37usize] = x393 * pr70
         + x4 * (x202 - 2.0 * x203 - x342 - x442 - x443 + x7 * x2356 - x6 * x2355)
-        + me * (x498 * x2049 + x2047 * pr13) + mf * (x502 * x2054 + x2052 * pr16)
-        - mh * (x506 * x2060 - x2061 * pr43) + x469 * x2289 + x56 * x2296
-        + mj * (x510 * x2068 - x511 * x2069) + x41 * x2277 + x2278 * pr2 + x2279 * pr4
-        + x566 * x2290 - x5 * x2297;
+        + me * (x501 * x2050 + x2048 * pr13) + mf * (x505 * x2055 + x2053 * pr16)
+        - mh * (x509 * x2061 - x2062 * pr43) + x472 * x2289 + x56 * x2296
+        + mj * (x513 * x2069 - x514 * x2070) + x41 * x2277 + x2278 * pr2 + x2279 * pr4
+        + x569 * x2290 - x5 * x2297;
     du[38usize] = -(id22 * x196);
-    du[39usize] = -(x4 * (x6 * x2357 + x7 * x2358) + me * (x498 * x2074 - x2072 * pr13)
-        + mf * (x502 * pr155 - d3.powi(2i32) * x7 * x2076) + x2303 * pr177);
+    du[39usize] = -(x4 * (x6 * x2357 + x7 * x2358) + me * (x501 * x2075 - x2073 * pr13)
+        + mf * (x505 * pr155 - d3.powi(2i32) * x7 * x2077) + x2303 * pr177);
     du[40usize] = -(x2305 * pr29 - x5 * x2306);
-    du[41usize] = mh * (x506 * pr203 + l6.powi(2i32) * x34 * x2082)
-        + mj * (x510 * x2091 + x511 * x2092) + x2308 * pr211 - x469 * x2325 - x56 * x2336
-        + x2309 * pr2 - x2310 * pr4 + x566 * x2330;
-    du[42usize] = mj * (x511 * x2100 - x510 * x2099) + x566 * x2339 - x469 * x2338
+    du[41usize] = mh * (x509 * pr203 + l6.powi(2i32) * x34 * x2083)
+        + mj * (x513 * x2092 + x514 * x2093) + x2308 * pr211 - x472 * x2325 - x56 * x2336
+        + x2309 * pr2 - x2310 * pr4 + x569 * x2330;
+    du[42usize] = mj * (x514 * x2101 - x513 * x2100) + x569 * x2339 - x472 * x2338
         - x56 * x2342;
-    du[43usize] = -(mj * (x511 * x2106 - x510 * x2105) + x469 * x2346 + x56 * pr153
-        + x566 * x2347);
+    du[43usize] = -(mj * (x514 * x2107 - x513 * x2106) + x472 * x2346 + x56 * pr153
+        + x569 * x2347);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
-    du[46usize] = x2115 - x2116 + x2 * x1933 + x6 * x2351 + x7 * x2349
-        - mc * (x96 * x2011 + x2009 * pr83) - me * (x517 * x2014 + x2012 * pr48)
-        - mf * (x140 * x2017 + x2015 * pr47) - mh * (x525 * x2018 - x2019 * pr188)
-        - mj * (x538 * x2020 + x2021 * pr189) + x33 * x2171 - x34 * x2172 + x2187 * pr3
-        + x2188 * pr0 - x52 * x2194;
+    du[46usize] = x2116 - x2117 + x2 * x1934 + x6 * x2351 + x7 * x2349
+        - mc * (x96 * x2012 + x2010 * pr83) - me * (x520 * x2015 + x2013 * pr48)
+        - mf * (x140 * x2018 + x2016 * pr47) - mh * (x528 * x2019 - x2020 * pr188)
+        - mj * (x541 * x2021 + x2022 * pr189) + x33 * x2172 - x34 * x2173 + x2188 * pr3
+        + x2189 * pr0 - x52 * x2195;
     du[47usize] = -(x425 - x426 - x427 - x428 + x429 + x458
-        + mc * (x2022 * pr167 - x2023 * pr157) + me * (x491 * x2025 - x2026 * pr234)
-        + mf * (x143 * x2029 - x2030 * pr158) + mj * (x538 * x2038 - x541 * x2040)
+        + mc * (x2023 * pr167 - x2024 * pr157) + me * (x494 * x2026 - x2027 * pr234)
+        + mf * (x143 * x2030 - x2031 * pr158) + mj * (x541 * x2039 - x544 * x2041)
         - x33 * x2231 + x34 * x2232 + x2247 * pr3 - x2248 * pr0 - x52 * x2254
-        - mh * (x528 * x2036 + x2034 * pr235) - x7 * x2352 - x6 * x2354);
-    du[48usize] = -(x6 * x2356 + x7 * x2355 + mc * (x96 * x2043 - x93 * x2042)
-        + me * (x517 * x2048 + x491 * x2047) + mf * (x140 * x2053 + x143 * x2052)
-        - mh * (x525 * x2058 + x528 * x2061) + x33 * x2278 - x34 * x2279 - x2289 * pr3
-        + x2290 * pr0 + x52 * x2296 + mj * (x538 * x2066 - x541 * x2069));
+        - mh * (x531 * x2037 + x2035 * pr235) - x7 * x2352 - x6 * x2354);
+    du[48usize] = -(x6 * x2356 + x7 * x2355 + mc * (x96 * x2044 - x93 * x2043)
+        + me * (x520 * x2049 + x494 * x2048) + mf * (x140 * x2054 + x143 * x2053)
+        - mh * (x528 * x2059 + x531 * x2062) + x33 * x2278 - x34 * x2279 - x2289 * pr3
+        + x2290 * pr0 + x52 * x2296 + mj * (x541 * x2067 - x544 * x2070));
     du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2357 + me * (x517 * x2073 + x491 * x2072)
+    du[50usize] = -(x7 * x2357 + me * (x520 * x2074 + x494 * x2073)
         + mf * (x140 * pr103 + x143 * pr129) - x6 * x2358);
     du[51usize] = -(x7 * x2305);
-    du[52usize] = mh * (x525 * pr147 + x528 * pr204) + mj * (x538 * x2089 - x541 * x2092)
+    du[52usize] = mh * (x528 * pr147 + x531 * pr204) + mj * (x541 * x2090 - x544 * x2093)
         - x33 * x2309 - x34 * x2310 - x2325 * pr3 - x2330 * pr0 + x52 * x2336;
-    du[53usize] = -(mj * (x541 * x2100 + x538 * x2097) + x2338 * pr3 + x2339 * pr0
+    du[53usize] = -(mj * (x544 * x2101 + x541 * x2098) + x2338 * pr3 + x2339 * pr0
         - x52 * x2342);
     du[54usize] = -(x2346 * pr3 - x2347 * pr0 - x52 * pr153
-        - mj * (x541 * x2106 + x538 * x2104));
+        - mj * (x544 * x2107 + x541 * x2105));
     du[55usize] = 0.0;
     du[56usize] = 0.0;
     du[57usize] = x457;
@@ -8411,19 +8412,19 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = -(x419 + x420 - x2142 + x2143 + x2144 + x2151 - x2152
-        - me * (x7 * (x2014 * pr49 + x129 * x2012 * pr34) - x2012 * pr187)
-        - (x7 * (x4 * x2017 + x2015 * pr34) - x2015 * pr91) * pr22);
-    du[69usize] = -(x439 + x2211 - x2212 - x2217 - x4 * (x7 * x1968 + x6 * x1969)
-        - me * (x7 * (x2025 * pr50 - x2026 * pr378) - x2027 * pr19)
-        - (x7 * (x5 * x2029 - x2030 * pr37) + x6 * x2032) * pr22);
-    du[70usize] = x2265 + x2266 - x6 * x1968
-        + me * (x7 * (x2048 * pr49 + x2047 * pr50) + x2049 * pr19)
-        + (x7 * (x4 * x2053 + x5 * x2052) + x6 * x2054) * pr22
+    du[68usize] = -(x419 + x420 - x2143 + x2144 + x2145 + x2152 - x2153
+        - me * (x7 * (x2015 * pr49 + x129 * x2013 * pr34) - x2013 * pr187)
+        - (x7 * (x4 * x2018 + x2016 * pr34) - x2016 * pr91) * pr22);
+    du[69usize] = -(x439 + x2212 - x2213 - x2218 - x4 * (x7 * x1969 + x6 * x1970)
+        - me * (x7 * (x2026 * pr50 - x2027 * pr378) - x2028 * pr19)
+        - (x7 * (x5 * x2030 - x2031 * pr37) + x6 * x2033) * pr22);
+    du[70usize] = x2265 + x2266 - x6 * x1969
+        + me * (x7 * (x2049 * pr49 + x2048 * pr50) + x2050 * pr19)
+        + (x7 * (x4 * x2054 + x5 * x2053) + x6 * x2055) * pr22
         + if11 * (2.0 * x185 - x237 + x274 - x2259) + x7 * (x245 + x276 - pr175 - x453);
     du[71usize] = 0.0;
     du[72usize] = -(ie31 * x2303
-        - me * (x7 * (x2073 * pr49 + x2072 * pr50) - x2074 * pr19)
+        - me * (x7 * (x2074 * pr49 + x2073 * pr50) - x2075 * pr19)
         - (x7 * (x4 * pr103 + x5 * pr129) - x6 * pr155) * pr22);
     du[73usize] = x2306;
     du[74usize] = 0.0;
@@ -8442,52 +8443,52 @@ pub fn dynamics_jacobian(
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
-    du[90usize] = x2165 + x2166 - x2167 + x2168 + x2169
-        - mj * (x555 * x2021 - x551 * x2020) + x2359 - x2360
-        - (x2018 * pr2 + x548 * x2019) * pr17;
+    du[90usize] = x2166 + x2167 - x2168 + x2169 + x2170
+        - mj * (x558 * x2022 - x554 * x2021) + x2359 - x2360
+        - (x2019 * pr2 + x551 * x2020) * pr17;
     du[91usize] = x2225 - x2226 + x2227 - x2228 - x2229
-        + (x2034 * pr120 + x2036 * pr5 - x33 * x2035) * pr17 - x2361 - x2362
-        + mj * (x554 * x2040 + x551 * x2038 + x168 * x2039);
+        + (x2035 * pr120 + x2037 * pr5 - x33 * x2036) * pr17 - x2361 - x2362
+        + mj * (x557 * x2041 + x554 * x2039 + x168 * x2040);
     du[92usize] = x2272 - x2273 + x2274 + x2275 + x2276
-        + mj * (x551 * x2066 - x168 * x2068 + x554 * x2069) + x2363 + x2364
-        + (x2061 * pr5 + x33 * x2060 + x2058 * pr2) * pr17;
+        + mj * (x554 * x2067 - x168 * x2069 + x557 * x2070) + x2363 + x2364
+        + (x2062 * pr5 + x33 * x2061 + x2059 * pr2) * pr17;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
     du[96usize] = d5_flexible_rider.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2308
-        - x2365 + x2366 + (x2082 * pr80 - x2081 * pr114 + x2080 * pr60) * pr17
-        - mj * (x168 * x2091 + x554 * x2092 + x551 * x2089);
-    du[97usize] = mj * (x551 * x2097 - x554 * x2100 + x168 * x2099) - x2367 + x2368;
-    du[98usize] = -(mj * (x551 * x2104 - x554 * x2106 + x168 * x2105) + x2369 + x2370);
+        - x2365 + x2366 + (x2083 * pr80 - x2082 * pr114 + x2081 * pr60) * pr17
+        - mj * (x168 * x2092 + x557 * x2093 + x554 * x2090);
+    du[97usize] = mj * (x554 * x2098 - x557 * x2101 + x168 * x2100) - x2367 + x2368;
+    du[98usize] = -(mj * (x554 * x2105 - x557 * x2107 + x168 * x2106) + x2369 + x2370);
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2359 - x2360 - mj * (x559 * x2020 + x562 * x2021);
-    du[102usize] = -(x2361 + x2362 + mj * (x559 * x2038 - x561 * x2040 - x175 * x2039));
-    du[103usize] = x2363 + x2364 - mj * (x559 * x2066 - x561 * x2069 + x175 * x2068);
+    du[101usize] = x2359 - x2360 - mj * (x562 * x2021 + x565 * x2022);
+    du[102usize] = -(x2361 + x2362 + mj * (x562 * x2039 - x564 * x2041 - x175 * x2040));
+    du[103usize] = x2363 + x2364 - mj * (x562 * x2067 - x564 * x2070 + x175 * x2069);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = -(x2365 - x2366 + mj * (x175 * x2091 - x559 * x2089 + x561 * x2092));
+    du[107usize] = -(x2365 - x2366 + mj * (x175 * x2092 - x562 * x2090 + x564 * x2093));
     du[108usize] = c10 * damping_factor - x2367 + x2368
-        - mj * (x559 * x2097 + x561 * x2100 - x175 * x2099);
-    du[109usize] = -(x2369 + x2370 - mj * (x559 * x2104 + x561 * x2106 - x175 * x2105));
+        - mj * (x562 * x2098 + x564 * x2101 - x175 * x2100);
+    du[109usize] = -(x2369 + x2370 - mj * (x562 * x2105 + x564 * x2107 - x175 * x2106));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
-    du[112usize] = x2189 + x2190 - x2191 - x2192 - x2193
-        + (x572 * x2021 - x566 * x2020) * pr25;
+    du[112usize] = x2190 + x2191 - x2192 - x2193 - x2194
+        + (x575 * x2022 - x569 * x2021) * pr25;
     du[113usize] = -(x2249 + x2250 + x2251 - x2252 - x2253
-        + (x570 * x2040 - x2039 * pr0 + x566 * x2038) * pr25);
+        + (x573 * x2041 - x2040 * pr0 + x569 * x2039) * pr25);
     du[114usize] = x2291 + x2292 - x2293 - x2294 + x2295
-        - (x566 * x2066 + x2068 * pr0 + x570 * x2069) * pr25;
+        - (x569 * x2067 + x2069 * pr0 + x573 * x2070) * pr25;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
     du[118usize] = -(x2331 + x2332 + x2333 - x2334 - x2335
-        + (x2091 * pr0 - x570 * x2092 - x566 * x2089) * pr25);
+        + (x2092 * pr0 - x573 * x2093 - x569 * x2090) * pr25);
     du[119usize] = -(x2331 + x2333 - x2334 + x2340 - x2341
-        + (x566 * x2097 - x570 * x2100 - x2099 * pr0) * pr25);
+        + (x569 * x2098 - x573 * x2101 - x2100 * pr0) * pr25);
     du[120usize] = c11 * damping_factor - pr153
-        + (x566 * x2104 - x570 * x2106 - x2105 * pr0) * pr25;
+        + (x569 * x2105 - x573 * x2107 - x2106 * pr0) * pr25;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -9516,6 +9517,1604 @@ pub fn acceleration_constraint_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 2774 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 121usize],
+    k_u: &mut [f64; 121usize],
+    r_q: &mut [f64; 121usize],
+    r_u: &mut [f64; 121usize],
+    r_r: &mut [f64; 77usize],
+    g_q: &mut [f64; 55usize],
+    c_q: &mut [f64; 55usize],
+    c_u: &mut [f64; 55usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4_lateral = p[26usize];
+    let d5_lateral = p[27usize];
+    let fcl = r[3usize];
+    let lam_ = p[28usize];
+    let d4_flexible_rider = p[29usize];
+    let d5_flexible_rider = p[30usize];
+    let l5 = p[31usize];
+    let l6 = p[32usize];
+    let l7 = p[33usize];
+    let l8 = p[34usize];
+    let mh = p[35usize];
+    let mj = p[36usize];
+    let ih11 = p[37usize];
+    let ih22 = p[38usize];
+    let ih33 = p[39usize];
+    let ih31 = p[40usize];
+    let ij11 = p[41usize];
+    let ij22 = p[42usize];
+    let ij33 = p[43usize];
+    let ij31 = p[44usize];
+    let k9 = p[45usize];
+    let c9 = p[46usize];
+    let k10 = p[47usize];
+    let c10 = p[48usize];
+    let k11 = p[49usize];
+    let c11 = p[50usize];
+    let stiffness_factor = p[51usize];
+    let damping_factor = p[52usize];
+    let bfr01 = p[53usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let u9d = a[8usize];
+    let u10d = a[9usize];
+    let u11d = a[10usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = x0 * x4;
+    let x7 = x1 * x5;
+    let x8 = x6 + x7;
+    let x9 = x0 * x5;
+    let x10 = x1 * x4;
+    let x11 = x9 - x10;
+    let x12 = d4_flexible_rider * x11;
+    let x13 = d4_flexible_rider * x8;
+    let x14 = d4_flexible_rider * x5;
+    let x15 = d4_flexible_rider * x4;
+    let x16 = l5 * x8;
+    let x17 = l5 * x11;
+    let x18 = l5 * x4;
+    let x19 = l5 * x5;
+    let x20 = d5_flexible_rider - l6;
+    let pr13 = u5 * x0;
+    let x21 = d2 * pr13;
+    let x22 = l1 * x0;
+    let x23 = l2 * x1;
+    let x24 = x22 + x23;
+    let x25 = l2 * x0;
+    let x26 = l1 * x1;
+    let x27 = x25 - x26;
+    let x28 = rr - x25 + x26;
+    let x29 = x24.powi(2i32);
+    let x30 = l4 * x1;
+    let x31 = l4 * x0;
+    let x32 = d2 + l4;
+    let x33 = d3 + l3;
+    let x34 = x0 * x32;
+    let x35 = x1 * x32;
+    let pr9 = u5 * x1;
+    let x36 = d2 * pr9;
+    let pr59 = bfr01 * x20;
+    let x37 = pr59;
+    let x38 = ic11 * x0;
+    let x39 = ic31 * x1;
+    let x40 = ic31 * x0;
+    let x41 = ic33 * x1;
+    let x42 = ie31 * x1;
+    let x43 = ie33 * x1;
+    let x44 = ih11 * x8;
+    let x45 = ih31 * x8;
+    let x46 = x0 * d4_lateral + x1 * d5_lateral;
+    let x47 = x0 * d5_lateral;
+    let x48 = x1 * d4_lateral;
+    let x49 = if22 * u8d;
+    let x50 = ic11 * x1;
+    let x51 = ic33 * x0;
+    let x52 = ie31 * x0;
+    let x53 = ie33 * x0;
+    let x54 = ih11 * x11;
+    let x55 = ih31 * x11;
+    let x56 = ie11 * x0;
+    let x57 = x5 * x8;
+    let x58 = x4 * x8;
+    let x59 = l3 * x0;
+    let x60 = l3 * x1;
+    let x61 = l6 * x5;
+    let x62 = l6 * x4;
+    let x63 = l6 * x8;
+    let x64 = l6 * x11;
+    let x65 = l7 * x4;
+    let x66 = l8 * x5;
+    let x67 = l7 * x5;
+    let x68 = l8 * x4;
+    let x69 = l7 * x11;
+    let x70 = l8 * x8;
+    let x71 = l7 * x8;
+    let x72 = l8 * x11;
+    let pr52 = mc * x24;
+    let x73 = pr52;
+    let x74 = x12 - x16 + x64;
+    let x75 = d5_flexible_rider * x11;
+    let x76 = x64 + x11 * x20 - x75;
+    let x77 = bfr01 * x76;
+    let x78 = x12 - x71 + x72 + x75 + x77;
+    let x79 = rr - x13 - x17 - x63;
+    let x80 = d5_flexible_rider * x8;
+    let x81 = x63 + x8 * x20 - x80;
+    let x82 = bfr01 * x81;
+    let x83 = rr - x13 - x69 - x70 - x80 - x82;
+    let x84 = d1 + d3 + l3;
+    let x85 = x1 * x84;
+    let x86 = x34 - x85;
+    let x87 = x0 * x84;
+    let x88 = x35 + x87;
+    let x89 = d1 + d3;
+    let x90 = x1 * x89;
+    let x91 = x3 - x90;
+    let x92 = x0 * x89;
+    let x93 = x2 + x92;
+    let x94 = x15 + x19 + x62;
+    let x95 = x14 - x18 + x61;
+    let pr39 = me * x33;
+    let pr18 = d3 * mf;
+    let x96 = pr39 + pr18;
+    let x97 = d5_flexible_rider + l8;
+    let pr2 = l6 * mh;
+    let pr8 = mj * x97;
+    let x98 = pr2 + pr8;
+    let x99 = l8 + x37;
+    let x100 = x13 + x17 + x63;
+    let x101 = x13 + x69 + x70 + x80 + x82;
+    let pr21 = me * x88;
+    let x102 = pr21;
+    let pr26 = mf * x93;
+    let x103 = pr26;
+    let x104 = x11 * pr2 + x11 * pr8;
+    let x105 = x72 + x11 * pr59;
+    let x106 = x70 + x8 * pr59;
+    let pr89 = mc * x27;
+    let x107 = pr89;
+    let x108 = me * x86;
+    let x109 = mf * x91;
+    let x110 = u5 + u8;
+    let pr4 = u3 * x11;
+    let x111 = pr4;
+    let pr1 = u3 * x8;
+    let x112 = pr1;
+    let x113 = ie11 * x1;
+    let x114 = x52 - x113;
+    let x115 = x42 - x53;
+    let x116 = x45 + x54;
+    let x117 = ih33 * x8;
+    let x118 = x55 + x117;
+    let x119 = ij11 * x11;
+    let x120 = ij31 * x8;
+    let x121 = x119 + x120;
+    let x122 = ij31 * x11;
+    let x123 = ij33 * x8;
+    let x124 = x122 + x123;
+    let x125 = x27 * x28;
+    let x126 = fcl * (x47 - x48);
+    let x127 = x42 + x56;
+    let x128 = x8 * x116;
+    let x129 = x44 - x55;
+    let x130 = x11 * x129;
+    let x131 = ih33 * x11;
+    let x132 = x45 - x131;
+    let x133 = x8 * x132;
+    let x134 = x8 * x121;
+    let x135 = ij11 * x8;
+    let x136 = x122 - x135;
+    let x137 = ij33 * x11;
+    let x138 = x120 - x137;
+    let x139 = x8 * x138;
+    let x140 = x27 * pr52;
+    let x141 = x11 * x118;
+    let x142 = x11 * x136;
+    let x143 = x11 * x124;
+    let x144 = x8 * x129;
+    let x145 = x11 * x132;
+    let x146 = x8 * x136;
+    let x147 = x11 * x138;
+    let x148 = x44 - x55 - x122 + x135 + x101 * pr8 + x100 * pr2;
+    let pr14 = mj * x99;
+    let x149 = x122 - x135 - x101 * pr14;
+    let x150 = x86 * pr39;
+    let x151 = x91 * pr18;
+    let x152 = d3 - rf * x1;
+    let x153 = u5.powi(2i32) * ij31;
+    let x154 = u1d * x98;
+    let x155 = ih22 * x8;
+    let x156 = ij22 * x8;
+    let pr95 = ij22 * x11;
+    let x157 = pr95;
+    let x158 = fcl * x46;
+    let x159 = x45 + x54 + x119 + x120 + x78 * pr8 + x74 * pr2;
+    let x160 = x119 + x120 + x78 * pr14;
+    let x161 = x33 * pr21;
+    let x162 = x93 * pr18;
+    let pr100 = lam_1 * x152;
+    let x163 = pr100;
+    let pr94 = ih22 * x11;
+    let x164 = pr94;
+    let x165 = lam_5 * x93;
+    let pr37 = rf * x0;
+    let x166 = lam_5 * pr37;
+    let x167 = x84 * pr9;
+    let x168 = x84 * pr13;
+    let pr43 = u3 * x91;
+    let x169 = pr43;
+    let x170 = x89 * pr9;
+    let x171 = x89 * pr13;
+    let pr6 = u3 * mf;
+    let pr38 = d3 * pr6;
+    let x172 = pr38;
+    let pr46 = u3 * pr2;
+    let x173 = pr46;
+    let pr55 = if22 * x110;
+    let x174 = x0 * pr55;
+    let x175 = x5 * x11;
+    let x176 = x58 + x175;
+    let x177 = x4 * x11;
+    let x178 = x57 - x177;
+    let x179 = x116 * pr1;
+    let x180 = x118 * pr4;
+    let x181 = x121 * pr1;
+    let x182 = x124 * pr4;
+    let x183 = -u3;
+    let x184 = pr55;
+    let x185 = id22 * (u5 + u6);
+    let x186 = ih22 * pr1;
+    let x187 = ih22 * pr4;
+    let x188 = ij22 * pr1;
+    let x189 = ij22 * pr4;
+    let x190 = -u1;
+    let pr35 = u5 * x93;
+    let x191 = pr35;
+    let x192 = -(u3 * x152);
+    let x193 = u2d - u1 * u3;
+    let x194 = -(u1d + u2 * u3);
+    let x195 = bfr01 - 1.0;
+    let x196 = ie33 + if11;
+    let x197 = u5.powi(2i32) * x27;
+    let x198 = x32 * pr13;
+    let x199 = x32 * pr9;
+    let pr5 = u5 * x8;
+    let x200 = l5 * pr5;
+    let pr7 = u5 * x11;
+    let x201 = l5 * pr7;
+    let x202 = 2.0 * x25 - 2.0 * x26;
+    let x203 = 2.0 * x22 + 2.0 * x23;
+    let x204 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
+    let x205 = 2.0 * d2 + 2.0 * l4;
+    let x206 = 2.0 * d3 + 2.0 * l3;
+    let pr0 = l7 * x195;
+    let x207 = l7 - pr0;
+    let x208 = x0 - x58 - x175;
+    let x209 = x1 - x57 + x177;
+    let x210 = l6 * pr5;
+    let x211 = x94 * pr13;
+    let x212 = x95 * pr9;
+    let x213 = x211 + x212;
+    let x214 = x201 + d4_flexible_rider * pr5 + x210 + x211 + x212;
+    let x215 = l7 * pr7;
+    let x216 = d4_flexible_rider + d5_flexible_rider;
+    let x217 = x4 * x216;
+    let pr83 = u5 * bfr01;
+    let x218 = (x62 + x4 * x20 - d5_flexible_rider * x4) * pr83;
+    let x219 = u5 * (x67 + x68 + x217) + x218;
+    let x220 = x5 * x216;
+    let x221 = (x61 + x5 * x20 - d5_flexible_rider * x5) * pr83;
+    let x222 = x221 - u5 * (x65 - x66 - x220);
+    let x223 = x0 * x219;
+    let x224 = x1 * x222;
+    let x225 = x223 + x224;
+    let x226 = u3 * (l8 * pr5 + x215 + x223 + x224 + x216 * pr5);
+    let pr30 = u3 * bfr01;
+    let x227 = (x210 + x20 * pr5 - d5_flexible_rider * pr5) * pr30;
+    let x228 = x226 + x227;
+    let pr27 = mh * x74;
+    let pr22 = mj * x78;
+    let x229 = x73 - pr27 - pr22 + x102 + x103;
+    let x230 = rr - x34 + x85;
+    let x231 = rr - x3 + x90;
+    let pr51 = rr * md;
+    let pr58 = mh * x79;
+    let pr28 = mj * x83;
+    let pr53 = me * x230;
+    let pr54 = mf * x231;
+    let x232 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
+    let x233 = x167 - x198;
+    let pr49 = u5 * x91;
+    let x234 = pr49;
+    let x235 = x167 - x198 - u5 * (x31 - x60) - x234;
+    let x236 = x21 - x170;
+    let x237 = x21 - x170 + x234;
+    let x238 = x168 + x199;
+    let x239 = x168 + x191 + x199 + u5 * (x30 + x59);
+    let x240 = x36 + x171;
+    let x241 = x36 + x171 + x191;
+    let x242 = l6 * pr7;
+    let x243 = x95 * pr13;
+    let x244 = x94 * pr9;
+    let x245 = x243 - x244;
+    let x246 = x200 - d4_flexible_rider * pr7 - x242 - x243 + x244;
+    let x247 = x0 * x222;
+    let x248 = x1 * x219;
+    let x249 = l7 * pr5;
+    let x250 = (x242 + x20 * pr7 - d5_flexible_rider * pr7) * pr30
+        + u3 * (x247 - x248 - x249 + l8 * pr7 + x216 * pr7);
+    let pr11 = u3 * mc;
+    let pr34 = u5 * x24;
+    let x251 = pr11 * pr34;
+    let pr3 = u3 * me;
+    let x252 = x239 * pr3;
+    let x253 = x241 * pr6;
+    let pr12 = u3 * mh;
+    let x254 = x246 * pr12;
+    let x255 = mj * x250;
+    let x256 = u3.powi(2i32) * x27 + x197;
+    let x257 = d4_flexible_rider + l6;
+    let x258 = x5 * x257;
+    let x259 = x18 - x258;
+    let x260 = x4 * x257;
+    let x261 = x19 + x260;
+    let x262 = x1 * x261 + x0 * x259;
+    let x263 = d4_flexible_rider + d5_flexible_rider + l8;
+    let x264 = x5 * x263;
+    let x265 = x65 - x264;
+    let x266 = x4 * x263;
+    let x267 = x67 + x266;
+    let x268 = x1 * x267 + x0 * x265;
+    let x269 = x73 + x102 + x103 + mh * x262 + mj * x268;
+    let pr36 = u5 * x233;
+    let x270 = pr36;
+    let x271 = x270 - u3.powi(2i32) * (x3 + x31 - x60 - x90);
+    let x272 = u5 * x236;
+    let x273 = x272 + u3.powi(2i32) * x91;
+    let pr50 = u5 * x213;
+    let x274 = pr50;
+    let x275 = x274 + u3.powi(2i32) * x100;
+    let x276 = x81 * pr30;
+    let pr25 = u5 * x225;
+    let x277 = pr25;
+    let x278 = x277 + u3 * (u3 * (x13 + x69 + x70 + x80) + x276);
+    let x279 = u5d * x269;
+    let pr62 = u11d * pr0;
+    let x280 = x11 * pr62;
+    let x281 = u3d + x11 * u9d + x11 * u10d;
+    let x282 = x0 * x261;
+    let x283 = x1 * x259;
+    let x284 = x282 - x283;
+    let x285 = x0 * x267;
+    let x286 = x1 * x265;
+    let x287 = x285 - x286;
+    let pr19 = mj * x287;
+    let x288 = x107 + x108 + x109 + mh * x284 + pr19;
+    let pr78 = u3.powi(2i32) * x24;
+    let pr88 = u5.powi(2i32) * x24;
+    let x289 = pr78 + pr88;
+    let x290 = u5 * x238 + u3.powi(2i32) * (x2 + x30 + x59 + x92);
+    let pr85 = u5 * x240;
+    let pr80 = u3.powi(2i32) * x93;
+    let x291 = pr85 + pr80;
+    let pr86 = u5 * x245;
+    let pr48 = u3.powi(2i32) * x74;
+    let x292 = pr86 + pr48;
+    let x293 = x76 * pr30;
+    let x294 = u3 * (x12 - x71 + x72 + x75) + x293;
+    let x295 = u5 * (x247 - x248);
+    let pr76 = u3 * x294;
+    let x296 = pr76;
+    let x297 = x295 + x296;
+    let x298 = u3.powi(2i32) * x231;
+    let x299 = rr - x3 - x31 + x60 + x90;
+    let x300 = u3.powi(2i32) * x79;
+    let x301 = x276 - u3 * (rr - x13 - x69 - x70 - x80);
+    let x302 = x107 + x108 + x109 + mh * x100 + mj * x101;
+    let x303 = u3 * (x39 - x51);
+    let x304 = u3 * (x40 - x50);
+    let x305 = id11 - id22;
+    let x306 = u3 * x114;
+    let x307 = u3 * x115;
+    let x308 = if11 - if22;
+    let x309 = x8.powi(2i32) - 1.0 + x11.powi(2i32);
+    let x310 = u3 * x118;
+    let pr24 = u3 * x309;
+    let x311 = x186 - x310 - x129 * pr24;
+    let x312 = u3 * x116;
+    let x313 = x187 - x312 + x132 * pr24;
+    let x314 = u3 * x124;
+    let x315 = x136 * pr24;
+    let x316 = x188 - x314 + x315;
+    let x317 = u3 * x121;
+    let x318 = x138 * pr24;
+    let x319 = x189 - x317 + x318;
+    let x320 = x88.powi(2i32);
+    let x321 = x86 * x230;
+    let x322 = x93.powi(2i32);
+    let x323 = x91 * x231;
+    let x324 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x125)
+        + me * (x320 - x321) + mf * (x322 - x323) - mh * (x79 * x284 + x74 * x262)
+        - mj * (x83 * x287 + x78 * x268);
+    let pr29 = u3 * x0;
+    let x325 = ie22 * pr29 + x307;
+    let pr15 = u3 * x1;
+    let x326 = ie22 * pr15 + x306;
+    let x327 = rf - rr + x3 - x90;
+    let x328 = x304 + x306;
+    let x329 = x0 * x328;
+    let x330 = x303 + x307;
+    let x331 = x1 * x330;
+    let pr82 = u3.powi(2i32) * x305;
+    let pr33 = u3.powi(2i32) * x308;
+    let x332 = x1 * pr82 + x1 * pr33 - u3 * (ic22 * pr15 + x304) - u3 * x326;
+    let pr92 = x0 * pr33;
+    let x333 = u3 * (ic22 * pr29 + x303) - x0 * pr82 + u3 * x325 - pr92;
+    let x334 = ic11 + ic22;
+    let x335 = x0 * x334;
+    let x336 = u3 * (x40 + x41);
+    let x337 = x1 * x334;
+    let x338 = ic22 + ic33;
+    let x339 = x1 * x338;
+    let x340 = u3 * (x38 + x39);
+    let x341 = x0 * x338;
+    let x342 = u3 * (x43 + x52);
+    let x343 = ie11 + ie22;
+    let x344 = x1 * x343;
+    let x345 = u3 * x127;
+    let x346 = ie22 + ie33;
+    let x347 = x0 * x346;
+    let x348 = x42 - x347;
+    let pr72 = u3 * x4;
+    let x349 = x176 * pr72;
+    let pr73 = u3 * x5;
+    let x350 = x178 * pr73;
+    let x351 = u5 * pr1 + u5 * (x112 - x349 - x350);
+    let x352 = x176 * pr73;
+    let x353 = x178 * pr72;
+    let x354 = u5 * pr4 + u5 * (x111 - x352 + x353);
+    let x355 = u3 * x132;
+    let x356 = ih31 * x351;
+    let x357 = u5 * (x187 + x355) + x356 + ih11 * x354;
+    let x358 = x356 - ih33 * x354 - u5 * (x187 - x312);
+    let x359 = ih31 * x354;
+    let x360 = u5 * (x186 - u3 * x129) + ih33 * x351 + x359;
+    let x361 = ij11 * x351;
+    let x362 = ij31 * x354;
+    let x363 = x361 - x362 + u5 * (x188 - x314);
+    let x364 = x52 - x150 - x151 + x1 * x196;
+    let pr10 = mj * pr0;
+    let x365 = x120 - x137 + x101 * pr10;
+    let x366 = x0 * x343;
+    let x367 = x1 * x346;
+    let x368 = x359 - u5 * (x186 - x310) - ih11 * x351;
+    let x369 = u3 * x138;
+    let x370 = u5 * (x189 + x369);
+    let x371 = ij31 * x351;
+    let x372 = ij11 * x354;
+    let x373 = x370 + x371 + x372;
+    let x374 = u5 * (x188 + u3 * x136);
+    let x375 = ij33 * x351;
+    let x376 = x362 + x374 + x375;
+    let x377 = x371 - u5 * (x189 - x317) - ij33 * x354;
+    let x378 = 2.0 * x40 + x41 + x43 - x50 + 2.0 * x52 - x113;
+    let x379 = x0 * x378;
+    let x380 = x38 + 2.0 * x39 + 2.0 * x42 - x51 - x53 + x56;
+    let x381 = x1 * x380;
+    let x382 = x11 * x116 - x144 + x8 * x118 + x11 * x121 + x8 * x124
+        + mh * (x79 * x100 + x74.powi(2i32)) + mj * (x83 * x101 + x78.powi(2i32)) + x145
+        + x146 + x147 + mc * (x29 + x125) - x0 * x380 - x1 * x378 + me * (x320 + x321)
+        + mf * (x322 + x323);
+    let x383 = u5 * (x303 + u3 * (x39 + x335)) + u5 * (x340 + u3 * (x39 - x341))
+        + u5 * (x345 + u3 * x348) + u5 * (x307 + u3 * (x42 + x366));
+    let x384 = u5 * (x336 + u3 * (x40 - x337)) + u5 * (x304 + u3 * (x40 + x339))
+        + u5 * (x342 + u3 * (x52 - x344)) + u5 * (x306 + u3 * (x52 + x367));
+    let x385 = ie11 - ie22 + if11 - if22;
+    let x386 = x52 - x150 - x151 - x1 * x385;
+    let x387 = ie11 - ie22;
+    let x388 = u5 * if11;
+    let x389 = x49 - u5.powi(2i32) * ie31 + x325 * pr15 - x1 * pr92
+        + u3 * (x114 * pr29 - x115 * pr15);
+    let x390 = x326 * pr15 + u5.powi(2i32) * x387 - u5 * (x184 - x388)
+        - x1.powi(2i32) * pr33;
+    let x391 = x179 - x180;
+    let x392 = u5.powi(2i32) * ih31 - u3 * (x179 - pr1 * pr94);
+    let x393 = pr1 * pr95;
+    let x394 = u3 * (x181 - x393);
+    let x395 = x153 - x394;
+    let x396 = x118 * pr1;
+    let pr93 = ih22 * x8.powi(2i32);
+    let x397 = u3 * (x396 - u3 * pr93) + u5.powi(2i32) * (ih22 - ih33);
+    let x398 = x124 * pr1;
+    let pr71 = u3 * ij22;
+    let x399 = u3 * (x398 - x8.powi(2i32) * pr71);
+    let x400 = ij22 - ij33;
+    let x401 = u5.powi(2i32) * x400;
+    let x402 = x399 + x401;
+    let x403 = x181 - x182;
+    let x404 = x284 * pr2;
+    let x405 = x55 + x117 + x122 + x123 - x155 - x156 - x404 - x287 * pr8;
+    let x406 = x11 * x402;
+    let x407 = x403 * pr1;
+    let x408 = x8 * x395;
+    let x409 = x295 + x296 - u3.powi(2i32) * x78;
+    let x410 = x122 + x123 - x156 - l8 * pr19;
+    let x411 = x153 - u3 * (x182 - x393);
+    let x412 = x121 * pr4;
+    let x413 = u3 * (x412 - x11.powi(2i32) * pr71);
+    let x414 = u5.powi(2i32) * (ij11 - ij22);
+    let x415 = x413 - x414;
+    let x416 = x119 + x120 - x157 - l7 * pr19;
+    let x417 = x403 * pr4;
+    let x418 = x42 - x161 - x162 - x0 * x196;
+    let x419 = x122 + x123 + x78 * pr10;
+    let pr75 = u3 * x235;
+    let x420 = x88 * pr75;
+    let pr74 = u3 * x93;
+    let x421 = x237 * pr74;
+    let x422 = x42 - x161 - x162 + x0 * x385;
+    let x423 = x45 + x120 - x131 - x137 + x157 + x164 - x262 * pr2 - x268 * pr8;
+    let x424 = x8 * x402;
+    let x425 = x11 * x395;
+    let x426 = g * x98;
+    let x427 = x277 + u3.powi(2i32) * x83;
+    let pr57 = l8 * mj;
+    let x428 = x120 - x137 + x157 - x268 * pr57;
+    let pr56 = l7 * mj;
+    let x429 = x122 - x135 + x156 + x268 * pr56;
+    let x430 = x116 * pr4;
+    let pr91 = x0 * x33;
+    let x431 = ie31 - me * (x86 * pr91 + x1 * x33 * x88) - (x0 * x91 + x1 * x93) * pr18;
+    let x432 = u3 * (x0 * x110 - u8 * x0);
+    let pr97 = x11 * x97;
+    let pr96 = x8 * x268;
+    let x433 = ih31 + ij31 - mj * (x287 * pr97 + x97 * pr96)
+        - (x11 * x284 + x8 * x262) * pr2;
+    let x434 = ij31 - mj * (x105 * x287 + x106 * x268);
+    let x435 = x11 * x287 + pr96;
+    let x436 = ij33 - x435 * pr10;
+    let x437 = x45 + x120 - x131 - x137 + x157 + x164;
+    let x438 = ih22 - ih33 + ij22 - ij33;
+    let x439 = u11d * x436;
+    let x440 = ij31 - x435 * pr57;
+    let x441 = x120 - x137 + x157;
+    let x442 = u5 * x441;
+    let x443 = ij11 - ij22 - x435 * pr56;
+    let x444 = ij31 + (x8 * x287 - x11 * x268) * pr10;
+    let x445 = x122 - x135 + x156;
+    let x446 = u5 * x445;
+    let x447 = (ie22 - if11 + if22) * pr15;
+    let x448 = g * x96;
+    let x449 = ih11 + ij11;
+    let x450 = x11 * x297;
+    let pr103 = x225 * pr5;
+    let x451 = pr103;
+    let pr32 = u3.powi(2i32) * x97;
+    let x452 = x450 - pr32 + x451;
+    let x453 = g * x8 + x11 * u1d;
+    let x454 = l8 * x453;
+    let x455 = u5d * x440;
+    let x456 = l7 * x453;
+    let x457 = u5d * x443;
+    let x458 = x450 + x451 - u3.powi(2i32) * x99;
+    let x459 = x453 * pr0;
+    let x460 = u5d * x436;
+    let x461 = x2 + x30 + x35 + x59 + x87 + x92;
+    let x462 = 2.0 * x2 + 2.0 * x92;
+    let x463 = 2.0 * x12 - 2.0 * x16 + 2.0 * x64;
+    let x464 = x293 + u3 * (2.0 * x12 - 2.0 * x71 + 2.0 * x72 + 2.0 * x75 + x77);
+    let x465 = 2.0 * rr - x3 - x31 - x34 + x60 + x85 + x90;
+    let x466 = 2.0 * rr - 2.0 * x3 + 2.0 * x90;
+    let x467 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x63;
+    let x468 = x276
+        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x69 - 2.0 * x70 - 2.0 * x80 - x82);
+    let x469 = x14 - 2.0 * x18 + x61 + x258;
+    let x470 = x15 + 2.0 * x19 + x62 + x260;
+    let x471 = x469 * pr13 - x470 * pr9;
+    let x472 = x221 - u5 * (2.0 * x65 - x66 - x220 - x264);
+    let x473 = x218 + u5 * (2.0 * x67 + x68 + x217 + x266);
+    let x474 = x0 * x472 - x1 * x473;
+    let x475 = 2.0 * x168 + x205 * pr9;
+    let x476 = x171 + u5 * (2.0 * x2 + x92);
+    let pr20 = u5 * mc;
+    let pr65 = x203 * pr20;
+    let x477 = pr65;
+    let x478 = mf * x476;
+    let x479 = 2.0 * d5_flexible_rider + 2.0 * l8;
+    let x480 = 2.0 * l8 + x37;
+    let x481 = x201 + x211 + x212 + x257 * pr5;
+    let x482 = x167 - x198 - u5 * x86;
+    let x483 = x170 - u5 * (2.0 * x3 - x90);
+    let x484 = x215 + x223 + x224 + x263 * pr5;
+    let x485 = x247 - x248 - x249 + x263 * pr7;
+    let pr84 = u5 * x88;
+    let x486 = x168 + x199 + pr84;
+    let x487 = x200 - x243 + x244 - x257 * pr7;
+    let x488 = x3 + x31 + x34 - x60 - x85 - x90;
+    let x489 = 2.0 * x3 - 2.0 * x90;
+    let x490 = x13 + x17 + x63 + x282 - x283;
+    let x491 = x276 + u3 * (x13 + x69 + x70 + x80 + x285 - x286);
+    let x492 = x6 + x7 + x4 * x208 + x5 * x209;
+    let x493 = x9 - x10 - x4 * x209 + x5 * x208;
+    let x494 = x122 + x123 - x156;
+    let x495 = u5 * x494;
+    let pr16 = u5 * x492;
+    let x496 = ij11 * pr16;
+    let pr17 = u5 * x493;
+    let x497 = ij31 * pr17;
+    let x498 = x495 - x496 + x497;
+    let x499 = x119 + x120 - x157;
+    let x500 = ij31 * pr16;
+    let x501 = ij33 * pr17;
+    let x502 = u5 * x499;
+    let x503 = x500 - x501 + x502;
+    let x504 = u5 * (2.0 * x52 - x113 + x367);
+    let x505 = x55 + x117 - x155;
+    let x506 = ih31 * pr17;
+    let x507 = ih11 * pr16 - x506 - u5 * x505;
+    let x508 = x45 + x54 - x164;
+    let x509 = ih31 * pr16;
+    let x510 = u5 * x508 + x509 - ih33 * pr17;
+    let x511 = u5 * (2.0 * x40 - x50 + x339) + x504;
+    let x512 = u5 * (2.0 * x42 - x53 + x366) + u5 * (2.0 * x39 - x51 + x335);
+    let x513 = x509 + u5 * (x45 - x131 + x164) + ih11 * pr17;
+    let x514 = x506 + ih33 * pr16 - u5 * (x44 - x55 - x155);
+    let x515 = u5 * (2.0 * x42 + x56 - x347);
+    let x516 = ij11 * pr17;
+    let x517 = x442 + x500 + x516;
+    let x518 = ij33 * pr16;
+    let x519 = x446 + x497 + x518;
+    let x520 = u5 * (x38 + 2.0 * x39 - x341) + x515;
+    let x521 = u5 * (2.0 * x40 + x41 - x337) + u5 * (x43 + 2.0 * x52 - x344);
+    let x522 = 2.0 * x112 - x349 - x350;
+    let x523 = 2.0 * x111 - x352 + x353;
+    let x524 = u3 * x508 + ih31 * x522 - ih33 * x523;
+    let x525 = u3 * x494;
+    let x526 = ij11 * x522;
+    let x527 = ij31 * x523;
+    let x528 = x525 - x526 + x527;
+    let x529 = ih11 * x522;
+    let x530 = ih31 * x523;
+    let x531 = u3 * x505 - x529 + x530;
+    let x532 = u3 * x499;
+    let x533 = ij31 * x522;
+    let x534 = ij33 * x523;
+    let x535 = x532 + x533 - x534;
+    let x536 = u3 * (2.0 * x40 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x52 - x1 * (ie11 - ie22 - ie33));
+    let x537 = u3 * (2.0 * x39 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x42 + x0 * (ie11 + ie22 - ie33));
+    let x538 = x184 - 2.0 * x388 - u5 * (ie11 - ie22 + ie33);
+    let x539 = ih11 - ih22 + ih33;
+    let x540 = ij11 - ij22 + ij33;
+    let pr87 = u5 * x540;
+    let x541 = pr87;
+    let pr105 = x540 * pr5;
+    let x542 = pr105;
+    let x543 = x540 * pr7;
+    let x544 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x545 = x55 + x117 + x122 + x123 - x155 - x156;
+    let x546 = ih31 + ij31;
+    let x547 = -pr87;
+    let x548 = u3 * x327;
+    let pr23 = u3 * u5;
+    let x549 = x93 * pr23;
+    let x550 = u5d * x93 + x272;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_q[64usize] = 0.0;
+    k_q[65usize] = 0.0;
+    k_q[66usize] = 0.0;
+    k_q[67usize] = 0.0;
+    k_q[68usize] = 0.0;
+    k_q[69usize] = 0.0;
+    k_q[70usize] = 0.0;
+    k_q[71usize] = 0.0;
+    k_q[72usize] = 0.0;
+    k_q[73usize] = 0.0;
+    k_q[74usize] = 0.0;
+    k_q[75usize] = 0.0;
+    k_q[76usize] = 0.0;
+    k_q[77usize] = 0.0;
+    k_q[78usize] = 0.0;
+    k_q[79usize] = 0.0;
+    k_q[80usize] = 0.0;
+    k_q[81usize] = 0.0;
+    k_q[82usize] = 0.0;
+    k_q[83usize] = 0.0;
+    k_q[84usize] = 0.0;
+    k_q[85usize] = 0.0;
+    k_q[86usize] = 0.0;
+    k_q[87usize] = 0.0;
+    k_q[88usize] = 0.0;
+    k_q[89usize] = 0.0;
+    k_q[90usize] = 0.0;
+    k_q[91usize] = 0.0;
+    k_q[92usize] = 0.0;
+    k_q[93usize] = 0.0;
+    k_q[94usize] = 0.0;
+    k_q[95usize] = 0.0;
+    k_q[96usize] = 0.0;
+    k_q[97usize] = 0.0;
+    k_q[98usize] = 0.0;
+    k_q[99usize] = 0.0;
+    k_q[100usize] = 0.0;
+    k_q[101usize] = 0.0;
+    k_q[102usize] = 0.0;
+    k_q[103usize] = 0.0;
+    k_q[104usize] = 0.0;
+    k_q[105usize] = 0.0;
+    k_q[106usize] = 0.0;
+    k_q[107usize] = 0.0;
+    k_q[108usize] = 0.0;
+    k_q[109usize] = 0.0;
+    k_q[110usize] = 0.0;
+    k_q[111usize] = 0.0;
+    k_q[112usize] = 0.0;
+    k_q[113usize] = 0.0;
+    k_q[114usize] = 0.0;
+    k_q[115usize] = 0.0;
+    k_q[116usize] = 0.0;
+    k_q[117usize] = 0.0;
+    k_q[118usize] = 0.0;
+    k_q[119usize] = 0.0;
+    k_q[120usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 0.0;
+    k_u[10usize] = 0.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 1.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 0.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 0.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 1.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 0.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 0.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 1.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 0.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 0.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 1.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 0.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 0.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 1.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 0.0;
+    k_u[64usize] = 0.0;
+    k_u[65usize] = 0.0;
+    k_u[66usize] = 0.0;
+    k_u[67usize] = 0.0;
+    k_u[68usize] = 0.0;
+    k_u[69usize] = 0.0;
+    k_u[70usize] = 0.0;
+    k_u[71usize] = 0.0;
+    k_u[72usize] = 1.0;
+    k_u[73usize] = 0.0;
+    k_u[74usize] = 0.0;
+    k_u[75usize] = 0.0;
+    k_u[76usize] = 0.0;
+    k_u[77usize] = 0.0;
+    k_u[78usize] = 0.0;
+    k_u[79usize] = 0.0;
+    k_u[80usize] = 0.0;
+    k_u[81usize] = 0.0;
+    k_u[82usize] = 0.0;
+    k_u[83usize] = 0.0;
+    k_u[84usize] = 1.0;
+    k_u[85usize] = 0.0;
+    k_u[86usize] = 0.0;
+    k_u[87usize] = 0.0;
+    k_u[88usize] = 0.0;
+    k_u[89usize] = 0.0;
+    k_u[90usize] = 0.0;
+    k_u[91usize] = 0.0;
+    k_u[92usize] = 0.0;
+    k_u[93usize] = 0.0;
+    k_u[94usize] = 0.0;
+    k_u[95usize] = 0.0;
+    k_u[96usize] = 1.0;
+    k_u[97usize] = 0.0;
+    k_u[98usize] = 0.0;
+    k_u[99usize] = 0.0;
+    k_u[100usize] = 0.0;
+    k_u[101usize] = 0.0;
+    k_u[102usize] = 0.0;
+    k_u[103usize] = 0.0;
+    k_u[104usize] = 0.0;
+    k_u[105usize] = 0.0;
+    k_u[106usize] = 0.0;
+    k_u[107usize] = 0.0;
+    k_u[108usize] = 1.0;
+    k_u[109usize] = 0.0;
+    k_u[110usize] = 0.0;
+    k_u[111usize] = 0.0;
+    k_u[112usize] = 0.0;
+    k_u[113usize] = 0.0;
+    k_u[114usize] = 0.0;
+    k_u[115usize] = 0.0;
+    k_u[116usize] = 0.0;
+    k_u[117usize] = 0.0;
+    k_u[118usize] = 0.0;
+    k_u[119usize] = 0.0;
+    k_u[120usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr99 = u7d * x96;
+    let pr40 = x27 * pr11;
+    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x98 - x214 * pr12 - u3d * x229
+        - u4d * x232 - 2.0 * (u5 * pr40) + x235 * pr3 - x237 * pr6
+        - mj * (x226 + x227 - u10d * x99 - pr62);
+    r_q[3usize] = -(u3d * x232 + 2.0 * x251 + x252 + x253 + x254 - x255);
+    r_q[4usize] = -(x279 - me * x271 + mf * x273 + mh * x275 + mj * x278 + mc * x256);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x96 + x0 * pr99);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = u3d * x98 + u9d * x104 + mj * (u10d * x105 + x280);
+    r_q[9usize] = mj * (x280 + l8 * x281);
+    r_q[10usize] = -(mj * (l7 * x281 - x8 * pr62));
+    r_q[11usize] = 0.0;
+    r_q[12usize] = 0.0;
+    r_q[13usize] = -(lam_2 + lam_4 - u5d * x288 + mc * x289 + me * x290 + mf * x291
+        - mh * x292 - mj * x297);
+    let pr81 = u3.powi(2i32) * x299;
+    let pr77 = u3 * x301;
+    r_q[14usize] = -(u3.powi(2i32) * pr51 - x279 - mf * (x272 - x298)
+        + me * (x270 + pr81) - mh * (x274 - x300) - mj * (x277 + pr77)
+        - mc * (x197 - u3.powi(2i32) * x28));
+    r_q[15usize] = -(2.0 * x251 + x252 + x253 + x254 - x255 - u3d * x302 - u4d * x229);
+    r_q[16usize] = 0.0;
+    let pr41 = x33 * pr3;
+    r_q[17usize] = -(u3 * (x172 + pr41));
+    r_q[18usize] = 0.0;
+    r_q[19usize] = u3 * (x173 + u3 * pr8);
+    r_q[20usize] = u3.powi(2i32) * pr57;
+    r_q[21usize] = -(u3.powi(2i32) * pr56);
+    r_q[22usize] = 0.0;
+    r_q[23usize] = 0.0;
+    r_q[24usize] = -(u1d * x229);
+    let pr98 = u1d * x232;
+    r_q[25usize] = id22 * u6d + x49 + u3 * (x179 - x180 + x181 - x182 + x329 - x331)
+        + x0 * x332 + x1 * x333 + mc * (x28 * x289 - x28 * pr78 + x27 * pr88)
+        + me * (x230 * x290 - x88 * pr36 - x88 * pr81)
+        + mf * (x231 * x291 - x231 * pr80 + x236 * pr35) - x311 * pr4 + x319 * pr1 - pr98
+        + u5d * x324 - mh * (x74 * pr50 + x79 * x292 - x79 * pr48)
+        - mj * (x78 * pr25 + x83 * x297 + x78 * pr77) - lam_4 * x327 + x313 * pr1
+        - x316 * pr4;
+    let pr44 = u3 * x214;
+    let pr31 = u3 * x246;
+    let pr45 = u3 * x239;
+    r_q[26usize] = -(x126 + u9d * x148 - u10d * x149 - x0 * x383 - x1 * x384
+        - (2.0 * (u5 * x27.powi(2i32)) - 2.0 * (u5 * x24.powi(2i32))) * pr11
+        - mh * (x100 * pr44 + x74 * pr31) - mj * (x101 * x228 - x78 * x250) + x11 * x357
+        + x11 * x358 + x8 * x360 - u2d * x302 + u7d * x364 + u11d * x365
+        + me * (x88 * pr45 + x86 * pr75) + mf * (x241 * pr74 - x237 * pr43) + x11 * x373
+        + x8 * x376
+        + u3d
+            * (x128 + x130 + x133 + x134 + x139 - 2.0 * x140 + 2.0 * (x100 * pr27)
+                + 2.0 * (x101 * pr22) - x141 - x142 - x143 + x379 - 2.0 * (x86 * pr21)
+                - 2.0 * (x91 * pr26) - x381) - x8 * x363 + lam_5 * x91 + x8 * x368
+        + x11 * x377 - u4d * x382);
+    r_q[27usize] = 0.0;
+    let pr60 = u1d * x96;
+    let pr101 = lam_4 * x152;
+    let pr79 = u3.powi(2i32) * x33;
+    r_q[28usize] = -(pr60 - pr101 - x1 * x389 - me * (x33 * x290 - x88 * pr79)
+        - pr18 * pr85 - u5d * x386 + x0 * x390);
+    r_q[29usize] = 0.0;
+    r_q[30usize] = x154 + x391 * pr1 - mj * (x78 * pr32 - x97 * x297) + x11 * x397 + x406
+        + x407 - u5d * x405 + x8 * x392 + x408 + pr2 * pr86;
+    r_q[31usize] = x406 + x407 + x408 - u5d * x410 + mj * (l8 * x409 + l8 * u1d);
+    r_q[32usize] = -(x417 - x8 * x415 - u5d * x416 - x11 * x411
+        + mj * (l7 * x409 + l7 * u1d));
+    r_q[33usize] = 0.0;
+    r_q[34usize] = 0.0;
+    r_q[35usize] = -pr98;
+    r_q[36usize] = -(u3
+        * (u3 * rr.powi(2i32) * md + x230 * x299 * pr3 + x231.powi(2i32) * pr6
+            - x301 * pr28 + x28.powi(2i32) * pr11 + x79.powi(2i32) * pr12) + g * x232
+        + x0 * x333 + x311 * pr1 + x319 * pr4 - lam_1 * x327 + x316 * pr1 + x313 * pr4
+        - x1 * x332);
+    r_q[37usize] = -(x158 - u9d * x159 - u10d * x160 + x165 + x0 * x384 + x8 * x357
+        - x11 * x376 - u2d * x229
+        - u4d
+            * (2.0 * (x28 * pr52) + x128 + x130 + x133 + x134 + x139 - x141 - x142 - x143
+                - 2.0 * (x79 * pr27) - 2.0 * (x83 * pr22) + x379 - x381
+                + 2.0 * (x230 * pr21) + 2.0 * (x231 * pr26)) + u7d * x418 - u11d * x419
+        + me * (x230 * pr45 + x420) + mf * (u3 * x231 * x241 - x421)
+        + mh * (x74 * pr44 + x79 * pr31) + mj * (x78 * x228 - x83 * x250) + x8 * x358
+        - x11 * x360 + x8 * x373 + x11 * x363 + x8 * x377 - x11 * x368 - u3d * x382
+        - (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 - x1 * x383);
+    r_q[38usize] = 0.0;
+    r_q[39usize] = -(x163 + x0 * x389 + me * (x230 * pr79 - x33 * pr36 + g * x33)
+        + mf * (d3 * (x272 + x298) + d3 * g) + x1 * x390 - u5d * x422);
+    r_q[40usize] = 0.0;
+    r_q[41usize] = -(x417 - (x274 + x300) * pr2 - mj * (x83 * pr32 + x97 * pr25)
+        - x8 * x397 + x391 * pr4 - x424 + u5d * x423 + x11 * x392 + x425 - x426);
+    r_q[42usize] = -(x417 - x424 + x425 + u5d * x428 - mj * (l8 * x427 + g * l8));
+    r_q[43usize] = -(x407 + mj * (l7 * x427 + g * l7) + x11 * x415 + u5d * x429
+        - x8 * x411);
+    r_q[44usize] = 0.0;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = -(x126 - u2d * x288);
+    r_q[47usize] = -(x158 + x165 - u2d * x269 - u3d * x324 + me * (x420 + x86 * pr45)
+        + mh * (x284 * pr31 - x262 * pr44) - mf * (x421 - x241 * pr43)
+        - mj * (x228 * x268 + x250 * x287));
+    r_q[48usize] = lam_4 * x93
+        - u3
+            * (x129 * pr1 - x132 * pr4 - x138 * pr4 - x136 * pr1 - x396 - x398 - x412
+                + x0 * (x303 + x307 + x340 + x345) + x1 * (x304 + x306 + x336 + x342)
+                - x430)
+        + mc
+            * (x24 * x289 - u5.powi(2i32) * x24.powi(2i32) - x27 * x256
+                + u5.powi(2i32) * x27.powi(2i32))
+        + me * (x86 * x271 + x88 * x290 - x86 * pr36 - x238 * pr84)
+        + mf * (x93 * x291 - x240 * pr35 - x91 * x273 + x236 * pr49) - u1d * x269
+        + mh * (x284 * pr50 - x275 * x284 - x262 * pr48)
+        + mj * (x287 * pr25 - x278 * x287 - x268 * pr76) + lam_1 * x91 + g * x288;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = -(if22 * (x110 * pr29 - x432) - u4d * x422 - u7d * x431 - u3d * x386);
+    r_q[51usize] = 0.0;
+    r_q[52usize] = x356 + x371 + x354 * x438 - u9d * x433 - u10d * x434 - x439
+        - u3d * x405 - u4d * x423 - x437 * pr23;
+    r_q[53usize] = x371 - x439 - x441 * pr23 - u3d * x410 - u4d * x428 - u9d * x440
+        - u10d * x440 + x354 * x400;
+    r_q[54usize] = -(x361 - x362 + x445 * pr23 - ij22 * x351 - u3d * x416 - u9d * x443
+        - u10d * x443 - u11d * x444 + u4d * x429);
+    r_q[55usize] = 0.0;
+    r_q[56usize] = 0.0;
+    r_q[57usize] = 0.0;
+    r_q[58usize] = id22 * u3d;
+    r_q[59usize] = 0.0;
+    r_q[60usize] = 0.0;
+    r_q[61usize] = 0.0;
+    r_q[62usize] = 0.0;
+    r_q[63usize] = 0.0;
+    r_q[64usize] = 0.0;
+    r_q[65usize] = 0.0;
+    r_q[66usize] = 0.0;
+    r_q[67usize] = 0.0;
+    r_q[68usize] = -pr60;
+    r_q[69usize] = -(x163 + u3 * (x306 + x447 + x299 * pr41 + x231 * pr38) + x448);
+    r_q[70usize] = x166 + x127 * pr23 - x239 * pr41 - x241 * pr38 - u3d * x364
+        - u4d * x418 - u3 * (x174 - u5 * x348);
+    r_q[71usize] = 0.0;
+    r_q[72usize] = -(x1 * (x448 + u3 * (x306 + x447))
+        - me * (x290 * pr91 - u3.powi(2i32) * x33.powi(2i32) + x33 * x233 * pr9)
+        - u5d * x431 - x0 * pr101 + x0 * pr60 + x1 * pr100
+        + (u3.powi(2i32) * d3 - x0 * x291 + x236 * pr9) * pr18
+        - u5 * (x184 - u5 * x387 - x388));
+    r_q[73usize] = 0.0;
+    r_q[74usize] = 0.0;
+    r_q[75usize] = 0.0;
+    r_q[76usize] = 0.0;
+    r_q[77usize] = 0.0;
+    r_q[78usize] = 0.0;
+    r_q[79usize] = 0.0;
+    r_q[80usize] = if22 * u3d;
+    r_q[81usize] = 0.0;
+    r_q[82usize] = 0.0;
+    r_q[83usize] = -(x166 + if22 * (x0 * u4d - x432 - x1 * u3d));
+    r_q[84usize] = 0.0;
+    r_q[85usize] = 0.0;
+    r_q[86usize] = 0.0;
+    r_q[87usize] = 0.0;
+    r_q[88usize] = 0.0;
+    r_q[89usize] = 0.0;
+    r_q[90usize] = x154;
+    r_q[91usize] = x426
+        + u3
+            * (x310 + x314 - u3 * (x155 + x156) - x301 * pr8 + x79 * pr46
+                + (x44 - x55 - x122 + x135) * pr24);
+    r_q[92usize] = -(u3d * x148 - u4d * x159 + x356 + x371
+        + u5 * (x355 + x369 + u3 * (x157 + x164)) + x354 * x449 - pr2 * pr31
+        + x250 * pr8);
+    r_q[93usize] = 0.0;
+    r_q[94usize] = 0.0;
+    r_q[95usize] = 0.0;
+    r_q[96usize] = d5_flexible_rider.powi(2i32) * k9 * stiffness_factor + u1d * x104
+        + u3 * (x396 + x398 - u3 * (pr93 + ij22 * x8.powi(2i32))) + u5.powi(2i32) * x438
+        + g * (x8 * pr2 + x8 * pr8) - u5d * x433
+        + mj * (x297 * pr97 - u3.powi(2i32) * x97.powi(2i32) + x97 * pr103)
+        - (u3.powi(2i32) * l6 - x11 * x292 - x213 * pr5) * pr2;
+    r_q[97usize] = x399 + x401 + mj * (l8 * x452 + x454) - x455;
+    r_q[98usize] = x153 - x394 - mj * (l7 * x452 + x456) + x457;
+    r_q[99usize] = 0.0;
+    r_q[100usize] = 0.0;
+    r_q[101usize] = u1d * pr14;
+    r_q[102usize] = g * pr14 - u3 * (x188 - x314 + x315 + x301 * pr14);
+    r_q[103usize] = u4d * x160 + u3d * x149 - x370 - x371 - x372 - x250 * pr14;
+    r_q[104usize] = 0.0;
+    r_q[105usize] = 0.0;
+    r_q[106usize] = 0.0;
+    r_q[107usize] = x399 + x401
+        + mj * (x105 * x297 + x106 * pr25 - x99 * pr32 + g * x106 + u1d * x105)
+        - u5d * x434;
+    r_q[108usize] = k10 * stiffness_factor + x399 + x401 - x455
+        + mj * (x454 + l8 * x458);
+    r_q[109usize] = x153 - x394 + x457 - mj * (x456 + l7 * x458);
+    r_q[110usize] = 0.0;
+    r_q[111usize] = 0.0;
+    r_q[112usize] = u1d * pr10;
+    r_q[113usize] = u3 * (x189 - x317 + x318 - x301 * pr10) + g * pr10;
+    r_q[114usize] = -(x362 + x374 + x375 + u3d * x365 - u4d * x419 + x250 * pr10);
+    r_q[115usize] = 0.0;
+    r_q[116usize] = 0.0;
+    r_q[117usize] = 0.0;
+    r_q[118usize] = x153 - x394 - x460 + mj * (x452 * pr0 + x459);
+    r_q[119usize] = x153 - x394 - x460
+        + mj * (x459 - (u3.powi(2i32) * l8 - x450 - x451) * pr0);
+    r_q[120usize] = k11 * stiffness_factor + x413 - x414
+        + mj
+            * ((u3.powi(2i32) * l7 - x225 * pr7 + x8 * x297) * pr0
+                - (g * x11 - x8 * u1d) * pr0) + u5d * x444;
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x24 * pr11) + x461 * pr3 + x462 * pr6 - x463 * pr12
+        - mj * x464);
+    r_u[3usize] = -(2.0 * (u3 * pr51) + x465 * pr3 + x466 * pr6 - mj * x468 + x204 * pr11
+        + x467 * pr12);
+    r_u[4usize] = -(x477 - mh * x471 - mj * x474 + me * x475 + x478);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(2.0 * x172 + x206 * pr3);
+    r_u[7usize] = 0.0;
+    let pr42 = u3 * mj;
+    r_u[8usize] = 2.0 * x173 + x479 * pr42;
+    r_u[9usize] = x480 * pr42;
+    r_u[10usize] = -(x207 * pr42);
+    r_u[11usize] = 0.0;
+    r_u[12usize] = 0.0;
+    let pr64 = x202 * pr20;
+    r_u[13usize] = pr64 + mj * x484 + mh * x481 - me * x482 - mf * x483;
+    r_u[14usize] = x477 + x478 + me * x486 + mh * x487 - mj * x485;
+    let pr68 = x490 * pr12;
+    let pr66 = x488 * pr3;
+    let pr67 = x489 * pr6;
+    r_u[15usize] = 2.0 * pr40 + pr68 + mj * x491 + pr66 + pr67;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = 0.0;
+    r_u[19usize] = 0.0;
+    r_u[20usize] = 0.0;
+    r_u[21usize] = 0.0;
+    r_u[22usize] = 0.0;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = x1 * x512 + x24 * pr64 + x11 * x498 - x484 * pr22 - x11 * x507
+        - x8 * x510 - x482 * pr21 - x483 * pr26 - x481 * pr27 - x8 * x503 - x0 * x511;
+    r_u[25usize] = x184 + x185 + x24 * pr65 + x486 * pr21 + x476 * pr26 + x11 * x513
+        + x8 * x514 - x487 * pr27 + x11 * x517 + x8 * x519 + x485 * pr22 - x1 * x521
+        - x0 * x520;
+    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x536 - x74 * pr68 - x491 * pr22 - x8 * x524
+        + x11 * x528 + x11 * x531 - x8 * x535 + x88 * pr66 + x93 * pr67 + x1 * x537;
+    r_u[27usize] = 0.0;
+    r_u[28usize] = x1 * x538;
+    r_u[29usize] = 0.0;
+    r_u[30usize] = -(x542 + x539 * pr5);
+    r_u[31usize] = -pr105;
+    r_u[32usize] = x543;
+    r_u[33usize] = 0.0;
+    r_u[34usize] = 0.0;
+    r_u[35usize] = -(x184 + x185 + x0 * x512 + x1 * x511 - x11 * x510 - x8 * x498
+        - x28 * pr64 - x484 * pr28 + x8 * x507 - x481 * pr58 + x482 * pr53 + x483 * pr54
+        - x11 * x503);
+    r_u[36usize] = x28 * pr65 + x0 * x521 + x8 * x513 - x11 * x519 + x486 * pr53
+        + x476 * pr54 + x487 * pr58 - x11 * x514 + x8 * x517 - x485 * pr28 - x1 * x520;
+    r_u[37usize] = x8 * x528 + x11 * x535 + x79 * pr68 + x491 * pr28 + x8 * x531
+        + x11 * x524 + x230 * pr66 + x231 * pr67 - x1 * x536 - x0 * x537
+        - u3 * (id22 + if22 - 2.0 * (x28 * pr89));
+    let pr69 = u3 * id22;
+    r_u[38usize] = -pr69;
+    r_u[39usize] = -(x0 * x538);
+    let pr70 = u3 * if22;
+    r_u[40usize] = -pr70;
+    r_u[41usize] = x543 + x539 * pr7;
+    r_u[42usize] = x543;
+    r_u[43usize] = x542;
+    r_u[44usize] = 0.0;
+    r_u[45usize] = 0.0;
+    let pr63 = x86 * pr3;
+    let pr102 = x91 * pr6;
+    let pr104 = x284 * pr12;
+    r_u[46usize] = x179 - x180 + x181 - x182 + x329 - x331
+        + u3
+            * (x128 + x134 - 2.0 * x140 - x141 - x143 + x0 * (x40 - x50 + x52 - x113)
+                - x1 * (x39 + x42 - x51 - x53)) - x461 * pr63 - x462 * pr102
+        + x463 * pr104 + x464 * pr19;
+    r_u[47usize] = -(x396 + x398 + x412 + x430
+        - u3
+            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x144 - x145 - x146 - x147
+                + x0 * (x38 + x39 + x42 + x56) + x1 * (x40 + x41 + x43 + x52))
+        - x0 * x330 - x1 * x328 + x465 * pr63 + x466 * pr102 - x468 * pr19 + x204 * pr40
+        + x467 * pr104);
+    r_u[48usize] = -(me * (x86 * x475 + x88 * (2.0 * x167 - x205 * pr13))
+        + mf * (x91 * x476 + x93 * x483)
+        - mh * (x284 * x471 + x262 * (x469 * pr9 + x470 * pr13))
+        - mj * (x287 * x474 + x268 * (x1 * x472 + x0 * x473))
+        - mc * (x202 * pr34 - u5 * x27 * x203));
+    r_u[49usize] = 0.0;
+    r_u[50usize] = u3 * (2.0 * x52 - 2.0 * x151 - x544) - x206 * pr63;
+    r_u[51usize] = 0.0;
+    let pr47 = u3 * pr19;
+    r_u[52usize] = x479 * pr47
+        + u3
+            * (x44 - 2.0 * x55 - x117 - 2.0 * x122 - x123 + x135 + x155 + x156
+                + 2.0 * x404);
+    r_u[53usize] = -(u3 * (2.0 * x122 + x123 - x135 - x156) - x480 * pr47);
+    r_u[54usize] = u3 * (x119 + 2.0 * x120 - x137 - x157) - x207 * pr47;
+    r_u[55usize] = 0.0;
+    r_u[56usize] = 0.0;
+    r_u[57usize] = 0.0;
+    r_u[58usize] = pr69;
+    r_u[59usize] = 0.0;
+    r_u[60usize] = 0.0;
+    r_u[61usize] = 0.0;
+    r_u[62usize] = 0.0;
+    r_u[63usize] = 0.0;
+    r_u[64usize] = 0.0;
+    r_u[65usize] = 0.0;
+    r_u[66usize] = 0.0;
+    r_u[67usize] = 0.0;
+    r_u[68usize] = -(x1 * pr55 + x504 + x482 * pr39 + x483 * pr18);
+    r_u[69usize] = x174 - x515 + x486 * pr39 + x476 * pr18;
+    r_u[70usize] = -(u3 * (2.0 * x52 - x544) - x488 * pr41 - x489 * pr38);
+    r_u[71usize] = 0.0;
+    r_u[72usize] = 0.0;
+    let pr90 = if22 * pr15;
+    r_u[73usize] = -pr90;
+    r_u[74usize] = 0.0;
+    r_u[75usize] = 0.0;
+    r_u[76usize] = 0.0;
+    r_u[77usize] = 0.0;
+    r_u[78usize] = 0.0;
+    r_u[79usize] = 0.0;
+    r_u[80usize] = pr70;
+    r_u[81usize] = 0.0;
+    r_u[82usize] = 0.0;
+    r_u[83usize] = pr90;
+    r_u[84usize] = 0.0;
+    r_u[85usize] = 0.0;
+    r_u[86usize] = 0.0;
+    r_u[87usize] = 0.0;
+    r_u[88usize] = 0.0;
+    r_u[89usize] = 0.0;
+    r_u[90usize] = -(x449 * pr16 + x484 * pr8 + x481 * pr2 - x546 * pr17 - u5 * x545);
+    r_u[91usize] = u5 * x437 + x546 * pr16 + x449 * pr17 - x487 * pr2 + x485 * pr8;
+    r_u[92usize] = -(x526 - x527 + x529 - x530 - u3 * x545 + x490 * pr46 + x491 * pr8);
+    r_u[93usize] = 0.0;
+    r_u[94usize] = 0.0;
+    r_u[95usize] = 0.0;
+    r_u[96usize] = d5_flexible_rider.powi(2i32) * c9 * damping_factor;
+    r_u[97usize] = 0.0;
+    r_u[98usize] = x541;
+    r_u[99usize] = 0.0;
+    r_u[100usize] = 0.0;
+    r_u[101usize] = x495 - x496 + x497 - x484 * pr14;
+    r_u[102usize] = x442 + x500 + x516 + x485 * pr14;
+    r_u[103usize] = x525 - x526 + x527 - x491 * pr14;
+    r_u[104usize] = 0.0;
+    r_u[105usize] = 0.0;
+    r_u[106usize] = 0.0;
+    r_u[107usize] = 0.0;
+    r_u[108usize] = c10 * damping_factor;
+    r_u[109usize] = x541;
+    r_u[110usize] = 0.0;
+    r_u[111usize] = 0.0;
+    r_u[112usize] = -(x500 - x501 + x502 + x484 * pr10);
+    r_u[113usize] = x446 + x497 + x518 + x485 * pr10;
+    r_u[114usize] = -(x532 + x533 - x534 + x491 * pr10);
+    r_u[115usize] = 0.0;
+    r_u[116usize] = 0.0;
+    r_u[117usize] = 0.0;
+    r_u[118usize] = x547;
+    r_u[119usize] = x547;
+    r_u[120usize] = c11 * damping_factor;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = 0.0;
+    r_r[8usize] = 0.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = -1.0;
+    r_r[11usize] = 0.0;
+    r_r[12usize] = 0.0;
+    r_r[13usize] = 0.0;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = 0.0;
+    r_r[16usize] = 0.0;
+    r_r[17usize] = -x46;
+    r_r[18usize] = 0.0;
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = -1.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = -(rr - x47 + x48);
+    r_r[25usize] = 0.0;
+    r_r[26usize] = 0.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = 0.0;
+    r_r[32usize] = 0.0;
+    r_r[33usize] = 0.0;
+    r_r[34usize] = 0.0;
+    r_r[35usize] = 0.0;
+    r_r[36usize] = -1.0;
+    r_r[37usize] = 0.0;
+    r_r[38usize] = 0.0;
+    r_r[39usize] = 0.0;
+    r_r[40usize] = 0.0;
+    r_r[41usize] = 0.0;
+    r_r[42usize] = 0.0;
+    r_r[43usize] = 0.0;
+    r_r[44usize] = -1.0;
+    r_r[45usize] = 0.0;
+    r_r[46usize] = 0.0;
+    r_r[47usize] = 0.0;
+    r_r[48usize] = 0.0;
+    r_r[49usize] = 0.0;
+    r_r[50usize] = 0.0;
+    r_r[51usize] = 0.0;
+    r_r[52usize] = 0.0;
+    r_r[53usize] = 0.0;
+    r_r[54usize] = 0.0;
+    r_r[55usize] = 0.0;
+    r_r[56usize] = 0.0;
+    r_r[57usize] = 0.0;
+    r_r[58usize] = 0.0;
+    r_r[59usize] = 0.0;
+    r_r[60usize] = -1.0;
+    r_r[61usize] = 0.0;
+    r_r[62usize] = 0.0;
+    r_r[63usize] = 0.0;
+    r_r[64usize] = 0.0;
+    r_r[65usize] = 0.0;
+    r_r[66usize] = 0.0;
+    r_r[67usize] = 0.0;
+    r_r[68usize] = -1.0;
+    r_r[69usize] = 0.0;
+    r_r[70usize] = 0.0;
+    r_r[71usize] = 0.0;
+    r_r[72usize] = 0.0;
+    r_r[73usize] = 0.0;
+    r_r[74usize] = 0.0;
+    r_r[75usize] = 0.0;
+    r_r[76usize] = -1.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr49;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = 0.0;
+    g_q[11usize] = 0.0;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = u2;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = 0.0;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = 0.0;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = x190;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = 0.0;
+    g_q[27usize] = 0.0;
+    g_q[28usize] = 0.0;
+    g_q[29usize] = 0.0;
+    g_q[30usize] = 0.0;
+    g_q[31usize] = 0.0;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = 0.0;
+    g_q[34usize] = 0.0;
+    g_q[35usize] = u2;
+    g_q[36usize] = x548;
+    g_q[37usize] = -pr35;
+    g_q[38usize] = 0.0;
+    g_q[39usize] = x192;
+    g_q[40usize] = 0.0;
+    g_q[41usize] = 0.0;
+    g_q[42usize] = 0.0;
+    g_q[43usize] = 0.0;
+    g_q[44usize] = 0.0;
+    g_q[45usize] = 0.0;
+    g_q[46usize] = x190;
+    g_q[47usize] = x191;
+    g_q[48usize] = x169;
+    g_q[49usize] = 0.0;
+    g_q[50usize] = u8 * pr37;
+    g_q[51usize] = 0.0;
+    g_q[52usize] = 0.0;
+    g_q[53usize] = 0.0;
+    g_q[54usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr61 = u7d * x152;
+    c_q[3usize] = pr61 - u4d * x327;
+    c_q[4usize] = u5.powi(2i32) * x93 - u5d * x91;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x152 + x1 * pr61;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = 0.0;
+    c_q[11usize] = 0.0;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = x193;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = 0.0;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = 0.0;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = 0.0;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = x194;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = 0.0;
+    c_q[27usize] = 0.0;
+    c_q[28usize] = 0.0;
+    c_q[29usize] = 0.0;
+    c_q[30usize] = 0.0;
+    c_q[31usize] = 0.0;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = 0.0;
+    c_q[34usize] = 0.0;
+    c_q[35usize] = x193;
+    c_q[36usize] = -(x549 - u3d * x327);
+    c_q[37usize] = -x550;
+    c_q[38usize] = 0.0;
+    c_q[39usize] = -(u3d * x152 - u3 * rf * pr13 + x0 * pr61);
+    c_q[40usize] = 0.0;
+    c_q[41usize] = 0.0;
+    c_q[42usize] = 0.0;
+    c_q[43usize] = 0.0;
+    c_q[44usize] = 0.0;
+    c_q[45usize] = 0.0;
+    c_q[46usize] = x194;
+    c_q[47usize] = x550;
+    c_q[48usize] = -(u7d * pr37 + x549 - u4d * x93 - u3d * x91);
+    c_q[49usize] = 0.0;
+    c_q[50usize] = rf * (x0 * u8d - u8 * pr9);
+    c_q[51usize] = 0.0;
+    c_q[52usize] = 0.0;
+    c_q[53usize] = 0.0;
+    c_q[54usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = 0.0;
+    c_u[10usize] = 0.0;
+    c_u[11usize] = 0.0;
+    c_u[12usize] = u3;
+    c_u[13usize] = u2;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = 0.0;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = 0.0;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = 0.0;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = x183;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = x190;
+    c_u[25usize] = 0.0;
+    c_u[26usize] = 0.0;
+    c_u[27usize] = 0.0;
+    c_u[28usize] = 0.0;
+    c_u[29usize] = 0.0;
+    c_u[30usize] = 0.0;
+    c_u[31usize] = 0.0;
+    c_u[32usize] = 0.0;
+    c_u[33usize] = 0.0;
+    c_u[34usize] = u3;
+    c_u[35usize] = u2;
+    c_u[36usize] = x548;
+    c_u[37usize] = -x476;
+    c_u[38usize] = 0.0;
+    c_u[39usize] = x192;
+    c_u[40usize] = 0.0;
+    c_u[41usize] = 0.0;
+    c_u[42usize] = 0.0;
+    c_u[43usize] = 0.0;
+    c_u[44usize] = x183;
+    c_u[45usize] = 0.0;
+    c_u[46usize] = -(u1 - x234);
+    c_u[47usize] = x476;
+    c_u[48usize] = x169;
+    c_u[49usize] = 0.0;
+    c_u[50usize] = -((u5 - u8) * pr37);
+    c_u[51usize] = 0.0;
+    c_u[52usize] = 0.0;
+    c_u[53usize] = 0.0;
+    c_u[54usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 720 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -10127,5 +11726,40 @@ impl Model for LateralFlexibleRider {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

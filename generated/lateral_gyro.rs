@@ -439,6 +439,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 5751usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 1317usize),
         ("constrained_accelerations", 541usize),
     ],
     components: &["whipple", "lateral", "gyro"],
@@ -3132,703 +3133,703 @@ pub fn dynamics_jacobian(
     let x313 = x2 * pr142;
     let pr143 = id22 * x282;
     let x314 = pr143;
-    let x315 = rr + x24;
-    let x316 = rr + x24 - x63;
-    let x317 = x3 * x316;
-    let x318 = x22 + x52 + x317;
+    let x315 = u8 + u9;
+    let x316 = rr + x24;
+    let x317 = rr + x24 - x63;
+    let x318 = x3 * x317;
+    let x319 = x22 + x52 + x318;
     let pr9 = x6 * x62;
-    let x319 = d1 + pr9;
-    let x320 = x4 * x319;
-    let x321 = x64 + x320;
-    let x322 = x1 * x321;
-    let x323 = rr + x24 - x25;
-    let x324 = x3 * x323;
-    let x325 = x22 + x324;
-    let x326 = x201 + x0 * x325;
+    let x320 = d1 + pr9;
+    let x321 = x4 * x320;
+    let x322 = x64 + x321;
+    let x323 = x1 * x322;
+    let x324 = rr + x24 - x25;
+    let x325 = x3 * x324;
+    let x326 = x22 + x325;
+    let x327 = x201 + x0 * x326;
     let pr27 = rr * md;
-    let x327 = pr24 * pr27 + mc * (x46 + x42 * pr24) + me * (x0 * x318 + x322)
-        + mf * x326 + mg * x326;
-    let x328 = x5 * x319;
-    let x329 = rr - x63 + x328;
+    let x328 = pr24 * pr27 + mc * (x46 + x42 * pr24) + me * (x0 * x319 + x323)
+        + mf * x327 + mg * x327;
+    let x329 = x5 * x320;
+    let x330 = rr - x63 + x329;
     let pr98 = x3 * pr2;
-    let x330 = pr98;
-    let pr159 = x2 * x329;
-    let x331 = pr159;
-    let x332 = x330 - x331;
-    let x333 = rr - x25 + x72;
-    let pr160 = x2 * x333;
-    let x334 = pr160;
-    let x335 = x71 - x334;
+    let x331 = pr98;
+    let pr159 = x2 * x330;
+    let x332 = pr159;
+    let x333 = x331 - x332;
+    let x334 = rr - x25 + x72;
+    let pr160 = x2 * x334;
+    let x335 = pr160;
+    let x336 = x71 - x335;
     let pr31 = mc * x42;
-    let x336 = pr31 + pr27;
-    let x337 = mf + mg;
-    let pr108 = x335 * x337;
+    let x337 = pr31 + pr27;
+    let x338 = mf + mg;
+    let pr108 = x336 * x338;
     let pr87 = me * x1;
-    let x338 = x1 * pr108 + x332 * pr87 - x336 * pr45;
-    let x339 = x63 - x328;
-    let pr14 = x3 * x321;
-    let x340 = me * (x0 * x339 - x1 * pr14);
-    let x341 = x48 + mf * x77 + mg * x77 + x340;
+    let x339 = x1 * pr108 + x333 * pr87 - x337 * pr45;
+    let x340 = x63 - x329;
+    let pr14 = x3 * x322;
+    let x341 = me * (x0 * x340 - x1 * pr14);
+    let x342 = x48 + mf * x77 + mg * x77 + x341;
     let pr96 = x2 * pr9;
-    let x342 = pr2 * pr8 - pr96;
-    let pr4 = d3 * x337;
-    let x343 = (x0 * pr0 + x1 * x14) * pr4;
-    let x344 = me * (x65 - x1 * x342) + x343;
-    let x345 = x0 * x321;
-    let x346 = x197 - x1 * x325;
-    let x347 = pr25 * pr27 - mc * (x47 - x42 * pr25) - me * (x345 - x1 * x318)
-        - mf * x346 - mg * x346;
+    let x343 = pr2 * pr8 - pr96;
+    let pr4 = d3 * x338;
+    let x344 = (x0 * pr0 + x1 * x14) * pr4;
+    let x345 = me * (x65 - x1 * x343) + x344;
+    let x346 = x0 * x322;
+    let x347 = x197 - x1 * x326;
+    let x348 = pr25 * pr27 - mc * (x47 - x42 * pr25) - me * (x346 - x1 * x319)
+        - mf * x347 - mg * x347;
     let pr86 = me * x0;
-    let x348 = x336 * pr33 - x332 * pr86 - x0 * pr108;
-    let x349 = mc * (x1 * x40 + x37 * pr24) + mf * x78 + mg * x78
-        + me * (x1 * x339 + x0 * pr14);
-    let x350 = (x0 * x14 - x1 * pr0) * pr4;
-    let x351 = x350 - me * (x66 + x0 * x342);
-    let x352 = x2 * x250;
-    let x353 = x2 * x248;
-    let x354 = if11 + ig11;
-    let x355 = ie33 + if11 + ig11;
-    let x356 = ie22 - if11 + if22 - ig11 + ig22;
+    let x349 = x337 * pr33 - x333 * pr86 - x0 * pr108;
+    let x350 = mc * (x1 * x40 + x37 * pr24) + mf * x78 + mg * x78
+        + me * (x1 * x340 + x0 * pr14);
+    let x351 = (x0 * x14 - x1 * pr0) * pr4;
+    let x352 = x351 - me * (x66 + x0 * x343);
+    let x353 = x2 * x250;
+    let x354 = x2 * x248;
+    let x355 = if11 + ig11;
+    let x356 = ie33 + if11 + ig11;
+    let x357 = ie22 - if11 + if22 - ig11 + ig22;
     let pr137 = mf * x76;
-    let x357 = pr137;
+    let x358 = pr137;
     let pr183 = mg * x76;
-    let x358 = pr183;
-    let x359 = x5 * x76;
-    let x360 = x3 * x40;
+    let x359 = pr183;
+    let x360 = x5 * x76;
+    let x361 = x3 * x40;
     let pr125 = u5 * x40;
-    let x361 = u3 * (x18 - x360) - 2.0 * pr125;
-    let x362 = u4.powi(2i32) * x42;
-    let x363 = x361 * pr1;
-    let x364 = u5.powi(2i32) * x40;
-    let x365 = x362 + x363 - x364;
+    let x362 = u3 * (x18 - x361) - 2.0 * pr125;
+    let x363 = u4.powi(2i32) * x42;
+    let x364 = x362 * pr1;
+    let x365 = u5.powi(2i32) * x40;
+    let x366 = x363 + x364 - x365;
     let pr46 = u4 * rr;
-    let x366 = pr46 + u4 * x42;
-    let x367 = u5.powi(2i32) * x37;
+    let x367 = pr46 + u4 * x42;
+    let x368 = u5.powi(2i32) * x37;
     let pr32 = x3 * x37;
     let pr18 = u4 * x2;
-    let x368 = u3 * (x41 + 2.0 * (u5 * pr32) - x40 * pr18 + x2 * x366) + x367;
-    let x369 = u5 * pr81;
-    let x370 = x361 * pr10;
-    let x371 = 2.0 * x369 - x370;
-    let x372 = x3 * x365 - x2 * x371;
-    let x373 = u4.powi(2i32);
-    let x374 = u3.powi(2i32) + x373;
-    let x375 = rr - x25 - x56 + x57 + x72;
-    let x376 = u4 * x375;
-    let x377 = pr43;
-    let x378 = u5 * (x56 - x57);
-    let x379 = x61 * pr42;
-    let x380 = x319 * pr29;
-    let x381 = pr84 + x377;
-    let x382 = x381 * pr0;
-    let x383 = u5 * x73;
-    let x384 = x59 - x378 + u3 * (x22 + x52 - x53 + x324) - x379 + x380 + x382 - x383;
-    let x385 = x255 - 2.0 * x260;
+    let x369 = u3 * (x41 + 2.0 * (u5 * pr32) - x40 * pr18 + x2 * x367) + x368;
+    let x370 = u5 * pr81;
+    let x371 = x362 * pr10;
+    let x372 = 2.0 * x370 - x371;
+    let x373 = x3 * x366 - x2 * x372;
+    let x374 = u4.powi(2i32);
+    let x375 = u3.powi(2i32) + x374;
+    let x376 = rr - x25 - x56 + x57 + x72;
+    let x377 = u4 * x376;
+    let x378 = pr43;
+    let x379 = u5 * (x56 - x57);
+    let x380 = x61 * pr42;
+    let x381 = x320 * pr29;
+    let x382 = pr84 + x378;
+    let x383 = x382 * pr0;
+    let x384 = u5 * x73;
+    let x385 = x59 - x379 + u3 * (x22 + x52 - x53 + x325) - x380 + x381 + x383 - x384;
+    let x386 = x255 - 2.0 * x260;
     let pr129 = u7 * pr9;
-    let x386 = pr129;
-    let x387 = u4 * (x376 + 2.0 * x386);
-    let x388 = u7.powi(2i32) * pr9;
-    let x389 = u5.powi(2i32) * x319 + x388;
-    let x390 = x5 * x389;
-    let x391 = x384 * pr1;
-    let x392 = x385 * pr42;
-    let x393 = x387 + x390 + x391 - x392;
+    let x387 = pr129;
+    let x388 = u4 * (x377 + 2.0 * x387);
+    let x389 = u7.powi(2i32) * pr9;
+    let x390 = u5.powi(2i32) * x320 + x389;
+    let x391 = x5 * x390;
+    let x392 = x385 * pr1;
+    let x393 = x386 * pr42;
+    let x394 = x388 + x391 + x392 - x393;
     let pr85 = u7 * x5;
-    let x394 = pr85;
-    let x395 = u4 + x394;
+    let x395 = pr85;
+    let x396 = u4 + x395;
     let pr83 = u5 * pr3;
-    let x396 = pr83 - x7 * x395;
-    let x397 = x3 * x396;
-    let x398 = u7 + x83;
-    let x399 = x398 * pr51;
-    let x400 = x397 + x399;
-    let x401 = l3 * x400;
-    let x402 = x20 + x49 + x50 + x75;
+    let x397 = pr83 - x7 * x396;
+    let x398 = x3 * x397;
+    let x399 = u7 + x83;
+    let x400 = x399 * pr51;
+    let x401 = x398 + x400;
+    let x402 = l3 * x401;
+    let x403 = x20 + x49 + x50 + x75;
     let pr121 = u4 * pr2;
-    let x403 = pr121;
-    let x404 = x61 * pr29;
-    let x405 = x319 * pr42;
-    let x406 = x404 + x405;
-    let x407 = x2 * x323;
-    let x408 = x323 * pr18;
+    let x404 = pr121;
+    let x405 = x61 * pr29;
+    let x406 = x320 * pr42;
+    let x407 = x405 + x406;
+    let x408 = x2 * x324;
+    let x409 = x324 * pr18;
     let pr48 = u5 * x3;
-    let x409 = x21 * pr48;
-    let x410 = d3 * x400;
-    let x411 = x14 * pr43;
-    let x412 = x4 * x389;
-    let x413 = x385 * pr29;
-    let x414 = u3
-        * (x401 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x402 + x375 * pr18 - pr2 * pr16
-            + x3 * x406 + x408 + x409 + x410 + x411) + x412 + x413;
-    let x415 = u5 * x51;
-    let x416 = u5 * x76;
-    let x417 = x381 * pr22;
-    let x418 = x384 * pr10;
-    let x419 = u7.powi(2i32) * pr2;
-    let x420 = u4 * (x60 + x403 - x404 - x405 - x415 - x416 + x417);
-    let x421 = x418 + x419 + x420;
-    let x422 = x3 * x393 + x2 * x421;
-    let pr78 = u3 * x325;
-    let x423 = x29 - 2.0 * x30 - x256 + x383 - pr78;
-    let x424 = x58 - 2.0 * x69;
-    let x425 = u4 * (2.0 * x68 + u4 * x333);
+    let x410 = x21 * pr48;
+    let x411 = d3 * x401;
+    let x412 = x14 * pr43;
+    let x413 = x4 * x390;
+    let x414 = x386 * pr29;
+    let x415 = u3
+        * (x402 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x403 + x376 * pr18 - pr2 * pr16
+            + x3 * x407 + x409 + x410 + x411 + x412) + x413 + x414;
+    let x416 = u5 * x51;
+    let x417 = u5 * x76;
+    let x418 = x382 * pr22;
+    let x419 = x385 * pr10;
+    let x420 = u7.powi(2i32) * pr2;
+    let x421 = u4 * (x60 + x404 - x405 - x406 - x416 - x417 + x418);
+    let x422 = x419 + x420 + x421;
+    let x423 = x3 * x394 + x2 * x422;
+    let pr78 = u3 * x326;
+    let x424 = x29 - 2.0 * x30 - x256 + x384 - pr78;
+    let x425 = x58 - 2.0 * x69;
+    let x426 = u4 * (2.0 * x68 + u4 * x334);
     let pr130 = u7.powi(2i32) * x6;
-    let x426 = d3 * pr130 + u5.powi(2i32) * x70;
-    let x427 = x5 * x426;
-    let x428 = x423 * pr1;
-    let x429 = x424 * pr42;
-    let x430 = x425 + x427 - x428 - x429;
-    let x431 = x333 * pr18;
-    let x432 = x67 + x258;
-    let x433 = u7 * x14;
-    let x434 = d3 * (x397 + x399 + x433);
-    let x435 = x4 * x426;
-    let x436 = x424 * pr29;
-    let x437 = u3 * (pr6 * pr16 - x408 - x409 - u3 * x76 - x431 - x3 * x432 - x434);
-    let x438 = x435 + x436 - x437;
-    let x439 = u4 + 2.0 * x394;
-    let x440 = u4 * (x67 + x258 + x416 - x439 * pr6);
-    let x441 = x423 * pr10;
-    let x442 = x74 - x440 - x441;
-    let x443 = x3 * x430 + x2 * x442;
-    let x444 = x1 * x443 - x0 * x438;
-    let x445 = x3 * x93;
-    let x446 = x90 - x445;
-    let x447 = u4 + x87 - x88;
+    let x427 = d3 * pr130 + u5.powi(2i32) * x70;
+    let x428 = x5 * x427;
+    let x429 = x424 * pr1;
+    let x430 = x425 * pr42;
+    let x431 = x426 + x428 - x429 - x430;
+    let x432 = x334 * pr18;
+    let x433 = x67 + x258;
+    let x434 = u7 * x14;
+    let x435 = d3 * (x398 + x400 + x434);
+    let x436 = x4 * x427;
+    let x437 = x425 * pr29;
+    let x438 = u3 * (pr6 * pr16 - x409 - x410 - u3 * x76 - x432 - x3 * x433 - x435);
+    let x439 = x436 + x437 - x438;
+    let x440 = u4 + 2.0 * x395;
+    let x441 = u4 * (x67 + x258 + x417 - x440 * pr6);
+    let x442 = x424 * pr10;
+    let x443 = x74 - x441 - x442;
+    let x444 = x3 * x431 + x2 * x443;
+    let x445 = x1 * x444 - x0 * x439;
+    let x446 = x3 * x93;
+    let x447 = x90 - x446;
+    let x448 = u4 + x87 - x88;
     let pr47 = u5 * x2;
-    let x448 = pr47;
-    let x449 = x90 - x445 + x448;
-    let x450 = x447 * pr8;
-    let x451 = 2.0 * u5 + x80;
-    let x452 = x94 - u3 * (x4 * x449 - x450) - x451 * pr19;
-    let x453 = x447 * pr5;
-    let x454 = x95 - u3 * (x453 + x5 * x449) + x451 * pr39;
-    let x455 = ic11 * x452;
-    let x456 = ic31 * x454;
-    let x457 = x447 * pr10;
-    let x458 = ic31 * x452;
-    let x459 = ic33 * x454;
-    let x460 = x112 - x445;
-    let x461 = x112 - x445 + x448;
-    let x462 = 2.0 * u5 + u6 + x80;
-    let x463 = x398 * pr35;
-    let x464 = x2 * x396;
-    let x465 = x463 - x464;
-    let x466 = x4 * x136;
-    let x467 = x122 + x466;
-    let x468 = x5 * x136;
-    let x469 = x133 - x468;
-    let x470 = u5 * (2.0 * u7 + x81);
+    let x449 = pr47;
+    let x450 = x90 - x446 + x449;
+    let x451 = x448 * pr8;
+    let x452 = 2.0 * u5 + x80;
+    let x453 = x94 - u3 * (x4 * x450 - x451) - x452 * pr19;
+    let x454 = x448 * pr5;
+    let x455 = x95 - u3 * (x454 + x5 * x450) + x452 * pr39;
+    let x456 = ic11 * x453;
+    let x457 = ic31 * x455;
+    let x458 = x448 * pr10;
+    let x459 = ic31 * x453;
+    let x460 = ic33 * x455;
+    let x461 = x112 - x446;
+    let x462 = x112 - x446 + x449;
+    let x463 = 2.0 * u5 + u6 + x80;
+    let x464 = x399 * pr35;
+    let x465 = x2 * x397;
+    let x466 = x464 - x465;
+    let x467 = x4 * x136;
+    let x468 = x122 + x467;
+    let x469 = x5 * x136;
+    let x470 = x133 - x469;
+    let x471 = u5 * (2.0 * u7 + x81);
     let pr12 = u3 * x4;
-    let x471 = x126 * pr12 + x132 * pr19 - x470;
-    let x472 = x10 * x467;
-    let x473 = u7 * x4;
-    let x474 = x133 - x468 + x473;
+    let x472 = x126 * pr12 + x132 * pr19 - x471;
+    let x473 = x10 * x468;
+    let x474 = u7 * x4;
+    let x475 = x133 - x469 + x474;
     let pr41 = u4 * x7;
-    let x475 = x137 - u3 * (x463 - x464 + x472) + x474 * pr41 + x6 * x471;
-    let x476 = u4 + x122 + x466;
-    let x477 = x123 + x124 - x125 + x448;
-    let x478 = u5 + x130 + x131;
-    let x479 = u5 * x136 + u3 * (x476 * pr5 + x5 * x477) - x478 * pr39;
-    let x480 = ie31 * x479;
-    let x481 = ie11 * x475;
-    let x482 = x146 - x147 - x480 - x481;
-    let x483 = u5 * pr0;
-    let x484 = x6 * x395 + x483;
-    let x485 = x2 * x484;
-    let x486 = x398 * pr161;
-    let x487 = x14 * x467;
+    let x476 = x137 - u3 * (x464 - x465 + x473) + x475 * pr41 + x6 * x472;
+    let x477 = u4 + x122 + x467;
+    let x478 = x123 + x124 - x125 + x449;
+    let x479 = u5 + x130 + x131;
+    let x480 = u5 * x136 + u3 * (x477 * pr5 + x5 * x478) - x479 * pr39;
+    let x481 = ie31 * x480;
+    let x482 = ie11 * x476;
+    let x483 = x146 - x147 - x481 - x482;
+    let x484 = u5 * pr0;
+    let x485 = x6 * x396 + x484;
+    let x486 = x2 * x485;
+    let x487 = x399 * pr161;
+    let x488 = x14 * x468;
     let pr40 = u4 * x6;
-    let x488 = x138 + x7 * x471 + u3 * (x485 - x486 + x487) - x474 * pr40;
-    let x489 = ie22 * x488;
-    let x490 = x148 - x149 + x489;
-    let x491 = ie33 * x479;
-    let x492 = ie31 * x475;
-    let x493 = x4 * x172;
-    let x494 = x122 + x493;
-    let x495 = x5 * x172;
-    let x496 = x133 - x495;
-    let x497 = x167 * pr12 + x170 * pr19 - x470;
-    let x498 = x10 * x494;
-    let x499 = x133 + x473 - x495;
-    let x500 = if11
-        * (u7 * x165 - u3 * (x463 - x464 + x498) + x499 * pr41 + x6 * x497
+    let x489 = x138 + x7 * x472 + u3 * (x486 - x487 + x488) - x475 * pr40;
+    let x490 = ie22 * x489;
+    let x491 = x148 - x149 + x490;
+    let x492 = ie33 * x480;
+    let x493 = ie31 * x476;
+    let x494 = x4 * x172;
+    let x495 = x122 + x494;
+    let x496 = x5 * x172;
+    let x497 = x133 - x496;
+    let x498 = x167 * pr12 + x170 * pr19 - x471;
+    let x499 = x10 * x495;
+    let x500 = x133 + x474 - x496;
+    let x501 = if11
+        * (u7 * x165 - u3 * (x464 - x465 + x499) + x500 * pr41 + x6 * x498
             - x121 * x165);
-    let x501 = x174 + x500;
-    let x502 = x14 * x494;
-    let x503 = x138 + x7 * x497 + u3 * (x485 - x486 + x502) - x499 * pr40;
-    let x504 = u4 + x122 + x493;
-    let x505 = x123 - x125 + x166 + x448;
-    let x506 = u5 + x130 + x169;
-    let x507 = if11
-        * (u5 * x172 + u3 * (x504 * pr5 + x5 * x505) - x506 * pr39 + x119 * x165);
-    let x508 = x4 * x185;
-    let x509 = x122 + x508;
-    let x510 = x5 * x185;
-    let x511 = x133 - x510;
-    let x512 = x180 * pr12 + x183 * pr19 - x470;
-    let x513 = x10 * x509;
-    let x514 = x133 + x473 - x510;
-    let x515 = ig11
-        * (u7 * x178 - u3 * (x463 - x464 + x513) + x514 * pr41 + x6 * x512
+    let x502 = x174 + x501;
+    let x503 = x14 * x495;
+    let x504 = x138 + x7 * x498 + u3 * (x486 - x487 + x503) - x500 * pr40;
+    let x505 = u4 + x122 + x494;
+    let x506 = x123 - x125 + x166 + x449;
+    let x507 = u5 + x130 + x169;
+    let x508 = if11
+        * (u5 * x172 + u3 * (x505 * pr5 + x5 * x506) - x507 * pr39 + x119 * x165);
+    let x509 = x4 * x185;
+    let x510 = x122 + x509;
+    let x511 = x5 * x185;
+    let x512 = x133 - x511;
+    let x513 = x180 * pr12 + x183 * pr19 - x471;
+    let x514 = x10 * x510;
+    let x515 = x133 + x474 - x511;
+    let x516 = ig11
+        * (u7 * x178 - u3 * (x464 - x465 + x514) + x515 * pr41 + x6 * x513
             - x121 * x178);
-    let x516 = x188 + x515;
-    let x517 = x7 * x512;
-    let x518 = x14 * x509;
-    let x519 = u3 * (x485 - x486 + x518);
-    let x520 = x514 * pr40;
-    let x521 = x138 + x517 + x519 - x520;
-    let x522 = u4 + x122 + x508;
-    let x523 = x123 - x125 + x179 + x448;
-    let x524 = u5 + x130 + x182;
-    let x525 = ig11
-        * (u5 * x185 + u3 * (x522 * pr5 + x5 * x523) - x524 * pr39 + x119 * x178);
-    let x526 = x2 * pr2;
-    let x527 = x3 * x329 + x526;
-    let x528 = x2 * pr6 + x3 * x333;
-    let x529 = if22 * x503;
-    let x530 = x15 * ir0;
-    let x531 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x530;
-    let x532 = x3 * ir0;
-    let x533 = pr103 * ir0;
+    let x517 = x188 + x516;
+    let x518 = x7 * x513;
+    let x519 = x14 * x510;
+    let x520 = u3 * (x486 - x487 + x519);
+    let x521 = x515 * pr40;
+    let x522 = x138 + x518 + x520 - x521;
+    let x523 = u4 + x122 + x509;
+    let x524 = x123 - x125 + x179 + x449;
+    let x525 = u5 + x130 + x182;
+    let x526 = ig11
+        * (u5 * x185 + u3 * (x523 * pr5 + x5 * x524) - x525 * pr39 + x119 * x178);
+    let x527 = x2 * pr2;
+    let x528 = x3 * x330 + x527;
+    let x529 = x2 * pr6 + x3 * x334;
+    let x530 = if22 * x504;
+    let x531 = x15 * ir0;
+    let x532 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x531;
+    let x533 = x3 * ir0;
+    let x534 = pr103 * ir0;
     let pr174 = x10 * x15;
-    let x534 = pr174 * ir0;
-    let x535 = x3 * x484;
-    let x536 = x398 * pr34;
-    let x537 = x535 + x536;
+    let x535 = pr174 * ir0;
+    let x536 = x3 * x485;
+    let x537 = x399 * pr34;
+    let x538 = x536 + x537;
     let pr94 = x2 * x40;
-    let x538 = pr94;
-    let x539 = rr * x2 - x538;
-    let x540 = x15.powi(2i32) * ir0;
-    let x541 = lam_3 + lam_5;
-    let x542 = lam_2 + lam_4;
+    let x539 = pr94;
+    let x540 = rr * x2 - x539;
+    let x541 = x15.powi(2i32) * ir0;
+    let x542 = lam_3 + lam_5;
+    let x543 = lam_2 + lam_4;
     let pr80 = u3.powi(2i32) * x3;
-    let x543 = x539 * pr80;
+    let x544 = x540 * pr80;
     let pr187 = x37 * pr47;
-    let x544 = x40 * pr16 + 2.0 * pr187 - x3 * x366;
+    let x545 = x40 * pr16 + 2.0 * pr187 - x3 * x367;
     let pr79 = u3.powi(2i32) * x2;
-    let x545 = x539 * pr79;
-    let x546 = x363 - x545;
-    let x547 = x2 * (x362 - x364 + x545) + x3 * (2.0 * x369 + x543);
-    let x548 = x23 + x54 + x55 - x407;
-    let x549 = x548 * pr80;
-    let x550 = x418 - x549;
-    let x551 = x323 * pr16;
-    let x552 = x21 * pr47;
-    let x553 = l3 * x465 - l4 * (u4 * pr5 + u5 * pr11) + x375 * pr16 + pr2 * pr18
-        - x2 * x406 + x551 + d3 * x465 + x15 * pr43 - x552;
-    let x554 = x548 * pr79;
-    let x555 = x391 + x554;
-    let x556 = x2 * (x387 + x390 - x392 - x554) - x3 * (x419 + x420 + x549);
-    let x557 = x23 - x407;
-    let x558 = x557 * pr80;
-    let x559 = x441 + x558;
-    let x560 = pr6 * pr18 + x551 - x552 + x333 * pr16 - x2 * x432
-        + d3 * (x264 + x463 - x464);
-    let x561 = x557 * pr79;
-    let x562 = x428 - x561;
-    let x563 = x2 * (x425 + x427 - x429 - x561) - x3 * (x74 - x440 + x558);
+    let x546 = x540 * pr79;
+    let x547 = x364 - x546;
+    let x548 = x2 * (x363 - x365 + x546) + x3 * (2.0 * x370 + x544);
+    let x549 = x23 + x54 + x55 - x408;
+    let x550 = x549 * pr80;
+    let x551 = x419 - x550;
+    let x552 = x324 * pr16;
+    let x553 = x21 * pr47;
+    let x554 = l3 * x466 - l4 * (u4 * pr5 + u5 * pr11) + x376 * pr16 + pr2 * pr18
+        - x2 * x407 + x552 + d3 * x466 + x15 * pr43 - x553;
+    let x555 = x549 * pr79;
+    let x556 = x392 + x555;
+    let x557 = x2 * (x388 + x391 - x393 - x555) - x3 * (x420 + x421 + x550);
+    let x558 = x23 - x408;
+    let x559 = x558 * pr80;
+    let x560 = x442 + x559;
+    let x561 = pr6 * pr18 + x552 - x553 + x334 * pr16 - x2 * x433
+        + d3 * (x264 + x464 - x465);
+    let x562 = x558 * pr79;
+    let x563 = x429 - x562;
+    let x564 = x2 * (x426 + x428 - x430 - x562) - x3 * (x74 - x441 + x559);
     let pr37 = u3 * x0;
-    let x564 = x1 * x563 + x560 * pr37;
-    let pr193 = x337 * x528;
-    let x565 = x336 * pr25 + x1 * pr193 + x527 * pr87;
-    let pr89 = me * x321;
-    let x566 = x357 + x358 + mc * x37 + pr89;
-    let x567 = pr2 * pr11 + x3 * pr9;
+    let x565 = x1 * x564 + x561 * pr37;
+    let pr194 = x338 * x529;
+    let x566 = x337 * pr25 + x1 * pr194 + x528 * pr87;
+    let pr89 = me * x322;
+    let x567 = mc * x37 + x358 + x359 + pr89;
+    let x568 = pr2 * pr11 + x3 * pr9;
     let pr179 = x15 * pr4;
-    let x568 = x1 * pr179 + x567 * pr87;
-    let x569 = x23 + x54 - x2 * x316;
-    let pr136 = me * x569;
-    let x570 = x2 * pr27 + x2 * pr31 - pr136 - x337 * x557;
-    let x571 = x37 * pr1;
-    let x572 = 2.0 * (u5 * x37) + x571;
-    let x573 = u4.powi(2i32) * x37 + x367 + x572 * pr1;
+    let x569 = x1 * pr179 + x568 * pr87;
+    let x570 = x23 + x54 - x2 * x317;
+    let pr136 = me * x570;
+    let x571 = x2 * pr27 + x2 * pr31 - pr136 - x338 * x558;
+    let x572 = x37 * pr1;
+    let x573 = 2.0 * (u5 * x37) + x572;
+    let x574 = u4.powi(2i32) * x37 + x368 + x573 * pr1;
     let pr76 = u3 * x40;
-    let x574 = x364 + u3 * (pr76 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr48));
-    let x575 = 2.0 * (u4 * pr125) - x572 * pr10;
-    let x576 = x3 * x573 - x2 * x575;
-    let x577 = x3 * x51;
-    let x578 = pr13;
-    let x579 = x60 - x404 - x405 - x415 - x416 + x417 - u3 * (x577 + x578);
-    let x580 = x412 + x413 + u4.powi(2i32) * x402 - x579 * pr1;
-    let x581 = u5 * pr15 + u7 * pr0;
-    let x582 = pr3 * pr18 - x3 * x581;
-    let x583 = u4 * x21;
-    let x584 = u5 * (x24 - x25);
-    let x585 = d3 * x582;
-    let x586 = x390 - x392
+    let x575 = x365 + u3 * (pr76 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr48));
+    let x576 = 2.0 * (u4 * pr125) - x573 * pr10;
+    let x577 = x3 * x574 - x2 * x576;
+    let x578 = x3 * x51;
+    let x579 = pr13;
+    let x580 = x60 - x405 - x406 - x416 - x417 + x418 - u3 * (x578 + x579);
+    let x581 = x413 + x414 + u4.powi(2i32) * x403 - x580 * pr1;
+    let x582 = u5 * pr15 + u7 * pr0;
+    let x583 = pr3 * pr18 - x3 * x582;
+    let x584 = u4 * x21;
+    let x585 = u5 * (x24 - x25);
+    let x586 = d3 * x583;
+    let x587 = x391 - x393
         - u3
-            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x582 + u3 * (x25 + x56 - x57 - x72)
-                + x3 * (x379 - x380) - x3 * (x584 + u7 * pr21) + x585
-                + x2 * (u4 * x402 + x583));
-    let x587 = u4 * (x59 - x378 - x379 + x380 + x382 - x383) - x579 * pr10;
-    let x588 = x2 * x587 + x3 * x580;
-    let x589 = x76 * pr1;
-    let x590 = x67 - 2.0 * (pr6 * pr85) + x258 + x416 + x589;
-    let x591 = u4.powi(2i32) * x76;
-    let x592 = x590 * pr1;
-    let x593 = x435 + x436 + x591 + x592;
+            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x583 + u3 * (x25 + x56 - x57 - x72)
+                + x3 * (x380 - x381) - x3 * (x585 + u7 * pr21) + x586
+                + x2 * (u4 * x403 + x584));
+    let x588 = u4 * (x59 - x379 - x380 + x381 + x383 - x384) - x580 * pr10;
+    let x589 = x2 * x588 + x3 * x581;
+    let x590 = x76 * pr1;
+    let x591 = x67 - 2.0 * (pr6 * pr85) + x258 + x417 + x590;
+    let x592 = u4.powi(2i32) * x76;
+    let x593 = x591 * pr1;
+    let x594 = x436 + x437 + x592 + x593;
     let pr77 = u3 * x73;
-    let x594 = u3
-        * (pr77 + x585 + x3 * (x29 - x256) - x3 * (x30 + x584) + x2 * (u4 * x76 + x583));
-    let x595 = x427 - x429 - x594;
-    let x596 = x590 * pr10 - u4 * (x29 - 2.0 * x30 - x256 + x383);
-    let x597 = x3 * x593 + x2 * x596;
-    let x598 = x1 * x597 + x0 * x595;
-    let x599 = mc * (x47 + x40 * pr25) + mf * x198 + mg * x198
-        + me * (x345 + x339 * pr25);
+    let x595 = u3
+        * (pr77 + x586 + x3 * (x29 - x256) - x3 * (x30 + x585) + x2 * (u4 * x76 + x584));
+    let x596 = x428 - x430 - x595;
+    let x597 = x591 * pr10 - u4 * (x29 - 2.0 * x30 - x256 + x384);
+    let x598 = x3 * x594 + x2 * x597;
+    let x599 = x1 * x598 + x0 * x596;
+    let x600 = mc * (x47 + x40 * pr25) + mf * x198 + mg * x198
+        + me * (x346 + x340 * pr25);
     let pr56 = x7 * pr4;
-    let x600 = x44 * pr56;
+    let x601 = x44 * pr56;
     let pr151 = x1 * x62;
     let pr20 = x5 * x62;
     let pr135 = me * x7;
-    let x601 = x600 + (pr5 * pr151 + x0 * pr20) * pr135;
-    let x602 = x291 - x292;
-    let x603 = x259 + l3 * x602 + u3 * x200 - pr2 * pr29 + d3 * x602;
-    let x604 = x419 + u5.powi(2i32) * pr2;
-    let x605 = u4 * (pr2 * pr19 + 2.0 * x260) + x5 * x604 - x603 * pr1
+    let x602 = x601 + (pr5 * pr151 + x0 * pr20) * pr135;
+    let x603 = x291 - x292;
+    let x604 = x259 + l3 * x603 + u3 * x200 - pr2 * pr29 + d3 * x603;
+    let x605 = x420 + u5.powi(2i32) * pr2;
+    let x606 = u4 * (pr2 * pr19 + 2.0 * x260) + x5 * x605 - x604 * pr1
         - 2.0 * (pr43 * pr83);
-    let x606 = u3
-        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x537 + l3 * x537 + pr21 * pr48
-            + x10 * pr43) + x4 * x604 + 2.0 * (pr29 * pr129);
-    let x607 = u7 * pr15;
-    let x608 = x483 + x607;
-    let x609 = x388 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x608 + d3 * x608 + u5 * pr21)
-        + x603 * pr10;
-    let x610 = x3 * x605 - x2 * x609;
-    let x611 = x203 + 2.0 * x291 - 2.0 * x292;
-    let x612 = d3
-        * (x7 * (x5 * (x373 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x607 = u3
+        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x538 + l3 * x538 + pr21 * pr48
+            + x10 * pr43) + x4 * x605 + 2.0 * (pr29 * pr129);
+    let x608 = u7 * pr15;
+    let x609 = x484 + x608;
+    let x610 = x389 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x609 + d3 * x609 + u5 * pr21)
+        + x604 * pr10;
+    let x611 = x3 * x606 - x2 * x610;
+    let x612 = x203 + 2.0 * x291 - 2.0 * x292;
+    let x613 = d3
+        * (x7 * (x5 * (x374 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr83));
-    let pr134 = d3 * x611;
-    let x613 = pr1 * pr134;
-    let x614 = x612 - x613;
-    let x615 = pr48;
-    let x616 = u7 * x10;
-    let x617 = d3
-        * (u3 * (x535 + x536 + (u3 + x615) * pr0 + x616) + u5 * (x483 + 2.0 * x607)
+    let pr134 = d3 * x612;
+    let x614 = pr1 * pr134;
+    let x615 = x613 - x614;
+    let x616 = pr48;
+    let x617 = u7 * x10;
+    let x618 = d3
+        * (u3 * (x536 + x537 + (u3 + x616) * pr0 + x617) + u5 * (x484 + 2.0 * x608)
             + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
-    let x618 = d3 * (u4 * (2.0 * x483 + x6 * x439) + pr130);
-    let x619 = pr10 * pr134;
-    let x620 = x618 + x619;
-    let x621 = x3 * x614 - x2 * x620;
-    let x622 = x1 * x621 - x0 * x617;
+    let x619 = d3 * (u4 * (2.0 * x484 + x6 * x440) + pr130);
+    let x620 = pr10 * pr134;
+    let x621 = x619 + x620;
+    let x622 = x3 * x615 - x2 * x621;
+    let x623 = x1 * x622 - x0 * x618;
     let pr65 = me * pr2;
-    let x623 = x600 + x44 * pr65;
-    let x624 = x526 + pr8 * pr9;
+    let x624 = x601 + x44 * pr65;
+    let x625 = x527 + pr8 * pr9;
     let pr147 = x0 * x62;
-    let x625 = me * (pr3 * pr147 - x1 * x624) + (x0 * pr3 - x1 * x10) * pr4;
-    let x626 = x350 - me * (x66 - x0 * x200);
+    let x626 = me * (pr3 * pr147 - x1 * x625) + (x0 * pr3 - x1 * x10) * pr4;
+    let x627 = x351 - me * (x66 - x0 * x200);
     let pr38 = u3 * x1;
-    let x627 = x560 * pr38 - x0 * x563;
-    let x628 = x336 * pr24 + x0 * pr193 + x527 * pr86;
-    let x629 = x0 * pr179 + x567 * pr86;
-    let x630 = x0 * x597 - x1 * x595;
-    let x631 = x48 + x340 + x77 * x337;
-    let x632 = mc * (x46 - x40 * pr24) + mf * x202 + mg * x202
-        + me * (x322 - x339 * pr24);
-    let x633 = x45 * pr56;
-    let x634 = x633 + (x1 * pr20 - pr5 * pr147) * pr135;
-    let x635 = x343 + me * (x65 + x1 * x200);
-    let x636 = x633 + x45 * pr65;
-    let x637 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x624);
-    let x638 = x37 * x371;
-    let x639 = x37 * (x370 + x543);
-    let x640 = x321 * x550;
-    let x641 = x321 * x421;
-    let x642 = x76 * x442;
-    let x643 = x76 * x559;
-    let x644 = x3 * (x642 + x643) - x560 * pr78 - x438 * x557
-        - x2 * (x76 * x430 + x76 * x562);
-    let x645 = x2 * x93;
-    let x646 = u3 - x3 * x86 - x645;
-    let x647 = x89 * pr11;
-    let x648 = x647 - x4 * x646;
-    let x649 = x89 * pr7;
-    let x650 = x5 * x646 + x649;
+    let x628 = x561 * pr38 - x0 * x564;
+    let x629 = x337 * pr24 + x0 * pr194 + x528 * pr86;
+    let x630 = x0 * pr179 + x568 * pr86;
+    let x631 = x0 * x598 - x1 * x596;
+    let x632 = x48 + x341 + x77 * x338;
+    let x633 = mc * (x46 - x40 * pr24) + mf * x202 + mg * x202
+        + me * (x323 - x340 * pr24);
+    let x634 = x45 * pr56;
+    let x635 = x634 + (x1 * pr20 - pr5 * pr147) * pr135;
+    let x636 = x344 + me * (x65 + x1 * x200);
+    let x637 = x634 + x45 * pr65;
+    let x638 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x625);
+    let x639 = x37 * x372;
+    let x640 = x37 * (x371 + x544);
+    let x641 = x322 * x551;
+    let x642 = x322 * x422;
+    let x643 = x76 * x443;
+    let x644 = x76 * x560;
+    let x645 = x3 * (x643 + x644) - x561 * pr78 - x439 * x558
+        - x2 * (x76 * x431 + x76 * x563);
+    let x646 = x2 * x93;
+    let x647 = u3 - x3 * x86 - x646;
+    let x648 = x89 * pr11;
+    let x649 = x648 - x4 * x647;
+    let x650 = x89 * pr7;
+    let x651 = x5 * x647 + x650;
     let pr156 = x2 * x85;
-    let x651 = pr156;
-    let x652 = u3 * (x2 * x101 - ic22 * (x651 - x86 * pr5));
-    let x653 = u3 * ic11 * x648;
+    let x652 = pr156;
+    let x653 = u3 * (x2 * x101 - ic22 * (x652 - x86 * pr5));
+    let x654 = u3 * ic11 * x649;
     let pr113 = u3 * ic31;
-    let x654 = x650 * pr113;
+    let x655 = x651 * pr113;
     let pr190 = x86 * pr1;
-    let x655 = x250 * pr190;
-    let x656 = ic22 * x89;
-    let x657 = x4 * x98;
-    let x658 = x5 * x101;
-    let x659 = x656 + x657 + x658;
-    let x660 = x85 * x248 * pr1;
-    let x661 = x84 * x250 * pr1;
+    let x656 = x250 * pr190;
+    let x657 = ic22 * x89;
+    let x658 = x4 * x98;
+    let x659 = x5 * x101;
+    let x660 = x657 + x658 + x659;
+    let x661 = x85 * x248 * pr1;
+    let x662 = x84 * x250 * pr1;
     let pr155 = x2 * x84;
-    let x662 = pr155;
-    let x663 = u3 - x3 * x111 - x645;
-    let x664 = x651 - x111 * pr5;
-    let x665 = u3 * (id11 * x664 - id22 * x664);
+    let x663 = pr155;
+    let x664 = u3 - x3 * x111 - x646;
+    let x665 = x652 - x111 * pr5;
+    let x666 = u3 * (id11 * x665 - id22 * x665);
     let pr114 = u3 * id11;
-    let x666 = (x647 - x4 * x663) * pr114;
-    let x667 = x662 - x111 * pr8;
-    let x668 = x6 * x10;
-    let x669 = x7 * x14;
-    let x670 = pr8 - x668 + x669;
-    let x671 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x672 = x668 - x669;
+    let x667 = (x648 - x4 * x664) * pr114;
+    let x668 = x663 - x111 * pr8;
+    let x669 = x6 * x10;
+    let x670 = x7 * x14;
+    let x671 = pr8 - x669 + x670;
+    let x672 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x673 = x669 - x670;
     let pr97 = x3 * x4.powi(2i32);
-    let x673 = x5 * x672 + pr97;
-    let x674 = x127 + x128 + x129 - x615 - x671;
-    let pr194 = x670 * pr12;
-    let x675 = x10 * pr194;
-    let pr120 = u3 * x673;
+    let x674 = x5 * x673 + pr97;
+    let x675 = x127 + x128 + x129 - x616 - x672;
+    let pr195 = x671 * pr12;
+    let x676 = x10 * pr195;
+    let pr120 = u3 * x674;
     let pr117 = u3 * x302;
-    let x676 = u4 * (x7 * pr120 - pr15 * pr117);
-    let x677 = u3 * (x397 + x399 - x433 + x674 * pr3 - x11 * x467 - x675) + x676;
-    let pr166 = x4 * x670;
-    let x678 = pr1 * pr166;
+    let x677 = u4 * (x7 * pr120 - pr15 * pr117);
+    let x678 = u3 * (x398 + x400 - x434 + x675 * pr3 - x11 * x468 - x676) + x677;
+    let pr166 = x4 * x671;
+    let x679 = pr1 * pr166;
     let pr192 = x302 * pr12;
-    let x679 = u4 * pr192;
-    let x680 = u3 * u5 * x672;
-    let x681 = u3 * (x4 * (x2 * x476 - x678) - x5 * (x127 + x128 + x129 + x615 - x671))
-        - x679 + x680;
+    let x680 = u4 * pr192;
+    let x681 = u3 * u5 * x673;
+    let x682 = u3 * (x4 * (x2 * x477 - x679) - x5 * (x127 + x128 + x129 + x616 - x672))
+        - x680 + x681;
     let pr177 = x14 * x121;
-    let x682 = pr177;
-    let x683 = u3 * (x14 * x145 - ie22 * (x682 - x120 * pr5));
-    let x684 = ie11 * x677;
-    let x685 = ie31 * x681;
+    let x683 = pr177;
+    let x684 = u3 * (x14 * x145 - ie22 * (x683 - x120 * pr5));
+    let x685 = ie11 * x678;
+    let x686 = ie31 * x682;
     let pr116 = u3 * x120;
-    let x686 = x209 * pr116;
-    let x687 = x14 * pr194;
-    let x688 = u4 * (pr22 * pr117 + x6 * pr120);
-    let x689 = u3 * (x141 * pr5 + x10 * x145);
-    let x690 = ie22
-        * (u3 * (x535 + x536 - x616 + x674 * pr0 + x15 * x467 + x687) - x688);
-    let x691 = u3 * x121 * x206;
-    let x692 = u3 * x119 * x209;
-    let x693 = ie22 * (x225 + x226);
-    let x694 = x14 * x141;
-    let x695 = ie31 * x677;
-    let x696 = ie33 * x681;
-    let x697 = x206 * pr116;
-    let x698 = x127 + x129 + x168 - x615 - x671;
-    let x699 = x682 - x165 * pr5;
-    let x700 = u3 * (if11 * x699 - if22 * x699);
-    let x701 = if11
-        * (x676 + u3 * (x397 + x399 - x433 - x675 + x698 * pr3 - x11 * x494));
-    let x702 = x688 - u3 * (x535 + x536 - x616 + x687 + x698 * pr0 + x15 * x494);
-    let x703 = if11 * x234;
-    let x704 = if22 * x234;
-    let x705 = if11
-        * (x679 - x680
-            + u3 * (x4 * (x678 - x2 * x504) + x5 * (x127 + x129 + x168 + x615 - x671)));
-    let x706 = x127 + x129 + x181 - x615 - x671;
-    let x707 = x187 - x308;
-    let x708 = u3 * (x707 * pr5 + ig11 * pr177 - x14 * pr73);
-    let x709 = ig11
-        * (x676 + u3 * (x397 + x399 - x433 - x675 + x706 * pr3 - x11 * x509));
-    let x710 = u3 * (x535 + x536 - x616 + x687 + x706 * pr0 + x15 * x509);
-    let x711 = x688 - x710;
-    let x712 = ig11 * x239;
-    let x713 = ig22 * x239;
-    let x714 = ig11
-        * (x679 - x680
-            + u3 * (x4 * (x678 - x2 * x522) + x5 * (x127 + x129 + x181 + x615 - x671)));
-    let x715 = 2.0 * if11 + 2.0 * ig11;
-    let x716 = x207 - x208 + x3 * x250;
+    let x687 = x209 * pr116;
+    let x688 = x14 * pr195;
+    let x689 = u4 * (pr22 * pr117 + x6 * pr120);
+    let x690 = u3 * (x141 * pr5 + x10 * x145);
+    let x691 = ie22
+        * (u3 * (x536 + x537 - x617 + x675 * pr0 + x15 * x468 + x688) - x689);
+    let x692 = u3 * x121 * x206;
+    let x693 = u3 * x119 * x209;
+    let x694 = ie22 * (x225 + x226);
+    let x695 = x14 * x141;
+    let x696 = ie31 * x678;
+    let x697 = ie33 * x682;
+    let x698 = x206 * pr116;
+    let x699 = x127 + x129 + x168 - x616 - x672;
+    let x700 = x683 - x165 * pr5;
+    let x701 = u3 * (if11 * x700 - if22 * x700);
+    let x702 = if11
+        * (x677 + u3 * (x398 + x400 - x434 - x676 + x699 * pr3 - x11 * x495));
+    let x703 = x689 - u3 * (x536 + x537 - x617 + x688 + x699 * pr0 + x15 * x495);
+    let x704 = if11 * x234;
+    let x705 = if22 * x234;
+    let x706 = if11
+        * (x680 - x681
+            + u3 * (x4 * (x679 - x2 * x505) + x5 * (x127 + x129 + x168 + x616 - x672)));
+    let x707 = x127 + x129 + x181 - x616 - x672;
+    let x708 = x187 - x308;
+    let x709 = u3 * (x708 * pr5 + ig11 * pr177 - x14 * pr73);
+    let x710 = ig11
+        * (x677 + u3 * (x398 + x400 - x434 - x676 + x707 * pr3 - x11 * x510));
+    let x711 = u3 * (x536 + x537 - x617 + x688 + x707 * pr0 + x15 * x510);
+    let x712 = x689 - x711;
+    let x713 = ig11 * x239;
+    let x714 = ig22 * x239;
+    let x715 = ig11
+        * (x680 - x681
+            + u3 * (x4 * (x679 - x2 * x523) + x5 * (x127 + x129 + x181 + x616 - x672)));
+    let x716 = 2.0 * if11 + 2.0 * ig11;
+    let x717 = x207 - x208 + x3 * x250;
     let pr52 = x2 * x76;
-    let x717 = x333 * pr13 + pr6 * pr52;
-    let x718 = x204 - x205 + if11 * x10 + x10 * ig11;
-    let x719 = x210 + x211 + ie22 * x14;
-    let pr53 = x2 * x321;
-    let x720 = pr31 * pr32 + x4 * (x3 * x248 + x7 * x719 + x354 * pr8 - x6 * x718)
-        + me * (x329 * pr14 + pr2 * pr53) + mf * x717 + mg * x717 - x5 * x716;
-    let x721 = x2 * x76.powi(2i32) + x73 * x557;
-    let x722 = x6 * x719 + x7 * x718 + x2 * (ic22 + id22)
+    let x718 = x334 * pr13 + pr6 * pr52;
+    let x719 = x204 - x205 + if11 * x10 + x10 * ig11;
+    let x720 = x210 + x211 + ie22 * x14;
+    let pr53 = x2 * x322;
+    let x721 = pr31 * pr32 + x4 * (x3 * x248 + x7 * x720 + x355 * pr8 - x6 * x719)
+        + me * (x330 * pr14 + pr2 * pr53) + mf * x718 + mg * x718 - x5 * x717;
+    let x722 = x2 * x76.powi(2i32) + x73 * x558;
+    let x723 = x6 * x720 + x7 * x719 + x2 * (ic22 + id22)
         + mc * (x2 * x37.powi(2i32) - x42 * pr94)
-        + me * (x2 * x321.powi(2i32) + x339 * x569) + mf * x721 + mg * x721;
-    let x723 = x6 * pr13;
-    let pr106 = x62 * x321;
+        + me * (x2 * x322.powi(2i32) + x340 * x570) + mf * x722 + mg * x722;
+    let x724 = x6 * pr13;
+    let pr106 = x62 * x322;
     let pr26 = x4 * x62;
-    let x724 = x207 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x569 * pr26))
-        - (x723 + x7 * (x76 * pr11 + x4 * x557)) * pr4 - x355 * pr5;
-    let x725 = x14.powi(2i32) * ir0;
+    let x725 = x207 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x570 * pr26))
+        - (x724 + x7 * (x76 * pr11 + x4 * x558)) * pr4 - x356 * pr5;
+    let x726 = x14.powi(2i32) * ir0;
     let pr178 = x14.powi(2i32) * x15.powi(2i32);
-    let x726 = pr178 * ir0.powi(3i32);
-    let x727 = x14 * ir0;
+    let x727 = pr178 * ir0.powi(3i32);
+    let x728 = x14 * ir0;
     let pr105 = x14 * x15.powi(2i32);
-    let x728 = pr105 * ir0.powi(3i32);
-    let x729 = x727 + x728;
-    let x730 = x648 * pr113 - u3 * ic33 * x650 + x248 * pr190
-        - u3 * (x2 * x98 + ic22 * (x662 - x86 * pr8)) - u3 * (id22 * x667 - id11 * x667)
-        - (x649 + x5 * x663) * pr114 + u3 * (x693 - x694) + x695 - x696 - x697
-        - u3 * (x703 - x704) + x705 - u3 * (x712 - x713) + x714;
-    let x731 = pr142;
+    let x729 = pr105 * ir0.powi(3i32);
+    let x730 = x728 + x729;
+    let x731 = x649 * pr113 - u3 * ic33 * x651 + x248 * pr190
+        - u3 * (x2 * x98 + ic22 * (x663 - x86 * pr8)) - u3 * (id22 * x668 - id11 * x668)
+        - (x650 + x5 * x664) * pr114 + u3 * (x694 - x695) + x696 - x697 - x698
+        - u3 * (x704 - x705) + x706 - u3 * (x713 - x714) + x715;
+    let x732 = pr142;
     let pr63 = rr.powi(2i32) * md;
     let pr122 = u4 * pr63;
-    let x732 = x731 + 2.0 * pr122;
-    let x733 = x40 * x365;
-    let x734 = x37 * x573;
-    let x735 = x339 * x393;
-    let x736 = x321 * x580;
-    let x737 = x76 * x593;
-    let x738 = x73 * x430;
-    let x739 = x438 * pr13 - x325 * x595 - x3 * (x737 + x738)
-        - x2 * (x73 * x442 + x76 * x596);
-    let x740 = ic11 * x454;
-    let x741 = x2 * x581;
-    let x742 = u7 + x81 + x83 - x85;
-    let x743 = x79 - x82 + x134 - x135;
-    let x744 = x4 * x742;
-    let x745 = x5 * x743 - x744;
-    let x746 = x4 * x743;
-    let x747 = x3 * (x122 + x746);
+    let x733 = x732 + 2.0 * pr122;
+    let x734 = x40 * x366;
+    let x735 = x37 * x574;
+    let x736 = x340 * x394;
+    let x737 = x322 * x581;
+    let x738 = x76 * x594;
+    let x739 = x73 * x431;
+    let x740 = x439 * pr13 - x326 * x596 - x3 * (x738 + x739)
+        - x2 * (x73 * x443 + x76 * x597);
+    let x741 = ic11 * x455;
+    let x742 = x2 * x582;
+    let x743 = u7 + x81 + x83 - x85;
+    let x744 = x79 - x82 + x134 - x135;
+    let x745 = x4 * x743;
+    let x746 = x5 * x744 - x745;
+    let x747 = x4 * x744;
+    let x748 = x3 * (x122 + x747);
     let pr28 = x6 * x85;
-    let x748 = x10 * pr28;
+    let x749 = x10 * pr28;
     let pr36 = x7 * x85;
-    let x749 = x14 * pr36;
-    let x750 = x5 * x742;
+    let x750 = x14 * pr36;
+    let x751 = x5 * x743;
     let pr60 = u3 * x5;
-    let x751 = x95 - x126 * pr60
-        + x4 * (u3 * (x747 - x748 + x749 - x3 * x467) + u4 * x478);
-    let x752 = x394 + x746 + x750;
-    let x753 = u7 * pr36;
-    let x754 = u3 * (x222 + x741 - x10 * x745) + x752 * pr41 - x753 - x6 * x751;
-    let x755 = x94
-        - u3 * (x4 * x477 + x5 * (x747 - x748 + x749) - x3 * (x4 * x745 + x5 * x476))
-        - x478 * pr19;
-    let x756 = ie33 * x84 + ie31 * pr28;
-    let x757 = x121 * pr36;
-    let x758 = ie11 * x754;
-    let x759 = x145 * pr36;
-    let x760 = x120 * x756;
-    let x761 = ie31 * x755;
-    let x762 = ie22 * (x757 - x84 * x120);
-    let x763 = x2 * x602;
-    let x764 = u7 * pr28;
-    let x765 = ie31 * x84 + ie11 * pr28;
-    let x766 = ie22 * (u3 * (x223 - x763 + x14 * x745) + x764 - x752 * pr40 - x7 * x751);
-    let x767 = x121 * x765;
-    let x768 = x145 * pr28;
-    let x769 = x119 * x756;
-    let x770 = x119 * pr36;
-    let x771 = ie31 * x754;
-    let x772 = x120 * x765;
-    let x773 = ie33 * x755;
-    let x774 = x79 - x82 + x134 - x171;
-    let x775 = x744 - x5 * x774;
-    let x776 = x4 * x774;
-    let x777 = x3 * (x122 + x776);
-    let x778 = x95 - x167 * pr60
-        - x4 * (u3 * (x748 - x749 - x777 + x3 * x494) - u4 * x506);
-    let x779 = x394 + x750 + x776;
-    let x780 = x84 * x165;
-    let x781 = if11
-        * (x753 - x757 - u3 * (x222 + x741 + x10 * x775) - x779 * pr41 + x6 * x778
-            + x780);
-    let x782 = if22 * (x757 - x780);
-    let x783 = x764 + u3 * (x223 - x763 - x14 * x775) - x779 * pr40 - x7 * x778;
-    let x784 = u3
-        * (x3 * (x4 * x775 - x5 * x504) + x4 * x505 - x5 * (x748 - x749 - x777));
-    let x785 = x506 * pr19;
-    let x786 = x165 * pr28;
-    let x787 = x79 - x82 + x134 - x184;
-    let x788 = x744 - x5 * x787;
-    let x789 = x4 * x787;
-    let x790 = x3 * (x122 + x789);
-    let x791 = x95 - x180 * pr60
-        - x4 * (u3 * (x748 - x749 - x790 + x3 * x509) - u4 * x524);
-    let x792 = x394 + x750 + x789;
-    let x793 = x84 * x178;
-    let x794 = ig11
-        * (x753 - x757 - u3 * (x222 + x741 + x10 * x788) - x792 * pr41 + x6 * x791
-            + x793);
-    let x795 = ig22 * (x757 - x793);
-    let x796 = u3 * (x223 - x763 - x14 * x788);
-    let x797 = x792 * pr40;
-    let x798 = x7 * x791;
-    let x799 = x764 + x796 - x797 - x798;
-    let x800 = u3
-        * (x3 * (x4 * x788 - x5 * x522) + x4 * x523 - x5 * (x748 - x749 - x790));
-    let x801 = x524 * pr19;
-    let x802 = x178 * pr28;
-    let x803 = 2.0 * (x73 * x76) + 2.0 * (x325 * pr13);
-    let x804 = x2 * x110;
-    let x805 = x2 * x107;
-    let x806 = x2 * x164;
-    let x807 = x2 * (x76.powi(2i32) + x73 * x333) - x73 * pr99;
-    let x808 = x303 - 1.0;
-    let x809 = x2
-        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x354
+    let x752 = x95 - x126 * pr60
+        + x4 * (u3 * (x748 - x749 + x750 - x3 * x468) + u4 * x479);
+    let x753 = x395 + x747 + x751;
+    let x754 = u7 * pr36;
+    let x755 = u3 * (x222 + x742 - x10 * x746) + x753 * pr41 - x754 - x6 * x752;
+    let x756 = x94
+        - u3 * (x4 * x478 + x5 * (x748 - x749 + x750) - x3 * (x4 * x746 + x5 * x477))
+        - x479 * pr19;
+    let x757 = ie33 * x84 + ie31 * pr28;
+    let x758 = x121 * pr36;
+    let x759 = ie11 * x755;
+    let x760 = x145 * pr36;
+    let x761 = x120 * x757;
+    let x762 = ie31 * x756;
+    let x763 = ie22 * (x758 - x84 * x120);
+    let x764 = x2 * x603;
+    let x765 = u7 * pr28;
+    let x766 = ie31 * x84 + ie11 * pr28;
+    let x767 = ie22 * (u3 * (x223 - x764 + x14 * x746) + x765 - x753 * pr40 - x7 * x752);
+    let x768 = x121 * x766;
+    let x769 = x145 * pr28;
+    let x770 = x119 * x757;
+    let x771 = x119 * pr36;
+    let x772 = ie31 * x755;
+    let x773 = x120 * x766;
+    let x774 = ie33 * x756;
+    let x775 = x79 - x82 + x134 - x171;
+    let x776 = x745 - x5 * x775;
+    let x777 = x4 * x775;
+    let x778 = x3 * (x122 + x777);
+    let x779 = x95 - x167 * pr60
+        - x4 * (u3 * (x749 - x750 - x778 + x3 * x495) - u4 * x507);
+    let x780 = x395 + x751 + x777;
+    let x781 = x84 * x165;
+    let x782 = if11
+        * (x754 - x758 - u3 * (x222 + x742 + x10 * x776) - x780 * pr41 + x6 * x779
+            + x781);
+    let x783 = if22 * (x758 - x781);
+    let x784 = x765 + u3 * (x223 - x764 - x14 * x776) - x780 * pr40 - x7 * x779;
+    let x785 = u3
+        * (x3 * (x4 * x776 - x5 * x505) + x4 * x506 - x5 * (x749 - x750 - x778));
+    let x786 = x507 * pr19;
+    let x787 = x165 * pr28;
+    let x788 = x79 - x82 + x134 - x184;
+    let x789 = x745 - x5 * x788;
+    let x790 = x4 * x788;
+    let x791 = x3 * (x122 + x790);
+    let x792 = x95 - x180 * pr60
+        - x4 * (u3 * (x749 - x750 - x791 + x3 * x510) - u4 * x525);
+    let x793 = x395 + x751 + x790;
+    let x794 = x84 * x178;
+    let x795 = ig11
+        * (x754 - x758 - u3 * (x222 + x742 + x10 * x789) - x793 * pr41 + x6 * x792
+            + x794);
+    let x796 = ig22 * (x758 - x794);
+    let x797 = u3 * (x223 - x764 - x14 * x789);
+    let x798 = x793 * pr40;
+    let x799 = x7 * x792;
+    let x800 = x765 + x797 - x798 - x799;
+    let x801 = u3
+        * (x3 * (x4 * x789 - x5 * x523) + x4 * x524 - x5 * (x749 - x750 - x791));
+    let x802 = x525 * pr19;
+    let x803 = x178 * pr28;
+    let x804 = 2.0 * (x73 * x76) + 2.0 * (x326 * pr13);
+    let x805 = x2 * x110;
+    let x806 = x2 * x107;
+    let x807 = x2 * x164;
+    let x808 = x2 * (x76.powi(2i32) + x73 * x334) - x73 * pr99;
+    let x809 = x303 - 1.0;
+    let x810 = x2
+        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x355
             - x4.powi(2i32)
-                * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x808 + ig11 * x808))
-        + x4 * (x156 + x157 - x352 - x805 - x161 * pr51)
-        + me * (x2 * (x321.powi(2i32) + x329 * x339) - x339 * pr98) + mf * x807
-        + mg * x807
+                * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x809 + ig11 * x809))
+        + x4 * (x156 + x157 - x353 - x806 - x161 * pr51)
+        + me * (x2 * (x322.powi(2i32) + x330 * x340) - x340 * pr98) + mf * x808
+        + mg * x808
         - x5
-            * (x353 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x804
-                + x806);
-    let x810 = x73 * pr13 + x76 * x325;
+            * (x354 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x805
+                + x807);
+    let x811 = x73 * pr13 + x76 * x326;
     let pr157 = x2 * x161;
-    let x811 = mc * (x40 * pr32 + x42 * pr32) + me * (x339 * pr14 + x318 * x321)
-        + mf * x810 + mg * x810 - x7 * (pr157 - x2 * x356 * pr3);
-    let x812 = x4 * x76;
-    let x813 = x5 * x73;
-    let x814 = x5 * x325;
-    let x815 = x2 * (x162 + x5 * x355)
+    let x812 = mc * (x40 * pr32 + x42 * pr32) + me * (x340 * pr14 + x319 * x322)
+        + mf * x811 + mg * x811 - x7 * (pr157 - x2 * x357 * pr3);
+    let x813 = x4 * x76;
+    let x814 = x5 * x73;
+    let x815 = x5 * x326;
+    let x816 = x2 * (x162 + x5 * x356)
         - me
-            * (x7 * (pr5 * pr106 - x318 * pr20 - x3 * (x321 * pr26 + x339 * pr20))
-                + x339 * pr96)
-        - (x7 * (x76 * pr5 - x814 - x3 * (x812 + x813)) + x73 * pr51) * pr4;
-    let x816 = x3 * x70;
-    let x817 = x15.powi(2i32) * ir0.powi(3i32);
-    let x818 = x17 + x817;
-    let x819 = ig22 * (u9d + x138 + x517 + x519 - x520);
-    let x820 = x103 - x86 * x217 + x455 + 2.0 * x456
-        + x6 * (x146 - x147 - x174 - x188 - x480 - x481 - x500 - x515) - ic33 * x452
-        - ie22 * (x770 - x120 * pr28) - x771 + x141 * pr36 - x772 - x773
-        - if11 * (x94 - x770 - x784 - x785 + x786) - if22 * (x770 - x786)
-        - ig11 * (x94 - x770 - x800 - x801 + x802) - ig22 * (x770 - x802)
-        - x7 * (x148 - x149 + x489 + x529 + x819);
-    let x821 = u1d * x349;
-    let x822 = x321 * x605;
-    let x823 = d3 * (x443 * pr0 + x14 * x438) - x325 * x617 - x620 * pr52 + x614 * pr13;
-    let x824 = ie11 * x488;
-    let x825 = ie22 * x475;
-    let x826 = x119.powi(2i32);
-    let x827 = ie22 * (x120.powi(2i32) - x826);
-    let x828 = ie31 * x488;
-    let x829 = 2.0 * u7 + x81 + x83;
-    let x830 = x829 * pr124;
-    let x831 = x119 * x121;
+            * (x7 * (pr5 * pr106 - x319 * pr20 - x3 * (x322 * pr26 + x340 * pr20))
+                + x340 * pr96)
+        - (x7 * (x76 * pr5 - x815 - x3 * (x813 + x814)) + x73 * pr51) * pr4;
+    let x817 = x3 * x70;
+    let x818 = x15.powi(2i32) * ir0.powi(3i32);
+    let x819 = x17 + x818;
+    let x820 = ig22 * (u9d + x138 + x518 + x520 - x521);
+    let x821 = x103 - x86 * x217 + x456 + 2.0 * x457
+        + x6 * (x146 - x147 - x174 - x188 - x481 - x482 - x501 - x516) - ic33 * x453
+        - ie22 * (x771 - x120 * pr28) - x772 + x141 * pr36 - x773 - x774
+        - if11 * (x94 - x771 - x785 - x786 + x787) - if22 * (x771 - x787)
+        - ig11 * (x94 - x771 - x801 - x802 + x803) - ig22 * (x771 - x803)
+        - x7 * (x148 - x149 + x490 + x530 + x820);
+    let x822 = u1d * x350;
+    let x823 = x322 * x606;
+    let x824 = d3 * (x444 * pr0 + x14 * x439) - x326 * x618 - x621 * pr52 + x615 * pr13;
+    let x825 = ie11 * x489;
+    let x826 = ie22 * x476;
+    let x827 = x119.powi(2i32);
+    let x828 = ie22 * (x120.powi(2i32) - x827);
+    let x829 = ie31 * x489;
+    let x830 = 2.0 * u7 + x81 + x83;
+    let x831 = x830 * pr124;
+    let x832 = x119 * x121;
     let pr71 = x6 * x7;
     let pr104 = x7 * pr15;
     let pr131 = u8 * pr3;
-    let x832 = if11
-        * (x138 + u4 * (x5 * (x7 * x506 + u8 * pr71) - u8 * pr104 - x6 * x499)
-            + u3 * (x485 - x486 + x502 + x4 * (x7 * x167 - x6 * x235) - x10 * pr131)
-            - x830 - x831);
-    let x833 = x829 * pr61;
+    let x833 = if11
+        * (x138 + u4 * (x5 * (x7 * x507 + u8 * pr71) - u8 * pr104 - x6 * x500)
+            + u3 * (x486 - x487 + x503 + x4 * (x7 * x167 - x6 * x235) - x10 * pr131)
+            - x831 - x832);
+    let x834 = x830 * pr61;
     let pr168 = x5 * x6.powi(2i32);
-    let x834 = x137
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x506) + u8 * pr168 - x7 * x499)
-        - u3 * (x463 - x464 + x498 + x14 * pr131 - x4 * (x6 * x167 + x7 * x235)) - x833;
-    let x835 = x120 * x165;
-    let x836 = if22 * (x826 - x835);
+    let x835 = x137
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x507) + u8 * pr168 - x7 * x500)
+        - u3 * (x464 - x465 + x499 + x14 * pr131 - x4 * (x6 * x167 + x7 * x235)) - x834;
+    let x836 = x120 * x165;
+    let x837 = if22 * (x827 - x836);
     let pr102 = x4.powi(2i32) * pr35;
-    let x837 = if11
-        * (x826 - u3 * (x5 * x235 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x835);
-    let x838 = u8 + u9;
-    let pr195 = x838 * pr3;
+    let x838 = if11
+        * (x827 - u3 * (x5 * x235 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x836);
+    let pr193 = x315 * pr3;
     let x839 = ig11
-        * (x138 - x830 - x831
-            + u4 * (x5 * (x7 * x524 + x838 * pr71) - x838 * pr104 - x6 * x514)
-            + u3 * (x485 - x486 + x518 + x4 * (x7 * x180 - x6 * x240) - x10 * pr195));
-    let x840 = u4 * (x5 * (x7.powi(2i32) * x838 - x6 * x524) + x838 * pr168 - x7 * x514);
-    let x841 = u3 * (x463 - x464 + x513 + x14 * pr195 - x4 * (x6 * x180 + x7 * x240));
-    let x842 = x137 - x833 - x840 - x841;
+        * (x138 - x831 - x832
+            + u4 * (x5 * (x7 * x525 + x315 * pr71) - x315 * pr104 - x6 * x515)
+            + u3 * (x486 - x487 + x519 + x4 * (x7 * x180 - x6 * x240) - x10 * pr193));
+    let x840 = u4 * (x5 * (x7.powi(2i32) * x315 - x6 * x525) + x315 * pr168 - x7 * x515);
+    let x841 = u3 * (x464 - x465 + x514 + x14 * pr193 - x4 * (x6 * x180 + x7 * x240));
+    let x842 = x137 - x834 - x840 - x841;
     let x843 = x120 * x178;
-    let x844 = ig22 * (x826 - x843);
+    let x844 = ig22 * (x827 - x843);
     let x845 = ig11
-        * (x826 - u3 * (x5 * x240 - x838 * pr102) - x838 * pr82 + x838 * pr61 - x843);
-    let x846 = x321 * pr9;
+        * (x827 - u3 * (x5 * x240 - x315 * pr102) - x315 * pr82 + x315 * pr61 - x843);
+    let x846 = x322 * pr9;
     let pr164 = x4 * x7.powi(2i32);
     let x847 = x62.powi(2i32) * pr164;
     let x848 = x155 + x177 + x191 - ie11 * x15 - if11 * x15 - x15 * ig11;
@@ -3836,18 +3837,18 @@ pub fn dynamics_jacobian(
     let pr163 = x3 * pr0;
     let pr70 = x5 * pr2;
     let x850 = x15 * pr92 - x4 * (x6 * x848 + x7 * x849)
-        - (x723 - x7 * (d3 * pr163 - x2 * (x359 + x4 * x333))) * pr4
-        - me * (x2 * (x329 * pr21 + x321 * pr70) + x3 * (x846 - x847));
+        - (x724 - x7 * (d3 * pr163 - x2 * (x360 + x4 * x334))) * pr4
+        - me * (x2 * (x330 * pr21 + x322 * pr70) + x3 * (x846 - x847));
     let x851 = 2.0 * x20 + 2.0 * x75;
-    let x852 = x7 * x848 + (x7 * (x814 + x851 * pr5) + x14 * x73) * pr4
-        + me * (x200 * x339 + x318 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x849;
+    let x852 = x7 * x848 + (x7 * (x815 + x851 * pr5) + x14 * x73) * pr4
+        + me * (x200 * x340 + x319 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x849;
     let pr54 = x2 * pr0;
     let pr170 = x6 * x76;
     let x853 = ie31 * x15
         + me
-            * (x6 * (x318 * pr26 - pr8 * pr106 - x62.powi(2i32) * pr54)
+            * (x6 * (x319 * pr26 - pr8 * pr106 - x62.powi(2i32) * pr54)
                 + x7 * (x200 * pr26 - x62 * pr53 + x62.powi(2i32) * pr0 * pr8))
-        - (x76 * pr34 + pr8 * pr170 - x325 * pr3) * pr4;
+        - (x76 * pr34 + pr8 * pr170 - x326 * pr3) * pr4;
     let pr58 = x11 * x14;
     let x854 = pr58 * ir0;
     let pr181 = x15.powi(2i32) * pr58;
@@ -3856,121 +3857,121 @@ pub fn dynamics_jacobian(
     let pr175 = x11 * x15.powi(2i32);
     let x857 = pr175 * ir0.powi(3i32);
     let x858 = x856 + x857;
-    let x859 = x26 - rf * (x533 - x7 * x858);
-    let x860 = x231 - x232 - x827 - x828 + x836 - x837 + x844 - x845;
+    let x859 = x26 - rf * (x534 - x7 * x858);
+    let x860 = x231 - x232 - x828 - x829 + x837 - x838 + x844 - x845;
     let x861 = x15.powi(4i32) * ir0.powi(3i32);
-    let pr62 = rf * x729;
+    let pr62 = rf * x730;
     let x862 = pr22 * pr62;
-    let x863 = x683 + x684 - x685 + x686 + x700 + x701 + x708 + x709;
-    let x864 = if22 * x702;
-    let x865 = ig22 * x711;
-    let x866 = x689 + x690 - x691 + x692 - x864 - x865;
+    let x863 = x684 + x685 - x686 + x687 + x701 + x702 + x709 + x710;
+    let x864 = if22 * x703;
+    let x865 = ig22 * x712;
+    let x866 = x690 + x691 - x692 + x693 - x864 - x865;
     let x867 = 2.0 * x303 - 2.0;
-    let x868 = x7 * (x251 - x252 + d3 * (mf * x73 + mg * x73) - x356 * pr15)
-        + x339 * pr65;
-    let x869 = x253 - x4 * x355 - me * (x846 + x847) - (pr170 + d3 * pr164) * pr4;
-    let x870 = x758 + x759 - x760 + x761 - x762 - x781 - x782 - x794 - x795;
-    let x871 = if22 * x783;
-    let x872 = ig22 * x799;
-    let x873 = x224 + x766 + x767 - x768 - x769 + x871 + x872;
-    let pr110 = x566 * pr45;
+    let x868 = x7 * (x251 - x252 + d3 * (mf * x73 + mg * x73) - x357 * pr15)
+        + x340 * pr65;
+    let x869 = x253 - x4 * x356 - me * (x846 + x847) - (pr170 + d3 * pr164) * pr4;
+    let x870 = x759 + x760 - x761 + x762 - x763 - x782 - x783 - x795 - x796;
+    let x871 = if22 * x784;
+    let x872 = ig22 * x800;
+    let x873 = x224 + x767 + x768 - x769 - x770 + x871 + x872;
+    let pr110 = x567 * pr45;
     let x874 = u1d * pr110;
-    let pr109 = x566 * pr33;
+    let pr109 = x567 * pr33;
     let x875 = u2d * pr109;
     let x876 = lam_1
         * (x33
             + x4
-                * (x816
+                * (x817
                     - (x2
-                        * (2.0 * x727 + 5.0 * x728 - x14 * ir0.powi(3i32)
+                        * (2.0 * x728 + 5.0 * x729 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr105 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x531)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x532)
                         * pr30));
-    let x877 = d3 * (x7 * (x612 - x613 - x5 * x442) - x6 * x430) + x333 * x620;
+    let x877 = d3 * (x7 * (x613 - x614 - x5 * x443) - x6 * x431) + x334 * x621;
     let x878 = x4
-        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x356
+        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x357
             - x7.powi(2i32)
-                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x337))
-        + x6 * (x159 + x160 - d3 * (x357 + x358)) - pr9 * pr89;
+                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x338))
+        + x6 * (x159 + x160 - d3 * (x358 + x359)) - pr9 * pr89;
     let x879 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x72) * pr56
-        + me * (x329 * pr2 - x62.powi(2i32) * pr104);
+        + me * (x330 * pr2 - x62.powi(2i32) * pr104);
     let x880 = x6 * x858;
     let x881 = pr171 * ir0;
-    let x882 = if22 * x834;
+    let x882 = if22 * x835;
     let x883 = ig22 * x842;
-    let x884 = x147 + x174 + x188 - x229 + x230 + x480 + x481 + x500 + x515 - x825 - x882
+    let x884 = x147 + x174 + x188 - x229 + x230 + x481 + x482 + x501 + x516 - x826 - x882
         - x883;
-    let x885 = u1d * x568;
-    let x886 = u2d * x629;
+    let x885 = u1d * x569;
+    let x886 = u2d * x630;
     let x887 = lam_1
         * (x34
             + rf
-                * (2.0 * x534 + 2.0 * x854 + 5.0 * x855 - pr174 * ir0.powi(3i32)
+                * (2.0 * x535 + 2.0 * x854 + 5.0 * x855 - pr174 * ir0.powi(3i32)
                     - pr58 * ir0.powi(3i32) - 3.0 * (pr181 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr58 * ir0.powi(5i32))));
-    let x888 = x643 + x560 * pr77;
-    let x889 = x656 + x657 + x658 + x731;
-    let pr132 = rf * x818;
+    let x888 = x644 + x561 * pr77;
+    let x889 = x657 + x658 + x659 + x732;
+    let pr132 = rf * x819;
     let x890 = d2 + x7.powi(2i32) * pr7 * pr132;
-    let x891 = (x5 * x438 - x4 * x430) * pr6 - x73 * x617 - x76 * x614;
-    let x892 = ie31 * x6 - me * x6 * (x339 * pr26 + x321 * pr20)
-        - x6 * (x4 * x73 + x359) * pr4;
+    let x891 = (x5 * x439 - x4 * x431) * pr6 - x73 * x618 - x76 * x615;
+    let x892 = ie31 * x6 - me * x6 * (x340 * pr26 + x322 * pr20)
+        - x6 * (x4 * x73 + x360) * pr4;
     let x893 = lam_1
         * (x26
             + rf
                 * (x7
                     * (2.0 * x856 + 5.0 * x857 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr175 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x531))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x532))
         * pr7;
     let x894 = x10 * ir0;
     let x895 = x139 + x140 + if11 * x119 + x186 - x310 - x312 - pr91;
     let x896 = x142 + x173 + x187 - x307 - x308;
     let x897 = u5 * (2.0 * x38 - 2.0 * x39);
     let pr69 = x3 * x42;
-    let x898 = u3 * (x18 + pr69 - x360) - x897;
+    let x898 = u3 * (x18 + pr69 - x361) - x897;
     let x899 = 2.0 * x35 + 2.0 * x36;
     let x900 = 2.0 * x41 + x899 * pr48 + 2.0 * (x42 * pr18);
-    let x901 = 2.0 * x380 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x317 + x3 * x315)
+    let x901 = 2.0 * x381 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x318 + x3 * x316)
         - x4 * (2.0 * x255 - 2.0 * x260 + d2 * pr1);
-    let x902 = x20 + x49 + x50 + x64 + x75 + x320;
-    let x903 = x401 + x410 + x411 + u3 * x902 + x2 * (x376 + u4 * x316)
-        - x3 * (x403 - x404 - x405 - u5 * (x19 + x64));
-    let x904 = 2.0 * x30 + x256 + u3 * (2.0 * x22 + 2.0 * x324) - u5 * (2.0 * x25 - x72);
+    let x902 = x20 + x49 + x50 + x64 + x75 + x321;
+    let x903 = x402 + x411 + x412 + u3 * x902 + x2 * (x377 + u4 * x317)
+        - x3 * (x404 - x405 - x406 - u5 * (x19 + x64));
+    let x904 = 2.0 * x30 + x256 + u3 * (2.0 * x22 + 2.0 * x325) - u5 * (2.0 * x25 - x72);
     let x905 = 2.0 * x20 + x75;
-    let x906 = 2.0 * (pr8 * pr123) + x431 + x434
+    let x906 = 2.0 * (pr8 * pr123) + x432 + x435
         + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - d2 * pr18) + u3 * x905
-        - u4 * (x71 - x2 * x315);
+        - u4 * (x71 - x2 * x316);
     let x907 = x1 * x904 - x0 * x906;
     let x908 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
-    let x909 = x538 - x2 * (2.0 * rr - x38 + x39);
+    let x909 = x539 - x2 * (2.0 * rr - x38 + x39);
     let pr196 = x908 * pr16;
     let x910 = pr196 - x899 * pr47;
-    let x911 = 2.0 * x386 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x328);
-    let x912 = x23 + x54 + x55 + x330 - x331 - x407;
-    let x913 = 2.0 * x403 - 2.0 * x405 - x5 * (2.0 * x255 - 2.0 * x260);
+    let x911 = 2.0 * x387 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x329);
+    let x912 = x23 + x54 + x55 + x331 - x332 - x408;
+    let x913 = 2.0 * x404 - 2.0 * x406 - x5 * (2.0 * x255 - 2.0 * x260);
     let x914 = x3 * x911 + x2 * x913;
     let x915 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x72);
-    let x916 = x23 + x71 - x334 - x407;
-    let x917 = 2.0 * u4 + 2.0 * x394;
+    let x916 = x23 + x71 - x335 - x408;
+    let x917 = 2.0 * u4 + 2.0 * x395;
     let x918 = x258 - x917 * pr6 + u5 * x905;
     let x919 = x3 * x915 - x2 * x918;
     let x920 = x1 * x919 + x916 * pr37;
     let x921 = 2.0 * (x40 * pr1) + x897;
     let pr126 = u5 * x899;
-    let x922 = 2.0 * x571 + pr126;
+    let x922 = 2.0 * x572 + pr126;
     let pr158 = x2 * x254;
     let x923 = x3 * x921 + pr158;
-    let x924 = x25 + x56 - x57 + x63 - x72 - x328;
+    let x924 = x25 + x56 - x57 + x63 - x72 - x329;
     let x925 = 2.0 * x260 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x926 = 2.0 * x380 - x924 * pr1 + x4 * x925;
-    let x927 = 2.0 * x405 + u3 * (x577 + x578 + pr14) - x5 * x925;
+    let x926 = 2.0 * x381 - x924 * pr1 + x4 * x925;
+    let x927 = 2.0 * x406 + u3 * (x578 + x579 + pr14) - x5 * x925;
     let x928 = u4 * x902 + x924 * pr10;
     let x929 = x3 * x926 - x2 * x928;
     let x930 = 2.0 * x25 - 2.0 * x72;
     let x931 = 2.0 * x256 - x4 * x257 - x930 * pr1;
-    let x932 = x5 * x257 + 2.0 * x258 + 2.0 * x589;
+    let x932 = x5 * x257 + 2.0 * x258 + 2.0 * x590;
     let x933 = u4 * x851 + x930 * pr10;
     let x934 = x3 * x931 - x2 * x933;
     let x935 = x1 * x934 - x0 * x932;
@@ -3978,7 +3979,7 @@ pub fn dynamics_jacobian(
     let pr111 = x936 * pr0;
     let x937 = x6 * (u4 * x936 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
     let x938 = 2.0 * x259 + u3 * (x34 + x14 * x62 + x199) - x936 * pr127;
-    let x939 = x7 * (2.0 * x377 + x936 * pr19) + pr10 * pr111;
+    let x939 = x7 * (2.0 * x378 + x936 * pr19) + pr10 * pr111;
     let x940 = x3 * x937 + x2 * x939;
     let x941 = (2.0 * u5 + 2.0 * x80) * pr0 + x6 * x917;
     let x942 = 2.0 * x203 + 2.0 * x291 - 2.0 * x292;
@@ -3991,9 +3992,9 @@ pub fn dynamics_jacobian(
     let x946 = x1 * x906 + x0 * x904;
     let x947 = x0 * x919 - x916 * pr38;
     let x948 = x0 * x944 + x1 * pr49;
-    let x949 = x325 * x906 - x76 * x904;
-    let x950 = x261 - x4 * x446;
-    let x951 = x262 + x5 * x446;
+    let x949 = x326 * x906 - x76 * x904;
+    let x950 = x261 - x4 * x447;
+    let x951 = x262 + x5 * x447;
     let x952 = x3 * x85;
     let x953 = ic11 * x950;
     let x954 = ic31 * x951;
@@ -4003,7 +4004,7 @@ pub fn dynamics_jacobian(
     let x958 = x250 * pr155;
     let x959 = x3 * x84;
     let x960 = x111 * pr7;
-    let x961 = id11 * (x261 + x952 - x4 * x460 + x960);
+    let x961 = id11 * (x261 + x952 - x4 * x461 + x960);
     let x962 = id22 * (x952 + x960);
     let x963 = x111 * pr11;
     let x964 = pr11 + x267 - x268;
@@ -4017,53 +4018,53 @@ pub fn dynamics_jacobian(
     let x970 = x7 * x969;
     let pr112 = x964 * pr12;
     let x971 = x10 * pr112;
-    let x972 = x264 - x472 - x6 * x968 - x970 - x971;
+    let x972 = x264 - x473 - x6 * x968 - x970 - x971;
     let x973 = pr112;
     let x974 = u4 * (x265 + x266);
-    let x975 = x270 + x4 * (x3 * (u4 + x122 + x466 + x973) - x974)
-        + x5 * (x123 + x124 - x125 + x448 + x966);
+    let x975 = x270 + x4 * (x3 * (u4 + x122 + x467 + x973) - x974)
+        + x5 * (x123 + x124 - x125 + x449 + x966);
     let x976 = x15 * x121;
     let x977 = ie31 * x975;
     let x978 = ie11 * x972;
     let x979 = ie22 * (x976 + x120 * pr7);
     let x980 = x6 * x969;
     let x981 = x14 * pr112;
-    let x982 = ie22 * (x273 + x487 + x980 + x981 - x7 * x968);
+    let x982 = ie22 * (x273 + x488 + x980 + x981 - x7 * x968);
     let x983 = x15 * x119;
     let x984 = ie22 * (x11 * x120 + x983);
     let x985 = ie33 * x975;
     let x986 = ie31 * x972;
     let x987 = x965 + x967 - x4 * (x123 - x125 + x166 + x966);
     let x988 = x165 * pr7;
-    let x989 = if11 * (x264 - x498 - x970 - x971 - x976 - x6 * x987 - x988);
+    let x989 = if11 * (x264 - x499 - x970 - x971 - x976 - x6 * x987 - x988);
     let x990 = if22 * (x976 + x988);
-    let x991 = x273 + x502 + x980 + x981 - x7 * x987;
+    let x991 = x273 + x503 + x980 + x981 - x7 * x987;
     let x992 = x11 * x165;
     let x993 = if11
-        * (x270 + x983 + x5 * (x123 - x125 + x166 + x448 + x966)
-            - x4 * (x974 - x3 * (u4 + x122 + x493 + x973)) + x992);
+        * (x270 + x983 + x5 * (x123 - x125 + x166 + x449 + x966)
+            - x4 * (x974 - x3 * (u4 + x122 + x494 + x973)) + x992);
     let x994 = if22 * (x983 + x992);
     let x995 = x965 + x967 - x4 * (x123 - x125 + x179 + x966);
     let x996 = x178 * pr7;
-    let x997 = ig11 * (x264 - x513 - x970 - x971 - x976 - x6 * x995 - x996);
+    let x997 = ig11 * (x264 - x514 - x970 - x971 - x976 - x6 * x995 - x996);
     let x998 = ig22 * (x976 + x996);
-    let x999 = x273 + x518 + x980 + x981 - x7 * x995;
+    let x999 = x273 + x519 + x980 + x981 - x7 * x995;
     let x1000 = x11 * x178;
     let x1001 = ig11
-        * (x270 + x983 + x5 * (x123 - x125 + x179 + x448 + x966)
-            - x4 * (x974 - x3 * (u4 + x122 + x508 + x973)) + x1000);
+        * (x270 + x983 + x5 * (x123 - x125 + x179 + x449 + x966)
+            - x4 * (x974 - x3 * (u4 + x122 + x509 + x973)) + x1000);
     let x1002 = ig22 * (x983 + x1000);
     let x1003 = x3 * x98 + x278 + x279 - ic31 * x950 + ic33 * x951 + x248 * pr95
-        + ic22 * (x86 * pr11 + x959) + id11 * (x262 - x959 + x5 * x460 - x963)
+        + ic22 * (x86 * pr11 + x959) + id11 * (x262 - x959 + x5 * x461 - x963)
         + id22 * (x959 + x963) - x984 + x985 + x986 + x993 - x994 + x1001 - x1002;
     let x1004 = u5 - x80;
     let x1005 = x1004 * pr138;
     let x1006 = x1004 * pr140;
     let x1007 = u5 + u6 - x80;
     let x1008 = id11 * (x5 * x111 - x5 * x1007);
-    let pr167 = x4.powi(2i32) * x670;
+    let pr167 = x4.powi(2i32) * x671;
     let x1009 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x1010 = x132 * pr15 - x1009 + x7 * x469;
+    let x1010 = x132 * pr15 - x1009 + x7 * x470;
     let x1011 = u3 * (2.0 * pr5 - x5 * pr166);
     let x1012 = x4 * x132 - x1011;
     let x1013 = x121 * pr0;
@@ -4071,25 +4072,25 @@ pub fn dynamics_jacobian(
     let x1015 = ie31 * x1012;
     let x1016 = ie22 * (x5 * x120 - x1013);
     let x1017 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x1018 = ie22 * (x132 * pr22 + x1017 - x6 * x469);
+    let x1018 = ie22 * (x132 * pr22 + x1017 - x6 * x470);
     let x1019 = ie31 * x1010;
     let x1020 = ie33 * x1012;
     let x1021 = x5 * x165;
     let x1022 = if22 * (x1013 - x1021);
-    let x1023 = if11 * (x170 * pr15 - x1009 + x1013 + x7 * x496 - x1021);
-    let x1024 = x170 * pr22 + x1017 - x6 * x496;
+    let x1023 = if11 * (x170 * pr15 - x1009 + x1013 + x7 * x497 - x1021);
+    let x1024 = x170 * pr22 + x1017 - x6 * x497;
     let x1025 = if11 * (x4 * x170 - x1011);
     let x1026 = x5 * x178;
     let x1027 = ig22 * (x1013 - x1026);
-    let x1028 = ig11 * (x183 * pr15 - x1009 + x1013 + x7 * x511 - x1026);
-    let x1029 = x183 * pr22 + x1017 - x6 * x511;
+    let x1028 = ig11 * (x183 * pr15 - x1009 + x1013 + x7 * x512 - x1026);
+    let x1029 = x183 * pr22 + x1017 - x6 * x512;
     let x1030 = ig11 * (x4 * x183 - x1011);
     let x1031 = x86 * x107 - x4 * pr66 - x4 * pr67 + x297 + x1004 * pr141 - x1004 * pr139
         + id11 * (x4 * x111 - x4 * x1007) - x4 * (x7 * x141 - ie22 * (x130 - x131))
         + x1019 - x1020 + x4 * (if22 * x237 - if11 * x237) - x1025 - x1030
-        - x4 * (x6 * x707 + x7 * (x186 - x312));
+        - x4 * (x6 * x708 + x7 * (x186 - x312));
     let x1032 = pr1 * pr63;
-    let x1033 = x325 * x932 + x933 * pr52 - x931 * pr13;
+    let x1033 = x326 * x932 + x933 * pr52 - x931 * pr13;
     let x1034 = x2 + x300 + x301;
     let x1035 = u7 + x81 - x83 - x1034 * pr12;
     let x1036 = x1034 * pr60;
@@ -4109,7 +4110,7 @@ pub fn dynamics_jacobian(
     let x1048 = 2.0 * x96 - x97 + x213 + ic22 * x84 + id22 * x84 + x6 * x141 + x7 * pr90
         - x1042 - x1043 - ie22 * (x134 + x135) - if11 * x1045 - if22 * (x134 + x171)
         - ig11 * x1045 - ig22 * (x134 + x184);
-    let x1049 = x325 * pr49 - pr52 * pr75 - pr13 * pr64;
+    let x1049 = x326 * pr49 - pr52 * pr75 - pr13 * pr64;
     let x1050 = u3 * (x5 * x10 + pr102);
     let x1051 = ie11 * (x116 - x118 - x1050);
     let x1052 = u3 * (x7 * pr97 - x5 * x14);
@@ -4137,11 +4138,11 @@ pub fn dynamics_jacobian(
     let x1074 = if22 * x1024;
     let x1075 = ig22 * x1029;
     let x1076 = x293 + x294 - x295 - x296 + x1018 + x1074 + x1075;
-    let x1077 = x333 * x933 + x931 * pr6;
+    let x1077 = x334 * x933 + x931 * pr6;
     let x1078 = x304 - x1037 - x1038 - x1039 - x1044 - x1046 - x1047;
     let pr191 = x196 * pr55;
     let x1079 = x1040 + x1041 + pr191;
-    let x1080 = x333 * pr75 - d3.powi(2i32) * x7 * x941;
+    let x1080 = x334 * pr75 - d3.powi(2i32) * x7 * x941;
     let x1081 = x142 + x173 + x187 - x305 + x1051 - x1057 - x1058;
     let x1082 = if22 * x1053;
     let pr185 = ig22 * x1053;
@@ -4155,70 +4156,70 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr154 = x1 * pr10;
-    let pr44 = rr * x374;
-    dq[2usize] = x337 * (x1 * x438 + x0 * x443)
-        + md * (2.0 * (pr46 * pr154) + pr24 * pr44) + mc * (x1 * x368 + x0 * x372)
-        + me * (x1 * x414 + x0 * x422) - u4d * x348 - u5d * x349 - u7d * x351
-        + u3d * x347 + x1 * x542 + x0 * x541;
+    let pr44 = rr * x375;
+    dq[2usize] = x338 * (x1 * x439 + x0 * x444)
+        + md * (2.0 * (pr46 * pr154) + pr24 * pr44) + mc * (x1 * x369 + x0 * x373)
+        + me * (x1 * x415 + x0 * x423) - u4d * x349 - u5d * x350 - u7d * x352
+        + u3d * x348 + x1 * x543 + x0 * x542;
     let pr149 = x0 * pr1;
-    let pr148 = x0 * x570;
-    dq[3usize] = mc * (x1 * x547 - x544 * pr37)
-        + md * (2.0 * (pr46 * pr149) + pr44 * pr45) + me * (x1 * x556 + x553 * pr37)
-        + mf * x564 + mg * x564 + u4d * x565 - u5d * pr110 + u7d * x568 - u3d * pr148;
-    dq[4usize] = mc * (x1 * x576 - x0 * x574) + mf * x598 + mg * x598 - u4d * pr110
-        - u5d * x599 + u7d * x601 - u3d * x349 + me * (x0 * x586 + x1 * x588);
+    let pr148 = x0 * x571;
+    dq[3usize] = mc * (x1 * x548 - x545 * pr37)
+        + md * (2.0 * (pr46 * pr149) + pr44 * pr45) + me * (x1 * x557 + x554 * pr37)
+        + mf * x565 + mg * x565 + u4d * x566 - u5d * pr110 + u7d * x569 - u3d * pr148;
+    dq[4usize] = mc * (x1 * x577 - x0 * x575) + mf * x599 + mg * x599 - u4d * pr110
+        - u5d * x600 + u7d * x602 - u3d * x350 + me * (x0 * x587 + x1 * x589);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x610 - x0 * x606) + mf * x622 + mg * x622 - u4d * x568
-        - u5d * x623 + u3d * x626 + u7d * x625);
+    dq[6usize] = -(me * (x1 * x611 - x0 * x607) + mf * x623 + mg * x623 - u4d * x569
+        - u5d * x624 + u3d * x627 + u7d * x626);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr150 = x0 * pr10;
-    dq[11usize] = mc * (x1 * x372 - x0 * x368)
-        - md * (2.0 * (pr46 * pr150) - pr25 * pr44) + me * (x1 * x422 - x0 * x414)
-        + mf * x444 + mg * x444 + x1 * x541 + u4d * x338 + u5d * x341 - u3d * x327
-        - u7d * x344 - x0 * x542;
+    dq[11usize] = mc * (x1 * x373 - x0 * x369)
+        - md * (2.0 * (pr46 * pr150) - pr25 * pr44) + me * (x1 * x423 - x0 * x415)
+        + mf * x445 + mg * x445 + x1 * x542 + u4d * x339 + u5d * x342 - u3d * x328
+        - u7d * x345 - x0 * x543;
     let pr153 = x1 * pr1;
-    let pr152 = x1 * x570;
+    let pr152 = x1 * x571;
     dq[12usize] = md * (2.0 * (pr46 * pr153) - pr33 * pr44)
-        + me * (x553 * pr38 - x0 * x556) + mf * x627 + mg * x627 - u3d * pr152
-        - u4d * x628 + u5d * pr109 - u7d * x629 - mc * (x544 * pr38 + x0 * x547);
-    dq[13usize] = -(me * (x0 * x588 - x1 * x586) + mf * x630 + mg * x630 - u3d * x631
-        - u4d * pr109 + u5d * x632 - u7d * x634 + mc * (x1 * x574 + x0 * x576));
+        + me * (x554 * pr38 - x0 * x557) + mf * x628 + mg * x628 - u3d * pr152
+        - u4d * x629 + u5d * pr109 - u7d * x630 - mc * (x545 * pr38 + x0 * x548);
+    dq[13usize] = -(me * (x0 * x589 - x1 * x587) + mf * x631 + mg * x631 - u3d * x632
+        - u4d * pr109 + u5d * x633 - u7d * x635 + mc * (x1 * x575 + x0 * x577));
     dq[14usize] = 0.0;
-    dq[15usize] = -(u3d * x635 + u4d * x629 - u5d * x636 + u7d * x637
-        - me * (x1 * x606 + x0 * x610) - x337 * (x1 * x617 + x0 * x621));
+    dq[15usize] = -(u3d * x636 + u4d * x630 - u5d * x637 + u7d * x638
+        - me * (x1 * x607 + x0 * x611) - x338 * (x1 * x618 + x0 * x622));
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x192 + x195 * pr24) - u2d * x327 + u1d * x347;
+    dq[20usize] = fcl * (x1 * x192 + x195 * pr24) - u2d * x328 + u1d * x348;
     let pr188 = x42 * pr1;
     let pr107 = lam_5 * pr0;
-    let pr118 = u3 * x318;
+    let pr118 = u3 * x319;
     dq[21usize] = u8d * x212 + x245
         + x2
-            * (x85 * x98 + x84 * x101 - ic22 * (x102 - x457) + x4 * x730
-                + id22 * (u6d - x102 + x457) + 2.0 * (pr10 * pr122)
-                - x5 * (x652 + x653 - x654 + x655 + x665 + x666))
+            * (x85 * x98 + x84 * x101 - ic22 * (x102 - x458) + x4 * x731
+                + id22 * (u6d - x102 + x458) + 2.0 * (pr10 * pr122)
+                - x5 * (x653 + x654 - x655 + x656 + x666 + x667))
         + x3
             * (x5
-                * (x103 - x85 * pr66 - x85 * pr67 + x455 + x456
-                    + id11 * (x94 - x462 * pr19 + u3 * (x450 - x4 * x461) + x85 * x111))
+                * (x103 - x85 * pr66 - x85 * pr67 + x456 + x457
+                    + id11 * (x94 - x463 * pr19 + u3 * (x451 - x4 * x462) + x85 * x111))
                 + x4
-                    * (x104 + x84 * pr66 + x84 * pr67 - x150 + x151 - x175 - x189 - x458
-                        - x459
+                    * (x104 + x84 * pr66 + x84 * pr67 - x150 + x151 - x175 - x189 - x459
+                        - x460
                         - id11
-                            * (x95 - u3 * (x453 + x5 * x461) + x462 * pr39 + x84 * x111)
-                        + x491 + x492 + x507 + x525) - x659 * pr1 - x660 + x661
-                - x732 * pr1) + ig22 * (x14 * x521 + x14 * u9d + x15 * x711)
-        + if22 * (x14 * x503 + x15 * x702)
+                            * (x95 - u3 * (x454 + x5 * x462) + x463 * pr39 + x84 * x111)
+                        + x492 + x493 + x508 + x526) - x660 * pr1 - x661 + x662
+                - x733 * pr1) + ig22 * (x14 * x522 + x14 * u9d + x15 * x712)
+        + if22 * (x14 * x504 + x15 * x703)
         + mc
-            * (x2 * x42 * x368 + x544 * pr188 - x3 * (x638 + x639)
-                - x2 * (x37 * x365 - x37 * x546)) + mf * x644 + mg * x644 + x10 * x482
-        + x11 * (x683 + x684 - x685 + x686) + x14 * x490
-        - x15 * (x689 + x690 - x691 + x692) + x11 * (x700 + x701) + x11 * (x708 + x709)
+            * (x2 * x42 * x369 + x545 * pr188 - x3 * (x639 + x640)
+                - x2 * (x37 * x366 - x37 * x547)) + mf * x645 + mg * x645 + x10 * x483
+        + x11 * (x684 + x685 - x686 + x687) + x14 * x491
+        - x15 * (x690 + x691 - x692 + x693) + x11 * (x701 + x702) + x11 * (x709 + x710)
         - u2d * pr152
         + u3d
             * (x10 * x154 + x11 * x206 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr57)
@@ -4226,15 +4227,15 @@ pub fn dynamics_jacobian(
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr63
-                            - x4.powi(2i32) * x715) + x4 * x716 + x248 * pr8)
-                + x3 * (x248 * pr11 - x4 * (x156 + x157 - x352))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x318 * pr136)
-                - x557 * (2.0 * (mf * x325) + 2.0 * (mg * x325))) - u4d * x720
-        + u5d * x722 + u7d * x724 - pr62 * pr107 - u1d * pr148
+                            - x4.powi(2i32) * x716) + x4 * x717 + x248 * pr8)
+                + x3 * (x248 * pr11 - x4 * (x156 + x157 - x353))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x319 * pr136)
+                - x558 * (2.0 * (mf * x326) + 2.0 * (mg * x326))) - u4d * x721
+        + u5d * x723 + u7d * x725 - pr62 * pr107 - u1d * pr148
         - me
-            * (x553 * pr118 + x414 * x569 + x3 * (x640 - x641)
-                + x2 * (x321 * x393 - x321 * x555)) - x10 * x501 - x10 * x516
-        - lam_4 * (x23 - x407 - rf * (x540 - x725 - x726));
+            * (x554 * pr118 + x415 * x570 + x3 * (x641 - x642)
+                + x2 * (x322 * x394 - x322 * x556)) - x10 * x502 - x10 * x517
+        - lam_4 * (x23 - x408 - rf * (x541 - x726 - x727));
     let pr74 = u8d * x196;
     let pr162 = x3 * x15;
     let pr169 = x5 * x15;
@@ -4242,72 +4243,72 @@ pub fn dynamics_jacobian(
     dq[22usize] = -(x3 * (x218 + x219 - x220 + x221)
         - x2
             * (x5
-                * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x458 - x459 + x491
-                    + x492 + x507 + x525 + x740) - x4 * x820)
+                * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x459 - x460 + x492
+                    + x493 + x508 + x526 + x741) - x4 * x821)
         - mc
-            * (x2 * (x40 * x371 + x37 * x575) + x368 * pr32 + x574 * pr69
-                - x3 * (x733 + x734))
+            * (x2 * (x40 * x372 + x37 * x576) + x369 * pr32 + x575 * pr69
+                - x3 * (x734 + x735))
         - me
-            * (x414 * pr14 - x318 * x586 - x3 * (x735 + x736)
-                - x2 * (x339 * x421 + x321 * x587)) - mf * x739 - mg * x739
-        - x11 * (x758 + x759 - x760 + x761 - x762)
-        + x15 * (x224 + x766 + x767 - x768 - x769) + x783 * pr50 + x799 * pr59
-        + fcl * (x0 * (x193 - x194) - x192 * pr25) - u2d * x631
+            * (x415 * pr14 - x319 * x587 - x3 * (x736 + x737)
+                - x2 * (x340 * x422 + x322 * x588)) - mf * x740 - mg * x740
+        - x11 * (x759 + x760 - x761 + x762 - x763)
+        + x15 * (x224 + x767 + x768 - x769 - x770) + x784 * pr50 + x800 * pr59
+        + fcl * (x0 * (x193 - x194) - x192 * pr25) - u2d * x632
         - u3d
             * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x318 * pr14) + 2.0 * (x321 * x339)) + mf * x803
-                + mg * x803 - x11 * pr157
+                + me * (2.0 * (x319 * pr14) + 2.0 * (x322 * x340)) + mf * x804
+                + mg * x804 - x11 * pr157
                 - x2
                     * (x4
-                        * (x353 + x804 + x806
-                            - x7 * (2.0 * x155 + 2.0 * x177 + 2.0 * x191) + x715 * pr11
+                        * (x354 + x805 + x807
+                            - x7 * (2.0 * x155 + 2.0 * x177 + 2.0 * x191) + x716 * pr11
                             + x6 * (x152 + x153 + 2.0 * x176 + 2.0 * x190))
-                        + x5 * (x156 + x157 - x352 - x805))) - u4d * x809 - u5d * x811
-        + u7d * x815 - pr54 * pr74
-        - lam_4 * (x33 + x4 * ((pr162 * ir0 - x2 * x729) * pr30 + x816)) + x821
-        + x11 * (x781 + x782) + x11 * (x794 + x795)
-        + lam_5 * (x25 - x72 - (pr169 * ir0 - x818 * pr101) * pr30));
+                        + x5 * (x156 + x157 - x353 - x806))) - u4d * x810 - u5d * x812
+        + u7d * x816 - pr54 * pr74
+        - lam_4 * (x33 + x4 * ((pr162 * ir0 - x2 * x730) * pr30 + x817)) + x822
+        + x11 * (x782 + x783) + x11 * (x795 + x796)
+        + lam_5 * (x25 - x72 - (pr169 * ir0 - x819 * pr101) * pr30));
     dq[23usize] = 0.0;
     let pr17 = x11 * x15;
     let pr100 = x4 * lam_5;
     dq[24usize] = -(u8d * x244
         - me
-            * (x3 * (x393 * pr21 + x822) + x200 * x414 - x318 * x606
-                - x2 * (x321 * x609 - x421 * pr21)) - mf * x823 - mg * x823 - x15 * x482
-        + x11 * (x149 - x227 - x228 - x824) + x11 * x490
-        + x15 * (x146 - x229 + x230 - x825) + u2d * x635
+            * (x3 * (x394 * pr21 + x823) + x200 * x415 - x319 * x607
+                - x2 * (x322 * x610 - x422 * pr21)) - mf * x824 - mg * x824 - x15 * x483
+        + x11 * (x149 - x227 - x228 - x825) + x11 * x491
+        + x15 * (x146 - x229 + x230 - x826) + u2d * x636
         - u3d
             * (x15 * x154 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr93
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
-                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x325) - 2.0 * (x76 * pr0)) * pr4
-                + me * (2.0 * (x200 * x318) - 2.0 * (x321 * pr21))) + u5d * x852
-        - u7d * x853 - lam_4 * (x34 + rf * (x534 + x854 + x855)) + u1d * x626
-        + x15 * x501 - x11 * (x236 + x832) + x15 * x516 - x11 * (x241 + x839)
-        - u4d * x850 - x859 * pr100 + if22 * (x11 * x503 - x15 * x834)
-        + ig22 * (x11 * x521 + x11 * u9d - x15 * x842) + x860 * pr7);
+                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x326) - 2.0 * (x76 * pr0)) * pr4
+                + me * (2.0 * (x200 * x319) - 2.0 * (x322 * pr21))) + u5d * x852
+        - u7d * x853 - lam_4 * (x34 + rf * (x535 + x854 + x855)) + u1d * x627
+        + x15 * x502 - x11 * (x236 + x833) + x15 * x517 - x11 * (x241 + x839)
+        - u4d * x850 - x859 * pr100 + if22 * (x11 * x504 - x15 * x835)
+        + ig22 * (x11 * x522 + x11 * u9d - x15 * x842) + x860 * pr7);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x245 - u1d * x348 + u2d * x338;
-    dq[30usize] = pr24 * pr182 - g * (x2 * x336 - me * x332 - pr108)
-        - x337 * (x333 * x562 + x559 * pr6) + x546 * pr31
+    dq[29usize] = x245 - u1d * x349 + u2d * x339;
+    dq[30usize] = pr24 * pr182 - g * (x2 * x337 - me * x333 - pr108)
+        - x338 * (x334 * x563 + x560 * pr6) + x547 * pr31
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr44
-            + x3.powi(2i32) * pr44) * pr27 + me * (x329 * x555 + x550 * pr2) + u1d * x565
-        - u2d * x628 - u3d * x720
+            + x3.powi(2i32) * pr44) * pr27 + me * (x330 * x556 + x551 * pr2) + u1d * x566
+        - u2d * x629 - u3d * x721
         + lam_5
             * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr103 * ir0 - x862)
                 + x3 * (rr - x25 + x32 - x6 * pr62))
         + lam_1
-            * (x23 - x407
+            * (x23 - x408
                 - rf
-                    * (2.0 * x540 - 2.0 * x725 - 5.0 * x726 - x817
+                    * (2.0 * x541 - 2.0 * x726 - 5.0 * x727 - x818
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr178 * ir0.powi(5i32)) + x861
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        + x5 * x730
-        + x4 * (x652 + x653 - x654 + x655 + x665 + x666 + x7 * x866 + x6 * x863);
-    dq[31usize] = -(x246 - mc * (x638 + x42 * x575) + x874 - x875 - u3d * x809
+        + x5 * x731
+        + x4 * (x653 + x654 - x655 + x656 + x666 + x667 + x7 * x866 + x6 * x863);
+    dq[31usize] = -(x246 - mc * (x639 + x42 * x576) + x874 - x875 - u3d * x810
         - u4d
             * (2.0 * (x37 * pr31)
                 + x4
@@ -4315,33 +4316,33 @@ pub fn dynamics_jacobian(
                         - x5
                             * (if11 * x867 + ig11 * x867
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (x329 * pr89) + 2.0 * (x333 * pr137) + 2.0 * (x333 * pr183)
+                + 2.0 * (x330 * pr89) + 2.0 * (x334 * pr137) + 2.0 * (x334 * pr183)
                 - x5 * (x105 + 2.0 * x106 - x249 + x253 - ie33 * x4 + x6 * x161))
         + u5d * x868 + u7d * x869 + x876 - pr22 * pr74
-        + me * (x641 + x329 * x587 - x580 * pr2)
+        + me * (x642 + x330 * x588 - x581 * pr2)
         + lam_5
             * (pr35 * pr54 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + (x530 + x818 * pr173) * pr30)
+                    * (x20 + x4 * (d1 + x27 + (x531 + x819 * pr173) * pr30)
                         - rf * x15 * pr0 * ir0.powi(3i32)))
-        + x337 * (x642 + x333 * x596 - x593 * pr6) + g * x3 * x566
+        + x338 * (x643 + x334 * x597 - x594 * pr6) + g * x3 * x567
         + x4
-            * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x458 - x459 + x491 + x492
-                + x507 + x525 + x740 - x6 * x870 - x7 * x873) + x5 * x820);
+            * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x459 - x460 + x492 + x493
+                + x508 + x526 + x741 - x6 * x870 - x7 * x873) + x5 * x821);
     dq[32usize] = 0.0;
     let pr133 = rf * pr17;
     dq[33usize] = -(x4
         * (x6
-            * (x148 - x227 - x228 - x236 - x241 + x489 + x529 + x819 - x824 - x832
-                - x839) - x7 * x884) + g * (x14 * pr4 - me * x342) + x5 * x860
-        + me * (x329 * x609 - x393 * pr9 + x605 * pr2 - x421 * pr70) + mf * x877
+            * (x148 - x227 - x228 - x236 - x241 + x490 + x530 + x820 - x825 - x833
+                - x839) - x7 * x884) + g * (x14 * pr4 - me * x343) + x5 * x860
+        + me * (x330 * x610 - x394 * pr9 + x606 * pr2 - x422 * pr70) + mf * x877
         + mg * x877 - x885 + x886
         + u4d
             * ((x159 + 2.0 * x160
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
                     * pr3) * pr0
-                + me * (2.0 * (x329 * pr70) - 2.0 * (x62.powi(2i32) * pr71))
-                - (2.0 * x27 - 2.0 * (x5 * x333)) * pr56) - u5d * x878 + u7d * x879
+                + me * (2.0 * (x330 * pr70) - 2.0 * (x62.powi(2i32) * pr71))
+                - (2.0 * x27 - 2.0 * (x5 * x334)) * pr56) - u5d * x878 + u7d * x879
         + x887
         + lam_5
             * (pr133 * ir0.powi(3i32) - x859 * pr11 - x3 * (x27 + rf * (x880 + x881)))
@@ -4350,38 +4351,38 @@ pub fn dynamics_jacobian(
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x44) + x821 - u2d * x341);
-    let pr119 = u3 * x339;
-    dq[39usize] = -(x246 + x660 - x661 + x874 - x875 + x876 + x889 * pr1
-        + g * (x337 * pr13 + mc * pr32 + me * pr14) + x6 * x866 - mf * x888 - mg * x888
-        - u3d * x722 + lam_5 * (x2 * (x20 + x4 * x31) + pr62 * pr163)
-        + mc * (x639 + x544 * pr76) + me * (x640 - x553 * pr119)
-        - lam_4 * (x862 + rf * (x532 - x2 * pr23 * ir0.powi(3i32))) - x7 * x863);
+    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x44) + x822 - u2d * x342);
+    let pr119 = u3 * x340;
+    dq[39usize] = -(x246 + x661 - x662 + x874 - x875 + x876 + x889 * pr1
+        + g * (x338 * pr13 + mc * pr32 + me * pr14) + x6 * x866 - mf * x888 - mg * x888
+        - u3d * x723 + lam_5 * (x2 * (x20 + x4 * x31) + pr62 * pr163)
+        + mc * (x640 + x545 * pr76) + me * (x641 - x554 * pr119)
+        - lam_4 * (x862 + rf * (x533 - x2 * pr23 * ir0.powi(3i32))) - x7 * x863);
     dq[40usize] = -(x218 + x219 - x220 + x221 - fcl * (d5 * x45 + d4 * x43) + x6 * x873
-        + x337 * (x737 + x738 - x73 * x595 - x76 * x438) + u1d * x599 + u2d * x632
-        - u3d * x811 + u4d * x868
+        + x338 * (x738 + x739 - x73 * x596 - x76 * x439) + u1d * x600 + u2d * x633
+        - u3d * x812 + u4d * x868
         - x2 * lam_1
             * (x25 - x72
-                + ((2.0 * x17 + 5.0 * x817 - ir0.powi(3i32)
+                + ((2.0 * x17 + 5.0 * x818 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr101 + x5 * x531)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr101 + x5 * x532)
                     * pr30)
         - lam_4
             * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr180 * ir0.powi(3i32))
-                + x5 * x890) + mc * (x733 + x734 - x37 * x368 + x40 * x574)
-        + me * (x735 + x736 - x339 * x586 - x321 * x414) - x3 * lam_5 * (x32 - x4 * x890)
-        - x7 * x870 - g * (mc * pr94 + me * x2 * x339 + x2 * x73 * x337));
+                + x5 * x890) + mc * (x734 + x735 - x37 * x369 + x40 * x575)
+        + me * (x736 + x737 - x340 * x587 - x322 * x415) - x3 * lam_5 * (x32 - x4 * x890)
+        - x7 * x870 - g * (mc * pr94 + me * x2 * x340 + x2 * x73 * x338));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x148 - x227 - x228 - x236 - x241 + x489 + x529 + x819 - x824 - x832 - x839
-            + g * pr4 * pr7) + x6 * x884 + mf * x891 + mg * x891 - u1d * x623
-        - u2d * x636 + u3d * x852 - u4d * x878
+        * (x148 - x227 - x228 - x236 - x241 + x490 + x530 + x820 - x825 - x833 - x839
+            + g * pr4 * pr7) + x6 * x884 + mf * x891 + mg * x891 - u1d * x624
+        - u2d * x637 + u3d * x852 - u4d * x878
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x339) - 2.0 * (x4 * x321)) * pr65
-                - (2.0 * x812 - 2.0 * x813) * pr56) - u7d * x892 + x7 * pr74 + x893
+                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x340) - 2.0 * (x4 * x322)) * pr65
+                - (2.0 * x813 - 2.0 * x814) * pr56) - u7d * x892 + x7 * pr74 + x893
         - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x859) - lam_5 * x859 * pr5
-        - me * (x822 - (x5 * x414 - x4 * x393) * pr2 + x339 * x606 - g * x2 * pr21));
+        - me * (x823 - (x5 * x415 - x4 * x394) * pr2 + x340 * x607 - g * x2 * pr21));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
@@ -4395,53 +4396,53 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x351 + u2d * x344);
+    dq[56usize] = -(u1d * x352 + u2d * x345);
     let pr189 = x62 * pr12;
     let pr165 = x4 * lam_4;
     let pr88 = me * x62;
-    dq[57usize] = x695 - x696 - x697 + x705 + x714 + x885 - x886 - x887
-        + u3 * (x693 - x694 - x703 + x704 - x712 + x713)
-        - me * (x7 * (x553 * pr189 - x550 * pr20) - x555 * pr9) + u3d * x724
+    dq[57usize] = x696 - x697 - x698 + x706 + x715 + x885 - x886 - x887
+        + u3 * (x694 - x695 - x704 + x705 - x713 + x714)
+        - me * (x7 * (x554 * pr189 - x551 * pr20) - x556 * pr9) + u3d * x725
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr17 * ir0 + x5 * pr23 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr105 * ir0.powi(3i32)))
-        - rf * (x6 * x729 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr165
-        - (x7 * (x560 * pr12 + x5 * x559) + x6 * x562) * pr4
+        - rf * (x6 * x730 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr165
+        - (x7 * (x561 * pr12 + x5 * x560) + x6 * x563) * pr4
         - g * (x14 * pr88 + d3 * (mf * x14 + x14 * mg));
-    dq[58usize] = x771 + x772 + x773 - x893
+    dq[58usize] = x772 + x773 + x774 - x893
         - me
-            * (x7 * (x4 * (x62 * x586 - x62 * x393) + x5 * (x62 * x414 - x62 * x580))
-                + x587 * pr9) + u1d * x601 + u2d * x634 - u3d * x815 - u4d * x869
+            * (x7 * (x4 * (x62 * x587 - x62 * x394) + x5 * (x62 * x415 - x62 * x581))
+                + x588 * pr9) + u1d * x602 + u2d * x635 - u3d * x816 - u4d * x869
         - lam_4
             * (x5 * pr6
                 + rf
-                    * ((x6 * x818 - pr162 * ir0.powi(3i32)) * pr101
-                        + x5 * (x532 - x533)))
+                    * ((x6 * x819 - pr162 * ir0.powi(3i32)) * pr101
+                        + x5 * (x533 - x534)))
         + (x71
             + rf
                 * (x17
                     + (pr169 * ir0.powi(3i32) - x894
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr34
-                    - x15 * pr35 * ir0)) * pr100 + if11 * (x94 - x784 - x785)
-        + ig11 * (x94 - x800 - x801)
-        - (x6 * x596 - x7 * (x4 * (x425 - x428 + x594) + x5 * (x437 + x591 + x592)))
-            * pr4 - g * (pr4 + pr88) * pr54 - x896 * pr28 - x895 * pr36;
+                    - x15 * pr35 * ir0)) * pr100 + if11 * (x94 - x785 - x786)
+        + ig11 * (x94 - x801 - x802)
+        - (x6 * x597 - x7 * (x4 * (x426 - x429 + x595) + x5 * (x438 + x592 + x593)))
+            * pr4 - g * (pr88 + pr4) * pr54 - x896 * pr28 - x895 * pr36;
     dq[59usize] = 0.0;
     let pr176 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x231 - x232 - x827 - x828 + x836 - x837 + x844 - x845
+    dq[60usize] = -(x231 - x232 - x828 - x829 + x837 - x838 + x844 - x845
         - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr88)
-        - (x6 * (x4 * x438 + x5 * x430 - x618 - x619)
-            + x7 * (x74 - x440 - x441 - x4 * x617 - x5 * x614)) * pr4
+        - (x6 * (x4 * x439 + x5 * x431 - x619 - x620)
+            + x7 * (x74 - x441 - x442 - x4 * x618 - x5 * x615)) * pr4
         - me
-            * (x6 * (x414 * pr26 + x393 * pr20 - x62 * x609)
-                - x7 * (x606 * pr26 + x605 * pr20 - x62 * x421)) + u2d * x637
+            * (x6 * (x415 * pr26 + x394 * pr20 - x62 * x610)
+                - x7 * (x607 * pr26 + x606 * pr20 - x62 * x422)) + u2d * x638
         - u3d * x853 + u4d * x879 - u5d * x892
         - lam_1
             * (x23
                 - rf
-                    * (2.0 * x540 - x817 + x861 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x541 - x818 + x861 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr176 * ir0.powi(5i32)) - 5.0 * (pr176 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -4450,7 +4451,7 @@ pub fn dynamics_jacobian(
             * (x22
                 - rf
                     * (pr23 * ir0 + x5 * pr17 * ir0.powi(3i32) - pr57 * ir0
-                        - x15.powi(2i32) * pr57 * ir0.powi(3i32))) + u1d * x625);
+                        - x15.powi(2i32) * pr57 * ir0.powi(3i32))) + u1d * x626);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
@@ -4459,7 +4460,7 @@ pub fn dynamics_jacobian(
     dq[66usize] = u3d * x212 + x864 + x865
         - rf
             * (pr23 * pr107 * ir0.powi(3i32)
-                - lam_4 * (x530 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+                - lam_4 * (x531 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
     let pr186 = u4d * x196;
     dq[67usize] = -(x871 + x872
         + (x4
@@ -4478,10 +4479,10 @@ pub fn dynamics_jacobian(
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
     dq[74usize] = 0.0;
-    dq[75usize] = ig22 * (x688 - x710 + x14 * u3d);
-    dq[76usize] = -(ig22 * (x764 + x796 - x797 - x798 - x7 * (u3d * pr7 + x5 * u4d)));
+    dq[75usize] = ig22 * (x689 - x711 + x14 * u3d);
+    dq[76usize] = -(ig22 * (x765 + x797 - x798 - x799 - x7 * (u3d * pr7 + x5 * u4d)));
     dq[77usize] = 0.0;
-    dq[78usize] = -(ig22 * (x11 * u3d + u4d * pr3 + pr172 - x137 + x833 + x840 + x841));
+    dq[78usize] = -(ig22 * (x11 * u3d + u4d * pr3 + pr172 - x137 + x834 + x840 + x841));
     dq[79usize] = 0.0;
     dq[80usize] = 0.0;
     du[0usize] = 0.0;
@@ -4506,7 +4507,7 @@ pub fn dynamics_jacobian(
         - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr27 - me * (x0 * x914 - x912 * pr38)
         - mf * x947 - mg * x947;
     du[13usize] = mc * (x0 * x923 - x1 * x922) - me * (x1 * x927 + x0 * x929)
-        - x337 * (x1 * x932 + x0 * x934);
+        - x338 * (x1 * x932 + x0 * x934);
     du[14usize] = 0.0;
     du[15usize] = -(me * (x0 * x940 + x1 * x938) + mf * x948 + mg * x948);
     du[16usize] = 0.0;
@@ -4514,10 +4515,10 @@ pub fn dynamics_jacobian(
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x3 * x732 - x5 * (x263 + x953 - x954 - x955 - x956 + x961 - x962)
+        * (x3 * x733 - x5 * (x263 + x953 - x954 - x955 - x956 + x961 - x962)
             - x4 * x1003) + mc * (x900 * pr69 - x37 * x898)
-        + me * (x318 * x903 - x321 * x901) + mf * x949 + mg * x949
-        + x3 * (x2 * x659 + x957 - x958) + x11 * (x271 + x272 - x977 - x978 - x979)
+        + me * (x319 * x903 - x322 * x901) + mf * x949 + mg * x949
+        + x3 * (x2 * x660 + x957 - x958) + x11 * (x271 + x272 - x977 - x978 - x979)
         + x15 * (x274 + x275 - x276 - x277 + x982) + x991 * pr50 + x999 * pr59
         - x11 * (x989 + x990) - x11 * (x997 + x998);
     du[21usize] = x2
@@ -4527,15 +4528,15 @@ pub fn dynamics_jacobian(
         + x15 * (x293 + x294 - x295 - x296 + x1018) + x11 * (x1022 - x1023)
         + x1024 * pr50 + x11 * (x1027 - x1028) + x1029 * pr59
         - me * (x913 * pr53 + x911 * pr14 + x912 * pr118)
-        - x337 * (x915 * pr13 + x916 * pr78 - x918 * pr52)
+        - x338 * (x915 * pr13 + x916 * pr78 - x918 * pr52)
         - x3 * (x283 - x284 - x285 - x286 + x287 + x314);
     du[22usize] = mc * (x37 * pr158 + x922 * pr69 + x921 * pr32)
-        + me * (x318 * x927 + x928 * pr53 - x926 * pr14) + mf * x1033 + mg * x1033
+        + me * (x319 * x927 + x928 * pr53 - x926 * pr14) + mf * x1033 + mg * x1033
         - x11 * (x304 - x1044) + x11 * (x1037 + x1038 + x1039) - x15 * (x1040 + x1041)
         + x11 * (x1046 + x1047) - (x177 + x191) * pr55
         - x2 * (x4 * x1048 + x5 * (x99 - 2.0 * x100 - x216 - x298 - x299));
     du[23usize] = x313;
-    du[24usize] = me * (x318 * x938 - x939 * pr53 - x937 * pr14) + mf * x1049
+    du[24usize] = me * (x319 * x938 - x939 * pr53 - x937 * pr14) + mf * x1049
         + mg * x1049 - x11 * (x142 - x305 + x1051)
         + x15 * (x139 + 2.0 * x140 - x306 - x1054) - x1055 * pr93 - x11 * (x173 - x1057)
         - x1053 * pr50 - x11 * (x187 - x1058) - x1053 * pr59;
@@ -4550,28 +4551,28 @@ pub fn dynamics_jacobian(
                 + x6 * x1069));
     du[30usize] = x4
         * (x280 - x281 - x288 - x1005 + x1006 + x1008 + x6 * x1073 - x7 * x1076)
-        + x337 * (x915 * pr6 + x333 * x918) + pr31 * pr126
-        - me * (x329 * x913 - x911 * pr2) - x5 * x1031;
+        + x338 * (x915 * pr6 + x334 * x918) + pr31 * pr126
+        - me * (x330 * x913 - x911 * pr2) - x5 * x1031;
     du[31usize] = x254 * pr31
         + x4 * (x99 - 2.0 * x100 - x216 - x298 - x299 + x7 * x1079 - x6 * x1078)
-        + me * (x329 * x928 + x926 * pr2) + mf * x1077 + mg * x1077 - x5 * x1048;
+        + me * (x330 * x928 + x926 * pr2) + mf * x1077 + mg * x1077 - x5 * x1048;
     du[32usize] = -(id22 * x93);
-    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x329 * x939 - x937 * pr2)
+    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x330 * x939 - x937 * pr2)
         + mf * x1080 + mg * x1080 + x1055 * pr92);
     du[34usize] = x5 * x1066 - x1085 * pr3;
     du[35usize] = -(x1063 * pr3 - x5 * x1065);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x957 - x958 + x2 * x889 + x6 * x1072 + x7 * x1069
-        - mc * (x40 * x900 + x898 * pr32) - me * (x339 * x903 + x901 * pr14) - mf * x1086
+        - mc * (x40 * x900 + x898 * pr32) - me * (x340 * x903 + x901 * pr14) - mf * x1086
         - mg * x1086;
     du[39usize] = -(x283 - x284 - x285 - x286 + x287 + x314
-        + mc * (x908 * pr81 - x909 * pr76) + me * (x321 * x911 - x912 * pr119)
+        + mc * (x908 * pr81 - x909 * pr76) + me * (x322 * x911 - x912 * pr119)
         + mf * x1087 + mg * x1087 - x7 * x1073 - x6 * x1076);
     du[40usize] = -(x6 * x1079 + x7 * x1078 + mc * (x40 * x922 - x37 * x921)
-        + me * (x339 * x927 + x321 * x926) + mf * x1088 + mg * x1088);
+        + me * (x340 * x927 + x322 * x926) + mf * x1088 + mg * x1088);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1081 + me * (x339 * x938 + x321 * x937) + mf * x1089
+    du[42usize] = -(x7 * x1081 + me * (x340 * x938 + x322 * x937) + mf * x1089
         + mg * x1089 - x6 * x1084);
     du[43usize] = -(x7 * x1085);
     du[44usize] = -(x7 * x1063);
@@ -5587,6 +5588,936 @@ pub fn acceleration_constraint_jacobian(
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1317 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 81usize],
+    k_u: &mut [f64; 81usize],
+    r_q: &mut [f64; 81usize],
+    r_u: &mut [f64; 81usize],
+    r_r: &mut [f64; 45usize],
+    g_q: &mut [f64; 45usize],
+    c_q: &mut [f64; 45usize],
+    c_u: &mut [f64; 45usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4 = p[26usize];
+    let d5 = p[27usize];
+    let fcl = r[3usize];
+    let u9 = u[8usize];
+    let mg = p[28usize];
+    let ig11 = p[29usize];
+    let ig22 = p[30usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let u9d = a[8usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let pr6 = u5 * x0;
+    let x4 = d2 * pr6;
+    let x5 = l1 * x0;
+    let x6 = l2 * x1;
+    let x7 = x5 + x6;
+    let x8 = l2 * x0;
+    let x9 = l1 * x1;
+    let x10 = x8 - x9;
+    let x11 = rr - x8 + x9;
+    let x12 = x7.powi(2i32);
+    let x13 = l4 * x1;
+    let x14 = l4 * x0;
+    let x15 = d2 + l4;
+    let x16 = d3 + l3;
+    let x17 = x0 * x15;
+    let x18 = x1 * x15;
+    let pr4 = u5 * x1;
+    let x19 = d2 * pr4;
+    let x20 = ic11 * x0;
+    let x21 = ic31 * x1;
+    let x22 = ic31 * x0;
+    let x23 = ic33 * x1;
+    let x24 = ie31 * x1;
+    let x25 = ie33 * x1;
+    let x26 = x0 * d4 + x1 * d5;
+    let x27 = x0 * d5;
+    let x28 = x1 * d4;
+    let x29 = if22 + ig22;
+    let x30 = ig22 * u9d;
+    let x31 = ic11 * x1;
+    let x32 = ic33 * x0;
+    let x33 = ie31 * x0;
+    let x34 = ie33 * x0;
+    let x35 = ie11 * x0;
+    let x36 = l3 * x0;
+    let x37 = l3 * x1;
+    let x38 = d1 + d3 + l3;
+    let x39 = x1 * x38;
+    let x40 = x17 - x39;
+    let x41 = x0 * x38;
+    let x42 = x18 + x41;
+    let x43 = d1 + d3;
+    let x44 = x1 * x43;
+    let x45 = x3 - x44;
+    let x46 = x0 * x43;
+    let x47 = x2 + x46;
+    let pr27 = mf * x47;
+    let x48 = pr27;
+    let pr28 = mg * x47;
+    let x49 = pr28;
+    let pr25 = mc * x7;
+    let pr7 = me * x42;
+    let x50 = pr25 + pr7 + x48 + x49;
+    let x51 = u5d * x50;
+    let pr51 = mc * x10;
+    let x52 = pr51;
+    let x53 = me * x40;
+    let x54 = mf * x45;
+    let x55 = mg * x45;
+    let x56 = x52 + x53 + x54 + x55;
+    let x57 = u5 + u8;
+    let x58 = u5 + u8 + u9;
+    let x59 = ie11 * x1;
+    let x60 = x33 - x59;
+    let x61 = x24 - x34;
+    let x62 = x10 * x11;
+    let x63 = fcl * (x27 - x28);
+    let x64 = x24 + x35;
+    let x65 = x10 * pr25;
+    let pr16 = me * x16;
+    let x66 = x40 * pr16;
+    let x67 = d3 - rf * x1;
+    let x68 = fcl * x26;
+    let x69 = x16 * pr7;
+    let pr63 = lam_1 * x67;
+    let x70 = pr63;
+    let x71 = u2d * x50;
+    let x72 = lam_5 * x47;
+    let pr15 = rf * x0;
+    let x73 = lam_5 * pr15;
+    let x74 = x38 * pr4;
+    let x75 = x38 * pr6;
+    let pr38 = u3 * x45;
+    let x76 = pr38;
+    let x77 = x43 * pr4;
+    let x78 = x43 * pr6;
+    let x79 = -u3;
+    let x80 = if22 * x57;
+    let x81 = ig22 * x58;
+    let x82 = id22 * (u5 + u6);
+    let x83 = -u1;
+    let pr10 = u5 * x47;
+    let x84 = pr10;
+    let x85 = -(u3 * x67);
+    let x86 = u2d - u1 * u3;
+    let x87 = -(u1d + u2 * u3);
+    let x88 = mf + mg;
+    let x89 = ie33 + if11 + ig11;
+    let x90 = u5.powi(2i32) * x10;
+    let x91 = x15 * pr6;
+    let x92 = x15 * pr4;
+    let x93 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
+    let pr1 = d3 * x88;
+    let x94 = pr16 + pr1;
+    let x95 = 2.0 * x8 - 2.0 * x9;
+    let x96 = 2.0 * x5 + 2.0 * x6;
+    let x97 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
+    let x98 = 2.0 * d2 + 2.0 * l4;
+    let x99 = 2.0 * d3 + 2.0 * l3;
+    let x100 = rr - x17 + x39;
+    let x101 = rr - x3 + x44;
+    let pr52 = mf * x101;
+    let x102 = pr52;
+    let pr57 = mg * x101;
+    let x103 = pr57;
+    let pr24 = rr * md;
+    let pr26 = me * x100;
+    let x104 = mc * x11 + pr24 + pr26 + x102 + x103;
+    let x105 = x74 - x91;
+    let pr23 = u5 * x45;
+    let x106 = pr23;
+    let x107 = x74 - x91 - u5 * (x14 - x37) - x106;
+    let x108 = x4 - x77;
+    let x109 = x4 - x77 + x106;
+    let x110 = x75 + x92;
+    let x111 = x75 + x84 + x92 + u5 * (x13 + x36);
+    let x112 = x19 + x78;
+    let x113 = x19 + x78 + x84;
+    let pr8 = u3 * x88;
+    let x114 = x113 * pr8;
+    let pr2 = u3 * mc;
+    let pr13 = u5 * x7;
+    let x115 = pr2 * pr13;
+    let pr0 = u3 * me;
+    let x116 = x111 * pr0;
+    let x117 = u3.powi(2i32) * x10 + x90;
+    let pr14 = u5 * x105;
+    let x118 = pr14;
+    let x119 = x118 - u3.powi(2i32) * (x3 + x14 - x37 - x44);
+    let x120 = u5 * x108;
+    let x121 = x120 + u3.powi(2i32) * x45;
+    let pr44 = u3.powi(2i32) * x7;
+    let pr50 = u5.powi(2i32) * x7;
+    let x122 = pr44 + pr50;
+    let x123 = u5 * x110 + u3.powi(2i32) * (x2 + x13 + x36 + x46);
+    let pr49 = u5 * x112;
+    let pr46 = u3.powi(2i32) * x47;
+    let x124 = pr49 + pr46;
+    let x125 = u3.powi(2i32) * x101;
+    let x126 = x120 - x125;
+    let x127 = rr - x3 - x14 + x37 + x44;
+    let x128 = x52 + x53 + x45 * x88;
+    let x129 = x101 * x124 - x101 * pr46 + x108 * pr10;
+    let x130 = u3 * (x21 - x32);
+    let pr11 = u3 * x0;
+    let x131 = u3 * (ic22 * pr11 + x130);
+    let x132 = u3 * (x22 - x31);
+    let x133 = id11 - id22;
+    let pr9 = u3.powi(2i32) * x0;
+    let x134 = x133 * pr9;
+    let pr22 = u3.powi(2i32) * x1;
+    let x135 = x133 * pr22;
+    let x136 = u3 * x60;
+    let x137 = u3 * x61;
+    let x138 = if11 - if22;
+    let x139 = x138 * pr22;
+    let x140 = ig11 - ig22;
+    let x141 = x140 * pr22;
+    let x142 = x42.powi(2i32);
+    let x143 = x40 * x100;
+    let x144 = x47.powi(2i32);
+    let x145 = x45 * x101;
+    let x146 = x144 - x145;
+    let x147 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x62) + me * (x142 - x143)
+        + mf * x146 + mg * x146;
+    let pr3 = u3 * x1;
+    let x148 = u3 * (ic22 * pr3 + x132);
+    let x149 = ie22 * pr11 + x137;
+    let x150 = u3 * x149;
+    let x151 = ie22 * pr3 + x136;
+    let x152 = u3 * x151;
+    let x153 = x138 * pr9;
+    let x154 = x140 * pr9;
+    let x155 = rf - rr + x3 - x44;
+    let x156 = x132 + x136;
+    let x157 = x130 + x137;
+    let x158 = ic11 + ic22;
+    let x159 = x0 * x158;
+    let x160 = u3 * (x22 + x23);
+    let x161 = x1 * x158;
+    let x162 = ic22 + ic33;
+    let x163 = x1 * x162;
+    let x164 = u3 * (x20 + x21);
+    let x165 = x0 * x162;
+    let x166 = u3 * (x25 + x33);
+    let x167 = ie11 + ie22;
+    let x168 = x1 * x167;
+    let pr39 = u3 * x64;
+    let x169 = pr39;
+    let x170 = ie22 + ie33;
+    let x171 = x0 * x170;
+    let x172 = x33 - x66 + x1 * x89 - x45 * pr1;
+    let pr12 = u3 * x113;
+    let x173 = x47 * pr12 - x109 * pr38;
+    let x174 = x0 * x167;
+    let x175 = x1 * x170;
+    let x176 = 2.0 * x22 + x23 + x25 - x31 + 2.0 * x33 - x59;
+    let x177 = x0 * x176;
+    let x178 = x20 + 2.0 * x21 + 2.0 * x24 - x32 - x34 + x35;
+    let x179 = x1 * x178;
+    let x180 = x144 + x145;
+    let x181 = mc * (x12 + x62) - x0 * x178 - x1 * x176 + me * (x142 + x143) + mf * x180
+        + mg * x180;
+    let x182 = u5 * (x130 + u3 * (x21 + x159)) + u5 * (x164 + u3 * (x21 - x165))
+        + u5 * (x169 + u3 * (x24 - x171)) + u5 * (x137 + u3 * (x24 + x174));
+    let x183 = u5 * (x160 + u3 * (x22 - x161)) + u5 * (x132 + u3 * (x22 + x163))
+        + u5 * (x166 + u3 * (x33 - x168)) + u5 * (x136 + u3 * (x33 + x175));
+    let x184 = x54 + x55;
+    let x185 = x33 - x66 - x1 * x93 - d3 * x184;
+    let x186 = ie11 - ie22;
+    let x187 = u5 * if11;
+    let x188 = u5 * ig11;
+    let pr56 = x1 * pr9;
+    let x189 = x30 - u5.powi(2i32) * ie31 + x149 * pr3 - x138 * pr56 - x140 * pr56
+        + u3 * (x60 * pr11 - x61 * pr3);
+    let pr43 = u3.powi(2i32) * x1.powi(2i32);
+    let x190 = x151 * pr3 + u5.powi(2i32) * x186 - u5 * (x80 - x187) - x138 * pr43
+        - u5 * (x81 - x188) - x140 * pr43;
+    let x191 = x102 + x103;
+    let x192 = x48 + x49;
+    let x193 = d3 * x192;
+    let x194 = x24 - x69 - x0 * x89 - x193;
+    let pr41 = u3 * x107;
+    let x195 = x42 * pr41;
+    let x196 = u3 * x47 * x109;
+    let x197 = x101 * pr12 - x196;
+    let x198 = x24 - x69 - x193 + x0 * x93;
+    let x199 = g * x94;
+    let x200 = x47 * x124 - x112 * pr10 - x45 * x121 + x108 * pr23;
+    let pr54 = x0 * x16;
+    let x201 = ie31 - me * (x40 * pr54 + x1 * x16 * x42) - (x0 * x45 + x1 * x47) * pr1;
+    let x202 = x0 * x58 - x0 * (u8 + u9);
+    let x203 = x80 + x81;
+    let x204 = u3 * if22 * (x0 * x57 - u8 * x0);
+    let pr19 = u3 * ig22;
+    let x205 = x202 * pr19;
+    let x206 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
+    let x207 = x2 + x13 + x18 + x36 + x41 + x46;
+    let x208 = 2.0 * x2 + 2.0 * x46;
+    let x209 = 2.0 * rr - x3 - x14 - x17 + x37 + x39 + x44;
+    let x210 = 2.0 * rr - 2.0 * x3 + 2.0 * x44;
+    let x211 = 2.0 * x75 + x98 * pr4;
+    let x212 = x78 + u5 * (2.0 * x2 + x46);
+    let pr5 = u5 * mc;
+    let pr34 = x96 * pr5;
+    let x213 = pr34;
+    let x214 = mf * x212;
+    let x215 = mg * x212;
+    let x216 = x74 - x91 - u5 * x40;
+    let x217 = x77 - u5 * (2.0 * x3 - x44);
+    let pr48 = u5 * x42;
+    let x218 = x75 + x92 + pr48;
+    let x219 = x3 + x14 + x17 - x37 - x39 - x44;
+    let x220 = 2.0 * x3 - 2.0 * x44;
+    let x221 = u5 * (2.0 * x33 - x59 + x175);
+    let x222 = u5 * (2.0 * x22 - x31 + x163) + x221;
+    let x223 = u5 * (2.0 * x24 - x34 + x174) + u5 * (2.0 * x21 - x32 + x159);
+    let x224 = u5 * (2.0 * x24 + x35 - x171);
+    let x225 = u5 * (x20 + 2.0 * x21 - x165) + x224;
+    let x226 = u5 * (2.0 * x22 + x23 - x161) + u5 * (x25 + 2.0 * x33 - x168);
+    let x227 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x33 - x1 * (ie11 - ie22 - ie33));
+    let x228 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
+    let x229 = x80 + x81 - 2.0 * x187 - 2.0 * x188 - u5 * (ie11 - ie22 + ie33);
+    let x230 = x45 * x212 + x47 * x217;
+    let x231 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
+    let x232 = u3 * x155;
+    let x233 = u3 * pr10;
+    let x234 = u5d * x47 + x120;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_q[64usize] = 0.0;
+    k_q[65usize] = 0.0;
+    k_q[66usize] = 0.0;
+    k_q[67usize] = 0.0;
+    k_q[68usize] = 0.0;
+    k_q[69usize] = 0.0;
+    k_q[70usize] = 0.0;
+    k_q[71usize] = 0.0;
+    k_q[72usize] = 0.0;
+    k_q[73usize] = 0.0;
+    k_q[74usize] = 0.0;
+    k_q[75usize] = 0.0;
+    k_q[76usize] = 0.0;
+    k_q[77usize] = 0.0;
+    k_q[78usize] = 0.0;
+    k_q[79usize] = 0.0;
+    k_q[80usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 0.0;
+    k_u[10usize] = 1.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 0.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 0.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 1.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 0.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 0.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 1.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 0.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 1.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 0.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 0.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 1.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 0.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 1.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 0.0;
+    k_u[64usize] = 0.0;
+    k_u[65usize] = 0.0;
+    k_u[66usize] = 0.0;
+    k_u[67usize] = 0.0;
+    k_u[68usize] = 0.0;
+    k_u[69usize] = 0.0;
+    k_u[70usize] = 1.0;
+    k_u[71usize] = 0.0;
+    k_u[72usize] = 0.0;
+    k_u[73usize] = 0.0;
+    k_u[74usize] = 0.0;
+    k_u[75usize] = 0.0;
+    k_u[76usize] = 0.0;
+    k_u[77usize] = 0.0;
+    k_u[78usize] = 0.0;
+    k_u[79usize] = 0.0;
+    k_u[80usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr61 = u7d * x94;
+    let pr17 = x10 * pr2;
+    r_q[2usize] = lam_3 + lam_5 - u3d * x50 - u4d * x104 - pr61 - 2.0 * (u5 * pr17)
+        + x107 * pr0 - x109 * pr8;
+    r_q[3usize] = -(x114 + u3d * x104 + 2.0 * x115 + x116);
+    r_q[4usize] = -(x51 - me * x119 + mf * x121 + mg * x121 + mc * x117);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x94 + x0 * pr61);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = 0.0;
+    r_q[9usize] = 0.0;
+    r_q[10usize] = 0.0;
+    r_q[11usize] = -(lam_2 + lam_4 - u5d * x56 + mc * x122 + me * x123 + mf * x124
+        + mg * x124);
+    let pr47 = u3.powi(2i32) * x127;
+    r_q[12usize] = x51 - u3.powi(2i32) * pr24 + mf * x126 + mg * x126
+        - me * (x118 + pr47) + mc * (x90 - u3.powi(2i32) * x11);
+    r_q[13usize] = -(x114 + 2.0 * x115 + x116 - u3d * x128 - u4d * x50);
+    r_q[14usize] = 0.0;
+    let pr18 = x16 * pr0;
+    r_q[15usize] = -(u3 * (u3 * pr1 + pr18));
+    r_q[16usize] = 0.0;
+    r_q[17usize] = 0.0;
+    r_q[18usize] = 0.0;
+    r_q[19usize] = 0.0;
+    let pr59 = u1d * x50;
+    r_q[20usize] = -pr59;
+    let pr31 = u8d * x29;
+    let pr60 = u1d * x104;
+    r_q[21usize] = id22 * u6d + pr31 + x30
+        + x0 * (x135 + x139 + x141 - x148 - x152 + u3 * x156)
+        + x1 * (x131 - x134 + x150 - x153 - x154 - u3 * x157)
+        + mc * (x11 * x122 - x11 * pr44 + x10 * pr50)
+        + me * (x100 * x123 - x42 * pr14 - x42 * pr47) + mf * x129 + mg * x129
+        + u5d * x147 - pr60 - lam_4 * x155;
+    let pr20 = u3 * x111;
+    r_q[22usize] = -(x63 - x0 * x182 - x1 * x183
+        - (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 - u2d * x128
+        + u7d * x172 + me * (x42 * pr20 + x40 * pr41) + mf * x173 + mg * x173
+        + lam_5 * x45
+        - u3d
+            * (2.0 * x65 - x177 + 2.0 * (x40 * pr7) + x45 * (2.0 * x48 + 2.0 * x49)
+                + x179) - u4d * x181);
+    r_q[23usize] = 0.0;
+    let pr64 = lam_4 * x67;
+    let pr45 = u3.powi(2i32) * x16;
+    let pr29 = u1d * x94;
+    r_q[24usize] = pr64 + x1 * x189 + pr1 * pr49 + me * (x16 * x123 - x42 * pr45) - pr29
+        + x1 * pr31 + u5d * x185 - x0 * x190;
+    r_q[25usize] = 0.0;
+    r_q[26usize] = 0.0;
+    r_q[27usize] = 0.0;
+    r_q[28usize] = 0.0;
+    r_q[29usize] = -pr60;
+    let pr40 = u3 * x101;
+    r_q[30usize] = -(u3
+        * (x191 * pr40 + u3 * rr.powi(2i32) * md + x100 * x127 * pr0
+            + x11.powi(2i32) * pr2) + g * x104 + x0 * (x131 - x134 + x150 - x153 - x154)
+        - lam_1 * x155 - x1 * (x135 + x139 + x141 - x148 - x152));
+    r_q[31usize] = -(x68 - x71 + x72 + x0 * x183
+        - u4d
+            * (2.0 * (x11 * pr25) + x177 - x179 + 2.0 * (x100 * pr7)
+                + 2.0 * (x101 * pr27) + 2.0 * (x101 * pr28)) + u7d * x194
+        + me * (x100 * pr20 + x195) + mf * x197 + mg * x197 - u3d * x181
+        - (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 - x1 * x182);
+    r_q[32usize] = 0.0;
+    r_q[33usize] = -(x70 + x0 * x189 + x199 + x1 * x190 + (x120 + x125) * pr1
+        + me * (x100 * pr45 - x16 * pr14) - u5d * x198 + x0 * pr31);
+    r_q[34usize] = 0.0;
+    r_q[35usize] = 0.0;
+    r_q[36usize] = 0.0;
+    r_q[37usize] = 0.0;
+    r_q[38usize] = -(x63 - u2d * x56);
+    r_q[39usize] = -(x68 - x71 + x72 - u3d * x147 + me * (x195 + x40 * pr20)
+        - x88 * (x196 - x45 * pr12));
+    r_q[40usize] = -(pr59 - lam_4 * x47
+        + u3 * (x0 * (x130 + x137 + x164 + x169) + x1 * (x132 + x136 + x160 + x166))
+        - mc
+            * (x7 * x122 - u5.powi(2i32) * x7.powi(2i32) - x10 * x117
+                + u5.powi(2i32) * x10.powi(2i32))
+        - me * (x40 * x119 + x42 * x123 - x40 * pr14 - x110 * pr48) - mf * x200
+        - mg * x200 - lam_1 * x45 - g * x56);
+    r_q[41usize] = 0.0;
+    r_q[42usize] = -(x203 * pr11 - u4d * x198 - u7d * x201 - x204 - x205 - u3d * x185);
+    r_q[43usize] = 0.0;
+    r_q[44usize] = 0.0;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = 0.0;
+    r_q[47usize] = 0.0;
+    r_q[48usize] = id22 * u3d;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = 0.0;
+    r_q[51usize] = 0.0;
+    r_q[52usize] = 0.0;
+    r_q[53usize] = 0.0;
+    r_q[54usize] = 0.0;
+    r_q[55usize] = 0.0;
+    r_q[56usize] = -pr29;
+    r_q[57usize] = -(x70 + x199 + u3 * (x136 + x206 + pr1 * pr40 + x127 * pr18));
+    r_q[58usize] = x73 + u3 * (ie31 * pr4 - x0 * (x80 + x81 + u5 * x170)) + u5 * pr39
+        - x111 * pr18 - u3d * x172 - u4d * x194 - pr1 * pr12;
+    r_q[59usize] = 0.0;
+    r_q[60usize] = -(x1 * (x199 + u3 * (x136 + x206))
+        + (u3.powi(2i32) * d3 - x0 * x124 + x108 * pr4) * pr1
+        - me * (x123 * pr54 - u3.powi(2i32) * x16.powi(2i32) + x16 * x105 * pr4)
+        - u5d * x201 - x0 * pr64 + x0 * pr29 + x1 * pr63
+        - u5 * (x80 + x81 - u5 * x186 - x187 - x188));
+    r_q[61usize] = 0.0;
+    r_q[62usize] = 0.0;
+    r_q[63usize] = 0.0;
+    r_q[64usize] = 0.0;
+    r_q[65usize] = 0.0;
+    r_q[66usize] = u3d * x29;
+    r_q[67usize] = 0.0;
+    r_q[68usize] = 0.0;
+    let pr53 = x0 * u4d;
+    let pr55 = x1 * u3d;
+    r_q[69usize] = -(x73 - x204 - x205 + x29 * pr53 - x29 * pr55);
+    r_q[70usize] = 0.0;
+    r_q[71usize] = 0.0;
+    r_q[72usize] = 0.0;
+    r_q[73usize] = 0.0;
+    r_q[74usize] = 0.0;
+    r_q[75usize] = ig22 * u3d;
+    r_q[76usize] = 0.0;
+    r_q[77usize] = 0.0;
+    r_q[78usize] = -(ig22 * (pr53 - u3 * x202 - pr55));
+    r_q[79usize] = 0.0;
+    r_q[80usize] = 0.0;
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x7 * pr2) + x208 * pr8 + x207 * pr0);
+    r_u[3usize] = -(2.0 * (u3 * pr24) + x209 * pr0 + x97 * pr2 + x210 * pr8);
+    r_u[4usize] = -(x213 + me * x211 + x214 + x215);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(u3 * d3 * (2.0 * mf + 2.0 * mg) + x99 * pr0);
+    r_u[7usize] = 0.0;
+    r_u[8usize] = 0.0;
+    r_u[9usize] = 0.0;
+    r_u[10usize] = 0.0;
+    let pr33 = x95 * pr5;
+    r_u[11usize] = pr33 - me * x216 - x88 * x217;
+    r_u[12usize] = x213 + x214 + x215 + me * x218;
+    let pr35 = x219 * pr0;
+    r_u[13usize] = 2.0 * pr17 + x220 * pr8 + pr35;
+    r_u[14usize] = 0.0;
+    r_u[15usize] = 0.0;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = 0.0;
+    r_u[19usize] = 0.0;
+    r_u[20usize] = x1 * x223 + x7 * pr33 - x216 * pr7 - x192 * x217 - x0 * x222;
+    r_u[21usize] = x80 + x81 + x82 + x7 * pr34 + x218 * pr7 + x212 * pr27 + x212 * pr28
+        - x1 * x226 - x0 * x225;
+    let pr21 = u3 * x220;
+    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x227 + x42 * pr35 + x192 * pr21 + x1 * x228;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = x1 * x229;
+    r_u[25usize] = 0.0;
+    r_u[26usize] = 0.0;
+    r_u[27usize] = 0.0;
+    r_u[28usize] = 0.0;
+    r_u[29usize] = -(x80 + x81 + x82 + x0 * x223 + x1 * x222 + x191 * x217 - x11 * pr33
+        + x216 * pr26);
+    r_u[30usize] = x11 * pr34 + x0 * x226 + x218 * pr26 + x212 * pr52 + x212 * pr57
+        - x1 * x225;
+    r_u[31usize] = x191 * pr21 + x100 * pr35 - x1 * x227 - x0 * x228
+        - u3 * (id22 + if22 + ig22 - 2.0 * (x11 * pr51));
+    let pr36 = u3 * id22;
+    r_u[32usize] = -pr36;
+    r_u[33usize] = -(x0 * x229);
+    let pr37 = u3 * x29;
+    r_u[34usize] = -pr37;
+    r_u[35usize] = -pr19;
+    r_u[36usize] = 0.0;
+    r_u[37usize] = 0.0;
+    let pr32 = x40 * pr0;
+    let pr42 = u3 * x184;
+    r_u[38usize] = x0 * x156 - x207 * pr32 - x208 * pr42 - x1 * x157
+        - u3 * (2.0 * x65 - x0 * (x22 - x31 + x33 - x59) + x1 * (x21 + x24 - x32 - x34));
+    r_u[39usize] = u3
+        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x35)
+            + x1 * (x22 + x23 + x25 + x33)) + x0 * x157 + x1 * x156 - x209 * pr32
+        - x97 * pr17 - x210 * pr42;
+    r_u[40usize] = -(me * (x40 * x211 + x42 * (2.0 * x74 - x98 * pr6)) + mf * x230
+        + mg * x230 - mc * (x95 * pr13 - u5 * x10 * x96));
+    r_u[41usize] = 0.0;
+    r_u[42usize] = u3 * (2.0 * x33 - d3 * (2.0 * x54 + 2.0 * x55) - x231) - x99 * pr32;
+    r_u[43usize] = 0.0;
+    r_u[44usize] = 0.0;
+    r_u[45usize] = 0.0;
+    r_u[46usize] = 0.0;
+    r_u[47usize] = 0.0;
+    r_u[48usize] = pr36;
+    r_u[49usize] = 0.0;
+    r_u[50usize] = 0.0;
+    r_u[51usize] = 0.0;
+    r_u[52usize] = 0.0;
+    r_u[53usize] = 0.0;
+    r_u[54usize] = 0.0;
+    r_u[55usize] = 0.0;
+    r_u[56usize] = -(x221 + x217 * pr1 + x1 * x203 + x216 * pr16);
+    r_u[57usize] = x0 * x203 - x224 + x218 * pr16 + d3 * (x214 + x215);
+    r_u[58usize] = -(u3 * (2.0 * x33 - x231) - x219 * pr18 - pr1 * pr21);
+    r_u[59usize] = 0.0;
+    r_u[60usize] = 0.0;
+    let pr62 = x29 * pr3;
+    r_u[61usize] = -pr62;
+    let pr58 = ig22 * pr3;
+    r_u[62usize] = -pr58;
+    r_u[63usize] = 0.0;
+    r_u[64usize] = 0.0;
+    r_u[65usize] = 0.0;
+    r_u[66usize] = pr37;
+    r_u[67usize] = 0.0;
+    r_u[68usize] = 0.0;
+    r_u[69usize] = pr62;
+    r_u[70usize] = 0.0;
+    r_u[71usize] = 0.0;
+    r_u[72usize] = 0.0;
+    r_u[73usize] = 0.0;
+    r_u[74usize] = 0.0;
+    r_u[75usize] = pr19;
+    r_u[76usize] = 0.0;
+    r_u[77usize] = 0.0;
+    r_u[78usize] = pr58;
+    r_u[79usize] = 0.0;
+    r_u[80usize] = 0.0;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = 0.0;
+    r_r[8usize] = -1.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = 0.0;
+    r_r[12usize] = 0.0;
+    r_r[13usize] = -x26;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = -1.0;
+    r_r[16usize] = 0.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = -(rr - x27 + x28);
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = 0.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = 0.0;
+    r_r[25usize] = 0.0;
+    r_r[26usize] = -1.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = 0.0;
+    r_r[32usize] = -1.0;
+    r_r[33usize] = 0.0;
+    r_r[34usize] = 0.0;
+    r_r[35usize] = 0.0;
+    r_r[36usize] = 0.0;
+    r_r[37usize] = 0.0;
+    r_r[38usize] = 0.0;
+    r_r[39usize] = 0.0;
+    r_r[40usize] = 0.0;
+    r_r[41usize] = 0.0;
+    r_r[42usize] = 0.0;
+    r_r[43usize] = 0.0;
+    r_r[44usize] = -1.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr23;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = 0.0;
+    g_q[11usize] = u2;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = 0.0;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = 0.0;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = x83;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = 0.0;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = 0.0;
+    g_q[27usize] = 0.0;
+    g_q[28usize] = 0.0;
+    g_q[29usize] = u2;
+    g_q[30usize] = x232;
+    g_q[31usize] = -pr10;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = x85;
+    g_q[34usize] = 0.0;
+    g_q[35usize] = 0.0;
+    g_q[36usize] = 0.0;
+    g_q[37usize] = 0.0;
+    g_q[38usize] = x83;
+    g_q[39usize] = x84;
+    g_q[40usize] = x76;
+    g_q[41usize] = 0.0;
+    g_q[42usize] = u8 * pr15;
+    g_q[43usize] = 0.0;
+    g_q[44usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr30 = u7d * x67;
+    c_q[3usize] = pr30 - u4d * x155;
+    c_q[4usize] = u5.powi(2i32) * x47 - u5d * x45;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x67 + x1 * pr30;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = 0.0;
+    c_q[11usize] = x86;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = 0.0;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = 0.0;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = x87;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = 0.0;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = 0.0;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = 0.0;
+    c_q[27usize] = 0.0;
+    c_q[28usize] = 0.0;
+    c_q[29usize] = x86;
+    c_q[30usize] = -(x233 - u3d * x155);
+    c_q[31usize] = -x234;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = -(u3d * x67 - u3 * rf * pr6 + x0 * pr30);
+    c_q[34usize] = 0.0;
+    c_q[35usize] = 0.0;
+    c_q[36usize] = 0.0;
+    c_q[37usize] = 0.0;
+    c_q[38usize] = x87;
+    c_q[39usize] = x234;
+    c_q[40usize] = -(u7d * pr15 + x233 - u4d * x47 - u3d * x45);
+    c_q[41usize] = 0.0;
+    c_q[42usize] = rf * (x0 * u8d - u8 * pr4);
+    c_q[43usize] = 0.0;
+    c_q[44usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = 0.0;
+    c_u[10usize] = u3;
+    c_u[11usize] = u2;
+    c_u[12usize] = 0.0;
+    c_u[13usize] = 0.0;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = 0.0;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = x79;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = x83;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = 0.0;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = 0.0;
+    c_u[25usize] = 0.0;
+    c_u[26usize] = 0.0;
+    c_u[27usize] = 0.0;
+    c_u[28usize] = u3;
+    c_u[29usize] = u2;
+    c_u[30usize] = x232;
+    c_u[31usize] = -x212;
+    c_u[32usize] = 0.0;
+    c_u[33usize] = x85;
+    c_u[34usize] = 0.0;
+    c_u[35usize] = 0.0;
+    c_u[36usize] = x79;
+    c_u[37usize] = 0.0;
+    c_u[38usize] = -(u1 - x106);
+    c_u[39usize] = x212;
+    c_u[40usize] = x76;
+    c_u[41usize] = 0.0;
+    c_u[42usize] = -((u5 - u8) * pr15);
+    c_u[43usize] = 0.0;
+    c_u[44usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 541 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -6115,5 +7046,40 @@ impl Model for LateralGyro {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

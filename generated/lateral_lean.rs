@@ -495,6 +495,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 7256usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 1775usize),
         ("constrained_accelerations", 549usize),
     ],
     components: &["whipple", "lateral", "lean"],
@@ -3581,1256 +3582,1256 @@ pub fn dynamics_jacobian(
     let x336 = x2 * pr181;
     let pr182 = id22 * x306;
     let x337 = pr182;
-    let x338 = rr + x27;
-    let x339 = rr + x27 - x81;
-    let x340 = x3 * x339;
-    let x341 = x25 + x70 + x340;
-    let x342 = d1 + pr9;
-    let x343 = x4 * x342;
-    let x344 = x82 + x343;
-    let x345 = x1 * x344;
-    let x346 = rr + x27 - x28;
-    let x347 = x3 * x346;
-    let x348 = x25 + x347;
+    let x338 = mc * x46;
+    let x339 = x59.powi(2i32) + x62.powi(2i32);
+    let pr162 = u5 * x59;
+    let x340 = pr162;
+    let x341 = rr + x27;
+    let x342 = rr + x27 - x81;
+    let x343 = x3 * x342;
+    let x344 = x25 + x70 + x343;
+    let x345 = d1 + pr9;
+    let x346 = x4 * x345;
+    let x347 = x82 + x346;
+    let x348 = x1 * x347;
+    let x349 = rr + x27 - x28;
+    let x350 = x3 * x349;
+    let x351 = x25 + x350;
     let pr10 = x34 * x59;
-    let x349 = x3 * pr10;
-    let x350 = x64 + x349;
+    let x352 = x3 * pr10;
+    let x353 = x64 + x352;
     let pr91 = d4_lean * x59;
-    let x351 = pr91;
-    let x352 = rr - x100 - x351;
-    let x353 = x3 * x352;
-    let x354 = l6 * x350;
-    let x355 = x353 - x354;
-    let x356 = l6 * pr2;
-    let x357 = d4_lean * x62;
-    let x358 = x97 - x356 - x357;
+    let x354 = pr91;
+    let x355 = rr - x100 - x354;
+    let x356 = x3 * x355;
+    let x357 = l6 * x353;
+    let x358 = x356 - x357;
+    let x359 = l6 * pr2;
+    let x360 = d4_lean * x62;
+    let x361 = x97 - x359 - x360;
     let pr39 = rr * md;
-    let x359 = pr16 * pr39 + mc * (x55 + x51 * pr16) + me * (x0 * x341 + x345)
-        + mf * (x230 + x0 * x348) + mg * (x0 * x355 + x1 * x358);
-    let x360 = x5 * x342;
-    let x361 = rr - x81 + x360;
+    let x362 = pr16 * pr39 + mc * (x55 + x51 * pr16) + me * (x0 * x344 + x348)
+        + mf * (x230 + x0 * x351) + mg * (x0 * x358 + x1 * x361);
+    let x363 = x5 * x345;
+    let x364 = rr - x81 + x363;
     let pr121 = x3 * pr5;
-    let x362 = pr121;
-    let pr206 = x2 * x361;
-    let x363 = pr206;
-    let x364 = x362 - x363;
-    let x365 = rr - x28 + x90;
-    let pr207 = x2 * x365;
-    let x366 = pr207;
-    let x367 = x89 - x366;
-    let x368 = l6 * pr10;
-    let x369 = rr - x100 - x351 - x368;
-    let x370 = x2 * x369;
-    let x371 = x111 + x370;
+    let x365 = pr121;
+    let pr206 = x2 * x364;
+    let x366 = pr206;
+    let x367 = x365 - x366;
+    let x368 = rr - x28 + x90;
+    let pr207 = x2 * x368;
+    let x369 = pr207;
+    let x370 = x89 - x369;
+    let x371 = l6 * pr10;
+    let x372 = rr - x100 - x354 - x371;
+    let x373 = x2 * x372;
+    let x374 = x111 + x373;
     let pr44 = mc * x51;
-    let x372 = pr44 + pr39;
+    let x375 = pr44 + pr39;
     let pr108 = me * x1;
-    let pr110 = mf * x367;
-    let pr93 = mg * x371;
-    let x373 = x364 * pr108 + x1 * pr110 - x1 * pr93 - x372 * pr51;
-    let x374 = x81 - x360;
-    let x375 = d4_lean + pr58;
-    let x376 = x32 * x375;
-    let x377 = x103 + x376;
-    let x378 = x33 * x375;
-    let x379 = x101 - x378;
-    let x380 = x4 * x377;
-    let x381 = x5 * x379;
-    let x382 = x380 - x381;
-    let x383 = x5 * x377;
-    let x384 = x4 * x379;
-    let x385 = x383 + x384;
-    let x386 = me * (x0 * x374 - x344 * pr17);
-    let x387 = x65 + x95 + x386 + mg * (x0 * x382 - x385 * pr17);
+    let pr110 = mf * x370;
+    let pr93 = mg * x374;
+    let x376 = x367 * pr108 + x1 * pr110 - x1 * pr93 - x375 * pr51;
+    let x377 = x81 - x363;
+    let x378 = d4_lean + pr58;
+    let x379 = x32 * x378;
+    let x380 = x103 + x379;
+    let x381 = x33 * x378;
+    let x382 = x101 - x381;
+    let x383 = x4 * x380;
+    let x384 = x5 * x382;
+    let x385 = x383 - x384;
+    let x386 = x5 * x380;
+    let x387 = x4 * x382;
+    let x388 = x386 + x387;
+    let x389 = me * (x0 * x377 - x347 * pr17);
+    let x390 = x65 + x95 + x389 + mg * (x0 * x385 - x388 * pr17);
     let pr119 = x2 * pr9;
-    let x388 = pr5 * pr19 - pr119;
+    let x391 = pr5 * pr19 - pr119;
     let pr12 = d3 * mf;
-    let x389 = (x0 * pr1 + x1 * x14) * pr12;
-    let x390 = me * (x83 - x1 * x388) + x389;
+    let x392 = (x0 * pr1 + x1 * x14) * pr12;
+    let x393 = me * (x83 - x1 * x391) + x392;
     let pr3 = x35 * x59;
-    let x391 = x3 * pr3;
-    let x392 = x63 - x391;
-    let x393 = x1 * x392 + x0 * pr0;
-    let x394 = x0 * x344;
-    let x395 = pr17 * pr39 - mc * (x56 - x51 * pr17) - me * (x394 - x1 * x341)
-        - mf * (x226 - x1 * x348) - mg * (x0 * x358 - x1 * x355);
+    let x394 = x3 * pr3;
+    let x395 = x63 - x394;
+    let x396 = x1 * x395 + x0 * pr0;
+    let x397 = x0 * x347;
+    let x398 = pr17 * pr39 - mc * (x56 - x51 * pr17) - me * (x397 - x1 * x344)
+        - mf * (x226 - x1 * x351) - mg * (x0 * x361 - x1 * x358);
     let pr107 = me * x0;
-    let x396 = x372 * pr45 + x0 * pr93 - x364 * pr107 - x0 * pr110;
-    let x397 = me * (x1 * x374 + x344 * pr16);
-    let x398 = x66 + x96 + x397 + mg * (x1 * x382 + x385 * pr16);
-    let x399 = (x0 * x14 - x1 * pr1) * pr12;
-    let x400 = x399 - me * (x84 + x0 * x388);
-    let x401 = x1 * pr0 - x0 * x392;
-    let x402 = x2 * x272;
-    let x403 = x2 * x270;
-    let x404 = x3 * x35 - x2 * pr10;
-    let x405 = ig11 * pr22 - ig31 * x404;
-    let x406 = x3 * x34 + x2 * pr3;
+    let x399 = x375 * pr45 + x0 * pr93 - x367 * pr107 - x0 * pr110;
+    let x400 = me * (x1 * x377 + x347 * pr16);
+    let x401 = x66 + x96 + x400 + mg * (x1 * x385 + x388 * pr16);
+    let x402 = (x0 * x14 - x1 * pr1) * pr12;
+    let x403 = x402 - me * (x84 + x0 * x391);
+    let x404 = x1 * pr0 - x0 * x395;
+    let x405 = x2 * x272;
+    let x406 = x2 * x270;
+    let x407 = x3 * x35 - x2 * pr10;
+    let x408 = ig11 * pr22 - ig31 * x407;
+    let x409 = x3 * x34 + x2 * pr3;
     let pr137 = ig31 * pr22;
-    let x407 = pr137 - ig33 * x404;
-    let x408 = x62 * x405;
-    let x409 = ie33 + if11;
-    let x410 = ig11 * x59 - ig31 * pr2;
-    let x411 = ig33 * pr2;
-    let x412 = x221 - x411;
-    let x413 = ie22 - if11 + if22;
-    let x414 = x5 * x94;
-    let x415 = x3 * x49;
+    let x410 = pr137 - ig33 * x407;
+    let x411 = x62 * x408;
+    let x412 = ie33 + if11;
+    let x413 = ig11 * x59 - ig31 * pr2;
+    let x414 = ig33 * pr2;
+    let x415 = x221 - x414;
+    let x416 = ie22 - if11 + if22;
+    let x417 = x5 * x94;
+    let x418 = x3 * x49;
     let pr161 = u5 * x49;
-    let x416 = u3 * (x18 - x415) - 2.0 * pr161;
-    let x417 = u4.powi(2i32) * x51;
-    let x418 = x416 * pr4;
-    let x419 = u5.powi(2i32) * x49;
-    let x420 = x417 + x418 - x419;
+    let x419 = u3 * (x18 - x418) - 2.0 * pr161;
+    let x420 = u4.powi(2i32) * x51;
+    let x421 = x419 * pr4;
+    let x422 = u5.powi(2i32) * x49;
+    let x423 = x420 + x421 - x422;
     let pr60 = u4 * rr;
-    let x421 = pr60 + u4 * x51;
-    let x422 = u5.powi(2i32) * x46;
+    let x424 = pr60 + u4 * x51;
+    let x425 = u5.powi(2i32) * x46;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x423 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x421) + x422;
-    let x424 = u5 * pr102;
-    let x425 = x416 * pr6;
-    let x426 = 2.0 * x424 - x425;
-    let x427 = x3 * x420 - x2 * x426;
-    let x428 = u4.powi(2i32);
-    let x429 = u3.powi(2i32) + x428;
-    let x430 = rr - x28 - x74 + x75 + x90;
-    let x431 = u4 * x430;
+    let x426 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x424) + x425;
+    let x427 = u5 * pr102;
+    let x428 = x419 * pr6;
+    let x429 = 2.0 * x427 - x428;
+    let x430 = x3 * x423 - x2 * x429;
+    let x431 = u4.powi(2i32);
+    let x432 = u3.powi(2i32) + x431;
+    let x433 = rr - x28 - x74 + x75 + x90;
+    let x434 = u4 * x433;
     let pr77 = u7 * x80;
-    let x432 = pr77;
-    let x433 = u5 * (x74 - x75);
-    let x434 = x79 * pr24;
-    let x435 = x342 * pr13;
-    let x436 = pr105 + x432;
-    let x437 = x436 * pr1;
-    let x438 = u5 * x91;
-    let x439 = x77 - x433 + u3 * (x25 + x70 - x71 + x347) - x434 + x435 + x437 - x438;
-    let x440 = x279 - 2.0 * x284;
-    let x441 = pr64;
-    let x442 = u4 * (x431 + 2.0 * x441);
-    let x443 = u7.powi(2i32) * pr9;
-    let x444 = u5.powi(2i32) * x342 + x443;
-    let x445 = x5 * x444;
-    let x446 = x439 * pr4;
-    let x447 = x440 * pr24;
-    let x448 = x442 + x445 + x446 - x447;
+    let x435 = pr77;
+    let x436 = u5 * (x74 - x75);
+    let x437 = x79 * pr24;
+    let x438 = x345 * pr13;
+    let x439 = pr105 + x435;
+    let x440 = x439 * pr1;
+    let x441 = u5 * x91;
+    let x442 = x77 - x436 + u3 * (x25 + x70 - x71 + x350) - x437 + x438 + x440 - x441;
+    let x443 = x279 - 2.0 * x284;
+    let x444 = pr64;
+    let x445 = u4 * (x434 + 2.0 * x444);
+    let x446 = u7.powi(2i32) * pr9;
+    let x447 = u5.powi(2i32) * x345 + x446;
+    let x448 = x5 * x447;
+    let x449 = x442 * pr4;
+    let x450 = x443 * pr24;
+    let x451 = x445 + x448 + x449 - x450;
     let pr166 = u7 * x5;
-    let x449 = pr166;
-    let x450 = u4 + x449;
+    let x452 = pr166;
+    let x453 = u4 + x452;
     let pr164 = u5 * pr15;
-    let x451 = pr164 - x7 * x450;
-    let x452 = x3 * x451;
-    let x453 = u7 + x117;
-    let x454 = x453 * pr57;
-    let x455 = x452 + x454;
-    let x456 = l3 * x455;
-    let x457 = x23 + x67 + x68 + x93;
-    let x458 = u4 * pr5;
-    let x459 = x79 * pr13;
-    let x460 = x342 * pr24;
-    let x461 = x459 + x460;
-    let x462 = x2 * x346;
-    let x463 = x346 * pr11;
-    let x464 = x24 * pr42;
-    let x465 = d3 * x455;
-    let x466 = x14 * pr77;
-    let x467 = x4 * x444;
-    let x468 = x440 * pr13;
-    let x469 = u3
-        * (x456 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x457 + x430 * pr11 - pr5 * pr14
-            + x3 * x461 + x463 + x464 + x465 + x466) + x467 + x468;
-    let x470 = u5 * x69;
-    let x471 = u5 * x94;
-    let x472 = x436 * pr70;
-    let x473 = x439 * pr6;
-    let x474 = u7.powi(2i32) * pr5;
-    let x475 = u4 * (x78 + x458 - x459 - x460 - x470 - x471 + x472);
-    let x476 = x473 + x474 + x475;
-    let x477 = x3 * x448 + x2 * x476;
-    let pr101 = u3 * x348;
-    let x478 = x38 - 2.0 * x39 - x280 + x438 - pr101;
-    let x479 = x76 - 2.0 * x87;
-    let x480 = u4 * (2.0 * x86 + u4 * x365);
+    let x454 = pr164 - x7 * x453;
+    let x455 = x3 * x454;
+    let x456 = u7 + x117;
+    let x457 = x456 * pr57;
+    let x458 = x455 + x457;
+    let x459 = l3 * x458;
+    let x460 = x23 + x67 + x68 + x93;
+    let x461 = u4 * pr5;
+    let x462 = x79 * pr13;
+    let x463 = x345 * pr24;
+    let x464 = x462 + x463;
+    let x465 = x2 * x349;
+    let x466 = x349 * pr11;
+    let x467 = x24 * pr42;
+    let x468 = d3 * x458;
+    let x469 = x14 * pr77;
+    let x470 = x4 * x447;
+    let x471 = x443 * pr13;
+    let x472 = u3
+        * (x459 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x460 + x433 * pr11 - pr5 * pr14
+            + x3 * x464 + x466 + x467 + x468 + x469) + x470 + x471;
+    let x473 = u5 * x69;
+    let x474 = u5 * x94;
+    let x475 = x439 * pr70;
+    let x476 = x442 * pr6;
+    let x477 = u7.powi(2i32) * pr5;
+    let x478 = u4 * (x78 + x461 - x462 - x463 - x473 - x474 + x475);
+    let x479 = x476 + x477 + x478;
+    let x480 = x3 * x451 + x2 * x479;
+    let pr101 = u3 * x351;
+    let x481 = x38 - 2.0 * x39 - x280 + x441 - pr101;
+    let x482 = x76 - 2.0 * x87;
+    let x483 = u4 * (2.0 * x86 + u4 * x368);
     let pr167 = u7.powi(2i32) * x6;
-    let x481 = d3 * pr167 + u5.powi(2i32) * x88;
-    let x482 = x5 * x481;
-    let x483 = x478 * pr4;
-    let x484 = x479 * pr24;
-    let x485 = x480 + x482 - x483 - x484;
-    let x486 = x365 * pr11;
-    let x487 = x85 + x282;
-    let x488 = u7 * x14;
-    let x489 = d3 * (x452 + x454 + x488);
-    let x490 = x4 * x481;
-    let x491 = x479 * pr13;
-    let x492 = u3 * (pr7 * pr14 - x463 - x464 - u3 * x94 - x486 - x3 * x487 - x489);
-    let x493 = x490 + x491 - x492;
-    let x494 = u4 + 2.0 * x449;
-    let x495 = u4 * (x85 + x282 + x471 - x494 * pr7);
-    let x496 = x478 * pr6;
-    let x497 = x92 - x495 - x496;
-    let x498 = x3 * x485 + x2 * x497;
+    let x484 = d3 * pr167 + u5.powi(2i32) * x88;
+    let x485 = x5 * x484;
+    let x486 = x481 * pr4;
+    let x487 = x482 * pr24;
+    let x488 = x483 + x485 - x486 - x487;
+    let x489 = x368 * pr11;
+    let x490 = x85 + x282;
+    let x491 = u7 * x14;
+    let x492 = d3 * (x455 + x457 + x491);
+    let x493 = x4 * x484;
+    let x494 = x482 * pr13;
+    let x495 = u3 * (pr7 * pr14 - x466 - x467 - u3 * x94 - x489 - x3 * x490 - x492);
+    let x496 = x493 + x494 - x495;
+    let x497 = u4 + 2.0 * x452;
+    let x498 = u4 * (x85 + x282 + x474 - x497 * pr7);
+    let x499 = x481 * pr6;
+    let x500 = x92 - x498 - x499;
+    let x501 = x3 * x488 + x2 * x500;
     let pr104 = u5 * x62;
-    let x499 = d4_lean * pr104;
-    let pr162 = u5 * x59;
-    let x500 = pr162;
-    let x501 = u5 * pr2;
-    let x502 = u9 * pr3;
-    let x503 = x501 - x502;
-    let x504 = l5 * pr162;
-    let x505 = l6 * x503;
-    let x506 = x110 * pr24;
-    let x507 = x109 * pr13;
-    let x508 = x506 - x507;
-    let x509 = u5 * pr91;
-    let x510 = u5 * pr10;
-    let x511 = u9 * pr0;
-    let x512 = x510 + x511;
-    let x513 = l6 * x512;
-    let x514 = l5 * pr104;
-    let x515 = x3 * pr91;
-    let x516 = x109 * pr24;
-    let x517 = x110 * pr13;
+    let x502 = d4_lean * pr104;
+    let x503 = u5 * pr2;
+    let x504 = u9 * pr3;
+    let x505 = x503 - x504;
+    let x506 = l5 * pr162;
+    let x507 = l6 * x505;
+    let x508 = x110 * pr24;
+    let x509 = x109 * pr13;
+    let x510 = x508 - x509;
+    let x511 = u5 * pr91;
+    let x512 = u5 * pr10;
+    let x513 = u9 * pr0;
+    let x514 = x512 + x513;
+    let x515 = l6 * x514;
+    let x516 = l5 * pr104;
+    let x517 = x3 * pr91;
+    let x518 = x109 * pr24;
+    let x519 = x110 * pr13;
     let pr29 = l6 * pr0;
-    let x518 = u9 * pr29;
-    let x519 = x509 + x513 + x514 - u3 * (x18 - x98 - x354 - x515) + x516 + x517 + x518;
-    let x520 = u4 * x35;
-    let x521 = u4 * (x499 - x504 + x505 + x506 - x507 - l6 * (x502 + x520));
-    let x522 = x519 * pr6;
-    let x523 = x112 - x521 + x522;
-    let x524 = x59 * pr11 + u5 * pr31;
-    let x525 = x3 * x503;
-    let x526 = u4 * x404;
-    let x527 = x62 * pr11 - x59 * pr42;
-    let x528 = u4 * x369;
-    let x529 = 2.0 * x107 - u5 * x110;
-    let x530 = 2.0 * x106 + u5 * x109;
-    let pr130 = l6 * x392;
-    let x531 = u3
-        * (rr * pr11 + pr14 * pr20 - d4_lean * x524 - l5 * x527
-            - l6 * (x108 + x525 - x526) + u3 * x358 + x369 * pr11 - x3 * x508
+    let x520 = u9 * pr29;
+    let x521 = x511 + x515 + x516 - u3 * (x18 - x98 - x357 - x517) + x518 + x519 + x520;
+    let x522 = u4 * x35;
+    let x523 = u4 * (x502 - x506 + x507 + x508 - x509 - l6 * (x504 + x522));
+    let x524 = x521 * pr6;
+    let x525 = x112 - x523 + x524;
+    let x526 = x59 * pr11 + u5 * pr31;
+    let x527 = x3 * x505;
+    let x528 = u4 * x407;
+    let x529 = x62 * pr11 - x59 * pr42;
+    let x530 = u4 * x372;
+    let x531 = 2.0 * x107 - u5 * x110;
+    let x532 = 2.0 * x106 + u5 * x109;
+    let pr130 = l6 * x395;
+    let x533 = u3
+        * (rr * pr11 + pr14 * pr20 - d4_lean * x526 - l5 * x529
+            - l6 * (x108 + x527 - x528) + u3 * x361 + x372 * pr11 - x3 * x510
             - u9 * pr130);
-    let x532 = x529 * pr24;
-    let x533 = x530 * pr13;
+    let x534 = x531 * pr24;
+    let x535 = x532 * pr13;
     let pr237 = u9.powi(2i32) * l6;
-    let x534 = pr2 * pr237;
-    let x535 = x531 + x532 + x533 - x534;
-    let x536 = u4 * (2.0 * x105 - x528);
-    let x537 = x519 * pr4;
-    let x538 = x529 * pr13;
-    let x539 = x530 * pr24;
-    let x540 = pr10 * pr237;
-    let x541 = x536 + x537 - x538 + x539 + x540;
-    let x542 = x3 * x541 + x2 * x523;
-    let x543 = x3 * x127;
-    let x544 = x124 - x543;
-    let x545 = u4 + x121 - x122;
+    let x536 = pr2 * pr237;
+    let x537 = x533 + x534 + x535 - x536;
+    let x538 = u4 * (2.0 * x105 - x530);
+    let x539 = x521 * pr4;
+    let x540 = x531 * pr13;
+    let x541 = x532 * pr24;
+    let x542 = pr10 * pr237;
+    let x543 = x538 + x539 - x540 + x541 + x542;
+    let x544 = x3 * x543 + x2 * x525;
+    let x545 = x3 * x127;
+    let x546 = x124 - x545;
+    let x547 = u4 + x121 - x122;
     let pr54 = u5 * x2;
-    let x546 = pr54;
-    let x547 = x124 - x543 + x546;
-    let x548 = x545 * pr19;
-    let x549 = 2.0 * u5 + x114;
-    let x550 = x128 - u3 * (x4 * x547 - x548) - x549 * pr35;
-    let x551 = x545 * pr8;
-    let x552 = x129 - u3 * (x551 + x5 * x547) + x549 * pr61;
-    let x553 = ic11 * x550;
-    let x554 = ic31 * x552;
-    let x555 = x545 * pr6;
-    let x556 = ic31 * x550;
-    let x557 = ic33 * x552;
-    let x558 = x146 - x543;
-    let x559 = x146 - x543 + x546;
-    let x560 = 2.0 * u5 + u6 + x114;
-    let x561 = x453 * pr210;
-    let x562 = x2 * x451;
-    let x563 = x561 - x562;
-    let x564 = x4 * x170;
-    let x565 = x156 + x564;
-    let x566 = x5 * x170;
-    let x567 = x167 - x566;
-    let x568 = u5 * (2.0 * u7 + x115);
+    let x548 = pr54;
+    let x549 = x124 - x545 + x548;
+    let x550 = x547 * pr19;
+    let x551 = 2.0 * u5 + x114;
+    let x552 = x128 - u3 * (x4 * x549 - x550) - x551 * pr35;
+    let x553 = x547 * pr8;
+    let x554 = x129 - u3 * (x553 + x5 * x549) + x551 * pr61;
+    let x555 = ic11 * x552;
+    let x556 = ic31 * x554;
+    let x557 = x547 * pr6;
+    let x558 = ic31 * x552;
+    let x559 = ic33 * x554;
+    let x560 = x146 - x545;
+    let x561 = x146 - x545 + x548;
+    let x562 = 2.0 * u5 + u6 + x114;
+    let x563 = x456 * pr210;
+    let x564 = x2 * x454;
+    let x565 = x563 - x564;
+    let x566 = x4 * x170;
+    let x567 = x156 + x566;
+    let x568 = x5 * x170;
+    let x569 = x167 - x568;
+    let x570 = u5 * (2.0 * u7 + x115);
     let pr21 = u3 * x4;
-    let x569 = x160 * pr21 + x166 * pr35 - x568;
-    let x570 = x10 * x565;
-    let x571 = u7 * x4;
-    let x572 = x167 - x566 + x571;
+    let x571 = x160 * pr21 + x166 * pr35 - x570;
+    let x572 = x10 * x567;
+    let x573 = u7 * x4;
+    let x574 = x167 - x568 + x573;
     let pr76 = u4 * x7;
-    let x573 = x171 - u3 * (x561 - x562 + x570) + x572 * pr76 + x6 * x569;
-    let x574 = u4 + x156 + x564;
-    let x575 = x157 + x158 - x159 + x546;
-    let x576 = u5 + x164 + x165;
-    let x577 = u5 * x170 + u3 * (x574 * pr8 + x5 * x575) - x576 * pr61;
-    let x578 = ie31 * x577;
-    let x579 = ie11 * x573;
-    let x580 = x180 - x181 - x578 - x579;
-    let x581 = u5 * pr1;
-    let x582 = x6 * x450 + x581;
-    let x583 = x2 * x582;
-    let x584 = x453 * pr211;
-    let x585 = x14 * x565;
-    let x586 = x172 + x7 * x569 + u3 * (x583 - x584 + x585) - x572 * pr62;
-    let x587 = ie22 * x586;
-    let x588 = x182 - x183 + x587;
-    let x589 = ie33 * x577;
-    let x590 = ie31 * x573;
-    let x591 = x4 * x206;
-    let x592 = x156 + x591;
-    let x593 = x5 * x206;
-    let x594 = x167 - x593;
-    let x595 = x201 * pr21 + x204 * pr35 - x568;
-    let x596 = x10 * x592;
-    let x597 = x167 + x571 - x593;
-    let x598 = if11
-        * (u7 * x199 - u3 * (x561 - x562 + x596) + x597 * pr76 + x6 * x595
+    let x575 = x171 - u3 * (x563 - x564 + x572) + x574 * pr76 + x6 * x571;
+    let x576 = u4 + x156 + x566;
+    let x577 = x157 + x158 - x159 + x548;
+    let x578 = u5 + x164 + x165;
+    let x579 = u5 * x170 + u3 * (x576 * pr8 + x5 * x577) - x578 * pr61;
+    let x580 = ie31 * x579;
+    let x581 = ie11 * x575;
+    let x582 = x180 - x181 - x580 - x581;
+    let x583 = u5 * pr1;
+    let x584 = x6 * x453 + x583;
+    let x585 = x2 * x584;
+    let x586 = x456 * pr211;
+    let x587 = x14 * x567;
+    let x588 = x172 + x7 * x571 + u3 * (x585 - x586 + x587) - x574 * pr62;
+    let x589 = ie22 * x588;
+    let x590 = x182 - x183 + x589;
+    let x591 = ie33 * x579;
+    let x592 = ie31 * x575;
+    let x593 = x4 * x206;
+    let x594 = x156 + x593;
+    let x595 = x5 * x206;
+    let x596 = x167 - x595;
+    let x597 = x201 * pr21 + x204 * pr35 - x570;
+    let x598 = x10 * x594;
+    let x599 = x167 + x573 - x595;
+    let x600 = if11
+        * (u7 * x199 - u3 * (x563 - x564 + x598) + x599 * pr76 + x6 * x597
             - x155 * x199);
-    let x599 = x208 + x598;
-    let x600 = x7 * x595;
-    let x601 = x14 * x592;
-    let x602 = u3 * (x583 - x584 + x601);
-    let x603 = x597 * pr62;
-    let x604 = x172 + x600 + x602 - x603;
-    let x605 = u4 + x156 + x591;
-    let x606 = x157 - x159 + x200 + x546;
-    let x607 = u5 + x164 + x203;
-    let x608 = if11
-        * (u5 * x206 + u3 * (x605 * pr8 + x5 * x606) - x607 * pr61 + x153 * x199);
-    let x609 = x2 * x503;
-    let x610 = u4 * x350;
-    let x611 = u3 * x406;
-    let x612 = x213 - x334 + x611;
-    let x613 = x214 + x335 + u3 * x404;
-    let x614 = x215 * pr31 - x392 * x612 - x350 * x613;
-    let x615 = x613 * pr2;
-    let x616 = x612 * pr0;
-    let x617 = x216 + x615 - x616;
-    let x618 = x612 * pr3;
-    let x619 = x613 * pr10;
-    let x620 = x217 + x618 - x619;
-    let x621 = x34 * x612 + x35 * x613;
-    let pr248 = x35 * x612;
-    let x622 = pr248;
-    let x623 = x34 * x613;
-    let x624 = x622 - x623;
-    let x625 = x33 * x215 + x32 * x624;
-    let x626 = x32 * x215 - x33 * x624;
-    let x627 = x614 * pr2;
-    let x628 = x350 * x617;
-    let x629 = x621 * pr10;
-    let x630 = x33 * x625;
-    let x631 = x32 * x626;
-    let x632 = u9 + x630 + x631;
-    let x633 = u4 * (x510 + x511 + x35 * x620 + x629) + u9 * x612 - x632 * pr63
-        - u3 * (x218 - x609 + x610 + x627 + x628);
-    let x634 = x62 * x617;
-    let x635 = x251 + x634;
-    let x636 = x59 * pr54;
-    let x637 = x59 * x614;
-    let x638 = x62 * x621;
-    let x639 = x32 * x625;
-    let x640 = x33 * x626;
-    let x641 = u3 * (x3 * x635 + x636 - x637) - u4 * (pr104 + x638) - u5 * (x639 - x640);
-    let x642 = x220 - ig33 * x613;
-    let pr134 = ig22 * x612;
-    let x643 = ig31 * x633 - ig11 * x641 + x612 * x642 + x613 * pr134;
-    let x644 = u5 * pr0;
-    let x645 = u9 * pr10;
-    let x646 = x644 + x645;
-    let x647 = x2 * x646;
-    let x648 = u5 * pr3;
-    let x649 = u9 * pr2;
-    let x650 = x392 * x617;
-    let x651 = x614 * pr0;
-    let x652 = x621 * pr3;
-    let x653 = u4 * (x648 - x649 + x652 - x34 * x620) + u9 * x613 - x632 * pr38
-        - u3 * (x35 * pr85 - u4 * x392 - x647 - x650 + x651);
-    let pr247 = ig31 * x613;
-    let x654 = pr247;
-    let x655 = x219 - x654;
-    let x656 = ig22 * x653;
-    let x657 = x215 * x642;
-    let x658 = x613 * x655;
-    let x659 = x656 - x657 - x658;
-    let x660 = ig33 * x633;
-    let x661 = ig31 * x641;
-    let x662 = x215 * pr134;
-    let x663 = x612 * x655;
-    let x664 = x660 - x661 + x662 - x663;
-    let x665 = x62 * x643;
-    let x666 = x2 * pr5;
-    let x667 = x3 * x361 + x666;
-    let x668 = x2 * pr7 + x3 * x365;
-    let x669 = x2 * pr20 - x3 * x369;
-    let x670 = x15 * ir0;
-    let x671 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x670;
-    let x672 = x3 * ir0;
-    let x673 = pr88 * ir0;
+    let x601 = x208 + x600;
+    let x602 = x7 * x597;
+    let x603 = x14 * x594;
+    let x604 = u3 * (x585 - x586 + x603);
+    let x605 = x599 * pr62;
+    let x606 = x172 + x602 + x604 - x605;
+    let x607 = u4 + x156 + x593;
+    let x608 = x157 - x159 + x200 + x548;
+    let x609 = u5 + x164 + x203;
+    let x610 = if11
+        * (u5 * x206 + u3 * (x607 * pr8 + x5 * x608) - x609 * pr61 + x153 * x199);
+    let x611 = x2 * x505;
+    let x612 = u4 * x353;
+    let x613 = u3 * x409;
+    let x614 = x213 - x334 + x613;
+    let x615 = x214 + x335 + u3 * x407;
+    let x616 = x215 * pr31 - x395 * x614 - x353 * x615;
+    let x617 = x615 * pr2;
+    let x618 = x614 * pr0;
+    let x619 = x216 + x617 - x618;
+    let x620 = x614 * pr3;
+    let x621 = x615 * pr10;
+    let x622 = x217 + x620 - x621;
+    let x623 = x34 * x614 + x35 * x615;
+    let pr248 = x35 * x614;
+    let x624 = pr248;
+    let x625 = x34 * x615;
+    let x626 = x624 - x625;
+    let x627 = x33 * x215 + x32 * x626;
+    let x628 = x32 * x215 - x33 * x626;
+    let x629 = x616 * pr2;
+    let x630 = x353 * x619;
+    let x631 = x623 * pr10;
+    let x632 = x33 * x627;
+    let x633 = x32 * x628;
+    let x634 = u9 + x632 + x633;
+    let x635 = u4 * (x512 + x513 + x35 * x622 + x631) + u9 * x614 - x634 * pr63
+        - u3 * (x218 - x611 + x612 + x629 + x630);
+    let x636 = x62 * x619;
+    let x637 = x251 + x636;
+    let x638 = x59 * pr54;
+    let x639 = x59 * x616;
+    let x640 = x62 * x623;
+    let x641 = x32 * x627;
+    let x642 = x33 * x628;
+    let x643 = u3 * (x3 * x637 + x638 - x639) - u4 * (pr104 + x640) - u5 * (x641 - x642);
+    let x644 = x220 - ig33 * x615;
+    let pr134 = ig22 * x614;
+    let x645 = ig31 * x635 - ig11 * x643 + x614 * x644 + x615 * pr134;
+    let x646 = u5 * pr0;
+    let x647 = u9 * pr10;
+    let x648 = x646 + x647;
+    let x649 = x2 * x648;
+    let x650 = u5 * pr3;
+    let x651 = u9 * pr2;
+    let x652 = x395 * x619;
+    let x653 = x616 * pr0;
+    let x654 = x623 * pr3;
+    let x655 = u4 * (x650 - x651 + x654 - x34 * x622) + u9 * x615 - x634 * pr38
+        - u3 * (x35 * pr85 - u4 * x395 - x649 - x652 + x653);
+    let pr247 = ig31 * x615;
+    let x656 = pr247;
+    let x657 = x219 - x656;
+    let x658 = ig22 * x655;
+    let x659 = x215 * x644;
+    let x660 = x615 * x657;
+    let x661 = x658 - x659 - x660;
+    let x662 = ig33 * x635;
+    let x663 = ig31 * x643;
+    let x664 = x215 * pr134;
+    let x665 = x614 * x657;
+    let x666 = x662 - x663 + x664 - x665;
+    let x667 = x62 * x645;
+    let x668 = x2 * pr5;
+    let x669 = x3 * x364 + x668;
+    let x670 = x2 * pr7 + x3 * x368;
+    let x671 = x2 * pr20 - x3 * x372;
+    let x672 = x15 * ir0;
+    let x673 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x672;
+    let x674 = x3 * ir0;
+    let x675 = pr88 * ir0;
     let pr227 = x10 * x15;
-    let x674 = pr227 * ir0;
-    let x675 = x3 * x582;
-    let x676 = x453 * pr46;
-    let x677 = x675 + x676;
+    let x676 = pr227 * ir0;
+    let x677 = x3 * x584;
+    let x678 = x456 * pr46;
+    let x679 = x677 + x678;
     let pr117 = x2 * x49;
-    let x678 = pr117;
-    let x679 = x19 - x678;
-    let x680 = x2 * pr91;
-    let pr239 = l6 * x404;
-    let x681 = pr239;
-    let x682 = x19 - x99 - x680 + x681;
-    let x683 = x15.powi(2i32) * ir0;
-    let x684 = lam_3 + lam_5;
-    let x685 = lam_2 + lam_4;
+    let x680 = pr117;
+    let x681 = x19 - x680;
+    let x682 = x2 * pr91;
+    let pr239 = l6 * x407;
+    let x683 = pr239;
+    let x684 = x19 - x99 - x682 + x683;
+    let x685 = x15.powi(2i32) * ir0;
+    let x686 = lam_3 + lam_5;
+    let x687 = lam_2 + lam_4;
     let pr75 = u3.powi(2i32) * x3;
-    let x686 = x679 * pr75;
+    let x688 = x681 * pr75;
     let pr253 = x46 * pr54;
-    let x687 = x49 * pr14 + 2.0 * pr253 - x3 * x421;
+    let x689 = x49 * pr14 + 2.0 * pr253 - x3 * x424;
     let pr74 = u3.powi(2i32) * x2;
-    let x688 = x679 * pr74;
-    let x689 = x418 - x688;
-    let x690 = x2 * (x417 - x419 + x688) + x3 * (2.0 * x424 + x686);
-    let x691 = x26 + x72 + x73 - x462;
-    let x692 = x691 * pr75;
-    let x693 = x473 - x692;
-    let x694 = x346 * pr14;
-    let x695 = x24 * pr54;
-    let x696 = l3 * x563 - l4 * (u4 * pr8 + x2 * pr13) + x430 * pr14 + pr5 * pr11
-        - x2 * x461 + x694 + d3 * x563 + x15 * pr77 - x695;
-    let x697 = x691 * pr74;
-    let x698 = x446 + x697;
-    let x699 = x2 * (x442 + x445 - x447 - x697) - x3 * (x474 + x475 + x692);
-    let x700 = x26 - x462;
-    let x701 = x700 * pr75;
-    let x702 = x496 + x701;
-    let x703 = pr7 * pr11 + x694 - x695 + x365 * pr14 - x2 * x487
-        + d3 * (x288 + x561 - x562);
-    let x704 = x700 * pr74;
-    let x705 = x483 - x704;
-    let x706 = x2 * (x480 + x482 - x484 - x704) - x3 * (x92 - x495 + x701);
-    let x707 = x682 * pr74;
-    let x708 = x537 + x707;
-    let x709 = u5 * pr22;
-    let pr59 = l6 * x406;
-    let x710 = rr * pr14 - pr11 * pr20 - d4_lean * (x59 * pr14 - x709)
-        - l5 * (x62 * pr14 + x636) - l6 * (x218 - x609 + x610) + x369 * pr14 + x2 * x508
+    let x690 = x681 * pr74;
+    let x691 = x421 - x690;
+    let x692 = x2 * (x420 - x422 + x690) + x3 * (2.0 * x427 + x688);
+    let x693 = x26 + x72 + x73 - x465;
+    let x694 = x693 * pr75;
+    let x695 = x476 - x694;
+    let x696 = x349 * pr14;
+    let x697 = x24 * pr54;
+    let x698 = l3 * x565 - l4 * (u4 * pr8 + x2 * pr13) + x433 * pr14 + pr5 * pr11
+        - x2 * x464 + x696 + d3 * x565 + x15 * pr77 - x697;
+    let x699 = x693 * pr74;
+    let x700 = x449 + x699;
+    let x701 = x2 * (x445 + x448 - x450 - x699) - x3 * (x477 + x478 + x694);
+    let x702 = x26 - x465;
+    let x703 = x702 * pr75;
+    let x704 = x499 + x703;
+    let x705 = pr7 * pr11 + x696 - x697 + x368 * pr14 - x2 * x490
+        + d3 * (x288 + x563 - x564);
+    let x706 = x702 * pr74;
+    let x707 = x486 - x706;
+    let x708 = x2 * (x483 + x485 - x487 - x706) - x3 * (x92 - x498 + x703);
+    let x709 = x684 * pr74;
+    let x710 = x539 + x709;
+    let x711 = u5 * pr22;
+    let pr59 = l6 * x409;
+    let x712 = rr * pr14 - pr11 * pr20 - d4_lean * (x59 * pr14 - x711)
+        - l5 * (x62 * pr14 + x638) - l6 * (x218 - x611 + x612) + x372 * pr14 + x2 * x510
         - u9 * pr59;
-    let x711 = x682 * pr75;
-    let x712 = x522 - x711;
-    let x713 = x3 * (x112 - x521 + x711) - x2 * (x536 - x538 + x539 + x540 - x707);
-    let pr175 = mf * x668;
-    let pr243 = mg * x669;
-    let x714 = x372 * pr17 + x667 * pr108 + x1 * pr175 - x1 * pr243;
-    let x715 = mc * x46;
-    let pr109 = me * x344;
-    let x716 = pr109;
+    let x713 = x684 * pr75;
+    let x714 = x524 - x713;
+    let x715 = x3 * (x112 - x523 + x713) - x2 * (x538 - x540 + x541 + x542 - x709);
+    let pr175 = mf * x670;
+    let pr243 = mg * x671;
+    let x716 = x375 * pr17 + x669 * pr108 + x1 * pr175 - x1 * pr243;
+    let pr109 = me * x347;
+    let x717 = pr109;
     let pr174 = mf * x94;
-    let x717 = pr174;
-    let x718 = x715 + x716 + x717 + mg * x385;
-    let x719 = pr5 * pr25 + x3 * pr9;
+    let x718 = pr174;
+    let x719 = x338 + x717 + x718 + mg * x388;
+    let x720 = pr5 * pr25 + x3 * pr9;
     let pr231 = x15 * pr12;
-    let x720 = x719 * pr108 + x1 * pr231;
-    let x721 = x26 + x72 - x2 * x339;
-    let x722 = x681 + x2 * x352;
-    let pr244 = mg * x722;
-    let pr173 = me * x721;
-    let pr176 = mf * x700;
-    let x723 = x2 * pr39 + x2 * pr44 + pr244 - pr173 - pr176;
-    let x724 = x46 * pr4;
-    let x725 = 2.0 * (u5 * x46) + x724;
-    let x726 = u4.powi(2i32) * x46 + x422 + x725 * pr4;
+    let x721 = x720 * pr108 + x1 * pr231;
+    let x722 = x26 + x72 - x2 * x342;
+    let x723 = x683 + x2 * x355;
+    let pr244 = mg * x723;
+    let pr173 = me * x722;
+    let pr176 = mf * x702;
+    let x724 = x2 * pr39 + x2 * pr44 + pr244 - pr173 - pr176;
+    let x725 = x46 * pr4;
+    let x726 = 2.0 * (u5 * x46) + x725;
+    let x727 = u4.powi(2i32) * x46 + x425 + x726 * pr4;
     let pr98 = u3 * x49;
-    let x727 = x419 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
-    let x728 = 2.0 * (u4 * pr161) - x725 * pr6;
-    let x729 = x3 * x726 - x2 * x728;
-    let x730 = x3 * x69;
+    let x728 = x422 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
+    let x729 = 2.0 * (u4 * pr161) - x726 * pr6;
+    let x730 = x3 * x727 - x2 * x729;
+    let x731 = x3 * x69;
     let pr26 = x3 * x94;
-    let x731 = pr26;
-    let x732 = x78 - x459 - x460 - x470 - x471 + x472 - u3 * (x730 + x731);
-    let x733 = x467 + x468 + u4.powi(2i32) * x457 - x732 * pr4;
-    let x734 = x6 * pr13 + u7 * pr1;
-    let x735 = pr11 * pr15 - x3 * x734;
-    let x736 = u4 * x24;
-    let x737 = u5 * (x27 - x28);
-    let x738 = d3 * x735;
-    let x739 = x445 - x447
+    let x732 = pr26;
+    let x733 = x78 - x462 - x463 - x473 - x474 + x475 - u3 * (x731 + x732);
+    let x734 = x470 + x471 + u4.powi(2i32) * x460 - x733 * pr4;
+    let x735 = x6 * pr13 + u7 * pr1;
+    let x736 = pr11 * pr15 - x3 * x735;
+    let x737 = u4 * x24;
+    let x738 = u5 * (x27 - x28);
+    let x739 = d3 * x736;
+    let x740 = x448 - x450
         - u3
-            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x735 + u3 * (x28 + x74 - x75 - x90)
-                + x3 * (x434 - x435) - x3 * (x737 + u7 * pr30) + x738
-                + x2 * (u4 * x457 + x736));
-    let x740 = u4 * (x77 - x433 - x434 + x435 + x437 - x438) - x732 * pr6;
-    let x741 = x2 * x740 + x3 * x733;
-    let x742 = x94 * pr4;
-    let x743 = x85 - 2.0 * (pr7 * pr166) + x282 + x471 + x742;
-    let x744 = u4.powi(2i32) * x94;
-    let x745 = x743 * pr4;
-    let x746 = x490 + x491 + x744 + x745;
+            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x736 + u3 * (x28 + x74 - x75 - x90)
+                + x3 * (x437 - x438) - x3 * (x738 + u7 * pr30) + x739
+                + x2 * (u4 * x460 + x737));
+    let x741 = u4 * (x77 - x436 - x437 + x438 + x440 - x441) - x733 * pr6;
+    let x742 = x2 * x741 + x3 * x734;
+    let x743 = x94 * pr4;
+    let x744 = x85 - 2.0 * (pr7 * pr166) + x282 + x474 + x743;
+    let x745 = u4.powi(2i32) * x94;
+    let x746 = x744 * pr4;
+    let x747 = x493 + x494 + x745 + x746;
     let pr100 = u3 * x91;
-    let x747 = u3
-        * (pr100 + x738 + x3 * (x38 - x280) - x3 * (x39 + x737)
-            + x2 * (u4 * x94 + x736));
-    let x748 = x482 - x484 - x747;
-    let x749 = x743 * pr6 - u4 * (x38 - 2.0 * x39 - x280 + x438);
-    let x750 = x3 * x746 + x2 * x749;
-    let x751 = d4_lean * pr31;
-    let x752 = x3 * (x97 - x356);
+    let x748 = u3
+        * (pr100 + x739 + x3 * (x38 - x280) - x3 * (x39 + x738)
+            + x2 * (u4 * x94 + x737));
+    let x749 = x485 - x487 - x748;
+    let x750 = x744 * pr6 - u4 * (x38 - 2.0 * x39 - x280 + x441);
+    let x751 = x3 * x747 + x2 * x750;
+    let x752 = d4_lean * pr31;
+    let x753 = x3 * (x97 - x359);
     let pr50 = l6 * pr3;
-    let x753 = x499 - x504 + x505 + x506 - x507 + u3 * (x751 - x752) - u9 * pr50;
-    let x754 = u4 * (x509 + x513 + x514 + x516 + x517 + x518) + x753 * pr6;
-    let x755 = x100 + x351 + x368;
-    let x756 = u3
-        * (d4_lean * x527 - l5 * x524 - l6 * (x3 * x512 - pr2 * pr11) - u3 * x755
-            - x3 * (x516 + x517) - x358 * pr11 - pr29 * pr85);
-    let x757 = x538 - x539 - x540 + x756;
-    let x758 = u4.powi(2i32) * x358;
-    let x759 = x753 * pr4;
-    let x760 = x532 + x533 - x534 + x758 - x759;
-    let x761 = x2 * x754 - x3 * x760;
-    let pr242 = mg * x358;
-    let x762 = x715 + x716 + x717 + pr242;
-    let x763 = mc * (x56 + x49 * pr17) + mf * (x226 + x91 * pr17)
-        + me * (x394 + x374 * pr17) + mg * (x382 * pr17 + x0 * x385);
+    let x754 = x502 - x506 + x507 + x508 - x509 + u3 * (x752 - x753) - u9 * pr50;
+    let x755 = u4 * (x511 + x515 + x516 + x518 + x519 + x520) + x754 * pr6;
+    let x756 = x100 + x354 + x371;
+    let x757 = u3
+        * (d4_lean * x529 - l5 * x526 - l6 * (x3 * x514 - pr2 * pr11) - u3 * x756
+            - x3 * (x518 + x519) - x361 * pr11 - pr29 * pr85);
+    let x758 = x540 - x541 - x542 + x757;
+    let x759 = u4.powi(2i32) * x361;
+    let x760 = x754 * pr4;
+    let x761 = x534 + x535 - x536 + x759 - x760;
+    let x762 = x2 * x755 - x3 * x761;
+    let pr242 = mg * x361;
+    let x763 = x338 + x717 + x718 + pr242;
+    let x764 = mc * (x56 + x49 * pr17) + mf * (x226 + x91 * pr17)
+        + me * (x397 + x377 * pr17) + mg * (x385 * pr17 + x0 * x388);
     let pr66 = mf * pr7;
-    let x764 = x53 * pr66;
+    let x765 = x53 * pr66;
     let pr28 = x5 * x80;
     let pr172 = me * x7;
-    let x765 = (x80 * pr200 + x0 * pr28) * pr172 + x764;
-    let x766 = x0 * pr3 + pr0 * pr17;
-    let x767 = x66 + x96 + x397 + mg * (x1 * x755 + x358 * pr16);
-    let x768 = x315 - x316;
-    let x769 = x283 + l3 * x768 + u3 * x228 - pr5 * pr13 + d3 * x768;
-    let x770 = x474 + u5.powi(2i32) * pr5;
-    let x771 = u4 * (pr5 * pr35 + 2.0 * x284) + x5 * x770 - x769 * pr4
+    let x766 = (x80 * pr200 + x0 * pr28) * pr172 + x765;
+    let x767 = x0 * pr3 + pr0 * pr17;
+    let x768 = x66 + x96 + x400 + mg * (x1 * x756 + x361 * pr16);
+    let x769 = x315 - x316;
+    let x770 = x283 + l3 * x769 + u3 * x228 - pr5 * pr13 + d3 * x769;
+    let x771 = x477 + u5.powi(2i32) * pr5;
+    let x772 = u4 * (pr5 * pr35 + 2.0 * x284) + x5 * x771 - x770 * pr4
         - 2.0 * (pr24 * pr64);
     let pr71 = x5 * pr5;
-    let x772 = u3
-        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x677 + l3 * x677 + pr30 * pr42
-            + x10 * pr77) + x4 * x770 + 2.0 * (pr13 * pr64);
-    let x773 = u7 * pr33;
-    let x774 = x581 + x773;
-    let x775 = x443 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x774 + d3 * x774 + u5 * pr30)
-        + x769 * pr6;
-    let x776 = x3 * x771 - x2 * x775;
-    let x777 = x231 + 2.0 * x315 - 2.0 * x316;
-    let x778 = d3
-        * (x7 * (x5 * (x428 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x773 = u3
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x679 + l3 * x679 + pr30 * pr42
+            + x10 * pr77) + x4 * x771 + 2.0 * (pr13 * pr64);
+    let x774 = u7 * pr33;
+    let x775 = x583 + x774;
+    let x776 = x446 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x775 + d3 * x775 + u5 * pr30)
+        + x770 * pr6;
+    let x777 = x3 * x772 - x2 * x776;
+    let x778 = x231 + 2.0 * x315 - 2.0 * x316;
+    let x779 = d3
+        * (x7 * (x5 * (x431 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr164));
-    let pr171 = d3 * x777;
-    let x779 = pr4 * pr171;
-    let x780 = x778 - x779;
-    let x781 = pr42;
-    let x782 = u7 * x10;
-    let x783 = d3
-        * (u3 * (x675 + x676 + (u3 + x781) * pr1 + x782) + u5 * (x581 + 2.0 * x773)
+    let pr171 = d3 * x778;
+    let x780 = pr4 * pr171;
+    let x781 = x779 - x780;
+    let x782 = pr42;
+    let x783 = u7 * x10;
+    let x784 = d3
+        * (u3 * (x677 + x678 + (u3 + x782) * pr1 + x783) + u5 * (x583 + 2.0 * x774)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
-    let x784 = d3 * (u4 * (2.0 * x581 + x6 * x494) + pr167);
-    let x785 = pr6 * pr171;
-    let x786 = x784 + x785;
-    let x787 = x3 * x780 - x2 * x786;
+    let x785 = d3 * (u4 * (2.0 * x583 + x6 * x497) + pr167);
+    let x786 = pr6 * pr171;
+    let x787 = x785 + x786;
+    let x788 = x3 * x781 - x2 * x787;
     let pr81 = me * pr5;
-    let x788 = x764 + x53 * pr81;
-    let x789 = x666 + pr9 * pr19;
+    let x789 = x765 + x53 * pr81;
+    let x790 = x668 + pr9 * pr19;
     let pr190 = x0 * x4;
-    let x790 = me * (pr9 * pr190 - x1 * x789) + (x0 * pr15 - x1 * x10) * pr12;
-    let x791 = x399 - me * (x84 - x0 * x228);
-    let pr152 = u3 * x392;
-    let x792 = pr152;
-    let x793 = u5 * pr50 + l6 * (x648 - 2.0 * x649 - x792);
-    let x794 = u4 * x34;
-    let x795 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x644 + 2.0 * x645 + x794))
-        - x793 * pr6;
-    let x796 = u4 * x406;
-    let x797 = x3 * x646;
-    let x798 = 2.0 * (x34 * pr235) + x33 * pr38;
-    let x799 = 2.0 * (x34 * pr236) - x32 * pr38;
-    let x800 = u9 * x350;
+    let x791 = me * (pr9 * pr190 - x1 * x790) + (x0 * pr15 - x1 * x10) * pr12;
+    let x792 = x402 - me * (x84 - x0 * x228);
+    let pr152 = u3 * x395;
+    let x793 = pr152;
+    let x794 = u5 * pr50 + l6 * (x650 - 2.0 * x651 - x793);
+    let x795 = u4 * x34;
+    let x796 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x646 + 2.0 * x647 + x795))
+        - x794 * pr6;
+    let x797 = u4 * x409;
+    let x798 = x3 * x648;
+    let x799 = 2.0 * (x34 * pr235) + x33 * pr38;
+    let x800 = 2.0 * (x34 * pr236) - x32 * pr38;
+    let x801 = u9 * x353;
     let pr73 = u3 * pr0;
-    let pr240 = l6 * x798;
-    let pr241 = l6 * x799;
-    let x801 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x229 + x796 + x797 + x800 + pr73))
+    let pr240 = l6 * x799;
+    let pr241 = l6 * x800;
+    let x802 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x229 + x797 + x798 + x801 + pr73))
         + pr24 * pr240 + pr13 * pr241 + u9.powi(2i32) * pr29;
-    let x802 = u4 * pr3;
-    let x803 = l6 * (u4 * (2.0 * x329 + x802) + u9.powi(2i32) * pr3) + x793 * pr4
+    let x803 = u4 * pr3;
+    let x804 = l6 * (u4 * (2.0 * x329 + x803) + u9.powi(2i32) * pr3) + x794 * pr4
         + pr13 * pr240 - pr24 * pr241;
-    let x804 = x2 * x795 - x3 * x803;
-    let x805 = x0 * pr50 + pr17 * pr29;
-    let x806 = x1 * x350 - x0 * pr2;
-    let x807 = x372 * pr16 + x667 * pr107 + x0 * pr175 - x0 * pr243;
-    let x808 = x719 * pr107 + x0 * pr231;
-    let x809 = x65 + x95 + x386 + mg * (x0 * x755 - x358 * pr17);
-    let x810 = mc * (x55 - x49 * pr16) + mf * (x230 - x91 * pr16)
-        + me * (x345 - x374 * pr16) - mg * (x382 * pr16 - x1 * x385);
-    let x811 = x54 * pr66;
-    let x812 = (x1 * pr28 - x80 * pr194) * pr172 + x811;
-    let x813 = x1 * pr3 - pr0 * pr16;
-    let x814 = x389 + me * (x83 + x1 * x228);
-    let x815 = x811 + x54 * pr81;
-    let x816 = me * (pr9 * pr196 + x0 * x789) + (x1 * pr15 + x0 * x10) * pr12;
-    let x817 = x1 * pr50 - pr16 * pr29;
-    let x818 = x0 * x350 + x1 * pr2;
-    let x819 = x46 * x426;
-    let x820 = x46 * (x425 + x686);
-    let x821 = x344 * x693;
-    let x822 = x344 * x476;
-    let x823 = x94 * x497;
-    let x824 = x94 * x702;
-    let x825 = x358 * x523;
-    let x826 = x2 * x127;
-    let x827 = u3 - x3 * x120 - x826;
-    let x828 = x123 * pr25;
-    let x829 = x828 - x4 * x827;
-    let x830 = x123 * pr18;
-    let x831 = x5 * x827 + x830;
+    let x805 = x2 * x796 - x3 * x804;
+    let x806 = x0 * pr50 + pr17 * pr29;
+    let x807 = x1 * x353 - x0 * pr2;
+    let x808 = x375 * pr16 + x669 * pr107 + x0 * pr175 - x0 * pr243;
+    let x809 = x720 * pr107 + x0 * pr231;
+    let x810 = x65 + x95 + x389 + mg * (x0 * x756 - x361 * pr17);
+    let x811 = mc * (x55 - x49 * pr16) + mf * (x230 - x91 * pr16)
+        + me * (x348 - x377 * pr16) - mg * (x385 * pr16 - x1 * x388);
+    let x812 = x54 * pr66;
+    let x813 = (x1 * pr28 - x80 * pr194) * pr172 + x812;
+    let x814 = x1 * pr3 - pr0 * pr16;
+    let x815 = x392 + me * (x83 + x1 * x228);
+    let x816 = x812 + x54 * pr81;
+    let x817 = me * (pr9 * pr196 + x0 * x790) + (x1 * pr15 + x0 * x10) * pr12;
+    let x818 = x1 * pr50 - pr16 * pr29;
+    let x819 = x0 * x353 + x1 * pr2;
+    let x820 = x46 * x429;
+    let x821 = x46 * (x428 + x688);
+    let x822 = x347 * x695;
+    let x823 = x347 * x479;
+    let x824 = x94 * x500;
+    let x825 = x94 * x704;
+    let x826 = x361 * x525;
+    let x827 = x2 * x127;
+    let x828 = u3 - x3 * x120 - x827;
+    let x829 = x123 * pr25;
+    let x830 = x829 - x4 * x828;
+    let x831 = x123 * pr18;
+    let x832 = x5 * x828 + x831;
     let pr204 = x2 * x119;
-    let x832 = pr204;
-    let x833 = u3 * (x2 * x135 - ic22 * (x832 - x120 * pr8));
-    let x834 = u3 * ic11 * x829;
+    let x833 = pr204;
+    let x834 = u3 * (x2 * x135 - ic22 * (x833 - x120 * pr8));
+    let x835 = u3 * ic11 * x830;
     let pr141 = u3 * ic31;
-    let x835 = x831 * pr141;
+    let x836 = x832 * pr141;
     let pr256 = x120 * pr4;
-    let x836 = x272 * pr256;
-    let x837 = ic22 * x123;
-    let x838 = x4 * x132;
-    let x839 = x5 * x135;
-    let x840 = x837 + x838 + x839;
-    let x841 = x119 * x270 * pr4;
-    let x842 = x118 * x272 * pr4;
+    let x837 = x272 * pr256;
+    let x838 = ic22 * x123;
+    let x839 = x4 * x132;
+    let x840 = x5 * x135;
+    let x841 = x838 + x839 + x840;
+    let x842 = x119 * x270 * pr4;
+    let x843 = x118 * x272 * pr4;
     let pr203 = x2 * x118;
-    let x843 = pr203;
-    let x844 = u3 - x3 * x145 - x826;
-    let x845 = x832 - x145 * pr8;
-    let x846 = u3 * (id11 * x845 - id22 * x845);
+    let x844 = pr203;
+    let x845 = u3 - x3 * x145 - x827;
+    let x846 = x833 - x145 * pr8;
+    let x847 = u3 * (id11 * x846 - id22 * x846);
     let pr142 = u3 * id11;
-    let x847 = (x828 - x4 * x844) * pr142;
-    let x848 = x843 - x145 * pr19;
-    let x849 = x6 * x10;
-    let x850 = x7 * x14;
-    let x851 = x20 - x849 + x850;
-    let x852 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x853 = x849 - x850;
+    let x848 = (x829 - x4 * x845) * pr142;
+    let x849 = x844 - x145 * pr19;
+    let x850 = x6 * x10;
+    let x851 = x7 * x14;
+    let x852 = x20 - x850 + x851;
+    let x853 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x854 = x850 - x851;
     let pr69 = x3 * x4.powi(2i32);
-    let x854 = x5 * x853 + pr69;
-    let x855 = x161 + x162 + x163 - x781 - x852;
-    let pr261 = x851 * pr21;
-    let x856 = x10 * pr261;
-    let pr154 = u3 * x854;
+    let x855 = x5 * x854 + pr69;
+    let x856 = x161 + x162 + x163 - x782 - x853;
+    let pr261 = x852 * pr21;
+    let x857 = x10 * pr261;
+    let pr154 = u3 * x855;
     let pr147 = u3 * x326;
-    let x857 = u4 * (x7 * pr154 - pr33 * pr147);
-    let x858 = u3 * (x452 + x454 - x488 + x855 * pr15 - x11 * x565 - x856) + x857;
-    let pr217 = x4 * x851;
-    let x859 = pr4 * pr217;
+    let x858 = u4 * (x7 * pr154 - pr33 * pr147);
+    let x859 = u3 * (x455 + x457 - x491 + x856 * pr15 - x11 * x567 - x857) + x858;
+    let pr217 = x4 * x852;
+    let x860 = pr4 * pr217;
     let pr258 = x326 * pr21;
-    let x860 = u4 * pr258;
-    let x861 = u3 * u5 * x853;
-    let x862 = u3 * (x4 * (x2 * x574 - x859) - x5 * (x161 + x162 + x163 + x781 - x852))
-        - x860 + x861;
-    let x863 = x14 * x155;
-    let x864 = u3 * (x14 * x179 - ie22 * (x863 - x154 * pr8));
-    let x865 = ie11 * x858;
-    let x866 = ie31 * x862;
+    let x861 = u4 * pr258;
+    let x862 = u3 * u5 * x854;
+    let x863 = u3 * (x4 * (x2 * x576 - x860) - x5 * (x161 + x162 + x163 + x782 - x853))
+        - x861 + x862;
+    let x864 = x14 * x155;
+    let x865 = u3 * (x14 * x179 - ie22 * (x864 - x154 * pr8));
+    let x866 = ie11 * x859;
+    let x867 = ie31 * x863;
     let pr146 = u3 * x154;
-    let x867 = x237 * pr146;
-    let x868 = x14 * pr261;
-    let x869 = u4 * (pr70 * pr147 + x6 * pr154);
-    let x870 = u3 * (x175 * pr8 + x10 * x179);
-    let x871 = ie22
-        * (u3 * (x675 + x676 - x782 + x855 * pr1 + x15 * x565 + x868) - x869);
-    let x872 = u3 * x155 * x234;
-    let x873 = u3 * x153 * x237;
-    let x874 = ie22 * (x254 + x255);
-    let x875 = x14 * x175;
-    let x876 = ie31 * x858;
-    let x877 = ie33 * x862;
-    let x878 = x234 * pr146;
-    let x879 = x161 + x163 + x202 - x781 - x852;
-    let x880 = x863 - x199 * pr8;
-    let x881 = u3 * (if11 * x880 - if22 * x880);
-    let x882 = if11
-        * (x857 + u3 * (x452 + x454 - x488 - x856 + x879 * pr15 - x11 * x592));
-    let x883 = u3 * (x675 + x676 - x782 + x868 + x879 * pr1 + x15 * x592);
-    let x884 = x869 - x883;
-    let x885 = if11 * x263;
-    let x886 = if22 * x263;
-    let x887 = if11
-        * (x860 - x861
-            + u3 * (x4 * (x859 - x2 * x605) + x5 * (x161 + x163 + x202 + x781 - x852)));
-    let x888 = x215 * pr22 + x406 * x612 + x404 * x613
-        - u3 * (x392.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x350.powi(2i32));
-    let pr259 = x392 * pr0;
-    let x889 = x59 * pr31 + pr259 - x350 * pr2;
+    let x868 = x237 * pr146;
+    let x869 = x14 * pr261;
+    let x870 = u4 * (pr70 * pr147 + x6 * pr154);
+    let x871 = u3 * (x175 * pr8 + x10 * x179);
+    let x872 = ie22
+        * (u3 * (x677 + x678 - x783 + x856 * pr1 + x15 * x567 + x869) - x870);
+    let x873 = u3 * x155 * x234;
+    let x874 = u3 * x153 * x237;
+    let x875 = ie22 * (x254 + x255);
+    let x876 = x14 * x175;
+    let x877 = ie31 * x859;
+    let x878 = ie33 * x863;
+    let x879 = x234 * pr146;
+    let x880 = x161 + x163 + x202 - x782 - x853;
+    let x881 = x864 - x199 * pr8;
+    let x882 = u3 * (if11 * x881 - if22 * x881);
+    let x883 = if11
+        * (x858 + u3 * (x455 + x457 - x491 - x857 + x880 * pr15 - x11 * x594));
+    let x884 = u3 * (x677 + x678 - x783 + x869 + x880 * pr1 + x15 * x594);
+    let x885 = x870 - x884;
+    let x886 = if11 * x263;
+    let x887 = if22 * x263;
+    let x888 = if11
+        * (x861 - x862
+            + u3 * (x4 * (x860 - x2 * x607) + x5 * (x161 + x163 + x202 + x782 - x853)));
+    let x889 = x215 * pr22 + x409 * x614 + x407 * x615
+        - u3 * (x395.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x353.powi(2i32));
+    let pr259 = x395 * pr0;
+    let x890 = x59 * pr31 + pr259 - x353 * pr2;
     let pr87 = x3 * x62.powi(2i32);
-    let x890 = pr87 - x392 * pr3 + x350 * pr10;
-    let x891 = x34 * x392;
-    let x892 = x35 * x350;
-    let x893 = x891 + x892;
-    let x894 = x35 * x392 - x34 * x350;
-    let x895 = x33 * pr31 - x32 * x894;
-    let x896 = x33 * x894 + x32 * pr31;
-    let x897 = u9 * x392;
+    let x891 = pr87 - x395 * pr3 + x353 * pr10;
+    let x892 = x34 * x395;
+    let x893 = x35 * x353;
+    let x894 = x892 + x893;
+    let x895 = x35 * x395 - x34 * x353;
+    let x896 = x33 * pr31 - x32 * x895;
+    let x897 = x33 * x895 + x32 * pr31;
+    let x898 = u9 * x395;
     let pr145 = u3 * x33;
     let pr144 = u3 * x32;
-    let x898 = x895 * pr145 + x896 * pr144;
-    let pr155 = u3 * x890;
-    let pr156 = u3 * x893;
-    let x899 = u3
-        * (x108 + x525 - x526 - x897 - u3 * x350 * x889 + x888 * pr2 - x404 * x617)
-        + u4 * (x35 * pr155 - pr10 * pr156) - x898 * pr63;
+    let x899 = x896 * pr145 + x897 * pr144;
+    let pr155 = u3 * x891;
+    let pr156 = u3 * x894;
+    let x900 = u3
+        * (x108 + x527 - x528 - x898 - u3 * x353 * x890 + x889 * pr2 - x407 * x619)
+        + u4 * (x35 * pr155 - pr10 * pr156) - x899 * pr63;
     let pr99 = u3 * x62;
-    let x900 = u3 * (x2 * x635 - x59 * x888 - x3 * (x500 + x889 * pr99))
-        + u5 * (x895 * pr144 - x896 * pr145) - u4 * x893 * pr99;
-    let x901 = ig31 * pr31 + ig33 * x350;
-    let x902 = ig31 * x899;
-    let x903 = ig11 * x900;
-    let pr153 = u3 * x612;
-    let x904 = x901 * pr153;
-    let x905 = u3 * (x392 * x642 + ig22 * (x350 * x612 + x392 * x613));
-    let x906 = x902 + x903 + x904 - x905;
-    let x907 = ig31 * x350;
-    let x908 = x238 + x907;
-    let x909 = u3 * (x350 * x655 - x642 * pr31)
+    let x901 = u3 * (x2 * x637 - x59 * x889 - x3 * (x340 + x890 * pr99))
+        + u5 * (x896 * pr144 - x897 * pr145) - u4 * x894 * pr99;
+    let x902 = ig31 * pr31 + ig33 * x353;
+    let x903 = ig31 * x900;
+    let x904 = ig11 * x901;
+    let pr153 = u3 * x614;
+    let x905 = x902 * pr153;
+    let x906 = u3 * (x395 * x644 + ig22 * (x353 * x614 + x395 * x615));
+    let x907 = x903 + x904 + x905 - x906;
+    let x908 = ig31 * x353;
+    let x909 = x238 + x908;
+    let x910 = u3 * (x353 * x657 - x644 * pr31)
         + ig22
-            * (u3 * (x229 + x796 + x797 - x800 + x406 * x617 + x889 * pr152 + x888 * pr0)
-                - u4 * (pr3 * pr156 + x34 * pr155) - x898 * pr38) - u3 * x215 * x901
-        - u3 * x613 * x908;
-    let x910 = u3 * (x392 * x655 - ig22 * (x215 * x392 - x612 * pr31)) + ig33 * x899
-        + ig31 * x900 - x908 * pr153;
-    let x911 = x235 - x236 + x3 * x272;
-    let x912 = ie22 * x14 + if22 * x14;
+            * (u3 * (x229 + x797 + x798 - x801 + x409 * x619 + x890 * pr152 + x889 * pr0)
+                - u4 * (pr3 * pr156 + x34 * pr155) - x899 * pr38) - u3 * x215 * x902
+        - u3 * x615 * x909;
+    let x911 = u3 * (x395 * x657 - ig22 * (x215 * x395 - x614 * pr31)) + ig33 * x900
+        + ig31 * x901 - x909 * pr153;
+    let x912 = x235 - x236 + x3 * x272;
+    let x913 = ie22 * x14 + if22 * x14;
     let pr52 = x3 * x46;
-    let pr27 = x3 * x344;
-    let pr68 = x2 * x344;
+    let pr27 = x3 * x347;
+    let pr68 = x2 * x347;
     let pr67 = x2 * x94;
-    let pr32 = x3 * x358;
-    let pr47 = x2 * x358;
-    let x913 = pr44 * pr52
-        + x4 * (x3 * x270 + if11 * (x20 - x849) + x7 * x912 - x6 * x234)
-        + me * (x361 * pr27 + pr5 * pr68) + mf * (x365 * pr26 + pr7 * pr67)
-        + mg * (x369 * pr32 - pr20 * pr47) + x59 * x908 + ig22 * pr259 - x901 * pr2
-        - x5 * x911;
+    let pr32 = x3 * x361;
+    let pr47 = x2 * x361;
+    let x914 = pr44 * pr52
+        + x4 * (x3 * x270 + if11 * (x20 - x850) + x7 * x913 - x6 * x234)
+        + me * (x364 * pr27 + pr5 * pr68) + mf * (x368 * pr26 + pr7 * pr67)
+        + mg * (x372 * pr32 - pr20 * pr47) + x59 * x909 + ig22 * pr259 - x902 * pr2
+        - x5 * x912;
     let pr133 = ig22 * x34;
-    let x914 = x2 * (ic22 + id22) + x6 * x912 + x7 * (x232 - x233 + if11 * x10)
+    let x915 = x2 * (ic22 + id22) + x6 * x913 + x7 * (x232 - x233 + if11 * x10)
         + mc * (x2 * x46.powi(2i32) - x51 * pr117)
-        + me * (x2 * x344.powi(2i32) + x374 * x721)
-        + mf * (x2 * x94.powi(2i32) + x91 * x700) + x392 * pr133 + x35 * x901
-        - mg * (x382 * x722 - x385 * pr47);
-    let x915 = x6 * pr26;
-    let pr138 = x80 * x344;
+        + me * (x2 * x347.powi(2i32) + x377 * x722)
+        + mf * (x2 * x94.powi(2i32) + x91 * x702) + x395 * pr133 + x35 * x902
+        - mg * (x385 * x723 - x388 * pr47);
+    let x916 = x6 * pr26;
+    let pr138 = x80 * x347;
     let pr36 = x4 * x80;
-    let x916 = x235 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x721 * pr36))
-        - (x915 + x7 * (x94 * pr25 + x4 * x700)) * pr12 - x409 * pr8;
+    let x917 = x235 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x722 * pr36))
+        - (x916 + x7 * (x94 * pr25 + x4 * x702)) * pr12 - x412 * pr8;
     let pr23 = l6 * mg;
-    let x917 = x238 + x907 - (pr3 * pr47 + x34 * pr32 - x722 * pr0) * pr23;
-    let x918 = x14.powi(2i32) * ir0;
+    let x918 = x238 + x908 - (pr3 * pr47 + x34 * pr32 - x723 * pr0) * pr23;
+    let x919 = x14.powi(2i32) * ir0;
     let pr230 = x14.powi(2i32) * x15.powi(2i32);
-    let x919 = pr230 * ir0.powi(3i32);
-    let x920 = x14 * ir0;
+    let x920 = pr230 * ir0.powi(3i32);
+    let x921 = x14 * ir0;
     let pr127 = x14 * x15.powi(2i32);
-    let x921 = pr127 * ir0.powi(3i32);
-    let x922 = x920 + x921;
-    let x923 = x829 * pr141 - u3 * ic33 * x831 + x270 * pr256
-        - u3 * (x2 * x132 + ic22 * (x843 - x120 * pr19))
-        - u3 * (id22 * x848 - id11 * x848) - (x830 + x5 * x844) * pr142
-        + u3 * (x874 - x875) + x876 - x877 - x878 - u3 * (x885 - x886) + x887;
-    let x924 = pr181;
+    let x922 = pr127 * ir0.powi(3i32);
+    let x923 = x921 + x922;
+    let x924 = x830 * pr141 - u3 * ic33 * x832 + x270 * pr256
+        - u3 * (x2 * x132 + ic22 * (x844 - x120 * pr19))
+        - u3 * (id22 * x849 - id11 * x849) - (x831 + x5 * x845) * pr142
+        + u3 * (x875 - x876) + x877 - x878 - x879 - u3 * (x886 - x887) + x888;
+    let x925 = pr181;
     let pr79 = rr.powi(2i32) * md;
     let pr159 = u4 * pr79;
-    let x925 = x924 + 2.0 * pr159;
-    let x926 = x49 * x420;
-    let x927 = x46 * x726;
-    let x928 = x374 * x448;
-    let x929 = x344 * x733;
-    let x930 = x94 * x746;
-    let x931 = x91 * x485;
-    let x932 = ic11 * x552;
-    let x933 = x2 * x734;
-    let x934 = u7 + x115 + x117 - x119;
-    let x935 = x113 - x116 + x168 - x169;
-    let x936 = x4 * x934;
-    let x937 = x5 * x935 - x936;
-    let x938 = x4 * x935;
-    let x939 = x3 * (x156 + x938);
+    let x926 = x925 + 2.0 * pr159;
+    let x927 = x49 * x423;
+    let x928 = x46 * x727;
+    let x929 = x377 * x451;
+    let x930 = x347 * x734;
+    let x931 = x94 * x747;
+    let x932 = x91 * x488;
+    let x933 = ic11 * x554;
+    let x934 = x2 * x735;
+    let x935 = u7 + x115 + x117 - x119;
+    let x936 = x113 - x116 + x168 - x169;
+    let x937 = x4 * x935;
+    let x938 = x5 * x936 - x937;
+    let x939 = x4 * x936;
+    let x940 = x3 * (x156 + x939);
     let pr48 = x6 * x119;
-    let x940 = x10 * pr48;
+    let x941 = x10 * pr48;
     let pr53 = x7 * x119;
-    let x941 = x14 * pr53;
-    let x942 = x5 * x934;
+    let x942 = x14 * pr53;
+    let x943 = x5 * x935;
     let pr97 = u3 * x5;
-    let x943 = x129 - x160 * pr97
-        + x4 * (u3 * (x939 - x940 + x941 - x3 * x565) + u4 * x576);
-    let x944 = x449 + x938 + x942;
-    let x945 = u7 * pr53;
-    let x946 = u3 * (x248 + x933 - x10 * x937) + x944 * pr76 - x945 - x6 * x943;
-    let x947 = x128
-        - u3 * (x4 * x575 + x5 * (x939 - x940 + x941) - x3 * (x4 * x937 + x5 * x574))
-        - x576 * pr35;
-    let x948 = ie33 * x118 + ie31 * pr48;
-    let x949 = x155 * pr53;
-    let x950 = ie11 * x946;
-    let x951 = x179 * pr53;
-    let x952 = x154 * x948;
-    let x953 = ie31 * x947;
-    let x954 = ie22 * (x949 - x118 * x154);
-    let x955 = x2 * x768;
-    let x956 = u7 * pr48;
-    let x957 = ie31 * x118 + ie11 * pr48;
-    let x958 = ie22 * (u3 * (x249 - x955 + x14 * x937) + x956 - x944 * pr62 - x7 * x943);
-    let x959 = x155 * x957;
-    let x960 = x179 * pr48;
-    let x961 = x153 * x948;
-    let x962 = x153 * pr53;
-    let x963 = ie31 * x946;
-    let x964 = x154 * x957;
-    let x965 = ie33 * x947;
-    let x966 = x113 - x116 + x168 - x205;
-    let x967 = x936 - x5 * x966;
-    let x968 = x4 * x966;
-    let x969 = x3 * (x156 + x968);
-    let x970 = x129 - x201 * pr97
-        - x4 * (u3 * (x940 - x941 - x969 + x3 * x592) - u4 * x607);
-    let x971 = x449 + x942 + x968;
-    let x972 = x118 * x199;
-    let x973 = if11
-        * (x945 - x949 - u3 * (x248 + x933 + x10 * x967) - x971 * pr76 + x6 * x970
-            + x972);
-    let x974 = if22 * (x949 - x972);
-    let x975 = x956 + u3 * (x249 - x955 - x14 * x967) - x971 * pr62 - x7 * x970;
-    let x976 = u3
-        * (x3 * (x4 * x967 - x5 * x605) + x4 * x606 - x5 * (x940 - x941 - x969));
-    let x977 = x607 * pr35;
-    let x978 = x199 * pr48;
-    let x979 = pr0 * pr6;
-    let x980 = x802 + x979;
-    let x981 = u4 * pr10;
-    let x982 = x981 + pr2 * pr6;
-    let x983 = x3 * (x216 + x253 + x615 - x616);
-    let x984 = x392 * x980;
-    let x985 = x350 * x982;
-    let x986 = x217 - x59 * x252 + x618 - x619 - x980 * pr0 - x982 * pr2;
-    let x987 = x216 + x253 + x615 - x616 - x980 * pr3 - x982 * pr10;
-    let x988 = x34 * x980 - x35 * x982;
-    let x989 = x35 * x980 + x34 * x982;
-    let x990 = x33 * x252 - x32 * x989;
-    let x991 = x32 * x252 + x33 * x989;
-    let x992 = x983 + x984 - x985 - x3 * x617;
-    let x993 = x33 * x990 + x32 * x991;
-    let x994 = u3 * (x2 * x512 + pr2 * pr14 + x350 * x986 - x614 * pr10 - x992 * pr2)
-        - u9 * x980 - x993 * pr63
-        - u4 * (x501 - x502 - x35 * x987 + x621 * pr2 + x988 * pr10);
-    let x995 = u4 * (x500 + x59 * x621 - x62 * x988) + u5 * (x32 * x990 - x33 * x991)
+    let x944 = x129 - x160 * pr97
+        + x4 * (u3 * (x940 - x941 + x942 - x3 * x567) + u4 * x578);
+    let x945 = x452 + x939 + x943;
+    let x946 = u7 * pr53;
+    let x947 = u3 * (x248 + x934 - x10 * x938) + x945 * pr76 - x946 - x6 * x944;
+    let x948 = x128
+        - u3 * (x4 * x577 + x5 * (x940 - x941 + x942) - x3 * (x4 * x938 + x5 * x576))
+        - x578 * pr35;
+    let x949 = ie33 * x118 + ie31 * pr48;
+    let x950 = x155 * pr53;
+    let x951 = ie11 * x947;
+    let x952 = x179 * pr53;
+    let x953 = x154 * x949;
+    let x954 = ie31 * x948;
+    let x955 = ie22 * (x950 - x118 * x154);
+    let x956 = x2 * x769;
+    let x957 = u7 * pr48;
+    let x958 = ie31 * x118 + ie11 * pr48;
+    let x959 = ie22 * (u3 * (x249 - x956 + x14 * x938) + x957 - x945 * pr62 - x7 * x944);
+    let x960 = x155 * x958;
+    let x961 = x179 * pr48;
+    let x962 = x153 * x949;
+    let x963 = x153 * pr53;
+    let x964 = ie31 * x947;
+    let x965 = x154 * x958;
+    let x966 = ie33 * x948;
+    let x967 = x113 - x116 + x168 - x205;
+    let x968 = x937 - x5 * x967;
+    let x969 = x4 * x967;
+    let x970 = x3 * (x156 + x969);
+    let x971 = x129 - x201 * pr97
+        - x4 * (u3 * (x941 - x942 - x970 + x3 * x594) - u4 * x609);
+    let x972 = x452 + x943 + x969;
+    let x973 = x118 * x199;
+    let x974 = if11
+        * (x946 - x950 - u3 * (x248 + x934 + x10 * x968) - x972 * pr76 + x6 * x971
+            + x973);
+    let x975 = if22 * (x950 - x973);
+    let x976 = x957 + u3 * (x249 - x956 - x14 * x968) - x972 * pr62 - x7 * x971;
+    let x977 = u3
+        * (x3 * (x4 * x968 - x5 * x607) + x4 * x608 - x5 * (x941 - x942 - x970));
+    let x978 = x609 * pr35;
+    let x979 = x199 * pr48;
+    let x980 = pr0 * pr6;
+    let x981 = x803 + x980;
+    let x982 = u4 * pr10;
+    let x983 = x982 + pr2 * pr6;
+    let x984 = x3 * (x216 + x253 + x617 - x618);
+    let x985 = x395 * x981;
+    let x986 = x353 * x983;
+    let x987 = x217 - x59 * x252 + x620 - x621 - x981 * pr0 - x983 * pr2;
+    let x988 = x216 + x253 + x617 - x618 - x981 * pr3 - x983 * pr10;
+    let x989 = x34 * x981 - x35 * x983;
+    let x990 = x35 * x981 + x34 * x983;
+    let x991 = x33 * x252 - x32 * x990;
+    let x992 = x32 * x252 + x33 * x990;
+    let x993 = x984 + x985 - x986 - x3 * x619;
+    let x994 = x33 * x991 + x32 * x992;
+    let x995 = u3 * (x2 * x514 + pr2 * pr14 + x353 * x987 - x616 * pr10 - x993 * pr2)
+        - u9 * x981 - x994 * pr63
+        - u4 * (x503 - x504 - x35 * x988 + x623 * pr2 + x989 * pr10);
+    let x996 = u4 * (x340 + x59 * x623 - x62 * x989) + u5 * (x32 * x991 - x33 * x992)
         + u3
-            * (x709 - x3 * (x212 - x62 * x986 + x59 * x617) + x59 * (x983 + x984 - x985)
-                - x62 * x614);
-    let x996 = ig31 * x252 - ig33 * x982;
-    let x997 = ig31 * x994;
-    let x998 = x612 * x996;
-    let x999 = ig11 * x995;
-    let x1000 = x642 * x980;
-    let x1001 = ig22 * (x613 * x980 - x612 * x982);
-    let x1002 = x997 + x998 + x999 - x1000 - x1001;
-    let x1003 = ig11 * x252 - ig31 * x982;
-    let x1004 = ig22
-        * (u3 * (x2 * (x648 - x649) + pr0 * pr14 - x392 * x986 - x614 * pr3 - x992 * pr0)
-            + u9 * x982 - x993 * pr38
-            - u4 * (x644 + x645 + x34 * x987 + x621 * pr0 + x988 * pr3)) - x252 * x642
-        - x215 * x996 - x655 * x982 - x613 * x1003;
-    let x1005 = ig22 * (x252 * x612 - x215 * x980) + ig33 * x994 - x612 * x1003
-        + ig31 * x995 + x655 * x980;
-    let x1006 = x2 * x144;
-    let x1007 = x2 * x141;
-    let x1008 = x2 * x198;
+            * (x711 - x3 * (x212 - x62 * x987 + x59 * x619) + x59 * (x984 + x985 - x986)
+                - x62 * x616);
+    let x997 = ig31 * x252 - ig33 * x983;
+    let x998 = ig31 * x995;
+    let x999 = x614 * x997;
+    let x1000 = ig11 * x996;
+    let x1001 = x644 * x981;
+    let x1002 = ig22 * (x615 * x981 - x614 * x983);
+    let x1003 = x998 + x999 + x1000 - x1001 - x1002;
+    let x1004 = ig11 * x252 - ig31 * x983;
+    let x1005 = ig22
+        * (u3 * (x2 * (x650 - x651) + pr0 * pr14 - x395 * x987 - x616 * pr3 - x993 * pr0)
+            + u9 * x983 - x994 * pr38
+            - u4 * (x646 + x647 + x34 * x988 + x623 * pr0 + x989 * pr3)) - x252 * x644
+        - x215 * x997 - x657 * x983 - x615 * x1004;
+    let x1006 = ig22 * (x252 * x614 - x215 * x981) + ig33 * x995 - x614 * x1004
+        + ig31 * x996 + x657 * x981;
+    let x1007 = x2 * x144;
+    let x1008 = x2 * x141;
+    let x1009 = x2 * x198;
     let pr202 = x2 * x59;
-    let pr94 = ig22 * x406;
-    let pr208 = x2 * x412;
+    let pr94 = ig22 * x409;
+    let pr208 = x2 * x415;
     let pr245 = ig22 * x35.powi(2i32);
-    let x1009 = x408 + x4 * (x190 + x191 - x402 - x1007 - x195 * pr57)
-        + me * (x2 * (x344.powi(2i32) + x361 * x374) - x374 * pr121)
-        + mf * (x2 * (x94.powi(2i32) + x91 * x365) - x91 * pr122)
-        + mg * (x2 * (x358.powi(2i32) + x369 * x755) + x755 * pr213) - x410 * pr202
-        + pr3 * pr94 + x407 * pr10 + pr2 * pr208
-        - x5 * (x403 - x7 * (x189 + x211) + x1006 + x1008 + x6 * (x186 + x187 + x210))
+    let x1010 = x411 + x4 * (x190 + x191 - x405 - x1008 - x195 * pr57)
+        + me * (x2 * (x347.powi(2i32) + x364 * x377) - x377 * pr121)
+        + mf * (x2 * (x94.powi(2i32) + x91 * x368) - x91 * pr122)
+        + mg * (x2 * (x361.powi(2i32) + x372 * x756) + x756 * pr213) - x413 * pr202
+        + pr3 * pr94 + x410 * pr10 + pr2 * pr208
+        - x5 * (x406 - x7 * (x189 + x211) + x1007 + x1009 + x6 * (x186 + x187 + x210))
         - x2
             * (if11 * x5.powi(2i32) + x62.powi(2i32) * pr245
                 - mc * (x46.powi(2i32) + x49 * x51)
                 + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x327 - 1.0)));
-    let x1010 = x2 * (pr0 * pr133 + x6 * x413 * pr1) + mc * (x49 * pr52 + x51 * pr52)
-        + me * (x374 * pr27 + x341 * x344) + mf * (x91 * pr26 + x94 * x348) - x195 * pr46
-        + x412 * pr116
-        + mg * (x355 * x385 - x382 * pr32 + x3 * (x358 * x382 + x385 * x755));
-    let x1011 = x4 * x94;
-    let x1012 = x5 * x91;
-    let x1013 = x5 * x348;
-    let x1014 = x2 * (x196 + x5 * x409)
+    let x1011 = x2 * (pr0 * pr133 + x6 * x416 * pr1) + mc * (x49 * pr52 + x51 * pr52)
+        + me * (x377 * pr27 + x344 * x347) + mf * (x91 * pr26 + x94 * x351) - x195 * pr46
+        + x415 * pr116
+        + mg * (x358 * x388 - x385 * pr32 + x3 * (x361 * x385 + x388 * x756));
+    let x1012 = x4 * x94;
+    let x1013 = x5 * x91;
+    let x1014 = x5 * x351;
+    let x1015 = x2 * (x196 + x5 * x412)
         - me
-            * (x7 * (pr8 * pr138 - x341 * pr28 - x3 * (x344 * pr36 + x374 * pr28))
-                + x374 * pr119)
-        - (x7 * (x94 * pr8 - x1013 - x3 * (x1011 + x1012)) + x91 * pr57) * pr12;
-    let x1015 = x358 * pr0;
-    let x1016 = x2 * x410
-        - (x3 * (x755 * pr3 + x1015) + x355 * pr3 - pr0 * pr32 - x755 * pr115) * pr23;
-    let x1017 = x3 * x88;
-    let x1018 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1019 = x17 + x1018;
-    let x1020 = if22 * (u8d + x172 + x600 + x602 - x603);
-    let x1021 = x137 - x120 * x243 + x553 + 2.0 * x554
-        + x6 * (x180 - x181 - x208 - x578 - x579 - x598) - ic33 * x550
-        - ie22 * (x962 - x154 * pr48) - x963 + x175 * pr53 - x964 - x965
-        - if11 * (x128 - x962 - x976 - x977 + x978) - if22 * (x962 - x978)
-        - x7 * (x182 - x183 + x587 + x1020);
-    let x1022 = x344 * x771;
-    let x1023 = ie11 * x586;
-    let x1024 = ie22 * x573;
-    let x1025 = x153.powi(2i32);
-    let x1026 = ie22 * (x154.powi(2i32) - x1025);
-    let x1027 = ie31 * x586;
-    let x1028 = 2.0 * u7 + x115 + x117;
+            * (x7 * (pr8 * pr138 - x344 * pr28 - x3 * (x347 * pr36 + x377 * pr28))
+                + x377 * pr119)
+        - (x7 * (x94 * pr8 - x1014 - x3 * (x1012 + x1013)) + x91 * pr57) * pr12;
+    let x1016 = x361 * pr0;
+    let x1017 = x2 * x413
+        - (x3 * (x756 * pr3 + x1016) + x358 * pr3 - pr0 * pr32 - x756 * pr115) * pr23;
+    let x1018 = x3 * x88;
+    let x1019 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1020 = x17 + x1019;
+    let x1021 = if22 * (u8d + x172 + x602 + x604 - x605);
+    let x1022 = x137 - x120 * x243 + x555 + 2.0 * x556
+        + x6 * (x180 - x181 - x208 - x580 - x581 - x600) - ic33 * x552
+        - ie22 * (x963 - x154 * pr48) - x964 + x175 * pr53 - x965 - x966
+        - if11 * (x128 - x963 - x977 - x978 + x979) - if22 * (x963 - x979)
+        - x7 * (x182 - x183 + x589 + x1021);
+    let x1023 = x347 * x772;
+    let x1024 = ie11 * x588;
+    let x1025 = ie22 * x575;
+    let x1026 = x153.powi(2i32);
+    let x1027 = ie22 * (x154.powi(2i32) - x1026);
+    let x1028 = ie31 * x588;
+    let x1029 = 2.0 * u7 + x115 + x117;
     let pr125 = x6 * x7;
     let pr226 = x7 * pr33;
     let pr168 = u8 * pr15;
-    let x1029 = if11
-        * (x172 + u4 * (x5 * (x7 * x607 + u8 * pr125) - u8 * pr226 - x6 * x597)
-            + u3 * (x583 - x584 + x601 + x4 * (x7 * x201 - x6 * x264) - x10 * pr168)
-            - x1028 * pr160 - x153 * x155);
-    let x1030 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x607) + u8 * x5 * x6.powi(2i32) - x7 * x597);
-    let x1031 = u3 * (x561 - x562 + x596 + x14 * pr168 - x4 * (x6 * x201 + x7 * x264));
-    let x1032 = x1028 * pr103;
-    let x1033 = x171 - x1030 - x1031 - x1032;
-    let x1034 = x154 * x199;
-    let x1035 = if22 * (x1025 - x1034);
+    let x1030 = if11
+        * (x172 + u4 * (x5 * (x7 * x609 + u8 * pr125) - u8 * pr226 - x6 * x599)
+            + u3 * (x585 - x586 + x603 + x4 * (x7 * x201 - x6 * x264) - x10 * pr168)
+            - x1029 * pr160 - x153 * x155);
+    let x1031 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x609) + u8 * x5 * x6.powi(2i32) - x7 * x599);
+    let x1032 = u3 * (x563 - x564 + x598 + x14 * pr168 - x4 * (x6 * x201 + x7 * x264));
+    let x1033 = x1029 * pr103;
+    let x1034 = x171 - x1031 - x1032 - x1033;
+    let x1035 = x154 * x199;
+    let x1036 = if22 * (x1026 - x1035);
     let pr222 = x6 * pr69;
-    let x1036 = if11
-        * (x1025 - u3 * (x5 * x264 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x1034);
-    let x1037 = x344 * pr9;
+    let x1037 = if11
+        * (x1026 - u3 * (x5 * x264 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x1035);
+    let x1038 = x347 * pr9;
     let pr215 = x4 * x7.powi(2i32);
-    let x1038 = x80.powi(2i32) * pr215;
-    let x1039 = x189 + x211 - ie11 * x15 - if11 * x15;
-    let x1040 = x186 + x187 + x210 - ie22 * x11 - if22 * x11;
-    let x1041 = x15 * pr113 - x4 * (x6 * x1039 + x7 * x1040)
-        - me * (x2 * (x361 * pr30 + x344 * pr71) + x3 * (x1037 - x1038))
-        - (x915 - x7 * (d3 * x3 * pr1 - x2 * (x414 + x4 * x365))) * pr12;
-    let x1042 = 2.0 * x23 + 2.0 * x93;
-    let x1043 = x7 * x1039 + me * (x228 * x374 + x341 * pr71 + 2.0 * (pr27 * pr30))
-        + (x7 * (x1013 + x1042 * pr8) + x14 * x91) * pr12 - x6 * x1040;
+    let x1039 = x80.powi(2i32) * pr215;
+    let x1040 = x189 + x211 - ie11 * x15 - if11 * x15;
+    let x1041 = x186 + x187 + x210 - ie22 * x11 - if22 * x11;
+    let x1042 = x15 * pr113 - x4 * (x6 * x1040 + x7 * x1041)
+        - me * (x2 * (x364 * pr30 + x347 * pr71) + x3 * (x1038 - x1039))
+        - (x916 - x7 * (d3 * x3 * pr1 - x2 * (x417 + x4 * x368))) * pr12;
+    let x1043 = 2.0 * x23 + 2.0 * x93;
+    let x1044 = x7 * x1040 + me * (x228 * x377 + x344 * pr71 + 2.0 * (pr27 * pr30))
+        + (x7 * (x1014 + x1043 * pr8) + x14 * x91) * pr12 - x6 * x1041;
     let pr209 = x2 * pr1;
     let pr220 = x6 * x94;
-    let x1044 = ie31 * x15
+    let x1045 = ie31 * x15
         + me
-            * (x6 * (x341 * pr36 - pr19 * pr138 - x80.powi(2i32) * pr209)
+            * (x6 * (x344 * pr36 - pr19 * pr138 - x80.powi(2i32) * pr209)
                 + x7 * (x228 * pr36 - x80 * pr68 + x80.powi(2i32) * pr1 * pr19))
-        - (x94 * pr46 + pr19 * pr220 - x348 * pr15) * pr12;
+        - (x94 * pr46 + pr19 * pr220 - x351 * pr15) * pr12;
     let pr72 = x11 * x14;
-    let x1045 = pr72 * ir0;
+    let x1046 = pr72 * ir0;
     let pr233 = x15.powi(2i32) * pr72;
-    let x1046 = pr233 * ir0.powi(3i32);
-    let x1047 = x11 * ir0;
+    let x1047 = pr233 * ir0.powi(3i32);
+    let x1048 = x11 * ir0;
     let pr228 = x11 * x15.powi(2i32);
-    let x1048 = pr228 * ir0.powi(3i32);
-    let x1049 = x1047 + x1048;
-    let x1050 = x29 - rf * (x673 - x7 * x1049);
-    let x1051 = x260 - x261 - x1026 - x1027 + x1035 - x1036;
-    let x1052 = ig22 * (x613.powi(2i32) - x612.powi(2i32));
-    let x1053 = ig31 * x653;
-    let x1054 = ig33 * x612.powi(2i32);
-    let x1055 = x613 * x642;
-    let x1056 = x1052 + x1053 + x1054 + x1055;
-    let x1057 = ig22 * x633;
+    let x1049 = pr228 * ir0.powi(3i32);
+    let x1050 = x1048 + x1049;
+    let x1051 = x29 - rf * (x675 - x7 * x1050);
+    let x1052 = x260 - x261 - x1027 - x1028 + x1036 - x1037;
+    let x1053 = ig22 * (x615.powi(2i32) - x614.powi(2i32));
+    let x1054 = ig31 * x655;
+    let x1055 = ig33 * x614.powi(2i32);
+    let x1056 = x615 * x644;
+    let x1057 = x1053 + x1054 + x1055 + x1056;
+    let x1058 = ig22 * x635;
     let pr246 = ig33 * x215;
-    let x1058 = x612 * pr246;
-    let x1059 = x612 * pr247;
-    let x1060 = x219 - x654 - ig22 * x215;
-    let x1061 = x34 * x358;
-    let x1062 = l6 * x35.powi(2i32) * x62;
-    let pr135 = ig33 * x406;
-    let x1063 = ig22 * (x404 * pr0 - x406 * pr2)
-        + (x2 * (x358 * pr3 + x369 * pr0) + x3 * (x1061 + x1062)) * pr23 - x406 * pr136
-        + x407 * pr0 + pr2 * pr135;
-    let x1064 = x385 * pr29;
-    let x1065 = x35 * x406;
-    let x1066 = x34 * x404;
-    let x1067 = x34 * x407 - x35 * pr135
-        - mg * (x3 * (x1064 + x358 * pr29) + x382 * pr130 + x355 * pr50)
-        + ig22 * (x1065 + x1066);
-    let x1068 = ig31 * x406 - (x35 * pr47 + pr10 * pr32 - x355 * pr2) * pr23;
+    let x1059 = x614 * pr246;
+    let x1060 = x614 * pr247;
+    let x1061 = x219 - x656 - ig22 * x215;
+    let x1062 = x34 * x361;
+    let x1063 = l6 * x35.powi(2i32) * x62;
+    let pr135 = ig33 * x409;
+    let x1064 = ig22 * (x407 * pr0 - x409 * pr2)
+        + (x2 * (x361 * pr3 + x372 * pr0) + x3 * (x1062 + x1063)) * pr23 - x409 * pr136
+        + x410 * pr0 + pr2 * pr135;
+    let x1065 = x388 * pr29;
+    let x1066 = x35 * x409;
+    let x1067 = x34 * x407;
+    let x1068 = x34 * x410 - x35 * pr135
+        - mg * (x3 * (x1065 + x361 * pr29) + x385 * pr130 + x358 * pr50)
+        + ig22 * (x1066 + x1067);
+    let x1069 = ig31 * x409 - (x35 * pr47 + pr10 * pr32 - x358 * pr2) * pr23;
     let pr129 = l6 * u2d;
-    let x1069 = x393 * pr129;
+    let x1070 = x396 * pr129;
     let pr128 = l6 * u1d;
-    let x1070 = x401 * pr128;
-    let x1071 = x656 - x657 - x658 - ig33 * x653 + ig31 * x612.powi(2i32) + x613 * x1060;
-    let x1072 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1073 = x5 * x922 * pr43;
-    let x1074 = x864 + x865 - x866 + x867 + x881 + x882;
-    let x1075 = x870 + x871 - x872 + x873 - if22 * x884;
-    let x1076 = ig31 * pr10;
-    let x1077 = ig33 * pr10;
-    let x1078 = x7 * (x273 - x274 + x91 * pr12 - x413 * pr33)
-        + x35 * (x277 + x1077 - x382 * pr23) - pr3 * pr133 + x374 * pr81;
-    let x1079 = x275 - x4 * x409 - me * (x1037 + x1038) - (pr220 + d3 * pr215) * pr12;
-    let x1080 = x276 + x1076 - (x1061 - x1062) * pr23;
-    let x1081 = x950 + x951 - x952 + x953 - x954 - x973 - x974;
-    let x1082 = if22 * x975;
-    let x1083 = x250 + x958 + x959 - x960 - x961 + x1082;
-    let x1084 = lam_1
+    let x1071 = x404 * pr128;
+    let x1072 = x658 - x659 - x660 - ig33 * x655 + ig31 * x614.powi(2i32) + x615 * x1061;
+    let x1073 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1074 = x5 * x923 * pr43;
+    let x1075 = x865 + x866 - x867 + x868 + x882 + x883;
+    let x1076 = x871 + x872 - x873 + x874 - if22 * x885;
+    let x1077 = ig31 * pr10;
+    let x1078 = ig33 * pr10;
+    let x1079 = x7 * (x273 - x274 + x91 * pr12 - x416 * pr33)
+        + x35 * (x277 + x1078 - x385 * pr23) - pr3 * pr133 + x377 * pr81;
+    let x1080 = x275 - x4 * x412 - me * (x1038 + x1039) - (pr220 + d3 * pr215) * pr12;
+    let x1081 = x276 + x1077 - (x1062 - x1063) * pr23;
+    let x1082 = x951 + x952 - x953 + x954 - x955 - x974 - x975;
+    let x1083 = if22 * x976;
+    let x1084 = x250 + x959 + x960 - x961 - x962 + x1083;
+    let x1085 = lam_1
         * (x42
             + x4
-                * (x1017
+                * (x1018
                     - (x2
-                        * (2.0 * x920 + 5.0 * x921 - x14 * ir0.powi(3i32)
+                        * (2.0 * x921 + 5.0 * x922 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr127 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x671)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x673)
                         * pr43));
-    let x1085 = x4
-        * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x413
+    let x1086 = x4
+        * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x416
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x193 + x194 - x94 * pr12) - pr9 * pr109;
-    let x1086 = ie31 * pr1 + me * (x361 * pr5 - x80.powi(2i32) * pr226)
+    let x1087 = ie31 * pr1 + me * (x364 * pr5 - x80.powi(2i32) * pr226)
         + (rr - x28 - d3 * pr33 + x90) * pr66;
-    let x1087 = x6 * x1049;
-    let x1088 = pr223 * ir0;
-    let x1089 = x181 + x208 - x258 + x259 + x578 + x579 + x598 - x1024 - if22 * x1033;
+    let x1088 = x6 * x1050;
+    let x1089 = pr223 * ir0;
+    let x1090 = x181 + x208 - x258 + x259 + x580 + x581 + x600 - x1025 - if22 * x1034;
     let pr106 = d3 * g;
-    let x1090 = x14 * pr106;
-    let x1091 = u1d * x720;
-    let x1092 = u2d * x808;
-    let x1093 = lam_1
+    let x1091 = x14 * pr106;
+    let x1092 = u1d * x721;
+    let x1093 = u2d * x809;
+    let x1094 = lam_1
         * (x43
             + rf
-                * (2.0 * x674 + 2.0 * x1045 + 5.0 * x1046 - pr227 * ir0.powi(3i32)
+                * (2.0 * x676 + 2.0 * x1046 + 5.0 * x1047 - pr227 * ir0.powi(3i32)
                     - pr72 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
-    let x1094 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
-        - x34 * (x221 - x411 - x385 * pr23 + ig22 * pr2);
-    let x1095 = mg * x352 * pr20 + ig31 * pr0;
+    let x1095 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
+        - x34 * (x221 - x414 - x388 * pr23 + ig22 * pr2);
+    let x1096 = mg * x355 * pr20 + ig31 * pr0;
     let pr201 = x1 * pr59;
-    let x1096 = u1d * pr201;
+    let x1097 = u1d * pr201;
     let pr195 = x0 * pr59;
-    let x1097 = u2d * pr195;
-    let x1098 = g * pr130;
-    let x1099 = x660 - x661 + x662 - x1057 - x1058 - x1059;
-    let x1100 = x837 + x838 + x839 + x924;
-    let x1101 = x531 - x758 + x759;
-    let x1102 = d2 + rf * x7.powi(2i32) * x1019 * pr18;
-    let x1103 = ie31 * x6 - me * x6 * (x374 * pr36 + x344 * pr28)
-        - x6 * (x4 * x91 + x414) * pr12;
+    let x1098 = u2d * pr195;
+    let x1099 = g * pr130;
+    let x1100 = x662 - x663 + x664 - x1058 - x1059 - x1060;
+    let x1101 = x838 + x839 + x840 + x925;
+    let x1102 = x533 - x759 + x760;
+    let x1103 = d2 + rf * x7.powi(2i32) * x1020 * pr18;
+    let x1104 = ie31 * x6 - me * x6 * (x377 * pr36 + x347 * pr28)
+        - x6 * (x4 * x91 + x417) * pr12;
     let pr188 = g * x2;
-    let x1104 = pr30 * pr188;
-    let x1105 = lam_1
+    let x1105 = pr30 * pr188;
+    let x1106 = lam_1
         * (x29
             + rf
                 * (x7
-                    * (2.0 * x1047 + 5.0 * x1048 - x11 * ir0.powi(3i32)
+                    * (2.0 * x1048 + 5.0 * x1049 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr228 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x671))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x673))
         * pr18;
-    let x1106 = ig31 * x34 - (x382 * pr2 + x385 * pr10) * pr23;
-    let x1107 = pr29 * pr188;
-    let x1108 = x10 * ir0;
-    let x1109 = x173 + x174 + if11 * x153 - x333 - pr112;
-    let x1110 = x176 + x207 - x332;
-    let x1111 = u5 * (2.0 * x47 - 2.0 * x48);
+    let x1107 = ig31 * x34 - (x385 * pr2 + x388 * pr10) * pr23;
+    let x1108 = pr29 * pr188;
+    let x1109 = x10 * ir0;
+    let x1110 = x173 + x174 + if11 * x153 - x333 - pr112;
+    let x1111 = x176 + x207 - x332;
+    let x1112 = u5 * (2.0 * x47 - 2.0 * x48);
     let pr86 = x3 * x51;
-    let x1112 = u3 * (x18 + pr86 - x415) - x1111;
-    let x1113 = 2.0 * x44 + 2.0 * x45;
-    let x1114 = 2.0 * x50 + x1113 * pr42 + 2.0 * (x51 * pr11);
-    let x1115 = 2.0 * x435 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x340 + x3 * x338)
+    let x1113 = u3 * (x18 + pr86 - x418) - x1112;
+    let x1114 = 2.0 * x44 + 2.0 * x45;
+    let x1115 = 2.0 * x50 + x1114 * pr42 + 2.0 * (x51 * pr11);
+    let x1116 = 2.0 * x438 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x343 + x3 * x341)
         - x4 * (2.0 * x279 - 2.0 * x284 + d2 * pr4);
-    let x1116 = x23 + x67 + x68 + x82 + x93 + x343;
-    let x1117 = x456 + x465 + x466 + u3 * x1116 + x2 * (x431 + u4 * x339)
-        - x3 * (x458 - x459 - x460 - u5 * (x22 + x82));
-    let x1118 = 2.0 * x39 + x280 + u3 * (2.0 * x25 + 2.0 * x347)
+    let x1117 = x23 + x67 + x68 + x82 + x93 + x346;
+    let x1118 = x459 + x468 + x469 + u3 * x1117 + x2 * (x434 + u4 * x342)
+        - x3 * (x461 - x462 - x463 - u5 * (x22 + x82));
+    let x1119 = 2.0 * x39 + x280 + u3 * (2.0 * x25 + 2.0 * x350)
         - u5 * (2.0 * x28 - x90);
-    let x1119 = 2.0 * x23 + x93;
-    let x1120 = 2.0 * (x3 * pr170) + x486 + x489
-        + x4 * (u3 * x88 + x3 * (u5 * d1 + u5 * x88) - d2 * pr11) + u3 * x1119
-        - u4 * (x89 - x2 * x338);
-    let x1121 = x3 * (u4 * pr20 - x499 + x504 - x506 + x507) + x2 * (x528 + u4 * x352)
-        + u3 * (2.0 * x97 - 2.0 * x356 - 2.0 * x357) - l6 * (x108 + x525 - x526 + x897);
-    let x1122 = x509 + x514 + x516 + x517 - u3 * (x18 - x98 + x353 - 2.0 * x354 - x515)
-        + l6 * (x510 + 2.0 * x511);
-    let x1123 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
-    let x1124 = x678 - x2 * (2.0 * rr - x47 + x48);
-    let pr262 = x1123 * pr14;
-    let x1125 = pr262 - x1113 * pr54;
-    let x1126 = 2.0 * x441 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x360);
-    let x1127 = x26 + x72 + x73 + x362 - x363 - x462;
-    let x1128 = 2.0 * x458 - 2.0 * x460 - x5 * (2.0 * x279 - 2.0 * x284);
-    let x1129 = x3 * x1126 + x2 * x1128;
-    let x1130 = 2.0 * x86 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x90);
-    let x1131 = x26 + x89 - x366 - x462;
-    let x1132 = 2.0 * u4 + 2.0 * x449;
-    let x1133 = x282 - x1132 * pr7 + u5 * x1119;
-    let x1134 = x3 * x1130 - x2 * x1133;
-    let x1135 = x499 - x504 + x506 - x507 + l6 * (x501 - 2.0 * x502 - 2.0 * x520);
-    let x1136 = x19 - x99 + x111 + x370 - x680 + x681;
-    let x1137 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x351 - 2.0 * x368);
-    let x1138 = x2 * x1135 - x3 * x1137;
-    let x1139 = 2.0 * (x49 * pr4) + x1111;
-    let pr163 = u5 * x1113;
-    let x1140 = 2.0 * x724 + pr163;
+    let x1120 = 2.0 * x23 + x93;
+    let x1121 = 2.0 * (x3 * pr170) + x489 + x492
+        + x4 * (u3 * x88 + x3 * (u5 * d1 + u5 * x88) - d2 * pr11) + u3 * x1120
+        - u4 * (x89 - x2 * x341);
+    let x1122 = x3 * (u4 * pr20 - x502 + x506 - x508 + x509) + x2 * (x530 + u4 * x355)
+        + u3 * (2.0 * x97 - 2.0 * x359 - 2.0 * x360) - l6 * (x108 + x527 - x528 + x898);
+    let x1123 = x511 + x516 + x518 + x519 - u3 * (x18 - x98 + x356 - 2.0 * x357 - x517)
+        + l6 * (x512 + 2.0 * x513);
+    let x1124 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
+    let x1125 = x680 - x2 * (2.0 * rr - x47 + x48);
+    let pr262 = x1124 * pr14;
+    let x1126 = pr262 - x1114 * pr54;
+    let x1127 = 2.0 * x444 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x363);
+    let x1128 = x26 + x72 + x73 + x365 - x366 - x465;
+    let x1129 = 2.0 * x461 - 2.0 * x463 - x5 * (2.0 * x279 - 2.0 * x284);
+    let x1130 = x3 * x1127 + x2 * x1129;
+    let x1131 = 2.0 * x86 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x90);
+    let x1132 = x26 + x89 - x369 - x465;
+    let x1133 = 2.0 * u4 + 2.0 * x452;
+    let x1134 = x282 - x1133 * pr7 + u5 * x1120;
+    let x1135 = x3 * x1131 - x2 * x1134;
+    let x1136 = x502 - x506 + x508 - x509 + l6 * (x503 - 2.0 * x504 - 2.0 * x522);
+    let x1137 = x19 - x99 + x111 + x373 - x682 + x683;
+    let x1138 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x354 - 2.0 * x371);
+    let x1139 = x2 * x1136 - x3 * x1138;
+    let x1140 = 2.0 * (x49 * pr4) + x1112;
+    let pr163 = u5 * x1114;
+    let x1141 = 2.0 * x725 + pr163;
     let pr205 = x2 * x278;
-    let x1141 = x3 * x1139 + pr205;
-    let x1142 = x28 + x74 - x75 + x81 - x90 - x360;
-    let x1143 = 2.0 * x284 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1144 = 2.0 * x435 - x1142 * pr4 + x4 * x1143;
-    let x1145 = 2.0 * x460 + u3 * (x730 + x731 + pr27) - x5 * x1143;
-    let x1146 = u4 * x1116 + x1142 * pr6;
-    let x1147 = x3 * x1144 - x2 * x1146;
-    let x1148 = 2.0 * x28 - 2.0 * x90;
-    let x1149 = 2.0 * x280 - x4 * x281 - x1148 * pr4;
-    let x1150 = x5 * x281 + 2.0 * x282 + 2.0 * x742;
-    let x1151 = u4 * x1042 + x1148 * pr6;
-    let x1152 = x3 * x1149 - x2 * x1151;
-    let x1153 = x100 + x351 + x368 + x380 - x381;
-    let x1154 = u4 * (x97 - x356 - x357 + x383 + x384) + x1153 * pr6;
-    let x1155 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x378);
-    let x1156 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x376);
-    let pr120 = x3 * x385;
-    let x1157 = u3 * (x751 - x752 - pr120) - x5 * x1156 - x4 * x1155;
-    let x1158 = x1153 * pr4 + x4 * x1156 - x5 * x1155;
-    let x1159 = x2 * x1154 + x3 * x1158;
-    let x1160 = 2.0 * d3 + 2.0 * l3;
-    let pr139 = x1160 * pr1;
-    let x1161 = x6 * (u4 * x1160 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1162 = 2.0 * x283 + u3 * (x43 + x14 * x80 + x227) - x1160 * pr224;
-    let x1163 = x7 * (2.0 * x432 + x1160 * pr35) + pr6 * pr139;
-    let x1164 = x3 * x1161 + x2 * x1163;
-    let x1165 = (2.0 * u5 + 2.0 * x114) * pr1 + x6 * x1132;
-    let x1166 = 2.0 * x231 + 2.0 * x315 - 2.0 * x316;
-    let x1167 = 2.0 * u7 + 2.0 * x115 + 2.0 * x117;
-    let pr80 = d3 * x1165;
-    let pr96 = x1167 * pr7;
-    let x1168 = x3 * pr80 + x2 * pr96;
-    let x1169 = 2.0 * x329 + 2.0 * x802 + 2.0 * x979;
-    let x1170 = 2.0 * x649 + 2.0 * x792 - (2.0 * x57 + 2.0 * x58) * pr38;
-    let x1171 = 2.0 * x645 + 2.0 * x794 + (2.0 * x60 - 2.0 * x61) * pr38
+    let x1142 = x3 * x1140 + pr205;
+    let x1143 = x28 + x74 - x75 + x81 - x90 - x363;
+    let x1144 = 2.0 * x284 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1145 = 2.0 * x438 - x1143 * pr4 + x4 * x1144;
+    let x1146 = 2.0 * x463 + u3 * (x731 + x732 + pr27) - x5 * x1144;
+    let x1147 = u4 * x1117 + x1143 * pr6;
+    let x1148 = x3 * x1145 - x2 * x1147;
+    let x1149 = 2.0 * x28 - 2.0 * x90;
+    let x1150 = 2.0 * x280 - x4 * x281 - x1149 * pr4;
+    let x1151 = x5 * x281 + 2.0 * x282 + 2.0 * x743;
+    let x1152 = u4 * x1043 + x1149 * pr6;
+    let x1153 = x3 * x1150 - x2 * x1152;
+    let x1154 = x100 + x354 + x371 + x383 - x384;
+    let x1155 = u4 * (x97 - x359 - x360 + x386 + x387) + x1154 * pr6;
+    let x1156 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x381);
+    let x1157 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x379);
+    let pr120 = x3 * x388;
+    let x1158 = u3 * (x752 - x753 - pr120) - x5 * x1157 - x4 * x1156;
+    let x1159 = x1154 * pr4 + x4 * x1157 - x5 * x1156;
+    let x1160 = x2 * x1155 + x3 * x1159;
+    let x1161 = 2.0 * d3 + 2.0 * l3;
+    let pr139 = x1161 * pr1;
+    let x1162 = x6 * (u4 * x1161 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
+    let x1163 = 2.0 * x283 + u3 * (x43 + x14 * x80 + x227) - x1161 * pr224;
+    let x1164 = x7 * (2.0 * x435 + x1161 * pr35) + pr6 * pr139;
+    let x1165 = x3 * x1162 + x2 * x1164;
+    let x1166 = (2.0 * u5 + 2.0 * x114) * pr1 + x6 * x1133;
+    let x1167 = 2.0 * x231 + 2.0 * x315 - 2.0 * x316;
+    let x1168 = 2.0 * u7 + 2.0 * x115 + 2.0 * x117;
+    let pr80 = d3 * x1166;
+    let pr96 = x1168 * pr7;
+    let x1169 = x3 * pr80 + x2 * pr96;
+    let x1170 = 2.0 * x329 + 2.0 * x803 + 2.0 * x980;
+    let x1171 = 2.0 * x651 + 2.0 * x793 - (2.0 * x57 + 2.0 * x58) * pr38;
+    let x1172 = 2.0 * x647 + 2.0 * x795 + (2.0 * x60 - 2.0 * x61) * pr38
         + 2.0 * (pr0 * pr4);
-    let pr131 = l6 * x1169;
-    let pr132 = l6 * x1171;
-    let x1172 = x2 * pr131 + x3 * pr132;
-    let x1173 = x285 - x4 * x544;
-    let x1174 = x286 + x5 * x544;
-    let x1175 = x3 * x119;
-    let x1176 = ic11 * x1173;
-    let x1177 = ic31 * x1174;
-    let x1178 = x272 * pr118;
-    let x1179 = ic22 * (x120 * pr18 + x1175);
-    let x1180 = x270 * pr204;
-    let x1181 = x272 * pr203;
-    let x1182 = x3 * x118;
-    let x1183 = x145 * pr18;
-    let x1184 = id11 * (x285 + x1175 - x4 * x558 + x1183);
-    let x1185 = id22 * (x1175 + x1183);
-    let x1186 = x145 * pr25;
-    let x1187 = x21 + x291 - x292;
-    let x1188 = (x3 - x289 - x290) * pr35;
+    let pr131 = l6 * x1170;
+    let pr132 = l6 * x1172;
+    let x1173 = x2 * pr131 + x3 * pr132;
+    let x1174 = x285 - x4 * x546;
+    let x1175 = x286 + x5 * x546;
+    let x1176 = x3 * x119;
+    let x1177 = ic11 * x1174;
+    let x1178 = ic31 * x1175;
+    let x1179 = x272 * pr118;
+    let x1180 = ic22 * (x120 * pr18 + x1176);
+    let x1181 = x270 * pr204;
+    let x1182 = x272 * pr203;
+    let x1183 = x3 * x118;
+    let x1184 = x145 * pr18;
+    let x1185 = id11 * (x285 + x1176 - x4 * x560 + x1184);
+    let x1186 = id22 * (x1176 + x1184);
+    let x1187 = x145 * pr25;
+    let x1188 = x21 + x291 - x292;
+    let x1189 = (x3 - x289 - x290) * pr35;
     let pr37 = x14 * x15;
     let pr90 = x10 * x11;
-    let x1189 = u3 * (pr37 - x2 * pr69 + pr90);
-    let x1190 = u7 * x3;
-    let x1191 = x1188 + x1190 - x4 * (x157 + x158 - x159 + x1189);
-    let x1192 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x293) + u7 * pr25;
-    let x1193 = x7 * x1192;
-    let pr140 = x1187 * pr21;
-    let x1194 = x10 * pr140;
-    let x1195 = x288 - x570 - x6 * x1191 - x1193 - x1194;
-    let x1196 = pr140;
-    let x1197 = u4 * (x289 + x290);
-    let x1198 = x294 + x4 * (x3 * (u4 + x156 + x564 + x1196) - x1197)
-        + x5 * (x157 + x158 - x159 + x546 + x1189);
-    let x1199 = x15 * x155;
-    let x1200 = ie31 * x1198;
-    let x1201 = ie11 * x1195;
-    let x1202 = ie22 * (x1199 + x154 * pr18);
-    let x1203 = x6 * x1192;
-    let x1204 = x14 * pr140;
-    let x1205 = ie22 * (x297 + x585 + x1203 + x1204 - x7 * x1191);
-    let x1206 = x15 * x153;
-    let x1207 = ie22 * (x11 * x154 + x1206);
-    let x1208 = ie33 * x1198;
-    let x1209 = ie31 * x1195;
-    let x1210 = x1188 + x1190 - x4 * (x157 - x159 + x200 + x1189);
-    let x1211 = x199 * pr18;
-    let x1212 = if11 * (x288 - x596 - x1193 - x1194 - x1199 - x6 * x1210 - x1211);
-    let x1213 = if22 * (x1199 + x1211);
-    let x1214 = x297 + x601 + x1203 + x1204 - x7 * x1210;
-    let x1215 = x11 * x199;
-    let x1216 = if11
-        * (x294 + x1206 + x5 * (x157 - x159 + x200 + x546 + x1189)
-            - x4 * (x1197 - x3 * (u4 + x156 + x591 + x1196)) + x1215);
-    let x1217 = if22 * (x1206 + x1215);
-    let x1218 = x2 * pr87 - x392 * x406 - x350 * x404;
-    let x1219 = x59 * pr22 + x404 * pr2 - x406 * pr0;
-    let x1220 = x34 * x406;
-    let x1221 = x35 * x404;
-    let x1222 = x1065 - x1066;
-    let x1223 = x33 * pr22 + x32 * x1222;
-    let x1224 = x32 * pr22 - x33 * x1222;
-    let x1225 = x2 - x2 * x62.powi(2i32) - x406 * pr3 + x404 * pr10;
-    let x1226 = x3 - x1220 - x1221;
-    let x1227 = pr85 + u5 * (x33 * x1223 + x32 * x1224);
-    let x1228 = x609 - x627 - x628 + u9 * x406 - u3 * (x1218 * pr2 + x350 * x1219)
-        - x34 * x1227 - u4 * (x35 * x1225 + x1226 * pr10);
-    let x1229 = x636 - x637 + x3 * (x251 + x634 + x1219 * pr99) - (x1220 + x1221) * pr157
-        - u3 * x59 * x1218 - u5 * (x32 * x1223 - x33 * x1224);
-    let x1230 = ig22 * (x406 * x613 + x404 * x612);
-    let x1231 = ig31 * x1228;
-    let x1232 = ig11 * x1229;
-    let x1233 = x406 * x642;
-    let x1234 = x407 * x612;
-    let x1235 = x1230 + x1231 - x1232 + x1233 + x1234;
-    let x1236 = ig22
-        * (x647 + x650 - x651 + u4 * (x34 * x1225 - x1226 * pr3)
-            + u3 * (x392 * x1219 - x1218 * pr0) + u9 * x404 - x35 * x1227) - x642 * pr22
-        - x215 * x407 - x404 * x655 - x405 * x613;
-    let x1237 = ig22 * (x215 * x406 + x612 * pr22) + ig33 * x1228 - ig31 * x1229
-        - x406 * x655 - x405 * x612;
-    let x1238 = x3 * x132 + x302 + x303 - ic31 * x1173 + ic33 * x1174 + x270 * pr118
-        + ic22 * (x120 * pr25 + x1182) + id11 * (x286 - x1182 + x5 * x558 - x1186)
-        + id22 * (x1182 + x1186) - x1207 + x1208 + x1209 + x1216 - x1217;
-    let x1239 = u5 - x114;
-    let x1240 = x1239 * pr177;
-    let x1241 = x1239 * pr179;
-    let x1242 = u5 + u6 - x114;
-    let x1243 = id11 * (x5 * x145 - x5 * x1242);
-    let pr218 = x4.powi(2i32) * x851;
-    let x1244 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
-    let x1245 = x166 * pr33 - x1244 + x7 * x567;
-    let x1246 = u3 * (2.0 * pr8 - x5 * pr217);
-    let x1247 = x4 * x166 - x1246;
-    let x1248 = x155 * pr1;
-    let x1249 = ie11 * x1245;
-    let x1250 = ie31 * x1247;
-    let x1251 = ie22 * (x5 * x154 - x1248);
-    let x1252 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
-    let x1253 = ie22 * (x166 * pr70 + x1252 - x6 * x567);
-    let x1254 = ie31 * x1245;
-    let x1255 = ie33 * x1247;
-    let x1256 = x5 * x199;
-    let x1257 = if22 * (x1248 - x1256);
-    let x1258 = if11 * (x204 * pr33 - x1244 + x1248 + x7 * x594 - x1256);
-    let x1259 = x204 * pr70 + x1252 - x6 * x594;
-    let x1260 = if11 * (x4 * x204 - x1246);
-    let x1261 = x59.powi(2i32) + x62.powi(2i32);
+    let x1190 = u3 * (pr37 - x2 * pr69 + pr90);
+    let x1191 = u7 * x3;
+    let x1192 = x1189 + x1191 - x4 * (x157 + x158 - x159 + x1190);
+    let x1193 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x293) + u7 * pr25;
+    let x1194 = x7 * x1193;
+    let pr140 = x1188 * pr21;
+    let x1195 = x10 * pr140;
+    let x1196 = x288 - x572 - x6 * x1192 - x1194 - x1195;
+    let x1197 = pr140;
+    let x1198 = u4 * (x289 + x290);
+    let x1199 = x294 + x4 * (x3 * (u4 + x156 + x566 + x1197) - x1198)
+        + x5 * (x157 + x158 - x159 + x548 + x1190);
+    let x1200 = x15 * x155;
+    let x1201 = ie31 * x1199;
+    let x1202 = ie11 * x1196;
+    let x1203 = ie22 * (x1200 + x154 * pr18);
+    let x1204 = x6 * x1193;
+    let x1205 = x14 * pr140;
+    let x1206 = ie22 * (x297 + x587 + x1204 + x1205 - x7 * x1192);
+    let x1207 = x15 * x153;
+    let x1208 = ie22 * (x11 * x154 + x1207);
+    let x1209 = ie33 * x1199;
+    let x1210 = ie31 * x1196;
+    let x1211 = x1189 + x1191 - x4 * (x157 - x159 + x200 + x1190);
+    let x1212 = x199 * pr18;
+    let x1213 = if11 * (x288 - x598 - x1194 - x1195 - x1200 - x6 * x1211 - x1212);
+    let x1214 = if22 * (x1200 + x1212);
+    let x1215 = x297 + x603 + x1204 + x1205 - x7 * x1211;
+    let x1216 = x11 * x199;
+    let x1217 = if11
+        * (x294 + x1207 + x5 * (x157 - x159 + x200 + x548 + x1190)
+            - x4 * (x1198 - x3 * (u4 + x156 + x593 + x1197)) + x1216);
+    let x1218 = if22 * (x1207 + x1216);
+    let x1219 = x2 * pr87 - x395 * x409 - x353 * x407;
+    let x1220 = x59 * pr22 + x407 * pr2 - x409 * pr0;
+    let x1221 = x34 * x409;
+    let x1222 = x35 * x407;
+    let x1223 = x1066 - x1067;
+    let x1224 = x33 * pr22 + x32 * x1223;
+    let x1225 = x32 * pr22 - x33 * x1223;
+    let x1226 = x2 - x2 * x62.powi(2i32) - x409 * pr3 + x407 * pr10;
+    let x1227 = x3 - x1221 - x1222;
+    let x1228 = pr85 + u5 * (x33 * x1224 + x32 * x1225);
+    let x1229 = x611 - x629 - x630 + u9 * x409 - u3 * (x1219 * pr2 + x353 * x1220)
+        - x34 * x1228 - u4 * (x35 * x1226 + x1227 * pr10);
+    let x1230 = x638 - x639 + x3 * (x251 + x636 + x1220 * pr99) - (x1221 + x1222) * pr157
+        - u3 * x59 * x1219 - u5 * (x32 * x1224 - x33 * x1225);
+    let x1231 = ig22 * (x409 * x615 + x407 * x614);
+    let x1232 = ig31 * x1229;
+    let x1233 = ig11 * x1230;
+    let x1234 = x409 * x644;
+    let x1235 = x410 * x614;
+    let x1236 = x1231 + x1232 - x1233 + x1234 + x1235;
+    let x1237 = ig22
+        * (x649 + x652 - x653 + u4 * (x34 * x1226 - x1227 * pr3)
+            + u3 * (x395 * x1220 - x1219 * pr0) + u9 * x407 - x35 * x1228) - x644 * pr22
+        - x215 * x410 - x407 * x657 - x408 * x615;
+    let x1238 = ig22 * (x215 * x409 + x614 * pr22) + ig33 * x1229 - ig31 * x1230
+        - x409 * x657 - x408 * x614;
+    let x1239 = x3 * x132 + x302 + x303 - ic31 * x1174 + ic33 * x1175 + x270 * pr118
+        + ic22 * (x120 * pr25 + x1183) + id11 * (x286 - x1183 + x5 * x560 - x1187)
+        + id22 * (x1183 + x1187) - x1208 + x1209 + x1210 + x1217 - x1218;
+    let x1240 = u5 - x114;
+    let x1241 = x1240 * pr177;
+    let x1242 = x1240 * pr179;
+    let x1243 = u5 + u6 - x114;
+    let x1244 = id11 * (x5 * x145 - x5 * x1243);
+    let pr218 = x4.powi(2i32) * x852;
+    let x1245 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
+    let x1246 = x166 * pr33 - x1245 + x7 * x569;
+    let x1247 = u3 * (2.0 * pr8 - x5 * pr217);
+    let x1248 = x4 * x166 - x1247;
+    let x1249 = x155 * pr1;
+    let x1250 = ie11 * x1246;
+    let x1251 = ie31 * x1248;
+    let x1252 = ie22 * (x5 * x154 - x1249);
+    let x1253 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
+    let x1254 = ie22 * (x166 * pr70 + x1253 - x6 * x569);
+    let x1255 = ie31 * x1246;
+    let x1256 = ie33 * x1248;
+    let x1257 = x5 * x199;
+    let x1258 = if22 * (x1249 - x1257);
+    let x1259 = if11 * (x204 * pr33 - x1245 + x1249 + x7 * x596 - x1257);
+    let x1260 = x204 * pr70 + x1253 - x6 * x596;
+    let x1261 = if11 * (x4 * x204 - x1247);
     let x1262 = x4 - x32 * x59 - x33 * x62;
     let x1263 = x5 - x33 * x59 + x32 * x62;
     let x1264 = x32 * x1262 + x33 * x1263;
-    let x1265 = x217 + x618 - x619 + u9 * x62;
-    let x1266 = x511 - x629 - x1264 * pr63 - x35 * x1265
-        + u3 * (x64 + x349 + x889 * pr2 + x350 * x1261);
-    let x1267 = x638 - u5 * (x32 * x1263 - x33 * x1262)
-        - u3 * (x3 * (x60 - x61 + x62 * x1261) - x59 * x889);
-    let x1268 = x412 * x612;
+    let x1265 = x217 + x620 - x621 + u9 * x62;
+    let x1266 = x513 - x631 - x1264 * pr63 - x35 * x1265
+        + u3 * (x64 + x352 + x890 * pr2 + x339 * x353);
+    let x1267 = x640 - u5 * (x32 * x1263 - x33 * x1262)
+        - u3 * (x3 * (x60 - x61 + x62 * x339) - x59 * x890);
+    let x1268 = x415 * x614;
     let x1269 = ig31 * x1266;
     let x1270 = ig11 * x1267;
-    let x1271 = x642 * pr0;
-    let x1272 = ig22 * (x613 * pr0 - x612 * pr2);
+    let x1271 = x644 * pr0;
+    let x1272 = ig22 * (x615 * pr0 - x614 * pr2);
     let x1273 = x1268 - x1269 + x1270 - x1271 - x1272;
     let x1274 = ig22
-        * (x649 + x652 + x1264 * pr38 + u3 * (x63 - x391 + x392 * x1261 - x889 * pr0)
-            - x34 * x1265) - x59 * x642 - x215 * x412 - x655 * pr2 - x410 * x613;
-    let x1275 = ig22 * (x59 * x612 - x215 * pr0) - x410 * x612 - ig33 * x1266
-        + ig31 * x1267 + x655 * pr0;
-    let x1276 = x120 * x141 - x4 * pr82 - x4 * pr83 + x321 + x1239 * pr180
-        - x1239 * pr178 + id11 * (x4 * x145 - x4 * x1242)
-        - x4 * (x7 * x175 - ie22 * (x164 - x165)) + x1254 - x1255
-        + x4 * (if22 * x266 - if11 * x266) - x1260;
+        * (x651 + x654 + x1264 * pr38 + u3 * (x63 - x394 + x339 * x395 - x890 * pr0)
+            - x34 * x1265) - x59 * x644 - x215 * x415 - x657 * pr2 - x413 * x615;
+    let x1275 = ig22 * (x59 * x614 - x215 * pr0) - x413 * x614 - ig33 * x1266
+        + ig31 * x1267 + x657 * pr0;
+    let x1276 = x120 * x141 - x4 * pr82 - x4 * pr83 + x321 + x1240 * pr180
+        - x1240 * pr178 + id11 * (x4 * x145 - x4 * x1243)
+        - x4 * (x7 * x175 - ie22 * (x164 - x165)) + x1255 - x1256
+        + x4 * (if22 * x266 - if11 * x266) - x1261;
     let x1277 = pr4 * pr79;
     let x1278 = x2 + x324 + x325;
     let x1279 = u7 + x115 - x117 - x1278 * pr21;
@@ -4845,20 +4846,20 @@ pub fn dynamics_jacobian(
     let x1286 = ie31 * pr126;
     let x1287 = ie33 * (2.0 * x116 - x168 + x169 - x1280);
     let x1288 = if11 * (x6 * x155 + pr126);
-    let x1289 = x2 + x891 + x892;
-    let x1290 = x630 + x631;
-    let x1291 = 2.0 * x981 - x34 * x1290 + u3 * x1289 * pr2;
-    let x1292 = u3 * (pr202 + x59 * x893);
-    let x1293 = x34 * x642;
+    let x1289 = x2 + x892 + x893;
+    let x1290 = x632 + x633;
+    let x1291 = 2.0 * x982 - x34 * x1290 + u3 * x1289 * pr2;
+    let x1292 = u3 * (pr202 + x59 * x894);
+    let x1293 = x34 * x644;
     let x1294 = ig33 * pr248;
     let x1295 = ig31 * x1291;
-    let x1296 = ig11 * (2.0 * x251 + x639 - x640 - x1292);
-    let x1297 = ig22 * (x622 + x623);
+    let x1296 = ig11 * (2.0 * x251 + x641 - x642 - x1292);
+    let x1297 = ig22 * (x624 + x625);
     let x1298 = x1293 - x1294 + x1295 + x1296 + x1297;
-    let x1299 = x35 * (x219 - 2.0 * x654 - pr246)
-        - ig22 * (2.0 * x802 - x35 * x1290 + x1289 * pr73);
-    let x1300 = x34 * x1060 - ig33 * x1291
-        - ig31 * (2.0 * x251 + x622 + x639 - x640 - x1292);
+    let x1299 = x35 * (x219 - 2.0 * x656 - pr246)
+        - ig22 * (2.0 * x803 - x35 * x1290 + x1289 * pr73);
+    let x1300 = x34 * x1061 - ig33 * x1291
+        - ig31 * (2.0 * x251 + x624 + x641 - x642 - x1292);
     let x1301 = 2.0 * x130 - x131 + x239 + ic22 * x118 + id22 * x118 + x6 * x175
         + x7 * pr111 - x1286 - x1287 - ie22 * (x168 + x169)
         - if11 * (2.0 * x116 - 2.0 * x168 - x1280) - if22 * (x168 + x205);
@@ -4871,17 +4872,17 @@ pub fn dynamics_jacobian(
     let x1308 = if11 * (x148 - 2.0 * x150 + 2.0 * x152 + x1302);
     let x1309 = pr84 - if11 * (x115 - pr258);
     let x1310 = x333 - if11 * (x147 - x1304);
-    let x1311 = u3 * (x59 * x350 + x34 * pr87);
-    let x1312 = x611 - x1311;
-    let x1313 = 2.0 * x220 + x613 * (ig11 - ig33)
-        + ig22 * (x214 + x335 - u3 * (x59 * x392 - x35 * pr87));
-    let x1314 = pr134 - ig33 * (x213 - x334 + x1311) - ig11 * x612;
-    let x1315 = x295 + x296 - x1200 - x1201 - x1202 - x1212 - x1213;
-    let x1316 = if22 * x1214;
-    let x1317 = x298 + x299 - x300 - x301 + x1205 + x1316;
-    let x1318 = x313 - x314 - x1249 + x1250 - x1251 + x1257 - x1258;
-    let x1319 = if22 * x1259;
-    let x1320 = x317 + x318 - x319 - x320 + x1253 + x1319;
+    let x1311 = u3 * (x59 * x353 + x34 * pr87);
+    let x1312 = x613 - x1311;
+    let x1313 = 2.0 * x220 + x615 * (ig11 - ig33)
+        + ig22 * (x214 + x335 - u3 * (x59 * x395 - x35 * pr87));
+    let x1314 = pr134 - ig33 * (x213 - x334 + x1311) - ig11 * x614;
+    let x1315 = x295 + x296 - x1201 - x1202 - x1203 - x1213 - x1214;
+    let x1316 = if22 * x1215;
+    let x1317 = x298 + x299 - x300 - x301 + x1206 + x1316;
+    let x1318 = x313 - x314 - x1250 + x1251 - x1252 + x1258 - x1259;
+    let x1319 = if22 * x1260;
+    let x1320 = x317 + x318 - x319 - x320 + x1254 + x1319;
     let x1321 = x328 - x1281 - x1282 - x1283 - x1288;
     let pr187 = if22 * pr89;
     let x1322 = x1284 + x1285 + pr187;
@@ -4891,205 +4892,205 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr199 = x1 * pr6;
-    let pr55 = rr * x429;
+    let pr55 = rr * x432;
     let pr49 = l6 * u9d;
-    dq[2usize] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x423 + x0 * x427)
-        + me * (x1 * x469 + x0 * x477) + mf * (x1 * x493 + x0 * x498)
-        - mg * (x0 * x542 - x1 * x535 + x401 * pr49) - u4d * x396 - u5d * x398
-        - u7d * x400 + u3d * x395 + x1 * x685 + x0 * x684;
+    dq[2usize] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x426 + x0 * x430)
+        + me * (x1 * x472 + x0 * x480) + mf * (x1 * x496 + x0 * x501)
+        - mg * (x0 * x544 - x1 * x537 + x404 * pr49) - u4d * x399 - u5d * x401
+        - u7d * x403 + u3d * x398 + x1 * x687 + x0 * x686;
     let pr40 = u3 * x0;
-    let pr260 = x406 * pr49;
+    let pr260 = x409 * pr49;
     let pr192 = x0 * pr4;
-    let pr252 = u5d * x718;
-    let pr191 = x0 * x723;
-    dq[3usize] = mg * (x1 * x713 + x710 * pr40 - x1 * pr260)
-        + mc * (x1 * x690 - x687 * pr40) + md * (2.0 * (pr60 * pr192) + pr51 * pr55)
-        + me * (x1 * x699 + x696 * pr40) + mf * (x1 * x706 + x703 * pr40) + u4d * x714
-        - pr51 * pr252 + u7d * x720 - u3d * pr191;
-    let pr251 = u4d * x762;
-    dq[4usize] = mc * (x1 * x729 - x0 * x727) + mf * (x1 * x750 + x0 * x748)
-        - pr51 * pr251 - u5d * x763 + u7d * x765 - u3d * x767
-        + me * (x0 * x739 + x1 * x741) - mg * (x1 * x761 - x0 * x757 + x766 * pr49);
+    let pr252 = u5d * x719;
+    let pr191 = x0 * x724;
+    dq[3usize] = mg * (x1 * x715 + x712 * pr40 - x1 * pr260)
+        + mc * (x1 * x692 - x689 * pr40) + md * (2.0 * (pr60 * pr192) + pr51 * pr55)
+        + me * (x1 * x701 + x698 * pr40) + mf * (x1 * x708 + x705 * pr40) + u4d * x716
+        - pr51 * pr252 + u7d * x721 - u3d * pr191;
+    let pr251 = u4d * x763;
+    dq[4usize] = mc * (x1 * x730 - x0 * x728) + mf * (x1 * x751 + x0 * x749)
+        - pr51 * pr251 - u5d * x764 + u7d * x766 - u3d * x768
+        + me * (x0 * x740 + x1 * x742) - mg * (x1 * x762 - x0 * x758 + x767 * pr49);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x776 - x0 * x772) + mf * (x1 * x787 - x0 * x783)
-        - u4d * x720 - u5d * x788 + u3d * x791 + u7d * x790);
+    dq[6usize] = -(me * (x1 * x777 - x0 * x773) + mf * (x1 * x788 - x0 * x784)
+        - u4d * x721 - u5d * x789 + u3d * x792 + u7d * x791);
     dq[7usize] = 0.0;
     let pr238 = l6 * u3d;
     dq[8usize] = -(mg
-        * (x1 * x804 + x0 * x801 + u4d * pr201 + u5d * x805 + x806 * pr49
-            + x401 * pr238));
+        * (x1 * x805 + x0 * x802 + u4d * pr201 + u5d * x806 + x807 * pr49
+            + x404 * pr238));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr193 = x0 * pr6;
-    dq[11usize] = mc * (x1 * x427 - x0 * x423)
-        - md * (2.0 * (pr60 * pr193) - pr17 * pr55) + me * (x1 * x477 - x0 * x469)
-        + mf * (x1 * x498 - x0 * x493) + x1 * x684 + u4d * x373 + u5d * x387 - u3d * x359
-        - u7d * x390 - mg * (x0 * x535 + x1 * x542 - x393 * pr49) - x0 * x685;
+    dq[11usize] = mc * (x1 * x430 - x0 * x426)
+        - md * (2.0 * (pr60 * pr193) - pr17 * pr55) + me * (x1 * x480 - x0 * x472)
+        + mf * (x1 * x501 - x0 * x496) + x1 * x686 + u4d * x376 + u5d * x390 - u3d * x362
+        - u7d * x393 - mg * (x0 * x537 + x1 * x544 - x396 * pr49) - x0 * x687;
     let pr41 = u3 * x1;
     let pr198 = x1 * pr4;
-    let pr197 = x1 * x723;
-    dq[12usize] = mg * (x710 * pr41 - x0 * x713 + x0 * pr260)
-        + md * (2.0 * (pr60 * pr198) - pr45 * pr55) + me * (x696 * pr41 - x0 * x699)
-        + mf * (x703 * pr41 - x0 * x706) - u3d * pr197 - u4d * x807 + pr45 * pr252
-        - u7d * x808 - mc * (x687 * pr41 + x0 * x690);
-    dq[13usize] = mg * (x1 * x757 + x0 * x761 - x813 * pr49)
-        - me * (x0 * x741 - x1 * x739) - mf * (x0 * x750 - x1 * x748) + u3d * x809
-        + pr45 * pr251 - u5d * x810 + u7d * x812 - mc * (x1 * x727 + x0 * x729);
+    let pr197 = x1 * x724;
+    dq[12usize] = mg * (x712 * pr41 - x0 * x715 + x0 * pr260)
+        + md * (2.0 * (pr60 * pr198) - pr45 * pr55) + me * (x698 * pr41 - x0 * x701)
+        + mf * (x705 * pr41 - x0 * x708) - u3d * pr197 - u4d * x808 + pr45 * pr252
+        - u7d * x809 - mc * (x689 * pr41 + x0 * x692);
+    dq[13usize] = mg * (x1 * x758 + x0 * x762 - x814 * pr49)
+        - me * (x0 * x742 - x1 * x740) - mf * (x0 * x751 - x1 * x749) + u3d * x810
+        + pr45 * pr251 - u5d * x811 + u7d * x813 - mc * (x1 * x728 + x0 * x730);
     dq[14usize] = 0.0;
-    dq[15usize] = -(u3d * x814 + u4d * x808 - u5d * x815 + u7d * x816
-        - me * (x1 * x772 + x0 * x776) - mf * (x1 * x783 + x0 * x787));
+    dq[15usize] = -(u3d * x815 + u4d * x809 - u5d * x816 + u7d * x817
+        - me * (x1 * x773 + x0 * x777) - mf * (x1 * x784 + x0 * x788));
     dq[16usize] = 0.0;
     dq[17usize] = -(mg
-        * (x1 * x801 - x0 * x804 - u4d * pr195 + u5d * x817 - x818 * pr49
-            - x393 * pr238));
+        * (x1 * x802 - x0 * x805 - u4d * pr195 + u5d * x818 - x819 * pr49
+            - x396 * pr238));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x222 + x225 * pr16) - u2d * x359 + u1d * x395;
+    dq[20usize] = fcl * (x1 * x222 + x225 * pr16) - u2d * x362 + u1d * x398;
     let pr254 = x51 * pr4;
-    let pr149 = u3 * x355;
+    let pr149 = u3 * x358;
     let pr78 = rf * pr1;
-    let pr148 = u3 * x341;
+    let pr148 = u3 * x344;
     dq[21usize] = x267
         + x2
-            * (x119 * x132 + x118 * x135 - ic22 * (x136 - x555) + x4 * x923
-                + id22 * (u6d - x136 + x555) - x62 * x906 + 2.0 * (pr6 * pr159)
-                - x5 * (x833 + x834 - x835 + x836 + x846 + x847))
-        + if22 * (x14 * x604 + x14 * u8d + x15 * x884)
+            * (x119 * x132 + x118 * x135 - ic22 * (x136 - x557) + x4 * x924
+                + id22 * (u6d - x136 + x557) - x62 * x907 + 2.0 * (pr6 * pr159)
+                - x5 * (x834 + x835 - x836 + x837 + x847 + x848))
+        + if22 * (x14 * x606 + x14 * u8d + x15 * x885)
         + mc
-            * (x2 * x51 * x423 + x687 * pr254 - x3 * (x819 + x820)
-                - x2 * (x46 * x420 - x46 * x689))
+            * (x2 * x51 * x426 + x689 * pr254 - x3 * (x820 + x821)
+                - x2 * (x46 * x423 - x46 * x691))
         + mf
-            * (x3 * (x823 + x824) - x703 * pr101 - x493 * x700
-                - x2 * (x94 * x485 + x94 * x705))
+            * (x3 * (x824 + x825) - x705 * pr101 - x496 * x702
+                - x2 * (x94 * x488 + x94 * x707))
         + mg
-            * (x2 * (x358 * x541 - x358 * x708) + x3 * (x358 * x712 - x825) + x535 * x722
-                - x710 * pr149) + x10 * x580 + x11 * (x864 + x865 - x866 + x867)
-        + x14 * x588 - x15 * (x870 + x871 - x872 + x873) + x11 * (x881 + x882)
-        + x392 * x659 - x406 * x909 - x350 * x664 - u2d * pr197
+            * (x2 * (x361 * x543 - x361 * x710) + x3 * (x361 * x714 - x826) + x537 * x723
+                - x712 * pr149) + x10 * x582 + x11 * (x865 + x866 - x867 + x868)
+        + x14 * x590 - x15 * (x871 + x872 - x873 + x874) + x11 * (x882 + x883)
+        + x395 * x661 - x409 * x910 - x353 * x666 - u2d * pr197
         + u3d
             * (x10 * x188 + x11 * x234 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
                 + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x911 + x270 * pr19
-                        - x62 * x908)
-                + x3 * (x270 * pr25 - x408 - x4 * (x190 + x191 - x402))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x355 * pr244)
-                + 2.0 * (x392 * pr94) - x350 * x407 - 2.0 * (x341 * pr173)
-                - 2.0 * (x348 * pr176) + x404 * x901) - u4d * x913 + u5d * x914
-        + u7d * x916 - u9d * x917 - lam_5 * x922 * pr78 - u1d * pr191
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x912 + x270 * pr19
+                        - x62 * x909)
+                + x3 * (x270 * pr25 - x411 - x4 * (x190 + x191 - x405))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x358 * pr244)
+                + 2.0 * (x395 * pr94) - x353 * x410 - 2.0 * (x344 * pr173)
+                - 2.0 * (x351 * pr176) + x407 * x902) - u4d * x914 + u5d * x915
+        + u7d * x917 - u9d * x918 - lam_5 * x923 * pr78 - u1d * pr191
         - me
-            * (x696 * pr148 + x469 * x721 + x3 * (x821 - x822)
-                + x2 * (x344 * x448 - x344 * x698)) - x10 * x599 + x404 * x910
-        - lam_4 * (x26 - x462 - rf * (x683 - x918 - x919))
+            * (x698 * pr148 + x472 * x722 + x3 * (x822 - x823)
+                + x2 * (x347 * x451 - x347 * x700)) - x10 * x601 + x407 * x911
+        - lam_4 * (x26 - x465 - rf * (x685 - x919 - x920))
         - x3
-            * (x665
+            * (x667
                 - x5
-                    * (x137 - x119 * pr82 - x119 * pr83 + x553 + x554
+                    * (x137 - x119 * pr82 - x119 * pr83 + x555 + x556
                         + id11
-                            * (x128 - x560 * pr35 + u3 * (x548 - x4 * x559)
+                            * (x128 - x562 * pr35 + u3 * (x550 - x4 * x561)
                                 + x119 * x145))
                 - x4
-                    * (x138 + x118 * pr82 + x118 * pr83 - x184 + x185 - x209 - x556
-                        - x557
+                    * (x138 + x118 * pr82 + x118 * pr83 - x184 + x185 - x209 - x558
+                        - x559
                         - id11
-                            * (x129 - u3 * (x551 + x5 * x559) + x560 * pr61
-                                + x118 * x145) + x589 + x590 + x608) + x840 * pr4 + x841
-                - x842 + x925 * pr4);
+                            * (x129 - u3 * (x553 + x5 * x561) + x562 * pr61
+                                + x118 * x145) + x591 + x592 + x610) + x841 * pr4 + x842
+                - x843 + x926 * pr4);
     let pr212 = x3 * x15;
     let pr219 = x5 * x15;
     let pr124 = x4.powi(2i32) * pr46;
     dq[22usize] = -(x3 * (x244 + x245 - x246 + x247)
         - mc
-            * (x2 * (x49 * x426 + x46 * x728) + x423 * pr52 + x727 * pr86
-                - x3 * (x926 + x927))
+            * (x2 * (x49 * x429 + x46 * x729) + x426 * pr52 + x728 * pr86
+                - x3 * (x927 + x928))
         - me
-            * (x469 * pr27 - x341 * x739 - x3 * (x928 + x929)
-                - x2 * (x374 * x476 + x344 * x740))
+            * (x472 * pr27 - x344 * x740 - x3 * (x929 + x930)
+                - x2 * (x377 * x479 + x347 * x741))
         - mf
-            * (x493 * pr26 - x348 * x748 - x3 * (x930 + x931)
-                - x2 * (x91 * x497 + x94 * x749))
+            * (x496 * pr26 - x351 * x749 - x3 * (x931 + x932)
+                - x2 * (x91 * x500 + x94 * x750))
         + mg
-            * (x355 * x757 - x535 * pr32 - x3 * (x541 * x755 - x358 * x760)
-                - x2 * (x358 * x754 + x523 * x755))
-        - x11 * (x950 + x951 - x952 + x953 - x954)
-        + x15 * (x250 + x958 + x959 - x960 - x961) + x975 * pr56 + x406 * x1004
-        + fcl * (x0 * (x223 - x224) - x222 * pr17) - u2d * x809
+            * (x358 * x758 - x537 * pr32 - x3 * (x543 * x756 - x361 * x761)
+                - x2 * (x361 * x755 + x525 * x756))
+        - x11 * (x951 + x952 - x953 + x954 - x955)
+        + x15 * (x250 + x959 + x960 - x961 - x962) + x976 * pr56 + x409 * x1005
+        + fcl * (x0 * (x223 - x224) - x222 * pr17) - u2d * x810
         - u3d
             * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x341 * pr27) + 2.0 * (x344 * x374))
-                + mf * (2.0 * (x91 * x94) + 2.0 * (x348 * pr26)) - x2 * x11 * x195
-                + mg * (2.0 * (x358 * x755) + 2.0 * (x355 * pr32)) + x404 * pr208
+                + me * (2.0 * (x344 * pr27) + 2.0 * (x347 * x377))
+                + mf * (2.0 * (x91 * x94) + 2.0 * (x351 * pr26)) - x2 * x11 * x195
+                + mg * (2.0 * (x361 * x756) + 2.0 * (x358 * pr32)) + x407 * pr208
                 - x2
-                    * (x59 * x405 - 2.0 * (pr0 * pr94) - x407 * pr2 + x410 * pr22
-                        + x5 * (x190 + x191 - x402 - x1007)
+                    * (x59 * x408 - 2.0 * (pr0 * pr94) - x410 * pr2 + x413 * pr22
+                        + x5 * (x190 + x191 - x405 - x1008)
                         + x4
-                            * (x6 * x188 + x403 + x1006 + x1008
+                            * (x6 * x188 + x406 + x1007 + x1009
                                 - x7 * (2.0 * x189 + 2.0 * x211)
-                                + if11 * (2.0 * x21 + 2.0 * x291)))) - u4d * x1009
-        - u5d * x1010 + u7d * x1014 + u9d * x1016
-        - lam_4 * (x42 + x4 * ((pr212 * ir0 - x2 * x922) * pr43 + x1017)) + u1d * x767
-        + x11 * (x973 + x974) - x404 * x1005
-        + lam_5 * (x28 - x90 - (pr219 * ir0 - x1019 * pr124) * pr43)
+                                + if11 * (2.0 * x21 + 2.0 * x291)))) - u4d * x1010
+        - u5d * x1011 + u7d * x1015 + u9d * x1017
+        - lam_4 * (x42 + x4 * ((pr212 * ir0 - x2 * x923) * pr43 + x1018)) + u1d * x768
+        + x11 * (x974 + x975) - x407 * x1006
+        + lam_5 * (x28 - x90 - (pr219 * ir0 - x1020 * pr124) * pr43)
         + x2
-            * (x59 * x643 - x659 * pr0 - x664 * pr2
+            * (x59 * x645 - x661 * pr0 - x666 * pr2
                 - x5
-                    * (x138 - x184 + x185 - x209 + x241 - 2.0 * x556 - x557 + x589 + x590
-                        + x608 + x932) + x62 * x1002 + x4 * x1021));
+                    * (x138 - x184 + x185 - x209 + x241 - 2.0 * x558 - x559 + x591 + x592
+                        + x610 + x933) + x62 * x1003 + x4 * x1022));
     dq[23usize] = 0.0;
     let pr34 = x11 * x15;
     let pr123 = x4 * lam_5;
     dq[24usize] = me
-        * (x3 * (x448 * pr30 + x1022) + x228 * x469 - x341 * x772
-            - x2 * (x344 * x775 - x476 * pr30))
-        + mf * (d3 * (x498 * pr1 + x14 * x493) - x348 * x783 - x786 * pr67 + x780 * pr26)
-        + x15 * x580 - x11 * (x183 - x256 - x257 - x1023) - x11 * x588
-        - x15 * (x180 - x258 + x259 - x1024) - u2d * x814
+        * (x3 * (x451 * pr30 + x1023) + x228 * x472 - x344 * x773
+            - x2 * (x347 * x776 - x479 * pr30))
+        + mf * (d3 * (x501 * pr1 + x14 * x496) - x351 * x784 - x787 * pr67 + x781 * pr26)
+        + x15 * x582 - x11 * (x183 - x256 - x257 - x1024) - x11 * x590
+        - x15 * (x180 - x258 + x259 - x1025) - u2d * x815
         + u3d
             * (x15 * x188 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
-                + me * (2.0 * (x228 * x341) - 2.0 * (x344 * pr30))
-                + (2.0 * (x14 * x348) - 2.0 * (x94 * pr1)) * pr12) - u5d * x1043
-        + u7d * x1044 + lam_4 * (x43 + rf * (x674 + x1045 + x1046)) - u1d * x791
-        - x15 * x599 + x11 * (x265 + x1029) + u4d * x1041 + x1050 * pr123 - x1051 * pr18
-        - if22 * (x11 * x604 + x11 * u8d - x15 * x1033);
+                + me * (2.0 * (x228 * x344) - 2.0 * (x347 * pr30))
+                + (2.0 * (x14 * x351) - 2.0 * (x94 * pr1)) * pr12) - u5d * x1044
+        + u7d * x1045 + lam_4 * (x43 + rf * (x676 + x1046 + x1047)) - u1d * x792
+        - x15 * x601 + x11 * (x265 + x1030) + u4d * x1042 + x1051 * pr123 - x1052 * pr18
+        - if22 * (x11 * x606 + x11 * u8d - x15 * x1034);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x542 * pr0 - x392 * x535) + x355 * x801 - x803 * pr32 + x795 * pr47
-            + x1069 - x1070) - x1056 * pr22 - x406 * (x663 - x1057 - x1058 - x1059)
-        - x406 * x664
+        * (l6 * (x544 * pr0 - x395 * x537) + x358 * x802 - x804 * pr32 + x796 * pr47
+            + x1070 - x1071) - x1057 * pr22 - x409 * (x665 - x1058 - x1059 - x1060)
+        - x409 * x666
         - u3d
-            * (x404 * (2.0 * pr94 - pr135) + x406 * pr137 + x406 * x407
-                - (2.0 * x1015 - 2.0 * (x355 * x392)) * pr23) + u4d * x1063 - u9d * x1068
-        - u5d * x1067 - x404 * x1071;
+            * (x407 * (2.0 * pr94 - pr135) + x409 * pr137 + x409 * x410
+                - (2.0 * x1016 - 2.0 * (x358 * x395)) * pr23) + u4d * x1064 - u9d * x1069
+        - u5d * x1068 - x407 * x1072;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x267 - u1d * x396 + u2d * x373;
-    let pr221 = x6 * x922;
-    dq[30usize] = pr16 * pr234 - g * (x2 * x372 + pr93 - me * x364 - pr110) + x689 * pr44
+    dq[29usize] = x267 - u1d * x399 + u2d * x376;
+    let pr221 = x6 * x923;
+    dq[30usize] = pr16 * pr234 - g * (x2 * x375 + pr93 - me * x367 - pr110) + x691 * pr44
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr55
-            + x3.powi(2i32) * pr55) * pr39 + me * (x361 * x698 + x693 * pr5)
-        + mg * (x712 * pr20 - x369 * x708) - x59 * x906 + u1d * x714 - u2d * x807
-        - u3d * x913
+            + x3.powi(2i32) * pr55) * pr39 + me * (x364 * x700 + x695 * pr5)
+        + mg * (x714 * pr20 - x372 * x710) - x59 * x907 + u1d * x716 - u2d * x808
+        - u3d * x914
         + lam_5
-            * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1073)
-                + x3 * (rr - x28 + x41 - rf * pr221)) - mf * (x365 * x705 + x702 * pr7)
-        + x909 * pr0 + x910 * pr2
+            * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1074)
+                + x3 * (rr - x28 + x41 - rf * pr221)) - mf * (x368 * x707 + x704 * pr7)
+        + x910 * pr0 + x911 * pr2
         + lam_1
-            * (x26 - x462
+            * (x26 - x465
                 - rf
-                    * (2.0 * x683 - 2.0 * x918 - 5.0 * x919 - x1018
+                    * (2.0 * x685 - 2.0 * x919 - 5.0 * x920 - x1019
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr230 * ir0.powi(5i32)) + x1072
+                        + 3.0 * (pr230 * ir0.powi(5i32)) + x1073
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        + x5 * x923
-        + x4 * (x833 + x834 - x835 + x836 + x846 + x847 + x7 * x1075 + x6 * x1074);
+        + x5 * x924
+        + x4 * (x834 + x835 - x836 + x837 + x847 + x848 + x7 * x1076 + x6 * x1075);
     let pr249 = u1d * pr51;
     let pr250 = u2d * pr45;
     let pr214 = x3 * pr78;
-    dq[31usize] = -(x268 - x665 - mc * (x819 + x51 * x728) + x59 * x1002 - x659 * pr3
-        - x664 * pr10 + x762 * pr249 - x762 * pr250 - u3d * x1009
+    dq[31usize] = -(x268 - x667 - mc * (x820 + x51 * x729) + x59 * x1003 - x661 * pr3
+        - x666 * pr10 + x763 * pr249 - x763 * pr250 - u3d * x1010
         - u4d
             * (2.0 * (x46 * pr44)
                 + x4
@@ -5097,93 +5098,93 @@ pub fn dynamics_jacobian(
                         - x5
                             * (if11 * (2.0 * x327 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x361 * pr109) + 2.0 * (x365 * pr174) + 2.0 * (x369 * pr242)
-                + x62 * x410 + x59 * (x276 + x1076) + x412 * pr10
-                - 2.0 * (x59 * x62 * pr245) - (x277 + x1077) * pr2
+                + 2.0 * (x364 * pr109) + 2.0 * (x368 * pr174) + 2.0 * (x372 * pr242)
+                + x62 * x413 + x59 * (x276 + x1077) + x415 * pr10
+                - 2.0 * (x59 * x62 * pr245) - (x277 + x1078) * pr2
                 - x5 * (x139 + 2.0 * x140 - x271 + x275 - ie33 * x4 + x6 * x195))
-        + u5d * x1078 + u7d * x1079 - u9d * x1080 + x1084
-        + me * (x822 + x361 * x740 - x733 * pr5) + mf * (x823 + x365 * x749 - x746 * pr7)
-        - mg * (x825 - x760 * pr20 + x369 * x754) - x1004 * pr0 - x1005 * pr2
+        + u5d * x1079 + u7d * x1080 - u9d * x1081 + x1085
+        + me * (x823 + x364 * x741 - x734 * pr5) + mf * (x824 + x368 * x750 - x747 * pr7)
+        - mg * (x826 - x761 * pr20 + x372 * x755) - x1005 * pr0 - x1006 * pr2
         + lam_5
-            * (x1019 * pr57 * pr214
+            * (x1020 * pr57 * pr214
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x670 + x1019 * pr225) * pr43)
-                        - x15 * pr78 * ir0.powi(3i32))) + g * x3 * x762
+                    * (x23 + x4 * (d1 + x30 + (x672 + x1020 * pr225) * pr43)
+                        - x15 * pr78 * ir0.powi(3i32))) + g * x3 * x763
         + x4
-            * (x138 - x184 + x185 - x209 + x241 - 2.0 * x556 - x557 + x589 + x590 + x608
-                + x932 - x6 * x1081 - x7 * x1083) + x5 * x1021);
+            * (x138 - x184 + x185 - x209 + x241 - 2.0 * x558 - x559 + x591 + x592 + x610
+                + x933 - x6 * x1082 - x7 * x1084) + x5 * x1022);
     dq[32usize] = 0.0;
     let pr169 = rf * pr34;
     dq[33usize] = -(x4
-        * (x6 * (x182 - x256 - x257 - x265 + x587 + x1020 - x1023 - x1029) - x7 * x1089)
-        + me * (x361 * x775 - x448 * pr9 + x771 * pr5 - x476 * pr71 - g * x388)
-        + mf * (d3 * (x7 * (x778 - x779 - x5 * x497) - x6 * x485) + x365 * x786 + x1090)
-        + x5 * x1051 - x1091 + x1092
+        * (x6 * (x182 - x256 - x257 - x265 + x589 + x1021 - x1024 - x1030) - x7 * x1090)
+        + me * (x364 * x776 - x451 * pr9 + x772 * pr5 - x479 * pr71 - g * x391)
+        + mf * (d3 * (x7 * (x779 - x780 - x5 * x500) - x6 * x488) + x368 * x787 + x1091)
+        + x5 * x1052 - x1092 + x1093
         + u4d
             * ((x193 + 2.0 * x194 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
-                * pr1 + me * (2.0 * (x361 * pr71) - 2.0 * (x80.powi(2i32) * pr125))
-                - (2.0 * x30 - 2.0 * (x5 * x365)) * pr66) - u5d * x1085 + u7d * x1086
-        + x1093
+                * pr1 + me * (2.0 * (x364 * pr71) - 2.0 * (x80.powi(2i32) * pr125))
+                - (2.0 * x30 - 2.0 * (x5 * x368)) * pr66) - u5d * x1086 + u7d * x1087
+        + x1094
         + lam_5
-            * (pr169 * ir0.powi(3i32) - x1050 * pr25 - x3 * (x30 + rf * (x1087 + x1088)))
-        - u3d * x1041);
+            * (pr169 * ir0.powi(3i32) - x1051 * pr25 - x3 * (x30 + rf * (x1088 + x1089)))
+        - u3d * x1042);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (x34 * x541 - x35 * x803 + x523 * pr3) + x369 * x795 - x1096 + x1097
-            + x1098) + x1099 * pr0 - x59 * x1056 + u3d * x1063
+        * (l6 * (x34 * x543 - x35 * x804 + x525 * pr3) + x372 * x796 - x1097 + x1098
+            + x1099) + x1100 * pr0 - x59 * x1057 + u3d * x1064
         + u4d
-            * ((2.0 * x221 - x411 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x369 * pr3) + 2.0 * (x34 * pr20)) * pr23) + u5d * x1094
-        + u9d * x1095 - x1071 * pr2;
+            * ((2.0 * x221 - x414 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x372 * pr3) + 2.0 * (x34 * pr20)) * pr23) + u5d * x1095
+        + u9d * x1096 - x1072 * pr2;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x53) + u1d * x398
-        - u2d * x387);
-    let pr151 = u3 * x382;
-    let pr150 = u3 * x374;
-    dq[39usize] = -(x268 + x841 - x842 + x1084 + x1100 * pr4
-        + g * (mc * pr52 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1075
-        - mf * (x824 + x703 * pr100) - mg * (x710 * pr151 + x385 * x712) + x34 * x909
-        - x35 * x910 + x718 * pr249 - x718 * pr250 - u3d * x914
-        + lam_5 * (x2 * (x23 + x4 * x40) + x922 * pr214) + mc * (x820 + x687 * pr98)
-        + me * (x821 - x696 * pr150)
-        - lam_4 * (x1073 + rf * (x672 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1074);
+    dq[38usize] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x53) + u1d * x401
+        - u2d * x390);
+    let pr151 = u3 * x385;
+    let pr150 = u3 * x377;
+    dq[39usize] = -(x268 + x842 - x843 + x1085 + x1101 * pr4
+        + g * (mc * pr52 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1076
+        - mf * (x825 + x705 * pr100) - mg * (x712 * pr151 + x388 * x714) + x34 * x910
+        - x35 * x911 + x719 * pr249 - x719 * pr250 - u3d * x915
+        + lam_5 * (x2 * (x23 + x4 * x40) + x923 * pr214) + mc * (x821 + x689 * pr98)
+        + me * (x822 - x698 * pr150)
+        - lam_4 * (x1074 + rf * (x674 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1075);
     dq[40usize] = -(x244 + x245 - x246 + x247 - fcl * (d5 * x54 + d4_lateral * x52)
-        + x6 * x1083 + x34 * x1004 - x35 * x1005 + u1d * x763 + u2d * x810 - u3d * x1010
-        + u4d * x1078
+        + x6 * x1084 + x34 * x1005 - x35 * x1006 + u1d * x764 + u2d * x811 - u3d * x1011
+        + u4d * x1079
         - x2 * lam_1
             * (x28 - x90
-                + ((2.0 * x17 + 5.0 * x1018 - ir0.powi(3i32)
+                + ((2.0 * x17 + 5.0 * x1019 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x671)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x673)
                     * pr43)
         - lam_4
             * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
-                + x5 * x1102) + mc * (x926 + x927 - x46 * x423 + x49 * x727)
-        + me * (x928 + x929 - x374 * x739 - x344 * x469)
-        + mf * (x930 + x931 - x91 * x748 - x94 * x493)
-        - mg * (x382 * x757 + x382 * x541 + x385 * x1101)
-        - x3 * lam_5 * (x41 - x4 * x1102) - x7 * x1081
-        - g * (mc * pr117 + me * x2 * x374 + mf * x2 * x91 + x2 * mg * x382));
+                + x5 * x1103) + mc * (x927 + x928 - x46 * x426 + x49 * x728)
+        + me * (x929 + x930 - x377 * x740 - x347 * x472)
+        + mf * (x931 + x932 - x91 * x749 - x94 * x496)
+        - mg * (x385 * x758 + x385 * x543 + x388 * x1102)
+        - x3 * lam_5 * (x41 - x4 * x1103) - x7 * x1082
+        - g * (mc * pr117 + me * x2 * x377 + mf * x2 * x91 + x2 * mg * x385));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x182 - x256 - x257 - x265 + x587 + x1020 - x1023 - x1029 + g * pr12 * pr18)
-        + x6 * x1089 + mf * ((x5 * x493 - x4 * x485) * pr7 - x91 * x783 - x94 * x780)
-        - u1d * x788 - u2d * x815 + u3d * x1043 - u4d * x1085
+        * (x182 - x256 - x257 - x265 + x589 + x1021 - x1024 - x1030 + g * pr12 * pr18)
+        + x6 * x1090 + mf * ((x5 * x496 - x4 * x488) * pr7 - x91 * x784 - x94 * x781)
+        - u1d * x789 - u2d * x816 + u3d * x1044 - u4d * x1086
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
-                + (2.0 * (x5 * x374) - 2.0 * (x4 * x344)) * pr81
-                - (2.0 * x1011 - 2.0 * x1012) * pr66) - u7d * x1103 + x1105
-        - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1050) - lam_5 * x1050 * pr8
-        - me * (x1022 - (x5 * x469 - x4 * x448) * pr5 + x374 * x772 - x1104));
+                + (2.0 * (x5 * x377) - 2.0 * (x4 * x347)) * pr81
+                - (2.0 * x1012 - 2.0 * x1013) * pr66) - u7d * x1104 + x1106
+        - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1051) - lam_5 * x1051 * pr8
+        - me * (x1023 - (x5 * x472 - x4 * x451) * pr5 + x377 * x773 - x1105));
     dq[43usize] = 0.0;
     let pr95 = x34 * x35;
     dq[44usize] = -(mg
-        * (x382 * x801 - x535 * pr50 - x541 * pr29 + x385 * x803 - x1107 + u1d * x805
-            + u2d * x817) + x34 * x1099 + x35 * x1071 - u4d * x1094
+        * (x385 * x802 - x537 * pr50 - x543 * pr29 + x388 * x804 - x1108 + u1d * x806
+            + u2d * x818) + x34 * x1100 + x35 * x1072 - u4d * x1095
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
-                - mg * (2.0 * x1064 - 2.0 * (x382 * pr50))) + u9d * x1106 + u3d * x1067);
+                - mg * (2.0 * x1065 - 2.0 * (x385 * pr50))) + u9d * x1107 + u3d * x1068);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
@@ -5195,67 +5196,67 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x400 + u2d * x390);
+    dq[56usize] = -(u1d * x403 + u2d * x393);
     let pr216 = x4 * lam_4;
     let pr255 = x80 * pr21;
     let pr189 = g * x80;
-    dq[57usize] = x876 - x877 - x878 + x887 + x1091 - x1092 - x1093
-        + u3 * (x874 - x875 - x885 + x886) + u3d * x916
+    dq[57usize] = x877 - x878 - x879 + x888 + x1092 - x1093 - x1094
+        + u3 * (x875 - x876 - x886 + x887) + u3d * x917
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr34 * ir0 + x5 * pr37 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr127 * ir0.powi(3i32)))
         - rf * (pr221 - x2 * ir0 - x3 * pr37 * ir0.powi(3i32)) * pr216
-        - mf * (x1090 + d3 * (x7 * (x703 * pr21 + x5 * x702) + x6 * x705))
-        - me * (x7 * (x696 * pr255 - x693 * pr28) - x698 * pr9 + x14 * pr189);
-    dq[58usize] = x963 + x964 + x965 - x1105 + u1d * x765 + u2d * x812 - u3d * x1014
-        - u4d * x1079
+        - mf * (x1091 + d3 * (x7 * (x705 * pr21 + x5 * x704) + x6 * x707))
+        - me * (x7 * (x698 * pr255 - x695 * pr28) - x700 * pr9 + x14 * pr189);
+    dq[58usize] = x964 + x965 + x966 - x1106 + u1d * x766 + u2d * x813 - u3d * x1015
+        - u4d * x1080
         - lam_4
             * (x5 * pr7
                 + rf
-                    * ((x6 * x1019 - pr212 * ir0.powi(3i32)) * pr124
-                        + x5 * (x672 - x673)))
+                    * ((x6 * x1020 - pr212 * ir0.powi(3i32)) * pr124
+                        + x5 * (x674 - x675)))
         + (x89
             + rf
                 * (x17
-                    + (pr219 * ir0.powi(3i32) - x1108
+                    + (pr219 * ir0.powi(3i32) - x1109
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
-                    - x3 * pr88 * ir0)) * pr123 + if11 * (x128 - x976 - x977)
+                    - x3 * pr88 * ir0)) * pr123 + if11 * (x128 - x977 - x978)
         - mf
             * (d3
-                * (x6 * x749
-                    - x7 * (x4 * (x480 - x483 + x747) + x5 * (x492 + x744 + x745)))
+                * (x6 * x750
+                    - x7 * (x4 * (x483 - x486 + x748) + x5 * (x495 + x745 + x746)))
                 + pr106 * pr209)
         - me
-            * (x1104
-                + x7 * (x4 * (x80 * x739 - x80 * x448) + x5 * (x80 * x469 - x80 * x733))
-                + x740 * pr9) - x1110 * pr48 - x1109 * pr53;
+            * (x1105
+                + x7 * (x4 * (x80 * x740 - x80 * x451) + x5 * (x80 * x472 - x80 * x734))
+                + x741 * pr9) - x1111 * pr48 - x1110 * pr53;
     dq[59usize] = 0.0;
     let pr229 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x260 - x261 - x1026 - x1027 + x1035 - x1036
+    dq[60usize] = -(x260 - x261 - x1027 - x1028 + x1036 - x1037
         - me
-            * (x6 * (x469 * pr36 + x448 * pr28 - x80 * x775)
-                - x7 * (x772 * pr36 + x771 * pr28 - x80 * x476) + x11 * pr189)
+            * (x6 * (x472 * pr36 + x451 * pr28 - x80 * x776)
+                - x7 * (x773 * pr36 + x772 * pr28 - x80 * x479) + x11 * pr189)
         - mf
             * (x11 * pr106
                 + d3
-                    * (x6 * (x4 * x493 + x5 * x485 - x784 - x785)
-                        + x7 * (x92 - x495 - x496 - x4 * x783 - x5 * x780))) + u2d * x816
-        - u3d * x1044 + u4d * x1086 - u5d * x1103
+                    * (x6 * (x4 * x496 + x5 * x488 - x785 - x786)
+                        + x7 * (x92 - x498 - x499 - x4 * x784 - x5 * x781))) + u2d * x817
+        - u3d * x1045 + u4d * x1087 - u5d * x1104
         - lam_1
             * (x26
                 - rf
-                    * (2.0 * x683 - x1018 + x1072 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x685 - x1019 + x1073 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr229 * ir0.powi(5i32)) - 5.0 * (pr229 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x30 + rf * (x1087 + x1088 - x3 * pr34 * ir0.powi(3i32))) * pr216
+        - (x30 + rf * (x1088 + x1089 - x3 * pr34 * ir0.powi(3i32))) * pr216
         - lam_5
             * (x25
                 - rf
                     * (pr37 * ir0 + x5 * pr34 * ir0.powi(3i32) - pr90 * ir0
-                        - x15.powi(2i32) * pr90 * ir0.powi(3i32))) + u1d * x790);
+                        - x15.powi(2i32) * pr90 * ir0.powi(3i32))) + u1d * x791);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
@@ -5264,9 +5265,9 @@ pub fn dynamics_jacobian(
     let pr257 = lam_5 * pr1;
     dq[66usize] = -(rf
         * (pr37 * pr257 * ir0.powi(3i32)
-            - lam_4 * (x670 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x869 - x883 + x14 * u3d));
-    dq[67usize] = -(x1082
+            - lam_4 * (x672 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x870 - x884 + x14 * u3d));
+    dq[67usize] = -(x1083
         + x7
             * (rf
                 * (x4
@@ -5277,140 +5278,140 @@ pub fn dynamics_jacobian(
     dq[68usize] = 0.0;
     dq[69usize] = -(rf
         * ((x6 * ir0 - x7 * pr34 * ir0.powi(3i32)) * pr123
-            - lam_4 * (x1108 + x14 * pr34 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr15 + x7 * u5d - x171 + x1030 + x1031 + x1032));
+            - lam_4 * (x1109 + x14 * pr34 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr15 + x7 * u5d - x171 + x1031 + x1032 + x1033));
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
-    dq[74usize] = mg * (x1069 - x1070);
-    dq[75usize] = -(x902 + x903 + x904 - x905
-        + mg * (x1096 - x1097 - x1098 - l6 * (x34 * x708 + x712 * pr3 + x710 * pr73))
-        + u3d * x917);
-    dq[76usize] = -(x997 + x998 + x999 - x1000 - x1001 + u3d * x1016 - u4d * x1080
+    dq[74usize] = mg * (x1070 - x1071);
+    dq[75usize] = -(x903 + x904 + x905 - x906
+        + mg * (x1097 - x1098 - x1099 - l6 * (x34 * x710 + x714 * pr3 + x712 * pr73))
+        + u3d * x918);
+    dq[76usize] = -(x998 + x999 + x1000 - x1001 - x1002 + u3d * x1017 - u4d * x1081
         - mg
-            * (x1107 + l6 * ((x536 + x537 + x756) * pr0 + x1101 * pr3 - x34 * x754)
-                - x766 * pr128 - x813 * pr129));
+            * (x1108 + l6 * ((x538 + x539 + x757) * pr0 + x1102 * pr3 - x34 * x755)
+                - x767 * pr128 - x814 * pr129));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    dq[80usize] = k9 - x1052 - x1053 - x1054 - x1055 - u3d * x1068 - u5d * x1106
-        + u4d * x1095
+    dq[80usize] = k9 - x1053 - x1054 - x1055 - x1056 - u3d * x1069 - u5d * x1107
+        + u4d * x1096
         - mg
             * (l6
-                * (x34 * x795 - x541 * pr10 + x803 * pr3 + x535 * pr2 + x801 * pr0
-                    - x35 * x523) + x806 * pr128 - x818 * pr129
+                * (x34 * x796 - x543 * pr10 + x804 * pr3 + x537 * pr2 + x802 * pr0
+                    - x35 * x525) + x807 * pr128 - x819 * pr129
                 + l6.powi(2i32) * u9d
                     * (2.0 * pr95 - 2.0 * (x62.powi(2i32) * pr95)
                         - 2.0 * (x59.powi(2i32) * pr95)) + g * pr239);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x1112 - x0 * x1114)
-        - (2.0 * (x0 * pr11) - 2.0 * pr198) * pr39 + me * (x1 * x1115 - x0 * x1117)
-        + mf * (x1 * x1118 - x0 * x1120) - mg * (x0 * x1121 + x1 * x1122);
-    du[3usize] = mc * (x1 * x1125 + x1124 * pr40)
-        - (2.0 * pr193 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1129 + x1127 * pr40)
-        + mf * (x1 * x1134 + x1131 * pr40) + mg * (x1 * x1138 - x1136 * pr40);
-    du[4usize] = -(mc * (x1 * x1141 + x0 * x1140) - me * (x1 * x1147 - x0 * x1145)
-        - mf * (x1 * x1152 - x0 * x1150) + mg * (x1 * x1159 - x0 * x1157));
+    du[2usize] = mc * (x1 * x1113 - x0 * x1115)
+        - (2.0 * (x0 * pr11) - 2.0 * pr198) * pr39 + me * (x1 * x1116 - x0 * x1118)
+        + mf * (x1 * x1119 - x0 * x1121) - mg * (x0 * x1122 + x1 * x1123);
+    du[3usize] = mc * (x1 * x1126 + x1125 * pr40)
+        - (2.0 * pr193 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1130 + x1128 * pr40)
+        + mf * (x1 * x1135 + x1132 * pr40) + mg * (x1 * x1139 - x1137 * pr40);
+    du[4usize] = -(mc * (x1 * x1142 + x0 * x1141) - me * (x1 * x1148 - x0 * x1146)
+        - mf * (x1 * x1153 - x0 * x1151) + mg * (x1 * x1160 - x0 * x1158));
     du[5usize] = 0.0;
-    let pr65 = d3 * x1166;
-    du[6usize] = me * (x1 * x1164 - x0 * x1162) + mf * (x1 * x1168 - x0 * pr65);
+    let pr65 = d3 * x1167;
+    du[6usize] = me * (x1 * x1165 - x0 * x1163) + mf * (x1 * x1169 - x0 * pr65);
     du[7usize] = 0.0;
-    let pr92 = l6 * x1170;
-    du[8usize] = -(mg * (x1 * x1172 - x0 * pr92));
+    let pr92 = l6 * x1171;
+    du[8usize] = -(mg * (x1 * x1173 - x0 * pr92));
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = -(mc * (x1 * x1114 + x0 * x1112)
-        + (2.0 * (x1 * pr11) + 2.0 * pr192) * pr39 + me * (x1 * x1117 + x0 * x1115)
-        + mf * (x1 * x1120 + x0 * x1118) + mg * (x1 * x1121 - x0 * x1122));
-    du[12usize] = mc * (x1124 * pr41 - x0 * x1125)
-        - (2.0 * pr199 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1129 - x1127 * pr41)
-        - mf * (x0 * x1134 - x1131 * pr41) - mg * (x0 * x1138 + x1136 * pr41);
-    du[13usize] = mc * (x0 * x1141 - x1 * x1140) + mg * (x0 * x1159 + x1 * x1157)
-        - me * (x1 * x1145 + x0 * x1147) - mf * (x1 * x1150 + x0 * x1152);
+    du[11usize] = -(mc * (x1 * x1115 + x0 * x1113)
+        + (2.0 * (x1 * pr11) + 2.0 * pr192) * pr39 + me * (x1 * x1118 + x0 * x1116)
+        + mf * (x1 * x1121 + x0 * x1119) + mg * (x1 * x1122 - x0 * x1123));
+    du[12usize] = mc * (x1125 * pr41 - x0 * x1126)
+        - (2.0 * pr199 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1130 - x1128 * pr41)
+        - mf * (x0 * x1135 - x1132 * pr41) - mg * (x0 * x1139 + x1137 * pr41);
+    du[13usize] = mc * (x0 * x1142 - x1 * x1141) + mg * (x0 * x1160 + x1 * x1158)
+        - me * (x1 * x1146 + x0 * x1148) - mf * (x1 * x1151 + x0 * x1153);
     du[14usize] = 0.0;
-    du[15usize] = -(me * (x0 * x1164 + x1 * x1162) + mf * (x0 * x1168 + x1 * pr65));
+    du[15usize] = -(me * (x0 * x1165 + x1 * x1163) + mf * (x0 * x1169 + x1 * pr65));
     du[16usize] = 0.0;
-    du[17usize] = mg * (x0 * x1172 + x1 * pr92);
+    du[17usize] = mg * (x0 * x1173 + x1 * pr92);
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x3 * x925 + x62 * x1235
-            - x5 * (x287 + x1176 - x1177 - x1178 - x1179 + x1184 - x1185) - x4 * x1238)
-        + mc * (x1114 * pr86 - x46 * x1112) + me * (x341 * x1117 - x344 * x1115)
-        + mf * (x348 * x1120 - x94 * x1118) + mg * (x355 * x1121 + x358 * x1122)
-        + x3 * (x2 * x840 + x1180 - x1181) + x11 * (x295 + x296 - x1200 - x1201 - x1202)
-        + x15 * (x298 + x299 - x300 - x301 + x1205) + x1214 * pr56 + x406 * x1236
-        - x11 * (x1212 + x1213) - x404 * x1237;
+        * (x3 * x926 + x62 * x1236
+            - x5 * (x287 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186) - x4 * x1239)
+        + mc * (x1115 * pr86 - x46 * x1113) + me * (x344 * x1118 - x347 * x1116)
+        + mf * (x351 * x1121 - x94 * x1119) + mg * (x358 * x1122 + x361 * x1123)
+        + x3 * (x2 * x841 + x1181 - x1182) + x11 * (x295 + x296 - x1201 - x1202 - x1203)
+        + x15 * (x298 + x299 - x300 - x301 + x1206) + x1215 * pr56 + x409 * x1237
+        - x11 * (x1213 + x1214) - x407 * x1238;
     du[21usize] = x2
-        * (x62 * x1273 + 2.0 * x1277 - x5 * (x304 - x305 - x312 - x1240 + x1241 + x1243)
-            - x4 * x1276) + mc * (x1113 * pr253 - x46 * pr262 - x1124 * pr254)
-        + mg * (x1136 * pr149 - x1135 * pr47 + x1137 * pr32)
-        + x11 * (x313 - x314 - x1249 + x1250 - x1251)
-        + x15 * (x317 + x318 - x319 - x320 + x1253) + x11 * (x1257 - x1258)
-        + x1259 * pr56 + x406 * x1274
-        - me * (x1128 * pr68 + x1126 * pr27 + x1127 * pr148)
-        - mf * (x1130 * pr26 + x1131 * pr101 - x1133 * pr67) - x404 * x1275
+        * (x62 * x1273 + 2.0 * x1277 - x5 * (x304 - x305 - x312 - x1241 + x1242 + x1244)
+            - x4 * x1276) + mc * (x1114 * pr253 - x46 * pr262 - x1125 * pr254)
+        + mg * (x1137 * pr149 - x1136 * pr47 + x1138 * pr32)
+        + x11 * (x313 - x314 - x1250 + x1251 - x1252)
+        + x15 * (x317 + x318 - x319 - x320 + x1254) + x11 * (x1258 - x1259)
+        + x1260 * pr56 + x409 * x1274
+        - me * (x1129 * pr68 + x1127 * pr27 + x1128 * pr148)
+        - mf * (x1131 * pr26 + x1132 * pr101 - x1134 * pr67) - x407 * x1275
         - x3 * (x307 - x308 - x309 - x310 + x311 + x337);
     du[22usize] = x2
         * (x62 * x1298 - x5 * (x133 - 2.0 * x134 - x242 - x322 - x323) - x4 * x1301)
-        + mc * (x46 * pr205 + x1140 * pr86 + x1139 * pr52)
-        + me * (x341 * x1145 + x1146 * pr68 - x1144 * pr27)
-        + mf * (x348 * x1150 + x1151 * pr67 - x1149 * pr26)
-        - mg * (x355 * x1157 - x1158 * pr32 - x1154 * pr47) - x11 * (x328 - x1288)
-        - x406 * x1299 + x11 * (x1281 + x1282 + x1283) - x15 * (x1284 + x1285)
-        - pr56 * pr89 + x404 * x1300;
+        + mc * (x46 * pr205 + x1141 * pr86 + x1140 * pr52)
+        + me * (x344 * x1146 + x1147 * pr68 - x1145 * pr27)
+        + mf * (x351 * x1151 + x1152 * pr67 - x1150 * pr26)
+        - mg * (x358 * x1158 - x1159 * pr32 - x1155 * pr47) - x11 * (x328 - x1288)
+        - x409 * x1299 + x11 * (x1281 + x1282 + x1283) - x15 * (x1284 + x1285)
+        - pr56 * pr89 + x407 * x1300;
     du[23usize] = x336;
-    du[24usize] = me * (x341 * x1162 - x1163 * pr68 - x1161 * pr27)
-        + mf * (x348 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x176 - x330 + x1303)
+    du[24usize] = me * (x344 * x1163 - x1164 * pr68 - x1162 * pr27)
+        + mf * (x351 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x176 - x330 + x1303)
         + x15 * (x173 + 2.0 * x174 - x331 - x1306) - x1307 * pr114 - x11 * (x207 - x1308)
         - x1305 * pr56;
     du[25usize] = -(x11 * x1309 - x1310 * pr18);
-    du[26usize] = -(mg * (x355 * pr92 - pr32 * pr132 - pr47 * pr131) - x1312 * pr137
-        + x406 * x1313 + x404 * x1314);
+    du[26usize] = -(mg * (x358 * pr92 - pr32 * pr132 - pr47 * pr131) - x1312 * pr137
+        + x409 * x1313 + x407 * x1314);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = -(x5 * x1238 + x2 * (2.0 * x1277 + x1112 * pr44)
-        + me * (x1115 * pr206 - x1115 * pr121) + mf * (x1118 * pr207 - x1118 * pr122)
-        - x59 * x1235 - x1122 * pr93 + x1236 * pr0 + x1237 * pr2
+    du[29usize] = -(x5 * x1239 + x2 * (2.0 * x1277 + x1113 * pr44)
+        + me * (x1116 * pr206 - x1116 * pr121) + mf * (x1119 * pr207 - x1119 * pr122)
+        - x59 * x1236 - x1123 * pr93 + x1237 * pr0 + x1238 * pr2
         - x4
-            * (x287 + x1176 - x1177 - x1178 - x1179 + x1184 - x1185 - x7 * x1317
+            * (x287 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186 - x7 * x1317
                 + x6 * x1315));
     du[30usize] = x4
-        * (x304 - x305 - x312 - x1240 + x1241 + x1243 + x6 * x1318 - x7 * x1320)
-        + pr44 * pr163 - me * (x361 * x1128 - x1126 * pr5)
-        - mg * (x369 * x1135 - x1137 * pr20) + x59 * x1273
-        + mf * (x1130 * pr7 + x365 * x1133) - x1274 * pr0 - x1275 * pr2 - x5 * x1276;
+        * (x304 - x305 - x312 - x1241 + x1242 + x1244 + x6 * x1318 - x7 * x1320)
+        + pr44 * pr163 - me * (x364 * x1129 - x1127 * pr5)
+        - mg * (x372 * x1136 - x1138 * pr20) + x59 * x1273
+        + mf * (x1131 * pr7 + x368 * x1134) - x1274 * pr0 - x1275 * pr2 - x5 * x1276;
     du[31usize] = x278 * pr44
         + x4 * (x133 - 2.0 * x134 - x242 - x322 - x323 + x7 * x1322 - x6 * x1321)
-        + me * (x361 * x1146 + x1144 * pr5) + mf * (x365 * x1151 + x1149 * pr7)
-        + mg * (x1158 * pr20 + x369 * x1154) + x59 * x1298 + x1299 * pr0 + x1300 * pr2
+        + me * (x364 * x1147 + x1145 * pr5) + mf * (x368 * x1152 + x1150 * pr7)
+        + mg * (x1159 * pr20 + x372 * x1155) + x59 * x1298 + x1299 * pr0 + x1300 * pr2
         - x5 * x1301;
     du[32usize] = -(id22 * x127);
-    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324) + me * (x361 * x1163 - x1161 * pr5)
-        + mf * (x365 * pr96 - d3.powi(2i32) * x7 * x1165) + x1307 * pr113);
+    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324) + me * (x364 * x1164 - x1162 * pr5)
+        + mf * (x368 * pr96 - d3.powi(2i32) * x7 * x1166) + x1307 * pr113);
     du[34usize] = -(x1309 * pr15 - x5 * x1310);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1171 + x369 * pr131) + x1312 * pr136
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1172 + x372 * pr131) + x1312 * pr136
         + x1313 * pr0 - x1314 * pr2;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
-    du[38usize] = x1180 - x1181 + x2 * x1100 + x6 * x1317 + x7 * x1315
-        - mc * (x49 * x1114 + x1112 * pr52) - me * (x374 * x1117 + x1115 * pr27)
-        - mf * (x91 * x1120 + x1118 * pr26) - mg * (x382 * x1121 - x1122 * pr120)
-        + x34 * x1236 - x35 * x1237;
+    du[38usize] = x1181 - x1182 + x2 * x1101 + x6 * x1317 + x7 * x1315
+        - mc * (x49 * x1115 + x1113 * pr52) - me * (x377 * x1118 + x1116 * pr27)
+        - mf * (x91 * x1121 + x1119 * pr26) - mg * (x385 * x1122 - x1123 * pr120)
+        + x34 * x1237 - x35 * x1238;
     du[39usize] = -(x307 - x308 - x309 - x310 + x311 + x337
-        + mc * (x1123 * pr102 - x1124 * pr98) + me * (x344 * x1126 - x1127 * pr150)
-        + mf * (x94 * x1130 - x1131 * pr100) + mg * (x1136 * pr151 - x385 * x1137)
+        + mc * (x1124 * pr102 - x1125 * pr98) + me * (x347 * x1127 - x1128 * pr150)
+        + mf * (x94 * x1131 - x1132 * pr100) + mg * (x1137 * pr151 - x388 * x1138)
         - x34 * x1274 + x35 * x1275 - x7 * x1318 - x6 * x1320);
-    du[40usize] = -(x6 * x1322 + x7 * x1321 + mc * (x49 * x1140 - x46 * x1139)
-        + me * (x374 * x1145 + x344 * x1144) + mf * (x91 * x1150 + x94 * x1149)
-        - mg * (x382 * x1157 + x385 * x1158) + x34 * x1299 - x35 * x1300);
+    du[40usize] = -(x6 * x1322 + x7 * x1321 + mc * (x49 * x1141 - x46 * x1140)
+        + me * (x377 * x1146 + x347 * x1145) + mf * (x91 * x1151 + x94 * x1150)
+        - mg * (x385 * x1158 + x388 * x1159) + x34 * x1299 - x35 * x1300);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1323 + me * (x374 * x1162 + x344 * x1161)
+    du[42usize] = -(x7 * x1323 + me * (x377 * x1163 + x347 * x1162)
         + mf * (x91 * pr65 + x94 * pr80) - x6 * x1324);
     du[43usize] = -(x7 * x1309);
-    du[44usize] = mg * (x382 * pr92 + x385 * pr132) - x34 * x1313 - x35 * x1314;
+    du[44usize] = mg * (x385 * pr92 + x388 * pr132) - x34 * x1313 - x35 * x1314;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
     du[47usize] = x336;
@@ -5422,19 +5423,19 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x302 + x303 - x1207 + x1208 + x1209 + x1216 - x1217
-        - me * (x7 * (x1117 * pr36 + x80 * x1115 * pr19) - x1115 * pr119)
-        - (x7 * (x4 * x1120 + x1118 * pr19) - x1118 * pr57) * pr12);
-    du[57usize] = -(x321 + x1254 - x1255 - x1260 - x4 * (x7 * x1109 + x6 * x1110)
-        - me * (x7 * (x1126 * pr28 - x1127 * pr255) - x1128 * pr9)
-        - (x7 * (x5 * x1130 - x1131 * pr21) + x6 * x1133) * pr12);
-    du[58usize] = x1286 + x1287 - x6 * x1109
-        + me * (x7 * (x1145 * pr36 + x1144 * pr28) + x1146 * pr9)
-        + (x7 * (x4 * x1150 + x5 * x1149) + x6 * x1151) * pr12
+    du[56usize] = -(x302 + x303 - x1208 + x1209 + x1210 + x1217 - x1218
+        - me * (x7 * (x1118 * pr36 + x80 * x1116 * pr19) - x1116 * pr119)
+        - (x7 * (x4 * x1121 + x1119 * pr19) - x1119 * pr57) * pr12);
+    du[57usize] = -(x321 + x1255 - x1256 - x1261 - x4 * (x7 * x1110 + x6 * x1111)
+        - me * (x7 * (x1127 * pr28 - x1128 * pr255) - x1129 * pr9)
+        - (x7 * (x5 * x1131 - x1132 * pr21) + x6 * x1134) * pr12);
+    du[58usize] = x1286 + x1287 - x6 * x1110
+        + me * (x7 * (x1146 * pr36 + x1145 * pr28) + x1147 * pr9)
+        + (x7 * (x4 * x1151 + x5 * x1150) + x6 * x1152) * pr12
         + if11 * (2.0 * x116 - x168 + x205 - x1280) + x7 * (x176 + x207 - pr111 - x332);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1307
-        - me * (x7 * (x1162 * pr36 + x1161 * pr28) - x1163 * pr9)
+        - me * (x7 * (x1163 * pr36 + x1162 * pr28) - x1164 * pr9)
         - (x7 * (x4 * pr65 + x5 * pr80) - x6 * pr96) * pr12);
     du[61usize] = x1310;
     du[62usize] = 0.0;
@@ -5449,17 +5450,17 @@ pub fn dynamics_jacobian(
     du[71usize] = 0.0;
     du[72usize] = 0.0;
     du[73usize] = 0.0;
-    du[74usize] = x1230 + x1231 - x1232 + x1233 + x1234
-        - (x1121 * pr0 + x392 * x1122) * pr23;
+    du[74usize] = x1231 + x1232 - x1233 + x1234 + x1235
+        - (x1122 * pr0 + x395 * x1123) * pr23;
     du[75usize] = x1268 - x1269 + x1270 - x1271 - x1272
-        + (x34 * x1135 - x1136 * pr73 + x1137 * pr3) * pr23;
+        + (x34 * x1136 - x1137 * pr73 + x1138 * pr3) * pr23;
     du[76usize] = x1293 - x1294 + x1295 + x1296 + x1297
-        - (x34 * x1154 - x1158 * pr3 - x1157 * pr0) * pr23;
+        - (x34 * x1155 - x1159 * pr3 - x1158 * pr0) * pr23;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
     du[79usize] = 0.0;
     du[80usize] = c9 + ig31 * x1312
-        - (x1169 * pr58 - x1171 * pr50 - x1170 * pr29) * pr23;
+        - (x1170 * pr58 - x1172 * pr50 - x1171 * pr29) * pr23;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -6426,6 +6427,1098 @@ pub fn acceleration_constraint_jacobian(
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1775 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 81usize],
+    k_u: &mut [f64; 81usize],
+    r_q: &mut [f64; 81usize],
+    r_u: &mut [f64; 81usize],
+    r_r: &mut [f64; 45usize],
+    g_q: &mut [f64; 45usize],
+    c_q: &mut [f64; 45usize],
+    c_u: &mut [f64; 45usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4_lateral = p[26usize];
+    let d5 = p[27usize];
+    let fcl = r[3usize];
+    let d4_lean = p[28usize];
+    let l5 = p[29usize];
+    let l6 = p[30usize];
+    let lam_ = p[31usize];
+    let mg = p[32usize];
+    let ig11 = p[33usize];
+    let ig22 = p[34usize];
+    let ig33 = p[35usize];
+    let ig31 = p[36usize];
+    let k9 = p[37usize];
+    let c9 = p[38usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let u9d = a[8usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = d4_lean * x5;
+    let x7 = d4_lean * x4;
+    let pr6 = u5 * x0;
+    let x8 = d2 * pr6;
+    let x9 = l1 * x0;
+    let x10 = l2 * x1;
+    let x11 = x9 + x10;
+    let x12 = l2 * x0;
+    let x13 = l1 * x1;
+    let x14 = x12 - x13;
+    let x15 = rr - x12 + x13;
+    let x16 = x0 * x4;
+    let x17 = x1 * x5;
+    let x18 = x16 + x17;
+    let x19 = x0 * x5;
+    let x20 = x1 * x4;
+    let x21 = x19 - x20;
+    let x22 = x11.powi(2i32);
+    let x23 = l4 * x1;
+    let x24 = l4 * x0;
+    let x25 = d2 + l4;
+    let x26 = d3 + l3;
+    let x27 = x0 * x25;
+    let x28 = x1 * x25;
+    let pr3 = u5 * x1;
+    let x29 = d2 * pr3;
+    let x30 = l5 * x18;
+    let x31 = l5 * x21;
+    let x32 = l5 * x4;
+    let x33 = l5 * x5;
+    let x34 = ic11 * x0;
+    let x35 = ic31 * x1;
+    let x36 = ic31 * x0;
+    let x37 = ic33 * x1;
+    let x38 = ie31 * x1;
+    let x39 = ie33 * x1;
+    let x40 = ig11 * x18;
+    let x41 = ig31 * x18;
+    let x42 = x0 * d4_lateral + x1 * d5;
+    let x43 = x0 * d5;
+    let x44 = x1 * d4_lateral;
+    let x45 = if22 * u8d;
+    let x46 = ic11 * x1;
+    let x47 = ic33 * x0;
+    let x48 = ie31 * x0;
+    let x49 = ie33 * x0;
+    let x50 = ig11 * x21;
+    let x51 = ig31 * x21;
+    let x52 = ie11 * x0;
+    let x53 = x5 * x18;
+    let x54 = x4 * x18;
+    let x55 = l3 * x0;
+    let x56 = l3 * x1;
+    let x57 = l6 * x18;
+    let x58 = l6 * x4;
+    let x59 = l6 * x5;
+    let x60 = l6 * x21;
+    let pr38 = mc * x11;
+    let x61 = pr38;
+    let x62 = d1 + d3 + l3;
+    let x63 = x1 * x62;
+    let x64 = x27 - x63;
+    let x65 = x0 * x62;
+    let x66 = x28 + x65;
+    let x67 = d1 + d3;
+    let x68 = x1 * x67;
+    let x69 = x3 - x68;
+    let x70 = x0 * x67;
+    let x71 = x2 + x70;
+    let x72 = x7 + x33 + x58;
+    let x73 = x6 - x32 + x59;
+    let pr26 = me * x26;
+    let pr10 = d3 * mf;
+    let x74 = pr26 + pr10;
+    let pr12 = me * x66;
+    let x75 = pr12;
+    let pr15 = mf * x71;
+    let x76 = pr15;
+    let pr69 = mc * x14;
+    let x77 = pr69;
+    let x78 = me * x64;
+    let x79 = mf * x69;
+    let x80 = u5 + u8;
+    let pr8 = u3 * x21;
+    let x81 = pr8;
+    let pr5 = u3 * x18;
+    let x82 = pr5;
+    let x83 = ie11 * x1;
+    let x84 = x48 - x83;
+    let x85 = x38 - x49;
+    let x86 = x41 + x50;
+    let x87 = ig33 * x18;
+    let x88 = x51 + x87;
+    let x89 = x14 * x15;
+    let x90 = fcl * (x43 - x44);
+    let x91 = x38 + x52;
+    let x92 = x18 * x86;
+    let x93 = x40 - x51;
+    let x94 = x21 * x93;
+    let x95 = ig33 * x21;
+    let x96 = x41 - x95;
+    let x97 = x18 * x96;
+    let x98 = x14 * pr38;
+    let x99 = x21 * x88;
+    let x100 = x18 * x93;
+    let x101 = x21 * x96;
+    let x102 = x64 * pr26;
+    let x103 = x69 * pr10;
+    let x104 = d3 - rf * x1;
+    let x105 = ig22 * x18;
+    let x106 = fcl * x42;
+    let x107 = x26 * pr12;
+    let x108 = x71 * pr10;
+    let pr76 = lam_1 * x104;
+    let x109 = pr76;
+    let pr73 = ig22 * x21;
+    let x110 = pr73;
+    let x111 = lam_5 * x71;
+    let pr24 = rf * x0;
+    let x112 = lam_5 * pr24;
+    let x113 = x62 * pr3;
+    let x114 = x62 * pr6;
+    let pr29 = u3 * x69;
+    let x115 = pr29;
+    let x116 = x67 * pr3;
+    let x117 = x67 * pr6;
+    let pr2 = u3 * mf;
+    let pr25 = d3 * pr2;
+    let x118 = pr25;
+    let pr41 = if22 * x80;
+    let x119 = x0 * pr41;
+    let x120 = x5 * x21;
+    let x121 = x54 + x120;
+    let x122 = x4 * x21;
+    let x123 = x53 - x122;
+    let x124 = x86 * pr5;
+    let x125 = x88 * pr8;
+    let x126 = -u3;
+    let x127 = pr41;
+    let x128 = id22 * (u5 + u6);
+    let x129 = ig22 * pr5;
+    let x130 = ig22 * pr8;
+    let x131 = -u1;
+    let pr14 = u5 * x71;
+    let x132 = pr14;
+    let x133 = -(u3 * x104);
+    let x134 = u2d - u1 * u3;
+    let x135 = -(u1d + u2 * u3);
+    let x136 = d4_lean * x18;
+    let x137 = d4_lean * x21;
+    let x138 = ie33 + if11;
+    let x139 = u5.powi(2i32) * x14;
+    let x140 = x25 * pr6;
+    let x141 = x25 * pr3;
+    let x142 = ig22 - ig33;
+    let x143 = 2.0 * x12 - 2.0 * x13;
+    let x144 = 2.0 * x9 + 2.0 * x10;
+    let x145 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
+    let x146 = 2.0 * d2 + 2.0 * l4;
+    let x147 = 2.0 * d3 + 2.0 * l3;
+    let x148 = x0 - x54 - x120;
+    let x149 = x1 - x53 + x122;
+    let x150 = x72 * pr6;
+    let x151 = x73 * pr3;
+    let x152 = x150 + x151;
+    let pr13 = u5 * x18;
+    let pr22 = u5 * x21;
+    let x153 = d4_lean * pr13 + l5 * pr22 + l6 * pr13 + x150 + x151;
+    let x154 = x30 - x60 - x137;
+    let pr16 = mg * x154;
+    let x155 = x61 + x75 + x76 + pr16;
+    let x156 = rr - x27 + x63;
+    let x157 = rr - x3 + x68;
+    let x158 = rr - x31 - x57 - x136;
+    let pr37 = rr * md;
+    let pr39 = me * x156;
+    let pr40 = mf * x157;
+    let pr42 = mg * x158;
+    let x159 = mc * x15 + pr37 + pr39 + pr40 + pr42;
+    let x160 = x113 - x140;
+    let pr33 = u5 * x69;
+    let x161 = pr33;
+    let x162 = x113 - x140 - u5 * (x24 - x56) - x161;
+    let x163 = x8 - x116;
+    let x164 = x8 - x116 + x161;
+    let x165 = x73 * pr6;
+    let x166 = x72 * pr3;
+    let x167 = x165 - x166;
+    let x168 = d4_lean * pr22 - l5 * pr13 + l6 * pr22 + x165 - x166;
+    let x169 = x114 + x141;
+    let x170 = x114 + x132 + x141 + u5 * (x23 + x55);
+    let x171 = x29 + x117;
+    let x172 = x29 + x117 + x132;
+    let pr7 = u3 * mg;
+    let x173 = x168 * pr7;
+    let pr4 = u3 * mc;
+    let pr21 = u5 * x11;
+    let x174 = pr4 * pr21;
+    let pr0 = u3 * me;
+    let x175 = x170 * pr0;
+    let x176 = x172 * pr2;
+    let x177 = u3.powi(2i32) * x14 + x139;
+    let x178 = x31 + x57 + x136;
+    let pr34 = u5 * x152;
+    let x179 = pr34;
+    let x180 = x179 + u3.powi(2i32) * x178;
+    let x181 = d4_lean + l6;
+    let x182 = x5 * x181;
+    let x183 = x32 - x182;
+    let x184 = x4 * x181;
+    let x185 = x33 + x184;
+    let x186 = x1 * x185 + x0 * x183;
+    let x187 = x61 + x75 + x76 + mg * x186;
+    let pr23 = u5 * x160;
+    let x188 = pr23;
+    let x189 = x188 - u3.powi(2i32) * (x3 + x24 - x56 - x68);
+    let x190 = u5 * x163;
+    let x191 = x190 + u3.powi(2i32) * x69;
+    let x192 = u5d * x187;
+    let x193 = x0 * x185;
+    let x194 = x1 * x183;
+    let x195 = x193 - x194;
+    let x196 = x77 + x78 + x79 + mg * x195;
+    let pr60 = u3.powi(2i32) * x11;
+    let pr68 = u5.powi(2i32) * x11;
+    let x197 = pr60 + pr68;
+    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x55 + x70);
+    let pr67 = u5 * x171;
+    let pr62 = u3.powi(2i32) * x71;
+    let x199 = pr67 + pr62;
+    let pr32 = u3.powi(2i32) * x154;
+    let pr66 = u5 * x167;
+    let x200 = pr32 - pr66;
+    let x201 = u3.powi(2i32) * x157;
+    let x202 = u3.powi(2i32) * x158;
+    let x203 = rr - x3 - x24 + x56 + x68;
+    let x204 = x77 + x78 + x79 + mg * x178;
+    let x205 = u3 * (x35 - x47);
+    let x206 = u3 * (x36 - x46);
+    let x207 = id11 - id22;
+    let x208 = u3 * x84;
+    let x209 = u3 * x85;
+    let x210 = if11 - if22;
+    let x211 = x18.powi(2i32) - 1.0 + x21.powi(2i32);
+    let x212 = u3 * x88;
+    let pr57 = u3 * x93;
+    let x213 = x211 * pr57;
+    let x214 = x129 - x212 - x213;
+    let x215 = u3 * x86;
+    let pr58 = u3 * x96;
+    let x216 = x130 - x215 + x211 * pr58;
+    let x217 = x66.powi(2i32);
+    let x218 = x64 * x156;
+    let x219 = x71.powi(2i32);
+    let x220 = x69 * x157;
+    let x221 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x89) + me * (x217 - x218)
+        + mf * (x219 - x220) - mg * (x158 * x195 - x154 * x186);
+    let pr17 = u3 * x0;
+    let x222 = ie22 * pr17 + x209;
+    let pr9 = u3 * x1;
+    let x223 = ie22 * pr9 + x208;
+    let x224 = rf - rr + x3 - x68;
+    let x225 = x206 + x208;
+    let x226 = x0 * x225;
+    let x227 = x205 + x209;
+    let x228 = x124 - x125;
+    let x229 = x1 * x227;
+    let pr64 = u3.powi(2i32) * x207;
+    let pr20 = u3.powi(2i32) * x210;
+    let x230 = x1 * pr64 + x1 * pr20 - u3 * (ic22 * pr9 + x206) - u3 * x223;
+    let pr72 = x0 * pr20;
+    let x231 = u3 * (ic22 * pr17 + x205) - x0 * pr64 + u3 * x222 - pr72;
+    let x232 = ic11 + ic22;
+    let x233 = x0 * x232;
+    let x234 = u3 * (x36 + x37);
+    let x235 = x1 * x232;
+    let x236 = ic22 + ic33;
+    let x237 = x1 * x236;
+    let x238 = u3 * (x34 + x35);
+    let x239 = x0 * x236;
+    let x240 = u3 * (x39 + x48);
+    let x241 = ie11 + ie22;
+    let x242 = x1 * x241;
+    let x243 = u3 * x91;
+    let x244 = ie22 + ie33;
+    let x245 = x0 * x244;
+    let x246 = x38 - x245;
+    let pr54 = u3 * x4;
+    let x247 = x121 * pr54;
+    let pr55 = u3 * x5;
+    let x248 = x123 * pr55;
+    let x249 = u5 * pr5 + u5 * (x82 - x247 - x248);
+    let x250 = x121 * pr55;
+    let x251 = x123 * pr54;
+    let x252 = u5 * pr8 + u5 * (x81 - x250 + x251);
+    let x253 = u5 * (x130 + pr58);
+    let x254 = ig31 * x249;
+    let x255 = ig11 * x252;
+    let x256 = x253 + x254 + x255;
+    let x257 = x254 - ig33 * x252 - u5 * (x130 - x215);
+    let x258 = ig31 * x252;
+    let x259 = u5 * (x129 - pr57) + ig33 * x249 + x258;
+    let x260 = x48 - x102 - x103 + x1 * x138;
+    let pr1 = l6 * mg;
+    let x261 = x40 - x51 + x178 * pr1;
+    let x262 = x0 * x241;
+    let x263 = x1 * x244;
+    let x264 = x258 - u5 * (x129 - x212) - ig11 * x249;
+    let x265 = 2.0 * x36 + x37 + x39 - x46 + 2.0 * x48 - x83;
+    let x266 = x0 * x265;
+    let x267 = x34 + 2.0 * x35 + 2.0 * x38 - x47 - x49 + x52;
+    let x268 = x1 * x267;
+    let x269 = x21 * x86 - x100 + x18 * x88 + x101 + mc * (x22 + x89) - x0 * x267
+        - x1 * x265 + me * (x217 + x218) + mf * (x219 + x220)
+        + mg * (x158 * x178 + x154.powi(2i32));
+    let x270 = u5 * (x205 + u3 * (x35 + x233)) + u5 * (x238 + u3 * (x35 - x239))
+        + u5 * (x243 + u3 * x246) + u5 * (x209 + u3 * (x38 + x262));
+    let x271 = u5 * (x234 + u3 * (x36 - x235)) + u5 * (x206 + u3 * (x36 + x237))
+        + u5 * (x240 + u3 * (x48 - x242)) + u5 * (x208 + u3 * (x48 + x263));
+    let x272 = ie11 - ie22 + if11 - if22;
+    let x273 = x48 - x102 - x103 - x1 * x272;
+    let x274 = ie11 - ie22;
+    let x275 = u5 * if11;
+    let x276 = x45 - u5.powi(2i32) * ie31 + x222 * pr9 - x1 * pr72
+        + u3 * (x84 * pr17 - x85 * pr9);
+    let x277 = x223 * pr9 + u5.powi(2i32) * x274 - u5 * (x127 - x275)
+        - x1.powi(2i32) * pr20;
+    let x278 = u5.powi(2i32) * ig31 - u3 * (x124 - pr5 * pr73);
+    let x279 = x88 * pr5;
+    let x280 = u3 * (x279 - u3 * ig22 * x18.powi(2i32));
+    let x281 = u5.powi(2i32) * x142;
+    let x282 = x280 + x281;
+    let x283 = x195 * pr1;
+    let x284 = x51 + x87 - x105 - x283;
+    let x285 = x38 - x107 - x108 - x0 * x138;
+    let x286 = x41 + x50 - x154 * pr1;
+    let pr59 = u3 * x162;
+    let x287 = x66 * pr59;
+    let pr56 = u3 * x71;
+    let x288 = x164 * pr56;
+    let x289 = x38 - x107 - x108 + x0 * x272;
+    let x290 = x41 - x95 + x110 - x186 * pr1;
+    let x291 = x86 * pr8;
+    let pr71 = x0 * x26;
+    let x292 = ie31 - me * (x64 * pr71 + x1 * x26 * x66) - (x0 * x69 + x1 * x71) * pr10;
+    let x293 = u3 * (x0 * x80 - u8 * x0);
+    let x294 = ig31 - (x21 * x195 + x18 * x186) * pr1;
+    let x295 = x41 - x95 + x110;
+    let x296 = (ie22 - if11 + if22) * pr9;
+    let x297 = g * x74;
+    let x298 = 2.0 * x30 - 2.0 * x60 - 2.0 * x137;
+    let x299 = x2 + x23 + x28 + x55 + x65 + x70;
+    let x300 = 2.0 * x2 + 2.0 * x70;
+    let x301 = 2.0 * rr - 2.0 * x31 - 2.0 * x57 - 2.0 * x136;
+    let x302 = 2.0 * rr - x3 - x24 - x27 + x56 + x63 + x68;
+    let x303 = 2.0 * rr - 2.0 * x3 + 2.0 * x68;
+    let x304 = 2.0 * x114 + x146 * pr3;
+    let x305 = x117 + u5 * (2.0 * x2 + x70);
+    let x306 = x6 - 2.0 * x32 + x59 + x182;
+    let x307 = x7 + 2.0 * x33 + x58 + x184;
+    let x308 = x306 * pr6 - x307 * pr3;
+    let pr11 = u5 * mc;
+    let pr47 = x144 * pr11;
+    let x309 = pr47;
+    let x310 = mf * x305;
+    let x311 = x113 - x140 - u5 * x64;
+    let x312 = x116 - u5 * (2.0 * x3 - x68);
+    let pr65 = u5 * x66;
+    let x313 = x114 + x141 + pr65;
+    let x314 = x31 + x57 + x136 + x193 - x194;
+    let x315 = x3 + x24 + x27 - x56 - x63 - x68;
+    let x316 = 2.0 * x3 - 2.0 * x68;
+    let x317 = u5 * (2.0 * x48 - x83 + x263);
+    let x318 = x16 + x17 + x4 * x148 + x5 * x149;
+    let x319 = x19 - x20 - x4 * x149 + x5 * x148;
+    let x320 = x51 + x87 - x105;
+    let pr35 = u5 * x318;
+    let x321 = ig11 * pr35;
+    let pr36 = u5 * x319;
+    let x322 = ig31 * pr36;
+    let x323 = u5 * x320;
+    let x324 = x321 - x322 - x323;
+    let x325 = x41 + x50 - x110;
+    let x326 = ig31 * pr35;
+    let x327 = u5 * x325 + x326 - ig33 * pr36;
+    let x328 = u5 * (2.0 * x36 - x46 + x237) + x317;
+    let x329 = u5 * (2.0 * x38 - x49 + x262) + u5 * (2.0 * x35 - x47 + x233);
+    let x330 = u5 * x295;
+    let x331 = ig11 * pr36;
+    let x332 = x326 + x330 + x331;
+    let x333 = x322 + ig33 * pr35 - u5 * (x40 - x51 - x105);
+    let x334 = u5 * (2.0 * x38 + x52 - x245);
+    let x335 = u5 * (x34 + 2.0 * x35 - x239) + x334;
+    let x336 = u5 * (2.0 * x36 + x37 - x235) + u5 * (x39 + 2.0 * x48 - x242);
+    let x337 = 2.0 * x82 - x247 - x248;
+    let x338 = 2.0 * x81 - x250 + x251;
+    let x339 = u3 * x325 + ig31 * x337 - ig33 * x338;
+    let x340 = u3 * x320;
+    let x341 = ig11 * x337;
+    let x342 = ig31 * x338;
+    let x343 = x340 - x341 + x342;
+    let x344 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x48 - x1 * (ie11 - ie22 - ie33));
+    let x345 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
+    let x346 = x127 - 2.0 * x275 - u5 * (ie11 - ie22 + ie33);
+    let x347 = ig11 - ig22 + ig33;
+    let x348 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x349 = u3 * x224;
+    let x350 = u3 * pr14;
+    let x351 = u5d * x71 + x190;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_q[64usize] = 0.0;
+    k_q[65usize] = 0.0;
+    k_q[66usize] = 0.0;
+    k_q[67usize] = 0.0;
+    k_q[68usize] = 0.0;
+    k_q[69usize] = 0.0;
+    k_q[70usize] = 0.0;
+    k_q[71usize] = 0.0;
+    k_q[72usize] = 0.0;
+    k_q[73usize] = 0.0;
+    k_q[74usize] = 0.0;
+    k_q[75usize] = 0.0;
+    k_q[76usize] = 0.0;
+    k_q[77usize] = 0.0;
+    k_q[78usize] = 0.0;
+    k_q[79usize] = 0.0;
+    k_q[80usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 0.0;
+    k_u[10usize] = 1.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 0.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 0.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 1.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 0.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 0.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 1.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 0.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 1.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 0.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 0.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 1.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 0.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 1.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 0.0;
+    k_u[64usize] = 0.0;
+    k_u[65usize] = 0.0;
+    k_u[66usize] = 0.0;
+    k_u[67usize] = 0.0;
+    k_u[68usize] = 0.0;
+    k_u[69usize] = 0.0;
+    k_u[70usize] = 1.0;
+    k_u[71usize] = 0.0;
+    k_u[72usize] = 0.0;
+    k_u[73usize] = 0.0;
+    k_u[74usize] = 0.0;
+    k_u[75usize] = 0.0;
+    k_u[76usize] = 0.0;
+    k_u[77usize] = 0.0;
+    k_u[78usize] = 0.0;
+    k_u[79usize] = 0.0;
+    k_u[80usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr75 = u7d * x74;
+    let pr18 = u3 * x153;
+    let pr27 = x14 * pr4;
+    r_q[2usize] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x155 - u4d * x159
+        - 2.0 * (u5 * pr27) + x162 * pr0 - x164 * pr2;
+    r_q[3usize] = x173 - u3d * x159 - 2.0 * x174 - x175 - x176;
+    r_q[4usize] = -(mg * x180 + x192 - me * x189 + mf * x191 + mc * x177);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x74 + x0 * pr75);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = (u3d + u9d * x21) * pr1;
+    r_q[9usize] = 0.0;
+    r_q[10usize] = 0.0;
+    r_q[11usize] = -(lam_2 + lam_4 - u5d * x196 + mc * x197 + me * x198 + mf * x199
+        + mg * x200);
+    let pr63 = u3.powi(2i32) * x203;
+    r_q[12usize] = -(u3.powi(2i32) * pr37 - x192 - mf * (x190 - x201)
+        - mg * (x179 - x202) + me * (x188 + pr63) - mc * (x139 - u3.powi(2i32) * x15));
+    r_q[13usize] = x173 - 2.0 * x174 - x175 - x176 + u3d * x204 + u4d * x155;
+    r_q[14usize] = 0.0;
+    let pr28 = x26 * pr0;
+    r_q[15usize] = -(u3 * (x118 + pr28));
+    r_q[16usize] = 0.0;
+    r_q[17usize] = u3.powi(2i32) * pr1;
+    r_q[18usize] = 0.0;
+    r_q[19usize] = 0.0;
+    r_q[20usize] = -(u1d * x155);
+    let pr74 = u1d * x159;
+    r_q[21usize] = id22 * u6d + x45 + u3 * (x124 - x125 + x226 - x229) + x0 * x230
+        + x1 * x231 + mc * (x15 * x197 - x15 * pr60 + x14 * pr68)
+        + me * (x156 * x198 - x66 * pr23 - x66 * pr63)
+        + mf * (x157 * x199 - x157 * pr62 + x163 * pr14)
+        + mg * (x158 * x200 + x154 * pr34 - x158 * pr32) - x214 * pr8 + u5d * x221 - pr74
+        - lam_4 * x224 + x216 * pr5;
+    let pr30 = u3 * x170;
+    let pr19 = u3 * x168;
+    r_q[22usize] = -(x90 - x0 * x270 - x1 * x271
+        - (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 + x21 * x256
+        + x21 * x257 + x18 * x259 - u2d * x204 + u7d * x260 + u9d * x261
+        + me * (x66 * pr30 + x64 * pr59) + mf * (x172 * pr56 - x164 * pr29)
+        - mg * (x154 * pr19 + x178 * pr18)
+        + u3d
+            * (x92 + x94 + x97 - 2.0 * x98 - x99 + x266 - 2.0 * (x178 * pr16)
+                - 2.0 * (x64 * pr12) - 2.0 * (x69 * pr15) - x268) + lam_5 * x69
+        + x18 * x264 - u4d * x269);
+    r_q[23usize] = 0.0;
+    let pr77 = lam_4 * x104;
+    let pr43 = u1d * x74;
+    let pr61 = u3.powi(2i32) * x26;
+    r_q[24usize] = pr77 - pr43 + x1 * x276 + me * (x26 * x198 - x66 * pr61) + pr10 * pr67
+        + u5d * x273 - x0 * x277;
+    r_q[25usize] = 0.0;
+    r_q[26usize] = mg * (l6 * pr66 + l6 * u1d) + x228 * pr5 + x21 * x282 - u5d * x284
+        + x18 * x278;
+    r_q[27usize] = 0.0;
+    r_q[28usize] = 0.0;
+    r_q[29usize] = -pr74;
+    r_q[30usize] = -(u3
+        * (u3 * rr.powi(2i32) * md + x156 * x203 * pr0 + x157.powi(2i32) * pr2
+            + x15.powi(2i32) * pr4 + x158.powi(2i32) * pr7) + g * x159 + x0 * x231
+        + x214 * pr5 - lam_1 * x224 + x216 * pr8 - x1 * x230);
+    r_q[31usize] = -(x106 + x111 + x0 * x271 + x18 * x256 - u2d * x155
+        - u4d
+            * (2.0 * (x15 * pr38) + x92 + x94 + x97 - x99 + x266 - x268
+                + 2.0 * (x156 * pr12) + 2.0 * (x157 * pr15) + 2.0 * (x158 * pr16))
+        + u7d * x285 - u9d * x286 + me * (x156 * pr30 + x287)
+        + mf * (u3 * x157 * x172 - x288) - mg * (x158 * pr19 + x154 * pr18) + x18 * x257
+        - x21 * x259 - x21 * x264 - u3d * x269
+        - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x270);
+    r_q[32usize] = 0.0;
+    r_q[33usize] = -(x109 + x0 * x276 + me * (x156 * pr61 - x26 * pr23 + g * x26)
+        + mf * (d3 * (x190 + x201) + d3 * g) + x1 * x277 - u5d * x289);
+    r_q[34usize] = 0.0;
+    r_q[35usize] = mg * (l6 * (x179 + x202) + g * l6) + x18 * x282 - x228 * pr8
+        - u5d * x290 - x21 * x278;
+    r_q[36usize] = 0.0;
+    r_q[37usize] = 0.0;
+    r_q[38usize] = -(x90 - u2d * x196);
+    r_q[39usize] = -(x106 + x111 - mg * (x195 * pr19 + x186 * pr18) - u2d * x187
+        - u3d * x221 + me * (x287 + x64 * pr30) - mf * (x288 - x172 * pr29));
+    r_q[40usize] = lam_4 * x71
+        - u3
+            * (x93 * pr5 - x96 * pr8 - x279 + x0 * (x205 + x209 + x238 + x243)
+                + x1 * (x206 + x208 + x234 + x240) - x291)
+        + mc
+            * (x11 * x197 - u5.powi(2i32) * x11.powi(2i32) - x14 * x177
+                + u5.powi(2i32) * x14.powi(2i32))
+        + me * (x64 * x189 + x66 * x198 - x64 * pr23 - x169 * pr65)
+        + mf * (x71 * x199 - x171 * pr14 - x69 * x191 + x163 * pr33) - u1d * x187
+        + mg * (x195 * pr34 - x180 * x195 + x186 * pr32) + lam_1 * x69 + g * x196;
+    r_q[41usize] = 0.0;
+    r_q[42usize] = -(if22 * (x80 * pr17 - x293) - u4d * x289 - u7d * x292 - u3d * x273);
+    r_q[43usize] = 0.0;
+    let pr51 = u3 * u5;
+    r_q[44usize] = x254 + x142 * x252 - u9d * x294 - u3d * x284 - u4d * x290
+        - x295 * pr51;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = 0.0;
+    r_q[47usize] = 0.0;
+    r_q[48usize] = id22 * u3d;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = 0.0;
+    r_q[51usize] = 0.0;
+    r_q[52usize] = 0.0;
+    r_q[53usize] = 0.0;
+    r_q[54usize] = 0.0;
+    r_q[55usize] = 0.0;
+    r_q[56usize] = -pr43;
+    r_q[57usize] = -(x109 + u3 * (x208 + x296 + x203 * pr28 + x157 * pr25) + x297);
+    r_q[58usize] = x112 + x91 * pr51 - x170 * pr28 - x172 * pr25 - u3d * x260
+        - u4d * x285 - u3 * (x119 - u5 * x246);
+    r_q[59usize] = 0.0;
+    r_q[60usize] = -(x1 * (x297 + u3 * (x208 + x296))
+        - me * (x198 * pr71 - u3.powi(2i32) * x26.powi(2i32) + x26 * x160 * pr3)
+        - u5d * x292 - x0 * pr77 + x0 * pr43 + x1 * pr76
+        + (u3.powi(2i32) * d3 - x0 * x199 + x163 * pr3) * pr10
+        - u5 * (x127 - u5 * x274 - x275));
+    r_q[61usize] = 0.0;
+    r_q[62usize] = 0.0;
+    r_q[63usize] = 0.0;
+    r_q[64usize] = 0.0;
+    r_q[65usize] = 0.0;
+    r_q[66usize] = if22 * u3d;
+    r_q[67usize] = 0.0;
+    r_q[68usize] = 0.0;
+    r_q[69usize] = -(x112 + if22 * (x0 * u4d - x293 - x1 * u3d));
+    r_q[70usize] = 0.0;
+    r_q[71usize] = 0.0;
+    r_q[72usize] = 0.0;
+    r_q[73usize] = 0.0;
+    r_q[74usize] = u1d * pr1;
+    let pr31 = u3 * pr1;
+    r_q[75usize] = g * pr1 - u3 * (x129 - x212 - x213 - x158 * pr31);
+    r_q[76usize] = -(x253 + x254 + x255 + u3d * x261 - u4d * x286 + pr1 * pr19);
+    r_q[77usize] = 0.0;
+    r_q[78usize] = 0.0;
+    r_q[79usize] = 0.0;
+    r_q[80usize] = k9 + x280 + x281 - u5d * x294
+        - mg
+            * (l6 * (u3.powi(2i32) * l6 - x152 * pr13 + x21 * x200)
+                - l6 * (g * x18 + u1d * x21));
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x11 * pr4) + x298 * pr7 + x299 * pr0 + x300 * pr2);
+    r_u[3usize] = -(2.0 * (u3 * pr37) + x302 * pr0 + x303 * pr2 + x145 * pr4
+        + x301 * pr7);
+    r_u[4usize] = -(x309 + me * x304 + x310 - mg * x308);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(2.0 * x118 + x147 * pr0);
+    r_u[7usize] = 0.0;
+    r_u[8usize] = 2.0 * pr31;
+    r_u[9usize] = 0.0;
+    r_u[10usize] = 0.0;
+    let pr46 = x143 * pr11;
+    r_u[11usize] = pr46 + mg * x153 - me * x311 - mf * x312;
+    r_u[12usize] = x309 + x310 - mg * x168 + me * x313;
+    let pr48 = x314 * pr7;
+    let pr49 = x315 * pr0;
+    let pr50 = x316 * pr2;
+    r_u[13usize] = 2.0 * pr27 + pr48 + pr49 + pr50;
+    r_u[14usize] = 0.0;
+    r_u[15usize] = 0.0;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = 0.0;
+    r_u[19usize] = 0.0;
+    r_u[20usize] = x1 * x329 + x11 * pr46 + x153 * pr16 - x21 * x324 - x18 * x327
+        - x311 * pr12 - x312 * pr15 - x0 * x328;
+    r_u[21usize] = x127 + x128 + x11 * pr47 + x313 * pr12 + x305 * pr15 + x21 * x332
+        + x18 * x333 - x168 * pr16 - x1 * x336 - x0 * x335;
+    r_u[22usize] = 2.0 * (x11 * pr27) - x0 * x344 - x18 * x339 + x154 * pr48 + x21 * x343
+        + x66 * pr49 + x71 * pr50 + x1 * x345;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = x1 * x346;
+    r_u[25usize] = 0.0;
+    r_u[26usize] = -(x347 * pr13);
+    r_u[27usize] = 0.0;
+    r_u[28usize] = 0.0;
+    r_u[29usize] = -(x127 + x128 + x0 * x329 + x1 * x328 - x21 * x327 - x15 * pr46
+        - x153 * pr42 + x18 * x324 + x311 * pr39 + x312 * pr40);
+    r_u[30usize] = x15 * pr47 + x0 * x336 - x168 * pr42 + x18 * x332 + x313 * pr39
+        + x305 * pr40 - x21 * x333 - x1 * x335;
+    r_u[31usize] = x158 * pr48 + x18 * x343 + x21 * x339 + x156 * pr49 + x157 * pr50
+        - x1 * x344 - x0 * x345 - u3 * (id22 + if22 - 2.0 * (x15 * pr69));
+    let pr52 = u3 * id22;
+    r_u[32usize] = -pr52;
+    r_u[33usize] = -(x0 * x346);
+    let pr53 = u3 * if22;
+    r_u[34usize] = -pr53;
+    r_u[35usize] = x347 * pr22;
+    r_u[36usize] = 0.0;
+    r_u[37usize] = 0.0;
+    let pr45 = x64 * pr0;
+    let pr78 = x69 * pr2;
+    let pr79 = x195 * pr7;
+    r_u[38usize] = x124 - x125 + x226 - x229
+        + u3
+            * (x92 - 2.0 * x98 - x99 + x0 * (x36 - x46 + x48 - x83)
+                - x1 * (x35 + x38 - x47 - x49)) - x299 * pr45 - x300 * pr78
+        - x298 * pr79;
+    r_u[39usize] = -(x279 + x291
+        - u3
+            * (ic22 + id22 + ie22 + if22 + ig22 + x100 - x101
+                + x0 * (x34 + x35 + x38 + x52) + x1 * (x36 + x37 + x39 + x48))
+        - x0 * x227 - x1 * x225 + x302 * pr45 + x303 * pr78 + x145 * pr27 + x301 * pr79);
+    r_u[40usize] = -(me * (x64 * x304 + x66 * (2.0 * x113 - x146 * pr6))
+        + mf * (x69 * x305 + x71 * x312)
+        - mg * (x195 * x308 + x186 * (x306 * pr3 + x307 * pr6))
+        - mc * (x143 * pr21 - u5 * x14 * x144));
+    r_u[41usize] = 0.0;
+    r_u[42usize] = u3 * (2.0 * x48 - 2.0 * x103 - x348) - x147 * pr45;
+    r_u[43usize] = 0.0;
+    r_u[44usize] = u3 * (x40 - 2.0 * x51 - x87 + x105 + 2.0 * x283);
+    r_u[45usize] = 0.0;
+    r_u[46usize] = 0.0;
+    r_u[47usize] = 0.0;
+    r_u[48usize] = pr52;
+    r_u[49usize] = 0.0;
+    r_u[50usize] = 0.0;
+    r_u[51usize] = 0.0;
+    r_u[52usize] = 0.0;
+    r_u[53usize] = 0.0;
+    r_u[54usize] = 0.0;
+    r_u[55usize] = 0.0;
+    r_u[56usize] = -(x1 * pr41 + x317 + x311 * pr26 + x312 * pr10);
+    r_u[57usize] = x119 - x334 + x313 * pr26 + x305 * pr10;
+    r_u[58usize] = -(u3 * (2.0 * x48 - x348) - x315 * pr28 - x316 * pr25);
+    r_u[59usize] = 0.0;
+    r_u[60usize] = 0.0;
+    let pr70 = if22 * pr9;
+    r_u[61usize] = -pr70;
+    r_u[62usize] = 0.0;
+    r_u[63usize] = 0.0;
+    r_u[64usize] = 0.0;
+    r_u[65usize] = 0.0;
+    r_u[66usize] = pr53;
+    r_u[67usize] = 0.0;
+    r_u[68usize] = 0.0;
+    r_u[69usize] = pr70;
+    r_u[70usize] = 0.0;
+    r_u[71usize] = 0.0;
+    r_u[72usize] = 0.0;
+    r_u[73usize] = 0.0;
+    r_u[74usize] = -(x321 - x322 - x323 + x153 * pr1);
+    r_u[75usize] = x326 + x330 + x331 + x168 * pr1;
+    r_u[76usize] = x340 - x341 + x342 - x314 * pr31;
+    r_u[77usize] = 0.0;
+    r_u[78usize] = 0.0;
+    r_u[79usize] = 0.0;
+    r_u[80usize] = c9;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = 0.0;
+    r_r[8usize] = -1.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = 0.0;
+    r_r[12usize] = 0.0;
+    r_r[13usize] = -x42;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = -1.0;
+    r_r[16usize] = 0.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = -(rr - x43 + x44);
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = 0.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = 0.0;
+    r_r[25usize] = 0.0;
+    r_r[26usize] = -1.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = 0.0;
+    r_r[32usize] = -1.0;
+    r_r[33usize] = 0.0;
+    r_r[34usize] = 0.0;
+    r_r[35usize] = 0.0;
+    r_r[36usize] = 0.0;
+    r_r[37usize] = 0.0;
+    r_r[38usize] = 0.0;
+    r_r[39usize] = 0.0;
+    r_r[40usize] = 0.0;
+    r_r[41usize] = 0.0;
+    r_r[42usize] = 0.0;
+    r_r[43usize] = 0.0;
+    r_r[44usize] = -1.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr33;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = 0.0;
+    g_q[11usize] = u2;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = 0.0;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = 0.0;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = x131;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = 0.0;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = 0.0;
+    g_q[27usize] = 0.0;
+    g_q[28usize] = 0.0;
+    g_q[29usize] = u2;
+    g_q[30usize] = x349;
+    g_q[31usize] = -pr14;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = x133;
+    g_q[34usize] = 0.0;
+    g_q[35usize] = 0.0;
+    g_q[36usize] = 0.0;
+    g_q[37usize] = 0.0;
+    g_q[38usize] = x131;
+    g_q[39usize] = x132;
+    g_q[40usize] = x115;
+    g_q[41usize] = 0.0;
+    g_q[42usize] = u8 * pr24;
+    g_q[43usize] = 0.0;
+    g_q[44usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr44 = u7d * x104;
+    c_q[3usize] = pr44 - u4d * x224;
+    c_q[4usize] = u5.powi(2i32) * x71 - u5d * x69;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x104 + x1 * pr44;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = 0.0;
+    c_q[11usize] = x134;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = 0.0;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = 0.0;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = x135;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = 0.0;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = 0.0;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = 0.0;
+    c_q[27usize] = 0.0;
+    c_q[28usize] = 0.0;
+    c_q[29usize] = x134;
+    c_q[30usize] = -(x350 - u3d * x224);
+    c_q[31usize] = -x351;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = -(u3d * x104 - u3 * rf * pr6 + x0 * pr44);
+    c_q[34usize] = 0.0;
+    c_q[35usize] = 0.0;
+    c_q[36usize] = 0.0;
+    c_q[37usize] = 0.0;
+    c_q[38usize] = x135;
+    c_q[39usize] = x351;
+    c_q[40usize] = -(u7d * pr24 + x350 - u4d * x71 - u3d * x69);
+    c_q[41usize] = 0.0;
+    c_q[42usize] = rf * (x0 * u8d - u8 * pr3);
+    c_q[43usize] = 0.0;
+    c_q[44usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = 0.0;
+    c_u[10usize] = u3;
+    c_u[11usize] = u2;
+    c_u[12usize] = 0.0;
+    c_u[13usize] = 0.0;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = 0.0;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = x126;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = x131;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = 0.0;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = 0.0;
+    c_u[25usize] = 0.0;
+    c_u[26usize] = 0.0;
+    c_u[27usize] = 0.0;
+    c_u[28usize] = u3;
+    c_u[29usize] = u2;
+    c_u[30usize] = x349;
+    c_u[31usize] = -x305;
+    c_u[32usize] = 0.0;
+    c_u[33usize] = x133;
+    c_u[34usize] = 0.0;
+    c_u[35usize] = 0.0;
+    c_u[36usize] = x126;
+    c_u[37usize] = 0.0;
+    c_u[38usize] = -(u1 - x161);
+    c_u[39usize] = x305;
+    c_u[40usize] = x115;
+    c_u[41usize] = 0.0;
+    c_u[42usize] = -((u5 - u8) * pr24);
+    c_u[43usize] = 0.0;
+    c_u[44usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 549 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -6957,5 +8050,40 @@ impl Model for LateralLean {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

@@ -474,6 +474,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 7204usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 1756usize),
         ("constrained_accelerations", 549usize),
     ],
     components: &["whipple", "lean"],
@@ -3517,1257 +3518,1257 @@ pub fn dynamics_jacobian(
     let x329 = x2 * pr181;
     let pr182 = id22 * x299;
     let x330 = pr182;
-    let x331 = rr + x27;
-    let x332 = rr + x27 - x80;
-    let x333 = x3 * x332;
-    let x334 = x25 + x69 + x333;
-    let x335 = d1 + pr9;
-    let x336 = x4 * x335;
-    let x337 = x81 + x336;
-    let x338 = x1 * x337;
-    let x339 = rr + x27 - x28;
-    let x340 = x3 * x339;
-    let x341 = x25 + x340;
+    let x331 = mc * x46;
+    let x332 = x58.powi(2i32) + x61.powi(2i32);
+    let pr162 = u5 * x58;
+    let x333 = pr162;
+    let x334 = rr + x27;
+    let x335 = rr + x27 - x80;
+    let x336 = x3 * x335;
+    let x337 = x25 + x69 + x336;
+    let x338 = d1 + pr9;
+    let x339 = x4 * x338;
+    let x340 = x81 + x339;
+    let x341 = x1 * x340;
+    let x342 = rr + x27 - x28;
+    let x343 = x3 * x342;
+    let x344 = x25 + x343;
     let pr10 = x34 * x58;
-    let x342 = x3 * pr10;
-    let x343 = x63 + x342;
+    let x345 = x3 * pr10;
+    let x346 = x63 + x345;
     let pr91 = d4 * x58;
-    let x344 = pr91;
-    let x345 = rr - x99 - x344;
-    let x346 = x3 * x345;
-    let x347 = l6 * x343;
-    let x348 = x346 - x347;
-    let x349 = l6 * pr2;
-    let x350 = d4 * x61;
-    let x351 = x96 - x349 - x350;
+    let x347 = pr91;
+    let x348 = rr - x99 - x347;
+    let x349 = x3 * x348;
+    let x350 = l6 * x346;
+    let x351 = x349 - x350;
+    let x352 = l6 * pr2;
+    let x353 = d4 * x61;
+    let x354 = x96 - x352 - x353;
     let pr39 = rr * md;
-    let x352 = pr19 * pr39 + mc * (x54 + x51 * pr19) + me * (x0 * x334 + x338)
-        + mf * (x225 + x0 * x341) + mg * (x0 * x348 + x1 * x351);
-    let x353 = x5 * x335;
-    let x354 = rr - x80 + x353;
+    let x355 = pr19 * pr39 + mc * (x54 + x51 * pr19) + me * (x0 * x337 + x341)
+        + mf * (x225 + x0 * x344) + mg * (x0 * x351 + x1 * x354);
+    let x356 = x5 * x338;
+    let x357 = rr - x80 + x356;
     let pr121 = x3 * pr5;
-    let x355 = pr121;
-    let pr204 = x2 * x354;
-    let x356 = pr204;
-    let x357 = x355 - x356;
-    let x358 = rr - x28 + x89;
-    let pr205 = x2 * x358;
-    let x359 = pr205;
-    let x360 = x88 - x359;
-    let x361 = l6 * pr10;
-    let x362 = rr - x99 - x344 - x361;
-    let x363 = x2 * x362;
-    let x364 = x110 + x363;
+    let x358 = pr121;
+    let pr204 = x2 * x357;
+    let x359 = pr204;
+    let x360 = x358 - x359;
+    let x361 = rr - x28 + x89;
+    let pr205 = x2 * x361;
+    let x362 = pr205;
+    let x363 = x88 - x362;
+    let x364 = l6 * pr10;
+    let x365 = rr - x99 - x347 - x364;
+    let x366 = x2 * x365;
+    let x367 = x110 + x366;
     let pr44 = mc * x51;
-    let x365 = pr44 + pr39;
+    let x368 = pr44 + pr39;
     let pr108 = me * x1;
-    let pr110 = mf * x360;
-    let pr93 = mg * x364;
+    let pr110 = mf * x363;
+    let pr93 = mg * x367;
     let pr56 = x1 * x2;
-    let x366 = x357 * pr108 + x1 * pr110 - x1 * pr93 - x365 * pr56;
-    let x367 = x80 - x353;
-    let x368 = d4 + pr58;
-    let x369 = x32 * x368;
-    let x370 = x102 + x369;
-    let x371 = x33 * x368;
-    let x372 = x100 - x371;
-    let x373 = x4 * x370;
-    let x374 = x5 * x372;
-    let x375 = x373 - x374;
-    let x376 = x5 * x370;
-    let x377 = x4 * x372;
-    let x378 = x376 + x377;
-    let x379 = me * (x0 * x367 - x337 * pr20);
-    let x380 = x64 + x94 + x379 + mg * (x0 * x375 - x378 * pr20);
+    let x369 = x360 * pr108 + x1 * pr110 - x1 * pr93 - x368 * pr56;
+    let x370 = x80 - x356;
+    let x371 = d4 + pr58;
+    let x372 = x32 * x371;
+    let x373 = x102 + x372;
+    let x374 = x33 * x371;
+    let x375 = x100 - x374;
+    let x376 = x4 * x373;
+    let x377 = x5 * x375;
+    let x378 = x376 - x377;
+    let x379 = x5 * x373;
+    let x380 = x4 * x375;
+    let x381 = x379 + x380;
+    let x382 = me * (x0 * x370 - x340 * pr20);
+    let x383 = x64 + x94 + x382 + mg * (x0 * x378 - x381 * pr20);
     let pr119 = x2 * pr9;
-    let x381 = pr5 * pr17 - pr119;
+    let x384 = pr5 * pr17 - pr119;
     let pr12 = d3 * mf;
-    let x382 = (x0 * pr1 + x1 * x14) * pr12;
-    let x383 = me * (x82 - x1 * x381) + x382;
+    let x385 = (x0 * pr1 + x1 * x14) * pr12;
+    let x386 = me * (x82 - x1 * x384) + x385;
     let pr3 = x35 * x58;
-    let x384 = x3 * pr3;
-    let x385 = x62 - x384;
-    let x386 = x1 * x385 + x0 * pr0;
-    let x387 = x0 * x337;
-    let x388 = pr20 * pr39 - mc * (x55 - x51 * pr20) - me * (x387 - x1 * x334)
-        - mf * (x221 - x1 * x341) - mg * (x0 * x351 - x1 * x348);
+    let x387 = x3 * pr3;
+    let x388 = x62 - x387;
+    let x389 = x1 * x388 + x0 * pr0;
+    let x390 = x0 * x340;
+    let x391 = pr20 * pr39 - mc * (x55 - x51 * pr20) - me * (x390 - x1 * x337)
+        - mf * (x221 - x1 * x344) - mg * (x0 * x354 - x1 * x351);
     let pr55 = x0 * x2;
     let pr107 = me * x0;
-    let x389 = x365 * pr55 + x0 * pr93 - x357 * pr107 - x0 * pr110;
-    let x390 = me * (x1 * x367 + x337 * pr19);
-    let x391 = x65 + x95 + x390 + mg * (x1 * x375 + x378 * pr19);
-    let x392 = (x0 * x14 - x1 * pr1) * pr12;
-    let x393 = x392 - me * (x83 + x0 * x381);
-    let x394 = x1 * pr0 - x0 * x385;
-    let x395 = x2 * x265;
-    let x396 = x2 * x263;
-    let x397 = x3 * x35 - x2 * pr10;
-    let x398 = ig11 * pr22 - ig31 * x397;
-    let x399 = x3 * x34 + x2 * pr3;
+    let x392 = x368 * pr55 + x0 * pr93 - x360 * pr107 - x0 * pr110;
+    let x393 = me * (x1 * x370 + x340 * pr19);
+    let x394 = x65 + x95 + x393 + mg * (x1 * x378 + x381 * pr19);
+    let x395 = (x0 * x14 - x1 * pr1) * pr12;
+    let x396 = x395 - me * (x83 + x0 * x384);
+    let x397 = x1 * pr0 - x0 * x388;
+    let x398 = x2 * x265;
+    let x399 = x2 * x263;
+    let x400 = x3 * x35 - x2 * pr10;
+    let x401 = ig11 * pr22 - ig31 * x400;
+    let x402 = x3 * x34 + x2 * pr3;
     let pr137 = ig31 * pr22;
-    let x400 = pr137 - ig33 * x397;
-    let x401 = x61 * x398;
-    let x402 = ie33 + if11;
-    let x403 = ig11 * x58 - ig31 * pr2;
-    let x404 = ig33 * pr2;
-    let x405 = x220 - x404;
-    let x406 = ie22 - if11 + if22;
-    let x407 = x5 * x93;
-    let x408 = x3 * x49;
+    let x403 = pr137 - ig33 * x400;
+    let x404 = x61 * x401;
+    let x405 = ie33 + if11;
+    let x406 = ig11 * x58 - ig31 * pr2;
+    let x407 = ig33 * pr2;
+    let x408 = x220 - x407;
+    let x409 = ie22 - if11 + if22;
+    let x410 = x5 * x93;
+    let x411 = x3 * x49;
     let pr161 = u5 * x49;
-    let x409 = u3 * (x18 - x408) - 2.0 * pr161;
-    let x410 = u4.powi(2i32) * x51;
-    let x411 = x409 * pr4;
-    let x412 = u5.powi(2i32) * x49;
-    let x413 = x410 + x411 - x412;
+    let x412 = u3 * (x18 - x411) - 2.0 * pr161;
+    let x413 = u4.powi(2i32) * x51;
+    let x414 = x412 * pr4;
+    let x415 = u5.powi(2i32) * x49;
+    let x416 = x413 + x414 - x415;
     let pr60 = u4 * rr;
-    let x414 = pr60 + u4 * x51;
-    let x415 = u5.powi(2i32) * x46;
+    let x417 = pr60 + u4 * x51;
+    let x418 = u5.powi(2i32) * x46;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x416 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x414) + x415;
-    let x417 = u5 * pr102;
-    let x418 = x409 * pr6;
-    let x419 = 2.0 * x417 - x418;
-    let x420 = x3 * x413 - x2 * x419;
-    let x421 = u4.powi(2i32);
-    let x422 = u3.powi(2i32) + x421;
-    let x423 = rr - x28 - x73 + x74 + x89;
-    let x424 = u4 * x423;
+    let x419 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x417) + x418;
+    let x420 = u5 * pr102;
+    let x421 = x412 * pr6;
+    let x422 = 2.0 * x420 - x421;
+    let x423 = x3 * x416 - x2 * x422;
+    let x424 = u4.powi(2i32);
+    let x425 = u3.powi(2i32) + x424;
+    let x426 = rr - x28 - x73 + x74 + x89;
+    let x427 = u4 * x426;
     let pr77 = u7 * x79;
-    let x425 = pr77;
-    let x426 = u5 * (x73 - x74);
-    let x427 = x78 * pr24;
-    let x428 = x335 * pr13;
-    let x429 = pr105 + x425;
-    let x430 = x429 * pr1;
-    let x431 = u5 * x90;
-    let x432 = x76 - x426 + u3 * (x25 + x69 - x70 + x340) - x427 + x428 + x430 - x431;
-    let x433 = x272 - 2.0 * x277;
-    let x434 = pr64;
-    let x435 = u4 * (x424 + 2.0 * x434);
-    let x436 = u7.powi(2i32) * pr9;
-    let x437 = u5.powi(2i32) * x335 + x436;
-    let x438 = x5 * x437;
-    let x439 = x432 * pr4;
-    let x440 = x433 * pr24;
-    let x441 = x435 + x438 + x439 - x440;
+    let x428 = pr77;
+    let x429 = u5 * (x73 - x74);
+    let x430 = x78 * pr24;
+    let x431 = x338 * pr13;
+    let x432 = pr105 + x428;
+    let x433 = x432 * pr1;
+    let x434 = u5 * x90;
+    let x435 = x76 - x429 + u3 * (x25 + x69 - x70 + x343) - x430 + x431 + x433 - x434;
+    let x436 = x272 - 2.0 * x277;
+    let x437 = pr64;
+    let x438 = u4 * (x427 + 2.0 * x437);
+    let x439 = u7.powi(2i32) * pr9;
+    let x440 = u5.powi(2i32) * x338 + x439;
+    let x441 = x5 * x440;
+    let x442 = x435 * pr4;
+    let x443 = x436 * pr24;
+    let x444 = x438 + x441 + x442 - x443;
     let pr166 = u7 * x5;
-    let x442 = pr166;
-    let x443 = u4 + x442;
+    let x445 = pr166;
+    let x446 = u4 + x445;
     let pr164 = u5 * pr15;
-    let x444 = pr164 - x7 * x443;
-    let x445 = x3 * x444;
-    let x446 = u7 + x116;
-    let x447 = x446 * pr57;
-    let x448 = x445 + x447;
-    let x449 = l3 * x448;
-    let x450 = x23 + x66 + x67 + x92;
-    let x451 = u4 * pr5;
-    let x452 = x78 * pr13;
-    let x453 = x335 * pr24;
-    let x454 = x452 + x453;
-    let x455 = x2 * x339;
-    let x456 = x339 * pr11;
-    let x457 = x24 * pr42;
-    let x458 = d3 * x448;
-    let x459 = x14 * pr77;
-    let x460 = x4 * x437;
-    let x461 = x433 * pr13;
-    let x462 = u3
-        * (x449 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x450 + x423 * pr11 - pr5 * pr14
-            + x3 * x454 + x456 + x457 + x458 + x459) + x460 + x461;
-    let x463 = u5 * x68;
-    let x464 = u5 * x93;
-    let x465 = x429 * pr70;
-    let x466 = x432 * pr6;
-    let x467 = u7.powi(2i32) * pr5;
-    let x468 = u4 * (x77 + x451 - x452 - x453 - x463 - x464 + x465);
-    let x469 = x466 + x467 + x468;
-    let x470 = x3 * x441 + x2 * x469;
-    let pr101 = u3 * x341;
-    let x471 = x38 - 2.0 * x39 - x273 + x431 - pr101;
-    let x472 = x75 - 2.0 * x86;
-    let x473 = u4 * (2.0 * x85 + u4 * x358);
+    let x447 = pr164 - x7 * x446;
+    let x448 = x3 * x447;
+    let x449 = u7 + x116;
+    let x450 = x449 * pr57;
+    let x451 = x448 + x450;
+    let x452 = l3 * x451;
+    let x453 = x23 + x66 + x67 + x92;
+    let x454 = u4 * pr5;
+    let x455 = x78 * pr13;
+    let x456 = x338 * pr24;
+    let x457 = x455 + x456;
+    let x458 = x2 * x342;
+    let x459 = x342 * pr11;
+    let x460 = x24 * pr42;
+    let x461 = d3 * x451;
+    let x462 = x14 * pr77;
+    let x463 = x4 * x440;
+    let x464 = x436 * pr13;
+    let x465 = u3
+        * (x452 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x453 + x426 * pr11 - pr5 * pr14
+            + x3 * x457 + x459 + x460 + x461 + x462) + x463 + x464;
+    let x466 = u5 * x68;
+    let x467 = u5 * x93;
+    let x468 = x432 * pr70;
+    let x469 = x435 * pr6;
+    let x470 = u7.powi(2i32) * pr5;
+    let x471 = u4 * (x77 + x454 - x455 - x456 - x466 - x467 + x468);
+    let x472 = x469 + x470 + x471;
+    let x473 = x3 * x444 + x2 * x472;
+    let pr101 = u3 * x344;
+    let x474 = x38 - 2.0 * x39 - x273 + x434 - pr101;
+    let x475 = x75 - 2.0 * x86;
+    let x476 = u4 * (2.0 * x85 + u4 * x361);
     let pr167 = u7.powi(2i32) * x6;
-    let x474 = d3 * pr167 + u5.powi(2i32) * x87;
-    let x475 = x5 * x474;
-    let x476 = x471 * pr4;
-    let x477 = x472 * pr24;
-    let x478 = x473 + x475 - x476 - x477;
-    let x479 = x358 * pr11;
-    let x480 = x84 + x275;
-    let x481 = u7 * x14;
-    let x482 = d3 * (x445 + x447 + x481);
-    let x483 = x4 * x474;
-    let x484 = x472 * pr13;
-    let x485 = u3 * (pr7 * pr14 - x456 - x457 - u3 * x93 - x479 - x3 * x480 - x482);
-    let x486 = x483 + x484 - x485;
-    let x487 = u4 + 2.0 * x442;
-    let x488 = u4 * (x84 + x275 + x464 - x487 * pr7);
-    let x489 = x471 * pr6;
-    let x490 = x91 - x488 - x489;
-    let x491 = x3 * x478 + x2 * x490;
+    let x477 = d3 * pr167 + u5.powi(2i32) * x87;
+    let x478 = x5 * x477;
+    let x479 = x474 * pr4;
+    let x480 = x475 * pr24;
+    let x481 = x476 + x478 - x479 - x480;
+    let x482 = x361 * pr11;
+    let x483 = x84 + x275;
+    let x484 = u7 * x14;
+    let x485 = d3 * (x448 + x450 + x484);
+    let x486 = x4 * x477;
+    let x487 = x475 * pr13;
+    let x488 = u3 * (pr7 * pr14 - x459 - x460 - u3 * x93 - x482 - x3 * x483 - x485);
+    let x489 = x486 + x487 - x488;
+    let x490 = u4 + 2.0 * x445;
+    let x491 = u4 * (x84 + x275 + x467 - x490 * pr7);
+    let x492 = x474 * pr6;
+    let x493 = x91 - x491 - x492;
+    let x494 = x3 * x481 + x2 * x493;
     let pr104 = u5 * x61;
-    let x492 = d4 * pr104;
-    let pr162 = u5 * x58;
-    let x493 = pr162;
-    let x494 = u5 * pr2;
-    let x495 = u9 * pr3;
-    let x496 = x494 - x495;
-    let x497 = l5 * pr162;
-    let x498 = l6 * x496;
-    let x499 = x109 * pr24;
-    let x500 = x108 * pr13;
-    let x501 = x499 - x500;
-    let x502 = u5 * pr91;
-    let x503 = u5 * pr10;
-    let x504 = u9 * pr0;
-    let x505 = x503 + x504;
-    let x506 = l6 * x505;
-    let x507 = l5 * pr104;
-    let x508 = x3 * pr91;
-    let x509 = x108 * pr24;
-    let x510 = x109 * pr13;
+    let x495 = d4 * pr104;
+    let x496 = u5 * pr2;
+    let x497 = u9 * pr3;
+    let x498 = x496 - x497;
+    let x499 = l5 * pr162;
+    let x500 = l6 * x498;
+    let x501 = x109 * pr24;
+    let x502 = x108 * pr13;
+    let x503 = x501 - x502;
+    let x504 = u5 * pr91;
+    let x505 = u5 * pr10;
+    let x506 = u9 * pr0;
+    let x507 = x505 + x506;
+    let x508 = l6 * x507;
+    let x509 = l5 * pr104;
+    let x510 = x3 * pr91;
+    let x511 = x108 * pr24;
+    let x512 = x109 * pr13;
     let pr29 = l6 * pr0;
-    let x511 = u9 * pr29;
-    let x512 = x502 + x506 + x507 - u3 * (x18 - x97 - x347 - x508) + x509 + x510 + x511;
-    let x513 = u4 * x35;
-    let x514 = u4 * (x492 - x497 + x498 + x499 - x500 - l6 * (x495 + x513));
-    let x515 = x512 * pr6;
-    let x516 = x111 - x514 + x515;
-    let x517 = x58 * pr11 + u5 * pr31;
-    let x518 = x3 * x496;
-    let x519 = u4 * x397;
-    let x520 = x61 * pr11 - x58 * pr42;
-    let x521 = u4 * x362;
-    let x522 = 2.0 * x106 - u5 * x109;
-    let x523 = 2.0 * x105 + u5 * x108;
-    let pr130 = l6 * x385;
-    let x524 = u3
-        * (rr * pr11 + pr14 * pr18 - d4 * x517 - l5 * x520 - l6 * (x107 + x518 - x519)
-            + u3 * x351 + x362 * pr11 - x3 * x501 - u9 * pr130);
-    let x525 = x522 * pr24;
-    let x526 = x523 * pr13;
+    let x513 = u9 * pr29;
+    let x514 = x504 + x508 + x509 - u3 * (x18 - x97 - x350 - x510) + x511 + x512 + x513;
+    let x515 = u4 * x35;
+    let x516 = u4 * (x495 - x499 + x500 + x501 - x502 - l6 * (x497 + x515));
+    let x517 = x514 * pr6;
+    let x518 = x111 - x516 + x517;
+    let x519 = x58 * pr11 + u5 * pr31;
+    let x520 = x3 * x498;
+    let x521 = u4 * x400;
+    let x522 = x61 * pr11 - x58 * pr42;
+    let x523 = u4 * x365;
+    let x524 = 2.0 * x106 - u5 * x109;
+    let x525 = 2.0 * x105 + u5 * x108;
+    let pr130 = l6 * x388;
+    let x526 = u3
+        * (rr * pr11 + pr14 * pr18 - d4 * x519 - l5 * x522 - l6 * (x107 + x520 - x521)
+            + u3 * x354 + x365 * pr11 - x3 * x503 - u9 * pr130);
+    let x527 = x524 * pr24;
+    let x528 = x525 * pr13;
     let pr235 = u9.powi(2i32) * l6;
-    let x527 = pr2 * pr235;
-    let x528 = x524 + x525 + x526 - x527;
-    let x529 = u4 * (2.0 * x104 - x521);
-    let x530 = x512 * pr4;
-    let x531 = x522 * pr13;
-    let x532 = x523 * pr24;
-    let x533 = pr10 * pr235;
-    let x534 = x529 + x530 - x531 + x532 + x533;
-    let x535 = x3 * x534 + x2 * x516;
-    let x536 = x3 * x126;
-    let x537 = x123 - x536;
-    let x538 = u4 + x120 - x121;
+    let x529 = pr2 * pr235;
+    let x530 = x526 + x527 + x528 - x529;
+    let x531 = u4 * (2.0 * x104 - x523);
+    let x532 = x514 * pr4;
+    let x533 = x524 * pr13;
+    let x534 = x525 * pr24;
+    let x535 = pr10 * pr235;
+    let x536 = x531 + x532 - x533 + x534 + x535;
+    let x537 = x3 * x536 + x2 * x518;
+    let x538 = x3 * x126;
+    let x539 = x123 - x538;
+    let x540 = u4 + x120 - x121;
     let pr52 = u5 * x2;
-    let x539 = pr52;
-    let x540 = x123 - x536 + x539;
-    let x541 = x538 * pr17;
-    let x542 = 2.0 * u5 + x113;
-    let x543 = x127 - u3 * (x4 * x540 - x541) - x542 * pr35;
-    let x544 = x538 * pr8;
-    let x545 = x128 - u3 * (x544 + x5 * x540) + x542 * pr61;
-    let x546 = ic11 * x543;
-    let x547 = ic31 * x545;
-    let x548 = x538 * pr6;
-    let x549 = ic31 * x543;
-    let x550 = ic33 * x545;
-    let x551 = x145 - x536;
-    let x552 = x145 - x536 + x539;
-    let x553 = 2.0 * u5 + u6 + x113;
-    let x554 = x446 * pr208;
-    let x555 = x2 * x444;
-    let x556 = x554 - x555;
-    let x557 = x4 * x169;
-    let x558 = x155 + x557;
-    let x559 = x5 * x169;
-    let x560 = x166 - x559;
-    let x561 = u5 * (2.0 * u7 + x114);
+    let x541 = pr52;
+    let x542 = x123 - x538 + x541;
+    let x543 = x540 * pr17;
+    let x544 = 2.0 * u5 + x113;
+    let x545 = x127 - u3 * (x4 * x542 - x543) - x544 * pr35;
+    let x546 = x540 * pr8;
+    let x547 = x128 - u3 * (x546 + x5 * x542) + x544 * pr61;
+    let x548 = ic11 * x545;
+    let x549 = ic31 * x547;
+    let x550 = x540 * pr6;
+    let x551 = ic31 * x545;
+    let x552 = ic33 * x547;
+    let x553 = x145 - x538;
+    let x554 = x145 - x538 + x541;
+    let x555 = 2.0 * u5 + u6 + x113;
+    let x556 = x449 * pr208;
+    let x557 = x2 * x447;
+    let x558 = x556 - x557;
+    let x559 = x4 * x169;
+    let x560 = x155 + x559;
+    let x561 = x5 * x169;
+    let x562 = x166 - x561;
+    let x563 = u5 * (2.0 * u7 + x114);
     let pr21 = u3 * x4;
-    let x562 = x159 * pr21 + x165 * pr35 - x561;
-    let x563 = x10 * x558;
-    let x564 = u7 * x4;
-    let x565 = x166 - x559 + x564;
+    let x564 = x159 * pr21 + x165 * pr35 - x563;
+    let x565 = x10 * x560;
+    let x566 = u7 * x4;
+    let x567 = x166 - x561 + x566;
     let pr76 = u4 * x7;
-    let x566 = x170 - u3 * (x554 - x555 + x563) + x565 * pr76 + x6 * x562;
-    let x567 = u4 + x155 + x557;
-    let x568 = x156 + x157 - x158 + x539;
-    let x569 = u5 + x163 + x164;
-    let x570 = u5 * x169 + u3 * (x567 * pr8 + x5 * x568) - x569 * pr61;
-    let x571 = ie31 * x570;
-    let x572 = ie11 * x566;
-    let x573 = x179 - x180 - x571 - x572;
-    let x574 = u5 * pr1;
-    let x575 = x6 * x443 + x574;
-    let x576 = x2 * x575;
-    let x577 = x446 * pr209;
-    let x578 = x14 * x558;
-    let x579 = x171 + x7 * x562 + u3 * (x576 - x577 + x578) - x565 * pr62;
-    let x580 = ie22 * x579;
-    let x581 = x181 - x182 + x580;
-    let x582 = ie33 * x570;
-    let x583 = ie31 * x566;
-    let x584 = x4 * x205;
-    let x585 = x155 + x584;
-    let x586 = x5 * x205;
-    let x587 = x166 - x586;
-    let x588 = x200 * pr21 + x203 * pr35 - x561;
-    let x589 = x10 * x585;
-    let x590 = x166 + x564 - x586;
-    let x591 = if11
-        * (u7 * x198 - u3 * (x554 - x555 + x589) + x590 * pr76 + x6 * x588
+    let x568 = x170 - u3 * (x556 - x557 + x565) + x567 * pr76 + x6 * x564;
+    let x569 = u4 + x155 + x559;
+    let x570 = x156 + x157 - x158 + x541;
+    let x571 = u5 + x163 + x164;
+    let x572 = u5 * x169 + u3 * (x569 * pr8 + x5 * x570) - x571 * pr61;
+    let x573 = ie31 * x572;
+    let x574 = ie11 * x568;
+    let x575 = x179 - x180 - x573 - x574;
+    let x576 = u5 * pr1;
+    let x577 = x6 * x446 + x576;
+    let x578 = x2 * x577;
+    let x579 = x449 * pr209;
+    let x580 = x14 * x560;
+    let x581 = x171 + x7 * x564 + u3 * (x578 - x579 + x580) - x567 * pr62;
+    let x582 = ie22 * x581;
+    let x583 = x181 - x182 + x582;
+    let x584 = ie33 * x572;
+    let x585 = ie31 * x568;
+    let x586 = x4 * x205;
+    let x587 = x155 + x586;
+    let x588 = x5 * x205;
+    let x589 = x166 - x588;
+    let x590 = x200 * pr21 + x203 * pr35 - x563;
+    let x591 = x10 * x587;
+    let x592 = x166 + x566 - x588;
+    let x593 = if11
+        * (u7 * x198 - u3 * (x556 - x557 + x591) + x592 * pr76 + x6 * x590
             - x154 * x198);
-    let x592 = x207 + x591;
-    let x593 = x7 * x588;
-    let x594 = x14 * x585;
-    let x595 = u3 * (x576 - x577 + x594);
-    let x596 = x590 * pr62;
-    let x597 = x171 + x593 + x595 - x596;
-    let x598 = u4 + x155 + x584;
-    let x599 = x156 - x158 + x199 + x539;
-    let x600 = u5 + x163 + x202;
-    let x601 = if11
-        * (u5 * x205 + u3 * (x598 * pr8 + x5 * x599) - x600 * pr61 + x152 * x198);
-    let x602 = x2 * x496;
-    let x603 = u4 * x343;
-    let x604 = u3 * x399;
-    let x605 = x212 - x327 + x604;
-    let x606 = x213 + x328 + u3 * x397;
-    let x607 = x214 * pr31 - x385 * x605 - x343 * x606;
-    let x608 = x606 * pr2;
-    let x609 = x605 * pr0;
-    let x610 = x215 + x608 - x609;
-    let x611 = x605 * pr3;
-    let x612 = x606 * pr10;
-    let x613 = x216 + x611 - x612;
-    let x614 = x34 * x605 + x35 * x606;
-    let pr246 = x35 * x605;
-    let x615 = pr246;
-    let x616 = x34 * x606;
-    let x617 = x615 - x616;
-    let x618 = x33 * x214 + x32 * x617;
-    let x619 = x32 * x214 - x33 * x617;
-    let x620 = x607 * pr2;
-    let x621 = x343 * x610;
-    let x622 = x614 * pr10;
-    let x623 = x33 * x618;
-    let x624 = x32 * x619;
-    let x625 = u9 + x623 + x624;
-    let x626 = u4 * (x503 + x504 + x35 * x613 + x622) + u9 * x605 - x625 * pr63
-        - u3 * (x217 - x602 + x603 + x620 + x621);
-    let x627 = x61 * x610;
-    let x628 = x246 + x627;
-    let x629 = x58 * pr52;
-    let x630 = x58 * x607;
-    let x631 = x61 * x614;
-    let x632 = x32 * x618;
-    let x633 = x33 * x619;
-    let x634 = u3 * (x3 * x628 + x629 - x630) - u4 * (pr104 + x631) - u5 * (x632 - x633);
-    let x635 = x219 - ig33 * x606;
-    let pr134 = ig22 * x605;
-    let x636 = ig31 * x626 - ig11 * x634 + x605 * x635 + x606 * pr134;
-    let x637 = u5 * pr0;
-    let x638 = u9 * pr10;
-    let x639 = x637 + x638;
-    let x640 = x2 * x639;
-    let x641 = u5 * pr3;
-    let x642 = u9 * pr2;
-    let x643 = x385 * x610;
-    let x644 = x607 * pr0;
-    let x645 = x614 * pr3;
-    let x646 = u4 * (x641 - x642 + x645 - x34 * x613) + u9 * x606 - x625 * pr38
-        - u3 * (x35 * pr85 - u4 * x385 - x640 - x643 + x644);
-    let pr245 = ig31 * x606;
-    let x647 = pr245;
-    let x648 = x218 - x647;
-    let x649 = ig22 * x646;
-    let x650 = x214 * x635;
-    let x651 = x606 * x648;
-    let x652 = x649 - x650 - x651;
-    let x653 = ig33 * x626;
-    let x654 = ig31 * x634;
-    let x655 = x214 * pr134;
-    let x656 = x605 * x648;
-    let x657 = x653 - x654 + x655 - x656;
-    let x658 = x61 * x636;
-    let x659 = x2 * pr5;
-    let x660 = x3 * x354 + x659;
-    let x661 = x2 * pr7 + x3 * x358;
-    let x662 = x2 * pr18 - x3 * x362;
-    let x663 = x15 * ir0;
-    let x664 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x663;
-    let x665 = x3 * ir0;
-    let x666 = pr88 * ir0;
+    let x594 = x207 + x593;
+    let x595 = x7 * x590;
+    let x596 = x14 * x587;
+    let x597 = u3 * (x578 - x579 + x596);
+    let x598 = x592 * pr62;
+    let x599 = x171 + x595 + x597 - x598;
+    let x600 = u4 + x155 + x586;
+    let x601 = x156 - x158 + x199 + x541;
+    let x602 = u5 + x163 + x202;
+    let x603 = if11
+        * (u5 * x205 + u3 * (x600 * pr8 + x5 * x601) - x602 * pr61 + x152 * x198);
+    let x604 = x2 * x498;
+    let x605 = u4 * x346;
+    let x606 = u3 * x402;
+    let x607 = x212 - x327 + x606;
+    let x608 = x213 + x328 + u3 * x400;
+    let x609 = x214 * pr31 - x388 * x607 - x346 * x608;
+    let x610 = x608 * pr2;
+    let x611 = x607 * pr0;
+    let x612 = x215 + x610 - x611;
+    let x613 = x607 * pr3;
+    let x614 = x608 * pr10;
+    let x615 = x216 + x613 - x614;
+    let x616 = x34 * x607 + x35 * x608;
+    let pr246 = x35 * x607;
+    let x617 = pr246;
+    let x618 = x34 * x608;
+    let x619 = x617 - x618;
+    let x620 = x33 * x214 + x32 * x619;
+    let x621 = x32 * x214 - x33 * x619;
+    let x622 = x609 * pr2;
+    let x623 = x346 * x612;
+    let x624 = x616 * pr10;
+    let x625 = x33 * x620;
+    let x626 = x32 * x621;
+    let x627 = u9 + x625 + x626;
+    let x628 = u4 * (x505 + x506 + x35 * x615 + x624) + u9 * x607 - x627 * pr63
+        - u3 * (x217 - x604 + x605 + x622 + x623);
+    let x629 = x61 * x612;
+    let x630 = x246 + x629;
+    let x631 = x58 * pr52;
+    let x632 = x58 * x609;
+    let x633 = x61 * x616;
+    let x634 = x32 * x620;
+    let x635 = x33 * x621;
+    let x636 = u3 * (x3 * x630 + x631 - x632) - u4 * (pr104 + x633) - u5 * (x634 - x635);
+    let x637 = x219 - ig33 * x608;
+    let pr134 = ig22 * x607;
+    let x638 = ig31 * x628 - ig11 * x636 + x607 * x637 + x608 * pr134;
+    let x639 = u5 * pr0;
+    let x640 = u9 * pr10;
+    let x641 = x639 + x640;
+    let x642 = x2 * x641;
+    let x643 = u5 * pr3;
+    let x644 = u9 * pr2;
+    let x645 = x388 * x612;
+    let x646 = x609 * pr0;
+    let x647 = x616 * pr3;
+    let x648 = u4 * (x643 - x644 + x647 - x34 * x615) + u9 * x608 - x627 * pr38
+        - u3 * (x35 * pr85 - u4 * x388 - x642 - x645 + x646);
+    let pr245 = ig31 * x608;
+    let x649 = pr245;
+    let x650 = x218 - x649;
+    let x651 = ig22 * x648;
+    let x652 = x214 * x637;
+    let x653 = x608 * x650;
+    let x654 = x651 - x652 - x653;
+    let x655 = ig33 * x628;
+    let x656 = ig31 * x636;
+    let x657 = x214 * pr134;
+    let x658 = x607 * x650;
+    let x659 = x655 - x656 + x657 - x658;
+    let x660 = x61 * x638;
+    let x661 = x2 * pr5;
+    let x662 = x3 * x357 + x661;
+    let x663 = x2 * pr7 + x3 * x361;
+    let x664 = x2 * pr18 - x3 * x365;
+    let x665 = x15 * ir0;
+    let x666 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x665;
+    let x667 = x3 * ir0;
+    let x668 = pr88 * ir0;
     let pr226 = x10 * x15;
-    let x667 = pr226 * ir0;
-    let x668 = x3 * x575;
-    let x669 = x446 * pr45;
-    let x670 = x668 + x669;
+    let x669 = pr226 * ir0;
+    let x670 = x3 * x577;
+    let x671 = x449 * pr45;
+    let x672 = x670 + x671;
     let pr117 = x2 * x49;
-    let x671 = pr117;
-    let x672 = x19 - x671;
-    let x673 = x2 * pr91;
-    let pr237 = l6 * x397;
-    let x674 = pr237;
-    let x675 = x19 - x98 - x673 + x674;
-    let x676 = x15.powi(2i32) * ir0;
-    let x677 = lam_3 + lam_5;
-    let x678 = lam_2 + lam_4;
+    let x673 = pr117;
+    let x674 = x19 - x673;
+    let x675 = x2 * pr91;
+    let pr237 = l6 * x400;
+    let x676 = pr237;
+    let x677 = x19 - x98 - x675 + x676;
+    let x678 = x15.powi(2i32) * ir0;
+    let x679 = lam_3 + lam_5;
+    let x680 = lam_2 + lam_4;
     let pr75 = u3.powi(2i32) * x3;
-    let x679 = x672 * pr75;
+    let x681 = x674 * pr75;
     let pr251 = x46 * pr52;
-    let x680 = x49 * pr14 + 2.0 * pr251 - x3 * x414;
+    let x682 = x49 * pr14 + 2.0 * pr251 - x3 * x417;
     let pr74 = u3.powi(2i32) * x2;
-    let x681 = x672 * pr74;
-    let x682 = x411 - x681;
-    let x683 = x2 * (x410 - x412 + x681) + x3 * (2.0 * x417 + x679);
-    let x684 = x26 + x71 + x72 - x455;
-    let x685 = x684 * pr75;
-    let x686 = x466 - x685;
-    let x687 = x339 * pr14;
-    let x688 = x24 * pr52;
-    let x689 = l3 * x556 - l4 * (u4 * pr8 + x2 * pr13) + x423 * pr14 + pr5 * pr11
-        - x2 * x454 + x687 + d3 * x556 + x15 * pr77 - x688;
-    let x690 = x684 * pr74;
-    let x691 = x439 + x690;
-    let x692 = x2 * (x435 + x438 - x440 - x690) - x3 * (x467 + x468 + x685);
-    let x693 = x26 - x455;
-    let x694 = x693 * pr75;
-    let x695 = x489 + x694;
-    let x696 = pr7 * pr11 + x687 - x688 + x358 * pr14 - x2 * x480
-        + d3 * (x281 + x554 - x555);
-    let x697 = x693 * pr74;
-    let x698 = x476 - x697;
-    let x699 = x2 * (x473 + x475 - x477 - x697) - x3 * (x91 - x488 + x694);
-    let x700 = x675 * pr74;
-    let x701 = x530 + x700;
-    let x702 = u5 * pr22;
-    let pr59 = l6 * x399;
-    let x703 = rr * pr14 - pr11 * pr18 - d4 * (x58 * pr14 - x702)
-        - l5 * (x61 * pr14 + x629) - l6 * (x217 - x602 + x603) + x362 * pr14 + x2 * x501
+    let x683 = x674 * pr74;
+    let x684 = x414 - x683;
+    let x685 = x2 * (x413 - x415 + x683) + x3 * (2.0 * x420 + x681);
+    let x686 = x26 + x71 + x72 - x458;
+    let x687 = x686 * pr75;
+    let x688 = x469 - x687;
+    let x689 = x342 * pr14;
+    let x690 = x24 * pr52;
+    let x691 = l3 * x558 - l4 * (u4 * pr8 + x2 * pr13) + x426 * pr14 + pr5 * pr11
+        - x2 * x457 + x689 + d3 * x558 + x15 * pr77 - x690;
+    let x692 = x686 * pr74;
+    let x693 = x442 + x692;
+    let x694 = x2 * (x438 + x441 - x443 - x692) - x3 * (x470 + x471 + x687);
+    let x695 = x26 - x458;
+    let x696 = x695 * pr75;
+    let x697 = x492 + x696;
+    let x698 = pr7 * pr11 + x689 - x690 + x361 * pr14 - x2 * x483
+        + d3 * (x281 + x556 - x557);
+    let x699 = x695 * pr74;
+    let x700 = x479 - x699;
+    let x701 = x2 * (x476 + x478 - x480 - x699) - x3 * (x91 - x491 + x696);
+    let x702 = x677 * pr74;
+    let x703 = x532 + x702;
+    let x704 = u5 * pr22;
+    let pr59 = l6 * x402;
+    let x705 = rr * pr14 - pr11 * pr18 - d4 * (x58 * pr14 - x704)
+        - l5 * (x61 * pr14 + x631) - l6 * (x217 - x604 + x605) + x365 * pr14 + x2 * x503
         - u9 * pr59;
-    let x704 = x675 * pr75;
-    let x705 = x515 - x704;
-    let x706 = x3 * (x111 - x514 + x704) - x2 * (x529 - x531 + x532 + x533 - x700);
-    let pr175 = mf * x661;
-    let pr241 = mg * x662;
-    let x707 = x365 * pr20 + x660 * pr108 + x1 * pr175 - x1 * pr241;
-    let x708 = mc * x46;
-    let pr109 = me * x337;
-    let x709 = pr109;
+    let x706 = x677 * pr75;
+    let x707 = x517 - x706;
+    let x708 = x3 * (x111 - x516 + x706) - x2 * (x531 - x533 + x534 + x535 - x702);
+    let pr175 = mf * x663;
+    let pr241 = mg * x664;
+    let x709 = x368 * pr20 + x662 * pr108 + x1 * pr175 - x1 * pr241;
+    let pr109 = me * x340;
+    let x710 = pr109;
     let pr174 = mf * x93;
-    let x710 = pr174;
-    let x711 = x708 + x709 + x710 + mg * x378;
-    let x712 = pr5 * pr25 + x3 * pr9;
+    let x711 = pr174;
+    let x712 = x331 + x710 + x711 + mg * x381;
+    let x713 = pr5 * pr25 + x3 * pr9;
     let pr230 = x15 * pr12;
-    let x713 = x712 * pr108 + x1 * pr230;
-    let x714 = x26 + x71 - x2 * x332;
-    let x715 = x674 + x2 * x345;
-    let pr242 = mg * x715;
-    let pr173 = me * x714;
-    let pr176 = mf * x693;
-    let x716 = x2 * pr39 + x2 * pr44 + pr242 - pr173 - pr176;
-    let x717 = x46 * pr4;
-    let x718 = 2.0 * (u5 * x46) + x717;
-    let x719 = u4.powi(2i32) * x46 + x415 + x718 * pr4;
+    let x714 = x713 * pr108 + x1 * pr230;
+    let x715 = x26 + x71 - x2 * x335;
+    let x716 = x676 + x2 * x348;
+    let pr242 = mg * x716;
+    let pr173 = me * x715;
+    let pr176 = mf * x695;
+    let x717 = x2 * pr39 + x2 * pr44 + pr242 - pr173 - pr176;
+    let x718 = x46 * pr4;
+    let x719 = 2.0 * (u5 * x46) + x718;
+    let x720 = u4.powi(2i32) * x46 + x418 + x719 * pr4;
     let pr98 = u3 * x49;
-    let x720 = x412 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
-    let x721 = 2.0 * (u4 * pr161) - x718 * pr6;
-    let x722 = x3 * x719 - x2 * x721;
-    let x723 = x3 * x68;
+    let x721 = x415 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
+    let x722 = 2.0 * (u4 * pr161) - x719 * pr6;
+    let x723 = x3 * x720 - x2 * x722;
+    let x724 = x3 * x68;
     let pr26 = x3 * x93;
-    let x724 = pr26;
-    let x725 = x77 - x452 - x453 - x463 - x464 + x465 - u3 * (x723 + x724);
-    let x726 = x460 + x461 + u4.powi(2i32) * x450 - x725 * pr4;
-    let x727 = x6 * pr13 + u7 * pr1;
-    let x728 = pr11 * pr15 - x3 * x727;
-    let x729 = u4 * x24;
-    let x730 = u5 * (x27 - x28);
-    let x731 = d3 * x728;
-    let x732 = x438 - x440
+    let x725 = pr26;
+    let x726 = x77 - x455 - x456 - x466 - x467 + x468 - u3 * (x724 + x725);
+    let x727 = x463 + x464 + u4.powi(2i32) * x453 - x726 * pr4;
+    let x728 = x6 * pr13 + u7 * pr1;
+    let x729 = pr11 * pr15 - x3 * x728;
+    let x730 = u4 * x24;
+    let x731 = u5 * (x27 - x28);
+    let x732 = d3 * x729;
+    let x733 = x441 - x443
         - u3
-            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x728 + u3 * (x28 + x73 - x74 - x89)
-                + x3 * (x427 - x428) - x3 * (x730 + u7 * pr30) + x731
-                + x2 * (u4 * x450 + x729));
-    let x733 = u4 * (x76 - x426 - x427 + x428 + x430 - x431) - x725 * pr6;
-    let x734 = x2 * x733 + x3 * x726;
-    let x735 = x93 * pr4;
-    let x736 = x84 - 2.0 * (pr7 * pr166) + x275 + x464 + x735;
-    let x737 = u4.powi(2i32) * x93;
-    let x738 = x736 * pr4;
-    let x739 = x483 + x484 + x737 + x738;
+            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x729 + u3 * (x28 + x73 - x74 - x89)
+                + x3 * (x430 - x431) - x3 * (x731 + u7 * pr30) + x732
+                + x2 * (u4 * x453 + x730));
+    let x734 = u4 * (x76 - x429 - x430 + x431 + x433 - x434) - x726 * pr6;
+    let x735 = x2 * x734 + x3 * x727;
+    let x736 = x93 * pr4;
+    let x737 = x84 - 2.0 * (pr7 * pr166) + x275 + x467 + x736;
+    let x738 = u4.powi(2i32) * x93;
+    let x739 = x737 * pr4;
+    let x740 = x486 + x487 + x738 + x739;
     let pr100 = u3 * x90;
-    let x740 = u3
-        * (pr100 + x731 + x3 * (x38 - x273) - x3 * (x39 + x730)
-            + x2 * (u4 * x93 + x729));
-    let x741 = x475 - x477 - x740;
-    let x742 = x736 * pr6 - u4 * (x38 - 2.0 * x39 - x273 + x431);
-    let x743 = x3 * x739 + x2 * x742;
-    let x744 = d4 * pr31;
-    let x745 = x3 * (x96 - x349);
+    let x741 = u3
+        * (pr100 + x732 + x3 * (x38 - x273) - x3 * (x39 + x731)
+            + x2 * (u4 * x93 + x730));
+    let x742 = x478 - x480 - x741;
+    let x743 = x737 * pr6 - u4 * (x38 - 2.0 * x39 - x273 + x434);
+    let x744 = x3 * x740 + x2 * x743;
+    let x745 = d4 * pr31;
+    let x746 = x3 * (x96 - x352);
     let pr49 = l6 * pr3;
-    let x746 = x492 - x497 + x498 + x499 - x500 + u3 * (x744 - x745) - u9 * pr49;
-    let x747 = u4 * (x502 + x506 + x507 + x509 + x510 + x511) + x746 * pr6;
-    let x748 = x99 + x344 + x361;
-    let x749 = u3
-        * (d4 * x520 - l5 * x517 - l6 * (x3 * x505 - pr2 * pr11) - u3 * x748
-            - x3 * (x509 + x510) - x351 * pr11 - pr29 * pr85);
-    let x750 = x531 - x532 - x533 + x749;
-    let x751 = u4.powi(2i32) * x351;
-    let x752 = x746 * pr4;
-    let x753 = x525 + x526 - x527 + x751 - x752;
-    let x754 = x2 * x747 - x3 * x753;
-    let pr240 = mg * x351;
-    let x755 = x708 + x709 + x710 + pr240;
-    let x756 = mc * (x55 + x49 * pr20) + mf * (x221 + x90 * pr20)
-        + me * (x387 + x367 * pr20) + mg * (x375 * pr20 + x0 * x378);
+    let x747 = x495 - x499 + x500 + x501 - x502 + u3 * (x745 - x746) - u9 * pr49;
+    let x748 = u4 * (x504 + x508 + x509 + x511 + x512 + x513) + x747 * pr6;
+    let x749 = x99 + x347 + x364;
+    let x750 = u3
+        * (d4 * x522 - l5 * x519 - l6 * (x3 * x507 - pr2 * pr11) - u3 * x749
+            - x3 * (x511 + x512) - x354 * pr11 - pr29 * pr85);
+    let x751 = x533 - x534 - x535 + x750;
+    let x752 = u4.powi(2i32) * x354;
+    let x753 = x747 * pr4;
+    let x754 = x527 + x528 - x529 + x752 - x753;
+    let x755 = x2 * x748 - x3 * x754;
+    let pr240 = mg * x354;
+    let x756 = x331 + x710 + x711 + pr240;
+    let x757 = mc * (x55 + x49 * pr20) + mf * (x221 + x90 * pr20)
+        + me * (x390 + x370 * pr20) + mg * (x378 * pr20 + x0 * x381);
     let pr66 = mf * pr7;
-    let x757 = x52 * pr66;
+    let x758 = x52 * pr66;
     let pr28 = x5 * x79;
     let pr172 = me * x7;
-    let x758 = (x79 * pr198 + x0 * pr28) * pr172 + x757;
-    let x759 = x0 * pr3 + pr0 * pr20;
-    let x760 = x65 + x95 + x390 + mg * (x1 * x748 + x351 * pr19);
-    let x761 = x308 - x309;
-    let x762 = x276 + l3 * x761 + u3 * x223 - pr5 * pr13 + d3 * x761;
-    let x763 = x467 + u5.powi(2i32) * pr5;
-    let x764 = u4 * (pr5 * pr35 + 2.0 * x277) + x5 * x763 - x762 * pr4
+    let x759 = (x79 * pr198 + x0 * pr28) * pr172 + x758;
+    let x760 = x0 * pr3 + pr0 * pr20;
+    let x761 = x65 + x95 + x393 + mg * (x1 * x749 + x354 * pr19);
+    let x762 = x308 - x309;
+    let x763 = x276 + l3 * x762 + u3 * x223 - pr5 * pr13 + d3 * x762;
+    let x764 = x470 + u5.powi(2i32) * pr5;
+    let x765 = u4 * (pr5 * pr35 + 2.0 * x277) + x5 * x764 - x763 * pr4
         - 2.0 * (pr24 * pr64);
     let pr71 = x5 * pr5;
-    let x765 = u3
-        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x670 + l3 * x670 + pr30 * pr42
-            + x10 * pr77) + x4 * x763 + 2.0 * (pr13 * pr64);
-    let x766 = u7 * pr33;
-    let x767 = x574 + x766;
-    let x768 = x436 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x767 + d3 * x767 + u5 * pr30)
-        + x762 * pr6;
-    let x769 = x3 * x764 - x2 * x768;
-    let x770 = x226 + 2.0 * x308 - 2.0 * x309;
-    let x771 = d3
-        * (x7 * (x5 * (x421 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x766 = u3
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x672 + l3 * x672 + pr30 * pr42
+            + x10 * pr77) + x4 * x764 + 2.0 * (pr13 * pr64);
+    let x767 = u7 * pr33;
+    let x768 = x576 + x767;
+    let x769 = x439 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x768 + d3 * x768 + u5 * pr30)
+        + x763 * pr6;
+    let x770 = x3 * x765 - x2 * x769;
+    let x771 = x226 + 2.0 * x308 - 2.0 * x309;
+    let x772 = d3
+        * (x7 * (x5 * (x424 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr164));
-    let pr171 = d3 * x770;
-    let x772 = pr4 * pr171;
-    let x773 = x771 - x772;
-    let x774 = pr42;
-    let x775 = u7 * x10;
-    let x776 = d3
-        * (u3 * (x668 + x669 + (u3 + x774) * pr1 + x775) + u5 * (x574 + 2.0 * x766)
+    let pr171 = d3 * x771;
+    let x773 = pr4 * pr171;
+    let x774 = x772 - x773;
+    let x775 = pr42;
+    let x776 = u7 * x10;
+    let x777 = d3
+        * (u3 * (x670 + x671 + (u3 + x775) * pr1 + x776) + u5 * (x576 + 2.0 * x767)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
-    let x777 = d3 * (u4 * (2.0 * x574 + x6 * x487) + pr167);
-    let x778 = pr6 * pr171;
-    let x779 = x777 + x778;
-    let x780 = x3 * x773 - x2 * x779;
+    let x778 = d3 * (u4 * (2.0 * x576 + x6 * x490) + pr167);
+    let x779 = pr6 * pr171;
+    let x780 = x778 + x779;
+    let x781 = x3 * x774 - x2 * x780;
     let pr81 = me * pr5;
-    let x781 = x757 + x52 * pr81;
-    let x782 = x659 + pr9 * pr17;
+    let x782 = x758 + x52 * pr81;
+    let x783 = x661 + pr9 * pr17;
     let pr216 = x4 * pr9;
-    let x783 = me * (x0 * pr216 - x1 * x782) + (x0 * pr15 - x1 * x10) * pr12;
-    let x784 = x392 - me * (x83 - x0 * x223);
-    let pr152 = u3 * x385;
-    let x785 = pr152;
-    let x786 = u5 * pr49 + l6 * (x641 - 2.0 * x642 - x785);
-    let x787 = u4 * x34;
-    let x788 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x637 + 2.0 * x638 + x787))
-        - x786 * pr6;
-    let x789 = u4 * x399;
-    let x790 = x3 * x639;
-    let x791 = 2.0 * (x34 * pr233) + x33 * pr38;
-    let x792 = 2.0 * (x34 * pr234) - x32 * pr38;
-    let x793 = u9 * x343;
+    let x784 = me * (x0 * pr216 - x1 * x783) + (x0 * pr15 - x1 * x10) * pr12;
+    let x785 = x395 - me * (x83 - x0 * x223);
+    let pr152 = u3 * x388;
+    let x786 = pr152;
+    let x787 = u5 * pr49 + l6 * (x643 - 2.0 * x644 - x786);
+    let x788 = u4 * x34;
+    let x789 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x639 + 2.0 * x640 + x788))
+        - x787 * pr6;
+    let x790 = u4 * x402;
+    let x791 = x3 * x641;
+    let x792 = 2.0 * (x34 * pr233) + x33 * pr38;
+    let x793 = 2.0 * (x34 * pr234) - x32 * pr38;
+    let x794 = u9 * x346;
     let pr73 = u3 * pr0;
-    let pr238 = l6 * x791;
-    let pr239 = l6 * x792;
-    let x794 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x224 + x789 + x790 + x793 + pr73))
+    let pr238 = l6 * x792;
+    let pr239 = l6 * x793;
+    let x795 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x224 + x790 + x791 + x794 + pr73))
         + pr24 * pr238 + pr13 * pr239 + u9.powi(2i32) * pr29;
-    let x795 = u4 * pr3;
-    let x796 = l6 * (u4 * (2.0 * x322 + x795) + u9.powi(2i32) * pr3) + x786 * pr4
+    let x796 = u4 * pr3;
+    let x797 = l6 * (u4 * (2.0 * x322 + x796) + u9.powi(2i32) * pr3) + x787 * pr4
         + pr13 * pr238 - pr24 * pr239;
-    let x797 = x2 * x788 - x3 * x796;
-    let x798 = x0 * pr49 + pr20 * pr29;
-    let x799 = x1 * x343 - x0 * pr2;
-    let x800 = x365 * pr19 + x660 * pr107 + x0 * pr175 - x0 * pr241;
-    let x801 = x712 * pr107 + x0 * pr230;
-    let x802 = x64 + x94 + x379 + mg * (x0 * x748 - x351 * pr20);
-    let x803 = mc * (x54 - x49 * pr19) + mf * (x225 - x90 * pr19)
-        + me * (x338 - x367 * pr19) - mg * (x375 * pr19 - x1 * x378);
-    let x804 = x53 * pr66;
-    let x805 = (x1 * pr28 - x79 * pr193) * pr172 + x804;
-    let x806 = x1 * pr3 - pr0 * pr19;
-    let x807 = x382 + me * (x82 + x1 * x223);
-    let x808 = x804 + x53 * pr81;
-    let x809 = me * (x1 * pr216 + x0 * x782) + (x1 * pr15 + x0 * x10) * pr12;
-    let x810 = x1 * pr49 - pr19 * pr29;
-    let x811 = x0 * x343 + x1 * pr2;
-    let x812 = x46 * x419;
-    let x813 = x46 * (x418 + x679);
-    let x814 = x337 * x686;
-    let x815 = x337 * x469;
-    let x816 = x93 * x490;
-    let x817 = x93 * x695;
-    let x818 = x351 * x516;
-    let x819 = x2 * x126;
-    let x820 = u3 - x3 * x119 - x819;
-    let x821 = x122 * pr25;
-    let x822 = x821 - x4 * x820;
-    let x823 = x122 * pr16;
-    let x824 = x5 * x820 + x823;
+    let x798 = x2 * x789 - x3 * x797;
+    let x799 = x0 * pr49 + pr20 * pr29;
+    let x800 = x1 * x346 - x0 * pr2;
+    let x801 = x368 * pr19 + x662 * pr107 + x0 * pr175 - x0 * pr241;
+    let x802 = x713 * pr107 + x0 * pr230;
+    let x803 = x64 + x94 + x382 + mg * (x0 * x749 - x354 * pr20);
+    let x804 = mc * (x54 - x49 * pr19) + mf * (x225 - x90 * pr19)
+        + me * (x341 - x370 * pr19) - mg * (x378 * pr19 - x1 * x381);
+    let x805 = x53 * pr66;
+    let x806 = (x1 * pr28 - x79 * pr193) * pr172 + x805;
+    let x807 = x1 * pr3 - pr0 * pr19;
+    let x808 = x385 + me * (x82 + x1 * x223);
+    let x809 = x805 + x53 * pr81;
+    let x810 = me * (x1 * pr216 + x0 * x783) + (x1 * pr15 + x0 * x10) * pr12;
+    let x811 = x1 * pr49 - pr19 * pr29;
+    let x812 = x0 * x346 + x1 * pr2;
+    let x813 = x46 * x422;
+    let x814 = x46 * (x421 + x681);
+    let x815 = x340 * x688;
+    let x816 = x340 * x472;
+    let x817 = x93 * x493;
+    let x818 = x93 * x697;
+    let x819 = x354 * x518;
+    let x820 = x2 * x126;
+    let x821 = u3 - x3 * x119 - x820;
+    let x822 = x122 * pr25;
+    let x823 = x822 - x4 * x821;
+    let x824 = x122 * pr16;
+    let x825 = x5 * x821 + x824;
     let pr202 = x2 * x118;
-    let x825 = pr202;
-    let x826 = u3 * (x2 * x134 - ic22 * (x825 - x119 * pr8));
-    let x827 = u3 * ic11 * x822;
+    let x826 = pr202;
+    let x827 = u3 * (x2 * x134 - ic22 * (x826 - x119 * pr8));
+    let x828 = u3 * ic11 * x823;
     let pr141 = u3 * ic31;
-    let x828 = x824 * pr141;
+    let x829 = x825 * pr141;
     let pr254 = x119 * pr4;
-    let x829 = x265 * pr254;
-    let x830 = ic22 * x122;
-    let x831 = x4 * x131;
-    let x832 = x5 * x134;
-    let x833 = x830 + x831 + x832;
-    let x834 = x118 * x263 * pr4;
-    let x835 = x117 * x265 * pr4;
+    let x830 = x265 * pr254;
+    let x831 = ic22 * x122;
+    let x832 = x4 * x131;
+    let x833 = x5 * x134;
+    let x834 = x831 + x832 + x833;
+    let x835 = x118 * x263 * pr4;
+    let x836 = x117 * x265 * pr4;
     let pr201 = x2 * x117;
-    let x836 = pr201;
-    let x837 = u3 - x3 * x144 - x819;
-    let x838 = x825 - x144 * pr8;
-    let x839 = u3 * (id11 * x838 - id22 * x838);
+    let x837 = pr201;
+    let x838 = u3 - x3 * x144 - x820;
+    let x839 = x826 - x144 * pr8;
+    let x840 = u3 * (id11 * x839 - id22 * x839);
     let pr142 = u3 * id11;
-    let x840 = (x821 - x4 * x837) * pr142;
-    let x841 = x836 - x144 * pr17;
-    let x842 = x6 * x10;
-    let x843 = x7 * x14;
-    let x844 = x20 - x842 + x843;
-    let x845 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x846 = x842 - x843;
+    let x841 = (x822 - x4 * x838) * pr142;
+    let x842 = x837 - x144 * pr17;
+    let x843 = x6 * x10;
+    let x844 = x7 * x14;
+    let x845 = x20 - x843 + x844;
+    let x846 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
+    let x847 = x843 - x844;
     let pr69 = x3 * x4.powi(2i32);
-    let x847 = x5 * x846 + pr69;
-    let x848 = x160 + x161 + x162 - x774 - x845;
-    let pr259 = x844 * pr21;
-    let x849 = x10 * pr259;
-    let pr154 = u3 * x847;
+    let x848 = x5 * x847 + pr69;
+    let x849 = x160 + x161 + x162 - x775 - x846;
+    let pr259 = x845 * pr21;
+    let x850 = x10 * pr259;
+    let pr154 = u3 * x848;
     let pr147 = u3 * x319;
-    let x850 = u4 * (x7 * pr154 - pr33 * pr147);
-    let x851 = u3 * (x445 + x447 - x481 + x848 * pr15 - x11 * x558 - x849) + x850;
-    let pr215 = x4 * x844;
-    let x852 = pr4 * pr215;
+    let x851 = u4 * (x7 * pr154 - pr33 * pr147);
+    let x852 = u3 * (x448 + x450 - x484 + x849 * pr15 - x11 * x560 - x850) + x851;
+    let pr215 = x4 * x845;
+    let x853 = pr4 * pr215;
     let pr256 = x319 * pr21;
-    let x853 = u4 * pr256;
-    let x854 = u3 * u5 * x846;
-    let x855 = u3 * (x4 * (x2 * x567 - x852) - x5 * (x160 + x161 + x162 + x774 - x845))
-        - x853 + x854;
-    let x856 = x14 * x154;
-    let x857 = u3 * (x14 * x178 - ie22 * (x856 - x153 * pr8));
-    let x858 = ie11 * x851;
-    let x859 = ie31 * x855;
+    let x854 = u4 * pr256;
+    let x855 = u3 * u5 * x847;
+    let x856 = u3 * (x4 * (x2 * x569 - x853) - x5 * (x160 + x161 + x162 + x775 - x846))
+        - x854 + x855;
+    let x857 = x14 * x154;
+    let x858 = u3 * (x14 * x178 - ie22 * (x857 - x153 * pr8));
+    let x859 = ie11 * x852;
+    let x860 = ie31 * x856;
     let pr146 = u3 * x153;
-    let x860 = x232 * pr146;
-    let x861 = x14 * pr259;
-    let x862 = u4 * (pr70 * pr147 + x6 * pr154);
-    let x863 = u3 * (x174 * pr8 + x10 * x178);
-    let x864 = ie22
-        * (u3 * (x668 + x669 - x775 + x848 * pr1 + x15 * x558 + x861) - x862);
-    let x865 = u3 * x154 * x229;
-    let x866 = u3 * x152 * x232;
-    let x867 = ie22 * (x249 + x250);
-    let x868 = x14 * x174;
-    let x869 = ie31 * x851;
-    let x870 = ie33 * x855;
-    let x871 = x229 * pr146;
-    let x872 = x160 + x162 + x201 - x774 - x845;
-    let x873 = x856 - x198 * pr8;
-    let x874 = u3 * (if11 * x873 - if22 * x873);
-    let x875 = if11
-        * (x850 + u3 * (x445 + x447 - x481 - x849 + x872 * pr15 - x11 * x585));
-    let x876 = u3 * (x668 + x669 - x775 + x861 + x872 * pr1 + x15 * x585);
-    let x877 = x862 - x876;
-    let x878 = if11 * x258;
-    let x879 = if22 * x258;
-    let x880 = if11
-        * (x853 - x854
-            + u3 * (x4 * (x852 - x2 * x598) + x5 * (x160 + x162 + x201 + x774 - x845)));
-    let x881 = x214 * pr22 + x399 * x605 + x397 * x606
-        - u3 * (x385.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x343.powi(2i32));
-    let pr257 = x385 * pr0;
-    let x882 = x58 * pr31 + pr257 - x343 * pr2;
+    let x861 = x232 * pr146;
+    let x862 = x14 * pr259;
+    let x863 = u4 * (pr70 * pr147 + x6 * pr154);
+    let x864 = u3 * (x174 * pr8 + x10 * x178);
+    let x865 = ie22
+        * (u3 * (x670 + x671 - x776 + x849 * pr1 + x15 * x560 + x862) - x863);
+    let x866 = u3 * x154 * x229;
+    let x867 = u3 * x152 * x232;
+    let x868 = ie22 * (x249 + x250);
+    let x869 = x14 * x174;
+    let x870 = ie31 * x852;
+    let x871 = ie33 * x856;
+    let x872 = x229 * pr146;
+    let x873 = x160 + x162 + x201 - x775 - x846;
+    let x874 = x857 - x198 * pr8;
+    let x875 = u3 * (if11 * x874 - if22 * x874);
+    let x876 = if11
+        * (x851 + u3 * (x448 + x450 - x484 - x850 + x873 * pr15 - x11 * x587));
+    let x877 = u3 * (x670 + x671 - x776 + x862 + x873 * pr1 + x15 * x587);
+    let x878 = x863 - x877;
+    let x879 = if11 * x258;
+    let x880 = if22 * x258;
+    let x881 = if11
+        * (x854 - x855
+            + u3 * (x4 * (x853 - x2 * x600) + x5 * (x160 + x162 + x201 + x775 - x846)));
+    let x882 = x214 * pr22 + x402 * x607 + x400 * x608
+        - u3 * (x388.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x346.powi(2i32));
+    let pr257 = x388 * pr0;
+    let x883 = x58 * pr31 + pr257 - x346 * pr2;
     let pr87 = x3 * x61.powi(2i32);
-    let x883 = pr87 - x385 * pr3 + x343 * pr10;
-    let x884 = x34 * x385;
-    let x885 = x35 * x343;
-    let x886 = x884 + x885;
-    let x887 = x35 * x385 - x34 * x343;
-    let x888 = x33 * pr31 - x32 * x887;
-    let x889 = x33 * x887 + x32 * pr31;
-    let x890 = u9 * x385;
+    let x884 = pr87 - x388 * pr3 + x346 * pr10;
+    let x885 = x34 * x388;
+    let x886 = x35 * x346;
+    let x887 = x885 + x886;
+    let x888 = x35 * x388 - x34 * x346;
+    let x889 = x33 * pr31 - x32 * x888;
+    let x890 = x33 * x888 + x32 * pr31;
+    let x891 = u9 * x388;
     let pr145 = u3 * x33;
     let pr144 = u3 * x32;
-    let x891 = x888 * pr145 + x889 * pr144;
-    let pr155 = u3 * x883;
-    let pr156 = u3 * x886;
-    let x892 = u3
-        * (x107 + x518 - x519 - x890 - u3 * x343 * x882 + x881 * pr2 - x397 * x610)
-        + u4 * (x35 * pr155 - pr10 * pr156) - x891 * pr63;
+    let x892 = x889 * pr145 + x890 * pr144;
+    let pr155 = u3 * x884;
+    let pr156 = u3 * x887;
+    let x893 = u3
+        * (x107 + x520 - x521 - x891 - u3 * x346 * x883 + x882 * pr2 - x400 * x612)
+        + u4 * (x35 * pr155 - pr10 * pr156) - x892 * pr63;
     let pr99 = u3 * x61;
-    let x893 = u3 * (x2 * x628 - x58 * x881 - x3 * (x493 + x882 * pr99))
-        + u5 * (x888 * pr144 - x889 * pr145) - u4 * x886 * pr99;
-    let x894 = ig31 * pr31 + ig33 * x343;
-    let x895 = ig31 * x892;
-    let x896 = ig11 * x893;
-    let pr153 = u3 * x605;
-    let x897 = x894 * pr153;
-    let x898 = u3 * (x385 * x635 + ig22 * (x343 * x605 + x385 * x606));
-    let x899 = x895 + x896 + x897 - x898;
-    let x900 = ig31 * x343;
-    let x901 = x233 + x900;
-    let x902 = u3 * (x343 * x648 - x635 * pr31)
+    let x894 = u3 * (x2 * x630 - x58 * x882 - x3 * (x333 + x883 * pr99))
+        + u5 * (x889 * pr144 - x890 * pr145) - u4 * x887 * pr99;
+    let x895 = ig31 * pr31 + ig33 * x346;
+    let x896 = ig31 * x893;
+    let x897 = ig11 * x894;
+    let pr153 = u3 * x607;
+    let x898 = x895 * pr153;
+    let x899 = u3 * (x388 * x637 + ig22 * (x346 * x607 + x388 * x608));
+    let x900 = x896 + x897 + x898 - x899;
+    let x901 = ig31 * x346;
+    let x902 = x233 + x901;
+    let x903 = u3 * (x346 * x650 - x637 * pr31)
         + ig22
-            * (u3 * (x224 + x789 + x790 - x793 + x399 * x610 + x882 * pr152 + x881 * pr0)
-                - u4 * (pr3 * pr156 + x34 * pr155) - x891 * pr38) - u3 * x214 * x894
-        - u3 * x606 * x901;
-    let x903 = u3 * (x385 * x648 - ig22 * (x214 * x385 - x605 * pr31)) + ig33 * x892
-        + ig31 * x893 - x901 * pr153;
-    let x904 = x230 - x231 + x3 * x265;
-    let x905 = ie22 * x14 + if22 * x14;
+            * (u3 * (x224 + x790 + x791 - x794 + x402 * x612 + x883 * pr152 + x882 * pr0)
+                - u4 * (pr3 * pr156 + x34 * pr155) - x892 * pr38) - u3 * x214 * x895
+        - u3 * x608 * x902;
+    let x904 = u3 * (x388 * x650 - ig22 * (x214 * x388 - x607 * pr31)) + ig33 * x893
+        + ig31 * x894 - x902 * pr153;
+    let x905 = x230 - x231 + x3 * x265;
+    let x906 = ie22 * x14 + if22 * x14;
     let pr50 = x3 * x46;
-    let pr27 = x3 * x337;
-    let pr68 = x2 * x337;
+    let pr27 = x3 * x340;
+    let pr68 = x2 * x340;
     let pr67 = x2 * x93;
-    let pr32 = x3 * x351;
-    let pr46 = x2 * x351;
-    let x906 = pr44 * pr50
-        + x4 * (x3 * x263 + if11 * (x20 - x842) + x7 * x905 - x6 * x229)
-        + me * (x354 * pr27 + pr5 * pr68) + mf * (x358 * pr26 + pr7 * pr67)
-        + mg * (x362 * pr32 - pr18 * pr46) + x58 * x901 + ig22 * pr257 - x894 * pr2
-        - x5 * x904;
+    let pr32 = x3 * x354;
+    let pr46 = x2 * x354;
+    let x907 = pr44 * pr50
+        + x4 * (x3 * x263 + if11 * (x20 - x843) + x7 * x906 - x6 * x229)
+        + me * (x357 * pr27 + pr5 * pr68) + mf * (x361 * pr26 + pr7 * pr67)
+        + mg * (x365 * pr32 - pr18 * pr46) + x58 * x902 + ig22 * pr257 - x895 * pr2
+        - x5 * x905;
     let pr133 = ig22 * x34;
-    let x907 = x2 * (ic22 + id22) + x6 * x905 + x7 * (x227 - x228 + if11 * x10)
+    let x908 = x2 * (ic22 + id22) + x6 * x906 + x7 * (x227 - x228 + if11 * x10)
         + mc * (x2 * x46.powi(2i32) - x51 * pr117)
-        + me * (x2 * x337.powi(2i32) + x367 * x714)
-        + mf * (x2 * x93.powi(2i32) + x90 * x693) + x385 * pr133 + x35 * x894
-        - mg * (x375 * x715 - x378 * pr46);
-    let x908 = x6 * pr26;
-    let pr138 = x79 * x337;
+        + me * (x2 * x340.powi(2i32) + x370 * x715)
+        + mf * (x2 * x93.powi(2i32) + x90 * x695) + x388 * pr133 + x35 * x895
+        - mg * (x378 * x716 - x381 * pr46);
+    let x909 = x6 * pr26;
+    let pr138 = x79 * x340;
     let pr36 = x4 * x79;
-    let x909 = x230 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x714 * pr36))
-        - (x908 + x7 * (x93 * pr25 + x4 * x693)) * pr12 - x402 * pr8;
+    let x910 = x230 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x715 * pr36))
+        - (x909 + x7 * (x93 * pr25 + x4 * x695)) * pr12 - x405 * pr8;
     let pr23 = l6 * mg;
-    let x910 = x233 + x900 - (pr3 * pr46 + x34 * pr32 - x715 * pr0) * pr23;
-    let x911 = x14.powi(2i32) * ir0;
+    let x911 = x233 + x901 - (pr3 * pr46 + x34 * pr32 - x716 * pr0) * pr23;
+    let x912 = x14.powi(2i32) * ir0;
     let pr229 = x14.powi(2i32) * x15.powi(2i32);
-    let x912 = pr229 * ir0.powi(3i32);
-    let x913 = x14 * ir0;
+    let x913 = pr229 * ir0.powi(3i32);
+    let x914 = x14 * ir0;
     let pr127 = x14 * x15.powi(2i32);
-    let x914 = pr127 * ir0.powi(3i32);
-    let x915 = x913 + x914;
-    let x916 = x822 * pr141 - u3 * ic33 * x824 + x263 * pr254
-        - u3 * (x2 * x131 + ic22 * (x836 - x119 * pr17))
-        - u3 * (id22 * x841 - id11 * x841) - (x823 + x5 * x837) * pr142
-        + u3 * (x867 - x868) + x869 - x870 - x871 - u3 * (x878 - x879) + x880;
-    let x917 = pr181;
+    let x915 = pr127 * ir0.powi(3i32);
+    let x916 = x914 + x915;
+    let x917 = x823 * pr141 - u3 * ic33 * x825 + x263 * pr254
+        - u3 * (x2 * x131 + ic22 * (x837 - x119 * pr17))
+        - u3 * (id22 * x842 - id11 * x842) - (x824 + x5 * x838) * pr142
+        + u3 * (x868 - x869) + x870 - x871 - x872 - u3 * (x879 - x880) + x881;
+    let x918 = pr181;
     let pr79 = rr.powi(2i32) * md;
     let pr159 = u4 * pr79;
-    let x918 = x917 + 2.0 * pr159;
-    let x919 = x49 * x413;
-    let x920 = x46 * x719;
-    let x921 = x367 * x441;
-    let x922 = x337 * x726;
-    let x923 = x93 * x739;
-    let x924 = x90 * x478;
-    let x925 = ic11 * x545;
-    let x926 = x2 * x727;
-    let x927 = u7 + x114 + x116 - x118;
-    let x928 = x112 - x115 + x167 - x168;
-    let x929 = x4 * x927;
-    let x930 = x5 * x928 - x929;
-    let x931 = x4 * x928;
-    let x932 = x3 * (x155 + x931);
+    let x919 = x918 + 2.0 * pr159;
+    let x920 = x49 * x416;
+    let x921 = x46 * x720;
+    let x922 = x370 * x444;
+    let x923 = x340 * x727;
+    let x924 = x93 * x740;
+    let x925 = x90 * x481;
+    let x926 = ic11 * x547;
+    let x927 = x2 * x728;
+    let x928 = u7 + x114 + x116 - x118;
+    let x929 = x112 - x115 + x167 - x168;
+    let x930 = x4 * x928;
+    let x931 = x5 * x929 - x930;
+    let x932 = x4 * x929;
+    let x933 = x3 * (x155 + x932);
     let pr47 = x6 * x118;
-    let x933 = x10 * pr47;
+    let x934 = x10 * pr47;
     let pr51 = x7 * x118;
-    let x934 = x14 * pr51;
-    let x935 = x5 * x927;
+    let x935 = x14 * pr51;
+    let x936 = x5 * x928;
     let pr97 = u3 * x5;
-    let x936 = x128 - x159 * pr97
-        + x4 * (u3 * (x932 - x933 + x934 - x3 * x558) + u4 * x569);
-    let x937 = x442 + x931 + x935;
-    let x938 = u7 * pr51;
-    let x939 = u3 * (x243 + x926 - x10 * x930) + x937 * pr76 - x938 - x6 * x936;
-    let x940 = x127
-        - u3 * (x4 * x568 + x5 * (x932 - x933 + x934) - x3 * (x4 * x930 + x5 * x567))
-        - x569 * pr35;
-    let x941 = ie33 * x117 + ie31 * pr47;
-    let x942 = x154 * pr51;
-    let x943 = ie11 * x939;
-    let x944 = x178 * pr51;
-    let x945 = x153 * x941;
-    let x946 = ie31 * x940;
-    let x947 = ie22 * (x942 - x117 * x153);
-    let x948 = x2 * x761;
-    let x949 = u7 * pr47;
-    let x950 = ie31 * x117 + ie11 * pr47;
-    let x951 = ie22 * (u3 * (x244 - x948 + x14 * x930) + x949 - x937 * pr62 - x7 * x936);
-    let x952 = x154 * x950;
-    let x953 = x178 * pr47;
-    let x954 = x152 * x941;
-    let x955 = x152 * pr51;
-    let x956 = ie31 * x939;
-    let x957 = x153 * x950;
-    let x958 = ie33 * x940;
-    let x959 = x112 - x115 + x167 - x204;
-    let x960 = x929 - x5 * x959;
-    let x961 = x4 * x959;
-    let x962 = x3 * (x155 + x961);
-    let x963 = x128 - x200 * pr97
-        - x4 * (u3 * (x933 - x934 - x962 + x3 * x585) - u4 * x600);
-    let x964 = x442 + x935 + x961;
-    let x965 = x117 * x198;
-    let x966 = if11
-        * (x938 - x942 - u3 * (x243 + x926 + x10 * x960) - x964 * pr76 + x6 * x963
-            + x965);
-    let x967 = if22 * (x942 - x965);
-    let x968 = x949 + u3 * (x244 - x948 - x14 * x960) - x964 * pr62 - x7 * x963;
-    let x969 = u3
-        * (x3 * (x4 * x960 - x5 * x598) + x4 * x599 - x5 * (x933 - x934 - x962));
-    let x970 = x600 * pr35;
-    let x971 = x198 * pr47;
-    let x972 = pr0 * pr6;
-    let x973 = x795 + x972;
-    let x974 = u4 * pr10;
-    let x975 = x974 + pr2 * pr6;
-    let x976 = x3 * (x215 + x248 + x608 - x609);
-    let x977 = x385 * x973;
-    let x978 = x343 * x975;
-    let x979 = x216 - x58 * x247 + x611 - x612 - x973 * pr0 - x975 * pr2;
-    let x980 = x215 + x248 + x608 - x609 - x973 * pr3 - x975 * pr10;
-    let x981 = x34 * x973 - x35 * x975;
-    let x982 = x35 * x973 + x34 * x975;
-    let x983 = x33 * x247 - x32 * x982;
-    let x984 = x32 * x247 + x33 * x982;
-    let x985 = x976 + x977 - x978 - x3 * x610;
-    let x986 = x33 * x983 + x32 * x984;
-    let x987 = u3 * (x2 * x505 + pr2 * pr14 + x343 * x979 - x607 * pr10 - x985 * pr2)
-        - u9 * x973 - x986 * pr63
-        - u4 * (x494 - x495 - x35 * x980 + x614 * pr2 + x981 * pr10);
-    let x988 = u4 * (x493 + x58 * x614 - x61 * x981) + u5 * (x32 * x983 - x33 * x984)
+    let x937 = x128 - x159 * pr97
+        + x4 * (u3 * (x933 - x934 + x935 - x3 * x560) + u4 * x571);
+    let x938 = x445 + x932 + x936;
+    let x939 = u7 * pr51;
+    let x940 = u3 * (x243 + x927 - x10 * x931) + x938 * pr76 - x939 - x6 * x937;
+    let x941 = x127
+        - u3 * (x4 * x570 + x5 * (x933 - x934 + x935) - x3 * (x4 * x931 + x5 * x569))
+        - x571 * pr35;
+    let x942 = ie33 * x117 + ie31 * pr47;
+    let x943 = x154 * pr51;
+    let x944 = ie11 * x940;
+    let x945 = x178 * pr51;
+    let x946 = x153 * x942;
+    let x947 = ie31 * x941;
+    let x948 = ie22 * (x943 - x117 * x153);
+    let x949 = x2 * x762;
+    let x950 = u7 * pr47;
+    let x951 = ie31 * x117 + ie11 * pr47;
+    let x952 = ie22 * (u3 * (x244 - x949 + x14 * x931) + x950 - x938 * pr62 - x7 * x937);
+    let x953 = x154 * x951;
+    let x954 = x178 * pr47;
+    let x955 = x152 * x942;
+    let x956 = x152 * pr51;
+    let x957 = ie31 * x940;
+    let x958 = x153 * x951;
+    let x959 = ie33 * x941;
+    let x960 = x112 - x115 + x167 - x204;
+    let x961 = x930 - x5 * x960;
+    let x962 = x4 * x960;
+    let x963 = x3 * (x155 + x962);
+    let x964 = x128 - x200 * pr97
+        - x4 * (u3 * (x934 - x935 - x963 + x3 * x587) - u4 * x602);
+    let x965 = x445 + x936 + x962;
+    let x966 = x117 * x198;
+    let x967 = if11
+        * (x939 - x943 - u3 * (x243 + x927 + x10 * x961) - x965 * pr76 + x6 * x964
+            + x966);
+    let x968 = if22 * (x943 - x966);
+    let x969 = x950 + u3 * (x244 - x949 - x14 * x961) - x965 * pr62 - x7 * x964;
+    let x970 = u3
+        * (x3 * (x4 * x961 - x5 * x600) + x4 * x601 - x5 * (x934 - x935 - x963));
+    let x971 = x602 * pr35;
+    let x972 = x198 * pr47;
+    let x973 = pr0 * pr6;
+    let x974 = x796 + x973;
+    let x975 = u4 * pr10;
+    let x976 = x975 + pr2 * pr6;
+    let x977 = x3 * (x215 + x248 + x610 - x611);
+    let x978 = x388 * x974;
+    let x979 = x346 * x976;
+    let x980 = x216 - x58 * x247 + x613 - x614 - x974 * pr0 - x976 * pr2;
+    let x981 = x215 + x248 + x610 - x611 - x974 * pr3 - x976 * pr10;
+    let x982 = x34 * x974 - x35 * x976;
+    let x983 = x35 * x974 + x34 * x976;
+    let x984 = x33 * x247 - x32 * x983;
+    let x985 = x32 * x247 + x33 * x983;
+    let x986 = x977 + x978 - x979 - x3 * x612;
+    let x987 = x33 * x984 + x32 * x985;
+    let x988 = u3 * (x2 * x507 + pr2 * pr14 + x346 * x980 - x609 * pr10 - x986 * pr2)
+        - u9 * x974 - x987 * pr63
+        - u4 * (x496 - x497 - x35 * x981 + x616 * pr2 + x982 * pr10);
+    let x989 = u4 * (x333 + x58 * x616 - x61 * x982) + u5 * (x32 * x984 - x33 * x985)
         + u3
-            * (x702 - x3 * (x211 - x61 * x979 + x58 * x610) + x58 * (x976 + x977 - x978)
-                - x61 * x607);
-    let x989 = ig31 * x247 - ig33 * x975;
-    let x990 = ig31 * x987;
-    let x991 = x605 * x989;
-    let x992 = ig11 * x988;
-    let x993 = x635 * x973;
-    let x994 = ig22 * (x606 * x973 - x605 * x975);
-    let x995 = x990 + x991 + x992 - x993 - x994;
-    let x996 = ig11 * x247 - ig31 * x975;
-    let x997 = ig22
-        * (u3 * (x2 * (x641 - x642) + pr0 * pr14 - x385 * x979 - x607 * pr3 - x985 * pr0)
-            + u9 * x975 - x986 * pr38
-            - u4 * (x637 + x638 + x34 * x980 + x614 * pr0 + x981 * pr3)) - x247 * x635
-        - x214 * x989 - x648 * x975 - x606 * x996;
-    let x998 = ig22 * (x247 * x605 - x214 * x973) + ig33 * x987 - x605 * x996
-        + ig31 * x988 + x648 * x973;
-    let x999 = x2 * x143;
-    let x1000 = x2 * x140;
-    let x1001 = x2 * x197;
+            * (x704 - x3 * (x211 - x61 * x980 + x58 * x612) + x58 * (x977 + x978 - x979)
+                - x61 * x609);
+    let x990 = ig31 * x247 - ig33 * x976;
+    let x991 = ig31 * x988;
+    let x992 = x607 * x990;
+    let x993 = ig11 * x989;
+    let x994 = x637 * x974;
+    let x995 = ig22 * (x608 * x974 - x607 * x976);
+    let x996 = x991 + x992 + x993 - x994 - x995;
+    let x997 = ig11 * x247 - ig31 * x976;
+    let x998 = ig22
+        * (u3 * (x2 * (x643 - x644) + pr0 * pr14 - x388 * x980 - x609 * pr3 - x986 * pr0)
+            + u9 * x976 - x987 * pr38
+            - u4 * (x639 + x640 + x34 * x981 + x616 * pr0 + x982 * pr3)) - x247 * x637
+        - x214 * x990 - x650 * x976 - x608 * x997;
+    let x999 = ig22 * (x247 * x607 - x214 * x974) + ig33 * x988 - x607 * x997
+        + ig31 * x989 + x650 * x974;
+    let x1000 = x2 * x143;
+    let x1001 = x2 * x140;
+    let x1002 = x2 * x197;
     let pr200 = x2 * x58;
-    let pr94 = ig22 * x399;
-    let pr206 = x2 * x405;
+    let pr94 = ig22 * x402;
+    let pr206 = x2 * x408;
     let pr243 = ig22 * x35.powi(2i32);
-    let x1002 = x401 + x4 * (x189 + x190 - x395 - x1000 - x194 * pr57)
-        + me * (x2 * (x337.powi(2i32) + x354 * x367) - x367 * pr121)
-        + mf * (x2 * (x93.powi(2i32) + x90 * x358) - x90 * pr122)
-        + mg * (x2 * (x351.powi(2i32) + x362 * x748) + x748 * pr211) - x403 * pr200
-        + pr3 * pr94 + x400 * pr10 + pr2 * pr206
-        - x5 * (x396 - x7 * (x188 + x210) + x999 + x1001 + x6 * (x185 + x186 + x209))
+    let x1003 = x404 + x4 * (x189 + x190 - x398 - x1001 - x194 * pr57)
+        + me * (x2 * (x340.powi(2i32) + x357 * x370) - x370 * pr121)
+        + mf * (x2 * (x93.powi(2i32) + x90 * x361) - x90 * pr122)
+        + mg * (x2 * (x354.powi(2i32) + x365 * x749) + x749 * pr211) - x406 * pr200
+        + pr3 * pr94 + x403 * pr10 + pr2 * pr206
+        - x5 * (x399 - x7 * (x188 + x210) + x1000 + x1002 + x6 * (x185 + x186 + x209))
         - x2
             * (if11 * x5.powi(2i32) + x61.powi(2i32) * pr243
                 - mc * (x46.powi(2i32) + x49 * x51)
                 + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x320 - 1.0)));
-    let x1003 = x2 * (pr0 * pr133 + x6 * x406 * pr1) + mc * (x49 * pr50 + x51 * pr50)
-        + me * (x367 * pr27 + x334 * x337) + mf * (x90 * pr26 + x93 * x341) - x194 * pr45
-        + x405 * pr116
-        + mg * (x348 * x378 - x375 * pr32 + x3 * (x351 * x375 + x378 * x748));
-    let x1004 = x4 * x93;
-    let x1005 = x5 * x90;
-    let x1006 = x5 * x341;
-    let x1007 = x2 * (x195 + x5 * x402)
+    let x1004 = x2 * (pr0 * pr133 + x6 * x409 * pr1) + mc * (x49 * pr50 + x51 * pr50)
+        + me * (x370 * pr27 + x337 * x340) + mf * (x90 * pr26 + x93 * x344) - x194 * pr45
+        + x408 * pr116
+        + mg * (x351 * x381 - x378 * pr32 + x3 * (x354 * x378 + x381 * x749));
+    let x1005 = x4 * x93;
+    let x1006 = x5 * x90;
+    let x1007 = x5 * x344;
+    let x1008 = x2 * (x195 + x5 * x405)
         - me
-            * (x7 * (pr8 * pr138 - x334 * pr28 - x3 * (x337 * pr36 + x367 * pr28))
-                + x367 * pr119)
-        - (x7 * (x93 * pr8 - x1006 - x3 * (x1004 + x1005)) + x90 * pr57) * pr12;
-    let x1008 = x351 * pr0;
-    let x1009 = x2 * x403
-        - (x3 * (x748 * pr3 + x1008) + x348 * pr3 - pr0 * pr32 - x748 * pr115) * pr23;
-    let x1010 = x3 * x87;
-    let x1011 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1012 = x17 + x1011;
-    let x1013 = if22 * (u8d + x171 + x593 + x595 - x596);
-    let x1014 = x136 - x119 * x238 + x546 + 2.0 * x547
-        + x6 * (x179 - x180 - x207 - x571 - x572 - x591) - ic33 * x543
-        - ie22 * (x955 - x153 * pr47) - x956 + x174 * pr51 - x957 - x958
-        - if11 * (x127 - x955 - x969 - x970 + x971) - if22 * (x955 - x971)
-        - x7 * (x181 - x182 + x580 + x1013);
-    let x1015 = x337 * x764;
-    let x1016 = ie11 * x579;
-    let x1017 = ie22 * x566;
-    let x1018 = x152.powi(2i32);
-    let x1019 = ie22 * (x153.powi(2i32) - x1018);
-    let x1020 = ie31 * x579;
-    let x1021 = 2.0 * u7 + x114 + x116;
+            * (x7 * (pr8 * pr138 - x337 * pr28 - x3 * (x340 * pr36 + x370 * pr28))
+                + x370 * pr119)
+        - (x7 * (x93 * pr8 - x1007 - x3 * (x1005 + x1006)) + x90 * pr57) * pr12;
+    let x1009 = x354 * pr0;
+    let x1010 = x2 * x406
+        - (x3 * (x749 * pr3 + x1009) + x351 * pr3 - pr0 * pr32 - x749 * pr115) * pr23;
+    let x1011 = x3 * x87;
+    let x1012 = x15.powi(2i32) * ir0.powi(3i32);
+    let x1013 = x17 + x1012;
+    let x1014 = if22 * (u8d + x171 + x595 + x597 - x598);
+    let x1015 = x136 - x119 * x238 + x548 + 2.0 * x549
+        + x6 * (x179 - x180 - x207 - x573 - x574 - x593) - ic33 * x545
+        - ie22 * (x956 - x153 * pr47) - x957 + x174 * pr51 - x958 - x959
+        - if11 * (x127 - x956 - x970 - x971 + x972) - if22 * (x956 - x972)
+        - x7 * (x181 - x182 + x582 + x1014);
+    let x1016 = x340 * x765;
+    let x1017 = ie11 * x581;
+    let x1018 = ie22 * x568;
+    let x1019 = x152.powi(2i32);
+    let x1020 = ie22 * (x153.powi(2i32) - x1019);
+    let x1021 = ie31 * x581;
+    let x1022 = 2.0 * u7 + x114 + x116;
     let pr125 = x6 * x7;
     let pr225 = x7 * pr33;
     let pr168 = u8 * pr15;
-    let x1022 = if11
-        * (x171 + u4 * (x5 * (x7 * x600 + u8 * pr125) - u8 * pr225 - x6 * x590)
-            + u3 * (x576 - x577 + x594 + x4 * (x7 * x200 - x6 * x259) - x10 * pr168)
-            - x1021 * pr160 - x152 * x154);
-    let x1023 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x600) + u8 * x5 * x6.powi(2i32) - x7 * x590);
-    let x1024 = u3 * (x554 - x555 + x589 + x14 * pr168 - x4 * (x6 * x200 + x7 * x259));
-    let x1025 = x1021 * pr103;
-    let x1026 = x170 - x1023 - x1024 - x1025;
-    let x1027 = x153 * x198;
-    let x1028 = if22 * (x1018 - x1027);
+    let x1023 = if11
+        * (x171 + u4 * (x5 * (x7 * x602 + u8 * pr125) - u8 * pr225 - x6 * x592)
+            + u3 * (x578 - x579 + x596 + x4 * (x7 * x200 - x6 * x259) - x10 * pr168)
+            - x1022 * pr160 - x152 * x154);
+    let x1024 = u4
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x602) + u8 * x5 * x6.powi(2i32) - x7 * x592);
+    let x1025 = u3 * (x556 - x557 + x591 + x14 * pr168 - x4 * (x6 * x200 + x7 * x259));
+    let x1026 = x1022 * pr103;
+    let x1027 = x170 - x1024 - x1025 - x1026;
+    let x1028 = x153 * x198;
+    let x1029 = if22 * (x1019 - x1028);
     let pr221 = x6 * pr69;
-    let x1029 = if11
-        * (x1018 - u3 * (x5 * x259 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x1027);
-    let x1030 = x337 * pr9;
+    let x1030 = if11
+        * (x1019 - u3 * (x5 * x259 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x1028);
+    let x1031 = x340 * pr9;
     let pr213 = x4 * x7.powi(2i32);
-    let x1031 = x79.powi(2i32) * pr213;
-    let x1032 = x188 + x210 - ie11 * x15 - if11 * x15;
-    let x1033 = x185 + x186 + x209 - ie22 * x11 - if22 * x11;
-    let x1034 = x15 * pr113 - x4 * (x6 * x1032 + x7 * x1033)
-        - me * (x2 * (x354 * pr30 + x337 * pr71) + x3 * (x1030 - x1031))
-        - (x908 - x7 * (d3 * x3 * pr1 - x2 * (x407 + x4 * x358))) * pr12;
-    let x1035 = 2.0 * x23 + 2.0 * x92;
-    let x1036 = x7 * x1032 + me * (x223 * x367 + x334 * pr71 + 2.0 * (pr27 * pr30))
-        + (x7 * (x1006 + x1035 * pr8) + x14 * x90) * pr12 - x6 * x1033;
+    let x1032 = x79.powi(2i32) * pr213;
+    let x1033 = x188 + x210 - ie11 * x15 - if11 * x15;
+    let x1034 = x185 + x186 + x209 - ie22 * x11 - if22 * x11;
+    let x1035 = x15 * pr113 - x4 * (x6 * x1033 + x7 * x1034)
+        - me * (x2 * (x357 * pr30 + x340 * pr71) + x3 * (x1031 - x1032))
+        - (x909 - x7 * (d3 * x3 * pr1 - x2 * (x410 + x4 * x361))) * pr12;
+    let x1036 = 2.0 * x23 + 2.0 * x92;
+    let x1037 = x7 * x1033 + me * (x223 * x370 + x337 * pr71 + 2.0 * (pr27 * pr30))
+        + (x7 * (x1007 + x1036 * pr8) + x14 * x90) * pr12 - x6 * x1034;
     let pr207 = x2 * pr1;
     let pr219 = x6 * x93;
-    let x1037 = ie31 * x15
+    let x1038 = ie31 * x15
         + me
-            * (x6 * (x334 * pr36 - pr17 * pr138 - x79.powi(2i32) * pr207)
+            * (x6 * (x337 * pr36 - pr17 * pr138 - x79.powi(2i32) * pr207)
                 + x7 * (x223 * pr36 - x79 * pr68 + x79.powi(2i32) * pr1 * pr17))
-        - (x93 * pr45 + pr17 * pr219 - x341 * pr15) * pr12;
+        - (x93 * pr45 + pr17 * pr219 - x344 * pr15) * pr12;
     let pr72 = x11 * x14;
-    let x1038 = pr72 * ir0;
+    let x1039 = pr72 * ir0;
     let pr232 = x15.powi(2i32) * pr72;
-    let x1039 = pr232 * ir0.powi(3i32);
-    let x1040 = x11 * ir0;
+    let x1040 = pr232 * ir0.powi(3i32);
+    let x1041 = x11 * ir0;
     let pr227 = x11 * x15.powi(2i32);
-    let x1041 = pr227 * ir0.powi(3i32);
-    let x1042 = x1040 + x1041;
-    let x1043 = x29 - rf * (x666 - x7 * x1042);
-    let x1044 = x255 - x256 - x1019 - x1020 + x1028 - x1029;
-    let x1045 = ig22 * (x606.powi(2i32) - x605.powi(2i32));
-    let x1046 = ig31 * x646;
-    let x1047 = ig33 * x605.powi(2i32);
-    let x1048 = x606 * x635;
-    let x1049 = x1045 + x1046 + x1047 + x1048;
-    let x1050 = ig22 * x626;
+    let x1042 = pr227 * ir0.powi(3i32);
+    let x1043 = x1041 + x1042;
+    let x1044 = x29 - rf * (x668 - x7 * x1043);
+    let x1045 = x255 - x256 - x1020 - x1021 + x1029 - x1030;
+    let x1046 = ig22 * (x608.powi(2i32) - x607.powi(2i32));
+    let x1047 = ig31 * x648;
+    let x1048 = ig33 * x607.powi(2i32);
+    let x1049 = x608 * x637;
+    let x1050 = x1046 + x1047 + x1048 + x1049;
+    let x1051 = ig22 * x628;
     let pr244 = ig33 * x214;
-    let x1051 = x605 * pr244;
-    let x1052 = x605 * pr245;
-    let x1053 = x218 - x647 - ig22 * x214;
-    let x1054 = x34 * x351;
-    let x1055 = l6 * x35.powi(2i32) * x61;
-    let pr135 = ig33 * x399;
-    let x1056 = ig22 * (x397 * pr0 - x399 * pr2)
-        + (x2 * (x351 * pr3 + x362 * pr0) + x3 * (x1054 + x1055)) * pr23 - x399 * pr136
-        + x400 * pr0 + pr2 * pr135;
-    let x1057 = x378 * pr29;
-    let x1058 = x35 * x399;
-    let x1059 = x34 * x397;
-    let x1060 = x34 * x400 - x35 * pr135
-        - mg * (x3 * (x1057 + x351 * pr29) + x375 * pr130 + x348 * pr49)
-        + ig22 * (x1058 + x1059);
-    let x1061 = ig31 * x399 - (x35 * pr46 + pr10 * pr32 - x348 * pr2) * pr23;
+    let x1052 = x607 * pr244;
+    let x1053 = x607 * pr245;
+    let x1054 = x218 - x649 - ig22 * x214;
+    let x1055 = x34 * x354;
+    let x1056 = l6 * x35.powi(2i32) * x61;
+    let pr135 = ig33 * x402;
+    let x1057 = ig22 * (x400 * pr0 - x402 * pr2)
+        + (x2 * (x354 * pr3 + x365 * pr0) + x3 * (x1055 + x1056)) * pr23 - x402 * pr136
+        + x403 * pr0 + pr2 * pr135;
+    let x1058 = x381 * pr29;
+    let x1059 = x35 * x402;
+    let x1060 = x34 * x400;
+    let x1061 = x34 * x403 - x35 * pr135
+        - mg * (x3 * (x1058 + x354 * pr29) + x378 * pr130 + x351 * pr49)
+        + ig22 * (x1059 + x1060);
+    let x1062 = ig31 * x402 - (x35 * pr46 + pr10 * pr32 - x351 * pr2) * pr23;
     let pr129 = l6 * u2d;
-    let x1062 = x386 * pr129;
+    let x1063 = x389 * pr129;
     let pr128 = l6 * u1d;
-    let x1063 = x394 * pr128;
-    let x1064 = x649 - x650 - x651 - ig33 * x646 + ig31 * x605.powi(2i32) + x606 * x1053;
-    let x1065 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1066 = x5 * x915 * pr43;
-    let x1067 = x857 + x858 - x859 + x860 + x874 + x875;
-    let x1068 = x863 + x864 - x865 + x866 - if22 * x877;
-    let x1069 = ig31 * pr10;
-    let x1070 = ig33 * pr10;
-    let x1071 = x7 * (x266 - x267 + x90 * pr12 - x406 * pr33)
-        + x35 * (x270 + x1070 - x375 * pr23) - pr3 * pr133 + x367 * pr81;
-    let x1072 = x268 - x4 * x402 - me * (x1030 + x1031) - (pr219 + d3 * pr213) * pr12;
-    let x1073 = x269 + x1069 - (x1054 - x1055) * pr23;
-    let x1074 = x943 + x944 - x945 + x946 - x947 - x966 - x967;
-    let x1075 = if22 * x968;
-    let x1076 = x245 + x951 + x952 - x953 - x954 + x1075;
-    let x1077 = lam_1
+    let x1064 = x397 * pr128;
+    let x1065 = x651 - x652 - x653 - ig33 * x648 + ig31 * x607.powi(2i32) + x608 * x1054;
+    let x1066 = x15.powi(4i32) * ir0.powi(3i32);
+    let x1067 = x5 * x916 * pr43;
+    let x1068 = x858 + x859 - x860 + x861 + x875 + x876;
+    let x1069 = x864 + x865 - x866 + x867 - if22 * x878;
+    let x1070 = ig31 * pr10;
+    let x1071 = ig33 * pr10;
+    let x1072 = x7 * (x266 - x267 + x90 * pr12 - x409 * pr33)
+        + x35 * (x270 + x1071 - x378 * pr23) - pr3 * pr133 + x370 * pr81;
+    let x1073 = x268 - x4 * x405 - me * (x1031 + x1032) - (pr219 + d3 * pr213) * pr12;
+    let x1074 = x269 + x1070 - (x1055 - x1056) * pr23;
+    let x1075 = x944 + x945 - x946 + x947 - x948 - x967 - x968;
+    let x1076 = if22 * x969;
+    let x1077 = x245 + x952 + x953 - x954 - x955 + x1076;
+    let x1078 = lam_1
         * (x42
             + x4
-                * (x1010
+                * (x1011
                     - (x2
-                        * (2.0 * x913 + 5.0 * x914 - x14 * ir0.powi(3i32)
+                        * (2.0 * x914 + 5.0 * x915 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr127 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x664)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x666)
                         * pr43));
-    let x1078 = x4
-        * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x406
+    let x1079 = x4
+        * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x409
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x192 + x193 - x93 * pr12) - pr9 * pr109;
-    let x1079 = ie31 * pr1 + me * (x354 * pr5 - x79.powi(2i32) * pr225)
+    let x1080 = ie31 * pr1 + me * (x357 * pr5 - x79.powi(2i32) * pr225)
         + (rr - x28 - d3 * pr33 + x89) * pr66;
-    let x1080 = x6 * x1042;
-    let x1081 = pr222 * ir0;
-    let x1082 = x180 + x207 - x253 + x254 + x571 + x572 + x591 - x1017 - if22 * x1026;
+    let x1081 = x6 * x1043;
+    let x1082 = pr222 * ir0;
+    let x1083 = x180 + x207 - x253 + x254 + x573 + x574 + x593 - x1018 - if22 * x1027;
     let pr106 = d3 * g;
-    let x1083 = x14 * pr106;
-    let x1084 = u1d * x713;
-    let x1085 = u2d * x801;
-    let x1086 = lam_1
+    let x1084 = x14 * pr106;
+    let x1085 = u1d * x714;
+    let x1086 = u2d * x802;
+    let x1087 = lam_1
         * (x43
             + rf
-                * (2.0 * x667 + 2.0 * x1038 + 5.0 * x1039 - pr226 * ir0.powi(3i32)
+                * (2.0 * x669 + 2.0 * x1039 + 5.0 * x1040 - pr226 * ir0.powi(3i32)
                     - pr72 * ir0.powi(3i32) - 3.0 * (pr232 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
-    let x1087 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
-        - x34 * (x220 - x404 - x378 * pr23 + ig22 * pr2);
-    let x1088 = mg * x345 * pr18 + ig31 * pr0;
+    let x1088 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
+        - x34 * (x220 - x407 - x381 * pr23 + ig22 * pr2);
+    let x1089 = mg * x348 * pr18 + ig31 * pr0;
     let pr199 = x1 * pr59;
-    let x1089 = u1d * pr199;
+    let x1090 = u1d * pr199;
     let pr194 = x0 * pr59;
-    let x1090 = u2d * pr194;
-    let x1091 = g * pr130;
-    let x1092 = x653 - x654 + x655 - x1050 - x1051 - x1052;
-    let x1093 = x830 + x831 + x832 + x917;
-    let x1094 = x524 - x751 + x752;
-    let x1095 = d2 + rf * x7.powi(2i32) * x1012 * pr16;
-    let x1096 = ie31 * x6 - me * x6 * (x367 * pr36 + x337 * pr28)
-        - x6 * (x4 * x90 + x407) * pr12;
+    let x1091 = u2d * pr194;
+    let x1092 = g * pr130;
+    let x1093 = x655 - x656 + x657 - x1051 - x1052 - x1053;
+    let x1094 = x831 + x832 + x833 + x918;
+    let x1095 = x526 - x752 + x753;
+    let x1096 = d2 + rf * x7.powi(2i32) * x1013 * pr16;
+    let x1097 = ie31 * x6 - me * x6 * (x370 * pr36 + x340 * pr28)
+        - x6 * (x4 * x90 + x410) * pr12;
     let pr188 = g * x2;
-    let x1097 = pr30 * pr188;
-    let x1098 = lam_1
+    let x1098 = pr30 * pr188;
+    let x1099 = lam_1
         * (x29
             + rf
                 * (x7
-                    * (2.0 * x1040 + 5.0 * x1041 - x11 * ir0.powi(3i32)
+                    * (2.0 * x1041 + 5.0 * x1042 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr227 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x664))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x666))
         * pr16;
-    let x1099 = ig31 * x34 - (x375 * pr2 + x378 * pr10) * pr23;
-    let x1100 = pr29 * pr188;
-    let x1101 = x10 * ir0;
-    let x1102 = x172 + x173 + if11 * x152 - x326 - pr112;
-    let x1103 = x175 + x206 - x325;
-    let x1104 = u5 * (2.0 * x47 - 2.0 * x48);
+    let x1100 = ig31 * x34 - (x378 * pr2 + x381 * pr10) * pr23;
+    let x1101 = pr29 * pr188;
+    let x1102 = x10 * ir0;
+    let x1103 = x172 + x173 + if11 * x152 - x326 - pr112;
+    let x1104 = x175 + x206 - x325;
+    let x1105 = u5 * (2.0 * x47 - 2.0 * x48);
     let pr86 = x3 * x51;
-    let x1105 = u3 * (x18 + pr86 - x408) - x1104;
-    let x1106 = 2.0 * x44 + 2.0 * x45;
-    let x1107 = 2.0 * x50 + x1106 * pr42 + 2.0 * (x51 * pr11);
-    let x1108 = 2.0 * x428 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x333 + x3 * x331)
+    let x1106 = u3 * (x18 + pr86 - x411) - x1105;
+    let x1107 = 2.0 * x44 + 2.0 * x45;
+    let x1108 = 2.0 * x50 + x1107 * pr42 + 2.0 * (x51 * pr11);
+    let x1109 = 2.0 * x431 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x336 + x3 * x334)
         - x4 * (2.0 * x272 - 2.0 * x277 + d2 * pr4);
-    let x1109 = x23 + x66 + x67 + x81 + x92 + x336;
-    let x1110 = x449 + x458 + x459 + u3 * x1109 + x2 * (x424 + u4 * x332)
-        - x3 * (x451 - x452 - x453 - u5 * (x22 + x81));
-    let x1111 = 2.0 * x39 + x273 + u3 * (2.0 * x25 + 2.0 * x340)
+    let x1110 = x23 + x66 + x67 + x81 + x92 + x339;
+    let x1111 = x452 + x461 + x462 + u3 * x1110 + x2 * (x427 + u4 * x335)
+        - x3 * (x454 - x455 - x456 - u5 * (x22 + x81));
+    let x1112 = 2.0 * x39 + x273 + u3 * (2.0 * x25 + 2.0 * x343)
         - u5 * (2.0 * x28 - x89);
-    let x1112 = 2.0 * x23 + x92;
-    let x1113 = 2.0 * (x3 * pr170) + x479 + x482
-        + x4 * (u3 * x87 + x3 * (u5 * d1 + u5 * x87) - d2 * pr11) + u3 * x1112
-        - u4 * (x88 - x2 * x331);
-    let x1114 = x3 * (u4 * pr18 - x492 + x497 - x499 + x500) + x2 * (x521 + u4 * x345)
-        + u3 * (2.0 * x96 - 2.0 * x349 - 2.0 * x350) - l6 * (x107 + x518 - x519 + x890);
-    let x1115 = x502 + x507 + x509 + x510 - u3 * (x18 - x97 + x346 - 2.0 * x347 - x508)
-        + l6 * (x503 + 2.0 * x504);
-    let x1116 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
-    let x1117 = x671 - x2 * (2.0 * rr - x47 + x48);
-    let pr260 = x1116 * pr14;
-    let x1118 = pr260 - x1106 * pr52;
-    let x1119 = 2.0 * x434 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x353);
-    let x1120 = x26 + x71 + x72 + x355 - x356 - x455;
-    let x1121 = 2.0 * x451 - 2.0 * x453 - x5 * (2.0 * x272 - 2.0 * x277);
-    let x1122 = x3 * x1119 + x2 * x1121;
-    let x1123 = 2.0 * x85 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x89);
-    let x1124 = x26 + x88 - x359 - x455;
-    let x1125 = 2.0 * u4 + 2.0 * x442;
-    let x1126 = x275 - x1125 * pr7 + u5 * x1112;
-    let x1127 = x3 * x1123 - x2 * x1126;
-    let x1128 = x492 - x497 + x499 - x500 + l6 * (x494 - 2.0 * x495 - 2.0 * x513);
-    let x1129 = x19 - x98 + x110 + x363 - x673 + x674;
-    let x1130 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x344 - 2.0 * x361);
-    let x1131 = x2 * x1128 - x3 * x1130;
-    let x1132 = 2.0 * (x49 * pr4) + x1104;
-    let pr163 = u5 * x1106;
-    let x1133 = 2.0 * x717 + pr163;
+    let x1113 = 2.0 * x23 + x92;
+    let x1114 = 2.0 * (x3 * pr170) + x482 + x485
+        + x4 * (u3 * x87 + x3 * (u5 * d1 + u5 * x87) - d2 * pr11) + u3 * x1113
+        - u4 * (x88 - x2 * x334);
+    let x1115 = x3 * (u4 * pr18 - x495 + x499 - x501 + x502) + x2 * (x523 + u4 * x348)
+        + u3 * (2.0 * x96 - 2.0 * x352 - 2.0 * x353) - l6 * (x107 + x520 - x521 + x891);
+    let x1116 = x504 + x509 + x511 + x512 - u3 * (x18 - x97 + x349 - 2.0 * x350 - x510)
+        + l6 * (x505 + 2.0 * x506);
+    let x1117 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
+    let x1118 = x673 - x2 * (2.0 * rr - x47 + x48);
+    let pr260 = x1117 * pr14;
+    let x1119 = pr260 - x1107 * pr52;
+    let x1120 = 2.0 * x437 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x356);
+    let x1121 = x26 + x71 + x72 + x358 - x359 - x458;
+    let x1122 = 2.0 * x454 - 2.0 * x456 - x5 * (2.0 * x272 - 2.0 * x277);
+    let x1123 = x3 * x1120 + x2 * x1122;
+    let x1124 = 2.0 * x85 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x89);
+    let x1125 = x26 + x88 - x362 - x458;
+    let x1126 = 2.0 * u4 + 2.0 * x445;
+    let x1127 = x275 - x1126 * pr7 + u5 * x1113;
+    let x1128 = x3 * x1124 - x2 * x1127;
+    let x1129 = x495 - x499 + x501 - x502 + l6 * (x496 - 2.0 * x497 - 2.0 * x515);
+    let x1130 = x19 - x98 + x110 + x366 - x675 + x676;
+    let x1131 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x347 - 2.0 * x364);
+    let x1132 = x2 * x1129 - x3 * x1131;
+    let x1133 = 2.0 * (x49 * pr4) + x1105;
+    let pr163 = u5 * x1107;
+    let x1134 = 2.0 * x718 + pr163;
     let pr203 = x2 * x271;
-    let x1134 = x3 * x1132 + pr203;
-    let x1135 = x28 + x73 - x74 + x80 - x89 - x353;
-    let x1136 = 2.0 * x277 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1137 = 2.0 * x428 - x1135 * pr4 + x4 * x1136;
-    let x1138 = 2.0 * x453 + u3 * (x723 + x724 + pr27) - x5 * x1136;
-    let x1139 = u4 * x1109 + x1135 * pr6;
-    let x1140 = x3 * x1137 - x2 * x1139;
-    let x1141 = 2.0 * x28 - 2.0 * x89;
-    let x1142 = 2.0 * x273 - x4 * x274 - x1141 * pr4;
-    let x1143 = x5 * x274 + 2.0 * x275 + 2.0 * x735;
-    let x1144 = u4 * x1035 + x1141 * pr6;
-    let x1145 = x3 * x1142 - x2 * x1144;
-    let x1146 = x99 + x344 + x361 + x373 - x374;
-    let x1147 = u4 * (x96 - x349 - x350 + x376 + x377) + x1146 * pr6;
-    let x1148 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x371);
-    let x1149 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x369);
-    let pr120 = x3 * x378;
-    let x1150 = u3 * (x744 - x745 - pr120) - x5 * x1149 - x4 * x1148;
-    let x1151 = x1146 * pr4 + x4 * x1149 - x5 * x1148;
-    let x1152 = x2 * x1147 + x3 * x1151;
-    let x1153 = 2.0 * d3 + 2.0 * l3;
-    let pr139 = x1153 * pr1;
-    let x1154 = x6 * (u4 * x1153 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1155 = 2.0 * x276 + u3 * (x43 + x14 * x79 + x222) - x1153 * pr223;
-    let x1156 = x7 * (2.0 * x425 + x1153 * pr35) + pr6 * pr139;
-    let x1157 = x3 * x1154 + x2 * x1156;
-    let x1158 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1125;
-    let x1159 = 2.0 * x226 + 2.0 * x308 - 2.0 * x309;
-    let x1160 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
-    let pr80 = d3 * x1158;
-    let pr96 = x1160 * pr7;
-    let x1161 = x3 * pr80 + x2 * pr96;
-    let x1162 = 2.0 * x322 + 2.0 * x795 + 2.0 * x972;
-    let x1163 = 2.0 * x642 + 2.0 * x785 - (2.0 * x56 + 2.0 * x57) * pr38;
-    let x1164 = 2.0 * x638 + 2.0 * x787 + (2.0 * x59 - 2.0 * x60) * pr38
+    let x1135 = x3 * x1133 + pr203;
+    let x1136 = x28 + x73 - x74 + x80 - x89 - x356;
+    let x1137 = 2.0 * x277 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1138 = 2.0 * x431 - x1136 * pr4 + x4 * x1137;
+    let x1139 = 2.0 * x456 + u3 * (x724 + x725 + pr27) - x5 * x1137;
+    let x1140 = u4 * x1110 + x1136 * pr6;
+    let x1141 = x3 * x1138 - x2 * x1140;
+    let x1142 = 2.0 * x28 - 2.0 * x89;
+    let x1143 = 2.0 * x273 - x4 * x274 - x1142 * pr4;
+    let x1144 = x5 * x274 + 2.0 * x275 + 2.0 * x736;
+    let x1145 = u4 * x1036 + x1142 * pr6;
+    let x1146 = x3 * x1143 - x2 * x1145;
+    let x1147 = x99 + x347 + x364 + x376 - x377;
+    let x1148 = u4 * (x96 - x352 - x353 + x379 + x380) + x1147 * pr6;
+    let x1149 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x374);
+    let x1150 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x372);
+    let pr120 = x3 * x381;
+    let x1151 = u3 * (x745 - x746 - pr120) - x5 * x1150 - x4 * x1149;
+    let x1152 = x1147 * pr4 + x4 * x1150 - x5 * x1149;
+    let x1153 = x2 * x1148 + x3 * x1152;
+    let x1154 = 2.0 * d3 + 2.0 * l3;
+    let pr139 = x1154 * pr1;
+    let x1155 = x6 * (u4 * x1154 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
+    let x1156 = 2.0 * x276 + u3 * (x43 + x14 * x79 + x222) - x1154 * pr223;
+    let x1157 = x7 * (2.0 * x428 + x1154 * pr35) + pr6 * pr139;
+    let x1158 = x3 * x1155 + x2 * x1157;
+    let x1159 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1126;
+    let x1160 = 2.0 * x226 + 2.0 * x308 - 2.0 * x309;
+    let x1161 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
+    let pr80 = d3 * x1159;
+    let pr96 = x1161 * pr7;
+    let x1162 = x3 * pr80 + x2 * pr96;
+    let x1163 = 2.0 * x322 + 2.0 * x796 + 2.0 * x973;
+    let x1164 = 2.0 * x644 + 2.0 * x786 - (2.0 * x56 + 2.0 * x57) * pr38;
+    let x1165 = 2.0 * x640 + 2.0 * x788 + (2.0 * x59 - 2.0 * x60) * pr38
         + 2.0 * (pr0 * pr4);
-    let pr131 = l6 * x1162;
-    let pr132 = l6 * x1164;
-    let x1165 = x2 * pr131 + x3 * pr132;
-    let x1166 = x278 - x4 * x537;
-    let x1167 = x279 + x5 * x537;
-    let x1168 = x3 * x118;
-    let x1169 = ic11 * x1166;
-    let x1170 = ic31 * x1167;
-    let x1171 = x265 * pr118;
-    let x1172 = ic22 * (x119 * pr16 + x1168);
-    let x1173 = x263 * pr202;
-    let x1174 = x265 * pr201;
-    let x1175 = x3 * x117;
-    let x1176 = x144 * pr16;
-    let x1177 = id11 * (x278 + x1168 - x4 * x551 + x1176);
-    let x1178 = id22 * (x1168 + x1176);
-    let x1179 = x144 * pr25;
-    let x1180 = x21 + x284 - x285;
-    let x1181 = (x3 - x282 - x283) * pr35;
+    let pr131 = l6 * x1163;
+    let pr132 = l6 * x1165;
+    let x1166 = x2 * pr131 + x3 * pr132;
+    let x1167 = x278 - x4 * x539;
+    let x1168 = x279 + x5 * x539;
+    let x1169 = x3 * x118;
+    let x1170 = ic11 * x1167;
+    let x1171 = ic31 * x1168;
+    let x1172 = x265 * pr118;
+    let x1173 = ic22 * (x119 * pr16 + x1169);
+    let x1174 = x263 * pr202;
+    let x1175 = x265 * pr201;
+    let x1176 = x3 * x117;
+    let x1177 = x144 * pr16;
+    let x1178 = id11 * (x278 + x1169 - x4 * x553 + x1177);
+    let x1179 = id22 * (x1169 + x1177);
+    let x1180 = x144 * pr25;
+    let x1181 = x21 + x284 - x285;
+    let x1182 = (x3 - x282 - x283) * pr35;
     let pr37 = x14 * x15;
     let pr90 = x10 * x11;
-    let x1182 = u3 * (pr37 - x2 * pr69 + pr90);
-    let x1183 = u7 * x3;
-    let x1184 = x1181 + x1183 - x4 * (x156 + x157 - x158 + x1182);
-    let x1185 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x286) + u7 * pr25;
-    let x1186 = x7 * x1185;
-    let pr140 = x1180 * pr21;
-    let x1187 = x10 * pr140;
-    let x1188 = x281 - x563 - x6 * x1184 - x1186 - x1187;
-    let x1189 = pr140;
-    let x1190 = u4 * (x282 + x283);
-    let x1191 = x287 + x4 * (x3 * (u4 + x155 + x557 + x1189) - x1190)
-        + x5 * (x156 + x157 - x158 + x539 + x1182);
-    let x1192 = x15 * x154;
-    let x1193 = ie31 * x1191;
-    let x1194 = ie11 * x1188;
-    let x1195 = ie22 * (x1192 + x153 * pr16);
-    let x1196 = x6 * x1185;
-    let x1197 = x14 * pr140;
-    let x1198 = ie22 * (x290 + x578 + x1196 + x1197 - x7 * x1184);
-    let x1199 = x15 * x152;
-    let x1200 = ie22 * (x11 * x153 + x1199);
-    let x1201 = ie33 * x1191;
-    let x1202 = ie31 * x1188;
-    let x1203 = x1181 + x1183 - x4 * (x156 - x158 + x199 + x1182);
-    let x1204 = x198 * pr16;
-    let x1205 = if11 * (x281 - x589 - x1186 - x1187 - x1192 - x6 * x1203 - x1204);
-    let x1206 = if22 * (x1192 + x1204);
-    let x1207 = x290 + x594 + x1196 + x1197 - x7 * x1203;
-    let x1208 = x11 * x198;
-    let x1209 = if11
-        * (x287 + x1199 + x5 * (x156 - x158 + x199 + x539 + x1182)
-            - x4 * (x1190 - x3 * (u4 + x155 + x584 + x1189)) + x1208);
-    let x1210 = if22 * (x1199 + x1208);
-    let x1211 = x2 * pr87 - x385 * x399 - x343 * x397;
-    let x1212 = x58 * pr22 + x397 * pr2 - x399 * pr0;
-    let x1213 = x34 * x399;
-    let x1214 = x35 * x397;
-    let x1215 = x1058 - x1059;
-    let x1216 = x33 * pr22 + x32 * x1215;
-    let x1217 = x32 * pr22 - x33 * x1215;
-    let x1218 = x2 - x2 * x61.powi(2i32) - x399 * pr3 + x397 * pr10;
-    let x1219 = x3 - x1213 - x1214;
-    let x1220 = pr85 + u5 * (x33 * x1216 + x32 * x1217);
-    let x1221 = x602 - x620 - x621 + u9 * x399 - u3 * (x1211 * pr2 + x343 * x1212)
-        - x34 * x1220 - u4 * (x35 * x1218 + x1219 * pr10);
-    let x1222 = x629 - x630 + x3 * (x246 + x627 + x1212 * pr99) - (x1213 + x1214) * pr157
-        - u3 * x58 * x1211 - u5 * (x32 * x1216 - x33 * x1217);
-    let x1223 = ig22 * (x399 * x606 + x397 * x605);
-    let x1224 = ig31 * x1221;
-    let x1225 = ig11 * x1222;
-    let x1226 = x399 * x635;
-    let x1227 = x400 * x605;
-    let x1228 = x1223 + x1224 - x1225 + x1226 + x1227;
-    let x1229 = ig22
-        * (x640 + x643 - x644 + u4 * (x34 * x1218 - x1219 * pr3)
-            + u3 * (x385 * x1212 - x1211 * pr0) + u9 * x397 - x35 * x1220) - x635 * pr22
-        - x214 * x400 - x397 * x648 - x398 * x606;
-    let x1230 = ig22 * (x214 * x399 + x605 * pr22) + ig33 * x1221 - ig31 * x1222
-        - x399 * x648 - x398 * x605;
-    let x1231 = x3 * x131 + x295 + x296 - ic31 * x1166 + ic33 * x1167 + x263 * pr118
-        + ic22 * (x119 * pr25 + x1175) + id11 * (x279 - x1175 + x5 * x551 - x1179)
-        + id22 * (x1175 + x1179) - x1200 + x1201 + x1202 + x1209 - x1210;
-    let x1232 = u5 - x113;
-    let x1233 = x1232 * pr177;
-    let x1234 = x1232 * pr179;
-    let x1235 = u5 + u6 - x113;
-    let x1236 = id11 * (x5 * x144 - x5 * x1235);
-    let pr217 = x4.powi(2i32) * x844;
-    let x1237 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr217);
-    let x1238 = x165 * pr33 - x1237 + x7 * x560;
-    let x1239 = u3 * (2.0 * pr8 - x5 * pr215);
-    let x1240 = x4 * x165 - x1239;
-    let x1241 = x154 * pr1;
-    let x1242 = ie11 * x1238;
-    let x1243 = ie31 * x1240;
-    let x1244 = ie22 * (x5 * x153 - x1241);
-    let x1245 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr217);
-    let x1246 = ie22 * (x165 * pr70 + x1245 - x6 * x560);
-    let x1247 = ie31 * x1238;
-    let x1248 = ie33 * x1240;
-    let x1249 = x5 * x198;
-    let x1250 = if22 * (x1241 - x1249);
-    let x1251 = if11 * (x203 * pr33 - x1237 + x1241 + x7 * x587 - x1249);
-    let x1252 = x203 * pr70 + x1245 - x6 * x587;
-    let x1253 = if11 * (x4 * x203 - x1239);
-    let x1254 = x58.powi(2i32) + x61.powi(2i32);
+    let x1183 = u3 * (pr37 - x2 * pr69 + pr90);
+    let x1184 = u7 * x3;
+    let x1185 = x1182 + x1184 - x4 * (x156 + x157 - x158 + x1183);
+    let x1186 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x286) + u7 * pr25;
+    let x1187 = x7 * x1186;
+    let pr140 = x1181 * pr21;
+    let x1188 = x10 * pr140;
+    let x1189 = x281 - x565 - x6 * x1185 - x1187 - x1188;
+    let x1190 = pr140;
+    let x1191 = u4 * (x282 + x283);
+    let x1192 = x287 + x4 * (x3 * (u4 + x155 + x559 + x1190) - x1191)
+        + x5 * (x156 + x157 - x158 + x541 + x1183);
+    let x1193 = x15 * x154;
+    let x1194 = ie31 * x1192;
+    let x1195 = ie11 * x1189;
+    let x1196 = ie22 * (x1193 + x153 * pr16);
+    let x1197 = x6 * x1186;
+    let x1198 = x14 * pr140;
+    let x1199 = ie22 * (x290 + x580 + x1197 + x1198 - x7 * x1185);
+    let x1200 = x15 * x152;
+    let x1201 = ie22 * (x11 * x153 + x1200);
+    let x1202 = ie33 * x1192;
+    let x1203 = ie31 * x1189;
+    let x1204 = x1182 + x1184 - x4 * (x156 - x158 + x199 + x1183);
+    let x1205 = x198 * pr16;
+    let x1206 = if11 * (x281 - x591 - x1187 - x1188 - x1193 - x6 * x1204 - x1205);
+    let x1207 = if22 * (x1193 + x1205);
+    let x1208 = x290 + x596 + x1197 + x1198 - x7 * x1204;
+    let x1209 = x11 * x198;
+    let x1210 = if11
+        * (x287 + x1200 + x5 * (x156 - x158 + x199 + x541 + x1183)
+            - x4 * (x1191 - x3 * (u4 + x155 + x586 + x1190)) + x1209);
+    let x1211 = if22 * (x1200 + x1209);
+    let x1212 = x2 * pr87 - x388 * x402 - x346 * x400;
+    let x1213 = x58 * pr22 + x400 * pr2 - x402 * pr0;
+    let x1214 = x34 * x402;
+    let x1215 = x35 * x400;
+    let x1216 = x1059 - x1060;
+    let x1217 = x33 * pr22 + x32 * x1216;
+    let x1218 = x32 * pr22 - x33 * x1216;
+    let x1219 = x2 - x2 * x61.powi(2i32) - x402 * pr3 + x400 * pr10;
+    let x1220 = x3 - x1214 - x1215;
+    let x1221 = pr85 + u5 * (x33 * x1217 + x32 * x1218);
+    let x1222 = x604 - x622 - x623 + u9 * x402 - u3 * (x1212 * pr2 + x346 * x1213)
+        - x34 * x1221 - u4 * (x35 * x1219 + x1220 * pr10);
+    let x1223 = x631 - x632 + x3 * (x246 + x629 + x1213 * pr99) - (x1214 + x1215) * pr157
+        - u3 * x58 * x1212 - u5 * (x32 * x1217 - x33 * x1218);
+    let x1224 = ig22 * (x402 * x608 + x400 * x607);
+    let x1225 = ig31 * x1222;
+    let x1226 = ig11 * x1223;
+    let x1227 = x402 * x637;
+    let x1228 = x403 * x607;
+    let x1229 = x1224 + x1225 - x1226 + x1227 + x1228;
+    let x1230 = ig22
+        * (x642 + x645 - x646 + u4 * (x34 * x1219 - x1220 * pr3)
+            + u3 * (x388 * x1213 - x1212 * pr0) + u9 * x400 - x35 * x1221) - x637 * pr22
+        - x214 * x403 - x400 * x650 - x401 * x608;
+    let x1231 = ig22 * (x214 * x402 + x607 * pr22) + ig33 * x1222 - ig31 * x1223
+        - x402 * x650 - x401 * x607;
+    let x1232 = x3 * x131 + x295 + x296 - ic31 * x1167 + ic33 * x1168 + x263 * pr118
+        + ic22 * (x119 * pr25 + x1176) + id11 * (x279 - x1176 + x5 * x553 - x1180)
+        + id22 * (x1176 + x1180) - x1201 + x1202 + x1203 + x1210 - x1211;
+    let x1233 = u5 - x113;
+    let x1234 = x1233 * pr177;
+    let x1235 = x1233 * pr179;
+    let x1236 = u5 + u6 - x113;
+    let x1237 = id11 * (x5 * x144 - x5 * x1236);
+    let pr217 = x4.powi(2i32) * x845;
+    let x1238 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr217);
+    let x1239 = x165 * pr33 - x1238 + x7 * x562;
+    let x1240 = u3 * (2.0 * pr8 - x5 * pr215);
+    let x1241 = x4 * x165 - x1240;
+    let x1242 = x154 * pr1;
+    let x1243 = ie11 * x1239;
+    let x1244 = ie31 * x1241;
+    let x1245 = ie22 * (x5 * x153 - x1242);
+    let x1246 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr217);
+    let x1247 = ie22 * (x165 * pr70 + x1246 - x6 * x562);
+    let x1248 = ie31 * x1239;
+    let x1249 = ie33 * x1241;
+    let x1250 = x5 * x198;
+    let x1251 = if22 * (x1242 - x1250);
+    let x1252 = if11 * (x203 * pr33 - x1238 + x1242 + x7 * x589 - x1250);
+    let x1253 = x203 * pr70 + x1246 - x6 * x589;
+    let x1254 = if11 * (x4 * x203 - x1240);
     let x1255 = x4 - x32 * x58 - x33 * x61;
     let x1256 = x5 - x33 * x58 + x32 * x61;
     let x1257 = x32 * x1255 + x33 * x1256;
-    let x1258 = x216 + x611 - x612 + u9 * x61;
-    let x1259 = x504 - x622 - x1257 * pr63 - x35 * x1258
-        + u3 * (x63 + x342 + x882 * pr2 + x343 * x1254);
-    let x1260 = x631 - u5 * (x32 * x1256 - x33 * x1255)
-        - u3 * (x3 * (x59 - x60 + x61 * x1254) - x58 * x882);
-    let x1261 = x405 * x605;
+    let x1258 = x216 + x613 - x614 + u9 * x61;
+    let x1259 = x506 - x624 - x1257 * pr63 - x35 * x1258
+        + u3 * (x63 + x345 + x883 * pr2 + x332 * x346);
+    let x1260 = x633 - u5 * (x32 * x1256 - x33 * x1255)
+        - u3 * (x3 * (x59 - x60 + x61 * x332) - x58 * x883);
+    let x1261 = x408 * x607;
     let x1262 = ig31 * x1259;
     let x1263 = ig11 * x1260;
-    let x1264 = x635 * pr0;
-    let x1265 = ig22 * (x606 * pr0 - x605 * pr2);
+    let x1264 = x637 * pr0;
+    let x1265 = ig22 * (x608 * pr0 - x607 * pr2);
     let x1266 = x1261 - x1262 + x1263 - x1264 - x1265;
     let x1267 = ig22
-        * (x642 + x645 + x1257 * pr38 + u3 * (x62 - x384 + x385 * x1254 - x882 * pr0)
-            - x34 * x1258) - x58 * x635 - x214 * x405 - x648 * pr2 - x403 * x606;
-    let x1268 = ig22 * (x58 * x605 - x214 * pr0) - x403 * x605 - ig33 * x1259
-        + ig31 * x1260 + x648 * pr0;
-    let x1269 = x119 * x140 - x4 * pr82 - x4 * pr83 + x314 + x1232 * pr180
-        - x1232 * pr178 + id11 * (x4 * x144 - x4 * x1235)
-        - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1247 - x1248
-        + x4 * (if22 * x261 - if11 * x261) - x1253;
+        * (x644 + x647 + x1257 * pr38 + u3 * (x62 - x387 + x332 * x388 - x883 * pr0)
+            - x34 * x1258) - x58 * x637 - x214 * x408 - x650 * pr2 - x406 * x608;
+    let x1268 = ig22 * (x58 * x607 - x214 * pr0) - x406 * x607 - ig33 * x1259
+        + ig31 * x1260 + x650 * pr0;
+    let x1269 = x119 * x140 - x4 * pr82 - x4 * pr83 + x314 + x1233 * pr180
+        - x1233 * pr178 + id11 * (x4 * x144 - x4 * x1236)
+        - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1248 - x1249
+        + x4 * (if22 * x261 - if11 * x261) - x1254;
     let x1270 = pr4 * pr79;
     let x1271 = x2 + x317 + x318;
     let x1272 = u7 + x114 - x116 - x1271 * pr21;
@@ -4782,20 +4783,20 @@ pub fn dynamics_jacobian(
     let x1279 = ie31 * pr126;
     let x1280 = ie33 * (2.0 * x115 - x167 + x168 - x1273);
     let x1281 = if11 * (x6 * x154 + pr126);
-    let x1282 = x2 + x884 + x885;
-    let x1283 = x623 + x624;
-    let x1284 = 2.0 * x974 - x34 * x1283 + u3 * x1282 * pr2;
-    let x1285 = u3 * (pr200 + x58 * x886);
-    let x1286 = x34 * x635;
+    let x1282 = x2 + x885 + x886;
+    let x1283 = x625 + x626;
+    let x1284 = 2.0 * x975 - x34 * x1283 + u3 * x1282 * pr2;
+    let x1285 = u3 * (pr200 + x58 * x887);
+    let x1286 = x34 * x637;
     let x1287 = ig33 * pr246;
     let x1288 = ig31 * x1284;
-    let x1289 = ig11 * (2.0 * x246 + x632 - x633 - x1285);
-    let x1290 = ig22 * (x615 + x616);
+    let x1289 = ig11 * (2.0 * x246 + x634 - x635 - x1285);
+    let x1290 = ig22 * (x617 + x618);
     let x1291 = x1286 - x1287 + x1288 + x1289 + x1290;
-    let x1292 = x35 * (x218 - 2.0 * x647 - pr244)
-        - ig22 * (2.0 * x795 - x35 * x1283 + x1282 * pr73);
-    let x1293 = x34 * x1053 - ig33 * x1284
-        - ig31 * (2.0 * x246 + x615 + x632 - x633 - x1285);
+    let x1292 = x35 * (x218 - 2.0 * x649 - pr244)
+        - ig22 * (2.0 * x796 - x35 * x1283 + x1282 * pr73);
+    let x1293 = x34 * x1054 - ig33 * x1284
+        - ig31 * (2.0 * x246 + x617 + x634 - x635 - x1285);
     let x1294 = 2.0 * x129 - x130 + x234 + ic22 * x117 + id22 * x117 + x6 * x174
         + x7 * pr111 - x1279 - x1280 - ie22 * (x167 + x168)
         - if11 * (2.0 * x115 - 2.0 * x167 - x1273) - if22 * (x167 + x204);
@@ -4808,17 +4809,17 @@ pub fn dynamics_jacobian(
     let x1301 = if11 * (x147 - 2.0 * x149 + 2.0 * x151 + x1295);
     let x1302 = pr84 - if11 * (x114 - pr256);
     let x1303 = x326 - if11 * (x146 - x1297);
-    let x1304 = u3 * (x58 * x343 + x34 * pr87);
-    let x1305 = x604 - x1304;
-    let x1306 = 2.0 * x219 + x606 * (ig11 - ig33)
-        + ig22 * (x213 + x328 - u3 * (x58 * x385 - x35 * pr87));
-    let x1307 = pr134 - ig33 * (x212 - x327 + x1304) - ig11 * x605;
-    let x1308 = x288 + x289 - x1193 - x1194 - x1195 - x1205 - x1206;
-    let x1309 = if22 * x1207;
-    let x1310 = x291 + x292 - x293 - x294 + x1198 + x1309;
-    let x1311 = x306 - x307 - x1242 + x1243 - x1244 + x1250 - x1251;
-    let x1312 = if22 * x1252;
-    let x1313 = x310 + x311 - x312 - x313 + x1246 + x1312;
+    let x1304 = u3 * (x58 * x346 + x34 * pr87);
+    let x1305 = x606 - x1304;
+    let x1306 = 2.0 * x219 + x608 * (ig11 - ig33)
+        + ig22 * (x213 + x328 - u3 * (x58 * x388 - x35 * pr87));
+    let x1307 = pr134 - ig33 * (x212 - x327 + x1304) - ig11 * x607;
+    let x1308 = x288 + x289 - x1194 - x1195 - x1196 - x1206 - x1207;
+    let x1309 = if22 * x1208;
+    let x1310 = x291 + x292 - x293 - x294 + x1199 + x1309;
+    let x1311 = x306 - x307 - x1243 + x1244 - x1245 + x1251 - x1252;
+    let x1312 = if22 * x1253;
+    let x1313 = x310 + x311 - x312 - x313 + x1247 + x1312;
     let x1314 = x321 - x1274 - x1275 - x1276 - x1281;
     let pr187 = if22 * pr89;
     let x1315 = x1277 + x1278 + pr187;
@@ -4828,204 +4829,204 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr197 = x1 * pr6;
-    let pr53 = rr * x422;
+    let pr53 = rr * x425;
     let pr48 = l6 * u9d;
-    dq[2usize] = md * (2.0 * (pr60 * pr197) + pr19 * pr53) + mc * (x1 * x416 + x0 * x420)
-        + me * (x1 * x462 + x0 * x470) + mf * (x1 * x486 + x0 * x491)
-        - mg * (x0 * x535 - x1 * x528 + x394 * pr48) - u4d * x389 - u5d * x391
-        - u7d * x393 + u3d * x388 + x1 * x678 + x0 * x677;
+    dq[2usize] = md * (2.0 * (pr60 * pr197) + pr19 * pr53) + mc * (x1 * x419 + x0 * x423)
+        + me * (x1 * x465 + x0 * x473) + mf * (x1 * x489 + x0 * x494)
+        - mg * (x0 * x537 - x1 * x530 + x397 * pr48) - u4d * x392 - u5d * x394
+        - u7d * x396 + u3d * x391 + x1 * x680 + x0 * x679;
     let pr40 = u3 * x0;
-    let pr258 = x399 * pr48;
+    let pr258 = x402 * pr48;
     let pr191 = x0 * pr4;
-    let pr250 = u5d * x711;
-    let pr190 = x0 * x716;
-    dq[3usize] = mg * (x1 * x706 + x703 * pr40 - x1 * pr258)
-        + mc * (x1 * x683 - x680 * pr40) + md * (2.0 * (pr60 * pr191) + pr53 * pr56)
-        + me * (x1 * x692 + x689 * pr40) + mf * (x1 * x699 + x696 * pr40) + u4d * x707
-        - pr56 * pr250 + u7d * x713 - u3d * pr190;
-    let pr249 = u4d * x755;
-    dq[4usize] = mc * (x1 * x722 - x0 * x720) + mf * (x1 * x743 + x0 * x741)
-        - pr56 * pr249 - u5d * x756 + u7d * x758 - u3d * x760
-        + me * (x0 * x732 + x1 * x734) - mg * (x1 * x754 - x0 * x750 + x759 * pr48);
+    let pr250 = u5d * x712;
+    let pr190 = x0 * x717;
+    dq[3usize] = mg * (x1 * x708 + x705 * pr40 - x1 * pr258)
+        + mc * (x1 * x685 - x682 * pr40) + md * (2.0 * (pr60 * pr191) + pr53 * pr56)
+        + me * (x1 * x694 + x691 * pr40) + mf * (x1 * x701 + x698 * pr40) + u4d * x709
+        - pr56 * pr250 + u7d * x714 - u3d * pr190;
+    let pr249 = u4d * x756;
+    dq[4usize] = mc * (x1 * x723 - x0 * x721) + mf * (x1 * x744 + x0 * x742)
+        - pr56 * pr249 - u5d * x757 + u7d * x759 - u3d * x761
+        + me * (x0 * x733 + x1 * x735) - mg * (x1 * x755 - x0 * x751 + x760 * pr48);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x769 - x0 * x765) + mf * (x1 * x780 - x0 * x776)
-        - u4d * x713 - u5d * x781 + u3d * x784 + u7d * x783);
+    dq[6usize] = -(me * (x1 * x770 - x0 * x766) + mf * (x1 * x781 - x0 * x777)
+        - u4d * x714 - u5d * x782 + u3d * x785 + u7d * x784);
     dq[7usize] = 0.0;
     let pr236 = l6 * u3d;
     dq[8usize] = -(mg
-        * (x1 * x797 + x0 * x794 + u4d * pr199 + u5d * x798 + x799 * pr48
-            + x394 * pr236));
+        * (x1 * x798 + x0 * x795 + u4d * pr199 + u5d * x799 + x800 * pr48
+            + x397 * pr236));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr192 = x0 * pr6;
-    dq[11usize] = mc * (x1 * x420 - x0 * x416)
-        - md * (2.0 * (pr60 * pr192) - pr20 * pr53) + me * (x1 * x470 - x0 * x462)
-        + mf * (x1 * x491 - x0 * x486) + x1 * x677 + u4d * x366 + u5d * x380 - u3d * x352
-        - u7d * x383 - mg * (x0 * x528 + x1 * x535 - x386 * pr48) - x0 * x678;
+    dq[11usize] = mc * (x1 * x423 - x0 * x419)
+        - md * (2.0 * (pr60 * pr192) - pr20 * pr53) + me * (x1 * x473 - x0 * x465)
+        + mf * (x1 * x494 - x0 * x489) + x1 * x679 + u4d * x369 + u5d * x383 - u3d * x355
+        - u7d * x386 - mg * (x0 * x530 + x1 * x537 - x389 * pr48) - x0 * x680;
     let pr41 = u3 * x1;
     let pr196 = x1 * pr4;
-    let pr195 = x1 * x716;
-    dq[12usize] = mg * (x703 * pr41 - x0 * x706 + x0 * pr258)
-        + md * (2.0 * (pr60 * pr196) - pr53 * pr55) + me * (x689 * pr41 - x0 * x692)
-        + mf * (x696 * pr41 - x0 * x699) - u3d * pr195 - u4d * x800 + pr55 * pr250
-        - u7d * x801 - mc * (x680 * pr41 + x0 * x683);
-    dq[13usize] = mg * (x1 * x750 + x0 * x754 - x806 * pr48)
-        - me * (x0 * x734 - x1 * x732) - mf * (x0 * x743 - x1 * x741) + u3d * x802
-        + pr55 * pr249 - u5d * x803 + u7d * x805 - mc * (x1 * x720 + x0 * x722);
+    let pr195 = x1 * x717;
+    dq[12usize] = mg * (x705 * pr41 - x0 * x708 + x0 * pr258)
+        + md * (2.0 * (pr60 * pr196) - pr53 * pr55) + me * (x691 * pr41 - x0 * x694)
+        + mf * (x698 * pr41 - x0 * x701) - u3d * pr195 - u4d * x801 + pr55 * pr250
+        - u7d * x802 - mc * (x682 * pr41 + x0 * x685);
+    dq[13usize] = mg * (x1 * x751 + x0 * x755 - x807 * pr48)
+        - me * (x0 * x735 - x1 * x733) - mf * (x0 * x744 - x1 * x742) + u3d * x803
+        + pr55 * pr249 - u5d * x804 + u7d * x806 - mc * (x1 * x721 + x0 * x723);
     dq[14usize] = 0.0;
-    dq[15usize] = -(u3d * x807 + u4d * x801 - u5d * x808 + u7d * x809
-        - me * (x1 * x765 + x0 * x769) - mf * (x1 * x776 + x0 * x780));
+    dq[15usize] = -(u3d * x808 + u4d * x802 - u5d * x809 + u7d * x810
+        - me * (x1 * x766 + x0 * x770) - mf * (x1 * x777 + x0 * x781));
     dq[16usize] = 0.0;
     dq[17usize] = -(mg
-        * (x1 * x794 - x0 * x797 - u4d * pr194 + u5d * x810 - x811 * pr48
-            - x386 * pr236));
+        * (x1 * x795 - x0 * x798 - u4d * pr194 + u5d * x811 - x812 * pr48
+            - x389 * pr236));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = -(u2d * x352 - u1d * x388);
+    dq[20usize] = -(u2d * x355 - u1d * x391);
     let pr252 = x51 * pr4;
-    let pr149 = u3 * x348;
+    let pr149 = u3 * x351;
     let pr78 = rf * pr1;
-    let pr148 = u3 * x334;
+    let pr148 = u3 * x337;
     dq[21usize] = x2
-        * (x118 * x131 + x117 * x134 - ic22 * (x135 - x548) + x4 * x916
-            + id22 * (u6d - x135 + x548) - x61 * x899 + 2.0 * (pr6 * pr159)
-            - x5 * (x826 + x827 - x828 + x829 + x839 + x840))
-        + if22 * (x14 * x597 + x14 * u8d + x15 * x877)
+        * (x118 * x131 + x117 * x134 - ic22 * (x135 - x550) + x4 * x917
+            + id22 * (u6d - x135 + x550) - x61 * x900 + 2.0 * (pr6 * pr159)
+            - x5 * (x827 + x828 - x829 + x830 + x840 + x841))
+        + if22 * (x14 * x599 + x14 * u8d + x15 * x878)
         + mc
-            * (x2 * x51 * x416 + x680 * pr252 - x3 * (x812 + x813)
-                - x2 * (x46 * x413 - x46 * x682))
+            * (x2 * x51 * x419 + x682 * pr252 - x3 * (x813 + x814)
+                - x2 * (x46 * x416 - x46 * x684))
         + mf
-            * (x3 * (x816 + x817) - x696 * pr101 - x486 * x693
-                - x2 * (x93 * x478 + x93 * x698))
+            * (x3 * (x817 + x818) - x698 * pr101 - x489 * x695
+                - x2 * (x93 * x481 + x93 * x700))
         + mg
-            * (x2 * (x351 * x534 - x351 * x701) + x3 * (x351 * x705 - x818) + x528 * x715
-                - x703 * pr149) + x10 * x573 + x11 * (x857 + x858 - x859 + x860)
-        + x14 * x581 - x15 * (x863 + x864 - x865 + x866) + x11 * (x874 + x875)
-        + x385 * x652 - x399 * x902 - x343 * x657 - u2d * pr195
+            * (x2 * (x354 * x536 - x354 * x703) + x3 * (x354 * x707 - x819) + x530 * x716
+                - x705 * pr149) + x10 * x575 + x11 * (x858 + x859 - x860 + x861)
+        + x14 * x583 - x15 * (x864 + x865 - x866 + x867) + x11 * (x875 + x876)
+        + x388 * x654 - x402 * x903 - x346 * x659 - u2d * pr195
         + u3d
             * (x10 * x187 + x11 * x229 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
                 + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x904 + x263 * pr17
-                        - x61 * x901)
-                + x3 * (x263 * pr25 - x401 - x4 * (x189 + x190 - x395))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x348 * pr242)
-                + 2.0 * (x385 * pr94) - x343 * x400 - 2.0 * (x334 * pr173)
-                - 2.0 * (x341 * pr176) + x397 * x894) - u4d * x906 + u5d * x907
-        + u7d * x909 - u9d * x910 - lam_5 * x915 * pr78 - u1d * pr190
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x905 + x263 * pr17
+                        - x61 * x902)
+                + x3 * (x263 * pr25 - x404 - x4 * (x189 + x190 - x398))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x351 * pr242)
+                + 2.0 * (x388 * pr94) - x346 * x403 - 2.0 * (x337 * pr173)
+                - 2.0 * (x344 * pr176) + x400 * x895) - u4d * x907 + u5d * x908
+        + u7d * x910 - u9d * x911 - lam_5 * x916 * pr78 - u1d * pr190
         - me
-            * (x689 * pr148 + x462 * x714 + x3 * (x814 - x815)
-                + x2 * (x337 * x441 - x337 * x691)) - x10 * x592 + x397 * x903
-        - lam_4 * (x26 - x455 - rf * (x676 - x911 - x912))
+            * (x691 * pr148 + x465 * x715 + x3 * (x815 - x816)
+                + x2 * (x340 * x444 - x340 * x693)) - x10 * x594 + x400 * x904
+        - lam_4 * (x26 - x458 - rf * (x678 - x912 - x913))
         - x3
-            * (x658
+            * (x660
                 - x5
-                    * (x136 - x118 * pr82 - x118 * pr83 + x546 + x547
+                    * (x136 - x118 * pr82 - x118 * pr83 + x548 + x549
                         + id11
-                            * (x127 - x553 * pr35 + u3 * (x541 - x4 * x552)
+                            * (x127 - x555 * pr35 + u3 * (x543 - x4 * x554)
                                 + x118 * x144))
                 - x4
-                    * (x137 + x117 * pr82 + x117 * pr83 - x183 + x184 - x208 - x549
-                        - x550
+                    * (x137 + x117 * pr82 + x117 * pr83 - x183 + x184 - x208 - x551
+                        - x552
                         - id11
-                            * (x128 - u3 * (x544 + x5 * x552) + x553 * pr61
-                                + x117 * x144) + x582 + x583 + x601) + x833 * pr4 + x834
-                - x835 + x918 * pr4);
+                            * (x128 - u3 * (x546 + x5 * x554) + x555 * pr61
+                                + x117 * x144) + x584 + x585 + x603) + x834 * pr4 + x835
+                - x836 + x919 * pr4);
     let pr210 = x3 * x15;
     let pr218 = x5 * x15;
     let pr124 = x4.powi(2i32) * pr45;
     dq[22usize] = -(x3 * (x239 + x240 - x241 + x242)
         - mc
-            * (x2 * (x49 * x419 + x46 * x721) + x416 * pr50 + x720 * pr86
-                - x3 * (x919 + x920))
+            * (x2 * (x49 * x422 + x46 * x722) + x419 * pr50 + x721 * pr86
+                - x3 * (x920 + x921))
         - me
-            * (x462 * pr27 - x334 * x732 - x3 * (x921 + x922)
-                - x2 * (x367 * x469 + x337 * x733))
+            * (x465 * pr27 - x337 * x733 - x3 * (x922 + x923)
+                - x2 * (x370 * x472 + x340 * x734))
         - mf
-            * (x486 * pr26 - x341 * x741 - x3 * (x923 + x924)
-                - x2 * (x90 * x490 + x93 * x742))
+            * (x489 * pr26 - x344 * x742 - x3 * (x924 + x925)
+                - x2 * (x90 * x493 + x93 * x743))
         + mg
-            * (x348 * x750 - x528 * pr32 - x3 * (x534 * x748 - x351 * x753)
-                - x2 * (x351 * x747 + x516 * x748))
-        - x11 * (x943 + x944 - x945 + x946 - x947)
-        + x15 * (x245 + x951 + x952 - x953 - x954) + x968 * pr54 + x399 * x997
-        - u2d * x802
+            * (x351 * x751 - x530 * pr32 - x3 * (x536 * x749 - x354 * x754)
+                - x2 * (x354 * x748 + x518 * x749))
+        - x11 * (x944 + x945 - x946 + x947 - x948)
+        + x15 * (x245 + x952 + x953 - x954 - x955) + x969 * pr54 + x402 * x998
+        - u2d * x803
         - u3d
             * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x334 * pr27) + 2.0 * (x337 * x367))
-                + mf * (2.0 * (x90 * x93) + 2.0 * (x341 * pr26)) - x2 * x11 * x194
-                + mg * (2.0 * (x351 * x748) + 2.0 * (x348 * pr32)) + x397 * pr206
+                + me * (2.0 * (x337 * pr27) + 2.0 * (x340 * x370))
+                + mf * (2.0 * (x90 * x93) + 2.0 * (x344 * pr26)) - x2 * x11 * x194
+                + mg * (2.0 * (x354 * x749) + 2.0 * (x351 * pr32)) + x400 * pr206
                 - x2
-                    * (x58 * x398 - 2.0 * (pr0 * pr94) - x400 * pr2 + x403 * pr22
-                        + x5 * (x189 + x190 - x395 - x1000)
+                    * (x58 * x401 - 2.0 * (pr0 * pr94) - x403 * pr2 + x406 * pr22
+                        + x5 * (x189 + x190 - x398 - x1001)
                         + x4
-                            * (x6 * x187 + x396 + x999 + x1001
+                            * (x6 * x187 + x399 + x1000 + x1002
                                 - x7 * (2.0 * x188 + 2.0 * x210)
-                                + if11 * (2.0 * x21 + 2.0 * x284)))) - u4d * x1002
-        - u5d * x1003 + u7d * x1007 + u9d * x1009
-        - lam_4 * (x42 + x4 * ((pr210 * ir0 - x2 * x915) * pr43 + x1010)) + u1d * x760
-        + x11 * (x966 + x967) - x397 * x998
-        + lam_5 * (x28 - x89 - (pr218 * ir0 - x1012 * pr124) * pr43)
+                                + if11 * (2.0 * x21 + 2.0 * x284)))) - u4d * x1003
+        - u5d * x1004 + u7d * x1008 + u9d * x1010
+        - lam_4 * (x42 + x4 * ((pr210 * ir0 - x2 * x916) * pr43 + x1011)) + u1d * x761
+        + x11 * (x967 + x968) - x400 * x999
+        + lam_5 * (x28 - x89 - (pr218 * ir0 - x1013 * pr124) * pr43)
         + x2
-            * (x58 * x636 - x652 * pr0 - x657 * pr2
+            * (x58 * x638 - x654 * pr0 - x659 * pr2
                 - x5
-                    * (x137 - x183 + x184 - x208 + x236 - 2.0 * x549 - x550 + x582 + x583
-                        + x601 + x925) + x61 * x995 + x4 * x1014));
+                    * (x137 - x183 + x184 - x208 + x236 - 2.0 * x551 - x552 + x584 + x585
+                        + x603 + x926) + x61 * x996 + x4 * x1015));
     dq[23usize] = 0.0;
     let pr34 = x11 * x15;
     let pr123 = x4 * lam_5;
     dq[24usize] = me
-        * (x3 * (x441 * pr30 + x1015) + x223 * x462 - x334 * x765
-            - x2 * (x337 * x768 - x469 * pr30))
-        + mf * (d3 * (x491 * pr1 + x14 * x486) - x341 * x776 - x779 * pr67 + x773 * pr26)
-        + x15 * x573 - x11 * (x182 - x251 - x252 - x1016) - x11 * x581
-        - x15 * (x179 - x253 + x254 - x1017) - u2d * x807
+        * (x3 * (x444 * pr30 + x1016) + x223 * x465 - x337 * x766
+            - x2 * (x340 * x769 - x472 * pr30))
+        + mf * (d3 * (x494 * pr1 + x14 * x489) - x344 * x777 - x780 * pr67 + x774 * pr26)
+        + x15 * x575 - x11 * (x182 - x251 - x252 - x1017) - x11 * x583
+        - x15 * (x179 - x253 + x254 - x1018) - u2d * x808
         + u3d
             * (x15 * x187 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
-                + me * (2.0 * (x223 * x334) - 2.0 * (x337 * pr30))
-                + (2.0 * (x14 * x341) - 2.0 * (x93 * pr1)) * pr12) - u5d * x1036
-        + u7d * x1037 + lam_4 * (x43 + rf * (x667 + x1038 + x1039)) - u1d * x784
-        - x15 * x592 + x11 * (x260 + x1022) + u4d * x1034 + x1043 * pr123 - x1044 * pr16
-        - if22 * (x11 * x597 + x11 * u8d - x15 * x1026);
+                + me * (2.0 * (x223 * x337) - 2.0 * (x340 * pr30))
+                + (2.0 * (x14 * x344) - 2.0 * (x93 * pr1)) * pr12) - u5d * x1037
+        + u7d * x1038 + lam_4 * (x43 + rf * (x669 + x1039 + x1040)) - u1d * x785
+        - x15 * x594 + x11 * (x260 + x1023) + u4d * x1035 + x1044 * pr123 - x1045 * pr16
+        - if22 * (x11 * x599 + x11 * u8d - x15 * x1027);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x535 * pr0 - x385 * x528) + x348 * x794 - x796 * pr32 + x788 * pr46
-            + x1062 - x1063) - x1049 * pr22 - x399 * (x656 - x1050 - x1051 - x1052)
-        - x399 * x657
+        * (l6 * (x537 * pr0 - x388 * x530) + x351 * x795 - x797 * pr32 + x789 * pr46
+            + x1063 - x1064) - x1050 * pr22 - x402 * (x658 - x1051 - x1052 - x1053)
+        - x402 * x659
         - u3d
-            * (x397 * (2.0 * pr94 - pr135) + x399 * pr137 + x399 * x400
-                - (2.0 * x1008 - 2.0 * (x348 * x385)) * pr23) + u4d * x1056 - u9d * x1061
-        - u5d * x1060 - x397 * x1064;
+            * (x400 * (2.0 * pr94 - pr135) + x402 * pr137 + x402 * x403
+                - (2.0 * x1009 - 2.0 * (x351 * x388)) * pr23) + u4d * x1057 - u9d * x1062
+        - u5d * x1061 - x400 * x1065;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = -(u1d * x389 - u2d * x366);
-    let pr220 = x6 * x915;
-    dq[30usize] = -(g * (x2 * x365 + pr93 - me * x357 - pr110) - x682 * pr44
+    dq[29usize] = -(u1d * x392 - u2d * x369);
+    let pr220 = x6 * x916;
+    dq[30usize] = -(g * (x2 * x368 + pr93 - me * x360 - pr110) - x684 * pr44
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr53
-            + x3.powi(2i32) * pr53) * pr39 - me * (x354 * x691 + x686 * pr5)
-        - mg * (x705 * pr18 - x362 * x701) + x58 * x899 - u1d * x707 + u2d * x800
-        + u3d * x906
+            + x3.powi(2i32) * pr53) * pr39 - me * (x357 * x693 + x688 * pr5)
+        - mg * (x707 * pr18 - x365 * x703) + x58 * x900 - u1d * x709 + u2d * x801
+        + u3d * x907
         - lam_5
-            * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1066)
-                + x3 * (rr - x28 + x41 - rf * pr220)) + mf * (x358 * x698 + x695 * pr7)
-        - x902 * pr0 - x903 * pr2
+            * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1067)
+                + x3 * (rr - x28 + x41 - rf * pr220)) + mf * (x361 * x700 + x697 * pr7)
+        - x903 * pr0 - x904 * pr2
         - lam_1
-            * (x26 - x455
+            * (x26 - x458
                 - rf
-                    * (2.0 * x676 - 2.0 * x911 - 5.0 * x912 - x1011
+                    * (2.0 * x678 - 2.0 * x912 - 5.0 * x913 - x1012
                         + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr229 * ir0.powi(5i32)) + x1065
+                        + 3.0 * (pr229 * ir0.powi(5i32)) + x1066
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x916
-        - x4 * (x826 + x827 - x828 + x829 + x839 + x840 + x7 * x1068 + x6 * x1067));
+        - x5 * x917
+        - x4 * (x827 + x828 - x829 + x830 + x840 + x841 + x7 * x1069 + x6 * x1068));
     let pr247 = u1d * pr56;
     let pr248 = u2d * pr55;
     let pr212 = x3 * pr78;
-    dq[31usize] = x658 + mc * (x812 + x51 * x721) - x58 * x995 + x652 * pr3 + x657 * pr10
-        - x755 * pr247 + x755 * pr248 + u3d * x1002
+    dq[31usize] = x660 + mc * (x813 + x51 * x722) - x58 * x996 + x654 * pr3 + x659 * pr10
+        - x756 * pr247 + x756 * pr248 + u3d * x1003
         + u4d
             * (2.0 * (x46 * pr44)
                 + x4
@@ -5033,91 +5034,91 @@ pub fn dynamics_jacobian(
                         - x5
                             * (if11 * (2.0 * x320 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x354 * pr109) + 2.0 * (x358 * pr174) + 2.0 * (x362 * pr240)
-                + x61 * x403 + x58 * (x269 + x1069) + x405 * pr10
-                - 2.0 * (x58 * x61 * pr243) - (x270 + x1070) * pr2
+                + 2.0 * (x357 * pr109) + 2.0 * (x361 * pr174) + 2.0 * (x365 * pr240)
+                + x61 * x406 + x58 * (x269 + x1070) + x408 * pr10
+                - 2.0 * (x58 * x61 * pr243) - (x270 + x1071) * pr2
                 - x5 * (x138 + 2.0 * x139 - x264 + x268 - ie33 * x4 + x6 * x194))
-        - u5d * x1071 - u7d * x1072 + u9d * x1073 - x1077
-        - me * (x815 + x354 * x733 - x726 * pr5) - mf * (x816 + x358 * x742 - x739 * pr7)
-        + mg * (x818 - x753 * pr18 + x362 * x747) + x997 * pr0 + x998 * pr2
+        - u5d * x1072 - u7d * x1073 + u9d * x1074 - x1078
+        - me * (x816 + x357 * x734 - x727 * pr5) - mf * (x817 + x361 * x743 - x740 * pr7)
+        + mg * (x819 - x754 * pr18 + x365 * x748) + x998 * pr0 + x999 * pr2
         - lam_5
-            * (x1012 * pr57 * pr212
+            * (x1013 * pr57 * pr212
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x663 + x1012 * pr224) * pr43)
-                        - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x755
+                    * (x23 + x4 * (d1 + x30 + (x665 + x1013 * pr224) * pr43)
+                        - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x756
         - x4
-            * (x137 - x183 + x184 - x208 + x236 - 2.0 * x549 - x550 + x582 + x583 + x601
-                + x925 - x6 * x1074 - x7 * x1076) - x5 * x1014;
+            * (x137 - x183 + x184 - x208 + x236 - 2.0 * x551 - x552 + x584 + x585 + x603
+                + x926 - x6 * x1075 - x7 * x1077) - x5 * x1015;
     dq[32usize] = 0.0;
     let pr169 = rf * pr34;
     dq[33usize] = -(x4
-        * (x6 * (x181 - x251 - x252 - x260 + x580 + x1013 - x1016 - x1022) - x7 * x1082)
-        + me * (x354 * x768 - x441 * pr9 + x764 * pr5 - x469 * pr71 - g * x381)
-        + mf * (d3 * (x7 * (x771 - x772 - x5 * x490) - x6 * x478) + x358 * x779 + x1083)
-        + x5 * x1044 - x1084 + x1085
+        * (x6 * (x181 - x251 - x252 - x260 + x582 + x1014 - x1017 - x1023) - x7 * x1083)
+        + me * (x357 * x769 - x444 * pr9 + x765 * pr5 - x472 * pr71 - g * x384)
+        + mf * (d3 * (x7 * (x772 - x773 - x5 * x493) - x6 * x481) + x361 * x780 + x1084)
+        + x5 * x1045 - x1085 + x1086
         + u4d
             * ((x192 + 2.0 * x193 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
-                * pr1 + me * (2.0 * (x354 * pr71) - 2.0 * (x79.powi(2i32) * pr125))
-                - (2.0 * x30 - 2.0 * (x5 * x358)) * pr66) - u5d * x1078 + u7d * x1079
-        + x1086
+                * pr1 + me * (2.0 * (x357 * pr71) - 2.0 * (x79.powi(2i32) * pr125))
+                - (2.0 * x30 - 2.0 * (x5 * x361)) * pr66) - u5d * x1079 + u7d * x1080
+        + x1087
         + lam_5
-            * (pr169 * ir0.powi(3i32) - x1043 * pr25 - x3 * (x30 + rf * (x1080 + x1081)))
-        - u3d * x1034);
+            * (pr169 * ir0.powi(3i32) - x1044 * pr25 - x3 * (x30 + rf * (x1081 + x1082)))
+        - u3d * x1035);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (x34 * x534 - x35 * x796 + x516 * pr3) + x362 * x788 - x1089 + x1090
-            + x1091) + x1092 * pr0 - x58 * x1049 + u3d * x1056
+        * (l6 * (x34 * x536 - x35 * x797 + x518 * pr3) + x365 * x789 - x1090 + x1091
+            + x1092) + x1093 * pr0 - x58 * x1050 + u3d * x1057
         + u4d
-            * ((2.0 * x220 - x404 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x362 * pr3) + 2.0 * (x34 * pr18)) * pr23) + u5d * x1087
-        + u9d * x1088 - x1064 * pr2;
+            * ((2.0 * x220 - x407 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x365 * pr3) + 2.0 * (x34 * pr18)) * pr23) + u5d * x1088
+        + u9d * x1089 - x1065 * pr2;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(u1d * x391 - u2d * x380);
-    let pr151 = u3 * x375;
-    let pr150 = u3 * x367;
-    dq[39usize] = -(x834 - x835 + x1077 + x1093 * pr4
-        + g * (mc * pr50 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1068
-        - mf * (x817 + x696 * pr100) - mg * (x703 * pr151 + x378 * x705) + x34 * x902
-        - x35 * x903 + x711 * pr247 - x711 * pr248 - u3d * x907
-        + lam_5 * (x2 * (x23 + x4 * x40) + x915 * pr212) + mc * (x813 + x680 * pr98)
-        + me * (x814 - x689 * pr150)
-        - lam_4 * (x1066 + rf * (x665 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1067);
-    dq[40usize] = -(x239 + x240 - x241 + x242 + x6 * x1076 + x34 * x997 - x35 * x998
-        + u1d * x756 + u2d * x803 - u3d * x1003 + u4d * x1071
+    dq[38usize] = -(u1d * x394 - u2d * x383);
+    let pr151 = u3 * x378;
+    let pr150 = u3 * x370;
+    dq[39usize] = -(x835 - x836 + x1078 + x1094 * pr4
+        + g * (mc * pr50 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1069
+        - mf * (x818 + x698 * pr100) - mg * (x705 * pr151 + x381 * x707) + x34 * x903
+        - x35 * x904 + x712 * pr247 - x712 * pr248 - u3d * x908
+        + lam_5 * (x2 * (x23 + x4 * x40) + x916 * pr212) + mc * (x814 + x682 * pr98)
+        + me * (x815 - x691 * pr150)
+        - lam_4 * (x1067 + rf * (x667 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1068);
+    dq[40usize] = -(x239 + x240 - x241 + x242 + x6 * x1077 + x34 * x998 - x35 * x999
+        + u1d * x757 + u2d * x804 - u3d * x1004 + u4d * x1072
         - x2 * lam_1
             * (x28 - x89
-                + ((2.0 * x17 + 5.0 * x1011 - ir0.powi(3i32)
+                + ((2.0 * x17 + 5.0 * x1012 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x664)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x666)
                     * pr43)
         - lam_4
             * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr231 * ir0.powi(3i32))
-                + x5 * x1095) + mc * (x919 + x920 - x46 * x416 + x49 * x720)
-        + me * (x921 + x922 - x367 * x732 - x337 * x462)
-        + mf * (x923 + x924 - x90 * x741 - x93 * x486)
-        - mg * (x375 * x750 + x375 * x534 + x378 * x1094)
-        - x3 * lam_5 * (x41 - x4 * x1095) - x7 * x1074
-        - g * (mc * pr117 + me * x2 * x367 + mf * x2 * x90 + x2 * mg * x375));
+                + x5 * x1096) + mc * (x920 + x921 - x46 * x419 + x49 * x721)
+        + me * (x922 + x923 - x370 * x733 - x340 * x465)
+        + mf * (x924 + x925 - x90 * x742 - x93 * x489)
+        - mg * (x378 * x751 + x378 * x536 + x381 * x1095)
+        - x3 * lam_5 * (x41 - x4 * x1096) - x7 * x1075
+        - g * (mc * pr117 + me * x2 * x370 + mf * x2 * x90 + x2 * mg * x378));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x181 - x251 - x252 - x260 + x580 + x1013 - x1016 - x1022 + g * pr12 * pr16)
-        + x6 * x1082 + mf * ((x5 * x486 - x4 * x478) * pr7 - x90 * x776 - x93 * x773)
-        - u1d * x781 - u2d * x808 + u3d * x1036 - u4d * x1078
+        * (x181 - x251 - x252 - x260 + x582 + x1014 - x1017 - x1023 + g * pr12 * pr16)
+        + x6 * x1083 + mf * ((x5 * x489 - x4 * x481) * pr7 - x90 * x777 - x93 * x774)
+        - u1d * x782 - u2d * x809 + u3d * x1037 - u4d * x1079
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
-                + (2.0 * (x5 * x367) - 2.0 * (x4 * x337)) * pr81
-                - (2.0 * x1004 - 2.0 * x1005) * pr66) - u7d * x1096 + x1098
-        - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1043) - lam_5 * x1043 * pr8
-        - me * (x1015 - (x5 * x462 - x4 * x441) * pr5 + x367 * x765 - x1097));
+                + (2.0 * (x5 * x370) - 2.0 * (x4 * x340)) * pr81
+                - (2.0 * x1005 - 2.0 * x1006) * pr66) - u7d * x1097 + x1099
+        - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1044) - lam_5 * x1044 * pr8
+        - me * (x1016 - (x5 * x465 - x4 * x444) * pr5 + x370 * x766 - x1098));
     dq[43usize] = 0.0;
     let pr95 = x34 * x35;
     dq[44usize] = -(mg
-        * (x375 * x794 - x528 * pr49 - x534 * pr29 + x378 * x796 - x1100 + u1d * x798
-            + u2d * x810) + x34 * x1092 + x35 * x1064 - u4d * x1087
+        * (x378 * x795 - x530 * pr49 - x536 * pr29 + x381 * x797 - x1101 + u1d * x799
+            + u2d * x811) + x34 * x1093 + x35 * x1065 - u4d * x1088
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
-                - mg * (2.0 * x1057 - 2.0 * (x375 * pr49))) + u9d * x1099 + u3d * x1060);
+                - mg * (2.0 * x1058 - 2.0 * (x378 * pr49))) + u9d * x1100 + u3d * x1061);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
@@ -5129,67 +5130,67 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x393 + u2d * x383);
+    dq[56usize] = -(u1d * x396 + u2d * x386);
     let pr214 = x4 * lam_4;
     let pr253 = x79 * pr21;
     let pr189 = g * x79;
-    dq[57usize] = x869 - x870 - x871 + x880 + x1084 - x1085 - x1086
-        + u3 * (x867 - x868 - x878 + x879) + u3d * x909
+    dq[57usize] = x870 - x871 - x872 + x881 + x1085 - x1086 - x1087
+        + u3 * (x868 - x869 - x879 + x880) + u3d * x910
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr34 * ir0 + x5 * pr37 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr127 * ir0.powi(3i32)))
         - rf * (pr220 - x2 * ir0 - x3 * pr37 * ir0.powi(3i32)) * pr214
-        - mf * (x1083 + d3 * (x7 * (x696 * pr21 + x5 * x695) + x6 * x698))
-        - me * (x7 * (x689 * pr253 - x686 * pr28) - x691 * pr9 + x14 * pr189);
-    dq[58usize] = x956 + x957 + x958 - x1098 + u1d * x758 + u2d * x805 - u3d * x1007
-        - u4d * x1072
+        - mf * (x1084 + d3 * (x7 * (x698 * pr21 + x5 * x697) + x6 * x700))
+        - me * (x7 * (x691 * pr253 - x688 * pr28) - x693 * pr9 + x14 * pr189);
+    dq[58usize] = x957 + x958 + x959 - x1099 + u1d * x759 + u2d * x806 - u3d * x1008
+        - u4d * x1073
         - lam_4
             * (x5 * pr7
                 + rf
-                    * ((x6 * x1012 - pr210 * ir0.powi(3i32)) * pr124
-                        + x5 * (x665 - x666)))
+                    * ((x6 * x1013 - pr210 * ir0.powi(3i32)) * pr124
+                        + x5 * (x667 - x668)))
         + (x88
             + rf
                 * (x17
-                    + (pr218 * ir0.powi(3i32) - x1101
+                    + (pr218 * ir0.powi(3i32) - x1102
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr45
-                    - x3 * pr88 * ir0)) * pr123 + if11 * (x127 - x969 - x970)
+                    - x3 * pr88 * ir0)) * pr123 + if11 * (x127 - x970 - x971)
         - mf
             * (d3
-                * (x6 * x742
-                    - x7 * (x4 * (x473 - x476 + x740) + x5 * (x485 + x737 + x738)))
+                * (x6 * x743
+                    - x7 * (x4 * (x476 - x479 + x741) + x5 * (x488 + x738 + x739)))
                 + pr106 * pr207)
         - me
-            * (x1097
-                + x7 * (x4 * (x79 * x732 - x79 * x441) + x5 * (x79 * x462 - x79 * x726))
-                + x733 * pr9) - x1103 * pr47 - x1102 * pr51;
+            * (x1098
+                + x7 * (x4 * (x79 * x733 - x79 * x444) + x5 * (x79 * x465 - x79 * x727))
+                + x734 * pr9) - x1104 * pr47 - x1103 * pr51;
     dq[59usize] = 0.0;
     let pr228 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x255 - x256 - x1019 - x1020 + x1028 - x1029
+    dq[60usize] = -(x255 - x256 - x1020 - x1021 + x1029 - x1030
         - me
-            * (x6 * (x462 * pr36 + x441 * pr28 - x79 * x768)
-                - x7 * (x765 * pr36 + x764 * pr28 - x79 * x469) + x11 * pr189)
+            * (x6 * (x465 * pr36 + x444 * pr28 - x79 * x769)
+                - x7 * (x766 * pr36 + x765 * pr28 - x79 * x472) + x11 * pr189)
         - mf
             * (x11 * pr106
                 + d3
-                    * (x6 * (x4 * x486 + x5 * x478 - x777 - x778)
-                        + x7 * (x91 - x488 - x489 - x4 * x776 - x5 * x773))) + u2d * x809
-        - u3d * x1037 + u4d * x1079 - u5d * x1096
+                    * (x6 * (x4 * x489 + x5 * x481 - x778 - x779)
+                        + x7 * (x91 - x491 - x492 - x4 * x777 - x5 * x774))) + u2d * x810
+        - u3d * x1038 + u4d * x1080 - u5d * x1097
         - lam_1
             * (x26
                 - rf
-                    * (2.0 * x676 - x1011 + x1065 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x678 - x1012 + x1066 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr228 * ir0.powi(5i32)) - 5.0 * (pr228 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x30 + rf * (x1080 + x1081 - x3 * pr34 * ir0.powi(3i32))) * pr214
+        - (x30 + rf * (x1081 + x1082 - x3 * pr34 * ir0.powi(3i32))) * pr214
         - lam_5
             * (x25
                 - rf
                     * (pr37 * ir0 + x5 * pr34 * ir0.powi(3i32) - pr90 * ir0
-                        - x15.powi(2i32) * pr90 * ir0.powi(3i32))) + u1d * x783);
+                        - x15.powi(2i32) * pr90 * ir0.powi(3i32))) + u1d * x784);
     dq[61usize] = 0.0;
     dq[62usize] = 0.0;
     dq[63usize] = 0.0;
@@ -5198,9 +5199,9 @@ pub fn dynamics_jacobian(
     let pr255 = lam_5 * pr1;
     dq[66usize] = -(rf
         * (pr37 * pr255 * ir0.powi(3i32)
-            - lam_4 * (x663 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x862 - x876 + x14 * u3d));
-    dq[67usize] = -(x1075
+            - lam_4 * (x665 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        - if22 * (x863 - x877 + x14 * u3d));
+    dq[67usize] = -(x1076
         + x7
             * (rf
                 * (x4
@@ -5211,140 +5212,140 @@ pub fn dynamics_jacobian(
     dq[68usize] = 0.0;
     dq[69usize] = -(rf
         * ((x6 * ir0 - x7 * pr34 * ir0.powi(3i32)) * pr123
-            - lam_4 * (x1101 + x14 * pr34 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr15 + x7 * u5d - x170 + x1023 + x1024 + x1025));
+            - lam_4 * (x1102 + x14 * pr34 * ir0.powi(3i32)))
+        + if22 * (x11 * u3d + u4d * pr15 + x7 * u5d - x170 + x1024 + x1025 + x1026));
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
     dq[73usize] = 0.0;
-    dq[74usize] = mg * (x1062 - x1063);
-    dq[75usize] = -(x895 + x896 + x897 - x898
-        + mg * (x1089 - x1090 - x1091 - l6 * (x34 * x701 + x705 * pr3 + x703 * pr73))
-        + u3d * x910);
-    dq[76usize] = -(x990 + x991 + x992 - x993 - x994 + u3d * x1009 - u4d * x1073
+    dq[74usize] = mg * (x1063 - x1064);
+    dq[75usize] = -(x896 + x897 + x898 - x899
+        + mg * (x1090 - x1091 - x1092 - l6 * (x34 * x703 + x707 * pr3 + x705 * pr73))
+        + u3d * x911);
+    dq[76usize] = -(x991 + x992 + x993 - x994 - x995 + u3d * x1010 - u4d * x1074
         - mg
-            * (x1100 + l6 * ((x529 + x530 + x749) * pr0 + x1094 * pr3 - x34 * x747)
-                - x759 * pr128 - x806 * pr129));
+            * (x1101 + l6 * ((x531 + x532 + x750) * pr0 + x1095 * pr3 - x34 * x748)
+                - x760 * pr128 - x807 * pr129));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    dq[80usize] = k9 - x1045 - x1046 - x1047 - x1048 - u3d * x1061 - u5d * x1099
-        + u4d * x1088
+    dq[80usize] = k9 - x1046 - x1047 - x1048 - x1049 - u3d * x1062 - u5d * x1100
+        + u4d * x1089
         - mg
             * (l6
-                * (x34 * x788 - x534 * pr10 + x796 * pr3 + x528 * pr2 + x794 * pr0
-                    - x35 * x516) + x799 * pr128 - x811 * pr129
+                * (x34 * x789 - x536 * pr10 + x797 * pr3 + x530 * pr2 + x795 * pr0
+                    - x35 * x518) + x800 * pr128 - x812 * pr129
                 + l6.powi(2i32) * u9d
                     * (2.0 * pr95 - 2.0 * (x61.powi(2i32) * pr95)
                         - 2.0 * (x58.powi(2i32) * pr95)) + g * pr237);
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x1105 - x0 * x1107)
-        - (2.0 * (x0 * pr11) - 2.0 * pr196) * pr39 + me * (x1 * x1108 - x0 * x1110)
-        + mf * (x1 * x1111 - x0 * x1113) - mg * (x0 * x1114 + x1 * x1115);
-    du[3usize] = mc * (x1 * x1118 + x1117 * pr40)
-        - (2.0 * pr192 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1122 + x1120 * pr40)
-        + mf * (x1 * x1127 + x1124 * pr40) + mg * (x1 * x1131 - x1129 * pr40);
-    du[4usize] = -(mc * (x1 * x1134 + x0 * x1133) - me * (x1 * x1140 - x0 * x1138)
-        - mf * (x1 * x1145 - x0 * x1143) + mg * (x1 * x1152 - x0 * x1150));
+    du[2usize] = mc * (x1 * x1106 - x0 * x1108)
+        - (2.0 * (x0 * pr11) - 2.0 * pr196) * pr39 + me * (x1 * x1109 - x0 * x1111)
+        + mf * (x1 * x1112 - x0 * x1114) - mg * (x0 * x1115 + x1 * x1116);
+    du[3usize] = mc * (x1 * x1119 + x1118 * pr40)
+        - (2.0 * pr192 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1123 + x1121 * pr40)
+        + mf * (x1 * x1128 + x1125 * pr40) + mg * (x1 * x1132 - x1130 * pr40);
+    du[4usize] = -(mc * (x1 * x1135 + x0 * x1134) - me * (x1 * x1141 - x0 * x1139)
+        - mf * (x1 * x1146 - x0 * x1144) + mg * (x1 * x1153 - x0 * x1151));
     du[5usize] = 0.0;
-    let pr65 = d3 * x1159;
-    du[6usize] = me * (x1 * x1157 - x0 * x1155) + mf * (x1 * x1161 - x0 * pr65);
+    let pr65 = d3 * x1160;
+    du[6usize] = me * (x1 * x1158 - x0 * x1156) + mf * (x1 * x1162 - x0 * pr65);
     du[7usize] = 0.0;
-    let pr92 = l6 * x1163;
-    du[8usize] = -(mg * (x1 * x1165 - x0 * pr92));
+    let pr92 = l6 * x1164;
+    du[8usize] = -(mg * (x1 * x1166 - x0 * pr92));
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = -(mc * (x1 * x1107 + x0 * x1105)
-        + (2.0 * (x1 * pr11) + 2.0 * pr191) * pr39 + me * (x1 * x1110 + x0 * x1108)
-        + mf * (x1 * x1113 + x0 * x1111) + mg * (x1 * x1114 - x0 * x1115));
-    du[12usize] = mc * (x1117 * pr41 - x0 * x1118)
-        - (2.0 * pr197 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1122 - x1120 * pr41)
-        - mf * (x0 * x1127 - x1124 * pr41) - mg * (x0 * x1131 + x1129 * pr41);
-    du[13usize] = mc * (x0 * x1134 - x1 * x1133) + mg * (x0 * x1152 + x1 * x1150)
-        - me * (x1 * x1138 + x0 * x1140) - mf * (x1 * x1143 + x0 * x1145);
+    du[11usize] = -(mc * (x1 * x1108 + x0 * x1106)
+        + (2.0 * (x1 * pr11) + 2.0 * pr191) * pr39 + me * (x1 * x1111 + x0 * x1109)
+        + mf * (x1 * x1114 + x0 * x1112) + mg * (x1 * x1115 - x0 * x1116));
+    du[12usize] = mc * (x1118 * pr41 - x0 * x1119)
+        - (2.0 * pr197 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1123 - x1121 * pr41)
+        - mf * (x0 * x1128 - x1125 * pr41) - mg * (x0 * x1132 + x1130 * pr41);
+    du[13usize] = mc * (x0 * x1135 - x1 * x1134) + mg * (x0 * x1153 + x1 * x1151)
+        - me * (x1 * x1139 + x0 * x1141) - mf * (x1 * x1144 + x0 * x1146);
     du[14usize] = 0.0;
-    du[15usize] = -(me * (x0 * x1157 + x1 * x1155) + mf * (x0 * x1161 + x1 * pr65));
+    du[15usize] = -(me * (x0 * x1158 + x1 * x1156) + mf * (x0 * x1162 + x1 * pr65));
     du[16usize] = 0.0;
-    du[17usize] = mg * (x0 * x1165 + x1 * pr92);
+    du[17usize] = mg * (x0 * x1166 + x1 * pr92);
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x3 * x918 + x61 * x1228
-            - x5 * (x280 + x1169 - x1170 - x1171 - x1172 + x1177 - x1178) - x4 * x1231)
-        + mc * (x1107 * pr86 - x46 * x1105) + me * (x334 * x1110 - x337 * x1108)
-        + mf * (x341 * x1113 - x93 * x1111) + mg * (x348 * x1114 + x351 * x1115)
-        + x3 * (x2 * x833 + x1173 - x1174) + x11 * (x288 + x289 - x1193 - x1194 - x1195)
-        + x15 * (x291 + x292 - x293 - x294 + x1198) + x1207 * pr54 + x399 * x1229
-        - x11 * (x1205 + x1206) - x397 * x1230;
+        * (x3 * x919 + x61 * x1229
+            - x5 * (x280 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179) - x4 * x1232)
+        + mc * (x1108 * pr86 - x46 * x1106) + me * (x337 * x1111 - x340 * x1109)
+        + mf * (x344 * x1114 - x93 * x1112) + mg * (x351 * x1115 + x354 * x1116)
+        + x3 * (x2 * x834 + x1174 - x1175) + x11 * (x288 + x289 - x1194 - x1195 - x1196)
+        + x15 * (x291 + x292 - x293 - x294 + x1199) + x1208 * pr54 + x402 * x1230
+        - x11 * (x1206 + x1207) - x400 * x1231;
     du[21usize] = x2
-        * (x61 * x1266 + 2.0 * x1270 - x5 * (x297 - x298 - x305 - x1233 + x1234 + x1236)
-            - x4 * x1269) + mc * (x1106 * pr251 - x46 * pr260 - x1117 * pr252)
-        + mg * (x1129 * pr149 - x1128 * pr46 + x1130 * pr32)
-        + x11 * (x306 - x307 - x1242 + x1243 - x1244)
-        + x15 * (x310 + x311 - x312 - x313 + x1246) + x11 * (x1250 - x1251)
-        + x1252 * pr54 + x399 * x1267
-        - me * (x1121 * pr68 + x1119 * pr27 + x1120 * pr148)
-        - mf * (x1123 * pr26 + x1124 * pr101 - x1126 * pr67) - x397 * x1268
+        * (x61 * x1266 + 2.0 * x1270 - x5 * (x297 - x298 - x305 - x1234 + x1235 + x1237)
+            - x4 * x1269) + mc * (x1107 * pr251 - x46 * pr260 - x1118 * pr252)
+        + mg * (x1130 * pr149 - x1129 * pr46 + x1131 * pr32)
+        + x11 * (x306 - x307 - x1243 + x1244 - x1245)
+        + x15 * (x310 + x311 - x312 - x313 + x1247) + x11 * (x1251 - x1252)
+        + x1253 * pr54 + x402 * x1267
+        - me * (x1122 * pr68 + x1120 * pr27 + x1121 * pr148)
+        - mf * (x1124 * pr26 + x1125 * pr101 - x1127 * pr67) - x400 * x1268
         - x3 * (x300 - x301 - x302 - x303 + x304 + x330);
     du[22usize] = x2
         * (x61 * x1291 - x5 * (x132 - 2.0 * x133 - x237 - x315 - x316) - x4 * x1294)
-        + mc * (x46 * pr203 + x1133 * pr86 + x1132 * pr50)
-        + me * (x334 * x1138 + x1139 * pr68 - x1137 * pr27)
-        + mf * (x341 * x1143 + x1144 * pr67 - x1142 * pr26)
-        - mg * (x348 * x1150 - x1151 * pr32 - x1147 * pr46) - x11 * (x321 - x1281)
-        - x399 * x1292 + x11 * (x1274 + x1275 + x1276) - x15 * (x1277 + x1278)
-        - pr54 * pr89 + x397 * x1293;
+        + mc * (x46 * pr203 + x1134 * pr86 + x1133 * pr50)
+        + me * (x337 * x1139 + x1140 * pr68 - x1138 * pr27)
+        + mf * (x344 * x1144 + x1145 * pr67 - x1143 * pr26)
+        - mg * (x351 * x1151 - x1152 * pr32 - x1148 * pr46) - x11 * (x321 - x1281)
+        - x402 * x1292 + x11 * (x1274 + x1275 + x1276) - x15 * (x1277 + x1278)
+        - pr54 * pr89 + x400 * x1293;
     du[23usize] = x329;
-    du[24usize] = me * (x334 * x1155 - x1156 * pr68 - x1154 * pr27)
-        + mf * (x341 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x175 - x323 + x1296)
+    du[24usize] = me * (x337 * x1156 - x1157 * pr68 - x1155 * pr27)
+        + mf * (x344 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x175 - x323 + x1296)
         + x15 * (x172 + 2.0 * x173 - x324 - x1299) - x1300 * pr114 - x11 * (x206 - x1301)
         - x1298 * pr54;
     du[25usize] = -(x11 * x1302 - x1303 * pr16);
-    du[26usize] = -(mg * (x348 * pr92 - pr32 * pr132 - pr46 * pr131) - x1305 * pr137
-        + x399 * x1306 + x397 * x1307);
+    du[26usize] = -(mg * (x351 * pr92 - pr32 * pr132 - pr46 * pr131) - x1305 * pr137
+        + x402 * x1306 + x400 * x1307);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
-    du[29usize] = -(x5 * x1231 + x2 * (2.0 * x1270 + x1105 * pr44)
-        + me * (x1108 * pr204 - x1108 * pr121) + mf * (x1111 * pr205 - x1111 * pr122)
-        - x58 * x1228 - x1115 * pr93 + x1229 * pr0 + x1230 * pr2
+    du[29usize] = -(x5 * x1232 + x2 * (2.0 * x1270 + x1106 * pr44)
+        + me * (x1109 * pr204 - x1109 * pr121) + mf * (x1112 * pr205 - x1112 * pr122)
+        - x58 * x1229 - x1116 * pr93 + x1230 * pr0 + x1231 * pr2
         - x4
-            * (x280 + x1169 - x1170 - x1171 - x1172 + x1177 - x1178 - x7 * x1310
+            * (x280 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179 - x7 * x1310
                 + x6 * x1308));
     du[30usize] = x4
-        * (x297 - x298 - x305 - x1233 + x1234 + x1236 + x6 * x1311 - x7 * x1313)
-        + pr44 * pr163 - me * (x354 * x1121 - x1119 * pr5)
-        - mg * (x362 * x1128 - x1130 * pr18) + x58 * x1266
-        + mf * (x1123 * pr7 + x358 * x1126) - x1267 * pr0 - x1268 * pr2 - x5 * x1269;
+        * (x297 - x298 - x305 - x1234 + x1235 + x1237 + x6 * x1311 - x7 * x1313)
+        + pr44 * pr163 - me * (x357 * x1122 - x1120 * pr5)
+        - mg * (x365 * x1129 - x1131 * pr18) + x58 * x1266
+        + mf * (x1124 * pr7 + x361 * x1127) - x1267 * pr0 - x1268 * pr2 - x5 * x1269;
     du[31usize] = x271 * pr44
         + x4 * (x132 - 2.0 * x133 - x237 - x315 - x316 + x7 * x1315 - x6 * x1314)
-        + me * (x354 * x1139 + x1137 * pr5) + mf * (x358 * x1144 + x1142 * pr7)
-        + mg * (x1151 * pr18 + x362 * x1147) + x58 * x1291 + x1292 * pr0 + x1293 * pr2
+        + me * (x357 * x1140 + x1138 * pr5) + mf * (x361 * x1145 + x1143 * pr7)
+        + mg * (x1152 * pr18 + x365 * x1148) + x58 * x1291 + x1292 * pr0 + x1293 * pr2
         - x5 * x1294;
     du[32usize] = -(id22 * x126);
-    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317) + me * (x354 * x1156 - x1154 * pr5)
-        + mf * (x358 * pr96 - d3.powi(2i32) * x7 * x1158) + x1300 * pr113);
+    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317) + me * (x357 * x1157 - x1155 * pr5)
+        + mf * (x361 * pr96 - d3.powi(2i32) * x7 * x1159) + x1300 * pr113);
     du[34usize] = -(x1302 * pr15 - x5 * x1303);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1164 + x362 * pr131) + x1305 * pr136
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1165 + x365 * pr131) + x1305 * pr136
         + x1306 * pr0 - x1307 * pr2;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
-    du[38usize] = x1173 - x1174 + x2 * x1093 + x6 * x1310 + x7 * x1308
-        - mc * (x49 * x1107 + x1105 * pr50) - me * (x367 * x1110 + x1108 * pr27)
-        - mf * (x90 * x1113 + x1111 * pr26) - mg * (x375 * x1114 - x1115 * pr120)
-        + x34 * x1229 - x35 * x1230;
+    du[38usize] = x1174 - x1175 + x2 * x1094 + x6 * x1310 + x7 * x1308
+        - mc * (x49 * x1108 + x1106 * pr50) - me * (x370 * x1111 + x1109 * pr27)
+        - mf * (x90 * x1114 + x1112 * pr26) - mg * (x378 * x1115 - x1116 * pr120)
+        + x34 * x1230 - x35 * x1231;
     du[39usize] = -(x300 - x301 - x302 - x303 + x304 + x330
-        + mc * (x1116 * pr102 - x1117 * pr98) + me * (x337 * x1119 - x1120 * pr150)
-        + mf * (x93 * x1123 - x1124 * pr100) + mg * (x1129 * pr151 - x378 * x1130)
+        + mc * (x1117 * pr102 - x1118 * pr98) + me * (x340 * x1120 - x1121 * pr150)
+        + mf * (x93 * x1124 - x1125 * pr100) + mg * (x1130 * pr151 - x381 * x1131)
         - x34 * x1267 + x35 * x1268 - x7 * x1311 - x6 * x1313);
-    du[40usize] = -(x6 * x1315 + x7 * x1314 + mc * (x49 * x1133 - x46 * x1132)
-        + me * (x367 * x1138 + x337 * x1137) + mf * (x90 * x1143 + x93 * x1142)
-        - mg * (x375 * x1150 + x378 * x1151) + x34 * x1292 - x35 * x1293);
+    du[40usize] = -(x6 * x1315 + x7 * x1314 + mc * (x49 * x1134 - x46 * x1133)
+        + me * (x370 * x1139 + x340 * x1138) + mf * (x90 * x1144 + x93 * x1143)
+        - mg * (x378 * x1151 + x381 * x1152) + x34 * x1292 - x35 * x1293);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1316 + me * (x367 * x1155 + x337 * x1154)
+    du[42usize] = -(x7 * x1316 + me * (x370 * x1156 + x340 * x1155)
         + mf * (x90 * pr65 + x93 * pr80) - x6 * x1317);
     du[43usize] = -(x7 * x1302);
-    du[44usize] = mg * (x375 * pr92 + x378 * pr132) - x34 * x1306 - x35 * x1307;
+    du[44usize] = mg * (x378 * pr92 + x381 * pr132) - x34 * x1306 - x35 * x1307;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
     du[47usize] = x329;
@@ -5356,19 +5357,19 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x295 + x296 - x1200 + x1201 + x1202 + x1209 - x1210
-        - me * (x7 * (x1110 * pr36 + x79 * x1108 * pr17) - x1108 * pr119)
-        - (x7 * (x4 * x1113 + x1111 * pr17) - x1111 * pr57) * pr12);
-    du[57usize] = -(x314 + x1247 - x1248 - x1253 - x4 * (x7 * x1102 + x6 * x1103)
-        - me * (x7 * (x1119 * pr28 - x1120 * pr253) - x1121 * pr9)
-        - (x7 * (x5 * x1123 - x1124 * pr21) + x6 * x1126) * pr12);
-    du[58usize] = x1279 + x1280 - x6 * x1102
-        + me * (x7 * (x1138 * pr36 + x1137 * pr28) + x1139 * pr9)
-        + (x7 * (x4 * x1143 + x5 * x1142) + x6 * x1144) * pr12
+    du[56usize] = -(x295 + x296 - x1201 + x1202 + x1203 + x1210 - x1211
+        - me * (x7 * (x1111 * pr36 + x79 * x1109 * pr17) - x1109 * pr119)
+        - (x7 * (x4 * x1114 + x1112 * pr17) - x1112 * pr57) * pr12);
+    du[57usize] = -(x314 + x1248 - x1249 - x1254 - x4 * (x7 * x1103 + x6 * x1104)
+        - me * (x7 * (x1120 * pr28 - x1121 * pr253) - x1122 * pr9)
+        - (x7 * (x5 * x1124 - x1125 * pr21) + x6 * x1127) * pr12);
+    du[58usize] = x1279 + x1280 - x6 * x1103
+        + me * (x7 * (x1139 * pr36 + x1138 * pr28) + x1140 * pr9)
+        + (x7 * (x4 * x1144 + x5 * x1143) + x6 * x1145) * pr12
         + if11 * (2.0 * x115 - x167 + x204 - x1273) + x7 * (x175 + x206 - pr111 - x325);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1300
-        - me * (x7 * (x1155 * pr36 + x1154 * pr28) - x1156 * pr9)
+        - me * (x7 * (x1156 * pr36 + x1155 * pr28) - x1157 * pr9)
         - (x7 * (x4 * pr65 + x5 * pr80) - x6 * pr96) * pr12);
     du[61usize] = x1303;
     du[62usize] = 0.0;
@@ -5383,17 +5384,17 @@ pub fn dynamics_jacobian(
     du[71usize] = 0.0;
     du[72usize] = 0.0;
     du[73usize] = 0.0;
-    du[74usize] = x1223 + x1224 - x1225 + x1226 + x1227
-        - (x1114 * pr0 + x385 * x1115) * pr23;
+    du[74usize] = x1224 + x1225 - x1226 + x1227 + x1228
+        - (x1115 * pr0 + x388 * x1116) * pr23;
     du[75usize] = x1261 - x1262 + x1263 - x1264 - x1265
-        + (x34 * x1128 - x1129 * pr73 + x1130 * pr3) * pr23;
+        + (x34 * x1129 - x1130 * pr73 + x1131 * pr3) * pr23;
     du[76usize] = x1286 - x1287 + x1288 + x1289 + x1290
-        - (x34 * x1147 - x1151 * pr3 - x1150 * pr0) * pr23;
+        - (x34 * x1148 - x1152 * pr3 - x1151 * pr0) * pr23;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
     du[79usize] = 0.0;
     du[80usize] = c9 + ig31 * x1305
-        - (x1162 * pr58 - x1164 * pr49 - x1163 * pr29) * pr23;
+        - (x1163 * pr58 - x1165 * pr49 - x1164 * pr29) * pr23;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -6351,6 +6352,1081 @@ pub fn acceleration_constraint_jacobian(
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1756 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 81usize],
+    k_u: &mut [f64; 81usize],
+    r_q: &mut [f64; 81usize],
+    r_u: &mut [f64; 81usize],
+    r_r: &mut [f64; 36usize],
+    g_q: &mut [f64; 45usize],
+    c_q: &mut [f64; 45usize],
+    c_u: &mut [f64; 45usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4 = p[26usize];
+    let l5 = p[27usize];
+    let l6 = p[28usize];
+    let lam_ = p[29usize];
+    let mg = p[30usize];
+    let ig11 = p[31usize];
+    let ig22 = p[32usize];
+    let ig33 = p[33usize];
+    let ig31 = p[34usize];
+    let k9 = p[35usize];
+    let c9 = p[36usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let u9d = a[8usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = d4 * x5;
+    let x7 = d4 * x4;
+    let pr6 = u5 * x0;
+    let x8 = d2 * pr6;
+    let x9 = l1 * x0;
+    let x10 = l2 * x1;
+    let x11 = x9 + x10;
+    let x12 = l2 * x0;
+    let x13 = l1 * x1;
+    let x14 = x12 - x13;
+    let x15 = rr - x12 + x13;
+    let x16 = x0 * x4;
+    let x17 = x1 * x5;
+    let x18 = x16 + x17;
+    let x19 = x0 * x5;
+    let x20 = x1 * x4;
+    let x21 = x19 - x20;
+    let x22 = x11.powi(2i32);
+    let x23 = l4 * x1;
+    let x24 = l4 * x0;
+    let x25 = d2 + l4;
+    let x26 = d3 + l3;
+    let x27 = x0 * x25;
+    let x28 = x1 * x25;
+    let pr3 = u5 * x1;
+    let x29 = d2 * pr3;
+    let x30 = l5 * x18;
+    let x31 = l5 * x21;
+    let x32 = l5 * x4;
+    let x33 = l5 * x5;
+    let x34 = ic11 * x0;
+    let x35 = ic31 * x1;
+    let x36 = ic31 * x0;
+    let x37 = ic33 * x1;
+    let x38 = ie31 * x1;
+    let x39 = ie33 * x1;
+    let x40 = ig11 * x18;
+    let x41 = ig31 * x18;
+    let x42 = if22 * u8d;
+    let x43 = ic11 * x1;
+    let x44 = ic33 * x0;
+    let x45 = ie31 * x0;
+    let x46 = ie33 * x0;
+    let x47 = ig11 * x21;
+    let x48 = ig31 * x21;
+    let x49 = ie11 * x0;
+    let x50 = x5 * x18;
+    let x51 = x4 * x18;
+    let x52 = l3 * x0;
+    let x53 = l3 * x1;
+    let x54 = l6 * x18;
+    let x55 = l6 * x4;
+    let x56 = l6 * x5;
+    let x57 = l6 * x21;
+    let pr38 = mc * x11;
+    let x58 = pr38;
+    let x59 = d1 + d3 + l3;
+    let x60 = x1 * x59;
+    let x61 = x27 - x60;
+    let x62 = x0 * x59;
+    let x63 = x28 + x62;
+    let x64 = d1 + d3;
+    let x65 = x1 * x64;
+    let x66 = x3 - x65;
+    let x67 = x0 * x64;
+    let x68 = x2 + x67;
+    let x69 = x7 + x33 + x55;
+    let x70 = x6 - x32 + x56;
+    let pr26 = me * x26;
+    let pr10 = d3 * mf;
+    let x71 = pr26 + pr10;
+    let pr12 = me * x63;
+    let x72 = pr12;
+    let pr15 = mf * x68;
+    let x73 = pr15;
+    let pr69 = mc * x14;
+    let x74 = pr69;
+    let x75 = me * x61;
+    let x76 = mf * x66;
+    let x77 = u5 + u8;
+    let pr8 = u3 * x21;
+    let x78 = pr8;
+    let pr5 = u3 * x18;
+    let x79 = pr5;
+    let x80 = ie11 * x1;
+    let x81 = x45 - x80;
+    let x82 = x38 - x46;
+    let x83 = x41 + x47;
+    let x84 = ig33 * x18;
+    let x85 = x48 + x84;
+    let x86 = x14 * x15;
+    let x87 = x38 + x49;
+    let x88 = x18 * x83;
+    let x89 = x40 - x48;
+    let x90 = x21 * x89;
+    let x91 = ig33 * x21;
+    let x92 = x41 - x91;
+    let x93 = x18 * x92;
+    let x94 = x14 * pr38;
+    let x95 = x21 * x85;
+    let x96 = x18 * x89;
+    let x97 = x21 * x92;
+    let x98 = x61 * pr26;
+    let x99 = x66 * pr10;
+    let x100 = d3 - rf * x1;
+    let x101 = ig22 * x18;
+    let x102 = x26 * pr12;
+    let x103 = x68 * pr10;
+    let pr76 = lam_1 * x100;
+    let x104 = pr76;
+    let pr73 = ig22 * x21;
+    let x105 = pr73;
+    let x106 = lam_5 * x68;
+    let pr24 = rf * x0;
+    let x107 = lam_5 * pr24;
+    let x108 = x59 * pr3;
+    let x109 = x59 * pr6;
+    let pr29 = u3 * x66;
+    let x110 = pr29;
+    let x111 = x64 * pr3;
+    let x112 = x64 * pr6;
+    let pr2 = u3 * mf;
+    let pr25 = d3 * pr2;
+    let x113 = pr25;
+    let pr41 = if22 * x77;
+    let x114 = x0 * pr41;
+    let x115 = x5 * x21;
+    let x116 = x51 + x115;
+    let x117 = x4 * x21;
+    let x118 = x50 - x117;
+    let x119 = x83 * pr5;
+    let x120 = x85 * pr8;
+    let x121 = -u3;
+    let x122 = pr41;
+    let x123 = id22 * (u5 + u6);
+    let x124 = ig22 * pr5;
+    let x125 = ig22 * pr8;
+    let x126 = -u1;
+    let pr14 = u5 * x68;
+    let x127 = pr14;
+    let x128 = -(u3 * x100);
+    let x129 = u2d - u1 * u3;
+    let x130 = -(u1d + u2 * u3);
+    let x131 = d4 * x18;
+    let x132 = d4 * x21;
+    let x133 = ie33 + if11;
+    let x134 = u5.powi(2i32) * x14;
+    let x135 = x25 * pr6;
+    let x136 = x25 * pr3;
+    let x137 = ig22 - ig33;
+    let x138 = 2.0 * x12 - 2.0 * x13;
+    let x139 = 2.0 * x9 + 2.0 * x10;
+    let x140 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
+    let x141 = 2.0 * d2 + 2.0 * l4;
+    let x142 = 2.0 * d3 + 2.0 * l3;
+    let x143 = x0 - x51 - x115;
+    let x144 = x1 - x50 + x117;
+    let x145 = x69 * pr6;
+    let x146 = x70 * pr3;
+    let x147 = x145 + x146;
+    let pr13 = u5 * x18;
+    let pr22 = u5 * x21;
+    let x148 = d4 * pr13 + l5 * pr22 + l6 * pr13 + x145 + x146;
+    let x149 = x30 - x57 - x132;
+    let pr16 = mg * x149;
+    let x150 = x58 + x72 + x73 + pr16;
+    let x151 = rr - x27 + x60;
+    let x152 = rr - x3 + x65;
+    let x153 = rr - x31 - x54 - x131;
+    let pr37 = rr * md;
+    let pr39 = me * x151;
+    let pr40 = mf * x152;
+    let pr42 = mg * x153;
+    let x154 = mc * x15 + pr37 + pr39 + pr40 + pr42;
+    let x155 = x108 - x135;
+    let pr33 = u5 * x66;
+    let x156 = pr33;
+    let x157 = x108 - x135 - u5 * (x24 - x53) - x156;
+    let x158 = x8 - x111;
+    let x159 = x8 - x111 + x156;
+    let x160 = x70 * pr6;
+    let x161 = x69 * pr3;
+    let x162 = x160 - x161;
+    let x163 = d4 * pr22 - l5 * pr13 + l6 * pr22 + x160 - x161;
+    let x164 = x109 + x136;
+    let x165 = x109 + x127 + x136 + u5 * (x23 + x52);
+    let x166 = x29 + x112;
+    let x167 = x29 + x112 + x127;
+    let pr7 = u3 * mg;
+    let x168 = x163 * pr7;
+    let pr4 = u3 * mc;
+    let pr21 = u5 * x11;
+    let x169 = pr4 * pr21;
+    let pr0 = u3 * me;
+    let x170 = x165 * pr0;
+    let x171 = x167 * pr2;
+    let x172 = u3.powi(2i32) * x14 + x134;
+    let x173 = x31 + x54 + x131;
+    let pr34 = u5 * x147;
+    let x174 = pr34;
+    let x175 = x174 + u3.powi(2i32) * x173;
+    let x176 = d4 + l6;
+    let x177 = x5 * x176;
+    let x178 = x32 - x177;
+    let x179 = x4 * x176;
+    let x180 = x33 + x179;
+    let x181 = x1 * x180 + x0 * x178;
+    let x182 = x58 + x72 + x73 + mg * x181;
+    let pr23 = u5 * x155;
+    let x183 = pr23;
+    let x184 = x183 - u3.powi(2i32) * (x3 + x24 - x53 - x65);
+    let x185 = u5 * x158;
+    let x186 = x185 + u3.powi(2i32) * x66;
+    let x187 = u5d * x182;
+    let x188 = x0 * x180;
+    let x189 = x1 * x178;
+    let x190 = x188 - x189;
+    let x191 = x74 + x75 + x76 + mg * x190;
+    let pr60 = u3.powi(2i32) * x11;
+    let pr68 = u5.powi(2i32) * x11;
+    let x192 = pr60 + pr68;
+    let x193 = u5 * x164 + u3.powi(2i32) * (x2 + x23 + x52 + x67);
+    let pr67 = u5 * x166;
+    let pr62 = u3.powi(2i32) * x68;
+    let x194 = pr67 + pr62;
+    let pr32 = u3.powi(2i32) * x149;
+    let pr66 = u5 * x162;
+    let x195 = pr32 - pr66;
+    let x196 = u3.powi(2i32) * x152;
+    let x197 = u3.powi(2i32) * x153;
+    let x198 = rr - x3 - x24 + x53 + x65;
+    let x199 = x74 + x75 + x76 + mg * x173;
+    let x200 = u3 * (x35 - x44);
+    let x201 = u3 * (x36 - x43);
+    let x202 = id11 - id22;
+    let x203 = u3 * x81;
+    let x204 = u3 * x82;
+    let x205 = if11 - if22;
+    let x206 = x18.powi(2i32) - 1.0 + x21.powi(2i32);
+    let x207 = u3 * x85;
+    let pr57 = u3 * x89;
+    let x208 = x206 * pr57;
+    let x209 = x124 - x207 - x208;
+    let x210 = u3 * x83;
+    let pr58 = u3 * x92;
+    let x211 = x125 - x210 + x206 * pr58;
+    let x212 = x63.powi(2i32);
+    let x213 = x61 * x151;
+    let x214 = x68.powi(2i32);
+    let x215 = x66 * x152;
+    let x216 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x86) + me * (x212 - x213)
+        + mf * (x214 - x215) - mg * (x153 * x190 - x149 * x181);
+    let pr17 = u3 * x0;
+    let x217 = ie22 * pr17 + x204;
+    let pr9 = u3 * x1;
+    let x218 = ie22 * pr9 + x203;
+    let x219 = rf - rr + x3 - x65;
+    let x220 = x201 + x203;
+    let x221 = x0 * x220;
+    let x222 = x200 + x204;
+    let x223 = x119 - x120;
+    let x224 = x1 * x222;
+    let pr64 = u3.powi(2i32) * x202;
+    let pr20 = u3.powi(2i32) * x205;
+    let x225 = x1 * pr64 + x1 * pr20 - u3 * (ic22 * pr9 + x201) - u3 * x218;
+    let pr72 = x0 * pr20;
+    let x226 = u3 * (ic22 * pr17 + x200) - x0 * pr64 + u3 * x217 - pr72;
+    let x227 = ic11 + ic22;
+    let x228 = x0 * x227;
+    let x229 = u3 * (x36 + x37);
+    let x230 = x1 * x227;
+    let x231 = ic22 + ic33;
+    let x232 = x1 * x231;
+    let x233 = u3 * (x34 + x35);
+    let x234 = x0 * x231;
+    let x235 = u3 * (x39 + x45);
+    let x236 = ie11 + ie22;
+    let x237 = x1 * x236;
+    let x238 = u3 * x87;
+    let x239 = ie22 + ie33;
+    let x240 = x0 * x239;
+    let x241 = x38 - x240;
+    let pr54 = u3 * x4;
+    let x242 = x116 * pr54;
+    let pr55 = u3 * x5;
+    let x243 = x118 * pr55;
+    let x244 = u5 * pr5 + u5 * (x79 - x242 - x243);
+    let x245 = x116 * pr55;
+    let x246 = x118 * pr54;
+    let x247 = u5 * pr8 + u5 * (x78 - x245 + x246);
+    let x248 = u5 * (x125 + pr58);
+    let x249 = ig31 * x244;
+    let x250 = ig11 * x247;
+    let x251 = x248 + x249 + x250;
+    let x252 = x249 - ig33 * x247 - u5 * (x125 - x210);
+    let x253 = ig31 * x247;
+    let x254 = u5 * (x124 - pr57) + ig33 * x244 + x253;
+    let x255 = x45 - x98 - x99 + x1 * x133;
+    let pr1 = l6 * mg;
+    let x256 = x40 - x48 + x173 * pr1;
+    let x257 = x0 * x236;
+    let x258 = x1 * x239;
+    let x259 = x253 - u5 * (x124 - x207) - ig11 * x244;
+    let x260 = 2.0 * x36 + x37 + x39 - x43 + 2.0 * x45 - x80;
+    let x261 = x0 * x260;
+    let x262 = x34 + 2.0 * x35 + 2.0 * x38 - x44 - x46 + x49;
+    let x263 = x1 * x262;
+    let x264 = x21 * x83 - x96 + x18 * x85 + x97 + mc * (x22 + x86) - x0 * x262
+        - x1 * x260 + me * (x212 + x213) + mf * (x214 + x215)
+        + mg * (x153 * x173 + x149.powi(2i32));
+    let x265 = u5 * (x200 + u3 * (x35 + x228)) + u5 * (x233 + u3 * (x35 - x234))
+        + u5 * (x238 + u3 * x241) + u5 * (x204 + u3 * (x38 + x257));
+    let x266 = u5 * (x229 + u3 * (x36 - x230)) + u5 * (x201 + u3 * (x36 + x232))
+        + u5 * (x235 + u3 * (x45 - x237)) + u5 * (x203 + u3 * (x45 + x258));
+    let x267 = ie11 - ie22 + if11 - if22;
+    let x268 = x45 - x98 - x99 - x1 * x267;
+    let x269 = ie11 - ie22;
+    let x270 = u5 * if11;
+    let x271 = x42 - u5.powi(2i32) * ie31 + x217 * pr9 - x1 * pr72
+        + u3 * (x81 * pr17 - x82 * pr9);
+    let x272 = x218 * pr9 + u5.powi(2i32) * x269 - u5 * (x122 - x270)
+        - x1.powi(2i32) * pr20;
+    let x273 = u5.powi(2i32) * ig31 - u3 * (x119 - pr5 * pr73);
+    let x274 = x85 * pr5;
+    let x275 = u3 * (x274 - u3 * ig22 * x18.powi(2i32));
+    let x276 = u5.powi(2i32) * x137;
+    let x277 = x275 + x276;
+    let x278 = x190 * pr1;
+    let x279 = x48 + x84 - x101 - x278;
+    let x280 = x38 - x102 - x103 - x0 * x133;
+    let x281 = x41 + x47 - x149 * pr1;
+    let pr59 = u3 * x157;
+    let x282 = x63 * pr59;
+    let pr56 = u3 * x68;
+    let x283 = x159 * pr56;
+    let x284 = x38 - x102 - x103 + x0 * x267;
+    let x285 = x41 - x91 + x105 - x181 * pr1;
+    let x286 = x83 * pr8;
+    let pr71 = x0 * x26;
+    let x287 = ie31 - me * (x61 * pr71 + x1 * x26 * x63) - (x0 * x66 + x1 * x68) * pr10;
+    let x288 = u3 * (x0 * x77 - u8 * x0);
+    let x289 = ig31 - (x21 * x190 + x18 * x181) * pr1;
+    let x290 = x41 - x91 + x105;
+    let x291 = (ie22 - if11 + if22) * pr9;
+    let x292 = g * x71;
+    let x293 = 2.0 * x30 - 2.0 * x57 - 2.0 * x132;
+    let x294 = x2 + x23 + x28 + x52 + x62 + x67;
+    let x295 = 2.0 * x2 + 2.0 * x67;
+    let x296 = 2.0 * rr - 2.0 * x31 - 2.0 * x54 - 2.0 * x131;
+    let x297 = 2.0 * rr - x3 - x24 - x27 + x53 + x60 + x65;
+    let x298 = 2.0 * rr - 2.0 * x3 + 2.0 * x65;
+    let x299 = 2.0 * x109 + x141 * pr3;
+    let x300 = x112 + u5 * (2.0 * x2 + x67);
+    let x301 = x6 - 2.0 * x32 + x56 + x177;
+    let x302 = x7 + 2.0 * x33 + x55 + x179;
+    let x303 = x301 * pr6 - x302 * pr3;
+    let pr11 = u5 * mc;
+    let pr47 = x139 * pr11;
+    let x304 = pr47;
+    let x305 = mf * x300;
+    let x306 = x108 - x135 - u5 * x61;
+    let x307 = x111 - u5 * (2.0 * x3 - x65);
+    let pr65 = u5 * x63;
+    let x308 = x109 + x136 + pr65;
+    let x309 = x31 + x54 + x131 + x188 - x189;
+    let x310 = x3 + x24 + x27 - x53 - x60 - x65;
+    let x311 = 2.0 * x3 - 2.0 * x65;
+    let x312 = u5 * (2.0 * x45 - x80 + x258);
+    let x313 = x16 + x17 + x4 * x143 + x5 * x144;
+    let x314 = x19 - x20 - x4 * x144 + x5 * x143;
+    let x315 = x48 + x84 - x101;
+    let pr35 = u5 * x313;
+    let x316 = ig11 * pr35;
+    let pr36 = u5 * x314;
+    let x317 = ig31 * pr36;
+    let x318 = u5 * x315;
+    let x319 = x316 - x317 - x318;
+    let x320 = x41 + x47 - x105;
+    let x321 = ig31 * pr35;
+    let x322 = u5 * x320 + x321 - ig33 * pr36;
+    let x323 = u5 * (2.0 * x36 - x43 + x232) + x312;
+    let x324 = u5 * (2.0 * x38 - x46 + x257) + u5 * (2.0 * x35 - x44 + x228);
+    let x325 = u5 * x290;
+    let x326 = ig11 * pr36;
+    let x327 = x321 + x325 + x326;
+    let x328 = x317 + ig33 * pr35 - u5 * (x40 - x48 - x101);
+    let x329 = u5 * (2.0 * x38 + x49 - x240);
+    let x330 = u5 * (x34 + 2.0 * x35 - x234) + x329;
+    let x331 = u5 * (2.0 * x36 + x37 - x230) + u5 * (x39 + 2.0 * x45 - x237);
+    let x332 = 2.0 * x79 - x242 - x243;
+    let x333 = 2.0 * x78 - x245 + x246;
+    let x334 = u3 * x320 + ig31 * x332 - ig33 * x333;
+    let x335 = u3 * x315;
+    let x336 = ig11 * x332;
+    let x337 = ig31 * x333;
+    let x338 = x335 - x336 + x337;
+    let x339 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x45 - x1 * (ie11 - ie22 - ie33));
+    let x340 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
+    let x341 = x122 - 2.0 * x270 - u5 * (ie11 - ie22 + ie33);
+    let x342 = ig11 - ig22 + ig33;
+    let x343 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x344 = u3 * x219;
+    let x345 = u3 * pr14;
+    let x346 = u5d * x68 + x185;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_q[64usize] = 0.0;
+    k_q[65usize] = 0.0;
+    k_q[66usize] = 0.0;
+    k_q[67usize] = 0.0;
+    k_q[68usize] = 0.0;
+    k_q[69usize] = 0.0;
+    k_q[70usize] = 0.0;
+    k_q[71usize] = 0.0;
+    k_q[72usize] = 0.0;
+    k_q[73usize] = 0.0;
+    k_q[74usize] = 0.0;
+    k_q[75usize] = 0.0;
+    k_q[76usize] = 0.0;
+    k_q[77usize] = 0.0;
+    k_q[78usize] = 0.0;
+    k_q[79usize] = 0.0;
+    k_q[80usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 0.0;
+    k_u[10usize] = 1.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 0.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 0.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 1.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 0.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 0.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 1.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 0.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 1.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 0.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 0.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 1.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 0.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 1.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 0.0;
+    k_u[64usize] = 0.0;
+    k_u[65usize] = 0.0;
+    k_u[66usize] = 0.0;
+    k_u[67usize] = 0.0;
+    k_u[68usize] = 0.0;
+    k_u[69usize] = 0.0;
+    k_u[70usize] = 1.0;
+    k_u[71usize] = 0.0;
+    k_u[72usize] = 0.0;
+    k_u[73usize] = 0.0;
+    k_u[74usize] = 0.0;
+    k_u[75usize] = 0.0;
+    k_u[76usize] = 0.0;
+    k_u[77usize] = 0.0;
+    k_u[78usize] = 0.0;
+    k_u[79usize] = 0.0;
+    k_u[80usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr75 = u7d * x71;
+    let pr18 = u3 * x148;
+    let pr27 = x14 * pr4;
+    r_q[2usize] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x150 - u4d * x154
+        - 2.0 * (u5 * pr27) + x157 * pr0 - x159 * pr2;
+    r_q[3usize] = x168 - u3d * x154 - 2.0 * x169 - x170 - x171;
+    r_q[4usize] = -(mg * x175 + x187 - me * x184 + mf * x186 + mc * x172);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x71 + x0 * pr75);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = (u3d + u9d * x21) * pr1;
+    r_q[9usize] = 0.0;
+    r_q[10usize] = 0.0;
+    r_q[11usize] = -(lam_2 + lam_4 - u5d * x191 + mc * x192 + me * x193 + mf * x194
+        + mg * x195);
+    let pr63 = u3.powi(2i32) * x198;
+    r_q[12usize] = -(u3.powi(2i32) * pr37 - x187 - mf * (x185 - x196)
+        - mg * (x174 - x197) + me * (x183 + pr63) - mc * (x134 - u3.powi(2i32) * x15));
+    r_q[13usize] = x168 - 2.0 * x169 - x170 - x171 + u3d * x199 + u4d * x150;
+    r_q[14usize] = 0.0;
+    let pr28 = x26 * pr0;
+    r_q[15usize] = -(u3 * (x113 + pr28));
+    r_q[16usize] = 0.0;
+    r_q[17usize] = u3.powi(2i32) * pr1;
+    r_q[18usize] = 0.0;
+    r_q[19usize] = 0.0;
+    r_q[20usize] = -(u1d * x150);
+    let pr74 = u1d * x154;
+    r_q[21usize] = id22 * u6d + x42 + u3 * (x119 - x120 + x221 - x224) + x0 * x225
+        + x1 * x226 + mc * (x15 * x192 - x15 * pr60 + x14 * pr68)
+        + me * (x151 * x193 - x63 * pr23 - x63 * pr63)
+        + mf * (x152 * x194 - x152 * pr62 + x158 * pr14)
+        + mg * (x153 * x195 + x149 * pr34 - x153 * pr32) - x209 * pr8 + u5d * x216 - pr74
+        - lam_4 * x219 + x211 * pr5;
+    let pr30 = u3 * x165;
+    let pr19 = u3 * x163;
+    r_q[22usize] = x0 * x265 + x1 * x266
+        + (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 - x21 * x251
+        - x21 * x252 - x18 * x254 + u2d * x199 - u7d * x255 - u9d * x256
+        - me * (x63 * pr30 + x61 * pr59) - mf * (x167 * pr56 - x159 * pr29)
+        + mg * (x149 * pr19 + x173 * pr18)
+        - u3d
+            * (x88 + x90 + x93 - 2.0 * x94 - x95 + x261 - 2.0 * (x173 * pr16)
+                - 2.0 * (x61 * pr12) - 2.0 * (x66 * pr15) - x263) - lam_5 * x66
+        - x18 * x259 + u4d * x264;
+    r_q[23usize] = 0.0;
+    let pr77 = lam_4 * x100;
+    let pr43 = u1d * x71;
+    let pr61 = u3.powi(2i32) * x26;
+    r_q[24usize] = pr77 - pr43 + x1 * x271 + me * (x26 * x193 - x63 * pr61) + pr10 * pr67
+        + u5d * x268 - x0 * x272;
+    r_q[25usize] = 0.0;
+    r_q[26usize] = mg * (l6 * pr66 + l6 * u1d) + x223 * pr5 + x21 * x277 - u5d * x279
+        + x18 * x273;
+    r_q[27usize] = 0.0;
+    r_q[28usize] = 0.0;
+    r_q[29usize] = -pr74;
+    r_q[30usize] = -(u3
+        * (u3 * rr.powi(2i32) * md + x151 * x198 * pr0 + x152.powi(2i32) * pr2
+            + x15.powi(2i32) * pr4 + x153.powi(2i32) * pr7) + g * x154 + x0 * x226
+        + x209 * pr5 - lam_1 * x219 + x211 * pr8 - x1 * x225);
+    r_q[31usize] = -(x106 + x0 * x266 + x18 * x251 - u2d * x150
+        - u4d
+            * (2.0 * (x15 * pr38) + x88 + x90 + x93 - x95 + x261 - x263
+                + 2.0 * (x151 * pr12) + 2.0 * (x152 * pr15) + 2.0 * (x153 * pr16))
+        + u7d * x280 - u9d * x281 + me * (x151 * pr30 + x282)
+        + mf * (u3 * x152 * x167 - x283) - mg * (x153 * pr19 + x149 * pr18) + x18 * x252
+        - x21 * x254 - x21 * x259 - u3d * x264
+        - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x265);
+    r_q[32usize] = 0.0;
+    r_q[33usize] = -(x104 + x0 * x271 + me * (x151 * pr61 - x26 * pr23 + g * x26)
+        + mf * (d3 * (x185 + x196) + d3 * g) + x1 * x272 - u5d * x284);
+    r_q[34usize] = 0.0;
+    r_q[35usize] = mg * (l6 * (x174 + x197) + g * l6) + x18 * x277 - x223 * pr8
+        - u5d * x285 - x21 * x273;
+    r_q[36usize] = 0.0;
+    r_q[37usize] = 0.0;
+    r_q[38usize] = u2d * x191;
+    r_q[39usize] = -(x106 - mg * (x190 * pr19 + x181 * pr18) - u2d * x182 - u3d * x216
+        + me * (x282 + x61 * pr30) - mf * (x283 - x167 * pr29));
+    r_q[40usize] = lam_4 * x68
+        - u3
+            * (x89 * pr5 - x92 * pr8 - x274 + x0 * (x200 + x204 + x233 + x238)
+                + x1 * (x201 + x203 + x229 + x235) - x286)
+        + mc
+            * (x11 * x192 - u5.powi(2i32) * x11.powi(2i32) - x14 * x172
+                + u5.powi(2i32) * x14.powi(2i32))
+        + me * (x61 * x184 + x63 * x193 - x61 * pr23 - x164 * pr65)
+        + mf * (x68 * x194 - x166 * pr14 - x66 * x186 + x158 * pr33) - u1d * x182
+        + mg * (x190 * pr34 - x175 * x190 + x181 * pr32) + lam_1 * x66 + g * x191;
+    r_q[41usize] = 0.0;
+    r_q[42usize] = -(if22 * (x77 * pr17 - x288) - u4d * x284 - u7d * x287 - u3d * x268);
+    r_q[43usize] = 0.0;
+    let pr51 = u3 * u5;
+    r_q[44usize] = x249 + x137 * x247 - u9d * x289 - u3d * x279 - u4d * x285
+        - x290 * pr51;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = 0.0;
+    r_q[47usize] = 0.0;
+    r_q[48usize] = id22 * u3d;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = 0.0;
+    r_q[51usize] = 0.0;
+    r_q[52usize] = 0.0;
+    r_q[53usize] = 0.0;
+    r_q[54usize] = 0.0;
+    r_q[55usize] = 0.0;
+    r_q[56usize] = -pr43;
+    r_q[57usize] = -(x104 + u3 * (x203 + x291 + x198 * pr28 + x152 * pr25) + x292);
+    r_q[58usize] = x107 + x87 * pr51 - x165 * pr28 - x167 * pr25 - u3d * x255
+        - u4d * x280 - u3 * (x114 - u5 * x241);
+    r_q[59usize] = 0.0;
+    r_q[60usize] = -(x1 * (x292 + u3 * (x203 + x291))
+        - me * (x193 * pr71 - u3.powi(2i32) * x26.powi(2i32) + x26 * x155 * pr3)
+        - u5d * x287 - x0 * pr77 + x0 * pr43 + x1 * pr76
+        + (u3.powi(2i32) * d3 - x0 * x194 + x158 * pr3) * pr10
+        - u5 * (x122 - u5 * x269 - x270));
+    r_q[61usize] = 0.0;
+    r_q[62usize] = 0.0;
+    r_q[63usize] = 0.0;
+    r_q[64usize] = 0.0;
+    r_q[65usize] = 0.0;
+    r_q[66usize] = if22 * u3d;
+    r_q[67usize] = 0.0;
+    r_q[68usize] = 0.0;
+    r_q[69usize] = -(x107 + if22 * (x0 * u4d - x288 - x1 * u3d));
+    r_q[70usize] = 0.0;
+    r_q[71usize] = 0.0;
+    r_q[72usize] = 0.0;
+    r_q[73usize] = 0.0;
+    r_q[74usize] = u1d * pr1;
+    let pr31 = u3 * pr1;
+    r_q[75usize] = g * pr1 - u3 * (x124 - x207 - x208 - x153 * pr31);
+    r_q[76usize] = -(x248 + x249 + x250 + u3d * x256 - u4d * x281 + pr1 * pr19);
+    r_q[77usize] = 0.0;
+    r_q[78usize] = 0.0;
+    r_q[79usize] = 0.0;
+    r_q[80usize] = k9 + x275 + x276 - u5d * x289
+        - mg
+            * (l6 * (u3.powi(2i32) * l6 - x147 * pr13 + x21 * x195)
+                - l6 * (g * x18 + u1d * x21));
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x11 * pr4) + x293 * pr7 + x294 * pr0 + x295 * pr2);
+    r_u[3usize] = -(2.0 * (u3 * pr37) + x297 * pr0 + x298 * pr2 + x140 * pr4
+        + x296 * pr7);
+    r_u[4usize] = -(x304 + me * x299 + x305 - mg * x303);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(2.0 * x113 + x142 * pr0);
+    r_u[7usize] = 0.0;
+    r_u[8usize] = 2.0 * pr31;
+    r_u[9usize] = 0.0;
+    r_u[10usize] = 0.0;
+    let pr46 = x138 * pr11;
+    r_u[11usize] = pr46 + mg * x148 - me * x306 - mf * x307;
+    r_u[12usize] = x304 + x305 - mg * x163 + me * x308;
+    let pr48 = x309 * pr7;
+    let pr49 = x310 * pr0;
+    let pr50 = x311 * pr2;
+    r_u[13usize] = 2.0 * pr27 + pr48 + pr49 + pr50;
+    r_u[14usize] = 0.0;
+    r_u[15usize] = 0.0;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = 0.0;
+    r_u[19usize] = 0.0;
+    r_u[20usize] = x1 * x324 + x11 * pr46 + x148 * pr16 - x21 * x319 - x18 * x322
+        - x306 * pr12 - x307 * pr15 - x0 * x323;
+    r_u[21usize] = x122 + x123 + x11 * pr47 + x308 * pr12 + x300 * pr15 + x21 * x327
+        + x18 * x328 - x163 * pr16 - x1 * x331 - x0 * x330;
+    r_u[22usize] = 2.0 * (x11 * pr27) - x0 * x339 - x18 * x334 + x149 * pr48 + x21 * x338
+        + x63 * pr49 + x68 * pr50 + x1 * x340;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = x1 * x341;
+    r_u[25usize] = 0.0;
+    r_u[26usize] = -(x342 * pr13);
+    r_u[27usize] = 0.0;
+    r_u[28usize] = 0.0;
+    r_u[29usize] = -(x122 + x123 + x0 * x324 + x1 * x323 - x21 * x322 - x15 * pr46
+        - x148 * pr42 + x18 * x319 + x306 * pr39 + x307 * pr40);
+    r_u[30usize] = x15 * pr47 + x0 * x331 - x163 * pr42 + x18 * x327 + x308 * pr39
+        + x300 * pr40 - x21 * x328 - x1 * x330;
+    r_u[31usize] = x153 * pr48 + x18 * x338 + x21 * x334 + x151 * pr49 + x152 * pr50
+        - x1 * x339 - x0 * x340 - u3 * (id22 + if22 - 2.0 * (x15 * pr69));
+    let pr52 = u3 * id22;
+    r_u[32usize] = -pr52;
+    r_u[33usize] = -(x0 * x341);
+    let pr53 = u3 * if22;
+    r_u[34usize] = -pr53;
+    r_u[35usize] = x342 * pr22;
+    r_u[36usize] = 0.0;
+    r_u[37usize] = 0.0;
+    let pr45 = x61 * pr0;
+    let pr78 = x66 * pr2;
+    let pr79 = x190 * pr7;
+    r_u[38usize] = x119 - x120 + x221 - x224
+        + u3
+            * (x88 - 2.0 * x94 - x95 + x0 * (x36 - x43 + x45 - x80)
+                - x1 * (x35 + x38 - x44 - x46)) - x294 * pr45 - x295 * pr78
+        - x293 * pr79;
+    r_u[39usize] = -(x274 + x286
+        - u3
+            * (ic22 + id22 + ie22 + if22 + ig22 + x96 - x97
+                + x0 * (x34 + x35 + x38 + x49) + x1 * (x36 + x37 + x39 + x45))
+        - x0 * x222 - x1 * x220 + x297 * pr45 + x298 * pr78 + x140 * pr27 + x296 * pr79);
+    r_u[40usize] = -(me * (x61 * x299 + x63 * (2.0 * x108 - x141 * pr6))
+        + mf * (x66 * x300 + x68 * x307)
+        - mg * (x190 * x303 + x181 * (x301 * pr3 + x302 * pr6))
+        - mc * (x138 * pr21 - u5 * x14 * x139));
+    r_u[41usize] = 0.0;
+    r_u[42usize] = u3 * (2.0 * x45 - 2.0 * x99 - x343) - x142 * pr45;
+    r_u[43usize] = 0.0;
+    r_u[44usize] = u3 * (x40 - 2.0 * x48 - x84 + x101 + 2.0 * x278);
+    r_u[45usize] = 0.0;
+    r_u[46usize] = 0.0;
+    r_u[47usize] = 0.0;
+    r_u[48usize] = pr52;
+    r_u[49usize] = 0.0;
+    r_u[50usize] = 0.0;
+    r_u[51usize] = 0.0;
+    r_u[52usize] = 0.0;
+    r_u[53usize] = 0.0;
+    r_u[54usize] = 0.0;
+    r_u[55usize] = 0.0;
+    r_u[56usize] = -(x1 * pr41 + x312 + x306 * pr26 + x307 * pr10);
+    r_u[57usize] = x114 - x329 + x308 * pr26 + x300 * pr10;
+    r_u[58usize] = -(u3 * (2.0 * x45 - x343) - x310 * pr28 - x311 * pr25);
+    r_u[59usize] = 0.0;
+    r_u[60usize] = 0.0;
+    let pr70 = if22 * pr9;
+    r_u[61usize] = -pr70;
+    r_u[62usize] = 0.0;
+    r_u[63usize] = 0.0;
+    r_u[64usize] = 0.0;
+    r_u[65usize] = 0.0;
+    r_u[66usize] = pr53;
+    r_u[67usize] = 0.0;
+    r_u[68usize] = 0.0;
+    r_u[69usize] = pr70;
+    r_u[70usize] = 0.0;
+    r_u[71usize] = 0.0;
+    r_u[72usize] = 0.0;
+    r_u[73usize] = 0.0;
+    r_u[74usize] = -(x316 - x317 - x318 + x148 * pr1);
+    r_u[75usize] = x321 + x325 + x326 + x163 * pr1;
+    r_u[76usize] = x335 - x336 + x337 - x309 * pr31;
+    r_u[77usize] = 0.0;
+    r_u[78usize] = 0.0;
+    r_u[79usize] = 0.0;
+    r_u[80usize] = c9;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = 0.0;
+    r_r[8usize] = 0.0;
+    r_r[9usize] = 0.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = 0.0;
+    r_r[12usize] = -1.0;
+    r_r[13usize] = 0.0;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = 0.0;
+    r_r[16usize] = 0.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = 0.0;
+    r_r[19usize] = 0.0;
+    r_r[20usize] = 0.0;
+    r_r[21usize] = -1.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    r_r[24usize] = 0.0;
+    r_r[25usize] = 0.0;
+    r_r[26usize] = -1.0;
+    r_r[27usize] = 0.0;
+    r_r[28usize] = 0.0;
+    r_r[29usize] = 0.0;
+    r_r[30usize] = 0.0;
+    r_r[31usize] = 0.0;
+    r_r[32usize] = 0.0;
+    r_r[33usize] = 0.0;
+    r_r[34usize] = 0.0;
+    r_r[35usize] = -1.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr33;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = 0.0;
+    g_q[11usize] = u2;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = 0.0;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = 0.0;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = x126;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = 0.0;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = 0.0;
+    g_q[27usize] = 0.0;
+    g_q[28usize] = 0.0;
+    g_q[29usize] = u2;
+    g_q[30usize] = x344;
+    g_q[31usize] = -pr14;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = x128;
+    g_q[34usize] = 0.0;
+    g_q[35usize] = 0.0;
+    g_q[36usize] = 0.0;
+    g_q[37usize] = 0.0;
+    g_q[38usize] = x126;
+    g_q[39usize] = x127;
+    g_q[40usize] = x110;
+    g_q[41usize] = 0.0;
+    g_q[42usize] = u8 * pr24;
+    g_q[43usize] = 0.0;
+    g_q[44usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr44 = u7d * x100;
+    c_q[3usize] = pr44 - u4d * x219;
+    c_q[4usize] = u5.powi(2i32) * x68 - u5d * x66;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x100 + x1 * pr44;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = 0.0;
+    c_q[11usize] = x129;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = 0.0;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = 0.0;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = x130;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = 0.0;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = 0.0;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = 0.0;
+    c_q[27usize] = 0.0;
+    c_q[28usize] = 0.0;
+    c_q[29usize] = x129;
+    c_q[30usize] = -(x345 - u3d * x219);
+    c_q[31usize] = -x346;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = -(u3d * x100 - u3 * rf * pr6 + x0 * pr44);
+    c_q[34usize] = 0.0;
+    c_q[35usize] = 0.0;
+    c_q[36usize] = 0.0;
+    c_q[37usize] = 0.0;
+    c_q[38usize] = x130;
+    c_q[39usize] = x346;
+    c_q[40usize] = -(u7d * pr24 + x345 - u4d * x68 - u3d * x66);
+    c_q[41usize] = 0.0;
+    c_q[42usize] = rf * (x0 * u8d - u8 * pr3);
+    c_q[43usize] = 0.0;
+    c_q[44usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = 0.0;
+    c_u[10usize] = u3;
+    c_u[11usize] = u2;
+    c_u[12usize] = 0.0;
+    c_u[13usize] = 0.0;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = 0.0;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = x121;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = x126;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = 0.0;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = 0.0;
+    c_u[25usize] = 0.0;
+    c_u[26usize] = 0.0;
+    c_u[27usize] = 0.0;
+    c_u[28usize] = u3;
+    c_u[29usize] = u2;
+    c_u[30usize] = x344;
+    c_u[31usize] = -x300;
+    c_u[32usize] = 0.0;
+    c_u[33usize] = x128;
+    c_u[34usize] = 0.0;
+    c_u[35usize] = 0.0;
+    c_u[36usize] = x121;
+    c_u[37usize] = 0.0;
+    c_u[38usize] = -(u1 - x156);
+    c_u[39usize] = x300;
+    c_u[40usize] = x110;
+    c_u[41usize] = 0.0;
+    c_u[42usize] = -((u5 - u8) * pr24);
+    c_u[43usize] = 0.0;
+    c_u[44usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 549 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -6882,5 +7958,40 @@ impl Model for Lean {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

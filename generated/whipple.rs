@@ -376,6 +376,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("dynamics_jacobian", 5033usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
+        ("upright_jacobians", 1176usize),
         ("constrained_accelerations", 487usize),
     ],
     components: &["whipple"],
@@ -4997,6 +4998,780 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x221 + pr4 * pr29);
     du[39usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
 }
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1176 operations.
+#[inline(never)]
+pub fn upright_jacobians(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    a: &[f64; NU],
+    lam: &[f64; NC],
+    r: &[f64; NR],
+    p: &[f64; NP],
+    k_q: &mut [f64; 64usize],
+    k_u: &mut [f64; 64usize],
+    r_q: &mut [f64; 64usize],
+    r_u: &mut [f64; 64usize],
+    r_r: &mut [f64; 24usize],
+    g_q: &mut [f64; 40usize],
+    c_q: &mut [f64; 40usize],
+    c_u: &mut [f64; 40usize],
+) {
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let u3 = u[2usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let u8 = u[7usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let u1d = a[0usize];
+    let u2d = a[1usize];
+    let u3d = a[2usize];
+    let u4d = a[3usize];
+    let u5d = a[4usize];
+    let u6d = a[5usize];
+    let u7d = a[6usize];
+    let u8d = a[7usize];
+    let lam_1 = lam[0usize];
+    let lam_2 = lam[1usize];
+    let lam_3 = lam[2usize];
+    let lam_4 = lam[3usize];
+    let lam_5 = lam[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let pr7 = u5 * x0;
+    let x4 = d2 * pr7;
+    let x5 = l1 * x0;
+    let x6 = l2 * x1;
+    let x7 = x5 + x6;
+    let x8 = l2 * x0;
+    let x9 = l1 * x1;
+    let x10 = x8 - x9;
+    let x11 = rr - x8 + x9;
+    let x12 = x7.powi(2i32);
+    let x13 = l4 * x1;
+    let x14 = l4 * x0;
+    let x15 = d2 + l4;
+    let x16 = d3 + l3;
+    let x17 = x0 * x15;
+    let x18 = x1 * x15;
+    let pr4 = u5 * x1;
+    let x19 = d2 * pr4;
+    let x20 = ic11 * x0;
+    let x21 = ic31 * x1;
+    let x22 = ic31 * x0;
+    let x23 = ic33 * x1;
+    let x24 = ie31 * x1;
+    let x25 = ie33 * x1;
+    let x26 = if22 * u8d;
+    let x27 = ic11 * x1;
+    let x28 = ic33 * x0;
+    let x29 = ie31 * x0;
+    let x30 = ie33 * x0;
+    let x31 = ie11 * x0;
+    let x32 = l3 * x0;
+    let x33 = l3 * x1;
+    let x34 = d1 + d3 + l3;
+    let x35 = x1 * x34;
+    let x36 = x17 - x35;
+    let x37 = x0 * x34;
+    let x38 = x18 + x37;
+    let x39 = d1 + d3;
+    let x40 = x1 * x39;
+    let x41 = x3 - x40;
+    let x42 = x0 * x39;
+    let x43 = x2 + x42;
+    let pr17 = me * x16;
+    let pr5 = d3 * mf;
+    let x44 = pr17 + pr5;
+    let pr24 = mc * x7;
+    let pr8 = me * x38;
+    let pr10 = mf * x43;
+    let x45 = pr24 + pr8 + pr10;
+    let x46 = u5d * x45;
+    let pr48 = mc * x10;
+    let x47 = pr48 + me * x36 + mf * x41;
+    let x48 = u5 + u8;
+    let x49 = ie11 * x1;
+    let x50 = x29 - x49;
+    let x51 = x24 - x30;
+    let x52 = x10 * x11;
+    let x53 = x24 + x31;
+    let x54 = x10 * pr24;
+    let x55 = x36 * pr17;
+    let x56 = x41 * pr5;
+    let x57 = d3 - rf * x1;
+    let x58 = x16 * pr8;
+    let x59 = x43 * pr5;
+    let pr55 = lam_1 * x57;
+    let x60 = pr55;
+    let x61 = u2d * x47;
+    let x62 = u2d * x45;
+    let x63 = lam_5 * x43;
+    let pr15 = rf * x0;
+    let x64 = lam_5 * pr15;
+    let x65 = x34 * pr4;
+    let x66 = x34 * pr7;
+    let pr20 = u3 * x41;
+    let x67 = pr20;
+    let x68 = x39 * pr4;
+    let x69 = x39 * pr7;
+    let pr1 = u3 * mf;
+    let pr16 = d3 * pr1;
+    let x70 = pr16;
+    let pr27 = if22 * x48;
+    let x71 = x0 * pr27;
+    let x72 = -u3;
+    let x73 = pr27;
+    let x74 = id22 * (u5 + u6);
+    let x75 = -u1;
+    let pr9 = u5 * x43;
+    let x76 = pr9;
+    let x77 = -(u3 * x57);
+    let x78 = u2d - u1 * u3;
+    let x79 = -(u1d + u2 * u3);
+    let x80 = ie33 + if11;
+    let x81 = u5.powi(2i32) * x10;
+    let x82 = x15 * pr7;
+    let x83 = x15 * pr4;
+    let x84 = 2.0 * x8 - 2.0 * x9;
+    let x85 = 2.0 * x5 + 2.0 * x6;
+    let x86 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
+    let x87 = 2.0 * d2 + 2.0 * l4;
+    let x88 = 2.0 * d3 + 2.0 * l3;
+    let x89 = rr - x17 + x35;
+    let x90 = rr - x3 + x40;
+    let pr23 = rr * md;
+    let pr25 = me * x89;
+    let pr26 = mf * x90;
+    let x91 = mc * x11 + pr23 + pr25 + pr26;
+    let x92 = x65 - x82;
+    let pr22 = u5 * x41;
+    let x93 = pr22;
+    let x94 = x65 - x82 - u5 * (x14 - x33) - x93;
+    let x95 = x4 - x68;
+    let x96 = x4 - x68 + x93;
+    let x97 = x66 + x83;
+    let x98 = x66 + x76 + x83 + u5 * (x13 + x32);
+    let x99 = x19 + x69;
+    let x100 = x19 + x69 + x76;
+    let pr2 = u3 * mc;
+    let pr13 = u5 * x7;
+    let x101 = pr2 * pr13;
+    let pr0 = u3 * me;
+    let x102 = x98 * pr0;
+    let x103 = x100 * pr1;
+    let x104 = u3.powi(2i32) * x10 + x81;
+    let pr14 = u5 * x92;
+    let x105 = pr14;
+    let x106 = x105 - u3.powi(2i32) * (x3 + x14 - x33 - x40);
+    let x107 = u5 * x95;
+    let x108 = x107 + u3.powi(2i32) * x41;
+    let pr40 = u3.powi(2i32) * x7;
+    let pr47 = u5.powi(2i32) * x7;
+    let x109 = pr40 + pr47;
+    let x110 = u5 * x97 + u3.powi(2i32) * (x2 + x13 + x32 + x42);
+    let pr46 = u5 * x99;
+    let pr42 = u3.powi(2i32) * x43;
+    let x111 = pr46 + pr42;
+    let x112 = u3.powi(2i32) * x90;
+    let x113 = rr - x3 - x14 + x33 + x40;
+    let x114 = u3 * (x21 - x28);
+    let pr11 = u3 * x0;
+    let x115 = u3 * (ic22 * pr11 + x114);
+    let x116 = u3 * (x22 - x27);
+    let x117 = id11 - id22;
+    let pr44 = u3.powi(2i32) * x117;
+    let x118 = x0 * pr44;
+    let x119 = x1 * pr44;
+    let x120 = u3 * x50;
+    let x121 = u3 * x51;
+    let x122 = if11 - if22;
+    let pr12 = u3.powi(2i32) * x122;
+    let x123 = x1 * pr12;
+    let x124 = x38.powi(2i32);
+    let x125 = x36 * x89;
+    let x126 = x43.powi(2i32);
+    let x127 = x41 * x90;
+    let x128 = ic22 + id22 + ie22 + if22 + mc * (x12 - x52) + me * (x124 - x125)
+        + mf * (x126 - x127);
+    let pr3 = u3 * x1;
+    let x129 = u3 * (ic22 * pr3 + x116);
+    let x130 = ie22 * pr11 + x121;
+    let x131 = u3 * x130;
+    let x132 = ie22 * pr3 + x120;
+    let x133 = u3 * x132;
+    let pr51 = x0 * pr12;
+    let x134 = pr51;
+    let x135 = rf - rr + x3 - x40;
+    let x136 = x116 + x120;
+    let x137 = x114 + x121;
+    let x138 = ic11 + ic22;
+    let x139 = x0 * x138;
+    let x140 = u3 * (x22 + x23);
+    let x141 = x1 * x138;
+    let x142 = ic22 + ic33;
+    let x143 = x1 * x142;
+    let x144 = u3 * (x20 + x21);
+    let x145 = x0 * x142;
+    let x146 = u3 * (x25 + x29);
+    let x147 = ie11 + ie22;
+    let x148 = x1 * x147;
+    let pr38 = u3 * x53;
+    let x149 = pr38;
+    let x150 = ie22 + ie33;
+    let x151 = x0 * x150;
+    let x152 = x24 - x151;
+    let x153 = x29 - x55 - x56 + x1 * x80;
+    let x154 = x0 * x147;
+    let x155 = x1 * x150;
+    let x156 = 2.0 * x22 + x23 + x25 - x27 + 2.0 * x29 - x49;
+    let x157 = x0 * x156;
+    let x158 = x20 + 2.0 * x21 + 2.0 * x24 - x28 - x30 + x31;
+    let x159 = x1 * x158;
+    let x160 = x0 * x158 + x1 * x156 - me * (x124 + x125) - mf * (x126 + x127)
+        - mc * (x12 + x52);
+    let x161 = u5 * (x114 + u3 * (x21 + x139)) + u5 * (x144 + u3 * (x21 - x145))
+        + u5 * (x149 + u3 * x152) + u5 * (x121 + u3 * (x24 + x154));
+    let x162 = u5 * (x140 + u3 * (x22 - x141)) + u5 * (x116 + u3 * (x22 + x143))
+        + u5 * (x146 + u3 * (x29 - x148)) + u5 * (x120 + u3 * (x29 + x155));
+    let x163 = ie11 - ie22 + if11 - if22;
+    let x164 = x29 - x55 - x56 - x1 * x163;
+    let x165 = ie11 - ie22;
+    let x166 = u5 * if11;
+    let x167 = x26 - u5.powi(2i32) * ie31 + x130 * pr3 - x1 * pr51
+        + u3 * (x50 * pr11 - x51 * pr3);
+    let x168 = x132 * pr3 + u5.powi(2i32) * x165 - u5 * (x73 - x166)
+        - x1.powi(2i32) * pr12;
+    let x169 = x24 - x58 - x59 - x0 * x80;
+    let pr39 = u3 * x94;
+    let x170 = x38 * pr39;
+    let pr37 = u3 * x43;
+    let x171 = x96 * pr37;
+    let x172 = x24 - x58 - x59 + x0 * x163;
+    let pr50 = x0 * x16;
+    let x173 = ie31 - me * (x36 * pr50 + x1 * x16 * x38) - (x0 * x41 + x1 * x43) * pr5;
+    let x174 = u3 * (x0 * x48 - u8 * x0);
+    let x175 = (ie22 - if11 + if22) * pr3;
+    let x176 = g * x44;
+    let x177 = x2 + x13 + x18 + x32 + x37 + x42;
+    let x178 = 2.0 * x2 + 2.0 * x42;
+    let x179 = 2.0 * rr - x3 - x14 - x17 + x33 + x35 + x40;
+    let x180 = 2.0 * rr - 2.0 * x3 + 2.0 * x40;
+    let x181 = 2.0 * x66 + x87 * pr4;
+    let x182 = x69 + u5 * (2.0 * x2 + x42);
+    let pr6 = u5 * mc;
+    let pr32 = x85 * pr6;
+    let x183 = pr32;
+    let x184 = mf * x182;
+    let x185 = x65 - x82 - u5 * x36;
+    let x186 = x68 - u5 * (2.0 * x3 - x40);
+    let pr45 = u5 * x38;
+    let x187 = x66 + x83 + pr45;
+    let x188 = x3 + x14 + x17 - x33 - x35 - x40;
+    let x189 = 2.0 * x3 - 2.0 * x40;
+    let x190 = u5 * (2.0 * x29 - x49 + x155);
+    let x191 = u5 * (2.0 * x22 - x27 + x143) + x190;
+    let x192 = u5 * (2.0 * x24 - x30 + x154) + u5 * (2.0 * x21 - x28 + x139);
+    let x193 = u5 * (2.0 * x24 + x31 - x151);
+    let x194 = u5 * (x20 + 2.0 * x21 - x145) + x193;
+    let x195 = u5 * (2.0 * x22 + x23 - x141) + u5 * (x25 + 2.0 * x29 - x148);
+    let x196 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x29 - x1 * (ie11 - ie22 - ie33));
+    let x197 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
+    let x198 = x73 - 2.0 * x166 - u5 * (ie11 - ie22 + ie33);
+    let x199 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x200 = u3 * x135;
+    let x201 = u3 * pr9;
+    let x202 = u5d * x43 + x107;
+    k_q[0usize] = 0.0;
+    k_q[1usize] = 0.0;
+    k_q[2usize] = 0.0;
+    k_q[3usize] = 0.0;
+    k_q[4usize] = 0.0;
+    k_q[5usize] = 0.0;
+    k_q[6usize] = 0.0;
+    k_q[7usize] = 0.0;
+    k_q[8usize] = 0.0;
+    k_q[9usize] = 0.0;
+    k_q[10usize] = 0.0;
+    k_q[11usize] = 0.0;
+    k_q[12usize] = 0.0;
+    k_q[13usize] = 0.0;
+    k_q[14usize] = 0.0;
+    k_q[15usize] = 0.0;
+    k_q[16usize] = 0.0;
+    k_q[17usize] = 0.0;
+    k_q[18usize] = 0.0;
+    k_q[19usize] = 0.0;
+    k_q[20usize] = 0.0;
+    k_q[21usize] = 0.0;
+    k_q[22usize] = 0.0;
+    k_q[23usize] = 0.0;
+    k_q[24usize] = 0.0;
+    k_q[25usize] = 0.0;
+    k_q[26usize] = 0.0;
+    k_q[27usize] = 0.0;
+    k_q[28usize] = 0.0;
+    k_q[29usize] = 0.0;
+    k_q[30usize] = 0.0;
+    k_q[31usize] = 0.0;
+    k_q[32usize] = 0.0;
+    k_q[33usize] = 0.0;
+    k_q[34usize] = 0.0;
+    k_q[35usize] = 0.0;
+    k_q[36usize] = 0.0;
+    k_q[37usize] = 0.0;
+    k_q[38usize] = 0.0;
+    k_q[39usize] = 0.0;
+    k_q[40usize] = 0.0;
+    k_q[41usize] = 0.0;
+    k_q[42usize] = 0.0;
+    k_q[43usize] = 0.0;
+    k_q[44usize] = 0.0;
+    k_q[45usize] = 0.0;
+    k_q[46usize] = 0.0;
+    k_q[47usize] = 0.0;
+    k_q[48usize] = 0.0;
+    k_q[49usize] = 0.0;
+    k_q[50usize] = 0.0;
+    k_q[51usize] = 0.0;
+    k_q[52usize] = 0.0;
+    k_q[53usize] = 0.0;
+    k_q[54usize] = 0.0;
+    k_q[55usize] = 0.0;
+    k_q[56usize] = 0.0;
+    k_q[57usize] = 0.0;
+    k_q[58usize] = 0.0;
+    k_q[59usize] = 0.0;
+    k_q[60usize] = 0.0;
+    k_q[61usize] = 0.0;
+    k_q[62usize] = 0.0;
+    k_q[63usize] = 0.0;
+    k_u[0usize] = 1.0;
+    k_u[1usize] = 0.0;
+    k_u[2usize] = 0.0;
+    k_u[3usize] = 0.0;
+    k_u[4usize] = 0.0;
+    k_u[5usize] = 0.0;
+    k_u[6usize] = 0.0;
+    k_u[7usize] = 0.0;
+    k_u[8usize] = 0.0;
+    k_u[9usize] = 1.0;
+    k_u[10usize] = 0.0;
+    k_u[11usize] = 0.0;
+    k_u[12usize] = 0.0;
+    k_u[13usize] = 0.0;
+    k_u[14usize] = 0.0;
+    k_u[15usize] = 0.0;
+    k_u[16usize] = 0.0;
+    k_u[17usize] = 0.0;
+    k_u[18usize] = 1.0;
+    k_u[19usize] = 0.0;
+    k_u[20usize] = 0.0;
+    k_u[21usize] = 0.0;
+    k_u[22usize] = 0.0;
+    k_u[23usize] = 0.0;
+    k_u[24usize] = 0.0;
+    k_u[25usize] = 0.0;
+    k_u[26usize] = 0.0;
+    k_u[27usize] = 1.0;
+    k_u[28usize] = 0.0;
+    k_u[29usize] = 0.0;
+    k_u[30usize] = 0.0;
+    k_u[31usize] = 0.0;
+    k_u[32usize] = 0.0;
+    k_u[33usize] = 0.0;
+    k_u[34usize] = 0.0;
+    k_u[35usize] = 0.0;
+    k_u[36usize] = 1.0;
+    k_u[37usize] = 0.0;
+    k_u[38usize] = 0.0;
+    k_u[39usize] = 0.0;
+    k_u[40usize] = 0.0;
+    k_u[41usize] = 0.0;
+    k_u[42usize] = 0.0;
+    k_u[43usize] = 0.0;
+    k_u[44usize] = 0.0;
+    k_u[45usize] = 1.0;
+    k_u[46usize] = 0.0;
+    k_u[47usize] = 0.0;
+    k_u[48usize] = 0.0;
+    k_u[49usize] = 0.0;
+    k_u[50usize] = 0.0;
+    k_u[51usize] = 0.0;
+    k_u[52usize] = 0.0;
+    k_u[53usize] = 0.0;
+    k_u[54usize] = 1.0;
+    k_u[55usize] = 0.0;
+    k_u[56usize] = 0.0;
+    k_u[57usize] = 0.0;
+    k_u[58usize] = 0.0;
+    k_u[59usize] = 0.0;
+    k_u[60usize] = 0.0;
+    k_u[61usize] = 0.0;
+    k_u[62usize] = 0.0;
+    k_u[63usize] = 1.0;
+    r_q[0usize] = 0.0;
+    r_q[1usize] = 0.0;
+    let pr54 = u7d * x44;
+    let pr18 = x10 * pr2;
+    r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x45 - u4d * x91 - 2.0 * (u5 * pr18)
+        + x94 * pr0 - x96 * pr1;
+    r_q[3usize] = -(u3d * x91 + 2.0 * x101 + x102 + x103);
+    r_q[4usize] = -(x46 - me * x106 + mf * x108 + mc * x104);
+    r_q[5usize] = 0.0;
+    r_q[6usize] = -(u3d * x44 + x0 * pr54);
+    r_q[7usize] = 0.0;
+    r_q[8usize] = 0.0;
+    r_q[9usize] = 0.0;
+    r_q[10usize] = -(lam_2 + lam_4 - u5d * x47 + mc * x109 + me * x110 + mf * x111);
+    let pr43 = u3.powi(2i32) * x113;
+    r_q[11usize] = x46 - u3.powi(2i32) * pr23 + mf * (x107 - x112) - me * (x105 + pr43)
+        + mc * (x81 - u3.powi(2i32) * x11);
+    r_q[12usize] = -(2.0 * x101 + x102 + x103 - u3d * x47 - u4d * x45);
+    r_q[13usize] = 0.0;
+    let pr19 = x16 * pr0;
+    r_q[14usize] = -(u3 * (x70 + pr19));
+    r_q[15usize] = 0.0;
+    r_q[16usize] = 0.0;
+    r_q[17usize] = 0.0;
+    let pr52 = u1d * x45;
+    r_q[18usize] = -pr52;
+    let pr53 = u1d * x91;
+    r_q[19usize] = id22 * u6d + x26 + x0 * (x119 + x123 - x129 - x133 + u3 * x136)
+        + x1 * (x115 - x118 + x131 - x134 - u3 * x137)
+        + mc * (x11 * x109 - x11 * pr40 + x10 * pr47)
+        + me * (x89 * x110 - x38 * pr14 - x38 * pr43)
+        + mf * (x90 * x111 - x90 * pr42 + x95 * pr9) + u5d * x128 - pr53 - lam_4 * x135;
+    let pr21 = u3 * x98;
+    r_q[20usize] = x61 + x0 * x161 + x1 * x162
+        + (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 - u7d * x153
+        - me * (x38 * pr21 + x36 * pr39) - mf * (x100 * pr37 - x96 * pr20) - u4d * x160
+        - lam_5 * x41
+        + u3d * (2.0 * x54 - x157 + 2.0 * (x36 * pr8) + 2.0 * (x41 * pr10) + x159);
+    r_q[21usize] = 0.0;
+    let pr56 = lam_4 * x57;
+    let pr28 = u1d * x44;
+    let pr41 = u3.powi(2i32) * x16;
+    r_q[22usize] = pr56 - pr28 + x1 * x167 + me * (x16 * x110 - x38 * pr41) + pr5 * pr46
+        + u5d * x164 - x0 * x168;
+    r_q[23usize] = 0.0;
+    r_q[24usize] = 0.0;
+    r_q[25usize] = 0.0;
+    r_q[26usize] = -pr53;
+    r_q[27usize] = -(u3
+        * (u3 * rr.powi(2i32) * md + x89 * x113 * pr0 + x90.powi(2i32) * pr1
+            + x11.powi(2i32) * pr2) + g * x91 + x0 * (x115 - x118 + x131 - x134)
+        - lam_1 * x135 - x1 * (x119 + x123 - x129 - x133));
+    r_q[28usize] = x62 - x63 - x0 * x162
+        + u4d
+            * (2.0 * (x11 * pr24) + x157 - x159 + 2.0 * (x89 * pr8) + 2.0 * (x90 * pr10))
+        - u7d * x169 - me * (x89 * pr21 + x170) - mf * (u3 * x90 * x100 - x171)
+        - u3d * x160 + (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 + x1 * x161;
+    r_q[29usize] = 0.0;
+    r_q[30usize] = -(x60 + x0 * x167 + me * (x89 * pr41 - x16 * pr14 + g * x16)
+        + mf * (d3 * (x107 + x112) + d3 * g) + x1 * x168 - u5d * x172);
+    r_q[31usize] = 0.0;
+    r_q[32usize] = 0.0;
+    r_q[33usize] = 0.0;
+    r_q[34usize] = x61;
+    r_q[35usize] = x62 - x63 + u3d * x128 - me * (x170 + x36 * pr21)
+        + mf * (x171 - x100 * pr20);
+    r_q[36usize] = -(pr52 - lam_4 * x43
+        + u3 * (x0 * (x114 + x121 + x144 + x149) + x1 * (x116 + x120 + x140 + x146))
+        - mc
+            * (x7 * x109 - u5.powi(2i32) * x7.powi(2i32) - x10 * x104
+                + u5.powi(2i32) * x10.powi(2i32))
+        - me * (x36 * x106 + x38 * x110 - x36 * pr14 - x97 * pr45)
+        - mf * (x43 * x111 - x99 * pr9 - x41 * x108 + x95 * pr22) - lam_1 * x41
+        - g * x47);
+    r_q[37usize] = 0.0;
+    r_q[38usize] = -(if22 * (x48 * pr11 - x174) - u4d * x172 - u7d * x173 - u3d * x164);
+    r_q[39usize] = 0.0;
+    r_q[40usize] = 0.0;
+    r_q[41usize] = 0.0;
+    r_q[42usize] = 0.0;
+    r_q[43usize] = id22 * u3d;
+    r_q[44usize] = 0.0;
+    r_q[45usize] = 0.0;
+    r_q[46usize] = 0.0;
+    r_q[47usize] = 0.0;
+    r_q[48usize] = 0.0;
+    r_q[49usize] = 0.0;
+    r_q[50usize] = -pr28;
+    r_q[51usize] = -(x60 + u3 * (x120 + x175 + x113 * pr19 + x90 * pr16) + x176);
+    r_q[52usize] = x64 + u5 * pr38 - x98 * pr19 - x100 * pr16 - u3d * x153 - u4d * x169
+        - u3 * (x71 - u5 * x152);
+    r_q[53usize] = 0.0;
+    r_q[54usize] = -(x1 * (x176 + u3 * (x120 + x175))
+        - me * (x110 * pr50 - u3.powi(2i32) * x16.powi(2i32) + x16 * x92 * pr4)
+        - u5d * x173 - x0 * pr56 + x0 * pr28 + x1 * pr55
+        + (u3.powi(2i32) * d3 - x0 * x111 + x95 * pr4) * pr5
+        - u5 * (x73 - u5 * x165 - x166));
+    r_q[55usize] = 0.0;
+    r_q[56usize] = 0.0;
+    r_q[57usize] = 0.0;
+    r_q[58usize] = 0.0;
+    r_q[59usize] = if22 * u3d;
+    r_q[60usize] = 0.0;
+    r_q[61usize] = 0.0;
+    r_q[62usize] = -(x64 + if22 * (x0 * u4d - x174 - x1 * u3d));
+    r_q[63usize] = 0.0;
+    r_u[0usize] = 0.0;
+    r_u[1usize] = 0.0;
+    r_u[2usize] = -(2.0 * (x7 * pr2) + x177 * pr0 + x178 * pr1);
+    r_u[3usize] = -(2.0 * (u3 * pr23) + x179 * pr0 + x180 * pr1 + x86 * pr2);
+    r_u[4usize] = -(x183 + me * x181 + x184);
+    r_u[5usize] = 0.0;
+    r_u[6usize] = -(2.0 * x70 + x88 * pr0);
+    r_u[7usize] = 0.0;
+    r_u[8usize] = 0.0;
+    r_u[9usize] = 0.0;
+    let pr31 = x84 * pr6;
+    r_u[10usize] = pr31 - me * x185 - mf * x186;
+    r_u[11usize] = x183 + x184 + me * x187;
+    let pr33 = x188 * pr0;
+    let pr34 = x189 * pr1;
+    r_u[12usize] = 2.0 * pr18 + pr33 + pr34;
+    r_u[13usize] = 0.0;
+    r_u[14usize] = 0.0;
+    r_u[15usize] = 0.0;
+    r_u[16usize] = 0.0;
+    r_u[17usize] = 0.0;
+    r_u[18usize] = x1 * x192 + x7 * pr31 - x185 * pr8 - x186 * pr10 - x0 * x191;
+    r_u[19usize] = x73 + x74 + x7 * pr32 + x187 * pr8 + x182 * pr10 - x1 * x195
+        - x0 * x194;
+    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x196 + x38 * pr33 + x43 * pr34 + x1 * x197;
+    r_u[21usize] = 0.0;
+    r_u[22usize] = x1 * x198;
+    r_u[23usize] = 0.0;
+    r_u[24usize] = 0.0;
+    r_u[25usize] = 0.0;
+    r_u[26usize] = -(x73 + x74 + x0 * x192 + x1 * x191 - x11 * pr31 + x185 * pr25
+        + x186 * pr26);
+    r_u[27usize] = x11 * pr32 + x0 * x195 + x187 * pr25 + x182 * pr26 - x1 * x194;
+    r_u[28usize] = x89 * pr33 + x90 * pr34 - x1 * x196 - x0 * x197
+        - u3 * (id22 + if22 - 2.0 * (x11 * pr48));
+    let pr35 = u3 * id22;
+    r_u[29usize] = -pr35;
+    r_u[30usize] = -(x0 * x198);
+    let pr36 = u3 * if22;
+    r_u[31usize] = -pr36;
+    r_u[32usize] = 0.0;
+    r_u[33usize] = 0.0;
+    let pr30 = x36 * pr0;
+    let pr57 = x41 * pr1;
+    r_u[34usize] = x0 * x136 - x177 * pr30 - x178 * pr57 - x1 * x137
+        - u3 * (2.0 * x54 - x0 * (x22 - x27 + x29 - x49) + x1 * (x21 + x24 - x28 - x30));
+    r_u[35usize] = u3
+        * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x31)
+            + x1 * (x22 + x23 + x25 + x29)) + x0 * x137 + x1 * x136 - x179 * pr30
+        - x180 * pr57 - x86 * pr18;
+    r_u[36usize] = -(me * (x36 * x181 + x38 * (2.0 * x65 - x87 * pr7))
+        + mf * (x41 * x182 + x43 * x186) - mc * (x84 * pr13 - u5 * x10 * x85));
+    r_u[37usize] = 0.0;
+    r_u[38usize] = u3 * (2.0 * x29 - 2.0 * x56 - x199) - x88 * pr30;
+    r_u[39usize] = 0.0;
+    r_u[40usize] = 0.0;
+    r_u[41usize] = 0.0;
+    r_u[42usize] = 0.0;
+    r_u[43usize] = pr35;
+    r_u[44usize] = 0.0;
+    r_u[45usize] = 0.0;
+    r_u[46usize] = 0.0;
+    r_u[47usize] = 0.0;
+    r_u[48usize] = 0.0;
+    r_u[49usize] = 0.0;
+    r_u[50usize] = -(x1 * pr27 + x190 + x185 * pr17 + x186 * pr5);
+    r_u[51usize] = x71 - x193 + x187 * pr17 + x182 * pr5;
+    r_u[52usize] = -(u3 * (2.0 * x29 - x199) - x188 * pr19 - x189 * pr16);
+    r_u[53usize] = 0.0;
+    r_u[54usize] = 0.0;
+    let pr49 = if22 * pr3;
+    r_u[55usize] = -pr49;
+    r_u[56usize] = 0.0;
+    r_u[57usize] = 0.0;
+    r_u[58usize] = 0.0;
+    r_u[59usize] = pr36;
+    r_u[60usize] = 0.0;
+    r_u[61usize] = 0.0;
+    r_u[62usize] = pr49;
+    r_u[63usize] = 0.0;
+    r_r[0usize] = 0.0;
+    r_r[1usize] = 0.0;
+    r_r[2usize] = 0.0;
+    r_r[3usize] = 0.0;
+    r_r[4usize] = 0.0;
+    r_r[5usize] = 0.0;
+    r_r[6usize] = 0.0;
+    r_r[7usize] = 0.0;
+    r_r[8usize] = 0.0;
+    r_r[9usize] = -1.0;
+    r_r[10usize] = 0.0;
+    r_r[11usize] = 0.0;
+    r_r[12usize] = 0.0;
+    r_r[13usize] = 0.0;
+    r_r[14usize] = 0.0;
+    r_r[15usize] = 0.0;
+    r_r[16usize] = -1.0;
+    r_r[17usize] = 0.0;
+    r_r[18usize] = 0.0;
+    r_r[19usize] = 0.0;
+    r_r[20usize] = -1.0;
+    r_r[21usize] = 0.0;
+    r_r[22usize] = 0.0;
+    r_r[23usize] = 0.0;
+    g_q[0usize] = 0.0;
+    g_q[1usize] = 0.0;
+    g_q[2usize] = 0.0;
+    g_q[3usize] = 0.0;
+    g_q[4usize] = -pr22;
+    g_q[5usize] = 0.0;
+    g_q[6usize] = 0.0;
+    g_q[7usize] = 0.0;
+    g_q[8usize] = 0.0;
+    g_q[9usize] = 0.0;
+    g_q[10usize] = u2;
+    g_q[11usize] = 0.0;
+    g_q[12usize] = 0.0;
+    g_q[13usize] = 0.0;
+    g_q[14usize] = 0.0;
+    g_q[15usize] = 0.0;
+    g_q[16usize] = 0.0;
+    g_q[17usize] = 0.0;
+    g_q[18usize] = x75;
+    g_q[19usize] = 0.0;
+    g_q[20usize] = 0.0;
+    g_q[21usize] = 0.0;
+    g_q[22usize] = 0.0;
+    g_q[23usize] = 0.0;
+    g_q[24usize] = 0.0;
+    g_q[25usize] = 0.0;
+    g_q[26usize] = u2;
+    g_q[27usize] = x200;
+    g_q[28usize] = -pr9;
+    g_q[29usize] = 0.0;
+    g_q[30usize] = x77;
+    g_q[31usize] = 0.0;
+    g_q[32usize] = 0.0;
+    g_q[33usize] = 0.0;
+    g_q[34usize] = x75;
+    g_q[35usize] = x76;
+    g_q[36usize] = x67;
+    g_q[37usize] = 0.0;
+    g_q[38usize] = u8 * pr15;
+    g_q[39usize] = 0.0;
+    c_q[0usize] = 0.0;
+    c_q[1usize] = 0.0;
+    c_q[2usize] = 0.0;
+    let pr29 = u7d * x57;
+    c_q[3usize] = pr29 - u4d * x135;
+    c_q[4usize] = u5.powi(2i32) * x43 - u5d * x41;
+    c_q[5usize] = 0.0;
+    c_q[6usize] = u4d * x57 + x1 * pr29;
+    c_q[7usize] = 0.0;
+    c_q[8usize] = 0.0;
+    c_q[9usize] = 0.0;
+    c_q[10usize] = x78;
+    c_q[11usize] = 0.0;
+    c_q[12usize] = 0.0;
+    c_q[13usize] = 0.0;
+    c_q[14usize] = 0.0;
+    c_q[15usize] = 0.0;
+    c_q[16usize] = 0.0;
+    c_q[17usize] = 0.0;
+    c_q[18usize] = x79;
+    c_q[19usize] = 0.0;
+    c_q[20usize] = 0.0;
+    c_q[21usize] = 0.0;
+    c_q[22usize] = 0.0;
+    c_q[23usize] = 0.0;
+    c_q[24usize] = 0.0;
+    c_q[25usize] = 0.0;
+    c_q[26usize] = x78;
+    c_q[27usize] = -(x201 - u3d * x135);
+    c_q[28usize] = -x202;
+    c_q[29usize] = 0.0;
+    c_q[30usize] = -(u3d * x57 - u3 * rf * pr7 + x0 * pr29);
+    c_q[31usize] = 0.0;
+    c_q[32usize] = 0.0;
+    c_q[33usize] = 0.0;
+    c_q[34usize] = x79;
+    c_q[35usize] = x202;
+    c_q[36usize] = -(u7d * pr15 + x201 - u4d * x43 - u3d * x41);
+    c_q[37usize] = 0.0;
+    c_q[38usize] = rf * (x0 * u8d - u8 * pr4);
+    c_q[39usize] = 0.0;
+    c_u[0usize] = 0.0;
+    c_u[1usize] = 0.0;
+    c_u[2usize] = 0.0;
+    c_u[3usize] = 0.0;
+    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    c_u[5usize] = 0.0;
+    c_u[6usize] = 0.0;
+    c_u[7usize] = 0.0;
+    c_u[8usize] = 0.0;
+    c_u[9usize] = u3;
+    c_u[10usize] = u2;
+    c_u[11usize] = 0.0;
+    c_u[12usize] = 0.0;
+    c_u[13usize] = 0.0;
+    c_u[14usize] = 0.0;
+    c_u[15usize] = 0.0;
+    c_u[16usize] = x72;
+    c_u[17usize] = 0.0;
+    c_u[18usize] = x75;
+    c_u[19usize] = 0.0;
+    c_u[20usize] = 0.0;
+    c_u[21usize] = 0.0;
+    c_u[22usize] = 0.0;
+    c_u[23usize] = 0.0;
+    c_u[24usize] = 0.0;
+    c_u[25usize] = u3;
+    c_u[26usize] = u2;
+    c_u[27usize] = x200;
+    c_u[28usize] = -x182;
+    c_u[29usize] = 0.0;
+    c_u[30usize] = x77;
+    c_u[31usize] = 0.0;
+    c_u[32usize] = x72;
+    c_u[33usize] = 0.0;
+    c_u[34usize] = -(u1 - x93);
+    c_u[35usize] = x182;
+    c_u[36usize] = x67;
+    c_u[37usize] = 0.0;
+    c_u[38usize] = -((u5 - u8) * pr15);
+    c_u[39usize] = 0.0;
+}
 /// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 487 operations.
 #[inline(never)]
 pub fn constrained_accelerations(
@@ -5497,5 +6272,40 @@ impl Model for Whipple {
                 NC,
             >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
         )
+    }
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: kane_runtime::Jacobians<'_>,
+    ) -> bool {
+        let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+            out.kq.try_into(),
+            out.ku.try_into(),
+            out.rq.try_into(),
+            out.ru.try_into(),
+            out.rr.try_into(),
+            out.gq.try_into(),
+            out.cq.try_into(),
+            out.cu.try_into(),
+        ) else {
+            return false;
+        };
+        let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) = (
+            q.try_into(),
+            u.try_into(),
+            a.try_into(),
+            lam.try_into(),
+            r.try_into(),
+            p.try_into(),
+        ) else {
+            return false;
+        };
+        upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
     }
 }

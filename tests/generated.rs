@@ -149,6 +149,7 @@ fn check_against_interpreter(name: &str) {
                 );
             }
         }
+        upright_jacobians_equal_the_general_ones(name, generated, q, u, a, lam, r, p);
         // The separate functions equal the combined one.
         let nu = sizes[1];
         let nc = sizes[3];
@@ -165,6 +166,55 @@ fn check_against_interpreter(name: &str) {
                 close(*x, y, x.abs()),
                 "{name}: state_terms {y} differs from the separate functions' {x}"
             );
+        }
+    }
+}
+
+/// At the state with the zeros of an upright motion put into `q` and `u` (the dependent variables
+/// keep their random values: the specialisation substitutes only those zeros), the upright Jacobians
+/// are the general ones.
+#[allow(clippy::too_many_arguments)]
+fn upright_jacobians_equal_the_general_ones(
+    name: &str,
+    model: &dyn kane_runtime::Model,
+    q: &[f64],
+    u: &[f64],
+    a: &[f64],
+    lam: &[f64],
+    r: &[f64],
+    p: &[f64],
+) {
+    let info = model.info();
+    let (mut q, mut u) = (q.to_vec(), u.to_vec());
+    let moving = |i: usize| {
+        info.roles.forward_speed.is_some_and(|f| f.speed == i) || info.roles.nominal_rates.contains(&i)
+    };
+    for i in info.independent_coordinates() {
+        q[i] = 0.0;
+    }
+    for i in info.independent_speeds().into_iter().filter(|&i| !moving(i)) {
+        u[i] = 0.0;
+    }
+    assert!(info.is_upright(&q, &u), "{name}: the zeroed state is upright");
+    let (nq, nu, nc, nr) = (info.nq(), info.nu(), info.nc(), info.nr());
+    let sizes = [nq * nq, nq * nu, nu * nq, nu * nu, nu * nr, nc * nq, nc * nq, nc * nu];
+    let mut general: Vec<Vec<f64>> = sizes.iter().map(|&n| vec![0.0; n]).collect();
+    let mut upright = general.clone();
+    if let [kq, ku, rq, ru, rr, gq, cq, cu] = &mut general[..] {
+        model.kinematics_jacobian(&q, &u, p, kq, ku);
+        model.dynamics_jacobian(&q, &u, a, lam, r, p, rq, ru, rr);
+        model.velocity_constraint_jacobian(&q, &u, p, gq);
+        model.acceleration_constraint_jacobian(&q, &u, a, p, cq, cu);
+    }
+    if let [kq, ku, rq, ru, rr, gq, cq, cu] = &mut upright[..] {
+        let out = kane_runtime::Jacobians { kq, ku, rq, ru, rr, gq, cq, cu };
+        assert!(model.upright_jacobians(&q, &u, a, lam, r, p, out), "{name} has upright Jacobians");
+    }
+    let what = ["kq", "ku", "rq", "ru", "rr", "gq", "cq", "cu"];
+    for ((g, x), what) in general.iter().zip(&upright).zip(what) {
+        let scale = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (i, (g, x)) in g.iter().zip(x).enumerate() {
+            assert!(close(*g, *x, scale), "{name}: upright {what}[{i}] = {x}, general {g}");
         }
     }
 }

@@ -327,8 +327,10 @@ mod tests {
         worst
     }
 
+    /// The fast path (the Jacobians specialised to the upright motion, the elimination through
+    /// `B_d`) against the general Jacobians and the saddle-point matrix.
     #[test]
-    fn the_elimination_agrees_with_the_saddle_point_for_every_model() {
+    fn the_upright_elimination_agrees_with_the_general_saddle_point_for_every_model() {
         for (model, params) in MODELS {
             let mut s = System::new(model, params, &[]).unwrap();
             if model.contains("gyro") {
@@ -338,8 +340,10 @@ mod tests {
             let mut fast = Linearizer::new(s.model);
             let mut oracle = Linearizer::new(s.model);
             oracle.set_saddle_point_only(true);
+            oracle.set_general_jacobians_only(true);
             for v in [0.0, 1.5, 4.3, 9.0] {
                 let (q, u) = upright(&s, v).unwrap();
+                assert!(s.info().is_upright(&q, &u), "{model} at {v} m/s: the operating point is upright");
                 fast.linearize(s.model, &q, &u, &r, &s.p).unwrap();
                 oracle.linearize(s.model, &q, &u, &r, &s.p).unwrap();
                 let nx = fast.states();
@@ -349,6 +353,7 @@ mod tests {
             }
         }
     }
+
     #[test]
     fn the_speed_polynomial_is_the_exact_linearisation_for_every_model() {
         for (model, params) in MODELS {

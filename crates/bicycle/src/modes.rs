@@ -4,7 +4,9 @@ use crate::error::BicycleError;
 use crate::linear::{linearize_reduced, reduced_a, reduced_variables, SpeedPolynomial};
 use crate::progress::{Progress, Silent};
 use crate::system::System;
-use kane_runtime::{eigensystem, eigenvalues, mode_order, Complex, DMatrix, DVector, Phase};
+use kane_runtime::{
+    eigensystem, eigenvalues, mode_order, Complex, DMatrix, DVector, EigenvalueSolver, Phase,
+};
 
 /// Eigenvalues (and optionally eigenvectors) of the reduced linear model over a sweep, each step
 /// ordered to continue the previous step's modes.
@@ -67,17 +69,20 @@ fn sweep(
         value: x,
         source: Box::new(e),
     };
-    let analyse = |x: f64| -> Result<StepModes, BicycleError> {
+    // Each thread's solver starts from its previous step: the steps of a sweep are close.
+    let analyse = |solver: &mut EigenvalueSolver, x: f64| -> Result<StepModes, BicycleError> {
         let a = at(x).map_err(|e| here(x, e))?;
         if vectors == Vectors::None {
-            Ok((eigenvalues(&a).map_err(|e| here(x, e.into()))?, Vec::new()))
+            let mut values = Vec::new();
+            solver.eigenvalues(&a, &mut values).map_err(|e| here(x, e.into()))?;
+            Ok((values, Vec::new()))
         } else {
             let e = eigensystem(&a, phase).map_err(|e| here(x, e.into()))?;
             Ok((e.values, e.vectors))
         }
     };
     let (raw_values, raw_vectors): (Vec<_>, Vec<_>) =
-        parallel_map(values, progress, analyse)?.into_iter().unzip();
+        parallel_map(values, progress, EigenvalueSolver::new, analyse)?.into_iter().unzip();
     let order = mode_order(&raw_values)?;
     let pick =
         |step: usize, o: &[usize]| -> Vec<Complex<f64>> { o.iter().map(|&j| raw_values[step][j]).collect() };
@@ -122,35 +127,45 @@ type StepModes = (Vec<Complex<f64>>, StepVectors);
 /// Fewest steps per thread worth a thread of its own.
 const STEPS_PER_THREAD: usize = 32;
 
-/// `f` of every value, in order, spread over the available cores in contiguous chunks; the first
-/// error in the order of the values is returned. `progress` hears from this thread how many steps
-/// all threads have finished.
-fn parallel_map<T: Send>(
+/// `f` of every value, in order, spread over the available cores in contiguous chunks, each thread
+/// with its own state from `init`; the first error in the order of the values is returned.
+/// `progress` hears from this thread how many steps all threads have finished.
+fn parallel_map<T: Send, S>(
     values: &[f64],
     progress: &dyn Progress,
-    f: impl Fn(f64) -> Result<T, BicycleError> + Sync,
+    init: impl Fn() -> S + Sync,
+    f: impl Fn(&mut S, f64) -> Result<T, BicycleError> + Sync,
 ) -> Result<Vec<T>, BicycleError> {
     use std::sync::atomic::{AtomicU64, Ordering};
     let total = values.len() as u64;
-    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    // Asked once: the standard library reads the cgroup limits from files on every call.
+    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    let cores = *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, usize::from));
     let threads = cores.min(values.len() / STEPS_PER_THREAD).max(1);
     let chunk = values.len().div_ceil(threads).max(1);
     let done = AtomicU64::new(0);
-    let step = |x: f64| -> Result<T, BicycleError> {
-        let y = f(x)?;
+    let step = |state: &mut S, x: f64| -> Result<T, BicycleError> {
+        let y = f(state, x)?;
         done.fetch_add(1, Ordering::Relaxed);
         Ok(y)
     };
     let mut parts = values.chunks(chunk);
     let first = parts.next().unwrap_or(&[]);
     let results: Vec<Result<Vec<T>, BicycleError>> = std::thread::scope(|scope| {
-        let workers: Vec<_> =
-            parts.map(|part| scope.spawn(|| part.iter().map(|&x| step(x)).collect())).collect();
+        let workers: Vec<_> = parts
+            .map(|part| {
+                scope.spawn(|| {
+                    let mut state = init();
+                    part.iter().map(|&x| step(&mut state, x)).collect()
+                })
+            })
+            .collect();
+        let mut state = init();
         let mine = first
             .iter()
             .map(|&x| {
                 progress.update("eigenvalues", done.load(Ordering::Relaxed), total);
-                step(x)
+                step(&mut state, x)
             })
             .collect();
         let mut all = vec![mine];
@@ -433,8 +448,15 @@ struct Group {
 
 /// The modes at one step as units: a complex pair (its two indices) or a real root (one).
 fn units(values: &[Complex<f64>]) -> Vec<Vec<usize>> {
-    let mut used = vec![false; values.len()];
     let mut units = Vec::new();
+    for_each_unit(values, &mut Vec::new(), |unit| units.push(unit.to_vec()));
+    units
+}
+
+/// [`units`] one by one to `visit`, with `used` as scratch (a sweep's every step, not allocating).
+fn for_each_unit(values: &[Complex<f64>], used: &mut Vec<bool>, mut visit: impl FnMut(&[usize])) {
+    used.clear();
+    used.resize(values.len(), false);
     for k in 0..values.len() {
         if used[k] {
             continue;
@@ -443,19 +465,18 @@ fn units(values: &[Complex<f64>]) -> Vec<Vec<usize>> {
         let z = values[k];
         let partner = (z.im != 0.0)
             .then(|| {
-                (0..values.len())
-                    .find(|&j| !used[j] && (values[j] - z.conj()).norm() <= PAIR_TOLERANCE * (1.0 + z.norm()))
+                let tolerance = (PAIR_TOLERANCE * (1.0 + z.norm())).powi(2);
+                (0..values.len()).find(|&j| !used[j] && (values[j] - z.conj()).norm_sqr() <= tolerance)
             })
             .flatten();
         match partner {
             Some(j) => {
                 used[j] = true;
-                units.push(vec![k, j]);
+                visit(&[k, j]);
             }
-            None => units.push(vec![k]),
+            None => visit(&[k]),
         }
     }
-    units
 }
 
 /// The first words of a coordinate's doc, before `angle`, `relative` or `about`.
@@ -608,14 +629,15 @@ fn names_by(
     };
     // Tracks that are one complex pair where their names differ.
     let mut merged: Vec<(usize, usize)> = Vec::new();
+    let mut used = Vec::new();
     for step in eigenvalues {
-        for unit in units(step) {
+        for_each_unit(step, &mut used, |unit| {
             if let [a, b] = unit[..] {
                 if names[a] != names[b] && !merged.contains(&(a.min(b), a.max(b))) {
                     merged.push((a.min(b), a.max(b)));
                 }
             }
-        }
+        });
     }
     let original = names.clone();
     for (a, b) in merged {

@@ -7,10 +7,11 @@
 //! deterministic Rust.
 
 use crate::arena::{self, Expr, Node};
-use crate::description::{ModelDescription, Output as NamedOutput, Variable};
+use crate::description::{ModelDescription, Output as NamedOutput, Roles, Variable};
 use crate::elimination::Elimination;
 use crate::kanes_method::{EquationSet, ExprMatrix};
 use crate::lower::{children, lower_for_code, reachable_in, Lowering, Term};
+use crate::subs::Substitution;
 use crate::Symbol;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -90,9 +91,9 @@ struct SymbolTable {
 }
 
 /// Names of the generated functions' arguments and outputs, which symbol locals must not shadow.
-const RESERVED: [&str; 19] = [
+const RESERVED: [&str; 27] = [
     "q", "u", "a", "lam", "r", "p", "qdot", "dq", "du", "dr", "m", "f", "b", "bias", "fh", "jac", "out",
-    "self", "_",
+    "k_q", "k_u", "r_q", "r_u", "r_r", "g_q", "c_q", "c_u", "self", "_",
 ];
 
 /// `x12`, `r3`, `i0`, `ir1` and `pr4` are the emitter's temporaries, shared roots, reciprocals and
@@ -435,7 +436,27 @@ fn term_tokens(
     }
 }
 
-fn functions(eqs: &EquationSet, outputs: &[NamedOutput], elimination: Option<&Elimination>) -> Vec<Function> {
+/// The variables that are zero at an upright motion, paired with zero: the independent
+/// coordinates, and the independent speeds but the forward speed and the nominal rates (the
+/// dependent ones take whatever the constraints give).
+fn upright_zeros(eqs: &EquationSet, roles: &Roles) -> Vec<(Expr, Expr)> {
+    let zero = Expr::from(0);
+    let coordinates = (eqs.coordinates.iter().enumerate())
+        .filter(|(i, _)| !eqs.dependent_coordinates.contains(i))
+        .map(|(_, &q)| q);
+    let moving = |u: &Expr| roles.forward_speed.is_some_and(|f| f.0 == *u) || roles.nominal_rates.contains(u);
+    let speeds = (eqs.speeds.iter().enumerate())
+        .filter(|(i, u)| !eqs.dependent_speeds.contains(i) && !moving(u))
+        .map(|(_, &u)| u);
+    coordinates.chain(speeds).map(|x| (x, zero)).collect()
+}
+
+fn functions(
+    eqs: &EquationSet,
+    roles: &Roles,
+    outputs: &[NamedOutput],
+    elimination: Option<&Elimination>,
+) -> Vec<Function> {
     use Arg::*;
     let (kq, ku) = eqs.kinematics_jacobian();
     let (rq, ru, rr) = eqs.dynamics_jacobian();
@@ -534,6 +555,31 @@ fn functions(eqs: &EquationSet, outputs: &[NamedOutput], elimination: Option<&El
             vec![o("dq", flatten(&cq)), o("du", flatten(&cu))],
         ),
     ];
+    // The same Jacobians at the upright motion, sharing their subexpressions.
+    let mut at = Substitution::new(&upright_zeros(eqs, roles));
+    let mut up = |values: Vec<Expr>| values.into_iter().map(|e| at.apply(e)).collect::<Vec<Expr>>();
+    functions.push(Function {
+        name: "upright_jacobians",
+        doc: "The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, \
+              `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at \
+              an upright motion: every independent coordinate zero, and every independent speed but the \
+              forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are \
+              not the Jacobians."
+            .to_string(),
+        args: vec![Q, U, A, Lam, R, P],
+        outputs: vec![
+            o("k_q", up(flatten(&kq))),
+            o("k_u", up(flatten(&ku))),
+            o("r_q", up(flatten(&rq))),
+            o("r_u", up(flatten(&ru))),
+            o("r_r", up(flatten(&rr))),
+            o("g_q", up(flatten(&eqs.velocity_constraint_jacobian()))),
+            o("c_q", up(flatten(&cq))),
+            o("c_u", up(flatten(&cu))),
+        ],
+        in_trait: false,
+        lets: Vec::new(),
+    });
     if let Some(e) = elimination {
         functions.push(Function {
             name: "constrained_accelerations",
@@ -635,7 +681,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let mut items = TokenStream::new();
     let mut counts = Vec::new();
     let mut trait_methods = TokenStream::new();
-    for f in functions(eqs, &model.outputs, elimination.as_ref()) {
+    for f in functions(eqs, &model.roles, &model.outputs, elimination.as_ref()) {
         let (body, ops) = emit_function(&f, &table);
         counts.push((f.name, ops));
         let name = format_ident!("{}", f.name);
@@ -694,6 +740,32 @@ pub fn emit_model(model: &ModelDescription) -> String {
             }
         }
         None => TokenStream::new(),
+    };
+    let upright = quote! {
+        fn upright_jacobians(
+            &self,
+            q: &[f64],
+            u: &[f64],
+            a: &[f64],
+            lam: &[f64],
+            r: &[f64],
+            p: &[f64],
+            out: kane_runtime::Jacobians<'_>,
+        ) -> bool {
+            let (Ok(k_q), Ok(k_u), Ok(r_q), Ok(r_u), Ok(r_r), Ok(g_q), Ok(c_q), Ok(c_u)) = (
+                out.kq.try_into(), out.ku.try_into(), out.rq.try_into(), out.ru.try_into(),
+                out.rr.try_into(), out.gq.try_into(), out.cq.try_into(), out.cu.try_into(),
+            ) else {
+                return false;
+            };
+            let (Ok(q), Ok(u), Ok(a), Ok(lam), Ok(r), Ok(p)) =
+                (q.try_into(), u.try_into(), a.try_into(), lam.try_into(), r.try_into(), p.try_into())
+            else {
+                return false;
+            };
+            upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+            true
+        }
     };
     let count_items = counts.iter().map(|(n, c)| quote!((#n, #c)));
     let name = &model.name;
@@ -761,6 +833,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
             fn info(&self) -> &'static ModelInfo { &INFO }
             #trait_methods
             #fixed
+            #upright
         }
     };
     let parsed: syn::File = syn::parse2(file).expect("the emitter produces valid Rust");

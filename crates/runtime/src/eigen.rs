@@ -37,28 +37,89 @@ pub struct Eigensystem {
 
 /// Eigenvalues of a real square matrix, sorted by real part then imaginary part.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, RuntimeError> {
-    check_square(a)?;
-    let n = a.nrows();
-    if n == 0 {
-        return Ok(Vec::new());
-    }
-    // The eigenvalues of A^T are A's: the column-major entries are taken as a row-major matrix.
-    let mut h = a.as_slice().to_vec();
-    balance(&mut h, n);
-    let mut values = vec![Complex::new(0.0, 0.0); n];
-    let fast = n <= crate::hqr::MAX_N && {
-        crate::hqr::hessenberg(&mut h, n);
-        crate::hqr::hessenberg_eigenvalues(&mut h, n, &mut values)
-    };
-    if !fast {
-        let mut balanced = a.clone();
-        balance(balanced.as_mut_slice(), n);
-        let schur = nalgebra::Schur::try_new(balanced, f64::EPSILON, ITERATIONS_PER_DIM * n)
-            .ok_or(RuntimeError::EigenNotConverged(n))?;
-        values = schur.complex_eigenvalues().iter().copied().collect();
-    }
-    values.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+    let mut values = Vec::new();
+    EigenvalueSolver::new().solve(a, false, &mut values)?;
     Ok(values)
+}
+
+/// Eigenvalues of a sequence of nearby matrices (the steps of a sweep), each solve warm-started
+/// from the previous one: its balancing is the first scaling and its eigenvalues the first shifts
+/// of the QR iteration, so fewer iterations are needed. Each result is the matrix's eigenvalues as
+/// [`eigenvalues`] gives them, to rounding, sorted alike.
+#[derive(Clone, Debug, Default)]
+pub struct EigenvalueSolver {
+    /// The previous matrix's balancing scale (powers of two).
+    scale: Vec<f64>,
+    h: Vec<f64>,
+    /// The previous matrix's eigenvalues (empty before the first solve and after a failure).
+    previous: Vec<Complex<f64>>,
+    /// The eigenvalues before those (empty if none).
+    before: Vec<Complex<f64>>,
+    /// The shifts to start from: the previous eigenvalues, extrapolated linearly where two
+    /// previous matrices' are known.
+    hints: Vec<Complex<f64>>,
+}
+
+impl EigenvalueSolver {
+    /// A solver with nothing to start from yet.
+    pub fn new() -> EigenvalueSolver {
+        EigenvalueSolver::default()
+    }
+
+    /// The eigenvalues of `a`, sorted as by [`eigenvalues`], into `out`.
+    pub fn eigenvalues(&mut self, a: &DMatrix<f64>, out: &mut Vec<Complex<f64>>) -> Result<(), RuntimeError> {
+        self.solve(a, true, out)
+    }
+
+    fn solve(
+        &mut self,
+        a: &DMatrix<f64>,
+        warm: bool,
+        out: &mut Vec<Complex<f64>>,
+    ) -> Result<(), RuntimeError> {
+        check_square(a)?;
+        let n = a.nrows();
+        if !(warm && self.scale.len() == n && self.previous.len() == n) {
+            self.scale.clear();
+            self.scale.resize(n, 1.0);
+            self.previous.clear();
+            self.before.clear();
+        }
+        self.hints.clear();
+        if self.before.len() == n {
+            self.hints.extend(self.previous.iter().zip(&self.before).map(|(p, b)| p * 2.0 - b));
+        } else {
+            self.hints.extend_from_slice(&self.previous);
+        }
+        out.clear();
+        out.resize(n, Complex::new(0.0, 0.0));
+        // The eigenvalues of A^T are A's: the column-major entries are taken as a row-major matrix.
+        self.h.clear();
+        self.h.extend_from_slice(a.as_slice());
+        if !balance(&mut self.h, n, &mut self.scale) {
+            // The previous scaling overflows on this matrix: balance it afresh.
+            self.h.copy_from_slice(a.as_slice());
+            self.scale.fill(1.0);
+            balance(&mut self.h, n, &mut self.scale);
+        }
+        let fast = n <= crate::hqr::MAX_N && {
+            crate::hqr::hessenberg(&mut self.h, n);
+            crate::hqr::hessenberg_eigenvalues(&mut self.h, n, out, &self.hints)
+        };
+        std::mem::swap(&mut self.before, &mut self.previous);
+        self.previous.clear();
+        if !fast {
+            let mut balanced = a.clone();
+            balance(balanced.as_mut_slice(), n, &mut vec![1.0; n]);
+            let schur = nalgebra::Schur::try_new(balanced, f64::EPSILON, ITERATIONS_PER_DIM * n)
+                .ok_or(RuntimeError::EigenNotConverged(n))?;
+            out.clear();
+            out.extend(schur.complex_eigenvalues().iter().copied());
+        }
+        out.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
+        self.previous.extend_from_slice(out);
+        Ok(())
+    }
 }
 
 /// Eigenvalues (sorted as by [`eigenvalues`]) and unit eigenvectors with the phase fixed by `phase`.
@@ -266,7 +327,20 @@ fn assign(cost: &[f64], n: usize) -> Vec<usize> {
 /// 1 m/s) had only four correct digits.
 ///
 /// `b` is `n x n`, balanced in place; either storage order (balancing the transpose is balancing).
-fn balance(b: &mut [f64], n: usize) {
+/// `scale` holds `D`'s diagonal: it starts as a previous matrix's (all ones for none), applied first
+/// so a nearby matrix needs about one pass; `false` if applying it overflowed (`b` is then spoilt).
+fn balance(b: &mut [f64], n: usize, scale: &mut [f64]) -> bool {
+    if scale.iter().any(|&d| d != 1.0) {
+        for i in 0..n {
+            let inverse = 1.0 / scale[i];
+            for k in 0..n {
+                b[i * n + k] *= inverse * scale[k];
+            }
+        }
+        if b.iter().any(|x| !x.is_finite()) {
+            return false;
+        }
+    }
     let mut converged = false;
     while !converged {
         converged = true;
@@ -278,26 +352,30 @@ fn balance(b: &mut [f64], n: usize) {
             }
             let (mut c, mut r, mut f) = (column, row, 1.0);
             let sum = c + r;
-            while c < r / 2.0 {
+            // Powers of two, multiplied (exact, and a multiplication is quicker than a division).
+            while c < r * 0.5 {
                 c *= 2.0;
-                r /= 2.0;
+                r *= 0.5;
                 f *= 2.0;
             }
             while c >= r * 2.0 {
-                c /= 2.0;
+                c *= 0.5;
                 r *= 2.0;
-                f /= 2.0;
+                f *= 0.5;
             }
             // Scale only when it reduces the row plus column norm by a clear margin.
             if c + r < 0.95 * sum {
                 converged = false;
+                scale[i] *= f;
+                let g = 1.0 / f;
                 for k in 0..n {
-                    b[i * n + k] /= f;
+                    b[i * n + k] *= g;
                     b[k * n + i] *= f;
                 }
             }
         }
     }
+    true
 }
 
 /// Fails unless `a` is square and finite.
@@ -455,5 +533,54 @@ mod tests {
         assert_eq!(clear, Some(vec![2, 0, 1]));
         assert_eq!(nearest_is_a_permutation(&[c(0.0, 0.0), c(0.0, 1.0), c(-2.0, 0.0)], &values), None);
         assert_eq!(nearest_is_a_permutation(&[c(0.0, 0.9), c(0.0, 1.1), c(-2.0, 0.0)], &values), None);
+    }
+
+    #[test]
+    fn a_warm_started_sweep_gives_the_cold_eigenvalues() {
+        // A(t) with a complex pair that meets the real axis and splits, beside a real root, then a
+        // jump to unrelated matrices (poor hints), a size change and back.
+        let a = |t: f64| {
+            DMatrix::from_row_slice(
+                4,
+                4,
+                &[
+                    0.0,
+                    0.0,
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    1.0,
+                    9.5 - t * t,
+                    -22.9 + 3.0 * t,
+                    -0.5 * t,
+                    -1.7 * t,
+                    11.7,
+                    -18.4 - t * t,
+                    18.4 * t,
+                    -15.4 * t,
+                ],
+            )
+        };
+        let mut matrices: Vec<DMatrix<f64>> = (0..=200).map(|k| a(k as f64 * 0.05)).collect();
+        matrices.push(DMatrix::from_row_slice(
+            4,
+            4,
+            &[1e6, 1.0, 0.0, 0.0, 1e-6, 2.0, 1.0, 0.0, 0.0, 3.0, 3.0, 1.0, 0.0, 0.0, 4.0, 4.0],
+        ));
+        matrices.push(DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -4.0, 0.0]));
+        matrices.push(a(1.0));
+        let mut solver = EigenvalueSolver::new();
+        let mut warm = Vec::new();
+        for m in &matrices {
+            solver.eigenvalues(m, &mut warm).unwrap();
+            let cold = eigenvalues(m).unwrap();
+            let scale = cold.iter().fold(1.0, |s: f64, z| s.max(z.norm()));
+            assert_eq!(warm.len(), cold.len());
+            for (w, c) in warm.iter().zip(&cold) {
+                assert!((w - c).norm() < 1e-12 * scale, "{warm:?} != {cold:?}");
+            }
+        }
     }
 }

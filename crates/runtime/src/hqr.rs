@@ -61,9 +61,16 @@ pub(crate) fn hessenberg(a: &mut [f64], n: usize) {
 pub(crate) const MAX_N: usize = 32;
 
 /// The eigenvalues of the upper Hessenberg `h` (`n x n` row-major, destroyed), unsorted, written
-/// into `out`; `false` if the iteration did not converge.
+/// into `out`; `false` if the iteration did not converge. `hints` (a nearby matrix's eigenvalues, or
+/// none) choose the first shifts for each eigenvalue: near-exact shifts converge in fewer
+/// iterations, and any shift is valid, so poor hints cost only speed.
 #[allow(clippy::many_single_char_names)] // the textbook's names for the shift and reflector
-pub(crate) fn hessenberg_eigenvalues(h: &mut [f64], n: usize, out: &mut [Complex<f64>]) -> bool {
+pub(crate) fn hessenberg_eigenvalues(
+    h: &mut [f64],
+    n: usize,
+    out: &mut [Complex<f64>],
+    hints: &[Complex<f64>],
+) -> bool {
     let at = |i: usize, j: usize| i * n + j;
     let norm: f64 = (0..n).map(|i| (i.saturating_sub(1)..n).map(|j| h[at(i, j)].abs()).sum::<f64>()).sum();
     if norm == 0.0 {
@@ -129,6 +136,8 @@ pub(crate) fn hessenberg_eigenvalues(h: &mut [f64], n: usize, out: &mut [Complex
             x = 0.75 * s;
             y = x;
             w = -0.4375 * s * s;
+        } else if iterations == 0 && !hints.is_empty() {
+            (x, y, w) = hinted_shifts(x, y, w, shift, hints);
         }
         iterations += 1;
         // The first column of (H - s1)(H - s2) for the two shifts (the eigenvalues of the trailing
@@ -141,10 +150,11 @@ pub(crate) fn hessenberg_eigenvalues(h: &mut [f64], n: usize, out: &mut [Complex
             p = (rr * ss - w) / h[at(m + 1, m)] + h[at(m, m + 1)];
             q = h[at(m + 1, m + 1)] - z - rr - ss;
             r = h[at(m + 2, m + 1)];
-            let s = p.abs() + q.abs() + r.abs();
-            p /= s;
-            q /= s;
-            r /= s;
+            // Reciprocals multiply: a division costs several multiplications' time.
+            let s = 1.0 / (p.abs() + q.abs() + r.abs());
+            p *= s;
+            q *= s;
+            r *= s;
             if m == lo {
                 break;
             }
@@ -169,13 +179,21 @@ pub(crate) fn hessenberg_eigenvalues(h: &mut [f64], n: usize, out: &mut [Complex
                 p = h[at(k, k - 1)];
                 q = h[at(k + 1, k - 1)];
                 r = if end { 0.0 } else { h[at(k + 2, k - 1)] };
-                scale = p.abs() + q.abs() + r.abs();
-                if scale == 0.0 {
+                if p == 0.0 && q == 0.0 && r == 0.0 {
                     continue;
                 }
-                p /= scale;
-                q /= scale;
-                r /= scale;
+                // Scaled only where the squares would overflow or underflow: a division less on
+                // the iteration's critical path.
+                let squares = p * p + q * q + r * r;
+                if squares.is_normal() && squares < 1e300 {
+                    scale = 1.0;
+                } else {
+                    scale = p.abs() + q.abs() + r.abs();
+                    let inverse = 1.0 / scale;
+                    p *= inverse;
+                    q *= inverse;
+                    r *= inverse;
+                }
             }
             let s = (p * p + q * q + r * r).sqrt().copysign(p);
             if s == 0.0 {
@@ -189,8 +207,9 @@ pub(crate) fn hessenberg_eigenvalues(h: &mut [f64], n: usize, out: &mut [Complex
                 h[at(k, k - 1)] = -s * scale;
             }
             p += s;
-            let (vx, vy, vz) = (p / s, q / s, r / s);
-            let (q, r) = (q / p, r / p);
+            let (inverse_s, inverse_p) = (1.0 / s, 1.0 / p);
+            let (vx, vy, vz) = (p * inverse_s, q * inverse_s, r * inverse_s);
+            let (q, r) = (q * inverse_p, r * inverse_p);
             // Only the active block matters for its eigenvalues.
             for j in k..=last {
                 let mut t = h[at(k, j)] + q * h[at(k + 1, j)];
@@ -215,6 +234,37 @@ pub(crate) fn hessenberg_eigenvalues(h: &mut [f64], n: usize, out: &mut [Complex
     true
 }
 
+/// The double shift `(x, y, w)` (the shifts are the eigenvalues of `[[y, .], [., x]]` with `w` the
+/// product of its off-diagonal entries) moved to the hints nearest the standard shifts: the hint
+/// nearest the first and, for a real one, the real hint nearest the second (or itself again); a
+/// complex hint with its conjugate. `shift` is what the diagonal has already been shifted by.
+fn hinted_shifts(x: f64, y: f64, w: f64, shift: f64, hints: &[Complex<f64>]) -> (f64, f64, f64) {
+    let p = 0.5 * (y - x);
+    let q = p * p + w;
+    let root = q.abs().sqrt();
+    let (first, second) = if q >= 0.0 {
+        (Complex::new(x + p + root, 0.0), Complex::new(x + p - root, 0.0))
+    } else {
+        (Complex::new(x + p, root), Complex::new(x + p, -root))
+    };
+    let nearest = |z: Complex<f64>, skip: Option<usize>, real: bool| {
+        (0..hints.len())
+            .filter(|&i| Some(i) != skip && (!real || hints[i].im == 0.0))
+            .min_by(|&i, &j| (hints[i] - shift - z).norm_sqr().total_cmp(&(hints[j] - shift - z).norm_sqr()))
+    };
+    let Some(i) = nearest(first, None, false) else { return (x, y, w) };
+    let h1 = hints[i] - shift;
+    let (sum, product) = if h1.im != 0.0 {
+        (2.0 * h1.re, h1.norm_sqr())
+    } else {
+        let h2 = nearest(second, Some(i), true).map_or(h1.re, |j| hints[j].re - shift);
+        (h1.re + h2, h1.re * h2)
+    };
+    // x + y = sum and x y - w = product.
+    let half = 0.5 * sum;
+    (half, half, half * half - product)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -237,7 +287,7 @@ mod tests {
         let mut h = a.to_vec();
         hessenberg(&mut h, n);
         let mut out = vec![Complex::new(0.0, 0.0); n];
-        assert!(hessenberg_eigenvalues(&mut h, n, &mut out), "no convergence for {a:?}");
+        assert!(hessenberg_eigenvalues(&mut h, n, &mut out, &[]), "no convergence for {a:?}");
         sorted(out)
     }
 

@@ -26,7 +26,7 @@ use crate::configuration::{max_abs, residual_scale};
 use crate::dynamics::accelerations;
 use crate::error::{check_len, first_non_finite};
 use crate::lu::Lu;
-use crate::model::{Model, ModelInfo};
+use crate::model::{Jacobians, Model, ModelInfo};
 use crate::workspace::{names, Workspace};
 use crate::RuntimeError;
 
@@ -119,6 +119,8 @@ pub struct Linearizer {
     b: Vec<f64>,
     /// Always take the saddle-point path (for tests comparing the two).
     saddle_point_only: bool,
+    /// Never take the upright Jacobians (for tests comparing them with the general ones).
+    general_jacobians_only: bool,
 }
 
 impl Linearizer {
@@ -153,6 +155,7 @@ impl Linearizer {
             a: vec![0.0; nx * nx],
             b: vec![0.0; nx * nr],
             saddle_point_only: false,
+            general_jacobians_only: false,
             qi,
             ui,
         }
@@ -175,6 +178,13 @@ impl Linearizer {
     #[doc(hidden)]
     pub fn set_saddle_point_only(&mut self, on: bool) {
         self.saddle_point_only = on;
+    }
+
+    /// Take the general Jacobians even at an upright motion: the oracle tests compare the upright
+    /// ones with.
+    #[doc(hidden)]
+    pub fn set_general_jacobians_only(&mut self, on: bool) {
+        self.general_jacobians_only = on;
     }
 
     /// The number of states, `nx` (independent coordinates, then independent speeds).
@@ -269,10 +279,36 @@ impl Linearizer {
             self.a0.copy_from_slice(a0);
             self.lam0.copy_from_slice(lam0);
         }
-        model.kinematics_jacobian(q, u, p, &mut self.kq, &mut self.ku);
-        model.dynamics_jacobian(q, u, &self.a0, &self.lam0, r, p, &mut self.rq, &mut self.ru, &mut self.rr);
-        model.velocity_constraint_jacobian(q, u, p, &mut self.gq);
-        model.acceleration_constraint_jacobian(q, u, &self.a0, p, &mut self.cq, &mut self.cu);
+        let jacobians = Jacobians {
+            kq: &mut self.kq,
+            ku: &mut self.ku,
+            rq: &mut self.rq,
+            ru: &mut self.ru,
+            rr: &mut self.rr,
+            gq: &mut self.gq,
+            cq: &mut self.cq,
+            cu: &mut self.cu,
+        };
+        // About an upright motion (a bicycle's usual operating point) most terms vanish.
+        let upright = !self.general_jacobians_only
+            && info.is_upright(q, u)
+            && model.upright_jacobians(q, u, &self.a0, &self.lam0, r, p, jacobians);
+        if !upright {
+            model.kinematics_jacobian(q, u, p, &mut self.kq, &mut self.ku);
+            model.dynamics_jacobian(
+                q,
+                u,
+                &self.a0,
+                &self.lam0,
+                r,
+                p,
+                &mut self.rq,
+                &mut self.ru,
+                &mut self.rr,
+            );
+            model.velocity_constraint_jacobian(q, u, p, &mut self.gq);
+            model.acceleration_constraint_jacobian(q, u, &self.a0, p, &mut self.cq, &mut self.cu);
+        }
         for (values, what) in [
             (&self.jh, "holonomic_jacobian"),
             (&self.kq, "kinematics_jacobian"),

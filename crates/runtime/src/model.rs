@@ -166,6 +166,17 @@ impl ModelInfo {
     pub fn independent_speeds(&self) -> Vec<usize> {
         (0..self.nu()).filter(|i| !self.dependent_speeds.contains(i)).collect()
     }
+    /// Whether `(q, u)` is an upright motion, where [`Model::upright_jacobians`] holds: every
+    /// independent coordinate zero, and every independent speed but the forward speed and the
+    /// nominal rates zero (exactly: those are the zeros the specialised function substitutes).
+    pub fn is_upright(&self, q: &[f64], u: &[f64]) -> bool {
+        let moving = |i: usize| {
+            self.roles.forward_speed.is_some_and(|f| f.speed == i) || self.roles.nominal_rates.contains(&i)
+        };
+        let still_q = (0..self.nq()).all(|i| self.dependent_coordinates.contains(&i) || q[i] == 0.0);
+        let still_u = (0..self.nu()).all(|i| self.dependent_speeds.contains(&i) || moving(i) || u[i] == 0.0);
+        still_q && still_u
+    }
 }
 
 /// A generated model. Arguments: `q` coordinates, `u` speeds, `a` accelerations (values for `u'`),
@@ -263,4 +274,37 @@ pub trait Model: Sync {
         dq: &mut [f64],
         du: &mut [f64],
     );
+
+    /// Every Jacobian of `out` at once, specialised to an upright motion (see
+    /// [`ModelInfo::is_upright`]): `false`, and nothing written, for a model without the specialised
+    /// function. At an upright motion its values equal the general Jacobians'; elsewhere they are
+    /// meaningless.
+    #[allow(clippy::too_many_arguments)]
+    fn upright_jacobians(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        a: &[f64],
+        lam: &[f64],
+        r: &[f64],
+        p: &[f64],
+        out: Jacobians<'_>,
+    ) -> bool {
+        let _ = (q, u, a, lam, r, p, out);
+        false
+    }
+}
+
+/// The Jacobians a linearisation reads besides `df_h/dq`, row-major: `kq, ku` of the kinematics, `rq,
+/// ru, rr` of the dynamic residual, `gq = d(B u)/dq`, `cq, cu` of the acceleration constraint.
+#[allow(missing_docs)]
+pub struct Jacobians<'a> {
+    pub kq: &'a mut [f64],
+    pub ku: &'a mut [f64],
+    pub rq: &'a mut [f64],
+    pub ru: &'a mut [f64],
+    pub rr: &'a mut [f64],
+    pub gq: &'a mut [f64],
+    pub cq: &'a mut [f64],
+    pub cu: &'a mut [f64],
 }
