@@ -618,11 +618,11 @@ pub static INFO: ModelInfo = ModelInfo {
         ("outputs", 1230usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 13100usize),
+        ("dynamics_jacobian", 13101usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 2755usize),
-        ("constrained_accelerations", 720usize),
+        ("state_accelerations", 3811usize),
     ],
     components: &["whipple", "flexible_rider"],
     roles: Roles {
@@ -1407,218 +1407,218 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x75 = ij11 * x21.powi(2i32);
     let x76 = ij22 * x22.powi(2i32);
     let x77 = mc + md + me + mf + mh + mj;
-    let x78 = x55 - ic11 * x5;
     let pr1 = x17 * x24;
-    let x79 = x25 - l5 * x23 + l6 * pr1;
+    let x78 = x25 - l5 * x23 + l6 * pr1;
     let pr16 = x17 * x23;
-    let x80 = x2 * x18 + x3 * pr16;
-    let x81 = l6 * x80;
-    let x82 = x3 * (rr - x26 - x33) - x81;
+    let x79 = x2 * x18 + x3 * pr16;
+    let x80 = l6 * x79;
+    let x81 = x3 * (rr - x26 - x33) - x80;
     let pr21 = x16 * x27;
-    let x83 = x15 * x21 - x22 * pr21;
+    let x82 = x15 * x21 - x22 * pr21;
     let pr20 = x15 * x27;
-    let x84 = x16 * x21 + x22 * pr20;
-    let x85 = x4 * x83 + x5 * x84;
-    let x86 = x25 - l8 * x29 + d5 * pr1 - l7 * x85;
-    let x87 = x4 * x84 - x5 * x83;
-    let x88 = d5 * x80;
+    let x83 = x16 * x21 + x22 * pr20;
+    let x84 = x4 * x82 + x5 * x83;
+    let x85 = x25 - l8 * x29 + d5 * pr1 - l7 * x84;
+    let x86 = x4 * x83 - x5 * x82;
+    let x87 = d5 * x79;
     let pr2 = x22 * x28;
-    let x89 = l8 * (x2 * x27 + x3 * x30) + x88 - x3 * (rr - x26)
-        - l7 * (x2 * pr2 - x3 * x87) + bfr01 * (x81 - x88 + x34 * x80);
-    let x90 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
+    let x88 = l8 * (x2 * x27 + x3 * x30) + x87 - x3 * (rr - x26)
+        - l7 * (x2 * pr2 - x3 * x86) + bfr01 * (x80 - x87 + x34 * x79);
+    let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
     let pr50 = x6 * x43;
-    let x91 = d1 + pr50;
-    let x92 = x5 * x42 + x4 * x91;
-    let x93 = x12 + x3 * (rr + x13 - x14);
+    let x90 = d1 + pr50;
+    let x91 = x5 * x42 + x4 * x90;
+    let x92 = x12 + x3 * (rr + x13 - x14);
     let pr3 = x0 * x3;
     let pr22 = rr * md;
-    let x94 = -(pr3 * pr22 - mh * (x1 * x79 - x0 * x82) - mj * (x1 * x86 + x0 * x89)
-        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x90 + x1 * x92)
-        + mf * (x1 * x48 + x0 * x93));
-    let x95 = x5 * x91;
-    let x96 = rr - x44 + x95;
-    let pr38 = x2 * x96;
-    let x97 = x43 * pr5 - pr38;
-    let x98 = rr - x14 + x46;
+    let x93 = -(pr3 * pr22 - mh * (x1 * x78 - x0 * x81) - mj * (x1 * x85 + x0 * x88)
+        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x89 + x1 * x91)
+        + mf * (x0 * x92 + x1 * x48));
+    let x94 = x5 * x90;
+    let x95 = rr - x44 + x94;
+    let pr38 = x2 * x95;
+    let x96 = x43 * pr5 - pr38;
+    let x97 = rr - x14 + x46;
     let pr29 = d3 * pr5;
-    let pr39 = x2 * x98;
-    let x99 = pr29 - pr39;
-    let x100 = rr - x26 - x33 - l6 * pr16;
+    let pr39 = x2 * x97;
+    let x98 = pr29 - pr39;
+    let x99 = rr - x26 - x33 - l6 * pr16;
     let pr25 = x3 * x18;
     let pr51 = l6 * pr25;
-    let pr40 = x2 * x100;
-    let x101 = pr51 + pr40;
-    let x102 = rr - x26 - l8 * x30 - d5 * pr16 - l7 * x87;
-    let x103 = d5 * x18 + l8 * x27 - l7 * pr2;
-    let x104 = x2 * x102 + x3 * x103;
+    let pr40 = x2 * x99;
+    let x100 = pr51 + pr40;
+    let x101 = rr - x26 - l8 * x30 - d5 * pr16 - l7 * x86;
+    let x102 = d5 * x18 + l8 * x27 - l7 * pr2;
+    let x103 = x2 * x101 + x3 * x102;
     let pr30 = mc * x39;
-    let x105 = pr30 + pr22;
-    let pr32 = me * x97;
-    let pr33 = mf * x99;
-    let pr52 = mh * x101;
-    let pr53 = mj * x104;
-    let pr41 = x2 * x105;
-    let x106 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
-    let x107 = x44 - x95;
-    let x108 = d4 + l6 * x17;
-    let x109 = l5 * x16 + x15 * x108;
-    let x110 = l5 * x15 - x16 * x108;
-    let x111 = x4 * x109 - x5 * x110;
-    let x112 = x5 * x109 + x4 * x110;
-    let x113 = d4 + d5 * x17 + x52;
-    let x114 = x15 * x113 + l7 * x84;
-    let x115 = x16 * x113 - l7 * x83;
-    let x116 = x4 * x114 + x5 * x115;
-    let x117 = x4 * x115 - x5 * x114;
+    let x104 = pr30 + pr22;
+    let pr32 = me * x96;
+    let pr33 = mf * x98;
+    let pr52 = mh * x100;
+    let pr53 = mj * x103;
+    let pr41 = x2 * x104;
+    let x105 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
+    let x106 = x44 - x94;
+    let x107 = d4 + l6 * x17;
+    let x108 = l5 * x16 + x15 * x107;
+    let x109 = l5 * x15 - x16 * x107;
+    let x110 = x4 * x108 - x5 * x109;
+    let x111 = x5 * x108 + x4 * x109;
+    let x112 = d4 + d5 * x17 + x52;
+    let x113 = x15 * x112 + l7 * x83;
+    let x114 = x16 * x112 - l7 * x82;
+    let x115 = x4 * x113 + x5 * x114;
+    let x116 = x4 * x114 - x5 * x113;
     let pr4 = x1 * x3;
-    let x118 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
-        + me * (x0 * x107 - x92 * pr4) + mh * (x0 * x111 - x112 * pr4)
-        + mj * (x0 * x116 + x117 * pr4);
-    let x119 = x43 * pr49 - x43 * pr12;
+    let x117 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
+        + me * (x0 * x106 - x91 * pr4) + mh * (x0 * x110 - x111 * pr4)
+        + mj * (x0 * x115 + x116 * pr4);
+    let x118 = x43 * pr49 - x43 * pr12;
     let pr34 = x0 * pr14;
     let pr9 = d3 * mf;
-    let x120 = -(me * (x43 * pr34 - x1 * x119) + (pr34 + x1 * x10) * pr9);
+    let x119 = -(me * (x43 * pr34 - x1 * x118) + (pr34 + x1 * x10) * pr9);
     let pr36 = x2 * x17;
     let pr11 = x18 * x23;
-    let x121 = pr36 - x3 * pr11;
+    let x120 = pr36 - x3 * pr11;
     let pr7 = x18 * x24;
-    let x122 = x32 * pr1 - x50 * pr7;
-    let x123 = x32 * pr16 - x50 * pr11;
-    let x124 = x2 * x51 + x3 * x123;
+    let x121 = x32 * pr1 - x50 * pr7;
+    let x122 = x32 * pr16 - x50 * pr11;
+    let x123 = x2 * x51 + x3 * x122;
     let pr10 = l6 * mh;
-    let x125 = (x1 * x121 + x0 * pr7) * pr10 + mj * (x1 * x124 - x0 * x122);
-    let x126 = x29 * pr15 - l8 * (x5 * pr20 - x4 * pr21) + pr7 * pr28;
-    let x127 = x30 * pr15 - l8 * (x5 * pr21 + x4 * pr20) - pr11 * pr28;
-    let x128 = x2 * x53 + x3 * x127;
-    let x129 = mj * (x1 * x128 + x0 * x126);
-    let x130 = x16 * x22 - x21 * pr20;
-    let x131 = x15 * x22 + x21 * pr21;
-    let x132 = x4 * x131 + x5 * x130;
-    let x133 = bfr01 - 1.0;
-    let x134 = x5 * x131 - x4 * x130;
+    let x124 = (x1 * x120 + x0 * pr7) * pr10 + mj * (x1 * x123 - x0 * x121);
+    let x125 = x29 * pr15 - l8 * (x5 * pr20 - x4 * pr21) + pr7 * pr28;
+    let x126 = x30 * pr15 - l8 * (x5 * pr21 + x4 * pr20) - pr11 * pr28;
+    let x127 = x2 * x53 + x3 * x126;
+    let x128 = mj * (x1 * x127 + x0 * x125);
+    let x129 = x16 * x22 - x21 * pr20;
+    let x130 = x15 * x22 + x21 * pr21;
+    let x131 = x4 * x130 + x5 * x129;
+    let x132 = bfr01 - 1.0;
+    let x133 = x5 * x130 - x4 * x129;
     let pr0 = x21 * x28;
-    let x135 = x3 * x134 - x2 * pr0;
+    let x134 = x3 * x133 - x2 * pr0;
     let pr6 = l7 * mj;
-    let pr8 = x133 * pr6;
-    let x136 = -((x1 * x135 - x0 * x132) * pr8);
-    let x137 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x92 - x1 * x90)
-        - mf * (x0 * x48 - x1 * x93) + mh * (x1 * x82 + x0 * x79)
-        + mj * (x0 * x86 - x1 * x89));
-    let x138 = x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr32 - x0 * pr33;
-    let x139 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
-        + me * (x1 * x107 + x92 * pr3) + mh * (x1 * x111 + x112 * pr3)
-        + mj * (x1 * x116 - x117 * pr3);
+    let pr8 = x132 * pr6;
+    let x135 = -((x1 * x134 - x0 * x131) * pr8);
+    let x136 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x91 - x1 * x89)
+        - mf * (x0 * x48 - x1 * x92) + mh * (x1 * x81 + x0 * x78)
+        + mj * (x0 * x85 - x1 * x88));
+    let x137 = x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr32 - x0 * pr33;
+    let x138 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
+        + me * (x1 * x106 + x91 * pr3) + mh * (x1 * x110 + x111 * pr3)
+        + mj * (x1 * x115 - x116 * pr3);
     let pr35 = x1 * pr14;
-    let x140 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 + x0 * x119);
-    let x141 = (x1 * pr7 - x0 * x121) * pr10 - mj * (x1 * x122 + x0 * x124);
-    let x142 = mj * (x1 * x126 - x0 * x128);
-    let x143 = (x1 * x132 + x0 * x135) * pr8;
-    let x144 = x92.powi(2i32);
-    let x145 = x2 * (x54 - ic33 * x4);
+    let x139 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 + x0 * x118);
+    let x140 = (x1 * pr7 - x0 * x120) * pr10 - mj * (x1 * x121 + x0 * x123);
+    let x141 = mj * (x1 * x125 - x0 * x127);
+    let x142 = (x1 * x131 + x0 * x134) * pr8;
+    let x143 = x91.powi(2i32);
+    let x144 = x2 * (x54 - ic33 * x4);
+    let x145 = x55 - ic11 * x5;
     let x146 = pr25 - x2 * pr16;
     let x147 = ih31 * x146;
     let x148 = x68 - x147;
     let x149 = x3 * x17 + x2 * pr11;
     let x150 = ih31 * pr37 - ih33 * x146;
-    let x151 = x3 * pr2 + x2 * x87;
+    let x151 = x3 * pr2 + x2 * x86;
     let x152 = ij31 * x31 + ij11 * x151;
-    let x153 = x3 * pr0 + x2 * x134;
+    let x153 = x3 * pr0 + x2 * x133;
     let x154 = ij31 * x151;
     let x155 = x71 + x154;
     let x156 = ie22 * x11 + x65;
-    let pr17 = x43 * x92;
-    let pr19 = x2 * x86;
-    let pr13 = x3 * x86;
+    let pr17 = x43 * x91;
+    let pr19 = x2 * x85;
+    let pr13 = x3 * x85;
     let pr54 = ih22 * x149;
-    let pr55 = ij22 * x132;
+    let pr55 = ij22 * x131;
     let x157 = x2 * x35 * pr30
-        + x4 * (x6 * x59 + x2 * x78 + if11 * (pr23 + x6 * x9) - x7 * x156)
-        + x5 * (x60 + x61 - x145) + me * (x92 * pr38 - pr5 * pr17)
-        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x85 * x152 + x29 * x155
-        - mh * (x79 * pr40 + x79 * pr51) - mj * (x102 * pr19 + x103 * pr13) - pr7 * pr54
+        + x4 * (x2 * x145 + if11 * (pr23 + x6 * x9) + x6 * x59 - x7 * x156)
+        + x5 * (x60 + x61 - x144) + me * (x91 * pr38 - pr5 * pr17)
+        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x84 * x152 + x29 * x155
+        - mh * (x78 * pr40 + x78 * pr51) - mj * (x101 * pr19 + x102 * pr13) - pr7 * pr54
         - x150 * pr1 - x153 * pr55;
-    let pr42 = x3 * x79;
+    let pr42 = x3 * x78;
     let x158 = x3 * (ic22 + id22) + x6 * x156 + x7 * (x57 + x58 + if11 * x9)
         + mc * (x3 * x35.powi(2i32) - x3 * x38 * x39)
-        + me * (x3 * x92.powi(2i32) - x90 * x107)
-        + mf * (x3 * x48.powi(2i32) - x47 * x93) + mj * (x117 * pr13 + x89 * x116)
+        + me * (x3 * x91.powi(2i32) - x89 * x106)
+        + mf * (x3 * x48.powi(2i32) - x47 * x92) + mj * (x116 * pr13 + x88 * x115)
         + x17 * pr54 - x18 * x150 + x152 * pr2 + ij22 * x153 * pr0 - x27 * x155
-        - mh * (x82 * x111 + x112 * pr42);
+        - mh * (x81 * x110 + x111 * pr42);
     let x159 = ie33 + if11;
     let pr45 = x4 * x43;
-    let x160 = x60 + x159 * pr18 + me * (x7 * (x90 * pr45 - pr17 * pr24) + pr12 * pr17)
-        + (x7 * (x4 * x93 - x48 * pr24) + x48 * pr12) * pr9;
+    let x160 = x60 + x159 * pr18 + me * (x7 * (x89 * pr45 - pr17 * pr24) + pr12 * pr17)
+        + (x7 * (x4 * x92 - x48 * pr24) + x48 * pr12) * pr9;
     let x161 = x21 * x152;
     let pr27 = ij22 * x22;
     let x162 = x153 * pr27;
-    let x163 = x68 - x147 + (x79 * pr36 - pr11 * pr42 - x82 * pr7) * pr10
-        + mj * (x51 * pr19 + x123 * pr13 - x89 * x122) + x161 - x162;
-    let x164 = x161 - x162 + mj * (x89 * x126 + x53 * pr19 + x127 * pr13);
-    let x165 = x71 + x154 - (x134 * pr13 - x89 * x132 - pr0 * pr19) * pr8;
+    let x163 = x68 - x147 + (x78 * pr36 - pr11 * pr42 - x81 * pr7) * pr10
+        + mj * (x51 * pr19 + x122 * pr13 - x88 * x121) + x161 - x162;
+    let x164 = x161 - x162 + mj * (x88 * x125 + x53 * pr19 + x126 * pr13);
+    let x165 = x71 + x154 - (x133 * pr13 - x88 * x131 - pr0 * pr19) * pr8;
     let x166 = ih31 * pr1;
     let x167 = ih33 * pr1;
-    let x168 = ij31 * x29 + ij11 * x85;
-    let x169 = ij31 * x85;
+    let x168 = ij31 * x29 + ij11 * x84;
+    let x169 = ij31 * x84;
     let x170 = x72 + x169;
     let x171 = ie22 + if22;
     let pr31 = me * x7;
     let x172 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x168 * pr2
-        - x27 * x170 - pr17 * pr31 - mj * x103 * x117 - ih22 * x18 * pr1 - pr0 * pr55
-        - x18 * (x70 - x167 - x112 * pr10);
+        - x27 * x170 - pr17 * pr31 - mj * x102 * x116 - ih22 * x18 * pr1 - pr0 * pr55
+        - x18 * (x70 - x167 - x111 * pr10);
     let pr46 = x5 * x7.powi(2i32);
-    let x173 = x64 + x5 * x159 + me * (x96 * pr50 + x43.powi(2i32) * pr46)
-        + (d3 * pr46 + x6 * x98) * pr9;
+    let x173 = x64 + x5 * x159 + me * (x95 * pr50 + x43.powi(2i32) * pr46)
+        + (d3 * pr46 + x6 * x97) * pr9;
     let x174 = x21 * x168;
-    let x175 = x132 * pr27;
-    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x100) * pr10 + x174
-        - mj * (x51 * x102 + x103 * x123) + x175;
-    let x177 = x174 + x175 - mj * (x53 * x102 + x103 * x127);
-    let x178 = x72 + x169 - (x102 * pr0 - x103 * x134) * pr8;
+    let x175 = x131 * pr27;
+    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x99) * pr10 + x174
+        - mj * (x51 * x101 + x102 * x122) + x175;
+    let x177 = x174 + x175 - mj * (x53 * x101 + x102 * x126);
+    let x178 = x72 + x169 - (x101 * pr0 - x102 * x133) * pr8;
     let x179 = ij31 * x27 - ij11 * pr2;
     let x180 = ij31 * pr2;
-    let x181 = ie31 * x7 - (x107 * pr45 + x5 * pr17) * pr31
+    let x181 = ie31 * x7 - (x106 * pr45 + x5 * pr17) * pr31
         - x7 * (x4 * x47 + x5 * x48) * pr9;
     let x182 = pr0 * pr27;
     let x183 = x21 * x179;
-    let x184 = -(ih31 * x18 - mj * (x117 * x123 - x116 * x122) + x182 + x183
-        - (x111 * pr7 + x112 * pr11) * pr10);
-    let x185 = -(x182 + x183 - mj * (x116 * x126 + x117 * x127));
-    let x186 = -(x73 - x180 + (x117 * x134 - x116 * x132) * pr8);
-    let x187 = x75 + x76 + mj * (x51 * x53 - x122 * x126 + x123 * x127);
-    let x188 = x74 - (x122 * x132 + x123 * x134 - x51 * pr0) * pr8;
-    let x189 = x74 + (x126 * x132 + x53 * pr0 - x127 * x134) * pr8;
+    let x184 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x182 + x183
+        - (x110 * pr7 + x111 * pr11) * pr10);
+    let x185 = -(x182 + x183 - mj * (x115 * x125 + x116 * x126));
+    let x186 = -(x73 - x180 + (x116 * x133 - x115 * x131) * pr8);
+    let x187 = x75 + x76 + mj * (x51 * x53 - x121 * x125 + x122 * x126);
+    let x188 = x74 - (x121 * x131 + x122 * x133 - x51 * pr0) * pr8;
+    let x189 = x74 + (x125 * x131 + x53 * pr0 - x126 * x133) * pr8;
     m[0usize] = x77;
     m[1usize] = 0.0;
-    m[2usize] = x94;
-    m[3usize] = x106;
-    m[4usize] = x118;
+    m[2usize] = x93;
+    m[3usize] = x105;
+    m[4usize] = x117;
     m[5usize] = 0.0;
-    m[6usize] = x120;
+    m[6usize] = x119;
     m[7usize] = 0.0;
-    m[8usize] = x125;
-    m[9usize] = x129;
-    m[10usize] = x136;
+    m[8usize] = x124;
+    m[9usize] = x128;
+    m[10usize] = x135;
     m[11usize] = 0.0;
     m[12usize] = x77;
-    m[13usize] = x137;
-    m[14usize] = x138;
-    m[15usize] = x139;
+    m[13usize] = x136;
+    m[14usize] = x137;
+    m[15usize] = x138;
     m[16usize] = 0.0;
-    m[17usize] = x140;
+    m[17usize] = x139;
     m[18usize] = 0.0;
-    m[19usize] = x141;
-    m[20usize] = x142;
-    m[21usize] = x143;
-    m[22usize] = x94;
-    m[23usize] = x137;
+    m[19usize] = x140;
+    m[20usize] = x141;
+    m[21usize] = x142;
+    m[22usize] = x93;
+    m[23usize] = x136;
     m[24usize] = x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x60 + x61 + if11 * pr18 - x145) - x78 * pr23 + id11 * x2
+            * (x4 * (x60 + x61 + if11 * pr18 - x144) - x145 * pr23 + id11 * x2
                 + x24 * x148) + x3.powi(2i32) * (ic22 + id22 + x41)
-        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x90.powi(2i32) + x144)
-        + mf * (x49 + x93.powi(2i32)) + mh * (x82.powi(2i32) + x79.powi(2i32))
-        + mj * (x89.powi(2i32) + x86.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
+        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x89.powi(2i32) + x143)
+        + mf * (x49 + x92.powi(2i32)) + mh * (x81.powi(2i32) + x78.powi(2i32))
+        + mj * (x88.powi(2i32) + x85.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
         + ij22 * x153.powi(2i32) + x31 * x155 - x146 * x150;
     m[25usize] = x157;
     m[26usize] = x158;
@@ -1628,20 +1628,20 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[30usize] = x163;
     m[31usize] = x164;
     m[32usize] = x165;
-    m[33usize] = x106;
-    m[34usize] = x138;
+    m[33usize] = x105;
+    m[34usize] = x137;
     m[35usize] = x157;
     let pr56 = x18.powi(2i32) * x24.powi(2i32);
     m[36usize] = id11 + mc * x39.powi(2i32) + x41
         + x4
-            * (ic11 * x4 + x54 + x6 * (x62 + x63)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171))
+            * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171)
+                + x6 * (x62 + x63))
         + x5 * (x55 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x43.powi(2i32) + x96.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x98.powi(2i32))
-        + mh * (l6.powi(2i32) * x18.powi(2i32) + x100.powi(2i32))
-        + mj * (x102.powi(2i32) + x103.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
-        + x85 * x168 + ij22 * x132.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
+        + me * (x7.powi(2i32) * x43.powi(2i32) + x95.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
+        + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
+        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
+        + x84 * x168 + ij22 * x131.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
     m[37usize] = x172;
     m[38usize] = 0.0;
     m[39usize] = x173;
@@ -1649,16 +1649,16 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[41usize] = x176;
     m[42usize] = x177;
     m[43usize] = x178;
-    m[44usize] = x118;
-    m[45usize] = x139;
+    m[44usize] = x117;
+    m[45usize] = x138;
     m[46usize] = x158;
     m[47usize] = x172;
     let pr57 = x21.powi(2i32) * x28.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x40 + x38.powi(2i32)) + mf * (x47.powi(2i32) + x49)
         + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x171
-        + x7.powi(2i32) * (ie11 + if11) + me * (x144 + x107.powi(2i32))
-        + mh * (x111.powi(2i32) + x112.powi(2i32))
-        + mj * (x116.powi(2i32) + x117.powi(2i32)) + ij22 * pr57 - x179 * pr2
+        + x7.powi(2i32) * (ie11 + if11) + me * (x143 + x106.powi(2i32))
+        + mh * (x110.powi(2i32) + x111.powi(2i32))
+        + mj * (x115.powi(2i32) + x116.powi(2i32)) + ij22 * pr57 - x179 * pr2
         + x27 * (x73 - x180);
     m[49usize] = id22;
     m[50usize] = x181;
@@ -1677,8 +1677,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x120;
-    m[67usize] = x140;
+    m[66usize] = x119;
+    m[67usize] = x139;
     m[68usize] = x160;
     m[69usize] = x173;
     m[70usize] = x181;
@@ -1699,8 +1699,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x125;
-    m[89usize] = x141;
+    m[88usize] = x124;
+    m[89usize] = x140;
     m[90usize] = x163;
     m[91usize] = x176;
     m[92usize] = x184;
@@ -1709,11 +1709,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[95usize] = 0.0;
     m[96usize] = ih11 + x75 + x76
         + l6.powi(2i32) * mh * (x17.powi(2i32) + pr56 + x18.powi(2i32) * x23.powi(2i32))
-        + mj * (x51.powi(2i32) + x122.powi(2i32) + x123.powi(2i32));
+        + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
     m[97usize] = x187;
     m[98usize] = x188;
-    m[99usize] = x129;
-    m[100usize] = x142;
+    m[99usize] = x128;
+    m[100usize] = x141;
     m[101usize] = x164;
     m[102usize] = x177;
     m[103usize] = x185;
@@ -1721,10 +1721,10 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[105usize] = 0.0;
     m[106usize] = 0.0;
     m[107usize] = x187;
-    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x126.powi(2i32) + x127.powi(2i32));
+    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x125.powi(2i32) + x126.powi(2i32));
     m[109usize] = x189;
-    m[110usize] = x136;
-    m[111usize] = x143;
+    m[110usize] = x135;
+    m[111usize] = x142;
     m[112usize] = x165;
     m[113usize] = x178;
     m[114usize] = x186;
@@ -1734,8 +1734,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[118usize] = x188;
     m[119usize] = x189;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj * x133.powi(2i32)
-            * (x132.powi(2i32) + pr57 + x134.powi(2i32));
+        + l7.powi(2i32) * mj * x132.powi(2i32)
+            * (x131.powi(2i32) + pr57 + x133.powi(2i32));
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 1951 operations.
 #[inline(never)]
@@ -1977,212 +1977,212 @@ pub fn forcing(
     let x130 = d5 * pr8;
     let pr7 = x18 * x24;
     let x131 = d5 * pr7;
-    let pr0 = u5 * x4;
-    let x132 = x62 * pr0;
-    let x133 = u9 * x69;
-    let x134 = l6 * pr8;
-    let x135 = x26 - l5 * x24 + x134;
-    let x136 = x2 * x19 + x3 * pr7;
-    let x137 = l6 * x136;
-    let x138 = x16 * x22 - x23 * pr33;
-    let x139 = x17 * x22 + x23 * pr32;
-    let x140 = x4 * x138 + x5 * x139;
-    let x141 = x26 - l8 * x30 + x130 - l7 * x140;
-    let x142 = x4 * x139 - x5 * x138;
+    let x132 = l6 * pr8;
+    let x133 = x26 - l5 * x24 + x132;
+    let x134 = x2 * x19 + x3 * pr7;
+    let x135 = l6 * x134;
+    let x136 = x16 * x22 - x23 * pr33;
+    let x137 = x17 * x22 + x23 * pr32;
+    let x138 = x4 * x136 + x5 * x137;
+    let x139 = x26 - l8 * x30 + x130 - l7 * x138;
+    let x140 = x4 * x137 - x5 * x136;
     let pr13 = x23 * x29;
-    let x143 = x2 * pr13 - x3 * x142;
-    let x144 = d5 * x136;
-    let x145 = x137 - x144 + x44 * x136;
-    let x146 = rr - x27;
-    let x147 = x3 * x146;
-    let x148 = l7 * x143;
+    let x141 = x2 * pr13 - x3 * x140;
+    let x142 = d5 * x134;
+    let x143 = x135 - x142 + x44 * x134;
+    let x144 = rr - x27;
+    let x145 = x3 * x144;
+    let x146 = l7 * x141;
     let pr30 = x6 * x59;
-    let x149 = d1 + pr30;
-    let x150 = x5 * x58 + x4 * x149;
-    let x151 = rr + x14 - x15;
-    let x152 = x3 * x151;
-    let x153 = x13 + x152;
-    let x154 = x5 * x149;
-    let x155 = rr - x60 + x154;
-    let x156 = rr - x15 + x63;
-    let x157 = l6 * pr7;
-    let x158 = rr - x27 - x39 - x157;
-    let x159 = rr - x27 - l8 * x31 - x131 - l7 * x142;
-    let x160 = d5 * x19 + x35 - x76;
-    let x161 = d4 + pr47;
-    let x162 = x42 + x16 * x161;
-    let x163 = x40 - x17 * x161;
-    let x164 = x5 * x162 + x4 * x163;
-    let x165 = d4 + x45 + x72;
-    let x166 = l7 * x139;
-    let x167 = x16 * x165 + x166;
-    let x168 = l7 * x138;
-    let x169 = x17 * x165 - x168;
-    let x170 = x4 * x169 - x5 * x167;
+    let x147 = d1 + pr30;
+    let x148 = x5 * x58 + x4 * x147;
+    let x149 = rr + x14 - x15;
+    let x150 = x3 * x149;
+    let x151 = x13 + x150;
+    let x152 = x5 * x147;
+    let x153 = rr - x60 + x152;
+    let x154 = rr - x15 + x63;
+    let x155 = l6 * pr7;
+    let x156 = rr - x27 - x39 - x155;
+    let x157 = rr - x27 - l8 * x31 - x131 - l7 * x140;
+    let x158 = d5 * x19 + x35 - x76;
+    let x159 = d4 + pr47;
+    let x160 = x42 + x16 * x159;
+    let x161 = x40 - x17 * x159;
+    let x162 = x5 * x160 + x4 * x161;
+    let x163 = d4 + x45 + x72;
+    let x164 = l7 * x137;
+    let x165 = x16 * x163 + x164;
+    let x166 = l7 * x136;
+    let x167 = x17 * x163 - x166;
+    let x168 = x4 * x167 - x5 * x165;
     let pr10 = x19 * x24;
-    let x171 = x2 * x18 - x3 * pr10;
-    let x172 = x17 * x23 - x22 * pr32;
-    let x173 = x16 * x23 + x22 * pr33;
-    let x174 = x4 * x173 + x5 * x172;
-    let x175 = bfr01 - 1.0;
-    let x176 = x5 * x173 - x4 * x172;
+    let x169 = x2 * x18 - x3 * pr10;
+    let x170 = x17 * x23 - x22 * pr32;
+    let x171 = x16 * x23 + x22 * pr33;
+    let x172 = x4 * x171 + x5 * x170;
+    let x173 = bfr01 - 1.0;
+    let x174 = x5 * x171 - x4 * x170;
     let pr16 = x22 * x29;
-    let x177 = x3 * x176 - x2 * pr16;
-    let x178 = x3 * x19 - x2 * pr7;
-    let x179 = x3 * x18 + x2 * pr10;
-    let x180 = x3 * pr13 + x2 * x142;
-    let x181 = x3 * pr16 + x2 * x176;
+    let x175 = x3 * x174 - x2 * pr16;
+    let x176 = x3 * x19 - x2 * pr7;
+    let x177 = x3 * x18 + x2 * pr10;
+    let x178 = x3 * pr13 + x2 * x140;
+    let x179 = x3 * pr16 + x2 * x174;
     let pr21 = rr * x3;
-    let x182 = u3 * (pr21 - x3 * x49) - 2.0 * (u5 * x49);
-    let x183 = u4.powi(2i32) * x50 + x182 * pr17 - u5.powi(2i32) * x49;
+    let x180 = u3 * (pr21 - x3 * x49) - 2.0 * (u5 * x49);
+    let x181 = u4.powi(2i32) * x50 + x180 * pr17 - u5.powi(2i32) * x49;
     let pr28 = u5 * x3;
     let pr12 = u4 * x2;
     let pr34 = u4 * rr;
-    let x184 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
+    let x182 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
         + u5.powi(2i32) * x46;
-    let x185 = 2.0 * (u4 * u5 * x46) - x182 * pr6;
-    let pr78 = x3 * x183;
-    let x186 = pr78 - x2 * x185;
-    let x187 = u3.powi(2i32) + u4.powi(2i32);
-    let x188 = rr - x15 - x56 + x57 + x63;
-    let x189 = u7 * d3 + u7 * x59;
-    let x190 = u5 * x64;
+    let x183 = 2.0 * (u4 * u5 * x46) - x180 * pr6;
+    let pr78 = x3 * x181;
+    let x184 = pr78 - x2 * x183;
+    let x185 = u3.powi(2i32) + u4.powi(2i32);
+    let x186 = rr - x15 - x56 + x57 + x63;
+    let x187 = u7 * d3 + u7 * x59;
+    let x188 = u5 * x64;
     let pr37 = u7 * x4;
-    let x191 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr22 + x152)
-        - x58 * pr0 + x149 * pr2 + x4 * x7 * x189 - x190;
+    let pr0 = u5 * x4;
+    let x189 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr22 + x150)
+        - x58 * pr0 + x147 * pr2 + x4 * x7 * x187 - x188;
     let pr18 = x7 * x59;
-    let x192 = u5 * x58 - 2.0 * (u7 * pr18);
-    let x193 = u5.powi(2i32) * x149 + u7.powi(2i32) * pr30;
-    let x194 = u4 * (u4 * x188 + 2.0 * (u7 * pr30)) + x5 * x193 + x191 * pr17
-        - x192 * pr0;
-    let x195 = u7 * x5;
-    let x196 = u4 + x195;
-    let x197 = x6 * pr0 - x7 * x196;
-    let x198 = x3 * x197;
-    let x199 = u7 + x80;
-    let x200 = x199 * pr40;
-    let x201 = x198 + x200;
-    let x202 = x58 * pr2;
-    let x203 = x149 * pr0;
-    let x204 = x151 * pr12;
-    let x205 = (d1 * x4 + x12) * pr28;
+    let x190 = u5 * x58 - 2.0 * (u7 * pr18);
+    let x191 = u5.powi(2i32) * x147 + u7.powi(2i32) * pr30;
+    let x192 = u4 * (u4 * x186 + 2.0 * (u7 * pr30)) + x5 * x191 + x189 * pr17
+        - x190 * pr0;
+    let x193 = u7 * x5;
+    let x194 = u4 + x193;
+    let x195 = x6 * pr0 - x7 * x194;
+    let x196 = x3 * x195;
+    let x197 = u7 + x80;
+    let x198 = x197 * pr40;
+    let x199 = x196 + x198;
+    let x200 = x58 * pr2;
+    let x201 = x147 * pr0;
+    let x202 = x149 * pr12;
+    let x203 = (d1 * x4 + x12) * pr28;
     let pr27 = u4 * x3;
     let pr62 = u7 * x10;
-    let x206 = u3
-        * (l3 * x201 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
-            + x188 * pr12 - pr18 * pr27 + x3 * (x202 + x203) + x204 + x205 + d3 * x201
-            + x59 * pr62) + x4 * x193 + x192 * pr2;
-    let x207 = u5 * x66;
-    let x208 = x191 * pr6 + u7.powi(2i32) * pr18
+    let x204 = u3
+        * (l3 * x199 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
+            + x186 * pr12 - pr18 * pr27 + x3 * (x200 + x201) + x202 + x203 + d3 * x199
+            + x59 * pr62) + x4 * x191 + x190 * pr2;
+    let x205 = u5 * x66;
+    let x206 = x189 * pr6 + u7.powi(2i32) * pr18
         + u4
-            * (u7 * l3 * pr29 + u4 * pr18 - x202 - x203 - u5 * (x53 + x54) - x207
-                + x189 * pr29);
-    let pr79 = x3 * x194;
-    let x209 = pr79 + x2 * x208;
+            * (u7 * l3 * pr29 + u4 * pr18 - x200 - x201 - u5 * (x53 + x54) - x205
+                + x187 * pr29);
+    let pr79 = x3 * x192;
+    let x207 = pr79 + x2 * x206;
     let pr15 = d3 * x7;
-    let x210 = d2 * pr0 - 2.0 * (pr15 * pr37) - x62 * pr2 + x190 - u3 * x153;
-    let x211 = u5 * d2 - 2.0 * (u7 * pr15);
-    let x212 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
-    let x213 = u4 * (2.0 * (u7 * pr38) + u4 * x156) + x5 * x212 - x210 * pr17
-        - x211 * pr0;
-    let x214 = x4 * x212 + x211 * pr2
+    let x208 = d2 * pr0 - 2.0 * (pr15 * pr37) + x188 - u3 * x151 - x62 * pr2;
+    let x209 = u5 * d2 - 2.0 * (u7 * pr15);
+    let x210 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
+    let x211 = u4 * (2.0 * (u7 * pr38) + u4 * x154) + x5 * x210 - x208 * pr17
+        - x209 * pr0;
+    let x212 = x62 * pr0;
+    let x213 = x4 * x210 + x209 * pr2
         - u3
-            * (pr15 * pr27 - x204 - x205 - u3 * x66 - x156 * pr12 - x3 * (x61 + x132)
-                - d3 * (x198 + x200 + pr62));
-    let x215 = u7.powi(2i32) * pr15 - u4 * (x61 + x132 + x207 - (u4 + 2.0 * x195) * pr15)
-        - x210 * pr6;
-    let pr80 = x3 * x213;
-    let x216 = pr80 + x2 * x215;
+            * (pr15 * pr27 - x202 - x203 - u3 * x66 - x154 * pr12 - x3 * (x61 + x212)
+                - d3 * (x196 + x198 + pr62));
+    let x214 = u7.powi(2i32) * pr15 - u4 * (x61 + x205 + x212 - (u4 + 2.0 * x193) * pr15)
+        - x208 * pr6;
+    let pr80 = x3 * x211;
+    let x215 = pr80 + x2 * x214;
     let pr4 = u9 * x19;
     let pr93 = x24 * pr4;
-    let x217 = pr93;
-    let x218 = u5 * pr8 - x217;
+    let x216 = pr93;
+    let x217 = u5 * pr8 - x216;
     let pr3 = u9 * x18;
-    let x219 = x2 * pr3 + x3 * x218 - u4 * x178;
-    let x220 = l6 * x219;
-    let x221 = x67 * pr2;
-    let x222 = x68 * pr0;
+    let x218 = x2 * pr3 + x3 * x217 - u4 * x176;
+    let x219 = l6 * x218;
+    let x220 = x67 * pr2;
+    let x221 = x68 * pr0;
     let pr48 = l6 * pr4;
-    let x223 = 2.0 * (x16 * pr48) - u5 * x68;
-    let x224 = 2.0 * (x17 * pr48) + u5 * x67;
-    let x225 = x146 * pr12;
-    let x226 = pr28 * pr86;
+    let x222 = 2.0 * (x16 * pr48) - u5 * x68;
+    let x223 = 2.0 * (x17 * pr48) + u5 * x67;
+    let x224 = x144 * pr12;
+    let x225 = pr28 * pr86;
     let pr31 = l6 * x19;
     let pr84 = u9.powi(2i32) * l6;
-    let x227 = u3
-        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x220 - u3 * x135 + x158 * pr12
-            + x3 * (x221 - x222) + x225 - u9 * l6 * x171 - x226) + x223 * pr0
-        + x224 * pr2 - pr8 * pr84;
-    let x228 = l6 * x218;
-    let x229 = u5 * pr7;
+    let x226 = u3
+        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x219 - u3 * x133 + x156 * pr12
+            + x3 * (x220 - x221) + x224 - u9 * l6 * x169 - x225) + x222 * pr0
+        + x223 * pr2 - pr8 * pr84;
+    let x227 = l6 * x217;
+    let x228 = u5 * pr7;
     let pr94 = x25 * pr4;
-    let x230 = pr94;
-    let x231 = x229 + x230;
-    let x232 = l6 * x231;
+    let x229 = pr94;
+    let x230 = x228 + x229;
+    let x231 = l6 * x230;
     let pr35 = u5 * x24;
-    let x233 = d4 * pr35;
+    let x232 = d4 * pr35;
     let pr36 = u5 * x25;
     let pr77 = x3 * x25;
-    let x234 = x232 + l5 * pr36 + u3 * (l5 * pr77 + x137 - x147) + x67 * pr0 + x68 * pr2
-        + x233 + x25 * pr48;
-    let x235 = d4 * pr36;
-    let x236 = u9.powi(2i32) * pr31
-        + u4 * (x221 - x222 + l5 * pr35 - x228 + l6 * (x217 + u4 * x19) - x235)
-        + x234 * pr6;
-    let x237 = u4 * (2.0 * (l6 * pr3) - u4 * x158) + x234 * pr17 - x223 * pr2
-        + x224 * pr0 + pr7 * pr84;
-    let pr74 = x2 * x236;
-    let pr81 = x3 * x237;
-    let x238 = pr74 + pr81;
-    let x239 = u9 * x28 + u10 * x28;
+    let x233 = x231 + l5 * pr36 + u3 * (l5 * pr77 + x135 - x145) + x67 * pr0 + x68 * pr2
+        + x232 + x25 * pr48;
+    let x234 = d4 * pr36;
+    let x235 = u9.powi(2i32) * pr31
+        + u4 * (x220 - x221 + l5 * pr35 - x227 + l6 * (x216 + u4 * x19) - x234)
+        + x233 * pr6;
+    let x236 = u4 * (2.0 * (l6 * pr3) - u4 * x156) + x233 * pr17 - x222 * pr2
+        + x223 * pr0 + pr7 * pr84;
+    let pr74 = x2 * x235;
+    let pr81 = x3 * x236;
+    let x237 = pr74 + pr81;
+    let x238 = u9 * x28 + u10 * x28;
     let pr9 = u11 * x22;
-    let x240 = x29 * pr9;
-    let x241 = x23 * x239;
-    let x242 = x240 - x241;
-    let x243 = u9 * x29;
-    let x244 = u10 * x29;
-    let x245 = x243 + x244;
-    let x246 = x23 * x245 + x28 * pr9;
+    let x239 = x29 * pr9;
+    let x240 = x23 * x238;
+    let x241 = x239 - x240;
+    let x242 = u9 * x29;
+    let x243 = u10 * x29;
+    let x244 = x242 + x243;
+    let x245 = x23 * x244 + x28 * pr9;
     let pr44 = u11 * x23;
-    let x247 = x17 * pr44 - x16 * x246;
-    let x248 = x16 * pr44 + x17 * x246;
-    let x249 = u5 * x140 + x4 * x247 - x5 * x248;
-    let pr50 = x17 * x239;
-    let pr49 = x16 * x239;
-    let x250 = x5 * pr50 + x4 * pr49 + u5 * x30;
-    let x251 = u4 * x159;
+    let x246 = x17 * pr44 - x16 * x245;
+    let x247 = x16 * pr44 + x17 * x245;
+    let x248 = u5 * x138 + x4 * x246 - x5 * x247;
+    let pr50 = x17 * x238;
+    let pr49 = x16 * x238;
+    let x249 = x5 * pr50 + x4 * pr49 + u5 * x30;
+    let x250 = u4 * x157;
     let pr58 = u4 * bfr01;
-    let x252 = (x131 - x157 - x44 * pr7) * pr58;
-    let x253 = d4 + x45;
-    let x254 = u5 * (l8 * pr24 + x166 + x16 * x253);
+    let x251 = (x131 - x155 - x44 * pr7) * pr58;
+    let x252 = d4 + x45;
+    let x253 = u5 * (l8 * pr24 + x164 + x16 * x252);
     let pr92 = x18 * x44;
     let pr59 = u5 * bfr01;
-    let x255 = (x16 * pr46 - x43 - x16 * pr92) * pr59;
-    let x256 = x254 - x255;
-    let x257 = u5 * (l8 * pr25 - x168 + x17 * x253);
-    let x258 = (x17 * pr46 - x41 - x17 * pr92) * pr59;
-    let x259 = x257 - x258;
-    let x260 = x5 * x256;
-    let x261 = x4 * x259;
+    let x254 = (x16 * pr46 - x43 - x16 * pr92) * pr59;
+    let x255 = x253 - x254;
+    let x256 = u5 * (l8 * pr25 - x166 + x17 * x252);
+    let x257 = (x17 * pr46 - x41 - x17 * pr92) * pr59;
+    let x258 = x256 - x257;
+    let x259 = x5 * x255;
+    let x260 = x4 * x258;
+    let x261 = u9 * x69;
     let pr23 = bfr01 * x44;
     let x262 = u10 * pr23;
-    let x263 = x133 + x262;
-    let x264 = d5 * x219;
+    let x263 = x261 + x262;
+    let x264 = d5 * x218;
     let x265 = x36 * pr3 - x19 * x263;
-    let pr87 = d5 * pr4;
     let pr85 = u10 * x77;
-    let pr1 = l7 * x175;
+    let pr87 = d5 * pr4;
+    let pr1 = l7 * x173;
     let pr19 = u11 * pr1;
-    let x266 = x16 * pr87 - x257 + x258 + l7 * x247 + l8 * pr49 - x16 * x265 + x16 * pr85
-        - x172 * pr19;
-    let x267 = x17 * pr87 + x254 - x255 - l7 * x248 + l8 * pr50 - x17 * x265 + x17 * pr85
-        + x173 * pr19;
+    let x266 = x256 - x257 - l7 * x246 - l8 * pr49 + x16 * x265 - x16 * pr85 - x16 * pr87
+        + x170 * pr19;
+    let x267 = x253 - x254 - l7 * x247 + l8 * pr50 - x17 * x265 + x17 * pr85 + x17 * pr87
+        + x171 * pr19;
     let pr83 = u9 * x36;
     let pr89 = l7 * pr9;
     let pr54 = pr1 * pr9;
     let x268 = pr83 + x21 * pr89 + 2.0 * (u10 * x36) - x21 * pr54;
-    let x269 = x20 * pr89 - x133 - x262 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
-    let x270 = u10 * l8 - x22 * (u11 * l7 - pr19);
+    let x269 = x20 * pr89 - x261 - x262 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
+    let x270 = x22 * (u11 * l7 - pr19) - u10 * l8;
     let pr43 = u10.powi(2i32) * pr5;
     let pr26 = u3 * bfr01;
     let pr52 = x25 * pr3;
@@ -2190,38 +2190,38 @@ pub fn forcing(
     let pr45 = u11.powi(2i32) * pr1;
     let x271 = x51 * pr43
         + u3
-            * (x225 - x226 + l7 * (x2 * x242 + x3 * x249 - u4 * x180)
-                - l8 * (u4 * x33 + x2 * x245 - x3 * x250) - u3 * x141
-                + (x130 - x134 - x44 * pr8) * pr26 + x2 * (x251 + x252) + x160 * pr27
-                + x3 * (x260 - x261) - x171 * x263 - x136 * pr83
-                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x264 + x177 * pr19)
-        - (x220 + x44 * x219 - x264) * pr26 + x266 * pr0 + x267 * pr2 + x269 * pr52
-        - x268 * pr94 + x30 * pr42 - x140 * pr45;
-    let x272 = d5 * x218;
-    let x273 = x4 * x248;
-    let x274 = x5 * x247;
-    let x275 = u5 * x142;
+            * (x224 - x225 + l7 * (x2 * x241 + x3 * x248 - u4 * x178)
+                - l8 * (u4 * x33 + x2 * x244 - x3 * x249) - u3 * x139
+                + (x130 - x132 - x44 * pr8) * pr26 + x2 * (x250 + x251) + x158 * pr27
+                + x3 * (x259 - x260) - x169 * x263 - x134 * pr83
+                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x264 + x175 * pr19)
+        - (x219 + x44 * x218 - x264) * pr26 + x267 * pr2 + x269 * pr52 - x30 * pr42
+        - x266 * pr0 - x268 * pr94 - x138 * pr45;
+    let x272 = d5 * x217;
+    let x273 = x4 * x247;
+    let x274 = x5 * x246;
+    let x275 = u5 * x140;
     let x276 = u5 * x31;
     let x277 = x5 * pr49;
     let x278 = x4 * pr50;
-    let x279 = d5 * x231;
+    let x279 = d5 * x230;
     let pr11 = x19 * x25;
     let x280 = u3
-        * (x233 - l7 * (x273 + x274 - x275) + l8 * (x276 - x277 + x278) + x145 * pr26
-            + u3 * (x34 + x144 - x147 - x148) + x4 * x256 + x5 * x259 - x36 * pr52
-            + x263 * pr11 + u10 * (x70 - x71) + x279 + x174 * pr19)
-        + (x232 + x44 * x231 - x279) * pr26;
+        * (x232 - l7 * (x273 + x274 - x275) + l8 * (x276 - x277 + x278) + x143 * pr26
+            + u3 * (x34 + x142 - x145 - x146) + x4 * x255 + x5 * x258 - x36 * pr52
+            + x263 * pr11 + u10 * (x70 - x71) + x279 + x172 * pr19)
+        + (x231 + x44 * x230 - x279) * pr26;
     let pr51 = x24 * pr3;
-    let x281 = x29 * pr43 - x2 * x280 + x268 * pr3 + (x228 + x44 * x218 - x272) * pr58
-        + x269 * pr4 - x28 * pr42 - pr13 * pr45
+    let x281 = x29 * pr43 - x2 * x280 + x268 * pr3 + x28 * pr42
+        + (x227 + x44 * x217 - x272) * pr58 + x269 * pr4 - pr13 * pr45
         + u4
-            * (x235 - u4 * x160 - x260 + x261 - l7 * x249 - l8 * x250 + x36 * pr51
-                - x263 * pr10 + u10 * (x74 - x75) + x272 - x176 * pr19);
+            * (x234 - u4 * x158 - x259 + x260 - l7 * x248 - l8 * x249 + x36 * pr51
+                - x263 * pr10 + u10 * (x74 - x75) + x272 - x174 * pr19);
     let x282 = x52 * pr43
         + u4
-            * (x36 * pr4 + d5 * pr3 - x251 - x252 - l7 * x242 + l8 * x245 + x18 * x263
-                + u10 * (x72 + x73) + x29 * pr54) + x3 * x280 - x266 * pr2 + x267 * pr0
-        + x268 * pr93 - x269 * pr51 + x31 * pr42 - x142 * pr45;
+            * (x36 * pr4 - x250 - x251 - l7 * x241 + l8 * x244 + x18 * x263
+                + u10 * (x72 + x73) + d5 * pr3 + x29 * pr54) + x3 * x280 + x267 * pr0
+        + x268 * pr93 - x31 * pr42 + x266 * pr2 - x269 * pr51 - x140 * pr45;
     let pr82 = x3 * x282;
     let pr75 = x2 * x281;
     let x283 = pr82 - pr75;
@@ -2240,45 +2240,45 @@ pub fn forcing(
     let x296 = x2 * x93 - x284 + x286;
     let x297 = 2.0 * u5 + u6 + x78;
     let x298 = id11 * (x85 - x297 * pr20 + u3 * (x288 - x4 * x296) + x82 * x93);
-    let x299 = x199 * pr41;
-    let x300 = x2 * x197;
+    let x299 = x197 * pr41;
+    let x300 = x2 * x195;
     let x301 = x4 * x109;
     let x302 = x101 + x301;
     let x303 = u5 * (2.0 * u7 + x79);
     let pr55 = u3 * x4;
-    let x304 = (x102 + x103 - x104) * pr55 + (x105 + x106) * pr20 - x303;
+    let x304 = x303 - (x102 + x103 - x104) * pr55 - (x105 + x106) * pr20;
     let x305 = pr37;
     let x306 = x107 - x5 * x109 + x305;
     let pr57 = u4 * x7;
-    let x307 = u7 * x99 - u3 * (x299 - x300 + x8 * x302) + x306 * pr57 + x6 * x304;
+    let x307 = u7 * x99 - x6 * x304 - u3 * (x299 - x300 + x8 * x302) + x306 * pr57;
     let x308 = u5 * x109
         + u3 * ((u4 + x101 + x301) * pr22 + x5 * (x102 + x103 - x104 + x286))
         - (u5 + x105 + x106) * pr14;
     let x309 = ie31 * x308;
     let x310 = ie11 * x307;
-    let x311 = x2 * (x6 * x196 + x7 * pr0);
-    let x312 = x199 * pr76;
+    let x311 = x2 * (x6 * x194 + x7 * pr0);
+    let x312 = x197 * pr76;
     let pr56 = u4 * x6;
-    let x313 = ie22 * (x110 + x7 * x304 + u3 * (x311 - x312 + x10 * x302) - x306 * pr56);
+    let x313 = ie22 * (x110 + u3 * (x311 - x312 + x10 * x302) - x306 * pr56 - x7 * x304);
     let x314 = ie33 * x308;
     let x315 = ie31 * x307;
     let x316 = x4 * x122;
     let x317 = x101 + x316;
-    let x318 = (x102 - x104 + x120) * pr55 + (x105 + x121) * pr20 - x303;
+    let x318 = x303 - (x102 - x104 + x120) * pr55 - (x105 + x121) * pr20;
     let x319 = x107 + x305 - x5 * x122;
     let x320 = if11
-        * (u7 * x119 - u3 * (x299 - x300 + x8 * x317) + x319 * pr57 + x6 * x318
+        * (u7 * x119 - x6 * x318 - u3 * (x299 - x300 + x8 * x317) + x319 * pr57
             - x100 * x119);
-    let x321 = x110 + x7 * x318 + u3 * (x311 - x312 + x10 * x317) - x319 * pr56;
+    let x321 = x110 + u3 * (x311 - x312 + x10 * x317) - x319 * pr56 - x7 * x318;
     let x322 = if11
         * (u5 * x122
             + u3 * ((u4 + x101 + x316) * pr22 + x5 * (x102 - x104 + x120 + x286))
             - (u5 + x105 + x121) * pr14 + x98 * x119);
     let pr60 = u5 * x18;
-    let x323 = pr60 - u4 * pr11 + u3 * x179;
+    let x323 = pr60 + u3 * x177 - u4 * pr11;
     let pr61 = u5 * x19;
-    let x324 = pr61 + u4 * pr8 + u3 * x178;
-    let x325 = x125 * pr77 - x171 * x323 - x136 * x324;
+    let x324 = pr61 + u3 * x176 + u4 * pr8;
+    let x325 = x125 * pr77 - x169 * x323 - x134 * x324;
     let x326 = x24 * x125 + x324 * pr8 - x323 * pr11;
     let x327 = x25 * x125 + x323 * pr10 - x324 * pr7;
     let x328 = x18 * x323 + x19 * x324;
@@ -2286,8 +2286,8 @@ pub fn forcing(
     let x330 = x17 * x125 + x16 * x329;
     let x331 = x16 * x125 - x17 * x329;
     let x332 = u9 + x17 * x330 + x16 * x331;
-    let x333 = u4 * (x229 + x230 + x19 * x327 + x328 * pr7) + u9 * x323 - x332 * pr60
-        - u3 * (x3 * pr3 - x2 * x218 + u4 * x136 + x325 * pr8 + x136 * x326);
+    let x333 = u4 * (x228 + x229 + x19 * x327 + x328 * pr7) + u9 * x323 - x332 * pr60
+        - u3 * (x3 * pr3 - x2 * x217 + u4 * x134 + x325 * pr8 + x134 * x326);
     let x334 = u3 * (x3 * (u4 * x25 + x25 * x326) + x2 * pr35 - x24 * x325)
         - u4 * (pr36 + x25 * x328) - u5 * (x16 * x330 - x17 * x331);
     let x335 = ih31 * x125 - ih33 * x324;
@@ -2301,45 +2301,45 @@ pub fn forcing(
     let x342 = ih22
         * (u4 * (u5 * pr10 - pr52 + x328 * pr10 - x18 * x327) + u9 * x324 - x332 * pr61
             - u3
-                * (x3 * pr4 - u4 * x171 - x2 * (u5 * pr11 + pr51) - x171 * x326
+                * (x3 * pr4 - u4 * x169 - x2 * (u5 * pr11 + pr51) - x169 * x326
                     + x325 * pr11)) - x125 * x335 - x324 * x341;
     let x343 = ih33 * x333 - ih31 * x334 + x125 * pr90 - x323 * x341;
     let x344 = u9 + u10;
-    let x345 = u3 * x181 + u5 * pr16 - u4 * x174 - x23 * x344;
-    let x346 = x22 * x344 + u3 * x180 + u4 * x140 + u5 * pr13;
-    let x347 = x30 * x129 + x140 * x346 - x174 * x345;
-    let x348 = x32 * x129 - x143 * x346 + x177 * x345;
+    let x345 = u3 * x179 + u5 * pr16 - u4 * x172 - x23 * x344;
+    let x346 = x22 * x344 + u3 * x178 + u4 * x138 + u5 * pr13;
+    let x347 = x30 * x129 + x138 * x346 - x172 * x345;
+    let x348 = x32 * x129 - x141 * x346 + x175 * x345;
     let x349 = x28 * x129 - x346 * pr13 - x345 * pr16;
-    let x350 = x31 * x129 + x142 * x346 + x176 * x345;
-    let x351 = x129 * pr24 + x139 * x346 - x172 * x345;
-    let x352 = x129 * pr25 - x138 * x346 + x173 * x345;
+    let x350 = x31 * x129 + x140 * x346 + x174 * x345;
+    let x351 = x129 * pr24 + x137 * x346 - x170 * x345;
+    let x352 = x129 * pr25 - x136 * x346 + x171 * x345;
     let x353 = x23 * x346 + x22 * x345;
     let x354 = x21 * x129 - x20 * x353;
     let x355 = x20 * x129 + x21 * x353;
     let x356 = u9 * (u11 + x20 * x355 + x21 * x354)
         + u10 * (2.0 * u11 + x126 + x127 - x128);
-    let x357 = u3 * (u4 * x143 + x3 * x242 - x2 * x249 + x143 * x347 + x140 * x348)
-        + u5 * (x240 - x241 + x138 * x351 + x139 * x352) - u11 * x345
-        - u4 * (x273 + x274 - x275 + x350 * pr13 + x142 * x349) - x23 * x356;
+    let x357 = u3 * (u4 * x141 + x3 * x241 - x2 * x248 + x141 * x347 + x138 * x348)
+        + u5 * (x239 - x240 + x136 * x351 + x137 * x352) - u11 * x345
+        - u4 * (x273 + x274 - x275 + x350 * pr13 + x140 * x349) - x23 * x356;
     let x358 = u4 * (x276 - x277 + x278 + x28 * x350 - x31 * x349)
         + u9 * (x21 * x355 - x20 * x354) + u10 * x353
-        - u5 * (x243 + x244 + x351 * pr25 - x352 * pr24)
-        - u3 * (x3 * x245 + x2 * x250 + u4 * x32 + x32 * x347 - x30 * x348);
+        - u5 * (x242 + x243 + x351 * pr25 - x352 * pr24)
+        - u3 * (x3 * x244 + x2 * x249 + u4 * x32 + x32 * x347 - x30 * x348);
     let x359 = ij33 * x129 + ij31 * x346;
     let pr91 = ij22 * x345;
     let x360 = ij11 * x357 + ij31 * x358 + x345 * x359 - x129 * pr91;
-    let x361 = x22 * x239;
+    let x361 = x22 * x238;
     let x362 = u11 * pr13;
-    let x363 = x22 * x245 - x28 * pr44;
+    let x363 = x22 * x244 - x28 * pr44;
     let x364 = x16 * pr9 + x17 * x363;
     let x365 = x17 * pr9 - x16 * x363;
     let x366 = ij31 * x129 + ij11 * x346;
     let x367 = ij22
-        * (u4 * (u5 * x176 - x4 * x364 - x5 * x365 - x350 * pr16 - x176 * x349)
-            + u11 * x346 - u5 * (x361 + x362 + x173 * x351 + x172 * x352)
+        * (u4 * (u5 * x174 - x4 * x364 - x5 * x365 - x350 * pr16 - x174 * x349)
+            + u11 * x346 - u5 * (x361 + x362 + x171 * x351 + x170 * x352)
             - u3
-                * (x3 * (x361 + x362) - x2 * (u5 * x174 + x5 * x364 - x4 * x365)
-                    + u4 * x177 + x174 * x348 + x177 * x347) - x22 * x356) + x129 * x366
+                * (x3 * (x361 + x362) - x2 * (u5 * x172 + x5 * x364 - x4 * x365)
+                    + u4 * x175 + x172 * x348 + x175 * x347) - x22 * x356) + x129 * x366
         - x346 * x359;
     let x368 = ij31 * x357;
     let x369 = ij33 * x358;
@@ -2356,70 +2356,70 @@ pub fn forcing(
     let x377 = x22 * x360;
     let x378 = x23 * x367;
     let pr95 = pr6 * pr34;
-    let pr53 = x187 * pr21;
-    f[0usize] = -(mc * (x1 * x186 - x0 * x184) - md * (2.0 * (x0 * pr95) - x1 * pr53)
-        + me * (x1 * x209 - x0 * x206) + mf * (x1 * x216 - x0 * x214)
-        - mh * (x1 * x238 + x0 * x227) - mj * (x1 * x283 + x0 * x271));
-    f[1usize] = md * (2.0 * (x1 * pr95) + x0 * pr53) - mh * (x0 * x238 - x1 * x227)
-        - mj * (x0 * x283 - x1 * x271) + mc * (x1 * x184 + x0 * x186)
-        + me * (x1 * x206 + x0 * x209) + mf * (x1 * x214 + x0 * x216);
+    let pr53 = x185 * pr21;
+    f[0usize] = -(mc * (x1 * x184 - x0 * x182) - md * (2.0 * (x0 * pr95) - x1 * pr53)
+        + me * (x1 * x207 - x0 * x204) + mf * (x1 * x215 - x0 * x213)
+        - mh * (x1 * x237 + x0 * x226) - mj * (x1 * x283 + x0 * x271));
+    f[1usize] = md * (2.0 * (x1 * pr95) + x0 * pr53) - mh * (x0 * x237 - x1 * x226)
+        - mj * (x0 * x283 - x1 * x271) + mc * (x1 * x182 + x0 * x184)
+        + me * (x1 * x204 + x0 * x207) + mf * (x1 * x213 + x0 * x215);
     let pr71 = x2 * x46;
-    let pr73 = x2 * x150;
+    let pr73 = x2 * x148;
     let pr72 = x2 * x66;
     f[2usize] = -(x2
         * (x25 * x340 + 2.0 * (u4 * rr.powi(2i32) * md * pr17)
             - x5 * (x89 - x90 - x94 + x293 + x294 + x298) - x4 * x373)
         + x3 * (x91 + x92 - ic22 * x295 - x374)
-        + mc * (x3 * x50 * x184 + x185 * pr71 - x46 * pr78)
-        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x206 - x150 * pr79 - x208 * pr73)
-        + mf * (x153 * x214 - x66 * pr80 - x215 * pr72)
-        + mh * ((x3 * (rr - x27 - x39) - x137) * x227 - x135 * pr74 - x135 * pr81)
+        + mc * (x3 * x50 * x182 + x183 * pr71 - x46 * pr78)
+        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x204 - x148 * pr79 - x206 * pr73)
+        + mf * (x151 * x213 - x66 * pr80 - x214 * pr72)
+        + mh * ((x3 * (rr - x27 - x39) - x135) * x226 - x133 * pr74 - x133 * pr81)
         + x9 * (x113 - x114 - x309 - x310) + x11 * (x115 - x116 + x313) + x11 * pr39
-        + x179 * x342 + x180 * x360 + x181 * x367 + x33 * x372
+        + x177 * x342 + x178 * x360 + x179 * x367 + x33 * x372
         - mj
-            * (x141 * pr82 + (x34 + x144 - x147 - x148 + bfr01 * x145) * x271
-                - x141 * pr75) - x9 * (x123 + x320) - x178 * x343);
+            * (x139 * pr82 + (x34 + x142 - x145 - x146 + bfr01 * x143) * x271
+                - x139 * pr75) - x9 * (x123 + x320) - x176 * x343);
     let pr65 = mc * x50;
     let pr63 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (pr65 + pr63) + me * (x3 * x155 + x2 * pr18)
-                + mf * (x2 * pr15 + x3 * x156) + mj * (x3 * x159 - x2 * x160)
-                - mh * (x2 * pr31 - x3 * x158)) + x5 * x373 - x185 * pr65
-        - x2 * (u4.powi(2i32) * pr21 - pr53) * pr63 - me * (x194 * pr18 - x155 * x208)
-        - mf * (x213 * pr15 - x156 * x215) - mh * (x158 * x236 + x237 * pr31)
-        - mj * (x160 * x282 - x159 * x281) - x24 * x340 - x140 * x360 - x30 * x372
-        + x342 * pr11 + x343 * pr8 + x174 * x367
+            * (x3 * (pr65 + pr63) + me * (x3 * x153 + x2 * pr18)
+                + mf * (x2 * pr15 + x3 * x154) + mj * (x3 * x157 - x2 * x158)
+                - mh * (x2 * pr31 - x3 * x156)) + x5 * x373 - x183 * pr65
+        - x2 * (u4.powi(2i32) * pr21 - pr53) * pr63 - me * (x192 * pr18 - x153 * x206)
+        - mf * (x211 * pr15 - x154 * x214) - mh * (x156 * x235 + x236 * pr31)
+        - mj * (x158 * x282 - x157 * x281) - x24 * x340 - x138 * x360 - x30 * x372
+        + x342 * pr11 + x343 * pr8 + x172 * x367
         - x4 * (x89 - x90 - x94 + x293 + x294 + x298 - x7 * x376 + x6 * x375);
-    f[4usize] = -(x91 + x92 - (ic22 + id22) * x295 - mc * (x49 * x184 + x46 * x183)
-        - me * ((x60 - x154) * x206 + x150 * x194) - mf * (x64 * x214 + x66 * x213)
-        - mh * ((x4 * x162 - x5 * x163) * x227 - x164 * x237)
-        - mj * ((x4 * x167 + x5 * x169) * x271 + x170 * x282) + x18 * x342 - x19 * x343
+    f[4usize] = -(x91 + x92 - (ic22 + id22) * x295 - mc * (x49 * x182 + x46 * x181)
+        - me * ((x60 - x152) * x204 + x148 * x192) - mf * (x64 * x213 + x66 * x211)
+        - mh * ((x4 * x160 - x5 * x161) * x226 - x162 * x236)
+        - mj * ((x4 * x165 + x5 * x167) * x271 + x168 * x282) + x18 * x342 - x19 * x343
         + x360 * pr13 + x367 * pr16 - x28 * x372 + x7 * x375 + x6 * x376
-        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x170 + x2 * mh * x164));
+        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x168 + x2 * mh * x162));
     f[5usize] = t6 + x374;
     let pr70 = g * x11;
     f[6usize] = t7 - x117 + x118 - x124 + x314 + x315 + x322
-        - mf * (d3 * (x7 * (x4 * x214 + x5 * x213) - x6 * x215) - d3 * pr70)
-        - me * (x7 * (x4 * x59 * x206 + x5 * x59 * x194) - x208 * pr30 - x59 * pr70);
+        - mf * (d3 * (x7 * (x4 * x213 + x5 * x211) - x6 * x214) - d3 * pr70)
+        - me * (x7 * (x4 * x59 * x204 + x5 * x59 * x192) - x206 * pr30 - x59 * pr70);
     f[7usize] = -pr39;
     let pr88 = l6 * mh;
     f[8usize] = t9 - x336 + x337 - x338 - x339
-        - (x237 * pr10 - x18 * x236 - x227 * pr11) * pr88
+        - (x236 * pr10 - x18 * x235 - x226 * pr11) * pr88
         + mj
             * ((x36 * pr7 - x69 * pr10) * x282 - (x36 * pr8 - x69 * pr11) * x271
                 - (x18 * x69 + x19 * x36) * x281) - x377 + x378
         - d5.powi(2i32) * x18 * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
-        - g * (x179 * pr88 + mj * (x69 * x179 + x36 * x178));
+        - g * (x177 * pr88 + mj * (x69 * x177 + x36 * x176));
     f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x377
         + x378
         + mj
             * ((x70 - x71 + pr11 * pr23) * x271 + (x74 - x75 - pr10 * pr23) * x282
                 - (x18 * pr23 + x72 + x73) * x281
-                + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x179 * pr23));
+                + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x177 * pr23));
     f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x368
         - x369 - x370 + x371
-        - mj * ((x176 * x282 + x281 * pr16 - x174 * x271) * pr1 + g * x181 * pr1);
+        - mj * ((x174 * x282 + x281 * pr16 - x172 * x271) * pr1 + g * x179 * pr1);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -2590,74 +2590,74 @@ pub fn constraint_bias(
     let pr15 = x7 * pr5;
     let x23 = pr15;
     let x24 = u4 * x5;
+    let x25 = u7 * x5;
+    let x26 = u4 + x25;
     let pr0 = u5 * x4;
-    let x25 = x21 * pr0;
-    let x26 = u7 * x5;
-    let x27 = u4 + x26;
-    let x28 = x6 * pr0;
-    let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let x27 = x6 * pr0;
+    let x28 = u7 + x24;
+    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
     let pr9 = u4 * x2;
-    let x31 = (rr + x14 - x15) * pr9;
-    let x32 = u4 + 2.0 * x26;
-    let x33 = x7 * pr0;
-    let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x29 * pr7;
-    let x36 = 2.0 * u7 + x24;
+    let x30 = (rr + x14 - x15) * pr9;
+    let x31 = u4 + 2.0 * x25;
+    let x32 = x7 * pr0;
+    let x33 = x6 * x26 + x32;
+    let x34 = x2 * x33 - x28 * pr7;
+    let x35 = 2.0 * u7 + x24;
     let pr11 = u5.powi(2i32) * x5;
     let pr6 = u7 * x10;
-    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x38 = x3 * x34 + x29 * pr3;
-    let pr8 = x10.powi(2i32) * x35;
-    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
-    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
-    let x41 = x23 - x40;
-    let x42 = x7 * pr6 * ir0;
-    let x43 = x6 * x39;
+    let x37 = x3 * x33 + x28 * pr3;
+    let pr8 = x10.powi(2i32) * x34;
+    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
+    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
+    let x40 = x23 - x39;
+    let x41 = x7 * pr6 * ir0;
+    let x42 = x6 * x38;
+    let x43 = x21 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x35.powi(2i32);
-    let pr16 = x10 * x37;
+    let pr17 = x10.powi(2i32) * x34.powi(2i32);
+    let pr16 = x10 * x36;
     bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
                 - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
+                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x35;
+    let pr4 = x10 * x34;
     let pr1 = u5 * x5;
     bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
                 - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
-                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
-        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
-        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
+                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
+        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
+        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
                 - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
             + u4 * pr4 * ir0.powi(3i32))
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
         - x2
-            * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x43 + x5 * (x22 - x23 + x39))
+                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3091 operations.
 #[inline(never)]
@@ -2966,609 +2966,609 @@ pub fn state_terms(
     let pr7 = x23 * x29;
     let x176 = d5 * pr7;
     let x177 = mc + md + me + mf + mh + mj;
-    let x178 = x116 - ic11 * x6;
-    let x179 = x81 * pr1;
-    let x180 = u9 * x89;
-    let x181 = x57 * pr1;
-    let x182 = l6 * pr3;
-    let x183 = x31 - l5 * x29 + x182;
-    let x184 = x3 * x24 + x4 * pr7;
-    let x185 = l6 * x184;
-    let x186 = x4 * (rr - x32 - x44) - x185;
-    let x187 = x21 * x27 - x28 * pr48;
-    let x188 = x22 * x27 + x28 * pr47;
-    let x189 = x5 * x187 + x6 * x188;
-    let x190 = x31 - l8 * x35 + x175 - l7 * x189;
-    let x191 = x5 * x188 - x6 * x187;
-    let x192 = x3 * pr6 - x4 * x191;
-    let x193 = d5 * x184;
-    let x194 = x185 - x193 + x49 * x184;
-    let x195 = rr - x32;
-    let x196 = x4 * x195;
-    let x197 = l7 * x192;
-    let x198 = x39 + x193 - x196 - x197 + bfr01 * x194;
-    let x199 = x16 + x71 + x4 * (rr + x17 - x77);
+    let x178 = l6 * pr3;
+    let x179 = x31 - l5 * x29 + x178;
+    let x180 = x3 * x24 + x4 * pr7;
+    let x181 = l6 * x180;
+    let x182 = x4 * (rr - x32 - x44) - x181;
+    let x183 = x21 * x27 - x28 * pr48;
+    let x184 = x22 * x27 + x28 * pr47;
+    let x185 = x5 * x183 + x6 * x184;
+    let x186 = x31 - l8 * x35 + x175 - l7 * x185;
+    let x187 = x5 * x184 - x6 * x183;
+    let x188 = x3 * pr6 - x4 * x187;
+    let x189 = d5 * x180;
+    let x190 = x181 - x189 + x49 * x180;
+    let x191 = rr - x32;
+    let x192 = x4 * x191;
+    let x193 = l7 * x188;
+    let x194 = x39 + x189 - x192 - x193 + bfr01 * x190;
+    let x195 = x16 + x71 + x4 * (rr + x17 - x77);
     let pr36 = x7 * x76;
-    let x200 = d1 + pr36;
-    let x201 = x6 * x75 + x5 * x200;
-    let x202 = rr + x17 - x18;
-    let x203 = x4 * x202;
-    let x204 = x16 + x203;
+    let x196 = d1 + pr36;
+    let x197 = x6 * x75 + x5 * x196;
+    let x198 = rr + x17 - x18;
+    let x199 = x4 * x198;
+    let x200 = x16 + x199;
     let pr16 = x0 * x4;
     let pr43 = rr * md;
-    let x205 = -(pr16 * pr43 - mh * (x1 * x183 - x0 * x186)
-        - mj * (x1 * x190 + x0 * x198) + mc * (x1 * x60 + x64 * pr16)
-        + me * (x0 * x199 + x1 * x201) + mf * (x1 * x85 + x0 * x204));
-    let x206 = x6 * x200;
-    let x207 = rr - x77 + x206;
+    let x201 = -(pr16 * pr43 - mh * (x1 * x179 - x0 * x182)
+        - mj * (x1 * x186 + x0 * x194) + mc * (x1 * x60 + x64 * pr16)
+        + me * (x0 * x195 + x1 * x197) + mf * (x0 * x200 + x1 * x85));
+    let x202 = x6 * x196;
+    let x203 = rr - x77 + x202;
     let pr9 = x8 * x76;
-    let x208 = x4 * pr9 - x3 * x207;
-    let x209 = rr - x18 + x82;
-    let x210 = x4 * pr11 - x3 * x209;
-    let x211 = l6 * pr7;
-    let x212 = rr - x32 - x44 - x211;
+    let x204 = x4 * pr9 - x3 * x203;
+    let x205 = rr - x18 + x82;
+    let x206 = x4 * pr11 - x3 * x205;
+    let x207 = l6 * pr7;
+    let x208 = rr - x32 - x44 - x207;
     let pr19 = l6 * x24;
-    let x213 = x4 * pr19 + x3 * x212;
-    let x214 = rr - x32 - l8 * x36 - x176 - l7 * x191;
-    let x215 = d5 * x24 + x40 - x98;
-    let x216 = x3 * x214 + x4 * x215;
+    let x209 = x4 * pr19 + x3 * x208;
+    let x210 = rr - x32 - l8 * x36 - x176 - l7 * x187;
+    let x211 = d5 * x24 + x40 - x98;
+    let x212 = x3 * x210 + x4 * x211;
     let pr55 = mc * x64;
-    let x217 = pr55 + pr43;
-    let pr90 = me * x208;
-    let pr91 = mf * x210;
-    let pr123 = mh * x213;
-    let pr124 = mj * x216;
-    let pr98 = x3 * x217;
-    let x218 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * pr98;
-    let x219 = x77 - x206;
-    let x220 = d4 + pr68;
-    let x221 = x47 + x21 * x220;
-    let x222 = x45 - x22 * x220;
-    let x223 = x5 * x221 - x6 * x222;
-    let x224 = x6 * x221 + x5 * x222;
-    let x225 = d4 + x50 + x93;
-    let x226 = l7 * x188;
-    let x227 = x21 * x225 + x226;
-    let x228 = l7 * x187;
-    let x229 = x22 * x225 - x228;
-    let x230 = x5 * x227 + x6 * x229;
-    let x231 = x5 * x229 - x6 * x227;
+    let x213 = pr55 + pr43;
+    let pr90 = me * x204;
+    let pr91 = mf * x206;
+    let pr123 = mh * x209;
+    let pr124 = mj * x212;
+    let pr98 = x3 * x213;
+    let x214 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * pr98;
+    let x215 = x77 - x202;
+    let x216 = d4 + pr68;
+    let x217 = x47 + x21 * x216;
+    let x218 = x45 - x22 * x216;
+    let x219 = x5 * x217 - x6 * x218;
+    let x220 = x6 * x217 + x5 * x218;
+    let x221 = d4 + x50 + x93;
+    let x222 = l7 * x184;
+    let x223 = x21 * x221 + x222;
+    let x224 = l7 * x183;
+    let x225 = x22 * x221 - x224;
+    let x226 = x5 * x223 + x6 * x225;
+    let x227 = x5 * x225 - x6 * x223;
     let pr17 = x1 * x4;
-    let x232 = mc * (x0 * x63 - x60 * pr17) + mf * (x0 * x83 - x85 * pr17)
-        + me * (x0 * x219 - x201 * pr17) + mh * (x0 * x223 - x224 * pr17)
-        + mj * (x0 * x230 + x231 * pr17);
-    let x233 = pr9 * pr25 - x76 * pr12;
+    let x228 = mc * (x0 * x63 - x60 * pr17) + mf * (x0 * x83 - x85 * pr17)
+        + me * (x0 * x215 - x197 * pr17) + mh * (x0 * x219 - x220 * pr17)
+        + mj * (x0 * x226 + x227 * pr17);
+    let x229 = pr9 * pr25 - x76 * pr12;
     let pr106 = x5 * pr9;
     let pr32 = d3 * mf;
-    let x234 = -(me * (x0 * pr106 - x1 * x233) + (x0 * pr27 + x1 * x11) * pr32);
+    let x230 = -(me * (x0 * pr106 - x1 * x229) + (x0 * pr27 + x1 * x11) * pr32);
     let pr8 = x24 * x29;
-    let x235 = x3 * x23 - x4 * pr8;
+    let x231 = x3 * x23 - x4 * pr8;
     let pr4 = x24 * x30;
-    let x236 = x41 * pr3 - x89 * pr4;
-    let x237 = x41 * pr7 - x89 * pr8;
-    let x238 = x3 * x92 + x4 * x237;
+    let x232 = x41 * pr3 - x89 * pr4;
+    let x233 = x41 * pr7 - x89 * pr8;
+    let x234 = x3 * x92 + x4 * x233;
     let pr18 = l6 * mh;
-    let x239 = (x1 * x235 + x0 * pr4) * pr18 + mj * (x1 * x238 - x0 * x236);
-    let x240 = x90 - x91 + pr4 * pr39;
-    let x241 = x95 - x96 - pr8 * pr39;
-    let x242 = x3 * x97 + x4 * x241;
-    let x243 = mj * (x1 * x242 + x0 * x240);
-    let x244 = x22 * x28 - x27 * pr47;
-    let x245 = x21 * x28 + x27 * pr48;
-    let x246 = x5 * x245 + x6 * x244;
-    let x247 = bfr01 - 1.0;
-    let x248 = x6 * x245 - x5 * x244;
+    let x235 = (x1 * x231 + x0 * pr4) * pr18 + mj * (x1 * x234 - x0 * x232);
+    let x236 = x90 - x91 + pr4 * pr39;
+    let x237 = x95 - x96 - pr8 * pr39;
+    let x238 = x3 * x97 + x4 * x237;
+    let x239 = mj * (x1 * x238 + x0 * x236);
+    let x240 = x22 * x28 - x27 * pr47;
+    let x241 = x21 * x28 + x27 * pr48;
+    let x242 = x5 * x241 + x6 * x240;
+    let x243 = bfr01 - 1.0;
+    let x244 = x6 * x241 - x5 * x240;
     let pr5 = x27 * x34;
-    let x249 = x4 * x248 - x3 * pr5;
-    let pr0 = l7 * x247;
+    let x245 = x4 * x244 - x3 * pr5;
+    let pr0 = l7 * x243;
     let pr22 = mj * pr0;
-    let x250 = -((x1 * x249 - x0 * x246) * pr22);
-    let x251 = -(pr17 * pr43 - mc * (x0 * x60 - x64 * pr17)
-        - me * (x0 * x201 - x1 * x199) - mf * (x0 * x85 - x1 * x204)
-        + mh * (x1 * x186 + x0 * x183) + mj * (x0 * x190 - x1 * x198));
-    let x252 = x0 * pr98 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
-    let x253 = mc * (x1 * x63 + x60 * pr16) + mf * (x1 * x83 + x85 * pr16)
-        + me * (x1 * x219 + x201 * pr16) + mh * (x1 * x223 + x224 * pr16)
-        + mj * (x1 * x230 - x231 * pr16);
-    let x254 = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr106 + x0 * x233);
-    let x255 = (x1 * pr4 - x0 * x235) * pr18 - mj * (x1 * x236 + x0 * x238);
-    let x256 = mj * (x1 * x240 - x0 * x242);
-    let x257 = (x1 * x246 + x0 * x249) * pr22;
-    let x258 = x201.powi(2i32);
-    let x259 = x3 * (x115 - ic33 * x5);
-    let x260 = x4 * x24 - x3 * pr7;
-    let x261 = ih31 * x260;
-    let x262 = x162 - x261;
-    let x263 = x4 * x23 + x3 * pr8;
-    let x264 = ih31 * pr97 - ih33 * x260;
-    let x265 = x4 * pr6 + x3 * x191;
-    let x266 = ij31 * x38 + ij11 * x265;
-    let x267 = x4 * pr5 + x3 * x248;
-    let x268 = ij31 * x265;
-    let x269 = x169 + x268;
-    let x270 = ie22 * x12 + x158;
+    let x246 = -((x1 * x245 - x0 * x242) * pr22);
+    let x247 = -(pr17 * pr43 - mc * (x0 * x60 - x64 * pr17)
+        - me * (x0 * x197 - x1 * x195) - mf * (x0 * x85 - x1 * x200)
+        + mh * (x1 * x182 + x0 * x179) + mj * (x0 * x186 - x1 * x194));
+    let x248 = x0 * pr98 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
+    let x249 = mc * (x1 * x63 + x60 * pr16) + mf * (x1 * x83 + x85 * pr16)
+        + me * (x1 * x215 + x197 * pr16) + mh * (x1 * x219 + x220 * pr16)
+        + mj * (x1 * x226 - x227 * pr16);
+    let x250 = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr106 + x0 * x229);
+    let x251 = (x1 * pr4 - x0 * x231) * pr18 - mj * (x1 * x232 + x0 * x234);
+    let x252 = mj * (x1 * x236 - x0 * x238);
+    let x253 = (x1 * x242 + x0 * x245) * pr22;
+    let x254 = x197.powi(2i32);
+    let x255 = x3 * (x115 - ic33 * x5);
+    let x256 = x116 - ic11 * x6;
+    let x257 = x4 * x24 - x3 * pr7;
+    let x258 = ih31 * x257;
+    let x259 = x162 - x258;
+    let x260 = x4 * x23 + x3 * pr8;
+    let x261 = ih31 * pr97 - ih33 * x257;
+    let x262 = x4 * pr6 + x3 * x187;
+    let x263 = ij31 * x38 + ij11 * x262;
+    let x264 = x4 * pr5 + x3 * x244;
+    let x265 = ij31 * x262;
+    let x266 = x169 + x265;
+    let x267 = ie22 * x12 + x158;
     let pr57 = x3 * x60;
     let pr96 = x3 * x6;
-    let pr60 = x3 * x201;
-    let pr104 = x4 * x201;
+    let pr60 = x3 * x197;
+    let pr104 = x4 * x197;
     let pr58 = x3 * x85;
     let pr103 = x4 * x85;
-    let pr59 = x3 * x183;
-    let pr45 = x4 * x183;
-    let pr33 = x3 * x190;
-    let pr26 = x4 * x190;
-    let pr126 = ih22 * x263;
-    let pr128 = ij22 * x246;
-    let x271 = pr55 * pr57
-        + x5 * (x7 * x146 + x3 * x178 + if11 * (pr96 + x7 * x10) - x8 * x270)
-        + x6 * (x147 + x148 - x259) + me * (x207 * pr60 - pr9 * pr104)
-        + mf * (x209 * pr58 - pr11 * pr103) + x29 * x262 + x189 * x266 + x35 * x269
-        - mh * (x212 * pr59 + pr19 * pr45) - mj * (x214 * pr33 + x215 * pr26)
-        - pr4 * pr126 - x264 * pr3 - x267 * pr128;
-    let x272 = ic22 + id22;
+    let pr59 = x3 * x179;
+    let pr45 = x4 * x179;
+    let pr33 = x3 * x186;
+    let pr26 = x4 * x186;
+    let pr126 = ih22 * x260;
+    let pr128 = ij22 * x242;
+    let x268 = pr55 * pr57
+        + x5 * (x3 * x256 + if11 * (pr96 + x7 * x10) + x7 * x146 - x8 * x267)
+        + x6 * (x147 + x148 - x255) + me * (x203 * pr60 - pr9 * pr104)
+        + mf * (x205 * pr58 - pr11 * pr103) + x29 * x259 + x185 * x263 + x35 * x266
+        - mh * (x208 * pr59 + pr19 * pr45) - mj * (x210 * pr33 + x211 * pr26)
+        - pr4 * pr126 - x261 * pr3 - x264 * pr128;
+    let x269 = ic22 + id22;
     let pr102 = x4 * x63;
-    let x273 = x4 * x272 + x7 * x270 + x8 * (x144 + x145 + if11 * x10)
+    let x270 = x4 * x269 + x7 * x267 + x8 * (x144 + x145 + if11 * x10)
         + mc * (x4 * x60.powi(2i32) - x64 * pr102)
-        + me * (x4 * x201.powi(2i32) - x199 * x219)
-        + mf * (x4 * x85.powi(2i32) - x83 * x204) + mj * (x231 * pr26 + x198 * x230)
-        + x23 * pr126 - x24 * x264 + x266 * pr6 + ij22 * x267 * pr5 - x33 * x269
-        - mh * (x186 * x223 + x224 * pr45);
-    let x274 = ie33 + if11;
+        + me * (x4 * x197.powi(2i32) - x195 * x215)
+        + mf * (x4 * x85.powi(2i32) - x83 * x200) + mj * (x227 * pr26 + x194 * x226)
+        + x23 * pr126 - x24 * x261 + x263 * pr6 + ij22 * x264 * pr5 - x33 * x266
+        - mh * (x182 * x219 + x220 * pr45);
+    let x271 = ie33 + if11;
     let pr61 = x5 * x76;
-    let pr72 = x76 * x201;
-    let x275 = x147 + x274 * pr44 + me * (x8 * (x199 * pr61 - pr25 * pr72) + pr12 * pr72)
-        + (x8 * (x5 * x204 - x85 * pr25) + x85 * pr12) * pr32;
-    let x276 = x27 * x266;
+    let pr72 = x76 * x197;
+    let x272 = x147 + x271 * pr44 + me * (x8 * (x195 * pr61 - pr25 * pr72) + pr12 * pr72)
+        + (x8 * (x5 * x200 - x85 * pr25) + x85 * pr12) * pr32;
+    let x273 = x27 * x263;
     let pr69 = ij22 * x28;
-    let x277 = x267 * pr69;
-    let x278 = x162 - x261 + (x23 * pr59 - pr8 * pr45 - x186 * pr4) * pr18
-        + mj * (x92 * pr33 + x237 * pr26 - x198 * x236) + x276 - x277;
-    let x279 = x276 - x277 + mj * (x198 * x240 + x97 * pr33 + x241 * pr26);
-    let x280 = x169 + x268 - (x248 * pr26 - x198 * x246 - pr5 * pr33) * pr22;
-    let x281 = ih31 * pr3;
-    let x282 = ih33 * pr3;
-    let x283 = ij31 * x35 + ij11 * x189;
-    let x284 = ij31 * x189;
-    let x285 = x170 + x284;
-    let x286 = ie22 + if22;
-    let pr125 = mj * x231;
-    let x287 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x283 * pr6
-        - x33 * x285 - me * x201 * pr9 - x215 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
-        - x24 * (x164 - x282 - x224 * pr18);
+    let x274 = x264 * pr69;
+    let x275 = x162 - x258 + (x23 * pr59 - pr8 * pr45 - x182 * pr4) * pr18
+        + mj * (x92 * pr33 + x233 * pr26 - x194 * x232) + x273 - x274;
+    let x276 = x273 - x274 + mj * (x194 * x236 + x97 * pr33 + x237 * pr26);
+    let x277 = x169 + x265 - (x244 * pr26 - x194 * x242 - pr5 * pr33) * pr22;
+    let x278 = ih31 * pr3;
+    let x279 = ih33 * pr3;
+    let x280 = ij31 * x35 + ij11 * x185;
+    let x281 = ij31 * x185;
+    let x282 = x170 + x281;
+    let x283 = ie22 + if22;
+    let pr125 = mj * x227;
+    let x284 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x280 * pr6
+        - x33 * x282 - me * x197 * pr9 - x211 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
+        - x24 * (x164 - x279 - x220 * pr18);
     let pr108 = x6 * x8.powi(2i32);
-    let x288 = x151 + x6 * x274 + me * (x207 * pr36 + x76.powi(2i32) * pr108)
-        + (d3 * pr108 + x7 * x209) * pr32;
-    let x289 = x27 * x283;
-    let x290 = x246 * pr69;
-    let x291 = x163 - x281 + (l6 * x24.powi(2i32) * x29 - x23 * x212) * pr18 + x289
-        - mj * (x92 * x214 + x215 * x237) + x290;
-    let x292 = x289 + x290 - mj * (x97 * x214 + x215 * x241);
-    let x293 = x170 + x284 - (x214 * pr5 - x215 * x248) * pr22;
-    let x294 = ij31 * x33 - ij11 * pr6;
-    let x295 = ij31 * pr6;
-    let x296 = ie31 * x8 - me * x8 * (x219 * pr61 + x6 * pr72)
+    let x285 = x151 + x6 * x271 + me * (x203 * pr36 + x76.powi(2i32) * pr108)
+        + (d3 * pr108 + x7 * x205) * pr32;
+    let x286 = x27 * x280;
+    let x287 = x242 * pr69;
+    let x288 = x163 - x278 + (l6 * x24.powi(2i32) * x29 - x23 * x208) * pr18 + x286
+        - mj * (x92 * x210 + x211 * x233) + x287;
+    let x289 = x286 + x287 - mj * (x97 * x210 + x211 * x237);
+    let x290 = x170 + x281 - (x210 * pr5 - x211 * x244) * pr22;
+    let x291 = ij31 * x33 - ij11 * pr6;
+    let x292 = ij31 * pr6;
+    let x293 = ie31 * x8 - me * x8 * (x215 * pr61 + x6 * pr72)
         - mf * (x5 * x83 + x6 * x85) * pr11;
-    let x297 = pr5 * pr69;
-    let x298 = x27 * x294;
-    let x299 = -(ih31 * x24 - mj * (x231 * x237 - x230 * x236) + x297 + x298
-        - (x223 * pr4 + x224 * pr8) * pr18);
-    let x300 = -(x297 + x298 - mj * (x230 * x240 + x231 * x241));
-    let x301 = -(x171 - x295 + (x231 * x248 - x230 * x246) * pr22);
-    let x302 = x173 + x174 + mj * (x92 * x97 - x236 * x240 + x237 * x241);
-    let x303 = x172 - (x236 * x246 + x237 * x248 - x92 * pr5) * pr22;
-    let x304 = x172 + (x240 * x246 + x97 * pr5 - x241 * x248) * pr22;
+    let x294 = pr5 * pr69;
+    let x295 = x27 * x291;
+    let x296 = -(ih31 * x24 - mj * (x227 * x233 - x226 * x232) + x294 + x295
+        - (x219 * pr4 + x220 * pr8) * pr18);
+    let x297 = -(x294 + x295 - mj * (x226 * x236 + x227 * x237));
+    let x298 = -(x171 - x292 + (x227 * x244 - x226 * x242) * pr22);
+    let x299 = x173 + x174 + mj * (x92 * x97 - x232 * x236 + x233 * x237);
+    let x300 = x172 - (x232 * x242 + x233 * x244 - x92 * pr5) * pr22;
+    let x301 = x172 + (x236 * x242 + x97 * pr5 - x237 * x244) * pr22;
     let pr54 = rr * x4;
-    let x305 = u3 * (pr54 - pr102) - 2.0 * (u5 * x63);
-    let x306 = u4.powi(2i32) * x64 + x305 * pr23 - u5.powi(2i32) * x63;
+    let x302 = u3 * (pr54 - pr102) - 2.0 * (u5 * x63);
+    let x303 = u4.powi(2i32) * x64 + x302 * pr23 - u5.powi(2i32) * x63;
     let pr31 = u5 * x4;
     let pr10 = u4 * x3;
-    let x307 = u3
+    let x304 = u3
         * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
         + u5.powi(2i32) * x60;
-    let x308 = 2.0 * (u4 * u5 * x60) - x305 * pr15;
-    let pr105 = x4 * x306;
-    let x309 = pr105 - x3 * x308;
-    let x310 = u3.powi(2i32) + u4.powi(2i32);
-    let x311 = rr - x18 - x72 + x73 + x82;
-    let x312 = pr51 + u7 * x76;
-    let x313 = u5 * x83;
+    let x305 = 2.0 * (u4 * u5 * x60) - x302 * pr15;
+    let pr105 = x4 * x303;
+    let x306 = pr105 - x3 * x305;
+    let x307 = u3.powi(2i32) + u4.powi(2i32);
+    let x308 = rr - x18 - x72 + x73 + x82;
+    let x309 = pr51 + u7 * x76;
+    let x310 = u5 * x83;
     let pr83 = u7 * l3;
-    let x314 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x203)
-        - x75 * pr1 + x200 * pr2 + x312 * pr27 - x313;
-    let x315 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x316 = u5.powi(2i32) * x200 + u7.powi(2i32) * pr36;
-    let x317 = u4 * (u4 * x311 + 2.0 * (u7 * pr36)) + x6 * x316 + x314 * pr23
-        - x315 * pr1;
-    let x318 = u7 * x6;
-    let x319 = u4 + x318;
-    let x320 = x7 * pr1;
-    let x321 = x320 - x8 * x319;
-    let x322 = x4 * x321;
-    let x323 = u7 + x102;
-    let x324 = x323 * pr12;
-    let x325 = x322 + x324;
-    let x326 = x75 * pr2;
-    let x327 = x200 * pr1;
-    let x328 = x202 * pr10;
-    let x329 = (x14 + x15) * pr31;
-    let x330 = d3 * x325;
+    let x311 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x199)
+        - x75 * pr1 + x196 * pr2 + x309 * pr27 - x310;
+    let x312 = u5 * x75 - 2.0 * (u7 * pr9);
+    let x313 = u5.powi(2i32) * x196 + u7.powi(2i32) * pr36;
+    let x314 = u4 * (u4 * x308 + 2.0 * (u7 * pr36)) + x6 * x313 + x311 * pr23
+        - x312 * pr1;
+    let x315 = u7 * x6;
+    let x316 = u4 + x315;
+    let x317 = x7 * pr1;
+    let x318 = x317 - x8 * x316;
+    let x319 = x4 * x318;
+    let x320 = u7 + x102;
+    let x321 = x320 * pr12;
+    let x322 = x319 + x321;
+    let x323 = x75 * pr2;
+    let x324 = x196 * pr1;
+    let x325 = x198 * pr10;
+    let x326 = (x14 + x15) * pr31;
+    let x327 = d3 * x322;
     let pr29 = u4 * x4;
     let pr85 = u7 * x11;
-    let x331 = u3
-        * (l3 * x325 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
-            + x311 * pr10 - pr9 * pr29 + x4 * (x326 + x327) + x328 + x329 + x330
-            + x76 * pr85) + x5 * x316 + x315 * pr2;
-    let x332 = u5 * x85;
+    let x328 = u3
+        * (l3 * x322 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
+            + x308 * pr10 - pr9 * pr29 + x4 * (x323 + x324) + x325 + x326 + x327
+            + x76 * pr85) + x5 * x313 + x312 * pr2;
+    let x329 = u5 * x85;
     let pr107 = x6 * x8;
-    let x333 = x314 * pr15 + u7.powi(2i32) * pr9
+    let x330 = x311 * pr15 + u7.powi(2i32) * pr9
         + u4
-            * (pr83 * pr107 + u4 * pr9 - x326 - x327 - u5 * (x69 + x70) - x332
-                + x312 * pr107);
-    let x334 = x4 * x317 + x3 * x333;
-    let x335 = x55 - 2.0 * x56 - x81 * pr2 + x313 - u3 * x204;
-    let x336 = x74 - 2.0 * x80;
+            * (pr83 * pr107 + u4 * pr9 - x323 - x324 - u5 * (x69 + x70) - x329
+                + x309 * pr107);
+    let x331 = x4 * x314 + x3 * x330;
+    let x332 = x55 - 2.0 * x56 + x310 - u3 * x200 - x81 * pr2;
+    let x333 = x74 - 2.0 * x80;
     let pr86 = u7.powi(2i32) * d3;
-    let x337 = x7 * pr86 + u5.powi(2i32) * x81;
-    let x338 = u4 * (2.0 * x79 + u4 * x209) + x6 * x337 - x335 * pr23 - x336 * pr1;
-    let x339 = x5 * x337 + x336 * pr2
+    let x334 = x7 * pr86 + u5.powi(2i32) * x81;
+    let x335 = u4 * (2.0 * x79 + u4 * x205) + x6 * x334 - x332 * pr23 - x333 * pr1;
+    let x336 = x81 * pr1;
+    let x337 = x5 * x334 + x333 * pr2
         - u3
-            * (pr11 * pr29 - x328 - x329 - u3 * x85 - x209 * pr10 - x4 * (x78 + x179)
-                - d3 * (x322 + x324 + pr85));
-    let x340 = u4 + 2.0 * x318;
-    let x341 = u7.powi(2i32) * pr11 - u4 * (x78 + x179 + x332 - x340 * pr11)
-        - x335 * pr15;
-    let x342 = x4 * x338 + x3 * x341;
+            * (pr11 * pr29 - x325 - x326 - u3 * x85 - x205 * pr10 - x4 * (x78 + x336)
+                - d3 * (x319 + x321 + pr85));
+    let x338 = u4 + 2.0 * x315;
+    let x339 = u7.powi(2i32) * pr11 - u4 * (x78 + x329 + x336 - x338 * pr11)
+        - x332 * pr15;
+    let x340 = x4 * x335 + x3 * x339;
     let pr114 = u9 * pr8;
-    let x343 = pr114;
-    let x344 = u5 * pr3 - x343;
+    let x341 = pr114;
+    let x342 = u5 * pr3 - x341;
     let pr21 = u9 * x23;
-    let x345 = x3 * pr21 + x4 * x344 - u4 * x260;
-    let x346 = l6 * x345;
-    let x347 = x87 * pr2;
-    let x348 = x88 * pr1;
+    let x343 = x3 * pr21 + x4 * x342 - u4 * x257;
+    let x344 = l6 * x343;
+    let x345 = x87 * pr2;
+    let x346 = x88 * pr1;
     let pr115 = u9 * pr19;
-    let x349 = 2.0 * (x21 * pr115) - u5 * x88;
-    let x350 = 2.0 * (x22 * pr115) + u5 * x87;
-    let x351 = x195 * pr10;
-    let x352 = pr31 * pr119;
+    let x347 = 2.0 * (x21 * pr115) - u5 * x88;
+    let x348 = 2.0 * (x22 * pr115) + u5 * x87;
+    let x349 = x191 * pr10;
+    let x350 = pr31 * pr119;
     let pr116 = u9.powi(2i32) * l6;
-    let x353 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x346 - u3 * x183 + x212 * pr10
-            + x4 * (x347 - x348) + x351 - u9 * l6 * x235 - x352) + x349 * pr1
-        + x350 * pr2 - pr3 * pr116;
-    let x354 = l6 * x344;
-    let x355 = u5 * pr7;
+    let x351 = u3
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x344 - u3 * x179 + x208 * pr10
+            + x4 * (x345 - x346) + x349 - u9 * l6 * x231 - x350) + x347 * pr1
+        + x348 * pr2 - pr3 * pr116;
+    let x352 = l6 * x342;
+    let x353 = u5 * pr7;
     let pr63 = u9 * pr4;
-    let x356 = pr63;
-    let x357 = x355 + x356;
-    let x358 = l6 * x357;
+    let x354 = pr63;
+    let x355 = x353 + x354;
+    let x356 = l6 * x355;
     let pr49 = u5 * x29;
-    let x359 = d4 * pr49;
+    let x357 = d4 * pr49;
     let pr50 = u5 * x30;
     let pr101 = x4 * x30;
-    let x360 = x358 + l5 * pr50 + u3 * (l5 * pr101 + x185 - x196) + x87 * pr1 + x88 * pr2
-        + x359 + l6 * pr63;
-    let x361 = d4 * pr50;
-    let x362 = u9.powi(2i32) * pr19
-        + u4 * (x347 - x348 + l5 * pr49 - x354 + l6 * (x343 + u4 * x24) - x361)
-        + x360 * pr15;
-    let x363 = u4 * (2.0 * (l6 * pr21) - u4 * x212) + x360 * pr23 - x349 * pr2
-        + x350 * pr1 + pr7 * pr116;
-    let x364 = x3 * x362 + x4 * x363;
-    let x365 = u9 * x33 + u10 * x33;
-    let x366 = u11 * pr5;
-    let x367 = x28 * x365;
-    let x368 = x366 - x367;
-    let x369 = u9 * x34;
-    let x370 = u10 * x34;
-    let x371 = x369 + x370;
+    let x358 = x356 + l5 * pr50 + u3 * (l5 * pr101 + x181 - x192) + x87 * pr1 + x88 * pr2
+        + x357 + l6 * pr63;
+    let x359 = d4 * pr50;
+    let x360 = u9.powi(2i32) * pr19
+        + u4 * (x345 - x346 + l5 * pr49 - x352 + l6 * (x341 + u4 * x24) - x359)
+        + x358 * pr15;
+    let x361 = u4 * (2.0 * (l6 * pr21) - u4 * x208) + x358 * pr23 - x347 * pr2
+        + x348 * pr1 + pr7 * pr116;
+    let x362 = x3 * x360 + x4 * x361;
+    let x363 = u9 * x33 + u10 * x33;
+    let x364 = u11 * pr5;
+    let x365 = x28 * x363;
+    let x366 = x364 - x365;
+    let x367 = u9 * x34;
+    let x368 = u10 * x34;
+    let x369 = x367 + x368;
     let pr38 = u11 * x27;
-    let x372 = x28 * x371 + x33 * pr38;
+    let x370 = x28 * x369 + x33 * pr38;
     let pr65 = u11 * x28;
-    let x373 = x22 * pr65 - x21 * x372;
-    let x374 = x21 * pr65 + x22 * x372;
-    let x375 = u5 * x189 + x5 * x373 - x6 * x374;
-    let pr71 = x22 * x365;
-    let pr70 = x21 * x365;
-    let x376 = x6 * pr71 + x5 * pr70 + u5 * x35;
-    let x377 = u4 * x214;
+    let x371 = x22 * pr65 - x21 * x370;
+    let x372 = x21 * pr65 + x22 * x370;
+    let x373 = u5 * x185 + x5 * x371 - x6 * x372;
+    let pr71 = x22 * x363;
+    let pr70 = x21 * x363;
+    let x374 = x6 * pr71 + x5 * pr70 + u5 * x35;
+    let x375 = u4 * x210;
     let pr78 = u4 * bfr01;
-    let x378 = (x176 - x211 - x49 * pr7) * pr78;
-    let x379 = d4 + x50;
-    let x380 = u5 * (l8 * pr40 + x226 + x21 * x379);
+    let x376 = (x176 - x207 - x49 * pr7) * pr78;
+    let x377 = d4 + x50;
+    let x378 = u5 * (l8 * pr40 + x222 + x21 * x377);
     let pr130 = x23 * x49;
     let pr79 = u5 * bfr01;
-    let x381 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
-    let x382 = x380 - x381;
-    let x383 = u5 * (l8 * pr41 - x228 + x22 * x379);
-    let x384 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
-    let x385 = x383 - x384;
-    let x386 = x6 * x382;
-    let x387 = x5 * x385;
-    let x388 = u10 * pr39;
-    let x389 = x180 + x388;
-    let x390 = d5 * x345;
-    let x391 = x41 * pr21 - x24 * x389;
+    let x379 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
+    let x380 = x378 - x379;
+    let x381 = u5 * (l8 * pr41 - x224 + x22 * x377);
+    let x382 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
+    let x383 = x381 - x382;
+    let x384 = x6 * x380;
+    let x385 = x5 * x383;
+    let x386 = u9 * x89;
+    let x387 = u10 * pr39;
+    let x388 = x386 + x387;
+    let x389 = d5 * x343;
+    let x390 = x41 * pr21 - x24 * x388;
+    let pr117 = u10 * x99;
     let pr37 = u9 * x24;
     let pr120 = d5 * pr37;
-    let pr117 = u10 * x99;
     let pr13 = u11 * pr0;
-    let x392 = x21 * pr120 - x383 + x384 + l7 * x373 + l8 * pr70 - x21 * x391
-        + x21 * pr117 - x244 * pr13;
-    let x393 = x22 * pr120 + x380 - x381 - l7 * x374 + l8 * pr71 - x22 * x391
-        + x22 * pr117 + x245 * pr13;
+    let x391 = x381 - x382 - l7 * x371 - l8 * pr70 + x21 * x390 - x21 * pr117
+        - x21 * pr120 + x240 * pr13;
+    let x392 = x378 - x379 - l7 * x372 + l8 * pr71 - x22 * x390 + x22 * pr117
+        + x22 * pr120 + x241 * pr13;
     let pr46 = u9 * x41;
     let pr122 = l7 * pr38;
     let pr132 = x27 * pr13;
-    let x394 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
-    let x395 = x25 * pr122 - x180 - x388 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
-    let x396 = u10 * l8 - x27 * (u11 * l7 - pr13);
+    let x393 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
+    let x394 = x25 * pr122 - x386 - x387 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
+    let x395 = x27 * (u11 * l7 - pr13) - u10 * l8;
     let pr118 = u10.powi(2i32) * pr14;
     let pr42 = u3 * bfr01;
-    let pr113 = u9 * x395;
-    let pr64 = u10 * x396;
+    let pr113 = u9 * x394;
+    let pr64 = u10 * x395;
     let pr66 = u11.powi(2i32) * pr0;
-    let x397 = x65 * pr118
+    let x396 = x65 * pr118
         + u3
-            * (x351 - x352 + l7 * (x3 * x368 + x4 * x375 - u4 * x265)
-                - l8 * (u4 * x38 + x3 * x371 - x4 * x376) - u3 * x190
-                + (x175 - x182 - x49 * pr3) * pr42 + x3 * (x377 + x378) + x215 * pr29
-                + x4 * (x386 - x387) - x235 * x389 - x184 * pr46
-                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr14) - x390 + x249 * pr13)
-        - (x346 + x49 * x345 - x390) * pr42 + x392 * pr1 + x393 * pr2 + pr3 * pr113
-        - x394 * pr63 + x35 * pr64 - x189 * pr66;
-    let x398 = d5 * x344;
-    let x399 = x5 * x374;
-    let x400 = x6 * x373;
-    let x401 = u5 * x191;
-    let x402 = u5 * x36;
-    let x403 = x6 * pr70;
-    let x404 = x5 * pr71;
-    let x405 = d5 * x357;
-    let x406 = u3
-        * (x359 - l7 * (x399 + x400 - x401) + l8 * (x402 - x403 + x404) + x194 * pr42
-            + u3 * (x39 + x193 - x196 - x197) + x5 * x382 + x6 * x385 - pr3 * pr46
-            + x389 * pr4 + u10 * (x90 - x91) + x405 + x246 * pr13)
-        + (x358 + x49 * x357 - x405) * pr42;
-    let x407 = u10.powi(2i32) * pr121 - x3 * x406 + x394 * pr21
-        + (x354 + x49 * x344 - x398) * pr78 + x395 * pr37 - x33 * pr64 - pr6 * pr66
+            * (x349 - x350 + l7 * (x3 * x366 + x4 * x373 - u4 * x262)
+                - l8 * (u4 * x38 + x3 * x369 - x4 * x374) - u3 * x186
+                + (x175 - x178 - x49 * pr3) * pr42 + x3 * (x375 + x376) + x211 * pr29
+                + x4 * (x384 - x385) - x231 * x388 - x180 * pr46
+                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr14) - x389 + x245 * pr13)
+        - (x344 + x49 * x343 - x389) * pr42 + x392 * pr2 + pr3 * pr113 - x35 * pr64
+        - x391 * pr1 - x393 * pr63 - x185 * pr66;
+    let x397 = d5 * x342;
+    let x398 = x5 * x372;
+    let x399 = x6 * x371;
+    let x400 = u5 * x187;
+    let x401 = u5 * x36;
+    let x402 = x6 * pr70;
+    let x403 = x5 * pr71;
+    let x404 = d5 * x355;
+    let x405 = u3
+        * (x357 - l7 * (x398 + x399 - x400) + l8 * (x401 - x402 + x403) + x190 * pr42
+            + u3 * (x39 + x189 - x192 - x193) + x5 * x380 + x6 * x383 - pr3 * pr46
+            + x388 * pr4 + u10 * (x90 - x91) + x404 + x242 * pr13)
+        + (x356 + x49 * x355 - x404) * pr42;
+    let x406 = u10.powi(2i32) * pr121 - x3 * x405 + x393 * pr21 + x33 * pr64
+        + (x352 + x49 * x342 - x397) * pr78 + x394 * pr37 - pr6 * pr66
         + u4
-            * (x361 - u4 * x215 - x386 + x387 - l7 * x375 - l8 * x376 + pr7 * pr46
-                - x389 * pr8 + u10 * (x95 - x96) + x398 - x248 * pr13);
-    let x408 = x66 * pr118
+            * (x359 - u4 * x211 - x384 + x385 - l7 * x373 - l8 * x374 + pr7 * pr46
+                - x388 * pr8 + u10 * (x95 - x96) + x397 - x244 * pr13);
+    let x407 = x66 * pr118
         + u4
-            * (x41 * pr37 + d5 * pr21 - x377 - x378 - l7 * x368 + l8 * x371 + x23 * x389
-                + u10 * (x93 + x94) + pr5 * pr13) + x4 * x406 - x392 * pr2 + x393 * pr1
-        + x394 * pr114 - pr7 * pr113 + x36 * pr64 - x191 * pr66;
-    let x409 = x4 * x408 - x3 * x407;
-    let x410 = x4 * x106;
-    let x411 = u4 + x6 * x104 - x5 * x103;
-    let x412 = u5 * x3;
-    let x413 = x3 * x105 - x410 + x412;
-    let x414 = x411 * pr25;
-    let x415 = 2.0 * u5 + x100;
-    let x416 = x107 - u3 * (x5 * x413 - x414) - x415 * pr30;
-    let x417 = x411 * pr34;
-    let x418 = x108 - u3 * (x417 + x6 * x413) + x415 * pr20;
-    let x419 = ic11 * x416;
-    let x420 = ic31 * x418;
-    let x421 = u4 * x106 - x411 * pr15;
-    let x422 = x3 * x117 - x410 + x412;
-    let x423 = 2.0 * u5 + u6 + x100;
-    let x424 = id11 * (x107 - x423 * pr30 + u3 * (x414 - x5 * x422) + x104 * x117);
-    let x425 = x323 * pr99;
-    let x426 = x3 * x321;
-    let x427 = x5 * x134;
-    let x428 = x126 + x427;
-    let x429 = u5 * (2.0 * u7 + x101);
+            * (x41 * pr37 - x375 - x376 - l7 * x366 + l8 * x369 + x23 * x388
+                + u10 * (x93 + x94) + d5 * pr21 + pr5 * pr13) + x4 * x405 + x392 * pr1
+        + x393 * pr114 - x36 * pr64 + x391 * pr2 - pr7 * pr113 - x187 * pr66;
+    let x408 = x4 * x407 - x3 * x406;
+    let x409 = x4 * x106;
+    let x410 = u4 + x6 * x104 - x5 * x103;
+    let x411 = u5 * x3;
+    let x412 = x3 * x105 - x409 + x411;
+    let x413 = x410 * pr25;
+    let x414 = 2.0 * u5 + x100;
+    let x415 = x107 - u3 * (x5 * x412 - x413) - x414 * pr30;
+    let x416 = x410 * pr34;
+    let x417 = x108 - u3 * (x416 + x6 * x412) + x414 * pr20;
+    let x418 = ic11 * x415;
+    let x419 = ic31 * x417;
+    let x420 = u4 * x106 - x410 * pr15;
+    let x421 = x3 * x117 - x409 + x411;
+    let x422 = 2.0 * u5 + u6 + x100;
+    let x423 = id11 * (x107 - x422 * pr30 + u3 * (x413 - x5 * x421) + x104 * x117);
+    let x424 = x320 * pr99;
+    let x425 = x3 * x318;
+    let x426 = x5 * x134;
+    let x427 = x126 + x426;
+    let x428 = u5 * (2.0 * u7 + x101);
     let pr74 = u3 * x5;
-    let x430 = (x127 + x128 - x129) * pr74 + (x130 + x131) * pr30 - x429;
-    let x431 = pr84;
-    let x432 = x132 - x6 * x134 + x431;
+    let x429 = x428 - (x127 + x128 - x129) * pr74 - (x130 + x131) * pr30;
+    let x430 = pr84;
+    let x431 = x132 - x6 * x134 + x430;
     let pr77 = u4 * x8;
-    let x433 = u7 * x124 - u3 * (x425 - x426 + x9 * x428) + x432 * pr77 + x7 * x430;
-    let x434 = u5 * x134
-        + u3 * ((u4 + x126 + x427) * pr34 + x6 * (x127 + x128 - x129 + x412))
+    let x432 = u7 * x124 - x7 * x429 - u3 * (x424 - x425 + x9 * x427) + x431 * pr77;
+    let x433 = u5 * x134
+        + u3 * ((u4 + x126 + x426) * pr34 + x6 * (x127 + x128 - x129 + x411))
         - (u5 + x130 + x131) * pr20;
-    let x435 = ie31 * x434;
-    let x436 = ie11 * x433;
-    let x437 = x8 * pr1;
-    let x438 = x7 * x319 + x437;
-    let x439 = x3 * x438;
-    let x440 = x323 * pr100;
-    let x441 = x439 - x440;
+    let x434 = ie31 * x433;
+    let x435 = ie11 * x432;
+    let x436 = x8 * pr1;
+    let x437 = x7 * x316 + x436;
+    let x438 = x3 * x437;
+    let x439 = x320 * pr100;
+    let x440 = x438 - x439;
     let pr76 = u4 * x7;
-    let x442 = ie22 * (x135 + x8 * x430 + u3 * (x439 - x440 + x11 * x428) - x432 * pr76);
-    let x443 = ie33 * x434;
-    let x444 = ie31 * x433;
-    let x445 = x5 * x155;
-    let x446 = x126 + x445;
-    let x447 = (x127 - x129 + x153) * pr74 + (x130 + x154) * pr30 - x429;
-    let x448 = x132 + x431 - x6 * x155;
-    let x449 = if11
-        * (u7 * x152 - u3 * (x425 - x426 + x9 * x446) + x448 * pr77 + x7 * x447
+    let x441 = ie22 * (x135 + u3 * (x438 - x439 + x11 * x427) - x431 * pr76 - x8 * x429);
+    let x442 = ie33 * x433;
+    let x443 = ie31 * x432;
+    let x444 = x5 * x155;
+    let x445 = x126 + x444;
+    let x446 = x428 - (x127 - x129 + x153) * pr74 - (x130 + x154) * pr30;
+    let x447 = x132 + x430 - x6 * x155;
+    let x448 = if11
+        * (u7 * x152 - x7 * x446 - u3 * (x424 - x425 + x9 * x445) + x447 * pr77
             - x125 * x152);
-    let x450 = x135 + x8 * x447 + u3 * (x439 - x440 + x11 * x446) - x448 * pr76;
-    let x451 = if11
+    let x449 = x135 + u3 * (x438 - x439 + x11 * x445) - x447 * pr76 - x8 * x446;
+    let x450 = if11
         * (u5 * x155
-            + u3 * ((u4 + x126 + x445) * pr34 + x6 * (x127 - x129 + x153 + x412))
+            + u3 * ((u4 + x126 + x444) * pr34 + x6 * (x127 - x129 + x153 + x411))
             - (u5 + x130 + x154) * pr20 + x123 * x152);
     let pr80 = u5 * x23;
-    let x452 = pr80 - u4 * pr4 + u3 * x263;
+    let x451 = pr80 + u3 * x260 - u4 * pr4;
     let pr81 = u5 * x24;
-    let x453 = pr81 + u4 * pr3 + u3 * x260;
-    let x454 = x161 * pr101 - x235 * x452 - x184 * x453;
-    let x455 = x29 * x161 + x453 * pr3 - x452 * pr4;
-    let x456 = x30 * x161 + x452 * pr8 - x453 * pr7;
-    let x457 = x23 * x452 + x24 * x453;
-    let x458 = x24 * x452 - x23 * x453;
-    let x459 = x22 * x161 + x21 * x458;
-    let x460 = x21 * x161 - x22 * x458;
-    let x461 = u9 + x22 * x459 + x21 * x460;
-    let x462 = u4 * (x355 + x356 + x24 * x456 + x457 * pr7) + u9 * x452 - x461 * pr80
-        - u3 * (x4 * pr21 - x3 * x344 + u4 * x184 + x454 * pr3 + x184 * x455);
-    let x463 = u3 * (x4 * (u4 * x30 + x30 * x455) + x3 * pr49 - x29 * x454)
-        - u4 * (pr50 + x30 * x457) - u5 * (x21 * x459 - x22 * x460);
-    let x464 = ih31 * x161 - ih33 * x453;
-    let x465 = ih31 * x462;
-    let x466 = ih11 * x463;
-    let x467 = x452 * x464;
-    let pr127 = ih22 * x452;
-    let x468 = x453 * pr127;
-    let x469 = x465 - x466 + x467 + x468;
-    let x470 = ih11 * x161 - ih31 * x453;
-    let x471 = ih22
-        * (u4 * (u5 * pr8 - u9 * pr3 + x457 * pr8 - x23 * x456) + u9 * x453 - x461 * pr81
+    let x452 = pr81 + u3 * x257 + u4 * pr3;
+    let x453 = x161 * pr101 - x231 * x451 - x180 * x452;
+    let x454 = x29 * x161 + x452 * pr3 - x451 * pr4;
+    let x455 = x30 * x161 + x451 * pr8 - x452 * pr7;
+    let x456 = x23 * x451 + x24 * x452;
+    let x457 = x24 * x451 - x23 * x452;
+    let x458 = x22 * x161 + x21 * x457;
+    let x459 = x21 * x161 - x22 * x457;
+    let x460 = u9 + x22 * x458 + x21 * x459;
+    let x461 = u4 * (x353 + x354 + x24 * x455 + x456 * pr7) + u9 * x451 - x460 * pr80
+        - u3 * (x4 * pr21 - x3 * x342 + u4 * x180 + x453 * pr3 + x180 * x454);
+    let x462 = u3 * (x4 * (u4 * x30 + x30 * x454) + x3 * pr49 - x29 * x453)
+        - u4 * (pr50 + x30 * x456) - u5 * (x21 * x458 - x22 * x459);
+    let x463 = ih31 * x161 - ih33 * x452;
+    let x464 = ih31 * x461;
+    let x465 = ih11 * x462;
+    let x466 = x451 * x463;
+    let pr127 = ih22 * x451;
+    let x467 = x452 * pr127;
+    let x468 = x464 - x465 + x466 + x467;
+    let x469 = ih11 * x161 - ih31 * x452;
+    let x470 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x456 * pr8 - x23 * x455) + u9 * x452 - x460 * pr81
             - u3
-                * (x4 * pr37 - u4 * x235 - x3 * (u5 * pr4 + u9 * pr7) - x235 * x455
-                    + x454 * pr4)) - x161 * x464 - x453 * x470;
-    let x472 = ih33 * x462 - ih31 * x463 + x161 * pr127 - x452 * x470;
-    let x473 = u9 + u10;
-    let x474 = u3 * x267 + u5 * pr5 - u4 * x246 - x28 * x473;
-    let x475 = x27 * x473 + u3 * x265 + u4 * x189 + u5 * pr6;
-    let x476 = x35 * x168 + x189 * x475 - x246 * x474;
-    let x477 = x37 * x168 - x192 * x475 + x249 * x474;
-    let x478 = x33 * x168 - x475 * pr6 - x474 * pr5;
-    let x479 = x36 * x168 + x191 * x475 + x248 * x474;
-    let x480 = x168 * pr40 + x188 * x475 - x244 * x474;
-    let x481 = x168 * pr41 - x187 * x475 + x245 * x474;
-    let x482 = x28 * x475 + x27 * x474;
-    let x483 = x26 * x168 - x25 * x482;
-    let x484 = x25 * x168 + x26 * x482;
-    let x485 = u9 * (u11 + x25 * x484 + x26 * x483)
+                * (x4 * pr37 - u4 * x231 - x3 * (u5 * pr4 + u9 * pr7) - x231 * x454
+                    + x453 * pr4)) - x161 * x463 - x452 * x469;
+    let x471 = ih33 * x461 - ih31 * x462 + x161 * pr127 - x451 * x469;
+    let x472 = u9 + u10;
+    let x473 = u3 * x264 + u5 * pr5 - u4 * x242 - x28 * x472;
+    let x474 = x27 * x472 + u3 * x262 + u4 * x185 + u5 * pr6;
+    let x475 = x35 * x168 + x185 * x474 - x242 * x473;
+    let x476 = x37 * x168 - x188 * x474 + x245 * x473;
+    let x477 = x33 * x168 - x474 * pr6 - x473 * pr5;
+    let x478 = x36 * x168 + x187 * x474 + x244 * x473;
+    let x479 = x168 * pr40 + x184 * x474 - x240 * x473;
+    let x480 = x168 * pr41 - x183 * x474 + x241 * x473;
+    let x481 = x28 * x474 + x27 * x473;
+    let x482 = x26 * x168 - x25 * x481;
+    let x483 = x25 * x168 + x26 * x481;
+    let x484 = u9 * (u11 + x25 * x483 + x26 * x482)
         + u10 * (2.0 * u11 + x165 + x166 - x167);
-    let x486 = u3 * (u4 * x192 + x4 * x368 - x3 * x375 + x192 * x476 + x189 * x477)
-        + u5 * (x366 - x367 + x187 * x480 + x188 * x481) - u11 * x474
-        - u4 * (x399 + x400 - x401 + x479 * pr6 + x191 * x478) - x28 * x485;
-    let x487 = u4 * (x402 - x403 + x404 + x33 * x479 - x36 * x478)
-        + u9 * (x26 * x484 - x25 * x483) + u10 * x482
-        - u5 * (x369 + x370 + x480 * pr41 - x481 * pr40)
-        - u3 * (x4 * x371 + x3 * x376 + u4 * x37 + x37 * x476 - x35 * x477);
-    let x488 = ij33 * x168 + ij31 * x475;
-    let pr129 = ij22 * x474;
-    let x489 = ij11 * x486 + ij31 * x487 + x474 * x488 - x168 * pr129;
-    let x490 = x27 * x365;
-    let x491 = u11 * pr6;
-    let x492 = x27 * x371 - x33 * pr65;
-    let x493 = x21 * pr38 + x22 * x492;
-    let x494 = x22 * pr38 - x21 * x492;
-    let x495 = ij31 * x168 + ij11 * x475;
-    let x496 = ij22
-        * (u4 * (u5 * x248 - x5 * x493 - x6 * x494 - x479 * pr5 - x248 * x478)
-            + u11 * x475 - u5 * (x490 + x491 + x245 * x480 + x244 * x481)
+    let x485 = u3 * (u4 * x188 + x4 * x366 - x3 * x373 + x188 * x475 + x185 * x476)
+        + u5 * (x364 - x365 + x183 * x479 + x184 * x480) - u11 * x473
+        - u4 * (x398 + x399 - x400 + x478 * pr6 + x187 * x477) - x28 * x484;
+    let x486 = u4 * (x401 - x402 + x403 + x33 * x478 - x36 * x477)
+        + u9 * (x26 * x483 - x25 * x482) + u10 * x481
+        - u5 * (x367 + x368 + x479 * pr41 - x480 * pr40)
+        - u3 * (x4 * x369 + x3 * x374 + u4 * x37 + x37 * x475 - x35 * x476);
+    let x487 = ij33 * x168 + ij31 * x474;
+    let pr129 = ij22 * x473;
+    let x488 = ij11 * x485 + ij31 * x486 + x473 * x487 - x168 * pr129;
+    let x489 = x27 * x363;
+    let x490 = u11 * pr6;
+    let x491 = x27 * x369 - x33 * pr65;
+    let x492 = x21 * pr38 + x22 * x491;
+    let x493 = x22 * pr38 - x21 * x491;
+    let x494 = ij31 * x168 + ij11 * x474;
+    let x495 = ij22
+        * (u4 * (u5 * x244 - x5 * x492 - x6 * x493 - x478 * pr5 - x244 * x477)
+            + u11 * x474 - u5 * (x489 + x490 + x241 * x479 + x240 * x480)
             - u3
-                * (x4 * (x490 + x491) - x3 * (u5 * x246 + x6 * x493 - x5 * x494)
-                    + u4 * x249 + x246 * x477 + x249 * x476) - x27 * x485) + x168 * x495
-        - x475 * x488;
-    let x497 = ij31 * x486;
-    let x498 = ij33 * x487;
-    let x499 = x475 * pr129;
-    let x500 = x474 * x495;
-    let x501 = x497 + x498 + x499 - x500;
-    let x502 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x416
-        - ic33 * x418
-        - id11 * (x108 - u3 * (x417 + x6 * x422) + x423 * pr20 + x103 * x117) + x443
-        + x444 + x451;
-    let x503 = id22 * x421;
-    let x504 = x138 - x139 - x156 - x435 - x436 - x449;
-    let pr56 = if22 * x450;
-    let x505 = x140 - x141 + x442 + pr56;
-    let x506 = x27 * x489;
-    let x507 = x28 * x496;
-    let x508 = x4 * ir0 - x7 * x12 * ir0;
-    let x509 = x15 + x5 * x57;
-    let x510 = rr - x18 + x58;
-    let x511 = 2.0 * u7 + x102;
+                * (x4 * (x489 + x490) - x3 * (u5 * x242 + x6 * x492 - x5 * x493)
+                    + u4 * x245 + x242 * x476 + x245 * x475) - x27 * x484) + x168 * x494
+        - x474 * x487;
+    let x496 = ij31 * x485;
+    let x497 = ij33 * x486;
+    let x498 = x474 * pr129;
+    let x499 = x473 * x494;
+    let x500 = x496 + x497 + x498 - x499;
+    let x501 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x415
+        - ic33 * x417
+        - id11 * (x108 - u3 * (x416 + x6 * x421) + x422 * pr20 + x103 * x117) + x442
+        + x443 + x450;
+    let x502 = id22 * x420;
+    let x503 = x138 - x139 - x156 - x434 - x435 - x448;
+    let pr56 = if22 * x449;
+    let x504 = x140 - x141 + x441 + pr56;
+    let x505 = x27 * x488;
+    let x506 = x28 * x495;
+    let x507 = x4 * ir0 - x7 * x12 * ir0;
+    let x508 = x15 + x5 * x57;
+    let x509 = rr - x18 + x58;
+    let x510 = 2.0 * u7 + x102;
     let pr82 = u5.powi(2i32) * x6;
     let pr52 = u7 * x12;
-    let x512 = pr24 * pr82 + u4 * (x4 * (2.0 * x437 + x7 * x340) + x511 * pr24)
+    let x511 = pr24 * pr82 + u4 * (x4 * (2.0 * x436 + x7 * x338) + x510 * pr24)
         - u7 * (2.0 * (pr1 * pr12) - pr52);
-    let x513 = x4 * x438 + x323 * pr24;
-    let pr62 = x12.powi(2i32) * x441;
-    let x514 = x441 * ir0 + pr62 * ir0.powi(3i32);
-    let x515 = rf * (x7 * pr52 * ir0 + x8 * x514);
-    let x516 = x80 - x515;
-    let x517 = x8 * pr52 * ir0;
-    let x518 = x7 * x514;
+    let x512 = x4 * x437 + x320 * pr24;
+    let pr62 = x12.powi(2i32) * x440;
+    let x513 = x440 * ir0 + pr62 * ir0.powi(3i32);
+    let x514 = rf * (x7 * pr52 * ir0 + x8 * x513);
+    let x515 = x80 - x514;
+    let x516 = x8 * pr52 * ir0;
+    let x517 = x7 * x513;
+    let x518 = x57 * pr1;
     m[0usize] = x177;
     m[1usize] = 0.0;
-    m[2usize] = x205;
-    m[3usize] = x218;
-    m[4usize] = x232;
+    m[2usize] = x201;
+    m[3usize] = x214;
+    m[4usize] = x228;
     m[5usize] = 0.0;
-    m[6usize] = x234;
+    m[6usize] = x230;
     m[7usize] = 0.0;
-    m[8usize] = x239;
-    m[9usize] = x243;
-    m[10usize] = x250;
+    m[8usize] = x235;
+    m[9usize] = x239;
+    m[10usize] = x246;
     m[11usize] = 0.0;
     m[12usize] = x177;
-    m[13usize] = x251;
-    m[14usize] = x252;
-    m[15usize] = x253;
+    m[13usize] = x247;
+    m[14usize] = x248;
+    m[15usize] = x249;
     m[16usize] = 0.0;
-    m[17usize] = x254;
+    m[17usize] = x250;
     m[18usize] = 0.0;
-    m[19usize] = x255;
-    m[20usize] = x256;
-    m[21usize] = x257;
-    m[22usize] = x205;
-    m[23usize] = x251;
+    m[19usize] = x251;
+    m[20usize] = x252;
+    m[21usize] = x253;
+    m[22usize] = x201;
+    m[23usize] = x247;
     m[24usize] = x10 * x146 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x147 + x148 + if11 * pr44 - x259) - x178 * pr96 + id11 * x3
-                + x30 * x262) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x199.powi(2i32) + x258)
-        + mf * (x86 + x204.powi(2i32)) + mh * (x186.powi(2i32) + x183.powi(2i32))
-        + mj * (x198.powi(2i32) + x190.powi(2i32)) + ih22 * x263.powi(2i32) + x265 * x266
-        + ij22 * x267.powi(2i32) + x38 * x269 - x260 * x264;
-    m[25usize] = x271;
-    m[26usize] = x273;
+            * (x5 * (x147 + x148 + if11 * pr44 - x255) - x256 * pr96 + id11 * x3
+                + x30 * x259) + x4.powi(2i32) * (ic22 + id22 + x68)
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x195.powi(2i32) + x254)
+        + mf * (x86 + x200.powi(2i32)) + mh * (x182.powi(2i32) + x179.powi(2i32))
+        + mj * (x194.powi(2i32) + x186.powi(2i32)) + ih22 * x260.powi(2i32) + x262 * x263
+        + ij22 * x264.powi(2i32) + x38 * x266 - x257 * x261;
+    m[25usize] = x268;
+    m[26usize] = x270;
     m[27usize] = x119;
-    m[28usize] = x275;
+    m[28usize] = x272;
     m[29usize] = x158;
-    m[30usize] = x278;
-    m[31usize] = x279;
-    m[32usize] = x280;
-    m[33usize] = x218;
-    m[34usize] = x252;
-    m[35usize] = x271;
+    m[30usize] = x275;
+    m[31usize] = x276;
+    m[32usize] = x277;
+    m[33usize] = x214;
+    m[34usize] = x248;
+    m[35usize] = x268;
     let pr131 = x24.powi(2i32) * x30.powi(2i32);
     m[36usize] = id11 + mc * x64.powi(2i32) + x68
         + x5
-            * (ic11 * x5 + x115 + x7 * (x149 + x150)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x286))
+            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x283)
+                + x7 * (x149 + x150))
         + x6 * (x116 + ic33 * x6 + x151 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x207.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x209.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x212.powi(2i32))
-        + mj * (x214.powi(2i32) + x215.powi(2i32)) + x29 * (x163 - x281) + ih22 * pr131
-        + x189 * x283 + ij22 * x246.powi(2i32) + x35 * x285 - (x164 - x282) * pr3;
-    m[37usize] = x287;
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x203.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x205.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x208.powi(2i32))
+        + mj * (x210.powi(2i32) + x211.powi(2i32)) + x29 * (x163 - x278) + ih22 * pr131
+        + x185 * x280 + ij22 * x242.powi(2i32) + x35 * x282 - (x164 - x279) * pr3;
+    m[37usize] = x284;
     m[38usize] = 0.0;
-    m[39usize] = x288;
+    m[39usize] = x285;
     m[40usize] = x159;
-    m[41usize] = x291;
-    m[42usize] = x292;
-    m[43usize] = x293;
-    m[44usize] = x232;
-    m[45usize] = x253;
-    m[46usize] = x273;
-    m[47usize] = x287;
+    m[41usize] = x288;
+    m[42usize] = x289;
+    m[43usize] = x290;
+    m[44usize] = x228;
+    m[45usize] = x249;
+    m[46usize] = x270;
+    m[47usize] = x284;
     let pr133 = x27.powi(2i32) * x34.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x286
-        + x8.powi(2i32) * (ie11 + if11) + me * (x258 + x219.powi(2i32))
-        + mh * (x223.powi(2i32) + x224.powi(2i32))
-        + mj * (x230.powi(2i32) + x231.powi(2i32)) + ij22 * pr133 - x294 * pr6
-        + x33 * (x171 - x295);
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x283
+        + x8.powi(2i32) * (ie11 + if11) + me * (x254 + x215.powi(2i32))
+        + mh * (x219.powi(2i32) + x220.powi(2i32))
+        + mj * (x226.powi(2i32) + x227.powi(2i32)) + ij22 * pr133 - x291 * pr6
+        + x33 * (x171 - x292);
     m[49usize] = id22;
-    m[50usize] = x296;
+    m[50usize] = x293;
     m[51usize] = x160;
-    m[52usize] = x299;
-    m[53usize] = x300;
-    m[54usize] = x301;
+    m[52usize] = x296;
+    m[53usize] = x297;
+    m[54usize] = x298;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
     m[57usize] = x119;
@@ -3580,11 +3580,11 @@ pub fn state_terms(
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x234;
-    m[67usize] = x254;
-    m[68usize] = x275;
-    m[69usize] = x288;
-    m[70usize] = x296;
+    m[66usize] = x230;
+    m[67usize] = x250;
+    m[68usize] = x272;
+    m[69usize] = x285;
+    m[70usize] = x293;
     m[71usize] = 0.0;
     m[72usize] = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
@@ -3602,105 +3602,105 @@ pub fn state_terms(
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x239;
-    m[89usize] = x255;
-    m[90usize] = x278;
-    m[91usize] = x291;
-    m[92usize] = x299;
+    m[88usize] = x235;
+    m[89usize] = x251;
+    m[90usize] = x275;
+    m[91usize] = x288;
+    m[92usize] = x296;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
     m[96usize] = ih11 + x173 + x174
         + l6.powi(2i32) * mh * (x23.powi(2i32) + pr131 + x24.powi(2i32) * x29.powi(2i32))
-        + mj * (x92.powi(2i32) + x236.powi(2i32) + x237.powi(2i32));
-    m[97usize] = x302;
-    m[98usize] = x303;
-    m[99usize] = x243;
-    m[100usize] = x256;
-    m[101usize] = x279;
-    m[102usize] = x292;
-    m[103usize] = x300;
+        + mj * (x92.powi(2i32) + x232.powi(2i32) + x233.powi(2i32));
+    m[97usize] = x299;
+    m[98usize] = x300;
+    m[99usize] = x239;
+    m[100usize] = x252;
+    m[101usize] = x276;
+    m[102usize] = x289;
+    m[103usize] = x297;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x302;
+    m[107usize] = x299;
     m[108usize] = x173 + x174
-        + mj * (x97.powi(2i32) + x240.powi(2i32) + x241.powi(2i32));
-    m[109usize] = x304;
-    m[110usize] = x250;
-    m[111usize] = x257;
-    m[112usize] = x280;
-    m[113usize] = x293;
-    m[114usize] = x301;
+        + mj * (x97.powi(2i32) + x236.powi(2i32) + x237.powi(2i32));
+    m[109usize] = x301;
+    m[110usize] = x246;
+    m[111usize] = x253;
+    m[112usize] = x277;
+    m[113usize] = x290;
+    m[114usize] = x298;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x303;
-    m[119usize] = x304;
+    m[118usize] = x300;
+    m[119usize] = x301;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj * x247.powi(2i32)
-            * (x246.powi(2i32) + pr133 + x248.powi(2i32));
+        + l7.powi(2i32) * mj * x243.powi(2i32)
+            * (x242.powi(2i32) + pr133 + x244.powi(2i32));
     let pr73 = u3 * rr;
     let pr134 = pr10 * pr73;
-    let pr87 = rr * x310;
-    f[0usize] = -(mc * (x1 * x309 - x0 * x307) - md * (2.0 * (x0 * pr134) - pr17 * pr87)
-        + me * (x1 * x334 - x0 * x331) + mf * (x1 * x342 - x0 * x339)
-        - mh * (x1 * x364 + x0 * x353) - mj * (x1 * x409 + x0 * x397));
-    f[1usize] = md * (2.0 * (x1 * pr134) + pr16 * pr87) - mh * (x0 * x364 - x1 * x353)
-        - mj * (x0 * x409 - x1 * x397) + mc * (x1 * x307 + x0 * x309)
-        + me * (x1 * x331 + x0 * x334) + mf * (x1 * x339 + x0 * x342);
+    let pr87 = rr * x307;
+    f[0usize] = -(mc * (x1 * x306 - x0 * x304) - md * (2.0 * (x0 * pr134) - pr17 * pr87)
+        + me * (x1 * x331 - x0 * x328) + mf * (x1 * x340 - x0 * x337)
+        - mh * (x1 * x362 + x0 * x351) - mj * (x1 * x408 + x0 * x396));
+    f[1usize] = md * (2.0 * (x1 * pr134) + pr16 * pr87) - mh * (x0 * x362 - x1 * x351)
+        - mj * (x0 * x408 - x1 * x396) + mc * (x1 * x304 + x0 * x306)
+        + me * (x1 * x328 + x0 * x331) + mf * (x1 * x337 + x0 * x340);
     f[2usize] = -(x3
-        * (x30 * x469 + 2.0 * (u4 * pr23 * pr88)
-            - x6 * (x111 - x112 - x118 + x419 + x420 + x424) - x5 * x502)
-        + x4 * (x113 + x114 - ic22 * x421 - x503)
-        + mc * (x4 * x64 * x307 + x308 * pr57 - x60 * pr105)
-        + me * (x199 * x331 - x317 * pr104 - x333 * pr60)
-        + mf * (x204 * x339 - x338 * pr103 - x341 * pr58)
-        + mh * (x186 * x353 - x362 * pr59 - x363 * pr45)
-        + x10 * (x138 - x139 - x435 - x436) + x12 * (x140 - x141 + x442) + x12 * pr56
-        + x263 * x471 + x265 * x489 + x267 * x496 + x38 * x501
-        - mj * (x408 * pr26 + x198 * x397 - x407 * pr33) - x10 * (x156 + x449)
-        - x260 * x472);
+        * (x30 * x468 + 2.0 * (u4 * pr23 * pr88)
+            - x6 * (x111 - x112 - x118 + x418 + x419 + x423) - x5 * x501)
+        + x4 * (x113 + x114 - ic22 * x420 - x502)
+        + mc * (x4 * x64 * x304 + x305 * pr57 - x60 * pr105)
+        + me * (x195 * x328 - x314 * pr104 - x330 * pr60)
+        + mf * (x200 * x337 - x335 * pr103 - x339 * pr58)
+        + mh * (x182 * x351 - x360 * pr59 - x361 * pr45)
+        + x10 * (x138 - x139 - x434 - x435) + x12 * (x140 - x141 + x441) + x12 * pr56
+        + x260 * x470 + x262 * x488 + x264 * x495 + x38 * x500
+        - mj * (x407 * pr26 + x194 * x396 - x406 * pr33) - x10 * (x156 + x448)
+        - x257 * x471);
     f[3usize] = t4
         + g
-            * (x4 * x217 + me * (x4 * x207 + x3 * pr9) + mf * (x3 * pr11 + x4 * x209)
-                + mj * (x4 * x214 - x3 * x215) - mh * (x3 * pr19 - x4 * x212))
-        + x6 * x502 - x308 * pr55 - x3 * (u4.powi(2i32) * pr54 - x310 * pr54) * pr43
-        - me * (x317 * pr9 - x207 * x333) - mf * (x338 * pr11 - x209 * x341)
-        - mh * (x212 * x362 + x363 * pr19) - mj * (x215 * x408 - x214 * x407)
-        - x29 * x469 - x189 * x489 - x35 * x501 + x471 * pr4 + x472 * pr3 + x246 * x496
-        - x5 * (x111 - x112 - x118 + x419 + x420 + x424 - x8 * x505 + x7 * x504);
-    f[4usize] = -(x113 + x114 - x272 * x421 - mc * (x63 * x307 + x60 * x306)
-        - me * (x219 * x331 + x201 * x317) - mf * (x83 * x339 + x85 * x338)
-        - mh * (x223 * x353 - x224 * x363) - mj * (x230 * x397 + x231 * x408)
-        + x23 * x471 - x24 * x472 + x489 * pr6 + x496 * pr5 - x33 * x501 + x8 * x504
-        + x7 * x505
-        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x224));
-    f[5usize] = t6 + x503;
+            * (x4 * x213 + me * (x4 * x203 + x3 * pr9) + mf * (x3 * pr11 + x4 * x205)
+                + mj * (x4 * x210 - x3 * x211) - mh * (x3 * pr19 - x4 * x208))
+        + x6 * x501 - x305 * pr55 - x3 * (u4.powi(2i32) * pr54 - x307 * pr54) * pr43
+        - me * (x314 * pr9 - x203 * x330) - mf * (x335 * pr11 - x205 * x339)
+        - mh * (x208 * x360 + x361 * pr19) - mj * (x211 * x407 - x210 * x406)
+        - x29 * x468 - x185 * x488 - x35 * x500 + x470 * pr4 + x471 * pr3 + x242 * x495
+        - x5 * (x111 - x112 - x118 + x418 + x419 + x423 - x8 * x504 + x7 * x503);
+    f[4usize] = -(x113 + x114 - x269 * x420 - mc * (x63 * x304 + x60 * x303)
+        - me * (x215 * x328 + x197 * x314) - mf * (x83 * x337 + x85 * x335)
+        - mh * (x219 * x351 - x220 * x361) - mj * (x226 * x396 + x227 * x407)
+        + x23 * x470 - x24 * x471 + x488 * pr6 + x495 * pr5 - x33 * x500 + x8 * x503
+        + x7 * x504
+        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x220));
+    f[5usize] = t6 + x502;
     let pr89 = d3 * x12;
-    f[6usize] = t7 - x142 + x143 - x157 + x443 + x444 + x451
-        - mf * (d3 * (x8 * (x5 * x339 + x6 * x338) - x7 * x341) - g * pr89)
-        - me * (x8 * (x331 * pr61 + x6 * x76 * x317) - x333 * pr36 - g * x12 * x76);
+    f[6usize] = t7 - x142 + x143 - x157 + x442 + x443 + x450
+        - mf * (d3 * (x8 * (x5 * x337 + x6 * x335) - x7 * x339) - g * pr89)
+        - me * (x8 * (x328 * pr61 + x6 * x76 * x314) - x330 * pr36 - g * x12 * x76);
     f[7usize] = -pr56;
-    f[8usize] = t9 - x465 + x466 - x467 - x468
-        - (x363 * pr8 - x23 * x362 - x353 * pr4) * pr18
-        + mj * (x237 * x408 - x236 * x397 - x92 * x407) - x506 + x507
+    f[8usize] = t9 - x464 + x465 - x466 - x467
+        - (x361 * pr8 - x23 * x360 - x351 * pr4) * pr18
+        + mj * (x233 * x407 - x232 * x396 - x92 * x406) - x505 + x506
         - d5.powi(2i32) * x23
             * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
-        - g * (x263 * pr18 + mj * (x89 * x263 + x41 * x260));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x506
-        + x507
+        - g * (x260 * pr18 + mj * (x89 * x260 + x41 * x257));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x505
+        + x506
         + mj
-            * (x240 * x397 + x241 * x408 - x97 * x407
-                + g * (x38 * pr14 - l8 * (x4 * x34 + x3 * x66) - x263 * pr39));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x497
-        - x498 - x499 + x500
-        - mj * ((x248 * x408 + x407 * pr5 - x246 * x397) * pr0 + g * x267 * pr0);
+            * (x236 * x396 + x237 * x407 - x97 * x406
+                + g * (x38 * pr14 - l8 * (x4 * x34 + x3 * x66) - x260 * pr39));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x496
+        - x497 - x498 + x499
+        - mj * ((x244 * x407 + x406 * pr5 - x242 * x396) * pr0 + g * x264 * pr0);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr110 = x11 * x12;
-    b[3usize] = x16 + x203
+    b[3usize] = x16 + x199
         - rf
             * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -3745,64 +3745,64 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x16 - x11 * pr53 * ir0 + x203);
+    b[35usize] = -(x16 - x11 * pr53 * ir0 + x199);
     b[36usize] = 0.0;
     b[37usize] = x18 + rf * x3 * ir0 - x58;
     b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x19 + rf * x508));
+    b[39usize] = -(x5 * (x19 + rf * x507));
     b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x509;
-    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x510);
-    b[48usize] = x4 * x509;
+    b[46usize] = x508;
+    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x509);
+    b[48usize] = x4 * x508;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[51usize] = rf * pr27 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
-    let pr112 = x12.powi(2i32) * x441.powi(2i32);
-    let pr111 = x12 * x512;
+    let pr112 = x12.powi(2i32) * x440.powi(2i32);
+    let pr111 = x12 * x511;
     bias[0usize] = d3
-        * (pr12 * pr82 + u4 * (x4 * (2.0 * x320 - x8 * x340) + x511 * pr12)
+        * (pr12 * pr82 + u4 * (x4 * (2.0 * x317 - x8 * x338) + x510 * pr12)
             + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x328 + (2.0 * x14 + 2.0 * x15) * pr31)
+        + u4 * (x325 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x441.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
+            * (x440.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
                 - 5.0 * (pr112 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x441.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x441.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
-                + x12.powi(3i32) * x512 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
+                - 3.0 * (x12.powi(4i32) * x440.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x440.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
+                + x12.powi(3i32) * x511 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
     bias[1usize] = u3 * (x53 - x54);
     bias[2usize] = -(u3 * (x51 + x52));
-    let pr28 = x12 * x441;
+    let pr28 = x12 * x440;
     bias[3usize] = -(pr35 * pr86
         + rf
             * (u7
-                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x517 - x518)
-                    - x508 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr28 * ir0.powi(3i32) - x513 * ir0)
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x516 - x517)
+                    - x507 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3i32) - x512 * ir0)
                 - u3
-                    * (x11 * x441 * ir0 + x11 * pr62 * ir0.powi(3i32)
-                        - x12 * x513 * ir0)) + u5 * (x181 + x6 * (x74 - x80))
-        - x516 * pr2 - u3 * (x53 - x54 - x328 - x329 - x330));
+                    * (x11 * x440 * ir0 + x11 * pr62 * ir0.powi(3i32)
+                        - x12 * x512 * ir0)) + u5 * (x6 * (x74 - x80) + x518)
+        - x515 * pr2 - u3 * (x53 - x54 - x325 - x326 - x327));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0))
-                + x6 * pr28 * ir0.powi(3i32) - x12 * x325 * ir0 - x9 * x441 * ir0
+                + x6 * pr28 * ir0.powi(3i32) - x12 * x322 * ir0 - x9 * x440 * ir0
                 - x9 * pr62 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr2 * ir0 - x5 * x514)
+                * (u3 * (x12 * pr2 * ir0 - x5 * x513)
                     - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
-            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x313)
+            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x310)
         + x4
-            * (u4 * (x79 + rf * (x517 - x518)) + u4.powi(2i32) * x510 + x516 * pr1
-                - u5 * (x55 - x57 * pr2)) + x513 * pr51
-        - x3 * (u4 * (x181 + x6 * (x74 - x80 + x515)) + u4 * (x78 + x181 - u4 * x59)));
+            * (u4 * (x79 + rf * (x516 - x517)) + u4.powi(2i32) * x509 + x515 * pr1
+                - u5 * (x55 - x57 * pr2)) + x512 * pr51
+        - x3 * (u4 * (x518 + x6 * (x74 - x80 + x514)) + u4 * (x78 + x518 - u4 * x59)));
 }
 /// The named outputs of `INFO.outputs` at a state. 1230 operations.
 #[inline(never)]
@@ -3961,88 +3961,88 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x72 = ij11 * x22.powi(2i32);
     let x73 = ij22 * x23.powi(2i32);
     let x74 = mc + md + me + mf + mh + mj;
-    let x75 = x56 - ic11 * x5;
     let pr1 = x18 * x25;
-    let x76 = x26 - l5 * x24 + l6 * pr1;
+    let x75 = x26 - l5 * x24 + l6 * pr1;
     let pr17 = x18 * x24;
-    let x77 = x2 * x19 + x3 * pr17;
-    let x78 = l6 * x77;
-    let x79 = x3 * (rr - x27 - x34) - x78;
+    let x76 = x2 * x19 + x3 * pr17;
+    let x77 = l6 * x76;
+    let x78 = x3 * (rr - x27 - x34) - x77;
     let pr22 = x17 * x28;
-    let x80 = x16 * x22 - x23 * pr22;
+    let x79 = x16 * x22 - x23 * pr22;
     let pr21 = x16 * x28;
-    let x81 = x17 * x22 + x23 * pr21;
-    let x82 = x4 * x80 + x5 * x81;
-    let x83 = x26 - l8 * x30 + d5 * pr1 - l7 * x82;
-    let x84 = x4 * x81 - x5 * x80;
-    let x85 = d5 * x77;
-    let x86 = rr - x27;
+    let x80 = x17 * x22 + x23 * pr21;
+    let x81 = x4 * x79 + x5 * x80;
+    let x82 = x26 - l8 * x30 + d5 * pr1 - l7 * x81;
+    let x83 = x4 * x80 - x5 * x79;
+    let x84 = d5 * x76;
+    let x85 = rr - x27;
     let pr2 = x23 * x29;
-    let x87 = l8 * (x2 * x28 + x3 * x31) + x85 - x3 * x86 - l7 * (x2 * pr2 - x3 * x84)
-        + bfr01 * (x78 - x85 + x35 * x77);
-    let x88 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
+    let x86 = l8 * (x2 * x28 + x3 * x31) + x84 - x3 * x85 - l7 * (x2 * pr2 - x3 * x83)
+        + bfr01 * (x77 - x84 + x35 * x76);
+    let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
     let pr52 = x6 * x44;
-    let x89 = d1 + pr52;
-    let x90 = x5 * x43 + x4 * x89;
-    let x91 = x13 + x3 * (rr + x14 - x15);
-    let x92 = x5 * x89;
-    let x93 = rr - x45 + x92;
-    let pr40 = x2 * x93;
-    let x94 = x44 * pr5 - pr40;
-    let x95 = rr - x15 + x47;
+    let x88 = d1 + pr52;
+    let x89 = x5 * x43 + x4 * x88;
+    let x90 = x13 + x3 * (rr + x14 - x15);
+    let x91 = x5 * x88;
+    let x92 = rr - x45 + x91;
+    let pr40 = x2 * x92;
+    let x93 = x44 * pr5 - pr40;
+    let x94 = rr - x15 + x47;
     let pr32 = d3 * pr5;
-    let pr41 = x2 * x95;
-    let x96 = pr32 - pr41;
-    let x97 = rr - x27 - x34 - l6 * pr17;
+    let pr41 = x2 * x94;
+    let x95 = pr32 - pr41;
+    let x96 = rr - x27 - x34 - l6 * pr17;
     let pr27 = x3 * x19;
     let pr54 = l6 * pr27;
-    let pr42 = x2 * x97;
-    let x98 = pr54 + pr42;
-    let x99 = rr - x27 - l8 * x31 - d5 * pr17 - l7 * x84;
-    let x100 = d5 * x19 + l8 * x28 - l7 * pr2;
-    let x101 = x2 * x99 + x3 * x100;
+    let pr42 = x2 * x96;
+    let x97 = pr54 + pr42;
+    let x98 = rr - x27 - l8 * x31 - d5 * pr17 - l7 * x83;
+    let x99 = d5 * x19 + l8 * x28 - l7 * pr2;
+    let x100 = x2 * x98 + x3 * x99;
     let pr33 = mc * x40;
     let pr19 = rr * md;
-    let x102 = pr33 + pr19;
-    let x103 = x45 - x92;
-    let x104 = d4 + l6 * x18;
-    let x105 = l5 * x17 + x16 * x104;
-    let x106 = l5 * x16 - x17 * x104;
-    let x107 = x4 * x105 - x5 * x106;
-    let x108 = x5 * x105 + x4 * x106;
-    let x109 = d4 + d5 * x18 + x53;
-    let x110 = x16 * x109 + l7 * x81;
-    let x111 = x17 * x109 - l7 * x80;
-    let x112 = x4 * x110 + x5 * x111;
-    let x113 = x4 * x111 - x5 * x110;
-    let x114 = x44 * pr51 - x44 * pr12;
+    let x101 = pr33 + pr19;
+    let x102 = x45 - x91;
+    let x103 = d4 + l6 * x18;
+    let x104 = l5 * x17 + x16 * x103;
+    let x105 = l5 * x16 - x17 * x103;
+    let x106 = x4 * x104 - x5 * x105;
+    let x107 = x5 * x104 + x4 * x105;
+    let x108 = d4 + d5 * x18 + x53;
+    let x109 = x16 * x108 + l7 * x80;
+    let x110 = x17 * x108 - l7 * x79;
+    let x111 = x4 * x109 + x5 * x110;
+    let x112 = x4 * x110 - x5 * x109;
+    let x113 = x44 * pr51 - x44 * pr12;
     let pr39 = x2 * x18;
     let pr10 = x19 * x24;
-    let x115 = pr39 - x3 * pr10;
+    let x114 = pr39 - x3 * pr10;
     let pr7 = x19 * x25;
-    let x116 = x33 * pr1 - x51 * pr7;
-    let x117 = x33 * pr17 - x51 * pr10;
-    let x118 = x2 * x52 + x3 * x117;
-    let x119 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
-    let x120 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
-    let x121 = x2 * x54 + x3 * x120;
-    let x122 = x17 * x23 - x22 * pr21;
-    let x123 = x16 * x23 + x22 * pr22;
-    let x124 = x4 * x123 + x5 * x122;
-    let x125 = bfr01 - 1.0;
-    let x126 = x5 * x123 - x4 * x122;
+    let x115 = x33 * pr1 - x51 * pr7;
+    let x116 = x33 * pr17 - x51 * pr10;
+    let x117 = x2 * x52 + x3 * x116;
+    let x118 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
+    let x119 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
+    let x120 = x2 * x54 + x3 * x119;
+    let x121 = x17 * x23 - x22 * pr21;
+    let x122 = x16 * x23 + x22 * pr22;
+    let x123 = x4 * x122 + x5 * x121;
+    let x124 = bfr01 - 1.0;
+    let x125 = x5 * x122 - x4 * x121;
     let pr0 = x22 * x29;
-    let x127 = x3 * x126 - x2 * pr0;
-    let x128 = x90.powi(2i32);
-    let x129 = x2 * (x55 - ic33 * x4);
+    let x126 = x3 * x125 - x2 * pr0;
+    let x127 = x89.powi(2i32);
+    let x128 = x2 * (x55 - ic33 * x4);
+    let x129 = x56 - ic11 * x5;
     let x130 = pr27 - x2 * pr17;
     let x131 = ih31 * x130;
     let x132 = x65 - x131;
     let x133 = x3 * x18 + x2 * pr10;
     let x134 = ih31 * pr25 - ih33 * x130;
-    let x135 = x3 * pr2 + x2 * x84;
+    let x135 = x3 * pr2 + x2 * x83;
     let x136 = ij31 * x32 + ij11 * x135;
-    let x137 = x3 * pr0 + x2 * x126;
+    let x137 = x3 * pr0 + x2 * x125;
     let x138 = ij31 * x135;
     let x139 = x68 + x138;
     let x140 = ie22 * x11 + if22 * x11;
@@ -4052,40 +4052,40 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x143 = x137 * pr29;
     let x144 = ih31 * pr1;
     let x145 = ih33 * pr1;
-    let x146 = ij31 * x30 + ij11 * x82;
-    let x147 = ij31 * x82;
+    let x146 = ij31 * x30 + ij11 * x81;
+    let x147 = ij31 * x81;
     let x148 = x69 + x147;
     let x149 = ie22 + if22;
     let x150 = x22 * x146;
-    let x151 = x124 * pr29;
+    let x151 = x123 * pr29;
     let x152 = ij31 * x28 - ij11 * pr2;
     let x153 = ij31 * pr2;
     let x154 = pr0 * pr29;
     let x155 = x22 * x152;
-    let x156 = x2 * x86;
+    let x156 = x2 * x85;
     let x157 = x2 * (x14 - x15);
     let pr31 = u6 * id22;
     let pr23 = u8 * if22;
-    let pr18 = x44 * x90;
-    let pr20 = x2 * x83;
-    let pr13 = x3 * x83;
+    let pr18 = x44 * x89;
+    let pr20 = x2 * x82;
+    let pr13 = x3 * x82;
     let pr57 = ih22 * x133;
-    let pr58 = ij22 * x124;
-    let pr44 = x3 * x76;
+    let pr58 = ij22 * x123;
+    let pr44 = x3 * x75;
     let pr47 = x4 * x44;
     let pr8 = d3 * mf;
     let pr9 = l6 * mh;
-    let pr6 = l7 * x125;
+    let pr6 = l7 * x124;
     let pr16 = mj * pr6;
     let pr3 = x0 * x3;
     let pr4 = x1 * x3;
     let pr34 = me * x7;
     let pr60 = x22.powi(2i32) * x29.powi(2i32);
-    let pr35 = me * x94;
-    let pr36 = mf * x96;
-    let pr55 = mh * x98;
-    let pr56 = mj * x101;
-    let pr43 = x2 * x102;
+    let pr35 = me * x93;
+    let pr36 = mf * x95;
+    let pr55 = mh * x97;
+    let pr56 = mj * x100;
+    let pr43 = x2 * x101;
     let pr59 = x19.powi(2i32) * x25.powi(2i32);
     let pr48 = x5 * x7.powi(2i32);
     let pr14 = x4 * x7;
@@ -4103,82 +4103,82 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x60 + x61 + if11 * pr11 - x129) - x75 * pr24
+                                * (x4 * (x60 + x61 + if11 * pr11 - x128) - x129 * pr24
                                     + id11 * x2 + x25 * x132)
                             + x3.powi(2i32) * (ic22 + id22 + x42)
                             + mc * (x41 + x3.powi(2i32) * x40.powi(2i32))
-                            + me * (x88.powi(2i32) + x128) + mf * (x50 + x91.powi(2i32))
-                            + mh * (x79.powi(2i32) + x76.powi(2i32))
-                            + mj * (x87.powi(2i32) + x83.powi(2i32))
+                            + me * (x87.powi(2i32) + x127) + mf * (x50 + x90.powi(2i32))
+                            + mh * (x78.powi(2i32) + x75.powi(2i32))
+                            + mj * (x86.powi(2i32) + x82.powi(2i32))
                             + ih22 * x133.powi(2i32) + x135 * x136
                             + ij22 * x137.powi(2i32) + x32 * x139 - x130 * x134))
                 + u4
                     * (x2 * x36 * pr33
                         + x4
-                            * (x6 * x59 + x2 * x75 + if11 * (pr24 + x6 * x9) - x7 * x140)
-                        + x5 * (x60 + x61 - x129) + me * (x90 * pr40 - pr5 * pr18)
-                        + mf * (x49 * pr41 - x49 * pr32) + x24 * x132 + x82 * x136
-                        + x30 * x139 - mh * (x76 * pr42 + x76 * pr54)
-                        - mj * (x99 * pr20 + x100 * pr13) - pr7 * pr57 - x134 * pr1
-                        - x137 * pr58)
+                            * (x2 * x129 + if11 * (pr24 + x6 * x9) + x6 * x59
+                                - x7 * x140) + x5 * (x60 + x61 - x128)
+                        + me * (x89 * pr40 - pr5 * pr18) + mf * (x49 * pr41 - x49 * pr32)
+                        + x24 * x132 + x81 * x136 + x30 * x139
+                        - mh * (x75 * pr42 + x75 * pr54) - mj * (x98 * pr20 + x99 * pr13)
+                        - pr7 * pr57 - x134 * pr1 - x137 * pr58)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
                         + mc * (x3 * x36.powi(2i32) - x3 * x39 * x40)
-                        + me * (x3 * x90.powi(2i32) - x88 * x103)
-                        + mf * (x3 * x49.powi(2i32) - x48 * x91)
-                        + mj * (x113 * pr13 + x87 * x112) + x18 * pr57 - x19 * x134
+                        + me * (x3 * x89.powi(2i32) - x87 * x102)
+                        + mf * (x3 * x49.powi(2i32) - x48 * x90)
+                        + mj * (x112 * pr13 + x86 * x111) + x18 * pr57 - x19 * x134
                         + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
-                        - mh * (x79 * x107 + x108 * pr44))
+                        - mh * (x78 * x106 + x107 * pr44))
                 + u7
                     * (x60 + x141 * pr11
-                        + me * (x7 * (x88 * pr47 - pr18 * pr26) + pr12 * pr18)
-                        + (x7 * (x4 * x91 - x49 * pr26) + x49 * pr12) * pr8)
+                        + me * (x7 * (x87 * pr47 - pr18 * pr26) + pr12 * pr18)
+                        + (x7 * (x4 * x90 - x49 * pr26) + x49 * pr12) * pr8)
                 + u9
-                    * (x65 - x131 + (x76 * pr39 - pr10 * pr44 - x79 * pr7) * pr9
-                        + mj * (x52 * pr20 + x117 * pr13 - x87 * x116) + x142 - x143)
-                + u10 * (x142 - x143 + mj * (x87 * x119 + x54 * pr20 + x120 * pr13))
-                + u11 * (x68 + x138 - (x126 * pr13 - x87 * x124 - pr0 * pr20) * pr16)
+                    * (x65 - x131 + (x75 * pr39 - pr10 * pr44 - x78 * pr7) * pr9
+                        + mj * (x52 * pr20 + x116 * pr13 - x86 * x115) + x142 - x143)
+                + u10 * (x142 - x143 + mj * (x86 * x118 + x54 * pr20 + x119 * pr13))
+                + u11 * (x68 + x138 - (x125 * pr13 - x86 * x123 - pr0 * pr20) * pr16)
                 - u1
-                    * (pr3 * pr19 - mh * (x1 * x76 - x0 * x79)
-                        - mj * (x1 * x83 + x0 * x87) + mc * (x1 * x36 + x40 * pr3)
-                        + me * (x0 * x88 + x1 * x90) + mf * (x1 * x49 + x0 * x91))
+                    * (pr3 * pr19 - mh * (x1 * x75 - x0 * x78)
+                        - mj * (x1 * x82 + x0 * x86) + mc * (x1 * x36 + x40 * pr3)
+                        + me * (x0 * x87 + x1 * x89) + mf * (x0 * x90 + x1 * x49))
                 - u2
                     * (pr4 * pr19 - mc * (x0 * x36 - x40 * pr4)
-                        - me * (x0 * x90 - x1 * x88) - mf * (x0 * x49 - x1 * x91)
-                        + mh * (x1 * x79 + x0 * x76) + mj * (x0 * x83 - x1 * x87)))
+                        - me * (x0 * x89 - x1 * x87) - mf * (x0 * x49 - x1 * x90)
+                        + mh * (x1 * x78 + x0 * x75) + mj * (x0 * x82 - x1 * x86)))
         + u5
             * (pr31 + x6 * pr23
                 + u1
                     * (mc * (x0 * x39 - x36 * pr4) + mf * (x0 * x48 - x49 * pr4)
-                        + me * (x0 * x103 - x90 * pr4) + mh * (x0 * x107 - x108 * pr4)
-                        + mj * (x0 * x112 + x113 * pr4))
+                        + me * (x0 * x102 - x89 * pr4) + mh * (x0 * x106 - x107 * pr4)
+                        + mj * (x0 * x111 + x112 * pr4))
                 + u2
                     * (mc * (x1 * x39 + x36 * pr3) + mf * (x1 * x48 + x49 * pr3)
-                        + me * (x1 * x103 + x90 * pr3) + mh * (x1 * x107 + x108 * pr3)
-                        + mj * (x1 * x112 - x113 * pr3))
+                        + me * (x1 * x102 + x89 * pr3) + mh * (x1 * x106 + x107 * pr3)
+                        + mj * (x1 * x111 - x112 * pr3))
                 + u4
                     * (x7 * (x62 + x63 - x49 * pr8 - (ie22 - if11 + if22) * pr28)
-                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x100 * x113
+                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x99 * x112
                         - ih22 * x19 * pr1 - pr0 * pr58
-                        - x19 * (x67 - x145 - x108 * pr9))
+                        - x19 * (x67 - x145 - x107 * pr9))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x41 + x39.powi(2i32))
                             + mf * (x48.powi(2i32) + x50) + ih22 * x18.powi(2i32)
                             + ih33 * x19.powi(2i32) + x6.powi(2i32) * x149
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x128 + x103.powi(2i32))
-                            + mh * (x107.powi(2i32) + x108.powi(2i32))
-                            + mj * (x112.powi(2i32) + x113.powi(2i32)) + ij22 * pr60
+                            + me * (x127 + x102.powi(2i32))
+                            + mh * (x106.powi(2i32) + x107.powi(2i32))
+                            + mj * (x111.powi(2i32) + x112.powi(2i32)) + ij22 * pr60
                             - x152 * pr2 + x28 * (x70 - x153)))
                 + u7
-                    * (ie31 * x7 - (x103 * pr47 + x5 * pr18) * pr34
+                    * (ie31 * x7 - (x102 * pr47 + x5 * pr18) * pr34
                         - x7 * (x4 * x48 + x5 * x49) * pr8)
                 - u9
-                    * (ih31 * x19 - mj * (x113 * x117 - x112 * x116) + x154 + x155
-                        - (x107 * pr7 + x108 * pr10) * pr9)
-                - u10 * (x154 + x155 - mj * (x112 * x119 + x113 * x120))
-                - u11 * (x70 - x153 + (x113 * x126 - x112 * x124) * pr16))
+                    * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x154 + x155
+                        - (x106 * pr7 + x107 * pr10) * pr9)
+                - u10 * (x154 + x155 - mj * (x111 * x118 + x112 * x119))
+                - u11 * (x70 - x153 + (x112 * x125 - x111 * x123) * pr16))
         + u4
             * (u1 * (x1 * pr35 + x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr43)
                 + u2 * (x0 * pr43 + x0 * pr55 + x0 * pr56 - x0 * pr35 - x0 * pr36)
@@ -4186,53 +4186,54 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                     * (u4
                         * (id11 + mc * x40.powi(2i32) + x42
                             + x4
-                                * (ic11 * x4 + x55 + x6 * (x62 + x63)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149))
+                                * (ic11 * x4 + x55
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149)
+                                    + x6 * (x62 + x63))
                             + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x44.powi(2i32) + x93.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x95.powi(2i32))
-                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x97.powi(2i32))
-                            + mj * (x99.powi(2i32) + x100.powi(2i32))
-                            + x24 * (x66 - x144) + ih22 * pr59 + x82 * x146
-                            + ij22 * x124.powi(2i32) + x30 * x148 - (x67 - x145) * pr1))
+                            + me * (x7.powi(2i32) * x44.powi(2i32) + x92.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
+                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
+                            + mj * (x98.powi(2i32) + x99.powi(2i32)) + x24 * (x66 - x144)
+                            + ih22 * pr59 + x81 * x146 + ij22 * x123.powi(2i32)
+                            + x30 * x148 - (x67 - x145) * pr1))
                 + u7
-                    * (x64 + x5 * x141 + me * (x93 * pr52 + x44.powi(2i32) * pr48)
-                        + (d3 * pr48 + x6 * x95) * pr8)
+                    * (x64 + x5 * x141 + me * (x92 * pr52 + x44.powi(2i32) * pr48)
+                        + (d3 * pr48 + x6 * x94) * pr8)
                 + u9
-                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x97) * pr9 + x150
-                        - mj * (x52 * x99 + x100 * x117) + x151)
-                + u10 * (x150 + x151 - mj * (x54 * x99 + x100 * x120))
-                + u11 * (x69 + x147 - (x99 * pr0 - x100 * x126) * pr16) - pr14 * pr23)
+                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x96) * pr9 + x150
+                        - mj * (x52 * x98 + x99 * x116) + x151)
+                + u10 * (x150 + x151 - mj * (x54 * x98 + x99 * x119))
+                + u11 * (x69 + x147 - (x98 * pr0 - x99 * x125) * pr16) - pr14 * pr23)
         + u1
             * (0.5 * (u1 * x74)
-                + mj * (u10 * (x1 * x121 + x0 * x119) - (x1 * x127 - x0 * x124) * pr53)
-                + u9 * ((x1 * x115 + x0 * pr7) * pr9 + mj * (x1 * x118 - x0 * x116))
-                - u7 * (me * (x44 * pr37 - x1 * x114) + (pr37 + x1 * x10) * pr8))
+                + mj * (u10 * (x1 * x120 + x0 * x118) - (x1 * x126 - x0 * x123) * pr53)
+                + u9 * ((x1 * x114 + x0 * pr7) * pr9 + mj * (x1 * x117 - x0 * x115))
+                - u7 * (me * (x44 * pr37 - x1 * x113) + (pr37 + x1 * x10) * pr8))
         + u2
             * (0.5 * (u2 * x74)
-                + mj * (u10 * (x1 * x119 - x0 * x121) + (x1 * x124 + x0 * x127) * pr53)
-                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 + x0 * x114))
-                + u9 * ((x1 * pr7 - x0 * x115) * pr9 - mj * (x1 * x116 + x0 * x118)))
+                + mj * (u10 * (x1 * x118 - x0 * x120) + (x1 * x123 + x0 * x126) * pr53)
+                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 + x0 * x113))
+                + u9 * ((x1 * pr7 - x0 * x114) * pr9 - mj * (x1 * x115 + x0 * x117)))
         + u9
             * (0.5
                 * (u9
                     * (ih11 + x72 + x73
                         + l6.powi(2i32) * mh
                             * (x18.powi(2i32) + pr59 + x19.powi(2i32) * x24.powi(2i32))
-                        + mj * (x52.powi(2i32) + x116.powi(2i32) + x117.powi(2i32))))
-                + u10 * (x72 + x73 + mj * (x52 * x54 - x116 * x119 + x117 * x120))
-                + u11 * (x71 - (x116 * x124 + x117 * x126 - x52 * pr0) * pr16))
+                        + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
+                + u10 * (x72 + x73 + mj * (x52 * x54 - x115 * x118 + x116 * x119))
+                + u11 * (x71 - (x115 * x123 + x116 * x125 - x52 * pr0) * pr16))
         + u10
             * (0.5
                 * (u10
                     * (x72 + x73
-                        + mj * (x54.powi(2i32) + x119.powi(2i32) + x120.powi(2i32))))
-                + u11 * (x71 + (x119 * x124 + x54 * pr0 - x120 * x126) * pr16))
+                        + mj * (x54.powi(2i32) + x118.powi(2i32) + x119.powi(2i32))))
+                + u11 * (x71 + (x118 * x123 + x54 * pr0 - x119 * x125) * pr16))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
-                    + l7.powi(2i32) * mj * x125.powi(2i32)
-                        * (x124.powi(2i32) + pr60 + x126.powi(2i32))));
+                    + l7.powi(2i32) * mj * x124.powi(2i32)
+                        * (x123.powi(2i32) + pr60 + x125.powi(2i32))));
     out[1usize] = g * x2 * pr19
         + stiffness_factor
             * (0.5 * (d5.powi(2i32) * k9 * x19.powi(2i32)) + 0.5 * (q10.powi(2i32) * k10)
@@ -4316,7 +4317,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 13100 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 13101 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4801,1108 +4802,1106 @@ pub fn dynamics_jacobian(
     let x306 = pr336;
     let pr9 = x33 * x41;
     let x307 = d5 * pr9;
-    let pr125 = u4 * x44;
-    let x308 = d4 * pr125;
-    let x309 = d4 * pr58;
-    let x310 = x0 * x142;
-    let x311 = l3 * x14;
-    let x312 = x90 + x311;
-    let x313 = x2 * pr36;
-    let x314 = x56 * pr113;
-    let x315 = x71 * pr42;
-    let x316 = x59 * pr113;
-    let x317 = x31 * pr146;
-    let x318 = x32 * pr146;
-    let x319 = x105 * pr24;
-    let x320 = x106 * pr24;
-    let x321 = x176 - x34 * x74;
-    let x322 = x64 + x319;
-    let x323 = x68 + x320;
-    let x324 = x1 * x142;
-    let x325 = u3 * x14;
-    let x326 = ie11 * x10;
-    let x327 = ie31 * pr26;
-    let x328 = x326 - x327;
-    let x329 = ie31 * x10;
-    let x330 = ie33 * pr26;
-    let x331 = x329 - x330;
-    let x332 = ih11 * pr58;
-    let x333 = ij33 * x62;
-    let x334 = ic33 * x186;
-    let x335 = x198 + x334;
-    let x336 = x188 * x335;
-    let x337 = ic11 * x187;
-    let x338 = x202 + x337;
-    let x339 = x186 * x200;
-    let x340 = x187 * x338;
-    let x341 = x187 * x203;
-    let x342 = x186 * x335;
-    let pr21 = u4 * x3;
-    let x343 = pr21 * pr29;
-    let x344 = pr6 * pr21;
-    let x345 = x186 * x243;
-    let x346 = pr125;
-    let x347 = x41 * pr10 - x346;
-    let x348 = x44 * x347;
-    let x349 = x56 * pr10 - u4 * x59;
-    let x350 = x62 * x349;
-    let x351 = x14 * x221;
-    let x352 = x10 * x222;
-    let x353 = ie31 * x222.powi(2i32);
-    let x354 = x223 * pr176;
-    let pr175 = ie11 * x222;
-    let x355 = x223 * pr175;
-    let x356 = x222 * pr272;
-    let x357 = ie11 * x222.powi(2i32);
-    let x358 = x221 * x243;
-    let x359 = x10 * x267;
-    let x360 = x351 + x359;
-    let x361 = x352 - x359;
-    let x362 = x221 * pr133;
-    let x363 = x232 - x271;
-    let x364 = u3 * x110;
-    let x365 = u4 * x105;
-    let x366 = u5 * x55;
-    let x367 = x364 + x365 + x366;
-    let pr2 = x34 * x44;
-    let x368 = d5 * pr2;
-    let x369 = ij33 * x110;
-    let pr265 = ic11 * x5;
-    let x370 = pr265;
-    let x371 = x210 - x370;
-    let pr266 = ic33 * x4;
-    let x372 = pr266;
-    let x373 = x208 - x372;
-    let x374 = ie11 * pr54;
-    let x375 = ie31 * x4;
-    let x376 = ie31 * pr54;
-    let x377 = ih11 * x44;
-    let x378 = ih31 * x44;
-    let x379 = ij33 * x59;
-    let pr5 = x34 * x41;
-    let x380 = d5 * pr5;
-    let x381 = ij33 * x105;
-    let x382 = ij33 * x55;
-    let x383 = ij31 * x38;
-    let x384 = x110 * pr24;
-    let x385 = d5 * pr42;
-    let pr167 = u4 * x93;
-    let x386 = 2.0 * pr167 + 2.0 * (x96 * pr10);
-    let x387 = u5 * x127;
-    let x388 = x136 * pr11;
-    let x389 = 2.0 * x124 - 2.0 * x135;
-    let x390 = x136 * pr12;
-    let pr19 = x6 * x128;
-    let pr102 = u7 * pr19;
-    let x391 = x4 * pr102;
-    let pr13 = x7 * x128;
-    let x392 = u7 * pr13;
-    let x393 = u9 * x156;
-    let x394 = u10 * l8;
-    let x395 = x191 * pr34;
-    let x396 = x191 * pr26;
-    let x397 = x3 * x203;
-    let x398 = u7 * x15;
-    let x399 = x7 * x11;
-    let pr140 = x6 * x15;
-    let x400 = pr140;
-    let x401 = x6 * x11;
-    let pr312 = x7 * x15;
-    let x402 = pr312;
-    let x403 = x401 - x402;
-    let x404 = u5 * x403;
-    let x405 = x15 * x247;
-    let x406 = x222 * x260;
-    let x407 = u7 * x11;
-    let x408 = x243 * pr28;
-    let x409 = x223 * x256;
-    let x410 = x11 * x247;
-    let x411 = x221 * x260;
-    let x412 = x15 * x243;
-    let x413 = x222 * x256;
-    let x414 = x59 * x63;
-    let x415 = x188 * x212;
-    let pr131 = ic22 * x188;
-    let x416 = x5 * pr131;
-    let x417 = x193 + x194 - 2.0 * pr10;
-    let x418 = ic22 * x417;
-    let x419 = x5 * x200;
-    let x420 = x187 * x209;
-    let x421 = x186 * x212;
-    let x422 = x4 * x203;
-    let pr132 = id22 * x213;
-    let x423 = x5 * pr132;
-    let x424 = x222 * x266;
-    let x425 = x247 * pr6;
-    let x426 = u7 * pr29;
-    let pr313 = x7 * pr11;
-    let x427 = pr313;
-    let x428 = x5 * x243;
-    let x429 = x223 * x263;
-    let x430 = x247 * pr29;
-    let x431 = x221 * x266;
-    let x432 = x222 * x263;
-    let x433 = x56.powi(2i32);
-    let x434 = x56 * pr32;
-    let x435 = ic22 * x187;
-    let x436 = id22 * x187;
-    let x437 = x7 * x10;
-    let x438 = x6 * x14;
-    let x439 = x437 + x438;
-    let x440 = x6.powi(2i32);
-    let x441 = x6 * pr133;
-    let x442 = pr36;
-    let x443 = x52 * x62;
-    let x444 = ie33 * x222;
-    let x445 = ie33 * x221;
-    let x446 = if11 * x267;
-    let x447 = pr273;
-    let x448 = u4 * pr2;
-    let x449 = u4 * pr4;
-    let pr269 = id22 * x191;
-    let x450 = x2 * pr269;
-    let pr270 = id22 * x417;
-    let x451 = pr270;
-    let x452 = mc * x93;
-    let x453 = u5 * x41;
-    let x454 = x41.powi(2i32) + x44.powi(2i32);
-    let x455 = l6 * pr4;
-    let x456 = x45 - x75 + x455;
-    let x457 = x3 * pr9;
-    let x458 = x50 + x457;
-    let x459 = rr - x46 - x78;
-    let x460 = x3 * x459;
-    let x461 = l6 * x458;
-    let x462 = x460 - x461;
+    let x308 = l6 * pr4;
+    let x309 = x45 - x75 + x308;
+    let x310 = x3 * pr9;
+    let x311 = x50 + x310;
+    let x312 = rr - x46 - x78;
+    let x313 = x3 * x312;
+    let x314 = l6 * x311;
+    let x315 = x313 - x314;
     let pr33 = x38 * x52;
-    let x463 = x31 * x37 - x32 * pr33;
-    let x464 = x32 * x37 + x31 * pr33;
-    let x465 = x4 * x463 + x5 * x464;
-    let x466 = l7 * x465;
-    let x467 = x45 - x64 + x306 - x466;
-    let x468 = x4 * x464;
-    let x469 = x5 * x463;
-    let x470 = x468 - x469;
-    let x471 = x2 * pr3;
-    let x472 = x3 * x470;
-    let x473 = x471 - x472;
-    let x474 = d5 * x458;
-    let x475 = x461 - x474 + x83 * x458;
-    let x476 = rr - x46;
-    let x477 = x3 * x476;
-    let x478 = l7 * x473;
-    let x479 = bfr01 * x475;
-    let x480 = x65 + x474 - x477 - x478 + x479;
-    let x481 = rr + x26;
-    let x482 = rr + x26 - x129;
-    let x483 = x3 * x482;
-    let x484 = x24 + x118 + x483;
-    let x485 = d1 + pr19;
-    let x486 = x4 * x485;
-    let x487 = x130 + x486;
-    let x488 = x1 * x487;
-    let x489 = rr + x26 - x27;
-    let x490 = x3 * x489;
-    let x491 = x24 + x490;
+    let x316 = x31 * x37 - x32 * pr33;
+    let x317 = x32 * x37 + x31 * pr33;
+    let x318 = x4 * x316 + x5 * x317;
+    let x319 = l7 * x318;
+    let x320 = x45 - x64 + x306 - x319;
+    let x321 = x4 * x317;
+    let x322 = x5 * x316;
+    let x323 = x321 - x322;
+    let x324 = x2 * pr3;
+    let x325 = x3 * x323;
+    let x326 = x324 - x325;
+    let x327 = d5 * x311;
+    let x328 = x314 - x327 + x83 * x311;
+    let x329 = rr - x46;
+    let x330 = x3 * x329;
+    let x331 = l7 * x326;
+    let x332 = bfr01 * x328;
+    let x333 = x65 + x327 - x330 - x331 + x332;
+    let x334 = rr + x26;
+    let x335 = rr + x26 - x129;
+    let x336 = x3 * x335;
+    let x337 = x24 + x118 + x336;
+    let pr19 = x6 * x128;
+    let x338 = d1 + pr19;
+    let x339 = x4 * x338;
+    let x340 = x130 + x339;
+    let x341 = x1 * x340;
+    let x342 = rr + x26 - x27;
+    let x343 = x3 * x342;
+    let x344 = x24 + x343;
+    let x345 = x1 * x142;
     let pr62 = rr * md;
-    let x492 = pr15 * pr62 - mh * (x1 * x456 - x0 * x462) - mj * (x1 * x467 + x0 * x480)
-        + mc * (x101 + x98 * pr15) + me * (x0 * x484 + x488) + mf * (x324 + x0 * x491);
-    let x493 = x5 * x485;
-    let x494 = rr - x129 + x493;
+    let x346 = pr15 * pr62 - mh * (x1 * x309 - x0 * x315) - mj * (x1 * x320 + x0 * x333)
+        + mc * (x101 + x98 * pr15) + me * (x0 * x337 + x341) + mf * (x0 * x344 + x345);
+    let x347 = x5 * x338;
+    let x348 = rr - x129 + x347;
+    let pr13 = x7 * x128;
     let pr191 = x3 * pr13;
-    let x495 = pr191;
-    let pr293 = x2 * x494;
-    let x496 = pr293;
-    let x497 = x495 - x496;
-    let x498 = rr - x27 + x138;
-    let pr294 = x2 * x498;
-    let x499 = pr294;
-    let x500 = x137 - x499;
-    let x501 = l6 * pr9;
-    let x502 = rr - x46 - x78 - x501;
-    let x503 = x2 * x502;
-    let x504 = x151 + x503;
-    let x505 = l7 * x470;
-    let x506 = rr - x46 - x68 - x307 - x505;
-    let x507 = x51 + x67 - x178;
-    let x508 = x2 * x506;
-    let pr299 = x3 * x507;
-    let x509 = pr299;
-    let x510 = x508 + x509;
+    let x349 = pr191;
+    let pr292 = x2 * x348;
+    let x350 = pr292;
+    let x351 = x349 - x350;
+    let x352 = rr - x27 + x138;
+    let pr293 = x2 * x352;
+    let x353 = pr293;
+    let x354 = x137 - x353;
+    let x355 = l6 * pr9;
+    let x356 = rr - x46 - x78 - x355;
+    let x357 = x2 * x356;
+    let x358 = x151 + x357;
+    let x359 = l7 * x323;
+    let x360 = rr - x46 - x68 - x307 - x359;
+    let x361 = x51 + x67 - x178;
+    let x362 = x2 * x360;
+    let pr299 = x3 * x361;
+    let x363 = pr299;
+    let x364 = x362 + x363;
     let pr70 = mc * x98;
-    let x511 = pr70 + pr62;
+    let x365 = pr70 + pr62;
     let pr172 = me * x1;
-    let pr174 = mf * x500;
-    let pr148 = mh * x504;
+    let pr174 = mf * x354;
+    let pr148 = mh * x358;
     let pr135 = x1 * mj;
     let pr90 = x1 * x2;
-    let x512 = x497 * pr172 + x1 * pr174 - x1 * pr148 - x510 * pr135 - x511 * pr90;
-    let x513 = x129 - x493;
-    let x514 = d4 + pr114;
-    let x515 = x31 * x514;
-    let x516 = x81 + x515;
-    let x517 = x32 * x514;
-    let x518 = x79 - x517;
-    let x519 = x4 * x516;
-    let x520 = x5 * x518;
-    let x521 = x519 - x520;
-    let x522 = x5 * x516;
-    let x523 = x4 * x518;
-    let x524 = x522 + x523;
-    let x525 = d4 + x84 + x169;
-    let x526 = x31 * x525;
-    let x527 = l7 * x464;
-    let x528 = x526 + x527;
-    let x529 = x32 * x525;
-    let x530 = l7 * x463;
-    let x531 = x529 - x530;
-    let x532 = x4 * x528;
-    let x533 = x5 * x531;
-    let x534 = x532 + x533;
-    let x535 = x4 * x531;
-    let x536 = x5 * x528;
-    let x537 = x535 - x536;
-    let x538 = me * (x0 * x513 - x487 * pr16);
-    let x539 = x113 + x143 + x538 + mh * (x0 * x521 - x524 * pr16)
-        + mj * (x0 * x534 + x537 * pr16);
+    let x366 = x351 * pr172 + x1 * pr174 - x1 * pr148 - x364 * pr135 - x365 * pr90;
+    let x367 = x129 - x347;
+    let x368 = d4 + pr114;
+    let x369 = x31 * x368;
+    let x370 = x81 + x369;
+    let x371 = x32 * x368;
+    let x372 = x79 - x371;
+    let x373 = x4 * x370;
+    let x374 = x5 * x372;
+    let x375 = x373 - x374;
+    let x376 = x5 * x370;
+    let x377 = x4 * x372;
+    let x378 = x376 + x377;
+    let x379 = d4 + x84 + x169;
+    let x380 = x31 * x379;
+    let x381 = l7 * x317;
+    let x382 = x380 + x381;
+    let x383 = x32 * x379;
+    let x384 = l7 * x316;
+    let x385 = x383 - x384;
+    let x386 = x4 * x382;
+    let x387 = x5 * x385;
+    let x388 = x386 + x387;
+    let x389 = x4 * x385;
+    let x390 = x5 * x382;
+    let x391 = x389 - x390;
+    let x392 = me * (x0 * x367 - x340 * pr16);
+    let x393 = x113 + x143 + x392 + mh * (x0 * x375 - x378 * pr16)
+        + mj * (x0 * x388 + x391 * pr16);
     let pr187 = x2 * pr19;
-    let x540 = pr13 * pr34 - pr187;
+    let x394 = pr13 * pr34 - pr187;
     let pr22 = d3 * mf;
-    let x541 = (x0 * pr6 + x1 * x14) * pr22;
-    let x542 = me * (x131 - x1 * x540) + x541;
-    let x543 = x3 * pr5;
-    let x544 = x49 - x543;
-    let x545 = x71 * pr4;
-    let x546 = x156 * pr2;
-    let x547 = x545 - x546;
-    let x548 = x71 * pr9;
-    let x549 = x156 * pr5;
-    let x550 = x548 - x549;
-    let x551 = x2 * x167 + x3 * x550;
+    let x395 = (x0 * pr6 + x1 * x14) * pr22;
+    let x396 = me * (x131 - x1 * x394) + x395;
+    let pr5 = x34 * x41;
+    let x397 = x3 * pr5;
+    let x398 = x49 - x397;
+    let x399 = x71 * pr4;
+    let pr2 = x34 * x44;
+    let x400 = x156 * pr2;
+    let x401 = x399 - x400;
+    let x402 = x71 * pr9;
+    let x403 = x156 * pr5;
+    let x404 = x402 - x403;
+    let x405 = x2 * x167 + x3 * x404;
     let pr17 = l6 * mh;
-    let x552 = (x1 * x544 + x0 * pr2) * pr17;
-    let x553 = x552 + mj * (x1 * x551 - x0 * x547);
-    let x554 = pr2 * pr44;
-    let x555 = x158 - x159 + x554;
-    let x556 = pr5 * pr44;
-    let x557 = x172 - x173 - x556;
-    let x558 = x2 * x174 + x3 * x557;
-    let x559 = x1 * x558 + x0 * x555;
+    let x406 = (x1 * x398 + x0 * pr2) * pr17;
+    let x407 = x406 + mj * (x1 * x405 - x0 * x401);
+    let x408 = pr2 * pr44;
+    let x409 = x158 - x159 + x408;
+    let x410 = pr5 * pr44;
+    let x411 = x172 - x173 - x410;
+    let x412 = x2 * x174 + x3 * x411;
+    let x413 = x1 * x412 + x0 * x409;
     let pr23 = x37 * x52;
-    let x560 = x32 * x38 - x31 * pr23;
-    let x561 = x31 * x38 + x32 * pr23;
-    let x562 = x4 * x561 + x5 * x560;
-    let x563 = bfr01 - 1.0;
-    let x564 = x5 * x561;
-    let x565 = x4 * x560;
-    let x566 = x564 - x565;
-    let x567 = x3 * x566;
+    let x414 = x32 * x38 - x31 * pr23;
+    let x415 = x31 * x38 + x32 * pr23;
+    let x416 = x4 * x415 + x5 * x414;
+    let x417 = bfr01 - 1.0;
+    let x418 = x5 * x415;
+    let x419 = x4 * x414;
+    let x420 = x418 - x419;
+    let x421 = x3 * x420;
     let pr0 = x37 * x55;
-    let x568 = x567 - x2 * pr0;
-    let x569 = x1 * x568 - x0 * x562;
-    let x570 = x0 * x487;
-    let x571 = pr16 * pr62 - mc * (x102 - x98 * pr16) - me * (x570 - x1 * x484)
-        - mf * (x310 - x1 * x491) + mh * (x1 * x462 + x0 * x456)
-        + mj * (x0 * x467 - x1 * x480);
+    let x422 = x421 - x2 * pr0;
+    let x423 = x1 * x422 - x0 * x416;
+    let x424 = x0 * x340;
+    let x425 = x0 * x142;
+    let x426 = pr16 * pr62 - mc * (x102 - x98 * pr16) - me * (x424 - x1 * x337)
+        - mf * (x425 - x1 * x344) + mh * (x1 * x315 + x0 * x309)
+        + mj * (x0 * x320 - x1 * x333);
     let pr89 = x0 * x2;
     let pr134 = x0 * mj;
     let pr171 = me * x0;
-    let x572 = x511 * pr89 + x0 * pr148 + x510 * pr134 - x497 * pr171 - x0 * pr174;
-    let x573 = me * (x1 * x513 + x487 * pr15);
-    let x574 = x114 + x144 + x573 + mh * (x1 * x521 + x524 * pr15)
-        + mj * (x1 * x534 - x537 * pr15);
-    let x575 = (x0 * x14 - x1 * pr6) * pr22;
-    let x576 = x575 - me * (x132 + x0 * x540);
-    let x577 = (x1 * pr2 - x0 * x544) * pr17;
-    let x578 = x577 - mj * (x1 * x547 + x0 * x551);
-    let x579 = x1 * x555 - x0 * x558;
-    let x580 = x1 * x562 + x0 * x568;
-    let x581 = x2 * x373;
-    let x582 = x2 * x371;
-    let x583 = x3 * x34 - x2 * pr9;
-    let x584 = ih11 * pr35 - ih31 * x583;
-    let x585 = x3 * x33 + x2 * pr5;
+    let x427 = x365 * pr89 + x0 * pr148 + x364 * pr134 - x351 * pr171 - x0 * pr174;
+    let x428 = me * (x1 * x367 + x340 * pr15);
+    let x429 = x114 + x144 + x428 + mh * (x1 * x375 + x378 * pr15)
+        + mj * (x1 * x388 - x391 * pr15);
+    let x430 = (x0 * x14 - x1 * pr6) * pr22;
+    let x431 = x430 - me * (x132 + x0 * x394);
+    let x432 = (x1 * pr2 - x0 * x398) * pr17;
+    let x433 = x432 - mj * (x1 * x401 + x0 * x405);
+    let x434 = x1 * x409 - x0 * x412;
+    let x435 = x1 * x416 + x0 * x422;
+    let pr266 = ic33 * x4;
+    let x436 = pr266;
+    let x437 = x208 - x436;
+    let x438 = x2 * x437;
+    let pr265 = ic11 * x5;
+    let x439 = pr265;
+    let x440 = x210 - x439;
+    let x441 = x2 * x440;
+    let x442 = x3 * x34 - x2 * pr9;
+    let x443 = ih11 * pr35 - ih31 * x442;
+    let x444 = x3 * x33 + x2 * pr5;
     let pr212 = ih31 * pr35;
-    let x586 = pr212 - ih33 * x583;
-    let x587 = x3 * pr3 + x2 * x470;
-    let x588 = ij31 * x63 + ij11 * x587;
-    let x589 = x3 * pr0 + x2 * x566;
-    let x590 = ij33 * x63 + ij31 * x587;
-    let x591 = x44 * x584;
-    let x592 = ie33 + if11;
-    let x593 = ih31 * pr4;
-    let x594 = x289 - x593;
-    let x595 = ih33 * pr4;
-    let x596 = x290 - x595;
-    let x597 = ij11 * x465;
-    let x598 = x304 + x597;
-    let x599 = ij33 * x56 + ij31 * x465;
-    let x600 = ie22 - if11 + if22;
-    let x601 = ij11 * pr3;
-    let x602 = x305 - x601;
-    let x603 = ij33 * x52 - ij31 * pr3;
-    let x604 = x5 * x142;
-    let x605 = x562.powi(2i32);
-    let x606 = x3 * x96;
+    let x445 = pr212 - ih33 * x442;
+    let x446 = x3 * pr3 + x2 * x323;
+    let x447 = ij31 * x63 + ij11 * x446;
+    let x448 = x3 * pr0 + x2 * x420;
+    let x449 = ij33 * x63 + ij31 * x446;
+    let x450 = x44 * x443;
+    let x451 = x6 * x11;
+    let x452 = ie33 + if11;
+    let x453 = ih31 * pr4;
+    let x454 = x289 - x453;
+    let x455 = ih33 * pr4;
+    let x456 = x290 - x455;
+    let x457 = ij11 * x318;
+    let x458 = x304 + x457;
+    let x459 = ij33 * x56 + ij31 * x318;
+    let x460 = ie22 - if11 + if22;
+    let x461 = ij11 * pr3;
+    let x462 = x305 - x461;
+    let x463 = ij33 * x52 - ij31 * pr3;
+    let x464 = x5 * x142;
+    let x465 = x416.powi(2i32);
+    let x466 = x3 * x96;
     let pr248 = u5 * x96;
-    let x607 = u3 * (x18 - x606) - 2.0 * pr248;
-    let x608 = u4.powi(2i32) * x98;
-    let x609 = x607 * pr7;
-    let x610 = u5.powi(2i32) * x96;
-    let x611 = x608 + x609 - x610;
+    let x467 = u3 * (x18 - x466) - 2.0 * pr248;
+    let x468 = u4.powi(2i32) * x98;
+    let x469 = x467 * pr7;
+    let x470 = u5.powi(2i32) * x96;
+    let x471 = x468 + x469 - x470;
     let pr98 = u4 * rr;
-    let x612 = pr98 + u4 * x98;
-    let x613 = u5.powi(2i32) * x93;
+    let x472 = pr98 + u4 * x98;
+    let x473 = u5.powi(2i32) * x93;
     let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x614 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x612) + x613;
-    let x615 = u5 * pr167;
-    let x616 = x607 * pr10;
-    let x617 = 2.0 * x615 - x616;
-    let x618 = x3 * x611 - x2 * x617;
-    let x619 = u4.powi(2i32);
-    let x620 = u3.powi(2i32) + x619;
-    let x621 = rr - x27 - x122 + x123 + x138;
-    let x622 = u4 * x621;
+    let x474 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x472) + x473;
+    let pr167 = u4 * x93;
+    let x475 = u5 * pr167;
+    let x476 = x467 * pr10;
+    let x477 = 2.0 * x475 - x476;
+    let x478 = x3 * x471 - x2 * x477;
+    let x479 = u4.powi(2i32);
+    let x480 = u3.powi(2i32) + x479;
+    let x481 = rr - x27 - x122 + x123 + x138;
+    let x482 = u4 * x481;
     let pr126 = u7 * x128;
-    let x623 = pr126;
-    let x624 = u5 * (x122 - x123);
-    let x625 = x127 * pr12;
-    let x626 = x485 * pr11;
-    let x627 = pr170 + x623;
-    let x628 = x627 * pr6;
-    let x629 = u5 * x139;
-    let x630 = x125 - x624 + u3 * (x24 + x118 - x119 + x490) - x625 + x626 + x628 - x629;
-    let x631 = x387 - 2.0 * x392;
-    let x632 = pr102;
-    let x633 = u4 * (x622 + 2.0 * x632);
-    let x634 = u7.powi(2i32) * pr19;
-    let x635 = u5.powi(2i32) * x485 + x634;
-    let x636 = x5 * x635;
-    let x637 = x630 * pr7;
-    let x638 = x631 * pr12;
-    let x639 = x633 + x636 + x637 - x638;
+    let x483 = pr126;
+    let x484 = u5 * (x122 - x123);
+    let x485 = u5 * x127;
+    let x486 = x127 * pr12;
+    let x487 = x338 * pr11;
+    let x488 = pr170 + x483;
+    let x489 = x488 * pr6;
+    let x490 = u5 * x139;
+    let x491 = x125 - x484 + u3 * (x24 + x118 - x119 + x343) - x486 + x487 + x489 - x490;
+    let x492 = u7 * pr13;
+    let x493 = x485 - 2.0 * x492;
+    let pr102 = u7 * pr19;
+    let x494 = pr102;
+    let x495 = u4 * (x482 + 2.0 * x494);
+    let x496 = u7.powi(2i32) * pr19;
+    let x497 = u5.powi(2i32) * x338 + x496;
+    let x498 = x5 * x497;
+    let x499 = x491 * pr7;
+    let x500 = x493 * pr12;
+    let x501 = x495 + x498 + x499 - x500;
     let pr252 = u7 * x5;
-    let x640 = pr252;
-    let x641 = u4 + x640;
+    let x502 = pr252;
+    let x503 = u4 + x502;
     let pr310 = x6 * pr12;
-    let x642 = pr310 - x7 * x641;
-    let x643 = x3 * x642;
-    let x644 = u7 + x185;
-    let x645 = x644 * pr91;
-    let x646 = x643 + x645;
-    let x647 = l3 * x646;
-    let x648 = x22 + x115 + x116 + x141;
-    let x649 = u4 * pr13;
-    let x650 = x127 * pr11;
-    let x651 = x485 * pr12;
-    let x652 = x650 + x651;
-    let x653 = x2 * x489;
-    let x654 = x489 * pr18;
-    let x655 = x23 * pr46;
-    let x656 = d3 * x646;
-    let x657 = x14 * pr126;
-    let x658 = x4 * x635;
-    let x659 = x631 * pr11;
-    let x660 = u3
-        * (x647 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x648 + x621 * pr18 - pr13 * pr21
-            + x3 * x652 + x654 + x655 + x656 + x657) + x658 + x659;
-    let x661 = u5 * x117;
-    let x662 = u5 * x142;
-    let x663 = x627 * pr109;
-    let x664 = x630 * pr10;
-    let x665 = u7.powi(2i32) * pr13;
-    let x666 = u4 * (x126 + x649 - x650 - x651 - x661 - x662 + x663);
-    let x667 = x664 + x665 + x666;
-    let x668 = x3 * x639 + x2 * x667;
-    let pr159 = u3 * x491;
-    let x669 = x85 - 2.0 * x86 - x388 + x629 - pr159;
-    let x670 = x124 - 2.0 * x135;
-    let x671 = u4 * (2.0 * x134 + u4 * x498);
+    let x504 = pr310 - x7 * x503;
+    let x505 = x3 * x504;
+    let x506 = u7 + x185;
+    let x507 = x506 * pr91;
+    let x508 = x505 + x507;
+    let x509 = l3 * x508;
+    let x510 = x22 + x115 + x116 + x141;
+    let x511 = u4 * pr13;
+    let x512 = x127 * pr11;
+    let x513 = x338 * pr12;
+    let x514 = x512 + x513;
+    let x515 = x2 * x342;
+    let x516 = x342 * pr18;
+    let x517 = x23 * pr46;
+    let x518 = d3 * x508;
+    let x519 = x14 * pr126;
+    let x520 = x4 * x497;
+    let x521 = x493 * pr11;
+    let pr21 = u4 * x3;
+    let x522 = u3
+        * (x509 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x510 + x481 * pr18 - pr13 * pr21
+            + x3 * x514 + x516 + x517 + x518 + x519) + x520 + x521;
+    let x523 = u5 * x117;
+    let x524 = u5 * x142;
+    let x525 = x488 * pr109;
+    let x526 = x491 * pr10;
+    let x527 = u7.powi(2i32) * pr13;
+    let x528 = u4 * (x126 + x511 - x512 - x513 - x523 - x524 + x525);
+    let x529 = x526 + x527 + x528;
+    let x530 = x3 * x501 + x2 * x529;
+    let x531 = x136 * pr11;
+    let pr159 = u3 * x344;
+    let x532 = x85 - 2.0 * x86 + x490 - pr159 - x531;
+    let x533 = x124 - 2.0 * x135;
+    let x534 = u4 * (2.0 * x134 + u4 * x352);
     let pr253 = u7.powi(2i32) * x6;
-    let x672 = d3 * pr253 + u5.powi(2i32) * x136;
-    let x673 = x5 * x672;
-    let x674 = x669 * pr7;
-    let x675 = x670 * pr12;
-    let x676 = x671 + x673 - x674 - x675;
-    let x677 = x498 * pr18;
-    let x678 = x133 + x390;
-    let x679 = u7 * x14;
-    let x680 = d3 * (x643 + x645 + x679);
-    let x681 = x4 * x672;
-    let x682 = x670 * pr11;
-    let x683 = u3 * (pr14 * pr21 - x654 - x655 - u3 * x142 - x677 - x3 * x678 - x680);
-    let x684 = x681 + x682 - x683;
-    let x685 = u4 + 2.0 * x640;
-    let x686 = u4 * (x133 + x390 + x662 - x685 * pr14);
-    let x687 = x669 * pr10;
-    let x688 = x140 - x686 - x687;
-    let x689 = x3 * x676 + x2 * x688;
-    let x690 = u5 * pr4;
+    let x535 = d3 * pr253 + u5.powi(2i32) * x136;
+    let x536 = x5 * x535;
+    let x537 = x532 * pr7;
+    let x538 = x533 * pr12;
+    let x539 = x534 + x536 - x537 - x538;
+    let x540 = x352 * pr18;
+    let x541 = x136 * pr12;
+    let x542 = x133 + x541;
+    let x543 = u7 * x14;
+    let x544 = d3 * (x505 + x507 + x543);
+    let x545 = x4 * x535;
+    let x546 = x533 * pr11;
+    let x547 = u3 * (pr14 * pr21 - x516 - x517 - u3 * x142 - x540 - x3 * x542 - x544);
+    let x548 = x545 + x546 - x547;
+    let x549 = u4 + 2.0 * x502;
+    let x550 = u4 * (x133 + x524 + x541 - x549 * pr14);
+    let x551 = x532 * pr10;
+    let x552 = x140 - x550 - x551;
+    let x553 = x3 * x539 + x2 * x552;
+    let x554 = u5 * x41;
+    let x555 = u5 * pr4;
     let pr94 = u9 * pr5;
-    let x691 = pr94;
-    let x692 = x690 - x691;
-    let x693 = x3 * x692;
-    let x694 = u4 * x583;
-    let x695 = x148 + x693 - x694;
-    let x696 = l6 * x695;
-    let x697 = u4 * x502;
-    let x698 = x149 * pr11;
-    let x699 = x150 * pr12;
-    let x700 = x698 - x699;
-    let x701 = 2.0 * x147 - u5 * x150;
-    let x702 = 2.0 * x146 + u5 * x149;
-    let x703 = x2 * x476;
-    let x704 = x476 * pr18;
-    let x705 = pr46 * pr335;
-    let pr202 = l6 * x544;
-    let x706 = u3
-        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x696 - u3 * x456 + x502 * pr18
-            + x3 * x700 + x704 - u9 * pr202 - x705);
-    let x707 = x701 * pr12;
-    let x708 = x702 * pr11;
+    let x556 = pr94;
+    let x557 = x555 - x556;
+    let x558 = x3 * x557;
+    let x559 = u4 * x442;
+    let x560 = x148 + x558 - x559;
+    let x561 = l6 * x560;
+    let x562 = u4 * x356;
+    let x563 = x149 * pr11;
+    let x564 = x150 * pr12;
+    let x565 = x563 - x564;
+    let x566 = 2.0 * x147 - u5 * x150;
+    let x567 = 2.0 * x146 + u5 * x149;
+    let x568 = x2 * x329;
+    let x569 = x329 * pr18;
+    let x570 = pr46 * pr335;
+    let pr202 = l6 * x398;
+    let x571 = u3
+        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x561 - u3 * x309 + x356 * pr18
+            + x3 * x565 + x569 - u9 * pr202 - x570);
+    let x572 = x566 * pr12;
+    let x573 = x567 * pr11;
     let pr328 = u9.powi(2i32) * l6;
-    let x709 = pr4 * pr328;
-    let x710 = x706 + x707 + x708 - x709;
+    let x574 = pr4 * pr328;
+    let x575 = x571 + x572 + x573 - x574;
     let pr246 = u5 * l5;
-    let x711 = x41 * pr246;
-    let x712 = l6 * x692;
-    let x713 = u5 * pr9;
+    let x576 = x41 * pr246;
+    let x577 = l6 * x557;
+    let x578 = u5 * pr9;
     let pr92 = u9 * pr2;
-    let x714 = pr92;
-    let x715 = x713 + x714;
-    let x716 = l6 * x715;
-    let x717 = x44 * pr246;
-    let x718 = x149 * pr12;
-    let x719 = x150 * pr11;
+    let x579 = pr92;
+    let x580 = x578 + x579;
+    let x581 = l6 * x580;
+    let x582 = x44 * pr246;
+    let x583 = x149 * pr12;
+    let x584 = x150 * pr11;
     let pr169 = u5 * d4;
-    let x720 = x41 * pr169;
+    let x585 = x41 * pr169;
     let pr60 = l6 * pr2;
-    let x721 = u9 * pr60;
-    let x722 = x716 + x717 + u3 * (x76 + x461 - x477) + x718 + x719 + x720 + x721;
-    let x723 = u4 * x34;
-    let x724 = x44 * pr169;
-    let x725 = u4 * (x698 - x699 + x711 - x712 + l6 * (x691 + x723) - x724);
-    let x726 = x722 * pr10;
-    let x727 = x152 + x725 + x726;
-    let x728 = u4 * (2.0 * x145 - x697);
-    let x729 = x722 * pr7;
-    let x730 = x701 * pr11;
-    let x731 = x702 * pr12;
-    let x732 = pr9 * pr328;
-    let x733 = x728 + x729 - x730 + x731 + x732;
-    let x734 = x2 * x727 + x3 * x733;
-    let x735 = u9 * x52;
-    let x736 = u10 * x52;
-    let x737 = x735 + x736;
-    let x738 = u11 * pr0;
-    let x739 = x38 * x737;
-    let x740 = x738 - x739;
-    let x741 = u9 * x55;
-    let x742 = u10 * x55;
-    let x743 = x741 + x742;
-    let x744 = x38 * x743;
-    let x745 = u11 * pr23;
-    let x746 = x744 + x745;
+    let x586 = u9 * pr60;
+    let x587 = x581 + x582 + u3 * (x76 + x314 - x330) + x583 + x584 + x585 + x586;
+    let x588 = u4 * x34;
+    let x589 = x44 * pr169;
+    let x590 = u4 * (x563 - x564 + x576 - x577 + l6 * (x556 + x588) - x589);
+    let x591 = x587 * pr10;
+    let x592 = x152 + x590 + x591;
+    let x593 = u4 * (2.0 * x145 - x562);
+    let x594 = x587 * pr7;
+    let x595 = x566 * pr11;
+    let x596 = x567 * pr12;
+    let x597 = pr9 * pr328;
+    let x598 = x593 + x594 - x595 + x596 + x597;
+    let x599 = x2 * x592 + x3 * x598;
+    let x600 = u9 * x52;
+    let x601 = u10 * x52;
+    let x602 = x600 + x601;
+    let x603 = u11 * pr0;
+    let x604 = x38 * x602;
+    let x605 = x603 - x604;
+    let x606 = u9 * x55;
+    let x607 = u10 * x55;
+    let x608 = x606 + x607;
+    let x609 = x38 * x608;
+    let x610 = u11 * pr23;
+    let x611 = x609 + x610;
     let pr144 = u11 * x38;
-    let x747 = x32 * pr144 - x31 * x746;
-    let x748 = x31 * pr144 + x32 * x746;
-    let x749 = u5 * x465;
-    let x750 = x4 * x747;
-    let x751 = x5 * x748;
-    let x752 = x749 + x750 - x751;
-    let x753 = x2 * x740;
-    let x754 = x3 * x752;
-    let x755 = u4 * x587;
-    let x756 = x737 * pr76;
-    let x757 = x737 * pr73;
-    let x758 = u5 * x56;
-    let x759 = x756 + x757 + x758;
-    let x760 = u4 * x63;
-    let x761 = x2 * x743;
-    let x762 = x3 * x759;
-    let x763 = l7 * (x753 + x754 - x755);
-    let x764 = l8 * (x760 + x761 - x762);
-    let x765 = x83 * pr4;
-    let x766 = x306 - x455 - x765;
-    let x767 = x307 - x501 - x83 * pr9;
-    let x768 = u4 * x506;
+    let x612 = x32 * pr144 - x31 * x611;
+    let x613 = x31 * pr144 + x32 * x611;
+    let x614 = u5 * x318;
+    let x615 = x4 * x612;
+    let x616 = x5 * x613;
+    let x617 = x614 + x615 - x616;
+    let x618 = x2 * x605;
+    let x619 = x3 * x617;
+    let x620 = u4 * x446;
+    let x621 = x602 * pr76;
+    let x622 = x602 * pr73;
+    let x623 = u5 * x56;
+    let x624 = x621 + x622 + x623;
+    let x625 = u4 * x63;
+    let x626 = x2 * x608;
+    let x627 = x3 * x624;
+    let x628 = l7 * (x618 + x619 - x620);
+    let x629 = l8 * (x625 + x626 - x627);
+    let x630 = x83 * pr4;
+    let x631 = x306 - x308 - x630;
+    let x632 = x307 - x355 - x83 * pr9;
+    let x633 = u4 * x360;
     let pr100 = u4 * bfr01;
-    let x769 = x767 * pr100;
-    let x770 = x768 + x769;
-    let x771 = u4 * x507;
-    let x772 = d4 + x84;
-    let x773 = x31 * x772;
-    let x774 = u5 * (x70 + x527 + x773);
+    let x634 = x632 * pr100;
+    let x635 = x633 + x634;
+    let x636 = u4 * x361;
+    let x637 = d4 + x84;
+    let x638 = x31 * x637;
+    let x639 = u5 * (x70 + x381 + x638);
     let pr361 = x33 * x83;
     let pr247 = u5 * bfr01;
-    let x775 = (x31 * pr145 - x82 - x31 * pr361) * pr247;
-    let x776 = x774 - x775;
-    let x777 = x32 * x772;
-    let x778 = u5 * (x69 - x530 + x777);
-    let x779 = (x32 * pr145 - x80 - x32 * pr361) * pr247;
-    let x780 = x778 - x779;
-    let x781 = x5 * x776;
-    let x782 = x4 * x780;
-    let x783 = x781 - x782;
-    let x784 = u10 * pr44;
-    let x785 = x393 + x784;
-    let x786 = x544 * x785;
-    let x787 = x458 * pr78;
-    let x788 = u10 * (x161 + x162);
-    let x789 = x83 * x695;
-    let x790 = d5 * x695;
-    let x791 = l7 * x747;
-    let x792 = x34 * x785;
-    let x793 = x315 - x792;
-    let pr1 = l7 * x563;
+    let x640 = (x31 * pr145 - x82 - x31 * pr361) * pr247;
+    let x641 = x639 - x640;
+    let x642 = x32 * x637;
+    let x643 = u5 * (x69 - x384 + x642);
+    let x644 = (x32 * pr145 - x80 - x32 * pr361) * pr247;
+    let x645 = x643 - x644;
+    let x646 = x5 * x641;
+    let x647 = x4 * x645;
+    let x648 = x646 - x647;
+    let x649 = u9 * x156;
+    let x650 = u10 * pr44;
+    let x651 = x649 + x650;
+    let x652 = x398 * x651;
+    let x653 = x311 * pr78;
+    let x654 = u10 * (x161 + x162);
+    let x655 = x83 * x560;
+    let x656 = d5 * x560;
+    let x657 = l7 * x612;
+    let x658 = x71 * pr42;
+    let x659 = x34 * x651;
+    let x660 = x658 - x659;
+    let pr1 = l7 * x417;
     let pr20 = u11 * pr1;
-    let x794 = x560 * pr20;
-    let pr201 = d5 * pr36;
-    let pr207 = l8 * x737;
+    let x661 = x414 * pr20;
+    let pr207 = l8 * x602;
     let pr198 = u10 * x31;
-    let x795 = x31 * pr201 - x778 + x779 + x791 + x31 * pr207 - x31 * x793 + x179 * pr198
-        - x794;
-    let x796 = l7 * x748;
-    let x797 = x32 * x179;
-    let x798 = x561 * pr20;
+    let pr201 = d5 * pr36;
+    let x662 = x643 - x644 - x657 - x31 * pr207 + x31 * x660 - x179 * pr198 - x31 * pr201
+        + x661;
+    let x663 = l7 * x613;
+    let x664 = x32 * x179;
+    let x665 = x415 * pr20;
     let pr199 = u10 * x32;
-    let x799 = x32 * pr201 + x774 - x775 - x796 + x32 * pr207 - x32 * x793 + x179 * pr199
-        + x798;
+    let x666 = x639 - x640 - x663 + x32 * pr207 - x32 * x660 + x179 * pr199 + x32 * pr201
+        + x665;
     let pr364 = x36 * pr20;
-    let x800 = x153 + x36 * pr334 + 2.0 * (u10 * x71) - x37 * pr364;
-    let x801 = u10 * x74;
+    let x667 = x153 + x36 * pr334 + 2.0 * (u10 * x71) - x37 * pr364;
+    let x668 = u10 * x74;
     let pr363 = x35 * pr20;
-    let x802 = x37 * pr363;
-    let x803 = x155 - x393 - x784 - 2.0 * x801 - x802;
-    let x804 = u11 * l7 - pr20;
-    let x805 = x37 * x804;
-    let x806 = x394 - x805;
-    let x807 = x568 * pr20;
+    let x669 = x37 * pr363;
+    let x670 = x155 - x649 - x650 - 2.0 * x668 - x669;
+    let x671 = u11 * l7 - pr20;
+    let x672 = x37 * x671;
+    let x673 = u10 * l8;
+    let x674 = x672 - x673;
+    let x675 = x422 * pr20;
     let pr40 = u3 * bfr01;
-    let x808 = u3
-        * (x704 - x705 + x763 - x764 - u3 * x467 + x766 * pr40 + x2 * x770 + x507 * pr21
-            + x3 * x783 - x786 - x787 - x788 - x790 + x807);
-    let x809 = (x696 + x789 - x790) * pr40;
-    let x810 = x795 * pr12;
-    let x811 = x799 * pr11;
+    let x676 = u3
+        * (x569 - x570 + x628 - x629 - u3 * x320 + x631 * pr40 + x2 * x635 + x361 * pr21
+            + x3 * x648 - x652 - x653 - x654 - x656 + x675);
+    let x677 = (x561 + x655 - x656) * pr40;
+    let x678 = x666 * pr11;
     let pr93 = u9 * pr4;
-    let x812 = x803 * pr93;
-    let x813 = x800 * pr92;
-    let pr96 = u10 * x806;
-    let x814 = x56 * pr96;
+    let x679 = x670 * pr93;
+    let pr96 = u10 * x674;
+    let x680 = x56 * pr96;
+    let x681 = x662 * pr12;
+    let x682 = x667 * pr92;
     let pr63 = u11.powi(2i32) * pr1;
-    let x815 = x465 * pr63;
-    let x816 = x157 + x808 - x809 + x810 + x811 + x812 - x813 + x814 - x815;
-    let x817 = l7 * x752;
-    let x818 = l8 * x759;
-    let x819 = pr9 * pr78;
-    let x820 = x785 * pr5;
-    let x821 = u10 * (x172 - x173);
-    let x822 = d5 * x692;
-    let x823 = x712 + x83 * x692 - x822;
-    let x824 = x4 * x748;
-    let x825 = x5 * x747;
-    let x826 = u5 * x470;
-    let x827 = x824 + x825 - x826;
-    let x828 = u5 * x59;
-    let x829 = x737 * pr75;
-    let x830 = x737 * pr74;
-    let x831 = x828 - x829 + x830;
-    let x832 = l7 * x827;
-    let x833 = l8 * x831;
-    let x834 = x4 * x776;
-    let x835 = x5 * x780;
-    let x836 = pr4 * pr78;
-    let x837 = x785 * pr2;
+    let x683 = x318 * pr63;
+    let x684 = x157 + x676 - x677 + x678 + x679 - x680 - x681 - x682 - x683;
+    let x685 = l7 * x617;
+    let x686 = l8 * x624;
+    let x687 = pr9 * pr78;
+    let x688 = x651 * pr5;
+    let x689 = u10 * (x172 - x173);
+    let x690 = d5 * x557;
+    let x691 = x577 + x83 * x557 - x690;
+    let x692 = x4 * x613;
+    let x693 = x5 * x612;
+    let x694 = u5 * x323;
+    let x695 = x692 + x693 - x694;
+    let x696 = u5 * x59;
+    let x697 = x602 * pr75;
+    let x698 = x602 * pr74;
+    let x699 = x696 - x697 + x698;
+    let x700 = l7 * x695;
+    let x701 = l8 * x699;
+    let x702 = x4 * x641;
+    let x703 = x5 * x645;
+    let x704 = pr4 * pr78;
+    let x705 = x651 * pr2;
     let pr330 = u10 * x160;
-    let x838 = pr330;
-    let x839 = x83 * x715;
-    let x840 = d5 * x715;
-    let x841 = x716 + x839 - x840;
-    let x842 = x562 * pr20;
-    let x843 = u3
-        * (x720 - x832 + x833 + x475 * pr40 + u3 * (x65 + x474 - x477 - x478) + x834
-            + x835 - x836 + x837 + x838 + x840 + x842) + x841 * pr40;
-    let x844 = x566 * pr20;
-    let x845 = x2 * x843;
-    let x846 = x800 * pr42;
-    let x847 = x823 * pr100;
-    let x848 = x803 * pr36;
-    let x849 = x52 * pr96;
-    let x850 = pr3 * pr63;
-    let x851 = u4
-        * (x724 - x771 - x781 + x782 - x817 - x818 + x819 - x820 + x821 + x822 - x844);
-    let x852 = x163 - x845 + x846 + x847 + x848 - x849 - x850 + x851;
-    let x853 = l7 * x740;
-    let x854 = l8 * x743;
-    let x855 = x853 - x854;
-    let x856 = x33 * x785;
-    let x857 = x154 + x856;
-    let x858 = u10 * x171;
+    let x706 = pr330;
+    let x707 = x83 * x580;
+    let x708 = d5 * x580;
+    let x709 = x581 + x707 - x708;
+    let x710 = x416 * pr20;
+    let x711 = u3
+        * (x585 - x700 + x701 + x328 * pr40 + u3 * (x65 + x327 - x330 - x331) + x702
+            + x703 - x704 + x705 + x706 + x708 + x710) + x709 * pr40;
+    let x712 = x420 * pr20;
+    let x713 = x2 * x711;
+    let x714 = x667 * pr42;
+    let x715 = x52 * pr96;
+    let x716 = x691 * pr100;
+    let x717 = x670 * pr36;
+    let x718 = pr3 * pr63;
+    let x719 = u4
+        * (x589 - x636 - x646 + x647 - x685 - x686 + x687 - x688 + x689 + x690 - x712);
+    let x720 = x163 - x713 + x714 + x715 + x716 + x717 - x718 + x719;
+    let x721 = l7 * x605;
+    let x722 = l8 * x608;
+    let x723 = x721 - x722;
+    let x724 = x33 * x651;
+    let x725 = x154 + x724;
+    let x726 = u10 * x171;
+    let x727 = d5 * pr42;
     let pr222 = pr0 * pr20;
-    let x859 = pr222;
-    let x860 = u4 * (x154 + x385 - x768 - x769 - x853 + x854 + x856 + x858 + x859);
-    let x861 = x3 * x843;
-    let x862 = x795 * pr11;
-    let x863 = x799 * pr12;
-    let x864 = x800 * pr94;
+    let x728 = pr222;
+    let x729 = u4 * (x154 - x633 - x634 - x721 + x722 + x724 + x726 + x727 + x728);
+    let x730 = x3 * x711;
+    let x731 = x666 * pr12;
+    let x732 = x667 * pr94;
+    let x733 = x59 * pr96;
+    let x734 = x662 * pr11;
     let pr95 = u9 * pr9;
-    let x865 = x803 * pr95;
-    let x866 = x59 * pr96;
-    let x867 = x470 * pr63;
-    let x868 = x164 + x860 + x861 - x862 + x863 + x864 - x865 + x866 - x867;
-    let x869 = x3 * x868 - x2 * x852;
-    let x870 = x3 * x195;
-    let x871 = x192 - x870;
-    let x872 = u4 + x189 - x190;
+    let x735 = x670 * pr95;
+    let x736 = x323 * pr63;
+    let x737 = x164 + x729 + x730 + x731 + x732 - x733 + x734 - x735 - x736;
+    let x738 = x3 * x737 - x2 * x720;
+    let x739 = x3 * x195;
+    let x740 = x192 - x739;
+    let x741 = u4 + x189 - x190;
     let pr86 = u5 * x2;
-    let x873 = pr86;
-    let x874 = x192 - x870 + x873;
-    let x875 = x872 * pr34;
-    let x876 = 2.0 * u5 + x182;
-    let x877 = x196 - u3 * (x4 * x874 - x875) - x876 * pr57;
-    let x878 = x872 * pr26;
-    let x879 = x197 - u3 * (x878 + x5 * x874) + x876 * pr99;
-    let x880 = ic11 * x877;
-    let x881 = ic31 * x879;
-    let x882 = x872 * pr10;
-    let x883 = ic31 * x877;
-    let x884 = ic33 * x879;
-    let x885 = x214 - x870;
-    let x886 = x214 - x870 + x873;
-    let x887 = 2.0 * u5 + u6 + x182;
-    let x888 = x644 * pr296;
-    let x889 = x2 * x642;
-    let x890 = x888 - x889;
-    let x891 = x4 * x238;
-    let x892 = x224 + x891;
-    let x893 = x5 * x238;
-    let x894 = x235 - x893;
-    let x895 = u5 * (2.0 * u7 + x183);
+    let x742 = pr86;
+    let x743 = x192 - x739 + x742;
+    let x744 = x741 * pr34;
+    let x745 = 2.0 * u5 + x182;
+    let x746 = x196 - u3 * (x4 * x743 - x744) - x745 * pr57;
+    let x747 = x741 * pr26;
+    let x748 = x197 - u3 * (x747 + x5 * x743) + x745 * pr99;
+    let x749 = ic11 * x746;
+    let x750 = ic31 * x748;
+    let x751 = x741 * pr10;
+    let x752 = ic31 * x746;
+    let x753 = ic33 * x748;
+    let x754 = x214 - x739;
+    let x755 = x214 - x739 + x742;
+    let x756 = 2.0 * u5 + u6 + x182;
+    let x757 = x506 * pr296;
+    let x758 = x2 * x504;
+    let x759 = x757 - x758;
+    let x760 = x4 * x238;
+    let x761 = x224 + x760;
+    let x762 = x5 * x238;
+    let x763 = x235 - x762;
+    let x764 = u5 * (2.0 * u7 + x183);
     let pr37 = u3 * x4;
-    let x896 = x228 * pr37 + x234 * pr57 - x895;
-    let x897 = x10 * x892;
-    let x898 = u7 * x4;
-    let x899 = x235 - x893 + x898;
+    let x765 = x764 - x228 * pr37 - x234 * pr57;
+    let x766 = x10 * x761;
+    let x767 = u7 * x4;
+    let x768 = x235 - x762 + x767;
     let pr124 = u4 * x7;
-    let x900 = x239 - u3 * (x888 - x889 + x897) + x899 * pr124 + x6 * x896;
-    let x901 = u4 + x224 + x891;
-    let x902 = x225 + x226 - x227 + x873;
-    let x903 = u5 + x232 + x233;
-    let x904 = u5 * x238 + u3 * (x901 * pr26 + x5 * x902) - x903 * pr99;
-    let x905 = ie31 * x904;
-    let x906 = ie11 * x900;
-    let x907 = x248 - x249 - x905 - x906;
-    let x908 = u5 * pr6;
-    let x909 = x6 * x641 + x908;
-    let x910 = x2 * x909;
-    let x911 = x644 * pr297;
-    let x912 = x14 * x892;
+    let x769 = x239 - x6 * x765 - u3 * (x757 - x758 + x766) + x768 * pr124;
+    let x770 = u4 + x224 + x760;
+    let x771 = x225 + x226 - x227 + x742;
+    let x772 = u5 + x232 + x233;
+    let x773 = u5 * x238 + u3 * (x770 * pr26 + x5 * x771) - x772 * pr99;
+    let x774 = ie31 * x773;
+    let x775 = ie11 * x769;
+    let x776 = x248 - x249 - x774 - x775;
+    let x777 = u5 * pr6;
+    let x778 = x6 * x503 + x777;
+    let x779 = x2 * x778;
+    let x780 = x506 * pr297;
+    let x781 = x14 * x761;
     let pr123 = u4 * x6;
-    let x913 = x240 + x7 * x896 + u3 * (x910 - x911 + x912) - x899 * pr123;
-    let x914 = ie22 * x913;
-    let x915 = x250 - x251 + x914;
-    let x916 = ie33 * x904;
-    let x917 = ie31 * x900;
-    let x918 = x4 * x274;
-    let x919 = x224 + x918;
-    let x920 = x5 * x274;
-    let x921 = x235 - x920;
-    let x922 = x269 * pr37 + x272 * pr57 - x895;
-    let x923 = x10 * x919;
-    let x924 = x235 + x898 - x920;
-    let x925 = if11
-        * (u7 * x267 - u3 * (x888 - x889 + x923) + x924 * pr124 + x6 * x922
+    let x782 = x240 + u3 * (x779 - x780 + x781) - x768 * pr123 - x7 * x765;
+    let x783 = ie22 * x782;
+    let x784 = x250 - x251 + x783;
+    let x785 = ie33 * x773;
+    let x786 = ie31 * x769;
+    let x787 = x4 * x274;
+    let x788 = x224 + x787;
+    let x789 = x5 * x274;
+    let x790 = x235 - x789;
+    let x791 = x764 - x269 * pr37 - x272 * pr57;
+    let x792 = x10 * x788;
+    let x793 = x235 + x767 - x789;
+    let x794 = if11
+        * (u7 * x267 - x6 * x791 - u3 * (x757 - x758 + x792) + x793 * pr124
             - x223 * x267);
-    let x926 = x276 + x925;
-    let x927 = x7 * x922;
-    let x928 = x14 * x919;
-    let x929 = u3 * (x910 - x911 + x928);
-    let x930 = x924 * pr123;
-    let x931 = x240 + x927 + x929 - x930;
-    let x932 = u4 + x224 + x918;
-    let x933 = x225 - x227 + x268 + x873;
-    let x934 = u5 + x232 + x271;
-    let x935 = if11
-        * (u5 * x274 + u3 * (x932 * pr26 + x5 * x933) - x934 * pr99 + x221 * x267);
-    let x936 = x2 * x692;
-    let x937 = u4 * x458;
-    let x938 = x286 - x936 + x937;
-    let x939 = u3 * x585;
-    let x940 = x281 - x448 + x939;
-    let x941 = x282 + x449 + u3 * x583;
-    let x942 = x283 * pr58 - x544 * x940 - x458 * x941;
-    let x943 = x941 * pr4;
-    let x944 = x940 * pr2;
-    let x945 = x284 + x943 - x944;
-    let x946 = x940 * pr5;
-    let x947 = x941 * pr9;
-    let x948 = x285 + x946 - x947;
-    let x949 = x33 * x940 + x34 * x941;
-    let pr362 = x34 * x940;
-    let x950 = pr362;
-    let x951 = x33 * x941;
-    let x952 = x950 - x951;
-    let x953 = x32 * x283 + x31 * x952;
-    let x954 = x31 * x283 - x32 * x952;
-    let x955 = x942 * pr4;
-    let x956 = x458 * x945;
-    let x957 = x949 * pr9;
-    let x958 = x32 * x953;
-    let x959 = x31 * x954;
-    let x960 = u9 + x958 + x959;
-    let x961 = u4 * (x713 + x714 + x34 * x948 + x957) + u9 * x940 - x960 * pr101
-        - u3 * (x286 - x936 + x937 + x955 + x956);
-    let x962 = x44 * x945;
-    let x963 = x346 + x962;
-    let x964 = x41 * pr86;
-    let x965 = x41 * x942;
-    let x966 = x44 * x949;
-    let x967 = x31 * x953;
-    let x968 = x32 * x954;
-    let x969 = u3 * (x3 * x963 + x964 - x965) - u4 * (u5 * x44 + x966)
-        - u5 * (x967 - x968);
-    let x970 = x288 - ih33 * x941;
-    let pr209 = ih22 * x940;
-    let x971 = ih31 * x961 - ih11 * x969 + x940 * x970 + x941 * pr209;
-    let x972 = u5 * pr2;
-    let x973 = pr95;
-    let x974 = x972 + x973;
-    let x975 = x2 * x974;
-    let x976 = u5 * pr5;
-    let x977 = pr93;
-    let x978 = x976 - x977;
-    let x979 = x544 * x945;
-    let x980 = x942 * pr2;
-    let x981 = x949 * pr5;
-    let x982 = u4 * (x976 - x977 + x981 - x33 * x948) + u9 * x941 - x960 * pr61
-        - u3 * (x3 * pr36 - u4 * x544 - x975 - x979 + x980);
-    let pr354 = ih31 * x941;
-    let x983 = pr354;
-    let x984 = x287 - x983;
-    let x985 = ih22 * x982;
-    let x986 = x283 * x970;
-    let x987 = x941 * x984;
-    let x988 = x985 - x986 - x987;
-    let x989 = ih33 * x961;
-    let x990 = ih31 * x969;
-    let x991 = x283 * pr209;
-    let x992 = x940 * x984;
-    let x993 = x989 - x990 + x991 - x992;
-    let x994 = u4 * x473;
-    let x995 = x3 * x740;
-    let x996 = x2 * x752;
-    let x997 = u9 + u10;
-    let x998 = u3 * x589;
-    let x999 = u5 * pr0;
-    let x1000 = u4 * x562;
-    let x1001 = x38 * x997;
-    let x1002 = x998 + x999 - x1000 - x1001;
-    let x1003 = x37 * x997;
-    let x1004 = x1003 + u3 * x587 + u4 * x465 + u5 * pr3;
-    let x1005 = x465 * x1004;
-    let x1006 = x562 * x1002;
-    let x1007 = x295 + x1005 - x1006;
-    let x1008 = x62 * x294 - x473 * x1004 + x568 * x1002;
-    let x1009 = x1004 * pr3;
-    let x1010 = x1002 * pr0;
-    let x1011 = x296 - x1009 - x1010;
-    let x1012 = x470 * x1004;
-    let x1013 = x566 * x1002;
-    let x1014 = x297 + x1012 + x1013;
-    let x1015 = x294 * pr31 + x464 * x1004 - x560 * x1002;
-    let x1016 = x294 * pr32 - x463 * x1004 + x561 * x1002;
-    let x1017 = x38 * x1004;
-    let x1018 = x37 * x1002;
-    let x1019 = x1017 + x1018;
-    let x1020 = x35 * x1019;
-    let x1021 = x298 - x1020;
-    let x1022 = x36 * x1019;
-    let x1023 = x299 + x1022;
-    let x1024 = x35 * x1023;
-    let x1025 = x36 * x1021;
-    let x1026 = u9 * (u11 + x1024 + x1025) + u10 * (2.0 * u11 + x291 + x292 - x293);
-    let x1027 = x473 * x1007;
-    let x1028 = x465 * x1008;
-    let x1029 = x1014 * pr3;
-    let x1030 = x470 * x1011;
-    let x1031 = x463 * x1015;
-    let x1032 = x464 * x1016;
-    let x1033 = u3 * (x994 + x995 - x996 + x1027 + x1028)
-        + u5 * (x738 - x739 + x1031 + x1032) - u11 * x1002
-        - u4 * (x824 + x825 - x826 + x1029 + x1030) - x38 * x1026;
-    let x1034 = x3 * x743;
-    let x1035 = x2 * x759;
-    let x1036 = u4 * x62;
-    let x1037 = x62 * x1007;
-    let x1038 = x56 * x1008;
-    let x1039 = x52 * x1014;
-    let x1040 = x59 * x1011;
-    let x1041 = x1015 * pr32;
-    let x1042 = x1016 * pr31;
-    let x1043 = x36 * x1023;
-    let x1044 = x35 * x1021;
-    let x1045 = u4 * (x828 - x829 + x830 + x1039 - x1040) + u9 * (x1043 - x1044)
-        + u10 * x1019 - u5 * (x741 + x742 + x1041 - x1042)
-        - u3 * (x1034 + x1035 + x1036 + x1037 - x1038);
-    let pr359 = ij31 * x1004;
-    let x1046 = pr359;
-    let x1047 = x303 + x1046;
-    let x1048 = ij11 * x1033;
-    let x1049 = ij31 * x1045;
-    let x1050 = x1002 * x1047;
+    let x795 = x276 + x794;
+    let x796 = x14 * x788;
+    let x797 = u3 * (x779 - x780 + x796);
+    let x798 = x793 * pr123;
+    let x799 = x7 * x791;
+    let x800 = x240 + x797 - x798 - x799;
+    let x801 = u4 + x224 + x787;
+    let x802 = x225 - x227 + x268 + x742;
+    let x803 = u5 + x232 + x271;
+    let x804 = if11
+        * (u5 * x274 + u3 * (x801 * pr26 + x5 * x802) - x803 * pr99 + x221 * x267);
+    let x805 = x2 * x557;
+    let x806 = u4 * x311;
+    let x807 = x286 - x805 + x806;
+    let x808 = u3 * x444;
+    let x809 = u4 * pr2;
+    let x810 = x281 + x808 - x809;
+    let x811 = u4 * pr4;
+    let x812 = x282 + u3 * x442 + x811;
+    let x813 = x283 * pr58 - x398 * x810 - x311 * x812;
+    let x814 = x812 * pr4;
+    let x815 = x810 * pr2;
+    let x816 = x284 + x814 - x815;
+    let x817 = x810 * pr5;
+    let x818 = x812 * pr9;
+    let x819 = x285 + x817 - x818;
+    let x820 = x33 * x810 + x34 * x812;
+    let pr362 = x34 * x810;
+    let x821 = pr362;
+    let x822 = x33 * x812;
+    let x823 = x821 - x822;
+    let x824 = x32 * x283 + x31 * x823;
+    let x825 = x31 * x283 - x32 * x823;
+    let x826 = x813 * pr4;
+    let x827 = x311 * x816;
+    let x828 = x820 * pr9;
+    let x829 = x32 * x824;
+    let x830 = x31 * x825;
+    let x831 = u9 + x829 + x830;
+    let x832 = u4 * (x578 + x579 + x34 * x819 + x828) + u9 * x810 - x831 * pr101
+        - u3 * (x286 - x805 + x806 + x826 + x827);
+    let pr125 = u4 * x44;
+    let x833 = pr125;
+    let x834 = x44 * x816;
+    let x835 = x833 + x834;
+    let x836 = x41 * pr86;
+    let x837 = x41 * x813;
+    let x838 = x44 * x820;
+    let x839 = x31 * x824;
+    let x840 = x32 * x825;
+    let x841 = u3 * (x3 * x835 + x836 - x837) - u4 * (u5 * x44 + x838)
+        - u5 * (x839 - x840);
+    let x842 = x288 - ih33 * x812;
+    let pr209 = ih22 * x810;
+    let x843 = ih31 * x832 - ih11 * x841 + x810 * x842 + x812 * pr209;
+    let x844 = u5 * pr2;
+    let x845 = pr95;
+    let x846 = x844 + x845;
+    let x847 = x2 * x846;
+    let x848 = u5 * pr5;
+    let x849 = pr93;
+    let x850 = x848 - x849;
+    let x851 = x398 * x816;
+    let x852 = x813 * pr2;
+    let x853 = x820 * pr5;
+    let x854 = u4 * (x848 - x849 + x853 - x33 * x819) + u9 * x812 - x831 * pr61
+        - u3 * (x3 * pr36 - u4 * x398 - x847 - x851 + x852);
+    let pr354 = ih31 * x812;
+    let x855 = pr354;
+    let x856 = x287 - x855;
+    let x857 = ih22 * x854;
+    let x858 = x283 * x842;
+    let x859 = x812 * x856;
+    let x860 = x857 - x858 - x859;
+    let x861 = ih33 * x832;
+    let x862 = ih31 * x841;
+    let x863 = x283 * pr209;
+    let x864 = x810 * x856;
+    let x865 = x861 - x862 + x863 - x864;
+    let x866 = u4 * x326;
+    let x867 = x3 * x605;
+    let x868 = x2 * x617;
+    let x869 = u9 + u10;
+    let x870 = u3 * x448;
+    let x871 = u5 * pr0;
+    let x872 = u4 * x416;
+    let x873 = x38 * x869;
+    let x874 = x870 + x871 - x872 - x873;
+    let x875 = x37 * x869;
+    let x876 = x875 + u3 * x446 + u4 * x318 + u5 * pr3;
+    let x877 = x318 * x876;
+    let x878 = x416 * x874;
+    let x879 = x295 + x877 - x878;
+    let x880 = x62 * x294 - x326 * x876 + x422 * x874;
+    let x881 = x876 * pr3;
+    let x882 = x874 * pr0;
+    let x883 = x296 - x881 - x882;
+    let x884 = x323 * x876;
+    let x885 = x420 * x874;
+    let x886 = x297 + x884 + x885;
+    let x887 = x294 * pr31 + x317 * x876 - x414 * x874;
+    let x888 = x294 * pr32 - x316 * x876 + x415 * x874;
+    let x889 = x38 * x876;
+    let x890 = x37 * x874;
+    let x891 = x889 + x890;
+    let x892 = x35 * x891;
+    let x893 = x298 - x892;
+    let x894 = x36 * x891;
+    let x895 = x299 + x894;
+    let x896 = x35 * x895;
+    let x897 = x36 * x893;
+    let x898 = u9 * (u11 + x896 + x897) + u10 * (2.0 * u11 + x291 + x292 - x293);
+    let x899 = x326 * x879;
+    let x900 = x318 * x880;
+    let x901 = x886 * pr3;
+    let x902 = x323 * x883;
+    let x903 = x316 * x887;
+    let x904 = x317 * x888;
+    let x905 = u3 * (x866 + x867 - x868 + x899 + x900) + u5 * (x603 - x604 + x903 + x904)
+        - u11 * x874 - u4 * (x692 + x693 - x694 + x901 + x902) - x38 * x898;
+    let x906 = x3 * x608;
+    let x907 = x2 * x624;
+    let x908 = u4 * x62;
+    let x909 = x62 * x879;
+    let x910 = x56 * x880;
+    let x911 = x52 * x886;
+    let x912 = x59 * x883;
+    let x913 = x887 * pr32;
+    let x914 = x888 * pr31;
+    let x915 = x36 * x895;
+    let x916 = x35 * x893;
+    let x917 = u4 * (x696 - x697 + x698 + x911 - x912) + u9 * (x915 - x916) + u10 * x891
+        - u5 * (x606 + x607 + x913 - x914) - u3 * (x906 + x907 + x908 + x909 - x910);
+    let pr359 = ij31 * x876;
+    let x918 = pr359;
+    let x919 = x303 + x918;
+    let x920 = ij11 * x905;
+    let x921 = ij31 * x917;
+    let x922 = x874 * x919;
     let pr213 = ij22 * x294;
-    let x1051 = x1002 * pr213;
-    let x1052 = x1048 + x1049 + x1050 - x1051;
-    let x1053 = x37 * x737;
-    let x1054 = u11 * pr3;
-    let x1055 = x1053 + x1054;
-    let x1056 = x37 * x743;
-    let x1057 = u11 * pr33;
-    let x1058 = x1056 - x1057;
-    let x1059 = x32 * x1058;
-    let x1060 = x300 + x1059;
-    let x1061 = x31 * x1058;
-    let x1062 = x301 - x1061;
-    let x1063 = u5 * x562;
-    let x1064 = x5 * x1060;
-    let x1065 = x4 * x1062;
-    let x1066 = x1063 + x1064 - x1065;
-    let x1067 = x3 * x1055;
-    let x1068 = x2 * x1066;
-    let x1069 = u5 * x566;
-    let x1070 = x4 * x1060;
-    let x1071 = x5 * x1062;
-    let x1072 = x562 * x1008;
-    let x1073 = x568 * x1007;
-    let x1074 = x1014 * pr0;
-    let x1075 = x566 * x1011;
-    let x1076 = x561 * x1015;
-    let x1077 = x560 * x1016;
-    let x1078 = u4 * (x1069 - x1070 - x1071 - x1074 - x1075) + u11 * x1004
-        - u5 * (x1053 + x1054 + x1076 + x1077)
-        - u3 * (x1067 - x1068 + u4 * x568 + x1072 + x1073) - x37 * x1026;
-    let x1079 = ij11 * x1004;
-    let x1080 = x302 + x1079;
-    let x1081 = ij22 * x1078;
-    let x1082 = x294 * x1080;
-    let x1083 = x1004 * x1047;
-    let x1084 = x1081 + x1082 - x1083;
-    let pr357 = ij22 * x1002;
-    let x1085 = ij31 * x1033 + ij33 * x1045 + x1004 * pr357 - x1002 * x1080;
-    let x1086 = x44 * x971;
-    let x1087 = x2 * pr13;
-    let x1088 = x3 * x494 + x1087;
-    let x1089 = x2 * pr14 + x3 * x498;
-    let x1090 = x2 * pr43 - x3 * x502;
-    let x1091 = x3 * x506 - x2 * x507;
-    let x1092 = x15 * ir0;
-    let x1093 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1092;
-    let x1094 = x3 * ir0;
-    let x1095 = pr140 * ir0;
+    let x923 = x874 * pr213;
+    let x924 = x920 + x921 + x922 - x923;
+    let x925 = x37 * x602;
+    let x926 = u11 * pr3;
+    let x927 = x925 + x926;
+    let x928 = x37 * x608;
+    let x929 = u11 * pr33;
+    let x930 = x928 - x929;
+    let x931 = x32 * x930;
+    let x932 = x300 + x931;
+    let x933 = x31 * x930;
+    let x934 = x301 - x933;
+    let x935 = u5 * x416;
+    let x936 = x5 * x932;
+    let x937 = x4 * x934;
+    let x938 = x935 + x936 - x937;
+    let x939 = x3 * x927;
+    let x940 = x2 * x938;
+    let x941 = u5 * x420;
+    let x942 = x4 * x932;
+    let x943 = x5 * x934;
+    let x944 = x416 * x880;
+    let x945 = x422 * x879;
+    let x946 = x886 * pr0;
+    let x947 = x420 * x883;
+    let x948 = x415 * x887;
+    let x949 = x414 * x888;
+    let x950 = u4 * (x941 - x942 - x943 - x946 - x947) + u11 * x876
+        - u5 * (x925 + x926 + x948 + x949) - u3 * (x939 - x940 + u4 * x422 + x944 + x945)
+        - x37 * x898;
+    let x951 = ij11 * x876;
+    let x952 = x302 + x951;
+    let x953 = ij22 * x950;
+    let x954 = x294 * x952;
+    let x955 = x876 * x919;
+    let x956 = x953 + x954 - x955;
+    let pr357 = ij22 * x874;
+    let x957 = ij31 * x905 + ij33 * x917 + x876 * pr357 - x874 * x952;
+    let x958 = x44 * x843;
+    let x959 = x2 * pr13;
+    let x960 = x3 * x348 + x959;
+    let x961 = x2 * pr14 + x3 * x352;
+    let x962 = x2 * pr43 - x3 * x356;
+    let x963 = x3 * x360 - x2 * x361;
+    let x964 = x15 * ir0;
+    let x965 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x964;
+    let x966 = x3 * ir0;
+    let pr140 = x6 * x15;
+    let x967 = pr140 * ir0;
     let pr316 = x10 * x15;
-    let x1096 = pr316 * ir0;
-    let x1097 = x3 * x909;
-    let x1098 = x644 * pr71;
-    let x1099 = x1097 + x1098;
+    let x968 = pr316 * ir0;
+    let x969 = u7 * x11;
+    let x970 = u7 * x15;
+    let x971 = x3 * x778;
+    let x972 = x506 * pr71;
+    let x973 = x971 + x972;
+    let x974 = d4 * pr125;
+    let x975 = d4 * pr58;
+    let x976 = l3 * x14;
+    let x977 = x90 + x976;
+    let x978 = x2 * pr36;
+    let x979 = x56 * pr113;
+    let x980 = x59 * pr113;
+    let x981 = x31 * pr146;
+    let x982 = x32 * pr146;
+    let x983 = x105 * pr24;
+    let x984 = x106 * pr24;
+    let x985 = x176 - x34 * x74;
+    let x986 = x64 + x983;
+    let x987 = x68 + x984;
+    let x988 = u3 * x14;
+    let x989 = ie11 * x10;
+    let x990 = ie31 * pr26;
+    let x991 = x989 - x990;
+    let x992 = ie31 * x10;
+    let x993 = ie33 * pr26;
+    let x994 = x992 - x993;
+    let x995 = ih11 * pr58;
+    let x996 = ij33 * x62;
+    let x997 = ic33 * x186;
+    let x998 = x198 + x997;
+    let x999 = x188 * x998;
+    let x1000 = ic11 * x187;
+    let x1001 = x202 + x1000;
+    let x1002 = x186 * x200;
+    let x1003 = x187 * x1001;
+    let x1004 = x187 * x203;
+    let x1005 = x186 * x998;
+    let x1006 = pr21 * pr29;
+    let x1007 = pr6 * pr21;
+    let x1008 = x186 * x243;
+    let x1009 = x833 - x41 * pr10;
+    let x1010 = x44 * x1009;
+    let x1011 = x56 * pr10 - u4 * x59;
+    let x1012 = x62 * x1011;
+    let x1013 = x14 * x221;
+    let x1014 = x10 * x222;
+    let x1015 = ie31 * x222.powi(2i32);
+    let x1016 = x223 * pr176;
+    let pr175 = ie11 * x222;
+    let x1017 = x223 * pr175;
+    let x1018 = x222 * pr272;
+    let x1019 = ie11 * x222.powi(2i32);
+    let x1020 = x221 * x243;
+    let x1021 = x10 * x267;
+    let x1022 = x1013 + x1021;
+    let x1023 = x1014 - x1021;
+    let x1024 = x221 * pr133;
+    let x1025 = x232 - x271;
+    let x1026 = u3 * x110;
+    let x1027 = u4 * x105;
+    let x1028 = u5 * x55;
+    let x1029 = x1026 + x1027 + x1028;
+    let x1030 = d5 * pr2;
+    let x1031 = ij33 * x110;
+    let x1032 = ie11 * pr54;
+    let x1033 = ie31 * x4;
+    let x1034 = ie31 * pr54;
+    let x1035 = ih11 * x44;
+    let x1036 = ih31 * x44;
+    let x1037 = ij33 * x59;
+    let x1038 = d5 * pr5;
+    let x1039 = ij33 * x105;
+    let x1040 = ij33 * x55;
+    let x1041 = ij31 * x38;
+    let x1042 = x110 * pr24;
+    let x1043 = 2.0 * pr167 + 2.0 * (x96 * pr10);
+    let x1044 = 2.0 * x124 - 2.0 * x135;
+    let x1045 = x4 * pr102;
+    let x1046 = x191 * pr34;
+    let x1047 = x191 * pr26;
+    let x1048 = x3 * x203;
+    let x1049 = x7 * x11;
+    let x1050 = pr140;
+    let pr312 = x7 * x15;
+    let x1051 = pr312;
+    let x1052 = x451 - x1051;
+    let x1053 = u5 * x1052;
+    let x1054 = x15 * x247;
+    let x1055 = x222 * x260;
+    let x1056 = x243 * pr28;
+    let x1057 = x223 * x256;
+    let x1058 = x11 * x247;
+    let x1059 = x221 * x260;
+    let x1060 = x15 * x243;
+    let x1061 = x222 * x256;
+    let x1062 = x59 * x63;
+    let x1063 = x188 * x212;
+    let pr131 = ic22 * x188;
+    let x1064 = x5 * pr131;
+    let x1065 = x193 + x194 - 2.0 * pr10;
+    let x1066 = ic22 * x1065;
+    let x1067 = x5 * x200;
+    let x1068 = x187 * x209;
+    let x1069 = x186 * x212;
+    let x1070 = x4 * x203;
+    let pr132 = id22 * x213;
+    let x1071 = x5 * pr132;
+    let x1072 = x222 * x266;
+    let x1073 = x247 * pr6;
+    let x1074 = u7 * pr29;
+    let pr313 = x7 * pr11;
+    let x1075 = pr313;
+    let x1076 = x5 * x243;
+    let x1077 = x223 * x263;
+    let x1078 = x247 * pr29;
+    let x1079 = x221 * x266;
+    let x1080 = x222 * x263;
+    let x1081 = x56.powi(2i32);
+    let x1082 = x56 * pr32;
+    let x1083 = ic22 * x187;
+    let x1084 = id22 * x187;
+    let x1085 = x7 * x10;
+    let x1086 = x6 * x14;
+    let x1087 = x1085 + x1086;
+    let x1088 = x6.powi(2i32);
+    let x1089 = x6 * pr133;
+    let x1090 = pr36;
+    let x1091 = x52 * x62;
+    let x1092 = ie33 * x222;
+    let x1093 = ie33 * x221;
+    let x1094 = if11 * x267;
+    let x1095 = pr273;
+    let pr269 = id22 * x191;
+    let x1096 = x2 * pr269;
+    let pr270 = id22 * x1065;
+    let x1097 = pr270;
+    let x1098 = mc * x93;
+    let x1099 = x44.powi(2i32) + x41.powi(2i32);
     let pr183 = x2 * x96;
     let x1100 = pr183;
     let x1101 = rr * x2 - x1100;
-    let pr337 = l6 * x583;
+    let pr337 = l6 * x442;
     let x1102 = pr337;
-    let x1103 = x77 - x703 - x1102;
-    let x1104 = l7 * x587;
-    let x1105 = d5 * x583;
-    let x1106 = x66 - x703 + x1104 - x1105;
+    let x1103 = x77 - x568 - x1102;
+    let x1104 = l7 * x446;
+    let x1105 = d5 * x442;
+    let x1106 = x66 - x568 + x1104 - x1105;
     let x1107 = x15.powi(2i32) * ir0;
     let x1108 = lam_3 + lam_5;
     let x1109 = lam_2 + lam_4;
     let pr122 = u3.powi(2i32) * x3;
     let x1110 = x1101 * pr122;
     let pr374 = x93 * pr86;
-    let x1111 = x96 * pr21 + 2.0 * pr374 - x3 * x612;
+    let x1111 = x96 * pr21 + 2.0 * pr374 - x3 * x472;
     let pr121 = u3.powi(2i32) * x2;
     let x1112 = x1101 * pr121;
-    let x1113 = x609 - x1112;
-    let x1114 = x2 * (x608 - x610 + x1112) + x3 * (2.0 * x615 + x1110);
-    let x1115 = x25 + x120 + x121 - x653;
+    let x1113 = x469 - x1112;
+    let x1114 = x2 * (x468 - x470 + x1112) + x3 * (2.0 * x475 + x1110);
+    let x1115 = x25 + x120 + x121 - x515;
     let x1116 = x1115 * pr122;
-    let x1117 = x664 - x1116;
-    let x1118 = x489 * pr21;
+    let x1117 = x526 - x1116;
+    let x1118 = x342 * pr21;
     let x1119 = x23 * pr86;
-    let x1120 = l3 * x890 - l4 * (x4 * pr21 + x2 * pr11) + x621 * pr21 + pr13 * pr18
-        - x2 * x652 + x1118 + d3 * x890 + x15 * pr126 - x1119;
+    let x1120 = l3 * x759 - l4 * (x4 * pr21 + x2 * pr11) + x481 * pr21 + pr13 * pr18
+        - x2 * x514 + x1118 + d3 * x759 + x15 * pr126 - x1119;
     let x1121 = x1115 * pr121;
-    let x1122 = x637 + x1121;
-    let x1123 = x2 * (x633 + x636 - x638 - x1121) - x3 * (x665 + x666 + x1116);
-    let x1124 = x25 - x653;
+    let x1122 = x499 + x1121;
+    let x1123 = x2 * (x495 + x498 - x500 - x1121) - x3 * (x527 + x528 + x1116);
+    let x1124 = x25 - x515;
     let x1125 = x1124 * pr122;
-    let x1126 = x687 + x1125;
-    let x1127 = pr14 * pr18 + x1118 - x1119 + x498 * pr21 - x2 * x678
-        + d3 * (x398 + x888 - x889);
+    let x1126 = x551 + x1125;
+    let x1127 = pr14 * pr18 + x1118 - x1119 + x352 * pr21 - x2 * x542
+        + d3 * (x757 - x758 + x970);
     let x1128 = x1124 * pr121;
-    let x1129 = x674 - x1128;
-    let x1130 = x2 * (x671 + x673 - x675 - x1128) - x3 * (x140 - x686 + x1125);
-    let x1131 = l6 * x938;
-    let x1132 = x476 * pr21;
+    let x1129 = x537 - x1128;
+    let x1130 = x2 * (x534 + x536 - x538 - x1128) - x3 * (x140 - x550 + x1125);
+    let x1131 = l6 * x807;
+    let x1132 = x329 * pr21;
     let x1133 = pr35 * pr169;
-    let pr327 = u9 * x585;
-    let x1134 = pr18 * pr43 + l5 * (x44 * pr21 + x964) + x1131 - x502 * pr21 + x2 * x700
+    let pr327 = u9 * x444;
+    let x1134 = pr18 * pr43 + l5 * (x836 + x44 * pr21) + x1131 - x356 * pr21 + x2 * x565
         - x1132 + l6 * pr327 - x1133;
     let x1135 = x1103 * pr121;
-    let x1136 = x729 - x1135;
+    let x1136 = x594 - x1135;
     let x1137 = x1103 * pr122;
-    let x1138 = x726 + x1137;
-    let x1139 = x3 * (x152 + x725 - x1137) - x2 * (x728 - x730 + x731 + x732 + x1135);
-    let x1140 = d5 * x938;
+    let x1138 = x591 + x1137;
+    let x1139 = x3 * (x152 + x590 - x1137) - x2 * (x593 - x595 + x596 + x597 + x1135);
+    let x1140 = d5 * x807;
     let x1141 = u3
-        * (x1132 + x1133 + l7 * (x994 + x995 - x996) - l8 * (x1034 + x1035 + x1036)
-            + x3 * x770 - x507 * pr18 - x2 * x783 - x585 * x785 - x583 * pr78
-            + u10 * (x63 * pr24 - l8 * x110) - x1140 - x589 * pr20)
-        - (x1131 + x83 * x938 - x1140) * pr40;
-    let x1142 = (x1102 - x1105 + x83 * x583) * pr40;
+        * (x1132 + x1133 + l7 * (x866 + x867 - x868) - l8 * (x906 + x907 + x908)
+            + x3 * x635 - x361 * pr18 - x2 * x648 - x444 * x651 - x442 * pr78
+            + u10 * (x63 * pr24 - l8 * x110) - x1140 - x448 * pr20)
+        - (x1131 + x83 * x807 - x1140) * pr40;
+    let x1142 = (x1102 - x1105 + x83 * x442) * pr40;
     let x1143 = x1142 - u3 * x1106;
     let x1144 = x1143 * pr10;
-    let x1145 = x861 + x1144;
+    let x1145 = x730 + x1144;
     let x1146 = x1143 * pr7;
-    let x1147 = x845 - x1146;
-    let x1148 = x2 * (x164 + x860 - x862 + x863 + x864 - x865 + x866 - x867 - x1144)
-        + x3 * (x163 + x846 + x847 + x848 - x849 - x850 + x851 - x1146);
-    let x1149 = x1102 + x2 * x459;
-    let x1150 = x25 + x120 - x2 * x482;
+    let x1147 = x713 - x1146;
+    let x1148 = x2 * (x164 + x729 + x731 + x732 - x733 + x734 - x735 - x736 - x1144)
+        + x3 * (x163 + x714 + x715 + x716 + x717 - x718 + x719 - x1146);
+    let x1149 = x1102 + x2 * x312;
+    let x1150 = x25 + x120 - x2 * x335;
     let pr347 = mh * x1149;
     let pr351 = mj * x1106;
     let pr261 = me * x1150;
     let pr264 = mf * x1124;
     let x1151 = x2 * pr62 + pr347 + x2 * pr70 - pr351 - pr261 - pr264;
-    let pr263 = mf * x1089;
-    let pr346 = mh * x1090;
-    let x1152 = x511 * pr16 + x1088 * pr172 + x1 * pr263 + x1091 * pr135 - x1 * pr346;
-    let pr173 = me * x487;
+    let pr263 = mf * x961;
+    let pr346 = mh * x962;
+    let x1152 = x365 * pr16 + x960 * pr172 + x1 * pr263 + x963 * pr135 - x1 * pr346;
+    let pr173 = me * x340;
     let x1153 = pr173;
     let pr262 = mf * x142;
     let x1154 = pr262;
-    let x1155 = x452 + x1153 + x1154 - mj * x537 + mh * x524;
+    let x1155 = x1098 + x1153 + x1154 - mj * x391 + mh * x378;
     let x1156 = pr13 * pr41 + x3 * pr19;
     let pr320 = x15 * pr22;
     let x1157 = x1156 * pr172 + x1 * pr320;
-    let x1158 = x3 * x167 - x2 * x550;
-    let pr386 = x585 * pr17;
-    let x1159 = x1 * pr386;
+    let x1158 = x3 * x167 - x2 * x404;
+    let pr384 = x444 * pr17;
+    let x1159 = x1 * pr384;
     let x1160 = x1159 + x1158 * pr135;
-    let x1161 = x3 * x174 - x2 * x557;
+    let x1161 = x3 * x174 - x2 * x411;
     let x1162 = x93 * pr7;
     let x1163 = 2.0 * (u5 * x93) + x1162;
-    let x1164 = u4.powi(2i32) * x93 + x613 + x1163 * pr7;
+    let x1164 = x473 + u4.powi(2i32) * x93 + x1163 * pr7;
     let pr157 = u3 * x96;
-    let x1165 = x610 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
+    let x1165 = x470 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
     let x1166 = 2.0 * (u4 * pr248) - x1163 * pr10;
     let x1167 = x3 * x1164 - x2 * x1166;
     let x1168 = x3 * x117;
     let pr47 = x3 * x142;
     let x1169 = pr47;
-    let x1170 = x126 - x650 - x651 - x661 - x662 + x663 - u3 * (x1168 + x1169);
-    let x1171 = x658 + x659 + u4.powi(2i32) * x648 - x1170 * pr7;
+    let x1170 = x126 - x512 - x513 - x523 - x524 + x525 - u3 * (x1168 + x1169);
+    let x1171 = x520 + x521 + u4.powi(2i32) * x510 - x1170 * pr7;
     let x1172 = x6 * pr11 + u7 * pr6;
     let x1173 = pr18 * pr29 - x3 * x1172;
     let x1174 = u4 * x23;
     let x1175 = u5 * (x26 - x27);
     let x1176 = d3 * x1173;
-    let x1177 = x636 - x638
+    let x1177 = x498 - x500
         - u3
             * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1173
-                + u3 * (x27 + x122 - x123 - x138) + x3 * (x625 - x626)
-                - x3 * (x1175 + u7 * pr52) + x1176 + x2 * (u4 * x648 + x1174));
-    let x1178 = u4 * (x125 - x624 - x625 + x626 + x628 - x629) - x1170 * pr10;
+                + u3 * (x27 + x122 - x123 - x138) + x3 * (x486 - x487)
+                - x3 * (x1175 + u7 * pr52) + x1176 + x2 * (u4 * x510 + x1174));
+    let x1178 = u4 * (x125 - x484 - x486 + x487 + x489 - x490) - x1170 * pr10;
     let x1179 = x2 * x1178 + x3 * x1171;
     let x1180 = x142 * pr7;
-    let x1181 = x133 - 2.0 * (pr14 * pr252) + x390 + x662 + x1180;
+    let x1181 = x133 - 2.0 * (pr14 * pr252) + x524 + x541 + x1180;
     let x1182 = u4.powi(2i32) * x142;
     let x1183 = x1181 * pr7;
-    let x1184 = x681 + x682 + x1182 + x1183;
+    let x1184 = x545 + x546 + x1182 + x1183;
     let pr158 = u3 * x139;
     let x1185 = u3
-        * (pr158 + x1176 + x3 * (x85 - x388) - x3 * (x86 + x1175)
+        * (pr158 + x1176 + x3 * (x85 - x531) - x3 * (x86 + x1175)
             + x2 * (u4 * x142 + x1174));
-    let x1186 = x673 - x675 - x1185;
-    let x1187 = x1181 * pr10 - u4 * (x85 - 2.0 * x86 - x388 + x629);
+    let x1186 = x536 - x538 - x1185;
+    let x1187 = x1181 * pr10 - u4 * (x85 - 2.0 * x86 + x490 - x531);
     let x1188 = x3 * x1184 + x2 * x1187;
-    let x1189 = x3 * x715 - pr4 * pr18;
+    let x1189 = x3 * x580 - pr4 * pr18;
     let x1190 = l6 * x1189;
-    let x1191 = x46 + x78 + x501;
+    let x1191 = x46 + x78 + x355;
     let x1192 = u3
-        * (l5 * (x41 * pr18 + x44 * pr46) + x1190 + u3 * x1191 + x3 * (x718 + x719)
-            - x2 * (x308 + u4 * x456) + x3 * (x720 + x721));
-    let x1193 = x730 - x731 - x732 - x1192;
-    let x1194 = x3 * (x75 - x455);
+        * (l5 * (x41 * pr18 + x44 * pr46) + x1190 + u3 * x1191 + x3 * (x583 + x584)
+            - x2 * (x974 + u4 * x309) + x3 * (x585 + x586));
+    let x1193 = x595 - x596 - x597 - x1192;
+    let x1194 = x3 * (x75 - x308);
     let pr79 = l6 * pr5;
-    let x1195 = x698 - x699 + x711 - x712 - x724 - u3 * (x309 - x1194) + u9 * pr79;
-    let x1196 = u4 * (x716 + x717 + x718 + x719 + x720 + x721) - x1195 * pr10;
-    let x1197 = u4.powi(2i32) * x456;
+    let x1195 = x563 - x564 + x576 - x577 - x589 - u3 * (x975 - x1194) + u9 * pr79;
+    let x1196 = u4 * (x581 + x582 + x583 + x584 + x585 + x586) - x1195 * pr10;
+    let x1197 = u4.powi(2i32) * x309;
     let x1198 = x1195 * pr7;
-    let x1199 = x707 + x708 - x709 - x1197 + x1198;
+    let x1199 = x572 + x573 - x574 - x1197 + x1198;
     let x1200 = x2 * x1196 - x3 * x1199;
-    let x1201 = x46 + x68 + x307 + x505;
-    let x1202 = x767 * pr40;
-    let x1203 = u4 * x467;
-    let x1204 = x766 * pr100;
+    let x1201 = x46 + x68 + x307 + x359;
+    let x1202 = x632 * pr40;
+    let x1203 = u4 * x320;
+    let x1204 = x631 * pr100;
     let x1205 = d5 * x1189;
     let x1206 = (x1190 + x83 * x1189 - x1205) * pr40;
     let x1207 = u3
-        * (l7 * (x465 * pr18 - x3 * x827) + l8 * (x56 * pr18 + x3 * x831) + u3 * x1201
-            - x1202 + x3 * (x834 + x835) - x3 * (x836 - x837) + x3 * pr330 + x1205
-            - x2 * (x308 + x1203 - x1204) + x3 * (x720 + x842));
-    let x1208 = x164 - x862 + x863 + x864 - x865 + x866 - x867 + x1206 + x1207;
-    let x1209 = x3 * (x64 + x466);
+        * (l7 * (x318 * pr18 - x3 * x695) + l8 * (x56 * pr18 + x3 * x699) + u3 * x1201
+            - x1202 + x3 * (x702 + x703) - x3 * (x704 - x705) + x3 * pr330 + x1205
+            - x2 * (x974 + x1203 - x1204) + x3 * (x585 + x710));
+    let x1208 = x164 + x731 + x732 - x733 + x734 - x735 - x736 + x1206 + x1207;
+    let x1209 = x3 * (x64 + x319);
     let x1210 = x3 * (x45 + x306);
-    let x1211 = (x1194 - x3 * (x75 + x765) + x3 * pr336) * pr40;
-    let x1212 = x823 * pr40
+    let x1211 = (x1194 - x3 * (x75 + x630) + x3 * pr336) * pr40;
+    let x1212 = x691 * pr40
         + u3
-            * (x724 - x781 + x782 - x817 - x818 + x819 - x820 + x821 + x822 - x844
+            * (x589 - x646 + x647 - x685 - x686 + x687 - x688 + x689 + x690 - x712
                 - x1211 - u3 * (x1209 - x1210));
     let x1213 = u4
-        * (x720 - x832 + x833 + x834 + x835 - x836 + x837 + x838 + x840 + x842)
-        + x841 * pr100 + x2 * x1212;
+        * (x585 - x700 + x701 + x702 + x703 - x704 + x705 + x706 + x708 + x710)
+        + x709 * pr100 + x2 * x1212;
     let x1214 = u4 * (x1203 - x1204);
     let x1215 = x3 * x1212;
-    let x1216 = x157 + x810 + x811 + x812 - x813 + x814 - x815 - x1214 - x1215;
+    let x1216 = x157 + x678 + x679 - x680 - x681 - x682 - x683 - x1214 - x1215;
     let x1217 = x2 * x1213 - x3 * x1216;
-    let x1218 = x114 + x144 + x573 + mh * (x1 * x1191 - x456 * pr15)
-        + mj * (x1 * x1201 - x467 * pr15);
-    let pr345 = mh * x456;
-    let pr348 = mj * x467;
-    let x1219 = x452 + x1153 + x1154 - pr345 - pr348;
-    let x1220 = mc * (x102 + x96 * pr16) + mf * (x310 + x139 * pr16)
-        + me * (x570 + x513 * pr16) - mj * (x0 * x537 - x534 * pr16)
-        + mh * (x521 * pr16 + x0 * x524);
+    let x1218 = x114 + x144 + x428 + mh * (x1 * x1191 - x309 * pr15)
+        + mj * (x1 * x1201 - x320 * pr15);
+    let pr345 = mh * x309;
+    let pr348 = mj * x320;
+    let x1219 = x1098 + x1153 + x1154 - pr345 - pr348;
+    let x1220 = mc * (x102 + x96 * pr16) + mf * (x425 + x139 * pr16)
+        + me * (x424 + x367 * pr16) - mj * (x0 * x391 - x388 * pr16)
+        + mh * (x375 * pr16 + x0 * x378);
     let pr104 = mf * pr14;
     let x1221 = x99 * pr104;
     let pr49 = x4 * x128;
     let pr50 = x5 * x128;
     let pr260 = me * x7;
     let x1222 = (pr16 * pr49 + x0 * pr50) * pr260 + x1221;
-    let x1223 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x550 + x547 * pr16);
-    let x1224 = x0 * x557 - x555 * pr16;
-    let x1225 = x0 * x566 + x562 * pr16;
-    let x1226 = x426 - x427;
-    let x1227 = x391 + l3 * x1226 + u3 * x312 - pr11 * pr13 + d3 * x1226;
-    let x1228 = x665 + u5.powi(2i32) * pr13;
-    let x1229 = u4 * (pr13 * pr57 + 2.0 * x392) + x5 * x1228 - x1227 * pr7
+    let x1223 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x404 + x401 * pr16);
+    let x1224 = x0 * x411 - x409 * pr16;
+    let x1225 = x0 * x420 + x416 * pr16;
+    let x1226 = x1074 - x1075;
+    let x1227 = x1045 + l3 * x1226 + u3 * x977 - pr11 * pr13 + d3 * x1226;
+    let x1228 = x527 + u5.powi(2i32) * pr13;
+    let x1229 = u4 * (2.0 * x492 + pr13 * pr57) + x5 * x1228 - x1227 * pr7
         - 2.0 * (pr12 * pr102);
     let pr110 = x5 * pr13;
     let x1230 = u3
-        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x1099 + l3 * x1099 + pr46 * pr52
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x973 + l3 * x973 + pr46 * pr52
             + x10 * pr126) + x4 * x1228 + 2.0 * (pr11 * pr102);
     let x1231 = u7 * pr54;
-    let x1232 = x908 + x1231;
-    let x1233 = x634
+    let x1232 = x777 + x1231;
+    let x1233 = x496
         + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1232 + d3 * x1232 + u5 * pr52)
         + x1227 * pr10;
     let x1234 = x3 * x1229 - x2 * x1233;
-    let x1235 = x325 + 2.0 * x426 - 2.0 * x427;
+    let x1235 = x988 + 2.0 * x1074 - 2.0 * x1075;
     let x1236 = d3
-        * (x7 * (x5 * (x619 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x479 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr310));
     let pr258 = d3 * x1235;
     let x1237 = pr7 * pr258;
@@ -5910,145 +5909,145 @@ pub fn dynamics_jacobian(
     let x1239 = pr46;
     let x1240 = u7 * x10;
     let x1241 = d3
-        * (u3 * (x1097 + x1098 + (u3 + x1239) * pr6 + x1240) + u5 * (x908 + 2.0 * x1231)
+        * (u3 * (x971 + x972 + (u3 + x1239) * pr6 + x1240) + u5 * (x777 + 2.0 * x1231)
             + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
-    let x1242 = d3 * (u4 * (2.0 * x908 + x6 * x685) + pr253);
+    let x1242 = d3 * (u4 * (2.0 * x777 + x6 * x549) + pr253);
     let x1243 = pr10 * pr258;
     let x1244 = x1242 + x1243;
     let x1245 = x3 * x1238 - x2 * x1244;
-    let x1246 = x575 - me * (x132 - x0 * x312);
+    let x1246 = x430 - me * (x132 - x0 * x977);
     let pr130 = me * pr13;
     let x1247 = x1221 + x99 * pr130;
-    let x1248 = x1087 + pr19 * pr34;
+    let x1248 = x959 + pr19 * pr34;
     let pr305 = x4 * pr19;
     let x1249 = me * (x0 * pr305 - x1 * x1248) + (x0 * pr29 - x1 * x10) * pr22;
-    let pr241 = u4 * x585;
+    let pr241 = u4 * x444;
     let x1250 = pr241;
-    let x1251 = x3 * x974;
-    let x1252 = x313 + x1250 + x1251;
+    let x1251 = x3 * x846;
+    let x1252 = x978 + x1250 + x1251;
     let x1253 = 2.0 * (x31 * pr42) + x32 * pr61;
     let x1254 = 2.0 * (x32 * pr42) - x31 * pr61;
-    let x1255 = u9 * x458;
+    let x1255 = u9 * x311;
     let pr120 = u3 * pr2;
     let pr338 = l6 * x1253;
     let pr339 = l6 * x1254;
     let x1256 = u3
-        * (l6 * pr241 + pr46 * pr60 + l6 * (x313 + x1250 + x1251 + x1255 + pr120))
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x978 + x1250 + x1251 + x1255 + pr120))
         + pr12 * pr338 + pr11 * pr339 + u9.powi(2i32) * pr60;
-    let x1257 = u3 * x544;
-    let x1258 = u5 * pr79 + l6 * (x976 - 2.0 * x977 - x1257);
+    let x1257 = u3 * x398;
+    let x1258 = u5 * pr79 + l6 * (x848 - 2.0 * x849 - x1257);
     let x1259 = u4 * x33;
     let x1260 = u9.powi(2i32) * pr114
-        + u4 * (u5 * pr60 + l6 * (x972 + 2.0 * x973 + x1259)) - x1258 * pr10;
+        + u4 * (u5 * pr60 + l6 * (x844 + 2.0 * x845 + x1259)) - x1258 * pr10;
     let x1261 = u4 * pr5;
-    let x1262 = l6 * (u4 * (2.0 * x442 + x1261) + u9.powi(2i32) * pr5) + x1258 * pr7
+    let x1262 = l6 * (u4 * (2.0 * x1090 + x1261) + u9.powi(2i32) * pr5) + x1258 * pr7
         + pr11 * pr338 - pr12 * pr339;
     let x1263 = x2 * x1260 - x3 * x1262;
     let pr51 = x44 * pr3;
-    let x1264 = x740 * pr73 + x740 * pr76 + u5 * pr51;
+    let x1264 = x605 * pr73 + x605 * pr76 + u5 * pr51;
     let x1265 = x3 * pr33;
     let pr84 = x41 * pr3;
     let x1266 = x2 * pr84;
     let x1267 = x1265 - x1266;
-    let x1268 = x743 * pr76 + x743 * pr73 - u5 * x105;
-    let x1269 = l7 * (x2 * x746 + x3 * x1264 - u4 * x1267);
-    let x1270 = l8 * (u4 * x110 + x2 * x737 + x3 * x1268);
+    let x1268 = x608 * pr76 + x608 * pr73 - u5 * x105;
+    let x1269 = l7 * (x2 * x611 + x3 * x1264 - u4 * x1267);
+    let x1270 = l8 * (u4 * x110 + x2 * x602 + x3 * x1268);
     let x1271 = l7 * pr51;
     let x1272 = x159 + x1271;
-    let x1273 = x159 - x368 + x1271;
+    let x1273 = x159 - x1030 + x1271;
     let x1274 = l7 * pr84;
     let x1275 = x173 - x1274;
-    let x1276 = x173 + x380 - x1274;
+    let x1276 = x173 + x1038 - x1274;
     let x1277 = x84 + x169 + x170;
     let x1278 = x31 * x179;
-    let x1279 = x317 + x1278;
-    let x1280 = x318 + x797;
+    let x1279 = x981 + x1278;
+    let x1280 = x664 + x982;
     let x1281 = x1279 * pr11;
     let x1282 = x1280 * pr12;
     let x1283 = u10 * (x65 - x107 * pr24);
     let pr45 = x41 * pr0;
     let x1284 = x2 * pr23 + x3 * pr45;
     let x1285 = d5 * x1252;
-    let x1286 = x31 * x855;
+    let x1286 = x31 * x723;
     let x1287 = x171 * pr198;
-    let x1288 = x385 + x859;
-    let x1289 = u5 * x1280 - x1286 + x31 * x857 + x1287 + x31 * x1288;
-    let x1290 = x32 * x855;
+    let x1288 = x727 + x728;
+    let x1289 = u5 * x1280 - x1286 + x31 * x725 + x1287 + x31 * x1288;
+    let x1290 = x32 * x723;
     let x1291 = x171 * pr199;
-    let x1292 = u5 * x1279 + x1290 - x32 * x857 - x1291 - x32 * x1288;
+    let x1292 = u5 * x1279 + x1290 - x32 * x725 - x1291 - x32 * x1288;
     let x1293 = x1284 * pr20;
-    let x1294 = x800 * pr93;
-    let x1295 = x105 * pr96;
+    let x1294 = x105 * pr96;
+    let x1295 = x667 * pr93;
     let x1296 = pr51 * pr63;
-    let x1297 = x314 + (l6 * x1252 - x1285 + x83 * x1252) * pr40 + x1289 * pr12
-        - x803 * pr92 - x1292 * pr11 - x1294 - x1295 + x1296
+    let x1297 = x979 + (l6 * x1252 - x1285 + x83 * x1252) * pr40 + x1289 * pr12
+        - x670 * pr92 + x1294 - x1292 * pr11 - x1295 + x1296
         - u3
             * (x1269 - x1270 + u3 * x1273 - x1276 * pr18 - x1277 * pr21
-                + x3 * (x1281 - x1282) - x458 * x785 + x544 * pr78 - x1283 - x1285
+                + x3 * (x1281 - x1282) - x311 * x651 + x398 * pr78 - x1283 - x1285
                 - x1293);
     let x1298 = l8 * x1268;
     let x1299 = l7 * x1264;
     let x1300 = pr5 * pr78;
-    let x1301 = u10 * x323;
-    let x1302 = d5 * x974;
+    let x1301 = u10 * x987;
+    let x1302 = d5 * x846;
     let x1303 = u5 * pr84;
-    let x1304 = x740 * pr74;
-    let x1305 = x740 * pr75;
+    let x1304 = x605 * pr74;
+    let x1305 = x605 * pr75;
     let x1306 = u5 * x106;
-    let x1307 = x743 * pr75;
-    let x1308 = x743 * pr74;
+    let x1307 = x608 * pr75;
+    let x1308 = x608 * pr74;
     let x1309 = l7 * (x1303 - x1304 + x1305);
     let x1310 = l8 * (x1306 + x1307 - x1308);
     let x1311 = x2 * pr33 + x3 * pr84;
     let x1312 = l7 * x1311;
     let x1313 = x161 + x1312;
-    let x1314 = d5 * x544;
-    let x1315 = pr202 - x1314 + x83 * x544;
+    let x1314 = d5 * x398;
+    let x1315 = pr202 - x1314 + x83 * x398;
     let x1316 = x1315 * pr40;
     let x1317 = pr2 * pr78;
-    let x1318 = u10 * x322;
-    let x1319 = d5 * x978;
+    let x1318 = u10 * x986;
+    let x1319 = d5 * x850;
     let pr30 = x44 * pr0;
     let x1320 = pr20 * pr30;
-    let x1321 = (l6 * x978 - x1319 + x83 * x978) * pr40
+    let x1321 = (l6 * x850 - x1319 + x83 * x850) * pr40
         - u3
             * (x1309 - x1310 + u3 * (x161 + x1312 + x1314) + x1316 - x1279 * pr12
-                - x1280 * pr11 + x1317 + x785 * pr4 - x1318 - x1319 + x1320);
+                - x1280 * pr11 + x1317 + x651 * pr4 - x1318 - x1319 + x1320);
     let x1322 = pr20 * pr45;
-    let x1323 = x800 * pr36;
+    let x1323 = x667 * pr36;
     let x1324 = x55 * pr96;
     let x1325 = pr33 * pr63;
     let x1326 = x175
         + u4
-            * (u4 * x1277 - x1281 + x1282 + x1298 - x1299 + x1300 + x785 * pr9 + x1301
-                + x1302 + x1322) + x1323 + (l6 * x974 - x1302 + x83 * x974) * pr100
-        - x2 * x1321 - x803 * pr42 + x1324 - x1325;
-    let x1327 = l7 * x746;
+            * (u4 * x1277 - x1281 + x1282 + x1298 - x1299 + x1300 + x651 * pr9 + x1301
+                + x1302 + x1322) + x1323 - x1324
+        + (l6 * x846 - x1302 + x83 * x846) * pr100 - x2 * x1321 - x670 * pr42 - x1325;
+    let x1327 = l7 * x611;
     let x1328 = pr207;
     let x1329 = u10 * x179;
     let x1330 = pr20 * pr23;
-    let x1331 = x800 * pr95;
+    let x1331 = x667 * pr95;
     let x1332 = x106 * pr96;
     let x1333 = pr63 * pr84;
-    let x1334 = x316 - x3 * x1321 - x1289 * pr11 + x1331 - x1292 * pr12 + x803 * pr94
-        - x1332 - x1333
-        + u4 * (x315 - x792 - u4 * x1276 + x1327 - x1328 - x1329 - pr201 - x1330);
+    let x1334 = x980 - x3 * x1321 - x1289 * pr11 + x1331 + x1332 - x1292 * pr12
+        + x670 * pr94 - x1333
+        + u4 * (x658 - x659 - u4 * x1276 + x1327 - x1328 - x1329 - pr201 - x1330);
     let x1335 = x2 * x1326 + x3 * x1334;
     let x1336 = x161 + x1312 + x1314 + bfr01 * x1315;
-    let x1337 = x577 - mj * (x1 * x1273 + x0 * x1336);
+    let x1337 = x432 - mj * (x1 * x1273 + x0 * x1336);
     let x1338 = x2 * x1276 + x3 * x1277;
     let x1339 = x1159 + x1338 * pr135;
-    let x1340 = x507 * pr73 + x507 * pr76;
-    let x1341 = x507 * pr74 - x507 * pr75;
+    let x1340 = x361 * pr73 + x361 * pr76;
+    let x1341 = x361 * pr74 - x361 * pr75;
     let x1342 = mh * (x0 * pr79 + pr16 * pr60) + mj * (x0 * x1340 + x1341 * pr16);
     let x1343 = x71 * pr2;
     let x1344 = x1343 + x156 * pr4;
     let x1345 = x71 * pr5;
     let x1346 = x1345 + x156 * pr9;
     let x1347 = x2 * x177 - x3 * x1346;
-    let x1348 = (x1 * x458 - x0 * pr4) * pr17 - mj * (x0 * x1344 + x1 * x1347);
-    let x1349 = x64 + x319 - pr4 * pr44;
-    let x1350 = x68 + x320 + pr9 * pr44;
+    let x1348 = (x1 * x311 - x0 * pr4) * pr17 - mj * (x0 * x1344 + x1 * x1347);
+    let x1349 = x64 + x983 - pr4 * pr44;
+    let x1350 = x68 + x984 + pr9 * pr44;
     let x1351 = x2 * x180 + x3 * x1350;
     let x1352 = x1 * x1351 + x0 * x1349;
     let x1353 = x1 * x1284 - x0 * pr30;
@@ -6062,121 +6061,121 @@ pub fn dynamics_jacobian(
     let x1358 = x1286 - x1287 - x1357 * pr323 - x32 * pr249 - x31 * pr222;
     let pr324 = u9 * x32;
     let x1359 = x1290 - x1291 - x1357 * pr324 + x31 * pr249 - x32 * pr222;
-    let x1360 = u9 * x74 - x155 + 2.0 * x801 + x802;
-    let x1361 = x314 - x1294 - x1295 + x1296
+    let x1360 = u9 * x74 - x155 + 2.0 * x668 + x669;
+    let x1361 = x979 + x1294 - x1295 + x1296
         - u3
             * (x1269 - x1270 - x1283 - x1293 - u4 * x1355 + x1356 * pr46
-                + u9 * (x71 * x544 - x74 * x458) + u3 * x1272) - x1358 * pr12
+                + u9 * (x71 * x398 - x74 * x311) + u3 * x1272) - x1358 * pr12
         - x1359 * pr11 + x1360 * pr92;
     let x1362 = x1345 + x74 * pr9;
     let x1363 = x179 * pr73 + x179 * pr76;
     let x1364 = x1343 + x74 * pr4;
     let x1365 = x1309 - x1310 - x1318 + x1320 - u5 * x1363 + u9 * x1364 + u3 * x1313;
-    let x1366 = x175 + x1323 + x1324 - x1325
+    let x1366 = x175 + x1323 - x1324 - x1325
         + u4 * (u4 * x171 + x1298 - x1299 + x1301 + x1322 - u5 * x1356 + u9 * x1362)
         + x1365 * pr10 + x1360 * pr42;
-    let x1367 = x316 + x1331 - x1332 - x1333
-        + u4 * (x1327 - x1328 - x1329 - x1330 + u9 * x321 - u4 * x1275) + x1365 * pr7
+    let x1367 = x980 + x1331 + x1332 - x1333
+        + u4 * (x1327 - x1328 - x1329 - x1330 + u9 * x985 - u4 * x1275) + x1365 * pr7
         + x1358 * pr11 - x1359 * pr12 - x1360 * pr94;
     let x1368 = x2 * x1366 + x3 * x1367;
     let x1369 = x1 * x1272 + x0 * x1313;
     let x1370 = x0 * x1363 - x1356 * pr16;
-    let x1371 = x2 * x321 - x3 * x1362;
+    let x1371 = x2 * x985 - x3 * x1362;
     let x1372 = x0 * x1364 + x1 * x1371;
-    let x1373 = x2 * x179 + x3 * x323;
-    let x1374 = x0 * x322 + x1 * x1373;
-    let x1375 = u4 * x589;
-    let x1376 = x2 * x1055;
-    let x1377 = x3 * x1066;
+    let x1373 = x2 * x179 + x3 * x987;
+    let x1374 = x0 * x986 + x1 * x1373;
+    let x1375 = u4 * x448;
+    let x1376 = x2 * x927;
+    let x1377 = x3 * x938;
     let pr205 = l7 * pr0;
-    let x1378 = pr205 * pr323 + x464 * pr20
-        - l7 * (x301 - x1061 - u5 * x561 - pr0 * pr198);
-    let x1379 = pr205 * pr324 + l7 * (x300 + x1059 + pr0 * pr199 + u5 * x560)
-        - x463 * pr20;
+    let x1378 = pr205 * pr323 + x317 * pr20
+        - l7 * (x301 - x933 - u5 * x415 - pr0 * pr198);
+    let x1379 = pr205 * pr324 + l7 * (x300 + x931 + pr0 * pr199 + u5 * x414)
+        - x316 * pr20;
     let pr112 = u10 * x37;
-    let pr388 = x997 * pr8;
-    let x1380 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr388 + x38 * pr364;
-    let x1381 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr388 - x38 * pr363;
+    let pr386 = x869 * pr8;
+    let x1380 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr386 + x38 * pr364;
+    let x1381 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr386 - x38 * pr363;
     let x1382 = x62 * pr112;
     let pr332 = u10.powi(2i32) * pr8;
-    let pr115 = l7 * x589;
-    let pr56 = l7 * x562;
+    let pr115 = l7 * x448;
+    let pr56 = l7 * x416;
     let pr200 = u10 * x38;
-    let pr387 = x804 * pr200;
+    let pr385 = x671 * pr200;
     let x1383 = x105 * pr332
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x544 + x35 * x458) * pr8
-                + l7 * (x1375 + x1376 + x1377 + x1382 + u3 * x562) - x473 * pr20)
-        - x1378 * pr12 - x1379 * pr11 + x56 * pr387 + x562 * pr63 - x1380 * pr92
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x398 + x35 * x311) * pr8
+                + l7 * (x1375 + x1376 + x1377 + x1382 + u3 * x416) - x326 * pr20)
+        - x1378 * pr12 - x1379 * pr11 + x56 * pr385 + x416 * pr63 - x1380 * pr92
         - x1381 * pr93;
     let x1384 = x35 * pr9 - x36 * pr5;
     let x1385 = x35 * pr4 - x36 * pr2;
-    let x1386 = x465 * pr20;
-    let pr64 = l7 * x566;
+    let x1386 = x318 * pr20;
+    let pr64 = l7 * x420;
     let pr66 = x1385 * pr8;
-    let pr160 = u3 * x568;
-    let x1387 = u5 * pr64 - u9 * pr66
-        + l7 * (x56 * pr112 + x1069 - x1070 - x1071 + pr160) + x1386;
-    let x1388 = x470 * pr20;
+    let pr160 = u3 * x422;
+    let x1387 = u5 * pr64 - u9 * pr66 + l7 * (x941 - x942 - x943 + x56 * pr112 + pr160)
+        + x1386;
+    let x1388 = x323 * pr20;
     let pr65 = x1384 * pr8;
     let pr242 = u4 * pr0;
     let x1389 = u10.powi(2i32) * pr205
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x1063 + x1064 - x1065 + pr242 + x59 * pr112)
-                + x1388) - x1387 * pr10 - x1381 * pr36 + x1380 * pr42 - u10 * x804 * pr33
+            * (u5 * pr56 + u9 * pr65 + l7 * (x935 + x936 - x937 + pr242 + x59 * pr112)
+                + x1388) - x1387 * pr10 - x1381 * pr36 + x1380 * pr42 - u10 * x671 * pr33
         - pr0 * pr63;
-    let x1390 = u4 * x566;
+    let x1390 = u4 * x420;
     let x1391 = pr3 * pr20;
     let pr85 = x52 * pr8;
     let pr331 = u10 * pr23;
     let x1392 = x106 * pr332
-        + u4 * (u9 * pr85 + l7 * (pr331 + x1053 + x1054 + x1390) - x1391) + x1387 * pr7
-        + x1378 * pr11 - x1379 * pr12 + x1380 * pr94 + x1381 * pr95 + x59 * pr387
-        - x566 * pr63;
+        + u4 * (u9 * pr85 + l7 * (x925 + x926 + pr331 + x1390) - x1391) + x1387 * pr7
+        + x1378 * pr11 - x1379 * pr12 + x1380 * pr94 + x1381 * pr95 + x59 * pr385
+        - x420 * pr63;
     let x1393 = x2 * x1389 - x3 * x1392;
     let x1394 = x0 * pr64 + pr16 * pr56;
     let x1395 = x2 * pr85 + x3 * pr65;
     let x1396 = x1 * x1395 - x0 * pr66;
-    let x1397 = x0 * x465 - x1 * x473;
-    let x1398 = x511 * pr15 + x1088 * pr171 + x0 * pr263 + x1091 * pr134 - x0 * pr346;
+    let x1397 = x0 * x318 - x1 * x326;
+    let x1398 = x365 * pr15 + x960 * pr171 + x0 * pr263 + x963 * pr134 - x0 * pr346;
     let x1399 = x1156 * pr171 + x0 * pr320;
-    let x1400 = x0 * pr386;
+    let x1400 = x0 * pr384;
     let x1401 = x1400 + x1158 * pr134;
-    let x1402 = x113 + x143 + x538 + mh * (x0 * x1191 + x456 * pr16)
-        + mj * (x0 * x1201 + x467 * pr16);
-    let x1403 = mc * (x101 - x96 * pr15) + mf * (x324 - x139 * pr15)
-        + me * (x488 - x513 * pr15) - mh * (x521 * pr15 - x1 * x524)
-        - mj * (x1 * x537 + x534 * pr15);
+    let x1402 = x113 + x143 + x392 + mh * (x0 * x1191 + x309 * pr16)
+        + mj * (x0 * x1201 + x320 * pr16);
+    let x1403 = mc * (x101 - x96 * pr15) + mf * (x345 - x139 * pr15)
+        + me * (x341 - x367 * pr15) - mh * (x375 * pr15 - x1 * x378)
+        - mj * (x1 * x391 + x388 * pr15);
     let x1404 = x100 * pr104;
     let x1405 = (x1 * pr50 - pr15 * pr49) * pr260 + x1404;
-    let x1406 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x550 - x547 * pr15);
-    let x1407 = x555 * pr15 + x1 * x557;
-    let x1408 = x1 * x566 - x562 * pr15;
-    let x1409 = x541 + me * (x131 + x1 * x312);
+    let x1406 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x404 - x401 * pr15);
+    let x1407 = x409 * pr15 + x1 * x411;
+    let x1408 = x1 * x420 - x416 * pr15;
+    let x1409 = x395 + me * (x131 + x1 * x977);
     let x1410 = x1404 + x100 * pr130;
     let x1411 = me * (x1 * pr305 + x0 * x1248) + (x1 * pr29 + x0 * x10) * pr22;
-    let x1412 = x552 + mj * (x1 * x1336 - x0 * x1273);
+    let x1412 = x406 + mj * (x1 * x1336 - x0 * x1273);
     let x1413 = x1400 + x1338 * pr134;
     let x1414 = mh * (x1 * pr79 - pr15 * pr60) + mj * (x1 * x1340 - x1341 * pr15);
-    let x1415 = (x0 * x458 + x1 * pr4) * pr17 - mj * (x0 * x1347 - x1 * x1344);
+    let x1415 = (x0 * x311 + x1 * pr4) * pr17 - mj * (x0 * x1347 - x1 * x1344);
     let x1416 = x0 * x1351 - x1 * x1349;
     let x1417 = x1 * pr30 + x0 * x1284;
     let x1418 = x1417 * pr39;
     let x1419 = x1 * x1313 - x0 * x1272;
     let x1420 = x1 * x1363 + x1356 * pr15;
     let x1421 = x0 * x1371 - x1 * x1364;
-    let x1422 = x1 * x322 - x0 * x1373;
+    let x1422 = x1 * x986 - x0 * x1373;
     let x1423 = x1 * pr64 - pr15 * pr56;
     let x1424 = x1 * pr66 + x0 * x1395;
-    let x1425 = x0 * x473 + x1 * x465;
-    let x1426 = x93 * x617;
-    let x1427 = x93 * (x616 + x1110);
-    let x1428 = x487 * x1117;
-    let x1429 = x487 * x667;
-    let x1430 = x142 * x688;
+    let x1425 = x0 * x326 + x1 * x318;
+    let x1426 = x93 * x477;
+    let x1427 = x93 * (x476 + x1110);
+    let x1428 = x340 * x1117;
+    let x1429 = x340 * x529;
+    let x1430 = x142 * x552;
     let x1431 = x142 * x1126;
-    let x1432 = x456 * x727;
-    let x1433 = x467 * x852;
+    let x1432 = x309 * x592;
+    let x1433 = x320 * x720;
     let x1434 = x2 * x195;
     let x1435 = u3 - x3 * x188 - x1434;
     let x1436 = x191 * pr41;
@@ -6190,13 +6189,13 @@ pub fn dynamics_jacobian(
     let pr223 = u3 * ic31;
     let x1443 = x1439 * pr223;
     let pr378 = x188 * pr7;
-    let x1444 = x373 * pr378;
+    let x1444 = x437 * pr378;
     let x1445 = ic22 * x191;
     let x1446 = x4 * x200;
     let x1447 = x5 * x203;
     let x1448 = x1445 + x1446 + x1447;
-    let x1449 = x187 * x371 * pr7;
-    let x1450 = x186 * x373 * pr7;
+    let x1449 = x187 * x440 * pr7;
+    let x1450 = x186 * x437 * pr7;
     let pr290 = x2 * x186;
     let x1451 = pr290;
     let x1452 = u3 - x3 * x213 - x1434;
@@ -6216,62 +6215,62 @@ pub fn dynamics_jacobian(
     let pr389 = x1459 * pr37;
     let x1464 = x10 * pr389;
     let pr238 = u3 * x1462;
-    let pr231 = u3 * x439;
-    let x1465 = u4 * (x7 * pr238 - pr54 * pr231);
-    let x1466 = u3 * (x643 + x645 - x679 + x1463 * pr29 - x11 * x892 - x1464) + x1465;
+    let pr237 = u3 * x1087;
+    let x1465 = u4 * (x7 * pr238 - pr54 * pr237);
+    let x1466 = u3 * (x505 + x507 - x543 + x1463 * pr29 - x11 * x761 - x1464) + x1465;
     let pr304 = x4 * x1459;
     let x1467 = pr7 * pr304;
-    let pr380 = x439 * pr37;
-    let x1468 = u4 * pr380;
+    let pr388 = x1087 * pr37;
+    let x1468 = u4 * pr388;
     let x1469 = u3 * u5 * x1461;
     let x1470 = u3
-        * (x4 * (x2 * x901 - x1467) - x5 * (x229 + x230 + x231 + x1239 - x1460)) - x1468
+        * (x4 * (x2 * x770 - x1467) - x5 * (x229 + x230 + x231 + x1239 - x1460)) - x1468
         + x1469;
     let x1471 = x14 * x223;
     let x1472 = u3 * (x14 * x247 - ie22 * (x1471 - x222 * pr26));
     let x1473 = ie11 * x1466;
     let x1474 = ie31 * x1470;
     let pr230 = u3 * x222;
-    let x1475 = x331 * pr230;
+    let x1475 = x994 * pr230;
     let x1476 = x14 * pr389;
-    let x1477 = u4 * (pr109 * pr231 + x6 * pr238);
+    let x1477 = u4 * (pr109 * pr237 + x6 * pr238);
     let x1478 = u3 * (x243 * pr26 + x10 * x247);
     let x1479 = ie22
-        * (u3 * (x1097 + x1098 - x1240 + x1463 * pr6 + x15 * x892 + x1476) - x1477);
-    let x1480 = u3 * x223 * x328;
-    let x1481 = u3 * x221 * x331;
-    let x1482 = ie22 * (x351 + x352);
+        * (u3 * (x971 + x972 - x1240 + x1463 * pr6 + x15 * x761 + x1476) - x1477);
+    let x1480 = u3 * x223 * x991;
+    let x1481 = u3 * x221 * x994;
+    let x1482 = ie22 * (x1013 + x1014);
     let x1483 = x14 * x243;
     let x1484 = ie31 * x1466;
     let x1485 = ie33 * x1470;
-    let x1486 = x328 * pr230;
+    let x1486 = x991 * pr230;
     let x1487 = x229 + x231 + x270 - x1239 - x1460;
     let x1488 = x1471 - x267 * pr26;
     let x1489 = u3 * (if11 * x1488 - if22 * x1488);
     let x1490 = if11
-        * (x1465 + u3 * (x643 + x645 - x679 - x1464 + x1487 * pr29 - x11 * x919));
-    let x1491 = u3 * (x1097 + x1098 - x1240 + x1476 + x1487 * pr6 + x15 * x919);
+        * (x1465 + u3 * (x505 + x507 - x543 - x1464 + x1487 * pr29 - x11 * x788));
+    let x1491 = u3 * (x971 + x972 - x1240 + x1476 + x1487 * pr6 + x15 * x788);
     let x1492 = x1477 - x1491;
-    let x1493 = if11 * x360;
-    let x1494 = if22 * x360;
+    let x1493 = if11 * x1022;
+    let x1494 = if22 * x1022;
     let x1495 = if11
         * (x1468 - x1469
             + u3
-                * (x4 * (x1467 - x2 * x932)
+                * (x4 * (x1467 - x2 * x801)
                     + x5 * (x229 + x231 + x270 + x1239 - x1460)));
-    let x1496 = x283 * pr35 + x585 * x940 + x583 * x941
-        - u3 * (x544.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x458.powi(2i32));
-    let pr381 = x544 * pr2;
-    let x1497 = x41 * pr58 + pr381 - x458 * pr4;
+    let x1496 = x283 * pr35 + x444 * x810 + x442 * x812
+        - u3 * (x398.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x311.powi(2i32));
+    let pr379 = x398 * pr2;
+    let x1497 = x41 * pr58 + pr379 - x311 * pr4;
     let pr138 = x3 * x44.powi(2i32);
-    let x1498 = pr138 - x544 * pr5 + x458 * pr9;
-    let x1499 = x33 * x544;
-    let x1500 = x34 * x458;
+    let x1498 = pr138 - x398 * pr5 + x311 * pr9;
+    let x1499 = x33 * x398;
+    let x1500 = x34 * x311;
     let x1501 = x1499 + x1500;
-    let x1502 = x34 * x544 - x33 * x458;
+    let x1502 = x34 * x398 - x33 * x311;
     let x1503 = x32 * pr58 - x31 * x1502;
     let x1504 = x32 * x1502 + x31 * pr58;
-    let x1505 = u9 * x544;
+    let x1505 = u9 * x398;
     let pr227 = u3 * x32;
     let pr226 = u3 * x31;
     let x1506 = x1503 * pr227 + x1504 * pr226;
@@ -6279,37 +6278,37 @@ pub fn dynamics_jacobian(
     let pr239 = u3 * x1498;
     let pr162 = u3 * x1501;
     let x1507 = u3
-        * (x148 + x693 - x694 - x1505 - x458 * pr161 + x1496 * pr4 - x583 * x945)
+        * (x148 + x558 - x559 - x1505 - x311 * pr161 + x1496 * pr4 - x442 * x816)
         + u4 * (x34 * pr239 - pr9 * pr162) - x1506 * pr101;
-    let x1508 = u3 * (x2 * x963 - x41 * x1496 - x3 * (x453 + x44 * pr161))
+    let x1508 = u3 * (x2 * x835 - x41 * x1496 - x3 * (x554 + x44 * pr161))
         + u5 * (x1503 * pr226 - x1504 * pr227) - pr125 * pr162;
-    let x1509 = ih31 * pr58 + ih33 * x458;
+    let x1509 = ih31 * pr58 + ih33 * x311;
     let x1510 = ih31 * x1507;
     let x1511 = ih11 * x1508;
-    let pr236 = u3 * x940;
-    let x1512 = x1509 * pr236;
-    let x1513 = u3 * (x544 * x970 + ih22 * (x458 * x940 + x544 * x941));
+    let pr235 = u3 * x810;
+    let x1512 = x1509 * pr235;
+    let x1513 = u3 * (x398 * x842 + ih22 * (x311 * x810 + x398 * x812));
     let x1514 = x1510 + x1511 + x1512 - x1513;
-    let x1515 = ih31 * x458;
-    let x1516 = x332 + x1515;
-    let x1517 = u3 * (x458 * x984 - x970 * pr58)
+    let x1515 = ih31 * x311;
+    let x1516 = x995 + x1515;
+    let x1517 = u3 * (x311 * x856 - x842 * pr58)
         + ih22
             * (u3
-                * (x313 + x1250 + x1251 - x1255 + x585 * x945 + x544 * pr161
+                * (x978 + x1250 + x1251 - x1255 + x444 * x816 + x398 * pr161
                     + x1496 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1506 * pr61)
-        - u3 * x283 * x1509 - u3 * x941 * x1516;
-    let x1518 = u3 * (x544 * x984 - ih22 * (x283 * x544 - x940 * pr58)) + ih33 * x1507
-        + ih31 * x1508 - x1516 * pr236;
-    let x1519 = x56 * x62 - x465 * x473 - x562 * x568;
-    let x1520 = x63 * x294 + x587 * x1004 + x589 * x1002
-        - u3 * (x473.powi(2i32) + x568.powi(2i32) + x62.powi(2i32));
-    let x1521 = x473 * pr3;
-    let x1522 = x568 * pr0;
-    let x1523 = x443 + x1521 - x1522;
-    let x1524 = x470 * x473 - x59 * x62 - x566 * x568;
-    let x1525 = x464 * x473 + x560 * x568 - x62 * pr31;
-    let x1526 = x463 * x473 + x62 * pr32 + x561 * x568;
-    let x1527 = x38 * x473 - x37 * x568;
+        - u3 * x283 * x1509 - u3 * x812 * x1516;
+    let x1518 = u3 * (x398 * x856 - ih22 * (x283 * x398 - x810 * pr58)) + ih33 * x1507
+        + ih31 * x1508 - x1516 * pr235;
+    let x1519 = x56 * x62 - x318 * x326 - x416 * x422;
+    let x1520 = x63 * x294 + x446 * x876 + x448 * x874
+        - u3 * (x326.powi(2i32) + x422.powi(2i32) + x62.powi(2i32));
+    let x1521 = x326 * pr3;
+    let x1522 = x422 * pr0;
+    let x1523 = x1091 + x1521 - x1522;
+    let x1524 = x323 * x326 - x59 * x62 - x420 * x422;
+    let x1525 = x317 * x326 + x414 * x422 - x62 * pr31;
+    let x1526 = x316 * x326 + x62 * pr32 + x415 * x422;
+    let x1527 = x38 * x326 - x37 * x422;
     let x1528 = x35 * x1527 + x36 * x62;
     let x1529 = x36 * x1527 - x35 * x62;
     let pr229 = u3 * x36;
@@ -6322,68 +6321,68 @@ pub fn dynamics_jacobian(
     let pr166 = u3 * x1526;
     let pr326 = u9 * x38;
     let x1531 = u3
-        * (x753 + x754 - x755 - x587 * x1007 + x465 * x1520 + x62 * pr200 + u11 * x568
-            - x473 * pr240) + u4 * (x470 * pr163 - pr3 * pr164)
-        + u5 * (x463 * pr165 - x464 * pr166) + x1530 * pr326;
+        * (x618 + x619 - x620 - x446 * x879 + x318 * x1520 + x62 * pr200 + u11 * x422
+            - x326 * pr240) + u4 * (x323 * pr163 - pr3 * pr164)
+        + u5 * (x316 * pr165 - x317 * pr166) + x1530 * pr326;
     let x1532 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1529 * pr229 + x1528 * pr228)
         + u3 * u10 * x1527 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x760 + x761 - x762 - x56 * x1520 + x63 * x1007 - x62 * pr240);
-    let x1533 = ij31 * x473;
-    let x1534 = x333 - x1533;
-    let pr237 = u3 * x1002;
-    let x1535 = u3 * (ij22 * (x62 * x1002 + x294 * x568) - x568 * x1047) + ij11 * x1531
-        + ij31 * x1532 - x1534 * pr237;
-    let x1536 = ij31 * x62 - ij11 * x473;
+        - u3 * (x625 + x626 - x627 - x56 * x1520 + x63 * x879 - x62 * pr240);
+    let x1533 = ij31 * x326;
+    let x1534 = x996 - x1533;
+    let pr236 = u3 * x874;
+    let x1535 = u3 * (ij22 * (x62 * x874 + x294 * x422) - x422 * x919) + ij11 * x1531
+        + ij31 * x1532 - x1534 * pr236;
+    let x1536 = ij31 * x62 - ij11 * x326;
     let pr325 = u9 * x37;
-    let x1537 = u3 * (x62 * x1080 + x473 * x1047)
+    let x1537 = u3 * (x62 * x952 + x326 * x919)
         + ij22
             * (u3
-                * (x1375 + x1376 + x1377 - x1382 - u11 * x473 - x1519 * pr160
-                    + x589 * x1007 + x562 * x1520) + u5 * (x561 * pr165 - x560 * pr166)
-                - x1530 * pr325 - u4 * (x566 * pr163 - pr0 * pr164)) + u3 * x294 * x1536
-        - u3 * x1004 * x1534;
-    let x1538 = u3 * (ij22 * (x473 * x1002 - x568 * x1004) + x568 * x1080);
+                * (x1375 + x1376 + x1377 - x1382 - u11 * x326 - x1519 * pr160
+                    + x448 * x879 + x416 * x1520) + u5 * (x415 * pr165 - x414 * pr166)
+                - x1530 * pr325 - u4 * (x420 * pr163 - pr0 * pr164)) + u3 * x294 * x1536
+        - u3 * x876 * x1534;
+    let x1538 = u3 * (ij22 * (x326 * x874 - x422 * x876) + x422 * x952);
     let x1539 = ij31 * x1531;
     let x1540 = ij33 * x1532;
-    let x1541 = x1536 * pr237;
+    let x1541 = x1536 * pr236;
     let x1542 = x1538 + x1539 + x1540 + x1541;
-    let x1543 = x329 - x330 + x3 * x373;
+    let x1543 = x992 - x993 + x3 * x437;
     let x1544 = ie22 * x14 + if22 * x14;
     let pr81 = x3 * x93;
-    let pr48 = x3 * x487;
-    let pr107 = x2 * x487;
+    let pr48 = x3 * x340;
+    let pr107 = x2 * x340;
     let pr106 = x2 * x142;
-    let pr116 = ij22 * x562;
-    let pr53 = x3 * x456;
-    let pr72 = x2 * x456;
-    let pr27 = x3 * x467;
-    let pr38 = x2 * x467;
+    let pr116 = ij22 * x416;
+    let pr53 = x3 * x309;
+    let pr72 = x2 * x309;
+    let pr27 = x3 * x320;
+    let pr38 = x2 * x320;
     let x1545 = pr70 * pr81
-        + x4 * (x3 * x371 + if11 * (x19 - x1457) + x7 * x1544 - x6 * x328)
-        + me * (x494 * pr48 + pr13 * pr107) + mf * (x498 * pr47 + pr14 * pr106)
-        + x41 * x1516 - x568 * pr116 - mh * (x502 * pr53 - pr43 * pr72)
-        - mj * (x506 * pr27 - x507 * pr38) + ih22 * pr381 - x1509 * pr4 + x465 * x1536
+        + x4 * (x3 * x440 + if11 * (x19 - x1457) + x7 * x1544 - x6 * x991)
+        + me * (x348 * pr48 + pr13 * pr107) + mf * (x352 * pr47 + pr14 * pr106)
+        + x41 * x1516 - x422 * pr116 - mh * (x356 * pr53 - pr43 * pr72)
+        - mj * (x360 * pr27 - x361 * pr38) + ih22 * pr379 - x1509 * pr4 + x318 * x1536
         + x56 * x1534 - x5 * x1543;
     let pr208 = ih22 * x33;
     let pr358 = ij22 * pr0;
-    let x1546 = x2 * (ic22 + id22) + x6 * x1544 + x7 * (x326 - x327 + if11 * x10)
+    let x1546 = x2 * (ic22 + id22) + x6 * x1544 + x7 * (x989 - x990 + if11 * x10)
         + mc * (x2 * x93.powi(2i32) - x98 * pr183)
-        + me * (x2 * x487.powi(2i32) + x513 * x1150)
-        + mf * (x2 * x142.powi(2i32) + x139 * x1124) + mj * (x537 * pr38 + x534 * x1106)
-        + x544 * pr208 + x34 * x1509 - mh * (x521 * x1149 + x524 * pr72) - x1536 * pr3
-        - x568 * pr358 + x52 * x1534;
+        + me * (x2 * x340.powi(2i32) + x367 * x1150)
+        + mf * (x2 * x142.powi(2i32) + x139 * x1124) + mj * (x391 * pr38 + x388 * x1106)
+        + x398 * pr208 + x34 * x1509 - mh * (x375 * x1149 + x378 * pr72) - x1536 * pr3
+        - x422 * pr358 + x52 * x1534;
     let x1547 = x6 * pr47;
-    let pr219 = x128 * x487;
-    let x1548 = x329 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1150 * pr49))
-        - (x1547 + x7 * (x142 * pr41 + x4 * x1124)) * pr22 - x592 * pr26;
+    let pr219 = x128 * x340;
+    let x1548 = x992 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1150 * pr49))
+        - (x1547 + x7 * (x142 * pr41 + x4 * x1124)) * pr22 - x452 * pr26;
     let x1549 = x37 * x1536;
     let pr83 = ij22 * x38;
-    let x1550 = x568 * pr83;
-    let x1551 = x332 + x1515 + mj * (x167 * pr27 - x550 * pr38 + x547 * x1106)
+    let x1550 = x422 * pr83;
+    let x1551 = x995 + x1515 + mj * (x167 * pr27 - x404 * pr38 + x401 * x1106)
         + (x33 * pr53 + pr5 * pr72 + x1149 * pr2) * pr17 + x1549 - x1550;
-    let x1552 = x1549 - x1550 - mj * (x555 * x1106 - x174 * pr27 + x557 * pr38);
+    let x1552 = x1549 - x1550 - mj * (x409 * x1106 - x174 * pr27 + x411 * pr38);
     let pr25 = mj * pr1;
-    let x1553 = x333 - x1533 + (x566 * pr38 - x562 * x1106 + pr0 * pr27) * pr25;
+    let x1553 = x996 - x1533 + (x420 * pr38 - x416 * x1106 + pr0 * pr27) * pr25;
     let x1554 = x14.powi(2i32) * ir0;
     let pr319 = x14.powi(2i32) * x15.powi(2i32);
     let x1555 = pr319 * ir0.powi(3i32);
@@ -6395,17 +6394,17 @@ pub fn dynamics_jacobian(
     let pr128 = rr.powi(2i32) * md;
     let pr244 = u4 * pr128;
     let x1560 = x1559 + 2.0 * pr244;
-    let x1561 = x1437 * pr223 - u3 * ic33 * x1439 + x371 * pr378
+    let x1561 = x1437 * pr223 - u3 * ic33 * x1439 + x440 * pr378
         - u3 * (x2 * x200 + ic22 * (x1451 - x188 * pr34))
         - u3 * (id22 * x1456 - id11 * x1456) - (x1438 + x5 * x1452) * pr224
         + u3 * (x1482 - x1483) + x1484 - x1485 - x1486 - u3 * (x1493 - x1494) + x1495;
-    let x1562 = x96 * x611;
+    let x1562 = x96 * x471;
     let x1563 = x93 * x1164;
-    let x1564 = x513 * x639;
-    let x1565 = x487 * x1171;
+    let x1564 = x367 * x501;
+    let x1565 = x340 * x1171;
     let x1566 = x142 * x1184;
-    let x1567 = x139 * x676;
-    let x1568 = ic11 * x879;
+    let x1567 = x139 * x539;
+    let x1568 = ic11 * x748;
     let x1569 = x2 * x1172;
     let x1570 = u7 + x183 + x185 - x187;
     let x1571 = x181 - x184 + x236 - x237;
@@ -6420,13 +6419,13 @@ pub fn dynamics_jacobian(
     let x1578 = x5 * x1570;
     let pr156 = u3 * x5;
     let x1579 = x197 - x228 * pr156
-        + x4 * (u3 * (x1575 - x1576 + x1577 - x3 * x892) + u4 * x903);
-    let x1580 = x640 + x1574 + x1578;
+        + x4 * (u3 * (x1575 - x1576 + x1577 - x3 * x761) + u4 * x772);
+    let x1580 = x502 + x1574 + x1578;
     let x1581 = u7 * pr82;
-    let x1582 = u3 * (x343 + x1569 - x10 * x1573) + x1580 * pr124 - x1581 - x6 * x1579;
+    let x1582 = u3 * (x1006 + x1569 - x10 * x1573) + x1580 * pr124 - x1581 - x6 * x1579;
     let x1583 = x196
-        - u3 * (x4 * x902 + x5 * (x1575 - x1576 + x1577) - x3 * (x4 * x1573 + x5 * x901))
-        - x903 * pr57;
+        - u3 * (x4 * x771 + x5 * (x1575 - x1576 + x1577) - x3 * (x4 * x1573 + x5 * x770))
+        - x772 * pr57;
     let x1584 = ie33 * x186 + ie31 * pr77;
     let x1585 = x223 * pr82;
     let x1586 = ie11 * x1582;
@@ -6438,7 +6437,7 @@ pub fn dynamics_jacobian(
     let x1592 = u7 * pr77;
     let x1593 = ie31 * x186 + ie11 * pr77;
     let x1594 = ie22
-        * (u3 * (x344 - x1591 + x14 * x1573) + x1592 - x1580 * pr123 - x7 * x1579);
+        * (u3 * (x1007 - x1591 + x14 * x1573) + x1592 - x1580 * pr123 - x7 * x1579);
     let x1595 = x223 * x1593;
     let x1596 = x247 * pr77;
     let x1597 = x221 * x1584;
@@ -6451,202 +6450,202 @@ pub fn dynamics_jacobian(
     let x1604 = x4 * x1602;
     let x1605 = x3 * (x224 + x1604);
     let x1606 = x197 - x269 * pr156
-        - x4 * (u3 * (x1576 - x1577 - x1605 + x3 * x919) - u4 * x934);
-    let x1607 = x640 + x1578 + x1604;
+        - x4 * (u3 * (x1576 - x1577 - x1605 + x3 * x788) - u4 * x803);
+    let x1607 = x502 + x1578 + x1604;
     let x1608 = x186 * x267;
     let x1609 = if11
-        * (x1581 - x1585 - u3 * (x343 + x1569 + x10 * x1603) - x1607 * pr124 + x6 * x1606
-            + x1608);
+        * (x1581 - x1585 - u3 * (x1006 + x1569 + x10 * x1603) - x1607 * pr124
+            + x6 * x1606 + x1608);
     let x1610 = if22 * (x1585 - x1608);
-    let x1611 = x1592 + u3 * (x344 - x1591 - x14 * x1603) - x1607 * pr123 - x7 * x1606;
+    let x1611 = x1592 + u3 * (x1007 - x1591 - x14 * x1603) - x1607 * pr123 - x7 * x1606;
     let x1612 = u3
-        * (x3 * (x4 * x1603 - x5 * x932) + x4 * x933 - x5 * (x1576 - x1577 - x1605));
-    let x1613 = x934 * pr57;
+        * (x3 * (x4 * x1603 - x5 * x801) + x4 * x802 - x5 * (x1576 - x1577 - x1605));
+    let x1613 = x803 * pr57;
     let x1614 = x267 * pr77;
     let x1615 = pr2 * pr10;
     let x1616 = x1261 + x1615;
     let x1617 = u4 * pr9;
     let x1618 = x1617 + pr4 * pr10;
-    let x1619 = x3 * (x284 + x348 + x943 - x944);
-    let x1620 = x544 * x1616;
-    let x1621 = x458 * x1618;
-    let x1622 = x285 - x41 * x347 + x946 - x947 - x1616 * pr2 - x1618 * pr4;
-    let x1623 = x284 + x348 + x943 - x944 - x1616 * pr5 - x1618 * pr9;
+    let x1619 = x3 * (x284 + x814 - x815 - x1010);
+    let x1620 = x398 * x1616;
+    let x1621 = x311 * x1618;
+    let x1622 = x285 + x817 - x818 + x41 * x1009 - x1616 * pr2 - x1618 * pr4;
+    let x1623 = x284 + x814 - x815 - x1010 - x1616 * pr5 - x1618 * pr9;
     let x1624 = x33 * x1616 - x34 * x1618;
     let x1625 = x34 * x1616 + x33 * x1618;
-    let x1626 = x32 * x347 - x31 * x1625;
-    let x1627 = x31 * x347 + x32 * x1625;
-    let x1628 = x1619 + x1620 - x1621 - x3 * x945;
+    let x1626 = x32 * x1009 + x31 * x1625;
+    let x1627 = x31 * x1009 - x32 * x1625;
+    let x1628 = x1619 + x1620 - x1621 - x3 * x816;
     let x1629 = x32 * x1626 + x31 * x1627;
-    let x1630 = u3 * (x2 * x715 + pr4 * pr21 + x458 * x1622 - x942 * pr9 - x1628 * pr4)
-        - u9 * x1616 - x1629 * pr101
-        - u4 * (x690 - x691 - x34 * x1623 + x949 * pr4 + x1624 * pr9);
+    let x1630 = u3 * (x2 * x580 + pr4 * pr21 + x311 * x1622 - x813 * pr9 - x1628 * pr4)
+        + x1629 * pr101 - u9 * x1616
+        - u4 * (x555 - x556 - x34 * x1623 + x820 * pr4 + x1624 * pr9);
     let x1631 = u3
-        * (x3 * (x280 - x44 * x1622 + x41 * x945) - x41 * (x1619 + x1620 - x1621)
-            - u5 * pr35 + x44 * x942) - u4 * (x453 + x41 * x949 - x44 * x1624)
-        - u5 * (x31 * x1626 - x32 * x1627);
-    let x1632 = ih31 * x347 - ih33 * x1618;
+        * (x3 * (x280 - x44 * x1622 + x41 * x816) - x41 * (x1619 + x1620 - x1621)
+            - u5 * pr35 + x44 * x813) + u5 * (x31 * x1626 - x32 * x1627)
+        - u4 * (x554 + x41 * x820 - x44 * x1624);
+    let x1632 = ih31 * x1009 + ih33 * x1618;
     let x1633 = ih31 * x1630;
     let x1634 = ih11 * x1631;
-    let x1635 = x940 * x1632;
-    let x1636 = x970 * x1616;
-    let x1637 = ih22 * (x941 * x1616 - x940 * x1618);
-    let x1638 = x1633 - x1634 + x1635 - x1636 - x1637;
-    let x1639 = ih11 * x347 - ih31 * x1618;
+    let x1635 = x810 * x1632;
+    let x1636 = x842 * x1616;
+    let x1637 = ih22 * (x812 * x1616 - x810 * x1618);
+    let x1638 = x1633 - x1634 - x1635 - x1636 - x1637;
+    let x1639 = ih11 * x1009 + ih31 * x1618;
     let x1640 = ih22
-        * (u3 * (x2 * x978 + pr2 * pr21 - x544 * x1622 - x942 * pr5 - x1628 * pr2)
-            + u9 * x1618 - x1629 * pr61
-            - u4 * (x972 + x973 + x33 * x1623 + x949 * pr2 + x1624 * pr5)) - x347 * x970
-        - x283 * x1632 - x984 * x1618 - x941 * x1639;
-    let x1641 = ih22 * (x347 * x940 - x283 * x1616) + ih33 * x1630 - ih31 * x1631
-        - x940 * x1639 + x984 * x1616;
-    let x1642 = x1390 + x562 * pr10;
-    let x1643 = x465 * pr10 - u4 * x470;
-    let x1644 = x297 - x56 * x349 + x1012 + x1013 - x465 * x1643 - x562 * x1642;
-    let x1645 = x473 * x1643;
-    let x1646 = x568 * x1642;
-    let pr190 = x3 * x1007;
-    let x1647 = x350 + pr190 - x1645 - x1646;
-    let x1648 = x52 * x349 - x1643 * pr3 + x1642 * pr0;
-    let x1649 = x295 + x59 * x349 + x1005 - x1006 + x470 * x1643 - x566 * x1642;
-    let x1650 = x349 * pr31 + x464 * x1643 + x560 * x1642;
-    let x1651 = x349 * pr32 - x463 * x1643 - x561 * x1642;
+        * (u3 * (x2 * x850 + pr2 * pr21 - x398 * x1622 - x813 * pr5 - x1628 * pr2)
+            + x1629 * pr61 + u9 * x1618
+            - u4 * (x844 + x845 + x33 * x1623 + x820 * pr2 + x1624 * pr5)) + x842 * x1009
+        + x283 * x1632 + x812 * x1639 - x856 * x1618;
+    let x1641 = ih33 * x1630 - ih31 * x1631 + x810 * x1639 + x856 * x1616
+        - ih22 * (x810 * x1009 + x283 * x1616);
+    let x1642 = x1390 + x416 * pr10;
+    let x1643 = x318 * pr10 - u4 * x323;
+    let x1644 = x297 + x884 + x885 - x56 * x1011 - x318 * x1643 - x416 * x1642;
+    let x1645 = x326 * x1643;
+    let x1646 = x422 * x1642;
+    let pr190 = x3 * x879;
+    let x1647 = x1012 + pr190 - x1645 - x1646;
+    let x1648 = x52 * x1011 - x1643 * pr3 + x1642 * pr0;
+    let x1649 = x295 + x877 - x878 + x59 * x1011 + x323 * x1643 - x420 * x1642;
+    let x1650 = x1011 * pr31 + x317 * x1643 + x414 * x1642;
+    let x1651 = x1011 * pr32 - x316 * x1643 - x415 * x1642;
     let x1652 = x38 * x1643 - x37 * x1642;
-    let x1653 = x36 * x349 - x35 * x1652;
-    let x1654 = x35 * x349 + x36 * x1652;
-    let x1655 = u9 * (x35 * x1654 + x36 * x1653) + u10 * x349;
+    let x1653 = x36 * x1011 - x35 * x1652;
+    let x1654 = x35 * x1011 + x36 * x1652;
+    let x1655 = u9 * (x35 * x1654 + x36 * x1653) + u10 * x1011;
     let x1656 = u3
-        * (x465 * pr21 + x2 * x827 + x465 * pr190 + x473 * x1644 - x465 * x1647
-            + x470 * x1008) + x38 * x1655 - u11 * x1642
-        - u5 * (x463 * x1650 + x464 * x1651)
-        - u4 * (x749 + x750 - x751 - x1649 * pr3 - x465 * x1011 - x470 * x1648);
-    let x1657 = u4 * (x756 + x757 + x758 + x52 * x1649 - x56 * x1011 - x59 * x1648)
+        * (x318 * pr21 + x2 * x695 + x318 * pr190 + x326 * x1644 - x318 * x1647
+            + x323 * x880) + x38 * x1655 - u11 * x1642
+        - u5 * (x316 * x1650 + x317 * x1651)
+        - u4 * (x614 + x615 - x616 - x1649 * pr3 - x318 * x883 - x323 * x1648);
+    let x1657 = u4 * (x621 + x622 + x623 + x52 * x1649 - x56 * x883 - x59 * x1648)
         + u9 * (x36 * x1654 - x35 * x1653) + u10 * x1652
         - u5 * (x1650 * pr32 - x1651 * pr31)
         - u3
-            * (x56 * pr21 - x2 * x831 - x56 * x1647 - x62 * x1644 + x56 * pr190
-                + x59 * x1008);
-    let x1658 = ij33 * x349 + ij31 * x1643;
-    let x1659 = ij22 * (x349 * x1002 - x294 * x1642) + ij11 * x1656 - ij31 * x1657
-        - x1002 * x1658 + x1047 * x1642;
-    let x1660 = ij31 * x349 + ij11 * x1643;
+            * (x56 * pr21 - x2 * x699 - x56 * x1647 - x62 * x1644 + x56 * pr190
+                + x59 * x880);
+    let x1658 = ij33 * x1011 + ij31 * x1643;
+    let x1659 = ij22 * (x874 * x1011 - x294 * x1642) + ij11 * x1656 - ij31 * x1657
+        - x874 * x1658 + x919 * x1642;
+    let x1660 = ij31 * x1011 + ij11 * x1643;
     let x1661 = ij22
         * (u3
-            * (x2 * (x1069 - x1070 - x1071) + x562 * pr21 + x568 * x1644 - x566 * x1008
-                - x562 * (x350 - x1645 - x1646)) + u11 * x1643
-            - u5 * (x561 * x1650 + x560 * x1651) - x37 * x1655
-            - u4 * (x1063 + x1064 - x1065 - x562 * x1011 + x1649 * pr0 + x566 * x1648))
-        + x349 * x1080 + x294 * x1660 - x1047 * x1643 - x1004 * x1658;
+            * (x2 * (x941 - x942 - x943) + x416 * pr21 + x422 * x1644 - x420 * x880
+                - x416 * (x1012 - x1645 - x1646)) + u11 * x1643
+            - u5 * (x415 * x1650 + x414 * x1651) - x37 * x1655
+            - u4 * (x935 + x936 - x937 - x416 * x883 + x1649 * pr0 + x420 * x1648))
+        + x952 * x1011 + x294 * x1660 - x919 * x1643 - x876 * x1658;
     let x1662 = ij31 * x1656;
     let x1663 = ij33 * x1657;
-    let x1664 = x1002 * x1660;
-    let x1665 = x1080 * x1642;
-    let x1666 = ij22 * (x1002 * x1643 - x1004 * x1642);
+    let x1664 = x874 * x1660;
+    let x1665 = x952 * x1642;
+    let x1666 = ij22 * (x874 * x1643 - x876 * x1642);
     let x1667 = x1662 - x1663 + x1664 - x1665 - x1666;
     let x1668 = x2 * x212;
     let x1669 = x2 * x209;
     let x1670 = x2 * x266;
     let pr289 = x2 * x41;
-    let pr149 = ih22 * x585;
-    let pr136 = x2 * x598;
-    let pr151 = ij22 * x589;
-    let pr137 = x2 * x599;
-    let pr185 = x2 * x596;
+    let pr149 = ih22 * x444;
+    let pr136 = x2 * x458;
+    let pr151 = ij22 * x448;
+    let pr137 = x2 * x459;
+    let pr185 = x2 * x456;
     let pr352 = ih22 * x34.powi(2i32);
-    let x1671 = x591 + x4 * (x258 + x259 - x581 - x1669 - x263 * pr91)
-        + me * (x2 * (x487.powi(2i32) + x494 * x513) - x513 * pr191)
-        + mf * (x2 * (x142.powi(2i32) + x139 * x498) - x139 * pr192) - x594 * pr289
-        + pr5 * pr149 + x586 * pr9 + x470 * x588 - x465 * pr136 + x566 * pr151
-        + x59 * x590 - x56 * pr137
-        + mh * (x2 * (x456.powi(2i32) + x502 * x1191) + x1191 * pr300)
-        + mj * (x2 * (x467.powi(2i32) + x506 * x1201) + x1201 * pr299) + pr4 * pr185
-        - x5 * (x582 - x7 * (x257 + x279) + x1668 + x1670 + x6 * (x254 + x255 + x278))
+    let x1671 = x450 + x4 * (x258 + x259 - x438 - x1669 - x263 * pr91)
+        + me * (x2 * (x340.powi(2i32) + x348 * x367) - x367 * pr191)
+        + mf * (x2 * (x142.powi(2i32) + x139 * x352) - x139 * pr192) - x454 * pr289
+        + pr5 * pr149 + x445 * pr9 + x323 * x447 - x318 * pr136 + x420 * pr151
+        + x59 * x449 - x56 * pr137
+        + mh * (x2 * (x309.powi(2i32) + x356 * x1191) + x1191 * pr300)
+        + mj * (x2 * (x320.powi(2i32) + x360 * x1201) + x1201 * pr299) + pr4 * pr185
+        - x5 * (x441 - x7 * (x257 + x279) + x1668 + x1670 + x6 * (x254 + x255 + x278))
         - x2
-            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr352 + ij22 * x562.powi(2i32)
+            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr352 + ij22 * x416.powi(2i32)
                 - mc * (x93.powi(2i32) + x96 * x98)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x440 - 1.0)));
-    let x1672 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x600 * pr6)
-        + mc * (x96 * pr81 + x98 * pr81) + me * (x513 * pr48 + x484 * x487)
-        + mf * (x139 * pr47 + x142 * x491)
-        - mh * (x3 * (x456 * x521 - x524 * x1191) - x521 * pr53 - x462 * x524)
-        - mj * (x3 * (x537 * x1201 + x467 * x534) - x534 * pr27 - x480 * x537)
+                + x4.powi(2i32)
+                    * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1088 - 1.0)));
+    let x1672 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x460 * pr6)
+        + mc * (x96 * pr81 + x98 * pr81) + me * (x367 * pr48 + x337 * x340)
+        + mf * (x139 * pr47 + x142 * x344)
+        - mh * (x3 * (x309 * x375 - x378 * x1191) - x375 * pr53 - x315 * x378)
+        - mj * (x3 * (x391 * x1201 + x320 * x388) - x388 * pr27 - x333 * x391)
         - x263 * pr71 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
     let x1673 = x4 * x142;
     let x1674 = x5 * x139;
-    let x1675 = x5 * x491;
-    let x1676 = x2 * (x264 + x5 * x592)
+    let x1675 = x5 * x344;
+    let x1676 = x2 * (x264 + x5 * x452)
         - me
-            * (x7 * (pr26 * pr219 - x484 * pr50 - x3 * (x487 * pr49 + x513 * pr50))
-                + x513 * pr187)
+            * (x7 * (pr26 * pr219 - x337 * pr50 - x3 * (x340 * pr49 + x367 * pr50))
+                + x367 * pr187)
         - (x7 * (x142 * pr26 - x1675 - x3 * (x1673 + x1674)) + x139 * pr91) * pr22;
-    let x1677 = x456 * pr2;
+    let x1677 = x309 * pr2;
     let x1678 = x37 * pr136;
-    let pr384 = x562 * pr83;
+    let pr382 = x416 * pr83;
     let pr186 = x2 * x1201;
-    let x1679 = x2 * (x289 - x593 + pr384)
-        - (x3 * (x1191 * pr5 - x1677) + x462 * pr5 + pr2 * pr53 - x1191 * pr288) * pr17
+    let x1679 = x2 * (x289 - x453 + pr382)
+        - (x3 * (x1191 * pr5 - x1677) + x315 * pr5 + pr2 * pr53 - x1191 * pr288) * pr17
         + mj
-            * (x3 * (x550 * x1201 - x467 * x547) + x167 * pr186 + x547 * pr27
-                - x480 * x550) + x1678;
+            * (x3 * (x404 * x1201 - x320 * x401) + x167 * pr186 + x401 * pr27
+                - x333 * x404) + x1678;
     let x1680 = x1678
         - mj
-            * (x555 * pr27 + x480 * x557 - x174 * pr186
-                - x3 * (x557 * x1201 + x467 * x555)) + x2 * pr384;
-    let x1681 = x467 * x562;
+            * (x409 * pr27 + x333 * x411 - x174 * pr186
+                - x3 * (x411 * x1201 + x320 * x409)) + x2 * pr382;
+    let x1681 = x320 * x416;
     let x1682 = pr137
-        - (x3 * (x566 * x1201 - x1681) + x562 * pr27 - pr0 * pr186 - x480 * x566) * pr25;
+        - (x3 * (x420 * x1201 - x1681) + x416 * pr27 - pr0 * pr186 - x333 * x420) * pr25;
     let x1683 = x3 * x136;
     let x1684 = x15.powi(2i32) * ir0.powi(3i32);
     let x1685 = x17 + x1684;
-    let x1686 = if22 * (u8d + x240 + x927 + x929 - x930);
-    let x1687 = x205 - x188 * x338 + x880 + 2.0 * x881
-        + x6 * (x248 - x249 - x276 - x905 - x906 - x925) - ic33 * x877
-        - ie22 * (x1598 - x222 * pr77) - x1599 + x243 * pr82 - x1600 - x1601
-        - if11 * (x196 - x1598 - x1612 - x1613 + x1614) - if22 * (x1598 - x1614)
-        - x7 * (x250 - x251 + x914 + x1686);
-    let x1688 = x487 * x1229;
-    let x1689 = ie11 * x913;
-    let x1690 = ie22 * x900;
+    let x1686 = if22 * (u8d + x240 + x797 - x798 - x799);
+    let x1687 = x205 + x749 + 2.0 * x750 + x6 * (x248 - x249 - x276 - x774 - x775 - x794)
+        - x188 * x1001 - ic33 * x746 - ie22 * (x1598 - x222 * pr77) - x1599 + x243 * pr82
+        - x1600 - x1601 - if11 * (x196 - x1598 - x1612 - x1613 + x1614)
+        - if22 * (x1598 - x1614) - x7 * (x250 - x251 + x783 + x1686);
+    let x1688 = x340 * x1229;
+    let x1689 = ie11 * x782;
+    let x1690 = ie22 * x769;
     let x1691 = x221.powi(2i32);
     let x1692 = ie22 * (x222.powi(2i32) - x1691);
-    let x1693 = ie31 * x913;
+    let x1693 = ie31 * x782;
     let x1694 = 2.0 * u7 + x183 + x185;
     let pr195 = x6 * x7;
     let pr315 = x7 * pr54;
     let pr254 = u8 * pr29;
     let x1695 = if11
-        * (x240 + u4 * (x5 * (x7 * x934 + u8 * pr195) - u8 * pr315 - x6 * x924)
-            + u3 * (x910 - x911 + x928 + x4 * (x7 * x269 - x6 * x361) - x10 * pr254)
+        * (x240 + u4 * (x5 * (x7 * x803 + u8 * pr195) - u8 * pr315 - x6 * x793)
+            + u3 * (x779 - x780 + x796 + x4 * (x7 * x269 - x6 * x1023) - x10 * pr254)
             - x1694 * pr245 - x221 * x223);
     let x1696 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x934) + u8 * x5 * x6.powi(2i32) - x7 * x924);
-    let x1697 = u3 * (x888 - x889 + x923 + x14 * pr254 - x4 * (x6 * x269 + x7 * x361));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x803) + u8 * x5 * x6.powi(2i32) - x7 * x793);
+    let x1697 = u3 * (x757 - x758 + x792 + x14 * pr254 - x4 * (x6 * x269 + x7 * x1023));
     let x1698 = x1694 * pr168;
     let x1699 = x239 - x1696 - x1697 - x1698;
     let x1700 = x222 * x267;
     let x1701 = if22 * (x1691 - x1700);
     let pr311 = x6 * pr108;
     let x1702 = if11
-        * (x1691 - u3 * (x5 * x361 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1700);
-    let x1703 = x487 * pr19;
+        * (x1691 - u3 * (x5 * x1023 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1700);
+    let x1703 = x340 * pr19;
     let pr302 = x4 * x7.powi(2i32);
     let x1704 = x128.powi(2i32) * pr302;
     let x1705 = x257 + x279 - ie11 * x15 - if11 * x15;
     let x1706 = x254 + x255 + x278 - ie22 * x11 - if22 * x11;
     let pr259 = d3 * pr6;
     let x1707 = x15 * pr177 - x4 * (x6 * x1705 + x7 * x1706)
-        - me * (x2 * (x494 * pr52 + x487 * pr110) + x3 * (x1703 - x1704))
-        - (x1547 - x7 * (x3 * pr259 - x2 * (x604 + x4 * x498))) * pr22;
+        - me * (x2 * (x348 * pr52 + x340 * pr110) + x3 * (x1703 - x1704))
+        - (x1547 - x7 * (x3 * pr259 - x2 * (x464 + x4 * x352))) * pr22;
     let x1708 = 2.0 * x22 + 2.0 * x141;
-    let x1709 = x7 * x1705 + me * (x312 * x513 + x484 * pr110 + 2.0 * (pr48 * pr52))
-        + (x7 * (x1675 + x1708 * pr26) + x14 * x139) * pr22 - x6 * x1706;
+    let x1709 = x6 * x1706 - me * (x367 * x977 + x337 * pr110 + 2.0 * (pr48 * pr52))
+        - (x7 * (x1675 + x1708 * pr26) + x14 * x139) * pr22 - x7 * x1705;
     let pr377 = x128.powi(2i32) * pr6;
     let pr308 = x6 * x142;
     let x1710 = ie31 * x15
         + me
-            * (x6 * (x484 * pr49 - pr34 * pr219 - x2 * pr377)
-                + x7 * (x312 * pr49 - x128 * pr107 + pr34 * pr377))
-        - (x142 * pr71 + pr34 * pr308 - x491 * pr29) * pr22;
+            * (x6 * (x337 * pr49 - pr34 * pr219 - x2 * pr377)
+                + x7 * (x977 * pr49 - x128 * pr107 + pr34 * pr377))
+        - (x142 * pr71 + pr34 * pr308 - x344 * pr29) * pr22;
     let pr111 = x11 * x14;
     let x1711 = pr111 * ir0;
     let pr322 = x15.powi(2i32) * pr111;
@@ -6655,144 +6654,143 @@ pub fn dynamics_jacobian(
     let pr317 = x11 * x15.powi(2i32);
     let x1714 = pr317 * ir0.powi(3i32);
     let x1715 = x1713 + x1714;
-    let x1716 = x28 - rf * (x1095 - x7 * x1715);
-    let x1717 = x357 - x358 - x1692 - x1693 + x1701 - x1702;
-    let x1718 = ih22 * (x941.powi(2i32) - x940.powi(2i32));
-    let x1719 = ih31 * x982;
-    let x1720 = ih33 * x940.powi(2i32);
-    let x1721 = x941 * x970;
+    let x1716 = x28 - rf * (x967 - x7 * x1715);
+    let x1717 = x1019 - x1020 - x1692 - x1693 + x1701 - x1702;
+    let x1718 = ih22 * (x812.powi(2i32) - x810.powi(2i32));
+    let x1719 = ih31 * x854;
+    let x1720 = ih33 * x810.powi(2i32);
+    let x1721 = x812 * x842;
     let x1722 = x1718 + x1719 + x1720 + x1721;
-    let x1723 = ih22 * x961;
+    let x1723 = ih22 * x832;
     let pr353 = ih33 * x283;
-    let x1724 = x940 * pr353;
-    let x1725 = x940 * pr354;
-    let x1726 = x287 - x983 - ih22 * x283;
+    let x1724 = x810 * pr353;
+    let x1725 = x810 * pr354;
+    let x1726 = x287 - x855 - ih22 * x283;
     let x1727 = x3 * pr23;
     let x1728 = x2 * pr45;
     let x1729 = x1727 - x1728;
     let x1730 = u3 * x1729 + u5 * pr23 + u4 * pr30;
     let x1731 = u3 * x1267 + u4 * pr51 + u5 * pr33;
-    let x1732 = x105 * x294 + x56 * x367 + x1004 * pr51 + x465 * x1731 + x1002 * pr30
-        - x562 * x1730;
-    let x1733 = x107 * x294 - x62 * x367 + x1004 * x1311 + x473 * x1731 + x1002 * x1284
-        - x568 * x1730;
-    let x1734 = x55 * x294 - x52 * x367 + x1004 * pr33 + x1731 * pr3 + x1002 * pr23
+    let x1732 = x105 * x294 + x56 * x1029 + x876 * pr51 + x318 * x1731 + x874 * pr30
+        - x416 * x1730;
+    let x1733 = x107 * x294 - x62 * x1029 + x876 * x1311 + x326 * x1731 + x874 * x1284
+        - x422 * x1730;
+    let x1734 = x55 * x294 - x52 * x1029 + x876 * pr33 + x1731 * pr3 + x874 * pr23
         + x1730 * pr0;
-    let x1735 = x106 * x294 + x59 * x367 - x1004 * pr84 + x470 * x1731 - x1002 * pr45
-        + x566 * x1730;
-    let x1736 = x296 - x1009 - x1010 + x55 * x367;
-    let x1737 = x464 * x1731 - x560 * x1730 + x31 * x1736;
-    let x1738 = x463 * x1731 - x561 * x1730 - x32 * x1736;
+    let x1735 = x106 * x294 + x59 * x1029 - x876 * pr84 + x323 * x1731 - x874 * pr45
+        + x420 * x1730;
+    let x1736 = x296 - x881 - x882 + x55 * x1029;
+    let x1737 = x317 * x1731 - x414 * x1730 + x31 * x1736;
+    let x1738 = x316 * x1731 - x415 * x1730 - x32 * x1736;
     let x1739 = x38 * x1731;
     let x1740 = x37 * x1730;
     let x1741 = x1739 + x1740;
-    let x1742 = x36 * x367 - x35 * x1741;
-    let x1743 = x35 * x367 + x36 * x1741;
+    let x1742 = x36 * x1029 - x35 * x1741;
+    let x1743 = x35 * x1029 + x36 * x1741;
     let x1744 = u3
-        * (u4 * x1311 + x3 * x746 - x2 * x1264 + x1007 * x1311 + x473 * x1732
-            - x465 * x1733 + x1008 * pr51);
-    let x1745 = x32 * x1015 - x31 * x1016;
-    let x1746 = u5 * (x744 + x745 + x1745 * pr3 - x464 * x1738 + x463 * x1737);
-    let x1747 = u10 * x367;
+        * (u4 * x1311 + x3 * x611 - x2 * x1264 + x879 * x1311 + x326 * x1732
+            - x318 * x1733 + x880 * pr51);
+    let x1745 = x32 * x887 - x31 * x888;
+    let x1746 = u5 * (x609 + x610 + x1745 * pr3 - x317 * x1738 + x316 * x1737);
+    let x1747 = u10 * x1029;
     let x1748 = x1747 + u9 * (x35 * x1743 + x36 * x1742);
     let x1749 = u11 * x1730;
     let x1750 = u4
-        * (x1303 - x1304 + x1305 - x470 * x1734 + x1014 * pr33 - x1011 * pr84
+        * (x1303 - x1304 + x1305 - x323 * x1734 + x886 * pr33 - x883 * pr84
             + x1735 * pr3);
     let x1751 = x1744 + x1746 - x1749 - x38 * x1748 - x1750;
     let x1752 = u3
-        * (u4 * x107 + x2 * x1268 - x3 * x737 - x56 * x1733 + x107 * x1007 - x62 * x1732
-            + x105 * x1008);
+        * (u4 * x107 + x2 * x1268 - x3 * x602 - x56 * x1733 + x107 * x879 - x62 * x1732
+            + x105 * x880);
     let x1753 = u4
-        * (x1306 + x1307 - x1308 - x55 * x1014 + x59 * x1734 + x52 * x1735
-            - x106 * x1011);
+        * (x1306 + x1307 - x1308 - x55 * x886 + x59 * x1734 + x52 * x1735 - x106 * x883);
     let x1754 = u10 * x1741;
     let x1755 = u5
-        * (x735 + x736 + x32 * (x52 * x1015 + x55 * x1737)
-            + x31 * (x55 * x1738 - x52 * x1016));
+        * (x600 + x601 + x32 * (x52 * x887 + x55 * x1737)
+            + x31 * (x55 * x1738 - x52 * x888));
     let x1756 = x1752 + x1753 + u9 * (x36 * x1743 - x35 * x1742) + x1754 - x1755;
-    let x1757 = ij33 * x367 + ij31 * x1731;
-    let x1758 = x1047 * x1730;
-    let x1759 = x1002 * x1757;
-    let x1760 = ij22 * (x294 * x1730 + x367 * x1002);
+    let x1757 = ij33 * x1029 + ij31 * x1731;
+    let x1758 = x919 * x1730;
+    let x1759 = x874 * x1757;
+    let x1760 = ij22 * (x294 * x1730 + x874 * x1029);
     let x1761 = ij11 * x1751 + ij31 * x1756 + x1758 + x1759 - x1760;
     let x1762 = u3
-        * (u4 * x1284 + x3 * x1058 - x2 * (u5 * pr30 - x1055 * pr76 - x1055 * pr73)
-            + x1007 * x1284 + x1008 * pr30 - x568 * x1732 + x562 * x1733);
-    let x1763 = u5 * (x1056 - x1057 + x1745 * pr0 - x561 * x1737 + x560 * x1738);
+        * (u4 * x1284 + x3 * x930 - x2 * (u5 * pr30 - x927 * pr76 - x927 * pr73)
+            + x879 * x1284 + x880 * pr30 - x422 * x1732 + x416 * x1733);
+    let x1763 = u5 * (x928 - x929 + x1745 * pr0 - x415 * x1737 + x414 * x1738);
     let x1764 = u11 * x1731;
     let x1765 = u4
-        * (u5 * pr45 - x1055 * pr75 + x1055 * pr74 - x566 * x1734 + x1014 * pr23
-            - x1011 * pr45 + x1735 * pr0);
-    let x1766 = ij31 * x367 + ij11 * x1731;
-    let x1767 = x367 * x1080;
+        * (u5 * pr45 - x927 * pr75 + x927 * pr74 - x420 * x1734 + x886 * pr23
+            - x883 * pr45 + x1735 * pr0);
+    let x1766 = ij31 * x1029 + ij11 * x1731;
+    let x1767 = x952 * x1029;
     let x1768 = x294 * x1766;
-    let x1769 = x1047 * x1731;
-    let x1770 = x1004 * x1757;
+    let x1769 = x919 * x1731;
+    let x1770 = x876 * x1757;
     let x1771 = ij22 * (x1762 + x1763 + x1764 - x37 * x1748 - x1765) + x1767 + x1768
         - x1769 - x1770;
-    let x1772 = ij22 * (x1002 * x1731 + x1004 * x1730);
+    let x1772 = ij22 * (x874 * x1731 + x876 * x1730);
     let x1773 = ij31 * x1751;
     let x1774 = ij33 * x1756;
-    let x1775 = x1080 * x1730;
-    let x1776 = x1002 * x1766;
+    let x1775 = x952 * x1730;
+    let x1776 = x874 * x1766;
     let x1777 = x1772 + x1773 + x1774 - x1775 - x1776;
     let x1778 = ij31 * x110 + ij11 * x1267;
     let x1779 = ij31 * x1267;
-    let x1780 = x369 + x1779;
-    let x1781 = x588 * x1267;
-    let x1782 = x587 * x1778;
+    let x1780 = x1031 + x1779;
+    let x1781 = x447 * x1267;
+    let x1782 = x446 * x1778;
     let x1783 = x1729 * pr151;
-    let x1784 = x110 * x590;
+    let x1784 = x110 * x449;
     let x1785 = x63 * x1780;
-    let x1786 = x33 * x456;
+    let x1786 = x33 * x309;
     let x1787 = l6 * x34.powi(2i32) * x44;
-    let x1788 = ij22 * (x589 * pr30 - x562 * x1729);
-    let x1789 = x588 * pr51;
-    let x1790 = x465 * x1778;
-    let x1791 = x105 * x590;
+    let x1788 = ij22 * (x448 * pr30 - x416 * x1729);
+    let x1789 = x447 * pr51;
+    let x1790 = x318 * x1778;
+    let x1791 = x105 * x449;
     let x1792 = x56 * x1780;
-    let pr210 = ih33 * x585;
-    let x1793 = x1788 + x585 * pr211 + x1789 + x1790 + x1791 + x1792
-        + (x2 * (x456 * pr5 - x502 * pr2) + x3 * (x1786 - x1787)) * pr17
-        + mj * (x2 * (x506 * x1273 + x467 * x1276) + x3 * (x507 * x1273 + x467 * x1277))
-        - x586 * pr2 - pr4 * pr210 - ih22 * (x583 * pr2 - x585 * pr4);
-    let x1794 = x524 * pr60;
-    let x1795 = x34 * x585;
-    let x1796 = x33 * x583;
-    let x1797 = x588 * pr33;
+    let pr210 = ih33 * x444;
+    let x1793 = x1788 + x444 * pr211 + x1789 + x1790 + x1791 + x1792
+        + (x2 * (x309 * pr5 - x356 * pr2) + x3 * (x1786 - x1787)) * pr17
+        + mj * (x2 * (x360 * x1273 + x320 * x1276) + x3 * (x361 * x1273 + x320 * x1277))
+        - x445 * pr2 - pr4 * pr210 - ih22 * (x442 * pr2 - x444 * pr4);
+    let x1794 = x378 * pr60;
+    let x1795 = x34 * x444;
+    let x1796 = x33 * x442;
+    let x1797 = x447 * pr33;
     let x1798 = x1778 * pr3;
-    let x1799 = x55 * x590;
+    let x1799 = x55 * x449;
     let x1800 = x52 * x1780;
-    let x1801 = ij22 * (x589 * pr23 + x1729 * pr0);
-    let x1802 = mh * (x3 * (x1794 - x456 * pr60) + x521 * pr202 + x462 * pr79)
-        + mj * (x3 * (x537 * x1273 - x467 * x1341) + x534 * x1336 - x480 * x1340)
-        - x33 * x586 + x34 * pr210 - x1797 - x1798 - x1799 + x1800 - x1801
+    let x1801 = ij22 * (x448 * pr23 + x1729 * pr0);
+    let x1802 = mh * (x3 * (x1794 - x309 * pr60) + x375 * pr202 + x315 * pr79)
+        + mj * (x3 * (x391 * x1273 - x320 * x1341) + x388 * x1336 - x333 * x1340)
+        - x33 * x445 + x34 * pr210 - x1797 - x1798 - x1799 + x1800 - x1801
         - ih22 * (x1795 + x1796);
     let x1803 = x37 * x1778;
     let x1804 = x1729 * pr83;
-    let x1805 = ih31 * x585 + (x34 * pr72 + pr9 * pr53 + x462 * pr4) * pr17
+    let x1805 = ih31 * x444 + (x34 * pr72 + pr9 * pr53 + x315 * pr4) * pr17
         - mj
-            * (x2 * (x167 * x1273 + x177 * x467) + x3 * (x550 * x1273 - x467 * x1346)
-                + x480 * x1344 - x547 * x1336) + x1803 - x1804;
+            * (x2 * (x167 * x1273 + x177 * x320) + x3 * (x404 * x1273 - x320 * x1346)
+                + x333 * x1344 - x401 * x1336) + x1803 - x1804;
     let x1806 = x1803 - x1804
         - mj
-            * (x2 * (x174 * x1273 - x180 * x467) - x480 * x1349 + x555 * x1336
-                - x3 * (x467 * x1350 - x557 * x1273));
-    let x1807 = x467 * pr23;
-    let x1808 = x467 * pr45;
-    let x1809 = x480 * pr30;
-    let x1810 = x369 + x1779
-        + (x3 * (x1808 + x566 * x1273) - x1809 - x562 * x1336
+            * (x2 * (x174 * x1273 - x180 * x320) - x333 * x1349 + x409 * x1336
+                - x3 * (x320 * x1350 - x411 * x1273));
+    let x1807 = x320 * pr23;
+    let x1808 = x320 * pr45;
+    let x1809 = x333 * pr30;
+    let x1810 = x1031 + x1779
+        + (x3 * (x1808 + x420 * x1273) - x1809 - x416 * x1336
             - x2 * (x1273 * pr0 - x1807)) * pr25;
-    let x1811 = x985 - x986 - x987 - ih33 * x982 + ih31 * x940.powi(2i32) + x941 * x1726;
-    let x1812 = x1052 * x1267;
-    let x1813 = x1084 * x1729;
-    let x1814 = x110 * x1085;
+    let x1811 = x857 - x858 - x859 - ih33 * x854 + ih31 * x810.powi(2i32) + x812 * x1726;
+    let x1812 = x924 * x1267;
+    let x1813 = x956 * x1729;
+    let x1814 = x110 * x957;
     let x1815 = u11 + x291 + x292 - x293 + x1739 + x1740;
-    let x1816 = x364 + x365 + x366 - x1017 - x1018;
-    let x1817 = x298 - x1020 - x35 * x1816 - x36 * x1815;
-    let x1818 = x299 + x1022 - x35 * x1815 + x36 * x1816;
+    let x1816 = x889 + x890 - x1026 - x1027 - x1028;
+    let x1817 = x298 - x892 + x35 * x1816 - x36 * x1815;
+    let x1818 = x299 + x894 - x35 * x1815 - x36 * x1816;
     let x1819 = x1747 - u9 * (x35 * x1817 - x36 * x1818);
     let x1820 = x1744 + x1746 - x1749 - x1750 - x38 * x1819;
     let x1821 = x1752 + x1753 + x1754 - x1755 - u9 * (x35 * x1818 + x36 * x1817);
@@ -6803,80 +6801,80 @@ pub fn dynamics_jacobian(
     let x1825 = ij33 * x1821;
     let x1826 = x1772 - x1775 - x1776 + x1824 + x1825;
     let x1827 = x1788 + x1789 + x1790 + x1791 + x1792
-        + mj * (x2 * (x506 * x1272 + x467 * x1275) + x3 * (x507 * x1272 + x171 * x467));
+        + mj * (x2 * (x360 * x1272 + x320 * x1275) + x3 * (x361 * x1272 + x171 * x320));
     let x1828 = x1797 + x1798 + x1799 - x1800 + x1801
-        - mj * (x3 * (x537 * x1272 + x467 * x1356) + x534 * x1313 - x480 * x1363);
+        - mj * (x3 * (x391 * x1272 + x320 * x1356) + x388 * x1313 - x333 * x1363);
     let x1829 = x1803 - x1804
         - mj
-            * (x2 * (x167 * x1272 + x321 * x467) + x3 * (x550 * x1272 - x467 * x1362)
-                + x480 * x1364 - x547 * x1313);
+            * (x2 * (x167 * x1272 + x320 * x985) + x3 * (x404 * x1272 - x320 * x1362)
+                + x333 * x1364 - x401 * x1313);
     let x1830 = x1803 - x1804
         - mj
-            * (x2 * (x174 * x1272 - x179 * x467) - x322 * x480 + x555 * x1313
-                - x3 * (x323 * x467 - x557 * x1272));
-    let x1831 = x369 + x1779
-        - (x1809 - x2 * (x1807 - x1272 * pr0) - x3 * (x1808 + x566 * x1272)
-            + x562 * x1313) * pr25;
-    let x1832 = ij11 * x1078;
-    let x1833 = ij31 * x1002.powi(2i32);
-    let x1834 = x1004 * pr213;
-    let x1835 = x1083 - x1832 - x1833 - x1834;
-    let x1836 = ij22 * x1033;
+            * (x2 * (x174 * x1272 - x179 * x320) - x333 * x986 + x409 * x1313
+                - x3 * (x320 * x987 - x411 * x1272));
+    let x1831 = x1031 + x1779
+        - (x1809 - x2 * (x1807 - x1272 * pr0) - x3 * (x1808 + x420 * x1272)
+            + x416 * x1313) * pr25;
+    let x1832 = ij11 * x950;
+    let x1833 = ij31 * x874.powi(2i32);
+    let x1834 = x876 * pr213;
+    let x1835 = x955 - x1832 - x1833 - x1834;
+    let x1836 = ij22 * x905;
     let pr356 = ij11 * x294;
-    let x1837 = x1002 * pr356;
-    let x1838 = x1002 * pr359;
-    let x1839 = ij22 * (x1002.powi(2i32) - x1004.powi(2i32));
-    let x1840 = ij31 * x1078;
-    let x1841 = ij11 * x1002.powi(2i32);
-    let x1842 = x1004 * x1080;
+    let x1837 = x874 * pr356;
+    let x1838 = x874 * pr359;
+    let x1839 = ij22 * (x874.powi(2i32) - x876.powi(2i32));
+    let x1840 = ij31 * x950;
+    let x1841 = ij11 * x874.powi(2i32);
+    let x1842 = x876 * x952;
     let x1843 = x1839 + x1840 - x1841 + x1842;
-    let x1844 = x467 * pr0;
-    let x1845 = x507 * x562;
-    let pr150 = ij11 * x589;
-    let pr152 = ij31 * x589;
+    let x1844 = x320 * pr0;
+    let x1845 = x361 * x416;
+    let pr150 = ij11 * x448;
+    let pr152 = ij31 * x448;
     let pr97 = l7 * mj;
-    let x1846 = x465 * pr150 + x56 * pr152
-        + (x2 * (x467 * x566 - x506 * x562) + x3 * (x1844 - x1845)) * pr97 - x562 * x588
-        - ij22 * (x465 * x589 - x562 * x587);
-    let x1847 = x537 * pr56;
-    let pr343 = l7 * x568;
-    let x1848 = mj * (x3 * (x467 * pr56 + x1847) + x534 * pr343 + x480 * pr64)
-        + x588 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x589 * pr3 + x587 * pr0);
-    let x1849 = x37 * x589;
-    let x1850 = x38 * x587;
+    let x1846 = x318 * pr150 + x56 * pr152
+        + (x2 * (x320 * x420 - x360 * x416) + x3 * (x1844 - x1845)) * pr97 - x416 * x447
+        - ij22 * (x318 * x448 - x416 * x446);
+    let x1847 = x391 * pr56;
+    let pr343 = l7 * x422;
+    let x1848 = mj * (x3 * (x320 * pr56 + x1847) + x388 * pr343 + x333 * pr64)
+        + x447 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x448 * pr3 + x446 * pr0);
+    let x1849 = x37 * x448;
+    let x1850 = x38 * x446;
     let x1851 = x37 * pr150;
-    let x1852 = x38 * x588;
+    let x1852 = x38 * x447;
     let x1853 = ij22 * (x1849 - x1850);
     let x1854 = mj
-        * (l7 * (x551 * x562 - x547 * x568) + pr38 * pr85 + pr27 * pr65 - x480 * pr66)
+        * (l7 * (x405 * x416 - x401 * x422) + pr38 * pr85 + pr27 * pr65 - x333 * pr66)
         + x1851 - x1852 - x1853;
     let x1855 = x1851 - x1852 - x1853
-        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x480) + x558 * x562 + x555 * x568)
+        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x333) + x412 * x416 + x409 * x422)
             * pr97;
-    let x1856 = pr152 + (x470 * pr27 - pr3 * pr38 + x465 * x480) * pr25;
+    let x1856 = pr152 + (x323 * pr27 - pr3 * pr38 + x318 * x333) * pr25;
     let x1857 = x15.powi(4i32) * ir0.powi(3i32);
     let x1858 = x5 * x1558 * pr69;
     let x1859 = x1472 + x1473 - x1474 + x1475 + x1489 + x1490;
     let x1860 = x1478 + x1479 - x1480 + x1481 - if22 * x1492;
     let x1861 = ih31 * pr9;
     let x1862 = ih33 * pr9;
-    let x1863 = ij31 * x59 + ij11 * x470;
-    let x1864 = ij31 * x470;
-    let x1865 = x379 + x1864;
-    let pr349 = mj * x507;
-    let x1866 = x7 * (x374 - x375 + x139 * pr22 - x600 * pr54)
-        + x34 * (x378 + x1862 - x521 * pr17) - pr5 * pr208 - x1863 * pr3 - x566 * pr358
-        + x52 * x1865 + x513 * pr130 - x534 * pr349;
-    let x1867 = x376 - x4 * x592 - me * (x1703 + x1704) - (pr308 + d3 * pr302) * pr22;
+    let x1863 = ij31 * x59 + ij11 * x323;
+    let x1864 = ij31 * x323;
+    let x1865 = x1037 + x1864;
+    let pr349 = mj * x361;
+    let x1866 = x7 * (x1032 - x1033 + x139 * pr22 - x460 * pr54)
+        + x34 * (x1036 + x1862 - x375 * pr17) - pr5 * pr208 - x1863 * pr3 - x420 * pr358
+        + x52 * x1865 + x367 * pr130 - x388 * pr349;
+    let x1867 = x4 * x452 - x1034 + me * (x1703 + x1704) + (pr308 + d3 * pr302) * pr22;
     let x1868 = x37 * x1863;
-    let x1869 = x566 * pr83;
-    let x1870 = x377 + x1861 + x1868 - x1869 + mj * (x167 * x467 - x507 * x547)
+    let x1869 = x420 * pr83;
+    let x1870 = x1035 + x1861 + x1868 - x1869 + mj * (x167 * x320 - x361 * x401)
         + (x1786 + x1787) * pr17;
-    let x1871 = x1868 - x1869 + mj * (x174 * x467 + x507 * x555);
-    let x1872 = x379 + x1864 + (x1844 + x1845) * pr25;
+    let x1871 = x1868 - x1869 + mj * (x174 * x320 + x361 * x409);
+    let x1872 = x1037 + x1864 + (x1844 + x1845) * pr25;
     let x1873 = x1586 + x1587 - x1588 + x1589 - x1590 - x1609 - x1610;
     let x1874 = if22 * x1611;
-    let x1875 = x345 + x1594 + x1595 - x1596 - x1597 + x1874;
+    let x1875 = x1008 + x1594 + x1595 - x1596 - x1597 + x1874;
     let x1876 = lam_1
         * (x89
             + x4
@@ -6884,17 +6882,17 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x1556 + 5.0 * x1557 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr197 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x1093) * pr69));
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x965)
+                        * pr69));
     let x1877 = x4
-        * (me * x7.powi(2i32) * x128.powi(2i32) - x6.powi(2i32) * x600
+        * (me * x7.powi(2i32) * x128.powi(2i32) - x6.powi(2i32) * x460
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x261 + x262 - x142 * pr22) - pr19 * pr173;
-    let x1878 = ie31 * pr6 + me * (x494 * pr13 - x128.powi(2i32) * pr315)
+    let x1878 = ie31 * pr6 + me * (x348 * pr13 - x128.powi(2i32) * pr315)
         + (rr - x27 - d3 * pr54 + x138) * pr104;
     let x1879 = x6 * x1715;
     let x1880 = pr312 * ir0;
-    let x1881 = x249 + x276 - x355 + x356 + x905 + x906 + x925 - x1690 - if22 * x1699;
+    let x1881 = x249 + x276 + x774 + x775 + x794 - x1017 + x1018 - x1690 - if22 * x1699;
     let pr257 = d3 * g;
     let x1882 = x14 * pr257;
     let x1883 = u1d * x1157;
@@ -6902,69 +6900,69 @@ pub fn dynamics_jacobian(
     let x1885 = lam_1
         * (x90
             + rf
-                * (2.0 * x1096 + 2.0 * x1711 + 5.0 * x1712 - pr316 * ir0.powi(3i32)
+                * (2.0 * x968 + 2.0 * x1711 + 5.0 * x1712 - pr316 * ir0.powi(3i32)
                     - pr111 * ir0.powi(3i32) - 3.0 * (pr322 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
     let x1886 = ij31 * x105 + ij11 * pr51;
     let x1887 = ij31 * pr51;
-    let x1888 = x381 + x1887;
-    let x1889 = x598 * pr51;
-    let x1890 = x465 * x1886;
+    let x1888 = x1039 + x1887;
+    let x1889 = x458 * pr51;
+    let x1890 = x318 * x1886;
     let x1891 = pr30 * pr116;
-    let x1892 = x105 * x599;
+    let x1892 = x105 * x459;
     let x1893 = x56 * x1888;
-    let x1894 = x598 * pr33;
+    let x1894 = x458 * pr33;
     let x1895 = x1886 * pr3;
-    let x1896 = x55 * x599;
+    let x1896 = x55 * x459;
     let x1897 = x52 * x1888;
-    let x1898 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x562 * pr23);
+    let x1898 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x416 * pr23);
     let pr341 = l6.powi(2i32) * mh;
     let x1899 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1894 - x1895 - x1896 + x1897
-        - x1898 - mj * (x537 * x1277 - x507 * x1341)
-        - x33 * (x290 - x595 - x524 * pr17 + ih22 * pr4);
+        - x1898 - mj * (x391 * x1277 - x361 * x1341)
+        - x33 * (x290 - x455 - x378 * pr17 + ih22 * pr4);
     let x1900 = x37 * x1886;
     let x1901 = pr30 * pr83;
-    let x1902 = x34 * x459 * pr17 - x1900
-        - mj * (x167 * x1276 + x177 * x506 + x550 * x1277 - x507 * x1346) + ih31 * pr2
+    let x1902 = x34 * x312 * pr17 - x1900
+        - mj * (x167 * x1276 + x177 * x360 + x404 * x1277 - x361 * x1346) + ih31 * pr2
         + x1901;
     let x1903 = x1900 - x1901
-        - mj * (x507 * x1350 - x174 * x1276 + x180 * x506 - x557 * x1277);
-    let x1904 = x506 * pr23;
-    let x1905 = x507 * pr45;
-    let x1906 = x381 + x1887 + (x1276 * pr0 - x1904 - x1905 - x566 * x1277) * pr25;
-    let x1907 = x544 * pr17;
-    let x1908 = x989 - x990 + x991 - x1723 - x1724 - x1725;
-    let x1909 = x1052 * pr51;
-    let x1910 = x105 * x1085;
-    let x1911 = x1084 * pr30;
+        - mj * (x361 * x1350 - x174 * x1276 + x180 * x360 - x411 * x1277);
+    let x1904 = x360 * pr23;
+    let x1905 = x361 * pr45;
+    let x1906 = x1039 + x1887 + (x1276 * pr0 - x1904 - x1905 - x420 * x1277) * pr25;
+    let x1907 = x398 * pr17;
+    let x1908 = x861 - x862 + x863 - x1723 - x1724 - x1725;
+    let x1909 = x924 * pr51;
+    let x1910 = x105 * x957;
+    let x1911 = x956 * pr30;
     let x1912 = x1894 + x1895 + x1896 - x1897 + x1898
-        + mj * (x171 * x537 + x507 * x1356);
+        + mj * (x171 * x391 + x361 * x1356);
     let x1913 = x1900 - x1901
-        + mj * (x167 * x1275 + x321 * x506 + x171 * x550 - x507 * x1362);
+        + mj * (x167 * x1275 + x360 * x985 + x171 * x404 - x361 * x1362);
     let x1914 = x1900 - x1901
-        - mj * (x323 * x507 - x174 * x1275 + x179 * x506 - x171 * x557);
-    let x1915 = x381 + x1887 - (x1904 + x1905 - x1275 * pr0 + x171 * x566) * pr25;
-    let x1916 = ij22 * x465;
-    let x1917 = x562 * (x305 - (ij11 - ij22) * pr3)
-        + (x304 + x597 - x1916 + x537 * pr97) * pr0 - pr56 * pr349;
-    let x1918 = x38 * x465;
-    let x1919 = x37 * x562;
+        - mj * (x361 * x987 - x174 * x1275 + x179 * x360 - x171 * x411);
+    let x1915 = x1039 + x1887 - (x1904 + x1905 - x1275 * pr0 + x171 * x420) * pr25;
+    let x1916 = ij22 * x318;
+    let x1917 = x416 * (x305 - (ij11 - ij22) * pr3)
+        + (x304 + x457 - x1916 + x391 * pr97) * pr0 - pr56 * pr349;
+    let x1918 = x38 * x318;
+    let x1919 = x37 * x416;
     let x1920 = ij22 * (x1918 + x1919);
-    let x1921 = x38 * x598;
+    let x1921 = x38 * x458;
     let pr355 = ij11 * x37;
-    let x1922 = x562 * pr355;
+    let x1922 = x416 * pr355;
     let x1923 = x1920 - x1921
-        - mj * (x506 * pr85 + x507 * pr65 - l7 * (x167 * x566 + x550 * pr0)) - x1922;
+        - mj * (x360 * pr85 + x361 * pr65 - l7 * (x167 * x420 + x404 * pr0)) - x1922;
     let x1924 = x1920 - x1921 - x1922
-        - (x37 * (x59 * x507 + x52 * x506) - x174 * x566 - x557 * pr0) * pr97;
-    let x1925 = ij31 * x562 - (x506 * pr3 - x470 * x507) * pr25;
-    let x1926 = x1048 + x1049 - x1051 - x1836 + x1837 - x1838;
+        - (x37 * (x59 * x361 + x52 * x360) - x174 * x420 - x411 * pr0) * pr97;
+    let x1925 = ij31 * x416 - (x360 * pr3 - x323 * x361) * pr25;
+    let x1926 = x920 + x921 - x923 - x1836 + x1837 - x1838;
     let x1927 = x1445 + x1446 + x1447 + x1559;
-    let x1928 = x706 + x1197 - x1198;
+    let x1928 = x571 + x1197 - x1198;
     let x1929 = d2 + rf * x7.powi(2i32) * x1685 * pr28;
-    let x1930 = ie31 * x6 - me * x6 * (x513 * pr49 + x487 * pr50)
-        - x6 * (x4 * x139 + x604) * pr22;
+    let x1930 = ie31 * x6 - me * x6 * (x367 * pr49 + x340 * pr50)
+        - x6 * (x4 * x139 + x464) * pr22;
     let pr105 = g * x2;
     let x1931 = pr52 * pr105;
     let x1932 = lam_1
@@ -6973,7 +6971,7 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x1713 + 5.0 * x1714 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr317 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1093))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x965))
         * pr28;
     let x1933 = ij31 * x55 + ij11 * pr33;
     let x1934 = ij31 * pr33;
@@ -6981,352 +6979,353 @@ pub fn dynamics_jacobian(
     let pr117 = x37.powi(2i32) * x55;
     let pr218 = x52 * pr117;
     let x1936 = ij22 * pr218;
-    let x1937 = x52 * (x382 + x1934);
-    let x1938 = x602 * pr33;
-    let x1939 = x55 * x603;
+    let x1937 = x52 * (x1040 + x1934);
+    let x1938 = x462 * pr33;
+    let x1939 = x55 * x463;
     let x1940 = x37 * x1933;
     let x1941 = pr23 * pr83;
     let x1942 = ih31 * x33
-        + mj * (x550 * x1341 + x537 * x1346 - x547 * x1340 - x534 * x1344) + x1940
-        - x1941 - (x521 * pr4 + x524 * pr9) * pr17;
+        + mj * (x404 * x1341 + x391 * x1346 - x401 * x1340 - x388 * x1344) + x1940
+        - x1941 - (x375 * pr4 + x378 * pr9) * pr17;
     let x1943 = x1940 - x1941
-        + mj * (x534 * x1349 + x537 * x1350 + x555 * x1340 + x557 * x1341);
-    let x1944 = x537 * pr45;
-    let x1945 = x534 * pr30;
-    let x1946 = x382 + x1934 + (x1944 - x566 * x1341 - x1945 + x562 * x1340) * pr25;
+        + mj * (x388 * x1349 + x391 * x1350 + x409 * x1340 + x411 * x1341);
+    let x1944 = x391 * pr45;
+    let x1945 = x388 * pr30;
+    let x1946 = x1040 + x1934 + (x1944 - x420 * x1341 - x1945 + x416 * x1340) * pr25;
     let pr295 = x2 * pr2;
     let x1947 = pr17 * pr295;
-    let x1948 = x1052 * pr33;
-    let x1949 = x1084 * pr23;
-    let x1950 = x55 * x1085;
+    let x1948 = x924 * pr33;
+    let x1949 = x956 * pr23;
+    let x1950 = x55 * x957;
     let x1951 = x1940 - x1941
-        + mj * (x537 * x1362 - x547 * x1363 - x534 * x1364 - x550 * x1356);
+        + mj * (x391 * x1362 - x401 * x1363 - x388 * x1364 - x404 * x1356);
     let x1952 = x1940 - x1941
-        + mj * (x322 * x534 + x323 * x537 - x557 * x1356 + x555 * x1363);
-    let x1953 = x382 + x1934 + (x1944 - x1945 + x562 * x1363 + x566 * x1356) * pr25;
+        + mj * (x388 * x986 + x391 * x987 - x411 * x1356 + x409 * x1363);
+    let x1953 = x1040 + x1934 + (x1944 - x1945 + x416 * x1363 + x420 * x1356) * pr25;
     let x1954 = ij11 * pr117;
-    let x1955 = x38 * x602;
+    let x1955 = x38 * x462;
     let x1956 = ij22 * (pr117 - x38.powi(2i32) * x55);
-    let x1957 = mj * (x550 * pr56 + x537 * pr65 - x547 * pr64 - x534 * pr66) + x1954
+    let x1957 = mj * (x404 * pr56 + x391 * pr65 - x401 * pr64 - x388 * pr66) + x1954
         + x1955 - x1956;
     let x1958 = x1954 + x1955 - x1956
-        + mj * (x555 * pr64 + x557 * pr56 + (x56 * x534 + x59 * x537) * pr8);
-    let x1959 = ij31 * pr0 + (x465 * x534 + x470 * x537) * pr25;
-    let x1960 = x1081 + x1082 - x1832 - x1833 - x1834;
+        + mj * (x409 * pr64 + x411 * pr56 + (x56 * x388 + x59 * x391) * pr8);
+    let x1959 = ij31 * pr0 + (x318 * x388 + x323 * x391) * pr25;
+    let x1960 = x953 + x954 - x1832 - x1833 - x1834;
     let x1961 = x10 * ir0;
-    let x1962 = x241 + x242 + if11 * x221 - x447 - pr176;
-    let x1963 = x244 + x275 - x446;
-    let x1964 = x156 * x544;
-    let x1965 = x71 * x458;
+    let x1962 = x241 + x242 + if11 * x221 - x1095 - pr176;
+    let x1963 = x244 + x275 - x1094;
+    let x1964 = x156 * x398;
+    let x1965 = x71 * x311;
     let x1966 = x37 * x1535;
     let x1967 = x38 * x1537;
-    let x1968 = x860 + x861 - x1206 - x1207;
+    let x1968 = x729 + x730 - x1206 - x1207;
     let x1969 = x37 * x1659;
     let x1970 = x38 * x1661;
-    let x1971 = x71 * x585;
-    let x1972 = x174 * x177 - x167 * x180 + x555 * x1344 - x550 * x1350 + x547 * x1349
-        - x557 * x1346;
-    let x1973 = x547 * pr30;
-    let x1974 = x550 * pr45;
+    let x1971 = x71 * x444;
+    let x1972 = x174 * x177 - x167 * x180 + x409 * x1344 - x404 * x1350 + x401 * x1349
+        - x411 * x1346;
+    let x1973 = x401 * pr30;
+    let x1974 = x404 * pr45;
     let x1975 = x167 * pr23;
-    let x1976 = x1973 - x562 * x1344 + x1974 - x566 * x1346 - x177 * pr0 + x1975;
+    let x1976 = x1973 - x416 * x1344 + x1974 - x420 * x1346 - x177 * pr0 + x1975;
     let x1977 = x37 * x1761;
     let x1978 = x38 * x1771;
-    let x1979 = x174 * x321 - x167 * x179 + x555 * x1364 - x323 * x550 + x322 * x547
-        - x557 * x1362;
-    let x1980 = x1973 + x1974 + x1975 - x562 * x1364 - x566 * x1362 - x321 * pr0;
+    let x1979 = x174 * x985 - x167 * x179 + x409 * x1364 - x404 * x987 + x401 * x986
+        - x411 * x1362;
+    let x1980 = x1973 + x1974 + x1975 - x416 * x1364 - x420 * x1362 - x985 * pr0;
     let x1981 = x37 * x1822;
     let x1982 = x38 * x1823;
     let pr365 = x37 * x38;
     let x1983 = (2.0 * ij11 - 2.0 * ij22) * pr365;
     let x1984 = x1983
         - mj
-            * (x174 * pr85 + (x52 * x167 + x59 * x550 - x56 * x547) * pr8 - x555 * pr66
-                + x557 * pr65);
-    let x1985 = x383
-        + (x562 * pr66 + x566 * pr65 - x470 * x550 - l7 * pr218 + x167 * pr3
-            + x465 * x547) * pr25;
+            * (x174 * pr85 + (x52 * x167 + x59 * x404 - x56 * x401) * pr8 - x409 * pr66
+                + x411 * pr65);
+    let x1985 = x1041
+        + (x416 * pr66 + x420 * pr65 - x323 * x404 - l7 * pr218 + x167 * pr3
+            + x318 * x401) * pr25;
     let x1986 = x37 * x1960;
     let x1987 = x38 * x1926;
-    let x1988 = x544 * pr44;
-    let x1989 = x555 * pr30;
+    let x1988 = x398 * pr44;
+    let x1989 = x409 * pr30;
     let x1990 = x174 * pr23;
-    let x1991 = x557 * pr45;
-    let x1992 = x1989 - x1990 - x180 * pr0 + x566 * x1350 - x562 * x1349 - x1991;
-    let x1993 = x1989 - x1990 - x1991 - x179 * pr0 + x323 * x566 - x322 * x562;
-    let x1994 = x383
-        + (x174 * pr3 - x465 * x555 - x470 * x557
-            - (x52 * pr0 - x59 * x566 + x56 * x562) * pr8) * pr25;
-    let x1995 = x868 * pr45;
-    let x1996 = x852 * pr23;
-    let x1997 = x816 * pr30;
+    let x1991 = x411 * pr45;
+    let x1992 = x1989 - x1990 - x180 * pr0 + x420 * x1350 - x416 * x1349 - x1991;
+    let x1993 = x1989 - x1990 - x1991 - x179 * pr0 + x420 * x987 - x416 * x986;
+    let x1994 = x1041
+        + (x174 * pr3 - x318 * x409 - x323 * x411
+            - (x52 * pr0 - x59 * x420 + x56 * x416) * pr8) * pr25;
+    let x1995 = x737 * pr45;
+    let x1996 = x720 * pr23;
+    let x1997 = x684 * pr30;
     let pr119 = u2d * pr1;
     let x1998 = x1417 * pr119;
     let pr344 = l7.powi(2i32) * u11d;
-    let pr385 = x563.powi(2i32) * pr344;
-    let x1999 = (2.0 * (x562 * pr30) - 2.0 * pr218 + 2.0 * (x566 * pr45)) * pr385;
+    let pr383 = x417.powi(2i32) * pr344;
+    let x1999 = (2.0 * (x416 * pr30) - 2.0 * pr218 + 2.0 * (x420 * pr45)) * pr383;
     let pr179 = g * pr1;
     let x2000 = x1729 * pr179;
     let pr118 = u1d * pr1;
     let x2001 = x1353 * pr118;
     let x2002 = u5 * (2.0 * x94 - 2.0 * x95);
     let pr139 = x3 * x98;
-    let x2003 = u3 * (x18 + pr139 - x606) - x2002;
+    let x2003 = u3 * (x18 + pr139 - x466) - x2002;
     let x2004 = 2.0 * x91 + 2.0 * x92;
     let x2005 = 2.0 * x97 + x2004 * pr46 + 2.0 * (x98 * pr18);
-    let x2006 = 2.0 * x626 + u3 * (2.0 * x24 + 2.0 * x118 - x119 + x483 + x3 * x481)
-        - x4 * (2.0 * x387 - 2.0 * x392 + d2 * pr7);
-    let x2007 = x22 + x115 + x116 + x130 + x141 + x486;
-    let x2008 = x647 + x656 + x657 + u3 * x2007 + x2 * (x622 + u4 * x482)
-        - x3 * (x649 - x650 - x651 - u5 * (x21 + x130));
-    let x2009 = 2.0 * x86 + x388 + u3 * (2.0 * x24 + 2.0 * x490)
+    let x2006 = 2.0 * x487 + u3 * (2.0 * x24 + 2.0 * x118 - x119 + x336 + x3 * x334)
+        - x4 * (2.0 * x485 - 2.0 * x492 + d2 * pr7);
+    let x2007 = x22 + x115 + x116 + x130 + x141 + x339;
+    let x2008 = x509 + x518 + x519 + u3 * x2007 + x2 * (x482 + u4 * x335)
+        - x3 * (x511 - x512 - x513 - u5 * (x21 + x130));
+    let x2009 = 2.0 * x86 + x531 + u3 * (2.0 * x24 + 2.0 * x343)
         - u5 * (2.0 * x27 - x138);
     let x2010 = 2.0 * x22 + x141;
-    let x2011 = 2.0 * (x3 * pr256) + x677 + x680
+    let x2011 = 2.0 * (x3 * pr256) + x540 + x544
         + x4 * (u3 * x136 + x3 * (u5 * d1 + u5 * x136) - d2 * pr18) + u3 * x2010
-        - u4 * (x137 - x2 * x481);
-    let x2012 = x3 * (u4 * pr43 + x698 - x699 + x711 - x724) + x2 * (x697 + u4 * x459)
-        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x455) - l6 * (x148 + x693 - x694 + x1505);
-    let x2013 = x717 + x718 + x719 + x720 + l6 * (x713 + 2.0 * x714)
-        + u3 * (x76 - x460 + 2.0 * x461 - x477);
-    let x2014 = x763 - x764 - x786 - x787 - x788 - x790 + x807
-        + x2 * (x768 + x769 + u4 * x476) - bfr01 * (x696 - u3 * x766 + x789 - x790)
-        - x3 * (x724 - x771 - x781 + x782)
-        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x306 - 2.0 * x466);
-    let x2015 = x720 - x832 + x833 + x834 + x835 - x836 + x837 + x838 + x840 + x842
-        + bfr01 * (x716 + u3 * x475 + x839 - x840)
-        + u3 * (2.0 * x65 + 2.0 * x474 - 2.0 * x477 - 2.0 * x478 + x479);
+        - u4 * (x137 - x2 * x334);
+    let x2012 = x3 * (u4 * pr43 + x563 - x564 + x576 - x589) + x2 * (x562 + u4 * x312)
+        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x308) - l6 * (x148 + x558 - x559 + x1505);
+    let x2013 = x582 + x583 + x584 + x585 + l6 * (x578 + 2.0 * x579)
+        + u3 * (x76 - x313 + 2.0 * x314 - x330);
+    let x2014 = x628 - x629 - x652 - x653 - x654 - x656 + x675
+        + x2 * (x633 + x634 + u4 * x329) - bfr01 * (x561 - u3 * x631 + x655 - x656)
+        - x3 * (x589 - x636 - x646 + x647)
+        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x306 - 2.0 * x319);
+    let x2015 = x585 - x700 + x701 + x702 + x703 - x704 + x705 + x706 + x708 + x710
+        + bfr01 * (x581 + u3 * x328 + x707 - x708)
+        + u3 * (2.0 * x65 + 2.0 * x327 - 2.0 * x330 - 2.0 * x331 + x332);
     let x2016 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
     let x2017 = x1100 - x2 * (2.0 * rr - x94 + x95);
     let pr390 = x2016 * pr21;
     let x2018 = pr390 - x2004 * pr86;
-    let x2019 = 2.0 * x632 + u4 * (2.0 * rr - x27 - x122 + x123 - x129 + x138 + x493);
-    let x2020 = x25 + x120 + x121 + x495 - x496 - x653;
-    let x2021 = 2.0 * x649 - 2.0 * x651 - x5 * (2.0 * x387 - 2.0 * x392);
+    let x2019 = 2.0 * x494 + u4 * (2.0 * rr - x27 - x122 + x123 - x129 + x138 + x347);
+    let x2020 = x25 + x120 + x121 + x349 - x350 - x515;
+    let x2021 = 2.0 * x511 - 2.0 * x513 - x5 * (2.0 * x485 - 2.0 * x492);
     let x2022 = x3 * x2019 + x2 * x2021;
     let x2023 = 2.0 * x134 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x138);
-    let x2024 = x25 + x137 - x499 - x653;
-    let x2025 = 2.0 * u4 + 2.0 * x640;
-    let x2026 = x390 - x2025 * pr14 + u5 * x2010;
+    let x2024 = x25 + x137 - x353 - x515;
+    let x2025 = 2.0 * u4 + 2.0 * x502;
+    let x2026 = x541 - x2025 * pr14 + u5 * x2010;
     let x2027 = x3 * x2023 - x2 * x2026;
-    let x2028 = x77 - x151 - x503 - x703 - x1102;
-    let x2029 = x698 - x699 + x711 - x724 - l6 * (x690 - 2.0 * x691 - 2.0 * x723);
-    let x2030 = 2.0 * x145 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x501);
+    let x2028 = x77 - x151 - x357 - x568 - x1102;
+    let x2029 = x563 - x564 + x576 - x589 - l6 * (x555 - 2.0 * x556 - 2.0 * x588);
+    let x2030 = 2.0 * x145 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x355);
     let x2031 = x2 * x2029 + x3 * x2030;
-    let x2032 = x1142 - u3 * (x66 - x508 - x509 - x703 + x1104 - x1105);
-    let x2033 = x724 - x781 + x782 - x817 - x818 + x819 - x820 + x821 + x822 - x844
-        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x178) + bfr01 * x823;
-    let x2034 = x769 + x853 - x854 - x856 - x858 - x859
-        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x307 - 2.0 * x505)
+    let x2032 = x1142 - u3 * (x66 - x362 - x363 - x568 + x1104 - x1105);
+    let x2033 = x589 - x646 + x647 - x685 - x686 + x687 - x688 + x689 + x690 - x712
+        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x178) + bfr01 * x691;
+    let x2034 = x634 + x721 - x722 - x724 - x726 - x728
+        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x307 - 2.0 * x359)
         - u9 * (x84 + x166);
     let x2035 = x3 * x2034 + x2 * x2033;
     let x2036 = 2.0 * (x96 * pr7) + x2002;
     let pr250 = u5 * x2004;
     let x2037 = 2.0 * x1162 + pr250;
-    let pr292 = x2 * x386;
-    let x2038 = x3 * x2036 + pr292;
-    let x2039 = x27 + x122 - x123 + x129 - x138 - x493;
-    let x2040 = 2.0 * x392 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2041 = 2.0 * x626 - x2039 * pr7 + x4 * x2040;
-    let x2042 = 2.0 * x651 + u3 * (x1168 + x1169 + pr48) - x5 * x2040;
+    let pr294 = x2 * x1043;
+    let x2038 = x3 * x2036 + pr294;
+    let x2039 = x27 + x122 - x123 + x129 - x138 - x347;
+    let x2040 = 2.0 * x492 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2041 = 2.0 * x487 - x2039 * pr7 + x4 * x2040;
+    let x2042 = 2.0 * x513 + u3 * (x1168 + x1169 + pr48) - x5 * x2040;
     let x2043 = u4 * x2007 + x2039 * pr10;
     let x2044 = x3 * x2041 - x2 * x2043;
     let x2045 = 2.0 * x27 - 2.0 * x138;
-    let x2046 = 2.0 * x388 - x4 * x389 - x2045 * pr7;
-    let x2047 = x5 * x389 + 2.0 * x390 + 2.0 * x1180;
+    let x2046 = 2.0 * x531 - x4 * x1044 - x2045 * pr7;
+    let x2047 = 2.0 * x541 + x5 * x1044 + 2.0 * x1180;
     let x2048 = u4 * x1708 + x2045 * pr10;
     let x2049 = x3 * x2046 - x2 * x2048;
-    let x2050 = 2.0 * x147 - u5 * (x47 - 2.0 * x79 + x80 + x517);
-    let x2051 = 2.0 * x146 + u5 * (x48 + 2.0 * x81 + x82 + x515);
-    let pr188 = x3 * x524;
-    let x2052 = u3 * (x309 - x1194 - pr188) - x5 * x2051 - x4 * x2050;
-    let x2053 = x46 + x78 + x501 + x519 - x520;
-    let x2054 = u4 * (x45 - x75 + x455 - x522 - x523) - x2053 * pr10;
+    let x2050 = 2.0 * x147 - u5 * (x47 - 2.0 * x79 + x80 + x371);
+    let x2051 = 2.0 * x146 + u5 * (x48 + 2.0 * x81 + x82 + x369);
+    let pr188 = x3 * x378;
+    let x2052 = u3 * (x975 - x1194 - pr188) - x5 * x2051 - x4 * x2050;
+    let x2053 = x46 + x78 + x355 + x373 - x374;
+    let x2054 = u4 * (x45 - x75 + x308 - x376 - x377) - x2053 * pr10;
     let x2055 = x2053 * pr7 + x4 * x2051 - x5 * x2050;
     let x2056 = x2 * x2054 - x3 * x2055;
-    let x2057 = x792 + x1328 + x1329 + u9 * (x51 - x176);
-    let x2058 = x779 + x791 - x794 - u5 * (x69 + x529 - 2.0 * x530 + x777) + x31 * x2057;
-    let x2059 = x775 + x796 - x798 - x32 * x2057 - u5 * (x70 + x526 + 2.0 * x527 + x773);
-    let pr189 = x3 * x537;
+    let x2057 = x659 + x1328 + x1329 + u9 * (x51 - x176);
+    let x2058 = x644 + x657 - x661 - u5 * (x69 + x383 - 2.0 * x384 + x642) + x31 * x2057;
+    let x2059 = x640 + x663 - x665 - x32 * x2057 - u5 * (x70 + x380 + 2.0 * x381 + x638);
+    let pr189 = x3 * x391;
     let x2060 = x1211 + x4 * x2058 - x5 * x2059 + u3 * (x1209 - x1210 - pr189);
-    let x2061 = x1202 - u3 * (x46 + x68 + x307 + x505 + x532 + x533);
-    let x2062 = x1204 - u4 * (x45 - x64 + x306 - x466 + x535 - x536) - x2 * x2061;
+    let x2061 = x1202 - u3 * (x46 + x68 + x307 + x359 + x386 + x387);
+    let x2062 = x1204 - u4 * (x45 - x64 + x306 - x319 + x389 - x390) - x2 * x2061;
     let x2063 = x3 * x2061 + x5 * x2058 + x4 * x2059;
     let x2064 = x2 * x2062 - x3 * x2063;
     let x2065 = 2.0 * d3 + 2.0 * l3;
     let pr220 = x2065 * pr6;
     let x2066 = x6 * (u4 * x2065 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
-    let x2067 = 2.0 * x391 + u3 * (x90 + x14 * x128 + x311) - x2065 * pr313;
-    let x2068 = x7 * (2.0 * x623 + x2065 * pr57) + pr10 * pr220;
+    let x2067 = 2.0 * x1045 + u3 * (x90 + x14 * x128 + x976) - x2065 * pr313;
+    let x2068 = x7 * (2.0 * x483 + x2065 * pr57) + pr10 * pr220;
     let x2069 = x3 * x2066 + x2 * x2068;
     let x2070 = (2.0 * u5 + 2.0 * x182) * pr6 + x6 * x2025;
-    let x2071 = 2.0 * x325 + 2.0 * x426 - 2.0 * x427;
+    let x2071 = 2.0 * x988 + 2.0 * x1074 - 2.0 * x1075;
     let x2072 = 2.0 * u7 + 2.0 * x183 + 2.0 * x185;
     let pr129 = d3 * x2070;
     let pr155 = x2072 * pr14;
     let x2073 = x3 * pr129 + x2 * pr155;
-    let x2074 = 2.0 * x977 + 2.0 * x1257 - (2.0 * x39 + 2.0 * x40) * pr61;
-    let x2075 = 2.0 * x442 + 2.0 * x1261 + 2.0 * x1615;
-    let x2076 = 2.0 * x973 + 2.0 * x1259 + (2.0 * x42 - 2.0 * x43) * pr61
+    let x2074 = 2.0 * x849 + 2.0 * x1257 - (2.0 * x39 + 2.0 * x40) * pr61;
+    let x2075 = 2.0 * x1090 + 2.0 * x1261 + 2.0 * x1615;
+    let x2076 = 2.0 * x845 + 2.0 * x1259 + (2.0 * x42 - 2.0 * x43) * pr61
         + 2.0 * (pr2 * pr7);
     let pr203 = l6 * x2075;
     let pr204 = l6 * x2076;
     let x2077 = x2 * pr203 + x3 * pr204;
-    let x2078 = x317 + x1278 - x31 * x177;
-    let x2079 = x318 + x797 - x32 * x177;
-    let x2080 = 2.0 * x394 - x805;
+    let x2078 = x981 + x1278 - x31 * x177;
+    let x2079 = x664 + x982 - x32 * x177;
+    let x2080 = x672 - 2.0 * x673;
     let pr143 = u10 * pr24;
-    let x2081 = 2.0 * x153 + 2.0 * (x35 * pr143) - x36 * x2080;
-    let x2082 = 2.0 * (x36 * pr143) + x784 + u9 * (2.0 * d5 + 2.0 * x72 + 2.0 * x73)
-        + x35 * x2080;
+    let x2081 = 2.0 * x153 + 2.0 * (x35 * pr143) + x36 * x2080;
+    let x2082 = 2.0 * (x36 * pr143) + x650 + u9 * (2.0 * d5 + 2.0 * x72 + 2.0 * x73)
+        - x35 * x2080;
     let x2083 = x1316 + u3 * (x161 + x1312 + x1314 + x1964 + x1965) - x2078 * pr12
         - x2079 * pr11 + x2081 * pr2 + x2082 * pr4;
-    let x2084 = x159 - x368 + x545 - x546 + x1271;
-    let x2085 = u4 * (x173 + x380 - x548 + x549 - x1274) - x2084 * pr10 + x34 * x2082
+    let x2084 = x159 + x399 - x400 - x1030 + x1271;
+    let x2085 = u4 * (x173 - x402 + x403 + x1038 - x1274) - x2084 * pr10 + x34 * x2082
         - x33 * x2081;
     let x2086 = u4 * (x84 + x165 + x166 + x169 + x170) - x2084 * pr7 - x2078 * pr11
         + x2079 * pr12 + x2081 * pr5 + x2082 * pr9;
     let x2087 = x2 * x2085 + x3 * x2086;
     let x2088 = x31 * pr215 + 2.0 * x1278;
-    let x2089 = x32 * pr215 + 2.0 * x797;
+    let x2089 = x32 * pr215 + 2.0 * x664;
     let x2090 = 2.0 * x72 + 2.0 * x73 + pr44;
     let x2091 = 2.0 * (x105 * pr143) - 2.0 * x1317
         - u3 * (2.0 * x161 + x162 + x1312 + x1988) + x2088 * pr12 + x2089 * pr11
-        - x2090 * pr93 + x56 * x2080;
-    let x2092 = x158 - 2.0 * x159 + x554 - x1271;
-    let x2093 = 2.0 * x315 + 2.0 * (u10 * pr206) - x2090 * pr36 - x2092 * pr10
-        - x52 * x2080 + u4 * (x172 - 2.0 * x173 - x556 + x1274);
+        - x56 * x2080 - x2090 * pr93;
+    let x2092 = x158 - 2.0 * x159 + x408 - x1271;
+    let x2093 = 2.0 * x658 + 2.0 * (u10 * pr206)
+        + u4 * (x172 - 2.0 * x173 - x410 + x1274) - x2090 * pr36 + x52 * x2080
+        - x2092 * pr10;
     let x2094 = 2.0 * (x106 * pr143) + 2.0 * x1300
         + u4 * (x168 + 2.0 * x169 + 2.0 * x170) - x2088 * pr11 + x2089 * pr12
-        + x2090 * pr95 + x2092 * pr7 + x59 * x2080;
-    let x2095 = x3 * x2094 - x2 * x2093;
+        + x2090 * pr95 - x59 * x2080 + x2092 * pr7;
+    let x2095 = x2 * x2093 - x3 * x2094;
     let x2096 = l7 - pr1;
-    let x2097 = l7 * x561 - x561 * pr1;
+    let x2097 = l7 * x415 - x415 * pr1;
     let pr80 = x37 * x2096;
     let pr329 = u10 * x56;
-    let pr382 = x560 * x2096;
+    let pr380 = x414 * x2096;
     let pr217 = x36 * pr80;
     let pr216 = x35 * pr80;
-    let x2098 = 2.0 * x1386 + x2097 * pr11 + pr80 * pr329 - pr12 * pr382 + pr92 * pr217
+    let x2098 = 2.0 * x1386 + x2097 * pr11 + pr80 * pr329 - pr12 * pr380 + pr92 * pr217
         - pr93 * pr216 + x2096 * pr160;
-    let pr383 = x562 * x2096;
-    let x2099 = 2.0 * x1391 - u4 * (pr64 - x566 * pr1) - pr36 * pr216 - pr42 * pr217
-        - x2096 * pr331 - pr10 * pr383;
+    let pr381 = x416 * x2096;
+    let x2099 = 2.0 * x1391 - u4 * (pr64 - x420 * pr1) - pr36 * pr216 - pr42 * pr217
+        - x2096 * pr331 - pr10 * pr381;
     let x2100 = 2.0 * x1388 + x2096 * pr242 + x2097 * pr12 - pr94 * pr217 + pr95 * pr216
-        + u10 * x59 * pr80 + pr7 * pr383 + pr11 * pr382;
+        + u10 * x59 * pr80 + pr7 * pr381 + pr11 * pr380;
     let x2101 = x3 * x2100 - x2 * x2099;
-    let x2102 = x395 - x4 * x871;
-    let x2103 = x396 + x5 * x871;
+    let x2102 = x1046 - x4 * x740;
+    let x2103 = x1047 + x5 * x740;
     let x2104 = x3 * x187;
     let x2105 = ic11 * x2102;
     let x2106 = ic31 * x2103;
-    let x2107 = x373 * pr184;
+    let x2107 = x437 * pr184;
     let x2108 = ic22 * (x188 * pr28 + x2104);
-    let x2109 = x371 * pr291;
-    let x2110 = x373 * pr290;
+    let x2109 = x440 * pr291;
+    let x2110 = x437 * pr290;
     let x2111 = x3 * x186;
     let x2112 = x213 * pr28;
-    let x2113 = id11 * (x395 + x2104 - x4 * x885 + x2112);
+    let x2113 = id11 * (x1046 + x2104 - x4 * x754 + x2112);
     let x2114 = id22 * (x2104 + x2112);
     let x2115 = x213 * pr41;
-    let x2116 = x20 + x401 - x402;
-    let x2117 = (x3 - x399 - x400) * pr57;
+    let x2116 = x20 + x451 - x1051;
+    let x2117 = (x3 - x1049 - x1050) * pr57;
     let pr59 = x14 * x15;
     let pr142 = x10 * x11;
     let x2118 = u3 * (pr59 - x2 * pr108 + pr142);
     let x2119 = u7 * x3;
     let x2120 = x2117 + x2119 - x4 * (x225 + x226 - x227 + x2118);
-    let x2121 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x403) + u7 * pr41;
+    let x2121 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x1052) + u7 * pr41;
     let x2122 = x7 * x2121;
     let pr221 = x2116 * pr37;
     let x2123 = x10 * pr221;
-    let x2124 = x398 - x897 - x6 * x2120 - x2122 - x2123;
+    let x2124 = x766 - x970 + x6 * x2120 + x2122 + x2123;
     let x2125 = pr221;
-    let x2126 = u4 * (x399 + x400);
-    let x2127 = x404 + x4 * (x3 * (u4 + x224 + x891 + x2125) - x2126)
-        + x5 * (x225 + x226 - x227 + x873 + x2118);
+    let x2126 = u4 * (x1049 + x1050);
+    let x2127 = x1053 + x4 * (x3 * (u4 + x224 + x760 + x2125) - x2126)
+        + x5 * (x225 + x226 - x227 + x742 + x2118);
     let x2128 = x15 * x223;
-    let x2129 = ie31 * x2127;
-    let x2130 = ie11 * x2124;
+    let x2129 = ie11 * x2124;
+    let x2130 = ie31 * x2127;
     let x2131 = ie22 * (x2128 + x222 * pr28);
     let x2132 = x6 * x2121;
     let x2133 = x14 * pr221;
-    let x2134 = ie22 * (x407 + x912 + x2132 + x2133 - x7 * x2120);
+    let x2134 = ie22 * (x781 + x969 + x2132 + x2133 - x7 * x2120);
     let x2135 = x15 * x221;
     let x2136 = ie22 * (x11 * x222 + x2135);
-    let x2137 = ie33 * x2127;
-    let x2138 = ie31 * x2124;
+    let x2137 = ie31 * x2124;
+    let x2138 = ie33 * x2127;
     let x2139 = x2117 + x2119 - x4 * (x225 - x227 + x268 + x2118);
     let x2140 = x267 * pr28;
-    let x2141 = if11 * (x398 - x923 - x2122 - x2123 - x2128 - x6 * x2139 - x2140);
+    let x2141 = if11 * (x792 - x970 + x2122 + x2123 + x2128 + x6 * x2139 + x2140);
     let x2142 = if22 * (x2128 + x2140);
-    let x2143 = x407 + x928 + x2132 + x2133 - x7 * x2139;
+    let x2143 = x796 + x969 + x2132 + x2133 - x7 * x2139;
     let x2144 = x11 * x267;
     let x2145 = if11
-        * (x404 + x2135 + x5 * (x225 - x227 + x268 + x873 + x2118)
-            - x4 * (x2126 - x3 * (u4 + x224 + x918 + x2125)) + x2144);
+        * (x1053 + x2135 + x5 * (x225 - x227 + x268 + x742 + x2118)
+            - x4 * (x2126 - x3 * (u4 + x224 + x787 + x2125)) + x2144);
     let x2146 = if22 * (x2135 + x2144);
-    let x2147 = x2 * pr138 - x544 * x585 - x458 * x583;
-    let x2148 = x41 * pr35 + x583 * pr4 - x585 * pr2;
-    let x2149 = x33 * x585;
-    let x2150 = x34 * x583;
+    let x2147 = x2 * pr138 - x398 * x444 - x311 * x442;
+    let x2148 = x41 * pr35 + x442 * pr4 - x444 * pr2;
+    let x2149 = x33 * x444;
+    let x2150 = x34 * x442;
     let x2151 = x1795 - x1796;
     let x2152 = x32 * pr35 + x31 * x2151;
     let x2153 = x31 * pr35 - x32 * x2151;
-    let x2154 = x2 - x2 * x44.powi(2i32) - x585 * pr5 + x583 * pr9;
+    let x2154 = x2 - x2 * x44.powi(2i32) - x444 * pr5 + x442 * pr9;
     let x2155 = x3 - x2149 - x2150;
     let x2156 = x3 * u9 + u5 * (x32 * x2152 + x31 * x2153);
-    let x2157 = x936 - x955 - x956 + pr327 - u3 * (x2147 * pr4 + x458 * x2148)
+    let x2157 = x805 - x826 - x827 + pr327 - u3 * (x2147 * pr4 + x311 * x2148)
         - x33 * x2156 - u4 * (x34 * x2154 + x2155 * pr9);
-    let x2158 = x964 - x965 + x3 * (x346 + x962 + u3 * x44 * x2148)
+    let x2158 = x836 - x837 + x3 * (x833 + x834 + u3 * x44 * x2148)
         - (x2149 + x2150) * pr125 - u3 * x41 * x2147 - u5 * (x31 * x2152 - x32 * x2153);
-    let x2159 = ih22 * (x585 * x941 + x583 * x940);
+    let x2159 = ih22 * (x444 * x812 + x442 * x810);
     let x2160 = ih31 * x2157;
     let x2161 = ih11 * x2158;
-    let x2162 = x585 * x970;
-    let x2163 = x586 * x940;
+    let x2162 = x444 * x842;
+    let x2163 = x445 * x810;
     let x2164 = x2159 + x2160 - x2161 + x2162 + x2163;
     let x2165 = ih22
-        * (x975 + x979 - x980 + u4 * (x33 * x2154 - x2155 * pr5)
-            + u3 * (x544 * x2148 - x2147 * pr2) + u9 * x583 - x34 * x2156) - x970 * pr35
-        - x283 * x586 - x583 * x984 - x584 * x941;
-    let x2166 = ih22 * (x283 * x585 + x940 * pr35) + ih33 * x2157 - ih31 * x2158
-        - x585 * x984 - x584 * x940;
-    let x2167 = x56 * x63 + x465 * x587 - x562 * x589;
-    let x2168 = x62 * x63 - x473 * x587 + x568 * x589;
-    let x2169 = x52 * x63 - x587 * pr3 - x589 * pr0;
-    let x2170 = x470 * x587;
-    let x2171 = x566 * x589;
-    let x2172 = x63 * pr31 + x464 * x587 - x560 * x589;
-    let x2173 = x63 * pr32 - x463 * x587 + x561 * x589;
+        * (x847 + x851 - x852 + u4 * (x33 * x2154 - x2155 * pr5)
+            + u3 * (x398 * x2148 - x2147 * pr2) + u9 * x442 - x34 * x2156) - x842 * pr35
+        - x283 * x445 - x442 * x856 - x443 * x812;
+    let x2166 = ih22 * (x283 * x444 + x810 * pr35) + ih33 * x2157 - ih31 * x2158
+        - x444 * x856 - x443 * x810;
+    let x2167 = x56 * x63 + x318 * x446 - x416 * x448;
+    let x2168 = x62 * x63 - x326 * x446 + x422 * x448;
+    let x2169 = x52 * x63 - x446 * pr3 - x448 * pr0;
+    let x2170 = x323 * x446;
+    let x2171 = x420 * x448;
+    let x2172 = x63 * pr31 + x317 * x446 - x414 * x448;
+    let x2173 = x63 * pr32 - x316 * x446 + x415 * x448;
     let x2174 = x1849 + x1850;
     let x2175 = x36 * x63 - x35 * x2174;
     let x2176 = x35 * x63 + x36 * x2174;
-    let x2177 = x2 - x414 - x2170 - x2171;
+    let x2177 = x2 - x1062 - x2170 - x2171;
     let x2178 = u10 * x63 + u9 * (x35 * x2176 + x36 * x2175);
-    let x2179 = x995 - x996 + x1027 + x1028 + u3 * (x473 * x2167 + x465 * x2168)
-        + u5 * (x463 * x2172 + x464 * x2173) - u11 * x589 - x38 * x2178
-        - u4 * (x472 - x2177 * pr3 + x470 * x2169);
-    let x2180 = x1034 + x1035 + x1037 - x1038 - u9 * (x36 * x2176 - x35 * x2175)
+    let x2179 = x867 - x868 + x899 + x900 + u3 * (x326 * x2167 + x318 * x2168)
+        + u5 * (x316 * x2172 + x317 * x2173) - u11 * x448 - x38 * x2178
+        - u4 * (x325 - x2177 * pr3 + x323 * x2169);
+    let x2180 = x906 + x907 + x909 - x910 - u9 * (x36 * x2176 - x35 * x2175)
         - u10 * x2174 + u5 * (x2172 * pr32 - x2173 * pr31)
         + u3 * (x62 * x2167 - x56 * x2168)
-        + u4 * (x60 + x61 - x52 * (x414 + x2170 + x2171) + x59 * x2169);
-    let x2181 = ij11 * x2179 + x589 * x1047 + x590 * x1002 - ij31 * x2180
-        - ij22 * (x294 * x589 + x63 * x1002);
-    let x2182 = x63 * x1080 + x294 * x588 - x587 * x1047 - x590 * x1004
+        + u4 * (x60 + x61 - x52 * (x1062 + x2170 + x2171) + x59 * x2169);
+    let x2181 = ij11 * x2179 + x448 * x919 + x449 * x874 - ij31 * x2180
+        - ij22 * (x294 * x448 + x63 * x874);
+    let x2182 = x63 * x952 + x294 * x447 - x446 * x919 - x449 * x876
         - ij22
-            * (x1067 - x1068 + x1072 + x1073 - u11 * x587
-                + u5 * (x561 * x2172 + x560 * x2173) + u3 * (x562 * x2168 + x568 * x2167)
-                + x37 * x2178 + u4 * (x567 - x2177 * pr0 + x566 * x2169));
-    let x2183 = ij22 * (x587 * x1002 + x589 * x1004);
+            * (x939 - x940 + x944 + x945 - u11 * x446
+                + u5 * (x415 * x2172 + x414 * x2173) + u3 * (x416 * x2168 + x422 * x2167)
+                + x37 * x2178 + u4 * (x421 - x2177 * pr0 + x420 * x2169));
+    let x2183 = ij22 * (x446 * x874 + x448 * x876);
     let x2184 = ij31 * x2179;
-    let x2185 = x589 * x1080;
-    let x2186 = x588 * x1002;
+    let x2185 = x448 * x952;
+    let x2186 = x447 * x874;
     let x2187 = ij33 * x2180;
     let x2188 = x2183 + x2184 - x2185 - x2186 - x2187;
-    let x2189 = x3 * x200 + x412 + x413 - ic31 * x2102 + ic33 * x2103 + x371 * pr184
-        + ic22 * (x188 * pr41 + x2111) + id11 * (x396 - x2111 + x5 * x885 - x2115)
-        + id22 * (x2111 + x2115) - x2136 + x2137 + x2138 + x2145 - x2146;
+    let x2189 = x3 * x200 + x1060 + x1061 - ic31 * x2102 + ic33 * x2103 + x440 * pr184
+        + ic22 * (x188 * pr41 + x2111) + id11 * (x1047 - x2111 + x5 * x754 - x2115)
+        + id22 * (x2111 + x2115) - x2136 - x2137 + x2138 + x2145 - x2146;
     let x2190 = u5 - x182;
     let x2191 = x2190 * pr265;
     let x2192 = x2190 * pr267;
@@ -7334,7 +7333,7 @@ pub fn dynamics_jacobian(
     let x2194 = id11 * (x5 * x213 - x5 * x2193);
     let pr306 = x4.powi(2i32) * x1459;
     let x2195 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr306);
-    let x2196 = x234 * pr54 - x2195 + x7 * x894;
+    let x2196 = x234 * pr54 - x2195 + x7 * x763;
     let x2197 = u3 * (2.0 * pr26 - x5 * pr304);
     let x2198 = x4 * x234 - x2197;
     let x2199 = x223 * pr6;
@@ -7342,73 +7341,73 @@ pub fn dynamics_jacobian(
     let x2201 = ie31 * x2198;
     let x2202 = ie22 * (x5 * x222 - x2199);
     let x2203 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr306);
-    let x2204 = ie22 * (x234 * pr109 + x2203 - x6 * x894);
+    let x2204 = ie22 * (x234 * pr109 + x2203 - x6 * x763);
     let x2205 = ie31 * x2196;
     let x2206 = ie33 * x2198;
     let x2207 = x5 * x267;
     let x2208 = if22 * (x2199 - x2207);
-    let x2209 = if11 * (x272 * pr54 - x2195 + x2199 + x7 * x921 - x2207);
-    let x2210 = x272 * pr109 + x2203 - x6 * x921;
+    let x2209 = if11 * (x272 * pr54 - x2195 + x2199 + x7 * x790 - x2207);
+    let x2210 = x272 * pr109 + x2203 - x6 * x790;
     let x2211 = if11 * (x4 * x272 - x2197);
     let x2212 = x4 - x31 * x41 - x32 * x44;
     let x2213 = x5 - x32 * x41 + x31 * x44;
     let x2214 = x31 * x2212 + x32 * x2213;
-    let x2215 = x285 + x946 - x947 + u9 * x44;
-    let x2216 = x714 - x957 - x2214 * pr101 - x34 * x2215
-        + u3 * (x50 + x457 + x1497 * pr4 + x454 * x458);
-    let x2217 = x966 - u5 * (x31 * x2213 - x32 * x2212)
-        - u3 * (x3 * (x42 - x43 + x44 * x454) - x41 * x1497);
-    let x2218 = x596 * x940;
+    let x2215 = x285 + x817 - x818 + u9 * x44;
+    let x2216 = x579 - x828 - x2214 * pr101 - x34 * x2215
+        + u3 * (x50 + x310 + x1497 * pr4 + x311 * x1099);
+    let x2217 = x838 - u5 * (x31 * x2213 - x32 * x2212)
+        - u3 * (x3 * (x42 - x43 + x44 * x1099) - x41 * x1497);
+    let x2218 = x456 * x810;
     let x2219 = ih31 * x2216;
     let x2220 = ih11 * x2217;
-    let x2221 = x970 * pr2;
-    let x2222 = ih22 * (x941 * pr2 - x940 * pr4);
+    let x2221 = x842 * pr2;
+    let x2222 = ih22 * (x812 * pr2 - x810 * pr4);
     let x2223 = x2218 - x2219 + x2220 - x2221 - x2222;
     let x2224 = ih22
-        * (x977 + x981 + x2214 * pr61 + u3 * (x49 - x543 + x454 * x544 - x1497 * pr2)
-            - x33 * x2215) - x41 * x970 - x283 * x596 - x984 * pr4 - x594 * x941;
-    let x2225 = ih22 * (x41 * x940 - x283 * pr2) - x594 * x940 - ih33 * x2216
-        + ih31 * x2217 + x984 * pr2;
-    let x2226 = x465.powi(2i32);
-    let x2227 = x433 + x605 + x2226;
-    let x2228 = x52 * x56 - x465 * pr3 + x562 * pr0;
-    let x2229 = x56 * x59 + x465 * x470 - x562 * x566;
-    let x2230 = x56 * pr31 + x464 * x465 + x560 * x562;
-    let x2231 = x463 * x465;
-    let x2232 = x561 * x562;
-    let x2233 = x434 - x2231 - x2232;
+        * (x849 + x853 + x2214 * pr61 + u3 * (x49 - x397 + x398 * x1099 - x1497 * pr2)
+            - x33 * x2215) - x41 * x842 - x283 * x456 - x856 * pr4 - x454 * x812;
+    let x2225 = ih22 * (x41 * x810 - x283 * pr2) - x454 * x810 - ih33 * x2216
+        + ih31 * x2217 + x856 * pr2;
+    let x2226 = x318.powi(2i32);
+    let x2227 = x465 + x1081 + x2226;
+    let x2228 = x52 * x56 - x318 * pr3 + x416 * pr0;
+    let x2229 = x56 * x59 + x318 * x323 - x416 * x420;
+    let x2230 = x56 * pr31 + x317 * x318 + x414 * x416;
+    let x2231 = x316 * x318;
+    let x2232 = x415 * x416;
+    let x2233 = x1082 - x2231 - x2232;
     let x2234 = x1918 - x1919;
     let x2235 = x36 * x56 - x35 * x2234;
     let x2236 = x35 * x56 + x36 * x2234;
     let x2237 = u9 * (x35 * x2236 + x36 * x2235) + pr329;
-    let x2238 = x824 + x825 + x1029 + x1030 + x38 * x2237
-        + u4 * (x2229 * pr3 + x470 * x2228) - u11 * x562
-        - u3 * (x471 - x472 + x473 * x2227 + x465 * x1519)
-        - u5 * (x468 - x469 + x463 * x2230 + x464 * x2233);
-    let x2239 = x829 - x830 - x1039 + x1040
+    let x2238 = x692 + x693 + x901 + x902 + x38 * x2237
+        + u4 * (x2229 * pr3 + x323 * x2228) - u11 * x416
+        - u3 * (x324 - x325 + x326 * x2227 + x318 * x1519)
+        - u5 * (x321 - x322 + x316 * x2230 + x317 * x2233);
+    let x2239 = x697 - x698 - x911 + x912
         - u5 * (x31 * (x4 * x55 + x55 * x2233) + x32 * (x5 * x55 - x55 * x2230))
         - u4 * (x52 * x2229 - x59 * x2228) - u9 * (x36 * x2236 - x35 * x2235)
         - u10 * x2234 + u3 * (x60 + x61 + x62 * x2227 - x56 * x1519);
-    let x2240 = ij22 * (x56 * x1002 - x294 * x562) + ij11 * x2238 - x599 * x1002
-        + ij31 * x2239 + x562 * x1047;
-    let x2241 = x56 * x1080 + x294 * x598 - x465 * x1047 - x599 * x1004
+    let x2240 = ij22 * (x56 * x874 - x294 * x416) + ij11 * x2238 - x459 * x874
+        + ij31 * x2239 + x416 * x919;
+    let x2241 = x56 * x952 + x294 * x458 - x318 * x919 - x459 * x876
         - ij22
-            * (x1070 + x1071 + x1074 + x1075
-                - u5 * (x564 - x561 * x2230 - x560 * (x4 + x434 - x2231 - x2232))
-                - u11 * x465 + u4 * (x2229 * pr0 + x566 * x2228) + x37 * x2237
-                + u3 * (x562 * x1519 + x568 * (1.0 + x433 + x605 + x2226)));
+            * (x942 + x943 + x946 + x947
+                - u5 * (x418 - x415 * x2230 - x414 * (x4 + x1082 - x2231 - x2232))
+                - u11 * x318 + u4 * (x2229 * pr0 + x420 * x2228) + x37 * x2237
+                + u3 * (x416 * x1519 + x422 * (1.0 + x465 + x1081 + x2226)));
     let x2242 = ij31 * x2238;
-    let x2243 = x598 * x1002;
+    let x2243 = x458 * x874;
     let x2244 = ij33 * x2239;
-    let x2245 = x562 * x1080;
-    let x2246 = ij22 * (x465 * x1002 - x562 * x1004);
+    let x2245 = x416 * x952;
+    let x2246 = ij22 * (x318 * x874 - x416 * x876);
     let x2247 = x2242 + x2243 + x2244 - x2245 - x2246;
-    let x2248 = x188 * x209 - x4 * pr131 - x4 * pr132 + x432 + x2190 * pr268
+    let x2248 = x188 * x209 - x4 * pr131 - x4 * pr132 + x1080 + x2190 * pr268
         - x2190 * pr266 + id11 * (x4 * x213 - x4 * x2193)
         - x4 * (x7 * x243 - ie22 * (x232 - x233)) + x2205 - x2206
-        + x4 * (if22 * x363 - if11 * x363) - x2211;
+        + x4 * (if22 * x1025 - if11 * x1025) - x2211;
     let x2249 = pr7 * pr128;
-    let x2250 = x2 + x437 + x438;
+    let x2250 = x2 + x1085 + x1086;
     let x2251 = u7 + x183 - x185 - x2250 * pr37;
     let x2252 = x2250 * pr156;
     let pr196 = x6 * x2251;
@@ -7422,47 +7421,47 @@ pub fn dynamics_jacobian(
     let x2259 = ie33 * (2.0 * x184 - x236 + x237 - x2252);
     let x2260 = if11 * (x6 * x223 + pr196);
     let x2261 = x2 + x1499 + x1500;
-    let x2262 = x958 + x959;
+    let x2262 = x829 + x830;
     let x2263 = 2.0 * x1617 - x33 * x2262 + u3 * x2261 * pr4;
     let x2264 = u3 * (pr289 + x41 * x1501);
-    let x2265 = x33 * x970;
-    let x2266 = ih33 * pr362;
-    let x2267 = ih31 * x2263;
-    let x2268 = ih11 * (2.0 * x346 + x967 - x968 - x2264);
-    let x2269 = ih22 * (x950 + x951);
-    let x2270 = x2265 - x2266 + x2267 + x2268 + x2269;
-    let x2271 = x34 * (x287 - 2.0 * x983 - pr353)
+    let x2265 = ih11 * (2.0 * x833 + x839 - x840 - x2264);
+    let x2266 = x33 * x842;
+    let x2267 = ih33 * pr362;
+    let x2268 = ih31 * x2263;
+    let x2269 = ih22 * (x821 + x822);
+    let x2270 = x2265 + x2266 - x2267 + x2268 + x2269;
+    let x2271 = x34 * (x287 - 2.0 * x855 - pr353)
         - ih22 * (2.0 * x1261 - x34 * x2262 + x2261 * pr120);
     let x2272 = x33 * x1726 - ih33 * x2263
-        - ih31 * (2.0 * x346 + x950 + x967 - x968 - x2264);
+        - ih31 * (x821 + 2.0 * x833 + x839 - x840 - x2264);
     let x2273 = x52.powi(2i32) + x55.powi(2i32);
-    let x2274 = x52 * x59 - x470 * pr3 - x566 * pr0;
-    let x2275 = x52 * pr31 - x464 * pr3 + x560 * pr0;
-    let x2276 = x52 * pr32 + x463 * pr3 - x561 * pr0;
+    let x2274 = x52 * x59 - x323 * pr3 - x420 * pr0;
+    let x2275 = x52 * pr31 - x317 * pr3 + x414 * pr0;
+    let x2276 = x52 * pr32 + x316 * pr3 - x415 * pr0;
     let x2277 = x34 - x35 * x52 + x36 * x55;
     let x2278 = x33 - x36 * x52 - x35 * x55;
     let x2279 = x35 * x2277 + x36 * x2278;
-    let x2280 = x1031 + x1032 + u4 * (x468 - x469 + x470 * x2273 + x2274 * pr3)
-        - u5 * (x464 * x2276 + x463 * x2275)
-        - u3 * (x2 * x465 + x465 * x1523 + x473 * x2228) - x2279 * pr326;
-    let x2281 = x1041 - x1042 + u9 * (x35 * x2278 - x36 * x2277)
+    let x2280 = x903 + x904 + u4 * (x321 - x322 + x323 * x2273 + x2274 * pr3)
+        - u5 * (x317 * x2276 + x316 * x2275)
+        - u3 * (x2 * x318 + x318 * x1523 + x326 * x2228) - x2279 * pr326;
+    let x2281 = x913 - x914 + u9 * (x35 * x2278 - x36 * x2277)
         + u3 * (x2 * x56 + x56 * x1523 - x62 * x2228)
         + u5 * (x2276 * pr31 - x2275 * pr32)
         - u4 * (x57 + x58 + x59 * x2273 - x52 * x2274);
-    let x2282 = ij11 * x2280 - ij31 * x2281 + x1047 * pr0 - x603 * x1002
-        - ij22 * (x294 * pr0 - x52 * x1002);
+    let x2282 = ij11 * x2280 - ij31 * x2281 + x919 * pr0 - x463 * x874
+        - ij22 * (x294 * pr0 - x52 * x874);
     let x2283 = ij22
-        * (x1076 + x1077 + x2279 * pr325 - u5 * (x561 * x2275 + x560 * x2276)
-            - u4 * (x564 - x565 + x566 * x2273 + x2274 * pr0)
-            - u3 * (x568 * x2228 + x562 * (x2 + x443 + x1521 - x1522))) + x52 * x1080
-        + x1047 * pr3 + x294 * x602 - x603 * x1004;
-    let x2284 = ij22 * (x1002 * pr3 + x1004 * pr0);
+        * (x948 + x949 + x2279 * pr325 - u5 * (x415 * x2275 + x414 * x2276)
+            - u4 * (x418 - x419 + x420 * x2273 + x2274 * pr0)
+            - u3 * (x422 * x2228 + x416 * (x2 + x1091 + x1521 - x1522))) + x52 * x952
+        + x919 * pr3 + x294 * x462 - x463 * x876;
+    let x2284 = ij22 * (x874 * pr3 + x876 * pr0);
     let x2285 = ij31 * x2280;
     let x2286 = ij33 * x2281;
-    let x2287 = x1080 * pr0;
-    let x2288 = x602 * x1002;
+    let x2287 = x952 * pr0;
+    let x2288 = x462 * x874;
     let x2289 = x2284 + x2285 - x2286 - x2287 + x2288;
-    let x2290 = 2.0 * x198 - x199 + x334 + ic22 * x186 + id22 * x186 + x6 * x243
+    let x2290 = 2.0 * x198 - x199 + x997 + ic22 * x186 + id22 * x186 + x6 * x243
         + x7 * pr175 - x2258 - x2259 - ie22 * (x236 + x237)
         - if11 * (2.0 * x184 - 2.0 * x236 - x2252) - if22 * (x236 + x273);
     let x2291 = u3 * (x5 * x10 + pr311);
@@ -7472,68 +7471,68 @@ pub fn dynamics_jacobian(
     let x2295 = ie22 * x2294;
     let x2296 = x216 - x2291;
     let x2297 = if11 * (x216 - 2.0 * x218 + 2.0 * x220 + x2291);
-    let x2298 = pr133 - if11 * (x183 - pr380);
-    let x2299 = x447 - if11 * (x215 - x2293);
-    let x2300 = u3 * (x41 * x458 + x33 * pr138);
-    let x2301 = x939 - x2300;
-    let x2302 = 2.0 * x288 + x941 * (ih11 - ih33)
-        + ih22 * (x282 + x449 - u3 * (x41 * x544 - x34 * pr138));
-    let x2303 = pr209 - ih33 * (x281 - x448 + x2300) - ih11 * x940;
-    let x2304 = x37 * x465 + x38 * x562;
-    let x2305 = x37 * x473 + x38 * x568;
-    let x2306 = x37 * x470 - x38 * x566;
-    let x2307 = x37 * x464 + x38 * x560;
-    let x2308 = x37 * x463 + x38 * x561;
-    let x2309 = u3 * (x1265 - x1266 - x473 * x2304 + x465 * x2305);
+    let x2298 = pr133 - if11 * (x183 - pr388);
+    let x2299 = x1095 - if11 * (x215 - x2293);
+    let x2300 = u3 * (x41 * x311 + x33 * pr138);
+    let x2301 = x808 - x2300;
+    let x2302 = 2.0 * x288 + x812 * (ih11 - ih33)
+        + ih22 * (x282 + x811 - u3 * (x41 * x398 - x34 * pr138));
+    let x2303 = pr209 - ih33 * (x281 - x809 + x2300) - ih11 * x810;
+    let x2304 = x37 * x318 + x38 * x416;
+    let x2305 = x37 * x326 + x38 * x422;
+    let x2306 = x37 * x323 - x38 * x420;
+    let x2307 = x37 * x317 + x38 * x414;
+    let x2308 = x37 * x316 + x38 * x415;
+    let x2309 = u3 * (x1265 - x1266 - x326 * x2304 + x318 * x2305);
     let x2310 = u4 * (pr51 + x2306 * pr3);
-    let x2311 = u5 * (pr33 - x463 * x2307 + x464 * x2308);
-    let x2312 = x1024 + x1025;
+    let x2311 = u5 * (pr33 - x316 * x2307 + x317 * x2308);
+    let x2312 = x896 + x897;
     let x2313 = x2309 + x2310 + x2311 + x38 * x2312;
     let x2314 = u3 * (x108 + x109 + x56 * x2305 + x62 * x2304);
     let x2315 = u4 * (x103 - x104 - x52 * x2306);
     let x2316 = u5 * (x53 - x54 + x2307 * pr32 + x2308 * pr31);
-    let x2317 = x38 * (x303 + x1046 - pr213);
+    let x2317 = x38 * (x303 + x918 - pr213);
     let x2318 = x2317 + ij11 * x2313
-        - ij31 * (x1018 + x1043 - x1044 - x2314 - x2315 - x2316);
-    let x2319 = u3 * (x1727 - x1728 + x568 * x2304 - x562 * x2305);
+        - ij31 * (x890 + x915 - x916 - x2314 - x2315 - x2316);
+    let x2319 = u3 * (x1727 - x1728 + x422 * x2304 - x416 * x2305);
     let x2320 = u4 * (pr30 + x2306 * pr0);
-    let x2321 = u5 * (pr23 + x561 * x2307 - x560 * x2308);
-    let x2322 = x37 * (x303 + 2.0 * x1046 - pr356);
+    let x2321 = u5 * (pr23 + x415 * x2307 - x414 * x2308);
+    let x2322 = x37 * (x303 + 2.0 * x918 - pr356);
     let x2323 = x2322 + ij22 * (x2319 + x2320 + x2321 + x37 * x2312);
-    let x2324 = ij22 * (x1017 - x1018);
+    let x2324 = ij22 * (x889 - x890);
     let x2325 = ij31 * x2313;
-    let x2326 = x1002 * pr355;
-    let x2327 = x38 * x1080;
-    let x2328 = ij33 * (x1043 - x1044 - x2314 - x2315 - x2316);
+    let x2326 = x874 * pr355;
+    let x2327 = x38 * x952;
+    let x2328 = ij33 * (x915 - x916 - x2314 - x2315 - x2316);
     let x2329 = x2324 + x2325 + x2326 - x2327 - x2328;
     let x2330 = x38 * x294 + x2309 + x2310 + x2311;
-    let x2331 = x2317 - ij31 * (x1017 + 2.0 * x1018 - x2314 - x2315 - x2316)
+    let x2331 = x2317 - ij31 * (x889 + 2.0 * x890 - x2314 - x2315 - x2316)
         + ij11 * x2330;
     let x2332 = x2322 + ij22 * (x37 * x294 + x2319 + x2320 + x2321);
     let x2333 = ij31 * x2330;
-    let x2334 = ij33 * (x1017 + x1018 - x2314 - x2315 - x2316);
+    let x2334 = ij33 * (x889 + x890 - x2314 - x2315 - x2316);
     let x2335 = x2324 + x2326 - x2327 + x2333 - x2334;
-    let x2336 = u4 * (x52 * x470 + x59 * pr3);
-    let x2337 = u5 * (x463 * pr31 + x464 * pr32);
-    let x2338 = u3 * (x56 * x473 + x62 * x465);
-    let x2339 = pr357 + ij11 * (x1001 + x2336 - x2337 - x2338) - ij33 * x1002;
-    let x2340 = 2.0 * x302 + x1079
+    let x2336 = u4 * (x52 * x323 + x59 * pr3);
+    let x2337 = u5 * (x316 * pr31 + x317 * pr32);
+    let x2338 = u3 * (x56 * x326 + x62 * x318);
+    let x2339 = pr357 + ij11 * (x873 + x2336 - x2337 - x2338) - ij33 * x874;
+    let x2340 = 2.0 * x302 + x951
         - ij22
-            * (x1003 + u3 * (x56 * x568 + x62 * x562) + u4 * (x52 * x566 + x59 * pr0)
-                + u5 * (x561 * pr31 + x560 * pr32)) - ij33 * x1004;
-    let x2341 = x998 + x999 - x1000 + x2336 - x2337 - x2338;
-    let x2342 = x405 + x406 - x2129 - x2130 - x2131 - x2141 - x2142;
+            * (x875 + u3 * (x56 * x422 + x62 * x416) + u4 * (x52 * x420 + x59 * pr0)
+                + u5 * (x415 * pr31 + x414 * pr32)) - ij33 * x876;
+    let x2341 = x870 + x871 - x872 + x2336 - x2337 - x2338;
+    let x2342 = x1054 + x1055 + x2129 - x2130 - x2131 + x2141 - x2142;
     let x2343 = if22 * x2143;
-    let x2344 = x408 + x409 - x410 - x411 + x2134 + x2343;
-    let x2345 = x424 - x425 - x2200 + x2201 - x2202 + x2208 - x2209;
+    let x2344 = x1056 + x1057 - x1058 - x1059 + x2134 + x2343;
+    let x2345 = x1072 - x1073 - x2200 + x2201 - x2202 + x2208 - x2209;
     let x2346 = if22 * x2210;
-    let x2347 = x428 + x429 - x430 - x431 + x2204 + x2346;
-    let x2348 = x441 - x2253 - x2254 - x2255 - x2260;
+    let x2347 = x1076 + x1077 - x1078 - x1079 + x2204 + x2346;
+    let x2348 = x1089 - x2253 - x2254 - x2255 - x2260;
     let pr275 = if22 * pr141;
     let x2349 = x2256 + x2257 + pr275;
-    let x2350 = x244 + x275 - x444 + x2292 - x2297;
+    let x2350 = x244 + x275 - x1092 + x2292 - x2297;
     let pr274 = if22 * x2294;
-    let x2351 = x241 + 2.0 * x242 - x445 - x2295 - pr274;
+    let x2351 = x241 + 2.0 * x242 - x1093 - x2295 - pr274;
     let x2352 = x37 * x2181;
     let x2353 = x38 * x2182;
     let x2354 = x37 * x2240;
@@ -7549,14 +7548,14 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr287 = x1 * pr10;
-    let pr87 = rr * x620;
-    dq[2usize] = md * (2.0 * (pr98 * pr287) + pr15 * pr87) - mh * (x0 * x734 - x1 * x710)
-        + mc * (x1 * x614 + x0 * x618) + me * (x1 * x660 + x0 * x668)
-        + mf * (x1 * x684 + x0 * x689)
-        - mj * (x0 * x869 - x1 * x816 + u10d * x579 + x580 * pr39) - u4d * x572
-        - u5d * x574 - u7d * x576 - u9d * x578 + u3d * x571 + x1 * x1109 + x0 * x1108;
+    let pr87 = rr * x480;
+    dq[2usize] = md * (2.0 * (pr98 * pr287) + pr15 * pr87) - mh * (x0 * x599 - x1 * x575)
+        + mc * (x1 * x474 + x0 * x478) + me * (x1 * x522 + x0 * x530)
+        + mf * (x1 * x548 + x0 * x553)
+        - mj * (x0 * x738 - x1 * x684 + u10d * x434 + x435 * pr39) - u4d * x427
+        - u5d * x429 - u7d * x431 - u9d * x433 + u3d * x426 + x1 * x1109 + x0 * x1108;
     let pr371 = u10d * x1161;
-    let pr284 = x1 * x589;
+    let pr284 = x1 * x448;
     let pr67 = u3 * x0;
     let pr281 = x0 * pr7;
     let pr280 = x0 * x1151;
@@ -7586,16 +7585,16 @@ pub fn dynamics_jacobian(
     let pr342 = l7 * u3d;
     dq[10usize] = mj
         * (x1 * x1393 - x0 * x1383 + pr115 * pr283 + u5d * x1394 + u9d * x1396
-            + x111 * pr373 + x580 * pr342 + x1397 * pr39);
+            + x111 * pr373 + x435 * pr342 + x1397 * pr39);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     let pr282 = x0 * pr10;
-    dq[13usize] = mc * (x1 * x618 - x0 * x614)
-        - md * (2.0 * (pr98 * pr282) - pr16 * pr87) + me * (x1 * x668 - x0 * x660)
-        + mf * (x1 * x689 - x0 * x684) - mh * (x1 * x734 + x0 * x710) + x1 * x1108
-        + u4d * x512 + u5d * x539 + u9d * x553 - u3d * x492 - u7d * x542 - x0 * x1109
-        - mj * (x1 * x869 + x0 * x816 - u10d * x559 + x569 * pr39);
-    let pr279 = x0 * x589;
+    dq[13usize] = mc * (x1 * x478 - x0 * x474)
+        - md * (2.0 * (pr98 * pr282) - pr16 * pr87) + me * (x1 * x530 - x0 * x522)
+        + mf * (x1 * x553 - x0 * x548) - mh * (x1 * x599 + x0 * x575) + x1 * x1108
+        + u4d * x366 + u5d * x393 + u9d * x407 - u3d * x346 - u7d * x396 - x0 * x1109
+        - mj * (x1 * x738 + x0 * x684 - u10d * x413 + x423 * pr39);
+    let pr279 = x0 * x448;
     let pr286 = x1 * pr7;
     let pr68 = u3 * x1;
     let pr285 = x1 * x1151;
@@ -7620,183 +7619,183 @@ pub fn dynamics_jacobian(
         * (x1418 + x0 * x1368 - x1 * x1361 + u3d * x1419 + x1355 * pr278 - u5d * x1420
             - u9d * x1421 - u10d * x1422);
     dq[21usize] = -(mj
-        * (x0 * x1393 + x1 * x1383 + pr115 * pr278 - u5d * x1423 - x569 * pr342
+        * (x0 * x1393 + x1 * x1383 + pr115 * pr278 - u5d * x1423 - x423 * pr342
             + u9d * x1424 - x112 * pr373 - x1425 * pr39));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = u1d * x571 - u2d * x492;
+    dq[24usize] = u1d * x426 - u2d * x346;
     let pr375 = x98 * pr7;
-    let pr232 = u3 * x462;
+    let pr231 = u3 * x315;
     let pr127 = rf * pr6;
-    let pr233 = u3 * x484;
+    let pr232 = u3 * x337;
     dq[25usize] = x2
-        * (x187 * x200 + x186 * x203 - ic22 * (x204 - x882) + x4 * x1561
-            + id22 * (u6d - x204 + x882) - x44 * x1514 + 2.0 * (pr10 * pr244)
+        * (x187 * x200 + x186 * x203 - ic22 * (x204 - x751) + x4 * x1561
+            + id22 * (u6d - x204 + x751) - x44 * x1514 + 2.0 * (pr10 * pr244)
             - x5 * (x1441 + x1442 - x1443 + x1444 + x1454 + x1455))
-        + if22 * (x14 * x931 + x14 * u8d + x15 * x1492)
+        + if22 * (x14 * x800 + x14 * u8d + x15 * x1492)
         + mc
-            * (x2 * x98 * x614 + x1111 * pr375 - x3 * (x1426 + x1427)
-                - x2 * (x93 * x611 - x93 * x1113))
+            * (x2 * x98 * x474 + x1111 * pr375 - x3 * (x1426 + x1427)
+                - x2 * (x93 * x471 - x93 * x1113))
         + mf
-            * (x3 * (x1430 + x1431) - x1127 * pr159 - x684 * x1124
-                - x2 * (x142 * x676 + x142 * x1129))
+            * (x3 * (x1430 + x1431) - x1127 * pr159 - x548 * x1124
+                - x2 * (x142 * x539 + x142 * x1129))
         + mh
-            * (x2 * (x456 * x1136 - x456 * x733) + x3 * (x1432 - x456 * x1138)
-                + x710 * x1149 + x1134 * pr232)
+            * (x2 * (x309 * x1136 - x309 * x598) + x3 * (x1432 - x309 * x1138)
+                + x575 * x1149 + x1134 * pr231)
         + mj
-            * (x2 * (x467 * x1145 - x467 * x868) - x816 * x1106 + x480 * x1141
-                - x3 * (x467 * x1147 + x1433)) + x10 * x907
-        + x11 * (x1472 + x1473 - x1474 + x1475) + x14 * x915
-        - x15 * (x1478 + x1479 - x1480 + x1481) + x11 * (x1489 + x1490) + x544 * x988
-        - x585 * x1517 - x458 * x993 + x473 * x1052 + x587 * x1535 - x589 * x1537
-        + x63 * x1542 - x62 * x1085 - u1d * pr280 - u2d * pr285
+            * (x2 * (x320 * x1145 - x320 * x737) - x684 * x1106 + x333 * x1141
+                - x3 * (x320 * x1147 + x1433)) + x10 * x776
+        + x11 * (x1472 + x1473 - x1474 + x1475) + x14 * x784
+        - x15 * (x1478 + x1479 - x1480 + x1481) + x11 * (x1489 + x1490) + x398 * x860
+        - x444 * x1517 - x311 * x865 + x326 * x924 + x446 * x1535 - x448 * x1537
+        + x63 * x1542 - x62 * x957 - u1d * pr280 - u2d * pr285
         + u3d
-            * (x10 * x256 + x11 * x328 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
+            * (x10 * x256 + x11 * x991 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1543 + x371 * pr34
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1543 + x440 * pr34
                         - x44 * x1516)
-                + x3 * (x371 * pr41 - x591 - x4 * (x258 + x259 - x581))
-                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x462 * pr347)
-                + 2.0 * (x480 * pr351) + 2.0 * (x544 * pr149) - x458 * x586 + x473 * x588
-                - x62 * x590 - 2.0 * (x484 * pr261) - 2.0 * (x491 * pr264) + x583 * x1509
-                - x587 * x1536 - 2.0 * (x568 * pr151) - x63 * x1534) - u4d * x1545
+                + x3 * (x440 * pr41 - x450 - x4 * (x258 + x259 - x438))
+                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x315 * pr347)
+                + 2.0 * (x333 * pr351) + 2.0 * (x398 * pr149) - x311 * x445 + x326 * x447
+                - x62 * x449 - 2.0 * (x337 * pr261) - 2.0 * (x344 * pr264) + x442 * x1509
+                - x446 * x1536 - 2.0 * (x422 * pr151) - x63 * x1534) - u4d * x1545
         + u5d * x1546 + u7d * x1548 - u9d * x1551 - lam_5 * x1558 * pr127
         - me
-            * (x1120 * pr233 + x660 * x1150 + x3 * (x1428 - x1429)
-                + x2 * (x487 * x639 - x487 * x1122)) - x10 * x926 + x583 * x1518
-        - x568 * x1084 - u10d * x1552 - u11d * x1553
-        - lam_4 * (x25 - x653 - rf * (x1107 - x1554 - x1555))
+            * (x1120 * pr232 + x522 * x1150 + x3 * (x1428 - x1429)
+                + x2 * (x340 * x501 - x340 * x1122)) - x10 * x795 + x442 * x1518
+        - x422 * x956 - u10d * x1552 - u11d * x1553
+        - lam_4 * (x25 - x515 - rf * (x1107 - x1554 - x1555))
         - x3
-            * (x1086
+            * (x958
                 - x5
-                    * (x205 - x187 * pr131 - x187 * pr132 + x880 + x881
+                    * (x205 - x187 * pr131 - x187 * pr132 + x749 + x750
                         + id11
-                            * (x196 - x887 * pr57 + u3 * (x875 - x4 * x886)
+                            * (x196 - x756 * pr57 + u3 * (x744 - x4 * x755)
                                 + x187 * x213))
                 - x4
-                    * (x206 + x186 * pr131 + x186 * pr132 - x252 + x253 - x277 - x883
-                        - x884
+                    * (x206 + x186 * pr131 + x186 * pr132 - x252 + x253 - x277 - x752
+                        - x753
                         - id11
-                            * (x197 - u3 * (x878 + x5 * x886) + x887 * pr99
-                                + x186 * x213) + x916 + x917 + x935) + x1448 * pr7 + x1449
+                            * (x197 - u3 * (x747 + x5 * x755) + x756 * pr99
+                                + x186 * x213) + x785 + x786 + x804) + x1448 * pr7 + x1449
                 - x1450 + x1560 * pr7);
     let pr298 = x3 * x15;
     let pr307 = x5 * x15;
     let pr194 = x4.powi(2i32) * pr71;
-    dq[26usize] = -(x3 * (x339 + x340 - x341 + x342)
+    dq[26usize] = -(x3 * (x1002 + x1003 - x1004 + x1005)
         - mc
-            * (x2 * (x96 * x617 + x93 * x1166) + x614 * pr81 + x1165 * pr139
+            * (x2 * (x96 * x477 + x93 * x1166) + x474 * pr81 + x1165 * pr139
                 - x3 * (x1562 + x1563))
         - me
-            * (x660 * pr48 - x484 * x1177 - x3 * (x1564 + x1565)
-                - x2 * (x513 * x667 + x487 * x1178))
+            * (x522 * pr48 - x337 * x1177 - x3 * (x1564 + x1565)
+                - x2 * (x367 * x529 + x340 * x1178))
         - mf
-            * (x684 * pr47 - x491 * x1186 - x3 * (x1566 + x1567)
-                - x2 * (x139 * x688 + x142 * x1187))
+            * (x548 * pr47 - x344 * x1186 - x3 * (x1566 + x1567)
+                - x2 * (x139 * x552 + x142 * x1187))
         - mh
-            * (x3 * (x733 * x1191 + x456 * x1199) - x462 * x1193 - x710 * pr53
-                - x2 * (x456 * x1196 - x727 * x1191))
+            * (x3 * (x598 * x1191 + x309 * x1199) - x315 * x1193 - x575 * pr53
+                - x2 * (x309 * x1196 - x592 * x1191))
         - mj
-            * (x3 * (x868 * x1201 + x467 * x1216) - x480 * x1208 - x816 * pr27
-                - x2 * (x467 * x1213 + x852 * x1201))
+            * (x3 * (x737 * x1201 + x320 * x1216) - x333 * x1208 - x684 * pr27
+                - x2 * (x320 * x1213 + x720 * x1201))
         - x11 * (x1586 + x1587 - x1588 + x1589 - x1590)
-        + x15 * (x345 + x1594 + x1595 - x1596 - x1597) + x1611 * pr88 + x585 * x1640
-        - x587 * x1659 + x589 * x1661 - x63 * x1667 + u1d * x1218 - u2d * x1402
+        + x15 * (x1008 + x1594 + x1595 - x1596 - x1597) + x1611 * pr88 + x444 * x1640
+        - x446 * x1659 + x448 * x1661 - x63 * x1667 + u1d * x1218 - u2d * x1402
         - u3d
             * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
-                + me * (2.0 * (x484 * pr48) + 2.0 * (x487 * x513))
-                + mf * (2.0 * (x139 * x142) + 2.0 * (x491 * pr47))
-                + mj * (2.0 * (x480 * pr27) - 2.0 * (x467 * x1201)) - x2 * x11 * x263
-                - x587 * pr136 - x63 * pr137
-                - mh * (2.0 * (x456 * x1191) + 2.0 * (x462 * pr53)) + x583 * pr185
+                + me * (2.0 * (x337 * pr48) + 2.0 * (x340 * x367))
+                + mf * (2.0 * (x139 * x142) + 2.0 * (x344 * pr47))
+                + mj * (2.0 * (x333 * pr27) - 2.0 * (x320 * x1201)) - x2 * x11 * x263
+                - x446 * pr136 - x63 * pr137
+                - mh * (2.0 * (x309 * x1191) + 2.0 * (x315 * pr53)) + x442 * pr185
                 - x2
-                    * (x41 * x584 + x465 * x588 + x56 * x590 - 2.0 * (pr2 * pr149)
-                        - x586 * pr4 - 2.0 * (x589 * pr116) + x594 * pr35
-                        + x5 * (x258 + x259 - x581 - x1669)
+                    * (x41 * x443 + x318 * x447 + x56 * x449 - 2.0 * (pr2 * pr149)
+                        - x445 * pr4 - 2.0 * (x448 * pr116) + x454 * pr35
+                        + x5 * (x258 + x259 - x438 - x1669)
                         + x4
-                            * (x6 * x256 + x582 + x1668 + x1670
+                            * (x441 + x6 * x256 + x1668 + x1670
                                 - x7 * (2.0 * x257 + 2.0 * x279)
-                                + if11 * (2.0 * x20 + 2.0 * x401)))) - u4d * x1671
+                                + if11 * (2.0 * x20 + 2.0 * x451)))) - u4d * x1671
         - u5d * x1672 + u7d * x1676 + u9d * x1679 + u10d * x1680 + u11d * x1682
         - lam_4 * (x89 + x4 * ((pr298 * ir0 - x2 * x1558) * pr69 + x1683))
-        + x11 * (x1609 + x1610) - x583 * x1641
+        + x11 * (x1609 + x1610) - x442 * x1641
         + lam_5 * (x27 - x138 - (pr307 * ir0 - x1685 * pr194) * pr69)
         + x2
-            * (x41 * x971 + x465 * x1052 + x56 * x1085 - x988 * pr2 - x993 * pr4
-                - x562 * x1084
+            * (x41 * x843 + x318 * x924 + x56 * x957 - x860 * pr2 - x865 * pr4
+                - x416 * x956
                 - x5
-                    * (x206 - x252 + x253 - x277 + x336 - 2.0 * x883 - x884 + x916 + x917
-                        + x935 + x1568) + x44 * x1638 + x4 * x1687));
+                    * (x206 - x252 + x253 - x277 - 2.0 * x752 - x753 + x785 + x786 + x804
+                        + x999 + x1568) + x44 * x1638 + x4 * x1687));
     dq[27usize] = 0.0;
     let pr55 = x11 * x15;
     let pr193 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x639 * pr52 + x1688) + x312 * x660 - x484 * x1230
-            - x2 * (x487 * x1233 - x667 * pr52))
+        * (x3 * (x501 * pr52 + x1688) + x522 * x977 - x337 * x1230
+            - x2 * (x340 * x1233 - x529 * pr52))
         + mf
-            * (d3 * (x689 * pr6 + x14 * x684) - x491 * x1241 - x1244 * pr106
-                + x1238 * pr47) + x15 * x907 - x11 * (x251 - x353 - x354 - x1689)
-        - x11 * x915 - x15 * (x248 - x355 + x356 - x1690) - u1d * x1246 - u2d * x1409
+            * (d3 * (x553 * pr6 + x14 * x548) - x344 * x1241 - x1244 * pr106
+                + x1238 * pr47) + x15 * x776 - x11 * (x251 - x1015 - x1016 - x1689)
+        - x11 * x784 - x15 * (x248 - x1017 + x1018 - x1690) - u1d * x1246 - u2d * x1409
         + u3d
             * (x15 * x256 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
-                + me * (2.0 * (x312 * x484) - 2.0 * (x487 * pr52))
-                + (2.0 * (x14 * x491) - 2.0 * (x142 * pr6)) * pr22) - u5d * x1709
-        + u7d * x1710 + lam_4 * (x90 + rf * (x1096 + x1711 + x1712)) - x15 * x926
-        + x11 * (x362 + x1695) + u4d * x1707 + x1716 * pr193 - x1717 * pr28
-        - if22 * (x11 * x931 + x11 * u8d - x15 * x1699);
+                + me * (2.0 * (x337 * x977) - 2.0 * (x340 * pr52))
+                + (2.0 * (x14 * x344) - 2.0 * (x142 * pr6)) * pr22) + u5d * x1709
+        + u7d * x1710 + lam_4 * (x90 + rf * (x968 + x1711 + x1712)) - x15 * x795
+        + x11 * (x1024 + x1695) + u4d * x1707 + x1716 * pr193 - x1717 * pr28
+        - if22 * (x11 * x800 + x11 * u8d - x15 * x1699);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x734 * pr2 - x544 * x710) + x462 * x1256 - x1260 * pr72 + x1262 * pr53)
-        - x585 * (x992 - x1723 - x1724 - x1725) - x585 * x993 - x1812 - x587 * x1761
-        - x1813 - x589 * x1771 - x1814 - x63 * x1777
+        * (l6 * (x599 * pr2 - x398 * x575) + x315 * x1256 - x1260 * pr72 + x1262 * pr53)
+        - x444 * (x864 - x1723 - x1724 - x1725) - x444 * x865 - x1812 - x446 * x1761
+        - x1813 - x448 * x1771 - x1814 - x63 * x1777
         - u3d
-            * (x583 * (2.0 * pr149 - pr210) + (2.0 * x1677 + 2.0 * (x462 * x544)) * pr17
-                + x585 * pr212 + x585 * x586 + x1781 + x1782 + 2.0 * x1783 + x1784
-                + x1785 - mj * (2.0 * (x467 * x1273) + 2.0 * (x480 * x1336)))
+            * (x442 * (2.0 * pr149 - pr210) + (2.0 * x1677 + 2.0 * (x315 * x398)) * pr17
+                + x444 * pr212 + x444 * x445 + x1781 + x1782 + 2.0 * x1783 + x1784
+                + x1785 - mj * (2.0 * (x320 * x1273) + 2.0 * (x333 * x1336)))
         - u4d * x1793 + u5d * x1802 - u9d * x1805 - u10d * x1806 - u11d * x1810
         - mj
-            * (x816 * x1336 + x480 * x1297 + x3 * (x868 * x1273 + x467 * x1334)
-                + x2 * (x467 * x1326 - x852 * x1273)) - u1d * x1337 + u2d * x1412
-        - x583 * x1811 - x1722 * pr35;
+            * (x684 * x1336 + x333 * x1297 + x3 * (x737 * x1273 + x320 * x1334)
+                + x2 * (x320 * x1326 - x720 * x1273)) - u1d * x1337 + u2d * x1412
+        - x442 * x1811 - x1722 * pr35;
     dq[31usize] = -(x1812 + x1813 + x1814
         + mj
-            * (x2 * (x467 * x1366 - x852 * x1272) + x3 * (x868 * x1272 + x467 * x1367)
-                + x816 * x1313 + x480 * x1361 - u1d * x1369 - u2d * x1419) + x587 * x1822
-        + x589 * x1823 + x63 * x1826
+            * (x2 * (x320 * x1366 - x720 * x1272) + x3 * (x737 * x1272 + x320 * x1367)
+                + x684 * x1313 + x333 * x1361 - u1d * x1369 - u2d * x1419) + x446 * x1822
+        + x448 * x1823 + x63 * x1826
         + u3d
             * (x1781 + x1782 + 2.0 * x1783 + x1784 + x1785
-                - mj * (2.0 * (x467 * x1272) + 2.0 * (x480 * x1313))) + u4d * x1827
+                - mj * (2.0 * (x320 * x1272) + 2.0 * (x333 * x1313))) + u4d * x1827
         + u5d * x1828 + u9d * x1829 + u10d * x1830 + u11d * x1831);
-    dq[32usize] = x589 * x1052 - x587 * x1835 - x587 * x1084
-        - x589 * (x1050 + x1836 - x1837 + x1838) + x63 * x1843
+    dq[32usize] = x448 * x924 - x446 * x1835 - x446 * x956
+        - x448 * (x922 + x1836 - x1837 + x1838) + x63 * x1843
         + u3d
-            * ((2.0 * x1681 + 2.0 * (x480 * x568)) * pr97 + x588 * x589 + x587 * pr150
-                - 2.0 * (x587 * pr151) + x63 * pr152) + u4d * x1846 + u5d * x1848
+            * ((2.0 * x1681 + 2.0 * (x333 * x422)) * pr97 + x447 * x448 + x446 * pr150
+                - 2.0 * (x446 * pr151) + x63 * pr152) + u4d * x1846 + u5d * x1848
         + u9d * x1854 + u10d * x1855 + u11d * x1856
         - mj
-            * (x480 * x1383 - x1389 * pr38 + x1392 * pr27
-                + l7 * (x568 * x816 + x562 * x869) - l7 * u1d * x580 - l7 * u2d * x569);
+            * (x333 * x1383 - x1389 * pr38 + x1392 * pr27
+                + l7 * (x422 * x684 + x416 * x738) - l7 * u1d * x435 - l7 * u2d * x423);
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = -(u1d * x572 - u2d * x512);
-    let pr350 = mj * x510;
+    dq[35usize] = -(u1d * x427 - u2d * x366);
+    let pr350 = mj * x364;
     let pr309 = x6 * x1558;
-    dq[36usize] = -(g * (x2 * x511 + pr148 + pr350 - me * x497 - pr174) - x1113 * pr70
+    dq[36usize] = -(g * (x2 * x365 + pr148 + pr350 - me * x351 - pr174) - x1113 * pr70
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr87
-            + x3.powi(2i32) * pr87) * pr62 - me * (x494 * x1122 + x1117 * pr13)
-        + mh * (x502 * x1136 - x1138 * pr43) + mj * (x506 * x1145 - x507 * x1147)
-        + x41 * x1514 - x465 * x1535 - x56 * x1542 - u1d * x1152 + u2d * x1398
+            + x3.powi(2i32) * pr87) * pr62 - me * (x348 * x1122 + x1117 * pr13)
+        + mh * (x356 * x1136 - x1138 * pr43) + mj * (x360 * x1145 - x361 * x1147)
+        + x41 * x1514 - x318 * x1535 - x56 * x1542 - u1d * x1152 + u2d * x1398
         + u3d * x1545
         - lam_5
             * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1858)
                 + x3 * (rr - x27 + x88 - rf * pr309))
-        + mf * (x498 * x1129 + x1126 * pr14) - x1517 * pr2 - x1518 * pr4 - x562 * x1537
+        + mf * (x352 * x1129 + x1126 * pr14) - x1517 * pr2 - x1518 * pr4 - x416 * x1537
         - lam_1
-            * (x25 - x653
+            * (x25 - x515
                 - rf
                     * (2.0 * x1107 - 2.0 * x1554 - 5.0 * x1555 - x1684
                         + x14.powi(2i32) * ir0.powi(3i32)
@@ -7808,157 +7807,159 @@ pub fn dynamics_jacobian(
     let pr366 = u1d * pr90;
     let pr367 = u2d * pr89;
     let pr301 = x3 * pr127;
-    dq[37usize] = x1086 + mc * (x1426 + x98 * x1166)
-        + mj * (x1433 + x506 * x1213 - x507 * x1216) - x41 * x1638 + x988 * pr5
-        + x993 * pr9 + x470 * x1052 + x465 * x1659 + x566 * x1084 + x59 * x1085
+    dq[37usize] = x958 + mc * (x1426 + x98 * x1166)
+        + mj * (x1433 + x360 * x1213 - x361 * x1216) - x41 * x1638 + x860 * pr5
+        + x865 * pr9 + x323 * x924 + x318 * x1659 + x420 * x956 + x59 * x957
         + x56 * x1667 - x1219 * pr366 + x1219 * pr367 + u3d * x1671
         + u4d
             * (2.0 * (x93 * pr70)
                 + x4
-                    * (2.0 * x210 + x211 + x264 + x265 - x370 - x6 * (x374 - x375)
+                    * (2.0 * x210 + x211 + x264 + x265 - x439 - x6 * (x1032 - x1033)
                         - x5
-                            * (if11 * (2.0 * x440 - 2.0)
+                            * (if11 * (2.0 * x1088 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x494 * pr173) + 2.0 * (x498 * pr262) - 2.0 * (x502 * pr345)
-                - 2.0 * (x506 * pr348) + x44 * x594 + x41 * (x377 + x1861) + x596 * pr9
-                + x470 * x598 + x465 * x1863 + x59 * x599 + x56 * x1865
-                - 2.0 * (x41 * x44 * pr352) - (x378 + x1862) * pr4 - 2.0 * (x566 * pr116)
-                - x5 * (x207 + 2.0 * x208 - x372 + x376 - ie33 * x4 + x6 * x263))
-        - u5d * x1866 - u7d * x1867 + u9d * x1870 + u10d * x1871 + u11d * x1872 - x1876
-        - me * (x1429 + x494 * x1178 - x1171 * pr13)
-        - mf * (x1430 + x498 * x1187 - x1184 * pr14)
-        - mh * (x1432 - x502 * x1196 + x1199 * pr43) + x1640 * pr2 + x1641 * pr4
-        + x562 * x1661
+                + 2.0 * (x348 * pr173) + 2.0 * (x352 * pr262) - 2.0 * (x356 * pr345)
+                - 2.0 * (x360 * pr348) + x44 * x454 + x41 * (x1035 + x1861) + x456 * pr9
+                + x323 * x458 + x318 * x1863 + x59 * x459 + x56 * x1865
+                - 2.0 * (x41 * x44 * pr352) - (x1036 + x1862) * pr4
+                - 2.0 * (x420 * pr116)
+                - x5 * (x207 + 2.0 * x208 - x436 + x6 * x263 + x1034 - ie33 * x4))
+        - u5d * x1866 + u9d * x1870 + u10d * x1871 + u11d * x1872 - x1876
+        - me * (x1429 + x348 * x1178 - x1171 * pr13)
+        - mf * (x1430 + x352 * x1187 - x1184 * pr14)
+        - mh * (x1432 - x356 * x1196 + x1199 * pr43) + x1640 * pr2 + x1641 * pr4
+        + x416 * x1661 + u7d * x1867
         - lam_5
             * (x1685 * pr91 * pr301
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x1092 + x1685 * pr314) * pr69)
+                    * (x22 + x4 * (d1 + x29 + (x964 + x1685 * pr314) * pr69)
                         - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x1219
         - x4
-            * (x206 - x252 + x253 - x277 + x336 - 2.0 * x883 - x884 + x916 + x917 + x935
+            * (x206 - x252 + x253 - x277 - 2.0 * x752 - x753 + x785 + x786 + x804 + x999
                 + x1568 - x6 * x1873 - x7 * x1875) - x5 * x1687;
     dq[38usize] = 0.0;
     let pr255 = rf * pr55;
     dq[39usize] = -(x4
-        * (x6 * (x250 - x353 - x354 - x362 + x914 + x1686 - x1689 - x1695) - x7 * x1881)
-        + me * (x494 * x1233 - x639 * pr19 + x1229 * pr13 - x667 * pr110 - g * x540)
+        * (x6 * (x250 + x783 - x1015 - x1016 - x1024 + x1686 - x1689 - x1695)
+            - x7 * x1881)
+        + me * (x348 * x1233 - x501 * pr19 + x1229 * pr13 - x529 * pr110 - g * x394)
         + mf
-            * (d3 * (x7 * (x1236 - x1237 - x5 * x688) - x6 * x676) + x498 * x1244
+            * (d3 * (x7 * (x1236 - x1237 - x5 * x552) - x6 * x539) + x352 * x1244
                 + x1882) + x5 * x1717 - x1883 + x1884
         + u4d
             * ((x261 + 2.0 * x262 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
-                * pr6 + me * (2.0 * (x494 * pr110) - 2.0 * (x128.powi(2i32) * pr195))
-                - (2.0 * x29 - 2.0 * (x5 * x498)) * pr104) - u5d * x1877 + u7d * x1878
+                * pr6 + me * (2.0 * (x348 * pr110) - 2.0 * (x128.powi(2i32) * pr195))
+                - (2.0 * x29 - 2.0 * (x5 * x352)) * pr104) - u5d * x1877 + u7d * x1878
         + x1885
         + lam_5
             * (pr255 * ir0.powi(3i32) - x1716 * pr41 - x3 * (x29 + rf * (x1879 + x1880)))
         - u3d * x1707);
     dq[40usize] = 0.0;
     dq[41usize] = x1908 * pr2
-        + mh * (l6 * (x727 * pr5 + x33 * x733 - x34 * x1262) + x502 * x1260)
-        + mj * (x506 * x1326 + x868 * x1277 - x852 * x1276 + x507 * x1334) - x41 * x1722
-        - x1909 - x465 * x1761 - x1910 - x56 * x1777 - u1d * x1339 + u2d * x1413
+        + mh * (l6 * (x592 * pr5 + x33 * x598 - x34 * x1262) + x356 * x1260)
+        + mj * (x360 * x1326 + x737 * x1277 - x720 * x1276 + x361 * x1334) - x41 * x1722
+        - x1909 - x318 * x1761 - x1910 - x56 * x1777 - u1d * x1339 + u2d * x1413
         - u3d * x1793
         + u4d
-            * ((2.0 * x290 - x595 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x502 * pr5) + 2.0 * (x33 * pr43)) * pr17
-                + mj * (2.0 * (x506 * x1276) + 2.0 * (x507 * x1277)) - x1889 - x1890
+            * ((2.0 * x290 - x455 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x356 * pr5) + 2.0 * (x33 * pr43)) * pr17
+                + mj * (2.0 * (x360 * x1276) + 2.0 * (x361 * x1277)) - x1889 - x1890
                 + 2.0 * x1891 - x1892 - x1893) + u5d * x1899 - u10d * x1903
-        - u11d * x1906 - x1911 + x562 * x1771 + u9d * x1902 - x1811 * pr4
+        - u11d * x1906 - x1911 + x416 * x1771 + u9d * x1902 - x1811 * pr4
         - g * (mj * (x3 * x1276 - x2 * x1277) - x1907);
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
-    dq[42usize] = -(x1909 + x1910 + x1911 + x465 * x1822 + x56 * x1826 + u3d * x1827
+    dq[42usize] = -(x1909 + x1910 + x1911 + x318 * x1822 + x56 * x1826 + u3d * x1827
         + u4d
             * (x1889 + x1890 - 2.0 * x1891 + x1892 + x1893
-                - mj * (2.0 * (x506 * x1275) + 2.0 * (x171 * x507))) + u5d * x1912
-        + u9d * x1913 + u10d * x1914 + u11d * x1915 - x562 * x1823
+                - mj * (2.0 * (x360 * x1275) + 2.0 * (x171 * x361))) + u5d * x1912
+        + u9d * x1913 + u10d * x1914 + u11d * x1915 - x416 * x1823
         - mj
-            * (x506 * x1366 + x171 * x868 + x507 * x1367 - x852 * x1275
+            * (x360 * x1366 + x171 * x737 + x361 * x1367 - x720 * x1275
                 - g * (x3 * x1275 - x2 * x171) - x1355 * pr181 + x1355 * pr180));
     dq[43usize] = -(mj
-        * (l7 * (x868 * pr0 - x566 * x852) + x506 * x1389 - x507 * x1392 - g * pr343
-            - pr115 * pr181 + pr115 * pr180) + x562 * x1926 + x465 * x1835 + x465 * x1084
+        * (l7 * (x737 * pr0 - x420 * x720) + x360 * x1389 - x361 * x1392 - g * pr343
+            - pr115 * pr181 + pr115 * pr180) + x416 * x1926 + x318 * x1835 + x318 * x956
         - x56 * x1843 - u3d * x1846
         + u4d
-            * (x562 * (2.0 * x304 + 2.0 * x597 - 2.0 * x1916)
-                + (2.0 * (x506 * x566) + 2.0 * (x507 * pr0)) * pr97) - u5d * x1917
+            * (x416 * (2.0 * x304 + 2.0 * x457 - 2.0 * x1916)
+                + (2.0 * (x360 * x420) + 2.0 * (x361 * pr0)) * pr97) - u5d * x1917
         - u9d * x1923 - u10d * x1924 + u11d * x1925);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = -(u1d * x574 - u2d * x539);
-    let pr234 = u3 * x513;
-    let pr235 = u3 * x521;
+    dq[46usize] = -(u1d * x429 - u2d * x393);
+    let pr233 = u3 * x367;
+    let pr234 = u3 * x375;
     dq[47usize] = -(x1449 - x1450 + x1876
         + g * (mc * pr81 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1927 * pr7
-        + x6 * x1860 - mf * (x1431 + x1127 * pr158) - mj * (x534 * x1141 - x537 * x1147)
+        + x6 * x1860 - mf * (x1431 + x1127 * pr158) - mj * (x388 * x1141 - x391 * x1147)
         + x33 * x1517 - x34 * x1518 - x1535 * pr3 + x1537 * pr0 + x52 * x1542
         + x1155 * pr366 - x1155 * pr367 - u3d * x1546
         + lam_5 * (x2 * (x22 + x4 * x87) + x1558 * pr301) + mc * (x1427 + x1111 * pr157)
-        + me * (x1428 - x1120 * pr234) + mh * (x1134 * pr235 - x524 * x1138)
-        - lam_4 * (x1858 + rf * (x1094 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1859);
+        + me * (x1428 - x1120 * pr233) + mh * (x1134 * pr234 - x378 * x1138)
+        - lam_4 * (x1858 + rf * (x966 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1859);
     let pr182 = x2 * mj;
-    dq[48usize] = -(x339 + x340 - x341 + x342 + x6 * x1875
-        + mj * (x537 * x816 - x537 * x1216 - x534 * x868 + x534 * x1208) + x33 * x1640
+    dq[48usize] = -(x1002 + x1003 - x1004 + x1005 + x6 * x1875
+        + mj * (x391 * x684 - x391 * x1216 - x388 * x737 + x388 * x1208) + x33 * x1640
         - x34 * x1641 - x1659 * pr3 + x1661 * pr0 + x52 * x1667 + u1d * x1220
         + u2d * x1403 - u3d * x1672 + u4d * x1866
         - x2 * lam_1
             * (x27 - x138
                 + ((2.0 * x17 + 5.0 * x1684 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x1093)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x965)
                     * pr69)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr321 * ir0.powi(3i32))
-                + x5 * x1929) + mc * (x1562 + x1563 - x93 * x614 + x96 * x1165)
-        + me * (x1564 + x1565 - x513 * x1177 - x487 * x660)
-        + mf * (x1566 + x1567 - x139 * x1186 - x142 * x684)
-        - mh * (x521 * x1193 + x521 * x733 + x524 * x1928)
+                + x5 * x1929) + mc * (x1562 + x1563 - x93 * x474 + x96 * x1165)
+        + me * (x1564 + x1565 - x367 * x1177 - x340 * x522)
+        + mf * (x1566 + x1567 - x139 * x1186 - x142 * x548)
+        - mh * (x375 * x1193 + x375 * x598 + x378 * x1928)
         - x3 * lam_5 * (x88 - x4 * x1929) - x7 * x1873
         - g
-            * (mc * pr183 + me * x2 * x513 + mf * x2 * x139 + x2 * mh * x521
-                + x534 * pr182));
+            * (mc * pr183 + me * x2 * x367 + mf * x2 * x139 + x2 * mh * x375
+                + x388 * pr182));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x250 - x353 - x354 - x362 + x914 + x1686 - x1689 - x1695 + g * pr22 * pr28)
+        * (x250 + x783 - x1015 - x1016 - x1024 + x1686 - x1689 - x1695 + g * pr22 * pr28)
         + x6 * x1881
-        + mf * ((x5 * x684 - x4 * x676) * pr14 - x139 * x1241 - x142 * x1238)
-        - u1d * x1247 - u2d * x1410 + u3d * x1709 - u4d * x1877
+        + mf * ((x5 * x548 - x4 * x539) * pr14 - x139 * x1241 - x142 * x1238)
+        - u1d * x1247 - u2d * x1410 - u3d * x1709 - u4d * x1877
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
-                + (2.0 * (x5 * x513) - 2.0 * (x4 * x487)) * pr130
+                + (2.0 * (x5 * x367) - 2.0 * (x4 * x340)) * pr130
                 - (2.0 * x1673 - 2.0 * x1674) * pr104) - u7d * x1930 + x1932
         - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1716) - lam_5 * x1716 * pr26
-        - me * (x1688 - (x5 * x660 - x4 * x639) * pr13 + x513 * x1230 - x1931));
+        - me * (x1688 - (x5 * x522 - x4 * x501) * pr13 + x367 * x1230 - x1931));
     dq[51usize] = 0.0;
     let pr154 = x33 * x34;
     dq[52usize] = -(x33 * x1908 + x34 * x1811
-        + mh * (x521 * x1256 - x710 * pr79 - x733 * pr60 + x524 * x1262)
-        + mj * (x534 * x1297 - x816 * x1340 - x868 * x1341 + x537 * x1334) + x1948
+        + mh * (x375 * x1256 - x575 * pr79 - x598 * pr60 + x378 * x1262)
+        + mj * (x388 * x1297 - x684 * x1340 - x737 * x1341 + x391 * x1334) + x1948
         + x1761 * pr3 + x1949 + x1771 * pr0 + x1950 - x52 * x1777 + u1d * x1342
         + u2d * x1414 - u3d * x1802 - u4d * x1899
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
-                + mj * (2.0 * (x534 * x1340) + 2.0 * (x537 * x1341)) + x1935
-                + 2.0 * x1936 - x1937 - mh * (2.0 * x1794 - 2.0 * (x521 * pr79)) - x1938
+                + mj * (2.0 * (x388 * x1340) + 2.0 * (x391 * x1341)) + x1935
+                + 2.0 * x1936 - x1937 - mh * (2.0 * x1794 - 2.0 * (x375 * pr79)) - x1938
                 - x1939) + u9d * x1942 + u10d * x1943 + u11d * x1946
         - g * (x1947 + x1341 * pr182));
     dq[53usize] = -(x1948 + x1949 + x1950 + x1822 * pr3 + x1823 * pr0 - x52 * x1826
         + u3d * x1828 + u4d * x1912
         + u5d
             * (x1935 + 2.0 * x1936 - x1937 - x1938 - x1939
-                + mj * (2.0 * (x534 * x1363) - 2.0 * (x537 * x1356))) + u9d * x1951
+                + mj * (2.0 * (x388 * x1363) - 2.0 * (x391 * x1356))) + u9d * x1951
         + u10d * x1952 + u11d * x1953
         - mj
-            * (x816 * x1363 - x537 * x1367 - x534 * x1361 - x868 * x1356 - u1d * x1370
+            * (x684 * x1363 - x391 * x1367 - x388 * x1361 - x737 * x1356 - u1d * x1370
                 - u2d * x1420 - x1356 * pr105));
     dq[54usize] = -(mj
-        * (x816 * pr64 + x537 * x1392 + x868 * pr56 + x534 * x1383 + pr56 * pr105
+        * (x684 * pr64 + x391 * x1392 + x737 * pr56 + x388 * x1383 + pr56 * pr105
             - u1d * x1394 - u2d * x1423) + x1960 * pr3 + x52 * x1843 - u3d * x1848
         - u4d * x1917
         - u5d
-            * (mj * (2.0 * x1847 + 2.0 * (x534 * pr64))
-                - (2.0 * x305 - x601 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1957
+            * (mj * (2.0 * x1847 + 2.0 * (x388 * pr64))
+                - (2.0 * x305 - x461 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1957
         - u10d * x1958 - u11d * x1959 - x1926 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
@@ -7973,7 +7974,7 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x576 + u2d * x542);
+    dq[68usize] = -(u1d * x431 + u2d * x396);
     let pr303 = x4 * lam_4;
     let pr376 = x128 * pr37;
     let pr276 = g * x128;
@@ -7988,40 +7989,40 @@ pub fn dynamics_jacobian(
         - mf * (x1882 + d3 * (x7 * (x1127 * pr37 + x5 * x1126) + x6 * x1129))
         - me * (x7 * (x1120 * pr376 - x1117 * pr50) - x1122 * pr19 + x14 * pr276);
     dq[70usize] = x1599 + x1600 + x1601 - x1932 + u1d * x1222 + u2d * x1405 - u3d * x1676
-        - u4d * x1867
         - lam_4
             * (x5 * pr14
                 + rf
                     * ((x6 * x1685 - pr298 * ir0.powi(3i32)) * pr194
-                        + x5 * (x1094 - x1095)))
+                        + x5 * (x966 - x967)))
         + (x137
             + rf
                 * (x17
                     + (pr307 * ir0.powi(3i32) - x1961
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr71
                     - x3 * pr140 * ir0)) * pr193 + if11 * (x196 - x1612 - x1613)
+        + u4d * x1867
         - mf
             * (d3
                 * (x6 * x1187
-                    - x7 * (x4 * (x671 - x674 + x1185) + x5 * (x683 + x1182 + x1183)))
+                    - x7 * (x4 * (x534 - x537 + x1185) + x5 * (x547 + x1182 + x1183)))
                 + pr105 * pr259)
         - me
             * (x1931
                 + x7
-                    * (x4 * (x128 * x1177 - x128 * x639)
-                        + x5 * (x128 * x660 - x128 * x1171)) + x1178 * pr19)
+                    * (x4 * (x128 * x1177 - x128 * x501)
+                        + x5 * (x128 * x522 - x128 * x1171)) + x1178 * pr19)
         - x1963 * pr77 - x1962 * pr82;
     dq[71usize] = 0.0;
     let pr318 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x357 - x358 - x1692 - x1693 + x1701 - x1702
+    dq[72usize] = -(x1019 - x1020 - x1692 - x1693 + x1701 - x1702
         - me
-            * (x6 * (x660 * pr49 + x639 * pr50 - x128 * x1233)
-                - x7 * (x1230 * pr49 + x1229 * pr50 - x128 * x667) + x11 * pr276)
+            * (x6 * (x522 * pr49 + x501 * pr50 - x128 * x1233)
+                - x7 * (x1230 * pr49 + x1229 * pr50 - x128 * x529) + x11 * pr276)
         - mf
             * (x11 * pr257
                 + d3
-                    * (x6 * (x4 * x684 + x5 * x676 - x1242 - x1243)
-                        + x7 * (x140 - x686 - x687 - x4 * x1241 - x5 * x1238)))
+                    * (x6 * (x4 * x548 + x5 * x539 - x1242 - x1243)
+                        + x7 * (x140 - x550 - x551 - x4 * x1241 - x5 * x1238)))
         + u2d * x1411 - u3d * x1710 + u4d * x1878 - u5d * x1930
         - lam_1
             * (x25
@@ -8043,17 +8044,17 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    let pr379 = lam_5 * pr6;
+    let pr387 = lam_5 * pr6;
     dq[80usize] = -(rf
-        * (pr59 * pr379 * ir0.powi(3i32)
-            - lam_4 * (x1092 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        * (pr59 * pr387 * ir0.powi(3i32)
+            - lam_4 * (x964 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x1477 - x1491 + x14 * u3d));
     dq[81usize] = -(x1874
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr379 * ir0.powi(3i32))
+                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr387 * ir0.powi(3i32))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr28 + x5 * u4d)));
     dq[82usize] = 0.0;
@@ -8067,16 +8068,16 @@ pub fn dynamics_jacobian(
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x578 - u2d * x553);
+    dq[90usize] = -(u1d * x433 - u2d * x407);
     dq[91usize] = -(x1510 + x1511 + x1512 - x1513
         + (x1134 * pr120 - x1138 * pr5 - x33 * x1136) * pr17
-        - mj * (x167 * x1145 - x550 * x1147 - x547 * x1141) - x1966 - x1967 + u1d * x1160
+        - mj * (x167 * x1145 - x404 * x1147 - x401 * x1141) - x1966 - x1967 + u1d * x1160
         - u2d * x1401 + u3d * x1551 - g * (x1907 + mj * (x1964 + x1965)));
-    dq[92usize] = -(x1633 - x1634 + x1635 - x1636 - x1637
-        - ((x728 + x729 - x1192) * pr2 + x1928 * pr5 - x33 * x1196) * pr17
-        + mj * (x547 * x1968 + x550 * x816 + x167 * x1213 - x550 * x1216) - x1969 - x1970
+    dq[92usize] = -(x1633 - x1634 - x1635 - x1636 - x1637
+        - ((x593 + x594 - x1192) * pr2 + x1928 * pr5 - x33 * x1196) * pr17
+        + mj * (x401 * x1968 + x404 * x684 + x167 * x1213 - x404 * x1216) - x1969 - x1970
         + u1d * x1223 + u2d * x1406 + u3d * x1679 - u4d * x1870
-        - g * (x1947 - x547 * pr182));
+        - g * (x1947 - x401 * pr182));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
@@ -8084,47 +8085,47 @@ pub fn dynamics_jacobian(
     let pr214 = c9 * damping_factor;
     dq[96usize] = -(x1718 + x1719 + x1720 + x1721
         + mj
-            * (x167 * x1326 - x868 * x1346 - x547 * x1297 + x816 * x1344 - x177 * x852
-                + x550 * x1334 - g * (x1971 - x156 * x583) - u10d * x1972 + x1976 * pr39)
+            * (x167 * x1326 - x737 * x1346 - x401 * x1297 + x684 * x1344 - x177 * x720
+                + x404 * x1334 - g * (x1971 - x156 * x442) - u10d * x1972 + x1976 * pr39)
         + x1977 - x1978 + u1d * x1348 - u2d * x1415 + u3d * x1805 + u5d * x1942
         + u9d
             * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
                 - 2.0 * (x41.powi(2i32) * pr154)) * pr341
                 - mj
-                    * (2.0 * (x167 * x177) - 2.0 * (x547 * x1344)
-                        - 2.0 * (x550 * x1346))) - u4d * x1902
+                    * (2.0 * (x167 * x177) - 2.0 * (x401 * x1344)
+                        - 2.0 * (x404 * x1346))) - u4d * x1902
         - mh
             * (l6
-                * (x733 * pr9 - x1262 * pr5 - x33 * x1260 + x34 * x727 - x710 * pr4
+                * (x598 * pr9 - x1262 * pr5 - x33 * x1260 + x34 * x592 - x575 * pr4
                     - x1256 * pr2) - g * pr337)
         - d5
             * ((x33 * pr360 - pr36 * pr214) * pr145
                 - (x34 * pr360 + pr42 * pr214) * pr146));
     dq[97usize] = mj
-        * (x547 * x1361 - x167 * x1366 - x550 * x1367 + x868 * x1362 - x816 * x1364
-            + x321 * x852 + g * (x1971 - x74 * x583) - u2d * x1421 + u10d * x1979
+        * (x401 * x1361 - x167 * x1366 - x404 * x1367 + x737 * x1362 - x684 * x1364
+            + x720 * x985 + g * (x1971 - x74 * x442) - u2d * x1421 + u10d * x1979
             + u1d * x1372
-            + u9d * (2.0 * (x167 * x321) - 2.0 * (x547 * x1364) - 2.0 * (x550 * x1362))
+            + u9d * (2.0 * (x167 * x985) - 2.0 * (x401 * x1364) - 2.0 * (x404 * x1362))
             - x1980 * pr39) - x1981 + x1982 - u3d * x1829 - u4d * x1913 - u5d * x1951;
     let pr277 = g * pr8;
     dq[98usize] = -(x1986 + x1987 - u3d * x1854 - u4d * x1923 - u5d * x1957
         - u9d
-            * (mj * (2.0 * (x167 * pr85) + 2.0 * (x547 * pr66) + 2.0 * (x550 * pr65))
+            * (mj * (2.0 * (x167 * pr85) + 2.0 * (x401 * pr66) + 2.0 * (x404 * pr65))
                 - x1983) + u10d * x1984 + u11d * x1985
         - mj
-            * (x547 * x1383 + x167 * x1389 - x550 * x1392 - x868 * pr65 + x816 * pr66
-                + x852 * pr85 + u1d * x1396 + (x36 * x585 + x35 * x583) * pr277
+            * (x401 * x1383 + x167 * x1389 - x404 * x1392 - x737 * pr65 + x684 * pr66
+                + x720 * pr85 + u1d * x1396 + (x36 * x444 + x35 * x442) * pr277
                 - u2d * x1424));
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x579 - u2d * x559));
+    dq[101usize] = -(mj * (u1d * x434 - u2d * x413));
     dq[102usize] = x1966 + x1967
         + mj
-            * (x174 * x1145 + x555 * x1141 - x557 * x1147 + g * (x161 + x162 + x1988)
+            * (x174 * x1145 + x409 * x1141 - x411 * x1147 + g * (x161 + x162 + x1988)
                 - x1161 * pr181 + x1161 * pr180) - u3d * x1552;
     dq[103usize] = x1969 + x1970
         + mj
-            * (x555 * x1968 - x174 * x1213 - x557 * (x808 - x809 + x1214 + x1215)
+            * (x409 * x1968 - x174 * x1213 - x411 * (x676 - x677 + x1214 + x1215)
                 + g * (x2 * x160 + pr44 * pr295) + u1d * x1224 + u2d * x1407)
         - u3d * x1680 + u4d * x1871;
     dq[104usize] = 0.0;
@@ -8132,39 +8133,39 @@ pub fn dynamics_jacobian(
     dq[106usize] = 0.0;
     dq[107usize] = -(x1977 - x1978 + u3d * x1806 + u4d * x1903 + u5d * x1943
         - mj
-            * (x816 * x1349 + x868 * x1350 - x557 * x1334 - x174 * x1326 - x555 * x1297
-                - x180 * x852 - u1d * x1352 + u2d * x1416 + u9d * x1972
+            * (x684 * x1349 + x737 * x1350 - x411 * x1334 - x174 * x1326 - x409 * x1297
+                - x180 * x720 - u1d * x1352 + u2d * x1416 + u9d * x1972
                 - u10d
-                    * (2.0 * (x174 * x180) + 2.0 * (x555 * x1349) + 2.0 * (x557 * x1350))
-                + x1992 * pr39 + g * (x66 + x384 - x583 * pr44)));
+                    * (2.0 * (x174 * x180) + 2.0 * (x409 * x1349) + 2.0 * (x411 * x1350))
+                + x1992 * pr39 + g * (x66 + x1042 - x442 * pr44)));
     dq[108usize] = k10 * stiffness_factor - x1981 + x1982
         + mj
-            * (x322 * x816 - x555 * x1361 + x323 * x868 - x174 * x1366 - x557 * x1367
-                - x179 * x852 + g * (x66 + x384) - u1d * x1374 + u9d * x1979
+            * (x684 * x986 - x409 * x1361 + x737 * x987 - x174 * x1366 - x411 * x1367
+                - x179 * x720 + g * (x66 + x1042) - u1d * x1374 + u9d * x1979
                 - u2d * x1422
                 - u10d
-                    * (2.0 * (x174 * x179) + 2.0 * (x322 * x555) + 2.0 * (x323 * x557))
+                    * (2.0 * (x174 * x179) + 2.0 * (x409 * x986) + 2.0 * (x411 * x987))
                 + x1993 * pr39) - u3d * x1830 - u4d * x1914 - u5d * x1952;
     dq[109usize] = -(x1986 + x1987
         + mj
-            * ((x56 * x816 + x59 * x868 - x52 * x852) * pr8 + x555 * x1383 - x174 * x1389
-                + x557 * x1392 + x63 * pr277 - u1d * x111 * pr8 - u2d * x112 * pr8)
+            * ((x56 * x684 + x59 * x737 - x52 * x720) * pr8 + x409 * x1383 - x174 * x1389
+                + x411 * x1392 + x63 * pr277 - u1d * x111 * pr8 - u2d * x112 * pr8)
         - u3d * x1855 - u4d * x1924 - u5d * x1958 + u9d * x1984
         + u10d
             * (x1983
-                - mj * (2.0 * (x52 * x174) + 2.0 * (x56 * x555) + 2.0 * (x59 * x557))
+                - mj * (2.0 * (x52 * x174) + 2.0 * (x56 * x409) + 2.0 * (x59 * x411))
                     * pr8) + u11d * x1994);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = -(mj * (x580 * pr118 + x569 * pr119));
+    dq[112usize] = -(mj * (x435 * pr118 + x423 * pr119));
     dq[113usize] = x1538 + x1539 + x1540 + x1541
         + mj
-            * ((x1145 * pr0 + x566 * x1147 + x562 * x1141) * pr1 - x568 * pr179
+            * ((x1145 * pr0 + x420 * x1147 + x416 * x1141) * pr1 - x422 * pr179
                 - pr118 * pr284 + pr119 * pr279) - u3d * x1553;
     dq[114usize] = x1662 - x1663 + x1664 - x1665 - x1666 - u3d * x1682 + u4d * x1872
         - mj
-            * ((x1213 * pr0 - x566 * x816 + x566 * x1216 - x562 * x1968) * pr1
-                - x562 * pr1 * pr105 + x1225 * pr118 + x1408 * pr119);
+            * ((x1213 * pr0 - x420 * x684 + x420 * x1216 - x416 * x1968) * pr1
+                - x416 * pr1 * pr105 + x1225 * pr118 + x1408 * pr119);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
@@ -8172,21 +8173,21 @@ pub fn dynamics_jacobian(
     let pr372 = u10d * pr1;
     dq[118usize] = -(x1772 + x1773 + x1774 - x1775 - x1776
         + mj
-            * ((x1326 * pr0 - x1995 + x1996 + x1997 + x562 * x1297 - x566 * x1334) * pr1
+            * ((x1326 * pr0 - x1995 + x1996 + x1997 + x416 * x1297 - x420 * x1334) * pr1
                 - x1998 - x1999 + x2000 + x2001 + x1976 * pr370 - x1992 * pr372)
         + u3d * x1810 + u4d * x1906 + u5d * x1946);
     dq[119usize] = -(x1772 - x1775 - x1776 + x1824 + x1825 + u3d * x1831 + u4d * x1915
         + u5d * x1953
         - mj
             * (x1998 + x1999 - x2000 - x2001
-                + (x1995 - x1996 - x1997 - x1366 * pr0 - x562 * x1361 + x566 * x1367)
+                + (x1995 - x1996 - x1997 - x1366 * pr0 - x416 * x1361 + x420 * x1367)
                     * pr1 - x1980 * pr370 + x1993 * pr372));
     dq[120usize] = k11 * stiffness_factor + x1839 + x1840 - x1841 + x1842
         + mj
-            * ((x1389 * pr0 - x465 * x816 - x562 * x1383 + x566 * x1392 - x470 * x868
-                - x852 * pr3) * pr1
-                - (2.0 * (x55.powi(2i32) * pr365) + 2.0 * (x470 * x566)
-                    - 2.0 * (x465 * x562)) * pr385 - x587 * pr179 + x1397 * pr118
+            * ((x1389 * pr0 - x318 * x684 - x416 * x1383 + x420 * x1392 - x323 * x737
+                - x720 * pr3) * pr1
+                - (2.0 * (x55.powi(2i32) * pr365) + 2.0 * (x323 * x420)
+                    - 2.0 * (x318 * x416)) * pr383 - x446 * pr179 + x1397 * pr118
                 + x1425 * pr119) + u3d * x1856 + u5d * x1959 - u10d * x1994 - u4d * x1925
         - u9d * x1985;
     du[0usize] = 0.0;
@@ -8208,7 +8209,7 @@ pub fn dynamics_jacobian(
     du[7usize] = 0.0;
     let pr147 = l6 * x2074;
     du[8usize] = mh * (x0 * pr147 - x1 * x2077) + mj * (x0 * x2083 - x1 * x2087);
-    du[9usize] = -(mj * (x0 * x2091 + x1 * x2095));
+    du[9usize] = mj * (x1 * x2095 - x0 * x2091);
     du[10usize] = mj * (x0 * x2098 + x1 * x2101);
     du[11usize] = 0.0;
     du[12usize] = 0.0;
@@ -8227,115 +8228,117 @@ pub fn dynamics_jacobian(
     du[17usize] = -(me * (x0 * x2069 + x1 * x2067) + mf * (x0 * x2073 + x1 * pr103));
     du[18usize] = 0.0;
     du[19usize] = mh * (x0 * x2077 + x1 * pr147) + mj * (x0 * x2087 + x1 * x2083);
-    du[20usize] = mj * (x0 * x2095 - x1 * x2091);
+    du[20usize] = -(mj * (x0 * x2095 + x1 * x2091));
     du[21usize] = -(mj * (x0 * x2101 - x1 * x2098));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
         * (x3 * x1560 + x44 * x2164
-            - x5 * (x397 + x2105 - x2106 - x2107 - x2108 + x2113 - x2114) - x4 * x2189)
-        + mc * (x2005 * pr139 - x93 * x2003) + me * (x484 * x2008 - x487 * x2006)
-        + mf * (x491 * x2011 - x142 * x2009) + mh * (x462 * x2012 - x456 * x2013)
-        + x3 * (x2 * x1448 + x2109 - x2110) + x11 * (x405 + x406 - x2129 - x2130 - x2131)
-        + x15 * (x408 + x409 - x410 - x411 + x2134) + x2143 * pr88 + x585 * x2165
-        + x587 * x2181 + x589 * x2182 + x63 * x2188 - mj * (x480 * x2014 + x467 * x2015)
-        - x11 * (x2141 + x2142) - x583 * x2166;
+            - x5 * (x1048 + x2105 - x2106 - x2107 - x2108 + x2113 - x2114) - x4 * x2189)
+        + mc * (x2005 * pr139 - x93 * x2003) + me * (x337 * x2008 - x340 * x2006)
+        + mf * (x344 * x2011 - x142 * x2009) + mh * (x315 * x2012 - x309 * x2013)
+        + x3 * (x2 * x1448 + x2109 - x2110)
+        + x11 * (x1054 + x1055 + x2129 - x2130 - x2131)
+        + x15 * (x1056 + x1057 - x1058 - x1059 + x2134) + x11 * (x2141 - x2142)
+        + x2143 * pr88 + x444 * x2165 + x446 * x2181 + x448 * x2182 + x63 * x2188
+        - mj * (x333 * x2014 + x320 * x2015) - x442 * x2166;
     du[25usize] = x2
-        * (x44 * x2223 + 2.0 * x2249 - x5 * (x415 - x416 - x423 - x2191 + x2192 + x2194)
-            - x4 * x2248) + mc * (x2004 * pr374 - x93 * pr390 - x2017 * pr375)
-        + mj * (x2034 * pr27 - x480 * x2032 + x2033 * pr38)
-        + x11 * (x424 - x425 - x2200 + x2201 - x2202)
-        + x15 * (x428 + x429 - x430 - x431 + x2204) + x11 * (x2208 - x2209)
-        + x2210 * pr88 + x585 * x2224 - x587 * x2240 + x589 * x2241 - x63 * x2247
-        - me * (x2021 * pr107 + x2019 * pr48 + x2020 * pr233)
+        * (x44 * x2223 + 2.0 * x2249
+            - x5 * (x1063 - x1064 - x1071 - x2191 + x2192 + x2194) - x4 * x2248)
+        + mc * (x2004 * pr374 - x93 * pr390 - x2017 * pr375)
+        + mj * (x2034 * pr27 - x333 * x2032 + x2033 * pr38)
+        + x11 * (x1072 - x1073 - x2200 + x2201 - x2202)
+        + x15 * (x1076 + x1077 - x1078 - x1079 + x2204) + x11 * (x2208 - x2209)
+        + x2210 * pr88 + x444 * x2224 - x446 * x2240 + x448 * x2241 - x63 * x2247
+        - me * (x2021 * pr107 + x2019 * pr48 + x2020 * pr232)
         - mf * (x2023 * pr47 + x2024 * pr159 - x2026 * pr106)
-        - mh * (x2028 * pr232 + x2029 * pr72 + x2030 * pr53) - x583 * x2225
-        - x3 * (x418 - x419 - x420 - x421 + x422 + x451);
+        - mh * (x2028 * pr231 + x2029 * pr72 + x2030 * pr53) - x442 * x2225
+        - x3 * (x1066 - x1067 - x1068 - x1069 + x1070 + x1097);
     du[26usize] = x2
-        * (x44 * x2270 - x5 * (x201 - 2.0 * x202 - x337 - x435 - x436) - x4 * x2290)
-        + mc * (x93 * pr292 + x2037 * pr139 + x2036 * pr81)
-        + me * (x484 * x2042 + x2043 * pr107 - x2041 * pr48)
-        + mf * (x491 * x2047 + x2048 * pr106 - x2046 * pr47)
-        - mh * (x462 * x2052 - x2054 * pr72 + x2055 * pr53)
-        - mj * (x480 * x2060 + x2062 * pr38 - x2063 * pr27) - x11 * (x441 - x2260)
-        - x585 * x2271 + x587 * x2282 - x589 * x2283 + x63 * x2289
+        * (x44 * x2270 - x5 * (x201 - 2.0 * x202 - x1000 - x1083 - x1084) - x4 * x2290)
+        + mc * (x93 * pr294 + x2037 * pr139 + x2036 * pr81)
+        + me * (x337 * x2042 + x2043 * pr107 - x2041 * pr48)
+        + mf * (x344 * x2047 + x2048 * pr106 - x2046 * pr47)
+        - mh * (x315 * x2052 - x2054 * pr72 + x2055 * pr53)
+        - mj * (x333 * x2060 + x2062 * pr38 - x2063 * pr27) - x11 * (x1089 - x2260)
+        - x444 * x2271 + x446 * x2282 - x448 * x2283 + x63 * x2289
         + x11 * (x2253 + x2254 + x2255) - x15 * (x2256 + x2257) - pr88 * pr141
-        + x583 * x2272;
-    du[27usize] = x450;
-    du[28usize] = me * (x484 * x2067 - x2068 * pr107 - x2066 * pr48)
-        + mf * (x491 * pr103 - pr106 * pr155 - pr47 * pr129)
-        - x11 * (x244 - x444 + x2292) + x15 * (x241 + 2.0 * x242 - x445 - x2295)
+        + x442 * x2272;
+    du[27usize] = x1096;
+    du[28usize] = me * (x337 * x2067 - x2068 * pr107 - x2066 * pr48)
+        + mf * (x344 * pr103 - pr106 * pr155 - pr47 * pr129)
+        - x11 * (x244 - x1092 + x2292) + x15 * (x241 + 2.0 * x242 - x1093 - x2295)
         - x2296 * pr178 - x11 * (x275 - x2297) - x2294 * pr88;
     du[29usize] = -(x11 * x2298 - x2299 * pr28);
-    du[30usize] = -(mh * (x462 * pr147 + pr72 * pr203 + pr53 * pr204)
-        + mj * (x2085 * pr38 + x2086 * pr27 - x480 * x2083) + x585 * x2302 + x587 * x2318
-        + x589 * x2323 + x63 * x2329 + x583 * x2303 - x2301 * pr212);
-    du[31usize] = -(mj * (x480 * x2091 + x2094 * pr27 - x2093 * pr38) + x587 * x2331
-        + x589 * x2332 + x63 * x2335);
+    du[30usize] = -(mh * (x315 * pr147 + pr72 * pr203 + pr53 * pr204)
+        + mj * (x2085 * pr38 + x2086 * pr27 - x333 * x2083) + x444 * x2302 + x446 * x2318
+        + x448 * x2323 + x63 * x2329 + x442 * x2303 - x2301 * pr212);
+    du[31usize] = -(mj * (x333 * x2091 - x2093 * pr38 + x2094 * pr27) + x446 * x2331
+        + x448 * x2332 + x63 * x2335);
     let pr153 = ij31 * x2341;
-    du[32usize] = mj * (x480 * x2098 + x2100 * pr27 - x2099 * pr38) - x587 * x2339
-        + x589 * x2340 - x63 * pr153;
+    du[32usize] = mj * (x333 * x2098 + x2100 * pr27 - x2099 * pr38) - x446 * x2339
+        + x448 * x2340 - x63 * pr153;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
     du[35usize] = -(x5 * x2189 + x2 * (2.0 * x2249 + x2003 * pr70)
-        + me * (x2006 * pr293 - x2006 * pr191) + mf * (x2009 * pr294 - x2009 * pr192)
-        - x41 * x2164 - x465 * x2181 - x56 * x2188 - x2013 * pr148 - x2015 * pr350
-        + x2165 * pr2 + x2166 * pr4 + x562 * x2182
+        + me * (x2006 * pr292 - x2006 * pr191) + mf * (x2009 * pr293 - x2009 * pr192)
+        - x41 * x2164 - x318 * x2181 - x56 * x2188 - x2013 * pr148 - x2015 * pr350
+        + x2165 * pr2 + x2166 * pr4 + x416 * x2182
         - x4
-            * (x397 + x2105 - x2106 - x2107 - x2108 + x2113 - x2114 - x7 * x2344
+            * (x1048 + x2105 - x2106 - x2107 - x2108 + x2113 - x2114 - x7 * x2344
                 + x6 * x2342));
     du[36usize] = x4
-        * (x415 - x416 - x423 - x2191 + x2192 + x2194 + x6 * x2345 - x7 * x2347)
-        + pr70 * pr250 - me * (x494 * x2021 - x2019 * pr13) + x41 * x2223 - x465 * x2240
-        - x56 * x2247 + mf * (x2023 * pr14 + x498 * x2026)
-        + mh * (x502 * x2029 + x2030 * pr43) - mj * (x507 * x2034 + x506 * x2033)
-        - x2224 * pr2 - x2225 * pr4 - x562 * x2241 - x5 * x2248;
-    du[37usize] = x386 * pr70
-        + x4 * (x201 - 2.0 * x202 - x337 - x435 - x436 + x7 * x2349 - x6 * x2348)
-        + me * (x494 * x2043 + x2041 * pr13) + mf * (x498 * x2048 + x2046 * pr14)
-        - mh * (x502 * x2054 - x2055 * pr43) + x465 * x2282 + x56 * x2289
-        + mj * (x506 * x2062 - x507 * x2063) + x41 * x2270 + x2271 * pr2 + x2272 * pr4
-        + x562 * x2283 - x5 * x2290;
+        * (x1063 - x1064 - x1071 - x2191 + x2192 + x2194 + x6 * x2345 - x7 * x2347)
+        + pr70 * pr250 - me * (x348 * x2021 - x2019 * pr13) + x41 * x2223 - x318 * x2240
+        - x56 * x2247 + mf * (x2023 * pr14 + x352 * x2026)
+        + mh * (x356 * x2029 + x2030 * pr43) - mj * (x361 * x2034 + x360 * x2033)
+        - x2224 * pr2 - x2225 * pr4 - x416 * x2241 - x5 * x2248;
+    du[37usize] = x1043 * pr70
+        + x4 * (x201 - 2.0 * x202 - x1000 - x1083 - x1084 + x7 * x2349 - x6 * x2348)
+        + me * (x348 * x2043 + x2041 * pr13) + mf * (x352 * x2048 + x2046 * pr14)
+        - mh * (x356 * x2054 - x2055 * pr43) + x318 * x2282 + x56 * x2289
+        + mj * (x360 * x2062 - x361 * x2063) + x41 * x2270 + x2271 * pr2 + x2272 * pr4
+        + x416 * x2283 - x5 * x2290;
     du[38usize] = -(id22 * x195);
-    du[39usize] = -(x4 * (x6 * x2350 + x7 * x2351) + me * (x494 * x2068 - x2066 * pr13)
-        + mf * (x498 * pr155 - d3.powi(2i32) * x7 * x2070) + x2296 * pr177);
+    du[39usize] = -(x4 * (x6 * x2350 + x7 * x2351) + me * (x348 * x2068 - x2066 * pr13)
+        + mf * (x352 * pr155 - d3.powi(2i32) * x7 * x2070) + x2296 * pr177);
     du[40usize] = -(x2298 * pr29 - x5 * x2299);
-    du[41usize] = mh * (x502 * pr203 + l6.powi(2i32) * x34 * x2076)
-        + mj * (x506 * x2085 + x507 * x2086) + x2301 * pr211 - x465 * x2318 - x56 * x2329
-        + x2302 * pr2 - x2303 * pr4 + x562 * x2323;
-    du[42usize] = mj * (x507 * x2094 - x506 * x2093) + x562 * x2332 - x465 * x2331
-        - x56 * x2335;
-    du[43usize] = -(mj * (x507 * x2100 - x506 * x2099) + x465 * x2339 + x56 * pr153
-        + x562 * x2340);
+    du[41usize] = mh * (x356 * pr203 + l6.powi(2i32) * x34 * x2076)
+        + mj * (x360 * x2085 + x361 * x2086) + x2301 * pr211 - x318 * x2318 - x56 * x2329
+        + x2302 * pr2 - x2303 * pr4 + x416 * x2323;
+    du[42usize] = -(mj * (x360 * x2093 - x361 * x2094) - x416 * x2332 + x318 * x2331
+        + x56 * x2335);
+    du[43usize] = -(mj * (x361 * x2100 - x360 * x2099) + x318 * x2339 + x56 * pr153
+        + x416 * x2340);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = x2109 - x2110 + x2 * x1927 + x6 * x2344 + x7 * x2342
-        - mc * (x96 * x2005 + x2003 * pr81) - me * (x513 * x2008 + x2006 * pr48)
-        - mf * (x139 * x2011 + x2009 * pr47) - mh * (x521 * x2012 - x2013 * pr188)
-        - mj * (x534 * x2014 + x2015 * pr189) + x33 * x2165 - x34 * x2166 + x2181 * pr3
+        - mc * (x96 * x2005 + x2003 * pr81) - me * (x367 * x2008 + x2006 * pr48)
+        - mf * (x139 * x2011 + x2009 * pr47) - mh * (x375 * x2012 - x2013 * pr188)
+        - mj * (x388 * x2014 + x2015 * pr189) + x33 * x2165 - x34 * x2166 + x2181 * pr3
         + x2182 * pr0 - x52 * x2188;
-    du[47usize] = -(x418 - x419 - x420 - x421 + x422 + x451
-        + mc * (x2016 * pr167 - x2017 * pr157) + me * (x487 * x2019 - x2020 * pr234)
-        + mf * (x142 * x2023 - x2024 * pr158) + mj * (x534 * x2032 - x537 * x2034)
+    du[47usize] = -(x1066 - x1067 - x1068 - x1069 + x1070 + x1097
+        + mc * (x2016 * pr167 - x2017 * pr157) + me * (x340 * x2019 - x2020 * pr233)
+        + mf * (x142 * x2023 - x2024 * pr158) + mj * (x388 * x2032 - x391 * x2034)
         - x33 * x2224 + x34 * x2225 + x2240 * pr3 - x2241 * pr0 - x52 * x2247
-        - mh * (x524 * x2030 + x2028 * pr235) - x7 * x2345 - x6 * x2347);
+        - mh * (x378 * x2030 + x2028 * pr234) - x7 * x2345 - x6 * x2347);
     du[48usize] = -(x6 * x2349 + x7 * x2348 + mc * (x96 * x2037 - x93 * x2036)
-        + me * (x513 * x2042 + x487 * x2041) + mf * (x139 * x2047 + x142 * x2046)
-        - mh * (x521 * x2052 + x524 * x2055) + x33 * x2271 - x34 * x2272 - x2282 * pr3
-        + x2283 * pr0 + x52 * x2289 + mj * (x534 * x2060 - x537 * x2063));
+        + me * (x367 * x2042 + x340 * x2041) + mf * (x139 * x2047 + x142 * x2046)
+        - mh * (x375 * x2052 + x378 * x2055) + x33 * x2271 - x34 * x2272 - x2282 * pr3
+        + x2283 * pr0 + x52 * x2289 + mj * (x388 * x2060 - x391 * x2063));
     du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2350 + me * (x513 * x2067 + x487 * x2066)
+    du[50usize] = -(x7 * x2350 + me * (x367 * x2067 + x340 * x2066)
         + mf * (x139 * pr103 + x142 * pr129) - x6 * x2351);
     du[51usize] = -(x7 * x2298);
-    du[52usize] = mh * (x521 * pr147 + x524 * pr204) + mj * (x534 * x2083 - x537 * x2086)
+    du[52usize] = mh * (x375 * pr147 + x378 * pr204) + mj * (x388 * x2083 - x391 * x2086)
         - x33 * x2302 - x34 * x2303 - x2318 * pr3 - x2323 * pr0 + x52 * x2329;
-    du[53usize] = -(mj * (x537 * x2094 + x534 * x2091) + x2331 * pr3 + x2332 * pr0
+    du[53usize] = -(mj * (x391 * x2094 + x388 * x2091) + x2331 * pr3 + x2332 * pr0
         - x52 * x2335);
     du[54usize] = -(x2339 * pr3 - x2340 * pr0 - x52 * pr153
-        - mj * (x537 * x2100 + x534 * x2098));
+        - mj * (x391 * x2100 + x388 * x2098));
     du[55usize] = 0.0;
     du[56usize] = 0.0;
-    du[57usize] = x450;
+    du[57usize] = x1096;
     du[58usize] = -pr270;
     du[59usize] = 0.0;
     du[60usize] = 0.0;
@@ -8346,16 +8349,16 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = -(x412 + x413 - x2136 + x2137 + x2138 + x2145 - x2146
+    du[68usize] = -(x1060 + x1061 - x2136 - x2137 + x2138 + x2145 - x2146
         - me * (x7 * (x2008 * pr49 + x128 * x2006 * pr34) - x2006 * pr187)
         - (x7 * (x4 * x2011 + x2009 * pr34) - x2009 * pr91) * pr22);
-    du[69usize] = -(x432 + x2205 - x2206 - x2211 - x4 * (x7 * x1962 + x6 * x1963)
+    du[69usize] = -(x1080 + x2205 - x2206 - x2211 - x4 * (x7 * x1962 + x6 * x1963)
         - me * (x7 * (x2019 * pr50 - x2020 * pr376) - x2021 * pr19)
         - (x7 * (x5 * x2023 - x2024 * pr37) + x6 * x2026) * pr22);
     du[70usize] = x2258 + x2259 - x6 * x1962
         + me * (x7 * (x2042 * pr49 + x2041 * pr50) + x2043 * pr19)
         + (x7 * (x4 * x2047 + x5 * x2046) + x6 * x2048) * pr22
-        + if11 * (2.0 * x184 - x236 + x273 - x2252) + x7 * (x244 + x275 - pr175 - x446);
+        + if11 * (2.0 * x184 - x236 + x273 - x2252) + x7 * (x244 + x275 - pr175 - x1094);
     du[71usize] = 0.0;
     du[72usize] = -(ie31 * x2296
         - me * (x7 * (x2067 * pr49 + x2066 * pr50) - x2068 * pr19)
@@ -8378,51 +8381,51 @@ pub fn dynamics_jacobian(
     du[88usize] = 0.0;
     du[89usize] = 0.0;
     du[90usize] = x2159 + x2160 - x2161 + x2162 + x2163
-        - mj * (x551 * x2015 - x547 * x2014) + x2352 - x2353
-        - (x2012 * pr2 + x544 * x2013) * pr17;
+        - mj * (x405 * x2015 - x401 * x2014) + x2352 - x2353
+        - (x2012 * pr2 + x398 * x2013) * pr17;
     du[91usize] = x2218 - x2219 + x2220 - x2221 - x2222
         + (x2028 * pr120 + x2030 * pr5 - x33 * x2029) * pr17 - x2354 - x2355
-        + mj * (x550 * x2034 + x547 * x2032 + x167 * x2033);
-    du[92usize] = x2265 - x2266 + x2267 + x2268 + x2269
-        + mj * (x547 * x2060 - x167 * x2062 + x550 * x2063) + x2356 + x2357
+        + mj * (x404 * x2034 + x401 * x2032 + x167 * x2033);
+    du[92usize] = x2265 + x2266 - x2267 + x2268 + x2269
+        + mj * (x401 * x2060 - x167 * x2062 + x404 * x2063) + x2356 + x2357
         + (x2055 * pr5 + x33 * x2054 + x2052 * pr2) * pr17;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
     du[96usize] = d5.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2301 - x2358 + x2359
         + (x2076 * pr79 - x2075 * pr114 + x2074 * pr60) * pr17
-        - mj * (x167 * x2085 + x550 * x2086 + x547 * x2083);
-    du[97usize] = mj * (x547 * x2091 - x550 * x2094 + x167 * x2093) - x2360 + x2361;
-    du[98usize] = -(mj * (x547 * x2098 - x550 * x2100 + x167 * x2099) + x2362 + x2363);
+        - mj * (x167 * x2085 + x404 * x2086 + x401 * x2083);
+    du[97usize] = mj * (x401 * x2091 + x167 * x2093 - x404 * x2094) - x2360 + x2361;
+    du[98usize] = -(mj * (x401 * x2098 - x404 * x2100 + x167 * x2099) + x2362 + x2363);
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2352 - x2353 - mj * (x555 * x2014 + x558 * x2015);
-    du[102usize] = -(x2354 + x2355 + mj * (x555 * x2032 - x557 * x2034 - x174 * x2033));
-    du[103usize] = x2356 + x2357 - mj * (x555 * x2060 - x557 * x2063 + x174 * x2062);
+    du[101usize] = x2352 - x2353 - mj * (x409 * x2014 + x412 * x2015);
+    du[102usize] = -(x2354 + x2355 + mj * (x409 * x2032 - x411 * x2034 - x174 * x2033));
+    du[103usize] = x2356 + x2357 - mj * (x409 * x2060 - x411 * x2063 + x174 * x2062);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = -(x2358 - x2359 + mj * (x174 * x2085 - x555 * x2083 + x557 * x2086));
+    du[107usize] = -(x2358 - x2359 + mj * (x174 * x2085 - x409 * x2083 + x411 * x2086));
     du[108usize] = c10 * damping_factor - x2360 + x2361
-        - mj * (x555 * x2091 + x557 * x2094 - x174 * x2093);
-    du[109usize] = -(x2362 + x2363 - mj * (x555 * x2098 + x557 * x2100 - x174 * x2099));
+        - mj * (x409 * x2091 - x174 * x2093 + x411 * x2094);
+    du[109usize] = -(x2362 + x2363 - mj * (x409 * x2098 + x411 * x2100 - x174 * x2099));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
     du[112usize] = x2183 + x2184 - x2185 - x2186 - x2187
-        + (x568 * x2015 - x562 * x2014) * pr25;
+        + (x422 * x2015 - x416 * x2014) * pr25;
     du[113usize] = -(x2242 + x2243 + x2244 - x2245 - x2246
-        + (x566 * x2034 - x2033 * pr0 + x562 * x2032) * pr25);
+        + (x420 * x2034 - x2033 * pr0 + x416 * x2032) * pr25);
     du[114usize] = x2284 + x2285 - x2286 - x2287 + x2288
-        - (x562 * x2060 + x2062 * pr0 + x566 * x2063) * pr25;
+        - (x416 * x2060 + x2062 * pr0 + x420 * x2063) * pr25;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
     du[118usize] = -(x2324 + x2325 + x2326 - x2327 - x2328
-        + (x2085 * pr0 - x566 * x2086 - x562 * x2083) * pr25);
+        + (x2085 * pr0 - x420 * x2086 - x416 * x2083) * pr25);
     du[119usize] = -(x2324 + x2326 - x2327 + x2333 - x2334
-        + (x562 * x2091 - x566 * x2094 - x2093 * pr0) * pr25);
+        - (x2093 * pr0 - x416 * x2091 + x420 * x2094) * pr25);
     du[120usize] = c11 * damping_factor - pr153
-        + (x562 * x2098 - x566 * x2100 - x2099 * pr0) * pr25;
+        + (x416 * x2098 - x420 * x2100 - x2099 * pr0) * pr25;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -8552,14 +8555,14 @@ pub fn velocity_constraint_jacobian(
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
-    let x27 = -(u1 * x0 + u2 * x1);
-    let x28 = x2 * (rr + d1 * x5 - x16);
-    let x29 = x11 * ir0;
-    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
-    let x31 = x3 * ir0;
-    let x32 = x6 * x11 * ir0;
+    let x27 = x2 * (rr + d1 * x5 - x16);
+    let x28 = x11 * ir0;
+    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
+    let x30 = x3 * ir0;
+    let x31 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x33 = pr23 * ir0;
+    let x32 = pr23 * ir0;
+    let x33 = -(u1 * x0 + u2 * x1);
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
     let pr27 = x10.powi(2i32) * x11.powi(2i32);
@@ -8579,7 +8582,7 @@ pub fn velocity_constraint_jacobian(
     let pr24 = x9 * x11.powi(2i32);
     let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
-    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x48 = x17 - rf * (x31 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
     let x50 = x5 * x39 * pr0;
     let x51 = x23
@@ -8588,18 +8591,18 @@ pub fn velocity_constraint_jacobian(
                 - (x2
                     * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
                     * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
                 - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
     let pr15 = rf * x2;
     let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
@@ -8607,14 +8610,14 @@ pub fn velocity_constraint_jacobian(
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = u5 * x51 + u7 * x52
         - u4
-            * (x15 - x28
+            * (x15 - x27
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
@@ -8627,7 +8630,7 @@ pub fn velocity_constraint_jacobian(
         - (x16 - x26
             + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
                 - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
             * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
     let pr25 = x9.powi(2i32) * x11.powi(2i32);
@@ -8656,7 +8659,7 @@ pub fn velocity_constraint_jacobian(
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = x27;
+    dq[24usize] = x33;
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
@@ -8669,9 +8672,9 @@ pub fn velocity_constraint_jacobian(
     dq[34usize] = 0.0;
     dq[35usize] = x20;
     let pr9 = u8 * rf;
-    dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+    dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
         - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
@@ -8680,13 +8683,13 @@ pub fn velocity_constraint_jacobian(
         + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
         + x55 * pr14);
     dq[38usize] = 0.0;
     let pr2 = x9 * x11;
     dq[39usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
         + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u3 * (x24 + rf * (x32 + x43 + x44))
         + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
@@ -8694,7 +8697,7 @@ pub fn velocity_constraint_jacobian(
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = x27;
+    dq[46usize] = x33;
     let pr30 = x39 * pr3;
     let pr16 = rf * x6;
     let pr11 = x8 * x11.powi(2i32);
@@ -8718,7 +8721,7 @@ pub fn velocity_constraint_jacobian(
         - u4
             * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
                         - x11 * pr3 * ir0.powi(3i32)))
         + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[49usize] = 0.0;
@@ -8826,100 +8829,100 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let pr0 = x4 * x7;
-    let pr11 = u4 * x3;
-    let x41 = pr0 * pr11;
-    let x42 = x6 * pr2;
-    let x43 = u7 * pr0;
-    let pr65 = x4 * pr12;
-    let x44 = pr65;
-    let pr69 = x7 * pr2;
-    let x45 = pr69;
-    let pr4 = u4 * x2;
-    let x46 = pr0 * pr4;
-    let x47 = -(u3 * x1);
-    let pr51 = u3 * x0;
-    let x48 = pr51;
-    let x49 = -pr51;
-    let x50 = x24 + x25;
-    let pr16 = u5 * x4;
-    let x51 = x29 * pr16;
-    let x52 = rr + x18 - x19;
+    let x41 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x53 = pr36;
-    let x54 = u4 + x53;
-    let x55 = x6 * pr16;
-    let x56 = x55 - x7 * x54;
-    let x57 = u7 + x40;
-    let x58 = x3 * x56 + x57 * pr21;
-    let x59 = x2 * x52;
-    let x60 = u4 + 2.0 * x53;
-    let x61 = x57 * pr8 - x2 * x56;
+    let x42 = pr36;
+    let x43 = u4 + x42;
+    let pr16 = u5 * x4;
+    let x44 = x6 * pr16;
+    let x45 = x44 - x7 * x43;
+    let x46 = u7 + x40;
+    let x47 = x3 * x45 + x46 * pr21;
+    let x48 = x2 * x41;
+    let x49 = u4 + 2.0 * x42;
+    let x50 = x46 * pr8 - x2 * x45;
+    let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x62 = pr35;
-    let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x57 * pr17;
-    let x65 = x11 * ir0;
-    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
-    let x67 = x3 * ir0;
-    let x68 = pr68 * ir0;
-    let x69 = x67 - x68;
+    let x51 = pr35;
+    let x52 = x6 * x43 + x51;
+    let x53 = x2 * x52 - x46 * pr17;
+    let x54 = x11 * ir0;
+    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
+    let x56 = x3 * ir0;
+    let x57 = pr68 * ir0;
+    let x58 = x56 - x57;
     let pr70 = x8 * x11;
-    let x70 = pr70 * ir0;
-    let x71 = 2.0 * x55 - x7 * x60;
-    let x72 = 2.0 * u7 + x40;
+    let x59 = pr70 * ir0;
+    let x60 = 2.0 * x44 - x7 * x49;
+    let x61 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x74 = 2.0 * x62 + x6 * x60;
+    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x63 = 2.0 * x51 + x6 * x49;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x76 = 2.0 * x14 + 2.0 * x15;
-    let x77 = x3 * x63;
-    let x78 = x57 * pr7;
-    let x79 = x77 + x78;
-    let x80 = u5 * x29;
-    let x81 = x64 * ir0;
-    let pr5 = x11.powi(2i32) * x64;
-    let x82 = pr5 * ir0.powi(3i32);
-    let x83 = x81 + x82;
-    let x84 = x11 * pr12 * ir0;
-    let x85 = rf * (x84 + x7 * x83);
-    let x86 = x36 - x85;
-    let x87 = pr4 * ir0;
-    let pr14 = x11 * x64;
-    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let x65 = 2.0 * x14 + 2.0 * x15;
+    let x66 = x24 + x25;
+    let x67 = x3 * x52;
+    let x68 = x46 * pr7;
+    let x69 = x67 + x68;
+    let x70 = u5 * x29;
+    let x71 = x53 * ir0;
+    let pr5 = x11.powi(2i32) * x53;
+    let x72 = pr5 * ir0.powi(3i32);
+    let x73 = x71 + x72;
+    let x74 = x11 * pr12 * ir0;
+    let x75 = rf * (x74 + x7 * x73);
+    let x76 = x36 - x75;
+    let pr4 = u4 * x2;
+    let x77 = pr4 * ir0;
+    let pr14 = x11 * x53;
+    let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
-    let x89 = x11 * pr27 * ir0;
-    let x90 = x6 * x83;
-    let pr45 = x10 * x64;
-    let x91 = pr45 * ir0;
+    let x79 = x11 * pr27 * ir0;
+    let x80 = x6 * x73;
+    let pr45 = x10 * x53;
+    let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x92 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x79;
-    let x93 = pr82 * ir0;
+    let x82 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x69;
+    let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x94 = x64 * pr3 * ir0.powi(3i32);
-    let x95 = x79 * ir0;
-    let x96 = u4 * (rr - x19 + x30);
-    let x97 = u4 * (x20 - x22);
-    let x98 = x33 - x36 + x85;
-    let x99 = u3 * x11 * ir0 + u8 * ir0;
-    let x100 = u5 * ir0;
-    let x101 = x11 * x58 * ir0;
-    let pr42 = x8 * x64;
-    let x102 = pr42 * ir0;
-    let x103 = x8 * pr5 * ir0.powi(3i32);
-    let x104 = x29 * pr2;
-    let x105 = x86 * pr16;
+    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x85 = x69 * ir0;
+    let x86 = x29 * pr16;
+    let x87 = u4 * (rr - x19 + x30);
+    let x88 = u4 * (x20 - x22);
+    let x89 = x33 - x36 + x75;
+    let x90 = u3 * x11 * ir0 + u8 * ir0;
+    let x91 = u5 * ir0;
+    let x92 = x11 * x47 * ir0;
+    let pr42 = x8 * x53;
+    let x93 = pr42 * ir0;
+    let x94 = x8 * pr5 * ir0.powi(3i32);
+    let x95 = x29 * pr2;
+    let x96 = x76 * pr16;
+    let pr11 = u4 * x3;
+    let x97 = pr0 * pr11;
+    let x98 = x6 * pr2;
+    let x99 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x100 = pr65;
+    let pr69 = x7 * pr2;
+    let x101 = pr69;
+    let x102 = pr0 * pr4;
+    let x103 = -(u3 * x1);
+    let pr51 = u3 * x0;
+    let x104 = pr51;
+    let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x52 * pr11;
-    let x108 = x42 + x43;
+    let x107 = x41 * pr11;
+    let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x44 - x45;
+    let x110 = x100 - x101;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
@@ -8930,7 +8933,7 @@ pub fn acceleration_constraint_jacobian(
     let pr10 = x10 * x11.powi(2i32);
     let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
-    let x119 = x41 - x2 * x110;
+    let x119 = x97 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
@@ -8938,12 +8941,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x70 + x123 + x124;
+    let x125 = x59 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x68 - x7 * x128;
+    let x129 = x57 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -8954,13 +8957,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -8968,7 +8971,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -8977,7 +8980,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -8985,7 +8988,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x69;
+    let x147 = x5 * x58;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -8995,20 +8998,20 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x53;
-    let x158 = 2.0 * x42 + 2.0 * x43;
-    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x158 = 2.0 * x98 + 2.0 * x99;
+    let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x64;
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let pr15 = x11.powi(3i32) * x53;
+    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+        - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
     let x167 = pr45 * ir0.powi(3i32);
     let x168 = pr76 * ir0.powi(5i32);
@@ -9020,14 +9023,14 @@ pub fn acceleration_constraint_jacobian(
     let x174 = x172 + x173;
     let x175 = x118 * pr27;
     let x176 = x3 * x110;
-    let x177 = x46 + x176;
+    let x177 = x102 + x176;
     let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
     let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x64 * ir0.powi(3i32);
+    let x183 = x53 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -9036,30 +9039,30 @@ pub fn acceleration_constraint_jacobian(
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
     let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
     let x193 = x180 + x181 + pr53 * ir0;
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x100 + x194;
-    let x196 = x64 * pr1 * ir0.powi(3i32);
-    let x197 = x61 * ir0;
+    let x195 = x91 + x194;
+    let x196 = x53 * pr1 * ir0.powi(3i32);
+    let x197 = x50 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x81 + x82 - u7 * x128;
+    let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x64;
+    let pr71 = x9 * x53;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x61;
+    let pr79 = x11 * x50;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x58 * ir0;
+    let x210 = x47 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -9074,52 +9077,52 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x55 - x7 * x157;
+    let x222 = 2.0 * x44 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x62 + x6 * x157;
+    let x224 = 2.0 * x51 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x41 - x2 * x159;
+    let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
-    let x229 = x81 + x82 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
+    let x229 = x71 + x72 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x64.powi(2i32) * pr3;
-    let pr91 = x64 * x79;
-    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr94 = x53.powi(2i32) * pr3;
+    let pr91 = x53 * x69;
+    let pr23 = x11.powi(3i32) * x53.powi(2i32);
     let pr77 = x10 * pr23;
-    let pr97 = x79 * pr5;
-    let pr48 = x11.powi(5i32) * x64.powi(2i32);
-    let pr24 = x11.powi(4i32) * x64;
-    let pr46 = x10 * x75;
-    let pr95 = x75 * pr10;
+    let pr97 = x69 * pr5;
+    let pr48 = x11.powi(5i32) * x53.powi(2i32);
+    let pr24 = x11.powi(4i32) * x53;
+    let pr46 = x10 * x64;
+    let pr95 = x64 * pr10;
     dq[3usize] = rf
-        * (x66
-            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+        * (x55
+            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
             - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x59
+            * (x17 - x48
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
-    let pr80 = x11 * x64.powi(2i32);
-    let pr88 = x11.powi(2i32) * x75;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
+    let pr80 = x11 * x53.powi(2i32);
+    let pr88 = x11.powi(2i32) * x64;
     let pr38 = x2 * pr0;
-    let pr92 = x64 * x119;
+    let pr92 = x53 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -9127,9 +9130,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -9140,28 +9143,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x64.powi(2i32) * pr1;
-    let pr89 = x61 * x64;
+    let pr93 = x53.powi(2i32) * pr1;
+    let pr89 = x50 * x53;
     let pr74 = x9 * pr23;
-    let pr90 = x61 * pr5;
-    let pr81 = x11 * x73;
-    let pr44 = x9 * x75;
-    let pr96 = x75 * pr18;
+    let pr90 = x50 * pr5;
+    let pr81 = x11 * x62;
+    let pr44 = x9 * x64;
+    let pr96 = x64 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -9203,20 +9206,20 @@ pub fn acceleration_constraint_jacobian(
         * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
+                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
-    dq[37usize] = x105
+    dq[37usize] = x96
         + rf
             * (x4
                 * (x7
@@ -9227,12 +9230,12 @@ pub fn acceleration_constraint_jacobian(
                                 - x146 * pr2) + x188
                             + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
                 - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
                     * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
             * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
@@ -9248,14 +9251,14 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x64 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
-                    + x210 - x79 * pr1 * ir0.powi(3i32))
+                * (x209 + x53 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                    + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[40usize] = 0.0;
@@ -9269,21 +9272,21 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
+                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x51 - x97 + pr32 * pr52))
+            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
     let pr49 = x122 * pr13;
     let pr101 = pr4 * pr49;
     dq[48usize] = -(rf
@@ -9297,37 +9300,37 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
-                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
             - u4 * pr47 * ir0.powi(3i32))
         + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x102 + x176 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
         + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
         - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
         - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
                 + pr13 * pr54));
     dq[49usize] = 0.0;
     dq[50usize] = rf
         * (u7
-            * (x91 + x92 - x93
+            * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -9340,8 +9343,8 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
+            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
@@ -9350,18 +9353,18 @@ pub fn acceleration_constraint_jacobian(
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -9373,8 +9376,8 @@ pub fn acceleration_constraint_jacobian(
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = x47;
-    du[12usize] = x48;
+    du[11usize] = x103;
+    du[12usize] = x104;
     du[13usize] = x28;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
@@ -9384,9 +9387,9 @@ pub fn acceleration_constraint_jacobian(
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
-    du[22usize] = x49;
-    du[23usize] = x47;
-    du[24usize] = -x50;
+    du[22usize] = x105;
+    du[23usize] = x103;
+    du[24usize] = -x66;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
     du[27usize] = 0.0;
@@ -9395,34 +9398,34 @@ pub fn acceleration_constraint_jacobian(
     du[30usize] = 0.0;
     du[31usize] = 0.0;
     du[32usize] = 0.0;
-    du[33usize] = x47;
-    du[34usize] = x48;
-    du[35usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    du[33usize] = x103;
+    du[34usize] = x104;
+    du[35usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[36usize] = u3 * (x17 - x59)
+    du[36usize] = u3 * (x17 - x48)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[37usize] = -(x4 * (2.0 * x80 + x37 * pr34)
+    du[37usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x99
+                - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x69 * pr36));
+                    * pr0 + x58 * pr36));
     du[38usize] = 0.0;
     du[39usize] = -(rf
-        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
             + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
-    du[40usize] = rf * (x94 - x95);
+        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+    du[40usize] = rf * (x84 - x85);
     du[41usize] = 0.0;
     du[42usize] = 0.0;
     du[43usize] = 0.0;
-    du[44usize] = x49;
-    du[45usize] = x47;
-    du[46usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[44usize] = x105;
+    du[45usize] = x103;
+    du[46usize] = -(x24 + x25 + x95 - x4 * x89);
     du[47usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
         + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[48usize] = -(x4
         * (rf
@@ -9432,8 +9435,8 @@ pub fn acceleration_constraint_jacobian(
         - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[49usize] = 0.0;
     du[50usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[51usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[52usize] = 0.0;
@@ -9582,203 +9585,203 @@ pub fn upright_jacobians(
     let x43 = ie33 * x1;
     let x44 = ih11 * x8;
     let x45 = ih31 * x8;
-    let x46 = if22 * u8d;
-    let x47 = ic11 * x1;
-    let x48 = ic33 * x0;
-    let x49 = ie31 * x0;
-    let x50 = ie33 * x0;
-    let x51 = ih11 * x11;
-    let x52 = ih31 * x11;
-    let x53 = ie11 * x0;
-    let x54 = x5 * x8;
-    let x55 = x4 * x8;
-    let x56 = l3 * x0;
-    let x57 = l3 * x1;
-    let x58 = l6 * x5;
-    let x59 = l6 * x4;
-    let x60 = l6 * x8;
-    let x61 = l6 * x11;
-    let x62 = l7 * x4;
-    let x63 = l8 * x5;
-    let x64 = l7 * x5;
-    let x65 = l8 * x4;
-    let x66 = l7 * x11;
-    let x67 = l8 * x8;
-    let x68 = l7 * x8;
-    let x69 = l8 * x11;
+    let x46 = bfr01 - 1.0;
+    let x47 = ic33 * x0;
+    let x48 = ic11 * x1;
+    let x49 = ie33 + if11;
+    let x50 = l6 * x8;
+    let x51 = u5.powi(2i32) * x27;
+    let x52 = x32 * pr13;
+    let x53 = x32 * pr9;
+    let pr5 = u5 * x8;
+    let x54 = l5 * pr5;
+    let pr7 = u5 * x11;
+    let x55 = l5 * pr7;
+    let x56 = if22 * u8d;
+    let x57 = ie31 * x0;
+    let x58 = ie33 * x0;
+    let x59 = ih11 * x11;
+    let x60 = ih31 * x11;
+    let x61 = ie11 * x0;
+    let x62 = x5 * x8;
+    let x63 = x4 * x8;
+    let x64 = l3 * x0;
+    let x65 = l3 * x1;
+    let x66 = l6 * x5;
+    let x67 = l6 * x4;
+    let x68 = l6 * x11;
+    let x69 = l7 * x4;
+    let x70 = l8 * x5;
+    let x71 = l7 * x5;
+    let x72 = l8 * x4;
+    let x73 = l7 * x11;
+    let x74 = l8 * x8;
+    let x75 = l7 * x8;
+    let x76 = l8 * x11;
     let pr52 = mc * x24;
-    let x70 = pr52;
-    let x71 = x12 - x16 + x61;
-    let x72 = d5 * x11;
-    let x73 = x61 + x11 * x20 - x72;
-    let x74 = bfr01 * x73;
-    let x75 = x12 - x68 + x69 + x72 + x74;
-    let x76 = rr - x13 - x17 - x60;
-    let x77 = d5 * x8;
-    let x78 = x60 + x8 * x20 - x77;
-    let x79 = bfr01 * x78;
-    let x80 = rr - x13 - x66 - x67 - x77 - x79;
-    let x81 = d1 + d3 + l3;
-    let x82 = x1 * x81;
-    let x83 = x34 - x82;
-    let x84 = x0 * x81;
-    let x85 = x35 + x84;
-    let x86 = d1 + d3;
-    let x87 = x1 * x86;
-    let x88 = x3 - x87;
-    let x89 = x0 * x86;
-    let x90 = x2 + x89;
-    let x91 = x15 + x19 + x59;
-    let x92 = x14 - x18 + x58;
+    let x77 = pr52;
+    let x78 = x12 - x16 + x68;
+    let x79 = d5 * x11;
+    let x80 = x68 + x11 * x20 - x79;
+    let x81 = bfr01 * x80;
+    let x82 = x12 - x75 + x76 + x79 + x81;
+    let x83 = rr - x13 - x17 - x50;
+    let x84 = d5 * x8;
+    let x85 = x50 + x8 * x20 - x84;
+    let x86 = bfr01 * x85;
+    let x87 = rr - x13 - x73 - x74 - x84 - x86;
+    let x88 = d1 + d3 + l3;
+    let x89 = x1 * x88;
+    let x90 = x34 - x89;
+    let x91 = x0 * x88;
+    let x92 = x35 + x91;
+    let x93 = d1 + d3;
+    let x94 = x1 * x93;
+    let x95 = x3 - x94;
+    let x96 = x0 * x93;
+    let x97 = x2 + x96;
+    let x98 = x15 + x19 + x67;
+    let x99 = x14 - x18 + x66;
     let pr39 = me * x33;
     let pr18 = d3 * mf;
-    let x93 = pr39 + pr18;
-    let x94 = d5 + l8;
+    let x100 = pr39 + pr18;
+    let x101 = d5 + l8;
     let pr2 = l6 * mh;
-    let pr8 = mj * x94;
-    let x95 = pr2 + pr8;
-    let x96 = l8 + x37;
-    let x97 = x13 + x17 + x60;
-    let x98 = x13 + x66 + x67 + x77 + x79;
-    let pr21 = me * x85;
-    let x99 = pr21;
-    let pr26 = mf * x90;
-    let x100 = pr26;
-    let x101 = x11 * pr2 + x11 * pr8;
-    let x102 = x69 + x11 * pr59;
-    let x103 = x67 + x8 * pr59;
+    let pr8 = mj * x101;
+    let x102 = pr2 + pr8;
+    let x103 = l8 + x37;
+    let x104 = x13 + x17 + x50;
+    let x105 = x13 + x73 + x74 + x84 + x86;
+    let pr21 = me * x92;
+    let x106 = pr21;
+    let pr26 = mf * x97;
+    let x107 = pr26;
+    let x108 = x11 * pr2 + x11 * pr8;
+    let x109 = x76 + x11 * pr59;
+    let x110 = x74 + x8 * pr59;
     let pr89 = mc * x27;
-    let x104 = pr89;
-    let x105 = me * x83;
-    let x106 = mf * x88;
-    let x107 = u5 + u8;
+    let x111 = pr89;
+    let x112 = me * x90;
+    let x113 = mf * x95;
+    let x114 = u5 + u8;
     let pr4 = u3 * x11;
-    let x108 = pr4;
+    let x115 = pr4;
     let pr1 = u3 * x8;
-    let x109 = pr1;
-    let x110 = ie11 * x1;
-    let x111 = x49 - x110;
-    let x112 = x42 - x50;
-    let x113 = x45 + x51;
-    let x114 = ih33 * x8;
-    let x115 = x52 + x114;
-    let x116 = ij11 * x11;
-    let x117 = ij31 * x8;
-    let x118 = x116 + x117;
-    let x119 = ij31 * x11;
-    let x120 = ij33 * x8;
-    let x121 = x119 + x120;
-    let x122 = x27 * x28;
-    let x123 = x42 + x53;
-    let x124 = x8 * x113;
-    let x125 = x44 - x52;
-    let x126 = x11 * x125;
-    let x127 = ih33 * x11;
-    let x128 = x45 - x127;
-    let x129 = x8 * x128;
-    let x130 = x8 * x118;
-    let x131 = ij11 * x8;
-    let x132 = x119 - x131;
-    let x133 = ij33 * x11;
-    let x134 = x117 - x133;
-    let x135 = x8 * x134;
-    let x136 = x27 * pr52;
-    let x137 = x11 * x115;
-    let x138 = x11 * x132;
-    let x139 = x11 * x121;
-    let x140 = x8 * x125;
-    let x141 = x11 * x128;
-    let x142 = x8 * x132;
-    let x143 = x11 * x134;
-    let x144 = x44 - x52 - x119 + x131 + x98 * pr8 + x97 * pr2;
-    let pr14 = mj * x96;
-    let x145 = x119 - x131 - x98 * pr14;
-    let x146 = x83 * pr39;
-    let x147 = x88 * pr18;
-    let x148 = d3 - rf * x1;
-    let x149 = u5.powi(2i32) * ij31;
-    let x150 = u1d * x95;
-    let x151 = ih22 * x8;
-    let x152 = ij22 * x8;
+    let x116 = pr1;
+    let x117 = ie11 * x1;
+    let x118 = x57 - x117;
+    let x119 = x42 - x58;
+    let x120 = x45 + x59;
+    let x121 = ih33 * x8;
+    let x122 = x60 + x121;
+    let x123 = ij11 * x11;
+    let x124 = ij31 * x8;
+    let x125 = x123 + x124;
+    let x126 = ij31 * x11;
+    let x127 = ij33 * x8;
+    let x128 = x126 + x127;
+    let x129 = x27 * x28;
+    let x130 = x42 + x61;
+    let x131 = x8 * x120;
+    let x132 = x44 - x60;
+    let x133 = x11 * x132;
+    let x134 = ih33 * x11;
+    let x135 = x45 - x134;
+    let x136 = x8 * x135;
+    let x137 = x8 * x125;
+    let x138 = ij11 * x8;
+    let x139 = x126 - x138;
+    let x140 = ij33 * x11;
+    let x141 = x124 - x140;
+    let x142 = x8 * x141;
+    let x143 = x27 * pr52;
+    let x144 = x11 * x122;
+    let x145 = x11 * x139;
+    let x146 = x11 * x128;
+    let x147 = x8 * x132;
+    let x148 = x11 * x135;
+    let x149 = x8 * x139;
+    let x150 = x11 * x141;
+    let x151 = x44 - x60 - x126 + x138 + x105 * pr8 + x104 * pr2;
+    let pr14 = mj * x103;
+    let x152 = x126 - x138 - x105 * pr14;
+    let x153 = x90 * pr39;
+    let x154 = x95 * pr18;
+    let x155 = d3 - rf * x1;
+    let x156 = u5.powi(2i32) * ij31;
+    let x157 = u1d * x102;
+    let x158 = ih22 * x8;
+    let x159 = ij22 * x8;
     let pr95 = ij22 * x11;
-    let x153 = pr95;
-    let x154 = x45 + x51 + x116 + x117 + x75 * pr8 + x71 * pr2;
-    let x155 = x116 + x117 + x75 * pr14;
-    let x156 = x33 * pr21;
-    let x157 = x90 * pr18;
-    let pr100 = lam_1 * x148;
-    let x158 = pr100;
+    let x160 = pr95;
+    let x161 = x45 + x59 + x123 + x124 + x82 * pr8 + x78 * pr2;
+    let x162 = x123 + x124 + x82 * pr14;
+    let x163 = x33 * pr21;
+    let x164 = x97 * pr18;
+    let pr100 = lam_1 * x155;
+    let x165 = pr100;
     let pr94 = ih22 * x11;
-    let x159 = pr94;
-    let x160 = lam_5 * x90;
+    let x166 = pr94;
+    let x167 = lam_5 * x97;
     let pr37 = rf * x0;
-    let x161 = lam_5 * pr37;
-    let x162 = x81 * pr9;
-    let x163 = x81 * pr13;
-    let pr43 = u3 * x88;
-    let x164 = pr43;
-    let x165 = x86 * pr9;
-    let x166 = x86 * pr13;
+    let x168 = lam_5 * pr37;
+    let x169 = x88 * pr9;
+    let x170 = x88 * pr13;
+    let x171 = x93 * pr9;
+    let pr43 = u3 * x95;
+    let x172 = pr43;
+    let x173 = x93 * pr13;
     let pr6 = u3 * mf;
     let pr38 = d3 * pr6;
-    let x167 = pr38;
+    let x174 = pr38;
     let pr46 = u3 * pr2;
-    let x168 = pr46;
-    let pr55 = if22 * x107;
-    let x169 = x0 * pr55;
-    let x170 = x5 * x11;
-    let x171 = x55 + x170;
-    let x172 = x4 * x11;
-    let x173 = x54 - x172;
-    let x174 = x113 * pr1;
-    let x175 = x115 * pr4;
-    let x176 = x118 * pr1;
-    let x177 = x121 * pr4;
-    let x178 = -u3;
-    let x179 = pr55;
-    let x180 = id22 * (u5 + u6);
-    let x181 = ih22 * pr1;
-    let x182 = ih22 * pr4;
-    let x183 = ij22 * pr1;
-    let x184 = ij22 * pr4;
-    let x185 = -u1;
-    let pr35 = u5 * x90;
-    let x186 = pr35;
-    let x187 = -(u3 * x148);
-    let x188 = u2d - u1 * u3;
-    let x189 = -(u1d + u2 * u3);
-    let x190 = bfr01 - 1.0;
-    let x191 = ie33 + if11;
-    let x192 = u5.powi(2i32) * x27;
-    let x193 = x32 * pr13;
-    let x194 = x32 * pr9;
-    let pr5 = u5 * x8;
-    let x195 = l5 * pr5;
-    let pr7 = u5 * x11;
-    let x196 = l5 * pr7;
+    let x175 = pr46;
+    let pr55 = if22 * x114;
+    let x176 = x0 * pr55;
+    let x177 = x5 * x11;
+    let x178 = x63 + x177;
+    let x179 = x4 * x11;
+    let x180 = x62 - x179;
+    let x181 = x120 * pr1;
+    let x182 = x122 * pr4;
+    let x183 = x125 * pr1;
+    let x184 = x128 * pr4;
+    let x185 = -u3;
+    let x186 = pr55;
+    let x187 = id22 * (u5 + u6);
+    let x188 = ih22 * pr1;
+    let x189 = ih22 * pr4;
+    let x190 = ij22 * pr1;
+    let x191 = ij22 * pr4;
+    let x192 = -u1;
+    let pr35 = u5 * x97;
+    let x193 = pr35;
+    let x194 = -(u3 * x155);
+    let x195 = u2d - u1 * u3;
+    let x196 = -(u1d + u2 * u3);
     let x197 = 2.0 * x25 - 2.0 * x26;
     let x198 = 2.0 * x22 + 2.0 * x23;
     let x199 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
     let x200 = 2.0 * d2 + 2.0 * l4;
     let x201 = 2.0 * d3 + 2.0 * l3;
-    let pr0 = l7 * x190;
+    let pr0 = l7 * x46;
     let x202 = l7 - pr0;
-    let x203 = x0 - x55 - x170;
-    let x204 = x1 - x54 + x172;
+    let x203 = x0 - x63 - x177;
+    let x204 = x1 - x62 + x179;
     let x205 = l6 * pr5;
-    let x206 = x91 * pr13;
-    let x207 = x92 * pr9;
+    let x206 = x98 * pr13;
+    let x207 = x99 * pr9;
     let x208 = x206 + x207;
-    let x209 = x196 + d4 * pr5 + x205 + x206 + x207;
+    let x209 = x55 + d4 * pr5 + x205 + x206 + x207;
     let x210 = l7 * pr7;
     let x211 = d4 + d5;
     let x212 = x4 * x211;
     let pr83 = u5 * bfr01;
-    let x213 = (x59 + x4 * x20 - d5 * x4) * pr83;
-    let x214 = u5 * (x64 + x65 + x212) + x213;
+    let x213 = (x67 + x4 * x20 - d5 * x4) * pr83;
+    let x214 = u5 * (x71 + x72 + x212) + x213;
     let x215 = x5 * x211;
-    let x216 = (x58 + x5 * x20 - d5 * x5) * pr83;
-    let x217 = x216 - u5 * (x62 - x63 - x215);
+    let x216 = (x66 + x5 * x20 - d5 * x5) * pr83;
+    let x217 = x216 - u5 * (x69 - x70 - x215);
     let x218 = x0 * x214;
     let x219 = x1 * x217;
     let x220 = x218 + x219;
@@ -9786,32 +9789,32 @@ pub fn upright_jacobians(
     let pr30 = u3 * bfr01;
     let x222 = (x205 + x20 * pr5 - d5 * pr5) * pr30;
     let x223 = x221 + x222;
-    let pr27 = mh * x71;
-    let pr22 = mj * x75;
-    let x224 = x70 - pr27 - pr22 + x99 + x100;
-    let x225 = rr - x34 + x82;
-    let x226 = rr - x3 + x87;
+    let pr27 = mh * x78;
+    let pr22 = mj * x82;
+    let x224 = x77 - pr27 - pr22 + x106 + x107;
+    let x225 = rr - x34 + x89;
+    let x226 = rr - x3 + x94;
     let pr51 = rr * md;
-    let pr58 = mh * x76;
-    let pr28 = mj * x80;
+    let pr58 = mh * x83;
+    let pr28 = mj * x87;
     let pr53 = me * x225;
     let pr54 = mf * x226;
     let x227 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
-    let x228 = x162 - x193;
-    let pr49 = u5 * x88;
+    let x228 = x52 - x169;
+    let pr49 = u5 * x95;
     let x229 = pr49;
-    let x230 = x162 - x193 - u5 * (x31 - x57) - x229;
-    let x231 = x21 - x165;
-    let x232 = x21 - x165 + x229;
-    let x233 = x163 + x194;
-    let x234 = x163 + x186 + x194 + u5 * (x30 + x56);
-    let x235 = x36 + x166;
-    let x236 = x36 + x166 + x186;
+    let x230 = x52 - x169 + u5 * (x31 - x65) + x229;
+    let x231 = x21 - x171;
+    let x232 = x21 - x171 + x229;
+    let x233 = x53 + x170;
+    let x234 = x53 + x170 + x193 + u5 * (x30 + x64);
+    let x235 = x36 + x173;
+    let x236 = x36 + x173 + x193;
     let x237 = l6 * pr7;
-    let x238 = x92 * pr13;
-    let x239 = x91 * pr9;
+    let x238 = x99 * pr13;
+    let x239 = x98 * pr9;
     let x240 = x238 - x239;
-    let x241 = x195 - d4 * pr7 - x237 - x238 + x239;
+    let x241 = x54 - d4 * pr7 - x237 - x238 + x239;
     let x242 = x0 * x217;
     let x243 = x1 * x214;
     let x244 = l7 * pr5;
@@ -9826,7 +9829,7 @@ pub fn upright_jacobians(
     let pr12 = u3 * mh;
     let x249 = x241 * pr12;
     let x250 = mj * x245;
-    let x251 = u3.powi(2i32) * x27 + x192;
+    let x251 = x51 + u3.powi(2i32) * x27;
     let x252 = d4 + l6;
     let x253 = x5 * x252;
     let x254 = x18 - x253;
@@ -9835,23 +9838,23 @@ pub fn upright_jacobians(
     let x257 = x1 * x256 + x0 * x254;
     let x258 = d4 + d5 + l8;
     let x259 = x5 * x258;
-    let x260 = x62 - x259;
+    let x260 = x69 - x259;
     let x261 = x4 * x258;
-    let x262 = x64 + x261;
+    let x262 = x71 + x261;
     let x263 = x1 * x262 + x0 * x260;
-    let x264 = x70 + x99 + x100 + mh * x257 + mj * x263;
+    let x264 = x77 + x106 + x107 + mh * x257 + mj * x263;
     let pr36 = u5 * x228;
     let x265 = pr36;
-    let x266 = x265 - u3.powi(2i32) * (x3 + x31 - x57 - x87);
+    let x266 = u3.powi(2i32) * (x3 + x31 - x65 - x94) + x265;
     let x267 = u5 * x231;
-    let x268 = x267 + u3.powi(2i32) * x88;
+    let x268 = x267 + u3.powi(2i32) * x95;
     let pr50 = u5 * x208;
     let x269 = pr50;
-    let x270 = x269 + u3.powi(2i32) * x97;
-    let x271 = x78 * pr30;
+    let x270 = x269 + u3.powi(2i32) * x104;
+    let x271 = x85 * pr30;
     let pr25 = u5 * x220;
     let x272 = pr25;
-    let x273 = x272 + u3 * (u3 * (x13 + x66 + x67 + x77) + x271);
+    let x273 = x272 + u3 * (u3 * (x13 + x73 + x74 + x84) + x271);
     let x274 = u5d * x264;
     let pr62 = u11d * pr0;
     let x275 = x11 * pr62;
@@ -9863,58 +9866,58 @@ pub fn upright_jacobians(
     let x281 = x1 * x260;
     let x282 = x280 - x281;
     let pr19 = mj * x282;
-    let x283 = x104 + x105 + x106 + mh * x279 + pr19;
+    let x283 = x111 + x112 + x113 + mh * x279 + pr19;
     let pr78 = u3.powi(2i32) * x24;
     let pr88 = u5.powi(2i32) * x24;
     let x284 = pr78 + pr88;
-    let x285 = u5 * x233 + u3.powi(2i32) * (x2 + x30 + x56 + x89);
+    let x285 = u5 * x233 + u3.powi(2i32) * (x2 + x30 + x64 + x96);
     let pr85 = u5 * x235;
-    let pr80 = u3.powi(2i32) * x90;
+    let pr80 = u3.powi(2i32) * x97;
     let x286 = pr85 + pr80;
     let pr86 = u5 * x240;
-    let pr48 = u3.powi(2i32) * x71;
+    let pr48 = u3.powi(2i32) * x78;
     let x287 = pr86 + pr48;
-    let x288 = x73 * pr30;
-    let x289 = u3 * (x12 - x68 + x69 + x72) + x288;
+    let x288 = x80 * pr30;
+    let x289 = u3 * (x12 - x75 + x76 + x79) + x288;
     let x290 = u5 * (x242 - x243);
     let pr76 = u3 * x289;
     let x291 = pr76;
     let x292 = x290 + x291;
     let x293 = u3.powi(2i32) * x226;
-    let x294 = rr - x3 - x31 + x57 + x87;
-    let x295 = u3.powi(2i32) * x76;
-    let x296 = x271 - u3 * (rr - x13 - x66 - x67 - x77);
-    let x297 = x104 + x105 + x106 + mh * x97 + mj * x98;
-    let x298 = u3 * (x39 - x48);
-    let x299 = u3 * (x40 - x47);
+    let x294 = rr - x3 - x31 + x65 + x94;
+    let x295 = u3.powi(2i32) * x83;
+    let x296 = x271 - u3 * (rr - x13 - x73 - x74 - x84);
+    let x297 = x111 + x112 + x113 + mh * x104 + mj * x105;
+    let x298 = u3 * (x39 - x47);
+    let x299 = u3 * (x40 - x48);
     let x300 = id11 - id22;
-    let x301 = u3 * x111;
-    let x302 = u3 * x112;
+    let x301 = u3 * x118;
+    let x302 = u3 * x119;
     let x303 = if11 - if22;
-    let x304 = x8.powi(2i32) - 1.0 + x11.powi(2i32);
-    let x305 = u3 * x115;
+    let x304 = x11.powi(2i32) - 1.0 + x8.powi(2i32);
+    let x305 = u3 * x122;
     let pr24 = u3 * x304;
-    let x306 = x181 - x305 - x125 * pr24;
-    let x307 = u3 * x113;
-    let x308 = x182 - x307 + x128 * pr24;
-    let x309 = u3 * x121;
-    let x310 = x132 * pr24;
-    let x311 = x183 - x309 + x310;
-    let x312 = u3 * x118;
-    let x313 = x134 * pr24;
-    let x314 = x184 - x312 + x313;
-    let x315 = x85.powi(2i32);
-    let x316 = x83 * x225;
-    let x317 = x90.powi(2i32);
-    let x318 = x88 * x226;
-    let x319 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x122)
-        + me * (x315 - x316) + mf * (x317 - x318) - mh * (x76 * x279 + x71 * x257)
-        - mj * (x80 * x282 + x75 * x263);
+    let x306 = x188 - x305 - x132 * pr24;
+    let x307 = u3 * x120;
+    let x308 = x189 - x307 + x135 * pr24;
+    let x309 = u3 * x128;
+    let x310 = x139 * pr24;
+    let x311 = x190 - x309 + x310;
+    let x312 = u3 * x125;
+    let x313 = x141 * pr24;
+    let x314 = x191 - x312 + x313;
+    let x315 = x92.powi(2i32);
+    let x316 = x90 * x225;
+    let x317 = x97.powi(2i32);
+    let x318 = x95 * x226;
+    let x319 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x129)
+        + me * (x315 - x316) + mf * (x317 - x318) - mh * (x83 * x279 + x78 * x257)
+        - mj * (x87 * x282 + x82 * x263);
     let pr29 = u3 * x0;
     let x320 = ie22 * pr29 + x302;
     let pr15 = u3 * x1;
     let x321 = ie22 * pr15 + x301;
-    let x322 = rf - rr + x3 - x87;
+    let x322 = rf - rr + x3 - x94;
     let x323 = x299 + x301;
     let x324 = x0 * x323;
     let x325 = x298 + x302;
@@ -9932,233 +9935,233 @@ pub fn upright_jacobians(
     let x334 = x1 * x333;
     let x335 = u3 * (x38 + x39);
     let x336 = x0 * x333;
-    let x337 = u3 * (x43 + x49);
+    let x337 = u3 * (x43 + x57);
     let x338 = ie11 + ie22;
     let x339 = x1 * x338;
-    let x340 = u3 * x123;
+    let x340 = u3 * x130;
     let x341 = ie22 + ie33;
     let x342 = x0 * x341;
     let x343 = x42 - x342;
     let pr72 = u3 * x4;
-    let x344 = x171 * pr72;
+    let x344 = x178 * pr72;
     let pr73 = u3 * x5;
-    let x345 = x173 * pr73;
-    let x346 = u5 * pr1 + u5 * (x109 - x344 - x345);
-    let x347 = x171 * pr73;
-    let x348 = x173 * pr72;
-    let x349 = u5 * pr4 + u5 * (x108 - x347 + x348);
-    let x350 = u3 * x128;
+    let x345 = x180 * pr73;
+    let x346 = u5 * pr1 + u5 * (x116 - x344 - x345);
+    let x347 = x178 * pr73;
+    let x348 = x180 * pr72;
+    let x349 = u5 * pr4 + u5 * (x115 - x347 + x348);
+    let x350 = u3 * x135;
     let x351 = ih31 * x346;
-    let x352 = u5 * (x182 + x350) + x351 + ih11 * x349;
-    let x353 = x351 - ih33 * x349 - u5 * (x182 - x307);
+    let x352 = u5 * (x189 + x350) + x351 + ih11 * x349;
+    let x353 = x351 - ih33 * x349 - u5 * (x189 - x307);
     let x354 = ih31 * x349;
-    let x355 = u5 * (x181 - u3 * x125) + ih33 * x346 + x354;
+    let x355 = u5 * (x188 - u3 * x132) + ih33 * x346 + x354;
     let x356 = ij11 * x346;
     let x357 = ij31 * x349;
-    let x358 = x356 - x357 + u5 * (x183 - x309);
-    let x359 = x49 - x146 - x147 + x1 * x191;
+    let x358 = x356 - x357 + u5 * (x190 - x309);
+    let x359 = x1 * x49 + x57 - x153 - x154;
     let pr10 = mj * pr0;
-    let x360 = x117 - x133 + x98 * pr10;
+    let x360 = x124 - x140 + x105 * pr10;
     let x361 = x0 * x338;
     let x362 = x1 * x341;
-    let x363 = x354 - u5 * (x181 - x305) - ih11 * x346;
-    let x364 = u3 * x134;
-    let x365 = u5 * (x184 + x364);
+    let x363 = x354 - u5 * (x188 - x305) - ih11 * x346;
+    let x364 = u3 * x141;
+    let x365 = u5 * (x191 + x364);
     let x366 = ij31 * x346;
     let x367 = ij11 * x349;
     let x368 = x365 + x366 + x367;
-    let x369 = u5 * (x183 + u3 * x132);
+    let x369 = u5 * (x190 + u3 * x139);
     let x370 = ij33 * x346;
     let x371 = x357 + x369 + x370;
-    let x372 = x366 - u5 * (x184 - x312) - ij33 * x349;
-    let x373 = 2.0 * x40 + x41 + x43 - x47 + 2.0 * x49 - x110;
+    let x372 = x366 - u5 * (x191 - x312) - ij33 * x349;
+    let x373 = 2.0 * x40 + x41 + x43 - x48 + 2.0 * x57 - x117;
     let x374 = x0 * x373;
-    let x375 = x38 + 2.0 * x39 + 2.0 * x42 - x48 - x50 + x53;
+    let x375 = x38 + 2.0 * x39 + 2.0 * x42 - x47 - x58 + x61;
     let x376 = x1 * x375;
-    let x377 = x11 * x113 - x140 + x8 * x115 + x11 * x118 + x8 * x121
-        + mh * (x76 * x97 + x71.powi(2i32)) + mj * (x80 * x98 + x75.powi(2i32)) + x141
-        + x142 + x143 + mc * (x29 + x122) - x0 * x375 - x1 * x373 + me * (x315 + x316)
+    let x377 = x11 * x120 - x147 + x8 * x122 + x11 * x125 + x8 * x128
+        + mh * (x83 * x104 + x78.powi(2i32)) + mj * (x87 * x105 + x82.powi(2i32)) + x148
+        + x149 + x150 + mc * (x29 + x129) - x0 * x375 - x1 * x373 + me * (x315 + x316)
         + mf * (x317 + x318);
     let x378 = u5 * (x298 + u3 * (x39 + x330)) + u5 * (x335 + u3 * (x39 - x336))
         + u5 * (x340 + u3 * x343) + u5 * (x302 + u3 * (x42 + x361));
     let x379 = u5 * (x331 + u3 * (x40 - x332)) + u5 * (x299 + u3 * (x40 + x334))
-        + u5 * (x337 + u3 * (x49 - x339)) + u5 * (x301 + u3 * (x49 + x362));
-    let x380 = ie11 - ie22 + if11 - if22;
-    let x381 = x49 - x146 - x147 - x1 * x380;
-    let x382 = ie11 - ie22;
-    let x383 = u5 * if11;
-    let x384 = x46 - u5.powi(2i32) * ie31 + x320 * pr15 - x1 * pr92
-        + u3 * (x111 * pr29 - x112 * pr15);
-    let x385 = x321 * pr15 + u5.powi(2i32) * x382 - u5 * (x179 - x383)
+        + u5 * (x337 + u3 * (x57 - x339)) + u5 * (x301 + u3 * (x57 + x362));
+    let x380 = ie11 - ie22;
+    let x381 = u5 * if11;
+    let x382 = ie11 - ie22 + if11 - if22;
+    let x383 = x57 - x153 - x154 - x1 * x382;
+    let x384 = x56 - u5.powi(2i32) * ie31 + x320 * pr15 - x1 * pr92
+        + u3 * (x118 * pr29 - x119 * pr15);
+    let x385 = x321 * pr15 + u5.powi(2i32) * x380 - u5 * (x186 - x381)
         - x1.powi(2i32) * pr33;
-    let x386 = x174 - x175;
-    let x387 = u5.powi(2i32) * ih31 - u3 * (x174 - pr1 * pr94);
+    let x386 = x181 - x182;
+    let x387 = u5.powi(2i32) * ih31 - u3 * (x181 - pr1 * pr94);
     let x388 = pr1 * pr95;
-    let x389 = u3 * (x176 - x388);
-    let x390 = x149 - x389;
-    let x391 = x115 * pr1;
+    let x389 = u3 * (x183 - x388);
+    let x390 = x156 - x389;
+    let x391 = x122 * pr1;
     let pr93 = ih22 * x8.powi(2i32);
     let x392 = u3 * (x391 - u3 * pr93) + u5.powi(2i32) * (ih22 - ih33);
-    let x393 = x121 * pr1;
+    let x393 = x128 * pr1;
     let pr71 = u3 * ij22;
     let x394 = u3 * (x393 - x8.powi(2i32) * pr71);
     let x395 = ij22 - ij33;
     let x396 = u5.powi(2i32) * x395;
     let x397 = x394 + x396;
-    let x398 = x176 - x177;
+    let x398 = x183 - x184;
     let x399 = x279 * pr2;
-    let x400 = x52 + x114 + x119 + x120 - x151 - x152 - x399 - x282 * pr8;
+    let x400 = x60 + x121 + x126 + x127 - x158 - x159 - x399 - x282 * pr8;
     let x401 = x11 * x397;
     let x402 = x398 * pr1;
     let x403 = x8 * x390;
-    let x404 = x290 + x291 - u3.powi(2i32) * x75;
-    let x405 = x119 + x120 - x152 - l8 * pr19;
-    let x406 = x149 - u3 * (x177 - x388);
-    let x407 = x118 * pr4;
+    let x404 = x290 + x291 - u3.powi(2i32) * x82;
+    let x405 = x126 + x127 - x159 - l8 * pr19;
+    let x406 = x156 - u3 * (x184 - x388);
+    let x407 = x125 * pr4;
     let x408 = u3 * (x407 - x11.powi(2i32) * pr71);
     let x409 = u5.powi(2i32) * (ij11 - ij22);
     let x410 = x408 - x409;
-    let x411 = x116 + x117 - x153 - l7 * pr19;
+    let x411 = x123 + x124 - x160 - l7 * pr19;
     let x412 = x398 * pr4;
-    let x413 = x42 - x156 - x157 - x0 * x191;
-    let x414 = x119 + x120 + x75 * pr10;
+    let x413 = x42 - x0 * x49 - x163 - x164;
+    let x414 = x126 + x127 + x82 * pr10;
     let pr75 = u3 * x230;
-    let x415 = x85 * pr75;
-    let pr74 = u3 * x90;
+    let x415 = x92 * pr75;
+    let pr74 = u3 * x97;
     let x416 = x232 * pr74;
-    let x417 = x42 - x156 - x157 + x0 * x380;
-    let x418 = x45 + x117 - x127 - x133 + x153 + x159 - x257 * pr2 - x263 * pr8;
+    let x417 = x42 - x163 - x164 + x0 * x382;
+    let x418 = x45 + x124 - x134 - x140 + x160 + x166 - x257 * pr2 - x263 * pr8;
     let x419 = x8 * x397;
     let x420 = x11 * x390;
-    let x421 = g * x95;
-    let x422 = x272 + u3.powi(2i32) * x80;
+    let x421 = g * x102;
+    let x422 = x272 + u3.powi(2i32) * x87;
     let pr57 = l8 * mj;
-    let x423 = x117 - x133 + x153 - x263 * pr57;
+    let x423 = x124 - x140 + x160 - x263 * pr57;
     let pr56 = l7 * mj;
-    let x424 = x119 - x131 + x152 + x263 * pr56;
-    let x425 = x113 * pr4;
+    let x424 = x126 - x138 + x159 + x263 * pr56;
+    let x425 = x120 * pr4;
     let pr91 = x0 * x33;
-    let x426 = ie31 - me * (x83 * pr91 + x1 * x33 * x85) - (x0 * x88 + x1 * x90) * pr18;
-    let x427 = u3 * (x0 * x107 - u8 * x0);
-    let pr97 = x11 * x94;
+    let x426 = ie31 - me * (x90 * pr91 + x1 * x33 * x92) - (x0 * x95 + x1 * x97) * pr18;
+    let x427 = u3 * (x0 * x114 - u8 * x0);
+    let pr97 = x11 * x101;
     let pr96 = x8 * x263;
-    let x428 = ih31 + ij31 - mj * (x282 * pr97 + x94 * pr96)
+    let x428 = ih31 + ij31 - mj * (x282 * pr97 + x101 * pr96)
         - (x11 * x279 + x8 * x257) * pr2;
-    let x429 = ij31 - mj * (x102 * x282 + x103 * x263);
+    let x429 = ij31 - mj * (x109 * x282 + x110 * x263);
     let x430 = x11 * x282 + pr96;
     let x431 = ij33 - x430 * pr10;
-    let x432 = x45 + x117 - x127 - x133 + x153 + x159;
+    let x432 = x45 + x124 - x134 - x140 + x160 + x166;
     let x433 = ih22 - ih33 + ij22 - ij33;
     let x434 = u11d * x431;
     let x435 = ij31 - x430 * pr57;
-    let x436 = x117 - x133 + x153;
+    let x436 = x124 - x140 + x160;
     let x437 = u5 * x436;
     let x438 = ij11 - ij22 - x430 * pr56;
     let x439 = ij31 + (x8 * x282 - x11 * x263) * pr10;
-    let x440 = x119 - x131 + x152;
+    let x440 = x126 - x138 + x159;
     let x441 = u5 * x440;
     let x442 = (ie22 - if11 + if22) * pr15;
-    let x443 = g * x93;
+    let x443 = g * x100;
     let x444 = ih11 + ij11;
     let x445 = x11 * x292;
     let pr103 = x220 * pr5;
     let x446 = pr103;
-    let pr32 = u3.powi(2i32) * x94;
+    let pr32 = u3.powi(2i32) * x101;
     let x447 = x445 - pr32 + x446;
     let x448 = g * x8 + x11 * u1d;
     let x449 = l8 * x448;
     let x450 = u5d * x435;
     let x451 = l7 * x448;
     let x452 = u5d * x438;
-    let x453 = x445 + x446 - u3.powi(2i32) * x96;
+    let x453 = x445 + x446 - u3.powi(2i32) * x103;
     let x454 = x448 * pr0;
     let x455 = u5d * x431;
-    let x456 = x2 + x30 + x35 + x56 + x84 + x89;
-    let x457 = 2.0 * x2 + 2.0 * x89;
-    let x458 = 2.0 * x12 - 2.0 * x16 + 2.0 * x61;
-    let x459 = x288 + u3 * (2.0 * x12 - 2.0 * x68 + 2.0 * x69 + 2.0 * x72 + x74);
-    let x460 = 2.0 * rr - x3 - x31 - x34 + x57 + x82 + x87;
-    let x461 = 2.0 * rr - 2.0 * x3 + 2.0 * x87;
-    let x462 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x60;
+    let x456 = x2 + x30 + x35 + x64 + x91 + x96;
+    let x457 = 2.0 * x2 + 2.0 * x96;
+    let x458 = 2.0 * x12 - 2.0 * x16 + 2.0 * x68;
+    let x459 = x288 + u3 * (2.0 * x12 - 2.0 * x75 + 2.0 * x76 + 2.0 * x79 + x81);
+    let x460 = 2.0 * rr - x3 - x31 - x34 + x65 + x89 + x94;
+    let x461 = 2.0 * rr - 2.0 * x3 + 2.0 * x94;
+    let x462 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x50;
     let x463 = x271
-        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x66 - 2.0 * x67 - 2.0 * x77 - x79);
-    let x464 = x14 - 2.0 * x18 + x58 + x253;
-    let x465 = x15 + 2.0 * x19 + x59 + x255;
+        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x73 - 2.0 * x74 - 2.0 * x84 - x86);
+    let x464 = x14 - 2.0 * x18 + x66 + x253;
+    let x465 = x15 + 2.0 * x19 + x67 + x255;
     let x466 = x464 * pr13 - x465 * pr9;
-    let x467 = x216 - u5 * (2.0 * x62 - x63 - x215 - x259);
-    let x468 = x213 + u5 * (2.0 * x64 + x65 + x212 + x261);
+    let x467 = x216 - u5 * (2.0 * x69 - x70 - x215 - x259);
+    let x468 = x213 + u5 * (2.0 * x71 + x72 + x212 + x261);
     let x469 = x0 * x467 - x1 * x468;
-    let x470 = 2.0 * x163 + x200 * pr9;
-    let x471 = x166 + u5 * (2.0 * x2 + x89);
+    let x470 = 2.0 * x170 + x200 * pr9;
+    let x471 = x173 + u5 * (2.0 * x2 + x96);
     let pr20 = u5 * mc;
     let pr65 = x198 * pr20;
     let x472 = pr65;
     let x473 = mf * x471;
     let x474 = 2.0 * d5 + 2.0 * l8;
     let x475 = 2.0 * l8 + x37;
-    let x476 = x196 + x206 + x207 + x252 * pr5;
-    let x477 = x162 - x193 - u5 * x83;
-    let x478 = x165 - u5 * (2.0 * x3 - x87);
+    let x476 = x55 + x206 + x207 + x252 * pr5;
+    let x477 = x52 - x169 + u5 * x90;
+    let x478 = x171 - u5 * (2.0 * x3 - x94);
     let x479 = x210 + x218 + x219 + x258 * pr5;
     let x480 = x242 - x243 - x244 + x258 * pr7;
-    let pr84 = u5 * x85;
-    let x481 = x163 + x194 + pr84;
-    let x482 = x195 - x238 + x239 - x252 * pr7;
-    let x483 = x3 + x31 + x34 - x57 - x82 - x87;
-    let x484 = 2.0 * x3 - 2.0 * x87;
-    let x485 = x13 + x17 + x60 + x277 - x278;
-    let x486 = x271 + u3 * (x13 + x66 + x67 + x77 + x280 - x281);
+    let pr84 = u5 * x92;
+    let x481 = x53 + x170 + pr84;
+    let x482 = x54 - x238 + x239 - x252 * pr7;
+    let x483 = x3 + x31 + x34 - x65 - x89 - x94;
+    let x484 = 2.0 * x3 - 2.0 * x94;
+    let x485 = x13 + x17 + x50 + x277 - x278;
+    let x486 = x271 + u3 * (x13 + x73 + x74 + x84 + x280 - x281);
     let x487 = x6 + x7 + x4 * x203 + x5 * x204;
     let x488 = x9 - x10 - x4 * x204 + x5 * x203;
-    let x489 = x119 + x120 - x152;
+    let x489 = x126 + x127 - x159;
     let x490 = u5 * x489;
     let pr16 = u5 * x487;
     let x491 = ij11 * pr16;
     let pr17 = u5 * x488;
     let x492 = ij31 * pr17;
     let x493 = x490 - x491 + x492;
-    let x494 = x116 + x117 - x153;
+    let x494 = x123 + x124 - x160;
     let x495 = ij31 * pr16;
     let x496 = ij33 * pr17;
     let x497 = u5 * x494;
     let x498 = x495 - x496 + x497;
-    let x499 = u5 * (2.0 * x49 - x110 + x362);
-    let x500 = x52 + x114 - x151;
+    let x499 = u5 * (2.0 * x57 - x117 + x362);
+    let x500 = x60 + x121 - x158;
     let x501 = ih31 * pr17;
     let x502 = ih11 * pr16 - x501 - u5 * x500;
-    let x503 = x45 + x51 - x159;
+    let x503 = x45 + x59 - x166;
     let x504 = ih31 * pr16;
     let x505 = u5 * x503 + x504 - ih33 * pr17;
-    let x506 = u5 * (2.0 * x40 - x47 + x334) + x499;
-    let x507 = u5 * (2.0 * x42 - x50 + x361) + u5 * (2.0 * x39 - x48 + x330);
-    let x508 = x504 + u5 * (x45 - x127 + x159) + ih11 * pr17;
-    let x509 = x501 + ih33 * pr16 - u5 * (x44 - x52 - x151);
-    let x510 = u5 * (2.0 * x42 + x53 - x342);
+    let x506 = u5 * (2.0 * x40 - x48 + x334) + x499;
+    let x507 = u5 * (2.0 * x42 - x58 + x361) + u5 * (2.0 * x39 - x47 + x330);
+    let x508 = x504 + u5 * (x45 - x134 + x166) + ih11 * pr17;
+    let x509 = x501 + ih33 * pr16 - u5 * (x44 - x60 - x158);
+    let x510 = u5 * (2.0 * x42 + x61 - x342);
     let x511 = ij11 * pr17;
     let x512 = x437 + x495 + x511;
     let x513 = ij33 * pr16;
     let x514 = x441 + x492 + x513;
     let x515 = u5 * (x38 + 2.0 * x39 - x336) + x510;
-    let x516 = u5 * (2.0 * x40 + x41 - x332) + u5 * (x43 + 2.0 * x49 - x339);
-    let x517 = 2.0 * x109 - x344 - x345;
-    let x518 = 2.0 * x108 - x347 + x348;
-    let x519 = u3 * x503 + ih31 * x517 - ih33 * x518;
+    let x516 = u5 * (2.0 * x40 + x41 - x332) + u5 * (x43 + 2.0 * x57 - x339);
+    let x517 = 2.0 * x115 - x347 + x348;
+    let x518 = 2.0 * x116 - x344 - x345;
+    let x519 = u3 * x503 - ih33 * x517 + ih31 * x518;
     let x520 = u3 * x489;
-    let x521 = ij11 * x517;
-    let x522 = ij31 * x518;
+    let x521 = ij11 * x518;
+    let x522 = ij31 * x517;
     let x523 = x520 - x521 + x522;
-    let x524 = ih11 * x517;
-    let x525 = ih31 * x518;
-    let x526 = u3 * x500 - x524 + x525;
+    let x524 = ih31 * x517;
+    let x525 = ih11 * x518;
+    let x526 = u3 * x500 + x524 - x525;
     let x527 = u3 * x494;
-    let x528 = ij31 * x517;
-    let x529 = ij33 * x518;
+    let x528 = ij31 * x518;
+    let x529 = ij33 * x517;
     let x530 = x527 + x528 - x529;
     let x531 = u3 * (2.0 * x40 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x49 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x57 - x1 * (ie11 - ie22 - ie33));
     let x532 = u3 * (2.0 * x39 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x42 + x0 * (ie11 + ie22 - ie33));
-    let x533 = x179 - 2.0 * x383 - u5 * (ie11 - ie22 + ie33);
+    let x533 = x186 - 2.0 * x381 - u5 * (ie11 - ie22 + ie33);
     let x534 = ih11 - ih22 + ih33;
     let x535 = ij11 - ij22 + ij33;
     let pr87 = u5 * x535;
@@ -10167,13 +10170,13 @@ pub fn upright_jacobians(
     let x537 = pr105;
     let x538 = x535 * pr7;
     let x539 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x540 = x52 + x114 + x119 + x120 - x151 - x152;
+    let x540 = x60 + x121 + x126 + x127 - x158 - x159;
     let x541 = ih31 + ij31;
     let x542 = -pr87;
     let x543 = u3 * x322;
     let pr23 = u3 * u5;
-    let x544 = x90 * pr23;
-    let x545 = u5d * x90 + x267;
+    let x544 = x97 * pr23;
+    let x545 = u5d * x97 + x267;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -10418,70 +10421,70 @@ pub fn upright_jacobians(
     k_u[120usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr99 = u7d * x93;
+    let pr99 = u7d * x100;
     let pr40 = x27 * pr11;
-    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x95 - x209 * pr12 - u3d * x224
-        - u4d * x227 - 2.0 * (u5 * pr40) + x230 * pr3 - x232 * pr6
-        - mj * (x221 + x222 - u10d * x96 - pr62);
+    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x102 - x209 * pr12 - u3d * x224
+        - u4d * x227 - 2.0 * (u5 * pr40) - x230 * pr3 - x232 * pr6
+        - mj * (x221 + x222 - u10d * x103 - pr62);
     r_q[3usize] = -(u3d * x227 + 2.0 * x246 + x247 + x248 + x249 - x250);
-    r_q[4usize] = -(x274 - me * x266 + mf * x268 + mh * x270 + mj * x273 + mc * x251);
+    r_q[4usize] = -(x274 + mf * x268 + mh * x270 + mj * x273 + mc * x251 + me * x266);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x93 + x0 * pr99);
+    r_q[6usize] = -(u3d * x100 + x0 * pr99);
     r_q[7usize] = 0.0;
-    r_q[8usize] = u3d * x95 + u9d * x101 + mj * (u10d * x102 + x275);
+    r_q[8usize] = u3d * x102 + u9d * x108 + mj * (u10d * x109 + x275);
     r_q[9usize] = mj * (x275 + l8 * x276);
     r_q[10usize] = -(mj * (l7 * x276 - x8 * pr62));
     r_q[11usize] = 0.0;
     r_q[12usize] = 0.0;
     r_q[13usize] = -(lam_2 + lam_4 - u5d * x283 + mc * x284 + me * x285 + mf * x286
         - mh * x287 - mj * x292);
-    let pr81 = u3.powi(2i32) * x294;
     let pr77 = u3 * x296;
+    let pr81 = u3.powi(2i32) * x294;
     r_q[14usize] = -(u3.powi(2i32) * pr51 - x274 - mf * (x267 - x293)
-        + me * (x265 + pr81) - mh * (x269 - x295) - mj * (x272 + pr77)
-        - mc * (x192 - u3.powi(2i32) * x28));
+        - mh * (x269 - x295) - mj * (x272 + pr77) - mc * (x51 - u3.powi(2i32) * x28)
+        - me * (x265 - pr81));
     r_q[15usize] = -(2.0 * x246 + x247 + x248 + x249 - x250 - u3d * x297 - u4d * x224);
     r_q[16usize] = 0.0;
     let pr41 = x33 * pr3;
-    r_q[17usize] = -(u3 * (x167 + pr41));
+    r_q[17usize] = -(u3 * (x174 + pr41));
     r_q[18usize] = 0.0;
-    r_q[19usize] = u3 * (x168 + u3 * pr8);
+    r_q[19usize] = u3 * (x175 + u3 * pr8);
     r_q[20usize] = u3.powi(2i32) * pr57;
     r_q[21usize] = -(u3.powi(2i32) * pr56);
     r_q[22usize] = 0.0;
     r_q[23usize] = 0.0;
     r_q[24usize] = -(u1d * x224);
     let pr98 = u1d * x227;
-    r_q[25usize] = id22 * u6d + x46 + u3 * (x174 - x175 + x176 - x177 + x324 - x326)
+    r_q[25usize] = id22 * u6d + x56 + u3 * (x181 - x182 + x183 - x184 + x324 - x326)
         + x0 * x327 + x1 * x328 + mc * (x28 * x284 - x28 * pr78 + x27 * pr88)
-        + me * (x225 * x285 - x85 * pr36 - x85 * pr81)
+        + me * (x225 * x285 - x92 * pr81 + x92 * pr36)
         + mf * (x226 * x286 - x226 * pr80 + x231 * pr35) - x306 * pr4 + x314 * pr1 - pr98
-        + u5d * x319 - mh * (x71 * pr50 + x76 * x287 - x76 * pr48)
-        - mj * (x75 * pr25 + x80 * x292 + x75 * pr77) - lam_4 * x322 + x308 * pr1
+        + u5d * x319 - mh * (x78 * pr50 + x83 * x287 - x83 * pr48)
+        - mj * (x82 * pr25 + x87 * x292 + x82 * pr77) - lam_4 * x322 + x308 * pr1
         - x311 * pr4;
     let pr44 = u3 * x209;
     let pr31 = u3 * x241;
     let pr45 = u3 * x234;
-    r_q[26usize] = -(u9d * x144 - u10d * x145 - x0 * x378 - x1 * x379
+    r_q[26usize] = -(u9d * x151 - u10d * x152 - x0 * x378 - x1 * x379
         - (2.0 * (u5 * x27.powi(2i32)) - 2.0 * (u5 * x24.powi(2i32))) * pr11
-        - mh * (x97 * pr44 + x71 * pr31) - mj * (x98 * x223 - x75 * x245) + x11 * x352
+        - mh * (x104 * pr44 + x78 * pr31) - mj * (x105 * x223 - x82 * x245) + x11 * x352
         + x11 * x353 + x8 * x355 - u2d * x297 + u7d * x359 + u11d * x360
-        + me * (x85 * pr45 + x83 * pr75) + mf * (x236 * pr74 - x232 * pr43) + x11 * x368
+        + me * (x92 * pr45 - x90 * pr75) + mf * (x236 * pr74 - x232 * pr43) + x11 * x368
         + x8 * x371
         + u3d
-            * (x124 + x126 + x129 + x130 + x135 - 2.0 * x136 + 2.0 * (x97 * pr27)
-                + 2.0 * (x98 * pr22) - x137 - x138 - x139 + x374 - 2.0 * (x83 * pr21)
-                - 2.0 * (x88 * pr26) - x376) - x8 * x358 + lam_5 * x88 + x8 * x363
+            * (x131 + x133 + x136 + x137 + x142 - 2.0 * x143 + 2.0 * (x104 * pr27)
+                + 2.0 * (x105 * pr22) - x144 - x145 - x146 + x374 - 2.0 * (x90 * pr21)
+                - 2.0 * (x95 * pr26) - x376) - x8 * x358 + lam_5 * x95 + x8 * x363
         + x11 * x372 - u4d * x377);
     r_q[27usize] = 0.0;
-    let pr60 = u1d * x93;
-    let pr101 = lam_4 * x148;
+    let pr60 = u1d * x100;
+    let pr101 = lam_4 * x155;
     let pr79 = u3.powi(2i32) * x33;
-    r_q[28usize] = -(pr60 - pr101 - x1 * x384 - me * (x33 * x285 - x85 * pr79)
-        - pr18 * pr85 - u5d * x381 + x0 * x385);
+    r_q[28usize] = -(pr60 - pr101 - x1 * x384 - me * (x33 * x285 - x92 * pr79)
+        - pr18 * pr85 - u5d * x383 + x0 * x385);
     r_q[29usize] = 0.0;
-    r_q[30usize] = x150 + x386 * pr1 - mj * (x75 * pr32 - x94 * x292) + x11 * x392 + x401
-        + x402 - u5d * x400 + x8 * x387 + x403 + pr2 * pr86;
+    r_q[30usize] = x157 + x386 * pr1 - mj * (x82 * pr32 - x101 * x292) + x11 * x392
+        + x401 + x402 - u5d * x400 + x8 * x387 + x403 + pr2 * pr86;
     r_q[31usize] = x401 + x402 + x403 - u5d * x405 + mj * (l8 * x404 + l8 * u1d);
     r_q[32usize] = -(x412 - x8 * x410 - u5d * x411 - x11 * x406
         + mj * (l7 * x404 + l7 * u1d));
@@ -10490,24 +10493,24 @@ pub fn upright_jacobians(
     r_q[35usize] = -pr98;
     r_q[36usize] = -(u3
         * (u3 * rr.powi(2i32) * md + x225 * x294 * pr3 + x226.powi(2i32) * pr6
-            - x296 * pr28 + x28.powi(2i32) * pr11 + x76.powi(2i32) * pr12) + g * x227
+            - x296 * pr28 + x28.powi(2i32) * pr11 + x83.powi(2i32) * pr12) + g * x227
         + x0 * x328 + x306 * pr1 + x314 * pr4 - lam_1 * x322 + x311 * pr1 + x308 * pr4
         - x1 * x327);
-    r_q[37usize] = u9d * x154 + u10d * x155 - x160 - x0 * x379 - x8 * x352 + x11 * x371
+    r_q[37usize] = u9d * x161 + u10d * x162 - x167 - x0 * x379 - x8 * x352 + x11 * x371
         + u2d * x224
         + u4d
-            * (2.0 * (x28 * pr52) + x124 + x126 + x129 + x130 + x135 - x137 - x138 - x139
-                - 2.0 * (x76 * pr27) - 2.0 * (x80 * pr22) + x374 - x376
+            * (2.0 * (x28 * pr52) + x131 + x133 + x136 + x137 + x142 - x144 - x145 - x146
+                - 2.0 * (x83 * pr27) - 2.0 * (x87 * pr22) + x374 - x376
                 + 2.0 * (x225 * pr21) + 2.0 * (x226 * pr26)) - u7d * x413 + u11d * x414
-        - me * (x225 * pr45 + x415) - mf * (u3 * x226 * x236 - x416)
-        - mh * (x71 * pr44 + x76 * pr31) - mj * (x75 * x223 - x80 * x245) - x8 * x353
+        - me * (x225 * pr45 - x415) - mf * (u3 * x226 * x236 - x416)
+        - mh * (x78 * pr44 + x83 * pr31) - mj * (x82 * x223 - x87 * x245) - x8 * x353
         + x11 * x355 - x8 * x368 - x11 * x358 - x8 * x372 + x11 * x363 + u3d * x377
         + (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 + x1 * x378;
     r_q[38usize] = 0.0;
-    r_q[39usize] = -(x158 + x0 * x384 + me * (x225 * pr79 - x33 * pr36 + g * x33)
+    r_q[39usize] = -(x165 + x0 * x384 + me * (x225 * pr79 + x33 * pr36 + g * x33)
         + mf * (d3 * (x267 + x293) + d3 * g) + x1 * x385 - u5d * x417);
     r_q[40usize] = 0.0;
-    r_q[41usize] = -(x412 - (x269 + x295) * pr2 - mj * (x80 * pr32 + x94 * pr25)
+    r_q[41usize] = -(x412 - (x269 + x295) * pr2 - mj * (x87 * pr32 + x101 * pr25)
         - x8 * x392 + x386 * pr4 - x419 + u5d * x418 + x11 * x387 + x420 - x421);
     r_q[42usize] = -(x412 - x419 + x420 + u5d * x423 - mj * (l8 * x422 + g * l8));
     r_q[43usize] = -(x402 + mj * (l7 * x422 + g * l7) + x11 * x410 + u5d * x424
@@ -10515,23 +10518,23 @@ pub fn upright_jacobians(
     r_q[44usize] = 0.0;
     r_q[45usize] = 0.0;
     r_q[46usize] = u2d * x283;
-    r_q[47usize] = -(x160 - u2d * x264 - u3d * x319 + me * (x415 + x83 * pr45)
-        + mh * (x279 * pr31 - x257 * pr44) - mf * (x416 - x236 * pr43)
+    r_q[47usize] = -(x167 - u2d * x264 - u3d * x319 + mh * (x279 * pr31 - x257 * pr44)
+        - me * (x415 - x90 * pr45) - mf * (x416 - x236 * pr43)
         - mj * (x223 * x263 + x245 * x282));
-    r_q[48usize] = lam_4 * x90
+    r_q[48usize] = lam_4 * x97
         - u3
-            * (x125 * pr1 - x128 * pr4 - x134 * pr4 - x132 * pr1 - x391 - x393 - x407
+            * (x132 * pr1 - x135 * pr4 - x141 * pr4 - x139 * pr1 - x391 - x393 - x407
                 + x0 * (x298 + x302 + x335 + x340) + x1 * (x299 + x301 + x331 + x337)
                 - x425)
         + mc
             * (x24 * x284 - u5.powi(2i32) * x24.powi(2i32) - x27 * x251
                 + u5.powi(2i32) * x27.powi(2i32))
-        + me * (x83 * x266 + x85 * x285 - x83 * pr36 - x233 * pr84)
-        + mf * (x90 * x286 - x235 * pr35 - x88 * x268 + x231 * pr49) - u1d * x264
+        + me * (x92 * x285 - x233 * pr84 - x90 * x266 + x90 * pr36)
+        + mf * (x97 * x286 - x235 * pr35 - x95 * x268 + x231 * pr49) - u1d * x264
         + mh * (x279 * pr50 - x270 * x279 - x257 * pr48)
-        + mj * (x282 * pr25 - x273 * x282 - x263 * pr76) + lam_1 * x88 + g * x283;
+        + mj * (x282 * pr25 - x273 * x282 - x263 * pr76) + lam_1 * x95 + g * x283;
     r_q[49usize] = 0.0;
-    r_q[50usize] = -(if22 * (x107 * pr29 - x427) - u4d * x417 - u7d * x426 - u3d * x381);
+    r_q[50usize] = -(if22 * (x114 * pr29 - x427) - u4d * x417 - u7d * x426 - u3d * x383);
     r_q[51usize] = 0.0;
     r_q[52usize] = x351 + x366 + x349 * x433 - u9d * x428 - u10d * x429 - x434
         - u3d * x400 - u4d * x418 - x432 * pr23;
@@ -10553,15 +10556,15 @@ pub fn upright_jacobians(
     r_q[66usize] = 0.0;
     r_q[67usize] = 0.0;
     r_q[68usize] = -pr60;
-    r_q[69usize] = -(x158 + u3 * (x301 + x442 + x294 * pr41 + x226 * pr38) + x443);
-    r_q[70usize] = x161 + x123 * pr23 - x234 * pr41 - x236 * pr38 - u3d * x359
-        - u4d * x413 - u3 * (x169 - u5 * x343);
+    r_q[69usize] = -(x165 + u3 * (x301 + x442 + x294 * pr41 + x226 * pr38) + x443);
+    r_q[70usize] = x168 + x130 * pr23 - x234 * pr41 - x236 * pr38 - u3d * x359
+        - u4d * x413 - u3 * (x176 - u5 * x343);
     r_q[71usize] = 0.0;
     r_q[72usize] = -(x1 * (x443 + u3 * (x301 + x442))
-        - me * (x285 * pr91 - u3.powi(2i32) * x33.powi(2i32) + x33 * x228 * pr9)
+        - me * (x285 * pr91 - u3.powi(2i32) * x33.powi(2i32) - x33 * x228 * pr9)
         - u5d * x426 - x0 * pr101 + x0 * pr60 + x1 * pr100
         + (u3.powi(2i32) * d3 - x0 * x286 + x231 * pr9) * pr18
-        - u5 * (x179 - u5 * x382 - x383));
+        - u5 * (x186 - u5 * x380 - x381));
     r_q[73usize] = 0.0;
     r_q[74usize] = 0.0;
     r_q[75usize] = 0.0;
@@ -10572,55 +10575,55 @@ pub fn upright_jacobians(
     r_q[80usize] = if22 * u3d;
     r_q[81usize] = 0.0;
     r_q[82usize] = 0.0;
-    r_q[83usize] = -(x161 + if22 * (x0 * u4d - x427 - x1 * u3d));
+    r_q[83usize] = -(x168 + if22 * (x0 * u4d - x427 - x1 * u3d));
     r_q[84usize] = 0.0;
     r_q[85usize] = 0.0;
     r_q[86usize] = 0.0;
     r_q[87usize] = 0.0;
     r_q[88usize] = 0.0;
     r_q[89usize] = 0.0;
-    r_q[90usize] = x150;
+    r_q[90usize] = x157;
     r_q[91usize] = x421
         + u3
-            * (x305 + x309 - u3 * (x151 + x152) - x296 * pr8 + x76 * pr46
-                + (x44 - x52 - x119 + x131) * pr24);
-    r_q[92usize] = -(u3d * x144 - u4d * x154 + x351 + x366
-        + u5 * (x350 + x364 + u3 * (x153 + x159)) + x349 * x444 - pr2 * pr31
+            * (x305 + x309 - u3 * (x158 + x159) - x296 * pr8 + x83 * pr46
+                + (x44 - x60 - x126 + x138) * pr24);
+    r_q[92usize] = -(u3d * x151 - u4d * x161 + x351 + x366
+        + u5 * (x350 + x364 + u3 * (x160 + x166)) + x349 * x444 - pr2 * pr31
         + x245 * pr8);
     r_q[93usize] = 0.0;
     r_q[94usize] = 0.0;
     r_q[95usize] = 0.0;
-    r_q[96usize] = d5.powi(2i32) * k9 * stiffness_factor + u1d * x101
+    r_q[96usize] = d5.powi(2i32) * k9 * stiffness_factor + u1d * x108
         + u3 * (x391 + x393 - u3 * (pr93 + ij22 * x8.powi(2i32))) + u5.powi(2i32) * x433
         + g * (x8 * pr2 + x8 * pr8) - u5d * x428
-        + mj * (x292 * pr97 - u3.powi(2i32) * x94.powi(2i32) + x94 * pr103)
+        + mj * (x292 * pr97 - u3.powi(2i32) * x101.powi(2i32) + x101 * pr103)
         - (u3.powi(2i32) * l6 - x11 * x287 - x208 * pr5) * pr2;
     r_q[97usize] = x394 + x396 + mj * (l8 * x447 + x449) - x450;
-    r_q[98usize] = x149 - x389 - mj * (l7 * x447 + x451) + x452;
+    r_q[98usize] = x156 - x389 - mj * (l7 * x447 + x451) + x452;
     r_q[99usize] = 0.0;
     r_q[100usize] = 0.0;
     r_q[101usize] = u1d * pr14;
-    r_q[102usize] = g * pr14 - u3 * (x183 - x309 + x310 + x296 * pr14);
-    r_q[103usize] = u4d * x155 + u3d * x145 - x365 - x366 - x367 - x245 * pr14;
+    r_q[102usize] = g * pr14 - u3 * (x190 - x309 + x310 + x296 * pr14);
+    r_q[103usize] = u4d * x162 + u3d * x152 - x365 - x366 - x367 - x245 * pr14;
     r_q[104usize] = 0.0;
     r_q[105usize] = 0.0;
     r_q[106usize] = 0.0;
     r_q[107usize] = x394 + x396
-        + mj * (x102 * x292 + x103 * pr25 - x96 * pr32 + g * x103 + u1d * x102)
+        + mj * (x109 * x292 + x110 * pr25 - x103 * pr32 + g * x110 + u1d * x109)
         - u5d * x429;
     r_q[108usize] = k10 * stiffness_factor + x394 + x396 - x450
         + mj * (x449 + l8 * x453);
-    r_q[109usize] = x149 - x389 + x452 - mj * (x451 + l7 * x453);
+    r_q[109usize] = x156 - x389 + x452 - mj * (x451 + l7 * x453);
     r_q[110usize] = 0.0;
     r_q[111usize] = 0.0;
     r_q[112usize] = u1d * pr10;
-    r_q[113usize] = u3 * (x184 - x312 + x313 - x296 * pr10) + g * pr10;
+    r_q[113usize] = u3 * (x191 - x312 + x313 - x296 * pr10) + g * pr10;
     r_q[114usize] = -(x357 + x369 + x370 + u3d * x360 - u4d * x414 + x245 * pr10);
     r_q[115usize] = 0.0;
     r_q[116usize] = 0.0;
     r_q[117usize] = 0.0;
-    r_q[118usize] = x149 - x389 - x455 + mj * (x447 * pr0 + x454);
-    r_q[119usize] = x149 - x389 - x455
+    r_q[118usize] = x156 - x389 - x455 + mj * (x447 * pr0 + x454);
+    r_q[119usize] = x156 - x389 - x455
         + mj * (x454 - (u3.powi(2i32) * l8 - x445 - x446) * pr0);
     r_q[120usize] = k11 * stiffness_factor + x408 - x409
         + mj
@@ -10634,16 +10637,16 @@ pub fn upright_jacobians(
         + x462 * pr12);
     r_u[4usize] = -(x472 - mh * x466 - mj * x469 + me * x470 + x473);
     r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x167 + x201 * pr3);
+    r_u[6usize] = -(2.0 * x174 + x201 * pr3);
     r_u[7usize] = 0.0;
     let pr42 = u3 * mj;
-    r_u[8usize] = 2.0 * x168 + x474 * pr42;
+    r_u[8usize] = 2.0 * x175 + x474 * pr42;
     r_u[9usize] = x475 * pr42;
     r_u[10usize] = -(x202 * pr42);
     r_u[11usize] = 0.0;
     r_u[12usize] = 0.0;
     let pr64 = x197 * pr20;
-    r_u[13usize] = pr64 + mj * x479 + mh * x476 - me * x477 - mf * x478;
+    r_u[13usize] = pr64 + me * x477 + mj * x479 + mh * x476 - mf * x478;
     r_u[14usize] = x472 + x473 + me * x481 + mh * x482 - mj * x480;
     let pr68 = x485 * pr12;
     let pr66 = x483 * pr3;
@@ -10657,13 +10660,13 @@ pub fn upright_jacobians(
     r_u[21usize] = 0.0;
     r_u[22usize] = 0.0;
     r_u[23usize] = 0.0;
-    r_u[24usize] = x1 * x507 + x24 * pr64 + x11 * x493 - x479 * pr22 - x11 * x502
-        - x8 * x505 - x477 * pr21 - x478 * pr26 - x476 * pr27 - x8 * x498 - x0 * x506;
-    r_u[25usize] = x179 + x180 + x24 * pr65 + x481 * pr21 + x471 * pr26 + x11 * x508
+    r_u[24usize] = x1 * x507 + x24 * pr64 + x477 * pr21 + x11 * x493 - x479 * pr22
+        - x11 * x502 - x8 * x505 - x478 * pr26 - x476 * pr27 - x8 * x498 - x0 * x506;
+    r_u[25usize] = x186 + x187 + x24 * pr65 + x481 * pr21 + x471 * pr26 + x11 * x508
         + x8 * x509 - x482 * pr27 + x11 * x512 + x8 * x514 + x480 * pr22 - x1 * x516
         - x0 * x515;
-    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x531 - x71 * pr68 - x486 * pr22 - x8 * x519
-        + x11 * x523 + x11 * x526 - x8 * x530 + x85 * pr66 + x90 * pr67 + x1 * x532;
+    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x531 - x78 * pr68 - x486 * pr22 - x8 * x519
+        + x11 * x523 + x11 * x526 - x8 * x530 + x92 * pr66 + x97 * pr67 + x1 * x532;
     r_u[27usize] = 0.0;
     r_u[28usize] = x1 * x533;
     r_u[29usize] = 0.0;
@@ -10672,12 +10675,12 @@ pub fn upright_jacobians(
     r_u[32usize] = x538;
     r_u[33usize] = 0.0;
     r_u[34usize] = 0.0;
-    r_u[35usize] = -(x179 + x180 + x0 * x507 + x1 * x506 - x11 * x505 - x8 * x493
-        - x28 * pr64 - x479 * pr28 + x8 * x502 - x476 * pr58 + x477 * pr53 + x478 * pr54
+    r_u[35usize] = -(x186 + x187 + x0 * x507 + x1 * x506 - x11 * x505 - x8 * x493
+        - x28 * pr64 - x477 * pr53 - x479 * pr28 + x8 * x502 - x476 * pr58 + x478 * pr54
         - x11 * x498);
     r_u[36usize] = x28 * pr65 + x0 * x516 + x8 * x508 - x11 * x514 + x481 * pr53
         + x471 * pr54 + x482 * pr58 - x11 * x509 + x8 * x512 - x480 * pr28 - x1 * x515;
-    r_u[37usize] = x8 * x523 + x11 * x530 + x76 * pr68 + x486 * pr28 + x8 * x526
+    r_u[37usize] = x8 * x523 + x11 * x530 + x83 * pr68 + x486 * pr28 + x8 * x526
         + x11 * x519 + x225 * pr66 + x226 * pr67 - x1 * x531 - x0 * x532
         - u3 * (id22 + if22 - 2.0 * (x28 * pr89));
     let pr69 = u3 * id22;
@@ -10690,35 +10693,35 @@ pub fn upright_jacobians(
     r_u[43usize] = x537;
     r_u[44usize] = 0.0;
     r_u[45usize] = 0.0;
-    let pr63 = x83 * pr3;
-    let pr102 = x88 * pr6;
+    let pr63 = x90 * pr3;
+    let pr102 = x95 * pr6;
     let pr104 = x279 * pr12;
-    r_u[46usize] = x174 - x175 + x176 - x177 + x324 - x326
+    r_u[46usize] = x181 - x182 + x183 - x184 + x324 - x326
         + u3
-            * (x124 + x130 - 2.0 * x136 - x137 - x139 + x0 * (x40 - x47 + x49 - x110)
-                - x1 * (x39 + x42 - x48 - x50)) - x456 * pr63 - x457 * pr102
+            * (x131 + x137 - 2.0 * x143 - x144 - x146 + x0 * (x40 - x48 + x57 - x117)
+                - x1 * (x39 + x42 - x47 - x58)) - x456 * pr63 - x457 * pr102
         + x458 * pr104 + x459 * pr19;
     r_u[47usize] = -(x391 + x393 + x407 + x425
         - u3
-            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x140 - x141 - x142 - x143
-                + x0 * (x38 + x39 + x42 + x53) + x1 * (x40 + x41 + x43 + x49))
+            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x147 - x148 - x149 - x150
+                + x0 * (x38 + x39 + x42 + x61) + x1 * (x40 + x41 + x43 + x57))
         - x0 * x325 - x1 * x323 + x460 * pr63 + x461 * pr102 - x463 * pr19 + x199 * pr40
         + x462 * pr104);
-    r_u[48usize] = -(me * (x83 * x470 + x85 * (2.0 * x162 - x200 * pr13))
-        + mf * (x88 * x471 + x90 * x478)
+    r_u[48usize] = -(me * (x90 * x470 + x92 * (2.0 * x169 - x200 * pr13))
+        + mf * (x95 * x471 + x97 * x478)
         - mh * (x279 * x466 + x257 * (x464 * pr9 + x465 * pr13))
         - mj * (x282 * x469 + x263 * (x1 * x467 + x0 * x468))
         - mc * (x197 * pr34 - u5 * x27 * x198));
     r_u[49usize] = 0.0;
-    r_u[50usize] = u3 * (2.0 * x49 - 2.0 * x147 - x539) - x201 * pr63;
+    r_u[50usize] = u3 * (2.0 * x57 - 2.0 * x154 - x539) - x201 * pr63;
     r_u[51usize] = 0.0;
     let pr47 = u3 * pr19;
     r_u[52usize] = x474 * pr47
         + u3
-            * (x44 - 2.0 * x52 - x114 - 2.0 * x119 - x120 + x131 + x151 + x152
+            * (x44 - 2.0 * x60 - x121 - 2.0 * x126 - x127 + x138 + x158 + x159
                 + 2.0 * x399);
-    r_u[53usize] = -(u3 * (2.0 * x119 + x120 - x131 - x152) - x475 * pr47);
-    r_u[54usize] = u3 * (x116 + 2.0 * x117 - x133 - x153) - x202 * pr47;
+    r_u[53usize] = -(u3 * (2.0 * x126 + x127 - x138 - x159) - x475 * pr47);
+    r_u[54usize] = u3 * (x123 + 2.0 * x124 - x140 - x160) - x202 * pr47;
     r_u[55usize] = 0.0;
     r_u[56usize] = 0.0;
     r_u[57usize] = 0.0;
@@ -10732,9 +10735,9 @@ pub fn upright_jacobians(
     r_u[65usize] = 0.0;
     r_u[66usize] = 0.0;
     r_u[67usize] = 0.0;
-    r_u[68usize] = -(x1 * pr55 + x499 + x477 * pr39 + x478 * pr18);
-    r_u[69usize] = x169 - x510 + x481 * pr39 + x471 * pr18;
-    r_u[70usize] = -(u3 * (2.0 * x49 - x539) - x483 * pr41 - x484 * pr38);
+    r_u[68usize] = -(x1 * pr55 + x499 - x477 * pr39 + x478 * pr18);
+    r_u[69usize] = x176 - x510 + x481 * pr39 + x471 * pr18;
+    r_u[70usize] = -(u3 * (2.0 * x57 - x539) - x483 * pr41 - x484 * pr38);
     r_u[71usize] = 0.0;
     r_u[72usize] = 0.0;
     let pr90 = if22 * pr15;
@@ -10757,7 +10760,7 @@ pub fn upright_jacobians(
     r_u[89usize] = 0.0;
     r_u[90usize] = -(x444 * pr16 + x479 * pr8 + x476 * pr2 - x541 * pr17 - u5 * x540);
     r_u[91usize] = u5 * x432 + x541 * pr16 + x444 * pr17 - x482 * pr2 + x480 * pr8;
-    r_u[92usize] = -(x521 - x522 + x524 - x525 - u3 * x540 + x485 * pr46 + x486 * pr8);
+    r_u[92usize] = -(x521 - x522 - x524 + x525 - u3 * x540 + x485 * pr46 + x486 * pr8);
     r_u[93usize] = 0.0;
     r_u[94usize] = 0.0;
     r_u[95usize] = 0.0;
@@ -10876,7 +10879,7 @@ pub fn upright_jacobians(
     g_q[21usize] = 0.0;
     g_q[22usize] = 0.0;
     g_q[23usize] = 0.0;
-    g_q[24usize] = x185;
+    g_q[24usize] = x192;
     g_q[25usize] = 0.0;
     g_q[26usize] = 0.0;
     g_q[27usize] = 0.0;
@@ -10891,16 +10894,16 @@ pub fn upright_jacobians(
     g_q[36usize] = x543;
     g_q[37usize] = -pr35;
     g_q[38usize] = 0.0;
-    g_q[39usize] = x187;
+    g_q[39usize] = x194;
     g_q[40usize] = 0.0;
     g_q[41usize] = 0.0;
     g_q[42usize] = 0.0;
     g_q[43usize] = 0.0;
     g_q[44usize] = 0.0;
     g_q[45usize] = 0.0;
-    g_q[46usize] = x185;
-    g_q[47usize] = x186;
-    g_q[48usize] = x164;
+    g_q[46usize] = x192;
+    g_q[47usize] = x193;
+    g_q[48usize] = x172;
     g_q[49usize] = 0.0;
     g_q[50usize] = u8 * pr37;
     g_q[51usize] = 0.0;
@@ -10910,18 +10913,18 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr61 = u7d * x148;
+    let pr61 = u7d * x155;
     c_q[3usize] = pr61 - u4d * x322;
-    c_q[4usize] = u5.powi(2i32) * x90 - u5d * x88;
+    c_q[4usize] = u5.powi(2i32) * x97 - u5d * x95;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x148 + x1 * pr61;
+    c_q[6usize] = u4d * x155 + x1 * pr61;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
     c_q[10usize] = 0.0;
     c_q[11usize] = 0.0;
     c_q[12usize] = 0.0;
-    c_q[13usize] = x188;
+    c_q[13usize] = x195;
     c_q[14usize] = 0.0;
     c_q[15usize] = 0.0;
     c_q[16usize] = 0.0;
@@ -10932,7 +10935,7 @@ pub fn upright_jacobians(
     c_q[21usize] = 0.0;
     c_q[22usize] = 0.0;
     c_q[23usize] = 0.0;
-    c_q[24usize] = x189;
+    c_q[24usize] = x196;
     c_q[25usize] = 0.0;
     c_q[26usize] = 0.0;
     c_q[27usize] = 0.0;
@@ -10943,20 +10946,20 @@ pub fn upright_jacobians(
     c_q[32usize] = 0.0;
     c_q[33usize] = 0.0;
     c_q[34usize] = 0.0;
-    c_q[35usize] = x188;
+    c_q[35usize] = x195;
     c_q[36usize] = -(x544 - u3d * x322);
     c_q[37usize] = -x545;
     c_q[38usize] = 0.0;
-    c_q[39usize] = -(u3d * x148 - u3 * rf * pr13 + x0 * pr61);
+    c_q[39usize] = -(u3d * x155 - u3 * rf * pr13 + x0 * pr61);
     c_q[40usize] = 0.0;
     c_q[41usize] = 0.0;
     c_q[42usize] = 0.0;
     c_q[43usize] = 0.0;
     c_q[44usize] = 0.0;
     c_q[45usize] = 0.0;
-    c_q[46usize] = x189;
+    c_q[46usize] = x196;
     c_q[47usize] = x545;
-    c_q[48usize] = -(u7d * pr37 + x544 - u4d * x90 - u3d * x88);
+    c_q[48usize] = -(u7d * pr37 + x544 - u4d * x97 - u3d * x95);
     c_q[49usize] = 0.0;
     c_q[50usize] = rf * (x0 * u8d - u8 * pr9);
     c_q[51usize] = 0.0;
@@ -10985,9 +10988,9 @@ pub fn upright_jacobians(
     c_u[19usize] = 0.0;
     c_u[20usize] = 0.0;
     c_u[21usize] = 0.0;
-    c_u[22usize] = x178;
+    c_u[22usize] = x185;
     c_u[23usize] = 0.0;
-    c_u[24usize] = x185;
+    c_u[24usize] = x192;
     c_u[25usize] = 0.0;
     c_u[26usize] = 0.0;
     c_u[27usize] = 0.0;
@@ -11002,16 +11005,16 @@ pub fn upright_jacobians(
     c_u[36usize] = x543;
     c_u[37usize] = -x471;
     c_u[38usize] = 0.0;
-    c_u[39usize] = x187;
+    c_u[39usize] = x194;
     c_u[40usize] = 0.0;
     c_u[41usize] = 0.0;
     c_u[42usize] = 0.0;
     c_u[43usize] = 0.0;
-    c_u[44usize] = x178;
+    c_u[44usize] = x185;
     c_u[45usize] = 0.0;
     c_u[46usize] = -(u1 - x229);
     c_u[47usize] = x471;
-    c_u[48usize] = x164;
+    c_u[48usize] = x172;
     c_u[49usize] = 0.0;
     c_u[50usize] = -((u5 - u8) * pr37);
     c_u[51usize] = 0.0;
@@ -11019,104 +11022,1010 @@ pub fn upright_jacobians(
     c_u[53usize] = 0.0;
     c_u[54usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 720 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 3811 operations.
 #[inline(never)]
-pub fn constrained_accelerations(
-    m: &[f64; NU * NU],
-    f: &[f64; NU],
-    b: &[f64; NC * NU],
-    bias: &[f64; NC],
+pub fn state_accelerations(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    r: &[f64; NR],
+    p: &[f64; NP],
     acc: &mut [f64; 11usize],
     pivots: &mut [f64; 17usize],
+    b: &mut [f64; 55usize],
 ) {
-    let m_0_0_ = m[0usize];
-    let m_0_2_ = m[2usize];
-    let m_0_3_ = m[3usize];
-    let m_0_4_ = m[4usize];
-    let m_0_6_ = m[6usize];
-    let m_0_8_ = m[8usize];
-    let m_0_9_ = m[9usize];
-    let m_0_10_ = m[10usize];
-    let m_1_1_ = m[12usize];
-    let m_1_2_ = m[13usize];
-    let m_1_3_ = m[14usize];
-    let m_1_4_ = m[15usize];
-    let m_1_6_ = m[17usize];
-    let m_1_8_ = m[19usize];
-    let m_1_9_ = m[20usize];
-    let m_1_10_ = m[21usize];
-    let m_2_2_ = m[24usize];
-    let m_2_3_ = m[25usize];
-    let m_2_4_ = m[26usize];
-    let m_2_5_ = m[27usize];
-    let m_2_6_ = m[28usize];
-    let m_2_7_ = m[29usize];
-    let m_2_8_ = m[30usize];
-    let m_2_9_ = m[31usize];
-    let m_2_10_ = m[32usize];
-    let m_3_3_ = m[36usize];
-    let m_3_4_ = m[37usize];
-    let m_3_6_ = m[39usize];
-    let m_3_7_ = m[40usize];
-    let m_3_8_ = m[41usize];
-    let m_3_9_ = m[42usize];
-    let m_3_10_ = m[43usize];
-    let m_4_4_ = m[48usize];
-    let m_4_5_ = m[49usize];
-    let m_4_6_ = m[50usize];
-    let m_4_7_ = m[51usize];
-    let m_4_8_ = m[52usize];
-    let m_4_9_ = m[53usize];
-    let m_4_10_ = m[54usize];
-    let m_5_5_ = m[60usize];
-    let m_6_6_ = m[72usize];
-    let m_7_7_ = m[84usize];
-    let m_8_8_ = m[96usize];
-    let m_8_9_ = m[97usize];
-    let m_8_10_ = m[98usize];
-    let m_9_9_ = m[108usize];
-    let m_9_10_ = m[109usize];
-    let m_10_10_ = m[120usize];
-    let f_0_ = f[0usize];
-    let f_1_ = f[1usize];
-    let f_2_ = f[2usize];
-    let f_3_ = f[3usize];
-    let f_4_ = f[4usize];
-    let f_5_ = f[5usize];
-    let f_6_ = f[6usize];
-    let f_7_ = f[7usize];
-    let f_8_ = f[8usize];
-    let f_9_ = f[9usize];
-    let f_10_ = f[10usize];
-    let b_0_3_ = b[3usize];
-    let b_0_4_ = b[4usize];
-    let b_0_6_ = b[6usize];
-    let b_1_0_ = b[11usize];
-    let b_1_1_ = b[12usize];
-    let b_1_4_ = b[15usize];
-    let b_1_5_ = b[16usize];
-    let b_2_0_ = b[22usize];
-    let b_2_1_ = b[23usize];
-    let b_3_0_ = b[33usize];
-    let b_3_1_ = b[34usize];
-    let b_3_2_ = b[35usize];
-    let b_3_4_ = b[37usize];
-    let b_3_6_ = b[39usize];
-    let b_3_7_ = b[40usize];
-    let b_4_0_ = b[44usize];
-    let b_4_1_ = b[45usize];
-    let b_4_2_ = b[46usize];
-    let b_4_3_ = b[47usize];
-    let b_4_4_ = b[48usize];
-    let b_4_6_ = b[50usize];
-    let b_4_7_ = b[51usize];
-    let b_0_ = bias[0usize];
-    let b_1_ = bias[1usize];
-    let b_2_ = bias[2usize];
-    let b_3_ = bias[3usize];
-    let b_4_ = bias[4usize];
-    let x0 = 1.0 / b_0_4_;
-    let elimination_0 = x0;
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let q3 = q[2usize];
+    let u3 = u[2usize];
+    let q4 = q[3usize];
+    let u4 = u[3usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let q7 = q[6usize];
+    let u7 = u[6usize];
+    let u8 = u[7usize];
+    let t4 = r[0usize];
+    let t6 = r[1usize];
+    let t7 = r[2usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let q9 = q[8usize];
+    let u9 = u[8usize];
+    let q10 = q[9usize];
+    let u10 = u[9usize];
+    let q11 = q[10usize];
+    let u11 = u[10usize];
+    let lam_ = p[26usize];
+    let d4 = p[27usize];
+    let d5 = p[28usize];
+    let l5 = p[29usize];
+    let l6 = p[30usize];
+    let l7 = p[31usize];
+    let l8 = p[32usize];
+    let mh = p[33usize];
+    let mj = p[34usize];
+    let ih11 = p[35usize];
+    let ih22 = p[36usize];
+    let ih33 = p[37usize];
+    let ih31 = p[38usize];
+    let ij11 = p[39usize];
+    let ij22 = p[40usize];
+    let ij33 = p[41usize];
+    let ij31 = p[42usize];
+    let k9 = p[43usize];
+    let c9 = p[44usize];
+    let k10 = p[45usize];
+    let c10 = p[46usize];
+    let k11 = p[47usize];
+    let c11 = p[48usize];
+    let stiffness_factor = p[49usize];
+    let damping_factor = p[50usize];
+    let bfr01 = p[51usize];
+    let t9 = r[3usize];
+    let t10 = r[4usize];
+    let t11 = r[5usize];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = -x1;
+    let x3 = q4.cos();
+    let x4 = q4.sin();
+    let x5 = q5.cos();
+    let x6 = q5.sin();
+    let x7 = q7.cos();
+    let x8 = q7.sin();
+    let pr24 = x3 * x8;
+    let pr25 = x4 * x6;
+    let x9 = pr24 + x7 * pr25;
+    let pr103 = x4 * x8;
+    let pr12 = x3 * x7;
+    let x10 = pr103 - x6 * pr12;
+    let x11 = pr12 - x8 * pr25;
+    let pr102 = x4 * x7;
+    let x12 = pr102 + x6 * pr24;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
+    let ir0 = 1.0 / r0;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let pr11 = d3 * x8;
+    let x19 = pr11;
+    let x20 = d3 * x7;
+    let x21 = lam_.cos();
+    let x22 = lam_.sin();
+    let x23 = q9.cos();
+    let x24 = q9.sin();
+    let x25 = q10.cos();
+    let x26 = q10.sin();
+    let x27 = q11.cos();
+    let x28 = q11.sin();
+    let x29 = x5 * x21 + x6 * x22;
+    let x30 = x5 * x22 - x6 * x21;
+    let pr122 = d4 * x30;
+    let x31 = pr122;
+    let x32 = d4 * x29;
+    let x33 = x23 * x26 + x24 * x25;
+    let x34 = x23 * x25 - x24 * x26;
+    let pr40 = x21 * x34;
+    let pr41 = x22 * x34;
+    let x35 = x6 * pr40 - x5 * pr41;
+    let x36 = x6 * pr41 + x5 * pr40;
+    let x37 = x3 * x33 + x4 * x36;
+    let x38 = x3 * x36 - x4 * x33;
+    let x39 = l8 * x37;
+    let x40 = l8 * x33;
+    let pr14 = l7 * x28;
+    let x41 = x25 * pr14 - l8 * x26;
+    let x42 = x26 * pr14;
+    let x43 = l8 * x25;
+    let x44 = l5 * x30;
+    let x45 = l5 * x21;
+    let pr69 = l6 * x23;
+    let x46 = x22 * pr69;
+    let x47 = l5 * x22;
+    let x48 = x21 * pr69;
+    let x49 = d5 - l6;
+    let pr68 = d5 * x23;
+    let x50 = pr68;
+    let x51 = u1 * x0;
+    let x52 = u2 * x1;
+    let x53 = u2 * x0;
+    let x54 = u1 * x1;
+    let pr1 = u5 * x5;
+    let x55 = d2 * pr1;
+    let pr87 = u7 * x5;
+    let x56 = pr11 * pr87;
+    let pr54 = rf * x12;
+    let x57 = d1 + x20 + x8 * pr54 * ir0;
+    let x58 = x6 * x57;
+    let x59 = x19 - x7 * pr54 * ir0;
+    let x60 = l1 * x5 + l2 * x6;
+    let x61 = l2 * x5;
+    let x62 = l1 * x6;
+    let x63 = x61 - x62;
+    let x64 = rr - x61 + x62;
+    let pr47 = x21 * x33;
+    let pr48 = x22 * x33;
+    let x65 = x6 * pr47 - x5 * pr48;
+    let x66 = x6 * pr48 + x5 * pr47;
+    let x67 = x60.powi(2i32);
+    let pr91 = rr.powi(2i32) * md;
+    let x68 = pr91;
+    let pr35 = x5 * x7;
+    let x69 = l3 * pr35;
+    let x70 = l4 * x6;
+    let x71 = l3 * x9;
+    let x72 = l4 * x5;
+    let x73 = l3 * x6 * x7;
+    let x74 = u5 * d2;
+    let x75 = d2 + l4;
+    let x76 = d3 + l3;
+    let x77 = x5 * x75;
+    let pr2 = u5 * x6;
+    let x78 = d2 * pr2;
+    let pr52 = u7 * d3;
+    let x79 = x7 * pr52;
+    let x80 = u7 * pr11;
+    let x81 = d1 + x20;
+    let x82 = x6 * x81;
+    let x83 = x18 - x82;
+    let x84 = x5 * x81;
+    let x85 = x15 + x84;
+    let x86 = x85.powi(2i32);
+    let x87 = d4 * x21 + x47 + x48;
+    let x88 = d4 * x22 - x45 + x46;
+    let x89 = d5 + x42 + x43;
+    let x90 = x35 * pr14;
+    let x91 = l8 * x65;
+    let x92 = x23 * x89 + x24 * x41;
+    let x93 = l8 * x34;
+    let x94 = x33 * pr14;
+    let x95 = x36 * pr14;
+    let x96 = l8 * x66;
+    let pr39 = bfr01 * x49;
+    let x97 = x23 * pr39 + x93 + x94;
+    let pr6 = x28 * x34;
+    let pr124 = l7 * pr6;
+    let x98 = pr124;
+    let x99 = x40 - x98;
+    let pr23 = u3 * x4;
+    let x100 = pr23;
+    let pr15 = u3 * x3;
+    let x101 = x5 * pr15;
+    let pr30 = u4 * x6;
+    let x102 = pr30;
+    let pr20 = u4 * x5;
+    let x103 = x6 * pr15 - pr20;
+    let x104 = x101 + x102;
+    let x105 = u5 + x100;
+    let x106 = x6 * x103 + x5 * x104;
+    let x107 = u5 * x104;
+    let x108 = u5 * x103;
+    let x109 = ic31 * x104 - ic11 * x103;
+    let x110 = ic33 * x104 - ic31 * x103;
+    let x111 = x105 * x110;
+    let pr95 = ic22 * x105;
+    let x112 = x104 * pr95;
+    let x113 = x104 * x109;
+    let x114 = x103 * x110;
+    let x115 = ic31 * x6;
+    let x116 = ic31 * x5;
+    let x117 = u5 + u6 + x100;
+    let pr96 = id22 * x117;
+    let x118 = x104 * pr96;
+    let pr78 = u3 * x12;
+    let x119 = pr78;
+    let x120 = x8 * pr20;
+    let x121 = u5 * x7;
+    let x122 = u3 * x10 + x7 * pr20 + u5 * x8;
+    let x123 = x119 - x120 + x121;
+    let x124 = u7 + x101 + x102;
+    let x125 = x6 * x124;
+    let x126 = x9 * x122;
+    let x127 = x11 * x123;
+    let pr34 = x4 * x5;
+    let x128 = x124 * pr34;
+    let x129 = x8 * x122;
+    let x130 = x7 * x123;
+    let x131 = x5 * x124;
+    let x132 = x7 * x122;
+    let x133 = x132 - x8 * x123;
+    let x134 = u7 * x122;
+    let x135 = ie11 * x122 + ie31 * x124;
+    let x136 = ie31 * x122 + ie33 * x124;
+    let x137 = x123 * x136;
+    let pr97 = ie22 * x123;
+    let x138 = x124 * pr97;
+    let x139 = x124 * x135;
+    let x140 = x122 * x136;
+    let x141 = x122 * pr97;
+    let x142 = x123 * x135;
+    let x143 = ie11 * x10;
+    let pr44 = x3 * x5;
+    let x144 = ie31 * pr44;
+    let x145 = x143 + x144;
+    let x146 = ie31 * x10;
+    let x147 = ie33 * pr44;
+    let x148 = ie11 * pr35;
+    let x149 = ie31 * x6;
+    let x150 = ie31 * pr35;
+    let x151 = u8 + x119 - x120 + x121;
+    let x152 = x11 * x151;
+    let x153 = x7 * x151;
+    let x154 = x132 - x8 * x151;
+    let pr98 = if22 * x151;
+    let x155 = x124 * pr98;
+    let x156 = x122 * pr98;
+    let x157 = if22 * x12;
+    let x158 = u9 + x30 * pr15 + u4 * x29;
+    let pr100 = x3 * x30;
+    let x159 = ih11 * pr100;
+    let x160 = ih11 * x29;
+    let x161 = ih31 * x29;
+    let x162 = u3 * x38;
+    let x163 = u4 * x35;
+    let x164 = u5 * x33;
+    let x165 = u11 + x162 + x163 - x164;
+    let x166 = ij33 * x38;
+    let x167 = ij33 * x35;
+    let x168 = ij33 * x33;
+    let x169 = ij31 * x27;
+    let x170 = ij11 * x27.powi(2i32);
+    let x171 = ij22 * x28.powi(2i32);
+    let pr3 = x23 * x30;
+    let x172 = d5 * pr3;
+    let pr7 = x23 * x29;
+    let x173 = d5 * pr7;
+    let x174 = mc + md + me + mf + mh + mj;
+    let x175 = l6 * pr3;
+    let x176 = x31 - l5 * x29 + x175;
+    let x177 = x3 * x24 + x4 * pr7;
+    let x178 = l6 * x177;
+    let x179 = x4 * (rr - x32 - x44) - x178;
+    let x180 = x21 * x27 - x28 * pr48;
+    let x181 = x22 * x27 + x28 * pr47;
+    let x182 = x5 * x180 + x6 * x181;
+    let x183 = x31 - l8 * x35 + x172 - l7 * x182;
+    let x184 = x5 * x181 - x6 * x180;
+    let x185 = x3 * pr6 - x4 * x184;
+    let x186 = d5 * x177;
+    let x187 = x178 - x186 + x49 * x177;
+    let x188 = rr - x32;
+    let x189 = x4 * x188;
+    let x190 = l7 * x185;
+    let x191 = x39 + x186 - x189 - x190 + bfr01 * x187;
+    let x192 = x16 + x71 + x4 * (rr + x17 - x77);
+    let pr36 = x7 * x76;
+    let x193 = d1 + pr36;
+    let x194 = x6 * x75 + x5 * x193;
+    let x195 = rr + x17 - x18;
+    let x196 = x4 * x195;
+    let x197 = x16 + x196;
+    let x198 = x6 * x193;
+    let x199 = rr - x77 + x198;
+    let pr9 = x8 * x76;
+    let x200 = x4 * pr9 - x3 * x199;
+    let x201 = rr - x18 + x82;
+    let x202 = x4 * pr11 - x3 * x201;
+    let x203 = l6 * pr7;
+    let x204 = rr - x32 - x44 - x203;
+    let pr19 = l6 * x24;
+    let x205 = x4 * pr19 + x3 * x204;
+    let x206 = rr - x32 - l8 * x36 - x173 - l7 * x184;
+    let x207 = d5 * x24 + x40 - x98;
+    let x208 = x3 * x206 + x4 * x207;
+    let pr56 = mc * x64;
+    let pr43 = rr * md;
+    let x209 = pr56 + pr43;
+    let x210 = x77 - x198;
+    let x211 = d4 + pr69;
+    let x212 = x47 + x21 * x211;
+    let x213 = x45 - x22 * x211;
+    let x214 = x5 * x212 - x6 * x213;
+    let x215 = x6 * x212 + x5 * x213;
+    let x216 = d4 + x50 + x93;
+    let x217 = l7 * x181;
+    let x218 = x21 * x216 + x217;
+    let x219 = l7 * x180;
+    let x220 = x22 * x216 - x219;
+    let x221 = x5 * x218 + x6 * x220;
+    let x222 = x5 * x220 - x6 * x218;
+    let x223 = pr9 * pr25 - x76 * pr12;
+    let pr8 = x24 * x29;
+    let x224 = x3 * x23 - x4 * pr8;
+    let pr4 = x24 * x30;
+    let x225 = x41 * pr3 - x89 * pr4;
+    let x226 = x41 * pr7 - x89 * pr8;
+    let x227 = x3 * x92 + x4 * x226;
+    let x228 = x90 - x91 + pr4 * pr39;
+    let x229 = x95 - x96 - pr8 * pr39;
+    let x230 = x3 * x97 + x4 * x229;
+    let x231 = x22 * x28 - x27 * pr47;
+    let x232 = x21 * x28 + x27 * pr48;
+    let x233 = x5 * x232 + x6 * x231;
+    let x234 = bfr01 - 1.0;
+    let x235 = x6 * x232 - x5 * x231;
+    let pr5 = x27 * x34;
+    let x236 = x4 * x235 - x3 * pr5;
+    let x237 = x194.powi(2i32);
+    let x238 = x3 * (x115 - ic33 * x5);
+    let x239 = x116 - ic11 * x6;
+    let x240 = x4 * x24 - x3 * pr7;
+    let x241 = ih31 * x240;
+    let x242 = x159 - x241;
+    let x243 = x4 * x23 + x3 * pr8;
+    let x244 = ih31 * pr100 - ih33 * x240;
+    let x245 = x4 * pr6 + x3 * x184;
+    let x246 = ij31 * x38 + ij11 * x245;
+    let x247 = x4 * pr5 + x3 * x235;
+    let x248 = ij31 * x245;
+    let x249 = x166 + x248;
+    let x250 = ie22 * x12 + x157;
+    let x251 = ic22 + id22;
+    let x252 = ie33 + if11;
+    let x253 = x27 * x246;
+    let pr70 = ij22 * x28;
+    let x254 = x247 * pr70;
+    let x255 = ih31 * pr3;
+    let x256 = ih33 * pr3;
+    let x257 = ij31 * x35 + ij11 * x182;
+    let x258 = ij31 * x182;
+    let x259 = x167 + x258;
+    let x260 = ie22 + if22;
+    let x261 = x27 * x257;
+    let x262 = x233 * pr70;
+    let x263 = ij31 * x33 - ij11 * pr6;
+    let x264 = ij31 * pr6;
+    let x265 = pr5 * pr70;
+    let x266 = x27 * x263;
+    let pr55 = rr * x4;
+    let pr105 = x4 * x63;
+    let x267 = u3 * (pr55 - pr105) - 2.0 * (u5 * x63);
+    let x268 = u4.powi(2i32) * x64 + x267 * pr23 - u5.powi(2i32) * x63;
+    let pr31 = u5 * x4;
+    let pr10 = u4 * x3;
+    let x269 = u3
+        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
+        + u5.powi(2i32) * x60;
+    let x270 = 2.0 * (u4 * u5 * x60) - x267 * pr15;
+    let pr108 = x4 * x268;
+    let x271 = pr108 - x3 * x270;
+    let x272 = u3.powi(2i32) + u4.powi(2i32);
+    let x273 = rr - x18 - x72 + x73 + x82;
+    let x274 = pr52 + u7 * x76;
+    let x275 = u5 * x83;
+    let pr27 = x5 * x8;
+    let pr86 = u7 * l3;
+    let x276 = pr27 * pr86 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x196)
+        - x75 * pr1 + x193 * pr2 + x274 * pr27 - x275;
+    let x277 = u5 * x75 - 2.0 * (u7 * pr9);
+    let x278 = u5.powi(2i32) * x193 + u7.powi(2i32) * pr36;
+    let x279 = u4 * (u4 * x273 + 2.0 * (u7 * pr36)) + x6 * x278 + x276 * pr23
+        - x277 * pr1;
+    let x280 = u7 * x6;
+    let x281 = u4 + x280;
+    let x282 = x7 * pr1;
+    let x283 = x282 - x8 * x281;
+    let x284 = x4 * x283;
+    let x285 = u7 + x102;
+    let x286 = x285 * pr12;
+    let x287 = x284 + x286;
+    let x288 = x75 * pr2;
+    let x289 = x193 * pr1;
+    let x290 = x195 * pr10;
+    let x291 = (x14 + x15) * pr31;
+    let x292 = d3 * x287;
+    let pr29 = u4 * x4;
+    let pr88 = u7 * x11;
+    let x293 = u3
+        * (l3 * x287 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
+            + x273 * pr10 - pr9 * pr29 + x4 * (x288 + x289) + x290 + x291 + x292
+            + x76 * pr88) + x5 * x278 + x277 * pr2;
+    let x294 = u5 * x85;
+    let pr110 = x6 * x8;
+    let x295 = x276 * pr15 + u7.powi(2i32) * pr9
+        + u4
+            * (pr86 * pr110 + u4 * pr9 - x288 - x289 - u5 * (x69 + x70) - x294
+                + x274 * pr110);
+    let x296 = x4 * x279 + x3 * x295;
+    let x297 = x55 - 2.0 * x56 + x275 - u3 * x197 - x81 * pr2;
+    let x298 = x74 - 2.0 * x80;
+    let pr89 = u7.powi(2i32) * d3;
+    let x299 = x7 * pr89 + u5.powi(2i32) * x81;
+    let x300 = u4 * (2.0 * x79 + u4 * x201) + x6 * x299 - x297 * pr23 - x298 * pr1;
+    let x301 = x81 * pr1;
+    let x302 = x5 * x299 + x298 * pr2
+        - u3
+            * (pr11 * pr29 - x290 - x291 - u3 * x85 - x201 * pr10 - x4 * (x78 + x301)
+                - d3 * (x284 + x286 + pr88));
+    let x303 = u4 + 2.0 * x280;
+    let x304 = u7.powi(2i32) * pr11 - u4 * (x78 + x294 + x301 - x303 * pr11)
+        - x297 * pr15;
+    let x305 = x4 * x300 + x3 * x304;
+    let pr117 = u9 * pr8;
+    let x306 = pr117;
+    let x307 = u5 * pr3 - x306;
+    let pr21 = u9 * x23;
+    let x308 = x3 * pr21 + x4 * x307 - u4 * x240;
+    let x309 = l6 * x308;
+    let x310 = x87 * pr2;
+    let x311 = x88 * pr1;
+    let pr118 = u9 * pr19;
+    let x312 = 2.0 * (x21 * pr118) - u5 * x88;
+    let x313 = 2.0 * (x22 * pr118) + u5 * x87;
+    let x314 = x188 * pr10;
+    let x315 = pr31 * pr122;
+    let pr119 = u9.powi(2i32) * l6;
+    let x316 = u3
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x309 - u3 * x176 + x204 * pr10
+            + x4 * (x310 - x311) + x314 - u9 * l6 * x224 - x315) + x312 * pr1
+        + x313 * pr2 - pr3 * pr119;
+    let x317 = l6 * x307;
+    let x318 = u5 * pr7;
+    let pr64 = u9 * pr4;
+    let x319 = pr64;
+    let x320 = x318 + x319;
+    let x321 = l6 * x320;
+    let pr50 = u5 * x29;
+    let x322 = d4 * pr50;
+    let pr51 = u5 * x30;
+    let pr104 = x4 * x30;
+    let x323 = x321 + l5 * pr51 + u3 * (l5 * pr104 + x178 - x189) + x87 * pr1 + x88 * pr2
+        + x322 + l6 * pr64;
+    let x324 = d4 * pr51;
+    let x325 = u9.powi(2i32) * pr19
+        + u4 * (x310 - x311 + l5 * pr50 - x317 + l6 * (x306 + u4 * x24) - x324)
+        + x323 * pr15;
+    let x326 = u4 * (2.0 * (l6 * pr21) - u4 * x204) + x323 * pr23 - x312 * pr2
+        + x313 * pr1 + pr7 * pr119;
+    let x327 = x3 * x325 + x4 * x326;
+    let x328 = u9 * x33 + u10 * x33;
+    let x329 = u11 * pr5;
+    let x330 = x28 * x328;
+    let x331 = x329 - x330;
+    let x332 = u9 * x34;
+    let x333 = u10 * x34;
+    let x334 = x332 + x333;
+    let pr38 = u11 * x27;
+    let x335 = x28 * x334 + x33 * pr38;
+    let pr66 = u11 * x28;
+    let x336 = x22 * pr66 - x21 * x335;
+    let x337 = x21 * pr66 + x22 * x335;
+    let x338 = u5 * x182 + x5 * x336 - x6 * x337;
+    let pr72 = x22 * x328;
+    let pr71 = x21 * x328;
+    let x339 = x6 * pr72 + x5 * pr71 + u5 * x35;
+    let x340 = u4 * x206;
+    let pr81 = u4 * bfr01;
+    let x341 = (x173 - x203 - x49 * pr7) * pr81;
+    let x342 = d4 + x50;
+    let x343 = u5 * (l8 * pr40 + x217 + x21 * x342);
+    let pr133 = x23 * x49;
+    let pr82 = u5 * bfr01;
+    let x344 = (x21 * pr68 - x48 - x21 * pr133) * pr82;
+    let x345 = x343 - x344;
+    let x346 = u5 * (l8 * pr41 - x219 + x22 * x342);
+    let x347 = (x22 * pr68 - x46 - x22 * pr133) * pr82;
+    let x348 = x346 - x347;
+    let x349 = x6 * x345;
+    let x350 = x5 * x348;
+    let x351 = u9 * x89;
+    let x352 = u10 * pr39;
+    let x353 = x351 + x352;
+    let x354 = d5 * x308;
+    let x355 = x41 * pr21 - x24 * x353;
+    let pr120 = u10 * x99;
+    let pr37 = u9 * x24;
+    let pr123 = d5 * pr37;
+    let pr0 = l7 * x234;
+    let pr13 = u11 * pr0;
+    let x356 = x346 - x347 - l7 * x336 - l8 * pr71 + x21 * x355 - x21 * pr120
+        - x21 * pr123 + x231 * pr13;
+    let x357 = x343 - x344 - l7 * x337 + l8 * pr72 - x22 * x355 + x22 * pr120
+        + x22 * pr123 + x232 * pr13;
+    let pr46 = u9 * x41;
+    let pr125 = l7 * pr38;
+    let pr135 = x27 * pr13;
+    let x358 = pr46 + x26 * pr125 + 2.0 * (u10 * x41) - x26 * pr135;
+    let x359 = x25 * pr125 - x351 - x352 - 2.0 * (u10 * (x42 + x43)) - x25 * pr135;
+    let x360 = x27 * (u11 * l7 - pr13) - u10 * l8;
+    let pr121 = u10.powi(2i32) * pr14;
+    let pr42 = u3 * bfr01;
+    let pr116 = u9 * x359;
+    let pr65 = u10 * x360;
+    let pr67 = u11.powi(2i32) * pr0;
+    let x361 = x65 * pr121
+        + u3
+            * (x314 - x315 + l7 * (x3 * x331 + x4 * x338 - u4 * x245)
+                - l8 * (u4 * x38 + x3 * x334 - x4 * x339) - u3 * x183
+                + (x172 - x175 - x49 * pr3) * pr42 + x3 * (x340 + x341) + x207 * pr29
+                + x4 * (x349 - x350) - x224 * x353 - x177 * pr46
+                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr14) - x354 + x236 * pr13)
+        - (x309 + x49 * x308 - x354) * pr42 + x357 * pr2 + pr3 * pr116 - x35 * pr65
+        - x356 * pr1 - x358 * pr64 - x182 * pr67;
+    let x362 = d5 * x307;
+    let x363 = x5 * x337;
+    let x364 = x6 * x336;
+    let x365 = u5 * x184;
+    let x366 = u5 * x36;
+    let x367 = x6 * pr71;
+    let x368 = x5 * pr72;
+    let x369 = d5 * x320;
+    let x370 = u3
+        * (x322 - l7 * (x363 + x364 - x365) + l8 * (x366 - x367 + x368) + x187 * pr42
+            + u3 * (x39 + x186 - x189 - x190) + x5 * x345 + x6 * x348 - pr3 * pr46
+            + x353 * pr4 + u10 * (x90 - x91) + x369 + x233 * pr13)
+        + (x321 + x49 * x320 - x369) * pr42;
+    let x371 = u10.powi(2i32) * pr124 - x3 * x370 + x358 * pr21 + x33 * pr65
+        + (x317 + x49 * x307 - x362) * pr81 + x359 * pr37 - pr6 * pr67
+        + u4
+            * (x324 - u4 * x207 - x349 + x350 - l7 * x338 - l8 * x339 + pr7 * pr46
+                - x353 * pr8 + u10 * (x95 - x96) + x362 - x235 * pr13);
+    let x372 = x66 * pr121
+        + u4
+            * (x41 * pr37 - x340 - x341 - l7 * x331 + l8 * x334 + x23 * x353
+                + u10 * (x93 + x94) + d5 * pr21 + pr5 * pr13) + x4 * x370 + x357 * pr1
+        + x358 * pr117 - x36 * pr65 + x356 * pr2 - pr7 * pr116 - x184 * pr67;
+    let x373 = x4 * x372 - x3 * x371;
+    let x374 = x4 * x106;
+    let x375 = u4 + x6 * x104 - x5 * x103;
+    let x376 = u5 * x3;
+    let x377 = x3 * x105 - x374 + x376;
+    let x378 = x375 * pr25;
+    let x379 = 2.0 * u5 + x100;
+    let x380 = x107 - u3 * (x5 * x377 - x378) - x379 * pr30;
+    let x381 = x375 * pr34;
+    let x382 = x108 - u3 * (x381 + x6 * x377) + x379 * pr20;
+    let x383 = ic11 * x380;
+    let x384 = ic31 * x382;
+    let x385 = u4 * x106 - x375 * pr15;
+    let x386 = x3 * x117 - x374 + x376;
+    let x387 = 2.0 * u5 + u6 + x100;
+    let x388 = id11 * (x107 - x387 * pr30 + u3 * (x378 - x5 * x386) + x104 * x117);
+    let x389 = x285 * pr102;
+    let x390 = x3 * x283;
+    let x391 = x5 * x133;
+    let x392 = x125 + x391;
+    let x393 = u5 * (2.0 * u7 + x101);
+    let pr77 = u3 * x5;
+    let x394 = x393 - (x126 + x127 - x128) * pr77 - (x129 + x130) * pr30;
+    let x395 = pr87;
+    let x396 = x131 - x6 * x133 + x395;
+    let pr80 = u4 * x8;
+    let x397 = u7 * x123 - x7 * x394 - u3 * (x389 - x390 + x9 * x392) + x396 * pr80;
+    let x398 = u5 * x133
+        + u3 * ((u4 + x125 + x391) * pr34 + x6 * (x126 + x127 - x128 + x376))
+        - (u5 + x129 + x130) * pr20;
+    let x399 = ie31 * x398;
+    let x400 = ie11 * x397;
+    let x401 = x8 * pr1;
+    let x402 = x7 * x281 + x401;
+    let x403 = x3 * x402;
+    let x404 = x285 * pr103;
+    let x405 = x403 - x404;
+    let pr79 = u4 * x7;
+    let x406 = ie22 * (x134 + u3 * (x403 - x404 + x11 * x392) - x396 * pr79 - x8 * x394);
+    let x407 = ie33 * x398;
+    let x408 = ie31 * x397;
+    let x409 = x5 * x154;
+    let x410 = x125 + x409;
+    let x411 = x393 - (x126 - x128 + x152) * pr77 - (x129 + x153) * pr30;
+    let x412 = x131 + x395 - x6 * x154;
+    let x413 = if11
+        * (u7 * x151 - x7 * x411 - u3 * (x389 - x390 + x9 * x410) + x412 * pr80
+            - x124 * x151);
+    let x414 = x134 + u3 * (x403 - x404 + x11 * x410) - x412 * pr79 - x8 * x411;
+    let x415 = if11
+        * (u5 * x154
+            + u3 * ((u4 + x125 + x409) * pr34 + x6 * (x126 - x128 + x152 + x376))
+            - (u5 + x129 + x153) * pr20 + x122 * x151);
+    let pr83 = u5 * x23;
+    let x416 = pr83 + u3 * x243 - u4 * pr4;
+    let pr84 = u5 * x24;
+    let x417 = pr84 + u3 * x240 + u4 * pr3;
+    let x418 = x158 * pr104 - x224 * x416 - x177 * x417;
+    let x419 = x29 * x158 + x417 * pr3 - x416 * pr4;
+    let x420 = x30 * x158 + x416 * pr8 - x417 * pr7;
+    let x421 = x23 * x416 + x24 * x417;
+    let x422 = x24 * x416 - x23 * x417;
+    let x423 = x22 * x158 + x21 * x422;
+    let x424 = x21 * x158 - x22 * x422;
+    let x425 = u9 + x22 * x423 + x21 * x424;
+    let x426 = u4 * (x318 + x319 + x24 * x420 + x421 * pr7) + u9 * x416 - x425 * pr83
+        - u3 * (x4 * pr21 - x3 * x307 + u4 * x177 + x418 * pr3 + x177 * x419);
+    let x427 = u3 * (x4 * (u4 * x30 + x30 * x419) + x3 * pr50 - x29 * x418)
+        - u4 * (pr51 + x30 * x421) - u5 * (x21 * x423 - x22 * x424);
+    let x428 = ih31 * x158 - ih33 * x417;
+    let x429 = ih31 * x426;
+    let x430 = ih11 * x427;
+    let x431 = x416 * x428;
+    let pr130 = ih22 * x416;
+    let x432 = x417 * pr130;
+    let x433 = x429 - x430 + x431 + x432;
+    let x434 = ih11 * x158 - ih31 * x417;
+    let x435 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x421 * pr8 - x23 * x420) + u9 * x417 - x425 * pr84
+            - u3
+                * (x4 * pr37 - u4 * x224 - x3 * (u5 * pr4 + u9 * pr7) - x224 * x419
+                    + x418 * pr4)) - x158 * x428 - x417 * x434;
+    let x436 = ih33 * x426 - ih31 * x427 + x158 * pr130 - x416 * x434;
+    let x437 = u9 + u10;
+    let x438 = u3 * x247 + u5 * pr5 - u4 * x233 - x28 * x437;
+    let x439 = x27 * x437 + u3 * x245 + u4 * x182 + u5 * pr6;
+    let x440 = x35 * x165 + x182 * x439 - x233 * x438;
+    let x441 = x37 * x165 - x185 * x439 + x236 * x438;
+    let x442 = x33 * x165 - x439 * pr6 - x438 * pr5;
+    let x443 = x36 * x165 + x184 * x439 + x235 * x438;
+    let x444 = x165 * pr40 + x181 * x439 - x231 * x438;
+    let x445 = x165 * pr41 - x180 * x439 + x232 * x438;
+    let x446 = x28 * x439 + x27 * x438;
+    let x447 = x26 * x165 - x25 * x446;
+    let x448 = x25 * x165 + x26 * x446;
+    let x449 = u9 * (u11 + x25 * x448 + x26 * x447)
+        + u10 * (2.0 * u11 + x162 + x163 - x164);
+    let x450 = u3 * (u4 * x185 + x4 * x331 - x3 * x338 + x185 * x440 + x182 * x441)
+        + u5 * (x329 - x330 + x180 * x444 + x181 * x445) - u11 * x438
+        - u4 * (x363 + x364 - x365 + x443 * pr6 + x184 * x442) - x28 * x449;
+    let x451 = u4 * (x366 - x367 + x368 + x33 * x443 - x36 * x442)
+        + u9 * (x26 * x448 - x25 * x447) + u10 * x446
+        - u5 * (x332 + x333 + x444 * pr41 - x445 * pr40)
+        - u3 * (x4 * x334 + x3 * x339 + u4 * x37 + x37 * x440 - x35 * x441);
+    let x452 = ij33 * x165 + ij31 * x439;
+    let pr132 = ij22 * x438;
+    let x453 = ij11 * x450 + ij31 * x451 + x438 * x452 - x165 * pr132;
+    let x454 = x27 * x328;
+    let x455 = u11 * pr6;
+    let x456 = x27 * x334 - x33 * pr66;
+    let x457 = x21 * pr38 + x22 * x456;
+    let x458 = x22 * pr38 - x21 * x456;
+    let x459 = ij31 * x165 + ij11 * x439;
+    let x460 = ij22
+        * (u4 * (u5 * x235 - x5 * x457 - x6 * x458 - x443 * pr5 - x235 * x442)
+            + u11 * x439 - u5 * (x454 + x455 + x232 * x444 + x231 * x445)
+            - u3
+                * (x4 * (x454 + x455) - x3 * (u5 * x233 + x6 * x457 - x5 * x458)
+                    + u4 * x236 + x233 * x441 + x236 * x440) - x27 * x449) + x165 * x459
+        - x439 * x452;
+    let x461 = ij31 * x450;
+    let x462 = ij33 * x451;
+    let x463 = x439 * pr132;
+    let x464 = x438 * x459;
+    let x465 = x461 + x462 + x463 - x464;
+    let x466 = x105 * x109 + x103 * pr95 + x103 * pr96 - x141 + x142 - x156 - ic31 * x380
+        - ic33 * x382
+        - id11 * (x108 - u3 * (x381 + x6 * x386) + x387 * pr20 + x103 * x117) + x407
+        + x408 + x415;
+    let x467 = id22 * x385;
+    let x468 = x137 - x138 - x155 - x399 - x400 - x413;
+    let pr57 = if22 * x414;
+    let x469 = x139 - x140 + x406 + pr57;
+    let x470 = x27 * x453;
+    let x471 = x28 * x460;
+    let x472 = x4 * ir0 - x7 * x12 * ir0;
+    let x473 = x15 + x5 * x57;
+    let x474 = rr - x18 + x58;
+    let x475 = 2.0 * u7 + x102;
+    let pr85 = u5.powi(2i32) * x6;
+    let pr53 = u7 * x12;
+    let x476 = pr24 * pr85 + u4 * (x4 * (2.0 * x401 + x7 * x303) + x475 * pr24)
+        - u7 * (2.0 * (pr1 * pr12) - pr53);
+    let x477 = x4 * x402 + x285 * pr24;
+    let pr63 = x12.powi(2i32) * x405;
+    let x478 = x405 * ir0 + pr63 * ir0.powi(3i32);
+    let x479 = rf * (x7 * pr53 * ir0 + x8 * x478);
+    let x480 = x80 - x479;
+    let x481 = x8 * pr53 * ir0;
+    let x482 = x7 * x478;
+    let x483 = x57 * pr1;
+    let m_0_0_ = x174;
+    let pr16 = x0 * x4;
+    let m_0_2_ = -(pr16 * pr43 - mh * (x1 * x176 - x0 * x179)
+        - mj * (x1 * x183 + x0 * x191) + mc * (x1 * x60 + x64 * pr16)
+        + me * (x0 * x192 + x1 * x194) + mf * (x0 * x197 + x1 * x85));
+    let pr93 = me * x200;
+    let pr94 = mf * x202;
+    let pr126 = mh * x205;
+    let pr127 = mj * x208;
+    let pr101 = x3 * x209;
+    let m_0_3_ = x1 * pr93 + x1 * pr94 - x1 * pr126 - x1 * pr127 - x1 * pr101;
+    let pr17 = x1 * x4;
+    let m_0_4_ = mc * (x0 * x63 - x60 * pr17) + mf * (x0 * x83 - x85 * pr17)
+        + me * (x0 * x210 - x194 * pr17) + mh * (x0 * x214 - x215 * pr17)
+        + mj * (x0 * x221 + x222 * pr17);
+    let pr109 = x5 * pr9;
+    let pr32 = d3 * mf;
+    let m_0_6_ = -(me * (x0 * pr109 - x1 * x223) + (x0 * pr27 + x1 * x11) * pr32);
+    let pr18 = l6 * mh;
+    let m_0_8_ = (x1 * x224 + x0 * pr4) * pr18 + mj * (x1 * x227 - x0 * x225);
+    let m_0_9_ = mj * (x1 * x230 + x0 * x228);
+    let pr22 = mj * pr0;
+    let m_0_10_ = -((x1 * x236 - x0 * x233) * pr22);
+    let m_1_1_ = x174;
+    let m_1_2_ = -(pr17 * pr43 - mc * (x0 * x60 - x64 * pr17)
+        - me * (x0 * x194 - x1 * x192) - mf * (x0 * x85 - x1 * x197)
+        + mh * (x1 * x179 + x0 * x176) + mj * (x0 * x183 - x1 * x191));
+    let m_1_3_ = x0 * pr101 + x0 * pr126 + x0 * pr127 - x0 * pr93 - x0 * pr94;
+    let m_1_4_ = mc * (x1 * x63 + x60 * pr16) + mf * (x1 * x83 + x85 * pr16)
+        + me * (x1 * x210 + x194 * pr16) + mh * (x1 * x214 + x215 * pr16)
+        + mj * (x1 * x221 - x222 * pr16);
+    let m_1_6_ = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr109 + x0 * x223);
+    let m_1_8_ = (x1 * pr4 - x0 * x224) * pr18 - mj * (x1 * x225 + x0 * x227);
+    let m_1_9_ = mj * (x1 * x228 - x0 * x230);
+    let m_1_10_ = (x1 * x233 + x0 * x236) * pr22;
+    let pr99 = x3 * x6;
+    let m_2_2_ = x10 * x145 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
+        + x3
+            * (x5 * (x146 + x147 + if11 * pr44 - x238) - x239 * pr99 + id11 * x3
+                + x30 * x242) + x4.powi(2i32) * (ic22 + id22 + x68)
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x192.powi(2i32) + x237)
+        + mf * (x86 + x197.powi(2i32)) + mh * (x179.powi(2i32) + x176.powi(2i32))
+        + mj * (x191.powi(2i32) + x183.powi(2i32)) + ih22 * x243.powi(2i32) + x245 * x246
+        + ij22 * x247.powi(2i32) + x38 * x249 - x240 * x244;
+    let pr58 = x3 * x60;
+    let pr61 = x3 * x194;
+    let pr107 = x4 * x194;
+    let pr59 = x3 * x85;
+    let pr106 = x4 * x85;
+    let pr60 = x3 * x176;
+    let pr45 = x4 * x176;
+    let pr33 = x3 * x183;
+    let pr26 = x4 * x183;
+    let pr129 = ih22 * x243;
+    let pr131 = ij22 * x233;
+    let m_2_3_ = pr56 * pr58
+        + x5 * (x3 * x239 + if11 * (pr99 + x7 * x10) + x7 * x145 - x8 * x250)
+        + x6 * (x146 + x147 - x238) + me * (x199 * pr61 - pr9 * pr107)
+        + mf * (x201 * pr59 - pr11 * pr106) + x29 * x242 + x182 * x246 + x35 * x249
+        - mh * (x204 * pr60 + pr19 * pr45) - mj * (x206 * pr33 + x207 * pr26)
+        - pr4 * pr129 - x244 * pr3 - x247 * pr131;
+    let m_2_4_ = x4 * x251 + x7 * x250 + x8 * (x143 + x144 + if11 * x10)
+        + mc * (x4 * x60.powi(2i32) - x64 * pr105)
+        + me * (x4 * x194.powi(2i32) - x192 * x210)
+        + mf * (x4 * x85.powi(2i32) - x83 * x197) + mj * (x222 * pr26 + x191 * x221)
+        + x23 * pr129 - x24 * x244 + x246 * pr6 + ij22 * x247 * pr5 - x33 * x249
+        - mh * (x179 * x214 + x215 * pr45);
+    let m_2_5_ = id22 * x4;
+    let pr62 = x5 * x76;
+    let pr73 = x76 * x194;
+    let m_2_6_ = x146 + x252 * pr44
+        + me * (x8 * (x192 * pr62 - pr25 * pr73) + pr12 * pr73)
+        + (x8 * (x5 * x197 - x85 * pr25) + x85 * pr12) * pr32;
+    let m_2_7_ = x157;
+    let m_2_8_ = x159 - x241 + (x23 * pr60 - pr8 * pr45 - x179 * pr4) * pr18
+        + mj * (x92 * pr33 + x226 * pr26 - x191 * x225) + x253 - x254;
+    let m_2_9_ = x253 - x254 + mj * (x191 * x228 + x97 * pr33 + x229 * pr26);
+    let m_2_10_ = x166 + x248 - (x235 * pr26 - x191 * x233 - pr5 * pr33) * pr22;
+    let pr134 = x24.powi(2i32) * x30.powi(2i32);
+    let m_3_3_ = id11 + mc * x64.powi(2i32) + x68
+        + x5
+            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x260)
+                + x7 * (x148 + x149))
+        + x6 * (x116 + ic33 * x6 + x150 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x199.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x201.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x204.powi(2i32))
+        + mj * (x206.powi(2i32) + x207.powi(2i32)) + x29 * (x160 - x255) + ih22 * pr134
+        + x182 * x257 + ij22 * x233.powi(2i32) + x35 * x259 - (x161 - x256) * pr3;
+    let pr128 = mj * x222;
+    let m_3_4_ = x8 * (x148 + x149 - x85 * pr32 - (ie22 - if11 + if22) * pr35)
+        + x257 * pr6 - x33 * x259 - me * x194 * pr9 - x207 * pr128 - ih22 * x24 * pr3
+        - pr5 * pr131 - x24 * (x161 - x256 - x215 * pr18);
+    let pr111 = x6 * x8.powi(2i32);
+    let m_3_6_ = x150 + x6 * x252 + me * (x199 * pr36 + x76.powi(2i32) * pr111)
+        + (d3 * pr111 + x7 * x201) * pr32;
+    let m_3_7_ = -(if22 * pr27);
+    let m_3_8_ = x160 - x255 + (l6 * x24.powi(2i32) * x29 - x23 * x204) * pr18 + x261
+        - mj * (x92 * x206 + x207 * x226) + x262;
+    let m_3_9_ = x261 + x262 - mj * (x97 * x206 + x207 * x229);
+    let m_3_10_ = x167 + x258 - (x206 * pr5 - x207 * x235) * pr22;
+    let pr136 = x27.powi(2i32) * x34.powi(2i32);
+    let m_4_4_ = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x260
+        + x8.powi(2i32) * (ie11 + if11) + me * (x237 + x210.powi(2i32))
+        + mh * (x214.powi(2i32) + x215.powi(2i32))
+        + mj * (x221.powi(2i32) + x222.powi(2i32)) + ij22 * pr136 - x263 * pr6
+        + x33 * (x168 - x264);
+    let m_4_5_ = id22;
+    let m_4_6_ = ie31 * x8 - me * x8 * (x210 * pr62 + x6 * pr73)
+        - mf * (x5 * x83 + x6 * x85) * pr11;
+    let m_4_7_ = if22 * x7;
+    let m_4_8_ = -(ih31 * x24 - mj * (x222 * x226 - x221 * x225) + x265 + x266
+        - (x214 * pr4 + x215 * pr8) * pr18);
+    let m_4_9_ = -(x265 + x266 - mj * (x221 * x228 + x222 * x229));
+    let m_4_10_ = -(x168 - x264 + (x222 * x235 - x221 * x233) * pr22);
+    let m_5_5_ = id22;
+    let m_6_6_ = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
+    let m_7_7_ = if22;
+    let m_8_8_ = ih11 + x170 + x171
+        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr134 + x24.powi(2i32) * x29.powi(2i32))
+        + mj * (x92.powi(2i32) + x225.powi(2i32) + x226.powi(2i32));
+    let m_8_9_ = x170 + x171 + mj * (x92 * x97 - x225 * x228 + x226 * x229);
+    let m_8_10_ = x169 - (x225 * x233 + x226 * x235 - x92 * pr5) * pr22;
+    let m_9_9_ = x170 + x171 + mj * (x97.powi(2i32) + x228.powi(2i32) + x229.powi(2i32));
+    let m_9_10_ = x169 + (x228 * x233 + x97 * pr5 - x229 * x235) * pr22;
+    let m_10_10_ = ij33
+        + l7.powi(2i32) * mj * x234.powi(2i32)
+            * (x233.powi(2i32) + pr136 + x235.powi(2i32));
+    let pr76 = u3 * rr;
+    let pr140 = pr10 * pr76;
+    let pr90 = rr * x272;
+    let f_0_ = -(mc * (x1 * x271 - x0 * x269) - md * (2.0 * (x0 * pr140) - pr17 * pr90)
+        + me * (x1 * x296 - x0 * x293) + mf * (x1 * x305 - x0 * x302)
+        - mh * (x1 * x327 + x0 * x316) - mj * (x1 * x373 + x0 * x361));
+    let f_1_ = md * (2.0 * (x1 * pr140) + pr16 * pr90) - mh * (x0 * x327 - x1 * x316)
+        - mj * (x0 * x373 - x1 * x361) + mc * (x1 * x269 + x0 * x271)
+        + me * (x1 * x293 + x0 * x296) + mf * (x1 * x302 + x0 * x305);
+    let f_2_ = -(x3
+        * (x30 * x433 + 2.0 * (u4 * pr23 * pr91)
+            - x6 * (x111 - x112 - x118 + x383 + x384 + x388) - x5 * x466)
+        + x4 * (x113 + x114 - ic22 * x385 - x467)
+        + mc * (x4 * x64 * x269 + x270 * pr58 - x60 * pr108)
+        + me * (x192 * x293 - x279 * pr107 - x295 * pr61)
+        + mf * (x197 * x302 - x300 * pr106 - x304 * pr59)
+        + mh * (x179 * x316 - x325 * pr60 - x326 * pr45)
+        + x10 * (x137 - x138 - x399 - x400) + x12 * (x139 - x140 + x406) + x12 * pr57
+        + x243 * x435 + x245 * x453 + x247 * x460 + x38 * x465
+        - mj * (x372 * pr26 + x191 * x361 - x371 * pr33) - x10 * (x155 + x413)
+        - x240 * x436);
+    let f_3_ = t4
+        + g
+            * (x4 * x209 + me * (x4 * x199 + x3 * pr9) + mf * (x3 * pr11 + x4 * x201)
+                + mj * (x4 * x206 - x3 * x207) - mh * (x3 * pr19 - x4 * x204))
+        + x6 * x466 - x270 * pr56 - x3 * (u4.powi(2i32) * pr55 - x272 * pr55) * pr43
+        - me * (x279 * pr9 - x199 * x295) - mf * (x300 * pr11 - x201 * x304)
+        - mh * (x204 * x325 + x326 * pr19) - mj * (x207 * x372 - x206 * x371)
+        - x29 * x433 - x182 * x453 - x35 * x465 + x435 * pr4 + x436 * pr3 + x233 * x460
+        - x5 * (x111 - x112 - x118 + x383 + x384 + x388 - x8 * x469 + x7 * x468);
+    let f_4_ = -(x113 + x114 - x251 * x385 - mc * (x63 * x269 + x60 * x268)
+        - me * (x210 * x293 + x194 * x279) - mf * (x83 * x302 + x85 * x300)
+        - mh * (x214 * x316 - x215 * x326) - mj * (x221 * x361 + x222 * x372)
+        + x23 * x435 - x24 * x436 + x453 * pr6 + x460 * pr5 - x33 * x465 + x8 * x468
+        + x7 * x469
+        + g * (mc * pr58 + me * pr61 + mf * pr59 - x3 * pr128 + x3 * mh * x215));
+    let f_5_ = t6 + x467;
+    let pr92 = d3 * x12;
+    let f_6_ = t7 - x141 + x142 - x156 + x407 + x408 + x415
+        - mf * (d3 * (x8 * (x5 * x302 + x6 * x300) - x7 * x304) - g * pr92)
+        - me * (x8 * (x293 * pr62 + x6 * x76 * x279) - x295 * pr36 - g * x12 * x76);
+    let f_7_ = -pr57;
+    let f_8_ = t9 - x429 + x430 - x431 - x432
+        - (x326 * pr8 - x23 * x325 - x316 * pr4) * pr18
+        + mj * (x226 * x372 - x225 * x361 - x92 * x371) - x470 + x471
+        - d5.powi(2i32) * x23
+            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
+        - g * (x243 * pr18 + mj * (x89 * x243 + x41 * x240));
+    let f_9_ = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x470
+        + x471
+        + mj
+            * (x228 * x361 + x229 * x372 - x97 * x371
+                + g * (x38 * pr14 - l8 * (x4 * x34 + x3 * x66) - x243 * pr39));
+    let f_10_ = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x461
+        - x462 - x463 + x464
+        - mj * ((x235 * x372 + x371 * pr5 - x233 * x361) * pr0 + g * x247 * pr0);
+    let pr113 = x11 * x12;
+    let b_0_3_ = x16 + x196
+        - rf
+            * (2.0 * (pr113 * ir0) - pr113 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
+    let pr112 = x10 * x12;
+    let b_0_6_ = pr92
+        - rf
+            * (pr112 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr112 * ir0));
+    let b_1_0_ = x0;
+    let b_1_1_ = x1;
+    let b_1_4_ = rr;
+    let b_1_5_ = rr;
+    let b_2_0_ = x2;
+    let b_2_1_ = x0;
+    let b_3_0_ = x0;
+    let b_3_1_ = x1;
+    let b_3_2_ = -(x16 - x11 * pr54 * ir0 + x196);
+    let b_3_4_ = x18 + rf * x3 * ir0 - x58;
+    let b_3_6_ = -(x5 * (x19 + rf * x472));
+    let b_3_7_ = rf * x11 * ir0;
+    let b_4_0_ = x2;
+    let b_4_1_ = x0;
+    let b_4_2_ = x473;
+    let b_4_3_ = -(rf * ir0 + x4 * x59 - x3 * x474);
+    let b_4_4_ = x4 * x473;
+    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    let b_4_7_ = rf * pr27 * ir0;
+    let pr115 = x12.powi(2i32) * x405.powi(2i32);
+    let pr114 = x12 * x476;
+    let b_0_ = d3
+        * (pr12 * pr85 + u4 * (x4 * (2.0 * x282 - x8 * x303) + x475 * pr12)
+            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x290 + (2.0 * x14 + 2.0 * x15) * pr31)
+        + rf
+            * (x405.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr115 * ir0.powi(5i32))
+                - 5.0 * (pr115 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x405.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x405.powi(2i32) * ir0) - pr114 * ir0.powi(3i32)
+                + x12.powi(3i32) * x476 * ir0.powi(3i32) + 2.0 * (pr114 * ir0));
+    let b_1_ = u3 * (x53 - x54);
+    let b_2_ = -(u3 * (x51 + x52));
+    let pr28 = x12 * x405;
+    let b_3_ = -(pr35 * pr89
+        + rf
+            * (u7
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x481 - x482)
+                    - x472 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3i32) - x477 * ir0)
+                - u3
+                    * (x11 * x405 * ir0 + x11 * pr63 * ir0.powi(3i32)
+                        - x12 * x477 * ir0)) + u5 * (x6 * (x74 - x80) + x483)
+        - x480 * pr2 - u3 * (x53 - x54 - x290 - x291 - x292));
+    let b_4_ = -(rf
+        * (u7
+            * (x5 * (u5 * ir0 - x7 * (pr78 * ir0 + u8 * ir0))
+                + x6 * pr28 * ir0.powi(3i32) - x12 * x287 * ir0 - x9 * x405 * ir0
+                - x9 * pr63 * ir0.powi(3i32))
+            + x8
+                * (u3 * (x12 * pr2 * ir0 - x5 * x478)
+                    - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
+            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x275)
+        + x4
+            * (u4 * (x79 + rf * (x481 - x482)) + u4.powi(2i32) * x474 + x480 * pr1
+                - u5 * (x55 - x57 * pr2)) + x477 * pr52
+        - x3 * (u4 * (x483 + x6 * (x74 - x80 + x479)) + u4 * (x78 + x483 - u4 * x59)));
+    let x484 = 1.0 / b_0_4_;
+    let elimination_0 = x484;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -11129,8 +12038,8 @@ pub fn constrained_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x1 = 1.0 / b_1_0_;
-    let elimination_13 = x1;
+    let x485 = 1.0 / b_1_0_;
+    let elimination_13 = x485;
     let elimination_14 = b_2_0_ * elimination_13;
     let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
@@ -11149,8 +12058,8 @@ pub fn constrained_accelerations(
     let elimination_29 = b_1_5_ * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x2 = 1.0 / elimination_15;
-    let elimination_32 = x2;
+    let x486 = 1.0 / elimination_15;
+    let elimination_32 = x486;
     let elimination_33 = elimination_21 * elimination_32;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
@@ -11161,70 +12070,70 @@ pub fn constrained_accelerations(
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x3 = 1.0 / b_3_7_;
-    let elimination_43 = x3;
+    let x487 = 1.0 / b_3_7_;
+    let elimination_43 = x487;
     let elimination_44 = b_4_7_ * elimination_43;
     let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x4 = 1.0 / elimination_45;
-    let elimination_51 = x4;
+    let x488 = 1.0 / elimination_45;
+    let elimination_51 = x488;
     let elimination_52 = elimination_46 * elimination_51;
     let elimination_53 = elimination_47 * elimination_51;
     let elimination_54 = elimination_48 * elimination_51;
     let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x3;
+    let elimination_56 = x487;
     let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
     let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
     let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
     let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x2;
+    let elimination_61 = x486;
     let elimination_62 = elimination_16 * elimination_61;
     let elimination_63 = elimination_17 * elimination_61;
     let elimination_64 = elimination_18 * elimination_61;
     let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x1;
+    let elimination_66 = x485;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
     let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x0;
+    let elimination_71 = x484;
     let elimination_72 = -(b_0_3_ * elimination_71);
     let elimination_73 = -(b_0_6_ * elimination_71);
     let elimination_74 = -(b_0_ * elimination_71);
-    let x5 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x6 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x489 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
+    let x490 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x7 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x8 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x491 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
+    let x492 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x9 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+    let x493 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
         + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x10 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+    let x494 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x11 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x495 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x12 = m_2_5_ * elimination_53;
-    let x13 = m_0_6_ * elimination_69;
-    let x14 = m_1_6_ * elimination_64;
-    let x15 = m_2_6_ * elimination_54;
-    let x16 = m_4_6_ * elimination_73;
-    let x17 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x18 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x496 = m_2_5_ * elimination_53;
+    let x497 = m_0_6_ * elimination_69;
+    let x498 = m_1_6_ * elimination_64;
+    let x499 = m_2_6_ * elimination_54;
+    let x500 = m_4_6_ * elimination_73;
+    let x501 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x502 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x19 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x503 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x20 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x504 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x21 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x505 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x22 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x506 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x23 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x507 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x24 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let x508 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -11243,81 +12152,83 @@ pub fn constrained_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x25 = elimination_68 * x5;
-    let x26 = elimination_63 * x7;
-    let x27 = elimination_53 * x9;
-    let x28 = elimination_58 * x17;
-    let x29 = elimination_69 * x6;
-    let x30 = elimination_64 * x8;
-    let x31 = elimination_54 * x10;
-    let x32 = elimination_73 * x11;
-    let x33 = elimination_59 * x18;
-    let elimination_75 = x24;
+    let x509 = elimination_68 * x489;
+    let x510 = elimination_63 * x491;
+    let x511 = elimination_53 * x493;
+    let x512 = elimination_58 * x501;
+    let x513 = elimination_69 * x490;
+    let x514 = elimination_64 * x492;
+    let x515 = elimination_54 * x494;
+    let x516 = elimination_73 * x495;
+    let x517 = elimination_59 * x502;
+    let elimination_75 = x508;
     let i0 = 1.0 / elimination_75;
     let elimination_76 = i0;
     let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x5
-        + elimination_62 * x7 + elimination_52 * x9
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x489
+        + elimination_62 * x491 + elimination_52 * x493
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x17) * elimination_76;
+        + elimination_57 * x501) * elimination_76;
     let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x6 + elimination_62 * x8 + elimination_52 * x10
-        + elimination_72 * x11 + elimination_57 * x18) * elimination_76;
+        + elimination_67 * x490 + elimination_62 * x492 + elimination_52 * x494
+        + elimination_72 * x495 + elimination_57 * x502) * elimination_76;
     let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
         + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
     let elimination_80 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
         + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_76;
     let elimination_81 = (m_3_10_ + m_0_10_ * elimination_67 + m_1_10_ * elimination_62
         + m_2_10_ * elimination_52 + m_4_10_ * elimination_72) * elimination_76;
-    let elimination_82 = m_5_5_ + x12 + x25 + x26 + x27 + x28
+    let elimination_82 = m_5_5_ + x496 + x509 + x510 + x511 + x512
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_82;
     let elimination_83 = i1;
-    let pr0 = elimination_75 * elimination_77;
+    let pr49 = elimination_75 * elimination_77;
     let elimination_84 = elimination_83
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
-            + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_78 * pr0);
+        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x490
+            + elimination_63 * x492 + elimination_53 * x494 + elimination_58 * x502
+            - elimination_78 * pr49);
     let elimination_85 = elimination_83
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_79 * pr0);
+            - elimination_79 * pr49);
     let elimination_86 = elimination_83
         * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
-            - elimination_80 * pr0);
+            - elimination_80 * pr49);
     let elimination_87 = elimination_83
         * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
-            - elimination_81 * pr0);
-    let elimination_88 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
-        - elimination_75 * elimination_78.powi(2i32)
+            - elimination_81 * pr49);
+    let elimination_88 = m_6_6_ + x497 + x498 + x499 + x500 + x513 + x514 + x515 + x516
+        + x517 - elimination_75 * elimination_78.powi(2i32)
         - elimination_82 * elimination_84.powi(2i32);
     let i2 = 1.0 / elimination_88;
     let elimination_89 = i2;
-    let pr1 = elimination_75 * elimination_78;
-    let pr2 = elimination_82 * elimination_84;
+    let pr74 = elimination_75 * elimination_78;
+    let pr75 = elimination_82 * elimination_84;
     let elimination_90 = elimination_89
         * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
-            + m_4_8_ * elimination_73 - elimination_79 * pr1 - elimination_85 * pr2);
+            + m_4_8_ * elimination_73 - elimination_79 * pr74 - elimination_85 * pr75);
     let elimination_91 = elimination_89
         * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_80 * pr1 - elimination_86 * pr2);
+            + m_4_9_ * elimination_73 - elimination_80 * pr74 - elimination_86 * pr75);
     let elimination_92 = elimination_89
         * (m_0_10_ * elimination_69 + m_1_10_ * elimination_64 + m_2_10_ * elimination_54
-            + m_4_10_ * elimination_73 - elimination_81 * pr1 - elimination_87 * pr2);
+            + m_4_10_ * elimination_73 - elimination_81 * pr74 - elimination_87 * pr75);
     let elimination_93 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
         - elimination_82 * elimination_85.powi(2i32)
         - elimination_88 * elimination_90.powi(2i32);
     let i3 = 1.0 / elimination_93;
     let elimination_94 = i3;
-    let pr3 = elimination_75 * elimination_79;
-    let pr4 = elimination_82 * elimination_85;
-    let pr5 = elimination_88 * elimination_90;
+    let pr137 = elimination_75 * elimination_79;
+    let pr138 = elimination_82 * elimination_85;
+    let pr139 = elimination_88 * elimination_90;
     let elimination_95 = elimination_94
-        * (m_8_9_ - elimination_80 * pr3 - elimination_86 * pr4 - elimination_91 * pr5);
+        * (m_8_9_ - elimination_80 * pr137 - elimination_86 * pr138
+            - elimination_91 * pr139);
     let elimination_96 = elimination_94
-        * (m_8_10_ - elimination_81 * pr3 - elimination_87 * pr4 - elimination_92 * pr5);
+        * (m_8_10_ - elimination_81 * pr137 - elimination_87 * pr138
+            - elimination_92 * pr139);
     let elimination_97 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
         - elimination_82 * elimination_86.powi(2i32)
         - elimination_88 * elimination_91.powi(2i32)
@@ -11337,15 +12248,15 @@ pub fn constrained_accelerations(
     let i5 = 1.0 / elimination_100;
     let elimination_102 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x19 + elimination_62 * x20 + elimination_52 * x21
-        + elimination_72 * x22 + elimination_57 * x23;
+        + elimination_67 * x503 + elimination_62 * x504 + elimination_52 * x505
+        + elimination_72 * x506 + elimination_57 * x507;
     let elimination_103 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x19 + elimination_63 * x20 + elimination_53 * x21
-        + elimination_58 * x23 - elimination_77 * elimination_102;
+        + elimination_68 * x503 + elimination_63 * x504 + elimination_53 * x505
+        + elimination_58 * x507 - elimination_77 * elimination_102;
     let elimination_104 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x19
-        + elimination_64 * x20 + elimination_54 * x21 + elimination_73 * x22
-        + elimination_59 * x23 - elimination_78 * elimination_102
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x503
+        + elimination_64 * x504 + elimination_54 * x505 + elimination_73 * x506
+        + elimination_59 * x507 - elimination_78 * elimination_102
         - elimination_84 * elimination_103;
     let elimination_105 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
         - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
@@ -11399,12 +12310,68 @@ pub fn constrained_accelerations(
     pivots[8usize] = elimination_93;
     pivots[9usize] = elimination_97;
     pivots[10usize] = elimination_100;
-    pivots[11usize] = x24;
-    pivots[12usize] = m_5_5_ + x12 + x25 + x26 + x27 + x28;
-    pivots[13usize] = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33;
+    pivots[11usize] = x508;
+    pivots[12usize] = m_5_5_ + x496 + x509 + x510 + x511 + x512;
+    pivots[13usize] = m_6_6_ + x497 + x498 + x499 + x500 + x513 + x514 + x515 + x516
+        + x517;
     pivots[14usize] = m_8_8_;
     pivots[15usize] = m_9_9_;
     pivots[16usize] = m_10_10_;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = b_0_3_;
+    b[4usize] = b_0_4_;
+    b[5usize] = 0.0;
+    b[6usize] = b_0_6_;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = 0.0;
+    b[10usize] = 0.0;
+    b[11usize] = b_1_0_;
+    b[12usize] = b_1_1_;
+    b[13usize] = 0.0;
+    b[14usize] = 0.0;
+    b[15usize] = b_1_4_;
+    b[16usize] = b_1_5_;
+    b[17usize] = 0.0;
+    b[18usize] = 0.0;
+    b[19usize] = 0.0;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = b_2_0_;
+    b[23usize] = b_2_1_;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = 0.0;
+    b[28usize] = 0.0;
+    b[29usize] = 0.0;
+    b[30usize] = 0.0;
+    b[31usize] = 0.0;
+    b[32usize] = 0.0;
+    b[33usize] = b_3_0_;
+    b[34usize] = b_3_1_;
+    b[35usize] = b_3_2_;
+    b[36usize] = 0.0;
+    b[37usize] = b_3_4_;
+    b[38usize] = 0.0;
+    b[39usize] = b_3_6_;
+    b[40usize] = b_3_7_;
+    b[41usize] = 0.0;
+    b[42usize] = 0.0;
+    b[43usize] = 0.0;
+    b[44usize] = b_4_0_;
+    b[45usize] = b_4_1_;
+    b[46usize] = b_4_2_;
+    b[47usize] = b_4_3_;
+    b[48usize] = b_4_4_;
+    b[49usize] = 0.0;
+    b[50usize] = b_4_6_;
+    b[51usize] = b_4_7_;
+    b[52usize] = 0.0;
+    b[53usize] = 0.0;
+    b[54usize] = 0.0;
 }
 /// The `flexible_rider` model: The Whipple bicycle with the de Lorenzo flexible rider: lower body leaning on a foot pivot with a lateral seat spring, upper body leaning and twisting at the hip (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -11606,24 +12573,16 @@ impl Model for FlexibleRider {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut m, mut f, mut b, mut bias) = (
-            [0.0; NU * NU],
-            [0.0; NU],
-            [0.0; NC * NU],
-            [0.0; NC],
-        );
-        state_terms(
+        let (mut pivots, mut b) = ([0.0; 17usize], [0.0; NC * NU]);
+        state_accelerations(
             q.try_into().ok()?,
             u.try_into().ok()?,
             r.try_into().ok()?,
             p.try_into().ok()?,
-            &mut m,
-            &mut f,
+            acc.try_into().ok()?,
+            &mut pivots,
             &mut b,
-            &mut bias,
         );
-        let mut pivots = [0.0; 17usize];
-        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
         Some(
             kane_runtime::fixed::pivots_are_safe::<
                 NU,

@@ -517,7 +517,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1881usize),
-        ("constrained_accelerations", 618usize),
+        ("state_accelerations", 2775usize),
     ],
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
@@ -1156,74 +1156,74 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x57 = mc + md + me + mf + mg_gyro + mg_lean;
     let x58 = x50 + x51;
     let x59 = if22 + ig22_gyro;
-    let x60 = x41 - ic11 * x5;
-    let x61 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x60 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
     let pr33 = x6 * x29;
-    let x62 = d1 + pr33;
-    let x63 = x5 * x28 + x4 * x62;
-    let x64 = x12 + x3 * (rr + x13 - x14);
-    let x65 = x1 * x34 + x0 * x64;
-    let x66 = d4 * x24;
+    let x61 = d1 + pr33;
+    let x62 = x5 * x28 + x4 * x61;
+    let x63 = x12 + x3 * (rr + x13 - x14);
+    let x64 = x0 * x63 + x1 * x34;
+    let x65 = d4 * x24;
     let pr23 = x2 * x18;
     let pr29 = x3 * x17;
-    let x67 = x3 * (rr - x39 - x66) - l6 * (pr23 + x24 * pr29);
+    let x66 = x3 * (rr - x39 - x65) - l6 * (pr23 + x24 * pr29);
     let pr5 = x17 * x25;
-    let x68 = l5 * x24 - l6 * pr5 - d4 * x25;
+    let x67 = l5 * x24 - l6 * pr5 - d4 * x25;
     let pr12 = rr * md;
-    let x69 = -(pr1 * pr12 + mc * (x1 * x19 + x23 * pr1) + me * (x0 * x61 + x1 * x63)
-        + mf * x65 + mg_gyro * x65 + mg_lean * (x0 * x67 + x1 * x68));
-    let x70 = x5 * x62;
-    let x71 = rr - x30 + x70;
-    let pr25 = x2 * x71;
-    let x72 = x29 * pr0 - pr25;
-    let x73 = rr - x14 + x32;
+    let x68 = -(pr1 * pr12 + mc * (x1 * x19 + x23 * pr1) + me * (x0 * x60 + x1 * x62)
+        + mf * x64 + mg_gyro * x64 + mg_lean * (x0 * x66 + x1 * x67));
+    let x69 = x5 * x61;
+    let x70 = rr - x30 + x69;
+    let pr25 = x2 * x70;
+    let x71 = x29 * pr0 - pr25;
+    let x72 = rr - x14 + x32;
     let pr17 = d3 * pr0;
-    let pr26 = x2 * x73;
-    let x74 = pr17 - pr26;
+    let pr26 = x2 * x72;
+    let x73 = pr17 - pr26;
     let pr34 = l6 * x17;
-    let x75 = rr - x39 - x66 - x24 * pr34;
+    let x74 = rr - x39 - x65 - x24 * pr34;
     let pr8 = x3 * x18;
     let pr35 = l6 * pr8;
-    let pr27 = x2 * x75;
-    let x76 = pr35 + pr27;
+    let pr27 = x2 * x74;
+    let x75 = pr35 + pr27;
     let pr18 = mc * x23;
-    let x77 = pr18 + pr12;
-    let x78 = mf + mg_gyro;
-    let pr40 = x74 * x78;
-    let pr20 = me * x72;
-    let pr36 = mg_lean * x76;
-    let pr28 = x2 * x77;
-    let x79 = x1 * pr40 + x1 * pr20 - x1 * pr36 - x1 * pr28;
-    let x80 = x30 - x70;
-    let x81 = d4 + pr34;
-    let x82 = l5 * x16 + x15 * x81;
-    let x83 = l5 * x15 - x16 * x81;
-    let x84 = x4 * x82 - x5 * x83;
-    let x85 = x5 * x82 + x4 * x83;
-    let x86 = mc * (x0 * x22 - x19 * pr2) + mf * x35 + mg_gyro * x35
-        + me * (x0 * x80 - x63 * pr2) + mg_lean * (x0 * x84 - x85 * pr2);
-    let x87 = x29 * pr32 - x29 * pr7;
+    let x76 = pr18 + pr12;
+    let x77 = mf + mg_gyro;
+    let pr40 = x73 * x77;
+    let pr20 = me * x71;
+    let pr36 = mg_lean * x75;
+    let pr28 = x2 * x76;
+    let x78 = x1 * pr40 + x1 * pr20 - x1 * pr36 - x1 * pr28;
+    let x79 = x30 - x69;
+    let x80 = d4 + pr34;
+    let x81 = l5 * x16 + x15 * x80;
+    let x82 = l5 * x15 - x16 * x80;
+    let x83 = x4 * x81 - x5 * x82;
+    let x84 = x5 * x81 + x4 * x82;
+    let x85 = mc * (x0 * x22 - x19 * pr2) + mf * x35 + mg_gyro * x35
+        + me * (x0 * x79 - x62 * pr2) + mg_lean * (x0 * x83 - x84 * pr2);
+    let x86 = x29 * pr32 - x29 * pr7;
     let pr21 = x0 * pr3;
-    let pr6 = d3 * x78;
-    let x88 = -(me * (x29 * pr21 - x1 * x87) + (pr21 + x1 * x10) * pr6);
+    let pr6 = d3 * x77;
+    let x87 = -(me * (x29 * pr21 - x1 * x86) + (pr21 + x1 * x10) * pr6);
     let pr14 = x2 * x17;
     let pr39 = x24 * pr8;
-    let x89 = pr14 - pr39;
+    let x88 = pr14 - pr39;
     let pr9 = x18 * x25;
     let pr4 = l6 * mg_lean;
-    let x90 = (x1 * x89 + x0 * pr9) * pr4;
-    let x91 = x0 * x34 - x1 * x64;
-    let x92 = -(pr2 * pr12 - mc * (x0 * x19 - x23 * pr2) - me * (x0 * x63 - x1 * x61)
-        - mf * x91 - mg_gyro * x91 - mg_lean * (x0 * x68 - x1 * x67));
-    let x93 = x0 * pr28 + x0 * pr36 - x0 * pr20 - x0 * pr40;
-    let x94 = mc * (x1 * x22 + x19 * pr1) + mf * x36 + mg_gyro * x36
-        + me * (x1 * x80 + x63 * pr1) + mg_lean * (x1 * x84 + x85 * pr1);
+    let x89 = (x1 * x88 + x0 * pr9) * pr4;
+    let x90 = x0 * x34 - x1 * x63;
+    let x91 = -(pr2 * pr12 - mc * (x0 * x19 - x23 * pr2) - me * (x0 * x62 - x1 * x60)
+        - mf * x90 - mg_gyro * x90 - mg_lean * (x0 * x67 - x1 * x66));
+    let x92 = x0 * pr28 + x0 * pr36 - x0 * pr20 - x0 * pr40;
+    let x93 = mc * (x1 * x22 + x19 * pr1) + mf * x36 + mg_gyro * x36
+        + me * (x1 * x79 + x62 * pr1) + mg_lean * (x1 * x83 + x84 * pr1);
     let pr22 = x1 * pr3;
-    let x95 = (x0 * x10 - pr22) * pr6 - me * (x29 * pr22 + x0 * x87);
-    let x96 = (x1 * pr9 - x0 * x89) * pr4;
-    let x97 = x63.powi(2i32);
-    let x98 = x37 + x64.powi(2i32);
-    let x99 = x2 * (x40 - ic33 * x4);
+    let x94 = (x0 * x10 - pr22) * pr6 - me * (x29 * pr22 + x0 * x86);
+    let x95 = (x1 * pr9 - x0 * x88) * pr4;
+    let x96 = x62.powi(2i32);
+    let x97 = x37 + x63.powi(2i32);
+    let x98 = x2 * (x40 - ic33 * x4);
+    let x99 = x41 - ic11 * x5;
     let x100 = pr8 - x24 * pr14;
     let x101 = ig31 * x100;
     let x102 = x54 - x101;
@@ -1233,23 +1233,23 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x106 = x34 * pr26 - x34 * pr17;
     let x107 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
     let x108 = ie22 * x11 + x50 + x51;
-    let pr10 = x29 * x63;
+    let pr10 = x29 * x62;
     let pr37 = ig22_lean * x103;
-    let x109 = x2 * x19 * pr18 + x4 * (x2 * x60 + x6 * x107 + x105 * pr13 - x7 * x108)
-        + x5 * (x45 + x46 - x99) + me * (x63 * pr25 - pr0 * pr10) + mf * x106
-        + mg_gyro * x106 + mg_lean * (x68 * pr27 + x68 * pr35) + x24 * x102 - pr9 * pr37
+    let x109 = x2 * x19 * pr18 + x4 * (x2 * x99 + x6 * x107 + x105 * pr13 - x7 * x108)
+        + x5 * (x45 + x46 - x98) + me * (x62 * pr25 - pr0 * pr10) + mf * x106
+        + mg_gyro * x106 + mg_lean * (x67 * pr27 + x67 * pr35) + x24 * x102 - pr9 * pr37
         - x104 * pr5;
-    let x110 = x3 * x34.powi(2i32) - x33 * x64;
+    let x110 = x3 * x34.powi(2i32) - x33 * x63;
     let x111 = x6 * x108 + x7 * x107 + x3 * (ic22 + id22)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x63.powi(2i32) - x61 * x80) + mf * x110 + mg_gyro * x110
-        + x17 * pr37 - x18 * x104 - mg_lean * (x67 * x84 - x3 * x68 * x85);
+        + me * (x3 * x62.powi(2i32) - x60 * x79) + mf * x110 + mg_gyro * x110
+        + x17 * pr37 - x18 * x104 - mg_lean * (x66 * x83 - x3 * x67 * x84);
     let x112 = ie33 + if11 + ig11_gyro;
     let pr30 = x4 * x29;
-    let x113 = x45 + x112 * pr11 + (x7 * (x4 * x64 - x34 * pr15) + x34 * pr7) * pr6
-        + me * (x7 * (x61 * pr30 - pr10 * pr15) + pr7 * pr10);
-    let x114 = x54 - x101 + (x68 * pr39 - x68 * pr14 - x67 * pr9) * pr4;
-    let x115 = d3.powi(2i32) * x7.powi(2i32) + x73.powi(2i32);
+    let x113 = x45 + x112 * pr11 + (x7 * (x4 * x63 - x34 * pr15) + x34 * pr7) * pr6
+        + me * (x7 * (x60 * pr30 - pr10 * pr15) + pr7 * pr10);
+    let x114 = x54 - x101 + (x67 * pr39 - x67 * pr14 - x66 * pr9) * pr4;
+    let x115 = d3.powi(2i32) * x7.powi(2i32) + x72.powi(2i32);
     let x116 = ig31 * pr5;
     let x117 = ig33 * pr5;
     let x118 = ie22 + if22 + ig22_gyro;
@@ -1257,45 +1257,45 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x119 = x7
         * (x47 + x48 - d3 * (mf * x34 + mg_gyro * x34)
             - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr16) - pr10 * pr19
-        - ig22_lean * x18 * pr5 - x18 * (x56 - x117 - x85 * pr4);
+        - ig22_lean * x18 * pr5 - x18 * (x56 - x117 - x84 * pr4);
     let pr31 = x5 * x7.powi(2i32);
-    let x120 = x49 + x5 * x112 + (d3 * pr31 + x6 * x73) * pr6
-        + me * (x71 * pr33 + x29.powi(2i32) * pr31);
+    let x120 = x49 + x5 * x112 + (d3 * pr31 + x6 * x72) * pr6
+        + me * (x70 * pr33 + x29.powi(2i32) * pr31);
     let x121 = -(x59 * pr3);
-    let x122 = x55 - x116 + (l6 * x18.powi(2i32) * x24 - x17 * x75) * pr4;
-    let x123 = ie31 * x7 - (x80 * pr30 + x5 * pr10) * pr19
+    let x122 = x55 - x116 + (l6 * x18.powi(2i32) * x24 - x17 * x74) * pr4;
+    let x123 = ie31 * x7 - (x79 * pr30 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr6;
     let x124 = x6 * x59;
-    let x125 = -(ig31 * x18 - (x84 * pr9 + x18 * x24 * x85) * pr4);
+    let x125 = -(ig31 * x18 - (x83 * pr9 + x18 * x24 * x84) * pr4);
     m[0usize] = x57;
     m[1usize] = 0.0;
-    m[2usize] = x69;
-    m[3usize] = x79;
-    m[4usize] = x86;
+    m[2usize] = x68;
+    m[3usize] = x78;
+    m[4usize] = x85;
     m[5usize] = 0.0;
-    m[6usize] = x88;
+    m[6usize] = x87;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x90;
+    m[9usize] = x89;
     m[10usize] = 0.0;
     m[11usize] = x57;
-    m[12usize] = x92;
-    m[13usize] = x93;
-    m[14usize] = x94;
+    m[12usize] = x91;
+    m[13usize] = x92;
+    m[14usize] = x93;
     m[15usize] = 0.0;
-    m[16usize] = x95;
+    m[16usize] = x94;
     m[17usize] = 0.0;
     m[18usize] = 0.0;
-    m[19usize] = x96;
-    m[20usize] = x69;
-    m[21usize] = x92;
+    m[19usize] = x95;
+    m[20usize] = x68;
+    m[21usize] = x91;
     m[22usize] = x9 * (x43 + x44) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
         + x2
-            * (x4 * (x45 + x46 - x99 + x105 * pr11) - x60 * pr13 + id11 * x2
+            * (x4 * (x45 + x46 - x98 + x105 * pr11) - x99 * pr13 + id11 * x2
                 + x25 * x102) + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x61.powi(2i32) + x97)
-        + mf * x98 + mg_gyro * x98 + mg_lean * (x67.powi(2i32) + x68.powi(2i32))
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x60.powi(2i32) + x96)
+        + mf * x97 + mg_gyro * x97 + mg_lean * (x66.powi(2i32) + x67.powi(2i32))
         + ig22_lean * x103.powi(2i32) - x100 * x104;
     m[23usize] = x109;
     m[24usize] = x111;
@@ -1304,17 +1304,17 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[27usize] = x58;
     m[28usize] = x51;
     m[29usize] = x114;
-    m[30usize] = x79;
-    m[31usize] = x93;
+    m[30usize] = x78;
+    m[31usize] = x92;
     m[32usize] = x109;
     let pr38 = x18.powi(2i32) * x25.powi(2i32);
     m[33usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
-            * (ic11 * x4 + x40 + x6 * (x47 + x48)
-                + x4 * (x7.powi(2i32) * x118 + x6.powi(2i32) * x105))
+            * (ic11 * x4 + x40 + x4 * (x7.powi(2i32) * x118 + x6.powi(2i32) * x105)
+                + x6 * (x47 + x48))
         + x5 * (x41 + ic33 * x5 + x49 + ie33 * x5 + x5 * x105)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x71.powi(2i32)) + mf * x115
-        + mg_gyro * x115 + mg_lean * (l6.powi(2i32) * x18.powi(2i32) + x75.powi(2i32))
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x70.powi(2i32)) + mf * x115
+        + mg_gyro * x115 + mg_lean * (l6.powi(2i32) * x18.powi(2i32) + x74.powi(2i32))
         + x24 * (x55 - x116) + ig22_lean * pr38 - (x56 - x117) * pr5;
     m[34usize] = x119;
     m[35usize] = 0.0;
@@ -1322,14 +1322,14 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[37usize] = x121;
     m[38usize] = x52;
     m[39usize] = x122;
-    m[40usize] = x86;
-    m[41usize] = x94;
+    m[40usize] = x85;
+    m[41usize] = x93;
     m[42usize] = x111;
     m[43usize] = x119;
     m[44usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * x38 + mg_gyro * x38
         + ig22_lean * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x118
-        + x7.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x97 + x80.powi(2i32))
-        + mg_lean * (x84.powi(2i32) + x85.powi(2i32));
+        + x7.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x96 + x79.powi(2i32))
+        + mg_lean * (x83.powi(2i32) + x84.powi(2i32));
     m[45usize] = id22;
     m[46usize] = x123;
     m[47usize] = x124;
@@ -1345,13 +1345,13 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[57usize] = 0.0;
     m[58usize] = 0.0;
     m[59usize] = 0.0;
-    m[60usize] = x88;
-    m[61usize] = x95;
+    m[60usize] = x87;
+    m[61usize] = x94;
     m[62usize] = x113;
     m[63usize] = x120;
     m[64usize] = x123;
     m[65usize] = 0.0;
-    m[66usize] = ie33 + if11 + ig11_gyro + me * x29.powi(2i32) + d3.powi(2i32) * x78;
+    m[66usize] = ie33 + if11 + ig11_gyro + me * x29.powi(2i32) + d3.powi(2i32) * x77;
     m[67usize] = 0.0;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
@@ -1375,8 +1375,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[87usize] = ig22_gyro;
     m[88usize] = ig22_gyro;
     m[89usize] = 0.0;
-    m[90usize] = x90;
-    m[91usize] = x96;
+    m[90usize] = x89;
+    m[91usize] = x95;
     m[92usize] = x114;
     m[93usize] = x122;
     m[94usize] = x125;
@@ -1574,93 +1574,93 @@ pub fn forcing(
     let x98 = x69 * pr56;
     let x99 = x67 * pr56;
     let x100 = u10 + x27 * pr3 + u4 * x26;
-    let pr0 = u5 * x4;
-    let x101 = x37 * pr0;
     let pr19 = x6 * x34;
-    let x102 = d1 + pr19;
-    let x103 = x5 * x33 + x4 * x102;
-    let x104 = rr + x15 - x16;
-    let x105 = x3 * x104;
-    let x106 = x14 + x105;
+    let x101 = d1 + pr19;
+    let x102 = x5 * x33 + x4 * x101;
+    let x103 = rr + x15 - x16;
+    let x104 = x3 * x103;
+    let x105 = x14 + x104;
     let pr14 = x19 * x26;
-    let x107 = x2 * x20 + x3 * pr14;
+    let x106 = x2 * x20 + x3 * pr14;
     let pr61 = d4 * x26;
-    let x108 = pr61;
-    let x109 = l6 * x107;
-    let x110 = l5 * x26 - x27 * pr5 - d4 * x27;
-    let x111 = x5 * x102;
-    let x112 = rr - x35 + x111;
-    let x113 = rr - x16 + x38;
-    let x114 = rr - x42 - x108 - x26 * pr5;
-    let x115 = mf + mg_gyro;
-    let x116 = d4 + pr5;
-    let x117 = x44 + x17 * x116;
-    let x118 = x43 - x18 * x116;
-    let x119 = x5 * x117 + x4 * x118;
+    let x107 = pr61;
+    let x108 = l6 * x106;
+    let x109 = l5 * x26 - x27 * pr5 - d4 * x27;
+    let x110 = x5 * x101;
+    let x111 = rr - x35 + x110;
+    let x112 = rr - x16 + x38;
+    let x113 = rr - x42 - x107 - x26 * pr5;
+    let x114 = mf + mg_gyro;
+    let x115 = d4 + pr5;
+    let x116 = x44 + x17 * x115;
+    let x117 = x43 - x18 * x115;
+    let x118 = x5 * x116 + x4 * x117;
     let pr44 = x2 * x19;
     let pr8 = x20 * x26;
-    let x120 = pr44 - x3 * pr8;
-    let x121 = x3 * x20 - x2 * pr14;
-    let x122 = x3 * x19 + x2 * pr8;
-    let x123 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x124 = u4.powi(2i32) * x25 + x123 * pr9 - u5.powi(2i32) * x24;
+    let x119 = pr44 - x3 * pr8;
+    let x120 = x3 * x20 - x2 * pr14;
+    let x121 = x3 * x19 + x2 * pr8;
+    let x122 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
+    let x123 = u4.powi(2i32) * x25 + x122 * pr9 - u5.powi(2i32) * x24;
     let pr17 = u5 * x3;
     let pr1 = u4 * x2;
-    let x125 = u3
+    let x124 = u3
         * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
         + u5.powi(2i32) * x21;
-    let x126 = 2.0 * (u4 * u5 * x21) - x123 * pr3;
-    let pr52 = x3 * x124;
-    let x127 = pr52 - x2 * x126;
-    let x128 = u3.powi(2i32) + u4.powi(2i32);
-    let x129 = rr - x16 - x31 + x32 + x38;
-    let x130 = u7 * d3 + u7 * x34;
-    let x131 = u5 * x39;
+    let x125 = 2.0 * (u4 * u5 * x21) - x122 * pr3;
+    let pr52 = x3 * x123;
+    let x126 = pr52 - x2 * x125;
+    let x127 = u3.powi(2i32) + u4.powi(2i32);
+    let x128 = rr - x16 - x31 + x32 + x38;
+    let x129 = u7 * d3 + u7 * x34;
+    let x130 = u5 * x39;
     let pr26 = u7 * x4;
-    let x132 = l3 * x7 * pr26 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr11 + x105)
-        - x33 * pr0 + x102 * pr2 + x4 * x7 * x130 - x131;
+    let pr0 = u5 * x4;
+    let x131 = l3 * x7 * pr26 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr11 + x104)
+        - x33 * pr0 + x101 * pr2 + x4 * x7 * x129 - x130;
     let pr12 = x7 * x34;
-    let x133 = u5 * x33 - 2.0 * (u7 * pr12);
-    let x134 = u5.powi(2i32) * x102 + u7.powi(2i32) * pr19;
-    let x135 = u4 * (u4 * x129 + 2.0 * (u7 * pr19)) + x5 * x134 + x132 * pr9
-        - x133 * pr0;
-    let x136 = u7 * x5;
-    let x137 = u4 + x136;
-    let x138 = x6 * pr0 - x7 * x137;
-    let x139 = x3 * x138;
-    let x140 = u7 + x49;
-    let x141 = x140 * pr29;
-    let x142 = x139 + x141;
-    let x143 = x33 * pr2;
-    let x144 = x102 * pr0;
-    let x145 = x104 * pr1;
-    let x146 = (d1 * x4 + x13) * pr17;
+    let x132 = u5 * x33 - 2.0 * (u7 * pr12);
+    let x133 = u5.powi(2i32) * x101 + u7.powi(2i32) * pr19;
+    let x134 = u4 * (u4 * x128 + 2.0 * (u7 * pr19)) + x5 * x133 + x131 * pr9
+        - x132 * pr0;
+    let x135 = u7 * x5;
+    let x136 = u4 + x135;
+    let x137 = x6 * pr0 - x7 * x136;
+    let x138 = x3 * x137;
+    let x139 = u7 + x49;
+    let x140 = x139 * pr29;
+    let x141 = x138 + x140;
+    let x142 = x33 * pr2;
+    let x143 = x101 * pr0;
+    let x144 = x103 * pr1;
+    let x145 = (d1 * x4 + x13) * pr17;
     let pr21 = u4 * x3;
     let pr35 = u7 * x10;
-    let x147 = u3
-        * (l3 * x142 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
-            + x129 * pr1 - pr12 * pr21 + x3 * (x143 + x144) + x145 + x146 + d3 * x142
-            + x34 * pr35) + x4 * x134 + x133 * pr2;
-    let x148 = u5 * x41;
-    let x149 = x132 * pr3 + u7.powi(2i32) * pr12
+    let x146 = u3
+        * (l3 * x141 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
+            + x128 * pr1 - pr12 * pr21 + x3 * (x142 + x143) + x144 + x145 + d3 * x141
+            + x34 * pr35) + x4 * x133 + x132 * pr2;
+    let x147 = u5 * x41;
+    let x148 = x131 * pr3 + u7.powi(2i32) * pr12
         + u4
-            * (u7 * l3 * pr18 + u4 * pr12 - x143 - x144 - u5 * (x28 + x29) - x148
-                + x130 * pr18);
-    let pr53 = x3 * x135;
-    let x150 = pr53 + x2 * x149;
+            * (u7 * l3 * pr18 + u4 * pr12 - x142 - x143 - u5 * (x28 + x29) - x147
+                + x129 * pr18);
+    let pr53 = x3 * x134;
+    let x149 = pr53 + x2 * x148;
     let pr7 = d3 * x7;
-    let x151 = d2 * pr0 - 2.0 * (pr7 * pr26) - x37 * pr2 + x131 - u3 * x106;
-    let x152 = u5 * d2 - 2.0 * (u7 * pr7);
-    let x153 = u7.powi(2i32) * pr28 + u5.powi(2i32) * x37;
-    let x154 = u4 * (2.0 * (u7 * pr28) + u4 * x113) + x5 * x153 - x151 * pr9
-        - x152 * pr0;
-    let x155 = x4 * x153 + x152 * pr2
+    let x150 = d2 * pr0 - 2.0 * (pr7 * pr26) + x130 - u3 * x105 - x37 * pr2;
+    let x151 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x152 = u7.powi(2i32) * pr28 + u5.powi(2i32) * x37;
+    let x153 = u4 * (2.0 * (u7 * pr28) + u4 * x112) + x5 * x152 - x150 * pr9
+        - x151 * pr0;
+    let x154 = x37 * pr0;
+    let x155 = x4 * x152 + x151 * pr2
         - u3
-            * (pr7 * pr21 - x145 - x146 - u3 * x41 - x113 * pr1 - x3 * (x36 + x101)
-                - d3 * (x139 + x141 + pr35));
-    let x156 = u7.powi(2i32) * pr7 - u4 * (x36 + x101 + x148 - (u4 + 2.0 * x136) * pr7)
-        - x151 * pr3;
-    let pr54 = x3 * x154;
+            * (pr7 * pr21 - x144 - x145 - u3 * x41 - x112 * pr1 - x3 * (x36 + x154)
+                - d3 * (x138 + x140 + pr35));
+    let x156 = u7.powi(2i32) * pr7 - u4 * (x36 + x147 + x154 - (u4 + 2.0 * x135) * pr7)
+        - x150 * pr3;
+    let pr54 = x3 * x153;
     let x157 = pr54 + x2 * x156;
     let x158 = x1 * x157 - x0 * x155;
     let x159 = u10 * pr8;
@@ -1676,7 +1676,7 @@ pub fn forcing(
     let pr51 = x3 * x27;
     let pr58 = u10 * l6;
     let x165 = d4 * pr24 + l6 * (x163 + x164) + l5 * pr25
-        - u3 * (x12 - l5 * pr51 - x109 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr6 * pr58;
+        - u3 * (x12 - l5 * pr51 - x108 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr6 * pr58;
     let pr13 = l6 * x20;
     let x166 = u10.powi(2i32) * pr13
         - u4 * (d4 * pr25 - l5 * pr24 + l6 * x160 + x161 - x162 - l6 * (x159 + u4 * x20))
@@ -1688,16 +1688,16 @@ pub fn forcing(
     let pr60 = u10.powi(2i32) * pr5;
     let x169 = u3
         * (pr27 + pr13 * pr21 - d4 * (x26 * pr1 + x27 * pr17)
-            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u10 * pr44 + x3 * x160 - u4 * x121)
-            + u3 * x110 + x114 * pr1 - x3 * (x161 - x162) - x120 * pr58) + x167 * pr0
+            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u10 * pr44 + x3 * x160 - u4 * x120)
+            + u3 * x109 + x113 * pr1 - x3 * (x161 - x162) - x119 * pr58) + x167 * pr0
         + x168 * pr2 - x27 * pr60;
-    let x170 = u4 * (2.0 * (u10 * pr5) - u4 * x114) + x165 * pr9 - x167 * pr2
+    let x170 = u4 * (2.0 * (u10 * pr5) - u4 * x113) + x165 * pr9 - x167 * pr2
         + x168 * pr0 + x26 * pr60;
     let pr55 = x3 * x170;
     let pr48 = x2 * x166;
     let x171 = pr55 + pr48;
     let pr46 = x2 * x41;
-    let x172 = x106 * x155 - x41 * pr54 - x156 * pr46;
+    let x172 = x105 * x155 - x41 * pr54 - x156 * pr46;
     let x173 = x3 * x53;
     let x174 = u4 + x5 * x51 - x4 * x50;
     let x175 = u5 * x2;
@@ -1713,54 +1713,54 @@ pub fn forcing(
     let x185 = x2 * x62 - x173 + x175;
     let x186 = 2.0 * u5 + u6 + x47;
     let x187 = id11 * (x54 - x186 * pr10 + u3 * (x177 - x4 * x185) + x51 * x62);
-    let x188 = x140 * pr30;
-    let x189 = x2 * x138;
+    let x188 = x139 * pr30;
+    let x189 = x2 * x137;
     let x190 = x4 * x78;
     let x191 = x70 + x190;
     let x192 = u5 * (2.0 * u7 + x48);
     let pr20 = u3 * x4;
-    let x193 = (x71 + x72 - x73) * pr20 + (x74 + x75) * pr10 - x192;
+    let x193 = x192 - (x71 + x72 - x73) * pr20 - (x74 + x75) * pr10;
     let x194 = pr26;
     let x195 = x76 - x5 * x78 + x194;
     let pr23 = u4 * x7;
-    let x196 = u7 * x68 - u3 * (x188 - x189 + x8 * x191) + x195 * pr23 + x6 * x193;
+    let x196 = u7 * x68 - x6 * x193 - u3 * (x188 - x189 + x8 * x191) + x195 * pr23;
     let x197 = u5 * x78 + u3 * ((u4 + x70 + x190) * pr11 + x5 * (x71 + x72 - x73 + x175))
         - (u5 + x74 + x75) * pr4;
     let x198 = ie31 * x197;
     let x199 = ie11 * x196;
-    let x200 = x2 * (x6 * x137 + x7 * pr0);
-    let x201 = x140 * pr49;
+    let x200 = x2 * (x6 * x136 + x7 * pr0);
+    let x201 = x139 * pr49;
     let pr22 = u4 * x6;
-    let x202 = ie22 * (x79 + x7 * x193 + u3 * (x200 - x201 + x10 * x191) - x195 * pr22);
+    let x202 = ie22 * (x79 + u3 * (x200 - x201 + x10 * x191) - x195 * pr22 - x7 * x193);
     let x203 = ie33 * x197;
     let x204 = ie31 * x196;
     let x205 = x4 * x91;
     let x206 = x70 + x205;
-    let x207 = (x71 - x73 + x89) * pr20 + (x74 + x90) * pr10 - x192;
+    let x207 = x192 - (x71 - x73 + x89) * pr20 - (x74 + x90) * pr10;
     let x208 = x76 + x194 - x5 * x91;
     let x209 = if11
-        * (u7 * x88 - u3 * (x188 - x189 + x8 * x206) + x208 * pr23 + x6 * x207
+        * (u7 * x88 - x6 * x207 - u3 * (x188 - x189 + x8 * x206) + x208 * pr23
             - x69 * x88);
-    let x210 = x79 + x7 * x207 + u3 * (x200 - x201 + x10 * x206) - x208 * pr22;
+    let x210 = x79 + u3 * (x200 - x201 + x10 * x206) - x208 * pr22 - x7 * x207;
     let x211 = if11
         * (u5 * x91 + u3 * ((u4 + x70 + x205) * pr11 + x5 * (x71 - x73 + x89 + x175))
             - (u5 + x74 + x90) * pr4 + x67 * x88);
     let x212 = x4 * x97;
     let x213 = x70 + x212;
-    let x214 = (x71 - x73 + x95) * pr20 + (x74 + x96) * pr10 - x192;
+    let x214 = x192 - (x71 - x73 + x95) * pr20 - (x74 + x96) * pr10;
     let x215 = x76 + x194 - x5 * x97;
     let x216 = ig11_gyro
-        * (u7 * x94 - u3 * (x188 - x189 + x8 * x213) + x215 * pr23 + x6 * x214
+        * (u7 * x94 - x6 * x214 - u3 * (x188 - x189 + x8 * x213) + x215 * pr23
             - x69 * x94);
-    let x217 = x79 + x7 * x214 + u3 * (x200 - x201 + x10 * x213) - x215 * pr22;
+    let x217 = x79 + u3 * (x200 - x201 + x10 * x213) - x215 * pr22 - x7 * x214;
     let x218 = ig11_gyro
         * (u5 * x97 + u3 * ((u4 + x70 + x212) * pr11 + x5 * (x71 - x73 + x95 + x175))
             - (u5 + x74 + x96) * pr4 + x67 * x94);
     let pr33 = u5 * x19;
-    let x219 = pr33 - u4 * pr6 + u3 * x122;
+    let x219 = pr33 + u3 * x121 - u4 * pr6;
     let pr34 = u5 * x20;
-    let x220 = pr34 + u4 * pr15 + u3 * x121;
-    let x221 = x100 * pr51 - x120 * x219 - x107 * x220;
+    let x220 = pr34 + u3 * x120 + u4 * pr15;
+    let x221 = x100 * pr51 - x119 * x219 - x106 * x220;
     let x222 = x26 * x100 + x220 * pr15 - x219 * pr6;
     let x223 = x27 * x100 + x219 * pr8 - x220 * pr14;
     let x224 = x19 * x219 + x20 * x220;
@@ -1770,7 +1770,7 @@ pub fn forcing(
     let x228 = u10 + x18 * x226 + x17 * x227;
     let pr50 = x3 * u10;
     let x229 = u4 * (x163 + x164 + x20 * x223 + x224 * pr14) + u10 * x219 - x228 * pr33
-        - u3 * (x19 * pr50 - x2 * x160 + u4 * x107 + x221 * pr15 + x107 * x222);
+        - u3 * (x19 * pr50 - x2 * x160 + u4 * x106 + x221 * pr15 + x106 * x222);
     let x230 = u3 * (x3 * (u4 * x27 + x27 * x222) + x2 * pr24 - x26 * x221)
         - u4 * (pr25 + x27 * x224) - u5 * (x17 * x226 - x18 * x227);
     let x231 = ig31 * x100 - ig33 * x220;
@@ -1785,67 +1785,67 @@ pub fn forcing(
         * (u4 * (u5 * pr8 - u10 * pr15 + x224 * pr8 - x19 * x223) + u10 * x220
             - x228 * pr34
             - u3
-                * (x20 * pr50 - u4 * x120 - x2 * (u5 * pr6 + u10 * pr14) - x120 * x222
+                * (x20 * pr50 - u4 * x119 - x2 * (u5 * pr6 + u10 * pr14) - x119 * x222
                     + x221 * pr6)) - x100 * x231 - x220 * x237;
     let x239 = ig33 * x229 - ig31 * x230 + x100 * pr62 - x219 * x237;
     let x240 = x52 * x56 + x50 * pr39 + x50 * pr40 - x86 + x87 - x93 - x99 - ic31 * x179
         - ic33 * x181 - id11 * (x55 - u3 * (x180 + x5 * x185) + x186 * pr4 + x50 * x62)
         + x203 + x204 + x211 + x218;
     let x241 = id22 * x184;
-    let x242 = x154 * pr7 - x113 * x156;
-    let x243 = x2 * pr7 + x3 * x113;
+    let x242 = x153 * pr7 - x112 * x156;
+    let x243 = x2 * pr7 + x3 * x112;
     let x244 = x82 - x83 - x92 - x98 - x198 - x199 - x209 - x216;
     let pr43 = if22 * x210;
     let x245 = pr43;
     let pr57 = ig22_gyro * x217;
     let x246 = pr57;
     let x247 = x84 - x85 + x202 + x245 + x246;
-    let x248 = x39 * x155 + x41 * x154;
+    let x248 = x39 * x155 + x41 * x153;
     let pr32 = u3 * pr27;
-    let pr31 = x128 * pr16;
-    f[0usize] = -(mc * (x1 * x127 - x0 * x125) - md * (2.0 * (x0 * pr32) - x1 * pr31)
-        + me * (x1 * x150 - x0 * x147) + mf * x158 + mg_gyro * x158
+    let pr31 = x127 * pr16;
+    f[0usize] = -(mc * (x1 * x126 - x0 * x124) - md * (2.0 * (x0 * pr32) - x1 * pr31)
+        + me * (x1 * x149 - x0 * x146) + mf * x158 + mg_gyro * x158
         - mg_lean * (x0 * x169 + x1 * x171));
     f[1usize] = md * (2.0 * (x1 * pr32) + x0 * pr31) - mg_lean * (x0 * x171 - x1 * x169)
-        + mc * (x1 * x125 + x0 * x127) + me * (x1 * x147 + x0 * x150)
-        + x115 * (x1 * x155 + x0 * x157);
+        + mc * (x1 * x124 + x0 * x126) + me * (x1 * x146 + x0 * x149)
+        + x114 * (x1 * x155 + x0 * x157);
     let pr45 = x2 * x21;
-    let pr47 = x2 * x103;
+    let pr47 = x2 * x102;
     f[2usize] = -(x2
         * (x27 * x236 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
             - x5 * (x58 - x59 - x63 + x182 + x183 + x187) - x4 * x240)
         + x3 * (x60 + x61 - ic22 * x184 - x241)
-        + mc * (x3 * x25 * x125 + x126 * pr45 - x21 * pr52)
-        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x147 - x103 * pr53 - x149 * pr47)
+        + mc * (x3 * x25 * x124 + x125 * pr45 - x21 * pr52)
+        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x146 - x102 * pr53 - x148 * pr47)
         + mf * x172 + mg_gyro * x172
-        + mg_lean * ((x3 * (rr - x42 - x108) - x109) * x169 + x110 * pr55 + x110 * pr48)
+        + mg_lean * ((x3 * (rr - x42 - x107) - x108) * x169 + x109 * pr55 + x109 * pr48)
         + x9 * (x82 - x83 - x198 - x199) + x11 * (x84 - x85 + x202) + x11 * pr43
-        + x11 * pr57 + x122 * x238 - x9 * (x92 + x209) - x9 * (x98 + x216)
-        - x121 * x239);
+        + x11 * pr57 + x121 * x238 - x9 * (x92 + x209) - x9 * (x98 + x216)
+        - x120 * x239);
     let pr38 = mc * x25;
     let pr36 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (pr38 + pr36) + me * (x3 * x112 + x2 * pr12) + mf * x243
-                + mg_gyro * x243 - mg_lean * (x2 * pr13 - x3 * x114)) + x5 * x240
-        - x126 * pr38 - x2 * (u4.powi(2i32) * pr16 - pr31) * pr36
-        - me * (x135 * pr12 - x112 * x149) - mf * x242 - mg_gyro * x242
-        - mg_lean * (x170 * pr13 + x114 * x166) - x26 * x236 + x238 * pr6 + x239 * pr15
+            * (x3 * (pr38 + pr36) + me * (x3 * x111 + x2 * pr12) + mf * x243
+                + mg_gyro * x243 - mg_lean * (x2 * pr13 - x3 * x113)) + x5 * x240
+        - x125 * pr38 - x2 * (u4.powi(2i32) * pr16 - pr31) * pr36
+        - me * (x134 * pr12 - x111 * x148) - mf * x242 - mg_gyro * x242
+        - mg_lean * (x170 * pr13 + x113 * x166) - x26 * x236 + x238 * pr6 + x239 * pr15
         - x4 * (x58 - x59 - x63 + x182 + x183 + x187 - x7 * x247 + x6 * x244);
-    f[4usize] = -(x60 + x61 - (ic22 + id22) * x184 - mc * (x24 * x125 + x21 * x124)
-        - me * ((x35 - x111) * x147 + x103 * x135) - mf * x248 - mg_gyro * x248
-        - mg_lean * ((x4 * x117 - x5 * x118) * x169 - x119 * x170) + x19 * x238
+    f[4usize] = -(x60 + x61 - (ic22 + id22) * x184 - mc * (x24 * x124 + x21 * x123)
+        - me * ((x35 - x110) * x146 + x102 * x134) - mf * x248 - mg_gyro * x248
+        - mg_lean * ((x4 * x116 - x5 * x117) * x169 - x118 * x170) + x19 * x238
         - x20 * x239 + x7 * x244 + x6 * x247
-        + g * (mc * pr45 + me * pr47 + x2 * mg_lean * x119 + x115 * pr46));
+        + g * (mc * pr45 + me * pr47 + x2 * mg_lean * x118 + x114 * pr46));
     f[5usize] = t6 + x241;
     f[6usize] = t7 - x86 + x87 - x93 - x99 + x203 + x204 + x211 + x218
         + g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x34)
-        - me * (x7 * (x4 * x34 * x147 + x5 * x34 * x135) - x149 * pr19)
-        - d3 * x115 * (x7 * (x4 * x155 + x5 * x154) - x6 * x156);
+        - me * (x7 * (x4 * x34 * x146 + x5 * x34 * x134) - x148 * pr19)
+        - d3 * x114 * (x7 * (x4 * x155 + x5 * x153) - x6 * x156);
     f[7usize] = -(x245 + x246);
     f[8usize] = t9 - x246;
     f[9usize] = t10 - q10 * k9 - u10 * c9 - x232 + x233 - x234 - x235
-        - mg_lean * (l6 * (x170 * pr8 - x169 * pr6 - x19 * x166) + g * l6 * x122);
+        - mg_lean * (l6 * (x170 * pr8 - x169 * pr6 - x19 * x166) + g * l6 * x121);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -2011,74 +2011,74 @@ pub fn constraint_bias(
     let pr15 = x7 * pr5;
     let x23 = pr15;
     let x24 = u4 * x5;
+    let x25 = u7 * x5;
+    let x26 = u4 + x25;
     let pr0 = u5 * x4;
-    let x25 = x21 * pr0;
-    let x26 = u7 * x5;
-    let x27 = u4 + x26;
-    let x28 = x6 * pr0;
-    let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let x27 = x6 * pr0;
+    let x28 = u7 + x24;
+    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
     let pr9 = u4 * x2;
-    let x31 = (rr + x14 - x15) * pr9;
-    let x32 = u4 + 2.0 * x26;
-    let x33 = x7 * pr0;
-    let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x29 * pr7;
-    let x36 = 2.0 * u7 + x24;
+    let x30 = (rr + x14 - x15) * pr9;
+    let x31 = u4 + 2.0 * x25;
+    let x32 = x7 * pr0;
+    let x33 = x6 * x26 + x32;
+    let x34 = x2 * x33 - x28 * pr7;
+    let x35 = 2.0 * u7 + x24;
     let pr11 = u5.powi(2i32) * x5;
     let pr6 = u7 * x10;
-    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x38 = x3 * x34 + x29 * pr3;
-    let pr8 = x10.powi(2i32) * x35;
-    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
-    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
-    let x41 = x23 - x40;
-    let x42 = x7 * pr6 * ir0;
-    let x43 = x6 * x39;
+    let x37 = x3 * x33 + x28 * pr3;
+    let pr8 = x10.powi(2i32) * x34;
+    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
+    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
+    let x40 = x23 - x39;
+    let x41 = x7 * pr6 * ir0;
+    let x42 = x6 * x38;
+    let x43 = x21 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x35.powi(2i32);
-    let pr16 = x10 * x37;
+    let pr17 = x10.powi(2i32) * x34.powi(2i32);
+    let pr16 = x10 * x36;
     bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
                 - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
+                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x35;
+    let pr4 = x10 * x34;
     let pr1 = u5 * x5;
     bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
                 - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
-                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
-        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
-        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
+                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
+        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
+        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
                 - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
             + u4 * pr4 * ir0.powi(3i32))
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
         - x2
-            * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x43 + x5 * (x22 - x23 + x39))
+                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2157 operations.
 #[inline(never)]
@@ -2331,405 +2331,405 @@ pub fn state_terms(
     let x141 = mc + md + me + mf + mg_gyro + mg_lean;
     let x142 = x127 + x134;
     let x143 = if22 + ig22_gyro;
-    let x144 = x86 - ic11 * x6;
-    let x145 = x56 * pr0;
-    let x146 = x32 * pr0;
-    let x147 = x17 + x46 + x4 * (rr + x18 - x52);
+    let x144 = x17 + x46 + x4 * (rr + x18 - x52);
     let pr27 = x7 * x51;
-    let x148 = d1 + pr27;
-    let x149 = x6 * x50 + x5 * x148;
-    let x150 = rr + x18 - x19;
-    let x151 = x4 * x150;
-    let x152 = x17 + x151;
-    let x153 = x1 * x60 + x0 * x152;
+    let x145 = d1 + pr27;
+    let x146 = x6 * x50 + x5 * x145;
+    let x147 = rr + x18 - x19;
+    let x148 = x4 * x147;
+    let x149 = x17 + x148;
+    let x150 = x0 * x149 + x1 * x60;
     let pr12 = x24 * x40;
-    let x154 = x3 * x25 + x4 * pr12;
+    let x151 = x3 * x25 + x4 * pr12;
     let pr92 = d4 * x40;
-    let x155 = pr92;
-    let x156 = l6 * x154;
-    let x157 = x4 * (rr - x65 - x155) - x156;
+    let x152 = pr92;
+    let x153 = l6 * x151;
+    let x154 = x4 * (rr - x65 - x152) - x153;
     let pr5 = x24 * x41;
-    let x158 = l5 * x40 - l6 * pr5 - d4 * x41;
+    let x155 = l5 * x40 - l6 * pr5 - d4 * x41;
     let pr61 = md * pr13;
-    let x159 = -(x0 * pr61 + mc * (x1 * x35 + x39 * pr24) + me * (x0 * x147 + x1 * x149)
-        + mf * x153 + mg_gyro * x153 + mg_lean * (x0 * x157 + x1 * x158));
-    let x160 = x6 * x148;
-    let x161 = rr - x52 + x160;
+    let x156 = -(x0 * pr61 + mc * (x1 * x35 + x39 * pr24) + me * (x0 * x144 + x1 * x146)
+        + mf * x150 + mg_gyro * x150 + mg_lean * (x0 * x154 + x1 * x155));
+    let x157 = x6 * x145;
+    let x158 = rr - x52 + x157;
     let pr4 = x8 * x51;
-    let x162 = x4 * pr4 - x3 * x161;
-    let x163 = rr - x19 + x57;
-    let x164 = x4 * pr6 - x3 * x163;
-    let x165 = rr - x65 - x155 - l6 * pr12;
+    let x159 = x4 * pr4 - x3 * x158;
+    let x160 = rr - x19 + x57;
+    let x161 = x4 * pr6 - x3 * x160;
+    let x162 = rr - x65 - x152 - l6 * pr12;
     let pr11 = l6 * x25;
-    let x166 = x4 * pr11 + x3 * x165;
+    let x163 = x4 * pr11 + x3 * x162;
     let pr41 = mc * x39;
     let pr59 = rr * md;
-    let x167 = pr41 + pr59;
-    let x168 = mf + mg_gyro;
-    let pr97 = x164 * x168;
-    let pr62 = me * x162;
-    let pr93 = mg_lean * x166;
-    let pr71 = x3 * x167;
-    let x169 = x1 * pr97 + x1 * pr62 - x1 * pr93 - x1 * pr71;
-    let x170 = x52 - x160;
-    let x171 = d4 + pr31;
-    let x172 = x67 + x22 * x171;
-    let x173 = x66 - x23 * x171;
-    let x174 = x5 * x172 - x6 * x173;
-    let x175 = x6 * x172 + x5 * x173;
-    let x176 = mc * (x0 * x38 - x35 * pr25) + mf * x61 + mg_gyro * x61
-        + me * (x0 * x170 - x149 * pr25) + mg_lean * (x0 * x174 - x175 * pr25);
-    let x177 = pr4 * pr19 - x51 * pr7;
+    let x164 = pr41 + pr59;
+    let x165 = mf + mg_gyro;
+    let pr97 = x161 * x165;
+    let pr62 = me * x159;
+    let pr93 = mg_lean * x163;
+    let pr71 = x3 * x164;
+    let x166 = x1 * pr97 + x1 * pr62 - x1 * pr93 - x1 * pr71;
+    let x167 = x52 - x157;
+    let x168 = d4 + pr31;
+    let x169 = x67 + x22 * x168;
+    let x170 = x66 - x23 * x168;
+    let x171 = x5 * x169 - x6 * x170;
+    let x172 = x6 * x169 + x5 * x170;
+    let x173 = mc * (x0 * x38 - x35 * pr25) + mf * x61 + mg_gyro * x61
+        + me * (x0 * x167 - x146 * pr25) + mg_lean * (x0 * x171 - x172 * pr25);
+    let x174 = pr4 * pr19 - x51 * pr7;
     let pr80 = x5 * pr4;
-    let pr23 = d3 * x168;
-    let x178 = -(me * (x0 * pr80 - x1 * x177) + (x0 * pr14 + x1 * x11) * pr23);
+    let pr23 = d3 * x165;
+    let x175 = -(me * (x0 * pr80 - x1 * x174) + (x0 * pr14 + x1 * x11) * pr23);
     let pr42 = x3 * x24;
     let pr8 = x25 * x40;
-    let x179 = pr42 - x4 * pr8;
+    let x176 = pr42 - x4 * pr8;
     let pr2 = x25 * x41;
     let pr21 = l6 * mg_lean;
-    let x180 = (x1 * x179 + x0 * pr2) * pr21;
-    let x181 = x0 * x60 - x1 * x152;
-    let x182 = -(x1 * pr61 - mc * (x0 * x35 - x39 * pr25) - me * (x0 * x149 - x1 * x147)
-        - mf * x181 - mg_gyro * x181 - mg_lean * (x0 * x158 - x1 * x157));
-    let x183 = x0 * pr71 + x0 * pr93 - x0 * pr62 - x0 * pr97;
-    let x184 = mc * (x1 * x38 + x35 * pr24) + mf * x62 + mg_gyro * x62
-        + me * (x1 * x170 + x149 * pr24) + mg_lean * (x1 * x174 + x175 * pr24);
-    let x185 = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr80 + x0 * x177);
-    let x186 = (x1 * pr2 - x0 * x179) * pr21;
-    let x187 = x149.powi(2i32);
-    let x188 = x63 + x152.powi(2i32);
-    let x189 = x3 * (x85 - ic33 * x5);
-    let x190 = x4 * x25 - x3 * pr12;
-    let x191 = ig31 * x190;
-    let x192 = x138 - x191;
-    let x193 = x4 * x24 + x3 * pr8;
-    let x194 = ig31 * pr69 - ig33 * x190;
-    let x195 = if11 + ig11_gyro;
+    let x177 = (x1 * x176 + x0 * pr2) * pr21;
+    let x178 = x0 * x60 - x1 * x149;
+    let x179 = -(x1 * pr61 - mc * (x0 * x35 - x39 * pr25) - me * (x0 * x146 - x1 * x144)
+        - mf * x178 - mg_gyro * x178 - mg_lean * (x0 * x155 - x1 * x154));
+    let x180 = x0 * pr71 + x0 * pr93 - x0 * pr62 - x0 * pr97;
+    let x181 = mc * (x1 * x38 + x35 * pr24) + mf * x62 + mg_gyro * x62
+        + me * (x1 * x167 + x146 * pr24) + mg_lean * (x1 * x171 + x172 * pr24);
+    let x182 = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr80 + x0 * x174);
+    let x183 = (x1 * pr2 - x0 * x176) * pr21;
+    let x184 = x146.powi(2i32);
+    let x185 = x63 + x149.powi(2i32);
+    let x186 = x3 * (x85 - ic33 * x5);
+    let x187 = x86 - ic11 * x6;
+    let x188 = x4 * x25 - x3 * pr12;
+    let x189 = ig31 * x188;
+    let x190 = x138 - x189;
+    let x191 = x4 * x24 + x3 * pr8;
+    let x192 = ig31 * pr69 - ig33 * x188;
+    let x193 = if11 + ig11_gyro;
     let pr44 = x3 * x60;
     let pr77 = x4 * x60;
-    let x196 = x163 * pr44 - pr6 * pr77;
-    let x197 = x114 + x115 + if11 * x10 + x10 * ig11_gyro;
-    let x198 = ie22 * x12 + x127 + x134;
+    let x194 = x160 * pr44 - pr6 * pr77;
+    let x195 = x114 + x115 + if11 * x10 + x10 * ig11_gyro;
+    let x196 = ie22 * x12 + x127 + x134;
     let pr43 = x3 * x35;
     let pr68 = x3 * x6;
-    let pr45 = x3 * x149;
-    let pr78 = x4 * x149;
-    let pr70 = x3 * x158;
-    let pr30 = x4 * x158;
-    let x199 = pr41 * pr43 + x5 * (x3 * x144 + x7 * x197 + x195 * pr68 - x8 * x198)
-        + x6 * (x116 + x117 - x189) + me * (x161 * pr45 - pr4 * pr78) + mf * x196
-        + mg_gyro * x196 + mg_lean * (x165 * pr70 + pr11 * pr30) + x40 * x192
-        - ig22_lean * x193 * pr2 - x194 * pr5;
-    let x200 = x4 * x60.powi(2i32) - x58 * x152;
-    let x201 = ic22 + id22;
+    let pr45 = x3 * x146;
+    let pr78 = x4 * x146;
+    let pr70 = x3 * x155;
+    let pr30 = x4 * x155;
+    let x197 = pr41 * pr43 + x5 * (x3 * x187 + x7 * x195 + x193 * pr68 - x8 * x196)
+        + x6 * (x116 + x117 - x186) + me * (x158 * pr45 - pr4 * pr78) + mf * x194
+        + mg_gyro * x194 + mg_lean * (x162 * pr70 + pr11 * pr30) + x40 * x190
+        - ig22_lean * x191 * pr2 - x192 * pr5;
+    let x198 = x4 * x60.powi(2i32) - x58 * x149;
+    let x199 = ic22 + id22;
     let pr75 = x4 * x38;
     let pr94 = ig22_lean * x24;
-    let x202 = x7 * x198 + x8 * x197 + x4 * x201
+    let x200 = x7 * x196 + x8 * x195 + x4 * x199
         + mc * (x4 * x35.powi(2i32) - x39 * pr75)
-        + me * (x4 * x149.powi(2i32) - x147 * x170) + mf * x200 + mg_gyro * x200
-        + x193 * pr94 - x25 * x194 - mg_lean * (x157 * x174 - x175 * pr30);
-    let x203 = ie33 + if11 + ig11_gyro;
+        + me * (x4 * x146.powi(2i32) - x144 * x167) + mf * x198 + mg_gyro * x198
+        + x191 * pr94 - x25 * x192 - mg_lean * (x154 * x171 - x172 * pr30);
+    let x201 = ie33 + if11 + ig11_gyro;
     let pr46 = x5 * x51;
-    let pr48 = x51 * x149;
-    let x204 = x116 + x203 * pr29 + (x8 * (x5 * x152 - x60 * pr19) + x60 * pr7) * pr23
-        + me * (x8 * (x147 * pr46 - pr19 * pr48) + pr7 * pr48);
-    let x205 = x138 - x191 + (pr8 * pr30 - x158 * pr42 - x157 * pr2) * pr21;
-    let x206 = d3.powi(2i32) * x8.powi(2i32) + x163.powi(2i32);
-    let x207 = ig31 * pr5;
-    let x208 = ig33 * pr5;
-    let x209 = ie22 + if22 + ig22_gyro;
-    let x210 = x8
+    let pr48 = x51 * x146;
+    let x202 = x116 + x201 * pr29 + (x8 * (x5 * x149 - x60 * pr19) + x60 * pr7) * pr23
+        + me * (x8 * (x144 * pr46 - pr19 * pr48) + pr7 * pr48);
+    let x203 = x138 - x189 + (pr8 * pr30 - x155 * pr42 - x154 * pr2) * pr21;
+    let x204 = d3.powi(2i32) * x8.powi(2i32) + x160.powi(2i32);
+    let x205 = ig31 * pr5;
+    let x206 = ig33 * pr5;
+    let x207 = ie22 + if22 + ig22_gyro;
+    let x208 = x8
         * (x118 + x119 - d3 * (mf * x60 + mg_gyro * x60)
-            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x149 * pr4
-        - pr2 * pr94 - x25 * (x140 - x208 - x175 * pr21);
+            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x146 * pr4
+        - pr2 * pr94 - x25 * (x140 - x206 - x172 * pr21);
     let pr82 = x6 * x8.powi(2i32);
-    let x211 = x120 + x6 * x203 + (d3 * pr82 + x7 * x163) * pr23
-        + me * (x161 * pr27 + x51.powi(2i32) * pr82);
-    let x212 = -(x143 * pr14);
-    let x213 = x139 - x207 + (l6 * x25.powi(2i32) * x40 - x24 * x165) * pr21;
-    let x214 = ie31 * x8 - me * x8 * (x170 * pr46 + x6 * pr48)
-        - x168 * (x5 * x58 + x6 * x60) * pr6;
-    let x215 = x7 * x143;
-    let x216 = -(ig31 * x25 - (x174 * pr2 + x175 * pr8) * pr21);
-    let x217 = u3 * (x14 - pr75) - 2.0 * (u5 * x38);
-    let x218 = u4.powi(2i32) * x39 + x217 * pr15 - u5.powi(2i32) * x38;
+    let x209 = x120 + x6 * x201 + (d3 * pr82 + x7 * x160) * pr23
+        + me * (x158 * pr27 + x51.powi(2i32) * pr82);
+    let x210 = -(x143 * pr14);
+    let x211 = x139 - x205 + (l6 * x25.powi(2i32) * x40 - x24 * x162) * pr21;
+    let x212 = ie31 * x8 - me * x8 * (x167 * pr46 + x6 * pr48)
+        - x165 * (x5 * x58 + x6 * x60) * pr6;
+    let x213 = x7 * x143;
+    let x214 = -(ig31 * x25 - (x171 * pr2 + x172 * pr8) * pr21);
+    let x215 = u3 * (x14 - pr75) - 2.0 * (u5 * x38);
+    let x216 = u4.powi(2i32) * x39 + x215 * pr15 - u5.powi(2i32) * x38;
     let pr22 = u5 * x4;
     let pr3 = u4 * x3;
-    let x219 = u3
+    let x217 = u3
         * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
         + u5.powi(2i32) * x35;
-    let x220 = 2.0 * (u4 * u5 * x35) - x217 * pr9;
-    let pr79 = x4 * x218;
-    let x221 = pr79 - x3 * x220;
-    let x222 = u3.powi(2i32) + u4.powi(2i32);
-    let x223 = rr - x19 - x47 + x48 + x57;
-    let x224 = pr37 + u7 * x51;
-    let x225 = u5 * x58;
+    let x218 = 2.0 * (u4 * u5 * x35) - x215 * pr9;
+    let pr79 = x4 * x216;
+    let x219 = pr79 - x3 * x218;
+    let x220 = u3.powi(2i32) + u4.powi(2i32);
+    let x221 = rr - x19 - x47 + x48 + x57;
+    let x222 = pr37 + u7 * x51;
+    let x223 = u5 * x58;
     let pr55 = u7 * l3;
-    let x226 = pr14 * pr55 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr18 + x151)
-        - x50 * pr0 + x148 * pr1 + x224 * pr14 - x225;
-    let x227 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x228 = u5.powi(2i32) * x148 + u7.powi(2i32) * pr27;
-    let x229 = u4 * (u4 * x223 + 2.0 * (u7 * pr27)) + x6 * x228 + x226 * pr15
-        - x227 * pr0;
-    let x230 = u7 * x6;
-    let x231 = u4 + x230;
-    let x232 = x7 * pr0;
-    let x233 = x232 - x8 * x231;
-    let x234 = x4 * x233;
-    let x235 = u7 + x72;
-    let x236 = x235 * pr7;
-    let x237 = x234 + x236;
-    let x238 = x50 * pr1;
-    let x239 = x148 * pr0;
-    let x240 = x150 * pr3;
-    let x241 = (x15 + x16) * pr22;
-    let x242 = d3 * x237;
+    let x224 = pr14 * pr55 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr18 + x148)
+        - x50 * pr0 + x145 * pr1 + x222 * pr14 - x223;
+    let x225 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x226 = u5.powi(2i32) * x145 + u7.powi(2i32) * pr27;
+    let x227 = u4 * (u4 * x221 + 2.0 * (u7 * pr27)) + x6 * x226 + x224 * pr15
+        - x225 * pr0;
+    let x228 = u7 * x6;
+    let x229 = u4 + x228;
+    let x230 = x7 * pr0;
+    let x231 = x230 - x8 * x229;
+    let x232 = x4 * x231;
+    let x233 = u7 + x72;
+    let x234 = x233 * pr7;
+    let x235 = x232 + x234;
+    let x236 = x50 * pr1;
+    let x237 = x145 * pr0;
+    let x238 = x147 * pr3;
+    let x239 = (x15 + x16) * pr22;
+    let x240 = d3 * x235;
     let pr28 = u4 * x4;
     let pr57 = u7 * x11;
-    let x243 = u3
-        * (l3 * x237 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x223 * pr3 - pr4 * pr28 + x4 * (x238 + x239) + x240 + x241 + x242
-            + x51 * pr57) + x5 * x228 + x227 * pr1;
-    let x244 = u5 * x60;
+    let x241 = u3
+        * (l3 * x235 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x221 * pr3 - pr4 * pr28 + x4 * (x236 + x237) + x238 + x239 + x240
+            + x51 * pr57) + x5 * x226 + x225 * pr1;
+    let x242 = u5 * x60;
     let pr81 = x6 * x8;
-    let x245 = x226 * pr9 + u7.powi(2i32) * pr4
+    let x243 = x224 * pr9 + u7.powi(2i32) * pr4
         + u4
-            * (pr55 * pr81 + u4 * pr4 - x238 - x239 - u5 * (x44 + x45) - x244
-                + x224 * pr81);
-    let x246 = x4 * x229 + x3 * x245;
-    let x247 = x30 - 2.0 * x31 - x56 * pr1 + x225 - u3 * x152;
-    let x248 = x49 - 2.0 * x55;
+            * (pr55 * pr81 + u4 * pr4 - x236 - x237 - u5 * (x44 + x45) - x242
+                + x222 * pr81);
+    let x244 = x4 * x227 + x3 * x243;
+    let x245 = x30 - 2.0 * x31 + x223 - u3 * x149 - x56 * pr1;
+    let x246 = x49 - 2.0 * x55;
     let pr58 = u7.powi(2i32) * d3;
-    let x249 = x7 * pr58 + u5.powi(2i32) * x56;
-    let x250 = u4 * (2.0 * x54 + u4 * x163) + x6 * x249 - x247 * pr15 - x248 * pr0;
-    let x251 = x5 * x249 + x248 * pr1
+    let x247 = x7 * pr58 + u5.powi(2i32) * x56;
+    let x248 = u4 * (2.0 * x54 + u4 * x160) + x6 * x247 - x245 * pr15 - x246 * pr0;
+    let x249 = x56 * pr0;
+    let x250 = x5 * x247 + x246 * pr1
         - u3
-            * (pr6 * pr28 - x240 - x241 - u3 * x60 - x163 * pr3 - x4 * (x53 + x145)
-                - d3 * (x234 + x236 + pr57));
-    let x252 = u4 + 2.0 * x230;
-    let x253 = u7.powi(2i32) * pr6 - u4 * (x53 + x145 + x244 - x252 * pr6) - x247 * pr9;
-    let x254 = x4 * x250 + x3 * x253;
-    let x255 = x1 * x254 - x0 * x251;
-    let x256 = u10 * pr8;
-    let x257 = u5 * pr5 - x256;
-    let x258 = x69 * pr0;
-    let x259 = x68 * pr1;
-    let x260 = u5 * pr12;
-    let x261 = u10 * pr2;
+            * (pr6 * pr28 - x238 - x239 - u3 * x60 - x160 * pr3 - x4 * (x53 + x249)
+                - d3 * (x232 + x234 + pr57));
+    let x251 = u4 + 2.0 * x228;
+    let x252 = u7.powi(2i32) * pr6 - u4 * (x53 + x242 + x249 - x251 * pr6) - x245 * pr9;
+    let x253 = x4 * x248 + x3 * x252;
+    let x254 = x1 * x253 - x0 * x250;
+    let x255 = u10 * pr8;
+    let x256 = u5 * pr5 - x255;
+    let x257 = x69 * pr0;
+    let x258 = x68 * pr1;
+    let x259 = u5 * pr12;
+    let x260 = u10 * pr2;
     let pr35 = u5 * x40;
     let pr36 = u5 * x41;
     let pr76 = x4 * x41;
     let pr89 = u10 * l6;
-    let x262 = d4 * pr35 + l6 * (x260 + x261) + l5 * pr36
-        - u3 * (x14 - l5 * pr76 - x156 - x4 * pr92) + x68 * pr0 + x69 * pr1 + pr2 * pr89;
-    let x263 = u10.powi(2i32) * pr11
-        - u4 * (d4 * pr36 - l5 * pr35 + l6 * x257 + x258 - x259 - l6 * (x256 + u4 * x25))
-        + x262 * pr9;
+    let x261 = d4 * pr35 + l6 * (x259 + x260) + l5 * pr36
+        - u3 * (x14 - l5 * pr76 - x153 - x4 * pr92) + x68 * pr0 + x69 * pr1 + pr2 * pr89;
+    let x262 = u10.powi(2i32) * pr11
+        - u4 * (d4 * pr36 - l5 * pr35 + l6 * x256 + x257 - x258 - l6 * (x255 + u4 * x25))
+        + x261 * pr9;
     let pr90 = u10 * pr11;
-    let x264 = 2.0 * (x22 * pr90) - u5 * x69;
-    let x265 = 2.0 * (x23 * pr90) + u5 * x68;
+    let x263 = 2.0 * (x22 * pr90) - u5 * x69;
+    let x264 = 2.0 * (x23 * pr90) + u5 * x68;
     let pr40 = rr * pr3;
     let pr91 = u10.powi(2i32) * l6;
-    let x266 = u3
+    let x265 = u3
         * (pr40 + pr11 * pr28 - d4 * (x40 * pr3 + x41 * pr22)
-            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u10 * pr42 + x4 * x257 - u4 * x190)
-            + u3 * x158 + x165 * pr3 - x4 * (x258 - x259) - x179 * pr89) + x264 * pr0
-        + x265 * pr1 - pr5 * pr91;
-    let x267 = u4 * (2.0 * (u10 * pr31) - u4 * x165) + x262 * pr15 - x264 * pr1
-        + x265 * pr0 + pr12 * pr91;
-    let x268 = x4 * x267 + x3 * x263;
-    let x269 = x152 * x251 - x250 * pr77 - x253 * pr44;
-    let x270 = x4 * x76;
-    let x271 = u4 + x6 * x74 - x5 * x73;
-    let x272 = u5 * x3;
-    let x273 = x3 * x75 - x270 + x272;
-    let x274 = x271 * pr19;
-    let x275 = 2.0 * u5 + x70;
-    let x276 = x77 - u3 * (x5 * x273 - x274) - x275 * pr16;
-    let x277 = x271 * pr18;
-    let x278 = x78 - u3 * (x277 + x6 * x273) + x275 * pr10;
-    let x279 = ic11 * x276;
-    let x280 = ic31 * x278;
-    let x281 = u4 * x76 - x271 * pr9;
-    let x282 = x3 * x87 - x270 + x272;
-    let x283 = 2.0 * u5 + u6 + x70;
-    let x284 = id11 * (x77 - x283 * pr16 + u3 * (x274 - x5 * x282) + x74 * x87);
-    let x285 = x235 * pr72;
-    let x286 = x3 * x233;
-    let x287 = x5 * x104;
-    let x288 = x96 + x287;
-    let x289 = u5 * (2.0 * u7 + x71);
+            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u10 * pr42 + x4 * x256 - u4 * x188)
+            + u3 * x155 + x162 * pr3 - x4 * (x257 - x258) - x176 * pr89) + x263 * pr0
+        + x264 * pr1 - pr5 * pr91;
+    let x266 = u4 * (2.0 * (u10 * pr31) - u4 * x162) + x261 * pr15 - x263 * pr1
+        + x264 * pr0 + pr12 * pr91;
+    let x267 = x4 * x266 + x3 * x262;
+    let x268 = x149 * x250 - x248 * pr77 - x252 * pr44;
+    let x269 = x4 * x76;
+    let x270 = u4 + x6 * x74 - x5 * x73;
+    let x271 = u5 * x3;
+    let x272 = x3 * x75 - x269 + x271;
+    let x273 = x270 * pr19;
+    let x274 = 2.0 * u5 + x70;
+    let x275 = x77 - u3 * (x5 * x272 - x273) - x274 * pr16;
+    let x276 = x270 * pr18;
+    let x277 = x78 - u3 * (x276 + x6 * x272) + x274 * pr10;
+    let x278 = ic11 * x275;
+    let x279 = ic31 * x277;
+    let x280 = u4 * x76 - x270 * pr9;
+    let x281 = x3 * x87 - x269 + x271;
+    let x282 = 2.0 * u5 + u6 + x70;
+    let x283 = id11 * (x77 - x282 * pr16 + u3 * (x273 - x5 * x281) + x74 * x87);
+    let x284 = x233 * pr72;
+    let x285 = x3 * x231;
+    let x286 = x5 * x104;
+    let x287 = x96 + x286;
+    let x288 = u5 * (2.0 * u7 + x71);
     let pr32 = u3 * x5;
-    let x290 = (x97 + x98 - x99) * pr32 + (x100 + x101) * pr16 - x289;
-    let x291 = pr56;
-    let x292 = x102 - x6 * x104 + x291;
+    let x289 = x288 - (x97 + x98 - x99) * pr32 - (x100 + x101) * pr16;
+    let x290 = pr56;
+    let x291 = x102 - x6 * x104 + x290;
     let pr34 = u4 * x8;
-    let x293 = u7 * x94 - u3 * (x285 - x286 + x9 * x288) + x292 * pr34 + x7 * x290;
-    let x294 = u5 * x104
-        + u3 * ((u4 + x96 + x287) * pr18 + x6 * (x97 + x98 - x99 + x272))
+    let x292 = u7 * x94 - x7 * x289 - u3 * (x284 - x285 + x9 * x287) + x291 * pr34;
+    let x293 = u5 * x104
+        + u3 * ((u4 + x96 + x286) * pr18 + x6 * (x97 + x98 - x99 + x271))
         - (u5 + x100 + x101) * pr10;
-    let x295 = ie31 * x294;
-    let x296 = ie11 * x293;
-    let x297 = x8 * pr0;
-    let x298 = x7 * x231 + x297;
-    let x299 = x3 * x298;
-    let x300 = x235 * pr73;
-    let x301 = x299 - x300;
+    let x294 = ie31 * x293;
+    let x295 = ie11 * x292;
+    let x296 = x8 * pr0;
+    let x297 = x7 * x229 + x296;
+    let x298 = x3 * x297;
+    let x299 = x233 * pr73;
+    let x300 = x298 - x299;
     let pr33 = u4 * x7;
-    let x302 = ie22 * (x105 + x8 * x290 + u3 * (x299 - x300 + x11 * x288) - x292 * pr33);
-    let x303 = ie33 * x294;
-    let x304 = ie31 * x293;
-    let x305 = x5 * x124;
-    let x306 = x96 + x305;
-    let x307 = (x97 - x99 + x122) * pr32 + (x100 + x123) * pr16 - x289;
-    let x308 = x102 + x291 - x6 * x124;
-    let x309 = if11
-        * (u7 * x121 - u3 * (x285 - x286 + x9 * x306) + x308 * pr34 + x7 * x307
+    let x301 = ie22 * (x105 + u3 * (x298 - x299 + x11 * x287) - x291 * pr33 - x8 * x289);
+    let x302 = ie33 * x293;
+    let x303 = ie31 * x292;
+    let x304 = x5 * x124;
+    let x305 = x96 + x304;
+    let x306 = x288 - (x97 - x99 + x122) * pr32 - (x100 + x123) * pr16;
+    let x307 = x102 + x290 - x6 * x124;
+    let x308 = if11
+        * (u7 * x121 - x7 * x306 - u3 * (x284 - x285 + x9 * x305) + x307 * pr34
             - x95 * x121);
-    let x310 = x105 + x8 * x307 + u3 * (x299 - x300 + x11 * x306) - x308 * pr33;
-    let x311 = if11
-        * (u5 * x124 + u3 * ((u4 + x96 + x305) * pr18 + x6 * (x97 - x99 + x122 + x272))
+    let x309 = x105 + u3 * (x298 - x299 + x11 * x305) - x307 * pr33 - x8 * x306;
+    let x310 = if11
+        * (u5 * x124 + u3 * ((u4 + x96 + x304) * pr18 + x6 * (x97 - x99 + x122 + x271))
             - (u5 + x100 + x123) * pr10 + x93 * x121);
-    let x312 = x5 * x131;
-    let x313 = x96 + x312;
-    let x314 = (x97 - x99 + x129) * pr32 + (x100 + x130) * pr16 - x289;
-    let x315 = x102 + x291 - x6 * x131;
-    let x316 = ig11_gyro
-        * (u7 * x128 - u3 * (x285 - x286 + x9 * x313) + x315 * pr34 + x7 * x314
+    let x311 = x5 * x131;
+    let x312 = x96 + x311;
+    let x313 = x288 - (x97 - x99 + x129) * pr32 - (x100 + x130) * pr16;
+    let x314 = x102 + x290 - x6 * x131;
+    let x315 = ig11_gyro
+        * (u7 * x128 - x7 * x313 - u3 * (x284 - x285 + x9 * x312) + x314 * pr34
             - x95 * x128);
-    let x317 = x105 + x8 * x314 + u3 * (x299 - x300 + x11 * x313) - x315 * pr33;
-    let x318 = ig11_gyro
-        * (u5 * x131 + u3 * ((u4 + x96 + x312) * pr18 + x6 * (x97 - x99 + x129 + x272))
+    let x316 = x105 + u3 * (x298 - x299 + x11 * x312) - x314 * pr33 - x8 * x313;
+    let x317 = ig11_gyro
+        * (u5 * x131 + u3 * ((u4 + x96 + x311) * pr18 + x6 * (x97 - x99 + x129 + x271))
             - (u5 + x100 + x130) * pr10 + x93 * x128);
     let pr52 = u5 * x24;
-    let x319 = pr52 - u4 * pr2 + u3 * x193;
+    let x318 = pr52 + u3 * x191 - u4 * pr2;
     let pr53 = u5 * x25;
-    let x320 = pr53 + u4 * pr5 + u3 * x190;
-    let x321 = x137 * pr76 - x179 * x319 - x154 * x320;
-    let x322 = x40 * x137 + x320 * pr5 - x319 * pr2;
-    let x323 = x41 * x137 + x319 * pr8 - x320 * pr12;
-    let x324 = x24 * x319 + x25 * x320;
-    let x325 = x25 * x319 - x24 * x320;
-    let x326 = x23 * x137 + x22 * x325;
-    let x327 = x22 * x137 - x23 * x325;
-    let x328 = u10 + x23 * x326 + x22 * x327;
+    let x319 = pr53 + u3 * x188 + u4 * pr5;
+    let x320 = x137 * pr76 - x176 * x318 - x151 * x319;
+    let x321 = x40 * x137 + x319 * pr5 - x318 * pr2;
+    let x322 = x41 * x137 + x318 * pr8 - x319 * pr12;
+    let x323 = x24 * x318 + x25 * x319;
+    let x324 = x25 * x318 - x24 * x319;
+    let x325 = x23 * x137 + x22 * x324;
+    let x326 = x22 * x137 - x23 * x324;
+    let x327 = u10 + x23 * x325 + x22 * x326;
     let pr74 = x4 * u10;
-    let x329 = u4 * (x260 + x261 + x25 * x323 + x324 * pr12) + u10 * x319 - x328 * pr52
-        - u3 * (x24 * pr74 - x3 * x257 + u4 * x154 + x321 * pr5 + x154 * x322);
-    let x330 = u3 * (x4 * (u4 * x41 + x41 * x322) + x3 * pr35 - x40 * x321)
-        - u4 * (pr36 + x41 * x324) - u5 * (x22 * x326 - x23 * x327);
-    let x331 = ig31 * x137 - ig33 * x320;
-    let x332 = ig31 * x329;
-    let x333 = ig11_lean * x330;
-    let x334 = x319 * x331;
-    let pr95 = ig22_lean * x319;
-    let x335 = x320 * pr95;
-    let x336 = x332 - x333 + x334 + x335;
-    let x337 = ig11_lean * x137 - ig31 * x320;
-    let x338 = ig22_lean
-        * (u4 * (u5 * pr8 - u10 * pr5 + x324 * pr8 - x24 * x323) + u10 * x320
-            - x328 * pr53
+    let x328 = u4 * (x259 + x260 + x25 * x322 + x323 * pr12) + u10 * x318 - x327 * pr52
+        - u3 * (x24 * pr74 - x3 * x256 + u4 * x151 + x320 * pr5 + x151 * x321);
+    let x329 = u3 * (x4 * (u4 * x41 + x41 * x321) + x3 * pr35 - x40 * x320)
+        - u4 * (pr36 + x41 * x323) - u5 * (x22 * x325 - x23 * x326);
+    let x330 = ig31 * x137 - ig33 * x319;
+    let x331 = ig31 * x328;
+    let x332 = ig11_lean * x329;
+    let x333 = x318 * x330;
+    let pr95 = ig22_lean * x318;
+    let x334 = x319 * pr95;
+    let x335 = x331 - x332 + x333 + x334;
+    let x336 = ig11_lean * x137 - ig31 * x319;
+    let x337 = ig22_lean
+        * (u4 * (u5 * pr8 - u10 * pr5 + x323 * pr8 - x24 * x322) + u10 * x319
+            - x327 * pr53
             - u3
-                * (x25 * pr74 - u4 * x179 - x3 * (u5 * pr2 + u10 * pr12) - x179 * x322
-                    + x321 * pr2)) - x137 * x331 - x320 * x337;
-    let x339 = ig33 * x329 - ig31 * x330 + x137 * pr95 - x319 * x337;
-    let x340 = x75 * x79 + x73 * pr63 + x73 * pr64 - x112 + x113 - x126 - x133
-        - ic31 * x276 - ic33 * x278
-        - id11 * (x78 - u3 * (x277 + x6 * x282) + x283 * pr10 + x73 * x87) + x303 + x304
-        + x311 + x318;
-    let x341 = id22 * x281;
-    let x342 = x250 * pr6 - x163 * x253;
-    let x343 = x3 * pr6 + x4 * x163;
-    let x344 = x108 - x109 - x125 - x132 - x295 - x296 - x309 - x316;
-    let x345 = if22 * x310;
-    let x346 = ig22_gyro * x317;
-    let x347 = x110 - x111 + x302 + x345 + x346;
-    let x348 = x58 * x251 + x60 * x250;
-    let x349 = x4 * ir0 - x7 * x12 * ir0;
-    let x350 = x16 + x5 * x32;
-    let x351 = rr - x19 + x33;
-    let x352 = 2.0 * u7 + x72;
+                * (x25 * pr74 - u4 * x176 - x3 * (u5 * pr2 + u10 * pr12) - x176 * x321
+                    + x320 * pr2)) - x137 * x330 - x319 * x336;
+    let x338 = ig33 * x328 - ig31 * x329 + x137 * pr95 - x318 * x336;
+    let x339 = x75 * x79 + x73 * pr63 + x73 * pr64 - x112 + x113 - x126 - x133
+        - ic31 * x275 - ic33 * x277
+        - id11 * (x78 - u3 * (x276 + x6 * x281) + x282 * pr10 + x73 * x87) + x302 + x303
+        + x310 + x317;
+    let x340 = id22 * x280;
+    let x341 = x248 * pr6 - x160 * x252;
+    let x342 = x3 * pr6 + x4 * x160;
+    let x343 = x108 - x109 - x125 - x132 - x294 - x295 - x308 - x315;
+    let x344 = if22 * x309;
+    let x345 = ig22_gyro * x316;
+    let x346 = x110 - x111 + x301 + x344 + x345;
+    let x347 = x58 * x250 + x60 * x248;
+    let x348 = x4 * ir0 - x7 * x12 * ir0;
+    let x349 = x16 + x5 * x32;
+    let x350 = rr - x19 + x33;
+    let x351 = 2.0 * u7 + x72;
     let pr54 = u5.powi(2i32) * x6;
     let pr38 = u7 * x12;
-    let x353 = pr17 * pr54 + u4 * (x4 * (2.0 * x297 + x7 * x252) + x352 * pr17)
+    let x352 = pr17 * pr54 + u4 * (x4 * (2.0 * x296 + x7 * x251) + x351 * pr17)
         - u7 * (2.0 * (pr0 * pr7) - pr38);
-    let x354 = x4 * x298 + x235 * pr17;
-    let pr47 = x12.powi(2i32) * x301;
-    let x355 = x301 * ir0 + pr47 * ir0.powi(3i32);
-    let x356 = rf * (x7 * pr38 * ir0 + x8 * x355);
-    let x357 = x55 - x356;
-    let x358 = x8 * pr38 * ir0;
-    let x359 = x7 * x355;
+    let x353 = x4 * x297 + x233 * pr17;
+    let pr47 = x12.powi(2i32) * x300;
+    let x354 = x300 * ir0 + pr47 * ir0.powi(3i32);
+    let x355 = rf * (x7 * pr38 * ir0 + x8 * x354);
+    let x356 = x55 - x355;
+    let x357 = x8 * pr38 * ir0;
+    let x358 = x7 * x354;
+    let x359 = x32 * pr0;
     m[0usize] = x141;
     m[1usize] = 0.0;
-    m[2usize] = x159;
-    m[3usize] = x169;
-    m[4usize] = x176;
+    m[2usize] = x156;
+    m[3usize] = x166;
+    m[4usize] = x173;
     m[5usize] = 0.0;
-    m[6usize] = x178;
+    m[6usize] = x175;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x180;
+    m[9usize] = x177;
     m[10usize] = 0.0;
     m[11usize] = x141;
-    m[12usize] = x182;
-    m[13usize] = x183;
-    m[14usize] = x184;
+    m[12usize] = x179;
+    m[13usize] = x180;
+    m[14usize] = x181;
     m[15usize] = 0.0;
-    m[16usize] = x185;
+    m[16usize] = x182;
     m[17usize] = 0.0;
     m[18usize] = 0.0;
-    m[19usize] = x186;
-    m[20usize] = x159;
-    m[21usize] = x182;
+    m[19usize] = x183;
+    m[20usize] = x156;
+    m[21usize] = x179;
     m[22usize] = x10 * (x114 + x115) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
         + x3
-            * (x5 * (x116 + x117 - x189 + x195 * pr29) - x144 * pr68 + id11 * x3
-                + x41 * x192) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x147.powi(2i32) + x187)
-        + mf * x188 + mg_gyro * x188 + mg_lean * (x157.powi(2i32) + x158.powi(2i32))
-        + ig22_lean * x193.powi(2i32) - x190 * x194;
-    m[23usize] = x199;
-    m[24usize] = x202;
+            * (x5 * (x116 + x117 - x186 + x193 * pr29) - x187 * pr68 + id11 * x3
+                + x41 * x190) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x144.powi(2i32) + x184)
+        + mf * x185 + mg_gyro * x185 + mg_lean * (x154.powi(2i32) + x155.powi(2i32))
+        + ig22_lean * x191.powi(2i32) - x188 * x192;
+    m[23usize] = x197;
+    m[24usize] = x200;
     m[25usize] = x89;
-    m[26usize] = x204;
+    m[26usize] = x202;
     m[27usize] = x142;
     m[28usize] = x134;
-    m[29usize] = x205;
-    m[30usize] = x169;
-    m[31usize] = x183;
-    m[32usize] = x199;
+    m[29usize] = x203;
+    m[30usize] = x166;
+    m[31usize] = x180;
+    m[32usize] = x197;
     let pr96 = x25.powi(2i32) * x41.powi(2i32);
     m[33usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
-            * (ic11 * x5 + x85 + x7 * (x118 + x119)
-                + x5 * (x8.powi(2i32) * x209 + x7.powi(2i32) * x195))
-        + x6 * (x86 + ic33 * x6 + x120 + ie33 * x6 + x6 * x195)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x161.powi(2i32)) + mf * x206
-        + mg_gyro * x206 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x165.powi(2i32))
-        + x40 * (x139 - x207) + ig22_lean * pr96 - (x140 - x208) * pr5;
-    m[34usize] = x210;
+            * (ic11 * x5 + x85 + x5 * (x8.powi(2i32) * x207 + x7.powi(2i32) * x193)
+                + x7 * (x118 + x119))
+        + x6 * (x86 + ic33 * x6 + x120 + ie33 * x6 + x6 * x193)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x158.powi(2i32)) + mf * x204
+        + mg_gyro * x204 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x162.powi(2i32))
+        + x40 * (x139 - x205) + ig22_lean * pr96 - (x140 - x206) * pr5;
+    m[34usize] = x208;
     m[35usize] = 0.0;
-    m[36usize] = x211;
-    m[37usize] = x212;
+    m[36usize] = x209;
+    m[37usize] = x210;
     m[38usize] = x135;
-    m[39usize] = x213;
-    m[40usize] = x176;
-    m[41usize] = x184;
-    m[42usize] = x202;
-    m[43usize] = x210;
+    m[39usize] = x211;
+    m[40usize] = x173;
+    m[41usize] = x181;
+    m[42usize] = x200;
+    m[43usize] = x208;
     m[44usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * x64 + mg_gyro * x64
-        + ig22_lean * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x209
-        + x8.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x187 + x170.powi(2i32))
-        + mg_lean * (x174.powi(2i32) + x175.powi(2i32));
+        + ig22_lean * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x207
+        + x8.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x184 + x167.powi(2i32))
+        + mg_lean * (x171.powi(2i32) + x172.powi(2i32));
     m[45usize] = id22;
-    m[46usize] = x214;
-    m[47usize] = x215;
+    m[46usize] = x212;
+    m[47usize] = x213;
     m[48usize] = x136;
-    m[49usize] = x216;
+    m[49usize] = x214;
     m[50usize] = 0.0;
     m[51usize] = 0.0;
     m[52usize] = x89;
@@ -2740,21 +2740,21 @@ pub fn state_terms(
     m[57usize] = 0.0;
     m[58usize] = 0.0;
     m[59usize] = 0.0;
-    m[60usize] = x178;
-    m[61usize] = x185;
-    m[62usize] = x204;
-    m[63usize] = x211;
-    m[64usize] = x214;
+    m[60usize] = x175;
+    m[61usize] = x182;
+    m[62usize] = x202;
+    m[63usize] = x209;
+    m[64usize] = x212;
     m[65usize] = 0.0;
-    m[66usize] = ie33 + if11 + ig11_gyro + me * x51.powi(2i32) + d3.powi(2i32) * x168;
+    m[66usize] = ie33 + if11 + ig11_gyro + me * x51.powi(2i32) + d3.powi(2i32) * x165;
     m[67usize] = 0.0;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = 0.0;
     m[71usize] = 0.0;
     m[72usize] = x142;
-    m[73usize] = x212;
-    m[74usize] = x215;
+    m[73usize] = x210;
+    m[74usize] = x213;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = x143;
@@ -2770,11 +2770,11 @@ pub fn state_terms(
     m[87usize] = ig22_gyro;
     m[88usize] = ig22_gyro;
     m[89usize] = 0.0;
-    m[90usize] = x180;
-    m[91usize] = x186;
-    m[92usize] = x205;
-    m[93usize] = x213;
-    m[94usize] = x216;
+    m[90usize] = x177;
+    m[91usize] = x183;
+    m[92usize] = x203;
+    m[93usize] = x211;
+    m[94usize] = x214;
     m[95usize] = 0.0;
     m[96usize] = 0.0;
     m[97usize] = 0.0;
@@ -2783,49 +2783,49 @@ pub fn state_terms(
         + l6.powi(2i32) * mg_lean
             * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
     let pr51 = u3 * pr40;
-    let pr49 = x222 * pr13;
-    f[0usize] = -(mc * (x1 * x221 - x0 * x219) - md * (2.0 * (x0 * pr51) - x1 * pr49)
-        + me * (x1 * x246 - x0 * x243) + mf * x255 + mg_gyro * x255
-        - mg_lean * (x0 * x266 + x1 * x268));
-    f[1usize] = md * (2.0 * (x1 * pr51) + x0 * pr49) - mg_lean * (x0 * x268 - x1 * x266)
-        + mc * (x1 * x219 + x0 * x221) + me * (x1 * x243 + x0 * x246)
-        + x168 * (x1 * x251 + x0 * x254);
+    let pr49 = x220 * pr13;
+    f[0usize] = -(mc * (x1 * x219 - x0 * x217) - md * (2.0 * (x0 * pr51) - x1 * pr49)
+        + me * (x1 * x244 - x0 * x241) + mf * x254 + mg_gyro * x254
+        - mg_lean * (x0 * x265 + x1 * x267));
+    f[1usize] = md * (2.0 * (x1 * pr51) + x0 * pr49) - mg_lean * (x0 * x267 - x1 * x265)
+        + mc * (x1 * x217 + x0 * x219) + me * (x1 * x241 + x0 * x244)
+        + x165 * (x1 * x250 + x0 * x253);
     f[2usize] = -(x3
-        * (x41 * x336 + 2.0 * (u4 * pr15 * pr60)
-            - x6 * (x81 - x82 - x88 + x279 + x280 + x284) - x5 * x340)
-        + x4 * (x83 + x84 - ic22 * x281 - x341)
-        + mc * (x4 * x39 * x219 + x220 * pr43 - x35 * pr79)
-        + me * (x147 * x243 - x229 * pr78 - x245 * pr45) + mf * x269 + mg_gyro * x269
-        + mg_lean * (x157 * x266 + x267 * pr30 + x263 * pr70)
-        + x10 * (x108 - x109 - x295 - x296) + x12 * (x110 - x111 + x302) + x310 * pr66
-        + x317 * pr85 + x193 * x338 - x10 * (x125 + x309) - x10 * (x132 + x316)
-        - x190 * x339);
+        * (x41 * x335 + 2.0 * (u4 * pr15 * pr60)
+            - x6 * (x81 - x82 - x88 + x278 + x279 + x283) - x5 * x339)
+        + x4 * (x83 + x84 - ic22 * x280 - x340)
+        + mc * (x4 * x39 * x217 + x218 * pr43 - x35 * pr79)
+        + me * (x144 * x241 - x227 * pr78 - x243 * pr45) + mf * x268 + mg_gyro * x268
+        + mg_lean * (x154 * x265 + x266 * pr30 + x262 * pr70)
+        + x10 * (x108 - x109 - x294 - x295) + x12 * (x110 - x111 + x301) + x309 * pr66
+        + x316 * pr85 + x191 * x337 - x10 * (x125 + x308) - x10 * (x132 + x315)
+        - x188 * x338);
     f[3usize] = t4
         + g
-            * (x4 * x167 + me * (x4 * x161 + x3 * pr4) + mf * x343 + mg_gyro * x343
-                - mg_lean * (x3 * pr11 - x4 * x165)) + x6 * x340 - x220 * pr41
-        - x3 * (u4.powi(2i32) * pr13 - pr49) * pr59 - me * (x229 * pr4 - x161 * x245)
-        - mf * x342 - mg_gyro * x342 - mg_lean * (x267 * pr11 + x165 * x263) - x40 * x336
-        + x338 * pr2 + x339 * pr5
-        - x5 * (x81 - x82 - x88 + x279 + x280 + x284 - x8 * x347 + x7 * x344);
-    f[4usize] = -(x83 + x84 - x201 * x281 - mc * (x38 * x219 + x35 * x218)
-        - me * (x170 * x243 + x149 * x229) - mf * x348 - mg_gyro * x348
-        - mg_lean * (x174 * x266 - x175 * x267) + x24 * x338 - x25 * x339 + x8 * x344
-        + x7 * x347 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x175 + x168 * pr44));
-    f[5usize] = t6 + x341;
-    f[6usize] = t7 - x112 + x113 - x126 - x133 + x303 + x304 + x311 + x318
+            * (x4 * x164 + me * (x4 * x158 + x3 * pr4) + mf * x342 + mg_gyro * x342
+                - mg_lean * (x3 * pr11 - x4 * x162)) + x6 * x339 - x218 * pr41
+        - x3 * (u4.powi(2i32) * pr13 - pr49) * pr59 - me * (x227 * pr4 - x158 * x243)
+        - mf * x341 - mg_gyro * x341 - mg_lean * (x266 * pr11 + x162 * x262) - x40 * x335
+        + x337 * pr2 + x338 * pr5
+        - x5 * (x81 - x82 - x88 + x278 + x279 + x283 - x8 * x346 + x7 * x343);
+    f[4usize] = -(x83 + x84 - x199 * x280 - mc * (x38 * x217 + x35 * x216)
+        - me * (x167 * x241 + x146 * x227) - mf * x347 - mg_gyro * x347
+        - mg_lean * (x171 * x265 - x172 * x266) + x24 * x337 - x25 * x338 + x8 * x343
+        + x7 * x346 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x172 + x165 * pr44));
+    f[5usize] = t6 + x340;
+    f[6usize] = t7 - x112 + x113 - x126 - x133 + x302 + x303 + x310 + x317
         + g * (d3 * (mf * x12 + x12 * mg_gyro) + me * x12 * x51)
-        - me * (x8 * (x243 * pr46 + x6 * x51 * x229) - x245 * pr27)
-        - (x8 * (x5 * x251 + x6 * x250) - x7 * x253) * pr23;
-    f[7usize] = -(x345 + x346);
-    f[8usize] = t9 - x346;
-    f[9usize] = t10 - q10 * k9 - u10 * c9 - x332 + x333 - x334 - x335
-        - mg_lean * (l6 * (x267 * pr8 - x266 * pr2 - x24 * x263) + g * l6 * x193);
+        - me * (x8 * (x241 * pr46 + x6 * x51 * x227) - x243 * pr27)
+        - (x8 * (x5 * x250 + x6 * x248) - x7 * x252) * pr23;
+    f[7usize] = -(x344 + x345);
+    f[8usize] = t9 - x345;
+    f[9usize] = t10 - q10 * k9 - u10 * c9 - x331 + x332 - x333 - x334
+        - mg_lean * (l6 * (x266 * pr8 - x265 * pr2 - x24 * x262) + g * l6 * x191);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr84 = x11 * x12;
-    b[3usize] = x17 + x151
+    b[3usize] = x17 + x148
         - rf
             * (2.0 * (pr84 * ir0) - pr84 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2867,62 +2867,62 @@ pub fn state_terms(
     b[29usize] = 0.0;
     b[30usize] = x0;
     b[31usize] = x1;
-    b[32usize] = -(x17 - x11 * pr39 * ir0 + x151);
+    b[32usize] = -(x17 - x11 * pr39 * ir0 + x148);
     b[33usize] = 0.0;
     b[34usize] = x19 + rf * x3 * ir0 - x33;
     b[35usize] = 0.0;
-    b[36usize] = -(x5 * (x20 + rf * x349));
+    b[36usize] = -(x5 * (x20 + rf * x348));
     b[37usize] = rf * x11 * ir0;
     b[38usize] = 0.0;
     b[39usize] = 0.0;
     b[40usize] = x2;
     b[41usize] = x0;
-    b[42usize] = x350;
-    b[43usize] = -(rf * ir0 + x4 * x34 - x3 * x351);
-    b[44usize] = x4 * x350;
+    b[42usize] = x349;
+    b[43usize] = -(rf * ir0 + x4 * x34 - x3 * x350);
+    b[44usize] = x4 * x349;
     b[45usize] = 0.0;
     b[46usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[47usize] = rf * pr14 * ir0;
     b[48usize] = 0.0;
     b[49usize] = 0.0;
-    let pr87 = x12.powi(2i32) * x301.powi(2i32);
-    let pr86 = x12 * x353;
+    let pr87 = x12.powi(2i32) * x300.powi(2i32);
+    let pr86 = x12 * x352;
     bias[0usize] = d3
-        * (pr7 * pr54 + u4 * (x4 * (2.0 * x232 - x8 * x252) + x352 * pr7)
+        * (pr7 * pr54 + u4 * (x4 * (2.0 * x230 - x8 * x251) + x351 * pr7)
             + u7 * (2.0 * (pr0 * pr17) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x240 + (2.0 * x15 + 2.0 * x16) * pr22)
+        + u4 * (x238 + (2.0 * x15 + 2.0 * x16) * pr22)
         + rf
-            * (x301.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
+            * (x300.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
                 - 5.0 * (pr87 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x301.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x301.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
-                + x12.powi(3i32) * x353 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
+                - 3.0 * (x12.powi(4i32) * x300.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x300.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
+                + x12.powi(3i32) * x352 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
     bias[1usize] = u3 * (x28 - x29);
     bias[2usize] = -(u3 * (x26 + x27));
-    let pr20 = x12 * x301;
+    let pr20 = x12 * x300;
     bias[3usize] = -(pr26 * pr58
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3i32) + x358 - x359)
-                    - x349 * pr1) - u5 * (x3 * pr20 * ir0.powi(3i32) - pr28 * ir0)
-                - u8 * (x11 * pr20 * ir0.powi(3i32) - x354 * ir0)
+                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3i32) + x357 - x358)
+                    - x348 * pr1) - u5 * (x3 * pr20 * ir0.powi(3i32) - pr28 * ir0)
+                - u8 * (x11 * pr20 * ir0.powi(3i32) - x353 * ir0)
                 - u3
-                    * (x11 * x301 * ir0 + x11 * pr47 * ir0.powi(3i32)
-                        - x12 * x354 * ir0)) + u5 * (x146 + x6 * (x49 - x55))
-        - x357 * pr1 - u3 * (x28 - x29 - x240 - x241 - x242));
+                    * (x11 * x300 * ir0 + x11 * pr47 * ir0.powi(3i32)
+                        - x12 * x353 * ir0)) + u5 * (x6 * (x49 - x55) + x359)
+        - x356 * pr1 - u3 * (x28 - x29 - x238 - x239 - x240));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr50 * ir0 + u8 * ir0))
-                + x6 * pr20 * ir0.powi(3i32) - x12 * x237 * ir0 - x9 * x301 * ir0
+                + x6 * pr20 * ir0.powi(3i32) - x12 * x235 * ir0 - x9 * x300 * ir0
                 - x9 * pr47 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x355)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x354)
                     - u8 * (x5 * pr20 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr20 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x225)
+            + u4 * pr20 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x223)
         + x4
-            * (u4 * (x54 + rf * (x358 - x359)) + u4.powi(2i32) * x351 + x357 * pr0
-                - u5 * (x30 - x32 * pr1)) + x354 * pr37
-        - x3 * (u4 * (x146 + x6 * (x49 - x55 + x356)) + u4 * (x53 + x146 - u4 * x34)));
+            * (u4 * (x54 + rf * (x357 - x358)) + u4.powi(2i32) * x350 + x356 * pr0
+                - u5 * (x30 - x32 * pr1)) + x353 * pr37
+        - x3 * (u4 * (x359 + x6 * (x49 - x55 + x355)) + u4 * (x53 + x359 - u4 * x34)));
 }
 /// The named outputs of `INFO.outputs` at a state. 800 operations.
 #[inline(never)]
@@ -3047,52 +3047,52 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x54 = ig31 * x25;
     let x55 = mc + md + me + mf + mg_gyro + mg_lean;
     let x56 = if22 + ig22_gyro;
-    let x57 = x42 - ic11 * x5;
-    let x58 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x57 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
     let pr36 = x6 * x30;
-    let x59 = d1 + pr36;
-    let x60 = x5 * x29 + x4 * x59;
-    let x61 = x13 + x3 * (rr + x14 - x15);
-    let x62 = x1 * x35 + x0 * x61;
+    let x58 = d1 + pr36;
+    let x59 = x5 * x29 + x4 * x58;
+    let x60 = x13 + x3 * (rr + x14 - x15);
+    let x61 = x0 * x60 + x1 * x35;
     let pr38 = d4 * x25;
-    let x63 = pr38;
+    let x62 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x64 = x3 * (rr - x40 - x63) - l6 * (pr27 + x25 * pr32);
+    let x63 = x3 * (rr - x40 - x62) - l6 * (pr27 + x25 * pr32);
     let pr5 = x18 * x26;
-    let x65 = l5 * x25 - l6 * pr5 - d4 * x26;
-    let x66 = x5 * x59;
-    let x67 = rr - x31 + x66;
-    let pr28 = x2 * x67;
-    let x68 = x30 * pr0 - pr28;
-    let x69 = rr - x15 + x33;
+    let x64 = l5 * x25 - l6 * pr5 - d4 * x26;
+    let x65 = x5 * x58;
+    let x66 = rr - x31 + x65;
+    let pr28 = x2 * x66;
+    let x67 = x30 * pr0 - pr28;
+    let x68 = rr - x15 + x33;
     let pr21 = d3 * pr0;
-    let pr29 = x2 * x69;
-    let x70 = pr21 - pr29;
+    let pr29 = x2 * x68;
+    let x69 = pr21 - pr29;
     let pr39 = l6 * x18;
-    let x71 = rr - x40 - x63 - x25 * pr39;
+    let x70 = rr - x40 - x62 - x25 * pr39;
     let pr9 = x3 * x19;
     let pr40 = l6 * pr9;
-    let pr30 = x2 * x71;
-    let x72 = pr40 + pr30;
+    let pr30 = x2 * x70;
+    let x71 = pr40 + pr30;
     let pr22 = mc * x24;
     let pr12 = rr * md;
-    let x73 = pr22 + pr12;
-    let x74 = mf + mg_gyro;
-    let x75 = x31 - x66;
-    let x76 = d4 + pr39;
-    let x77 = l5 * x17 + x16 * x76;
-    let x78 = l5 * x16 - x17 * x76;
-    let x79 = x4 * x77 - x5 * x78;
-    let x80 = x5 * x77 + x4 * x78;
-    let x81 = x30 * pr35 - x30 * pr8;
+    let x72 = pr22 + pr12;
+    let x73 = mf + mg_gyro;
+    let x74 = x31 - x65;
+    let x75 = d4 + pr39;
+    let x76 = l5 * x17 + x16 * x75;
+    let x77 = l5 * x16 - x17 * x75;
+    let x78 = x4 * x76 - x5 * x77;
+    let x79 = x5 * x76 + x4 * x77;
+    let x80 = x30 * pr35 - x30 * pr8;
     let pr16 = x2 * x18;
     let pr44 = x25 * pr9;
-    let x82 = pr16 - pr44;
-    let x83 = x0 * x35 - x1 * x61;
-    let x84 = x60.powi(2i32);
-    let x85 = x38 + x61.powi(2i32);
-    let x86 = x2 * (x41 - ic33 * x4);
+    let x81 = pr16 - pr44;
+    let x82 = x0 * x35 - x1 * x60;
+    let x83 = x59.powi(2i32);
+    let x84 = x38 + x60.powi(2i32);
+    let x85 = x2 * (x41 - ic33 * x4);
+    let x86 = x42 - ic11 * x5;
     let x87 = pr9 - x25 * pr16;
     let x88 = ig31 * x87;
     let x89 = x52 - x88;
@@ -3102,27 +3102,27 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x93 = x35 * pr29 - x35 * pr21;
     let x94 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
     let x95 = ie22 * x11 + x50 + x51;
-    let x96 = x3 * x35.powi(2i32) - x34 * x61;
+    let x96 = x3 * x35.powi(2i32) - x34 * x60;
     let x97 = ie33 + if11 + ig11_gyro;
-    let x98 = d3.powi(2i32) * x7.powi(2i32) + x69.powi(2i32);
+    let x98 = d3.powi(2i32) * x7.powi(2i32) + x68.powi(2i32);
     let x99 = ig31 * pr5;
     let x100 = ig33 * pr5;
     let x101 = ie22 + if22 + ig22_gyro;
     let x102 = x2 * (x14 - x15);
     let pr20 = u6 * id22;
     let pr13 = u9 * ig22_gyro;
-    let pr11 = x30 * x60;
+    let pr11 = x30 * x59;
     let pr10 = x19 * x26;
     let pr42 = ig22_lean * x90;
-    let pr6 = d3 * x74;
+    let pr6 = d3 * x73;
     let pr33 = x4 * x30;
     let pr4 = l6 * mg_lean;
     let pr23 = me * x7;
     let pr14 = u8 * x56;
-    let pr45 = x70 * x74;
-    let pr24 = me * x68;
-    let pr41 = mg_lean * x72;
-    let pr31 = x2 * x73;
+    let pr45 = x69 * x73;
+    let pr24 = me * x67;
+    let pr41 = mg_lean * x71;
+    let pr31 = x2 * x72;
     let pr43 = x19.powi(2i32) * x26.powi(2i32);
     let pr34 = x5 * x7.powi(2i32);
     let pr3 = x4 * x7;
@@ -3138,63 +3138,63 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
                             + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
                             + x2
-                                * (x4 * (x45 + x46 - x86 + x92 * pr7) - x57 * pr15
+                                * (x4 * (x45 + x46 - x85 + x92 * pr7) - x86 * pr15
                                     + id11 * x2 + x26 * x89)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x58.powi(2i32) + x84) + mf * x85 + mg_gyro * x85
-                            + mg_lean * (x64.powi(2i32) + x65.powi(2i32))
+                            + me * (x57.powi(2i32) + x83) + mf * x84 + mg_gyro * x84
+                            + mg_lean * (x63.powi(2i32) + x64.powi(2i32))
                             + ig22_lean * x90.powi(2i32) - x87 * x91))
                 + u4
                     * (x2 * x20 * pr22
-                        + x4 * (x2 * x57 + x6 * x94 + x92 * pr15 - x7 * x95)
-                        + x5 * (x45 + x46 - x86) + me * (x60 * pr28 - pr0 * pr11)
-                        + mf * x93 + mg_gyro * x93 + mg_lean * (x65 * pr30 + x65 * pr40)
+                        + x4 * (x2 * x86 + x6 * x94 + x92 * pr15 - x7 * x95)
+                        + x5 * (x45 + x46 - x85) + me * (x59 * pr28 - pr0 * pr11)
+                        + mf * x93 + mg_gyro * x93 + mg_lean * (x64 * pr30 + x64 * pr40)
                         + x25 * x89 - pr10 * pr42 - x91 * pr5)
                 + u5
                     * (x6 * x95 + x7 * x94 + x3 * (ic22 + id22)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x60.powi(2i32) - x58 * x75) + mf * x96
+                        + me * (x3 * x59.powi(2i32) - x57 * x74) + mf * x96
                         + mg_gyro * x96 + x18 * pr42 - x19 * x91
-                        - mg_lean * (x64 * x79 - x3 * x65 * x80))
+                        - mg_lean * (x63 * x78 - x3 * x64 * x79))
                 + u7
-                    * (x45 + x97 * pr7 + (x7 * (x4 * x61 - x35 * pr18) + x35 * pr8) * pr6
-                        + me * (x7 * (x58 * pr33 - pr11 * pr18) + pr8 * pr11))
-                + u10 * (x52 - x88 + (x65 * pr44 - x65 * pr16 - x64 * pr10) * pr4)
+                    * (x45 + x97 * pr7 + (x7 * (x4 * x60 - x35 * pr18) + x35 * pr8) * pr6
+                        + me * (x7 * (x57 * pr33 - pr11 * pr18) + pr8 * pr11))
+                + u10 * (x52 - x88 + (x64 * pr44 - x64 * pr16 - x63 * pr10) * pr4)
                 - u1
                     * (pr1 * pr12 + mc * (x1 * x20 + x24 * pr1)
-                        + me * (x0 * x58 + x1 * x60) + mf * x62 + mg_gyro * x62
-                        + mg_lean * (x0 * x64 + x1 * x65))
+                        + me * (x0 * x57 + x1 * x59) + mf * x61 + mg_gyro * x61
+                        + mg_lean * (x0 * x63 + x1 * x64))
                 - u2
                     * (pr2 * pr12 - mc * (x0 * x20 - x24 * pr2)
-                        - me * (x0 * x60 - x1 * x58) - mf * x83 - mg_gyro * x83
-                        - mg_lean * (x0 * x65 - x1 * x64)))
+                        - me * (x0 * x59 - x1 * x57) - mf * x82 - mg_gyro * x82
+                        - mg_lean * (x0 * x64 - x1 * x63)))
         + u5
             * (pr20 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr2) + mf * x36 + mg_gyro * x36
-                        + me * (x0 * x75 - x60 * pr2) + mg_lean * (x0 * x79 - x80 * pr2))
+                        + me * (x0 * x74 - x59 * pr2) + mg_lean * (x0 * x78 - x79 * pr2))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr1) + mf * x37 + mg_gyro * x37
-                        + me * (x1 * x75 + x60 * pr1) + mg_lean * (x1 * x79 + x80 * pr1))
+                        + me * (x1 * x74 + x59 * pr1) + mg_lean * (x1 * x78 + x79 * pr1))
                 + u4
                     * (x7
                         * (x47 + x48 - d3 * (mf * x35 + mg_gyro * x35)
                             - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr19)
                         - pr11 * pr23 - ig22_lean * x19 * pr5
-                        - x19 * (x54 - x100 - x80 * pr4))
+                        - x19 * (x54 - x100 - x79 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32)) + mf * x39
                             + mg_gyro * x39 + ig22_lean * x18.powi(2i32)
                             + ig33 * x19.powi(2i32) + x6.powi(2i32) * x101
                             + x7.powi(2i32) * (ie11 + if11 + ig11_gyro)
-                            + me * (x84 + x75.powi(2i32))
-                            + mg_lean * (x79.powi(2i32) + x80.powi(2i32))))
+                            + me * (x83 + x74.powi(2i32))
+                            + mg_lean * (x78.powi(2i32) + x79.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x75 * pr33 + x5 * pr11) * pr23
+                    * (ie31 * x7 - (x74 * pr33 + x5 * pr11) * pr23
                         - x7 * (x4 * x34 + x5 * x35) * pr6) + x6 * pr14
-                - u10 * (ig31 * x19 - (x79 * pr10 + x19 * x25 * x80) * pr4))
+                - u10 * (ig31 * x19 - (x78 * pr10 + x19 * x25 * x79) * pr4))
         + u4
             * (u1 * (x1 * pr45 + x1 * pr24 - x1 * pr41 - x1 * pr31)
                 + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr24 - x0 * pr45)
@@ -3202,35 +3202,36 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                     * (u4
                         * (id11 + mc * x24.powi(2i32) + x28
                             + x4
-                                * (ic11 * x4 + x41 + x6 * (x47 + x48)
-                                    + x4 * (x7.powi(2i32) * x101 + x6.powi(2i32) * x92))
+                                * (ic11 * x4 + x41
+                                    + x4 * (x7.powi(2i32) * x101 + x6.powi(2i32) * x92)
+                                    + x6 * (x47 + x48))
                             + x5 * (x42 + ic33 * x5 + x49 + ie33 * x5 + x5 * x92)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x67.powi(2i32))
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x66.powi(2i32))
                             + mf * x98 + mg_gyro * x98
-                            + mg_lean * (l6.powi(2i32) * x19.powi(2i32) + x71.powi(2i32))
+                            + mg_lean * (l6.powi(2i32) * x19.powi(2i32) + x70.powi(2i32))
                             + x25 * (x53 - x99) + ig22_lean * pr43 - (x54 - x100) * pr5))
                 + u7
-                    * (x49 + x5 * x97 + (d3 * pr34 + x6 * x69) * pr6
-                        + me * (x67 * pr36 + x30.powi(2i32) * pr34))
-                + u10 * (x53 - x99 + (l6 * x19.powi(2i32) * x25 - x18 * x71) * pr4)
+                    * (x49 + x5 * x97 + (d3 * pr34 + x6 * x68) * pr6
+                        + me * (x66 * pr36 + x30.powi(2i32) * pr34))
+                + u10 * (x53 - x99 + (l6 * x19.powi(2i32) * x25 - x18 * x70) * pr4)
                 - pr3 * pr14 - pr3 * pr13)
         + u1
-            * (0.5 * (u1 * x55) + (x1 * x82 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 - x1 * x81) + (pr25 + x1 * x10) * pr6))
+            * (0.5 * (u1 * x55) + (x1 * x81 + x0 * pr10) * pr37
+                - u7 * (me * (x30 * pr25 - x1 * x80) + (pr25 + x1 * x10) * pr6))
         + u2
             * (0.5 * (u2 * x55)
-                + u7 * ((x0 * x10 - pr26) * pr6 - me * (x30 * pr26 + x0 * x81))
-                + (x1 * pr10 - x0 * x82) * pr37) + u8 * (0.5 * pr14 + pr13)
+                + u7 * ((x0 * x10 - pr26) * pr6 - me * (x30 * pr26 + x0 * x80))
+                + (x1 * pr10 - x0 * x81) * pr37) + u8 * (0.5 * pr14 + pr13)
         + 0.5
             * (u7.powi(2i32)
-                * (ie33 + if11 + ig11_gyro + me * x30.powi(2i32) + d3.powi(2i32) * x74))
+                * (ie33 + if11 + ig11_gyro + me * x30.powi(2i32) + d3.powi(2i32) * x73))
         + 0.5
             * (u10.powi(2i32)
                 * (ig11_lean
                     + l6.powi(2i32) * mg_lean
                         * (x18.powi(2i32) + pr43 + x19.powi(2i32) * x25.powi(2i32))));
     out[1usize] = g * x2 * pr12 + 0.5 * (q10.powi(2i32) * k9)
-        + g * x74 * (x12 - d3 * x9 + x102) + mc * g * (x12 - x2 * x23)
+        + g * x73 * (x12 - d3 * x9 + x102) + mc * g * (x12 - x2 * x23)
         + me * g * (x12 - l4 * pr7 - x9 * x30 + x102)
         + g * mg_lean * (x12 - l5 * pr17 - x2 * pr38 + l6 * x87);
 }
@@ -3687,577 +3688,577 @@ pub fn dynamics_jacobian(
     let pr144 = ig31 * x56;
     let x234 = pr144;
     let x235 = if22 + ig22_gyro;
-    let x236 = x0 * x91;
-    let x237 = x236 + x88 * pr21;
-    let x238 = l3 * x14;
-    let x239 = x41 + x238;
-    let x240 = u10 * pr122;
-    let x241 = x1 * x91;
-    let x242 = x241 - x88 * pr20;
-    let x243 = u3 * x14;
-    let x244 = ie11 * x10;
-    let x245 = ie31 * pr9;
-    let x246 = x244 - x245;
-    let x247 = ie31 * x10;
-    let x248 = ie33 * pr9;
-    let x249 = x247 - x248;
-    let x250 = ig11_lean * pr34;
-    let x251 = if22 * x14;
-    let x252 = x14 * ig22_gyro;
-    let x253 = x251 + x252;
-    let x254 = ic33 * x117;
-    let x255 = x129 + x254;
-    let x256 = x119 * x255;
-    let x257 = ic11 * x118;
-    let x258 = x133 + x257;
-    let x259 = x117 * x131;
-    let x260 = x118 * x258;
-    let x261 = x118 * x134;
-    let x262 = x117 * x255;
-    let pr14 = u4 * x3;
-    let x263 = pr6 * pr14;
-    let x264 = pr1 * pr14;
-    let x265 = x117 * x174;
-    let pr167 = u4 * x59;
-    let x266 = pr167;
-    let x267 = x56 * pr7 - x266;
-    let x268 = x59 * x267;
-    let x269 = x14 * x152;
-    let x270 = x10 * x153;
-    let x271 = ie31 * x153.powi(2i32);
-    let x272 = x154 * pr118;
-    let pr117 = ie11 * x153;
-    let x273 = x154 * pr117;
-    let x274 = x153 * pr191;
-    let x275 = ie11 * x153.powi(2i32);
-    let x276 = x152 * x174;
-    let x277 = x10 * x198;
-    let x278 = x269 + x277;
-    let x279 = x270 - x277;
-    let x280 = x152 * pr88;
-    let x281 = x163 - x202;
-    let x282 = x10 * x211;
-    let x283 = x269 + x282;
-    let x284 = x270 - x282;
-    let x285 = x152 * pr94;
-    let x286 = if22 * x11;
-    let x287 = x11 * ig22_gyro;
-    let x288 = x286 + x287;
-    let pr184 = ic11 * x5;
-    let x289 = pr184;
-    let x290 = x141 - x289;
-    let pr185 = ic33 * x4;
-    let x291 = pr185;
-    let x292 = x139 - x291;
-    let x293 = ie11 * pr25;
-    let x294 = ie31 * x4;
-    let x295 = ie31 * pr25;
-    let x296 = ig11_lean * x59;
-    let x297 = ig31 * x59;
-    let pr106 = u4 * x44;
-    let x298 = 2.0 * pr106 + 2.0 * (x47 * pr7);
-    let x299 = u5 * x76;
-    let x300 = x85 * pr15;
-    let x301 = 2.0 * x73 - 2.0 * x84;
-    let x302 = x85 * pr28;
-    let pr58 = u7 * x77;
-    let x303 = pr6 * pr58;
-    let pr5 = x7 * x77;
-    let x304 = u7 * pr5;
-    let x305 = x122 * pr17;
-    let x306 = x122 * pr9;
-    let x307 = x3 * x134;
-    let x308 = u7 * x15;
-    let x309 = x7 * x11;
-    let pr133 = x6 * x15;
-    let x310 = pr133;
-    let x311 = x6 * x11;
-    let pr222 = x7 * x15;
-    let x312 = pr222;
-    let x313 = x311 - x312;
-    let x314 = u5 * x313;
-    let x315 = x15 * x178;
-    let x316 = x153 * x191;
-    let x317 = u7 * x11;
-    let x318 = x174 * pr16;
-    let x319 = x154 * x187;
-    let x320 = x11 * x178;
-    let x321 = x152 * x191;
-    let x322 = x15 * x174;
-    let x323 = x153 * x187;
-    let x324 = x119 * x143;
-    let pr86 = ic22 * x119;
-    let x325 = x5 * pr86;
-    let x326 = x124 + x125 - 2.0 * pr7;
-    let x327 = ic22 * x326;
-    let x328 = x5 * x131;
-    let x329 = x118 * x140;
-    let x330 = x117 * x143;
-    let x331 = x4 * x134;
-    let pr87 = id22 * x144;
-    let x332 = x5 * pr87;
-    let x333 = x153 * x197;
-    let x334 = x178 * pr1;
-    let x335 = u7 * pr6;
-    let pr224 = x7 * pr15;
-    let x336 = pr224;
-    let x337 = x5 * x174;
-    let x338 = x154 * x194;
-    let x339 = x178 * pr6;
-    let x340 = x152 * x197;
-    let x341 = x153 * x194;
-    let x342 = ic22 * x118;
-    let x343 = id22 * x118;
-    let x344 = x7 * x10;
-    let x345 = x6 * x14;
-    let x346 = x344 + x345;
-    let x347 = x6.powi(2i32);
-    let x348 = x6 * pr88;
-    let x349 = u10 * x33;
-    let x350 = ie33 * x153;
-    let x351 = ie33 * x152;
-    let x352 = if11 * x198;
-    let x353 = ig11_gyro * x211;
-    let x354 = pr88;
-    let x355 = pr192;
-    let x356 = pr94;
-    let x357 = pr235;
-    let pr0 = x33 * x59;
-    let x358 = u4 * pr0;
-    let pr2 = x32 * x59;
-    let x359 = u4 * pr2;
-    let pr188 = id22 * x122;
-    let x360 = x2 * pr188;
-    let pr189 = id22 * x326;
-    let x361 = pr189;
-    let x362 = mc * x44;
-    let x363 = u8 + u9;
-    let x364 = x56.powi(2i32) + x59.powi(2i32);
-    let pr171 = u5 * x56;
-    let x365 = pr171;
-    let x366 = rr + x25;
-    let x367 = rr + x25 - x78;
-    let x368 = x3 * x367;
-    let x369 = x23 + x67 + x368;
+    let x236 = rr + x25;
+    let x237 = rr + x25 - x78;
+    let x238 = x3 * x237;
+    let x239 = x23 + x67 + x238;
     let pr13 = x6 * x77;
-    let x370 = d1 + pr13;
-    let x371 = x4 * x370;
-    let x372 = x79 + x371;
-    let x373 = x1 * x372;
-    let x374 = rr + x25 - x26;
-    let x375 = x3 * x374;
-    let x376 = x23 + x375;
-    let x377 = x241 + x0 * x376;
+    let x240 = d1 + pr13;
+    let x241 = x4 * x240;
+    let x242 = x79 + x241;
+    let x243 = x1 * x242;
+    let x244 = rr + x25 - x26;
+    let x245 = x3 * x244;
+    let x246 = x23 + x245;
+    let x247 = x1 * x91;
+    let x248 = x0 * x246 + x247;
     let pr10 = x32 * x56;
-    let x378 = x3 * pr10;
-    let x379 = x61 + x378;
+    let x249 = x3 * pr10;
+    let x250 = x61 + x249;
     let pr95 = d4 * x56;
-    let x380 = pr95;
-    let x381 = rr - x99 - x380;
-    let x382 = x3 * x381;
-    let x383 = l6 * x379;
-    let x384 = x382 - x383;
-    let x385 = l6 * pr2;
-    let x386 = d4 * x59;
-    let x387 = x96 - x385 - x386;
+    let x251 = pr95;
+    let x252 = rr - x99 - x251;
+    let x253 = x3 * x252;
+    let x254 = l6 * x250;
+    let x255 = x253 - x254;
+    let pr2 = x32 * x59;
+    let x256 = l6 * pr2;
+    let x257 = d4 * x59;
+    let x258 = x96 - x256 - x257;
     let pr40 = rr * md;
-    let x388 = pr20 * pr40 + mc * (x52 + x49 * pr20) + me * (x0 * x369 + x373)
-        + mf * x377 + mg_gyro * x377 + mg_lean * (x0 * x384 + x1 * x387);
-    let x389 = x5 * x370;
-    let x390 = rr - x78 + x389;
+    let x259 = pr20 * pr40 + mc * (x52 + x49 * pr20) + me * (x0 * x239 + x243)
+        + mf * x248 + mg_gyro * x248 + mg_lean * (x0 * x255 + x1 * x258);
+    let x260 = x5 * x240;
+    let x261 = rr - x78 + x260;
+    let pr5 = x7 * x77;
     let pr128 = x3 * pr5;
-    let x391 = pr128;
-    let pr208 = x2 * x390;
-    let x392 = pr208;
-    let x393 = x391 - x392;
-    let x394 = rr - x26 + x87;
-    let pr209 = x2 * x394;
-    let x395 = pr209;
-    let x396 = x86 - x395;
-    let x397 = l6 * pr10;
-    let x398 = rr - x99 - x380 - x397;
-    let x399 = x2 * x398;
-    let x400 = x110 + x399;
+    let x262 = pr128;
+    let pr207 = x2 * x261;
+    let x263 = pr207;
+    let x264 = x262 - x263;
+    let x265 = rr - x26 + x87;
+    let pr208 = x2 * x265;
+    let x266 = pr208;
+    let x267 = x86 - x266;
+    let x268 = l6 * pr10;
+    let x269 = rr - x99 - x251 - x268;
+    let x270 = x2 * x269;
+    let x271 = x110 + x270;
     let pr45 = mc * x49;
-    let x401 = pr45 + pr40;
-    let x402 = mf + mg_gyro;
-    let pr148 = x396 * x402;
+    let x272 = pr45 + pr40;
+    let x273 = mf + mg_gyro;
+    let pr147 = x267 * x273;
     let pr114 = me * x1;
-    let pr97 = mg_lean * x400;
+    let pr97 = mg_lean * x271;
     let pr61 = x1 * x2;
-    let x403 = x1 * pr148 + x393 * pr114 - x1 * pr97 - x401 * pr61;
-    let x404 = x78 - x389;
-    let x405 = d4 + pr62;
-    let x406 = x30 * x405;
-    let x407 = x102 + x406;
-    let x408 = x31 * x405;
-    let x409 = x100 - x408;
-    let x410 = x4 * x407;
-    let x411 = x5 * x409;
-    let x412 = x410 - x411;
-    let x413 = x5 * x407;
-    let x414 = x4 * x409;
-    let x415 = x413 + x414;
-    let x416 = me * (x0 * x404 - x372 * pr21);
-    let x417 = x62 + mf * x92 + mg_gyro * x92 + x416
-        + mg_lean * (x0 * x412 - x415 * pr21);
+    let x274 = x1 * pr147 + x264 * pr114 - x1 * pr97 - x272 * pr61;
+    let x275 = x78 - x260;
+    let x276 = d4 + pr62;
+    let x277 = x30 * x276;
+    let x278 = x102 + x277;
+    let x279 = x31 * x276;
+    let x280 = x100 - x279;
+    let x281 = x4 * x278;
+    let x282 = x5 * x280;
+    let x283 = x281 - x282;
+    let x284 = x5 * x278;
+    let x285 = x4 * x280;
+    let x286 = x284 + x285;
+    let x287 = me * (x0 * x275 - x242 * pr21);
+    let x288 = x62 + mf * x92 + mg_gyro * x92 + x287
+        + mg_lean * (x0 * x283 - x286 * pr21);
     let pr125 = x2 * pr13;
-    let x418 = pr5 * pr17 - pr125;
-    let pr8 = d3 * x402;
-    let x419 = (x0 * pr1 + x1 * x14) * pr8;
-    let x420 = me * (x80 - x1 * x418) + x419;
+    let x289 = pr5 * pr17 - pr125;
+    let pr8 = d3 * x273;
+    let x290 = (x0 * pr1 + x1 * x14) * pr8;
+    let x291 = me * (x80 - x1 * x289) + x290;
     let pr3 = x33 * x56;
-    let x421 = x3 * pr3;
-    let x422 = x60 - x421;
-    let x423 = x1 * x422 + x0 * pr0;
-    let x424 = x0 * x372;
-    let x425 = x236 - x1 * x376;
-    let x426 = pr21 * pr40 - mc * (x53 - x49 * pr21) - me * (x424 - x1 * x369)
-        - mf * x425 - mg_gyro * x425 - mg_lean * (x0 * x387 - x1 * x384);
+    let x292 = x3 * pr3;
+    let x293 = x60 - x292;
+    let pr0 = x33 * x59;
+    let x294 = x1 * x293 + x0 * pr0;
+    let x295 = x0 * x242;
+    let x296 = x0 * x91;
+    let x297 = x296 - x1 * x246;
+    let x298 = pr21 * pr40 - mc * (x53 - x49 * pr21) - me * (x295 - x1 * x239)
+        - mf * x297 - mg_gyro * x297 - mg_lean * (x0 * x258 - x1 * x255);
     let pr60 = x0 * x2;
     let pr113 = me * x0;
-    let x427 = x401 * pr60 + x0 * pr97 - x393 * pr113 - x0 * pr148;
-    let x428 = me * (x1 * x404 + x372 * pr20);
-    let x429 = x63 + x94 + x95 + x428 + mg_lean * (x1 * x412 + x415 * pr20);
-    let x430 = (x0 * x14 - x1 * pr1) * pr8;
-    let x431 = x430 - me * (x81 + x0 * x418);
-    let x432 = x1 * pr0 - x0 * x422;
-    let x433 = x2 * x292;
-    let x434 = x2 * x290;
-    let x435 = x3 * x33 - x2 * pr10;
-    let x436 = ig11_lean * pr23 - ig31 * x435;
-    let x437 = x3 * x32 + x2 * pr3;
+    let x299 = x272 * pr60 + x0 * pr97 - x264 * pr113 - x0 * pr147;
+    let x300 = me * (x1 * x275 + x242 * pr20);
+    let x301 = x63 + x94 + x95 + x300 + mg_lean * (x1 * x283 + x286 * pr20);
+    let x302 = (x0 * x14 - x1 * pr1) * pr8;
+    let x303 = x302 - me * (x81 + x0 * x289);
+    let x304 = x1 * pr0 - x0 * x293;
+    let pr185 = ic33 * x4;
+    let x305 = pr185;
+    let x306 = x139 - x305;
+    let x307 = x2 * x306;
+    let pr184 = ic11 * x5;
+    let x308 = pr184;
+    let x309 = x141 - x308;
+    let x310 = x2 * x309;
+    let x311 = x3 * x33 - x2 * pr10;
+    let x312 = ig11_lean * pr23 - ig31 * x311;
+    let x313 = x3 * x32 + x2 * pr3;
     let pr145 = ig31 * pr23;
-    let x438 = pr145 - ig33 * x435;
-    let x439 = if11 + ig11_gyro;
-    let x440 = x59 * x436;
-    let x441 = ie33 + if11 + ig11_gyro;
-    let x442 = ig11_lean * x56 - ig31 * pr2;
-    let x443 = ig33 * pr2;
-    let x444 = x234 - x443;
-    let x445 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
+    let x314 = pr145 - ig33 * x311;
+    let x315 = if11 + ig11_gyro;
+    let x316 = x59 * x312;
+    let x317 = ie33 + if11 + ig11_gyro;
+    let x318 = ig11_lean * x56 - ig31 * pr2;
+    let x319 = ig33 * pr2;
+    let x320 = x234 - x319;
+    let x321 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
     let pr183 = mf * x91;
-    let x446 = pr183;
+    let x322 = pr183;
     let pr234 = mg_gyro * x91;
-    let x447 = pr234;
-    let x448 = x5 * x91;
-    let x449 = x3 * x47;
+    let x323 = pr234;
+    let x324 = x5 * x91;
+    let x325 = x3 * x47;
     let pr170 = u5 * x47;
-    let x450 = u3 * (x18 - x449) - 2.0 * pr170;
-    let x451 = u4.powi(2i32) * x49;
-    let x452 = x450 * pr4;
-    let x453 = u5.powi(2i32) * x47;
-    let x454 = x451 + x452 - x453;
+    let x326 = u3 * (x18 - x325) - 2.0 * pr170;
+    let x327 = u4.powi(2i32) * x49;
+    let x328 = x326 * pr4;
+    let x329 = u5.powi(2i32) * x47;
+    let x330 = x327 + x328 - x329;
     let pr64 = u4 * rr;
-    let x455 = pr64 + u4 * x49;
-    let x456 = u5.powi(2i32) * x44;
+    let x331 = pr64 + u4 * x49;
+    let x332 = u5.powi(2i32) * x44;
     let pr44 = u5 * x3;
     let pr12 = u4 * x2;
-    let x457 = u3 * (x48 + 2.0 * (x44 * pr44) - x47 * pr12 + x2 * x455) + x456;
-    let x458 = u5 * pr106;
-    let x459 = x450 * pr7;
-    let x460 = 2.0 * x458 - x459;
-    let x461 = x3 * x454 - x2 * x460;
-    let x462 = u4.powi(2i32);
-    let x463 = u3.powi(2i32) + x462;
-    let x464 = rr - x26 - x71 + x72 + x87;
-    let x465 = u4 * x464;
-    let x466 = pr58;
-    let x467 = u5 * (x71 - x72);
-    let x468 = x76 * pr28;
-    let x469 = x370 * pr15;
-    let x470 = pr110 + x466;
-    let x471 = x470 * pr1;
-    let x472 = u5 * x88;
-    let x473 = x74 - x467 + u3 * (x23 + x67 - x68 + x375) - x468 + x469 + x471 - x472;
-    let x474 = x299 - 2.0 * x304;
+    let x333 = u3 * (x48 + 2.0 * (x44 * pr44) - x47 * pr12 + x2 * x331) + x332;
+    let pr106 = u4 * x44;
+    let x334 = u5 * pr106;
+    let x335 = x326 * pr7;
+    let x336 = 2.0 * x334 - x335;
+    let x337 = x3 * x330 - x2 * x336;
+    let x338 = u4.powi(2i32);
+    let x339 = u3.powi(2i32) + x338;
+    let x340 = rr - x26 - x71 + x72 + x87;
+    let x341 = u4 * x340;
+    let pr58 = u7 * x77;
+    let x342 = pr58;
+    let x343 = u5 * (x71 - x72);
+    let x344 = u5 * x76;
+    let x345 = x76 * pr28;
+    let x346 = x240 * pr15;
+    let x347 = pr110 + x342;
+    let x348 = x347 * pr1;
+    let x349 = u5 * x88;
+    let x350 = x74 - x343 + u3 * (x23 + x67 - x68 + x245) - x345 + x346 + x348 - x349;
+    let x351 = u7 * pr5;
+    let x352 = x344 - 2.0 * x351;
     let pr174 = u7 * pr13;
-    let x475 = pr174;
-    let x476 = u4 * (x465 + 2.0 * x475);
-    let x477 = u7.powi(2i32) * pr13;
-    let x478 = u5.powi(2i32) * x370 + x477;
-    let x479 = x5 * x478;
-    let x480 = x473 * pr4;
-    let x481 = x474 * pr28;
-    let x482 = x476 + x479 + x480 - x481;
+    let x353 = pr174;
+    let x354 = u4 * (x341 + 2.0 * x353);
+    let x355 = u7.powi(2i32) * pr13;
+    let x356 = u5.powi(2i32) * x240 + x355;
+    let x357 = x5 * x356;
+    let x358 = x350 * pr4;
+    let x359 = x352 * pr28;
+    let x360 = x354 + x357 + x358 - x359;
     let pr111 = u7 * x5;
-    let x483 = pr111;
-    let x484 = u4 + x483;
+    let x361 = pr111;
+    let x362 = u4 + x361;
     let pr109 = u5 * pr6;
-    let x485 = pr109 - x7 * x484;
-    let x486 = x3 * x485;
-    let x487 = u7 + x116;
-    let x488 = x487 * pr68;
-    let x489 = x486 + x488;
-    let x490 = l3 * x489;
-    let x491 = x21 + x64 + x65 + x90;
-    let x492 = u4 * pr5;
-    let x493 = x76 * pr15;
-    let x494 = x370 * pr28;
-    let x495 = x493 + x494;
-    let x496 = x2 * x374;
-    let x497 = x374 * pr12;
-    let x498 = x22 * pr44;
-    let x499 = d3 * x489;
-    let x500 = x14 * pr58;
-    let x501 = x4 * x478;
-    let x502 = x474 * pr15;
-    let x503 = u3
-        * (x490 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x491 + x464 * pr12 - pr5 * pr14
-            + x3 * x495 + x497 + x498 + x499 + x500) + x501 + x502;
-    let x504 = u5 * x66;
-    let x505 = u5 * x91;
-    let x506 = x470 * pr48;
-    let x507 = x473 * pr7;
-    let x508 = u7.powi(2i32) * pr5;
-    let x509 = u4 * (x75 + x492 - x493 - x494 - x504 - x505 + x506);
-    let x510 = x507 + x508 + x509;
-    let x511 = x3 * x482 + x2 * x510;
-    let pr105 = u3 * x376;
-    let x512 = x36 - 2.0 * x37 - x300 + x472 - pr105;
-    let x513 = x73 - 2.0 * x84;
-    let x514 = u4 * (2.0 * x83 + u4 * x394);
+    let x363 = pr109 - x7 * x362;
+    let x364 = x3 * x363;
+    let x365 = u7 + x116;
+    let x366 = x365 * pr68;
+    let x367 = x364 + x366;
+    let x368 = l3 * x367;
+    let x369 = x21 + x64 + x65 + x90;
+    let x370 = u4 * pr5;
+    let x371 = x76 * pr15;
+    let x372 = x240 * pr28;
+    let x373 = x371 + x372;
+    let x374 = x2 * x244;
+    let x375 = x244 * pr12;
+    let x376 = x22 * pr44;
+    let x377 = d3 * x367;
+    let x378 = x14 * pr58;
+    let x379 = x4 * x356;
+    let x380 = x352 * pr15;
+    let pr14 = u4 * x3;
+    let x381 = u3
+        * (x368 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x369 + x340 * pr12 - pr5 * pr14
+            + x3 * x373 + x375 + x376 + x377 + x378) + x379 + x380;
+    let x382 = u5 * x66;
+    let x383 = u5 * x91;
+    let x384 = x347 * pr48;
+    let x385 = x350 * pr7;
+    let x386 = u7.powi(2i32) * pr5;
+    let x387 = u4 * (x75 + x370 - x371 - x372 - x382 - x383 + x384);
+    let x388 = x385 + x386 + x387;
+    let x389 = x3 * x360 + x2 * x388;
+    let x390 = x85 * pr15;
+    let pr105 = u3 * x246;
+    let x391 = x36 - 2.0 * x37 + x349 - pr105 - x390;
+    let x392 = x73 - 2.0 * x84;
+    let x393 = u4 * (2.0 * x83 + u4 * x265);
     let pr175 = u7.powi(2i32) * x6;
-    let x515 = d3 * pr175 + u5.powi(2i32) * x85;
-    let x516 = x5 * x515;
-    let x517 = x512 * pr4;
-    let x518 = x513 * pr28;
-    let x519 = x514 + x516 - x517 - x518;
-    let x520 = x394 * pr12;
-    let x521 = x82 + x302;
-    let x522 = u7 * x14;
-    let x523 = d3 * (x486 + x488 + x522);
-    let x524 = x4 * x515;
-    let x525 = x513 * pr15;
-    let x526 = u3 * (pr11 * pr14 - x497 - x498 - u3 * x91 - x520 - x3 * x521 - x523);
-    let x527 = x524 + x525 - x526;
-    let x528 = u4 + 2.0 * x483;
-    let x529 = u4 * (x82 + x302 + x505 - x528 * pr11);
-    let x530 = x512 * pr7;
-    let x531 = x89 - x529 - x530;
-    let x532 = x3 * x519 + x2 * x531;
-    let x533 = x1 * x532 - x0 * x527;
+    let x394 = d3 * pr175 + u5.powi(2i32) * x85;
+    let x395 = x5 * x394;
+    let x396 = x391 * pr4;
+    let x397 = x392 * pr28;
+    let x398 = x393 + x395 - x396 - x397;
+    let x399 = x265 * pr12;
+    let x400 = x85 * pr28;
+    let x401 = x82 + x400;
+    let x402 = u7 * x14;
+    let x403 = d3 * (x364 + x366 + x402);
+    let x404 = x4 * x394;
+    let x405 = x392 * pr15;
+    let x406 = u3 * (pr11 * pr14 - x375 - x376 - u3 * x91 - x399 - x3 * x401 - x403);
+    let x407 = x404 + x405 - x406;
+    let x408 = u4 + 2.0 * x361;
+    let x409 = u4 * (x82 + x383 + x400 - x408 * pr11);
+    let x410 = x391 * pr7;
+    let x411 = x89 - x409 - x410;
+    let x412 = x3 * x398 + x2 * x411;
+    let x413 = x1 * x412 - x0 * x407;
     let pr108 = u5 * x59;
-    let x534 = d4 * pr108;
-    let x535 = u5 * pr2;
-    let x536 = u10 * pr3;
-    let x537 = x535 - x536;
-    let x538 = l5 * pr171;
-    let x539 = l6 * x537;
-    let x540 = x109 * pr28;
-    let x541 = x108 * pr15;
-    let x542 = x540 - x541;
-    let x543 = u5 * pr95;
-    let x544 = u5 * pr10;
-    let x545 = u10 * pr0;
-    let x546 = x544 + x545;
-    let x547 = l6 * x546;
-    let x548 = l5 * pr108;
-    let x549 = x3 * pr95;
-    let x550 = x108 * pr28;
-    let x551 = x109 * pr15;
+    let x414 = d4 * pr108;
+    let pr171 = u5 * x56;
+    let x415 = pr171;
+    let x416 = u5 * pr2;
+    let x417 = u10 * pr3;
+    let x418 = x416 - x417;
+    let x419 = l5 * pr171;
+    let x420 = l6 * x418;
+    let x421 = x109 * pr28;
+    let x422 = x108 * pr15;
+    let x423 = x421 - x422;
+    let x424 = u5 * pr95;
+    let x425 = u5 * pr10;
+    let x426 = u10 * pr0;
+    let x427 = x425 + x426;
+    let x428 = l6 * x427;
+    let x429 = l5 * pr108;
+    let x430 = x3 * pr95;
+    let x431 = x108 * pr28;
+    let x432 = x109 * pr15;
     let pr32 = l6 * pr0;
-    let x552 = u10 * pr32;
-    let x553 = x543 + x547 + x548 - u3 * (x18 - x97 - x383 - x549) + x550 + x551 + x552;
-    let x554 = u4 * x33;
-    let x555 = u4 * (x534 - x538 + x539 + x540 - x541 - l6 * (x536 + x554));
-    let x556 = x553 * pr7;
-    let x557 = x111 - x555 + x556;
-    let x558 = x56 * pr12 + u5 * pr34;
-    let x559 = x3 * x537;
-    let x560 = u4 * x435;
-    let x561 = x59 * pr12 - x56 * pr44;
-    let x562 = u4 * x398;
-    let x563 = 2.0 * x106 - u5 * x109;
-    let x564 = 2.0 * x105 + u5 * x108;
-    let pr138 = l6 * x422;
-    let x565 = u3
-        * (rr * pr12 + pr14 * pr18 - d4 * x558 - l5 * x561 - l6 * (x107 + x559 - x560)
-            + u3 * x387 + x398 * pr12 - x3 * x542 - u10 * pr138);
-    let x566 = x563 * pr28;
-    let x567 = x564 * pr15;
+    let x433 = u10 * pr32;
+    let x434 = x424 + x428 + x429 - u3 * (x18 - x97 - x254 - x430) + x431 + x432 + x433;
+    let x435 = u4 * x33;
+    let x436 = u4 * (x414 - x419 + x420 + x421 - x422 - l6 * (x417 + x435));
+    let x437 = x434 * pr7;
+    let x438 = x111 - x436 + x437;
+    let x439 = x56 * pr12 + u5 * pr34;
+    let x440 = x3 * x418;
+    let x441 = u4 * x311;
+    let x442 = x59 * pr12 - x56 * pr44;
+    let x443 = u4 * x269;
+    let x444 = 2.0 * x106 - u5 * x109;
+    let x445 = 2.0 * x105 + u5 * x108;
+    let pr138 = l6 * x293;
+    let x446 = u3
+        * (rr * pr12 + pr14 * pr18 - d4 * x439 - l5 * x442 - l6 * (x107 + x440 - x441)
+            + u3 * x258 + x269 * pr12 - x3 * x423 - u10 * pr138);
+    let x447 = x444 * pr28;
+    let x448 = x445 * pr15;
     let pr239 = u10.powi(2i32) * l6;
-    let x568 = pr2 * pr239;
-    let x569 = x565 + x566 + x567 - x568;
-    let x570 = u4 * (2.0 * x104 - x562);
-    let x571 = x553 * pr4;
-    let x572 = x563 * pr15;
-    let x573 = x564 * pr28;
-    let x574 = pr10 * pr239;
-    let x575 = x570 + x571 - x572 + x573 + x574;
-    let x576 = x3 * x575 + x2 * x557;
-    let x577 = x3 * x126;
-    let x578 = x123 - x577;
-    let x579 = u4 + x120 - x121;
+    let x449 = pr2 * pr239;
+    let x450 = x446 + x447 + x448 - x449;
+    let x451 = u4 * (2.0 * x104 - x443);
+    let x452 = x434 * pr4;
+    let x453 = x444 * pr15;
+    let x454 = x445 * pr28;
+    let x455 = pr10 * pr239;
+    let x456 = x451 + x452 - x453 + x454 + x455;
+    let x457 = x3 * x456 + x2 * x438;
+    let x458 = x3 * x126;
+    let x459 = x123 - x458;
+    let x460 = u4 + x120 - x121;
     let pr57 = u5 * x2;
-    let x580 = pr57;
-    let x581 = x123 - x577 + x580;
-    let x582 = x579 * pr17;
-    let x583 = 2.0 * u5 + x113;
-    let x584 = x127 - u3 * (x4 * x581 - x582) - x583 * pr27;
-    let x585 = x579 * pr9;
-    let x586 = x128 - u3 * (x585 + x5 * x581) + x583 * pr54;
-    let x587 = ic11 * x584;
-    let x588 = ic31 * x586;
-    let x589 = x579 * pr7;
-    let x590 = ic31 * x584;
-    let x591 = ic33 * x586;
-    let x592 = x145 - x577;
-    let x593 = x145 - x577 + x580;
-    let x594 = 2.0 * u5 + u6 + x113;
-    let x595 = x487 * pr51;
-    let x596 = x2 * x485;
-    let x597 = x595 - x596;
-    let x598 = x4 * x169;
-    let x599 = x155 + x598;
-    let x600 = x5 * x169;
-    let x601 = x166 - x600;
-    let x602 = u5 * (2.0 * u7 + x114);
+    let x461 = pr57;
+    let x462 = x123 - x458 + x461;
+    let x463 = x460 * pr17;
+    let x464 = 2.0 * u5 + x113;
+    let x465 = x127 - u3 * (x4 * x462 - x463) - x464 * pr27;
+    let x466 = x460 * pr9;
+    let x467 = x128 - u3 * (x466 + x5 * x462) + x464 * pr54;
+    let x468 = ic11 * x465;
+    let x469 = ic31 * x467;
+    let x470 = x460 * pr7;
+    let x471 = ic31 * x465;
+    let x472 = ic33 * x467;
+    let x473 = x145 - x458;
+    let x474 = x145 - x458 + x461;
+    let x475 = 2.0 * u5 + u6 + x113;
+    let x476 = x365 * pr51;
+    let x477 = x2 * x363;
+    let x478 = x476 - x477;
+    let x479 = x4 * x169;
+    let x480 = x155 + x479;
+    let x481 = x5 * x169;
+    let x482 = x166 - x481;
+    let x483 = u5 * (2.0 * u7 + x114);
     let pr19 = u3 * x4;
-    let x603 = x159 * pr19 + x165 * pr27 - x602;
-    let x604 = x10 * x599;
-    let x605 = u7 * x4;
-    let x606 = x166 - x600 + x605;
+    let x484 = x483 - x159 * pr19 - x165 * pr27;
+    let x485 = x10 * x480;
+    let x486 = u7 * x4;
+    let x487 = x166 - x481 + x486;
     let pr56 = u4 * x7;
-    let x607 = x170 - u3 * (x595 - x596 + x604) + x606 * pr56 + x6 * x603;
-    let x608 = u4 + x155 + x598;
-    let x609 = x156 + x157 - x158 + x580;
-    let x610 = u5 + x163 + x164;
-    let x611 = u5 * x169 + u3 * (x608 * pr9 + x5 * x609) - x610 * pr54;
-    let x612 = ie31 * x611;
-    let x613 = ie11 * x607;
-    let x614 = x179 - x180 - x612 - x613;
-    let x615 = u5 * pr1;
-    let x616 = x6 * x484 + x615;
-    let x617 = x2 * x616;
-    let x618 = x487 * pr211;
-    let x619 = x14 * x599;
+    let x488 = x170 - x6 * x484 - u3 * (x476 - x477 + x485) + x487 * pr56;
+    let x489 = u4 + x155 + x479;
+    let x490 = x156 + x157 - x158 + x461;
+    let x491 = u5 + x163 + x164;
+    let x492 = u5 * x169 + u3 * (x489 * pr9 + x5 * x490) - x491 * pr54;
+    let x493 = ie31 * x492;
+    let x494 = ie11 * x488;
+    let x495 = x179 - x180 - x493 - x494;
+    let x496 = u5 * pr1;
+    let x497 = x6 * x362 + x496;
+    let x498 = x2 * x497;
+    let x499 = x365 * pr211;
+    let x500 = x14 * x480;
     let pr55 = u4 * x6;
-    let x620 = x171 + x7 * x603 + u3 * (x617 - x618 + x619) - x606 * pr55;
-    let x621 = ie22 * x620;
-    let x622 = x181 - x182 + x621;
-    let x623 = ie33 * x611;
-    let x624 = ie31 * x607;
-    let x625 = x4 * x205;
-    let x626 = x155 + x625;
-    let x627 = x5 * x205;
-    let x628 = x166 - x627;
-    let x629 = x200 * pr19 + x203 * pr27 - x602;
-    let x630 = x10 * x626;
-    let x631 = x166 + x605 - x627;
-    let x632 = if11
-        * (u7 * x198 - u3 * (x595 - x596 + x630) + x631 * pr56 + x6 * x629
+    let x501 = x171 + u3 * (x498 - x499 + x500) - x487 * pr55 - x7 * x484;
+    let x502 = ie22 * x501;
+    let x503 = x181 - x182 + x502;
+    let x504 = ie33 * x492;
+    let x505 = ie31 * x488;
+    let x506 = x4 * x205;
+    let x507 = x155 + x506;
+    let x508 = x5 * x205;
+    let x509 = x166 - x508;
+    let x510 = x483 - x200 * pr19 - x203 * pr27;
+    let x511 = x10 * x507;
+    let x512 = x166 + x486 - x508;
+    let x513 = if11
+        * (u7 * x198 - x6 * x510 - u3 * (x476 - x477 + x511) + x512 * pr56
             - x154 * x198);
-    let x633 = x207 + x632;
-    let x634 = x14 * x626;
-    let x635 = x171 + x7 * x629 + u3 * (x617 - x618 + x634) - x631 * pr55;
-    let x636 = u4 + x155 + x625;
-    let x637 = x156 - x158 + x199 + x580;
-    let x638 = u5 + x163 + x202;
-    let x639 = if11
-        * (u5 * x205 + u3 * (x636 * pr9 + x5 * x637) - x638 * pr54 + x152 * x198);
-    let x640 = x4 * x218;
-    let x641 = x155 + x640;
-    let x642 = x5 * x218;
-    let x643 = x166 - x642;
-    let x644 = x213 * pr19 + x216 * pr27 - x602;
-    let x645 = x10 * x641;
-    let x646 = x166 + x605 - x642;
-    let x647 = ig11_gyro
-        * (u7 * x211 - u3 * (x595 - x596 + x645) + x646 * pr56 + x6 * x644
+    let x514 = x207 + x513;
+    let x515 = x14 * x507;
+    let x516 = x171 + u3 * (x498 - x499 + x515) - x512 * pr55 - x7 * x510;
+    let x517 = u4 + x155 + x506;
+    let x518 = x156 - x158 + x199 + x461;
+    let x519 = u5 + x163 + x202;
+    let x520 = if11
+        * (u5 * x205 + u3 * (x517 * pr9 + x5 * x518) - x519 * pr54 + x152 * x198);
+    let x521 = x4 * x218;
+    let x522 = x155 + x521;
+    let x523 = x5 * x218;
+    let x524 = x166 - x523;
+    let x525 = x483 - x213 * pr19 - x216 * pr27;
+    let x526 = x10 * x522;
+    let x527 = x166 + x486 - x523;
+    let x528 = ig11_gyro
+        * (u7 * x211 - x6 * x525 - u3 * (x476 - x477 + x526) + x527 * pr56
             - x154 * x211);
-    let x648 = x221 + x647;
-    let x649 = x7 * x644;
-    let x650 = x14 * x641;
-    let x651 = u3 * (x617 - x618 + x650);
-    let x652 = x646 * pr55;
-    let x653 = x171 + x649 + x651 - x652;
-    let x654 = u4 + x155 + x640;
-    let x655 = x156 - x158 + x212 + x580;
-    let x656 = u5 + x163 + x215;
-    let x657 = ig11_gyro
-        * (u5 * x218 + u3 * (x654 * pr9 + x5 * x655) - x656 * pr54 + x152 * x211);
-    let x658 = x2 * x537;
-    let x659 = u4 * x379;
-    let x660 = u3 * x437;
-    let x661 = x226 - x358 + x660;
-    let x662 = x227 + x359 + u3 * x435;
-    let x663 = x228 * pr34 - x422 * x661 - x379 * x662;
-    let x664 = x662 * pr2;
-    let x665 = x661 * pr0;
-    let x666 = x229 + x664 - x665;
-    let x667 = x661 * pr3;
-    let x668 = x662 * pr10;
-    let x669 = x230 + x667 - x668;
-    let x670 = x32 * x661 + x33 * x662;
-    let pr250 = x33 * x661;
-    let x671 = pr250;
-    let x672 = x32 * x662;
-    let x673 = x671 - x672;
-    let x674 = x31 * x228 + x30 * x673;
-    let x675 = x30 * x228 - x31 * x673;
-    let x676 = x663 * pr2;
-    let x677 = x379 * x666;
-    let x678 = x670 * pr10;
-    let x679 = x31 * x674;
-    let x680 = x30 * x675;
-    let x681 = u10 + x679 + x680;
-    let x682 = u4 * (x544 + x545 + x33 * x669 + x678) + u10 * x661 - x681 * pr65
-        - u3 * (x231 - x658 + x659 + x676 + x677);
-    let x683 = x59 * x666;
-    let x684 = x266 + x683;
-    let x685 = x56 * pr57;
-    let x686 = x56 * x663;
-    let x687 = x59 * x670;
-    let x688 = x30 * x674;
-    let x689 = x31 * x675;
-    let x690 = u3 * (x3 * x684 + x685 - x686) - u4 * (pr108 + x687) - u5 * (x688 - x689);
-    let x691 = x233 - ig33 * x662;
-    let pr142 = ig22_lean * x661;
-    let x692 = ig31 * x682 - ig11_lean * x690 + x661 * x691 + x662 * pr142;
-    let x693 = u5 * pr0;
-    let x694 = u10 * pr10;
-    let x695 = x693 + x694;
-    let x696 = x2 * x695;
-    let x697 = u5 * pr3;
-    let x698 = u10 * pr2;
-    let x699 = x422 * x666;
-    let x700 = x663 * pr0;
-    let x701 = x670 * pr3;
-    let x702 = u4 * (x697 - x698 + x701 - x32 * x669) + u10 * x662 - x681 * pr38
-        - u3 * (x33 * pr89 - u4 * x422 - x696 - x699 + x700);
-    let pr249 = ig31 * x662;
-    let x703 = pr249;
-    let x704 = x232 - x703;
-    let x705 = ig22_lean * x702;
-    let x706 = x228 * x691;
-    let x707 = x662 * x704;
-    let x708 = x705 - x706 - x707;
-    let x709 = ig33 * x682;
-    let x710 = ig31 * x690;
-    let x711 = x228 * pr142;
-    let x712 = x661 * x704;
-    let x713 = x709 - x710 + x711 - x712;
-    let x714 = x59 * x692;
-    let x715 = x2 * pr5;
-    let x716 = x3 * x390 + x715;
-    let x717 = x2 * pr11 + x3 * x394;
-    let x718 = x2 * pr18 - x3 * x398;
-    let x719 = if22 * x635;
-    let x720 = x15 * ir0;
-    let x721 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x720;
-    let x722 = x3 * ir0;
-    let x723 = pr133 * ir0;
+    let x529 = x221 + x528;
+    let x530 = x14 * x522;
+    let x531 = u3 * (x498 - x499 + x530);
+    let x532 = x527 * pr55;
+    let x533 = x7 * x525;
+    let x534 = x171 + x531 - x532 - x533;
+    let x535 = u4 + x155 + x521;
+    let x536 = x156 - x158 + x212 + x461;
+    let x537 = u5 + x163 + x215;
+    let x538 = ig11_gyro
+        * (u5 * x218 + u3 * (x535 * pr9 + x5 * x536) - x537 * pr54 + x152 * x211);
+    let x539 = x2 * x418;
+    let x540 = u4 * x250;
+    let x541 = u3 * x313;
+    let x542 = u4 * pr0;
+    let x543 = x226 + x541 - x542;
+    let x544 = u4 * pr2;
+    let x545 = x227 + u3 * x311 + x544;
+    let x546 = x228 * pr34 - x293 * x543 - x250 * x545;
+    let x547 = x545 * pr2;
+    let x548 = x543 * pr0;
+    let x549 = x229 + x547 - x548;
+    let x550 = x543 * pr3;
+    let x551 = x545 * pr10;
+    let x552 = x230 + x550 - x551;
+    let x553 = x32 * x543 + x33 * x545;
+    let pr250 = x33 * x543;
+    let x554 = pr250;
+    let x555 = x32 * x545;
+    let x556 = x554 - x555;
+    let x557 = x31 * x228 + x30 * x556;
+    let x558 = x30 * x228 - x31 * x556;
+    let x559 = x546 * pr2;
+    let x560 = x250 * x549;
+    let x561 = x553 * pr10;
+    let x562 = x31 * x557;
+    let x563 = x30 * x558;
+    let x564 = u10 + x562 + x563;
+    let x565 = u4 * (x425 + x426 + x33 * x552 + x561) + u10 * x543 - x564 * pr65
+        - u3 * (x231 - x539 + x540 + x559 + x560);
+    let pr167 = u4 * x59;
+    let x566 = pr167;
+    let x567 = x59 * x549;
+    let x568 = x566 + x567;
+    let x569 = x56 * pr57;
+    let x570 = x56 * x546;
+    let x571 = x59 * x553;
+    let x572 = x30 * x557;
+    let x573 = x31 * x558;
+    let x574 = u3 * (x3 * x568 + x569 - x570) - u4 * (pr108 + x571) - u5 * (x572 - x573);
+    let x575 = x233 - ig33 * x545;
+    let pr142 = ig22_lean * x543;
+    let x576 = ig31 * x565 - ig11_lean * x574 + x543 * x575 + x545 * pr142;
+    let x577 = u5 * pr0;
+    let x578 = u10 * pr10;
+    let x579 = x577 + x578;
+    let x580 = x2 * x579;
+    let x581 = u5 * pr3;
+    let x582 = u10 * pr2;
+    let x583 = x293 * x549;
+    let x584 = x546 * pr0;
+    let x585 = x553 * pr3;
+    let x586 = u4 * (x581 - x582 + x585 - x32 * x552) + u10 * x545 - x564 * pr38
+        - u3 * (x33 * pr89 - u4 * x293 - x580 - x583 + x584);
+    let pr249 = ig31 * x545;
+    let x587 = pr249;
+    let x588 = x232 - x587;
+    let x589 = ig22_lean * x586;
+    let x590 = x228 * x575;
+    let x591 = x545 * x588;
+    let x592 = x589 - x590 - x591;
+    let x593 = ig33 * x565;
+    let x594 = ig31 * x574;
+    let x595 = x228 * pr142;
+    let x596 = x543 * x588;
+    let x597 = x593 - x594 + x595 - x596;
+    let x598 = x59 * x576;
+    let x599 = x2 * pr5;
+    let x600 = x3 * x261 + x599;
+    let x601 = x2 * pr11 + x3 * x265;
+    let x602 = x2 * pr18 - x3 * x269;
+    let x603 = if22 * x516;
+    let x604 = x15 * ir0;
+    let x605 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x604;
+    let x606 = x3 * ir0;
+    let pr133 = x6 * x15;
+    let x607 = pr133 * ir0;
     let pr226 = x10 * x15;
-    let x724 = pr226 * ir0;
-    let x725 = x3 * x616;
-    let x726 = x487 * pr46;
-    let x727 = x725 + x726;
+    let x608 = pr226 * ir0;
+    let x609 = u7 * x11;
+    let x610 = u7 * x15;
+    let x611 = x3 * x497;
+    let x612 = x365 * pr46;
+    let x613 = x611 + x612;
+    let x614 = x296 + x88 * pr21;
+    let x615 = l3 * x14;
+    let x616 = x41 + x615;
+    let x617 = u10 * pr122;
+    let x618 = x247 - x88 * pr20;
+    let x619 = u3 * x14;
+    let x620 = ie11 * x10;
+    let x621 = ie31 * pr9;
+    let x622 = x620 - x621;
+    let x623 = ie31 * x10;
+    let x624 = ie33 * pr9;
+    let x625 = x623 - x624;
+    let x626 = ig11_lean * pr34;
+    let x627 = if22 * x14;
+    let x628 = x14 * ig22_gyro;
+    let x629 = x627 + x628;
+    let x630 = ic33 * x117;
+    let x631 = x129 + x630;
+    let x632 = x119 * x631;
+    let x633 = ic11 * x118;
+    let x634 = x133 + x633;
+    let x635 = x117 * x131;
+    let x636 = x118 * x634;
+    let x637 = x118 * x134;
+    let x638 = x117 * x631;
+    let x639 = pr6 * pr14;
+    let x640 = pr1 * pr14;
+    let x641 = x117 * x174;
+    let x642 = x566 - x56 * pr7;
+    let x643 = x59 * x642;
+    let x644 = x14 * x152;
+    let x645 = x10 * x153;
+    let x646 = ie31 * x153.powi(2i32);
+    let x647 = x154 * pr118;
+    let pr117 = ie11 * x153;
+    let x648 = x154 * pr117;
+    let x649 = x153 * pr191;
+    let x650 = ie11 * x153.powi(2i32);
+    let x651 = x152 * x174;
+    let x652 = x10 * x198;
+    let x653 = x644 + x652;
+    let x654 = x645 - x652;
+    let x655 = x152 * pr88;
+    let x656 = x163 - x202;
+    let x657 = x10 * x211;
+    let x658 = x644 + x657;
+    let x659 = x645 - x657;
+    let x660 = x152 * pr94;
+    let x661 = if22 * x11;
+    let x662 = x11 * ig22_gyro;
+    let x663 = x661 + x662;
+    let x664 = ie11 * pr25;
+    let x665 = ie31 * x4;
+    let x666 = ie31 * pr25;
+    let x667 = ig11_lean * x59;
+    let x668 = ig31 * x59;
+    let x669 = 2.0 * pr106 + 2.0 * (x47 * pr7);
+    let x670 = 2.0 * x73 - 2.0 * x84;
+    let x671 = pr6 * pr58;
+    let x672 = x122 * pr17;
+    let x673 = x122 * pr9;
+    let x674 = x3 * x134;
+    let x675 = x7 * x11;
+    let x676 = pr133;
+    let x677 = x6 * x11;
+    let pr222 = x7 * x15;
+    let x678 = pr222;
+    let x679 = x677 - x678;
+    let x680 = u5 * x679;
+    let x681 = x15 * x178;
+    let x682 = x153 * x191;
+    let x683 = x174 * pr16;
+    let x684 = x154 * x187;
+    let x685 = x11 * x178;
+    let x686 = x152 * x191;
+    let x687 = x15 * x174;
+    let x688 = x153 * x187;
+    let x689 = x119 * x143;
+    let pr86 = ic22 * x119;
+    let x690 = x5 * pr86;
+    let x691 = x124 + x125 - 2.0 * pr7;
+    let x692 = ic22 * x691;
+    let x693 = x5 * x131;
+    let x694 = x118 * x140;
+    let x695 = x117 * x143;
+    let x696 = x4 * x134;
+    let pr87 = id22 * x144;
+    let x697 = x5 * pr87;
+    let x698 = x153 * x197;
+    let x699 = x178 * pr1;
+    let x700 = u7 * pr6;
+    let pr224 = x7 * pr15;
+    let x701 = pr224;
+    let x702 = x5 * x174;
+    let x703 = x154 * x194;
+    let x704 = x178 * pr6;
+    let x705 = x152 * x197;
+    let x706 = x153 * x194;
+    let x707 = ic22 * x118;
+    let x708 = id22 * x118;
+    let x709 = x7 * x10;
+    let x710 = x6 * x14;
+    let x711 = x709 + x710;
+    let x712 = x6.powi(2i32);
+    let x713 = x6 * pr88;
+    let x714 = u10 * x33;
+    let x715 = ie33 * x153;
+    let x716 = ie33 * x152;
+    let x717 = if11 * x198;
+    let x718 = ig11_gyro * x211;
+    let x719 = pr88;
+    let x720 = pr192;
+    let x721 = pr94;
+    let x722 = pr235;
+    let pr188 = id22 * x122;
+    let x723 = x2 * pr188;
+    let pr189 = id22 * x691;
+    let x724 = pr189;
+    let x725 = mc * x44;
+    let x726 = u8 + u9;
+    let x727 = x59.powi(2i32) + x56.powi(2i32);
     let pr123 = x2 * x47;
     let x728 = pr123;
     let x729 = x19 - x728;
     let x730 = x2 * pr95;
-    let pr241 = l6 * x435;
+    let pr241 = l6 * x311;
     let x731 = pr241;
     let x732 = x19 - x98 - x730 + x731;
     let x733 = x15.powi(2i32) * ir0;
@@ -4266,110 +4267,110 @@ pub fn dynamics_jacobian(
     let pr81 = u3.powi(2i32) * x3;
     let x736 = x729 * pr81;
     let pr256 = x44 * pr57;
-    let x737 = x47 * pr14 + 2.0 * pr256 - x3 * x455;
+    let x737 = x47 * pr14 + 2.0 * pr256 - x3 * x331;
     let pr80 = u3.powi(2i32) * x2;
     let x738 = x729 * pr80;
-    let x739 = x452 - x738;
-    let x740 = x2 * (x451 - x453 + x738) + x3 * (2.0 * x458 + x736);
-    let x741 = x24 + x69 + x70 - x496;
+    let x739 = x328 - x738;
+    let x740 = x2 * (x327 - x329 + x738) + x3 * (2.0 * x334 + x736);
+    let x741 = x24 + x69 + x70 - x374;
     let x742 = x741 * pr81;
-    let x743 = x507 - x742;
-    let x744 = x374 * pr14;
+    let x743 = x385 - x742;
+    let x744 = x244 * pr14;
     let x745 = x22 * pr57;
-    let x746 = l3 * x597 - l4 * (u4 * pr9 + x2 * pr15) + x464 * pr14 + pr5 * pr12
-        - x2 * x495 + x744 + d3 * x597 + x15 * pr58 - x745;
+    let x746 = l3 * x478 - l4 * (u4 * pr9 + x2 * pr15) + x340 * pr14 + pr5 * pr12
+        - x2 * x373 + x744 + d3 * x478 + x15 * pr58 - x745;
     let x747 = x741 * pr80;
-    let x748 = x480 + x747;
-    let x749 = x2 * (x476 + x479 - x481 - x747) - x3 * (x508 + x509 + x742);
-    let x750 = x24 - x496;
+    let x748 = x358 + x747;
+    let x749 = x2 * (x354 + x357 - x359 - x747) - x3 * (x386 + x387 + x742);
+    let x750 = x24 - x374;
     let x751 = x750 * pr81;
-    let x752 = x530 + x751;
-    let x753 = pr11 * pr12 + x744 - x745 + x394 * pr14 - x2 * x521
-        + d3 * (x308 + x595 - x596);
+    let x752 = x410 + x751;
+    let x753 = pr11 * pr12 + x744 - x745 + x265 * pr14 - x2 * x401
+        + d3 * (x476 - x477 + x610);
     let x754 = x750 * pr80;
-    let x755 = x517 - x754;
-    let x756 = x2 * (x514 + x516 - x518 - x754) - x3 * (x89 - x529 + x751);
+    let x755 = x396 - x754;
+    let x756 = x2 * (x393 + x395 - x397 - x754) - x3 * (x89 - x409 + x751);
     let pr42 = u3 * x0;
     let x757 = x1 * x756 + x753 * pr42;
     let x758 = x732 * pr80;
-    let x759 = x571 + x758;
+    let x759 = x452 + x758;
     let x760 = u5 * pr23;
-    let pr63 = l6 * x437;
+    let pr63 = l6 * x313;
     let x761 = rr * pr14 - pr12 * pr18 - d4 * (x56 * pr14 - x760)
-        - l5 * (x59 * pr14 + x685) - l6 * (x231 - x658 + x659) + x398 * pr14 + x2 * x542
+        - l5 * (x569 + x59 * pr14) - l6 * (x231 - x539 + x540) + x269 * pr14 + x2 * x423
         - u10 * pr63;
     let x762 = x732 * pr81;
-    let x763 = x556 - x762;
-    let x764 = x3 * (x111 - x555 + x762) - x2 * (x570 - x572 + x573 + x574 - x758);
-    let pr263 = x402 * x717;
-    let pr245 = mg_lean * x718;
-    let x765 = x401 * pr21 + x1 * pr263 + x716 * pr114 - x1 * pr245;
-    let pr116 = me * x372;
+    let x763 = x437 - x762;
+    let x764 = x3 * (x111 - x436 + x762) - x2 * (x451 - x453 + x454 + x455 - x758);
+    let pr261 = x273 * x601;
+    let pr245 = mg_lean * x602;
+    let x765 = x272 * pr21 + x1 * pr261 + x600 * pr114 - x1 * pr245;
+    let pr116 = me * x242;
     let x766 = pr116;
-    let x767 = x362 + x446 + x447 + x766 + mg_lean * x415;
+    let x767 = x322 + x323 + x725 + x766 + mg_lean * x286;
     let x768 = pr5 * pr22 + x3 * pr13;
     let pr231 = x15 * pr8;
     let x769 = x1 * pr231 + x768 * pr114;
-    let x770 = x24 + x69 - x2 * x367;
-    let x771 = x731 + x2 * x381;
+    let x770 = x24 + x69 - x2 * x237;
+    let x771 = x731 + x2 * x252;
     let pr246 = mg_lean * x771;
     let pr182 = me * x770;
-    let x772 = x2 * pr40 + x2 * pr45 + pr246 - pr182 - x402 * x750;
+    let x772 = x2 * pr40 + x2 * pr45 + pr246 - pr182 - x273 * x750;
     let x773 = x44 * pr4;
     let x774 = 2.0 * (u5 * x44) + x773;
-    let x775 = u4.powi(2i32) * x44 + x456 + x774 * pr4;
+    let x775 = x332 + u4.powi(2i32) * x44 + x774 * pr4;
     let pr102 = u3 * x47;
-    let x776 = x453 + u3 * (pr102 + 2.0 * (x44 * pr12) + 2.0 * (x47 * pr44));
+    let x776 = x329 + u3 * (pr102 + 2.0 * (x44 * pr12) + 2.0 * (x47 * pr44));
     let x777 = 2.0 * (u4 * pr170) - x774 * pr7;
     let x778 = x3 * x775 - x2 * x777;
     let x779 = x3 * x66;
     let pr29 = x3 * x91;
     let x780 = pr29;
-    let x781 = x75 - x493 - x494 - x504 - x505 + x506 - u3 * (x779 + x780);
-    let x782 = x501 + x502 + u4.powi(2i32) * x491 - x781 * pr4;
+    let x781 = x75 - x371 - x372 - x382 - x383 + x384 - u3 * (x779 + x780);
+    let x782 = x379 + x380 + u4.powi(2i32) * x369 - x781 * pr4;
     let x783 = x6 * pr15 + u7 * pr1;
     let x784 = pr6 * pr12 - x3 * x783;
     let x785 = u4 * x22;
     let x786 = u5 * (x25 - x26);
     let x787 = d3 * x784;
-    let x788 = x479 - x481
+    let x788 = x357 - x359
         - u3
             * (l4 * (x5 * pr12 + u5 * pr9) + l3 * x784 + u3 * (x26 + x71 - x72 - x87)
-                + x3 * (x468 - x469) - x3 * (x786 + u7 * pr33) + x787
-                + x2 * (u4 * x491 + x785));
-    let x789 = u4 * (x74 - x467 - x468 + x469 + x471 - x472) - x781 * pr7;
+                + x3 * (x345 - x346) - x3 * (x786 + u7 * pr33) + x787
+                + x2 * (u4 * x369 + x785));
+    let x789 = u4 * (x74 - x343 - x345 + x346 + x348 - x349) - x781 * pr7;
     let x790 = x2 * x789 + x3 * x782;
     let x791 = x91 * pr4;
-    let x792 = x82 - 2.0 * (pr11 * pr111) + x302 + x505 + x791;
+    let x792 = x82 - 2.0 * (pr11 * pr111) + x383 + x400 + x791;
     let x793 = u4.powi(2i32) * x91;
     let x794 = x792 * pr4;
-    let x795 = x524 + x525 + x793 + x794;
+    let x795 = x404 + x405 + x793 + x794;
     let pr104 = u3 * x88;
     let x796 = u3
-        * (pr104 + x787 + x3 * (x36 - x300) - x3 * (x37 + x786)
+        * (pr104 + x787 + x3 * (x36 - x390) - x3 * (x37 + x786)
             + x2 * (u4 * x91 + x785));
-    let x797 = x516 - x518 - x796;
-    let x798 = x792 * pr7 - u4 * (x36 - 2.0 * x37 - x300 + x472);
+    let x797 = x395 - x397 - x796;
+    let x798 = x792 * pr7 - u4 * (x36 - 2.0 * x37 + x349 - x390);
     let x799 = x3 * x795 + x2 * x798;
     let x800 = x1 * x799 + x0 * x797;
     let x801 = d4 * pr34;
-    let x802 = x3 * (x96 - x385);
+    let x802 = x3 * (x96 - x256);
     let pr50 = l6 * pr3;
-    let x803 = x534 - x538 + x539 + x540 - x541 + u3 * (x801 - x802) - u10 * pr50;
-    let x804 = u4 * (x543 + x547 + x548 + x550 + x551 + x552) + x803 * pr7;
-    let x805 = x99 + x380 + x397;
+    let x803 = x414 - x419 + x420 + x421 - x422 + u3 * (x801 - x802) - u10 * pr50;
+    let x804 = u4 * (x424 + x428 + x429 + x431 + x432 + x433) + x803 * pr7;
+    let x805 = x99 + x251 + x268;
     let x806 = u3
-        * (d4 * x561 - l5 * x558 - l6 * (x3 * x546 - pr2 * pr12) - u3 * x805
-            - x3 * (x550 + x551) - x387 * pr12 - pr32 * pr89);
-    let x807 = x572 - x573 - x574 + x806;
-    let x808 = u4.powi(2i32) * x387;
+        * (d4 * x442 - l5 * x439 - l6 * (x3 * x427 - pr2 * pr12) - u3 * x805
+            - x3 * (x431 + x432) - x258 * pr12 - pr32 * pr89);
+    let x807 = x453 - x454 - x455 + x806;
+    let x808 = u4.powi(2i32) * x258;
     let x809 = x803 * pr4;
-    let x810 = x566 + x567 - x568 + x808 - x809;
+    let x810 = x447 + x448 - x449 + x808 - x809;
     let x811 = x2 * x804 - x3 * x810;
-    let pr244 = mg_lean * x387;
-    let x812 = x362 + x446 + x447 + x766 + pr244;
-    let x813 = mc * (x53 + x47 * pr21) + mf * x237 + mg_gyro * x237
-        + me * (x424 + x404 * pr21) + mg_lean * (x412 * pr21 + x0 * x415);
+    let pr244 = mg_lean * x258;
+    let x812 = x322 + x323 + x725 + x766 + pr244;
+    let x813 = mc * (x53 + x47 * pr21) + mf * x614 + mg_gyro * x614
+        + me * (x295 + x275 * pr21) + mg_lean * (x283 * pr21 + x0 * x286);
     let pr74 = x7 * pr8;
     let x814 = x50 * pr74;
     let pr199 = x1 * x77;
@@ -4377,24 +4378,24 @@ pub fn dynamics_jacobian(
     let pr181 = me * x7;
     let x815 = x814 + (pr9 * pr199 + x0 * pr31) * pr181;
     let x816 = x0 * pr3 + pr0 * pr21;
-    let x817 = x63 + x94 + x95 + x428 + mg_lean * (x1 * x805 + x387 * pr20);
-    let x818 = x335 - x336;
-    let x819 = x303 + l3 * x818 + u3 * x239 - pr5 * pr15 + d3 * x818;
-    let x820 = x508 + u5.powi(2i32) * pr5;
-    let x821 = u4 * (pr5 * pr27 + 2.0 * x304) + x5 * x820 - x819 * pr4
+    let x817 = x63 + x94 + x95 + x300 + mg_lean * (x1 * x805 + x258 * pr20);
+    let x818 = x700 - x701;
+    let x819 = x671 + l3 * x818 + u3 * x616 - pr5 * pr15 + d3 * x818;
+    let x820 = x386 + u5.powi(2i32) * pr5;
+    let x821 = u4 * (2.0 * x351 + pr5 * pr27) + x5 * x820 - x819 * pr4
         - 2.0 * (pr58 * pr109);
     let pr72 = x5 * pr5;
     let x822 = u3
-        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x727 + l3 * x727 + pr33 * pr44
+        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x613 + l3 * x613 + pr33 * pr44
             + x10 * pr58) + x4 * x820 + 2.0 * (pr15 * pr174);
     let x823 = u7 * pr25;
-    let x824 = x615 + x823;
-    let x825 = x477 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x824 + d3 * x824 + u5 * pr33)
+    let x824 = x496 + x823;
+    let x825 = x355 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x824 + d3 * x824 + u5 * pr33)
         + x819 * pr7;
     let x826 = x3 * x821 - x2 * x825;
-    let x827 = x243 + 2.0 * x335 - 2.0 * x336;
+    let x827 = x619 + 2.0 * x700 - 2.0 * x701;
     let x828 = d3
-        * (x7 * (x5 * (x462 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x338 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr109));
     let pr180 = d3 * x827;
     let x829 = pr4 * pr180;
@@ -4402,66 +4403,66 @@ pub fn dynamics_jacobian(
     let x831 = pr44;
     let x832 = u7 * x10;
     let x833 = d3
-        * (u3 * (x725 + x726 + (u3 + x831) * pr1 + x832) + u5 * (x615 + 2.0 * x823)
+        * (u3 * (x611 + x612 + (u3 + x831) * pr1 + x832) + u5 * (x496 + 2.0 * x823)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr153;
-    let x834 = d3 * (u4 * (2.0 * x615 + x6 * x528) + pr175);
+    let x834 = d3 * (u4 * (2.0 * x496 + x6 * x408) + pr175);
     let x835 = pr7 * pr180;
     let x836 = x834 + x835;
     let x837 = x3 * x830 - x2 * x836;
     let x838 = x1 * x837 - x0 * x833;
     let pr85 = me * pr5;
     let x839 = x814 + x50 * pr85;
-    let x840 = x715 + pr13 * pr17;
+    let x840 = x599 + pr13 * pr17;
     let pr194 = x0 * x77;
     let x841 = me * (pr6 * pr194 - x1 * x840) + (x0 * pr6 - x1 * x10) * pr8;
-    let x842 = x430 - me * (x81 - x0 * x239);
-    let pr162 = u3 * x422;
-    let x843 = pr162;
-    let x844 = u5 * pr50 + l6 * (x697 - 2.0 * x698 - x843);
+    let x842 = x302 - me * (x81 - x0 * x616);
+    let pr161 = u3 * x293;
+    let x843 = pr161;
+    let x844 = u5 * pr50 + l6 * (x581 - 2.0 * x582 - x843);
     let x845 = u4 * x32;
-    let x846 = u10.powi(2i32) * pr62 + u4 * (u5 * pr32 + l6 * (x693 + 2.0 * x694 + x845))
+    let x846 = u10.powi(2i32) * pr62 + u4 * (u5 * pr32 + l6 * (x577 + 2.0 * x578 + x845))
         - x844 * pr7;
-    let x847 = u4 * x437;
-    let x848 = x3 * x695;
+    let x847 = u4 * x313;
+    let x848 = x3 * x579;
     let x849 = 2.0 * (x32 * pr237) + x31 * pr38;
     let x850 = 2.0 * (x32 * pr238) - x30 * pr38;
-    let x851 = u10 * x379;
+    let x851 = u10 * x250;
     let pr79 = u3 * pr0;
     let pr242 = l6 * x849;
     let pr243 = l6 * x850;
-    let x852 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x240 + x847 + x848 + x851 + pr79))
+    let x852 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x617 + x847 + x848 + x851 + pr79))
         + pr28 * pr242 + pr15 * pr243 + u10.powi(2i32) * pr32;
     let x853 = u4 * pr3;
-    let x854 = l6 * (u4 * (2.0 * x349 + x853) + u10.powi(2i32) * pr3) + x844 * pr4
+    let x854 = l6 * (u4 * (2.0 * x714 + x853) + u10.powi(2i32) * pr3) + x844 * pr4
         + pr15 * pr242 - pr28 * pr243;
     let x855 = x2 * x846 - x3 * x854;
     let x856 = x0 * pr50 + pr21 * pr32;
-    let x857 = x1 * x379 - x0 * pr2;
+    let x857 = x1 * x250 - x0 * pr2;
     let pr43 = u3 * x1;
     let x858 = x753 * pr43 - x0 * x756;
-    let x859 = x401 * pr20 + x0 * pr263 + x716 * pr113 - x0 * pr245;
+    let x859 = x272 * pr20 + x0 * pr261 + x600 * pr113 - x0 * pr245;
     let x860 = x0 * pr231 + x768 * pr113;
     let x861 = x0 * x799 - x1 * x797;
-    let x862 = x62 + x416 + x92 * x402 + mg_lean * (x0 * x805 - x387 * pr21);
-    let x863 = mc * (x52 - x47 * pr20) + mf * x242 + mg_gyro * x242
-        + me * (x373 - x404 * pr20) - mg_lean * (x412 * pr20 - x1 * x415);
+    let x862 = x62 + x287 + x92 * x273 + mg_lean * (x0 * x805 - x258 * pr21);
+    let x863 = mc * (x52 - x47 * pr20) + mf * x618 + mg_gyro * x618
+        + me * (x243 - x275 * pr20) - mg_lean * (x283 * pr20 - x1 * x286);
     let x864 = x51 * pr74;
     let x865 = x864 + (x1 * pr31 - pr9 * pr194) * pr181;
     let x866 = x1 * pr3 - pr0 * pr20;
-    let x867 = x419 + me * (x80 + x1 * x239);
+    let x867 = x290 + me * (x80 + x1 * x616);
     let x868 = x864 + x51 * pr85;
     let x869 = (x1 * pr6 + x0 * x10) * pr8 + me * (pr6 * pr199 + x0 * x840);
     let x870 = x1 * pr50 - pr20 * pr32;
-    let x871 = x0 * x379 + x1 * pr2;
-    let x872 = x44 * x460;
-    let x873 = x44 * (x459 + x736);
-    let x874 = x372 * x743;
-    let x875 = x372 * x510;
-    let x876 = x91 * x531;
+    let x871 = x0 * x250 + x1 * pr2;
+    let x872 = x44 * x336;
+    let x873 = x44 * (x335 + x736);
+    let x874 = x242 * x743;
+    let x875 = x242 * x388;
+    let x876 = x91 * x411;
     let x877 = x91 * x752;
-    let x878 = x3 * (x876 + x877) - x753 * pr105 - x527 * x750
-        - x2 * (x91 * x519 + x91 * x755);
-    let x879 = x387 * x557;
+    let x878 = x3 * (x876 + x877) - x753 * pr105 - x407 * x750
+        - x2 * (x91 * x398 + x91 * x755);
+    let x879 = x258 * x438;
     let x880 = x2 * x126;
     let x881 = u3 - x3 * x119 - x880;
     let x882 = x122 * pr22;
@@ -4475,13 +4476,13 @@ pub fn dynamics_jacobian(
     let pr151 = u3 * ic31;
     let x889 = x885 * pr151;
     let pr259 = x119 * pr4;
-    let x890 = x292 * pr259;
+    let x890 = x306 * pr259;
     let x891 = ic22 * x122;
     let x892 = x4 * x131;
     let x893 = x5 * x134;
     let x894 = x891 + x892 + x893;
-    let x895 = x118 * x290 * pr4;
-    let x896 = x117 * x292 * pr4;
+    let x895 = x118 * x309 * pr4;
+    let x896 = x117 * x306 * pr4;
     let pr205 = x2 * x117;
     let x897 = pr205;
     let x898 = u3 - x3 * x144 - x880;
@@ -4501,15 +4502,15 @@ pub fn dynamics_jacobian(
     let pr266 = x905 * pr19;
     let x910 = x10 * pr266;
     let pr164 = u3 * x908;
-    let pr157 = u3 * x346;
-    let x911 = u4 * (x7 * pr164 - pr25 * pr157);
-    let x912 = u3 * (x486 + x488 - x522 + x909 * pr6 - x11 * x599 - x910) + x911;
+    let pr163 = u3 * x711;
+    let x911 = u4 * (x7 * pr164 - pr25 * pr163);
+    let x912 = u3 * (x364 + x366 - x402 + x909 * pr6 - x11 * x480 - x910) + x911;
     let pr217 = x4 * x905;
     let x913 = pr4 * pr217;
-    let pr261 = x346 * pr19;
-    let x914 = u4 * pr261;
+    let pr264 = x711 * pr19;
+    let x914 = u4 * pr264;
     let x915 = u3 * u5 * x907;
-    let x916 = u3 * (x4 * (x2 * x608 - x913) - x5 * (x160 + x161 + x162 + x831 - x906))
+    let x916 = u3 * (x4 * (x2 * x489 - x913) - x5 * (x160 + x161 + x162 + x831 - x906))
         - x914 + x915;
     let pr229 = x14 * x154;
     let x917 = pr229;
@@ -4517,110 +4518,110 @@ pub fn dynamics_jacobian(
     let x919 = ie11 * x912;
     let x920 = ie31 * x916;
     let pr156 = u3 * x153;
-    let x921 = x249 * pr156;
+    let x921 = x625 * pr156;
     let x922 = x14 * pr266;
-    let x923 = u4 * (pr48 * pr157 + x6 * pr164);
+    let x923 = u4 * (pr48 * pr163 + x6 * pr164);
     let x924 = u3 * (x174 * pr9 + x10 * x178);
     let x925 = ie22
-        * (u3 * (x725 + x726 - x832 + x909 * pr1 + x15 * x599 + x922) - x923);
-    let x926 = u3 * x154 * x246;
-    let x927 = u3 * x152 * x249;
-    let x928 = ie22 * (x269 + x270);
+        * (u3 * (x611 + x612 - x832 + x909 * pr1 + x15 * x480 + x922) - x923);
+    let x926 = u3 * x154 * x622;
+    let x927 = u3 * x152 * x625;
+    let x928 = ie22 * (x644 + x645);
     let x929 = x14 * x174;
     let x930 = ie31 * x912;
     let x931 = ie33 * x916;
-    let x932 = x246 * pr156;
+    let x932 = x622 * pr156;
     let x933 = x160 + x162 + x201 - x831 - x906;
     let x934 = x917 - x198 * pr9;
     let x935 = u3 * (if11 * x934 - if22 * x934);
     let x936 = if11
-        * (x911 + u3 * (x486 + x488 - x522 - x910 + x933 * pr6 - x11 * x626));
-    let x937 = x923 - u3 * (x725 + x726 - x832 + x922 + x933 * pr1 + x15 * x626);
-    let x938 = if11 * x278;
-    let x939 = if22 * x278;
+        * (x911 + u3 * (x364 + x366 - x402 - x910 + x933 * pr6 - x11 * x507));
+    let x937 = x923 - u3 * (x611 + x612 - x832 + x922 + x933 * pr1 + x15 * x507);
+    let x938 = if11 * x653;
+    let x939 = if22 * x653;
     let x940 = if11
         * (x914 - x915
-            + u3 * (x4 * (x913 - x2 * x636) + x5 * (x160 + x162 + x201 + x831 - x906)));
+            + u3 * (x4 * (x913 - x2 * x517) + x5 * (x160 + x162 + x201 + x831 - x906)));
     let x941 = x160 + x162 + x214 - x831 - x906;
-    let x942 = x220 - x353;
+    let x942 = x220 - x718;
     let x943 = u3 * (x942 * pr9 + ig11_gyro * pr229 - x14 * pr94);
     let x944 = ig11_gyro
-        * (x911 + u3 * (x486 + x488 - x522 - x910 + x941 * pr6 - x11 * x641));
-    let x945 = u3 * (x725 + x726 - x832 + x922 + x941 * pr1 + x15 * x641);
+        * (x911 + u3 * (x364 + x366 - x402 - x910 + x941 * pr6 - x11 * x522));
+    let x945 = u3 * (x611 + x612 - x832 + x922 + x941 * pr1 + x15 * x522);
     let x946 = x923 - x945;
-    let x947 = ig11_gyro * x283;
-    let x948 = ig22_gyro * x283;
+    let x947 = ig11_gyro * x658;
+    let x948 = ig22_gyro * x658;
     let x949 = ig11_gyro
         * (x914 - x915
-            + u3 * (x4 * (x913 - x2 * x654) + x5 * (x160 + x162 + x214 + x831 - x906)));
-    let x950 = x228 * pr23 + x437 * x661 + x435 * x662
-        - u3 * (x422.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x379.powi(2i32));
-    let pr264 = x422 * pr0;
-    let x951 = x56 * pr34 + pr264 - x379 * pr2;
+            + u3 * (x4 * (x913 - x2 * x535) + x5 * (x160 + x162 + x214 + x831 - x906)));
+    let x950 = x228 * pr23 + x313 * x543 + x311 * x545
+        - u3 * (x293.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x250.powi(2i32));
+    let pr262 = x293 * pr0;
+    let x951 = x56 * pr34 + pr262 - x250 * pr2;
     let pr91 = x3 * x59.powi(2i32);
-    let x952 = pr91 - x422 * pr3 + x379 * pr10;
-    let x953 = x32 * x422;
-    let x954 = x33 * x379;
+    let x952 = pr91 - x293 * pr3 + x250 * pr10;
+    let x953 = x32 * x293;
+    let x954 = x33 * x250;
     let x955 = x953 + x954;
-    let x956 = x33 * x422 - x32 * x379;
+    let x956 = x33 * x293 - x32 * x250;
     let x957 = x31 * pr34 - x30 * x956;
     let x958 = x31 * x956 + x30 * pr34;
-    let x959 = u10 * x422;
+    let x959 = u10 * x293;
     let pr155 = u3 * x31;
     let pr154 = u3 * x30;
     let x960 = x957 * pr155 + x958 * pr154;
     let pr165 = u3 * x952;
     let pr166 = u3 * x955;
     let x961 = u3
-        * (x107 + x559 - x560 - x959 - u3 * x379 * x951 + x950 * pr2 - x435 * x666)
+        * (x107 + x440 - x441 - x959 - u3 * x250 * x951 + x950 * pr2 - x311 * x549)
         + u4 * (x33 * pr165 - pr10 * pr166) - x960 * pr65;
     let pr103 = u3 * x59;
-    let x962 = u3 * (x2 * x684 - x56 * x950 - x3 * (x365 + x951 * pr103))
+    let x962 = u3 * (x2 * x568 - x56 * x950 - x3 * (x415 + x951 * pr103))
         + u5 * (x957 * pr154 - x958 * pr155) - u4 * x955 * pr103;
-    let x963 = ig31 * pr34 + ig33 * x379;
+    let x963 = ig31 * pr34 + ig33 * x250;
     let x964 = ig31 * x961;
     let x965 = ig11_lean * x962;
-    let pr163 = u3 * x661;
-    let x966 = x963 * pr163;
-    let x967 = u3 * (x422 * x691 + ig22_lean * (x379 * x661 + x422 * x662));
+    let pr162 = u3 * x543;
+    let x966 = x963 * pr162;
+    let x967 = u3 * (x293 * x575 + ig22_lean * (x250 * x543 + x293 * x545));
     let x968 = x964 + x965 + x966 - x967;
-    let x969 = ig31 * x379;
-    let x970 = x250 + x969;
-    let x971 = u3 * (x379 * x704 - x691 * pr34)
+    let x969 = ig31 * x250;
+    let x970 = x626 + x969;
+    let x971 = u3 * (x250 * x588 - x575 * pr34)
         + ig22_lean
-            * (u3 * (x240 + x847 + x848 - x851 + x437 * x666 + x951 * pr162 + x950 * pr0)
+            * (u3 * (x617 + x847 + x848 - x851 + x313 * x549 + x951 * pr161 + x950 * pr0)
                 - u4 * (pr3 * pr166 + x32 * pr165) - x960 * pr38) - u3 * x228 * x963
-        - u3 * x662 * x970;
-    let x972 = u3 * (x422 * x704 - ig22_lean * (x228 * x422 - x661 * pr34)) + ig33 * x961
-        + ig31 * x962 - x970 * pr163;
+        - u3 * x545 * x970;
+    let x972 = u3 * (x293 * x588 - ig22_lean * (x228 * x293 - x543 * pr34)) + ig33 * x961
+        + ig31 * x962 - x970 * pr162;
     let x973 = 2.0 * if11 + 2.0 * ig11_gyro;
-    let x974 = x247 - x248 + x3 * x292;
+    let x974 = x623 - x624 + x3 * x306;
     let pr69 = x2 * x91;
-    let x975 = x394 * pr29 + pr11 * pr69;
-    let x976 = x244 - x245 + if11 * x10 + x10 * ig11_gyro;
-    let x977 = x251 + x252 + ie22 * x14;
+    let x975 = x265 * pr29 + pr11 * pr69;
+    let x976 = x620 - x621 + if11 * x10 + x10 * ig11_gyro;
+    let x977 = x627 + x628 + ie22 * x14;
     let pr52 = x3 * x44;
-    let pr30 = x3 * x372;
-    let pr70 = x2 * x372;
-    let pr35 = x3 * x387;
-    let pr47 = x2 * x387;
-    let x978 = pr45 * pr52 + x4 * (x3 * x290 + x7 * x977 + x439 * pr17 - x6 * x976)
-        + me * (x390 * pr30 + pr5 * pr70) + mf * x975 + mg_gyro * x975
-        + mg_lean * (x398 * pr35 - pr18 * pr47) + x56 * x970 + ig22_lean * pr264
+    let pr30 = x3 * x242;
+    let pr70 = x2 * x242;
+    let pr35 = x3 * x258;
+    let pr47 = x2 * x258;
+    let x978 = pr45 * pr52 + x4 * (x3 * x309 + x7 * x977 + x315 * pr17 - x6 * x976)
+        + me * (x261 * pr30 + pr5 * pr70) + mf * x975 + mg_gyro * x975
+        + mg_lean * (x269 * pr35 - pr18 * pr47) + x56 * x970 + ig22_lean * pr262
         - x963 * pr2 - x5 * x974;
     let x979 = x2 * x91.powi(2i32) + x88 * x750;
     let pr141 = ig22_lean * x32;
     let x980 = x6 * x977 + x7 * x976 + x2 * (ic22 + id22)
         + mc * (x2 * x44.powi(2i32) - x49 * pr123)
-        + me * (x2 * x372.powi(2i32) + x404 * x770) + mf * x979 + mg_gyro * x979
-        + x422 * pr141 + x33 * x963 - mg_lean * (x412 * x771 - x415 * pr47);
+        + me * (x2 * x242.powi(2i32) + x275 * x770) + mf * x979 + mg_gyro * x979
+        + x293 * pr141 + x33 * x963 - mg_lean * (x283 * x771 - x286 * pr47);
     let x981 = x6 * pr29;
-    let pr146 = x77 * x372;
+    let pr146 = x77 * x242;
     let pr37 = x4 * x77;
-    let x982 = x247 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x770 * pr37))
-        - (x981 + x7 * (x91 * pr22 + x4 * x750)) * pr8 - x441 * pr9;
+    let x982 = x623 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x770 * pr37))
+        - (x981 + x7 * (x91 * pr22 + x4 * x750)) * pr8 - x317 * pr9;
     let pr24 = l6 * mg_lean;
-    let x983 = x250 + x969 - (pr3 * pr47 + x32 * pr35 - x771 * pr0) * pr24;
+    let x983 = x626 + x969 - (pr3 * pr47 + x32 * pr35 - x771 * pr0) * pr24;
     let x984 = x14.powi(2i32) * ir0;
     let pr230 = x14.powi(2i32) * x15.powi(2i32);
     let x985 = pr230 * ir0.powi(3i32);
@@ -4628,7 +4629,7 @@ pub fn dynamics_jacobian(
     let pr135 = x14 * x15.powi(2i32);
     let x987 = pr135 * ir0.powi(3i32);
     let x988 = x986 + x987;
-    let x989 = x883 * pr151 - u3 * ic33 * x885 + x290 * pr259
+    let x989 = x883 * pr151 - u3 * ic33 * x885 + x309 * pr259
         - u3 * (x2 * x131 + ic22 * (x897 - x119 * pr17))
         - u3 * (id22 * x902 - id11 * x902) - (x884 + x5 * x898) * pr152
         + u3 * (x928 - x929) + x930 - x931 - x932 - u3 * (x938 - x939) + x940
@@ -4637,15 +4638,15 @@ pub fn dynamics_jacobian(
     let pr83 = rr.powi(2i32) * md;
     let pr168 = u4 * pr83;
     let x991 = x990 + 2.0 * pr168;
-    let x992 = x47 * x454;
+    let x992 = x47 * x330;
     let x993 = x44 * x775;
-    let x994 = x404 * x482;
-    let x995 = x372 * x782;
+    let x994 = x275 * x360;
+    let x995 = x242 * x782;
     let x996 = x91 * x795;
-    let x997 = x88 * x519;
-    let x998 = x527 * pr29 - x376 * x797 - x3 * (x996 + x997)
-        - x2 * (x88 * x531 + x91 * x798);
-    let x999 = ic11 * x586;
+    let x997 = x88 * x398;
+    let x998 = x407 * pr29 - x246 * x797 - x3 * (x996 + x997)
+        - x2 * (x88 * x411 + x91 * x798);
+    let x999 = ic11 * x467;
     let x1000 = x2 * x783;
     let x1001 = u7 + x114 + x116 - x118;
     let x1002 = x112 - x115 + x167 - x168;
@@ -4660,13 +4661,13 @@ pub fn dynamics_jacobian(
     let x1009 = x5 * x1001;
     let pr78 = u3 * x5;
     let x1010 = x128 - x159 * pr78
-        + x4 * (u3 * (x1006 - x1007 + x1008 - x3 * x599) + u4 * x610);
-    let x1011 = x483 + x1005 + x1009;
+        + x4 * (u3 * (x1006 - x1007 + x1008 - x3 * x480) + u4 * x491);
+    let x1011 = x361 + x1005 + x1009;
     let x1012 = u7 * pr53;
-    let x1013 = u3 * (x263 + x1000 - x10 * x1004) + x1011 * pr56 - x1012 - x6 * x1010;
+    let x1013 = u3 * (x639 + x1000 - x10 * x1004) + x1011 * pr56 - x1012 - x6 * x1010;
     let x1014 = x127
-        - u3 * (x4 * x609 + x5 * (x1006 - x1007 + x1008) - x3 * (x4 * x1004 + x5 * x608))
-        - x610 * pr27;
+        - u3 * (x4 * x490 + x5 * (x1006 - x1007 + x1008) - x3 * (x4 * x1004 + x5 * x489))
+        - x491 * pr27;
     let x1015 = ie33 * x117 + ie31 * pr41;
     let x1016 = x154 * pr53;
     let x1017 = ie11 * x1013;
@@ -4678,7 +4679,7 @@ pub fn dynamics_jacobian(
     let x1023 = u7 * pr41;
     let x1024 = ie31 * x117 + ie11 * pr41;
     let x1025 = ie22
-        * (u3 * (x264 - x1022 + x14 * x1004) + x1023 - x1011 * pr55 - x7 * x1010);
+        * (u3 * (x640 - x1022 + x14 * x1004) + x1023 - x1011 * pr55 - x7 * x1010);
     let x1026 = x154 * x1024;
     let x1027 = x178 * pr41;
     let x1028 = x152 * x1015;
@@ -4691,133 +4692,133 @@ pub fn dynamics_jacobian(
     let x1035 = x4 * x1033;
     let x1036 = x3 * (x155 + x1035);
     let x1037 = x128 - x200 * pr78
-        - x4 * (u3 * (x1007 - x1008 - x1036 + x3 * x626) - u4 * x638);
-    let x1038 = x483 + x1009 + x1035;
+        - x4 * (u3 * (x1007 - x1008 - x1036 + x3 * x507) - u4 * x519);
+    let x1038 = x361 + x1009 + x1035;
     let x1039 = x117 * x198;
     let x1040 = if11
-        * (x1012 - x1016 - u3 * (x263 + x1000 + x10 * x1034) - x1038 * pr56 + x6 * x1037
+        * (x1012 - x1016 - u3 * (x639 + x1000 + x10 * x1034) - x1038 * pr56 + x6 * x1037
             + x1039);
     let x1041 = if22 * (x1016 - x1039);
-    let x1042 = x1023 + u3 * (x264 - x1022 - x14 * x1034) - x1038 * pr55 - x7 * x1037;
+    let x1042 = x1023 + u3 * (x640 - x1022 - x14 * x1034) - x1038 * pr55 - x7 * x1037;
     let x1043 = u3
-        * (x3 * (x4 * x1034 - x5 * x636) + x4 * x637 - x5 * (x1007 - x1008 - x1036));
-    let x1044 = x638 * pr27;
+        * (x3 * (x4 * x1034 - x5 * x517) + x4 * x518 - x5 * (x1007 - x1008 - x1036));
+    let x1044 = x519 * pr27;
     let x1045 = x198 * pr41;
     let x1046 = x112 - x115 + x167 - x217;
     let x1047 = x1003 - x5 * x1046;
     let x1048 = x4 * x1046;
     let x1049 = x3 * (x155 + x1048);
     let x1050 = x128 - x213 * pr78
-        - x4 * (u3 * (x1007 - x1008 - x1049 + x3 * x641) - u4 * x656);
-    let x1051 = x483 + x1009 + x1048;
+        - x4 * (u3 * (x1007 - x1008 - x1049 + x3 * x522) - u4 * x537);
+    let x1051 = x361 + x1009 + x1048;
     let x1052 = x117 * x211;
     let x1053 = ig11_gyro
-        * (x1012 - x1016 - u3 * (x263 + x1000 + x10 * x1047) - x1051 * pr56 + x6 * x1050
+        * (x1012 - x1016 - u3 * (x639 + x1000 + x10 * x1047) - x1051 * pr56 + x6 * x1050
             + x1052);
     let x1054 = ig22_gyro * (x1016 - x1052);
-    let x1055 = u3 * (x264 - x1022 - x14 * x1047);
+    let x1055 = u3 * (x640 - x1022 - x14 * x1047);
     let x1056 = x1051 * pr55;
     let x1057 = x7 * x1050;
     let x1058 = x1023 + x1055 - x1056 - x1057;
     let x1059 = u3
-        * (x3 * (x4 * x1047 - x5 * x654) + x4 * x655 - x5 * (x1007 - x1008 - x1049));
-    let x1060 = x656 * pr27;
+        * (x3 * (x4 * x1047 - x5 * x535) + x4 * x536 - x5 * (x1007 - x1008 - x1049));
+    let x1060 = x537 * pr27;
     let x1061 = x211 * pr41;
     let x1062 = pr0 * pr7;
     let x1063 = x853 + x1062;
     let x1064 = u4 * pr10;
     let x1065 = x1064 + pr2 * pr7;
-    let x1066 = x3 * (x229 + x268 + x664 - x665);
-    let x1067 = x422 * x1063;
-    let x1068 = x379 * x1065;
-    let x1069 = x230 - x56 * x267 + x667 - x668 - x1063 * pr0 - x1065 * pr2;
-    let x1070 = x229 + x268 + x664 - x665 - x1063 * pr3 - x1065 * pr10;
+    let x1066 = x3 * (x229 + x547 - x548 - x643);
+    let x1067 = x293 * x1063;
+    let x1068 = x250 * x1065;
+    let x1069 = x230 + x550 - x551 + x56 * x642 - x1063 * pr0 - x1065 * pr2;
+    let x1070 = x229 + x547 - x548 - x643 - x1063 * pr3 - x1065 * pr10;
     let x1071 = x32 * x1063 - x33 * x1065;
     let x1072 = x33 * x1063 + x32 * x1065;
-    let x1073 = x31 * x267 - x30 * x1072;
-    let x1074 = x30 * x267 + x31 * x1072;
-    let x1075 = x1066 + x1067 - x1068 - x3 * x666;
+    let x1073 = x31 * x642 + x30 * x1072;
+    let x1074 = x30 * x642 - x31 * x1072;
+    let x1075 = x1066 + x1067 - x1068 - x3 * x549;
     let x1076 = x31 * x1073 + x30 * x1074;
-    let x1077 = u3 * (x2 * x546 + pr2 * pr14 + x379 * x1069 - x663 * pr10 - x1075 * pr2)
-        - u10 * x1063 - x1076 * pr65
-        - u4 * (x535 - x536 - x33 * x1070 + x670 * pr2 + x1071 * pr10);
-    let x1078 = u4 * (x365 + x56 * x670 - x59 * x1071) + u5 * (x30 * x1073 - x31 * x1074)
-        + u3
-            * (x760 - x3 * (x225 - x59 * x1069 + x56 * x666)
-                + x56 * (x1066 + x1067 - x1068) - x59 * x663);
-    let x1079 = ig31 * x267 - ig33 * x1065;
+    let x1077 = u3 * (x2 * x427 + pr2 * pr14 + x250 * x1069 - x546 * pr10 - x1075 * pr2)
+        + x1076 * pr65 - u10 * x1063
+        - u4 * (x416 - x417 - x33 * x1070 + x553 * pr2 + x1071 * pr10);
+    let x1078 = u5 * (x30 * x1073 - x31 * x1074) - u4 * (x415 + x56 * x553 - x59 * x1071)
+        - u3
+            * (x760 - x3 * (x225 - x59 * x1069 + x56 * x549)
+                + x56 * (x1066 + x1067 - x1068) - x59 * x546);
+    let x1079 = ig31 * x642 + ig33 * x1065;
     let x1080 = ig31 * x1077;
-    let x1081 = x661 * x1079;
-    let x1082 = ig11_lean * x1078;
-    let x1083 = x691 * x1063;
-    let x1084 = ig22_lean * (x662 * x1063 - x661 * x1065);
-    let x1085 = x1080 + x1081 + x1082 - x1083 - x1084;
-    let x1086 = ig11_lean * x267 - ig31 * x1065;
+    let x1081 = ig11_lean * x1078;
+    let x1082 = x543 * x1079;
+    let x1083 = x575 * x1063;
+    let x1084 = ig22_lean * (x545 * x1063 - x543 * x1065);
+    let x1085 = x1080 - x1081 - x1082 - x1083 - x1084;
+    let x1086 = ig11_lean * x642 + ig31 * x1065;
     let x1087 = ig22_lean
         * (u3
-            * (x2 * (x697 - x698) + pr0 * pr14 - x422 * x1069 - x663 * pr3 - x1075 * pr0)
-            + u10 * x1065 - x1076 * pr38
-            - u4 * (x693 + x694 + x32 * x1070 + x670 * pr0 + x1071 * pr3)) - x267 * x691
-        - x228 * x1079 - x704 * x1065 - x662 * x1086;
-    let x1088 = ig22_lean * (x267 * x661 - x228 * x1063) + ig33 * x1077 - x661 * x1086
-        + ig31 * x1078 + x704 * x1063;
-    let x1089 = 2.0 * (x88 * x91) + 2.0 * (x376 * pr29);
+            * (x2 * (x581 - x582) + pr0 * pr14 - x293 * x1069 - x546 * pr3 - x1075 * pr0)
+            + x1076 * pr38 + u10 * x1065
+            - u4 * (x577 + x578 + x32 * x1070 + x553 * pr0 + x1071 * pr3)) + x575 * x642
+        + x228 * x1079 + x545 * x1086 - x588 * x1065;
+    let x1088 = ig33 * x1077 - ig31 * x1078 + x543 * x1086 + x588 * x1063
+        - ig22_lean * (x543 * x642 + x228 * x1063);
+    let x1089 = 2.0 * (x88 * x91) + 2.0 * (x246 * pr29);
     let x1090 = x2 * x143;
     let x1091 = x2 * x140;
     let x1092 = x2 * x197;
-    let x1093 = x2 * (x91.powi(2i32) + x88 * x394) - x88 * pr129;
-    let x1094 = x347 - 1.0;
+    let x1093 = x2 * (x91.powi(2i32) + x88 * x265) - x88 * pr129;
+    let x1094 = x712 - 1.0;
     let pr204 = x2 * x56;
-    let pr98 = ig22_lean * x437;
-    let pr210 = x2 * x444;
+    let pr98 = ig22_lean * x313;
+    let pr209 = x2 * x320;
     let pr247 = ig22_lean * x33.powi(2i32);
-    let x1095 = x440 + x4 * (x189 + x190 - x433 - x1091 - x194 * pr68)
-        + me * (x2 * (x372.powi(2i32) + x390 * x404) - x404 * pr128) + mf * x1093
+    let x1095 = x316 + x4 * (x189 + x190 - x307 - x1091 - x194 * pr68)
+        + me * (x2 * (x242.powi(2i32) + x261 * x275) - x275 * pr128) + mf * x1093
         + mg_gyro * x1093
-        + mg_lean * (x2 * (x387.powi(2i32) + x398 * x805) + x805 * pr214) - x442 * pr204
-        + pr3 * pr98 + x438 * pr10 + pr2 * pr210
+        + mg_lean * (x2 * (x258.powi(2i32) + x269 * x805) + x805 * pr214) - x318 * pr204
+        + pr3 * pr98 + x314 * pr10 + pr2 * pr209
         - x5
-            * (x434 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
+            * (x310 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
                 + x1090 + x1092)
         - x2
             * (x59.powi(2i32) * pr247 - mc * (x44.powi(2i32) + x47 * x49)
-                + x5.powi(2i32) * x439
+                + x5.powi(2i32) * x315
                 + x4.powi(2i32)
                     * (x7.powi(2i32) * (ie22 + if22 + ig22_gyro) + if11 * x1094
                         + ig11_gyro * x1094));
-    let x1096 = x88 * pr29 + x91 * x376;
-    let x1097 = x2 * (pr0 * pr141 + x6 * x445 * pr1) + mc * (x47 * pr52 + x49 * pr52)
-        + me * (x404 * pr30 + x369 * x372) + mf * x1096 + mg_gyro * x1096 - x194 * pr46
-        + x444 * pr122
-        + mg_lean * (x384 * x415 - x412 * pr35 + x3 * (x387 * x412 + x415 * x805));
+    let x1096 = x88 * pr29 + x91 * x246;
+    let x1097 = x2 * (pr0 * pr141 + x6 * x321 * pr1) + mc * (x47 * pr52 + x49 * pr52)
+        + me * (x275 * pr30 + x239 * x242) + mf * x1096 + mg_gyro * x1096 - x194 * pr46
+        + x320 * pr122
+        + mg_lean * (x255 * x286 - x283 * pr35 + x3 * (x258 * x283 + x286 * x805));
     let x1098 = x4 * x91;
     let x1099 = x5 * x88;
-    let x1100 = x5 * x376;
-    let x1101 = x2 * (x195 + x5 * x441)
+    let x1100 = x5 * x246;
+    let x1101 = x2 * (x195 + x5 * x317)
         - me
-            * (x7 * (pr9 * pr146 - x369 * pr31 - x3 * (x372 * pr37 + x404 * pr31))
-                + x404 * pr125)
+            * (x7 * (pr9 * pr146 - x239 * pr31 - x3 * (x242 * pr37 + x275 * pr31))
+                + x275 * pr125)
         - (x7 * (x91 * pr9 - x1100 - x3 * (x1098 + x1099)) + x88 * pr68) * pr8;
-    let x1102 = x387 * pr0;
-    let x1103 = x2 * x442
-        - (x3 * (x805 * pr3 + x1102) + x384 * pr3 - pr0 * pr35 - x805 * pr121) * pr24;
+    let x1102 = x258 * pr0;
+    let x1103 = x2 * x318
+        - (x3 * (x805 * pr3 + x1102) + x255 * pr3 - pr0 * pr35 - x805 * pr121) * pr24;
     let x1104 = x3 * x85;
     let x1105 = x15.powi(2i32) * ir0.powi(3i32);
     let x1106 = x17 + x1105;
-    let x1107 = ig22_gyro * (u9d + x171 + x649 + x651 - x652);
-    let x1108 = x136 - x119 * x258 + x587 + 2.0 * x588
-        + x6 * (x179 - x180 - x207 - x221 - x612 - x613 - x632 - x647) - ic33 * x584
-        - ie22 * (x1029 - x153 * pr41) - x1030 + x174 * pr53 - x1031 - x1032
-        - if11 * (x127 - x1029 - x1043 - x1044 + x1045) - if22 * (x1029 - x1045)
+    let x1107 = ig22_gyro * (u9d + x171 + x531 - x532 - x533);
+    let x1108 = x136 + x468 + 2.0 * x469
+        + x6 * (x179 - x180 - x207 - x221 - x493 - x494 - x513 - x528) - x119 * x634
+        - ic33 * x465 - ie22 * (x1029 - x153 * pr41) - x1030 + x174 * pr53 - x1031
+        - x1032 - if11 * (x127 - x1029 - x1043 - x1044 + x1045) - if22 * (x1029 - x1045)
         - ig11_gyro * (x127 - x1029 - x1059 - x1060 + x1061)
-        - ig22_gyro * (x1029 - x1061) - x7 * (x181 - x182 + x621 + x719 + x1107);
-    let x1109 = x372 * x821;
-    let x1110 = d3 * (x532 * pr1 + x14 * x527) - x376 * x833 - x836 * pr69 + x830 * pr29;
-    let x1111 = ie11 * x620;
-    let x1112 = ie22 * x607;
+        - ig22_gyro * (x1029 - x1061) - x7 * (x181 - x182 + x502 + x603 + x1107);
+    let x1109 = x242 * x821;
+    let x1110 = d3 * (x412 * pr1 + x14 * x407) - x246 * x833 - x836 * pr69 + x830 * pr29;
+    let x1111 = ie11 * x501;
+    let x1112 = ie22 * x488;
     let x1113 = x152.powi(2i32);
     let x1114 = ie22 * (x153.powi(2i32) - x1113);
-    let x1115 = ie31 * x620;
+    let x1115 = ie31 * x501;
     let x1116 = 2.0 * u7 + x114 + x116;
     let x1117 = x1116 * pr169;
     let x1118 = x152 * x154;
@@ -4825,51 +4826,51 @@ pub fn dynamics_jacobian(
     let pr134 = x7 * pr25;
     let pr176 = u8 * pr6;
     let x1119 = if11
-        * (x171 + u4 * (x5 * (x7 * x638 + u8 * pr92) - u8 * pr134 - x6 * x631)
-            + u3 * (x617 - x618 + x634 + x4 * (x7 * x200 - x6 * x279) - x10 * pr176)
+        * (x171 + u4 * (x5 * (x7 * x519 + u8 * pr92) - u8 * pr134 - x6 * x512)
+            + u3 * (x498 - x499 + x515 + x4 * (x7 * x200 - x6 * x654) - x10 * pr176)
             - x1117 - x1118);
     let x1120 = x1116 * pr82;
     let pr219 = x5 * x6.powi(2i32);
     let x1121 = x170
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x638) + u8 * pr219 - x7 * x631)
-        - u3 * (x595 - x596 + x630 + x14 * pr176 - x4 * (x6 * x200 + x7 * x279)) - x1120;
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x519) + u8 * pr219 - x7 * x512)
+        - u3 * (x476 - x477 + x511 + x14 * pr176 - x4 * (x6 * x200 + x7 * x654)) - x1120;
     let x1122 = x153 * x198;
     let x1123 = if22 * (x1113 - x1122);
     let pr132 = x4.powi(2i32) * pr51;
     let x1124 = if11
-        * (x1113 - u3 * (x5 * x279 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1122);
-    let pr262 = x363 * pr6;
+        * (x1113 - u3 * (x5 * x654 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1122);
+    let pr265 = x726 * pr6;
     let x1125 = ig11_gyro
         * (x171 - x1117 - x1118
-            + u4 * (x5 * (x7 * x656 + x363 * pr92) - x363 * pr134 - x6 * x646)
-            + u3 * (x617 - x618 + x650 + x4 * (x7 * x213 - x6 * x284) - x10 * pr262));
+            + u4 * (x5 * (x7 * x537 + x726 * pr92) - x726 * pr134 - x6 * x527)
+            + u3 * (x498 - x499 + x530 + x4 * (x7 * x213 - x6 * x659) - x10 * pr265));
     let x1126 = u4
-        * (x5 * (x7.powi(2i32) * x363 - x6 * x656) + x363 * pr219 - x7 * x646);
-    let x1127 = u3 * (x595 - x596 + x645 + x14 * pr262 - x4 * (x6 * x213 + x7 * x284));
+        * (x5 * (x7.powi(2i32) * x726 - x6 * x537) + x726 * pr219 - x7 * x527);
+    let x1127 = u3 * (x476 - x477 + x526 + x14 * pr265 - x4 * (x6 * x213 + x7 * x659));
     let x1128 = x170 - x1120 - x1126 - x1127;
     let x1129 = x153 * x211;
     let x1130 = ig22_gyro * (x1113 - x1129);
     let x1131 = ig11_gyro
-        * (x1113 - u3 * (x5 * x284 - x363 * pr132) - x363 * pr107 + x363 * pr82 - x1129);
-    let x1132 = x372 * pr13;
+        * (x1113 - u3 * (x5 * x659 - x726 * pr132) - x726 * pr107 + x726 * pr82 - x1129);
+    let x1132 = x242 * pr13;
     let pr215 = x4 * x7.powi(2i32);
     let x1133 = x77.powi(2i32) * pr215;
     let x1134 = x188 + x210 + x224 - ie11 * x15 - if11 * x15 - x15 * ig11_gyro;
-    let x1135 = x185 + x186 + x209 + x223 - x286 - x287 - ie22 * x11;
+    let x1135 = x185 + x186 + x209 + x223 - x661 - x662 - ie22 * x11;
     let pr213 = x3 * pr1;
     let x1136 = x15 * pr119 - x4 * (x6 * x1134 + x7 * x1135)
-        - (x981 - x7 * (d3 * pr213 - x2 * (x448 + x4 * x394))) * pr8
-        - me * (x2 * (x390 * pr33 + x372 * pr72) + x3 * (x1132 - x1133));
+        - (x981 - x7 * (d3 * pr213 - x2 * (x324 + x4 * x265))) * pr8
+        - me * (x2 * (x261 * pr33 + x242 * pr72) + x3 * (x1132 - x1133));
     let x1137 = 2.0 * x21 + 2.0 * x90;
     let x1138 = x7 * x1134 + (x7 * (x1100 + x1137 * pr9) + x14 * x88) * pr8
-        + me * (x239 * x404 + x369 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1135;
+        + me * (x275 * x616 + x239 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1135;
     let pr71 = x2 * pr1;
     let pr221 = x6 * x91;
     let x1139 = ie31 * x15
         + me
-            * (x6 * (x369 * pr37 - pr17 * pr146 - x77.powi(2i32) * pr71)
-                + x7 * (x239 * pr37 - x77 * pr70 + x77.powi(2i32) * pr1 * pr17))
-        - (x91 * pr46 + pr17 * pr221 - x376 * pr6) * pr8;
+            * (x6 * (x239 * pr37 - pr17 * pr146 - x77.powi(2i32) * pr71)
+                + x7 * (x616 * pr37 - x77 * pr70 + x77.powi(2i32) * pr1 * pr17))
+        - (x91 * pr46 + pr17 * pr221 - x246 * pr6) * pr8;
     let pr76 = x11 * x14;
     let x1140 = pr76 * ir0;
     let pr233 = x15.powi(2i32) * pr76;
@@ -4878,36 +4879,36 @@ pub fn dynamics_jacobian(
     let pr227 = x11 * x15.powi(2i32);
     let x1143 = pr227 * ir0.powi(3i32);
     let x1144 = x1142 + x1143;
-    let x1145 = x27 - rf * (x723 - x7 * x1144);
-    let x1146 = x275 - x276 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131;
-    let x1147 = ig22_lean * (x662.powi(2i32) - x661.powi(2i32));
-    let x1148 = ig31 * x702;
-    let x1149 = ig33 * x661.powi(2i32);
-    let x1150 = x662 * x691;
+    let x1145 = x27 - rf * (x607 - x7 * x1144);
+    let x1146 = x650 - x651 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131;
+    let x1147 = ig22_lean * (x545.powi(2i32) - x543.powi(2i32));
+    let x1148 = ig31 * x586;
+    let x1149 = ig33 * x543.powi(2i32);
+    let x1150 = x545 * x575;
     let x1151 = x1147 + x1148 + x1149 + x1150;
-    let x1152 = ig22_lean * x682;
+    let x1152 = ig22_lean * x565;
     let pr248 = ig33 * x228;
-    let x1153 = x661 * pr248;
-    let x1154 = x661 * pr249;
-    let x1155 = x232 - x703 - ig22_lean * x228;
-    let x1156 = x32 * x387;
+    let x1153 = x543 * pr248;
+    let x1154 = x543 * pr249;
+    let x1155 = x232 - x587 - ig22_lean * x228;
+    let x1156 = x32 * x258;
     let x1157 = l6 * x33.powi(2i32) * x59;
-    let pr143 = ig33 * x437;
-    let x1158 = ig22_lean * (x435 * pr0 - x437 * pr2)
-        + (x2 * (x387 * pr3 + x398 * pr0) + x3 * (x1156 + x1157)) * pr24 - x437 * pr144
-        + x438 * pr0 + pr2 * pr143;
-    let x1159 = x415 * pr32;
-    let x1160 = x33 * x437;
-    let x1161 = x32 * x435;
-    let x1162 = x32 * x438 - x33 * pr143
-        - mg_lean * (x3 * (x1159 + x387 * pr32) + x412 * pr138 + x384 * pr50)
+    let pr143 = ig33 * x313;
+    let x1158 = ig22_lean * (x311 * pr0 - x313 * pr2)
+        + (x2 * (x258 * pr3 + x269 * pr0) + x3 * (x1156 + x1157)) * pr24 - x313 * pr144
+        + x314 * pr0 + pr2 * pr143;
+    let x1159 = x286 * pr32;
+    let x1160 = x33 * x313;
+    let x1161 = x32 * x311;
+    let x1162 = x32 * x314 - x33 * pr143
+        - mg_lean * (x3 * (x1159 + x258 * pr32) + x283 * pr138 + x255 * pr50)
         + ig22_lean * (x1160 + x1161);
-    let x1163 = ig31 * x437 - (x33 * pr47 + pr10 * pr35 - x384 * pr2) * pr24;
+    let x1163 = ig31 * x313 - (x33 * pr47 + pr10 * pr35 - x255 * pr2) * pr24;
     let pr137 = l6 * u2d;
-    let x1164 = x423 * pr137;
+    let x1164 = x294 * pr137;
     let pr136 = l6 * u1d;
-    let x1165 = x432 * pr136;
-    let x1166 = x705 - x706 - x707 - ig33 * x702 + ig31 * x661.powi(2i32) + x662 * x1155;
+    let x1165 = x304 * pr136;
+    let x1166 = x589 - x590 - x591 - ig33 * x586 + ig31 * x543.powi(2i32) + x545 * x1155;
     let x1167 = x15.powi(4i32) * ir0.powi(3i32);
     let x1168 = x5 * x988 * pr39;
     let x1169 = x918 + x919 - x920 + x921 + x935 + x936 + x943 + x944;
@@ -4916,15 +4917,15 @@ pub fn dynamics_jacobian(
     let x1172 = x924 + x925 - x926 + x927 - x1170 - x1171;
     let x1173 = ig31 * pr10;
     let x1174 = ig33 * pr10;
-    let x1175 = 2.0 * x347 - 2.0;
-    let x1176 = x7 * (x293 - x294 + d3 * (mf * x88 + mg_gyro * x88) - x445 * pr25)
-        + x33 * (x297 + x1174 - x412 * pr24) - pr3 * pr141 + x404 * pr85;
-    let x1177 = x295 - x4 * x441 - me * (x1132 + x1133) - (pr221 + d3 * pr215) * pr8;
-    let x1178 = x296 + x1173 - (x1156 - x1157) * pr24;
+    let x1175 = 2.0 * x712 - 2.0;
+    let x1176 = x7 * (x664 - x665 + d3 * (mf * x88 + mg_gyro * x88) - x321 * pr25)
+        + x33 * (x668 + x1174 - x283 * pr24) - pr3 * pr141 + x275 * pr85;
+    let x1177 = x4 * x317 - x666 + me * (x1132 + x1133) + (pr221 + d3 * pr215) * pr8;
+    let x1178 = x667 + x1173 - (x1156 - x1157) * pr24;
     let x1179 = x1017 + x1018 - x1019 + x1020 - x1021 - x1040 - x1041 - x1053 - x1054;
     let x1180 = if22 * x1042;
     let x1181 = ig22_gyro * x1058;
-    let x1182 = x265 + x1025 + x1026 - x1027 - x1028 + x1180 + x1181;
+    let x1182 = x641 + x1025 + x1026 - x1027 - x1028 + x1180 + x1181;
     let x1183 = lam_1
         * (x40
             + x4
@@ -4932,144 +4933,145 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x986 + 5.0 * x987 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr135 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x721)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x605)
                         * pr39));
-    let x1184 = d3 * (x7 * (x828 - x829 - x5 * x531) - x6 * x519) + x394 * x836;
+    let x1184 = d3 * (x7 * (x828 - x829 - x5 * x411) - x6 * x398) + x265 * x836;
     let x1185 = x4
-        * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x445
+        * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x321
             - x7.powi(2i32)
                 * (ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro
-                    - d3.powi(2i32) * x402)) + x6 * (x192 + x193 - d3 * (x446 + x447))
+                    - d3.powi(2i32) * x273)) + x6 * (x192 + x193 - d3 * (x322 + x323))
         - pr13 * pr116;
     let x1186 = ie31 * pr1 + (rr - x26 - d3 * pr25 + x87) * pr74
-        + me * (x390 * pr5 - x77.powi(2i32) * pr134);
+        + me * (x261 * pr5 - x77.powi(2i32) * pr134);
     let x1187 = x6 * x1144;
     let x1188 = pr222 * ir0;
     let x1189 = if22 * x1121;
     let x1190 = ig22_gyro * x1128;
-    let x1191 = x180 + x207 + x221 - x273 + x274 + x612 + x613 + x632 + x647 - x1112
+    let x1191 = x180 + x207 + x221 + x493 + x494 + x513 + x528 - x648 + x649 - x1112
         - x1189 - x1190;
     let x1192 = u1d * x769;
     let x1193 = u2d * x860;
     let x1194 = lam_1
         * (x41
             + rf
-                * (2.0 * x724 + 2.0 * x1140 + 5.0 * x1141 - pr226 * ir0.powi(3i32)
+                * (2.0 * x608 + 2.0 * x1140 + 5.0 * x1141 - pr226 * ir0.powi(3i32)
                     - pr76 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr76 * ir0.powi(5i32))));
     let x1195 = x33 * ((ig22_lean - ig33) * pr0 + l6.powi(2i32) * mg_lean * pr0)
-        - x32 * (x234 - x443 - x415 * pr24 + ig22_lean * pr2);
-    let x1196 = mg_lean * x381 * pr18 + ig31 * pr0;
+        - x32 * (x234 - x319 - x286 * pr24 + ig22_lean * pr2);
+    let x1196 = mg_lean * x252 * pr18 + ig31 * pr0;
     let pr203 = x1 * pr63;
     let x1197 = u1d * pr203;
     let pr198 = x0 * pr63;
     let x1198 = u2d * pr198;
     let x1199 = g * pr138;
-    let x1200 = x709 - x710 + x711 - x1152 - x1153 - x1154;
+    let x1200 = x593 - x594 + x595 - x1152 - x1153 - x1154;
     let x1201 = x877 + x753 * pr104;
     let x1202 = x891 + x892 + x893 + x990;
-    let x1203 = x565 - x808 + x809;
+    let x1203 = x446 - x808 + x809;
     let pr177 = rf * x1106;
     let x1204 = d2 + x7.powi(2i32) * pr16 * pr177;
-    let x1205 = (x5 * x527 - x4 * x519) * pr11 - x88 * x833 - x91 * x830;
-    let x1206 = ie31 * x6 - me * x6 * (x404 * pr37 + x372 * pr31)
-        - x6 * (x4 * x88 + x448) * pr8;
+    let x1205 = (x5 * x407 - x4 * x398) * pr11 - x88 * x833 - x91 * x830;
+    let x1206 = ie31 * x6 - me * x6 * (x275 * pr37 + x242 * pr31)
+        - x6 * (x4 * x88 + x324) * pr8;
     let x1207 = lam_1
         * (x27
             + rf
                 * (x7
                     * (2.0 * x1142 + 5.0 * x1143 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr227 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x721))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x605))
         * pr16;
-    let x1208 = ig31 * x32 - (x412 * pr2 + x415 * pr10) * pr24;
+    let x1208 = ig31 * x32 - (x283 * pr2 + x286 * pr10) * pr24;
     let pr193 = g * x2;
     let x1209 = pr32 * pr193;
     let x1210 = x10 * ir0;
-    let x1211 = x172 + x173 + if11 * x152 + x219 - x355 - x357 - pr118;
-    let x1212 = x175 + x206 + x220 - x352 - x353;
+    let x1211 = x172 + x173 + if11 * x152 + x219 - x720 - x722 - pr118;
+    let x1212 = x175 + x206 + x220 - x717 - x718;
     let x1213 = u5 * (2.0 * x45 - 2.0 * x46);
     let pr90 = x3 * x49;
-    let x1214 = u3 * (x18 + pr90 - x449) - x1213;
+    let x1214 = u3 * (x18 + pr90 - x325) - x1213;
     let x1215 = 2.0 * x42 + 2.0 * x43;
     let x1216 = 2.0 * x48 + x1215 * pr44 + 2.0 * (x49 * pr12);
-    let x1217 = 2.0 * x469 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x368 + x3 * x366)
-        - x4 * (2.0 * x299 - 2.0 * x304 + d2 * pr4);
-    let x1218 = x21 + x64 + x65 + x79 + x90 + x371;
-    let x1219 = x490 + x499 + x500 + u3 * x1218 + x2 * (x465 + u4 * x367)
-        - x3 * (x492 - x493 - x494 - u5 * (x20 + x79));
-    let x1220 = 2.0 * x37 + x300 + u3 * (2.0 * x23 + 2.0 * x375)
+    let x1217 = 2.0 * x346 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x238 + x3 * x236)
+        - x4 * (2.0 * x344 - 2.0 * x351 + d2 * pr4);
+    let x1218 = x21 + x64 + x65 + x79 + x90 + x241;
+    let x1219 = x368 + x377 + x378 + u3 * x1218 + x2 * (x341 + u4 * x237)
+        - x3 * (x370 - x371 - x372 - u5 * (x20 + x79));
+    let x1220 = 2.0 * x37 + x390 + u3 * (2.0 * x23 + 2.0 * x245)
         - u5 * (2.0 * x26 - x87);
     let x1221 = 2.0 * x21 + x90;
-    let x1222 = 2.0 * (x3 * pr179) + x520 + x523
+    let x1222 = 2.0 * (x3 * pr179) + x399 + x403
         + x4 * (u3 * x85 + x3 * (u5 * d1 + u5 * x85) - d2 * pr12) + u3 * x1221
-        - u4 * (x86 - x2 * x366);
+        - u4 * (x86 - x2 * x236);
     let x1223 = x1 * x1220 - x0 * x1222;
-    let x1224 = x3 * (u4 * pr18 - x534 + x538 - x540 + x541) + x2 * (x562 + u4 * x381)
-        + u3 * (2.0 * x96 - 2.0 * x385 - 2.0 * x386) - l6 * (x107 + x559 - x560 + x959);
-    let x1225 = x543 + x548 + x550 + x551 - u3 * (x18 - x97 + x382 - 2.0 * x383 - x549)
-        + l6 * (x544 + 2.0 * x545);
+    let x1224 = x2 * (x443 + u4 * x252) + u3 * (2.0 * x96 - 2.0 * x256 - 2.0 * x257)
+        - l6 * (x107 + x440 - x441 + x959)
+        - x3 * (x414 - x419 + x421 - x422 - u4 * pr18);
+    let x1225 = x424 + x429 + x431 + x432 - u3 * (x18 - x97 + x253 - 2.0 * x254 - x430)
+        + l6 * (x425 + 2.0 * x426);
     let x1226 = 2.0 * rr - 2.0 * x45 + 2.0 * x46;
     let x1227 = x728 - x2 * (2.0 * rr - x45 + x46);
     let pr267 = x1226 * pr14;
     let x1228 = pr267 - x1215 * pr57;
-    let x1229 = 2.0 * x475 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x389);
-    let x1230 = x24 + x69 + x70 + x391 - x392 - x496;
-    let x1231 = 2.0 * x492 - 2.0 * x494 - x5 * (2.0 * x299 - 2.0 * x304);
+    let x1229 = 2.0 * x353 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x260);
+    let x1230 = x24 + x69 + x70 + x262 - x263 - x374;
+    let x1231 = 2.0 * x370 - 2.0 * x372 - x5 * (2.0 * x344 - 2.0 * x351);
     let x1232 = x3 * x1229 + x2 * x1231;
     let x1233 = 2.0 * x83 + u4 * (2.0 * rr - 2.0 * x26 + 2.0 * x87);
-    let x1234 = x24 + x86 - x395 - x496;
-    let x1235 = 2.0 * u4 + 2.0 * x483;
-    let x1236 = x302 - x1235 * pr11 + u5 * x1221;
+    let x1234 = x24 + x86 - x266 - x374;
+    let x1235 = 2.0 * u4 + 2.0 * x361;
+    let x1236 = x400 - x1235 * pr11 + u5 * x1221;
     let x1237 = x3 * x1233 - x2 * x1236;
     let x1238 = x1 * x1237 + x1234 * pr42;
-    let x1239 = x534 - x538 + x540 - x541 + l6 * (x535 - 2.0 * x536 - 2.0 * x554);
-    let x1240 = x19 - x98 + x110 + x399 - x730 + x731;
-    let x1241 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x380 - 2.0 * x397);
+    let x1239 = x414 - x419 + x421 - x422 + l6 * (x416 - 2.0 * x417 - 2.0 * x435);
+    let x1240 = x19 - x98 + x110 + x270 - x730 + x731;
+    let x1241 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x251 - 2.0 * x268);
     let x1242 = x2 * x1239 - x3 * x1241;
     let x1243 = 2.0 * (x47 * pr4) + x1213;
     let pr172 = u5 * x1215;
     let x1244 = 2.0 * x773 + pr172;
-    let pr207 = x2 * x298;
-    let x1245 = x3 * x1243 + pr207;
-    let x1246 = x26 + x71 - x72 + x78 - x87 - x389;
-    let x1247 = 2.0 * x304 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1248 = 2.0 * x469 - x1246 * pr4 + x4 * x1247;
-    let x1249 = 2.0 * x494 + u3 * (x779 + x780 + pr30) - x5 * x1247;
+    let pr210 = x2 * x669;
+    let x1245 = x3 * x1243 + pr210;
+    let x1246 = x26 + x71 - x72 + x78 - x87 - x260;
+    let x1247 = 2.0 * x351 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1248 = 2.0 * x346 - x1246 * pr4 + x4 * x1247;
+    let x1249 = 2.0 * x372 + u3 * (x779 + x780 + pr30) - x5 * x1247;
     let x1250 = u4 * x1218 + x1246 * pr7;
     let x1251 = x3 * x1248 - x2 * x1250;
     let x1252 = 2.0 * x26 - 2.0 * x87;
-    let x1253 = 2.0 * x300 - x4 * x301 - x1252 * pr4;
-    let x1254 = x5 * x301 + 2.0 * x302 + 2.0 * x791;
+    let x1253 = 2.0 * x390 - x4 * x670 - x1252 * pr4;
+    let x1254 = 2.0 * x400 + x5 * x670 + 2.0 * x791;
     let x1255 = u4 * x1137 + x1252 * pr7;
     let x1256 = x3 * x1253 - x2 * x1255;
     let x1257 = x1 * x1256 - x0 * x1254;
-    let x1258 = x99 + x380 + x397 + x410 - x411;
-    let x1259 = u4 * (x96 - x385 - x386 + x413 + x414) + x1258 * pr7;
-    let x1260 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x408);
-    let x1261 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x406);
-    let pr127 = x3 * x415;
+    let x1258 = x99 + x251 + x268 + x281 - x282;
+    let x1259 = u4 * (x96 - x256 - x257 + x284 + x285) + x1258 * pr7;
+    let x1260 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x279);
+    let x1261 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x277);
+    let pr127 = x3 * x286;
     let x1262 = u3 * (x801 - x802 - pr127) - x5 * x1261 - x4 * x1260;
     let x1263 = x1258 * pr4 + x4 * x1261 - x5 * x1260;
     let x1264 = x2 * x1259 + x3 * x1263;
     let x1265 = 2.0 * d3 + 2.0 * l3;
     let pr149 = x1265 * pr1;
     let x1266 = x6 * (u4 * x1265 + 2.0 * (u7 * pr31)) + pr4 * pr149 + u5 * pr149;
-    let x1267 = 2.0 * x303 + u3 * (x41 + x14 * x77 + x238) - x1265 * pr224;
-    let x1268 = x7 * (2.0 * x466 + x1265 * pr27) + pr7 * pr149;
+    let x1267 = 2.0 * x671 + u3 * (x41 + x14 * x77 + x615) - x1265 * pr224;
+    let x1268 = x7 * (2.0 * x342 + x1265 * pr27) + pr7 * pr149;
     let x1269 = x3 * x1266 + x2 * x1268;
     let x1270 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1235;
-    let x1271 = 2.0 * x243 + 2.0 * x335 - 2.0 * x336;
+    let x1271 = 2.0 * x619 + 2.0 * x700 - 2.0 * x701;
     let x1272 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
     let pr84 = d3 * x1270;
     let pr101 = x1272 * pr11;
     let x1273 = x3 * pr84 + x2 * pr101;
     let pr66 = d3 * x1271;
     let x1274 = x1 * x1273 - x0 * pr66;
-    let x1275 = 2.0 * x349 + 2.0 * x853 + 2.0 * x1062;
-    let x1276 = 2.0 * x698 + 2.0 * x843 - (2.0 * x54 + 2.0 * x55) * pr38;
-    let x1277 = 2.0 * x694 + 2.0 * x845 + (2.0 * x57 - 2.0 * x58) * pr38
+    let x1275 = 2.0 * x714 + 2.0 * x853 + 2.0 * x1062;
+    let x1276 = 2.0 * x582 + 2.0 * x843 - (2.0 * x54 + 2.0 * x55) * pr38;
+    let x1277 = 2.0 * x578 + 2.0 * x845 + (2.0 * x57 - 2.0 * x58) * pr38
         + 2.0 * (pr0 * pr4);
     let pr139 = l6 * x1275;
     let pr140 = l6 * x1277;
@@ -5077,97 +5079,97 @@ pub fn dynamics_jacobian(
     let x1279 = x1 * x1222 + x0 * x1220;
     let x1280 = x0 * x1237 - x1234 * pr43;
     let x1281 = x0 * x1273 + x1 * pr66;
-    let x1282 = x376 * x1222 - x91 * x1220;
-    let x1283 = x305 - x4 * x578;
-    let x1284 = x306 + x5 * x578;
+    let x1282 = x246 * x1222 - x91 * x1220;
+    let x1283 = x672 - x4 * x459;
+    let x1284 = x673 + x5 * x459;
     let x1285 = x3 * x118;
     let x1286 = ic11 * x1283;
     let x1287 = ic31 * x1284;
-    let x1288 = x292 * pr124;
+    let x1288 = x306 * pr124;
     let x1289 = ic22 * (x119 * pr16 + x1285);
-    let x1290 = x290 * pr206;
-    let x1291 = x292 * pr205;
+    let x1290 = x309 * pr206;
+    let x1291 = x306 * pr205;
     let x1292 = x3 * x117;
     let x1293 = x144 * pr16;
-    let x1294 = id11 * (x305 + x1285 - x4 * x592 + x1293);
+    let x1294 = id11 * (x672 + x1285 - x4 * x473 + x1293);
     let x1295 = id22 * (x1285 + x1293);
     let x1296 = x144 * pr22;
-    let x1297 = pr22 + x311 - x312;
-    let x1298 = (x3 - x309 - x310) * pr27;
+    let x1297 = pr22 + x677 - x678;
+    let x1298 = (x3 - x675 - x676) * pr27;
     let pr36 = x14 * x15;
     let pr75 = x10 * x11;
     let x1299 = u3 * (pr36 - x2 * pr126 + pr75);
     let x1300 = u7 * x3;
     let x1301 = x1298 + x1300 - x4 * (x156 + x157 - x158 + x1299);
-    let x1302 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x313) + u7 * pr22;
+    let x1302 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x679) + u7 * pr22;
     let x1303 = x7 * x1302;
     let pr150 = x1297 * pr19;
     let x1304 = x10 * pr150;
-    let x1305 = x308 - x604 - x6 * x1301 - x1303 - x1304;
+    let x1305 = x485 - x610 + x6 * x1301 + x1303 + x1304;
     let x1306 = pr150;
-    let x1307 = u4 * (x309 + x310);
-    let x1308 = x314 + x4 * (x3 * (u4 + x155 + x598 + x1306) - x1307)
-        + x5 * (x156 + x157 - x158 + x580 + x1299);
+    let x1307 = u4 * (x675 + x676);
+    let x1308 = x680 + x4 * (x3 * (u4 + x155 + x479 + x1306) - x1307)
+        + x5 * (x156 + x157 - x158 + x461 + x1299);
     let x1309 = x15 * x154;
-    let x1310 = ie31 * x1308;
-    let x1311 = ie11 * x1305;
+    let x1310 = ie11 * x1305;
+    let x1311 = ie31 * x1308;
     let x1312 = ie22 * (x1309 + x153 * pr16);
     let x1313 = x6 * x1302;
     let x1314 = x14 * pr150;
-    let x1315 = ie22 * (x317 + x619 + x1313 + x1314 - x7 * x1301);
+    let x1315 = ie22 * (x500 + x609 + x1313 + x1314 - x7 * x1301);
     let x1316 = x15 * x152;
     let x1317 = ie22 * (x11 * x153 + x1316);
-    let x1318 = ie33 * x1308;
-    let x1319 = ie31 * x1305;
+    let x1318 = ie31 * x1305;
+    let x1319 = ie33 * x1308;
     let x1320 = x1298 + x1300 - x4 * (x156 - x158 + x199 + x1299);
     let x1321 = x198 * pr16;
-    let x1322 = if11 * (x308 - x630 - x1303 - x1304 - x1309 - x6 * x1320 - x1321);
+    let x1322 = if11 * (x511 - x610 + x1303 + x1304 + x1309 + x6 * x1320 + x1321);
     let x1323 = if22 * (x1309 + x1321);
-    let x1324 = x317 + x634 + x1313 + x1314 - x7 * x1320;
+    let x1324 = x515 + x609 + x1313 + x1314 - x7 * x1320;
     let x1325 = x11 * x198;
     let x1326 = if11
-        * (x314 + x1316 + x5 * (x156 - x158 + x199 + x580 + x1299)
-            - x4 * (x1307 - x3 * (u4 + x155 + x625 + x1306)) + x1325);
+        * (x680 + x1316 + x5 * (x156 - x158 + x199 + x461 + x1299)
+            - x4 * (x1307 - x3 * (u4 + x155 + x506 + x1306)) + x1325);
     let x1327 = if22 * (x1316 + x1325);
     let x1328 = x1298 + x1300 - x4 * (x156 - x158 + x212 + x1299);
     let x1329 = x211 * pr16;
-    let x1330 = ig11_gyro * (x308 - x645 - x1303 - x1304 - x1309 - x6 * x1328 - x1329);
+    let x1330 = ig11_gyro * (x526 - x610 + x1303 + x1304 + x1309 + x6 * x1328 + x1329);
     let x1331 = ig22_gyro * (x1309 + x1329);
-    let x1332 = x317 + x650 + x1313 + x1314 - x7 * x1328;
+    let x1332 = x530 + x609 + x1313 + x1314 - x7 * x1328;
     let x1333 = x11 * x211;
     let x1334 = ig11_gyro
-        * (x314 + x1316 + x5 * (x156 - x158 + x212 + x580 + x1299)
-            - x4 * (x1307 - x3 * (u4 + x155 + x640 + x1306)) + x1333);
+        * (x680 + x1316 + x5 * (x156 - x158 + x212 + x461 + x1299)
+            - x4 * (x1307 - x3 * (u4 + x155 + x521 + x1306)) + x1333);
     let x1335 = ig22_gyro * (x1316 + x1333);
-    let x1336 = x2 * pr91 - x422 * x437 - x379 * x435;
-    let x1337 = x56 * pr23 + x435 * pr2 - x437 * pr0;
-    let x1338 = x32 * x437;
-    let x1339 = x33 * x435;
+    let x1336 = x2 * pr91 - x293 * x313 - x250 * x311;
+    let x1337 = x56 * pr23 + x311 * pr2 - x313 * pr0;
+    let x1338 = x32 * x313;
+    let x1339 = x33 * x311;
     let x1340 = x1160 - x1161;
     let x1341 = x31 * pr23 + x30 * x1340;
     let x1342 = x30 * pr23 - x31 * x1340;
-    let x1343 = x2 - x2 * x59.powi(2i32) - x437 * pr3 + x435 * pr10;
+    let x1343 = x2 - x2 * x59.powi(2i32) - x313 * pr3 + x311 * pr10;
     let x1344 = x3 - x1338 - x1339;
     let x1345 = pr89 + u5 * (x31 * x1341 + x30 * x1342);
-    let x1346 = x658 - x676 - x677 + u10 * x437 - u3 * (x1336 * pr2 + x379 * x1337)
+    let x1346 = x539 - x559 - x560 + u10 * x313 - u3 * (x1336 * pr2 + x250 * x1337)
         - x32 * x1345 - u4 * (x33 * x1343 + x1344 * pr10);
-    let x1347 = x685 - x686 + x3 * (x266 + x683 + x1337 * pr103)
+    let x1347 = x569 - x570 + x3 * (x566 + x567 + x1337 * pr103)
         - (x1338 + x1339) * pr167 - u3 * x56 * x1336 - u5 * (x30 * x1341 - x31 * x1342);
-    let x1348 = ig22_lean * (x437 * x662 + x435 * x661);
+    let x1348 = ig22_lean * (x313 * x545 + x311 * x543);
     let x1349 = ig31 * x1346;
     let x1350 = ig11_lean * x1347;
-    let x1351 = x437 * x691;
-    let x1352 = x438 * x661;
+    let x1351 = x313 * x575;
+    let x1352 = x314 * x543;
     let x1353 = x1348 + x1349 - x1350 + x1351 + x1352;
     let x1354 = ig22_lean
-        * (x696 + x699 - x700 + u4 * (x32 * x1343 - x1344 * pr3)
-            + u3 * (x422 * x1337 - x1336 * pr0) + u10 * x435 - x33 * x1345) - x691 * pr23
-        - x228 * x438 - x435 * x704 - x436 * x662;
-    let x1355 = ig22_lean * (x228 * x437 + x661 * pr23) + ig33 * x1346 - ig31 * x1347
-        - x437 * x704 - x436 * x661;
-    let x1356 = x3 * x131 + x322 + x323 - ic31 * x1283 + ic33 * x1284 + x290 * pr124
-        + ic22 * (x119 * pr22 + x1292) + id11 * (x306 - x1292 + x5 * x592 - x1296)
-        + id22 * (x1292 + x1296) - x1317 + x1318 + x1319 + x1326 - x1327 + x1334 - x1335;
+        * (x580 + x583 - x584 + u4 * (x32 * x1343 - x1344 * pr3)
+            + u3 * (x293 * x1337 - x1336 * pr0) + u10 * x311 - x33 * x1345) - x575 * pr23
+        - x228 * x314 - x311 * x588 - x312 * x545;
+    let x1355 = ig22_lean * (x228 * x313 + x543 * pr23) + ig33 * x1346 - ig31 * x1347
+        - x313 * x588 - x312 * x543;
+    let x1356 = x3 * x131 + x687 + x688 - ic31 * x1283 + ic33 * x1284 + x309 * pr124
+        + ic22 * (x119 * pr22 + x1292) + id11 * (x673 - x1292 + x5 * x473 - x1296)
+        + id22 * (x1292 + x1296) - x1317 - x1318 + x1319 + x1326 - x1327 + x1334 - x1335;
     let x1357 = u5 - x113;
     let x1358 = x1357 * pr184;
     let x1359 = x1357 * pr186;
@@ -5175,7 +5177,7 @@ pub fn dynamics_jacobian(
     let x1361 = id11 * (x5 * x144 - x5 * x1360);
     let pr218 = x4.powi(2i32) * x905;
     let x1362 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
-    let x1363 = x165 * pr25 - x1362 + x7 * x601;
+    let x1363 = x165 * pr25 - x1362 + x7 * x482;
     let x1364 = u3 * (2.0 * pr9 - x5 * pr217);
     let x1365 = x4 * x165 - x1364;
     let x1366 = x154 * pr1;
@@ -5183,46 +5185,46 @@ pub fn dynamics_jacobian(
     let x1368 = ie31 * x1365;
     let x1369 = ie22 * (x5 * x153 - x1366);
     let x1370 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
-    let x1371 = ie22 * (x165 * pr48 + x1370 - x6 * x601);
+    let x1371 = ie22 * (x165 * pr48 + x1370 - x6 * x482);
     let x1372 = ie31 * x1363;
     let x1373 = ie33 * x1365;
     let x1374 = x5 * x198;
     let x1375 = if22 * (x1366 - x1374);
-    let x1376 = if11 * (x203 * pr25 - x1362 + x1366 + x7 * x628 - x1374);
-    let x1377 = x203 * pr48 + x1370 - x6 * x628;
+    let x1376 = if11 * (x203 * pr25 - x1362 + x1366 + x7 * x509 - x1374);
+    let x1377 = x203 * pr48 + x1370 - x6 * x509;
     let x1378 = if11 * (x4 * x203 - x1364);
     let x1379 = x5 * x211;
     let x1380 = ig22_gyro * (x1366 - x1379);
-    let x1381 = ig11_gyro * (x216 * pr25 - x1362 + x1366 + x7 * x643 - x1379);
-    let x1382 = x216 * pr48 + x1370 - x6 * x643;
+    let x1381 = ig11_gyro * (x216 * pr25 - x1362 + x1366 + x7 * x524 - x1379);
+    let x1382 = x216 * pr48 + x1370 - x6 * x524;
     let x1383 = ig11_gyro * (x4 * x216 - x1364);
     let x1384 = x4 - x30 * x56 - x31 * x59;
     let x1385 = x5 - x31 * x56 + x30 * x59;
     let x1386 = x30 * x1384 + x31 * x1385;
-    let x1387 = x230 + x667 - x668 + u10 * x59;
-    let x1388 = x545 - x678 - x1386 * pr65 - x33 * x1387
-        + u3 * (x61 + x378 + x951 * pr2 + x364 * x379);
-    let x1389 = x687 - u5 * (x30 * x1385 - x31 * x1384)
-        - u3 * (x3 * (x57 - x58 + x59 * x364) - x56 * x951);
-    let x1390 = x444 * x661;
+    let x1387 = x230 + x550 - x551 + u10 * x59;
+    let x1388 = x426 - x561 - x1386 * pr65 - x33 * x1387
+        + u3 * (x61 + x249 + x951 * pr2 + x250 * x727);
+    let x1389 = x571 - u5 * (x30 * x1385 - x31 * x1384)
+        - u3 * (x3 * (x57 - x58 + x59 * x727) - x56 * x951);
+    let x1390 = x320 * x543;
     let x1391 = ig31 * x1388;
     let x1392 = ig11_lean * x1389;
-    let x1393 = x691 * pr0;
-    let x1394 = ig22_lean * (x662 * pr0 - x661 * pr2);
+    let x1393 = x575 * pr0;
+    let x1394 = ig22_lean * (x545 * pr0 - x543 * pr2);
     let x1395 = x1390 - x1391 + x1392 - x1393 - x1394;
     let x1396 = ig22_lean
-        * (x698 + x701 + x1386 * pr38 + u3 * (x60 - x421 + x364 * x422 - x951 * pr0)
-            - x32 * x1387) - x56 * x691 - x228 * x444 - x704 * pr2 - x442 * x662;
-    let x1397 = ig22_lean * (x56 * x661 - x228 * pr0) - x442 * x661 - ig33 * x1388
-        + ig31 * x1389 + x704 * pr0;
-    let x1398 = x119 * x140 - x4 * pr86 - x4 * pr87 + x341 + x1357 * pr187
+        * (x582 + x585 + x1386 * pr38 + u3 * (x60 - x292 + x293 * x727 - x951 * pr0)
+            - x32 * x1387) - x56 * x575 - x228 * x320 - x588 * pr2 - x318 * x545;
+    let x1397 = ig22_lean * (x56 * x543 - x228 * pr0) - x318 * x543 - ig33 * x1388
+        + ig31 * x1389 + x588 * pr0;
+    let x1398 = x119 * x140 - x4 * pr86 - x4 * pr87 + x706 + x1357 * pr187
         - x1357 * pr185 + id11 * (x4 * x144 - x4 * x1360)
         - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1372 - x1373
-        + x4 * (if22 * x281 - if11 * x281) - x1378 - x1383
-        - x4 * (x6 * x942 + x7 * (x219 - x357));
+        + x4 * (if22 * x656 - if11 * x656) - x1378 - x1383
+        - x4 * (x6 * x942 + x7 * (x219 - x722));
     let x1399 = pr4 * pr83;
-    let x1400 = x376 * x1254 + x1255 * pr69 - x1253 * pr29;
-    let x1401 = x2 + x344 + x345;
+    let x1400 = x246 * x1254 + x1255 * pr69 - x1253 * pr29;
+    let x1401 = x2 + x709 + x710;
     let x1402 = u7 + x114 - x116 - x1401 * pr19;
     let x1403 = x1401 * pr78;
     let pr93 = x6 * x1402;
@@ -5237,25 +5239,25 @@ pub fn dynamics_jacobian(
     let x1411 = if11 * (x6 * x154 + pr93);
     let x1412 = 2.0 * x115 - 2.0 * x167 - x1403;
     let x1413 = ig11_gyro * pr93;
-    let x1414 = x6 * (ig11_gyro * x154 - x356);
+    let x1414 = x6 * (ig11_gyro * x154 - x721);
     let x1415 = x2 + x953 + x954;
-    let x1416 = x679 + x680;
+    let x1416 = x562 + x563;
     let x1417 = 2.0 * x1064 - x32 * x1416 + u3 * x1415 * pr2;
     let x1418 = u3 * (pr204 + x56 * x955);
-    let x1419 = x32 * x691;
-    let x1420 = ig33 * pr250;
-    let x1421 = ig31 * x1417;
-    let x1422 = ig11_lean * (2.0 * x266 + x688 - x689 - x1418);
-    let x1423 = ig22_lean * (x671 + x672);
-    let x1424 = x1419 - x1420 + x1421 + x1422 + x1423;
-    let x1425 = x33 * (x232 - 2.0 * x703 - pr248)
+    let x1419 = ig11_lean * (2.0 * x566 + x572 - x573 - x1418);
+    let x1420 = x32 * x575;
+    let x1421 = ig33 * pr250;
+    let x1422 = ig31 * x1417;
+    let x1423 = ig22_lean * (x554 + x555);
+    let x1424 = x1419 + x1420 - x1421 + x1422 + x1423;
+    let x1425 = x33 * (x232 - 2.0 * x587 - pr248)
         - ig22_lean * (2.0 * x853 - x33 * x1416 + x1415 * pr79);
     let x1426 = x32 * x1155 - ig33 * x1417
-        - ig31 * (2.0 * x266 + x671 + x688 - x689 - x1418);
-    let x1427 = 2.0 * x129 - x130 + x254 + ic22 * x117 + id22 * x117 + x6 * x174
+        - ig31 * (x554 + 2.0 * x566 + x572 - x573 - x1418);
+    let x1427 = 2.0 * x129 - x130 + x630 + ic22 * x117 + id22 * x117 + x6 * x174
         + x7 * pr117 - x1409 - x1410 - ie22 * (x167 + x168) - if11 * x1412
         - if22 * (x167 + x204) - ig11_gyro * x1412 - ig22_gyro * (x167 + x217);
-    let x1428 = x376 * pr66 - pr69 * pr101 - pr29 * pr84;
+    let x1428 = x246 * pr66 - pr69 * pr101 - pr29 * pr84;
     let x1429 = u3 * (x5 * x10 + pr132);
     let x1430 = ie11 * (x149 - x151 - x1429);
     let x1431 = u3 * (x7 * pr126 - x5 * x14);
@@ -5265,40 +5267,40 @@ pub fn dynamics_jacobian(
     let x1435 = x147 - 2.0 * x149 + 2.0 * x151 + x1429;
     let x1436 = if11 * x1435;
     let x1437 = ig11_gyro * x1435;
-    let x1438 = x114 - pr261;
+    let x1438 = x114 - pr264;
     let x1439 = if11 * x1438;
     let x1440 = x146 - x1431;
     let x1441 = ig11_gyro * x1438;
-    let x1442 = x356 - x1441;
+    let x1442 = x721 - x1441;
     let x1443 = ig11_gyro * x1440;
-    let x1444 = x357 - x1443;
-    let x1445 = x355 + x357 - if11 * x1440 - x1443;
+    let x1444 = x722 - x1443;
+    let x1445 = x720 + x722 - if11 * x1440 - x1443;
     let x1446 = x11 * x1442;
-    let x1447 = u3 * (x56 * x379 + x32 * pr91);
-    let x1448 = x660 - x1447;
-    let x1449 = 2.0 * x233 + x662 * (ig11_lean - ig33)
-        + ig22_lean * (x227 + x359 - u3 * (x56 * x422 - x33 * pr91));
-    let x1450 = pr142 - ig33 * (x226 - x358 + x1447) - ig11_lean * x661;
-    let x1451 = x1220 * pr209 - x1220 * pr129;
-    let x1452 = x315 + x316 - x1310 - x1311 - x1312 - x1322 - x1323 - x1330 - x1331;
+    let x1447 = u3 * (x56 * x250 + x32 * pr91);
+    let x1448 = x541 - x1447;
+    let x1449 = 2.0 * x233 + x545 * (ig11_lean - ig33)
+        + ig22_lean * (x227 + x544 - u3 * (x56 * x293 - x33 * pr91));
+    let x1450 = pr142 - ig33 * (x226 - x542 + x1447) - ig11_lean * x543;
+    let x1451 = x1220 * pr208 - x1220 * pr129;
+    let x1452 = x681 + x682 + x1310 - x1311 - x1312 + x1322 - x1323 + x1330 - x1331;
     let x1453 = if22 * x1324;
     let x1454 = ig22_gyro * x1332;
-    let x1455 = x318 + x319 - x320 - x321 + x1315 + x1453 + x1454;
-    let x1456 = x333 - x334 - x1367 + x1368 - x1369 + x1375 - x1376 + x1380 - x1381;
+    let x1455 = x683 + x684 - x685 - x686 + x1315 + x1453 + x1454;
+    let x1456 = x698 - x699 - x1367 + x1368 - x1369 + x1375 - x1376 + x1380 - x1381;
     let x1457 = if22 * x1377;
     let x1458 = ig22_gyro * x1382;
-    let x1459 = x337 + x338 - x339 - x340 + x1371 + x1457 + x1458;
-    let x1460 = x394 * x1255 + x1253 * pr11;
-    let x1461 = x348 - x1404 - x1405 - x1406 - x1411 - x1413 - x1414;
+    let x1459 = x702 + x703 - x704 - x705 + x1371 + x1457 + x1458;
+    let x1460 = x265 * x1255 + x1253 * pr11;
+    let x1461 = x713 - x1404 - x1405 - x1406 - x1411 - x1413 - x1414;
     let pr260 = x235 * pr73;
     let x1462 = x1407 + x1408 + pr260;
-    let x1463 = x394 * pr101 - d3.powi(2i32) * x7 * x1270;
-    let x1464 = x175 + x206 + x220 - x350 + x1430 - x1436 - x1437;
+    let x1463 = x265 * pr101 - d3.powi(2i32) * x7 * x1270;
+    let x1464 = x175 + x206 + x220 - x715 + x1430 - x1436 - x1437;
     let x1465 = if22 * x1432;
     let pr236 = ig22_gyro * x1432;
     let x1466 = pr236;
-    let x1467 = x172 + 2.0 * x173 - x351 - x1433 - x1465 - x1466;
-    let x1468 = x354 + x356 - x1439 - x1441;
+    let x1467 = x172 + 2.0 * x173 - x716 - x1433 - x1465 - x1466;
+    let x1468 = x719 + x721 - x1439 - x1441;
     let x1469 = x88 * x1222 + x1220 * pr29;
     let x1470 = x91 * x1233 - x1234 * pr104;
     let x1471 = x88 * x1254 + x91 * x1253;
@@ -5306,17 +5308,17 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr202 = x1 * pr7;
-    let pr59 = rr * x463;
+    let pr59 = rr * x339;
     let pr49 = l6 * u10d;
-    dq[2usize] = md * (2.0 * (pr64 * pr202) + pr20 * pr59) + mc * (x1 * x457 + x0 * x461)
-        + me * (x1 * x503 + x0 * x511) + x402 * (x1 * x527 + x0 * x532)
-        - mg_lean * (x0 * x576 - x1 * x569 + x432 * pr49) - u4d * x427 - u5d * x429
-        - u7d * x431 + u3d * x426 + x1 * x735 + x0 * x734;
-    let pr265 = x437 * pr49;
+    dq[2usize] = md * (2.0 * (pr64 * pr202) + pr20 * pr59) + mc * (x1 * x333 + x0 * x337)
+        + me * (x1 * x381 + x0 * x389) + x273 * (x1 * x407 + x0 * x412)
+        - mg_lean * (x0 * x457 - x1 * x450 + x304 * pr49) - u4d * x299 - u5d * x301
+        - u7d * x303 + u3d * x298 + x1 * x735 + x0 * x734;
+    let pr263 = x313 * pr49;
     let pr196 = x0 * pr4;
     let pr255 = u5d * x767;
     let pr195 = x0 * x772;
-    dq[3usize] = mg_lean * (x1 * x764 + x761 * pr42 - x1 * pr265)
+    dq[3usize] = mg_lean * (x1 * x764 + x761 * pr42 - x1 * pr263)
         + mc * (x1 * x740 - x737 * pr42) + md * (2.0 * (pr64 * pr196) + pr59 * pr61)
         + me * (x1 * x749 + x746 * pr42) + mf * x757 + mg_gyro * x757 + u4d * x765
         - pr61 * pr255 + u7d * x769 - u3d * pr195;
@@ -5332,17 +5334,17 @@ pub fn dynamics_jacobian(
     let pr240 = l6 * u3d;
     dq[9usize] = -(mg_lean
         * (x1 * x855 + x0 * x852 + u4d * pr203 + u5d * x856 + x857 * pr49
-            + x432 * pr240));
+            + x304 * pr240));
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
     let pr197 = x0 * pr7;
-    dq[12usize] = mc * (x1 * x461 - x0 * x457)
-        - md * (2.0 * (pr64 * pr197) - pr21 * pr59) + me * (x1 * x511 - x0 * x503)
-        + mf * x533 + mg_gyro * x533 + x1 * x734 + u4d * x403 + u5d * x417 - u3d * x388
-        - u7d * x420 - mg_lean * (x0 * x569 + x1 * x576 - x423 * pr49) - x0 * x735;
+    dq[12usize] = mc * (x1 * x337 - x0 * x333)
+        - md * (2.0 * (pr64 * pr197) - pr21 * pr59) + me * (x1 * x389 - x0 * x381)
+        + mf * x413 + mg_gyro * x413 + x1 * x734 + u4d * x274 + u5d * x288 - u3d * x259
+        - u7d * x291 - mg_lean * (x0 * x450 + x1 * x457 - x294 * pr49) - x0 * x735;
     let pr201 = x1 * pr4;
     let pr200 = x1 * x772;
-    dq[13usize] = mg_lean * (x761 * pr43 - x0 * x764 + x0 * pr265)
+    dq[13usize] = mg_lean * (x761 * pr43 - x0 * x764 + x0 * pr263)
         + md * (2.0 * (pr64 * pr201) - pr59 * pr60) + me * (x746 * pr43 - x0 * x749)
         + mf * x858 + mg_gyro * x858 - u3d * pr200 - u4d * x859 + pr60 * pr255
         - u7d * x860 - mc * (x737 * pr43 + x0 * x740);
@@ -5351,148 +5353,148 @@ pub fn dynamics_jacobian(
         + pr60 * pr254 - u5d * x863 + u7d * x865 - mc * (x1 * x776 + x0 * x778);
     dq[15usize] = 0.0;
     dq[16usize] = -(u3d * x867 + u4d * x860 - u5d * x868 + u7d * x869
-        - me * (x1 * x822 + x0 * x826) - x402 * (x1 * x833 + x0 * x837));
+        - me * (x1 * x822 + x0 * x826) - x273 * (x1 * x833 + x0 * x837));
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = -(mg_lean
         * (x1 * x852 - x0 * x855 - u4d * pr198 + u5d * x870 - x871 * pr49
-            - x423 * pr240));
+            - x294 * pr240));
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
-    dq[22usize] = -(u2d * x388 - u1d * x426);
+    dq[22usize] = -(u2d * x259 - u1d * x298);
     let pr257 = x49 * pr4;
-    let pr159 = u3 * x384;
+    let pr158 = u3 * x255;
     let pr112 = rf * x988;
-    let pr147 = lam_5 * pr1;
-    let pr158 = u3 * x369;
-    dq[23usize] = u8d * x253
+    let pr148 = lam_5 * pr1;
+    let pr157 = u3 * x239;
+    dq[23usize] = u8d * x629
         + x2
-            * (x118 * x131 + x117 * x134 - ic22 * (x135 - x589) + x4 * x989
-                + id22 * (u6d - x135 + x589) - x59 * x968 + 2.0 * (pr7 * pr168)
+            * (x118 * x131 + x117 * x134 - ic22 * (x135 - x470) + x4 * x989
+                + id22 * (u6d - x135 + x470) - x59 * x968 + 2.0 * (pr7 * pr168)
                 - x5 * (x887 + x888 - x889 + x890 + x900 + x901))
-        + ig22_gyro * (x14 * x653 + x14 * u9d + x15 * x946)
-        + if22 * (x14 * x635 + x15 * x937)
+        + ig22_gyro * (x14 * x534 + x14 * u9d + x15 * x946)
+        + if22 * (x14 * x516 + x15 * x937)
         + mc
-            * (x2 * x49 * x457 + x737 * pr257 - x3 * (x872 + x873)
-                - x2 * (x44 * x454 - x44 * x739)) + mf * x878 + mg_gyro * x878
+            * (x2 * x49 * x333 + x737 * pr257 - x3 * (x872 + x873)
+                - x2 * (x44 * x330 - x44 * x739)) + mf * x878 + mg_gyro * x878
         + mg_lean
-            * (x2 * (x387 * x575 - x387 * x759) + x3 * (x387 * x763 - x879) + x569 * x771
-                - x761 * pr159) + x10 * x614 + x11 * (x918 + x919 - x920 + x921)
-        + x14 * x622 - x15 * (x924 + x925 - x926 + x927) + x11 * (x935 + x936)
-        + x11 * (x943 + x944) + x422 * x708 - x437 * x971 - x379 * x713 - u2d * pr200
+            * (x2 * (x258 * x456 - x258 * x759) + x3 * (x258 * x763 - x879) + x450 * x771
+                - x761 * pr158) + x10 * x495 + x11 * (x918 + x919 - x920 + x921)
+        + x14 * x503 - x15 * (x924 + x925 - x926 + x927) + x11 * (x935 + x936)
+        + x11 * (x943 + x944) + x293 * x592 - x313 * x971 - x250 * x597 - u2d * pr200
         + u3d
-            * (x10 * x187 + x11 * x246 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr75)
+            * (x10 * x187 + x11 * x622 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr75)
                 + 2.0 * (if22 * pr36) + 2.0 * (ig11_gyro * pr75)
                 + 2.0 * (ig22_gyro * pr36)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr83
-                            - x4.powi(2i32) * x973) + x4 * x974 + x290 * pr17
+                            - x4.powi(2i32) * x973) + x4 * x974 + x309 * pr17
                         - x59 * x970)
-                + x3 * (x290 * pr22 - x440 - x4 * (x189 + x190 - x433))
-                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (x384 * pr246)
-                + 2.0 * (x422 * pr98) - x379 * x438 - 2.0 * (x369 * pr182) + x435 * x963
-                - x750 * (2.0 * (mf * x376) + 2.0 * (mg_gyro * x376))) - u4d * x978
-        + u5d * x980 + u7d * x982 - u10d * x983 - pr112 * pr147 - u1d * pr195
+                + x3 * (x309 * pr22 - x316 - x4 * (x189 + x190 - x307))
+                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (x255 * pr246)
+                + 2.0 * (x293 * pr98) - x250 * x314 - 2.0 * (x239 * pr182) + x311 * x963
+                - x750 * (2.0 * (mf * x246) + 2.0 * (mg_gyro * x246))) - u4d * x978
+        + u5d * x980 + u7d * x982 - u10d * x983 - pr112 * pr148 - u1d * pr195
         - me
-            * (x746 * pr158 + x503 * x770 + x3 * (x874 - x875)
-                + x2 * (x372 * x482 - x372 * x748)) - x10 * x633 - x10 * x648
-        + x435 * x972 - lam_4 * (x24 - x496 - rf * (x733 - x984 - x985))
+            * (x746 * pr157 + x381 * x770 + x3 * (x874 - x875)
+                + x2 * (x242 * x360 - x242 * x748)) - x10 * x514 - x10 * x529
+        + x311 * x972 - lam_4 * (x24 - x374 - rf * (x733 - x984 - x985))
         - x3
-            * (x714
+            * (x598
                 - x5
-                    * (x136 - x118 * pr86 - x118 * pr87 + x587 + x588
+                    * (x136 - x118 * pr86 - x118 * pr87 + x468 + x469
                         + id11
-                            * (x127 - x594 * pr27 + u3 * (x582 - x4 * x593)
+                            * (x127 - x475 * pr27 + u3 * (x463 - x4 * x474)
                                 + x118 * x144))
                 - x4
                     * (x137 + x117 * pr86 + x117 * pr87 - x183 + x184 - x208 - x222
-                        - x590 - x591
+                        - x471 - x472
                         - id11
-                            * (x128 - u3 * (x585 + x5 * x593) + x594 * pr54
-                                + x117 * x144) + x623 + x624 + x639 + x657) + x894 * pr4
+                            * (x128 - u3 * (x466 + x5 * x474) + x475 * pr54
+                                + x117 * x144) + x504 + x505 + x520 + x538) + x894 * pr4
                 + x895 - x896 + x991 * pr4);
     let pr100 = u8d * x235;
     let pr212 = x3 * x15;
     let pr220 = x5 * x15;
     let pr131 = x4.powi(2i32) * pr46;
-    dq[24usize] = -(x3 * (x259 + x260 - x261 + x262)
+    dq[24usize] = -(x3 * (x635 + x636 - x637 + x638)
         - mc
-            * (x2 * (x47 * x460 + x44 * x777) + x457 * pr52 + x776 * pr90
+            * (x2 * (x47 * x336 + x44 * x777) + x333 * pr52 + x776 * pr90
                 - x3 * (x992 + x993))
         - me
-            * (x503 * pr30 - x369 * x788 - x3 * (x994 + x995)
-                - x2 * (x404 * x510 + x372 * x789)) - mf * x998 - mg_gyro * x998
+            * (x381 * pr30 - x239 * x788 - x3 * (x994 + x995)
+                - x2 * (x275 * x388 + x242 * x789)) - mf * x998 - mg_gyro * x998
         + mg_lean
-            * (x384 * x807 - x569 * pr35 - x3 * (x575 * x805 - x387 * x810)
-                - x2 * (x387 * x804 + x557 * x805))
+            * (x255 * x807 - x450 * pr35 - x3 * (x456 * x805 - x258 * x810)
+                - x2 * (x258 * x804 + x438 * x805))
         - x11 * (x1017 + x1018 - x1019 + x1020 - x1021)
-        + x15 * (x265 + x1025 + x1026 - x1027 - x1028) + x1042 * pr67 + x1058 * pr77
-        + x437 * x1087 - u2d * x862
+        + x15 * (x641 + x1025 + x1026 - x1027 - x1028) + x1042 * pr67 + x1058 * pr77
+        + x313 * x1087 - u2d * x862
         - u3d
             * (mc * (2.0 * (x44 * x47) + 2.0 * (x3.powi(2i32) * x44 * x49))
-                + me * (2.0 * (x369 * pr30) + 2.0 * (x372 * x404)) + mf * x1089
+                + me * (2.0 * (x239 * pr30) + 2.0 * (x242 * x275)) + mf * x1089
                 + mg_gyro * x1089 - x2 * x11 * x194
-                + mg_lean * (2.0 * (x387 * x805) + 2.0 * (x384 * pr35)) + x435 * pr210
+                + mg_lean * (2.0 * (x258 * x805) + 2.0 * (x255 * pr35)) + x311 * pr209
                 - x2
-                    * (x56 * x436 - 2.0 * (pr0 * pr98) - x438 * pr2 + x442 * pr23
-                        + x5 * (x189 + x190 - x433 - x1091)
+                    * (x56 * x312 - 2.0 * (pr0 * pr98) - x314 * pr2 + x318 * pr23
+                        + x5 * (x189 + x190 - x307 - x1091)
                         + x4
-                            * (x434 + x1090 + x1092
+                            * (x310 + x1090 + x1092
                                 - x7 * (2.0 * x188 + 2.0 * x210 + 2.0 * x224) + x973 * pr22
                                 + x6 * (x185 + x186 + 2.0 * x209 + 2.0 * x223))))
         - u4d * x1095 - u5d * x1097 + u7d * x1101 - pr71 * pr100 + u10d * x1103
         - lam_4 * (x40 + x4 * ((pr212 * ir0 - x2 * x988) * pr39 + x1104)) + u1d * x817
-        + x11 * (x1040 + x1041) + x11 * (x1053 + x1054) - x435 * x1088
+        + x11 * (x1040 + x1041) + x11 * (x1053 + x1054) - x311 * x1088
         + lam_5 * (x26 - x87 - (pr220 * ir0 - x1106 * pr131) * pr39)
         + x2
-            * (x56 * x692 - x708 * pr0 - x713 * pr2
+            * (x56 * x576 - x592 * pr0 - x597 * pr2
                 - x5
-                    * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x590 - x591 + x623
-                        + x624 + x639 + x657 + x999) + x59 * x1085 + x4 * x1108));
+                    * (x137 - x183 + x184 - x208 - x222 - 2.0 * x471 - x472 + x504 + x505
+                        + x520 + x538 + x632 + x999) + x59 * x1085 + x4 * x1108));
     dq[25usize] = 0.0;
     let pr26 = x11 * x15;
     let pr130 = x4 * lam_5;
-    dq[26usize] = -(u8d * x288
+    dq[26usize] = -(u8d * x663
         - me
-            * (x3 * (x482 * pr33 + x1109) + x239 * x503 - x369 * x822
-                - x2 * (x372 * x825 - x510 * pr33)) - mf * x1110 - mg_gyro * x1110
-        - x15 * x614 + x11 * (x182 - x271 - x272 - x1111) + x11 * x622
-        + x15 * (x179 - x273 + x274 - x1112) + u2d * x867
+            * (x3 * (x360 * pr33 + x1109) + x381 * x616 - x239 * x822
+                - x2 * (x242 * x825 - x388 * pr33)) - mf * x1110 - mg_gyro * x1110
+        - x15 * x495 + x11 * (x182 - x646 - x647 - x1111) + x11 * x503
+        + x15 * (x179 - x648 + x649 - x1112) + u2d * x867
         - u3d
             * (x15 * x187 + ie11 * pr26 - 2.0 * (ie22 * pr26) + x15 * pr120
                 + 2.0 * (if11 * pr26) - 2.0 * (if22 * pr26) + 2.0 * (ig11_gyro * pr26)
                 - 2.0 * (ig22_gyro * pr26)
-                + (2.0 * (x14 * x376) - 2.0 * (x91 * pr1)) * pr8
-                + me * (2.0 * (x239 * x369) - 2.0 * (x372 * pr33))) + u5d * x1138
-        - u7d * x1139 - lam_4 * (x41 + rf * (x724 + x1140 + x1141)) + u1d * x842
-        + x15 * x633 - x11 * (x280 + x1119) + x15 * x648 - x11 * (x285 + x1125)
-        - u4d * x1136 - x1145 * pr130 + if22 * (x11 * x635 - x15 * x1121)
-        + ig22_gyro * (x11 * x653 + x11 * u9d - x15 * x1128) + x1146 * pr16);
+                + (2.0 * (x14 * x246) - 2.0 * (x91 * pr1)) * pr8
+                + me * (2.0 * (x239 * x616) - 2.0 * (x242 * pr33))) + u5d * x1138
+        - u7d * x1139 - lam_4 * (x41 + rf * (x608 + x1140 + x1141)) + u1d * x842
+        + x15 * x514 - x11 * (x655 + x1119) + x15 * x529 - x11 * (x660 + x1125)
+        - u4d * x1136 - x1145 * pr130 + if22 * (x11 * x516 - x15 * x1121)
+        + ig22_gyro * (x11 * x534 + x11 * u9d - x15 * x1128) + x1146 * pr16);
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = mg_lean
-        * (l6 * (x576 * pr0 - x422 * x569) + x384 * x852 - x854 * pr35 + x846 * pr47
-            + x1164 - x1165) - x1151 * pr23 - x437 * (x712 - x1152 - x1153 - x1154)
-        - x437 * x713
+        * (l6 * (x457 * pr0 - x293 * x450) + x255 * x852 - x854 * pr35 + x846 * pr47
+            + x1164 - x1165) - x1151 * pr23 - x313 * (x596 - x1152 - x1153 - x1154)
+        - x313 * x597
         - u3d
-            * (x435 * (2.0 * pr98 - pr143) + x437 * pr145 + x437 * x438
-                - (2.0 * x1102 - 2.0 * (x384 * x422)) * pr24) + u4d * x1158
-        - u10d * x1163 - u5d * x1162 - x435 * x1166;
+            * (x311 * (2.0 * pr98 - pr143) + x313 * pr145 + x313 * x314
+                - (2.0 * x1102 - 2.0 * (x255 * x293)) * pr24) + u4d * x1158
+        - u10d * x1163 - u5d * x1162 - x311 * x1166;
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
-    dq[32usize] = -(u1d * x427 - u2d * x403);
-    dq[33usize] = -(g * (x2 * x401 + pr97 - me * x393 - pr148)
-        + x402 * (x394 * x755 + x752 * pr11) - x739 * pr45
+    dq[32usize] = -(u1d * x299 - u2d * x274);
+    dq[33usize] = -(g * (x2 * x272 + pr97 - me * x264 - pr147)
+        + x273 * (x265 * x755 + x752 * pr11) - x739 * pr45
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr59
-            + x3.powi(2i32) * pr59) * pr40 - me * (x390 * x748 + x743 * pr5)
-        - mg_lean * (x763 * pr18 - x398 * x759) + x56 * x968 - u1d * x765 + u2d * x859
+            + x3.powi(2i32) * pr59) * pr40 - me * (x261 * x748 + x743 * pr5)
+        - mg_lean * (x763 * pr18 - x269 * x759) + x56 * x968 - u1d * x765 + u2d * x859
         + u3d * x978
         - lam_5
             * (rf * pr36 * ir0.powi(3i32) + x2 * (x27 - rf * pr133 * ir0 - x1168)
                 + x3 * (rr - x26 + x39 - x6 * pr112)) - x971 * pr0 - x972 * pr2
         - lam_1
-            * (x24 - x496
+            * (x24 - x374
                 - rf
                     * (2.0 * x733 - 2.0 * x984 - 5.0 * x985 - x1105
                         + x14.powi(2i32) * ir0.powi(3i32)
@@ -5502,46 +5504,47 @@ pub fn dynamics_jacobian(
         - x4 * (x887 + x888 - x889 + x890 + x900 + x901 + x7 * x1172 + x6 * x1169));
     let pr251 = u1d * pr61;
     let pr252 = u2d * pr60;
-    dq[34usize] = x714 + mc * (x872 + x49 * x777) - x56 * x1085 + x708 * pr3
-        + x713 * pr10 - x812 * pr251 + x812 * pr252 + u3d * x1095
+    dq[34usize] = x598 + mc * (x872 + x49 * x777) - x56 * x1085 + x592 * pr3
+        + x597 * pr10 - x812 * pr251 + x812 * pr252 + u3d * x1095
         + u4d
             * (2.0 * (x44 * pr45)
                 + x4
-                    * (2.0 * x141 + x142 + x195 + x196 - x289 - x6 * (x293 - x294)
+                    * (2.0 * x141 + x142 + x195 + x196 - x308 - x6 * (x664 - x665)
                         - x5
                             * (if11 * x1175 + ig11_gyro * x1175
                                 + x7.powi(2i32)
                                     * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22_gyro)))
-                + 2.0 * (x390 * pr116) + 2.0 * (x394 * pr183) + 2.0 * (x394 * pr234)
-                + 2.0 * (x398 * pr244) + x59 * x442 + x56 * (x296 + x1173) + x444 * pr10
-                - 2.0 * (x56 * x59 * pr247) - (x297 + x1174) * pr2
-                - x5 * (x138 + 2.0 * x139 - x291 + x295 - ie33 * x4 + x6 * x194))
-        - u5d * x1176 - u7d * x1177 + u10d * x1178 - x1183 + pr48 * pr100
-        - me * (x875 + x390 * x789 - x782 * pr5)
-        + mg_lean * (x879 - x810 * pr18 + x398 * x804) + x1087 * pr0 + x1088 * pr2
+                + 2.0 * (x261 * pr116) + 2.0 * (x265 * pr183) + 2.0 * (x265 * pr234)
+                + 2.0 * (x269 * pr244) + x59 * x318 + x56 * (x667 + x1173) + x320 * pr10
+                - 2.0 * (x56 * x59 * pr247) - (x668 + x1174) * pr2
+                - x5 * (x138 + 2.0 * x139 - x305 + x6 * x194 + x666 - ie33 * x4))
+        - u5d * x1176 + u10d * x1178 - x1183 + pr48 * pr100
+        - me * (x875 + x261 * x789 - x782 * pr5)
+        + mg_lean * (x879 - x810 * pr18 + x269 * x804) + x1087 * pr0 + x1088 * pr2
+        + u7d * x1177
         - lam_5
             * (pr51 * pr71 * pr177
                 + x2
-                    * (x21 + x4 * (d1 + x28 + (x720 + x1106 * pr225) * pr39)
+                    * (x21 + x4 * (d1 + x28 + (x604 + x1106 * pr225) * pr39)
                         - rf * x15 * pr1 * ir0.powi(3i32)))
-        - x402 * (x876 + x394 * x798 - x795 * pr11) - g * x3 * x812
+        - x273 * (x876 + x265 * x798 - x795 * pr11) - g * x3 * x812
         - x4
-            * (x137 - x183 + x184 - x208 - x222 + x256 - 2.0 * x590 - x591 + x623 + x624
-                + x639 + x657 + x999 - x6 * x1179 - x7 * x1182) - x5 * x1108;
+            * (x137 - x183 + x184 - x208 - x222 - 2.0 * x471 - x472 + x504 + x505 + x520
+                + x538 + x632 + x999 - x6 * x1179 - x7 * x1182) - x5 * x1108;
     dq[35usize] = 0.0;
     let pr178 = rf * pr26;
     dq[36usize] = -(x4
         * (x6
-            * (x181 - x271 - x272 - x280 - x285 + x621 + x719 + x1107 - x1111 - x1119
-                - x1125) - x7 * x1191) + g * (x14 * pr8 - me * x418) + x5 * x1146
-        + me * (x390 * x825 - x482 * pr13 + x821 * pr5 - x510 * pr72) + mf * x1184
+            * (x181 + x502 + x603 - x646 - x647 - x655 - x660 + x1107 - x1111 - x1119
+                - x1125) - x7 * x1191) + g * (x14 * pr8 - me * x289) + x5 * x1146
+        + me * (x261 * x825 - x360 * pr13 + x821 * pr5 - x388 * pr72) + mf * x1184
         + mg_gyro * x1184 - x1192 + x1193
         + u4d
             * ((x192 + 2.0 * x193
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                     - 2.0 * ig22_gyro) * pr6) * pr1
-                + me * (2.0 * (x390 * pr72) - 2.0 * (x77.powi(2i32) * pr92))
-                - (2.0 * x28 - 2.0 * (x5 * x394)) * pr74) - u5d * x1185 + u7d * x1186
+                + me * (2.0 * (x261 * pr72) - 2.0 * (x77.powi(2i32) * pr92))
+                - (2.0 * x28 - 2.0 * (x5 * x265)) * pr74) - u5d * x1185 + u7d * x1186
         + x1194
         + lam_5
             * (pr178 * ir0.powi(3i32) - x1145 * pr22 - x3 * (x28 + rf * (x1187 + x1188)))
@@ -5549,61 +5552,61 @@ pub fn dynamics_jacobian(
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = mg_lean
-        * (l6 * (x32 * x575 - x33 * x854 + x557 * pr3) + x398 * x846 - x1197 + x1198
+        * (l6 * (x32 * x456 - x33 * x854 + x438 * pr3) + x269 * x846 - x1197 + x1198
             + x1199) + x1200 * pr0 - x56 * x1151 + u3d * x1158
         + u4d
-            * ((2.0 * x234 - x443 + (2.0 * ig22_lean - ig33) * pr2) * pr0
-                + (2.0 * (x398 * pr3) + 2.0 * (x32 * pr18)) * pr24) + u5d * x1195
+            * ((2.0 * x234 - x319 + (2.0 * ig22_lean - ig33) * pr2) * pr0
+                + (2.0 * (x269 * pr3) + 2.0 * (x32 * pr18)) * pr24) + u5d * x1195
         + u10d * x1196 - x1166 * pr2;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
-    dq[42usize] = -(u1d * x429 - u2d * x417);
-    let pr161 = u3 * x412;
-    let pr160 = u3 * x404;
+    dq[42usize] = -(u1d * x301 - u2d * x288);
+    let pr160 = u3 * x283;
+    let pr159 = u3 * x275;
     dq[43usize] = -(x895 - x896 + x1183
-        + g * (x402 * pr29 + mc * pr52 + me * pr30 + mg_lean * pr127) + x1202 * pr4
+        + g * (x273 * pr29 + mc * pr52 + me * pr30 + mg_lean * pr127) + x1202 * pr4
         + x6 * x1172 - mf * x1201 - mg_gyro * x1201
-        - mg_lean * (x761 * pr161 + x415 * x763) + x32 * x971 - x33 * x972 + x767 * pr251
+        - mg_lean * (x761 * pr160 + x286 * x763) + x32 * x971 - x33 * x972 + x767 * pr251
         - x767 * pr252 - u3d * x980 + lam_5 * (x2 * (x21 + x4 * x38) + pr112 * pr213)
-        + mc * (x873 + x737 * pr102) + me * (x874 - x746 * pr160)
-        - lam_4 * (x1168 + rf * (x722 - x2 * pr36 * ir0.powi(3i32))) - x7 * x1169);
-    dq[44usize] = -(x259 + x260 - x261 + x262 + x6 * x1182
-        + x402 * (x996 + x997 - x88 * x797 - x91 * x527) + x32 * x1087 - x33 * x1088
+        + mc * (x873 + x737 * pr102) + me * (x874 - x746 * pr159)
+        - lam_4 * (x1168 + rf * (x606 - x2 * pr36 * ir0.powi(3i32))) - x7 * x1169);
+    dq[44usize] = -(x635 + x636 - x637 + x638 + x6 * x1182
+        + x273 * (x996 + x997 - x88 * x797 - x91 * x407) + x32 * x1087 - x33 * x1088
         + u1d * x813 + u2d * x863 - u3d * x1097 + u4d * x1176
         - x2 * lam_1
             * (x26 - x87
                 + ((2.0 * x17 + 5.0 * x1105 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr131 + x5 * x721)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr131 + x5 * x605)
                     * pr39)
         - lam_4
             * (x4 * (d1 + x28 + x29 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
-                + x5 * x1204) + mc * (x992 + x993 - x44 * x457 + x47 * x776)
-        + me * (x994 + x995 - x404 * x788 - x372 * x503)
-        - mg_lean * (x412 * x807 + x412 * x575 + x415 * x1203)
+                + x5 * x1204) + mc * (x992 + x993 - x44 * x333 + x47 * x776)
+        + me * (x994 + x995 - x275 * x788 - x242 * x381)
+        - mg_lean * (x283 * x807 + x283 * x456 + x286 * x1203)
         - x3 * lam_5 * (x39 - x4 * x1204) - x7 * x1179
-        - g * (mc * pr123 + me * x2 * x404 + x2 * mg_lean * x412 + x2 * x88 * x402));
+        - g * (mc * pr123 + me * x2 * x275 + x2 * mg_lean * x283 + x2 * x88 * x273));
     dq[45usize] = 0.0;
     dq[46usize] = -(x7
-        * (x181 - x271 - x272 - x280 - x285 + x621 + x719 + x1107 - x1111 - x1119 - x1125
+        * (x181 + x502 + x603 - x646 - x647 - x655 - x660 + x1107 - x1111 - x1119 - x1125
             + g * pr8 * pr16) + x6 * x1191 + mf * x1205 + mg_gyro * x1205 - u1d * x839
         - u2d * x868 + u3d * x1138 - u4d * x1185
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                 - 2.0 * ig22_gyro) * pr92
-                + (2.0 * (x5 * x404) - 2.0 * (x4 * x372)) * pr85
+                + (2.0 * (x5 * x275) - 2.0 * (x4 * x242)) * pr85
                 - (2.0 * x1098 - 2.0 * x1099) * pr74) - u7d * x1206 + x7 * pr100 + x1207
         - lam_4 * (x2 * pr178 * ir0.powi(3i32) - x5 * x1145) - lam_5 * x1145 * pr9
-        - me * (x1109 - (x5 * x503 - x4 * x482) * pr5 + x404 * x822 - pr33 * pr193));
+        - me * (x1109 - (x5 * x381 - x4 * x360) * pr5 + x275 * x822 - pr33 * pr193));
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     let pr99 = x32 * x33;
     dq[49usize] = -(mg_lean
-        * (x412 * x852 - x569 * pr50 - x575 * pr32 + x415 * x854 - x1209 + u1d * x856
+        * (x283 * x852 - x450 * pr50 - x456 * pr32 + x286 * x854 - x1209 + u1d * x856
             + u2d * x870) + x32 * x1200 + x33 * x1166 - u4d * x1195
         + u5d
             * ((2.0 * ig22_lean - 2.0 * ig33) * pr99
-                - mg_lean * (2.0 * x1159 - 2.0 * (x412 * pr50))) + u10d * x1208
+                - mg_lean * (2.0 * x1159 - 2.0 * (x283 * pr50))) + u10d * x1208
         + u3d * x1162);
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -5617,7 +5620,7 @@ pub fn dynamics_jacobian(
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
-    dq[62usize] = -(u1d * x431 + u2d * x420);
+    dq[62usize] = -(u1d * x303 + u2d * x291);
     let pr258 = x77 * pr19;
     let pr216 = x4 * lam_4;
     let pr115 = me * x77;
@@ -5634,31 +5637,31 @@ pub fn dynamics_jacobian(
         - g * (x14 * pr115 + d3 * (mf * x14 + x14 * mg_gyro));
     dq[64usize] = x1030 + x1031 + x1032 - x1207
         - me
-            * (x7 * (x4 * (x77 * x788 - x77 * x482) + x5 * (x77 * x503 - x77 * x782))
-                + x789 * pr13) + u1d * x815 + u2d * x865 - u3d * x1101 - u4d * x1177
+            * (x7 * (x4 * (x77 * x788 - x77 * x360) + x5 * (x77 * x381 - x77 * x782))
+                + x789 * pr13) + u1d * x815 + u2d * x865 - u3d * x1101
         - lam_4
             * (x5 * pr11
                 + rf
                     * ((x6 * x1106 - pr212 * ir0.powi(3i32)) * pr131
-                        + x5 * (x722 - x723)))
+                        + x5 * (x606 - x607)))
         + (x86
             + rf
                 * (x17
                     + (pr220 * ir0.powi(3i32) - x1210
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
                     - x15 * pr51 * ir0)) * pr130 + if11 * (x127 - x1043 - x1044)
-        + ig11_gyro * (x127 - x1059 - x1060)
-        - (x6 * x798 - x7 * (x4 * (x514 - x517 + x796) + x5 * (x526 + x793 + x794)))
-            * pr8 - g * (pr115 + pr8) * pr71 - x1212 * pr41 - x1211 * pr53;
+        + ig11_gyro * (x127 - x1059 - x1060) + u4d * x1177
+        - (x6 * x798 - x7 * (x4 * (x393 - x396 + x796) + x5 * (x406 + x793 + x794)))
+            * pr8 - g * (pr8 + pr115) * pr71 - x1212 * pr41 - x1211 * pr53;
     dq[65usize] = 0.0;
     let pr228 = x11.powi(2i32) * x15.powi(2i32);
-    dq[66usize] = -(x275 - x276 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131
+    dq[66usize] = -(x650 - x651 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131
         - g * (d3 * (mf * x11 + x11 * mg_gyro) + x11 * pr115)
-        - (x6 * (x4 * x527 + x5 * x519 - x834 - x835)
-            + x7 * (x89 - x529 - x530 - x4 * x833 - x5 * x830)) * pr8
+        - (x6 * (x4 * x407 + x5 * x398 - x834 - x835)
+            + x7 * (x89 - x409 - x410 - x4 * x833 - x5 * x830)) * pr8
         - me
-            * (x6 * (x503 * pr37 + x482 * pr31 - x77 * x825)
-                - x7 * (x822 * pr37 + x821 * pr31 - x77 * x510)) + u2d * x869
+            * (x6 * (x381 * pr37 + x360 * pr31 - x77 * x825)
+                - x7 * (x822 * pr37 + x821 * pr31 - x77 * x388)) + u2d * x869
         - u3d * x1139 + u4d * x1186 - u5d * x1206
         - lam_1
             * (x24
@@ -5679,19 +5682,19 @@ pub fn dynamics_jacobian(
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
-    dq[73usize] = u3d * x253 + x1170 + x1171
+    dq[73usize] = u3d * x629 + x1170 + x1171
         - rf
-            * (pr36 * pr147 * ir0.powi(3i32)
-                - lam_4 * (x720 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+            * (pr36 * pr148 * ir0.powi(3i32)
+                - lam_4 * (x604 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
     let pr253 = u4d * x235;
     dq[74usize] = -(x1180 + x1181
         + (x4
-            * (x2 * (lam_4 * pr36 * ir0.powi(3i32) + x15 * pr147 * ir0.powi(3i32))
+            * (x2 * (lam_4 * pr36 * ir0.powi(3i32) + x15 * pr148 * ir0.powi(3i32))
                 - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr39 - u3d * x235 * pr71
         - pr48 * pr253);
     dq[75usize] = 0.0;
     let pr223 = x7 * u5d;
-    dq[76usize] = -(u3d * x288 - x1189 - x1190
+    dq[76usize] = -(u3d * x663 - x1189 - x1190
         + rf
             * ((x6 * ir0 - x7 * pr26 * ir0.powi(3i32)) * pr130
                 - lam_4 * (x1210 + x14 * pr26 * ir0.powi(3i32))) + x235 * pr223
@@ -5718,9 +5721,9 @@ pub fn dynamics_jacobian(
         + mg_lean
             * (x1197 - x1198 - x1199 - l6 * (x32 * x759 + x763 * pr3 + x761 * pr79))
         + u3d * x983);
-    dq[94usize] = -(x1080 + x1081 + x1082 - x1083 - x1084 + u3d * x1103 - u4d * x1178
+    dq[94usize] = -(x1080 - x1081 - x1082 - x1083 - x1084 + u3d * x1103 - u4d * x1178
         - mg_lean
-            * (x1209 + l6 * ((x570 + x571 + x806) * pr0 + x1203 * pr3 - x32 * x804)
+            * (x1209 + l6 * ((x451 + x452 + x806) * pr0 + x1203 * pr3 - x32 * x804)
                 - x816 * pr136 - x866 * pr137));
     dq[95usize] = 0.0;
     dq[96usize] = 0.0;
@@ -5730,8 +5733,8 @@ pub fn dynamics_jacobian(
         + u4d * x1196
         - mg_lean
             * (l6
-                * (x32 * x846 - x575 * pr10 + x854 * pr3 + x569 * pr2 + x852 * pr0
-                    - x33 * x557) + x857 * pr136 - x871 * pr137
+                * (x32 * x846 - x456 * pr10 + x854 * pr3 + x450 * pr2 + x852 * pr0
+                    - x33 * x438) + x857 * pr136 - x871 * pr137
                 + l6.powi(2i32) * u10d
                     * (2.0 * pr99 - 2.0 * (x59.powi(2i32) * pr99)
                         - 2.0 * (x56.powi(2i32) * pr99)) + g * pr241);
@@ -5760,7 +5763,7 @@ pub fn dynamics_jacobian(
         - (2.0 * pr202 + 2.0 * (x0 * pr14)) * pr40 - me * (x0 * x1232 - x1230 * pr43)
         - mf * x1280 - mg_gyro * x1280 - mg_lean * (x0 * x1242 + x1240 * pr43);
     du[14usize] = mc * (x0 * x1245 - x1 * x1244) + mg_lean * (x0 * x1264 + x1 * x1262)
-        - me * (x1 * x1249 + x0 * x1251) - x402 * (x1 * x1254 + x0 * x1256);
+        - me * (x1 * x1249 + x0 * x1251) - x273 * (x1 * x1254 + x0 * x1256);
     du[15usize] = 0.0;
     du[16usize] = -(me * (x0 * x1269 + x1 * x1267) + mf * x1281 + mg_gyro * x1281);
     du[17usize] = 0.0;
@@ -5770,86 +5773,87 @@ pub fn dynamics_jacobian(
     du[21usize] = 0.0;
     du[22usize] = x2
         * (x3 * x991 + x59 * x1353
-            - x5 * (x307 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295) - x4 * x1356)
-        + mc * (x1216 * pr90 - x44 * x1214) + me * (x369 * x1219 - x372 * x1217)
-        + mf * x1282 + mg_gyro * x1282 + mg_lean * (x384 * x1224 + x387 * x1225)
-        + x3 * (x2 * x894 + x1290 - x1291) + x11 * (x315 + x316 - x1310 - x1311 - x1312)
-        + x15 * (x318 + x319 - x320 - x321 + x1315) + x1324 * pr67 + x1332 * pr77
-        + x437 * x1354 - x11 * (x1322 + x1323) - x11 * (x1330 + x1331) - x435 * x1355;
+            - x5 * (x674 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295) - x4 * x1356)
+        + mc * (x1216 * pr90 - x44 * x1214) + me * (x239 * x1219 - x242 * x1217)
+        + mf * x1282 + mg_gyro * x1282 + mg_lean * (x255 * x1224 + x258 * x1225)
+        + x3 * (x2 * x894 + x1290 - x1291) + x11 * (x681 + x682 + x1310 - x1311 - x1312)
+        + x15 * (x683 + x684 - x685 - x686 + x1315) + x11 * (x1322 - x1323)
+        + x1324 * pr67 + x11 * (x1330 - x1331) + x1332 * pr77 + x313 * x1354
+        - x311 * x1355;
     du[23usize] = x2
-        * (x59 * x1395 + 2.0 * x1399 - x5 * (x324 - x325 - x332 - x1358 + x1359 + x1361)
+        * (x59 * x1395 + 2.0 * x1399 - x5 * (x689 - x690 - x697 - x1358 + x1359 + x1361)
             - x4 * x1398) + mc * (x1215 * pr256 - x44 * pr267 - x1227 * pr257)
-        + mg_lean * (x1240 * pr159 - x1239 * pr47 + x1241 * pr35)
-        + x11 * (x333 - x334 - x1367 + x1368 - x1369)
-        + x15 * (x337 + x338 - x339 - x340 + x1371) + x11 * (x1375 - x1376)
-        + x1377 * pr67 + x11 * (x1380 - x1381) + x1382 * pr77 + x437 * x1396
-        - me * (x1231 * pr70 + x1229 * pr30 + x1230 * pr158) - x435 * x1397
-        - x402 * (x1233 * pr29 + x1234 * pr105 - x1236 * pr69)
-        - x3 * (x327 - x328 - x329 - x330 + x331 + x361);
+        + mg_lean * (x1240 * pr158 - x1239 * pr47 + x1241 * pr35)
+        + x11 * (x698 - x699 - x1367 + x1368 - x1369)
+        + x15 * (x702 + x703 - x704 - x705 + x1371) + x11 * (x1375 - x1376)
+        + x1377 * pr67 + x11 * (x1380 - x1381) + x1382 * pr77 + x313 * x1396
+        - me * (x1231 * pr70 + x1229 * pr30 + x1230 * pr157) - x311 * x1397
+        - x273 * (x1233 * pr29 + x1234 * pr105 - x1236 * pr69)
+        - x3 * (x692 - x693 - x694 - x695 + x696 + x724);
     du[24usize] = x2
-        * (x59 * x1424 - x5 * (x132 - 2.0 * x133 - x257 - x342 - x343) - x4 * x1427)
-        + mc * (x44 * pr207 + x1244 * pr90 + x1243 * pr52)
-        + me * (x369 * x1249 + x1250 * pr70 - x1248 * pr30) + mf * x1400
-        + mg_gyro * x1400 - mg_lean * (x384 * x1262 - x1263 * pr35 - x1259 * pr47)
-        - x11 * (x348 - x1411) - x437 * x1425 + x11 * (x1404 + x1405 + x1406)
-        - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x435 * x1426
+        * (x59 * x1424 - x5 * (x132 - 2.0 * x133 - x633 - x707 - x708) - x4 * x1427)
+        + mc * (x44 * pr210 + x1244 * pr90 + x1243 * pr52)
+        + me * (x239 * x1249 + x1250 * pr70 - x1248 * pr30) + mf * x1400
+        + mg_gyro * x1400 - mg_lean * (x255 * x1262 - x1263 * pr35 - x1259 * pr47)
+        - x11 * (x713 - x1411) - x313 * x1425 + x11 * (x1404 + x1405 + x1406)
+        - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x311 * x1426
         - (x210 + x224) * pr73;
-    du[25usize] = x360;
-    du[26usize] = me * (x369 * x1267 - x1268 * pr70 - x1266 * pr30) + mf * x1428
-        + mg_gyro * x1428 - x11 * (x175 - x350 + x1430)
-        + x15 * (x172 + 2.0 * x173 - x351 - x1433) - x1434 * pr120 - x11 * (x206 - x1436)
+    du[25usize] = x723;
+    du[26usize] = me * (x239 * x1267 - x1268 * pr70 - x1266 * pr30) + mf * x1428
+        + mg_gyro * x1428 - x11 * (x175 - x715 + x1430)
+        + x15 * (x172 + 2.0 * x173 - x716 - x1433) - x1434 * pr120 - x11 * (x206 - x1436)
         - x1432 * pr67 - x11 * (x220 - x1437) - x1432 * pr77;
-    du[27usize] = x1445 * pr16 - x11 * (x354 - x1439) - x1446;
+    du[27usize] = x1445 * pr16 - x11 * (x719 - x1439) - x1446;
     du[28usize] = -(x1446 - x1444 * pr16);
-    du[29usize] = -(mg_lean * (x384 * pr96 - pr35 * pr140 - pr47 * pr139) - x1448 * pr145
-        + x437 * x1449 + x435 * x1450);
+    du[29usize] = -(mg_lean * (x255 * pr96 - pr35 * pr140 - pr47 * pr139) - x1448 * pr145
+        + x313 * x1449 + x311 * x1450);
     du[30usize] = 0.0;
     du[31usize] = 0.0;
     du[32usize] = -(x5 * x1356 + x2 * (2.0 * x1399 + x1214 * pr45)
-        + me * (x1217 * pr208 - x1217 * pr128) + mf * x1451 + mg_gyro * x1451
+        + me * (x1217 * pr207 - x1217 * pr128) + mf * x1451 + mg_gyro * x1451
         - x56 * x1353 - x1225 * pr97 + x1354 * pr0 + x1355 * pr2
         - x4
-            * (x307 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295 - x7 * x1455
+            * (x674 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295 - x7 * x1455
                 + x6 * x1452));
     du[33usize] = x4
-        * (x324 - x325 - x332 - x1358 + x1359 + x1361 + x6 * x1456 - x7 * x1459)
-        + x402 * (x1233 * pr11 + x394 * x1236) + pr45 * pr172
-        - me * (x390 * x1231 - x1229 * pr5) - mg_lean * (x398 * x1239 - x1241 * pr18)
+        * (x689 - x690 - x697 - x1358 + x1359 + x1361 + x6 * x1456 - x7 * x1459)
+        + x273 * (x1233 * pr11 + x265 * x1236) + pr45 * pr172
+        - me * (x261 * x1231 - x1229 * pr5) - mg_lean * (x269 * x1239 - x1241 * pr18)
         + x56 * x1395 - x1396 * pr0 - x1397 * pr2 - x5 * x1398;
-    du[34usize] = x298 * pr45
-        + x4 * (x132 - 2.0 * x133 - x257 - x342 - x343 + x7 * x1462 - x6 * x1461)
-        + me * (x390 * x1250 + x1248 * pr5) + mf * x1460 + mg_gyro * x1460
-        + mg_lean * (x1263 * pr18 + x398 * x1259) + x56 * x1424 + x1425 * pr0
+    du[34usize] = x669 * pr45
+        + x4 * (x132 - 2.0 * x133 - x633 - x707 - x708 + x7 * x1462 - x6 * x1461)
+        + me * (x261 * x1250 + x1248 * pr5) + mf * x1460 + mg_gyro * x1460
+        + mg_lean * (x1263 * pr18 + x269 * x1259) + x56 * x1424 + x1425 * pr0
         + x1426 * pr2 - x5 * x1427;
     du[35usize] = -(id22 * x126);
-    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467) + me * (x390 * x1268 - x1266 * pr5)
+    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467) + me * (x261 * x1268 - x1266 * pr5)
         + mf * x1463 + mg_gyro * x1463 + x1434 * pr119);
     du[37usize] = x5 * x1445 - x1468 * pr6;
     du[38usize] = -(x1442 * pr6 - x5 * x1444);
-    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1277 + x398 * pr139) + x1448 * pr144
+    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1277 + x269 * pr139) + x1448 * pr144
         + x1449 * pr0 - x1450 * pr2;
     du[40usize] = 0.0;
     du[41usize] = 0.0;
     du[42usize] = x1290 - x1291 + x2 * x1202 + x6 * x1455 + x7 * x1452
-        - mc * (x47 * x1216 + x1214 * pr52) - me * (x404 * x1219 + x1217 * pr30)
-        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x412 * x1224 - x1225 * pr127)
+        - mc * (x47 * x1216 + x1214 * pr52) - me * (x275 * x1219 + x1217 * pr30)
+        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x283 * x1224 - x1225 * pr127)
         + x32 * x1354 - x33 * x1355;
-    du[43usize] = -(x327 - x328 - x329 - x330 + x331 + x361
-        + mc * (x1226 * pr106 - x1227 * pr102) + me * (x372 * x1229 - x1230 * pr160)
-        + mf * x1470 + mg_gyro * x1470 + mg_lean * (x1240 * pr161 - x415 * x1241)
+    du[43usize] = -(x692 - x693 - x694 - x695 + x696 + x724
+        + mc * (x1226 * pr106 - x1227 * pr102) + me * (x242 * x1229 - x1230 * pr159)
+        + mf * x1470 + mg_gyro * x1470 + mg_lean * (x1240 * pr160 - x286 * x1241)
         - x32 * x1396 + x33 * x1397 - x7 * x1456 - x6 * x1459);
     du[44usize] = -(x6 * x1462 + x7 * x1461 + mc * (x47 * x1244 - x44 * x1243)
-        + me * (x404 * x1249 + x372 * x1248) + mf * x1471 + mg_gyro * x1471
-        - mg_lean * (x412 * x1262 + x415 * x1263) + x32 * x1425 - x33 * x1426);
+        + me * (x275 * x1249 + x242 * x1248) + mf * x1471 + mg_gyro * x1471
+        - mg_lean * (x283 * x1262 + x286 * x1263) + x32 * x1425 - x33 * x1426);
     du[45usize] = 0.0;
-    du[46usize] = -(x7 * x1464 + me * (x404 * x1267 + x372 * x1266) + mf * x1472
+    du[46usize] = -(x7 * x1464 + me * (x275 * x1267 + x242 * x1266) + mf * x1472
         + mg_gyro * x1472 - x6 * x1467);
     du[47usize] = -(x7 * x1468);
     du[48usize] = -(x7 * x1442);
-    du[49usize] = mg_lean * (x412 * pr96 + x415 * pr140) - x32 * x1449 - x33 * x1450;
+    du[49usize] = mg_lean * (x283 * pr96 + x286 * pr140) - x32 * x1449 - x33 * x1450;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
-    du[52usize] = x360;
+    du[52usize] = x723;
     du[53usize] = -pr189;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
@@ -5859,10 +5863,10 @@ pub fn dynamics_jacobian(
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
-    du[62usize] = -(x322 + x323 - x1317 + x1318 + x1319 + x1326 - x1327 + x1334 - x1335
+    du[62usize] = -(x687 + x688 - x1317 - x1318 + x1319 + x1326 - x1327 + x1334 - x1335
         - (x7 * (x4 * x1222 + x1220 * pr17) - x1220 * pr68) * pr8
         - me * (x7 * (x1219 * pr37 + x77 * x1217 * pr17) - x1217 * pr125));
-    du[63usize] = -(x341 + x1372 - x1373 - x1378 - x1383 - x4 * (x7 * x1211 + x6 * x1212)
+    du[63usize] = -(x706 + x1372 - x1373 - x1378 - x1383 - x4 * (x7 * x1211 + x6 * x1212)
         - (x7 * (x5 * x1233 - x1234 * pr19) + x6 * x1236) * pr8
         - me * (x7 * (x1229 * pr31 - x1230 * pr258) - x1231 * pr13));
     du[64usize] = x1409 + x1410 - x6 * x1211
@@ -5870,7 +5874,7 @@ pub fn dynamics_jacobian(
         + if11 * (2.0 * x115 - x167 + x204 - x1403)
         + ig11_gyro * (2.0 * x115 - x167 + x217 - x1403)
         + (x7 * (x4 * x1254 + x5 * x1253) + x6 * x1255) * pr8
-        + x7 * (x175 + x206 + x220 - pr117 - x352 - x353);
+        + x7 * (x175 + x206 + x220 - pr117 - x717 - x718);
     du[65usize] = 0.0;
     du[66usize] = -(ie31 * x1434
         - me * (x7 * (x1267 * pr37 + x1266 * pr31) - x1268 * pr13)
@@ -5901,10 +5905,10 @@ pub fn dynamics_jacobian(
     du[90usize] = 0.0;
     du[91usize] = 0.0;
     du[92usize] = x1348 + x1349 - x1350 + x1351 + x1352
-        - (x1224 * pr0 + x422 * x1225) * pr24;
+        - (x1224 * pr0 + x293 * x1225) * pr24;
     du[93usize] = x1390 - x1391 + x1392 - x1393 - x1394
         + (x32 * x1239 - x1240 * pr79 + x1241 * pr3) * pr24;
-    du[94usize] = x1419 - x1420 + x1421 + x1422 + x1423
+    du[94usize] = x1419 + x1420 - x1421 + x1422 + x1423
         - (x32 * x1259 - x1263 * pr3 - x1262 * pr0) * pr24;
     du[95usize] = 0.0;
     du[96usize] = 0.0;
@@ -6025,14 +6029,14 @@ pub fn velocity_constraint_jacobian(
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
-    let x27 = -(u1 * x0 + u2 * x1);
-    let x28 = x2 * (rr + d1 * x5 - x16);
-    let x29 = x11 * ir0;
-    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
-    let x31 = x3 * ir0;
-    let x32 = x6 * x11 * ir0;
+    let x27 = x2 * (rr + d1 * x5 - x16);
+    let x28 = x11 * ir0;
+    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
+    let x30 = x3 * ir0;
+    let x31 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x33 = pr23 * ir0;
+    let x32 = pr23 * ir0;
+    let x33 = -(u1 * x0 + u2 * x1);
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
     let pr27 = x10.powi(2i32) * x11.powi(2i32);
@@ -6052,7 +6056,7 @@ pub fn velocity_constraint_jacobian(
     let pr24 = x9 * x11.powi(2i32);
     let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
-    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x48 = x17 - rf * (x31 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
     let x50 = x5 * x39 * pr0;
     let x51 = x23
@@ -6061,18 +6065,18 @@ pub fn velocity_constraint_jacobian(
                 - (x2
                     * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
                     * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
                 - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
     let pr15 = rf * x2;
     let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
@@ -6080,14 +6084,14 @@ pub fn velocity_constraint_jacobian(
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = u5 * x51 + u7 * x52
         - u4
-            * (x15 - x28
+            * (x15 - x27
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
@@ -6100,7 +6104,7 @@ pub fn velocity_constraint_jacobian(
         - (x16 - x26
             + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
                 - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
             * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
     let pr25 = x9.powi(2i32) * x11.powi(2i32);
@@ -6127,7 +6131,7 @@ pub fn velocity_constraint_jacobian(
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
-    dq[22usize] = x27;
+    dq[22usize] = x33;
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
@@ -6139,9 +6143,9 @@ pub fn velocity_constraint_jacobian(
     dq[31usize] = 0.0;
     dq[32usize] = x20;
     let pr9 = u8 * rf;
-    dq[33usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+    dq[33usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
         - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
@@ -6150,20 +6154,20 @@ pub fn velocity_constraint_jacobian(
         + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
         + x55 * pr14);
     dq[35usize] = 0.0;
     let pr2 = x9 * x11;
     dq[36usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
         + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u3 * (x24 + rf * (x32 + x43 + x44))
         + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
-    dq[42usize] = x27;
+    dq[42usize] = x33;
     let pr30 = x39 * pr3;
     let pr16 = rf * x6;
     let pr11 = x8 * x11.powi(2i32);
@@ -6187,7 +6191,7 @@ pub fn velocity_constraint_jacobian(
         - u4
             * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
                         - x11 * pr3 * ir0.powi(3i32)))
         + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[45usize] = 0.0;
@@ -6294,100 +6298,100 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let pr0 = x4 * x7;
-    let pr11 = u4 * x3;
-    let x41 = pr0 * pr11;
-    let x42 = x6 * pr2;
-    let x43 = u7 * pr0;
-    let pr65 = x4 * pr12;
-    let x44 = pr65;
-    let pr69 = x7 * pr2;
-    let x45 = pr69;
-    let pr4 = u4 * x2;
-    let x46 = pr0 * pr4;
-    let x47 = -(u3 * x1);
-    let pr51 = u3 * x0;
-    let x48 = pr51;
-    let x49 = -pr51;
-    let x50 = x24 + x25;
-    let pr16 = u5 * x4;
-    let x51 = x29 * pr16;
-    let x52 = rr + x18 - x19;
+    let x41 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x53 = pr36;
-    let x54 = u4 + x53;
-    let x55 = x6 * pr16;
-    let x56 = x55 - x7 * x54;
-    let x57 = u7 + x40;
-    let x58 = x3 * x56 + x57 * pr21;
-    let x59 = x2 * x52;
-    let x60 = u4 + 2.0 * x53;
-    let x61 = x57 * pr8 - x2 * x56;
+    let x42 = pr36;
+    let x43 = u4 + x42;
+    let pr16 = u5 * x4;
+    let x44 = x6 * pr16;
+    let x45 = x44 - x7 * x43;
+    let x46 = u7 + x40;
+    let x47 = x3 * x45 + x46 * pr21;
+    let x48 = x2 * x41;
+    let x49 = u4 + 2.0 * x42;
+    let x50 = x46 * pr8 - x2 * x45;
+    let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x62 = pr35;
-    let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x57 * pr17;
-    let x65 = x11 * ir0;
-    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
-    let x67 = x3 * ir0;
-    let x68 = pr68 * ir0;
-    let x69 = x67 - x68;
+    let x51 = pr35;
+    let x52 = x6 * x43 + x51;
+    let x53 = x2 * x52 - x46 * pr17;
+    let x54 = x11 * ir0;
+    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
+    let x56 = x3 * ir0;
+    let x57 = pr68 * ir0;
+    let x58 = x56 - x57;
     let pr70 = x8 * x11;
-    let x70 = pr70 * ir0;
-    let x71 = 2.0 * x55 - x7 * x60;
-    let x72 = 2.0 * u7 + x40;
+    let x59 = pr70 * ir0;
+    let x60 = 2.0 * x44 - x7 * x49;
+    let x61 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x74 = 2.0 * x62 + x6 * x60;
+    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x63 = 2.0 * x51 + x6 * x49;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x76 = 2.0 * x14 + 2.0 * x15;
-    let x77 = x3 * x63;
-    let x78 = x57 * pr7;
-    let x79 = x77 + x78;
-    let x80 = u5 * x29;
-    let x81 = x64 * ir0;
-    let pr5 = x11.powi(2i32) * x64;
-    let x82 = pr5 * ir0.powi(3i32);
-    let x83 = x81 + x82;
-    let x84 = x11 * pr12 * ir0;
-    let x85 = rf * (x84 + x7 * x83);
-    let x86 = x36 - x85;
-    let x87 = pr4 * ir0;
-    let pr14 = x11 * x64;
-    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let x65 = 2.0 * x14 + 2.0 * x15;
+    let x66 = x24 + x25;
+    let x67 = x3 * x52;
+    let x68 = x46 * pr7;
+    let x69 = x67 + x68;
+    let x70 = u5 * x29;
+    let x71 = x53 * ir0;
+    let pr5 = x11.powi(2i32) * x53;
+    let x72 = pr5 * ir0.powi(3i32);
+    let x73 = x71 + x72;
+    let x74 = x11 * pr12 * ir0;
+    let x75 = rf * (x74 + x7 * x73);
+    let x76 = x36 - x75;
+    let pr4 = u4 * x2;
+    let x77 = pr4 * ir0;
+    let pr14 = x11 * x53;
+    let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
-    let x89 = x11 * pr27 * ir0;
-    let x90 = x6 * x83;
-    let pr45 = x10 * x64;
-    let x91 = pr45 * ir0;
+    let x79 = x11 * pr27 * ir0;
+    let x80 = x6 * x73;
+    let pr45 = x10 * x53;
+    let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x92 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x79;
-    let x93 = pr82 * ir0;
+    let x82 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x69;
+    let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x94 = x64 * pr3 * ir0.powi(3i32);
-    let x95 = x79 * ir0;
-    let x96 = u4 * (rr - x19 + x30);
-    let x97 = u4 * (x20 - x22);
-    let x98 = x33 - x36 + x85;
-    let x99 = u3 * x11 * ir0 + u8 * ir0;
-    let x100 = u5 * ir0;
-    let x101 = x11 * x58 * ir0;
-    let pr42 = x8 * x64;
-    let x102 = pr42 * ir0;
-    let x103 = x8 * pr5 * ir0.powi(3i32);
-    let x104 = x29 * pr2;
-    let x105 = x86 * pr16;
+    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x85 = x69 * ir0;
+    let x86 = x29 * pr16;
+    let x87 = u4 * (rr - x19 + x30);
+    let x88 = u4 * (x20 - x22);
+    let x89 = x33 - x36 + x75;
+    let x90 = u3 * x11 * ir0 + u8 * ir0;
+    let x91 = u5 * ir0;
+    let x92 = x11 * x47 * ir0;
+    let pr42 = x8 * x53;
+    let x93 = pr42 * ir0;
+    let x94 = x8 * pr5 * ir0.powi(3i32);
+    let x95 = x29 * pr2;
+    let x96 = x76 * pr16;
+    let pr11 = u4 * x3;
+    let x97 = pr0 * pr11;
+    let x98 = x6 * pr2;
+    let x99 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x100 = pr65;
+    let pr69 = x7 * pr2;
+    let x101 = pr69;
+    let x102 = pr0 * pr4;
+    let x103 = -(u3 * x1);
+    let pr51 = u3 * x0;
+    let x104 = pr51;
+    let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x52 * pr11;
-    let x108 = x42 + x43;
+    let x107 = x41 * pr11;
+    let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x44 - x45;
+    let x110 = x100 - x101;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
@@ -6398,7 +6402,7 @@ pub fn acceleration_constraint_jacobian(
     let pr10 = x10 * x11.powi(2i32);
     let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
-    let x119 = x41 - x2 * x110;
+    let x119 = x97 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
@@ -6406,12 +6410,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x70 + x123 + x124;
+    let x125 = x59 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x68 - x7 * x128;
+    let x129 = x57 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -6422,13 +6426,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -6436,7 +6440,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -6445,7 +6449,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -6453,7 +6457,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x69;
+    let x147 = x5 * x58;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -6463,20 +6467,20 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x53;
-    let x158 = 2.0 * x42 + 2.0 * x43;
-    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x158 = 2.0 * x98 + 2.0 * x99;
+    let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x64;
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let pr15 = x11.powi(3i32) * x53;
+    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+        - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
     let x167 = pr45 * ir0.powi(3i32);
     let x168 = pr76 * ir0.powi(5i32);
@@ -6488,14 +6492,14 @@ pub fn acceleration_constraint_jacobian(
     let x174 = x172 + x173;
     let x175 = x118 * pr27;
     let x176 = x3 * x110;
-    let x177 = x46 + x176;
+    let x177 = x102 + x176;
     let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
     let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x64 * ir0.powi(3i32);
+    let x183 = x53 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -6504,30 +6508,30 @@ pub fn acceleration_constraint_jacobian(
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
     let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
     let x193 = x180 + x181 + pr53 * ir0;
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x100 + x194;
-    let x196 = x64 * pr1 * ir0.powi(3i32);
-    let x197 = x61 * ir0;
+    let x195 = x91 + x194;
+    let x196 = x53 * pr1 * ir0.powi(3i32);
+    let x197 = x50 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x81 + x82 - u7 * x128;
+    let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x64;
+    let pr71 = x9 * x53;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x61;
+    let pr79 = x11 * x50;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x58 * ir0;
+    let x210 = x47 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -6542,52 +6546,52 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x55 - x7 * x157;
+    let x222 = 2.0 * x44 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x62 + x6 * x157;
+    let x224 = 2.0 * x51 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x41 - x2 * x159;
+    let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
-    let x229 = x81 + x82 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
+    let x229 = x71 + x72 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x64.powi(2i32) * pr3;
-    let pr91 = x64 * x79;
-    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr94 = x53.powi(2i32) * pr3;
+    let pr91 = x53 * x69;
+    let pr23 = x11.powi(3i32) * x53.powi(2i32);
     let pr77 = x10 * pr23;
-    let pr97 = x79 * pr5;
-    let pr48 = x11.powi(5i32) * x64.powi(2i32);
-    let pr24 = x11.powi(4i32) * x64;
-    let pr46 = x10 * x75;
-    let pr95 = x75 * pr10;
+    let pr97 = x69 * pr5;
+    let pr48 = x11.powi(5i32) * x53.powi(2i32);
+    let pr24 = x11.powi(4i32) * x53;
+    let pr46 = x10 * x64;
+    let pr95 = x64 * pr10;
     dq[3usize] = rf
-        * (x66
-            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+        * (x55
+            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
             - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x59
+            * (x17 - x48
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
-    let pr80 = x11 * x64.powi(2i32);
-    let pr88 = x11.powi(2i32) * x75;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
+    let pr80 = x11 * x53.powi(2i32);
+    let pr88 = x11.powi(2i32) * x64;
     let pr38 = x2 * pr0;
-    let pr92 = x64 * x119;
+    let pr92 = x53 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -6595,9 +6599,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -6608,28 +6612,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x64.powi(2i32) * pr1;
-    let pr89 = x61 * x64;
+    let pr93 = x53.powi(2i32) * pr1;
+    let pr89 = x50 * x53;
     let pr74 = x9 * pr23;
-    let pr90 = x61 * pr5;
-    let pr81 = x11 * x73;
-    let pr44 = x9 * x75;
-    let pr96 = x75 * pr18;
+    let pr90 = x50 * pr5;
+    let pr81 = x11 * x62;
+    let pr44 = x9 * x64;
+    let pr96 = x64 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -6668,20 +6672,20 @@ pub fn acceleration_constraint_jacobian(
         * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
+                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
-    dq[34usize] = x105
+    dq[34usize] = x96
         + rf
             * (x4
                 * (x7
@@ -6692,12 +6696,12 @@ pub fn acceleration_constraint_jacobian(
                                 - x146 * pr2) + x188
                             + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
                 - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
                     * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
             * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
@@ -6713,14 +6717,14 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x64 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
-                    + x210 - x79 * pr1 * ir0.powi(3i32))
+                * (x209 + x53 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                    + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[37usize] = 0.0;
@@ -6733,21 +6737,21 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[43usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
+                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x51 - x97 + pr32 * pr52))
+            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
     let pr49 = x122 * pr13;
     let pr101 = pr4 * pr49;
     dq[44usize] = -(rf
@@ -6761,37 +6765,37 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
-                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
             - u4 * pr47 * ir0.powi(3i32))
         + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x102 + x176 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
         + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
         - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
         - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
                 + pr13 * pr54));
     dq[45usize] = 0.0;
     dq[46usize] = rf
         * (u7
-            * (x91 + x92 - x93
+            * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -6804,8 +6808,8 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
+            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
@@ -6813,18 +6817,18 @@ pub fn acceleration_constraint_jacobian(
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -6835,8 +6839,8 @@ pub fn acceleration_constraint_jacobian(
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
-    du[10usize] = x47;
-    du[11usize] = x48;
+    du[10usize] = x103;
+    du[11usize] = x104;
     du[12usize] = x28;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
@@ -6845,9 +6849,9 @@ pub fn acceleration_constraint_jacobian(
     du[17usize] = 0.0;
     du[18usize] = 0.0;
     du[19usize] = 0.0;
-    du[20usize] = x49;
-    du[21usize] = x47;
-    du[22usize] = -x50;
+    du[20usize] = x105;
+    du[21usize] = x103;
+    du[22usize] = -x66;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
@@ -6855,33 +6859,33 @@ pub fn acceleration_constraint_jacobian(
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = 0.0;
-    du[30usize] = x47;
-    du[31usize] = x48;
-    du[32usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    du[30usize] = x103;
+    du[31usize] = x104;
+    du[32usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[33usize] = u3 * (x17 - x59)
+    du[33usize] = u3 * (x17 - x48)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[34usize] = -(x4 * (2.0 * x80 + x37 * pr34)
+    du[34usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x99
+                - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x69 * pr36));
+                    * pr0 + x58 * pr36));
     du[35usize] = 0.0;
     du[36usize] = -(rf
-        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
             + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
-    du[37usize] = rf * (x94 - x95);
+        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+    du[37usize] = rf * (x84 - x85);
     du[38usize] = 0.0;
     du[39usize] = 0.0;
-    du[40usize] = x49;
-    du[41usize] = x47;
-    du[42usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[40usize] = x105;
+    du[41usize] = x103;
+    du[42usize] = -(x24 + x25 + x95 - x4 * x89);
     du[43usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
         + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[44usize] = -(x4
         * (rf
@@ -6891,8 +6895,8 @@ pub fn acceleration_constraint_jacobian(
         - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[45usize] = 0.0;
     du[46usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[47usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[48usize] = 0.0;
@@ -7024,137 +7028,137 @@ pub fn upright_jacobians(
     let x40 = ig11_lean * x18;
     let x41 = ig31 * x18;
     let x42 = if22 + ig22_gyro;
-    let x43 = ig22_gyro * u9d;
-    let x44 = ic11 * x1;
-    let x45 = ic33 * x0;
-    let x46 = ie31 * x0;
-    let x47 = ie33 * x0;
-    let x48 = ig11_lean * x21;
-    let x49 = ig31 * x21;
-    let x50 = ie11 * x0;
-    let x51 = x5 * x18;
-    let x52 = x4 * x18;
-    let x53 = l3 * x0;
-    let x54 = l3 * x1;
-    let x55 = l6 * x18;
-    let x56 = l6 * x4;
-    let x57 = l6 * x5;
-    let x58 = l6 * x21;
+    let x43 = d4 * x18;
+    let x44 = d4 * x21;
+    let x45 = mf + mg_gyro;
+    let x46 = ic33 * x0;
+    let x47 = ic11 * x1;
+    let x48 = ie33 + if11 + ig11_gyro;
+    let x49 = l6 * x18;
+    let x50 = u5.powi(2i32) * x14;
+    let x51 = x25 * pr7;
+    let x52 = x25 * pr2;
+    let x53 = ig22_gyro * u9d;
+    let x54 = ie31 * x0;
+    let x55 = ie33 * x0;
+    let x56 = ig11_lean * x21;
+    let x57 = ig31 * x21;
+    let x58 = ie11 * x0;
+    let x59 = x5 * x18;
+    let x60 = x4 * x18;
+    let x61 = l3 * x0;
+    let x62 = l3 * x1;
+    let x63 = l6 * x4;
+    let x64 = l6 * x5;
+    let x65 = l6 * x21;
     let pr39 = mc * x11;
-    let x59 = pr39;
-    let x60 = d1 + d3 + l3;
-    let x61 = x1 * x60;
-    let x62 = x27 - x61;
-    let x63 = x0 * x60;
-    let x64 = x28 + x63;
-    let x65 = d1 + d3;
-    let x66 = x1 * x65;
-    let x67 = x3 - x66;
-    let x68 = x0 * x65;
-    let x69 = x2 + x68;
-    let x70 = x7 + x33 + x56;
-    let x71 = x6 - x32 + x57;
-    let pr11 = me * x64;
-    let x72 = pr11;
-    let pr41 = mf * x69;
-    let x73 = pr41;
-    let pr42 = mg_gyro * x69;
-    let x74 = pr42;
+    let x66 = pr39;
+    let x67 = d1 + d3 + l3;
+    let x68 = x1 * x67;
+    let x69 = x27 - x68;
+    let x70 = x0 * x67;
+    let x71 = x28 + x70;
+    let x72 = d1 + d3;
+    let x73 = x1 * x72;
+    let x74 = x3 - x73;
+    let x75 = x0 * x72;
+    let x76 = x2 + x75;
+    let x77 = x7 + x33 + x63;
+    let x78 = x6 - x32 + x64;
+    let pr11 = me * x71;
+    let x79 = pr11;
+    let pr41 = mf * x76;
+    let x80 = pr41;
+    let pr42 = mg_gyro * x76;
+    let x81 = pr42;
     let pr72 = mc * x14;
-    let x75 = pr72;
-    let x76 = me * x62;
-    let x77 = mf * x67;
-    let x78 = mg_gyro * x67;
-    let x79 = u5 + u8;
-    let x80 = u5 + u8 + u9;
+    let x82 = pr72;
+    let x83 = me * x69;
+    let x84 = mf * x74;
+    let x85 = mg_gyro * x74;
+    let x86 = u5 + u8;
+    let x87 = u5 + u8 + u9;
     let pr9 = u3 * x21;
-    let x81 = pr9;
+    let x88 = pr9;
     let pr6 = u3 * x18;
-    let x82 = pr6;
-    let x83 = ie11 * x1;
-    let x84 = x46 - x83;
-    let x85 = x38 - x47;
-    let x86 = x41 + x48;
-    let x87 = ig33 * x18;
-    let x88 = x49 + x87;
-    let x89 = x14 * x15;
-    let x90 = x38 + x50;
-    let x91 = x18 * x86;
-    let x92 = x40 - x49;
-    let x93 = x21 * x92;
-    let x94 = ig33 * x21;
-    let x95 = x41 - x94;
-    let x96 = x18 * x95;
-    let x97 = x14 * pr39;
-    let x98 = x21 * x88;
-    let x99 = x18 * x92;
-    let x100 = x21 * x95;
+    let x89 = pr6;
+    let x90 = ie11 * x1;
+    let x91 = x54 - x90;
+    let x92 = x38 - x55;
+    let x93 = x41 + x56;
+    let x94 = ig33 * x18;
+    let x95 = x57 + x94;
+    let x96 = x14 * x15;
+    let x97 = x38 + x58;
+    let x98 = x18 * x93;
+    let x99 = x40 - x57;
+    let x100 = x21 * x99;
+    let x101 = ig33 * x21;
+    let x102 = x41 - x101;
+    let x103 = x18 * x102;
+    let x104 = x14 * pr39;
+    let x105 = x21 * x95;
+    let x106 = x18 * x99;
+    let x107 = x21 * x102;
     let pr25 = me * x26;
-    let x101 = x62 * pr25;
-    let x102 = d3 - rf * x1;
-    let x103 = ig22_lean * x18;
-    let x104 = x26 * pr11;
-    let pr84 = lam_1 * x102;
-    let x105 = pr84;
+    let x108 = x69 * pr25;
+    let x109 = d3 - rf * x1;
+    let x110 = ig22_lean * x18;
+    let x111 = x26 * pr11;
+    let pr84 = lam_1 * x109;
+    let x112 = pr84;
     let pr80 = ig22_lean * x21;
-    let x106 = pr80;
-    let x107 = lam_5 * x69;
+    let x113 = pr80;
+    let x114 = lam_5 * x76;
     let pr24 = rf * x0;
-    let x108 = lam_5 * pr24;
-    let x109 = x60 * pr2;
-    let x110 = x60 * pr7;
-    let pr57 = u3 * x67;
-    let x111 = pr57;
-    let x112 = x65 * pr2;
-    let x113 = x65 * pr7;
-    let x114 = x5 * x21;
-    let x115 = x52 + x114;
-    let x116 = x4 * x21;
-    let x117 = x51 - x116;
-    let x118 = x86 * pr6;
-    let x119 = x88 * pr9;
-    let x120 = -u3;
-    let x121 = if22 * x79;
-    let x122 = ig22_gyro * x80;
-    let x123 = id22 * (u5 + u6);
-    let x124 = ig22_lean * pr6;
-    let x125 = ig22_lean * pr9;
-    let x126 = -u1;
-    let pr15 = u5 * x69;
-    let x127 = pr15;
-    let x128 = -(u3 * x102);
-    let x129 = u2d - u1 * u3;
-    let x130 = -(u1d + u2 * u3);
-    let x131 = d4 * x18;
-    let x132 = d4 * x21;
-    let x133 = mf + mg_gyro;
-    let x134 = ie33 + if11 + ig11_gyro;
-    let x135 = u5.powi(2i32) * x14;
-    let x136 = x25 * pr7;
-    let x137 = x25 * pr2;
+    let x115 = lam_5 * pr24;
+    let x116 = x67 * pr2;
+    let x117 = x67 * pr7;
+    let x118 = x72 * pr2;
+    let pr57 = u3 * x74;
+    let x119 = pr57;
+    let x120 = x72 * pr7;
+    let x121 = x5 * x21;
+    let x122 = x60 + x121;
+    let x123 = x4 * x21;
+    let x124 = x59 - x123;
+    let x125 = x93 * pr6;
+    let x126 = x95 * pr9;
+    let x127 = -u3;
+    let x128 = if22 * x86;
+    let x129 = ig22_gyro * x87;
+    let x130 = id22 * (u5 + u6);
+    let x131 = ig22_lean * pr6;
+    let x132 = ig22_lean * pr9;
+    let x133 = -u1;
+    let pr15 = u5 * x76;
+    let x134 = pr15;
+    let x135 = -(u3 * x109);
+    let x136 = u2d - u1 * u3;
+    let x137 = -(u1d + u2 * u3);
     let x138 = ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro;
     let x139 = ig22_lean - ig33;
-    let pr3 = d3 * x133;
-    let x140 = pr25 + pr3;
+    let pr3 = d3 * x45;
+    let x140 = pr3 + pr25;
     let x141 = 2.0 * x12 - 2.0 * x13;
     let x142 = 2.0 * x9 + 2.0 * x10;
     let x143 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
     let x144 = 2.0 * d2 + 2.0 * l4;
     let x145 = 2.0 * d3 + 2.0 * l3;
-    let x146 = x0 - x52 - x114;
-    let x147 = x1 - x51 + x116;
-    let x148 = x70 * pr7;
-    let x149 = x71 * pr2;
+    let x146 = x0 - x60 - x121;
+    let x147 = x1 - x59 + x123;
+    let x148 = x77 * pr7;
+    let x149 = x78 * pr2;
     let x150 = x148 + x149;
     let pr14 = u5 * x18;
     let pr22 = u5 * x21;
     let x151 = d4 * pr14 + l5 * pr22 + l6 * pr14 + x148 + x149;
-    let x152 = x30 - x58 - x132;
+    let x152 = x30 - x44 - x65;
     let pr16 = mg_lean * x152;
-    let x153 = x59 + x72 + x73 + x74 + pr16;
-    let x154 = rr - x27 + x61;
-    let x155 = rr - x3 + x66;
-    let x156 = rr - x31 - x55 - x131;
+    let x153 = x66 + x79 + x80 + x81 + pr16;
+    let x154 = rr - x27 + x68;
+    let x155 = rr - x3 + x73;
+    let x156 = rr - x31 - x43 - x49;
     let pr73 = mf * x155;
     let x157 = pr73;
     let pr78 = mg_gyro * x155;
@@ -7163,20 +7167,20 @@ pub fn upright_jacobians(
     let pr40 = me * x154;
     let pr43 = mg_lean * x156;
     let x159 = mc * x15 + pr38 + pr40 + x157 + x158 + pr43;
-    let x160 = x109 - x136;
-    let pr34 = u5 * x67;
+    let x160 = x51 - x116;
+    let pr34 = u5 * x74;
     let x161 = pr34;
-    let x162 = x109 - x136 - u5 * (x24 - x54) - x161;
-    let x163 = x8 - x112;
-    let x164 = x8 - x112 + x161;
-    let x165 = x71 * pr7;
-    let x166 = x70 * pr2;
+    let x162 = x51 - x116 + u5 * (x24 - x62) + x161;
+    let x163 = x8 - x118;
+    let x164 = x8 - x118 + x161;
+    let x165 = x78 * pr7;
+    let x166 = x77 * pr2;
     let x167 = x165 - x166;
     let x168 = d4 * pr22 - l5 * pr14 + l6 * pr22 + x165 - x166;
-    let x169 = x110 + x137;
-    let x170 = x110 + x127 + x137 + u5 * (x23 + x53);
-    let x171 = x29 + x113;
-    let x172 = x29 + x113 + x127;
+    let x169 = x52 + x117;
+    let x170 = x52 + x117 + x134 + u5 * (x23 + x61);
+    let x171 = x29 + x120;
+    let x172 = x29 + x120 + x134;
     let pr8 = u3 * mg_lean;
     let x173 = x168 * pr8;
     let pr4 = u3 * mc;
@@ -7184,10 +7188,10 @@ pub fn upright_jacobians(
     let x174 = pr4 * pr21;
     let pr0 = u3 * me;
     let x175 = x170 * pr0;
-    let pr12 = u3 * x133;
+    let pr12 = u3 * x45;
     let x176 = x172 * pr12;
-    let x177 = u3.powi(2i32) * x14 + x135;
-    let x178 = x31 + x55 + x131;
+    let x177 = x50 + u3.powi(2i32) * x14;
+    let x178 = x31 + x43 + x49;
     let pr35 = u5 * x150;
     let x179 = pr35;
     let x180 = x179 + u3.powi(2i32) * x178;
@@ -7197,23 +7201,23 @@ pub fn upright_jacobians(
     let x184 = x4 * x181;
     let x185 = x33 + x184;
     let x186 = x1 * x185 + x0 * x183;
-    let x187 = x59 + x72 + x73 + x74 + mg_lean * x186;
+    let x187 = x66 + x79 + x80 + x81 + mg_lean * x186;
     let pr23 = u5 * x160;
     let x188 = pr23;
-    let x189 = x188 - u3.powi(2i32) * (x3 + x24 - x54 - x66);
+    let x189 = u3.powi(2i32) * (x3 + x24 - x62 - x73) + x188;
     let x190 = u5 * x163;
-    let x191 = x190 + u3.powi(2i32) * x67;
+    let x191 = x190 + u3.powi(2i32) * x74;
     let x192 = u5d * x187;
     let x193 = x0 * x185;
     let x194 = x1 * x183;
     let x195 = x193 - x194;
-    let x196 = x75 + x76 + x77 + x78 + mg_lean * x195;
+    let x196 = x82 + x83 + x84 + x85 + mg_lean * x195;
     let pr64 = u3.powi(2i32) * x11;
     let pr71 = u5.powi(2i32) * x11;
     let x197 = pr64 + pr71;
-    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x53 + x68);
+    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x61 + x75);
     let pr70 = u5 * x171;
-    let pr66 = u3.powi(2i32) * x69;
+    let pr66 = u3.powi(2i32) * x76;
     let x199 = pr70 + pr66;
     let pr33 = u3.powi(2i32) * x152;
     let pr69 = u5 * x167;
@@ -7221,38 +7225,38 @@ pub fn upright_jacobians(
     let x201 = u3.powi(2i32) * x155;
     let x202 = x190 - x201;
     let x203 = u3.powi(2i32) * x156;
-    let x204 = rr - x3 - x24 + x54 + x66;
-    let x205 = x75 + x76 + x67 * x133 + mg_lean * x178;
+    let x204 = rr - x3 - x24 + x62 + x73;
+    let x205 = x82 + x83 + x45 * x74 + mg_lean * x178;
     let x206 = x155 * x199 - x155 * pr66 + x163 * pr15;
-    let x207 = u3 * (x35 - x45);
+    let x207 = u3 * (x35 - x46);
     let pr17 = u3 * x0;
     let x208 = u3 * (ic22 * pr17 + x207);
-    let x209 = u3 * (x36 - x44);
+    let x209 = u3 * (x36 - x47);
     let x210 = id11 - id22;
     let pr13 = u3.powi(2i32) * x0;
     let x211 = x210 * pr13;
     let pr32 = u3.powi(2i32) * x1;
     let x212 = x210 * pr32;
-    let x213 = u3 * x84;
-    let x214 = u3 * x85;
+    let x213 = u3 * x91;
+    let x214 = u3 * x92;
     let x215 = if11 - if22;
     let x216 = x215 * pr32;
     let x217 = ig11_gyro - ig22_gyro;
     let x218 = x217 * pr32;
-    let x219 = x18.powi(2i32) - 1.0 + x21.powi(2i32);
-    let x220 = u3 * x88;
-    let pr58 = u3 * x92;
+    let x219 = x21.powi(2i32) - 1.0 + x18.powi(2i32);
+    let x220 = u3 * x95;
+    let pr58 = u3 * x99;
     let x221 = x219 * pr58;
-    let x222 = x124 - x220 - x221;
-    let x223 = u3 * x86;
-    let pr59 = u3 * x95;
-    let x224 = x125 - x223 + x219 * pr59;
-    let x225 = x64.powi(2i32);
-    let x226 = x62 * x154;
-    let x227 = x69.powi(2i32);
-    let x228 = x67 * x155;
+    let x222 = x131 - x220 - x221;
+    let x223 = u3 * x93;
+    let pr59 = u3 * x102;
+    let x224 = x132 - x223 + x219 * pr59;
+    let x225 = x71.powi(2i32);
+    let x226 = x69 * x154;
+    let x227 = x76.powi(2i32);
+    let x228 = x74 * x155;
     let x229 = x227 - x228;
-    let x230 = ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + mc * (x22 - x89)
+    let x230 = ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + mc * (x22 - x96)
         + me * (x225 - x226) + mf * x229 + mg_gyro * x229
         - mg_lean * (x156 * x195 - x152 * x186);
     let pr5 = u3 * x1;
@@ -7263,10 +7267,10 @@ pub fn upright_jacobians(
     let x235 = u3 * x234;
     let x236 = x215 * pr13;
     let x237 = x217 * pr13;
-    let x238 = rf - rr + x3 - x66;
+    let x238 = rf - rr + x3 - x73;
     let x239 = x209 + x213;
     let x240 = x207 + x214;
-    let x241 = x118 - x119;
+    let x241 = x125 - x126;
     let x242 = ic11 + ic22;
     let x243 = x0 * x242;
     let x244 = u3 * (x36 + x37);
@@ -7275,152 +7279,152 @@ pub fn upright_jacobians(
     let x247 = x1 * x246;
     let x248 = u3 * (x34 + x35);
     let x249 = x0 * x246;
-    let x250 = u3 * (x39 + x46);
+    let x250 = u3 * (x39 + x54);
     let x251 = ie11 + ie22;
     let x252 = x1 * x251;
-    let x253 = u3 * x90;
+    let x253 = u3 * x97;
     let x254 = ie22 + ie33;
     let x255 = x0 * x254;
     let pr54 = u3 * x4;
-    let x256 = x115 * pr54;
+    let x256 = x122 * pr54;
     let pr55 = u3 * x5;
-    let x257 = x117 * pr55;
-    let x258 = u5 * pr6 + u5 * (x82 - x256 - x257);
-    let x259 = x115 * pr55;
-    let x260 = x117 * pr54;
-    let x261 = u5 * pr9 + u5 * (x81 - x259 + x260);
-    let x262 = u5 * (x125 + pr59);
+    let x257 = x124 * pr55;
+    let x258 = u5 * pr6 + u5 * (x89 - x256 - x257);
+    let x259 = x122 * pr55;
+    let x260 = x124 * pr54;
+    let x261 = u5 * pr9 + u5 * (x88 - x259 + x260);
+    let x262 = u5 * (x132 + pr59);
     let x263 = ig31 * x258;
     let x264 = ig11_lean * x261;
     let x265 = x262 + x263 + x264;
-    let x266 = x263 - ig33 * x261 - u5 * (x125 - x223);
+    let x266 = x263 - ig33 * x261 - u5 * (x132 - x223);
     let x267 = ig31 * x261;
-    let x268 = u5 * (x124 - pr58) + ig33 * x258 + x267;
-    let x269 = x46 - x101 + x1 * x134 - x67 * pr3;
+    let x268 = u5 * (x131 - pr58) + ig33 * x258 + x267;
+    let x269 = x1 * x48 + x54 - x108 - x74 * pr3;
     let pr1 = l6 * mg_lean;
-    let x270 = x40 - x49 + x178 * pr1;
+    let x270 = x40 - x57 + x178 * pr1;
     let pr20 = u3 * x172;
-    let x271 = x69 * pr20 - x164 * pr57;
+    let x271 = x76 * pr20 - x164 * pr57;
     let x272 = x0 * x251;
     let x273 = x1 * x254;
-    let x274 = x267 - u5 * (x124 - x220) - ig11_lean * x258;
-    let x275 = 2.0 * x36 + x37 + x39 - x44 + 2.0 * x46 - x83;
+    let x274 = x267 - u5 * (x131 - x220) - ig11_lean * x258;
+    let x275 = 2.0 * x36 + x37 + x39 - x47 + 2.0 * x54 - x90;
     let x276 = x0 * x275;
-    let x277 = x34 + 2.0 * x35 + 2.0 * x38 - x45 - x47 + x50;
+    let x277 = x34 + 2.0 * x35 + 2.0 * x38 - x46 - x55 + x58;
     let x278 = x1 * x277;
     let x279 = x227 + x228;
-    let x280 = x21 * x86 - x99 + x18 * x88 + x100 + mc * (x22 + x89) - x0 * x277
+    let x280 = x21 * x93 - x106 + x18 * x95 + x107 + mc * (x22 + x96) - x0 * x277
         - x1 * x275 + me * (x225 + x226) + mf * x279 + mg_gyro * x279
         + mg_lean * (x156 * x178 + x152.powi(2i32));
     let x281 = u5 * (x207 + u3 * (x35 + x243)) + u5 * (x248 + u3 * (x35 - x249))
         + u5 * (x253 + u3 * (x38 - x255)) + u5 * (x214 + u3 * (x38 + x272));
     let x282 = u5 * (x244 + u3 * (x36 - x245)) + u5 * (x209 + u3 * (x36 + x247))
-        + u5 * (x250 + u3 * (x46 - x252)) + u5 * (x213 + u3 * (x46 + x273));
-    let x283 = x77 + x78;
-    let x284 = x46 - x101 - x1 * x138 - d3 * x283;
+        + u5 * (x250 + u3 * (x54 - x252)) + u5 * (x213 + u3 * (x54 + x273));
+    let x283 = x84 + x85;
+    let x284 = x54 - x108 - x1 * x138 - d3 * x283;
     let x285 = ie11 - ie22;
     let x286 = u5 * if11;
     let x287 = u5 * ig11_gyro;
     let pr77 = x1 * pr13;
-    let x288 = x43 - u5.powi(2i32) * ie31 + x232 * pr5 - x215 * pr77 - x217 * pr77
-        + u3 * (x84 * pr17 - x85 * pr5);
+    let x288 = x53 - u5.powi(2i32) * ie31 + x232 * pr5 - x215 * pr77 - x217 * pr77
+        + u3 * (x91 * pr17 - x92 * pr5);
     let pr63 = u3.powi(2i32) * x1.powi(2i32);
-    let x289 = x234 * pr5 + u5.powi(2i32) * x285 - u5 * (x121 - x286) - x215 * pr63
-        - u5 * (x122 - x287) - x217 * pr63;
-    let x290 = u5.powi(2i32) * ig31 - u3 * (x118 - pr6 * pr80);
-    let x291 = x88 * pr6;
+    let x289 = x234 * pr5 + u5.powi(2i32) * x285 - u5 * (x128 - x286) - x215 * pr63
+        - u5 * (x129 - x287) - x217 * pr63;
+    let x290 = u5.powi(2i32) * ig31 - u3 * (x125 - pr6 * pr80);
+    let x291 = x95 * pr6;
     let x292 = u3 * (x291 - u3 * ig22_lean * x18.powi(2i32));
     let x293 = u5.powi(2i32) * x139;
     let x294 = x292 + x293;
     let x295 = x195 * pr1;
-    let x296 = x49 + x87 - x103 - x295;
+    let x296 = x57 + x94 - x110 - x295;
     let x297 = x157 + x158;
-    let x298 = x73 + x74;
+    let x298 = x80 + x81;
     let x299 = d3 * x298;
-    let x300 = x38 - x104 - x0 * x134 - x299;
-    let x301 = x41 + x48 - x152 * pr1;
+    let x300 = x38 - x0 * x48 - x111 - x299;
+    let x301 = x41 + x56 - x152 * pr1;
     let pr61 = u3 * x162;
-    let x302 = x64 * pr61;
-    let x303 = u3 * x69 * x164;
+    let x302 = x71 * pr61;
+    let x303 = u3 * x76 * x164;
     let x304 = x155 * pr20 - x303;
-    let x305 = x38 - x104 - x299 + x0 * x138;
+    let x305 = x38 - x111 - x299 + x0 * x138;
     let x306 = g * x140;
-    let x307 = x41 - x94 + x106 - x186 * pr1;
-    let x308 = x69 * x199 - x171 * pr15 - x67 * x191 + x163 * pr34;
-    let x309 = x86 * pr9;
+    let x307 = x41 - x101 + x113 - x186 * pr1;
+    let x308 = x76 * x199 - x171 * pr15 - x74 * x191 + x163 * pr34;
+    let x309 = x93 * pr9;
     let pr75 = x0 * x26;
-    let x310 = ie31 - me * (x62 * pr75 + x1 * x26 * x64) - (x0 * x67 + x1 * x69) * pr3;
-    let x311 = x0 * x80 - x0 * (u8 + u9);
-    let x312 = x121 + x122;
-    let x313 = u3 * if22 * (x0 * x79 - u8 * x0);
+    let x310 = ie31 - me * (x69 * pr75 + x1 * x26 * x71) - (x0 * x74 + x1 * x76) * pr3;
+    let x311 = x0 * x87 - x0 * (u8 + u9);
+    let x312 = x128 + x129;
+    let x313 = u3 * if22 * (x0 * x86 - u8 * x0);
     let pr28 = u3 * ig22_gyro;
     let x314 = x311 * pr28;
     let x315 = ig31 - (x21 * x195 + x18 * x186) * pr1;
-    let x316 = x41 - x94 + x106;
+    let x316 = x41 - x101 + x113;
     let x317 = (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr5;
-    let x318 = 2.0 * x30 - 2.0 * x58 - 2.0 * x132;
-    let x319 = x2 + x23 + x28 + x53 + x63 + x68;
-    let x320 = 2.0 * x2 + 2.0 * x68;
-    let x321 = 2.0 * rr - 2.0 * x31 - 2.0 * x55 - 2.0 * x131;
-    let x322 = 2.0 * rr - x3 - x24 - x27 + x54 + x61 + x66;
-    let x323 = 2.0 * rr - 2.0 * x3 + 2.0 * x66;
-    let x324 = 2.0 * x110 + x144 * pr2;
-    let x325 = x113 + u5 * (2.0 * x2 + x68);
-    let x326 = x6 - 2.0 * x32 + x57 + x182;
-    let x327 = x7 + 2.0 * x33 + x56 + x184;
+    let x318 = 2.0 * x30 - 2.0 * x44 - 2.0 * x65;
+    let x319 = x2 + x23 + x28 + x61 + x70 + x75;
+    let x320 = 2.0 * x2 + 2.0 * x75;
+    let x321 = 2.0 * rr - 2.0 * x31 - 2.0 * x43 - 2.0 * x49;
+    let x322 = 2.0 * rr - x3 - x24 - x27 + x62 + x68 + x73;
+    let x323 = 2.0 * rr - 2.0 * x3 + 2.0 * x73;
+    let x324 = 2.0 * x117 + x144 * pr2;
+    let x325 = x120 + u5 * (2.0 * x2 + x75);
+    let x326 = x6 - 2.0 * x32 + x64 + x182;
+    let x327 = x7 + 2.0 * x33 + x63 + x184;
     let x328 = x326 * pr7 - x327 * pr2;
     let pr10 = u5 * mc;
     let pr49 = x142 * pr10;
     let x329 = pr49;
     let x330 = mf * x325;
     let x331 = mg_gyro * x325;
-    let x332 = x109 - x136 - u5 * x62;
-    let x333 = x112 - u5 * (2.0 * x3 - x66);
-    let pr68 = u5 * x64;
-    let x334 = x110 + x137 + pr68;
-    let x335 = x31 + x55 + x131 + x193 - x194;
-    let x336 = x3 + x24 + x27 - x54 - x61 - x66;
-    let x337 = 2.0 * x3 - 2.0 * x66;
-    let x338 = u5 * (2.0 * x46 - x83 + x273);
+    let x332 = x51 - x116 + u5 * x69;
+    let x333 = x118 - u5 * (2.0 * x3 - x73);
+    let pr68 = u5 * x71;
+    let x334 = x52 + x117 + pr68;
+    let x335 = x31 + x43 + x49 + x193 - x194;
+    let x336 = x3 + x24 + x27 - x62 - x68 - x73;
+    let x337 = 2.0 * x3 - 2.0 * x73;
+    let x338 = u5 * (2.0 * x54 - x90 + x273);
     let x339 = x16 + x17 + x4 * x146 + x5 * x147;
     let x340 = x19 - x20 - x4 * x147 + x5 * x146;
-    let x341 = x49 + x87 - x103;
+    let x341 = x57 + x94 - x110;
     let pr36 = u5 * x339;
     let x342 = ig11_lean * pr36;
     let pr37 = u5 * x340;
     let x343 = ig31 * pr37;
     let x344 = u5 * x341;
     let x345 = x342 - x343 - x344;
-    let x346 = x41 + x48 - x106;
+    let x346 = x41 + x56 - x113;
     let x347 = ig31 * pr36;
     let x348 = u5 * x346 + x347 - ig33 * pr37;
-    let x349 = u5 * (2.0 * x36 - x44 + x247) + x338;
-    let x350 = u5 * (2.0 * x38 - x47 + x272) + u5 * (2.0 * x35 - x45 + x243);
+    let x349 = u5 * (2.0 * x36 - x47 + x247) + x338;
+    let x350 = u5 * (2.0 * x38 - x55 + x272) + u5 * (2.0 * x35 - x46 + x243);
     let x351 = u5 * x316;
     let x352 = ig11_lean * pr37;
     let x353 = x347 + x351 + x352;
-    let x354 = x343 + ig33 * pr36 - u5 * (x40 - x49 - x103);
-    let x355 = u5 * (2.0 * x38 + x50 - x255);
+    let x354 = x343 + ig33 * pr36 - u5 * (x40 - x57 - x110);
+    let x355 = u5 * (2.0 * x38 + x58 - x255);
     let x356 = u5 * (x34 + 2.0 * x35 - x249) + x355;
-    let x357 = u5 * (2.0 * x36 + x37 - x245) + u5 * (x39 + 2.0 * x46 - x252);
-    let x358 = 2.0 * x82 - x256 - x257;
-    let x359 = 2.0 * x81 - x259 + x260;
-    let x360 = u3 * x346 + ig31 * x358 - ig33 * x359;
+    let x357 = u5 * (2.0 * x36 + x37 - x245) + u5 * (x39 + 2.0 * x54 - x252);
+    let x358 = 2.0 * x88 - x259 + x260;
+    let x359 = 2.0 * x89 - x256 - x257;
+    let x360 = u3 * x346 - ig33 * x358 + ig31 * x359;
     let x361 = u3 * x341;
-    let x362 = ig11_lean * x358;
-    let x363 = ig31 * x359;
-    let x364 = x361 - x362 + x363;
+    let x362 = ig31 * x358;
+    let x363 = ig11_lean * x359;
+    let x364 = x361 + x362 - x363;
     let x365 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x46 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x54 - x1 * (ie11 - ie22 - ie33));
     let x366 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
-    let x367 = x121 + x122 - 2.0 * x286 - 2.0 * x287 - u5 * (ie11 - ie22 + ie33);
+    let x367 = x128 + x129 - 2.0 * x286 - 2.0 * x287 - u5 * (ie11 - ie22 + ie33);
     let x368 = ig11_lean - ig22_lean + ig33;
-    let x369 = x67 * x325 + x69 * x333;
+    let x369 = x74 * x325 + x76 * x333;
     let x370 = x1 * (ie11 - ie22 - ie33 - if22 - ig22_gyro);
     let x371 = u3 * x238;
     let x372 = u3 * pr15;
-    let x373 = u5d * x69 + x190;
+    let x373 = u5d * x76 + x190;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -7627,10 +7631,10 @@ pub fn upright_jacobians(
     let pr82 = u7d * x140;
     let pr26 = x14 * pr4;
     r_q[2usize] = lam_3 + lam_5 + mg_lean * (l6 * u10d - pr18) - u3d * x153 - u4d * x159
-        - pr82 - 2.0 * (u5 * pr26) + x162 * pr0 - x164 * pr12;
+        - pr82 - 2.0 * (u5 * pr26) - x162 * pr0 - x164 * pr12;
     r_q[3usize] = x173 - u3d * x159 - 2.0 * x174 - x175 - x176;
-    r_q[4usize] = -(mg_lean * x180 + x192 - me * x189 + mf * x191 + mg_gyro * x191
-        + mc * x177);
+    r_q[4usize] = -(mg_lean * x180 + x192 + mf * x191 + mg_gyro * x191 + mc * x177
+        + me * x189);
     r_q[5usize] = 0.0;
     r_q[6usize] = -(u3d * x140 + x0 * pr82);
     r_q[7usize] = 0.0;
@@ -7642,8 +7646,8 @@ pub fn upright_jacobians(
         + mg_gyro * x199 + mg_lean * x200);
     let pr67 = u3.powi(2i32) * x204;
     r_q[13usize] = -(u3.powi(2i32) * pr38 - x192 - mf * x202 - mg_gyro * x202
-        - mg_lean * (x179 - x203) + me * (x188 + pr67)
-        - mc * (x135 - u3.powi(2i32) * x15));
+        - mg_lean * (x179 - x203) - mc * (x50 - u3.powi(2i32) * x15)
+        - me * (x188 - pr67));
     r_q[14usize] = x173 - 2.0 * x174 - x175 - x176 + u3d * x205 + u4d * x153;
     r_q[15usize] = 0.0;
     let pr27 = x26 * pr0;
@@ -7656,11 +7660,11 @@ pub fn upright_jacobians(
     r_q[22usize] = -(u1d * x153);
     let pr46 = u8d * x42;
     let pr81 = u1d * x159;
-    r_q[23usize] = id22 * u6d + pr46 + x43
+    r_q[23usize] = id22 * u6d + pr46 + x53
         + x0 * (x212 + x216 + x218 - x231 - x235 + u3 * x239)
         + x1 * (x208 - x211 + x233 - x236 - x237 - u3 * x240) + u3 * x241
         + mc * (x15 * x197 - x15 * pr64 + x14 * pr71)
-        + me * (x154 * x198 - x64 * pr23 - x64 * pr67) + mf * x206 + mg_gyro * x206
+        + me * (x154 * x198 - x71 * pr67 + x71 * pr23) + mf * x206 + mg_gyro * x206
         + mg_lean * (x156 * x200 + x152 * pr35 - x156 * pr33) - x222 * pr9 + u5d * x230
         - pr81 - lam_4 * x238 + x224 * pr6;
     let pr29 = u3 * x170;
@@ -7668,17 +7672,17 @@ pub fn upright_jacobians(
     r_q[24usize] = x0 * x281 + x1 * x282
         + (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 - x21 * x265
         - x21 * x266 - x18 * x268 + u2d * x205 - u7d * x269 - u10d * x270
-        - me * (x64 * pr29 + x62 * pr61) - mf * x271 - mg_gyro * x271
+        - me * (x71 * pr29 - x69 * pr61) - mf * x271 - mg_gyro * x271
         + mg_lean * (x152 * pr19 + x178 * pr18)
         - u3d
-            * (x91 + x93 + x96 - 2.0 * x97 - x98 + x276 - 2.0 * (x178 * pr16)
-                - 2.0 * (x62 * pr11) - x67 * (2.0 * x73 + 2.0 * x74) - x278)
-        - lam_5 * x67 - x18 * x274 + u4d * x280;
+            * (x98 + x100 + x103 - 2.0 * x104 - x105 + x276 - 2.0 * (x178 * pr16)
+                - 2.0 * (x69 * pr11) - x74 * (2.0 * x80 + 2.0 * x81) - x278)
+        - lam_5 * x74 - x18 * x274 + u4d * x280;
     r_q[25usize] = 0.0;
-    let pr85 = lam_4 * x102;
+    let pr85 = lam_4 * x109;
     let pr65 = u3.powi(2i32) * x26;
     let pr44 = u1d * x140;
-    r_q[26usize] = pr85 + x1 * x288 + pr3 * pr70 + me * (x26 * x198 - x64 * pr65) - pr44
+    r_q[26usize] = pr85 + x1 * x288 + pr3 * pr70 + me * (x26 * x198 - x71 * pr65) - pr44
         + x1 * pr46 + u5d * x284 - x0 * x289;
     r_q[27usize] = 0.0;
     r_q[28usize] = 0.0;
@@ -7693,17 +7697,17 @@ pub fn upright_jacobians(
             + x15.powi(2i32) * pr4 + x156.powi(2i32) * pr8) + g * x159
         + x0 * (x208 - x211 + x233 - x236 - x237) + x222 * pr6 - lam_1 * x238
         + x224 * pr9 - x1 * (x212 + x216 + x218 - x231 - x235));
-    r_q[34usize] = -(x107 + x0 * x282 + x18 * x265 - u2d * x153
+    r_q[34usize] = -(x114 + x0 * x282 + x18 * x265 - u2d * x153
         - u4d
-            * (2.0 * (x15 * pr39) + x91 + x93 + x96 - x98 + x276 - x278
+            * (2.0 * (x15 * pr39) + x98 + x100 + x103 - x105 + x276 - x278
                 + 2.0 * (x154 * pr11) + 2.0 * (x155 * pr41) + 2.0 * (x155 * pr42)
                 + 2.0 * (x156 * pr16)) + u7d * x300 - u10d * x301
-        + me * (x154 * pr29 + x302) + mf * x304 + mg_gyro * x304
+        + me * (x154 * pr29 - x302) + mf * x304 + mg_gyro * x304
         - mg_lean * (x156 * pr19 + x152 * pr18) + x18 * x266 - x21 * x268 - x21 * x274
         - u3d * x280 - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x281);
     r_q[35usize] = 0.0;
-    r_q[36usize] = -(x105 + x0 * x288 + x306 + x1 * x289 + (x190 + x201) * pr3
-        + me * (x154 * pr65 - x26 * pr23) - u5d * x305 + x0 * pr46);
+    r_q[36usize] = -(x112 + x0 * x288 + x306 + x1 * x289 + (x190 + x201) * pr3
+        + me * (x154 * pr65 + x26 * pr23) - u5d * x305 + x0 * pr46);
     r_q[37usize] = 0.0;
     r_q[38usize] = 0.0;
     r_q[39usize] = mg_lean * (l6 * (x179 + x203) + g * l6) + x18 * x294 - x241 * pr9
@@ -7711,19 +7715,19 @@ pub fn upright_jacobians(
     r_q[40usize] = 0.0;
     r_q[41usize] = 0.0;
     r_q[42usize] = u2d * x196;
-    r_q[43usize] = -(x107 - x133 * (x303 - x67 * pr20)
+    r_q[43usize] = -(x114 - x45 * (x303 - x74 * pr20)
         - mg_lean * (x195 * pr19 + x186 * pr18) - u2d * x187 - u3d * x230
-        + me * (x302 + x62 * pr29));
-    r_q[44usize] = lam_4 * x69
+        - me * (x302 - x69 * pr29));
+    r_q[44usize] = lam_4 * x76
         - u3
-            * (x92 * pr6 - x95 * pr9 - x291 + x0 * (x207 + x214 + x248 + x253)
+            * (x99 * pr6 - x102 * pr9 - x291 + x0 * (x207 + x214 + x248 + x253)
                 + x1 * (x209 + x213 + x244 + x250) - x309)
         + mc
             * (x11 * x197 - u5.powi(2i32) * x11.powi(2i32) - x14 * x177
                 + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x62 * x189 + x64 * x198 - x62 * pr23 - x169 * pr68) + mf * x308
+        + me * (x71 * x198 - x169 * pr68 - x69 * x189 + x69 * pr23) + mf * x308
         + mg_gyro * x308 - u1d * x187
-        + mg_lean * (x195 * pr35 - x180 * x195 + x186 * pr33) + lam_1 * x67 + g * x196;
+        + mg_lean * (x195 * pr35 - x180 * x195 + x186 * pr33) + lam_1 * x74 + g * x196;
     r_q[45usize] = 0.0;
     r_q[46usize] = -(x312 * pr17 - u4d * x305 - u7d * x310 - x313 - x314 - u3d * x284);
     r_q[47usize] = 0.0;
@@ -7744,15 +7748,15 @@ pub fn upright_jacobians(
     r_q[60usize] = 0.0;
     r_q[61usize] = 0.0;
     r_q[62usize] = -pr44;
-    r_q[63usize] = -(x105 + x306 + u3 * (x213 + x317 + pr3 * pr60 + x204 * pr27));
-    r_q[64usize] = x108 + u3 * (ie31 * pr2 - x0 * (x121 + x122 + u5 * x254)) + x90 * pr52
+    r_q[63usize] = -(x112 + x306 + u3 * (x213 + x317 + pr3 * pr60 + x204 * pr27));
+    r_q[64usize] = x115 + u3 * (ie31 * pr2 - x0 * (x128 + x129 + u5 * x254)) + x97 * pr52
         - x170 * pr27 - u3d * x269 - u4d * x300 - pr3 * pr20;
     r_q[65usize] = 0.0;
     r_q[66usize] = -(x1 * (x306 + u3 * (x213 + x317))
         + (u3.powi(2i32) * d3 - x0 * x199 + x163 * pr2) * pr3
-        - me * (x198 * pr75 - u3.powi(2i32) * x26.powi(2i32) + x26 * x160 * pr2)
+        - me * (x198 * pr75 - u3.powi(2i32) * x26.powi(2i32) - x26 * x160 * pr2)
         - u5d * x310 - x0 * pr85 + x0 * pr44 + x1 * pr84
-        - u5 * (x121 + x122 - u5 * x285 - x286 - x287));
+        - u5 * (x128 + x129 - u5 * x285 - x286 - x287));
     r_q[67usize] = 0.0;
     r_q[68usize] = 0.0;
     r_q[69usize] = 0.0;
@@ -7764,7 +7768,7 @@ pub fn upright_jacobians(
     r_q[75usize] = 0.0;
     let pr74 = x0 * u4d;
     let pr76 = x1 * u3d;
-    r_q[76usize] = -(x108 - x313 - x314 + x42 * pr74 - x42 * pr76);
+    r_q[76usize] = -(x115 - x313 - x314 + x42 * pr74 - x42 * pr76);
     r_q[77usize] = 0.0;
     r_q[78usize] = 0.0;
     r_q[79usize] = 0.0;
@@ -7782,7 +7786,7 @@ pub fn upright_jacobians(
     r_q[91usize] = 0.0;
     r_q[92usize] = u1d * pr1;
     let pr31 = u3 * pr1;
-    r_q[93usize] = g * pr1 - u3 * (x124 - x220 - x221 - x156 * pr31);
+    r_q[93usize] = g * pr1 - u3 * (x131 - x220 - x221 - x156 * pr31);
     r_q[94usize] = -(x262 + x263 + x264 + u3d * x270 - u4d * x301 + pr1 * pr19);
     r_q[95usize] = 0.0;
     r_q[96usize] = 0.0;
@@ -7806,7 +7810,7 @@ pub fn upright_jacobians(
     r_u[10usize] = 0.0;
     r_u[11usize] = 0.0;
     let pr48 = x141 * pr10;
-    r_u[12usize] = pr48 + mg_lean * x151 - me * x332 - x133 * x333;
+    r_u[12usize] = pr48 + me * x332 + mg_lean * x151 - x45 * x333;
     r_u[13usize] = x329 + x330 + x331 - mg_lean * x168 + me * x334;
     let pr50 = x335 * pr8;
     let pr51 = x336 * pr0;
@@ -7818,13 +7822,13 @@ pub fn upright_jacobians(
     r_u[19usize] = 0.0;
     r_u[20usize] = 0.0;
     r_u[21usize] = 0.0;
-    r_u[22usize] = x1 * x350 + x11 * pr48 + x151 * pr16 - x21 * x345 - x18 * x348
-        - x332 * pr11 - x298 * x333 - x0 * x349;
-    r_u[23usize] = x121 + x122 + x123 + x11 * pr49 + x334 * pr11 + x325 * pr41
+    r_u[22usize] = x1 * x350 + x11 * pr48 + x332 * pr11 + x151 * pr16 - x21 * x345
+        - x18 * x348 - x298 * x333 - x0 * x349;
+    r_u[23usize] = x128 + x129 + x130 + x11 * pr49 + x334 * pr11 + x325 * pr41
         + x325 * pr42 + x21 * x353 + x18 * x354 - x168 * pr16 - x1 * x357 - x0 * x356;
     let pr30 = u3 * x337;
     r_u[24usize] = 2.0 * (x11 * pr26) - x0 * x365 - x18 * x360 + x152 * pr50 + x21 * x364
-        + x64 * pr51 + x298 * pr30 + x1 * x366;
+        + x71 * pr51 + x298 * pr30 + x1 * x366;
     r_u[25usize] = 0.0;
     r_u[26usize] = x1 * x367;
     r_u[27usize] = 0.0;
@@ -7832,8 +7836,8 @@ pub fn upright_jacobians(
     r_u[29usize] = -(x368 * pr14);
     r_u[30usize] = 0.0;
     r_u[31usize] = 0.0;
-    r_u[32usize] = -(x121 + x122 + x123 + x0 * x350 + x1 * x349 + x297 * x333
-        - x21 * x348 - x15 * pr48 - x151 * pr43 + x18 * x345 + x332 * pr40);
+    r_u[32usize] = -(x128 + x129 + x130 + x0 * x350 + x1 * x349 + x297 * x333
+        - x21 * x348 - x15 * pr48 - x332 * pr40 - x151 * pr43 + x18 * x345);
     r_u[33usize] = x15 * pr49 + x0 * x357 - x168 * pr43 + x18 * x353 + x334 * pr40
         + x325 * pr73 + x325 * pr78 - x21 * x354 - x1 * x356;
     r_u[34usize] = x297 * pr30 + x156 * pr50 + x18 * x364 + x21 * x360 + x154 * pr51
@@ -7847,27 +7851,27 @@ pub fn upright_jacobians(
     r_u[39usize] = x368 * pr22;
     r_u[40usize] = 0.0;
     r_u[41usize] = 0.0;
-    let pr47 = x62 * pr0;
+    let pr47 = x69 * pr0;
     let pr86 = x195 * pr8;
     let pr62 = u3 * x283;
-    r_u[42usize] = x118 - x119
+    r_u[42usize] = x125 - x126
         + u3
-            * (x91 - 2.0 * x97 - x98 + x0 * (x36 - x44 + x46 - x83)
-                - x1 * (x35 + x38 - x45 - x47)) + x0 * x239 - x319 * pr47 - x318 * pr86
+            * (x98 - 2.0 * x104 - x105 + x0 * (x36 - x47 + x54 - x90)
+                - x1 * (x35 + x38 - x46 - x55)) + x0 * x239 - x319 * pr47 - x318 * pr86
         - x320 * pr62 - x1 * x240;
     r_u[43usize] = -(x291 + x309
         - u3
-            * (ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + x99 - x100
-                + x0 * (x34 + x35 + x38 + x50) + x1 * (x36 + x37 + x39 + x46))
+            * (ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + x106 - x107
+                + x0 * (x34 + x35 + x38 + x58) + x1 * (x36 + x37 + x39 + x54))
         - x0 * x240 - x1 * x239 + x322 * pr47 + x143 * pr26 + x321 * pr86 + x323 * pr62);
-    r_u[44usize] = -(me * (x62 * x324 + x64 * (2.0 * x109 - x144 * pr7)) + mf * x369
+    r_u[44usize] = -(me * (x69 * x324 + x71 * (2.0 * x116 - x144 * pr7)) + mf * x369
         + mg_gyro * x369 - mg_lean * (x195 * x328 + x186 * (x326 * pr2 + x327 * pr7))
         - mc * (x141 * pr21 - u5 * x14 * x142));
     r_u[45usize] = 0.0;
-    r_u[46usize] = u3 * (2.0 * x46 - d3 * (2.0 * x77 + 2.0 * x78) - x370) - x145 * pr47;
+    r_u[46usize] = u3 * (2.0 * x54 - d3 * (2.0 * x84 + 2.0 * x85) - x370) - x145 * pr47;
     r_u[47usize] = 0.0;
     r_u[48usize] = 0.0;
-    r_u[49usize] = u3 * (x40 - 2.0 * x49 - x87 + x103 + 2.0 * x295);
+    r_u[49usize] = u3 * (x40 - 2.0 * x57 - x94 + x110 + 2.0 * x295);
     r_u[50usize] = 0.0;
     r_u[51usize] = 0.0;
     r_u[52usize] = 0.0;
@@ -7880,9 +7884,9 @@ pub fn upright_jacobians(
     r_u[59usize] = 0.0;
     r_u[60usize] = 0.0;
     r_u[61usize] = 0.0;
-    r_u[62usize] = -(x338 + x333 * pr3 + x1 * x312 + x332 * pr25);
+    r_u[62usize] = -(x338 + x333 * pr3 + x1 * x312 - x332 * pr25);
     r_u[63usize] = x0 * x312 - x355 + x334 * pr25 + d3 * (x330 + x331);
-    r_u[64usize] = -(u3 * (2.0 * x46 - x370) - x336 * pr27 - pr3 * pr30);
+    r_u[64usize] = -(u3 * (2.0 * x54 - x370) - x336 * pr27 - pr3 * pr30);
     r_u[65usize] = 0.0;
     r_u[66usize] = 0.0;
     let pr83 = x42 * pr5;
@@ -7914,7 +7918,7 @@ pub fn upright_jacobians(
     r_u[91usize] = 0.0;
     r_u[92usize] = -(x342 - x343 - x344 + x151 * pr1);
     r_u[93usize] = x347 + x351 + x352 + x168 * pr1;
-    r_u[94usize] = x361 - x362 + x363 - x335 * pr31;
+    r_u[94usize] = x361 + x362 - x363 - x335 * pr31;
     r_u[95usize] = 0.0;
     r_u[96usize] = 0.0;
     r_u[97usize] = 0.0;
@@ -7992,7 +7996,7 @@ pub fn upright_jacobians(
     g_q[19usize] = 0.0;
     g_q[20usize] = 0.0;
     g_q[21usize] = 0.0;
-    g_q[22usize] = x126;
+    g_q[22usize] = x133;
     g_q[23usize] = 0.0;
     g_q[24usize] = 0.0;
     g_q[25usize] = 0.0;
@@ -8006,15 +8010,15 @@ pub fn upright_jacobians(
     g_q[33usize] = x371;
     g_q[34usize] = -pr15;
     g_q[35usize] = 0.0;
-    g_q[36usize] = x128;
+    g_q[36usize] = x135;
     g_q[37usize] = 0.0;
     g_q[38usize] = 0.0;
     g_q[39usize] = 0.0;
     g_q[40usize] = 0.0;
     g_q[41usize] = 0.0;
-    g_q[42usize] = x126;
-    g_q[43usize] = x127;
-    g_q[44usize] = x111;
+    g_q[42usize] = x133;
+    g_q[43usize] = x134;
+    g_q[44usize] = x119;
     g_q[45usize] = 0.0;
     g_q[46usize] = u8 * pr24;
     g_q[47usize] = 0.0;
@@ -8023,17 +8027,17 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr45 = u7d * x102;
+    let pr45 = u7d * x109;
     c_q[3usize] = pr45 - u4d * x238;
-    c_q[4usize] = u5.powi(2i32) * x69 - u5d * x67;
+    c_q[4usize] = u5.powi(2i32) * x76 - u5d * x74;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x102 + x1 * pr45;
+    c_q[6usize] = u4d * x109 + x1 * pr45;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
     c_q[10usize] = 0.0;
     c_q[11usize] = 0.0;
-    c_q[12usize] = x129;
+    c_q[12usize] = x136;
     c_q[13usize] = 0.0;
     c_q[14usize] = 0.0;
     c_q[15usize] = 0.0;
@@ -8043,7 +8047,7 @@ pub fn upright_jacobians(
     c_q[19usize] = 0.0;
     c_q[20usize] = 0.0;
     c_q[21usize] = 0.0;
-    c_q[22usize] = x130;
+    c_q[22usize] = x137;
     c_q[23usize] = 0.0;
     c_q[24usize] = 0.0;
     c_q[25usize] = 0.0;
@@ -8053,19 +8057,19 @@ pub fn upright_jacobians(
     c_q[29usize] = 0.0;
     c_q[30usize] = 0.0;
     c_q[31usize] = 0.0;
-    c_q[32usize] = x129;
+    c_q[32usize] = x136;
     c_q[33usize] = -(x372 - u3d * x238);
     c_q[34usize] = -x373;
     c_q[35usize] = 0.0;
-    c_q[36usize] = -(u3d * x102 - u3 * rf * pr7 + x0 * pr45);
+    c_q[36usize] = -(u3d * x109 - u3 * rf * pr7 + x0 * pr45);
     c_q[37usize] = 0.0;
     c_q[38usize] = 0.0;
     c_q[39usize] = 0.0;
     c_q[40usize] = 0.0;
     c_q[41usize] = 0.0;
-    c_q[42usize] = x130;
+    c_q[42usize] = x137;
     c_q[43usize] = x373;
-    c_q[44usize] = -(u7d * pr24 + x372 - u4d * x69 - u3d * x67);
+    c_q[44usize] = -(u7d * pr24 + x372 - u4d * x76 - u3d * x74);
     c_q[45usize] = 0.0;
     c_q[46usize] = rf * (x0 * u8d - u8 * pr2);
     c_q[47usize] = 0.0;
@@ -8091,9 +8095,9 @@ pub fn upright_jacobians(
     c_u[17usize] = 0.0;
     c_u[18usize] = 0.0;
     c_u[19usize] = 0.0;
-    c_u[20usize] = x120;
+    c_u[20usize] = x127;
     c_u[21usize] = 0.0;
-    c_u[22usize] = x126;
+    c_u[22usize] = x133;
     c_u[23usize] = 0.0;
     c_u[24usize] = 0.0;
     c_u[25usize] = 0.0;
@@ -8107,108 +8111,752 @@ pub fn upright_jacobians(
     c_u[33usize] = x371;
     c_u[34usize] = -x325;
     c_u[35usize] = 0.0;
-    c_u[36usize] = x128;
+    c_u[36usize] = x135;
     c_u[37usize] = 0.0;
     c_u[38usize] = 0.0;
     c_u[39usize] = 0.0;
-    c_u[40usize] = x120;
+    c_u[40usize] = x127;
     c_u[41usize] = 0.0;
     c_u[42usize] = -(u1 - x161);
     c_u[43usize] = x325;
-    c_u[44usize] = x111;
+    c_u[44usize] = x119;
     c_u[45usize] = 0.0;
     c_u[46usize] = -((u5 - u8) * pr24);
     c_u[47usize] = 0.0;
     c_u[48usize] = 0.0;
     c_u[49usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 618 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2775 operations.
 #[inline(never)]
-pub fn constrained_accelerations(
-    m: &[f64; NU * NU],
-    f: &[f64; NU],
-    b: &[f64; NC * NU],
-    bias: &[f64; NC],
+pub fn state_accelerations(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    r: &[f64; NR],
+    p: &[f64; NP],
     acc: &mut [f64; 10usize],
     pivots: &mut [f64; 15usize],
+    b: &mut [f64; 50usize],
 ) {
-    let m_0_0_ = m[0usize];
-    let m_0_2_ = m[2usize];
-    let m_0_3_ = m[3usize];
-    let m_0_4_ = m[4usize];
-    let m_0_6_ = m[6usize];
-    let m_0_9_ = m[9usize];
-    let m_1_1_ = m[11usize];
-    let m_1_2_ = m[12usize];
-    let m_1_3_ = m[13usize];
-    let m_1_4_ = m[14usize];
-    let m_1_6_ = m[16usize];
-    let m_1_9_ = m[19usize];
-    let m_2_2_ = m[22usize];
-    let m_2_3_ = m[23usize];
-    let m_2_4_ = m[24usize];
-    let m_2_5_ = m[25usize];
-    let m_2_6_ = m[26usize];
-    let m_2_7_ = m[27usize];
-    let m_2_8_ = m[28usize];
-    let m_2_9_ = m[29usize];
-    let m_3_3_ = m[33usize];
-    let m_3_4_ = m[34usize];
-    let m_3_6_ = m[36usize];
-    let m_3_7_ = m[37usize];
-    let m_3_8_ = m[38usize];
-    let m_3_9_ = m[39usize];
-    let m_4_4_ = m[44usize];
-    let m_4_5_ = m[45usize];
-    let m_4_6_ = m[46usize];
-    let m_4_7_ = m[47usize];
-    let m_4_8_ = m[48usize];
-    let m_4_9_ = m[49usize];
-    let m_5_5_ = m[55usize];
-    let m_6_6_ = m[66usize];
-    let m_7_7_ = m[77usize];
-    let m_7_8_ = m[78usize];
-    let m_8_8_ = m[88usize];
-    let m_9_9_ = m[99usize];
-    let f_0_ = f[0usize];
-    let f_1_ = f[1usize];
-    let f_2_ = f[2usize];
-    let f_3_ = f[3usize];
-    let f_4_ = f[4usize];
-    let f_5_ = f[5usize];
-    let f_6_ = f[6usize];
-    let f_7_ = f[7usize];
-    let f_8_ = f[8usize];
-    let f_9_ = f[9usize];
-    let b_0_3_ = b[3usize];
-    let b_0_4_ = b[4usize];
-    let b_0_6_ = b[6usize];
-    let b_1_0_ = b[10usize];
-    let b_1_1_ = b[11usize];
-    let b_1_4_ = b[14usize];
-    let b_1_5_ = b[15usize];
-    let b_2_0_ = b[20usize];
-    let b_2_1_ = b[21usize];
-    let b_3_0_ = b[30usize];
-    let b_3_1_ = b[31usize];
-    let b_3_2_ = b[32usize];
-    let b_3_4_ = b[34usize];
-    let b_3_6_ = b[36usize];
-    let b_3_7_ = b[37usize];
-    let b_4_0_ = b[40usize];
-    let b_4_1_ = b[41usize];
-    let b_4_2_ = b[42usize];
-    let b_4_3_ = b[43usize];
-    let b_4_4_ = b[44usize];
-    let b_4_6_ = b[46usize];
-    let b_4_7_ = b[47usize];
-    let b_0_ = bias[0usize];
-    let b_1_ = bias[1usize];
-    let b_2_ = bias[2usize];
-    let b_3_ = bias[3usize];
-    let b_4_ = bias[4usize];
-    let x0 = 1.0 / b_0_4_;
-    let elimination_0 = x0;
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let q3 = q[2usize];
+    let u3 = u[2usize];
+    let q4 = q[3usize];
+    let u4 = u[3usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let q7 = q[6usize];
+    let u7 = u[6usize];
+    let u8 = u[7usize];
+    let t4 = r[0usize];
+    let t6 = r[1usize];
+    let t7 = r[2usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let u9 = u[8usize];
+    let mg_gyro = p[26usize];
+    let ig11_gyro = p[27usize];
+    let ig22_gyro = p[28usize];
+    let t9 = r[3usize];
+    let q10 = q[9usize];
+    let u10 = u[9usize];
+    let d4 = p[29usize];
+    let l5 = p[30usize];
+    let l6 = p[31usize];
+    let lam_ = p[32usize];
+    let mg_lean = p[33usize];
+    let ig11_lean = p[34usize];
+    let ig22_lean = p[35usize];
+    let ig33 = p[36usize];
+    let ig31 = p[37usize];
+    let k9 = p[38usize];
+    let c9 = p[39usize];
+    let t10 = r[4usize];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = -x1;
+    let x3 = q4.cos();
+    let x4 = q4.sin();
+    let x5 = q5.cos();
+    let x6 = q5.sin();
+    let x7 = q7.cos();
+    let x8 = q7.sin();
+    let pr17 = x3 * x8;
+    let pr19 = x4 * x6;
+    let x9 = pr17 + x7 * pr19;
+    let pr74 = x4 * x8;
+    let pr7 = x3 * x7;
+    let x10 = pr74 - x6 * pr7;
+    let x11 = pr7 - x8 * pr19;
+    let pr73 = x4 * x7;
+    let x12 = pr73 + x6 * pr17;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr13 = rr * x4;
+    let x14 = pr13;
+    let x15 = d1 * x5;
+    let x16 = d2 * x6;
+    let x17 = d3 * x9;
+    let x18 = d1 * x6;
+    let x19 = d2 * x5;
+    let pr6 = d3 * x8;
+    let x20 = pr6;
+    let x21 = d3 * x7;
+    let x22 = lam_.cos();
+    let x23 = lam_.sin();
+    let x24 = q10.cos();
+    let x25 = q10.sin();
+    let x26 = u1 * x0;
+    let x27 = u2 * x1;
+    let x28 = u2 * x0;
+    let x29 = u1 * x1;
+    let pr0 = u5 * x5;
+    let x30 = d2 * pr0;
+    let pr57 = u7 * x5;
+    let x31 = pr6 * pr57;
+    let pr39 = rf * x12;
+    let x32 = d1 + x21 + x8 * pr39 * ir0;
+    let x33 = x6 * x32;
+    let x34 = x20 - x7 * pr39 * ir0;
+    let x35 = l1 * x5 + l2 * x6;
+    let x36 = l2 * x5;
+    let x37 = l1 * x6;
+    let x38 = x36 - x37;
+    let x39 = rr - x36 + x37;
+    let x40 = x5 * x22 + x6 * x23;
+    let x41 = x5 * x23 - x6 * x22;
+    let x42 = x35.powi(2i32);
+    let pr61 = rr.powi(2i32) * md;
+    let x43 = pr61;
+    let pr26 = x5 * x7;
+    let x44 = l3 * pr26;
+    let x45 = l4 * x6;
+    let x46 = l3 * x9;
+    let x47 = l4 * x5;
+    let x48 = l3 * x6 * x7;
+    let x49 = u5 * d2;
+    let x50 = d2 + l4;
+    let x51 = d3 + l3;
+    let x52 = x5 * x50;
+    let pr1 = u5 * x6;
+    let x53 = d2 * pr1;
+    let pr37 = u7 * d3;
+    let x54 = x7 * pr37;
+    let x55 = u7 * pr6;
+    let x56 = d1 + x21;
+    let x57 = x6 * x56;
+    let x58 = x19 - x57;
+    let x59 = x5 * x56;
+    let x60 = x16 + x59;
+    let pr25 = x1 * x4;
+    let x61 = x0 * x58 - x60 * pr25;
+    let pr24 = x0 * x4;
+    let x62 = x1 * x58 + x60 * pr24;
+    let x63 = x60.powi(2i32);
+    let x64 = x58.powi(2i32) + x63;
+    let x65 = l5 * x41;
+    let x66 = l5 * x22;
+    let x67 = l5 * x23;
+    let pr31 = l6 * x24;
+    let x68 = d4 * x22 + x67 + x22 * pr31;
+    let x69 = d4 * x23 - x66 + x23 * pr31;
+    let pr15 = u3 * x4;
+    let x70 = pr15;
+    let pr9 = u3 * x3;
+    let x71 = x5 * pr9;
+    let pr16 = u4 * x6;
+    let x72 = pr16;
+    let pr10 = u4 * x5;
+    let x73 = x6 * pr9 - pr10;
+    let x74 = x71 + x72;
+    let x75 = u5 + x70;
+    let x76 = x6 * x73 + x5 * x74;
+    let x77 = u5 * x74;
+    let x78 = u5 * x73;
+    let x79 = ic31 * x74 - ic11 * x73;
+    let x80 = ic33 * x74 - ic31 * x73;
+    let x81 = x75 * x80;
+    let pr64 = ic22 * x75;
+    let x82 = x74 * pr64;
+    let x83 = x74 * x79;
+    let x84 = x73 * x80;
+    let x85 = ic31 * x6;
+    let x86 = ic31 * x5;
+    let x87 = u5 + u6 + x70;
+    let pr65 = id22 * x87;
+    let x88 = x74 * pr65;
+    let pr51 = u3 * x12;
+    let x89 = pr51;
+    let x90 = x8 * pr10;
+    let x91 = u5 * x7;
+    let x92 = u3 * x10 + x7 * pr10 + u5 * x8;
+    let x93 = x89 - x90 + x91;
+    let x94 = u7 + x71 + x72;
+    let x95 = x6 * x94;
+    let x96 = x9 * x92;
+    let x97 = x11 * x93;
+    let pr18 = x4 * x5;
+    let x98 = x94 * pr18;
+    let x99 = x8 * x92;
+    let x100 = x7 * x93;
+    let x101 = x5 * x94;
+    let x102 = x7 * x92;
+    let x103 = x102 - x8 * x93;
+    let x104 = u7 * x92;
+    let x105 = ie11 * x92 + ie31 * x94;
+    let x106 = ie31 * x92 + ie33 * x94;
+    let x107 = x93 * x106;
+    let pr66 = ie22 * x93;
+    let x108 = x94 * pr66;
+    let x109 = x94 * x105;
+    let x110 = x92 * x106;
+    let x111 = x92 * pr66;
+    let x112 = x93 * x105;
+    let x113 = ie11 * x10;
+    let pr29 = x3 * x5;
+    let x114 = ie31 * pr29;
+    let x115 = ie31 * x10;
+    let x116 = ie33 * pr29;
+    let x117 = ie11 * pr26;
+    let x118 = ie31 * x6;
+    let x119 = ie31 * pr26;
+    let x120 = u8 + x89 - x90 + x91;
+    let x121 = x11 * x120;
+    let x122 = x7 * x120;
+    let x123 = x102 - x8 * x120;
+    let pr68 = if22 * x120;
+    let x124 = x94 * pr68;
+    let x125 = x92 * pr68;
+    let pr67 = if22 * x12;
+    let x126 = pr67;
+    let x127 = u8 + u9 + x89 - x90 + x91;
+    let x128 = x11 * x127;
+    let x129 = x7 * x127;
+    let x130 = x102 - x8 * x127;
+    let pr89 = ig22_gyro * x127;
+    let x131 = x94 * pr89;
+    let x132 = x92 * pr89;
+    let pr86 = x12 * ig22_gyro;
+    let x133 = pr86;
+    let x134 = u10 + x41 * pr9 + u4 * x40;
+    let pr70 = x3 * x41;
+    let x135 = ig11_lean * pr70;
+    let x136 = ig11_lean * x40;
+    let x137 = ig31 * x40;
+    let x138 = mc + md + me + mf + mg_gyro + mg_lean;
+    let x139 = if22 + ig22_gyro;
+    let x140 = x17 + x46 + x4 * (rr + x18 - x52);
+    let pr27 = x7 * x51;
+    let x141 = d1 + pr27;
+    let x142 = x6 * x50 + x5 * x141;
+    let x143 = rr + x18 - x19;
+    let x144 = x4 * x143;
+    let x145 = x17 + x144;
+    let x146 = x0 * x145 + x1 * x60;
+    let pr12 = x24 * x40;
+    let x147 = x3 * x25 + x4 * pr12;
+    let pr93 = d4 * x40;
+    let x148 = pr93;
+    let x149 = l6 * x147;
+    let x150 = x4 * (rr - x65 - x148) - x149;
+    let pr5 = x24 * x41;
+    let x151 = l5 * x40 - l6 * pr5 - d4 * x41;
+    let x152 = x6 * x141;
+    let x153 = rr - x52 + x152;
+    let pr4 = x8 * x51;
+    let x154 = x4 * pr4 - x3 * x153;
+    let x155 = rr - x19 + x57;
+    let x156 = x4 * pr6 - x3 * x155;
+    let x157 = rr - x65 - x148 - l6 * pr12;
+    let pr11 = l6 * x25;
+    let x158 = x4 * pr11 + x3 * x157;
+    let pr41 = mc * x39;
+    let pr60 = rr * md;
+    let x159 = pr41 + pr60;
+    let x160 = mf + mg_gyro;
+    let x161 = x52 - x152;
+    let x162 = d4 + pr31;
+    let x163 = x67 + x22 * x162;
+    let x164 = x66 - x23 * x162;
+    let x165 = x5 * x163 - x6 * x164;
+    let x166 = x6 * x163 + x5 * x164;
+    let x167 = pr4 * pr19 - x51 * pr7;
+    let pr42 = x3 * x24;
+    let pr8 = x25 * x40;
+    let x168 = pr42 - x4 * pr8;
+    let x169 = x0 * x60 - x1 * x145;
+    let x170 = x142.powi(2i32);
+    let x171 = x63 + x145.powi(2i32);
+    let x172 = x3 * (x85 - ic33 * x5);
+    let x173 = x86 - ic11 * x6;
+    let x174 = x4 * x25 - x3 * pr12;
+    let x175 = ig31 * x174;
+    let x176 = x135 - x175;
+    let x177 = x4 * x24 + x3 * pr8;
+    let x178 = ig31 * pr70 - ig33 * x174;
+    let x179 = if11 + ig11_gyro;
+    let pr44 = x3 * x60;
+    let pr78 = x4 * x60;
+    let x180 = x155 * pr44 - pr6 * pr78;
+    let x181 = x113 + x114 + if11 * x10 + x10 * ig11_gyro;
+    let x182 = ie22 * x12 + x126 + x133;
+    let x183 = x4 * x60.powi(2i32) - x58 * x145;
+    let x184 = ic22 + id22;
+    let x185 = ie33 + if11 + ig11_gyro;
+    let x186 = d3.powi(2i32) * x8.powi(2i32) + x155.powi(2i32);
+    let x187 = ig31 * pr5;
+    let x188 = ig33 * pr5;
+    let x189 = ie22 + if22 + ig22_gyro;
+    let pr76 = x4 * x38;
+    let x190 = u3 * (x14 - pr76) - 2.0 * (u5 * x38);
+    let x191 = u4.powi(2i32) * x39 + x190 * pr15 - u5.powi(2i32) * x38;
+    let pr22 = u5 * x4;
+    let pr3 = u4 * x3;
+    let x192 = u3
+        * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
+        + u5.powi(2i32) * x35;
+    let x193 = 2.0 * (u4 * u5 * x35) - x190 * pr9;
+    let pr80 = x4 * x191;
+    let x194 = pr80 - x3 * x193;
+    let x195 = u3.powi(2i32) + u4.powi(2i32);
+    let x196 = rr - x19 - x47 + x48 + x57;
+    let x197 = pr37 + u7 * x51;
+    let x198 = u5 * x58;
+    let pr14 = x5 * x8;
+    let pr56 = u7 * l3;
+    let x199 = pr14 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr18 + x144)
+        - x50 * pr0 + x141 * pr1 + x197 * pr14 - x198;
+    let x200 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x201 = u5.powi(2i32) * x141 + u7.powi(2i32) * pr27;
+    let x202 = u4 * (u4 * x196 + 2.0 * (u7 * pr27)) + x6 * x201 + x199 * pr15
+        - x200 * pr0;
+    let x203 = u7 * x6;
+    let x204 = u4 + x203;
+    let x205 = x7 * pr0;
+    let x206 = x205 - x8 * x204;
+    let x207 = x4 * x206;
+    let x208 = u7 + x72;
+    let x209 = x208 * pr7;
+    let x210 = x207 + x209;
+    let x211 = x50 * pr1;
+    let x212 = x141 * pr0;
+    let x213 = x143 * pr3;
+    let x214 = (x15 + x16) * pr22;
+    let x215 = d3 * x210;
+    let pr28 = u4 * x4;
+    let pr58 = u7 * x11;
+    let x216 = u3
+        * (l3 * x210 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x196 * pr3 - pr4 * pr28 + x4 * (x211 + x212) + x213 + x214 + x215
+            + x51 * pr58) + x5 * x201 + x200 * pr1;
+    let x217 = u5 * x60;
+    let pr82 = x6 * x8;
+    let x218 = x199 * pr9 + u7.powi(2i32) * pr4
+        + u4
+            * (pr56 * pr82 + u4 * pr4 - x211 - x212 - u5 * (x44 + x45) - x217
+                + x197 * pr82);
+    let x219 = x4 * x202 + x3 * x218;
+    let x220 = x30 - 2.0 * x31 + x198 - u3 * x145 - x56 * pr1;
+    let x221 = x49 - 2.0 * x55;
+    let pr59 = u7.powi(2i32) * d3;
+    let x222 = x7 * pr59 + u5.powi(2i32) * x56;
+    let x223 = u4 * (2.0 * x54 + u4 * x155) + x6 * x222 - x220 * pr15 - x221 * pr0;
+    let x224 = x56 * pr0;
+    let x225 = x5 * x222 + x221 * pr1
+        - u3
+            * (pr6 * pr28 - x213 - x214 - u3 * x60 - x155 * pr3 - x4 * (x53 + x224)
+                - d3 * (x207 + x209 + pr58));
+    let x226 = u4 + 2.0 * x203;
+    let x227 = u7.powi(2i32) * pr6 - u4 * (x53 + x217 + x224 - x226 * pr6) - x220 * pr9;
+    let x228 = x4 * x223 + x3 * x227;
+    let x229 = x1 * x228 - x0 * x225;
+    let x230 = u10 * pr8;
+    let x231 = u5 * pr5 - x230;
+    let x232 = x69 * pr0;
+    let x233 = x68 * pr1;
+    let x234 = u5 * pr12;
+    let pr2 = x25 * x41;
+    let x235 = u10 * pr2;
+    let pr35 = u5 * x40;
+    let pr36 = u5 * x41;
+    let pr77 = x4 * x41;
+    let pr90 = u10 * l6;
+    let x236 = d4 * pr35 + l6 * (x234 + x235) + l5 * pr36
+        - u3 * (x14 - l5 * pr77 - x149 - x4 * pr93) + x68 * pr0 + x69 * pr1 + pr2 * pr90;
+    let x237 = u10.powi(2i32) * pr11
+        - u4 * (d4 * pr36 - l5 * pr35 + l6 * x231 + x232 - x233 - l6 * (x230 + u4 * x25))
+        + x236 * pr9;
+    let pr91 = u10 * pr11;
+    let x238 = 2.0 * (x22 * pr91) - u5 * x69;
+    let x239 = 2.0 * (x23 * pr91) + u5 * x68;
+    let pr40 = rr * pr3;
+    let pr92 = u10.powi(2i32) * l6;
+    let x240 = u3
+        * (pr40 + pr11 * pr28 - d4 * (x40 * pr3 + x41 * pr22)
+            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u10 * pr42 + x4 * x231 - u4 * x174)
+            + u3 * x151 + x157 * pr3 - x4 * (x232 - x233) - x168 * pr90) + x238 * pr0
+        + x239 * pr1 - pr5 * pr92;
+    let x241 = u4 * (2.0 * (u10 * pr31) - u4 * x157) + x236 * pr15 - x238 * pr1
+        + x239 * pr0 + pr12 * pr92;
+    let x242 = x4 * x241 + x3 * x237;
+    let x243 = x145 * x225 - x223 * pr78 - x227 * pr44;
+    let x244 = x4 * x76;
+    let x245 = u4 + x6 * x74 - x5 * x73;
+    let x246 = u5 * x3;
+    let x247 = x3 * x75 - x244 + x246;
+    let x248 = x245 * pr19;
+    let x249 = 2.0 * u5 + x70;
+    let x250 = x77 - u3 * (x5 * x247 - x248) - x249 * pr16;
+    let x251 = x245 * pr18;
+    let x252 = x78 - u3 * (x251 + x6 * x247) + x249 * pr10;
+    let x253 = ic11 * x250;
+    let x254 = ic31 * x252;
+    let x255 = u4 * x76 - x245 * pr9;
+    let x256 = x3 * x87 - x244 + x246;
+    let x257 = 2.0 * u5 + u6 + x70;
+    let x258 = id11 * (x77 - x257 * pr16 + u3 * (x248 - x5 * x256) + x74 * x87);
+    let x259 = x208 * pr73;
+    let x260 = x3 * x206;
+    let x261 = x5 * x103;
+    let x262 = x95 + x261;
+    let x263 = u5 * (2.0 * u7 + x71);
+    let pr32 = u3 * x5;
+    let x264 = x263 - (x96 + x97 - x98) * pr32 - (x99 + x100) * pr16;
+    let x265 = pr57;
+    let x266 = x101 - x6 * x103 + x265;
+    let pr34 = u4 * x8;
+    let x267 = u7 * x93 - x7 * x264 - u3 * (x259 - x260 + x9 * x262) + x266 * pr34;
+    let x268 = u5 * x103
+        + u3 * ((u4 + x95 + x261) * pr18 + x6 * (x96 + x97 - x98 + x246))
+        - (u5 + x99 + x100) * pr10;
+    let x269 = ie31 * x268;
+    let x270 = ie11 * x267;
+    let x271 = x8 * pr0;
+    let x272 = x7 * x204 + x271;
+    let x273 = x3 * x272;
+    let x274 = x208 * pr74;
+    let x275 = x273 - x274;
+    let pr33 = u4 * x7;
+    let x276 = ie22 * (x104 + u3 * (x273 - x274 + x11 * x262) - x266 * pr33 - x8 * x264);
+    let x277 = ie33 * x268;
+    let x278 = ie31 * x267;
+    let x279 = x5 * x123;
+    let x280 = x95 + x279;
+    let x281 = x263 - (x96 - x98 + x121) * pr32 - (x99 + x122) * pr16;
+    let x282 = x101 + x265 - x6 * x123;
+    let x283 = if11
+        * (u7 * x120 - x7 * x281 - u3 * (x259 - x260 + x9 * x280) + x282 * pr34
+            - x94 * x120);
+    let x284 = x104 + u3 * (x273 - x274 + x11 * x280) - x282 * pr33 - x8 * x281;
+    let x285 = if11
+        * (u5 * x123 + u3 * ((u4 + x95 + x279) * pr18 + x6 * (x96 - x98 + x121 + x246))
+            - (u5 + x99 + x122) * pr10 + x92 * x120);
+    let x286 = x5 * x130;
+    let x287 = x95 + x286;
+    let x288 = x263 - (x96 - x98 + x128) * pr32 - (x99 + x129) * pr16;
+    let x289 = x101 + x265 - x6 * x130;
+    let x290 = ig11_gyro
+        * (u7 * x127 - x7 * x288 - u3 * (x259 - x260 + x9 * x287) + x289 * pr34
+            - x94 * x127);
+    let x291 = x104 + u3 * (x273 - x274 + x11 * x287) - x289 * pr33 - x8 * x288;
+    let x292 = ig11_gyro
+        * (u5 * x130 + u3 * ((u4 + x95 + x286) * pr18 + x6 * (x96 - x98 + x128 + x246))
+            - (u5 + x99 + x129) * pr10 + x92 * x127);
+    let pr53 = u5 * x24;
+    let x293 = pr53 + u3 * x177 - u4 * pr2;
+    let pr54 = u5 * x25;
+    let x294 = pr54 + u3 * x174 + u4 * pr5;
+    let x295 = x134 * pr77 - x168 * x293 - x147 * x294;
+    let x296 = x40 * x134 + x294 * pr5 - x293 * pr2;
+    let x297 = x41 * x134 + x293 * pr8 - x294 * pr12;
+    let x298 = x24 * x293 + x25 * x294;
+    let x299 = x25 * x293 - x24 * x294;
+    let x300 = x23 * x134 + x22 * x299;
+    let x301 = x22 * x134 - x23 * x299;
+    let x302 = u10 + x23 * x300 + x22 * x301;
+    let pr75 = x4 * u10;
+    let x303 = u4 * (x234 + x235 + x25 * x297 + x298 * pr12) + u10 * x293 - x302 * pr53
+        - u3 * (x24 * pr75 - x3 * x231 + u4 * x147 + x295 * pr5 + x147 * x296);
+    let x304 = u3 * (x4 * (u4 * x41 + x41 * x296) + x3 * pr35 - x40 * x295)
+        - u4 * (pr36 + x41 * x298) - u5 * (x22 * x300 - x23 * x301);
+    let x305 = ig31 * x134 - ig33 * x294;
+    let x306 = ig31 * x303;
+    let x307 = ig11_lean * x304;
+    let x308 = x293 * x305;
+    let pr96 = ig22_lean * x293;
+    let x309 = x294 * pr96;
+    let x310 = x306 - x307 + x308 + x309;
+    let x311 = ig11_lean * x134 - ig31 * x294;
+    let x312 = ig22_lean
+        * (u4 * (u5 * pr8 - u10 * pr5 + x298 * pr8 - x24 * x297) + u10 * x294
+            - x302 * pr54
+            - u3
+                * (x25 * pr75 - u4 * x168 - x3 * (u5 * pr2 + u10 * pr12) - x168 * x296
+                    + x295 * pr2)) - x134 * x305 - x294 * x311;
+    let x313 = ig33 * x303 - ig31 * x304 + x134 * pr96 - x293 * x311;
+    let x314 = x75 * x79 + x73 * pr64 + x73 * pr65 - x111 + x112 - x125 - x132
+        - ic31 * x250 - ic33 * x252
+        - id11 * (x78 - u3 * (x251 + x6 * x256) + x257 * pr10 + x73 * x87) + x277 + x278
+        + x285 + x292;
+    let x315 = id22 * x255;
+    let x316 = x223 * pr6 - x155 * x227;
+    let x317 = x3 * pr6 + x4 * x155;
+    let x318 = x107 - x108 - x124 - x131 - x269 - x270 - x283 - x290;
+    let x319 = if22 * x284;
+    let x320 = ig22_gyro * x291;
+    let x321 = x109 - x110 + x276 + x319 + x320;
+    let x322 = x58 * x225 + x60 * x223;
+    let x323 = x4 * ir0 - x7 * x12 * ir0;
+    let x324 = x16 + x5 * x32;
+    let x325 = rr - x19 + x33;
+    let x326 = 2.0 * u7 + x72;
+    let pr55 = u5.powi(2i32) * x6;
+    let pr38 = u7 * x12;
+    let x327 = pr17 * pr55 + u4 * (x4 * (2.0 * x271 + x7 * x226) + x326 * pr17)
+        - u7 * (2.0 * (pr0 * pr7) - pr38);
+    let x328 = x4 * x272 + x208 * pr17;
+    let pr47 = x12.powi(2i32) * x275;
+    let x329 = x275 * ir0 + pr47 * ir0.powi(3i32);
+    let x330 = rf * (x7 * pr38 * ir0 + x8 * x329);
+    let x331 = x55 - x330;
+    let x332 = x8 * pr38 * ir0;
+    let x333 = x7 * x329;
+    let x334 = x32 * pr0;
+    let m_0_0_ = x138;
+    let pr62 = md * pr13;
+    let m_0_2_ = -(x0 * pr62 + mc * (x1 * x35 + x39 * pr24)
+        + me * (x0 * x140 + x1 * x142) + mf * x146 + mg_gyro * x146
+        + mg_lean * (x0 * x150 + x1 * x151));
+    let pr98 = x156 * x160;
+    let pr63 = me * x154;
+    let pr94 = mg_lean * x158;
+    let pr72 = x3 * x159;
+    let m_0_3_ = x1 * pr98 + x1 * pr63 - x1 * pr94 - x1 * pr72;
+    let m_0_4_ = mc * (x0 * x38 - x35 * pr25) + mf * x61 + mg_gyro * x61
+        + me * (x0 * x161 - x142 * pr25) + mg_lean * (x0 * x165 - x166 * pr25);
+    let pr81 = x5 * pr4;
+    let pr23 = d3 * x160;
+    let m_0_6_ = -(me * (x0 * pr81 - x1 * x167) + (x0 * pr14 + x1 * x11) * pr23);
+    let pr21 = l6 * mg_lean;
+    let m_0_9_ = (x1 * x168 + x0 * pr2) * pr21;
+    let m_1_1_ = x138;
+    let m_1_2_ = -(x1 * pr62 - mc * (x0 * x35 - x39 * pr25)
+        - me * (x0 * x142 - x1 * x140) - mf * x169 - mg_gyro * x169
+        - mg_lean * (x0 * x151 - x1 * x150));
+    let m_1_3_ = x0 * pr72 + x0 * pr94 - x0 * pr63 - x0 * pr98;
+    let m_1_4_ = mc * (x1 * x38 + x35 * pr24) + mf * x62 + mg_gyro * x62
+        + me * (x1 * x161 + x142 * pr24) + mg_lean * (x1 * x165 + x166 * pr24);
+    let m_1_6_ = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr81 + x0 * x167);
+    let m_1_9_ = (x1 * pr2 - x0 * x168) * pr21;
+    let pr69 = x3 * x6;
+    let m_2_2_ = x10 * (x113 + x114) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
+        + x3
+            * (x5 * (x115 + x116 - x172 + x179 * pr29) - x173 * pr69 + id11 * x3
+                + x41 * x176) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x140.powi(2i32) + x170)
+        + mf * x171 + mg_gyro * x171 + mg_lean * (x150.powi(2i32) + x151.powi(2i32))
+        + ig22_lean * x177.powi(2i32) - x174 * x178;
+    let pr43 = x3 * x35;
+    let pr45 = x3 * x142;
+    let pr79 = x4 * x142;
+    let pr71 = x3 * x151;
+    let pr30 = x4 * x151;
+    let m_2_3_ = pr41 * pr43 + x5 * (x3 * x173 + x7 * x181 + x179 * pr69 - x8 * x182)
+        + x6 * (x115 + x116 - x172) + me * (x153 * pr45 - pr4 * pr79) + mf * x180
+        + mg_gyro * x180 + mg_lean * (x157 * pr71 + pr11 * pr30) + x40 * x176
+        - ig22_lean * x177 * pr2 - x178 * pr5;
+    let pr95 = ig22_lean * x24;
+    let m_2_4_ = x7 * x182 + x8 * x181 + x4 * x184
+        + mc * (x4 * x35.powi(2i32) - x39 * pr76)
+        + me * (x4 * x142.powi(2i32) - x140 * x161) + mf * x183 + mg_gyro * x183
+        + x177 * pr95 - x25 * x178 - mg_lean * (x150 * x165 - x166 * pr30);
+    let m_2_5_ = id22 * x4;
+    let pr46 = x5 * x51;
+    let pr48 = x51 * x142;
+    let m_2_6_ = x115 + x185 * pr29 + (x8 * (x5 * x145 - x60 * pr19) + x60 * pr7) * pr23
+        + me * (x8 * (x140 * pr46 - pr19 * pr48) + pr7 * pr48);
+    let m_2_7_ = x126 + x133;
+    let m_2_8_ = x133;
+    let m_2_9_ = x135 - x175 + (pr8 * pr30 - x151 * pr42 - x150 * pr2) * pr21;
+    let pr97 = x25.powi(2i32) * x41.powi(2i32);
+    let m_3_3_ = id11 + mc * x39.powi(2i32) + x43
+        + x5
+            * (ic11 * x5 + x85 + x5 * (x8.powi(2i32) * x189 + x7.powi(2i32) * x179)
+                + x7 * (x117 + x118))
+        + x6 * (x86 + ic33 * x6 + x119 + ie33 * x6 + x6 * x179)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x153.powi(2i32)) + mf * x186
+        + mg_gyro * x186 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x157.powi(2i32))
+        + x40 * (x136 - x187) + ig22_lean * pr97 - (x137 - x188) * pr5;
+    let m_3_4_ = x8
+        * (x117 + x118 - d3 * (mf * x60 + mg_gyro * x60)
+            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x142 * pr4
+        - pr2 * pr95 - x25 * (x137 - x188 - x166 * pr21);
+    let pr83 = x6 * x8.powi(2i32);
+    let m_3_6_ = x119 + x6 * x185 + (d3 * pr83 + x7 * x155) * pr23
+        + me * (x153 * pr27 + x51.powi(2i32) * pr83);
+    let m_3_7_ = -(x139 * pr14);
+    let m_3_8_ = -(ig22_gyro * pr14);
+    let m_3_9_ = x136 - x187 + (l6 * x25.powi(2i32) * x40 - x24 * x157) * pr21;
+    let m_4_4_ = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * x64 + mg_gyro * x64
+        + ig22_lean * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x189
+        + x8.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x170 + x161.powi(2i32))
+        + mg_lean * (x165.powi(2i32) + x166.powi(2i32));
+    let m_4_5_ = id22;
+    let m_4_6_ = ie31 * x8 - me * x8 * (x161 * pr46 + x6 * pr48)
+        - x160 * (x5 * x58 + x6 * x60) * pr6;
+    let m_4_7_ = x7 * x139;
+    let m_4_8_ = x7 * ig22_gyro;
+    let m_4_9_ = -(ig31 * x25 - (x165 * pr2 + x166 * pr8) * pr21);
+    let m_5_5_ = id22;
+    let m_6_6_ = ie33 + if11 + ig11_gyro + me * x51.powi(2i32) + d3.powi(2i32) * x160;
+    let m_7_7_ = x139;
+    let m_7_8_ = ig22_gyro;
+    let m_8_8_ = ig22_gyro;
+    let m_9_9_ = ig11_lean
+        + l6.powi(2i32) * mg_lean
+            * (x24.powi(2i32) + pr97 + x25.powi(2i32) * x40.powi(2i32));
+    let pr52 = u3 * pr40;
+    let pr49 = x195 * pr13;
+    let f_0_ = -(mc * (x1 * x194 - x0 * x192) - md * (2.0 * (x0 * pr52) - x1 * pr49)
+        + me * (x1 * x219 - x0 * x216) + mf * x229 + mg_gyro * x229
+        - mg_lean * (x0 * x240 + x1 * x242));
+    let f_1_ = md * (2.0 * (x1 * pr52) + x0 * pr49) - mg_lean * (x0 * x242 - x1 * x240)
+        + mc * (x1 * x192 + x0 * x194) + me * (x1 * x216 + x0 * x219)
+        + x160 * (x1 * x225 + x0 * x228);
+    let f_2_ = -(x3
+        * (x41 * x310 + 2.0 * (u4 * pr15 * pr61)
+            - x6 * (x81 - x82 - x88 + x253 + x254 + x258) - x5 * x314)
+        + x4 * (x83 + x84 - ic22 * x255 - x315)
+        + mc * (x4 * x39 * x192 + x193 * pr43 - x35 * pr80)
+        + me * (x140 * x216 - x202 * pr79 - x218 * pr45) + mf * x243 + mg_gyro * x243
+        + mg_lean * (x150 * x240 + x241 * pr30 + x237 * pr71)
+        + x10 * (x107 - x108 - x269 - x270) + x12 * (x109 - x110 + x276) + x284 * pr67
+        + x291 * pr86 + x177 * x312 - x10 * (x124 + x283) - x10 * (x131 + x290)
+        - x174 * x313);
+    let f_3_ = t4
+        + g
+            * (x4 * x159 + me * (x4 * x153 + x3 * pr4) + mf * x317 + mg_gyro * x317
+                - mg_lean * (x3 * pr11 - x4 * x157)) + x6 * x314 - x193 * pr41
+        - x3 * (u4.powi(2i32) * pr13 - pr49) * pr60 - me * (x202 * pr4 - x153 * x218)
+        - mf * x316 - mg_gyro * x316 - mg_lean * (x241 * pr11 + x157 * x237) - x40 * x310
+        + x312 * pr2 + x313 * pr5
+        - x5 * (x81 - x82 - x88 + x253 + x254 + x258 - x8 * x321 + x7 * x318);
+    let f_4_ = -(x83 + x84 - x184 * x255 - mc * (x38 * x192 + x35 * x191)
+        - me * (x161 * x216 + x142 * x202) - mf * x322 - mg_gyro * x322
+        - mg_lean * (x165 * x240 - x166 * x241) + x24 * x312 - x25 * x313 + x8 * x318
+        + x7 * x321 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x166 + x160 * pr44));
+    let f_5_ = t6 + x315;
+    let f_6_ = t7 - x111 + x112 - x125 - x132 + x277 + x278 + x285 + x292
+        + g * (d3 * (mf * x12 + x12 * mg_gyro) + me * x12 * x51)
+        - me * (x8 * (x216 * pr46 + x6 * x51 * x202) - x218 * pr27)
+        - (x8 * (x5 * x225 + x6 * x223) - x7 * x227) * pr23;
+    let f_7_ = -(x319 + x320);
+    let f_8_ = t9 - x320;
+    let f_9_ = t10 - q10 * k9 - u10 * c9 - x306 + x307 - x308 - x309
+        - mg_lean * (l6 * (x241 * pr8 - x240 * pr2 - x24 * x237) + g * l6 * x177);
+    let pr85 = x11 * x12;
+    let b_0_3_ = x17 + x144
+        - rf
+            * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x3
+        * (x16
+            + x5
+                * (d1 + x21
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
+    let pr84 = x10 * x12;
+    let b_0_6_ = d3 * x12
+        - rf
+            * (pr84 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr84 * ir0));
+    let b_1_0_ = x0;
+    let b_1_1_ = x1;
+    let b_1_4_ = rr;
+    let b_1_5_ = rr;
+    let b_2_0_ = x2;
+    let b_2_1_ = x0;
+    let b_3_0_ = x0;
+    let b_3_1_ = x1;
+    let b_3_2_ = -(x17 - x11 * pr39 * ir0 + x144);
+    let b_3_4_ = x19 + rf * x3 * ir0 - x33;
+    let b_3_6_ = -(x5 * (x20 + rf * x323));
+    let b_3_7_ = rf * x11 * ir0;
+    let b_4_0_ = x2;
+    let b_4_1_ = x0;
+    let b_4_2_ = x324;
+    let b_4_3_ = -(rf * ir0 + x4 * x34 - x3 * x325);
+    let b_4_4_ = x4 * x324;
+    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    let b_4_7_ = rf * pr14 * ir0;
+    let pr88 = x12.powi(2i32) * x275.powi(2i32);
+    let pr87 = x12 * x327;
+    let b_0_ = d3
+        * (pr7 * pr55 + u4 * (x4 * (2.0 * x205 - x8 * x226) + x326 * pr7)
+            + u7 * (2.0 * (pr0 * pr17) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x213 + (2.0 * x15 + 2.0 * x16) * pr22)
+        + rf
+            * (x275.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
+                - 5.0 * (pr88 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x275.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x275.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
+                + x12.powi(3i32) * x327 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
+    let b_1_ = u3 * (x28 - x29);
+    let b_2_ = -(u3 * (x26 + x27));
+    let pr20 = x12 * x275;
+    let b_3_ = -(pr26 * pr59
+        + rf
+            * (u7
+                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3i32) + x332 - x333)
+                    - x323 * pr1) - u5 * (x3 * pr20 * ir0.powi(3i32) - pr28 * ir0)
+                - u8 * (x11 * pr20 * ir0.powi(3i32) - x328 * ir0)
+                - u3
+                    * (x11 * x275 * ir0 + x11 * pr47 * ir0.powi(3i32)
+                        - x12 * x328 * ir0)) + u5 * (x6 * (x49 - x55) + x334)
+        - x331 * pr1 - u3 * (x28 - x29 - x213 - x214 - x215));
+    let b_4_ = -(rf
+        * (u7
+            * (x5 * (u5 * ir0 - x7 * (pr51 * ir0 + u8 * ir0))
+                + x6 * pr20 * ir0.powi(3i32) - x12 * x210 * ir0 - x9 * x275 * ir0
+                - x9 * pr47 * ir0.powi(3i32))
+            + x8
+                * (u3 * (x12 * pr1 * ir0 - x5 * x329)
+                    - u8 * (x5 * pr20 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr20 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x198)
+        + x4
+            * (u4 * (x54 + rf * (x332 - x333)) + u4.powi(2i32) * x325 + x331 * pr0
+                - u5 * (x30 - x32 * pr1)) + x328 * pr37
+        - x3 * (u4 * (x334 + x6 * (x49 - x55 + x330)) + u4 * (x53 + x334 - u4 * x34)));
+    let x335 = 1.0 / b_0_4_;
+    let elimination_0 = x335;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -8221,8 +8869,8 @@ pub fn constrained_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x1 = 1.0 / b_1_0_;
-    let elimination_13 = x1;
+    let x336 = 1.0 / b_1_0_;
+    let elimination_13 = x336;
     let elimination_14 = b_2_0_ * elimination_13;
     let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
@@ -8241,8 +8889,8 @@ pub fn constrained_accelerations(
     let elimination_29 = b_1_5_ * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x2 = 1.0 / elimination_15;
-    let elimination_32 = x2;
+    let x337 = 1.0 / elimination_15;
+    let elimination_32 = x337;
     let elimination_33 = elimination_21 * elimination_32;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
@@ -8253,70 +8901,70 @@ pub fn constrained_accelerations(
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x3 = 1.0 / b_3_7_;
-    let elimination_43 = x3;
+    let x338 = 1.0 / b_3_7_;
+    let elimination_43 = x338;
     let elimination_44 = b_4_7_ * elimination_43;
     let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x4 = 1.0 / elimination_45;
-    let elimination_51 = x4;
+    let x339 = 1.0 / elimination_45;
+    let elimination_51 = x339;
     let elimination_52 = elimination_46 * elimination_51;
     let elimination_53 = elimination_47 * elimination_51;
     let elimination_54 = elimination_48 * elimination_51;
     let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x3;
+    let elimination_56 = x338;
     let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
     let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
     let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
     let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x2;
+    let elimination_61 = x337;
     let elimination_62 = elimination_16 * elimination_61;
     let elimination_63 = elimination_17 * elimination_61;
     let elimination_64 = elimination_18 * elimination_61;
     let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x1;
+    let elimination_66 = x336;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
     let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x0;
+    let elimination_71 = x335;
     let elimination_72 = -(b_0_3_ * elimination_71);
     let elimination_73 = -(b_0_6_ * elimination_71);
     let elimination_74 = -(b_0_ * elimination_71);
-    let x5 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x6 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x340 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
+    let x341 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x7 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x8 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x342 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
+    let x343 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x9 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+    let x344 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
         + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x10 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+    let x345 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x11 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x346 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x12 = m_2_5_ * elimination_53;
-    let x13 = m_0_6_ * elimination_69;
-    let x14 = m_1_6_ * elimination_64;
-    let x15 = m_2_6_ * elimination_54;
-    let x16 = m_4_6_ * elimination_73;
-    let x17 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x18 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x347 = m_2_5_ * elimination_53;
+    let x348 = m_0_6_ * elimination_69;
+    let x349 = m_1_6_ * elimination_64;
+    let x350 = m_2_6_ * elimination_54;
+    let x351 = m_4_6_ * elimination_73;
+    let x352 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x353 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x19 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x354 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x20 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x355 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x21 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x356 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x22 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x357 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x23 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x358 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x24 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let x359 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -8335,60 +8983,60 @@ pub fn constrained_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x25 = elimination_68 * x5;
-    let x26 = elimination_63 * x7;
-    let x27 = elimination_53 * x9;
-    let x28 = elimination_58 * x17;
-    let x29 = elimination_69 * x6;
-    let x30 = elimination_64 * x8;
-    let x31 = elimination_54 * x10;
-    let x32 = elimination_73 * x11;
-    let x33 = elimination_59 * x18;
-    let elimination_75 = x24;
+    let x360 = elimination_68 * x340;
+    let x361 = elimination_63 * x342;
+    let x362 = elimination_53 * x344;
+    let x363 = elimination_58 * x352;
+    let x364 = elimination_69 * x341;
+    let x365 = elimination_64 * x343;
+    let x366 = elimination_54 * x345;
+    let x367 = elimination_73 * x346;
+    let x368 = elimination_59 * x353;
+    let elimination_75 = x359;
     let i0 = 1.0 / elimination_75;
     let elimination_76 = i0;
     let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x5
-        + elimination_62 * x7 + elimination_52 * x9
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x340
+        + elimination_62 * x342 + elimination_52 * x344
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x17) * elimination_76;
+        + elimination_57 * x352) * elimination_76;
     let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x6 + elimination_62 * x8 + elimination_52 * x10
-        + elimination_72 * x11 + elimination_57 * x18) * elimination_76;
+        + elimination_67 * x341 + elimination_62 * x343 + elimination_52 * x345
+        + elimination_72 * x346 + elimination_57 * x353) * elimination_76;
     let elimination_79 = (m_3_8_ + m_2_8_ * elimination_52 + m_4_8_ * elimination_72
         + m_7_8_ * elimination_57) * elimination_76;
     let elimination_80 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
         + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_76;
-    let elimination_81 = m_5_5_ + x12 + x25 + x26 + x27 + x28
+    let elimination_81 = m_5_5_ + x347 + x360 + x361 + x362 + x363
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_81;
     let elimination_82 = i1;
-    let pr0 = elimination_75 * elimination_77;
+    let pr50 = elimination_75 * elimination_77;
     let elimination_83 = elimination_82
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
-            + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_78 * pr0);
+        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x341
+            + elimination_63 * x343 + elimination_53 * x345 + elimination_58 * x353
+            - elimination_78 * pr50);
     let elimination_84 = elimination_82
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr0);
+        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr50);
     let elimination_85 = elimination_82
         * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
-            - elimination_80 * pr0);
-    let elimination_86 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
-        - elimination_75 * elimination_78.powi(2i32)
+            - elimination_80 * pr50);
+    let elimination_86 = m_6_6_ + x348 + x349 + x350 + x351 + x364 + x365 + x366 + x367
+        + x368 - elimination_75 * elimination_78.powi(2i32)
         - elimination_81 * elimination_83.powi(2i32);
     let i2 = 1.0 / elimination_86;
     let elimination_87 = i2;
-    let pr1 = elimination_75 * elimination_78;
-    let pr2 = elimination_81 * elimination_83;
+    let pr99 = elimination_75 * elimination_78;
+    let pr100 = elimination_81 * elimination_83;
     let elimination_88 = elimination_87
         * (m_2_8_ * elimination_54 + m_4_8_ * elimination_73 + m_7_8_ * elimination_59
-            - elimination_79 * pr1 - elimination_84 * pr2);
+            - elimination_79 * pr99 - elimination_84 * pr100);
     let elimination_89 = elimination_87
         * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_80 * pr1 - elimination_85 * pr2);
+            + m_4_9_ * elimination_73 - elimination_80 * pr99 - elimination_85 * pr100);
     let elimination_90 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
         - elimination_81 * elimination_84.powi(2i32)
         - elimination_86 * elimination_88.powi(2i32);
@@ -8405,15 +9053,15 @@ pub fn constrained_accelerations(
     let i4 = 1.0 / elimination_93;
     let elimination_95 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x19 + elimination_62 * x20 + elimination_52 * x21
-        + elimination_72 * x22 + elimination_57 * x23;
+        + elimination_67 * x354 + elimination_62 * x355 + elimination_52 * x356
+        + elimination_72 * x357 + elimination_57 * x358;
     let elimination_96 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x19 + elimination_63 * x20 + elimination_53 * x21
-        + elimination_58 * x23 - elimination_77 * elimination_95;
+        + elimination_68 * x354 + elimination_63 * x355 + elimination_53 * x356
+        + elimination_58 * x358 - elimination_77 * elimination_95;
     let elimination_97 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x19
-        + elimination_64 * x20 + elimination_54 * x21 + elimination_73 * x22
-        + elimination_59 * x23 - elimination_78 * elimination_95
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x354
+        + elimination_64 * x355 + elimination_54 * x356 + elimination_73 * x357
+        + elimination_59 * x358 - elimination_78 * elimination_95
         - elimination_83 * elimination_96;
     let elimination_98 = f_8_ - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
         - m_7_8_ * elimination_60 - elimination_79 * elimination_95
@@ -8456,11 +9104,62 @@ pub fn constrained_accelerations(
     pivots[7usize] = elimination_86;
     pivots[8usize] = elimination_90;
     pivots[9usize] = elimination_93;
-    pivots[10usize] = x24;
-    pivots[11usize] = m_5_5_ + x12 + x25 + x26 + x27 + x28;
-    pivots[12usize] = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33;
+    pivots[10usize] = x359;
+    pivots[11usize] = m_5_5_ + x347 + x360 + x361 + x362 + x363;
+    pivots[12usize] = m_6_6_ + x348 + x349 + x350 + x351 + x364 + x365 + x366 + x367
+        + x368;
     pivots[13usize] = m_8_8_;
     pivots[14usize] = m_9_9_;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = b_0_3_;
+    b[4usize] = b_0_4_;
+    b[5usize] = 0.0;
+    b[6usize] = b_0_6_;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = 0.0;
+    b[10usize] = b_1_0_;
+    b[11usize] = b_1_1_;
+    b[12usize] = 0.0;
+    b[13usize] = 0.0;
+    b[14usize] = b_1_4_;
+    b[15usize] = b_1_5_;
+    b[16usize] = 0.0;
+    b[17usize] = 0.0;
+    b[18usize] = 0.0;
+    b[19usize] = 0.0;
+    b[20usize] = b_2_0_;
+    b[21usize] = b_2_1_;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = 0.0;
+    b[28usize] = 0.0;
+    b[29usize] = 0.0;
+    b[30usize] = b_3_0_;
+    b[31usize] = b_3_1_;
+    b[32usize] = b_3_2_;
+    b[33usize] = 0.0;
+    b[34usize] = b_3_4_;
+    b[35usize] = 0.0;
+    b[36usize] = b_3_6_;
+    b[37usize] = b_3_7_;
+    b[38usize] = 0.0;
+    b[39usize] = 0.0;
+    b[40usize] = b_4_0_;
+    b[41usize] = b_4_1_;
+    b[42usize] = b_4_2_;
+    b[43usize] = b_4_3_;
+    b[44usize] = b_4_4_;
+    b[45usize] = 0.0;
+    b[46usize] = b_4_6_;
+    b[47usize] = b_4_7_;
+    b[48usize] = 0.0;
+    b[49usize] = 0.0;
 }
 /// The `gyro+lean` model: The Whipple bicycle with a flywheel spinning in the front wheel, the GyroBike; and the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -8662,24 +9361,16 @@ impl Model for GyroLean {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut m, mut f, mut b, mut bias) = (
-            [0.0; NU * NU],
-            [0.0; NU],
-            [0.0; NC * NU],
-            [0.0; NC],
-        );
-        state_terms(
+        let (mut pivots, mut b) = ([0.0; 15usize], [0.0; NC * NU]);
+        state_accelerations(
             q.try_into().ok()?,
             u.try_into().ok()?,
             r.try_into().ok()?,
             p.try_into().ok()?,
-            &mut m,
-            &mut f,
+            acc.try_into().ok()?,
+            &mut pivots,
             &mut b,
-            &mut bias,
         );
-        let mut pivots = [0.0; 15usize];
-        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
         Some(
             kane_runtime::fixed::pivots_are_safe::<
                 NU,

@@ -398,7 +398,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1197usize),
-        ("constrained_accelerations", 487usize),
+        ("state_accelerations", 2002usize),
     ],
     components: &["whipple", "lateral"],
     roles: Roles {
@@ -858,119 +858,119 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x42 = -(if22 * pr5);
     let x43 = if22 * x6;
     let x44 = mc + md + me + mf;
-    let x45 = x31 - ic11 * x5;
-    let x46 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x45 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
     let pr25 = x6 * x23;
-    let x47 = d1 + pr25;
-    let x48 = x5 * x22 + x4 * x47;
-    let x49 = x12 + x3 * (rr + x13 - x14);
+    let x46 = d1 + pr25;
+    let x47 = x5 * x22 + x4 * x46;
+    let x48 = x12 + x3 * (rr + x13 - x14);
     let pr2 = x0 * x3;
     let pr8 = rr * md;
-    let x50 = -(pr2 * pr8 + mc * (x1 * x15 + x19 * pr2) + me * (x0 * x46 + x1 * x48)
-        + mf * (x1 * x28 + x0 * x49));
-    let x51 = x5 * x47;
-    let x52 = rr - x24 + x51;
-    let pr19 = x2 * x52;
-    let x53 = x23 * pr0 - pr19;
-    let x54 = rr - x14 + x26;
+    let x49 = -(pr2 * pr8 + mc * (x1 * x15 + x19 * pr2) + me * (x0 * x45 + x1 * x47)
+        + mf * (x0 * x48 + x1 * x28));
+    let x50 = x5 * x46;
+    let x51 = rr - x24 + x50;
+    let pr19 = x2 * x51;
+    let x52 = x23 * pr0 - pr19;
+    let x53 = rr - x14 + x26;
     let pr12 = d3 * pr0;
-    let pr20 = x2 * x54;
-    let x55 = pr12 - pr20;
+    let pr20 = x2 * x53;
+    let x54 = pr12 - pr20;
     let pr13 = mc * x19;
-    let x56 = pr13 + pr8;
-    let pr15 = me * x53;
-    let pr16 = mf * x55;
-    let pr21 = x2 * x56;
-    let x57 = x1 * pr15 + x1 * pr16 - x1 * pr21;
-    let x58 = x24 - x51;
+    let x55 = pr13 + pr8;
+    let pr15 = me * x52;
+    let pr16 = mf * x54;
+    let pr21 = x2 * x55;
+    let x56 = x1 * pr15 + x1 * pr16 - x1 * pr21;
+    let x57 = x24 - x50;
     let pr3 = x1 * x3;
-    let x59 = mc * (x0 * x18 - x15 * pr3) + mf * (x0 * x27 - x28 * pr3)
-        + me * (x0 * x58 - x48 * pr3);
-    let x60 = x23 * pr24 - x23 * pr4;
+    let x58 = mc * (x0 * x18 - x15 * pr3) + mf * (x0 * x27 - x28 * pr3)
+        + me * (x0 * x57 - x47 * pr3);
+    let x59 = x23 * pr24 - x23 * pr4;
     let pr17 = x0 * pr5;
     let pr1 = d3 * mf;
-    let x61 = -(me * (x23 * pr17 - x1 * x60) + (pr17 + x1 * x10) * pr1);
-    let x62 = -(pr3 * pr8 - mc * (x0 * x15 - x19 * pr3) - me * (x0 * x48 - x1 * x46)
-        - mf * (x0 * x28 - x1 * x49));
-    let x63 = x0 * pr21 - x0 * pr15 - x0 * pr16;
-    let x64 = mc * (x1 * x18 + x15 * pr2) + mf * (x1 * x27 + x28 * pr2)
-        + me * (x1 * x58 + x48 * pr2);
+    let x60 = -(me * (x23 * pr17 - x1 * x59) + (pr17 + x1 * x10) * pr1);
+    let x61 = -(pr3 * pr8 - mc * (x0 * x15 - x19 * pr3) - me * (x0 * x47 - x1 * x45)
+        - mf * (x0 * x28 - x1 * x48));
+    let x62 = x0 * pr21 - x0 * pr15 - x0 * pr16;
+    let x63 = mc * (x1 * x18 + x15 * pr2) + mf * (x1 * x27 + x28 * pr2)
+        + me * (x1 * x57 + x47 * pr2);
     let pr18 = x1 * pr5;
-    let x65 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 + x0 * x60);
-    let x66 = x48.powi(2i32);
-    let x67 = x2 * (x30 - ic33 * x4);
+    let x64 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 + x0 * x59);
+    let x65 = x47.powi(2i32);
+    let x66 = x2 * (x30 - ic33 * x4);
+    let x67 = x31 - ic11 * x5;
     let x68 = ie22 * x11 + x41;
-    let pr6 = x23 * x48;
+    let pr6 = x23 * x47;
     let x69 = x2 * x15 * pr13
-        + x4 * (x6 * x35 + x2 * x45 + if11 * (pr9 + x6 * x9) - x7 * x68)
-        + x5 * (x36 + x37 - x67) + me * (x48 * pr19 - pr0 * pr6)
+        + x4 * (x2 * x67 + if11 * (pr9 + x6 * x9) + x6 * x35 - x7 * x68)
+        + x5 * (x36 + x37 - x66) + me * (x47 * pr19 - pr0 * pr6)
         + mf * (x28 * pr20 - x28 * pr12);
     let x70 = x3 * (ic22 + id22) + x6 * x68 + x7 * (x33 + x34 + if11 * x9)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x48.powi(2i32) - x46 * x58)
-        + mf * (x3 * x28.powi(2i32) - x27 * x49);
+        + me * (x3 * x47.powi(2i32) - x45 * x57)
+        + mf * (x3 * x28.powi(2i32) - x27 * x48);
     let x71 = ie33 + if11;
     let pr22 = x4 * x23;
-    let x72 = x36 + x71 * pr7 + me * (x7 * (x46 * pr22 - pr6 * pr10) + pr4 * pr6)
-        + (x7 * (x4 * x49 - x28 * pr10) + x28 * pr4) * pr1;
+    let x72 = x36 + x71 * pr7 + me * (x7 * (x45 * pr22 - pr6 * pr10) + pr4 * pr6)
+        + (x7 * (x4 * x48 - x28 * pr10) + x28 * pr4) * pr1;
     let x73 = ie22 + if22;
     let pr14 = me * x7;
     let x74 = x7 * (x38 + x39 - x28 * pr1 - (ie22 - if11 + if22) * pr11) - pr6 * pr14;
     let pr23 = x5 * x7.powi(2i32);
-    let x75 = x40 + x5 * x71 + me * (x52 * pr25 + x23.powi(2i32) * pr23)
-        + (d3 * pr23 + x6 * x54) * pr1;
-    let x76 = ie31 * x7 - (x58 * pr22 + x5 * pr6) * pr14
+    let x75 = x40 + x5 * x71 + me * (x51 * pr25 + x23.powi(2i32) * pr23)
+        + (d3 * pr23 + x6 * x53) * pr1;
+    let x76 = ie31 * x7 - (x57 * pr22 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr1;
     m[0usize] = x44;
     m[1usize] = 0.0;
-    m[2usize] = x50;
-    m[3usize] = x57;
-    m[4usize] = x59;
+    m[2usize] = x49;
+    m[3usize] = x56;
+    m[4usize] = x58;
     m[5usize] = 0.0;
-    m[6usize] = x61;
+    m[6usize] = x60;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = x44;
-    m[10usize] = x62;
-    m[11usize] = x63;
-    m[12usize] = x64;
+    m[10usize] = x61;
+    m[11usize] = x62;
+    m[12usize] = x63;
     m[13usize] = 0.0;
-    m[14usize] = x65;
+    m[14usize] = x64;
     m[15usize] = 0.0;
-    m[16usize] = x50;
-    m[17usize] = x62;
+    m[16usize] = x49;
+    m[17usize] = x61;
     m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
-        + x2 * (x4 * (x36 + x37 + if11 * pr7 - x67) - x45 * pr9 + id11 * x2)
+        + x2 * (x4 * (x36 + x37 + if11 * pr7 - x66) - x67 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x66)
-        + mf * (x29 + x49.powi(2i32));
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x45.powi(2i32) + x65)
+        + mf * (x29 + x48.powi(2i32));
     m[19usize] = x69;
     m[20usize] = x70;
     m[21usize] = x32;
     m[22usize] = x72;
     m[23usize] = x41;
-    m[24usize] = x57;
-    m[25usize] = x63;
+    m[24usize] = x56;
+    m[25usize] = x62;
     m[26usize] = x69;
     m[27usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
-            * (ic11 * x4 + x30 + x6 * (x38 + x39)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x73))
+            * (ic11 * x4 + x30 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x73)
+                + x6 * (x38 + x39))
         + x5 * (x31 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x52.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x54.powi(2i32));
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x51.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x53.powi(2i32));
     m[28usize] = x74;
     m[29usize] = 0.0;
     m[30usize] = x75;
     m[31usize] = x42;
-    m[32usize] = x59;
-    m[33usize] = x64;
+    m[32usize] = x58;
+    m[33usize] = x63;
     m[34usize] = x70;
     m[35usize] = x74;
     m[36usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * (x27.powi(2i32) + x29)
         + x6.powi(2i32) * x73 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x66 + x58.powi(2i32));
+        + me * (x65 + x57.powi(2i32));
     m[37usize] = id22;
     m[38usize] = x76;
     m[39usize] = x43;
@@ -982,8 +982,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     m[45usize] = id22;
     m[46usize] = 0.0;
     m[47usize] = 0.0;
-    m[48usize] = x61;
-    m[49usize] = x65;
+    m[48usize] = x60;
+    m[49usize] = x64;
     m[50usize] = x72;
     m[51usize] = x75;
     m[52usize] = x76;
@@ -1149,75 +1149,75 @@ pub fn forcing(
     let x80 = x57 * pr32;
     let x81 = x55 * pr32;
     let x82 = rr - x4 * d5 + x5 * d4;
-    let pr2 = u5 * x4;
-    let x83 = x30 * pr2;
     let pr12 = x6 * x27;
-    let x84 = d1 + pr12;
-    let x85 = x5 * x26 + x4 * x84;
-    let x86 = rr + x14 - x15;
-    let x87 = x3 * x86;
-    let x88 = x13 + x87;
-    let x89 = x5 * x84;
-    let x90 = rr - x28 + x89;
-    let x91 = rr - x15 + x31;
+    let x83 = d1 + pr12;
+    let x84 = x5 * x26 + x4 * x83;
+    let x85 = rr + x14 - x15;
+    let x86 = x3 * x85;
+    let x87 = x13 + x86;
+    let x88 = x5 * x83;
+    let x89 = rr - x28 + x88;
+    let x90 = rr - x15 + x31;
     let pr9 = rr * x3;
-    let x92 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
-    let x93 = u4.powi(2i32) * x20 + x92 * pr7 - u5.powi(2i32) * x19;
+    let x91 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x92 = u4.powi(2i32) * x20 + x91 * pr7 - u5.powi(2i32) * x19;
     let pr24 = u5 * x3;
     let pr10 = u4 * x2;
     let pr13 = u4 * rr;
-    let x94 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
+    let x93 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
         + u5.powi(2i32) * x16;
-    let x95 = 2.0 * (u4 * u5 * x16) - x92 * pr0;
-    let pr39 = x3 * x93;
-    let x96 = pr39 - x2 * x95;
-    let x97 = u3.powi(2i32) + u4.powi(2i32);
-    let x98 = rr - x15 - x24 + x25 + x31;
-    let x99 = u7 * d3 + u7 * x27;
-    let x100 = u5 * x32;
+    let x94 = 2.0 * (u4 * u5 * x16) - x91 * pr0;
+    let pr39 = x3 * x92;
+    let x95 = pr39 - x2 * x94;
+    let x96 = u3.powi(2i32) + u4.powi(2i32);
+    let x97 = rr - x15 - x24 + x25 + x31;
+    let x98 = u7 * d3 + u7 * x27;
+    let x99 = u5 * x32;
     let pr14 = u7 * x4;
-    let x101 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x87)
-        - x26 * pr2 + x84 * pr3 + x4 * x7 * x99 - x100;
+    let pr2 = u5 * x4;
+    let x100 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x86)
+        - x26 * pr2 + x83 * pr3 + x4 * x7 * x98 - x99;
     let pr6 = x7 * x27;
-    let x102 = u5 * x26 - 2.0 * (u7 * pr6);
-    let x103 = u5.powi(2i32) * x84 + u7.powi(2i32) * pr12;
-    let x104 = u4 * (u4 * x98 + 2.0 * (u7 * pr12)) + x5 * x103 + x101 * pr7 - x102 * pr2;
-    let x105 = u7 * x5;
-    let x106 = u4 + x105;
-    let x107 = x6 * pr2 - x7 * x106;
-    let x108 = x3 * x107;
-    let x109 = u7 + x37;
-    let x110 = x109 * pr17;
-    let x111 = x108 + x110;
-    let x112 = x26 * pr3;
-    let x113 = x84 * pr2;
-    let x114 = x86 * pr10;
-    let x115 = (d1 * x4 + x12) * pr24;
+    let x101 = u5 * x26 - 2.0 * (u7 * pr6);
+    let x102 = u5.powi(2i32) * x83 + u7.powi(2i32) * pr12;
+    let x103 = u4 * (u4 * x97 + 2.0 * (u7 * pr12)) + x5 * x102 + x100 * pr7 - x101 * pr2;
+    let x104 = u7 * x5;
+    let x105 = u4 + x104;
+    let x106 = x6 * pr2 - x7 * x105;
+    let x107 = x3 * x106;
+    let x108 = u7 + x37;
+    let x109 = x108 * pr17;
+    let x110 = x107 + x109;
+    let x111 = x26 * pr3;
+    let x112 = x83 * pr2;
+    let x113 = x85 * pr10;
+    let x114 = (d1 * x4 + x12) * pr24;
     let pr21 = u4 * x3;
     let pr25 = u7 * x10;
-    let x116 = u3
-        * (l3 * x111 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
-            + x98 * pr10 - pr6 * pr21 + x3 * (x112 + x113) + x114 + x115 + d3 * x111
-            + x27 * pr25) + x4 * x103 + x102 * pr3;
-    let x117 = u5 * x34;
-    let x118 = x101 * pr0 + u7.powi(2i32) * pr6
+    let x115 = u3
+        * (l3 * x110 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x97 * pr10 - pr6 * pr21 + x3 * (x111 + x112) + x113 + x114 + d3 * x110
+            + x27 * pr25) + x4 * x102 + x101 * pr3;
+    let x116 = u5 * x34;
+    let x117 = x100 * pr0 + u7.powi(2i32) * pr6
         + u4
-            * (u7 * l3 * pr18 + u4 * pr6 - x112 - x113 - u5 * (x21 + x22) - x117
-                + x99 * pr18);
-    let pr40 = x3 * x104;
-    let x119 = pr40 + x2 * x118;
+            * (u7 * l3 * pr18 + u4 * pr6 - x111 - x112 - u5 * (x21 + x22) - x116
+                + x98 * pr18);
+    let pr40 = x3 * x103;
+    let x118 = pr40 + x2 * x117;
     let pr4 = d3 * x7;
-    let x120 = d2 * pr2 - 2.0 * (pr4 * pr14) - x30 * pr3 + x100 - u3 * x88;
-    let x121 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x122 = u7.powi(2i32) * pr15 + u5.powi(2i32) * x30;
-    let x123 = u4 * (2.0 * (u7 * pr15) + u4 * x91) + x5 * x122 - x120 * pr7 - x121 * pr2;
-    let x124 = x4 * x122 + x121 * pr3
+    let x119 = d2 * pr2 - 2.0 * (pr4 * pr14) + x99 - u3 * x87 - x30 * pr3;
+    let x120 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x121 = u7.powi(2i32) * pr15 + u5.powi(2i32) * x30;
+    let x122 = u4 * (2.0 * (u7 * pr15) + u4 * x90) + x5 * x121 - x119 * pr7 - x120 * pr2;
+    let x123 = x30 * pr2;
+    let x124 = x4 * x121 + x120 * pr3
         - u3
-            * (pr4 * pr21 - x114 - x115 - u3 * x34 - x91 * pr10 - x3 * (x29 + x83)
-                - d3 * (x108 + x110 + pr25));
-    let x125 = u7.powi(2i32) * pr4 - u4 * (x29 + x83 + x117 - (u4 + 2.0 * x105) * pr4)
-        - x120 * pr0;
-    let pr41 = x3 * x123;
+            * (pr4 * pr21 - x113 - x114 - u3 * x34 - x90 * pr10 - x3 * (x29 + x123)
+                - d3 * (x107 + x109 + pr25));
+    let x125 = u7.powi(2i32) * pr4 - u4 * (x29 + x116 + x123 - (u4 + 2.0 * x104) * pr4)
+        - x119 * pr0;
+    let pr41 = x3 * x122;
     let x126 = pr41 + x2 * x125;
     let x127 = x3 * x41;
     let x128 = u4 + x5 * x39 - x4 * x38;
@@ -1234,35 +1234,35 @@ pub fn forcing(
     let x139 = x2 * x50 - x127 + x129;
     let x140 = 2.0 * u5 + u6 + x35;
     let x141 = id11 * (x42 - x140 * pr8 + u3 * (x131 - x4 * x139) + x39 * x50);
-    let x142 = x109 * pr37;
-    let x143 = x2 * x107;
+    let x142 = x108 * pr37;
+    let x143 = x2 * x106;
     let x144 = x4 * x66;
     let x145 = x58 + x144;
     let x146 = u5 * (2.0 * u7 + x36);
     let pr20 = u3 * x4;
-    let x147 = (x59 + x60 - x61) * pr20 + (x62 + x63) * pr8 - x146;
+    let x147 = x146 - (x59 + x60 - x61) * pr20 - (x62 + x63) * pr8;
     let x148 = pr14;
     let x149 = x64 - x5 * x66 + x148;
     let pr23 = u4 * x7;
-    let x150 = u7 * x56 - u3 * (x142 - x143 + x8 * x145) + x149 * pr23 + x6 * x147;
+    let x150 = u7 * x56 - x6 * x147 - u3 * (x142 - x143 + x8 * x145) + x149 * pr23;
     let x151 = u5 * x66 + u3 * ((u4 + x58 + x144) * pr5 + x5 * (x59 + x60 - x61 + x129))
         - (u5 + x62 + x63) * pr1;
     let x152 = ie31 * x151;
     let x153 = ie11 * x150;
-    let x154 = x2 * (x6 * x106 + x7 * pr2);
-    let x155 = x109 * pr38;
+    let x154 = x2 * (x6 * x105 + x7 * pr2);
+    let x155 = x108 * pr38;
     let pr22 = u4 * x6;
-    let x156 = ie22 * (x67 + x7 * x147 + u3 * (x154 - x155 + x10 * x145) - x149 * pr22);
+    let x156 = ie22 * (x67 + u3 * (x154 - x155 + x10 * x145) - x149 * pr22 - x7 * x147);
     let x157 = ie33 * x151;
     let x158 = ie31 * x150;
     let x159 = x4 * x79;
     let x160 = x58 + x159;
-    let x161 = (x59 - x61 + x77) * pr20 + (x62 + x78) * pr8 - x146;
+    let x161 = x146 - (x59 - x61 + x77) * pr20 - (x62 + x78) * pr8;
     let x162 = x64 + x148 - x5 * x79;
     let x163 = if11
-        * (u7 * x76 - u3 * (x142 - x143 + x8 * x160) + x162 * pr23 + x6 * x161
+        * (u7 * x76 - x6 * x161 - u3 * (x142 - x143 + x8 * x160) + x162 * pr23
             - x57 * x76);
-    let x164 = x67 + x7 * x161 + u3 * (x154 - x155 + x10 * x160) - x162 * pr22;
+    let x164 = x67 + u3 * (x154 - x155 + x10 * x160) - x162 * pr22 - x7 * x161;
     let x165 = if11
         * (u5 * x79 + u3 * ((u4 + x58 + x159) * pr5 + x5 * (x59 - x61 + x77 + x129))
             - (u5 + x62 + x78) * pr1 + x55 * x76);
@@ -1274,42 +1274,42 @@ pub fn forcing(
     let pr16 = if22 * x164;
     let x169 = x72 - x73 + x156 + pr16;
     let pr42 = pr0 * pr13;
-    let pr19 = x97 * pr9;
-    f[0usize] = -(mc * (x1 * x96 - x0 * x94) - md * (2.0 * (x0 * pr42) - x1 * pr19)
-        + me * (x1 * x119 - x0 * x116) + mf * (x1 * x126 - x0 * x124));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr42) + x0 * pr19) + mc * (x1 * x94 + x0 * x96)
-        + me * (x1 * x116 + x0 * x119) + mf * (x1 * x124 + x0 * x126);
+    let pr19 = x96 * pr9;
+    f[0usize] = -(mc * (x1 * x95 - x0 * x93) - md * (2.0 * (x0 * pr42) - x1 * pr19)
+        + me * (x1 * x118 - x0 * x115) + mf * (x1 * x126 - x0 * x124));
+    f[1usize] = fcl + md * (2.0 * (x1 * pr42) + x0 * pr19) + mc * (x1 * x93 + x0 * x95)
+        + me * (x1 * x115 + x0 * x118) + mf * (x1 * x124 + x0 * x126);
     let pr34 = x2 * x16;
-    let pr36 = x2 * x85;
+    let pr36 = x2 * x84;
     let pr35 = x2 * x34;
     f[2usize] = -(x2
         * (2.0 * (u4 * rr.powi(2i32) * md * pr7)
             - x5 * (x46 - x47 - x51 + x136 + x137 + x141) - x4 * x166)
         + x3 * (x48 + x49 - ic22 * x138 - x167)
-        + mc * (x3 * x20 * x94 + x95 * pr34 - x16 * pr39)
-        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x116 - x85 * pr40 - x118 * pr36)
-        + mf * (x88 * x124 - x34 * pr41 - x125 * pr35) + x9 * (x70 - x71 - x152 - x153)
+        + mc * (x3 * x20 * x93 + x94 * pr34 - x16 * pr39)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x115 - x84 * pr40 - x117 * pr36)
+        + mf * (x87 * x124 - x34 * pr41 - x125 * pr35) + x9 * (x70 - x71 - x152 - x153)
         + x11 * (x72 - x73 + x156) + x11 * pr16
         - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x82) - x9 * (x80 + x163));
     let pr28 = mc * x20;
     let pr26 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x82
         + g
-            * (x3 * (pr28 + pr26) + me * (x3 * x90 + x2 * pr6)
-                + mf * (x2 * pr4 + x3 * x91)) + x5 * x166 - x95 * pr28
-        - x2 * (u4.powi(2i32) * pr9 - pr19) * pr26 - me * (x104 * pr6 - x90 * x118)
-        - mf * (x123 * pr4 - x91 * x125)
+            * (x3 * (pr28 + pr26) + me * (x3 * x89 + x2 * pr6)
+                + mf * (x2 * pr4 + x3 * x90)) + x5 * x166 - x94 * pr28
+        - x2 * (u4.powi(2i32) * pr9 - pr19) * pr26 - me * (x103 * pr6 - x89 * x117)
+        - mf * (x122 * pr4 - x90 * x125)
         - x4 * (x46 - x47 - x51 + x136 + x137 + x141 - x7 * x169 + x6 * x168);
     f[4usize] = -(x48 + x49
         - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
-        - (ic22 + id22) * x138 - mc * (x19 * x94 + x16 * x93)
-        - me * ((x28 - x89) * x116 + x85 * x104) - mf * (x32 * x124 + x34 * x123)
+        - (ic22 + id22) * x138 - mc * (x19 * x93 + x16 * x92)
+        - me * ((x28 - x88) * x115 + x84 * x103) - mf * (x32 * x124 + x34 * x122)
         + x7 * x168 + x6 * x169 + g * (mc * pr34 + me * pr36 + mf * pr35));
     f[5usize] = t6 + x167;
     let pr33 = g * x11;
     f[6usize] = t7 - x74 + x75 - x81 + x157 + x158 + x165
-        - mf * (d3 * (x7 * (x4 * x124 + x5 * x123) - x6 * x125) - d3 * pr33)
-        - me * (x7 * (x4 * x27 * x116 + x5 * x27 * x104) - x118 * pr12 - x27 * pr33);
+        - mf * (d3 * (x7 * (x4 * x124 + x5 * x122) - x6 * x125) - d3 * pr33)
+        - me * (x7 * (x4 * x27 * x115 + x5 * x27 * x103) - x117 * pr12 - x27 * pr33);
     f[7usize] = -pr16;
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
@@ -1466,74 +1466,74 @@ pub fn constraint_bias(
     let pr15 = x7 * pr5;
     let x23 = pr15;
     let x24 = u4 * x5;
+    let x25 = u7 * x5;
+    let x26 = u4 + x25;
     let pr0 = u5 * x4;
-    let x25 = x21 * pr0;
-    let x26 = u7 * x5;
-    let x27 = u4 + x26;
-    let x28 = x6 * pr0;
-    let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let x27 = x6 * pr0;
+    let x28 = u7 + x24;
+    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
     let pr9 = u4 * x2;
-    let x31 = (rr + x14 - x15) * pr9;
-    let x32 = u4 + 2.0 * x26;
-    let x33 = x7 * pr0;
-    let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x29 * pr7;
-    let x36 = 2.0 * u7 + x24;
+    let x30 = (rr + x14 - x15) * pr9;
+    let x31 = u4 + 2.0 * x25;
+    let x32 = x7 * pr0;
+    let x33 = x6 * x26 + x32;
+    let x34 = x2 * x33 - x28 * pr7;
+    let x35 = 2.0 * u7 + x24;
     let pr11 = u5.powi(2i32) * x5;
     let pr6 = u7 * x10;
-    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x38 = x3 * x34 + x29 * pr3;
-    let pr8 = x10.powi(2i32) * x35;
-    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
-    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
-    let x41 = x23 - x40;
-    let x42 = x7 * pr6 * ir0;
-    let x43 = x6 * x39;
+    let x37 = x3 * x33 + x28 * pr3;
+    let pr8 = x10.powi(2i32) * x34;
+    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
+    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
+    let x40 = x23 - x39;
+    let x41 = x7 * pr6 * ir0;
+    let x42 = x6 * x38;
+    let x43 = x21 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x35.powi(2i32);
-    let pr16 = x10 * x37;
+    let pr17 = x10.powi(2i32) * x34.powi(2i32);
+    let pr16 = x10 * x36;
     bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
                 - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
+                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x35;
+    let pr4 = x10 * x34;
     let pr1 = u5 * x5;
     bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
                 - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
-                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
-        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
-        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
+                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
+        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
+        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
                 - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
             + u4 * pr4 * ir0.powi(3i32))
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
         - x2
-            * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x43 + x5 * (x22 - x23 + x39))
+                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1515 operations.
 #[inline(never)]
@@ -1736,262 +1736,262 @@ pub fn state_terms(
     let x115 = if22 * x7;
     let x116 = rr - x5 * d5 + x6 * d4;
     let x117 = mc + md + me + mf;
-    let x118 = x71 - ic11 * x6;
-    let x119 = x49 * pr0;
-    let x120 = x27 * pr0;
-    let x121 = x16 + x39 + x4 * (rr + x17 - x45);
+    let x118 = x16 + x39 + x4 * (rr + x17 - x45);
     let pr19 = x7 * x44;
-    let x122 = d1 + pr19;
-    let x123 = x6 * x43 + x5 * x122;
-    let x124 = rr + x17 - x18;
-    let x125 = x4 * x124;
-    let x126 = x16 + x125;
+    let x119 = d1 + pr19;
+    let x120 = x6 * x43 + x5 * x119;
+    let x121 = rr + x17 - x18;
+    let x122 = x4 * x121;
+    let x123 = x16 + x122;
     let pr7 = x0 * x4;
     let pr20 = rr * md;
-    let x127 = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7) + me * (x0 * x121 + x1 * x123)
-        + mf * (x1 * x53 + x0 * x126));
-    let x128 = x6 * x122;
-    let x129 = rr - x45 + x128;
+    let x124 = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7) + me * (x0 * x118 + x1 * x120)
+        + mf * (x0 * x123 + x1 * x53));
+    let x125 = x6 * x119;
+    let x126 = rr - x45 + x125;
     let pr2 = x8 * x44;
-    let x130 = x4 * pr2 - x3 * x129;
-    let x131 = rr - x18 + x50;
-    let x132 = x4 * pr3 - x3 * x131;
+    let x127 = x4 * pr2 - x3 * x126;
+    let x128 = rr - x18 + x50;
+    let x129 = x4 * pr3 - x3 * x128;
     let pr29 = mc * x34;
-    let x133 = pr29 + pr20;
-    let pr49 = me * x130;
-    let pr50 = mf * x132;
-    let x134 = x1 * pr49 + x1 * pr50 - x1 * x3 * x133;
-    let x135 = x45 - x128;
+    let x130 = pr29 + pr20;
+    let pr49 = me * x127;
+    let pr50 = mf * x129;
+    let x131 = x1 * pr49 + x1 * pr50 - x1 * x3 * x130;
+    let x132 = x45 - x125;
     let pr8 = x1 * x4;
-    let x136 = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
-        + me * (x0 * x135 - x123 * pr8);
-    let x137 = pr2 * pr10 - x44 * pr4;
+    let x133 = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
+        + me * (x0 * x132 - x120 * pr8);
+    let x134 = pr2 * pr10 - x44 * pr4;
     let pr16 = d3 * mf;
-    let x138 = -(me * (x0 * x5 * pr2 - x1 * x137) + (x0 * pr11 + x1 * x11) * pr16);
-    let x139 = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8) - me * (x0 * x123 - x1 * x121)
-        - mf * (x0 * x53 - x1 * x126));
+    let x135 = -(me * (x0 * x5 * pr2 - x1 * x134) + (x0 * pr11 + x1 * x11) * pr16);
+    let x136 = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8) - me * (x0 * x120 - x1 * x118)
+        - mf * (x0 * x53 - x1 * x123));
     let pr55 = x0 * x3;
-    let x140 = x133 * pr55 - x0 * pr49 - x0 * pr50;
-    let x141 = mc * (x1 * x33 + x30 * pr7) + mf * (x1 * x51 + x53 * pr7)
-        + me * (x1 * x135 + x123 * pr7);
+    let x137 = x130 * pr55 - x0 * pr49 - x0 * pr50;
+    let x138 = mc * (x1 * x33 + x30 * pr7) + mf * (x1 * x51 + x53 * pr7)
+        + me * (x1 * x132 + x120 * pr7);
     let pr56 = x1 * x5;
-    let x142 = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 + x0 * x137);
-    let x143 = x123.powi(2i32);
-    let x144 = x3 * (x70 - ic33 * x5);
-    let x145 = ie22 * x12 + x113;
+    let x139 = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 + x0 * x134);
+    let x140 = x120.powi(2i32);
+    let x141 = x3 * (x70 - ic33 * x5);
+    let x142 = x71 - ic11 * x6;
+    let x143 = ie22 * x12 + x113;
     let pr31 = x3 * x30;
     let pr57 = x3 * x6;
-    let pr33 = x3 * x123;
-    let pr62 = x4 * x123;
+    let pr33 = x3 * x120;
+    let pr62 = x4 * x120;
     let pr32 = x3 * x53;
     let pr61 = x4 * x53;
-    let x146 = pr29 * pr31
-        + x5 * (x7 * x101 + x3 * x118 + if11 * (pr57 + x7 * x10) - x8 * x145)
-        + x6 * (x102 + x103 - x144) + me * (x129 * pr33 - pr2 * pr62)
-        + mf * (x131 * pr32 - pr3 * pr61);
-    let x147 = ic22 + id22;
+    let x144 = pr29 * pr31
+        + x5 * (x3 * x142 + if11 * (pr57 + x7 * x10) + x7 * x101 - x8 * x143)
+        + x6 * (x102 + x103 - x141) + me * (x126 * pr33 - pr2 * pr62)
+        + mf * (x128 * pr32 - pr3 * pr61);
+    let x145 = ic22 + id22;
     let pr60 = x4 * x33;
-    let x148 = x4 * x147 + x7 * x145 + x8 * (x99 + x100 + if11 * x10)
+    let x146 = x4 * x145 + x7 * x143 + x8 * (x99 + x100 + if11 * x10)
         + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x123.powi(2i32) - x121 * x135)
-        + mf * (x4 * x53.powi(2i32) - x51 * x126);
-    let x149 = ie33 + if11;
+        + me * (x4 * x120.powi(2i32) - x118 * x132)
+        + mf * (x4 * x53.powi(2i32) - x51 * x123);
+    let x147 = ie33 + if11;
     let pr34 = x5 * x44;
-    let pr36 = x44 * x123;
-    let x150 = x102 + x149 * pr21 + me * (x8 * (x121 * pr34 - pr10 * pr36) + pr4 * pr36)
-        + (x8 * (x5 * x126 - x53 * pr10) + x53 * pr4) * pr16;
-    let x151 = ie22 + if22;
-    let x152 = x8 * (x104 + x105 - x53 * pr16 - (ie22 - if11 + if22) * pr18)
-        - me * x123 * pr2;
+    let pr36 = x44 * x120;
+    let x148 = x102 + x147 * pr21 + me * (x8 * (x118 * pr34 - pr10 * pr36) + pr4 * pr36)
+        + (x8 * (x5 * x123 - x53 * pr10) + x53 * pr4) * pr16;
+    let x149 = ie22 + if22;
+    let x150 = x8 * (x104 + x105 - x53 * pr16 - (ie22 - if11 + if22) * pr18)
+        - me * x120 * pr2;
     let pr65 = x6 * x8.powi(2i32);
-    let x153 = x106 + x6 * x149 + me * (x129 * pr19 + x44.powi(2i32) * pr65)
-        + (d3 * pr65 + x7 * x131) * pr16;
-    let x154 = ie31 * x8 - me * x8 * (x135 * pr34 + x6 * pr36)
+    let x151 = x106 + x6 * x147 + me * (x126 * pr19 + x44.powi(2i32) * pr65)
+        + (d3 * pr65 + x7 * x128) * pr16;
+    let x152 = ie31 * x8 - me * x8 * (x132 * pr34 + x6 * pr36)
         - mf * (x5 * x51 + x6 * x53) * pr3;
     let pr28 = rr * x4;
-    let x155 = u3 * (pr28 - pr60) - 2.0 * (u5 * x33);
-    let x156 = u4.powi(2i32) * x34 + x155 * pr13 - u5.powi(2i32) * x33;
+    let x153 = u3 * (pr28 - pr60) - 2.0 * (u5 * x33);
+    let x154 = u4.powi(2i32) * x34 + x153 * pr13 - u5.powi(2i32) * x33;
     let pr24 = u5 * x4;
     let pr14 = u4 * x3;
     let pr22 = u4 * rr;
-    let x157 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr14 + x3 * (pr22 + u4 * x34))
+    let x155 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr14 + x3 * (pr22 + u4 * x34))
         + u5.powi(2i32) * x30;
-    let x158 = 2.0 * (u4 * u5 * x30) - x155 * pr5;
-    let pr63 = x4 * x156;
-    let x159 = pr63 - x3 * x158;
-    let x160 = u3.powi(2i32) + u4.powi(2i32);
-    let x161 = rr - x18 - x40 + x41 + x50;
-    let x162 = pr25 + u7 * x44;
-    let x163 = u5 * x51;
+    let x156 = 2.0 * (u4 * u5 * x30) - x153 * pr5;
+    let pr63 = x4 * x154;
+    let x157 = pr63 - x3 * x156;
+    let x158 = u3.powi(2i32) + u4.powi(2i32);
+    let x159 = rr - x18 - x40 + x41 + x50;
+    let x160 = pr25 + u7 * x44;
+    let x161 = u5 * x51;
     let pr42 = u7 * l3;
-    let x164 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x125)
-        - x43 * pr0 + x122 * pr1 + x162 * pr11 - x163;
-    let x165 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x166 = u5.powi(2i32) * x122 + u7.powi(2i32) * pr19;
-    let x167 = u4 * (u4 * x161 + 2.0 * (u7 * pr19)) + x6 * x166 + x164 * pr13
-        - x165 * pr0;
-    let x168 = u7 * x6;
-    let x169 = u4 + x168;
-    let x170 = x7 * pr0;
-    let x171 = x170 - x8 * x169;
-    let x172 = x4 * x171;
-    let x173 = u7 + x57;
-    let x174 = x173 * pr4;
-    let x175 = x172 + x174;
-    let x176 = x43 * pr1;
-    let x177 = x122 * pr0;
-    let x178 = x124 * pr14;
-    let x179 = (x14 + x15) * pr24;
-    let x180 = d3 * x175;
+    let x162 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x122)
+        - x43 * pr0 + x119 * pr1 + x160 * pr11 - x161;
+    let x163 = u5 * x43 - 2.0 * (u7 * pr2);
+    let x164 = u5.powi(2i32) * x119 + u7.powi(2i32) * pr19;
+    let x165 = u4 * (u4 * x159 + 2.0 * (u7 * pr19)) + x6 * x164 + x162 * pr13
+        - x163 * pr0;
+    let x166 = u7 * x6;
+    let x167 = u4 + x166;
+    let x168 = x7 * pr0;
+    let x169 = x168 - x8 * x167;
+    let x170 = x4 * x169;
+    let x171 = u7 + x57;
+    let x172 = x171 * pr4;
+    let x173 = x170 + x172;
+    let x174 = x43 * pr1;
+    let x175 = x119 * pr0;
+    let x176 = x121 * pr14;
+    let x177 = (x14 + x15) * pr24;
+    let x178 = d3 * x173;
     let pr23 = u4 * x4;
     let pr44 = u7 * x11;
-    let x181 = u3
-        * (l3 * x175 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x161 * pr14 - pr2 * pr23 + x4 * (x176 + x177) + x178 + x179 + x180
-            + x44 * pr44) + x5 * x166 + x165 * pr1;
-    let x182 = u5 * x53;
+    let x179 = u3
+        * (l3 * x173 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x159 * pr14 - pr2 * pr23 + x4 * (x174 + x175) + x176 + x177 + x178
+            + x44 * pr44) + x5 * x164 + x163 * pr1;
+    let x180 = u5 * x53;
     let pr64 = x6 * x8;
-    let x183 = x164 * pr5 + u7.powi(2i32) * pr2
+    let x181 = x162 * pr5 + u7.powi(2i32) * pr2
         + u4
-            * (pr42 * pr64 + u4 * pr2 - x176 - x177 - u5 * (x37 + x38) - x182
-                + x162 * pr64);
-    let x184 = x4 * x167 + x3 * x183;
-    let x185 = x25 - 2.0 * x26 - x49 * pr1 + x163 - u3 * x126;
-    let x186 = x42 - 2.0 * x48;
+            * (pr42 * pr64 + u4 * pr2 - x174 - x175 - u5 * (x37 + x38) - x180
+                + x160 * pr64);
+    let x182 = x4 * x165 + x3 * x181;
+    let x183 = x25 - 2.0 * x26 + x161 - u3 * x123 - x49 * pr1;
+    let x184 = x42 - 2.0 * x48;
     let pr45 = u7.powi(2i32) * d3;
-    let x187 = x7 * pr45 + u5.powi(2i32) * x49;
-    let x188 = u4 * (2.0 * x47 + u4 * x131) + x6 * x187 - x185 * pr13 - x186 * pr0;
-    let x189 = x5 * x187 + x186 * pr1
+    let x185 = x7 * pr45 + u5.powi(2i32) * x49;
+    let x186 = u4 * (2.0 * x47 + u4 * x128) + x6 * x185 - x183 * pr13 - x184 * pr0;
+    let x187 = x49 * pr0;
+    let x188 = x5 * x185 + x184 * pr1
         - u3
-            * (pr3 * pr23 - x178 - x179 - u3 * x53 - x131 * pr14 - x4 * (x46 + x119)
-                - d3 * (x172 + x174 + pr44));
-    let x190 = u4 + 2.0 * x168;
-    let x191 = u7.powi(2i32) * pr3 - u4 * (x46 + x119 + x182 - x190 * pr3) - x185 * pr5;
-    let x192 = x4 * x188 + x3 * x191;
-    let x193 = x4 * x61;
-    let x194 = u4 + x6 * x59 - x5 * x58;
-    let x195 = u5 * x3;
-    let x196 = x3 * x60 - x193 + x195;
-    let x197 = x194 * pr10;
-    let x198 = 2.0 * u5 + x55;
-    let x199 = x62 - u3 * (x5 * x196 - x197) - x198 * pr15;
-    let x200 = x194 * pr17;
-    let x201 = x63 - u3 * (x200 + x6 * x196) + x198 * pr6;
-    let x202 = ic11 * x199;
-    let x203 = ic31 * x201;
-    let x204 = u4 * x61 - x194 * pr5;
-    let x205 = x3 * x72 - x193 + x195;
-    let x206 = 2.0 * u5 + u6 + x55;
-    let x207 = id11 * (x62 - x206 * pr15 + u3 * (x197 - x5 * x205) + x59 * x72);
-    let x208 = x173 * pr58;
-    let x209 = x3 * x171;
-    let x210 = x5 * x89;
-    let x211 = x81 + x210;
-    let x212 = u5 * (2.0 * u7 + x56);
+            * (pr3 * pr23 - x176 - x177 - u3 * x53 - x128 * pr14 - x4 * (x46 + x187)
+                - d3 * (x170 + x172 + pr44));
+    let x189 = u4 + 2.0 * x166;
+    let x190 = u7.powi(2i32) * pr3 - u4 * (x46 + x180 + x187 - x189 * pr3) - x183 * pr5;
+    let x191 = x4 * x186 + x3 * x190;
+    let x192 = x4 * x61;
+    let x193 = u4 + x6 * x59 - x5 * x58;
+    let x194 = u5 * x3;
+    let x195 = x3 * x60 - x192 + x194;
+    let x196 = x193 * pr10;
+    let x197 = 2.0 * u5 + x55;
+    let x198 = x62 - u3 * (x5 * x195 - x196) - x197 * pr15;
+    let x199 = x193 * pr17;
+    let x200 = x63 - u3 * (x199 + x6 * x195) + x197 * pr6;
+    let x201 = ic11 * x198;
+    let x202 = ic31 * x200;
+    let x203 = u4 * x61 - x193 * pr5;
+    let x204 = x3 * x72 - x192 + x194;
+    let x205 = 2.0 * u5 + u6 + x55;
+    let x206 = id11 * (x62 - x205 * pr15 + u3 * (x196 - x5 * x204) + x59 * x72);
+    let x207 = x171 * pr58;
+    let x208 = x3 * x169;
+    let x209 = x5 * x89;
+    let x210 = x81 + x209;
+    let x211 = u5 * (2.0 * u7 + x56);
     let pr37 = u3 * x5;
-    let x213 = (x82 + x83 - x84) * pr37 + (x85 + x86) * pr15 - x212;
-    let x214 = pr43;
-    let x215 = x87 - x6 * x89 + x214;
+    let x212 = x211 - (x82 + x83 - x84) * pr37 - (x85 + x86) * pr15;
+    let x213 = pr43;
+    let x214 = x87 - x6 * x89 + x213;
     let pr40 = u4 * x8;
-    let x216 = u7 * x79 - u3 * (x208 - x209 + x9 * x211) + x215 * pr40 + x7 * x213;
-    let x217 = u5 * x89 + u3 * ((u4 + x81 + x210) * pr17 + x6 * (x82 + x83 - x84 + x195))
+    let x215 = u7 * x79 - x7 * x212 - u3 * (x207 - x208 + x9 * x210) + x214 * pr40;
+    let x216 = u5 * x89 + u3 * ((u4 + x81 + x209) * pr17 + x6 * (x82 + x83 - x84 + x194))
         - (u5 + x85 + x86) * pr6;
-    let x218 = ie31 * x217;
-    let x219 = ie11 * x216;
-    let x220 = x8 * pr0;
-    let x221 = x7 * x169 + x220;
-    let x222 = x3 * x221;
-    let x223 = x173 * pr59;
-    let x224 = x222 - x223;
+    let x217 = ie31 * x216;
+    let x218 = ie11 * x215;
+    let x219 = x8 * pr0;
+    let x220 = x7 * x167 + x219;
+    let x221 = x3 * x220;
+    let x222 = x171 * pr59;
+    let x223 = x221 - x222;
     let pr39 = u4 * x7;
-    let x225 = ie22 * (x90 + x8 * x213 + u3 * (x222 - x223 + x11 * x211) - x215 * pr39);
-    let x226 = ie33 * x217;
-    let x227 = ie31 * x216;
-    let x228 = x5 * x110;
-    let x229 = x81 + x228;
-    let x230 = (x82 - x84 + x108) * pr37 + (x85 + x109) * pr15 - x212;
-    let x231 = x87 + x214 - x6 * x110;
-    let x232 = if11
-        * (u7 * x107 - u3 * (x208 - x209 + x9 * x229) + x231 * pr40 + x7 * x230
+    let x224 = ie22 * (x90 + u3 * (x221 - x222 + x11 * x210) - x214 * pr39 - x8 * x212);
+    let x225 = ie33 * x216;
+    let x226 = ie31 * x215;
+    let x227 = x5 * x110;
+    let x228 = x81 + x227;
+    let x229 = x211 - (x82 - x84 + x108) * pr37 - (x85 + x109) * pr15;
+    let x230 = x87 + x213 - x6 * x110;
+    let x231 = if11
+        * (u7 * x107 - x7 * x229 - u3 * (x207 - x208 + x9 * x228) + x230 * pr40
             - x80 * x107);
-    let x233 = x90 + x8 * x230 + u3 * (x222 - x223 + x11 * x229) - x231 * pr39;
-    let x234 = if11
-        * (u5 * x110 + u3 * ((u4 + x81 + x228) * pr17 + x6 * (x82 - x84 + x108 + x195))
+    let x232 = x90 + u3 * (x221 - x222 + x11 * x228) - x230 * pr39 - x8 * x229;
+    let x233 = if11
+        * (u5 * x110 + u3 * ((u4 + x81 + x227) * pr17 + x6 * (x82 - x84 + x108 + x194))
             - (u5 + x85 + x109) * pr6 + x78 * x107);
-    let x235 = x60 * x64 + x58 * pr51 + x58 * pr52 - x97 + x98 - x112 - ic31 * x199
-        - ic33 * x201 - id11 * (x63 - u3 * (x200 + x6 * x205) + x206 * pr6 + x58 * x72)
-        + x226 + x227 + x234;
-    let x236 = id22 * x204;
-    let x237 = x93 - x94 - x111 - x218 - x219 - x232;
-    let pr30 = if22 * x233;
-    let x238 = x95 - x96 + x225 + pr30;
-    let x239 = x4 * ir0 - x7 * x12 * ir0;
-    let x240 = x15 + x5 * x27;
-    let x241 = rr - x18 + x28;
-    let x242 = 2.0 * u7 + x57;
+    let x234 = x60 * x64 + x58 * pr51 + x58 * pr52 - x97 + x98 - x112 - ic31 * x198
+        - ic33 * x200 - id11 * (x63 - u3 * (x199 + x6 * x204) + x205 * pr6 + x58 * x72)
+        + x225 + x226 + x233;
+    let x235 = id22 * x203;
+    let x236 = x93 - x94 - x111 - x217 - x218 - x231;
+    let pr30 = if22 * x232;
+    let x237 = x95 - x96 + x224 + pr30;
+    let x238 = x4 * ir0 - x7 * x12 * ir0;
+    let x239 = x15 + x5 * x27;
+    let x240 = rr - x18 + x28;
+    let x241 = 2.0 * u7 + x57;
     let pr41 = u5.powi(2i32) * x6;
     let pr26 = u7 * x12;
-    let x243 = pr9 * pr41 + u4 * (x4 * (2.0 * x220 + x7 * x190) + x242 * pr9)
+    let x242 = pr9 * pr41 + u4 * (x4 * (2.0 * x219 + x7 * x189) + x241 * pr9)
         - u7 * (2.0 * (pr0 * pr4) - pr26);
-    let x244 = x4 * x221 + x173 * pr9;
-    let pr35 = x12.powi(2i32) * x224;
-    let x245 = x224 * ir0 + pr35 * ir0.powi(3i32);
-    let x246 = rf * (x7 * pr26 * ir0 + x8 * x245);
-    let x247 = x48 - x246;
-    let x248 = x8 * pr26 * ir0;
-    let x249 = x7 * x245;
+    let x243 = x4 * x220 + x171 * pr9;
+    let pr35 = x12.powi(2i32) * x223;
+    let x244 = x223 * ir0 + pr35 * ir0.powi(3i32);
+    let x245 = rf * (x7 * pr26 * ir0 + x8 * x244);
+    let x246 = x48 - x245;
+    let x247 = x8 * pr26 * ir0;
+    let x248 = x7 * x244;
+    let x249 = x27 * pr0;
     m[0usize] = x117;
     m[1usize] = 0.0;
-    m[2usize] = x127;
-    m[3usize] = x134;
-    m[4usize] = x136;
+    m[2usize] = x124;
+    m[3usize] = x131;
+    m[4usize] = x133;
     m[5usize] = 0.0;
-    m[6usize] = x138;
+    m[6usize] = x135;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = x117;
-    m[10usize] = x139;
-    m[11usize] = x140;
-    m[12usize] = x141;
+    m[10usize] = x136;
+    m[11usize] = x137;
+    m[12usize] = x138;
     m[13usize] = 0.0;
-    m[14usize] = x142;
+    m[14usize] = x139;
     m[15usize] = 0.0;
-    m[16usize] = x127;
-    m[17usize] = x139;
+    m[16usize] = x124;
+    m[17usize] = x136;
     m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
-        + x3 * (x5 * (x102 + x103 + if11 * pr21 - x144) - x118 * pr57 + id11 * x3)
+        + x3 * (x5 * (x102 + x103 + if11 * pr21 - x141) - x142 * pr57 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x121.powi(2i32) + x143)
-        + mf * (x54 + x126.powi(2i32));
-    m[19usize] = x146;
-    m[20usize] = x148;
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x118.powi(2i32) + x140)
+        + mf * (x54 + x123.powi(2i32));
+    m[19usize] = x144;
+    m[20usize] = x146;
     m[21usize] = x74;
-    m[22usize] = x150;
+    m[22usize] = x148;
     m[23usize] = x113;
-    m[24usize] = x134;
-    m[25usize] = x140;
-    m[26usize] = x146;
+    m[24usize] = x131;
+    m[25usize] = x137;
+    m[26usize] = x144;
     m[27usize] = id11 + mc * x34.powi(2i32) + x36
         + x5
-            * (ic11 * x5 + x70 + x7 * (x104 + x105)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x151))
+            * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x149)
+                + x7 * (x104 + x105))
         + x6 * (x71 + ic33 * x6 + x106 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x129.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x131.powi(2i32));
-    m[28usize] = x152;
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x126.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x128.powi(2i32));
+    m[28usize] = x150;
     m[29usize] = 0.0;
-    m[30usize] = x153;
+    m[30usize] = x151;
     m[31usize] = x114;
-    m[32usize] = x136;
-    m[33usize] = x141;
-    m[34usize] = x148;
-    m[35usize] = x152;
+    m[32usize] = x133;
+    m[33usize] = x138;
+    m[34usize] = x146;
+    m[35usize] = x150;
     m[36usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
-        + x7.powi(2i32) * x151 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x143 + x135.powi(2i32));
+        + x7.powi(2i32) * x149 + x8.powi(2i32) * (ie11 + if11)
+        + me * (x140 + x132.powi(2i32));
     m[37usize] = id22;
-    m[38usize] = x154;
+    m[38usize] = x152;
     m[39usize] = x115;
     m[40usize] = 0.0;
     m[41usize] = 0.0;
@@ -2001,11 +2001,11 @@ pub fn state_terms(
     m[45usize] = id22;
     m[46usize] = 0.0;
     m[47usize] = 0.0;
-    m[48usize] = x138;
-    m[49usize] = x142;
-    m[50usize] = x150;
-    m[51usize] = x153;
-    m[52usize] = x154;
+    m[48usize] = x135;
+    m[49usize] = x139;
+    m[50usize] = x148;
+    m[51usize] = x151;
+    m[52usize] = x152;
     m[53usize] = 0.0;
     m[54usize] = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
     m[55usize] = 0.0;
@@ -2018,40 +2018,40 @@ pub fn state_terms(
     m[62usize] = 0.0;
     m[63usize] = if22;
     let pr70 = pr5 * pr22;
-    let pr46 = rr * x160;
-    f[0usize] = -(mc * (x1 * x159 - x0 * x157) - md * (2.0 * (x0 * pr70) - pr8 * pr46)
-        + me * (x1 * x184 - x0 * x181) + mf * (x1 * x192 - x0 * x189));
+    let pr46 = rr * x158;
+    f[0usize] = -(mc * (x1 * x157 - x0 * x155) - md * (2.0 * (x0 * pr70) - pr8 * pr46)
+        + me * (x1 * x182 - x0 * x179) + mf * (x1 * x191 - x0 * x188));
     f[1usize] = fcl + md * (2.0 * (x1 * pr70) + pr7 * pr46)
-        + mc * (x1 * x157 + x0 * x159) + me * (x1 * x181 + x0 * x184)
-        + mf * (x1 * x189 + x0 * x192);
+        + mc * (x1 * x155 + x0 * x157) + me * (x1 * x179 + x0 * x182)
+        + mf * (x1 * x188 + x0 * x191);
     f[2usize] = -(x3
-        * (2.0 * (u4 * pr13 * pr47) - x6 * (x66 - x67 - x73 + x202 + x203 + x207)
-            - x5 * x235) + x4 * (x68 + x69 - ic22 * x204 - x236)
-        + mc * (x4 * x34 * x157 + x158 * pr31 - x30 * pr63)
-        + me * (x121 * x181 - x167 * pr62 - x183 * pr33)
-        + mf * (x126 * x189 - x188 * pr61 - x191 * pr32)
-        + x10 * (x93 - x94 - x218 - x219) + x12 * (x95 - x96 + x225) + x12 * pr30
-        - fcl * (x0 * (x5 * d4 + x6 * d5) - x116 * pr8) - x10 * (x111 + x232));
+        * (2.0 * (u4 * pr13 * pr47) - x6 * (x66 - x67 - x73 + x201 + x202 + x206)
+            - x5 * x234) + x4 * (x68 + x69 - ic22 * x203 - x235)
+        + mc * (x4 * x34 * x155 + x156 * pr31 - x30 * pr63)
+        + me * (x118 * x179 - x165 * pr62 - x181 * pr33)
+        + mf * (x123 * x188 - x186 * pr61 - x190 * pr32)
+        + x10 * (x93 - x94 - x217 - x218) + x12 * (x95 - x96 + x224) + x12 * pr30
+        - fcl * (x0 * (x5 * d4 + x6 * d5) - x116 * pr8) - x10 * (x111 + x231));
     f[3usize] = t4 + fcl * x116 * pr55
-        + g * (x4 * x133 + me * (x4 * x129 + x3 * pr2) + mf * (x3 * pr3 + x4 * x131))
-        + x6 * x235 - x158 * pr29 - x3 * (u4.powi(2i32) * pr28 - x160 * pr28) * pr20
-        - me * (x167 * pr2 - x129 * x183) - mf * (x188 * pr3 - x131 * x191)
-        - x5 * (x66 - x67 - x73 + x202 + x203 + x207 - x8 * x238 + x7 * x237);
+        + g * (x4 * x130 + me * (x4 * x126 + x3 * pr2) + mf * (x3 * pr3 + x4 * x128))
+        + x6 * x234 - x156 * pr29 - x3 * (u4.powi(2i32) * pr28 - x158 * pr28) * pr20
+        - me * (x165 * pr2 - x126 * x181) - mf * (x186 * pr3 - x128 * x190)
+        - x5 * (x66 - x67 - x73 + x201 + x202 + x206 - x8 * x237 + x7 * x236);
     f[4usize] = -(x68 + x69 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
-        - x147 * x204 - mc * (x33 * x157 + x30 * x156) - me * (x135 * x181 + x123 * x167)
-        - mf * (x51 * x189 + x53 * x188) + x8 * x237 + x7 * x238
+        - x145 * x203 - mc * (x33 * x155 + x30 * x154) - me * (x132 * x179 + x120 * x165)
+        - mf * (x51 * x188 + x53 * x186) + x8 * x236 + x7 * x237
         + g * (mc * pr31 + me * pr33 + mf * pr32));
-    f[5usize] = t6 + x236;
+    f[5usize] = t6 + x235;
     let pr48 = d3 * x12;
-    f[6usize] = t7 - x97 + x98 - x112 + x226 + x227 + x234
-        - mf * (d3 * (x8 * (x5 * x189 + x6 * x188) - x7 * x191) - g * pr48)
-        - me * (x8 * (x181 * pr34 + x6 * x44 * x167) - x183 * pr19 - g * x12 * x44);
+    f[6usize] = t7 - x97 + x98 - x112 + x225 + x226 + x233
+        - mf * (d3 * (x8 * (x5 * x188 + x6 * x186) - x7 * x190) - g * pr48)
+        - me * (x8 * (x179 * pr34 + x6 * x44 * x165) - x181 * pr19 - g * x12 * x44);
     f[7usize] = -pr30;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr67 = x11 * x12;
-    b[3usize] = x16 + x125
+    b[3usize] = x16 + x122
         - rf
             * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2087,58 +2087,58 @@ pub fn state_terms(
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = -(x16 - x11 * pr27 * ir0 + x125);
+    b[26usize] = -(x16 - x11 * pr27 * ir0 + x122);
     b[27usize] = 0.0;
     b[28usize] = x18 + rf * x3 * ir0 - x28;
     b[29usize] = 0.0;
-    b[30usize] = -(x5 * (x19 + rf * x239));
+    b[30usize] = -(x5 * (x19 + rf * x238));
     b[31usize] = rf * x11 * ir0;
     b[32usize] = x2;
     b[33usize] = x0;
-    b[34usize] = x240;
-    b[35usize] = -(rf * ir0 + x4 * x29 - x3 * x241);
-    b[36usize] = x4 * x240;
+    b[34usize] = x239;
+    b[35usize] = -(rf * ir0 + x4 * x29 - x3 * x240);
+    b[36usize] = x4 * x239;
     b[37usize] = 0.0;
     b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[39usize] = rf * pr11 * ir0;
-    let pr69 = x12.powi(2i32) * x224.powi(2i32);
-    let pr68 = x12 * x243;
+    let pr69 = x12.powi(2i32) * x223.powi(2i32);
+    let pr68 = x12 * x242;
     bias[0usize] = d3
-        * (pr4 * pr41 + u4 * (x4 * (2.0 * x170 - x8 * x190) + x242 * pr4)
+        * (pr4 * pr41 + u4 * (x4 * (2.0 * x168 - x8 * x189) + x241 * pr4)
             + u7 * (2.0 * (pr0 * pr9) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x178 + (2.0 * x14 + 2.0 * x15) * pr24)
+        + u4 * (x176 + (2.0 * x14 + 2.0 * x15) * pr24)
         + rf
-            * (x224.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
+            * (x223.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
                 - 5.0 * (pr69 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x224.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x224.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
-                + x12.powi(3i32) * x243 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
+                - 3.0 * (x12.powi(4i32) * x223.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x223.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
+                + x12.powi(3i32) * x242 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
     bias[1usize] = u3 * (x23 - x24);
     bias[2usize] = -(u3 * (x21 + x22));
-    let pr12 = x12 * x224;
+    let pr12 = x12 * x223;
     bias[3usize] = -(pr18 * pr45
         + rf
             * (u7
-                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x248 - x249)
-                    - x239 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr23 * ir0)
-                - u8 * (x11 * pr12 * ir0.powi(3i32) - x244 * ir0)
+                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x247 - x248)
+                    - x238 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr23 * ir0)
+                - u8 * (x11 * pr12 * ir0.powi(3i32) - x243 * ir0)
                 - u3
-                    * (x11 * x224 * ir0 + x11 * pr35 * ir0.powi(3i32)
-                        - x12 * x244 * ir0)) + u5 * (x120 + x6 * (x42 - x48))
-        - x247 * pr1 - u3 * (x23 - x24 - x178 - x179 - x180));
+                    * (x11 * x223 * ir0 + x11 * pr35 * ir0.powi(3i32)
+                        - x12 * x243 * ir0)) + u5 * (x6 * (x42 - x48) + x249)
+        - x246 * pr1 - u3 * (x23 - x24 - x176 - x177 - x178));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
-                + x6 * pr12 * ir0.powi(3i32) - x12 * x175 * ir0 - x9 * x224 * ir0
+                + x6 * pr12 * ir0.powi(3i32) - x12 * x173 * ir0 - x9 * x223 * ir0
                 - x9 * pr35 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x245)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x244)
                     - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x163)
+            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x161)
         + x4
-            * (u4 * (x47 + rf * (x248 - x249)) + u4.powi(2i32) * x241 + x247 * pr0
-                - u5 * (x25 - x27 * pr1)) + x244 * pr25
-        - x3 * (u4 * (x120 + x6 * (x42 - x48 + x246)) + u4 * (x46 + x120 - u4 * x29)));
+            * (u4 * (x47 + rf * (x247 - x248)) + u4.powi(2i32) * x240 + x246 * pr0
+                - u5 * (x25 - x27 * pr1)) + x243 * pr25
+        - x3 * (u4 * (x249 + x6 * (x42 - x48 + x245)) + u4 * (x46 + x249 - u4 * x29)));
 }
 /// The named outputs of `INFO.outputs` at a state. 516 operations.
 #[inline(never)]
@@ -2229,42 +2229,42 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x39 = ie31 * x5;
     let x40 = ie31 * pr12;
     let x41 = mc + md + me + mf;
-    let x42 = x32 - ic11 * x5;
-    let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x42 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
     let pr27 = x6 * x24;
-    let x44 = d1 + pr27;
-    let x45 = x5 * x23 + x4 * x44;
-    let x46 = x13 + x3 * (rr + x14 - x15);
-    let x47 = x5 * x44;
-    let x48 = rr - x25 + x47;
-    let pr21 = x2 * x48;
-    let x49 = x24 * pr0 - pr21;
-    let x50 = rr - x15 + x27;
+    let x43 = d1 + pr27;
+    let x44 = x5 * x23 + x4 * x43;
+    let x45 = x13 + x3 * (rr + x14 - x15);
+    let x46 = x5 * x43;
+    let x47 = rr - x25 + x46;
+    let pr21 = x2 * x47;
+    let x48 = x24 * pr0 - pr21;
+    let x49 = rr - x15 + x27;
     let pr14 = d3 * pr0;
-    let pr22 = x2 * x50;
-    let x51 = pr14 - pr22;
+    let pr22 = x2 * x49;
+    let x50 = pr14 - pr22;
     let pr15 = mc * x20;
     let pr8 = rr * md;
-    let x52 = pr15 + pr8;
-    let x53 = x25 - x47;
-    let x54 = x24 * pr26 - x24 * pr5;
-    let x55 = x45.powi(2i32);
-    let x56 = x2 * (x31 - ic33 * x4);
+    let x51 = pr15 + pr8;
+    let x52 = x25 - x46;
+    let x53 = x24 * pr26 - x24 * pr5;
+    let x54 = x44.powi(2i32);
+    let x55 = x2 * (x31 - ic33 * x4);
+    let x56 = x32 - ic11 * x5;
     let x57 = ie22 * x11 + if22 * x11;
     let x58 = ie33 + if11;
     let x59 = ie22 + if22;
     let x60 = x2 * (x14 - x15);
     let pr13 = u6 * id22;
     let pr9 = u8 * if22;
-    let pr7 = x24 * x45;
+    let pr7 = x24 * x44;
     let pr24 = x4 * x24;
     let pr1 = d3 * mf;
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr16 = me * x7;
-    let pr17 = me * x49;
-    let pr18 = mf * x51;
-    let pr23 = x2 * x52;
+    let pr17 = me * x48;
+    let pr18 = mf * x50;
+    let pr23 = x2 * x51;
     let pr25 = x5 * x7.powi(2i32);
     let pr6 = x4 * x7;
     let pr20 = x1 * pr6;
@@ -2278,38 +2278,38 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x36 + x37 + if11 * pr4 - x56) - x42 * pr10
+                                * (x4 * (x36 + x37 + if11 * pr4 - x55) - x56 * pr10
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x43.powi(2i32) + x55) + mf * (x30 + x46.powi(2i32))))
+                            + me * (x42.powi(2i32) + x54) + mf * (x30 + x45.powi(2i32))))
                 + u4
                     * (x2 * x16 * pr15
-                        + x4 * (x6 * x35 + x2 * x42 + if11 * (pr10 + x6 * x9) - x7 * x57)
-                        + x5 * (x36 + x37 - x56) + me * (x45 * pr21 - pr0 * pr7)
+                        + x4 * (x2 * x56 + if11 * (pr10 + x6 * x9) + x6 * x35 - x7 * x57)
+                        + x5 * (x36 + x37 - x55) + me * (x44 * pr21 - pr0 * pr7)
                         + mf * (x29 * pr22 - x29 * pr14))
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x45.powi(2i32) - x43 * x53)
-                        + mf * (x3 * x29.powi(2i32) - x28 * x46))
+                        + me * (x3 * x44.powi(2i32) - x42 * x52)
+                        + mf * (x3 * x29.powi(2i32) - x28 * x45))
                 + u7
                     * (x36 + x58 * pr4
-                        + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
-                        + (x7 * (x4 * x46 - x29 * pr11) + x29 * pr5) * pr1)
+                        + me * (x7 * (x42 * pr24 - pr7 * pr11) + pr5 * pr7)
+                        + (x7 * (x4 * x45 - x29 * pr11) + x29 * pr5) * pr1)
                 - u1
                     * (pr2 * pr8 + mc * (x1 * x16 + x20 * pr2)
-                        + me * (x0 * x43 + x1 * x45) + mf * (x1 * x29 + x0 * x46))
+                        + me * (x0 * x42 + x1 * x44) + mf * (x0 * x45 + x1 * x29))
                 - u2
                     * (pr3 * pr8 - mc * (x0 * x16 - x20 * pr3)
-                        - me * (x0 * x45 - x1 * x43) - mf * (x0 * x29 - x1 * x46)))
+                        - me * (x0 * x44 - x1 * x42) - mf * (x0 * x29 - x1 * x45)))
         + u5
             * (pr13 + x6 * pr9
                 + u1
                     * (mc * (x0 * x19 - x16 * pr3) + mf * (x0 * x28 - x29 * pr3)
-                        + me * (x0 * x53 - x45 * pr3))
+                        + me * (x0 * x52 - x44 * pr3))
                 + u2
                     * (mc * (x1 * x19 + x16 * pr2) + mf * (x1 * x28 + x29 * pr2)
-                        + me * (x1 * x53 + x45 * pr2))
+                        + me * (x1 * x52 + x44 * pr2))
                 + u4
                     * (x7 * (x38 + x39 - x29 * pr1 - (ie22 - if11 + if22) * pr12)
                         - pr7 * pr16)
@@ -2318,9 +2318,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
                             + mf * (x28.powi(2i32) + x30) + x6.powi(2i32) * x59
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x55 + x53.powi(2i32))))
+                            + me * (x54 + x52.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x53 * pr24 + x5 * pr7) * pr16
+                    * (ie31 * x7 - (x52 * pr24 + x5 * pr7) * pr16
                         - x7 * (x4 * x28 + x5 * x29) * pr1))
         + u4
             * (u1 * (x1 * pr17 + x1 * pr18 - x1 * pr23)
@@ -2329,18 +2329,19 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                     * (u4
                         * (id11 + mc * x20.powi(2i32) + x22
                             + x4
-                                * (ic11 * x4 + x31 + x6 * (x38 + x39)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x59))
+                                * (ic11 * x4 + x31
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x59)
+                                    + x6 * (x38 + x39))
                             + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x48.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x50.powi(2i32))))
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x47.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x49.powi(2i32))))
                 + u7
-                    * (x40 + x5 * x58 + me * (x48 * pr27 + x24.powi(2i32) * pr25)
-                        + (d3 * pr25 + x6 * x50) * pr1) - pr6 * pr9)
+                    * (x40 + x5 * x58 + me * (x47 * pr27 + x24.powi(2i32) * pr25)
+                        + (d3 * pr25 + x6 * x49) * pr1) - pr6 * pr9)
         + u7
             * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
-                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 + x0 * x54))
-                - u1 * (me * (x24 * pr19 - x1 * x54) + (pr19 + x1 * x10) * pr1));
+                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 + x0 * x53))
+                - u1 * (me * (x24 * pr19 - x1 * x53) + (pr19 + x1 * x10) * pr1));
     out[1usize] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
         + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
 }
@@ -2708,365 +2709,365 @@ pub fn dynamics_jacobian(
     let x177 = x4 * d5;
     let x178 = x5 * d4;
     let x179 = rr - x177 + x178;
-    let x180 = x0 * x77;
-    let x181 = l3 * x14;
-    let x182 = x36 + x181;
-    let x183 = x1 * x77;
-    let x184 = u3 * x14;
-    let x185 = ie11 * x10;
-    let x186 = ie31 * pr4;
-    let x187 = x185 - x186;
-    let x188 = ie31 * x10;
-    let x189 = ie33 * pr4;
-    let x190 = x188 - x189;
-    let x191 = ic33 * x83;
-    let x192 = x95 + x191;
-    let x193 = x85 * x192;
-    let x194 = ic11 * x84;
-    let x195 = x99 + x194;
-    let x196 = x83 * x97;
-    let x197 = x84 * x195;
-    let x198 = x84 * x100;
-    let x199 = x83 * x192;
-    let pr38 = u4 * x6;
-    let x200 = pr4 * pr38;
-    let pr15 = u4 * x3;
-    let x201 = pr0 * pr15;
-    let x202 = x83 * x140;
-    let x203 = x14 * x118;
-    let x204 = x10 * x119;
-    let x205 = ie31 * x119.powi(2i32);
-    let x206 = x120 * pr86;
-    let pr85 = ie11 * x119;
-    let x207 = x120 * pr85;
-    let x208 = x119 * pr137;
-    let x209 = ie11 * x119.powi(2i32);
-    let x210 = x118 * x140;
-    let x211 = x10 * x164;
-    let x212 = x203 + x211;
-    let x213 = x204 - x211;
-    let x214 = x118 * pr63;
-    let x215 = x129 - x168;
-    let x216 = x6 * x153;
-    let pr41 = x1 * x2;
-    let pr183 = fcl * x179;
-    let x217 = pr41 * pr183;
-    let pr33 = x0 * x2;
-    let x218 = fcl * x176 * pr33;
-    let pr130 = ic11 * x5;
-    let x219 = pr130;
-    let x220 = x107 - x219;
-    let pr131 = ic33 * x4;
-    let x221 = pr131;
-    let x222 = x105 - x221;
-    let x223 = ie11 * pr16;
-    let x224 = ie31 * x4;
-    let x225 = ie31 * pr16;
-    let pr76 = u4 * x39;
-    let x226 = 2.0 * pr76 + 2.0 * (x42 * pr8);
-    let x227 = u5 * x62;
-    let x228 = x71 * pr23;
-    let x229 = 2.0 * x59 - 2.0 * x70;
-    let x230 = x71 * pr32;
+    let x180 = rr + x26;
+    let x181 = rr + x26 - x64;
+    let x182 = x3 * x181;
+    let x183 = x24 + x53 + x182;
     let pr5 = x6 * x63;
-    let pr47 = u7 * pr5;
-    let x231 = x4 * pr47;
-    let pr2 = x7 * x63;
-    let x232 = u7 * pr2;
-    let x233 = x88 * pr9;
-    let x234 = x88 * pr4;
-    let x235 = x3 * x100;
-    let x236 = u7 * x15;
-    let x237 = x7 * x11;
-    let pr66 = x6 * x15;
-    let x238 = pr66;
-    let x239 = x6 * x11;
-    let pr172 = x7 * x15;
-    let x240 = pr172;
-    let x241 = x239 - x240;
-    let x242 = u5 * x241;
-    let x243 = x15 * x144;
-    let x244 = x119 * x157;
-    let x245 = u7 * x11;
-    let x246 = x140 * pr6;
-    let x247 = x120 * x153;
-    let x248 = x11 * x144;
-    let x249 = x118 * x157;
-    let x250 = x15 * x140;
-    let x251 = x119 * x153;
-    let x252 = x85 * x109;
-    let pr61 = ic22 * x85;
-    let x253 = x5 * pr61;
-    let x254 = x90 + x91 - 2.0 * pr8;
-    let x255 = ic22 * x254;
-    let x256 = x5 * x97;
-    let x257 = x84 * x106;
-    let x258 = x83 * x109;
-    let x259 = x4 * x100;
-    let pr62 = id22 * x110;
-    let x260 = x5 * pr62;
-    let x261 = x119 * x163;
-    let x262 = x144 * pr0;
-    let x263 = u7 * pr10;
-    let pr175 = x7 * pr23;
-    let x264 = pr175;
-    let x265 = x5 * x140;
-    let x266 = x120 * x160;
-    let x267 = x144 * pr10;
-    let x268 = x118 * x163;
-    let x269 = x119 * x160;
-    let x270 = ic22 * x84;
-    let x271 = id22 * x84;
-    let x272 = x7 * x10;
-    let x273 = x6 * x14;
-    let x274 = x272 + x273;
-    let x275 = x6.powi(2i32);
-    let x276 = x6 * pr63;
-    let x277 = ie33 * x119;
-    let x278 = ie33 * x118;
-    let x279 = if11 * x164;
-    let x280 = pr138;
-    let pr134 = id22 * x88;
-    let x281 = x2 * pr134;
-    let pr135 = id22 * x254;
-    let x282 = pr135;
-    let x283 = rr + x26;
-    let x284 = rr + x26 - x64;
-    let x285 = x3 * x284;
-    let x286 = x24 + x53 + x285;
-    let x287 = d1 + pr5;
-    let x288 = x4 * x287;
-    let x289 = x65 + x288;
-    let x290 = x1 * x289;
-    let x291 = rr + x26 - x27;
-    let x292 = x3 * x291;
-    let x293 = x24 + x292;
+    let x184 = d1 + pr5;
+    let x185 = x4 * x184;
+    let x186 = x65 + x185;
+    let x187 = x1 * x186;
+    let x188 = rr + x26 - x27;
+    let x189 = x3 * x188;
+    let x190 = x24 + x189;
+    let x191 = x1 * x77;
     let pr26 = rr * md;
     let pr27 = x0 * x3;
-    let x294 = pr26 * pr27 + mc * (x48 + x44 * pr27) + me * (x0 * x286 + x290)
-        + mf * (x183 + x0 * x293);
-    let x295 = x5 * x287;
-    let x296 = rr - x64 + x295;
+    let x192 = pr26 * pr27 + mc * (x48 + x44 * pr27) + me * (x0 * x183 + x187)
+        + mf * (x0 * x190 + x191);
+    let x193 = x5 * x184;
+    let x194 = rr - x64 + x193;
+    let pr2 = x7 * x63;
     let pr91 = x3 * pr2;
-    let x297 = pr91;
-    let pr157 = x2 * x296;
-    let x298 = pr157;
-    let x299 = x297 - x298;
-    let x300 = rr - x27 + x73;
-    let pr158 = x2 * x300;
-    let x301 = pr158;
-    let x302 = x72 - x301;
+    let x195 = pr91;
+    let pr156 = x2 * x194;
+    let x196 = pr156;
+    let x197 = x195 - x196;
+    let x198 = rr - x27 + x73;
+    let pr157 = x2 * x198;
+    let x199 = pr157;
+    let x200 = x72 - x199;
     let pr30 = mc * x44;
-    let x303 = pr30 + pr26;
+    let x201 = pr30 + pr26;
     let pr82 = me * x1;
-    let pr84 = mf * x302;
-    let x304 = x299 * pr82 + x1 * pr84 - x303 * pr41;
-    let x305 = x64 - x295;
+    let pr84 = mf * x200;
+    let pr41 = x1 * x2;
+    let x202 = x197 * pr82 + x1 * pr84 - x201 * pr41;
+    let x203 = x64 - x193;
     let pr20 = x3 * x39;
     let pr12 = x3 * x77;
-    let pr13 = x3 * x289;
-    let x306 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x74 - x1 * pr12)
-        + me * (x0 * x305 - x1 * pr13);
+    let pr13 = x3 * x186;
+    let x204 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x74 - x1 * pr12)
+        + me * (x0 * x203 - x1 * pr13);
     let pr90 = x2 * pr5;
-    let x307 = pr2 * pr9 - pr90;
+    let x205 = pr2 * pr9 - pr90;
     let pr7 = d3 * mf;
-    let x308 = (x0 * pr0 + x1 * x14) * pr7;
-    let x309 = me * (x66 - x1 * x307) + x308;
-    let x310 = x0 * x289;
+    let x206 = (x0 * pr0 + x1 * x14) * pr7;
+    let x207 = me * (x66 - x1 * x205) + x206;
+    let x208 = x0 * x186;
+    let x209 = x0 * x77;
     let pr28 = x1 * x3;
-    let x311 = pr26 * pr28 - mc * (x49 - x44 * pr28) - me * (x310 - x1 * x286)
-        - mf * (x180 - x1 * x293);
+    let x210 = pr26 * pr28 - mc * (x49 - x44 * pr28) - me * (x208 - x1 * x183)
+        - mf * (x209 - x1 * x190);
+    let pr33 = x0 * x2;
     let pr81 = me * x0;
-    let x312 = x303 * pr33 - x299 * pr81 - x0 * pr84;
-    let x313 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x74 + x0 * pr12)
-        + me * (x1 * x305 + x0 * pr13);
-    let x314 = (x0 * x14 - x1 * pr0) * pr7;
-    let x315 = x314 - me * (x67 + x0 * x307);
-    let x316 = x2 * x222;
-    let x317 = x2 * x220;
-    let x318 = ie33 + if11;
-    let x319 = ie22 - if11 + if22;
-    let x320 = x5 * x77;
-    let x321 = x3 * x42;
+    let x211 = x201 * pr33 - x197 * pr81 - x0 * pr84;
+    let x212 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x74 + x0 * pr12)
+        + me * (x1 * x203 + x0 * pr13);
+    let x213 = (x0 * x14 - x1 * pr0) * pr7;
+    let x214 = x213 - me * (x67 + x0 * x205);
+    let pr131 = ic33 * x4;
+    let x215 = pr131;
+    let x216 = x105 - x215;
+    let x217 = x2 * x216;
+    let pr130 = ic11 * x5;
+    let x218 = pr130;
+    let x219 = x107 - x218;
+    let x220 = x2 * x219;
+    let x221 = x6 * x11;
+    let x222 = x6 * x153;
+    let x223 = ie33 + if11;
+    let x224 = ie22 - if11 + if22;
+    let x225 = x5 * x77;
+    let x226 = x3 * x42;
     let pr116 = u5 * x42;
-    let x322 = u3 * (x18 - x321) - 2.0 * pr116;
-    let x323 = u4.powi(2i32) * x44;
-    let x324 = x322 * pr1;
-    let x325 = u5.powi(2i32) * x42;
-    let x326 = x323 + x324 - x325;
+    let x227 = u3 * (x18 - x226) - 2.0 * pr116;
+    let x228 = u4.powi(2i32) * x44;
+    let x229 = x227 * pr1;
+    let x230 = u5.powi(2i32) * x42;
+    let x231 = x228 + x229 - x230;
     let pr43 = u4 * rr;
-    let x327 = pr43 + u4 * x44;
-    let x328 = u5.powi(2i32) * x39;
+    let x232 = pr43 + u4 * x44;
+    let x233 = u5.powi(2i32) * x39;
     let pr19 = u4 * x2;
-    let x329 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x327) + x328;
-    let x330 = u5 * pr76;
-    let x331 = x322 * pr8;
-    let x332 = 2.0 * x330 - x331;
-    let x333 = x3 * x326 - x2 * x332;
-    let x334 = u4.powi(2i32);
-    let x335 = u3.powi(2i32) + x334;
-    let x336 = rr - x27 - x57 + x58 + x73;
-    let x337 = u4 * x336;
+    let x234 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x232) + x233;
+    let pr76 = u4 * x39;
+    let x235 = u5 * pr76;
+    let x236 = x227 * pr8;
+    let x237 = 2.0 * x235 - x236;
+    let x238 = x3 * x231 - x2 * x237;
+    let x239 = u4.powi(2i32);
+    let x240 = u3.powi(2i32) + x239;
+    let x241 = rr - x27 - x57 + x58 + x73;
+    let x242 = u4 * x241;
     let pr56 = u7 * x63;
-    let x338 = pr56;
-    let x339 = u5 * (x57 - x58);
-    let x340 = x62 * pr32;
-    let x341 = x287 * pr23;
-    let x342 = pr78 + x338;
-    let x343 = x342 * pr0;
-    let x344 = u5 * x74;
-    let x345 = x60 - x339 + u3 * (x24 + x53 - x54 + x292) - x340 + x341 + x343 - x344;
-    let x346 = x227 - 2.0 * x232;
-    let x347 = pr47;
-    let x348 = u4 * (x337 + 2.0 * x347);
-    let x349 = u7.powi(2i32) * pr5;
-    let x350 = u5.powi(2i32) * x287 + x349;
-    let x351 = x5 * x350;
-    let x352 = x345 * pr1;
-    let x353 = x346 * pr32;
-    let x354 = x348 + x351 + x352 - x353;
+    let x243 = pr56;
+    let x244 = u5 * (x57 - x58);
+    let x245 = u5 * x62;
+    let x246 = x62 * pr32;
+    let x247 = x184 * pr23;
+    let x248 = pr78 + x243;
+    let x249 = x248 * pr0;
+    let x250 = u5 * x74;
+    let x251 = x60 - x244 + u3 * (x24 + x53 - x54 + x189) - x246 + x247 + x249 - x250;
+    let x252 = u7 * pr2;
+    let x253 = x245 - 2.0 * x252;
+    let pr47 = u7 * pr5;
+    let x254 = pr47;
+    let x255 = u4 * (x242 + 2.0 * x254);
+    let x256 = u7.powi(2i32) * pr5;
+    let x257 = u5.powi(2i32) * x184 + x256;
+    let x258 = x5 * x257;
+    let x259 = x251 * pr1;
+    let x260 = x253 * pr32;
+    let x261 = x255 + x258 + x259 - x260;
     let pr120 = u7 * x5;
-    let x355 = pr120;
-    let x356 = u4 + x355;
+    let x262 = pr120;
+    let x263 = u4 + x262;
     let pr118 = u5 * pr10;
-    let x357 = pr118 - x7 * x356;
-    let x358 = x3 * x357;
-    let x359 = u7 + x82;
-    let x360 = x359 * pr42;
-    let x361 = x358 + x360;
-    let x362 = l3 * x361;
-    let x363 = x22 + x50 + x51 + x76;
+    let x264 = pr118 - x7 * x263;
+    let x265 = x3 * x264;
+    let x266 = u7 + x82;
+    let x267 = x266 * pr42;
+    let x268 = x265 + x267;
+    let x269 = l3 * x268;
+    let x270 = x22 + x50 + x51 + x76;
     let pr112 = u4 * pr2;
-    let x364 = pr112;
-    let x365 = x62 * pr23;
-    let x366 = x287 * pr32;
-    let x367 = x365 + x366;
-    let x368 = x2 * x291;
-    let x369 = x291 * pr19;
+    let x271 = pr112;
+    let x272 = x62 * pr23;
+    let x273 = x184 * pr32;
+    let x274 = x272 + x273;
+    let x275 = x2 * x188;
+    let x276 = x188 * pr19;
     let pr46 = u5 * x3;
-    let x370 = x23 * pr46;
-    let x371 = d3 * x361;
-    let x372 = x14 * pr56;
-    let x373 = x4 * x350;
-    let x374 = x346 * pr23;
-    let x375 = u3
-        * (x362 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x363 + x336 * pr19 - pr2 * pr15
-            + x3 * x367 + x369 + x370 + x371 + x372) + x373 + x374;
-    let x376 = u5 * x52;
-    let x377 = u5 * x77;
-    let x378 = x342 * pr53;
-    let x379 = x345 * pr8;
-    let x380 = u7.powi(2i32) * pr2;
-    let x381 = u4 * (x61 + x364 - x365 - x366 - x376 - x377 + x378);
-    let x382 = x379 + x380 + x381;
-    let x383 = x3 * x354 + x2 * x382;
-    let pr73 = u3 * x293;
-    let x384 = x31 - 2.0 * x32 - x228 + x344 - pr73;
-    let x385 = x59 - 2.0 * x70;
-    let x386 = u4 * (2.0 * x69 + u4 * x300);
+    let x277 = x23 * pr46;
+    let x278 = d3 * x268;
+    let x279 = x14 * pr56;
+    let x280 = x4 * x257;
+    let x281 = x253 * pr23;
+    let pr15 = u4 * x3;
+    let x282 = u3
+        * (x269 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x270 + x241 * pr19 - pr2 * pr15
+            + x3 * x274 + x276 + x277 + x278 + x279) + x280 + x281;
+    let x283 = u5 * x52;
+    let x284 = u5 * x77;
+    let x285 = x248 * pr53;
+    let x286 = x251 * pr8;
+    let x287 = u7.powi(2i32) * pr2;
+    let x288 = u4 * (x61 + x271 - x272 - x273 - x283 - x284 + x285);
+    let x289 = x286 + x287 + x288;
+    let x290 = x3 * x261 + x2 * x289;
+    let x291 = x71 * pr23;
+    let pr73 = u3 * x190;
+    let x292 = x31 - 2.0 * x32 + x250 - pr73 - x291;
+    let x293 = x59 - 2.0 * x70;
+    let x294 = u4 * (2.0 * x69 + u4 * x198);
     let pr121 = u7.powi(2i32) * x6;
-    let x387 = d3 * pr121 + u5.powi(2i32) * x71;
-    let x388 = x5 * x387;
-    let x389 = x384 * pr1;
-    let x390 = x385 * pr32;
-    let x391 = x386 + x388 - x389 - x390;
-    let x392 = x300 * pr19;
-    let x393 = x68 + x230;
-    let x394 = u7 * x14;
-    let x395 = d3 * (x358 + x360 + x394);
-    let x396 = x4 * x387;
-    let x397 = x385 * pr23;
-    let x398 = u3 * (pr3 * pr15 - x369 - x370 - u3 * x77 - x392 - x3 * x393 - x395);
-    let x399 = x396 + x397 - x398;
-    let x400 = u4 + 2.0 * x355;
-    let x401 = u4 * (x68 + x230 + x377 - x400 * pr3);
-    let x402 = x384 * pr8;
-    let x403 = x75 - x401 - x402;
-    let x404 = x3 * x391 + x2 * x403;
-    let x405 = x3 * x92;
-    let x406 = x89 - x405;
-    let x407 = u4 + x86 - x87;
+    let x295 = d3 * pr121 + u5.powi(2i32) * x71;
+    let x296 = x5 * x295;
+    let x297 = x292 * pr1;
+    let x298 = x293 * pr32;
+    let x299 = x294 + x296 - x297 - x298;
+    let x300 = x198 * pr19;
+    let x301 = x71 * pr32;
+    let x302 = x68 + x301;
+    let x303 = u7 * x14;
+    let x304 = d3 * (x265 + x267 + x303);
+    let x305 = x4 * x295;
+    let x306 = x293 * pr23;
+    let x307 = u3 * (pr3 * pr15 - x276 - x277 - u3 * x77 - x300 - x3 * x302 - x304);
+    let x308 = x305 + x306 - x307;
+    let x309 = u4 + 2.0 * x262;
+    let x310 = u4 * (x68 + x284 + x301 - x309 * pr3);
+    let x311 = x292 * pr8;
+    let x312 = x75 - x310 - x311;
+    let x313 = x3 * x299 + x2 * x312;
+    let x314 = x3 * x92;
+    let x315 = x89 - x314;
+    let x316 = u4 + x86 - x87;
     let pr45 = u5 * x2;
-    let x408 = pr45;
-    let x409 = x89 - x405 + x408;
-    let x410 = x407 * pr9;
-    let x411 = 2.0 * u5 + x79;
-    let x412 = x93 - u3 * (x4 * x409 - x410) - x411 * pr22;
-    let x413 = x407 * pr4;
-    let x414 = x94 - u3 * (x413 + x5 * x409) + x411 * pr44;
-    let x415 = ic11 * x412;
-    let x416 = ic31 * x414;
-    let x417 = x407 * pr8;
-    let x418 = ic31 * x412;
-    let x419 = ic33 * x414;
-    let x420 = x111 - x405;
-    let x421 = x111 - x405 + x408;
-    let x422 = 2.0 * u5 + u6 + x79;
-    let x423 = x359 * pr160;
-    let x424 = x2 * x357;
-    let x425 = x423 - x424;
-    let x426 = x4 * x135;
-    let x427 = x121 + x426;
-    let x428 = x5 * x135;
-    let x429 = x132 - x428;
-    let x430 = u5 * (2.0 * u7 + x80);
+    let x317 = pr45;
+    let x318 = x89 - x314 + x317;
+    let x319 = x316 * pr9;
+    let x320 = 2.0 * u5 + x79;
+    let x321 = x93 - u3 * (x4 * x318 - x319) - x320 * pr22;
+    let x322 = x316 * pr4;
+    let x323 = x94 - u3 * (x322 + x5 * x318) + x320 * pr44;
+    let x324 = ic11 * x321;
+    let x325 = ic31 * x323;
+    let x326 = x316 * pr8;
+    let x327 = ic31 * x321;
+    let x328 = ic33 * x323;
+    let x329 = x111 - x314;
+    let x330 = x111 - x314 + x317;
+    let x331 = 2.0 * u5 + u6 + x79;
+    let x332 = x266 * pr160;
+    let x333 = x2 * x264;
+    let x334 = x332 - x333;
+    let x335 = x4 * x135;
+    let x336 = x121 + x335;
+    let x337 = x5 * x135;
+    let x338 = x132 - x337;
+    let x339 = u5 * (2.0 * u7 + x80);
     let pr14 = u3 * x4;
-    let x431 = x125 * pr14 + x131 * pr22 - x430;
-    let x432 = x10 * x427;
-    let x433 = u7 * x4;
-    let x434 = x132 - x428 + x433;
+    let x340 = x339 - x125 * pr14 - x131 * pr22;
+    let x341 = x10 * x336;
+    let x342 = u7 * x4;
+    let x343 = x132 - x337 + x342;
     let pr55 = u4 * x7;
-    let x435 = x136 - u3 * (x423 - x424 + x432) + x434 * pr55 + x6 * x431;
-    let x436 = u4 + x121 + x426;
-    let x437 = x122 + x123 - x124 + x408;
-    let x438 = u5 + x129 + x130;
-    let x439 = u5 * x135 + u3 * (x436 * pr4 + x5 * x437) - x438 * pr44;
-    let x440 = ie31 * x439;
-    let x441 = ie11 * x435;
-    let x442 = x145 - x146 - x440 - x441;
-    let x443 = u5 * pr0;
-    let x444 = x6 * x356 + x443;
-    let x445 = x2 * x444;
-    let x446 = x359 * pr161;
-    let x447 = x14 * x427;
-    let x448 = x137 + x7 * x431 + u3 * (x445 - x446 + x447) - x434 * pr38;
-    let x449 = ie22 * x448;
-    let x450 = x147 - x148 + x449;
-    let x451 = ie33 * x439;
-    let x452 = ie31 * x435;
-    let x453 = x4 * x171;
-    let x454 = x121 + x453;
-    let x455 = x5 * x171;
-    let x456 = x132 - x455;
-    let x457 = x166 * pr14 + x169 * pr22 - x430;
-    let x458 = x10 * x454;
-    let x459 = x132 + x433 - x455;
-    let x460 = if11
-        * (u7 * x164 - u3 * (x423 - x424 + x458) + x459 * pr55 + x6 * x457
+    let x344 = x136 - x6 * x340 - u3 * (x332 - x333 + x341) + x343 * pr55;
+    let x345 = u4 + x121 + x335;
+    let x346 = x122 + x123 - x124 + x317;
+    let x347 = u5 + x129 + x130;
+    let x348 = u5 * x135 + u3 * (x345 * pr4 + x5 * x346) - x347 * pr44;
+    let x349 = ie31 * x348;
+    let x350 = ie11 * x344;
+    let x351 = x145 - x146 - x349 - x350;
+    let x352 = u5 * pr0;
+    let x353 = x6 * x263 + x352;
+    let x354 = x2 * x353;
+    let x355 = x266 * pr161;
+    let x356 = x14 * x336;
+    let pr38 = u4 * x6;
+    let x357 = x137 + u3 * (x354 - x355 + x356) - x343 * pr38 - x7 * x340;
+    let x358 = ie22 * x357;
+    let x359 = x147 - x148 + x358;
+    let x360 = ie33 * x348;
+    let x361 = ie31 * x344;
+    let x362 = x4 * x171;
+    let x363 = x121 + x362;
+    let x364 = x5 * x171;
+    let x365 = x132 - x364;
+    let x366 = x339 - x166 * pr14 - x169 * pr22;
+    let x367 = x10 * x363;
+    let x368 = x132 + x342 - x364;
+    let x369 = if11
+        * (u7 * x164 - x6 * x366 - u3 * (x332 - x333 + x367) + x368 * pr55
             - x120 * x164);
-    let x461 = x173 + x460;
-    let x462 = x7 * x457;
-    let x463 = x14 * x454;
-    let x464 = u3 * (x445 - x446 + x463);
-    let x465 = x459 * pr38;
-    let x466 = x137 + x462 + x464 - x465;
-    let x467 = u4 + x121 + x453;
-    let x468 = x122 - x124 + x165 + x408;
-    let x469 = u5 + x129 + x168;
-    let x470 = if11
-        * (u5 * x171 + u3 * (x467 * pr4 + x5 * x468) - x469 * pr44 + x118 * x164);
-    let x471 = x2 * pr2;
-    let x472 = x3 * x296 + x471;
-    let x473 = x2 * pr3 + x3 * x300;
-    let x474 = x15 * ir0;
-    let x475 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x474;
-    let x476 = x3 * ir0;
-    let x477 = pr66 * ir0;
+    let x370 = x173 + x369;
+    let x371 = x14 * x363;
+    let x372 = u3 * (x354 - x355 + x371);
+    let x373 = x368 * pr38;
+    let x374 = x7 * x366;
+    let x375 = x137 + x372 - x373 - x374;
+    let x376 = u4 + x121 + x362;
+    let x377 = x122 - x124 + x165 + x317;
+    let x378 = u5 + x129 + x168;
+    let x379 = if11
+        * (u5 * x171 + u3 * (x376 * pr4 + x5 * x377) - x378 * pr44 + x118 * x164);
+    let x380 = x2 * pr2;
+    let x381 = x3 * x194 + x380;
+    let x382 = x2 * pr3 + x3 * x198;
+    let x383 = x15 * ir0;
+    let x384 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x383;
+    let x385 = x3 * ir0;
+    let pr66 = x6 * x15;
+    let x386 = pr66 * ir0;
     let pr176 = x10 * x15;
-    let x478 = pr176 * ir0;
-    let x479 = x3 * x444;
-    let x480 = x359 * pr34;
-    let x481 = x479 + x480;
+    let x387 = pr176 * ir0;
+    let x388 = u7 * x11;
+    let x389 = u7 * x15;
+    let x390 = x3 * x353;
+    let x391 = x266 * pr34;
+    let x392 = x390 + x391;
+    let x393 = l3 * x14;
+    let x394 = x36 + x393;
+    let x395 = u3 * x14;
+    let x396 = ie11 * x10;
+    let x397 = ie31 * pr4;
+    let x398 = x396 - x397;
+    let x399 = ie31 * x10;
+    let x400 = ie33 * pr4;
+    let x401 = x399 - x400;
+    let x402 = ic33 * x83;
+    let x403 = x95 + x402;
+    let x404 = x85 * x403;
+    let x405 = ic11 * x84;
+    let x406 = x99 + x405;
+    let x407 = x83 * x97;
+    let x408 = x84 * x406;
+    let x409 = x84 * x100;
+    let x410 = x83 * x403;
+    let x411 = pr4 * pr38;
+    let x412 = pr0 * pr15;
+    let x413 = x83 * x140;
+    let x414 = x14 * x118;
+    let x415 = x10 * x119;
+    let x416 = ie31 * x119.powi(2i32);
+    let x417 = x120 * pr86;
+    let pr85 = ie11 * x119;
+    let x418 = x120 * pr85;
+    let x419 = x119 * pr137;
+    let x420 = ie11 * x119.powi(2i32);
+    let x421 = x118 * x140;
+    let x422 = x10 * x164;
+    let x423 = x414 + x422;
+    let x424 = x415 - x422;
+    let x425 = x118 * pr63;
+    let x426 = x129 - x168;
+    let pr183 = fcl * x179;
+    let x427 = pr41 * pr183;
+    let x428 = fcl * x176 * pr33;
+    let x429 = ie11 * pr16;
+    let x430 = ie31 * x4;
+    let x431 = ie31 * pr16;
+    let x432 = 2.0 * pr76 + 2.0 * (x42 * pr8);
+    let x433 = 2.0 * x59 - 2.0 * x70;
+    let x434 = x4 * pr47;
+    let x435 = x88 * pr9;
+    let x436 = x88 * pr4;
+    let x437 = x3 * x100;
+    let x438 = x7 * x11;
+    let x439 = pr66;
+    let pr172 = x7 * x15;
+    let x440 = pr172;
+    let x441 = x221 - x440;
+    let x442 = u5 * x441;
+    let x443 = x15 * x144;
+    let x444 = x119 * x157;
+    let x445 = x140 * pr6;
+    let x446 = x120 * x153;
+    let x447 = x11 * x144;
+    let x448 = x118 * x157;
+    let x449 = x15 * x140;
+    let x450 = x119 * x153;
+    let x451 = x85 * x109;
+    let pr61 = ic22 * x85;
+    let x452 = x5 * pr61;
+    let x453 = x90 + x91 - 2.0 * pr8;
+    let x454 = ic22 * x453;
+    let x455 = x5 * x97;
+    let x456 = x84 * x106;
+    let x457 = x83 * x109;
+    let x458 = x4 * x100;
+    let pr62 = id22 * x110;
+    let x459 = x5 * pr62;
+    let x460 = x119 * x163;
+    let x461 = x144 * pr0;
+    let x462 = u7 * pr10;
+    let pr175 = x7 * pr23;
+    let x463 = pr175;
+    let x464 = x5 * x140;
+    let x465 = x120 * x160;
+    let x466 = x144 * pr10;
+    let x467 = x118 * x163;
+    let x468 = x119 * x160;
+    let x469 = ic22 * x84;
+    let x470 = id22 * x84;
+    let x471 = x7 * x10;
+    let x472 = x6 * x14;
+    let x473 = x471 + x472;
+    let x474 = x6.powi(2i32);
+    let x475 = x6 * pr63;
+    let x476 = ie33 * x119;
+    let x477 = ie33 * x118;
+    let x478 = if11 * x164;
+    let x479 = pr138;
+    let pr134 = id22 * x88;
+    let x480 = x2 * pr134;
+    let pr135 = id22 * x453;
+    let x481 = pr135;
     let pr152 = x2 * x42;
     let x482 = pr152;
     let x483 = rr * x2 - x482;
@@ -3076,98 +3077,98 @@ pub fn dynamics_jacobian(
     let pr75 = u3.powi(2i32) * x3;
     let x487 = x483 * pr75;
     let pr184 = x39 * pr45;
-    let x488 = x42 * pr15 + 2.0 * pr184 - x3 * x327;
+    let x488 = x42 * pr15 + 2.0 * pr184 - x3 * x232;
     let pr74 = u3.powi(2i32) * x2;
     let x489 = x483 * pr74;
-    let x490 = x324 - x489;
-    let x491 = x2 * (x323 - x325 + x489) + x3 * (2.0 * x330 + x487);
-    let x492 = x25 + x55 + x56 - x368;
+    let x490 = x229 - x489;
+    let x491 = x2 * (x228 - x230 + x489) + x3 * (2.0 * x235 + x487);
+    let x492 = x25 + x55 + x56 - x275;
     let x493 = x492 * pr75;
-    let x494 = x379 - x493;
-    let x495 = x291 * pr15;
+    let x494 = x286 - x493;
+    let x495 = x188 * pr15;
     let x496 = x23 * pr45;
-    let x497 = l3 * x425 - l4 * (u4 * pr4 + u5 * pr11) + x336 * pr15 + pr2 * pr19
-        - x2 * x367 + x495 + d3 * x425 + x15 * pr56 - x496;
+    let x497 = l3 * x334 - l4 * (u4 * pr4 + u5 * pr11) + x241 * pr15 + pr2 * pr19
+        - x2 * x274 + x495 + d3 * x334 + x15 * pr56 - x496;
     let x498 = x492 * pr74;
-    let x499 = x352 + x498;
-    let x500 = x2 * (x348 + x351 - x353 - x498) - x3 * (x380 + x381 + x493);
-    let x501 = x25 - x368;
+    let x499 = x259 + x498;
+    let x500 = x2 * (x255 + x258 - x260 - x498) - x3 * (x287 + x288 + x493);
+    let x501 = x25 - x275;
     let x502 = x501 * pr75;
-    let x503 = x402 + x502;
-    let x504 = pr3 * pr19 + x495 - x496 + x300 * pr15 - x2 * x393
-        + d3 * (x236 + x423 - x424);
+    let x503 = x311 + x502;
+    let x504 = pr3 * pr19 + x495 - x496 + x198 * pr15 - x2 * x302
+        + d3 * (x332 - x333 + x389);
     let x505 = x501 * pr74;
-    let x506 = x389 - x505;
-    let x507 = x2 * (x386 + x388 - x390 - x505) - x3 * (x75 - x401 + x502);
-    let pr128 = mf * x473;
-    let x508 = x303 * pr28 + x472 * pr82 + x1 * pr128;
-    let pr83 = me * x289;
+    let x506 = x297 - x505;
+    let x507 = x2 * (x294 + x296 - x298 - x505) - x3 * (x75 - x310 + x502);
+    let pr128 = mf * x382;
+    let x508 = x201 * pr28 + x381 * pr82 + x1 * pr128;
+    let pr83 = me * x186;
     let pr127 = mf * x77;
     let x509 = mc * x39 + pr83 + pr127;
     let x510 = pr2 * pr11 + x3 * pr5;
     let pr180 = x15 * pr7;
     let x511 = x510 * pr82 + x1 * pr180;
-    let x512 = x25 + x55 - x2 * x284;
+    let x512 = x25 + x55 - x2 * x181;
     let pr126 = me * x512;
     let pr129 = mf * x501;
     let x513 = x2 * pr26 + x2 * pr30 - pr126 - pr129;
     let x514 = x39 * pr1;
     let x515 = 2.0 * (u5 * x39) + x514;
-    let x516 = u4.powi(2i32) * x39 + x328 + x515 * pr1;
+    let x516 = x233 + u4.powi(2i32) * x39 + x515 * pr1;
     let pr71 = u3 * x42;
-    let x517 = x325 + u3 * (pr71 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr46));
+    let x517 = x230 + u3 * (pr71 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr46));
     let x518 = 2.0 * (u4 * pr116) - x515 * pr8;
     let x519 = x3 * x516 - x2 * x518;
     let x520 = x3 * x52;
     let x521 = pr12;
-    let x522 = x61 - x365 - x366 - x376 - x377 + x378 - u3 * (x520 + x521);
-    let x523 = x373 + x374 + u4.powi(2i32) * x363 - x522 * pr1;
+    let x522 = x61 - x272 - x273 - x283 - x284 + x285 - u3 * (x520 + x521);
+    let x523 = x280 + x281 + u4.powi(2i32) * x270 - x522 * pr1;
     let x524 = u5 * pr16 + u7 * pr0;
     let x525 = pr6 * pr38 - x3 * x524;
     let x526 = u4 * x23;
     let x527 = u5 * (x26 - x27);
     let x528 = d3 * x525;
-    let x529 = x351 - x353
+    let x529 = x258 - x260
         - u3
             * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x525 + u3 * (x27 + x57 - x58 - x73)
-                + x3 * (x340 - x341) - x3 * (x527 + u7 * pr18) + x528
-                + x2 * (u4 * x363 + x526));
-    let x530 = u4 * (x60 - x339 - x340 + x341 + x343 - x344) - x522 * pr8;
+                + x3 * (x246 - x247) - x3 * (x527 + u7 * pr18) + x528
+                + x2 * (u4 * x270 + x526));
+    let x530 = u4 * (x60 - x244 - x246 + x247 + x249 - x250) - x522 * pr8;
     let x531 = x2 * x530 + x3 * x523;
     let x532 = x77 * pr1;
-    let x533 = x68 - 2.0 * (pr3 * pr120) + x230 + x377 + x532;
+    let x533 = x68 - 2.0 * (pr3 * pr120) + x284 + x301 + x532;
     let x534 = u4.powi(2i32) * x77;
     let x535 = x533 * pr1;
-    let x536 = x396 + x397 + x534 + x535;
+    let x536 = x305 + x306 + x534 + x535;
     let pr72 = u3 * x74;
     let x537 = u3
-        * (pr72 + x528 + x3 * (x31 - x228) - x3 * (x32 + x527) + x2 * (u4 * x77 + x526));
-    let x538 = x388 - x390 - x537;
-    let x539 = x533 * pr8 - u4 * (x31 - 2.0 * x32 - x228 + x344);
+        * (pr72 + x528 + x3 * (x31 - x291) - x3 * (x32 + x527) + x2 * (u4 * x77 + x526));
+    let x538 = x296 - x298 - x537;
+    let x539 = x533 * pr8 - u4 * (x31 - 2.0 * x32 + x250 - x291);
     let x540 = x3 * x536 + x2 * x539;
-    let x541 = mc * (x49 + x42 * pr28) + mf * (x180 + x74 * pr28)
-        + me * (x310 + x305 * pr28);
+    let x541 = mc * (x49 + x42 * pr28) + mf * (x209 + x74 * pr28)
+        + me * (x208 + x203 * pr28);
     let pr49 = mf * pr3;
     let x542 = x46 * pr49;
     let pr17 = x5 * x63;
     let pr125 = me * x7;
     let x543 = (x63 * pr150 + x0 * pr17) * pr125 + x542;
-    let x544 = x263 - x264;
-    let x545 = x231 + l3 * x544 + u3 * x182 - pr2 * pr23 + d3 * x544;
-    let x546 = x380 + u5.powi(2i32) * pr2;
-    let x547 = u4 * (pr2 * pr22 + 2.0 * x232) + x5 * x546 - x545 * pr1
+    let x544 = x462 - x463;
+    let x545 = x434 + l3 * x544 + u3 * x394 - pr2 * pr23 + d3 * x544;
+    let x546 = x287 + u5.powi(2i32) * pr2;
+    let x547 = u4 * (2.0 * x252 + pr2 * pr22) + x5 * x546 - x545 * pr1
         - 2.0 * (pr32 * pr47);
     let x548 = u3
-        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x481 + l3 * x481 + pr18 * pr46
+        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x392 + l3 * x392 + pr18 * pr46
             + x10 * pr56) + x4 * x546 + 2.0 * (pr23 * pr47);
     let x549 = u7 * pr16;
-    let x550 = x443 + x549;
-    let x551 = x349 + u4 * (u4 * pr5 + x5 * pr47 + l3 * x550 + d3 * x550 + u5 * pr18)
+    let x550 = x352 + x549;
+    let x551 = x256 + u4 * (u4 * pr5 + x5 * pr47 + l3 * x550 + d3 * x550 + u5 * pr18)
         + x545 * pr8;
     let x552 = x3 * x547 - x2 * x551;
-    let x553 = x184 + 2.0 * x263 - 2.0 * x264;
+    let x553 = x395 + 2.0 * x462 - 2.0 * x463;
     let x554 = d3
-        * (x7 * (x5 * (x334 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x239 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr118));
     let pr124 = d3 * x553;
     let x555 = pr1 * pr124;
@@ -3175,32 +3176,32 @@ pub fn dynamics_jacobian(
     let x557 = pr46;
     let x558 = u7 * x10;
     let x559 = d3
-        * (u3 * (x479 + x480 + (u3 + x557) * pr0 + x558) + u5 * (x443 + 2.0 * x549)
+        * (u3 * (x390 + x391 + (u3 + x557) * pr0 + x558) + u5 * (x352 + 2.0 * x549)
             + u7.powi(2i32) * pr0) + u4 * d3 * pr105;
-    let x560 = d3 * (u4 * (2.0 * x443 + x6 * x400) + pr121);
+    let x560 = d3 * (u4 * (2.0 * x352 + x6 * x309) + pr121);
     let x561 = pr8 * pr124;
     let x562 = x560 + x561;
     let x563 = x3 * x556 - x2 * x562;
     let pr60 = me * pr2;
     let x564 = x542 + x46 * pr60;
-    let x565 = x471 + pr5 * pr9;
+    let x565 = x380 + pr5 * pr9;
     let pr142 = x0 * x4;
     let x566 = me * (pr5 * pr142 - x1 * x565) + (x0 * pr10 - x1 * x10) * pr7;
-    let x567 = x314 - me * (x67 - x0 * x182);
-    let x568 = x303 * pr27 + x472 * pr81 + x0 * pr128;
+    let x567 = x213 - me * (x67 - x0 * x394);
+    let x568 = x201 * pr27 + x381 * pr81 + x0 * pr128;
     let x569 = x510 * pr81 + x0 * pr180;
-    let x570 = mc * (x48 - x42 * pr27) + mf * (x183 - x74 * pr27)
-        + me * (x290 - x305 * pr27);
+    let x570 = mc * (x48 - x42 * pr27) + mf * (x191 - x74 * pr27)
+        + me * (x187 - x203 * pr27);
     let x571 = x47 * pr49;
     let x572 = (x1 * pr17 - x63 * pr145) * pr125 + x571;
-    let x573 = x308 + me * (x66 + x1 * x182);
+    let x573 = x206 + me * (x66 + x1 * x394);
     let x574 = x571 + x47 * pr60;
     let x575 = me * (pr5 * pr147 + x0 * x565) + (x1 * pr10 + x0 * x10) * pr7;
-    let x576 = x39 * x332;
-    let x577 = x39 * (x331 + x487);
-    let x578 = x289 * x494;
-    let x579 = x289 * x382;
-    let x580 = x77 * x403;
+    let x576 = x39 * x237;
+    let x577 = x39 * (x236 + x487);
+    let x578 = x186 * x494;
+    let x579 = x186 * x289;
+    let x580 = x77 * x312;
     let x581 = x77 * x503;
     let x582 = x2 * x92;
     let x583 = u3 - x3 * x85 - x582;
@@ -3215,13 +3216,13 @@ pub fn dynamics_jacobian(
     let pr103 = u3 * ic31;
     let x591 = x587 * pr103;
     let pr187 = x85 * pr1;
-    let x592 = x222 * pr187;
+    let x592 = x216 * pr187;
     let x593 = ic22 * x88;
     let x594 = x4 * x97;
     let x595 = x5 * x100;
     let x596 = x593 + x594 + x595;
-    let x597 = x84 * x220 * pr1;
-    let x598 = x83 * x222 * pr1;
+    let x597 = x84 * x219 * pr1;
+    let x598 = x83 * x216 * pr1;
     let pr153 = x2 * x83;
     let x599 = pr153;
     let x600 = u3 - x3 * x110 - x582;
@@ -3241,62 +3242,62 @@ pub fn dynamics_jacobian(
     let pr190 = x607 * pr14;
     let x612 = x10 * pr190;
     let pr110 = u3 * x610;
-    let pr107 = u3 * x274;
-    let x613 = u4 * (x7 * pr110 - pr16 * pr107);
-    let x614 = u3 * (x358 + x360 - x394 + x611 * pr10 - x11 * x427 - x612) + x613;
+    let pr109 = u3 * x473;
+    let x613 = u4 * (x7 * pr110 - pr16 * pr109);
+    let x614 = u3 * (x265 + x267 - x303 + x611 * pr10 - x11 * x336 - x612) + x613;
     let pr166 = x4 * x607;
     let x615 = pr1 * pr166;
-    let pr189 = x274 * pr14;
+    let pr189 = x473 * pr14;
     let x616 = u4 * pr189;
     let x617 = u3 * u5 * x609;
-    let x618 = u3 * (x4 * (x2 * x436 - x615) - x5 * (x126 + x127 + x128 + x557 - x608))
+    let x618 = u3 * (x4 * (x2 * x345 - x615) - x5 * (x126 + x127 + x128 + x557 - x608))
         - x616 + x617;
     let x619 = x14 * x120;
     let x620 = u3 * (x14 * x144 - ie22 * (x619 - x119 * pr4));
     let x621 = ie11 * x614;
     let x622 = ie31 * x618;
     let pr106 = u3 * x119;
-    let x623 = x190 * pr106;
+    let x623 = x401 * pr106;
     let x624 = x14 * pr190;
-    let x625 = u4 * (pr53 * pr107 + x6 * pr110);
+    let x625 = u4 * (pr53 * pr109 + x6 * pr110);
     let x626 = u3 * (x140 * pr4 + x10 * x144);
     let x627 = ie22
-        * (u3 * (x479 + x480 - x558 + x611 * pr0 + x15 * x427 + x624) - x625);
-    let x628 = u3 * x120 * x187;
-    let x629 = u3 * x118 * x190;
-    let x630 = ie22 * (x203 + x204);
+        * (u3 * (x390 + x391 - x558 + x611 * pr0 + x15 * x336 + x624) - x625);
+    let x628 = u3 * x120 * x398;
+    let x629 = u3 * x118 * x401;
+    let x630 = ie22 * (x414 + x415);
     let x631 = x14 * x140;
     let x632 = ie31 * x614;
     let x633 = ie33 * x618;
-    let x634 = x187 * pr106;
+    let x634 = x398 * pr106;
     let x635 = x126 + x128 + x167 - x557 - x608;
     let x636 = x619 - x164 * pr4;
     let x637 = u3 * (if11 * x636 - if22 * x636);
     let x638 = if11
-        * (x613 + u3 * (x358 + x360 - x394 - x612 + x635 * pr10 - x11 * x454));
-    let x639 = u3 * (x479 + x480 - x558 + x624 + x635 * pr0 + x15 * x454);
+        * (x613 + u3 * (x265 + x267 - x303 - x612 + x635 * pr10 - x11 * x363));
+    let x639 = u3 * (x390 + x391 - x558 + x624 + x635 * pr0 + x15 * x363);
     let x640 = x625 - x639;
-    let x641 = if11 * x212;
-    let x642 = if22 * x212;
+    let x641 = if11 * x423;
+    let x642 = if22 * x423;
     let x643 = if11
         * (x616 - x617
-            + u3 * (x4 * (x615 - x2 * x467) + x5 * (x126 + x128 + x167 + x557 - x608)));
-    let x644 = x188 - x189 + x3 * x222;
+            + u3 * (x4 * (x615 - x2 * x376) + x5 * (x126 + x128 + x167 + x557 - x608)));
+    let x644 = x399 - x400 + x3 * x216;
     let x645 = ie22 * x14 + if22 * x14;
-    let pr51 = x2 * x289;
+    let pr51 = x2 * x186;
     let pr50 = x2 * x77;
     let x646 = pr20 * pr30
-        + x4 * (x3 * x220 + if11 * (x19 - x605) + x7 * x645 - x6 * x187)
-        + me * (x296 * pr13 + pr2 * pr51) + mf * (x300 * pr12 + pr3 * pr50) - x5 * x644;
-    let x647 = x2 * (ic22 + id22) + x6 * x645 + x7 * (x185 - x186 + if11 * x10)
+        + x4 * (x3 * x219 + if11 * (x19 - x605) + x7 * x645 - x6 * x398)
+        + me * (x194 * pr13 + pr2 * pr51) + mf * (x198 * pr12 + pr3 * pr50) - x5 * x644;
+    let x647 = x2 * (ic22 + id22) + x6 * x645 + x7 * (x396 - x397 + if11 * x10)
         + mc * (x2 * x39.powi(2i32) - x44 * pr152)
-        + me * (x2 * x289.powi(2i32) + x305 * x512)
+        + me * (x2 * x186.powi(2i32) + x203 * x512)
         + mf * (x2 * x77.powi(2i32) + x74 * x501);
     let x648 = x6 * pr12;
-    let pr98 = x63 * x289;
+    let pr98 = x63 * x186;
     let pr24 = x4 * x63;
-    let x649 = x188 - me * (pr5 * pr13 + x7 * (pr11 * pr98 + x512 * pr24))
-        - (x648 + x7 * (x77 * pr11 + x4 * x501)) * pr7 - x318 * pr4;
+    let x649 = x399 - me * (pr5 * pr13 + x7 * (pr11 * pr98 + x512 * pr24))
+        - (x648 + x7 * (x77 * pr11 + x4 * x501)) * pr7 - x223 * pr4;
     let x650 = x14.powi(2i32) * ir0;
     let pr179 = x14.powi(2i32) * x15.powi(2i32);
     let x651 = pr179 * ir0.powi(3i32);
@@ -3304,7 +3305,7 @@ pub fn dynamics_jacobian(
     let pr97 = x14 * x15.powi(2i32);
     let x653 = pr97 * ir0.powi(3i32);
     let x654 = x652 + x653;
-    let x655 = x585 * pr103 - u3 * ic33 * x587 + x220 * pr187
+    let x655 = x585 * pr103 - u3 * ic33 * x587 + x219 * pr187
         - u3 * (x2 * x97 + ic22 * (x599 - x85 * pr9)) - u3 * (id22 * x604 - id11 * x604)
         - (x586 + x5 * x600) * pr104 + u3 * (x630 - x631) + x632 - x633 - x634
         - u3 * (x641 - x642) + x643;
@@ -3312,13 +3313,13 @@ pub fn dynamics_jacobian(
     let pr58 = rr.powi(2i32) * md;
     let pr113 = u4 * pr58;
     let x657 = x656 + 2.0 * pr113;
-    let x658 = x42 * x326;
+    let x658 = x42 * x231;
     let x659 = x39 * x516;
-    let x660 = x305 * x354;
-    let x661 = x289 * x523;
+    let x660 = x203 * x261;
+    let x661 = x186 * x523;
     let x662 = x77 * x536;
-    let x663 = x74 * x391;
-    let x664 = ic11 * x414;
+    let x663 = x74 * x299;
+    let x664 = ic11 * x323;
     let x665 = x2 * x524;
     let x666 = u7 + x80 + x82 - x84;
     let x667 = x78 - x81 + x133 - x134;
@@ -3333,13 +3334,13 @@ pub fn dynamics_jacobian(
     let x674 = x5 * x666;
     let pr70 = u3 * x5;
     let x675 = x94 - x125 * pr70
-        + x4 * (u3 * (x671 - x672 + x673 - x3 * x427) + u4 * x438);
-    let x676 = x355 + x670 + x674;
+        + x4 * (u3 * (x671 - x672 + x673 - x3 * x336) + u4 * x347);
+    let x676 = x262 + x670 + x674;
     let x677 = u7 * pr35;
-    let x678 = u3 * (x200 + x665 - x10 * x669) + x676 * pr55 - x677 - x6 * x675;
+    let x678 = u3 * (x411 + x665 - x10 * x669) + x676 * pr55 - x677 - x6 * x675;
     let x679 = x93
-        - u3 * (x4 * x437 + x5 * (x671 - x672 + x673) - x3 * (x4 * x669 + x5 * x436))
-        - x438 * pr22;
+        - u3 * (x4 * x346 + x5 * (x671 - x672 + x673) - x3 * (x4 * x669 + x5 * x345))
+        - x347 * pr22;
     let x680 = ie33 * x83 + ie31 * pr31;
     let x681 = x120 * pr35;
     let x682 = ie11 * x678;
@@ -3350,7 +3351,7 @@ pub fn dynamics_jacobian(
     let x687 = x2 * x544;
     let x688 = u7 * pr31;
     let x689 = ie31 * x83 + ie11 * pr31;
-    let x690 = ie22 * (u3 * (x201 - x687 + x14 * x669) + x688 - x676 * pr38 - x7 * x675);
+    let x690 = ie22 * (u3 * (x412 - x687 + x14 * x669) + x688 - x676 * pr38 - x7 * x675);
     let x691 = x120 * x689;
     let x692 = x144 * pr31;
     let x693 = x118 * x680;
@@ -3363,94 +3364,93 @@ pub fn dynamics_jacobian(
     let x700 = x4 * x698;
     let x701 = x3 * (x121 + x700);
     let x702 = x94 - x166 * pr70
-        - x4 * (u3 * (x672 - x673 - x701 + x3 * x454) - u4 * x469);
-    let x703 = x355 + x674 + x700;
+        - x4 * (u3 * (x672 - x673 - x701 + x3 * x363) - u4 * x378);
+    let x703 = x262 + x674 + x700;
     let x704 = x83 * x164;
     let x705 = if11
-        * (x677 - x681 - u3 * (x200 + x665 + x10 * x699) - x703 * pr55 + x6 * x702
+        * (x677 - x681 - u3 * (x411 + x665 + x10 * x699) - x703 * pr55 + x6 * x702
             + x704);
     let x706 = if22 * (x681 - x704);
-    let x707 = x688 + u3 * (x201 - x687 - x14 * x699) - x703 * pr38 - x7 * x702;
+    let x707 = x688 + u3 * (x412 - x687 - x14 * x699) - x703 * pr38 - x7 * x702;
     let x708 = u3
-        * (x3 * (x4 * x699 - x5 * x467) + x4 * x468 - x5 * (x672 - x673 - x701));
-    let x709 = x469 * pr22;
+        * (x3 * (x4 * x699 - x5 * x376) + x4 * x377 - x5 * (x672 - x673 - x701));
+    let x709 = x378 * pr22;
     let x710 = x164 * pr31;
     let x711 = x2 * x109;
     let x712 = x2 * x106;
     let x713 = x2 * x163;
     let pr80 = mc * x2;
     let x714 = x4
-        * (x155 + x156 - x316 - x712 - x160 * pr42
-            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x275 - 1.0)) * pr6)
+        * (x155 + x156 - x217 - x712 - x160 * pr42
+            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x474 - 1.0)) * pr6)
         + (x39.powi(2i32) + x42 * x44) * pr80
-        + me * (x2 * (x289.powi(2i32) + x296 * x305) - x305 * pr91)
-        + mf * (x2 * (x77.powi(2i32) + x74 * x300) - x74 * pr92)
-        - x5 * (x216 + x317 + if11 * (x20 + x239) - x7 * (x154 + x175) + x711 + x713);
+        + me * (x2 * (x186.powi(2i32) + x194 * x203) - x203 * pr91)
+        + mf * (x2 * (x77.powi(2i32) + x74 * x198) - x74 * pr92)
+        - x5 * (x220 + if11 * (x20 + x221) + x222 - x7 * (x154 + x175) + x711 + x713);
     let pr155 = x2 * x160;
-    let x715 = mc * (x42 * pr20 + x44 * pr20) + me * (x305 * pr13 + x286 * x289)
-        + mf * (x74 * pr12 + x77 * x293) - x7 * (pr155 - x6 * x319 * pr6);
+    let x715 = mc * (x42 * pr20 + x44 * pr20) + me * (x203 * pr13 + x183 * x186)
+        + mf * (x74 * pr12 + x77 * x190) - x7 * (pr155 - x6 * x224 * pr6);
     let x716 = x4 * x77;
     let x717 = x5 * x74;
-    let x718 = x5 * x293;
-    let x719 = x2 * (x161 + x5 * x318)
+    let x718 = x5 * x190;
+    let x719 = x2 * (x161 + x5 * x223)
         - me
-            * (x7 * (pr4 * pr98 - x286 * pr17 - x3 * (x289 * pr24 + x305 * pr17))
-                + x305 * pr90)
+            * (x7 * (pr4 * pr98 - x183 * pr17 - x3 * (x186 * pr24 + x203 * pr17))
+                + x203 * pr90)
         - (x7 * (x77 * pr4 - x718 - x3 * (x716 + x717)) + x74 * pr42) * pr7;
     let x720 = x3 * x71;
     let x721 = x15.powi(2i32) * ir0.powi(3i32);
     let x722 = x17 + x721;
-    let x723 = if22 * (u8d + x137 + x462 + x464 - x465);
-    let x724 = x102 - x85 * x195 + x415 + 2.0 * x416
-        + x6 * (x145 - x146 - x173 - x440 - x441 - x460) - ic33 * x412
-        - ie22 * (x694 - x119 * pr31) - x695 + x140 * pr35 - x696 - x697
-        - if11 * (x93 - x694 - x708 - x709 + x710) - if22 * (x694 - x710)
-        - x7 * (x147 - x148 + x449 + x723);
-    let x725 = u2d * x306;
-    let x726 = u1d * x313;
-    let x727 = x289 * x547;
-    let x728 = ie11 * x448;
-    let x729 = ie22 * x435;
+    let x723 = if22 * (u8d + x137 + x372 - x373 - x374);
+    let x724 = x102 + x324 + 2.0 * x325 + x6 * (x145 - x146 - x173 - x349 - x350 - x369)
+        - x85 * x406 - ic33 * x321 - ie22 * (x694 - x119 * pr31) - x695 + x140 * pr35
+        - x696 - x697 - if11 * (x93 - x694 - x708 - x709 + x710) - if22 * (x694 - x710)
+        - x7 * (x147 - x148 + x358 + x723);
+    let x725 = u2d * x204;
+    let x726 = u1d * x212;
+    let x727 = x186 * x547;
+    let x728 = ie11 * x357;
+    let x729 = ie22 * x344;
     let x730 = x118.powi(2i32);
     let x731 = ie22 * (x119.powi(2i32) - x730);
-    let x732 = ie31 * x448;
+    let x732 = ie31 * x357;
     let x733 = 2.0 * u7 + x80 + x82;
     let pr95 = x6 * x7;
     let pr174 = x7 * pr16;
     let pr122 = u8 * pr10;
     let x734 = if11
-        * (x137 + u4 * (x5 * (x7 * x469 + u8 * pr95) - u8 * pr174 - x6 * x459)
-            + u3 * (x445 - x446 + x463 + x4 * (x7 * x166 - x6 * x213) - x10 * pr122)
+        * (x137 + u4 * (x5 * (x7 * x378 + u8 * pr95) - u8 * pr174 - x6 * x368)
+            + u3 * (x354 - x355 + x371 + x4 * (x7 * x166 - x6 * x424) - x10 * pr122)
             - x733 * pr115 - x118 * x120);
     let x735 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x469) + u8 * x5 * x6.powi(2i32) - x7 * x459);
-    let x736 = u3 * (x423 - x424 + x458 + x14 * pr122 - x4 * (x6 * x166 + x7 * x213));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x378) + u8 * x5 * x6.powi(2i32) - x7 * x368);
+    let x736 = u3 * (x332 - x333 + x367 + x14 * pr122 - x4 * (x6 * x166 + x7 * x424));
     let x737 = x733 * pr77;
     let x738 = x136 - x735 - x736 - x737;
     let x739 = x119 * x164;
     let x740 = if22 * (x730 - x739);
     let pr171 = x6 * pr52;
     let x741 = if11
-        * (x730 - u3 * (x5 * x213 - u8 * pr171) - u8 * pr111 + u8 * pr77 - x739);
-    let x742 = x289 * pr5;
+        * (x730 - u3 * (x5 * x424 - u8 * pr171) - u8 * pr111 + u8 * pr77 - x739);
+    let x742 = x186 * pr5;
     let pr164 = x4 * x7.powi(2i32);
     let x743 = x63.powi(2i32) * pr164;
     let x744 = x154 + x175 - ie11 * x15 - if11 * x15;
     let x745 = x151 + x152 + if11 * x11 - ie22 * x11 - if22 * x11;
     let pr65 = x5 * pr2;
     let x746 = x15 * pr87 - x4 * (x6 * x744 + x7 * x745)
-        - me * (x2 * (x296 * pr18 + x289 * pr65) + x3 * (x742 - x743))
-        - (x648 - x7 * (d3 * x3 * pr0 - x2 * (x320 + x4 * x300))) * pr7;
+        - me * (x2 * (x194 * pr18 + x186 * pr65) + x3 * (x742 - x743))
+        - (x648 - x7 * (d3 * x3 * pr0 - x2 * (x225 + x4 * x198))) * pr7;
     let x747 = 2.0 * x22 + 2.0 * x76;
-    let x748 = x7 * x744 + me * (x182 * x305 + x286 * pr65 + 2.0 * (pr13 * pr18))
-        + (x7 * (x718 + x747 * pr4) + x14 * x74) * pr7 - x6 * x745;
+    let x748 = x6 * x745 - me * (x203 * x394 + x183 * pr65 + 2.0 * (pr13 * pr18))
+        - (x7 * (x718 + x747 * pr4) + x14 * x74) * pr7 - x7 * x744;
     let pr159 = x2 * pr0;
     let pr169 = x6 * x77;
     let x749 = ie31 * x15
         + me
-            * (x6 * (x286 * pr24 - pr9 * pr98 - x63.powi(2i32) * pr159)
-                + x7 * (x182 * pr24 - x63 * pr51 + x63.powi(2i32) * pr0 * pr9))
-        - (x77 * pr34 + pr9 * pr169 - x293 * pr10) * pr7;
+            * (x6 * (x183 * pr24 - pr9 * pr98 - x63.powi(2i32) * pr159)
+                + x7 * (x394 * pr24 - x63 * pr51 + x63.powi(2i32) * pr0 * pr9))
+        - (x77 * pr34 + pr9 * pr169 - x190 * pr10) * pr7;
     let pr54 = x11 * x14;
     let x750 = pr54 * ir0;
     let pr182 = x15.powi(2i32) * pr54;
@@ -3459,17 +3459,17 @@ pub fn dynamics_jacobian(
     let pr177 = x11 * x15.powi(2i32);
     let x753 = pr177 * ir0.powi(3i32);
     let x754 = x752 + x753;
-    let x755 = x28 - rf * (x477 - x7 * x754);
-    let x756 = x209 - x210 - x731 - x732 + x740 - x741;
+    let x755 = x28 - rf * (x386 - x7 * x754);
+    let x756 = x420 - x421 - x731 - x732 + x740 - x741;
     let x757 = x15.powi(4i32) * ir0.powi(3i32);
     let x758 = x5 * x654 * pr29;
     let x759 = x620 + x621 - x622 + x623 + x637 + x638;
     let x760 = x626 + x627 - x628 + x629 - if22 * x640;
-    let x761 = x7 * (x223 - x224 + x74 * pr7 - x319 * pr16) + x305 * pr60;
-    let x762 = x225 - x4 * x318 - me * (x742 + x743) - (pr169 + d3 * pr164) * pr7;
+    let x761 = x7 * (x429 - x430 + x74 * pr7 - x224 * pr16) + x203 * pr60;
+    let x762 = x4 * x223 - x431 + me * (x742 + x743) + (pr169 + d3 * pr164) * pr7;
     let x763 = x682 + x683 - x684 + x685 - x686 - x705 - x706;
     let x764 = if22 * x707;
-    let x765 = x202 + x690 + x691 - x692 - x693 + x764;
+    let x765 = x413 + x690 + x691 - x692 - x693 + x764;
     let pr100 = x509 * pr41;
     let x766 = u1d * pr100;
     let pr99 = x509 * pr33;
@@ -3481,17 +3481,17 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x652 + 5.0 * x653 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr97 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x475)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x384)
                         * pr29));
     let x769 = x4
-        * (me * x7.powi(2i32) * x63.powi(2i32) - x6.powi(2i32) * x319
+        * (me * x7.powi(2i32) * x63.powi(2i32) - x6.powi(2i32) * x224
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x158 + x159 - x77 * pr7) - pr5 * pr83;
-    let x770 = ie31 * pr0 + me * (x296 * pr2 - x63.powi(2i32) * pr174)
+    let x770 = ie31 * pr0 + me * (x194 * pr2 - x63.powi(2i32) * pr174)
         + (rr - x27 - d3 * pr16 + x73) * pr49;
     let x771 = x6 * x754;
     let x772 = pr172 * ir0;
-    let x773 = x146 + x173 - x207 + x208 + x440 + x441 + x460 - x729 - if22 * x738;
+    let x773 = x146 + x173 + x349 + x350 + x369 - x418 + x419 - x729 - if22 * x738;
     let pr79 = d3 * g;
     let x774 = x14 * pr79;
     let x775 = u1d * x511;
@@ -3499,14 +3499,14 @@ pub fn dynamics_jacobian(
     let x777 = lam_1
         * (x36
             + rf
-                * (2.0 * x478 + 2.0 * x750 + 5.0 * x751 - pr176 * ir0.powi(3i32)
+                * (2.0 * x387 + 2.0 * x750 + 5.0 * x751 - pr176 * ir0.powi(3i32)
                     - pr54 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr54 * ir0.powi(5i32))));
     let x778 = x593 + x594 + x595 + x656;
     let x779 = d2 + rf * x7.powi(2i32) * x722 * pr6;
-    let x780 = ie31 * x6 - me * x6 * (x305 * pr24 + x289 * pr17)
-        - x6 * (x4 * x74 + x320) * pr7;
+    let x780 = ie31 * x6 - me * x6 * (x203 * pr24 + x186 * pr17)
+        - x6 * (x4 * x74 + x225) * pr7;
     let x781 = g * x2 * pr18;
     let x782 = lam_1
         * (x28
@@ -3514,121 +3514,121 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x752 + 5.0 * x753 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr177 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x475))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x384))
         * pr6;
     let x783 = x10 * ir0;
-    let x784 = x138 + x139 + if11 * x118 - x280 - pr86;
-    let x785 = x141 + x172 - x279;
+    let x784 = x138 + x139 + if11 * x118 - x479 - pr86;
+    let x785 = x141 + x172 - x478;
     let x786 = u5 * (2.0 * x40 - 2.0 * x41);
     let pr64 = x3 * x44;
-    let x787 = u3 * (x18 + pr64 - x321) - x786;
+    let x787 = u3 * (x18 + pr64 - x226) - x786;
     let x788 = 2.0 * x37 + 2.0 * x38;
     let x789 = 2.0 * x43 + x788 * pr46 + 2.0 * (x44 * pr19);
-    let x790 = 2.0 * x341 + u3 * (2.0 * x24 + 2.0 * x53 - x54 + x285 + x3 * x283)
-        - x4 * (2.0 * x227 - 2.0 * x232 + d2 * pr1);
-    let x791 = x22 + x50 + x51 + x65 + x76 + x288;
-    let x792 = x362 + x371 + x372 + u3 * x791 + x2 * (x337 + u4 * x284)
-        - x3 * (x364 - x365 - x366 - u5 * (x21 + x65));
-    let x793 = 2.0 * x32 + x228 + u3 * (2.0 * x24 + 2.0 * x292) - u5 * (2.0 * x27 - x73);
+    let x790 = 2.0 * x247 + u3 * (2.0 * x24 + 2.0 * x53 - x54 + x182 + x3 * x180)
+        - x4 * (2.0 * x245 - 2.0 * x252 + d2 * pr1);
+    let x791 = x22 + x50 + x51 + x65 + x76 + x185;
+    let x792 = x269 + x278 + x279 + u3 * x791 + x2 * (x242 + u4 * x181)
+        - x3 * (x271 - x272 - x273 - u5 * (x21 + x65));
+    let x793 = 2.0 * x32 + x291 + u3 * (2.0 * x24 + 2.0 * x189) - u5 * (2.0 * x27 - x73);
     let x794 = 2.0 * x22 + x76;
-    let x795 = 2.0 * (pr9 * pr114) + x392 + x395
+    let x795 = 2.0 * (pr9 * pr114) + x300 + x304
         + x4 * (u3 * x71 + x3 * (u5 * d1 + u5 * x71) - d2 * pr19) + u3 * x794
-        - u4 * (x72 - x2 * x283);
+        - u4 * (x72 - x2 * x180);
     let x796 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
     let x797 = x482 - x2 * (2.0 * rr - x40 + x41);
     let pr191 = x796 * pr15;
     let x798 = pr191 - x788 * pr45;
-    let x799 = 2.0 * x347 + u4 * (2.0 * rr - x27 - x57 + x58 - x64 + x73 + x295);
-    let x800 = x25 + x55 + x56 + x297 - x298 - x368;
-    let x801 = 2.0 * x364 - 2.0 * x366 - x5 * (2.0 * x227 - 2.0 * x232);
+    let x799 = 2.0 * x254 + u4 * (2.0 * rr - x27 - x57 + x58 - x64 + x73 + x193);
+    let x800 = x25 + x55 + x56 + x195 - x196 - x275;
+    let x801 = 2.0 * x271 - 2.0 * x273 - x5 * (2.0 * x245 - 2.0 * x252);
     let x802 = x3 * x799 + x2 * x801;
     let x803 = 2.0 * x69 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x73);
-    let x804 = x25 + x72 - x301 - x368;
-    let x805 = 2.0 * u4 + 2.0 * x355;
-    let x806 = x230 - x805 * pr3 + u5 * x794;
+    let x804 = x25 + x72 - x199 - x275;
+    let x805 = 2.0 * u4 + 2.0 * x262;
+    let x806 = x301 - x805 * pr3 + u5 * x794;
     let x807 = x3 * x803 - x2 * x806;
     let x808 = 2.0 * (x42 * pr1) + x786;
     let pr117 = u5 * x788;
     let x809 = 2.0 * x514 + pr117;
-    let pr156 = x2 * x226;
-    let x810 = x3 * x808 + pr156;
-    let x811 = x27 + x57 - x58 + x64 - x73 - x295;
-    let x812 = 2.0 * x232 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x813 = 2.0 * x341 - x811 * pr1 + x4 * x812;
-    let x814 = 2.0 * x366 + u3 * (x520 + x521 + pr13) - x5 * x812;
+    let pr158 = x2 * x432;
+    let x810 = x3 * x808 + pr158;
+    let x811 = x27 + x57 - x58 + x64 - x73 - x193;
+    let x812 = 2.0 * x252 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x813 = 2.0 * x247 - x811 * pr1 + x4 * x812;
+    let x814 = 2.0 * x273 + u3 * (x520 + x521 + pr13) - x5 * x812;
     let x815 = u4 * x791 + x811 * pr8;
     let x816 = x3 * x813 - x2 * x815;
     let x817 = 2.0 * x27 - 2.0 * x73;
-    let x818 = 2.0 * x228 - x4 * x229 - x817 * pr1;
-    let x819 = x5 * x229 + 2.0 * x230 + 2.0 * x532;
+    let x818 = 2.0 * x291 - x4 * x433 - x817 * pr1;
+    let x819 = 2.0 * x301 + x5 * x433 + 2.0 * x532;
     let x820 = u4 * x747 + x817 * pr8;
     let x821 = x3 * x818 - x2 * x820;
     let x822 = 2.0 * d3 + 2.0 * l3;
     let pr101 = x822 * pr0;
     let x823 = x6 * (u4 * x822 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
-    let x824 = 2.0 * x231 + u3 * (x36 + x14 * x63 + x181) - x822 * pr175;
-    let x825 = x7 * (2.0 * x338 + x822 * pr22) + pr8 * pr101;
+    let x824 = 2.0 * x434 + u3 * (x36 + x14 * x63 + x393) - x822 * pr175;
+    let x825 = x7 * (2.0 * x243 + x822 * pr22) + pr8 * pr101;
     let x826 = x3 * x823 + x2 * x825;
     let x827 = (2.0 * u5 + 2.0 * x79) * pr0 + x6 * x805;
-    let x828 = 2.0 * x184 + 2.0 * x263 - 2.0 * x264;
+    let x828 = 2.0 * x395 + 2.0 * x462 - 2.0 * x463;
     let x829 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
     let pr59 = d3 * x827;
     let pr69 = x829 * pr3;
     let x830 = x3 * pr59 + x2 * pr69;
-    let x831 = x233 - x4 * x406;
-    let x832 = x234 + x5 * x406;
+    let x831 = x435 - x4 * x315;
+    let x832 = x436 + x5 * x315;
     let x833 = x3 * x84;
     let x834 = ic11 * x831;
     let x835 = ic31 * x832;
-    let x836 = x222 * pr89;
+    let x836 = x216 * pr89;
     let x837 = ic22 * (x85 * pr6 + x833);
-    let x838 = x220 * pr154;
-    let x839 = x222 * pr153;
+    let x838 = x219 * pr154;
+    let x839 = x216 * pr153;
     let x840 = x3 * x83;
     let x841 = x110 * pr6;
-    let x842 = id11 * (x233 + x833 - x4 * x420 + x841);
+    let x842 = id11 * (x435 + x833 - x4 * x329 + x841);
     let x843 = id22 * (x833 + x841);
     let x844 = x110 * pr11;
-    let x845 = x20 + x239 - x240;
-    let x846 = (x3 - x237 - x238) * pr22;
+    let x845 = x20 + x221 - x440;
+    let x846 = (x3 - x438 - x439) * pr22;
     let pr25 = x14 * x15;
     let pr68 = x10 * x11;
     let x847 = u3 * (pr25 - x2 * pr52 + pr68);
     let x848 = u7 * x3;
     let x849 = x846 + x848 - x4 * (x122 + x123 - x124 + x847);
-    let x850 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x241) + u7 * pr11;
+    let x850 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x441) + u7 * pr11;
     let x851 = x7 * x850;
     let pr102 = x845 * pr14;
     let x852 = x10 * pr102;
-    let x853 = x236 - x432 - x6 * x849 - x851 - x852;
+    let x853 = x341 - x389 + x6 * x849 + x851 + x852;
     let x854 = pr102;
-    let x855 = u4 * (x237 + x238);
-    let x856 = x242 + x4 * (x3 * (u4 + x121 + x426 + x854) - x855)
-        + x5 * (x122 + x123 - x124 + x408 + x847);
+    let x855 = u4 * (x438 + x439);
+    let x856 = x442 + x4 * (x3 * (u4 + x121 + x335 + x854) - x855)
+        + x5 * (x122 + x123 - x124 + x317 + x847);
     let x857 = x15 * x120;
-    let x858 = ie31 * x856;
-    let x859 = ie11 * x853;
+    let x858 = ie11 * x853;
+    let x859 = ie31 * x856;
     let x860 = ie22 * (x857 + x119 * pr6);
     let x861 = x6 * x850;
     let x862 = x14 * pr102;
-    let x863 = ie22 * (x245 + x447 + x861 + x862 - x7 * x849);
+    let x863 = ie22 * (x356 + x388 + x861 + x862 - x7 * x849);
     let x864 = x15 * x118;
     let x865 = ie22 * (x11 * x119 + x864);
-    let x866 = ie33 * x856;
-    let x867 = ie31 * x853;
+    let x866 = ie31 * x853;
+    let x867 = ie33 * x856;
     let x868 = x846 + x848 - x4 * (x122 - x124 + x165 + x847);
     let x869 = x164 * pr6;
-    let x870 = if11 * (x236 - x458 - x851 - x852 - x857 - x6 * x868 - x869);
+    let x870 = if11 * (x367 - x389 + x851 + x852 + x857 + x6 * x868 + x869);
     let x871 = if22 * (x857 + x869);
-    let x872 = x245 + x463 + x861 + x862 - x7 * x868;
+    let x872 = x371 + x388 + x861 + x862 - x7 * x868;
     let x873 = x11 * x164;
     let x874 = if11
-        * (x242 + x864 + x5 * (x122 - x124 + x165 + x408 + x847)
-            - x4 * (x855 - x3 * (u4 + x121 + x453 + x854)) + x873);
+        * (x442 + x864 + x5 * (x122 - x124 + x165 + x317 + x847)
+            - x4 * (x855 - x3 * (u4 + x121 + x362 + x854)) + x873);
     let x875 = if22 * (x864 + x873);
-    let x876 = x3 * x97 + x250 + x251 - ic31 * x831 + ic33 * x832 + x220 * pr89
-        + ic22 * (x85 * pr11 + x840) + id11 * (x234 - x840 + x5 * x420 - x844)
-        + id22 * (x840 + x844) - x865 + x866 + x867 + x874 - x875;
+    let x876 = x3 * x97 + x449 + x450 - ic31 * x831 + ic33 * x832 + x219 * pr89
+        + ic22 * (x85 * pr11 + x840) + id11 * (x436 - x840 + x5 * x329 - x844)
+        + id22 * (x840 + x844) - x865 - x866 + x867 + x874 - x875;
     let x877 = u5 - x79;
     let x878 = x877 * pr130;
     let x879 = x877 * pr132;
@@ -3636,7 +3636,7 @@ pub fn dynamics_jacobian(
     let x881 = id11 * (x5 * x110 - x5 * x880);
     let pr167 = x4.powi(2i32) * x607;
     let x882 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x883 = x131 * pr16 - x882 + x7 * x429;
+    let x883 = x131 * pr16 - x882 + x7 * x338;
     let x884 = u3 * (2.0 * pr4 - x5 * pr166);
     let x885 = x4 * x131 - x884;
     let x886 = x120 * pr0;
@@ -3644,19 +3644,19 @@ pub fn dynamics_jacobian(
     let x888 = ie31 * x885;
     let x889 = ie22 * (x5 * x119 - x886);
     let x890 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x891 = ie22 * (x131 * pr53 + x890 - x6 * x429);
+    let x891 = ie22 * (x131 * pr53 + x890 - x6 * x338);
     let x892 = ie31 * x883;
     let x893 = ie33 * x885;
     let x894 = x5 * x164;
     let x895 = if22 * (x886 - x894);
-    let x896 = if11 * (x169 * pr16 - x882 + x886 + x7 * x456 - x894);
-    let x897 = x169 * pr53 + x890 - x6 * x456;
+    let x896 = if11 * (x169 * pr16 - x882 + x886 + x7 * x365 - x894);
+    let x897 = x169 * pr53 + x890 - x6 * x365;
     let x898 = if11 * (x4 * x169 - x884);
-    let x899 = x85 * x106 - x4 * pr61 - x4 * pr62 + x269 + x877 * pr133 - x877 * pr131
+    let x899 = x85 * x106 - x4 * pr61 - x4 * pr62 + x468 + x877 * pr133 - x877 * pr131
         + id11 * (x4 * x110 - x4 * x880) - x4 * (x7 * x140 - ie22 * (x129 - x130)) + x892
-        - x893 + x4 * (if22 * x215 - if11 * x215) - x898;
+        - x893 + x4 * (if22 * x426 - if11 * x426) - x898;
     let x900 = pr1 * pr58;
-    let x901 = x2 + x272 + x273;
+    let x901 = x2 + x471 + x472;
     let x902 = u7 + x80 - x82 - x901 * pr14;
     let x903 = x901 * pr70;
     let pr96 = x6 * x902;
@@ -3669,7 +3669,7 @@ pub fn dynamics_jacobian(
     let x909 = ie31 * pr96;
     let x910 = ie33 * (2.0 * x81 - x133 + x134 - x903);
     let x911 = if11 * (x6 * x120 + pr96);
-    let x912 = 2.0 * x95 - x96 + x191 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr85
+    let x912 = 2.0 * x95 - x96 + x402 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr85
         - x909 - x910 - ie22 * (x133 + x134) - if11 * (2.0 * x81 - 2.0 * x133 - x903)
         - if22 * (x133 + x170);
     let x913 = u3 * (x5 * x10 + pr171);
@@ -3680,26 +3680,26 @@ pub fn dynamics_jacobian(
     let x918 = x113 - x913;
     let x919 = if11 * (x113 - 2.0 * x115 + 2.0 * x117 + x913);
     let x920 = pr63 - if11 * (x80 - pr189);
-    let x921 = x280 - if11 * (x112 - x915);
-    let x922 = x243 + x244 - x858 - x859 - x860 - x870 - x871;
+    let x921 = x479 - if11 * (x112 - x915);
+    let x922 = x443 + x444 + x858 - x859 - x860 + x870 - x871;
     let x923 = if22 * x872;
-    let x924 = x246 + x247 - x248 - x249 + x863 + x923;
-    let x925 = x261 - x262 - x887 + x888 - x889 + x895 - x896;
+    let x924 = x445 + x446 - x447 - x448 + x863 + x923;
+    let x925 = x460 - x461 - x887 + x888 - x889 + x895 - x896;
     let x926 = if22 * x897;
-    let x927 = x265 + x266 - x267 - x268 + x891 + x926;
-    let x928 = x276 - x904 - x905 - x906 - x911;
+    let x927 = x464 + x465 - x466 - x467 + x891 + x926;
+    let x928 = x475 - x904 - x905 - x906 - x911;
     let pr140 = if22 * pr67;
     let x929 = x907 + x908 + pr140;
-    let x930 = x141 + x172 - x277 + x914 - x919;
+    let x930 = x141 + x172 - x476 + x914 - x919;
     let pr139 = if22 * x916;
-    let x931 = x138 + 2.0 * x139 - x278 - x917 - pr139;
+    let x931 = x138 + 2.0 * x139 - x477 - x917 - pr139;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr151 = x1 * pr8;
-    let pr39 = rr * x335;
-    dq[2usize] = md * (2.0 * (pr43 * pr151) + pr27 * pr39) + mc * (x1 * x329 + x0 * x333)
-        + me * (x1 * x375 + x0 * x383) + mf * (x1 * x399 + x0 * x404) - u4d * x312
-        - u5d * x313 - u7d * x315 + u3d * x311 + x1 * x486 + x0 * x485;
+    let pr39 = rr * x240;
+    dq[2usize] = md * (2.0 * (pr43 * pr151) + pr27 * pr39) + mc * (x1 * x234 + x0 * x238)
+        + me * (x1 * x282 + x0 * x290) + mf * (x1 * x308 + x0 * x313) - u4d * x211
+        - u5d * x212 - u7d * x214 + u3d * x210 + x1 * x486 + x0 * x485;
     let pr36 = u3 * x0;
     let pr144 = x0 * pr1;
     let pr143 = x0 * x513;
@@ -3708,7 +3708,7 @@ pub fn dynamics_jacobian(
         + mf * (x1 * x507 + x504 * pr36) + u4d * x508 - u5d * pr100 + u7d * x511
         - u3d * pr143;
     dq[4usize] = mc * (x1 * x519 - x0 * x517) + mf * (x1 * x540 + x0 * x538)
-        - u4d * pr100 - u5d * x541 + u7d * x543 - u3d * x313
+        - u4d * pr100 - u5d * x541 + u7d * x543 - u3d * x212
         + me * (x0 * x529 + x1 * x531);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x552 - x0 * x548) + mf * (x1 * x563 - x0 * x559)
@@ -3717,10 +3717,10 @@ pub fn dynamics_jacobian(
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     let pr146 = x0 * pr8;
-    dq[10usize] = mc * (x1 * x333 - x0 * x329)
-        - md * (2.0 * (pr43 * pr146) - pr28 * pr39) + me * (x1 * x383 - x0 * x375)
-        + mf * (x1 * x404 - x0 * x399) + x1 * x485 + u4d * x304 + u5d * x306 - u3d * x294
-        - u7d * x309 - x0 * x486;
+    dq[10usize] = mc * (x1 * x238 - x0 * x234)
+        - md * (2.0 * (pr43 * pr146) - pr28 * pr39) + me * (x1 * x290 - x0 * x282)
+        + mf * (x1 * x313 - x0 * x308) + x1 * x485 + u4d * x202 + u5d * x204 - u3d * x192
+        - u7d * x207 - x0 * x486;
     let pr149 = x1 * pr1;
     let pr37 = u3 * x1;
     let pr148 = x1 * x513;
@@ -3728,7 +3728,7 @@ pub fn dynamics_jacobian(
         + me * (x497 * pr37 - x0 * x500) + mf * (x504 * pr37 - x0 * x507) - u3d * pr148
         - u4d * x568 + u5d * pr99 - u7d * x569 - mc * (x488 * pr37 + x0 * x491);
     dq[12usize] = -(me * (x0 * x531 - x1 * x529) + mf * (x0 * x540 - x1 * x538)
-        - u3d * x306 - u4d * pr99 + u5d * x570 - u7d * x572
+        - u3d * x204 - u4d * pr99 + u5d * x570 - u7d * x572
         + mc * (x1 * x517 + x0 * x519));
     dq[13usize] = 0.0;
     dq[14usize] = -(u3d * x573 + u4d * x569 - u5d * x574 + u7d * x575
@@ -3736,77 +3736,77 @@ pub fn dynamics_jacobian(
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = fcl * (x1 * x176 + x179 * pr27) - u2d * x294 + u1d * x311;
+    dq[18usize] = fcl * (x1 * x176 + x179 * pr27) - u2d * x192 + u1d * x210;
     let pr185 = x44 * pr1;
     let pr57 = rf * pr0;
-    let pr108 = u3 * x286;
-    dq[19usize] = x217
+    let pr107 = u3 * x183;
+    dq[19usize] = x427
         + x2
-            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x417) + x4 * x655
-                + id22 * (u6d - x101 + x417) + 2.0 * (pr8 * pr113)
+            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x326) + x4 * x655
+                + id22 * (u6d - x101 + x326) + 2.0 * (pr8 * pr113)
                 - x5 * (x589 + x590 - x591 + x592 + x602 + x603))
         + x3
             * (x5
-                * (x102 - x84 * pr61 - x84 * pr62 + x415 + x416
-                    + id11 * (x93 - x422 * pr22 + u3 * (x410 - x4 * x421) + x84 * x110))
+                * (x102 - x84 * pr61 - x84 * pr62 + x324 + x325
+                    + id11 * (x93 - x331 * pr22 + u3 * (x319 - x4 * x330) + x84 * x110))
                 + x4
-                    * (x103 + x83 * pr61 + x83 * pr62 - x149 + x150 - x174 - x418 - x419
+                    * (x103 + x83 * pr61 + x83 * pr62 - x149 + x150 - x174 - x327 - x328
                         - id11
-                            * (x94 - u3 * (x413 + x5 * x421) + x422 * pr44 + x83 * x110)
-                        + x451 + x452 + x470) - x596 * pr1 - x597 + x598 - x657 * pr1)
-        + if22 * (x14 * x466 + x14 * u8d + x15 * x640)
+                            * (x94 - u3 * (x322 + x5 * x330) + x331 * pr44 + x83 * x110)
+                        + x360 + x361 + x379) - x596 * pr1 - x597 + x598 - x657 * pr1)
+        + if22 * (x14 * x375 + x14 * u8d + x15 * x640)
         + mc
-            * (x2 * x44 * x329 + x488 * pr185 - x3 * (x576 + x577)
-                - x2 * (x39 * x326 - x39 * x490))
+            * (x2 * x44 * x234 + x488 * pr185 - x3 * (x576 + x577)
+                - x2 * (x39 * x231 - x39 * x490))
         + mf
-            * (x3 * (x580 + x581) - x504 * pr73 - x399 * x501
-                - x2 * (x77 * x391 + x77 * x506)) + x10 * x442
-        + x11 * (x620 + x621 - x622 + x623) + x14 * x450
+            * (x3 * (x580 + x581) - x504 * pr73 - x308 * x501
+                - x2 * (x77 * x299 + x77 * x506)) + x10 * x351
+        + x11 * (x620 + x621 - x622 + x623) + x14 * x359
         - x15 * (x626 + x627 - x628 + x629) + x11 * (x637 + x638) - u2d * pr148
         + u3d
-            * (x10 * x153 + x11 * x187 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr68)
+            * (x10 * x153 + x11 * x398 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr68)
                 + 2.0 * (if22 * pr25)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr58
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x644 + x220 * pr9)
-                + x3 * (x220 * pr11 - x4 * (x155 + x156 - x316))
-                + 2.0 * (x3 * x44.powi(2i32) * pr80) - 2.0 * (x286 * pr126)
-                - 2.0 * (x293 * pr129)) - u4d * x646 + u5d * x647 + u7d * x649
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x644 + x219 * pr9)
+                + x3 * (x219 * pr11 - x4 * (x155 + x156 - x217))
+                + 2.0 * (x3 * x44.powi(2i32) * pr80) - 2.0 * (x183 * pr126)
+                - 2.0 * (x190 * pr129)) - u4d * x646 + u5d * x647 + u7d * x649
         - lam_5 * x654 * pr57 - u1d * pr143
         - me
-            * (x497 * pr108 + x375 * x512 + x3 * (x578 - x579)
-                + x2 * (x289 * x354 - x289 * x499)) - x10 * x461
-        - lam_4 * (x25 - x368 - rf * (x484 - x650 - x651));
+            * (x497 * pr107 + x282 * x512 + x3 * (x578 - x579)
+                + x2 * (x186 * x261 - x186 * x499)) - x10 * x370
+        - lam_4 * (x25 - x275 - rf * (x484 - x650 - x651));
     let pr162 = x3 * x15;
     let pr168 = x5 * x15;
     let pr94 = x4.powi(2i32) * pr34;
-    dq[20usize] = -(x3 * (x196 + x197 - x198 + x199)
+    dq[20usize] = -(x3 * (x407 + x408 - x409 + x410)
         - x2
             * (x5
-                * (x103 - x149 + x150 - x174 + x193 - 2.0 * x418 - x419 + x451 + x452
-                    + x470 + x664) - x4 * x724)
+                * (x103 - x149 + x150 - x174 - 2.0 * x327 - x328 + x360 + x361 + x379
+                    + x404 + x664) - x4 * x724)
         - mc
-            * (x2 * (x42 * x332 + x39 * x518) + x329 * pr20 + x517 * pr64
+            * (x2 * (x42 * x237 + x39 * x518) + x234 * pr20 + x517 * pr64
                 - x3 * (x658 + x659))
         - me
-            * (x375 * pr13 - x286 * x529 - x3 * (x660 + x661)
-                - x2 * (x305 * x382 + x289 * x530))
+            * (x282 * pr13 - x183 * x529 - x3 * (x660 + x661)
+                - x2 * (x203 * x289 + x186 * x530))
         - mf
-            * (x399 * pr12 - x293 * x538 - x3 * (x662 + x663)
-                - x2 * (x74 * x403 + x77 * x539))
+            * (x308 * pr12 - x190 * x538 - x3 * (x662 + x663)
+                - x2 * (x74 * x312 + x77 * x539))
         - x11 * (x682 + x683 - x684 + x685 - x686)
-        + x15 * (x202 + x690 + x691 - x692 - x693) + x707 * pr40
+        + x15 * (x413 + x690 + x691 - x692 - x693) + x707 * pr40
         + fcl * (x0 * (x177 - x178) - x176 * pr28) - x725
         - u3d
             * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
-                + me * (2.0 * (x286 * pr13) + 2.0 * (x289 * x305))
-                + mf * (2.0 * (x74 * x77) + 2.0 * (x293 * pr12)) - x11 * pr155
+                + me * (2.0 * (x183 * pr13) + 2.0 * (x186 * x203))
+                + mf * (2.0 * (x74 * x77) + 2.0 * (x190 * pr12)) - x11 * pr155
                 - x2
                     * (x4
-                        * (x216 + x317 + x711 + x713 - x7 * (2.0 * x154 + 2.0 * x175)
-                            + if11 * (2.0 * x20 + 2.0 * x239))
-                        + x5 * (x155 + x156 - x316 - x712))) - u4d * x714 - u5d * x715
+                        * (x220 + x222 + x711 + x713 - x7 * (2.0 * x154 + 2.0 * x175)
+                            + if11 * (2.0 * x20 + 2.0 * x221))
+                        + x5 * (x155 + x156 - x217 - x712))) - u4d * x714 - u5d * x715
         + u7d * x719 - lam_4 * (x35 + x4 * ((pr162 * ir0 - x2 * x654) * pr29 + x720))
         + x726 + x11 * (x705 + x706)
         + lam_5 * (x27 - x73 - (pr168 * ir0 - x722 * pr94) * pr29));
@@ -3814,33 +3814,33 @@ pub fn dynamics_jacobian(
     let pr21 = x11 * x15;
     let pr93 = x4 * lam_5;
     dq[22usize] = me
-        * (x3 * (x354 * pr18 + x727) + x182 * x375 - x286 * x548
-            - x2 * (x289 * x551 - x382 * pr18))
-        + mf * (d3 * (x404 * pr0 + x14 * x399) - x293 * x559 - x562 * pr50 + x556 * pr12)
-        + x15 * x442 - x11 * (x148 - x205 - x206 - x728) - x11 * x450
-        - x15 * (x145 - x207 + x208 - x729) - u2d * x573
+        * (x3 * (x261 * pr18 + x727) + x282 * x394 - x183 * x548
+            - x2 * (x186 * x551 - x289 * pr18))
+        + mf * (d3 * (x313 * pr0 + x14 * x308) - x190 * x559 - x562 * pr50 + x556 * pr12)
+        + x15 * x351 - x11 * (x148 - x416 - x417 - x728) - x11 * x359
+        - x15 * (x145 - x418 + x419 - x729) - u2d * x573
         + u3d
             * (x15 * x153 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x15 * pr88
                 + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
-                + me * (2.0 * (x182 * x286) - 2.0 * (x289 * pr18))
-                + (2.0 * (x14 * x293) - 2.0 * (x77 * pr0)) * pr7) - u5d * x748
-        + u7d * x749 + lam_4 * (x36 + rf * (x478 + x750 + x751)) - u1d * x567
-        - x15 * x461 + x11 * (x214 + x734) + u4d * x746 + x755 * pr93 - x756 * pr6
-        - if22 * (x11 * x466 + x11 * u8d - x15 * x738);
+                + me * (2.0 * (x183 * x394) - 2.0 * (x186 * pr18))
+                + (2.0 * (x14 * x190) - 2.0 * (x77 * pr0)) * pr7) + u5d * x748
+        + u7d * x749 + lam_4 * (x36 + rf * (x387 + x750 + x751)) - u1d * x567
+        - x15 * x370 + x11 * (x425 + x734) + u4d * x746 + x755 * pr93 - x756 * pr6
+        - if22 * (x11 * x375 + x11 * u8d - x15 * x738);
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = x217 - u1d * x312 + u2d * x304;
+    dq[26usize] = x427 - u1d * x211 + u2d * x202;
     let pr170 = x6 * x654;
-    dq[27usize] = pr27 * pr183 - g * (x2 * x303 - me * x299 - pr84) + x490 * pr30
+    dq[27usize] = pr27 * pr183 - g * (x2 * x201 - me * x197 - pr84) + x490 * pr30
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr39
-            + x3.powi(2i32) * pr39) * pr26 + me * (x296 * x499 + x494 * pr2) + u1d * x508
+            + x3.powi(2i32) * pr39) * pr26 + me * (x194 * x499 + x494 * pr2) + u1d * x508
         - u2d * x568 - u3d * x646
         + lam_5
             * (rf * pr25 * ir0.powi(3i32) + x2 * (x28 - rf * pr66 * ir0 - x758)
-                + x3 * (rr - x27 + x34 - rf * pr170)) - mf * (x300 * x506 + x503 * pr3)
+                + x3 * (rr - x27 + x34 - rf * pr170)) - mf * (x198 * x506 + x503 * pr3)
         + lam_1
-            * (x25 - x368
+            * (x25 - x275
                 - rf
                     * (2.0 * x484 - 2.0 * x650 - 5.0 * x651 - x721
                         + x14.powi(2i32) * ir0.powi(3i32)
@@ -3849,38 +3849,38 @@ pub fn dynamics_jacobian(
         + x5 * x655
         + x4 * (x589 + x590 - x591 + x592 + x602 + x603 + x7 * x760 + x6 * x759);
     let pr163 = x3 * pr57;
-    dq[28usize] = -(x218 - mc * (x576 + x44 * x518 - g * pr20) + x766 - x767 - u3d * x714
+    dq[28usize] = -(x428 - mc * (x576 + x44 * x518 - g * pr20) + x766 - x767 - u3d * x714
         - u4d
             * (2.0 * (x39 * pr30)
                 + x4
-                    * (2.0 * x107 + x108 + x161 + x162 - x219 - x6 * (x223 - x224)
+                    * (2.0 * x107 + x108 + x161 + x162 - x218 - x6 * (x429 - x430)
                         - x5
-                            * (if11 * (2.0 * x275 - 2.0)
+                            * (if11 * (2.0 * x474 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x296 * pr83) + 2.0 * (x300 * pr127)
-                - x5 * (x104 + 2.0 * x105 - x221 + x225 - ie33 * x4 + x6 * x160))
-        + u5d * x761 + u7d * x762 + x768
+                + 2.0 * (x194 * pr83) + 2.0 * (x198 * pr127)
+                - x5 * (x104 + 2.0 * x105 - x215 + x6 * x160 + x431 - ie33 * x4))
+        + u5d * x761 + x768 - u7d * x762
         + lam_5
             * (x722 * pr42 * pr163
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x474 + x722 * pr173) * pr29)
+                    * (x22 + x4 * (d1 + x29 + (x383 + x722 * pr173) * pr29)
                         - x15 * pr57 * ir0.powi(3i32)))
-        + mf * (x580 + x300 * x539 - x536 * pr3 + g * pr12)
-        + me * (x579 + x296 * x530 - x523 * pr2 + g * pr13)
+        + mf * (x580 + x198 * x539 - x536 * pr3 + g * pr12)
+        + me * (x579 + x194 * x530 - x523 * pr2 + g * pr13)
         + x4
-            * (x103 - x149 + x150 - x174 + x193 - 2.0 * x418 - x419 + x451 + x452 + x470
+            * (x103 - x149 + x150 - x174 - 2.0 * x327 - x328 + x360 + x361 + x379 + x404
                 + x664 - x6 * x763 - x7 * x765) + x5 * x724);
     dq[29usize] = 0.0;
     let pr123 = rf * pr21;
     dq[30usize] = -(x4
-        * (x6 * (x147 - x205 - x206 - x214 + x449 + x723 - x728 - x734) - x7 * x773)
-        + me * (x296 * x551 - x354 * pr5 + x547 * pr2 - x382 * pr65 - g * x307)
-        + mf * (d3 * (x7 * (x554 - x555 - x5 * x403) - x6 * x391) + x300 * x562 + x774)
+        * (x6 * (x147 + x358 - x416 - x417 - x425 + x723 - x728 - x734) - x7 * x773)
+        + me * (x194 * x551 - x261 * pr5 + x547 * pr2 - x289 * pr65 - g * x205)
+        + mf * (d3 * (x7 * (x554 - x555 - x5 * x312) - x6 * x299) + x198 * x562 + x774)
         + x5 * x756 - x775 + x776
         + u4d
             * ((x158 + 2.0 * x159 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
-                * pr0 + me * (2.0 * (x296 * pr65) - 2.0 * (x63.powi(2i32) * pr95))
-                - (2.0 * x29 - 2.0 * (x5 * x300)) * pr49) - u5d * x769 + u7d * x770
+                * pr0 + me * (2.0 * (x194 * pr65) - 2.0 * (x63.powi(2i32) * pr95))
+                - (2.0 * x29 - 2.0 * (x5 * x198)) * pr49) - u5d * x769 + u7d * x770
         + x777
         + lam_5
             * (pr123 * ir0.powi(3i32) - x755 * pr11 - x3 * (x29 + rf * (x771 + x772)))
@@ -3889,37 +3889,37 @@ pub fn dynamics_jacobian(
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = -(fcl * (d5 * (pr142 - x1 * pr9) - d4 * x46) - x725 + x726);
-    let pr109 = u3 * x305;
-    dq[35usize] = -(x218 + x597 - x598 + x766 - x767 + x768 + x778 * pr1
+    let pr108 = u3 * x203;
+    dq[35usize] = -(x428 + x597 - x598 + x766 - x767 + x768 + x778 * pr1
         + g * (mc * pr20 + me * pr13 + mf * pr12) + x6 * x760 - mf * (x581 + x504 * pr72)
         - u3d * x647 + lam_5 * (x2 * (x22 + x4 * x33) + x654 * pr163)
-        + mc * (x577 + x488 * pr71) + me * (x578 - x497 * pr109)
-        - lam_4 * (x758 + rf * (x476 - x2 * pr25 * ir0.powi(3i32))) - x7 * x759);
-    dq[36usize] = -(x196 + x197 - x198 + x199 - fcl * (d5 * x47 + d4 * x45) + x6 * x765
+        + mc * (x577 + x488 * pr71) + me * (x578 - x497 * pr108)
+        - lam_4 * (x758 + rf * (x385 - x2 * pr25 * ir0.powi(3i32))) - x7 * x759);
+    dq[36usize] = -(x407 + x408 - x409 + x410 - fcl * (d5 * x47 + d4 * x45) + x6 * x765
         + u1d * x541 + u2d * x570 - u3d * x715 + u4d * x761
         - x2 * lam_1
             * (x27 - x73
                 + ((2.0 * x17 + 5.0 * x721 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr94 + x5 * x475)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr94 + x5 * x384)
                     * pr29)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
-                + x5 * x779) + mc * (x658 + x659 - x39 * x329 + x42 * x517)
-        + me * (x660 + x661 - x305 * x529 - x289 * x375)
-        + mf * (x662 + x663 - x74 * x538 - x77 * x399) - x3 * lam_5 * (x34 - x4 * x779)
-        - x7 * x763 - g * (x42 * pr80 + me * x2 * x305 + mf * x2 * x74));
+                + x5 * x779) + mc * (x658 + x659 - x39 * x234 + x42 * x517)
+        + me * (x660 + x661 - x203 * x529 - x186 * x282)
+        + mf * (x662 + x663 - x74 * x538 - x77 * x308) - x3 * lam_5 * (x34 - x4 * x779)
+        - x7 * x763 - g * (x42 * pr80 + me * x2 * x203 + mf * x2 * x74));
     dq[37usize] = 0.0;
     dq[38usize] = -(x7
-        * (x147 - x205 - x206 - x214 + x449 + x723 - x728 - x734 + g * pr6 * pr7)
-        + x6 * x773 + mf * ((x5 * x399 - x4 * x391) * pr3 - x74 * x559 - x77 * x556)
-        - u1d * x564 - u2d * x574 + u3d * x748 - u4d * x769
+        * (x147 + x358 - x416 - x417 - x425 + x723 - x728 - x734 + g * pr6 * pr7)
+        + x6 * x773 + mf * ((x5 * x308 - x4 * x299) * pr3 - x74 * x559 - x77 * x556)
+        - u1d * x564 - u2d * x574 - u3d * x748 - u4d * x769
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr95
-                + (2.0 * (x5 * x305) - 2.0 * (x4 * x289)) * pr60
+                + (2.0 * (x5 * x203) - 2.0 * (x4 * x186)) * pr60
                 - (2.0 * x716 - 2.0 * x717) * pr49) - u7d * x780 + x782
         - lam_4 * (x2 * pr123 * ir0.powi(3i32) - x5 * x755) - lam_5 * x755 * pr4
-        - me * (x727 - (x5 * x375 - x4 * x354) * pr2 + x305 * x548 - x781));
+        - me * (x727 - (x5 * x282 - x4 * x261) * pr2 + x203 * x548 - x781));
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
@@ -3931,7 +3931,7 @@ pub fn dynamics_jacobian(
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
-    dq[50usize] = -(u1d * x315 + u2d * x309);
+    dq[50usize] = -(u1d * x214 + u2d * x207);
     let pr165 = x4 * lam_4;
     let pr186 = x63 * pr14;
     let pr141 = g * x63;
@@ -3946,37 +3946,36 @@ pub fn dynamics_jacobian(
         - mf * (x774 + d3 * (x7 * (x504 * pr14 + x5 * x503) + x6 * x506))
         - me * (x7 * (x497 * pr186 - x494 * pr17) - x499 * pr5 + x14 * pr141);
     dq[52usize] = x695 + x696 + x697 - x782 + u1d * x543 + u2d * x572 - u3d * x719
-        - u4d * x762
         - lam_4
             * (x5 * pr3
                 + rf
-                    * ((x6 * x722 - pr162 * ir0.powi(3i32)) * pr94 + x5 * (x476 - x477)))
+                    * ((x6 * x722 - pr162 * ir0.powi(3i32)) * pr94 + x5 * (x385 - x386)))
         + (x72
             + rf
                 * (x17
                     + (pr168 * ir0.powi(3i32) - x783
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr34
-                    - x3 * pr66 * ir0)) * pr93 + if11 * (x93 - x708 - x709)
+                    - x3 * pr66 * ir0)) * pr93 + if11 * (x93 - x708 - x709) + u4d * x762
         - mf
             * (d3
                 * (x6 * x539
-                    - x7 * (x4 * (x386 - x389 + x537) + x5 * (x398 + x534 + x535)))
+                    - x7 * (x4 * (x294 - x297 + x537) + x5 * (x307 + x534 + x535)))
                 + pr79 * pr159)
         - me
             * (x781
-                + x7 * (x4 * (x63 * x529 - x63 * x354) + x5 * (x63 * x375 - x63 * x523))
+                + x7 * (x4 * (x63 * x529 - x63 * x261) + x5 * (x63 * x282 - x63 * x523))
                 + x530 * pr5) - x785 * pr31 - x784 * pr35;
     dq[53usize] = 0.0;
     let pr178 = x11.powi(2i32) * x15.powi(2i32);
-    dq[54usize] = -(x209 - x210 - x731 - x732 + x740 - x741
+    dq[54usize] = -(x420 - x421 - x731 - x732 + x740 - x741
         - me
-            * (x6 * (x375 * pr24 + x354 * pr17 - x63 * x551)
-                - x7 * (x548 * pr24 + x547 * pr17 - x63 * x382) + x11 * pr141)
+            * (x6 * (x282 * pr24 + x261 * pr17 - x63 * x551)
+                - x7 * (x548 * pr24 + x547 * pr17 - x63 * x289) + x11 * pr141)
         - mf
             * (x11 * pr79
                 + d3
-                    * (x6 * (x4 * x399 + x5 * x391 - x560 - x561)
-                        + x7 * (x75 - x401 - x402 - x4 * x559 - x5 * x556))) + u2d * x575
+                    * (x6 * (x4 * x308 + x5 * x299 - x560 - x561)
+                        + x7 * (x75 - x310 - x311 - x4 * x559 - x5 * x556))) + u2d * x575
         - u3d * x749 + u4d * x770 - u5d * x780
         - lam_1
             * (x25
@@ -3998,7 +3997,7 @@ pub fn dynamics_jacobian(
     let pr188 = lam_5 * pr0;
     dq[59usize] = -(rf
         * (pr25 * pr188 * ir0.powi(3i32)
-            - lam_4 * (x474 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+            - lam_4 * (x383 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x625 - x639 + x14 * u3d));
     dq[60usize] = -(x764
         + x7
@@ -4043,62 +4042,62 @@ pub fn dynamics_jacobian(
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = x2
-        * (x3 * x657 - x5 * (x235 + x834 - x835 - x836 - x837 + x842 - x843) - x4 * x876)
-        + mc * (x789 * pr64 - x39 * x787) + me * (x286 * x792 - x289 * x790)
-        + mf * (x293 * x795 - x77 * x793) + x3 * (x2 * x596 + x838 - x839)
-        + x11 * (x243 + x244 - x858 - x859 - x860)
-        + x15 * (x246 + x247 - x248 - x249 + x863) + x872 * pr40 - x11 * (x870 + x871);
+        * (x3 * x657 - x5 * (x437 + x834 - x835 - x836 - x837 + x842 - x843) - x4 * x876)
+        + mc * (x789 * pr64 - x39 * x787) + me * (x183 * x792 - x186 * x790)
+        + mf * (x190 * x795 - x77 * x793) + x3 * (x2 * x596 + x838 - x839)
+        + x11 * (x443 + x444 + x858 - x859 - x860)
+        + x15 * (x445 + x446 - x447 - x448 + x863) + x11 * (x870 - x871) + x872 * pr40;
     du[19usize] = x2
-        * (2.0 * x900 - x5 * (x252 - x253 - x260 - x878 + x879 + x881) - x4 * x899)
+        * (2.0 * x900 - x5 * (x451 - x452 - x459 - x878 + x879 + x881) - x4 * x899)
         + mc * (x788 * pr184 - x39 * pr191 - x797 * pr185)
-        + x11 * (x261 - x262 - x887 + x888 - x889)
-        + x15 * (x265 + x266 - x267 - x268 + x891) + x11 * (x895 - x896) + x897 * pr40
-        - me * (x801 * pr51 + x799 * pr13 + x800 * pr108)
+        + x11 * (x460 - x461 - x887 + x888 - x889)
+        + x15 * (x464 + x465 - x466 - x467 + x891) + x11 * (x895 - x896) + x897 * pr40
+        - me * (x801 * pr51 + x799 * pr13 + x800 * pr107)
         - mf * (x803 * pr12 + x804 * pr73 - x806 * pr50)
-        - x3 * (x255 - x256 - x257 - x258 + x259 + x282);
-    du[20usize] = mc * (x39 * pr156 + x809 * pr64 + x808 * pr20)
-        + me * (x286 * x814 + x815 * pr51 - x813 * pr13)
-        + mf * (x293 * x819 + x820 * pr50 - x818 * pr12) - x11 * (x276 - x911)
+        - x3 * (x454 - x455 - x456 - x457 + x458 + x481);
+    du[20usize] = mc * (x39 * pr158 + x809 * pr64 + x808 * pr20)
+        + me * (x183 * x814 + x815 * pr51 - x813 * pr13)
+        + mf * (x190 * x819 + x820 * pr50 - x818 * pr12) - x11 * (x475 - x911)
         + x11 * (x904 + x905 + x906) - x15 * (x907 + x908) - pr40 * pr67
-        - x2 * (x4 * x912 + x5 * (x98 - 2.0 * x99 - x194 - x270 - x271));
-    du[21usize] = x281;
-    du[22usize] = me * (x286 * x824 - x825 * pr51 - x823 * pr13)
-        + mf * (x293 * pr48 - pr50 * pr69 - pr12 * pr59) - x11 * (x141 - x277 + x914)
-        + x15 * (x138 + 2.0 * x139 - x278 - x917) - x918 * pr88 - x11 * (x172 - x919)
+        - x2 * (x4 * x912 + x5 * (x98 - 2.0 * x99 - x405 - x469 - x470));
+    du[21usize] = x480;
+    du[22usize] = me * (x183 * x824 - x825 * pr51 - x823 * pr13)
+        + mf * (x190 * pr48 - pr50 * pr69 - pr12 * pr59) - x11 * (x141 - x476 + x914)
+        + x15 * (x138 + 2.0 * x139 - x477 - x917) - x918 * pr88 - x11 * (x172 - x919)
         - x916 * pr40;
     du[23usize] = -(x11 * x920 - x921 * pr6);
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = -(x5 * x876 + x2 * (2.0 * x900 + x787 * pr30)
-        + me * (x790 * pr157 - x790 * pr91) + mf * (x793 * pr158 - x793 * pr92)
-        - x4 * (x235 + x834 - x835 - x836 - x837 + x842 - x843 - x7 * x924 + x6 * x922));
-    du[27usize] = x4 * (x252 - x253 - x260 - x878 + x879 + x881 + x6 * x925 - x7 * x927)
-        + pr30 * pr117 - me * (x296 * x801 - x799 * pr2)
-        + mf * (x803 * pr3 + x300 * x806) - x5 * x899;
-    du[28usize] = x226 * pr30
-        + x4 * (x98 - 2.0 * x99 - x194 - x270 - x271 + x7 * x929 - x6 * x928)
-        + me * (x296 * x815 + x813 * pr2) + mf * (x300 * x820 + x818 * pr3) - x5 * x912;
+        + me * (x790 * pr156 - x790 * pr91) + mf * (x793 * pr157 - x793 * pr92)
+        - x4 * (x437 + x834 - x835 - x836 - x837 + x842 - x843 - x7 * x924 + x6 * x922));
+    du[27usize] = x4 * (x451 - x452 - x459 - x878 + x879 + x881 + x6 * x925 - x7 * x927)
+        + pr30 * pr117 - me * (x194 * x801 - x799 * pr2)
+        + mf * (x803 * pr3 + x198 * x806) - x5 * x899;
+    du[28usize] = x432 * pr30
+        + x4 * (x98 - 2.0 * x99 - x405 - x469 - x470 + x7 * x929 - x6 * x928)
+        + me * (x194 * x815 + x813 * pr2) + mf * (x198 * x820 + x818 * pr3) - x5 * x912;
     du[29usize] = -(id22 * x92);
-    du[30usize] = -(x4 * (x6 * x930 + x7 * x931) + me * (x296 * x825 - x823 * pr2)
-        + mf * (x300 * pr69 - d3.powi(2i32) * x7 * x827) + x918 * pr87);
+    du[30usize] = -(x4 * (x6 * x930 + x7 * x931) + me * (x194 * x825 - x823 * pr2)
+        + mf * (x198 * pr69 - d3.powi(2i32) * x7 * x827) + x918 * pr87);
     du[31usize] = -(x920 * pr10 - x5 * x921);
     du[32usize] = 0.0;
     du[33usize] = 0.0;
     du[34usize] = x838 - x839 + x2 * x778 + x6 * x924 + x7 * x922
-        - mc * (x42 * x789 + x787 * pr20) - me * (x305 * x792 + x790 * pr13)
+        - mc * (x42 * x789 + x787 * pr20) - me * (x203 * x792 + x790 * pr13)
         - mf * (x74 * x795 + x793 * pr12);
-    du[35usize] = -(x255 - x256 - x257 - x258 + x259 + x282
-        + mc * (x796 * pr76 - x797 * pr71) + me * (x289 * x799 - x800 * pr109)
+    du[35usize] = -(x454 - x455 - x456 - x457 + x458 + x481
+        + mc * (x796 * pr76 - x797 * pr71) + me * (x186 * x799 - x800 * pr108)
         + mf * (x77 * x803 - x804 * pr72) - x7 * x925 - x6 * x927);
     du[36usize] = -(x6 * x929 + x7 * x928 + mc * (x42 * x809 - x39 * x808)
-        + me * (x305 * x814 + x289 * x813) + mf * (x74 * x819 + x77 * x818));
+        + me * (x203 * x814 + x186 * x813) + mf * (x74 * x819 + x77 * x818));
     du[37usize] = 0.0;
-    du[38usize] = -(x7 * x930 + me * (x305 * x824 + x289 * x823)
+    du[38usize] = -(x7 * x930 + me * (x203 * x824 + x186 * x823)
         + mf * (x74 * pr48 + x77 * pr59) - x6 * x931);
     du[39usize] = -(x7 * x920);
     du[40usize] = 0.0;
     du[41usize] = 0.0;
-    du[42usize] = x281;
+    du[42usize] = x480;
     du[43usize] = -pr135;
     du[44usize] = 0.0;
     du[45usize] = 0.0;
@@ -4106,16 +4105,16 @@ pub fn dynamics_jacobian(
     du[47usize] = 0.0;
     du[48usize] = 0.0;
     du[49usize] = 0.0;
-    du[50usize] = -(x250 + x251 - x865 + x866 + x867 + x874 - x875
+    du[50usize] = -(x449 + x450 - x865 - x866 + x867 + x874 - x875
         - me * (x7 * (x792 * pr24 + x63 * x790 * pr9) - x790 * pr90)
         - (x7 * (x4 * x795 + x793 * pr9) - x793 * pr42) * pr7);
-    du[51usize] = -(x269 + x892 - x893 - x898 - x4 * (x7 * x784 + x6 * x785)
+    du[51usize] = -(x468 + x892 - x893 - x898 - x4 * (x7 * x784 + x6 * x785)
         - me * (x7 * (x799 * pr17 - x800 * pr186) - x801 * pr5)
         - (x7 * (x5 * x803 - x804 * pr14) + x6 * x806) * pr7);
     du[52usize] = x909 + x910 - x6 * x784
         + me * (x7 * (x814 * pr24 + x813 * pr17) + x815 * pr5)
         + (x7 * (x4 * x819 + x5 * x818) + x6 * x820) * pr7
-        + if11 * (2.0 * x81 - x133 + x170 - x903) + x7 * (x141 + x172 - pr85 - x279);
+        + if11 * (2.0 * x81 - x133 + x170 - x903) + x7 * (x141 + x172 - pr85 - x478);
     du[53usize] = 0.0;
     du[54usize] = -(ie31 * x918 - me * (x7 * (x824 * pr24 + x823 * pr17) - x825 * pr5)
         - (x7 * (x4 * pr48 + x5 * pr59) - x6 * pr69) * pr7);
@@ -4223,14 +4222,14 @@ pub fn velocity_constraint_jacobian(
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
-    let x27 = -(u1 * x0 + u2 * x1);
-    let x28 = x2 * (rr + d1 * x5 - x16);
-    let x29 = x11 * ir0;
-    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
-    let x31 = x3 * ir0;
-    let x32 = x6 * x11 * ir0;
+    let x27 = x2 * (rr + d1 * x5 - x16);
+    let x28 = x11 * ir0;
+    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
+    let x30 = x3 * ir0;
+    let x31 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x33 = pr23 * ir0;
+    let x32 = pr23 * ir0;
+    let x33 = -(u1 * x0 + u2 * x1);
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
     let pr27 = x10.powi(2i32) * x11.powi(2i32);
@@ -4250,7 +4249,7 @@ pub fn velocity_constraint_jacobian(
     let pr24 = x9 * x11.powi(2i32);
     let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
-    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x48 = x17 - rf * (x31 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
     let x50 = x5 * x39 * pr0;
     let x51 = x23
@@ -4259,18 +4258,18 @@ pub fn velocity_constraint_jacobian(
                 - (x2
                     * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
                     * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
                 - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
     let pr15 = rf * x2;
     let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
@@ -4278,14 +4277,14 @@ pub fn velocity_constraint_jacobian(
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = u5 * x51 + u7 * x52
         - u4
-            * (x15 - x28
+            * (x15 - x27
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
@@ -4298,7 +4297,7 @@ pub fn velocity_constraint_jacobian(
         - (x16 - x26
             + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
                 - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
             * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
     let pr25 = x9.powi(2i32) * x11.powi(2i32);
@@ -4321,7 +4320,7 @@ pub fn velocity_constraint_jacobian(
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = x27;
+    dq[18usize] = x33;
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
@@ -4331,9 +4330,9 @@ pub fn velocity_constraint_jacobian(
     dq[25usize] = 0.0;
     dq[26usize] = x20;
     let pr9 = u8 * rf;
-    dq[27usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+    dq[27usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
         - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
@@ -4342,18 +4341,18 @@ pub fn velocity_constraint_jacobian(
         + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
         + x55 * pr14);
     dq[29usize] = 0.0;
     let pr2 = x9 * x11;
     dq[30usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
         + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u3 * (x24 + rf * (x32 + x43 + x44))
         + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = x27;
+    dq[34usize] = x33;
     let pr30 = x39 * pr3;
     let pr16 = rf * x6;
     let pr11 = x8 * x11.powi(2i32);
@@ -4377,7 +4376,7 @@ pub fn velocity_constraint_jacobian(
         - u4
             * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
                         - x11 * pr3 * ir0.powi(3i32)))
         + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[37usize] = 0.0;
@@ -4482,100 +4481,100 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let pr0 = x4 * x7;
-    let pr11 = u4 * x3;
-    let x41 = pr0 * pr11;
-    let x42 = x6 * pr2;
-    let x43 = u7 * pr0;
-    let pr65 = x4 * pr12;
-    let x44 = pr65;
-    let pr69 = x7 * pr2;
-    let x45 = pr69;
-    let pr4 = u4 * x2;
-    let x46 = pr0 * pr4;
-    let x47 = -(u3 * x1);
-    let pr51 = u3 * x0;
-    let x48 = pr51;
-    let x49 = -pr51;
-    let x50 = x24 + x25;
-    let pr16 = u5 * x4;
-    let x51 = x29 * pr16;
-    let x52 = rr + x18 - x19;
+    let x41 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x53 = pr36;
-    let x54 = u4 + x53;
-    let x55 = x6 * pr16;
-    let x56 = x55 - x7 * x54;
-    let x57 = u7 + x40;
-    let x58 = x3 * x56 + x57 * pr21;
-    let x59 = x2 * x52;
-    let x60 = u4 + 2.0 * x53;
-    let x61 = x57 * pr8 - x2 * x56;
+    let x42 = pr36;
+    let x43 = u4 + x42;
+    let pr16 = u5 * x4;
+    let x44 = x6 * pr16;
+    let x45 = x44 - x7 * x43;
+    let x46 = u7 + x40;
+    let x47 = x3 * x45 + x46 * pr21;
+    let x48 = x2 * x41;
+    let x49 = u4 + 2.0 * x42;
+    let x50 = x46 * pr8 - x2 * x45;
+    let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x62 = pr35;
-    let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x57 * pr17;
-    let x65 = x11 * ir0;
-    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
-    let x67 = x3 * ir0;
-    let x68 = pr68 * ir0;
-    let x69 = x67 - x68;
+    let x51 = pr35;
+    let x52 = x6 * x43 + x51;
+    let x53 = x2 * x52 - x46 * pr17;
+    let x54 = x11 * ir0;
+    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
+    let x56 = x3 * ir0;
+    let x57 = pr68 * ir0;
+    let x58 = x56 - x57;
     let pr70 = x8 * x11;
-    let x70 = pr70 * ir0;
-    let x71 = 2.0 * x55 - x7 * x60;
-    let x72 = 2.0 * u7 + x40;
+    let x59 = pr70 * ir0;
+    let x60 = 2.0 * x44 - x7 * x49;
+    let x61 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x74 = 2.0 * x62 + x6 * x60;
+    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x63 = 2.0 * x51 + x6 * x49;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x76 = 2.0 * x14 + 2.0 * x15;
-    let x77 = x3 * x63;
-    let x78 = x57 * pr7;
-    let x79 = x77 + x78;
-    let x80 = u5 * x29;
-    let x81 = x64 * ir0;
-    let pr5 = x11.powi(2i32) * x64;
-    let x82 = pr5 * ir0.powi(3i32);
-    let x83 = x81 + x82;
-    let x84 = x11 * pr12 * ir0;
-    let x85 = rf * (x84 + x7 * x83);
-    let x86 = x36 - x85;
-    let x87 = pr4 * ir0;
-    let pr14 = x11 * x64;
-    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let x65 = 2.0 * x14 + 2.0 * x15;
+    let x66 = x24 + x25;
+    let x67 = x3 * x52;
+    let x68 = x46 * pr7;
+    let x69 = x67 + x68;
+    let x70 = u5 * x29;
+    let x71 = x53 * ir0;
+    let pr5 = x11.powi(2i32) * x53;
+    let x72 = pr5 * ir0.powi(3i32);
+    let x73 = x71 + x72;
+    let x74 = x11 * pr12 * ir0;
+    let x75 = rf * (x74 + x7 * x73);
+    let x76 = x36 - x75;
+    let pr4 = u4 * x2;
+    let x77 = pr4 * ir0;
+    let pr14 = x11 * x53;
+    let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
-    let x89 = x11 * pr27 * ir0;
-    let x90 = x6 * x83;
-    let pr45 = x10 * x64;
-    let x91 = pr45 * ir0;
+    let x79 = x11 * pr27 * ir0;
+    let x80 = x6 * x73;
+    let pr45 = x10 * x53;
+    let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x92 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x79;
-    let x93 = pr82 * ir0;
+    let x82 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x69;
+    let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x94 = x64 * pr3 * ir0.powi(3i32);
-    let x95 = x79 * ir0;
-    let x96 = u4 * (rr - x19 + x30);
-    let x97 = u4 * (x20 - x22);
-    let x98 = x33 - x36 + x85;
-    let x99 = u3 * x11 * ir0 + u8 * ir0;
-    let x100 = u5 * ir0;
-    let x101 = x11 * x58 * ir0;
-    let pr42 = x8 * x64;
-    let x102 = pr42 * ir0;
-    let x103 = x8 * pr5 * ir0.powi(3i32);
-    let x104 = x29 * pr2;
-    let x105 = x86 * pr16;
+    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x85 = x69 * ir0;
+    let x86 = x29 * pr16;
+    let x87 = u4 * (rr - x19 + x30);
+    let x88 = u4 * (x20 - x22);
+    let x89 = x33 - x36 + x75;
+    let x90 = u3 * x11 * ir0 + u8 * ir0;
+    let x91 = u5 * ir0;
+    let x92 = x11 * x47 * ir0;
+    let pr42 = x8 * x53;
+    let x93 = pr42 * ir0;
+    let x94 = x8 * pr5 * ir0.powi(3i32);
+    let x95 = x29 * pr2;
+    let x96 = x76 * pr16;
+    let pr11 = u4 * x3;
+    let x97 = pr0 * pr11;
+    let x98 = x6 * pr2;
+    let x99 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x100 = pr65;
+    let pr69 = x7 * pr2;
+    let x101 = pr69;
+    let x102 = pr0 * pr4;
+    let x103 = -(u3 * x1);
+    let pr51 = u3 * x0;
+    let x104 = pr51;
+    let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x52 * pr11;
-    let x108 = x42 + x43;
+    let x107 = x41 * pr11;
+    let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x44 - x45;
+    let x110 = x100 - x101;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
@@ -4586,7 +4585,7 @@ pub fn acceleration_constraint_jacobian(
     let pr10 = x10 * x11.powi(2i32);
     let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
-    let x119 = x41 - x2 * x110;
+    let x119 = x97 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
@@ -4594,12 +4593,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x70 + x123 + x124;
+    let x125 = x59 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x68 - x7 * x128;
+    let x129 = x57 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -4610,13 +4609,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -4624,7 +4623,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -4633,7 +4632,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -4641,7 +4640,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x69;
+    let x147 = x5 * x58;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -4651,20 +4650,20 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x53;
-    let x158 = 2.0 * x42 + 2.0 * x43;
-    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x158 = 2.0 * x98 + 2.0 * x99;
+    let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x64;
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let pr15 = x11.powi(3i32) * x53;
+    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+        - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
     let x167 = pr45 * ir0.powi(3i32);
     let x168 = pr76 * ir0.powi(5i32);
@@ -4676,14 +4675,14 @@ pub fn acceleration_constraint_jacobian(
     let x174 = x172 + x173;
     let x175 = x118 * pr27;
     let x176 = x3 * x110;
-    let x177 = x46 + x176;
+    let x177 = x102 + x176;
     let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
     let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x64 * ir0.powi(3i32);
+    let x183 = x53 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -4692,30 +4691,30 @@ pub fn acceleration_constraint_jacobian(
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
     let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
     let x193 = x180 + x181 + pr53 * ir0;
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x100 + x194;
-    let x196 = x64 * pr1 * ir0.powi(3i32);
-    let x197 = x61 * ir0;
+    let x195 = x91 + x194;
+    let x196 = x53 * pr1 * ir0.powi(3i32);
+    let x197 = x50 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x81 + x82 - u7 * x128;
+    let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x64;
+    let pr71 = x9 * x53;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x61;
+    let pr79 = x11 * x50;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x58 * ir0;
+    let x210 = x47 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -4730,52 +4729,52 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x55 - x7 * x157;
+    let x222 = 2.0 * x44 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x62 + x6 * x157;
+    let x224 = 2.0 * x51 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x41 - x2 * x159;
+    let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
-    let x229 = x81 + x82 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
+    let x229 = x71 + x72 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x64.powi(2i32) * pr3;
-    let pr91 = x64 * x79;
-    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr94 = x53.powi(2i32) * pr3;
+    let pr91 = x53 * x69;
+    let pr23 = x11.powi(3i32) * x53.powi(2i32);
     let pr77 = x10 * pr23;
-    let pr97 = x79 * pr5;
-    let pr48 = x11.powi(5i32) * x64.powi(2i32);
-    let pr24 = x11.powi(4i32) * x64;
-    let pr46 = x10 * x75;
-    let pr95 = x75 * pr10;
+    let pr97 = x69 * pr5;
+    let pr48 = x11.powi(5i32) * x53.powi(2i32);
+    let pr24 = x11.powi(4i32) * x53;
+    let pr46 = x10 * x64;
+    let pr95 = x64 * pr10;
     dq[3usize] = rf
-        * (x66
-            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+        * (x55
+            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
             - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x59
+            * (x17 - x48
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
-    let pr80 = x11 * x64.powi(2i32);
-    let pr88 = x11.powi(2i32) * x75;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
+    let pr80 = x11 * x53.powi(2i32);
+    let pr88 = x11.powi(2i32) * x64;
     let pr38 = x2 * pr0;
-    let pr92 = x64 * x119;
+    let pr92 = x53 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -4783,9 +4782,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -4796,28 +4795,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x64.powi(2i32) * pr1;
-    let pr89 = x61 * x64;
+    let pr93 = x53.powi(2i32) * pr1;
+    let pr89 = x50 * x53;
     let pr74 = x9 * pr23;
-    let pr90 = x61 * pr5;
-    let pr81 = x11 * x73;
-    let pr44 = x9 * x75;
-    let pr96 = x75 * pr18;
+    let pr90 = x50 * pr5;
+    let pr81 = x11 * x62;
+    let pr44 = x9 * x64;
+    let pr96 = x64 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -4850,20 +4849,20 @@ pub fn acceleration_constraint_jacobian(
         * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
+                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
-    dq[28usize] = x105
+    dq[28usize] = x96
         + rf
             * (x4
                 * (x7
@@ -4874,12 +4873,12 @@ pub fn acceleration_constraint_jacobian(
                                 - x146 * pr2) + x188
                             + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
                 - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
                     * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
             * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
@@ -4895,14 +4894,14 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x64 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
-                    + x210 - x79 * pr1 * ir0.powi(3i32))
+                * (x209 + x53 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                    + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[31usize] = 0.0;
@@ -4913,21 +4912,21 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[35usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
+                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x51 - x97 + pr32 * pr52))
+            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
     let pr49 = x122 * pr13;
     let pr101 = pr4 * pr49;
     dq[36usize] = -(rf
@@ -4941,37 +4940,37 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
-                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
             - u4 * pr47 * ir0.powi(3i32))
         + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x102 + x176 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
         + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
         - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
         - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
                 + pr13 * pr54));
     dq[37usize] = 0.0;
     dq[38usize] = rf
         * (u7
-            * (x91 + x92 - x93
+            * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -4984,25 +4983,25 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
+            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
     dq[39usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -5011,47 +5010,47 @@ pub fn acceleration_constraint_jacobian(
             - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
         - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
-    du[8usize] = x47;
-    du[9usize] = x48;
+    du[8usize] = x103;
+    du[9usize] = x104;
     du[10usize] = x28;
     du[11usize] = 0.0;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
-    du[16usize] = x49;
-    du[17usize] = x47;
-    du[18usize] = -x50;
+    du[16usize] = x105;
+    du[17usize] = x103;
+    du[18usize] = -x66;
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
-    du[24usize] = x47;
-    du[25usize] = x48;
-    du[26usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    du[24usize] = x103;
+    du[25usize] = x104;
+    du[26usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[27usize] = u3 * (x17 - x59)
+    du[27usize] = u3 * (x17 - x48)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[28usize] = -(x4 * (2.0 * x80 + x37 * pr34)
+    du[28usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x99
+                - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x69 * pr36));
+                    * pr0 + x58 * pr36));
     du[29usize] = 0.0;
     du[30usize] = -(rf
-        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
             + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
-    du[31usize] = rf * (x94 - x95);
-    du[32usize] = x49;
-    du[33usize] = x47;
-    du[34usize] = -(x24 + x25 + x104 - x4 * x98);
+        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+    du[31usize] = rf * (x84 - x85);
+    du[32usize] = x105;
+    du[33usize] = x103;
+    du[34usize] = -(x24 + x25 + x95 - x4 * x89);
     du[35usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
         + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[36usize] = -(x4
         * (rf
@@ -5061,8 +5060,8 @@ pub fn acceleration_constraint_jacobian(
         - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[37usize] = 0.0;
     du[38usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[39usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
 }
@@ -5164,122 +5163,122 @@ pub fn upright_jacobians(
     let x26 = x0 * d4 + x1 * d5;
     let x27 = x0 * d5;
     let x28 = x1 * d4;
-    let x29 = if22 * u8d;
+    let x29 = ic33 * x0;
     let x30 = ic11 * x1;
-    let x31 = ic33 * x0;
-    let x32 = ie31 * x0;
-    let x33 = ie33 * x0;
-    let x34 = ie11 * x0;
-    let x35 = l3 * x0;
-    let x36 = l3 * x1;
-    let x37 = d1 + d3 + l3;
-    let x38 = x1 * x37;
-    let x39 = x17 - x38;
-    let x40 = x0 * x37;
-    let x41 = x18 + x40;
-    let x42 = d1 + d3;
-    let x43 = x1 * x42;
-    let x44 = x3 - x43;
-    let x45 = x0 * x42;
-    let x46 = x2 + x45;
+    let x31 = ie33 + if11;
+    let x32 = u5.powi(2i32) * x10;
+    let x33 = x15 * pr7;
+    let x34 = x15 * pr4;
+    let x35 = if22 * u8d;
+    let x36 = ie31 * x0;
+    let x37 = ie33 * x0;
+    let x38 = ie11 * x0;
+    let x39 = l3 * x0;
+    let x40 = l3 * x1;
+    let x41 = d1 + d3 + l3;
+    let x42 = x1 * x41;
+    let x43 = x17 - x42;
+    let x44 = x0 * x41;
+    let x45 = x18 + x44;
+    let x46 = d1 + d3;
+    let x47 = x1 * x46;
+    let x48 = x3 - x47;
+    let x49 = x0 * x46;
+    let x50 = x2 + x49;
     let pr17 = me * x16;
     let pr5 = d3 * mf;
-    let x47 = pr17 + pr5;
+    let x51 = pr17 + pr5;
     let pr24 = mc * x7;
-    let pr8 = me * x41;
-    let pr10 = mf * x46;
-    let x48 = pr24 + pr8 + pr10;
-    let x49 = u5d * x48;
+    let pr8 = me * x45;
+    let pr10 = mf * x50;
+    let x52 = pr24 + pr8 + pr10;
+    let x53 = u5d * x52;
     let pr48 = mc * x10;
-    let x50 = pr48 + me * x39 + mf * x44;
-    let x51 = u5 + u8;
-    let x52 = ie11 * x1;
-    let x53 = x32 - x52;
-    let x54 = x24 - x33;
-    let x55 = x10 * x11;
-    let x56 = fcl * (x27 - x28);
-    let x57 = x24 + x34;
-    let x58 = x10 * pr24;
-    let x59 = x39 * pr17;
-    let x60 = x44 * pr5;
-    let x61 = d3 - rf * x1;
-    let x62 = fcl * x26;
-    let x63 = x16 * pr8;
-    let x64 = x46 * pr5;
-    let pr55 = lam_1 * x61;
-    let x65 = pr55;
-    let x66 = u2d * x50;
-    let x67 = u2d * x48;
-    let x68 = lam_5 * x46;
+    let x54 = pr48 + me * x43 + mf * x48;
+    let x55 = u5 + u8;
+    let x56 = ie11 * x1;
+    let x57 = x36 - x56;
+    let x58 = x24 - x37;
+    let x59 = x10 * x11;
+    let x60 = fcl * (x27 - x28);
+    let x61 = x24 + x38;
+    let x62 = x10 * pr24;
+    let x63 = x43 * pr17;
+    let x64 = x48 * pr5;
+    let x65 = d3 - rf * x1;
+    let x66 = fcl * x26;
+    let x67 = x16 * pr8;
+    let x68 = x50 * pr5;
+    let pr55 = lam_1 * x65;
+    let x69 = pr55;
+    let x70 = u2d * x54;
+    let x71 = u2d * x52;
+    let x72 = lam_5 * x50;
     let pr15 = rf * x0;
-    let x69 = lam_5 * pr15;
-    let x70 = x37 * pr4;
-    let x71 = x37 * pr7;
-    let pr20 = u3 * x44;
-    let x72 = pr20;
-    let x73 = x42 * pr4;
-    let x74 = x42 * pr7;
+    let x73 = lam_5 * pr15;
+    let x74 = x41 * pr4;
+    let x75 = x41 * pr7;
+    let x76 = x46 * pr4;
+    let pr20 = u3 * x48;
+    let x77 = pr20;
+    let x78 = x46 * pr7;
     let pr1 = u3 * mf;
     let pr16 = d3 * pr1;
-    let x75 = pr16;
-    let pr27 = if22 * x51;
-    let x76 = x0 * pr27;
-    let x77 = -u3;
-    let x78 = pr27;
-    let x79 = id22 * (u5 + u6);
-    let x80 = -u1;
-    let pr9 = u5 * x46;
-    let x81 = pr9;
-    let x82 = -(u3 * x61);
-    let x83 = u2d - u1 * u3;
-    let x84 = -(u1d + u2 * u3);
-    let x85 = ie33 + if11;
-    let x86 = u5.powi(2i32) * x10;
-    let x87 = x15 * pr7;
-    let x88 = x15 * pr4;
+    let x79 = pr16;
+    let pr27 = if22 * x55;
+    let x80 = x0 * pr27;
+    let x81 = -u3;
+    let x82 = pr27;
+    let x83 = id22 * (u5 + u6);
+    let x84 = -u1;
+    let pr9 = u5 * x50;
+    let x85 = pr9;
+    let x86 = -(u3 * x65);
+    let x87 = u2d - u1 * u3;
+    let x88 = -(u1d + u2 * u3);
     let x89 = 2.0 * x8 - 2.0 * x9;
     let x90 = 2.0 * x5 + 2.0 * x6;
     let x91 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
     let x92 = 2.0 * d2 + 2.0 * l4;
     let x93 = 2.0 * d3 + 2.0 * l3;
-    let x94 = rr - x17 + x38;
-    let x95 = rr - x3 + x43;
+    let x94 = rr - x17 + x42;
+    let x95 = rr - x3 + x47;
     let pr23 = rr * md;
     let pr25 = me * x94;
     let pr26 = mf * x95;
     let x96 = mc * x11 + pr23 + pr25 + pr26;
-    let x97 = x70 - x87;
-    let pr22 = u5 * x44;
+    let x97 = x33 - x74;
+    let pr22 = u5 * x48;
     let x98 = pr22;
-    let x99 = x70 - x87 - u5 * (x14 - x36) - x98;
-    let x100 = x4 - x73;
-    let x101 = x4 - x73 + x98;
-    let x102 = x71 + x88;
-    let x103 = x71 + x81 + x88 + u5 * (x13 + x35);
-    let x104 = x19 + x74;
-    let x105 = x19 + x74 + x81;
+    let x99 = x33 - x74 + u5 * (x14 - x40) + x98;
+    let x100 = x4 - x76;
+    let x101 = x4 - x76 + x98;
+    let x102 = x34 + x75;
+    let x103 = x34 + x75 + x85 + u5 * (x13 + x39);
+    let x104 = x19 + x78;
+    let x105 = x19 + x78 + x85;
     let pr2 = u3 * mc;
     let pr13 = u5 * x7;
     let x106 = pr2 * pr13;
     let pr0 = u3 * me;
     let x107 = x103 * pr0;
     let x108 = x105 * pr1;
-    let x109 = u3.powi(2i32) * x10 + x86;
+    let x109 = x32 + u3.powi(2i32) * x10;
     let pr14 = u5 * x97;
     let x110 = pr14;
-    let x111 = x110 - u3.powi(2i32) * (x3 + x14 - x36 - x43);
+    let x111 = u3.powi(2i32) * (x3 + x14 - x40 - x47) + x110;
     let x112 = u5 * x100;
-    let x113 = x112 + u3.powi(2i32) * x44;
+    let x113 = x112 + u3.powi(2i32) * x48;
     let pr40 = u3.powi(2i32) * x7;
     let pr47 = u5.powi(2i32) * x7;
     let x114 = pr40 + pr47;
-    let x115 = u5 * x102 + u3.powi(2i32) * (x2 + x13 + x35 + x45);
+    let x115 = u5 * x102 + u3.powi(2i32) * (x2 + x13 + x39 + x49);
     let pr46 = u5 * x104;
-    let pr42 = u3.powi(2i32) * x46;
+    let pr42 = u3.powi(2i32) * x50;
     let x116 = pr46 + pr42;
     let x117 = u3.powi(2i32) * x95;
-    let x118 = rr - x3 - x14 + x36 + x43;
-    let x119 = u3 * (x21 - x31);
+    let x118 = rr - x3 - x14 + x40 + x47;
+    let x119 = u3 * (x21 - x29);
     let pr11 = u3 * x0;
     let x120 = u3 * (ic22 * pr11 + x119);
     let x121 = u3 * (x22 - x30);
@@ -5287,16 +5286,16 @@ pub fn upright_jacobians(
     let pr44 = u3.powi(2i32) * x122;
     let x123 = x0 * pr44;
     let x124 = x1 * pr44;
-    let x125 = u3 * x53;
-    let x126 = u3 * x54;
+    let x125 = u3 * x57;
+    let x126 = u3 * x58;
     let x127 = if11 - if22;
     let pr12 = u3.powi(2i32) * x127;
     let x128 = x1 * pr12;
-    let x129 = x41.powi(2i32);
-    let x130 = x39 * x94;
-    let x131 = x46.powi(2i32);
-    let x132 = x44 * x95;
-    let x133 = ic22 + id22 + ie22 + if22 + mc * (x12 - x55) + me * (x129 - x130)
+    let x129 = x45.powi(2i32);
+    let x130 = x43 * x94;
+    let x131 = x50.powi(2i32);
+    let x132 = x48 * x95;
+    let x133 = ic22 + id22 + ie22 + if22 + mc * (x12 - x59) + me * (x129 - x130)
         + mf * (x131 - x132);
     let pr3 = u3 * x1;
     let x134 = u3 * (ic22 * pr3 + x121);
@@ -5306,7 +5305,7 @@ pub fn upright_jacobians(
     let x138 = u3 * x137;
     let pr51 = x0 * pr12;
     let x139 = pr51;
-    let x140 = rf - rr + x3 - x43;
+    let x140 = rf - rr + x3 - x47;
     let x141 = x121 + x125;
     let x142 = x119 + x126;
     let x143 = ic11 + ic22;
@@ -5317,77 +5316,77 @@ pub fn upright_jacobians(
     let x148 = x1 * x147;
     let x149 = u3 * (x20 + x21);
     let x150 = x0 * x147;
-    let x151 = u3 * (x25 + x32);
+    let x151 = u3 * (x25 + x36);
     let x152 = ie11 + ie22;
     let x153 = x1 * x152;
-    let pr38 = u3 * x57;
+    let pr38 = u3 * x61;
     let x154 = pr38;
     let x155 = ie22 + ie33;
     let x156 = x0 * x155;
     let x157 = x24 - x156;
-    let x158 = x32 - x59 - x60 + x1 * x85;
+    let x158 = x1 * x31 + x36 - x63 - x64;
     let x159 = x0 * x152;
     let x160 = x1 * x155;
-    let x161 = 2.0 * x22 + x23 + x25 - x30 + 2.0 * x32 - x52;
+    let x161 = 2.0 * x22 + x23 + x25 - x30 + 2.0 * x36 - x56;
     let x162 = x0 * x161;
-    let x163 = x20 + 2.0 * x21 + 2.0 * x24 - x31 - x33 + x34;
+    let x163 = x20 + 2.0 * x21 + 2.0 * x24 - x29 - x37 + x38;
     let x164 = x1 * x163;
     let x165 = x0 * x163 + x1 * x161 - me * (x129 + x130) - mf * (x131 + x132)
-        - mc * (x12 + x55);
+        - mc * (x12 + x59);
     let x166 = u5 * (x119 + u3 * (x21 + x144)) + u5 * (x149 + u3 * (x21 - x150))
         + u5 * (x154 + u3 * x157) + u5 * (x126 + u3 * (x24 + x159));
     let x167 = u5 * (x145 + u3 * (x22 - x146)) + u5 * (x121 + u3 * (x22 + x148))
-        + u5 * (x151 + u3 * (x32 - x153)) + u5 * (x125 + u3 * (x32 + x160));
-    let x168 = ie11 - ie22 + if11 - if22;
-    let x169 = x32 - x59 - x60 - x1 * x168;
-    let x170 = ie11 - ie22;
-    let x171 = u5 * if11;
-    let x172 = x29 - u5.powi(2i32) * ie31 + x135 * pr3 - x1 * pr51
-        + u3 * (x53 * pr11 - x54 * pr3);
-    let x173 = x137 * pr3 + u5.powi(2i32) * x170 - u5 * (x78 - x171)
+        + u5 * (x151 + u3 * (x36 - x153)) + u5 * (x125 + u3 * (x36 + x160));
+    let x168 = ie11 - ie22;
+    let x169 = u5 * if11;
+    let x170 = ie11 - ie22 + if11 - if22;
+    let x171 = x36 - x63 - x64 - x1 * x170;
+    let x172 = x35 - u5.powi(2i32) * ie31 + x135 * pr3 - x1 * pr51
+        + u3 * (x57 * pr11 - x58 * pr3);
+    let x173 = x137 * pr3 + u5.powi(2i32) * x168 - u5 * (x82 - x169)
         - x1.powi(2i32) * pr12;
-    let x174 = x24 - x63 - x64 - x0 * x85;
+    let x174 = x24 - x0 * x31 - x67 - x68;
     let pr39 = u3 * x99;
-    let x175 = x41 * pr39;
-    let pr37 = u3 * x46;
+    let x175 = x45 * pr39;
+    let pr37 = u3 * x50;
     let x176 = x101 * pr37;
-    let x177 = x24 - x63 - x64 + x0 * x168;
+    let x177 = x24 - x67 - x68 + x0 * x170;
     let pr50 = x0 * x16;
-    let x178 = ie31 - me * (x39 * pr50 + x1 * x16 * x41) - (x0 * x44 + x1 * x46) * pr5;
-    let x179 = u3 * (x0 * x51 - u8 * x0);
+    let x178 = ie31 - me * (x43 * pr50 + x1 * x16 * x45) - (x0 * x48 + x1 * x50) * pr5;
+    let x179 = u3 * (x0 * x55 - u8 * x0);
     let x180 = (ie22 - if11 + if22) * pr3;
-    let x181 = g * x47;
-    let x182 = x2 + x13 + x18 + x35 + x40 + x45;
-    let x183 = 2.0 * x2 + 2.0 * x45;
-    let x184 = 2.0 * rr - x3 - x14 - x17 + x36 + x38 + x43;
-    let x185 = 2.0 * rr - 2.0 * x3 + 2.0 * x43;
-    let x186 = 2.0 * x71 + x92 * pr4;
-    let x187 = x74 + u5 * (2.0 * x2 + x45);
+    let x181 = g * x51;
+    let x182 = x2 + x13 + x18 + x39 + x44 + x49;
+    let x183 = 2.0 * x2 + 2.0 * x49;
+    let x184 = 2.0 * rr - x3 - x14 - x17 + x40 + x42 + x47;
+    let x185 = 2.0 * rr - 2.0 * x3 + 2.0 * x47;
+    let x186 = 2.0 * x75 + x92 * pr4;
+    let x187 = x78 + u5 * (2.0 * x2 + x49);
     let pr6 = u5 * mc;
     let pr32 = x90 * pr6;
     let x188 = pr32;
     let x189 = mf * x187;
-    let x190 = x70 - x87 - u5 * x39;
-    let x191 = x73 - u5 * (2.0 * x3 - x43);
-    let pr45 = u5 * x41;
-    let x192 = x71 + x88 + pr45;
-    let x193 = x3 + x14 + x17 - x36 - x38 - x43;
-    let x194 = 2.0 * x3 - 2.0 * x43;
-    let x195 = u5 * (2.0 * x32 - x52 + x160);
+    let x190 = x33 - x74 + u5 * x43;
+    let x191 = x76 - u5 * (2.0 * x3 - x47);
+    let pr45 = u5 * x45;
+    let x192 = x34 + x75 + pr45;
+    let x193 = x3 + x14 + x17 - x40 - x42 - x47;
+    let x194 = 2.0 * x3 - 2.0 * x47;
+    let x195 = u5 * (2.0 * x36 - x56 + x160);
     let x196 = u5 * (2.0 * x22 - x30 + x148) + x195;
-    let x197 = u5 * (2.0 * x24 - x33 + x159) + u5 * (2.0 * x21 - x31 + x144);
-    let x198 = u5 * (2.0 * x24 + x34 - x156);
+    let x197 = u5 * (2.0 * x24 - x37 + x159) + u5 * (2.0 * x21 - x29 + x144);
+    let x198 = u5 * (2.0 * x24 + x38 - x156);
     let x199 = u5 * (x20 + 2.0 * x21 - x150) + x198;
-    let x200 = u5 * (2.0 * x22 + x23 - x146) + u5 * (x25 + 2.0 * x32 - x153);
+    let x200 = u5 * (2.0 * x22 + x23 - x146) + u5 * (x25 + 2.0 * x36 - x153);
     let x201 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x32 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x36 - x1 * (ie11 - ie22 - ie33));
     let x202 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
-    let x203 = x78 - 2.0 * x171 - u5 * (ie11 - ie22 + ie33);
+    let x203 = x82 - 2.0 * x169 - u5 * (ie11 - ie22 + ie33);
     let x204 = x1 * (ie11 - ie22 - ie33 - if22);
     let x205 = u3 * x140;
     let x206 = u3 * pr9;
-    let x207 = u5d * x46 + x112;
+    let x207 = u5d * x50 + x112;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -5518,48 +5517,48 @@ pub fn upright_jacobians(
     k_u[63usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr54 = u7d * x47;
+    let pr54 = u7d * x51;
     let pr18 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x48 - u4d * x96 - 2.0 * (u5 * pr18)
-        + x99 * pr0 - x101 * pr1;
+    r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x52 - u4d * x96 - 2.0 * (u5 * pr18)
+        - x99 * pr0 - x101 * pr1;
     r_q[3usize] = -(u3d * x96 + 2.0 * x106 + x107 + x108);
-    r_q[4usize] = -(x49 - me * x111 + mf * x113 + mc * x109);
+    r_q[4usize] = -(x53 + mf * x113 + mc * x109 + me * x111);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x47 + x0 * pr54);
+    r_q[6usize] = -(u3d * x51 + x0 * pr54);
     r_q[7usize] = 0.0;
     r_q[8usize] = 0.0;
     r_q[9usize] = 0.0;
-    r_q[10usize] = -(lam_2 + lam_4 - u5d * x50 + mc * x114 + me * x115 + mf * x116);
+    r_q[10usize] = -(lam_2 + lam_4 - u5d * x54 + mc * x114 + me * x115 + mf * x116);
     let pr43 = u3.powi(2i32) * x118;
-    r_q[11usize] = x49 - u3.powi(2i32) * pr23 + mf * (x112 - x117) - me * (x110 + pr43)
-        + mc * (x86 - u3.powi(2i32) * x11);
-    r_q[12usize] = -(2.0 * x106 + x107 + x108 - u3d * x50 - u4d * x48);
+    r_q[11usize] = x53 - u3.powi(2i32) * pr23 + mf * (x112 - x117)
+        + mc * (x32 - u3.powi(2i32) * x11) + me * (x110 - pr43);
+    r_q[12usize] = -(2.0 * x106 + x107 + x108 - u3d * x54 - u4d * x52);
     r_q[13usize] = 0.0;
     let pr19 = x16 * pr0;
-    r_q[14usize] = -(u3 * (x75 + pr19));
+    r_q[14usize] = -(u3 * (x79 + pr19));
     r_q[15usize] = 0.0;
     r_q[16usize] = 0.0;
     r_q[17usize] = 0.0;
-    let pr52 = u1d * x48;
+    let pr52 = u1d * x52;
     r_q[18usize] = -pr52;
     let pr53 = u1d * x96;
-    r_q[19usize] = id22 * u6d + x29 + x0 * (x124 + x128 - x134 - x138 + u3 * x141)
+    r_q[19usize] = id22 * u6d + x35 + x0 * (x124 + x128 - x134 - x138 + u3 * x141)
         + x1 * (x120 - x123 + x136 - x139 - u3 * x142)
         + mc * (x11 * x114 - x11 * pr40 + x10 * pr47)
-        + me * (x94 * x115 - x41 * pr14 - x41 * pr43)
+        + me * (x94 * x115 - x45 * pr43 + x45 * pr14)
         + mf * (x95 * x116 - x95 * pr42 + x100 * pr9) + u5d * x133 - pr53 - lam_4 * x140;
     let pr21 = u3 * x103;
-    r_q[20usize] = -(x56 - x66 - x0 * x166 - x1 * x167
+    r_q[20usize] = -(x60 - x70 - x0 * x166 - x1 * x167
         - (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 + u7d * x158
-        + me * (x41 * pr21 + x39 * pr39) + mf * (x105 * pr37 - x101 * pr20) + u4d * x165
-        + lam_5 * x44
-        - u3d * (2.0 * x58 - x162 + 2.0 * (x39 * pr8) + 2.0 * (x44 * pr10) + x164));
+        + me * (x45 * pr21 - x43 * pr39) + mf * (x105 * pr37 - x101 * pr20) + u4d * x165
+        + lam_5 * x48
+        - u3d * (2.0 * x62 - x162 + 2.0 * (x43 * pr8) + 2.0 * (x48 * pr10) + x164));
     r_q[21usize] = 0.0;
-    let pr56 = lam_4 * x61;
-    let pr28 = u1d * x47;
+    let pr56 = lam_4 * x65;
+    let pr28 = u1d * x51;
     let pr41 = u3.powi(2i32) * x16;
-    r_q[22usize] = pr56 - pr28 + x1 * x172 + me * (x16 * x115 - x41 * pr41) + pr5 * pr46
-        + u5d * x169 - x0 * x173;
+    r_q[22usize] = pr56 - pr28 + x1 * x172 + me * (x16 * x115 - x45 * pr41) + pr5 * pr46
+        + u5d * x171 - x0 * x173;
     r_q[23usize] = 0.0;
     r_q[24usize] = 0.0;
     r_q[25usize] = 0.0;
@@ -5568,30 +5567,30 @@ pub fn upright_jacobians(
         * (u3 * rr.powi(2i32) * md + x94 * x118 * pr0 + x95.powi(2i32) * pr1
             + x11.powi(2i32) * pr2) + g * x96 + x0 * (x120 - x123 + x136 - x139)
         - lam_1 * x140 - x1 * (x124 + x128 - x134 - x138));
-    r_q[28usize] = -(x62 - x67 + x68 + x0 * x167
+    r_q[28usize] = -(x66 - x71 + x72 + x0 * x167
         - u4d
             * (2.0 * (x11 * pr24) + x162 - x164 + 2.0 * (x94 * pr8) + 2.0 * (x95 * pr10))
-        + u7d * x174 + me * (x94 * pr21 + x175) + mf * (u3 * x95 * x105 - x176)
+        + u7d * x174 + me * (x94 * pr21 - x175) + mf * (u3 * x95 * x105 - x176)
         + u3d * x165 - (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 - x1 * x166);
     r_q[29usize] = 0.0;
-    r_q[30usize] = -(x65 + x0 * x172 + me * (x94 * pr41 - x16 * pr14 + g * x16)
+    r_q[30usize] = -(x69 + x0 * x172 + me * (x94 * pr41 + x16 * pr14 + g * x16)
         + mf * (d3 * (x112 + x117) + d3 * g) + x1 * x173 - u5d * x177);
     r_q[31usize] = 0.0;
     r_q[32usize] = 0.0;
     r_q[33usize] = 0.0;
-    r_q[34usize] = -(x56 - x66);
-    r_q[35usize] = -(x62 - x67 + x68 - u3d * x133 + me * (x175 + x39 * pr21)
+    r_q[34usize] = -(x60 - x70);
+    r_q[35usize] = -(x66 - x71 + x72 - u3d * x133 - me * (x175 - x43 * pr21)
         - mf * (x176 - x105 * pr20));
-    r_q[36usize] = -(pr52 - lam_4 * x46
+    r_q[36usize] = -(pr52 - lam_4 * x50
         + u3 * (x0 * (x119 + x126 + x149 + x154) + x1 * (x121 + x125 + x145 + x151))
         - mc
             * (x7 * x114 - u5.powi(2i32) * x7.powi(2i32) - x10 * x109
                 + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x39 * x111 + x41 * x115 - x39 * pr14 - x102 * pr45)
-        - mf * (x46 * x116 - x104 * pr9 - x44 * x113 + x100 * pr22) - lam_1 * x44
-        - g * x50);
+        - me * (x45 * x115 - x102 * pr45 - x43 * x111 + x43 * pr14)
+        - mf * (x50 * x116 - x104 * pr9 - x48 * x113 + x100 * pr22) - lam_1 * x48
+        - g * x54);
     r_q[37usize] = 0.0;
-    r_q[38usize] = -(if22 * (x51 * pr11 - x179) - u4d * x177 - u7d * x178 - u3d * x169);
+    r_q[38usize] = -(if22 * (x55 * pr11 - x179) - u4d * x177 - u7d * x178 - u3d * x171);
     r_q[39usize] = 0.0;
     r_q[40usize] = 0.0;
     r_q[41usize] = 0.0;
@@ -5604,15 +5603,15 @@ pub fn upright_jacobians(
     r_q[48usize] = 0.0;
     r_q[49usize] = 0.0;
     r_q[50usize] = -pr28;
-    r_q[51usize] = -(x65 + u3 * (x125 + x180 + x118 * pr19 + x95 * pr16) + x181);
-    r_q[52usize] = x69 + u5 * pr38 - x103 * pr19 - x105 * pr16 - u3d * x158 - u4d * x174
-        - u3 * (x76 - u5 * x157);
+    r_q[51usize] = -(x69 + u3 * (x125 + x180 + x118 * pr19 + x95 * pr16) + x181);
+    r_q[52usize] = x73 + u5 * pr38 - x103 * pr19 - x105 * pr16 - u3d * x158 - u4d * x174
+        - u3 * (x80 - u5 * x157);
     r_q[53usize] = 0.0;
     r_q[54usize] = -(x1 * (x181 + u3 * (x125 + x180))
-        - me * (x115 * pr50 - u3.powi(2i32) * x16.powi(2i32) + x16 * x97 * pr4)
+        - me * (x115 * pr50 - u3.powi(2i32) * x16.powi(2i32) - x16 * x97 * pr4)
         - u5d * x178 - x0 * pr56 + x0 * pr28 + x1 * pr55
         + (u3.powi(2i32) * d3 - x0 * x116 + x100 * pr4) * pr5
-        - u5 * (x78 - u5 * x170 - x171));
+        - u5 * (x82 - u5 * x168 - x169));
     r_q[55usize] = 0.0;
     r_q[56usize] = 0.0;
     r_q[57usize] = 0.0;
@@ -5620,7 +5619,7 @@ pub fn upright_jacobians(
     r_q[59usize] = if22 * u3d;
     r_q[60usize] = 0.0;
     r_q[61usize] = 0.0;
-    r_q[62usize] = -(x69 + if22 * (x0 * u4d - x179 - x1 * u3d));
+    r_q[62usize] = -(x73 + if22 * (x0 * u4d - x179 - x1 * u3d));
     r_q[63usize] = 0.0;
     r_u[0usize] = 0.0;
     r_u[1usize] = 0.0;
@@ -5628,12 +5627,12 @@ pub fn upright_jacobians(
     r_u[3usize] = -(2.0 * (u3 * pr23) + x184 * pr0 + x185 * pr1 + x91 * pr2);
     r_u[4usize] = -(x188 + me * x186 + x189);
     r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x75 + x93 * pr0);
+    r_u[6usize] = -(2.0 * x79 + x93 * pr0);
     r_u[7usize] = 0.0;
     r_u[8usize] = 0.0;
     r_u[9usize] = 0.0;
     let pr31 = x89 * pr6;
-    r_u[10usize] = pr31 - me * x190 - mf * x191;
+    r_u[10usize] = pr31 + me * x190 - mf * x191;
     r_u[11usize] = x188 + x189 + me * x192;
     let pr33 = x193 * pr0;
     let pr34 = x194 * pr1;
@@ -5643,16 +5642,16 @@ pub fn upright_jacobians(
     r_u[15usize] = 0.0;
     r_u[16usize] = 0.0;
     r_u[17usize] = 0.0;
-    r_u[18usize] = x1 * x197 + x7 * pr31 - x190 * pr8 - x191 * pr10 - x0 * x196;
-    r_u[19usize] = x78 + x79 + x7 * pr32 + x192 * pr8 + x187 * pr10 - x1 * x200
+    r_u[18usize] = x1 * x197 + x7 * pr31 + x190 * pr8 - x191 * pr10 - x0 * x196;
+    r_u[19usize] = x82 + x83 + x7 * pr32 + x192 * pr8 + x187 * pr10 - x1 * x200
         - x0 * x199;
-    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x201 + x41 * pr33 + x46 * pr34 + x1 * x202;
+    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x201 + x45 * pr33 + x50 * pr34 + x1 * x202;
     r_u[21usize] = 0.0;
     r_u[22usize] = x1 * x203;
     r_u[23usize] = 0.0;
     r_u[24usize] = 0.0;
     r_u[25usize] = 0.0;
-    r_u[26usize] = -(x78 + x79 + x0 * x197 + x1 * x196 - x11 * pr31 + x190 * pr25
+    r_u[26usize] = -(x82 + x83 + x0 * x197 + x1 * x196 - x11 * pr31 - x190 * pr25
         + x191 * pr26);
     r_u[27usize] = x11 * pr32 + x0 * x200 + x192 * pr25 + x187 * pr26 - x1 * x199;
     r_u[28usize] = x94 * pr33 + x95 * pr34 - x1 * x201 - x0 * x202
@@ -5664,18 +5663,18 @@ pub fn upright_jacobians(
     r_u[31usize] = -pr36;
     r_u[32usize] = 0.0;
     r_u[33usize] = 0.0;
-    let pr30 = x39 * pr0;
-    let pr57 = x44 * pr1;
+    let pr30 = x43 * pr0;
+    let pr57 = x48 * pr1;
     r_u[34usize] = x0 * x141 - x182 * pr30 - x183 * pr57 - x1 * x142
-        - u3 * (2.0 * x58 - x0 * (x22 - x30 + x32 - x52) + x1 * (x21 + x24 - x31 - x33));
+        - u3 * (2.0 * x62 - x0 * (x22 - x30 + x36 - x56) + x1 * (x21 + x24 - x29 - x37));
     r_u[35usize] = u3
-        * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x34)
-            + x1 * (x22 + x23 + x25 + x32)) + x0 * x142 + x1 * x141 - x184 * pr30
+        * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x38)
+            + x1 * (x22 + x23 + x25 + x36)) + x0 * x142 + x1 * x141 - x184 * pr30
         - x185 * pr57 - x91 * pr18;
-    r_u[36usize] = -(me * (x39 * x186 + x41 * (2.0 * x70 - x92 * pr7))
-        + mf * (x44 * x187 + x46 * x191) - mc * (x89 * pr13 - u5 * x10 * x90));
+    r_u[36usize] = -(me * (x43 * x186 + x45 * (2.0 * x74 - x92 * pr7))
+        + mf * (x48 * x187 + x50 * x191) - mc * (x89 * pr13 - u5 * x10 * x90));
     r_u[37usize] = 0.0;
-    r_u[38usize] = u3 * (2.0 * x32 - 2.0 * x60 - x204) - x93 * pr30;
+    r_u[38usize] = u3 * (2.0 * x36 - 2.0 * x64 - x204) - x93 * pr30;
     r_u[39usize] = 0.0;
     r_u[40usize] = 0.0;
     r_u[41usize] = 0.0;
@@ -5687,9 +5686,9 @@ pub fn upright_jacobians(
     r_u[47usize] = 0.0;
     r_u[48usize] = 0.0;
     r_u[49usize] = 0.0;
-    r_u[50usize] = -(x1 * pr27 + x195 + x190 * pr17 + x191 * pr5);
-    r_u[51usize] = x76 - x198 + x192 * pr17 + x187 * pr5;
-    r_u[52usize] = -(u3 * (2.0 * x32 - x204) - x193 * pr19 - x194 * pr16);
+    r_u[50usize] = -(x1 * pr27 + x195 - x190 * pr17 + x191 * pr5);
+    r_u[51usize] = x80 - x198 + x192 * pr17 + x187 * pr5;
+    r_u[52usize] = -(u3 * (2.0 * x36 - x204) - x193 * pr19 - x194 * pr16);
     r_u[53usize] = 0.0;
     r_u[54usize] = 0.0;
     let pr49 = if22 * pr3;
@@ -5752,7 +5751,7 @@ pub fn upright_jacobians(
     g_q[15usize] = 0.0;
     g_q[16usize] = 0.0;
     g_q[17usize] = 0.0;
-    g_q[18usize] = x80;
+    g_q[18usize] = x84;
     g_q[19usize] = 0.0;
     g_q[20usize] = 0.0;
     g_q[21usize] = 0.0;
@@ -5764,28 +5763,28 @@ pub fn upright_jacobians(
     g_q[27usize] = x205;
     g_q[28usize] = -pr9;
     g_q[29usize] = 0.0;
-    g_q[30usize] = x82;
+    g_q[30usize] = x86;
     g_q[31usize] = 0.0;
     g_q[32usize] = 0.0;
     g_q[33usize] = 0.0;
-    g_q[34usize] = x80;
-    g_q[35usize] = x81;
-    g_q[36usize] = x72;
+    g_q[34usize] = x84;
+    g_q[35usize] = x85;
+    g_q[36usize] = x77;
     g_q[37usize] = 0.0;
     g_q[38usize] = u8 * pr15;
     g_q[39usize] = 0.0;
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr29 = u7d * x61;
+    let pr29 = u7d * x65;
     c_q[3usize] = pr29 - u4d * x140;
-    c_q[4usize] = u5.powi(2i32) * x46 - u5d * x44;
+    c_q[4usize] = u5.powi(2i32) * x50 - u5d * x48;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x61 + x1 * pr29;
+    c_q[6usize] = u4d * x65 + x1 * pr29;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
-    c_q[10usize] = x83;
+    c_q[10usize] = x87;
     c_q[11usize] = 0.0;
     c_q[12usize] = 0.0;
     c_q[13usize] = 0.0;
@@ -5793,7 +5792,7 @@ pub fn upright_jacobians(
     c_q[15usize] = 0.0;
     c_q[16usize] = 0.0;
     c_q[17usize] = 0.0;
-    c_q[18usize] = x84;
+    c_q[18usize] = x88;
     c_q[19usize] = 0.0;
     c_q[20usize] = 0.0;
     c_q[21usize] = 0.0;
@@ -5801,17 +5800,17 @@ pub fn upright_jacobians(
     c_q[23usize] = 0.0;
     c_q[24usize] = 0.0;
     c_q[25usize] = 0.0;
-    c_q[26usize] = x83;
+    c_q[26usize] = x87;
     c_q[27usize] = -(x206 - u3d * x140);
     c_q[28usize] = -x207;
     c_q[29usize] = 0.0;
-    c_q[30usize] = -(u3d * x61 - u3 * rf * pr7 + x0 * pr29);
+    c_q[30usize] = -(u3d * x65 - u3 * rf * pr7 + x0 * pr29);
     c_q[31usize] = 0.0;
     c_q[32usize] = 0.0;
     c_q[33usize] = 0.0;
-    c_q[34usize] = x84;
+    c_q[34usize] = x88;
     c_q[35usize] = x207;
-    c_q[36usize] = -(u7d * pr15 + x206 - u4d * x46 - u3d * x44);
+    c_q[36usize] = -(u7d * pr15 + x206 - u4d * x50 - u3d * x48);
     c_q[37usize] = 0.0;
     c_q[38usize] = rf * (x0 * u8d - u8 * pr4);
     c_q[39usize] = 0.0;
@@ -5831,9 +5830,9 @@ pub fn upright_jacobians(
     c_u[13usize] = 0.0;
     c_u[14usize] = 0.0;
     c_u[15usize] = 0.0;
-    c_u[16usize] = x77;
+    c_u[16usize] = x81;
     c_u[17usize] = 0.0;
-    c_u[18usize] = x80;
+    c_u[18usize] = x84;
     c_u[19usize] = 0.0;
     c_u[20usize] = 0.0;
     c_u[21usize] = 0.0;
@@ -5845,91 +5844,550 @@ pub fn upright_jacobians(
     c_u[27usize] = x205;
     c_u[28usize] = -x187;
     c_u[29usize] = 0.0;
-    c_u[30usize] = x82;
+    c_u[30usize] = x86;
     c_u[31usize] = 0.0;
-    c_u[32usize] = x77;
+    c_u[32usize] = x81;
     c_u[33usize] = 0.0;
     c_u[34usize] = -(u1 - x98);
     c_u[35usize] = x187;
-    c_u[36usize] = x72;
+    c_u[36usize] = x77;
     c_u[37usize] = 0.0;
     c_u[38usize] = -((u5 - u8) * pr15);
     c_u[39usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 487 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2002 operations.
 #[inline(never)]
-pub fn constrained_accelerations(
-    m: &[f64; NU * NU],
-    f: &[f64; NU],
-    b: &[f64; NC * NU],
-    bias: &[f64; NC],
+pub fn state_accelerations(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    r: &[f64; NR],
+    p: &[f64; NP],
     acc: &mut [f64; 8usize],
     pivots: &mut [f64; 11usize],
+    b: &mut [f64; 40usize],
 ) {
-    let m_0_0_ = m[0usize];
-    let m_0_2_ = m[2usize];
-    let m_0_3_ = m[3usize];
-    let m_0_4_ = m[4usize];
-    let m_0_6_ = m[6usize];
-    let m_1_1_ = m[9usize];
-    let m_1_2_ = m[10usize];
-    let m_1_3_ = m[11usize];
-    let m_1_4_ = m[12usize];
-    let m_1_6_ = m[14usize];
-    let m_2_2_ = m[18usize];
-    let m_2_3_ = m[19usize];
-    let m_2_4_ = m[20usize];
-    let m_2_5_ = m[21usize];
-    let m_2_6_ = m[22usize];
-    let m_2_7_ = m[23usize];
-    let m_3_3_ = m[27usize];
-    let m_3_4_ = m[28usize];
-    let m_3_6_ = m[30usize];
-    let m_3_7_ = m[31usize];
-    let m_4_4_ = m[36usize];
-    let m_4_5_ = m[37usize];
-    let m_4_6_ = m[38usize];
-    let m_4_7_ = m[39usize];
-    let m_5_5_ = m[45usize];
-    let m_6_6_ = m[54usize];
-    let m_7_7_ = m[63usize];
-    let f_0_ = f[0usize];
-    let f_1_ = f[1usize];
-    let f_2_ = f[2usize];
-    let f_3_ = f[3usize];
-    let f_4_ = f[4usize];
-    let f_5_ = f[5usize];
-    let f_6_ = f[6usize];
-    let f_7_ = f[7usize];
-    let b_0_3_ = b[3usize];
-    let b_0_4_ = b[4usize];
-    let b_0_6_ = b[6usize];
-    let b_1_0_ = b[8usize];
-    let b_1_1_ = b[9usize];
-    let b_1_4_ = b[12usize];
-    let b_1_5_ = b[13usize];
-    let b_2_0_ = b[16usize];
-    let b_2_1_ = b[17usize];
-    let b_3_0_ = b[24usize];
-    let b_3_1_ = b[25usize];
-    let b_3_2_ = b[26usize];
-    let b_3_4_ = b[28usize];
-    let b_3_6_ = b[30usize];
-    let b_3_7_ = b[31usize];
-    let b_4_0_ = b[32usize];
-    let b_4_1_ = b[33usize];
-    let b_4_2_ = b[34usize];
-    let b_4_3_ = b[35usize];
-    let b_4_4_ = b[36usize];
-    let b_4_6_ = b[38usize];
-    let b_4_7_ = b[39usize];
-    let b_0_ = bias[0usize];
-    let b_1_ = bias[1usize];
-    let b_2_ = bias[2usize];
-    let b_3_ = bias[3usize];
-    let b_4_ = bias[4usize];
-    let x0 = 1.0 / b_0_4_;
-    let elimination_0 = x0;
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let q3 = q[2usize];
+    let u3 = u[2usize];
+    let q4 = q[3usize];
+    let u4 = u[3usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let q7 = q[6usize];
+    let u7 = u[6usize];
+    let u8 = u[7usize];
+    let t4 = r[0usize];
+    let t6 = r[1usize];
+    let t7 = r[2usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4 = p[26usize];
+    let d5 = p[27usize];
+    let fcl = r[3usize];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = -x1;
+    let x3 = q4.cos();
+    let x4 = q4.sin();
+    let x5 = q5.cos();
+    let x6 = q5.sin();
+    let x7 = q7.cos();
+    let x8 = q7.sin();
+    let pr9 = x3 * x8;
+    let pr10 = x4 * x6;
+    let x9 = pr9 + x7 * pr10;
+    let pr59 = x4 * x8;
+    let pr4 = x3 * x7;
+    let x10 = pr59 - x6 * pr4;
+    let x11 = pr4 - x8 * pr10;
+    let pr58 = x4 * x7;
+    let x12 = pr58 + x6 * pr9;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
+    let ir0 = 1.0 / r0;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let pr3 = d3 * x8;
+    let x19 = pr3;
+    let x20 = d3 * x7;
+    let x21 = u1 * x0;
+    let x22 = u2 * x1;
+    let x23 = u2 * x0;
+    let x24 = u1 * x1;
+    let pr0 = u5 * x5;
+    let x25 = d2 * pr0;
+    let pr43 = u7 * x5;
+    let x26 = pr3 * pr43;
+    let pr27 = rf * x12;
+    let x27 = d1 + x20 + x8 * pr27 * ir0;
+    let x28 = x6 * x27;
+    let x29 = x19 - x7 * pr27 * ir0;
+    let x30 = l1 * x5 + l2 * x6;
+    let x31 = l2 * x5;
+    let x32 = l1 * x6;
+    let x33 = x31 - x32;
+    let x34 = rr - x31 + x32;
+    let x35 = x30.powi(2i32);
+    let pr47 = rr.powi(2i32) * md;
+    let x36 = pr47;
+    let pr18 = x5 * x7;
+    let x37 = l3 * pr18;
+    let x38 = l4 * x6;
+    let x39 = l3 * x9;
+    let x40 = l4 * x5;
+    let x41 = l3 * x6 * x7;
+    let x42 = u5 * d2;
+    let x43 = d2 + l4;
+    let x44 = d3 + l3;
+    let x45 = x5 * x43;
+    let pr1 = u5 * x6;
+    let x46 = d2 * pr1;
+    let pr25 = u7 * d3;
+    let x47 = x7 * pr25;
+    let x48 = u7 * pr3;
+    let x49 = d1 + x20;
+    let x50 = x6 * x49;
+    let x51 = x18 - x50;
+    let x52 = x5 * x49;
+    let x53 = x15 + x52;
+    let x54 = x53.powi(2i32);
+    let pr13 = u3 * x4;
+    let x55 = pr13;
+    let pr5 = u3 * x3;
+    let x56 = x5 * pr5;
+    let pr15 = u4 * x6;
+    let x57 = pr15;
+    let pr6 = u4 * x5;
+    let x58 = x6 * pr5 - pr6;
+    let x59 = x56 + x57;
+    let x60 = u5 + x55;
+    let x61 = x6 * x58 + x5 * x59;
+    let x62 = u5 * x59;
+    let x63 = u5 * x58;
+    let x64 = ic31 * x59 - ic11 * x58;
+    let x65 = ic33 * x59 - ic31 * x58;
+    let x66 = x60 * x65;
+    let pr51 = ic22 * x60;
+    let x67 = x59 * pr51;
+    let x68 = x59 * x64;
+    let x69 = x58 * x65;
+    let x70 = ic31 * x6;
+    let x71 = ic31 * x5;
+    let x72 = u5 + u6 + x55;
+    let pr52 = id22 * x72;
+    let x73 = x59 * pr52;
+    let pr38 = u3 * x12;
+    let x74 = pr38;
+    let x75 = x8 * pr6;
+    let x76 = u5 * x7;
+    let x77 = u3 * x10 + x7 * pr6 + u5 * x8;
+    let x78 = x74 - x75 + x76;
+    let x79 = u7 + x56 + x57;
+    let x80 = x6 * x79;
+    let x81 = x9 * x77;
+    let x82 = x11 * x78;
+    let pr17 = x4 * x5;
+    let x83 = x79 * pr17;
+    let x84 = x8 * x77;
+    let x85 = x7 * x78;
+    let x86 = x5 * x79;
+    let x87 = x7 * x77;
+    let x88 = x87 - x8 * x78;
+    let x89 = u7 * x77;
+    let x90 = ie11 * x77 + ie31 * x79;
+    let x91 = ie31 * x77 + ie33 * x79;
+    let x92 = x78 * x91;
+    let pr53 = ie22 * x78;
+    let x93 = x79 * pr53;
+    let x94 = x79 * x90;
+    let x95 = x77 * x91;
+    let x96 = x77 * pr53;
+    let x97 = x78 * x90;
+    let x98 = ie11 * x10;
+    let pr21 = x3 * x5;
+    let x99 = ie31 * pr21;
+    let x100 = x98 + x99;
+    let x101 = ie31 * x10;
+    let x102 = ie33 * pr21;
+    let x103 = ie11 * pr18;
+    let x104 = ie31 * x6;
+    let x105 = ie31 * pr18;
+    let x106 = u8 + x74 - x75 + x76;
+    let x107 = x11 * x106;
+    let x108 = x7 * x106;
+    let x109 = x87 - x8 * x106;
+    let pr54 = if22 * x106;
+    let x110 = x79 * pr54;
+    let x111 = x77 * pr54;
+    let x112 = if22 * x12;
+    let x113 = rr - x5 * d5 + x6 * d4;
+    let x114 = mc + md + me + mf;
+    let x115 = x16 + x39 + x4 * (rr + x17 - x45);
+    let pr19 = x7 * x44;
+    let x116 = d1 + pr19;
+    let x117 = x6 * x43 + x5 * x116;
+    let x118 = rr + x17 - x18;
+    let x119 = x4 * x118;
+    let x120 = x16 + x119;
+    let x121 = x6 * x116;
+    let x122 = rr - x45 + x121;
+    let pr2 = x8 * x44;
+    let x123 = x4 * pr2 - x3 * x122;
+    let x124 = rr - x18 + x50;
+    let x125 = x4 * pr3 - x3 * x124;
+    let pr29 = mc * x34;
+    let pr20 = rr * md;
+    let x126 = pr29 + pr20;
+    let x127 = x45 - x121;
+    let x128 = pr2 * pr10 - x44 * pr4;
+    let x129 = x117.powi(2i32);
+    let x130 = x3 * (x70 - ic33 * x5);
+    let x131 = x71 - ic11 * x6;
+    let x132 = ie22 * x12 + x112;
+    let x133 = ic22 + id22;
+    let x134 = ie33 + if11;
+    let x135 = ie22 + if22;
+    let pr28 = rr * x4;
+    let pr60 = x4 * x33;
+    let x136 = u3 * (pr28 - pr60) - 2.0 * (u5 * x33);
+    let x137 = u4.powi(2i32) * x34 + x136 * pr13 - u5.powi(2i32) * x33;
+    let pr24 = u5 * x4;
+    let pr14 = u4 * x3;
+    let pr22 = u4 * rr;
+    let x138 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr14 + x3 * (pr22 + u4 * x34))
+        + u5.powi(2i32) * x30;
+    let x139 = 2.0 * (u4 * u5 * x30) - x136 * pr5;
+    let pr63 = x4 * x137;
+    let x140 = pr63 - x3 * x139;
+    let x141 = u3.powi(2i32) + u4.powi(2i32);
+    let x142 = rr - x18 - x40 + x41 + x50;
+    let x143 = pr25 + u7 * x44;
+    let x144 = u5 * x51;
+    let pr11 = x5 * x8;
+    let pr42 = u7 * l3;
+    let x145 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x119)
+        - x43 * pr0 + x116 * pr1 + x143 * pr11 - x144;
+    let x146 = u5 * x43 - 2.0 * (u7 * pr2);
+    let x147 = u5.powi(2i32) * x116 + u7.powi(2i32) * pr19;
+    let x148 = u4 * (u4 * x142 + 2.0 * (u7 * pr19)) + x6 * x147 + x145 * pr13
+        - x146 * pr0;
+    let x149 = u7 * x6;
+    let x150 = u4 + x149;
+    let x151 = x7 * pr0;
+    let x152 = x151 - x8 * x150;
+    let x153 = x4 * x152;
+    let x154 = u7 + x57;
+    let x155 = x154 * pr4;
+    let x156 = x153 + x155;
+    let x157 = x43 * pr1;
+    let x158 = x116 * pr0;
+    let x159 = x118 * pr14;
+    let x160 = (x14 + x15) * pr24;
+    let x161 = d3 * x156;
+    let pr23 = u4 * x4;
+    let pr44 = u7 * x11;
+    let x162 = u3
+        * (l3 * x156 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x142 * pr14 - pr2 * pr23 + x4 * (x157 + x158) + x159 + x160 + x161
+            + x44 * pr44) + x5 * x147 + x146 * pr1;
+    let x163 = u5 * x53;
+    let pr64 = x6 * x8;
+    let x164 = x145 * pr5 + u7.powi(2i32) * pr2
+        + u4
+            * (pr42 * pr64 + u4 * pr2 - x157 - x158 - u5 * (x37 + x38) - x163
+                + x143 * pr64);
+    let x165 = x4 * x148 + x3 * x164;
+    let x166 = x25 - 2.0 * x26 + x144 - u3 * x120 - x49 * pr1;
+    let x167 = x42 - 2.0 * x48;
+    let pr45 = u7.powi(2i32) * d3;
+    let x168 = x7 * pr45 + u5.powi(2i32) * x49;
+    let x169 = u4 * (2.0 * x47 + u4 * x124) + x6 * x168 - x166 * pr13 - x167 * pr0;
+    let x170 = x49 * pr0;
+    let x171 = x5 * x168 + x167 * pr1
+        - u3
+            * (pr3 * pr23 - x159 - x160 - u3 * x53 - x124 * pr14 - x4 * (x46 + x170)
+                - d3 * (x153 + x155 + pr44));
+    let x172 = u4 + 2.0 * x149;
+    let x173 = u7.powi(2i32) * pr3 - u4 * (x46 + x163 + x170 - x172 * pr3) - x166 * pr5;
+    let x174 = x4 * x169 + x3 * x173;
+    let x175 = x4 * x61;
+    let x176 = u4 + x6 * x59 - x5 * x58;
+    let x177 = u5 * x3;
+    let x178 = x3 * x60 - x175 + x177;
+    let x179 = x176 * pr10;
+    let x180 = 2.0 * u5 + x55;
+    let x181 = x62 - u3 * (x5 * x178 - x179) - x180 * pr15;
+    let x182 = x176 * pr17;
+    let x183 = x63 - u3 * (x182 + x6 * x178) + x180 * pr6;
+    let x184 = ic11 * x181;
+    let x185 = ic31 * x183;
+    let x186 = u4 * x61 - x176 * pr5;
+    let x187 = x3 * x72 - x175 + x177;
+    let x188 = 2.0 * u5 + u6 + x55;
+    let x189 = id11 * (x62 - x188 * pr15 + u3 * (x179 - x5 * x187) + x59 * x72);
+    let x190 = x154 * pr58;
+    let x191 = x3 * x152;
+    let x192 = x5 * x88;
+    let x193 = x80 + x192;
+    let x194 = u5 * (2.0 * u7 + x56);
+    let pr37 = u3 * x5;
+    let x195 = x194 - (x81 + x82 - x83) * pr37 - (x84 + x85) * pr15;
+    let x196 = pr43;
+    let x197 = x86 - x6 * x88 + x196;
+    let pr40 = u4 * x8;
+    let x198 = u7 * x78 - x7 * x195 - u3 * (x190 - x191 + x9 * x193) + x197 * pr40;
+    let x199 = u5 * x88 + u3 * ((u4 + x80 + x192) * pr17 + x6 * (x81 + x82 - x83 + x177))
+        - (u5 + x84 + x85) * pr6;
+    let x200 = ie31 * x199;
+    let x201 = ie11 * x198;
+    let x202 = x8 * pr0;
+    let x203 = x7 * x150 + x202;
+    let x204 = x3 * x203;
+    let x205 = x154 * pr59;
+    let x206 = x204 - x205;
+    let pr39 = u4 * x7;
+    let x207 = ie22 * (x89 + u3 * (x204 - x205 + x11 * x193) - x197 * pr39 - x8 * x195);
+    let x208 = ie33 * x199;
+    let x209 = ie31 * x198;
+    let x210 = x5 * x109;
+    let x211 = x80 + x210;
+    let x212 = x194 - (x81 - x83 + x107) * pr37 - (x84 + x108) * pr15;
+    let x213 = x86 + x196 - x6 * x109;
+    let x214 = if11
+        * (u7 * x106 - x7 * x212 - u3 * (x190 - x191 + x9 * x211) + x213 * pr40
+            - x79 * x106);
+    let x215 = x89 + u3 * (x204 - x205 + x11 * x211) - x213 * pr39 - x8 * x212;
+    let x216 = if11
+        * (u5 * x109 + u3 * ((u4 + x80 + x210) * pr17 + x6 * (x81 - x83 + x107 + x177))
+            - (u5 + x84 + x108) * pr6 + x77 * x106);
+    let x217 = x60 * x64 + x58 * pr51 + x58 * pr52 - x96 + x97 - x111 - ic31 * x181
+        - ic33 * x183 - id11 * (x63 - u3 * (x182 + x6 * x187) + x188 * pr6 + x58 * x72)
+        + x208 + x209 + x216;
+    let x218 = id22 * x186;
+    let x219 = x92 - x93 - x110 - x200 - x201 - x214;
+    let pr30 = if22 * x215;
+    let x220 = x94 - x95 + x207 + pr30;
+    let x221 = x4 * ir0 - x7 * x12 * ir0;
+    let x222 = x15 + x5 * x27;
+    let x223 = rr - x18 + x28;
+    let x224 = 2.0 * u7 + x57;
+    let pr41 = u5.powi(2i32) * x6;
+    let pr26 = u7 * x12;
+    let x225 = pr9 * pr41 + u4 * (x4 * (2.0 * x202 + x7 * x172) + x224 * pr9)
+        - u7 * (2.0 * (pr0 * pr4) - pr26);
+    let x226 = x4 * x203 + x154 * pr9;
+    let pr35 = x12.powi(2i32) * x206;
+    let x227 = x206 * ir0 + pr35 * ir0.powi(3i32);
+    let x228 = rf * (x7 * pr26 * ir0 + x8 * x227);
+    let x229 = x48 - x228;
+    let x230 = x8 * pr26 * ir0;
+    let x231 = x7 * x227;
+    let x232 = x27 * pr0;
+    let m_0_0_ = x114;
+    let pr7 = x0 * x4;
+    let m_0_2_ = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7)
+        + me * (x0 * x115 + x1 * x117) + mf * (x0 * x120 + x1 * x53));
+    let pr49 = me * x123;
+    let pr50 = mf * x125;
+    let m_0_3_ = x1 * pr49 + x1 * pr50 - x1 * x3 * x126;
+    let pr8 = x1 * x4;
+    let m_0_4_ = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
+        + me * (x0 * x127 - x117 * pr8);
+    let pr16 = d3 * mf;
+    let m_0_6_ = -(me * (x0 * x5 * pr2 - x1 * x128) + (x0 * pr11 + x1 * x11) * pr16);
+    let m_1_1_ = x114;
+    let m_1_2_ = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8)
+        - me * (x0 * x117 - x1 * x115) - mf * (x0 * x53 - x1 * x120));
+    let pr55 = x0 * x3;
+    let m_1_3_ = x126 * pr55 - x0 * pr49 - x0 * pr50;
+    let m_1_4_ = mc * (x1 * x33 + x30 * pr7) + mf * (x1 * x51 + x53 * pr7)
+        + me * (x1 * x127 + x117 * pr7);
+    let pr56 = x1 * x5;
+    let m_1_6_ = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 + x0 * x128);
+    let pr57 = x3 * x6;
+    let m_2_2_ = x10 * x100 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
+        + x3 * (x5 * (x101 + x102 + if11 * pr21 - x130) - x131 * pr57 + id11 * x3)
+        + x4.powi(2i32) * (ic22 + id22 + x36)
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x115.powi(2i32) + x129)
+        + mf * (x54 + x120.powi(2i32));
+    let pr31 = x3 * x30;
+    let pr33 = x3 * x117;
+    let pr62 = x4 * x117;
+    let pr32 = x3 * x53;
+    let pr61 = x4 * x53;
+    let m_2_3_ = pr29 * pr31
+        + x5 * (x3 * x131 + if11 * (pr57 + x7 * x10) + x7 * x100 - x8 * x132)
+        + x6 * (x101 + x102 - x130) + me * (x122 * pr33 - pr2 * pr62)
+        + mf * (x124 * pr32 - pr3 * pr61);
+    let m_2_4_ = x4 * x133 + x7 * x132 + x8 * (x98 + x99 + if11 * x10)
+        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
+        + me * (x4 * x117.powi(2i32) - x115 * x127)
+        + mf * (x4 * x53.powi(2i32) - x51 * x120);
+    let m_2_5_ = id22 * x4;
+    let pr34 = x5 * x44;
+    let pr36 = x44 * x117;
+    let m_2_6_ = x101 + x134 * pr21
+        + me * (x8 * (x115 * pr34 - pr10 * pr36) + pr4 * pr36)
+        + (x8 * (x5 * x120 - x53 * pr10) + x53 * pr4) * pr16;
+    let m_2_7_ = x112;
+    let m_3_3_ = id11 + mc * x34.powi(2i32) + x36
+        + x5
+            * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x135)
+                + x7 * (x103 + x104))
+        + x6 * (x71 + ic33 * x6 + x105 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x122.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x124.powi(2i32));
+    let m_3_4_ = x8 * (x103 + x104 - x53 * pr16 - (ie22 - if11 + if22) * pr18)
+        - me * x117 * pr2;
+    let pr65 = x6 * x8.powi(2i32);
+    let m_3_6_ = x105 + x6 * x134 + me * (x122 * pr19 + x44.powi(2i32) * pr65)
+        + (d3 * pr65 + x7 * x124) * pr16;
+    let m_3_7_ = -(if22 * pr11);
+    let m_4_4_ = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
+        + x7.powi(2i32) * x135 + x8.powi(2i32) * (ie11 + if11)
+        + me * (x129 + x127.powi(2i32));
+    let m_4_5_ = id22;
+    let m_4_6_ = ie31 * x8 - me * x8 * (x127 * pr34 + x6 * pr36)
+        - mf * (x5 * x51 + x6 * x53) * pr3;
+    let m_4_7_ = if22 * x7;
+    let m_5_5_ = id22;
+    let m_6_6_ = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
+    let m_7_7_ = if22;
+    let pr70 = pr5 * pr22;
+    let pr46 = rr * x141;
+    let f_0_ = -(mc * (x1 * x140 - x0 * x138) - md * (2.0 * (x0 * pr70) - pr8 * pr46)
+        + me * (x1 * x165 - x0 * x162) + mf * (x1 * x174 - x0 * x171));
+    let f_1_ = fcl + md * (2.0 * (x1 * pr70) + pr7 * pr46) + mc * (x1 * x138 + x0 * x140)
+        + me * (x1 * x162 + x0 * x165) + mf * (x1 * x171 + x0 * x174);
+    let f_2_ = -(x3
+        * (2.0 * (u4 * pr13 * pr47) - x6 * (x66 - x67 - x73 + x184 + x185 + x189)
+            - x5 * x217) + x4 * (x68 + x69 - ic22 * x186 - x218)
+        + mc * (x4 * x34 * x138 + x139 * pr31 - x30 * pr63)
+        + me * (x115 * x162 - x148 * pr62 - x164 * pr33)
+        + mf * (x120 * x171 - x169 * pr61 - x173 * pr32)
+        + x10 * (x92 - x93 - x200 - x201) + x12 * (x94 - x95 + x207) + x12 * pr30
+        - fcl * (x0 * (x5 * d4 + x6 * d5) - x113 * pr8) - x10 * (x110 + x214));
+    let f_3_ = t4 + fcl * x113 * pr55
+        + g * (x4 * x126 + me * (x4 * x122 + x3 * pr2) + mf * (x3 * pr3 + x4 * x124))
+        + x6 * x217 - x139 * pr29 - x3 * (u4.powi(2i32) * pr28 - x141 * pr28) * pr20
+        - me * (x148 * pr2 - x122 * x164) - mf * (x169 * pr3 - x124 * x173)
+        - x5 * (x66 - x67 - x73 + x184 + x185 + x189 - x8 * x220 + x7 * x219);
+    let f_4_ = -(x68 + x69 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
+        - x133 * x186 - mc * (x33 * x138 + x30 * x137) - me * (x127 * x162 + x117 * x148)
+        - mf * (x51 * x171 + x53 * x169) + x8 * x219 + x7 * x220
+        + g * (mc * pr31 + me * pr33 + mf * pr32));
+    let f_5_ = t6 + x218;
+    let pr48 = d3 * x12;
+    let f_6_ = t7 - x96 + x97 - x111 + x208 + x209 + x216
+        - mf * (d3 * (x8 * (x5 * x171 + x6 * x169) - x7 * x173) - g * pr48)
+        - me * (x8 * (x162 * pr34 + x6 * x44 * x148) - x164 * pr19 - g * x12 * x44);
+    let f_7_ = -pr30;
+    let pr67 = x11 * x12;
+    let b_0_3_ = x16 + x119
+        - rf
+            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
+    let pr66 = x10 * x12;
+    let b_0_6_ = pr48
+        - rf
+            * (pr66 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr66 * ir0));
+    let b_1_0_ = x0;
+    let b_1_1_ = x1;
+    let b_1_4_ = rr;
+    let b_1_5_ = rr;
+    let b_2_0_ = x2;
+    let b_2_1_ = x0;
+    let b_3_0_ = x0;
+    let b_3_1_ = x1;
+    let b_3_2_ = -(x16 - x11 * pr27 * ir0 + x119);
+    let b_3_4_ = x18 + rf * x3 * ir0 - x28;
+    let b_3_6_ = -(x5 * (x19 + rf * x221));
+    let b_3_7_ = rf * x11 * ir0;
+    let b_4_0_ = x2;
+    let b_4_1_ = x0;
+    let b_4_2_ = x222;
+    let b_4_3_ = -(rf * ir0 + x4 * x29 - x3 * x223);
+    let b_4_4_ = x4 * x222;
+    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    let b_4_7_ = rf * pr11 * ir0;
+    let pr69 = x12.powi(2i32) * x206.powi(2i32);
+    let pr68 = x12 * x225;
+    let b_0_ = d3
+        * (pr4 * pr41 + u4 * (x4 * (2.0 * x151 - x8 * x172) + x224 * pr4)
+            + u7 * (2.0 * (pr0 * pr9) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x159 + (2.0 * x14 + 2.0 * x15) * pr24)
+        + rf
+            * (x206.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
+                - 5.0 * (pr69 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x206.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x206.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
+                + x12.powi(3i32) * x225 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
+    let b_1_ = u3 * (x23 - x24);
+    let b_2_ = -(u3 * (x21 + x22));
+    let pr12 = x12 * x206;
+    let b_3_ = -(pr18 * pr45
+        + rf
+            * (u7
+                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x230 - x231)
+                    - x221 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr23 * ir0)
+                - u8 * (x11 * pr12 * ir0.powi(3i32) - x226 * ir0)
+                - u3
+                    * (x11 * x206 * ir0 + x11 * pr35 * ir0.powi(3i32)
+                        - x12 * x226 * ir0)) + u5 * (x6 * (x42 - x48) + x232)
+        - x229 * pr1 - u3 * (x23 - x24 - x159 - x160 - x161));
+    let b_4_ = -(rf
+        * (u7
+            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
+                + x6 * pr12 * ir0.powi(3i32) - x12 * x156 * ir0 - x9 * x206 * ir0
+                - x9 * pr35 * ir0.powi(3i32))
+            + x8
+                * (u3 * (x12 * pr1 * ir0 - x5 * x227)
+                    - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x144)
+        + x4
+            * (u4 * (x47 + rf * (x230 - x231)) + u4.powi(2i32) * x223 + x229 * pr0
+                - u5 * (x25 - x27 * pr1)) + x226 * pr25
+        - x3 * (u4 * (x232 + x6 * (x42 - x48 + x228)) + u4 * (x46 + x232 - u4 * x29)));
+    let x233 = 1.0 / b_0_4_;
+    let elimination_0 = x233;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -5942,8 +6400,8 @@ pub fn constrained_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x1 = 1.0 / b_1_0_;
-    let elimination_13 = x1;
+    let x234 = 1.0 / b_1_0_;
+    let elimination_13 = x234;
     let elimination_14 = b_2_0_ * elimination_13;
     let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
@@ -5962,8 +6420,8 @@ pub fn constrained_accelerations(
     let elimination_29 = b_1_5_ * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x2 = 1.0 / elimination_15;
-    let elimination_32 = x2;
+    let x235 = 1.0 / elimination_15;
+    let elimination_32 = x235;
     let elimination_33 = elimination_21 * elimination_32;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
@@ -5974,70 +6432,70 @@ pub fn constrained_accelerations(
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x3 = 1.0 / b_3_7_;
-    let elimination_43 = x3;
+    let x236 = 1.0 / b_3_7_;
+    let elimination_43 = x236;
     let elimination_44 = b_4_7_ * elimination_43;
     let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x4 = 1.0 / elimination_45;
-    let elimination_51 = x4;
+    let x237 = 1.0 / elimination_45;
+    let elimination_51 = x237;
     let elimination_52 = elimination_46 * elimination_51;
     let elimination_53 = elimination_47 * elimination_51;
     let elimination_54 = elimination_48 * elimination_51;
     let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x3;
+    let elimination_56 = x236;
     let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
     let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
     let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
     let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x2;
+    let elimination_61 = x235;
     let elimination_62 = elimination_16 * elimination_61;
     let elimination_63 = elimination_17 * elimination_61;
     let elimination_64 = elimination_18 * elimination_61;
     let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x1;
+    let elimination_66 = x234;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
     let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x0;
+    let elimination_71 = x233;
     let elimination_72 = -(b_0_3_ * elimination_71);
     let elimination_73 = -(b_0_6_ * elimination_71);
     let elimination_74 = -(b_0_ * elimination_71);
-    let x5 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x6 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x238 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
+    let x239 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x7 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x8 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x240 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
+    let x241 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x9 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+    let x242 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
         + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x10 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+    let x243 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x11 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x244 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x12 = m_2_5_ * elimination_53;
-    let x13 = m_0_6_ * elimination_69;
-    let x14 = m_1_6_ * elimination_64;
-    let x15 = m_2_6_ * elimination_54;
-    let x16 = m_4_6_ * elimination_73;
-    let x17 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x18 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x245 = m_2_5_ * elimination_53;
+    let x246 = m_0_6_ * elimination_69;
+    let x247 = m_1_6_ * elimination_64;
+    let x248 = m_2_6_ * elimination_54;
+    let x249 = m_4_6_ * elimination_73;
+    let x250 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x251 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x19 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x252 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x20 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x253 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x21 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x254 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x22 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x255 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x23 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x256 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x24 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let x257 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -6056,52 +6514,52 @@ pub fn constrained_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x25 = elimination_68 * x5;
-    let x26 = elimination_63 * x7;
-    let x27 = elimination_53 * x9;
-    let x28 = elimination_58 * x17;
-    let x29 = elimination_69 * x6;
-    let x30 = elimination_64 * x8;
-    let x31 = elimination_54 * x10;
-    let x32 = elimination_73 * x11;
-    let x33 = elimination_59 * x18;
-    let elimination_75 = x24;
+    let x258 = elimination_68 * x238;
+    let x259 = elimination_63 * x240;
+    let x260 = elimination_53 * x242;
+    let x261 = elimination_58 * x250;
+    let x262 = elimination_69 * x239;
+    let x263 = elimination_64 * x241;
+    let x264 = elimination_54 * x243;
+    let x265 = elimination_73 * x244;
+    let x266 = elimination_59 * x251;
+    let elimination_75 = x257;
     let i0 = 1.0 / elimination_75;
     let elimination_76 = i0;
     let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x5
-        + elimination_62 * x7 + elimination_52 * x9
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x238
+        + elimination_62 * x240 + elimination_52 * x242
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x17) * elimination_76;
+        + elimination_57 * x250) * elimination_76;
     let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x6 + elimination_62 * x8 + elimination_52 * x10
-        + elimination_72 * x11 + elimination_57 * x18) * elimination_76;
-    let elimination_79 = m_5_5_ + x12 + x25 + x26 + x27 + x28
+        + elimination_67 * x239 + elimination_62 * x241 + elimination_52 * x243
+        + elimination_72 * x244 + elimination_57 * x251) * elimination_76;
+    let elimination_79 = m_5_5_ + x245 + x258 + x259 + x260 + x261
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_79;
     let elimination_80 = i1;
     let elimination_81 = elimination_80
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
-            + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
+        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x239
+            + elimination_63 * x241 + elimination_53 * x243 + elimination_58 * x251
             - elimination_75 * elimination_77 * elimination_78);
-    let elimination_82 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
-        - elimination_75 * elimination_78.powi(2i32)
+    let elimination_82 = m_6_6_ + x246 + x247 + x248 + x249 + x262 + x263 + x264 + x265
+        + x266 - elimination_75 * elimination_78.powi(2i32)
         - elimination_79 * elimination_81.powi(2i32);
     let i2 = 1.0 / elimination_82;
     let elimination_84 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x19 + elimination_62 * x20 + elimination_52 * x21
-        + elimination_72 * x22 + elimination_57 * x23;
+        + elimination_67 * x252 + elimination_62 * x253 + elimination_52 * x254
+        + elimination_72 * x255 + elimination_57 * x256;
     let elimination_85 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x19 + elimination_63 * x20 + elimination_53 * x21
-        + elimination_58 * x23 - elimination_77 * elimination_84;
+        + elimination_68 * x252 + elimination_63 * x253 + elimination_53 * x254
+        + elimination_58 * x256 - elimination_77 * elimination_84;
     let elimination_86 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x19
-        + elimination_64 * x20 + elimination_54 * x21 + elimination_73 * x22
-        + elimination_59 * x23 - elimination_78 * elimination_84
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x252
+        + elimination_64 * x253 + elimination_54 * x254 + elimination_73 * x255
+        + elimination_59 * x256 - elimination_78 * elimination_84
         - elimination_81 * elimination_85;
     let elimination_87 = elimination_86 * i2;
     let elimination_88 = elimination_85 * i1 - elimination_81 * elimination_87;
@@ -6128,9 +6586,50 @@ pub fn constrained_accelerations(
     pivots[5usize] = elimination_75;
     pivots[6usize] = elimination_79;
     pivots[7usize] = elimination_82;
-    pivots[8usize] = x24;
-    pivots[9usize] = m_5_5_ + x12 + x25 + x26 + x27 + x28;
-    pivots[10usize] = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33;
+    pivots[8usize] = x257;
+    pivots[9usize] = m_5_5_ + x245 + x258 + x259 + x260 + x261;
+    pivots[10usize] = m_6_6_ + x246 + x247 + x248 + x249 + x262 + x263 + x264 + x265
+        + x266;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = b_0_3_;
+    b[4usize] = b_0_4_;
+    b[5usize] = 0.0;
+    b[6usize] = b_0_6_;
+    b[7usize] = 0.0;
+    b[8usize] = b_1_0_;
+    b[9usize] = b_1_1_;
+    b[10usize] = 0.0;
+    b[11usize] = 0.0;
+    b[12usize] = b_1_4_;
+    b[13usize] = b_1_5_;
+    b[14usize] = 0.0;
+    b[15usize] = 0.0;
+    b[16usize] = b_2_0_;
+    b[17usize] = b_2_1_;
+    b[18usize] = 0.0;
+    b[19usize] = 0.0;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = b_3_0_;
+    b[25usize] = b_3_1_;
+    b[26usize] = b_3_2_;
+    b[27usize] = 0.0;
+    b[28usize] = b_3_4_;
+    b[29usize] = 0.0;
+    b[30usize] = b_3_6_;
+    b[31usize] = b_3_7_;
+    b[32usize] = b_4_0_;
+    b[33usize] = b_4_1_;
+    b[34usize] = b_4_2_;
+    b[35usize] = b_4_3_;
+    b[36usize] = b_4_4_;
+    b[37usize] = 0.0;
+    b[38usize] = b_4_6_;
+    b[39usize] = b_4_7_;
 }
 /// The `lateral` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -6332,24 +6831,16 @@ impl Model for Lateral {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut m, mut f, mut b, mut bias) = (
-            [0.0; NU * NU],
-            [0.0; NU],
-            [0.0; NC * NU],
-            [0.0; NC],
-        );
-        state_terms(
+        let (mut pivots, mut b) = ([0.0; 11usize], [0.0; NC * NU]);
+        state_accelerations(
             q.try_into().ok()?,
             u.try_into().ok()?,
             r.try_into().ok()?,
             p.try_into().ok()?,
-            &mut m,
-            &mut f,
+            acc.try_into().ok()?,
+            &mut pivots,
             &mut b,
-            &mut bias,
         );
-        let mut pivots = [0.0; 11usize];
-        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
         Some(
             kane_runtime::fixed::pivots_are_safe::<
                 NU,

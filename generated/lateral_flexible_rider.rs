@@ -643,7 +643,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 2774usize),
-        ("constrained_accelerations", 720usize),
+        ("state_accelerations", 3839usize),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
@@ -1440,218 +1440,218 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x75 = ij11 * x21.powi(2i32);
     let x76 = ij22 * x22.powi(2i32);
     let x77 = mc + md + me + mf + mh + mj;
-    let x78 = x55 - ic11 * x5;
     let pr1 = x17 * x24;
-    let x79 = x25 - l5 * x23 + l6 * pr1;
+    let x78 = x25 - l5 * x23 + l6 * pr1;
     let pr16 = x17 * x23;
-    let x80 = x2 * x18 + x3 * pr16;
-    let x81 = l6 * x80;
-    let x82 = x3 * (rr - x26 - x33) - x81;
+    let x79 = x2 * x18 + x3 * pr16;
+    let x80 = l6 * x79;
+    let x81 = x3 * (rr - x26 - x33) - x80;
     let pr21 = x16 * x27;
-    let x83 = x15 * x21 - x22 * pr21;
+    let x82 = x15 * x21 - x22 * pr21;
     let pr20 = x15 * x27;
-    let x84 = x16 * x21 + x22 * pr20;
-    let x85 = x4 * x83 + x5 * x84;
-    let x86 = x25 - l8 * x29 + d5_flexible_rider * pr1 - l7 * x85;
-    let x87 = x4 * x84 - x5 * x83;
-    let x88 = d5_flexible_rider * x80;
+    let x83 = x16 * x21 + x22 * pr20;
+    let x84 = x4 * x82 + x5 * x83;
+    let x85 = x25 - l8 * x29 + d5_flexible_rider * pr1 - l7 * x84;
+    let x86 = x4 * x83 - x5 * x82;
+    let x87 = d5_flexible_rider * x79;
     let pr2 = x22 * x28;
-    let x89 = l8 * (x2 * x27 + x3 * x30) + x88 - x3 * (rr - x26)
-        - l7 * (x2 * pr2 - x3 * x87) + bfr01 * (x81 - x88 + x34 * x80);
-    let x90 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
+    let x88 = l8 * (x2 * x27 + x3 * x30) + x87 - x3 * (rr - x26)
+        - l7 * (x2 * pr2 - x3 * x86) + bfr01 * (x80 - x87 + x34 * x79);
+    let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
     let pr50 = x6 * x43;
-    let x91 = d1 + pr50;
-    let x92 = x5 * x42 + x4 * x91;
-    let x93 = x12 + x3 * (rr + x13 - x14);
+    let x90 = d1 + pr50;
+    let x91 = x5 * x42 + x4 * x90;
+    let x92 = x12 + x3 * (rr + x13 - x14);
     let pr3 = x0 * x3;
     let pr22 = rr * md;
-    let x94 = -(pr3 * pr22 - mh * (x1 * x79 - x0 * x82) - mj * (x1 * x86 + x0 * x89)
-        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x90 + x1 * x92)
-        + mf * (x1 * x48 + x0 * x93));
-    let x95 = x5 * x91;
-    let x96 = rr - x44 + x95;
-    let pr38 = x2 * x96;
-    let x97 = x43 * pr5 - pr38;
-    let x98 = rr - x14 + x46;
+    let x93 = -(pr3 * pr22 - mh * (x1 * x78 - x0 * x81) - mj * (x1 * x85 + x0 * x88)
+        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x89 + x1 * x91)
+        + mf * (x0 * x92 + x1 * x48));
+    let x94 = x5 * x90;
+    let x95 = rr - x44 + x94;
+    let pr38 = x2 * x95;
+    let x96 = x43 * pr5 - pr38;
+    let x97 = rr - x14 + x46;
     let pr29 = d3 * pr5;
-    let pr39 = x2 * x98;
-    let x99 = pr29 - pr39;
-    let x100 = rr - x26 - x33 - l6 * pr16;
+    let pr39 = x2 * x97;
+    let x98 = pr29 - pr39;
+    let x99 = rr - x26 - x33 - l6 * pr16;
     let pr25 = x3 * x18;
     let pr51 = l6 * pr25;
-    let pr40 = x2 * x100;
-    let x101 = pr51 + pr40;
-    let x102 = rr - x26 - l8 * x30 - d5_flexible_rider * pr16 - l7 * x87;
-    let x103 = d5_flexible_rider * x18 + l8 * x27 - l7 * pr2;
-    let x104 = x2 * x102 + x3 * x103;
+    let pr40 = x2 * x99;
+    let x100 = pr51 + pr40;
+    let x101 = rr - x26 - l8 * x30 - d5_flexible_rider * pr16 - l7 * x86;
+    let x102 = d5_flexible_rider * x18 + l8 * x27 - l7 * pr2;
+    let x103 = x2 * x101 + x3 * x102;
     let pr30 = mc * x39;
-    let x105 = pr30 + pr22;
-    let pr32 = me * x97;
-    let pr33 = mf * x99;
-    let pr52 = mh * x101;
-    let pr53 = mj * x104;
-    let pr41 = x2 * x105;
-    let x106 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
-    let x107 = x44 - x95;
-    let x108 = d4_flexible_rider + l6 * x17;
-    let x109 = l5 * x16 + x15 * x108;
-    let x110 = l5 * x15 - x16 * x108;
-    let x111 = x4 * x109 - x5 * x110;
-    let x112 = x5 * x109 + x4 * x110;
-    let x113 = d4_flexible_rider + d5_flexible_rider * x17 + x52;
-    let x114 = x15 * x113 + l7 * x84;
-    let x115 = x16 * x113 - l7 * x83;
-    let x116 = x4 * x114 + x5 * x115;
-    let x117 = x4 * x115 - x5 * x114;
+    let x104 = pr30 + pr22;
+    let pr32 = me * x96;
+    let pr33 = mf * x98;
+    let pr52 = mh * x100;
+    let pr53 = mj * x103;
+    let pr41 = x2 * x104;
+    let x105 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
+    let x106 = x44 - x94;
+    let x107 = d4_flexible_rider + l6 * x17;
+    let x108 = l5 * x16 + x15 * x107;
+    let x109 = l5 * x15 - x16 * x107;
+    let x110 = x4 * x108 - x5 * x109;
+    let x111 = x5 * x108 + x4 * x109;
+    let x112 = d4_flexible_rider + d5_flexible_rider * x17 + x52;
+    let x113 = x15 * x112 + l7 * x83;
+    let x114 = x16 * x112 - l7 * x82;
+    let x115 = x4 * x113 + x5 * x114;
+    let x116 = x4 * x114 - x5 * x113;
     let pr4 = x1 * x3;
-    let x118 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
-        + me * (x0 * x107 - x92 * pr4) + mh * (x0 * x111 - x112 * pr4)
-        + mj * (x0 * x116 + x117 * pr4);
-    let x119 = x43 * pr49 - x43 * pr12;
+    let x117 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
+        + me * (x0 * x106 - x91 * pr4) + mh * (x0 * x110 - x111 * pr4)
+        + mj * (x0 * x115 + x116 * pr4);
+    let x118 = x43 * pr49 - x43 * pr12;
     let pr34 = x0 * pr14;
     let pr9 = d3 * mf;
-    let x120 = -(me * (x43 * pr34 - x1 * x119) + (pr34 + x1 * x10) * pr9);
+    let x119 = -(me * (x43 * pr34 - x1 * x118) + (pr34 + x1 * x10) * pr9);
     let pr36 = x2 * x17;
     let pr11 = x18 * x23;
-    let x121 = pr36 - x3 * pr11;
+    let x120 = pr36 - x3 * pr11;
     let pr7 = x18 * x24;
-    let x122 = x32 * pr1 - x50 * pr7;
-    let x123 = x32 * pr16 - x50 * pr11;
-    let x124 = x2 * x51 + x3 * x123;
+    let x121 = x32 * pr1 - x50 * pr7;
+    let x122 = x32 * pr16 - x50 * pr11;
+    let x123 = x2 * x51 + x3 * x122;
     let pr10 = l6 * mh;
-    let x125 = (x1 * x121 + x0 * pr7) * pr10 + mj * (x1 * x124 - x0 * x122);
-    let x126 = x29 * pr15 - l8 * (x5 * pr20 - x4 * pr21) + pr7 * pr28;
-    let x127 = x30 * pr15 - l8 * (x5 * pr21 + x4 * pr20) - pr11 * pr28;
-    let x128 = x2 * x53 + x3 * x127;
-    let x129 = mj * (x1 * x128 + x0 * x126);
-    let x130 = x16 * x22 - x21 * pr20;
-    let x131 = x15 * x22 + x21 * pr21;
-    let x132 = x4 * x131 + x5 * x130;
-    let x133 = bfr01 - 1.0;
-    let x134 = x5 * x131 - x4 * x130;
+    let x124 = (x1 * x120 + x0 * pr7) * pr10 + mj * (x1 * x123 - x0 * x121);
+    let x125 = x29 * pr15 - l8 * (x5 * pr20 - x4 * pr21) + pr7 * pr28;
+    let x126 = x30 * pr15 - l8 * (x5 * pr21 + x4 * pr20) - pr11 * pr28;
+    let x127 = x2 * x53 + x3 * x126;
+    let x128 = mj * (x1 * x127 + x0 * x125);
+    let x129 = x16 * x22 - x21 * pr20;
+    let x130 = x15 * x22 + x21 * pr21;
+    let x131 = x4 * x130 + x5 * x129;
+    let x132 = bfr01 - 1.0;
+    let x133 = x5 * x130 - x4 * x129;
     let pr0 = x21 * x28;
-    let x135 = x3 * x134 - x2 * pr0;
+    let x134 = x3 * x133 - x2 * pr0;
     let pr6 = l7 * mj;
-    let pr8 = x133 * pr6;
-    let x136 = -((x1 * x135 - x0 * x132) * pr8);
-    let x137 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x92 - x1 * x90)
-        - mf * (x0 * x48 - x1 * x93) + mh * (x1 * x82 + x0 * x79)
-        + mj * (x0 * x86 - x1 * x89));
-    let x138 = x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr32 - x0 * pr33;
-    let x139 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
-        + me * (x1 * x107 + x92 * pr3) + mh * (x1 * x111 + x112 * pr3)
-        + mj * (x1 * x116 - x117 * pr3);
+    let pr8 = x132 * pr6;
+    let x135 = -((x1 * x134 - x0 * x131) * pr8);
+    let x136 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x91 - x1 * x89)
+        - mf * (x0 * x48 - x1 * x92) + mh * (x1 * x81 + x0 * x78)
+        + mj * (x0 * x85 - x1 * x88));
+    let x137 = x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr32 - x0 * pr33;
+    let x138 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
+        + me * (x1 * x106 + x91 * pr3) + mh * (x1 * x110 + x111 * pr3)
+        + mj * (x1 * x115 - x116 * pr3);
     let pr35 = x1 * pr14;
-    let x140 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 + x0 * x119);
-    let x141 = (x1 * pr7 - x0 * x121) * pr10 - mj * (x1 * x122 + x0 * x124);
-    let x142 = mj * (x1 * x126 - x0 * x128);
-    let x143 = (x1 * x132 + x0 * x135) * pr8;
-    let x144 = x92.powi(2i32);
-    let x145 = x2 * (x54 - ic33 * x4);
+    let x139 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 + x0 * x118);
+    let x140 = (x1 * pr7 - x0 * x120) * pr10 - mj * (x1 * x121 + x0 * x123);
+    let x141 = mj * (x1 * x125 - x0 * x127);
+    let x142 = (x1 * x131 + x0 * x134) * pr8;
+    let x143 = x91.powi(2i32);
+    let x144 = x2 * (x54 - ic33 * x4);
+    let x145 = x55 - ic11 * x5;
     let x146 = pr25 - x2 * pr16;
     let x147 = ih31 * x146;
     let x148 = x68 - x147;
     let x149 = x3 * x17 + x2 * pr11;
     let x150 = ih31 * pr37 - ih33 * x146;
-    let x151 = x3 * pr2 + x2 * x87;
+    let x151 = x3 * pr2 + x2 * x86;
     let x152 = ij31 * x31 + ij11 * x151;
-    let x153 = x3 * pr0 + x2 * x134;
+    let x153 = x3 * pr0 + x2 * x133;
     let x154 = ij31 * x151;
     let x155 = x71 + x154;
     let x156 = ie22 * x11 + x65;
-    let pr17 = x43 * x92;
-    let pr19 = x2 * x86;
-    let pr13 = x3 * x86;
+    let pr17 = x43 * x91;
+    let pr19 = x2 * x85;
+    let pr13 = x3 * x85;
     let pr54 = ih22 * x149;
-    let pr55 = ij22 * x132;
+    let pr55 = ij22 * x131;
     let x157 = x2 * x35 * pr30
-        + x4 * (x6 * x59 + x2 * x78 + if11 * (pr23 + x6 * x9) - x7 * x156)
-        + x5 * (x60 + x61 - x145) + me * (x92 * pr38 - pr5 * pr17)
-        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x85 * x152 + x29 * x155
-        - mh * (x79 * pr40 + x79 * pr51) - mj * (x102 * pr19 + x103 * pr13) - pr7 * pr54
+        + x4 * (x2 * x145 + if11 * (pr23 + x6 * x9) + x6 * x59 - x7 * x156)
+        + x5 * (x60 + x61 - x144) + me * (x91 * pr38 - pr5 * pr17)
+        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x84 * x152 + x29 * x155
+        - mh * (x78 * pr40 + x78 * pr51) - mj * (x101 * pr19 + x102 * pr13) - pr7 * pr54
         - x150 * pr1 - x153 * pr55;
-    let pr42 = x3 * x79;
+    let pr42 = x3 * x78;
     let x158 = x3 * (ic22 + id22) + x6 * x156 + x7 * (x57 + x58 + if11 * x9)
         + mc * (x3 * x35.powi(2i32) - x3 * x38 * x39)
-        + me * (x3 * x92.powi(2i32) - x90 * x107)
-        + mf * (x3 * x48.powi(2i32) - x47 * x93) + mj * (x117 * pr13 + x89 * x116)
+        + me * (x3 * x91.powi(2i32) - x89 * x106)
+        + mf * (x3 * x48.powi(2i32) - x47 * x92) + mj * (x116 * pr13 + x88 * x115)
         + x17 * pr54 - x18 * x150 + x152 * pr2 + ij22 * x153 * pr0 - x27 * x155
-        - mh * (x82 * x111 + x112 * pr42);
+        - mh * (x81 * x110 + x111 * pr42);
     let x159 = ie33 + if11;
     let pr45 = x4 * x43;
-    let x160 = x60 + x159 * pr18 + me * (x7 * (x90 * pr45 - pr17 * pr24) + pr12 * pr17)
-        + (x7 * (x4 * x93 - x48 * pr24) + x48 * pr12) * pr9;
+    let x160 = x60 + x159 * pr18 + me * (x7 * (x89 * pr45 - pr17 * pr24) + pr12 * pr17)
+        + (x7 * (x4 * x92 - x48 * pr24) + x48 * pr12) * pr9;
     let x161 = x21 * x152;
     let pr27 = ij22 * x22;
     let x162 = x153 * pr27;
-    let x163 = x68 - x147 + (x79 * pr36 - pr11 * pr42 - x82 * pr7) * pr10
-        + mj * (x51 * pr19 + x123 * pr13 - x89 * x122) + x161 - x162;
-    let x164 = x161 - x162 + mj * (x89 * x126 + x53 * pr19 + x127 * pr13);
-    let x165 = x71 + x154 - (x134 * pr13 - x89 * x132 - pr0 * pr19) * pr8;
+    let x163 = x68 - x147 + (x78 * pr36 - pr11 * pr42 - x81 * pr7) * pr10
+        + mj * (x51 * pr19 + x122 * pr13 - x88 * x121) + x161 - x162;
+    let x164 = x161 - x162 + mj * (x88 * x125 + x53 * pr19 + x126 * pr13);
+    let x165 = x71 + x154 - (x133 * pr13 - x88 * x131 - pr0 * pr19) * pr8;
     let x166 = ih31 * pr1;
     let x167 = ih33 * pr1;
-    let x168 = ij31 * x29 + ij11 * x85;
-    let x169 = ij31 * x85;
+    let x168 = ij31 * x29 + ij11 * x84;
+    let x169 = ij31 * x84;
     let x170 = x72 + x169;
     let x171 = ie22 + if22;
     let pr31 = me * x7;
     let x172 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x168 * pr2
-        - x27 * x170 - pr17 * pr31 - mj * x103 * x117 - ih22 * x18 * pr1 - pr0 * pr55
-        - x18 * (x70 - x167 - x112 * pr10);
+        - x27 * x170 - pr17 * pr31 - mj * x102 * x116 - ih22 * x18 * pr1 - pr0 * pr55
+        - x18 * (x70 - x167 - x111 * pr10);
     let pr46 = x5 * x7.powi(2i32);
-    let x173 = x64 + x5 * x159 + me * (x96 * pr50 + x43.powi(2i32) * pr46)
-        + (d3 * pr46 + x6 * x98) * pr9;
+    let x173 = x64 + x5 * x159 + me * (x95 * pr50 + x43.powi(2i32) * pr46)
+        + (d3 * pr46 + x6 * x97) * pr9;
     let x174 = x21 * x168;
-    let x175 = x132 * pr27;
-    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x100) * pr10 + x174
-        - mj * (x51 * x102 + x103 * x123) + x175;
-    let x177 = x174 + x175 - mj * (x53 * x102 + x103 * x127);
-    let x178 = x72 + x169 - (x102 * pr0 - x103 * x134) * pr8;
+    let x175 = x131 * pr27;
+    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x99) * pr10 + x174
+        - mj * (x51 * x101 + x102 * x122) + x175;
+    let x177 = x174 + x175 - mj * (x53 * x101 + x102 * x126);
+    let x178 = x72 + x169 - (x101 * pr0 - x102 * x133) * pr8;
     let x179 = ij31 * x27 - ij11 * pr2;
     let x180 = ij31 * pr2;
-    let x181 = ie31 * x7 - (x107 * pr45 + x5 * pr17) * pr31
+    let x181 = ie31 * x7 - (x106 * pr45 + x5 * pr17) * pr31
         - x7 * (x4 * x47 + x5 * x48) * pr9;
     let x182 = pr0 * pr27;
     let x183 = x21 * x179;
-    let x184 = -(ih31 * x18 - mj * (x117 * x123 - x116 * x122) + x182 + x183
-        - (x111 * pr7 + x112 * pr11) * pr10);
-    let x185 = -(x182 + x183 - mj * (x116 * x126 + x117 * x127));
-    let x186 = -(x73 - x180 + (x117 * x134 - x116 * x132) * pr8);
-    let x187 = x75 + x76 + mj * (x51 * x53 - x122 * x126 + x123 * x127);
-    let x188 = x74 - (x122 * x132 + x123 * x134 - x51 * pr0) * pr8;
-    let x189 = x74 + (x126 * x132 + x53 * pr0 - x127 * x134) * pr8;
+    let x184 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x182 + x183
+        - (x110 * pr7 + x111 * pr11) * pr10);
+    let x185 = -(x182 + x183 - mj * (x115 * x125 + x116 * x126));
+    let x186 = -(x73 - x180 + (x116 * x133 - x115 * x131) * pr8);
+    let x187 = x75 + x76 + mj * (x51 * x53 - x121 * x125 + x122 * x126);
+    let x188 = x74 - (x121 * x131 + x122 * x133 - x51 * pr0) * pr8;
+    let x189 = x74 + (x125 * x131 + x53 * pr0 - x126 * x133) * pr8;
     m[0usize] = x77;
     m[1usize] = 0.0;
-    m[2usize] = x94;
-    m[3usize] = x106;
-    m[4usize] = x118;
+    m[2usize] = x93;
+    m[3usize] = x105;
+    m[4usize] = x117;
     m[5usize] = 0.0;
-    m[6usize] = x120;
+    m[6usize] = x119;
     m[7usize] = 0.0;
-    m[8usize] = x125;
-    m[9usize] = x129;
-    m[10usize] = x136;
+    m[8usize] = x124;
+    m[9usize] = x128;
+    m[10usize] = x135;
     m[11usize] = 0.0;
     m[12usize] = x77;
-    m[13usize] = x137;
-    m[14usize] = x138;
-    m[15usize] = x139;
+    m[13usize] = x136;
+    m[14usize] = x137;
+    m[15usize] = x138;
     m[16usize] = 0.0;
-    m[17usize] = x140;
+    m[17usize] = x139;
     m[18usize] = 0.0;
-    m[19usize] = x141;
-    m[20usize] = x142;
-    m[21usize] = x143;
-    m[22usize] = x94;
-    m[23usize] = x137;
+    m[19usize] = x140;
+    m[20usize] = x141;
+    m[21usize] = x142;
+    m[22usize] = x93;
+    m[23usize] = x136;
     m[24usize] = x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x60 + x61 + if11 * pr18 - x145) - x78 * pr23 + id11 * x2
+            * (x4 * (x60 + x61 + if11 * pr18 - x144) - x145 * pr23 + id11 * x2
                 + x24 * x148) + x3.powi(2i32) * (ic22 + id22 + x41)
-        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x90.powi(2i32) + x144)
-        + mf * (x49 + x93.powi(2i32)) + mh * (x82.powi(2i32) + x79.powi(2i32))
-        + mj * (x89.powi(2i32) + x86.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
+        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x89.powi(2i32) + x143)
+        + mf * (x49 + x92.powi(2i32)) + mh * (x81.powi(2i32) + x78.powi(2i32))
+        + mj * (x88.powi(2i32) + x85.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
         + ij22 * x153.powi(2i32) + x31 * x155 - x146 * x150;
     m[25usize] = x157;
     m[26usize] = x158;
@@ -1661,20 +1661,20 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[30usize] = x163;
     m[31usize] = x164;
     m[32usize] = x165;
-    m[33usize] = x106;
-    m[34usize] = x138;
+    m[33usize] = x105;
+    m[34usize] = x137;
     m[35usize] = x157;
     let pr56 = x18.powi(2i32) * x24.powi(2i32);
     m[36usize] = id11 + mc * x39.powi(2i32) + x41
         + x4
-            * (ic11 * x4 + x54 + x6 * (x62 + x63)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171))
+            * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171)
+                + x6 * (x62 + x63))
         + x5 * (x55 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x43.powi(2i32) + x96.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x98.powi(2i32))
-        + mh * (l6.powi(2i32) * x18.powi(2i32) + x100.powi(2i32))
-        + mj * (x102.powi(2i32) + x103.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
-        + x85 * x168 + ij22 * x132.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
+        + me * (x7.powi(2i32) * x43.powi(2i32) + x95.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
+        + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
+        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
+        + x84 * x168 + ij22 * x131.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
     m[37usize] = x172;
     m[38usize] = 0.0;
     m[39usize] = x173;
@@ -1682,16 +1682,16 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[41usize] = x176;
     m[42usize] = x177;
     m[43usize] = x178;
-    m[44usize] = x118;
-    m[45usize] = x139;
+    m[44usize] = x117;
+    m[45usize] = x138;
     m[46usize] = x158;
     m[47usize] = x172;
     let pr57 = x21.powi(2i32) * x28.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x40 + x38.powi(2i32)) + mf * (x47.powi(2i32) + x49)
         + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x171
-        + x7.powi(2i32) * (ie11 + if11) + me * (x144 + x107.powi(2i32))
-        + mh * (x111.powi(2i32) + x112.powi(2i32))
-        + mj * (x116.powi(2i32) + x117.powi(2i32)) + ij22 * pr57 - x179 * pr2
+        + x7.powi(2i32) * (ie11 + if11) + me * (x143 + x106.powi(2i32))
+        + mh * (x110.powi(2i32) + x111.powi(2i32))
+        + mj * (x115.powi(2i32) + x116.powi(2i32)) + ij22 * pr57 - x179 * pr2
         + x27 * (x73 - x180);
     m[49usize] = id22;
     m[50usize] = x181;
@@ -1710,8 +1710,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x120;
-    m[67usize] = x140;
+    m[66usize] = x119;
+    m[67usize] = x139;
     m[68usize] = x160;
     m[69usize] = x173;
     m[70usize] = x181;
@@ -1732,8 +1732,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x125;
-    m[89usize] = x141;
+    m[88usize] = x124;
+    m[89usize] = x140;
     m[90usize] = x163;
     m[91usize] = x176;
     m[92usize] = x184;
@@ -1742,11 +1742,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[95usize] = 0.0;
     m[96usize] = ih11 + x75 + x76
         + l6.powi(2i32) * mh * (x17.powi(2i32) + pr56 + x18.powi(2i32) * x23.powi(2i32))
-        + mj * (x51.powi(2i32) + x122.powi(2i32) + x123.powi(2i32));
+        + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
     m[97usize] = x187;
     m[98usize] = x188;
-    m[99usize] = x129;
-    m[100usize] = x142;
+    m[99usize] = x128;
+    m[100usize] = x141;
     m[101usize] = x164;
     m[102usize] = x177;
     m[103usize] = x185;
@@ -1754,10 +1754,10 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[105usize] = 0.0;
     m[106usize] = 0.0;
     m[107usize] = x187;
-    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x126.powi(2i32) + x127.powi(2i32));
+    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x125.powi(2i32) + x126.powi(2i32));
     m[109usize] = x189;
-    m[110usize] = x136;
-    m[111usize] = x143;
+    m[110usize] = x135;
+    m[111usize] = x142;
     m[112usize] = x165;
     m[113usize] = x178;
     m[114usize] = x186;
@@ -1767,8 +1767,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[118usize] = x188;
     m[119usize] = x189;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj * x133.powi(2i32)
-            * (x132.powi(2i32) + pr57 + x134.powi(2i32));
+        + l7.powi(2i32) * mj * x132.powi(2i32)
+            * (x131.powi(2i32) + pr57 + x133.powi(2i32));
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 1980 operations.
 #[inline(never)]
@@ -2015,212 +2015,212 @@ pub fn forcing(
     let x131 = d5_flexible_rider * pr8;
     let pr7 = x18 * x24;
     let x132 = d5_flexible_rider * pr7;
-    let pr0 = u5 * x4;
-    let x133 = x62 * pr0;
-    let x134 = u9 * x69;
-    let x135 = l6 * pr8;
-    let x136 = x26 - l5 * x24 + x135;
-    let x137 = x2 * x19 + x3 * pr7;
-    let x138 = l6 * x137;
-    let x139 = x16 * x22 - x23 * pr33;
-    let x140 = x17 * x22 + x23 * pr32;
-    let x141 = x4 * x139 + x5 * x140;
-    let x142 = x26 - l8 * x30 + x131 - l7 * x141;
-    let x143 = x4 * x140 - x5 * x139;
+    let x133 = l6 * pr8;
+    let x134 = x26 - l5 * x24 + x133;
+    let x135 = x2 * x19 + x3 * pr7;
+    let x136 = l6 * x135;
+    let x137 = x16 * x22 - x23 * pr33;
+    let x138 = x17 * x22 + x23 * pr32;
+    let x139 = x4 * x137 + x5 * x138;
+    let x140 = x26 - l8 * x30 + x131 - l7 * x139;
+    let x141 = x4 * x138 - x5 * x137;
     let pr13 = x23 * x29;
-    let x144 = x2 * pr13 - x3 * x143;
-    let x145 = d5_flexible_rider * x137;
-    let x146 = x138 - x145 + x44 * x137;
-    let x147 = rr - x27;
-    let x148 = x3 * x147;
-    let x149 = l7 * x144;
+    let x142 = x2 * pr13 - x3 * x141;
+    let x143 = d5_flexible_rider * x135;
+    let x144 = x136 - x143 + x44 * x135;
+    let x145 = rr - x27;
+    let x146 = x3 * x145;
+    let x147 = l7 * x142;
     let pr30 = x6 * x59;
-    let x150 = d1 + pr30;
-    let x151 = x5 * x58 + x4 * x150;
-    let x152 = rr + x14 - x15;
-    let x153 = x3 * x152;
-    let x154 = x13 + x153;
-    let x155 = x5 * x150;
-    let x156 = rr - x60 + x155;
-    let x157 = rr - x15 + x63;
-    let x158 = l6 * pr7;
-    let x159 = rr - x27 - x39 - x158;
-    let x160 = rr - x27 - l8 * x31 - x132 - l7 * x143;
-    let x161 = d5_flexible_rider * x19 + x35 - x76;
-    let x162 = d4_flexible_rider + pr47;
-    let x163 = x42 + x16 * x162;
-    let x164 = x40 - x17 * x162;
-    let x165 = x5 * x163 + x4 * x164;
-    let x166 = d4_flexible_rider + x45 + x72;
-    let x167 = l7 * x140;
-    let x168 = x16 * x166 + x167;
-    let x169 = l7 * x139;
-    let x170 = x17 * x166 - x169;
-    let x171 = x4 * x170 - x5 * x168;
+    let x148 = d1 + pr30;
+    let x149 = x5 * x58 + x4 * x148;
+    let x150 = rr + x14 - x15;
+    let x151 = x3 * x150;
+    let x152 = x13 + x151;
+    let x153 = x5 * x148;
+    let x154 = rr - x60 + x153;
+    let x155 = rr - x15 + x63;
+    let x156 = l6 * pr7;
+    let x157 = rr - x27 - x39 - x156;
+    let x158 = rr - x27 - l8 * x31 - x132 - l7 * x141;
+    let x159 = d5_flexible_rider * x19 + x35 - x76;
+    let x160 = d4_flexible_rider + pr47;
+    let x161 = x42 + x16 * x160;
+    let x162 = x40 - x17 * x160;
+    let x163 = x5 * x161 + x4 * x162;
+    let x164 = d4_flexible_rider + x45 + x72;
+    let x165 = l7 * x138;
+    let x166 = x16 * x164 + x165;
+    let x167 = l7 * x137;
+    let x168 = x17 * x164 - x167;
+    let x169 = x4 * x168 - x5 * x166;
     let pr10 = x19 * x24;
-    let x172 = x2 * x18 - x3 * pr10;
-    let x173 = x17 * x23 - x22 * pr32;
-    let x174 = x16 * x23 + x22 * pr33;
-    let x175 = x4 * x174 + x5 * x173;
-    let x176 = bfr01 - 1.0;
-    let x177 = x5 * x174 - x4 * x173;
+    let x170 = x2 * x18 - x3 * pr10;
+    let x171 = x17 * x23 - x22 * pr32;
+    let x172 = x16 * x23 + x22 * pr33;
+    let x173 = x4 * x172 + x5 * x171;
+    let x174 = bfr01 - 1.0;
+    let x175 = x5 * x172 - x4 * x171;
     let pr16 = x22 * x29;
-    let x178 = x3 * x177 - x2 * pr16;
-    let x179 = x3 * x19 - x2 * pr7;
-    let x180 = x3 * x18 + x2 * pr10;
-    let x181 = x3 * pr13 + x2 * x143;
-    let x182 = x3 * pr16 + x2 * x177;
+    let x176 = x3 * x175 - x2 * pr16;
+    let x177 = x3 * x19 - x2 * pr7;
+    let x178 = x3 * x18 + x2 * pr10;
+    let x179 = x3 * pr13 + x2 * x141;
+    let x180 = x3 * pr16 + x2 * x175;
     let pr22 = rr * x3;
-    let x183 = u3 * (pr22 - x3 * x49) - 2.0 * (u5 * x49);
-    let x184 = u4.powi(2i32) * x50 + x183 * pr17 - u5.powi(2i32) * x49;
+    let x181 = u3 * (pr22 - x3 * x49) - 2.0 * (u5 * x49);
+    let x182 = u4.powi(2i32) * x50 + x181 * pr17 - u5.powi(2i32) * x49;
     let pr28 = u5 * x3;
     let pr12 = u4 * x2;
     let pr34 = u4 * rr;
-    let x185 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
+    let x183 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
         + u5.powi(2i32) * x46;
-    let x186 = 2.0 * (u4 * u5 * x46) - x183 * pr6;
-    let pr79 = x3 * x184;
-    let x187 = pr79 - x2 * x186;
-    let x188 = u3.powi(2i32) + u4.powi(2i32);
-    let x189 = rr - x15 - x56 + x57 + x63;
-    let x190 = u7 * d3 + u7 * x59;
-    let x191 = u5 * x64;
+    let x184 = 2.0 * (u4 * u5 * x46) - x181 * pr6;
+    let pr79 = x3 * x182;
+    let x185 = pr79 - x2 * x184;
+    let x186 = u3.powi(2i32) + u4.powi(2i32);
+    let x187 = rr - x15 - x56 + x57 + x63;
+    let x188 = u7 * d3 + u7 * x59;
+    let x189 = u5 * x64;
     let pr37 = u7 * x4;
-    let x192 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr18 + x153)
-        - x58 * pr0 + x150 * pr2 + x4 * x7 * x190 - x191;
+    let pr0 = u5 * x4;
+    let x190 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr18 + x151)
+        - x58 * pr0 + x148 * pr2 + x4 * x7 * x188 - x189;
     let pr19 = x7 * x59;
-    let x193 = u5 * x58 - 2.0 * (u7 * pr19);
-    let x194 = u5.powi(2i32) * x150 + u7.powi(2i32) * pr30;
-    let x195 = u4 * (u4 * x189 + 2.0 * (u7 * pr30)) + x5 * x194 + x192 * pr17
-        - x193 * pr0;
-    let x196 = u7 * x5;
-    let x197 = u4 + x196;
-    let x198 = x6 * pr0 - x7 * x197;
-    let x199 = x3 * x198;
-    let x200 = u7 + x80;
-    let x201 = x200 * pr40;
-    let x202 = x199 + x201;
-    let x203 = x58 * pr2;
-    let x204 = x150 * pr0;
-    let x205 = x152 * pr12;
-    let x206 = (d1 * x4 + x12) * pr28;
+    let x191 = u5 * x58 - 2.0 * (u7 * pr19);
+    let x192 = u5.powi(2i32) * x148 + u7.powi(2i32) * pr30;
+    let x193 = u4 * (u4 * x187 + 2.0 * (u7 * pr30)) + x5 * x192 + x190 * pr17
+        - x191 * pr0;
+    let x194 = u7 * x5;
+    let x195 = u4 + x194;
+    let x196 = x6 * pr0 - x7 * x195;
+    let x197 = x3 * x196;
+    let x198 = u7 + x80;
+    let x199 = x198 * pr40;
+    let x200 = x197 + x199;
+    let x201 = x58 * pr2;
+    let x202 = x148 * pr0;
+    let x203 = x150 * pr12;
+    let x204 = (d1 * x4 + x12) * pr28;
     let pr27 = u4 * x3;
     let pr62 = u7 * x10;
-    let x207 = u3
-        * (l3 * x202 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
-            + x189 * pr12 - pr19 * pr27 + x3 * (x203 + x204) + x205 + x206 + d3 * x202
-            + x59 * pr62) + x4 * x194 + x193 * pr2;
-    let x208 = u5 * x66;
-    let x209 = x192 * pr6 + u7.powi(2i32) * pr19
+    let x205 = u3
+        * (l3 * x200 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
+            + x187 * pr12 - pr19 * pr27 + x3 * (x201 + x202) + x203 + x204 + d3 * x200
+            + x59 * pr62) + x4 * x192 + x191 * pr2;
+    let x206 = u5 * x66;
+    let x207 = x190 * pr6 + u7.powi(2i32) * pr19
         + u4
-            * (u7 * l3 * pr41 + u4 * pr19 - x203 - x204 - u5 * (x53 + x54) - x208
-                + x190 * pr41);
-    let pr80 = x3 * x195;
-    let x210 = pr80 + x2 * x209;
+            * (u7 * l3 * pr41 + u4 * pr19 - x201 - x202 - u5 * (x53 + x54) - x206
+                + x188 * pr41);
+    let pr80 = x3 * x193;
+    let x208 = pr80 + x2 * x207;
     let pr15 = d3 * x7;
-    let x211 = d2 * pr0 - 2.0 * (pr15 * pr37) - x62 * pr2 + x191 - u3 * x154;
-    let x212 = u5 * d2 - 2.0 * (u7 * pr15);
-    let x213 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
-    let x214 = u4 * (2.0 * (u7 * pr38) + u4 * x157) + x5 * x213 - x211 * pr17
-        - x212 * pr0;
-    let x215 = x4 * x213 + x212 * pr2
+    let x209 = d2 * pr0 - 2.0 * (pr15 * pr37) + x189 - u3 * x152 - x62 * pr2;
+    let x210 = u5 * d2 - 2.0 * (u7 * pr15);
+    let x211 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
+    let x212 = u4 * (2.0 * (u7 * pr38) + u4 * x155) + x5 * x211 - x209 * pr17
+        - x210 * pr0;
+    let x213 = x62 * pr0;
+    let x214 = x4 * x211 + x210 * pr2
         - u3
-            * (pr15 * pr27 - x205 - x206 - u3 * x66 - x157 * pr12 - x3 * (x61 + x133)
-                - d3 * (x199 + x201 + pr62));
-    let x216 = u7.powi(2i32) * pr15 - u4 * (x61 + x133 + x208 - (u4 + 2.0 * x196) * pr15)
-        - x211 * pr6;
-    let pr81 = x3 * x214;
-    let x217 = pr81 + x2 * x216;
+            * (pr15 * pr27 - x203 - x204 - u3 * x66 - x155 * pr12 - x3 * (x61 + x213)
+                - d3 * (x197 + x199 + pr62));
+    let x215 = u7.powi(2i32) * pr15 - u4 * (x61 + x206 + x213 - (u4 + 2.0 * x194) * pr15)
+        - x209 * pr6;
+    let pr81 = x3 * x212;
+    let x216 = pr81 + x2 * x215;
     let pr4 = u9 * x19;
     let pr94 = x24 * pr4;
-    let x218 = pr94;
-    let x219 = u5 * pr8 - x218;
+    let x217 = pr94;
+    let x218 = u5 * pr8 - x217;
     let pr3 = u9 * x18;
-    let x220 = x2 * pr3 + x3 * x219 - u4 * x179;
-    let x221 = l6 * x220;
-    let x222 = x67 * pr2;
-    let x223 = x68 * pr0;
+    let x219 = x2 * pr3 + x3 * x218 - u4 * x177;
+    let x220 = l6 * x219;
+    let x221 = x67 * pr2;
+    let x222 = x68 * pr0;
     let pr48 = l6 * pr4;
-    let x224 = 2.0 * (x16 * pr48) - u5 * x68;
-    let x225 = 2.0 * (x17 * pr48) + u5 * x67;
-    let x226 = x147 * pr12;
-    let x227 = pr28 * pr87;
+    let x223 = 2.0 * (x16 * pr48) - u5 * x68;
+    let x224 = 2.0 * (x17 * pr48) + u5 * x67;
+    let x225 = x145 * pr12;
+    let x226 = pr28 * pr87;
     let pr31 = l6 * x19;
     let pr85 = u9.powi(2i32) * l6;
-    let x228 = u3
-        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x221 - u3 * x136 + x159 * pr12
-            + x3 * (x222 - x223) + x226 - u9 * l6 * x172 - x227) + x224 * pr0
-        + x225 * pr2 - pr8 * pr85;
-    let x229 = l6 * x219;
-    let x230 = u5 * pr7;
+    let x227 = u3
+        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x220 - u3 * x134 + x157 * pr12
+            + x3 * (x221 - x222) + x225 - u9 * l6 * x170 - x226) + x223 * pr0
+        + x224 * pr2 - pr8 * pr85;
+    let x228 = l6 * x218;
+    let x229 = u5 * pr7;
     let pr95 = x25 * pr4;
-    let x231 = pr95;
-    let x232 = x230 + x231;
-    let x233 = l6 * x232;
+    let x230 = pr95;
+    let x231 = x229 + x230;
+    let x232 = l6 * x231;
     let pr35 = u5 * x24;
-    let x234 = d4_flexible_rider * pr35;
+    let x233 = d4_flexible_rider * pr35;
     let pr36 = u5 * x25;
     let pr78 = x3 * x25;
-    let x235 = x233 + l5 * pr36 + u3 * (l5 * pr78 + x138 - x148) + x67 * pr0 + x68 * pr2
-        + x234 + x25 * pr48;
-    let x236 = d4_flexible_rider * pr36;
-    let x237 = u9.powi(2i32) * pr31
-        + u4 * (x222 - x223 + l5 * pr35 - x229 + l6 * (x218 + u4 * x19) - x236)
-        + x235 * pr6;
-    let x238 = u4 * (2.0 * (l6 * pr3) - u4 * x159) + x235 * pr17 - x224 * pr2
-        + x225 * pr0 + pr7 * pr85;
-    let pr74 = x2 * x237;
-    let pr82 = x3 * x238;
-    let x239 = pr74 + pr82;
-    let x240 = u9 * x28 + u10 * x28;
+    let x234 = x232 + l5 * pr36 + u3 * (l5 * pr78 + x136 - x146) + x67 * pr0 + x68 * pr2
+        + x233 + x25 * pr48;
+    let x235 = d4_flexible_rider * pr36;
+    let x236 = u9.powi(2i32) * pr31
+        + u4 * (x221 - x222 + l5 * pr35 - x228 + l6 * (x217 + u4 * x19) - x235)
+        + x234 * pr6;
+    let x237 = u4 * (2.0 * (l6 * pr3) - u4 * x157) + x234 * pr17 - x223 * pr2
+        + x224 * pr0 + pr7 * pr85;
+    let pr74 = x2 * x236;
+    let pr82 = x3 * x237;
+    let x238 = pr74 + pr82;
+    let x239 = u9 * x28 + u10 * x28;
     let pr9 = u11 * x22;
-    let x241 = x29 * pr9;
-    let x242 = x23 * x240;
-    let x243 = x241 - x242;
-    let x244 = u9 * x29;
-    let x245 = u10 * x29;
-    let x246 = x244 + x245;
-    let x247 = x23 * x246 + x28 * pr9;
+    let x240 = x29 * pr9;
+    let x241 = x23 * x239;
+    let x242 = x240 - x241;
+    let x243 = u9 * x29;
+    let x244 = u10 * x29;
+    let x245 = x243 + x244;
+    let x246 = x23 * x245 + x28 * pr9;
     let pr44 = u11 * x23;
-    let x248 = x17 * pr44 - x16 * x247;
-    let x249 = x16 * pr44 + x17 * x247;
-    let x250 = u5 * x141 + x4 * x248 - x5 * x249;
-    let pr50 = x17 * x240;
-    let pr49 = x16 * x240;
-    let x251 = x5 * pr50 + x4 * pr49 + u5 * x30;
-    let x252 = u4 * x160;
+    let x247 = x17 * pr44 - x16 * x246;
+    let x248 = x16 * pr44 + x17 * x246;
+    let x249 = u5 * x139 + x4 * x247 - x5 * x248;
+    let pr50 = x17 * x239;
+    let pr49 = x16 * x239;
+    let x250 = x5 * pr50 + x4 * pr49 + u5 * x30;
+    let x251 = u4 * x158;
     let pr58 = u4 * bfr01;
-    let x253 = (x132 - x158 - x44 * pr7) * pr58;
-    let x254 = d4_flexible_rider + x45;
-    let x255 = u5 * (l8 * pr24 + x167 + x16 * x254);
+    let x252 = (x132 - x156 - x44 * pr7) * pr58;
+    let x253 = d4_flexible_rider + x45;
+    let x254 = u5 * (l8 * pr24 + x165 + x16 * x253);
     let pr93 = x18 * x44;
     let pr59 = u5 * bfr01;
-    let x256 = (x16 * pr46 - x43 - x16 * pr93) * pr59;
-    let x257 = x255 - x256;
-    let x258 = u5 * (l8 * pr25 - x169 + x17 * x254);
-    let x259 = (x17 * pr46 - x41 - x17 * pr93) * pr59;
-    let x260 = x258 - x259;
-    let x261 = x5 * x257;
-    let x262 = x4 * x260;
+    let x255 = (x16 * pr46 - x43 - x16 * pr93) * pr59;
+    let x256 = x254 - x255;
+    let x257 = u5 * (l8 * pr25 - x167 + x17 * x253);
+    let x258 = (x17 * pr46 - x41 - x17 * pr93) * pr59;
+    let x259 = x257 - x258;
+    let x260 = x5 * x256;
+    let x261 = x4 * x259;
+    let x262 = u9 * x69;
     let pr23 = bfr01 * x44;
     let x263 = u10 * pr23;
-    let x264 = x134 + x263;
-    let x265 = d5_flexible_rider * x220;
+    let x264 = x262 + x263;
+    let x265 = d5_flexible_rider * x219;
     let x266 = x36 * pr3 - x19 * x264;
-    let pr88 = d5_flexible_rider * pr4;
     let pr86 = u10 * x77;
-    let pr1 = l7 * x176;
+    let pr88 = d5_flexible_rider * pr4;
+    let pr1 = l7 * x174;
     let pr20 = u11 * pr1;
-    let x267 = x16 * pr88 - x258 + x259 + l7 * x248 + l8 * pr49 - x16 * x266 + x16 * pr86
-        - x173 * pr20;
-    let x268 = x17 * pr88 + x255 - x256 - l7 * x249 + l8 * pr50 - x17 * x266 + x17 * pr86
-        + x174 * pr20;
+    let x267 = x257 - x258 - l7 * x247 - l8 * pr49 + x16 * x266 - x16 * pr86 - x16 * pr88
+        + x171 * pr20;
+    let x268 = x254 - x255 - l7 * x248 + l8 * pr50 - x17 * x266 + x17 * pr86 + x17 * pr88
+        + x172 * pr20;
     let pr84 = u9 * x36;
     let pr90 = l7 * pr9;
     let pr54 = pr1 * pr9;
     let x269 = pr84 + x21 * pr90 + 2.0 * (u10 * x36) - x21 * pr54;
-    let x270 = x20 * pr90 - x134 - x263 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
-    let x271 = u10 * l8 - x22 * (u11 * l7 - pr20);
+    let x270 = x20 * pr90 - x262 - x263 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
+    let x271 = x22 * (u11 * l7 - pr20) - u10 * l8;
     let pr43 = u10.powi(2i32) * pr5;
     let pr26 = u3 * bfr01;
     let pr52 = x25 * pr3;
@@ -2228,38 +2228,38 @@ pub fn forcing(
     let pr45 = u11.powi(2i32) * pr1;
     let x272 = x51 * pr43
         + u3
-            * (x226 - x227 + l7 * (x2 * x243 + x3 * x250 - u4 * x181)
-                - l8 * (u4 * x33 + x2 * x246 - x3 * x251) - u3 * x142
-                + (x131 - x135 - x44 * pr8) * pr26 + x2 * (x252 + x253) + x161 * pr27
-                + x3 * (x261 - x262) - x172 * x264 - x137 * pr84
-                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x265 + x178 * pr20)
-        - (x221 + x44 * x220 - x265) * pr26 + x267 * pr0 + x268 * pr2 + x270 * pr52
-        - x269 * pr95 + x30 * pr42 - x141 * pr45;
-    let x273 = d5_flexible_rider * x219;
-    let x274 = x4 * x249;
-    let x275 = x5 * x248;
-    let x276 = u5 * x143;
+            * (x225 - x226 + l7 * (x2 * x242 + x3 * x249 - u4 * x179)
+                - l8 * (u4 * x33 + x2 * x245 - x3 * x250) - u3 * x140
+                + (x131 - x133 - x44 * pr8) * pr26 + x2 * (x251 + x252) + x159 * pr27
+                + x3 * (x260 - x261) - x170 * x264 - x135 * pr84
+                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x265 + x176 * pr20)
+        - (x220 + x44 * x219 - x265) * pr26 + x268 * pr2 + x270 * pr52 - x30 * pr42
+        - x267 * pr0 - x269 * pr95 - x139 * pr45;
+    let x273 = d5_flexible_rider * x218;
+    let x274 = x4 * x248;
+    let x275 = x5 * x247;
+    let x276 = u5 * x141;
     let x277 = u5 * x31;
     let x278 = x5 * pr49;
     let x279 = x4 * pr50;
-    let x280 = d5_flexible_rider * x232;
+    let x280 = d5_flexible_rider * x231;
     let pr11 = x19 * x25;
     let x281 = u3
-        * (x234 - l7 * (x274 + x275 - x276) + l8 * (x277 - x278 + x279) + x146 * pr26
-            + u3 * (x34 + x145 - x148 - x149) + x4 * x257 + x5 * x260 - x36 * pr52
-            + x264 * pr11 + u10 * (x70 - x71) + x280 + x175 * pr20)
-        + (x233 + x44 * x232 - x280) * pr26;
+        * (x233 - l7 * (x274 + x275 - x276) + l8 * (x277 - x278 + x279) + x144 * pr26
+            + u3 * (x34 + x143 - x146 - x147) + x4 * x256 + x5 * x259 - x36 * pr52
+            + x264 * pr11 + u10 * (x70 - x71) + x280 + x173 * pr20)
+        + (x232 + x44 * x231 - x280) * pr26;
     let pr51 = x24 * pr3;
-    let x282 = x29 * pr43 - x2 * x281 + x269 * pr3 + (x229 + x44 * x219 - x273) * pr58
-        + x270 * pr4 - x28 * pr42 - pr13 * pr45
+    let x282 = x29 * pr43 - x2 * x281 + x269 * pr3 + x28 * pr42
+        + (x228 + x44 * x218 - x273) * pr58 + x270 * pr4 - pr13 * pr45
         + u4
-            * (x236 - u4 * x161 - x261 + x262 - l7 * x250 - l8 * x251 + x36 * pr51
-                - x264 * pr10 + u10 * (x74 - x75) + x273 - x177 * pr20);
+            * (x235 - u4 * x159 - x260 + x261 - l7 * x249 - l8 * x250 + x36 * pr51
+                - x264 * pr10 + u10 * (x74 - x75) + x273 - x175 * pr20);
     let x283 = x52 * pr43
         + u4
-            * (x36 * pr4 + d5_flexible_rider * pr3 - x252 - x253 - l7 * x243 + l8 * x246
-                + x18 * x264 + u10 * (x72 + x73) + x29 * pr54) + x3 * x281 - x267 * pr2
-        + x268 * pr0 + x269 * pr94 - x270 * pr51 + x31 * pr42 - x143 * pr45;
+            * (x36 * pr4 - x251 - x252 - l7 * x242 + l8 * x245 + x18 * x264
+                + u10 * (x72 + x73) + d5_flexible_rider * pr3 + x29 * pr54) + x3 * x281
+        + x268 * pr0 + x269 * pr94 - x31 * pr42 + x267 * pr2 - x270 * pr51 - x141 * pr45;
     let pr83 = x3 * x283;
     let pr75 = x2 * x282;
     let x284 = pr83 - pr75;
@@ -2278,45 +2278,45 @@ pub fn forcing(
     let x297 = x2 * x93 - x285 + x287;
     let x298 = 2.0 * u5 + u6 + x78;
     let x299 = id11 * (x85 - x298 * pr21 + u3 * (x289 - x4 * x297) + x82 * x93);
-    let x300 = x200 * pr76;
-    let x301 = x2 * x198;
+    let x300 = x198 * pr76;
+    let x301 = x2 * x196;
     let x302 = x4 * x109;
     let x303 = x101 + x302;
     let x304 = u5 * (2.0 * u7 + x79);
     let pr55 = u3 * x4;
-    let x305 = (x102 + x103 - x104) * pr55 + (x105 + x106) * pr21 - x304;
+    let x305 = x304 - (x102 + x103 - x104) * pr55 - (x105 + x106) * pr21;
     let x306 = pr37;
     let x307 = x107 - x5 * x109 + x306;
     let pr57 = u4 * x7;
-    let x308 = u7 * x99 - u3 * (x300 - x301 + x8 * x303) + x307 * pr57 + x6 * x305;
+    let x308 = u7 * x99 - x6 * x305 - u3 * (x300 - x301 + x8 * x303) + x307 * pr57;
     let x309 = u5 * x109
         + u3 * ((u4 + x101 + x302) * pr18 + x5 * (x102 + x103 - x104 + x287))
         - (u5 + x105 + x106) * pr14;
     let x310 = ie31 * x309;
     let x311 = ie11 * x308;
-    let x312 = x2 * (x6 * x197 + x7 * pr0);
-    let x313 = x200 * pr77;
+    let x312 = x2 * (x6 * x195 + x7 * pr0);
+    let x313 = x198 * pr77;
     let pr56 = u4 * x6;
-    let x314 = ie22 * (x110 + x7 * x305 + u3 * (x312 - x313 + x10 * x303) - x307 * pr56);
+    let x314 = ie22 * (x110 + u3 * (x312 - x313 + x10 * x303) - x307 * pr56 - x7 * x305);
     let x315 = ie33 * x309;
     let x316 = ie31 * x308;
     let x317 = x4 * x122;
     let x318 = x101 + x317;
-    let x319 = (x102 - x104 + x120) * pr55 + (x105 + x121) * pr21 - x304;
+    let x319 = x304 - (x102 - x104 + x120) * pr55 - (x105 + x121) * pr21;
     let x320 = x107 + x306 - x5 * x122;
     let x321 = if11
-        * (u7 * x119 - u3 * (x300 - x301 + x8 * x318) + x320 * pr57 + x6 * x319
+        * (u7 * x119 - x6 * x319 - u3 * (x300 - x301 + x8 * x318) + x320 * pr57
             - x100 * x119);
-    let x322 = x110 + x7 * x319 + u3 * (x312 - x313 + x10 * x318) - x320 * pr56;
+    let x322 = x110 + u3 * (x312 - x313 + x10 * x318) - x320 * pr56 - x7 * x319;
     let x323 = if11
         * (u5 * x122
             + u3 * ((u4 + x101 + x317) * pr18 + x5 * (x102 - x104 + x120 + x287))
             - (u5 + x105 + x121) * pr14 + x98 * x119);
     let pr60 = u5 * x18;
-    let x324 = pr60 - u4 * pr11 + u3 * x180;
+    let x324 = pr60 + u3 * x178 - u4 * pr11;
     let pr61 = u5 * x19;
-    let x325 = pr61 + u4 * pr8 + u3 * x179;
-    let x326 = x125 * pr78 - x172 * x324 - x137 * x325;
+    let x325 = pr61 + u3 * x177 + u4 * pr8;
+    let x326 = x125 * pr78 - x170 * x324 - x135 * x325;
     let x327 = x24 * x125 + x325 * pr8 - x324 * pr11;
     let x328 = x25 * x125 + x324 * pr10 - x325 * pr7;
     let x329 = x18 * x324 + x19 * x325;
@@ -2324,8 +2324,8 @@ pub fn forcing(
     let x331 = x17 * x125 + x16 * x330;
     let x332 = x16 * x125 - x17 * x330;
     let x333 = u9 + x17 * x331 + x16 * x332;
-    let x334 = u4 * (x230 + x231 + x19 * x328 + x329 * pr7) + u9 * x324 - x333 * pr60
-        - u3 * (x3 * pr3 - x2 * x219 + u4 * x137 + x326 * pr8 + x137 * x327);
+    let x334 = u4 * (x229 + x230 + x19 * x328 + x329 * pr7) + u9 * x324 - x333 * pr60
+        - u3 * (x3 * pr3 - x2 * x218 + u4 * x135 + x326 * pr8 + x135 * x327);
     let x335 = u3 * (x3 * (u4 * x25 + x25 * x327) + x2 * pr35 - x24 * x326)
         - u4 * (pr36 + x25 * x329) - u5 * (x16 * x331 - x17 * x332);
     let x336 = ih31 * x125 - ih33 * x325;
@@ -2339,45 +2339,45 @@ pub fn forcing(
     let x343 = ih22
         * (u4 * (u5 * pr10 - pr52 + x329 * pr10 - x18 * x328) + u9 * x325 - x333 * pr61
             - u3
-                * (x3 * pr4 - u4 * x172 - x2 * (u5 * pr11 + pr51) - x172 * x327
+                * (x3 * pr4 - u4 * x170 - x2 * (u5 * pr11 + pr51) - x170 * x327
                     + x326 * pr11)) - x125 * x336 - x325 * x342;
     let x344 = ih33 * x334 - ih31 * x335 + x125 * pr91 - x324 * x342;
     let x345 = u9 + u10;
-    let x346 = u3 * x182 + u5 * pr16 - u4 * x175 - x23 * x345;
-    let x347 = x22 * x345 + u3 * x181 + u4 * x141 + u5 * pr13;
-    let x348 = x30 * x129 + x141 * x347 - x175 * x346;
-    let x349 = x32 * x129 - x144 * x347 + x178 * x346;
+    let x346 = u3 * x180 + u5 * pr16 - u4 * x173 - x23 * x345;
+    let x347 = x22 * x345 + u3 * x179 + u4 * x139 + u5 * pr13;
+    let x348 = x30 * x129 + x139 * x347 - x173 * x346;
+    let x349 = x32 * x129 - x142 * x347 + x176 * x346;
     let x350 = x28 * x129 - x347 * pr13 - x346 * pr16;
-    let x351 = x31 * x129 + x143 * x347 + x177 * x346;
-    let x352 = x129 * pr24 + x140 * x347 - x173 * x346;
-    let x353 = x129 * pr25 - x139 * x347 + x174 * x346;
+    let x351 = x31 * x129 + x141 * x347 + x175 * x346;
+    let x352 = x129 * pr24 + x138 * x347 - x171 * x346;
+    let x353 = x129 * pr25 - x137 * x347 + x172 * x346;
     let x354 = x23 * x347 + x22 * x346;
     let x355 = x21 * x129 - x20 * x354;
     let x356 = x20 * x129 + x21 * x354;
     let x357 = u9 * (u11 + x20 * x356 + x21 * x355)
         + u10 * (2.0 * u11 + x126 + x127 - x128);
-    let x358 = u3 * (u4 * x144 + x3 * x243 - x2 * x250 + x144 * x348 + x141 * x349)
-        + u5 * (x241 - x242 + x139 * x352 + x140 * x353) - u11 * x346
-        - u4 * (x274 + x275 - x276 + x351 * pr13 + x143 * x350) - x23 * x357;
+    let x358 = u3 * (u4 * x142 + x3 * x242 - x2 * x249 + x142 * x348 + x139 * x349)
+        + u5 * (x240 - x241 + x137 * x352 + x138 * x353) - u11 * x346
+        - u4 * (x274 + x275 - x276 + x351 * pr13 + x141 * x350) - x23 * x357;
     let x359 = u4 * (x277 - x278 + x279 + x28 * x351 - x31 * x350)
         + u9 * (x21 * x356 - x20 * x355) + u10 * x354
-        - u5 * (x244 + x245 + x352 * pr25 - x353 * pr24)
-        - u3 * (x3 * x246 + x2 * x251 + u4 * x32 + x32 * x348 - x30 * x349);
+        - u5 * (x243 + x244 + x352 * pr25 - x353 * pr24)
+        - u3 * (x3 * x245 + x2 * x250 + u4 * x32 + x32 * x348 - x30 * x349);
     let x360 = ij33 * x129 + ij31 * x347;
     let pr92 = ij22 * x346;
     let x361 = ij11 * x358 + ij31 * x359 + x346 * x360 - x129 * pr92;
-    let x362 = x22 * x240;
+    let x362 = x22 * x239;
     let x363 = u11 * pr13;
-    let x364 = x22 * x246 - x28 * pr44;
+    let x364 = x22 * x245 - x28 * pr44;
     let x365 = x16 * pr9 + x17 * x364;
     let x366 = x17 * pr9 - x16 * x364;
     let x367 = ij31 * x129 + ij11 * x347;
     let x368 = ij22
-        * (u4 * (u5 * x177 - x4 * x365 - x5 * x366 - x351 * pr16 - x177 * x350)
-            + u11 * x347 - u5 * (x362 + x363 + x174 * x352 + x173 * x353)
+        * (u4 * (u5 * x175 - x4 * x365 - x5 * x366 - x351 * pr16 - x175 * x350)
+            + u11 * x347 - u5 * (x362 + x363 + x172 * x352 + x171 * x353)
             - u3
-                * (x3 * (x362 + x363) - x2 * (u5 * x175 + x5 * x365 - x4 * x366)
-                    + u4 * x178 + x175 * x349 + x178 * x348) - x22 * x357) + x129 * x367
+                * (x3 * (x362 + x363) - x2 * (u5 * x173 + x5 * x365 - x4 * x366)
+                    + u4 * x176 + x173 * x349 + x176 * x348) - x22 * x357) + x129 * x367
         - x347 * x360;
     let x369 = ij31 * x358;
     let x370 = ij33 * x359;
@@ -2394,74 +2394,74 @@ pub fn forcing(
     let x378 = x22 * x361;
     let x379 = x23 * x368;
     let pr96 = pr6 * pr34;
-    let pr53 = x188 * pr22;
-    f[0usize] = -(mc * (x1 * x187 - x0 * x185) - md * (2.0 * (x0 * pr96) - x1 * pr53)
-        + me * (x1 * x210 - x0 * x207) + mf * (x1 * x217 - x0 * x215)
-        - mh * (x1 * x239 + x0 * x228) - mj * (x1 * x284 + x0 * x272));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr96) + x0 * pr53) - mh * (x0 * x239 - x1 * x228)
-        - mj * (x0 * x284 - x1 * x272) + mc * (x1 * x185 + x0 * x187)
-        + me * (x1 * x207 + x0 * x210) + mf * (x1 * x215 + x0 * x217);
+    let pr53 = x186 * pr22;
+    f[0usize] = -(mc * (x1 * x185 - x0 * x183) - md * (2.0 * (x0 * pr96) - x1 * pr53)
+        + me * (x1 * x208 - x0 * x205) + mf * (x1 * x216 - x0 * x214)
+        - mh * (x1 * x238 + x0 * x227) - mj * (x1 * x284 + x0 * x272));
+    f[1usize] = fcl + md * (2.0 * (x1 * pr96) + x0 * pr53) - mh * (x0 * x238 - x1 * x227)
+        - mj * (x0 * x284 - x1 * x272) + mc * (x1 * x183 + x0 * x185)
+        + me * (x1 * x205 + x0 * x208) + mf * (x1 * x214 + x0 * x216);
     let pr71 = x2 * x46;
-    let pr73 = x2 * x151;
+    let pr73 = x2 * x149;
     let pr72 = x2 * x66;
     f[2usize] = -(x2
         * (x25 * x341 + 2.0 * (u4 * rr.powi(2i32) * md * pr17)
             - x5 * (x89 - x90 - x94 + x294 + x295 + x299) - x4 * x374)
         + x3 * (x91 + x92 - ic22 * x296 - x375)
-        + mc * (x3 * x50 * x185 + x186 * pr71 - x46 * pr79)
-        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x207 - x151 * pr80 - x209 * pr73)
-        + mf * (x154 * x215 - x66 * pr81 - x216 * pr72)
-        + mh * ((x3 * (rr - x27 - x39) - x138) * x228 - x136 * pr74 - x136 * pr82)
+        + mc * (x3 * x50 * x183 + x184 * pr71 - x46 * pr79)
+        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x205 - x149 * pr80 - x207 * pr73)
+        + mf * (x152 * x214 - x66 * pr81 - x215 * pr72)
+        + mh * ((x3 * (rr - x27 - x39) - x136) * x227 - x134 * pr74 - x134 * pr82)
         + x9 * (x113 - x114 - x310 - x311) + x11 * (x115 - x116 + x314) + x11 * pr39
-        + x180 * x343 + x181 * x361 + x182 * x368 + x33 * x373
+        + x178 * x343 + x179 * x361 + x180 * x368 + x33 * x373
         - fcl * (x0 * (x4 * d4_lateral + x5 * d5_lateral) - x1 * x3 * x130)
         - mj
-            * (x142 * pr83 + (x34 + x145 - x148 - x149 + bfr01 * x146) * x272
-                - x142 * pr75) - x9 * (x123 + x321) - x179 * x344);
+            * (x140 * pr83 + (x34 + x143 - x146 - x147 + bfr01 * x144) * x272
+                - x140 * pr75) - x9 * (x123 + x321) - x177 * x344);
     let pr65 = mc * x50;
     let pr63 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x130
         + g
-            * (x3 * (pr65 + pr63) + me * (x3 * x156 + x2 * pr19)
-                + mf * (x2 * pr15 + x3 * x157) + mj * (x3 * x160 - x2 * x161)
-                - mh * (x2 * pr31 - x3 * x159)) + x5 * x374 - x186 * pr65
-        - x2 * (u4.powi(2i32) * pr22 - pr53) * pr63 - me * (x195 * pr19 - x156 * x209)
-        - mf * (x214 * pr15 - x157 * x216) - mh * (x159 * x237 + x238 * pr31)
-        - mj * (x161 * x283 - x160 * x282) - x24 * x341 - x141 * x361 - x30 * x373
-        + x343 * pr11 + x344 * pr8 + x175 * x368
+            * (x3 * (pr65 + pr63) + me * (x3 * x154 + x2 * pr19)
+                + mf * (x2 * pr15 + x3 * x155) + mj * (x3 * x158 - x2 * x159)
+                - mh * (x2 * pr31 - x3 * x157)) + x5 * x374 - x184 * pr65
+        - x2 * (u4.powi(2i32) * pr22 - pr53) * pr63 - me * (x193 * pr19 - x154 * x207)
+        - mf * (x212 * pr15 - x155 * x215) - mh * (x157 * x236 + x237 * pr31)
+        - mj * (x159 * x283 - x158 * x282) - x24 * x341 - x139 * x361 - x30 * x373
+        + x343 * pr11 + x344 * pr8 + x173 * x368
         - x4 * (x89 - x90 - x94 + x294 + x295 + x299 - x7 * x377 + x6 * x376);
     f[4usize] = -(x91 + x92
         - fcl * (d5_lateral * (x1 * x4 + x0 * pr29) - d4_lateral * (x1 * x5 - x0 * pr18))
-        - (ic22 + id22) * x296 - mc * (x49 * x185 + x46 * x184)
-        - me * ((x60 - x155) * x207 + x151 * x195) - mf * (x64 * x215 + x66 * x214)
-        - mh * ((x4 * x163 - x5 * x164) * x228 - x165 * x238)
-        - mj * ((x4 * x168 + x5 * x170) * x272 + x171 * x283) + x18 * x343 - x19 * x344
+        - (ic22 + id22) * x296 - mc * (x49 * x183 + x46 * x182)
+        - me * ((x60 - x153) * x205 + x149 * x193) - mf * (x64 * x214 + x66 * x212)
+        - mh * ((x4 * x161 - x5 * x162) * x227 - x163 * x237)
+        - mj * ((x4 * x166 + x5 * x168) * x272 + x169 * x283) + x18 * x343 - x19 * x344
         + x361 * pr13 + x368 * pr16 - x28 * x373 + x7 * x376 + x6 * x377
-        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x171 + x2 * mh * x165));
+        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x169 + x2 * mh * x163));
     f[5usize] = t6 + x375;
     let pr70 = g * x11;
     f[6usize] = t7 - x117 + x118 - x124 + x315 + x316 + x323
-        - mf * (d3 * (x7 * (x4 * x215 + x5 * x214) - x6 * x216) - d3 * pr70)
-        - me * (x7 * (x4 * x59 * x207 + x5 * x59 * x195) - x209 * pr30 - x59 * pr70);
+        - mf * (d3 * (x7 * (x4 * x214 + x5 * x212) - x6 * x215) - d3 * pr70)
+        - me * (x7 * (x4 * x59 * x205 + x5 * x59 * x193) - x207 * pr30 - x59 * pr70);
     f[7usize] = -pr39;
     let pr89 = l6 * mh;
     f[8usize] = t9 - x337 + x338 - x339 - x340
-        - (x238 * pr10 - x18 * x237 - x228 * pr11) * pr89
+        - (x237 * pr10 - x18 * x236 - x227 * pr11) * pr89
         + mj
             * ((x36 * pr7 - x69 * pr10) * x283 - (x36 * pr8 - x69 * pr11) * x272
                 - (x18 * x69 + x19 * x36) * x282) - x378 + x379
         - d5_flexible_rider.powi(2i32) * x18
             * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
-        - g * (x180 * pr89 + mj * (x69 * x180 + x36 * x179));
+        - g * (x178 * pr89 + mj * (x69 * x178 + x36 * x177));
     f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x378
         + x379
         + mj
             * ((x70 - x71 + pr11 * pr23) * x272 + (x74 - x75 - pr10 * pr23) * x283
                 - (x18 * pr23 + x72 + x73) * x282
-                + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x180 * pr23));
+                + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x178 * pr23));
     f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x369
         - x370 - x371 + x372
-        - mj * ((x177 * x283 + x282 * pr16 - x175 * x272) * pr1 + g * x182 * pr1);
+        - mj * ((x175 * x283 + x282 * pr16 - x173 * x272) * pr1 + g * x180 * pr1);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -2632,74 +2632,74 @@ pub fn constraint_bias(
     let pr15 = x7 * pr5;
     let x23 = pr15;
     let x24 = u4 * x5;
+    let x25 = u7 * x5;
+    let x26 = u4 + x25;
     let pr0 = u5 * x4;
-    let x25 = x21 * pr0;
-    let x26 = u7 * x5;
-    let x27 = u4 + x26;
-    let x28 = x6 * pr0;
-    let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let x27 = x6 * pr0;
+    let x28 = u7 + x24;
+    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
     let pr9 = u4 * x2;
-    let x31 = (rr + x14 - x15) * pr9;
-    let x32 = u4 + 2.0 * x26;
-    let x33 = x7 * pr0;
-    let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x29 * pr7;
-    let x36 = 2.0 * u7 + x24;
+    let x30 = (rr + x14 - x15) * pr9;
+    let x31 = u4 + 2.0 * x25;
+    let x32 = x7 * pr0;
+    let x33 = x6 * x26 + x32;
+    let x34 = x2 * x33 - x28 * pr7;
+    let x35 = 2.0 * u7 + x24;
     let pr11 = u5.powi(2i32) * x5;
     let pr6 = u7 * x10;
-    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x38 = x3 * x34 + x29 * pr3;
-    let pr8 = x10.powi(2i32) * x35;
-    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
-    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
-    let x41 = x23 - x40;
-    let x42 = x7 * pr6 * ir0;
-    let x43 = x6 * x39;
+    let x37 = x3 * x33 + x28 * pr3;
+    let pr8 = x10.powi(2i32) * x34;
+    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
+    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
+    let x40 = x23 - x39;
+    let x41 = x7 * pr6 * ir0;
+    let x42 = x6 * x38;
+    let x43 = x21 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x35.powi(2i32);
-    let pr16 = x10 * x37;
+    let pr17 = x10.powi(2i32) * x34.powi(2i32);
+    let pr16 = x10 * x36;
     bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
                 - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
+                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x35;
+    let pr4 = x10 * x34;
     let pr1 = u5 * x5;
     bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
                 - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
-                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
-        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
-        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
+                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
+        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
+        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
                 - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
             + u4 * pr4 * ir0.powi(3i32))
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
         - x2
-            * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x43 + x5 * (x22 - x23 + x39))
+                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3119 operations.
 #[inline(never)]
@@ -3012,610 +3012,610 @@ pub fn state_terms(
     let pr7 = x23 * x29;
     let x177 = d5_flexible_rider * pr7;
     let x178 = mc + md + me + mf + mh + mj;
-    let x179 = x116 - ic11 * x6;
-    let x180 = x81 * pr1;
-    let x181 = u9 * x89;
-    let x182 = x57 * pr1;
-    let x183 = l6 * pr3;
-    let x184 = x31 - l5 * x29 + x183;
-    let x185 = x3 * x24 + x4 * pr7;
-    let x186 = l6 * x185;
-    let x187 = x4 * (rr - x32 - x44) - x186;
-    let x188 = x21 * x27 - x28 * pr48;
-    let x189 = x22 * x27 + x28 * pr47;
-    let x190 = x5 * x188 + x6 * x189;
-    let x191 = x31 - l8 * x35 + x176 - l7 * x190;
-    let x192 = x5 * x189 - x6 * x188;
-    let x193 = x3 * pr6 - x4 * x192;
-    let x194 = d5_flexible_rider * x185;
-    let x195 = x186 - x194 + x49 * x185;
-    let x196 = rr - x32;
-    let x197 = x4 * x196;
-    let x198 = l7 * x193;
-    let x199 = x39 + x194 - x197 - x198 + bfr01 * x195;
-    let x200 = x16 + x71 + x4 * (rr + x17 - x77);
+    let x179 = l6 * pr3;
+    let x180 = x31 - l5 * x29 + x179;
+    let x181 = x3 * x24 + x4 * pr7;
+    let x182 = l6 * x181;
+    let x183 = x4 * (rr - x32 - x44) - x182;
+    let x184 = x21 * x27 - x28 * pr48;
+    let x185 = x22 * x27 + x28 * pr47;
+    let x186 = x5 * x184 + x6 * x185;
+    let x187 = x31 - l8 * x35 + x176 - l7 * x186;
+    let x188 = x5 * x185 - x6 * x184;
+    let x189 = x3 * pr6 - x4 * x188;
+    let x190 = d5_flexible_rider * x181;
+    let x191 = x182 - x190 + x49 * x181;
+    let x192 = rr - x32;
+    let x193 = x4 * x192;
+    let x194 = l7 * x189;
+    let x195 = x39 + x190 - x193 - x194 + bfr01 * x191;
+    let x196 = x16 + x71 + x4 * (rr + x17 - x77);
     let pr36 = x7 * x76;
-    let x201 = d1 + pr36;
-    let x202 = x6 * x75 + x5 * x201;
-    let x203 = rr + x17 - x18;
-    let x204 = x4 * x203;
-    let x205 = x16 + x204;
+    let x197 = d1 + pr36;
+    let x198 = x6 * x75 + x5 * x197;
+    let x199 = rr + x17 - x18;
+    let x200 = x4 * x199;
+    let x201 = x16 + x200;
     let pr12 = x0 * x4;
     let pr43 = rr * md;
-    let x206 = -(pr12 * pr43 - mh * (x1 * x184 - x0 * x187)
-        - mj * (x1 * x191 + x0 * x199) + mc * (x1 * x60 + x64 * pr12)
-        + me * (x0 * x200 + x1 * x202) + mf * (x1 * x85 + x0 * x205));
-    let x207 = x6 * x201;
-    let x208 = rr - x77 + x207;
+    let x202 = -(pr12 * pr43 - mh * (x1 * x180 - x0 * x183)
+        - mj * (x1 * x187 + x0 * x195) + mc * (x1 * x60 + x64 * pr12)
+        + me * (x0 * x196 + x1 * x198) + mf * (x0 * x201 + x1 * x85));
+    let x203 = x6 * x197;
+    let x204 = rr - x77 + x203;
     let pr9 = x8 * x76;
-    let x209 = x4 * pr9 - x3 * x208;
-    let x210 = rr - x18 + x82;
-    let x211 = x4 * pr11 - x3 * x210;
-    let x212 = l6 * pr7;
-    let x213 = rr - x32 - x44 - x212;
+    let x205 = x4 * pr9 - x3 * x204;
+    let x206 = rr - x18 + x82;
+    let x207 = x4 * pr11 - x3 * x206;
+    let x208 = l6 * pr7;
+    let x209 = rr - x32 - x44 - x208;
     let pr19 = l6 * x24;
-    let x214 = x4 * pr19 + x3 * x213;
-    let x215 = rr - x32 - l8 * x36 - x177 - l7 * x192;
-    let x216 = d5_flexible_rider * x24 + x40 - x98;
-    let x217 = x3 * x215 + x4 * x216;
+    let x210 = x4 * pr19 + x3 * x209;
+    let x211 = rr - x32 - l8 * x36 - x177 - l7 * x188;
+    let x212 = d5_flexible_rider * x24 + x40 - x98;
+    let x213 = x3 * x211 + x4 * x212;
     let pr55 = mc * x64;
-    let x218 = pr55 + pr43;
-    let pr90 = me * x209;
-    let pr91 = mf * x211;
-    let pr123 = mh * x214;
-    let pr124 = mj * x217;
-    let x219 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * x3 * x218;
-    let x220 = x77 - x207;
-    let x221 = d4_flexible_rider + pr68;
-    let x222 = x47 + x21 * x221;
-    let x223 = x45 - x22 * x221;
-    let x224 = x5 * x222 - x6 * x223;
-    let x225 = x6 * x222 + x5 * x223;
-    let x226 = d4_flexible_rider + x50 + x93;
-    let x227 = l7 * x189;
-    let x228 = x21 * x226 + x227;
-    let x229 = l7 * x188;
-    let x230 = x22 * x226 - x229;
-    let x231 = x5 * x228 + x6 * x230;
-    let x232 = x5 * x230 - x6 * x228;
+    let x214 = pr55 + pr43;
+    let pr90 = me * x205;
+    let pr91 = mf * x207;
+    let pr123 = mh * x210;
+    let pr124 = mj * x213;
+    let x215 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * x3 * x214;
+    let x216 = x77 - x203;
+    let x217 = d4_flexible_rider + pr68;
+    let x218 = x47 + x21 * x217;
+    let x219 = x45 - x22 * x217;
+    let x220 = x5 * x218 - x6 * x219;
+    let x221 = x6 * x218 + x5 * x219;
+    let x222 = d4_flexible_rider + x50 + x93;
+    let x223 = l7 * x185;
+    let x224 = x21 * x222 + x223;
+    let x225 = l7 * x184;
+    let x226 = x22 * x222 - x225;
+    let x227 = x5 * x224 + x6 * x226;
+    let x228 = x5 * x226 - x6 * x224;
     let pr13 = x1 * x4;
-    let x233 = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
-        + me * (x0 * x220 - x202 * pr13) + mh * (x0 * x224 - x225 * pr13)
-        + mj * (x0 * x231 + x232 * pr13);
-    let x234 = pr9 * pr25 - x76 * pr14;
+    let x229 = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
+        + me * (x0 * x216 - x198 * pr13) + mh * (x0 * x220 - x221 * pr13)
+        + mj * (x0 * x227 + x228 * pr13);
+    let x230 = pr9 * pr25 - x76 * pr14;
     let pr32 = d3 * mf;
-    let x235 = -(me * (x0 * x5 * pr9 - x1 * x234) + (x0 * pr27 + x1 * x11) * pr32);
+    let x231 = -(me * (x0 * x5 * pr9 - x1 * x230) + (x0 * pr27 + x1 * x11) * pr32);
     let pr8 = x24 * x29;
-    let x236 = x3 * x23 - x4 * pr8;
+    let x232 = x3 * x23 - x4 * pr8;
     let pr4 = x24 * x30;
-    let x237 = x41 * pr3 - x89 * pr4;
-    let x238 = x41 * pr7 - x89 * pr8;
-    let x239 = x3 * x92 + x4 * x238;
+    let x233 = x41 * pr3 - x89 * pr4;
+    let x234 = x41 * pr7 - x89 * pr8;
+    let x235 = x3 * x92 + x4 * x234;
     let pr18 = l6 * mh;
-    let x240 = (x1 * x236 + x0 * pr4) * pr18 + mj * (x1 * x239 - x0 * x237);
-    let x241 = x90 - x91 + pr4 * pr39;
-    let x242 = x95 - x96 - pr8 * pr39;
-    let x243 = x3 * x97 + x4 * x242;
-    let x244 = mj * (x1 * x243 + x0 * x241);
-    let x245 = x22 * x28 - x27 * pr47;
-    let x246 = x21 * x28 + x27 * pr48;
-    let x247 = x5 * x246 + x6 * x245;
-    let x248 = bfr01 - 1.0;
-    let x249 = x6 * x246 - x5 * x245;
+    let x236 = (x1 * x232 + x0 * pr4) * pr18 + mj * (x1 * x235 - x0 * x233);
+    let x237 = x90 - x91 + pr4 * pr39;
+    let x238 = x95 - x96 - pr8 * pr39;
+    let x239 = x3 * x97 + x4 * x238;
+    let x240 = mj * (x1 * x239 + x0 * x237);
+    let x241 = x22 * x28 - x27 * pr47;
+    let x242 = x21 * x28 + x27 * pr48;
+    let x243 = x5 * x242 + x6 * x241;
+    let x244 = bfr01 - 1.0;
+    let x245 = x6 * x242 - x5 * x241;
     let pr5 = x27 * x34;
-    let x250 = x4 * x249 - x3 * pr5;
-    let pr0 = l7 * x248;
+    let x246 = x4 * x245 - x3 * pr5;
+    let pr0 = l7 * x244;
     let pr22 = mj * pr0;
-    let x251 = -((x1 * x250 - x0 * x247) * pr22);
-    let x252 = -(pr13 * pr43 - mc * (x0 * x60 - x64 * pr13)
-        - me * (x0 * x202 - x1 * x200) - mf * (x0 * x85 - x1 * x205)
-        + mh * (x1 * x187 + x0 * x184) + mj * (x0 * x191 - x1 * x199));
+    let x247 = -((x1 * x246 - x0 * x243) * pr22);
+    let x248 = -(pr13 * pr43 - mc * (x0 * x60 - x64 * pr13)
+        - me * (x0 * x198 - x1 * x196) - mf * (x0 * x85 - x1 * x201)
+        + mh * (x1 * x183 + x0 * x180) + mj * (x0 * x187 - x1 * x195));
     let pr96 = x0 * x3;
-    let x253 = x218 * pr96 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
-    let x254 = mc * (x1 * x63 + x60 * pr12) + mf * (x1 * x83 + x85 * pr12)
-        + me * (x1 * x220 + x202 * pr12) + mh * (x1 * x224 + x225 * pr12)
-        + mj * (x1 * x231 - x232 * pr12);
+    let x249 = x214 * pr96 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
+    let x250 = mc * (x1 * x63 + x60 * pr12) + mf * (x1 * x83 + x85 * pr12)
+        + me * (x1 * x216 + x198 * pr12) + mh * (x1 * x220 + x221 * pr12)
+        + mj * (x1 * x227 - x228 * pr12);
     let pr97 = x1 * x5;
-    let x255 = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr97 + x0 * x234);
-    let x256 = (x1 * pr4 - x0 * x236) * pr18 - mj * (x1 * x237 + x0 * x239);
-    let x257 = mj * (x1 * x241 - x0 * x243);
-    let x258 = (x1 * x247 + x0 * x250) * pr22;
-    let x259 = x202.powi(2i32);
-    let x260 = x3 * (x115 - ic33 * x5);
-    let x261 = x4 * x24 - x3 * pr7;
-    let x262 = ih31 * x261;
-    let x263 = x162 - x262;
-    let x264 = x4 * x23 + x3 * pr8;
-    let x265 = ih31 * pr99 - ih33 * x261;
-    let x266 = x4 * pr6 + x3 * x192;
-    let x267 = ij31 * x38 + ij11 * x266;
-    let x268 = x4 * pr5 + x3 * x249;
-    let x269 = ij31 * x266;
-    let x270 = x169 + x269;
-    let x271 = ie22 * x12 + x158;
+    let x251 = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr97 + x0 * x230);
+    let x252 = (x1 * pr4 - x0 * x232) * pr18 - mj * (x1 * x233 + x0 * x235);
+    let x253 = mj * (x1 * x237 - x0 * x239);
+    let x254 = (x1 * x243 + x0 * x246) * pr22;
+    let x255 = x198.powi(2i32);
+    let x256 = x3 * (x115 - ic33 * x5);
+    let x257 = x116 - ic11 * x6;
+    let x258 = x4 * x24 - x3 * pr7;
+    let x259 = ih31 * x258;
+    let x260 = x162 - x259;
+    let x261 = x4 * x23 + x3 * pr8;
+    let x262 = ih31 * pr99 - ih33 * x258;
+    let x263 = x4 * pr6 + x3 * x188;
+    let x264 = ij31 * x38 + ij11 * x263;
+    let x265 = x4 * pr5 + x3 * x245;
+    let x266 = ij31 * x263;
+    let x267 = x169 + x266;
+    let x268 = ie22 * x12 + x158;
     let pr57 = x3 * x60;
     let pr98 = x3 * x6;
-    let pr60 = x3 * x202;
-    let pr105 = x4 * x202;
+    let pr60 = x3 * x198;
+    let pr105 = x4 * x198;
     let pr58 = x3 * x85;
     let pr104 = x4 * x85;
-    let pr59 = x3 * x184;
-    let pr45 = x4 * x184;
-    let pr33 = x3 * x191;
-    let pr26 = x4 * x191;
-    let pr126 = ih22 * x264;
-    let pr128 = ij22 * x247;
-    let x272 = pr55 * pr57
-        + x5 * (x7 * x146 + x3 * x179 + if11 * (pr98 + x7 * x10) - x8 * x271)
-        + x6 * (x147 + x148 - x260) + me * (x208 * pr60 - pr9 * pr105)
-        + mf * (x210 * pr58 - pr11 * pr104) + x29 * x263 + x190 * x267 + x35 * x270
-        - mh * (x213 * pr59 + pr19 * pr45) - mj * (x215 * pr33 + x216 * pr26)
-        - pr4 * pr126 - x265 * pr3 - x268 * pr128;
-    let x273 = ic22 + id22;
+    let pr59 = x3 * x180;
+    let pr45 = x4 * x180;
+    let pr33 = x3 * x187;
+    let pr26 = x4 * x187;
+    let pr126 = ih22 * x261;
+    let pr128 = ij22 * x243;
+    let x269 = pr55 * pr57
+        + x5 * (x3 * x257 + if11 * (pr98 + x7 * x10) + x7 * x146 - x8 * x268)
+        + x6 * (x147 + x148 - x256) + me * (x204 * pr60 - pr9 * pr105)
+        + mf * (x206 * pr58 - pr11 * pr104) + x29 * x260 + x186 * x264 + x35 * x267
+        - mh * (x209 * pr59 + pr19 * pr45) - mj * (x211 * pr33 + x212 * pr26)
+        - pr4 * pr126 - x262 * pr3 - x265 * pr128;
+    let x270 = ic22 + id22;
     let pr103 = x4 * x63;
-    let x274 = x4 * x273 + x7 * x271 + x8 * (x144 + x145 + if11 * x10)
+    let x271 = x4 * x270 + x7 * x268 + x8 * (x144 + x145 + if11 * x10)
         + mc * (x4 * x60.powi(2i32) - x64 * pr103)
-        + me * (x4 * x202.powi(2i32) - x200 * x220)
-        + mf * (x4 * x85.powi(2i32) - x83 * x205) + mj * (x232 * pr26 + x199 * x231)
-        + x23 * pr126 - x24 * x265 + x267 * pr6 + ij22 * x268 * pr5 - x33 * x270
-        - mh * (x187 * x224 + x225 * pr45);
-    let x275 = ie33 + if11;
+        + me * (x4 * x198.powi(2i32) - x196 * x216)
+        + mf * (x4 * x85.powi(2i32) - x83 * x201) + mj * (x228 * pr26 + x195 * x227)
+        + x23 * pr126 - x24 * x262 + x264 * pr6 + ij22 * x265 * pr5 - x33 * x267
+        - mh * (x183 * x220 + x221 * pr45);
+    let x272 = ie33 + if11;
     let pr61 = x5 * x76;
-    let pr72 = x76 * x202;
-    let x276 = x147 + x275 * pr44 + me * (x8 * (x200 * pr61 - pr25 * pr72) + pr14 * pr72)
-        + (x8 * (x5 * x205 - x85 * pr25) + x85 * pr14) * pr32;
-    let x277 = x27 * x267;
+    let pr72 = x76 * x198;
+    let x273 = x147 + x272 * pr44 + me * (x8 * (x196 * pr61 - pr25 * pr72) + pr14 * pr72)
+        + (x8 * (x5 * x201 - x85 * pr25) + x85 * pr14) * pr32;
+    let x274 = x27 * x264;
     let pr69 = ij22 * x28;
-    let x278 = x268 * pr69;
-    let x279 = x162 - x262 + (x23 * pr59 - pr8 * pr45 - x187 * pr4) * pr18
-        + mj * (x92 * pr33 + x238 * pr26 - x199 * x237) + x277 - x278;
-    let x280 = x277 - x278 + mj * (x199 * x241 + x97 * pr33 + x242 * pr26);
-    let x281 = x169 + x269 - (x249 * pr26 - x199 * x247 - pr5 * pr33) * pr22;
-    let x282 = ih31 * pr3;
-    let x283 = ih33 * pr3;
-    let x284 = ij31 * x35 + ij11 * x190;
-    let x285 = ij31 * x190;
-    let x286 = x170 + x285;
-    let x287 = ie22 + if22;
-    let pr125 = mj * x232;
-    let x288 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x284 * pr6
-        - x33 * x286 - me * x202 * pr9 - x216 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
-        - x24 * (x164 - x283 - x225 * pr18);
+    let x275 = x265 * pr69;
+    let x276 = x162 - x259 + (x23 * pr59 - pr8 * pr45 - x183 * pr4) * pr18
+        + mj * (x92 * pr33 + x234 * pr26 - x195 * x233) + x274 - x275;
+    let x277 = x274 - x275 + mj * (x195 * x237 + x97 * pr33 + x238 * pr26);
+    let x278 = x169 + x266 - (x245 * pr26 - x195 * x243 - pr5 * pr33) * pr22;
+    let x279 = ih31 * pr3;
+    let x280 = ih33 * pr3;
+    let x281 = ij31 * x35 + ij11 * x186;
+    let x282 = ij31 * x186;
+    let x283 = x170 + x282;
+    let x284 = ie22 + if22;
+    let pr125 = mj * x228;
+    let x285 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x281 * pr6
+        - x33 * x283 - me * x198 * pr9 - x212 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
+        - x24 * (x164 - x280 - x221 * pr18);
     let pr108 = x6 * x8.powi(2i32);
-    let x289 = x151 + x6 * x275 + me * (x208 * pr36 + x76.powi(2i32) * pr108)
-        + (d3 * pr108 + x7 * x210) * pr32;
-    let x290 = x27 * x284;
-    let x291 = x247 * pr69;
-    let x292 = x163 - x282 + (l6 * x24.powi(2i32) * x29 - x23 * x213) * pr18 + x290
-        - mj * (x92 * x215 + x216 * x238) + x291;
-    let x293 = x290 + x291 - mj * (x97 * x215 + x216 * x242);
-    let x294 = x170 + x285 - (x215 * pr5 - x216 * x249) * pr22;
-    let x295 = ij31 * x33 - ij11 * pr6;
-    let x296 = ij31 * pr6;
-    let x297 = ie31 * x8 - me * x8 * (x220 * pr61 + x6 * pr72)
+    let x286 = x151 + x6 * x272 + me * (x204 * pr36 + x76.powi(2i32) * pr108)
+        + (d3 * pr108 + x7 * x206) * pr32;
+    let x287 = x27 * x281;
+    let x288 = x243 * pr69;
+    let x289 = x163 - x279 + (l6 * x24.powi(2i32) * x29 - x23 * x209) * pr18 + x287
+        - mj * (x92 * x211 + x212 * x234) + x288;
+    let x290 = x287 + x288 - mj * (x97 * x211 + x212 * x238);
+    let x291 = x170 + x282 - (x211 * pr5 - x212 * x245) * pr22;
+    let x292 = ij31 * x33 - ij11 * pr6;
+    let x293 = ij31 * pr6;
+    let x294 = ie31 * x8 - me * x8 * (x216 * pr61 + x6 * pr72)
         - mf * (x5 * x83 + x6 * x85) * pr11;
-    let x298 = pr5 * pr69;
-    let x299 = x27 * x295;
-    let x300 = -(ih31 * x24 - mj * (x232 * x238 - x231 * x237) + x298 + x299
-        - (x224 * pr4 + x225 * pr8) * pr18);
-    let x301 = -(x298 + x299 - mj * (x231 * x241 + x232 * x242));
-    let x302 = -(x171 - x296 + (x232 * x249 - x231 * x247) * pr22);
-    let x303 = x173 + x174 + mj * (x92 * x97 - x237 * x241 + x238 * x242);
-    let x304 = x172 - (x237 * x247 + x238 * x249 - x92 * pr5) * pr22;
-    let x305 = x172 + (x241 * x247 + x97 * pr5 - x242 * x249) * pr22;
+    let x295 = pr5 * pr69;
+    let x296 = x27 * x292;
+    let x297 = -(ih31 * x24 - mj * (x228 * x234 - x227 * x233) + x295 + x296
+        - (x220 * pr4 + x221 * pr8) * pr18);
+    let x298 = -(x295 + x296 - mj * (x227 * x237 + x228 * x238));
+    let x299 = -(x171 - x293 + (x228 * x245 - x227 * x243) * pr22);
+    let x300 = x173 + x174 + mj * (x92 * x97 - x233 * x237 + x234 * x238);
+    let x301 = x172 - (x233 * x243 + x234 * x245 - x92 * pr5) * pr22;
+    let x302 = x172 + (x237 * x243 + x97 * pr5 - x238 * x245) * pr22;
     let pr54 = rr * x4;
-    let x306 = u3 * (pr54 - pr103) - 2.0 * (u5 * x63);
-    let x307 = u4.powi(2i32) * x64 + x306 * pr23 - u5.powi(2i32) * x63;
+    let x303 = u3 * (pr54 - pr103) - 2.0 * (u5 * x63);
+    let x304 = u4.powi(2i32) * x64 + x303 * pr23 - u5.powi(2i32) * x63;
     let pr31 = u5 * x4;
     let pr10 = u4 * x3;
-    let x308 = u3
+    let x305 = u3
         * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
         + u5.powi(2i32) * x60;
-    let x309 = 2.0 * (u4 * u5 * x60) - x306 * pr17;
-    let pr106 = x4 * x307;
-    let x310 = pr106 - x3 * x309;
-    let x311 = u3.powi(2i32) + u4.powi(2i32);
-    let x312 = rr - x18 - x72 + x73 + x82;
-    let x313 = pr51 + u7 * x76;
-    let x314 = u5 * x83;
+    let x306 = 2.0 * (u4 * u5 * x60) - x303 * pr17;
+    let pr106 = x4 * x304;
+    let x307 = pr106 - x3 * x306;
+    let x308 = u3.powi(2i32) + u4.powi(2i32);
+    let x309 = rr - x18 - x72 + x73 + x82;
+    let x310 = pr51 + u7 * x76;
+    let x311 = u5 * x83;
     let pr83 = u7 * l3;
-    let x315 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x204)
-        - x75 * pr1 + x201 * pr2 + x313 * pr27 - x314;
-    let x316 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x317 = u5.powi(2i32) * x201 + u7.powi(2i32) * pr36;
-    let x318 = u4 * (u4 * x312 + 2.0 * (u7 * pr36)) + x6 * x317 + x315 * pr23
-        - x316 * pr1;
-    let x319 = u7 * x6;
-    let x320 = u4 + x319;
-    let x321 = x7 * pr1;
-    let x322 = x321 - x8 * x320;
-    let x323 = x4 * x322;
-    let x324 = u7 + x102;
-    let x325 = x324 * pr14;
-    let x326 = x323 + x325;
-    let x327 = x75 * pr2;
-    let x328 = x201 * pr1;
-    let x329 = x203 * pr10;
-    let x330 = (x14 + x15) * pr31;
-    let x331 = d3 * x326;
+    let x312 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x200)
+        - x75 * pr1 + x197 * pr2 + x310 * pr27 - x311;
+    let x313 = u5 * x75 - 2.0 * (u7 * pr9);
+    let x314 = u5.powi(2i32) * x197 + u7.powi(2i32) * pr36;
+    let x315 = u4 * (u4 * x309 + 2.0 * (u7 * pr36)) + x6 * x314 + x312 * pr23
+        - x313 * pr1;
+    let x316 = u7 * x6;
+    let x317 = u4 + x316;
+    let x318 = x7 * pr1;
+    let x319 = x318 - x8 * x317;
+    let x320 = x4 * x319;
+    let x321 = u7 + x102;
+    let x322 = x321 * pr14;
+    let x323 = x320 + x322;
+    let x324 = x75 * pr2;
+    let x325 = x197 * pr1;
+    let x326 = x199 * pr10;
+    let x327 = (x14 + x15) * pr31;
+    let x328 = d3 * x323;
     let pr29 = u4 * x4;
     let pr85 = u7 * x11;
-    let x332 = u3
-        * (l3 * x326 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
-            + x312 * pr10 - pr9 * pr29 + x4 * (x327 + x328) + x329 + x330 + x331
-            + x76 * pr85) + x5 * x317 + x316 * pr2;
-    let x333 = u5 * x85;
+    let x329 = u3
+        * (l3 * x323 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
+            + x309 * pr10 - pr9 * pr29 + x4 * (x324 + x325) + x326 + x327 + x328
+            + x76 * pr85) + x5 * x314 + x313 * pr2;
+    let x330 = u5 * x85;
     let pr107 = x6 * x8;
-    let x334 = x315 * pr17 + u7.powi(2i32) * pr9
+    let x331 = x312 * pr17 + u7.powi(2i32) * pr9
         + u4
-            * (pr83 * pr107 + u4 * pr9 - x327 - x328 - u5 * (x69 + x70) - x333
-                + x313 * pr107);
-    let x335 = x4 * x318 + x3 * x334;
-    let x336 = x55 - 2.0 * x56 - x81 * pr2 + x314 - u3 * x205;
-    let x337 = x74 - 2.0 * x80;
+            * (pr83 * pr107 + u4 * pr9 - x324 - x325 - u5 * (x69 + x70) - x330
+                + x310 * pr107);
+    let x332 = x4 * x315 + x3 * x331;
+    let x333 = x55 - 2.0 * x56 + x311 - u3 * x201 - x81 * pr2;
+    let x334 = x74 - 2.0 * x80;
     let pr86 = u7.powi(2i32) * d3;
-    let x338 = x7 * pr86 + u5.powi(2i32) * x81;
-    let x339 = u4 * (2.0 * x79 + u4 * x210) + x6 * x338 - x336 * pr23 - x337 * pr1;
-    let x340 = x5 * x338 + x337 * pr2
+    let x335 = x7 * pr86 + u5.powi(2i32) * x81;
+    let x336 = u4 * (2.0 * x79 + u4 * x206) + x6 * x335 - x333 * pr23 - x334 * pr1;
+    let x337 = x81 * pr1;
+    let x338 = x5 * x335 + x334 * pr2
         - u3
-            * (pr11 * pr29 - x329 - x330 - u3 * x85 - x210 * pr10 - x4 * (x78 + x180)
-                - d3 * (x323 + x325 + pr85));
-    let x341 = u4 + 2.0 * x319;
-    let x342 = u7.powi(2i32) * pr11 - u4 * (x78 + x180 + x333 - x341 * pr11)
-        - x336 * pr17;
-    let x343 = x4 * x339 + x3 * x342;
+            * (pr11 * pr29 - x326 - x327 - u3 * x85 - x206 * pr10 - x4 * (x78 + x337)
+                - d3 * (x320 + x322 + pr85));
+    let x339 = u4 + 2.0 * x316;
+    let x340 = u7.powi(2i32) * pr11 - u4 * (x78 + x330 + x337 - x339 * pr11)
+        - x333 * pr17;
+    let x341 = x4 * x336 + x3 * x340;
     let pr114 = u9 * pr8;
-    let x344 = pr114;
-    let x345 = u5 * pr3 - x344;
+    let x342 = pr114;
+    let x343 = u5 * pr3 - x342;
     let pr21 = u9 * x23;
-    let x346 = x3 * pr21 + x4 * x345 - u4 * x261;
-    let x347 = l6 * x346;
-    let x348 = x87 * pr2;
-    let x349 = x88 * pr1;
+    let x344 = x3 * pr21 + x4 * x343 - u4 * x258;
+    let x345 = l6 * x344;
+    let x346 = x87 * pr2;
+    let x347 = x88 * pr1;
     let pr115 = u9 * pr19;
-    let x350 = 2.0 * (x21 * pr115) - u5 * x88;
-    let x351 = 2.0 * (x22 * pr115) + u5 * x87;
-    let x352 = x196 * pr10;
-    let x353 = pr31 * pr119;
+    let x348 = 2.0 * (x21 * pr115) - u5 * x88;
+    let x349 = 2.0 * (x22 * pr115) + u5 * x87;
+    let x350 = x192 * pr10;
+    let x351 = pr31 * pr119;
     let pr116 = u9.powi(2i32) * l6;
-    let x354 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x347 - u3 * x184 + x213 * pr10
-            + x4 * (x348 - x349) + x352 - u9 * l6 * x236 - x353) + x350 * pr1
-        + x351 * pr2 - pr3 * pr116;
-    let x355 = l6 * x345;
-    let x356 = u5 * pr7;
+    let x352 = u3
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x345 - u3 * x180 + x209 * pr10
+            + x4 * (x346 - x347) + x350 - u9 * l6 * x232 - x351) + x348 * pr1
+        + x349 * pr2 - pr3 * pr116;
+    let x353 = l6 * x343;
+    let x354 = u5 * pr7;
     let pr63 = u9 * pr4;
-    let x357 = pr63;
-    let x358 = x356 + x357;
-    let x359 = l6 * x358;
+    let x355 = pr63;
+    let x356 = x354 + x355;
+    let x357 = l6 * x356;
     let pr49 = u5 * x29;
-    let x360 = d4_flexible_rider * pr49;
+    let x358 = d4_flexible_rider * pr49;
     let pr50 = u5 * x30;
     let pr102 = x4 * x30;
-    let x361 = x359 + l5 * pr50 + u3 * (l5 * pr102 + x186 - x197) + x87 * pr1 + x88 * pr2
-        + x360 + l6 * pr63;
-    let x362 = d4_flexible_rider * pr50;
-    let x363 = u9.powi(2i32) * pr19
-        + u4 * (x348 - x349 + l5 * pr49 - x355 + l6 * (x344 + u4 * x24) - x362)
-        + x361 * pr17;
-    let x364 = u4 * (2.0 * (l6 * pr21) - u4 * x213) + x361 * pr23 - x350 * pr2
-        + x351 * pr1 + pr7 * pr116;
-    let x365 = x3 * x363 + x4 * x364;
-    let x366 = u9 * x33 + u10 * x33;
-    let x367 = u11 * pr5;
-    let x368 = x28 * x366;
-    let x369 = x367 - x368;
-    let x370 = u9 * x34;
-    let x371 = u10 * x34;
-    let x372 = x370 + x371;
+    let x359 = x357 + l5 * pr50 + u3 * (l5 * pr102 + x182 - x193) + x87 * pr1 + x88 * pr2
+        + x358 + l6 * pr63;
+    let x360 = d4_flexible_rider * pr50;
+    let x361 = u9.powi(2i32) * pr19
+        + u4 * (x346 - x347 + l5 * pr49 - x353 + l6 * (x342 + u4 * x24) - x360)
+        + x359 * pr17;
+    let x362 = u4 * (2.0 * (l6 * pr21) - u4 * x209) + x359 * pr23 - x348 * pr2
+        + x349 * pr1 + pr7 * pr116;
+    let x363 = x3 * x361 + x4 * x362;
+    let x364 = u9 * x33 + u10 * x33;
+    let x365 = u11 * pr5;
+    let x366 = x28 * x364;
+    let x367 = x365 - x366;
+    let x368 = u9 * x34;
+    let x369 = u10 * x34;
+    let x370 = x368 + x369;
     let pr38 = u11 * x27;
-    let x373 = x28 * x372 + x33 * pr38;
+    let x371 = x28 * x370 + x33 * pr38;
     let pr65 = u11 * x28;
-    let x374 = x22 * pr65 - x21 * x373;
-    let x375 = x21 * pr65 + x22 * x373;
-    let x376 = u5 * x190 + x5 * x374 - x6 * x375;
-    let pr71 = x22 * x366;
-    let pr70 = x21 * x366;
-    let x377 = x6 * pr71 + x5 * pr70 + u5 * x35;
-    let x378 = u4 * x215;
+    let x372 = x22 * pr65 - x21 * x371;
+    let x373 = x21 * pr65 + x22 * x371;
+    let x374 = u5 * x186 + x5 * x372 - x6 * x373;
+    let pr71 = x22 * x364;
+    let pr70 = x21 * x364;
+    let x375 = x6 * pr71 + x5 * pr70 + u5 * x35;
+    let x376 = u4 * x211;
     let pr78 = u4 * bfr01;
-    let x379 = (x177 - x212 - x49 * pr7) * pr78;
-    let x380 = d4_flexible_rider + x50;
-    let x381 = u5 * (l8 * pr40 + x227 + x21 * x380);
+    let x377 = (x177 - x208 - x49 * pr7) * pr78;
+    let x378 = d4_flexible_rider + x50;
+    let x379 = u5 * (l8 * pr40 + x223 + x21 * x378);
     let pr130 = x23 * x49;
     let pr79 = u5 * bfr01;
-    let x382 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
-    let x383 = x381 - x382;
-    let x384 = u5 * (l8 * pr41 - x229 + x22 * x380);
-    let x385 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
-    let x386 = x384 - x385;
-    let x387 = x6 * x383;
-    let x388 = x5 * x386;
-    let x389 = u10 * pr39;
-    let x390 = x181 + x389;
-    let x391 = d5_flexible_rider * x346;
-    let x392 = x41 * pr21 - x24 * x390;
+    let x380 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
+    let x381 = x379 - x380;
+    let x382 = u5 * (l8 * pr41 - x225 + x22 * x378);
+    let x383 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
+    let x384 = x382 - x383;
+    let x385 = x6 * x381;
+    let x386 = x5 * x384;
+    let x387 = u9 * x89;
+    let x388 = u10 * pr39;
+    let x389 = x387 + x388;
+    let x390 = d5_flexible_rider * x344;
+    let x391 = x41 * pr21 - x24 * x389;
+    let pr117 = u10 * x99;
     let pr37 = u9 * x24;
     let pr120 = d5_flexible_rider * pr37;
-    let pr117 = u10 * x99;
     let pr15 = u11 * pr0;
-    let x393 = x21 * pr120 - x384 + x385 + l7 * x374 + l8 * pr70 - x21 * x392
-        + x21 * pr117 - x245 * pr15;
-    let x394 = x22 * pr120 + x381 - x382 - l7 * x375 + l8 * pr71 - x22 * x392
-        + x22 * pr117 + x246 * pr15;
+    let x392 = x382 - x383 - l7 * x372 - l8 * pr70 + x21 * x391 - x21 * pr117
+        - x21 * pr120 + x241 * pr15;
+    let x393 = x379 - x380 - l7 * x373 + l8 * pr71 - x22 * x391 + x22 * pr117
+        + x22 * pr120 + x242 * pr15;
     let pr46 = u9 * x41;
     let pr122 = l7 * pr38;
     let pr132 = x27 * pr15;
-    let x395 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
-    let x396 = x25 * pr122 - x181 - x389 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
-    let x397 = u10 * l8 - x27 * (u11 * l7 - pr15);
+    let x394 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
+    let x395 = x25 * pr122 - x387 - x388 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
+    let x396 = x27 * (u11 * l7 - pr15) - u10 * l8;
     let pr118 = u10.powi(2i32) * pr16;
     let pr42 = u3 * bfr01;
-    let pr113 = u9 * x396;
-    let pr64 = u10 * x397;
+    let pr113 = u9 * x395;
+    let pr64 = u10 * x396;
     let pr66 = u11.powi(2i32) * pr0;
-    let x398 = x65 * pr118
+    let x397 = x65 * pr118
         + u3
-            * (x352 - x353 + l7 * (x3 * x369 + x4 * x376 - u4 * x266)
-                - l8 * (u4 * x38 + x3 * x372 - x4 * x377) - u3 * x191
-                + (x176 - x183 - x49 * pr3) * pr42 + x3 * (x378 + x379) + x216 * pr29
-                + x4 * (x387 - x388) - x236 * x390 - x185 * pr46
-                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr16) - x391 + x250 * pr15)
-        - (x347 + x49 * x346 - x391) * pr42 + x393 * pr1 + x394 * pr2 + pr3 * pr113
-        - x395 * pr63 + x35 * pr64 - x190 * pr66;
-    let x399 = d5_flexible_rider * x345;
-    let x400 = x5 * x375;
-    let x401 = x6 * x374;
-    let x402 = u5 * x192;
-    let x403 = u5 * x36;
-    let x404 = x6 * pr70;
-    let x405 = x5 * pr71;
-    let x406 = d5_flexible_rider * x358;
-    let x407 = u3
-        * (x360 - l7 * (x400 + x401 - x402) + l8 * (x403 - x404 + x405) + x195 * pr42
-            + u3 * (x39 + x194 - x197 - x198) + x5 * x383 + x6 * x386 - pr3 * pr46
-            + x390 * pr4 + u10 * (x90 - x91) + x406 + x247 * pr15)
-        + (x359 + x49 * x358 - x406) * pr42;
-    let x408 = u10.powi(2i32) * pr121 - x3 * x407 + x395 * pr21
-        + (x355 + x49 * x345 - x399) * pr78 + x396 * pr37 - x33 * pr64 - pr6 * pr66
+            * (x350 - x351 + l7 * (x3 * x367 + x4 * x374 - u4 * x263)
+                - l8 * (u4 * x38 + x3 * x370 - x4 * x375) - u3 * x187
+                + (x176 - x179 - x49 * pr3) * pr42 + x3 * (x376 + x377) + x212 * pr29
+                + x4 * (x385 - x386) - x232 * x389 - x181 * pr46
+                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr16) - x390 + x246 * pr15)
+        - (x345 + x49 * x344 - x390) * pr42 + x393 * pr2 + pr3 * pr113 - x35 * pr64
+        - x392 * pr1 - x394 * pr63 - x186 * pr66;
+    let x398 = d5_flexible_rider * x343;
+    let x399 = x5 * x373;
+    let x400 = x6 * x372;
+    let x401 = u5 * x188;
+    let x402 = u5 * x36;
+    let x403 = x6 * pr70;
+    let x404 = x5 * pr71;
+    let x405 = d5_flexible_rider * x356;
+    let x406 = u3
+        * (x358 - l7 * (x399 + x400 - x401) + l8 * (x402 - x403 + x404) + x191 * pr42
+            + u3 * (x39 + x190 - x193 - x194) + x5 * x381 + x6 * x384 - pr3 * pr46
+            + x389 * pr4 + u10 * (x90 - x91) + x405 + x243 * pr15)
+        + (x357 + x49 * x356 - x405) * pr42;
+    let x407 = u10.powi(2i32) * pr121 - x3 * x406 + x394 * pr21 + x33 * pr64
+        + (x353 + x49 * x343 - x398) * pr78 + x395 * pr37 - pr6 * pr66
         + u4
-            * (x362 - u4 * x216 - x387 + x388 - l7 * x376 - l8 * x377 + pr7 * pr46
-                - x390 * pr8 + u10 * (x95 - x96) + x399 - x249 * pr15);
-    let x409 = x66 * pr118
+            * (x360 - u4 * x212 - x385 + x386 - l7 * x374 - l8 * x375 + pr7 * pr46
+                - x389 * pr8 + u10 * (x95 - x96) + x398 - x245 * pr15);
+    let x408 = x66 * pr118
         + u4
-            * (x41 * pr37 + d5_flexible_rider * pr21 - x378 - x379 - l7 * x369
-                + l8 * x372 + x23 * x390 + u10 * (x93 + x94) + pr5 * pr15) + x4 * x407
-        - x393 * pr2 + x394 * pr1 + x395 * pr114 - pr7 * pr113 + x36 * pr64
-        - x192 * pr66;
-    let x410 = x4 * x409 - x3 * x408;
-    let x411 = x4 * x106;
-    let x412 = u4 + x6 * x104 - x5 * x103;
-    let x413 = u5 * x3;
-    let x414 = x3 * x105 - x411 + x413;
-    let x415 = x412 * pr25;
-    let x416 = 2.0 * u5 + x100;
-    let x417 = x107 - u3 * (x5 * x414 - x415) - x416 * pr30;
-    let x418 = x412 * pr34;
-    let x419 = x108 - u3 * (x418 + x6 * x414) + x416 * pr20;
-    let x420 = ic11 * x417;
-    let x421 = ic31 * x419;
-    let x422 = u4 * x106 - x412 * pr17;
-    let x423 = x3 * x117 - x411 + x413;
-    let x424 = 2.0 * u5 + u6 + x100;
-    let x425 = id11 * (x107 - x424 * pr30 + u3 * (x415 - x5 * x423) + x104 * x117);
-    let x426 = x324 * pr100;
-    let x427 = x3 * x322;
-    let x428 = x5 * x134;
-    let x429 = x126 + x428;
-    let x430 = u5 * (2.0 * u7 + x101);
+            * (x41 * pr37 - x376 - x377 - l7 * x367 + l8 * x370 + x23 * x389
+                + u10 * (x93 + x94) + d5_flexible_rider * pr21 + pr5 * pr15) + x4 * x406
+        + x393 * pr1 + x394 * pr114 - x36 * pr64 + x392 * pr2 - pr7 * pr113
+        - x188 * pr66;
+    let x409 = x4 * x408 - x3 * x407;
+    let x410 = x4 * x106;
+    let x411 = u4 + x6 * x104 - x5 * x103;
+    let x412 = u5 * x3;
+    let x413 = x3 * x105 - x410 + x412;
+    let x414 = x411 * pr25;
+    let x415 = 2.0 * u5 + x100;
+    let x416 = x107 - u3 * (x5 * x413 - x414) - x415 * pr30;
+    let x417 = x411 * pr34;
+    let x418 = x108 - u3 * (x417 + x6 * x413) + x415 * pr20;
+    let x419 = ic11 * x416;
+    let x420 = ic31 * x418;
+    let x421 = u4 * x106 - x411 * pr17;
+    let x422 = x3 * x117 - x410 + x412;
+    let x423 = 2.0 * u5 + u6 + x100;
+    let x424 = id11 * (x107 - x423 * pr30 + u3 * (x414 - x5 * x422) + x104 * x117);
+    let x425 = x321 * pr100;
+    let x426 = x3 * x319;
+    let x427 = x5 * x134;
+    let x428 = x126 + x427;
+    let x429 = u5 * (2.0 * u7 + x101);
     let pr74 = u3 * x5;
-    let x431 = (x127 + x128 - x129) * pr74 + (x130 + x131) * pr30 - x430;
-    let x432 = pr84;
-    let x433 = x132 - x6 * x134 + x432;
+    let x430 = x429 - (x127 + x128 - x129) * pr74 - (x130 + x131) * pr30;
+    let x431 = pr84;
+    let x432 = x132 - x6 * x134 + x431;
     let pr77 = u4 * x8;
-    let x434 = u7 * x124 - u3 * (x426 - x427 + x9 * x429) + x433 * pr77 + x7 * x431;
-    let x435 = u5 * x134
-        + u3 * ((u4 + x126 + x428) * pr34 + x6 * (x127 + x128 - x129 + x413))
+    let x433 = u7 * x124 - x7 * x430 - u3 * (x425 - x426 + x9 * x428) + x432 * pr77;
+    let x434 = u5 * x134
+        + u3 * ((u4 + x126 + x427) * pr34 + x6 * (x127 + x128 - x129 + x412))
         - (u5 + x130 + x131) * pr20;
-    let x436 = ie31 * x435;
-    let x437 = ie11 * x434;
-    let x438 = x8 * pr1;
-    let x439 = x7 * x320 + x438;
-    let x440 = x3 * x439;
-    let x441 = x324 * pr101;
-    let x442 = x440 - x441;
+    let x435 = ie31 * x434;
+    let x436 = ie11 * x433;
+    let x437 = x8 * pr1;
+    let x438 = x7 * x317 + x437;
+    let x439 = x3 * x438;
+    let x440 = x321 * pr101;
+    let x441 = x439 - x440;
     let pr76 = u4 * x7;
-    let x443 = ie22 * (x135 + x8 * x431 + u3 * (x440 - x441 + x11 * x429) - x433 * pr76);
-    let x444 = ie33 * x435;
-    let x445 = ie31 * x434;
-    let x446 = x5 * x155;
-    let x447 = x126 + x446;
-    let x448 = (x127 - x129 + x153) * pr74 + (x130 + x154) * pr30 - x430;
-    let x449 = x132 + x432 - x6 * x155;
-    let x450 = if11
-        * (u7 * x152 - u3 * (x426 - x427 + x9 * x447) + x449 * pr77 + x7 * x448
+    let x442 = ie22 * (x135 + u3 * (x439 - x440 + x11 * x428) - x432 * pr76 - x8 * x430);
+    let x443 = ie33 * x434;
+    let x444 = ie31 * x433;
+    let x445 = x5 * x155;
+    let x446 = x126 + x445;
+    let x447 = x429 - (x127 - x129 + x153) * pr74 - (x130 + x154) * pr30;
+    let x448 = x132 + x431 - x6 * x155;
+    let x449 = if11
+        * (u7 * x152 - x7 * x447 - u3 * (x425 - x426 + x9 * x446) + x448 * pr77
             - x125 * x152);
-    let x451 = x135 + x8 * x448 + u3 * (x440 - x441 + x11 * x447) - x449 * pr76;
-    let x452 = if11
+    let x450 = x135 + u3 * (x439 - x440 + x11 * x446) - x448 * pr76 - x8 * x447;
+    let x451 = if11
         * (u5 * x155
-            + u3 * ((u4 + x126 + x446) * pr34 + x6 * (x127 - x129 + x153 + x413))
+            + u3 * ((u4 + x126 + x445) * pr34 + x6 * (x127 - x129 + x153 + x412))
             - (u5 + x130 + x154) * pr20 + x123 * x152);
     let pr80 = u5 * x23;
-    let x453 = pr80 - u4 * pr4 + u3 * x264;
+    let x452 = pr80 + u3 * x261 - u4 * pr4;
     let pr81 = u5 * x24;
-    let x454 = pr81 + u4 * pr3 + u3 * x261;
-    let x455 = x161 * pr102 - x236 * x453 - x185 * x454;
-    let x456 = x29 * x161 + x454 * pr3 - x453 * pr4;
-    let x457 = x30 * x161 + x453 * pr8 - x454 * pr7;
-    let x458 = x23 * x453 + x24 * x454;
-    let x459 = x24 * x453 - x23 * x454;
-    let x460 = x22 * x161 + x21 * x459;
-    let x461 = x21 * x161 - x22 * x459;
-    let x462 = u9 + x22 * x460 + x21 * x461;
-    let x463 = u4 * (x356 + x357 + x24 * x457 + x458 * pr7) + u9 * x453 - x462 * pr80
-        - u3 * (x4 * pr21 - x3 * x345 + u4 * x185 + x455 * pr3 + x185 * x456);
-    let x464 = u3 * (x4 * (u4 * x30 + x30 * x456) + x3 * pr49 - x29 * x455)
-        - u4 * (pr50 + x30 * x458) - u5 * (x21 * x460 - x22 * x461);
-    let x465 = ih31 * x161 - ih33 * x454;
-    let x466 = ih31 * x463;
-    let x467 = ih11 * x464;
-    let x468 = x453 * x465;
-    let pr127 = ih22 * x453;
-    let x469 = x454 * pr127;
-    let x470 = x466 - x467 + x468 + x469;
-    let x471 = ih11 * x161 - ih31 * x454;
-    let x472 = ih22
-        * (u4 * (u5 * pr8 - u9 * pr3 + x458 * pr8 - x23 * x457) + u9 * x454 - x462 * pr81
+    let x453 = pr81 + u3 * x258 + u4 * pr3;
+    let x454 = x161 * pr102 - x232 * x452 - x181 * x453;
+    let x455 = x29 * x161 + x453 * pr3 - x452 * pr4;
+    let x456 = x30 * x161 + x452 * pr8 - x453 * pr7;
+    let x457 = x23 * x452 + x24 * x453;
+    let x458 = x24 * x452 - x23 * x453;
+    let x459 = x22 * x161 + x21 * x458;
+    let x460 = x21 * x161 - x22 * x458;
+    let x461 = u9 + x22 * x459 + x21 * x460;
+    let x462 = u4 * (x354 + x355 + x24 * x456 + x457 * pr7) + u9 * x452 - x461 * pr80
+        - u3 * (x4 * pr21 - x3 * x343 + u4 * x181 + x454 * pr3 + x181 * x455);
+    let x463 = u3 * (x4 * (u4 * x30 + x30 * x455) + x3 * pr49 - x29 * x454)
+        - u4 * (pr50 + x30 * x457) - u5 * (x21 * x459 - x22 * x460);
+    let x464 = ih31 * x161 - ih33 * x453;
+    let x465 = ih31 * x462;
+    let x466 = ih11 * x463;
+    let x467 = x452 * x464;
+    let pr127 = ih22 * x452;
+    let x468 = x453 * pr127;
+    let x469 = x465 - x466 + x467 + x468;
+    let x470 = ih11 * x161 - ih31 * x453;
+    let x471 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x457 * pr8 - x23 * x456) + u9 * x453 - x461 * pr81
             - u3
-                * (x4 * pr37 - u4 * x236 - x3 * (u5 * pr4 + u9 * pr7) - x236 * x456
-                    + x455 * pr4)) - x161 * x465 - x454 * x471;
-    let x473 = ih33 * x463 - ih31 * x464 + x161 * pr127 - x453 * x471;
-    let x474 = u9 + u10;
-    let x475 = u3 * x268 + u5 * pr5 - u4 * x247 - x28 * x474;
-    let x476 = x27 * x474 + u3 * x266 + u4 * x190 + u5 * pr6;
-    let x477 = x35 * x168 + x190 * x476 - x247 * x475;
-    let x478 = x37 * x168 - x193 * x476 + x250 * x475;
-    let x479 = x33 * x168 - x476 * pr6 - x475 * pr5;
-    let x480 = x36 * x168 + x192 * x476 + x249 * x475;
-    let x481 = x168 * pr40 + x189 * x476 - x245 * x475;
-    let x482 = x168 * pr41 - x188 * x476 + x246 * x475;
-    let x483 = x28 * x476 + x27 * x475;
-    let x484 = x26 * x168 - x25 * x483;
-    let x485 = x25 * x168 + x26 * x483;
-    let x486 = u9 * (u11 + x25 * x485 + x26 * x484)
+                * (x4 * pr37 - u4 * x232 - x3 * (u5 * pr4 + u9 * pr7) - x232 * x455
+                    + x454 * pr4)) - x161 * x464 - x453 * x470;
+    let x472 = ih33 * x462 - ih31 * x463 + x161 * pr127 - x452 * x470;
+    let x473 = u9 + u10;
+    let x474 = u3 * x265 + u5 * pr5 - u4 * x243 - x28 * x473;
+    let x475 = x27 * x473 + u3 * x263 + u4 * x186 + u5 * pr6;
+    let x476 = x35 * x168 + x186 * x475 - x243 * x474;
+    let x477 = x37 * x168 - x189 * x475 + x246 * x474;
+    let x478 = x33 * x168 - x475 * pr6 - x474 * pr5;
+    let x479 = x36 * x168 + x188 * x475 + x245 * x474;
+    let x480 = x168 * pr40 + x185 * x475 - x241 * x474;
+    let x481 = x168 * pr41 - x184 * x475 + x242 * x474;
+    let x482 = x28 * x475 + x27 * x474;
+    let x483 = x26 * x168 - x25 * x482;
+    let x484 = x25 * x168 + x26 * x482;
+    let x485 = u9 * (u11 + x25 * x484 + x26 * x483)
         + u10 * (2.0 * u11 + x165 + x166 - x167);
-    let x487 = u3 * (u4 * x193 + x4 * x369 - x3 * x376 + x193 * x477 + x190 * x478)
-        + u5 * (x367 - x368 + x188 * x481 + x189 * x482) - u11 * x475
-        - u4 * (x400 + x401 - x402 + x480 * pr6 + x192 * x479) - x28 * x486;
-    let x488 = u4 * (x403 - x404 + x405 + x33 * x480 - x36 * x479)
-        + u9 * (x26 * x485 - x25 * x484) + u10 * x483
-        - u5 * (x370 + x371 + x481 * pr41 - x482 * pr40)
-        - u3 * (x4 * x372 + x3 * x377 + u4 * x37 + x37 * x477 - x35 * x478);
-    let x489 = ij33 * x168 + ij31 * x476;
-    let pr129 = ij22 * x475;
-    let x490 = ij11 * x487 + ij31 * x488 + x475 * x489 - x168 * pr129;
-    let x491 = x27 * x366;
-    let x492 = u11 * pr6;
-    let x493 = x27 * x372 - x33 * pr65;
-    let x494 = x21 * pr38 + x22 * x493;
-    let x495 = x22 * pr38 - x21 * x493;
-    let x496 = ij31 * x168 + ij11 * x476;
-    let x497 = ij22
-        * (u4 * (u5 * x249 - x5 * x494 - x6 * x495 - x480 * pr5 - x249 * x479)
-            + u11 * x476 - u5 * (x491 + x492 + x246 * x481 + x245 * x482)
+    let x486 = u3 * (u4 * x189 + x4 * x367 - x3 * x374 + x189 * x476 + x186 * x477)
+        + u5 * (x365 - x366 + x184 * x480 + x185 * x481) - u11 * x474
+        - u4 * (x399 + x400 - x401 + x479 * pr6 + x188 * x478) - x28 * x485;
+    let x487 = u4 * (x402 - x403 + x404 + x33 * x479 - x36 * x478)
+        + u9 * (x26 * x484 - x25 * x483) + u10 * x482
+        - u5 * (x368 + x369 + x480 * pr41 - x481 * pr40)
+        - u3 * (x4 * x370 + x3 * x375 + u4 * x37 + x37 * x476 - x35 * x477);
+    let x488 = ij33 * x168 + ij31 * x475;
+    let pr129 = ij22 * x474;
+    let x489 = ij11 * x486 + ij31 * x487 + x474 * x488 - x168 * pr129;
+    let x490 = x27 * x364;
+    let x491 = u11 * pr6;
+    let x492 = x27 * x370 - x33 * pr65;
+    let x493 = x21 * pr38 + x22 * x492;
+    let x494 = x22 * pr38 - x21 * x492;
+    let x495 = ij31 * x168 + ij11 * x475;
+    let x496 = ij22
+        * (u4 * (u5 * x245 - x5 * x493 - x6 * x494 - x479 * pr5 - x245 * x478)
+            + u11 * x475 - u5 * (x490 + x491 + x242 * x480 + x241 * x481)
             - u3
-                * (x4 * (x491 + x492) - x3 * (u5 * x247 + x6 * x494 - x5 * x495)
-                    + u4 * x250 + x247 * x478 + x250 * x477) - x27 * x486) + x168 * x496
-        - x476 * x489;
-    let x498 = ij31 * x487;
-    let x499 = ij33 * x488;
-    let x500 = x476 * pr129;
-    let x501 = x475 * x496;
-    let x502 = x498 + x499 + x500 - x501;
-    let x503 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x417
-        - ic33 * x419
-        - id11 * (x108 - u3 * (x418 + x6 * x423) + x424 * pr20 + x103 * x117) + x444
-        + x445 + x452;
-    let x504 = id22 * x422;
-    let x505 = x138 - x139 - x156 - x436 - x437 - x450;
-    let pr56 = if22 * x451;
-    let x506 = x140 - x141 + x443 + pr56;
-    let x507 = x27 * x490;
-    let x508 = x28 * x497;
-    let x509 = x4 * ir0 - x7 * x12 * ir0;
-    let x510 = x15 + x5 * x57;
-    let x511 = rr - x18 + x58;
-    let x512 = 2.0 * u7 + x102;
+                * (x4 * (x490 + x491) - x3 * (u5 * x243 + x6 * x493 - x5 * x494)
+                    + u4 * x246 + x243 * x477 + x246 * x476) - x27 * x485) + x168 * x495
+        - x475 * x488;
+    let x497 = ij31 * x486;
+    let x498 = ij33 * x487;
+    let x499 = x475 * pr129;
+    let x500 = x474 * x495;
+    let x501 = x497 + x498 + x499 - x500;
+    let x502 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x416
+        - ic33 * x418
+        - id11 * (x108 - u3 * (x417 + x6 * x422) + x423 * pr20 + x103 * x117) + x443
+        + x444 + x451;
+    let x503 = id22 * x421;
+    let x504 = x138 - x139 - x156 - x435 - x436 - x449;
+    let pr56 = if22 * x450;
+    let x505 = x140 - x141 + x442 + pr56;
+    let x506 = x27 * x489;
+    let x507 = x28 * x496;
+    let x508 = x4 * ir0 - x7 * x12 * ir0;
+    let x509 = x15 + x5 * x57;
+    let x510 = rr - x18 + x58;
+    let x511 = 2.0 * u7 + x102;
     let pr82 = u5.powi(2i32) * x6;
     let pr52 = u7 * x12;
-    let x513 = pr24 * pr82 + u4 * (x4 * (2.0 * x438 + x7 * x341) + x512 * pr24)
+    let x512 = pr24 * pr82 + u4 * (x4 * (2.0 * x437 + x7 * x339) + x511 * pr24)
         - u7 * (2.0 * (pr1 * pr14) - pr52);
-    let x514 = x4 * x439 + x324 * pr24;
-    let pr62 = x12.powi(2i32) * x442;
-    let x515 = x442 * ir0 + pr62 * ir0.powi(3i32);
-    let x516 = rf * (x7 * pr52 * ir0 + x8 * x515);
-    let x517 = x80 - x516;
-    let x518 = x8 * pr52 * ir0;
-    let x519 = x7 * x515;
+    let x513 = x4 * x438 + x321 * pr24;
+    let pr62 = x12.powi(2i32) * x441;
+    let x514 = x441 * ir0 + pr62 * ir0.powi(3i32);
+    let x515 = rf * (x7 * pr52 * ir0 + x8 * x514);
+    let x516 = x80 - x515;
+    let x517 = x8 * pr52 * ir0;
+    let x518 = x7 * x514;
+    let x519 = x57 * pr1;
     m[0usize] = x178;
     m[1usize] = 0.0;
-    m[2usize] = x206;
-    m[3usize] = x219;
-    m[4usize] = x233;
+    m[2usize] = x202;
+    m[3usize] = x215;
+    m[4usize] = x229;
     m[5usize] = 0.0;
-    m[6usize] = x235;
+    m[6usize] = x231;
     m[7usize] = 0.0;
-    m[8usize] = x240;
-    m[9usize] = x244;
-    m[10usize] = x251;
+    m[8usize] = x236;
+    m[9usize] = x240;
+    m[10usize] = x247;
     m[11usize] = 0.0;
     m[12usize] = x178;
-    m[13usize] = x252;
-    m[14usize] = x253;
-    m[15usize] = x254;
+    m[13usize] = x248;
+    m[14usize] = x249;
+    m[15usize] = x250;
     m[16usize] = 0.0;
-    m[17usize] = x255;
+    m[17usize] = x251;
     m[18usize] = 0.0;
-    m[19usize] = x256;
-    m[20usize] = x257;
-    m[21usize] = x258;
-    m[22usize] = x206;
-    m[23usize] = x252;
+    m[19usize] = x252;
+    m[20usize] = x253;
+    m[21usize] = x254;
+    m[22usize] = x202;
+    m[23usize] = x248;
     m[24usize] = x10 * x146 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x147 + x148 + if11 * pr44 - x260) - x179 * pr98 + id11 * x3
-                + x30 * x263) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x200.powi(2i32) + x259)
-        + mf * (x86 + x205.powi(2i32)) + mh * (x187.powi(2i32) + x184.powi(2i32))
-        + mj * (x199.powi(2i32) + x191.powi(2i32)) + ih22 * x264.powi(2i32) + x266 * x267
-        + ij22 * x268.powi(2i32) + x38 * x270 - x261 * x265;
-    m[25usize] = x272;
-    m[26usize] = x274;
+            * (x5 * (x147 + x148 + if11 * pr44 - x256) - x257 * pr98 + id11 * x3
+                + x30 * x260) + x4.powi(2i32) * (ic22 + id22 + x68)
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x196.powi(2i32) + x255)
+        + mf * (x86 + x201.powi(2i32)) + mh * (x183.powi(2i32) + x180.powi(2i32))
+        + mj * (x195.powi(2i32) + x187.powi(2i32)) + ih22 * x261.powi(2i32) + x263 * x264
+        + ij22 * x265.powi(2i32) + x38 * x267 - x258 * x262;
+    m[25usize] = x269;
+    m[26usize] = x271;
     m[27usize] = x119;
-    m[28usize] = x276;
+    m[28usize] = x273;
     m[29usize] = x158;
-    m[30usize] = x279;
-    m[31usize] = x280;
-    m[32usize] = x281;
-    m[33usize] = x219;
-    m[34usize] = x253;
-    m[35usize] = x272;
+    m[30usize] = x276;
+    m[31usize] = x277;
+    m[32usize] = x278;
+    m[33usize] = x215;
+    m[34usize] = x249;
+    m[35usize] = x269;
     let pr131 = x24.powi(2i32) * x30.powi(2i32);
     m[36usize] = id11 + mc * x64.powi(2i32) + x68
         + x5
-            * (ic11 * x5 + x115 + x7 * (x149 + x150)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x287))
+            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x284)
+                + x7 * (x149 + x150))
         + x6 * (x116 + ic33 * x6 + x151 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x208.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x210.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x213.powi(2i32))
-        + mj * (x215.powi(2i32) + x216.powi(2i32)) + x29 * (x163 - x282) + ih22 * pr131
-        + x190 * x284 + ij22 * x247.powi(2i32) + x35 * x286 - (x164 - x283) * pr3;
-    m[37usize] = x288;
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x204.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x206.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x209.powi(2i32))
+        + mj * (x211.powi(2i32) + x212.powi(2i32)) + x29 * (x163 - x279) + ih22 * pr131
+        + x186 * x281 + ij22 * x243.powi(2i32) + x35 * x283 - (x164 - x280) * pr3;
+    m[37usize] = x285;
     m[38usize] = 0.0;
-    m[39usize] = x289;
+    m[39usize] = x286;
     m[40usize] = x159;
-    m[41usize] = x292;
-    m[42usize] = x293;
-    m[43usize] = x294;
-    m[44usize] = x233;
-    m[45usize] = x254;
-    m[46usize] = x274;
-    m[47usize] = x288;
+    m[41usize] = x289;
+    m[42usize] = x290;
+    m[43usize] = x291;
+    m[44usize] = x229;
+    m[45usize] = x250;
+    m[46usize] = x271;
+    m[47usize] = x285;
     let pr133 = x27.powi(2i32) * x34.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x287
-        + x8.powi(2i32) * (ie11 + if11) + me * (x259 + x220.powi(2i32))
-        + mh * (x224.powi(2i32) + x225.powi(2i32))
-        + mj * (x231.powi(2i32) + x232.powi(2i32)) + ij22 * pr133 - x295 * pr6
-        + x33 * (x171 - x296);
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x284
+        + x8.powi(2i32) * (ie11 + if11) + me * (x255 + x216.powi(2i32))
+        + mh * (x220.powi(2i32) + x221.powi(2i32))
+        + mj * (x227.powi(2i32) + x228.powi(2i32)) + ij22 * pr133 - x292 * pr6
+        + x33 * (x171 - x293);
     m[49usize] = id22;
-    m[50usize] = x297;
+    m[50usize] = x294;
     m[51usize] = x160;
-    m[52usize] = x300;
-    m[53usize] = x301;
-    m[54usize] = x302;
+    m[52usize] = x297;
+    m[53usize] = x298;
+    m[54usize] = x299;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
     m[57usize] = x119;
@@ -3627,11 +3627,11 @@ pub fn state_terms(
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x235;
-    m[67usize] = x255;
-    m[68usize] = x276;
-    m[69usize] = x289;
-    m[70usize] = x297;
+    m[66usize] = x231;
+    m[67usize] = x251;
+    m[68usize] = x273;
+    m[69usize] = x286;
+    m[70usize] = x294;
     m[71usize] = 0.0;
     m[72usize] = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
@@ -3649,108 +3649,108 @@ pub fn state_terms(
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x240;
-    m[89usize] = x256;
-    m[90usize] = x279;
-    m[91usize] = x292;
-    m[92usize] = x300;
+    m[88usize] = x236;
+    m[89usize] = x252;
+    m[90usize] = x276;
+    m[91usize] = x289;
+    m[92usize] = x297;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
     m[96usize] = ih11 + x173 + x174
         + l6.powi(2i32) * mh * (x23.powi(2i32) + pr131 + x24.powi(2i32) * x29.powi(2i32))
-        + mj * (x92.powi(2i32) + x237.powi(2i32) + x238.powi(2i32));
-    m[97usize] = x303;
-    m[98usize] = x304;
-    m[99usize] = x244;
-    m[100usize] = x257;
-    m[101usize] = x280;
-    m[102usize] = x293;
-    m[103usize] = x301;
+        + mj * (x92.powi(2i32) + x233.powi(2i32) + x234.powi(2i32));
+    m[97usize] = x300;
+    m[98usize] = x301;
+    m[99usize] = x240;
+    m[100usize] = x253;
+    m[101usize] = x277;
+    m[102usize] = x290;
+    m[103usize] = x298;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x303;
+    m[107usize] = x300;
     m[108usize] = x173 + x174
-        + mj * (x97.powi(2i32) + x241.powi(2i32) + x242.powi(2i32));
-    m[109usize] = x305;
-    m[110usize] = x251;
-    m[111usize] = x258;
-    m[112usize] = x281;
-    m[113usize] = x294;
-    m[114usize] = x302;
+        + mj * (x97.powi(2i32) + x237.powi(2i32) + x238.powi(2i32));
+    m[109usize] = x302;
+    m[110usize] = x247;
+    m[111usize] = x254;
+    m[112usize] = x278;
+    m[113usize] = x291;
+    m[114usize] = x299;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x304;
-    m[119usize] = x305;
+    m[118usize] = x301;
+    m[119usize] = x302;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj * x248.powi(2i32)
-            * (x247.powi(2i32) + pr133 + x249.powi(2i32));
+        + l7.powi(2i32) * mj * x244.powi(2i32)
+            * (x243.powi(2i32) + pr133 + x245.powi(2i32));
     let pr73 = u3 * rr;
     let pr134 = pr10 * pr73;
-    let pr87 = rr * x311;
-    f[0usize] = -(mc * (x1 * x310 - x0 * x308) - md * (2.0 * (x0 * pr134) - pr13 * pr87)
-        + me * (x1 * x335 - x0 * x332) + mf * (x1 * x343 - x0 * x340)
-        - mh * (x1 * x365 + x0 * x354) - mj * (x1 * x410 + x0 * x398));
+    let pr87 = rr * x308;
+    f[0usize] = -(mc * (x1 * x307 - x0 * x305) - md * (2.0 * (x0 * pr134) - pr13 * pr87)
+        + me * (x1 * x332 - x0 * x329) + mf * (x1 * x341 - x0 * x338)
+        - mh * (x1 * x363 + x0 * x352) - mj * (x1 * x409 + x0 * x397));
     f[1usize] = fcl + md * (2.0 * (x1 * pr134) + pr12 * pr87)
-        - mh * (x0 * x365 - x1 * x354) - mj * (x0 * x410 - x1 * x398)
-        + mc * (x1 * x308 + x0 * x310) + me * (x1 * x332 + x0 * x335)
-        + mf * (x1 * x340 + x0 * x343);
+        - mh * (x0 * x363 - x1 * x352) - mj * (x0 * x409 - x1 * x397)
+        + mc * (x1 * x305 + x0 * x307) + me * (x1 * x329 + x0 * x332)
+        + mf * (x1 * x338 + x0 * x341);
     f[2usize] = -(x3
-        * (x30 * x470 + 2.0 * (u4 * pr23 * pr88)
-            - x6 * (x111 - x112 - x118 + x420 + x421 + x425) - x5 * x503)
-        + x4 * (x113 + x114 - ic22 * x422 - x504)
-        + mc * (x4 * x64 * x308 + x309 * pr57 - x60 * pr106)
-        + me * (x200 * x332 - x318 * pr105 - x334 * pr60)
-        + mf * (x205 * x340 - x339 * pr104 - x342 * pr58)
-        + mh * (x187 * x354 - x363 * pr59 - x364 * pr45)
-        + x10 * (x138 - x139 - x436 - x437) + x12 * (x140 - x141 + x443) + x12 * pr56
-        + x264 * x472 + x266 * x490 + x268 * x497 + x38 * x502
+        * (x30 * x469 + 2.0 * (u4 * pr23 * pr88)
+            - x6 * (x111 - x112 - x118 + x419 + x420 + x424) - x5 * x502)
+        + x4 * (x113 + x114 - ic22 * x421 - x503)
+        + mc * (x4 * x64 * x305 + x306 * pr57 - x60 * pr106)
+        + me * (x196 * x329 - x315 * pr105 - x331 * pr60)
+        + mf * (x201 * x338 - x336 * pr104 - x340 * pr58)
+        + mh * (x183 * x352 - x361 * pr59 - x362 * pr45)
+        + x10 * (x138 - x139 - x435 - x436) + x12 * (x140 - x141 + x442) + x12 * pr56
+        + x261 * x471 + x263 * x489 + x265 * x496 + x38 * x501
         - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x175 * pr13)
-        - mj * (x409 * pr26 + x199 * x398 - x408 * pr33) - x10 * (x156 + x450)
-        - x261 * x473);
+        - mj * (x408 * pr26 + x195 * x397 - x407 * pr33) - x10 * (x156 + x449)
+        - x258 * x472);
     f[3usize] = t4 + fcl * x175 * pr96
         + g
-            * (x4 * x218 + me * (x4 * x208 + x3 * pr9) + mf * (x3 * pr11 + x4 * x210)
-                + mj * (x4 * x215 - x3 * x216) - mh * (x3 * pr19 - x4 * x213))
-        + x6 * x503 - x309 * pr55 - x3 * (u4.powi(2i32) * pr54 - x311 * pr54) * pr43
-        - me * (x318 * pr9 - x208 * x334) - mf * (x339 * pr11 - x210 * x342)
-        - mh * (x213 * x363 + x364 * pr19) - mj * (x216 * x409 - x215 * x408)
-        - x29 * x470 - x190 * x490 - x35 * x502 + x472 * pr4 + x473 * pr3 + x247 * x497
-        - x5 * (x111 - x112 - x118 + x420 + x421 + x425 - x8 * x506 + x7 * x505);
+            * (x4 * x214 + me * (x4 * x204 + x3 * pr9) + mf * (x3 * pr11 + x4 * x206)
+                + mj * (x4 * x211 - x3 * x212) - mh * (x3 * pr19 - x4 * x209))
+        + x6 * x502 - x306 * pr55 - x3 * (u4.powi(2i32) * pr54 - x308 * pr54) * pr43
+        - me * (x315 * pr9 - x204 * x331) - mf * (x336 * pr11 - x206 * x340)
+        - mh * (x209 * x361 + x362 * pr19) - mj * (x212 * x408 - x211 * x407)
+        - x29 * x469 - x186 * x489 - x35 * x501 + x471 * pr4 + x472 * pr3 + x243 * x496
+        - x5 * (x111 - x112 - x118 + x419 + x420 + x424 - x8 * x505 + x7 * x504);
     f[4usize] = -(x113 + x114
         - fcl * (d5_lateral * (pr97 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
-        - x273 * x422 - mc * (x63 * x308 + x60 * x307) - me * (x220 * x332 + x202 * x318)
-        - mf * (x83 * x340 + x85 * x339) - mh * (x224 * x354 - x225 * x364)
-        - mj * (x231 * x398 + x232 * x409) + x23 * x472 - x24 * x473 + x490 * pr6
-        + x497 * pr5 - x33 * x502 + x8 * x505 + x7 * x506
-        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x225));
-    f[5usize] = t6 + x504;
+        - x270 * x421 - mc * (x63 * x305 + x60 * x304) - me * (x216 * x329 + x198 * x315)
+        - mf * (x83 * x338 + x85 * x336) - mh * (x220 * x352 - x221 * x362)
+        - mj * (x227 * x397 + x228 * x408) + x23 * x471 - x24 * x472 + x489 * pr6
+        + x496 * pr5 - x33 * x501 + x8 * x504 + x7 * x505
+        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x221));
+    f[5usize] = t6 + x503;
     let pr89 = d3 * x12;
-    f[6usize] = t7 - x142 + x143 - x157 + x444 + x445 + x452
-        - mf * (d3 * (x8 * (x5 * x340 + x6 * x339) - x7 * x342) - g * pr89)
-        - me * (x8 * (x332 * pr61 + x6 * x76 * x318) - x334 * pr36 - g * x12 * x76);
+    f[6usize] = t7 - x142 + x143 - x157 + x443 + x444 + x451
+        - mf * (d3 * (x8 * (x5 * x338 + x6 * x336) - x7 * x340) - g * pr89)
+        - me * (x8 * (x329 * pr61 + x6 * x76 * x315) - x331 * pr36 - g * x12 * x76);
     f[7usize] = -pr56;
-    f[8usize] = t9 - x466 + x467 - x468 - x469
-        - (x364 * pr8 - x23 * x363 - x354 * pr4) * pr18
-        + mj * (x238 * x409 - x237 * x398 - x92 * x408) - x507 + x508
+    f[8usize] = t9 - x465 + x466 - x467 - x468
+        - (x362 * pr8 - x23 * x361 - x352 * pr4) * pr18
+        + mj * (x234 * x408 - x233 * x397 - x92 * x407) - x506 + x507
         - d5_flexible_rider.powi(2i32) * x23
             * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
-        - g * (x264 * pr18 + mj * (x89 * x264 + x41 * x261));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x507
-        + x508
+        - g * (x261 * pr18 + mj * (x89 * x261 + x41 * x258));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x506
+        + x507
         + mj
-            * (x241 * x398 + x242 * x409 - x97 * x408
-                + g * (x38 * pr16 - l8 * (x4 * x34 + x3 * x66) - x264 * pr39));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x498
-        - x499 - x500 + x501
-        - mj * ((x249 * x409 + x408 * pr5 - x247 * x398) * pr0 + g * x268 * pr0);
+            * (x237 * x397 + x238 * x408 - x97 * x407
+                + g * (x38 * pr16 - l8 * (x4 * x34 + x3 * x66) - x261 * pr39));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x497
+        - x498 - x499 + x500
+        - mj * ((x245 * x408 + x407 * pr5 - x243 * x397) * pr0 + g * x265 * pr0);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr110 = x11 * x12;
-    b[3usize] = x16 + x204
+    b[3usize] = x16 + x200
         - rf
             * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -3795,64 +3795,64 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x16 - x11 * pr53 * ir0 + x204);
+    b[35usize] = -(x16 - x11 * pr53 * ir0 + x200);
     b[36usize] = 0.0;
     b[37usize] = x18 + rf * x3 * ir0 - x58;
     b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x19 + rf * x509));
+    b[39usize] = -(x5 * (x19 + rf * x508));
     b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x510;
-    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x511);
-    b[48usize] = x4 * x510;
+    b[46usize] = x509;
+    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x510);
+    b[48usize] = x4 * x509;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[51usize] = rf * pr27 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
-    let pr112 = x12.powi(2i32) * x442.powi(2i32);
-    let pr111 = x12 * x513;
+    let pr112 = x12.powi(2i32) * x441.powi(2i32);
+    let pr111 = x12 * x512;
     bias[0usize] = d3
-        * (pr14 * pr82 + u4 * (x4 * (2.0 * x321 - x8 * x341) + x512 * pr14)
+        * (pr14 * pr82 + u4 * (x4 * (2.0 * x318 - x8 * x339) + x511 * pr14)
             + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x329 + (2.0 * x14 + 2.0 * x15) * pr31)
+        + u4 * (x326 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x442.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
+            * (x441.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
                 - 5.0 * (pr112 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x442.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x442.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
-                + x12.powi(3i32) * x513 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
+                - 3.0 * (x12.powi(4i32) * x441.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x441.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
+                + x12.powi(3i32) * x512 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
     bias[1usize] = u3 * (x53 - x54);
     bias[2usize] = -(u3 * (x51 + x52));
-    let pr28 = x12 * x442;
+    let pr28 = x12 * x441;
     bias[3usize] = -(pr35 * pr86
         + rf
             * (u7
-                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x518 - x519)
-                    - x509 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr28 * ir0.powi(3i32) - x514 * ir0)
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x517 - x518)
+                    - x508 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3i32) - x513 * ir0)
                 - u3
-                    * (x11 * x442 * ir0 + x11 * pr62 * ir0.powi(3i32)
-                        - x12 * x514 * ir0)) + u5 * (x182 + x6 * (x74 - x80))
-        - x517 * pr2 - u3 * (x53 - x54 - x329 - x330 - x331));
+                    * (x11 * x441 * ir0 + x11 * pr62 * ir0.powi(3i32)
+                        - x12 * x513 * ir0)) + u5 * (x6 * (x74 - x80) + x519)
+        - x516 * pr2 - u3 * (x53 - x54 - x326 - x327 - x328));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0))
-                + x6 * pr28 * ir0.powi(3i32) - x12 * x326 * ir0 - x9 * x442 * ir0
+                + x6 * pr28 * ir0.powi(3i32) - x12 * x323 * ir0 - x9 * x441 * ir0
                 - x9 * pr62 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr2 * ir0 - x5 * x515)
+                * (u3 * (x12 * pr2 * ir0 - x5 * x514)
                     - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
-            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x314)
+            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x311)
         + x4
-            * (u4 * (x79 + rf * (x518 - x519)) + u4.powi(2i32) * x511 + x517 * pr1
-                - u5 * (x55 - x57 * pr2)) + x514 * pr51
-        - x3 * (u4 * (x182 + x6 * (x74 - x80 + x516)) + u4 * (x78 + x182 - u4 * x59)));
+            * (u4 * (x79 + rf * (x517 - x518)) + u4.powi(2i32) * x510 + x516 * pr1
+                - u5 * (x55 - x57 * pr2)) + x513 * pr51
+        - x3 * (u4 * (x519 + x6 * (x74 - x80 + x515)) + u4 * (x78 + x519 - u4 * x59)));
 }
 /// The named outputs of `INFO.outputs` at a state. 1230 operations.
 #[inline(never)]
@@ -4011,88 +4011,88 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x72 = ij11 * x22.powi(2i32);
     let x73 = ij22 * x23.powi(2i32);
     let x74 = mc + md + me + mf + mh + mj;
-    let x75 = x56 - ic11 * x5;
     let pr1 = x18 * x25;
-    let x76 = x26 - l5 * x24 + l6 * pr1;
+    let x75 = x26 - l5 * x24 + l6 * pr1;
     let pr17 = x18 * x24;
-    let x77 = x2 * x19 + x3 * pr17;
-    let x78 = l6 * x77;
-    let x79 = x3 * (rr - x27 - x34) - x78;
+    let x76 = x2 * x19 + x3 * pr17;
+    let x77 = l6 * x76;
+    let x78 = x3 * (rr - x27 - x34) - x77;
     let pr22 = x17 * x28;
-    let x80 = x16 * x22 - x23 * pr22;
+    let x79 = x16 * x22 - x23 * pr22;
     let pr21 = x16 * x28;
-    let x81 = x17 * x22 + x23 * pr21;
-    let x82 = x4 * x80 + x5 * x81;
-    let x83 = x26 - l8 * x30 + d5_flexible_rider * pr1 - l7 * x82;
-    let x84 = x4 * x81 - x5 * x80;
-    let x85 = d5_flexible_rider * x77;
-    let x86 = rr - x27;
+    let x80 = x17 * x22 + x23 * pr21;
+    let x81 = x4 * x79 + x5 * x80;
+    let x82 = x26 - l8 * x30 + d5_flexible_rider * pr1 - l7 * x81;
+    let x83 = x4 * x80 - x5 * x79;
+    let x84 = d5_flexible_rider * x76;
+    let x85 = rr - x27;
     let pr2 = x23 * x29;
-    let x87 = l8 * (x2 * x28 + x3 * x31) + x85 - x3 * x86 - l7 * (x2 * pr2 - x3 * x84)
-        + bfr01 * (x78 - x85 + x35 * x77);
-    let x88 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
+    let x86 = l8 * (x2 * x28 + x3 * x31) + x84 - x3 * x85 - l7 * (x2 * pr2 - x3 * x83)
+        + bfr01 * (x77 - x84 + x35 * x76);
+    let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
     let pr52 = x6 * x44;
-    let x89 = d1 + pr52;
-    let x90 = x5 * x43 + x4 * x89;
-    let x91 = x13 + x3 * (rr + x14 - x15);
-    let x92 = x5 * x89;
-    let x93 = rr - x45 + x92;
-    let pr40 = x2 * x93;
-    let x94 = x44 * pr5 - pr40;
-    let x95 = rr - x15 + x47;
+    let x88 = d1 + pr52;
+    let x89 = x5 * x43 + x4 * x88;
+    let x90 = x13 + x3 * (rr + x14 - x15);
+    let x91 = x5 * x88;
+    let x92 = rr - x45 + x91;
+    let pr40 = x2 * x92;
+    let x93 = x44 * pr5 - pr40;
+    let x94 = rr - x15 + x47;
     let pr32 = d3 * pr5;
-    let pr41 = x2 * x95;
-    let x96 = pr32 - pr41;
-    let x97 = rr - x27 - x34 - l6 * pr17;
+    let pr41 = x2 * x94;
+    let x95 = pr32 - pr41;
+    let x96 = rr - x27 - x34 - l6 * pr17;
     let pr27 = x3 * x19;
     let pr54 = l6 * pr27;
-    let pr42 = x2 * x97;
-    let x98 = pr54 + pr42;
-    let x99 = rr - x27 - l8 * x31 - d5_flexible_rider * pr17 - l7 * x84;
-    let x100 = d5_flexible_rider * x19 + l8 * x28 - l7 * pr2;
-    let x101 = x2 * x99 + x3 * x100;
+    let pr42 = x2 * x96;
+    let x97 = pr54 + pr42;
+    let x98 = rr - x27 - l8 * x31 - d5_flexible_rider * pr17 - l7 * x83;
+    let x99 = d5_flexible_rider * x19 + l8 * x28 - l7 * pr2;
+    let x100 = x2 * x98 + x3 * x99;
     let pr33 = mc * x40;
     let pr19 = rr * md;
-    let x102 = pr33 + pr19;
-    let x103 = x45 - x92;
-    let x104 = d4_flexible_rider + l6 * x18;
-    let x105 = l5 * x17 + x16 * x104;
-    let x106 = l5 * x16 - x17 * x104;
-    let x107 = x4 * x105 - x5 * x106;
-    let x108 = x5 * x105 + x4 * x106;
-    let x109 = d4_flexible_rider + d5_flexible_rider * x18 + x53;
-    let x110 = x16 * x109 + l7 * x81;
-    let x111 = x17 * x109 - l7 * x80;
-    let x112 = x4 * x110 + x5 * x111;
-    let x113 = x4 * x111 - x5 * x110;
-    let x114 = x44 * pr51 - x44 * pr12;
+    let x101 = pr33 + pr19;
+    let x102 = x45 - x91;
+    let x103 = d4_flexible_rider + l6 * x18;
+    let x104 = l5 * x17 + x16 * x103;
+    let x105 = l5 * x16 - x17 * x103;
+    let x106 = x4 * x104 - x5 * x105;
+    let x107 = x5 * x104 + x4 * x105;
+    let x108 = d4_flexible_rider + d5_flexible_rider * x18 + x53;
+    let x109 = x16 * x108 + l7 * x80;
+    let x110 = x17 * x108 - l7 * x79;
+    let x111 = x4 * x109 + x5 * x110;
+    let x112 = x4 * x110 - x5 * x109;
+    let x113 = x44 * pr51 - x44 * pr12;
     let pr39 = x2 * x18;
     let pr10 = x19 * x24;
-    let x115 = pr39 - x3 * pr10;
+    let x114 = pr39 - x3 * pr10;
     let pr7 = x19 * x25;
-    let x116 = x33 * pr1 - x51 * pr7;
-    let x117 = x33 * pr17 - x51 * pr10;
-    let x118 = x2 * x52 + x3 * x117;
-    let x119 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
-    let x120 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
-    let x121 = x2 * x54 + x3 * x120;
-    let x122 = x17 * x23 - x22 * pr21;
-    let x123 = x16 * x23 + x22 * pr22;
-    let x124 = x4 * x123 + x5 * x122;
-    let x125 = bfr01 - 1.0;
-    let x126 = x5 * x123 - x4 * x122;
+    let x115 = x33 * pr1 - x51 * pr7;
+    let x116 = x33 * pr17 - x51 * pr10;
+    let x117 = x2 * x52 + x3 * x116;
+    let x118 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
+    let x119 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
+    let x120 = x2 * x54 + x3 * x119;
+    let x121 = x17 * x23 - x22 * pr21;
+    let x122 = x16 * x23 + x22 * pr22;
+    let x123 = x4 * x122 + x5 * x121;
+    let x124 = bfr01 - 1.0;
+    let x125 = x5 * x122 - x4 * x121;
     let pr0 = x22 * x29;
-    let x127 = x3 * x126 - x2 * pr0;
-    let x128 = x90.powi(2i32);
-    let x129 = x2 * (x55 - ic33 * x4);
+    let x126 = x3 * x125 - x2 * pr0;
+    let x127 = x89.powi(2i32);
+    let x128 = x2 * (x55 - ic33 * x4);
+    let x129 = x56 - ic11 * x5;
     let x130 = pr27 - x2 * pr17;
     let x131 = ih31 * x130;
     let x132 = x65 - x131;
     let x133 = x3 * x18 + x2 * pr10;
     let x134 = ih31 * pr25 - ih33 * x130;
-    let x135 = x3 * pr2 + x2 * x84;
+    let x135 = x3 * pr2 + x2 * x83;
     let x136 = ij31 * x32 + ij11 * x135;
-    let x137 = x3 * pr0 + x2 * x126;
+    let x137 = x3 * pr0 + x2 * x125;
     let x138 = ij31 * x135;
     let x139 = x68 + x138;
     let x140 = ie22 * x11 + if22 * x11;
@@ -4102,40 +4102,40 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x143 = x137 * pr29;
     let x144 = ih31 * pr1;
     let x145 = ih33 * pr1;
-    let x146 = ij31 * x30 + ij11 * x82;
-    let x147 = ij31 * x82;
+    let x146 = ij31 * x30 + ij11 * x81;
+    let x147 = ij31 * x81;
     let x148 = x69 + x147;
     let x149 = ie22 + if22;
     let x150 = x22 * x146;
-    let x151 = x124 * pr29;
+    let x151 = x123 * pr29;
     let x152 = ij31 * x28 - ij11 * pr2;
     let x153 = ij31 * pr2;
     let x154 = pr0 * pr29;
     let x155 = x22 * x152;
-    let x156 = x2 * x86;
+    let x156 = x2 * x85;
     let x157 = x2 * (x14 - x15);
     let pr31 = u6 * id22;
     let pr23 = u8 * if22;
-    let pr18 = x44 * x90;
-    let pr20 = x2 * x83;
-    let pr13 = x3 * x83;
+    let pr18 = x44 * x89;
+    let pr20 = x2 * x82;
+    let pr13 = x3 * x82;
     let pr57 = ih22 * x133;
-    let pr58 = ij22 * x124;
-    let pr44 = x3 * x76;
+    let pr58 = ij22 * x123;
+    let pr44 = x3 * x75;
     let pr47 = x4 * x44;
     let pr8 = d3 * mf;
     let pr9 = l6 * mh;
-    let pr6 = l7 * x125;
+    let pr6 = l7 * x124;
     let pr16 = mj * pr6;
     let pr3 = x0 * x3;
     let pr4 = x1 * x3;
     let pr34 = me * x7;
     let pr60 = x22.powi(2i32) * x29.powi(2i32);
-    let pr35 = me * x94;
-    let pr36 = mf * x96;
-    let pr55 = mh * x98;
-    let pr56 = mj * x101;
-    let pr43 = x2 * x102;
+    let pr35 = me * x93;
+    let pr36 = mf * x95;
+    let pr55 = mh * x97;
+    let pr56 = mj * x100;
+    let pr43 = x2 * x101;
     let pr59 = x19.powi(2i32) * x25.powi(2i32);
     let pr48 = x5 * x7.powi(2i32);
     let pr14 = x4 * x7;
@@ -4153,82 +4153,82 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x60 + x61 + if11 * pr11 - x129) - x75 * pr24
+                                * (x4 * (x60 + x61 + if11 * pr11 - x128) - x129 * pr24
                                     + id11 * x2 + x25 * x132)
                             + x3.powi(2i32) * (ic22 + id22 + x42)
                             + mc * (x41 + x3.powi(2i32) * x40.powi(2i32))
-                            + me * (x88.powi(2i32) + x128) + mf * (x50 + x91.powi(2i32))
-                            + mh * (x79.powi(2i32) + x76.powi(2i32))
-                            + mj * (x87.powi(2i32) + x83.powi(2i32))
+                            + me * (x87.powi(2i32) + x127) + mf * (x50 + x90.powi(2i32))
+                            + mh * (x78.powi(2i32) + x75.powi(2i32))
+                            + mj * (x86.powi(2i32) + x82.powi(2i32))
                             + ih22 * x133.powi(2i32) + x135 * x136
                             + ij22 * x137.powi(2i32) + x32 * x139 - x130 * x134))
                 + u4
                     * (x2 * x36 * pr33
                         + x4
-                            * (x6 * x59 + x2 * x75 + if11 * (pr24 + x6 * x9) - x7 * x140)
-                        + x5 * (x60 + x61 - x129) + me * (x90 * pr40 - pr5 * pr18)
-                        + mf * (x49 * pr41 - x49 * pr32) + x24 * x132 + x82 * x136
-                        + x30 * x139 - mh * (x76 * pr42 + x76 * pr54)
-                        - mj * (x99 * pr20 + x100 * pr13) - pr7 * pr57 - x134 * pr1
-                        - x137 * pr58)
+                            * (x2 * x129 + if11 * (pr24 + x6 * x9) + x6 * x59
+                                - x7 * x140) + x5 * (x60 + x61 - x128)
+                        + me * (x89 * pr40 - pr5 * pr18) + mf * (x49 * pr41 - x49 * pr32)
+                        + x24 * x132 + x81 * x136 + x30 * x139
+                        - mh * (x75 * pr42 + x75 * pr54) - mj * (x98 * pr20 + x99 * pr13)
+                        - pr7 * pr57 - x134 * pr1 - x137 * pr58)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
                         + mc * (x3 * x36.powi(2i32) - x3 * x39 * x40)
-                        + me * (x3 * x90.powi(2i32) - x88 * x103)
-                        + mf * (x3 * x49.powi(2i32) - x48 * x91)
-                        + mj * (x113 * pr13 + x87 * x112) + x18 * pr57 - x19 * x134
+                        + me * (x3 * x89.powi(2i32) - x87 * x102)
+                        + mf * (x3 * x49.powi(2i32) - x48 * x90)
+                        + mj * (x112 * pr13 + x86 * x111) + x18 * pr57 - x19 * x134
                         + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
-                        - mh * (x79 * x107 + x108 * pr44))
+                        - mh * (x78 * x106 + x107 * pr44))
                 + u7
                     * (x60 + x141 * pr11
-                        + me * (x7 * (x88 * pr47 - pr18 * pr26) + pr12 * pr18)
-                        + (x7 * (x4 * x91 - x49 * pr26) + x49 * pr12) * pr8)
+                        + me * (x7 * (x87 * pr47 - pr18 * pr26) + pr12 * pr18)
+                        + (x7 * (x4 * x90 - x49 * pr26) + x49 * pr12) * pr8)
                 + u9
-                    * (x65 - x131 + (x76 * pr39 - pr10 * pr44 - x79 * pr7) * pr9
-                        + mj * (x52 * pr20 + x117 * pr13 - x87 * x116) + x142 - x143)
-                + u10 * (x142 - x143 + mj * (x87 * x119 + x54 * pr20 + x120 * pr13))
-                + u11 * (x68 + x138 - (x126 * pr13 - x87 * x124 - pr0 * pr20) * pr16)
+                    * (x65 - x131 + (x75 * pr39 - pr10 * pr44 - x78 * pr7) * pr9
+                        + mj * (x52 * pr20 + x116 * pr13 - x86 * x115) + x142 - x143)
+                + u10 * (x142 - x143 + mj * (x86 * x118 + x54 * pr20 + x119 * pr13))
+                + u11 * (x68 + x138 - (x125 * pr13 - x86 * x123 - pr0 * pr20) * pr16)
                 - u1
-                    * (pr3 * pr19 - mh * (x1 * x76 - x0 * x79)
-                        - mj * (x1 * x83 + x0 * x87) + mc * (x1 * x36 + x40 * pr3)
-                        + me * (x0 * x88 + x1 * x90) + mf * (x1 * x49 + x0 * x91))
+                    * (pr3 * pr19 - mh * (x1 * x75 - x0 * x78)
+                        - mj * (x1 * x82 + x0 * x86) + mc * (x1 * x36 + x40 * pr3)
+                        + me * (x0 * x87 + x1 * x89) + mf * (x0 * x90 + x1 * x49))
                 - u2
                     * (pr4 * pr19 - mc * (x0 * x36 - x40 * pr4)
-                        - me * (x0 * x90 - x1 * x88) - mf * (x0 * x49 - x1 * x91)
-                        + mh * (x1 * x79 + x0 * x76) + mj * (x0 * x83 - x1 * x87)))
+                        - me * (x0 * x89 - x1 * x87) - mf * (x0 * x49 - x1 * x90)
+                        + mh * (x1 * x78 + x0 * x75) + mj * (x0 * x82 - x1 * x86)))
         + u5
             * (pr31 + x6 * pr23
                 + u1
                     * (mc * (x0 * x39 - x36 * pr4) + mf * (x0 * x48 - x49 * pr4)
-                        + me * (x0 * x103 - x90 * pr4) + mh * (x0 * x107 - x108 * pr4)
-                        + mj * (x0 * x112 + x113 * pr4))
+                        + me * (x0 * x102 - x89 * pr4) + mh * (x0 * x106 - x107 * pr4)
+                        + mj * (x0 * x111 + x112 * pr4))
                 + u2
                     * (mc * (x1 * x39 + x36 * pr3) + mf * (x1 * x48 + x49 * pr3)
-                        + me * (x1 * x103 + x90 * pr3) + mh * (x1 * x107 + x108 * pr3)
-                        + mj * (x1 * x112 - x113 * pr3))
+                        + me * (x1 * x102 + x89 * pr3) + mh * (x1 * x106 + x107 * pr3)
+                        + mj * (x1 * x111 - x112 * pr3))
                 + u4
                     * (x7 * (x62 + x63 - x49 * pr8 - (ie22 - if11 + if22) * pr28)
-                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x100 * x113
+                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x99 * x112
                         - ih22 * x19 * pr1 - pr0 * pr58
-                        - x19 * (x67 - x145 - x108 * pr9))
+                        - x19 * (x67 - x145 - x107 * pr9))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x41 + x39.powi(2i32))
                             + mf * (x48.powi(2i32) + x50) + ih22 * x18.powi(2i32)
                             + ih33 * x19.powi(2i32) + x6.powi(2i32) * x149
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x128 + x103.powi(2i32))
-                            + mh * (x107.powi(2i32) + x108.powi(2i32))
-                            + mj * (x112.powi(2i32) + x113.powi(2i32)) + ij22 * pr60
+                            + me * (x127 + x102.powi(2i32))
+                            + mh * (x106.powi(2i32) + x107.powi(2i32))
+                            + mj * (x111.powi(2i32) + x112.powi(2i32)) + ij22 * pr60
                             - x152 * pr2 + x28 * (x70 - x153)))
                 + u7
-                    * (ie31 * x7 - (x103 * pr47 + x5 * pr18) * pr34
+                    * (ie31 * x7 - (x102 * pr47 + x5 * pr18) * pr34
                         - x7 * (x4 * x48 + x5 * x49) * pr8)
                 - u9
-                    * (ih31 * x19 - mj * (x113 * x117 - x112 * x116) + x154 + x155
-                        - (x107 * pr7 + x108 * pr10) * pr9)
-                - u10 * (x154 + x155 - mj * (x112 * x119 + x113 * x120))
-                - u11 * (x70 - x153 + (x113 * x126 - x112 * x124) * pr16))
+                    * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x154 + x155
+                        - (x106 * pr7 + x107 * pr10) * pr9)
+                - u10 * (x154 + x155 - mj * (x111 * x118 + x112 * x119))
+                - u11 * (x70 - x153 + (x112 * x125 - x111 * x123) * pr16))
         + u4
             * (u1 * (x1 * pr35 + x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr43)
                 + u2 * (x0 * pr43 + x0 * pr55 + x0 * pr56 - x0 * pr35 - x0 * pr36)
@@ -4236,53 +4236,54 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                     * (u4
                         * (id11 + mc * x40.powi(2i32) + x42
                             + x4
-                                * (ic11 * x4 + x55 + x6 * (x62 + x63)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149))
+                                * (ic11 * x4 + x55
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149)
+                                    + x6 * (x62 + x63))
                             + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x44.powi(2i32) + x93.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x95.powi(2i32))
-                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x97.powi(2i32))
-                            + mj * (x99.powi(2i32) + x100.powi(2i32))
-                            + x24 * (x66 - x144) + ih22 * pr59 + x82 * x146
-                            + ij22 * x124.powi(2i32) + x30 * x148 - (x67 - x145) * pr1))
+                            + me * (x7.powi(2i32) * x44.powi(2i32) + x92.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
+                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
+                            + mj * (x98.powi(2i32) + x99.powi(2i32)) + x24 * (x66 - x144)
+                            + ih22 * pr59 + x81 * x146 + ij22 * x123.powi(2i32)
+                            + x30 * x148 - (x67 - x145) * pr1))
                 + u7
-                    * (x64 + x5 * x141 + me * (x93 * pr52 + x44.powi(2i32) * pr48)
-                        + (d3 * pr48 + x6 * x95) * pr8)
+                    * (x64 + x5 * x141 + me * (x92 * pr52 + x44.powi(2i32) * pr48)
+                        + (d3 * pr48 + x6 * x94) * pr8)
                 + u9
-                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x97) * pr9 + x150
-                        - mj * (x52 * x99 + x100 * x117) + x151)
-                + u10 * (x150 + x151 - mj * (x54 * x99 + x100 * x120))
-                + u11 * (x69 + x147 - (x99 * pr0 - x100 * x126) * pr16) - pr14 * pr23)
+                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x96) * pr9 + x150
+                        - mj * (x52 * x98 + x99 * x116) + x151)
+                + u10 * (x150 + x151 - mj * (x54 * x98 + x99 * x119))
+                + u11 * (x69 + x147 - (x98 * pr0 - x99 * x125) * pr16) - pr14 * pr23)
         + u1
             * (0.5 * (u1 * x74)
-                + mj * (u10 * (x1 * x121 + x0 * x119) - (x1 * x127 - x0 * x124) * pr53)
-                + u9 * ((x1 * x115 + x0 * pr7) * pr9 + mj * (x1 * x118 - x0 * x116))
-                - u7 * (me * (x44 * pr37 - x1 * x114) + (pr37 + x1 * x10) * pr8))
+                + mj * (u10 * (x1 * x120 + x0 * x118) - (x1 * x126 - x0 * x123) * pr53)
+                + u9 * ((x1 * x114 + x0 * pr7) * pr9 + mj * (x1 * x117 - x0 * x115))
+                - u7 * (me * (x44 * pr37 - x1 * x113) + (pr37 + x1 * x10) * pr8))
         + u2
             * (0.5 * (u2 * x74)
-                + mj * (u10 * (x1 * x119 - x0 * x121) + (x1 * x124 + x0 * x127) * pr53)
-                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 + x0 * x114))
-                + u9 * ((x1 * pr7 - x0 * x115) * pr9 - mj * (x1 * x116 + x0 * x118)))
+                + mj * (u10 * (x1 * x118 - x0 * x120) + (x1 * x123 + x0 * x126) * pr53)
+                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 + x0 * x113))
+                + u9 * ((x1 * pr7 - x0 * x114) * pr9 - mj * (x1 * x115 + x0 * x117)))
         + u9
             * (0.5
                 * (u9
                     * (ih11 + x72 + x73
                         + l6.powi(2i32) * mh
                             * (x18.powi(2i32) + pr59 + x19.powi(2i32) * x24.powi(2i32))
-                        + mj * (x52.powi(2i32) + x116.powi(2i32) + x117.powi(2i32))))
-                + u10 * (x72 + x73 + mj * (x52 * x54 - x116 * x119 + x117 * x120))
-                + u11 * (x71 - (x116 * x124 + x117 * x126 - x52 * pr0) * pr16))
+                        + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
+                + u10 * (x72 + x73 + mj * (x52 * x54 - x115 * x118 + x116 * x119))
+                + u11 * (x71 - (x115 * x123 + x116 * x125 - x52 * pr0) * pr16))
         + u10
             * (0.5
                 * (u10
                     * (x72 + x73
-                        + mj * (x54.powi(2i32) + x119.powi(2i32) + x120.powi(2i32))))
-                + u11 * (x71 + (x119 * x124 + x54 * pr0 - x120 * x126) * pr16))
+                        + mj * (x54.powi(2i32) + x118.powi(2i32) + x119.powi(2i32))))
+                + u11 * (x71 + (x118 * x123 + x54 * pr0 - x119 * x125) * pr16))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
-                    + l7.powi(2i32) * mj * x125.powi(2i32)
-                        * (x124.powi(2i32) + pr60 + x126.powi(2i32))));
+                    + l7.powi(2i32) * mj * x124.powi(2i32)
+                        * (x123.powi(2i32) + pr60 + x125.powi(2i32))));
     out[1usize] = g * x2 * pr19
         + stiffness_factor
             * (0.5 * (d5_flexible_rider.powi(2i32) * k9 * x19.powi(2i32))
@@ -4860,1111 +4861,1109 @@ pub fn dynamics_jacobian(
     let x311 = pr338;
     let pr9 = x33 * x41;
     let x312 = d5_flexible_rider * pr9;
-    let pr125 = u4 * x44;
-    let x313 = d4_flexible_rider * pr125;
-    let x314 = d4_flexible_rider * pr58;
-    let x315 = x0 * x143;
-    let x316 = l3 * x14;
-    let x317 = x90 + x316;
-    let x318 = x2 * pr36;
-    let x319 = x56 * pr113;
-    let x320 = x71 * pr42;
-    let x321 = x59 * pr113;
-    let x322 = x31 * pr146;
-    let x323 = x32 * pr146;
-    let x324 = x106 * pr24;
-    let x325 = x107 * pr24;
-    let x326 = x177 - x34 * x74;
-    let x327 = x64 + x324;
-    let x328 = x68 + x325;
-    let x329 = x1 * x143;
-    let x330 = u3 * x14;
-    let x331 = ie11 * x10;
-    let x332 = ie31 * pr26;
-    let x333 = x331 - x332;
-    let x334 = ie31 * x10;
-    let x335 = ie33 * pr26;
-    let x336 = x334 - x335;
-    let x337 = ih11 * pr58;
-    let x338 = ij33 * x62;
-    let x339 = ic33 * x187;
-    let x340 = x199 + x339;
-    let x341 = x189 * x340;
-    let x342 = ic11 * x188;
-    let x343 = x203 + x342;
-    let x344 = x187 * x201;
-    let x345 = x188 * x343;
-    let x346 = x188 * x204;
-    let x347 = x187 * x340;
-    let pr21 = u4 * x3;
-    let x348 = pr21 * pr29;
-    let x349 = pr6 * pr21;
-    let x350 = x187 * x244;
-    let x351 = pr125;
-    let x352 = x41 * pr10 - x351;
-    let x353 = x44 * x352;
-    let x354 = x56 * pr10 - u4 * x59;
-    let x355 = x62 * x354;
-    let x356 = x14 * x222;
-    let x357 = x10 * x223;
-    let x358 = ie31 * x223.powi(2i32);
-    let x359 = x224 * pr176;
-    let pr175 = ie11 * x223;
-    let x360 = x224 * pr175;
-    let x361 = x223 * pr272;
-    let x362 = ie11 * x223.powi(2i32);
-    let x363 = x222 * x244;
-    let x364 = x10 * x268;
-    let x365 = x356 + x364;
-    let x366 = x357 - x364;
-    let x367 = x222 * pr133;
-    let x368 = x233 - x272;
-    let x369 = u3 * x111;
-    let x370 = u4 * x106;
-    let x371 = u5 * x55;
-    let x372 = x369 + x370 + x371;
-    let pr2 = x34 * x44;
-    let x373 = d5_flexible_rider * pr2;
-    let x374 = ij33 * x111;
-    let pr82 = x1 * x2;
-    let pr324 = fcl * x310;
-    let x375 = pr82 * pr324;
-    let pr71 = x0 * x2;
-    let x376 = fcl * x307 * pr71;
-    let pr265 = ic11 * x5;
-    let x377 = pr265;
-    let x378 = x211 - x377;
-    let pr266 = ic33 * x4;
-    let x379 = pr266;
-    let x380 = x209 - x379;
-    let x381 = ie11 * pr54;
-    let x382 = ie31 * x4;
-    let x383 = ie31 * pr54;
-    let x384 = ih11 * x44;
-    let x385 = ih31 * x44;
-    let x386 = ij33 * x59;
-    let pr5 = x34 * x41;
-    let x387 = d5_flexible_rider * pr5;
-    let x388 = ij33 * x106;
-    let x389 = ij33 * x55;
-    let x390 = ij31 * x38;
-    let x391 = x111 * pr24;
-    let x392 = d5_flexible_rider * pr42;
-    let pr167 = u4 * x93;
-    let x393 = 2.0 * pr167 + 2.0 * (x96 * pr10);
-    let x394 = u5 * x128;
-    let x395 = x137 * pr11;
-    let x396 = 2.0 * x125 - 2.0 * x136;
-    let x397 = x137 * pr12;
-    let pr19 = x6 * x129;
-    let pr102 = u7 * pr19;
-    let x398 = x4 * pr102;
-    let pr13 = x7 * x129;
-    let x399 = u7 * pr13;
-    let x400 = u9 * x157;
-    let x401 = u10 * l8;
-    let x402 = x192 * pr34;
-    let x403 = x192 * pr26;
-    let x404 = x3 * x204;
-    let x405 = u7 * x15;
-    let x406 = x7 * x11;
-    let pr140 = x6 * x15;
-    let x407 = pr140;
-    let x408 = x6 * x11;
-    let pr313 = x7 * x15;
-    let x409 = pr313;
-    let x410 = x408 - x409;
-    let x411 = u5 * x410;
-    let x412 = x15 * x248;
-    let x413 = x223 * x261;
-    let x414 = u7 * x11;
-    let x415 = x244 * pr28;
-    let x416 = x224 * x257;
-    let x417 = x11 * x248;
-    let x418 = x222 * x261;
-    let x419 = x15 * x244;
-    let x420 = x223 * x257;
-    let x421 = x59 * x63;
-    let x422 = x189 * x213;
-    let pr131 = ic22 * x189;
-    let x423 = x5 * pr131;
-    let x424 = x194 + x195 - 2.0 * pr10;
-    let x425 = ic22 * x424;
-    let x426 = x5 * x201;
-    let x427 = x188 * x210;
-    let x428 = x187 * x213;
-    let x429 = x4 * x204;
-    let pr132 = id22 * x214;
-    let x430 = x5 * pr132;
-    let x431 = x223 * x267;
-    let x432 = x248 * pr6;
-    let x433 = u7 * pr29;
-    let pr314 = x7 * pr11;
-    let x434 = pr314;
-    let x435 = x5 * x244;
-    let x436 = x224 * x264;
-    let x437 = x248 * pr29;
-    let x438 = x222 * x267;
-    let x439 = x223 * x264;
-    let x440 = x56.powi(2i32);
-    let x441 = x56 * pr32;
-    let x442 = ic22 * x188;
-    let x443 = id22 * x188;
-    let x444 = x7 * x10;
-    let x445 = x6 * x14;
-    let x446 = x444 + x445;
-    let x447 = x6.powi(2i32);
-    let x448 = x6 * pr133;
-    let x449 = pr36;
-    let x450 = x52 * x62;
-    let x451 = ie33 * x223;
-    let x452 = ie33 * x222;
-    let x453 = if11 * x268;
-    let x454 = pr273;
-    let x455 = u4 * pr2;
-    let x456 = u4 * pr4;
-    let pr269 = id22 * x192;
-    let x457 = x2 * pr269;
-    let pr270 = id22 * x424;
-    let x458 = pr270;
-    let x459 = mc * x93;
-    let x460 = u5 * x41;
-    let x461 = x41.powi(2i32) + x44.powi(2i32);
-    let x462 = l6 * pr4;
-    let x463 = x45 - x75 + x462;
-    let x464 = x3 * pr9;
-    let x465 = x50 + x464;
-    let x466 = rr - x46 - x78;
-    let x467 = x3 * x466;
-    let x468 = l6 * x465;
-    let x469 = x467 - x468;
+    let x313 = l6 * pr4;
+    let x314 = x45 - x75 + x313;
+    let x315 = x3 * pr9;
+    let x316 = x50 + x315;
+    let x317 = rr - x46 - x78;
+    let x318 = x3 * x317;
+    let x319 = l6 * x316;
+    let x320 = x318 - x319;
     let pr33 = x38 * x52;
-    let x470 = x31 * x37 - x32 * pr33;
-    let x471 = x32 * x37 + x31 * pr33;
-    let x472 = x4 * x470 + x5 * x471;
-    let x473 = l7 * x472;
-    let x474 = x45 - x64 + x311 - x473;
-    let x475 = x4 * x471;
-    let x476 = x5 * x470;
-    let x477 = x475 - x476;
-    let x478 = x2 * pr3;
-    let x479 = x3 * x477;
-    let x480 = x478 - x479;
-    let x481 = d5_flexible_rider * x465;
-    let x482 = x468 - x481 + x83 * x465;
-    let x483 = rr - x46;
-    let x484 = x3 * x483;
-    let x485 = l7 * x480;
-    let x486 = bfr01 * x482;
-    let x487 = x65 + x481 - x484 - x485 + x486;
-    let x488 = rr + x26;
-    let x489 = rr + x26 - x130;
-    let x490 = x3 * x489;
-    let x491 = x24 + x119 + x490;
-    let x492 = d1 + pr19;
-    let x493 = x4 * x492;
-    let x494 = x131 + x493;
-    let x495 = x1 * x494;
-    let x496 = rr + x26 - x27;
-    let x497 = x3 * x496;
-    let x498 = x24 + x497;
+    let x321 = x31 * x37 - x32 * pr33;
+    let x322 = x32 * x37 + x31 * pr33;
+    let x323 = x4 * x321 + x5 * x322;
+    let x324 = l7 * x323;
+    let x325 = x45 - x64 + x311 - x324;
+    let x326 = x4 * x322;
+    let x327 = x5 * x321;
+    let x328 = x326 - x327;
+    let x329 = x2 * pr3;
+    let x330 = x3 * x328;
+    let x331 = x329 - x330;
+    let x332 = d5_flexible_rider * x316;
+    let x333 = x319 - x332 + x83 * x316;
+    let x334 = rr - x46;
+    let x335 = x3 * x334;
+    let x336 = l7 * x331;
+    let x337 = bfr01 * x333;
+    let x338 = x65 + x332 - x335 - x336 + x337;
+    let x339 = rr + x26;
+    let x340 = rr + x26 - x130;
+    let x341 = x3 * x340;
+    let x342 = x24 + x119 + x341;
+    let pr19 = x6 * x129;
+    let x343 = d1 + pr19;
+    let x344 = x4 * x343;
+    let x345 = x131 + x344;
+    let x346 = x1 * x345;
+    let x347 = rr + x26 - x27;
+    let x348 = x3 * x347;
+    let x349 = x24 + x348;
+    let x350 = x1 * x143;
     let pr62 = rr * md;
-    let x499 = pr14 * pr62 - mh * (x1 * x463 - x0 * x469) - mj * (x1 * x474 + x0 * x487)
-        + mc * (x102 + x98 * pr14) + me * (x0 * x491 + x495) + mf * (x329 + x0 * x498);
-    let x500 = x5 * x492;
-    let x501 = rr - x130 + x500;
+    let x351 = pr14 * pr62 - mh * (x1 * x314 - x0 * x320) - mj * (x1 * x325 + x0 * x338)
+        + mc * (x102 + x98 * pr14) + me * (x0 * x342 + x346) + mf * (x0 * x349 + x350);
+    let x352 = x5 * x343;
+    let x353 = rr - x130 + x352;
+    let pr13 = x7 * x129;
     let pr191 = x3 * pr13;
-    let x502 = pr191;
-    let pr295 = x2 * x501;
-    let x503 = pr295;
-    let x504 = x502 - x503;
-    let x505 = rr - x27 + x139;
-    let pr296 = x2 * x505;
-    let x506 = pr296;
-    let x507 = x138 - x506;
-    let x508 = l6 * pr9;
-    let x509 = rr - x46 - x78 - x508;
-    let x510 = x2 * x509;
-    let x511 = x152 + x510;
-    let x512 = l7 * x477;
-    let x513 = rr - x46 - x68 - x312 - x512;
-    let x514 = x51 + x67 - x179;
-    let x515 = x2 * x513;
-    let pr301 = x3 * x514;
-    let x516 = pr301;
-    let x517 = x515 + x516;
+    let x354 = pr191;
+    let pr294 = x2 * x353;
+    let x355 = pr294;
+    let x356 = x354 - x355;
+    let x357 = rr - x27 + x139;
+    let pr295 = x2 * x357;
+    let x358 = pr295;
+    let x359 = x138 - x358;
+    let x360 = l6 * pr9;
+    let x361 = rr - x46 - x78 - x360;
+    let x362 = x2 * x361;
+    let x363 = x152 + x362;
+    let x364 = l7 * x328;
+    let x365 = rr - x46 - x68 - x312 - x364;
+    let x366 = x51 + x67 - x179;
+    let x367 = x2 * x365;
+    let pr301 = x3 * x366;
+    let x368 = pr301;
+    let x369 = x367 + x368;
     let pr70 = mc * x98;
-    let x518 = pr70 + pr62;
+    let x370 = pr70 + pr62;
     let pr172 = me * x1;
-    let pr174 = mf * x507;
-    let pr148 = mh * x511;
+    let pr174 = mf * x359;
+    let pr148 = mh * x363;
     let pr135 = x1 * mj;
-    let x519 = x504 * pr172 + x1 * pr174 - x1 * pr148 - x517 * pr135 - x518 * pr82;
-    let x520 = x130 - x500;
-    let x521 = d4_flexible_rider + pr114;
-    let x522 = x31 * x521;
-    let x523 = x81 + x522;
-    let x524 = x32 * x521;
-    let x525 = x79 - x524;
-    let x526 = x4 * x523;
-    let x527 = x5 * x525;
-    let x528 = x526 - x527;
-    let x529 = x5 * x523;
-    let x530 = x4 * x525;
-    let x531 = x529 + x530;
-    let x532 = d4_flexible_rider + x84 + x170;
-    let x533 = x31 * x532;
-    let x534 = l7 * x471;
-    let x535 = x533 + x534;
-    let x536 = x32 * x532;
-    let x537 = l7 * x470;
-    let x538 = x536 - x537;
-    let x539 = x4 * x535;
-    let x540 = x5 * x538;
-    let x541 = x539 + x540;
-    let x542 = x4 * x538;
-    let x543 = x5 * x535;
-    let x544 = x542 - x543;
-    let x545 = me * (x0 * x520 - x494 * pr15);
-    let x546 = x114 + x144 + x545 + mh * (x0 * x528 - x531 * pr15)
-        + mj * (x0 * x541 + x544 * pr15);
+    let pr82 = x1 * x2;
+    let x371 = x356 * pr172 + x1 * pr174 - x1 * pr148 - x369 * pr135 - x370 * pr82;
+    let x372 = x130 - x352;
+    let x373 = d4_flexible_rider + pr114;
+    let x374 = x31 * x373;
+    let x375 = x81 + x374;
+    let x376 = x32 * x373;
+    let x377 = x79 - x376;
+    let x378 = x4 * x375;
+    let x379 = x5 * x377;
+    let x380 = x378 - x379;
+    let x381 = x5 * x375;
+    let x382 = x4 * x377;
+    let x383 = x381 + x382;
+    let x384 = d4_flexible_rider + x84 + x170;
+    let x385 = x31 * x384;
+    let x386 = l7 * x322;
+    let x387 = x385 + x386;
+    let x388 = x32 * x384;
+    let x389 = l7 * x321;
+    let x390 = x388 - x389;
+    let x391 = x4 * x387;
+    let x392 = x5 * x390;
+    let x393 = x391 + x392;
+    let x394 = x4 * x390;
+    let x395 = x5 * x387;
+    let x396 = x394 - x395;
+    let x397 = me * (x0 * x372 - x345 * pr15);
+    let x398 = x114 + x144 + x397 + mh * (x0 * x380 - x383 * pr15)
+        + mj * (x0 * x393 + x396 * pr15);
     let pr187 = x2 * pr19;
-    let x547 = pr13 * pr34 - pr187;
+    let x399 = pr13 * pr34 - pr187;
     let pr22 = d3 * mf;
-    let x548 = (x0 * pr6 + x1 * x14) * pr22;
-    let x549 = me * (x132 - x1 * x547) + x548;
-    let x550 = x3 * pr5;
-    let x551 = x49 - x550;
-    let x552 = x71 * pr4;
-    let x553 = x157 * pr2;
-    let x554 = x552 - x553;
-    let x555 = x71 * pr9;
-    let x556 = x157 * pr5;
-    let x557 = x555 - x556;
-    let x558 = x2 * x168 + x3 * x557;
+    let x400 = (x0 * pr6 + x1 * x14) * pr22;
+    let x401 = me * (x132 - x1 * x399) + x400;
+    let pr5 = x34 * x41;
+    let x402 = x3 * pr5;
+    let x403 = x49 - x402;
+    let x404 = x71 * pr4;
+    let pr2 = x34 * x44;
+    let x405 = x157 * pr2;
+    let x406 = x404 - x405;
+    let x407 = x71 * pr9;
+    let x408 = x157 * pr5;
+    let x409 = x407 - x408;
+    let x410 = x2 * x168 + x3 * x409;
     let pr17 = l6 * mh;
-    let x559 = (x1 * x551 + x0 * pr2) * pr17;
-    let x560 = x559 + mj * (x1 * x558 - x0 * x554);
-    let x561 = pr2 * pr44;
-    let x562 = x159 - x160 + x561;
-    let x563 = pr5 * pr44;
-    let x564 = x173 - x174 - x563;
-    let x565 = x2 * x175 + x3 * x564;
-    let x566 = x1 * x565 + x0 * x562;
+    let x411 = (x1 * x403 + x0 * pr2) * pr17;
+    let x412 = x411 + mj * (x1 * x410 - x0 * x406);
+    let x413 = pr2 * pr44;
+    let x414 = x159 - x160 + x413;
+    let x415 = pr5 * pr44;
+    let x416 = x173 - x174 - x415;
+    let x417 = x2 * x175 + x3 * x416;
+    let x418 = x1 * x417 + x0 * x414;
     let pr23 = x37 * x52;
-    let x567 = x32 * x38 - x31 * pr23;
-    let x568 = x31 * x38 + x32 * pr23;
-    let x569 = x4 * x568 + x5 * x567;
-    let x570 = bfr01 - 1.0;
-    let x571 = x5 * x568;
-    let x572 = x4 * x567;
-    let x573 = x571 - x572;
-    let x574 = x3 * x573;
+    let x419 = x32 * x38 - x31 * pr23;
+    let x420 = x31 * x38 + x32 * pr23;
+    let x421 = x4 * x420 + x5 * x419;
+    let x422 = bfr01 - 1.0;
+    let x423 = x5 * x420;
+    let x424 = x4 * x419;
+    let x425 = x423 - x424;
+    let x426 = x3 * x425;
     let pr0 = x37 * x55;
-    let x575 = x574 - x2 * pr0;
-    let x576 = x1 * x575 - x0 * x569;
-    let x577 = x0 * x494;
-    let x578 = pr15 * pr62 - mc * (x103 - x98 * pr15) - me * (x577 - x1 * x491)
-        - mf * (x315 - x1 * x498) + mh * (x1 * x469 + x0 * x463)
-        + mj * (x0 * x474 - x1 * x487);
+    let x427 = x426 - x2 * pr0;
+    let x428 = x1 * x427 - x0 * x421;
+    let x429 = x0 * x345;
+    let x430 = x0 * x143;
+    let x431 = pr15 * pr62 - mc * (x103 - x98 * pr15) - me * (x429 - x1 * x342)
+        - mf * (x430 - x1 * x349) + mh * (x1 * x320 + x0 * x314)
+        + mj * (x0 * x325 - x1 * x338);
+    let pr71 = x0 * x2;
     let pr134 = x0 * mj;
     let pr171 = me * x0;
-    let x579 = x518 * pr71 + x0 * pr148 + x517 * pr134 - x504 * pr171 - x0 * pr174;
-    let x580 = me * (x1 * x520 + x494 * pr14);
-    let x581 = x115 + x145 + x580 + mh * (x1 * x528 + x531 * pr14)
-        + mj * (x1 * x541 - x544 * pr14);
-    let x582 = (x0 * x14 - x1 * pr6) * pr22;
-    let x583 = x582 - me * (x133 + x0 * x547);
-    let x584 = (x1 * pr2 - x0 * x551) * pr17;
-    let x585 = x584 - mj * (x1 * x554 + x0 * x558);
-    let x586 = x1 * x562 - x0 * x565;
-    let x587 = x1 * x569 + x0 * x575;
-    let x588 = x2 * x380;
-    let x589 = x2 * x378;
-    let x590 = x3 * x34 - x2 * pr9;
-    let x591 = ih11 * pr35 - ih31 * x590;
-    let x592 = x3 * x33 + x2 * pr5;
+    let x432 = x370 * pr71 + x0 * pr148 + x369 * pr134 - x356 * pr171 - x0 * pr174;
+    let x433 = me * (x1 * x372 + x345 * pr14);
+    let x434 = x115 + x145 + x433 + mh * (x1 * x380 + x383 * pr14)
+        + mj * (x1 * x393 - x396 * pr14);
+    let x435 = (x0 * x14 - x1 * pr6) * pr22;
+    let x436 = x435 - me * (x133 + x0 * x399);
+    let x437 = (x1 * pr2 - x0 * x403) * pr17;
+    let x438 = x437 - mj * (x1 * x406 + x0 * x410);
+    let x439 = x1 * x414 - x0 * x417;
+    let x440 = x1 * x421 + x0 * x427;
+    let pr266 = ic33 * x4;
+    let x441 = pr266;
+    let x442 = x209 - x441;
+    let x443 = x2 * x442;
+    let pr265 = ic11 * x5;
+    let x444 = pr265;
+    let x445 = x211 - x444;
+    let x446 = x2 * x445;
+    let x447 = x3 * x34 - x2 * pr9;
+    let x448 = ih11 * pr35 - ih31 * x447;
+    let x449 = x3 * x33 + x2 * pr5;
     let pr212 = ih31 * pr35;
-    let x593 = pr212 - ih33 * x590;
-    let x594 = x3 * pr3 + x2 * x477;
-    let x595 = ij31 * x63 + ij11 * x594;
-    let x596 = x3 * pr0 + x2 * x573;
-    let x597 = ij33 * x63 + ij31 * x594;
-    let x598 = x44 * x591;
-    let x599 = ie33 + if11;
-    let x600 = ih31 * pr4;
-    let x601 = x290 - x600;
-    let x602 = ih33 * pr4;
-    let x603 = x291 - x602;
-    let x604 = ij11 * x472;
-    let x605 = x305 + x604;
-    let x606 = ij33 * x56 + ij31 * x472;
-    let x607 = ie22 - if11 + if22;
-    let x608 = ij11 * pr3;
-    let x609 = x306 - x608;
-    let x610 = ij33 * x52 - ij31 * pr3;
-    let x611 = x5 * x143;
-    let x612 = x569.powi(2i32);
-    let x613 = x3 * x96;
+    let x450 = pr212 - ih33 * x447;
+    let x451 = x3 * pr3 + x2 * x328;
+    let x452 = ij31 * x63 + ij11 * x451;
+    let x453 = x3 * pr0 + x2 * x425;
+    let x454 = ij33 * x63 + ij31 * x451;
+    let x455 = x44 * x448;
+    let x456 = x6 * x11;
+    let x457 = ie33 + if11;
+    let x458 = ih31 * pr4;
+    let x459 = x290 - x458;
+    let x460 = ih33 * pr4;
+    let x461 = x291 - x460;
+    let x462 = ij11 * x323;
+    let x463 = x305 + x462;
+    let x464 = ij33 * x56 + ij31 * x323;
+    let x465 = ie22 - if11 + if22;
+    let x466 = ij11 * pr3;
+    let x467 = x306 - x466;
+    let x468 = ij33 * x52 - ij31 * pr3;
+    let x469 = x5 * x143;
+    let x470 = x421.powi(2i32);
+    let x471 = x3 * x96;
     let pr248 = u5 * x96;
-    let x614 = u3 * (x18 - x613) - 2.0 * pr248;
-    let x615 = u4.powi(2i32) * x98;
-    let x616 = x614 * pr7;
-    let x617 = u5.powi(2i32) * x96;
-    let x618 = x615 + x616 - x617;
+    let x472 = u3 * (x18 - x471) - 2.0 * pr248;
+    let x473 = u4.powi(2i32) * x98;
+    let x474 = x472 * pr7;
+    let x475 = u5.powi(2i32) * x96;
+    let x476 = x473 + x474 - x475;
     let pr98 = u4 * rr;
-    let x619 = pr98 + u4 * x98;
-    let x620 = u5.powi(2i32) * x93;
+    let x477 = pr98 + u4 * x98;
+    let x478 = u5.powi(2i32) * x93;
     let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x621 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x619) + x620;
-    let x622 = u5 * pr167;
-    let x623 = x614 * pr10;
-    let x624 = 2.0 * x622 - x623;
-    let x625 = x3 * x618 - x2 * x624;
-    let x626 = u4.powi(2i32);
-    let x627 = u3.powi(2i32) + x626;
-    let x628 = rr - x27 - x123 + x124 + x139;
-    let x629 = u4 * x628;
+    let x479 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x477) + x478;
+    let pr167 = u4 * x93;
+    let x480 = u5 * pr167;
+    let x481 = x472 * pr10;
+    let x482 = 2.0 * x480 - x481;
+    let x483 = x3 * x476 - x2 * x482;
+    let x484 = u4.powi(2i32);
+    let x485 = u3.powi(2i32) + x484;
+    let x486 = rr - x27 - x123 + x124 + x139;
+    let x487 = u4 * x486;
     let pr126 = u7 * x129;
-    let x630 = pr126;
-    let x631 = u5 * (x123 - x124);
-    let x632 = x128 * pr12;
-    let x633 = x492 * pr11;
-    let x634 = pr170 + x630;
-    let x635 = x634 * pr6;
-    let x636 = u5 * x140;
-    let x637 = x126 - x631 + u3 * (x24 + x119 - x120 + x497) - x632 + x633 + x635 - x636;
-    let x638 = x394 - 2.0 * x399;
-    let x639 = pr102;
-    let x640 = u4 * (x629 + 2.0 * x639);
-    let x641 = u7.powi(2i32) * pr19;
-    let x642 = u5.powi(2i32) * x492 + x641;
-    let x643 = x5 * x642;
-    let x644 = x637 * pr7;
-    let x645 = x638 * pr12;
-    let x646 = x640 + x643 + x644 - x645;
+    let x488 = pr126;
+    let x489 = u5 * (x123 - x124);
+    let x490 = u5 * x128;
+    let x491 = x128 * pr12;
+    let x492 = x343 * pr11;
+    let x493 = pr170 + x488;
+    let x494 = x493 * pr6;
+    let x495 = u5 * x140;
+    let x496 = x126 - x489 + u3 * (x24 + x119 - x120 + x348) - x491 + x492 + x494 - x495;
+    let x497 = u7 * pr13;
+    let x498 = x490 - 2.0 * x497;
+    let pr102 = u7 * pr19;
+    let x499 = pr102;
+    let x500 = u4 * (x487 + 2.0 * x499);
+    let x501 = u7.powi(2i32) * pr19;
+    let x502 = u5.powi(2i32) * x343 + x501;
+    let x503 = x5 * x502;
+    let x504 = x496 * pr7;
+    let x505 = x498 * pr12;
+    let x506 = x500 + x503 + x504 - x505;
     let pr252 = u7 * x5;
-    let x647 = pr252;
-    let x648 = u4 + x647;
+    let x507 = pr252;
+    let x508 = u4 + x507;
     let pr311 = x6 * pr12;
-    let x649 = pr311 - x7 * x648;
-    let x650 = x3 * x649;
-    let x651 = u7 + x186;
-    let x652 = x651 * pr91;
-    let x653 = x650 + x652;
-    let x654 = l3 * x653;
-    let x655 = x22 + x116 + x117 + x142;
-    let x656 = u4 * pr13;
-    let x657 = x128 * pr11;
-    let x658 = x492 * pr12;
-    let x659 = x657 + x658;
-    let x660 = x2 * x496;
-    let x661 = x496 * pr18;
-    let x662 = x23 * pr46;
-    let x663 = d3 * x653;
-    let x664 = x14 * pr126;
-    let x665 = x4 * x642;
-    let x666 = x638 * pr11;
-    let x667 = u3
-        * (x654 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x655 + x628 * pr18 - pr13 * pr21
-            + x3 * x659 + x661 + x662 + x663 + x664) + x665 + x666;
-    let x668 = u5 * x118;
-    let x669 = u5 * x143;
-    let x670 = x634 * pr109;
-    let x671 = x637 * pr10;
-    let x672 = u7.powi(2i32) * pr13;
-    let x673 = u4 * (x127 + x656 - x657 - x658 - x668 - x669 + x670);
-    let x674 = x671 + x672 + x673;
-    let x675 = x3 * x646 + x2 * x674;
-    let pr159 = u3 * x498;
-    let x676 = x85 - 2.0 * x86 - x395 + x636 - pr159;
-    let x677 = x125 - 2.0 * x136;
-    let x678 = u4 * (2.0 * x135 + u4 * x505);
+    let x509 = pr311 - x7 * x508;
+    let x510 = x3 * x509;
+    let x511 = u7 + x186;
+    let x512 = x511 * pr91;
+    let x513 = x510 + x512;
+    let x514 = l3 * x513;
+    let x515 = x22 + x116 + x117 + x142;
+    let x516 = u4 * pr13;
+    let x517 = x128 * pr11;
+    let x518 = x343 * pr12;
+    let x519 = x517 + x518;
+    let x520 = x2 * x347;
+    let x521 = x347 * pr18;
+    let x522 = x23 * pr46;
+    let x523 = d3 * x513;
+    let x524 = x14 * pr126;
+    let x525 = x4 * x502;
+    let x526 = x498 * pr11;
+    let pr21 = u4 * x3;
+    let x527 = u3
+        * (x514 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x515 + x486 * pr18 - pr13 * pr21
+            + x3 * x519 + x521 + x522 + x523 + x524) + x525 + x526;
+    let x528 = u5 * x118;
+    let x529 = u5 * x143;
+    let x530 = x493 * pr109;
+    let x531 = x496 * pr10;
+    let x532 = u7.powi(2i32) * pr13;
+    let x533 = u4 * (x127 + x516 - x517 - x518 - x528 - x529 + x530);
+    let x534 = x531 + x532 + x533;
+    let x535 = x3 * x506 + x2 * x534;
+    let x536 = x137 * pr11;
+    let pr159 = u3 * x349;
+    let x537 = x85 - 2.0 * x86 + x495 - pr159 - x536;
+    let x538 = x125 - 2.0 * x136;
+    let x539 = u4 * (2.0 * x135 + u4 * x357);
     let pr253 = u7.powi(2i32) * x6;
-    let x679 = d3 * pr253 + u5.powi(2i32) * x137;
-    let x680 = x5 * x679;
-    let x681 = x676 * pr7;
-    let x682 = x677 * pr12;
-    let x683 = x678 + x680 - x681 - x682;
-    let x684 = x505 * pr18;
-    let x685 = x134 + x397;
-    let x686 = u7 * x14;
-    let x687 = d3 * (x650 + x652 + x686);
-    let x688 = x4 * x679;
-    let x689 = x677 * pr11;
-    let x690 = u3 * (pr16 * pr21 - x661 - x662 - u3 * x143 - x684 - x3 * x685 - x687);
-    let x691 = x688 + x689 - x690;
-    let x692 = u4 + 2.0 * x647;
-    let x693 = u4 * (x134 + x397 + x669 - x692 * pr16);
-    let x694 = x676 * pr10;
-    let x695 = x141 - x693 - x694;
-    let x696 = x3 * x683 + x2 * x695;
-    let x697 = u5 * pr4;
+    let x540 = d3 * pr253 + u5.powi(2i32) * x137;
+    let x541 = x5 * x540;
+    let x542 = x537 * pr7;
+    let x543 = x538 * pr12;
+    let x544 = x539 + x541 - x542 - x543;
+    let x545 = x357 * pr18;
+    let x546 = x137 * pr12;
+    let x547 = x134 + x546;
+    let x548 = u7 * x14;
+    let x549 = d3 * (x510 + x512 + x548);
+    let x550 = x4 * x540;
+    let x551 = x538 * pr11;
+    let x552 = u3 * (pr16 * pr21 - x521 - x522 - u3 * x143 - x545 - x3 * x547 - x549);
+    let x553 = x550 + x551 - x552;
+    let x554 = u4 + 2.0 * x507;
+    let x555 = u4 * (x134 + x529 + x546 - x554 * pr16);
+    let x556 = x537 * pr10;
+    let x557 = x141 - x555 - x556;
+    let x558 = x3 * x544 + x2 * x557;
+    let x559 = u5 * x41;
+    let x560 = u5 * pr4;
     let pr94 = u9 * pr5;
-    let x698 = pr94;
-    let x699 = x697 - x698;
-    let x700 = x3 * x699;
-    let x701 = u4 * x590;
-    let x702 = x149 + x700 - x701;
-    let x703 = l6 * x702;
-    let x704 = u4 * x509;
-    let x705 = x150 * pr11;
-    let x706 = x151 * pr12;
-    let x707 = x705 - x706;
-    let x708 = 2.0 * x148 - u5 * x151;
-    let x709 = 2.0 * x147 + u5 * x150;
-    let x710 = x2 * x483;
-    let x711 = x483 * pr18;
-    let x712 = pr46 * pr337;
-    let pr202 = l6 * x551;
-    let x713 = u3
-        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x703 - u3 * x463 + x509 * pr18
-            + x3 * x707 + x711 - u9 * pr202 - x712);
-    let x714 = x708 * pr12;
-    let x715 = x709 * pr11;
+    let x561 = pr94;
+    let x562 = x560 - x561;
+    let x563 = x3 * x562;
+    let x564 = u4 * x447;
+    let x565 = x149 + x563 - x564;
+    let x566 = l6 * x565;
+    let x567 = u4 * x361;
+    let x568 = x150 * pr11;
+    let x569 = x151 * pr12;
+    let x570 = x568 - x569;
+    let x571 = 2.0 * x148 - u5 * x151;
+    let x572 = 2.0 * x147 + u5 * x150;
+    let x573 = x2 * x334;
+    let x574 = x334 * pr18;
+    let x575 = pr46 * pr337;
+    let pr202 = l6 * x403;
+    let x576 = u3
+        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x566 - u3 * x314 + x361 * pr18
+            + x3 * x570 + x574 - u9 * pr202 - x575);
+    let x577 = x571 * pr12;
+    let x578 = x572 * pr11;
     let pr330 = u9.powi(2i32) * l6;
-    let x716 = pr4 * pr330;
-    let x717 = x713 + x714 + x715 - x716;
+    let x579 = pr4 * pr330;
+    let x580 = x576 + x577 + x578 - x579;
     let pr246 = u5 * l5;
-    let x718 = x41 * pr246;
-    let x719 = l6 * x699;
-    let x720 = u5 * pr9;
+    let x581 = x41 * pr246;
+    let x582 = l6 * x562;
+    let x583 = u5 * pr9;
     let pr92 = u9 * pr2;
-    let x721 = pr92;
-    let x722 = x720 + x721;
-    let x723 = l6 * x722;
-    let x724 = x44 * pr246;
-    let x725 = x150 * pr12;
-    let x726 = x151 * pr11;
+    let x584 = pr92;
+    let x585 = x583 + x584;
+    let x586 = l6 * x585;
+    let x587 = x44 * pr246;
+    let x588 = x150 * pr12;
+    let x589 = x151 * pr11;
     let pr169 = u5 * d4_flexible_rider;
-    let x727 = x41 * pr169;
+    let x590 = x41 * pr169;
     let pr60 = l6 * pr2;
-    let x728 = u9 * pr60;
-    let x729 = x723 + x724 + u3 * (x76 + x468 - x484) + x725 + x726 + x727 + x728;
-    let x730 = u4 * x34;
-    let x731 = x44 * pr169;
-    let x732 = u4 * (x705 - x706 + x718 - x719 + l6 * (x698 + x730) - x731);
-    let x733 = x729 * pr10;
-    let x734 = x153 + x732 + x733;
-    let x735 = u4 * (2.0 * x146 - x704);
-    let x736 = x729 * pr7;
-    let x737 = x708 * pr11;
-    let x738 = x709 * pr12;
-    let x739 = pr9 * pr330;
-    let x740 = x735 + x736 - x737 + x738 + x739;
-    let x741 = x2 * x734 + x3 * x740;
-    let x742 = u9 * x52;
-    let x743 = u10 * x52;
-    let x744 = x742 + x743;
-    let x745 = u11 * pr0;
-    let x746 = x38 * x744;
-    let x747 = x745 - x746;
-    let x748 = u9 * x55;
-    let x749 = u10 * x55;
-    let x750 = x748 + x749;
-    let x751 = x38 * x750;
-    let x752 = u11 * pr23;
-    let x753 = x751 + x752;
+    let x591 = u9 * pr60;
+    let x592 = x586 + x587 + u3 * (x76 + x319 - x335) + x588 + x589 + x590 + x591;
+    let x593 = u4 * x34;
+    let x594 = x44 * pr169;
+    let x595 = u4 * (x568 - x569 + x581 - x582 + l6 * (x561 + x593) - x594);
+    let x596 = x592 * pr10;
+    let x597 = x153 + x595 + x596;
+    let x598 = u4 * (2.0 * x146 - x567);
+    let x599 = x592 * pr7;
+    let x600 = x571 * pr11;
+    let x601 = x572 * pr12;
+    let x602 = pr9 * pr330;
+    let x603 = x598 + x599 - x600 + x601 + x602;
+    let x604 = x2 * x597 + x3 * x603;
+    let x605 = u9 * x52;
+    let x606 = u10 * x52;
+    let x607 = x605 + x606;
+    let x608 = u11 * pr0;
+    let x609 = x38 * x607;
+    let x610 = x608 - x609;
+    let x611 = u9 * x55;
+    let x612 = u10 * x55;
+    let x613 = x611 + x612;
+    let x614 = x38 * x613;
+    let x615 = u11 * pr23;
+    let x616 = x614 + x615;
     let pr144 = u11 * x38;
-    let x754 = x32 * pr144 - x31 * x753;
-    let x755 = x31 * pr144 + x32 * x753;
-    let x756 = u5 * x472;
-    let x757 = x4 * x754;
-    let x758 = x5 * x755;
-    let x759 = x756 + x757 - x758;
-    let x760 = x2 * x747;
-    let x761 = x3 * x759;
-    let x762 = u4 * x594;
-    let x763 = x744 * pr77;
-    let x764 = x744 * pr74;
-    let x765 = u5 * x56;
-    let x766 = x763 + x764 + x765;
-    let x767 = u4 * x63;
-    let x768 = x2 * x750;
-    let x769 = x3 * x766;
-    let x770 = l7 * (x760 + x761 - x762);
-    let x771 = l8 * (x767 + x768 - x769);
-    let x772 = x83 * pr4;
-    let x773 = x311 - x462 - x772;
-    let x774 = x312 - x508 - x83 * pr9;
-    let x775 = u4 * x513;
+    let x617 = x32 * pr144 - x31 * x616;
+    let x618 = x31 * pr144 + x32 * x616;
+    let x619 = u5 * x323;
+    let x620 = x4 * x617;
+    let x621 = x5 * x618;
+    let x622 = x619 + x620 - x621;
+    let x623 = x2 * x610;
+    let x624 = x3 * x622;
+    let x625 = u4 * x451;
+    let x626 = x607 * pr77;
+    let x627 = x607 * pr74;
+    let x628 = u5 * x56;
+    let x629 = x626 + x627 + x628;
+    let x630 = u4 * x63;
+    let x631 = x2 * x613;
+    let x632 = x3 * x629;
+    let x633 = l7 * (x623 + x624 - x625);
+    let x634 = l8 * (x630 + x631 - x632);
+    let x635 = x83 * pr4;
+    let x636 = x311 - x313 - x635;
+    let x637 = x312 - x360 - x83 * pr9;
+    let x638 = u4 * x365;
     let pr100 = u4 * bfr01;
-    let x776 = x774 * pr100;
-    let x777 = x775 + x776;
-    let x778 = u4 * x514;
-    let x779 = d4_flexible_rider + x84;
-    let x780 = x31 * x779;
-    let x781 = u5 * (x70 + x534 + x780);
+    let x639 = x637 * pr100;
+    let x640 = x638 + x639;
+    let x641 = u4 * x366;
+    let x642 = d4_flexible_rider + x84;
+    let x643 = x31 * x642;
+    let x644 = u5 * (x70 + x386 + x643);
     let pr363 = x33 * x83;
     let pr247 = u5 * bfr01;
-    let x782 = (x31 * pr145 - x82 - x31 * pr363) * pr247;
-    let x783 = x781 - x782;
-    let x784 = x32 * x779;
-    let x785 = u5 * (x69 - x537 + x784);
-    let x786 = (x32 * pr145 - x80 - x32 * pr363) * pr247;
-    let x787 = x785 - x786;
-    let x788 = x5 * x783;
-    let x789 = x4 * x787;
-    let x790 = x788 - x789;
-    let x791 = u10 * pr44;
-    let x792 = x400 + x791;
-    let x793 = x551 * x792;
-    let x794 = x465 * pr79;
-    let x795 = u10 * (x162 + x163);
-    let x796 = x83 * x702;
-    let x797 = d5_flexible_rider * x702;
-    let x798 = l7 * x754;
-    let x799 = x34 * x792;
-    let x800 = x320 - x799;
-    let pr1 = l7 * x570;
+    let x645 = (x31 * pr145 - x82 - x31 * pr363) * pr247;
+    let x646 = x644 - x645;
+    let x647 = x32 * x642;
+    let x648 = u5 * (x69 - x389 + x647);
+    let x649 = (x32 * pr145 - x80 - x32 * pr363) * pr247;
+    let x650 = x648 - x649;
+    let x651 = x5 * x646;
+    let x652 = x4 * x650;
+    let x653 = x651 - x652;
+    let x654 = u9 * x157;
+    let x655 = u10 * pr44;
+    let x656 = x654 + x655;
+    let x657 = x403 * x656;
+    let x658 = x316 * pr79;
+    let x659 = u10 * (x162 + x163);
+    let x660 = x83 * x565;
+    let x661 = d5_flexible_rider * x565;
+    let x662 = l7 * x617;
+    let x663 = x71 * pr42;
+    let x664 = x34 * x656;
+    let x665 = x663 - x664;
+    let pr1 = l7 * x422;
     let pr20 = u11 * pr1;
-    let x801 = x567 * pr20;
-    let pr201 = d5_flexible_rider * pr36;
-    let pr207 = l8 * x744;
+    let x666 = x419 * pr20;
+    let pr207 = l8 * x607;
     let pr198 = u10 * x31;
-    let x802 = x31 * pr201 - x785 + x786 + x798 + x31 * pr207 - x31 * x800 + x180 * pr198
-        - x801;
-    let x803 = l7 * x755;
-    let x804 = x32 * x180;
-    let x805 = x568 * pr20;
+    let pr201 = d5_flexible_rider * pr36;
+    let x667 = x648 - x649 - x662 - x31 * pr207 + x31 * x665 - x180 * pr198 - x31 * pr201
+        + x666;
+    let x668 = l7 * x618;
+    let x669 = x32 * x180;
+    let x670 = x420 * pr20;
     let pr199 = u10 * x32;
-    let x806 = x32 * pr201 + x781 - x782 - x803 + x32 * pr207 - x32 * x800 + x180 * pr199
-        + x805;
+    let x671 = x644 - x645 - x668 + x32 * pr207 - x32 * x665 + x180 * pr199 + x32 * pr201
+        + x670;
     let pr366 = x36 * pr20;
-    let x807 = x154 + x36 * pr336 + 2.0 * (u10 * x71) - x37 * pr366;
-    let x808 = u10 * x74;
+    let x672 = x154 + x36 * pr336 + 2.0 * (u10 * x71) - x37 * pr366;
+    let x673 = u10 * x74;
     let pr365 = x35 * pr20;
-    let x809 = x37 * pr365;
-    let x810 = x156 - x400 - x791 - 2.0 * x808 - x809;
-    let x811 = u11 * l7 - pr20;
-    let x812 = x37 * x811;
-    let x813 = x401 - x812;
-    let x814 = x575 * pr20;
+    let x674 = x37 * pr365;
+    let x675 = x156 - x654 - x655 - 2.0 * x673 - x674;
+    let x676 = u11 * l7 - pr20;
+    let x677 = x37 * x676;
+    let x678 = u10 * l8;
+    let x679 = x677 - x678;
+    let x680 = x427 * pr20;
     let pr40 = u3 * bfr01;
-    let x815 = u3
-        * (x711 - x712 + x770 - x771 - u3 * x474 + x773 * pr40 + x2 * x777 + x514 * pr21
-            + x3 * x790 - x793 - x794 - x795 - x797 + x814);
-    let x816 = (x703 + x796 - x797) * pr40;
-    let x817 = x802 * pr12;
-    let x818 = x806 * pr11;
+    let x681 = u3
+        * (x574 - x575 + x633 - x634 - u3 * x325 + x636 * pr40 + x2 * x640 + x366 * pr21
+            + x3 * x653 - x657 - x658 - x659 - x661 + x680);
+    let x682 = (x566 + x660 - x661) * pr40;
+    let x683 = x671 * pr11;
     let pr93 = u9 * pr4;
-    let x819 = x810 * pr93;
-    let x820 = x807 * pr92;
-    let pr96 = u10 * x813;
-    let x821 = x56 * pr96;
+    let x684 = x675 * pr93;
+    let pr96 = u10 * x679;
+    let x685 = x56 * pr96;
+    let x686 = x667 * pr12;
+    let x687 = x672 * pr92;
     let pr63 = u11.powi(2i32) * pr1;
-    let x822 = x472 * pr63;
-    let x823 = x158 + x815 - x816 + x817 + x818 + x819 - x820 + x821 - x822;
-    let x824 = l7 * x759;
-    let x825 = l8 * x766;
-    let x826 = pr9 * pr79;
-    let x827 = x792 * pr5;
-    let x828 = u10 * (x173 - x174);
-    let x829 = d5_flexible_rider * x699;
-    let x830 = x719 + x83 * x699 - x829;
-    let x831 = x4 * x755;
-    let x832 = x5 * x754;
-    let x833 = u5 * x477;
-    let x834 = x831 + x832 - x833;
-    let x835 = u5 * x59;
-    let x836 = x744 * pr76;
-    let x837 = x744 * pr75;
-    let x838 = x835 - x836 + x837;
-    let x839 = l7 * x834;
-    let x840 = l8 * x838;
-    let x841 = x4 * x783;
-    let x842 = x5 * x787;
-    let x843 = pr4 * pr79;
-    let x844 = x792 * pr2;
+    let x688 = x323 * pr63;
+    let x689 = x158 + x681 - x682 + x683 + x684 - x685 - x686 - x687 - x688;
+    let x690 = l7 * x622;
+    let x691 = l8 * x629;
+    let x692 = pr9 * pr79;
+    let x693 = x656 * pr5;
+    let x694 = u10 * (x173 - x174);
+    let x695 = d5_flexible_rider * x562;
+    let x696 = x582 + x83 * x562 - x695;
+    let x697 = x4 * x618;
+    let x698 = x5 * x617;
+    let x699 = u5 * x328;
+    let x700 = x697 + x698 - x699;
+    let x701 = u5 * x59;
+    let x702 = x607 * pr76;
+    let x703 = x607 * pr75;
+    let x704 = x701 - x702 + x703;
+    let x705 = l7 * x700;
+    let x706 = l8 * x704;
+    let x707 = x4 * x646;
+    let x708 = x5 * x650;
+    let x709 = pr4 * pr79;
+    let x710 = x656 * pr2;
     let pr332 = u10 * x161;
-    let x845 = pr332;
-    let x846 = x83 * x722;
-    let x847 = d5_flexible_rider * x722;
-    let x848 = x723 + x846 - x847;
-    let x849 = x569 * pr20;
-    let x850 = u3
-        * (x727 - x839 + x840 + x482 * pr40 + u3 * (x65 + x481 - x484 - x485) + x841
-            + x842 - x843 + x844 + x845 + x847 + x849) + x848 * pr40;
-    let x851 = x573 * pr20;
-    let x852 = x2 * x850;
-    let x853 = x807 * pr42;
-    let x854 = x830 * pr100;
-    let x855 = x810 * pr36;
-    let x856 = x52 * pr96;
-    let x857 = pr3 * pr63;
-    let x858 = u4
-        * (x731 - x778 - x788 + x789 - x824 - x825 + x826 - x827 + x828 + x829 - x851);
-    let x859 = x164 - x852 + x853 + x854 + x855 - x856 - x857 + x858;
-    let x860 = l7 * x747;
-    let x861 = l8 * x750;
-    let x862 = x860 - x861;
-    let x863 = x33 * x792;
-    let x864 = x155 + x863;
-    let x865 = u10 * x172;
+    let x711 = pr332;
+    let x712 = x83 * x585;
+    let x713 = d5_flexible_rider * x585;
+    let x714 = x586 + x712 - x713;
+    let x715 = x421 * pr20;
+    let x716 = u3
+        * (x590 - x705 + x706 + x333 * pr40 + u3 * (x65 + x332 - x335 - x336) + x707
+            + x708 - x709 + x710 + x711 + x713 + x715) + x714 * pr40;
+    let x717 = x425 * pr20;
+    let x718 = x2 * x716;
+    let x719 = x672 * pr42;
+    let x720 = x52 * pr96;
+    let x721 = x696 * pr100;
+    let x722 = x675 * pr36;
+    let x723 = pr3 * pr63;
+    let x724 = u4
+        * (x594 - x641 - x651 + x652 - x690 - x691 + x692 - x693 + x694 + x695 - x717);
+    let x725 = x164 - x718 + x719 + x720 + x721 + x722 - x723 + x724;
+    let x726 = l7 * x610;
+    let x727 = l8 * x613;
+    let x728 = x726 - x727;
+    let x729 = x33 * x656;
+    let x730 = x155 + x729;
+    let x731 = u10 * x172;
+    let x732 = d5_flexible_rider * pr42;
     let pr222 = pr0 * pr20;
-    let x866 = pr222;
-    let x867 = u4 * (x155 + x392 - x775 - x776 - x860 + x861 + x863 + x865 + x866);
-    let x868 = x3 * x850;
-    let x869 = x802 * pr11;
-    let x870 = x806 * pr12;
-    let x871 = x807 * pr94;
+    let x733 = pr222;
+    let x734 = u4 * (x155 - x638 - x639 - x726 + x727 + x729 + x731 + x732 + x733);
+    let x735 = x3 * x716;
+    let x736 = x671 * pr12;
+    let x737 = x672 * pr94;
+    let x738 = x59 * pr96;
+    let x739 = x667 * pr11;
     let pr95 = u9 * pr9;
-    let x872 = x810 * pr95;
-    let x873 = x59 * pr96;
-    let x874 = x477 * pr63;
-    let x875 = x165 + x867 + x868 - x869 + x870 + x871 - x872 + x873 - x874;
-    let x876 = x3 * x875 - x2 * x859;
-    let x877 = x3 * x196;
-    let x878 = x193 - x877;
-    let x879 = u4 + x190 - x191;
+    let x740 = x675 * pr95;
+    let x741 = x328 * pr63;
+    let x742 = x165 + x734 + x735 + x736 + x737 - x738 + x739 - x740 - x741;
+    let x743 = x3 * x742 - x2 * x725;
+    let x744 = x3 * x196;
+    let x745 = x193 - x744;
+    let x746 = u4 + x190 - x191;
     let pr88 = u5 * x2;
-    let x880 = pr88;
-    let x881 = x193 - x877 + x880;
-    let x882 = x879 * pr34;
-    let x883 = 2.0 * u5 + x183;
-    let x884 = x197 - u3 * (x4 * x881 - x882) - x883 * pr57;
-    let x885 = x879 * pr26;
-    let x886 = x198 - u3 * (x885 + x5 * x881) + x883 * pr99;
-    let x887 = ic11 * x884;
-    let x888 = ic31 * x886;
-    let x889 = x879 * pr10;
-    let x890 = ic31 * x884;
-    let x891 = ic33 * x886;
-    let x892 = x215 - x877;
-    let x893 = x215 - x877 + x880;
-    let x894 = 2.0 * u5 + u6 + x183;
-    let x895 = x651 * pr298;
-    let x896 = x2 * x649;
-    let x897 = x895 - x896;
-    let x898 = x4 * x239;
-    let x899 = x225 + x898;
-    let x900 = x5 * x239;
-    let x901 = x236 - x900;
-    let x902 = u5 * (2.0 * u7 + x184);
+    let x747 = pr88;
+    let x748 = x193 - x744 + x747;
+    let x749 = x746 * pr34;
+    let x750 = 2.0 * u5 + x183;
+    let x751 = x197 - u3 * (x4 * x748 - x749) - x750 * pr57;
+    let x752 = x746 * pr26;
+    let x753 = x198 - u3 * (x752 + x5 * x748) + x750 * pr99;
+    let x754 = ic11 * x751;
+    let x755 = ic31 * x753;
+    let x756 = x746 * pr10;
+    let x757 = ic31 * x751;
+    let x758 = ic33 * x753;
+    let x759 = x215 - x744;
+    let x760 = x215 - x744 + x747;
+    let x761 = 2.0 * u5 + u6 + x183;
+    let x762 = x511 * pr298;
+    let x763 = x2 * x509;
+    let x764 = x762 - x763;
+    let x765 = x4 * x239;
+    let x766 = x225 + x765;
+    let x767 = x5 * x239;
+    let x768 = x236 - x767;
+    let x769 = u5 * (2.0 * u7 + x184);
     let pr37 = u3 * x4;
-    let x903 = x229 * pr37 + x235 * pr57 - x902;
-    let x904 = x10 * x899;
-    let x905 = u7 * x4;
-    let x906 = x236 - x900 + x905;
+    let x770 = x769 - x229 * pr37 - x235 * pr57;
+    let x771 = x10 * x766;
+    let x772 = u7 * x4;
+    let x773 = x236 - x767 + x772;
     let pr124 = u4 * x7;
-    let x907 = x240 - u3 * (x895 - x896 + x904) + x906 * pr124 + x6 * x903;
-    let x908 = u4 + x225 + x898;
-    let x909 = x226 + x227 - x228 + x880;
-    let x910 = u5 + x233 + x234;
-    let x911 = u5 * x239 + u3 * (x908 * pr26 + x5 * x909) - x910 * pr99;
-    let x912 = ie31 * x911;
-    let x913 = ie11 * x907;
-    let x914 = x249 - x250 - x912 - x913;
-    let x915 = u5 * pr6;
-    let x916 = x6 * x648 + x915;
-    let x917 = x2 * x916;
-    let x918 = x651 * pr299;
-    let x919 = x14 * x899;
+    let x774 = x240 - x6 * x770 - u3 * (x762 - x763 + x771) + x773 * pr124;
+    let x775 = u4 + x225 + x765;
+    let x776 = x226 + x227 - x228 + x747;
+    let x777 = u5 + x233 + x234;
+    let x778 = u5 * x239 + u3 * (x775 * pr26 + x5 * x776) - x777 * pr99;
+    let x779 = ie31 * x778;
+    let x780 = ie11 * x774;
+    let x781 = x249 - x250 - x779 - x780;
+    let x782 = u5 * pr6;
+    let x783 = x6 * x508 + x782;
+    let x784 = x2 * x783;
+    let x785 = x511 * pr299;
+    let x786 = x14 * x766;
     let pr123 = u4 * x6;
-    let x920 = x241 + x7 * x903 + u3 * (x917 - x918 + x919) - x906 * pr123;
-    let x921 = ie22 * x920;
-    let x922 = x251 - x252 + x921;
-    let x923 = ie33 * x911;
-    let x924 = ie31 * x907;
-    let x925 = x4 * x275;
-    let x926 = x225 + x925;
-    let x927 = x5 * x275;
-    let x928 = x236 - x927;
-    let x929 = x270 * pr37 + x273 * pr57 - x902;
-    let x930 = x10 * x926;
-    let x931 = x236 + x905 - x927;
-    let x932 = if11
-        * (u7 * x268 - u3 * (x895 - x896 + x930) + x931 * pr124 + x6 * x929
+    let x787 = x241 + u3 * (x784 - x785 + x786) - x773 * pr123 - x7 * x770;
+    let x788 = ie22 * x787;
+    let x789 = x251 - x252 + x788;
+    let x790 = ie33 * x778;
+    let x791 = ie31 * x774;
+    let x792 = x4 * x275;
+    let x793 = x225 + x792;
+    let x794 = x5 * x275;
+    let x795 = x236 - x794;
+    let x796 = x769 - x270 * pr37 - x273 * pr57;
+    let x797 = x10 * x793;
+    let x798 = x236 + x772 - x794;
+    let x799 = if11
+        * (u7 * x268 - x6 * x796 - u3 * (x762 - x763 + x797) + x798 * pr124
             - x224 * x268);
-    let x933 = x277 + x932;
-    let x934 = x7 * x929;
-    let x935 = x14 * x926;
-    let x936 = u3 * (x917 - x918 + x935);
-    let x937 = x931 * pr123;
-    let x938 = x241 + x934 + x936 - x937;
-    let x939 = u4 + x225 + x925;
-    let x940 = x226 - x228 + x269 + x880;
-    let x941 = u5 + x233 + x272;
-    let x942 = if11
-        * (u5 * x275 + u3 * (x939 * pr26 + x5 * x940) - x941 * pr99 + x222 * x268);
-    let x943 = x2 * x699;
-    let x944 = u4 * x465;
-    let x945 = x287 - x943 + x944;
-    let x946 = u3 * x592;
-    let x947 = x282 - x455 + x946;
-    let x948 = x283 + x456 + u3 * x590;
-    let x949 = x284 * pr58 - x551 * x947 - x465 * x948;
-    let x950 = x948 * pr4;
-    let x951 = x947 * pr2;
-    let x952 = x285 + x950 - x951;
-    let x953 = x947 * pr5;
-    let x954 = x948 * pr9;
-    let x955 = x286 + x953 - x954;
-    let x956 = x33 * x947 + x34 * x948;
-    let pr364 = x34 * x947;
-    let x957 = pr364;
-    let x958 = x33 * x948;
-    let x959 = x957 - x958;
-    let x960 = x32 * x284 + x31 * x959;
-    let x961 = x31 * x284 - x32 * x959;
-    let x962 = x949 * pr4;
-    let x963 = x465 * x952;
-    let x964 = x956 * pr9;
-    let x965 = x32 * x960;
-    let x966 = x31 * x961;
-    let x967 = u9 + x965 + x966;
-    let x968 = u4 * (x720 + x721 + x34 * x955 + x964) + u9 * x947 - x967 * pr101
-        - u3 * (x287 - x943 + x944 + x962 + x963);
-    let x969 = x44 * x952;
-    let x970 = x351 + x969;
-    let x971 = x41 * pr88;
-    let x972 = x41 * x949;
-    let x973 = x44 * x956;
-    let x974 = x31 * x960;
-    let x975 = x32 * x961;
-    let x976 = u3 * (x3 * x970 + x971 - x972) - u4 * (u5 * x44 + x973)
-        - u5 * (x974 - x975);
-    let x977 = x289 - ih33 * x948;
-    let pr209 = ih22 * x947;
-    let x978 = ih31 * x968 - ih11 * x976 + x947 * x977 + x948 * pr209;
-    let x979 = u5 * pr2;
-    let x980 = pr95;
-    let x981 = x979 + x980;
-    let x982 = x2 * x981;
-    let x983 = u5 * pr5;
-    let x984 = pr93;
-    let x985 = x983 - x984;
-    let x986 = x551 * x952;
-    let x987 = x949 * pr2;
-    let x988 = x956 * pr5;
-    let x989 = u4 * (x983 - x984 + x988 - x33 * x955) + u9 * x948 - x967 * pr61
-        - u3 * (x3 * pr36 - u4 * x551 - x982 - x986 + x987);
-    let pr356 = ih31 * x948;
-    let x990 = pr356;
-    let x991 = x288 - x990;
-    let x992 = ih22 * x989;
-    let x993 = x284 * x977;
-    let x994 = x948 * x991;
-    let x995 = x992 - x993 - x994;
-    let x996 = ih33 * x968;
-    let x997 = ih31 * x976;
-    let x998 = x284 * pr209;
-    let x999 = x947 * x991;
-    let x1000 = x996 - x997 + x998 - x999;
-    let x1001 = u4 * x480;
-    let x1002 = x3 * x747;
-    let x1003 = x2 * x759;
-    let x1004 = u9 + u10;
-    let x1005 = u3 * x596;
-    let x1006 = u5 * pr0;
-    let x1007 = u4 * x569;
-    let x1008 = x38 * x1004;
-    let x1009 = x1005 + x1006 - x1007 - x1008;
-    let x1010 = x37 * x1004;
-    let x1011 = x1010 + u3 * x594 + u4 * x472 + u5 * pr3;
-    let x1012 = x472 * x1011;
-    let x1013 = x569 * x1009;
-    let x1014 = x296 + x1012 - x1013;
-    let x1015 = x62 * x295 - x480 * x1011 + x575 * x1009;
-    let x1016 = x1011 * pr3;
-    let x1017 = x1009 * pr0;
-    let x1018 = x297 - x1016 - x1017;
-    let x1019 = x477 * x1011;
-    let x1020 = x573 * x1009;
-    let x1021 = x298 + x1019 + x1020;
-    let x1022 = x295 * pr31 + x471 * x1011 - x567 * x1009;
-    let x1023 = x295 * pr32 - x470 * x1011 + x568 * x1009;
-    let x1024 = x38 * x1011;
-    let x1025 = x37 * x1009;
-    let x1026 = x1024 + x1025;
-    let x1027 = x35 * x1026;
-    let x1028 = x299 - x1027;
-    let x1029 = x36 * x1026;
-    let x1030 = x300 + x1029;
-    let x1031 = x35 * x1030;
-    let x1032 = x36 * x1028;
-    let x1033 = u9 * (u11 + x1031 + x1032) + u10 * (2.0 * u11 + x292 + x293 - x294);
-    let x1034 = x480 * x1014;
-    let x1035 = x472 * x1015;
-    let x1036 = x1021 * pr3;
-    let x1037 = x477 * x1018;
-    let x1038 = x470 * x1022;
-    let x1039 = x471 * x1023;
-    let x1040 = u3 * (x1001 + x1002 - x1003 + x1034 + x1035)
-        + u5 * (x745 - x746 + x1038 + x1039) - u11 * x1009
-        - u4 * (x831 + x832 - x833 + x1036 + x1037) - x38 * x1033;
-    let x1041 = x3 * x750;
-    let x1042 = x2 * x766;
-    let x1043 = u4 * x62;
-    let x1044 = x62 * x1014;
-    let x1045 = x56 * x1015;
-    let x1046 = x52 * x1021;
-    let x1047 = x59 * x1018;
-    let x1048 = x1022 * pr32;
-    let x1049 = x1023 * pr31;
-    let x1050 = x36 * x1030;
-    let x1051 = x35 * x1028;
-    let x1052 = u4 * (x835 - x836 + x837 + x1046 - x1047) + u9 * (x1050 - x1051)
-        + u10 * x1026 - u5 * (x748 + x749 + x1048 - x1049)
-        - u3 * (x1041 + x1042 + x1043 + x1044 - x1045);
-    let pr361 = ij31 * x1011;
-    let x1053 = pr361;
-    let x1054 = x304 + x1053;
-    let x1055 = ij11 * x1040;
-    let x1056 = ij31 * x1052;
-    let x1057 = x1009 * x1054;
+    let x800 = x277 + x799;
+    let x801 = x14 * x793;
+    let x802 = u3 * (x784 - x785 + x801);
+    let x803 = x798 * pr123;
+    let x804 = x7 * x796;
+    let x805 = x241 + x802 - x803 - x804;
+    let x806 = u4 + x225 + x792;
+    let x807 = x226 - x228 + x269 + x747;
+    let x808 = u5 + x233 + x272;
+    let x809 = if11
+        * (u5 * x275 + u3 * (x806 * pr26 + x5 * x807) - x808 * pr99 + x222 * x268);
+    let x810 = x2 * x562;
+    let x811 = u4 * x316;
+    let x812 = x287 - x810 + x811;
+    let x813 = u3 * x449;
+    let x814 = u4 * pr2;
+    let x815 = x282 + x813 - x814;
+    let x816 = u4 * pr4;
+    let x817 = x283 + u3 * x447 + x816;
+    let x818 = x284 * pr58 - x403 * x815 - x316 * x817;
+    let x819 = x817 * pr4;
+    let x820 = x815 * pr2;
+    let x821 = x285 + x819 - x820;
+    let x822 = x815 * pr5;
+    let x823 = x817 * pr9;
+    let x824 = x286 + x822 - x823;
+    let x825 = x33 * x815 + x34 * x817;
+    let pr364 = x34 * x815;
+    let x826 = pr364;
+    let x827 = x33 * x817;
+    let x828 = x826 - x827;
+    let x829 = x32 * x284 + x31 * x828;
+    let x830 = x31 * x284 - x32 * x828;
+    let x831 = x818 * pr4;
+    let x832 = x316 * x821;
+    let x833 = x825 * pr9;
+    let x834 = x32 * x829;
+    let x835 = x31 * x830;
+    let x836 = u9 + x834 + x835;
+    let x837 = u4 * (x583 + x584 + x34 * x824 + x833) + u9 * x815 - x836 * pr101
+        - u3 * (x287 - x810 + x811 + x831 + x832);
+    let pr125 = u4 * x44;
+    let x838 = pr125;
+    let x839 = x44 * x821;
+    let x840 = x838 + x839;
+    let x841 = x41 * pr88;
+    let x842 = x41 * x818;
+    let x843 = x44 * x825;
+    let x844 = x31 * x829;
+    let x845 = x32 * x830;
+    let x846 = u3 * (x3 * x840 + x841 - x842) - u4 * (u5 * x44 + x843)
+        - u5 * (x844 - x845);
+    let x847 = x289 - ih33 * x817;
+    let pr209 = ih22 * x815;
+    let x848 = ih31 * x837 - ih11 * x846 + x815 * x847 + x817 * pr209;
+    let x849 = u5 * pr2;
+    let x850 = pr95;
+    let x851 = x849 + x850;
+    let x852 = x2 * x851;
+    let x853 = u5 * pr5;
+    let x854 = pr93;
+    let x855 = x853 - x854;
+    let x856 = x403 * x821;
+    let x857 = x818 * pr2;
+    let x858 = x825 * pr5;
+    let x859 = u4 * (x853 - x854 + x858 - x33 * x824) + u9 * x817 - x836 * pr61
+        - u3 * (x3 * pr36 - u4 * x403 - x852 - x856 + x857);
+    let pr356 = ih31 * x817;
+    let x860 = pr356;
+    let x861 = x288 - x860;
+    let x862 = ih22 * x859;
+    let x863 = x284 * x847;
+    let x864 = x817 * x861;
+    let x865 = x862 - x863 - x864;
+    let x866 = ih33 * x837;
+    let x867 = ih31 * x846;
+    let x868 = x284 * pr209;
+    let x869 = x815 * x861;
+    let x870 = x866 - x867 + x868 - x869;
+    let x871 = u4 * x331;
+    let x872 = x3 * x610;
+    let x873 = x2 * x622;
+    let x874 = u9 + u10;
+    let x875 = u3 * x453;
+    let x876 = u5 * pr0;
+    let x877 = u4 * x421;
+    let x878 = x38 * x874;
+    let x879 = x875 + x876 - x877 - x878;
+    let x880 = x37 * x874;
+    let x881 = x880 + u3 * x451 + u4 * x323 + u5 * pr3;
+    let x882 = x323 * x881;
+    let x883 = x421 * x879;
+    let x884 = x296 + x882 - x883;
+    let x885 = x62 * x295 - x331 * x881 + x427 * x879;
+    let x886 = x881 * pr3;
+    let x887 = x879 * pr0;
+    let x888 = x297 - x886 - x887;
+    let x889 = x328 * x881;
+    let x890 = x425 * x879;
+    let x891 = x298 + x889 + x890;
+    let x892 = x295 * pr31 + x322 * x881 - x419 * x879;
+    let x893 = x295 * pr32 - x321 * x881 + x420 * x879;
+    let x894 = x38 * x881;
+    let x895 = x37 * x879;
+    let x896 = x894 + x895;
+    let x897 = x35 * x896;
+    let x898 = x299 - x897;
+    let x899 = x36 * x896;
+    let x900 = x300 + x899;
+    let x901 = x35 * x900;
+    let x902 = x36 * x898;
+    let x903 = u9 * (u11 + x901 + x902) + u10 * (2.0 * u11 + x292 + x293 - x294);
+    let x904 = x331 * x884;
+    let x905 = x323 * x885;
+    let x906 = x891 * pr3;
+    let x907 = x328 * x888;
+    let x908 = x321 * x892;
+    let x909 = x322 * x893;
+    let x910 = u3 * (x871 + x872 - x873 + x904 + x905) + u5 * (x608 - x609 + x908 + x909)
+        - u11 * x879 - u4 * (x697 + x698 - x699 + x906 + x907) - x38 * x903;
+    let x911 = x3 * x613;
+    let x912 = x2 * x629;
+    let x913 = u4 * x62;
+    let x914 = x62 * x884;
+    let x915 = x56 * x885;
+    let x916 = x52 * x891;
+    let x917 = x59 * x888;
+    let x918 = x892 * pr32;
+    let x919 = x893 * pr31;
+    let x920 = x36 * x900;
+    let x921 = x35 * x898;
+    let x922 = u4 * (x701 - x702 + x703 + x916 - x917) + u9 * (x920 - x921) + u10 * x896
+        - u5 * (x611 + x612 + x918 - x919) - u3 * (x911 + x912 + x913 + x914 - x915);
+    let pr361 = ij31 * x881;
+    let x923 = pr361;
+    let x924 = x304 + x923;
+    let x925 = ij11 * x910;
+    let x926 = ij31 * x922;
+    let x927 = x879 * x924;
     let pr213 = ij22 * x295;
-    let x1058 = x1009 * pr213;
-    let x1059 = x1055 + x1056 + x1057 - x1058;
-    let x1060 = x37 * x744;
-    let x1061 = u11 * pr3;
-    let x1062 = x1060 + x1061;
-    let x1063 = x37 * x750;
-    let x1064 = u11 * pr33;
-    let x1065 = x1063 - x1064;
-    let x1066 = x32 * x1065;
-    let x1067 = x301 + x1066;
-    let x1068 = x31 * x1065;
-    let x1069 = x302 - x1068;
-    let x1070 = u5 * x569;
-    let x1071 = x5 * x1067;
-    let x1072 = x4 * x1069;
-    let x1073 = x1070 + x1071 - x1072;
-    let x1074 = x3 * x1062;
-    let x1075 = x2 * x1073;
-    let x1076 = u5 * x573;
-    let x1077 = x4 * x1067;
-    let x1078 = x5 * x1069;
-    let x1079 = x569 * x1015;
-    let x1080 = x575 * x1014;
-    let x1081 = x1021 * pr0;
-    let x1082 = x573 * x1018;
-    let x1083 = x568 * x1022;
-    let x1084 = x567 * x1023;
-    let x1085 = u4 * (x1076 - x1077 - x1078 - x1081 - x1082) + u11 * x1011
-        - u5 * (x1060 + x1061 + x1083 + x1084)
-        - u3 * (x1074 - x1075 + u4 * x575 + x1079 + x1080) - x37 * x1033;
-    let x1086 = ij11 * x1011;
-    let x1087 = x303 + x1086;
-    let x1088 = ij22 * x1085;
-    let x1089 = x295 * x1087;
-    let x1090 = x1011 * x1054;
-    let x1091 = x1088 + x1089 - x1090;
-    let pr359 = ij22 * x1009;
-    let x1092 = ij31 * x1040 + ij33 * x1052 + x1011 * pr359 - x1009 * x1087;
-    let x1093 = x44 * x978;
-    let x1094 = x2 * pr13;
-    let x1095 = x3 * x501 + x1094;
-    let x1096 = x2 * pr16 + x3 * x505;
-    let x1097 = x2 * pr43 - x3 * x509;
-    let x1098 = x3 * x513 - x2 * x514;
-    let x1099 = x15 * ir0;
-    let x1100 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x1099;
-    let x1101 = x3 * ir0;
-    let x1102 = pr140 * ir0;
+    let x928 = x879 * pr213;
+    let x929 = x925 + x926 + x927 - x928;
+    let x930 = x37 * x607;
+    let x931 = u11 * pr3;
+    let x932 = x930 + x931;
+    let x933 = x37 * x613;
+    let x934 = u11 * pr33;
+    let x935 = x933 - x934;
+    let x936 = x32 * x935;
+    let x937 = x301 + x936;
+    let x938 = x31 * x935;
+    let x939 = x302 - x938;
+    let x940 = u5 * x421;
+    let x941 = x5 * x937;
+    let x942 = x4 * x939;
+    let x943 = x940 + x941 - x942;
+    let x944 = x3 * x932;
+    let x945 = x2 * x943;
+    let x946 = u5 * x425;
+    let x947 = x4 * x937;
+    let x948 = x5 * x939;
+    let x949 = x421 * x885;
+    let x950 = x427 * x884;
+    let x951 = x891 * pr0;
+    let x952 = x425 * x888;
+    let x953 = x420 * x892;
+    let x954 = x419 * x893;
+    let x955 = u4 * (x946 - x947 - x948 - x951 - x952) + u11 * x881
+        - u5 * (x930 + x931 + x953 + x954) - u3 * (x944 - x945 + u4 * x427 + x949 + x950)
+        - x37 * x903;
+    let x956 = ij11 * x881;
+    let x957 = x303 + x956;
+    let x958 = ij22 * x955;
+    let x959 = x295 * x957;
+    let x960 = x881 * x924;
+    let x961 = x958 + x959 - x960;
+    let pr359 = ij22 * x879;
+    let x962 = ij31 * x910 + ij33 * x922 + x881 * pr359 - x879 * x957;
+    let x963 = x44 * x848;
+    let x964 = x2 * pr13;
+    let x965 = x3 * x353 + x964;
+    let x966 = x2 * pr16 + x3 * x357;
+    let x967 = x2 * pr43 - x3 * x361;
+    let x968 = x3 * x365 - x2 * x366;
+    let x969 = x15 * ir0;
+    let x970 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x969;
+    let x971 = x3 * ir0;
+    let pr140 = x6 * x15;
+    let x972 = pr140 * ir0;
     let pr317 = x10 * x15;
-    let x1103 = pr317 * ir0;
-    let x1104 = x3 * x916;
-    let x1105 = x651 * pr72;
-    let x1106 = x1104 + x1105;
+    let x973 = pr317 * ir0;
+    let x974 = u7 * x11;
+    let x975 = u7 * x15;
+    let x976 = x3 * x783;
+    let x977 = x511 * pr72;
+    let x978 = x976 + x977;
+    let x979 = d4_flexible_rider * pr125;
+    let x980 = d4_flexible_rider * pr58;
+    let x981 = l3 * x14;
+    let x982 = x90 + x981;
+    let x983 = x2 * pr36;
+    let x984 = x56 * pr113;
+    let x985 = x59 * pr113;
+    let x986 = x31 * pr146;
+    let x987 = x32 * pr146;
+    let x988 = x106 * pr24;
+    let x989 = x107 * pr24;
+    let x990 = x177 - x34 * x74;
+    let x991 = x64 + x988;
+    let x992 = x68 + x989;
+    let x993 = u3 * x14;
+    let x994 = ie11 * x10;
+    let x995 = ie31 * pr26;
+    let x996 = x994 - x995;
+    let x997 = ie31 * x10;
+    let x998 = ie33 * pr26;
+    let x999 = x997 - x998;
+    let x1000 = ih11 * pr58;
+    let x1001 = ij33 * x62;
+    let x1002 = ic33 * x187;
+    let x1003 = x199 + x1002;
+    let x1004 = x189 * x1003;
+    let x1005 = ic11 * x188;
+    let x1006 = x203 + x1005;
+    let x1007 = x187 * x201;
+    let x1008 = x188 * x1006;
+    let x1009 = x188 * x204;
+    let x1010 = x187 * x1003;
+    let x1011 = pr21 * pr29;
+    let x1012 = pr6 * pr21;
+    let x1013 = x187 * x244;
+    let x1014 = x838 - x41 * pr10;
+    let x1015 = x44 * x1014;
+    let x1016 = x56 * pr10 - u4 * x59;
+    let x1017 = x62 * x1016;
+    let x1018 = x14 * x222;
+    let x1019 = x10 * x223;
+    let x1020 = ie31 * x223.powi(2i32);
+    let x1021 = x224 * pr176;
+    let pr175 = ie11 * x223;
+    let x1022 = x224 * pr175;
+    let x1023 = x223 * pr272;
+    let x1024 = ie11 * x223.powi(2i32);
+    let x1025 = x222 * x244;
+    let x1026 = x10 * x268;
+    let x1027 = x1018 + x1026;
+    let x1028 = x1019 - x1026;
+    let x1029 = x222 * pr133;
+    let x1030 = x233 - x272;
+    let x1031 = u3 * x111;
+    let x1032 = u4 * x106;
+    let x1033 = u5 * x55;
+    let x1034 = x1031 + x1032 + x1033;
+    let x1035 = d5_flexible_rider * pr2;
+    let x1036 = ij33 * x111;
+    let pr324 = fcl * x310;
+    let x1037 = pr82 * pr324;
+    let x1038 = fcl * x307 * pr71;
+    let x1039 = ie11 * pr54;
+    let x1040 = ie31 * x4;
+    let x1041 = ie31 * pr54;
+    let x1042 = ih11 * x44;
+    let x1043 = ih31 * x44;
+    let x1044 = ij33 * x59;
+    let x1045 = d5_flexible_rider * pr5;
+    let x1046 = ij33 * x106;
+    let x1047 = ij33 * x55;
+    let x1048 = ij31 * x38;
+    let x1049 = x111 * pr24;
+    let x1050 = 2.0 * pr167 + 2.0 * (x96 * pr10);
+    let x1051 = 2.0 * x125 - 2.0 * x136;
+    let x1052 = x4 * pr102;
+    let x1053 = x192 * pr34;
+    let x1054 = x192 * pr26;
+    let x1055 = x3 * x204;
+    let x1056 = x7 * x11;
+    let x1057 = pr140;
+    let pr313 = x7 * x15;
+    let x1058 = pr313;
+    let x1059 = x456 - x1058;
+    let x1060 = u5 * x1059;
+    let x1061 = x15 * x248;
+    let x1062 = x223 * x261;
+    let x1063 = x244 * pr28;
+    let x1064 = x224 * x257;
+    let x1065 = x11 * x248;
+    let x1066 = x222 * x261;
+    let x1067 = x15 * x244;
+    let x1068 = x223 * x257;
+    let x1069 = x59 * x63;
+    let x1070 = x189 * x213;
+    let pr131 = ic22 * x189;
+    let x1071 = x5 * pr131;
+    let x1072 = x194 + x195 - 2.0 * pr10;
+    let x1073 = ic22 * x1072;
+    let x1074 = x5 * x201;
+    let x1075 = x188 * x210;
+    let x1076 = x187 * x213;
+    let x1077 = x4 * x204;
+    let pr132 = id22 * x214;
+    let x1078 = x5 * pr132;
+    let x1079 = x223 * x267;
+    let x1080 = x248 * pr6;
+    let x1081 = u7 * pr29;
+    let pr314 = x7 * pr11;
+    let x1082 = pr314;
+    let x1083 = x5 * x244;
+    let x1084 = x224 * x264;
+    let x1085 = x248 * pr29;
+    let x1086 = x222 * x267;
+    let x1087 = x223 * x264;
+    let x1088 = x56.powi(2i32);
+    let x1089 = x56 * pr32;
+    let x1090 = ic22 * x188;
+    let x1091 = id22 * x188;
+    let x1092 = x7 * x10;
+    let x1093 = x6 * x14;
+    let x1094 = x1092 + x1093;
+    let x1095 = x6.powi(2i32);
+    let x1096 = x6 * pr133;
+    let x1097 = pr36;
+    let x1098 = x52 * x62;
+    let x1099 = ie33 * x223;
+    let x1100 = ie33 * x222;
+    let x1101 = if11 * x268;
+    let x1102 = pr273;
+    let pr269 = id22 * x192;
+    let x1103 = x2 * pr269;
+    let pr270 = id22 * x1072;
+    let x1104 = pr270;
+    let x1105 = mc * x93;
+    let x1106 = x44.powi(2i32) + x41.powi(2i32);
     let pr183 = x2 * x96;
     let x1107 = pr183;
     let x1108 = rr * x2 - x1107;
-    let pr339 = l6 * x590;
+    let pr339 = l6 * x447;
     let x1109 = pr339;
-    let x1110 = x77 - x710 - x1109;
-    let x1111 = l7 * x594;
-    let x1112 = d5_flexible_rider * x590;
-    let x1113 = x66 - x710 + x1111 - x1112;
+    let x1110 = x77 - x573 - x1109;
+    let x1111 = l7 * x451;
+    let x1112 = d5_flexible_rider * x447;
+    let x1113 = x66 - x573 + x1111 - x1112;
     let x1114 = x15.powi(2i32) * ir0;
     let x1115 = lam_3 + lam_5;
     let x1116 = lam_2 + lam_4;
     let pr122 = u3.powi(2i32) * x3;
     let x1117 = x1108 * pr122;
     let pr376 = x93 * pr88;
-    let x1118 = x96 * pr21 + 2.0 * pr376 - x3 * x619;
+    let x1118 = x96 * pr21 + 2.0 * pr376 - x3 * x477;
     let pr121 = u3.powi(2i32) * x2;
     let x1119 = x1108 * pr121;
-    let x1120 = x616 - x1119;
-    let x1121 = x2 * (x615 - x617 + x1119) + x3 * (2.0 * x622 + x1117);
-    let x1122 = x25 + x121 + x122 - x660;
+    let x1120 = x474 - x1119;
+    let x1121 = x2 * (x473 - x475 + x1119) + x3 * (2.0 * x480 + x1117);
+    let x1122 = x25 + x121 + x122 - x520;
     let x1123 = x1122 * pr122;
-    let x1124 = x671 - x1123;
-    let x1125 = x496 * pr21;
+    let x1124 = x531 - x1123;
+    let x1125 = x347 * pr21;
     let x1126 = x23 * pr88;
-    let x1127 = l3 * x897 - l4 * (x4 * pr21 + x2 * pr11) + x628 * pr21 + pr13 * pr18
-        - x2 * x659 + x1125 + d3 * x897 + x15 * pr126 - x1126;
+    let x1127 = l3 * x764 - l4 * (x4 * pr21 + x2 * pr11) + x486 * pr21 + pr13 * pr18
+        - x2 * x519 + x1125 + d3 * x764 + x15 * pr126 - x1126;
     let x1128 = x1122 * pr121;
-    let x1129 = x644 + x1128;
-    let x1130 = x2 * (x640 + x643 - x645 - x1128) - x3 * (x672 + x673 + x1123);
-    let x1131 = x25 - x660;
+    let x1129 = x504 + x1128;
+    let x1130 = x2 * (x500 + x503 - x505 - x1128) - x3 * (x532 + x533 + x1123);
+    let x1131 = x25 - x520;
     let x1132 = x1131 * pr122;
-    let x1133 = x694 + x1132;
-    let x1134 = pr16 * pr18 + x1125 - x1126 + x505 * pr21 - x2 * x685
-        + d3 * (x405 + x895 - x896);
+    let x1133 = x556 + x1132;
+    let x1134 = pr16 * pr18 + x1125 - x1126 + x357 * pr21 - x2 * x547
+        + d3 * (x762 - x763 + x975);
     let x1135 = x1131 * pr121;
-    let x1136 = x681 - x1135;
-    let x1137 = x2 * (x678 + x680 - x682 - x1135) - x3 * (x141 - x693 + x1132);
-    let x1138 = l6 * x945;
-    let x1139 = x483 * pr21;
+    let x1136 = x542 - x1135;
+    let x1137 = x2 * (x539 + x541 - x543 - x1135) - x3 * (x141 - x555 + x1132);
+    let x1138 = l6 * x812;
+    let x1139 = x334 * pr21;
     let x1140 = pr35 * pr169;
-    let pr329 = u9 * x592;
-    let x1141 = pr18 * pr43 + l5 * (x44 * pr21 + x971) + x1138 - x509 * pr21 + x2 * x707
+    let pr329 = u9 * x449;
+    let x1141 = pr18 * pr43 + l5 * (x841 + x44 * pr21) + x1138 - x361 * pr21 + x2 * x570
         - x1139 + l6 * pr329 - x1140;
     let x1142 = x1110 * pr121;
-    let x1143 = x736 - x1142;
+    let x1143 = x599 - x1142;
     let x1144 = x1110 * pr122;
-    let x1145 = x733 + x1144;
-    let x1146 = x3 * (x153 + x732 - x1144) - x2 * (x735 - x737 + x738 + x739 + x1142);
-    let x1147 = d5_flexible_rider * x945;
+    let x1145 = x596 + x1144;
+    let x1146 = x3 * (x153 + x595 - x1144) - x2 * (x598 - x600 + x601 + x602 + x1142);
+    let x1147 = d5_flexible_rider * x812;
     let x1148 = u3
-        * (x1139 + x1140 + l7 * (x1001 + x1002 - x1003) - l8 * (x1041 + x1042 + x1043)
-            + x3 * x777 - x514 * pr18 - x2 * x790 - x592 * x792 - x590 * pr79
-            + u10 * (x63 * pr24 - l8 * x111) - x1147 - x596 * pr20)
-        - (x1138 + x83 * x945 - x1147) * pr40;
-    let x1149 = (x1109 - x1112 + x83 * x590) * pr40;
+        * (x1139 + x1140 + l7 * (x871 + x872 - x873) - l8 * (x911 + x912 + x913)
+            + x3 * x640 - x366 * pr18 - x2 * x653 - x449 * x656 - x447 * pr79
+            + u10 * (x63 * pr24 - l8 * x111) - x1147 - x453 * pr20)
+        - (x1138 + x83 * x812 - x1147) * pr40;
+    let x1149 = (x1109 - x1112 + x83 * x447) * pr40;
     let x1150 = x1149 - u3 * x1113;
     let x1151 = x1150 * pr10;
-    let x1152 = x868 + x1151;
+    let x1152 = x735 + x1151;
     let x1153 = x1150 * pr7;
-    let x1154 = x852 - x1153;
-    let x1155 = x2 * (x165 + x867 - x869 + x870 + x871 - x872 + x873 - x874 - x1151)
-        + x3 * (x164 + x853 + x854 + x855 - x856 - x857 + x858 - x1153);
-    let x1156 = x1109 + x2 * x466;
-    let x1157 = x25 + x121 - x2 * x489;
+    let x1154 = x718 - x1153;
+    let x1155 = x2 * (x165 + x734 + x736 + x737 - x738 + x739 - x740 - x741 - x1151)
+        + x3 * (x164 + x719 + x720 + x721 + x722 - x723 + x724 - x1153);
+    let x1156 = x1109 + x2 * x317;
+    let x1157 = x25 + x121 - x2 * x340;
     let pr349 = mh * x1156;
     let pr353 = mj * x1113;
     let pr261 = me * x1157;
     let pr264 = mf * x1131;
     let x1158 = x2 * pr62 + pr349 + x2 * pr70 - pr353 - pr261 - pr264;
-    let pr263 = mf * x1096;
-    let pr348 = mh * x1097;
-    let x1159 = x518 * pr15 + x1095 * pr172 + x1 * pr263 + x1098 * pr135 - x1 * pr348;
-    let pr173 = me * x494;
+    let pr263 = mf * x966;
+    let pr348 = mh * x967;
+    let x1159 = x370 * pr15 + x965 * pr172 + x1 * pr263 + x968 * pr135 - x1 * pr348;
+    let pr173 = me * x345;
     let x1160 = pr173;
     let pr262 = mf * x143;
     let x1161 = pr262;
-    let x1162 = x459 + x1160 + x1161 - mj * x544 + mh * x531;
+    let x1162 = x1105 + x1160 + x1161 - mj * x396 + mh * x383;
     let x1163 = pr13 * pr41 + x3 * pr19;
     let pr321 = x15 * pr22;
     let x1164 = x1163 * pr172 + x1 * pr321;
-    let x1165 = x3 * x168 - x2 * x557;
-    let pr388 = x592 * pr17;
-    let x1166 = x1 * pr388;
+    let x1165 = x3 * x168 - x2 * x409;
+    let pr386 = x449 * pr17;
+    let x1166 = x1 * pr386;
     let x1167 = x1166 + x1165 * pr135;
-    let x1168 = x3 * x175 - x2 * x564;
+    let x1168 = x3 * x175 - x2 * x416;
     let x1169 = x93 * pr7;
     let x1170 = 2.0 * (u5 * x93) + x1169;
-    let x1171 = u4.powi(2i32) * x93 + x620 + x1170 * pr7;
+    let x1171 = x478 + u4.powi(2i32) * x93 + x1170 * pr7;
     let pr157 = u3 * x96;
-    let x1172 = x617 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
+    let x1172 = x475 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
     let x1173 = 2.0 * (u4 * pr248) - x1170 * pr10;
     let x1174 = x3 * x1171 - x2 * x1173;
     let x1175 = x3 * x118;
     let pr47 = x3 * x143;
     let x1176 = pr47;
-    let x1177 = x127 - x657 - x658 - x668 - x669 + x670 - u3 * (x1175 + x1176);
-    let x1178 = x665 + x666 + u4.powi(2i32) * x655 - x1177 * pr7;
+    let x1177 = x127 - x517 - x518 - x528 - x529 + x530 - u3 * (x1175 + x1176);
+    let x1178 = x525 + x526 + u4.powi(2i32) * x515 - x1177 * pr7;
     let x1179 = x6 * pr11 + u7 * pr6;
     let x1180 = pr18 * pr29 - x3 * x1179;
     let x1181 = u4 * x23;
     let x1182 = u5 * (x26 - x27);
     let x1183 = d3 * x1180;
-    let x1184 = x643 - x645
+    let x1184 = x503 - x505
         - u3
             * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1180
-                + u3 * (x27 + x123 - x124 - x139) + x3 * (x632 - x633)
-                - x3 * (x1182 + u7 * pr52) + x1183 + x2 * (u4 * x655 + x1181));
-    let x1185 = u4 * (x126 - x631 - x632 + x633 + x635 - x636) - x1177 * pr10;
+                + u3 * (x27 + x123 - x124 - x139) + x3 * (x491 - x492)
+                - x3 * (x1182 + u7 * pr52) + x1183 + x2 * (u4 * x515 + x1181));
+    let x1185 = u4 * (x126 - x489 - x491 + x492 + x494 - x495) - x1177 * pr10;
     let x1186 = x2 * x1185 + x3 * x1178;
     let x1187 = x143 * pr7;
-    let x1188 = x134 - 2.0 * (pr16 * pr252) + x397 + x669 + x1187;
+    let x1188 = x134 - 2.0 * (pr16 * pr252) + x529 + x546 + x1187;
     let x1189 = u4.powi(2i32) * x143;
     let x1190 = x1188 * pr7;
-    let x1191 = x688 + x689 + x1189 + x1190;
+    let x1191 = x550 + x551 + x1189 + x1190;
     let pr158 = u3 * x140;
     let x1192 = u3
-        * (pr158 + x1183 + x3 * (x85 - x395) - x3 * (x86 + x1182)
+        * (pr158 + x1183 + x3 * (x85 - x536) - x3 * (x86 + x1182)
             + x2 * (u4 * x143 + x1181));
-    let x1193 = x680 - x682 - x1192;
-    let x1194 = x1188 * pr10 - u4 * (x85 - 2.0 * x86 - x395 + x636);
+    let x1193 = x541 - x543 - x1192;
+    let x1194 = x1188 * pr10 - u4 * (x85 - 2.0 * x86 + x495 - x536);
     let x1195 = x3 * x1191 + x2 * x1194;
-    let x1196 = x3 * x722 - pr4 * pr18;
+    let x1196 = x3 * x585 - pr4 * pr18;
     let x1197 = l6 * x1196;
-    let x1198 = x46 + x78 + x508;
+    let x1198 = x46 + x78 + x360;
     let x1199 = u3
-        * (l5 * (x41 * pr18 + x44 * pr46) + x1197 + u3 * x1198 + x3 * (x725 + x726)
-            - x2 * (x313 + u4 * x463) + x3 * (x727 + x728));
-    let x1200 = x737 - x738 - x739 - x1199;
-    let x1201 = x3 * (x75 - x462);
+        * (l5 * (x41 * pr18 + x44 * pr46) + x1197 + u3 * x1198 + x3 * (x588 + x589)
+            - x2 * (x979 + u4 * x314) + x3 * (x590 + x591));
+    let x1200 = x600 - x601 - x602 - x1199;
+    let x1201 = x3 * (x75 - x313);
     let pr80 = l6 * pr5;
-    let x1202 = x705 - x706 + x718 - x719 - x731 - u3 * (x314 - x1201) + u9 * pr80;
-    let x1203 = u4 * (x723 + x724 + x725 + x726 + x727 + x728) - x1202 * pr10;
-    let x1204 = u4.powi(2i32) * x463;
+    let x1202 = x568 - x569 + x581 - x582 - x594 - u3 * (x980 - x1201) + u9 * pr80;
+    let x1203 = u4 * (x586 + x587 + x588 + x589 + x590 + x591) - x1202 * pr10;
+    let x1204 = u4.powi(2i32) * x314;
     let x1205 = x1202 * pr7;
-    let x1206 = x714 + x715 - x716 - x1204 + x1205;
+    let x1206 = x577 + x578 - x579 - x1204 + x1205;
     let x1207 = x2 * x1203 - x3 * x1206;
-    let x1208 = x46 + x68 + x312 + x512;
-    let x1209 = x774 * pr40;
-    let x1210 = u4 * x474;
-    let x1211 = x773 * pr100;
+    let x1208 = x46 + x68 + x312 + x364;
+    let x1209 = x637 * pr40;
+    let x1210 = u4 * x325;
+    let x1211 = x636 * pr100;
     let x1212 = d5_flexible_rider * x1196;
     let x1213 = (x1197 + x83 * x1196 - x1212) * pr40;
     let x1214 = u3
-        * (l7 * (x472 * pr18 - x3 * x834) + l8 * (x56 * pr18 + x3 * x838) + u3 * x1208
-            - x1209 + x3 * (x841 + x842) - x3 * (x843 - x844) + x3 * pr332 + x1212
-            - x2 * (x313 + x1210 - x1211) + x3 * (x727 + x849));
-    let x1215 = x165 - x869 + x870 + x871 - x872 + x873 - x874 + x1213 + x1214;
-    let x1216 = x3 * (x64 + x473);
+        * (l7 * (x323 * pr18 - x3 * x700) + l8 * (x56 * pr18 + x3 * x704) + u3 * x1208
+            - x1209 + x3 * (x707 + x708) - x3 * (x709 - x710) + x3 * pr332 + x1212
+            - x2 * (x979 + x1210 - x1211) + x3 * (x590 + x715));
+    let x1215 = x165 + x736 + x737 - x738 + x739 - x740 - x741 + x1213 + x1214;
+    let x1216 = x3 * (x64 + x324);
     let x1217 = x3 * (x45 + x311);
-    let x1218 = (x1201 - x3 * (x75 + x772) + x3 * pr338) * pr40;
-    let x1219 = x830 * pr40
+    let x1218 = (x1201 - x3 * (x75 + x635) + x3 * pr338) * pr40;
+    let x1219 = x696 * pr40
         + u3
-            * (x731 - x788 + x789 - x824 - x825 + x826 - x827 + x828 + x829 - x851
+            * (x594 - x651 + x652 - x690 - x691 + x692 - x693 + x694 + x695 - x717
                 - x1218 - u3 * (x1216 - x1217));
     let x1220 = u4
-        * (x727 - x839 + x840 + x841 + x842 - x843 + x844 + x845 + x847 + x849)
-        + x848 * pr100 + x2 * x1219;
+        * (x590 - x705 + x706 + x707 + x708 - x709 + x710 + x711 + x713 + x715)
+        + x714 * pr100 + x2 * x1219;
     let x1221 = u4 * (x1210 - x1211);
     let x1222 = x3 * x1219;
-    let x1223 = x158 + x817 + x818 + x819 - x820 + x821 - x822 - x1221 - x1222;
+    let x1223 = x158 + x683 + x684 - x685 - x686 - x687 - x688 - x1221 - x1222;
     let x1224 = x2 * x1220 - x3 * x1223;
-    let x1225 = x115 + x145 + x580 + mh * (x1 * x1198 - x463 * pr14)
-        + mj * (x1 * x1208 - x474 * pr14);
-    let pr347 = mh * x463;
-    let pr350 = mj * x474;
-    let x1226 = x459 + x1160 + x1161 - pr347 - pr350;
-    let x1227 = mc * (x103 + x96 * pr15) + mf * (x315 + x140 * pr15)
-        + me * (x577 + x520 * pr15) - mj * (x0 * x544 - x541 * pr15)
-        + mh * (x528 * pr15 + x0 * x531);
+    let x1225 = x115 + x145 + x433 + mh * (x1 * x1198 - x314 * pr14)
+        + mj * (x1 * x1208 - x325 * pr14);
+    let pr347 = mh * x314;
+    let pr350 = mj * x325;
+    let x1226 = x1105 + x1160 + x1161 - pr347 - pr350;
+    let x1227 = mc * (x103 + x96 * pr15) + mf * (x430 + x140 * pr15)
+        + me * (x429 + x372 * pr15) - mj * (x0 * x396 - x393 * pr15)
+        + mh * (x380 * pr15 + x0 * x383);
     let pr104 = mf * pr16;
     let x1228 = x100 * pr104;
     let pr49 = x4 * x129;
     let pr50 = x5 * x129;
     let pr260 = me * x7;
     let x1229 = (pr15 * pr49 + x0 * pr50) * pr260 + x1228;
-    let x1230 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x557 + x554 * pr15);
-    let x1231 = x0 * x564 - x562 * pr15;
-    let x1232 = x0 * x573 + x569 * pr15;
-    let x1233 = x433 - x434;
-    let x1234 = x398 + l3 * x1233 + u3 * x317 - pr11 * pr13 + d3 * x1233;
-    let x1235 = x672 + u5.powi(2i32) * pr13;
-    let x1236 = u4 * (pr13 * pr57 + 2.0 * x399) + x5 * x1235 - x1234 * pr7
+    let x1230 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x409 + x406 * pr15);
+    let x1231 = x0 * x416 - x414 * pr15;
+    let x1232 = x0 * x425 + x421 * pr15;
+    let x1233 = x1081 - x1082;
+    let x1234 = x1052 + l3 * x1233 + u3 * x982 - pr11 * pr13 + d3 * x1233;
+    let x1235 = x532 + u5.powi(2i32) * pr13;
+    let x1236 = u4 * (2.0 * x497 + pr13 * pr57) + x5 * x1235 - x1234 * pr7
         - 2.0 * (pr12 * pr102);
     let pr110 = x5 * pr13;
     let x1237 = u3
-        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x1106 + l3 * x1106 + pr46 * pr52
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x978 + l3 * x978 + pr46 * pr52
             + x10 * pr126) + x4 * x1235 + 2.0 * (pr11 * pr102);
     let x1238 = u7 * pr54;
-    let x1239 = x915 + x1238;
-    let x1240 = x641
+    let x1239 = x782 + x1238;
+    let x1240 = x501
         + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1239 + d3 * x1239 + u5 * pr52)
         + x1234 * pr10;
     let x1241 = x3 * x1236 - x2 * x1240;
-    let x1242 = x330 + 2.0 * x433 - 2.0 * x434;
+    let x1242 = x993 + 2.0 * x1081 - 2.0 * x1082;
     let x1243 = d3
-        * (x7 * (x5 * (x626 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x484 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr311));
     let pr258 = d3 * x1242;
     let x1244 = pr7 * pr258;
@@ -5972,145 +5971,145 @@ pub fn dynamics_jacobian(
     let x1246 = pr46;
     let x1247 = u7 * x10;
     let x1248 = d3
-        * (u3 * (x1104 + x1105 + (u3 + x1246) * pr6 + x1247) + u5 * (x915 + 2.0 * x1238)
+        * (u3 * (x976 + x977 + (u3 + x1246) * pr6 + x1247) + u5 * (x782 + 2.0 * x1238)
             + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
-    let x1249 = d3 * (u4 * (2.0 * x915 + x6 * x692) + pr253);
+    let x1249 = d3 * (u4 * (2.0 * x782 + x6 * x554) + pr253);
     let x1250 = pr10 * pr258;
     let x1251 = x1249 + x1250;
     let x1252 = x3 * x1245 - x2 * x1251;
-    let x1253 = x582 - me * (x133 - x0 * x317);
+    let x1253 = x435 - me * (x133 - x0 * x982);
     let pr130 = me * pr13;
     let x1254 = x1228 + x100 * pr130;
-    let x1255 = x1094 + pr19 * pr34;
+    let x1255 = x964 + pr19 * pr34;
     let pr278 = x0 * x4;
     let x1256 = me * (pr19 * pr278 - x1 * x1255) + (x0 * pr29 - x1 * x10) * pr22;
-    let pr241 = u4 * x592;
+    let pr241 = u4 * x449;
     let x1257 = pr241;
-    let x1258 = x3 * x981;
-    let x1259 = x318 + x1257 + x1258;
+    let x1258 = x3 * x851;
+    let x1259 = x983 + x1257 + x1258;
     let x1260 = 2.0 * (x31 * pr42) + x32 * pr61;
     let x1261 = 2.0 * (x32 * pr42) - x31 * pr61;
-    let x1262 = u9 * x465;
+    let x1262 = u9 * x316;
     let pr120 = u3 * pr2;
     let pr340 = l6 * x1260;
     let pr341 = l6 * x1261;
     let x1263 = u3
-        * (l6 * pr241 + pr46 * pr60 + l6 * (x318 + x1257 + x1258 + x1262 + pr120))
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x983 + x1257 + x1258 + x1262 + pr120))
         + pr12 * pr340 + pr11 * pr341 + u9.powi(2i32) * pr60;
-    let x1264 = u3 * x551;
-    let x1265 = u5 * pr80 + l6 * (x983 - 2.0 * x984 - x1264);
+    let x1264 = u3 * x403;
+    let x1265 = u5 * pr80 + l6 * (x853 - 2.0 * x854 - x1264);
     let x1266 = u4 * x33;
     let x1267 = u9.powi(2i32) * pr114
-        + u4 * (u5 * pr60 + l6 * (x979 + 2.0 * x980 + x1266)) - x1265 * pr10;
+        + u4 * (u5 * pr60 + l6 * (x849 + 2.0 * x850 + x1266)) - x1265 * pr10;
     let x1268 = u4 * pr5;
-    let x1269 = l6 * (u4 * (2.0 * x449 + x1268) + u9.powi(2i32) * pr5) + x1265 * pr7
+    let x1269 = l6 * (u4 * (2.0 * x1097 + x1268) + u9.powi(2i32) * pr5) + x1265 * pr7
         + pr11 * pr340 - pr12 * pr341;
     let x1270 = x2 * x1267 - x3 * x1269;
     let pr51 = x44 * pr3;
-    let x1271 = x747 * pr74 + x747 * pr77 + u5 * pr51;
+    let x1271 = x610 * pr74 + x610 * pr77 + u5 * pr51;
     let x1272 = x3 * pr33;
     let pr86 = x41 * pr3;
     let x1273 = x2 * pr86;
     let x1274 = x1272 - x1273;
-    let x1275 = x750 * pr77 + x750 * pr74 - u5 * x106;
-    let x1276 = l7 * (x2 * x753 + x3 * x1271 - u4 * x1274);
-    let x1277 = l8 * (u4 * x111 + x2 * x744 + x3 * x1275);
+    let x1275 = x613 * pr77 + x613 * pr74 - u5 * x106;
+    let x1276 = l7 * (x2 * x616 + x3 * x1271 - u4 * x1274);
+    let x1277 = l8 * (u4 * x111 + x2 * x607 + x3 * x1275);
     let x1278 = l7 * pr51;
     let x1279 = x160 + x1278;
-    let x1280 = x160 - x373 + x1278;
+    let x1280 = x160 - x1035 + x1278;
     let x1281 = l7 * pr86;
     let x1282 = x174 - x1281;
-    let x1283 = x174 + x387 - x1281;
+    let x1283 = x174 + x1045 - x1281;
     let x1284 = x84 + x170 + x171;
     let x1285 = x31 * x180;
-    let x1286 = x322 + x1285;
-    let x1287 = x323 + x804;
+    let x1286 = x986 + x1285;
+    let x1287 = x669 + x987;
     let x1288 = x1286 * pr11;
     let x1289 = x1287 * pr12;
     let x1290 = u10 * (x65 - x108 * pr24);
     let pr45 = x41 * pr0;
     let x1291 = x2 * pr23 + x3 * pr45;
     let x1292 = d5_flexible_rider * x1259;
-    let x1293 = x31 * x862;
+    let x1293 = x31 * x728;
     let x1294 = x172 * pr198;
-    let x1295 = x392 + x866;
-    let x1296 = u5 * x1287 - x1293 + x31 * x864 + x1294 + x31 * x1295;
-    let x1297 = x32 * x862;
+    let x1295 = x732 + x733;
+    let x1296 = u5 * x1287 - x1293 + x31 * x730 + x1294 + x31 * x1295;
+    let x1297 = x32 * x728;
     let x1298 = x172 * pr199;
-    let x1299 = u5 * x1286 + x1297 - x32 * x864 - x1298 - x32 * x1295;
+    let x1299 = u5 * x1286 + x1297 - x32 * x730 - x1298 - x32 * x1295;
     let x1300 = x1291 * pr20;
-    let x1301 = x807 * pr93;
-    let x1302 = x106 * pr96;
+    let x1301 = x106 * pr96;
+    let x1302 = x672 * pr93;
     let x1303 = pr51 * pr63;
-    let x1304 = x319 + (l6 * x1259 - x1292 + x83 * x1259) * pr40 + x1296 * pr12
-        - x810 * pr92 - x1299 * pr11 - x1301 - x1302 + x1303
+    let x1304 = x984 + (l6 * x1259 - x1292 + x83 * x1259) * pr40 + x1296 * pr12
+        - x675 * pr92 + x1301 - x1299 * pr11 - x1302 + x1303
         - u3
             * (x1276 - x1277 + u3 * x1280 - x1283 * pr18 - x1284 * pr21
-                + x3 * (x1288 - x1289) - x465 * x792 + x551 * pr79 - x1290 - x1292
+                + x3 * (x1288 - x1289) - x316 * x656 + x403 * pr79 - x1290 - x1292
                 - x1300);
     let x1305 = l8 * x1275;
     let x1306 = l7 * x1271;
     let x1307 = pr5 * pr79;
-    let x1308 = u10 * x328;
-    let x1309 = d5_flexible_rider * x981;
+    let x1308 = u10 * x992;
+    let x1309 = d5_flexible_rider * x851;
     let x1310 = u5 * pr86;
-    let x1311 = x747 * pr75;
-    let x1312 = x747 * pr76;
+    let x1311 = x610 * pr75;
+    let x1312 = x610 * pr76;
     let x1313 = u5 * x107;
-    let x1314 = x750 * pr76;
-    let x1315 = x750 * pr75;
+    let x1314 = x613 * pr76;
+    let x1315 = x613 * pr75;
     let x1316 = l7 * (x1310 - x1311 + x1312);
     let x1317 = l8 * (x1313 + x1314 - x1315);
     let x1318 = x2 * pr33 + x3 * pr86;
     let x1319 = l7 * x1318;
     let x1320 = x162 + x1319;
-    let x1321 = d5_flexible_rider * x551;
-    let x1322 = pr202 - x1321 + x83 * x551;
+    let x1321 = d5_flexible_rider * x403;
+    let x1322 = pr202 - x1321 + x83 * x403;
     let x1323 = x1322 * pr40;
     let x1324 = pr2 * pr79;
-    let x1325 = u10 * x327;
-    let x1326 = d5_flexible_rider * x985;
+    let x1325 = u10 * x991;
+    let x1326 = d5_flexible_rider * x855;
     let pr30 = x44 * pr0;
     let x1327 = pr20 * pr30;
-    let x1328 = (l6 * x985 - x1326 + x83 * x985) * pr40
+    let x1328 = (l6 * x855 - x1326 + x83 * x855) * pr40
         - u3
             * (x1316 - x1317 + u3 * (x162 + x1319 + x1321) + x1323 - x1286 * pr12
-                - x1287 * pr11 + x1324 + x792 * pr4 - x1325 - x1326 + x1327);
+                - x1287 * pr11 + x1324 + x656 * pr4 - x1325 - x1326 + x1327);
     let x1329 = pr20 * pr45;
-    let x1330 = x807 * pr36;
+    let x1330 = x672 * pr36;
     let x1331 = x55 * pr96;
     let x1332 = pr33 * pr63;
     let x1333 = x176
         + u4
-            * (u4 * x1284 - x1288 + x1289 + x1305 - x1306 + x1307 + x792 * pr9 + x1308
-                + x1309 + x1329) + x1330 + (l6 * x981 - x1309 + x83 * x981) * pr100
-        - x2 * x1328 - x810 * pr42 + x1331 - x1332;
-    let x1334 = l7 * x753;
+            * (u4 * x1284 - x1288 + x1289 + x1305 - x1306 + x1307 + x656 * pr9 + x1308
+                + x1309 + x1329) + x1330 - x1331
+        + (l6 * x851 - x1309 + x83 * x851) * pr100 - x2 * x1328 - x675 * pr42 - x1332;
+    let x1334 = l7 * x616;
     let x1335 = pr207;
     let x1336 = u10 * x180;
     let x1337 = pr20 * pr23;
-    let x1338 = x807 * pr95;
+    let x1338 = x672 * pr95;
     let x1339 = x107 * pr96;
     let x1340 = pr63 * pr86;
-    let x1341 = x321 - x3 * x1328 - x1296 * pr11 + x1338 - x1299 * pr12 + x810 * pr94
-        - x1339 - x1340
-        + u4 * (x320 - x799 - u4 * x1283 + x1334 - x1335 - x1336 - pr201 - x1337);
+    let x1341 = x985 - x3 * x1328 - x1296 * pr11 + x1338 + x1339 - x1299 * pr12
+        + x675 * pr94 - x1340
+        + u4 * (x663 - x664 - u4 * x1283 + x1334 - x1335 - x1336 - pr201 - x1337);
     let x1342 = x2 * x1333 + x3 * x1341;
     let x1343 = x162 + x1319 + x1321 + bfr01 * x1322;
-    let x1344 = x584 - mj * (x1 * x1280 + x0 * x1343);
+    let x1344 = x437 - mj * (x1 * x1280 + x0 * x1343);
     let x1345 = x2 * x1283 + x3 * x1284;
     let x1346 = x1166 + x1345 * pr135;
-    let x1347 = x514 * pr74 + x514 * pr77;
-    let x1348 = x514 * pr75 - x514 * pr76;
+    let x1347 = x366 * pr74 + x366 * pr77;
+    let x1348 = x366 * pr75 - x366 * pr76;
     let x1349 = mh * (x0 * pr80 + pr15 * pr60) + mj * (x0 * x1347 + x1348 * pr15);
     let x1350 = x71 * pr2;
     let x1351 = x1350 + x157 * pr4;
     let x1352 = x71 * pr5;
     let x1353 = x1352 + x157 * pr9;
     let x1354 = x2 * x178 - x3 * x1353;
-    let x1355 = (x1 * x465 - x0 * pr4) * pr17 - mj * (x0 * x1351 + x1 * x1354);
-    let x1356 = x64 + x324 - pr4 * pr44;
-    let x1357 = x68 + x325 + pr9 * pr44;
+    let x1355 = (x1 * x316 - x0 * pr4) * pr17 - mj * (x0 * x1351 + x1 * x1354);
+    let x1356 = x64 + x988 - pr4 * pr44;
+    let x1357 = x68 + x989 + pr9 * pr44;
     let x1358 = x2 * x181 + x3 * x1357;
     let x1359 = x1 * x1358 + x0 * x1356;
     let x1360 = x1 * x1291 - x0 * pr30;
@@ -6124,121 +6123,121 @@ pub fn dynamics_jacobian(
     let x1365 = x1293 - x1294 - x1364 * pr325 - x32 * pr249 - x31 * pr222;
     let pr326 = u9 * x32;
     let x1366 = x1297 - x1298 - x1364 * pr326 + x31 * pr249 - x32 * pr222;
-    let x1367 = u9 * x74 - x156 + 2.0 * x808 + x809;
-    let x1368 = x319 - x1301 - x1302 + x1303
+    let x1367 = u9 * x74 - x156 + 2.0 * x673 + x674;
+    let x1368 = x984 + x1301 - x1302 + x1303
         - u3
             * (x1276 - x1277 - x1290 - x1300 - u4 * x1362 + x1363 * pr46
-                + u9 * (x71 * x551 - x74 * x465) + u3 * x1279) - x1365 * pr12
+                + u9 * (x71 * x403 - x74 * x316) + u3 * x1279) - x1365 * pr12
         - x1366 * pr11 + x1367 * pr92;
     let x1369 = x1352 + x74 * pr9;
     let x1370 = x180 * pr74 + x180 * pr77;
     let x1371 = x1350 + x74 * pr4;
     let x1372 = x1316 - x1317 - x1325 + x1327 - u5 * x1370 + u9 * x1371 + u3 * x1320;
-    let x1373 = x176 + x1330 + x1331 - x1332
+    let x1373 = x176 + x1330 - x1331 - x1332
         + u4 * (u4 * x172 + x1305 - x1306 + x1308 + x1329 - u5 * x1363 + u9 * x1369)
         + x1372 * pr10 + x1367 * pr42;
-    let x1374 = x321 + x1338 - x1339 - x1340
-        + u4 * (x1334 - x1335 - x1336 - x1337 + u9 * x326 - u4 * x1282) + x1372 * pr7
+    let x1374 = x985 + x1338 + x1339 - x1340
+        + u4 * (x1334 - x1335 - x1336 - x1337 + u9 * x990 - u4 * x1282) + x1372 * pr7
         + x1365 * pr11 - x1366 * pr12 - x1367 * pr94;
     let x1375 = x2 * x1373 + x3 * x1374;
     let x1376 = x1 * x1279 + x0 * x1320;
     let x1377 = x0 * x1370 - x1363 * pr15;
-    let x1378 = x2 * x326 - x3 * x1369;
+    let x1378 = x2 * x990 - x3 * x1369;
     let x1379 = x0 * x1371 + x1 * x1378;
-    let x1380 = x2 * x180 + x3 * x328;
-    let x1381 = x0 * x327 + x1 * x1380;
-    let x1382 = u4 * x596;
-    let x1383 = x2 * x1062;
-    let x1384 = x3 * x1073;
+    let x1380 = x2 * x180 + x3 * x992;
+    let x1381 = x0 * x991 + x1 * x1380;
+    let x1382 = u4 * x453;
+    let x1383 = x2 * x932;
+    let x1384 = x3 * x943;
     let pr205 = l7 * pr0;
-    let x1385 = pr205 * pr325 + x471 * pr20
-        - l7 * (x302 - x1068 - u5 * x568 - pr0 * pr198);
-    let x1386 = pr205 * pr326 + l7 * (x301 + x1066 + pr0 * pr199 + u5 * x567)
-        - x470 * pr20;
+    let x1385 = pr205 * pr325 + x322 * pr20
+        - l7 * (x302 - x938 - u5 * x420 - pr0 * pr198);
+    let x1386 = pr205 * pr326 + l7 * (x301 + x936 + pr0 * pr199 + u5 * x419)
+        - x321 * pr20;
     let pr112 = u10 * x37;
-    let pr390 = x1004 * pr8;
-    let x1387 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr390 + x38 * pr366;
-    let x1388 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr390 - x38 * pr365;
+    let pr388 = x874 * pr8;
+    let x1387 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr388 + x38 * pr366;
+    let x1388 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr388 - x38 * pr365;
     let x1389 = x62 * pr112;
     let pr334 = u10.powi(2i32) * pr8;
-    let pr115 = l7 * x596;
-    let pr56 = l7 * x569;
+    let pr115 = l7 * x453;
+    let pr56 = l7 * x421;
     let pr200 = u10 * x38;
-    let pr389 = x811 * pr200;
+    let pr387 = x676 * pr200;
     let x1390 = x106 * pr334
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x551 + x35 * x465) * pr8
-                + l7 * (x1382 + x1383 + x1384 + x1389 + u3 * x569) - x480 * pr20)
-        - x1385 * pr12 - x1386 * pr11 + x56 * pr389 + x569 * pr63 - x1387 * pr92
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x403 + x35 * x316) * pr8
+                + l7 * (x1382 + x1383 + x1384 + x1389 + u3 * x421) - x331 * pr20)
+        - x1385 * pr12 - x1386 * pr11 + x56 * pr387 + x421 * pr63 - x1387 * pr92
         - x1388 * pr93;
     let x1391 = x35 * pr9 - x36 * pr5;
     let x1392 = x35 * pr4 - x36 * pr2;
-    let x1393 = x472 * pr20;
-    let pr64 = l7 * x573;
+    let x1393 = x323 * pr20;
+    let pr64 = l7 * x425;
     let pr66 = x1392 * pr8;
-    let pr160 = u3 * x575;
-    let x1394 = u5 * pr64 - u9 * pr66
-        + l7 * (x56 * pr112 + x1076 - x1077 - x1078 + pr160) + x1393;
-    let x1395 = x477 * pr20;
+    let pr160 = u3 * x427;
+    let x1394 = u5 * pr64 - u9 * pr66 + l7 * (x946 - x947 - x948 + x56 * pr112 + pr160)
+        + x1393;
+    let x1395 = x328 * pr20;
     let pr65 = x1391 * pr8;
     let pr242 = u4 * pr0;
     let x1396 = u10.powi(2i32) * pr205
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x1070 + x1071 - x1072 + pr242 + x59 * pr112)
-                + x1395) - x1394 * pr10 - x1388 * pr36 + x1387 * pr42 - u10 * x811 * pr33
+            * (u5 * pr56 + u9 * pr65 + l7 * (x940 + x941 - x942 + pr242 + x59 * pr112)
+                + x1395) - x1394 * pr10 - x1388 * pr36 + x1387 * pr42 - u10 * x676 * pr33
         - pr0 * pr63;
-    let x1397 = u4 * x573;
+    let x1397 = u4 * x425;
     let x1398 = pr3 * pr20;
     let pr87 = x52 * pr8;
     let pr333 = u10 * pr23;
     let x1399 = x107 * pr334
-        + u4 * (u9 * pr87 + l7 * (pr333 + x1060 + x1061 + x1397) - x1398) + x1394 * pr7
-        + x1385 * pr11 - x1386 * pr12 + x1387 * pr94 + x1388 * pr95 + x59 * pr389
-        - x573 * pr63;
+        + u4 * (u9 * pr87 + l7 * (x930 + x931 + pr333 + x1397) - x1398) + x1394 * pr7
+        + x1385 * pr11 - x1386 * pr12 + x1387 * pr94 + x1388 * pr95 + x59 * pr387
+        - x425 * pr63;
     let x1400 = x2 * x1396 - x3 * x1399;
     let x1401 = x0 * pr64 + pr15 * pr56;
     let x1402 = x2 * pr87 + x3 * pr65;
     let x1403 = x1 * x1402 - x0 * pr66;
-    let x1404 = x0 * x472 - x1 * x480;
-    let x1405 = x518 * pr14 + x1095 * pr171 + x0 * pr263 + x1098 * pr134 - x0 * pr348;
+    let x1404 = x0 * x323 - x1 * x331;
+    let x1405 = x370 * pr14 + x965 * pr171 + x0 * pr263 + x968 * pr134 - x0 * pr348;
     let x1406 = x1163 * pr171 + x0 * pr321;
-    let x1407 = x0 * pr388;
+    let x1407 = x0 * pr386;
     let x1408 = x1407 + x1165 * pr134;
-    let x1409 = x114 + x144 + x545 + mh * (x0 * x1198 + x463 * pr15)
-        + mj * (x0 * x1208 + x474 * pr15);
-    let x1410 = mc * (x102 - x96 * pr14) + mf * (x329 - x140 * pr14)
-        + me * (x495 - x520 * pr14) - mh * (x528 * pr14 - x1 * x531)
-        - mj * (x1 * x544 + x541 * pr14);
+    let x1409 = x114 + x144 + x397 + mh * (x0 * x1198 + x314 * pr15)
+        + mj * (x0 * x1208 + x325 * pr15);
+    let x1410 = mc * (x102 - x96 * pr14) + mf * (x350 - x140 * pr14)
+        + me * (x346 - x372 * pr14) - mh * (x380 * pr14 - x1 * x383)
+        - mj * (x1 * x396 + x393 * pr14);
     let x1411 = x101 * pr104;
     let x1412 = (x1 * pr50 - pr14 * pr49) * pr260 + x1411;
-    let x1413 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x557 - x554 * pr14);
-    let x1414 = x562 * pr14 + x1 * x564;
-    let x1415 = x1 * x573 - x569 * pr14;
-    let x1416 = x548 + me * (x132 + x1 * x317);
+    let x1413 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x409 - x406 * pr14);
+    let x1414 = x414 * pr14 + x1 * x416;
+    let x1415 = x1 * x425 - x421 * pr14;
+    let x1416 = x400 + me * (x132 + x1 * x982);
     let x1417 = x1411 + x101 * pr130;
     let x1418 = me * (pr19 * pr284 + x0 * x1255) + (x1 * pr29 + x0 * x10) * pr22;
-    let x1419 = x559 + mj * (x1 * x1343 - x0 * x1280);
+    let x1419 = x411 + mj * (x1 * x1343 - x0 * x1280);
     let x1420 = x1407 + x1345 * pr134;
     let x1421 = mh * (x1 * pr80 - pr14 * pr60) + mj * (x1 * x1347 - x1348 * pr14);
-    let x1422 = (x0 * x465 + x1 * pr4) * pr17 - mj * (x0 * x1354 - x1 * x1351);
+    let x1422 = (x0 * x316 + x1 * pr4) * pr17 - mj * (x0 * x1354 - x1 * x1351);
     let x1423 = x0 * x1358 - x1 * x1356;
     let x1424 = x1 * pr30 + x0 * x1291;
     let x1425 = x1424 * pr39;
     let x1426 = x1 * x1320 - x0 * x1279;
     let x1427 = x1 * x1370 + x1363 * pr14;
     let x1428 = x0 * x1378 - x1 * x1371;
-    let x1429 = x1 * x327 - x0 * x1380;
+    let x1429 = x1 * x991 - x0 * x1380;
     let x1430 = x1 * pr64 - pr14 * pr56;
     let x1431 = x1 * pr66 + x0 * x1402;
-    let x1432 = x0 * x480 + x1 * x472;
-    let x1433 = x93 * x624;
-    let x1434 = x93 * (x623 + x1117);
-    let x1435 = x494 * x1124;
-    let x1436 = x494 * x674;
-    let x1437 = x143 * x695;
+    let x1432 = x0 * x331 + x1 * x323;
+    let x1433 = x93 * x482;
+    let x1434 = x93 * (x481 + x1117);
+    let x1435 = x345 * x1124;
+    let x1436 = x345 * x534;
+    let x1437 = x143 * x557;
     let x1438 = x143 * x1133;
-    let x1439 = x463 * x734;
-    let x1440 = x474 * x859;
+    let x1439 = x314 * x597;
+    let x1440 = x325 * x725;
     let x1441 = x2 * x196;
     let x1442 = u3 - x3 * x189 - x1441;
     let x1443 = x192 * pr41;
@@ -6252,13 +6251,13 @@ pub fn dynamics_jacobian(
     let pr223 = u3 * ic31;
     let x1450 = x1446 * pr223;
     let pr380 = x189 * pr7;
-    let x1451 = x380 * pr380;
+    let x1451 = x442 * pr380;
     let x1452 = ic22 * x192;
     let x1453 = x4 * x201;
     let x1454 = x5 * x204;
     let x1455 = x1452 + x1453 + x1454;
-    let x1456 = x188 * x378 * pr7;
-    let x1457 = x187 * x380 * pr7;
+    let x1456 = x188 * x445 * pr7;
+    let x1457 = x187 * x442 * pr7;
     let pr292 = x2 * x187;
     let x1458 = pr292;
     let x1459 = u3 - x3 * x214 - x1441;
@@ -6278,62 +6277,62 @@ pub fn dynamics_jacobian(
     let pr391 = x1466 * pr37;
     let x1471 = x10 * pr391;
     let pr238 = u3 * x1469;
-    let pr231 = u3 * x446;
-    let x1472 = u4 * (x7 * pr238 - pr54 * pr231);
-    let x1473 = u3 * (x650 + x652 - x686 + x1470 * pr29 - x11 * x899 - x1471) + x1472;
+    let pr237 = u3 * x1094;
+    let x1472 = u4 * (x7 * pr238 - pr54 * pr237);
+    let x1473 = u3 * (x510 + x512 - x548 + x1470 * pr29 - x11 * x766 - x1471) + x1472;
     let pr306 = x4 * x1466;
     let x1474 = pr7 * pr306;
-    let pr382 = x446 * pr37;
-    let x1475 = u4 * pr382;
+    let pr390 = x1094 * pr37;
+    let x1475 = u4 * pr390;
     let x1476 = u3 * u5 * x1468;
     let x1477 = u3
-        * (x4 * (x2 * x908 - x1474) - x5 * (x230 + x231 + x232 + x1246 - x1467)) - x1475
+        * (x4 * (x2 * x775 - x1474) - x5 * (x230 + x231 + x232 + x1246 - x1467)) - x1475
         + x1476;
     let x1478 = x14 * x224;
     let x1479 = u3 * (x14 * x248 - ie22 * (x1478 - x223 * pr26));
     let x1480 = ie11 * x1473;
     let x1481 = ie31 * x1477;
     let pr230 = u3 * x223;
-    let x1482 = x336 * pr230;
+    let x1482 = x999 * pr230;
     let x1483 = x14 * pr391;
-    let x1484 = u4 * (pr109 * pr231 + x6 * pr238);
+    let x1484 = u4 * (pr109 * pr237 + x6 * pr238);
     let x1485 = u3 * (x244 * pr26 + x10 * x248);
     let x1486 = ie22
-        * (u3 * (x1104 + x1105 - x1247 + x1470 * pr6 + x15 * x899 + x1483) - x1484);
-    let x1487 = u3 * x224 * x333;
-    let x1488 = u3 * x222 * x336;
-    let x1489 = ie22 * (x356 + x357);
+        * (u3 * (x976 + x977 - x1247 + x1470 * pr6 + x15 * x766 + x1483) - x1484);
+    let x1487 = u3 * x224 * x996;
+    let x1488 = u3 * x222 * x999;
+    let x1489 = ie22 * (x1018 + x1019);
     let x1490 = x14 * x244;
     let x1491 = ie31 * x1473;
     let x1492 = ie33 * x1477;
-    let x1493 = x333 * pr230;
+    let x1493 = x996 * pr230;
     let x1494 = x230 + x232 + x271 - x1246 - x1467;
     let x1495 = x1478 - x268 * pr26;
     let x1496 = u3 * (if11 * x1495 - if22 * x1495);
     let x1497 = if11
-        * (x1472 + u3 * (x650 + x652 - x686 - x1471 + x1494 * pr29 - x11 * x926));
-    let x1498 = u3 * (x1104 + x1105 - x1247 + x1483 + x1494 * pr6 + x15 * x926);
+        * (x1472 + u3 * (x510 + x512 - x548 - x1471 + x1494 * pr29 - x11 * x793));
+    let x1498 = u3 * (x976 + x977 - x1247 + x1483 + x1494 * pr6 + x15 * x793);
     let x1499 = x1484 - x1498;
-    let x1500 = if11 * x365;
-    let x1501 = if22 * x365;
+    let x1500 = if11 * x1027;
+    let x1501 = if22 * x1027;
     let x1502 = if11
         * (x1475 - x1476
             + u3
-                * (x4 * (x1474 - x2 * x939)
+                * (x4 * (x1474 - x2 * x806)
                     + x5 * (x230 + x232 + x271 + x1246 - x1467)));
-    let x1503 = x284 * pr35 + x592 * x947 + x590 * x948
-        - u3 * (x551.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x465.powi(2i32));
-    let pr383 = x551 * pr2;
-    let x1504 = x41 * pr58 + pr383 - x465 * pr4;
+    let x1503 = x284 * pr35 + x449 * x815 + x447 * x817
+        - u3 * (x403.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x316.powi(2i32));
+    let pr381 = x403 * pr2;
+    let x1504 = x41 * pr58 + pr381 - x316 * pr4;
     let pr138 = x3 * x44.powi(2i32);
-    let x1505 = pr138 - x551 * pr5 + x465 * pr9;
-    let x1506 = x33 * x551;
-    let x1507 = x34 * x465;
+    let x1505 = pr138 - x403 * pr5 + x316 * pr9;
+    let x1506 = x33 * x403;
+    let x1507 = x34 * x316;
     let x1508 = x1506 + x1507;
-    let x1509 = x34 * x551 - x33 * x465;
+    let x1509 = x34 * x403 - x33 * x316;
     let x1510 = x32 * pr58 - x31 * x1509;
     let x1511 = x32 * x1509 + x31 * pr58;
-    let x1512 = u9 * x551;
+    let x1512 = u9 * x403;
     let pr227 = u3 * x32;
     let pr226 = u3 * x31;
     let x1513 = x1510 * pr227 + x1511 * pr226;
@@ -6341,37 +6340,37 @@ pub fn dynamics_jacobian(
     let pr239 = u3 * x1505;
     let pr162 = u3 * x1508;
     let x1514 = u3
-        * (x149 + x700 - x701 - x1512 - x465 * pr161 + x1503 * pr4 - x590 * x952)
+        * (x149 + x563 - x564 - x1512 - x316 * pr161 + x1503 * pr4 - x447 * x821)
         + u4 * (x34 * pr239 - pr9 * pr162) - x1513 * pr101;
-    let x1515 = u3 * (x2 * x970 - x41 * x1503 - x3 * (x460 + x44 * pr161))
+    let x1515 = u3 * (x2 * x840 - x41 * x1503 - x3 * (x559 + x44 * pr161))
         + u5 * (x1510 * pr226 - x1511 * pr227) - pr125 * pr162;
-    let x1516 = ih31 * pr58 + ih33 * x465;
+    let x1516 = ih31 * pr58 + ih33 * x316;
     let x1517 = ih31 * x1514;
     let x1518 = ih11 * x1515;
-    let pr236 = u3 * x947;
-    let x1519 = x1516 * pr236;
-    let x1520 = u3 * (x551 * x977 + ih22 * (x465 * x947 + x551 * x948));
+    let pr235 = u3 * x815;
+    let x1519 = x1516 * pr235;
+    let x1520 = u3 * (x403 * x847 + ih22 * (x316 * x815 + x403 * x817));
     let x1521 = x1517 + x1518 + x1519 - x1520;
-    let x1522 = ih31 * x465;
-    let x1523 = x337 + x1522;
-    let x1524 = u3 * (x465 * x991 - x977 * pr58)
+    let x1522 = ih31 * x316;
+    let x1523 = x1000 + x1522;
+    let x1524 = u3 * (x316 * x861 - x847 * pr58)
         + ih22
             * (u3
-                * (x318 + x1257 + x1258 - x1262 + x592 * x952 + x551 * pr161
+                * (x983 + x1257 + x1258 - x1262 + x449 * x821 + x403 * pr161
                     + x1503 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1513 * pr61)
-        - u3 * x284 * x1516 - u3 * x948 * x1523;
-    let x1525 = u3 * (x551 * x991 - ih22 * (x284 * x551 - x947 * pr58)) + ih33 * x1514
-        + ih31 * x1515 - x1523 * pr236;
-    let x1526 = x56 * x62 - x472 * x480 - x569 * x575;
-    let x1527 = x63 * x295 + x594 * x1011 + x596 * x1009
-        - u3 * (x480.powi(2i32) + x575.powi(2i32) + x62.powi(2i32));
-    let x1528 = x480 * pr3;
-    let x1529 = x575 * pr0;
-    let x1530 = x450 + x1528 - x1529;
-    let x1531 = x477 * x480 - x59 * x62 - x573 * x575;
-    let x1532 = x471 * x480 + x567 * x575 - x62 * pr31;
-    let x1533 = x470 * x480 + x62 * pr32 + x568 * x575;
-    let x1534 = x38 * x480 - x37 * x575;
+        - u3 * x284 * x1516 - u3 * x817 * x1523;
+    let x1525 = u3 * (x403 * x861 - ih22 * (x284 * x403 - x815 * pr58)) + ih33 * x1514
+        + ih31 * x1515 - x1523 * pr235;
+    let x1526 = x56 * x62 - x323 * x331 - x421 * x427;
+    let x1527 = x63 * x295 + x451 * x881 + x453 * x879
+        - u3 * (x331.powi(2i32) + x427.powi(2i32) + x62.powi(2i32));
+    let x1528 = x331 * pr3;
+    let x1529 = x427 * pr0;
+    let x1530 = x1098 + x1528 - x1529;
+    let x1531 = x328 * x331 - x59 * x62 - x425 * x427;
+    let x1532 = x322 * x331 + x419 * x427 - x62 * pr31;
+    let x1533 = x321 * x331 + x62 * pr32 + x420 * x427;
+    let x1534 = x38 * x331 - x37 * x427;
     let x1535 = x35 * x1534 + x36 * x62;
     let x1536 = x36 * x1534 - x35 * x62;
     let pr229 = u3 * x36;
@@ -6384,68 +6383,68 @@ pub fn dynamics_jacobian(
     let pr166 = u3 * x1533;
     let pr328 = u9 * x38;
     let x1538 = u3
-        * (x760 + x761 - x762 - x594 * x1014 + x472 * x1527 + x62 * pr200 + u11 * x575
-            - x480 * pr240) + u4 * (x477 * pr163 - pr3 * pr164)
-        + u5 * (x470 * pr165 - x471 * pr166) + x1537 * pr328;
+        * (x623 + x624 - x625 - x451 * x884 + x323 * x1527 + x62 * pr200 + u11 * x427
+            - x331 * pr240) + u4 * (x328 * pr163 - pr3 * pr164)
+        + u5 * (x321 * pr165 - x322 * pr166) + x1537 * pr328;
     let x1539 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1536 * pr229 + x1535 * pr228)
         + u3 * u10 * x1534 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x767 + x768 - x769 - x56 * x1527 + x63 * x1014 - x62 * pr240);
-    let x1540 = ij31 * x480;
-    let x1541 = x338 - x1540;
-    let pr237 = u3 * x1009;
-    let x1542 = u3 * (ij22 * (x62 * x1009 + x295 * x575) - x575 * x1054) + ij11 * x1538
-        + ij31 * x1539 - x1541 * pr237;
-    let x1543 = ij31 * x62 - ij11 * x480;
+        - u3 * (x630 + x631 - x632 - x56 * x1527 + x63 * x884 - x62 * pr240);
+    let x1540 = ij31 * x331;
+    let x1541 = x1001 - x1540;
+    let pr236 = u3 * x879;
+    let x1542 = u3 * (ij22 * (x62 * x879 + x295 * x427) - x427 * x924) + ij11 * x1538
+        + ij31 * x1539 - x1541 * pr236;
+    let x1543 = ij31 * x62 - ij11 * x331;
     let pr327 = u9 * x37;
-    let x1544 = u3 * (x62 * x1087 + x480 * x1054)
+    let x1544 = u3 * (x62 * x957 + x331 * x924)
         + ij22
             * (u3
-                * (x1382 + x1383 + x1384 - x1389 - u11 * x480 - x1526 * pr160
-                    + x596 * x1014 + x569 * x1527) + u5 * (x568 * pr165 - x567 * pr166)
-                - x1537 * pr327 - u4 * (x573 * pr163 - pr0 * pr164)) + u3 * x295 * x1543
-        - u3 * x1011 * x1541;
-    let x1545 = u3 * (ij22 * (x480 * x1009 - x575 * x1011) + x575 * x1087);
+                * (x1382 + x1383 + x1384 - x1389 - u11 * x331 - x1526 * pr160
+                    + x453 * x884 + x421 * x1527) + u5 * (x420 * pr165 - x419 * pr166)
+                - x1537 * pr327 - u4 * (x425 * pr163 - pr0 * pr164)) + u3 * x295 * x1543
+        - u3 * x881 * x1541;
+    let x1545 = u3 * (ij22 * (x331 * x879 - x427 * x881) + x427 * x957);
     let x1546 = ij31 * x1538;
     let x1547 = ij33 * x1539;
-    let x1548 = x1543 * pr237;
+    let x1548 = x1543 * pr236;
     let x1549 = x1545 + x1546 + x1547 + x1548;
-    let x1550 = x334 - x335 + x3 * x380;
+    let x1550 = x997 - x998 + x3 * x442;
     let x1551 = ie22 * x14 + if22 * x14;
     let pr83 = x3 * x93;
-    let pr48 = x3 * x494;
-    let pr107 = x2 * x494;
+    let pr48 = x3 * x345;
+    let pr107 = x2 * x345;
     let pr106 = x2 * x143;
-    let pr116 = ij22 * x569;
-    let pr53 = x3 * x463;
-    let pr73 = x2 * x463;
-    let pr27 = x3 * x474;
-    let pr38 = x2 * x474;
+    let pr116 = ij22 * x421;
+    let pr53 = x3 * x314;
+    let pr73 = x2 * x314;
+    let pr27 = x3 * x325;
+    let pr38 = x2 * x325;
     let x1552 = pr70 * pr83
-        + x4 * (x3 * x378 + if11 * (x19 - x1464) + x7 * x1551 - x6 * x333)
-        + me * (x501 * pr48 + pr13 * pr107) + mf * (x505 * pr47 + pr16 * pr106)
-        + x41 * x1523 - x575 * pr116 - mh * (x509 * pr53 - pr43 * pr73)
-        - mj * (x513 * pr27 - x514 * pr38) + ih22 * pr383 - x1516 * pr4 + x472 * x1543
+        + x4 * (x3 * x445 + if11 * (x19 - x1464) + x7 * x1551 - x6 * x996)
+        + me * (x353 * pr48 + pr13 * pr107) + mf * (x357 * pr47 + pr16 * pr106)
+        + x41 * x1523 - x427 * pr116 - mh * (x361 * pr53 - pr43 * pr73)
+        - mj * (x365 * pr27 - x366 * pr38) + ih22 * pr381 - x1516 * pr4 + x323 * x1543
         + x56 * x1541 - x5 * x1550;
     let pr208 = ih22 * x33;
     let pr360 = ij22 * pr0;
-    let x1553 = x2 * (ic22 + id22) + x6 * x1551 + x7 * (x331 - x332 + if11 * x10)
+    let x1553 = x2 * (ic22 + id22) + x6 * x1551 + x7 * (x994 - x995 + if11 * x10)
         + mc * (x2 * x93.powi(2i32) - x98 * pr183)
-        + me * (x2 * x494.powi(2i32) + x520 * x1157)
-        + mf * (x2 * x143.powi(2i32) + x140 * x1131) + mj * (x544 * pr38 + x541 * x1113)
-        + x551 * pr208 + x34 * x1516 - mh * (x528 * x1156 + x531 * pr73) - x1543 * pr3
-        - x575 * pr360 + x52 * x1541;
+        + me * (x2 * x345.powi(2i32) + x372 * x1157)
+        + mf * (x2 * x143.powi(2i32) + x140 * x1131) + mj * (x396 * pr38 + x393 * x1113)
+        + x403 * pr208 + x34 * x1516 - mh * (x380 * x1156 + x383 * pr73) - x1543 * pr3
+        - x427 * pr360 + x52 * x1541;
     let x1554 = x6 * pr47;
-    let pr219 = x129 * x494;
-    let x1555 = x334 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1157 * pr49))
-        - (x1554 + x7 * (x143 * pr41 + x4 * x1131)) * pr22 - x599 * pr26;
+    let pr219 = x129 * x345;
+    let x1555 = x997 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1157 * pr49))
+        - (x1554 + x7 * (x143 * pr41 + x4 * x1131)) * pr22 - x457 * pr26;
     let x1556 = x37 * x1543;
     let pr85 = ij22 * x38;
-    let x1557 = x575 * pr85;
-    let x1558 = x337 + x1522 + mj * (x168 * pr27 - x557 * pr38 + x554 * x1113)
+    let x1557 = x427 * pr85;
+    let x1558 = x1000 + x1522 + mj * (x168 * pr27 - x409 * pr38 + x406 * x1113)
         + (x33 * pr53 + pr5 * pr73 + x1156 * pr2) * pr17 + x1556 - x1557;
-    let x1559 = x1556 - x1557 - mj * (x562 * x1113 - x175 * pr27 + x564 * pr38);
+    let x1559 = x1556 - x1557 - mj * (x414 * x1113 - x175 * pr27 + x416 * pr38);
     let pr25 = mj * pr1;
-    let x1560 = x338 - x1540 + (x573 * pr38 - x569 * x1113 + pr0 * pr27) * pr25;
+    let x1560 = x1001 - x1540 + (x425 * pr38 - x421 * x1113 + pr0 * pr27) * pr25;
     let x1561 = x14.powi(2i32) * ir0;
     let pr320 = x14.powi(2i32) * x15.powi(2i32);
     let x1562 = pr320 * ir0.powi(3i32);
@@ -6457,17 +6456,17 @@ pub fn dynamics_jacobian(
     let pr128 = rr.powi(2i32) * md;
     let pr244 = u4 * pr128;
     let x1567 = x1566 + 2.0 * pr244;
-    let x1568 = x1444 * pr223 - u3 * ic33 * x1446 + x378 * pr380
+    let x1568 = x1444 * pr223 - u3 * ic33 * x1446 + x445 * pr380
         - u3 * (x2 * x201 + ic22 * (x1458 - x189 * pr34))
         - u3 * (id22 * x1463 - id11 * x1463) - (x1445 + x5 * x1459) * pr224
         + u3 * (x1489 - x1490) + x1491 - x1492 - x1493 - u3 * (x1500 - x1501) + x1502;
-    let x1569 = x96 * x618;
+    let x1569 = x96 * x476;
     let x1570 = x93 * x1171;
-    let x1571 = x520 * x646;
-    let x1572 = x494 * x1178;
+    let x1571 = x372 * x506;
+    let x1572 = x345 * x1178;
     let x1573 = x143 * x1191;
-    let x1574 = x140 * x683;
-    let x1575 = ic11 * x886;
+    let x1574 = x140 * x544;
+    let x1575 = ic11 * x753;
     let x1576 = x2 * x1179;
     let x1577 = u7 + x184 + x186 - x188;
     let x1578 = x182 - x185 + x237 - x238;
@@ -6482,13 +6481,13 @@ pub fn dynamics_jacobian(
     let x1585 = x5 * x1577;
     let pr156 = u3 * x5;
     let x1586 = x198 - x229 * pr156
-        + x4 * (u3 * (x1582 - x1583 + x1584 - x3 * x899) + u4 * x910);
-    let x1587 = x647 + x1581 + x1585;
+        + x4 * (u3 * (x1582 - x1583 + x1584 - x3 * x766) + u4 * x777);
+    let x1587 = x507 + x1581 + x1585;
     let x1588 = u7 * pr84;
-    let x1589 = u3 * (x348 + x1576 - x10 * x1580) + x1587 * pr124 - x1588 - x6 * x1586;
+    let x1589 = u3 * (x1011 + x1576 - x10 * x1580) + x1587 * pr124 - x1588 - x6 * x1586;
     let x1590 = x197
-        - u3 * (x4 * x909 + x5 * (x1582 - x1583 + x1584) - x3 * (x4 * x1580 + x5 * x908))
-        - x910 * pr57;
+        - u3 * (x4 * x776 + x5 * (x1582 - x1583 + x1584) - x3 * (x4 * x1580 + x5 * x775))
+        - x777 * pr57;
     let x1591 = ie33 * x187 + ie31 * pr78;
     let x1592 = x224 * pr84;
     let x1593 = ie11 * x1589;
@@ -6500,7 +6499,7 @@ pub fn dynamics_jacobian(
     let x1599 = u7 * pr78;
     let x1600 = ie31 * x187 + ie11 * pr78;
     let x1601 = ie22
-        * (u3 * (x349 - x1598 + x14 * x1580) + x1599 - x1587 * pr123 - x7 * x1586);
+        * (u3 * (x1012 - x1598 + x14 * x1580) + x1599 - x1587 * pr123 - x7 * x1586);
     let x1602 = x224 * x1600;
     let x1603 = x248 * pr78;
     let x1604 = x222 * x1591;
@@ -6513,202 +6512,202 @@ pub fn dynamics_jacobian(
     let x1611 = x4 * x1609;
     let x1612 = x3 * (x225 + x1611);
     let x1613 = x198 - x270 * pr156
-        - x4 * (u3 * (x1583 - x1584 - x1612 + x3 * x926) - u4 * x941);
-    let x1614 = x647 + x1585 + x1611;
+        - x4 * (u3 * (x1583 - x1584 - x1612 + x3 * x793) - u4 * x808);
+    let x1614 = x507 + x1585 + x1611;
     let x1615 = x187 * x268;
     let x1616 = if11
-        * (x1588 - x1592 - u3 * (x348 + x1576 + x10 * x1610) - x1614 * pr124 + x6 * x1613
-            + x1615);
+        * (x1588 - x1592 - u3 * (x1011 + x1576 + x10 * x1610) - x1614 * pr124
+            + x6 * x1613 + x1615);
     let x1617 = if22 * (x1592 - x1615);
-    let x1618 = x1599 + u3 * (x349 - x1598 - x14 * x1610) - x1614 * pr123 - x7 * x1613;
+    let x1618 = x1599 + u3 * (x1012 - x1598 - x14 * x1610) - x1614 * pr123 - x7 * x1613;
     let x1619 = u3
-        * (x3 * (x4 * x1610 - x5 * x939) + x4 * x940 - x5 * (x1583 - x1584 - x1612));
-    let x1620 = x941 * pr57;
+        * (x3 * (x4 * x1610 - x5 * x806) + x4 * x807 - x5 * (x1583 - x1584 - x1612));
+    let x1620 = x808 * pr57;
     let x1621 = x268 * pr78;
     let x1622 = pr2 * pr10;
     let x1623 = x1268 + x1622;
     let x1624 = u4 * pr9;
     let x1625 = x1624 + pr4 * pr10;
-    let x1626 = x3 * (x285 + x353 + x950 - x951);
-    let x1627 = x551 * x1623;
-    let x1628 = x465 * x1625;
-    let x1629 = x286 - x41 * x352 + x953 - x954 - x1623 * pr2 - x1625 * pr4;
-    let x1630 = x285 + x353 + x950 - x951 - x1623 * pr5 - x1625 * pr9;
+    let x1626 = x3 * (x285 + x819 - x820 - x1015);
+    let x1627 = x403 * x1623;
+    let x1628 = x316 * x1625;
+    let x1629 = x286 + x822 - x823 + x41 * x1014 - x1623 * pr2 - x1625 * pr4;
+    let x1630 = x285 + x819 - x820 - x1015 - x1623 * pr5 - x1625 * pr9;
     let x1631 = x33 * x1623 - x34 * x1625;
     let x1632 = x34 * x1623 + x33 * x1625;
-    let x1633 = x32 * x352 - x31 * x1632;
-    let x1634 = x31 * x352 + x32 * x1632;
-    let x1635 = x1626 + x1627 - x1628 - x3 * x952;
+    let x1633 = x32 * x1014 + x31 * x1632;
+    let x1634 = x31 * x1014 - x32 * x1632;
+    let x1635 = x1626 + x1627 - x1628 - x3 * x821;
     let x1636 = x32 * x1633 + x31 * x1634;
-    let x1637 = u3 * (x2 * x722 + pr4 * pr21 + x465 * x1629 - x949 * pr9 - x1635 * pr4)
-        - u9 * x1623 - x1636 * pr101
-        - u4 * (x697 - x698 - x34 * x1630 + x956 * pr4 + x1631 * pr9);
+    let x1637 = u3 * (x2 * x585 + pr4 * pr21 + x316 * x1629 - x818 * pr9 - x1635 * pr4)
+        + x1636 * pr101 - u9 * x1623
+        - u4 * (x560 - x561 - x34 * x1630 + x825 * pr4 + x1631 * pr9);
     let x1638 = u3
-        * (x3 * (x281 - x44 * x1629 + x41 * x952) - x41 * (x1626 + x1627 - x1628)
-            - u5 * pr35 + x44 * x949) - u4 * (x460 + x41 * x956 - x44 * x1631)
-        - u5 * (x31 * x1633 - x32 * x1634);
-    let x1639 = ih31 * x352 - ih33 * x1625;
+        * (x3 * (x281 - x44 * x1629 + x41 * x821) - x41 * (x1626 + x1627 - x1628)
+            - u5 * pr35 + x44 * x818) + u5 * (x31 * x1633 - x32 * x1634)
+        - u4 * (x559 + x41 * x825 - x44 * x1631);
+    let x1639 = ih31 * x1014 + ih33 * x1625;
     let x1640 = ih31 * x1637;
     let x1641 = ih11 * x1638;
-    let x1642 = x947 * x1639;
-    let x1643 = x977 * x1623;
-    let x1644 = ih22 * (x948 * x1623 - x947 * x1625);
-    let x1645 = x1640 - x1641 + x1642 - x1643 - x1644;
-    let x1646 = ih11 * x352 - ih31 * x1625;
+    let x1642 = x815 * x1639;
+    let x1643 = x847 * x1623;
+    let x1644 = ih22 * (x817 * x1623 - x815 * x1625);
+    let x1645 = x1640 - x1641 - x1642 - x1643 - x1644;
+    let x1646 = ih11 * x1014 + ih31 * x1625;
     let x1647 = ih22
-        * (u3 * (x2 * x985 + pr2 * pr21 - x551 * x1629 - x949 * pr5 - x1635 * pr2)
-            + u9 * x1625 - x1636 * pr61
-            - u4 * (x979 + x980 + x33 * x1630 + x956 * pr2 + x1631 * pr5)) - x352 * x977
-        - x284 * x1639 - x991 * x1625 - x948 * x1646;
-    let x1648 = ih22 * (x352 * x947 - x284 * x1623) + ih33 * x1637 - ih31 * x1638
-        - x947 * x1646 + x991 * x1623;
-    let x1649 = x1397 + x569 * pr10;
-    let x1650 = x472 * pr10 - u4 * x477;
-    let x1651 = x298 - x56 * x354 + x1019 + x1020 - x472 * x1650 - x569 * x1649;
-    let x1652 = x480 * x1650;
-    let x1653 = x575 * x1649;
-    let pr190 = x3 * x1014;
-    let x1654 = x355 + pr190 - x1652 - x1653;
-    let x1655 = x52 * x354 - x1650 * pr3 + x1649 * pr0;
-    let x1656 = x296 + x59 * x354 + x1012 - x1013 + x477 * x1650 - x573 * x1649;
-    let x1657 = x354 * pr31 + x471 * x1650 + x567 * x1649;
-    let x1658 = x354 * pr32 - x470 * x1650 - x568 * x1649;
+        * (u3 * (x2 * x855 + pr2 * pr21 - x403 * x1629 - x818 * pr5 - x1635 * pr2)
+            + x1636 * pr61 + u9 * x1625
+            - u4 * (x849 + x850 + x33 * x1630 + x825 * pr2 + x1631 * pr5)) + x847 * x1014
+        + x284 * x1639 + x817 * x1646 - x861 * x1625;
+    let x1648 = ih33 * x1637 - ih31 * x1638 + x815 * x1646 + x861 * x1623
+        - ih22 * (x815 * x1014 + x284 * x1623);
+    let x1649 = x1397 + x421 * pr10;
+    let x1650 = x323 * pr10 - u4 * x328;
+    let x1651 = x298 + x889 + x890 - x56 * x1016 - x323 * x1650 - x421 * x1649;
+    let x1652 = x331 * x1650;
+    let x1653 = x427 * x1649;
+    let pr190 = x3 * x884;
+    let x1654 = x1017 + pr190 - x1652 - x1653;
+    let x1655 = x52 * x1016 - x1650 * pr3 + x1649 * pr0;
+    let x1656 = x296 + x882 - x883 + x59 * x1016 + x328 * x1650 - x425 * x1649;
+    let x1657 = x1016 * pr31 + x322 * x1650 + x419 * x1649;
+    let x1658 = x1016 * pr32 - x321 * x1650 - x420 * x1649;
     let x1659 = x38 * x1650 - x37 * x1649;
-    let x1660 = x36 * x354 - x35 * x1659;
-    let x1661 = x35 * x354 + x36 * x1659;
-    let x1662 = u9 * (x35 * x1661 + x36 * x1660) + u10 * x354;
+    let x1660 = x36 * x1016 - x35 * x1659;
+    let x1661 = x35 * x1016 + x36 * x1659;
+    let x1662 = u9 * (x35 * x1661 + x36 * x1660) + u10 * x1016;
     let x1663 = u3
-        * (x472 * pr21 + x2 * x834 + x472 * pr190 + x480 * x1651 - x472 * x1654
-            + x477 * x1015) + x38 * x1662 - u11 * x1649
-        - u5 * (x470 * x1657 + x471 * x1658)
-        - u4 * (x756 + x757 - x758 - x1656 * pr3 - x472 * x1018 - x477 * x1655);
-    let x1664 = u4 * (x763 + x764 + x765 + x52 * x1656 - x56 * x1018 - x59 * x1655)
+        * (x323 * pr21 + x2 * x700 + x323 * pr190 + x331 * x1651 - x323 * x1654
+            + x328 * x885) + x38 * x1662 - u11 * x1649
+        - u5 * (x321 * x1657 + x322 * x1658)
+        - u4 * (x619 + x620 - x621 - x1656 * pr3 - x323 * x888 - x328 * x1655);
+    let x1664 = u4 * (x626 + x627 + x628 + x52 * x1656 - x56 * x888 - x59 * x1655)
         + u9 * (x36 * x1661 - x35 * x1660) + u10 * x1659
         - u5 * (x1657 * pr32 - x1658 * pr31)
         - u3
-            * (x56 * pr21 - x2 * x838 - x56 * x1654 - x62 * x1651 + x56 * pr190
-                + x59 * x1015);
-    let x1665 = ij33 * x354 + ij31 * x1650;
-    let x1666 = ij22 * (x354 * x1009 - x295 * x1649) + ij11 * x1663 - ij31 * x1664
-        - x1009 * x1665 + x1054 * x1649;
-    let x1667 = ij31 * x354 + ij11 * x1650;
+            * (x56 * pr21 - x2 * x704 - x56 * x1654 - x62 * x1651 + x56 * pr190
+                + x59 * x885);
+    let x1665 = ij33 * x1016 + ij31 * x1650;
+    let x1666 = ij22 * (x879 * x1016 - x295 * x1649) + ij11 * x1663 - ij31 * x1664
+        - x879 * x1665 + x924 * x1649;
+    let x1667 = ij31 * x1016 + ij11 * x1650;
     let x1668 = ij22
         * (u3
-            * (x2 * (x1076 - x1077 - x1078) + x569 * pr21 + x575 * x1651 - x573 * x1015
-                - x569 * (x355 - x1652 - x1653)) + u11 * x1650
-            - u5 * (x568 * x1657 + x567 * x1658) - x37 * x1662
-            - u4 * (x1070 + x1071 - x1072 - x569 * x1018 + x1656 * pr0 + x573 * x1655))
-        + x354 * x1087 + x295 * x1667 - x1054 * x1650 - x1011 * x1665;
+            * (x2 * (x946 - x947 - x948) + x421 * pr21 + x427 * x1651 - x425 * x885
+                - x421 * (x1017 - x1652 - x1653)) + u11 * x1650
+            - u5 * (x420 * x1657 + x419 * x1658) - x37 * x1662
+            - u4 * (x940 + x941 - x942 - x421 * x888 + x1656 * pr0 + x425 * x1655))
+        + x957 * x1016 + x295 * x1667 - x924 * x1650 - x881 * x1665;
     let x1669 = ij31 * x1663;
     let x1670 = ij33 * x1664;
-    let x1671 = x1009 * x1667;
-    let x1672 = x1087 * x1649;
-    let x1673 = ij22 * (x1009 * x1650 - x1011 * x1649);
+    let x1671 = x879 * x1667;
+    let x1672 = x957 * x1649;
+    let x1673 = ij22 * (x879 * x1650 - x881 * x1649);
     let x1674 = x1669 - x1670 + x1671 - x1672 - x1673;
     let x1675 = x2 * x213;
     let x1676 = x2 * x210;
     let x1677 = x2 * x267;
     let pr291 = x2 * x41;
-    let pr149 = ih22 * x592;
-    let pr136 = x2 * x605;
-    let pr151 = ij22 * x596;
-    let pr137 = x2 * x606;
-    let pr185 = x2 * x603;
+    let pr149 = ih22 * x449;
+    let pr136 = x2 * x463;
+    let pr151 = ij22 * x453;
+    let pr137 = x2 * x464;
+    let pr185 = x2 * x461;
     let pr354 = ih22 * x34.powi(2i32);
-    let x1678 = x598 + x4 * (x259 + x260 - x588 - x1676 - x264 * pr91)
-        + me * (x2 * (x494.powi(2i32) + x501 * x520) - x520 * pr191)
-        + mf * (x2 * (x143.powi(2i32) + x140 * x505) - x140 * pr192) - x601 * pr291
-        + pr5 * pr149 + x593 * pr9 + x477 * x595 - x472 * pr136 + x573 * pr151
-        + x59 * x597 - x56 * pr137
-        + mh * (x2 * (x463.powi(2i32) + x509 * x1198) + x1198 * pr302)
-        + mj * (x2 * (x474.powi(2i32) + x513 * x1208) + x1208 * pr301) + pr4 * pr185
-        - x5 * (x589 - x7 * (x258 + x280) + x1675 + x1677 + x6 * (x255 + x256 + x279))
+    let x1678 = x455 + x4 * (x259 + x260 - x443 - x1676 - x264 * pr91)
+        + me * (x2 * (x345.powi(2i32) + x353 * x372) - x372 * pr191)
+        + mf * (x2 * (x143.powi(2i32) + x140 * x357) - x140 * pr192) - x459 * pr291
+        + pr5 * pr149 + x450 * pr9 + x328 * x452 - x323 * pr136 + x425 * pr151
+        + x59 * x454 - x56 * pr137
+        + mh * (x2 * (x314.powi(2i32) + x361 * x1198) + x1198 * pr302)
+        + mj * (x2 * (x325.powi(2i32) + x365 * x1208) + x1208 * pr301) + pr4 * pr185
+        - x5 * (x446 - x7 * (x258 + x280) + x1675 + x1677 + x6 * (x255 + x256 + x279))
         - x2
-            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr354 + ij22 * x569.powi(2i32)
+            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr354 + ij22 * x421.powi(2i32)
                 - mc * (x93.powi(2i32) + x96 * x98)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x447 - 1.0)));
-    let x1679 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x607 * pr6)
-        + mc * (x96 * pr83 + x98 * pr83) + me * (x520 * pr48 + x491 * x494)
-        + mf * (x140 * pr47 + x143 * x498)
-        - mh * (x3 * (x463 * x528 - x531 * x1198) - x528 * pr53 - x469 * x531)
-        - mj * (x3 * (x544 * x1208 + x474 * x541) - x541 * pr27 - x487 * x544)
+                + x4.powi(2i32)
+                    * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1095 - 1.0)));
+    let x1679 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x465 * pr6)
+        + mc * (x96 * pr83 + x98 * pr83) + me * (x372 * pr48 + x342 * x345)
+        + mf * (x140 * pr47 + x143 * x349)
+        - mh * (x3 * (x314 * x380 - x383 * x1198) - x380 * pr53 - x320 * x383)
+        - mj * (x3 * (x396 * x1208 + x325 * x393) - x393 * pr27 - x338 * x396)
         - x264 * pr72 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
     let x1680 = x4 * x143;
     let x1681 = x5 * x140;
-    let x1682 = x5 * x498;
-    let x1683 = x2 * (x265 + x5 * x599)
+    let x1682 = x5 * x349;
+    let x1683 = x2 * (x265 + x5 * x457)
         - me
-            * (x7 * (pr26 * pr219 - x491 * pr50 - x3 * (x494 * pr49 + x520 * pr50))
-                + x520 * pr187)
+            * (x7 * (pr26 * pr219 - x342 * pr50 - x3 * (x345 * pr49 + x372 * pr50))
+                + x372 * pr187)
         - (x7 * (x143 * pr26 - x1682 - x3 * (x1680 + x1681)) + x140 * pr91) * pr22;
-    let x1684 = x463 * pr2;
+    let x1684 = x314 * pr2;
     let x1685 = x37 * pr136;
-    let pr386 = x569 * pr85;
+    let pr384 = x421 * pr85;
     let pr186 = x2 * x1208;
-    let x1686 = x2 * (x290 - x600 + pr386)
-        - (x3 * (x1198 * pr5 - x1684) + x469 * pr5 + pr2 * pr53 - x1198 * pr290) * pr17
+    let x1686 = x2 * (x290 - x458 + pr384)
+        - (x3 * (x1198 * pr5 - x1684) + x320 * pr5 + pr2 * pr53 - x1198 * pr290) * pr17
         + mj
-            * (x3 * (x557 * x1208 - x474 * x554) + x168 * pr186 + x554 * pr27
-                - x487 * x557) + x1685;
+            * (x3 * (x409 * x1208 - x325 * x406) + x168 * pr186 + x406 * pr27
+                - x338 * x409) + x1685;
     let x1687 = x1685
         - mj
-            * (x562 * pr27 + x487 * x564 - x175 * pr186
-                - x3 * (x564 * x1208 + x474 * x562)) + x2 * pr386;
-    let x1688 = x474 * x569;
+            * (x414 * pr27 + x338 * x416 - x175 * pr186
+                - x3 * (x416 * x1208 + x325 * x414)) + x2 * pr384;
+    let x1688 = x325 * x421;
     let x1689 = pr137
-        - (x3 * (x573 * x1208 - x1688) + x569 * pr27 - pr0 * pr186 - x487 * x573) * pr25;
+        - (x3 * (x425 * x1208 - x1688) + x421 * pr27 - pr0 * pr186 - x338 * x425) * pr25;
     let x1690 = x3 * x137;
     let x1691 = x15.powi(2i32) * ir0.powi(3i32);
     let x1692 = x17 + x1691;
-    let x1693 = if22 * (u8d + x241 + x934 + x936 - x937);
-    let x1694 = x206 - x189 * x343 + x887 + 2.0 * x888
-        + x6 * (x249 - x250 - x277 - x912 - x913 - x932) - ic33 * x884
-        - ie22 * (x1605 - x223 * pr78) - x1606 + x244 * pr84 - x1607 - x1608
-        - if11 * (x197 - x1605 - x1619 - x1620 + x1621) - if22 * (x1605 - x1621)
-        - x7 * (x251 - x252 + x921 + x1693);
-    let x1695 = x494 * x1236;
-    let x1696 = ie11 * x920;
-    let x1697 = ie22 * x907;
+    let x1693 = if22 * (u8d + x241 + x802 - x803 - x804);
+    let x1694 = x206 + x754 + 2.0 * x755 + x6 * (x249 - x250 - x277 - x779 - x780 - x799)
+        - x189 * x1006 - ic33 * x751 - ie22 * (x1605 - x223 * pr78) - x1606 + x244 * pr84
+        - x1607 - x1608 - if11 * (x197 - x1605 - x1619 - x1620 + x1621)
+        - if22 * (x1605 - x1621) - x7 * (x251 - x252 + x788 + x1693);
+    let x1695 = x345 * x1236;
+    let x1696 = ie11 * x787;
+    let x1697 = ie22 * x774;
     let x1698 = x222.powi(2i32);
     let x1699 = ie22 * (x223.powi(2i32) - x1698);
-    let x1700 = ie31 * x920;
+    let x1700 = ie31 * x787;
     let x1701 = 2.0 * u7 + x184 + x186;
     let pr195 = x6 * x7;
     let pr316 = x7 * pr54;
     let pr254 = u8 * pr29;
     let x1702 = if11
-        * (x241 + u4 * (x5 * (x7 * x941 + u8 * pr195) - u8 * pr316 - x6 * x931)
-            + u3 * (x917 - x918 + x935 + x4 * (x7 * x270 - x6 * x366) - x10 * pr254)
+        * (x241 + u4 * (x5 * (x7 * x808 + u8 * pr195) - u8 * pr316 - x6 * x798)
+            + u3 * (x784 - x785 + x801 + x4 * (x7 * x270 - x6 * x1028) - x10 * pr254)
             - x1701 * pr245 - x222 * x224);
     let x1703 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x941) + u8 * x5 * x6.powi(2i32) - x7 * x931);
-    let x1704 = u3 * (x895 - x896 + x930 + x14 * pr254 - x4 * (x6 * x270 + x7 * x366));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x808) + u8 * x5 * x6.powi(2i32) - x7 * x798);
+    let x1704 = u3 * (x762 - x763 + x797 + x14 * pr254 - x4 * (x6 * x270 + x7 * x1028));
     let x1705 = x1701 * pr168;
     let x1706 = x240 - x1703 - x1704 - x1705;
     let x1707 = x223 * x268;
     let x1708 = if22 * (x1698 - x1707);
     let pr312 = x6 * pr108;
     let x1709 = if11
-        * (x1698 - u3 * (x5 * x366 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1707);
-    let x1710 = x494 * pr19;
+        * (x1698 - u3 * (x5 * x1028 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1707);
+    let x1710 = x345 * pr19;
     let pr304 = x4 * x7.powi(2i32);
     let x1711 = x129.powi(2i32) * pr304;
     let x1712 = x258 + x280 - ie11 * x15 - if11 * x15;
     let x1713 = x255 + x256 + x279 - ie22 * x11 - if22 * x11;
     let pr259 = d3 * pr6;
     let x1714 = x15 * pr177 - x4 * (x6 * x1712 + x7 * x1713)
-        - me * (x2 * (x501 * pr52 + x494 * pr110) + x3 * (x1710 - x1711))
-        - (x1554 - x7 * (x3 * pr259 - x2 * (x611 + x4 * x505))) * pr22;
+        - me * (x2 * (x353 * pr52 + x345 * pr110) + x3 * (x1710 - x1711))
+        - (x1554 - x7 * (x3 * pr259 - x2 * (x469 + x4 * x357))) * pr22;
     let x1715 = 2.0 * x22 + 2.0 * x142;
-    let x1716 = x7 * x1712 + me * (x317 * x520 + x491 * pr110 + 2.0 * (pr48 * pr52))
-        + (x7 * (x1682 + x1715 * pr26) + x14 * x140) * pr22 - x6 * x1713;
+    let x1716 = x6 * x1713 - me * (x372 * x982 + x342 * pr110 + 2.0 * (pr48 * pr52))
+        - (x7 * (x1682 + x1715 * pr26) + x14 * x140) * pr22 - x7 * x1712;
     let pr379 = x129.powi(2i32) * pr6;
     let pr309 = x6 * x143;
     let x1717 = ie31 * x15
         + me
-            * (x6 * (x491 * pr49 - pr34 * pr219 - x2 * pr379)
-                + x7 * (x317 * pr49 - x129 * pr107 + pr34 * pr379))
-        - (x143 * pr72 + pr34 * pr309 - x498 * pr29) * pr22;
+            * (x6 * (x342 * pr49 - pr34 * pr219 - x2 * pr379)
+                + x7 * (x982 * pr49 - x129 * pr107 + pr34 * pr379))
+        - (x143 * pr72 + pr34 * pr309 - x349 * pr29) * pr22;
     let pr111 = x11 * x14;
     let x1718 = pr111 * ir0;
     let pr323 = x15.powi(2i32) * pr111;
@@ -6717,144 +6716,143 @@ pub fn dynamics_jacobian(
     let pr318 = x11 * x15.powi(2i32);
     let x1721 = pr318 * ir0.powi(3i32);
     let x1722 = x1720 + x1721;
-    let x1723 = x28 - rf * (x1102 - x7 * x1722);
-    let x1724 = x362 - x363 - x1699 - x1700 + x1708 - x1709;
-    let x1725 = ih22 * (x948.powi(2i32) - x947.powi(2i32));
-    let x1726 = ih31 * x989;
-    let x1727 = ih33 * x947.powi(2i32);
-    let x1728 = x948 * x977;
+    let x1723 = x28 - rf * (x972 - x7 * x1722);
+    let x1724 = x1024 - x1025 - x1699 - x1700 + x1708 - x1709;
+    let x1725 = ih22 * (x817.powi(2i32) - x815.powi(2i32));
+    let x1726 = ih31 * x859;
+    let x1727 = ih33 * x815.powi(2i32);
+    let x1728 = x817 * x847;
     let x1729 = x1725 + x1726 + x1727 + x1728;
-    let x1730 = ih22 * x968;
+    let x1730 = ih22 * x837;
     let pr355 = ih33 * x284;
-    let x1731 = x947 * pr355;
-    let x1732 = x947 * pr356;
-    let x1733 = x288 - x990 - ih22 * x284;
+    let x1731 = x815 * pr355;
+    let x1732 = x815 * pr356;
+    let x1733 = x288 - x860 - ih22 * x284;
     let x1734 = x3 * pr23;
     let x1735 = x2 * pr45;
     let x1736 = x1734 - x1735;
     let x1737 = u3 * x1736 + u5 * pr23 + u4 * pr30;
     let x1738 = u3 * x1274 + u4 * pr51 + u5 * pr33;
-    let x1739 = x106 * x295 + x56 * x372 + x1011 * pr51 + x472 * x1738 + x1009 * pr30
-        - x569 * x1737;
-    let x1740 = x108 * x295 - x62 * x372 + x1011 * x1318 + x480 * x1738 + x1009 * x1291
-        - x575 * x1737;
-    let x1741 = x55 * x295 - x52 * x372 + x1011 * pr33 + x1738 * pr3 + x1009 * pr23
+    let x1739 = x106 * x295 + x56 * x1034 + x881 * pr51 + x323 * x1738 + x879 * pr30
+        - x421 * x1737;
+    let x1740 = x108 * x295 - x62 * x1034 + x881 * x1318 + x331 * x1738 + x879 * x1291
+        - x427 * x1737;
+    let x1741 = x55 * x295 - x52 * x1034 + x881 * pr33 + x1738 * pr3 + x879 * pr23
         + x1737 * pr0;
-    let x1742 = x107 * x295 + x59 * x372 - x1011 * pr86 + x477 * x1738 - x1009 * pr45
-        + x573 * x1737;
-    let x1743 = x297 - x1016 - x1017 + x55 * x372;
-    let x1744 = x471 * x1738 - x567 * x1737 + x31 * x1743;
-    let x1745 = x470 * x1738 - x568 * x1737 - x32 * x1743;
+    let x1742 = x107 * x295 + x59 * x1034 - x881 * pr86 + x328 * x1738 - x879 * pr45
+        + x425 * x1737;
+    let x1743 = x297 - x886 - x887 + x55 * x1034;
+    let x1744 = x322 * x1738 - x419 * x1737 + x31 * x1743;
+    let x1745 = x321 * x1738 - x420 * x1737 - x32 * x1743;
     let x1746 = x38 * x1738;
     let x1747 = x37 * x1737;
     let x1748 = x1746 + x1747;
-    let x1749 = x36 * x372 - x35 * x1748;
-    let x1750 = x35 * x372 + x36 * x1748;
+    let x1749 = x36 * x1034 - x35 * x1748;
+    let x1750 = x35 * x1034 + x36 * x1748;
     let x1751 = u3
-        * (u4 * x1318 + x3 * x753 - x2 * x1271 + x1014 * x1318 + x480 * x1739
-            - x472 * x1740 + x1015 * pr51);
-    let x1752 = x32 * x1022 - x31 * x1023;
-    let x1753 = u5 * (x751 + x752 + x1752 * pr3 - x471 * x1745 + x470 * x1744);
-    let x1754 = u10 * x372;
+        * (u4 * x1318 + x3 * x616 - x2 * x1271 + x884 * x1318 + x331 * x1739
+            - x323 * x1740 + x885 * pr51);
+    let x1752 = x32 * x892 - x31 * x893;
+    let x1753 = u5 * (x614 + x615 + x1752 * pr3 - x322 * x1745 + x321 * x1744);
+    let x1754 = u10 * x1034;
     let x1755 = x1754 + u9 * (x35 * x1750 + x36 * x1749);
     let x1756 = u11 * x1737;
     let x1757 = u4
-        * (x1310 - x1311 + x1312 - x477 * x1741 + x1021 * pr33 - x1018 * pr86
+        * (x1310 - x1311 + x1312 - x328 * x1741 + x891 * pr33 - x888 * pr86
             + x1742 * pr3);
     let x1758 = x1751 + x1753 - x1756 - x38 * x1755 - x1757;
     let x1759 = u3
-        * (u4 * x108 + x2 * x1275 - x3 * x744 - x56 * x1740 + x108 * x1014 - x62 * x1739
-            + x106 * x1015);
+        * (u4 * x108 + x2 * x1275 - x3 * x607 - x56 * x1740 + x108 * x884 - x62 * x1739
+            + x106 * x885);
     let x1760 = u4
-        * (x1313 + x1314 - x1315 - x55 * x1021 + x59 * x1741 + x52 * x1742
-            - x107 * x1018);
+        * (x1313 + x1314 - x1315 - x55 * x891 + x59 * x1741 + x52 * x1742 - x107 * x888);
     let x1761 = u10 * x1748;
     let x1762 = u5
-        * (x742 + x743 + x32 * (x52 * x1022 + x55 * x1744)
-            + x31 * (x55 * x1745 - x52 * x1023));
+        * (x605 + x606 + x32 * (x52 * x892 + x55 * x1744)
+            + x31 * (x55 * x1745 - x52 * x893));
     let x1763 = x1759 + x1760 + u9 * (x36 * x1750 - x35 * x1749) + x1761 - x1762;
-    let x1764 = ij33 * x372 + ij31 * x1738;
-    let x1765 = x1054 * x1737;
-    let x1766 = x1009 * x1764;
-    let x1767 = ij22 * (x295 * x1737 + x372 * x1009);
+    let x1764 = ij33 * x1034 + ij31 * x1738;
+    let x1765 = x924 * x1737;
+    let x1766 = x879 * x1764;
+    let x1767 = ij22 * (x295 * x1737 + x879 * x1034);
     let x1768 = ij11 * x1758 + ij31 * x1763 + x1765 + x1766 - x1767;
     let x1769 = u3
-        * (u4 * x1291 + x3 * x1065 - x2 * (u5 * pr30 - x1062 * pr77 - x1062 * pr74)
-            + x1014 * x1291 + x1015 * pr30 - x575 * x1739 + x569 * x1740);
-    let x1770 = u5 * (x1063 - x1064 + x1752 * pr0 - x568 * x1744 + x567 * x1745);
+        * (u4 * x1291 + x3 * x935 - x2 * (u5 * pr30 - x932 * pr77 - x932 * pr74)
+            + x884 * x1291 + x885 * pr30 - x427 * x1739 + x421 * x1740);
+    let x1770 = u5 * (x933 - x934 + x1752 * pr0 - x420 * x1744 + x419 * x1745);
     let x1771 = u11 * x1738;
     let x1772 = u4
-        * (u5 * pr45 - x1062 * pr76 + x1062 * pr75 - x573 * x1741 + x1021 * pr23
-            - x1018 * pr45 + x1742 * pr0);
-    let x1773 = ij31 * x372 + ij11 * x1738;
-    let x1774 = x372 * x1087;
+        * (u5 * pr45 - x932 * pr76 + x932 * pr75 - x425 * x1741 + x891 * pr23
+            - x888 * pr45 + x1742 * pr0);
+    let x1773 = ij31 * x1034 + ij11 * x1738;
+    let x1774 = x957 * x1034;
     let x1775 = x295 * x1773;
-    let x1776 = x1054 * x1738;
-    let x1777 = x1011 * x1764;
+    let x1776 = x924 * x1738;
+    let x1777 = x881 * x1764;
     let x1778 = ij22 * (x1769 + x1770 + x1771 - x37 * x1755 - x1772) + x1774 + x1775
         - x1776 - x1777;
-    let x1779 = ij22 * (x1009 * x1738 + x1011 * x1737);
+    let x1779 = ij22 * (x879 * x1738 + x881 * x1737);
     let x1780 = ij31 * x1758;
     let x1781 = ij33 * x1763;
-    let x1782 = x1087 * x1737;
-    let x1783 = x1009 * x1773;
+    let x1782 = x957 * x1737;
+    let x1783 = x879 * x1773;
     let x1784 = x1779 + x1780 + x1781 - x1782 - x1783;
     let x1785 = ij31 * x111 + ij11 * x1274;
     let x1786 = ij31 * x1274;
-    let x1787 = x374 + x1786;
-    let x1788 = x595 * x1274;
-    let x1789 = x594 * x1785;
+    let x1787 = x1036 + x1786;
+    let x1788 = x452 * x1274;
+    let x1789 = x451 * x1785;
     let x1790 = x1736 * pr151;
-    let x1791 = x111 * x597;
+    let x1791 = x111 * x454;
     let x1792 = x63 * x1787;
-    let x1793 = x33 * x463;
+    let x1793 = x33 * x314;
     let x1794 = l6 * x34.powi(2i32) * x44;
-    let x1795 = ij22 * (x596 * pr30 - x569 * x1736);
-    let x1796 = x595 * pr51;
-    let x1797 = x472 * x1785;
-    let x1798 = x106 * x597;
+    let x1795 = ij22 * (x453 * pr30 - x421 * x1736);
+    let x1796 = x452 * pr51;
+    let x1797 = x323 * x1785;
+    let x1798 = x106 * x454;
     let x1799 = x56 * x1787;
-    let pr210 = ih33 * x592;
-    let x1800 = x1795 + x592 * pr211 + x1796 + x1797 + x1798 + x1799
-        + (x2 * (x463 * pr5 - x509 * pr2) + x3 * (x1793 - x1794)) * pr17
-        + mj * (x2 * (x513 * x1280 + x474 * x1283) + x3 * (x514 * x1280 + x474 * x1284))
-        - x593 * pr2 - pr4 * pr210 - ih22 * (x590 * pr2 - x592 * pr4);
-    let x1801 = x531 * pr60;
-    let x1802 = x34 * x592;
-    let x1803 = x33 * x590;
-    let x1804 = x595 * pr33;
+    let pr210 = ih33 * x449;
+    let x1800 = x1795 + x449 * pr211 + x1796 + x1797 + x1798 + x1799
+        + (x2 * (x314 * pr5 - x361 * pr2) + x3 * (x1793 - x1794)) * pr17
+        + mj * (x2 * (x365 * x1280 + x325 * x1283) + x3 * (x366 * x1280 + x325 * x1284))
+        - x450 * pr2 - pr4 * pr210 - ih22 * (x447 * pr2 - x449 * pr4);
+    let x1801 = x383 * pr60;
+    let x1802 = x34 * x449;
+    let x1803 = x33 * x447;
+    let x1804 = x452 * pr33;
     let x1805 = x1785 * pr3;
-    let x1806 = x55 * x597;
+    let x1806 = x55 * x454;
     let x1807 = x52 * x1787;
-    let x1808 = ij22 * (x596 * pr23 + x1736 * pr0);
-    let x1809 = mh * (x3 * (x1801 - x463 * pr60) + x528 * pr202 + x469 * pr80)
-        + mj * (x3 * (x544 * x1280 - x474 * x1348) + x541 * x1343 - x487 * x1347)
-        - x33 * x593 + x34 * pr210 - x1804 - x1805 - x1806 + x1807 - x1808
+    let x1808 = ij22 * (x453 * pr23 + x1736 * pr0);
+    let x1809 = mh * (x3 * (x1801 - x314 * pr60) + x380 * pr202 + x320 * pr80)
+        + mj * (x3 * (x396 * x1280 - x325 * x1348) + x393 * x1343 - x338 * x1347)
+        - x33 * x450 + x34 * pr210 - x1804 - x1805 - x1806 + x1807 - x1808
         - ih22 * (x1802 + x1803);
     let x1810 = x37 * x1785;
     let x1811 = x1736 * pr85;
-    let x1812 = ih31 * x592 + (x34 * pr73 + pr9 * pr53 + x469 * pr4) * pr17
+    let x1812 = ih31 * x449 + (x34 * pr73 + pr9 * pr53 + x320 * pr4) * pr17
         - mj
-            * (x2 * (x168 * x1280 + x178 * x474) + x3 * (x557 * x1280 - x474 * x1353)
-                + x487 * x1351 - x554 * x1343) + x1810 - x1811;
+            * (x2 * (x168 * x1280 + x178 * x325) + x3 * (x409 * x1280 - x325 * x1353)
+                + x338 * x1351 - x406 * x1343) + x1810 - x1811;
     let x1813 = x1810 - x1811
         - mj
-            * (x2 * (x175 * x1280 - x181 * x474) - x487 * x1356 + x562 * x1343
-                - x3 * (x474 * x1357 - x564 * x1280));
-    let x1814 = x474 * pr23;
-    let x1815 = x474 * pr45;
-    let x1816 = x487 * pr30;
-    let x1817 = x374 + x1786
-        + (x3 * (x1815 + x573 * x1280) - x1816 - x569 * x1343
+            * (x2 * (x175 * x1280 - x181 * x325) - x338 * x1356 + x414 * x1343
+                - x3 * (x325 * x1357 - x416 * x1280));
+    let x1814 = x325 * pr23;
+    let x1815 = x325 * pr45;
+    let x1816 = x338 * pr30;
+    let x1817 = x1036 + x1786
+        + (x3 * (x1815 + x425 * x1280) - x1816 - x421 * x1343
             - x2 * (x1280 * pr0 - x1814)) * pr25;
-    let x1818 = x992 - x993 - x994 - ih33 * x989 + ih31 * x947.powi(2i32) + x948 * x1733;
-    let x1819 = x1059 * x1274;
-    let x1820 = x1091 * x1736;
-    let x1821 = x111 * x1092;
+    let x1818 = x862 - x863 - x864 - ih33 * x859 + ih31 * x815.powi(2i32) + x817 * x1733;
+    let x1819 = x929 * x1274;
+    let x1820 = x961 * x1736;
+    let x1821 = x111 * x962;
     let x1822 = u11 + x292 + x293 - x294 + x1746 + x1747;
-    let x1823 = x369 + x370 + x371 - x1024 - x1025;
-    let x1824 = x299 - x1027 - x35 * x1823 - x36 * x1822;
-    let x1825 = x300 + x1029 - x35 * x1822 + x36 * x1823;
+    let x1823 = x894 + x895 - x1031 - x1032 - x1033;
+    let x1824 = x299 - x897 + x35 * x1823 - x36 * x1822;
+    let x1825 = x300 + x899 - x35 * x1822 - x36 * x1823;
     let x1826 = x1754 - u9 * (x35 * x1824 - x36 * x1825);
     let x1827 = x1751 + x1753 - x1756 - x1757 - x38 * x1826;
     let x1828 = x1759 + x1760 + x1761 - x1762 - u9 * (x35 * x1825 + x36 * x1824);
@@ -6865,80 +6863,80 @@ pub fn dynamics_jacobian(
     let x1832 = ij33 * x1828;
     let x1833 = x1779 - x1782 - x1783 + x1831 + x1832;
     let x1834 = x1795 + x1796 + x1797 + x1798 + x1799
-        + mj * (x2 * (x513 * x1279 + x474 * x1282) + x3 * (x514 * x1279 + x172 * x474));
+        + mj * (x2 * (x365 * x1279 + x325 * x1282) + x3 * (x366 * x1279 + x172 * x325));
     let x1835 = x1804 + x1805 + x1806 - x1807 + x1808
-        - mj * (x3 * (x544 * x1279 + x474 * x1363) + x541 * x1320 - x487 * x1370);
+        - mj * (x3 * (x396 * x1279 + x325 * x1363) + x393 * x1320 - x338 * x1370);
     let x1836 = x1810 - x1811
         - mj
-            * (x2 * (x168 * x1279 + x326 * x474) + x3 * (x557 * x1279 - x474 * x1369)
-                + x487 * x1371 - x554 * x1320);
+            * (x2 * (x168 * x1279 + x325 * x990) + x3 * (x409 * x1279 - x325 * x1369)
+                + x338 * x1371 - x406 * x1320);
     let x1837 = x1810 - x1811
         - mj
-            * (x2 * (x175 * x1279 - x180 * x474) - x327 * x487 + x562 * x1320
-                - x3 * (x328 * x474 - x564 * x1279));
-    let x1838 = x374 + x1786
-        - (x1816 - x2 * (x1814 - x1279 * pr0) - x3 * (x1815 + x573 * x1279)
-            + x569 * x1320) * pr25;
-    let x1839 = ij11 * x1085;
-    let x1840 = ij31 * x1009.powi(2i32);
-    let x1841 = x1011 * pr213;
-    let x1842 = x1090 - x1839 - x1840 - x1841;
-    let x1843 = ij22 * x1040;
+            * (x2 * (x175 * x1279 - x180 * x325) - x338 * x991 + x414 * x1320
+                - x3 * (x325 * x992 - x416 * x1279));
+    let x1838 = x1036 + x1786
+        - (x1816 - x2 * (x1814 - x1279 * pr0) - x3 * (x1815 + x425 * x1279)
+            + x421 * x1320) * pr25;
+    let x1839 = ij11 * x955;
+    let x1840 = ij31 * x879.powi(2i32);
+    let x1841 = x881 * pr213;
+    let x1842 = x960 - x1839 - x1840 - x1841;
+    let x1843 = ij22 * x910;
     let pr358 = ij11 * x295;
-    let x1844 = x1009 * pr358;
-    let x1845 = x1009 * pr361;
-    let x1846 = ij22 * (x1009.powi(2i32) - x1011.powi(2i32));
-    let x1847 = ij31 * x1085;
-    let x1848 = ij11 * x1009.powi(2i32);
-    let x1849 = x1011 * x1087;
+    let x1844 = x879 * pr358;
+    let x1845 = x879 * pr361;
+    let x1846 = ij22 * (x879.powi(2i32) - x881.powi(2i32));
+    let x1847 = ij31 * x955;
+    let x1848 = ij11 * x879.powi(2i32);
+    let x1849 = x881 * x957;
     let x1850 = x1846 + x1847 - x1848 + x1849;
-    let x1851 = x474 * pr0;
-    let x1852 = x514 * x569;
-    let pr150 = ij11 * x596;
-    let pr152 = ij31 * x596;
+    let x1851 = x325 * pr0;
+    let x1852 = x366 * x421;
+    let pr150 = ij11 * x453;
+    let pr152 = ij31 * x453;
     let pr97 = l7 * mj;
-    let x1853 = x472 * pr150 + x56 * pr152
-        + (x2 * (x474 * x573 - x513 * x569) + x3 * (x1851 - x1852)) * pr97 - x569 * x595
-        - ij22 * (x472 * x596 - x569 * x594);
-    let x1854 = x544 * pr56;
-    let pr345 = l7 * x575;
-    let x1855 = mj * (x3 * (x474 * pr56 + x1854) + x541 * pr345 + x487 * pr64)
-        + x595 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x596 * pr3 + x594 * pr0);
-    let x1856 = x37 * x596;
-    let x1857 = x38 * x594;
+    let x1853 = x323 * pr150 + x56 * pr152
+        + (x2 * (x325 * x425 - x365 * x421) + x3 * (x1851 - x1852)) * pr97 - x421 * x452
+        - ij22 * (x323 * x453 - x421 * x451);
+    let x1854 = x396 * pr56;
+    let pr345 = l7 * x427;
+    let x1855 = mj * (x3 * (x325 * pr56 + x1854) + x393 * pr345 + x338 * pr64)
+        + x452 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x453 * pr3 + x451 * pr0);
+    let x1856 = x37 * x453;
+    let x1857 = x38 * x451;
     let x1858 = x37 * pr150;
-    let x1859 = x38 * x595;
+    let x1859 = x38 * x452;
     let x1860 = ij22 * (x1856 - x1857);
     let x1861 = mj
-        * (l7 * (x558 * x569 - x554 * x575) + pr38 * pr87 + pr27 * pr65 - x487 * pr66)
+        * (l7 * (x410 * x421 - x406 * x427) + pr38 * pr87 + pr27 * pr65 - x338 * pr66)
         + x1858 - x1859 - x1860;
     let x1862 = x1858 - x1859 - x1860
-        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x487) + x565 * x569 + x562 * x575)
+        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x338) + x417 * x421 + x414 * x427)
             * pr97;
-    let x1863 = pr152 + (x477 * pr27 - pr3 * pr38 + x472 * x487) * pr25;
+    let x1863 = pr152 + (x328 * pr27 - pr3 * pr38 + x323 * x338) * pr25;
     let x1864 = x15.powi(4i32) * ir0.powi(3i32);
     let x1865 = x5 * x1565 * pr69;
     let x1866 = x1479 + x1480 - x1481 + x1482 + x1496 + x1497;
     let x1867 = x1485 + x1486 - x1487 + x1488 - if22 * x1499;
     let x1868 = ih31 * pr9;
     let x1869 = ih33 * pr9;
-    let x1870 = ij31 * x59 + ij11 * x477;
-    let x1871 = ij31 * x477;
-    let x1872 = x386 + x1871;
-    let pr351 = mj * x514;
-    let x1873 = x7 * (x381 - x382 + x140 * pr22 - x607 * pr54)
-        + x34 * (x385 + x1869 - x528 * pr17) - pr5 * pr208 - x1870 * pr3 - x573 * pr360
-        + x52 * x1872 + x520 * pr130 - x541 * pr351;
-    let x1874 = x383 - x4 * x599 - me * (x1710 + x1711) - (pr309 + d3 * pr304) * pr22;
+    let x1870 = ij31 * x59 + ij11 * x328;
+    let x1871 = ij31 * x328;
+    let x1872 = x1044 + x1871;
+    let pr351 = mj * x366;
+    let x1873 = x7 * (x1039 - x1040 + x140 * pr22 - x465 * pr54)
+        + x34 * (x1043 + x1869 - x380 * pr17) - pr5 * pr208 - x1870 * pr3 - x425 * pr360
+        + x52 * x1872 + x372 * pr130 - x393 * pr351;
+    let x1874 = x4 * x457 - x1041 + me * (x1710 + x1711) + (pr309 + d3 * pr304) * pr22;
     let x1875 = x37 * x1870;
-    let x1876 = x573 * pr85;
-    let x1877 = x384 + x1868 + x1875 - x1876 + mj * (x168 * x474 - x514 * x554)
+    let x1876 = x425 * pr85;
+    let x1877 = x1042 + x1868 + x1875 - x1876 + mj * (x168 * x325 - x366 * x406)
         + (x1793 + x1794) * pr17;
-    let x1878 = x1875 - x1876 + mj * (x175 * x474 + x514 * x562);
-    let x1879 = x386 + x1871 + (x1851 + x1852) * pr25;
+    let x1878 = x1875 - x1876 + mj * (x175 * x325 + x366 * x414);
+    let x1879 = x1044 + x1871 + (x1851 + x1852) * pr25;
     let x1880 = x1593 + x1594 - x1595 + x1596 - x1597 - x1616 - x1617;
     let x1881 = if22 * x1618;
-    let x1882 = x350 + x1601 + x1602 - x1603 - x1604 + x1881;
+    let x1882 = x1013 + x1601 + x1602 - x1603 - x1604 + x1881;
     let x1883 = lam_1
         * (x89
             + x4
@@ -6946,17 +6944,17 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x1563 + 5.0 * x1564 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr197 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32)))
-                        + x3 * x1100) * pr69));
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x970)
+                        * pr69));
     let x1884 = x4
-        * (me * x7.powi(2i32) * x129.powi(2i32) - x6.powi(2i32) * x607
+        * (me * x7.powi(2i32) * x129.powi(2i32) - x6.powi(2i32) * x465
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x262 + x263 - x143 * pr22) - pr19 * pr173;
-    let x1885 = ie31 * pr6 + me * (x501 * pr13 - x129.powi(2i32) * pr316)
+    let x1885 = ie31 * pr6 + me * (x353 * pr13 - x129.powi(2i32) * pr316)
         + (rr - x27 - d3 * pr54 + x139) * pr104;
     let x1886 = x6 * x1722;
     let x1887 = pr313 * ir0;
-    let x1888 = x250 + x277 - x360 + x361 + x912 + x913 + x932 - x1697 - if22 * x1706;
+    let x1888 = x250 + x277 + x779 + x780 + x799 - x1022 + x1023 - x1697 - if22 * x1706;
     let pr257 = d3 * g;
     let x1889 = x14 * pr257;
     let x1890 = u1d * x1164;
@@ -6964,69 +6962,69 @@ pub fn dynamics_jacobian(
     let x1892 = lam_1
         * (x90
             + rf
-                * (2.0 * x1103 + 2.0 * x1718 + 5.0 * x1719 - pr317 * ir0.powi(3i32)
+                * (2.0 * x973 + 2.0 * x1718 + 5.0 * x1719 - pr317 * ir0.powi(3i32)
                     - pr111 * ir0.powi(3i32) - 3.0 * (pr323 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
     let x1893 = ij31 * x106 + ij11 * pr51;
     let x1894 = ij31 * pr51;
-    let x1895 = x388 + x1894;
-    let x1896 = x605 * pr51;
-    let x1897 = x472 * x1893;
+    let x1895 = x1046 + x1894;
+    let x1896 = x463 * pr51;
+    let x1897 = x323 * x1893;
     let x1898 = pr30 * pr116;
-    let x1899 = x106 * x606;
+    let x1899 = x106 * x464;
     let x1900 = x56 * x1895;
-    let x1901 = x605 * pr33;
+    let x1901 = x463 * pr33;
     let x1902 = x1893 * pr3;
-    let x1903 = x55 * x606;
+    let x1903 = x55 * x464;
     let x1904 = x52 * x1895;
-    let x1905 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x569 * pr23);
+    let x1905 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x421 * pr23);
     let pr343 = l6.powi(2i32) * mh;
     let x1906 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1901 - x1902 - x1903 + x1904
-        - x1905 - mj * (x544 * x1284 - x514 * x1348)
-        - x33 * (x291 - x602 - x531 * pr17 + ih22 * pr4);
+        - x1905 - mj * (x396 * x1284 - x366 * x1348)
+        - x33 * (x291 - x460 - x383 * pr17 + ih22 * pr4);
     let x1907 = x37 * x1893;
     let x1908 = pr30 * pr85;
-    let x1909 = x34 * x466 * pr17 - x1907
-        - mj * (x168 * x1283 + x178 * x513 + x557 * x1284 - x514 * x1353) + ih31 * pr2
+    let x1909 = x34 * x317 * pr17 - x1907
+        - mj * (x168 * x1283 + x178 * x365 + x409 * x1284 - x366 * x1353) + ih31 * pr2
         + x1908;
     let x1910 = x1907 - x1908
-        - mj * (x514 * x1357 - x175 * x1283 + x181 * x513 - x564 * x1284);
-    let x1911 = x513 * pr23;
-    let x1912 = x514 * pr45;
-    let x1913 = x388 + x1894 + (x1283 * pr0 - x1911 - x1912 - x573 * x1284) * pr25;
-    let x1914 = x551 * pr17;
-    let x1915 = x996 - x997 + x998 - x1730 - x1731 - x1732;
-    let x1916 = x1059 * pr51;
-    let x1917 = x106 * x1092;
-    let x1918 = x1091 * pr30;
+        - mj * (x366 * x1357 - x175 * x1283 + x181 * x365 - x416 * x1284);
+    let x1911 = x365 * pr23;
+    let x1912 = x366 * pr45;
+    let x1913 = x1046 + x1894 + (x1283 * pr0 - x1911 - x1912 - x425 * x1284) * pr25;
+    let x1914 = x403 * pr17;
+    let x1915 = x866 - x867 + x868 - x1730 - x1731 - x1732;
+    let x1916 = x929 * pr51;
+    let x1917 = x106 * x962;
+    let x1918 = x961 * pr30;
     let x1919 = x1901 + x1902 + x1903 - x1904 + x1905
-        + mj * (x172 * x544 + x514 * x1363);
+        + mj * (x172 * x396 + x366 * x1363);
     let x1920 = x1907 - x1908
-        + mj * (x168 * x1282 + x326 * x513 + x172 * x557 - x514 * x1369);
+        + mj * (x168 * x1282 + x365 * x990 + x172 * x409 - x366 * x1369);
     let x1921 = x1907 - x1908
-        - mj * (x328 * x514 - x175 * x1282 + x180 * x513 - x172 * x564);
-    let x1922 = x388 + x1894 - (x1911 + x1912 - x1282 * pr0 + x172 * x573) * pr25;
-    let x1923 = ij22 * x472;
-    let x1924 = x569 * (x306 - (ij11 - ij22) * pr3)
-        + (x305 + x604 - x1923 + x544 * pr97) * pr0 - pr56 * pr351;
-    let x1925 = x38 * x472;
-    let x1926 = x37 * x569;
+        - mj * (x366 * x992 - x175 * x1282 + x180 * x365 - x172 * x416);
+    let x1922 = x1046 + x1894 - (x1911 + x1912 - x1282 * pr0 + x172 * x425) * pr25;
+    let x1923 = ij22 * x323;
+    let x1924 = x421 * (x306 - (ij11 - ij22) * pr3)
+        + (x305 + x462 - x1923 + x396 * pr97) * pr0 - pr56 * pr351;
+    let x1925 = x38 * x323;
+    let x1926 = x37 * x421;
     let x1927 = ij22 * (x1925 + x1926);
-    let x1928 = x38 * x605;
+    let x1928 = x38 * x463;
     let pr357 = ij11 * x37;
-    let x1929 = x569 * pr357;
+    let x1929 = x421 * pr357;
     let x1930 = x1927 - x1928
-        - mj * (x513 * pr87 + x514 * pr65 - l7 * (x168 * x573 + x557 * pr0)) - x1929;
+        - mj * (x365 * pr87 + x366 * pr65 - l7 * (x168 * x425 + x409 * pr0)) - x1929;
     let x1931 = x1927 - x1928 - x1929
-        - (x37 * (x59 * x514 + x52 * x513) - x175 * x573 - x564 * pr0) * pr97;
-    let x1932 = ij31 * x569 - (x513 * pr3 - x477 * x514) * pr25;
-    let x1933 = x1055 + x1056 - x1058 - x1843 + x1844 - x1845;
+        - (x37 * (x59 * x366 + x52 * x365) - x175 * x425 - x416 * pr0) * pr97;
+    let x1932 = ij31 * x421 - (x365 * pr3 - x328 * x366) * pr25;
+    let x1933 = x925 + x926 - x928 - x1843 + x1844 - x1845;
     let x1934 = x1452 + x1453 + x1454 + x1566;
-    let x1935 = x713 + x1204 - x1205;
+    let x1935 = x576 + x1204 - x1205;
     let x1936 = d2 + rf * x7.powi(2i32) * x1692 * pr28;
-    let x1937 = ie31 * x6 - me * x6 * (x520 * pr49 + x494 * pr50)
-        - x6 * (x4 * x140 + x611) * pr22;
+    let x1937 = ie31 * x6 - me * x6 * (x372 * pr49 + x345 * pr50)
+        - x6 * (x4 * x140 + x469) * pr22;
     let pr105 = g * x2;
     let x1938 = pr52 * pr105;
     let x1939 = lam_1
@@ -7035,7 +7033,7 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x1720 + 5.0 * x1721 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr318 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x1100))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x970))
         * pr28;
     let x1940 = ij31 * x55 + ij11 * pr33;
     let x1941 = ij31 * pr33;
@@ -7043,352 +7041,353 @@ pub fn dynamics_jacobian(
     let pr117 = x37.powi(2i32) * x55;
     let pr218 = x52 * pr117;
     let x1943 = ij22 * pr218;
-    let x1944 = x52 * (x389 + x1941);
-    let x1945 = x609 * pr33;
-    let x1946 = x55 * x610;
+    let x1944 = x52 * (x1047 + x1941);
+    let x1945 = x467 * pr33;
+    let x1946 = x55 * x468;
     let x1947 = x37 * x1940;
     let x1948 = pr23 * pr85;
     let x1949 = ih31 * x33
-        + mj * (x557 * x1348 + x544 * x1353 - x554 * x1347 - x541 * x1351) + x1947
-        - x1948 - (x528 * pr4 + x531 * pr9) * pr17;
+        + mj * (x409 * x1348 + x396 * x1353 - x406 * x1347 - x393 * x1351) + x1947
+        - x1948 - (x380 * pr4 + x383 * pr9) * pr17;
     let x1950 = x1947 - x1948
-        + mj * (x541 * x1356 + x544 * x1357 + x562 * x1347 + x564 * x1348);
-    let x1951 = x544 * pr45;
-    let x1952 = x541 * pr30;
-    let x1953 = x389 + x1941 + (x1951 - x573 * x1348 - x1952 + x569 * x1347) * pr25;
+        + mj * (x393 * x1356 + x396 * x1357 + x414 * x1347 + x416 * x1348);
+    let x1951 = x396 * pr45;
+    let x1952 = x393 * pr30;
+    let x1953 = x1047 + x1941 + (x1951 - x425 * x1348 - x1952 + x421 * x1347) * pr25;
     let pr297 = x2 * pr2;
     let x1954 = pr17 * pr297;
-    let x1955 = x1059 * pr33;
-    let x1956 = x1091 * pr23;
-    let x1957 = x55 * x1092;
+    let x1955 = x929 * pr33;
+    let x1956 = x961 * pr23;
+    let x1957 = x55 * x962;
     let x1958 = x1947 - x1948
-        + mj * (x544 * x1369 - x554 * x1370 - x541 * x1371 - x557 * x1363);
+        + mj * (x396 * x1369 - x406 * x1370 - x393 * x1371 - x409 * x1363);
     let x1959 = x1947 - x1948
-        + mj * (x327 * x541 + x328 * x544 - x564 * x1363 + x562 * x1370);
-    let x1960 = x389 + x1941 + (x1951 - x1952 + x569 * x1370 + x573 * x1363) * pr25;
+        + mj * (x393 * x991 + x396 * x992 - x416 * x1363 + x414 * x1370);
+    let x1960 = x1047 + x1941 + (x1951 - x1952 + x421 * x1370 + x425 * x1363) * pr25;
     let x1961 = ij11 * pr117;
-    let x1962 = x38 * x609;
+    let x1962 = x38 * x467;
     let x1963 = ij22 * (pr117 - x38.powi(2i32) * x55);
-    let x1964 = mj * (x557 * pr56 + x544 * pr65 - x554 * pr64 - x541 * pr66) + x1961
+    let x1964 = mj * (x409 * pr56 + x396 * pr65 - x406 * pr64 - x393 * pr66) + x1961
         + x1962 - x1963;
     let x1965 = x1961 + x1962 - x1963
-        + mj * (x562 * pr64 + x564 * pr56 + (x56 * x541 + x59 * x544) * pr8);
-    let x1966 = ij31 * pr0 + (x472 * x541 + x477 * x544) * pr25;
-    let x1967 = x1088 + x1089 - x1839 - x1840 - x1841;
+        + mj * (x414 * pr64 + x416 * pr56 + (x56 * x393 + x59 * x396) * pr8);
+    let x1966 = ij31 * pr0 + (x323 * x393 + x328 * x396) * pr25;
+    let x1967 = x958 + x959 - x1839 - x1840 - x1841;
     let x1968 = x10 * ir0;
-    let x1969 = x242 + x243 + if11 * x222 - x454 - pr176;
-    let x1970 = x245 + x276 - x453;
-    let x1971 = x157 * x551;
-    let x1972 = x71 * x465;
+    let x1969 = x242 + x243 + if11 * x222 - x1102 - pr176;
+    let x1970 = x245 + x276 - x1101;
+    let x1971 = x157 * x403;
+    let x1972 = x71 * x316;
     let x1973 = x37 * x1542;
     let x1974 = x38 * x1544;
-    let x1975 = x867 + x868 - x1213 - x1214;
+    let x1975 = x734 + x735 - x1213 - x1214;
     let x1976 = x37 * x1666;
     let x1977 = x38 * x1668;
-    let x1978 = x71 * x592;
-    let x1979 = x175 * x178 - x168 * x181 + x562 * x1351 - x557 * x1357 + x554 * x1356
-        - x564 * x1353;
-    let x1980 = x554 * pr30;
-    let x1981 = x557 * pr45;
+    let x1978 = x71 * x449;
+    let x1979 = x175 * x178 - x168 * x181 + x414 * x1351 - x409 * x1357 + x406 * x1356
+        - x416 * x1353;
+    let x1980 = x406 * pr30;
+    let x1981 = x409 * pr45;
     let x1982 = x168 * pr23;
-    let x1983 = x1980 - x569 * x1351 + x1981 - x573 * x1353 - x178 * pr0 + x1982;
+    let x1983 = x1980 - x421 * x1351 + x1981 - x425 * x1353 - x178 * pr0 + x1982;
     let x1984 = x37 * x1768;
     let x1985 = x38 * x1778;
-    let x1986 = x175 * x326 - x168 * x180 + x562 * x1371 - x328 * x557 + x327 * x554
-        - x564 * x1369;
-    let x1987 = x1980 + x1981 + x1982 - x569 * x1371 - x573 * x1369 - x326 * pr0;
+    let x1986 = x175 * x990 - x168 * x180 + x414 * x1371 - x409 * x992 + x406 * x991
+        - x416 * x1369;
+    let x1987 = x1980 + x1981 + x1982 - x421 * x1371 - x425 * x1369 - x990 * pr0;
     let x1988 = x37 * x1829;
     let x1989 = x38 * x1830;
     let pr367 = x37 * x38;
     let x1990 = (2.0 * ij11 - 2.0 * ij22) * pr367;
     let x1991 = x1990
         - mj
-            * (x175 * pr87 + (x52 * x168 + x59 * x557 - x56 * x554) * pr8 - x562 * pr66
-                + x564 * pr65);
-    let x1992 = x390
-        + (x569 * pr66 + x573 * pr65 - x477 * x557 - l7 * pr218 + x168 * pr3
-            + x472 * x554) * pr25;
+            * (x175 * pr87 + (x52 * x168 + x59 * x409 - x56 * x406) * pr8 - x414 * pr66
+                + x416 * pr65);
+    let x1992 = x1048
+        + (x421 * pr66 + x425 * pr65 - x328 * x409 - l7 * pr218 + x168 * pr3
+            + x323 * x406) * pr25;
     let x1993 = x37 * x1967;
     let x1994 = x38 * x1933;
-    let x1995 = x551 * pr44;
-    let x1996 = x562 * pr30;
+    let x1995 = x403 * pr44;
+    let x1996 = x414 * pr30;
     let x1997 = x175 * pr23;
-    let x1998 = x564 * pr45;
-    let x1999 = x1996 - x1997 - x181 * pr0 + x573 * x1357 - x569 * x1356 - x1998;
-    let x2000 = x1996 - x1997 - x1998 - x180 * pr0 + x328 * x573 - x327 * x569;
-    let x2001 = x390
-        + (x175 * pr3 - x472 * x562 - x477 * x564
-            - (x52 * pr0 - x59 * x573 + x56 * x569) * pr8) * pr25;
-    let x2002 = x875 * pr45;
-    let x2003 = x859 * pr23;
-    let x2004 = x823 * pr30;
+    let x1998 = x416 * pr45;
+    let x1999 = x1996 - x1997 - x181 * pr0 + x425 * x1357 - x421 * x1356 - x1998;
+    let x2000 = x1996 - x1997 - x1998 - x180 * pr0 + x425 * x992 - x421 * x991;
+    let x2001 = x1048
+        + (x175 * pr3 - x323 * x414 - x328 * x416
+            - (x52 * pr0 - x59 * x425 + x56 * x421) * pr8) * pr25;
+    let x2002 = x742 * pr45;
+    let x2003 = x725 * pr23;
+    let x2004 = x689 * pr30;
     let pr119 = u2d * pr1;
     let x2005 = x1424 * pr119;
     let pr346 = l7.powi(2i32) * u11d;
-    let pr387 = x570.powi(2i32) * pr346;
-    let x2006 = (2.0 * (x569 * pr30) - 2.0 * pr218 + 2.0 * (x573 * pr45)) * pr387;
+    let pr385 = x422.powi(2i32) * pr346;
+    let x2006 = (2.0 * (x421 * pr30) - 2.0 * pr218 + 2.0 * (x425 * pr45)) * pr385;
     let pr179 = g * pr1;
     let x2007 = x1736 * pr179;
     let pr118 = u1d * pr1;
     let x2008 = x1360 * pr118;
     let x2009 = u5 * (2.0 * x94 - 2.0 * x95);
     let pr139 = x3 * x98;
-    let x2010 = u3 * (x18 + pr139 - x613) - x2009;
+    let x2010 = u3 * (x18 + pr139 - x471) - x2009;
     let x2011 = 2.0 * x91 + 2.0 * x92;
     let x2012 = 2.0 * x97 + x2011 * pr46 + 2.0 * (x98 * pr18);
-    let x2013 = 2.0 * x633 + u3 * (2.0 * x24 + 2.0 * x119 - x120 + x490 + x3 * x488)
-        - x4 * (2.0 * x394 - 2.0 * x399 + d2 * pr7);
-    let x2014 = x22 + x116 + x117 + x131 + x142 + x493;
-    let x2015 = x654 + x663 + x664 + u3 * x2014 + x2 * (x629 + u4 * x489)
-        - x3 * (x656 - x657 - x658 - u5 * (x21 + x131));
-    let x2016 = 2.0 * x86 + x395 + u3 * (2.0 * x24 + 2.0 * x497)
+    let x2013 = 2.0 * x492 + u3 * (2.0 * x24 + 2.0 * x119 - x120 + x341 + x3 * x339)
+        - x4 * (2.0 * x490 - 2.0 * x497 + d2 * pr7);
+    let x2014 = x22 + x116 + x117 + x131 + x142 + x344;
+    let x2015 = x514 + x523 + x524 + u3 * x2014 + x2 * (x487 + u4 * x340)
+        - x3 * (x516 - x517 - x518 - u5 * (x21 + x131));
+    let x2016 = 2.0 * x86 + x536 + u3 * (2.0 * x24 + 2.0 * x348)
         - u5 * (2.0 * x27 - x139);
     let x2017 = 2.0 * x22 + x142;
-    let x2018 = 2.0 * (x3 * pr256) + x684 + x687
+    let x2018 = 2.0 * (x3 * pr256) + x545 + x549
         + x4 * (u3 * x137 + x3 * (u5 * d1 + u5 * x137) - d2 * pr18) + u3 * x2017
-        - u4 * (x138 - x2 * x488);
-    let x2019 = x3 * (u4 * pr43 + x705 - x706 + x718 - x731) + x2 * (x704 + u4 * x466)
-        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x462) - l6 * (x149 + x700 - x701 + x1512);
-    let x2020 = x724 + x725 + x726 + x727 + l6 * (x720 + 2.0 * x721)
-        + u3 * (x76 - x467 + 2.0 * x468 - x484);
-    let x2021 = x770 - x771 - x793 - x794 - x795 - x797 + x814
-        + x2 * (x775 + x776 + u4 * x483) - bfr01 * (x703 - u3 * x773 + x796 - x797)
-        - x3 * (x731 - x778 - x788 + x789)
-        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x311 - 2.0 * x473);
-    let x2022 = x727 - x839 + x840 + x841 + x842 - x843 + x844 + x845 + x847 + x849
-        + bfr01 * (x723 + u3 * x482 + x846 - x847)
-        + u3 * (2.0 * x65 + 2.0 * x481 - 2.0 * x484 - 2.0 * x485 + x486);
+        - u4 * (x138 - x2 * x339);
+    let x2019 = x3 * (u4 * pr43 + x568 - x569 + x581 - x594) + x2 * (x567 + u4 * x317)
+        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x313) - l6 * (x149 + x563 - x564 + x1512);
+    let x2020 = x587 + x588 + x589 + x590 + l6 * (x583 + 2.0 * x584)
+        + u3 * (x76 - x318 + 2.0 * x319 - x335);
+    let x2021 = x633 - x634 - x657 - x658 - x659 - x661 + x680
+        + x2 * (x638 + x639 + u4 * x334) - bfr01 * (x566 - u3 * x636 + x660 - x661)
+        - x3 * (x594 - x641 - x651 + x652)
+        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x311 - 2.0 * x324);
+    let x2022 = x590 - x705 + x706 + x707 + x708 - x709 + x710 + x711 + x713 + x715
+        + bfr01 * (x586 + u3 * x333 + x712 - x713)
+        + u3 * (2.0 * x65 + 2.0 * x332 - 2.0 * x335 - 2.0 * x336 + x337);
     let x2023 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
     let x2024 = x1107 - x2 * (2.0 * rr - x94 + x95);
     let pr392 = x2023 * pr21;
     let x2025 = pr392 - x2011 * pr88;
-    let x2026 = 2.0 * x639 + u4 * (2.0 * rr - x27 - x123 + x124 - x130 + x139 + x500);
-    let x2027 = x25 + x121 + x122 + x502 - x503 - x660;
-    let x2028 = 2.0 * x656 - 2.0 * x658 - x5 * (2.0 * x394 - 2.0 * x399);
+    let x2026 = 2.0 * x499 + u4 * (2.0 * rr - x27 - x123 + x124 - x130 + x139 + x352);
+    let x2027 = x25 + x121 + x122 + x354 - x355 - x520;
+    let x2028 = 2.0 * x516 - 2.0 * x518 - x5 * (2.0 * x490 - 2.0 * x497);
     let x2029 = x3 * x2026 + x2 * x2028;
     let x2030 = 2.0 * x135 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x139);
-    let x2031 = x25 + x138 - x506 - x660;
-    let x2032 = 2.0 * u4 + 2.0 * x647;
-    let x2033 = x397 - x2032 * pr16 + u5 * x2017;
+    let x2031 = x25 + x138 - x358 - x520;
+    let x2032 = 2.0 * u4 + 2.0 * x507;
+    let x2033 = x546 - x2032 * pr16 + u5 * x2017;
     let x2034 = x3 * x2030 - x2 * x2033;
-    let x2035 = x77 - x152 - x510 - x710 - x1109;
-    let x2036 = x705 - x706 + x718 - x731 - l6 * (x697 - 2.0 * x698 - 2.0 * x730);
-    let x2037 = 2.0 * x146 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x508);
+    let x2035 = x77 - x152 - x362 - x573 - x1109;
+    let x2036 = x568 - x569 + x581 - x594 - l6 * (x560 - 2.0 * x561 - 2.0 * x593);
+    let x2037 = 2.0 * x146 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x360);
     let x2038 = x2 * x2036 + x3 * x2037;
-    let x2039 = x1149 - u3 * (x66 - x515 - x516 - x710 + x1111 - x1112);
-    let x2040 = x731 - x788 + x789 - x824 - x825 + x826 - x827 + x828 + x829 - x851
-        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x179) + bfr01 * x830;
-    let x2041 = x776 + x860 - x861 - x863 - x865 - x866
-        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x312 - 2.0 * x512)
+    let x2039 = x1149 - u3 * (x66 - x367 - x368 - x573 + x1111 - x1112);
+    let x2040 = x594 - x651 + x652 - x690 - x691 + x692 - x693 + x694 + x695 - x717
+        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x179) + bfr01 * x696;
+    let x2041 = x639 + x726 - x727 - x729 - x731 - x733
+        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x312 - 2.0 * x364)
         - u9 * (x84 + x167);
     let x2042 = x3 * x2041 + x2 * x2040;
     let x2043 = 2.0 * (x96 * pr7) + x2009;
     let pr250 = u5 * x2011;
     let x2044 = 2.0 * x1169 + pr250;
-    let pr294 = x2 * x393;
-    let x2045 = x3 * x2043 + pr294;
-    let x2046 = x27 + x123 - x124 + x130 - x139 - x500;
-    let x2047 = 2.0 * x399 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2048 = 2.0 * x633 - x2046 * pr7 + x4 * x2047;
-    let x2049 = 2.0 * x658 + u3 * (x1175 + x1176 + pr48) - x5 * x2047;
+    let pr296 = x2 * x1050;
+    let x2045 = x3 * x2043 + pr296;
+    let x2046 = x27 + x123 - x124 + x130 - x139 - x352;
+    let x2047 = 2.0 * x497 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2048 = 2.0 * x492 - x2046 * pr7 + x4 * x2047;
+    let x2049 = 2.0 * x518 + u3 * (x1175 + x1176 + pr48) - x5 * x2047;
     let x2050 = u4 * x2014 + x2046 * pr10;
     let x2051 = x3 * x2048 - x2 * x2050;
     let x2052 = 2.0 * x27 - 2.0 * x139;
-    let x2053 = 2.0 * x395 - x4 * x396 - x2052 * pr7;
-    let x2054 = x5 * x396 + 2.0 * x397 + 2.0 * x1187;
+    let x2053 = 2.0 * x536 - x4 * x1051 - x2052 * pr7;
+    let x2054 = 2.0 * x546 + x5 * x1051 + 2.0 * x1187;
     let x2055 = u4 * x1715 + x2052 * pr10;
     let x2056 = x3 * x2053 - x2 * x2055;
-    let x2057 = 2.0 * x148 - u5 * (x47 - 2.0 * x79 + x80 + x524);
-    let x2058 = 2.0 * x147 + u5 * (x48 + 2.0 * x81 + x82 + x522);
-    let pr188 = x3 * x531;
-    let x2059 = u3 * (x314 - x1201 - pr188) - x5 * x2058 - x4 * x2057;
-    let x2060 = x46 + x78 + x508 + x526 - x527;
-    let x2061 = u4 * (x45 - x75 + x462 - x529 - x530) - x2060 * pr10;
+    let x2057 = 2.0 * x148 - u5 * (x47 - 2.0 * x79 + x80 + x376);
+    let x2058 = 2.0 * x147 + u5 * (x48 + 2.0 * x81 + x82 + x374);
+    let pr188 = x3 * x383;
+    let x2059 = u3 * (x980 - x1201 - pr188) - x5 * x2058 - x4 * x2057;
+    let x2060 = x46 + x78 + x360 + x378 - x379;
+    let x2061 = u4 * (x45 - x75 + x313 - x381 - x382) - x2060 * pr10;
     let x2062 = x2060 * pr7 + x4 * x2058 - x5 * x2057;
     let x2063 = x2 * x2061 - x3 * x2062;
-    let x2064 = x799 + x1335 + x1336 + u9 * (x51 - x177);
-    let x2065 = x786 + x798 - x801 - u5 * (x69 + x536 - 2.0 * x537 + x784) + x31 * x2064;
-    let x2066 = x782 + x803 - x805 - x32 * x2064 - u5 * (x70 + x533 + 2.0 * x534 + x780);
-    let pr189 = x3 * x544;
+    let x2064 = x664 + x1335 + x1336 + u9 * (x51 - x177);
+    let x2065 = x649 + x662 - x666 - u5 * (x69 + x388 - 2.0 * x389 + x647) + x31 * x2064;
+    let x2066 = x645 + x668 - x670 - x32 * x2064 - u5 * (x70 + x385 + 2.0 * x386 + x643);
+    let pr189 = x3 * x396;
     let x2067 = x1218 + x4 * x2065 - x5 * x2066 + u3 * (x1216 - x1217 - pr189);
-    let x2068 = x1209 - u3 * (x46 + x68 + x312 + x512 + x539 + x540);
-    let x2069 = x1211 - u4 * (x45 - x64 + x311 - x473 + x542 - x543) - x2 * x2068;
+    let x2068 = x1209 - u3 * (x46 + x68 + x312 + x364 + x391 + x392);
+    let x2069 = x1211 - u4 * (x45 - x64 + x311 - x324 + x394 - x395) - x2 * x2068;
     let x2070 = x3 * x2068 + x5 * x2065 + x4 * x2066;
     let x2071 = x2 * x2069 - x3 * x2070;
     let x2072 = 2.0 * d3 + 2.0 * l3;
     let pr220 = x2072 * pr6;
     let x2073 = x6 * (u4 * x2072 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
-    let x2074 = 2.0 * x398 + u3 * (x90 + x14 * x129 + x316) - x2072 * pr314;
-    let x2075 = x7 * (2.0 * x630 + x2072 * pr57) + pr10 * pr220;
+    let x2074 = 2.0 * x1052 + u3 * (x90 + x14 * x129 + x981) - x2072 * pr314;
+    let x2075 = x7 * (2.0 * x488 + x2072 * pr57) + pr10 * pr220;
     let x2076 = x3 * x2073 + x2 * x2075;
     let x2077 = (2.0 * u5 + 2.0 * x183) * pr6 + x6 * x2032;
-    let x2078 = 2.0 * x330 + 2.0 * x433 - 2.0 * x434;
+    let x2078 = 2.0 * x993 + 2.0 * x1081 - 2.0 * x1082;
     let x2079 = 2.0 * u7 + 2.0 * x184 + 2.0 * x186;
     let pr129 = d3 * x2077;
     let pr155 = x2079 * pr16;
     let x2080 = x3 * pr129 + x2 * pr155;
-    let x2081 = 2.0 * x984 + 2.0 * x1264 - (2.0 * x39 + 2.0 * x40) * pr61;
-    let x2082 = 2.0 * x449 + 2.0 * x1268 + 2.0 * x1622;
-    let x2083 = 2.0 * x980 + 2.0 * x1266 + (2.0 * x42 - 2.0 * x43) * pr61
+    let x2081 = 2.0 * x854 + 2.0 * x1264 - (2.0 * x39 + 2.0 * x40) * pr61;
+    let x2082 = 2.0 * x1097 + 2.0 * x1268 + 2.0 * x1622;
+    let x2083 = 2.0 * x850 + 2.0 * x1266 + (2.0 * x42 - 2.0 * x43) * pr61
         + 2.0 * (pr2 * pr7);
     let pr203 = l6 * x2082;
     let pr204 = l6 * x2083;
     let x2084 = x2 * pr203 + x3 * pr204;
-    let x2085 = x322 + x1285 - x31 * x178;
-    let x2086 = x323 + x804 - x32 * x178;
-    let x2087 = 2.0 * x401 - x812;
+    let x2085 = x986 + x1285 - x31 * x178;
+    let x2086 = x669 + x987 - x32 * x178;
+    let x2087 = x677 - 2.0 * x678;
     let pr143 = u10 * pr24;
-    let x2088 = 2.0 * x154 + 2.0 * (x35 * pr143) - x36 * x2087;
-    let x2089 = 2.0 * (x36 * pr143) + x791
-        + u9 * (2.0 * d5_flexible_rider + 2.0 * x72 + 2.0 * x73) + x35 * x2087;
+    let x2088 = 2.0 * x154 + 2.0 * (x35 * pr143) + x36 * x2087;
+    let x2089 = 2.0 * (x36 * pr143) + x655
+        + u9 * (2.0 * d5_flexible_rider + 2.0 * x72 + 2.0 * x73) - x35 * x2087;
     let x2090 = x1323 + u3 * (x162 + x1319 + x1321 + x1971 + x1972) - x2085 * pr12
         - x2086 * pr11 + x2088 * pr2 + x2089 * pr4;
-    let x2091 = x160 - x373 + x552 - x553 + x1278;
-    let x2092 = u4 * (x174 + x387 - x555 + x556 - x1281) - x2091 * pr10 + x34 * x2089
+    let x2091 = x160 + x404 - x405 - x1035 + x1278;
+    let x2092 = u4 * (x174 - x407 + x408 + x1045 - x1281) - x2091 * pr10 + x34 * x2089
         - x33 * x2088;
     let x2093 = u4 * (x84 + x166 + x167 + x170 + x171) - x2091 * pr7 - x2085 * pr11
         + x2086 * pr12 + x2088 * pr5 + x2089 * pr9;
     let x2094 = x2 * x2092 + x3 * x2093;
     let x2095 = x31 * pr215 + 2.0 * x1285;
-    let x2096 = x32 * pr215 + 2.0 * x804;
+    let x2096 = x32 * pr215 + 2.0 * x669;
     let x2097 = 2.0 * x72 + 2.0 * x73 + pr44;
     let x2098 = 2.0 * (x106 * pr143) - 2.0 * x1324
         - u3 * (2.0 * x162 + x163 + x1319 + x1995) + x2095 * pr12 + x2096 * pr11
-        - x2097 * pr93 + x56 * x2087;
-    let x2099 = x159 - 2.0 * x160 + x561 - x1278;
-    let x2100 = 2.0 * x320 + 2.0 * (u10 * pr206) - x2097 * pr36 - x2099 * pr10
-        - x52 * x2087 + u4 * (x173 - 2.0 * x174 - x563 + x1281);
+        - x56 * x2087 - x2097 * pr93;
+    let x2099 = x159 - 2.0 * x160 + x413 - x1278;
+    let x2100 = 2.0 * x663 + 2.0 * (u10 * pr206)
+        + u4 * (x173 - 2.0 * x174 - x415 + x1281) - x2097 * pr36 + x52 * x2087
+        - x2099 * pr10;
     let x2101 = 2.0 * (x107 * pr143) + 2.0 * x1307
         + u4 * (x169 + 2.0 * x170 + 2.0 * x171) - x2095 * pr11 + x2096 * pr12
-        + x2097 * pr95 + x2099 * pr7 + x59 * x2087;
-    let x2102 = x3 * x2101 - x2 * x2100;
+        + x2097 * pr95 - x59 * x2087 + x2099 * pr7;
+    let x2102 = x2 * x2100 - x3 * x2101;
     let x2103 = l7 - pr1;
-    let x2104 = l7 * x568 - x568 * pr1;
+    let x2104 = l7 * x420 - x420 * pr1;
     let pr81 = x37 * x2103;
     let pr331 = u10 * x56;
-    let pr384 = x567 * x2103;
+    let pr382 = x419 * x2103;
     let pr217 = x36 * pr81;
     let pr216 = x35 * pr81;
-    let x2105 = 2.0 * x1393 + x2104 * pr11 + pr81 * pr331 - pr12 * pr384 + pr92 * pr217
+    let x2105 = 2.0 * x1393 + x2104 * pr11 + pr81 * pr331 - pr12 * pr382 + pr92 * pr217
         - pr93 * pr216 + x2103 * pr160;
-    let pr385 = x569 * x2103;
-    let x2106 = 2.0 * x1398 - u4 * (pr64 - x573 * pr1) - pr36 * pr216 - pr42 * pr217
-        - x2103 * pr333 - pr10 * pr385;
+    let pr383 = x421 * x2103;
+    let x2106 = 2.0 * x1398 - u4 * (pr64 - x425 * pr1) - pr36 * pr216 - pr42 * pr217
+        - x2103 * pr333 - pr10 * pr383;
     let x2107 = 2.0 * x1395 + x2103 * pr242 + x2104 * pr12 - pr94 * pr217 + pr95 * pr216
-        + u10 * x59 * pr81 + pr7 * pr385 + pr11 * pr384;
+        + u10 * x59 * pr81 + pr7 * pr383 + pr11 * pr382;
     let x2108 = x3 * x2107 - x2 * x2106;
-    let x2109 = x402 - x4 * x878;
-    let x2110 = x403 + x5 * x878;
+    let x2109 = x1053 - x4 * x745;
+    let x2110 = x1054 + x5 * x745;
     let x2111 = x3 * x188;
     let x2112 = ic11 * x2109;
     let x2113 = ic31 * x2110;
-    let x2114 = x380 * pr184;
+    let x2114 = x442 * pr184;
     let x2115 = ic22 * (x189 * pr28 + x2111);
-    let x2116 = x378 * pr293;
-    let x2117 = x380 * pr292;
+    let x2116 = x445 * pr293;
+    let x2117 = x442 * pr292;
     let x2118 = x3 * x187;
     let x2119 = x214 * pr28;
-    let x2120 = id11 * (x402 + x2111 - x4 * x892 + x2119);
+    let x2120 = id11 * (x1053 + x2111 - x4 * x759 + x2119);
     let x2121 = id22 * (x2111 + x2119);
     let x2122 = x214 * pr41;
-    let x2123 = x20 + x408 - x409;
-    let x2124 = (x3 - x406 - x407) * pr57;
+    let x2123 = x20 + x456 - x1058;
+    let x2124 = (x3 - x1056 - x1057) * pr57;
     let pr59 = x14 * x15;
     let pr142 = x10 * x11;
     let x2125 = u3 * (pr59 - x2 * pr108 + pr142);
     let x2126 = u7 * x3;
     let x2127 = x2124 + x2126 - x4 * (x226 + x227 - x228 + x2125);
-    let x2128 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x410) + u7 * pr41;
+    let x2128 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x1059) + u7 * pr41;
     let x2129 = x7 * x2128;
     let pr221 = x2123 * pr37;
     let x2130 = x10 * pr221;
-    let x2131 = x405 - x904 - x6 * x2127 - x2129 - x2130;
+    let x2131 = x771 - x975 + x6 * x2127 + x2129 + x2130;
     let x2132 = pr221;
-    let x2133 = u4 * (x406 + x407);
-    let x2134 = x411 + x4 * (x3 * (u4 + x225 + x898 + x2132) - x2133)
-        + x5 * (x226 + x227 - x228 + x880 + x2125);
+    let x2133 = u4 * (x1056 + x1057);
+    let x2134 = x1060 + x4 * (x3 * (u4 + x225 + x765 + x2132) - x2133)
+        + x5 * (x226 + x227 - x228 + x747 + x2125);
     let x2135 = x15 * x224;
-    let x2136 = ie31 * x2134;
-    let x2137 = ie11 * x2131;
+    let x2136 = ie11 * x2131;
+    let x2137 = ie31 * x2134;
     let x2138 = ie22 * (x2135 + x223 * pr28);
     let x2139 = x6 * x2128;
     let x2140 = x14 * pr221;
-    let x2141 = ie22 * (x414 + x919 + x2139 + x2140 - x7 * x2127);
+    let x2141 = ie22 * (x786 + x974 + x2139 + x2140 - x7 * x2127);
     let x2142 = x15 * x222;
     let x2143 = ie22 * (x11 * x223 + x2142);
-    let x2144 = ie33 * x2134;
-    let x2145 = ie31 * x2131;
+    let x2144 = ie31 * x2131;
+    let x2145 = ie33 * x2134;
     let x2146 = x2124 + x2126 - x4 * (x226 - x228 + x269 + x2125);
     let x2147 = x268 * pr28;
-    let x2148 = if11 * (x405 - x930 - x2129 - x2130 - x2135 - x6 * x2146 - x2147);
+    let x2148 = if11 * (x797 - x975 + x2129 + x2130 + x2135 + x6 * x2146 + x2147);
     let x2149 = if22 * (x2135 + x2147);
-    let x2150 = x414 + x935 + x2139 + x2140 - x7 * x2146;
+    let x2150 = x801 + x974 + x2139 + x2140 - x7 * x2146;
     let x2151 = x11 * x268;
     let x2152 = if11
-        * (x411 + x2142 + x5 * (x226 - x228 + x269 + x880 + x2125)
-            - x4 * (x2133 - x3 * (u4 + x225 + x925 + x2132)) + x2151);
+        * (x1060 + x2142 + x5 * (x226 - x228 + x269 + x747 + x2125)
+            - x4 * (x2133 - x3 * (u4 + x225 + x792 + x2132)) + x2151);
     let x2153 = if22 * (x2142 + x2151);
-    let x2154 = x2 * pr138 - x551 * x592 - x465 * x590;
-    let x2155 = x41 * pr35 + x590 * pr4 - x592 * pr2;
-    let x2156 = x33 * x592;
-    let x2157 = x34 * x590;
+    let x2154 = x2 * pr138 - x403 * x449 - x316 * x447;
+    let x2155 = x41 * pr35 + x447 * pr4 - x449 * pr2;
+    let x2156 = x33 * x449;
+    let x2157 = x34 * x447;
     let x2158 = x1802 - x1803;
     let x2159 = x32 * pr35 + x31 * x2158;
     let x2160 = x31 * pr35 - x32 * x2158;
-    let x2161 = x2 - x2 * x44.powi(2i32) - x592 * pr5 + x590 * pr9;
+    let x2161 = x2 - x2 * x44.powi(2i32) - x449 * pr5 + x447 * pr9;
     let x2162 = x3 - x2156 - x2157;
     let x2163 = x3 * u9 + u5 * (x32 * x2159 + x31 * x2160);
-    let x2164 = x943 - x962 - x963 + pr329 - u3 * (x2154 * pr4 + x465 * x2155)
+    let x2164 = x810 - x831 - x832 + pr329 - u3 * (x2154 * pr4 + x316 * x2155)
         - x33 * x2163 - u4 * (x34 * x2161 + x2162 * pr9);
-    let x2165 = x971 - x972 + x3 * (x351 + x969 + u3 * x44 * x2155)
+    let x2165 = x841 - x842 + x3 * (x838 + x839 + u3 * x44 * x2155)
         - (x2156 + x2157) * pr125 - u3 * x41 * x2154 - u5 * (x31 * x2159 - x32 * x2160);
-    let x2166 = ih22 * (x592 * x948 + x590 * x947);
+    let x2166 = ih22 * (x449 * x817 + x447 * x815);
     let x2167 = ih31 * x2164;
     let x2168 = ih11 * x2165;
-    let x2169 = x592 * x977;
-    let x2170 = x593 * x947;
+    let x2169 = x449 * x847;
+    let x2170 = x450 * x815;
     let x2171 = x2166 + x2167 - x2168 + x2169 + x2170;
     let x2172 = ih22
-        * (x982 + x986 - x987 + u4 * (x33 * x2161 - x2162 * pr5)
-            + u3 * (x551 * x2155 - x2154 * pr2) + u9 * x590 - x34 * x2163) - x977 * pr35
-        - x284 * x593 - x590 * x991 - x591 * x948;
-    let x2173 = ih22 * (x284 * x592 + x947 * pr35) + ih33 * x2164 - ih31 * x2165
-        - x592 * x991 - x591 * x947;
-    let x2174 = x56 * x63 + x472 * x594 - x569 * x596;
-    let x2175 = x62 * x63 - x480 * x594 + x575 * x596;
-    let x2176 = x52 * x63 - x594 * pr3 - x596 * pr0;
-    let x2177 = x477 * x594;
-    let x2178 = x573 * x596;
-    let x2179 = x63 * pr31 + x471 * x594 - x567 * x596;
-    let x2180 = x63 * pr32 - x470 * x594 + x568 * x596;
+        * (x852 + x856 - x857 + u4 * (x33 * x2161 - x2162 * pr5)
+            + u3 * (x403 * x2155 - x2154 * pr2) + u9 * x447 - x34 * x2163) - x847 * pr35
+        - x284 * x450 - x447 * x861 - x448 * x817;
+    let x2173 = ih22 * (x284 * x449 + x815 * pr35) + ih33 * x2164 - ih31 * x2165
+        - x449 * x861 - x448 * x815;
+    let x2174 = x56 * x63 + x323 * x451 - x421 * x453;
+    let x2175 = x62 * x63 - x331 * x451 + x427 * x453;
+    let x2176 = x52 * x63 - x451 * pr3 - x453 * pr0;
+    let x2177 = x328 * x451;
+    let x2178 = x425 * x453;
+    let x2179 = x63 * pr31 + x322 * x451 - x419 * x453;
+    let x2180 = x63 * pr32 - x321 * x451 + x420 * x453;
     let x2181 = x1856 + x1857;
     let x2182 = x36 * x63 - x35 * x2181;
     let x2183 = x35 * x63 + x36 * x2181;
-    let x2184 = x2 - x421 - x2177 - x2178;
+    let x2184 = x2 - x1069 - x2177 - x2178;
     let x2185 = u10 * x63 + u9 * (x35 * x2183 + x36 * x2182);
-    let x2186 = x1002 - x1003 + x1034 + x1035 + u3 * (x480 * x2174 + x472 * x2175)
-        + u5 * (x470 * x2179 + x471 * x2180) - u11 * x596 - x38 * x2185
-        - u4 * (x479 - x2184 * pr3 + x477 * x2176);
-    let x2187 = x1041 + x1042 + x1044 - x1045 - u9 * (x36 * x2183 - x35 * x2182)
+    let x2186 = x872 - x873 + x904 + x905 + u3 * (x331 * x2174 + x323 * x2175)
+        + u5 * (x321 * x2179 + x322 * x2180) - u11 * x453 - x38 * x2185
+        - u4 * (x330 - x2184 * pr3 + x328 * x2176);
+    let x2187 = x911 + x912 + x914 - x915 - u9 * (x36 * x2183 - x35 * x2182)
         - u10 * x2181 + u5 * (x2179 * pr32 - x2180 * pr31)
         + u3 * (x62 * x2174 - x56 * x2175)
-        + u4 * (x60 + x61 - x52 * (x421 + x2177 + x2178) + x59 * x2176);
-    let x2188 = ij11 * x2186 + x596 * x1054 + x597 * x1009 - ij31 * x2187
-        - ij22 * (x295 * x596 + x63 * x1009);
-    let x2189 = x63 * x1087 + x295 * x595 - x594 * x1054 - x597 * x1011
+        + u4 * (x60 + x61 - x52 * (x1069 + x2177 + x2178) + x59 * x2176);
+    let x2188 = ij11 * x2186 + x453 * x924 + x454 * x879 - ij31 * x2187
+        - ij22 * (x295 * x453 + x63 * x879);
+    let x2189 = x63 * x957 + x295 * x452 - x451 * x924 - x454 * x881
         - ij22
-            * (x1074 - x1075 + x1079 + x1080 - u11 * x594
-                + u5 * (x568 * x2179 + x567 * x2180) + u3 * (x569 * x2175 + x575 * x2174)
-                + x37 * x2185 + u4 * (x574 - x2184 * pr0 + x573 * x2176));
-    let x2190 = ij22 * (x594 * x1009 + x596 * x1011);
+            * (x944 - x945 + x949 + x950 - u11 * x451
+                + u5 * (x420 * x2179 + x419 * x2180) + u3 * (x421 * x2175 + x427 * x2174)
+                + x37 * x2185 + u4 * (x426 - x2184 * pr0 + x425 * x2176));
+    let x2190 = ij22 * (x451 * x879 + x453 * x881);
     let x2191 = ij31 * x2186;
-    let x2192 = x596 * x1087;
-    let x2193 = x595 * x1009;
+    let x2192 = x453 * x957;
+    let x2193 = x452 * x879;
     let x2194 = ij33 * x2187;
     let x2195 = x2190 + x2191 - x2192 - x2193 - x2194;
-    let x2196 = x3 * x201 + x419 + x420 - ic31 * x2109 + ic33 * x2110 + x378 * pr184
-        + ic22 * (x189 * pr41 + x2118) + id11 * (x403 - x2118 + x5 * x892 - x2122)
-        + id22 * (x2118 + x2122) - x2143 + x2144 + x2145 + x2152 - x2153;
+    let x2196 = x3 * x201 + x1067 + x1068 - ic31 * x2109 + ic33 * x2110 + x445 * pr184
+        + ic22 * (x189 * pr41 + x2118) + id11 * (x1054 - x2118 + x5 * x759 - x2122)
+        + id22 * (x2118 + x2122) - x2143 - x2144 + x2145 + x2152 - x2153;
     let x2197 = u5 - x183;
     let x2198 = x2197 * pr265;
     let x2199 = x2197 * pr267;
@@ -7396,7 +7395,7 @@ pub fn dynamics_jacobian(
     let x2201 = id11 * (x5 * x214 - x5 * x2200);
     let pr307 = x4.powi(2i32) * x1466;
     let x2202 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr307);
-    let x2203 = x235 * pr54 - x2202 + x7 * x901;
+    let x2203 = x235 * pr54 - x2202 + x7 * x768;
     let x2204 = u3 * (2.0 * pr26 - x5 * pr306);
     let x2205 = x4 * x235 - x2204;
     let x2206 = x224 * pr6;
@@ -7404,73 +7403,73 @@ pub fn dynamics_jacobian(
     let x2208 = ie31 * x2205;
     let x2209 = ie22 * (x5 * x223 - x2206);
     let x2210 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr307);
-    let x2211 = ie22 * (x235 * pr109 + x2210 - x6 * x901);
+    let x2211 = ie22 * (x235 * pr109 + x2210 - x6 * x768);
     let x2212 = ie31 * x2203;
     let x2213 = ie33 * x2205;
     let x2214 = x5 * x268;
     let x2215 = if22 * (x2206 - x2214);
-    let x2216 = if11 * (x273 * pr54 - x2202 + x2206 + x7 * x928 - x2214);
-    let x2217 = x273 * pr109 + x2210 - x6 * x928;
+    let x2216 = if11 * (x273 * pr54 - x2202 + x2206 + x7 * x795 - x2214);
+    let x2217 = x273 * pr109 + x2210 - x6 * x795;
     let x2218 = if11 * (x4 * x273 - x2204);
     let x2219 = x4 - x31 * x41 - x32 * x44;
     let x2220 = x5 - x32 * x41 + x31 * x44;
     let x2221 = x31 * x2219 + x32 * x2220;
-    let x2222 = x286 + x953 - x954 + u9 * x44;
-    let x2223 = x721 - x964 - x2221 * pr101 - x34 * x2222
-        + u3 * (x50 + x464 + x1504 * pr4 + x461 * x465);
-    let x2224 = x973 - u5 * (x31 * x2220 - x32 * x2219)
-        - u3 * (x3 * (x42 - x43 + x44 * x461) - x41 * x1504);
-    let x2225 = x603 * x947;
+    let x2222 = x286 + x822 - x823 + u9 * x44;
+    let x2223 = x584 - x833 - x2221 * pr101 - x34 * x2222
+        + u3 * (x50 + x315 + x1504 * pr4 + x316 * x1106);
+    let x2224 = x843 - u5 * (x31 * x2220 - x32 * x2219)
+        - u3 * (x3 * (x42 - x43 + x44 * x1106) - x41 * x1504);
+    let x2225 = x461 * x815;
     let x2226 = ih31 * x2223;
     let x2227 = ih11 * x2224;
-    let x2228 = x977 * pr2;
-    let x2229 = ih22 * (x948 * pr2 - x947 * pr4);
+    let x2228 = x847 * pr2;
+    let x2229 = ih22 * (x817 * pr2 - x815 * pr4);
     let x2230 = x2225 - x2226 + x2227 - x2228 - x2229;
     let x2231 = ih22
-        * (x984 + x988 + x2221 * pr61 + u3 * (x49 - x550 + x461 * x551 - x1504 * pr2)
-            - x33 * x2222) - x41 * x977 - x284 * x603 - x991 * pr4 - x601 * x948;
-    let x2232 = ih22 * (x41 * x947 - x284 * pr2) - x601 * x947 - ih33 * x2223
-        + ih31 * x2224 + x991 * pr2;
-    let x2233 = x472.powi(2i32);
-    let x2234 = x440 + x612 + x2233;
-    let x2235 = x52 * x56 - x472 * pr3 + x569 * pr0;
-    let x2236 = x56 * x59 + x472 * x477 - x569 * x573;
-    let x2237 = x56 * pr31 + x471 * x472 + x567 * x569;
-    let x2238 = x470 * x472;
-    let x2239 = x568 * x569;
-    let x2240 = x441 - x2238 - x2239;
+        * (x854 + x858 + x2221 * pr61 + u3 * (x49 - x402 + x403 * x1106 - x1504 * pr2)
+            - x33 * x2222) - x41 * x847 - x284 * x461 - x861 * pr4 - x459 * x817;
+    let x2232 = ih22 * (x41 * x815 - x284 * pr2) - x459 * x815 - ih33 * x2223
+        + ih31 * x2224 + x861 * pr2;
+    let x2233 = x323.powi(2i32);
+    let x2234 = x470 + x1088 + x2233;
+    let x2235 = x52 * x56 - x323 * pr3 + x421 * pr0;
+    let x2236 = x56 * x59 + x323 * x328 - x421 * x425;
+    let x2237 = x56 * pr31 + x322 * x323 + x419 * x421;
+    let x2238 = x321 * x323;
+    let x2239 = x420 * x421;
+    let x2240 = x1089 - x2238 - x2239;
     let x2241 = x1925 - x1926;
     let x2242 = x36 * x56 - x35 * x2241;
     let x2243 = x35 * x56 + x36 * x2241;
     let x2244 = u9 * (x35 * x2243 + x36 * x2242) + pr331;
-    let x2245 = x831 + x832 + x1036 + x1037 + x38 * x2244
-        + u4 * (x2236 * pr3 + x477 * x2235) - u11 * x569
-        - u3 * (x478 - x479 + x480 * x2234 + x472 * x1526)
-        - u5 * (x475 - x476 + x470 * x2237 + x471 * x2240);
-    let x2246 = x836 - x837 - x1046 + x1047
+    let x2245 = x697 + x698 + x906 + x907 + x38 * x2244
+        + u4 * (x2236 * pr3 + x328 * x2235) - u11 * x421
+        - u3 * (x329 - x330 + x331 * x2234 + x323 * x1526)
+        - u5 * (x326 - x327 + x321 * x2237 + x322 * x2240);
+    let x2246 = x702 - x703 - x916 + x917
         - u5 * (x31 * (x4 * x55 + x55 * x2240) + x32 * (x5 * x55 - x55 * x2237))
         - u4 * (x52 * x2236 - x59 * x2235) - u9 * (x36 * x2243 - x35 * x2242)
         - u10 * x2241 + u3 * (x60 + x61 + x62 * x2234 - x56 * x1526);
-    let x2247 = ij22 * (x56 * x1009 - x295 * x569) + ij11 * x2245 - x606 * x1009
-        + ij31 * x2246 + x569 * x1054;
-    let x2248 = x56 * x1087 + x295 * x605 - x472 * x1054 - x606 * x1011
+    let x2247 = ij22 * (x56 * x879 - x295 * x421) + ij11 * x2245 - x464 * x879
+        + ij31 * x2246 + x421 * x924;
+    let x2248 = x56 * x957 + x295 * x463 - x323 * x924 - x464 * x881
         - ij22
-            * (x1077 + x1078 + x1081 + x1082
-                - u5 * (x571 - x568 * x2237 - x567 * (x4 + x441 - x2238 - x2239))
-                - u11 * x472 + u4 * (x2236 * pr0 + x573 * x2235) + x37 * x2244
-                + u3 * (x569 * x1526 + x575 * (1.0 + x440 + x612 + x2233)));
+            * (x947 + x948 + x951 + x952
+                - u5 * (x423 - x420 * x2237 - x419 * (x4 + x1089 - x2238 - x2239))
+                - u11 * x323 + u4 * (x2236 * pr0 + x425 * x2235) + x37 * x2244
+                + u3 * (x421 * x1526 + x427 * (1.0 + x470 + x1088 + x2233)));
     let x2249 = ij31 * x2245;
-    let x2250 = x605 * x1009;
+    let x2250 = x463 * x879;
     let x2251 = ij33 * x2246;
-    let x2252 = x569 * x1087;
-    let x2253 = ij22 * (x472 * x1009 - x569 * x1011);
+    let x2252 = x421 * x957;
+    let x2253 = ij22 * (x323 * x879 - x421 * x881);
     let x2254 = x2249 + x2250 + x2251 - x2252 - x2253;
-    let x2255 = x189 * x210 - x4 * pr131 - x4 * pr132 + x439 + x2197 * pr268
+    let x2255 = x189 * x210 - x4 * pr131 - x4 * pr132 + x1087 + x2197 * pr268
         - x2197 * pr266 + id11 * (x4 * x214 - x4 * x2200)
         - x4 * (x7 * x244 - ie22 * (x233 - x234)) + x2212 - x2213
-        + x4 * (if22 * x368 - if11 * x368) - x2218;
+        + x4 * (if22 * x1030 - if11 * x1030) - x2218;
     let x2256 = pr7 * pr128;
-    let x2257 = x2 + x444 + x445;
+    let x2257 = x2 + x1092 + x1093;
     let x2258 = u7 + x184 - x186 - x2257 * pr37;
     let x2259 = x2257 * pr156;
     let pr196 = x6 * x2258;
@@ -7484,47 +7483,47 @@ pub fn dynamics_jacobian(
     let x2266 = ie33 * (2.0 * x185 - x237 + x238 - x2259);
     let x2267 = if11 * (x6 * x224 + pr196);
     let x2268 = x2 + x1506 + x1507;
-    let x2269 = x965 + x966;
+    let x2269 = x834 + x835;
     let x2270 = 2.0 * x1624 - x33 * x2269 + u3 * x2268 * pr4;
     let x2271 = u3 * (pr291 + x41 * x1508);
-    let x2272 = x33 * x977;
-    let x2273 = ih33 * pr364;
-    let x2274 = ih31 * x2270;
-    let x2275 = ih11 * (2.0 * x351 + x974 - x975 - x2271);
-    let x2276 = ih22 * (x957 + x958);
-    let x2277 = x2272 - x2273 + x2274 + x2275 + x2276;
-    let x2278 = x34 * (x288 - 2.0 * x990 - pr355)
+    let x2272 = ih11 * (2.0 * x838 + x844 - x845 - x2271);
+    let x2273 = x33 * x847;
+    let x2274 = ih33 * pr364;
+    let x2275 = ih31 * x2270;
+    let x2276 = ih22 * (x826 + x827);
+    let x2277 = x2272 + x2273 - x2274 + x2275 + x2276;
+    let x2278 = x34 * (x288 - 2.0 * x860 - pr355)
         - ih22 * (2.0 * x1268 - x34 * x2269 + x2268 * pr120);
     let x2279 = x33 * x1733 - ih33 * x2270
-        - ih31 * (2.0 * x351 + x957 + x974 - x975 - x2271);
+        - ih31 * (x826 + 2.0 * x838 + x844 - x845 - x2271);
     let x2280 = x52.powi(2i32) + x55.powi(2i32);
-    let x2281 = x52 * x59 - x477 * pr3 - x573 * pr0;
-    let x2282 = x52 * pr31 - x471 * pr3 + x567 * pr0;
-    let x2283 = x52 * pr32 + x470 * pr3 - x568 * pr0;
+    let x2281 = x52 * x59 - x328 * pr3 - x425 * pr0;
+    let x2282 = x52 * pr31 - x322 * pr3 + x419 * pr0;
+    let x2283 = x52 * pr32 + x321 * pr3 - x420 * pr0;
     let x2284 = x34 - x35 * x52 + x36 * x55;
     let x2285 = x33 - x36 * x52 - x35 * x55;
     let x2286 = x35 * x2284 + x36 * x2285;
-    let x2287 = x1038 + x1039 + u4 * (x475 - x476 + x477 * x2280 + x2281 * pr3)
-        - u5 * (x471 * x2283 + x470 * x2282)
-        - u3 * (x2 * x472 + x472 * x1530 + x480 * x2235) - x2286 * pr328;
-    let x2288 = x1048 - x1049 + u9 * (x35 * x2285 - x36 * x2284)
+    let x2287 = x908 + x909 + u4 * (x326 - x327 + x328 * x2280 + x2281 * pr3)
+        - u5 * (x322 * x2283 + x321 * x2282)
+        - u3 * (x2 * x323 + x323 * x1530 + x331 * x2235) - x2286 * pr328;
+    let x2288 = x918 - x919 + u9 * (x35 * x2285 - x36 * x2284)
         + u3 * (x2 * x56 + x56 * x1530 - x62 * x2235)
         + u5 * (x2283 * pr31 - x2282 * pr32)
         - u4 * (x57 + x58 + x59 * x2280 - x52 * x2281);
-    let x2289 = ij11 * x2287 - ij31 * x2288 + x1054 * pr0 - x610 * x1009
-        - ij22 * (x295 * pr0 - x52 * x1009);
+    let x2289 = ij11 * x2287 - ij31 * x2288 + x924 * pr0 - x468 * x879
+        - ij22 * (x295 * pr0 - x52 * x879);
     let x2290 = ij22
-        * (x1083 + x1084 + x2286 * pr327 - u5 * (x568 * x2282 + x567 * x2283)
-            - u4 * (x571 - x572 + x573 * x2280 + x2281 * pr0)
-            - u3 * (x575 * x2235 + x569 * (x2 + x450 + x1528 - x1529))) + x52 * x1087
-        + x1054 * pr3 + x295 * x609 - x610 * x1011;
-    let x2291 = ij22 * (x1009 * pr3 + x1011 * pr0);
+        * (x953 + x954 + x2286 * pr327 - u5 * (x420 * x2282 + x419 * x2283)
+            - u4 * (x423 - x424 + x425 * x2280 + x2281 * pr0)
+            - u3 * (x427 * x2235 + x421 * (x2 + x1098 + x1528 - x1529))) + x52 * x957
+        + x924 * pr3 + x295 * x467 - x468 * x881;
+    let x2291 = ij22 * (x879 * pr3 + x881 * pr0);
     let x2292 = ij31 * x2287;
     let x2293 = ij33 * x2288;
-    let x2294 = x1087 * pr0;
-    let x2295 = x609 * x1009;
+    let x2294 = x957 * pr0;
+    let x2295 = x467 * x879;
     let x2296 = x2291 + x2292 - x2293 - x2294 + x2295;
-    let x2297 = 2.0 * x199 - x200 + x339 + ic22 * x187 + id22 * x187 + x6 * x244
+    let x2297 = 2.0 * x199 - x200 + x1002 + ic22 * x187 + id22 * x187 + x6 * x244
         + x7 * pr175 - x2265 - x2266 - ie22 * (x237 + x238)
         - if11 * (2.0 * x185 - 2.0 * x237 - x2259) - if22 * (x237 + x274);
     let x2298 = u3 * (x5 * x10 + pr312);
@@ -7534,68 +7533,68 @@ pub fn dynamics_jacobian(
     let x2302 = ie22 * x2301;
     let x2303 = x217 - x2298;
     let x2304 = if11 * (x217 - 2.0 * x219 + 2.0 * x221 + x2298);
-    let x2305 = pr133 - if11 * (x184 - pr382);
-    let x2306 = x454 - if11 * (x216 - x2300);
-    let x2307 = u3 * (x41 * x465 + x33 * pr138);
-    let x2308 = x946 - x2307;
-    let x2309 = 2.0 * x289 + x948 * (ih11 - ih33)
-        + ih22 * (x283 + x456 - u3 * (x41 * x551 - x34 * pr138));
-    let x2310 = pr209 - ih33 * (x282 - x455 + x2307) - ih11 * x947;
-    let x2311 = x37 * x472 + x38 * x569;
-    let x2312 = x37 * x480 + x38 * x575;
-    let x2313 = x37 * x477 - x38 * x573;
-    let x2314 = x37 * x471 + x38 * x567;
-    let x2315 = x37 * x470 + x38 * x568;
-    let x2316 = u3 * (x1272 - x1273 - x480 * x2311 + x472 * x2312);
+    let x2305 = pr133 - if11 * (x184 - pr390);
+    let x2306 = x1102 - if11 * (x216 - x2300);
+    let x2307 = u3 * (x41 * x316 + x33 * pr138);
+    let x2308 = x813 - x2307;
+    let x2309 = 2.0 * x289 + x817 * (ih11 - ih33)
+        + ih22 * (x283 + x816 - u3 * (x41 * x403 - x34 * pr138));
+    let x2310 = pr209 - ih33 * (x282 - x814 + x2307) - ih11 * x815;
+    let x2311 = x37 * x323 + x38 * x421;
+    let x2312 = x37 * x331 + x38 * x427;
+    let x2313 = x37 * x328 - x38 * x425;
+    let x2314 = x37 * x322 + x38 * x419;
+    let x2315 = x37 * x321 + x38 * x420;
+    let x2316 = u3 * (x1272 - x1273 - x331 * x2311 + x323 * x2312);
     let x2317 = u4 * (pr51 + x2313 * pr3);
-    let x2318 = u5 * (pr33 - x470 * x2314 + x471 * x2315);
-    let x2319 = x1031 + x1032;
+    let x2318 = u5 * (pr33 - x321 * x2314 + x322 * x2315);
+    let x2319 = x901 + x902;
     let x2320 = x2316 + x2317 + x2318 + x38 * x2319;
     let x2321 = u3 * (x109 + x110 + x56 * x2312 + x62 * x2311);
     let x2322 = u4 * (x104 - x105 - x52 * x2313);
     let x2323 = u5 * (x53 - x54 + x2314 * pr32 + x2315 * pr31);
-    let x2324 = x38 * (x304 + x1053 - pr213);
+    let x2324 = x38 * (x304 + x923 - pr213);
     let x2325 = x2324 + ij11 * x2320
-        - ij31 * (x1025 + x1050 - x1051 - x2321 - x2322 - x2323);
-    let x2326 = u3 * (x1734 - x1735 + x575 * x2311 - x569 * x2312);
+        - ij31 * (x895 + x920 - x921 - x2321 - x2322 - x2323);
+    let x2326 = u3 * (x1734 - x1735 + x427 * x2311 - x421 * x2312);
     let x2327 = u4 * (pr30 + x2313 * pr0);
-    let x2328 = u5 * (pr23 + x568 * x2314 - x567 * x2315);
-    let x2329 = x37 * (x304 + 2.0 * x1053 - pr358);
+    let x2328 = u5 * (pr23 + x420 * x2314 - x419 * x2315);
+    let x2329 = x37 * (x304 + 2.0 * x923 - pr358);
     let x2330 = x2329 + ij22 * (x2326 + x2327 + x2328 + x37 * x2319);
-    let x2331 = ij22 * (x1024 - x1025);
+    let x2331 = ij22 * (x894 - x895);
     let x2332 = ij31 * x2320;
-    let x2333 = x1009 * pr357;
-    let x2334 = x38 * x1087;
-    let x2335 = ij33 * (x1050 - x1051 - x2321 - x2322 - x2323);
+    let x2333 = x879 * pr357;
+    let x2334 = x38 * x957;
+    let x2335 = ij33 * (x920 - x921 - x2321 - x2322 - x2323);
     let x2336 = x2331 + x2332 + x2333 - x2334 - x2335;
     let x2337 = x38 * x295 + x2316 + x2317 + x2318;
-    let x2338 = x2324 - ij31 * (x1024 + 2.0 * x1025 - x2321 - x2322 - x2323)
+    let x2338 = x2324 - ij31 * (x894 + 2.0 * x895 - x2321 - x2322 - x2323)
         + ij11 * x2337;
     let x2339 = x2329 + ij22 * (x37 * x295 + x2326 + x2327 + x2328);
     let x2340 = ij31 * x2337;
-    let x2341 = ij33 * (x1024 + x1025 - x2321 - x2322 - x2323);
+    let x2341 = ij33 * (x894 + x895 - x2321 - x2322 - x2323);
     let x2342 = x2331 + x2333 - x2334 + x2340 - x2341;
-    let x2343 = u4 * (x52 * x477 + x59 * pr3);
-    let x2344 = u5 * (x470 * pr31 + x471 * pr32);
-    let x2345 = u3 * (x56 * x480 + x62 * x472);
-    let x2346 = pr359 + ij11 * (x1008 + x2343 - x2344 - x2345) - ij33 * x1009;
-    let x2347 = 2.0 * x303 + x1086
+    let x2343 = u4 * (x52 * x328 + x59 * pr3);
+    let x2344 = u5 * (x321 * pr31 + x322 * pr32);
+    let x2345 = u3 * (x56 * x331 + x62 * x323);
+    let x2346 = pr359 + ij11 * (x878 + x2343 - x2344 - x2345) - ij33 * x879;
+    let x2347 = 2.0 * x303 + x956
         - ij22
-            * (x1010 + u3 * (x56 * x575 + x62 * x569) + u4 * (x52 * x573 + x59 * pr0)
-                + u5 * (x568 * pr31 + x567 * pr32)) - ij33 * x1011;
-    let x2348 = x1005 + x1006 - x1007 + x2343 - x2344 - x2345;
-    let x2349 = x412 + x413 - x2136 - x2137 - x2138 - x2148 - x2149;
+            * (x880 + u3 * (x56 * x427 + x62 * x421) + u4 * (x52 * x425 + x59 * pr0)
+                + u5 * (x420 * pr31 + x419 * pr32)) - ij33 * x881;
+    let x2348 = x875 + x876 - x877 + x2343 - x2344 - x2345;
+    let x2349 = x1061 + x1062 + x2136 - x2137 - x2138 + x2148 - x2149;
     let x2350 = if22 * x2150;
-    let x2351 = x415 + x416 - x417 - x418 + x2141 + x2350;
-    let x2352 = x431 - x432 - x2207 + x2208 - x2209 + x2215 - x2216;
+    let x2351 = x1063 + x1064 - x1065 - x1066 + x2141 + x2350;
+    let x2352 = x1079 - x1080 - x2207 + x2208 - x2209 + x2215 - x2216;
     let x2353 = if22 * x2217;
-    let x2354 = x435 + x436 - x437 - x438 + x2211 + x2353;
-    let x2355 = x448 - x2260 - x2261 - x2262 - x2267;
+    let x2354 = x1083 + x1084 - x1085 - x1086 + x2211 + x2353;
+    let x2355 = x1096 - x2260 - x2261 - x2262 - x2267;
     let pr275 = if22 * pr141;
     let x2356 = x2263 + x2264 + pr275;
-    let x2357 = x245 + x276 - x451 + x2299 - x2304;
+    let x2357 = x245 + x276 - x1099 + x2299 - x2304;
     let pr274 = if22 * x2301;
-    let x2358 = x242 + 2.0 * x243 - x452 - x2302 - pr274;
+    let x2358 = x242 + 2.0 * x243 - x1100 - x2302 - pr274;
     let x2359 = x37 * x2188;
     let x2360 = x38 * x2189;
     let x2361 = x37 * x2247;
@@ -7611,14 +7610,14 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr289 = x1 * pr10;
-    let pr89 = rr * x627;
-    dq[2usize] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x741 - x1 * x717)
-        + mc * (x1 * x621 + x0 * x625) + me * (x1 * x667 + x0 * x675)
-        + mf * (x1 * x691 + x0 * x696)
-        - mj * (x0 * x876 - x1 * x823 + u10d * x586 + x587 * pr39) - u4d * x579
-        - u5d * x581 - u7d * x583 - u9d * x585 + u3d * x578 + x1 * x1116 + x0 * x1115;
+    let pr89 = rr * x485;
+    dq[2usize] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x604 - x1 * x580)
+        + mc * (x1 * x479 + x0 * x483) + me * (x1 * x527 + x0 * x535)
+        + mf * (x1 * x553 + x0 * x558)
+        - mj * (x0 * x743 - x1 * x689 + u10d * x439 + x440 * pr39) - u4d * x432
+        - u5d * x434 - u7d * x436 - u9d * x438 + u3d * x431 + x1 * x1116 + x0 * x1115;
     let pr373 = u10d * x1168;
-    let pr286 = x1 * x596;
+    let pr286 = x1 * x453;
     let pr67 = u3 * x0;
     let pr282 = x0 * pr7;
     let pr281 = x0 * x1158;
@@ -7648,16 +7647,16 @@ pub fn dynamics_jacobian(
     let pr344 = l7 * u3d;
     dq[10usize] = mj
         * (x1 * x1400 - x0 * x1390 + pr115 * pr285 + u5d * x1401 + u9d * x1403
-            + x112 * pr375 + x587 * pr344 + x1404 * pr39);
+            + x112 * pr375 + x440 * pr344 + x1404 * pr39);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     let pr283 = x0 * pr10;
-    dq[13usize] = mc * (x1 * x625 - x0 * x621)
-        - md * (2.0 * (pr98 * pr283) - pr15 * pr89) + me * (x1 * x675 - x0 * x667)
-        + mf * (x1 * x696 - x0 * x691) - mh * (x1 * x741 + x0 * x717) + x1 * x1115
-        + u4d * x519 + u5d * x546 + u9d * x560 - u3d * x499 - u7d * x549 - x0 * x1116
-        - mj * (x1 * x876 + x0 * x823 - u10d * x566 + x576 * pr39);
-    let pr280 = x0 * x596;
+    dq[13usize] = mc * (x1 * x483 - x0 * x479)
+        - md * (2.0 * (pr98 * pr283) - pr15 * pr89) + me * (x1 * x535 - x0 * x527)
+        + mf * (x1 * x558 - x0 * x553) - mh * (x1 * x604 + x0 * x580) + x1 * x1115
+        + u4d * x371 + u5d * x398 + u9d * x412 - u3d * x351 - u7d * x401 - x0 * x1116
+        - mj * (x1 * x743 + x0 * x689 - u10d * x418 + x428 * pr39);
+    let pr280 = x0 * x453;
     let pr288 = x1 * pr7;
     let pr68 = u3 * x1;
     let pr287 = x1 * x1158;
@@ -7682,186 +7681,186 @@ pub fn dynamics_jacobian(
         * (x1425 + x0 * x1375 - x1 * x1368 + u3d * x1426 + x1362 * pr279 - u5d * x1427
             - u9d * x1428 - u10d * x1429);
     dq[21usize] = -(mj
-        * (x0 * x1400 + x1 * x1390 + pr115 * pr279 - u5d * x1430 - x576 * pr344
+        * (x0 * x1400 + x1 * x1390 + pr115 * pr279 - u5d * x1430 - x428 * pr344
             + u9d * x1431 - x113 * pr375 - x1432 * pr39));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = fcl * (x1 * x307 + x310 * pr14) + u1d * x578 - u2d * x499;
+    dq[24usize] = fcl * (x1 * x307 + x310 * pr14) + u1d * x431 - u2d * x351;
     let pr377 = x98 * pr7;
-    let pr232 = u3 * x469;
+    let pr231 = u3 * x320;
     let pr127 = rf * pr6;
-    let pr233 = u3 * x491;
-    dq[25usize] = x375
+    let pr232 = u3 * x342;
+    dq[25usize] = x1037
         + x2
-            * (x188 * x201 + x187 * x204 - ic22 * (x205 - x889) + x4 * x1568
-                + id22 * (u6d - x205 + x889) - x44 * x1521 + 2.0 * (pr10 * pr244)
+            * (x188 * x201 + x187 * x204 - ic22 * (x205 - x756) + x4 * x1568
+                + id22 * (u6d - x205 + x756) - x44 * x1521 + 2.0 * (pr10 * pr244)
                 - x5 * (x1448 + x1449 - x1450 + x1451 + x1461 + x1462))
-        + if22 * (x14 * x938 + x14 * u8d + x15 * x1499)
+        + if22 * (x14 * x805 + x14 * u8d + x15 * x1499)
         + mc
-            * (x2 * x98 * x621 + x1118 * pr377 - x3 * (x1433 + x1434)
-                - x2 * (x93 * x618 - x93 * x1120))
+            * (x2 * x98 * x479 + x1118 * pr377 - x3 * (x1433 + x1434)
+                - x2 * (x93 * x476 - x93 * x1120))
         + mf
-            * (x3 * (x1437 + x1438) - x1134 * pr159 - x691 * x1131
-                - x2 * (x143 * x683 + x143 * x1136))
+            * (x3 * (x1437 + x1438) - x1134 * pr159 - x553 * x1131
+                - x2 * (x143 * x544 + x143 * x1136))
         + mh
-            * (x2 * (x463 * x1143 - x463 * x740) + x3 * (x1439 - x463 * x1145)
-                + x717 * x1156 + x1141 * pr232)
+            * (x2 * (x314 * x1143 - x314 * x603) + x3 * (x1439 - x314 * x1145)
+                + x580 * x1156 + x1141 * pr231)
         + mj
-            * (x2 * (x474 * x1152 - x474 * x875) - x823 * x1113 + x487 * x1148
-                - x3 * (x474 * x1154 + x1440)) + x10 * x914
-        + x11 * (x1479 + x1480 - x1481 + x1482) + x14 * x922
-        - x15 * (x1485 + x1486 - x1487 + x1488) + x11 * (x1496 + x1497) + x551 * x995
-        - x592 * x1524 - x465 * x1000 + x480 * x1059 + x594 * x1542 - x596 * x1544
-        + x63 * x1549 - x62 * x1092 - u1d * pr281 - u2d * pr287
+            * (x2 * (x325 * x1152 - x325 * x742) - x689 * x1113 + x338 * x1148
+                - x3 * (x325 * x1154 + x1440)) + x10 * x781
+        + x11 * (x1479 + x1480 - x1481 + x1482) + x14 * x789
+        - x15 * (x1485 + x1486 - x1487 + x1488) + x11 * (x1496 + x1497) + x403 * x865
+        - x449 * x1524 - x316 * x870 + x331 * x929 + x451 * x1542 - x453 * x1544
+        + x63 * x1549 - x62 * x962 - u1d * pr281 - u2d * pr287
         + u3d
-            * (x10 * x257 + x11 * x333 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
+            * (x10 * x257 + x11 * x996 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1550 + x378 * pr34
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1550 + x445 * pr34
                         - x44 * x1523)
-                + x3 * (x378 * pr41 - x598 - x4 * (x259 + x260 - x588))
-                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x469 * pr349)
-                + 2.0 * (x487 * pr353) + 2.0 * (x551 * pr149) - x465 * x593 + x480 * x595
-                - x62 * x597 - 2.0 * (x491 * pr261) - 2.0 * (x498 * pr264) + x590 * x1516
-                - x594 * x1543 - 2.0 * (x575 * pr151) - x63 * x1541) - u4d * x1552
+                + x3 * (x445 * pr41 - x455 - x4 * (x259 + x260 - x443))
+                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x320 * pr349)
+                + 2.0 * (x338 * pr353) + 2.0 * (x403 * pr149) - x316 * x450 + x331 * x452
+                - x62 * x454 - 2.0 * (x342 * pr261) - 2.0 * (x349 * pr264) + x447 * x1516
+                - x451 * x1543 - 2.0 * (x427 * pr151) - x63 * x1541) - u4d * x1552
         + u5d * x1553 + u7d * x1555 - u9d * x1558 - lam_5 * x1565 * pr127
         - me
-            * (x1127 * pr233 + x667 * x1157 + x3 * (x1435 - x1436)
-                + x2 * (x494 * x646 - x494 * x1129)) - x10 * x933 + x590 * x1525
-        - x575 * x1091 - u10d * x1559 - u11d * x1560
-        - lam_4 * (x25 - x660 - rf * (x1114 - x1561 - x1562))
+            * (x1127 * pr232 + x527 * x1157 + x3 * (x1435 - x1436)
+                + x2 * (x345 * x506 - x345 * x1129)) - x10 * x800 + x447 * x1525
+        - x427 * x961 - u10d * x1559 - u11d * x1560
+        - lam_4 * (x25 - x520 - rf * (x1114 - x1561 - x1562))
         - x3
-            * (x1093
+            * (x963
                 - x5
-                    * (x206 - x188 * pr131 - x188 * pr132 + x887 + x888
+                    * (x206 - x188 * pr131 - x188 * pr132 + x754 + x755
                         + id11
-                            * (x197 - x894 * pr57 + u3 * (x882 - x4 * x893)
+                            * (x197 - x761 * pr57 + u3 * (x749 - x4 * x760)
                                 + x188 * x214))
                 - x4
-                    * (x207 + x187 * pr131 + x187 * pr132 - x253 + x254 - x278 - x890
-                        - x891
+                    * (x207 + x187 * pr131 + x187 * pr132 - x253 + x254 - x278 - x757
+                        - x758
                         - id11
-                            * (x198 - u3 * (x885 + x5 * x893) + x894 * pr99
-                                + x187 * x214) + x923 + x924 + x942) + x1455 * pr7 + x1456
+                            * (x198 - u3 * (x752 + x5 * x760) + x761 * pr99
+                                + x187 * x214) + x790 + x791 + x809) + x1455 * pr7 + x1456
                 - x1457 + x1567 * pr7);
     let pr300 = x3 * x15;
     let pr308 = x5 * x15;
     let pr194 = x4.powi(2i32) * pr72;
-    dq[26usize] = -(x3 * (x344 + x345 - x346 + x347)
+    dq[26usize] = -(x3 * (x1007 + x1008 - x1009 + x1010)
         - mc
-            * (x2 * (x96 * x624 + x93 * x1173) + x621 * pr83 + x1172 * pr139
+            * (x2 * (x96 * x482 + x93 * x1173) + x479 * pr83 + x1172 * pr139
                 - x3 * (x1569 + x1570))
         - me
-            * (x667 * pr48 - x491 * x1184 - x3 * (x1571 + x1572)
-                - x2 * (x520 * x674 + x494 * x1185))
+            * (x527 * pr48 - x342 * x1184 - x3 * (x1571 + x1572)
+                - x2 * (x372 * x534 + x345 * x1185))
         - mf
-            * (x691 * pr47 - x498 * x1193 - x3 * (x1573 + x1574)
-                - x2 * (x140 * x695 + x143 * x1194))
+            * (x553 * pr47 - x349 * x1193 - x3 * (x1573 + x1574)
+                - x2 * (x140 * x557 + x143 * x1194))
         - mh
-            * (x3 * (x740 * x1198 + x463 * x1206) - x469 * x1200 - x717 * pr53
-                - x2 * (x463 * x1203 - x734 * x1198))
+            * (x3 * (x603 * x1198 + x314 * x1206) - x320 * x1200 - x580 * pr53
+                - x2 * (x314 * x1203 - x597 * x1198))
         - mj
-            * (x3 * (x875 * x1208 + x474 * x1223) - x487 * x1215 - x823 * pr27
-                - x2 * (x474 * x1220 + x859 * x1208))
+            * (x3 * (x742 * x1208 + x325 * x1223) - x338 * x1215 - x689 * pr27
+                - x2 * (x325 * x1220 + x725 * x1208))
         - x11 * (x1593 + x1594 - x1595 + x1596 - x1597)
-        + x15 * (x350 + x1601 + x1602 - x1603 - x1604) + x1618 * pr90 + x592 * x1647
-        - x594 * x1666 + x596 * x1668 - x63 * x1674
+        + x15 * (x1013 + x1601 + x1602 - x1603 - x1604) + x1618 * pr90 + x449 * x1647
+        - x451 * x1666 + x453 * x1668 - x63 * x1674
         + fcl * (x0 * (x308 - x309) - x307 * pr15) + u1d * x1225 - u2d * x1409
         - u3d
             * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
-                + me * (2.0 * (x491 * pr48) + 2.0 * (x494 * x520))
-                + mf * (2.0 * (x140 * x143) + 2.0 * (x498 * pr47))
-                + mj * (2.0 * (x487 * pr27) - 2.0 * (x474 * x1208)) - x2 * x11 * x264
-                - x594 * pr136 - x63 * pr137
-                - mh * (2.0 * (x463 * x1198) + 2.0 * (x469 * pr53)) + x590 * pr185
+                + me * (2.0 * (x342 * pr48) + 2.0 * (x345 * x372))
+                + mf * (2.0 * (x140 * x143) + 2.0 * (x349 * pr47))
+                + mj * (2.0 * (x338 * pr27) - 2.0 * (x325 * x1208)) - x2 * x11 * x264
+                - x451 * pr136 - x63 * pr137
+                - mh * (2.0 * (x314 * x1198) + 2.0 * (x320 * pr53)) + x447 * pr185
                 - x2
-                    * (x41 * x591 + x472 * x595 + x56 * x597 - 2.0 * (pr2 * pr149)
-                        - x593 * pr4 - 2.0 * (x596 * pr116) + x601 * pr35
-                        + x5 * (x259 + x260 - x588 - x1676)
+                    * (x41 * x448 + x323 * x452 + x56 * x454 - 2.0 * (pr2 * pr149)
+                        - x450 * pr4 - 2.0 * (x453 * pr116) + x459 * pr35
+                        + x5 * (x259 + x260 - x443 - x1676)
                         + x4
-                            * (x6 * x257 + x589 + x1675 + x1677
+                            * (x446 + x6 * x257 + x1675 + x1677
                                 - x7 * (2.0 * x258 + 2.0 * x280)
-                                + if11 * (2.0 * x20 + 2.0 * x408)))) - u4d * x1678
+                                + if11 * (2.0 * x20 + 2.0 * x456)))) - u4d * x1678
         - u5d * x1679 + u7d * x1683 + u9d * x1686 + u10d * x1687 + u11d * x1689
         - lam_4 * (x89 + x4 * ((pr300 * ir0 - x2 * x1565) * pr69 + x1690))
-        + x11 * (x1616 + x1617) - x590 * x1648
+        + x11 * (x1616 + x1617) - x447 * x1648
         + lam_5 * (x27 - x139 - (pr308 * ir0 - x1692 * pr194) * pr69)
         + x2
-            * (x41 * x978 + x472 * x1059 + x56 * x1092 - x995 * pr2 - x1000 * pr4
-                - x569 * x1091
+            * (x41 * x848 + x323 * x929 + x56 * x962 - x865 * pr2 - x870 * pr4
+                - x421 * x961
                 - x5
-                    * (x207 - x253 + x254 - x278 + x341 - 2.0 * x890 - x891 + x923 + x924
-                        + x942 + x1575) + x44 * x1645 + x4 * x1694));
+                    * (x207 - x253 + x254 - x278 - 2.0 * x757 - x758 + x790 + x791 + x809
+                        + x1004 + x1575) + x44 * x1645 + x4 * x1694));
     dq[27usize] = 0.0;
     let pr55 = x11 * x15;
     let pr193 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x646 * pr52 + x1695) + x317 * x667 - x491 * x1237
-            - x2 * (x494 * x1240 - x674 * pr52))
+        * (x3 * (x506 * pr52 + x1695) + x527 * x982 - x342 * x1237
+            - x2 * (x345 * x1240 - x534 * pr52))
         + mf
-            * (d3 * (x696 * pr6 + x14 * x691) - x498 * x1248 - x1251 * pr106
-                + x1245 * pr47) + x15 * x914 - x11 * (x252 - x358 - x359 - x1696)
-        - x11 * x922 - x15 * (x249 - x360 + x361 - x1697) - u1d * x1253 - u2d * x1416
+            * (d3 * (x558 * pr6 + x14 * x553) - x349 * x1248 - x1251 * pr106
+                + x1245 * pr47) + x15 * x781 - x11 * (x252 - x1020 - x1021 - x1696)
+        - x11 * x789 - x15 * (x249 - x1022 + x1023 - x1697) - u1d * x1253 - u2d * x1416
         + u3d
             * (x15 * x257 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
-                + me * (2.0 * (x317 * x491) - 2.0 * (x494 * pr52))
-                + (2.0 * (x14 * x498) - 2.0 * (x143 * pr6)) * pr22) - u5d * x1716
-        + u7d * x1717 + lam_4 * (x90 + rf * (x1103 + x1718 + x1719)) - x15 * x933
-        + x11 * (x367 + x1702) + u4d * x1714 + x1723 * pr193 - x1724 * pr28
-        - if22 * (x11 * x938 + x11 * u8d - x15 * x1706);
+                + me * (2.0 * (x342 * x982) - 2.0 * (x345 * pr52))
+                + (2.0 * (x14 * x349) - 2.0 * (x143 * pr6)) * pr22) + u5d * x1716
+        + u7d * x1717 + lam_4 * (x90 + rf * (x973 + x1718 + x1719)) - x15 * x800
+        + x11 * (x1029 + x1702) + u4d * x1714 + x1723 * pr193 - x1724 * pr28
+        - if22 * (x11 * x805 + x11 * u8d - x15 * x1706);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x741 * pr2 - x551 * x717) + x469 * x1263 - x1267 * pr73 + x1269 * pr53)
-        - x592 * (x999 - x1730 - x1731 - x1732) - x592 * x1000 - x1819 - x594 * x1768
-        - x1820 - x596 * x1778 - x1821 - x63 * x1784
+        * (l6 * (x604 * pr2 - x403 * x580) + x320 * x1263 - x1267 * pr73 + x1269 * pr53)
+        - x449 * (x869 - x1730 - x1731 - x1732) - x449 * x870 - x1819 - x451 * x1768
+        - x1820 - x453 * x1778 - x1821 - x63 * x1784
         - u3d
-            * (x590 * (2.0 * pr149 - pr210) + (2.0 * x1684 + 2.0 * (x469 * x551)) * pr17
-                + x592 * pr212 + x592 * x593 + x1788 + x1789 + 2.0 * x1790 + x1791
-                + x1792 - mj * (2.0 * (x474 * x1280) + 2.0 * (x487 * x1343)))
+            * (x447 * (2.0 * pr149 - pr210) + (2.0 * x1684 + 2.0 * (x320 * x403)) * pr17
+                + x449 * pr212 + x449 * x450 + x1788 + x1789 + 2.0 * x1790 + x1791
+                + x1792 - mj * (2.0 * (x325 * x1280) + 2.0 * (x338 * x1343)))
         - u4d * x1800 + u5d * x1809 - u9d * x1812 - u10d * x1813 - u11d * x1817
         - mj
-            * (x823 * x1343 + x487 * x1304 + x3 * (x875 * x1280 + x474 * x1341)
-                + x2 * (x474 * x1333 - x859 * x1280)) - u1d * x1344 + u2d * x1419
-        - x590 * x1818 - x1729 * pr35;
+            * (x689 * x1343 + x338 * x1304 + x3 * (x742 * x1280 + x325 * x1341)
+                + x2 * (x325 * x1333 - x725 * x1280)) - u1d * x1344 + u2d * x1419
+        - x447 * x1818 - x1729 * pr35;
     dq[31usize] = -(x1819 + x1820 + x1821
         + mj
-            * (x2 * (x474 * x1373 - x859 * x1279) + x3 * (x875 * x1279 + x474 * x1374)
-                + x823 * x1320 + x487 * x1368 - u1d * x1376 - u2d * x1426) + x594 * x1829
-        + x596 * x1830 + x63 * x1833
+            * (x2 * (x325 * x1373 - x725 * x1279) + x3 * (x742 * x1279 + x325 * x1374)
+                + x689 * x1320 + x338 * x1368 - u1d * x1376 - u2d * x1426) + x451 * x1829
+        + x453 * x1830 + x63 * x1833
         + u3d
             * (x1788 + x1789 + 2.0 * x1790 + x1791 + x1792
-                - mj * (2.0 * (x474 * x1279) + 2.0 * (x487 * x1320))) + u4d * x1834
+                - mj * (2.0 * (x325 * x1279) + 2.0 * (x338 * x1320))) + u4d * x1834
         + u5d * x1835 + u9d * x1836 + u10d * x1837 + u11d * x1838);
-    dq[32usize] = x596 * x1059 - x594 * x1842 - x594 * x1091
-        - x596 * (x1057 + x1843 - x1844 + x1845) + x63 * x1850
+    dq[32usize] = x453 * x929 - x451 * x1842 - x451 * x961
+        - x453 * (x927 + x1843 - x1844 + x1845) + x63 * x1850
         + u3d
-            * ((2.0 * x1688 + 2.0 * (x487 * x575)) * pr97 + x595 * x596 + x594 * pr150
-                - 2.0 * (x594 * pr151) + x63 * pr152) + u4d * x1853 + u5d * x1855
+            * ((2.0 * x1688 + 2.0 * (x338 * x427)) * pr97 + x452 * x453 + x451 * pr150
+                - 2.0 * (x451 * pr151) + x63 * pr152) + u4d * x1853 + u5d * x1855
         + u9d * x1861 + u10d * x1862 + u11d * x1863
         - mj
-            * (x487 * x1390 - x1396 * pr38 + x1399 * pr27
-                + l7 * (x575 * x823 + x569 * x876) - l7 * u1d * x587 - l7 * u2d * x576);
+            * (x338 * x1390 - x1396 * pr38 + x1399 * pr27
+                + l7 * (x427 * x689 + x421 * x743) - l7 * u1d * x440 - l7 * u2d * x428);
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x375 - u1d * x579 + u2d * x519;
-    let pr352 = mj * x517;
+    dq[35usize] = x1037 - u1d * x432 + u2d * x371;
+    let pr352 = mj * x369;
     let pr310 = x6 * x1565;
-    dq[36usize] = pr14 * pr324 - g * (x2 * x518 + pr148 + pr352 - me * x504 - pr174)
+    dq[36usize] = pr14 * pr324 - g * (x2 * x370 + pr148 + pr352 - me * x356 - pr174)
         + x1120 * pr70
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr89
-            + x3.powi(2i32) * pr89) * pr62 + me * (x501 * x1129 + x1124 * pr13)
-        - mh * (x509 * x1143 - x1145 * pr43) - mj * (x513 * x1152 - x514 * x1154)
-        - x41 * x1521 + x472 * x1542 + x56 * x1549 + u1d * x1159 - u2d * x1405
+            + x3.powi(2i32) * pr89) * pr62 + me * (x353 * x1129 + x1124 * pr13)
+        - mh * (x361 * x1143 - x1145 * pr43) - mj * (x365 * x1152 - x366 * x1154)
+        - x41 * x1521 + x323 * x1542 + x56 * x1549 + u1d * x1159 - u2d * x1405
         - u3d * x1552
         + lam_5
             * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1865)
                 + x3 * (rr - x27 + x88 - rf * pr310))
-        - mf * (x505 * x1136 + x1133 * pr16) + x1524 * pr2 + x1525 * pr4 + x569 * x1544
+        - mf * (x357 * x1136 + x1133 * pr16) + x1524 * pr2 + x1525 * pr4 + x421 * x1544
         + lam_1
-            * (x25 - x660
+            * (x25 - x520
                 - rf
                     * (2.0 * x1114 - 2.0 * x1561 - 5.0 * x1562 - x1691
                         + x14.powi(2i32) * ir0.powi(3i32)
@@ -7872,159 +7871,161 @@ pub fn dynamics_jacobian(
     let pr368 = u1d * pr82;
     let pr369 = u2d * pr71;
     let pr303 = x3 * pr127;
-    dq[37usize] = -(x376 - x1093 - mc * (x1433 + x98 * x1173)
-        - mj * (x1440 + x513 * x1220 - x514 * x1223) + x41 * x1645 - x995 * pr5
-        - x1000 * pr9 - x477 * x1059 - x472 * x1666 - x573 * x1091 - x59 * x1092
-        - x56 * x1674 + x1226 * pr368 - x1226 * pr369 - u3d * x1678
-        - u4d
+    dq[37usize] = x963 - x1038 + mc * (x1433 + x98 * x1173)
+        + mj * (x1440 + x365 * x1220 - x366 * x1223) - x41 * x1645 + x865 * pr5
+        + x870 * pr9 + x328 * x929 + x323 * x1666 + x425 * x961 + x59 * x962
+        + x56 * x1674 - x1226 * pr368 + x1226 * pr369 + u3d * x1678
+        + u4d
             * (2.0 * (x93 * pr70)
                 + x4
-                    * (2.0 * x211 + x212 + x265 + x266 - x377 - x6 * (x381 - x382)
+                    * (2.0 * x211 + x212 + x265 + x266 - x444 - x6 * (x1039 - x1040)
                         - x5
-                            * (if11 * (2.0 * x447 - 2.0)
+                            * (if11 * (2.0 * x1095 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x501 * pr173) + 2.0 * (x505 * pr262) - 2.0 * (x509 * pr347)
-                - 2.0 * (x513 * pr350) + x44 * x601 + x41 * (x384 + x1868) + x603 * pr9
-                + x477 * x605 + x472 * x1870 + x59 * x606 + x56 * x1872
-                - 2.0 * (x41 * x44 * pr354) - (x385 + x1869) * pr4 - 2.0 * (x573 * pr116)
-                - x5 * (x208 + 2.0 * x209 - x379 + x383 - ie33 * x4 + x6 * x264))
-        + u5d * x1873 + u7d * x1874 - u9d * x1877 - u10d * x1878 - u11d * x1879 + x1883
-        + me * (x1436 + x501 * x1185 - x1178 * pr13)
-        + mf * (x1437 + x505 * x1194 - x1191 * pr16)
-        + mh * (x1439 - x509 * x1203 + x1206 * pr43) - x1647 * pr2 - x1648 * pr4
-        - x569 * x1668
-        + lam_5
+                + 2.0 * (x353 * pr173) + 2.0 * (x357 * pr262) - 2.0 * (x361 * pr347)
+                - 2.0 * (x365 * pr350) + x44 * x459 + x41 * (x1042 + x1868) + x461 * pr9
+                + x328 * x463 + x323 * x1870 + x59 * x464 + x56 * x1872
+                - 2.0 * (x41 * x44 * pr354) - (x1043 + x1869) * pr4
+                - 2.0 * (x425 * pr116)
+                - x5 * (x208 + 2.0 * x209 - x441 + x6 * x264 + x1041 - ie33 * x4))
+        - u5d * x1873 + u9d * x1877 + u10d * x1878 + u11d * x1879 - x1883
+        - me * (x1436 + x353 * x1185 - x1178 * pr13)
+        - mf * (x1437 + x357 * x1194 - x1191 * pr16)
+        - mh * (x1439 - x361 * x1203 + x1206 * pr43) + x1647 * pr2 + x1648 * pr4
+        + x421 * x1668 + u7d * x1874
+        - lam_5
             * (x1692 * pr91 * pr303
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x1099 + x1692 * pr315) * pr69)
-                        - x15 * pr127 * ir0.powi(3i32))) + g * x3 * x1226
-        + x4
-            * (x207 - x253 + x254 - x278 + x341 - 2.0 * x890 - x891 + x923 + x924 + x942
-                + x1575 - x6 * x1880 - x7 * x1882) + x5 * x1694);
+                    * (x22 + x4 * (d1 + x29 + (x969 + x1692 * pr315) * pr69)
+                        - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x1226
+        - x4
+            * (x207 - x253 + x254 - x278 - 2.0 * x757 - x758 + x790 + x791 + x809 + x1004
+                + x1575 - x6 * x1880 - x7 * x1882) - x5 * x1694;
     dq[38usize] = 0.0;
     let pr255 = rf * pr55;
     dq[39usize] = -(x4
-        * (x6 * (x251 - x358 - x359 - x367 + x921 + x1693 - x1696 - x1702) - x7 * x1888)
-        + me * (x501 * x1240 - x646 * pr19 + x1236 * pr13 - x674 * pr110 - g * x547)
+        * (x6 * (x251 + x788 - x1020 - x1021 - x1029 + x1693 - x1696 - x1702)
+            - x7 * x1888)
+        + me * (x353 * x1240 - x506 * pr19 + x1236 * pr13 - x534 * pr110 - g * x399)
         + mf
-            * (d3 * (x7 * (x1243 - x1244 - x5 * x695) - x6 * x683) + x505 * x1251
+            * (d3 * (x7 * (x1243 - x1244 - x5 * x557) - x6 * x544) + x357 * x1251
                 + x1889) + x5 * x1724 - x1890 + x1891
         + u4d
             * ((x262 + 2.0 * x263 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
-                * pr6 + me * (2.0 * (x501 * pr110) - 2.0 * (x129.powi(2i32) * pr195))
-                - (2.0 * x29 - 2.0 * (x5 * x505)) * pr104) - u5d * x1884 + u7d * x1885
+                * pr6 + me * (2.0 * (x353 * pr110) - 2.0 * (x129.powi(2i32) * pr195))
+                - (2.0 * x29 - 2.0 * (x5 * x357)) * pr104) - u5d * x1884 + u7d * x1885
         + x1892
         + lam_5
             * (pr255 * ir0.powi(3i32) - x1723 * pr41 - x3 * (x29 + rf * (x1886 + x1887)))
         - u3d * x1714);
     dq[40usize] = 0.0;
     dq[41usize] = x1915 * pr2
-        + mh * (l6 * (x734 * pr5 + x33 * x740 - x34 * x1269) + x509 * x1267)
-        + mj * (x513 * x1333 + x875 * x1284 - x859 * x1283 + x514 * x1341) - x41 * x1729
-        - x1916 - x472 * x1768 - x1917 - x56 * x1784 - u1d * x1346 + u2d * x1420
+        + mh * (l6 * (x597 * pr5 + x33 * x603 - x34 * x1269) + x361 * x1267)
+        + mj * (x365 * x1333 + x742 * x1284 - x725 * x1283 + x366 * x1341) - x41 * x1729
+        - x1916 - x323 * x1768 - x1917 - x56 * x1784 - u1d * x1346 + u2d * x1420
         - u3d * x1800
         + u4d
-            * ((2.0 * x291 - x602 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x509 * pr5) + 2.0 * (x33 * pr43)) * pr17
-                + mj * (2.0 * (x513 * x1283) + 2.0 * (x514 * x1284)) - x1896 - x1897
+            * ((2.0 * x291 - x460 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x361 * pr5) + 2.0 * (x33 * pr43)) * pr17
+                + mj * (2.0 * (x365 * x1283) + 2.0 * (x366 * x1284)) - x1896 - x1897
                 + 2.0 * x1898 - x1899 - x1900) + u5d * x1906 - u10d * x1910
-        - u11d * x1913 - x1918 + x569 * x1778 + u9d * x1909 - x1818 * pr4
+        - u11d * x1913 - x1918 + x421 * x1778 + u9d * x1909 - x1818 * pr4
         - g * (mj * (x3 * x1283 - x2 * x1284) - x1914);
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
-    dq[42usize] = -(x1916 + x1917 + x1918 + x472 * x1829 + x56 * x1833 + u3d * x1834
+    dq[42usize] = -(x1916 + x1917 + x1918 + x323 * x1829 + x56 * x1833 + u3d * x1834
         + u4d
             * (x1896 + x1897 - 2.0 * x1898 + x1899 + x1900
-                - mj * (2.0 * (x513 * x1282) + 2.0 * (x172 * x514))) + u5d * x1919
-        + u9d * x1920 + u10d * x1921 + u11d * x1922 - x569 * x1830
+                - mj * (2.0 * (x365 * x1282) + 2.0 * (x172 * x366))) + u5d * x1919
+        + u9d * x1920 + u10d * x1921 + u11d * x1922 - x421 * x1830
         - mj
-            * (x513 * x1373 + x172 * x875 + x514 * x1374 - x859 * x1282
+            * (x365 * x1373 + x172 * x742 + x366 * x1374 - x725 * x1282
                 - g * (x3 * x1282 - x2 * x172) - x1362 * pr181 + x1362 * pr180));
     dq[43usize] = -(mj
-        * (l7 * (x875 * pr0 - x573 * x859) + x513 * x1396 - x514 * x1399 - g * pr345
-            - pr115 * pr181 + pr115 * pr180) + x569 * x1933 + x472 * x1842 + x472 * x1091
+        * (l7 * (x742 * pr0 - x425 * x725) + x365 * x1396 - x366 * x1399 - g * pr345
+            - pr115 * pr181 + pr115 * pr180) + x421 * x1933 + x323 * x1842 + x323 * x961
         - x56 * x1850 - u3d * x1853
         + u4d
-            * (x569 * (2.0 * x305 + 2.0 * x604 - 2.0 * x1923)
-                + (2.0 * (x513 * x573) + 2.0 * (x514 * pr0)) * pr97) - u5d * x1924
+            * (x421 * (2.0 * x305 + 2.0 * x462 - 2.0 * x1923)
+                + (2.0 * (x365 * x425) + 2.0 * (x366 * pr0)) * pr97) - u5d * x1924
         - u9d * x1930 - u10d * x1931 + u11d * x1932);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = -(fcl * (d5_lateral * (pr278 - x5 * pr15) - d4_lateral * x100)
-        + u1d * x581 - u2d * x546);
-    let pr234 = u3 * x520;
-    let pr235 = u3 * x528;
-    dq[47usize] = -(x376 + x1456 - x1457 + x1883
+        + u1d * x434 - u2d * x398);
+    let pr233 = u3 * x372;
+    let pr234 = u3 * x380;
+    dq[47usize] = -(x1038 + x1456 - x1457 + x1883
         + g * (mc * pr83 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1934 * pr7
-        + x6 * x1867 - mf * (x1438 + x1134 * pr158) - mj * (x541 * x1148 - x544 * x1154)
+        + x6 * x1867 - mf * (x1438 + x1134 * pr158) - mj * (x393 * x1148 - x396 * x1154)
         + x33 * x1524 - x34 * x1525 - x1542 * pr3 + x1544 * pr0 + x52 * x1549
         + x1162 * pr368 - x1162 * pr369 - u3d * x1553
         + lam_5 * (x2 * (x22 + x4 * x87) + x1565 * pr303) + mc * (x1434 + x1118 * pr157)
-        + me * (x1435 - x1127 * pr234) + mh * (x1141 * pr235 - x531 * x1145)
-        - lam_4 * (x1865 + rf * (x1101 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1866);
+        + me * (x1435 - x1127 * pr233) + mh * (x1141 * pr234 - x383 * x1145)
+        - lam_4 * (x1865 + rf * (x971 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1866);
     let pr182 = x2 * mj;
-    dq[48usize] = -(x344 + x345 - x346 + x347
+    dq[48usize] = -(x1007 + x1008 - x1009 + x1010
         - fcl * (d5_lateral * x101 + d4_lateral * x99) + x6 * x1882
-        + mj * (x544 * x823 - x544 * x1223 - x541 * x875 + x541 * x1215) + x33 * x1647
+        + mj * (x396 * x689 - x396 * x1223 - x393 * x742 + x393 * x1215) + x33 * x1647
         - x34 * x1648 - x1666 * pr3 + x1668 * pr0 + x52 * x1674 + u1d * x1227
         + u2d * x1410 - u3d * x1679 + u4d * x1873
         - x2 * lam_1
             * (x27 - x139
                 + ((2.0 * x17 + 5.0 * x1691 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x1100)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x970)
                     * pr69)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr322 * ir0.powi(3i32))
-                + x5 * x1936) + mc * (x1569 + x1570 - x93 * x621 + x96 * x1172)
-        + me * (x1571 + x1572 - x520 * x1184 - x494 * x667)
-        + mf * (x1573 + x1574 - x140 * x1193 - x143 * x691)
-        - mh * (x528 * x1200 + x528 * x740 + x531 * x1935)
+                + x5 * x1936) + mc * (x1569 + x1570 - x93 * x479 + x96 * x1172)
+        + me * (x1571 + x1572 - x372 * x1184 - x345 * x527)
+        + mf * (x1573 + x1574 - x140 * x1193 - x143 * x553)
+        - mh * (x380 * x1200 + x380 * x603 + x383 * x1935)
         - x3 * lam_5 * (x88 - x4 * x1936) - x7 * x1880
         - g
-            * (mc * pr183 + me * x2 * x520 + mf * x2 * x140 + x2 * mh * x528
-                + x541 * pr182));
+            * (mc * pr183 + me * x2 * x372 + mf * x2 * x140 + x2 * mh * x380
+                + x393 * pr182));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x251 - x358 - x359 - x367 + x921 + x1693 - x1696 - x1702 + g * pr22 * pr28)
+        * (x251 + x788 - x1020 - x1021 - x1029 + x1693 - x1696 - x1702 + g * pr22 * pr28)
         + x6 * x1888
-        + mf * ((x5 * x691 - x4 * x683) * pr16 - x140 * x1248 - x143 * x1245)
-        - u1d * x1254 - u2d * x1417 + u3d * x1716 - u4d * x1884
+        + mf * ((x5 * x553 - x4 * x544) * pr16 - x140 * x1248 - x143 * x1245)
+        - u1d * x1254 - u2d * x1417 - u3d * x1716 - u4d * x1884
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
-                + (2.0 * (x5 * x520) - 2.0 * (x4 * x494)) * pr130
+                + (2.0 * (x5 * x372) - 2.0 * (x4 * x345)) * pr130
                 - (2.0 * x1680 - 2.0 * x1681) * pr104) - u7d * x1937 + x1939
         - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1723) - lam_5 * x1723 * pr26
-        - me * (x1695 - (x5 * x667 - x4 * x646) * pr13 + x520 * x1237 - x1938));
+        - me * (x1695 - (x5 * x527 - x4 * x506) * pr13 + x372 * x1237 - x1938));
     dq[51usize] = 0.0;
     let pr154 = x33 * x34;
     dq[52usize] = -(x33 * x1915 + x34 * x1818
-        + mh * (x528 * x1263 - x717 * pr80 - x740 * pr60 + x531 * x1269)
-        + mj * (x541 * x1304 - x823 * x1347 - x875 * x1348 + x544 * x1341) + x1955
+        + mh * (x380 * x1263 - x580 * pr80 - x603 * pr60 + x383 * x1269)
+        + mj * (x393 * x1304 - x689 * x1347 - x742 * x1348 + x396 * x1341) + x1955
         + x1768 * pr3 + x1956 + x1778 * pr0 + x1957 - x52 * x1784 + u1d * x1349
         + u2d * x1421 - u3d * x1809 - u4d * x1906
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
-                + mj * (2.0 * (x541 * x1347) + 2.0 * (x544 * x1348)) + x1942
-                + 2.0 * x1943 - x1944 - mh * (2.0 * x1801 - 2.0 * (x528 * pr80)) - x1945
+                + mj * (2.0 * (x393 * x1347) + 2.0 * (x396 * x1348)) + x1942
+                + 2.0 * x1943 - x1944 - mh * (2.0 * x1801 - 2.0 * (x380 * pr80)) - x1945
                 - x1946) + u9d * x1949 + u10d * x1950 + u11d * x1953
         - g * (x1954 + x1348 * pr182));
     dq[53usize] = -(x1955 + x1956 + x1957 + x1829 * pr3 + x1830 * pr0 - x52 * x1833
         + u3d * x1835 + u4d * x1919
         + u5d
             * (x1942 + 2.0 * x1943 - x1944 - x1945 - x1946
-                + mj * (2.0 * (x541 * x1370) - 2.0 * (x544 * x1363))) + u9d * x1958
+                + mj * (2.0 * (x393 * x1370) - 2.0 * (x396 * x1363))) + u9d * x1958
         + u10d * x1959 + u11d * x1960
         - mj
-            * (x823 * x1370 - x544 * x1374 - x541 * x1368 - x875 * x1363 - u1d * x1377
+            * (x689 * x1370 - x396 * x1374 - x393 * x1368 - x742 * x1363 - u1d * x1377
                 - u2d * x1427 - x1363 * pr105));
     dq[54usize] = -(mj
-        * (x823 * pr64 + x544 * x1399 + x875 * pr56 + x541 * x1390 + pr56 * pr105
+        * (x689 * pr64 + x396 * x1399 + x742 * pr56 + x393 * x1390 + pr56 * pr105
             - u1d * x1401 - u2d * x1430) + x1967 * pr3 + x52 * x1850 - u3d * x1855
         - u4d * x1924
         - u5d
-            * (mj * (2.0 * x1854 + 2.0 * (x541 * pr64))
-                - (2.0 * x306 - x608 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1964
+            * (mj * (2.0 * x1854 + 2.0 * (x393 * pr64))
+                - (2.0 * x306 - x466 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1964
         - u10d * x1965 - u11d * x1966 - x1933 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
@@ -8039,7 +8040,7 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x583 + u2d * x549);
+    dq[68usize] = -(u1d * x436 + u2d * x401);
     let pr305 = x4 * lam_4;
     let pr378 = x129 * pr37;
     let pr276 = g * x129;
@@ -8054,40 +8055,40 @@ pub fn dynamics_jacobian(
         - mf * (x1889 + d3 * (x7 * (x1134 * pr37 + x5 * x1133) + x6 * x1136))
         - me * (x7 * (x1127 * pr378 - x1124 * pr50) - x1129 * pr19 + x14 * pr276);
     dq[70usize] = x1606 + x1607 + x1608 - x1939 + u1d * x1229 + u2d * x1412 - u3d * x1683
-        - u4d * x1874
         - lam_4
             * (x5 * pr16
                 + rf
                     * ((x6 * x1692 - pr300 * ir0.powi(3i32)) * pr194
-                        + x5 * (x1101 - x1102)))
+                        + x5 * (x971 - x972)))
         + (x138
             + rf
                 * (x17
                     + (pr308 * ir0.powi(3i32) - x1968
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr72
                     - x3 * pr140 * ir0)) * pr193 + if11 * (x197 - x1619 - x1620)
+        + u4d * x1874
         - mf
             * (d3
                 * (x6 * x1194
-                    - x7 * (x4 * (x678 - x681 + x1192) + x5 * (x690 + x1189 + x1190)))
+                    - x7 * (x4 * (x539 - x542 + x1192) + x5 * (x552 + x1189 + x1190)))
                 + pr105 * pr259)
         - me
             * (x1938
                 + x7
-                    * (x4 * (x129 * x1184 - x129 * x646)
-                        + x5 * (x129 * x667 - x129 * x1178)) + x1185 * pr19)
+                    * (x4 * (x129 * x1184 - x129 * x506)
+                        + x5 * (x129 * x527 - x129 * x1178)) + x1185 * pr19)
         - x1970 * pr78 - x1969 * pr84;
     dq[71usize] = 0.0;
     let pr319 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x362 - x363 - x1699 - x1700 + x1708 - x1709
+    dq[72usize] = -(x1024 - x1025 - x1699 - x1700 + x1708 - x1709
         - me
-            * (x6 * (x667 * pr49 + x646 * pr50 - x129 * x1240)
-                - x7 * (x1237 * pr49 + x1236 * pr50 - x129 * x674) + x11 * pr276)
+            * (x6 * (x527 * pr49 + x506 * pr50 - x129 * x1240)
+                - x7 * (x1237 * pr49 + x1236 * pr50 - x129 * x534) + x11 * pr276)
         - mf
             * (x11 * pr257
                 + d3
-                    * (x6 * (x4 * x691 + x5 * x683 - x1249 - x1250)
-                        + x7 * (x141 - x693 - x694 - x4 * x1248 - x5 * x1245)))
+                    * (x6 * (x4 * x553 + x5 * x544 - x1249 - x1250)
+                        + x7 * (x141 - x555 - x556 - x4 * x1248 - x5 * x1245)))
         + u2d * x1418 - u3d * x1717 + u4d * x1885 - u5d * x1937
         - lam_1
             * (x25
@@ -8109,17 +8110,17 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    let pr381 = lam_5 * pr6;
+    let pr389 = lam_5 * pr6;
     dq[80usize] = -(rf
-        * (pr59 * pr381 * ir0.powi(3i32)
-            - lam_4 * (x1099 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        * (pr59 * pr389 * ir0.powi(3i32)
+            - lam_4 * (x969 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x1484 - x1498 + x14 * u3d));
     dq[81usize] = -(x1881
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr381 * ir0.powi(3i32))
+                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr389 * ir0.powi(3i32))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr28 + x5 * u4d)));
     dq[82usize] = 0.0;
@@ -8133,16 +8134,16 @@ pub fn dynamics_jacobian(
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x585 - u2d * x560);
+    dq[90usize] = -(u1d * x438 - u2d * x412);
     dq[91usize] = -(x1517 + x1518 + x1519 - x1520
         + (x1141 * pr120 - x1145 * pr5 - x33 * x1143) * pr17
-        - mj * (x168 * x1152 - x557 * x1154 - x554 * x1148) - x1973 - x1974 + u1d * x1167
+        - mj * (x168 * x1152 - x409 * x1154 - x406 * x1148) - x1973 - x1974 + u1d * x1167
         - u2d * x1408 + u3d * x1558 - g * (x1914 + mj * (x1971 + x1972)));
-    dq[92usize] = -(x1640 - x1641 + x1642 - x1643 - x1644
-        - ((x735 + x736 - x1199) * pr2 + x1935 * pr5 - x33 * x1203) * pr17
-        + mj * (x554 * x1975 + x557 * x823 + x168 * x1220 - x557 * x1223) - x1976 - x1977
+    dq[92usize] = -(x1640 - x1641 - x1642 - x1643 - x1644
+        - ((x598 + x599 - x1199) * pr2 + x1935 * pr5 - x33 * x1203) * pr17
+        + mj * (x406 * x1975 + x409 * x689 + x168 * x1220 - x409 * x1223) - x1976 - x1977
         + u1d * x1230 + u2d * x1413 + u3d * x1686 - u4d * x1877
-        - g * (x1954 - x554 * pr182));
+        - g * (x1954 - x406 * pr182));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
@@ -8150,47 +8151,47 @@ pub fn dynamics_jacobian(
     let pr214 = c9 * damping_factor;
     dq[96usize] = -(x1725 + x1726 + x1727 + x1728
         + mj
-            * (x168 * x1333 - x875 * x1353 - x554 * x1304 + x823 * x1351 - x178 * x859
-                + x557 * x1341 - g * (x1978 - x157 * x590) - u10d * x1979 + x1983 * pr39)
+            * (x168 * x1333 - x742 * x1353 - x406 * x1304 + x689 * x1351 - x178 * x725
+                + x409 * x1341 - g * (x1978 - x157 * x447) - u10d * x1979 + x1983 * pr39)
         + x1984 - x1985 + u1d * x1355 - u2d * x1422 + u3d * x1812 + u5d * x1949
         + u9d
             * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
                 - 2.0 * (x41.powi(2i32) * pr154)) * pr343
                 - mj
-                    * (2.0 * (x168 * x178) - 2.0 * (x554 * x1351)
-                        - 2.0 * (x557 * x1353))) - u4d * x1909
+                    * (2.0 * (x168 * x178) - 2.0 * (x406 * x1351)
+                        - 2.0 * (x409 * x1353))) - u4d * x1909
         - mh
             * (l6
-                * (x740 * pr9 - x1269 * pr5 - x33 * x1267 + x34 * x734 - x717 * pr4
+                * (x603 * pr9 - x1269 * pr5 - x33 * x1267 + x34 * x597 - x580 * pr4
                     - x1263 * pr2) - g * pr339)
         - d5_flexible_rider
             * ((x33 * pr362 - pr36 * pr214) * pr145
                 - (x34 * pr362 + pr42 * pr214) * pr146));
     dq[97usize] = mj
-        * (x554 * x1368 - x168 * x1373 - x557 * x1374 + x875 * x1369 - x823 * x1371
-            + x326 * x859 + g * (x1978 - x74 * x590) - u2d * x1428 + u10d * x1986
+        * (x406 * x1368 - x168 * x1373 - x409 * x1374 + x742 * x1369 - x689 * x1371
+            + x725 * x990 + g * (x1978 - x74 * x447) - u2d * x1428 + u10d * x1986
             + u1d * x1379
-            + u9d * (2.0 * (x168 * x326) - 2.0 * (x554 * x1371) - 2.0 * (x557 * x1369))
+            + u9d * (2.0 * (x168 * x990) - 2.0 * (x406 * x1371) - 2.0 * (x409 * x1369))
             - x1987 * pr39) - x1988 + x1989 - u3d * x1836 - u4d * x1920 - u5d * x1958;
     let pr277 = g * pr8;
     dq[98usize] = -(x1993 + x1994 - u3d * x1861 - u4d * x1930 - u5d * x1964
         - u9d
-            * (mj * (2.0 * (x168 * pr87) + 2.0 * (x554 * pr66) + 2.0 * (x557 * pr65))
+            * (mj * (2.0 * (x168 * pr87) + 2.0 * (x406 * pr66) + 2.0 * (x409 * pr65))
                 - x1990) + u10d * x1991 + u11d * x1992
         - mj
-            * (x554 * x1390 + x168 * x1396 - x557 * x1399 - x875 * pr65 + x823 * pr66
-                + x859 * pr87 + u1d * x1403 + (x36 * x592 + x35 * x590) * pr277
+            * (x406 * x1390 + x168 * x1396 - x409 * x1399 - x742 * pr65 + x689 * pr66
+                + x725 * pr87 + u1d * x1403 + (x36 * x449 + x35 * x447) * pr277
                 - u2d * x1431));
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x586 - u2d * x566));
+    dq[101usize] = -(mj * (u1d * x439 - u2d * x418));
     dq[102usize] = x1973 + x1974
         + mj
-            * (x175 * x1152 + x562 * x1148 - x564 * x1154 + g * (x162 + x163 + x1995)
+            * (x175 * x1152 + x414 * x1148 - x416 * x1154 + g * (x162 + x163 + x1995)
                 - x1168 * pr181 + x1168 * pr180) - u3d * x1559;
     dq[103usize] = x1976 + x1977
         + mj
-            * (x562 * x1975 - x175 * x1220 - x564 * (x815 - x816 + x1221 + x1222)
+            * (x414 * x1975 - x175 * x1220 - x416 * (x681 - x682 + x1221 + x1222)
                 + g * (x2 * x161 + pr44 * pr297) + u1d * x1231 + u2d * x1414)
         - u3d * x1687 + u4d * x1878;
     dq[104usize] = 0.0;
@@ -8198,39 +8199,39 @@ pub fn dynamics_jacobian(
     dq[106usize] = 0.0;
     dq[107usize] = -(x1984 - x1985 + u3d * x1813 + u4d * x1910 + u5d * x1950
         - mj
-            * (x823 * x1356 + x875 * x1357 - x564 * x1341 - x175 * x1333 - x562 * x1304
-                - x181 * x859 - u1d * x1359 + u2d * x1423 + u9d * x1979
+            * (x689 * x1356 + x742 * x1357 - x416 * x1341 - x175 * x1333 - x414 * x1304
+                - x181 * x725 - u1d * x1359 + u2d * x1423 + u9d * x1979
                 - u10d
-                    * (2.0 * (x175 * x181) + 2.0 * (x562 * x1356) + 2.0 * (x564 * x1357))
-                + x1999 * pr39 + g * (x66 + x391 - x590 * pr44)));
+                    * (2.0 * (x175 * x181) + 2.0 * (x414 * x1356) + 2.0 * (x416 * x1357))
+                + x1999 * pr39 + g * (x66 + x1049 - x447 * pr44)));
     dq[108usize] = k10 * stiffness_factor - x1988 + x1989
         + mj
-            * (x327 * x823 - x562 * x1368 + x328 * x875 - x175 * x1373 - x564 * x1374
-                - x180 * x859 + g * (x66 + x391) - u1d * x1381 + u9d * x1986
+            * (x689 * x991 - x414 * x1368 + x742 * x992 - x175 * x1373 - x416 * x1374
+                - x180 * x725 + g * (x66 + x1049) - u1d * x1381 + u9d * x1986
                 - u2d * x1429
                 - u10d
-                    * (2.0 * (x175 * x180) + 2.0 * (x327 * x562) + 2.0 * (x328 * x564))
+                    * (2.0 * (x175 * x180) + 2.0 * (x414 * x991) + 2.0 * (x416 * x992))
                 + x2000 * pr39) - u3d * x1837 - u4d * x1921 - u5d * x1959;
     dq[109usize] = -(x1993 + x1994
         + mj
-            * ((x56 * x823 + x59 * x875 - x52 * x859) * pr8 + x562 * x1390 - x175 * x1396
-                + x564 * x1399 + x63 * pr277 - u1d * x112 * pr8 - u2d * x113 * pr8)
+            * ((x56 * x689 + x59 * x742 - x52 * x725) * pr8 + x414 * x1390 - x175 * x1396
+                + x416 * x1399 + x63 * pr277 - u1d * x112 * pr8 - u2d * x113 * pr8)
         - u3d * x1862 - u4d * x1931 - u5d * x1965 + u9d * x1991
         + u10d
             * (x1990
-                - mj * (2.0 * (x52 * x175) + 2.0 * (x56 * x562) + 2.0 * (x59 * x564))
+                - mj * (2.0 * (x52 * x175) + 2.0 * (x56 * x414) + 2.0 * (x59 * x416))
                     * pr8) + u11d * x2001);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = -(mj * (x587 * pr118 + x576 * pr119));
+    dq[112usize] = -(mj * (x440 * pr118 + x428 * pr119));
     dq[113usize] = x1545 + x1546 + x1547 + x1548
         + mj
-            * ((x1152 * pr0 + x573 * x1154 + x569 * x1148) * pr1 - x575 * pr179
+            * ((x1152 * pr0 + x425 * x1154 + x421 * x1148) * pr1 - x427 * pr179
                 - pr118 * pr286 + pr119 * pr280) - u3d * x1560;
     dq[114usize] = x1669 - x1670 + x1671 - x1672 - x1673 - u3d * x1689 + u4d * x1879
         - mj
-            * ((x1220 * pr0 - x573 * x823 + x573 * x1223 - x569 * x1975) * pr1
-                - x569 * pr1 * pr105 + x1232 * pr118 + x1415 * pr119);
+            * ((x1220 * pr0 - x425 * x689 + x425 * x1223 - x421 * x1975) * pr1
+                - x421 * pr1 * pr105 + x1232 * pr118 + x1415 * pr119);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
@@ -8238,21 +8239,21 @@ pub fn dynamics_jacobian(
     let pr374 = u10d * pr1;
     dq[118usize] = -(x1779 + x1780 + x1781 - x1782 - x1783
         + mj
-            * ((x1333 * pr0 - x2002 + x2003 + x2004 + x569 * x1304 - x573 * x1341) * pr1
+            * ((x1333 * pr0 - x2002 + x2003 + x2004 + x421 * x1304 - x425 * x1341) * pr1
                 - x2005 - x2006 + x2007 + x2008 + x1983 * pr372 - x1999 * pr374)
         + u3d * x1817 + u4d * x1913 + u5d * x1953);
     dq[119usize] = -(x1779 - x1782 - x1783 + x1831 + x1832 + u3d * x1838 + u4d * x1922
         + u5d * x1960
         - mj
             * (x2005 + x2006 - x2007 - x2008
-                + (x2002 - x2003 - x2004 - x1373 * pr0 - x569 * x1368 + x573 * x1374)
+                + (x2002 - x2003 - x2004 - x1373 * pr0 - x421 * x1368 + x425 * x1374)
                     * pr1 - x1987 * pr372 + x2000 * pr374));
     dq[120usize] = k11 * stiffness_factor + x1846 + x1847 - x1848 + x1849
         + mj
-            * ((x1396 * pr0 - x472 * x823 - x569 * x1390 + x573 * x1399 - x477 * x875
-                - x859 * pr3) * pr1
-                - (2.0 * (x55.powi(2i32) * pr367) + 2.0 * (x477 * x573)
-                    - 2.0 * (x472 * x569)) * pr387 - x594 * pr179 + x1404 * pr118
+            * ((x1396 * pr0 - x323 * x689 - x421 * x1390 + x425 * x1399 - x328 * x742
+                - x725 * pr3) * pr1
+                - (2.0 * (x55.powi(2i32) * pr367) + 2.0 * (x328 * x425)
+                    - 2.0 * (x323 * x421)) * pr385 - x451 * pr179 + x1404 * pr118
                 + x1432 * pr119) + u3d * x1863 + u5d * x1966 - u10d * x2001 - u4d * x1932
         - u9d * x1992;
     du[0usize] = 0.0;
@@ -8274,7 +8275,7 @@ pub fn dynamics_jacobian(
     du[7usize] = 0.0;
     let pr147 = l6 * x2081;
     du[8usize] = mh * (x0 * pr147 - x1 * x2084) + mj * (x0 * x2090 - x1 * x2094);
-    du[9usize] = -(mj * (x0 * x2098 + x1 * x2102));
+    du[9usize] = mj * (x1 * x2102 - x0 * x2098);
     du[10usize] = mj * (x0 * x2105 + x1 * x2108);
     du[11usize] = 0.0;
     du[12usize] = 0.0;
@@ -8293,115 +8294,117 @@ pub fn dynamics_jacobian(
     du[17usize] = -(me * (x0 * x2076 + x1 * x2074) + mf * (x0 * x2080 + x1 * pr103));
     du[18usize] = 0.0;
     du[19usize] = mh * (x0 * x2084 + x1 * pr147) + mj * (x0 * x2094 + x1 * x2090);
-    du[20usize] = mj * (x0 * x2102 - x1 * x2098);
+    du[20usize] = -(mj * (x0 * x2102 + x1 * x2098));
     du[21usize] = -(mj * (x0 * x2108 - x1 * x2105));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
         * (x3 * x1567 + x44 * x2171
-            - x5 * (x404 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121) - x4 * x2196)
-        + mc * (x2012 * pr139 - x93 * x2010) + me * (x491 * x2015 - x494 * x2013)
-        + mf * (x498 * x2018 - x143 * x2016) + mh * (x469 * x2019 - x463 * x2020)
-        + x3 * (x2 * x1455 + x2116 - x2117) + x11 * (x412 + x413 - x2136 - x2137 - x2138)
-        + x15 * (x415 + x416 - x417 - x418 + x2141) + x2150 * pr90 + x592 * x2172
-        + x594 * x2188 + x596 * x2189 + x63 * x2195 - mj * (x487 * x2021 + x474 * x2022)
-        - x11 * (x2148 + x2149) - x590 * x2173;
+            - x5 * (x1055 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121) - x4 * x2196)
+        + mc * (x2012 * pr139 - x93 * x2010) + me * (x342 * x2015 - x345 * x2013)
+        + mf * (x349 * x2018 - x143 * x2016) + mh * (x320 * x2019 - x314 * x2020)
+        + x3 * (x2 * x1455 + x2116 - x2117)
+        + x11 * (x1061 + x1062 + x2136 - x2137 - x2138)
+        + x15 * (x1063 + x1064 - x1065 - x1066 + x2141) + x11 * (x2148 - x2149)
+        + x2150 * pr90 + x449 * x2172 + x451 * x2188 + x453 * x2189 + x63 * x2195
+        - mj * (x338 * x2021 + x325 * x2022) - x447 * x2173;
     du[25usize] = x2
-        * (x44 * x2230 + 2.0 * x2256 - x5 * (x422 - x423 - x430 - x2198 + x2199 + x2201)
-            - x4 * x2255) + mc * (x2011 * pr376 - x93 * pr392 - x2024 * pr377)
-        + mj * (x2041 * pr27 - x487 * x2039 + x2040 * pr38)
-        + x11 * (x431 - x432 - x2207 + x2208 - x2209)
-        + x15 * (x435 + x436 - x437 - x438 + x2211) + x11 * (x2215 - x2216)
-        + x2217 * pr90 + x592 * x2231 - x594 * x2247 + x596 * x2248 - x63 * x2254
-        - me * (x2028 * pr107 + x2026 * pr48 + x2027 * pr233)
+        * (x44 * x2230 + 2.0 * x2256
+            - x5 * (x1070 - x1071 - x1078 - x2198 + x2199 + x2201) - x4 * x2255)
+        + mc * (x2011 * pr376 - x93 * pr392 - x2024 * pr377)
+        + mj * (x2041 * pr27 - x338 * x2039 + x2040 * pr38)
+        + x11 * (x1079 - x1080 - x2207 + x2208 - x2209)
+        + x15 * (x1083 + x1084 - x1085 - x1086 + x2211) + x11 * (x2215 - x2216)
+        + x2217 * pr90 + x449 * x2231 - x451 * x2247 + x453 * x2248 - x63 * x2254
+        - me * (x2028 * pr107 + x2026 * pr48 + x2027 * pr232)
         - mf * (x2030 * pr47 + x2031 * pr159 - x2033 * pr106)
-        - mh * (x2035 * pr232 + x2036 * pr73 + x2037 * pr53) - x590 * x2232
-        - x3 * (x425 - x426 - x427 - x428 + x429 + x458);
+        - mh * (x2035 * pr231 + x2036 * pr73 + x2037 * pr53) - x447 * x2232
+        - x3 * (x1073 - x1074 - x1075 - x1076 + x1077 + x1104);
     du[26usize] = x2
-        * (x44 * x2277 - x5 * (x202 - 2.0 * x203 - x342 - x442 - x443) - x4 * x2297)
-        + mc * (x93 * pr294 + x2044 * pr139 + x2043 * pr83)
-        + me * (x491 * x2049 + x2050 * pr107 - x2048 * pr48)
-        + mf * (x498 * x2054 + x2055 * pr106 - x2053 * pr47)
-        - mh * (x469 * x2059 - x2061 * pr73 + x2062 * pr53)
-        - mj * (x487 * x2067 + x2069 * pr38 - x2070 * pr27) - x11 * (x448 - x2267)
-        - x592 * x2278 + x594 * x2289 - x596 * x2290 + x63 * x2296
+        * (x44 * x2277 - x5 * (x202 - 2.0 * x203 - x1005 - x1090 - x1091) - x4 * x2297)
+        + mc * (x93 * pr296 + x2044 * pr139 + x2043 * pr83)
+        + me * (x342 * x2049 + x2050 * pr107 - x2048 * pr48)
+        + mf * (x349 * x2054 + x2055 * pr106 - x2053 * pr47)
+        - mh * (x320 * x2059 - x2061 * pr73 + x2062 * pr53)
+        - mj * (x338 * x2067 + x2069 * pr38 - x2070 * pr27) - x11 * (x1096 - x2267)
+        - x449 * x2278 + x451 * x2289 - x453 * x2290 + x63 * x2296
         + x11 * (x2260 + x2261 + x2262) - x15 * (x2263 + x2264) - pr90 * pr141
-        + x590 * x2279;
-    du[27usize] = x457;
-    du[28usize] = me * (x491 * x2074 - x2075 * pr107 - x2073 * pr48)
-        + mf * (x498 * pr103 - pr106 * pr155 - pr47 * pr129)
-        - x11 * (x245 - x451 + x2299) + x15 * (x242 + 2.0 * x243 - x452 - x2302)
+        + x447 * x2279;
+    du[27usize] = x1103;
+    du[28usize] = me * (x342 * x2074 - x2075 * pr107 - x2073 * pr48)
+        + mf * (x349 * pr103 - pr106 * pr155 - pr47 * pr129)
+        - x11 * (x245 - x1099 + x2299) + x15 * (x242 + 2.0 * x243 - x1100 - x2302)
         - x2303 * pr178 - x11 * (x276 - x2304) - x2301 * pr90;
     du[29usize] = -(x11 * x2305 - x2306 * pr28);
-    du[30usize] = -(mh * (x469 * pr147 + pr73 * pr203 + pr53 * pr204)
-        + mj * (x2092 * pr38 + x2093 * pr27 - x487 * x2090) + x592 * x2309 + x594 * x2325
-        + x596 * x2330 + x63 * x2336 + x590 * x2310 - x2308 * pr212);
-    du[31usize] = -(mj * (x487 * x2098 + x2101 * pr27 - x2100 * pr38) + x594 * x2338
-        + x596 * x2339 + x63 * x2342);
+    du[30usize] = -(mh * (x320 * pr147 + pr73 * pr203 + pr53 * pr204)
+        + mj * (x2092 * pr38 + x2093 * pr27 - x338 * x2090) + x449 * x2309 + x451 * x2325
+        + x453 * x2330 + x63 * x2336 + x447 * x2310 - x2308 * pr212);
+    du[31usize] = -(mj * (x338 * x2098 - x2100 * pr38 + x2101 * pr27) + x451 * x2338
+        + x453 * x2339 + x63 * x2342);
     let pr153 = ij31 * x2348;
-    du[32usize] = mj * (x487 * x2105 + x2107 * pr27 - x2106 * pr38) - x594 * x2346
-        + x596 * x2347 - x63 * pr153;
+    du[32usize] = mj * (x338 * x2105 + x2107 * pr27 - x2106 * pr38) - x451 * x2346
+        + x453 * x2347 - x63 * pr153;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
     du[35usize] = -(x5 * x2196 + x2 * (2.0 * x2256 + x2010 * pr70)
-        + me * (x2013 * pr295 - x2013 * pr191) + mf * (x2016 * pr296 - x2016 * pr192)
-        - x41 * x2171 - x472 * x2188 - x56 * x2195 - x2020 * pr148 - x2022 * pr352
-        + x2172 * pr2 + x2173 * pr4 + x569 * x2189
+        + me * (x2013 * pr294 - x2013 * pr191) + mf * (x2016 * pr295 - x2016 * pr192)
+        - x41 * x2171 - x323 * x2188 - x56 * x2195 - x2020 * pr148 - x2022 * pr352
+        + x2172 * pr2 + x2173 * pr4 + x421 * x2189
         - x4
-            * (x404 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121 - x7 * x2351
+            * (x1055 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121 - x7 * x2351
                 + x6 * x2349));
     du[36usize] = x4
-        * (x422 - x423 - x430 - x2198 + x2199 + x2201 + x6 * x2352 - x7 * x2354)
-        + pr70 * pr250 - me * (x501 * x2028 - x2026 * pr13) + x41 * x2230 - x472 * x2247
-        - x56 * x2254 + mf * (x2030 * pr16 + x505 * x2033)
-        + mh * (x509 * x2036 + x2037 * pr43) - mj * (x514 * x2041 + x513 * x2040)
-        - x2231 * pr2 - x2232 * pr4 - x569 * x2248 - x5 * x2255;
-    du[37usize] = x393 * pr70
-        + x4 * (x202 - 2.0 * x203 - x342 - x442 - x443 + x7 * x2356 - x6 * x2355)
-        + me * (x501 * x2050 + x2048 * pr13) + mf * (x505 * x2055 + x2053 * pr16)
-        - mh * (x509 * x2061 - x2062 * pr43) + x472 * x2289 + x56 * x2296
-        + mj * (x513 * x2069 - x514 * x2070) + x41 * x2277 + x2278 * pr2 + x2279 * pr4
-        + x569 * x2290 - x5 * x2297;
+        * (x1070 - x1071 - x1078 - x2198 + x2199 + x2201 + x6 * x2352 - x7 * x2354)
+        + pr70 * pr250 - me * (x353 * x2028 - x2026 * pr13) + x41 * x2230 - x323 * x2247
+        - x56 * x2254 + mf * (x2030 * pr16 + x357 * x2033)
+        + mh * (x361 * x2036 + x2037 * pr43) - mj * (x366 * x2041 + x365 * x2040)
+        - x2231 * pr2 - x2232 * pr4 - x421 * x2248 - x5 * x2255;
+    du[37usize] = x1050 * pr70
+        + x4 * (x202 - 2.0 * x203 - x1005 - x1090 - x1091 + x7 * x2356 - x6 * x2355)
+        + me * (x353 * x2050 + x2048 * pr13) + mf * (x357 * x2055 + x2053 * pr16)
+        - mh * (x361 * x2061 - x2062 * pr43) + x323 * x2289 + x56 * x2296
+        + mj * (x365 * x2069 - x366 * x2070) + x41 * x2277 + x2278 * pr2 + x2279 * pr4
+        + x421 * x2290 - x5 * x2297;
     du[38usize] = -(id22 * x196);
-    du[39usize] = -(x4 * (x6 * x2357 + x7 * x2358) + me * (x501 * x2075 - x2073 * pr13)
-        + mf * (x505 * pr155 - d3.powi(2i32) * x7 * x2077) + x2303 * pr177);
+    du[39usize] = -(x4 * (x6 * x2357 + x7 * x2358) + me * (x353 * x2075 - x2073 * pr13)
+        + mf * (x357 * pr155 - d3.powi(2i32) * x7 * x2077) + x2303 * pr177);
     du[40usize] = -(x2305 * pr29 - x5 * x2306);
-    du[41usize] = mh * (x509 * pr203 + l6.powi(2i32) * x34 * x2083)
-        + mj * (x513 * x2092 + x514 * x2093) + x2308 * pr211 - x472 * x2325 - x56 * x2336
-        + x2309 * pr2 - x2310 * pr4 + x569 * x2330;
-    du[42usize] = mj * (x514 * x2101 - x513 * x2100) + x569 * x2339 - x472 * x2338
-        - x56 * x2342;
-    du[43usize] = -(mj * (x514 * x2107 - x513 * x2106) + x472 * x2346 + x56 * pr153
-        + x569 * x2347);
+    du[41usize] = mh * (x361 * pr203 + l6.powi(2i32) * x34 * x2083)
+        + mj * (x365 * x2092 + x366 * x2093) + x2308 * pr211 - x323 * x2325 - x56 * x2336
+        + x2309 * pr2 - x2310 * pr4 + x421 * x2330;
+    du[42usize] = -(mj * (x365 * x2100 - x366 * x2101) - x421 * x2339 + x323 * x2338
+        + x56 * x2342);
+    du[43usize] = -(mj * (x366 * x2107 - x365 * x2106) + x323 * x2346 + x56 * pr153
+        + x421 * x2347);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = x2116 - x2117 + x2 * x1934 + x6 * x2351 + x7 * x2349
-        - mc * (x96 * x2012 + x2010 * pr83) - me * (x520 * x2015 + x2013 * pr48)
-        - mf * (x140 * x2018 + x2016 * pr47) - mh * (x528 * x2019 - x2020 * pr188)
-        - mj * (x541 * x2021 + x2022 * pr189) + x33 * x2172 - x34 * x2173 + x2188 * pr3
+        - mc * (x96 * x2012 + x2010 * pr83) - me * (x372 * x2015 + x2013 * pr48)
+        - mf * (x140 * x2018 + x2016 * pr47) - mh * (x380 * x2019 - x2020 * pr188)
+        - mj * (x393 * x2021 + x2022 * pr189) + x33 * x2172 - x34 * x2173 + x2188 * pr3
         + x2189 * pr0 - x52 * x2195;
-    du[47usize] = -(x425 - x426 - x427 - x428 + x429 + x458
-        + mc * (x2023 * pr167 - x2024 * pr157) + me * (x494 * x2026 - x2027 * pr234)
-        + mf * (x143 * x2030 - x2031 * pr158) + mj * (x541 * x2039 - x544 * x2041)
+    du[47usize] = -(x1073 - x1074 - x1075 - x1076 + x1077 + x1104
+        + mc * (x2023 * pr167 - x2024 * pr157) + me * (x345 * x2026 - x2027 * pr233)
+        + mf * (x143 * x2030 - x2031 * pr158) + mj * (x393 * x2039 - x396 * x2041)
         - x33 * x2231 + x34 * x2232 + x2247 * pr3 - x2248 * pr0 - x52 * x2254
-        - mh * (x531 * x2037 + x2035 * pr235) - x7 * x2352 - x6 * x2354);
+        - mh * (x383 * x2037 + x2035 * pr234) - x7 * x2352 - x6 * x2354);
     du[48usize] = -(x6 * x2356 + x7 * x2355 + mc * (x96 * x2044 - x93 * x2043)
-        + me * (x520 * x2049 + x494 * x2048) + mf * (x140 * x2054 + x143 * x2053)
-        - mh * (x528 * x2059 + x531 * x2062) + x33 * x2278 - x34 * x2279 - x2289 * pr3
-        + x2290 * pr0 + x52 * x2296 + mj * (x541 * x2067 - x544 * x2070));
+        + me * (x372 * x2049 + x345 * x2048) + mf * (x140 * x2054 + x143 * x2053)
+        - mh * (x380 * x2059 + x383 * x2062) + x33 * x2278 - x34 * x2279 - x2289 * pr3
+        + x2290 * pr0 + x52 * x2296 + mj * (x393 * x2067 - x396 * x2070));
     du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2357 + me * (x520 * x2074 + x494 * x2073)
+    du[50usize] = -(x7 * x2357 + me * (x372 * x2074 + x345 * x2073)
         + mf * (x140 * pr103 + x143 * pr129) - x6 * x2358);
     du[51usize] = -(x7 * x2305);
-    du[52usize] = mh * (x528 * pr147 + x531 * pr204) + mj * (x541 * x2090 - x544 * x2093)
+    du[52usize] = mh * (x380 * pr147 + x383 * pr204) + mj * (x393 * x2090 - x396 * x2093)
         - x33 * x2309 - x34 * x2310 - x2325 * pr3 - x2330 * pr0 + x52 * x2336;
-    du[53usize] = -(mj * (x544 * x2101 + x541 * x2098) + x2338 * pr3 + x2339 * pr0
+    du[53usize] = -(mj * (x396 * x2101 + x393 * x2098) + x2338 * pr3 + x2339 * pr0
         - x52 * x2342);
     du[54usize] = -(x2346 * pr3 - x2347 * pr0 - x52 * pr153
-        - mj * (x544 * x2107 + x541 * x2105));
+        - mj * (x396 * x2107 + x393 * x2105));
     du[55usize] = 0.0;
     du[56usize] = 0.0;
-    du[57usize] = x457;
+    du[57usize] = x1103;
     du[58usize] = -pr270;
     du[59usize] = 0.0;
     du[60usize] = 0.0;
@@ -8412,16 +8415,16 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = -(x419 + x420 - x2143 + x2144 + x2145 + x2152 - x2153
+    du[68usize] = -(x1067 + x1068 - x2143 - x2144 + x2145 + x2152 - x2153
         - me * (x7 * (x2015 * pr49 + x129 * x2013 * pr34) - x2013 * pr187)
         - (x7 * (x4 * x2018 + x2016 * pr34) - x2016 * pr91) * pr22);
-    du[69usize] = -(x439 + x2212 - x2213 - x2218 - x4 * (x7 * x1969 + x6 * x1970)
+    du[69usize] = -(x1087 + x2212 - x2213 - x2218 - x4 * (x7 * x1969 + x6 * x1970)
         - me * (x7 * (x2026 * pr50 - x2027 * pr378) - x2028 * pr19)
         - (x7 * (x5 * x2030 - x2031 * pr37) + x6 * x2033) * pr22);
     du[70usize] = x2265 + x2266 - x6 * x1969
         + me * (x7 * (x2049 * pr49 + x2048 * pr50) + x2050 * pr19)
         + (x7 * (x4 * x2054 + x5 * x2053) + x6 * x2055) * pr22
-        + if11 * (2.0 * x185 - x237 + x274 - x2259) + x7 * (x245 + x276 - pr175 - x453);
+        + if11 * (2.0 * x185 - x237 + x274 - x2259) + x7 * (x245 + x276 - pr175 - x1101);
     du[71usize] = 0.0;
     du[72usize] = -(ie31 * x2303
         - me * (x7 * (x2074 * pr49 + x2073 * pr50) - x2075 * pr19)
@@ -8444,51 +8447,51 @@ pub fn dynamics_jacobian(
     du[88usize] = 0.0;
     du[89usize] = 0.0;
     du[90usize] = x2166 + x2167 - x2168 + x2169 + x2170
-        - mj * (x558 * x2022 - x554 * x2021) + x2359 - x2360
-        - (x2019 * pr2 + x551 * x2020) * pr17;
+        - mj * (x410 * x2022 - x406 * x2021) + x2359 - x2360
+        - (x2019 * pr2 + x403 * x2020) * pr17;
     du[91usize] = x2225 - x2226 + x2227 - x2228 - x2229
         + (x2035 * pr120 + x2037 * pr5 - x33 * x2036) * pr17 - x2361 - x2362
-        + mj * (x557 * x2041 + x554 * x2039 + x168 * x2040);
-    du[92usize] = x2272 - x2273 + x2274 + x2275 + x2276
-        + mj * (x554 * x2067 - x168 * x2069 + x557 * x2070) + x2363 + x2364
+        + mj * (x409 * x2041 + x406 * x2039 + x168 * x2040);
+    du[92usize] = x2272 + x2273 - x2274 + x2275 + x2276
+        + mj * (x406 * x2067 - x168 * x2069 + x409 * x2070) + x2363 + x2364
         + (x2062 * pr5 + x33 * x2061 + x2059 * pr2) * pr17;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
     du[96usize] = d5_flexible_rider.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2308
         - x2365 + x2366 + (x2083 * pr80 - x2082 * pr114 + x2081 * pr60) * pr17
-        - mj * (x168 * x2092 + x557 * x2093 + x554 * x2090);
-    du[97usize] = mj * (x554 * x2098 - x557 * x2101 + x168 * x2100) - x2367 + x2368;
-    du[98usize] = -(mj * (x554 * x2105 - x557 * x2107 + x168 * x2106) + x2369 + x2370);
+        - mj * (x168 * x2092 + x409 * x2093 + x406 * x2090);
+    du[97usize] = mj * (x406 * x2098 + x168 * x2100 - x409 * x2101) - x2367 + x2368;
+    du[98usize] = -(mj * (x406 * x2105 - x409 * x2107 + x168 * x2106) + x2369 + x2370);
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2359 - x2360 - mj * (x562 * x2021 + x565 * x2022);
-    du[102usize] = -(x2361 + x2362 + mj * (x562 * x2039 - x564 * x2041 - x175 * x2040));
-    du[103usize] = x2363 + x2364 - mj * (x562 * x2067 - x564 * x2070 + x175 * x2069);
+    du[101usize] = x2359 - x2360 - mj * (x414 * x2021 + x417 * x2022);
+    du[102usize] = -(x2361 + x2362 + mj * (x414 * x2039 - x416 * x2041 - x175 * x2040));
+    du[103usize] = x2363 + x2364 - mj * (x414 * x2067 - x416 * x2070 + x175 * x2069);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = -(x2365 - x2366 + mj * (x175 * x2092 - x562 * x2090 + x564 * x2093));
+    du[107usize] = -(x2365 - x2366 + mj * (x175 * x2092 - x414 * x2090 + x416 * x2093));
     du[108usize] = c10 * damping_factor - x2367 + x2368
-        - mj * (x562 * x2098 + x564 * x2101 - x175 * x2100);
-    du[109usize] = -(x2369 + x2370 - mj * (x562 * x2105 + x564 * x2107 - x175 * x2106));
+        - mj * (x414 * x2098 - x175 * x2100 + x416 * x2101);
+    du[109usize] = -(x2369 + x2370 - mj * (x414 * x2105 + x416 * x2107 - x175 * x2106));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
     du[112usize] = x2190 + x2191 - x2192 - x2193 - x2194
-        + (x575 * x2022 - x569 * x2021) * pr25;
+        + (x427 * x2022 - x421 * x2021) * pr25;
     du[113usize] = -(x2249 + x2250 + x2251 - x2252 - x2253
-        + (x573 * x2041 - x2040 * pr0 + x569 * x2039) * pr25);
+        + (x425 * x2041 - x2040 * pr0 + x421 * x2039) * pr25);
     du[114usize] = x2291 + x2292 - x2293 - x2294 + x2295
-        - (x569 * x2067 + x2069 * pr0 + x573 * x2070) * pr25;
+        - (x421 * x2067 + x2069 * pr0 + x425 * x2070) * pr25;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
     du[118usize] = -(x2331 + x2332 + x2333 - x2334 - x2335
-        + (x2092 * pr0 - x573 * x2093 - x569 * x2090) * pr25);
+        + (x2092 * pr0 - x425 * x2093 - x421 * x2090) * pr25);
     du[119usize] = -(x2331 + x2333 - x2334 + x2340 - x2341
-        + (x569 * x2098 - x573 * x2101 - x2100 * pr0) * pr25);
+        - (x2100 * pr0 - x421 * x2098 + x425 * x2101) * pr25);
     du[120usize] = c11 * damping_factor - pr153
-        + (x569 * x2105 - x573 * x2107 - x2106 * pr0) * pr25;
+        + (x421 * x2105 - x425 * x2107 - x2106 * pr0) * pr25;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -8629,14 +8632,14 @@ pub fn velocity_constraint_jacobian(
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
-    let x27 = -(u1 * x0 + u2 * x1);
-    let x28 = x2 * (rr + d1 * x5 - x16);
-    let x29 = x11 * ir0;
-    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
-    let x31 = x3 * ir0;
-    let x32 = x6 * x11 * ir0;
+    let x27 = x2 * (rr + d1 * x5 - x16);
+    let x28 = x11 * ir0;
+    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
+    let x30 = x3 * ir0;
+    let x31 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x33 = pr23 * ir0;
+    let x32 = pr23 * ir0;
+    let x33 = -(u1 * x0 + u2 * x1);
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
     let pr27 = x10.powi(2i32) * x11.powi(2i32);
@@ -8656,7 +8659,7 @@ pub fn velocity_constraint_jacobian(
     let pr24 = x9 * x11.powi(2i32);
     let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
-    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x48 = x17 - rf * (x31 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
     let x50 = x5 * x39 * pr0;
     let x51 = x23
@@ -8665,18 +8668,18 @@ pub fn velocity_constraint_jacobian(
                 - (x2
                     * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
                     * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
                 - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
     let pr15 = rf * x2;
     let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
@@ -8684,14 +8687,14 @@ pub fn velocity_constraint_jacobian(
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = u5 * x51 + u7 * x52
         - u4
-            * (x15 - x28
+            * (x15 - x27
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
@@ -8704,7 +8707,7 @@ pub fn velocity_constraint_jacobian(
         - (x16 - x26
             + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
                 - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
             * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
     let pr25 = x9.powi(2i32) * x11.powi(2i32);
@@ -8733,7 +8736,7 @@ pub fn velocity_constraint_jacobian(
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = x27;
+    dq[24usize] = x33;
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
@@ -8746,9 +8749,9 @@ pub fn velocity_constraint_jacobian(
     dq[34usize] = 0.0;
     dq[35usize] = x20;
     let pr9 = u8 * rf;
-    dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+    dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
         - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
@@ -8757,13 +8760,13 @@ pub fn velocity_constraint_jacobian(
         + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
         + x55 * pr14);
     dq[38usize] = 0.0;
     let pr2 = x9 * x11;
     dq[39usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
         + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u3 * (x24 + rf * (x32 + x43 + x44))
         + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
@@ -8771,7 +8774,7 @@ pub fn velocity_constraint_jacobian(
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = x27;
+    dq[46usize] = x33;
     let pr30 = x39 * pr3;
     let pr16 = rf * x6;
     let pr11 = x8 * x11.powi(2i32);
@@ -8795,7 +8798,7 @@ pub fn velocity_constraint_jacobian(
         - u4
             * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
                         - x11 * pr3 * ir0.powi(3i32)))
         + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[49usize] = 0.0;
@@ -8903,100 +8906,100 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let pr0 = x4 * x7;
-    let pr11 = u4 * x3;
-    let x41 = pr0 * pr11;
-    let x42 = x6 * pr2;
-    let x43 = u7 * pr0;
-    let pr65 = x4 * pr12;
-    let x44 = pr65;
-    let pr69 = x7 * pr2;
-    let x45 = pr69;
-    let pr4 = u4 * x2;
-    let x46 = pr0 * pr4;
-    let x47 = -(u3 * x1);
-    let pr51 = u3 * x0;
-    let x48 = pr51;
-    let x49 = -pr51;
-    let x50 = x24 + x25;
-    let pr16 = u5 * x4;
-    let x51 = x29 * pr16;
-    let x52 = rr + x18 - x19;
+    let x41 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x53 = pr36;
-    let x54 = u4 + x53;
-    let x55 = x6 * pr16;
-    let x56 = x55 - x7 * x54;
-    let x57 = u7 + x40;
-    let x58 = x3 * x56 + x57 * pr21;
-    let x59 = x2 * x52;
-    let x60 = u4 + 2.0 * x53;
-    let x61 = x57 * pr8 - x2 * x56;
+    let x42 = pr36;
+    let x43 = u4 + x42;
+    let pr16 = u5 * x4;
+    let x44 = x6 * pr16;
+    let x45 = x44 - x7 * x43;
+    let x46 = u7 + x40;
+    let x47 = x3 * x45 + x46 * pr21;
+    let x48 = x2 * x41;
+    let x49 = u4 + 2.0 * x42;
+    let x50 = x46 * pr8 - x2 * x45;
+    let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x62 = pr35;
-    let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x57 * pr17;
-    let x65 = x11 * ir0;
-    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
-    let x67 = x3 * ir0;
-    let x68 = pr68 * ir0;
-    let x69 = x67 - x68;
+    let x51 = pr35;
+    let x52 = x6 * x43 + x51;
+    let x53 = x2 * x52 - x46 * pr17;
+    let x54 = x11 * ir0;
+    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
+    let x56 = x3 * ir0;
+    let x57 = pr68 * ir0;
+    let x58 = x56 - x57;
     let pr70 = x8 * x11;
-    let x70 = pr70 * ir0;
-    let x71 = 2.0 * x55 - x7 * x60;
-    let x72 = 2.0 * u7 + x40;
+    let x59 = pr70 * ir0;
+    let x60 = 2.0 * x44 - x7 * x49;
+    let x61 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x74 = 2.0 * x62 + x6 * x60;
+    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x63 = 2.0 * x51 + x6 * x49;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x76 = 2.0 * x14 + 2.0 * x15;
-    let x77 = x3 * x63;
-    let x78 = x57 * pr7;
-    let x79 = x77 + x78;
-    let x80 = u5 * x29;
-    let x81 = x64 * ir0;
-    let pr5 = x11.powi(2i32) * x64;
-    let x82 = pr5 * ir0.powi(3i32);
-    let x83 = x81 + x82;
-    let x84 = x11 * pr12 * ir0;
-    let x85 = rf * (x84 + x7 * x83);
-    let x86 = x36 - x85;
-    let x87 = pr4 * ir0;
-    let pr14 = x11 * x64;
-    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let x65 = 2.0 * x14 + 2.0 * x15;
+    let x66 = x24 + x25;
+    let x67 = x3 * x52;
+    let x68 = x46 * pr7;
+    let x69 = x67 + x68;
+    let x70 = u5 * x29;
+    let x71 = x53 * ir0;
+    let pr5 = x11.powi(2i32) * x53;
+    let x72 = pr5 * ir0.powi(3i32);
+    let x73 = x71 + x72;
+    let x74 = x11 * pr12 * ir0;
+    let x75 = rf * (x74 + x7 * x73);
+    let x76 = x36 - x75;
+    let pr4 = u4 * x2;
+    let x77 = pr4 * ir0;
+    let pr14 = x11 * x53;
+    let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
-    let x89 = x11 * pr27 * ir0;
-    let x90 = x6 * x83;
-    let pr45 = x10 * x64;
-    let x91 = pr45 * ir0;
+    let x79 = x11 * pr27 * ir0;
+    let x80 = x6 * x73;
+    let pr45 = x10 * x53;
+    let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x92 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x79;
-    let x93 = pr82 * ir0;
+    let x82 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x69;
+    let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x94 = x64 * pr3 * ir0.powi(3i32);
-    let x95 = x79 * ir0;
-    let x96 = u4 * (rr - x19 + x30);
-    let x97 = u4 * (x20 - x22);
-    let x98 = x33 - x36 + x85;
-    let x99 = u3 * x11 * ir0 + u8 * ir0;
-    let x100 = u5 * ir0;
-    let x101 = x11 * x58 * ir0;
-    let pr42 = x8 * x64;
-    let x102 = pr42 * ir0;
-    let x103 = x8 * pr5 * ir0.powi(3i32);
-    let x104 = x29 * pr2;
-    let x105 = x86 * pr16;
+    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x85 = x69 * ir0;
+    let x86 = x29 * pr16;
+    let x87 = u4 * (rr - x19 + x30);
+    let x88 = u4 * (x20 - x22);
+    let x89 = x33 - x36 + x75;
+    let x90 = u3 * x11 * ir0 + u8 * ir0;
+    let x91 = u5 * ir0;
+    let x92 = x11 * x47 * ir0;
+    let pr42 = x8 * x53;
+    let x93 = pr42 * ir0;
+    let x94 = x8 * pr5 * ir0.powi(3i32);
+    let x95 = x29 * pr2;
+    let x96 = x76 * pr16;
+    let pr11 = u4 * x3;
+    let x97 = pr0 * pr11;
+    let x98 = x6 * pr2;
+    let x99 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x100 = pr65;
+    let pr69 = x7 * pr2;
+    let x101 = pr69;
+    let x102 = pr0 * pr4;
+    let x103 = -(u3 * x1);
+    let pr51 = u3 * x0;
+    let x104 = pr51;
+    let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x52 * pr11;
-    let x108 = x42 + x43;
+    let x107 = x41 * pr11;
+    let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x44 - x45;
+    let x110 = x100 - x101;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
@@ -9007,7 +9010,7 @@ pub fn acceleration_constraint_jacobian(
     let pr10 = x10 * x11.powi(2i32);
     let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
-    let x119 = x41 - x2 * x110;
+    let x119 = x97 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
@@ -9015,12 +9018,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x70 + x123 + x124;
+    let x125 = x59 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x68 - x7 * x128;
+    let x129 = x57 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -9031,13 +9034,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -9045,7 +9048,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -9054,7 +9057,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -9062,7 +9065,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x69;
+    let x147 = x5 * x58;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -9072,20 +9075,20 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x53;
-    let x158 = 2.0 * x42 + 2.0 * x43;
-    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x158 = 2.0 * x98 + 2.0 * x99;
+    let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x64;
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let pr15 = x11.powi(3i32) * x53;
+    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+        - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
     let x167 = pr45 * ir0.powi(3i32);
     let x168 = pr76 * ir0.powi(5i32);
@@ -9097,14 +9100,14 @@ pub fn acceleration_constraint_jacobian(
     let x174 = x172 + x173;
     let x175 = x118 * pr27;
     let x176 = x3 * x110;
-    let x177 = x46 + x176;
+    let x177 = x102 + x176;
     let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
     let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x64 * ir0.powi(3i32);
+    let x183 = x53 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -9113,30 +9116,30 @@ pub fn acceleration_constraint_jacobian(
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
     let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
     let x193 = x180 + x181 + pr53 * ir0;
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x100 + x194;
-    let x196 = x64 * pr1 * ir0.powi(3i32);
-    let x197 = x61 * ir0;
+    let x195 = x91 + x194;
+    let x196 = x53 * pr1 * ir0.powi(3i32);
+    let x197 = x50 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x81 + x82 - u7 * x128;
+    let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x64;
+    let pr71 = x9 * x53;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x61;
+    let pr79 = x11 * x50;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x58 * ir0;
+    let x210 = x47 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -9151,52 +9154,52 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x55 - x7 * x157;
+    let x222 = 2.0 * x44 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x62 + x6 * x157;
+    let x224 = 2.0 * x51 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x41 - x2 * x159;
+    let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
-    let x229 = x81 + x82 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
+    let x229 = x71 + x72 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x64.powi(2i32) * pr3;
-    let pr91 = x64 * x79;
-    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr94 = x53.powi(2i32) * pr3;
+    let pr91 = x53 * x69;
+    let pr23 = x11.powi(3i32) * x53.powi(2i32);
     let pr77 = x10 * pr23;
-    let pr97 = x79 * pr5;
-    let pr48 = x11.powi(5i32) * x64.powi(2i32);
-    let pr24 = x11.powi(4i32) * x64;
-    let pr46 = x10 * x75;
-    let pr95 = x75 * pr10;
+    let pr97 = x69 * pr5;
+    let pr48 = x11.powi(5i32) * x53.powi(2i32);
+    let pr24 = x11.powi(4i32) * x53;
+    let pr46 = x10 * x64;
+    let pr95 = x64 * pr10;
     dq[3usize] = rf
-        * (x66
-            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+        * (x55
+            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
             - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x59
+            * (x17 - x48
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
-    let pr80 = x11 * x64.powi(2i32);
-    let pr88 = x11.powi(2i32) * x75;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
+    let pr80 = x11 * x53.powi(2i32);
+    let pr88 = x11.powi(2i32) * x64;
     let pr38 = x2 * pr0;
-    let pr92 = x64 * x119;
+    let pr92 = x53 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -9204,9 +9207,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -9217,28 +9220,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x64.powi(2i32) * pr1;
-    let pr89 = x61 * x64;
+    let pr93 = x53.powi(2i32) * pr1;
+    let pr89 = x50 * x53;
     let pr74 = x9 * pr23;
-    let pr90 = x61 * pr5;
-    let pr81 = x11 * x73;
-    let pr44 = x9 * x75;
-    let pr96 = x75 * pr18;
+    let pr90 = x50 * pr5;
+    let pr81 = x11 * x62;
+    let pr44 = x9 * x64;
+    let pr96 = x64 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -9280,20 +9283,20 @@ pub fn acceleration_constraint_jacobian(
         * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
+                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
-    dq[37usize] = x105
+    dq[37usize] = x96
         + rf
             * (x4
                 * (x7
@@ -9304,12 +9307,12 @@ pub fn acceleration_constraint_jacobian(
                                 - x146 * pr2) + x188
                             + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
                 - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
                     * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
             * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
@@ -9325,14 +9328,14 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x64 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
-                    + x210 - x79 * pr1 * ir0.powi(3i32))
+                * (x209 + x53 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                    + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[40usize] = 0.0;
@@ -9346,21 +9349,21 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
+                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x51 - x97 + pr32 * pr52))
+            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
     let pr49 = x122 * pr13;
     let pr101 = pr4 * pr49;
     dq[48usize] = -(rf
@@ -9374,37 +9377,37 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
-                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
             - u4 * pr47 * ir0.powi(3i32))
         + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x102 + x176 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
         + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
         - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
         - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
                 + pr13 * pr54));
     dq[49usize] = 0.0;
     dq[50usize] = rf
         * (u7
-            * (x91 + x92 - x93
+            * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -9417,8 +9420,8 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
+            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
@@ -9427,18 +9430,18 @@ pub fn acceleration_constraint_jacobian(
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -9450,8 +9453,8 @@ pub fn acceleration_constraint_jacobian(
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = x47;
-    du[12usize] = x48;
+    du[11usize] = x103;
+    du[12usize] = x104;
     du[13usize] = x28;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
@@ -9461,9 +9464,9 @@ pub fn acceleration_constraint_jacobian(
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
-    du[22usize] = x49;
-    du[23usize] = x47;
-    du[24usize] = -x50;
+    du[22usize] = x105;
+    du[23usize] = x103;
+    du[24usize] = -x66;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
     du[27usize] = 0.0;
@@ -9472,34 +9475,34 @@ pub fn acceleration_constraint_jacobian(
     du[30usize] = 0.0;
     du[31usize] = 0.0;
     du[32usize] = 0.0;
-    du[33usize] = x47;
-    du[34usize] = x48;
-    du[35usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    du[33usize] = x103;
+    du[34usize] = x104;
+    du[35usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[36usize] = u3 * (x17 - x59)
+    du[36usize] = u3 * (x17 - x48)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[37usize] = -(x4 * (2.0 * x80 + x37 * pr34)
+    du[37usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x99
+                - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x69 * pr36));
+                    * pr0 + x58 * pr36));
     du[38usize] = 0.0;
     du[39usize] = -(rf
-        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
             + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
-    du[40usize] = rf * (x94 - x95);
+        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+    du[40usize] = rf * (x84 - x85);
     du[41usize] = 0.0;
     du[42usize] = 0.0;
     du[43usize] = 0.0;
-    du[44usize] = x49;
-    du[45usize] = x47;
-    du[46usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[44usize] = x105;
+    du[45usize] = x103;
+    du[46usize] = -(x24 + x25 + x95 - x4 * x89);
     du[47usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
         + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[48usize] = -(x4
         * (rf
@@ -9509,8 +9512,8 @@ pub fn acceleration_constraint_jacobian(
         - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[49usize] = 0.0;
     du[50usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[51usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[52usize] = 0.0;
@@ -9665,205 +9668,205 @@ pub fn upright_jacobians(
     let x46 = x0 * d4_lateral + x1 * d5_lateral;
     let x47 = x0 * d5_lateral;
     let x48 = x1 * d4_lateral;
-    let x49 = if22 * u8d;
-    let x50 = ic11 * x1;
-    let x51 = ic33 * x0;
-    let x52 = ie31 * x0;
-    let x53 = ie33 * x0;
-    let x54 = ih11 * x11;
-    let x55 = ih31 * x11;
-    let x56 = ie11 * x0;
-    let x57 = x5 * x8;
-    let x58 = x4 * x8;
-    let x59 = l3 * x0;
-    let x60 = l3 * x1;
-    let x61 = l6 * x5;
-    let x62 = l6 * x4;
-    let x63 = l6 * x8;
-    let x64 = l6 * x11;
-    let x65 = l7 * x4;
-    let x66 = l8 * x5;
-    let x67 = l7 * x5;
-    let x68 = l8 * x4;
-    let x69 = l7 * x11;
-    let x70 = l8 * x8;
-    let x71 = l7 * x8;
-    let x72 = l8 * x11;
+    let x49 = bfr01 - 1.0;
+    let x50 = ic33 * x0;
+    let x51 = ic11 * x1;
+    let x52 = ie33 + if11;
+    let x53 = l6 * x8;
+    let x54 = u5.powi(2i32) * x27;
+    let x55 = x32 * pr13;
+    let x56 = x32 * pr9;
+    let pr5 = u5 * x8;
+    let x57 = l5 * pr5;
+    let pr7 = u5 * x11;
+    let x58 = l5 * pr7;
+    let x59 = if22 * u8d;
+    let x60 = ie31 * x0;
+    let x61 = ie33 * x0;
+    let x62 = ih11 * x11;
+    let x63 = ih31 * x11;
+    let x64 = ie11 * x0;
+    let x65 = x5 * x8;
+    let x66 = x4 * x8;
+    let x67 = l3 * x0;
+    let x68 = l3 * x1;
+    let x69 = l6 * x5;
+    let x70 = l6 * x4;
+    let x71 = l6 * x11;
+    let x72 = l7 * x4;
+    let x73 = l8 * x5;
+    let x74 = l7 * x5;
+    let x75 = l8 * x4;
+    let x76 = l7 * x11;
+    let x77 = l8 * x8;
+    let x78 = l7 * x8;
+    let x79 = l8 * x11;
     let pr52 = mc * x24;
-    let x73 = pr52;
-    let x74 = x12 - x16 + x64;
-    let x75 = d5_flexible_rider * x11;
-    let x76 = x64 + x11 * x20 - x75;
-    let x77 = bfr01 * x76;
-    let x78 = x12 - x71 + x72 + x75 + x77;
-    let x79 = rr - x13 - x17 - x63;
-    let x80 = d5_flexible_rider * x8;
-    let x81 = x63 + x8 * x20 - x80;
-    let x82 = bfr01 * x81;
-    let x83 = rr - x13 - x69 - x70 - x80 - x82;
-    let x84 = d1 + d3 + l3;
-    let x85 = x1 * x84;
-    let x86 = x34 - x85;
-    let x87 = x0 * x84;
-    let x88 = x35 + x87;
-    let x89 = d1 + d3;
-    let x90 = x1 * x89;
-    let x91 = x3 - x90;
-    let x92 = x0 * x89;
-    let x93 = x2 + x92;
-    let x94 = x15 + x19 + x62;
-    let x95 = x14 - x18 + x61;
+    let x80 = pr52;
+    let x81 = x12 - x16 + x71;
+    let x82 = d5_flexible_rider * x11;
+    let x83 = x71 + x11 * x20 - x82;
+    let x84 = bfr01 * x83;
+    let x85 = x12 - x78 + x79 + x82 + x84;
+    let x86 = rr - x13 - x17 - x53;
+    let x87 = d5_flexible_rider * x8;
+    let x88 = x53 + x8 * x20 - x87;
+    let x89 = bfr01 * x88;
+    let x90 = rr - x13 - x76 - x77 - x87 - x89;
+    let x91 = d1 + d3 + l3;
+    let x92 = x1 * x91;
+    let x93 = x34 - x92;
+    let x94 = x0 * x91;
+    let x95 = x35 + x94;
+    let x96 = d1 + d3;
+    let x97 = x1 * x96;
+    let x98 = x3 - x97;
+    let x99 = x0 * x96;
+    let x100 = x2 + x99;
+    let x101 = x15 + x19 + x70;
+    let x102 = x14 - x18 + x69;
     let pr39 = me * x33;
     let pr18 = d3 * mf;
-    let x96 = pr39 + pr18;
-    let x97 = d5_flexible_rider + l8;
+    let x103 = pr39 + pr18;
+    let x104 = d5_flexible_rider + l8;
     let pr2 = l6 * mh;
-    let pr8 = mj * x97;
-    let x98 = pr2 + pr8;
-    let x99 = l8 + x37;
-    let x100 = x13 + x17 + x63;
-    let x101 = x13 + x69 + x70 + x80 + x82;
-    let pr21 = me * x88;
-    let x102 = pr21;
-    let pr26 = mf * x93;
-    let x103 = pr26;
-    let x104 = x11 * pr2 + x11 * pr8;
-    let x105 = x72 + x11 * pr59;
-    let x106 = x70 + x8 * pr59;
+    let pr8 = mj * x104;
+    let x105 = pr2 + pr8;
+    let x106 = l8 + x37;
+    let x107 = x13 + x17 + x53;
+    let x108 = x13 + x76 + x77 + x87 + x89;
+    let pr21 = me * x95;
+    let x109 = pr21;
+    let pr26 = mf * x100;
+    let x110 = pr26;
+    let x111 = x11 * pr2 + x11 * pr8;
+    let x112 = x79 + x11 * pr59;
+    let x113 = x77 + x8 * pr59;
     let pr89 = mc * x27;
-    let x107 = pr89;
-    let x108 = me * x86;
-    let x109 = mf * x91;
-    let x110 = u5 + u8;
+    let x114 = pr89;
+    let x115 = me * x93;
+    let x116 = mf * x98;
+    let x117 = u5 + u8;
     let pr4 = u3 * x11;
-    let x111 = pr4;
+    let x118 = pr4;
     let pr1 = u3 * x8;
-    let x112 = pr1;
-    let x113 = ie11 * x1;
-    let x114 = x52 - x113;
-    let x115 = x42 - x53;
-    let x116 = x45 + x54;
-    let x117 = ih33 * x8;
-    let x118 = x55 + x117;
-    let x119 = ij11 * x11;
-    let x120 = ij31 * x8;
-    let x121 = x119 + x120;
-    let x122 = ij31 * x11;
-    let x123 = ij33 * x8;
-    let x124 = x122 + x123;
-    let x125 = x27 * x28;
-    let x126 = fcl * (x47 - x48);
-    let x127 = x42 + x56;
-    let x128 = x8 * x116;
-    let x129 = x44 - x55;
-    let x130 = x11 * x129;
-    let x131 = ih33 * x11;
-    let x132 = x45 - x131;
-    let x133 = x8 * x132;
-    let x134 = x8 * x121;
-    let x135 = ij11 * x8;
-    let x136 = x122 - x135;
-    let x137 = ij33 * x11;
-    let x138 = x120 - x137;
-    let x139 = x8 * x138;
-    let x140 = x27 * pr52;
-    let x141 = x11 * x118;
-    let x142 = x11 * x136;
-    let x143 = x11 * x124;
-    let x144 = x8 * x129;
-    let x145 = x11 * x132;
-    let x146 = x8 * x136;
-    let x147 = x11 * x138;
-    let x148 = x44 - x55 - x122 + x135 + x101 * pr8 + x100 * pr2;
-    let pr14 = mj * x99;
-    let x149 = x122 - x135 - x101 * pr14;
-    let x150 = x86 * pr39;
-    let x151 = x91 * pr18;
-    let x152 = d3 - rf * x1;
-    let x153 = u5.powi(2i32) * ij31;
-    let x154 = u1d * x98;
-    let x155 = ih22 * x8;
-    let x156 = ij22 * x8;
+    let x119 = pr1;
+    let x120 = ie11 * x1;
+    let x121 = x60 - x120;
+    let x122 = x42 - x61;
+    let x123 = x45 + x62;
+    let x124 = ih33 * x8;
+    let x125 = x63 + x124;
+    let x126 = ij11 * x11;
+    let x127 = ij31 * x8;
+    let x128 = x126 + x127;
+    let x129 = ij31 * x11;
+    let x130 = ij33 * x8;
+    let x131 = x129 + x130;
+    let x132 = x27 * x28;
+    let x133 = fcl * (x47 - x48);
+    let x134 = x42 + x64;
+    let x135 = x8 * x123;
+    let x136 = x44 - x63;
+    let x137 = x11 * x136;
+    let x138 = ih33 * x11;
+    let x139 = x45 - x138;
+    let x140 = x8 * x139;
+    let x141 = x8 * x128;
+    let x142 = ij11 * x8;
+    let x143 = x129 - x142;
+    let x144 = ij33 * x11;
+    let x145 = x127 - x144;
+    let x146 = x8 * x145;
+    let x147 = x27 * pr52;
+    let x148 = x11 * x125;
+    let x149 = x11 * x143;
+    let x150 = x11 * x131;
+    let x151 = x8 * x136;
+    let x152 = x11 * x139;
+    let x153 = x8 * x143;
+    let x154 = x11 * x145;
+    let x155 = x44 - x63 - x129 + x142 + x108 * pr8 + x107 * pr2;
+    let pr14 = mj * x106;
+    let x156 = x129 - x142 - x108 * pr14;
+    let x157 = x93 * pr39;
+    let x158 = x98 * pr18;
+    let x159 = d3 - rf * x1;
+    let x160 = u5.powi(2i32) * ij31;
+    let x161 = u1d * x105;
+    let x162 = ih22 * x8;
+    let x163 = ij22 * x8;
     let pr95 = ij22 * x11;
-    let x157 = pr95;
-    let x158 = fcl * x46;
-    let x159 = x45 + x54 + x119 + x120 + x78 * pr8 + x74 * pr2;
-    let x160 = x119 + x120 + x78 * pr14;
-    let x161 = x33 * pr21;
-    let x162 = x93 * pr18;
-    let pr100 = lam_1 * x152;
-    let x163 = pr100;
+    let x164 = pr95;
+    let x165 = fcl * x46;
+    let x166 = x45 + x62 + x126 + x127 + x85 * pr8 + x81 * pr2;
+    let x167 = x126 + x127 + x85 * pr14;
+    let x168 = x33 * pr21;
+    let x169 = x100 * pr18;
+    let pr100 = lam_1 * x159;
+    let x170 = pr100;
     let pr94 = ih22 * x11;
-    let x164 = pr94;
-    let x165 = lam_5 * x93;
+    let x171 = pr94;
+    let x172 = lam_5 * x100;
     let pr37 = rf * x0;
-    let x166 = lam_5 * pr37;
-    let x167 = x84 * pr9;
-    let x168 = x84 * pr13;
-    let pr43 = u3 * x91;
-    let x169 = pr43;
-    let x170 = x89 * pr9;
-    let x171 = x89 * pr13;
+    let x173 = lam_5 * pr37;
+    let x174 = x91 * pr9;
+    let x175 = x91 * pr13;
+    let x176 = x96 * pr9;
+    let pr43 = u3 * x98;
+    let x177 = pr43;
+    let x178 = x96 * pr13;
     let pr6 = u3 * mf;
     let pr38 = d3 * pr6;
-    let x172 = pr38;
+    let x179 = pr38;
     let pr46 = u3 * pr2;
-    let x173 = pr46;
-    let pr55 = if22 * x110;
-    let x174 = x0 * pr55;
-    let x175 = x5 * x11;
-    let x176 = x58 + x175;
-    let x177 = x4 * x11;
-    let x178 = x57 - x177;
-    let x179 = x116 * pr1;
-    let x180 = x118 * pr4;
-    let x181 = x121 * pr1;
-    let x182 = x124 * pr4;
-    let x183 = -u3;
-    let x184 = pr55;
-    let x185 = id22 * (u5 + u6);
-    let x186 = ih22 * pr1;
-    let x187 = ih22 * pr4;
-    let x188 = ij22 * pr1;
-    let x189 = ij22 * pr4;
-    let x190 = -u1;
-    let pr35 = u5 * x93;
-    let x191 = pr35;
-    let x192 = -(u3 * x152);
-    let x193 = u2d - u1 * u3;
-    let x194 = -(u1d + u2 * u3);
-    let x195 = bfr01 - 1.0;
-    let x196 = ie33 + if11;
-    let x197 = u5.powi(2i32) * x27;
-    let x198 = x32 * pr13;
-    let x199 = x32 * pr9;
-    let pr5 = u5 * x8;
-    let x200 = l5 * pr5;
-    let pr7 = u5 * x11;
-    let x201 = l5 * pr7;
+    let x180 = pr46;
+    let pr55 = if22 * x117;
+    let x181 = x0 * pr55;
+    let x182 = x5 * x11;
+    let x183 = x66 + x182;
+    let x184 = x4 * x11;
+    let x185 = x65 - x184;
+    let x186 = x123 * pr1;
+    let x187 = x125 * pr4;
+    let x188 = x128 * pr1;
+    let x189 = x131 * pr4;
+    let x190 = -u3;
+    let x191 = pr55;
+    let x192 = id22 * (u5 + u6);
+    let x193 = ih22 * pr1;
+    let x194 = ih22 * pr4;
+    let x195 = ij22 * pr1;
+    let x196 = ij22 * pr4;
+    let x197 = -u1;
+    let pr35 = u5 * x100;
+    let x198 = pr35;
+    let x199 = -(u3 * x159);
+    let x200 = u2d - u1 * u3;
+    let x201 = -(u1d + u2 * u3);
     let x202 = 2.0 * x25 - 2.0 * x26;
     let x203 = 2.0 * x22 + 2.0 * x23;
     let x204 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
     let x205 = 2.0 * d2 + 2.0 * l4;
     let x206 = 2.0 * d3 + 2.0 * l3;
-    let pr0 = l7 * x195;
+    let pr0 = l7 * x49;
     let x207 = l7 - pr0;
-    let x208 = x0 - x58 - x175;
-    let x209 = x1 - x57 + x177;
+    let x208 = x0 - x66 - x182;
+    let x209 = x1 - x65 + x184;
     let x210 = l6 * pr5;
-    let x211 = x94 * pr13;
-    let x212 = x95 * pr9;
+    let x211 = x101 * pr13;
+    let x212 = x102 * pr9;
     let x213 = x211 + x212;
-    let x214 = x201 + d4_flexible_rider * pr5 + x210 + x211 + x212;
+    let x214 = x58 + d4_flexible_rider * pr5 + x210 + x211 + x212;
     let x215 = l7 * pr7;
     let x216 = d4_flexible_rider + d5_flexible_rider;
     let x217 = x4 * x216;
     let pr83 = u5 * bfr01;
-    let x218 = (x62 + x4 * x20 - d5_flexible_rider * x4) * pr83;
-    let x219 = u5 * (x67 + x68 + x217) + x218;
+    let x218 = (x70 + x4 * x20 - d5_flexible_rider * x4) * pr83;
+    let x219 = u5 * (x74 + x75 + x217) + x218;
     let x220 = x5 * x216;
-    let x221 = (x61 + x5 * x20 - d5_flexible_rider * x5) * pr83;
-    let x222 = x221 - u5 * (x65 - x66 - x220);
+    let x221 = (x69 + x5 * x20 - d5_flexible_rider * x5) * pr83;
+    let x222 = x221 - u5 * (x72 - x73 - x220);
     let x223 = x0 * x219;
     let x224 = x1 * x222;
     let x225 = x223 + x224;
@@ -9871,32 +9874,32 @@ pub fn upright_jacobians(
     let pr30 = u3 * bfr01;
     let x227 = (x210 + x20 * pr5 - d5_flexible_rider * pr5) * pr30;
     let x228 = x226 + x227;
-    let pr27 = mh * x74;
-    let pr22 = mj * x78;
-    let x229 = x73 - pr27 - pr22 + x102 + x103;
-    let x230 = rr - x34 + x85;
-    let x231 = rr - x3 + x90;
+    let pr27 = mh * x81;
+    let pr22 = mj * x85;
+    let x229 = x80 - pr27 - pr22 + x109 + x110;
+    let x230 = rr - x34 + x92;
+    let x231 = rr - x3 + x97;
     let pr51 = rr * md;
-    let pr58 = mh * x79;
-    let pr28 = mj * x83;
+    let pr58 = mh * x86;
+    let pr28 = mj * x90;
     let pr53 = me * x230;
     let pr54 = mf * x231;
     let x232 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
-    let x233 = x167 - x198;
-    let pr49 = u5 * x91;
+    let x233 = x55 - x174;
+    let pr49 = u5 * x98;
     let x234 = pr49;
-    let x235 = x167 - x198 - u5 * (x31 - x60) - x234;
-    let x236 = x21 - x170;
-    let x237 = x21 - x170 + x234;
-    let x238 = x168 + x199;
-    let x239 = x168 + x191 + x199 + u5 * (x30 + x59);
-    let x240 = x36 + x171;
-    let x241 = x36 + x171 + x191;
+    let x235 = x55 - x174 + u5 * (x31 - x68) + x234;
+    let x236 = x21 - x176;
+    let x237 = x21 - x176 + x234;
+    let x238 = x56 + x175;
+    let x239 = x56 + x175 + x198 + u5 * (x30 + x67);
+    let x240 = x36 + x178;
+    let x241 = x36 + x178 + x198;
     let x242 = l6 * pr7;
-    let x243 = x95 * pr13;
-    let x244 = x94 * pr9;
+    let x243 = x102 * pr13;
+    let x244 = x101 * pr9;
     let x245 = x243 - x244;
-    let x246 = x200 - d4_flexible_rider * pr7 - x242 - x243 + x244;
+    let x246 = x57 - d4_flexible_rider * pr7 - x242 - x243 + x244;
     let x247 = x0 * x222;
     let x248 = x1 * x219;
     let x249 = l7 * pr5;
@@ -9911,7 +9914,7 @@ pub fn upright_jacobians(
     let pr12 = u3 * mh;
     let x254 = x246 * pr12;
     let x255 = mj * x250;
-    let x256 = u3.powi(2i32) * x27 + x197;
+    let x256 = x54 + u3.powi(2i32) * x27;
     let x257 = d4_flexible_rider + l6;
     let x258 = x5 * x257;
     let x259 = x18 - x258;
@@ -9920,23 +9923,23 @@ pub fn upright_jacobians(
     let x262 = x1 * x261 + x0 * x259;
     let x263 = d4_flexible_rider + d5_flexible_rider + l8;
     let x264 = x5 * x263;
-    let x265 = x65 - x264;
+    let x265 = x72 - x264;
     let x266 = x4 * x263;
-    let x267 = x67 + x266;
+    let x267 = x74 + x266;
     let x268 = x1 * x267 + x0 * x265;
-    let x269 = x73 + x102 + x103 + mh * x262 + mj * x268;
+    let x269 = x80 + x109 + x110 + mh * x262 + mj * x268;
     let pr36 = u5 * x233;
     let x270 = pr36;
-    let x271 = x270 - u3.powi(2i32) * (x3 + x31 - x60 - x90);
+    let x271 = u3.powi(2i32) * (x3 + x31 - x68 - x97) + x270;
     let x272 = u5 * x236;
-    let x273 = x272 + u3.powi(2i32) * x91;
+    let x273 = x272 + u3.powi(2i32) * x98;
     let pr50 = u5 * x213;
     let x274 = pr50;
-    let x275 = x274 + u3.powi(2i32) * x100;
-    let x276 = x81 * pr30;
+    let x275 = x274 + u3.powi(2i32) * x107;
+    let x276 = x88 * pr30;
     let pr25 = u5 * x225;
     let x277 = pr25;
-    let x278 = x277 + u3 * (u3 * (x13 + x69 + x70 + x80) + x276);
+    let x278 = x277 + u3 * (u3 * (x13 + x76 + x77 + x87) + x276);
     let x279 = u5d * x269;
     let pr62 = u11d * pr0;
     let x280 = x11 * pr62;
@@ -9948,58 +9951,58 @@ pub fn upright_jacobians(
     let x286 = x1 * x265;
     let x287 = x285 - x286;
     let pr19 = mj * x287;
-    let x288 = x107 + x108 + x109 + mh * x284 + pr19;
+    let x288 = x114 + x115 + x116 + mh * x284 + pr19;
     let pr78 = u3.powi(2i32) * x24;
     let pr88 = u5.powi(2i32) * x24;
     let x289 = pr78 + pr88;
-    let x290 = u5 * x238 + u3.powi(2i32) * (x2 + x30 + x59 + x92);
+    let x290 = u5 * x238 + u3.powi(2i32) * (x2 + x30 + x67 + x99);
     let pr85 = u5 * x240;
-    let pr80 = u3.powi(2i32) * x93;
+    let pr80 = u3.powi(2i32) * x100;
     let x291 = pr85 + pr80;
     let pr86 = u5 * x245;
-    let pr48 = u3.powi(2i32) * x74;
+    let pr48 = u3.powi(2i32) * x81;
     let x292 = pr86 + pr48;
-    let x293 = x76 * pr30;
-    let x294 = u3 * (x12 - x71 + x72 + x75) + x293;
+    let x293 = x83 * pr30;
+    let x294 = u3 * (x12 - x78 + x79 + x82) + x293;
     let x295 = u5 * (x247 - x248);
     let pr76 = u3 * x294;
     let x296 = pr76;
     let x297 = x295 + x296;
     let x298 = u3.powi(2i32) * x231;
-    let x299 = rr - x3 - x31 + x60 + x90;
-    let x300 = u3.powi(2i32) * x79;
-    let x301 = x276 - u3 * (rr - x13 - x69 - x70 - x80);
-    let x302 = x107 + x108 + x109 + mh * x100 + mj * x101;
-    let x303 = u3 * (x39 - x51);
-    let x304 = u3 * (x40 - x50);
+    let x299 = rr - x3 - x31 + x68 + x97;
+    let x300 = u3.powi(2i32) * x86;
+    let x301 = x276 - u3 * (rr - x13 - x76 - x77 - x87);
+    let x302 = x114 + x115 + x116 + mh * x107 + mj * x108;
+    let x303 = u3 * (x39 - x50);
+    let x304 = u3 * (x40 - x51);
     let x305 = id11 - id22;
-    let x306 = u3 * x114;
-    let x307 = u3 * x115;
+    let x306 = u3 * x121;
+    let x307 = u3 * x122;
     let x308 = if11 - if22;
-    let x309 = x8.powi(2i32) - 1.0 + x11.powi(2i32);
-    let x310 = u3 * x118;
+    let x309 = x11.powi(2i32) - 1.0 + x8.powi(2i32);
+    let x310 = u3 * x125;
     let pr24 = u3 * x309;
-    let x311 = x186 - x310 - x129 * pr24;
-    let x312 = u3 * x116;
-    let x313 = x187 - x312 + x132 * pr24;
-    let x314 = u3 * x124;
-    let x315 = x136 * pr24;
-    let x316 = x188 - x314 + x315;
-    let x317 = u3 * x121;
-    let x318 = x138 * pr24;
-    let x319 = x189 - x317 + x318;
-    let x320 = x88.powi(2i32);
-    let x321 = x86 * x230;
-    let x322 = x93.powi(2i32);
-    let x323 = x91 * x231;
-    let x324 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x125)
-        + me * (x320 - x321) + mf * (x322 - x323) - mh * (x79 * x284 + x74 * x262)
-        - mj * (x83 * x287 + x78 * x268);
+    let x311 = x193 - x310 - x136 * pr24;
+    let x312 = u3 * x123;
+    let x313 = x194 - x312 + x139 * pr24;
+    let x314 = u3 * x131;
+    let x315 = x143 * pr24;
+    let x316 = x195 - x314 + x315;
+    let x317 = u3 * x128;
+    let x318 = x145 * pr24;
+    let x319 = x196 - x317 + x318;
+    let x320 = x95.powi(2i32);
+    let x321 = x93 * x230;
+    let x322 = x100.powi(2i32);
+    let x323 = x98 * x231;
+    let x324 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x132)
+        + me * (x320 - x321) + mf * (x322 - x323) - mh * (x86 * x284 + x81 * x262)
+        - mj * (x90 * x287 + x85 * x268);
     let pr29 = u3 * x0;
     let x325 = ie22 * pr29 + x307;
     let pr15 = u3 * x1;
     let x326 = ie22 * pr15 + x306;
-    let x327 = rf - rr + x3 - x90;
+    let x327 = rf - rr + x3 - x97;
     let x328 = x304 + x306;
     let x329 = x0 * x328;
     let x330 = x303 + x307;
@@ -10017,233 +10020,233 @@ pub fn upright_jacobians(
     let x339 = x1 * x338;
     let x340 = u3 * (x38 + x39);
     let x341 = x0 * x338;
-    let x342 = u3 * (x43 + x52);
+    let x342 = u3 * (x43 + x60);
     let x343 = ie11 + ie22;
     let x344 = x1 * x343;
-    let x345 = u3 * x127;
+    let x345 = u3 * x134;
     let x346 = ie22 + ie33;
     let x347 = x0 * x346;
     let x348 = x42 - x347;
     let pr72 = u3 * x4;
-    let x349 = x176 * pr72;
+    let x349 = x183 * pr72;
     let pr73 = u3 * x5;
-    let x350 = x178 * pr73;
-    let x351 = u5 * pr1 + u5 * (x112 - x349 - x350);
-    let x352 = x176 * pr73;
-    let x353 = x178 * pr72;
-    let x354 = u5 * pr4 + u5 * (x111 - x352 + x353);
-    let x355 = u3 * x132;
+    let x350 = x185 * pr73;
+    let x351 = u5 * pr1 + u5 * (x119 - x349 - x350);
+    let x352 = x183 * pr73;
+    let x353 = x185 * pr72;
+    let x354 = u5 * pr4 + u5 * (x118 - x352 + x353);
+    let x355 = u3 * x139;
     let x356 = ih31 * x351;
-    let x357 = u5 * (x187 + x355) + x356 + ih11 * x354;
-    let x358 = x356 - ih33 * x354 - u5 * (x187 - x312);
+    let x357 = u5 * (x194 + x355) + x356 + ih11 * x354;
+    let x358 = x356 - ih33 * x354 - u5 * (x194 - x312);
     let x359 = ih31 * x354;
-    let x360 = u5 * (x186 - u3 * x129) + ih33 * x351 + x359;
+    let x360 = u5 * (x193 - u3 * x136) + ih33 * x351 + x359;
     let x361 = ij11 * x351;
     let x362 = ij31 * x354;
-    let x363 = x361 - x362 + u5 * (x188 - x314);
-    let x364 = x52 - x150 - x151 + x1 * x196;
+    let x363 = x361 - x362 + u5 * (x195 - x314);
+    let x364 = x1 * x52 + x60 - x157 - x158;
     let pr10 = mj * pr0;
-    let x365 = x120 - x137 + x101 * pr10;
+    let x365 = x127 - x144 + x108 * pr10;
     let x366 = x0 * x343;
     let x367 = x1 * x346;
-    let x368 = x359 - u5 * (x186 - x310) - ih11 * x351;
-    let x369 = u3 * x138;
-    let x370 = u5 * (x189 + x369);
+    let x368 = x359 - u5 * (x193 - x310) - ih11 * x351;
+    let x369 = u3 * x145;
+    let x370 = u5 * (x196 + x369);
     let x371 = ij31 * x351;
     let x372 = ij11 * x354;
     let x373 = x370 + x371 + x372;
-    let x374 = u5 * (x188 + u3 * x136);
+    let x374 = u5 * (x195 + u3 * x143);
     let x375 = ij33 * x351;
     let x376 = x362 + x374 + x375;
-    let x377 = x371 - u5 * (x189 - x317) - ij33 * x354;
-    let x378 = 2.0 * x40 + x41 + x43 - x50 + 2.0 * x52 - x113;
+    let x377 = x371 - u5 * (x196 - x317) - ij33 * x354;
+    let x378 = 2.0 * x40 + x41 + x43 - x51 + 2.0 * x60 - x120;
     let x379 = x0 * x378;
-    let x380 = x38 + 2.0 * x39 + 2.0 * x42 - x51 - x53 + x56;
+    let x380 = x38 + 2.0 * x39 + 2.0 * x42 - x50 - x61 + x64;
     let x381 = x1 * x380;
-    let x382 = x11 * x116 - x144 + x8 * x118 + x11 * x121 + x8 * x124
-        + mh * (x79 * x100 + x74.powi(2i32)) + mj * (x83 * x101 + x78.powi(2i32)) + x145
-        + x146 + x147 + mc * (x29 + x125) - x0 * x380 - x1 * x378 + me * (x320 + x321)
+    let x382 = x11 * x123 - x151 + x8 * x125 + x11 * x128 + x8 * x131
+        + mh * (x86 * x107 + x81.powi(2i32)) + mj * (x90 * x108 + x85.powi(2i32)) + x152
+        + x153 + x154 + mc * (x29 + x132) - x0 * x380 - x1 * x378 + me * (x320 + x321)
         + mf * (x322 + x323);
     let x383 = u5 * (x303 + u3 * (x39 + x335)) + u5 * (x340 + u3 * (x39 - x341))
         + u5 * (x345 + u3 * x348) + u5 * (x307 + u3 * (x42 + x366));
     let x384 = u5 * (x336 + u3 * (x40 - x337)) + u5 * (x304 + u3 * (x40 + x339))
-        + u5 * (x342 + u3 * (x52 - x344)) + u5 * (x306 + u3 * (x52 + x367));
-    let x385 = ie11 - ie22 + if11 - if22;
-    let x386 = x52 - x150 - x151 - x1 * x385;
-    let x387 = ie11 - ie22;
-    let x388 = u5 * if11;
-    let x389 = x49 - u5.powi(2i32) * ie31 + x325 * pr15 - x1 * pr92
-        + u3 * (x114 * pr29 - x115 * pr15);
-    let x390 = x326 * pr15 + u5.powi(2i32) * x387 - u5 * (x184 - x388)
+        + u5 * (x342 + u3 * (x60 - x344)) + u5 * (x306 + u3 * (x60 + x367));
+    let x385 = ie11 - ie22;
+    let x386 = u5 * if11;
+    let x387 = ie11 - ie22 + if11 - if22;
+    let x388 = x60 - x157 - x158 - x1 * x387;
+    let x389 = x59 - u5.powi(2i32) * ie31 + x325 * pr15 - x1 * pr92
+        + u3 * (x121 * pr29 - x122 * pr15);
+    let x390 = x326 * pr15 + u5.powi(2i32) * x385 - u5 * (x191 - x386)
         - x1.powi(2i32) * pr33;
-    let x391 = x179 - x180;
-    let x392 = u5.powi(2i32) * ih31 - u3 * (x179 - pr1 * pr94);
+    let x391 = x186 - x187;
+    let x392 = u5.powi(2i32) * ih31 - u3 * (x186 - pr1 * pr94);
     let x393 = pr1 * pr95;
-    let x394 = u3 * (x181 - x393);
-    let x395 = x153 - x394;
-    let x396 = x118 * pr1;
+    let x394 = u3 * (x188 - x393);
+    let x395 = x160 - x394;
+    let x396 = x125 * pr1;
     let pr93 = ih22 * x8.powi(2i32);
     let x397 = u3 * (x396 - u3 * pr93) + u5.powi(2i32) * (ih22 - ih33);
-    let x398 = x124 * pr1;
+    let x398 = x131 * pr1;
     let pr71 = u3 * ij22;
     let x399 = u3 * (x398 - x8.powi(2i32) * pr71);
     let x400 = ij22 - ij33;
     let x401 = u5.powi(2i32) * x400;
     let x402 = x399 + x401;
-    let x403 = x181 - x182;
+    let x403 = x188 - x189;
     let x404 = x284 * pr2;
-    let x405 = x55 + x117 + x122 + x123 - x155 - x156 - x404 - x287 * pr8;
+    let x405 = x63 + x124 + x129 + x130 - x162 - x163 - x404 - x287 * pr8;
     let x406 = x11 * x402;
     let x407 = x403 * pr1;
     let x408 = x8 * x395;
-    let x409 = x295 + x296 - u3.powi(2i32) * x78;
-    let x410 = x122 + x123 - x156 - l8 * pr19;
-    let x411 = x153 - u3 * (x182 - x393);
-    let x412 = x121 * pr4;
+    let x409 = x295 + x296 - u3.powi(2i32) * x85;
+    let x410 = x129 + x130 - x163 - l8 * pr19;
+    let x411 = x160 - u3 * (x189 - x393);
+    let x412 = x128 * pr4;
     let x413 = u3 * (x412 - x11.powi(2i32) * pr71);
     let x414 = u5.powi(2i32) * (ij11 - ij22);
     let x415 = x413 - x414;
-    let x416 = x119 + x120 - x157 - l7 * pr19;
+    let x416 = x126 + x127 - x164 - l7 * pr19;
     let x417 = x403 * pr4;
-    let x418 = x42 - x161 - x162 - x0 * x196;
-    let x419 = x122 + x123 + x78 * pr10;
+    let x418 = x42 - x0 * x52 - x168 - x169;
+    let x419 = x129 + x130 + x85 * pr10;
     let pr75 = u3 * x235;
-    let x420 = x88 * pr75;
-    let pr74 = u3 * x93;
+    let x420 = x95 * pr75;
+    let pr74 = u3 * x100;
     let x421 = x237 * pr74;
-    let x422 = x42 - x161 - x162 + x0 * x385;
-    let x423 = x45 + x120 - x131 - x137 + x157 + x164 - x262 * pr2 - x268 * pr8;
+    let x422 = x42 - x168 - x169 + x0 * x387;
+    let x423 = x45 + x127 - x138 - x144 + x164 + x171 - x262 * pr2 - x268 * pr8;
     let x424 = x8 * x402;
     let x425 = x11 * x395;
-    let x426 = g * x98;
-    let x427 = x277 + u3.powi(2i32) * x83;
+    let x426 = g * x105;
+    let x427 = x277 + u3.powi(2i32) * x90;
     let pr57 = l8 * mj;
-    let x428 = x120 - x137 + x157 - x268 * pr57;
+    let x428 = x127 - x144 + x164 - x268 * pr57;
     let pr56 = l7 * mj;
-    let x429 = x122 - x135 + x156 + x268 * pr56;
-    let x430 = x116 * pr4;
+    let x429 = x129 - x142 + x163 + x268 * pr56;
+    let x430 = x123 * pr4;
     let pr91 = x0 * x33;
-    let x431 = ie31 - me * (x86 * pr91 + x1 * x33 * x88) - (x0 * x91 + x1 * x93) * pr18;
-    let x432 = u3 * (x0 * x110 - u8 * x0);
-    let pr97 = x11 * x97;
+    let x431 = ie31 - me * (x93 * pr91 + x1 * x33 * x95) - (x0 * x98 + x1 * x100) * pr18;
+    let x432 = u3 * (x0 * x117 - u8 * x0);
+    let pr97 = x11 * x104;
     let pr96 = x8 * x268;
-    let x433 = ih31 + ij31 - mj * (x287 * pr97 + x97 * pr96)
+    let x433 = ih31 + ij31 - mj * (x287 * pr97 + x104 * pr96)
         - (x11 * x284 + x8 * x262) * pr2;
-    let x434 = ij31 - mj * (x105 * x287 + x106 * x268);
+    let x434 = ij31 - mj * (x112 * x287 + x113 * x268);
     let x435 = x11 * x287 + pr96;
     let x436 = ij33 - x435 * pr10;
-    let x437 = x45 + x120 - x131 - x137 + x157 + x164;
+    let x437 = x45 + x127 - x138 - x144 + x164 + x171;
     let x438 = ih22 - ih33 + ij22 - ij33;
     let x439 = u11d * x436;
     let x440 = ij31 - x435 * pr57;
-    let x441 = x120 - x137 + x157;
+    let x441 = x127 - x144 + x164;
     let x442 = u5 * x441;
     let x443 = ij11 - ij22 - x435 * pr56;
     let x444 = ij31 + (x8 * x287 - x11 * x268) * pr10;
-    let x445 = x122 - x135 + x156;
+    let x445 = x129 - x142 + x163;
     let x446 = u5 * x445;
     let x447 = (ie22 - if11 + if22) * pr15;
-    let x448 = g * x96;
+    let x448 = g * x103;
     let x449 = ih11 + ij11;
     let x450 = x11 * x297;
     let pr103 = x225 * pr5;
     let x451 = pr103;
-    let pr32 = u3.powi(2i32) * x97;
+    let pr32 = u3.powi(2i32) * x104;
     let x452 = x450 - pr32 + x451;
     let x453 = g * x8 + x11 * u1d;
     let x454 = l8 * x453;
     let x455 = u5d * x440;
     let x456 = l7 * x453;
     let x457 = u5d * x443;
-    let x458 = x450 + x451 - u3.powi(2i32) * x99;
+    let x458 = x450 + x451 - u3.powi(2i32) * x106;
     let x459 = x453 * pr0;
     let x460 = u5d * x436;
-    let x461 = x2 + x30 + x35 + x59 + x87 + x92;
-    let x462 = 2.0 * x2 + 2.0 * x92;
-    let x463 = 2.0 * x12 - 2.0 * x16 + 2.0 * x64;
-    let x464 = x293 + u3 * (2.0 * x12 - 2.0 * x71 + 2.0 * x72 + 2.0 * x75 + x77);
-    let x465 = 2.0 * rr - x3 - x31 - x34 + x60 + x85 + x90;
-    let x466 = 2.0 * rr - 2.0 * x3 + 2.0 * x90;
-    let x467 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x63;
+    let x461 = x2 + x30 + x35 + x67 + x94 + x99;
+    let x462 = 2.0 * x2 + 2.0 * x99;
+    let x463 = 2.0 * x12 - 2.0 * x16 + 2.0 * x71;
+    let x464 = x293 + u3 * (2.0 * x12 - 2.0 * x78 + 2.0 * x79 + 2.0 * x82 + x84);
+    let x465 = 2.0 * rr - x3 - x31 - x34 + x68 + x92 + x97;
+    let x466 = 2.0 * rr - 2.0 * x3 + 2.0 * x97;
+    let x467 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x53;
     let x468 = x276
-        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x69 - 2.0 * x70 - 2.0 * x80 - x82);
-    let x469 = x14 - 2.0 * x18 + x61 + x258;
-    let x470 = x15 + 2.0 * x19 + x62 + x260;
+        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x76 - 2.0 * x77 - 2.0 * x87 - x89);
+    let x469 = x14 - 2.0 * x18 + x69 + x258;
+    let x470 = x15 + 2.0 * x19 + x70 + x260;
     let x471 = x469 * pr13 - x470 * pr9;
-    let x472 = x221 - u5 * (2.0 * x65 - x66 - x220 - x264);
-    let x473 = x218 + u5 * (2.0 * x67 + x68 + x217 + x266);
+    let x472 = x221 - u5 * (2.0 * x72 - x73 - x220 - x264);
+    let x473 = x218 + u5 * (2.0 * x74 + x75 + x217 + x266);
     let x474 = x0 * x472 - x1 * x473;
-    let x475 = 2.0 * x168 + x205 * pr9;
-    let x476 = x171 + u5 * (2.0 * x2 + x92);
+    let x475 = 2.0 * x175 + x205 * pr9;
+    let x476 = x178 + u5 * (2.0 * x2 + x99);
     let pr20 = u5 * mc;
     let pr65 = x203 * pr20;
     let x477 = pr65;
     let x478 = mf * x476;
     let x479 = 2.0 * d5_flexible_rider + 2.0 * l8;
     let x480 = 2.0 * l8 + x37;
-    let x481 = x201 + x211 + x212 + x257 * pr5;
-    let x482 = x167 - x198 - u5 * x86;
-    let x483 = x170 - u5 * (2.0 * x3 - x90);
+    let x481 = x58 + x211 + x212 + x257 * pr5;
+    let x482 = x55 - x174 + u5 * x93;
+    let x483 = x176 - u5 * (2.0 * x3 - x97);
     let x484 = x215 + x223 + x224 + x263 * pr5;
     let x485 = x247 - x248 - x249 + x263 * pr7;
-    let pr84 = u5 * x88;
-    let x486 = x168 + x199 + pr84;
-    let x487 = x200 - x243 + x244 - x257 * pr7;
-    let x488 = x3 + x31 + x34 - x60 - x85 - x90;
-    let x489 = 2.0 * x3 - 2.0 * x90;
-    let x490 = x13 + x17 + x63 + x282 - x283;
-    let x491 = x276 + u3 * (x13 + x69 + x70 + x80 + x285 - x286);
+    let pr84 = u5 * x95;
+    let x486 = x56 + x175 + pr84;
+    let x487 = x57 - x243 + x244 - x257 * pr7;
+    let x488 = x3 + x31 + x34 - x68 - x92 - x97;
+    let x489 = 2.0 * x3 - 2.0 * x97;
+    let x490 = x13 + x17 + x53 + x282 - x283;
+    let x491 = x276 + u3 * (x13 + x76 + x77 + x87 + x285 - x286);
     let x492 = x6 + x7 + x4 * x208 + x5 * x209;
     let x493 = x9 - x10 - x4 * x209 + x5 * x208;
-    let x494 = x122 + x123 - x156;
+    let x494 = x129 + x130 - x163;
     let x495 = u5 * x494;
     let pr16 = u5 * x492;
     let x496 = ij11 * pr16;
     let pr17 = u5 * x493;
     let x497 = ij31 * pr17;
     let x498 = x495 - x496 + x497;
-    let x499 = x119 + x120 - x157;
+    let x499 = x126 + x127 - x164;
     let x500 = ij31 * pr16;
     let x501 = ij33 * pr17;
     let x502 = u5 * x499;
     let x503 = x500 - x501 + x502;
-    let x504 = u5 * (2.0 * x52 - x113 + x367);
-    let x505 = x55 + x117 - x155;
+    let x504 = u5 * (2.0 * x60 - x120 + x367);
+    let x505 = x63 + x124 - x162;
     let x506 = ih31 * pr17;
     let x507 = ih11 * pr16 - x506 - u5 * x505;
-    let x508 = x45 + x54 - x164;
+    let x508 = x45 + x62 - x171;
     let x509 = ih31 * pr16;
     let x510 = u5 * x508 + x509 - ih33 * pr17;
-    let x511 = u5 * (2.0 * x40 - x50 + x339) + x504;
-    let x512 = u5 * (2.0 * x42 - x53 + x366) + u5 * (2.0 * x39 - x51 + x335);
-    let x513 = x509 + u5 * (x45 - x131 + x164) + ih11 * pr17;
-    let x514 = x506 + ih33 * pr16 - u5 * (x44 - x55 - x155);
-    let x515 = u5 * (2.0 * x42 + x56 - x347);
+    let x511 = u5 * (2.0 * x40 - x51 + x339) + x504;
+    let x512 = u5 * (2.0 * x42 - x61 + x366) + u5 * (2.0 * x39 - x50 + x335);
+    let x513 = x509 + u5 * (x45 - x138 + x171) + ih11 * pr17;
+    let x514 = x506 + ih33 * pr16 - u5 * (x44 - x63 - x162);
+    let x515 = u5 * (2.0 * x42 + x64 - x347);
     let x516 = ij11 * pr17;
     let x517 = x442 + x500 + x516;
     let x518 = ij33 * pr16;
     let x519 = x446 + x497 + x518;
     let x520 = u5 * (x38 + 2.0 * x39 - x341) + x515;
-    let x521 = u5 * (2.0 * x40 + x41 - x337) + u5 * (x43 + 2.0 * x52 - x344);
-    let x522 = 2.0 * x112 - x349 - x350;
-    let x523 = 2.0 * x111 - x352 + x353;
-    let x524 = u3 * x508 + ih31 * x522 - ih33 * x523;
+    let x521 = u5 * (2.0 * x40 + x41 - x337) + u5 * (x43 + 2.0 * x60 - x344);
+    let x522 = 2.0 * x118 - x352 + x353;
+    let x523 = 2.0 * x119 - x349 - x350;
+    let x524 = u3 * x508 - ih33 * x522 + ih31 * x523;
     let x525 = u3 * x494;
-    let x526 = ij11 * x522;
-    let x527 = ij31 * x523;
+    let x526 = ij11 * x523;
+    let x527 = ij31 * x522;
     let x528 = x525 - x526 + x527;
-    let x529 = ih11 * x522;
-    let x530 = ih31 * x523;
-    let x531 = u3 * x505 - x529 + x530;
+    let x529 = ih31 * x522;
+    let x530 = ih11 * x523;
+    let x531 = u3 * x505 + x529 - x530;
     let x532 = u3 * x499;
-    let x533 = ij31 * x522;
-    let x534 = ij33 * x523;
+    let x533 = ij31 * x523;
+    let x534 = ij33 * x522;
     let x535 = x532 + x533 - x534;
     let x536 = u3 * (2.0 * x40 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x52 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x60 - x1 * (ie11 - ie22 - ie33));
     let x537 = u3 * (2.0 * x39 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x42 + x0 * (ie11 + ie22 - ie33));
-    let x538 = x184 - 2.0 * x388 - u5 * (ie11 - ie22 + ie33);
+    let x538 = x191 - 2.0 * x386 - u5 * (ie11 - ie22 + ie33);
     let x539 = ih11 - ih22 + ih33;
     let x540 = ij11 - ij22 + ij33;
     let pr87 = u5 * x540;
@@ -10252,13 +10255,13 @@ pub fn upright_jacobians(
     let x542 = pr105;
     let x543 = x540 * pr7;
     let x544 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x545 = x55 + x117 + x122 + x123 - x155 - x156;
+    let x545 = x63 + x124 + x129 + x130 - x162 - x163;
     let x546 = ih31 + ij31;
     let x547 = -pr87;
     let x548 = u3 * x327;
     let pr23 = u3 * u5;
-    let x549 = x93 * pr23;
-    let x550 = u5d * x93 + x272;
+    let x549 = x100 * pr23;
+    let x550 = u5d * x100 + x272;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -10503,70 +10506,70 @@ pub fn upright_jacobians(
     k_u[120usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr99 = u7d * x96;
+    let pr99 = u7d * x103;
     let pr40 = x27 * pr11;
-    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x98 - x214 * pr12 - u3d * x229
-        - u4d * x232 - 2.0 * (u5 * pr40) + x235 * pr3 - x237 * pr6
-        - mj * (x226 + x227 - u10d * x99 - pr62);
+    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x105 - x214 * pr12 - u3d * x229
+        - u4d * x232 - 2.0 * (u5 * pr40) - x235 * pr3 - x237 * pr6
+        - mj * (x226 + x227 - u10d * x106 - pr62);
     r_q[3usize] = -(u3d * x232 + 2.0 * x251 + x252 + x253 + x254 - x255);
-    r_q[4usize] = -(x279 - me * x271 + mf * x273 + mh * x275 + mj * x278 + mc * x256);
+    r_q[4usize] = -(x279 + mf * x273 + mh * x275 + mj * x278 + mc * x256 + me * x271);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x96 + x0 * pr99);
+    r_q[6usize] = -(u3d * x103 + x0 * pr99);
     r_q[7usize] = 0.0;
-    r_q[8usize] = u3d * x98 + u9d * x104 + mj * (u10d * x105 + x280);
+    r_q[8usize] = u3d * x105 + u9d * x111 + mj * (u10d * x112 + x280);
     r_q[9usize] = mj * (x280 + l8 * x281);
     r_q[10usize] = -(mj * (l7 * x281 - x8 * pr62));
     r_q[11usize] = 0.0;
     r_q[12usize] = 0.0;
     r_q[13usize] = -(lam_2 + lam_4 - u5d * x288 + mc * x289 + me * x290 + mf * x291
         - mh * x292 - mj * x297);
-    let pr81 = u3.powi(2i32) * x299;
     let pr77 = u3 * x301;
+    let pr81 = u3.powi(2i32) * x299;
     r_q[14usize] = -(u3.powi(2i32) * pr51 - x279 - mf * (x272 - x298)
-        + me * (x270 + pr81) - mh * (x274 - x300) - mj * (x277 + pr77)
-        - mc * (x197 - u3.powi(2i32) * x28));
+        - mh * (x274 - x300) - mj * (x277 + pr77) - mc * (x54 - u3.powi(2i32) * x28)
+        - me * (x270 - pr81));
     r_q[15usize] = -(2.0 * x251 + x252 + x253 + x254 - x255 - u3d * x302 - u4d * x229);
     r_q[16usize] = 0.0;
     let pr41 = x33 * pr3;
-    r_q[17usize] = -(u3 * (x172 + pr41));
+    r_q[17usize] = -(u3 * (x179 + pr41));
     r_q[18usize] = 0.0;
-    r_q[19usize] = u3 * (x173 + u3 * pr8);
+    r_q[19usize] = u3 * (x180 + u3 * pr8);
     r_q[20usize] = u3.powi(2i32) * pr57;
     r_q[21usize] = -(u3.powi(2i32) * pr56);
     r_q[22usize] = 0.0;
     r_q[23usize] = 0.0;
     r_q[24usize] = -(u1d * x229);
     let pr98 = u1d * x232;
-    r_q[25usize] = id22 * u6d + x49 + u3 * (x179 - x180 + x181 - x182 + x329 - x331)
+    r_q[25usize] = id22 * u6d + x59 + u3 * (x186 - x187 + x188 - x189 + x329 - x331)
         + x0 * x332 + x1 * x333 + mc * (x28 * x289 - x28 * pr78 + x27 * pr88)
-        + me * (x230 * x290 - x88 * pr36 - x88 * pr81)
+        + me * (x230 * x290 - x95 * pr81 + x95 * pr36)
         + mf * (x231 * x291 - x231 * pr80 + x236 * pr35) - x311 * pr4 + x319 * pr1 - pr98
-        + u5d * x324 - mh * (x74 * pr50 + x79 * x292 - x79 * pr48)
-        - mj * (x78 * pr25 + x83 * x297 + x78 * pr77) - lam_4 * x327 + x313 * pr1
+        + u5d * x324 - mh * (x81 * pr50 + x86 * x292 - x86 * pr48)
+        - mj * (x85 * pr25 + x90 * x297 + x85 * pr77) - lam_4 * x327 + x313 * pr1
         - x316 * pr4;
     let pr44 = u3 * x214;
     let pr31 = u3 * x246;
     let pr45 = u3 * x239;
-    r_q[26usize] = -(x126 + u9d * x148 - u10d * x149 - x0 * x383 - x1 * x384
+    r_q[26usize] = -(x133 + u9d * x155 - u10d * x156 - x0 * x383 - x1 * x384
         - (2.0 * (u5 * x27.powi(2i32)) - 2.0 * (u5 * x24.powi(2i32))) * pr11
-        - mh * (x100 * pr44 + x74 * pr31) - mj * (x101 * x228 - x78 * x250) + x11 * x357
+        - mh * (x107 * pr44 + x81 * pr31) - mj * (x108 * x228 - x85 * x250) + x11 * x357
         + x11 * x358 + x8 * x360 - u2d * x302 + u7d * x364 + u11d * x365
-        + me * (x88 * pr45 + x86 * pr75) + mf * (x241 * pr74 - x237 * pr43) + x11 * x373
+        + me * (x95 * pr45 - x93 * pr75) + mf * (x241 * pr74 - x237 * pr43) + x11 * x373
         + x8 * x376
         + u3d
-            * (x128 + x130 + x133 + x134 + x139 - 2.0 * x140 + 2.0 * (x100 * pr27)
-                + 2.0 * (x101 * pr22) - x141 - x142 - x143 + x379 - 2.0 * (x86 * pr21)
-                - 2.0 * (x91 * pr26) - x381) - x8 * x363 + lam_5 * x91 + x8 * x368
+            * (x135 + x137 + x140 + x141 + x146 - 2.0 * x147 + 2.0 * (x107 * pr27)
+                + 2.0 * (x108 * pr22) - x148 - x149 - x150 + x379 - 2.0 * (x93 * pr21)
+                - 2.0 * (x98 * pr26) - x381) - x8 * x363 + lam_5 * x98 + x8 * x368
         + x11 * x377 - u4d * x382);
     r_q[27usize] = 0.0;
-    let pr60 = u1d * x96;
-    let pr101 = lam_4 * x152;
+    let pr60 = u1d * x103;
+    let pr101 = lam_4 * x159;
     let pr79 = u3.powi(2i32) * x33;
-    r_q[28usize] = -(pr60 - pr101 - x1 * x389 - me * (x33 * x290 - x88 * pr79)
-        - pr18 * pr85 - u5d * x386 + x0 * x390);
+    r_q[28usize] = -(pr60 - pr101 - x1 * x389 - me * (x33 * x290 - x95 * pr79)
+        - pr18 * pr85 - u5d * x388 + x0 * x390);
     r_q[29usize] = 0.0;
-    r_q[30usize] = x154 + x391 * pr1 - mj * (x78 * pr32 - x97 * x297) + x11 * x397 + x406
-        + x407 - u5d * x405 + x8 * x392 + x408 + pr2 * pr86;
+    r_q[30usize] = x161 + x391 * pr1 - mj * (x85 * pr32 - x104 * x297) + x11 * x397
+        + x406 + x407 - u5d * x405 + x8 * x392 + x408 + pr2 * pr86;
     r_q[31usize] = x406 + x407 + x408 - u5d * x410 + mj * (l8 * x409 + l8 * u1d);
     r_q[32usize] = -(x417 - x8 * x415 - u5d * x416 - x11 * x411
         + mj * (l7 * x409 + l7 * u1d));
@@ -10575,48 +10578,48 @@ pub fn upright_jacobians(
     r_q[35usize] = -pr98;
     r_q[36usize] = -(u3
         * (u3 * rr.powi(2i32) * md + x230 * x299 * pr3 + x231.powi(2i32) * pr6
-            - x301 * pr28 + x28.powi(2i32) * pr11 + x79.powi(2i32) * pr12) + g * x232
+            - x301 * pr28 + x28.powi(2i32) * pr11 + x86.powi(2i32) * pr12) + g * x232
         + x0 * x333 + x311 * pr1 + x319 * pr4 - lam_1 * x327 + x316 * pr1 + x313 * pr4
         - x1 * x332);
-    r_q[37usize] = -(x158 - u9d * x159 - u10d * x160 + x165 + x0 * x384 + x8 * x357
+    r_q[37usize] = -(x165 - u9d * x166 - u10d * x167 + x172 + x0 * x384 + x8 * x357
         - x11 * x376 - u2d * x229
         - u4d
-            * (2.0 * (x28 * pr52) + x128 + x130 + x133 + x134 + x139 - x141 - x142 - x143
-                - 2.0 * (x79 * pr27) - 2.0 * (x83 * pr22) + x379 - x381
+            * (2.0 * (x28 * pr52) + x135 + x137 + x140 + x141 + x146 - x148 - x149 - x150
+                - 2.0 * (x86 * pr27) - 2.0 * (x90 * pr22) + x379 - x381
                 + 2.0 * (x230 * pr21) + 2.0 * (x231 * pr26)) + u7d * x418 - u11d * x419
-        + me * (x230 * pr45 + x420) + mf * (u3 * x231 * x241 - x421)
-        + mh * (x74 * pr44 + x79 * pr31) + mj * (x78 * x228 - x83 * x250) + x8 * x358
+        + me * (x230 * pr45 - x420) + mf * (u3 * x231 * x241 - x421)
+        + mh * (x81 * pr44 + x86 * pr31) + mj * (x85 * x228 - x90 * x250) + x8 * x358
         - x11 * x360 + x8 * x373 + x11 * x363 + x8 * x377 - x11 * x368 - u3d * x382
         - (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 - x1 * x383);
     r_q[38usize] = 0.0;
-    r_q[39usize] = -(x163 + x0 * x389 + me * (x230 * pr79 - x33 * pr36 + g * x33)
+    r_q[39usize] = -(x170 + x0 * x389 + me * (x230 * pr79 + x33 * pr36 + g * x33)
         + mf * (d3 * (x272 + x298) + d3 * g) + x1 * x390 - u5d * x422);
     r_q[40usize] = 0.0;
-    r_q[41usize] = -(x417 - (x274 + x300) * pr2 - mj * (x83 * pr32 + x97 * pr25)
+    r_q[41usize] = -(x417 - (x274 + x300) * pr2 - mj * (x90 * pr32 + x104 * pr25)
         - x8 * x397 + x391 * pr4 - x424 + u5d * x423 + x11 * x392 + x425 - x426);
     r_q[42usize] = -(x417 - x424 + x425 + u5d * x428 - mj * (l8 * x427 + g * l8));
     r_q[43usize] = -(x407 + mj * (l7 * x427 + g * l7) + x11 * x415 + u5d * x429
         - x8 * x411);
     r_q[44usize] = 0.0;
     r_q[45usize] = 0.0;
-    r_q[46usize] = -(x126 - u2d * x288);
-    r_q[47usize] = -(x158 + x165 - u2d * x269 - u3d * x324 + me * (x420 + x86 * pr45)
-        + mh * (x284 * pr31 - x262 * pr44) - mf * (x421 - x241 * pr43)
-        - mj * (x228 * x268 + x250 * x287));
-    r_q[48usize] = lam_4 * x93
+    r_q[46usize] = -(x133 - u2d * x288);
+    r_q[47usize] = -(x165 + x172 - u2d * x269 - u3d * x324
+        + mh * (x284 * pr31 - x262 * pr44) - me * (x420 - x93 * pr45)
+        - mf * (x421 - x241 * pr43) - mj * (x228 * x268 + x250 * x287));
+    r_q[48usize] = lam_4 * x100
         - u3
-            * (x129 * pr1 - x132 * pr4 - x138 * pr4 - x136 * pr1 - x396 - x398 - x412
+            * (x136 * pr1 - x139 * pr4 - x145 * pr4 - x143 * pr1 - x396 - x398 - x412
                 + x0 * (x303 + x307 + x340 + x345) + x1 * (x304 + x306 + x336 + x342)
                 - x430)
         + mc
             * (x24 * x289 - u5.powi(2i32) * x24.powi(2i32) - x27 * x256
                 + u5.powi(2i32) * x27.powi(2i32))
-        + me * (x86 * x271 + x88 * x290 - x86 * pr36 - x238 * pr84)
-        + mf * (x93 * x291 - x240 * pr35 - x91 * x273 + x236 * pr49) - u1d * x269
+        + me * (x95 * x290 - x238 * pr84 - x93 * x271 + x93 * pr36)
+        + mf * (x100 * x291 - x240 * pr35 - x98 * x273 + x236 * pr49) - u1d * x269
         + mh * (x284 * pr50 - x275 * x284 - x262 * pr48)
-        + mj * (x287 * pr25 - x278 * x287 - x268 * pr76) + lam_1 * x91 + g * x288;
+        + mj * (x287 * pr25 - x278 * x287 - x268 * pr76) + lam_1 * x98 + g * x288;
     r_q[49usize] = 0.0;
-    r_q[50usize] = -(if22 * (x110 * pr29 - x432) - u4d * x422 - u7d * x431 - u3d * x386);
+    r_q[50usize] = -(if22 * (x117 * pr29 - x432) - u4d * x422 - u7d * x431 - u3d * x388);
     r_q[51usize] = 0.0;
     r_q[52usize] = x356 + x371 + x354 * x438 - u9d * x433 - u10d * x434 - x439
         - u3d * x405 - u4d * x423 - x437 * pr23;
@@ -10638,15 +10641,15 @@ pub fn upright_jacobians(
     r_q[66usize] = 0.0;
     r_q[67usize] = 0.0;
     r_q[68usize] = -pr60;
-    r_q[69usize] = -(x163 + u3 * (x306 + x447 + x299 * pr41 + x231 * pr38) + x448);
-    r_q[70usize] = x166 + x127 * pr23 - x239 * pr41 - x241 * pr38 - u3d * x364
-        - u4d * x418 - u3 * (x174 - u5 * x348);
+    r_q[69usize] = -(x170 + u3 * (x306 + x447 + x299 * pr41 + x231 * pr38) + x448);
+    r_q[70usize] = x173 + x134 * pr23 - x239 * pr41 - x241 * pr38 - u3d * x364
+        - u4d * x418 - u3 * (x181 - u5 * x348);
     r_q[71usize] = 0.0;
     r_q[72usize] = -(x1 * (x448 + u3 * (x306 + x447))
-        - me * (x290 * pr91 - u3.powi(2i32) * x33.powi(2i32) + x33 * x233 * pr9)
+        - me * (x290 * pr91 - u3.powi(2i32) * x33.powi(2i32) - x33 * x233 * pr9)
         - u5d * x431 - x0 * pr101 + x0 * pr60 + x1 * pr100
         + (u3.powi(2i32) * d3 - x0 * x291 + x236 * pr9) * pr18
-        - u5 * (x184 - u5 * x387 - x388));
+        - u5 * (x191 - u5 * x385 - x386));
     r_q[73usize] = 0.0;
     r_q[74usize] = 0.0;
     r_q[75usize] = 0.0;
@@ -10657,55 +10660,55 @@ pub fn upright_jacobians(
     r_q[80usize] = if22 * u3d;
     r_q[81usize] = 0.0;
     r_q[82usize] = 0.0;
-    r_q[83usize] = -(x166 + if22 * (x0 * u4d - x432 - x1 * u3d));
+    r_q[83usize] = -(x173 + if22 * (x0 * u4d - x432 - x1 * u3d));
     r_q[84usize] = 0.0;
     r_q[85usize] = 0.0;
     r_q[86usize] = 0.0;
     r_q[87usize] = 0.0;
     r_q[88usize] = 0.0;
     r_q[89usize] = 0.0;
-    r_q[90usize] = x154;
+    r_q[90usize] = x161;
     r_q[91usize] = x426
         + u3
-            * (x310 + x314 - u3 * (x155 + x156) - x301 * pr8 + x79 * pr46
-                + (x44 - x55 - x122 + x135) * pr24);
-    r_q[92usize] = -(u3d * x148 - u4d * x159 + x356 + x371
-        + u5 * (x355 + x369 + u3 * (x157 + x164)) + x354 * x449 - pr2 * pr31
+            * (x310 + x314 - u3 * (x162 + x163) - x301 * pr8 + x86 * pr46
+                + (x44 - x63 - x129 + x142) * pr24);
+    r_q[92usize] = -(u3d * x155 - u4d * x166 + x356 + x371
+        + u5 * (x355 + x369 + u3 * (x164 + x171)) + x354 * x449 - pr2 * pr31
         + x250 * pr8);
     r_q[93usize] = 0.0;
     r_q[94usize] = 0.0;
     r_q[95usize] = 0.0;
-    r_q[96usize] = d5_flexible_rider.powi(2i32) * k9 * stiffness_factor + u1d * x104
+    r_q[96usize] = d5_flexible_rider.powi(2i32) * k9 * stiffness_factor + u1d * x111
         + u3 * (x396 + x398 - u3 * (pr93 + ij22 * x8.powi(2i32))) + u5.powi(2i32) * x438
         + g * (x8 * pr2 + x8 * pr8) - u5d * x433
-        + mj * (x297 * pr97 - u3.powi(2i32) * x97.powi(2i32) + x97 * pr103)
+        + mj * (x297 * pr97 - u3.powi(2i32) * x104.powi(2i32) + x104 * pr103)
         - (u3.powi(2i32) * l6 - x11 * x292 - x213 * pr5) * pr2;
     r_q[97usize] = x399 + x401 + mj * (l8 * x452 + x454) - x455;
-    r_q[98usize] = x153 - x394 - mj * (l7 * x452 + x456) + x457;
+    r_q[98usize] = x160 - x394 - mj * (l7 * x452 + x456) + x457;
     r_q[99usize] = 0.0;
     r_q[100usize] = 0.0;
     r_q[101usize] = u1d * pr14;
-    r_q[102usize] = g * pr14 - u3 * (x188 - x314 + x315 + x301 * pr14);
-    r_q[103usize] = u4d * x160 + u3d * x149 - x370 - x371 - x372 - x250 * pr14;
+    r_q[102usize] = g * pr14 - u3 * (x195 - x314 + x315 + x301 * pr14);
+    r_q[103usize] = u4d * x167 + u3d * x156 - x370 - x371 - x372 - x250 * pr14;
     r_q[104usize] = 0.0;
     r_q[105usize] = 0.0;
     r_q[106usize] = 0.0;
     r_q[107usize] = x399 + x401
-        + mj * (x105 * x297 + x106 * pr25 - x99 * pr32 + g * x106 + u1d * x105)
+        + mj * (x112 * x297 + x113 * pr25 - x106 * pr32 + g * x113 + u1d * x112)
         - u5d * x434;
     r_q[108usize] = k10 * stiffness_factor + x399 + x401 - x455
         + mj * (x454 + l8 * x458);
-    r_q[109usize] = x153 - x394 + x457 - mj * (x456 + l7 * x458);
+    r_q[109usize] = x160 - x394 + x457 - mj * (x456 + l7 * x458);
     r_q[110usize] = 0.0;
     r_q[111usize] = 0.0;
     r_q[112usize] = u1d * pr10;
-    r_q[113usize] = u3 * (x189 - x317 + x318 - x301 * pr10) + g * pr10;
+    r_q[113usize] = u3 * (x196 - x317 + x318 - x301 * pr10) + g * pr10;
     r_q[114usize] = -(x362 + x374 + x375 + u3d * x365 - u4d * x419 + x250 * pr10);
     r_q[115usize] = 0.0;
     r_q[116usize] = 0.0;
     r_q[117usize] = 0.0;
-    r_q[118usize] = x153 - x394 - x460 + mj * (x452 * pr0 + x459);
-    r_q[119usize] = x153 - x394 - x460
+    r_q[118usize] = x160 - x394 - x460 + mj * (x452 * pr0 + x459);
+    r_q[119usize] = x160 - x394 - x460
         + mj * (x459 - (u3.powi(2i32) * l8 - x450 - x451) * pr0);
     r_q[120usize] = k11 * stiffness_factor + x413 - x414
         + mj
@@ -10719,16 +10722,16 @@ pub fn upright_jacobians(
         + x467 * pr12);
     r_u[4usize] = -(x477 - mh * x471 - mj * x474 + me * x475 + x478);
     r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x172 + x206 * pr3);
+    r_u[6usize] = -(2.0 * x179 + x206 * pr3);
     r_u[7usize] = 0.0;
     let pr42 = u3 * mj;
-    r_u[8usize] = 2.0 * x173 + x479 * pr42;
+    r_u[8usize] = 2.0 * x180 + x479 * pr42;
     r_u[9usize] = x480 * pr42;
     r_u[10usize] = -(x207 * pr42);
     r_u[11usize] = 0.0;
     r_u[12usize] = 0.0;
     let pr64 = x202 * pr20;
-    r_u[13usize] = pr64 + mj * x484 + mh * x481 - me * x482 - mf * x483;
+    r_u[13usize] = pr64 + me * x482 + mj * x484 + mh * x481 - mf * x483;
     r_u[14usize] = x477 + x478 + me * x486 + mh * x487 - mj * x485;
     let pr68 = x490 * pr12;
     let pr66 = x488 * pr3;
@@ -10742,13 +10745,13 @@ pub fn upright_jacobians(
     r_u[21usize] = 0.0;
     r_u[22usize] = 0.0;
     r_u[23usize] = 0.0;
-    r_u[24usize] = x1 * x512 + x24 * pr64 + x11 * x498 - x484 * pr22 - x11 * x507
-        - x8 * x510 - x482 * pr21 - x483 * pr26 - x481 * pr27 - x8 * x503 - x0 * x511;
-    r_u[25usize] = x184 + x185 + x24 * pr65 + x486 * pr21 + x476 * pr26 + x11 * x513
+    r_u[24usize] = x1 * x512 + x24 * pr64 + x482 * pr21 + x11 * x498 - x484 * pr22
+        - x11 * x507 - x8 * x510 - x483 * pr26 - x481 * pr27 - x8 * x503 - x0 * x511;
+    r_u[25usize] = x191 + x192 + x24 * pr65 + x486 * pr21 + x476 * pr26 + x11 * x513
         + x8 * x514 - x487 * pr27 + x11 * x517 + x8 * x519 + x485 * pr22 - x1 * x521
         - x0 * x520;
-    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x536 - x74 * pr68 - x491 * pr22 - x8 * x524
-        + x11 * x528 + x11 * x531 - x8 * x535 + x88 * pr66 + x93 * pr67 + x1 * x537;
+    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x536 - x81 * pr68 - x491 * pr22 - x8 * x524
+        + x11 * x528 + x11 * x531 - x8 * x535 + x95 * pr66 + x100 * pr67 + x1 * x537;
     r_u[27usize] = 0.0;
     r_u[28usize] = x1 * x538;
     r_u[29usize] = 0.0;
@@ -10757,12 +10760,12 @@ pub fn upright_jacobians(
     r_u[32usize] = x543;
     r_u[33usize] = 0.0;
     r_u[34usize] = 0.0;
-    r_u[35usize] = -(x184 + x185 + x0 * x512 + x1 * x511 - x11 * x510 - x8 * x498
-        - x28 * pr64 - x484 * pr28 + x8 * x507 - x481 * pr58 + x482 * pr53 + x483 * pr54
+    r_u[35usize] = -(x191 + x192 + x0 * x512 + x1 * x511 - x11 * x510 - x8 * x498
+        - x28 * pr64 - x482 * pr53 - x484 * pr28 + x8 * x507 - x481 * pr58 + x483 * pr54
         - x11 * x503);
     r_u[36usize] = x28 * pr65 + x0 * x521 + x8 * x513 - x11 * x519 + x486 * pr53
         + x476 * pr54 + x487 * pr58 - x11 * x514 + x8 * x517 - x485 * pr28 - x1 * x520;
-    r_u[37usize] = x8 * x528 + x11 * x535 + x79 * pr68 + x491 * pr28 + x8 * x531
+    r_u[37usize] = x8 * x528 + x11 * x535 + x86 * pr68 + x491 * pr28 + x8 * x531
         + x11 * x524 + x230 * pr66 + x231 * pr67 - x1 * x536 - x0 * x537
         - u3 * (id22 + if22 - 2.0 * (x28 * pr89));
     let pr69 = u3 * id22;
@@ -10775,35 +10778,35 @@ pub fn upright_jacobians(
     r_u[43usize] = x542;
     r_u[44usize] = 0.0;
     r_u[45usize] = 0.0;
-    let pr63 = x86 * pr3;
-    let pr102 = x91 * pr6;
+    let pr63 = x93 * pr3;
+    let pr102 = x98 * pr6;
     let pr104 = x284 * pr12;
-    r_u[46usize] = x179 - x180 + x181 - x182 + x329 - x331
+    r_u[46usize] = x186 - x187 + x188 - x189 + x329 - x331
         + u3
-            * (x128 + x134 - 2.0 * x140 - x141 - x143 + x0 * (x40 - x50 + x52 - x113)
-                - x1 * (x39 + x42 - x51 - x53)) - x461 * pr63 - x462 * pr102
+            * (x135 + x141 - 2.0 * x147 - x148 - x150 + x0 * (x40 - x51 + x60 - x120)
+                - x1 * (x39 + x42 - x50 - x61)) - x461 * pr63 - x462 * pr102
         + x463 * pr104 + x464 * pr19;
     r_u[47usize] = -(x396 + x398 + x412 + x430
         - u3
-            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x144 - x145 - x146 - x147
-                + x0 * (x38 + x39 + x42 + x56) + x1 * (x40 + x41 + x43 + x52))
+            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x151 - x152 - x153 - x154
+                + x0 * (x38 + x39 + x42 + x64) + x1 * (x40 + x41 + x43 + x60))
         - x0 * x330 - x1 * x328 + x465 * pr63 + x466 * pr102 - x468 * pr19 + x204 * pr40
         + x467 * pr104);
-    r_u[48usize] = -(me * (x86 * x475 + x88 * (2.0 * x167 - x205 * pr13))
-        + mf * (x91 * x476 + x93 * x483)
+    r_u[48usize] = -(me * (x93 * x475 + x95 * (2.0 * x174 - x205 * pr13))
+        + mf * (x98 * x476 + x100 * x483)
         - mh * (x284 * x471 + x262 * (x469 * pr9 + x470 * pr13))
         - mj * (x287 * x474 + x268 * (x1 * x472 + x0 * x473))
         - mc * (x202 * pr34 - u5 * x27 * x203));
     r_u[49usize] = 0.0;
-    r_u[50usize] = u3 * (2.0 * x52 - 2.0 * x151 - x544) - x206 * pr63;
+    r_u[50usize] = u3 * (2.0 * x60 - 2.0 * x158 - x544) - x206 * pr63;
     r_u[51usize] = 0.0;
     let pr47 = u3 * pr19;
     r_u[52usize] = x479 * pr47
         + u3
-            * (x44 - 2.0 * x55 - x117 - 2.0 * x122 - x123 + x135 + x155 + x156
+            * (x44 - 2.0 * x63 - x124 - 2.0 * x129 - x130 + x142 + x162 + x163
                 + 2.0 * x404);
-    r_u[53usize] = -(u3 * (2.0 * x122 + x123 - x135 - x156) - x480 * pr47);
-    r_u[54usize] = u3 * (x119 + 2.0 * x120 - x137 - x157) - x207 * pr47;
+    r_u[53usize] = -(u3 * (2.0 * x129 + x130 - x142 - x163) - x480 * pr47);
+    r_u[54usize] = u3 * (x126 + 2.0 * x127 - x144 - x164) - x207 * pr47;
     r_u[55usize] = 0.0;
     r_u[56usize] = 0.0;
     r_u[57usize] = 0.0;
@@ -10817,9 +10820,9 @@ pub fn upright_jacobians(
     r_u[65usize] = 0.0;
     r_u[66usize] = 0.0;
     r_u[67usize] = 0.0;
-    r_u[68usize] = -(x1 * pr55 + x504 + x482 * pr39 + x483 * pr18);
-    r_u[69usize] = x174 - x515 + x486 * pr39 + x476 * pr18;
-    r_u[70usize] = -(u3 * (2.0 * x52 - x544) - x488 * pr41 - x489 * pr38);
+    r_u[68usize] = -(x1 * pr55 + x504 - x482 * pr39 + x483 * pr18);
+    r_u[69usize] = x181 - x515 + x486 * pr39 + x476 * pr18;
+    r_u[70usize] = -(u3 * (2.0 * x60 - x544) - x488 * pr41 - x489 * pr38);
     r_u[71usize] = 0.0;
     r_u[72usize] = 0.0;
     let pr90 = if22 * pr15;
@@ -10842,7 +10845,7 @@ pub fn upright_jacobians(
     r_u[89usize] = 0.0;
     r_u[90usize] = -(x449 * pr16 + x484 * pr8 + x481 * pr2 - x546 * pr17 - u5 * x545);
     r_u[91usize] = u5 * x437 + x546 * pr16 + x449 * pr17 - x487 * pr2 + x485 * pr8;
-    r_u[92usize] = -(x526 - x527 + x529 - x530 - u3 * x545 + x490 * pr46 + x491 * pr8);
+    r_u[92usize] = -(x526 - x527 - x529 + x530 - u3 * x545 + x490 * pr46 + x491 * pr8);
     r_u[93usize] = 0.0;
     r_u[94usize] = 0.0;
     r_u[95usize] = 0.0;
@@ -10972,7 +10975,7 @@ pub fn upright_jacobians(
     g_q[21usize] = 0.0;
     g_q[22usize] = 0.0;
     g_q[23usize] = 0.0;
-    g_q[24usize] = x190;
+    g_q[24usize] = x197;
     g_q[25usize] = 0.0;
     g_q[26usize] = 0.0;
     g_q[27usize] = 0.0;
@@ -10987,16 +10990,16 @@ pub fn upright_jacobians(
     g_q[36usize] = x548;
     g_q[37usize] = -pr35;
     g_q[38usize] = 0.0;
-    g_q[39usize] = x192;
+    g_q[39usize] = x199;
     g_q[40usize] = 0.0;
     g_q[41usize] = 0.0;
     g_q[42usize] = 0.0;
     g_q[43usize] = 0.0;
     g_q[44usize] = 0.0;
     g_q[45usize] = 0.0;
-    g_q[46usize] = x190;
-    g_q[47usize] = x191;
-    g_q[48usize] = x169;
+    g_q[46usize] = x197;
+    g_q[47usize] = x198;
+    g_q[48usize] = x177;
     g_q[49usize] = 0.0;
     g_q[50usize] = u8 * pr37;
     g_q[51usize] = 0.0;
@@ -11006,18 +11009,18 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr61 = u7d * x152;
+    let pr61 = u7d * x159;
     c_q[3usize] = pr61 - u4d * x327;
-    c_q[4usize] = u5.powi(2i32) * x93 - u5d * x91;
+    c_q[4usize] = u5.powi(2i32) * x100 - u5d * x98;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x152 + x1 * pr61;
+    c_q[6usize] = u4d * x159 + x1 * pr61;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
     c_q[10usize] = 0.0;
     c_q[11usize] = 0.0;
     c_q[12usize] = 0.0;
-    c_q[13usize] = x193;
+    c_q[13usize] = x200;
     c_q[14usize] = 0.0;
     c_q[15usize] = 0.0;
     c_q[16usize] = 0.0;
@@ -11028,7 +11031,7 @@ pub fn upright_jacobians(
     c_q[21usize] = 0.0;
     c_q[22usize] = 0.0;
     c_q[23usize] = 0.0;
-    c_q[24usize] = x194;
+    c_q[24usize] = x201;
     c_q[25usize] = 0.0;
     c_q[26usize] = 0.0;
     c_q[27usize] = 0.0;
@@ -11039,20 +11042,20 @@ pub fn upright_jacobians(
     c_q[32usize] = 0.0;
     c_q[33usize] = 0.0;
     c_q[34usize] = 0.0;
-    c_q[35usize] = x193;
+    c_q[35usize] = x200;
     c_q[36usize] = -(x549 - u3d * x327);
     c_q[37usize] = -x550;
     c_q[38usize] = 0.0;
-    c_q[39usize] = -(u3d * x152 - u3 * rf * pr13 + x0 * pr61);
+    c_q[39usize] = -(u3d * x159 - u3 * rf * pr13 + x0 * pr61);
     c_q[40usize] = 0.0;
     c_q[41usize] = 0.0;
     c_q[42usize] = 0.0;
     c_q[43usize] = 0.0;
     c_q[44usize] = 0.0;
     c_q[45usize] = 0.0;
-    c_q[46usize] = x194;
+    c_q[46usize] = x201;
     c_q[47usize] = x550;
-    c_q[48usize] = -(u7d * pr37 + x549 - u4d * x93 - u3d * x91);
+    c_q[48usize] = -(u7d * pr37 + x549 - u4d * x100 - u3d * x98);
     c_q[49usize] = 0.0;
     c_q[50usize] = rf * (x0 * u8d - u8 * pr9);
     c_q[51usize] = 0.0;
@@ -11081,9 +11084,9 @@ pub fn upright_jacobians(
     c_u[19usize] = 0.0;
     c_u[20usize] = 0.0;
     c_u[21usize] = 0.0;
-    c_u[22usize] = x183;
+    c_u[22usize] = x190;
     c_u[23usize] = 0.0;
-    c_u[24usize] = x190;
+    c_u[24usize] = x197;
     c_u[25usize] = 0.0;
     c_u[26usize] = 0.0;
     c_u[27usize] = 0.0;
@@ -11098,16 +11101,16 @@ pub fn upright_jacobians(
     c_u[36usize] = x548;
     c_u[37usize] = -x476;
     c_u[38usize] = 0.0;
-    c_u[39usize] = x192;
+    c_u[39usize] = x199;
     c_u[40usize] = 0.0;
     c_u[41usize] = 0.0;
     c_u[42usize] = 0.0;
     c_u[43usize] = 0.0;
-    c_u[44usize] = x183;
+    c_u[44usize] = x190;
     c_u[45usize] = 0.0;
     c_u[46usize] = -(u1 - x234);
     c_u[47usize] = x476;
-    c_u[48usize] = x169;
+    c_u[48usize] = x177;
     c_u[49usize] = 0.0;
     c_u[50usize] = -((u5 - u8) * pr37);
     c_u[51usize] = 0.0;
@@ -11115,104 +11118,1018 @@ pub fn upright_jacobians(
     c_u[53usize] = 0.0;
     c_u[54usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 720 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 3839 operations.
 #[inline(never)]
-pub fn constrained_accelerations(
-    m: &[f64; NU * NU],
-    f: &[f64; NU],
-    b: &[f64; NC * NU],
-    bias: &[f64; NC],
+pub fn state_accelerations(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    r: &[f64; NR],
+    p: &[f64; NP],
     acc: &mut [f64; 11usize],
     pivots: &mut [f64; 17usize],
+    b: &mut [f64; 55usize],
 ) {
-    let m_0_0_ = m[0usize];
-    let m_0_2_ = m[2usize];
-    let m_0_3_ = m[3usize];
-    let m_0_4_ = m[4usize];
-    let m_0_6_ = m[6usize];
-    let m_0_8_ = m[8usize];
-    let m_0_9_ = m[9usize];
-    let m_0_10_ = m[10usize];
-    let m_1_1_ = m[12usize];
-    let m_1_2_ = m[13usize];
-    let m_1_3_ = m[14usize];
-    let m_1_4_ = m[15usize];
-    let m_1_6_ = m[17usize];
-    let m_1_8_ = m[19usize];
-    let m_1_9_ = m[20usize];
-    let m_1_10_ = m[21usize];
-    let m_2_2_ = m[24usize];
-    let m_2_3_ = m[25usize];
-    let m_2_4_ = m[26usize];
-    let m_2_5_ = m[27usize];
-    let m_2_6_ = m[28usize];
-    let m_2_7_ = m[29usize];
-    let m_2_8_ = m[30usize];
-    let m_2_9_ = m[31usize];
-    let m_2_10_ = m[32usize];
-    let m_3_3_ = m[36usize];
-    let m_3_4_ = m[37usize];
-    let m_3_6_ = m[39usize];
-    let m_3_7_ = m[40usize];
-    let m_3_8_ = m[41usize];
-    let m_3_9_ = m[42usize];
-    let m_3_10_ = m[43usize];
-    let m_4_4_ = m[48usize];
-    let m_4_5_ = m[49usize];
-    let m_4_6_ = m[50usize];
-    let m_4_7_ = m[51usize];
-    let m_4_8_ = m[52usize];
-    let m_4_9_ = m[53usize];
-    let m_4_10_ = m[54usize];
-    let m_5_5_ = m[60usize];
-    let m_6_6_ = m[72usize];
-    let m_7_7_ = m[84usize];
-    let m_8_8_ = m[96usize];
-    let m_8_9_ = m[97usize];
-    let m_8_10_ = m[98usize];
-    let m_9_9_ = m[108usize];
-    let m_9_10_ = m[109usize];
-    let m_10_10_ = m[120usize];
-    let f_0_ = f[0usize];
-    let f_1_ = f[1usize];
-    let f_2_ = f[2usize];
-    let f_3_ = f[3usize];
-    let f_4_ = f[4usize];
-    let f_5_ = f[5usize];
-    let f_6_ = f[6usize];
-    let f_7_ = f[7usize];
-    let f_8_ = f[8usize];
-    let f_9_ = f[9usize];
-    let f_10_ = f[10usize];
-    let b_0_3_ = b[3usize];
-    let b_0_4_ = b[4usize];
-    let b_0_6_ = b[6usize];
-    let b_1_0_ = b[11usize];
-    let b_1_1_ = b[12usize];
-    let b_1_4_ = b[15usize];
-    let b_1_5_ = b[16usize];
-    let b_2_0_ = b[22usize];
-    let b_2_1_ = b[23usize];
-    let b_3_0_ = b[33usize];
-    let b_3_1_ = b[34usize];
-    let b_3_2_ = b[35usize];
-    let b_3_4_ = b[37usize];
-    let b_3_6_ = b[39usize];
-    let b_3_7_ = b[40usize];
-    let b_4_0_ = b[44usize];
-    let b_4_1_ = b[45usize];
-    let b_4_2_ = b[46usize];
-    let b_4_3_ = b[47usize];
-    let b_4_4_ = b[48usize];
-    let b_4_6_ = b[50usize];
-    let b_4_7_ = b[51usize];
-    let b_0_ = bias[0usize];
-    let b_1_ = bias[1usize];
-    let b_2_ = bias[2usize];
-    let b_3_ = bias[3usize];
-    let b_4_ = bias[4usize];
-    let x0 = 1.0 / b_0_4_;
-    let elimination_0 = x0;
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let q3 = q[2usize];
+    let u3 = u[2usize];
+    let q4 = q[3usize];
+    let u4 = u[3usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let q7 = q[6usize];
+    let u7 = u[6usize];
+    let u8 = u[7usize];
+    let t4 = r[0usize];
+    let t6 = r[1usize];
+    let t7 = r[2usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4_lateral = p[26usize];
+    let d5_lateral = p[27usize];
+    let fcl = r[3usize];
+    let q9 = q[8usize];
+    let u9 = u[8usize];
+    let q10 = q[9usize];
+    let u10 = u[9usize];
+    let q11 = q[10usize];
+    let u11 = u[10usize];
+    let lam_ = p[28usize];
+    let d4_flexible_rider = p[29usize];
+    let d5_flexible_rider = p[30usize];
+    let l5 = p[31usize];
+    let l6 = p[32usize];
+    let l7 = p[33usize];
+    let l8 = p[34usize];
+    let mh = p[35usize];
+    let mj = p[36usize];
+    let ih11 = p[37usize];
+    let ih22 = p[38usize];
+    let ih33 = p[39usize];
+    let ih31 = p[40usize];
+    let ij11 = p[41usize];
+    let ij22 = p[42usize];
+    let ij33 = p[43usize];
+    let ij31 = p[44usize];
+    let k9 = p[45usize];
+    let c9 = p[46usize];
+    let k10 = p[47usize];
+    let c10 = p[48usize];
+    let k11 = p[49usize];
+    let c11 = p[50usize];
+    let stiffness_factor = p[51usize];
+    let damping_factor = p[52usize];
+    let bfr01 = p[53usize];
+    let t9 = r[4usize];
+    let t10 = r[5usize];
+    let t11 = r[6usize];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = -x1;
+    let x3 = q4.cos();
+    let x4 = q4.sin();
+    let x5 = q5.cos();
+    let x6 = q5.sin();
+    let x7 = q7.cos();
+    let x8 = q7.sin();
+    let pr24 = x3 * x8;
+    let pr25 = x4 * x6;
+    let x9 = pr24 + x7 * pr25;
+    let pr104 = x4 * x8;
+    let pr14 = x3 * x7;
+    let x10 = pr104 - x6 * pr14;
+    let x11 = pr14 - x8 * pr25;
+    let pr103 = x4 * x7;
+    let x12 = pr103 + x6 * pr24;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
+    let ir0 = 1.0 / r0;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let pr11 = d3 * x8;
+    let x19 = pr11;
+    let x20 = d3 * x7;
+    let x21 = lam_.cos();
+    let x22 = lam_.sin();
+    let x23 = q9.cos();
+    let x24 = q9.sin();
+    let x25 = q10.cos();
+    let x26 = q10.sin();
+    let x27 = q11.cos();
+    let x28 = q11.sin();
+    let x29 = x5 * x21 + x6 * x22;
+    let x30 = x5 * x22 - x6 * x21;
+    let pr122 = d4_flexible_rider * x30;
+    let x31 = pr122;
+    let x32 = d4_flexible_rider * x29;
+    let x33 = x23 * x26 + x24 * x25;
+    let x34 = x23 * x25 - x24 * x26;
+    let pr40 = x21 * x34;
+    let pr41 = x22 * x34;
+    let x35 = x6 * pr40 - x5 * pr41;
+    let x36 = x6 * pr41 + x5 * pr40;
+    let x37 = x3 * x33 + x4 * x36;
+    let x38 = x3 * x36 - x4 * x33;
+    let x39 = l8 * x37;
+    let x40 = l8 * x33;
+    let pr16 = l7 * x28;
+    let x41 = x25 * pr16 - l8 * x26;
+    let x42 = x26 * pr16;
+    let x43 = l8 * x25;
+    let x44 = l5 * x30;
+    let x45 = l5 * x21;
+    let pr69 = l6 * x23;
+    let x46 = x22 * pr69;
+    let x47 = l5 * x22;
+    let x48 = x21 * pr69;
+    let x49 = d5_flexible_rider - l6;
+    let pr68 = d5_flexible_rider * x23;
+    let x50 = pr68;
+    let x51 = u1 * x0;
+    let x52 = u2 * x1;
+    let x53 = u2 * x0;
+    let x54 = u1 * x1;
+    let pr1 = u5 * x5;
+    let x55 = d2 * pr1;
+    let pr87 = u7 * x5;
+    let x56 = pr11 * pr87;
+    let pr54 = rf * x12;
+    let x57 = d1 + x20 + x8 * pr54 * ir0;
+    let x58 = x6 * x57;
+    let x59 = x19 - x7 * pr54 * ir0;
+    let x60 = l1 * x5 + l2 * x6;
+    let x61 = l2 * x5;
+    let x62 = l1 * x6;
+    let x63 = x61 - x62;
+    let x64 = rr - x61 + x62;
+    let pr47 = x21 * x33;
+    let pr48 = x22 * x33;
+    let x65 = x6 * pr47 - x5 * pr48;
+    let x66 = x6 * pr48 + x5 * pr47;
+    let x67 = x60.powi(2i32);
+    let pr91 = rr.powi(2i32) * md;
+    let x68 = pr91;
+    let pr35 = x5 * x7;
+    let x69 = l3 * pr35;
+    let x70 = l4 * x6;
+    let x71 = l3 * x9;
+    let x72 = l4 * x5;
+    let x73 = l3 * x6 * x7;
+    let x74 = u5 * d2;
+    let x75 = d2 + l4;
+    let x76 = d3 + l3;
+    let x77 = x5 * x75;
+    let pr2 = u5 * x6;
+    let x78 = d2 * pr2;
+    let pr52 = u7 * d3;
+    let x79 = x7 * pr52;
+    let x80 = u7 * pr11;
+    let x81 = d1 + x20;
+    let x82 = x6 * x81;
+    let x83 = x18 - x82;
+    let x84 = x5 * x81;
+    let x85 = x15 + x84;
+    let x86 = x85.powi(2i32);
+    let x87 = d4_flexible_rider * x21 + x47 + x48;
+    let x88 = d4_flexible_rider * x22 - x45 + x46;
+    let x89 = d5_flexible_rider + x42 + x43;
+    let x90 = x35 * pr16;
+    let x91 = l8 * x65;
+    let x92 = x23 * x89 + x24 * x41;
+    let x93 = l8 * x34;
+    let x94 = x33 * pr16;
+    let x95 = x36 * pr16;
+    let x96 = l8 * x66;
+    let pr39 = bfr01 * x49;
+    let x97 = x23 * pr39 + x93 + x94;
+    let pr6 = x28 * x34;
+    let pr124 = l7 * pr6;
+    let x98 = pr124;
+    let x99 = x40 - x98;
+    let pr23 = u3 * x4;
+    let x100 = pr23;
+    let pr17 = u3 * x3;
+    let x101 = x5 * pr17;
+    let pr30 = u4 * x6;
+    let x102 = pr30;
+    let pr20 = u4 * x5;
+    let x103 = x6 * pr17 - pr20;
+    let x104 = x101 + x102;
+    let x105 = u5 + x100;
+    let x106 = x6 * x103 + x5 * x104;
+    let x107 = u5 * x104;
+    let x108 = u5 * x103;
+    let x109 = ic31 * x104 - ic11 * x103;
+    let x110 = ic33 * x104 - ic31 * x103;
+    let x111 = x105 * x110;
+    let pr95 = ic22 * x105;
+    let x112 = x104 * pr95;
+    let x113 = x104 * x109;
+    let x114 = x103 * x110;
+    let x115 = ic31 * x6;
+    let x116 = ic31 * x5;
+    let x117 = u5 + u6 + x100;
+    let pr96 = id22 * x117;
+    let x118 = x104 * pr96;
+    let pr78 = u3 * x12;
+    let x119 = pr78;
+    let x120 = x8 * pr20;
+    let x121 = u5 * x7;
+    let x122 = u3 * x10 + x7 * pr20 + u5 * x8;
+    let x123 = x119 - x120 + x121;
+    let x124 = u7 + x101 + x102;
+    let x125 = x6 * x124;
+    let x126 = x9 * x122;
+    let x127 = x11 * x123;
+    let pr34 = x4 * x5;
+    let x128 = x124 * pr34;
+    let x129 = x8 * x122;
+    let x130 = x7 * x123;
+    let x131 = x5 * x124;
+    let x132 = x7 * x122;
+    let x133 = x132 - x8 * x123;
+    let x134 = u7 * x122;
+    let x135 = ie11 * x122 + ie31 * x124;
+    let x136 = ie31 * x122 + ie33 * x124;
+    let x137 = x123 * x136;
+    let pr97 = ie22 * x123;
+    let x138 = x124 * pr97;
+    let x139 = x124 * x135;
+    let x140 = x122 * x136;
+    let x141 = x122 * pr97;
+    let x142 = x123 * x135;
+    let x143 = ie11 * x10;
+    let pr44 = x3 * x5;
+    let x144 = ie31 * pr44;
+    let x145 = x143 + x144;
+    let x146 = ie31 * x10;
+    let x147 = ie33 * pr44;
+    let x148 = ie11 * pr35;
+    let x149 = ie31 * x6;
+    let x150 = ie31 * pr35;
+    let x151 = u8 + x119 - x120 + x121;
+    let x152 = x11 * x151;
+    let x153 = x7 * x151;
+    let x154 = x132 - x8 * x151;
+    let pr98 = if22 * x151;
+    let x155 = x124 * pr98;
+    let x156 = x122 * pr98;
+    let x157 = if22 * x12;
+    let x158 = u9 + x30 * pr17 + u4 * x29;
+    let pr102 = x3 * x30;
+    let x159 = ih11 * pr102;
+    let x160 = ih11 * x29;
+    let x161 = ih31 * x29;
+    let x162 = u3 * x38;
+    let x163 = u4 * x35;
+    let x164 = u5 * x33;
+    let x165 = u11 + x162 + x163 - x164;
+    let x166 = ij33 * x38;
+    let x167 = ij33 * x35;
+    let x168 = ij33 * x33;
+    let x169 = ij31 * x27;
+    let x170 = ij11 * x27.powi(2i32);
+    let x171 = ij22 * x28.powi(2i32);
+    let x172 = rr - x5 * d5_lateral + x6 * d4_lateral;
+    let pr3 = x23 * x30;
+    let x173 = d5_flexible_rider * pr3;
+    let pr7 = x23 * x29;
+    let x174 = d5_flexible_rider * pr7;
+    let x175 = mc + md + me + mf + mh + mj;
+    let x176 = l6 * pr3;
+    let x177 = x31 - l5 * x29 + x176;
+    let x178 = x3 * x24 + x4 * pr7;
+    let x179 = l6 * x178;
+    let x180 = x4 * (rr - x32 - x44) - x179;
+    let x181 = x21 * x27 - x28 * pr48;
+    let x182 = x22 * x27 + x28 * pr47;
+    let x183 = x5 * x181 + x6 * x182;
+    let x184 = x31 - l8 * x35 + x173 - l7 * x183;
+    let x185 = x5 * x182 - x6 * x181;
+    let x186 = x3 * pr6 - x4 * x185;
+    let x187 = d5_flexible_rider * x178;
+    let x188 = x179 - x187 + x49 * x178;
+    let x189 = rr - x32;
+    let x190 = x4 * x189;
+    let x191 = l7 * x186;
+    let x192 = x39 + x187 - x190 - x191 + bfr01 * x188;
+    let x193 = x16 + x71 + x4 * (rr + x17 - x77);
+    let pr36 = x7 * x76;
+    let x194 = d1 + pr36;
+    let x195 = x6 * x75 + x5 * x194;
+    let x196 = rr + x17 - x18;
+    let x197 = x4 * x196;
+    let x198 = x16 + x197;
+    let x199 = x6 * x194;
+    let x200 = rr - x77 + x199;
+    let pr9 = x8 * x76;
+    let x201 = x4 * pr9 - x3 * x200;
+    let x202 = rr - x18 + x82;
+    let x203 = x4 * pr11 - x3 * x202;
+    let x204 = l6 * pr7;
+    let x205 = rr - x32 - x44 - x204;
+    let pr19 = l6 * x24;
+    let x206 = x4 * pr19 + x3 * x205;
+    let x207 = rr - x32 - l8 * x36 - x174 - l7 * x185;
+    let x208 = d5_flexible_rider * x24 + x40 - x98;
+    let x209 = x3 * x207 + x4 * x208;
+    let pr56 = mc * x64;
+    let pr43 = rr * md;
+    let x210 = pr56 + pr43;
+    let x211 = x77 - x199;
+    let x212 = d4_flexible_rider + pr69;
+    let x213 = x47 + x21 * x212;
+    let x214 = x45 - x22 * x212;
+    let x215 = x5 * x213 - x6 * x214;
+    let x216 = x6 * x213 + x5 * x214;
+    let x217 = d4_flexible_rider + x50 + x93;
+    let x218 = l7 * x182;
+    let x219 = x21 * x217 + x218;
+    let x220 = l7 * x181;
+    let x221 = x22 * x217 - x220;
+    let x222 = x5 * x219 + x6 * x221;
+    let x223 = x5 * x221 - x6 * x219;
+    let x224 = pr9 * pr25 - x76 * pr14;
+    let pr8 = x24 * x29;
+    let x225 = x3 * x23 - x4 * pr8;
+    let pr4 = x24 * x30;
+    let x226 = x41 * pr3 - x89 * pr4;
+    let x227 = x41 * pr7 - x89 * pr8;
+    let x228 = x3 * x92 + x4 * x227;
+    let x229 = x90 - x91 + pr4 * pr39;
+    let x230 = x95 - x96 - pr8 * pr39;
+    let x231 = x3 * x97 + x4 * x230;
+    let x232 = x22 * x28 - x27 * pr47;
+    let x233 = x21 * x28 + x27 * pr48;
+    let x234 = x5 * x233 + x6 * x232;
+    let x235 = bfr01 - 1.0;
+    let x236 = x6 * x233 - x5 * x232;
+    let pr5 = x27 * x34;
+    let x237 = x4 * x236 - x3 * pr5;
+    let x238 = x195.powi(2i32);
+    let x239 = x3 * (x115 - ic33 * x5);
+    let x240 = x116 - ic11 * x6;
+    let x241 = x4 * x24 - x3 * pr7;
+    let x242 = ih31 * x241;
+    let x243 = x159 - x242;
+    let x244 = x4 * x23 + x3 * pr8;
+    let x245 = ih31 * pr102 - ih33 * x241;
+    let x246 = x4 * pr6 + x3 * x185;
+    let x247 = ij31 * x38 + ij11 * x246;
+    let x248 = x4 * pr5 + x3 * x236;
+    let x249 = ij31 * x246;
+    let x250 = x166 + x249;
+    let x251 = ie22 * x12 + x157;
+    let x252 = ic22 + id22;
+    let x253 = ie33 + if11;
+    let x254 = x27 * x247;
+    let pr70 = ij22 * x28;
+    let x255 = x248 * pr70;
+    let x256 = ih31 * pr3;
+    let x257 = ih33 * pr3;
+    let x258 = ij31 * x35 + ij11 * x183;
+    let x259 = ij31 * x183;
+    let x260 = x167 + x259;
+    let x261 = ie22 + if22;
+    let x262 = x27 * x258;
+    let x263 = x234 * pr70;
+    let x264 = ij31 * x33 - ij11 * pr6;
+    let x265 = ij31 * pr6;
+    let x266 = pr5 * pr70;
+    let x267 = x27 * x264;
+    let pr55 = rr * x4;
+    let pr106 = x4 * x63;
+    let x268 = u3 * (pr55 - pr106) - 2.0 * (u5 * x63);
+    let x269 = u4.powi(2i32) * x64 + x268 * pr23 - u5.powi(2i32) * x63;
+    let pr31 = u5 * x4;
+    let pr10 = u4 * x3;
+    let x270 = u3
+        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
+        + u5.powi(2i32) * x60;
+    let x271 = 2.0 * (u4 * u5 * x60) - x268 * pr17;
+    let pr109 = x4 * x269;
+    let x272 = pr109 - x3 * x271;
+    let x273 = u3.powi(2i32) + u4.powi(2i32);
+    let x274 = rr - x18 - x72 + x73 + x82;
+    let x275 = pr52 + u7 * x76;
+    let x276 = u5 * x83;
+    let pr27 = x5 * x8;
+    let pr86 = u7 * l3;
+    let x277 = pr27 * pr86 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x197)
+        - x75 * pr1 + x194 * pr2 + x275 * pr27 - x276;
+    let x278 = u5 * x75 - 2.0 * (u7 * pr9);
+    let x279 = u5.powi(2i32) * x194 + u7.powi(2i32) * pr36;
+    let x280 = u4 * (u4 * x274 + 2.0 * (u7 * pr36)) + x6 * x279 + x277 * pr23
+        - x278 * pr1;
+    let x281 = u7 * x6;
+    let x282 = u4 + x281;
+    let x283 = x7 * pr1;
+    let x284 = x283 - x8 * x282;
+    let x285 = x4 * x284;
+    let x286 = u7 + x102;
+    let x287 = x286 * pr14;
+    let x288 = x285 + x287;
+    let x289 = x75 * pr2;
+    let x290 = x194 * pr1;
+    let x291 = x196 * pr10;
+    let x292 = (x14 + x15) * pr31;
+    let x293 = d3 * x288;
+    let pr29 = u4 * x4;
+    let pr88 = u7 * x11;
+    let x294 = u3
+        * (l3 * x288 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
+            + x274 * pr10 - pr9 * pr29 + x4 * (x289 + x290) + x291 + x292 + x293
+            + x76 * pr88) + x5 * x279 + x278 * pr2;
+    let x295 = u5 * x85;
+    let pr110 = x6 * x8;
+    let x296 = x277 * pr17 + u7.powi(2i32) * pr9
+        + u4
+            * (pr86 * pr110 + u4 * pr9 - x289 - x290 - u5 * (x69 + x70) - x295
+                + x275 * pr110);
+    let x297 = x4 * x280 + x3 * x296;
+    let x298 = x55 - 2.0 * x56 + x276 - u3 * x198 - x81 * pr2;
+    let x299 = x74 - 2.0 * x80;
+    let pr89 = u7.powi(2i32) * d3;
+    let x300 = x7 * pr89 + u5.powi(2i32) * x81;
+    let x301 = u4 * (2.0 * x79 + u4 * x202) + x6 * x300 - x298 * pr23 - x299 * pr1;
+    let x302 = x81 * pr1;
+    let x303 = x5 * x300 + x299 * pr2
+        - u3
+            * (pr11 * pr29 - x291 - x292 - u3 * x85 - x202 * pr10 - x4 * (x78 + x302)
+                - d3 * (x285 + x287 + pr88));
+    let x304 = u4 + 2.0 * x281;
+    let x305 = u7.powi(2i32) * pr11 - u4 * (x78 + x295 + x302 - x304 * pr11)
+        - x298 * pr17;
+    let x306 = x4 * x301 + x3 * x305;
+    let pr117 = u9 * pr8;
+    let x307 = pr117;
+    let x308 = u5 * pr3 - x307;
+    let pr21 = u9 * x23;
+    let x309 = x3 * pr21 + x4 * x308 - u4 * x241;
+    let x310 = l6 * x309;
+    let x311 = x87 * pr2;
+    let x312 = x88 * pr1;
+    let pr118 = u9 * pr19;
+    let x313 = 2.0 * (x21 * pr118) - u5 * x88;
+    let x314 = 2.0 * (x22 * pr118) + u5 * x87;
+    let x315 = x189 * pr10;
+    let x316 = pr31 * pr122;
+    let pr119 = u9.powi(2i32) * l6;
+    let x317 = u3
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x310 - u3 * x177 + x205 * pr10
+            + x4 * (x311 - x312) + x315 - u9 * l6 * x225 - x316) + x313 * pr1
+        + x314 * pr2 - pr3 * pr119;
+    let x318 = l6 * x308;
+    let x319 = u5 * pr7;
+    let pr64 = u9 * pr4;
+    let x320 = pr64;
+    let x321 = x319 + x320;
+    let x322 = l6 * x321;
+    let pr50 = u5 * x29;
+    let x323 = d4_flexible_rider * pr50;
+    let pr51 = u5 * x30;
+    let pr105 = x4 * x30;
+    let x324 = x322 + l5 * pr51 + u3 * (l5 * pr105 + x179 - x190) + x87 * pr1 + x88 * pr2
+        + x323 + l6 * pr64;
+    let x325 = d4_flexible_rider * pr51;
+    let x326 = u9.powi(2i32) * pr19
+        + u4 * (x311 - x312 + l5 * pr50 - x318 + l6 * (x307 + u4 * x24) - x325)
+        + x324 * pr17;
+    let x327 = u4 * (2.0 * (l6 * pr21) - u4 * x205) + x324 * pr23 - x313 * pr2
+        + x314 * pr1 + pr7 * pr119;
+    let x328 = x3 * x326 + x4 * x327;
+    let x329 = u9 * x33 + u10 * x33;
+    let x330 = u11 * pr5;
+    let x331 = x28 * x329;
+    let x332 = x330 - x331;
+    let x333 = u9 * x34;
+    let x334 = u10 * x34;
+    let x335 = x333 + x334;
+    let pr38 = u11 * x27;
+    let x336 = x28 * x335 + x33 * pr38;
+    let pr66 = u11 * x28;
+    let x337 = x22 * pr66 - x21 * x336;
+    let x338 = x21 * pr66 + x22 * x336;
+    let x339 = u5 * x183 + x5 * x337 - x6 * x338;
+    let pr72 = x22 * x329;
+    let pr71 = x21 * x329;
+    let x340 = x6 * pr72 + x5 * pr71 + u5 * x35;
+    let x341 = u4 * x207;
+    let pr81 = u4 * bfr01;
+    let x342 = (x174 - x204 - x49 * pr7) * pr81;
+    let x343 = d4_flexible_rider + x50;
+    let x344 = u5 * (l8 * pr40 + x218 + x21 * x343);
+    let pr133 = x23 * x49;
+    let pr82 = u5 * bfr01;
+    let x345 = (x21 * pr68 - x48 - x21 * pr133) * pr82;
+    let x346 = x344 - x345;
+    let x347 = u5 * (l8 * pr41 - x220 + x22 * x343);
+    let x348 = (x22 * pr68 - x46 - x22 * pr133) * pr82;
+    let x349 = x347 - x348;
+    let x350 = x6 * x346;
+    let x351 = x5 * x349;
+    let x352 = u9 * x89;
+    let x353 = u10 * pr39;
+    let x354 = x352 + x353;
+    let x355 = d5_flexible_rider * x309;
+    let x356 = x41 * pr21 - x24 * x354;
+    let pr120 = u10 * x99;
+    let pr37 = u9 * x24;
+    let pr123 = d5_flexible_rider * pr37;
+    let pr0 = l7 * x235;
+    let pr15 = u11 * pr0;
+    let x357 = x347 - x348 - l7 * x337 - l8 * pr71 + x21 * x356 - x21 * pr120
+        - x21 * pr123 + x232 * pr15;
+    let x358 = x344 - x345 - l7 * x338 + l8 * pr72 - x22 * x356 + x22 * pr120
+        + x22 * pr123 + x233 * pr15;
+    let pr46 = u9 * x41;
+    let pr125 = l7 * pr38;
+    let pr135 = x27 * pr15;
+    let x359 = pr46 + x26 * pr125 + 2.0 * (u10 * x41) - x26 * pr135;
+    let x360 = x25 * pr125 - x352 - x353 - 2.0 * (u10 * (x42 + x43)) - x25 * pr135;
+    let x361 = x27 * (u11 * l7 - pr15) - u10 * l8;
+    let pr121 = u10.powi(2i32) * pr16;
+    let pr42 = u3 * bfr01;
+    let pr116 = u9 * x360;
+    let pr65 = u10 * x361;
+    let pr67 = u11.powi(2i32) * pr0;
+    let x362 = x65 * pr121
+        + u3
+            * (x315 - x316 + l7 * (x3 * x332 + x4 * x339 - u4 * x246)
+                - l8 * (u4 * x38 + x3 * x335 - x4 * x340) - u3 * x184
+                + (x173 - x176 - x49 * pr3) * pr42 + x3 * (x341 + x342) + x208 * pr29
+                + x4 * (x350 - x351) - x225 * x354 - x178 * pr46
+                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr16) - x355 + x237 * pr15)
+        - (x310 + x49 * x309 - x355) * pr42 + x358 * pr2 + pr3 * pr116 - x35 * pr65
+        - x357 * pr1 - x359 * pr64 - x183 * pr67;
+    let x363 = d5_flexible_rider * x308;
+    let x364 = x5 * x338;
+    let x365 = x6 * x337;
+    let x366 = u5 * x185;
+    let x367 = u5 * x36;
+    let x368 = x6 * pr71;
+    let x369 = x5 * pr72;
+    let x370 = d5_flexible_rider * x321;
+    let x371 = u3
+        * (x323 - l7 * (x364 + x365 - x366) + l8 * (x367 - x368 + x369) + x188 * pr42
+            + u3 * (x39 + x187 - x190 - x191) + x5 * x346 + x6 * x349 - pr3 * pr46
+            + x354 * pr4 + u10 * (x90 - x91) + x370 + x234 * pr15)
+        + (x322 + x49 * x321 - x370) * pr42;
+    let x372 = u10.powi(2i32) * pr124 - x3 * x371 + x359 * pr21 + x33 * pr65
+        + (x318 + x49 * x308 - x363) * pr81 + x360 * pr37 - pr6 * pr67
+        + u4
+            * (x325 - u4 * x208 - x350 + x351 - l7 * x339 - l8 * x340 + pr7 * pr46
+                - x354 * pr8 + u10 * (x95 - x96) + x363 - x236 * pr15);
+    let x373 = x66 * pr121
+        + u4
+            * (x41 * pr37 - x341 - x342 - l7 * x332 + l8 * x335 + x23 * x354
+                + u10 * (x93 + x94) + d5_flexible_rider * pr21 + pr5 * pr15) + x4 * x371
+        + x358 * pr1 + x359 * pr117 - x36 * pr65 + x357 * pr2 - pr7 * pr116
+        - x185 * pr67;
+    let x374 = x4 * x373 - x3 * x372;
+    let x375 = x4 * x106;
+    let x376 = u4 + x6 * x104 - x5 * x103;
+    let x377 = u5 * x3;
+    let x378 = x3 * x105 - x375 + x377;
+    let x379 = x376 * pr25;
+    let x380 = 2.0 * u5 + x100;
+    let x381 = x107 - u3 * (x5 * x378 - x379) - x380 * pr30;
+    let x382 = x376 * pr34;
+    let x383 = x108 - u3 * (x382 + x6 * x378) + x380 * pr20;
+    let x384 = ic11 * x381;
+    let x385 = ic31 * x383;
+    let x386 = u4 * x106 - x376 * pr17;
+    let x387 = x3 * x117 - x375 + x377;
+    let x388 = 2.0 * u5 + u6 + x100;
+    let x389 = id11 * (x107 - x388 * pr30 + u3 * (x379 - x5 * x387) + x104 * x117);
+    let x390 = x286 * pr103;
+    let x391 = x3 * x284;
+    let x392 = x5 * x133;
+    let x393 = x125 + x392;
+    let x394 = u5 * (2.0 * u7 + x101);
+    let pr77 = u3 * x5;
+    let x395 = x394 - (x126 + x127 - x128) * pr77 - (x129 + x130) * pr30;
+    let x396 = pr87;
+    let x397 = x131 - x6 * x133 + x396;
+    let pr80 = u4 * x8;
+    let x398 = u7 * x123 - x7 * x395 - u3 * (x390 - x391 + x9 * x393) + x397 * pr80;
+    let x399 = u5 * x133
+        + u3 * ((u4 + x125 + x392) * pr34 + x6 * (x126 + x127 - x128 + x377))
+        - (u5 + x129 + x130) * pr20;
+    let x400 = ie31 * x399;
+    let x401 = ie11 * x398;
+    let x402 = x8 * pr1;
+    let x403 = x7 * x282 + x402;
+    let x404 = x3 * x403;
+    let x405 = x286 * pr104;
+    let x406 = x404 - x405;
+    let pr79 = u4 * x7;
+    let x407 = ie22 * (x134 + u3 * (x404 - x405 + x11 * x393) - x397 * pr79 - x8 * x395);
+    let x408 = ie33 * x399;
+    let x409 = ie31 * x398;
+    let x410 = x5 * x154;
+    let x411 = x125 + x410;
+    let x412 = x394 - (x126 - x128 + x152) * pr77 - (x129 + x153) * pr30;
+    let x413 = x131 + x396 - x6 * x154;
+    let x414 = if11
+        * (u7 * x151 - x7 * x412 - u3 * (x390 - x391 + x9 * x411) + x413 * pr80
+            - x124 * x151);
+    let x415 = x134 + u3 * (x404 - x405 + x11 * x411) - x413 * pr79 - x8 * x412;
+    let x416 = if11
+        * (u5 * x154
+            + u3 * ((u4 + x125 + x410) * pr34 + x6 * (x126 - x128 + x152 + x377))
+            - (u5 + x129 + x153) * pr20 + x122 * x151);
+    let pr83 = u5 * x23;
+    let x417 = pr83 + u3 * x244 - u4 * pr4;
+    let pr84 = u5 * x24;
+    let x418 = pr84 + u3 * x241 + u4 * pr3;
+    let x419 = x158 * pr105 - x225 * x417 - x178 * x418;
+    let x420 = x29 * x158 + x418 * pr3 - x417 * pr4;
+    let x421 = x30 * x158 + x417 * pr8 - x418 * pr7;
+    let x422 = x23 * x417 + x24 * x418;
+    let x423 = x24 * x417 - x23 * x418;
+    let x424 = x22 * x158 + x21 * x423;
+    let x425 = x21 * x158 - x22 * x423;
+    let x426 = u9 + x22 * x424 + x21 * x425;
+    let x427 = u4 * (x319 + x320 + x24 * x421 + x422 * pr7) + u9 * x417 - x426 * pr83
+        - u3 * (x4 * pr21 - x3 * x308 + u4 * x178 + x419 * pr3 + x178 * x420);
+    let x428 = u3 * (x4 * (u4 * x30 + x30 * x420) + x3 * pr50 - x29 * x419)
+        - u4 * (pr51 + x30 * x422) - u5 * (x21 * x424 - x22 * x425);
+    let x429 = ih31 * x158 - ih33 * x418;
+    let x430 = ih31 * x427;
+    let x431 = ih11 * x428;
+    let x432 = x417 * x429;
+    let pr130 = ih22 * x417;
+    let x433 = x418 * pr130;
+    let x434 = x430 - x431 + x432 + x433;
+    let x435 = ih11 * x158 - ih31 * x418;
+    let x436 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x422 * pr8 - x23 * x421) + u9 * x418 - x426 * pr84
+            - u3
+                * (x4 * pr37 - u4 * x225 - x3 * (u5 * pr4 + u9 * pr7) - x225 * x420
+                    + x419 * pr4)) - x158 * x429 - x418 * x435;
+    let x437 = ih33 * x427 - ih31 * x428 + x158 * pr130 - x417 * x435;
+    let x438 = u9 + u10;
+    let x439 = u3 * x248 + u5 * pr5 - u4 * x234 - x28 * x438;
+    let x440 = x27 * x438 + u3 * x246 + u4 * x183 + u5 * pr6;
+    let x441 = x35 * x165 + x183 * x440 - x234 * x439;
+    let x442 = x37 * x165 - x186 * x440 + x237 * x439;
+    let x443 = x33 * x165 - x440 * pr6 - x439 * pr5;
+    let x444 = x36 * x165 + x185 * x440 + x236 * x439;
+    let x445 = x165 * pr40 + x182 * x440 - x232 * x439;
+    let x446 = x165 * pr41 - x181 * x440 + x233 * x439;
+    let x447 = x28 * x440 + x27 * x439;
+    let x448 = x26 * x165 - x25 * x447;
+    let x449 = x25 * x165 + x26 * x447;
+    let x450 = u9 * (u11 + x25 * x449 + x26 * x448)
+        + u10 * (2.0 * u11 + x162 + x163 - x164);
+    let x451 = u3 * (u4 * x186 + x4 * x332 - x3 * x339 + x186 * x441 + x183 * x442)
+        + u5 * (x330 - x331 + x181 * x445 + x182 * x446) - u11 * x439
+        - u4 * (x364 + x365 - x366 + x444 * pr6 + x185 * x443) - x28 * x450;
+    let x452 = u4 * (x367 - x368 + x369 + x33 * x444 - x36 * x443)
+        + u9 * (x26 * x449 - x25 * x448) + u10 * x447
+        - u5 * (x333 + x334 + x445 * pr41 - x446 * pr40)
+        - u3 * (x4 * x335 + x3 * x340 + u4 * x37 + x37 * x441 - x35 * x442);
+    let x453 = ij33 * x165 + ij31 * x440;
+    let pr132 = ij22 * x439;
+    let x454 = ij11 * x451 + ij31 * x452 + x439 * x453 - x165 * pr132;
+    let x455 = x27 * x329;
+    let x456 = u11 * pr6;
+    let x457 = x27 * x335 - x33 * pr66;
+    let x458 = x21 * pr38 + x22 * x457;
+    let x459 = x22 * pr38 - x21 * x457;
+    let x460 = ij31 * x165 + ij11 * x440;
+    let x461 = ij22
+        * (u4 * (u5 * x236 - x5 * x458 - x6 * x459 - x444 * pr5 - x236 * x443)
+            + u11 * x440 - u5 * (x455 + x456 + x233 * x445 + x232 * x446)
+            - u3
+                * (x4 * (x455 + x456) - x3 * (u5 * x234 + x6 * x458 - x5 * x459)
+                    + u4 * x237 + x234 * x442 + x237 * x441) - x27 * x450) + x165 * x460
+        - x440 * x453;
+    let x462 = ij31 * x451;
+    let x463 = ij33 * x452;
+    let x464 = x440 * pr132;
+    let x465 = x439 * x460;
+    let x466 = x462 + x463 + x464 - x465;
+    let x467 = x105 * x109 + x103 * pr95 + x103 * pr96 - x141 + x142 - x156 - ic31 * x381
+        - ic33 * x383
+        - id11 * (x108 - u3 * (x382 + x6 * x387) + x388 * pr20 + x103 * x117) + x408
+        + x409 + x416;
+    let x468 = id22 * x386;
+    let x469 = x137 - x138 - x155 - x400 - x401 - x414;
+    let pr57 = if22 * x415;
+    let x470 = x139 - x140 + x407 + pr57;
+    let x471 = x27 * x454;
+    let x472 = x28 * x461;
+    let x473 = x4 * ir0 - x7 * x12 * ir0;
+    let x474 = x15 + x5 * x57;
+    let x475 = rr - x18 + x58;
+    let x476 = 2.0 * u7 + x102;
+    let pr85 = u5.powi(2i32) * x6;
+    let pr53 = u7 * x12;
+    let x477 = pr24 * pr85 + u4 * (x4 * (2.0 * x402 + x7 * x304) + x476 * pr24)
+        - u7 * (2.0 * (pr1 * pr14) - pr53);
+    let x478 = x4 * x403 + x286 * pr24;
+    let pr63 = x12.powi(2i32) * x406;
+    let x479 = x406 * ir0 + pr63 * ir0.powi(3i32);
+    let x480 = rf * (x7 * pr53 * ir0 + x8 * x479);
+    let x481 = x80 - x480;
+    let x482 = x8 * pr53 * ir0;
+    let x483 = x7 * x479;
+    let x484 = x57 * pr1;
+    let m_0_0_ = x175;
+    let pr12 = x0 * x4;
+    let m_0_2_ = -(pr12 * pr43 - mh * (x1 * x177 - x0 * x180)
+        - mj * (x1 * x184 + x0 * x192) + mc * (x1 * x60 + x64 * pr12)
+        + me * (x0 * x193 + x1 * x195) + mf * (x0 * x198 + x1 * x85));
+    let pr93 = me * x201;
+    let pr94 = mf * x203;
+    let pr126 = mh * x206;
+    let pr127 = mj * x209;
+    let m_0_3_ = x1 * pr93 + x1 * pr94 - x1 * pr126 - x1 * pr127 - x1 * x3 * x210;
+    let pr13 = x1 * x4;
+    let m_0_4_ = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
+        + me * (x0 * x211 - x195 * pr13) + mh * (x0 * x215 - x216 * pr13)
+        + mj * (x0 * x222 + x223 * pr13);
+    let pr32 = d3 * mf;
+    let m_0_6_ = -(me * (x0 * x5 * pr9 - x1 * x224) + (x0 * pr27 + x1 * x11) * pr32);
+    let pr18 = l6 * mh;
+    let m_0_8_ = (x1 * x225 + x0 * pr4) * pr18 + mj * (x1 * x228 - x0 * x226);
+    let m_0_9_ = mj * (x1 * x231 + x0 * x229);
+    let pr22 = mj * pr0;
+    let m_0_10_ = -((x1 * x237 - x0 * x234) * pr22);
+    let m_1_1_ = x175;
+    let m_1_2_ = -(pr13 * pr43 - mc * (x0 * x60 - x64 * pr13)
+        - me * (x0 * x195 - x1 * x193) - mf * (x0 * x85 - x1 * x198)
+        + mh * (x1 * x180 + x0 * x177) + mj * (x0 * x184 - x1 * x192));
+    let pr99 = x0 * x3;
+    let m_1_3_ = x210 * pr99 + x0 * pr126 + x0 * pr127 - x0 * pr93 - x0 * pr94;
+    let m_1_4_ = mc * (x1 * x63 + x60 * pr12) + mf * (x1 * x83 + x85 * pr12)
+        + me * (x1 * x211 + x195 * pr12) + mh * (x1 * x215 + x216 * pr12)
+        + mj * (x1 * x222 - x223 * pr12);
+    let pr100 = x1 * x5;
+    let m_1_6_ = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr100 + x0 * x224);
+    let m_1_8_ = (x1 * pr4 - x0 * x225) * pr18 - mj * (x1 * x226 + x0 * x228);
+    let m_1_9_ = mj * (x1 * x229 - x0 * x231);
+    let m_1_10_ = (x1 * x234 + x0 * x237) * pr22;
+    let pr101 = x3 * x6;
+    let m_2_2_ = x10 * x145 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
+        + x3
+            * (x5 * (x146 + x147 + if11 * pr44 - x239) - x240 * pr101 + id11 * x3
+                + x30 * x243) + x4.powi(2i32) * (ic22 + id22 + x68)
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x193.powi(2i32) + x238)
+        + mf * (x86 + x198.powi(2i32)) + mh * (x180.powi(2i32) + x177.powi(2i32))
+        + mj * (x192.powi(2i32) + x184.powi(2i32)) + ih22 * x244.powi(2i32) + x246 * x247
+        + ij22 * x248.powi(2i32) + x38 * x250 - x241 * x245;
+    let pr58 = x3 * x60;
+    let pr61 = x3 * x195;
+    let pr108 = x4 * x195;
+    let pr59 = x3 * x85;
+    let pr107 = x4 * x85;
+    let pr60 = x3 * x177;
+    let pr45 = x4 * x177;
+    let pr33 = x3 * x184;
+    let pr26 = x4 * x184;
+    let pr129 = ih22 * x244;
+    let pr131 = ij22 * x234;
+    let m_2_3_ = pr56 * pr58
+        + x5 * (x3 * x240 + if11 * (pr101 + x7 * x10) + x7 * x145 - x8 * x251)
+        + x6 * (x146 + x147 - x239) + me * (x200 * pr61 - pr9 * pr108)
+        + mf * (x202 * pr59 - pr11 * pr107) + x29 * x243 + x183 * x247 + x35 * x250
+        - mh * (x205 * pr60 + pr19 * pr45) - mj * (x207 * pr33 + x208 * pr26)
+        - pr4 * pr129 - x245 * pr3 - x248 * pr131;
+    let m_2_4_ = x4 * x252 + x7 * x251 + x8 * (x143 + x144 + if11 * x10)
+        + mc * (x4 * x60.powi(2i32) - x64 * pr106)
+        + me * (x4 * x195.powi(2i32) - x193 * x211)
+        + mf * (x4 * x85.powi(2i32) - x83 * x198) + mj * (x223 * pr26 + x192 * x222)
+        + x23 * pr129 - x24 * x245 + x247 * pr6 + ij22 * x248 * pr5 - x33 * x250
+        - mh * (x180 * x215 + x216 * pr45);
+    let m_2_5_ = id22 * x4;
+    let pr62 = x5 * x76;
+    let pr73 = x76 * x195;
+    let m_2_6_ = x146 + x253 * pr44
+        + me * (x8 * (x193 * pr62 - pr25 * pr73) + pr14 * pr73)
+        + (x8 * (x5 * x198 - x85 * pr25) + x85 * pr14) * pr32;
+    let m_2_7_ = x157;
+    let m_2_8_ = x159 - x242 + (x23 * pr60 - pr8 * pr45 - x180 * pr4) * pr18
+        + mj * (x92 * pr33 + x227 * pr26 - x192 * x226) + x254 - x255;
+    let m_2_9_ = x254 - x255 + mj * (x192 * x229 + x97 * pr33 + x230 * pr26);
+    let m_2_10_ = x166 + x249 - (x236 * pr26 - x192 * x234 - pr5 * pr33) * pr22;
+    let pr134 = x24.powi(2i32) * x30.powi(2i32);
+    let m_3_3_ = id11 + mc * x64.powi(2i32) + x68
+        + x5
+            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x261)
+                + x7 * (x148 + x149))
+        + x6 * (x116 + ic33 * x6 + x150 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x200.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x202.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x205.powi(2i32))
+        + mj * (x207.powi(2i32) + x208.powi(2i32)) + x29 * (x160 - x256) + ih22 * pr134
+        + x183 * x258 + ij22 * x234.powi(2i32) + x35 * x260 - (x161 - x257) * pr3;
+    let pr128 = mj * x223;
+    let m_3_4_ = x8 * (x148 + x149 - x85 * pr32 - (ie22 - if11 + if22) * pr35)
+        + x258 * pr6 - x33 * x260 - me * x195 * pr9 - x208 * pr128 - ih22 * x24 * pr3
+        - pr5 * pr131 - x24 * (x161 - x257 - x216 * pr18);
+    let pr111 = x6 * x8.powi(2i32);
+    let m_3_6_ = x150 + x6 * x253 + me * (x200 * pr36 + x76.powi(2i32) * pr111)
+        + (d3 * pr111 + x7 * x202) * pr32;
+    let m_3_7_ = -(if22 * pr27);
+    let m_3_8_ = x160 - x256 + (l6 * x24.powi(2i32) * x29 - x23 * x205) * pr18 + x262
+        - mj * (x92 * x207 + x208 * x227) + x263;
+    let m_3_9_ = x262 + x263 - mj * (x97 * x207 + x208 * x230);
+    let m_3_10_ = x167 + x259 - (x207 * pr5 - x208 * x236) * pr22;
+    let pr136 = x27.powi(2i32) * x34.powi(2i32);
+    let m_4_4_ = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x261
+        + x8.powi(2i32) * (ie11 + if11) + me * (x238 + x211.powi(2i32))
+        + mh * (x215.powi(2i32) + x216.powi(2i32))
+        + mj * (x222.powi(2i32) + x223.powi(2i32)) + ij22 * pr136 - x264 * pr6
+        + x33 * (x168 - x265);
+    let m_4_5_ = id22;
+    let m_4_6_ = ie31 * x8 - me * x8 * (x211 * pr62 + x6 * pr73)
+        - mf * (x5 * x83 + x6 * x85) * pr11;
+    let m_4_7_ = if22 * x7;
+    let m_4_8_ = -(ih31 * x24 - mj * (x223 * x227 - x222 * x226) + x266 + x267
+        - (x215 * pr4 + x216 * pr8) * pr18);
+    let m_4_9_ = -(x266 + x267 - mj * (x222 * x229 + x223 * x230));
+    let m_4_10_ = -(x168 - x265 + (x223 * x236 - x222 * x234) * pr22);
+    let m_5_5_ = id22;
+    let m_6_6_ = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
+    let m_7_7_ = if22;
+    let m_8_8_ = ih11 + x170 + x171
+        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr134 + x24.powi(2i32) * x29.powi(2i32))
+        + mj * (x92.powi(2i32) + x226.powi(2i32) + x227.powi(2i32));
+    let m_8_9_ = x170 + x171 + mj * (x92 * x97 - x226 * x229 + x227 * x230);
+    let m_8_10_ = x169 - (x226 * x234 + x227 * x236 - x92 * pr5) * pr22;
+    let m_9_9_ = x170 + x171 + mj * (x97.powi(2i32) + x229.powi(2i32) + x230.powi(2i32));
+    let m_9_10_ = x169 + (x229 * x234 + x97 * pr5 - x230 * x236) * pr22;
+    let m_10_10_ = ij33
+        + l7.powi(2i32) * mj * x235.powi(2i32)
+            * (x234.powi(2i32) + pr136 + x236.powi(2i32));
+    let pr76 = u3 * rr;
+    let pr140 = pr10 * pr76;
+    let pr90 = rr * x273;
+    let f_0_ = -(mc * (x1 * x272 - x0 * x270) - md * (2.0 * (x0 * pr140) - pr13 * pr90)
+        + me * (x1 * x297 - x0 * x294) + mf * (x1 * x306 - x0 * x303)
+        - mh * (x1 * x328 + x0 * x317) - mj * (x1 * x374 + x0 * x362));
+    let f_1_ = fcl + md * (2.0 * (x1 * pr140) + pr12 * pr90)
+        - mh * (x0 * x328 - x1 * x317) - mj * (x0 * x374 - x1 * x362)
+        + mc * (x1 * x270 + x0 * x272) + me * (x1 * x294 + x0 * x297)
+        + mf * (x1 * x303 + x0 * x306);
+    let f_2_ = -(x3
+        * (x30 * x434 + 2.0 * (u4 * pr23 * pr91)
+            - x6 * (x111 - x112 - x118 + x384 + x385 + x389) - x5 * x467)
+        + x4 * (x113 + x114 - ic22 * x386 - x468)
+        + mc * (x4 * x64 * x270 + x271 * pr58 - x60 * pr109)
+        + me * (x193 * x294 - x280 * pr108 - x296 * pr61)
+        + mf * (x198 * x303 - x301 * pr107 - x305 * pr59)
+        + mh * (x180 * x317 - x326 * pr60 - x327 * pr45)
+        + x10 * (x137 - x138 - x400 - x401) + x12 * (x139 - x140 + x407) + x12 * pr57
+        + x244 * x436 + x246 * x454 + x248 * x461 + x38 * x466
+        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x172 * pr13)
+        - mj * (x373 * pr26 + x192 * x362 - x372 * pr33) - x10 * (x155 + x414)
+        - x241 * x437);
+    let f_3_ = t4 + fcl * x172 * pr99
+        + g
+            * (x4 * x210 + me * (x4 * x200 + x3 * pr9) + mf * (x3 * pr11 + x4 * x202)
+                + mj * (x4 * x207 - x3 * x208) - mh * (x3 * pr19 - x4 * x205))
+        + x6 * x467 - x271 * pr56 - x3 * (u4.powi(2i32) * pr55 - x273 * pr55) * pr43
+        - me * (x280 * pr9 - x200 * x296) - mf * (x301 * pr11 - x202 * x305)
+        - mh * (x205 * x326 + x327 * pr19) - mj * (x208 * x373 - x207 * x372)
+        - x29 * x434 - x183 * x454 - x35 * x466 + x436 * pr4 + x437 * pr3 + x234 * x461
+        - x5 * (x111 - x112 - x118 + x384 + x385 + x389 - x8 * x470 + x7 * x469);
+    let f_4_ = -(x113 + x114
+        - fcl * (d5_lateral * (pr100 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
+        - x252 * x386 - mc * (x63 * x270 + x60 * x269) - me * (x211 * x294 + x195 * x280)
+        - mf * (x83 * x303 + x85 * x301) - mh * (x215 * x317 - x216 * x327)
+        - mj * (x222 * x362 + x223 * x373) + x23 * x436 - x24 * x437 + x454 * pr6
+        + x461 * pr5 - x33 * x466 + x8 * x469 + x7 * x470
+        + g * (mc * pr58 + me * pr61 + mf * pr59 - x3 * pr128 + x3 * mh * x216));
+    let f_5_ = t6 + x468;
+    let pr92 = d3 * x12;
+    let f_6_ = t7 - x141 + x142 - x156 + x408 + x409 + x416
+        - mf * (d3 * (x8 * (x5 * x303 + x6 * x301) - x7 * x305) - g * pr92)
+        - me * (x8 * (x294 * pr62 + x6 * x76 * x280) - x296 * pr36 - g * x12 * x76);
+    let f_7_ = -pr57;
+    let f_8_ = t9 - x430 + x431 - x432 - x433
+        - (x327 * pr8 - x23 * x326 - x317 * pr4) * pr18
+        + mj * (x227 * x373 - x226 * x362 - x92 * x372) - x471 + x472
+        - d5_flexible_rider.powi(2i32) * x23
+            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
+        - g * (x244 * pr18 + mj * (x89 * x244 + x41 * x241));
+    let f_9_ = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x471
+        + x472
+        + mj
+            * (x229 * x362 + x230 * x373 - x97 * x372
+                + g * (x38 * pr16 - l8 * (x4 * x34 + x3 * x66) - x244 * pr39));
+    let f_10_ = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x462
+        - x463 - x464 + x465
+        - mj * ((x236 * x373 + x372 * pr5 - x234 * x362) * pr0 + g * x248 * pr0);
+    let pr113 = x11 * x12;
+    let b_0_3_ = x16 + x197
+        - rf
+            * (2.0 * (pr113 * ir0) - pr113 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
+    let pr112 = x10 * x12;
+    let b_0_6_ = pr92
+        - rf
+            * (pr112 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr112 * ir0));
+    let b_1_0_ = x0;
+    let b_1_1_ = x1;
+    let b_1_4_ = rr;
+    let b_1_5_ = rr;
+    let b_2_0_ = x2;
+    let b_2_1_ = x0;
+    let b_3_0_ = x0;
+    let b_3_1_ = x1;
+    let b_3_2_ = -(x16 - x11 * pr54 * ir0 + x197);
+    let b_3_4_ = x18 + rf * x3 * ir0 - x58;
+    let b_3_6_ = -(x5 * (x19 + rf * x473));
+    let b_3_7_ = rf * x11 * ir0;
+    let b_4_0_ = x2;
+    let b_4_1_ = x0;
+    let b_4_2_ = x474;
+    let b_4_3_ = -(rf * ir0 + x4 * x59 - x3 * x475);
+    let b_4_4_ = x4 * x474;
+    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    let b_4_7_ = rf * pr27 * ir0;
+    let pr115 = x12.powi(2i32) * x406.powi(2i32);
+    let pr114 = x12 * x477;
+    let b_0_ = d3
+        * (pr14 * pr85 + u4 * (x4 * (2.0 * x283 - x8 * x304) + x476 * pr14)
+            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x291 + (2.0 * x14 + 2.0 * x15) * pr31)
+        + rf
+            * (x406.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr115 * ir0.powi(5i32))
+                - 5.0 * (pr115 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x406.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x406.powi(2i32) * ir0) - pr114 * ir0.powi(3i32)
+                + x12.powi(3i32) * x477 * ir0.powi(3i32) + 2.0 * (pr114 * ir0));
+    let b_1_ = u3 * (x53 - x54);
+    let b_2_ = -(u3 * (x51 + x52));
+    let pr28 = x12 * x406;
+    let b_3_ = -(pr35 * pr89
+        + rf
+            * (u7
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x482 - x483)
+                    - x473 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3i32) - x478 * ir0)
+                - u3
+                    * (x11 * x406 * ir0 + x11 * pr63 * ir0.powi(3i32)
+                        - x12 * x478 * ir0)) + u5 * (x6 * (x74 - x80) + x484)
+        - x481 * pr2 - u3 * (x53 - x54 - x291 - x292 - x293));
+    let b_4_ = -(rf
+        * (u7
+            * (x5 * (u5 * ir0 - x7 * (pr78 * ir0 + u8 * ir0))
+                + x6 * pr28 * ir0.powi(3i32) - x12 * x288 * ir0 - x9 * x406 * ir0
+                - x9 * pr63 * ir0.powi(3i32))
+            + x8
+                * (u3 * (x12 * pr2 * ir0 - x5 * x479)
+                    - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
+            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x276)
+        + x4
+            * (u4 * (x79 + rf * (x482 - x483)) + u4.powi(2i32) * x475 + x481 * pr1
+                - u5 * (x55 - x57 * pr2)) + x478 * pr52
+        - x3 * (u4 * (x484 + x6 * (x74 - x80 + x480)) + u4 * (x78 + x484 - u4 * x59)));
+    let x485 = 1.0 / b_0_4_;
+    let elimination_0 = x485;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -11225,8 +12142,8 @@ pub fn constrained_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x1 = 1.0 / b_1_0_;
-    let elimination_13 = x1;
+    let x486 = 1.0 / b_1_0_;
+    let elimination_13 = x486;
     let elimination_14 = b_2_0_ * elimination_13;
     let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
@@ -11245,8 +12162,8 @@ pub fn constrained_accelerations(
     let elimination_29 = b_1_5_ * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x2 = 1.0 / elimination_15;
-    let elimination_32 = x2;
+    let x487 = 1.0 / elimination_15;
+    let elimination_32 = x487;
     let elimination_33 = elimination_21 * elimination_32;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
@@ -11257,70 +12174,70 @@ pub fn constrained_accelerations(
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x3 = 1.0 / b_3_7_;
-    let elimination_43 = x3;
+    let x488 = 1.0 / b_3_7_;
+    let elimination_43 = x488;
     let elimination_44 = b_4_7_ * elimination_43;
     let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x4 = 1.0 / elimination_45;
-    let elimination_51 = x4;
+    let x489 = 1.0 / elimination_45;
+    let elimination_51 = x489;
     let elimination_52 = elimination_46 * elimination_51;
     let elimination_53 = elimination_47 * elimination_51;
     let elimination_54 = elimination_48 * elimination_51;
     let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x3;
+    let elimination_56 = x488;
     let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
     let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
     let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
     let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x2;
+    let elimination_61 = x487;
     let elimination_62 = elimination_16 * elimination_61;
     let elimination_63 = elimination_17 * elimination_61;
     let elimination_64 = elimination_18 * elimination_61;
     let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x1;
+    let elimination_66 = x486;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
     let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x0;
+    let elimination_71 = x485;
     let elimination_72 = -(b_0_3_ * elimination_71);
     let elimination_73 = -(b_0_6_ * elimination_71);
     let elimination_74 = -(b_0_ * elimination_71);
-    let x5 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x6 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x490 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
+    let x491 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x7 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x8 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x492 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
+    let x493 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x9 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+    let x494 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
         + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x10 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+    let x495 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x11 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x496 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x12 = m_2_5_ * elimination_53;
-    let x13 = m_0_6_ * elimination_69;
-    let x14 = m_1_6_ * elimination_64;
-    let x15 = m_2_6_ * elimination_54;
-    let x16 = m_4_6_ * elimination_73;
-    let x17 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x18 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x497 = m_2_5_ * elimination_53;
+    let x498 = m_0_6_ * elimination_69;
+    let x499 = m_1_6_ * elimination_64;
+    let x500 = m_2_6_ * elimination_54;
+    let x501 = m_4_6_ * elimination_73;
+    let x502 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x503 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x19 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x504 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x20 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x505 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x21 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x506 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x22 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x507 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x23 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x508 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x24 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let x509 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -11339,81 +12256,83 @@ pub fn constrained_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x25 = elimination_68 * x5;
-    let x26 = elimination_63 * x7;
-    let x27 = elimination_53 * x9;
-    let x28 = elimination_58 * x17;
-    let x29 = elimination_69 * x6;
-    let x30 = elimination_64 * x8;
-    let x31 = elimination_54 * x10;
-    let x32 = elimination_73 * x11;
-    let x33 = elimination_59 * x18;
-    let elimination_75 = x24;
+    let x510 = elimination_68 * x490;
+    let x511 = elimination_63 * x492;
+    let x512 = elimination_53 * x494;
+    let x513 = elimination_58 * x502;
+    let x514 = elimination_69 * x491;
+    let x515 = elimination_64 * x493;
+    let x516 = elimination_54 * x495;
+    let x517 = elimination_73 * x496;
+    let x518 = elimination_59 * x503;
+    let elimination_75 = x509;
     let i0 = 1.0 / elimination_75;
     let elimination_76 = i0;
     let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x5
-        + elimination_62 * x7 + elimination_52 * x9
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x490
+        + elimination_62 * x492 + elimination_52 * x494
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x17) * elimination_76;
+        + elimination_57 * x502) * elimination_76;
     let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x6 + elimination_62 * x8 + elimination_52 * x10
-        + elimination_72 * x11 + elimination_57 * x18) * elimination_76;
+        + elimination_67 * x491 + elimination_62 * x493 + elimination_52 * x495
+        + elimination_72 * x496 + elimination_57 * x503) * elimination_76;
     let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
         + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
     let elimination_80 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
         + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_76;
     let elimination_81 = (m_3_10_ + m_0_10_ * elimination_67 + m_1_10_ * elimination_62
         + m_2_10_ * elimination_52 + m_4_10_ * elimination_72) * elimination_76;
-    let elimination_82 = m_5_5_ + x12 + x25 + x26 + x27 + x28
+    let elimination_82 = m_5_5_ + x497 + x510 + x511 + x512 + x513
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_82;
     let elimination_83 = i1;
-    let pr0 = elimination_75 * elimination_77;
+    let pr49 = elimination_75 * elimination_77;
     let elimination_84 = elimination_83
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
-            + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_78 * pr0);
+        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x491
+            + elimination_63 * x493 + elimination_53 * x495 + elimination_58 * x503
+            - elimination_78 * pr49);
     let elimination_85 = elimination_83
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_79 * pr0);
+            - elimination_79 * pr49);
     let elimination_86 = elimination_83
         * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
-            - elimination_80 * pr0);
+            - elimination_80 * pr49);
     let elimination_87 = elimination_83
         * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
-            - elimination_81 * pr0);
-    let elimination_88 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
-        - elimination_75 * elimination_78.powi(2i32)
+            - elimination_81 * pr49);
+    let elimination_88 = m_6_6_ + x498 + x499 + x500 + x501 + x514 + x515 + x516 + x517
+        + x518 - elimination_75 * elimination_78.powi(2i32)
         - elimination_82 * elimination_84.powi(2i32);
     let i2 = 1.0 / elimination_88;
     let elimination_89 = i2;
-    let pr1 = elimination_75 * elimination_78;
-    let pr2 = elimination_82 * elimination_84;
+    let pr74 = elimination_75 * elimination_78;
+    let pr75 = elimination_82 * elimination_84;
     let elimination_90 = elimination_89
         * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
-            + m_4_8_ * elimination_73 - elimination_79 * pr1 - elimination_85 * pr2);
+            + m_4_8_ * elimination_73 - elimination_79 * pr74 - elimination_85 * pr75);
     let elimination_91 = elimination_89
         * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_80 * pr1 - elimination_86 * pr2);
+            + m_4_9_ * elimination_73 - elimination_80 * pr74 - elimination_86 * pr75);
     let elimination_92 = elimination_89
         * (m_0_10_ * elimination_69 + m_1_10_ * elimination_64 + m_2_10_ * elimination_54
-            + m_4_10_ * elimination_73 - elimination_81 * pr1 - elimination_87 * pr2);
+            + m_4_10_ * elimination_73 - elimination_81 * pr74 - elimination_87 * pr75);
     let elimination_93 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
         - elimination_82 * elimination_85.powi(2i32)
         - elimination_88 * elimination_90.powi(2i32);
     let i3 = 1.0 / elimination_93;
     let elimination_94 = i3;
-    let pr3 = elimination_75 * elimination_79;
-    let pr4 = elimination_82 * elimination_85;
-    let pr5 = elimination_88 * elimination_90;
+    let pr137 = elimination_75 * elimination_79;
+    let pr138 = elimination_82 * elimination_85;
+    let pr139 = elimination_88 * elimination_90;
     let elimination_95 = elimination_94
-        * (m_8_9_ - elimination_80 * pr3 - elimination_86 * pr4 - elimination_91 * pr5);
+        * (m_8_9_ - elimination_80 * pr137 - elimination_86 * pr138
+            - elimination_91 * pr139);
     let elimination_96 = elimination_94
-        * (m_8_10_ - elimination_81 * pr3 - elimination_87 * pr4 - elimination_92 * pr5);
+        * (m_8_10_ - elimination_81 * pr137 - elimination_87 * pr138
+            - elimination_92 * pr139);
     let elimination_97 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
         - elimination_82 * elimination_86.powi(2i32)
         - elimination_88 * elimination_91.powi(2i32)
@@ -11433,15 +12352,15 @@ pub fn constrained_accelerations(
     let i5 = 1.0 / elimination_100;
     let elimination_102 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x19 + elimination_62 * x20 + elimination_52 * x21
-        + elimination_72 * x22 + elimination_57 * x23;
+        + elimination_67 * x504 + elimination_62 * x505 + elimination_52 * x506
+        + elimination_72 * x507 + elimination_57 * x508;
     let elimination_103 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x19 + elimination_63 * x20 + elimination_53 * x21
-        + elimination_58 * x23 - elimination_77 * elimination_102;
+        + elimination_68 * x504 + elimination_63 * x505 + elimination_53 * x506
+        + elimination_58 * x508 - elimination_77 * elimination_102;
     let elimination_104 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x19
-        + elimination_64 * x20 + elimination_54 * x21 + elimination_73 * x22
-        + elimination_59 * x23 - elimination_78 * elimination_102
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x504
+        + elimination_64 * x505 + elimination_54 * x506 + elimination_73 * x507
+        + elimination_59 * x508 - elimination_78 * elimination_102
         - elimination_84 * elimination_103;
     let elimination_105 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
         - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
@@ -11495,12 +12414,68 @@ pub fn constrained_accelerations(
     pivots[8usize] = elimination_93;
     pivots[9usize] = elimination_97;
     pivots[10usize] = elimination_100;
-    pivots[11usize] = x24;
-    pivots[12usize] = m_5_5_ + x12 + x25 + x26 + x27 + x28;
-    pivots[13usize] = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33;
+    pivots[11usize] = x509;
+    pivots[12usize] = m_5_5_ + x497 + x510 + x511 + x512 + x513;
+    pivots[13usize] = m_6_6_ + x498 + x499 + x500 + x501 + x514 + x515 + x516 + x517
+        + x518;
     pivots[14usize] = m_8_8_;
     pivots[15usize] = m_9_9_;
     pivots[16usize] = m_10_10_;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = b_0_3_;
+    b[4usize] = b_0_4_;
+    b[5usize] = 0.0;
+    b[6usize] = b_0_6_;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = 0.0;
+    b[10usize] = 0.0;
+    b[11usize] = b_1_0_;
+    b[12usize] = b_1_1_;
+    b[13usize] = 0.0;
+    b[14usize] = 0.0;
+    b[15usize] = b_1_4_;
+    b[16usize] = b_1_5_;
+    b[17usize] = 0.0;
+    b[18usize] = 0.0;
+    b[19usize] = 0.0;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = b_2_0_;
+    b[23usize] = b_2_1_;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = 0.0;
+    b[28usize] = 0.0;
+    b[29usize] = 0.0;
+    b[30usize] = 0.0;
+    b[31usize] = 0.0;
+    b[32usize] = 0.0;
+    b[33usize] = b_3_0_;
+    b[34usize] = b_3_1_;
+    b[35usize] = b_3_2_;
+    b[36usize] = 0.0;
+    b[37usize] = b_3_4_;
+    b[38usize] = 0.0;
+    b[39usize] = b_3_6_;
+    b[40usize] = b_3_7_;
+    b[41usize] = 0.0;
+    b[42usize] = 0.0;
+    b[43usize] = 0.0;
+    b[44usize] = b_4_0_;
+    b[45usize] = b_4_1_;
+    b[46usize] = b_4_2_;
+    b[47usize] = b_4_3_;
+    b[48usize] = b_4_4_;
+    b[49usize] = 0.0;
+    b[50usize] = b_4_6_;
+    b[51usize] = b_4_7_;
+    b[52usize] = 0.0;
+    b[53usize] = 0.0;
+    b[54usize] = 0.0;
 }
 /// The `lateral+flexible_rider` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the de Lorenzo flexible rider: lower body leaning on a foot pivot with a lateral seat spring, upper body leaning and twisting at the hip (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -11702,24 +12677,16 @@ impl Model for LateralFlexibleRider {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut m, mut f, mut b, mut bias) = (
-            [0.0; NU * NU],
-            [0.0; NU],
-            [0.0; NC * NU],
-            [0.0; NC],
-        );
-        state_terms(
+        let (mut pivots, mut b) = ([0.0; 17usize], [0.0; NC * NU]);
+        state_accelerations(
             q.try_into().ok()?,
             u.try_into().ok()?,
             r.try_into().ok()?,
             p.try_into().ok()?,
-            &mut m,
-            &mut f,
+            acc.try_into().ok()?,
+            &mut pivots,
             &mut b,
-            &mut bias,
         );
-        let mut pivots = [0.0; 17usize];
-        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
         Some(
             kane_runtime::fixed::pivots_are_safe::<
                 NU,

@@ -440,7 +440,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1317usize),
-        ("constrained_accelerations", 541usize),
+        ("state_accelerations", 2189usize),
     ],
     components: &["whipple", "lateral", "gyro"],
     roles: Roles {
@@ -964,130 +964,129 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x47 = mc + md + me + mf + mg;
     let x48 = x43 + x44;
     let x49 = if22 + ig22;
-    let x50 = x34 - ic11 * x5;
-    let x51 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x50 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
     let pr24 = x6 * x23;
-    let x52 = d1 + pr24;
-    let x53 = x5 * x22 + x4 * x52;
-    let x54 = x12 + x3 * (rr + x13 - x14);
-    let x55 = x1 * x28 + x0 * x54;
+    let x51 = d1 + pr24;
+    let x52 = x5 * x22 + x4 * x51;
+    let x53 = x12 + x3 * (rr + x13 - x14);
+    let x54 = x0 * x53 + x1 * x28;
     let pr8 = rr * md;
-    let x56 = -(pr3 * pr8 + mc * (x1 * x15 + x19 * pr3) + me * (x0 * x51 + x1 * x53)
-        + mf * x55 + mg * x55);
-    let x57 = x5 * x52;
-    let x58 = rr - x24 + x57;
-    let pr18 = x2 * x58;
-    let x59 = x23 * pr0 - pr18;
-    let x60 = rr - x14 + x26;
+    let x55 = -(pr3 * pr8 + mc * (x1 * x15 + x19 * pr3) + me * (x0 * x50 + x1 * x52)
+        + mf * x54 + mg * x54);
+    let x56 = x5 * x51;
+    let x57 = rr - x24 + x56;
+    let pr18 = x2 * x57;
+    let x58 = x23 * pr0 - pr18;
+    let x59 = rr - x14 + x26;
     let pr12 = d3 * pr0;
-    let pr19 = x2 * x60;
-    let x61 = pr12 - pr19;
+    let pr19 = x2 * x59;
+    let x60 = pr12 - pr19;
     let pr13 = mc * x19;
-    let x62 = pr13 + pr8;
-    let x63 = mf + mg;
-    let pr25 = x61 * x63;
-    let pr15 = me * x59;
-    let pr20 = x2 * x62;
-    let x64 = x1 * pr25 + x1 * pr15 - x1 * pr20;
-    let x65 = x24 - x57;
-    let x66 = mc * (x0 * x18 - x15 * pr4) + mf * x29 + mg * x29
-        + me * (x0 * x65 - x53 * pr4);
-    let x67 = x23 * pr23 - x23 * pr5;
+    let x61 = pr13 + pr8;
+    let x62 = mf + mg;
+    let pr25 = x60 * x62;
+    let pr15 = me * x58;
+    let pr20 = x2 * x61;
+    let x63 = x1 * pr25 + x1 * pr15 - x1 * pr20;
+    let x64 = x24 - x56;
+    let x65 = mc * (x0 * x18 - x15 * pr4) + mf * x29 + mg * x29
+        + me * (x0 * x64 - x52 * pr4);
+    let x66 = x23 * pr23 - x23 * pr5;
     let pr16 = x0 * pr1;
-    let pr2 = d3 * x63;
-    let x68 = -(me * (x23 * pr16 - x1 * x67) + (pr16 + x1 * x10) * pr2);
-    let x69 = x0 * x28 - x1 * x54;
-    let x70 = -(pr4 * pr8 - mc * (x0 * x15 - x19 * pr4) - me * (x0 * x53 - x1 * x51)
-        - mf * x69 - mg * x69);
-    let x71 = x0 * pr20 - x0 * pr15 - x0 * pr25;
-    let x72 = mc * (x1 * x18 + x15 * pr3) + mf * x30 + mg * x30
-        + me * (x1 * x65 + x53 * pr3);
+    let pr2 = d3 * x62;
+    let x67 = -(me * (x23 * pr16 - x1 * x66) + (pr16 + x1 * x10) * pr2);
+    let x68 = x0 * x28 - x1 * x53;
+    let x69 = -(pr4 * pr8 - mc * (x0 * x15 - x19 * pr4) - me * (x0 * x52 - x1 * x50)
+        - mf * x68 - mg * x68);
+    let x70 = x0 * pr20 - x0 * pr15 - x0 * pr25;
+    let x71 = mc * (x1 * x18 + x15 * pr3) + mf * x30 + mg * x30
+        + me * (x1 * x64 + x52 * pr3);
     let pr17 = x1 * pr1;
-    let x73 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 + x0 * x67);
-    let x74 = x53.powi(2i32);
-    let x75 = x31 + x54.powi(2i32);
-    let x76 = x2 * (x33 - ic33 * x4);
+    let x72 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 + x0 * x66);
+    let x73 = x52.powi(2i32);
+    let x74 = x31 + x53.powi(2i32);
+    let x75 = x2 * (x33 - ic33 * x4);
+    let x76 = x34 - ic11 * x5;
     let x77 = if11 + ig11;
     let x78 = x28 * pr19 - x28 * pr12;
     let x79 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x80 = ie22 * x11 + x43 + x44;
-    let pr6 = x23 * x53;
-    let x81 = x2 * x15 * pr13 + x4 * (x2 * x50 + x6 * x79 + x77 * pr9 - x7 * x80)
-        + x5 * (x38 + x39 - x76) + me * (x53 * pr18 - pr0 * pr6) + mf * x78 + mg * x78;
-    let x82 = x3 * x28.powi(2i32) - x27 * x54;
+    let pr6 = x23 * x52;
+    let x81 = x2 * x15 * pr13 + x4 * (x2 * x76 + x6 * x79 + x77 * pr9 - x7 * x80)
+        + x5 * (x38 + x39 - x75) + me * (x52 * pr18 - pr0 * pr6) + mf * x78 + mg * x78;
+    let x82 = x3 * x28.powi(2i32) - x27 * x53;
     let x83 = x6 * x80 + x7 * x79 + x3 * (ic22 + id22)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x53.powi(2i32) - x51 * x65) + mf * x82 + mg * x82;
+        + me * (x3 * x52.powi(2i32) - x50 * x64) + mf * x82 + mg * x82;
     let x84 = ie33 + if11 + ig11;
     let pr21 = x4 * x23;
-    let x85 = x38 + x84 * pr7 + (x7 * (x4 * x54 - x28 * pr10) + x28 * pr5) * pr2
-        + me * (x7 * (x51 * pr21 - pr6 * pr10) + pr5 * pr6);
-    let x86 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
+    let x85 = x38 + x84 * pr7 + (x7 * (x4 * x53 - x28 * pr10) + x28 * pr5) * pr2
+        + me * (x7 * (x50 * pr21 - pr6 * pr10) + pr5 * pr6);
+    let x86 = d3.powi(2i32) * x7.powi(2i32) + x59.powi(2i32);
     let x87 = ie22 + if22 + ig22;
     let pr14 = me * x7;
     let x88 = x7
         * (x40 + x41 - d3 * (mf * x28 + mg * x28)
             - (ie22 - if11 + if22 - ig11 + ig22) * pr11) - pr6 * pr14;
     let pr22 = x5 * x7.powi(2i32);
-    let x89 = x42 + x5 * x84 + (d3 * pr22 + x6 * x60) * pr2
-        + me * (x58 * pr24 + x23.powi(2i32) * pr22);
+    let x89 = x42 + x5 * x84 + (d3 * pr22 + x6 * x59) * pr2
+        + me * (x57 * pr24 + x23.powi(2i32) * pr22);
     let x90 = -(x49 * pr1);
-    let x91 = ie31 * x7 - (x65 * pr21 + x5 * pr6) * pr14
+    let x91 = ie31 * x7 - (x64 * pr21 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr2;
     let x92 = x6 * x49;
     m[0usize] = x47;
     m[1usize] = 0.0;
-    m[2usize] = x56;
-    m[3usize] = x64;
-    m[4usize] = x66;
+    m[2usize] = x55;
+    m[3usize] = x63;
+    m[4usize] = x65;
     m[5usize] = 0.0;
-    m[6usize] = x68;
+    m[6usize] = x67;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = 0.0;
     m[10usize] = x47;
-    m[11usize] = x70;
-    m[12usize] = x71;
-    m[13usize] = x72;
+    m[11usize] = x69;
+    m[12usize] = x70;
+    m[13usize] = x71;
     m[14usize] = 0.0;
-    m[15usize] = x73;
+    m[15usize] = x72;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x56;
-    m[19usize] = x70;
+    m[18usize] = x55;
+    m[19usize] = x69;
     m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
-        + x2 * (x4 * (x38 + x39 - x76 + x77 * pr7) - x50 * pr9 + id11 * x2)
+        + x2 * (x4 * (x38 + x39 - x75 + x77 * pr7) - x76 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x74)
-        + mf * x75 + mg * x75;
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x50.powi(2i32) + x73)
+        + mf * x74 + mg * x74;
     m[21usize] = x81;
     m[22usize] = x83;
     m[23usize] = x35;
     m[24usize] = x85;
     m[25usize] = x48;
     m[26usize] = x44;
-    m[27usize] = x64;
-    m[28usize] = x71;
+    m[27usize] = x63;
+    m[28usize] = x70;
     m[29usize] = x81;
     m[30usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
-            * (ic11 * x4 + x33 + x6 * (x40 + x41)
-                + x4 * (x7.powi(2i32) * x87 + x6.powi(2i32) * x77))
-        + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x77)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x58.powi(2i32)) + mf * x86 + mg * x86;
+            * (ic11 * x4 + x33 + x4 * (x7.powi(2i32) * x87 + x6.powi(2i32) * x77)
+                + x6 * (x40 + x41)) + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x77)
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x57.powi(2i32)) + mf * x86 + mg * x86;
     m[31usize] = x88;
     m[32usize] = 0.0;
     m[33usize] = x89;
     m[34usize] = x90;
     m[35usize] = x45;
-    m[36usize] = x66;
-    m[37usize] = x72;
+    m[36usize] = x65;
+    m[37usize] = x71;
     m[38usize] = x83;
     m[39usize] = x88;
     m[40usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * x32 + mg * x32
         + x6.powi(2i32) * x87 + x7.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x74 + x65.powi(2i32));
+        + me * (x73 + x64.powi(2i32));
     m[41usize] = id22;
     m[42usize] = x91;
     m[43usize] = x92;
@@ -1101,13 +1100,13 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x68;
-    m[55usize] = x73;
+    m[54usize] = x67;
+    m[55usize] = x72;
     m[56usize] = x85;
     m[57usize] = x89;
     m[58usize] = x91;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x63;
+    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x62;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
@@ -1291,81 +1290,81 @@ pub fn forcing(
     let x86 = x57 * pr41;
     let x87 = x55 * pr41;
     let x88 = rr - x4 * d5 + x5 * d4;
-    let pr2 = u5 * x4;
-    let x89 = x30 * pr2;
     let pr12 = x6 * x27;
-    let x90 = d1 + pr12;
-    let x91 = x5 * x26 + x4 * x90;
-    let x92 = rr + x14 - x15;
-    let x93 = x3 * x92;
-    let x94 = x13 + x93;
-    let x95 = x5 * x90;
-    let x96 = rr - x28 + x95;
-    let x97 = rr - x15 + x31;
-    let x98 = mf + mg;
+    let x89 = d1 + pr12;
+    let x90 = x5 * x26 + x4 * x89;
+    let x91 = rr + x14 - x15;
+    let x92 = x3 * x91;
+    let x93 = x13 + x92;
+    let x94 = x5 * x89;
+    let x95 = rr - x28 + x94;
+    let x96 = rr - x15 + x31;
+    let x97 = mf + mg;
     let pr9 = rr * x3;
-    let x99 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
-    let x100 = u4.powi(2i32) * x20 + x99 * pr8 - u5.powi(2i32) * x19;
+    let x98 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x99 = u4.powi(2i32) * x20 + x98 * pr8 - u5.powi(2i32) * x19;
     let pr23 = u5 * x3;
     let pr10 = u4 * x2;
     let pr14 = u4 * rr;
-    let x101 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
+    let x100 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
         + u5.powi(2i32) * x16;
-    let x102 = 2.0 * (u4 * u5 * x16) - x99 * pr1;
-    let pr38 = x3 * x100;
-    let x103 = pr38 - x2 * x102;
-    let x104 = u3.powi(2i32) + u4.powi(2i32);
-    let x105 = rr - x15 - x24 + x25 + x31;
-    let x106 = u7 * d3 + u7 * x27;
-    let x107 = u5 * x32;
+    let x101 = 2.0 * (u4 * u5 * x16) - x98 * pr1;
+    let pr38 = x3 * x99;
+    let x102 = pr38 - x2 * x101;
+    let x103 = u3.powi(2i32) + u4.powi(2i32);
+    let x104 = rr - x15 - x24 + x25 + x31;
+    let x105 = u7 * d3 + u7 * x27;
+    let x106 = u5 * x32;
     let pr17 = u7 * x4;
-    let x108 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x93)
-        - x26 * pr2 + x90 * pr3 + x4 * x7 * x106 - x107;
+    let pr2 = u5 * x4;
+    let x107 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x92)
+        - x26 * pr2 + x89 * pr3 + x4 * x7 * x105 - x106;
     let pr7 = x7 * x27;
-    let x109 = u5 * x26 - 2.0 * (u7 * pr7);
-    let x110 = u5.powi(2i32) * x90 + u7.powi(2i32) * pr12;
-    let x111 = u4 * (u4 * x105 + 2.0 * (u7 * pr12)) + x5 * x110 + x108 * pr8
-        - x109 * pr2;
-    let x112 = u7 * x5;
-    let x113 = u4 + x112;
-    let x114 = x6 * pr2 - x7 * x113;
-    let x115 = x3 * x114;
-    let x116 = u7 + x37;
-    let x117 = x116 * pr19;
-    let x118 = x115 + x117;
-    let x119 = x26 * pr3;
-    let x120 = x90 * pr2;
-    let x121 = x92 * pr10;
-    let x122 = (d1 * x4 + x12) * pr23;
+    let x108 = u5 * x26 - 2.0 * (u7 * pr7);
+    let x109 = u5.powi(2i32) * x89 + u7.powi(2i32) * pr12;
+    let x110 = u4 * (u4 * x104 + 2.0 * (u7 * pr12)) + x5 * x109 + x107 * pr8
+        - x108 * pr2;
+    let x111 = u7 * x5;
+    let x112 = u4 + x111;
+    let x113 = x6 * pr2 - x7 * x112;
+    let x114 = x3 * x113;
+    let x115 = u7 + x37;
+    let x116 = x115 * pr19;
+    let x117 = x114 + x116;
+    let x118 = x26 * pr3;
+    let x119 = x89 * pr2;
+    let x120 = x91 * pr10;
+    let x121 = (d1 * x4 + x12) * pr23;
     let pr22 = u4 * x3;
     let pr24 = u7 * x10;
-    let x123 = u3
-        * (l3 * x118 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
-            + x105 * pr10 - pr7 * pr22 + x3 * (x119 + x120) + x121 + x122 + d3 * x118
-            + x27 * pr24) + x4 * x110 + x109 * pr3;
-    let x124 = u5 * x34;
-    let x125 = x108 * pr1 + u7.powi(2i32) * pr7
+    let x122 = u3
+        * (l3 * x117 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x104 * pr10 - pr7 * pr22 + x3 * (x118 + x119) + x120 + x121 + d3 * x117
+            + x27 * pr24) + x4 * x109 + x108 * pr3;
+    let x123 = u5 * x34;
+    let x124 = x107 * pr1 + u7.powi(2i32) * pr7
         + u4
-            * (u7 * l3 * pr20 + u4 * pr7 - x119 - x120 - u5 * (x21 + x22) - x124
-                + x106 * pr20);
-    let pr39 = x3 * x111;
-    let x126 = pr39 + x2 * x125;
+            * (u7 * l3 * pr20 + u4 * pr7 - x118 - x119 - u5 * (x21 + x22) - x123
+                + x105 * pr20);
+    let pr39 = x3 * x110;
+    let x125 = pr39 + x2 * x124;
     let pr4 = d3 * x7;
-    let x127 = d2 * pr2 - 2.0 * (pr4 * pr17) - x30 * pr3 + x107 - u3 * x94;
-    let x128 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x129 = u7.powi(2i32) * pr18 + u5.powi(2i32) * x30;
-    let x130 = u4 * (2.0 * (u7 * pr18) + u4 * x97) + x5 * x129 - x127 * pr8 - x128 * pr2;
-    let x131 = x4 * x129 + x128 * pr3
+    let x126 = d2 * pr2 - 2.0 * (pr4 * pr17) + x106 - u3 * x93 - x30 * pr3;
+    let x127 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x128 = u7.powi(2i32) * pr18 + u5.powi(2i32) * x30;
+    let x129 = u4 * (2.0 * (u7 * pr18) + u4 * x96) + x5 * x128 - x126 * pr8 - x127 * pr2;
+    let x130 = x30 * pr2;
+    let x131 = x4 * x128 + x127 * pr3
         - u3
-            * (pr4 * pr22 - x121 - x122 - u3 * x34 - x97 * pr10 - x3 * (x29 + x89)
-                - d3 * (x115 + x117 + pr24));
-    let x132 = u7.powi(2i32) * pr4 - u4 * (x29 + x89 + x124 - (u4 + 2.0 * x112) * pr4)
-        - x127 * pr1;
-    let pr40 = x3 * x130;
+            * (pr4 * pr22 - x120 - x121 - u3 * x34 - x96 * pr10 - x3 * (x29 + x130)
+                - d3 * (x114 + x116 + pr24));
+    let x132 = u7.powi(2i32) * pr4 - u4 * (x29 + x123 + x130 - (u4 + 2.0 * x111) * pr4)
+        - x126 * pr1;
+    let pr40 = x3 * x129;
     let x133 = pr40 + x2 * x132;
     let x134 = x1 * x133 - x0 * x131;
     let pr34 = x2 * x34;
-    let x135 = x94 * x131 - x34 * pr40 - x132 * pr34;
+    let x135 = x93 * x131 - x34 * pr40 - x132 * pr34;
     let x136 = x3 * x41;
     let x137 = u4 + x5 * x39 - x4 * x38;
     let x138 = u5 * x2;
@@ -1381,46 +1380,46 @@ pub fn forcing(
     let x148 = x2 * x50 - x136 + x138;
     let x149 = 2.0 * u5 + u6 + x35;
     let x150 = id11 * (x42 - x149 * pr6 + u3 * (x140 - x4 * x148) + x39 * x50);
-    let x151 = x116 * pr36;
-    let x152 = x2 * x114;
+    let x151 = x115 * pr36;
+    let x152 = x2 * x113;
     let x153 = x4 * x66;
     let x154 = x58 + x153;
     let x155 = u5 * (2.0 * u7 + x36);
     let pr13 = u3 * x4;
-    let x156 = (x59 + x60 - x61) * pr13 + (x62 + x63) * pr6 - x155;
+    let x156 = x155 - (x59 + x60 - x61) * pr13 - (x62 + x63) * pr6;
     let x157 = pr17;
     let x158 = x64 - x5 * x66 + x157;
     let pr16 = u4 * x7;
-    let x159 = u7 * x56 - u3 * (x151 - x152 + x8 * x154) + x158 * pr16 + x6 * x156;
+    let x159 = u7 * x56 - x6 * x156 - u3 * (x151 - x152 + x8 * x154) + x158 * pr16;
     let x160 = u5 * x66 + u3 * ((u4 + x58 + x153) * pr5 + x5 * (x59 + x60 - x61 + x138))
         - (u5 + x62 + x63) * pr0;
     let x161 = ie31 * x160;
     let x162 = ie11 * x159;
-    let x163 = x2 * (x6 * x113 + x7 * pr2);
-    let x164 = x116 * pr37;
+    let x163 = x2 * (x6 * x112 + x7 * pr2);
+    let x164 = x115 * pr37;
     let pr15 = u4 * x6;
-    let x165 = ie22 * (x67 + x7 * x156 + u3 * (x163 - x164 + x10 * x154) - x158 * pr15);
+    let x165 = ie22 * (x67 + u3 * (x163 - x164 + x10 * x154) - x158 * pr15 - x7 * x156);
     let x166 = ie33 * x160;
     let x167 = ie31 * x159;
     let x168 = x4 * x79;
     let x169 = x58 + x168;
-    let x170 = (x59 - x61 + x77) * pr13 + (x62 + x78) * pr6 - x155;
+    let x170 = x155 - (x59 - x61 + x77) * pr13 - (x62 + x78) * pr6;
     let x171 = x64 + x157 - x5 * x79;
     let x172 = if11
-        * (u7 * x76 - u3 * (x151 - x152 + x8 * x169) + x171 * pr16 + x6 * x170
+        * (u7 * x76 - x6 * x170 - u3 * (x151 - x152 + x8 * x169) + x171 * pr16
             - x57 * x76);
-    let x173 = x67 + x7 * x170 + u3 * (x163 - x164 + x10 * x169) - x171 * pr15;
+    let x173 = x67 + u3 * (x163 - x164 + x10 * x169) - x171 * pr15 - x7 * x170;
     let x174 = if11
         * (u5 * x79 + u3 * ((u4 + x58 + x168) * pr5 + x5 * (x59 - x61 + x77 + x138))
             - (u5 + x62 + x78) * pr0 + x55 * x76);
     let x175 = x4 * x85;
     let x176 = x58 + x175;
-    let x177 = (x59 - x61 + x83) * pr13 + (x62 + x84) * pr6 - x155;
+    let x177 = x155 - (x59 - x61 + x83) * pr13 - (x62 + x84) * pr6;
     let x178 = x64 + x157 - x5 * x85;
     let x179 = ig11
-        * (u7 * x82 - u3 * (x151 - x152 + x8 * x176) + x178 * pr16 + x6 * x177
+        * (u7 * x82 - x6 * x177 - u3 * (x151 - x152 + x8 * x176) + x178 * pr16
             - x57 * x82);
-    let x180 = x67 + x7 * x177 + u3 * (x163 - x164 + x10 * x176) - x178 * pr15;
+    let x180 = x67 + u3 * (x163 - x164 + x10 * x176) - x178 * pr15 - x7 * x177;
     let x181 = ig11
         * (u5 * x85 + u3 * ((u4 + x58 + x175) * pr5 + x5 * (x59 - x61 + x83 + x138))
             - (u5 + x62 + x84) * pr0 + x55 * x82);
@@ -1428,30 +1427,30 @@ pub fn forcing(
         - ic33 * x144 - id11 * (x43 - u3 * (x143 + x5 * x148) + x149 * pr0 + x38 * x50)
         + x166 + x167 + x174 + x181;
     let x183 = id22 * x147;
-    let x184 = x130 * pr4 - x97 * x132;
-    let x185 = x2 * pr4 + x3 * x97;
+    let x184 = x129 * pr4 - x96 * x132;
+    let x185 = x2 * pr4 + x3 * x96;
     let x186 = x70 - x71 - x80 - x86 - x161 - x162 - x172 - x179;
     let pr32 = if22 * x173;
     let x187 = pr32;
     let pr42 = ig22 * x180;
     let x188 = pr42;
     let x189 = x72 - x73 + x165 + x187 + x188;
-    let x190 = x32 * x131 + x34 * x130;
+    let x190 = x32 * x131 + x34 * x129;
     let pr43 = pr1 * pr14;
-    let pr21 = x104 * pr9;
-    f[0usize] = -(mc * (x1 * x103 - x0 * x101) - md * (2.0 * (x0 * pr43) - x1 * pr21)
-        + me * (x1 * x126 - x0 * x123) + mf * x134 + mg * x134);
-    f[1usize] = fcl + x98 * (x1 * x131 + x0 * x133)
-        + md * (2.0 * (x1 * pr43) + x0 * pr21) + mc * (x1 * x101 + x0 * x103)
-        + me * (x1 * x123 + x0 * x126);
+    let pr21 = x103 * pr9;
+    f[0usize] = -(mc * (x1 * x102 - x0 * x100) - md * (2.0 * (x0 * pr43) - x1 * pr21)
+        + me * (x1 * x125 - x0 * x122) + mf * x134 + mg * x134);
+    f[1usize] = fcl + x97 * (x1 * x131 + x0 * x133)
+        + md * (2.0 * (x1 * pr43) + x0 * pr21) + mc * (x1 * x100 + x0 * x102)
+        + me * (x1 * x122 + x0 * x125);
     let pr33 = x2 * x16;
-    let pr35 = x2 * x91;
+    let pr35 = x2 * x90;
     f[2usize] = -(x2
         * (2.0 * (u4 * rr.powi(2i32) * md * pr8)
             - x5 * (x46 - x47 - x51 + x145 + x146 + x150) - x4 * x182)
         + x3 * (x48 + x49 - ic22 * x147 - x183)
-        + mc * (x3 * x20 * x101 + x102 * pr33 - x16 * pr38)
-        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x123 - x91 * pr39 - x125 * pr35)
+        + mc * (x3 * x20 * x100 + x101 * pr33 - x16 * pr38)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x122 - x90 * pr39 - x124 * pr35)
         + mf * x135 + mg * x135 + x9 * (x70 - x71 - x161 - x162)
         + x11 * (x72 - x73 + x165) + x11 * pr32 + x11 * pr42
         - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x88) - x9 * (x80 + x172)
@@ -1459,20 +1458,20 @@ pub fn forcing(
     let pr27 = mc * x20;
     let pr25 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x88
-        + g * (x3 * (pr27 + pr25) + me * (x3 * x96 + x2 * pr7) + mf * x185 + mg * x185)
-        + x5 * x182 - x102 * pr27 - x2 * (u4.powi(2i32) * pr9 - pr21) * pr25
-        - me * (x111 * pr7 - x96 * x125) - mf * x184 - mg * x184
+        + g * (x3 * (pr27 + pr25) + me * (x3 * x95 + x2 * pr7) + mf * x185 + mg * x185)
+        + x5 * x182 - x101 * pr27 - x2 * (u4.powi(2i32) * pr9 - pr21) * pr25
+        - me * (x110 * pr7 - x95 * x124) - mf * x184 - mg * x184
         - x4 * (x46 - x47 - x51 + x145 + x146 + x150 - x7 * x189 + x6 * x186);
     f[4usize] = -(x48 + x49
         - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
-        - (ic22 + id22) * x147 - mc * (x19 * x101 + x16 * x100)
-        - me * ((x28 - x95) * x123 + x91 * x111) - mf * x190 - mg * x190 + x7 * x186
-        + x6 * x189 + g * (mc * pr33 + me * pr35 + x98 * pr34));
+        - (ic22 + id22) * x147 - mc * (x19 * x100 + x16 * x99)
+        - me * ((x28 - x94) * x122 + x90 * x110) - mf * x190 - mg * x190 + x7 * x186
+        + x6 * x189 + g * (mc * pr33 + me * pr35 + x97 * pr34));
     f[5usize] = t6 + x183;
     f[6usize] = t7 - x74 + x75 - x81 - x87 + x166 + x167 + x174 + x181
         + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x27)
-        - me * (x7 * (x4 * x27 * x123 + x5 * x27 * x111) - x125 * pr12)
-        - d3 * x98 * (x7 * (x4 * x131 + x5 * x130) - x6 * x132);
+        - me * (x7 * (x4 * x27 * x122 + x5 * x27 * x110) - x124 * pr12)
+        - d3 * x97 * (x7 * (x4 * x131 + x5 * x129) - x6 * x132);
     f[7usize] = -(x187 + x188);
     f[8usize] = t9 - x188;
 }
@@ -1635,74 +1634,74 @@ pub fn constraint_bias(
     let pr15 = x7 * pr5;
     let x23 = pr15;
     let x24 = u4 * x5;
+    let x25 = u7 * x5;
+    let x26 = u4 + x25;
     let pr0 = u5 * x4;
-    let x25 = x21 * pr0;
-    let x26 = u7 * x5;
-    let x27 = u4 + x26;
-    let x28 = x6 * pr0;
-    let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let x27 = x6 * pr0;
+    let x28 = u7 + x24;
+    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
     let pr9 = u4 * x2;
-    let x31 = (rr + x14 - x15) * pr9;
-    let x32 = u4 + 2.0 * x26;
-    let x33 = x7 * pr0;
-    let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x29 * pr7;
-    let x36 = 2.0 * u7 + x24;
+    let x30 = (rr + x14 - x15) * pr9;
+    let x31 = u4 + 2.0 * x25;
+    let x32 = x7 * pr0;
+    let x33 = x6 * x26 + x32;
+    let x34 = x2 * x33 - x28 * pr7;
+    let x35 = 2.0 * u7 + x24;
     let pr11 = u5.powi(2i32) * x5;
     let pr6 = u7 * x10;
-    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x38 = x3 * x34 + x29 * pr3;
-    let pr8 = x10.powi(2i32) * x35;
-    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
-    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
-    let x41 = x23 - x40;
-    let x42 = x7 * pr6 * ir0;
-    let x43 = x6 * x39;
+    let x37 = x3 * x33 + x28 * pr3;
+    let pr8 = x10.powi(2i32) * x34;
+    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
+    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
+    let x40 = x23 - x39;
+    let x41 = x7 * pr6 * ir0;
+    let x42 = x6 * x38;
+    let x43 = x21 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x35.powi(2i32);
-    let pr16 = x10 * x37;
+    let pr17 = x10.powi(2i32) * x34.powi(2i32);
+    let pr16 = x10 * x36;
     bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
                 - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
+                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x35;
+    let pr4 = x10 * x34;
     let pr1 = u5 * x5;
     bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
                 - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
-                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
-        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
-        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
+                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
+        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
+        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
                 - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
             + u4 * pr4 * ir0.powi(3i32))
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
         - x2
-            * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x43 + x5 * (x22 - x23 + x39))
+                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1648 operations.
 #[inline(never)]
@@ -1925,295 +1924,295 @@ pub fn state_terms(
     let x126 = mc + md + me + mf + mg;
     let x127 = x115 + x122;
     let x128 = if22 + ig22;
-    let x129 = x74 - ic11 * x6;
-    let x130 = x49 * pr2;
-    let x131 = x27 * pr2;
-    let x132 = x16 + x39 + x4 * (rr + x17 - x45);
+    let x129 = x16 + x39 + x4 * (rr + x17 - x45);
     let pr19 = x7 * x44;
-    let x133 = d1 + pr19;
-    let x134 = x6 * x43 + x5 * x133;
-    let x135 = rr + x17 - x18;
-    let x136 = x4 * x135;
-    let x137 = x16 + x136;
-    let x138 = x1 * x53 + x0 * x137;
+    let x130 = d1 + pr19;
+    let x131 = x6 * x43 + x5 * x130;
+    let x132 = rr + x17 - x18;
+    let x133 = x4 * x132;
+    let x134 = x16 + x133;
+    let x135 = x0 * x134 + x1 * x53;
     let pr21 = rr * md;
-    let x139 = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8) + me * (x0 * x132 + x1 * x134)
-        + mf * x138 + mg * x138);
-    let x140 = x6 * x133;
-    let x141 = rr - x45 + x140;
+    let x136 = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8) + me * (x0 * x129 + x1 * x131)
+        + mf * x135 + mg * x135);
+    let x137 = x6 * x130;
+    let x138 = rr - x45 + x137;
     let pr4 = x8 * x44;
-    let x142 = x4 * pr4 - x3 * x141;
-    let x143 = rr - x18 + x50;
-    let x144 = x4 * pr3 - x3 * x143;
+    let x139 = x4 * pr4 - x3 * x138;
+    let x140 = rr - x18 + x50;
+    let x141 = x4 * pr3 - x3 * x140;
     let pr32 = mc * x34;
-    let x145 = pr32 + pr21;
-    let x146 = mf + mg;
-    let pr71 = x144 * x146;
-    let pr47 = me * x142;
-    let x147 = x1 * pr71 + x1 * pr47 - x1 * x3 * x145;
-    let x148 = x45 - x140;
-    let x149 = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
-        + me * (x0 * x148 - x134 * pr9);
-    let x150 = pr4 * pr12 - x44 * pr5;
+    let x142 = pr32 + pr21;
+    let x143 = mf + mg;
+    let pr71 = x141 * x143;
+    let pr47 = me * x139;
+    let x144 = x1 * pr71 + x1 * pr47 - x1 * x3 * x142;
+    let x145 = x45 - x137;
+    let x146 = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
+        + me * (x0 * x145 - x131 * pr9);
+    let x147 = pr4 * pr12 - x44 * pr5;
     let pr54 = x0 * pr0;
-    let pr16 = d3 * x146;
-    let x151 = -(me * (x44 * pr54 - x1 * x150) + (pr54 + x1 * x11) * pr16);
-    let x152 = x0 * x53 - x1 * x137;
-    let x153 = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9) - me * (x0 * x134 - x1 * x132)
-        - mf * x152 - mg * x152);
+    let pr16 = d3 * x143;
+    let x148 = -(me * (x44 * pr54 - x1 * x147) + (pr54 + x1 * x11) * pr16);
+    let x149 = x0 * x53 - x1 * x134;
+    let x150 = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9) - me * (x0 * x131 - x1 * x129)
+        - mf * x149 - mg * x149);
     let pr53 = x0 * x3;
-    let x154 = x145 * pr53 - x0 * pr47 - x0 * pr71;
-    let x155 = mc * (x1 * x33 + x30 * pr8) + mf * x55 + mg * x55
-        + me * (x1 * x148 + x134 * pr8);
+    let x151 = x142 * pr53 - x0 * pr47 - x0 * pr71;
+    let x152 = mc * (x1 * x33 + x30 * pr8) + mf * x55 + mg * x55
+        + me * (x1 * x145 + x131 * pr8);
     let pr55 = x1 * pr0;
-    let x156 = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 + x0 * x150);
-    let x157 = x134.powi(2i32);
-    let x158 = x56 + x137.powi(2i32);
-    let x159 = x3 * (x73 - ic33 * x5);
-    let x160 = if11 + ig11;
+    let x153 = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 + x0 * x147);
+    let x154 = x131.powi(2i32);
+    let x155 = x56 + x134.powi(2i32);
+    let x156 = x3 * (x73 - ic33 * x5);
+    let x157 = x74 - ic11 * x6;
+    let x158 = if11 + ig11;
     let pr34 = x3 * x53;
     let pr60 = x4 * x53;
-    let x161 = x143 * pr34 - pr3 * pr60;
-    let x162 = x102 + x103 + if11 * x10 + x10 * ig11;
-    let x163 = ie22 * x12 + x115 + x122;
+    let x159 = x140 * pr34 - pr3 * pr60;
+    let x160 = x102 + x103 + if11 * x10 + x10 * ig11;
+    let x161 = ie22 * x12 + x115 + x122;
     let pr33 = x3 * x30;
     let pr56 = x3 * x6;
-    let pr35 = x3 * x134;
-    let pr61 = x4 * x134;
-    let x164 = pr32 * pr33 + x5 * (x3 * x129 + x7 * x162 + x160 * pr56 - x8 * x163)
-        + x6 * (x104 + x105 - x159) + me * (x141 * pr35 - pr4 * pr61) + mf * x161
-        + mg * x161;
-    let x165 = x4 * x53.powi(2i32) - x51 * x137;
-    let x166 = ic22 + id22;
+    let pr35 = x3 * x131;
+    let pr61 = x4 * x131;
+    let x162 = pr32 * pr33 + x5 * (x3 * x157 + x7 * x160 + x158 * pr56 - x8 * x161)
+        + x6 * (x104 + x105 - x156) + me * (x138 * pr35 - pr4 * pr61) + mf * x159
+        + mg * x159;
+    let x163 = x4 * x53.powi(2i32) - x51 * x134;
+    let x164 = ic22 + id22;
     let pr59 = x4 * x33;
-    let x167 = x7 * x163 + x8 * x162 + x4 * x166
+    let x165 = x7 * x161 + x8 * x160 + x4 * x164
         + mc * (x4 * x30.powi(2i32) - x34 * pr59)
-        + me * (x4 * x134.powi(2i32) - x132 * x148) + mf * x165 + mg * x165;
-    let x168 = ie33 + if11 + ig11;
+        + me * (x4 * x131.powi(2i32) - x129 * x145) + mf * x163 + mg * x163;
+    let x166 = ie33 + if11 + ig11;
     let pr36 = x5 * x44;
-    let pr38 = x44 * x134;
-    let x169 = x104 + x168 * pr22 + (x8 * (x5 * x137 - x53 * pr12) + x53 * pr5) * pr16
-        + me * (x8 * (x132 * pr36 - pr12 * pr38) + pr5 * pr38);
-    let x170 = d3.powi(2i32) * x8.powi(2i32) + x143.powi(2i32);
-    let x171 = ie22 + if22 + ig22;
-    let x172 = x8
+    let pr38 = x44 * x131;
+    let x167 = x104 + x166 * pr22 + (x8 * (x5 * x134 - x53 * pr12) + x53 * pr5) * pr16
+        + me * (x8 * (x129 * pr36 - pr12 * pr38) + pr5 * pr38);
+    let x168 = d3.powi(2i32) * x8.powi(2i32) + x140.powi(2i32);
+    let x169 = ie22 + if22 + ig22;
+    let x170 = x8
         * (x106 + x107 - d3 * (mf * x53 + mg * x53)
-            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x134 * pr4;
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x131 * pr4;
     let pr64 = x6 * x8.powi(2i32);
-    let x173 = x108 + x6 * x168 + (d3 * pr64 + x7 * x143) * pr16
-        + me * (x141 * pr19 + x44.powi(2i32) * pr64);
-    let x174 = -(x128 * pr0);
-    let x175 = ie31 * x8 - me * x8 * (x148 * pr36 + x6 * pr38)
-        - x146 * (x5 * x51 + x6 * x53) * pr3;
-    let x176 = x7 * x128;
+    let x171 = x108 + x6 * x166 + (d3 * pr64 + x7 * x140) * pr16
+        + me * (x138 * pr19 + x44.powi(2i32) * pr64);
+    let x172 = -(x128 * pr0);
+    let x173 = ie31 * x8 - me * x8 * (x145 * pr36 + x6 * pr38)
+        - x143 * (x5 * x51 + x6 * x53) * pr3;
+    let x174 = x7 * x128;
     let pr31 = rr * x4;
-    let x177 = u3 * (pr31 - pr59) - 2.0 * (u5 * x33);
-    let x178 = u4.powi(2i32) * x34 + x177 * pr14 - u5.powi(2i32) * x33;
+    let x175 = u3 * (pr31 - pr59) - 2.0 * (u5 * x33);
+    let x176 = u4.powi(2i32) * x34 + x175 * pr14 - u5.powi(2i32) * x33;
     let pr28 = u5 * x4;
     let pr15 = u4 * x3;
     let pr24 = u4 * rr;
-    let x179 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr15 + x3 * (pr24 + u4 * x34))
+    let x177 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr15 + x3 * (pr24 + u4 * x34))
         + u5.powi(2i32) * x30;
-    let x180 = 2.0 * (u4 * u5 * x30) - x177 * pr6;
-    let pr62 = x4 * x178;
-    let x181 = pr62 - x3 * x180;
-    let x182 = u3.powi(2i32) + u4.powi(2i32);
-    let x183 = rr - x18 - x40 + x41 + x50;
-    let x184 = pr20 + u7 * x44;
-    let x185 = u5 * x51;
+    let x178 = 2.0 * (u4 * u5 * x30) - x175 * pr6;
+    let pr62 = x4 * x176;
+    let x179 = pr62 - x3 * x178;
+    let x180 = u3.powi(2i32) + u4.powi(2i32);
+    let x181 = rr - x18 - x40 + x41 + x50;
+    let x182 = pr20 + u7 * x44;
+    let x183 = u5 * x51;
     let pr42 = u7 * l3;
-    let x186 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x136)
-        - x43 * pr2 + x133 * pr1 + x184 * pr0 - x185;
-    let x187 = u5 * x43 - 2.0 * (u7 * pr4);
-    let x188 = u5.powi(2i32) * x133 + u7.powi(2i32) * pr19;
-    let x189 = u4 * (u4 * x183 + 2.0 * (u7 * pr19)) + x6 * x188 + x186 * pr14
-        - x187 * pr2;
-    let x190 = u7 * x6;
-    let x191 = u4 + x190;
-    let x192 = x7 * pr2;
-    let x193 = x192 - x8 * x191;
-    let x194 = x4 * x193;
-    let x195 = u7 + x60;
-    let x196 = x195 * pr5;
-    let x197 = x194 + x196;
-    let x198 = x43 * pr1;
-    let x199 = x133 * pr2;
-    let x200 = x135 * pr15;
-    let x201 = (x14 + x15) * pr28;
-    let x202 = d3 * x197;
+    let x184 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x133)
+        - x43 * pr2 + x130 * pr1 + x182 * pr0 - x183;
+    let x185 = u5 * x43 - 2.0 * (u7 * pr4);
+    let x186 = u5.powi(2i32) * x130 + u7.powi(2i32) * pr19;
+    let x187 = u4 * (u4 * x181 + 2.0 * (u7 * pr19)) + x6 * x186 + x184 * pr14
+        - x185 * pr2;
+    let x188 = u7 * x6;
+    let x189 = u4 + x188;
+    let x190 = x7 * pr2;
+    let x191 = x190 - x8 * x189;
+    let x192 = x4 * x191;
+    let x193 = u7 + x60;
+    let x194 = x193 * pr5;
+    let x195 = x192 + x194;
+    let x196 = x43 * pr1;
+    let x197 = x130 * pr2;
+    let x198 = x132 * pr15;
+    let x199 = (x14 + x15) * pr28;
+    let x200 = d3 * x195;
     let pr25 = u4 * x4;
     let pr43 = u7 * x11;
-    let x203 = u3
-        * (l3 * x197 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x183 * pr15 - pr4 * pr25 + x4 * (x198 + x199) + x200 + x201 + x202
-            + x44 * pr43) + x5 * x188 + x187 * pr1;
-    let x204 = u5 * x53;
+    let x201 = u3
+        * (l3 * x195 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x181 * pr15 - pr4 * pr25 + x4 * (x196 + x197) + x198 + x199 + x200
+            + x44 * pr43) + x5 * x186 + x185 * pr1;
+    let x202 = u5 * x53;
     let pr63 = x6 * x8;
-    let x205 = x186 * pr6 + u7.powi(2i32) * pr4
+    let x203 = x184 * pr6 + u7.powi(2i32) * pr4
         + u4
-            * (pr42 * pr63 + u4 * pr4 - x198 - x199 - u5 * (x37 + x38) - x204
-                + x184 * pr63);
-    let x206 = x4 * x189 + x3 * x205;
-    let x207 = x25 - 2.0 * x26 - x49 * pr1 + x185 - u3 * x137;
-    let x208 = x42 - 2.0 * x48;
+            * (pr42 * pr63 + u4 * pr4 - x196 - x197 - u5 * (x37 + x38) - x202
+                + x182 * pr63);
+    let x204 = x4 * x187 + x3 * x203;
+    let x205 = x25 - 2.0 * x26 + x183 - u3 * x134 - x49 * pr1;
+    let x206 = x42 - 2.0 * x48;
     let pr44 = u7.powi(2i32) * d3;
-    let x209 = x7 * pr44 + u5.powi(2i32) * x49;
-    let x210 = u4 * (2.0 * x47 + u4 * x143) + x6 * x209 - x207 * pr14 - x208 * pr2;
-    let x211 = x5 * x209 + x208 * pr1
+    let x207 = x7 * pr44 + u5.powi(2i32) * x49;
+    let x208 = u4 * (2.0 * x47 + u4 * x140) + x6 * x207 - x205 * pr14 - x206 * pr2;
+    let x209 = x49 * pr2;
+    let x210 = x5 * x207 + x206 * pr1
         - u3
-            * (pr3 * pr25 - x200 - x201 - u3 * x53 - x143 * pr15 - x4 * (x46 + x130)
-                - d3 * (x194 + x196 + pr43));
-    let x212 = u4 + 2.0 * x190;
-    let x213 = u7.powi(2i32) * pr3 - u4 * (x46 + x130 + x204 - x212 * pr3) - x207 * pr6;
-    let x214 = x4 * x210 + x3 * x213;
-    let x215 = x1 * x214 - x0 * x211;
-    let x216 = x137 * x211 - x210 * pr60 - x213 * pr34;
-    let x217 = x4 * x64;
-    let x218 = u4 + x6 * x62 - x5 * x61;
+            * (pr3 * pr25 - x198 - x199 - u3 * x53 - x140 * pr15 - x4 * (x46 + x209)
+                - d3 * (x192 + x194 + pr43));
+    let x211 = u4 + 2.0 * x188;
+    let x212 = u7.powi(2i32) * pr3 - u4 * (x46 + x202 + x209 - x211 * pr3) - x205 * pr6;
+    let x213 = x4 * x208 + x3 * x212;
+    let x214 = x1 * x213 - x0 * x210;
+    let x215 = x134 * x210 - x208 * pr60 - x212 * pr34;
+    let x216 = x4 * x64;
+    let x217 = u4 + x6 * x62 - x5 * x61;
     let pr40 = u5 * x3;
-    let x219 = pr40;
-    let x220 = x3 * x63 - x217 + x219;
-    let x221 = x218 * pr12;
-    let x222 = 2.0 * u5 + x58;
-    let x223 = x65 - u3 * (x5 * x220 - x221) - x222 * pr10;
-    let x224 = x218 * pr11;
-    let x225 = x66 - u3 * (x224 + x6 * x220) + x222 * pr7;
-    let x226 = ic11 * x223;
-    let x227 = ic31 * x225;
-    let x228 = u4 * x64 - x218 * pr6;
-    let x229 = x3 * x75 - x217 + x219;
-    let x230 = 2.0 * u5 + u6 + x58;
-    let x231 = id11 * (x65 - x230 * pr10 + u3 * (x221 - x5 * x229) + x62 * x75);
-    let x232 = x195 * pr57;
-    let x233 = x3 * x193;
-    let x234 = x5 * x92;
-    let x235 = x84 + x234;
-    let x236 = u5 * (2.0 * u7 + x59);
+    let x218 = pr40;
+    let x219 = x3 * x63 - x216 + x218;
+    let x220 = x217 * pr12;
+    let x221 = 2.0 * u5 + x58;
+    let x222 = x65 - u3 * (x5 * x219 - x220) - x221 * pr10;
+    let x223 = x217 * pr11;
+    let x224 = x66 - u3 * (x223 + x6 * x219) + x221 * pr7;
+    let x225 = ic11 * x222;
+    let x226 = ic31 * x224;
+    let x227 = u4 * x64 - x217 * pr6;
+    let x228 = x3 * x75 - x216 + x218;
+    let x229 = 2.0 * u5 + u6 + x58;
+    let x230 = id11 * (x65 - x229 * pr10 + u3 * (x220 - x5 * x228) + x62 * x75);
+    let x231 = x193 * pr57;
+    let x232 = x3 * x191;
+    let x233 = x5 * x92;
+    let x234 = x84 + x233;
+    let x235 = u5 * (2.0 * u7 + x59);
     let pr23 = u3 * x5;
-    let x237 = (x85 + x86 - x87) * pr23 + (x88 + x89) * pr10 - x236;
-    let x238 = u7 * x5;
-    let x239 = x90 - x6 * x92 + x238;
+    let x236 = x235 - (x85 + x86 - x87) * pr23 - (x88 + x89) * pr10;
+    let x237 = u7 * x5;
+    let x238 = x90 - x6 * x92 + x237;
     let pr27 = u4 * x8;
-    let x240 = u7 * x82 - u3 * (x232 - x233 + x9 * x235) + x239 * pr27 + x7 * x237;
-    let x241 = u5 * x92 + u3 * ((u4 + x84 + x234) * pr11 + x6 * (x85 + x86 - x87 + x219))
+    let x239 = u7 * x82 - x7 * x236 - u3 * (x231 - x232 + x9 * x234) + x238 * pr27;
+    let x240 = u5 * x92 + u3 * ((u4 + x84 + x233) * pr11 + x6 * (x85 + x86 - x87 + x218))
         - (u5 + x88 + x89) * pr7;
-    let x242 = ie31 * x241;
-    let x243 = ie11 * x240;
-    let x244 = u5 * pr0;
-    let x245 = x7 * x191 + x244;
-    let x246 = x3 * x245;
-    let x247 = x195 * pr58;
-    let x248 = x246 - x247;
+    let x241 = ie31 * x240;
+    let x242 = ie11 * x239;
+    let x243 = u5 * pr0;
+    let x244 = x7 * x189 + x243;
+    let x245 = x3 * x244;
+    let x246 = x193 * pr58;
+    let x247 = x245 - x246;
     let pr26 = u4 * x7;
-    let x249 = ie22 * (x93 + x8 * x237 + u3 * (x246 - x247 + x11 * x235) - x239 * pr26);
-    let x250 = ie33 * x241;
-    let x251 = ie31 * x240;
-    let x252 = x5 * x112;
-    let x253 = x84 + x252;
-    let x254 = (x85 - x87 + x110) * pr23 + (x88 + x111) * pr10 - x236;
-    let x255 = x90 + x238 - x6 * x112;
-    let x256 = if11
-        * (u7 * x109 - u3 * (x232 - x233 + x9 * x253) + x255 * pr27 + x7 * x254
+    let x248 = ie22 * (x93 + u3 * (x245 - x246 + x11 * x234) - x238 * pr26 - x8 * x236);
+    let x249 = ie33 * x240;
+    let x250 = ie31 * x239;
+    let x251 = x5 * x112;
+    let x252 = x84 + x251;
+    let x253 = x235 - (x85 - x87 + x110) * pr23 - (x88 + x111) * pr10;
+    let x254 = x90 + x237 - x6 * x112;
+    let x255 = if11
+        * (u7 * x109 - x7 * x253 - u3 * (x231 - x232 + x9 * x252) + x254 * pr27
             - x83 * x109);
-    let x257 = x93 + x8 * x254 + u3 * (x246 - x247 + x11 * x253) - x255 * pr26;
-    let x258 = if11
-        * (u5 * x112 + u3 * ((u4 + x84 + x252) * pr11 + x6 * (x85 - x87 + x110 + x219))
+    let x256 = x93 + u3 * (x245 - x246 + x11 * x252) - x254 * pr26 - x8 * x253;
+    let x257 = if11
+        * (u5 * x112 + u3 * ((u4 + x84 + x251) * pr11 + x6 * (x85 - x87 + x110 + x218))
             - (u5 + x88 + x111) * pr7 + x81 * x109);
-    let x259 = x5 * x119;
-    let x260 = x84 + x259;
-    let x261 = (x85 - x87 + x117) * pr23 + (x88 + x118) * pr10 - x236;
-    let x262 = x90 + x238 - x6 * x119;
-    let x263 = ig11
-        * (u7 * x116 - u3 * (x232 - x233 + x9 * x260) + x262 * pr27 + x7 * x261
+    let x258 = x5 * x119;
+    let x259 = x84 + x258;
+    let x260 = x235 - (x85 - x87 + x117) * pr23 - (x88 + x118) * pr10;
+    let x261 = x90 + x237 - x6 * x119;
+    let x262 = ig11
+        * (u7 * x116 - x7 * x260 - u3 * (x231 - x232 + x9 * x259) + x261 * pr27
             - x83 * x116);
-    let x264 = x93 + x8 * x261 + u3 * (x246 - x247 + x11 * x260) - x262 * pr26;
-    let x265 = ig11
-        * (u5 * x119 + u3 * ((u4 + x84 + x259) * pr11 + x6 * (x85 - x87 + x117 + x219))
+    let x263 = x93 + u3 * (x245 - x246 + x11 * x259) - x261 * pr26 - x8 * x260;
+    let x264 = ig11
+        * (u5 * x119 + u3 * ((u4 + x84 + x258) * pr11 + x6 * (x85 - x87 + x117 + x218))
             - (u5 + x88 + x118) * pr7 + x81 * x116);
-    let x266 = x63 * x67 + x61 * pr48 + x61 * pr49 - x100 + x101 - x114 - x121
-        - ic31 * x223 - ic33 * x225
-        - id11 * (x66 - u3 * (x224 + x6 * x229) + x230 * pr7 + x61 * x75) + x250 + x251
-        + x258 + x265;
-    let x267 = id22 * x228;
-    let x268 = x210 * pr3 - x143 * x213;
-    let x269 = x3 * pr3 + x4 * x143;
-    let x270 = x96 - x97 - x113 - x120 - x242 - x243 - x256 - x263;
-    let x271 = if22 * x257;
-    let x272 = ig22 * x264;
-    let x273 = x98 - x99 + x249 + x271 + x272;
-    let x274 = x51 * x211 + x53 * x210;
-    let x275 = x4 * ir0 - x7 * x12 * ir0;
-    let x276 = x15 + x5 * x27;
-    let x277 = rr - x18 + x28;
-    let x278 = 2.0 * u7 + x60;
+    let x265 = x63 * x67 + x61 * pr48 + x61 * pr49 - x100 + x101 - x114 - x121
+        - ic31 * x222 - ic33 * x224
+        - id11 * (x66 - u3 * (x223 + x6 * x228) + x229 * pr7 + x61 * x75) + x249 + x250
+        + x257 + x264;
+    let x266 = id22 * x227;
+    let x267 = x208 * pr3 - x140 * x212;
+    let x268 = x3 * pr3 + x4 * x140;
+    let x269 = x96 - x97 - x113 - x120 - x241 - x242 - x255 - x262;
+    let x270 = if22 * x256;
+    let x271 = ig22 * x263;
+    let x272 = x98 - x99 + x248 + x270 + x271;
+    let x273 = x51 * x210 + x53 * x208;
+    let x274 = x4 * ir0 - x7 * x12 * ir0;
+    let x275 = x15 + x5 * x27;
+    let x276 = rr - x18 + x28;
+    let x277 = 2.0 * u7 + x60;
     let pr41 = u5.powi(2i32) * x6;
     let pr29 = u7 * x12;
-    let x279 = pr17 * pr41 + u4 * (x4 * (2.0 * x244 + x7 * x212) + x278 * pr17)
+    let x278 = pr17 * pr41 + u4 * (x4 * (2.0 * x243 + x7 * x211) + x277 * pr17)
         - u7 * (2.0 * (pr2 * pr5) - pr29);
-    let x280 = x4 * x245 + x195 * pr17;
-    let pr37 = x12.powi(2i32) * x248;
-    let x281 = x248 * ir0 + pr37 * ir0.powi(3i32);
-    let x282 = rf * (x7 * pr29 * ir0 + x8 * x281);
-    let x283 = x48 - x282;
-    let x284 = x8 * pr29 * ir0;
-    let x285 = x7 * x281;
+    let x279 = x4 * x244 + x193 * pr17;
+    let pr37 = x12.powi(2i32) * x247;
+    let x280 = x247 * ir0 + pr37 * ir0.powi(3i32);
+    let x281 = rf * (x7 * pr29 * ir0 + x8 * x280);
+    let x282 = x48 - x281;
+    let x283 = x8 * pr29 * ir0;
+    let x284 = x7 * x280;
+    let x285 = x27 * pr2;
     m[0usize] = x126;
     m[1usize] = 0.0;
-    m[2usize] = x139;
-    m[3usize] = x147;
-    m[4usize] = x149;
+    m[2usize] = x136;
+    m[3usize] = x144;
+    m[4usize] = x146;
     m[5usize] = 0.0;
-    m[6usize] = x151;
+    m[6usize] = x148;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = 0.0;
     m[10usize] = x126;
-    m[11usize] = x153;
-    m[12usize] = x154;
-    m[13usize] = x155;
+    m[11usize] = x150;
+    m[12usize] = x151;
+    m[13usize] = x152;
     m[14usize] = 0.0;
-    m[15usize] = x156;
+    m[15usize] = x153;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x139;
-    m[19usize] = x153;
+    m[18usize] = x136;
+    m[19usize] = x150;
     m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x3 * (x5 * (x104 + x105 - x159 + x160 * pr22) - x129 * pr56 + id11 * x3)
+        + x3 * (x5 * (x104 + x105 - x156 + x158 * pr22) - x157 * pr56 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x132.powi(2i32) + x157)
-        + mf * x158 + mg * x158;
-    m[21usize] = x164;
-    m[22usize] = x167;
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x129.powi(2i32) + x154)
+        + mf * x155 + mg * x155;
+    m[21usize] = x162;
+    m[22usize] = x165;
     m[23usize] = x77;
-    m[24usize] = x169;
+    m[24usize] = x167;
     m[25usize] = x127;
     m[26usize] = x122;
-    m[27usize] = x147;
-    m[28usize] = x154;
-    m[29usize] = x164;
+    m[27usize] = x144;
+    m[28usize] = x151;
+    m[29usize] = x162;
     m[30usize] = id11 + mc * x34.powi(2i32) + x36
         + x5
-            * (ic11 * x5 + x73 + x7 * (x106 + x107)
-                + x5 * (x8.powi(2i32) * x171 + x7.powi(2i32) * x160))
-        + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x160)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x141.powi(2i32)) + mf * x170
-        + mg * x170;
-    m[31usize] = x172;
+            * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x169 + x7.powi(2i32) * x158)
+                + x7 * (x106 + x107))
+        + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x158)
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x138.powi(2i32)) + mf * x168
+        + mg * x168;
+    m[31usize] = x170;
     m[32usize] = 0.0;
-    m[33usize] = x173;
-    m[34usize] = x174;
+    m[33usize] = x171;
+    m[34usize] = x172;
     m[35usize] = x123;
-    m[36usize] = x149;
-    m[37usize] = x155;
-    m[38usize] = x167;
-    m[39usize] = x172;
+    m[36usize] = x146;
+    m[37usize] = x152;
+    m[38usize] = x165;
+    m[39usize] = x170;
     m[40usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
-        + x7.powi(2i32) * x171 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x157 + x148.powi(2i32));
+        + x7.powi(2i32) * x169 + x8.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x154 + x145.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x175;
-    m[43usize] = x176;
+    m[42usize] = x173;
+    m[43usize] = x174;
     m[44usize] = x124;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
@@ -2224,20 +2223,20 @@ pub fn state_terms(
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x151;
-    m[55usize] = x156;
-    m[56usize] = x169;
-    m[57usize] = x173;
-    m[58usize] = x175;
+    m[54usize] = x148;
+    m[55usize] = x153;
+    m[56usize] = x167;
+    m[57usize] = x171;
+    m[58usize] = x173;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x146;
+    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x143;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = x127;
-    m[66usize] = x174;
-    m[67usize] = x176;
+    m[66usize] = x172;
+    m[67usize] = x174;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = x128;
@@ -2252,41 +2251,41 @@ pub fn state_terms(
     m[79usize] = ig22;
     m[80usize] = ig22;
     let pr72 = pr6 * pr24;
-    let pr45 = rr * x182;
-    f[0usize] = -(mc * (x1 * x181 - x0 * x179) - md * (2.0 * (x0 * pr72) - pr9 * pr45)
-        + me * (x1 * x206 - x0 * x203) + mf * x215 + mg * x215);
-    f[1usize] = fcl + x146 * (x1 * x211 + x0 * x214)
-        + md * (2.0 * (x1 * pr72) + pr8 * pr45) + mc * (x1 * x179 + x0 * x181)
-        + me * (x1 * x203 + x0 * x206);
+    let pr45 = rr * x180;
+    f[0usize] = -(mc * (x1 * x179 - x0 * x177) - md * (2.0 * (x0 * pr72) - pr9 * pr45)
+        + me * (x1 * x204 - x0 * x201) + mf * x214 + mg * x214);
+    f[1usize] = fcl + x143 * (x1 * x210 + x0 * x213)
+        + md * (2.0 * (x1 * pr72) + pr8 * pr45) + mc * (x1 * x177 + x0 * x179)
+        + me * (x1 * x201 + x0 * x204);
     f[2usize] = -(x3
-        * (2.0 * (u4 * pr14 * pr46) - x6 * (x69 - x70 - x76 + x226 + x227 + x231)
-            - x5 * x266) + x4 * (x71 + x72 - ic22 * x228 - x267)
-        + mc * (x4 * x34 * x179 + x180 * pr33 - x30 * pr62)
-        + me * (x132 * x203 - x189 * pr61 - x205 * pr35) + mf * x216 + mg * x216
-        + x10 * (x96 - x97 - x242 - x243) + x12 * (x98 - x99 + x249) + x257 * pr51
-        + x264 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x125 * pr9)
-        - x10 * (x113 + x256) - x10 * (x120 + x263));
+        * (2.0 * (u4 * pr14 * pr46) - x6 * (x69 - x70 - x76 + x225 + x226 + x230)
+            - x5 * x265) + x4 * (x71 + x72 - ic22 * x227 - x266)
+        + mc * (x4 * x34 * x177 + x178 * pr33 - x30 * pr62)
+        + me * (x129 * x201 - x187 * pr61 - x203 * pr35) + mf * x215 + mg * x215
+        + x10 * (x96 - x97 - x241 - x242) + x12 * (x98 - x99 + x248) + x256 * pr51
+        + x263 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x125 * pr9)
+        - x10 * (x113 + x255) - x10 * (x120 + x262));
     f[3usize] = t4 + fcl * x125 * pr53
-        + g * (x4 * x145 + me * (x4 * x141 + x3 * pr4) + mf * x269 + mg * x269)
-        + x6 * x266 - x180 * pr32 - x3 * (u4.powi(2i32) * pr31 - x182 * pr31) * pr21
-        - me * (x189 * pr4 - x141 * x205) - mf * x268 - mg * x268
-        - x5 * (x69 - x70 - x76 + x226 + x227 + x231 - x8 * x273 + x7 * x270);
+        + g * (x4 * x142 + me * (x4 * x138 + x3 * pr4) + mf * x268 + mg * x268)
+        + x6 * x265 - x178 * pr32 - x3 * (u4.powi(2i32) * pr31 - x180 * pr31) * pr21
+        - me * (x187 * pr4 - x138 * x203) - mf * x267 - mg * x267
+        - x5 * (x69 - x70 - x76 + x225 + x226 + x230 - x8 * x272 + x7 * x269);
     f[4usize] = -(x71 + x72
-        - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x166 * x228
-        - mc * (x33 * x179 + x30 * x178) - me * (x148 * x203 + x134 * x189) - mf * x274
-        - mg * x274 + x8 * x270 + x7 * x273 + g * (mc * pr33 + me * pr35 + x146 * pr34));
-    f[5usize] = t6 + x267;
-    f[6usize] = t7 - x100 + x101 - x114 - x121 + x250 + x251 + x258 + x265
+        - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x164 * x227
+        - mc * (x33 * x177 + x30 * x176) - me * (x145 * x201 + x131 * x187) - mf * x273
+        - mg * x273 + x8 * x269 + x7 * x272 + g * (mc * pr33 + me * pr35 + x143 * pr34));
+    f[5usize] = t6 + x266;
+    f[6usize] = t7 - x100 + x101 - x114 - x121 + x249 + x250 + x257 + x264
         + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
-        - me * (x8 * (x203 * pr36 + x6 * x44 * x189) - x205 * pr19)
-        - (x8 * (x5 * x211 + x6 * x210) - x7 * x213) * pr16;
-    f[7usize] = -(x271 + x272);
-    f[8usize] = t9 - x272;
+        - me * (x8 * (x201 * pr36 + x6 * x44 * x187) - x203 * pr19)
+        - (x8 * (x5 * x210 + x6 * x208) - x7 * x212) * pr16;
+    f[7usize] = -(x270 + x271);
+    f[8usize] = t9 - x271;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr66 = x11 * x12;
-    b[3usize] = x16 + x136
+    b[3usize] = x16 + x133
         - rf
             * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2325,60 +2324,60 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x16 - x11 * pr30 * ir0 + x136);
+    b[29usize] = -(x16 - x11 * pr30 * ir0 + x133);
     b[30usize] = 0.0;
     b[31usize] = x18 + rf * x3 * ir0 - x28;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x19 + rf * x275));
+    b[33usize] = -(x5 * (x19 + rf * x274));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x276;
-    b[39usize] = -(rf * ir0 + x4 * x29 - x3 * x277);
-    b[40usize] = x4 * x276;
+    b[38usize] = x275;
+    b[39usize] = -(rf * ir0 + x4 * x29 - x3 * x276);
+    b[40usize] = x4 * x275;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * pr0 * ir0;
     b[44usize] = 0.0;
-    let pr69 = x12.powi(2i32) * x248.powi(2i32);
-    let pr68 = x12 * x279;
+    let pr69 = x12.powi(2i32) * x247.powi(2i32);
+    let pr68 = x12 * x278;
     bias[0usize] = d3
-        * (pr5 * pr41 + u4 * (x4 * (2.0 * x192 - x8 * x212) + x278 * pr5)
+        * (pr5 * pr41 + u4 * (x4 * (2.0 * x190 - x8 * x211) + x277 * pr5)
             + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x200 + (2.0 * x14 + 2.0 * x15) * pr28)
+        + u4 * (x198 + (2.0 * x14 + 2.0 * x15) * pr28)
         + rf
-            * (x248.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
+            * (x247.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
                 - 5.0 * (pr69 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x248.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x248.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
-                + x12.powi(3i32) * x279 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
+                - 3.0 * (x12.powi(4i32) * x247.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x247.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
+                + x12.powi(3i32) * x278 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
     bias[1usize] = u3 * (x23 - x24);
     bias[2usize] = -(u3 * (x21 + x22));
-    let pr13 = x12 * x248;
+    let pr13 = x12 * x247;
     bias[3usize] = -(pr18 * pr44
         + rf
             * (u7
-                * (x5 * (pr15 * ir0 + x4 * pr13 * ir0.powi(3i32) + x284 - x285)
-                    - x275 * pr1) - u5 * (x3 * pr13 * ir0.powi(3i32) - pr25 * ir0)
-                - u8 * (x11 * pr13 * ir0.powi(3i32) - x280 * ir0)
+                * (x5 * (pr15 * ir0 + x4 * pr13 * ir0.powi(3i32) + x283 - x284)
+                    - x274 * pr1) - u5 * (x3 * pr13 * ir0.powi(3i32) - pr25 * ir0)
+                - u8 * (x11 * pr13 * ir0.powi(3i32) - x279 * ir0)
                 - u3
-                    * (x11 * x248 * ir0 + x11 * pr37 * ir0.powi(3i32)
-                        - x12 * x280 * ir0)) + u5 * (x131 + x6 * (x42 - x48))
-        - x283 * pr1 - u3 * (x23 - x24 - x200 - x201 - x202));
+                    * (x11 * x247 * ir0 + x11 * pr37 * ir0.powi(3i32)
+                        - x12 * x279 * ir0)) + u5 * (x6 * (x42 - x48) + x285)
+        - x282 * pr1 - u3 * (x23 - x24 - x198 - x199 - x200));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
-                + x6 * pr13 * ir0.powi(3i32) - x12 * x197 * ir0 - x9 * x248 * ir0
+                + x6 * pr13 * ir0.powi(3i32) - x12 * x195 * ir0 - x9 * x247 * ir0
                 - x9 * pr37 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x281)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x280)
                     - u8 * (x5 * pr13 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr13 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x185)
+            + u4 * pr13 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x183)
         + x4
-            * (u4 * (x47 + rf * (x284 - x285)) + u4.powi(2i32) * x277 + x283 * pr2
-                - u5 * (x25 - x27 * pr1)) + x280 * pr20
-        - x3 * (u4 * (x131 + x6 * (x42 - x48 + x282)) + u4 * (x46 + x131 - u4 * x29)));
+            * (u4 * (x47 + rf * (x283 - x284)) + u4.powi(2i32) * x276 + x282 * pr2
+                - u5 * (x25 - x27 * pr1)) + x279 * pr20
+        - x3 * (u4 * (x285 + x6 * (x42 - x48 + x281)) + u4 * (x46 + x285 - u4 * x29)));
 }
 /// The named outputs of `INFO.outputs` at a state. 567 operations.
 #[inline(never)]
@@ -2480,50 +2479,50 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x44 = x11 * ig22;
     let x45 = mc + md + me + mf + mg;
     let x46 = if22 + ig22;
-    let x47 = x35 - ic11 * x5;
-    let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x47 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
     let pr27 = x6 * x24;
-    let x49 = d1 + pr27;
-    let x50 = x5 * x23 + x4 * x49;
-    let x51 = x13 + x3 * (rr + x14 - x15);
-    let x52 = x1 * x29 + x0 * x51;
-    let x53 = x5 * x49;
-    let x54 = rr - x25 + x53;
-    let pr21 = x2 * x54;
-    let x55 = x24 * pr0 - pr21;
-    let x56 = rr - x15 + x27;
+    let x48 = d1 + pr27;
+    let x49 = x5 * x23 + x4 * x48;
+    let x50 = x13 + x3 * (rr + x14 - x15);
+    let x51 = x0 * x50 + x1 * x29;
+    let x52 = x5 * x48;
+    let x53 = rr - x25 + x52;
+    let pr21 = x2 * x53;
+    let x54 = x24 * pr0 - pr21;
+    let x55 = rr - x15 + x27;
     let pr15 = d3 * pr0;
-    let pr22 = x2 * x56;
-    let x57 = pr15 - pr22;
+    let pr22 = x2 * x55;
+    let x56 = pr15 - pr22;
     let pr16 = mc * x20;
     let pr8 = rr * md;
-    let x58 = pr16 + pr8;
-    let x59 = mf + mg;
-    let x60 = x25 - x53;
-    let x61 = x24 * pr26 - x24 * pr6;
-    let x62 = x0 * x29 - x1 * x51;
-    let x63 = x50.powi(2i32);
-    let x64 = x32 + x51.powi(2i32);
-    let x65 = x2 * (x34 - ic33 * x4);
+    let x57 = pr16 + pr8;
+    let x58 = mf + mg;
+    let x59 = x25 - x52;
+    let x60 = x24 * pr26 - x24 * pr6;
+    let x61 = x0 * x29 - x1 * x50;
+    let x62 = x49.powi(2i32);
+    let x63 = x32 + x50.powi(2i32);
+    let x64 = x2 * (x34 - ic33 * x4);
+    let x65 = x35 - ic11 * x5;
     let x66 = if11 + ig11;
     let x67 = x29 * pr22 - x29 * pr15;
     let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x69 = ie22 * x11 + x43 + x44;
-    let x70 = x3 * x29.powi(2i32) - x28 * x51;
+    let x70 = x3 * x29.powi(2i32) - x28 * x50;
     let x71 = ie33 + if11 + ig11;
-    let x72 = d3.powi(2i32) * x7.powi(2i32) + x56.powi(2i32);
+    let x72 = d3.powi(2i32) * x7.powi(2i32) + x55.powi(2i32);
     let x73 = ie22 + if22 + ig22;
     let x74 = x2 * (x14 - x15);
     let pr14 = u6 * id22;
     let pr9 = u9 * ig22;
-    let pr7 = x24 * x50;
-    let pr2 = d3 * x59;
+    let pr7 = x24 * x49;
+    let pr2 = d3 * x58;
     let pr24 = x4 * x24;
     let pr17 = me * x7;
     let pr10 = u8 * x46;
-    let pr28 = x57 * x59;
-    let pr18 = me * x55;
-    let pr23 = x2 * x58;
+    let pr28 = x56 * x58;
+    let pr18 = me * x54;
+    let pr23 = x2 * x57;
     let pr25 = x5 * x7.powi(2i32);
     let pr1 = x4 * x7;
     let pr20 = x1 * pr1;
@@ -2538,36 +2537,36 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
                             + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
                             + x2
-                                * (x4 * (x38 + x39 - x65 + x66 * pr5) - x47 * pr11
+                                * (x4 * (x38 + x39 - x64 + x66 * pr5) - x65 * pr11
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x48.powi(2i32) + x63) + mf * x64 + mg * x64))
+                            + me * (x47.powi(2i32) + x62) + mf * x63 + mg * x63))
                 + u4
                     * (x2 * x16 * pr16
-                        + x4 * (x2 * x47 + x6 * x68 + x66 * pr11 - x7 * x69)
-                        + x5 * (x38 + x39 - x65) + me * (x50 * pr21 - pr0 * pr7)
+                        + x4 * (x2 * x65 + x6 * x68 + x66 * pr11 - x7 * x69)
+                        + x5 * (x38 + x39 - x64) + me * (x49 * pr21 - pr0 * pr7)
                         + mf * x67 + mg * x67)
                 + u5
                     * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x50.powi(2i32) - x48 * x60) + mf * x70 + mg * x70)
+                        + me * (x3 * x49.powi(2i32) - x47 * x59) + mf * x70 + mg * x70)
                 + u7
-                    * (x38 + x71 * pr5 + (x7 * (x4 * x51 - x29 * pr12) + x29 * pr6) * pr2
-                        + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
+                    * (x38 + x71 * pr5 + (x7 * (x4 * x50 - x29 * pr12) + x29 * pr6) * pr2
+                        + me * (x7 * (x47 * pr24 - pr7 * pr12) + pr6 * pr7))
                 - u1
                     * (pr3 * pr8 + mc * (x1 * x16 + x20 * pr3)
-                        + me * (x0 * x48 + x1 * x50) + mf * x52 + mg * x52)
+                        + me * (x0 * x47 + x1 * x49) + mf * x51 + mg * x51)
                 - u2
                     * (pr4 * pr8 - mc * (x0 * x16 - x20 * pr4)
-                        - me * (x0 * x50 - x1 * x48) - mf * x62 - mg * x62))
+                        - me * (x0 * x49 - x1 * x47) - mf * x61 - mg * x61))
         + u5
             * (pr14 + x6 * pr9
                 + u1
                     * (mc * (x0 * x19 - x16 * pr4) + mf * x30 + mg * x30
-                        + me * (x0 * x60 - x50 * pr4))
+                        + me * (x0 * x59 - x49 * pr4))
                 + u2
                     * (mc * (x1 * x19 + x16 * pr3) + mf * x31 + mg * x31
-                        + me * (x1 * x60 + x50 * pr3))
+                        + me * (x1 * x59 + x49 * pr3))
                 + u4
                     * (x7
                         * (x40 + x41 - d3 * (mf * x29 + mg * x29)
@@ -2577,9 +2576,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
                             + mg * x33 + x6.powi(2i32) * x73
                             + x7.powi(2i32) * (ie11 + if11 + ig11)
-                            + me * (x63 + x60.powi(2i32))))
+                            + me * (x62 + x59.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x60 * pr24 + x5 * pr7) * pr17
+                    * (ie31 * x7 - (x59 * pr24 + x5 * pr7) * pr17
                         - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
         + u4
             * (u1 * (x1 * pr28 + x1 * pr18 - x1 * pr23)
@@ -2588,24 +2587,25 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                     * (u4
                         * (id11 + mc * x20.powi(2i32) + x22
                             + x4
-                                * (ic11 * x4 + x34 + x6 * (x40 + x41)
-                                    + x4 * (x7.powi(2i32) * x73 + x6.powi(2i32) * x66))
+                                * (ic11 * x4 + x34
+                                    + x4 * (x7.powi(2i32) * x73 + x6.powi(2i32) * x66)
+                                    + x6 * (x40 + x41))
                             + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x66)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x54.powi(2i32))
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x53.powi(2i32))
                             + mf * x72 + mg * x72))
                 + u7
-                    * (x42 + x5 * x71 + (d3 * pr25 + x6 * x56) * pr2
-                        + me * (x54 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
+                    * (x42 + x5 * x71 + (d3 * pr25 + x6 * x55) * pr2
+                        + me * (x53 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
                 - pr1 * pr9)
         + u7
-            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 + x0 * x61))
+            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 + x0 * x60))
                 + 0.5
                     * (u7
                         * (ie33 + if11 + ig11 + me * x24.powi(2i32)
-                            + d3.powi(2i32) * x59))
-                - u1 * (me * (x24 * pr19 - x1 * x61) + (pr19 + x1 * x10) * pr2))
+                            + d3.powi(2i32) * x58))
+                - u1 * (me * (x24 * pr19 - x1 * x60) + (pr19 + x1 * x10) * pr2))
         + u8 * (0.5 * pr10 + pr9);
-    out[1usize] = g * x2 * pr8 + g * x59 * (x12 - d3 * x9 + x74)
+    out[1usize] = g * x2 * pr8 + g * x58 * (x12 - d3 * x9 + x74)
         + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
@@ -2997,407 +2997,407 @@ pub fn dynamics_jacobian(
     let x194 = x5 * d4;
     let x195 = rr - x193 + x194;
     let x196 = if22 + ig22;
-    let x197 = x0 * x76;
-    let x198 = x197 + x73 * pr25;
-    let x199 = l3 * x14;
-    let x200 = x34 + x199;
-    let x201 = x1 * x76;
-    let pr24 = x0 * x3;
-    let x202 = x201 - x73 * pr24;
-    let x203 = u3 * x14;
-    let x204 = ie11 * x10;
-    let x205 = ie31 * pr5;
-    let x206 = x204 - x205;
-    let x207 = ie31 * x10;
-    let x208 = ie33 * pr5;
-    let x209 = x207 - x208;
-    let x210 = if22 * x14;
-    let x211 = x14 * ig22;
-    let x212 = x210 + x211;
-    let x213 = ic33 * x84;
-    let x214 = x96 + x213;
-    let x215 = x86 * x214;
-    let x216 = ic11 * x85;
-    let x217 = x100 + x216;
-    let x218 = x84 * x98;
-    let x219 = x85 * x217;
-    let x220 = x85 * x101;
-    let x221 = x84 * x214;
-    let pr16 = u4 * x3;
-    let x222 = pr3 * pr16;
-    let x223 = pr0 * pr16;
-    let x224 = x84 * x141;
-    let x225 = x14 * x119;
-    let x226 = x10 * x120;
-    let x227 = ie31 * x120.powi(2i32);
-    let x228 = x121 * pr91;
-    let pr90 = ie11 * x120;
-    let x229 = x121 * pr90;
-    let x230 = x120 * pr145;
-    let x231 = ie11 * x120.powi(2i32);
-    let x232 = x119 * x141;
-    let x233 = x10 * x165;
-    let x234 = x225 + x233;
-    let x235 = x226 - x233;
-    let x236 = x119 * pr68;
-    let x237 = x130 - x169;
-    let x238 = x10 * x178;
-    let x239 = x225 + x238;
-    let x240 = x226 - x238;
-    let x241 = x119 * pr73;
-    let x242 = if22 * x11;
-    let x243 = x11 * ig22;
-    let x244 = x242 + x243;
-    let pr45 = x1 * x2;
-    let pr182 = fcl * x195;
-    let x245 = pr45 * pr182;
-    let pr33 = x0 * x2;
-    let x246 = fcl * x192 * pr33;
-    let pr138 = ic11 * x5;
-    let x247 = pr138;
-    let x248 = x108 - x247;
-    let pr139 = ic33 * x4;
-    let x249 = pr139;
-    let x250 = x106 - x249;
-    let x251 = ie11 * pr15;
-    let x252 = ie31 * x4;
-    let x253 = ie31 * pr15;
-    let pr81 = u4 * x37;
-    let x254 = 2.0 * pr81 + 2.0 * (x40 * pr10);
-    let x255 = u5 * x61;
-    let x256 = x70 * pr29;
-    let x257 = 2.0 * x58 - 2.0 * x69;
-    let x258 = x70 * pr42;
-    let pr43 = u7 * x62;
-    let x259 = pr3 * pr43;
-    let pr2 = x7 * x62;
-    let x260 = u7 * pr2;
-    let x261 = x89 * pr8;
-    let x262 = x89 * pr5;
-    let x263 = x3 * x101;
-    let x264 = u7 * x15;
-    let x265 = x7 * x11;
-    let pr103 = x6 * x15;
-    let x266 = pr103;
-    let x267 = x6 * x11;
-    let pr171 = x7 * x15;
-    let x268 = pr171;
-    let x269 = x267 - x268;
-    let x270 = u5 * x269;
-    let x271 = x15 * x145;
-    let x272 = x120 * x158;
-    let x273 = u7 * x11;
-    let x274 = x141 * pr7;
-    let x275 = x121 * x154;
-    let x276 = x11 * x145;
-    let x277 = x119 * x158;
-    let x278 = x15 * x141;
-    let x279 = x120 * x154;
-    let x280 = x86 * x110;
-    let pr66 = ic22 * x86;
-    let x281 = x5 * pr66;
-    let x282 = x91 + x92 - 2.0 * pr10;
-    let x283 = ic22 * x282;
-    let x284 = x5 * x98;
-    let x285 = x85 * x107;
-    let x286 = x84 * x110;
-    let x287 = x4 * x101;
-    let pr67 = id22 * x111;
-    let x288 = x5 * pr67;
-    let x289 = x120 * x164;
-    let x290 = x145 * pr0;
-    let x291 = u7 * pr3;
-    let pr127 = u5 * pr22;
-    let x292 = pr127;
-    let x293 = x5 * x141;
-    let x294 = x121 * x161;
-    let x295 = x145 * pr3;
-    let x296 = x119 * x164;
-    let x297 = x120 * x161;
-    let x298 = ic22 * x85;
-    let x299 = id22 * x85;
-    let x300 = x7 * x10;
-    let x301 = x6 * x14;
-    let x302 = x300 + x301;
-    let x303 = x6.powi(2i32);
-    let x304 = x6 * pr68;
-    let x305 = ie33 * x120;
-    let x306 = ie33 * x119;
-    let x307 = if11 * x165;
-    let x308 = ig11 * x178;
-    let x309 = pr68;
-    let x310 = pr146;
-    let x311 = pr73;
-    let x312 = pr184;
-    let pr142 = id22 * x89;
-    let x313 = x2 * pr142;
-    let pr143 = id22 * x282;
-    let x314 = pr143;
-    let x315 = u8 + u9;
-    let x316 = rr + x24;
-    let x317 = rr + x24 - x63;
-    let x318 = x3 * x317;
-    let x319 = x22 + x52 + x318;
+    let x197 = rr + x24;
+    let x198 = rr + x24 - x63;
+    let x199 = x3 * x198;
+    let x200 = x22 + x52 + x199;
     let pr9 = x6 * x62;
-    let x320 = d1 + pr9;
-    let x321 = x4 * x320;
-    let x322 = x64 + x321;
-    let x323 = x1 * x322;
-    let x324 = rr + x24 - x25;
-    let x325 = x3 * x324;
-    let x326 = x22 + x325;
-    let x327 = x201 + x0 * x326;
+    let x201 = d1 + pr9;
+    let x202 = x4 * x201;
+    let x203 = x64 + x202;
+    let x204 = x1 * x203;
+    let x205 = rr + x24 - x25;
+    let x206 = x3 * x205;
+    let x207 = x22 + x206;
+    let x208 = x1 * x76;
+    let x209 = x0 * x207 + x208;
+    let pr24 = x0 * x3;
     let pr27 = rr * md;
-    let x328 = pr24 * pr27 + mc * (x46 + x42 * pr24) + me * (x0 * x319 + x323)
-        + mf * x327 + mg * x327;
-    let x329 = x5 * x320;
-    let x330 = rr - x63 + x329;
+    let x210 = pr24 * pr27 + mc * (x46 + x42 * pr24) + me * (x0 * x200 + x204)
+        + mf * x209 + mg * x209;
+    let x211 = x5 * x201;
+    let x212 = rr - x63 + x211;
+    let pr2 = x7 * x62;
     let pr98 = x3 * pr2;
-    let x331 = pr98;
-    let pr159 = x2 * x330;
-    let x332 = pr159;
-    let x333 = x331 - x332;
-    let x334 = rr - x25 + x72;
-    let pr160 = x2 * x334;
-    let x335 = pr160;
-    let x336 = x71 - x335;
+    let x213 = pr98;
+    let pr158 = x2 * x212;
+    let x214 = pr158;
+    let x215 = x213 - x214;
+    let x216 = rr - x25 + x72;
+    let pr159 = x2 * x216;
+    let x217 = pr159;
+    let x218 = x71 - x217;
     let pr31 = mc * x42;
-    let x337 = pr31 + pr27;
-    let x338 = mf + mg;
-    let pr108 = x336 * x338;
+    let x219 = pr31 + pr27;
+    let x220 = mf + mg;
+    let pr107 = x218 * x220;
     let pr87 = me * x1;
-    let x339 = x1 * pr108 + x333 * pr87 - x337 * pr45;
-    let x340 = x63 - x329;
-    let pr14 = x3 * x322;
-    let x341 = me * (x0 * x340 - x1 * pr14);
-    let x342 = x48 + mf * x77 + mg * x77 + x341;
+    let pr45 = x1 * x2;
+    let x221 = x1 * pr107 + x215 * pr87 - x219 * pr45;
+    let x222 = x63 - x211;
+    let pr14 = x3 * x203;
+    let x223 = me * (x0 * x222 - x1 * pr14);
+    let x224 = x48 + mf * x77 + mg * x77 + x223;
     let pr96 = x2 * pr9;
-    let x343 = pr2 * pr8 - pr96;
-    let pr4 = d3 * x338;
-    let x344 = (x0 * pr0 + x1 * x14) * pr4;
-    let x345 = me * (x65 - x1 * x343) + x344;
-    let x346 = x0 * x322;
-    let x347 = x197 - x1 * x326;
-    let x348 = pr25 * pr27 - mc * (x47 - x42 * pr25) - me * (x346 - x1 * x319)
-        - mf * x347 - mg * x347;
+    let x225 = pr2 * pr8 - pr96;
+    let pr4 = d3 * x220;
+    let x226 = (x0 * pr0 + x1 * x14) * pr4;
+    let x227 = me * (x65 - x1 * x225) + x226;
+    let x228 = x0 * x203;
+    let x229 = x0 * x76;
+    let x230 = x229 - x1 * x207;
+    let x231 = pr25 * pr27 - mc * (x47 - x42 * pr25) - me * (x228 - x1 * x200)
+        - mf * x230 - mg * x230;
+    let pr33 = x0 * x2;
     let pr86 = me * x0;
-    let x349 = x337 * pr33 - x333 * pr86 - x0 * pr108;
-    let x350 = mc * (x1 * x40 + x37 * pr24) + mf * x78 + mg * x78
-        + me * (x1 * x340 + x0 * pr14);
-    let x351 = (x0 * x14 - x1 * pr0) * pr4;
-    let x352 = x351 - me * (x66 + x0 * x343);
-    let x353 = x2 * x250;
-    let x354 = x2 * x248;
-    let x355 = if11 + ig11;
-    let x356 = ie33 + if11 + ig11;
-    let x357 = ie22 - if11 + if22 - ig11 + ig22;
+    let x232 = x219 * pr33 - x215 * pr86 - x0 * pr107;
+    let x233 = mc * (x1 * x40 + x37 * pr24) + mf * x78 + mg * x78
+        + me * (x1 * x222 + x0 * pr14);
+    let x234 = (x0 * x14 - x1 * pr0) * pr4;
+    let x235 = x234 - me * (x66 + x0 * x225);
+    let pr139 = ic33 * x4;
+    let x236 = pr139;
+    let x237 = x106 - x236;
+    let x238 = x2 * x237;
+    let pr138 = ic11 * x5;
+    let x239 = pr138;
+    let x240 = x108 - x239;
+    let x241 = x2 * x240;
+    let x242 = if11 + ig11;
+    let x243 = ie33 + if11 + ig11;
+    let x244 = ie22 - if11 + if22 - ig11 + ig22;
     let pr137 = mf * x76;
-    let x358 = pr137;
+    let x245 = pr137;
     let pr183 = mg * x76;
-    let x359 = pr183;
-    let x360 = x5 * x76;
-    let x361 = x3 * x40;
+    let x246 = pr183;
+    let x247 = x5 * x76;
+    let x248 = x3 * x40;
     let pr125 = u5 * x40;
-    let x362 = u3 * (x18 - x361) - 2.0 * pr125;
-    let x363 = u4.powi(2i32) * x42;
-    let x364 = x362 * pr1;
-    let x365 = u5.powi(2i32) * x40;
-    let x366 = x363 + x364 - x365;
+    let x249 = u3 * (x18 - x248) - 2.0 * pr125;
+    let x250 = u4.powi(2i32) * x42;
+    let x251 = x249 * pr1;
+    let x252 = u5.powi(2i32) * x40;
+    let x253 = x250 + x251 - x252;
     let pr46 = u4 * rr;
-    let x367 = pr46 + u4 * x42;
-    let x368 = u5.powi(2i32) * x37;
+    let x254 = pr46 + u4 * x42;
+    let x255 = u5.powi(2i32) * x37;
     let pr32 = x3 * x37;
     let pr18 = u4 * x2;
-    let x369 = u3 * (x41 + 2.0 * (u5 * pr32) - x40 * pr18 + x2 * x367) + x368;
-    let x370 = u5 * pr81;
-    let x371 = x362 * pr10;
-    let x372 = 2.0 * x370 - x371;
-    let x373 = x3 * x366 - x2 * x372;
-    let x374 = u4.powi(2i32);
-    let x375 = u3.powi(2i32) + x374;
-    let x376 = rr - x25 - x56 + x57 + x72;
-    let x377 = u4 * x376;
-    let x378 = pr43;
-    let x379 = u5 * (x56 - x57);
-    let x380 = x61 * pr42;
-    let x381 = x320 * pr29;
-    let x382 = pr84 + x378;
-    let x383 = x382 * pr0;
-    let x384 = u5 * x73;
-    let x385 = x59 - x379 + u3 * (x22 + x52 - x53 + x325) - x380 + x381 + x383 - x384;
-    let x386 = x255 - 2.0 * x260;
+    let x256 = u3 * (x41 + 2.0 * (u5 * pr32) - x40 * pr18 + x2 * x254) + x255;
+    let pr81 = u4 * x37;
+    let x257 = u5 * pr81;
+    let x258 = x249 * pr10;
+    let x259 = 2.0 * x257 - x258;
+    let x260 = x3 * x253 - x2 * x259;
+    let x261 = u4.powi(2i32);
+    let x262 = u3.powi(2i32) + x261;
+    let x263 = rr - x25 - x56 + x57 + x72;
+    let x264 = u4 * x263;
+    let pr43 = u7 * x62;
+    let x265 = pr43;
+    let x266 = u5 * (x56 - x57);
+    let x267 = u5 * x61;
+    let x268 = x61 * pr42;
+    let x269 = x201 * pr29;
+    let x270 = pr84 + x265;
+    let x271 = x270 * pr0;
+    let x272 = u5 * x73;
+    let x273 = x59 - x266 + u3 * (x22 + x52 - x53 + x206) - x268 + x269 + x271 - x272;
+    let x274 = u7 * pr2;
+    let x275 = x267 - 2.0 * x274;
     let pr129 = u7 * pr9;
-    let x387 = pr129;
-    let x388 = u4 * (x377 + 2.0 * x387);
-    let x389 = u7.powi(2i32) * pr9;
-    let x390 = u5.powi(2i32) * x320 + x389;
-    let x391 = x5 * x390;
-    let x392 = x385 * pr1;
-    let x393 = x386 * pr42;
-    let x394 = x388 + x391 + x392 - x393;
+    let x276 = pr129;
+    let x277 = u4 * (x264 + 2.0 * x276);
+    let x278 = u7.powi(2i32) * pr9;
+    let x279 = u5.powi(2i32) * x201 + x278;
+    let x280 = x5 * x279;
+    let x281 = x273 * pr1;
+    let x282 = x275 * pr42;
+    let x283 = x277 + x280 + x281 - x282;
     let pr85 = u7 * x5;
-    let x395 = pr85;
-    let x396 = u4 + x395;
+    let x284 = pr85;
+    let x285 = u4 + x284;
     let pr83 = u5 * pr3;
-    let x397 = pr83 - x7 * x396;
-    let x398 = x3 * x397;
-    let x399 = u7 + x83;
-    let x400 = x399 * pr51;
-    let x401 = x398 + x400;
-    let x402 = l3 * x401;
-    let x403 = x20 + x49 + x50 + x75;
+    let x286 = pr83 - x7 * x285;
+    let x287 = x3 * x286;
+    let x288 = u7 + x83;
+    let x289 = x288 * pr51;
+    let x290 = x287 + x289;
+    let x291 = l3 * x290;
+    let x292 = x20 + x49 + x50 + x75;
     let pr121 = u4 * pr2;
-    let x404 = pr121;
-    let x405 = x61 * pr29;
-    let x406 = x320 * pr42;
-    let x407 = x405 + x406;
-    let x408 = x2 * x324;
-    let x409 = x324 * pr18;
+    let x293 = pr121;
+    let x294 = x61 * pr29;
+    let x295 = x201 * pr42;
+    let x296 = x294 + x295;
+    let x297 = x2 * x205;
+    let x298 = x205 * pr18;
     let pr48 = u5 * x3;
-    let x410 = x21 * pr48;
-    let x411 = d3 * x401;
-    let x412 = x14 * pr43;
-    let x413 = x4 * x390;
-    let x414 = x386 * pr29;
-    let x415 = u3
-        * (x402 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x403 + x376 * pr18 - pr2 * pr16
-            + x3 * x407 + x409 + x410 + x411 + x412) + x413 + x414;
-    let x416 = u5 * x51;
-    let x417 = u5 * x76;
-    let x418 = x382 * pr22;
-    let x419 = x385 * pr10;
-    let x420 = u7.powi(2i32) * pr2;
-    let x421 = u4 * (x60 + x404 - x405 - x406 - x416 - x417 + x418);
-    let x422 = x419 + x420 + x421;
-    let x423 = x3 * x394 + x2 * x422;
-    let pr78 = u3 * x326;
-    let x424 = x29 - 2.0 * x30 - x256 + x384 - pr78;
-    let x425 = x58 - 2.0 * x69;
-    let x426 = u4 * (2.0 * x68 + u4 * x334);
+    let x299 = x21 * pr48;
+    let x300 = d3 * x290;
+    let x301 = x14 * pr43;
+    let x302 = x4 * x279;
+    let x303 = x275 * pr29;
+    let pr16 = u4 * x3;
+    let x304 = u3
+        * (x291 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x292 + x263 * pr18 - pr2 * pr16
+            + x3 * x296 + x298 + x299 + x300 + x301) + x302 + x303;
+    let x305 = u5 * x51;
+    let x306 = u5 * x76;
+    let x307 = x270 * pr22;
+    let x308 = x273 * pr10;
+    let x309 = u7.powi(2i32) * pr2;
+    let x310 = u4 * (x60 + x293 - x294 - x295 - x305 - x306 + x307);
+    let x311 = x308 + x309 + x310;
+    let x312 = x3 * x283 + x2 * x311;
+    let x313 = x70 * pr29;
+    let pr78 = u3 * x207;
+    let x314 = x29 - 2.0 * x30 + x272 - pr78 - x313;
+    let x315 = x58 - 2.0 * x69;
+    let x316 = u4 * (2.0 * x68 + u4 * x216);
     let pr130 = u7.powi(2i32) * x6;
-    let x427 = d3 * pr130 + u5.powi(2i32) * x70;
-    let x428 = x5 * x427;
-    let x429 = x424 * pr1;
-    let x430 = x425 * pr42;
-    let x431 = x426 + x428 - x429 - x430;
-    let x432 = x334 * pr18;
-    let x433 = x67 + x258;
-    let x434 = u7 * x14;
-    let x435 = d3 * (x398 + x400 + x434);
-    let x436 = x4 * x427;
-    let x437 = x425 * pr29;
-    let x438 = u3 * (pr6 * pr16 - x409 - x410 - u3 * x76 - x432 - x3 * x433 - x435);
-    let x439 = x436 + x437 - x438;
-    let x440 = u4 + 2.0 * x395;
-    let x441 = u4 * (x67 + x258 + x417 - x440 * pr6);
-    let x442 = x424 * pr10;
-    let x443 = x74 - x441 - x442;
-    let x444 = x3 * x431 + x2 * x443;
-    let x445 = x1 * x444 - x0 * x439;
-    let x446 = x3 * x93;
-    let x447 = x90 - x446;
-    let x448 = u4 + x87 - x88;
+    let x317 = d3 * pr130 + u5.powi(2i32) * x70;
+    let x318 = x5 * x317;
+    let x319 = x314 * pr1;
+    let x320 = x315 * pr42;
+    let x321 = x316 + x318 - x319 - x320;
+    let x322 = x216 * pr18;
+    let x323 = x70 * pr42;
+    let x324 = x67 + x323;
+    let x325 = u7 * x14;
+    let x326 = d3 * (x287 + x289 + x325);
+    let x327 = x4 * x317;
+    let x328 = x315 * pr29;
+    let x329 = u3 * (pr6 * pr16 - x298 - x299 - u3 * x76 - x322 - x3 * x324 - x326);
+    let x330 = x327 + x328 - x329;
+    let x331 = u4 + 2.0 * x284;
+    let x332 = u4 * (x67 + x306 + x323 - x331 * pr6);
+    let x333 = x314 * pr10;
+    let x334 = x74 - x332 - x333;
+    let x335 = x3 * x321 + x2 * x334;
+    let x336 = x1 * x335 - x0 * x330;
+    let x337 = x3 * x93;
+    let x338 = x90 - x337;
+    let x339 = u4 + x87 - x88;
     let pr47 = u5 * x2;
-    let x449 = pr47;
-    let x450 = x90 - x446 + x449;
-    let x451 = x448 * pr8;
-    let x452 = 2.0 * u5 + x80;
-    let x453 = x94 - u3 * (x4 * x450 - x451) - x452 * pr19;
-    let x454 = x448 * pr5;
-    let x455 = x95 - u3 * (x454 + x5 * x450) + x452 * pr39;
-    let x456 = ic11 * x453;
-    let x457 = ic31 * x455;
-    let x458 = x448 * pr10;
-    let x459 = ic31 * x453;
-    let x460 = ic33 * x455;
-    let x461 = x112 - x446;
-    let x462 = x112 - x446 + x449;
-    let x463 = 2.0 * u5 + u6 + x80;
-    let x464 = x399 * pr35;
-    let x465 = x2 * x397;
-    let x466 = x464 - x465;
-    let x467 = x4 * x136;
-    let x468 = x122 + x467;
-    let x469 = x5 * x136;
-    let x470 = x133 - x469;
-    let x471 = u5 * (2.0 * u7 + x81);
+    let x340 = pr47;
+    let x341 = x90 - x337 + x340;
+    let x342 = x339 * pr8;
+    let x343 = 2.0 * u5 + x80;
+    let x344 = x94 - u3 * (x4 * x341 - x342) - x343 * pr19;
+    let x345 = x339 * pr5;
+    let x346 = x95 - u3 * (x345 + x5 * x341) + x343 * pr39;
+    let x347 = ic11 * x344;
+    let x348 = ic31 * x346;
+    let x349 = x339 * pr10;
+    let x350 = ic31 * x344;
+    let x351 = ic33 * x346;
+    let x352 = x112 - x337;
+    let x353 = x112 - x337 + x340;
+    let x354 = 2.0 * u5 + u6 + x80;
+    let x355 = x288 * pr35;
+    let x356 = x2 * x286;
+    let x357 = x355 - x356;
+    let x358 = x4 * x136;
+    let x359 = x122 + x358;
+    let x360 = x5 * x136;
+    let x361 = x133 - x360;
+    let x362 = u5 * (2.0 * u7 + x81);
     let pr12 = u3 * x4;
-    let x472 = x126 * pr12 + x132 * pr19 - x471;
-    let x473 = x10 * x468;
-    let x474 = u7 * x4;
-    let x475 = x133 - x469 + x474;
+    let x363 = x362 - x126 * pr12 - x132 * pr19;
+    let x364 = x10 * x359;
+    let x365 = u7 * x4;
+    let x366 = x133 - x360 + x365;
     let pr41 = u4 * x7;
-    let x476 = x137 - u3 * (x464 - x465 + x473) + x475 * pr41 + x6 * x472;
-    let x477 = u4 + x122 + x467;
-    let x478 = x123 + x124 - x125 + x449;
-    let x479 = u5 + x130 + x131;
-    let x480 = u5 * x136 + u3 * (x477 * pr5 + x5 * x478) - x479 * pr39;
-    let x481 = ie31 * x480;
-    let x482 = ie11 * x476;
-    let x483 = x146 - x147 - x481 - x482;
-    let x484 = u5 * pr0;
-    let x485 = x6 * x396 + x484;
-    let x486 = x2 * x485;
-    let x487 = x399 * pr161;
-    let x488 = x14 * x468;
+    let x367 = x137 - x6 * x363 - u3 * (x355 - x356 + x364) + x366 * pr41;
+    let x368 = u4 + x122 + x358;
+    let x369 = x123 + x124 - x125 + x340;
+    let x370 = u5 + x130 + x131;
+    let x371 = u5 * x136 + u3 * (x368 * pr5 + x5 * x369) - x370 * pr39;
+    let x372 = ie31 * x371;
+    let x373 = ie11 * x367;
+    let x374 = x146 - x147 - x372 - x373;
+    let x375 = u5 * pr0;
+    let x376 = x6 * x285 + x375;
+    let x377 = x2 * x376;
+    let x378 = x288 * pr161;
+    let x379 = x14 * x359;
     let pr40 = u4 * x6;
-    let x489 = x138 + x7 * x472 + u3 * (x486 - x487 + x488) - x475 * pr40;
-    let x490 = ie22 * x489;
-    let x491 = x148 - x149 + x490;
-    let x492 = ie33 * x480;
-    let x493 = ie31 * x476;
-    let x494 = x4 * x172;
-    let x495 = x122 + x494;
-    let x496 = x5 * x172;
-    let x497 = x133 - x496;
-    let x498 = x167 * pr12 + x170 * pr19 - x471;
-    let x499 = x10 * x495;
-    let x500 = x133 + x474 - x496;
-    let x501 = if11
-        * (u7 * x165 - u3 * (x464 - x465 + x499) + x500 * pr41 + x6 * x498
+    let x380 = x138 + u3 * (x377 - x378 + x379) - x366 * pr40 - x7 * x363;
+    let x381 = ie22 * x380;
+    let x382 = x148 - x149 + x381;
+    let x383 = ie33 * x371;
+    let x384 = ie31 * x367;
+    let x385 = x4 * x172;
+    let x386 = x122 + x385;
+    let x387 = x5 * x172;
+    let x388 = x133 - x387;
+    let x389 = x362 - x167 * pr12 - x170 * pr19;
+    let x390 = x10 * x386;
+    let x391 = x133 + x365 - x387;
+    let x392 = if11
+        * (u7 * x165 - x6 * x389 - u3 * (x355 - x356 + x390) + x391 * pr41
             - x121 * x165);
-    let x502 = x174 + x501;
-    let x503 = x14 * x495;
-    let x504 = x138 + x7 * x498 + u3 * (x486 - x487 + x503) - x500 * pr40;
-    let x505 = u4 + x122 + x494;
-    let x506 = x123 - x125 + x166 + x449;
-    let x507 = u5 + x130 + x169;
-    let x508 = if11
-        * (u5 * x172 + u3 * (x505 * pr5 + x5 * x506) - x507 * pr39 + x119 * x165);
-    let x509 = x4 * x185;
-    let x510 = x122 + x509;
-    let x511 = x5 * x185;
-    let x512 = x133 - x511;
-    let x513 = x180 * pr12 + x183 * pr19 - x471;
-    let x514 = x10 * x510;
-    let x515 = x133 + x474 - x511;
-    let x516 = ig11
-        * (u7 * x178 - u3 * (x464 - x465 + x514) + x515 * pr41 + x6 * x513
+    let x393 = x174 + x392;
+    let x394 = x14 * x386;
+    let x395 = x138 + u3 * (x377 - x378 + x394) - x391 * pr40 - x7 * x389;
+    let x396 = u4 + x122 + x385;
+    let x397 = x123 - x125 + x166 + x340;
+    let x398 = u5 + x130 + x169;
+    let x399 = if11
+        * (u5 * x172 + u3 * (x396 * pr5 + x5 * x397) - x398 * pr39 + x119 * x165);
+    let x400 = x4 * x185;
+    let x401 = x122 + x400;
+    let x402 = x5 * x185;
+    let x403 = x133 - x402;
+    let x404 = x362 - x180 * pr12 - x183 * pr19;
+    let x405 = x10 * x401;
+    let x406 = x133 + x365 - x402;
+    let x407 = ig11
+        * (u7 * x178 - x6 * x404 - u3 * (x355 - x356 + x405) + x406 * pr41
             - x121 * x178);
-    let x517 = x188 + x516;
-    let x518 = x7 * x513;
-    let x519 = x14 * x510;
-    let x520 = u3 * (x486 - x487 + x519);
-    let x521 = x515 * pr40;
-    let x522 = x138 + x518 + x520 - x521;
-    let x523 = u4 + x122 + x509;
-    let x524 = x123 - x125 + x179 + x449;
-    let x525 = u5 + x130 + x182;
-    let x526 = ig11
-        * (u5 * x185 + u3 * (x523 * pr5 + x5 * x524) - x525 * pr39 + x119 * x178);
-    let x527 = x2 * pr2;
-    let x528 = x3 * x330 + x527;
-    let x529 = x2 * pr6 + x3 * x334;
-    let x530 = if22 * x504;
-    let x531 = x15 * ir0;
-    let x532 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x531;
-    let x533 = x3 * ir0;
-    let x534 = pr103 * ir0;
+    let x408 = x188 + x407;
+    let x409 = x14 * x401;
+    let x410 = u3 * (x377 - x378 + x409);
+    let x411 = x406 * pr40;
+    let x412 = x7 * x404;
+    let x413 = x138 + x410 - x411 - x412;
+    let x414 = u4 + x122 + x400;
+    let x415 = x123 - x125 + x179 + x340;
+    let x416 = u5 + x130 + x182;
+    let x417 = ig11
+        * (u5 * x185 + u3 * (x414 * pr5 + x5 * x415) - x416 * pr39 + x119 * x178);
+    let x418 = x2 * pr2;
+    let x419 = x3 * x212 + x418;
+    let x420 = x2 * pr6 + x3 * x216;
+    let x421 = if22 * x395;
+    let x422 = x15 * ir0;
+    let x423 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x422;
+    let x424 = x3 * ir0;
+    let pr103 = x6 * x15;
+    let x425 = pr103 * ir0;
     let pr174 = x10 * x15;
-    let x535 = pr174 * ir0;
-    let x536 = x3 * x485;
-    let x537 = x399 * pr34;
-    let x538 = x536 + x537;
+    let x426 = pr174 * ir0;
+    let x427 = u7 * x11;
+    let x428 = u7 * x15;
+    let x429 = x3 * x376;
+    let x430 = x288 * pr34;
+    let x431 = x429 + x430;
+    let x432 = x229 + x73 * pr25;
+    let x433 = l3 * x14;
+    let x434 = x34 + x433;
+    let x435 = x208 - x73 * pr24;
+    let x436 = u3 * x14;
+    let x437 = ie11 * x10;
+    let x438 = ie31 * pr5;
+    let x439 = x437 - x438;
+    let x440 = ie31 * x10;
+    let x441 = ie33 * pr5;
+    let x442 = x440 - x441;
+    let x443 = if22 * x14;
+    let x444 = x14 * ig22;
+    let x445 = x443 + x444;
+    let x446 = ic33 * x84;
+    let x447 = x96 + x446;
+    let x448 = x86 * x447;
+    let x449 = ic11 * x85;
+    let x450 = x100 + x449;
+    let x451 = x84 * x98;
+    let x452 = x85 * x450;
+    let x453 = x85 * x101;
+    let x454 = x84 * x447;
+    let x455 = pr3 * pr16;
+    let x456 = pr0 * pr16;
+    let x457 = x84 * x141;
+    let x458 = x14 * x119;
+    let x459 = x10 * x120;
+    let x460 = ie31 * x120.powi(2i32);
+    let x461 = x121 * pr91;
+    let pr90 = ie11 * x120;
+    let x462 = x121 * pr90;
+    let x463 = x120 * pr145;
+    let x464 = ie11 * x120.powi(2i32);
+    let x465 = x119 * x141;
+    let x466 = x10 * x165;
+    let x467 = x458 + x466;
+    let x468 = x459 - x466;
+    let x469 = x119 * pr68;
+    let x470 = x130 - x169;
+    let x471 = x10 * x178;
+    let x472 = x458 + x471;
+    let x473 = x459 - x471;
+    let x474 = x119 * pr73;
+    let x475 = if22 * x11;
+    let x476 = x11 * ig22;
+    let x477 = x475 + x476;
+    let pr182 = fcl * x195;
+    let x478 = pr45 * pr182;
+    let x479 = fcl * x192 * pr33;
+    let x480 = ie11 * pr15;
+    let x481 = ie31 * x4;
+    let x482 = ie31 * pr15;
+    let x483 = 2.0 * pr81 + 2.0 * (x40 * pr10);
+    let x484 = 2.0 * x58 - 2.0 * x69;
+    let x485 = pr3 * pr43;
+    let x486 = x89 * pr8;
+    let x487 = x89 * pr5;
+    let x488 = x3 * x101;
+    let x489 = x7 * x11;
+    let x490 = pr103;
+    let x491 = x6 * x11;
+    let pr171 = x7 * x15;
+    let x492 = pr171;
+    let x493 = x491 - x492;
+    let x494 = u5 * x493;
+    let x495 = x15 * x145;
+    let x496 = x120 * x158;
+    let x497 = x141 * pr7;
+    let x498 = x121 * x154;
+    let x499 = x11 * x145;
+    let x500 = x119 * x158;
+    let x501 = x15 * x141;
+    let x502 = x120 * x154;
+    let x503 = x86 * x110;
+    let pr66 = ic22 * x86;
+    let x504 = x5 * pr66;
+    let x505 = x91 + x92 - 2.0 * pr10;
+    let x506 = ic22 * x505;
+    let x507 = x5 * x98;
+    let x508 = x85 * x107;
+    let x509 = x84 * x110;
+    let x510 = x4 * x101;
+    let pr67 = id22 * x111;
+    let x511 = x5 * pr67;
+    let x512 = x120 * x164;
+    let x513 = x145 * pr0;
+    let x514 = u7 * pr3;
+    let pr127 = u5 * pr22;
+    let x515 = pr127;
+    let x516 = x5 * x141;
+    let x517 = x121 * x161;
+    let x518 = x145 * pr3;
+    let x519 = x119 * x164;
+    let x520 = x120 * x161;
+    let x521 = ic22 * x85;
+    let x522 = id22 * x85;
+    let x523 = x7 * x10;
+    let x524 = x6 * x14;
+    let x525 = x523 + x524;
+    let x526 = x6.powi(2i32);
+    let x527 = x6 * pr68;
+    let x528 = ie33 * x120;
+    let x529 = ie33 * x119;
+    let x530 = if11 * x165;
+    let x531 = ig11 * x178;
+    let x532 = pr68;
+    let x533 = pr146;
+    let x534 = pr73;
+    let x535 = pr184;
+    let pr142 = id22 * x89;
+    let x536 = x2 * pr142;
+    let pr143 = id22 * x505;
+    let x537 = pr143;
+    let x538 = u8 + u9;
     let pr94 = x2 * x40;
     let x539 = pr94;
     let x540 = rr * x2 - x539;
@@ -3407,100 +3407,100 @@ pub fn dynamics_jacobian(
     let pr80 = u3.powi(2i32) * x3;
     let x544 = x540 * pr80;
     let pr187 = x37 * pr47;
-    let x545 = x40 * pr16 + 2.0 * pr187 - x3 * x367;
+    let x545 = x40 * pr16 + 2.0 * pr187 - x3 * x254;
     let pr79 = u3.powi(2i32) * x2;
     let x546 = x540 * pr79;
-    let x547 = x364 - x546;
-    let x548 = x2 * (x363 - x365 + x546) + x3 * (2.0 * x370 + x544);
-    let x549 = x23 + x54 + x55 - x408;
+    let x547 = x251 - x546;
+    let x548 = x2 * (x250 - x252 + x546) + x3 * (2.0 * x257 + x544);
+    let x549 = x23 + x54 + x55 - x297;
     let x550 = x549 * pr80;
-    let x551 = x419 - x550;
-    let x552 = x324 * pr16;
+    let x551 = x308 - x550;
+    let x552 = x205 * pr16;
     let x553 = x21 * pr47;
-    let x554 = l3 * x466 - l4 * (u4 * pr5 + u5 * pr11) + x376 * pr16 + pr2 * pr18
-        - x2 * x407 + x552 + d3 * x466 + x15 * pr43 - x553;
+    let x554 = l3 * x357 - l4 * (u4 * pr5 + u5 * pr11) + x263 * pr16 + pr2 * pr18
+        - x2 * x296 + x552 + d3 * x357 + x15 * pr43 - x553;
     let x555 = x549 * pr79;
-    let x556 = x392 + x555;
-    let x557 = x2 * (x388 + x391 - x393 - x555) - x3 * (x420 + x421 + x550);
-    let x558 = x23 - x408;
+    let x556 = x281 + x555;
+    let x557 = x2 * (x277 + x280 - x282 - x555) - x3 * (x309 + x310 + x550);
+    let x558 = x23 - x297;
     let x559 = x558 * pr80;
-    let x560 = x442 + x559;
-    let x561 = pr6 * pr18 + x552 - x553 + x334 * pr16 - x2 * x433
-        + d3 * (x264 + x464 - x465);
+    let x560 = x333 + x559;
+    let x561 = pr6 * pr18 + x552 - x553 + x216 * pr16 - x2 * x324
+        + d3 * (x355 - x356 + x428);
     let x562 = x558 * pr79;
-    let x563 = x429 - x562;
-    let x564 = x2 * (x426 + x428 - x430 - x562) - x3 * (x74 - x441 + x559);
+    let x563 = x319 - x562;
+    let x564 = x2 * (x316 + x318 - x320 - x562) - x3 * (x74 - x332 + x559);
     let pr37 = u3 * x0;
     let x565 = x1 * x564 + x561 * pr37;
-    let pr194 = x338 * x529;
-    let x566 = x337 * pr25 + x1 * pr194 + x528 * pr87;
-    let pr89 = me * x322;
-    let x567 = mc * x37 + x358 + x359 + pr89;
+    let pr192 = x220 * x420;
+    let x566 = x219 * pr25 + x1 * pr192 + x419 * pr87;
+    let pr89 = me * x203;
+    let x567 = x245 + x246 + mc * x37 + pr89;
     let x568 = pr2 * pr11 + x3 * pr9;
     let pr179 = x15 * pr4;
     let x569 = x1 * pr179 + x568 * pr87;
-    let x570 = x23 + x54 - x2 * x317;
+    let x570 = x23 + x54 - x2 * x198;
     let pr136 = me * x570;
-    let x571 = x2 * pr27 + x2 * pr31 - pr136 - x338 * x558;
+    let x571 = x2 * pr27 + x2 * pr31 - pr136 - x220 * x558;
     let x572 = x37 * pr1;
     let x573 = 2.0 * (u5 * x37) + x572;
-    let x574 = u4.powi(2i32) * x37 + x368 + x573 * pr1;
+    let x574 = x255 + u4.powi(2i32) * x37 + x573 * pr1;
     let pr76 = u3 * x40;
-    let x575 = x365 + u3 * (pr76 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr48));
+    let x575 = x252 + u3 * (pr76 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr48));
     let x576 = 2.0 * (u4 * pr125) - x573 * pr10;
     let x577 = x3 * x574 - x2 * x576;
     let x578 = x3 * x51;
     let x579 = pr13;
-    let x580 = x60 - x405 - x406 - x416 - x417 + x418 - u3 * (x578 + x579);
-    let x581 = x413 + x414 + u4.powi(2i32) * x403 - x580 * pr1;
+    let x580 = x60 - x294 - x295 - x305 - x306 + x307 - u3 * (x578 + x579);
+    let x581 = x302 + x303 + u4.powi(2i32) * x292 - x580 * pr1;
     let x582 = u5 * pr15 + u7 * pr0;
     let x583 = pr3 * pr18 - x3 * x582;
     let x584 = u4 * x21;
     let x585 = u5 * (x24 - x25);
     let x586 = d3 * x583;
-    let x587 = x391 - x393
+    let x587 = x280 - x282
         - u3
             * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x583 + u3 * (x25 + x56 - x57 - x72)
-                + x3 * (x380 - x381) - x3 * (x585 + u7 * pr21) + x586
-                + x2 * (u4 * x403 + x584));
-    let x588 = u4 * (x59 - x379 - x380 + x381 + x383 - x384) - x580 * pr10;
+                + x3 * (x268 - x269) - x3 * (x585 + u7 * pr21) + x586
+                + x2 * (u4 * x292 + x584));
+    let x588 = u4 * (x59 - x266 - x268 + x269 + x271 - x272) - x580 * pr10;
     let x589 = x2 * x588 + x3 * x581;
     let x590 = x76 * pr1;
-    let x591 = x67 - 2.0 * (pr6 * pr85) + x258 + x417 + x590;
+    let x591 = x67 - 2.0 * (pr6 * pr85) + x306 + x323 + x590;
     let x592 = u4.powi(2i32) * x76;
     let x593 = x591 * pr1;
-    let x594 = x436 + x437 + x592 + x593;
+    let x594 = x327 + x328 + x592 + x593;
     let pr77 = u3 * x73;
     let x595 = u3
-        * (pr77 + x586 + x3 * (x29 - x256) - x3 * (x30 + x585) + x2 * (u4 * x76 + x584));
-    let x596 = x428 - x430 - x595;
-    let x597 = x591 * pr10 - u4 * (x29 - 2.0 * x30 - x256 + x384);
+        * (pr77 + x586 + x3 * (x29 - x313) - x3 * (x30 + x585) + x2 * (u4 * x76 + x584));
+    let x596 = x318 - x320 - x595;
+    let x597 = x591 * pr10 - u4 * (x29 - 2.0 * x30 + x272 - x313);
     let x598 = x3 * x594 + x2 * x597;
     let x599 = x1 * x598 + x0 * x596;
-    let x600 = mc * (x47 + x40 * pr25) + mf * x198 + mg * x198
-        + me * (x346 + x340 * pr25);
+    let x600 = mc * (x47 + x40 * pr25) + mf * x432 + mg * x432
+        + me * (x228 + x222 * pr25);
     let pr56 = x7 * pr4;
     let x601 = x44 * pr56;
     let pr151 = x1 * x62;
     let pr20 = x5 * x62;
     let pr135 = me * x7;
     let x602 = x601 + (pr5 * pr151 + x0 * pr20) * pr135;
-    let x603 = x291 - x292;
-    let x604 = x259 + l3 * x603 + u3 * x200 - pr2 * pr29 + d3 * x603;
-    let x605 = x420 + u5.powi(2i32) * pr2;
-    let x606 = u4 * (pr2 * pr19 + 2.0 * x260) + x5 * x605 - x604 * pr1
+    let x603 = x514 - x515;
+    let x604 = x485 + l3 * x603 + u3 * x434 - pr2 * pr29 + d3 * x603;
+    let x605 = x309 + u5.powi(2i32) * pr2;
+    let x606 = u4 * (2.0 * x274 + pr2 * pr19) + x5 * x605 - x604 * pr1
         - 2.0 * (pr43 * pr83);
     let x607 = u3
-        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x538 + l3 * x538 + pr21 * pr48
+        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x431 + l3 * x431 + pr21 * pr48
             + x10 * pr43) + x4 * x605 + 2.0 * (pr29 * pr129);
     let x608 = u7 * pr15;
-    let x609 = x484 + x608;
-    let x610 = x389 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x609 + d3 * x609 + u5 * pr21)
+    let x609 = x375 + x608;
+    let x610 = x278 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x609 + d3 * x609 + u5 * pr21)
         + x604 * pr10;
     let x611 = x3 * x606 - x2 * x610;
-    let x612 = x203 + 2.0 * x291 - 2.0 * x292;
+    let x612 = x436 + 2.0 * x514 - 2.0 * x515;
     let x613 = d3
-        * (x7 * (x5 * (x374 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x261 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr83));
     let pr134 = d3 * x612;
     let x614 = pr1 * pr134;
@@ -3508,40 +3508,40 @@ pub fn dynamics_jacobian(
     let x616 = pr48;
     let x617 = u7 * x10;
     let x618 = d3
-        * (u3 * (x536 + x537 + (u3 + x616) * pr0 + x617) + u5 * (x484 + 2.0 * x608)
+        * (u3 * (x429 + x430 + (u3 + x616) * pr0 + x617) + u5 * (x375 + 2.0 * x608)
             + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
-    let x619 = d3 * (u4 * (2.0 * x484 + x6 * x440) + pr130);
+    let x619 = d3 * (u4 * (2.0 * x375 + x6 * x331) + pr130);
     let x620 = pr10 * pr134;
     let x621 = x619 + x620;
     let x622 = x3 * x615 - x2 * x621;
     let x623 = x1 * x622 - x0 * x618;
     let pr65 = me * pr2;
     let x624 = x601 + x44 * pr65;
-    let x625 = x527 + pr8 * pr9;
+    let x625 = x418 + pr8 * pr9;
     let pr147 = x0 * x62;
     let x626 = me * (pr3 * pr147 - x1 * x625) + (x0 * pr3 - x1 * x10) * pr4;
-    let x627 = x351 - me * (x66 - x0 * x200);
+    let x627 = x234 - me * (x66 - x0 * x434);
     let pr38 = u3 * x1;
     let x628 = x561 * pr38 - x0 * x564;
-    let x629 = x337 * pr24 + x0 * pr194 + x528 * pr86;
+    let x629 = x219 * pr24 + x0 * pr192 + x419 * pr86;
     let x630 = x0 * pr179 + x568 * pr86;
     let x631 = x0 * x598 - x1 * x596;
-    let x632 = x48 + x341 + x77 * x338;
-    let x633 = mc * (x46 - x40 * pr24) + mf * x202 + mg * x202
-        + me * (x323 - x340 * pr24);
+    let x632 = x48 + x223 + x77 * x220;
+    let x633 = mc * (x46 - x40 * pr24) + mf * x435 + mg * x435
+        + me * (x204 - x222 * pr24);
     let x634 = x45 * pr56;
     let x635 = x634 + (x1 * pr20 - pr5 * pr147) * pr135;
-    let x636 = x344 + me * (x65 + x1 * x200);
+    let x636 = x226 + me * (x65 + x1 * x434);
     let x637 = x634 + x45 * pr65;
     let x638 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x625);
-    let x639 = x37 * x372;
-    let x640 = x37 * (x371 + x544);
-    let x641 = x322 * x551;
-    let x642 = x322 * x422;
-    let x643 = x76 * x443;
+    let x639 = x37 * x259;
+    let x640 = x37 * (x258 + x544);
+    let x641 = x203 * x551;
+    let x642 = x203 * x311;
+    let x643 = x76 * x334;
     let x644 = x76 * x560;
-    let x645 = x3 * (x643 + x644) - x561 * pr78 - x439 * x558
-        - x2 * (x76 * x431 + x76 * x563);
+    let x645 = x3 * (x643 + x644) - x561 * pr78 - x330 * x558
+        - x2 * (x76 * x321 + x76 * x563);
     let x646 = x2 * x93;
     let x647 = u3 - x3 * x86 - x646;
     let x648 = x89 * pr11;
@@ -3555,13 +3555,13 @@ pub fn dynamics_jacobian(
     let pr113 = u3 * ic31;
     let x655 = x651 * pr113;
     let pr190 = x86 * pr1;
-    let x656 = x250 * pr190;
+    let x656 = x237 * pr190;
     let x657 = ic22 * x89;
     let x658 = x4 * x98;
     let x659 = x5 * x101;
     let x660 = x657 + x658 + x659;
-    let x661 = x85 * x248 * pr1;
-    let x662 = x84 * x250 * pr1;
+    let x661 = x85 * x240 * pr1;
+    let x662 = x84 * x237 * pr1;
     let pr155 = x2 * x84;
     let x663 = pr155;
     let x664 = u3 - x3 * x111 - x646;
@@ -3581,15 +3581,15 @@ pub fn dynamics_jacobian(
     let pr195 = x671 * pr12;
     let x676 = x10 * pr195;
     let pr120 = u3 * x674;
-    let pr117 = u3 * x302;
-    let x677 = u4 * (x7 * pr120 - pr15 * pr117);
-    let x678 = u3 * (x398 + x400 - x434 + x675 * pr3 - x11 * x468 - x676) + x677;
+    let pr119 = u3 * x525;
+    let x677 = u4 * (x7 * pr120 - pr15 * pr119);
+    let x678 = u3 * (x287 + x289 - x325 + x675 * pr3 - x11 * x359 - x676) + x677;
     let pr166 = x4 * x671;
     let x679 = pr1 * pr166;
-    let pr192 = x302 * pr12;
-    let x680 = u4 * pr192;
+    let pr193 = x525 * pr12;
+    let x680 = u4 * pr193;
     let x681 = u3 * u5 * x673;
-    let x682 = u3 * (x4 * (x2 * x477 - x679) - x5 * (x127 + x128 + x129 + x616 - x672))
+    let x682 = u3 * (x4 * (x2 * x368 - x679) - x5 * (x127 + x128 + x129 + x616 - x672))
         - x680 + x681;
     let pr177 = x14 * x121;
     let x683 = pr177;
@@ -3597,60 +3597,60 @@ pub fn dynamics_jacobian(
     let x685 = ie11 * x678;
     let x686 = ie31 * x682;
     let pr116 = u3 * x120;
-    let x687 = x209 * pr116;
+    let x687 = x442 * pr116;
     let x688 = x14 * pr195;
-    let x689 = u4 * (pr22 * pr117 + x6 * pr120);
+    let x689 = u4 * (pr22 * pr119 + x6 * pr120);
     let x690 = u3 * (x141 * pr5 + x10 * x145);
     let x691 = ie22
-        * (u3 * (x536 + x537 - x617 + x675 * pr0 + x15 * x468 + x688) - x689);
-    let x692 = u3 * x121 * x206;
-    let x693 = u3 * x119 * x209;
-    let x694 = ie22 * (x225 + x226);
+        * (u3 * (x429 + x430 - x617 + x675 * pr0 + x15 * x359 + x688) - x689);
+    let x692 = u3 * x121 * x439;
+    let x693 = u3 * x119 * x442;
+    let x694 = ie22 * (x458 + x459);
     let x695 = x14 * x141;
     let x696 = ie31 * x678;
     let x697 = ie33 * x682;
-    let x698 = x206 * pr116;
+    let x698 = x439 * pr116;
     let x699 = x127 + x129 + x168 - x616 - x672;
     let x700 = x683 - x165 * pr5;
     let x701 = u3 * (if11 * x700 - if22 * x700);
     let x702 = if11
-        * (x677 + u3 * (x398 + x400 - x434 - x676 + x699 * pr3 - x11 * x495));
-    let x703 = x689 - u3 * (x536 + x537 - x617 + x688 + x699 * pr0 + x15 * x495);
-    let x704 = if11 * x234;
-    let x705 = if22 * x234;
+        * (x677 + u3 * (x287 + x289 - x325 - x676 + x699 * pr3 - x11 * x386));
+    let x703 = x689 - u3 * (x429 + x430 - x617 + x688 + x699 * pr0 + x15 * x386);
+    let x704 = if11 * x467;
+    let x705 = if22 * x467;
     let x706 = if11
         * (x680 - x681
-            + u3 * (x4 * (x679 - x2 * x505) + x5 * (x127 + x129 + x168 + x616 - x672)));
+            + u3 * (x4 * (x679 - x2 * x396) + x5 * (x127 + x129 + x168 + x616 - x672)));
     let x707 = x127 + x129 + x181 - x616 - x672;
-    let x708 = x187 - x308;
+    let x708 = x187 - x531;
     let x709 = u3 * (x708 * pr5 + ig11 * pr177 - x14 * pr73);
     let x710 = ig11
-        * (x677 + u3 * (x398 + x400 - x434 - x676 + x707 * pr3 - x11 * x510));
-    let x711 = u3 * (x536 + x537 - x617 + x688 + x707 * pr0 + x15 * x510);
+        * (x677 + u3 * (x287 + x289 - x325 - x676 + x707 * pr3 - x11 * x401));
+    let x711 = u3 * (x429 + x430 - x617 + x688 + x707 * pr0 + x15 * x401);
     let x712 = x689 - x711;
-    let x713 = ig11 * x239;
-    let x714 = ig22 * x239;
+    let x713 = ig11 * x472;
+    let x714 = ig22 * x472;
     let x715 = ig11
         * (x680 - x681
-            + u3 * (x4 * (x679 - x2 * x523) + x5 * (x127 + x129 + x181 + x616 - x672)));
+            + u3 * (x4 * (x679 - x2 * x414) + x5 * (x127 + x129 + x181 + x616 - x672)));
     let x716 = 2.0 * if11 + 2.0 * ig11;
-    let x717 = x207 - x208 + x3 * x250;
+    let x717 = x440 - x441 + x3 * x237;
     let pr52 = x2 * x76;
-    let x718 = x334 * pr13 + pr6 * pr52;
-    let x719 = x204 - x205 + if11 * x10 + x10 * ig11;
-    let x720 = x210 + x211 + ie22 * x14;
-    let pr53 = x2 * x322;
-    let x721 = pr31 * pr32 + x4 * (x3 * x248 + x7 * x720 + x355 * pr8 - x6 * x719)
-        + me * (x330 * pr14 + pr2 * pr53) + mf * x718 + mg * x718 - x5 * x717;
+    let x718 = x216 * pr13 + pr6 * pr52;
+    let x719 = x437 - x438 + if11 * x10 + x10 * ig11;
+    let x720 = x443 + x444 + ie22 * x14;
+    let pr53 = x2 * x203;
+    let x721 = pr31 * pr32 + x4 * (x3 * x240 + x7 * x720 + x242 * pr8 - x6 * x719)
+        + me * (x212 * pr14 + pr2 * pr53) + mf * x718 + mg * x718 - x5 * x717;
     let x722 = x2 * x76.powi(2i32) + x73 * x558;
     let x723 = x6 * x720 + x7 * x719 + x2 * (ic22 + id22)
         + mc * (x2 * x37.powi(2i32) - x42 * pr94)
-        + me * (x2 * x322.powi(2i32) + x340 * x570) + mf * x722 + mg * x722;
+        + me * (x2 * x203.powi(2i32) + x222 * x570) + mf * x722 + mg * x722;
     let x724 = x6 * pr13;
-    let pr106 = x62 * x322;
+    let pr106 = x62 * x203;
     let pr26 = x4 * x62;
-    let x725 = x207 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x570 * pr26))
-        - (x724 + x7 * (x76 * pr11 + x4 * x558)) * pr4 - x356 * pr5;
+    let x725 = x440 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x570 * pr26))
+        - (x724 + x7 * (x76 * pr11 + x4 * x558)) * pr4 - x243 * pr5;
     let x726 = x14.powi(2i32) * ir0;
     let pr178 = x14.powi(2i32) * x15.powi(2i32);
     let x727 = pr178 * ir0.powi(3i32);
@@ -3658,7 +3658,7 @@ pub fn dynamics_jacobian(
     let pr105 = x14 * x15.powi(2i32);
     let x729 = pr105 * ir0.powi(3i32);
     let x730 = x728 + x729;
-    let x731 = x649 * pr113 - u3 * ic33 * x651 + x248 * pr190
+    let x731 = x649 * pr113 - u3 * ic33 * x651 + x240 * pr190
         - u3 * (x2 * x98 + ic22 * (x663 - x86 * pr8)) - u3 * (id22 * x668 - id11 * x668)
         - (x650 + x5 * x664) * pr114 + u3 * (x694 - x695) + x696 - x697 - x698
         - u3 * (x704 - x705) + x706 - u3 * (x713 - x714) + x715;
@@ -3666,15 +3666,15 @@ pub fn dynamics_jacobian(
     let pr63 = rr.powi(2i32) * md;
     let pr122 = u4 * pr63;
     let x733 = x732 + 2.0 * pr122;
-    let x734 = x40 * x366;
+    let x734 = x40 * x253;
     let x735 = x37 * x574;
-    let x736 = x340 * x394;
-    let x737 = x322 * x581;
+    let x736 = x222 * x283;
+    let x737 = x203 * x581;
     let x738 = x76 * x594;
-    let x739 = x73 * x431;
-    let x740 = x439 * pr13 - x326 * x596 - x3 * (x738 + x739)
-        - x2 * (x73 * x443 + x76 * x597);
-    let x741 = ic11 * x455;
+    let x739 = x73 * x321;
+    let x740 = x330 * pr13 - x207 * x596 - x3 * (x738 + x739)
+        - x2 * (x73 * x334 + x76 * x597);
+    let x741 = ic11 * x346;
     let x742 = x2 * x582;
     let x743 = u7 + x81 + x83 - x85;
     let x744 = x79 - x82 + x134 - x135;
@@ -3689,13 +3689,13 @@ pub fn dynamics_jacobian(
     let x751 = x5 * x743;
     let pr60 = u3 * x5;
     let x752 = x95 - x126 * pr60
-        + x4 * (u3 * (x748 - x749 + x750 - x3 * x468) + u4 * x479);
-    let x753 = x395 + x747 + x751;
+        + x4 * (u3 * (x748 - x749 + x750 - x3 * x359) + u4 * x370);
+    let x753 = x284 + x747 + x751;
     let x754 = u7 * pr36;
-    let x755 = u3 * (x222 + x742 - x10 * x746) + x753 * pr41 - x754 - x6 * x752;
+    let x755 = u3 * (x455 + x742 - x10 * x746) + x753 * pr41 - x754 - x6 * x752;
     let x756 = x94
-        - u3 * (x4 * x478 + x5 * (x748 - x749 + x750) - x3 * (x4 * x746 + x5 * x477))
-        - x479 * pr19;
+        - u3 * (x4 * x369 + x5 * (x748 - x749 + x750) - x3 * (x4 * x746 + x5 * x368))
+        - x370 * pr19;
     let x757 = ie33 * x84 + ie31 * pr28;
     let x758 = x121 * pr36;
     let x759 = ie11 * x755;
@@ -3706,7 +3706,7 @@ pub fn dynamics_jacobian(
     let x764 = x2 * x603;
     let x765 = u7 * pr28;
     let x766 = ie31 * x84 + ie11 * pr28;
-    let x767 = ie22 * (u3 * (x223 - x764 + x14 * x746) + x765 - x753 * pr40 - x7 * x752);
+    let x767 = ie22 * (u3 * (x456 - x764 + x14 * x746) + x765 - x753 * pr40 - x7 * x752);
     let x768 = x121 * x766;
     let x769 = x145 * pr28;
     let x770 = x119 * x757;
@@ -3719,84 +3719,84 @@ pub fn dynamics_jacobian(
     let x777 = x4 * x775;
     let x778 = x3 * (x122 + x777);
     let x779 = x95 - x167 * pr60
-        - x4 * (u3 * (x749 - x750 - x778 + x3 * x495) - u4 * x507);
-    let x780 = x395 + x751 + x777;
+        - x4 * (u3 * (x749 - x750 - x778 + x3 * x386) - u4 * x398);
+    let x780 = x284 + x751 + x777;
     let x781 = x84 * x165;
     let x782 = if11
-        * (x754 - x758 - u3 * (x222 + x742 + x10 * x776) - x780 * pr41 + x6 * x779
+        * (x754 - x758 - u3 * (x455 + x742 + x10 * x776) - x780 * pr41 + x6 * x779
             + x781);
     let x783 = if22 * (x758 - x781);
-    let x784 = x765 + u3 * (x223 - x764 - x14 * x776) - x780 * pr40 - x7 * x779;
+    let x784 = x765 + u3 * (x456 - x764 - x14 * x776) - x780 * pr40 - x7 * x779;
     let x785 = u3
-        * (x3 * (x4 * x776 - x5 * x505) + x4 * x506 - x5 * (x749 - x750 - x778));
-    let x786 = x507 * pr19;
+        * (x3 * (x4 * x776 - x5 * x396) + x4 * x397 - x5 * (x749 - x750 - x778));
+    let x786 = x398 * pr19;
     let x787 = x165 * pr28;
     let x788 = x79 - x82 + x134 - x184;
     let x789 = x745 - x5 * x788;
     let x790 = x4 * x788;
     let x791 = x3 * (x122 + x790);
     let x792 = x95 - x180 * pr60
-        - x4 * (u3 * (x749 - x750 - x791 + x3 * x510) - u4 * x525);
-    let x793 = x395 + x751 + x790;
+        - x4 * (u3 * (x749 - x750 - x791 + x3 * x401) - u4 * x416);
+    let x793 = x284 + x751 + x790;
     let x794 = x84 * x178;
     let x795 = ig11
-        * (x754 - x758 - u3 * (x222 + x742 + x10 * x789) - x793 * pr41 + x6 * x792
+        * (x754 - x758 - u3 * (x455 + x742 + x10 * x789) - x793 * pr41 + x6 * x792
             + x794);
     let x796 = ig22 * (x758 - x794);
-    let x797 = u3 * (x223 - x764 - x14 * x789);
+    let x797 = u3 * (x456 - x764 - x14 * x789);
     let x798 = x793 * pr40;
     let x799 = x7 * x792;
     let x800 = x765 + x797 - x798 - x799;
     let x801 = u3
-        * (x3 * (x4 * x789 - x5 * x523) + x4 * x524 - x5 * (x749 - x750 - x791));
-    let x802 = x525 * pr19;
+        * (x3 * (x4 * x789 - x5 * x414) + x4 * x415 - x5 * (x749 - x750 - x791));
+    let x802 = x416 * pr19;
     let x803 = x178 * pr28;
-    let x804 = 2.0 * (x73 * x76) + 2.0 * (x326 * pr13);
+    let x804 = 2.0 * (x73 * x76) + 2.0 * (x207 * pr13);
     let x805 = x2 * x110;
     let x806 = x2 * x107;
     let x807 = x2 * x164;
-    let x808 = x2 * (x76.powi(2i32) + x73 * x334) - x73 * pr99;
-    let x809 = x303 - 1.0;
+    let x808 = x2 * (x76.powi(2i32) + x73 * x216) - x73 * pr99;
+    let x809 = x526 - 1.0;
     let x810 = x2
-        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x355
+        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x242
             - x4.powi(2i32)
                 * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x809 + ig11 * x809))
-        + x4 * (x156 + x157 - x353 - x806 - x161 * pr51)
-        + me * (x2 * (x322.powi(2i32) + x330 * x340) - x340 * pr98) + mf * x808
+        + x4 * (x156 + x157 - x238 - x806 - x161 * pr51)
+        + me * (x2 * (x203.powi(2i32) + x212 * x222) - x222 * pr98) + mf * x808
         + mg * x808
         - x5
-            * (x354 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x805
+            * (x241 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x805
                 + x807);
-    let x811 = x73 * pr13 + x76 * x326;
+    let x811 = x73 * pr13 + x76 * x207;
     let pr157 = x2 * x161;
-    let x812 = mc * (x40 * pr32 + x42 * pr32) + me * (x340 * pr14 + x319 * x322)
-        + mf * x811 + mg * x811 - x7 * (pr157 - x2 * x357 * pr3);
+    let x812 = mc * (x40 * pr32 + x42 * pr32) + me * (x222 * pr14 + x200 * x203)
+        + mf * x811 + mg * x811 - x7 * (pr157 - x2 * x244 * pr3);
     let x813 = x4 * x76;
     let x814 = x5 * x73;
-    let x815 = x5 * x326;
-    let x816 = x2 * (x162 + x5 * x356)
+    let x815 = x5 * x207;
+    let x816 = x2 * (x162 + x5 * x243)
         - me
-            * (x7 * (pr5 * pr106 - x319 * pr20 - x3 * (x322 * pr26 + x340 * pr20))
-                + x340 * pr96)
+            * (x7 * (pr5 * pr106 - x200 * pr20 - x3 * (x203 * pr26 + x222 * pr20))
+                + x222 * pr96)
         - (x7 * (x76 * pr5 - x815 - x3 * (x813 + x814)) + x73 * pr51) * pr4;
     let x817 = x3 * x70;
     let x818 = x15.powi(2i32) * ir0.powi(3i32);
     let x819 = x17 + x818;
-    let x820 = ig22 * (u9d + x138 + x518 + x520 - x521);
-    let x821 = x103 - x86 * x217 + x456 + 2.0 * x457
-        + x6 * (x146 - x147 - x174 - x188 - x481 - x482 - x501 - x516) - ic33 * x453
-        - ie22 * (x771 - x120 * pr28) - x772 + x141 * pr36 - x773 - x774
+    let x820 = ig22 * (u9d + x138 + x410 - x411 - x412);
+    let x821 = x103 + x347 + 2.0 * x348
+        + x6 * (x146 - x147 - x174 - x188 - x372 - x373 - x392 - x407) - x86 * x450
+        - ic33 * x344 - ie22 * (x771 - x120 * pr28) - x772 + x141 * pr36 - x773 - x774
         - if11 * (x94 - x771 - x785 - x786 + x787) - if22 * (x771 - x787)
         - ig11 * (x94 - x771 - x801 - x802 + x803) - ig22 * (x771 - x803)
-        - x7 * (x148 - x149 + x490 + x530 + x820);
-    let x822 = u1d * x350;
-    let x823 = x322 * x606;
-    let x824 = d3 * (x444 * pr0 + x14 * x439) - x326 * x618 - x621 * pr52 + x615 * pr13;
-    let x825 = ie11 * x489;
-    let x826 = ie22 * x476;
+        - x7 * (x148 - x149 + x381 + x421 + x820);
+    let x822 = u1d * x233;
+    let x823 = x203 * x606;
+    let x824 = d3 * (x335 * pr0 + x14 * x330) - x207 * x618 - x621 * pr52 + x615 * pr13;
+    let x825 = ie11 * x380;
+    let x826 = ie22 * x367;
     let x827 = x119.powi(2i32);
     let x828 = ie22 * (x120.powi(2i32) - x827);
-    let x829 = ie31 * x489;
+    let x829 = ie31 * x380;
     let x830 = 2.0 * u7 + x81 + x83;
     let x831 = x830 * pr124;
     let x832 = x119 * x121;
@@ -3804,51 +3804,51 @@ pub fn dynamics_jacobian(
     let pr104 = x7 * pr15;
     let pr131 = u8 * pr3;
     let x833 = if11
-        * (x138 + u4 * (x5 * (x7 * x507 + u8 * pr71) - u8 * pr104 - x6 * x500)
-            + u3 * (x486 - x487 + x503 + x4 * (x7 * x167 - x6 * x235) - x10 * pr131)
+        * (x138 + u4 * (x5 * (x7 * x398 + u8 * pr71) - u8 * pr104 - x6 * x391)
+            + u3 * (x377 - x378 + x394 + x4 * (x7 * x167 - x6 * x468) - x10 * pr131)
             - x831 - x832);
     let x834 = x830 * pr61;
     let pr168 = x5 * x6.powi(2i32);
     let x835 = x137
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x507) + u8 * pr168 - x7 * x500)
-        - u3 * (x464 - x465 + x499 + x14 * pr131 - x4 * (x6 * x167 + x7 * x235)) - x834;
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x398) + u8 * pr168 - x7 * x391)
+        - u3 * (x355 - x356 + x390 + x14 * pr131 - x4 * (x6 * x167 + x7 * x468)) - x834;
     let x836 = x120 * x165;
     let x837 = if22 * (x827 - x836);
     let pr102 = x4.powi(2i32) * pr35;
     let x838 = if11
-        * (x827 - u3 * (x5 * x235 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x836);
-    let pr193 = x315 * pr3;
+        * (x827 - u3 * (x5 * x468 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x836);
+    let pr194 = x538 * pr3;
     let x839 = ig11
         * (x138 - x831 - x832
-            + u4 * (x5 * (x7 * x525 + x315 * pr71) - x315 * pr104 - x6 * x515)
-            + u3 * (x486 - x487 + x519 + x4 * (x7 * x180 - x6 * x240) - x10 * pr193));
-    let x840 = u4 * (x5 * (x7.powi(2i32) * x315 - x6 * x525) + x315 * pr168 - x7 * x515);
-    let x841 = u3 * (x464 - x465 + x514 + x14 * pr193 - x4 * (x6 * x180 + x7 * x240));
+            + u4 * (x5 * (x7 * x416 + x538 * pr71) - x538 * pr104 - x6 * x406)
+            + u3 * (x377 - x378 + x409 + x4 * (x7 * x180 - x6 * x473) - x10 * pr194));
+    let x840 = u4 * (x5 * (x7.powi(2i32) * x538 - x6 * x416) + x538 * pr168 - x7 * x406);
+    let x841 = u3 * (x355 - x356 + x405 + x14 * pr194 - x4 * (x6 * x180 + x7 * x473));
     let x842 = x137 - x834 - x840 - x841;
     let x843 = x120 * x178;
     let x844 = ig22 * (x827 - x843);
     let x845 = ig11
-        * (x827 - u3 * (x5 * x240 - x315 * pr102) - x315 * pr82 + x315 * pr61 - x843);
-    let x846 = x322 * pr9;
+        * (x827 - u3 * (x5 * x473 - x538 * pr102) - x538 * pr82 + x538 * pr61 - x843);
+    let x846 = x203 * pr9;
     let pr164 = x4 * x7.powi(2i32);
     let x847 = x62.powi(2i32) * pr164;
     let x848 = x155 + x177 + x191 - ie11 * x15 - if11 * x15 - x15 * ig11;
-    let x849 = x152 + x153 + x176 + x190 - x242 - x243 - ie22 * x11;
+    let x849 = x152 + x153 + x176 + x190 - x475 - x476 - ie22 * x11;
     let pr163 = x3 * pr0;
     let pr70 = x5 * pr2;
     let x850 = x15 * pr92 - x4 * (x6 * x848 + x7 * x849)
-        - (x724 - x7 * (d3 * pr163 - x2 * (x360 + x4 * x334))) * pr4
-        - me * (x2 * (x330 * pr21 + x322 * pr70) + x3 * (x846 - x847));
+        - (x724 - x7 * (d3 * pr163 - x2 * (x247 + x4 * x216))) * pr4
+        - me * (x2 * (x212 * pr21 + x203 * pr70) + x3 * (x846 - x847));
     let x851 = 2.0 * x20 + 2.0 * x75;
     let x852 = x7 * x848 + (x7 * (x815 + x851 * pr5) + x14 * x73) * pr4
-        + me * (x200 * x340 + x319 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x849;
+        + me * (x222 * x434 + x200 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x849;
     let pr54 = x2 * pr0;
     let pr170 = x6 * x76;
     let x853 = ie31 * x15
         + me
-            * (x6 * (x319 * pr26 - pr8 * pr106 - x62.powi(2i32) * pr54)
-                + x7 * (x200 * pr26 - x62 * pr53 + x62.powi(2i32) * pr0 * pr8))
-        - (x76 * pr34 + pr8 * pr170 - x326 * pr3) * pr4;
+            * (x6 * (x200 * pr26 - pr8 * pr106 - x62.powi(2i32) * pr54)
+                + x7 * (x434 * pr26 - x62 * pr53 + x62.powi(2i32) * pr0 * pr8))
+        - (x76 * pr34 + pr8 * pr170 - x207 * pr3) * pr4;
     let pr58 = x11 * x14;
     let x854 = pr58 * ir0;
     let pr181 = x15.powi(2i32) * pr58;
@@ -3857,8 +3857,8 @@ pub fn dynamics_jacobian(
     let pr175 = x11 * x15.powi(2i32);
     let x857 = pr175 * ir0.powi(3i32);
     let x858 = x856 + x857;
-    let x859 = x26 - rf * (x534 - x7 * x858);
-    let x860 = x231 - x232 - x828 - x829 + x837 - x838 + x844 - x845;
+    let x859 = x26 - rf * (x425 - x7 * x858);
+    let x860 = x464 - x465 - x828 - x829 + x837 - x838 + x844 - x845;
     let x861 = x15.powi(4i32) * ir0.powi(3i32);
     let pr62 = rf * x730;
     let x862 = pr22 * pr62;
@@ -3866,14 +3866,14 @@ pub fn dynamics_jacobian(
     let x864 = if22 * x703;
     let x865 = ig22 * x712;
     let x866 = x690 + x691 - x692 + x693 - x864 - x865;
-    let x867 = 2.0 * x303 - 2.0;
-    let x868 = x7 * (x251 - x252 + d3 * (mf * x73 + mg * x73) - x357 * pr15)
-        + x340 * pr65;
-    let x869 = x253 - x4 * x356 - me * (x846 + x847) - (pr170 + d3 * pr164) * pr4;
+    let x867 = 2.0 * x526 - 2.0;
+    let x868 = x7 * (x480 - x481 + d3 * (mf * x73 + mg * x73) - x244 * pr15)
+        + x222 * pr65;
+    let x869 = x4 * x243 - x482 + me * (x846 + x847) + (pr170 + d3 * pr164) * pr4;
     let x870 = x759 + x760 - x761 + x762 - x763 - x782 - x783 - x795 - x796;
     let x871 = if22 * x784;
     let x872 = ig22 * x800;
-    let x873 = x224 + x767 + x768 - x769 - x770 + x871 + x872;
+    let x873 = x457 + x767 + x768 - x769 - x770 + x871 + x872;
     let pr110 = x567 * pr45;
     let x874 = u1d * pr110;
     let pr109 = x567 * pr33;
@@ -3885,28 +3885,28 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x728 + 5.0 * x729 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr105 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x532)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x423)
                         * pr30));
-    let x877 = d3 * (x7 * (x613 - x614 - x5 * x443) - x6 * x431) + x334 * x621;
+    let x877 = d3 * (x7 * (x613 - x614 - x5 * x334) - x6 * x321) + x216 * x621;
     let x878 = x4
-        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x357
+        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x244
             - x7.powi(2i32)
-                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x338))
-        + x6 * (x159 + x160 - d3 * (x358 + x359)) - pr9 * pr89;
+                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x220))
+        + x6 * (x159 + x160 - d3 * (x245 + x246)) - pr9 * pr89;
     let x879 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x72) * pr56
-        + me * (x330 * pr2 - x62.powi(2i32) * pr104);
+        + me * (x212 * pr2 - x62.powi(2i32) * pr104);
     let x880 = x6 * x858;
     let x881 = pr171 * ir0;
     let x882 = if22 * x835;
     let x883 = ig22 * x842;
-    let x884 = x147 + x174 + x188 - x229 + x230 + x481 + x482 + x501 + x516 - x826 - x882
+    let x884 = x147 + x174 + x188 + x372 + x373 + x392 + x407 - x462 + x463 - x826 - x882
         - x883;
     let x885 = u1d * x569;
     let x886 = u2d * x630;
     let x887 = lam_1
         * (x34
             + rf
-                * (2.0 * x535 + 2.0 * x854 + 5.0 * x855 - pr174 * ir0.powi(3i32)
+                * (2.0 * x426 + 2.0 * x854 + 5.0 * x855 - pr174 * ir0.powi(3i32)
                     - pr58 * ir0.powi(3i32) - 3.0 * (pr181 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr58 * ir0.powi(5i32))));
@@ -3914,75 +3914,75 @@ pub fn dynamics_jacobian(
     let x889 = x657 + x658 + x659 + x732;
     let pr132 = rf * x819;
     let x890 = d2 + x7.powi(2i32) * pr7 * pr132;
-    let x891 = (x5 * x439 - x4 * x431) * pr6 - x73 * x618 - x76 * x615;
-    let x892 = ie31 * x6 - me * x6 * (x340 * pr26 + x322 * pr20)
-        - x6 * (x4 * x73 + x360) * pr4;
+    let x891 = (x5 * x330 - x4 * x321) * pr6 - x73 * x618 - x76 * x615;
+    let x892 = ie31 * x6 - me * x6 * (x222 * pr26 + x203 * pr20)
+        - x6 * (x4 * x73 + x247) * pr4;
     let x893 = lam_1
         * (x26
             + rf
                 * (x7
                     * (2.0 * x856 + 5.0 * x857 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr175 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x532))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x423))
         * pr7;
     let x894 = x10 * ir0;
-    let x895 = x139 + x140 + if11 * x119 + x186 - x310 - x312 - pr91;
-    let x896 = x142 + x173 + x187 - x307 - x308;
+    let x895 = x139 + x140 + if11 * x119 + x186 - x533 - x535 - pr91;
+    let x896 = x142 + x173 + x187 - x530 - x531;
     let x897 = u5 * (2.0 * x38 - 2.0 * x39);
     let pr69 = x3 * x42;
-    let x898 = u3 * (x18 + pr69 - x361) - x897;
+    let x898 = u3 * (x18 + pr69 - x248) - x897;
     let x899 = 2.0 * x35 + 2.0 * x36;
     let x900 = 2.0 * x41 + x899 * pr48 + 2.0 * (x42 * pr18);
-    let x901 = 2.0 * x381 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x318 + x3 * x316)
-        - x4 * (2.0 * x255 - 2.0 * x260 + d2 * pr1);
-    let x902 = x20 + x49 + x50 + x64 + x75 + x321;
-    let x903 = x402 + x411 + x412 + u3 * x902 + x2 * (x377 + u4 * x317)
-        - x3 * (x404 - x405 - x406 - u5 * (x19 + x64));
-    let x904 = 2.0 * x30 + x256 + u3 * (2.0 * x22 + 2.0 * x325) - u5 * (2.0 * x25 - x72);
+    let x901 = 2.0 * x269 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x199 + x3 * x197)
+        - x4 * (2.0 * x267 - 2.0 * x274 + d2 * pr1);
+    let x902 = x20 + x49 + x50 + x64 + x75 + x202;
+    let x903 = x291 + x300 + x301 + u3 * x902 + x2 * (x264 + u4 * x198)
+        - x3 * (x293 - x294 - x295 - u5 * (x19 + x64));
+    let x904 = 2.0 * x30 + x313 + u3 * (2.0 * x22 + 2.0 * x206) - u5 * (2.0 * x25 - x72);
     let x905 = 2.0 * x20 + x75;
-    let x906 = 2.0 * (pr8 * pr123) + x432 + x435
+    let x906 = 2.0 * (pr8 * pr123) + x322 + x326
         + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - d2 * pr18) + u3 * x905
-        - u4 * (x71 - x2 * x316);
+        - u4 * (x71 - x2 * x197);
     let x907 = x1 * x904 - x0 * x906;
     let x908 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
     let x909 = x539 - x2 * (2.0 * rr - x38 + x39);
     let pr196 = x908 * pr16;
     let x910 = pr196 - x899 * pr47;
-    let x911 = 2.0 * x387 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x329);
-    let x912 = x23 + x54 + x55 + x331 - x332 - x408;
-    let x913 = 2.0 * x404 - 2.0 * x406 - x5 * (2.0 * x255 - 2.0 * x260);
+    let x911 = 2.0 * x276 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x211);
+    let x912 = x23 + x54 + x55 + x213 - x214 - x297;
+    let x913 = 2.0 * x293 - 2.0 * x295 - x5 * (2.0 * x267 - 2.0 * x274);
     let x914 = x3 * x911 + x2 * x913;
     let x915 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x72);
-    let x916 = x23 + x71 - x335 - x408;
-    let x917 = 2.0 * u4 + 2.0 * x395;
-    let x918 = x258 - x917 * pr6 + u5 * x905;
+    let x916 = x23 + x71 - x217 - x297;
+    let x917 = 2.0 * u4 + 2.0 * x284;
+    let x918 = x323 - x917 * pr6 + u5 * x905;
     let x919 = x3 * x915 - x2 * x918;
     let x920 = x1 * x919 + x916 * pr37;
     let x921 = 2.0 * (x40 * pr1) + x897;
     let pr126 = u5 * x899;
     let x922 = 2.0 * x572 + pr126;
-    let pr158 = x2 * x254;
-    let x923 = x3 * x921 + pr158;
-    let x924 = x25 + x56 - x57 + x63 - x72 - x329;
-    let x925 = 2.0 * x260 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x926 = 2.0 * x381 - x924 * pr1 + x4 * x925;
-    let x927 = 2.0 * x406 + u3 * (x578 + x579 + pr14) - x5 * x925;
+    let pr160 = x2 * x483;
+    let x923 = x3 * x921 + pr160;
+    let x924 = x25 + x56 - x57 + x63 - x72 - x211;
+    let x925 = 2.0 * x274 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x926 = 2.0 * x269 - x924 * pr1 + x4 * x925;
+    let x927 = 2.0 * x295 + u3 * (x578 + x579 + pr14) - x5 * x925;
     let x928 = u4 * x902 + x924 * pr10;
     let x929 = x3 * x926 - x2 * x928;
     let x930 = 2.0 * x25 - 2.0 * x72;
-    let x931 = 2.0 * x256 - x4 * x257 - x930 * pr1;
-    let x932 = x5 * x257 + 2.0 * x258 + 2.0 * x590;
+    let x931 = 2.0 * x313 - x4 * x484 - x930 * pr1;
+    let x932 = 2.0 * x323 + x5 * x484 + 2.0 * x590;
     let x933 = u4 * x851 + x930 * pr10;
     let x934 = x3 * x931 - x2 * x933;
     let x935 = x1 * x934 - x0 * x932;
     let x936 = 2.0 * d3 + 2.0 * l3;
     let pr111 = x936 * pr0;
     let x937 = x6 * (u4 * x936 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
-    let x938 = 2.0 * x259 + u3 * (x34 + x14 * x62 + x199) - x936 * pr127;
-    let x939 = x7 * (2.0 * x378 + x936 * pr19) + pr10 * pr111;
+    let x938 = 2.0 * x485 + u3 * (x34 + x14 * x62 + x433) - x936 * pr127;
+    let x939 = x7 * (2.0 * x265 + x936 * pr19) + pr10 * pr111;
     let x940 = x3 * x937 + x2 * x939;
     let x941 = (2.0 * u5 + 2.0 * x80) * pr0 + x6 * x917;
-    let x942 = 2.0 * x203 + 2.0 * x291 - 2.0 * x292;
+    let x942 = 2.0 * x436 + 2.0 * x514 - 2.0 * x515;
     let x943 = 2.0 * u7 + 2.0 * x81 + 2.0 * x83;
     let pr64 = d3 * x941;
     let pr75 = x943 * pr6;
@@ -3992,71 +3992,71 @@ pub fn dynamics_jacobian(
     let x946 = x1 * x906 + x0 * x904;
     let x947 = x0 * x919 - x916 * pr38;
     let x948 = x0 * x944 + x1 * pr49;
-    let x949 = x326 * x906 - x76 * x904;
-    let x950 = x261 - x4 * x447;
-    let x951 = x262 + x5 * x447;
+    let x949 = x207 * x906 - x76 * x904;
+    let x950 = x486 - x4 * x338;
+    let x951 = x487 + x5 * x338;
     let x952 = x3 * x85;
     let x953 = ic11 * x950;
     let x954 = ic31 * x951;
-    let x955 = x250 * pr95;
+    let x955 = x237 * pr95;
     let x956 = ic22 * (x86 * pr7 + x952);
-    let x957 = x248 * pr156;
-    let x958 = x250 * pr155;
+    let x957 = x240 * pr156;
+    let x958 = x237 * pr155;
     let x959 = x3 * x84;
     let x960 = x111 * pr7;
-    let x961 = id11 * (x261 + x952 - x4 * x461 + x960);
+    let x961 = id11 * (x486 + x952 - x4 * x352 + x960);
     let x962 = id22 * (x952 + x960);
     let x963 = x111 * pr11;
-    let x964 = pr11 + x267 - x268;
-    let x965 = (x3 - x265 - x266) * pr19;
+    let x964 = pr11 + x491 - x492;
+    let x965 = (x3 - x489 - x490) * pr19;
     let pr23 = x14 * x15;
     let pr57 = x10 * x11;
     let x966 = u3 * (pr23 - x2 * pr97 + pr57);
     let x967 = u7 * x3;
     let x968 = x965 + x967 - x4 * (x123 + x124 - x125 + x966);
-    let x969 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x269) + u7 * pr11;
+    let x969 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x493) + u7 * pr11;
     let x970 = x7 * x969;
     let pr112 = x964 * pr12;
     let x971 = x10 * pr112;
-    let x972 = x264 - x473 - x6 * x968 - x970 - x971;
+    let x972 = x364 - x428 + x6 * x968 + x970 + x971;
     let x973 = pr112;
-    let x974 = u4 * (x265 + x266);
-    let x975 = x270 + x4 * (x3 * (u4 + x122 + x467 + x973) - x974)
-        + x5 * (x123 + x124 - x125 + x449 + x966);
+    let x974 = u4 * (x489 + x490);
+    let x975 = x494 + x4 * (x3 * (u4 + x122 + x358 + x973) - x974)
+        + x5 * (x123 + x124 - x125 + x340 + x966);
     let x976 = x15 * x121;
-    let x977 = ie31 * x975;
-    let x978 = ie11 * x972;
+    let x977 = ie11 * x972;
+    let x978 = ie31 * x975;
     let x979 = ie22 * (x976 + x120 * pr7);
     let x980 = x6 * x969;
     let x981 = x14 * pr112;
-    let x982 = ie22 * (x273 + x488 + x980 + x981 - x7 * x968);
+    let x982 = ie22 * (x379 + x427 + x980 + x981 - x7 * x968);
     let x983 = x15 * x119;
     let x984 = ie22 * (x11 * x120 + x983);
-    let x985 = ie33 * x975;
-    let x986 = ie31 * x972;
+    let x985 = ie31 * x972;
+    let x986 = ie33 * x975;
     let x987 = x965 + x967 - x4 * (x123 - x125 + x166 + x966);
     let x988 = x165 * pr7;
-    let x989 = if11 * (x264 - x499 - x970 - x971 - x976 - x6 * x987 - x988);
+    let x989 = if11 * (x390 - x428 + x970 + x971 + x976 + x6 * x987 + x988);
     let x990 = if22 * (x976 + x988);
-    let x991 = x273 + x503 + x980 + x981 - x7 * x987;
+    let x991 = x394 + x427 + x980 + x981 - x7 * x987;
     let x992 = x11 * x165;
     let x993 = if11
-        * (x270 + x983 + x5 * (x123 - x125 + x166 + x449 + x966)
-            - x4 * (x974 - x3 * (u4 + x122 + x494 + x973)) + x992);
+        * (x494 + x983 + x5 * (x123 - x125 + x166 + x340 + x966)
+            - x4 * (x974 - x3 * (u4 + x122 + x385 + x973)) + x992);
     let x994 = if22 * (x983 + x992);
     let x995 = x965 + x967 - x4 * (x123 - x125 + x179 + x966);
     let x996 = x178 * pr7;
-    let x997 = ig11 * (x264 - x514 - x970 - x971 - x976 - x6 * x995 - x996);
+    let x997 = ig11 * (x405 - x428 + x970 + x971 + x976 + x6 * x995 + x996);
     let x998 = ig22 * (x976 + x996);
-    let x999 = x273 + x519 + x980 + x981 - x7 * x995;
+    let x999 = x409 + x427 + x980 + x981 - x7 * x995;
     let x1000 = x11 * x178;
     let x1001 = ig11
-        * (x270 + x983 + x5 * (x123 - x125 + x179 + x449 + x966)
-            - x4 * (x974 - x3 * (u4 + x122 + x509 + x973)) + x1000);
+        * (x494 + x983 + x5 * (x123 - x125 + x179 + x340 + x966)
+            - x4 * (x974 - x3 * (u4 + x122 + x400 + x973)) + x1000);
     let x1002 = ig22 * (x983 + x1000);
-    let x1003 = x3 * x98 + x278 + x279 - ic31 * x950 + ic33 * x951 + x248 * pr95
-        + ic22 * (x86 * pr11 + x959) + id11 * (x262 - x959 + x5 * x461 - x963)
-        + id22 * (x959 + x963) - x984 + x985 + x986 + x993 - x994 + x1001 - x1002;
+    let x1003 = x3 * x98 + x501 + x502 - ic31 * x950 + ic33 * x951 + x240 * pr95
+        + ic22 * (x86 * pr11 + x959) + id11 * (x487 - x959 + x5 * x352 - x963)
+        + id22 * (x959 + x963) - x984 - x985 + x986 + x993 - x994 + x1001 - x1002;
     let x1004 = u5 - x80;
     let x1005 = x1004 * pr138;
     let x1006 = x1004 * pr140;
@@ -4064,7 +4064,7 @@ pub fn dynamics_jacobian(
     let x1008 = id11 * (x5 * x111 - x5 * x1007);
     let pr167 = x4.powi(2i32) * x671;
     let x1009 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x1010 = x132 * pr15 - x1009 + x7 * x470;
+    let x1010 = x132 * pr15 - x1009 + x7 * x361;
     let x1011 = u3 * (2.0 * pr5 - x5 * pr166);
     let x1012 = x4 * x132 - x1011;
     let x1013 = x121 * pr0;
@@ -4072,26 +4072,26 @@ pub fn dynamics_jacobian(
     let x1015 = ie31 * x1012;
     let x1016 = ie22 * (x5 * x120 - x1013);
     let x1017 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x1018 = ie22 * (x132 * pr22 + x1017 - x6 * x470);
+    let x1018 = ie22 * (x132 * pr22 + x1017 - x6 * x361);
     let x1019 = ie31 * x1010;
     let x1020 = ie33 * x1012;
     let x1021 = x5 * x165;
     let x1022 = if22 * (x1013 - x1021);
-    let x1023 = if11 * (x170 * pr15 - x1009 + x1013 + x7 * x497 - x1021);
-    let x1024 = x170 * pr22 + x1017 - x6 * x497;
+    let x1023 = if11 * (x170 * pr15 - x1009 + x1013 + x7 * x388 - x1021);
+    let x1024 = x170 * pr22 + x1017 - x6 * x388;
     let x1025 = if11 * (x4 * x170 - x1011);
     let x1026 = x5 * x178;
     let x1027 = ig22 * (x1013 - x1026);
-    let x1028 = ig11 * (x183 * pr15 - x1009 + x1013 + x7 * x512 - x1026);
-    let x1029 = x183 * pr22 + x1017 - x6 * x512;
+    let x1028 = ig11 * (x183 * pr15 - x1009 + x1013 + x7 * x403 - x1026);
+    let x1029 = x183 * pr22 + x1017 - x6 * x403;
     let x1030 = ig11 * (x4 * x183 - x1011);
-    let x1031 = x86 * x107 - x4 * pr66 - x4 * pr67 + x297 + x1004 * pr141 - x1004 * pr139
+    let x1031 = x86 * x107 - x4 * pr66 - x4 * pr67 + x520 + x1004 * pr141 - x1004 * pr139
         + id11 * (x4 * x111 - x4 * x1007) - x4 * (x7 * x141 - ie22 * (x130 - x131))
-        + x1019 - x1020 + x4 * (if22 * x237 - if11 * x237) - x1025 - x1030
-        - x4 * (x6 * x708 + x7 * (x186 - x312));
+        + x1019 - x1020 + x4 * (if22 * x470 - if11 * x470) - x1025 - x1030
+        - x4 * (x6 * x708 + x7 * (x186 - x535));
     let x1032 = pr1 * pr63;
-    let x1033 = x326 * x932 + x933 * pr52 - x931 * pr13;
-    let x1034 = x2 + x300 + x301;
+    let x1033 = x207 * x932 + x933 * pr52 - x931 * pr13;
+    let x1034 = x2 + x523 + x524;
     let x1035 = u7 + x81 - x83 - x1034 * pr12;
     let x1036 = x1034 * pr60;
     let pr72 = x6 * x1035;
@@ -4106,11 +4106,11 @@ pub fn dynamics_jacobian(
     let x1044 = if11 * (x6 * x121 + pr72);
     let x1045 = 2.0 * x82 - 2.0 * x134 - x1036;
     let x1046 = ig11 * pr72;
-    let x1047 = x6 * (ig11 * x121 - x311);
-    let x1048 = 2.0 * x96 - x97 + x213 + ic22 * x84 + id22 * x84 + x6 * x141 + x7 * pr90
+    let x1047 = x6 * (ig11 * x121 - x534);
+    let x1048 = 2.0 * x96 - x97 + x446 + ic22 * x84 + id22 * x84 + x6 * x141 + x7 * pr90
         - x1042 - x1043 - ie22 * (x134 + x135) - if11 * x1045 - if22 * (x134 + x171)
         - ig11 * x1045 - ig22 * (x134 + x184);
-    let x1049 = x326 * pr49 - pr52 * pr75 - pr13 * pr64;
+    let x1049 = x207 * pr49 - pr52 * pr75 - pr13 * pr64;
     let x1050 = u3 * (x5 * x10 + pr102);
     let x1051 = ie11 * (x116 - x118 - x1050);
     let x1052 = u3 * (x7 * pr97 - x5 * x14);
@@ -4120,35 +4120,35 @@ pub fn dynamics_jacobian(
     let x1056 = x114 - 2.0 * x116 + 2.0 * x118 + x1050;
     let x1057 = if11 * x1056;
     let x1058 = ig11 * x1056;
-    let x1059 = x81 - pr192;
+    let x1059 = x81 - pr193;
     let x1060 = if11 * x1059;
     let x1061 = x113 - x1052;
     let x1062 = ig11 * x1059;
-    let x1063 = x311 - x1062;
+    let x1063 = x534 - x1062;
     let x1064 = ig11 * x1061;
-    let x1065 = x312 - x1064;
-    let x1066 = x310 + x312 - if11 * x1061 - x1064;
+    let x1065 = x535 - x1064;
+    let x1066 = x533 + x535 - if11 * x1061 - x1064;
     let x1067 = x11 * x1063;
-    let x1068 = x904 * pr160 - x904 * pr99;
-    let x1069 = x271 + x272 - x977 - x978 - x979 - x989 - x990 - x997 - x998;
+    let x1068 = x904 * pr159 - x904 * pr99;
+    let x1069 = x495 + x496 + x977 - x978 - x979 + x989 - x990 + x997 - x998;
     let x1070 = if22 * x991;
     let x1071 = ig22 * x999;
-    let x1072 = x274 + x275 - x276 - x277 + x982 + x1070 + x1071;
-    let x1073 = x289 - x290 - x1014 + x1015 - x1016 + x1022 - x1023 + x1027 - x1028;
+    let x1072 = x497 + x498 - x499 - x500 + x982 + x1070 + x1071;
+    let x1073 = x512 - x513 - x1014 + x1015 - x1016 + x1022 - x1023 + x1027 - x1028;
     let x1074 = if22 * x1024;
     let x1075 = ig22 * x1029;
-    let x1076 = x293 + x294 - x295 - x296 + x1018 + x1074 + x1075;
-    let x1077 = x334 * x933 + x931 * pr6;
-    let x1078 = x304 - x1037 - x1038 - x1039 - x1044 - x1046 - x1047;
+    let x1076 = x516 + x517 - x518 - x519 + x1018 + x1074 + x1075;
+    let x1077 = x216 * x933 + x931 * pr6;
+    let x1078 = x527 - x1037 - x1038 - x1039 - x1044 - x1046 - x1047;
     let pr191 = x196 * pr55;
     let x1079 = x1040 + x1041 + pr191;
-    let x1080 = x334 * pr75 - d3.powi(2i32) * x7 * x941;
-    let x1081 = x142 + x173 + x187 - x305 + x1051 - x1057 - x1058;
+    let x1080 = x216 * pr75 - d3.powi(2i32) * x7 * x941;
+    let x1081 = x142 + x173 + x187 - x528 + x1051 - x1057 - x1058;
     let x1082 = if22 * x1053;
     let pr185 = ig22 * x1053;
     let x1083 = pr185;
-    let x1084 = x139 + 2.0 * x140 - x306 - x1054 - x1082 - x1083;
-    let x1085 = x309 + x311 - x1060 - x1062;
+    let x1084 = x139 + 2.0 * x140 - x529 - x1054 - x1082 - x1083;
+    let x1085 = x532 + x534 - x1060 - x1062;
     let x1086 = x73 * x906 + x904 * pr13;
     let x1087 = x76 * x915 - x916 * pr77;
     let x1088 = x73 * x932 + x76 * x931;
@@ -4156,18 +4156,18 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr154 = x1 * pr10;
-    let pr44 = rr * x375;
-    dq[2usize] = x338 * (x1 * x439 + x0 * x444)
-        + md * (2.0 * (pr46 * pr154) + pr24 * pr44) + mc * (x1 * x369 + x0 * x373)
-        + me * (x1 * x415 + x0 * x423) - u4d * x349 - u5d * x350 - u7d * x352
-        + u3d * x348 + x1 * x543 + x0 * x542;
+    let pr44 = rr * x262;
+    dq[2usize] = x220 * (x1 * x330 + x0 * x335)
+        + md * (2.0 * (pr46 * pr154) + pr24 * pr44) + mc * (x1 * x256 + x0 * x260)
+        + me * (x1 * x304 + x0 * x312) - u4d * x232 - u5d * x233 - u7d * x235
+        + u3d * x231 + x1 * x543 + x0 * x542;
     let pr149 = x0 * pr1;
     let pr148 = x0 * x571;
     dq[3usize] = mc * (x1 * x548 - x545 * pr37)
         + md * (2.0 * (pr46 * pr149) + pr44 * pr45) + me * (x1 * x557 + x554 * pr37)
         + mf * x565 + mg * x565 + u4d * x566 - u5d * pr110 + u7d * x569 - u3d * pr148;
     dq[4usize] = mc * (x1 * x577 - x0 * x575) + mf * x599 + mg * x599 - u4d * pr110
-        - u5d * x600 + u7d * x602 - u3d * x350 + me * (x0 * x587 + x1 * x589);
+        - u5d * x600 + u7d * x602 - u3d * x233 + me * (x0 * x587 + x1 * x589);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x611 - x0 * x607) + mf * x623 + mg * x623 - u4d * x569
         - u5d * x624 + u3d * x627 + u7d * x626);
@@ -4176,10 +4176,10 @@ pub fn dynamics_jacobian(
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr150 = x0 * pr10;
-    dq[11usize] = mc * (x1 * x373 - x0 * x369)
-        - md * (2.0 * (pr46 * pr150) - pr25 * pr44) + me * (x1 * x423 - x0 * x415)
-        + mf * x445 + mg * x445 + x1 * x542 + u4d * x339 + u5d * x342 - u3d * x328
-        - u7d * x345 - x0 * x543;
+    dq[11usize] = mc * (x1 * x260 - x0 * x256)
+        - md * (2.0 * (pr46 * pr150) - pr25 * pr44) + me * (x1 * x312 - x0 * x304)
+        + mf * x336 + mg * x336 + x1 * x542 + u4d * x221 + u5d * x224 - u3d * x210
+        - u7d * x227 - x0 * x543;
     let pr153 = x1 * pr1;
     let pr152 = x1 * x571;
     dq[12usize] = md * (2.0 * (pr46 * pr153) - pr33 * pr44)
@@ -4189,81 +4189,81 @@ pub fn dynamics_jacobian(
         - u4d * pr109 + u5d * x633 - u7d * x635 + mc * (x1 * x575 + x0 * x577));
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x636 + u4d * x630 - u5d * x637 + u7d * x638
-        - me * (x1 * x607 + x0 * x611) - x338 * (x1 * x618 + x0 * x622));
+        - me * (x1 * x607 + x0 * x611) - x220 * (x1 * x618 + x0 * x622));
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x192 + x195 * pr24) - u2d * x328 + u1d * x348;
+    dq[20usize] = fcl * (x1 * x192 + x195 * pr24) - u2d * x210 + u1d * x231;
     let pr188 = x42 * pr1;
-    let pr107 = lam_5 * pr0;
-    let pr118 = u3 * x319;
-    dq[21usize] = u8d * x212 + x245
+    let pr108 = lam_5 * pr0;
+    let pr117 = u3 * x200;
+    dq[21usize] = u8d * x445 + x478
         + x2
-            * (x85 * x98 + x84 * x101 - ic22 * (x102 - x458) + x4 * x731
-                + id22 * (u6d - x102 + x458) + 2.0 * (pr10 * pr122)
+            * (x85 * x98 + x84 * x101 - ic22 * (x102 - x349) + x4 * x731
+                + id22 * (u6d - x102 + x349) + 2.0 * (pr10 * pr122)
                 - x5 * (x653 + x654 - x655 + x656 + x666 + x667))
         + x3
             * (x5
-                * (x103 - x85 * pr66 - x85 * pr67 + x456 + x457
-                    + id11 * (x94 - x463 * pr19 + u3 * (x451 - x4 * x462) + x85 * x111))
+                * (x103 - x85 * pr66 - x85 * pr67 + x347 + x348
+                    + id11 * (x94 - x354 * pr19 + u3 * (x342 - x4 * x353) + x85 * x111))
                 + x4
-                    * (x104 + x84 * pr66 + x84 * pr67 - x150 + x151 - x175 - x189 - x459
-                        - x460
+                    * (x104 + x84 * pr66 + x84 * pr67 - x150 + x151 - x175 - x189 - x350
+                        - x351
                         - id11
-                            * (x95 - u3 * (x454 + x5 * x462) + x463 * pr39 + x84 * x111)
-                        + x492 + x493 + x508 + x526) - x660 * pr1 - x661 + x662
-                - x733 * pr1) + ig22 * (x14 * x522 + x14 * u9d + x15 * x712)
-        + if22 * (x14 * x504 + x15 * x703)
+                            * (x95 - u3 * (x345 + x5 * x353) + x354 * pr39 + x84 * x111)
+                        + x383 + x384 + x399 + x417) - x660 * pr1 - x661 + x662
+                - x733 * pr1) + ig22 * (x14 * x413 + x14 * u9d + x15 * x712)
+        + if22 * (x14 * x395 + x15 * x703)
         + mc
-            * (x2 * x42 * x369 + x545 * pr188 - x3 * (x639 + x640)
-                - x2 * (x37 * x366 - x37 * x547)) + mf * x645 + mg * x645 + x10 * x483
-        + x11 * (x684 + x685 - x686 + x687) + x14 * x491
+            * (x2 * x42 * x256 + x545 * pr188 - x3 * (x639 + x640)
+                - x2 * (x37 * x253 - x37 * x547)) + mf * x645 + mg * x645 + x10 * x374
+        + x11 * (x684 + x685 - x686 + x687) + x14 * x382
         - x15 * (x690 + x691 - x692 + x693) + x11 * (x701 + x702) + x11 * (x709 + x710)
         - u2d * pr152
         + u3d
-            * (x10 * x154 + x11 * x206 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr57)
+            * (x10 * x154 + x11 * x439 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr57)
                 + 2.0 * (if22 * pr23) + 2.0 * (ig11 * pr57) + 2.0 * (ig22 * pr23)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr63
-                            - x4.powi(2i32) * x716) + x4 * x717 + x248 * pr8)
-                + x3 * (x248 * pr11 - x4 * (x156 + x157 - x353))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x319 * pr136)
-                - x558 * (2.0 * (mf * x326) + 2.0 * (mg * x326))) - u4d * x721
-        + u5d * x723 + u7d * x725 - pr62 * pr107 - u1d * pr148
+                            - x4.powi(2i32) * x716) + x4 * x717 + x240 * pr8)
+                + x3 * (x240 * pr11 - x4 * (x156 + x157 - x238))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x200 * pr136)
+                - x558 * (2.0 * (mf * x207) + 2.0 * (mg * x207))) - u4d * x721
+        + u5d * x723 + u7d * x725 - pr62 * pr108 - u1d * pr148
         - me
-            * (x554 * pr118 + x415 * x570 + x3 * (x641 - x642)
-                + x2 * (x322 * x394 - x322 * x556)) - x10 * x502 - x10 * x517
-        - lam_4 * (x23 - x408 - rf * (x541 - x726 - x727));
+            * (x554 * pr117 + x304 * x570 + x3 * (x641 - x642)
+                + x2 * (x203 * x283 - x203 * x556)) - x10 * x393 - x10 * x408
+        - lam_4 * (x23 - x297 - rf * (x541 - x726 - x727));
     let pr74 = u8d * x196;
     let pr162 = x3 * x15;
     let pr169 = x5 * x15;
     let pr101 = x4.powi(2i32) * pr34;
-    dq[22usize] = -(x3 * (x218 + x219 - x220 + x221)
+    dq[22usize] = -(x3 * (x451 + x452 - x453 + x454)
         - x2
             * (x5
-                * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x459 - x460 + x492
-                    + x493 + x508 + x526 + x741) - x4 * x821)
+                * (x104 - x150 + x151 - x175 - x189 - 2.0 * x350 - x351 + x383 + x384
+                    + x399 + x417 + x448 + x741) - x4 * x821)
         - mc
-            * (x2 * (x40 * x372 + x37 * x576) + x369 * pr32 + x575 * pr69
+            * (x2 * (x40 * x259 + x37 * x576) + x256 * pr32 + x575 * pr69
                 - x3 * (x734 + x735))
         - me
-            * (x415 * pr14 - x319 * x587 - x3 * (x736 + x737)
-                - x2 * (x340 * x422 + x322 * x588)) - mf * x740 - mg * x740
+            * (x304 * pr14 - x200 * x587 - x3 * (x736 + x737)
+                - x2 * (x222 * x311 + x203 * x588)) - mf * x740 - mg * x740
         - x11 * (x759 + x760 - x761 + x762 - x763)
-        + x15 * (x224 + x767 + x768 - x769 - x770) + x784 * pr50 + x800 * pr59
+        + x15 * (x457 + x767 + x768 - x769 - x770) + x784 * pr50 + x800 * pr59
         + fcl * (x0 * (x193 - x194) - x192 * pr25) - u2d * x632
         - u3d
             * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x319 * pr14) + 2.0 * (x322 * x340)) + mf * x804
+                + me * (2.0 * (x200 * pr14) + 2.0 * (x203 * x222)) + mf * x804
                 + mg * x804 - x11 * pr157
                 - x2
                     * (x4
-                        * (x354 + x805 + x807
+                        * (x241 + x805 + x807
                             - x7 * (2.0 * x155 + 2.0 * x177 + 2.0 * x191) + x716 * pr11
                             + x6 * (x152 + x153 + 2.0 * x176 + 2.0 * x190))
-                        + x5 * (x156 + x157 - x353 - x806))) - u4d * x810 - u5d * x812
+                        + x5 * (x156 + x157 - x238 - x806))) - u4d * x810 - u5d * x812
         + u7d * x816 - pr54 * pr74
         - lam_4 * (x33 + x4 * ((pr162 * ir0 - x2 * x730) * pr30 + x817)) + x822
         + x11 * (x782 + x783) + x11 * (x795 + x796)
@@ -4271,36 +4271,36 @@ pub fn dynamics_jacobian(
     dq[23usize] = 0.0;
     let pr17 = x11 * x15;
     let pr100 = x4 * lam_5;
-    dq[24usize] = -(u8d * x244
+    dq[24usize] = -(u8d * x477
         - me
-            * (x3 * (x394 * pr21 + x823) + x200 * x415 - x319 * x607
-                - x2 * (x322 * x610 - x422 * pr21)) - mf * x824 - mg * x824 - x15 * x483
-        + x11 * (x149 - x227 - x228 - x825) + x11 * x491
-        + x15 * (x146 - x229 + x230 - x826) + u2d * x636
+            * (x3 * (x283 * pr21 + x823) + x304 * x434 - x200 * x607
+                - x2 * (x203 * x610 - x311 * pr21)) - mf * x824 - mg * x824 - x15 * x374
+        + x11 * (x149 - x460 - x461 - x825) + x11 * x382
+        + x15 * (x146 - x462 + x463 - x826) + u2d * x636
         - u3d
             * (x15 * x154 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr93
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
-                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x326) - 2.0 * (x76 * pr0)) * pr4
-                + me * (2.0 * (x200 * x319) - 2.0 * (x322 * pr21))) + u5d * x852
-        - u7d * x853 - lam_4 * (x34 + rf * (x535 + x854 + x855)) + u1d * x627
-        + x15 * x502 - x11 * (x236 + x833) + x15 * x517 - x11 * (x241 + x839)
-        - u4d * x850 - x859 * pr100 + if22 * (x11 * x504 - x15 * x835)
-        + ig22 * (x11 * x522 + x11 * u9d - x15 * x842) + x860 * pr7);
+                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x207) - 2.0 * (x76 * pr0)) * pr4
+                + me * (2.0 * (x200 * x434) - 2.0 * (x203 * pr21))) + u5d * x852
+        - u7d * x853 - lam_4 * (x34 + rf * (x426 + x854 + x855)) + u1d * x627
+        + x15 * x393 - x11 * (x469 + x833) + x15 * x408 - x11 * (x474 + x839)
+        - u4d * x850 - x859 * pr100 + if22 * (x11 * x395 - x15 * x835)
+        + ig22 * (x11 * x413 + x11 * u9d - x15 * x842) + x860 * pr7);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x245 - u1d * x349 + u2d * x339;
-    dq[30usize] = pr24 * pr182 - g * (x2 * x337 - me * x333 - pr108)
-        - x338 * (x334 * x563 + x560 * pr6) + x547 * pr31
+    dq[29usize] = x478 - u1d * x232 + u2d * x221;
+    dq[30usize] = pr24 * pr182 - g * (x2 * x219 - me * x215 - pr107)
+        - x220 * (x216 * x563 + x560 * pr6) + x547 * pr31
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr44
-            + x3.powi(2i32) * pr44) * pr27 + me * (x330 * x556 + x551 * pr2) + u1d * x566
+            + x3.powi(2i32) * pr44) * pr27 + me * (x212 * x556 + x551 * pr2) + u1d * x566
         - u2d * x629 - u3d * x721
         + lam_5
             * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr103 * ir0 - x862)
                 + x3 * (rr - x25 + x32 - x6 * pr62))
         + lam_1
-            * (x23 - x408
+            * (x23 - x297
                 - rf
                     * (2.0 * x541 - 2.0 * x726 - 5.0 * x727 - x818
                         + x14.powi(2i32) * ir0.powi(3i32)
@@ -4308,41 +4308,41 @@ pub fn dynamics_jacobian(
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         + x5 * x731
         + x4 * (x653 + x654 - x655 + x656 + x666 + x667 + x7 * x866 + x6 * x863);
-    dq[31usize] = -(x246 - mc * (x639 + x42 * x576) + x874 - x875 - u3d * x810
+    dq[31usize] = -(x479 - mc * (x639 + x42 * x576) + x874 - x875 - u3d * x810
         - u4d
             * (2.0 * (x37 * pr31)
                 + x4
-                    * (2.0 * x108 + x109 + x162 + x163 - x247 - x6 * (x251 - x252)
+                    * (2.0 * x108 + x109 + x162 + x163 - x239 - x6 * (x480 - x481)
                         - x5
                             * (if11 * x867 + ig11 * x867
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (x330 * pr89) + 2.0 * (x334 * pr137) + 2.0 * (x334 * pr183)
-                - x5 * (x105 + 2.0 * x106 - x249 + x253 - ie33 * x4 + x6 * x161))
-        + u5d * x868 + u7d * x869 + x876 - pr22 * pr74
-        + me * (x642 + x330 * x588 - x581 * pr2)
+                + 2.0 * (x212 * pr89) + 2.0 * (x216 * pr137) + 2.0 * (x216 * pr183)
+                - x5 * (x105 + 2.0 * x106 - x236 + x6 * x161 + x482 - ie33 * x4))
+        + u5d * x868 + x876 - pr22 * pr74 + me * (x642 + x212 * x588 - x581 * pr2)
+        - u7d * x869
         + lam_5
             * (pr35 * pr54 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + (x531 + x819 * pr173) * pr30)
+                    * (x20 + x4 * (d1 + x27 + (x422 + x819 * pr173) * pr30)
                         - rf * x15 * pr0 * ir0.powi(3i32)))
-        + x338 * (x643 + x334 * x597 - x594 * pr6) + g * x3 * x567
+        + x220 * (x643 + x216 * x597 - x594 * pr6) + g * x3 * x567
         + x4
-            * (x104 - x150 + x151 - x175 - x189 + x215 - 2.0 * x459 - x460 + x492 + x493
-                + x508 + x526 + x741 - x6 * x870 - x7 * x873) + x5 * x821);
+            * (x104 - x150 + x151 - x175 - x189 - 2.0 * x350 - x351 + x383 + x384 + x399
+                + x417 + x448 + x741 - x6 * x870 - x7 * x873) + x5 * x821);
     dq[32usize] = 0.0;
     let pr133 = rf * pr17;
     dq[33usize] = -(x4
         * (x6
-            * (x148 - x227 - x228 - x236 - x241 + x490 + x530 + x820 - x825 - x833
-                - x839) - x7 * x884) + g * (x14 * pr4 - me * x343) + x5 * x860
-        + me * (x330 * x610 - x394 * pr9 + x606 * pr2 - x422 * pr70) + mf * x877
+            * (x148 + x381 + x421 - x460 - x461 - x469 - x474 + x820 - x825 - x833
+                - x839) - x7 * x884) + g * (x14 * pr4 - me * x225) + x5 * x860
+        + me * (x212 * x610 - x283 * pr9 + x606 * pr2 - x311 * pr70) + mf * x877
         + mg * x877 - x885 + x886
         + u4d
             * ((x159 + 2.0 * x160
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
                     * pr3) * pr0
-                + me * (2.0 * (x330 * pr70) - 2.0 * (x62.powi(2i32) * pr71))
-                - (2.0 * x27 - 2.0 * (x5 * x334)) * pr56) - u5d * x878 + u7d * x879
+                + me * (2.0 * (x212 * pr70) - 2.0 * (x62.powi(2i32) * pr71))
+                - (2.0 * x27 - 2.0 * (x5 * x216)) * pr56) - u5d * x878 + u7d * x879
         + x887
         + lam_5
             * (pr133 * ir0.powi(3i32) - x859 * pr11 - x3 * (x27 + rf * (x880 + x881)))
@@ -4351,38 +4351,38 @@ pub fn dynamics_jacobian(
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x44) + x822 - u2d * x342);
-    let pr119 = u3 * x340;
-    dq[39usize] = -(x246 + x661 - x662 + x874 - x875 + x876 + x889 * pr1
-        + g * (x338 * pr13 + mc * pr32 + me * pr14) + x6 * x866 - mf * x888 - mg * x888
+    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x44) + x822 - u2d * x224);
+    let pr118 = u3 * x222;
+    dq[39usize] = -(x479 + x661 - x662 + x874 - x875 + x876 + x889 * pr1
+        + g * (x220 * pr13 + mc * pr32 + me * pr14) + x6 * x866 - mf * x888 - mg * x888
         - u3d * x723 + lam_5 * (x2 * (x20 + x4 * x31) + pr62 * pr163)
-        + mc * (x640 + x545 * pr76) + me * (x641 - x554 * pr119)
-        - lam_4 * (x862 + rf * (x533 - x2 * pr23 * ir0.powi(3i32))) - x7 * x863);
-    dq[40usize] = -(x218 + x219 - x220 + x221 - fcl * (d5 * x45 + d4 * x43) + x6 * x873
-        + x338 * (x738 + x739 - x73 * x596 - x76 * x439) + u1d * x600 + u2d * x633
+        + mc * (x640 + x545 * pr76) + me * (x641 - x554 * pr118)
+        - lam_4 * (x862 + rf * (x424 - x2 * pr23 * ir0.powi(3i32))) - x7 * x863);
+    dq[40usize] = -(x451 + x452 - x453 + x454 - fcl * (d5 * x45 + d4 * x43) + x6 * x873
+        + x220 * (x738 + x739 - x73 * x596 - x76 * x330) + u1d * x600 + u2d * x633
         - u3d * x812 + u4d * x868
         - x2 * lam_1
             * (x25 - x72
                 + ((2.0 * x17 + 5.0 * x818 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr101 + x5 * x532)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr101 + x5 * x423)
                     * pr30)
         - lam_4
             * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr180 * ir0.powi(3i32))
-                + x5 * x890) + mc * (x734 + x735 - x37 * x369 + x40 * x575)
-        + me * (x736 + x737 - x340 * x587 - x322 * x415) - x3 * lam_5 * (x32 - x4 * x890)
-        - x7 * x870 - g * (mc * pr94 + me * x2 * x340 + x2 * x73 * x338));
+                + x5 * x890) + mc * (x734 + x735 - x37 * x256 + x40 * x575)
+        + me * (x736 + x737 - x222 * x587 - x203 * x304) - x3 * lam_5 * (x32 - x4 * x890)
+        - x7 * x870 - g * (mc * pr94 + me * x2 * x222 + x2 * x73 * x220));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x148 - x227 - x228 - x236 - x241 + x490 + x530 + x820 - x825 - x833 - x839
+        * (x148 + x381 + x421 - x460 - x461 - x469 - x474 + x820 - x825 - x833 - x839
             + g * pr4 * pr7) + x6 * x884 + mf * x891 + mg * x891 - u1d * x624
         - u2d * x637 + u3d * x852 - u4d * x878
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x340) - 2.0 * (x4 * x322)) * pr65
+                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x222) - 2.0 * (x4 * x203)) * pr65
                 - (2.0 * x813 - 2.0 * x814) * pr56) - u7d * x892 + x7 * pr74 + x893
         - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x859) - lam_5 * x859 * pr5
-        - me * (x823 - (x5 * x415 - x4 * x394) * pr2 + x340 * x607 - g * x2 * pr21));
+        - me * (x823 - (x5 * x304 - x4 * x283) * pr2 + x222 * x607 - g * x2 * pr21));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
@@ -4396,7 +4396,7 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x352 + u2d * x345);
+    dq[56usize] = -(u1d * x235 + u2d * x227);
     let pr189 = x62 * pr12;
     let pr165 = x4 * lam_4;
     let pr88 = me * x62;
@@ -4413,31 +4413,31 @@ pub fn dynamics_jacobian(
         - g * (x14 * pr88 + d3 * (mf * x14 + x14 * mg));
     dq[58usize] = x772 + x773 + x774 - x893
         - me
-            * (x7 * (x4 * (x62 * x587 - x62 * x394) + x5 * (x62 * x415 - x62 * x581))
-                + x588 * pr9) + u1d * x602 + u2d * x635 - u3d * x816 - u4d * x869
+            * (x7 * (x4 * (x62 * x587 - x62 * x283) + x5 * (x62 * x304 - x62 * x581))
+                + x588 * pr9) + u1d * x602 + u2d * x635 - u3d * x816
         - lam_4
             * (x5 * pr6
                 + rf
                     * ((x6 * x819 - pr162 * ir0.powi(3i32)) * pr101
-                        + x5 * (x533 - x534)))
+                        + x5 * (x424 - x425)))
         + (x71
             + rf
                 * (x17
                     + (pr169 * ir0.powi(3i32) - x894
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr34
                     - x15 * pr35 * ir0)) * pr100 + if11 * (x94 - x785 - x786)
-        + ig11 * (x94 - x801 - x802)
-        - (x6 * x597 - x7 * (x4 * (x426 - x429 + x595) + x5 * (x438 + x592 + x593)))
-            * pr4 - g * (pr88 + pr4) * pr54 - x896 * pr28 - x895 * pr36;
+        + ig11 * (x94 - x801 - x802) + u4d * x869
+        - (x6 * x597 - x7 * (x4 * (x316 - x319 + x595) + x5 * (x329 + x592 + x593)))
+            * pr4 - g * (pr4 + pr88) * pr54 - x896 * pr28 - x895 * pr36;
     dq[59usize] = 0.0;
     let pr176 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x231 - x232 - x828 - x829 + x837 - x838 + x844 - x845
+    dq[60usize] = -(x464 - x465 - x828 - x829 + x837 - x838 + x844 - x845
         - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr88)
-        - (x6 * (x4 * x439 + x5 * x431 - x619 - x620)
-            + x7 * (x74 - x441 - x442 - x4 * x618 - x5 * x615)) * pr4
+        - (x6 * (x4 * x330 + x5 * x321 - x619 - x620)
+            + x7 * (x74 - x332 - x333 - x4 * x618 - x5 * x615)) * pr4
         - me
-            * (x6 * (x415 * pr26 + x394 * pr20 - x62 * x610)
-                - x7 * (x607 * pr26 + x606 * pr20 - x62 * x422)) + u2d * x638
+            * (x6 * (x304 * pr26 + x283 * pr20 - x62 * x610)
+                - x7 * (x607 * pr26 + x606 * pr20 - x62 * x311)) + u2d * x638
         - u3d * x853 + u4d * x879 - u5d * x892
         - lam_1
             * (x23
@@ -4457,19 +4457,19 @@ pub fn dynamics_jacobian(
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    dq[66usize] = u3d * x212 + x864 + x865
+    dq[66usize] = u3d * x445 + x864 + x865
         - rf
-            * (pr23 * pr107 * ir0.powi(3i32)
-                - lam_4 * (x531 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+            * (pr23 * pr108 * ir0.powi(3i32)
+                - lam_4 * (x422 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
     let pr186 = u4d * x196;
     dq[67usize] = -(x871 + x872
         + (x4
-            * (x2 * (lam_4 * pr23 * ir0.powi(3i32) + x15 * pr107 * ir0.powi(3i32))
+            * (x2 * (lam_4 * pr23 * ir0.powi(3i32) + x15 * pr108 * ir0.powi(3i32))
                 - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr30 - u3d * x196 * pr54
         - pr22 * pr186);
     dq[68usize] = 0.0;
     let pr172 = x7 * u5d;
-    dq[69usize] = -(u3d * x244 - x882 - x883
+    dq[69usize] = -(u3d * x477 - x882 - x883
         + rf
             * ((x6 * ir0 - x7 * pr17 * ir0.powi(3i32)) * pr100
                 - lam_4 * (x894 + x14 * pr17 * ir0.powi(3i32))) + x196 * pr172
@@ -4507,7 +4507,7 @@ pub fn dynamics_jacobian(
         - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr27 - me * (x0 * x914 - x912 * pr38)
         - mf * x947 - mg * x947;
     du[13usize] = mc * (x0 * x923 - x1 * x922) - me * (x1 * x927 + x0 * x929)
-        - x338 * (x1 * x932 + x0 * x934);
+        - x220 * (x1 * x932 + x0 * x934);
     du[14usize] = 0.0;
     du[15usize] = -(me * (x0 * x940 + x1 * x938) + mf * x948 + mg * x948);
     du[16usize] = 0.0;
@@ -4515,70 +4515,70 @@ pub fn dynamics_jacobian(
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x3 * x733 - x5 * (x263 + x953 - x954 - x955 - x956 + x961 - x962)
+        * (x3 * x733 - x5 * (x488 + x953 - x954 - x955 - x956 + x961 - x962)
             - x4 * x1003) + mc * (x900 * pr69 - x37 * x898)
-        + me * (x319 * x903 - x322 * x901) + mf * x949 + mg * x949
-        + x3 * (x2 * x660 + x957 - x958) + x11 * (x271 + x272 - x977 - x978 - x979)
-        + x15 * (x274 + x275 - x276 - x277 + x982) + x991 * pr50 + x999 * pr59
-        - x11 * (x989 + x990) - x11 * (x997 + x998);
+        + me * (x200 * x903 - x203 * x901) + mf * x949 + mg * x949
+        + x3 * (x2 * x660 + x957 - x958) + x11 * (x495 + x496 + x977 - x978 - x979)
+        + x15 * (x497 + x498 - x499 - x500 + x982) + x11 * (x989 - x990) + x991 * pr50
+        + x11 * (x997 - x998) + x999 * pr59;
     du[21usize] = x2
-        * (2.0 * x1032 - x5 * (x280 - x281 - x288 - x1005 + x1006 + x1008) - x4 * x1031)
+        * (2.0 * x1032 - x5 * (x503 - x504 - x511 - x1005 + x1006 + x1008) - x4 * x1031)
         + mc * (x899 * pr187 - x37 * pr196 - x909 * pr188)
-        + x11 * (x289 - x290 - x1014 + x1015 - x1016)
-        + x15 * (x293 + x294 - x295 - x296 + x1018) + x11 * (x1022 - x1023)
+        + x11 * (x512 - x513 - x1014 + x1015 - x1016)
+        + x15 * (x516 + x517 - x518 - x519 + x1018) + x11 * (x1022 - x1023)
         + x1024 * pr50 + x11 * (x1027 - x1028) + x1029 * pr59
-        - me * (x913 * pr53 + x911 * pr14 + x912 * pr118)
-        - x338 * (x915 * pr13 + x916 * pr78 - x918 * pr52)
-        - x3 * (x283 - x284 - x285 - x286 + x287 + x314);
-    du[22usize] = mc * (x37 * pr158 + x922 * pr69 + x921 * pr32)
-        + me * (x319 * x927 + x928 * pr53 - x926 * pr14) + mf * x1033 + mg * x1033
-        - x11 * (x304 - x1044) + x11 * (x1037 + x1038 + x1039) - x15 * (x1040 + x1041)
+        - me * (x913 * pr53 + x911 * pr14 + x912 * pr117)
+        - x220 * (x915 * pr13 + x916 * pr78 - x918 * pr52)
+        - x3 * (x506 - x507 - x508 - x509 + x510 + x537);
+    du[22usize] = mc * (x37 * pr160 + x922 * pr69 + x921 * pr32)
+        + me * (x200 * x927 + x928 * pr53 - x926 * pr14) + mf * x1033 + mg * x1033
+        - x11 * (x527 - x1044) + x11 * (x1037 + x1038 + x1039) - x15 * (x1040 + x1041)
         + x11 * (x1046 + x1047) - (x177 + x191) * pr55
-        - x2 * (x4 * x1048 + x5 * (x99 - 2.0 * x100 - x216 - x298 - x299));
-    du[23usize] = x313;
-    du[24usize] = me * (x319 * x938 - x939 * pr53 - x937 * pr14) + mf * x1049
-        + mg * x1049 - x11 * (x142 - x305 + x1051)
-        + x15 * (x139 + 2.0 * x140 - x306 - x1054) - x1055 * pr93 - x11 * (x173 - x1057)
+        - x2 * (x4 * x1048 + x5 * (x99 - 2.0 * x100 - x449 - x521 - x522));
+    du[23usize] = x536;
+    du[24usize] = me * (x200 * x938 - x939 * pr53 - x937 * pr14) + mf * x1049
+        + mg * x1049 - x11 * (x142 - x528 + x1051)
+        + x15 * (x139 + 2.0 * x140 - x529 - x1054) - x1055 * pr93 - x11 * (x173 - x1057)
         - x1053 * pr50 - x11 * (x187 - x1058) - x1053 * pr59;
-    du[25usize] = x1066 * pr7 - x11 * (x309 - x1060) - x1067;
+    du[25usize] = x1066 * pr7 - x11 * (x532 - x1060) - x1067;
     du[26usize] = -(x1067 - x1065 * pr7);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = -(x5 * x1003 + x2 * (2.0 * x1032 + x898 * pr31)
-        + me * (x901 * pr159 - x901 * pr98) + mf * x1068 + mg * x1068
+        + me * (x901 * pr158 - x901 * pr98) + mf * x1068 + mg * x1068
         - x4
-            * (x263 + x953 - x954 - x955 - x956 + x961 - x962 - x7 * x1072
+            * (x488 + x953 - x954 - x955 - x956 + x961 - x962 - x7 * x1072
                 + x6 * x1069));
     du[30usize] = x4
-        * (x280 - x281 - x288 - x1005 + x1006 + x1008 + x6 * x1073 - x7 * x1076)
-        + x338 * (x915 * pr6 + x334 * x918) + pr31 * pr126
-        - me * (x330 * x913 - x911 * pr2) - x5 * x1031;
-    du[31usize] = x254 * pr31
-        + x4 * (x99 - 2.0 * x100 - x216 - x298 - x299 + x7 * x1079 - x6 * x1078)
-        + me * (x330 * x928 + x926 * pr2) + mf * x1077 + mg * x1077 - x5 * x1048;
+        * (x503 - x504 - x511 - x1005 + x1006 + x1008 + x6 * x1073 - x7 * x1076)
+        + x220 * (x915 * pr6 + x216 * x918) + pr31 * pr126
+        - me * (x212 * x913 - x911 * pr2) - x5 * x1031;
+    du[31usize] = x483 * pr31
+        + x4 * (x99 - 2.0 * x100 - x449 - x521 - x522 + x7 * x1079 - x6 * x1078)
+        + me * (x212 * x928 + x926 * pr2) + mf * x1077 + mg * x1077 - x5 * x1048;
     du[32usize] = -(id22 * x93);
-    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x330 * x939 - x937 * pr2)
+    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x212 * x939 - x937 * pr2)
         + mf * x1080 + mg * x1080 + x1055 * pr92);
     du[34usize] = x5 * x1066 - x1085 * pr3;
     du[35usize] = -(x1063 * pr3 - x5 * x1065);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x957 - x958 + x2 * x889 + x6 * x1072 + x7 * x1069
-        - mc * (x40 * x900 + x898 * pr32) - me * (x340 * x903 + x901 * pr14) - mf * x1086
+        - mc * (x40 * x900 + x898 * pr32) - me * (x222 * x903 + x901 * pr14) - mf * x1086
         - mg * x1086;
-    du[39usize] = -(x283 - x284 - x285 - x286 + x287 + x314
-        + mc * (x908 * pr81 - x909 * pr76) + me * (x322 * x911 - x912 * pr119)
+    du[39usize] = -(x506 - x507 - x508 - x509 + x510 + x537
+        + mc * (x908 * pr81 - x909 * pr76) + me * (x203 * x911 - x912 * pr118)
         + mf * x1087 + mg * x1087 - x7 * x1073 - x6 * x1076);
     du[40usize] = -(x6 * x1079 + x7 * x1078 + mc * (x40 * x922 - x37 * x921)
-        + me * (x340 * x927 + x322 * x926) + mf * x1088 + mg * x1088);
+        + me * (x222 * x927 + x203 * x926) + mf * x1088 + mg * x1088);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1081 + me * (x340 * x938 + x322 * x937) + mf * x1089
+    du[42usize] = -(x7 * x1081 + me * (x222 * x938 + x203 * x937) + mf * x1089
         + mg * x1089 - x6 * x1084);
     du[43usize] = -(x7 * x1085);
     du[44usize] = -(x7 * x1063);
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = x313;
+    du[47usize] = x536;
     du[48usize] = -pr143;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
@@ -4587,10 +4587,10 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x278 + x279 - x984 + x985 + x986 + x993 - x994 + x1001 - x1002
+    du[56usize] = -(x501 + x502 - x984 - x985 + x986 + x993 - x994 + x1001 - x1002
         - (x7 * (x4 * x906 + x904 * pr8) - x904 * pr51) * pr4
         - me * (x7 * (x903 * pr26 + x62 * x901 * pr8) - x901 * pr96));
-    du[57usize] = -(x297 + x1019 - x1020 - x1025 - x1030 - x4 * (x7 * x895 + x6 * x896)
+    du[57usize] = -(x520 + x1019 - x1020 - x1025 - x1030 - x4 * (x7 * x895 + x6 * x896)
         - (x7 * (x5 * x915 - x916 * pr12) + x6 * x918) * pr4
         - me * (x7 * (x911 * pr20 - x912 * pr189) - x913 * pr9));
     du[58usize] = x1042 + x1043 - x6 * x895
@@ -4598,7 +4598,7 @@ pub fn dynamics_jacobian(
         + if11 * (2.0 * x82 - x134 + x171 - x1036)
         + ig11 * (2.0 * x82 - x134 + x184 - x1036)
         + (x7 * (x4 * x932 + x5 * x931) + x6 * x933) * pr4
-        + x7 * (x142 + x173 + x187 - pr90 - x307 - x308);
+        + x7 * (x142 + x173 + x187 - pr90 - x530 - x531);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1055 - me * (x7 * (x938 * pr26 + x937 * pr20) - x939 * pr9)
         - (x7 * (x4 * pr49 + x5 * pr64) - x6 * pr75) * pr4);
@@ -4730,14 +4730,14 @@ pub fn velocity_constraint_jacobian(
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
-    let x27 = -(u1 * x0 + u2 * x1);
-    let x28 = x2 * (rr + d1 * x5 - x16);
-    let x29 = x11 * ir0;
-    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
-    let x31 = x3 * ir0;
-    let x32 = x6 * x11 * ir0;
+    let x27 = x2 * (rr + d1 * x5 - x16);
+    let x28 = x11 * ir0;
+    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
+    let x30 = x3 * ir0;
+    let x31 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x33 = pr23 * ir0;
+    let x32 = pr23 * ir0;
+    let x33 = -(u1 * x0 + u2 * x1);
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
     let pr27 = x10.powi(2i32) * x11.powi(2i32);
@@ -4757,7 +4757,7 @@ pub fn velocity_constraint_jacobian(
     let pr24 = x9 * x11.powi(2i32);
     let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
-    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x48 = x17 - rf * (x31 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
     let x50 = x5 * x39 * pr0;
     let x51 = x23
@@ -4766,18 +4766,18 @@ pub fn velocity_constraint_jacobian(
                 - (x2
                     * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
                     * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
                 - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
     let pr15 = rf * x2;
     let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
@@ -4785,14 +4785,14 @@ pub fn velocity_constraint_jacobian(
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = u5 * x51 + u7 * x52
         - u4
-            * (x15 - x28
+            * (x15 - x27
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
@@ -4805,7 +4805,7 @@ pub fn velocity_constraint_jacobian(
         - (x16 - x26
             + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
                 - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
             * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
     let pr25 = x9.powi(2i32) * x11.powi(2i32);
@@ -4830,7 +4830,7 @@ pub fn velocity_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x27;
+    dq[20usize] = x33;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -4841,9 +4841,9 @@ pub fn velocity_constraint_jacobian(
     dq[28usize] = 0.0;
     dq[29usize] = x20;
     let pr9 = u8 * rf;
-    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
         - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
@@ -4852,19 +4852,19 @@ pub fn velocity_constraint_jacobian(
         + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
         + x55 * pr14);
     dq[32usize] = 0.0;
     let pr2 = x9 * x11;
     dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
         + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u3 * (x24 + rf * (x32 + x43 + x44))
         + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x27;
+    dq[38usize] = x33;
     let pr30 = x39 * pr3;
     let pr16 = rf * x6;
     let pr11 = x8 * x11.powi(2i32);
@@ -4888,7 +4888,7 @@ pub fn velocity_constraint_jacobian(
         - u4
             * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
                         - x11 * pr3 * ir0.powi(3i32)))
         + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[41usize] = 0.0;
@@ -4994,100 +4994,100 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let pr0 = x4 * x7;
-    let pr11 = u4 * x3;
-    let x41 = pr0 * pr11;
-    let x42 = x6 * pr2;
-    let x43 = u7 * pr0;
-    let pr65 = x4 * pr12;
-    let x44 = pr65;
-    let pr69 = x7 * pr2;
-    let x45 = pr69;
-    let pr4 = u4 * x2;
-    let x46 = pr0 * pr4;
-    let x47 = -(u3 * x1);
-    let pr51 = u3 * x0;
-    let x48 = pr51;
-    let x49 = -pr51;
-    let x50 = x24 + x25;
-    let pr16 = u5 * x4;
-    let x51 = x29 * pr16;
-    let x52 = rr + x18 - x19;
+    let x41 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x53 = pr36;
-    let x54 = u4 + x53;
-    let x55 = x6 * pr16;
-    let x56 = x55 - x7 * x54;
-    let x57 = u7 + x40;
-    let x58 = x3 * x56 + x57 * pr21;
-    let x59 = x2 * x52;
-    let x60 = u4 + 2.0 * x53;
-    let x61 = x57 * pr8 - x2 * x56;
+    let x42 = pr36;
+    let x43 = u4 + x42;
+    let pr16 = u5 * x4;
+    let x44 = x6 * pr16;
+    let x45 = x44 - x7 * x43;
+    let x46 = u7 + x40;
+    let x47 = x3 * x45 + x46 * pr21;
+    let x48 = x2 * x41;
+    let x49 = u4 + 2.0 * x42;
+    let x50 = x46 * pr8 - x2 * x45;
+    let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x62 = pr35;
-    let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x57 * pr17;
-    let x65 = x11 * ir0;
-    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
-    let x67 = x3 * ir0;
-    let x68 = pr68 * ir0;
-    let x69 = x67 - x68;
+    let x51 = pr35;
+    let x52 = x6 * x43 + x51;
+    let x53 = x2 * x52 - x46 * pr17;
+    let x54 = x11 * ir0;
+    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
+    let x56 = x3 * ir0;
+    let x57 = pr68 * ir0;
+    let x58 = x56 - x57;
     let pr70 = x8 * x11;
-    let x70 = pr70 * ir0;
-    let x71 = 2.0 * x55 - x7 * x60;
-    let x72 = 2.0 * u7 + x40;
+    let x59 = pr70 * ir0;
+    let x60 = 2.0 * x44 - x7 * x49;
+    let x61 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x74 = 2.0 * x62 + x6 * x60;
+    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x63 = 2.0 * x51 + x6 * x49;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x76 = 2.0 * x14 + 2.0 * x15;
-    let x77 = x3 * x63;
-    let x78 = x57 * pr7;
-    let x79 = x77 + x78;
-    let x80 = u5 * x29;
-    let x81 = x64 * ir0;
-    let pr5 = x11.powi(2i32) * x64;
-    let x82 = pr5 * ir0.powi(3i32);
-    let x83 = x81 + x82;
-    let x84 = x11 * pr12 * ir0;
-    let x85 = rf * (x84 + x7 * x83);
-    let x86 = x36 - x85;
-    let x87 = pr4 * ir0;
-    let pr14 = x11 * x64;
-    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let x65 = 2.0 * x14 + 2.0 * x15;
+    let x66 = x24 + x25;
+    let x67 = x3 * x52;
+    let x68 = x46 * pr7;
+    let x69 = x67 + x68;
+    let x70 = u5 * x29;
+    let x71 = x53 * ir0;
+    let pr5 = x11.powi(2i32) * x53;
+    let x72 = pr5 * ir0.powi(3i32);
+    let x73 = x71 + x72;
+    let x74 = x11 * pr12 * ir0;
+    let x75 = rf * (x74 + x7 * x73);
+    let x76 = x36 - x75;
+    let pr4 = u4 * x2;
+    let x77 = pr4 * ir0;
+    let pr14 = x11 * x53;
+    let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
-    let x89 = x11 * pr27 * ir0;
-    let x90 = x6 * x83;
-    let pr45 = x10 * x64;
-    let x91 = pr45 * ir0;
+    let x79 = x11 * pr27 * ir0;
+    let x80 = x6 * x73;
+    let pr45 = x10 * x53;
+    let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x92 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x79;
-    let x93 = pr82 * ir0;
+    let x82 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x69;
+    let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x94 = x64 * pr3 * ir0.powi(3i32);
-    let x95 = x79 * ir0;
-    let x96 = u4 * (rr - x19 + x30);
-    let x97 = u4 * (x20 - x22);
-    let x98 = x33 - x36 + x85;
-    let x99 = u3 * x11 * ir0 + u8 * ir0;
-    let x100 = u5 * ir0;
-    let x101 = x11 * x58 * ir0;
-    let pr42 = x8 * x64;
-    let x102 = pr42 * ir0;
-    let x103 = x8 * pr5 * ir0.powi(3i32);
-    let x104 = x29 * pr2;
-    let x105 = x86 * pr16;
+    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x85 = x69 * ir0;
+    let x86 = x29 * pr16;
+    let x87 = u4 * (rr - x19 + x30);
+    let x88 = u4 * (x20 - x22);
+    let x89 = x33 - x36 + x75;
+    let x90 = u3 * x11 * ir0 + u8 * ir0;
+    let x91 = u5 * ir0;
+    let x92 = x11 * x47 * ir0;
+    let pr42 = x8 * x53;
+    let x93 = pr42 * ir0;
+    let x94 = x8 * pr5 * ir0.powi(3i32);
+    let x95 = x29 * pr2;
+    let x96 = x76 * pr16;
+    let pr11 = u4 * x3;
+    let x97 = pr0 * pr11;
+    let x98 = x6 * pr2;
+    let x99 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x100 = pr65;
+    let pr69 = x7 * pr2;
+    let x101 = pr69;
+    let x102 = pr0 * pr4;
+    let x103 = -(u3 * x1);
+    let pr51 = u3 * x0;
+    let x104 = pr51;
+    let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x52 * pr11;
-    let x108 = x42 + x43;
+    let x107 = x41 * pr11;
+    let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x44 - x45;
+    let x110 = x100 - x101;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
@@ -5098,7 +5098,7 @@ pub fn acceleration_constraint_jacobian(
     let pr10 = x10 * x11.powi(2i32);
     let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
-    let x119 = x41 - x2 * x110;
+    let x119 = x97 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
@@ -5106,12 +5106,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x70 + x123 + x124;
+    let x125 = x59 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x68 - x7 * x128;
+    let x129 = x57 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -5122,13 +5122,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -5136,7 +5136,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -5145,7 +5145,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -5153,7 +5153,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x69;
+    let x147 = x5 * x58;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -5163,20 +5163,20 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x53;
-    let x158 = 2.0 * x42 + 2.0 * x43;
-    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x158 = 2.0 * x98 + 2.0 * x99;
+    let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x64;
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let pr15 = x11.powi(3i32) * x53;
+    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+        - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
     let x167 = pr45 * ir0.powi(3i32);
     let x168 = pr76 * ir0.powi(5i32);
@@ -5188,14 +5188,14 @@ pub fn acceleration_constraint_jacobian(
     let x174 = x172 + x173;
     let x175 = x118 * pr27;
     let x176 = x3 * x110;
-    let x177 = x46 + x176;
+    let x177 = x102 + x176;
     let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
     let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x64 * ir0.powi(3i32);
+    let x183 = x53 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -5204,30 +5204,30 @@ pub fn acceleration_constraint_jacobian(
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
     let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
     let x193 = x180 + x181 + pr53 * ir0;
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x100 + x194;
-    let x196 = x64 * pr1 * ir0.powi(3i32);
-    let x197 = x61 * ir0;
+    let x195 = x91 + x194;
+    let x196 = x53 * pr1 * ir0.powi(3i32);
+    let x197 = x50 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x81 + x82 - u7 * x128;
+    let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x64;
+    let pr71 = x9 * x53;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x61;
+    let pr79 = x11 * x50;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x58 * ir0;
+    let x210 = x47 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -5242,52 +5242,52 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x55 - x7 * x157;
+    let x222 = 2.0 * x44 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x62 + x6 * x157;
+    let x224 = 2.0 * x51 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x41 - x2 * x159;
+    let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
-    let x229 = x81 + x82 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
+    let x229 = x71 + x72 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x64.powi(2i32) * pr3;
-    let pr91 = x64 * x79;
-    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr94 = x53.powi(2i32) * pr3;
+    let pr91 = x53 * x69;
+    let pr23 = x11.powi(3i32) * x53.powi(2i32);
     let pr77 = x10 * pr23;
-    let pr97 = x79 * pr5;
-    let pr48 = x11.powi(5i32) * x64.powi(2i32);
-    let pr24 = x11.powi(4i32) * x64;
-    let pr46 = x10 * x75;
-    let pr95 = x75 * pr10;
+    let pr97 = x69 * pr5;
+    let pr48 = x11.powi(5i32) * x53.powi(2i32);
+    let pr24 = x11.powi(4i32) * x53;
+    let pr46 = x10 * x64;
+    let pr95 = x64 * pr10;
     dq[3usize] = rf
-        * (x66
-            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+        * (x55
+            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
             - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x59
+            * (x17 - x48
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
-    let pr80 = x11 * x64.powi(2i32);
-    let pr88 = x11.powi(2i32) * x75;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
+    let pr80 = x11 * x53.powi(2i32);
+    let pr88 = x11.powi(2i32) * x64;
     let pr38 = x2 * pr0;
-    let pr92 = x64 * x119;
+    let pr92 = x53 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -5295,9 +5295,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -5308,28 +5308,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x64.powi(2i32) * pr1;
-    let pr89 = x61 * x64;
+    let pr93 = x53.powi(2i32) * pr1;
+    let pr89 = x50 * x53;
     let pr74 = x9 * pr23;
-    let pr90 = x61 * pr5;
-    let pr81 = x11 * x73;
-    let pr44 = x9 * x75;
-    let pr96 = x75 * pr18;
+    let pr90 = x50 * pr5;
+    let pr81 = x11 * x62;
+    let pr44 = x9 * x64;
+    let pr96 = x64 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -5365,20 +5365,20 @@ pub fn acceleration_constraint_jacobian(
         * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
+                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
-    dq[31usize] = x105
+    dq[31usize] = x96
         + rf
             * (x4
                 * (x7
@@ -5389,12 +5389,12 @@ pub fn acceleration_constraint_jacobian(
                                 - x146 * pr2) + x188
                             + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
                 - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
                     * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
             * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
@@ -5410,14 +5410,14 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x64 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
-                    + x210 - x79 * pr1 * ir0.powi(3i32))
+                * (x209 + x53 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                    + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[34usize] = 0.0;
@@ -5429,21 +5429,21 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
+                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x51 - x97 + pr32 * pr52))
+            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
     let pr49 = x122 * pr13;
     let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
@@ -5457,37 +5457,37 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
-                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
             - u4 * pr47 * ir0.powi(3i32))
         + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x102 + x176 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
         + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
         - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
         - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
                 + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
-            * (x91 + x92 - x93
+            * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -5500,26 +5500,26 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
+            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -5529,8 +5529,8 @@ pub fn acceleration_constraint_jacobian(
         - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x47;
-    du[10usize] = x48;
+    du[9usize] = x103;
+    du[10usize] = x104;
     du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
@@ -5538,41 +5538,41 @@ pub fn acceleration_constraint_jacobian(
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x49;
-    du[19usize] = x47;
-    du[20usize] = -x50;
+    du[18usize] = x105;
+    du[19usize] = x103;
+    du[20usize] = -x66;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x47;
-    du[28usize] = x48;
-    du[29usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    du[27usize] = x103;
+    du[28usize] = x104;
+    du[29usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x59)
+    du[30usize] = u3 * (x17 - x48)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[31usize] = -(x4 * (2.0 * x80 + x37 * pr34)
+    du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x99
+                - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x69 * pr36));
+                    * pr0 + x58 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
-        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
             + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
-    du[34usize] = rf * (x94 - x95);
+        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+    du[34usize] = rf * (x84 - x85);
     du[35usize] = 0.0;
-    du[36usize] = x49;
-    du[37usize] = x47;
-    du[38usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[36usize] = x105;
+    du[37usize] = x103;
+    du[38usize] = -(x24 + x25 + x95 - x4 * x89);
     du[39usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
         + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[40usize] = -(x4
         * (rf
@@ -5582,8 +5582,8 @@ pub fn acceleration_constraint_jacobian(
         - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
@@ -5692,89 +5692,89 @@ pub fn upright_jacobians(
     let x27 = x0 * d5;
     let x28 = x1 * d4;
     let x29 = if22 + ig22;
-    let x30 = ig22 * u9d;
-    let x31 = ic11 * x1;
-    let x32 = ic33 * x0;
-    let x33 = ie31 * x0;
-    let x34 = ie33 * x0;
-    let x35 = ie11 * x0;
-    let x36 = l3 * x0;
-    let x37 = l3 * x1;
-    let x38 = d1 + d3 + l3;
-    let x39 = x1 * x38;
-    let x40 = x17 - x39;
-    let x41 = x0 * x38;
-    let x42 = x18 + x41;
-    let x43 = d1 + d3;
+    let x30 = mf + mg;
+    let x31 = ic33 * x0;
+    let x32 = ic11 * x1;
+    let x33 = ie33 + if11 + ig11;
+    let x34 = u5.powi(2i32) * x10;
+    let x35 = x15 * pr6;
+    let x36 = x15 * pr4;
+    let x37 = ig22 * u9d;
+    let x38 = ie31 * x0;
+    let x39 = ie33 * x0;
+    let x40 = ie11 * x0;
+    let x41 = l3 * x0;
+    let x42 = l3 * x1;
+    let x43 = d1 + d3 + l3;
     let x44 = x1 * x43;
-    let x45 = x3 - x44;
+    let x45 = x17 - x44;
     let x46 = x0 * x43;
-    let x47 = x2 + x46;
-    let pr27 = mf * x47;
-    let x48 = pr27;
-    let pr28 = mg * x47;
-    let x49 = pr28;
+    let x47 = x18 + x46;
+    let x48 = d1 + d3;
+    let x49 = x1 * x48;
+    let x50 = x3 - x49;
+    let x51 = x0 * x48;
+    let x52 = x2 + x51;
+    let pr27 = mf * x52;
+    let x53 = pr27;
+    let pr28 = mg * x52;
+    let x54 = pr28;
     let pr25 = mc * x7;
-    let pr7 = me * x42;
-    let x50 = pr25 + pr7 + x48 + x49;
-    let x51 = u5d * x50;
+    let pr7 = me * x47;
+    let x55 = pr25 + pr7 + x53 + x54;
+    let x56 = u5d * x55;
     let pr51 = mc * x10;
-    let x52 = pr51;
-    let x53 = me * x40;
-    let x54 = mf * x45;
-    let x55 = mg * x45;
-    let x56 = x52 + x53 + x54 + x55;
-    let x57 = u5 + u8;
-    let x58 = u5 + u8 + u9;
-    let x59 = ie11 * x1;
-    let x60 = x33 - x59;
-    let x61 = x24 - x34;
-    let x62 = x10 * x11;
-    let x63 = fcl * (x27 - x28);
-    let x64 = x24 + x35;
-    let x65 = x10 * pr25;
+    let x57 = pr51;
+    let x58 = me * x45;
+    let x59 = mf * x50;
+    let x60 = mg * x50;
+    let x61 = x57 + x58 + x59 + x60;
+    let x62 = u5 + u8;
+    let x63 = u5 + u8 + u9;
+    let x64 = ie11 * x1;
+    let x65 = x38 - x64;
+    let x66 = x24 - x39;
+    let x67 = x10 * x11;
+    let x68 = fcl * (x27 - x28);
+    let x69 = x24 + x40;
+    let x70 = x10 * pr25;
     let pr16 = me * x16;
-    let x66 = x40 * pr16;
-    let x67 = d3 - rf * x1;
-    let x68 = fcl * x26;
-    let x69 = x16 * pr7;
-    let pr63 = lam_1 * x67;
-    let x70 = pr63;
-    let x71 = u2d * x50;
-    let x72 = lam_5 * x47;
+    let x71 = x45 * pr16;
+    let x72 = d3 - rf * x1;
+    let x73 = fcl * x26;
+    let x74 = x16 * pr7;
+    let pr63 = lam_1 * x72;
+    let x75 = pr63;
+    let x76 = u2d * x55;
+    let x77 = lam_5 * x52;
     let pr15 = rf * x0;
-    let x73 = lam_5 * pr15;
-    let x74 = x38 * pr4;
-    let x75 = x38 * pr6;
-    let pr38 = u3 * x45;
-    let x76 = pr38;
-    let x77 = x43 * pr4;
-    let x78 = x43 * pr6;
-    let x79 = -u3;
-    let x80 = if22 * x57;
-    let x81 = ig22 * x58;
-    let x82 = id22 * (u5 + u6);
-    let x83 = -u1;
-    let pr10 = u5 * x47;
-    let x84 = pr10;
-    let x85 = -(u3 * x67);
-    let x86 = u2d - u1 * u3;
-    let x87 = -(u1d + u2 * u3);
-    let x88 = mf + mg;
-    let x89 = ie33 + if11 + ig11;
-    let x90 = u5.powi(2i32) * x10;
-    let x91 = x15 * pr6;
-    let x92 = x15 * pr4;
+    let x78 = lam_5 * pr15;
+    let x79 = x43 * pr4;
+    let x80 = x43 * pr6;
+    let x81 = x48 * pr4;
+    let pr38 = u3 * x50;
+    let x82 = pr38;
+    let x83 = x48 * pr6;
+    let x84 = -u3;
+    let x85 = if22 * x62;
+    let x86 = ig22 * x63;
+    let x87 = id22 * (u5 + u6);
+    let x88 = -u1;
+    let pr10 = u5 * x52;
+    let x89 = pr10;
+    let x90 = -(u3 * x72);
+    let x91 = u2d - u1 * u3;
+    let x92 = -(u1d + u2 * u3);
     let x93 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
-    let pr1 = d3 * x88;
-    let x94 = pr16 + pr1;
+    let pr1 = d3 * x30;
+    let x94 = pr1 + pr16;
     let x95 = 2.0 * x8 - 2.0 * x9;
     let x96 = 2.0 * x5 + 2.0 * x6;
     let x97 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
     let x98 = 2.0 * d2 + 2.0 * l4;
     let x99 = 2.0 * d3 + 2.0 * l3;
-    let x100 = rr - x17 + x39;
-    let x101 = rr - x3 + x44;
+    let x100 = rr - x17 + x44;
+    let x101 = rr - x3 + x49;
     let pr52 = mf * x101;
     let x102 = pr52;
     let pr57 = mg * x101;
@@ -5782,62 +5782,62 @@ pub fn upright_jacobians(
     let pr24 = rr * md;
     let pr26 = me * x100;
     let x104 = mc * x11 + pr24 + pr26 + x102 + x103;
-    let x105 = x74 - x91;
-    let pr23 = u5 * x45;
+    let x105 = x35 - x79;
+    let pr23 = u5 * x50;
     let x106 = pr23;
-    let x107 = x74 - x91 - u5 * (x14 - x37) - x106;
-    let x108 = x4 - x77;
-    let x109 = x4 - x77 + x106;
-    let x110 = x75 + x92;
-    let x111 = x75 + x84 + x92 + u5 * (x13 + x36);
-    let x112 = x19 + x78;
-    let x113 = x19 + x78 + x84;
-    let pr8 = u3 * x88;
+    let x107 = x35 - x79 + u5 * (x14 - x42) + x106;
+    let x108 = x4 - x81;
+    let x109 = x4 - x81 + x106;
+    let x110 = x36 + x80;
+    let x111 = x36 + x80 + x89 + u5 * (x13 + x41);
+    let x112 = x19 + x83;
+    let x113 = x19 + x83 + x89;
+    let pr8 = u3 * x30;
     let x114 = x113 * pr8;
     let pr2 = u3 * mc;
     let pr13 = u5 * x7;
     let x115 = pr2 * pr13;
     let pr0 = u3 * me;
     let x116 = x111 * pr0;
-    let x117 = u3.powi(2i32) * x10 + x90;
+    let x117 = x34 + u3.powi(2i32) * x10;
     let pr14 = u5 * x105;
     let x118 = pr14;
-    let x119 = x118 - u3.powi(2i32) * (x3 + x14 - x37 - x44);
+    let x119 = u3.powi(2i32) * (x3 + x14 - x42 - x49) + x118;
     let x120 = u5 * x108;
-    let x121 = x120 + u3.powi(2i32) * x45;
+    let x121 = x120 + u3.powi(2i32) * x50;
     let pr44 = u3.powi(2i32) * x7;
     let pr50 = u5.powi(2i32) * x7;
     let x122 = pr44 + pr50;
-    let x123 = u5 * x110 + u3.powi(2i32) * (x2 + x13 + x36 + x46);
+    let x123 = u5 * x110 + u3.powi(2i32) * (x2 + x13 + x41 + x51);
     let pr49 = u5 * x112;
-    let pr46 = u3.powi(2i32) * x47;
+    let pr46 = u3.powi(2i32) * x52;
     let x124 = pr49 + pr46;
     let x125 = u3.powi(2i32) * x101;
     let x126 = x120 - x125;
-    let x127 = rr - x3 - x14 + x37 + x44;
-    let x128 = x52 + x53 + x45 * x88;
+    let x127 = rr - x3 - x14 + x42 + x49;
+    let x128 = x57 + x58 + x30 * x50;
     let x129 = x101 * x124 - x101 * pr46 + x108 * pr10;
-    let x130 = u3 * (x21 - x32);
+    let x130 = u3 * (x21 - x31);
     let pr11 = u3 * x0;
     let x131 = u3 * (ic22 * pr11 + x130);
-    let x132 = u3 * (x22 - x31);
+    let x132 = u3 * (x22 - x32);
     let x133 = id11 - id22;
     let pr9 = u3.powi(2i32) * x0;
     let x134 = x133 * pr9;
     let pr22 = u3.powi(2i32) * x1;
     let x135 = x133 * pr22;
-    let x136 = u3 * x60;
-    let x137 = u3 * x61;
+    let x136 = u3 * x65;
+    let x137 = u3 * x66;
     let x138 = if11 - if22;
     let x139 = x138 * pr22;
     let x140 = ig11 - ig22;
     let x141 = x140 * pr22;
-    let x142 = x42.powi(2i32);
-    let x143 = x40 * x100;
-    let x144 = x47.powi(2i32);
-    let x145 = x45 * x101;
+    let x142 = x47.powi(2i32);
+    let x143 = x45 * x100;
+    let x144 = x52.powi(2i32);
+    let x145 = x50 * x101;
     let x146 = x144 - x145;
-    let x147 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x62) + me * (x142 - x143)
+    let x147 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x67) + me * (x142 - x143)
         + mf * x146 + mg * x146;
     let pr3 = u3 * x1;
     let x148 = u3 * (ic22 * pr3 + x132);
@@ -5847,7 +5847,7 @@ pub fn upright_jacobians(
     let x152 = u3 * x151;
     let x153 = x138 * pr9;
     let x154 = x140 * pr9;
-    let x155 = rf - rr + x3 - x44;
+    let x155 = rf - rr + x3 - x49;
     let x156 = x132 + x136;
     let x157 = x130 + x137;
     let x158 = ic11 + ic22;
@@ -5858,92 +5858,92 @@ pub fn upright_jacobians(
     let x163 = x1 * x162;
     let x164 = u3 * (x20 + x21);
     let x165 = x0 * x162;
-    let x166 = u3 * (x25 + x33);
+    let x166 = u3 * (x25 + x38);
     let x167 = ie11 + ie22;
     let x168 = x1 * x167;
-    let pr39 = u3 * x64;
+    let pr39 = u3 * x69;
     let x169 = pr39;
     let x170 = ie22 + ie33;
     let x171 = x0 * x170;
-    let x172 = x33 - x66 + x1 * x89 - x45 * pr1;
+    let x172 = x1 * x33 + x38 - x71 - x50 * pr1;
     let pr12 = u3 * x113;
-    let x173 = x47 * pr12 - x109 * pr38;
+    let x173 = x52 * pr12 - x109 * pr38;
     let x174 = x0 * x167;
     let x175 = x1 * x170;
-    let x176 = 2.0 * x22 + x23 + x25 - x31 + 2.0 * x33 - x59;
+    let x176 = 2.0 * x22 + x23 + x25 - x32 + 2.0 * x38 - x64;
     let x177 = x0 * x176;
-    let x178 = x20 + 2.0 * x21 + 2.0 * x24 - x32 - x34 + x35;
+    let x178 = x20 + 2.0 * x21 + 2.0 * x24 - x31 - x39 + x40;
     let x179 = x1 * x178;
     let x180 = x144 + x145;
-    let x181 = mc * (x12 + x62) - x0 * x178 - x1 * x176 + me * (x142 + x143) + mf * x180
+    let x181 = mc * (x12 + x67) - x0 * x178 - x1 * x176 + me * (x142 + x143) + mf * x180
         + mg * x180;
     let x182 = u5 * (x130 + u3 * (x21 + x159)) + u5 * (x164 + u3 * (x21 - x165))
         + u5 * (x169 + u3 * (x24 - x171)) + u5 * (x137 + u3 * (x24 + x174));
     let x183 = u5 * (x160 + u3 * (x22 - x161)) + u5 * (x132 + u3 * (x22 + x163))
-        + u5 * (x166 + u3 * (x33 - x168)) + u5 * (x136 + u3 * (x33 + x175));
-    let x184 = x54 + x55;
-    let x185 = x33 - x66 - x1 * x93 - d3 * x184;
+        + u5 * (x166 + u3 * (x38 - x168)) + u5 * (x136 + u3 * (x38 + x175));
+    let x184 = x59 + x60;
+    let x185 = x38 - x71 - x1 * x93 - d3 * x184;
     let x186 = ie11 - ie22;
     let x187 = u5 * if11;
     let x188 = u5 * ig11;
     let pr56 = x1 * pr9;
-    let x189 = x30 - u5.powi(2i32) * ie31 + x149 * pr3 - x138 * pr56 - x140 * pr56
-        + u3 * (x60 * pr11 - x61 * pr3);
+    let x189 = x37 - u5.powi(2i32) * ie31 + x149 * pr3 - x138 * pr56 - x140 * pr56
+        + u3 * (x65 * pr11 - x66 * pr3);
     let pr43 = u3.powi(2i32) * x1.powi(2i32);
-    let x190 = x151 * pr3 + u5.powi(2i32) * x186 - u5 * (x80 - x187) - x138 * pr43
-        - u5 * (x81 - x188) - x140 * pr43;
+    let x190 = x151 * pr3 + u5.powi(2i32) * x186 - u5 * (x85 - x187) - x138 * pr43
+        - u5 * (x86 - x188) - x140 * pr43;
     let x191 = x102 + x103;
-    let x192 = x48 + x49;
+    let x192 = x53 + x54;
     let x193 = d3 * x192;
-    let x194 = x24 - x69 - x0 * x89 - x193;
+    let x194 = x24 - x0 * x33 - x74 - x193;
     let pr41 = u3 * x107;
-    let x195 = x42 * pr41;
-    let x196 = u3 * x47 * x109;
+    let x195 = x47 * pr41;
+    let x196 = u3 * x52 * x109;
     let x197 = x101 * pr12 - x196;
-    let x198 = x24 - x69 - x193 + x0 * x93;
+    let x198 = x24 - x74 - x193 + x0 * x93;
     let x199 = g * x94;
-    let x200 = x47 * x124 - x112 * pr10 - x45 * x121 + x108 * pr23;
+    let x200 = x52 * x124 - x112 * pr10 - x50 * x121 + x108 * pr23;
     let pr54 = x0 * x16;
-    let x201 = ie31 - me * (x40 * pr54 + x1 * x16 * x42) - (x0 * x45 + x1 * x47) * pr1;
-    let x202 = x0 * x58 - x0 * (u8 + u9);
-    let x203 = x80 + x81;
-    let x204 = u3 * if22 * (x0 * x57 - u8 * x0);
+    let x201 = ie31 - me * (x45 * pr54 + x1 * x16 * x47) - (x0 * x50 + x1 * x52) * pr1;
+    let x202 = x0 * x63 - x0 * (u8 + u9);
+    let x203 = x85 + x86;
+    let x204 = u3 * if22 * (x0 * x62 - u8 * x0);
     let pr19 = u3 * ig22;
     let x205 = x202 * pr19;
     let x206 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
-    let x207 = x2 + x13 + x18 + x36 + x41 + x46;
-    let x208 = 2.0 * x2 + 2.0 * x46;
-    let x209 = 2.0 * rr - x3 - x14 - x17 + x37 + x39 + x44;
-    let x210 = 2.0 * rr - 2.0 * x3 + 2.0 * x44;
-    let x211 = 2.0 * x75 + x98 * pr4;
-    let x212 = x78 + u5 * (2.0 * x2 + x46);
+    let x207 = x2 + x13 + x18 + x41 + x46 + x51;
+    let x208 = 2.0 * x2 + 2.0 * x51;
+    let x209 = 2.0 * rr - x3 - x14 - x17 + x42 + x44 + x49;
+    let x210 = 2.0 * rr - 2.0 * x3 + 2.0 * x49;
+    let x211 = 2.0 * x80 + x98 * pr4;
+    let x212 = x83 + u5 * (2.0 * x2 + x51);
     let pr5 = u5 * mc;
     let pr34 = x96 * pr5;
     let x213 = pr34;
     let x214 = mf * x212;
     let x215 = mg * x212;
-    let x216 = x74 - x91 - u5 * x40;
-    let x217 = x77 - u5 * (2.0 * x3 - x44);
-    let pr48 = u5 * x42;
-    let x218 = x75 + x92 + pr48;
-    let x219 = x3 + x14 + x17 - x37 - x39 - x44;
-    let x220 = 2.0 * x3 - 2.0 * x44;
-    let x221 = u5 * (2.0 * x33 - x59 + x175);
-    let x222 = u5 * (2.0 * x22 - x31 + x163) + x221;
-    let x223 = u5 * (2.0 * x24 - x34 + x174) + u5 * (2.0 * x21 - x32 + x159);
-    let x224 = u5 * (2.0 * x24 + x35 - x171);
+    let x216 = x35 - x79 + u5 * x45;
+    let x217 = x81 - u5 * (2.0 * x3 - x49);
+    let pr48 = u5 * x47;
+    let x218 = x36 + x80 + pr48;
+    let x219 = x3 + x14 + x17 - x42 - x44 - x49;
+    let x220 = 2.0 * x3 - 2.0 * x49;
+    let x221 = u5 * (2.0 * x38 - x64 + x175);
+    let x222 = u5 * (2.0 * x22 - x32 + x163) + x221;
+    let x223 = u5 * (2.0 * x24 - x39 + x174) + u5 * (2.0 * x21 - x31 + x159);
+    let x224 = u5 * (2.0 * x24 + x40 - x171);
     let x225 = u5 * (x20 + 2.0 * x21 - x165) + x224;
-    let x226 = u5 * (2.0 * x22 + x23 - x161) + u5 * (x25 + 2.0 * x33 - x168);
+    let x226 = u5 * (2.0 * x22 + x23 - x161) + u5 * (x25 + 2.0 * x38 - x168);
     let x227 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x33 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x38 - x1 * (ie11 - ie22 - ie33));
     let x228 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
-    let x229 = x80 + x81 - 2.0 * x187 - 2.0 * x188 - u5 * (ie11 - ie22 + ie33);
-    let x230 = x45 * x212 + x47 * x217;
+    let x229 = x85 + x86 - 2.0 * x187 - 2.0 * x188 - u5 * (ie11 - ie22 + ie33);
+    let x230 = x50 * x212 + x52 * x217;
     let x231 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
     let x232 = u3 * x155;
     let x233 = u3 * pr10;
-    let x234 = u5d * x47 + x120;
+    let x234 = u5d * x52 + x120;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -6110,22 +6110,22 @@ pub fn upright_jacobians(
     r_q[1usize] = 0.0;
     let pr61 = u7d * x94;
     let pr17 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - u3d * x50 - u4d * x104 - pr61 - 2.0 * (u5 * pr17)
-        + x107 * pr0 - x109 * pr8;
+    r_q[2usize] = lam_3 + lam_5 - u3d * x55 - u4d * x104 - pr61 - 2.0 * (u5 * pr17)
+        - x107 * pr0 - x109 * pr8;
     r_q[3usize] = -(x114 + u3d * x104 + 2.0 * x115 + x116);
-    r_q[4usize] = -(x51 - me * x119 + mf * x121 + mg * x121 + mc * x117);
+    r_q[4usize] = -(x56 + mf * x121 + mg * x121 + mc * x117 + me * x119);
     r_q[5usize] = 0.0;
     r_q[6usize] = -(u3d * x94 + x0 * pr61);
     r_q[7usize] = 0.0;
     r_q[8usize] = 0.0;
     r_q[9usize] = 0.0;
     r_q[10usize] = 0.0;
-    r_q[11usize] = -(lam_2 + lam_4 - u5d * x56 + mc * x122 + me * x123 + mf * x124
+    r_q[11usize] = -(lam_2 + lam_4 - u5d * x61 + mc * x122 + me * x123 + mf * x124
         + mg * x124);
     let pr47 = u3.powi(2i32) * x127;
-    r_q[12usize] = x51 - u3.powi(2i32) * pr24 + mf * x126 + mg * x126
-        - me * (x118 + pr47) + mc * (x90 - u3.powi(2i32) * x11);
-    r_q[13usize] = -(x114 + 2.0 * x115 + x116 - u3d * x128 - u4d * x50);
+    r_q[12usize] = x56 - u3.powi(2i32) * pr24 + mf * x126 + mg * x126
+        + mc * (x34 - u3.powi(2i32) * x11) + me * (x118 - pr47);
+    r_q[13usize] = -(x114 + 2.0 * x115 + x116 - u3d * x128 - u4d * x55);
     r_q[14usize] = 0.0;
     let pr18 = x16 * pr0;
     r_q[15usize] = -(u3 * (u3 * pr1 + pr18));
@@ -6133,29 +6133,29 @@ pub fn upright_jacobians(
     r_q[17usize] = 0.0;
     r_q[18usize] = 0.0;
     r_q[19usize] = 0.0;
-    let pr59 = u1d * x50;
+    let pr59 = u1d * x55;
     r_q[20usize] = -pr59;
     let pr31 = u8d * x29;
     let pr60 = u1d * x104;
-    r_q[21usize] = id22 * u6d + pr31 + x30
+    r_q[21usize] = id22 * u6d + pr31 + x37
         + x0 * (x135 + x139 + x141 - x148 - x152 + u3 * x156)
         + x1 * (x131 - x134 + x150 - x153 - x154 - u3 * x157)
         + mc * (x11 * x122 - x11 * pr44 + x10 * pr50)
-        + me * (x100 * x123 - x42 * pr14 - x42 * pr47) + mf * x129 + mg * x129
+        + me * (x100 * x123 - x47 * pr47 + x47 * pr14) + mf * x129 + mg * x129
         + u5d * x147 - pr60 - lam_4 * x155;
     let pr20 = u3 * x111;
-    r_q[22usize] = -(x63 - x0 * x182 - x1 * x183
+    r_q[22usize] = -(x68 - x0 * x182 - x1 * x183
         - (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 - u2d * x128
-        + u7d * x172 + me * (x42 * pr20 + x40 * pr41) + mf * x173 + mg * x173
-        + lam_5 * x45
+        + u7d * x172 + me * (x47 * pr20 - x45 * pr41) + mf * x173 + mg * x173
+        + lam_5 * x50
         - u3d
-            * (2.0 * x65 - x177 + 2.0 * (x40 * pr7) + x45 * (2.0 * x48 + 2.0 * x49)
+            * (2.0 * x70 - x177 + 2.0 * (x45 * pr7) + x50 * (2.0 * x53 + 2.0 * x54)
                 + x179) - u4d * x181);
     r_q[23usize] = 0.0;
-    let pr64 = lam_4 * x67;
+    let pr64 = lam_4 * x72;
     let pr45 = u3.powi(2i32) * x16;
     let pr29 = u1d * x94;
-    r_q[24usize] = pr64 + x1 * x189 + pr1 * pr49 + me * (x16 * x123 - x42 * pr45) - pr29
+    r_q[24usize] = pr64 + x1 * x189 + pr1 * pr49 + me * (x16 * x123 - x47 * pr45) - pr29
         + x1 * pr31 + u5d * x185 - x0 * x190;
     r_q[25usize] = 0.0;
     r_q[26usize] = 0.0;
@@ -6167,29 +6167,29 @@ pub fn upright_jacobians(
         * (x191 * pr40 + u3 * rr.powi(2i32) * md + x100 * x127 * pr0
             + x11.powi(2i32) * pr2) + g * x104 + x0 * (x131 - x134 + x150 - x153 - x154)
         - lam_1 * x155 - x1 * (x135 + x139 + x141 - x148 - x152));
-    r_q[31usize] = -(x68 - x71 + x72 + x0 * x183
+    r_q[31usize] = -(x73 - x76 + x77 + x0 * x183
         - u4d
             * (2.0 * (x11 * pr25) + x177 - x179 + 2.0 * (x100 * pr7)
                 + 2.0 * (x101 * pr27) + 2.0 * (x101 * pr28)) + u7d * x194
-        + me * (x100 * pr20 + x195) + mf * x197 + mg * x197 - u3d * x181
+        + me * (x100 * pr20 - x195) + mf * x197 + mg * x197 - u3d * x181
         - (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 - x1 * x182);
     r_q[32usize] = 0.0;
-    r_q[33usize] = -(x70 + x0 * x189 + x199 + x1 * x190 + (x120 + x125) * pr1
-        + me * (x100 * pr45 - x16 * pr14) - u5d * x198 + x0 * pr31);
+    r_q[33usize] = -(x75 + x0 * x189 + x199 + x1 * x190 + (x120 + x125) * pr1
+        + me * (x100 * pr45 + x16 * pr14) - u5d * x198 + x0 * pr31);
     r_q[34usize] = 0.0;
     r_q[35usize] = 0.0;
     r_q[36usize] = 0.0;
     r_q[37usize] = 0.0;
-    r_q[38usize] = -(x63 - u2d * x56);
-    r_q[39usize] = -(x68 - x71 + x72 - u3d * x147 + me * (x195 + x40 * pr20)
-        - x88 * (x196 - x45 * pr12));
-    r_q[40usize] = -(pr59 - lam_4 * x47
+    r_q[38usize] = -(x68 - u2d * x61);
+    r_q[39usize] = -(x73 - x76 + x77 - u3d * x147 - me * (x195 - x45 * pr20)
+        - x30 * (x196 - x50 * pr12));
+    r_q[40usize] = -(pr59 - lam_4 * x52
         + u3 * (x0 * (x130 + x137 + x164 + x169) + x1 * (x132 + x136 + x160 + x166))
         - mc
             * (x7 * x122 - u5.powi(2i32) * x7.powi(2i32) - x10 * x117
                 + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x40 * x119 + x42 * x123 - x40 * pr14 - x110 * pr48) - mf * x200
-        - mg * x200 - lam_1 * x45 - g * x56);
+        - me * (x47 * x123 - x110 * pr48 - x45 * x119 + x45 * pr14) - mf * x200
+        - mg * x200 - lam_1 * x50 - g * x61);
     r_q[41usize] = 0.0;
     r_q[42usize] = -(x203 * pr11 - u4d * x198 - u7d * x201 - x204 - x205 - u3d * x185);
     r_q[43usize] = 0.0;
@@ -6206,15 +6206,15 @@ pub fn upright_jacobians(
     r_q[54usize] = 0.0;
     r_q[55usize] = 0.0;
     r_q[56usize] = -pr29;
-    r_q[57usize] = -(x70 + x199 + u3 * (x136 + x206 + pr1 * pr40 + x127 * pr18));
-    r_q[58usize] = x73 + u3 * (ie31 * pr4 - x0 * (x80 + x81 + u5 * x170)) + u5 * pr39
+    r_q[57usize] = -(x75 + x199 + u3 * (x136 + x206 + pr1 * pr40 + x127 * pr18));
+    r_q[58usize] = x78 + u3 * (ie31 * pr4 - x0 * (x85 + x86 + u5 * x170)) + u5 * pr39
         - x111 * pr18 - u3d * x172 - u4d * x194 - pr1 * pr12;
     r_q[59usize] = 0.0;
     r_q[60usize] = -(x1 * (x199 + u3 * (x136 + x206))
         + (u3.powi(2i32) * d3 - x0 * x124 + x108 * pr4) * pr1
-        - me * (x123 * pr54 - u3.powi(2i32) * x16.powi(2i32) + x16 * x105 * pr4)
+        - me * (x123 * pr54 - u3.powi(2i32) * x16.powi(2i32) - x16 * x105 * pr4)
         - u5d * x201 - x0 * pr64 + x0 * pr29 + x1 * pr63
-        - u5 * (x80 + x81 - u5 * x186 - x187 - x188));
+        - u5 * (x85 + x86 - u5 * x186 - x187 - x188));
     r_q[61usize] = 0.0;
     r_q[62usize] = 0.0;
     r_q[63usize] = 0.0;
@@ -6225,7 +6225,7 @@ pub fn upright_jacobians(
     r_q[68usize] = 0.0;
     let pr53 = x0 * u4d;
     let pr55 = x1 * u3d;
-    r_q[69usize] = -(x73 - x204 - x205 + x29 * pr53 - x29 * pr55);
+    r_q[69usize] = -(x78 - x204 - x205 + x29 * pr53 - x29 * pr55);
     r_q[70usize] = 0.0;
     r_q[71usize] = 0.0;
     r_q[72usize] = 0.0;
@@ -6249,7 +6249,7 @@ pub fn upright_jacobians(
     r_u[9usize] = 0.0;
     r_u[10usize] = 0.0;
     let pr33 = x95 * pr5;
-    r_u[11usize] = pr33 - me * x216 - x88 * x217;
+    r_u[11usize] = pr33 + me * x216 - x30 * x217;
     r_u[12usize] = x213 + x214 + x215 + me * x218;
     let pr35 = x219 * pr0;
     r_u[13usize] = 2.0 * pr17 + x220 * pr8 + pr35;
@@ -6259,19 +6259,19 @@ pub fn upright_jacobians(
     r_u[17usize] = 0.0;
     r_u[18usize] = 0.0;
     r_u[19usize] = 0.0;
-    r_u[20usize] = x1 * x223 + x7 * pr33 - x216 * pr7 - x192 * x217 - x0 * x222;
-    r_u[21usize] = x80 + x81 + x82 + x7 * pr34 + x218 * pr7 + x212 * pr27 + x212 * pr28
+    r_u[20usize] = x1 * x223 + x7 * pr33 + x216 * pr7 - x192 * x217 - x0 * x222;
+    r_u[21usize] = x85 + x86 + x87 + x7 * pr34 + x218 * pr7 + x212 * pr27 + x212 * pr28
         - x1 * x226 - x0 * x225;
     let pr21 = u3 * x220;
-    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x227 + x42 * pr35 + x192 * pr21 + x1 * x228;
+    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x227 + x47 * pr35 + x192 * pr21 + x1 * x228;
     r_u[23usize] = 0.0;
     r_u[24usize] = x1 * x229;
     r_u[25usize] = 0.0;
     r_u[26usize] = 0.0;
     r_u[27usize] = 0.0;
     r_u[28usize] = 0.0;
-    r_u[29usize] = -(x80 + x81 + x82 + x0 * x223 + x1 * x222 + x191 * x217 - x11 * pr33
-        + x216 * pr26);
+    r_u[29usize] = -(x85 + x86 + x87 + x0 * x223 + x1 * x222 + x191 * x217 - x11 * pr33
+        - x216 * pr26);
     r_u[30usize] = x11 * pr34 + x0 * x226 + x218 * pr26 + x212 * pr52 + x212 * pr57
         - x1 * x225;
     r_u[31usize] = x191 * pr21 + x100 * pr35 - x1 * x227 - x0 * x228
@@ -6284,18 +6284,18 @@ pub fn upright_jacobians(
     r_u[35usize] = -pr19;
     r_u[36usize] = 0.0;
     r_u[37usize] = 0.0;
-    let pr32 = x40 * pr0;
+    let pr32 = x45 * pr0;
     let pr42 = u3 * x184;
     r_u[38usize] = x0 * x156 - x207 * pr32 - x208 * pr42 - x1 * x157
-        - u3 * (2.0 * x65 - x0 * (x22 - x31 + x33 - x59) + x1 * (x21 + x24 - x32 - x34));
+        - u3 * (2.0 * x70 - x0 * (x22 - x32 + x38 - x64) + x1 * (x21 + x24 - x31 - x39));
     r_u[39usize] = u3
-        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x35)
-            + x1 * (x22 + x23 + x25 + x33)) + x0 * x157 + x1 * x156 - x209 * pr32
+        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x40)
+            + x1 * (x22 + x23 + x25 + x38)) + x0 * x157 + x1 * x156 - x209 * pr32
         - x97 * pr17 - x210 * pr42;
-    r_u[40usize] = -(me * (x40 * x211 + x42 * (2.0 * x74 - x98 * pr6)) + mf * x230
+    r_u[40usize] = -(me * (x45 * x211 + x47 * (2.0 * x79 - x98 * pr6)) + mf * x230
         + mg * x230 - mc * (x95 * pr13 - u5 * x10 * x96));
     r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x33 - d3 * (2.0 * x54 + 2.0 * x55) - x231) - x99 * pr32;
+    r_u[42usize] = u3 * (2.0 * x38 - d3 * (2.0 * x59 + 2.0 * x60) - x231) - x99 * pr32;
     r_u[43usize] = 0.0;
     r_u[44usize] = 0.0;
     r_u[45usize] = 0.0;
@@ -6309,9 +6309,9 @@ pub fn upright_jacobians(
     r_u[53usize] = 0.0;
     r_u[54usize] = 0.0;
     r_u[55usize] = 0.0;
-    r_u[56usize] = -(x221 + x217 * pr1 + x1 * x203 + x216 * pr16);
+    r_u[56usize] = -(x221 + x217 * pr1 + x1 * x203 - x216 * pr16);
     r_u[57usize] = x0 * x203 - x224 + x218 * pr16 + d3 * (x214 + x215);
-    r_u[58usize] = -(u3 * (2.0 * x33 - x231) - x219 * pr18 - pr1 * pr21);
+    r_u[58usize] = -(u3 * (2.0 * x38 - x231) - x219 * pr18 - pr1 * pr21);
     r_u[59usize] = 0.0;
     r_u[60usize] = 0.0;
     let pr62 = x29 * pr3;
@@ -6401,7 +6401,7 @@ pub fn upright_jacobians(
     g_q[17usize] = 0.0;
     g_q[18usize] = 0.0;
     g_q[19usize] = 0.0;
-    g_q[20usize] = x83;
+    g_q[20usize] = x88;
     g_q[21usize] = 0.0;
     g_q[22usize] = 0.0;
     g_q[23usize] = 0.0;
@@ -6414,14 +6414,14 @@ pub fn upright_jacobians(
     g_q[30usize] = x232;
     g_q[31usize] = -pr10;
     g_q[32usize] = 0.0;
-    g_q[33usize] = x85;
+    g_q[33usize] = x90;
     g_q[34usize] = 0.0;
     g_q[35usize] = 0.0;
     g_q[36usize] = 0.0;
     g_q[37usize] = 0.0;
-    g_q[38usize] = x83;
-    g_q[39usize] = x84;
-    g_q[40usize] = x76;
+    g_q[38usize] = x88;
+    g_q[39usize] = x89;
+    g_q[40usize] = x82;
     g_q[41usize] = 0.0;
     g_q[42usize] = u8 * pr15;
     g_q[43usize] = 0.0;
@@ -6429,16 +6429,16 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr30 = u7d * x67;
+    let pr30 = u7d * x72;
     c_q[3usize] = pr30 - u4d * x155;
-    c_q[4usize] = u5.powi(2i32) * x47 - u5d * x45;
+    c_q[4usize] = u5.powi(2i32) * x52 - u5d * x50;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x67 + x1 * pr30;
+    c_q[6usize] = u4d * x72 + x1 * pr30;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
     c_q[10usize] = 0.0;
-    c_q[11usize] = x86;
+    c_q[11usize] = x91;
     c_q[12usize] = 0.0;
     c_q[13usize] = 0.0;
     c_q[14usize] = 0.0;
@@ -6447,7 +6447,7 @@ pub fn upright_jacobians(
     c_q[17usize] = 0.0;
     c_q[18usize] = 0.0;
     c_q[19usize] = 0.0;
-    c_q[20usize] = x87;
+    c_q[20usize] = x92;
     c_q[21usize] = 0.0;
     c_q[22usize] = 0.0;
     c_q[23usize] = 0.0;
@@ -6456,18 +6456,18 @@ pub fn upright_jacobians(
     c_q[26usize] = 0.0;
     c_q[27usize] = 0.0;
     c_q[28usize] = 0.0;
-    c_q[29usize] = x86;
+    c_q[29usize] = x91;
     c_q[30usize] = -(x233 - u3d * x155);
     c_q[31usize] = -x234;
     c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x67 - u3 * rf * pr6 + x0 * pr30);
+    c_q[33usize] = -(u3d * x72 - u3 * rf * pr6 + x0 * pr30);
     c_q[34usize] = 0.0;
     c_q[35usize] = 0.0;
     c_q[36usize] = 0.0;
     c_q[37usize] = 0.0;
-    c_q[38usize] = x87;
+    c_q[38usize] = x92;
     c_q[39usize] = x234;
-    c_q[40usize] = -(u7d * pr15 + x233 - u4d * x47 - u3d * x45);
+    c_q[40usize] = -(u7d * pr15 + x233 - u4d * x52 - u3d * x50);
     c_q[41usize] = 0.0;
     c_q[42usize] = rf * (x0 * u8d - u8 * pr4);
     c_q[43usize] = 0.0;
@@ -6490,9 +6490,9 @@ pub fn upright_jacobians(
     c_u[15usize] = 0.0;
     c_u[16usize] = 0.0;
     c_u[17usize] = 0.0;
-    c_u[18usize] = x79;
+    c_u[18usize] = x84;
     c_u[19usize] = 0.0;
-    c_u[20usize] = x83;
+    c_u[20usize] = x88;
     c_u[21usize] = 0.0;
     c_u[22usize] = 0.0;
     c_u[23usize] = 0.0;
@@ -6505,99 +6505,603 @@ pub fn upright_jacobians(
     c_u[30usize] = x232;
     c_u[31usize] = -x212;
     c_u[32usize] = 0.0;
-    c_u[33usize] = x85;
+    c_u[33usize] = x90;
     c_u[34usize] = 0.0;
     c_u[35usize] = 0.0;
-    c_u[36usize] = x79;
+    c_u[36usize] = x84;
     c_u[37usize] = 0.0;
     c_u[38usize] = -(u1 - x106);
     c_u[39usize] = x212;
-    c_u[40usize] = x76;
+    c_u[40usize] = x82;
     c_u[41usize] = 0.0;
     c_u[42usize] = -((u5 - u8) * pr15);
     c_u[43usize] = 0.0;
     c_u[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 541 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2189 operations.
 #[inline(never)]
-pub fn constrained_accelerations(
-    m: &[f64; NU * NU],
-    f: &[f64; NU],
-    b: &[f64; NC * NU],
-    bias: &[f64; NC],
+pub fn state_accelerations(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    r: &[f64; NR],
+    p: &[f64; NP],
     acc: &mut [f64; 9usize],
     pivots: &mut [f64; 13usize],
+    b: &mut [f64; 45usize],
 ) {
-    let m_0_0_ = m[0usize];
-    let m_0_2_ = m[2usize];
-    let m_0_3_ = m[3usize];
-    let m_0_4_ = m[4usize];
-    let m_0_6_ = m[6usize];
-    let m_1_1_ = m[10usize];
-    let m_1_2_ = m[11usize];
-    let m_1_3_ = m[12usize];
-    let m_1_4_ = m[13usize];
-    let m_1_6_ = m[15usize];
-    let m_2_2_ = m[20usize];
-    let m_2_3_ = m[21usize];
-    let m_2_4_ = m[22usize];
-    let m_2_5_ = m[23usize];
-    let m_2_6_ = m[24usize];
-    let m_2_7_ = m[25usize];
-    let m_2_8_ = m[26usize];
-    let m_3_3_ = m[30usize];
-    let m_3_4_ = m[31usize];
-    let m_3_6_ = m[33usize];
-    let m_3_7_ = m[34usize];
-    let m_3_8_ = m[35usize];
-    let m_4_4_ = m[40usize];
-    let m_4_5_ = m[41usize];
-    let m_4_6_ = m[42usize];
-    let m_4_7_ = m[43usize];
-    let m_4_8_ = m[44usize];
-    let m_5_5_ = m[50usize];
-    let m_6_6_ = m[60usize];
-    let m_7_7_ = m[70usize];
-    let m_7_8_ = m[71usize];
-    let m_8_8_ = m[80usize];
-    let f_0_ = f[0usize];
-    let f_1_ = f[1usize];
-    let f_2_ = f[2usize];
-    let f_3_ = f[3usize];
-    let f_4_ = f[4usize];
-    let f_5_ = f[5usize];
-    let f_6_ = f[6usize];
-    let f_7_ = f[7usize];
-    let f_8_ = f[8usize];
-    let b_0_3_ = b[3usize];
-    let b_0_4_ = b[4usize];
-    let b_0_6_ = b[6usize];
-    let b_1_0_ = b[9usize];
-    let b_1_1_ = b[10usize];
-    let b_1_4_ = b[13usize];
-    let b_1_5_ = b[14usize];
-    let b_2_0_ = b[18usize];
-    let b_2_1_ = b[19usize];
-    let b_3_0_ = b[27usize];
-    let b_3_1_ = b[28usize];
-    let b_3_2_ = b[29usize];
-    let b_3_4_ = b[31usize];
-    let b_3_6_ = b[33usize];
-    let b_3_7_ = b[34usize];
-    let b_4_0_ = b[36usize];
-    let b_4_1_ = b[37usize];
-    let b_4_2_ = b[38usize];
-    let b_4_3_ = b[39usize];
-    let b_4_4_ = b[40usize];
-    let b_4_6_ = b[42usize];
-    let b_4_7_ = b[43usize];
-    let b_0_ = bias[0usize];
-    let b_1_ = bias[1usize];
-    let b_2_ = bias[2usize];
-    let b_3_ = bias[3usize];
-    let b_4_ = bias[4usize];
-    let x0 = 1.0 / b_0_4_;
-    let elimination_0 = x0;
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let q3 = q[2usize];
+    let u3 = u[2usize];
+    let q4 = q[3usize];
+    let u4 = u[3usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let q7 = q[6usize];
+    let u7 = u[6usize];
+    let u8 = u[7usize];
+    let t4 = r[0usize];
+    let t6 = r[1usize];
+    let t7 = r[2usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4 = p[26usize];
+    let d5 = p[27usize];
+    let fcl = r[3usize];
+    let u9 = u[8usize];
+    let mg = p[28usize];
+    let ig11 = p[29usize];
+    let ig22 = p[30usize];
+    let t9 = r[4usize];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = -x1;
+    let x3 = q4.cos();
+    let x4 = q4.sin();
+    let x5 = q5.cos();
+    let x6 = q5.sin();
+    let x7 = q7.cos();
+    let x8 = q7.sin();
+    let pr17 = x3 * x8;
+    let pr12 = x4 * x6;
+    let x9 = pr17 + x7 * pr12;
+    let pr58 = x4 * x8;
+    let pr5 = x3 * x7;
+    let x10 = pr58 - x6 * pr5;
+    let x11 = pr5 - x8 * pr12;
+    let pr57 = x4 * x7;
+    let x12 = pr57 + x6 * pr17;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
+    let ir0 = 1.0 / r0;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
+    let pr3 = d3 * x8;
+    let x19 = pr3;
+    let x20 = d3 * x7;
+    let x21 = u1 * x0;
+    let x22 = u2 * x1;
+    let x23 = u2 * x0;
+    let x24 = u1 * x1;
+    let pr2 = u5 * x5;
+    let x25 = d2 * pr2;
+    let pr0 = x5 * x8;
+    let pr20 = u7 * d3;
+    let x26 = pr0 * pr20;
+    let pr30 = rf * x12;
+    let x27 = d1 + x20 + x8 * pr30 * ir0;
+    let x28 = x6 * x27;
+    let x29 = x19 - x7 * pr30 * ir0;
+    let x30 = l1 * x5 + l2 * x6;
+    let x31 = l2 * x5;
+    let x32 = l1 * x6;
+    let x33 = x31 - x32;
+    let x34 = rr - x31 + x32;
+    let x35 = x30.powi(2i32);
+    let pr46 = rr.powi(2i32) * md;
+    let x36 = pr46;
+    let pr18 = x5 * x7;
+    let x37 = l3 * pr18;
+    let x38 = l4 * x6;
+    let x39 = l3 * x9;
+    let x40 = l4 * x5;
+    let x41 = l3 * x6 * x7;
+    let x42 = u5 * d2;
+    let x43 = d2 + l4;
+    let x44 = d3 + l3;
+    let x45 = x5 * x43;
+    let pr1 = u5 * x6;
+    let x46 = d2 * pr1;
+    let x47 = x7 * pr20;
+    let x48 = u7 * pr3;
+    let x49 = d1 + x20;
+    let x50 = x6 * x49;
+    let x51 = x18 - x50;
+    let x52 = x5 * x49;
+    let x53 = x15 + x52;
+    let pr9 = x1 * x4;
+    let x54 = x0 * x51 - x53 * pr9;
+    let pr8 = x0 * x4;
+    let x55 = x1 * x51 + x53 * pr8;
+    let x56 = x53.powi(2i32);
+    let x57 = x51.powi(2i32) + x56;
+    let pr14 = u3 * x4;
+    let x58 = pr14;
+    let pr6 = u3 * x3;
+    let x59 = x5 * pr6;
+    let pr10 = u4 * x6;
+    let x60 = pr10;
+    let pr7 = u4 * x5;
+    let x61 = x6 * pr6 - pr7;
+    let x62 = x59 + x60;
+    let x63 = u5 + x58;
+    let x64 = x6 * x61 + x5 * x62;
+    let x65 = u5 * x62;
+    let x66 = u5 * x61;
+    let x67 = ic31 * x62 - ic11 * x61;
+    let x68 = ic33 * x62 - ic31 * x61;
+    let x69 = x63 * x68;
+    let pr48 = ic22 * x63;
+    let x70 = x62 * pr48;
+    let x71 = x62 * x67;
+    let x72 = x61 * x68;
+    let x73 = ic31 * x6;
+    let x74 = ic31 * x5;
+    let x75 = u5 + u6 + x58;
+    let pr49 = id22 * x75;
+    let x76 = x62 * pr49;
+    let pr39 = u3 * x12;
+    let x77 = pr39;
+    let x78 = u4 * pr0;
+    let x79 = u5 * x7;
+    let x80 = u3 * x10 + x7 * pr7 + u5 * x8;
+    let x81 = x77 - x78 + x79;
+    let x82 = u7 + x59 + x60;
+    let x83 = x6 * x82;
+    let x84 = x9 * x80;
+    let x85 = x11 * x81;
+    let pr11 = x4 * x5;
+    let x86 = x82 * pr11;
+    let x87 = x8 * x80;
+    let x88 = x7 * x81;
+    let x89 = x5 * x82;
+    let x90 = x7 * x80;
+    let x91 = x90 - x8 * x81;
+    let x92 = u7 * x80;
+    let x93 = ie11 * x80 + ie31 * x82;
+    let x94 = ie31 * x80 + ie33 * x82;
+    let x95 = x81 * x94;
+    let pr50 = ie22 * x81;
+    let x96 = x82 * pr50;
+    let x97 = x82 * x93;
+    let x98 = x80 * x94;
+    let x99 = x80 * pr50;
+    let x100 = x81 * x93;
+    let x101 = ie11 * x10;
+    let pr22 = x3 * x5;
+    let x102 = ie31 * pr22;
+    let x103 = ie31 * x10;
+    let x104 = ie33 * pr22;
+    let x105 = ie11 * pr18;
+    let x106 = ie31 * x6;
+    let x107 = ie31 * pr18;
+    let x108 = u8 + x77 - x78 + x79;
+    let x109 = x11 * x108;
+    let x110 = x7 * x108;
+    let x111 = x90 - x8 * x108;
+    let pr52 = if22 * x108;
+    let x112 = x82 * pr52;
+    let x113 = x80 * pr52;
+    let pr51 = if22 * x12;
+    let x114 = pr51;
+    let x115 = u8 + u9 + x77 - x78 + x79;
+    let x116 = x11 * x115;
+    let x117 = x7 * x115;
+    let x118 = x90 - x8 * x115;
+    let pr70 = ig22 * x115;
+    let x119 = x82 * pr70;
+    let x120 = x80 * pr70;
+    let pr67 = x12 * ig22;
+    let x121 = pr67;
+    let x122 = rr - x5 * d5 + x6 * d4;
+    let x123 = mc + md + me + mf + mg;
+    let x124 = if22 + ig22;
+    let x125 = x16 + x39 + x4 * (rr + x17 - x45);
+    let pr19 = x7 * x44;
+    let x126 = d1 + pr19;
+    let x127 = x6 * x43 + x5 * x126;
+    let x128 = rr + x17 - x18;
+    let x129 = x4 * x128;
+    let x130 = x16 + x129;
+    let x131 = x0 * x130 + x1 * x53;
+    let x132 = x6 * x126;
+    let x133 = rr - x45 + x132;
+    let pr4 = x8 * x44;
+    let x134 = x4 * pr4 - x3 * x133;
+    let x135 = rr - x18 + x50;
+    let x136 = x4 * pr3 - x3 * x135;
+    let pr32 = mc * x34;
+    let pr21 = rr * md;
+    let x137 = pr32 + pr21;
+    let x138 = mf + mg;
+    let x139 = x45 - x132;
+    let x140 = pr4 * pr12 - x44 * pr5;
+    let x141 = x0 * x53 - x1 * x130;
+    let x142 = x127.powi(2i32);
+    let x143 = x56 + x130.powi(2i32);
+    let x144 = x3 * (x73 - ic33 * x5);
+    let x145 = x74 - ic11 * x6;
+    let x146 = if11 + ig11;
+    let pr34 = x3 * x53;
+    let pr60 = x4 * x53;
+    let x147 = x135 * pr34 - pr3 * pr60;
+    let x148 = x101 + x102 + if11 * x10 + x10 * ig11;
+    let x149 = ie22 * x12 + x114 + x121;
+    let x150 = x4 * x53.powi(2i32) - x51 * x130;
+    let x151 = ic22 + id22;
+    let x152 = ie33 + if11 + ig11;
+    let x153 = d3.powi(2i32) * x8.powi(2i32) + x135.powi(2i32);
+    let x154 = ie22 + if22 + ig22;
+    let pr31 = rr * x4;
+    let pr59 = x4 * x33;
+    let x155 = u3 * (pr31 - pr59) - 2.0 * (u5 * x33);
+    let x156 = u4.powi(2i32) * x34 + x155 * pr14 - u5.powi(2i32) * x33;
+    let pr28 = u5 * x4;
+    let pr15 = u4 * x3;
+    let pr24 = u4 * rr;
+    let x157 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr15 + x3 * (pr24 + u4 * x34))
+        + u5.powi(2i32) * x30;
+    let x158 = 2.0 * (u4 * u5 * x30) - x155 * pr6;
+    let pr62 = x4 * x156;
+    let x159 = pr62 - x3 * x158;
+    let x160 = u3.powi(2i32) + u4.powi(2i32);
+    let x161 = rr - x18 - x40 + x41 + x50;
+    let x162 = pr20 + u7 * x44;
+    let x163 = u5 * x51;
+    let pr42 = u7 * l3;
+    let x164 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x129)
+        - x43 * pr2 + x126 * pr1 + x162 * pr0 - x163;
+    let x165 = u5 * x43 - 2.0 * (u7 * pr4);
+    let x166 = u5.powi(2i32) * x126 + u7.powi(2i32) * pr19;
+    let x167 = u4 * (u4 * x161 + 2.0 * (u7 * pr19)) + x6 * x166 + x164 * pr14
+        - x165 * pr2;
+    let x168 = u7 * x6;
+    let x169 = u4 + x168;
+    let x170 = x7 * pr2;
+    let x171 = x170 - x8 * x169;
+    let x172 = x4 * x171;
+    let x173 = u7 + x60;
+    let x174 = x173 * pr5;
+    let x175 = x172 + x174;
+    let x176 = x43 * pr1;
+    let x177 = x126 * pr2;
+    let x178 = x128 * pr15;
+    let x179 = (x14 + x15) * pr28;
+    let x180 = d3 * x175;
+    let pr25 = u4 * x4;
+    let pr43 = u7 * x11;
+    let x181 = u3
+        * (l3 * x175 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x161 * pr15 - pr4 * pr25 + x4 * (x176 + x177) + x178 + x179 + x180
+            + x44 * pr43) + x5 * x166 + x165 * pr1;
+    let x182 = u5 * x53;
+    let pr63 = x6 * x8;
+    let x183 = x164 * pr6 + u7.powi(2i32) * pr4
+        + u4
+            * (pr42 * pr63 + u4 * pr4 - x176 - x177 - u5 * (x37 + x38) - x182
+                + x162 * pr63);
+    let x184 = x4 * x167 + x3 * x183;
+    let x185 = x25 - 2.0 * x26 + x163 - u3 * x130 - x49 * pr1;
+    let x186 = x42 - 2.0 * x48;
+    let pr44 = u7.powi(2i32) * d3;
+    let x187 = x7 * pr44 + u5.powi(2i32) * x49;
+    let x188 = u4 * (2.0 * x47 + u4 * x135) + x6 * x187 - x185 * pr14 - x186 * pr2;
+    let x189 = x49 * pr2;
+    let x190 = x5 * x187 + x186 * pr1
+        - u3
+            * (pr3 * pr25 - x178 - x179 - u3 * x53 - x135 * pr15 - x4 * (x46 + x189)
+                - d3 * (x172 + x174 + pr43));
+    let x191 = u4 + 2.0 * x168;
+    let x192 = u7.powi(2i32) * pr3 - u4 * (x46 + x182 + x189 - x191 * pr3) - x185 * pr6;
+    let x193 = x4 * x188 + x3 * x192;
+    let x194 = x1 * x193 - x0 * x190;
+    let x195 = x130 * x190 - x188 * pr60 - x192 * pr34;
+    let x196 = x4 * x64;
+    let x197 = u4 + x6 * x62 - x5 * x61;
+    let pr40 = u5 * x3;
+    let x198 = pr40;
+    let x199 = x3 * x63 - x196 + x198;
+    let x200 = x197 * pr12;
+    let x201 = 2.0 * u5 + x58;
+    let x202 = x65 - u3 * (x5 * x199 - x200) - x201 * pr10;
+    let x203 = x197 * pr11;
+    let x204 = x66 - u3 * (x203 + x6 * x199) + x201 * pr7;
+    let x205 = ic11 * x202;
+    let x206 = ic31 * x204;
+    let x207 = u4 * x64 - x197 * pr6;
+    let x208 = x3 * x75 - x196 + x198;
+    let x209 = 2.0 * u5 + u6 + x58;
+    let x210 = id11 * (x65 - x209 * pr10 + u3 * (x200 - x5 * x208) + x62 * x75);
+    let x211 = x173 * pr57;
+    let x212 = x3 * x171;
+    let x213 = x5 * x91;
+    let x214 = x83 + x213;
+    let x215 = u5 * (2.0 * u7 + x59);
+    let pr23 = u3 * x5;
+    let x216 = x215 - (x84 + x85 - x86) * pr23 - (x87 + x88) * pr10;
+    let x217 = u7 * x5;
+    let x218 = x89 - x6 * x91 + x217;
+    let pr27 = u4 * x8;
+    let x219 = u7 * x81 - x7 * x216 - u3 * (x211 - x212 + x9 * x214) + x218 * pr27;
+    let x220 = u5 * x91 + u3 * ((u4 + x83 + x213) * pr11 + x6 * (x84 + x85 - x86 + x198))
+        - (u5 + x87 + x88) * pr7;
+    let x221 = ie31 * x220;
+    let x222 = ie11 * x219;
+    let x223 = u5 * pr0;
+    let x224 = x7 * x169 + x223;
+    let x225 = x3 * x224;
+    let x226 = x173 * pr58;
+    let x227 = x225 - x226;
+    let pr26 = u4 * x7;
+    let x228 = ie22 * (x92 + u3 * (x225 - x226 + x11 * x214) - x218 * pr26 - x8 * x216);
+    let x229 = ie33 * x220;
+    let x230 = ie31 * x219;
+    let x231 = x5 * x111;
+    let x232 = x83 + x231;
+    let x233 = x215 - (x84 - x86 + x109) * pr23 - (x87 + x110) * pr10;
+    let x234 = x89 + x217 - x6 * x111;
+    let x235 = if11
+        * (u7 * x108 - x7 * x233 - u3 * (x211 - x212 + x9 * x232) + x234 * pr27
+            - x82 * x108);
+    let x236 = x92 + u3 * (x225 - x226 + x11 * x232) - x234 * pr26 - x8 * x233;
+    let x237 = if11
+        * (u5 * x111 + u3 * ((u4 + x83 + x231) * pr11 + x6 * (x84 - x86 + x109 + x198))
+            - (u5 + x87 + x110) * pr7 + x80 * x108);
+    let x238 = x5 * x118;
+    let x239 = x83 + x238;
+    let x240 = x215 - (x84 - x86 + x116) * pr23 - (x87 + x117) * pr10;
+    let x241 = x89 + x217 - x6 * x118;
+    let x242 = ig11
+        * (u7 * x115 - x7 * x240 - u3 * (x211 - x212 + x9 * x239) + x241 * pr27
+            - x82 * x115);
+    let x243 = x92 + u3 * (x225 - x226 + x11 * x239) - x241 * pr26 - x8 * x240;
+    let x244 = ig11
+        * (u5 * x118 + u3 * ((u4 + x83 + x238) * pr11 + x6 * (x84 - x86 + x116 + x198))
+            - (u5 + x87 + x117) * pr7 + x80 * x115);
+    let x245 = x63 * x67 + x61 * pr48 + x61 * pr49 - x99 + x100 - x113 - x120
+        - ic31 * x202 - ic33 * x204
+        - id11 * (x66 - u3 * (x203 + x6 * x208) + x209 * pr7 + x61 * x75) + x229 + x230
+        + x237 + x244;
+    let x246 = id22 * x207;
+    let x247 = x188 * pr3 - x135 * x192;
+    let x248 = x3 * pr3 + x4 * x135;
+    let x249 = x95 - x96 - x112 - x119 - x221 - x222 - x235 - x242;
+    let x250 = if22 * x236;
+    let x251 = ig22 * x243;
+    let x252 = x97 - x98 + x228 + x250 + x251;
+    let x253 = x51 * x190 + x53 * x188;
+    let x254 = x4 * ir0 - x7 * x12 * ir0;
+    let x255 = x15 + x5 * x27;
+    let x256 = rr - x18 + x28;
+    let x257 = 2.0 * u7 + x60;
+    let pr41 = u5.powi(2i32) * x6;
+    let pr29 = u7 * x12;
+    let x258 = pr17 * pr41 + u4 * (x4 * (2.0 * x223 + x7 * x191) + x257 * pr17)
+        - u7 * (2.0 * (pr2 * pr5) - pr29);
+    let x259 = x4 * x224 + x173 * pr17;
+    let pr37 = x12.powi(2i32) * x227;
+    let x260 = x227 * ir0 + pr37 * ir0.powi(3i32);
+    let x261 = rf * (x7 * pr29 * ir0 + x8 * x260);
+    let x262 = x48 - x261;
+    let x263 = x8 * pr29 * ir0;
+    let x264 = x7 * x260;
+    let x265 = x27 * pr2;
+    let m_0_0_ = x123;
+    let m_0_2_ = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8)
+        + me * (x0 * x125 + x1 * x127) + mf * x131 + mg * x131);
+    let pr71 = x136 * x138;
+    let pr47 = me * x134;
+    let m_0_3_ = x1 * pr71 + x1 * pr47 - x1 * x3 * x137;
+    let m_0_4_ = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
+        + me * (x0 * x139 - x127 * pr9);
+    let pr54 = x0 * pr0;
+    let pr16 = d3 * x138;
+    let m_0_6_ = -(me * (x44 * pr54 - x1 * x140) + (pr54 + x1 * x11) * pr16);
+    let m_1_1_ = x123;
+    let m_1_2_ = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9)
+        - me * (x0 * x127 - x1 * x125) - mf * x141 - mg * x141);
+    let pr53 = x0 * x3;
+    let m_1_3_ = x137 * pr53 - x0 * pr47 - x0 * pr71;
+    let m_1_4_ = mc * (x1 * x33 + x30 * pr8) + mf * x55 + mg * x55
+        + me * (x1 * x139 + x127 * pr8);
+    let pr55 = x1 * pr0;
+    let m_1_6_ = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 + x0 * x140);
+    let pr56 = x3 * x6;
+    let m_2_2_ = x10 * (x101 + x102) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
+        + x3 * (x5 * (x103 + x104 - x144 + x146 * pr22) - x145 * pr56 + id11 * x3)
+        + x4.powi(2i32) * (ic22 + id22 + x36)
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x125.powi(2i32) + x142)
+        + mf * x143 + mg * x143;
+    let pr33 = x3 * x30;
+    let pr35 = x3 * x127;
+    let pr61 = x4 * x127;
+    let m_2_3_ = pr32 * pr33 + x5 * (x3 * x145 + x7 * x148 + x146 * pr56 - x8 * x149)
+        + x6 * (x103 + x104 - x144) + me * (x133 * pr35 - pr4 * pr61) + mf * x147
+        + mg * x147;
+    let m_2_4_ = x7 * x149 + x8 * x148 + x4 * x151
+        + mc * (x4 * x30.powi(2i32) - x34 * pr59)
+        + me * (x4 * x127.powi(2i32) - x125 * x139) + mf * x150 + mg * x150;
+    let m_2_5_ = id22 * x4;
+    let pr36 = x5 * x44;
+    let pr38 = x44 * x127;
+    let m_2_6_ = x103 + x152 * pr22 + (x8 * (x5 * x130 - x53 * pr12) + x53 * pr5) * pr16
+        + me * (x8 * (x125 * pr36 - pr12 * pr38) + pr5 * pr38);
+    let m_2_7_ = x114 + x121;
+    let m_2_8_ = x121;
+    let m_3_3_ = id11 + mc * x34.powi(2i32) + x36
+        + x5
+            * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x154 + x7.powi(2i32) * x146)
+                + x7 * (x105 + x106))
+        + x6 * (x74 + ic33 * x6 + x107 + ie33 * x6 + x6 * x146)
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x133.powi(2i32)) + mf * x153
+        + mg * x153;
+    let m_3_4_ = x8
+        * (x105 + x106 - d3 * (mf * x53 + mg * x53)
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x127 * pr4;
+    let pr64 = x6 * x8.powi(2i32);
+    let m_3_6_ = x107 + x6 * x152 + (d3 * pr64 + x7 * x135) * pr16
+        + me * (x133 * pr19 + x44.powi(2i32) * pr64);
+    let m_3_7_ = -(x124 * pr0);
+    let m_3_8_ = -(ig22 * pr0);
+    let m_4_4_ = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
+        + x7.powi(2i32) * x154 + x8.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x142 + x139.powi(2i32));
+    let m_4_5_ = id22;
+    let m_4_6_ = ie31 * x8 - me * x8 * (x139 * pr36 + x6 * pr38)
+        - x138 * (x5 * x51 + x6 * x53) * pr3;
+    let m_4_7_ = x7 * x124;
+    let m_4_8_ = x7 * ig22;
+    let m_5_5_ = id22;
+    let m_6_6_ = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x138;
+    let m_7_7_ = x124;
+    let m_7_8_ = ig22;
+    let m_8_8_ = ig22;
+    let pr73 = pr6 * pr24;
+    let pr45 = rr * x160;
+    let f_0_ = -(mc * (x1 * x159 - x0 * x157) - md * (2.0 * (x0 * pr73) - pr9 * pr45)
+        + me * (x1 * x184 - x0 * x181) + mf * x194 + mg * x194);
+    let f_1_ = fcl + x138 * (x1 * x190 + x0 * x193)
+        + md * (2.0 * (x1 * pr73) + pr8 * pr45) + mc * (x1 * x157 + x0 * x159)
+        + me * (x1 * x181 + x0 * x184);
+    let f_2_ = -(x3
+        * (2.0 * (u4 * pr14 * pr46) - x6 * (x69 - x70 - x76 + x205 + x206 + x210)
+            - x5 * x245) + x4 * (x71 + x72 - ic22 * x207 - x246)
+        + mc * (x4 * x34 * x157 + x158 * pr33 - x30 * pr62)
+        + me * (x125 * x181 - x167 * pr61 - x183 * pr35) + mf * x195 + mg * x195
+        + x10 * (x95 - x96 - x221 - x222) + x12 * (x97 - x98 + x228) + x236 * pr51
+        + x243 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x122 * pr9)
+        - x10 * (x112 + x235) - x10 * (x119 + x242));
+    let f_3_ = t4 + fcl * x122 * pr53
+        + g * (x4 * x137 + me * (x4 * x133 + x3 * pr4) + mf * x248 + mg * x248)
+        + x6 * x245 - x158 * pr32 - x3 * (u4.powi(2i32) * pr31 - x160 * pr31) * pr21
+        - me * (x167 * pr4 - x133 * x183) - mf * x247 - mg * x247
+        - x5 * (x69 - x70 - x76 + x205 + x206 + x210 - x8 * x252 + x7 * x249);
+    let f_4_ = -(x71 + x72
+        - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x151 * x207
+        - mc * (x33 * x157 + x30 * x156) - me * (x139 * x181 + x127 * x167) - mf * x253
+        - mg * x253 + x8 * x249 + x7 * x252 + g * (mc * pr33 + me * pr35 + x138 * pr34));
+    let f_5_ = t6 + x246;
+    let f_6_ = t7 - x99 + x100 - x113 - x120 + x229 + x230 + x237 + x244
+        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
+        - me * (x8 * (x181 * pr36 + x6 * x44 * x167) - x183 * pr19)
+        - (x8 * (x5 * x190 + x6 * x188) - x7 * x192) * pr16;
+    let f_7_ = -(x250 + x251);
+    let f_8_ = t9 - x251;
+    let pr66 = x11 * x12;
+    let b_0_3_ = x16 + x129
+        - rf
+            * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x3
+        * (x15
+            + x5
+                * (d1 + x20
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
+    let pr65 = x10 * x12;
+    let b_0_6_ = d3 * x12
+        - rf
+            * (pr65 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr65 * ir0));
+    let b_1_0_ = x0;
+    let b_1_1_ = x1;
+    let b_1_4_ = rr;
+    let b_1_5_ = rr;
+    let b_2_0_ = x2;
+    let b_2_1_ = x0;
+    let b_3_0_ = x0;
+    let b_3_1_ = x1;
+    let b_3_2_ = -(x16 - x11 * pr30 * ir0 + x129);
+    let b_3_4_ = x18 + rf * x3 * ir0 - x28;
+    let b_3_6_ = -(x5 * (x19 + rf * x254));
+    let b_3_7_ = rf * x11 * ir0;
+    let b_4_0_ = x2;
+    let b_4_1_ = x0;
+    let b_4_2_ = x255;
+    let b_4_3_ = -(rf * ir0 + x4 * x29 - x3 * x256);
+    let b_4_4_ = x4 * x255;
+    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    let b_4_7_ = rf * pr0 * ir0;
+    let pr69 = x12.powi(2i32) * x227.powi(2i32);
+    let pr68 = x12 * x258;
+    let b_0_ = d3
+        * (pr5 * pr41 + u4 * (x4 * (2.0 * x170 - x8 * x191) + x257 * pr5)
+            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
+        + u4 * (x178 + (2.0 * x14 + 2.0 * x15) * pr28)
+        + rf
+            * (x227.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
+                - 5.0 * (pr69 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x227.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x227.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
+                + x12.powi(3i32) * x258 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
+    let b_1_ = u3 * (x23 - x24);
+    let b_2_ = -(u3 * (x21 + x22));
+    let pr13 = x12 * x227;
+    let b_3_ = -(pr18 * pr44
+        + rf
+            * (u7
+                * (x5 * (pr15 * ir0 + x4 * pr13 * ir0.powi(3i32) + x263 - x264)
+                    - x254 * pr1) - u5 * (x3 * pr13 * ir0.powi(3i32) - pr25 * ir0)
+                - u8 * (x11 * pr13 * ir0.powi(3i32) - x259 * ir0)
+                - u3
+                    * (x11 * x227 * ir0 + x11 * pr37 * ir0.powi(3i32)
+                        - x12 * x259 * ir0)) + u5 * (x6 * (x42 - x48) + x265)
+        - x262 * pr1 - u3 * (x23 - x24 - x178 - x179 - x180));
+    let b_4_ = -(rf
+        * (u7
+            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
+                + x6 * pr13 * ir0.powi(3i32) - x12 * x175 * ir0 - x9 * x227 * ir0
+                - x9 * pr37 * ir0.powi(3i32))
+            + x8
+                * (u3 * (x12 * pr1 * ir0 - x5 * x260)
+                    - u8 * (x5 * pr13 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr13 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x163)
+        + x4
+            * (u4 * (x47 + rf * (x263 - x264)) + u4.powi(2i32) * x256 + x262 * pr2
+                - u5 * (x25 - x27 * pr1)) + x259 * pr20
+        - x3 * (u4 * (x265 + x6 * (x42 - x48 + x261)) + u4 * (x46 + x265 - u4 * x29)));
+    let x266 = 1.0 / b_0_4_;
+    let elimination_0 = x266;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -6610,8 +7114,8 @@ pub fn constrained_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x1 = 1.0 / b_1_0_;
-    let elimination_13 = x1;
+    let x267 = 1.0 / b_1_0_;
+    let elimination_13 = x267;
     let elimination_14 = b_2_0_ * elimination_13;
     let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
@@ -6630,8 +7134,8 @@ pub fn constrained_accelerations(
     let elimination_29 = b_1_5_ * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x2 = 1.0 / elimination_15;
-    let elimination_32 = x2;
+    let x268 = 1.0 / elimination_15;
+    let elimination_32 = x268;
     let elimination_33 = elimination_21 * elimination_32;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
@@ -6642,70 +7146,70 @@ pub fn constrained_accelerations(
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x3 = 1.0 / b_3_7_;
-    let elimination_43 = x3;
+    let x269 = 1.0 / b_3_7_;
+    let elimination_43 = x269;
     let elimination_44 = b_4_7_ * elimination_43;
     let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x4 = 1.0 / elimination_45;
-    let elimination_51 = x4;
+    let x270 = 1.0 / elimination_45;
+    let elimination_51 = x270;
     let elimination_52 = elimination_46 * elimination_51;
     let elimination_53 = elimination_47 * elimination_51;
     let elimination_54 = elimination_48 * elimination_51;
     let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x3;
+    let elimination_56 = x269;
     let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
     let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
     let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
     let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x2;
+    let elimination_61 = x268;
     let elimination_62 = elimination_16 * elimination_61;
     let elimination_63 = elimination_17 * elimination_61;
     let elimination_64 = elimination_18 * elimination_61;
     let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x1;
+    let elimination_66 = x267;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
     let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x0;
+    let elimination_71 = x266;
     let elimination_72 = -(b_0_3_ * elimination_71);
     let elimination_73 = -(b_0_6_ * elimination_71);
     let elimination_74 = -(b_0_ * elimination_71);
-    let x5 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x6 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x271 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
+    let x272 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x7 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x8 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x273 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
+    let x274 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x9 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+    let x275 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
         + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x10 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+    let x276 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x11 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x277 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x12 = m_2_5_ * elimination_53;
-    let x13 = m_0_6_ * elimination_69;
-    let x14 = m_1_6_ * elimination_64;
-    let x15 = m_2_6_ * elimination_54;
-    let x16 = m_4_6_ * elimination_73;
-    let x17 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x18 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x278 = m_2_5_ * elimination_53;
+    let x279 = m_0_6_ * elimination_69;
+    let x280 = m_1_6_ * elimination_64;
+    let x281 = m_2_6_ * elimination_54;
+    let x282 = m_4_6_ * elimination_73;
+    let x283 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x284 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x19 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x285 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x20 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x286 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x21 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x287 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x22 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x288 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x23 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x289 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x24 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let x290 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -6724,44 +7228,44 @@ pub fn constrained_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x25 = elimination_68 * x5;
-    let x26 = elimination_63 * x7;
-    let x27 = elimination_53 * x9;
-    let x28 = elimination_58 * x17;
-    let x29 = elimination_69 * x6;
-    let x30 = elimination_64 * x8;
-    let x31 = elimination_54 * x10;
-    let x32 = elimination_73 * x11;
-    let x33 = elimination_59 * x18;
-    let elimination_75 = x24;
+    let x291 = elimination_68 * x271;
+    let x292 = elimination_63 * x273;
+    let x293 = elimination_53 * x275;
+    let x294 = elimination_58 * x283;
+    let x295 = elimination_69 * x272;
+    let x296 = elimination_64 * x274;
+    let x297 = elimination_54 * x276;
+    let x298 = elimination_73 * x277;
+    let x299 = elimination_59 * x284;
+    let elimination_75 = x290;
     let i0 = 1.0 / elimination_75;
     let elimination_76 = i0;
     let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x5
-        + elimination_62 * x7 + elimination_52 * x9
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x271
+        + elimination_62 * x273 + elimination_52 * x275
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x17) * elimination_76;
+        + elimination_57 * x283) * elimination_76;
     let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x6 + elimination_62 * x8 + elimination_52 * x10
-        + elimination_72 * x11 + elimination_57 * x18) * elimination_76;
+        + elimination_67 * x272 + elimination_62 * x274 + elimination_52 * x276
+        + elimination_72 * x277 + elimination_57 * x284) * elimination_76;
     let elimination_79 = (m_3_8_ + m_2_8_ * elimination_52 + m_4_8_ * elimination_72
         + m_7_8_ * elimination_57) * elimination_76;
-    let elimination_80 = m_5_5_ + x12 + x25 + x26 + x27 + x28
+    let elimination_80 = m_5_5_ + x278 + x291 + x292 + x293 + x294
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_80;
     let elimination_81 = i1;
-    let pr0 = elimination_75 * elimination_77;
+    let pr72 = elimination_75 * elimination_77;
     let elimination_82 = elimination_81
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
-            + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_78 * pr0);
+        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x272
+            + elimination_63 * x274 + elimination_53 * x276 + elimination_58 * x284
+            - elimination_78 * pr72);
     let elimination_83 = elimination_81
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr0);
-    let elimination_84 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
-        - elimination_75 * elimination_78.powi(2i32)
+        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr72);
+    let elimination_84 = m_6_6_ + x279 + x280 + x281 + x282 + x295 + x296 + x297 + x298
+        + x299 - elimination_75 * elimination_78.powi(2i32)
         - elimination_80 * elimination_82.powi(2i32);
     let i2 = 1.0 / elimination_84;
     let elimination_85 = i2;
@@ -6775,15 +7279,15 @@ pub fn constrained_accelerations(
     let i3 = 1.0 / elimination_87;
     let elimination_89 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x19 + elimination_62 * x20 + elimination_52 * x21
-        + elimination_72 * x22 + elimination_57 * x23;
+        + elimination_67 * x285 + elimination_62 * x286 + elimination_52 * x287
+        + elimination_72 * x288 + elimination_57 * x289;
     let elimination_90 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x19 + elimination_63 * x20 + elimination_53 * x21
-        + elimination_58 * x23 - elimination_77 * elimination_89;
+        + elimination_68 * x285 + elimination_63 * x286 + elimination_53 * x287
+        + elimination_58 * x289 - elimination_77 * elimination_89;
     let elimination_91 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x19
-        + elimination_64 * x20 + elimination_54 * x21 + elimination_73 * x22
-        + elimination_59 * x23 - elimination_78 * elimination_89
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x285
+        + elimination_64 * x286 + elimination_54 * x287 + elimination_73 * x288
+        + elimination_59 * x289 - elimination_78 * elimination_89
         - elimination_82 * elimination_90;
     let elimination_92 = f_8_ - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
         - m_7_8_ * elimination_60 - elimination_79 * elimination_89
@@ -6817,10 +7321,56 @@ pub fn constrained_accelerations(
     pivots[6usize] = elimination_80;
     pivots[7usize] = elimination_84;
     pivots[8usize] = elimination_87;
-    pivots[9usize] = x24;
-    pivots[10usize] = m_5_5_ + x12 + x25 + x26 + x27 + x28;
-    pivots[11usize] = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33;
+    pivots[9usize] = x290;
+    pivots[10usize] = m_5_5_ + x278 + x291 + x292 + x293 + x294;
+    pivots[11usize] = m_6_6_ + x279 + x280 + x281 + x282 + x295 + x296 + x297 + x298
+        + x299;
     pivots[12usize] = m_8_8_;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = b_0_3_;
+    b[4usize] = b_0_4_;
+    b[5usize] = 0.0;
+    b[6usize] = b_0_6_;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = b_1_0_;
+    b[10usize] = b_1_1_;
+    b[11usize] = 0.0;
+    b[12usize] = 0.0;
+    b[13usize] = b_1_4_;
+    b[14usize] = b_1_5_;
+    b[15usize] = 0.0;
+    b[16usize] = 0.0;
+    b[17usize] = 0.0;
+    b[18usize] = b_2_0_;
+    b[19usize] = b_2_1_;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = b_3_0_;
+    b[28usize] = b_3_1_;
+    b[29usize] = b_3_2_;
+    b[30usize] = 0.0;
+    b[31usize] = b_3_4_;
+    b[32usize] = 0.0;
+    b[33usize] = b_3_6_;
+    b[34usize] = b_3_7_;
+    b[35usize] = 0.0;
+    b[36usize] = b_4_0_;
+    b[37usize] = b_4_1_;
+    b[38usize] = b_4_2_;
+    b[39usize] = b_4_3_;
+    b[40usize] = b_4_4_;
+    b[41usize] = 0.0;
+    b[42usize] = b_4_6_;
+    b[43usize] = b_4_7_;
+    b[44usize] = 0.0;
 }
 /// The `lateral+gyro` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and a flywheel spinning in the front wheel, the GyroBike (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -7022,24 +7572,16 @@ impl Model for LateralGyro {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut m, mut f, mut b, mut bias) = (
-            [0.0; NU * NU],
-            [0.0; NU],
-            [0.0; NC * NU],
-            [0.0; NC],
-        );
-        state_terms(
+        let (mut pivots, mut b) = ([0.0; 13usize], [0.0; NC * NU]);
+        state_accelerations(
             q.try_into().ok()?,
             u.try_into().ok()?,
             r.try_into().ok()?,
             p.try_into().ok()?,
-            &mut m,
-            &mut f,
+            acc.try_into().ok()?,
+            &mut pivots,
             &mut b,
-            &mut bias,
         );
-        let mut pivots = [0.0; 13usize];
-        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
         Some(
             kane_runtime::fixed::pivots_are_safe::<
                 NU,

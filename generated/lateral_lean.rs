@@ -492,11 +492,11 @@ pub static INFO: ModelInfo = ModelInfo {
         ("outputs", 749usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 7256usize),
+        ("dynamics_jacobian", 7255usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1775usize),
-        ("constrained_accelerations", 549usize),
+        ("state_accelerations", 2600usize),
     ],
     components: &["whipple", "lateral", "lean"],
     roles: Roles {
@@ -1079,134 +1079,134 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x52 = ig11 * x24;
     let x53 = ig31 * x24;
     let x54 = mc + md + me + mf + mg;
-    let x55 = x38 - ic11 * x5;
-    let x56 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x55 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
     let pr34 = x6 * x29;
-    let x57 = d1 + pr34;
-    let x58 = x5 * x28 + x4 * x57;
-    let x59 = x12 + x3 * (rr + x13 - x14);
-    let x60 = d4_lean * x24;
+    let x56 = d1 + pr34;
+    let x57 = x5 * x28 + x4 * x56;
+    let x58 = x12 + x3 * (rr + x13 - x14);
+    let x59 = d4_lean * x24;
     let pr24 = x2 * x18;
     let pr30 = x3 * x17;
-    let x61 = x3 * (rr - x36 - x60) - l6 * (pr24 + x24 * pr30);
+    let x60 = x3 * (rr - x36 - x59) - l6 * (pr24 + x24 * pr30);
     let pr5 = x17 * x25;
-    let x62 = l5 * x24 - l6 * pr5 - d4_lean * x25;
+    let x61 = l5 * x24 - l6 * pr5 - d4_lean * x25;
     let pr2 = x0 * x3;
     let pr12 = rr * md;
-    let x63 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x56 + x1 * x58)
-        + mf * (x1 * x34 + x0 * x59) + mg * (x0 * x61 + x1 * x62));
-    let x64 = x5 * x57;
-    let x65 = rr - x30 + x64;
-    let pr26 = x2 * x65;
-    let x66 = x29 * pr0 - pr26;
-    let x67 = rr - x14 + x32;
+    let x62 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x55 + x1 * x57)
+        + mf * (x0 * x58 + x1 * x34) + mg * (x0 * x60 + x1 * x61));
+    let x63 = x5 * x56;
+    let x64 = rr - x30 + x63;
+    let pr26 = x2 * x64;
+    let x65 = x29 * pr0 - pr26;
+    let x66 = rr - x14 + x32;
     let pr17 = d3 * pr0;
-    let pr27 = x2 * x67;
-    let x68 = pr17 - pr27;
+    let pr27 = x2 * x66;
+    let x67 = pr17 - pr27;
     let pr35 = l6 * x17;
-    let x69 = rr - x36 - x60 - x24 * pr35;
+    let x68 = rr - x36 - x59 - x24 * pr35;
     let pr7 = x3 * x18;
     let pr36 = l6 * pr7;
-    let pr28 = x2 * x69;
-    let x70 = pr36 + pr28;
+    let pr28 = x2 * x68;
+    let x69 = pr36 + pr28;
     let pr18 = mc * x23;
-    let x71 = pr18 + pr12;
-    let pr20 = me * x66;
-    let pr21 = mf * x68;
-    let pr37 = mg * x70;
-    let pr29 = x2 * x71;
-    let x72 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
-    let x73 = x30 - x64;
-    let x74 = d4_lean + pr35;
-    let x75 = l5 * x16 + x15 * x74;
-    let x76 = l5 * x15 - x16 * x74;
-    let x77 = x4 * x75 - x5 * x76;
-    let x78 = x5 * x75 + x4 * x76;
+    let x70 = pr18 + pr12;
+    let pr20 = me * x65;
+    let pr21 = mf * x67;
+    let pr37 = mg * x69;
+    let pr29 = x2 * x70;
+    let x71 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
+    let x72 = x30 - x63;
+    let x73 = d4_lean + pr35;
+    let x74 = l5 * x16 + x15 * x73;
+    let x75 = l5 * x15 - x16 * x73;
+    let x76 = x4 * x74 - x5 * x75;
+    let x77 = x5 * x74 + x4 * x75;
     let pr3 = x1 * x3;
-    let x79 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
-        + me * (x0 * x73 - x58 * pr3) + mg * (x0 * x77 - x78 * pr3);
-    let x80 = x29 * pr33 - x29 * pr6;
+    let x78 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
+        + me * (x0 * x72 - x57 * pr3) + mg * (x0 * x76 - x77 * pr3);
+    let x79 = x29 * pr33 - x29 * pr6;
     let pr22 = x0 * pr8;
     let pr1 = d3 * mf;
-    let x81 = -(me * (x29 * pr22 - x1 * x80) + (pr22 + x1 * x10) * pr1);
+    let x80 = -(me * (x29 * pr22 - x1 * x79) + (pr22 + x1 * x10) * pr1);
     let pr14 = x2 * x17;
     let pr40 = x24 * pr7;
-    let x82 = pr14 - pr40;
+    let x81 = pr14 - pr40;
     let pr9 = x18 * x25;
     let pr4 = l6 * mg;
-    let x83 = (x1 * x82 + x0 * pr9) * pr4;
-    let x84 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x58 - x1 * x56)
-        - mf * (x0 * x34 - x1 * x59) - mg * (x0 * x62 - x1 * x61));
-    let x85 = x0 * pr29 + x0 * pr37 - x0 * pr20 - x0 * pr21;
-    let x86 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
-        + me * (x1 * x73 + x58 * pr2) + mg * (x1 * x77 + x78 * pr2);
+    let x82 = (x1 * x81 + x0 * pr9) * pr4;
+    let x83 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x57 - x1 * x55)
+        - mf * (x0 * x34 - x1 * x58) - mg * (x0 * x61 - x1 * x60));
+    let x84 = x0 * pr29 + x0 * pr37 - x0 * pr20 - x0 * pr21;
+    let x85 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
+        + me * (x1 * x72 + x57 * pr2) + mg * (x1 * x76 + x77 * pr2);
     let pr23 = x1 * pr8;
-    let x87 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 + x0 * x80);
-    let x88 = (x1 * pr9 - x0 * x82) * pr4;
-    let x89 = x58.powi(2i32);
-    let x90 = x2 * (x37 - ic33 * x4);
+    let x86 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 + x0 * x79);
+    let x87 = (x1 * pr9 - x0 * x81) * pr4;
+    let x88 = x57.powi(2i32);
+    let x89 = x2 * (x37 - ic33 * x4);
+    let x90 = x38 - ic11 * x5;
     let x91 = pr7 - x24 * pr14;
     let x92 = ig31 * x91;
     let x93 = x51 - x92;
     let x94 = pr30 + x24 * pr24;
     let x95 = ig31 * pr25 - ig33 * x91;
     let x96 = ie22 * x11 + x48;
-    let pr10 = x29 * x58;
+    let pr10 = x29 * x57;
     let pr38 = ig22 * x94;
     let x97 = x2 * x19 * pr18
-        + x4 * (x6 * x42 + x2 * x55 + if11 * (pr13 + x6 * x9) - x7 * x96)
-        + x5 * (x43 + x44 - x90) + me * (x58 * pr26 - pr0 * pr10)
-        + mf * (x34 * pr27 - x34 * pr17) + mg * (x62 * pr28 + x62 * pr36) + x24 * x93
+        + x4 * (x2 * x90 + if11 * (pr13 + x6 * x9) + x6 * x42 - x7 * x96)
+        + x5 * (x43 + x44 - x89) + me * (x57 * pr26 - pr0 * pr10)
+        + mf * (x34 * pr27 - x34 * pr17) + mg * (x61 * pr28 + x61 * pr36) + x24 * x93
         - pr9 * pr38 - x95 * pr5;
     let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x58.powi(2i32) - x56 * x73) + mf * (x3 * x34.powi(2i32) - x33 * x59)
-        + x17 * pr38 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
+        + me * (x3 * x57.powi(2i32) - x55 * x72) + mf * (x3 * x34.powi(2i32) - x33 * x58)
+        + x17 * pr38 - x18 * x95 - mg * (x60 * x76 - x3 * x61 * x77);
     let x99 = ie33 + if11;
     let pr31 = x4 * x29;
-    let x100 = x43 + x99 * pr11 + me * (x7 * (x56 * pr31 - pr10 * pr15) + pr6 * pr10)
-        + (x7 * (x4 * x59 - x34 * pr15) + x34 * pr6) * pr1;
-    let x101 = x51 - x92 + (x62 * pr40 - x62 * pr14 - x61 * pr9) * pr4;
+    let x100 = x43 + x99 * pr11 + me * (x7 * (x55 * pr31 - pr10 * pr15) + pr6 * pr10)
+        + (x7 * (x4 * x58 - x34 * pr15) + x34 * pr6) * pr1;
+    let x101 = x51 - x92 + (x61 * pr40 - x61 * pr14 - x60 * pr9) * pr4;
     let x102 = ig31 * pr5;
     let x103 = ig33 * pr5;
     let x104 = ie22 + if22;
     let pr19 = me * x7;
     let x105 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
-        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x78 * pr4);
+        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x77 * pr4);
     let pr32 = x5 * x7.powi(2i32);
-    let x106 = x47 + x5 * x99 + me * (x65 * pr34 + x29.powi(2i32) * pr32)
-        + (d3 * pr32 + x6 * x67) * pr1;
-    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x69) * pr4;
-    let x108 = ie31 * x7 - (x73 * pr31 + x5 * pr10) * pr19
+    let x106 = x47 + x5 * x99 + me * (x64 * pr34 + x29.powi(2i32) * pr32)
+        + (d3 * pr32 + x6 * x66) * pr1;
+    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x68) * pr4;
+    let x108 = ie31 * x7 - (x72 * pr31 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr1;
-    let x109 = -(ig31 * x18 - (x77 * pr9 + x18 * x24 * x78) * pr4);
+    let x109 = -(ig31 * x18 - (x76 * pr9 + x18 * x24 * x77) * pr4);
     m[0usize] = x54;
     m[1usize] = 0.0;
-    m[2usize] = x63;
-    m[3usize] = x72;
-    m[4usize] = x79;
+    m[2usize] = x62;
+    m[3usize] = x71;
+    m[4usize] = x78;
     m[5usize] = 0.0;
-    m[6usize] = x81;
+    m[6usize] = x80;
     m[7usize] = 0.0;
-    m[8usize] = x83;
+    m[8usize] = x82;
     m[9usize] = 0.0;
     m[10usize] = x54;
-    m[11usize] = x84;
-    m[12usize] = x85;
-    m[13usize] = x86;
+    m[11usize] = x83;
+    m[12usize] = x84;
+    m[13usize] = x85;
     m[14usize] = 0.0;
-    m[15usize] = x87;
+    m[15usize] = x86;
     m[16usize] = 0.0;
-    m[17usize] = x88;
-    m[18usize] = x63;
-    m[19usize] = x84;
+    m[17usize] = x87;
+    m[18usize] = x62;
+    m[19usize] = x83;
     m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x43 + x44 + if11 * pr11 - x90) - x55 * pr13 + id11 * x2 + x25 * x93)
+            * (x4 * (x43 + x44 + if11 * pr11 - x89) - x90 * pr13 + id11 * x2 + x25 * x93)
         + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x89)
-        + mf * (x35 + x59.powi(2i32)) + mg * (x61.powi(2i32) + x62.powi(2i32))
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x55.powi(2i32) + x88)
+        + mf * (x35 + x58.powi(2i32)) + mg * (x60.powi(2i32) + x61.powi(2i32))
         + ig22 * x94.powi(2i32) - x91 * x95;
     m[21usize] = x97;
     m[22usize] = x98;
@@ -1214,32 +1214,32 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[24usize] = x100;
     m[25usize] = x48;
     m[26usize] = x101;
-    m[27usize] = x72;
-    m[28usize] = x85;
+    m[27usize] = x71;
+    m[28usize] = x84;
     m[29usize] = x97;
     let pr39 = x18.powi(2i32) * x25.powi(2i32);
     m[30usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
-            * (ic11 * x4 + x37 + x6 * (x45 + x46)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104))
+            * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104)
+                + x6 * (x45 + x46))
         + x5 * (x38 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x65.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x67.powi(2i32))
-        + mg * (l6.powi(2i32) * x18.powi(2i32) + x69.powi(2i32)) + x24 * (x52 - x102)
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x64.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x66.powi(2i32))
+        + mg * (l6.powi(2i32) * x18.powi(2i32) + x68.powi(2i32)) + x24 * (x52 - x102)
         + ig22 * pr39 - (x53 - x103) * pr5;
     m[31usize] = x105;
     m[32usize] = 0.0;
     m[33usize] = x106;
     m[34usize] = x49;
     m[35usize] = x107;
-    m[36usize] = x79;
-    m[37usize] = x86;
+    m[36usize] = x78;
+    m[37usize] = x85;
     m[38usize] = x98;
     m[39usize] = x105;
     m[40usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * (x33.powi(2i32) + x35)
         + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x104
-        + x7.powi(2i32) * (ie11 + if11) + me * (x89 + x73.powi(2i32))
-        + mg * (x77.powi(2i32) + x78.powi(2i32));
+        + x7.powi(2i32) * (ie11 + if11) + me * (x88 + x72.powi(2i32))
+        + mg * (x76.powi(2i32) + x77.powi(2i32));
     m[41usize] = id22;
     m[42usize] = x108;
     m[43usize] = x50;
@@ -1253,8 +1253,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x81;
-    m[55usize] = x87;
+    m[54usize] = x80;
+    m[55usize] = x86;
     m[56usize] = x100;
     m[57usize] = x106;
     m[58usize] = x108;
@@ -1271,8 +1271,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x83;
-    m[73usize] = x88;
+    m[72usize] = x82;
+    m[73usize] = x87;
     m[74usize] = x101;
     m[75usize] = x107;
     m[76usize] = x109;
@@ -1461,92 +1461,92 @@ pub fn forcing(
     let x93 = x67 * pr43;
     let x94 = u9 + x27 * pr3 + u4 * x26;
     let x95 = rr - x4 * d5 + x5 * d4_lateral;
-    let pr0 = u5 * x4;
-    let x96 = x37 * pr0;
     let pr19 = x6 * x34;
-    let x97 = d1 + pr19;
-    let x98 = x5 * x33 + x4 * x97;
-    let x99 = rr + x15 - x16;
-    let x100 = x3 * x99;
-    let x101 = x14 + x100;
+    let x96 = d1 + pr19;
+    let x97 = x5 * x33 + x4 * x96;
+    let x98 = rr + x15 - x16;
+    let x99 = x3 * x98;
+    let x100 = x14 + x99;
     let pr13 = x19 * x26;
-    let x102 = x2 * x20 + x3 * pr13;
+    let x101 = x2 * x20 + x3 * pr13;
     let pr61 = d4_lean * x26;
-    let x103 = pr61;
-    let x104 = l6 * x102;
-    let x105 = l5 * x26 - x27 * pr4 - d4_lean * x27;
-    let x106 = x5 * x97;
-    let x107 = rr - x35 + x106;
-    let x108 = rr - x16 + x38;
-    let x109 = rr - x42 - x103 - x26 * pr4;
-    let x110 = d4_lean + pr4;
-    let x111 = x44 + x17 * x110;
-    let x112 = x43 - x18 * x110;
-    let x113 = x5 * x111 + x4 * x112;
+    let x102 = pr61;
+    let x103 = l6 * x101;
+    let x104 = l5 * x26 - x27 * pr4 - d4_lean * x27;
+    let x105 = x5 * x96;
+    let x106 = rr - x35 + x105;
+    let x107 = rr - x16 + x38;
+    let x108 = rr - x42 - x102 - x26 * pr4;
+    let x109 = d4_lean + pr4;
+    let x110 = x44 + x17 * x109;
+    let x111 = x43 - x18 * x109;
+    let x112 = x5 * x110 + x4 * x111;
     let pr45 = x2 * x19;
     let pr8 = x20 * x26;
-    let x114 = pr45 - x3 * pr8;
-    let x115 = x3 * x20 - x2 * pr13;
-    let x116 = x3 * x19 + x2 * pr8;
-    let x117 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x118 = u4.powi(2i32) * x25 + x117 * pr9 - u5.powi(2i32) * x24;
+    let x113 = pr45 - x3 * pr8;
+    let x114 = x3 * x20 - x2 * pr13;
+    let x115 = x3 * x19 + x2 * pr8;
+    let x116 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
+    let x117 = u4.powi(2i32) * x25 + x116 * pr9 - u5.powi(2i32) * x24;
     let pr17 = u5 * x3;
     let pr1 = u4 * x2;
-    let x119 = u3
+    let x118 = u3
         * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
         + u5.powi(2i32) * x21;
-    let x120 = 2.0 * (u4 * u5 * x21) - x117 * pr3;
-    let pr54 = x3 * x118;
-    let x121 = pr54 - x2 * x120;
-    let x122 = u3.powi(2i32) + u4.powi(2i32);
-    let x123 = rr - x16 - x31 + x32 + x38;
-    let x124 = u7 * d3 + u7 * x34;
-    let x125 = u5 * x39;
+    let x119 = 2.0 * (u4 * u5 * x21) - x116 * pr3;
+    let pr54 = x3 * x117;
+    let x120 = pr54 - x2 * x119;
+    let x121 = u3.powi(2i32) + u4.powi(2i32);
+    let x122 = rr - x16 - x31 + x32 + x38;
+    let x123 = u7 * d3 + u7 * x34;
+    let x124 = u5 * x39;
     let pr23 = u7 * x4;
-    let x126 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr10 + x100)
-        - x33 * pr0 + x97 * pr2 + x4 * x7 * x124 - x125;
+    let pr0 = u5 * x4;
+    let x125 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr10 + x99)
+        - x33 * pr0 + x96 * pr2 + x4 * x7 * x123 - x124;
     let pr11 = x7 * x34;
-    let x127 = u5 * x33 - 2.0 * (u7 * pr11);
-    let x128 = u5.powi(2i32) * x97 + u7.powi(2i32) * pr19;
-    let x129 = u4 * (u4 * x123 + 2.0 * (u7 * pr19)) + x5 * x128 + x126 * pr9
-        - x127 * pr0;
-    let x130 = u7 * x5;
-    let x131 = u4 + x130;
-    let x132 = x6 * pr0 - x7 * x131;
-    let x133 = x3 * x132;
-    let x134 = u7 + x49;
-    let x135 = x134 * pr27;
-    let x136 = x133 + x135;
-    let x137 = x33 * pr2;
-    let x138 = x97 * pr0;
-    let x139 = x99 * pr1;
-    let x140 = (d1 * x4 + x13) * pr17;
+    let x126 = u5 * x33 - 2.0 * (u7 * pr11);
+    let x127 = u5.powi(2i32) * x96 + u7.powi(2i32) * pr19;
+    let x128 = u4 * (u4 * x122 + 2.0 * (u7 * pr19)) + x5 * x127 + x125 * pr9
+        - x126 * pr0;
+    let x129 = u7 * x5;
+    let x130 = u4 + x129;
+    let x131 = x6 * pr0 - x7 * x130;
+    let x132 = x3 * x131;
+    let x133 = u7 + x49;
+    let x134 = x133 * pr27;
+    let x135 = x132 + x134;
+    let x136 = x33 * pr2;
+    let x137 = x96 * pr0;
+    let x138 = x98 * pr1;
+    let x139 = (d1 * x4 + x13) * pr17;
     let pr20 = u4 * x3;
     let pr36 = u7 * x10;
-    let x141 = u3
-        * (l3 * x136 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
-            + x123 * pr1 - pr11 * pr20 + x3 * (x137 + x138) + x139 + x140 + d3 * x136
-            + x34 * pr36) + x4 * x128 + x127 * pr2;
-    let x142 = u5 * x41;
-    let x143 = x126 * pr3 + u7.powi(2i32) * pr11
+    let x140 = u3
+        * (l3 * x135 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
+            + x122 * pr1 - pr11 * pr20 + x3 * (x136 + x137) + x138 + x139 + d3 * x135
+            + x34 * pr36) + x4 * x127 + x126 * pr2;
+    let x141 = u5 * x41;
+    let x142 = x125 * pr3 + u7.powi(2i32) * pr11
         + u4
-            * (u7 * l3 * pr28 + u4 * pr11 - x137 - x138 - u5 * (x28 + x29) - x142
-                + x124 * pr28);
-    let pr55 = x3 * x129;
-    let x144 = pr55 + x2 * x143;
+            * (u7 * l3 * pr28 + u4 * pr11 - x136 - x137 - u5 * (x28 + x29) - x141
+                + x123 * pr28);
+    let pr55 = x3 * x128;
+    let x143 = pr55 + x2 * x142;
     let pr7 = d3 * x7;
-    let x145 = d2 * pr0 - 2.0 * (pr7 * pr23) - x37 * pr2 + x125 - u3 * x101;
-    let x146 = u5 * d2 - 2.0 * (u7 * pr7);
-    let x147 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
-    let x148 = u4 * (2.0 * (u7 * pr25) + u4 * x108) + x5 * x147 - x145 * pr9
-        - x146 * pr0;
-    let x149 = x4 * x147 + x146 * pr2
+    let x144 = d2 * pr0 - 2.0 * (pr7 * pr23) + x124 - u3 * x100 - x37 * pr2;
+    let x145 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x146 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
+    let x147 = u4 * (2.0 * (u7 * pr25) + u4 * x107) + x5 * x146 - x144 * pr9
+        - x145 * pr0;
+    let x148 = x37 * pr0;
+    let x149 = x4 * x146 + x145 * pr2
         - u3
-            * (pr7 * pr20 - x139 - x140 - u3 * x41 - x108 * pr1 - x3 * (x36 + x96)
-                - d3 * (x133 + x135 + pr36));
-    let x150 = u7.powi(2i32) * pr7 - u4 * (x36 + x96 + x142 - (u4 + 2.0 * x130) * pr7)
-        - x145 * pr3;
-    let pr56 = x3 * x148;
+            * (pr7 * pr20 - x138 - x139 - u3 * x41 - x107 * pr1 - x3 * (x36 + x148)
+                - d3 * (x132 + x134 + pr36));
+    let x150 = u7.powi(2i32) * pr7 - u4 * (x36 + x141 + x148 - (u4 + 2.0 * x129) * pr7)
+        - x144 * pr3;
+    let pr56 = x3 * x147;
     let x151 = pr56 + x2 * x150;
     let x152 = u9 * pr8;
     let pr14 = x19 * x27;
@@ -1561,7 +1561,7 @@ pub fn forcing(
     let pr53 = x3 * x27;
     let pr58 = u9 * l6;
     let x158 = d4_lean * pr21 + l6 * (x156 + x157) + l5 * pr22
-        - u3 * (x12 - l5 * pr53 - x104 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr5 * pr58;
+        - u3 * (x12 - l5 * pr53 - x103 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr5 * pr58;
     let pr12 = l6 * x20;
     let x159 = u9.powi(2i32) * pr12
         - u4
@@ -1574,10 +1574,10 @@ pub fn forcing(
     let pr60 = u9.powi(2i32) * pr4;
     let x162 = u3
         * (pr24 + pr12 * pr20 - d4_lean * (x26 * pr1 + x27 * pr17)
-            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x153 - u4 * x115)
-            + u3 * x105 + x109 * pr1 - x3 * (x154 - x155) - x114 * pr58) + x160 * pr0
+            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x153 - u4 * x114)
+            + u3 * x104 + x108 * pr1 - x3 * (x154 - x155) - x113 * pr58) + x160 * pr0
         + x161 * pr2 - x27 * pr60;
-    let x163 = u4 * (2.0 * (u9 * pr4) - u4 * x109) + x158 * pr9 - x160 * pr2 + x161 * pr0
+    let x163 = u4 * (2.0 * (u9 * pr4) - u4 * x108) + x158 * pr9 - x160 * pr2 + x161 * pr0
         + x26 * pr60;
     let pr57 = x3 * x163;
     let pr49 = x2 * x159;
@@ -1597,43 +1597,43 @@ pub fn forcing(
     let x177 = x2 * x62 - x165 + x167;
     let x178 = 2.0 * u5 + u6 + x47;
     let x179 = id11 * (x54 - x178 * pr15 + u3 * (x169 - x4 * x177) + x51 * x62);
-    let x180 = x134 * pr50;
-    let x181 = x2 * x132;
+    let x180 = x133 * pr50;
+    let x181 = x2 * x131;
     let x182 = x4 * x78;
     let x183 = x70 + x182;
     let x184 = u5 * (2.0 * u7 + x48);
     let pr30 = u3 * x4;
-    let x185 = (x71 + x72 - x73) * pr30 + (x74 + x75) * pr15 - x184;
+    let x185 = x184 - (x71 + x72 - x73) * pr30 - (x74 + x75) * pr15;
     let x186 = pr23;
     let x187 = x76 - x5 * x78 + x186;
     let pr33 = u4 * x7;
-    let x188 = u7 * x68 - u3 * (x180 - x181 + x8 * x183) + x187 * pr33 + x6 * x185;
+    let x188 = u7 * x68 - x6 * x185 - u3 * (x180 - x181 + x8 * x183) + x187 * pr33;
     let x189 = u5 * x78 + u3 * ((u4 + x70 + x182) * pr10 + x5 * (x71 + x72 - x73 + x167))
         - (u5 + x74 + x75) * pr6;
     let x190 = ie31 * x189;
     let x191 = ie11 * x188;
-    let x192 = x2 * (x6 * x131 + x7 * pr0);
-    let x193 = x134 * pr51;
+    let x192 = x2 * (x6 * x130 + x7 * pr0);
+    let x193 = x133 * pr51;
     let pr32 = u4 * x6;
-    let x194 = ie22 * (x79 + x7 * x185 + u3 * (x192 - x193 + x10 * x183) - x187 * pr32);
+    let x194 = ie22 * (x79 + u3 * (x192 - x193 + x10 * x183) - x187 * pr32 - x7 * x185);
     let x195 = ie33 * x189;
     let x196 = ie31 * x188;
     let x197 = x4 * x91;
     let x198 = x70 + x197;
-    let x199 = (x71 - x73 + x89) * pr30 + (x74 + x90) * pr15 - x184;
+    let x199 = x184 - (x71 - x73 + x89) * pr30 - (x74 + x90) * pr15;
     let x200 = x76 + x186 - x5 * x91;
     let x201 = if11
-        * (u7 * x88 - u3 * (x180 - x181 + x8 * x198) + x200 * pr33 + x6 * x199
+        * (u7 * x88 - x6 * x199 - u3 * (x180 - x181 + x8 * x198) + x200 * pr33
             - x69 * x88);
-    let x202 = x79 + x7 * x199 + u3 * (x192 - x193 + x10 * x198) - x200 * pr32;
+    let x202 = x79 + u3 * (x192 - x193 + x10 * x198) - x200 * pr32 - x7 * x199;
     let x203 = if11
         * (u5 * x91 + u3 * ((u4 + x70 + x197) * pr10 + x5 * (x71 - x73 + x89 + x167))
             - (u5 + x74 + x90) * pr6 + x67 * x88);
     let pr34 = u5 * x19;
-    let x204 = pr34 - u4 * pr5 + u3 * x116;
+    let x204 = pr34 + u3 * x115 - u4 * pr5;
     let pr35 = u5 * x20;
-    let x205 = pr35 + u4 * pr14 + u3 * x115;
-    let x206 = x94 * pr53 - x114 * x204 - x102 * x205;
+    let x205 = pr35 + u3 * x114 + u4 * pr14;
+    let x206 = x94 * pr53 - x113 * x204 - x101 * x205;
     let x207 = x26 * x94 + x205 * pr14 - x204 * pr5;
     let x208 = x27 * x94 + x204 * pr8 - x205 * pr13;
     let x209 = x19 * x204 + x20 * x205;
@@ -1643,7 +1643,7 @@ pub fn forcing(
     let x213 = u9 + x18 * x211 + x17 * x212;
     let pr52 = x3 * u9;
     let x214 = u4 * (x156 + x157 + x20 * x208 + x209 * pr13) + u9 * x204 - x213 * pr34
-        - u3 * (x19 * pr52 - x2 * x153 + u4 * x102 + x206 * pr14 + x102 * x207);
+        - u3 * (x19 * pr52 - x2 * x153 + u4 * x101 + x206 * pr14 + x101 * x207);
     let x215 = u3 * (x3 * (u4 * x27 + x27 * x207) + x2 * pr21 - x26 * x206)
         - u4 * (pr22 + x27 * x209) - u5 * (x17 * x211 - x18 * x212);
     let x216 = ig31 * x94 - ig33 * x205;
@@ -1658,7 +1658,7 @@ pub fn forcing(
         * (u4 * (u5 * pr8 - u9 * pr14 + x209 * pr8 - x19 * x208) + u9 * x205
             - x213 * pr35
             - u3
-                * (x20 * pr52 - u4 * x114 - x2 * (u5 * pr5 + u9 * pr13) - x114 * x207
+                * (x20 * pr52 - u4 * x113 - x2 * (u5 * pr5 + u9 * pr13) - x113 * x207
                     + x206 * pr5)) - x94 * x216 - x205 * x222;
     let x224 = ig33 * x214 - ig31 * x215 + x94 * pr62 - x204 * x222;
     let x225 = x52 * x56 + x50 * pr40 + x50 * pr41 - x86 + x87 - x93 - ic31 * x171
@@ -1669,52 +1669,52 @@ pub fn forcing(
     let pr26 = if22 * x202;
     let x228 = x84 - x85 + x194 + pr26;
     let pr31 = u3 * pr24;
-    let pr29 = x122 * pr16;
-    f[0usize] = -(mc * (x1 * x121 - x0 * x119) - md * (2.0 * (x0 * pr31) - x1 * pr29)
-        + me * (x1 * x144 - x0 * x141) + mf * (x1 * x151 - x0 * x149)
+    let pr29 = x121 * pr16;
+    f[0usize] = -(mc * (x1 * x120 - x0 * x118) - md * (2.0 * (x0 * pr31) - x1 * pr29)
+        + me * (x1 * x143 - x0 * x140) + mf * (x1 * x151 - x0 * x149)
         - mg * (x0 * x162 + x1 * x164));
     f[1usize] = fcl + md * (2.0 * (x1 * pr31) + x0 * pr29) - mg * (x0 * x164 - x1 * x162)
-        + mc * (x1 * x119 + x0 * x121) + me * (x1 * x141 + x0 * x144)
+        + mc * (x1 * x118 + x0 * x120) + me * (x1 * x140 + x0 * x143)
         + mf * (x1 * x149 + x0 * x151);
     let pr46 = x2 * x21;
-    let pr48 = x2 * x98;
+    let pr48 = x2 * x97;
     let pr47 = x2 * x41;
     f[2usize] = -(x2
         * (x27 * x221 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
             - x5 * (x58 - x59 - x63 + x174 + x175 + x179) - x4 * x225)
         + x3 * (x60 + x61 - ic22 * x176 - x226)
-        + mc * (x3 * x25 * x119 + x120 * pr46 - x21 * pr54)
-        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x141 - x98 * pr55 - x143 * pr48)
-        + mf * (x101 * x149 - x41 * pr56 - x150 * pr47)
-        + mg * ((x3 * (rr - x42 - x103) - x104) * x162 + x105 * pr57 + x105 * pr49)
+        + mc * (x3 * x25 * x118 + x119 * pr46 - x21 * pr54)
+        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x140 - x97 * pr55 - x142 * pr48)
+        + mf * (x100 * x149 - x41 * pr56 - x150 * pr47)
+        + mg * ((x3 * (rr - x42 - x102) - x103) * x162 + x104 * pr57 + x104 * pr49)
         + x9 * (x82 - x83 - x190 - x191) + x11 * (x84 - x85 + x194) + x11 * pr26
-        + x116 * x223 - fcl * (x0 * (x4 * d4_lateral + x5 * d5) - x1 * x3 * x95)
-        - x9 * (x92 + x201) - x115 * x224);
+        + x115 * x223 - fcl * (x0 * (x4 * d4_lateral + x5 * d5) - x1 * x3 * x95)
+        - x9 * (x92 + x201) - x114 * x224);
     let pr39 = mc * x25;
     let pr37 = rr * md;
     f[3usize] = t4 + x0 * x2 * fcl * x95
         + g
-            * (x3 * (pr39 + pr37) + me * (x3 * x107 + x2 * pr11)
-                + mf * (x2 * pr7 + x3 * x108) - mg * (x2 * pr12 - x3 * x109)) + x5 * x225
-        - x120 * pr39 - x2 * (u4.powi(2i32) * pr16 - pr29) * pr37
-        - me * (x129 * pr11 - x107 * x143) - mf * (x148 * pr7 - x108 * x150)
-        - mg * (x163 * pr12 + x109 * x159) - x26 * x221 + x223 * pr5 + x224 * pr14
+            * (x3 * (pr39 + pr37) + me * (x3 * x106 + x2 * pr11)
+                + mf * (x2 * pr7 + x3 * x107) - mg * (x2 * pr12 - x3 * x108)) + x5 * x225
+        - x119 * pr39 - x2 * (u4.powi(2i32) * pr16 - pr29) * pr37
+        - me * (x128 * pr11 - x106 * x142) - mf * (x147 * pr7 - x107 * x150)
+        - mg * (x163 * pr12 + x108 * x159) - x26 * x221 + x223 * pr5 + x224 * pr14
         - x4 * (x58 - x59 - x63 + x174 + x175 + x179 - x7 * x228 + x6 * x227);
     f[4usize] = -(x60 + x61
         - fcl * (d5 * (x1 * x4 + x0 * pr18) - d4_lateral * (x1 * x5 - x0 * pr10))
-        - (ic22 + id22) * x176 - mc * (x24 * x119 + x21 * x118)
-        - me * ((x35 - x106) * x141 + x98 * x129) - mf * (x39 * x149 + x41 * x148)
-        - mg * ((x4 * x111 - x5 * x112) * x162 - x113 * x163) + x19 * x223 - x20 * x224
+        - (ic22 + id22) * x176 - mc * (x24 * x118 + x21 * x117)
+        - me * ((x35 - x105) * x140 + x97 * x128) - mf * (x39 * x149 + x41 * x147)
+        - mg * ((x4 * x110 - x5 * x111) * x162 - x112 * x163) + x19 * x223 - x20 * x224
         + x7 * x227 + x6 * x228
-        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x113));
+        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x112));
     f[5usize] = t6 + x226;
     let pr44 = g * x11;
     f[6usize] = t7 - x86 + x87 - x93 + x195 + x196 + x203
-        - mf * (d3 * (x7 * (x4 * x149 + x5 * x148) - x6 * x150) - d3 * pr44)
-        - me * (x7 * (x4 * x34 * x141 + x5 * x34 * x129) - x143 * pr19 - x34 * pr44);
+        - mf * (d3 * (x7 * (x4 * x149 + x5 * x147) - x6 * x150) - d3 * pr44)
+        - me * (x7 * (x4 * x34 * x140 + x5 * x34 * x128) - x142 * pr19 - x34 * pr44);
     f[7usize] = -pr26;
     f[8usize] = t9 - q9 * k9 - u9 * c9 - x217 + x218 - x219 - x220
-        - mg * (l6 * (x163 * pr8 - x162 * pr5 - x19 * x159) + g * l6 * x116);
+        - mg * (l6 * (x163 * pr8 - x162 * pr5 - x19 * x159) + g * l6 * x115);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -1875,74 +1875,74 @@ pub fn constraint_bias(
     let pr15 = x7 * pr5;
     let x23 = pr15;
     let x24 = u4 * x5;
+    let x25 = u7 * x5;
+    let x26 = u4 + x25;
     let pr0 = u5 * x4;
-    let x25 = x21 * pr0;
-    let x26 = u7 * x5;
-    let x27 = u4 + x26;
-    let x28 = x6 * pr0;
-    let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let x27 = x6 * pr0;
+    let x28 = u7 + x24;
+    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
     let pr9 = u4 * x2;
-    let x31 = (rr + x14 - x15) * pr9;
-    let x32 = u4 + 2.0 * x26;
-    let x33 = x7 * pr0;
-    let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x29 * pr7;
-    let x36 = 2.0 * u7 + x24;
+    let x30 = (rr + x14 - x15) * pr9;
+    let x31 = u4 + 2.0 * x25;
+    let x32 = x7 * pr0;
+    let x33 = x6 * x26 + x32;
+    let x34 = x2 * x33 - x28 * pr7;
+    let x35 = 2.0 * u7 + x24;
     let pr11 = u5.powi(2i32) * x5;
     let pr6 = u7 * x10;
-    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x38 = x3 * x34 + x29 * pr3;
-    let pr8 = x10.powi(2i32) * x35;
-    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
-    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
-    let x41 = x23 - x40;
-    let x42 = x7 * pr6 * ir0;
-    let x43 = x6 * x39;
+    let x37 = x3 * x33 + x28 * pr3;
+    let pr8 = x10.powi(2i32) * x34;
+    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
+    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
+    let x40 = x23 - x39;
+    let x41 = x7 * pr6 * ir0;
+    let x42 = x6 * x38;
+    let x43 = x21 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x35.powi(2i32);
-    let pr16 = x10 * x37;
+    let pr17 = x10.powi(2i32) * x34.powi(2i32);
+    let pr16 = x10 * x36;
     bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
                 - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
+                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x35;
+    let pr4 = x10 * x34;
     let pr1 = u5 * x5;
     bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
                 - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
-                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
-        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
-        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
+                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
+        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
+        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
                 - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
             + u4 * pr4 * ir0.powi(3i32))
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
         - x2
-            * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x43 + x5 * (x22 - x23 + x39))
+                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2051 operations.
 #[inline(never)]
@@ -2178,374 +2178,374 @@ pub fn state_terms(
     let x131 = ig31 * x40;
     let x132 = rr - x5 * d5 + x6 * d4_lateral;
     let x133 = mc + md + me + mf + mg;
-    let x134 = x83 - ic11 * x6;
-    let x135 = x56 * pr0;
-    let x136 = x32 * pr0;
-    let x137 = x17 + x46 + x4 * (rr + x18 - x52);
+    let x134 = x17 + x46 + x4 * (rr + x18 - x52);
     let pr26 = x7 * x51;
-    let x138 = d1 + pr26;
-    let x139 = x6 * x50 + x5 * x138;
-    let x140 = rr + x18 - x19;
-    let x141 = x4 * x140;
-    let x142 = x17 + x141;
+    let x135 = d1 + pr26;
+    let x136 = x6 * x50 + x5 * x135;
+    let x137 = rr + x18 - x19;
+    let x138 = x4 * x137;
+    let x139 = x17 + x138;
     let pr13 = x24 * x40;
-    let x143 = x3 * x25 + x4 * pr13;
+    let x140 = x3 * x25 + x4 * pr13;
     let pr91 = d4_lean * x40;
-    let x144 = pr91;
-    let x145 = l6 * x143;
-    let x146 = x4 * (rr - x62 - x144) - x145;
+    let x141 = pr91;
+    let x142 = l6 * x140;
+    let x143 = x4 * (rr - x62 - x141) - x142;
     let pr5 = x24 * x41;
-    let x147 = l5 * x40 - l6 * pr5 - d4_lean * x41;
+    let x144 = l5 * x40 - l6 * pr5 - d4_lean * x41;
     let pr7 = x0 * x4;
     let pr28 = rr * md;
-    let x148 = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7) + me * (x0 * x137 + x1 * x139)
-        + mf * (x1 * x60 + x0 * x142) + mg * (x0 * x146 + x1 * x147));
-    let x149 = x6 * x138;
-    let x150 = rr - x52 + x149;
+    let x145 = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7) + me * (x0 * x134 + x1 * x136)
+        + mf * (x0 * x139 + x1 * x60) + mg * (x0 * x143 + x1 * x144));
+    let x146 = x6 * x135;
+    let x147 = rr - x52 + x146;
     let pr4 = x8 * x51;
-    let x151 = x4 * pr4 - x3 * x150;
-    let x152 = rr - x19 + x57;
-    let x153 = x4 * pr6 - x3 * x152;
-    let x154 = rr - x62 - x144 - l6 * pr13;
+    let x148 = x4 * pr4 - x3 * x147;
+    let x149 = rr - x19 + x57;
+    let x150 = x4 * pr6 - x3 * x149;
+    let x151 = rr - x62 - x141 - l6 * pr13;
     let pr12 = l6 * x25;
-    let x155 = x4 * pr12 + x3 * x154;
+    let x152 = x4 * pr12 + x3 * x151;
     let pr39 = mc * x39;
-    let x156 = pr39 + pr28;
-    let pr63 = me * x151;
-    let pr64 = mf * x153;
-    let pr92 = mg * x155;
-    let x157 = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x156;
-    let x158 = x52 - x149;
-    let x159 = d4_lean + pr31;
-    let x160 = x64 + x22 * x159;
-    let x161 = x63 - x23 * x159;
-    let x162 = x5 * x160 - x6 * x161;
-    let x163 = x6 * x160 + x5 * x161;
+    let x153 = pr39 + pr28;
+    let pr63 = me * x148;
+    let pr64 = mf * x150;
+    let pr92 = mg * x152;
+    let x154 = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x153;
+    let x155 = x52 - x146;
+    let x156 = d4_lean + pr31;
+    let x157 = x64 + x22 * x156;
+    let x158 = x63 - x23 * x156;
+    let x159 = x5 * x157 - x6 * x158;
+    let x160 = x6 * x157 + x5 * x158;
     let pr11 = x1 * x4;
-    let x164 = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
-        + me * (x0 * x158 - x139 * pr11) + mg * (x0 * x162 - x163 * pr11);
-    let x165 = pr4 * pr17 - x51 * pr8;
+    let x161 = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
+        + me * (x0 * x155 - x136 * pr11) + mg * (x0 * x159 - x160 * pr11);
+    let x162 = pr4 * pr17 - x51 * pr8;
     let pr23 = d3 * mf;
-    let x166 = -(me * (x0 * x5 * pr4 - x1 * x165) + (x0 * pr18 + x1 * x11) * pr23);
+    let x163 = -(me * (x0 * x5 * pr4 - x1 * x162) + (x0 * pr18 + x1 * x11) * pr23);
     let pr41 = x3 * x24;
     let pr9 = x25 * x40;
-    let x167 = pr41 - x4 * pr9;
+    let x164 = pr41 - x4 * pr9;
     let pr2 = x25 * x41;
     let pr20 = l6 * mg;
-    let x168 = (x1 * x167 + x0 * pr2) * pr20;
-    let x169 = -(pr11 * pr28 - mc * (x0 * x35 - x39 * pr11)
-        - me * (x0 * x139 - x1 * x137) - mf * (x0 * x60 - x1 * x142)
-        - mg * (x0 * x147 - x1 * x146));
+    let x165 = (x1 * x164 + x0 * pr2) * pr20;
+    let x166 = -(pr11 * pr28 - mc * (x0 * x35 - x39 * pr11)
+        - me * (x0 * x136 - x1 * x134) - mf * (x0 * x60 - x1 * x139)
+        - mg * (x0 * x144 - x1 * x143));
     let pr69 = x0 * x3;
-    let x170 = x156 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
-    let x171 = mc * (x1 * x38 + x35 * pr7) + mf * (x1 * x58 + x60 * pr7)
-        + me * (x1 * x158 + x139 * pr7) + mg * (x1 * x162 + x163 * pr7);
+    let x167 = x153 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
+    let x168 = mc * (x1 * x38 + x35 * pr7) + mf * (x1 * x58 + x60 * pr7)
+        + me * (x1 * x155 + x136 * pr7) + mg * (x1 * x159 + x160 * pr7);
     let pr70 = x1 * x5;
-    let x172 = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 + x0 * x165);
-    let x173 = (x1 * pr2 - x0 * x167) * pr20;
-    let x174 = x139.powi(2i32);
-    let x175 = x3 * (x82 - ic33 * x5);
-    let x176 = x4 * x25 - x3 * pr13;
-    let x177 = ig31 * x176;
-    let x178 = x129 - x177;
-    let x179 = x4 * x24 + x3 * pr9;
-    let x180 = ig31 * pr72 - ig33 * x176;
-    let x181 = ie22 * x12 + x125;
+    let x169 = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 + x0 * x162);
+    let x170 = (x1 * pr2 - x0 * x164) * pr20;
+    let x171 = x136.powi(2i32);
+    let x172 = x3 * (x82 - ic33 * x5);
+    let x173 = x83 - ic11 * x6;
+    let x174 = x4 * x25 - x3 * pr13;
+    let x175 = ig31 * x174;
+    let x176 = x129 - x175;
+    let x177 = x4 * x24 + x3 * pr9;
+    let x178 = ig31 * pr72 - ig33 * x174;
+    let x179 = ie22 * x12 + x125;
     let pr42 = x3 * x35;
     let pr71 = x3 * x6;
-    let pr44 = x3 * x139;
-    let pr80 = x4 * x139;
+    let pr44 = x3 * x136;
+    let pr80 = x4 * x136;
     let pr43 = x3 * x60;
     let pr79 = x4 * x60;
-    let pr73 = x3 * x147;
-    let pr30 = x4 * x147;
-    let x182 = pr39 * pr42
-        + x5 * (x7 * x113 + x3 * x134 + if11 * (pr71 + x7 * x10) - x8 * x181)
-        + x6 * (x114 + x115 - x175) + me * (x150 * pr44 - pr4 * pr80)
-        + mf * (x152 * pr43 - pr6 * pr79) + mg * (x154 * pr73 + pr12 * pr30) + x40 * x178
-        - ig22 * x179 * pr2 - x180 * pr5;
-    let x183 = ic22 + id22;
+    let pr73 = x3 * x144;
+    let pr30 = x4 * x144;
+    let x180 = pr39 * pr42
+        + x5 * (x3 * x173 + if11 * (pr71 + x7 * x10) + x7 * x113 - x8 * x179)
+        + x6 * (x114 + x115 - x172) + me * (x147 * pr44 - pr4 * pr80)
+        + mf * (x149 * pr43 - pr6 * pr79) + mg * (x151 * pr73 + pr12 * pr30) + x40 * x176
+        - ig22 * x177 * pr2 - x178 * pr5;
+    let x181 = ic22 + id22;
     let pr77 = x4 * x38;
     let pr93 = ig22 * x24;
-    let x184 = x4 * x183 + x7 * x181 + x8 * (x111 + x112 + if11 * x10)
+    let x182 = x4 * x181 + x7 * x179 + x8 * (x111 + x112 + if11 * x10)
         + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x139.powi(2i32) - x137 * x158)
-        + mf * (x4 * x60.powi(2i32) - x58 * x142) + x179 * pr93 - x25 * x180
-        - mg * (x146 * x162 - x163 * pr30);
-    let x185 = ie33 + if11;
+        + me * (x4 * x136.powi(2i32) - x134 * x155)
+        + mf * (x4 * x60.powi(2i32) - x58 * x139) + x177 * pr93 - x25 * x178
+        - mg * (x143 * x159 - x160 * pr30);
+    let x183 = ie33 + if11;
     let pr45 = x5 * x51;
-    let pr47 = x51 * x139;
-    let x186 = x114 + x185 * pr29 + me * (x8 * (x137 * pr45 - pr17 * pr47) + pr8 * pr47)
-        + (x8 * (x5 * x142 - x60 * pr17) + x60 * pr8) * pr23;
-    let x187 = x129 - x177 + (pr9 * pr30 - x147 * pr41 - x146 * pr2) * pr20;
-    let x188 = ig31 * pr5;
-    let x189 = ig33 * pr5;
-    let x190 = ie22 + if22;
-    let x191 = x8 * (x116 + x117 - x60 * pr23 - (ie22 - if11 + if22) * pr25)
-        - me * x139 * pr4 - pr2 * pr93 - x25 * (x131 - x189 - x163 * pr20);
+    let pr47 = x51 * x136;
+    let x184 = x114 + x183 * pr29 + me * (x8 * (x134 * pr45 - pr17 * pr47) + pr8 * pr47)
+        + (x8 * (x5 * x139 - x60 * pr17) + x60 * pr8) * pr23;
+    let x185 = x129 - x175 + (pr9 * pr30 - x144 * pr41 - x143 * pr2) * pr20;
+    let x186 = ig31 * pr5;
+    let x187 = ig33 * pr5;
+    let x188 = ie22 + if22;
+    let x189 = x8 * (x116 + x117 - x60 * pr23 - (ie22 - if11 + if22) * pr25)
+        - me * x136 * pr4 - pr2 * pr93 - x25 * (x131 - x187 - x160 * pr20);
     let pr83 = x6 * x8.powi(2i32);
-    let x192 = x118 + x6 * x185 + me * (x150 * pr26 + x51.powi(2i32) * pr83)
-        + (d3 * pr83 + x7 * x152) * pr23;
-    let x193 = x130 - x188 + (l6 * x25.powi(2i32) * x40 - x24 * x154) * pr20;
-    let x194 = ie31 * x8 - me * x8 * (x158 * pr45 + x6 * pr47)
+    let x190 = x118 + x6 * x183 + me * (x147 * pr26 + x51.powi(2i32) * pr83)
+        + (d3 * pr83 + x7 * x149) * pr23;
+    let x191 = x130 - x186 + (l6 * x25.powi(2i32) * x40 - x24 * x151) * pr20;
+    let x192 = ie31 * x8 - me * x8 * (x155 * pr45 + x6 * pr47)
         - mf * (x5 * x58 + x6 * x60) * pr6;
-    let x195 = -(ig31 * x25 - (x162 * pr2 + x163 * pr9) * pr20);
-    let x196 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
-    let x197 = u4.powi(2i32) * x39 + x196 * pr15 - u5.powi(2i32) * x38;
+    let x193 = -(ig31 * x25 - (x159 * pr2 + x160 * pr9) * pr20);
+    let x194 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
+    let x195 = u4.powi(2i32) * x39 + x194 * pr15 - u5.powi(2i32) * x38;
     let pr22 = u5 * x4;
     let pr3 = u4 * x3;
-    let x198 = u3
+    let x196 = u3
         * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
         + u5.powi(2i32) * x35;
-    let x199 = 2.0 * (u4 * u5 * x35) - x196 * pr10;
-    let pr81 = x4 * x197;
-    let x200 = pr81 - x3 * x199;
-    let x201 = u3.powi(2i32) + u4.powi(2i32);
-    let x202 = rr - x19 - x47 + x48 + x57;
-    let x203 = pr34 + u7 * x51;
-    let x204 = u5 * x58;
+    let x197 = 2.0 * (u4 * u5 * x35) - x194 * pr10;
+    let pr81 = x4 * x195;
+    let x198 = pr81 - x3 * x197;
+    let x199 = u3.powi(2i32) + u4.powi(2i32);
+    let x200 = rr - x19 - x47 + x48 + x57;
+    let x201 = pr34 + u7 * x51;
+    let x202 = u5 * x58;
     let pr56 = u7 * l3;
-    let x205 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x141)
-        - x50 * pr0 + x138 * pr1 + x203 * pr18 - x204;
-    let x206 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x207 = u5.powi(2i32) * x138 + u7.powi(2i32) * pr26;
-    let x208 = u4 * (u4 * x202 + 2.0 * (u7 * pr26)) + x6 * x207 + x205 * pr15
-        - x206 * pr0;
-    let x209 = u7 * x6;
-    let x210 = u4 + x209;
-    let x211 = x7 * pr0;
-    let x212 = x211 - x8 * x210;
-    let x213 = x4 * x212;
-    let x214 = u7 + x69;
-    let x215 = x214 * pr8;
-    let x216 = x213 + x215;
-    let x217 = x50 * pr1;
-    let x218 = x138 * pr0;
-    let x219 = x140 * pr3;
-    let x220 = (x15 + x16) * pr22;
-    let x221 = d3 * x216;
+    let x203 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x138)
+        - x50 * pr0 + x135 * pr1 + x201 * pr18 - x202;
+    let x204 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x205 = u5.powi(2i32) * x135 + u7.powi(2i32) * pr26;
+    let x206 = u4 * (u4 * x200 + 2.0 * (u7 * pr26)) + x6 * x205 + x203 * pr15
+        - x204 * pr0;
+    let x207 = u7 * x6;
+    let x208 = u4 + x207;
+    let x209 = x7 * pr0;
+    let x210 = x209 - x8 * x208;
+    let x211 = x4 * x210;
+    let x212 = u7 + x69;
+    let x213 = x212 * pr8;
+    let x214 = x211 + x213;
+    let x215 = x50 * pr1;
+    let x216 = x135 * pr0;
+    let x217 = x137 * pr3;
+    let x218 = (x15 + x16) * pr22;
+    let x219 = d3 * x214;
     let pr27 = u4 * x4;
     let pr58 = u7 * x11;
-    let x222 = u3
-        * (l3 * x216 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x202 * pr3 - pr4 * pr27 + x4 * (x217 + x218) + x219 + x220 + x221
-            + x51 * pr58) + x5 * x207 + x206 * pr1;
-    let x223 = u5 * x60;
+    let x220 = u3
+        * (l3 * x214 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x200 * pr3 - pr4 * pr27 + x4 * (x215 + x216) + x217 + x218 + x219
+            + x51 * pr58) + x5 * x205 + x204 * pr1;
+    let x221 = u5 * x60;
     let pr82 = x6 * x8;
-    let x224 = x205 * pr10 + u7.powi(2i32) * pr4
+    let x222 = x203 * pr10 + u7.powi(2i32) * pr4
         + u4
-            * (pr56 * pr82 + u4 * pr4 - x217 - x218 - u5 * (x44 + x45) - x223
-                + x203 * pr82);
-    let x225 = x4 * x208 + x3 * x224;
-    let x226 = x30 - 2.0 * x31 - x56 * pr1 + x204 - u3 * x142;
-    let x227 = x49 - 2.0 * x55;
+            * (pr56 * pr82 + u4 * pr4 - x215 - x216 - u5 * (x44 + x45) - x221
+                + x201 * pr82);
+    let x223 = x4 * x206 + x3 * x222;
+    let x224 = x30 - 2.0 * x31 + x202 - u3 * x139 - x56 * pr1;
+    let x225 = x49 - 2.0 * x55;
     let pr59 = u7.powi(2i32) * d3;
-    let x228 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x229 = u4 * (2.0 * x54 + u4 * x152) + x6 * x228 - x226 * pr15 - x227 * pr0;
-    let x230 = x5 * x228 + x227 * pr1
+    let x226 = x7 * pr59 + u5.powi(2i32) * x56;
+    let x227 = u4 * (2.0 * x54 + u4 * x149) + x6 * x226 - x224 * pr15 - x225 * pr0;
+    let x228 = x56 * pr0;
+    let x229 = x5 * x226 + x225 * pr1
         - u3
-            * (pr6 * pr27 - x219 - x220 - u3 * x60 - x152 * pr3 - x4 * (x53 + x135)
-                - d3 * (x213 + x215 + pr58));
-    let x231 = u4 + 2.0 * x209;
-    let x232 = u7.powi(2i32) * pr6 - u4 * (x53 + x135 + x223 - x231 * pr6) - x226 * pr10;
-    let x233 = x4 * x229 + x3 * x232;
-    let x234 = u9 * pr9;
-    let x235 = u5 * pr5 - x234;
-    let x236 = x66 * pr0;
-    let x237 = x65 * pr1;
-    let x238 = u5 * pr13;
-    let x239 = u9 * pr2;
+            * (pr6 * pr27 - x217 - x218 - u3 * x60 - x149 * pr3 - x4 * (x53 + x228)
+                - d3 * (x211 + x213 + pr58));
+    let x230 = u4 + 2.0 * x207;
+    let x231 = u7.powi(2i32) * pr6 - u4 * (x53 + x221 + x228 - x230 * pr6) - x224 * pr10;
+    let x232 = x4 * x227 + x3 * x231;
+    let x233 = u9 * pr9;
+    let x234 = u5 * pr5 - x233;
+    let x235 = x66 * pr0;
+    let x236 = x65 * pr1;
+    let x237 = u5 * pr13;
+    let x238 = u9 * pr2;
     let pr32 = u5 * x40;
     let pr33 = u5 * x41;
     let pr78 = x4 * x41;
     let pr88 = u9 * l6;
-    let x240 = d4_lean * pr32 + l6 * (x238 + x239) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x145 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
-    let x241 = u9.powi(2i32) * pr12
+    let x239 = d4_lean * pr32 + l6 * (x237 + x238) + l5 * pr33
+        - u3 * (x14 - l5 * pr78 - x142 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
+    let x240 = u9.powi(2i32) * pr12
         - u4
-            * (d4_lean * pr33 - l5 * pr32 + l6 * x235 + x236 - x237
-                - l6 * (x234 + u4 * x25)) + x240 * pr10;
+            * (d4_lean * pr33 - l5 * pr32 + l6 * x234 + x235 - x236
+                - l6 * (x233 + u4 * x25)) + x239 * pr10;
     let pr89 = u9 * pr12;
-    let x242 = 2.0 * (x22 * pr89) - u5 * x66;
-    let x243 = 2.0 * (x23 * pr89) + u5 * x65;
+    let x241 = 2.0 * (x22 * pr89) - u5 * x66;
+    let x242 = 2.0 * (x23 * pr89) + u5 * x65;
     let pr38 = rr * pr3;
     let pr90 = u9.powi(2i32) * l6;
-    let x244 = u3
+    let x243 = u3
         * (pr38 + pr12 * pr27 - d4_lean * (x40 * pr3 + x41 * pr22)
-            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u9 * pr41 + x4 * x235 - u4 * x176)
-            + u3 * x147 + x154 * pr3 - x4 * (x236 - x237) - x167 * pr88) + x242 * pr0
-        + x243 * pr1 - pr5 * pr90;
-    let x245 = u4 * (2.0 * (u9 * pr31) - u4 * x154) + x240 * pr15 - x242 * pr1
-        + x243 * pr0 + pr13 * pr90;
-    let x246 = x4 * x245 + x3 * x241;
-    let x247 = x4 * x73;
-    let x248 = u4 + x6 * x71 - x5 * x70;
-    let x249 = u5 * x3;
-    let x250 = x3 * x72 - x247 + x249;
-    let x251 = x248 * pr17;
-    let x252 = 2.0 * u5 + x67;
-    let x253 = x74 - u3 * (x5 * x250 - x251) - x252 * pr21;
-    let x254 = x248 * pr24;
-    let x255 = x75 - u3 * (x254 + x6 * x250) + x252 * pr14;
-    let x256 = ic11 * x253;
-    let x257 = ic31 * x255;
-    let x258 = u4 * x73 - x248 * pr10;
-    let x259 = x3 * x84 - x247 + x249;
-    let x260 = 2.0 * u5 + u6 + x67;
-    let x261 = id11 * (x74 - x260 * pr21 + u3 * (x251 - x5 * x259) + x71 * x84);
-    let x262 = x214 * pr74;
-    let x263 = x3 * x212;
-    let x264 = x5 * x101;
-    let x265 = x93 + x264;
-    let x266 = u5 * (2.0 * u7 + x68);
+            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u9 * pr41 + x4 * x234 - u4 * x174)
+            + u3 * x144 + x151 * pr3 - x4 * (x235 - x236) - x164 * pr88) + x241 * pr0
+        + x242 * pr1 - pr5 * pr90;
+    let x244 = u4 * (2.0 * (u9 * pr31) - u4 * x151) + x239 * pr15 - x241 * pr1
+        + x242 * pr0 + pr13 * pr90;
+    let x245 = x4 * x244 + x3 * x240;
+    let x246 = x4 * x73;
+    let x247 = u4 + x6 * x71 - x5 * x70;
+    let x248 = u5 * x3;
+    let x249 = x3 * x72 - x246 + x248;
+    let x250 = x247 * pr17;
+    let x251 = 2.0 * u5 + x67;
+    let x252 = x74 - u3 * (x5 * x249 - x250) - x251 * pr21;
+    let x253 = x247 * pr24;
+    let x254 = x75 - u3 * (x253 + x6 * x249) + x251 * pr14;
+    let x255 = ic11 * x252;
+    let x256 = ic31 * x254;
+    let x257 = u4 * x73 - x247 * pr10;
+    let x258 = x3 * x84 - x246 + x248;
+    let x259 = 2.0 * u5 + u6 + x67;
+    let x260 = id11 * (x74 - x259 * pr21 + u3 * (x250 - x5 * x258) + x71 * x84);
+    let x261 = x212 * pr74;
+    let x262 = x3 * x210;
+    let x263 = x5 * x101;
+    let x264 = x93 + x263;
+    let x265 = u5 * (2.0 * u7 + x68);
     let pr48 = u3 * x5;
-    let x267 = (x94 + x95 - x96) * pr48 + (x97 + x98) * pr21 - x266;
-    let x268 = pr57;
-    let x269 = x99 - x6 * x101 + x268;
+    let x266 = x265 - (x94 + x95 - x96) * pr48 - (x97 + x98) * pr21;
+    let x267 = pr57;
+    let x268 = x99 - x6 * x101 + x267;
     let pr52 = u4 * x8;
-    let x270 = u7 * x91 - u3 * (x262 - x263 + x9 * x265) + x269 * pr52 + x7 * x267;
-    let x271 = u5 * x101
-        + u3 * ((u4 + x93 + x264) * pr24 + x6 * (x94 + x95 - x96 + x249))
+    let x269 = u7 * x91 - x7 * x266 - u3 * (x261 - x262 + x9 * x264) + x268 * pr52;
+    let x270 = u5 * x101
+        + u3 * ((u4 + x93 + x263) * pr24 + x6 * (x94 + x95 - x96 + x248))
         - (u5 + x97 + x98) * pr14;
-    let x272 = ie31 * x271;
-    let x273 = ie11 * x270;
-    let x274 = x8 * pr0;
-    let x275 = x7 * x210 + x274;
-    let x276 = x3 * x275;
-    let x277 = x214 * pr75;
-    let x278 = x276 - x277;
+    let x271 = ie31 * x270;
+    let x272 = ie11 * x269;
+    let x273 = x8 * pr0;
+    let x274 = x7 * x208 + x273;
+    let x275 = x3 * x274;
+    let x276 = x212 * pr75;
+    let x277 = x275 - x276;
     let pr51 = u4 * x7;
-    let x279 = ie22 * (x102 + x8 * x267 + u3 * (x276 - x277 + x11 * x265) - x269 * pr51);
-    let x280 = ie33 * x271;
-    let x281 = ie31 * x270;
-    let x282 = x5 * x122;
-    let x283 = x93 + x282;
-    let x284 = (x94 - x96 + x120) * pr48 + (x97 + x121) * pr21 - x266;
-    let x285 = x99 + x268 - x6 * x122;
-    let x286 = if11
-        * (u7 * x119 - u3 * (x262 - x263 + x9 * x283) + x285 * pr52 + x7 * x284
+    let x278 = ie22 * (x102 + u3 * (x275 - x276 + x11 * x264) - x268 * pr51 - x8 * x266);
+    let x279 = ie33 * x270;
+    let x280 = ie31 * x269;
+    let x281 = x5 * x122;
+    let x282 = x93 + x281;
+    let x283 = x265 - (x94 - x96 + x120) * pr48 - (x97 + x121) * pr21;
+    let x284 = x99 + x267 - x6 * x122;
+    let x285 = if11
+        * (u7 * x119 - x7 * x283 - u3 * (x261 - x262 + x9 * x282) + x284 * pr52
             - x92 * x119);
-    let x287 = x102 + x8 * x284 + u3 * (x276 - x277 + x11 * x283) - x285 * pr51;
-    let x288 = if11
-        * (u5 * x122 + u3 * ((u4 + x93 + x282) * pr24 + x6 * (x94 - x96 + x120 + x249))
+    let x286 = x102 + u3 * (x275 - x276 + x11 * x282) - x284 * pr51 - x8 * x283;
+    let x287 = if11
+        * (u5 * x122 + u3 * ((u4 + x93 + x281) * pr24 + x6 * (x94 - x96 + x120 + x248))
             - (u5 + x97 + x121) * pr14 + x90 * x119);
     let pr53 = u5 * x24;
-    let x289 = pr53 - u4 * pr2 + u3 * x179;
+    let x288 = pr53 + u3 * x177 - u4 * pr2;
     let pr54 = u5 * x25;
-    let x290 = pr54 + u4 * pr5 + u3 * x176;
-    let x291 = x128 * pr78 - x167 * x289 - x143 * x290;
-    let x292 = x40 * x128 + x290 * pr5 - x289 * pr2;
-    let x293 = x41 * x128 + x289 * pr9 - x290 * pr13;
-    let x294 = x24 * x289 + x25 * x290;
-    let x295 = x25 * x289 - x24 * x290;
-    let x296 = x23 * x128 + x22 * x295;
-    let x297 = x22 * x128 - x23 * x295;
-    let x298 = u9 + x23 * x296 + x22 * x297;
+    let x289 = pr54 + u3 * x174 + u4 * pr5;
+    let x290 = x128 * pr78 - x164 * x288 - x140 * x289;
+    let x291 = x40 * x128 + x289 * pr5 - x288 * pr2;
+    let x292 = x41 * x128 + x288 * pr9 - x289 * pr13;
+    let x293 = x24 * x288 + x25 * x289;
+    let x294 = x25 * x288 - x24 * x289;
+    let x295 = x23 * x128 + x22 * x294;
+    let x296 = x22 * x128 - x23 * x294;
+    let x297 = u9 + x23 * x295 + x22 * x296;
     let pr76 = x4 * u9;
-    let x299 = u4 * (x238 + x239 + x25 * x293 + x294 * pr13) + u9 * x289 - x298 * pr53
-        - u3 * (x24 * pr76 - x3 * x235 + u4 * x143 + x291 * pr5 + x143 * x292);
-    let x300 = u3 * (x4 * (u4 * x41 + x41 * x292) + x3 * pr32 - x40 * x291)
-        - u4 * (pr33 + x41 * x294) - u5 * (x22 * x296 - x23 * x297);
-    let x301 = ig31 * x128 - ig33 * x290;
-    let x302 = ig31 * x299;
-    let x303 = ig11 * x300;
-    let x304 = x289 * x301;
-    let pr94 = ig22 * x289;
-    let x305 = x290 * pr94;
-    let x306 = x302 - x303 + x304 + x305;
-    let x307 = ig11 * x128 - ig31 * x290;
-    let x308 = ig22
-        * (u4 * (u5 * pr9 - u9 * pr5 + x294 * pr9 - x24 * x293) + u9 * x290 - x298 * pr54
+    let x298 = u4 * (x237 + x238 + x25 * x292 + x293 * pr13) + u9 * x288 - x297 * pr53
+        - u3 * (x24 * pr76 - x3 * x234 + u4 * x140 + x290 * pr5 + x140 * x291);
+    let x299 = u3 * (x4 * (u4 * x41 + x41 * x291) + x3 * pr32 - x40 * x290)
+        - u4 * (pr33 + x41 * x293) - u5 * (x22 * x295 - x23 * x296);
+    let x300 = ig31 * x128 - ig33 * x289;
+    let x301 = ig31 * x298;
+    let x302 = ig11 * x299;
+    let x303 = x288 * x300;
+    let pr94 = ig22 * x288;
+    let x304 = x289 * pr94;
+    let x305 = x301 - x302 + x303 + x304;
+    let x306 = ig11 * x128 - ig31 * x289;
+    let x307 = ig22
+        * (u4 * (u5 * pr9 - u9 * pr5 + x293 * pr9 - x24 * x292) + u9 * x289 - x297 * pr54
             - u3
-                * (x25 * pr76 - u4 * x167 - x3 * (u5 * pr2 + u9 * pr13) - x167 * x292
-                    + x291 * pr2)) - x128 * x301 - x290 * x307;
-    let x309 = ig33 * x299 - ig31 * x300 + x128 * pr94 - x289 * x307;
-    let x310 = x72 * x76 + x70 * pr65 + x70 * pr66 - x109 + x110 - x124 - ic31 * x253
-        - ic33 * x255 - id11 * (x75 - u3 * (x254 + x6 * x259) + x260 * pr14 + x70 * x84)
-        + x280 + x281 + x288;
-    let x311 = id22 * x258;
-    let x312 = x105 - x106 - x123 - x272 - x273 - x286;
-    let pr40 = if22 * x287;
-    let x313 = x107 - x108 + x279 + pr40;
-    let x314 = x4 * ir0 - x7 * x12 * ir0;
-    let x315 = x16 + x5 * x32;
-    let x316 = rr - x19 + x33;
-    let x317 = 2.0 * u7 + x69;
+                * (x25 * pr76 - u4 * x164 - x3 * (u5 * pr2 + u9 * pr13) - x164 * x291
+                    + x290 * pr2)) - x128 * x300 - x289 * x306;
+    let x308 = ig33 * x298 - ig31 * x299 + x128 * pr94 - x288 * x306;
+    let x309 = x72 * x76 + x70 * pr65 + x70 * pr66 - x109 + x110 - x124 - ic31 * x252
+        - ic33 * x254 - id11 * (x75 - u3 * (x253 + x6 * x258) + x259 * pr14 + x70 * x84)
+        + x279 + x280 + x287;
+    let x310 = id22 * x257;
+    let x311 = x105 - x106 - x123 - x271 - x272 - x285;
+    let pr40 = if22 * x286;
+    let x312 = x107 - x108 + x278 + pr40;
+    let x313 = x4 * ir0 - x7 * x12 * ir0;
+    let x314 = x16 + x5 * x32;
+    let x315 = rr - x19 + x33;
+    let x316 = 2.0 * u7 + x69;
     let pr55 = u5.powi(2i32) * x6;
     let pr35 = u7 * x12;
-    let x318 = pr16 * pr55 + u4 * (x4 * (2.0 * x274 + x7 * x231) + x317 * pr16)
+    let x317 = pr16 * pr55 + u4 * (x4 * (2.0 * x273 + x7 * x230) + x316 * pr16)
         - u7 * (2.0 * (pr0 * pr8) - pr35);
-    let x319 = x4 * x275 + x214 * pr16;
-    let pr46 = x12.powi(2i32) * x278;
-    let x320 = x278 * ir0 + pr46 * ir0.powi(3i32);
-    let x321 = rf * (x7 * pr35 * ir0 + x8 * x320);
-    let x322 = x55 - x321;
-    let x323 = x8 * pr35 * ir0;
-    let x324 = x7 * x320;
+    let x318 = x4 * x274 + x212 * pr16;
+    let pr46 = x12.powi(2i32) * x277;
+    let x319 = x277 * ir0 + pr46 * ir0.powi(3i32);
+    let x320 = rf * (x7 * pr35 * ir0 + x8 * x319);
+    let x321 = x55 - x320;
+    let x322 = x8 * pr35 * ir0;
+    let x323 = x7 * x319;
+    let x324 = x32 * pr0;
     m[0usize] = x133;
     m[1usize] = 0.0;
-    m[2usize] = x148;
-    m[3usize] = x157;
-    m[4usize] = x164;
+    m[2usize] = x145;
+    m[3usize] = x154;
+    m[4usize] = x161;
     m[5usize] = 0.0;
-    m[6usize] = x166;
+    m[6usize] = x163;
     m[7usize] = 0.0;
-    m[8usize] = x168;
+    m[8usize] = x165;
     m[9usize] = 0.0;
     m[10usize] = x133;
-    m[11usize] = x169;
-    m[12usize] = x170;
-    m[13usize] = x171;
+    m[11usize] = x166;
+    m[12usize] = x167;
+    m[13usize] = x168;
     m[14usize] = 0.0;
-    m[15usize] = x172;
+    m[15usize] = x169;
     m[16usize] = 0.0;
-    m[17usize] = x173;
-    m[18usize] = x148;
-    m[19usize] = x169;
+    m[17usize] = x170;
+    m[18usize] = x145;
+    m[19usize] = x166;
     m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x114 + x115 + if11 * pr29 - x175) - x134 * pr71 + id11 * x3
-                + x41 * x178) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x137.powi(2i32) + x174)
-        + mf * (x61 + x142.powi(2i32)) + mg * (x146.powi(2i32) + x147.powi(2i32))
-        + ig22 * x179.powi(2i32) - x176 * x180;
-    m[21usize] = x182;
-    m[22usize] = x184;
+            * (x5 * (x114 + x115 + if11 * pr29 - x172) - x173 * pr71 + id11 * x3
+                + x41 * x176) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x134.powi(2i32) + x171)
+        + mf * (x61 + x139.powi(2i32)) + mg * (x143.powi(2i32) + x144.powi(2i32))
+        + ig22 * x177.powi(2i32) - x174 * x178;
+    m[21usize] = x180;
+    m[22usize] = x182;
     m[23usize] = x86;
-    m[24usize] = x186;
+    m[24usize] = x184;
     m[25usize] = x125;
-    m[26usize] = x187;
-    m[27usize] = x157;
-    m[28usize] = x170;
-    m[29usize] = x182;
+    m[26usize] = x185;
+    m[27usize] = x154;
+    m[28usize] = x167;
+    m[29usize] = x180;
     let pr95 = x25.powi(2i32) * x41.powi(2i32);
     m[30usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
-            * (ic11 * x5 + x82 + x7 * (x116 + x117)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x190))
+            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x188)
+                + x7 * (x116 + x117))
         + x6 * (x83 + ic33 * x6 + x118 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x150.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x152.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x154.powi(2i32)) + x40 * (x130 - x188)
-        + ig22 * pr95 - (x131 - x189) * pr5;
-    m[31usize] = x191;
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x147.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x149.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x151.powi(2i32)) + x40 * (x130 - x186)
+        + ig22 * pr95 - (x131 - x187) * pr5;
+    m[31usize] = x189;
     m[32usize] = 0.0;
-    m[33usize] = x192;
+    m[33usize] = x190;
     m[34usize] = x126;
-    m[35usize] = x193;
-    m[36usize] = x164;
-    m[37usize] = x171;
-    m[38usize] = x184;
-    m[39usize] = x191;
+    m[35usize] = x191;
+    m[36usize] = x161;
+    m[37usize] = x168;
+    m[38usize] = x182;
+    m[39usize] = x189;
     m[40usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
-        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x190
-        + x8.powi(2i32) * (ie11 + if11) + me * (x174 + x158.powi(2i32))
-        + mg * (x162.powi(2i32) + x163.powi(2i32));
+        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x188
+        + x8.powi(2i32) * (ie11 + if11) + me * (x171 + x155.powi(2i32))
+        + mg * (x159.powi(2i32) + x160.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x194;
+    m[42usize] = x192;
     m[43usize] = x127;
-    m[44usize] = x195;
+    m[44usize] = x193;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
     m[47usize] = x86;
@@ -2555,11 +2555,11 @@ pub fn state_terms(
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x166;
-    m[55usize] = x172;
-    m[56usize] = x186;
-    m[57usize] = x192;
-    m[58usize] = x194;
+    m[54usize] = x163;
+    m[55usize] = x169;
+    m[56usize] = x184;
+    m[57usize] = x190;
+    m[58usize] = x192;
     m[59usize] = 0.0;
     m[60usize] = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
     m[61usize] = 0.0;
@@ -2573,62 +2573,62 @@ pub fn state_terms(
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x168;
-    m[73usize] = x173;
-    m[74usize] = x187;
-    m[75usize] = x193;
-    m[76usize] = x195;
+    m[72usize] = x165;
+    m[73usize] = x170;
+    m[74usize] = x185;
+    m[75usize] = x191;
+    m[76usize] = x193;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
         + l6.powi(2i32) * mg * (x24.powi(2i32) + pr95 + x25.powi(2i32) * x40.powi(2i32));
     let pr50 = u3 * pr38;
-    let pr60 = rr * x201;
-    f[0usize] = -(mc * (x1 * x200 - x0 * x198) - md * (2.0 * (x0 * pr50) - pr11 * pr60)
-        + me * (x1 * x225 - x0 * x222) + mf * (x1 * x233 - x0 * x230)
-        - mg * (x0 * x244 + x1 * x246));
+    let pr60 = rr * x199;
+    f[0usize] = -(mc * (x1 * x198 - x0 * x196) - md * (2.0 * (x0 * pr50) - pr11 * pr60)
+        + me * (x1 * x223 - x0 * x220) + mf * (x1 * x232 - x0 * x229)
+        - mg * (x0 * x243 + x1 * x245));
     f[1usize] = fcl + md * (2.0 * (x1 * pr50) + pr7 * pr60)
-        - mg * (x0 * x246 - x1 * x244) + mc * (x1 * x198 + x0 * x200)
-        + me * (x1 * x222 + x0 * x225) + mf * (x1 * x230 + x0 * x233);
+        - mg * (x0 * x245 - x1 * x243) + mc * (x1 * x196 + x0 * x198)
+        + me * (x1 * x220 + x0 * x223) + mf * (x1 * x229 + x0 * x232);
     f[2usize] = -(x3
-        * (x41 * x306 + 2.0 * (u4 * pr15 * pr61)
-            - x6 * (x78 - x79 - x85 + x256 + x257 + x261) - x5 * x310)
-        + x4 * (x80 + x81 - ic22 * x258 - x311)
-        + mc * (x4 * x39 * x198 + x199 * pr42 - x35 * pr81)
-        + me * (x137 * x222 - x208 * pr80 - x224 * pr44)
-        + mf * (x142 * x230 - x229 * pr79 - x232 * pr43)
-        + mg * (x146 * x244 + x245 * pr30 + x241 * pr73)
-        + x10 * (x105 - x106 - x272 - x273) + x12 * (x107 - x108 + x279) + x12 * pr40
-        + x179 * x308 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x132 * pr11)
-        - x10 * (x123 + x286) - x176 * x309);
+        * (x41 * x305 + 2.0 * (u4 * pr15 * pr61)
+            - x6 * (x78 - x79 - x85 + x255 + x256 + x260) - x5 * x309)
+        + x4 * (x80 + x81 - ic22 * x257 - x310)
+        + mc * (x4 * x39 * x196 + x197 * pr42 - x35 * pr81)
+        + me * (x134 * x220 - x206 * pr80 - x222 * pr44)
+        + mf * (x139 * x229 - x227 * pr79 - x231 * pr43)
+        + mg * (x143 * x243 + x244 * pr30 + x240 * pr73)
+        + x10 * (x105 - x106 - x271 - x272) + x12 * (x107 - x108 + x278) + x12 * pr40
+        + x177 * x307 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x132 * pr11)
+        - x10 * (x123 + x285) - x174 * x308);
     f[3usize] = t4 + fcl * x132 * pr69
         + g
-            * (x4 * x156 + me * (x4 * x150 + x3 * pr4) + mf * (x3 * pr6 + x4 * x152)
-                - mg * (x3 * pr12 - x4 * x154)) + x6 * x310 - x199 * pr39
-        - x3 * (u4.powi(2i32) * pr37 - x201 * pr37) * pr28
-        - me * (x208 * pr4 - x150 * x224) - mf * (x229 * pr6 - x152 * x232)
-        - mg * (x245 * pr12 + x154 * x241) - x40 * x306 + x308 * pr2 + x309 * pr5
-        - x5 * (x78 - x79 - x85 + x256 + x257 + x261 - x8 * x313 + x7 * x312);
+            * (x4 * x153 + me * (x4 * x147 + x3 * pr4) + mf * (x3 * pr6 + x4 * x149)
+                - mg * (x3 * pr12 - x4 * x151)) + x6 * x309 - x197 * pr39
+        - x3 * (u4.powi(2i32) * pr37 - x199 * pr37) * pr28
+        - me * (x206 * pr4 - x147 * x222) - mf * (x227 * pr6 - x149 * x231)
+        - mg * (x244 * pr12 + x151 * x240) - x40 * x305 + x307 * pr2 + x308 * pr5
+        - x5 * (x78 - x79 - x85 + x255 + x256 + x260 - x8 * x312 + x7 * x311);
     f[4usize] = -(x80 + x81
         - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
-        - x183 * x258 - mc * (x38 * x198 + x35 * x197) - me * (x158 * x222 + x139 * x208)
-        - mf * (x58 * x230 + x60 * x229) - mg * (x162 * x244 - x163 * x245) + x24 * x308
-        - x25 * x309 + x8 * x312 + x7 * x313
-        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x163));
-    f[5usize] = t6 + x311;
+        - x181 * x257 - mc * (x38 * x196 + x35 * x195) - me * (x155 * x220 + x136 * x206)
+        - mf * (x58 * x229 + x60 * x227) - mg * (x159 * x243 - x160 * x244) + x24 * x307
+        - x25 * x308 + x8 * x311 + x7 * x312
+        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x160));
+    f[5usize] = t6 + x310;
     let pr62 = d3 * x12;
-    f[6usize] = t7 - x109 + x110 - x124 + x280 + x281 + x288
-        - mf * (d3 * (x8 * (x5 * x230 + x6 * x229) - x7 * x232) - g * pr62)
-        - me * (x8 * (x222 * pr45 + x6 * x51 * x208) - x224 * pr26 - g * x12 * x51);
+    f[6usize] = t7 - x109 + x110 - x124 + x279 + x280 + x287
+        - mf * (d3 * (x8 * (x5 * x229 + x6 * x227) - x7 * x231) - g * pr62)
+        - me * (x8 * (x220 * pr45 + x6 * x51 * x206) - x222 * pr26 - g * x12 * x51);
     f[7usize] = -pr40;
-    f[8usize] = t9 - q9 * k9 - u9 * c9 - x302 + x303 - x304 - x305
-        - mg * (l6 * (x245 * pr9 - x244 * pr2 - x24 * x241) + g * l6 * x179);
+    f[8usize] = t9 - q9 * k9 - u9 * c9 - x301 + x302 - x303 - x304
+        - mg * (l6 * (x244 * pr9 - x243 * pr2 - x24 * x240) + g * l6 * x177);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr85 = x11 * x12;
-    b[3usize] = x17 + x141
+    b[3usize] = x17 + x138
         - rf
             * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2667,60 +2667,60 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x17 - x11 * pr36 * ir0 + x141);
+    b[29usize] = -(x17 - x11 * pr36 * ir0 + x138);
     b[30usize] = 0.0;
     b[31usize] = x19 + rf * x3 * ir0 - x33;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x20 + rf * x314));
+    b[33usize] = -(x5 * (x20 + rf * x313));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x315;
-    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x316);
-    b[40usize] = x4 * x315;
+    b[38usize] = x314;
+    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x315);
+    b[40usize] = x4 * x314;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * pr18 * ir0;
     b[44usize] = 0.0;
-    let pr87 = x12.powi(2i32) * x278.powi(2i32);
-    let pr86 = x12 * x318;
+    let pr87 = x12.powi(2i32) * x277.powi(2i32);
+    let pr86 = x12 * x317;
     bias[0usize] = d3
-        * (pr8 * pr55 + u4 * (x4 * (2.0 * x211 - x8 * x231) + x317 * pr8)
+        * (pr8 * pr55 + u4 * (x4 * (2.0 * x209 - x8 * x230) + x316 * pr8)
             + u7 * (2.0 * (pr0 * pr16) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x219 + (2.0 * x15 + 2.0 * x16) * pr22)
+        + u4 * (x217 + (2.0 * x15 + 2.0 * x16) * pr22)
         + rf
-            * (x278.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
+            * (x277.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
                 - 5.0 * (pr87 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x278.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x278.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
-                + x12.powi(3i32) * x318 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
+                - 3.0 * (x12.powi(4i32) * x277.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x277.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
+                + x12.powi(3i32) * x317 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
     bias[1usize] = u3 * (x28 - x29);
     bias[2usize] = -(u3 * (x26 + x27));
-    let pr19 = x12 * x278;
+    let pr19 = x12 * x277;
     bias[3usize] = -(pr25 * pr59
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr19 * ir0.powi(3i32) + x323 - x324)
-                    - x314 * pr1) - u5 * (x3 * pr19 * ir0.powi(3i32) - pr27 * ir0)
-                - u8 * (x11 * pr19 * ir0.powi(3i32) - x319 * ir0)
+                * (x5 * (pr3 * ir0 + x4 * pr19 * ir0.powi(3i32) + x322 - x323)
+                    - x313 * pr1) - u5 * (x3 * pr19 * ir0.powi(3i32) - pr27 * ir0)
+                - u8 * (x11 * pr19 * ir0.powi(3i32) - x318 * ir0)
                 - u3
-                    * (x11 * x278 * ir0 + x11 * pr46 * ir0.powi(3i32)
-                        - x12 * x319 * ir0)) + u5 * (x136 + x6 * (x49 - x55))
-        - x322 * pr1 - u3 * (x28 - x29 - x219 - x220 - x221));
+                    * (x11 * x277 * ir0 + x11 * pr46 * ir0.powi(3i32)
+                        - x12 * x318 * ir0)) + u5 * (x6 * (x49 - x55) + x324)
+        - x321 * pr1 - u3 * (x28 - x29 - x217 - x218 - x219));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
-                + x6 * pr19 * ir0.powi(3i32) - x12 * x216 * ir0 - x9 * x278 * ir0
+                + x6 * pr19 * ir0.powi(3i32) - x12 * x214 * ir0 - x9 * x277 * ir0
                 - x9 * pr46 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x320)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x319)
                     - u8 * (x5 * pr19 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr19 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x204)
+            + u4 * pr19 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x202)
         + x4
-            * (u4 * (x54 + rf * (x323 - x324)) + u4.powi(2i32) * x316 + x322 * pr0
-                - u5 * (x30 - x32 * pr1)) + x319 * pr34
-        - x3 * (u4 * (x136 + x6 * (x49 - x55 + x321)) + u4 * (x53 + x136 - u4 * x34)));
+            * (u4 * (x54 + rf * (x322 - x323)) + u4.powi(2i32) * x315 + x321 * pr0
+                - u5 * (x30 - x32 * pr1)) + x318 * pr34
+        - x3 * (u4 * (x324 + x6 * (x49 - x55 + x320)) + u4 * (x53 + x324 - u4 * x34)));
 }
 /// The named outputs of `INFO.outputs` at a state. 749 operations.
 #[inline(never)]
@@ -2834,48 +2834,48 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x49 = ig11 * x25;
     let x50 = ig31 * x25;
     let x51 = mc + md + me + mf + mg;
-    let x52 = x39 - ic11 * x5;
-    let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x52 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
     let pr36 = x6 * x30;
-    let x54 = d1 + pr36;
-    let x55 = x5 * x29 + x4 * x54;
-    let x56 = x13 + x3 * (rr + x14 - x15);
+    let x53 = d1 + pr36;
+    let x54 = x5 * x29 + x4 * x53;
+    let x55 = x13 + x3 * (rr + x14 - x15);
     let pr38 = d4_lean * x25;
-    let x57 = pr38;
+    let x56 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x58 = x3 * (rr - x37 - x57) - l6 * (pr27 + x25 * pr32);
+    let x57 = x3 * (rr - x37 - x56) - l6 * (pr27 + x25 * pr32);
     let pr5 = x18 * x26;
-    let x59 = l5 * x25 - l6 * pr5 - d4_lean * x26;
-    let x60 = x5 * x54;
-    let x61 = rr - x31 + x60;
-    let pr28 = x2 * x61;
-    let x62 = x30 * pr0 - pr28;
-    let x63 = rr - x15 + x33;
+    let x58 = l5 * x25 - l6 * pr5 - d4_lean * x26;
+    let x59 = x5 * x53;
+    let x60 = rr - x31 + x59;
+    let pr28 = x2 * x60;
+    let x61 = x30 * pr0 - pr28;
+    let x62 = rr - x15 + x33;
     let pr20 = d3 * pr0;
-    let pr29 = x2 * x63;
-    let x64 = pr20 - pr29;
+    let pr29 = x2 * x62;
+    let x63 = pr20 - pr29;
     let pr39 = l6 * x18;
-    let x65 = rr - x37 - x57 - x25 * pr39;
+    let x64 = rr - x37 - x56 - x25 * pr39;
     let pr8 = x3 * x19;
     let pr40 = l6 * pr8;
-    let pr30 = x2 * x65;
-    let x66 = pr40 + pr30;
+    let pr30 = x2 * x64;
+    let x65 = pr40 + pr30;
     let pr21 = mc * x24;
     let pr12 = rr * md;
-    let x67 = pr21 + pr12;
-    let x68 = x31 - x60;
-    let x69 = d4_lean + pr39;
-    let x70 = l5 * x17 + x16 * x69;
-    let x71 = l5 * x16 - x17 * x69;
-    let x72 = x4 * x70 - x5 * x71;
-    let x73 = x5 * x70 + x4 * x71;
-    let x74 = x30 * pr35 - x30 * pr7;
+    let x66 = pr21 + pr12;
+    let x67 = x31 - x59;
+    let x68 = d4_lean + pr39;
+    let x69 = l5 * x17 + x16 * x68;
+    let x70 = l5 * x16 - x17 * x68;
+    let x71 = x4 * x69 - x5 * x70;
+    let x72 = x5 * x69 + x4 * x70;
+    let x73 = x30 * pr35 - x30 * pr7;
     let pr15 = x2 * x18;
     let pr44 = x25 * pr8;
-    let x75 = pr15 - pr44;
-    let x76 = x55.powi(2i32);
-    let x77 = x2 * (x38 - ic33 * x4);
+    let x74 = pr15 - pr44;
+    let x75 = x54.powi(2i32);
+    let x76 = x2 * (x38 - ic33 * x4);
+    let x77 = x39 - ic11 * x5;
     let x78 = pr8 - x25 * pr15;
     let x79 = ig31 * x78;
     let x80 = x48 - x79;
@@ -2889,7 +2889,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x88 = x2 * (x14 - x15);
     let pr19 = u6 * id22;
     let pr13 = u8 * if22;
-    let pr11 = x30 * x55;
+    let pr11 = x30 * x54;
     let pr10 = x19 * x26;
     let pr42 = ig22 * x81;
     let pr33 = x4 * x30;
@@ -2898,10 +2898,10 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr22 = me * x7;
-    let pr23 = me * x62;
-    let pr24 = mf * x64;
-    let pr41 = mg * x66;
-    let pr31 = x2 * x67;
+    let pr23 = me * x61;
+    let pr24 = mf * x63;
+    let pr41 = mg * x65;
+    let pr31 = x2 * x66;
     let pr43 = x19.powi(2i32) * x26.powi(2i32);
     let pr34 = x5 * x7.powi(2i32);
     let pr9 = x4 * x7;
@@ -2919,60 +2919,60 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x43 + x44 + if11 * pr6 - x77) - x52 * pr14
+                                * (x4 * (x43 + x44 + if11 * pr6 - x76) - x77 * pr14
                                     + id11 * x2 + x26 * x80)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x53.powi(2i32) + x76) + mf * (x36 + x56.powi(2i32))
-                            + mg * (x58.powi(2i32) + x59.powi(2i32))
+                            + me * (x52.powi(2i32) + x75) + mf * (x36 + x55.powi(2i32))
+                            + mg * (x57.powi(2i32) + x58.powi(2i32))
                             + ig22 * x81.powi(2i32) - x78 * x82))
                 + u4
                     * (x2 * x20 * pr21
-                        + x4 * (x6 * x42 + x2 * x52 + if11 * (pr14 + x6 * x9) - x7 * x83)
-                        + x5 * (x43 + x44 - x77) + me * (x55 * pr28 - pr0 * pr11)
-                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x59 * pr30 + x59 * pr40)
+                        + x4 * (x2 * x77 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x83)
+                        + x5 * (x43 + x44 - x76) + me * (x54 * pr28 - pr0 * pr11)
+                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x58 * pr30 + x58 * pr40)
                         + x25 * x80 - pr10 * pr42 - x82 * pr5)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x55.powi(2i32) - x53 * x68)
-                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + x18 * pr42 - x19 * x82
-                        - mg * (x58 * x72 - x3 * x59 * x73))
+                        + me * (x3 * x54.powi(2i32) - x52 * x67)
+                        + mf * (x3 * x35.powi(2i32) - x34 * x55) + x18 * pr42 - x19 * x82
+                        - mg * (x57 * x71 - x3 * x58 * x72))
                 + u7
                     * (x43 + x84 * pr6
-                        + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
-                        + (x7 * (x4 * x56 - x35 * pr17) + x35 * pr7) * pr1)
-                + u9 * (x48 - x79 + (x59 * pr44 - x59 * pr15 - x58 * pr10) * pr4)
+                        + me * (x7 * (x52 * pr33 - pr11 * pr17) + pr7 * pr11)
+                        + (x7 * (x4 * x55 - x35 * pr17) + x35 * pr7) * pr1)
+                + u9 * (x48 - x79 + (x58 * pr44 - x58 * pr15 - x57 * pr10) * pr4)
                 - u1
                     * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
-                        + me * (x0 * x53 + x1 * x55) + mf * (x1 * x35 + x0 * x56)
-                        + mg * (x0 * x58 + x1 * x59))
+                        + me * (x0 * x52 + x1 * x54) + mf * (x0 * x55 + x1 * x35)
+                        + mg * (x0 * x57 + x1 * x58))
                 - u2
                     * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
-                        - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
-                        - mg * (x0 * x59 - x1 * x58)))
+                        - me * (x0 * x54 - x1 * x52) - mf * (x0 * x35 - x1 * x55)
+                        - mg * (x0 * x58 - x1 * x57)))
         + u5
             * (pr19 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
-                        + me * (x0 * x68 - x55 * pr3) + mg * (x0 * x72 - x73 * pr3))
+                        + me * (x0 * x67 - x54 * pr3) + mg * (x0 * x71 - x72 * pr3))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
-                        + me * (x1 * x68 + x55 * pr2) + mg * (x1 * x72 + x73 * pr2))
+                        + me * (x1 * x67 + x54 * pr2) + mg * (x1 * x71 + x72 * pr2))
                 + u4
                     * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
-                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x73 * pr4))
+                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x72 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
                             + mf * (x34.powi(2i32) + x36) + ig22 * x18.powi(2i32)
                             + ig33 * x19.powi(2i32) + x6.powi(2i32) * x87
-                            + x7.powi(2i32) * (ie11 + if11) + me * (x76 + x68.powi(2i32))
-                            + mg * (x72.powi(2i32) + x73.powi(2i32))))
+                            + x7.powi(2i32) * (ie11 + if11) + me * (x75 + x67.powi(2i32))
+                            + mg * (x71.powi(2i32) + x72.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x68 * pr33 + x5 * pr11) * pr22
+                    * (ie31 * x7 - (x67 * pr33 + x5 * pr11) * pr22
                         - x7 * (x4 * x34 + x5 * x35) * pr1)
-                - u9 * (ig31 * x19 - (x72 * pr10 + x19 * x25 * x73) * pr4))
+                - u9 * (ig31 * x19 - (x71 * pr10 + x19 * x25 * x72) * pr4))
         + u4
             * (u1 * (x1 * pr23 + x1 * pr24 - x1 * pr41 - x1 * pr31)
                 + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr23 - x0 * pr24)
@@ -2980,25 +2980,26 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                     * (u4
                         * (id11 + mc * x24.powi(2i32) + x28
                             + x4
-                                * (ic11 * x4 + x38 + x6 * (x45 + x46)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87))
+                                * (ic11 * x4 + x38
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87)
+                                    + x6 * (x45 + x46))
                             + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x61.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32))
-                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x65.powi(2i32))
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x60.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x62.powi(2i32))
+                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x64.powi(2i32))
                             + x25 * (x49 - x85) + ig22 * pr43 - (x50 - x86) * pr5))
                 + u7
-                    * (x47 + x5 * x84 + me * (x61 * pr36 + x30.powi(2i32) * pr34)
-                        + (d3 * pr34 + x6 * x63) * pr1)
-                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x65) * pr4)
+                    * (x47 + x5 * x84 + me * (x60 * pr36 + x30.powi(2i32) * pr34)
+                        + (d3 * pr34 + x6 * x62) * pr1)
+                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x64) * pr4)
                 - pr9 * pr13)
         + u1
-            * (0.5 * (u1 * x51) + (x1 * x75 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 - x1 * x74) + (pr25 + x1 * x10) * pr1))
+            * (0.5 * (u1 * x51) + (x1 * x74 + x0 * pr10) * pr37
+                - u7 * (me * (x30 * pr25 - x1 * x73) + (pr25 + x1 * x10) * pr1))
         + u2
             * (0.5 * (u2 * x51)
-                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 + x0 * x74))
-                + (x1 * pr10 - x0 * x75) * pr37)
+                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 + x0 * x73))
+                + (x1 * pr10 - x0 * x74) * pr37)
         + 0.5
             * (u9.powi(2i32)
                 * (ig11
@@ -3081,7 +3082,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7256 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7255 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -3448,535 +3449,535 @@ pub fn dynamics_jacobian(
     let x223 = x4 * d5;
     let x224 = x5 * d4_lateral;
     let x225 = rr - x223 + x224;
-    let x226 = x0 * x94;
-    let x227 = l3 * x14;
-    let x228 = x43 + x227;
-    let x229 = u9 * pr116;
-    let x230 = x1 * x94;
-    let x231 = u3 * x14;
-    let x232 = ie11 * x10;
-    let x233 = ie31 * pr8;
-    let x234 = x232 - x233;
-    let x235 = ie31 * x10;
-    let x236 = ie33 * pr8;
-    let x237 = x235 - x236;
-    let x238 = ig11 * pr31;
-    let x239 = ic33 * x118;
-    let x240 = x130 + x239;
-    let x241 = x120 * x240;
-    let x242 = ic11 * x119;
-    let x243 = x134 + x242;
-    let x244 = x118 * x132;
-    let x245 = x119 * x243;
-    let x246 = x119 * x135;
-    let x247 = x118 * x240;
-    let pr62 = u4 * x6;
-    let x248 = pr8 * pr62;
-    let pr14 = u4 * x3;
-    let x249 = pr1 * pr14;
-    let x250 = x118 * x175;
-    let pr157 = u4 * x62;
-    let x251 = pr157;
-    let x252 = x59 * pr6 - x251;
-    let x253 = x62 * x252;
-    let x254 = x14 * x153;
-    let x255 = x10 * x154;
-    let x256 = ie31 * x154.powi(2i32);
-    let x257 = x155 * pr112;
-    let pr111 = ie11 * x154;
-    let x258 = x155 * pr111;
-    let x259 = x154 * pr184;
-    let x260 = ie11 * x154.powi(2i32);
-    let x261 = x153 * x175;
-    let x262 = x10 * x199;
-    let x263 = x254 + x262;
-    let x264 = x255 - x262;
-    let x265 = x153 * pr84;
-    let x266 = x164 - x203;
-    let pr51 = x1 * x2;
-    let pr234 = fcl * x225;
-    let x267 = pr51 * pr234;
-    let pr45 = x0 * x2;
-    let x268 = fcl * x222 * pr45;
-    let pr177 = ic11 * x5;
-    let x269 = pr177;
-    let x270 = x142 - x269;
-    let pr178 = ic33 * x4;
-    let x271 = pr178;
-    let x272 = x140 - x271;
-    let x273 = ie11 * pr33;
-    let x274 = ie31 * x4;
-    let x275 = ie31 * pr33;
-    let x276 = ig11 * x62;
-    let x277 = ig31 * x62;
-    let pr102 = u4 * x46;
-    let x278 = 2.0 * pr102 + 2.0 * (x49 * pr6);
-    let x279 = u5 * x79;
-    let x280 = x88 * pr13;
-    let x281 = 2.0 * x76 - 2.0 * x87;
-    let x282 = x88 * pr24;
+    let x226 = rr + x27;
+    let x227 = rr + x27 - x81;
+    let x228 = x3 * x227;
+    let x229 = x25 + x70 + x228;
     let pr9 = x6 * x80;
-    let pr64 = u7 * pr9;
-    let x283 = x4 * pr64;
-    let pr5 = x7 * x80;
-    let x284 = u7 * pr5;
-    let x285 = x123 * pr19;
-    let x286 = x123 * pr8;
-    let x287 = x3 * x135;
-    let x288 = u7 * x15;
-    let x289 = x7 * x11;
-    let pr88 = x6 * x15;
-    let x290 = pr88;
-    let x291 = x6 * x11;
-    let pr223 = x7 * x15;
-    let x292 = pr223;
-    let x293 = x291 - x292;
-    let x294 = u5 * x293;
-    let x295 = x15 * x179;
-    let x296 = x154 * x192;
-    let x297 = u7 * x11;
-    let x298 = x175 * pr18;
-    let x299 = x155 * x188;
-    let x300 = x11 * x179;
-    let x301 = x153 * x192;
-    let x302 = x15 * x175;
-    let x303 = x154 * x188;
-    let x304 = x120 * x144;
-    let pr82 = ic22 * x120;
-    let x305 = x5 * pr82;
-    let x306 = x125 + x126 - 2.0 * pr6;
-    let x307 = ic22 * x306;
-    let x308 = x5 * x132;
-    let x309 = x119 * x141;
-    let x310 = x118 * x144;
-    let x311 = x4 * x135;
-    let pr83 = id22 * x145;
-    let x312 = x5 * pr83;
-    let x313 = x154 * x198;
-    let x314 = x179 * pr1;
-    let x315 = u7 * pr15;
-    let pr224 = x7 * pr13;
-    let x316 = pr224;
-    let x317 = x5 * x175;
-    let x318 = x155 * x195;
-    let x319 = x179 * pr15;
-    let x320 = x153 * x198;
-    let x321 = x154 * x195;
-    let x322 = ic22 * x119;
-    let x323 = id22 * x119;
-    let x324 = x7 * x10;
-    let x325 = x6 * x14;
-    let x326 = x324 + x325;
-    let x327 = x6.powi(2i32);
-    let x328 = x6 * pr84;
-    let x329 = u9 * x35;
-    let x330 = ie33 * x154;
-    let x331 = ie33 * x153;
-    let x332 = if11 * x199;
-    let x333 = pr185;
-    let pr0 = x35 * x62;
-    let x334 = u4 * pr0;
-    let pr2 = x34 * x62;
-    let x335 = u4 * pr2;
-    let pr181 = id22 * x123;
-    let x336 = x2 * pr181;
-    let pr182 = id22 * x306;
-    let x337 = pr182;
-    let x338 = mc * x46;
-    let x339 = x59.powi(2i32) + x62.powi(2i32);
-    let pr162 = u5 * x59;
-    let x340 = pr162;
-    let x341 = rr + x27;
-    let x342 = rr + x27 - x81;
-    let x343 = x3 * x342;
-    let x344 = x25 + x70 + x343;
-    let x345 = d1 + pr9;
-    let x346 = x4 * x345;
-    let x347 = x82 + x346;
-    let x348 = x1 * x347;
-    let x349 = rr + x27 - x28;
-    let x350 = x3 * x349;
-    let x351 = x25 + x350;
+    let x230 = d1 + pr9;
+    let x231 = x4 * x230;
+    let x232 = x82 + x231;
+    let x233 = x1 * x232;
+    let x234 = rr + x27 - x28;
+    let x235 = x3 * x234;
+    let x236 = x25 + x235;
+    let x237 = x1 * x94;
     let pr10 = x34 * x59;
-    let x352 = x3 * pr10;
-    let x353 = x64 + x352;
+    let x238 = x3 * pr10;
+    let x239 = x64 + x238;
     let pr91 = d4_lean * x59;
-    let x354 = pr91;
-    let x355 = rr - x100 - x354;
-    let x356 = x3 * x355;
-    let x357 = l6 * x353;
-    let x358 = x356 - x357;
-    let x359 = l6 * pr2;
-    let x360 = d4_lean * x62;
-    let x361 = x97 - x359 - x360;
+    let x240 = pr91;
+    let x241 = rr - x100 - x240;
+    let x242 = x3 * x241;
+    let x243 = l6 * x239;
+    let x244 = x242 - x243;
+    let pr2 = x34 * x62;
+    let x245 = l6 * pr2;
+    let x246 = d4_lean * x62;
+    let x247 = x97 - x245 - x246;
     let pr39 = rr * md;
-    let x362 = pr16 * pr39 + mc * (x55 + x51 * pr16) + me * (x0 * x344 + x348)
-        + mf * (x230 + x0 * x351) + mg * (x0 * x358 + x1 * x361);
-    let x363 = x5 * x345;
-    let x364 = rr - x81 + x363;
+    let x248 = pr16 * pr39 + mc * (x55 + x51 * pr16) + me * (x0 * x229 + x233)
+        + mf * (x0 * x236 + x237) + mg * (x0 * x244 + x1 * x247);
+    let x249 = x5 * x230;
+    let x250 = rr - x81 + x249;
+    let pr5 = x7 * x80;
     let pr121 = x3 * pr5;
-    let x365 = pr121;
-    let pr206 = x2 * x364;
-    let x366 = pr206;
-    let x367 = x365 - x366;
-    let x368 = rr - x28 + x90;
-    let pr207 = x2 * x368;
-    let x369 = pr207;
-    let x370 = x89 - x369;
-    let x371 = l6 * pr10;
-    let x372 = rr - x100 - x354 - x371;
-    let x373 = x2 * x372;
-    let x374 = x111 + x373;
+    let x251 = pr121;
+    let pr205 = x2 * x250;
+    let x252 = pr205;
+    let x253 = x251 - x252;
+    let x254 = rr - x28 + x90;
+    let pr206 = x2 * x254;
+    let x255 = pr206;
+    let x256 = x89 - x255;
+    let x257 = l6 * pr10;
+    let x258 = rr - x100 - x240 - x257;
+    let x259 = x2 * x258;
+    let x260 = x111 + x259;
     let pr44 = mc * x51;
-    let x375 = pr44 + pr39;
+    let x261 = pr44 + pr39;
     let pr108 = me * x1;
-    let pr110 = mf * x370;
-    let pr93 = mg * x374;
-    let x376 = x367 * pr108 + x1 * pr110 - x1 * pr93 - x375 * pr51;
-    let x377 = x81 - x363;
-    let x378 = d4_lean + pr58;
-    let x379 = x32 * x378;
-    let x380 = x103 + x379;
-    let x381 = x33 * x378;
-    let x382 = x101 - x381;
-    let x383 = x4 * x380;
-    let x384 = x5 * x382;
-    let x385 = x383 - x384;
-    let x386 = x5 * x380;
-    let x387 = x4 * x382;
-    let x388 = x386 + x387;
-    let x389 = me * (x0 * x377 - x347 * pr17);
-    let x390 = x65 + x95 + x389 + mg * (x0 * x385 - x388 * pr17);
+    let pr110 = mf * x256;
+    let pr93 = mg * x260;
+    let pr51 = x1 * x2;
+    let x262 = x253 * pr108 + x1 * pr110 - x1 * pr93 - x261 * pr51;
+    let x263 = x81 - x249;
+    let x264 = d4_lean + pr58;
+    let x265 = x32 * x264;
+    let x266 = x103 + x265;
+    let x267 = x33 * x264;
+    let x268 = x101 - x267;
+    let x269 = x4 * x266;
+    let x270 = x5 * x268;
+    let x271 = x269 - x270;
+    let x272 = x5 * x266;
+    let x273 = x4 * x268;
+    let x274 = x272 + x273;
+    let x275 = me * (x0 * x263 - x232 * pr17);
+    let x276 = x65 + x95 + x275 + mg * (x0 * x271 - x274 * pr17);
     let pr119 = x2 * pr9;
-    let x391 = pr5 * pr19 - pr119;
+    let x277 = pr5 * pr19 - pr119;
     let pr12 = d3 * mf;
-    let x392 = (x0 * pr1 + x1 * x14) * pr12;
-    let x393 = me * (x83 - x1 * x391) + x392;
+    let x278 = (x0 * pr1 + x1 * x14) * pr12;
+    let x279 = me * (x83 - x1 * x277) + x278;
     let pr3 = x35 * x59;
-    let x394 = x3 * pr3;
-    let x395 = x63 - x394;
-    let x396 = x1 * x395 + x0 * pr0;
-    let x397 = x0 * x347;
-    let x398 = pr17 * pr39 - mc * (x56 - x51 * pr17) - me * (x397 - x1 * x344)
-        - mf * (x226 - x1 * x351) - mg * (x0 * x361 - x1 * x358);
+    let x280 = x3 * pr3;
+    let x281 = x63 - x280;
+    let pr0 = x35 * x62;
+    let x282 = x1 * x281 + x0 * pr0;
+    let x283 = x0 * x232;
+    let x284 = x0 * x94;
+    let x285 = pr17 * pr39 - mc * (x56 - x51 * pr17) - me * (x283 - x1 * x229)
+        - mf * (x284 - x1 * x236) - mg * (x0 * x247 - x1 * x244);
+    let pr45 = x0 * x2;
     let pr107 = me * x0;
-    let x399 = x375 * pr45 + x0 * pr93 - x367 * pr107 - x0 * pr110;
-    let x400 = me * (x1 * x377 + x347 * pr16);
-    let x401 = x66 + x96 + x400 + mg * (x1 * x385 + x388 * pr16);
-    let x402 = (x0 * x14 - x1 * pr1) * pr12;
-    let x403 = x402 - me * (x84 + x0 * x391);
-    let x404 = x1 * pr0 - x0 * x395;
-    let x405 = x2 * x272;
-    let x406 = x2 * x270;
-    let x407 = x3 * x35 - x2 * pr10;
-    let x408 = ig11 * pr22 - ig31 * x407;
-    let x409 = x3 * x34 + x2 * pr3;
+    let x286 = x261 * pr45 + x0 * pr93 - x253 * pr107 - x0 * pr110;
+    let x287 = me * (x1 * x263 + x232 * pr16);
+    let x288 = x66 + x96 + x287 + mg * (x1 * x271 + x274 * pr16);
+    let x289 = (x0 * x14 - x1 * pr1) * pr12;
+    let x290 = x289 - me * (x84 + x0 * x277);
+    let x291 = x1 * pr0 - x0 * x281;
+    let pr178 = ic33 * x4;
+    let x292 = pr178;
+    let x293 = x140 - x292;
+    let x294 = x2 * x293;
+    let pr177 = ic11 * x5;
+    let x295 = pr177;
+    let x296 = x142 - x295;
+    let x297 = x2 * x296;
+    let x298 = x3 * x35 - x2 * pr10;
+    let x299 = ig11 * pr22 - ig31 * x298;
+    let x300 = x3 * x34 + x2 * pr3;
     let pr137 = ig31 * pr22;
-    let x410 = pr137 - ig33 * x407;
-    let x411 = x62 * x408;
-    let x412 = ie33 + if11;
-    let x413 = ig11 * x59 - ig31 * pr2;
-    let x414 = ig33 * pr2;
-    let x415 = x221 - x414;
-    let x416 = ie22 - if11 + if22;
-    let x417 = x5 * x94;
-    let x418 = x3 * x49;
+    let x301 = pr137 - ig33 * x298;
+    let x302 = x62 * x299;
+    let x303 = x6 * x11;
+    let x304 = ie33 + if11;
+    let x305 = ig11 * x59 - ig31 * pr2;
+    let x306 = ig33 * pr2;
+    let x307 = x221 - x306;
+    let x308 = ie22 - if11 + if22;
+    let x309 = x5 * x94;
+    let x310 = x3 * x49;
     let pr161 = u5 * x49;
-    let x419 = u3 * (x18 - x418) - 2.0 * pr161;
-    let x420 = u4.powi(2i32) * x51;
-    let x421 = x419 * pr4;
-    let x422 = u5.powi(2i32) * x49;
-    let x423 = x420 + x421 - x422;
+    let x311 = u3 * (x18 - x310) - 2.0 * pr161;
+    let x312 = u4.powi(2i32) * x51;
+    let x313 = x311 * pr4;
+    let x314 = u5.powi(2i32) * x49;
+    let x315 = x312 + x313 - x314;
     let pr60 = u4 * rr;
-    let x424 = pr60 + u4 * x51;
-    let x425 = u5.powi(2i32) * x46;
+    let x316 = pr60 + u4 * x51;
+    let x317 = u5.powi(2i32) * x46;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x426 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x424) + x425;
-    let x427 = u5 * pr102;
-    let x428 = x419 * pr6;
-    let x429 = 2.0 * x427 - x428;
-    let x430 = x3 * x423 - x2 * x429;
-    let x431 = u4.powi(2i32);
-    let x432 = u3.powi(2i32) + x431;
-    let x433 = rr - x28 - x74 + x75 + x90;
-    let x434 = u4 * x433;
+    let x318 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x316) + x317;
+    let pr102 = u4 * x46;
+    let x319 = u5 * pr102;
+    let x320 = x311 * pr6;
+    let x321 = 2.0 * x319 - x320;
+    let x322 = x3 * x315 - x2 * x321;
+    let x323 = u4.powi(2i32);
+    let x324 = u3.powi(2i32) + x323;
+    let x325 = rr - x28 - x74 + x75 + x90;
+    let x326 = u4 * x325;
     let pr77 = u7 * x80;
-    let x435 = pr77;
-    let x436 = u5 * (x74 - x75);
-    let x437 = x79 * pr24;
-    let x438 = x345 * pr13;
-    let x439 = pr105 + x435;
-    let x440 = x439 * pr1;
-    let x441 = u5 * x91;
-    let x442 = x77 - x436 + u3 * (x25 + x70 - x71 + x350) - x437 + x438 + x440 - x441;
-    let x443 = x279 - 2.0 * x284;
-    let x444 = pr64;
-    let x445 = u4 * (x434 + 2.0 * x444);
-    let x446 = u7.powi(2i32) * pr9;
-    let x447 = u5.powi(2i32) * x345 + x446;
-    let x448 = x5 * x447;
-    let x449 = x442 * pr4;
-    let x450 = x443 * pr24;
-    let x451 = x445 + x448 + x449 - x450;
+    let x327 = pr77;
+    let x328 = u5 * (x74 - x75);
+    let x329 = u5 * x79;
+    let x330 = x79 * pr24;
+    let x331 = x230 * pr13;
+    let x332 = pr105 + x327;
+    let x333 = x332 * pr1;
+    let x334 = u5 * x91;
+    let x335 = x77 - x328 + u3 * (x25 + x70 - x71 + x235) - x330 + x331 + x333 - x334;
+    let x336 = u7 * pr5;
+    let x337 = x329 - 2.0 * x336;
+    let pr64 = u7 * pr9;
+    let x338 = pr64;
+    let x339 = u4 * (x326 + 2.0 * x338);
+    let x340 = u7.powi(2i32) * pr9;
+    let x341 = u5.powi(2i32) * x230 + x340;
+    let x342 = x5 * x341;
+    let x343 = x335 * pr4;
+    let x344 = x337 * pr24;
+    let x345 = x339 + x342 + x343 - x344;
     let pr166 = u7 * x5;
-    let x452 = pr166;
-    let x453 = u4 + x452;
+    let x346 = pr166;
+    let x347 = u4 + x346;
     let pr164 = u5 * pr15;
-    let x454 = pr164 - x7 * x453;
-    let x455 = x3 * x454;
-    let x456 = u7 + x117;
-    let x457 = x456 * pr57;
-    let x458 = x455 + x457;
-    let x459 = l3 * x458;
-    let x460 = x23 + x67 + x68 + x93;
-    let x461 = u4 * pr5;
-    let x462 = x79 * pr13;
-    let x463 = x345 * pr24;
-    let x464 = x462 + x463;
-    let x465 = x2 * x349;
-    let x466 = x349 * pr11;
-    let x467 = x24 * pr42;
-    let x468 = d3 * x458;
-    let x469 = x14 * pr77;
-    let x470 = x4 * x447;
-    let x471 = x443 * pr13;
-    let x472 = u3
-        * (x459 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x460 + x433 * pr11 - pr5 * pr14
-            + x3 * x464 + x466 + x467 + x468 + x469) + x470 + x471;
-    let x473 = u5 * x69;
-    let x474 = u5 * x94;
-    let x475 = x439 * pr70;
-    let x476 = x442 * pr6;
-    let x477 = u7.powi(2i32) * pr5;
-    let x478 = u4 * (x78 + x461 - x462 - x463 - x473 - x474 + x475);
-    let x479 = x476 + x477 + x478;
-    let x480 = x3 * x451 + x2 * x479;
-    let pr101 = u3 * x351;
-    let x481 = x38 - 2.0 * x39 - x280 + x441 - pr101;
-    let x482 = x76 - 2.0 * x87;
-    let x483 = u4 * (2.0 * x86 + u4 * x368);
+    let x348 = pr164 - x7 * x347;
+    let x349 = x3 * x348;
+    let x350 = u7 + x117;
+    let x351 = x350 * pr57;
+    let x352 = x349 + x351;
+    let x353 = l3 * x352;
+    let x354 = x23 + x67 + x68 + x93;
+    let x355 = u4 * pr5;
+    let x356 = x79 * pr13;
+    let x357 = x230 * pr24;
+    let x358 = x356 + x357;
+    let x359 = x2 * x234;
+    let x360 = x234 * pr11;
+    let x361 = x24 * pr42;
+    let x362 = d3 * x352;
+    let x363 = x14 * pr77;
+    let x364 = x4 * x341;
+    let x365 = x337 * pr13;
+    let pr14 = u4 * x3;
+    let x366 = u3
+        * (x353 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x354 + x325 * pr11 - pr5 * pr14
+            + x3 * x358 + x360 + x361 + x362 + x363) + x364 + x365;
+    let x367 = u5 * x69;
+    let x368 = u5 * x94;
+    let x369 = x332 * pr70;
+    let x370 = x335 * pr6;
+    let x371 = u7.powi(2i32) * pr5;
+    let x372 = u4 * (x78 + x355 - x356 - x357 - x367 - x368 + x369);
+    let x373 = x370 + x371 + x372;
+    let x374 = x3 * x345 + x2 * x373;
+    let x375 = x88 * pr13;
+    let pr101 = u3 * x236;
+    let x376 = x38 - 2.0 * x39 + x334 - pr101 - x375;
+    let x377 = x76 - 2.0 * x87;
+    let x378 = u4 * (2.0 * x86 + u4 * x254);
     let pr167 = u7.powi(2i32) * x6;
-    let x484 = d3 * pr167 + u5.powi(2i32) * x88;
-    let x485 = x5 * x484;
-    let x486 = x481 * pr4;
-    let x487 = x482 * pr24;
-    let x488 = x483 + x485 - x486 - x487;
-    let x489 = x368 * pr11;
-    let x490 = x85 + x282;
-    let x491 = u7 * x14;
-    let x492 = d3 * (x455 + x457 + x491);
-    let x493 = x4 * x484;
-    let x494 = x482 * pr13;
-    let x495 = u3 * (pr7 * pr14 - x466 - x467 - u3 * x94 - x489 - x3 * x490 - x492);
-    let x496 = x493 + x494 - x495;
-    let x497 = u4 + 2.0 * x452;
-    let x498 = u4 * (x85 + x282 + x474 - x497 * pr7);
-    let x499 = x481 * pr6;
-    let x500 = x92 - x498 - x499;
-    let x501 = x3 * x488 + x2 * x500;
+    let x379 = d3 * pr167 + u5.powi(2i32) * x88;
+    let x380 = x5 * x379;
+    let x381 = x376 * pr4;
+    let x382 = x377 * pr24;
+    let x383 = x378 + x380 - x381 - x382;
+    let x384 = x254 * pr11;
+    let x385 = x88 * pr24;
+    let x386 = x85 + x385;
+    let x387 = u7 * x14;
+    let x388 = d3 * (x349 + x351 + x387);
+    let x389 = x4 * x379;
+    let x390 = x377 * pr13;
+    let x391 = u3 * (pr7 * pr14 - x360 - x361 - u3 * x94 - x384 - x3 * x386 - x388);
+    let x392 = x389 + x390 - x391;
+    let x393 = u4 + 2.0 * x346;
+    let x394 = u4 * (x85 + x368 + x385 - x393 * pr7);
+    let x395 = x376 * pr6;
+    let x396 = x92 - x394 - x395;
+    let x397 = x3 * x383 + x2 * x396;
     let pr104 = u5 * x62;
-    let x502 = d4_lean * pr104;
-    let x503 = u5 * pr2;
-    let x504 = u9 * pr3;
-    let x505 = x503 - x504;
-    let x506 = l5 * pr162;
-    let x507 = l6 * x505;
-    let x508 = x110 * pr24;
-    let x509 = x109 * pr13;
-    let x510 = x508 - x509;
-    let x511 = u5 * pr91;
-    let x512 = u5 * pr10;
-    let x513 = u9 * pr0;
-    let x514 = x512 + x513;
-    let x515 = l6 * x514;
-    let x516 = l5 * pr104;
-    let x517 = x3 * pr91;
-    let x518 = x109 * pr24;
-    let x519 = x110 * pr13;
+    let x398 = d4_lean * pr104;
+    let pr162 = u5 * x59;
+    let x399 = pr162;
+    let x400 = u5 * pr2;
+    let x401 = u9 * pr3;
+    let x402 = x400 - x401;
+    let x403 = l5 * pr162;
+    let x404 = l6 * x402;
+    let x405 = x110 * pr24;
+    let x406 = x109 * pr13;
+    let x407 = x405 - x406;
+    let x408 = u5 * pr91;
+    let x409 = u5 * pr10;
+    let x410 = u9 * pr0;
+    let x411 = x409 + x410;
+    let x412 = l6 * x411;
+    let x413 = l5 * pr104;
+    let x414 = x3 * pr91;
+    let x415 = x109 * pr24;
+    let x416 = x110 * pr13;
     let pr29 = l6 * pr0;
-    let x520 = u9 * pr29;
-    let x521 = x511 + x515 + x516 - u3 * (x18 - x98 - x357 - x517) + x518 + x519 + x520;
-    let x522 = u4 * x35;
-    let x523 = u4 * (x502 - x506 + x507 + x508 - x509 - l6 * (x504 + x522));
-    let x524 = x521 * pr6;
-    let x525 = x112 - x523 + x524;
-    let x526 = x59 * pr11 + u5 * pr31;
-    let x527 = x3 * x505;
-    let x528 = u4 * x407;
-    let x529 = x62 * pr11 - x59 * pr42;
-    let x530 = u4 * x372;
-    let x531 = 2.0 * x107 - u5 * x110;
-    let x532 = 2.0 * x106 + u5 * x109;
-    let pr130 = l6 * x395;
-    let x533 = u3
-        * (rr * pr11 + pr14 * pr20 - d4_lean * x526 - l5 * x529
-            - l6 * (x108 + x527 - x528) + u3 * x361 + x372 * pr11 - x3 * x510
+    let x417 = u9 * pr29;
+    let x418 = x408 + x412 + x413 - u3 * (x18 - x98 - x243 - x414) + x415 + x416 + x417;
+    let x419 = u4 * x35;
+    let x420 = u4 * (x398 - x403 + x404 + x405 - x406 - l6 * (x401 + x419));
+    let x421 = x418 * pr6;
+    let x422 = x112 - x420 + x421;
+    let x423 = x59 * pr11 + u5 * pr31;
+    let x424 = x3 * x402;
+    let x425 = u4 * x298;
+    let x426 = x62 * pr11 - x59 * pr42;
+    let x427 = u4 * x258;
+    let x428 = 2.0 * x107 - u5 * x110;
+    let x429 = 2.0 * x106 + u5 * x109;
+    let pr130 = l6 * x281;
+    let x430 = u3
+        * (rr * pr11 + pr14 * pr20 - d4_lean * x423 - l5 * x426
+            - l6 * (x108 + x424 - x425) + u3 * x247 + x258 * pr11 - x3 * x407
             - u9 * pr130);
-    let x534 = x531 * pr24;
-    let x535 = x532 * pr13;
+    let x431 = x428 * pr24;
+    let x432 = x429 * pr13;
     let pr237 = u9.powi(2i32) * l6;
-    let x536 = pr2 * pr237;
-    let x537 = x533 + x534 + x535 - x536;
-    let x538 = u4 * (2.0 * x105 - x530);
-    let x539 = x521 * pr4;
-    let x540 = x531 * pr13;
-    let x541 = x532 * pr24;
-    let x542 = pr10 * pr237;
-    let x543 = x538 + x539 - x540 + x541 + x542;
-    let x544 = x3 * x543 + x2 * x525;
-    let x545 = x3 * x127;
-    let x546 = x124 - x545;
-    let x547 = u4 + x121 - x122;
+    let x433 = pr2 * pr237;
+    let x434 = x430 + x431 + x432 - x433;
+    let x435 = u4 * (2.0 * x105 - x427);
+    let x436 = x418 * pr4;
+    let x437 = x428 * pr13;
+    let x438 = x429 * pr24;
+    let x439 = pr10 * pr237;
+    let x440 = x435 + x436 - x437 + x438 + x439;
+    let x441 = x3 * x440 + x2 * x422;
+    let x442 = x3 * x127;
+    let x443 = x124 - x442;
+    let x444 = u4 + x121 - x122;
     let pr54 = u5 * x2;
-    let x548 = pr54;
-    let x549 = x124 - x545 + x548;
-    let x550 = x547 * pr19;
-    let x551 = 2.0 * u5 + x114;
-    let x552 = x128 - u3 * (x4 * x549 - x550) - x551 * pr35;
-    let x553 = x547 * pr8;
-    let x554 = x129 - u3 * (x553 + x5 * x549) + x551 * pr61;
-    let x555 = ic11 * x552;
-    let x556 = ic31 * x554;
-    let x557 = x547 * pr6;
-    let x558 = ic31 * x552;
-    let x559 = ic33 * x554;
-    let x560 = x146 - x545;
-    let x561 = x146 - x545 + x548;
-    let x562 = 2.0 * u5 + u6 + x114;
-    let x563 = x456 * pr210;
-    let x564 = x2 * x454;
-    let x565 = x563 - x564;
-    let x566 = x4 * x170;
-    let x567 = x156 + x566;
-    let x568 = x5 * x170;
-    let x569 = x167 - x568;
-    let x570 = u5 * (2.0 * u7 + x115);
+    let x445 = pr54;
+    let x446 = x124 - x442 + x445;
+    let x447 = x444 * pr19;
+    let x448 = 2.0 * u5 + x114;
+    let x449 = x128 - u3 * (x4 * x446 - x447) - x448 * pr35;
+    let x450 = x444 * pr8;
+    let x451 = x129 - u3 * (x450 + x5 * x446) + x448 * pr61;
+    let x452 = ic11 * x449;
+    let x453 = ic31 * x451;
+    let x454 = x444 * pr6;
+    let x455 = ic31 * x449;
+    let x456 = ic33 * x451;
+    let x457 = x146 - x442;
+    let x458 = x146 - x442 + x445;
+    let x459 = 2.0 * u5 + u6 + x114;
+    let x460 = x350 * pr210;
+    let x461 = x2 * x348;
+    let x462 = x460 - x461;
+    let x463 = x4 * x170;
+    let x464 = x156 + x463;
+    let x465 = x5 * x170;
+    let x466 = x167 - x465;
+    let x467 = u5 * (2.0 * u7 + x115);
     let pr21 = u3 * x4;
-    let x571 = x160 * pr21 + x166 * pr35 - x570;
-    let x572 = x10 * x567;
-    let x573 = u7 * x4;
-    let x574 = x167 - x568 + x573;
+    let x468 = x467 - x160 * pr21 - x166 * pr35;
+    let x469 = x10 * x464;
+    let x470 = u7 * x4;
+    let x471 = x167 - x465 + x470;
     let pr76 = u4 * x7;
-    let x575 = x171 - u3 * (x563 - x564 + x572) + x574 * pr76 + x6 * x571;
-    let x576 = u4 + x156 + x566;
-    let x577 = x157 + x158 - x159 + x548;
-    let x578 = u5 + x164 + x165;
-    let x579 = u5 * x170 + u3 * (x576 * pr8 + x5 * x577) - x578 * pr61;
-    let x580 = ie31 * x579;
-    let x581 = ie11 * x575;
-    let x582 = x180 - x181 - x580 - x581;
-    let x583 = u5 * pr1;
-    let x584 = x6 * x453 + x583;
-    let x585 = x2 * x584;
-    let x586 = x456 * pr211;
-    let x587 = x14 * x567;
-    let x588 = x172 + x7 * x571 + u3 * (x585 - x586 + x587) - x574 * pr62;
-    let x589 = ie22 * x588;
-    let x590 = x182 - x183 + x589;
-    let x591 = ie33 * x579;
-    let x592 = ie31 * x575;
-    let x593 = x4 * x206;
-    let x594 = x156 + x593;
-    let x595 = x5 * x206;
-    let x596 = x167 - x595;
-    let x597 = x201 * pr21 + x204 * pr35 - x570;
-    let x598 = x10 * x594;
-    let x599 = x167 + x573 - x595;
-    let x600 = if11
-        * (u7 * x199 - u3 * (x563 - x564 + x598) + x599 * pr76 + x6 * x597
+    let x472 = x171 - x6 * x468 - u3 * (x460 - x461 + x469) + x471 * pr76;
+    let x473 = u4 + x156 + x463;
+    let x474 = x157 + x158 - x159 + x445;
+    let x475 = u5 + x164 + x165;
+    let x476 = u5 * x170 + u3 * (x473 * pr8 + x5 * x474) - x475 * pr61;
+    let x477 = ie31 * x476;
+    let x478 = ie11 * x472;
+    let x479 = x180 - x181 - x477 - x478;
+    let x480 = u5 * pr1;
+    let x481 = x6 * x347 + x480;
+    let x482 = x2 * x481;
+    let x483 = x350 * pr211;
+    let x484 = x14 * x464;
+    let pr62 = u4 * x6;
+    let x485 = x172 + u3 * (x482 - x483 + x484) - x471 * pr62 - x7 * x468;
+    let x486 = ie22 * x485;
+    let x487 = x182 - x183 + x486;
+    let x488 = ie33 * x476;
+    let x489 = ie31 * x472;
+    let x490 = x4 * x206;
+    let x491 = x156 + x490;
+    let x492 = x5 * x206;
+    let x493 = x167 - x492;
+    let x494 = x467 - x201 * pr21 - x204 * pr35;
+    let x495 = x10 * x491;
+    let x496 = x167 + x470 - x492;
+    let x497 = if11
+        * (u7 * x199 - x6 * x494 - u3 * (x460 - x461 + x495) + x496 * pr76
             - x155 * x199);
-    let x601 = x208 + x600;
-    let x602 = x7 * x597;
-    let x603 = x14 * x594;
-    let x604 = u3 * (x585 - x586 + x603);
-    let x605 = x599 * pr62;
-    let x606 = x172 + x602 + x604 - x605;
-    let x607 = u4 + x156 + x593;
-    let x608 = x157 - x159 + x200 + x548;
-    let x609 = u5 + x164 + x203;
-    let x610 = if11
-        * (u5 * x206 + u3 * (x607 * pr8 + x5 * x608) - x609 * pr61 + x153 * x199);
-    let x611 = x2 * x505;
-    let x612 = u4 * x353;
-    let x613 = u3 * x409;
-    let x614 = x213 - x334 + x613;
-    let x615 = x214 + x335 + u3 * x407;
-    let x616 = x215 * pr31 - x395 * x614 - x353 * x615;
-    let x617 = x615 * pr2;
-    let x618 = x614 * pr0;
-    let x619 = x216 + x617 - x618;
-    let x620 = x614 * pr3;
-    let x621 = x615 * pr10;
-    let x622 = x217 + x620 - x621;
-    let x623 = x34 * x614 + x35 * x615;
-    let pr248 = x35 * x614;
-    let x624 = pr248;
-    let x625 = x34 * x615;
-    let x626 = x624 - x625;
-    let x627 = x33 * x215 + x32 * x626;
-    let x628 = x32 * x215 - x33 * x626;
-    let x629 = x616 * pr2;
-    let x630 = x353 * x619;
-    let x631 = x623 * pr10;
-    let x632 = x33 * x627;
-    let x633 = x32 * x628;
-    let x634 = u9 + x632 + x633;
-    let x635 = u4 * (x512 + x513 + x35 * x622 + x631) + u9 * x614 - x634 * pr63
-        - u3 * (x218 - x611 + x612 + x629 + x630);
-    let x636 = x62 * x619;
-    let x637 = x251 + x636;
-    let x638 = x59 * pr54;
-    let x639 = x59 * x616;
-    let x640 = x62 * x623;
-    let x641 = x32 * x627;
-    let x642 = x33 * x628;
-    let x643 = u3 * (x3 * x637 + x638 - x639) - u4 * (pr104 + x640) - u5 * (x641 - x642);
-    let x644 = x220 - ig33 * x615;
-    let pr134 = ig22 * x614;
-    let x645 = ig31 * x635 - ig11 * x643 + x614 * x644 + x615 * pr134;
-    let x646 = u5 * pr0;
-    let x647 = u9 * pr10;
-    let x648 = x646 + x647;
-    let x649 = x2 * x648;
-    let x650 = u5 * pr3;
-    let x651 = u9 * pr2;
-    let x652 = x395 * x619;
-    let x653 = x616 * pr0;
-    let x654 = x623 * pr3;
-    let x655 = u4 * (x650 - x651 + x654 - x34 * x622) + u9 * x615 - x634 * pr38
-        - u3 * (x35 * pr85 - u4 * x395 - x649 - x652 + x653);
-    let pr247 = ig31 * x615;
-    let x656 = pr247;
-    let x657 = x219 - x656;
-    let x658 = ig22 * x655;
-    let x659 = x215 * x644;
-    let x660 = x615 * x657;
-    let x661 = x658 - x659 - x660;
-    let x662 = ig33 * x635;
-    let x663 = ig31 * x643;
-    let x664 = x215 * pr134;
-    let x665 = x614 * x657;
-    let x666 = x662 - x663 + x664 - x665;
-    let x667 = x62 * x645;
-    let x668 = x2 * pr5;
-    let x669 = x3 * x364 + x668;
-    let x670 = x2 * pr7 + x3 * x368;
-    let x671 = x2 * pr20 - x3 * x372;
-    let x672 = x15 * ir0;
-    let x673 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x672;
-    let x674 = x3 * ir0;
-    let x675 = pr88 * ir0;
+    let x498 = x208 + x497;
+    let x499 = x14 * x491;
+    let x500 = u3 * (x482 - x483 + x499);
+    let x501 = x496 * pr62;
+    let x502 = x7 * x494;
+    let x503 = x172 + x500 - x501 - x502;
+    let x504 = u4 + x156 + x490;
+    let x505 = x157 - x159 + x200 + x445;
+    let x506 = u5 + x164 + x203;
+    let x507 = if11
+        * (u5 * x206 + u3 * (x504 * pr8 + x5 * x505) - x506 * pr61 + x153 * x199);
+    let x508 = x2 * x402;
+    let x509 = u4 * x239;
+    let x510 = u3 * x300;
+    let x511 = u4 * pr0;
+    let x512 = x213 + x510 - x511;
+    let x513 = u4 * pr2;
+    let x514 = x214 + u3 * x298 + x513;
+    let x515 = x215 * pr31 - x281 * x512 - x239 * x514;
+    let x516 = x514 * pr2;
+    let x517 = x512 * pr0;
+    let x518 = x216 + x516 - x517;
+    let x519 = x512 * pr3;
+    let x520 = x514 * pr10;
+    let x521 = x217 + x519 - x520;
+    let x522 = x34 * x512 + x35 * x514;
+    let pr248 = x35 * x512;
+    let x523 = pr248;
+    let x524 = x34 * x514;
+    let x525 = x523 - x524;
+    let x526 = x33 * x215 + x32 * x525;
+    let x527 = x32 * x215 - x33 * x525;
+    let x528 = x515 * pr2;
+    let x529 = x239 * x518;
+    let x530 = x522 * pr10;
+    let x531 = x33 * x526;
+    let x532 = x32 * x527;
+    let x533 = u9 + x531 + x532;
+    let x534 = u4 * (x409 + x410 + x35 * x521 + x530) + u9 * x512 - x533 * pr63
+        - u3 * (x218 - x508 + x509 + x528 + x529);
+    let pr157 = u4 * x62;
+    let x535 = pr157;
+    let x536 = x62 * x518;
+    let x537 = x535 + x536;
+    let x538 = x59 * pr54;
+    let x539 = x59 * x515;
+    let x540 = x62 * x522;
+    let x541 = x32 * x526;
+    let x542 = x33 * x527;
+    let x543 = u3 * (x3 * x537 + x538 - x539) - u4 * (pr104 + x540) - u5 * (x541 - x542);
+    let x544 = x220 - ig33 * x514;
+    let pr134 = ig22 * x512;
+    let x545 = ig31 * x534 - ig11 * x543 + x512 * x544 + x514 * pr134;
+    let x546 = u5 * pr0;
+    let x547 = u9 * pr10;
+    let x548 = x546 + x547;
+    let x549 = x2 * x548;
+    let x550 = u5 * pr3;
+    let x551 = u9 * pr2;
+    let x552 = x281 * x518;
+    let x553 = x515 * pr0;
+    let x554 = x522 * pr3;
+    let x555 = u4 * (x550 - x551 + x554 - x34 * x521) + u9 * x514 - x533 * pr38
+        - u3 * (x35 * pr85 - u4 * x281 - x549 - x552 + x553);
+    let pr247 = ig31 * x514;
+    let x556 = pr247;
+    let x557 = x219 - x556;
+    let x558 = ig22 * x555;
+    let x559 = x215 * x544;
+    let x560 = x514 * x557;
+    let x561 = x558 - x559 - x560;
+    let x562 = ig33 * x534;
+    let x563 = ig31 * x543;
+    let x564 = x215 * pr134;
+    let x565 = x512 * x557;
+    let x566 = x562 - x563 + x564 - x565;
+    let x567 = x62 * x545;
+    let x568 = x2 * pr5;
+    let x569 = x3 * x250 + x568;
+    let x570 = x2 * pr7 + x3 * x254;
+    let x571 = x2 * pr20 - x3 * x258;
+    let x572 = x15 * ir0;
+    let x573 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x572;
+    let x574 = x3 * ir0;
+    let pr88 = x6 * x15;
+    let x575 = pr88 * ir0;
     let pr227 = x10 * x15;
-    let x676 = pr227 * ir0;
-    let x677 = x3 * x584;
-    let x678 = x456 * pr46;
-    let x679 = x677 + x678;
+    let x576 = pr227 * ir0;
+    let x577 = u7 * x11;
+    let x578 = u7 * x15;
+    let x579 = x3 * x481;
+    let x580 = x350 * pr46;
+    let x581 = x579 + x580;
+    let x582 = l3 * x14;
+    let x583 = x43 + x582;
+    let x584 = u9 * pr116;
+    let x585 = u3 * x14;
+    let x586 = ie11 * x10;
+    let x587 = ie31 * pr8;
+    let x588 = x586 - x587;
+    let x589 = ie31 * x10;
+    let x590 = ie33 * pr8;
+    let x591 = x589 - x590;
+    let x592 = ig11 * pr31;
+    let x593 = ic33 * x118;
+    let x594 = x130 + x593;
+    let x595 = x120 * x594;
+    let x596 = ic11 * x119;
+    let x597 = x134 + x596;
+    let x598 = x118 * x132;
+    let x599 = x119 * x597;
+    let x600 = x119 * x135;
+    let x601 = x118 * x594;
+    let x602 = pr8 * pr62;
+    let x603 = pr1 * pr14;
+    let x604 = x118 * x175;
+    let x605 = x535 - x59 * pr6;
+    let x606 = x62 * x605;
+    let x607 = x14 * x153;
+    let x608 = x10 * x154;
+    let x609 = ie31 * x154.powi(2i32);
+    let x610 = x155 * pr112;
+    let pr111 = ie11 * x154;
+    let x611 = x155 * pr111;
+    let x612 = x154 * pr184;
+    let x613 = ie11 * x154.powi(2i32);
+    let x614 = x153 * x175;
+    let x615 = x10 * x199;
+    let x616 = x607 + x615;
+    let x617 = x608 - x615;
+    let x618 = x153 * pr84;
+    let x619 = x164 - x203;
+    let pr234 = fcl * x225;
+    let x620 = pr51 * pr234;
+    let x621 = fcl * x222 * pr45;
+    let x622 = ie11 * pr33;
+    let x623 = ie31 * x4;
+    let x624 = ie31 * pr33;
+    let x625 = ig11 * x62;
+    let x626 = ig31 * x62;
+    let x627 = 2.0 * pr102 + 2.0 * (x49 * pr6);
+    let x628 = 2.0 * x76 - 2.0 * x87;
+    let x629 = x4 * pr64;
+    let x630 = x123 * pr19;
+    let x631 = x123 * pr8;
+    let x632 = x3 * x135;
+    let x633 = x7 * x11;
+    let x634 = pr88;
+    let pr223 = x7 * x15;
+    let x635 = pr223;
+    let x636 = x303 - x635;
+    let x637 = u5 * x636;
+    let x638 = x15 * x179;
+    let x639 = x154 * x192;
+    let x640 = x175 * pr18;
+    let x641 = x155 * x188;
+    let x642 = x11 * x179;
+    let x643 = x153 * x192;
+    let x644 = x15 * x175;
+    let x645 = x154 * x188;
+    let x646 = x120 * x144;
+    let pr82 = ic22 * x120;
+    let x647 = x5 * pr82;
+    let x648 = x125 + x126 - 2.0 * pr6;
+    let x649 = ic22 * x648;
+    let x650 = x5 * x132;
+    let x651 = x119 * x141;
+    let x652 = x118 * x144;
+    let x653 = x4 * x135;
+    let pr83 = id22 * x145;
+    let x654 = x5 * pr83;
+    let x655 = x154 * x198;
+    let x656 = x179 * pr1;
+    let x657 = u7 * pr15;
+    let pr224 = x7 * pr13;
+    let x658 = pr224;
+    let x659 = x5 * x175;
+    let x660 = x155 * x195;
+    let x661 = x179 * pr15;
+    let x662 = x153 * x198;
+    let x663 = x154 * x195;
+    let x664 = ic22 * x119;
+    let x665 = id22 * x119;
+    let x666 = x7 * x10;
+    let x667 = x6 * x14;
+    let x668 = x666 + x667;
+    let x669 = x6.powi(2i32);
+    let x670 = x6 * pr84;
+    let x671 = u9 * x35;
+    let x672 = ie33 * x154;
+    let x673 = ie33 * x153;
+    let x674 = if11 * x199;
+    let x675 = pr185;
+    let pr181 = id22 * x123;
+    let x676 = x2 * pr181;
+    let pr182 = id22 * x648;
+    let x677 = pr182;
+    let x678 = mc * x46;
+    let x679 = x62.powi(2i32) + x59.powi(2i32);
     let pr117 = x2 * x49;
     let x680 = pr117;
     let x681 = x19 - x680;
     let x682 = x2 * pr91;
-    let pr239 = l6 * x407;
+    let pr239 = l6 * x298;
     let x683 = pr239;
     let x684 = x19 - x99 - x682 + x683;
     let x685 = x15.powi(2i32) * ir0;
@@ -3985,134 +3986,134 @@ pub fn dynamics_jacobian(
     let pr75 = u3.powi(2i32) * x3;
     let x688 = x681 * pr75;
     let pr253 = x46 * pr54;
-    let x689 = x49 * pr14 + 2.0 * pr253 - x3 * x424;
+    let x689 = x49 * pr14 + 2.0 * pr253 - x3 * x316;
     let pr74 = u3.powi(2i32) * x2;
     let x690 = x681 * pr74;
-    let x691 = x421 - x690;
-    let x692 = x2 * (x420 - x422 + x690) + x3 * (2.0 * x427 + x688);
-    let x693 = x26 + x72 + x73 - x465;
+    let x691 = x313 - x690;
+    let x692 = x2 * (x312 - x314 + x690) + x3 * (2.0 * x319 + x688);
+    let x693 = x26 + x72 + x73 - x359;
     let x694 = x693 * pr75;
-    let x695 = x476 - x694;
-    let x696 = x349 * pr14;
+    let x695 = x370 - x694;
+    let x696 = x234 * pr14;
     let x697 = x24 * pr54;
-    let x698 = l3 * x565 - l4 * (u4 * pr8 + x2 * pr13) + x433 * pr14 + pr5 * pr11
-        - x2 * x464 + x696 + d3 * x565 + x15 * pr77 - x697;
+    let x698 = l3 * x462 - l4 * (u4 * pr8 + x2 * pr13) + x325 * pr14 + pr5 * pr11
+        - x2 * x358 + x696 + d3 * x462 + x15 * pr77 - x697;
     let x699 = x693 * pr74;
-    let x700 = x449 + x699;
-    let x701 = x2 * (x445 + x448 - x450 - x699) - x3 * (x477 + x478 + x694);
-    let x702 = x26 - x465;
+    let x700 = x343 + x699;
+    let x701 = x2 * (x339 + x342 - x344 - x699) - x3 * (x371 + x372 + x694);
+    let x702 = x26 - x359;
     let x703 = x702 * pr75;
-    let x704 = x499 + x703;
-    let x705 = pr7 * pr11 + x696 - x697 + x368 * pr14 - x2 * x490
-        + d3 * (x288 + x563 - x564);
+    let x704 = x395 + x703;
+    let x705 = pr7 * pr11 + x696 - x697 + x254 * pr14 - x2 * x386
+        + d3 * (x460 - x461 + x578);
     let x706 = x702 * pr74;
-    let x707 = x486 - x706;
-    let x708 = x2 * (x483 + x485 - x487 - x706) - x3 * (x92 - x498 + x703);
+    let x707 = x381 - x706;
+    let x708 = x2 * (x378 + x380 - x382 - x706) - x3 * (x92 - x394 + x703);
     let x709 = x684 * pr74;
-    let x710 = x539 + x709;
+    let x710 = x436 + x709;
     let x711 = u5 * pr22;
-    let pr59 = l6 * x409;
+    let pr59 = l6 * x300;
     let x712 = rr * pr14 - pr11 * pr20 - d4_lean * (x59 * pr14 - x711)
-        - l5 * (x62 * pr14 + x638) - l6 * (x218 - x611 + x612) + x372 * pr14 + x2 * x510
+        - l5 * (x538 + x62 * pr14) - l6 * (x218 - x508 + x509) + x258 * pr14 + x2 * x407
         - u9 * pr59;
     let x713 = x684 * pr75;
-    let x714 = x524 - x713;
-    let x715 = x3 * (x112 - x523 + x713) - x2 * (x538 - x540 + x541 + x542 - x709);
-    let pr175 = mf * x670;
-    let pr243 = mg * x671;
-    let x716 = x375 * pr17 + x669 * pr108 + x1 * pr175 - x1 * pr243;
-    let pr109 = me * x347;
+    let x714 = x421 - x713;
+    let x715 = x3 * (x112 - x420 + x713) - x2 * (x435 - x437 + x438 + x439 - x709);
+    let pr175 = mf * x570;
+    let pr243 = mg * x571;
+    let x716 = x261 * pr17 + x569 * pr108 + x1 * pr175 - x1 * pr243;
+    let pr109 = me * x232;
     let x717 = pr109;
     let pr174 = mf * x94;
     let x718 = pr174;
-    let x719 = x338 + x717 + x718 + mg * x388;
+    let x719 = x678 + x717 + x718 + mg * x274;
     let x720 = pr5 * pr25 + x3 * pr9;
     let pr231 = x15 * pr12;
     let x721 = x720 * pr108 + x1 * pr231;
-    let x722 = x26 + x72 - x2 * x342;
-    let x723 = x683 + x2 * x355;
+    let x722 = x26 + x72 - x2 * x227;
+    let x723 = x683 + x2 * x241;
     let pr244 = mg * x723;
     let pr173 = me * x722;
     let pr176 = mf * x702;
     let x724 = x2 * pr39 + x2 * pr44 + pr244 - pr173 - pr176;
     let x725 = x46 * pr4;
     let x726 = 2.0 * (u5 * x46) + x725;
-    let x727 = u4.powi(2i32) * x46 + x425 + x726 * pr4;
+    let x727 = x317 + u4.powi(2i32) * x46 + x726 * pr4;
     let pr98 = u3 * x49;
-    let x728 = x422 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
+    let x728 = x314 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
     let x729 = 2.0 * (u4 * pr161) - x726 * pr6;
     let x730 = x3 * x727 - x2 * x729;
     let x731 = x3 * x69;
     let pr26 = x3 * x94;
     let x732 = pr26;
-    let x733 = x78 - x462 - x463 - x473 - x474 + x475 - u3 * (x731 + x732);
-    let x734 = x470 + x471 + u4.powi(2i32) * x460 - x733 * pr4;
+    let x733 = x78 - x356 - x357 - x367 - x368 + x369 - u3 * (x731 + x732);
+    let x734 = x364 + x365 + u4.powi(2i32) * x354 - x733 * pr4;
     let x735 = x6 * pr13 + u7 * pr1;
     let x736 = pr11 * pr15 - x3 * x735;
     let x737 = u4 * x24;
     let x738 = u5 * (x27 - x28);
     let x739 = d3 * x736;
-    let x740 = x448 - x450
+    let x740 = x342 - x344
         - u3
             * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x736 + u3 * (x28 + x74 - x75 - x90)
-                + x3 * (x437 - x438) - x3 * (x738 + u7 * pr30) + x739
-                + x2 * (u4 * x460 + x737));
-    let x741 = u4 * (x77 - x436 - x437 + x438 + x440 - x441) - x733 * pr6;
+                + x3 * (x330 - x331) - x3 * (x738 + u7 * pr30) + x739
+                + x2 * (u4 * x354 + x737));
+    let x741 = u4 * (x77 - x328 - x330 + x331 + x333 - x334) - x733 * pr6;
     let x742 = x2 * x741 + x3 * x734;
     let x743 = x94 * pr4;
-    let x744 = x85 - 2.0 * (pr7 * pr166) + x282 + x474 + x743;
+    let x744 = x85 - 2.0 * (pr7 * pr166) + x368 + x385 + x743;
     let x745 = u4.powi(2i32) * x94;
     let x746 = x744 * pr4;
-    let x747 = x493 + x494 + x745 + x746;
+    let x747 = x389 + x390 + x745 + x746;
     let pr100 = u3 * x91;
     let x748 = u3
-        * (pr100 + x739 + x3 * (x38 - x280) - x3 * (x39 + x738)
+        * (pr100 + x739 + x3 * (x38 - x375) - x3 * (x39 + x738)
             + x2 * (u4 * x94 + x737));
-    let x749 = x485 - x487 - x748;
-    let x750 = x744 * pr6 - u4 * (x38 - 2.0 * x39 - x280 + x441);
+    let x749 = x380 - x382 - x748;
+    let x750 = x744 * pr6 - u4 * (x38 - 2.0 * x39 + x334 - x375);
     let x751 = x3 * x747 + x2 * x750;
     let x752 = d4_lean * pr31;
-    let x753 = x3 * (x97 - x359);
+    let x753 = x3 * (x97 - x245);
     let pr50 = l6 * pr3;
-    let x754 = x502 - x506 + x507 + x508 - x509 + u3 * (x752 - x753) - u9 * pr50;
-    let x755 = u4 * (x511 + x515 + x516 + x518 + x519 + x520) + x754 * pr6;
-    let x756 = x100 + x354 + x371;
+    let x754 = x398 - x403 + x404 + x405 - x406 + u3 * (x752 - x753) - u9 * pr50;
+    let x755 = u4 * (x408 + x412 + x413 + x415 + x416 + x417) + x754 * pr6;
+    let x756 = x100 + x240 + x257;
     let x757 = u3
-        * (d4_lean * x529 - l5 * x526 - l6 * (x3 * x514 - pr2 * pr11) - u3 * x756
-            - x3 * (x518 + x519) - x361 * pr11 - pr29 * pr85);
-    let x758 = x540 - x541 - x542 + x757;
-    let x759 = u4.powi(2i32) * x361;
+        * (d4_lean * x426 - l5 * x423 - l6 * (x3 * x411 - pr2 * pr11) - u3 * x756
+            - x3 * (x415 + x416) - x247 * pr11 - pr29 * pr85);
+    let x758 = x437 - x438 - x439 + x757;
+    let x759 = u4.powi(2i32) * x247;
     let x760 = x754 * pr4;
-    let x761 = x534 + x535 - x536 + x759 - x760;
+    let x761 = x431 + x432 - x433 + x759 - x760;
     let x762 = x2 * x755 - x3 * x761;
-    let pr242 = mg * x361;
-    let x763 = x338 + x717 + x718 + pr242;
-    let x764 = mc * (x56 + x49 * pr17) + mf * (x226 + x91 * pr17)
-        + me * (x397 + x377 * pr17) + mg * (x385 * pr17 + x0 * x388);
+    let pr242 = mg * x247;
+    let x763 = x678 + x717 + x718 + pr242;
+    let x764 = mc * (x56 + x49 * pr17) + mf * (x284 + x91 * pr17)
+        + me * (x283 + x263 * pr17) + mg * (x271 * pr17 + x0 * x274);
     let pr66 = mf * pr7;
     let x765 = x53 * pr66;
     let pr28 = x5 * x80;
     let pr172 = me * x7;
     let x766 = (x80 * pr200 + x0 * pr28) * pr172 + x765;
     let x767 = x0 * pr3 + pr0 * pr17;
-    let x768 = x66 + x96 + x400 + mg * (x1 * x756 + x361 * pr16);
-    let x769 = x315 - x316;
-    let x770 = x283 + l3 * x769 + u3 * x228 - pr5 * pr13 + d3 * x769;
-    let x771 = x477 + u5.powi(2i32) * pr5;
-    let x772 = u4 * (pr5 * pr35 + 2.0 * x284) + x5 * x771 - x770 * pr4
+    let x768 = x66 + x96 + x287 + mg * (x1 * x756 + x247 * pr16);
+    let x769 = x657 - x658;
+    let x770 = x629 + l3 * x769 + u3 * x583 - pr5 * pr13 + d3 * x769;
+    let x771 = x371 + u5.powi(2i32) * pr5;
+    let x772 = u4 * (2.0 * x336 + pr5 * pr35) + x5 * x771 - x770 * pr4
         - 2.0 * (pr24 * pr64);
     let pr71 = x5 * pr5;
     let x773 = u3
-        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x679 + l3 * x679 + pr30 * pr42
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x581 + l3 * x581 + pr30 * pr42
             + x10 * pr77) + x4 * x771 + 2.0 * (pr13 * pr64);
     let x774 = u7 * pr33;
-    let x775 = x583 + x774;
-    let x776 = x446 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x775 + d3 * x775 + u5 * pr30)
+    let x775 = x480 + x774;
+    let x776 = x340 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x775 + d3 * x775 + u5 * pr30)
         + x770 * pr6;
     let x777 = x3 * x772 - x2 * x776;
-    let x778 = x231 + 2.0 * x315 - 2.0 * x316;
+    let x778 = x585 + 2.0 * x657 - 2.0 * x658;
     let x779 = d3
-        * (x7 * (x5 * (x431 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x323 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr164));
     let pr171 = d3 * x778;
     let x780 = pr4 * pr171;
@@ -4120,60 +4121,60 @@ pub fn dynamics_jacobian(
     let x782 = pr42;
     let x783 = u7 * x10;
     let x784 = d3
-        * (u3 * (x677 + x678 + (u3 + x782) * pr1 + x783) + u5 * (x583 + 2.0 * x774)
+        * (u3 * (x579 + x580 + (u3 + x782) * pr1 + x783) + u5 * (x480 + 2.0 * x774)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
-    let x785 = d3 * (u4 * (2.0 * x583 + x6 * x497) + pr167);
+    let x785 = d3 * (u4 * (2.0 * x480 + x6 * x393) + pr167);
     let x786 = pr6 * pr171;
     let x787 = x785 + x786;
     let x788 = x3 * x781 - x2 * x787;
     let pr81 = me * pr5;
     let x789 = x765 + x53 * pr81;
-    let x790 = x668 + pr9 * pr19;
+    let x790 = x568 + pr9 * pr19;
     let pr190 = x0 * x4;
     let x791 = me * (pr9 * pr190 - x1 * x790) + (x0 * pr15 - x1 * x10) * pr12;
-    let x792 = x402 - me * (x84 - x0 * x228);
-    let pr152 = u3 * x395;
-    let x793 = pr152;
-    let x794 = u5 * pr50 + l6 * (x650 - 2.0 * x651 - x793);
+    let x792 = x289 - me * (x84 - x0 * x583);
+    let pr151 = u3 * x281;
+    let x793 = pr151;
+    let x794 = u5 * pr50 + l6 * (x550 - 2.0 * x551 - x793);
     let x795 = u4 * x34;
-    let x796 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x646 + 2.0 * x647 + x795))
+    let x796 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x546 + 2.0 * x547 + x795))
         - x794 * pr6;
-    let x797 = u4 * x409;
-    let x798 = x3 * x648;
+    let x797 = u4 * x300;
+    let x798 = x3 * x548;
     let x799 = 2.0 * (x34 * pr235) + x33 * pr38;
     let x800 = 2.0 * (x34 * pr236) - x32 * pr38;
-    let x801 = u9 * x353;
+    let x801 = u9 * x239;
     let pr73 = u3 * pr0;
     let pr240 = l6 * x799;
     let pr241 = l6 * x800;
-    let x802 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x229 + x797 + x798 + x801 + pr73))
+    let x802 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x584 + x797 + x798 + x801 + pr73))
         + pr24 * pr240 + pr13 * pr241 + u9.powi(2i32) * pr29;
     let x803 = u4 * pr3;
-    let x804 = l6 * (u4 * (2.0 * x329 + x803) + u9.powi(2i32) * pr3) + x794 * pr4
+    let x804 = l6 * (u4 * (2.0 * x671 + x803) + u9.powi(2i32) * pr3) + x794 * pr4
         + pr13 * pr240 - pr24 * pr241;
     let x805 = x2 * x796 - x3 * x804;
     let x806 = x0 * pr50 + pr17 * pr29;
-    let x807 = x1 * x353 - x0 * pr2;
-    let x808 = x375 * pr16 + x669 * pr107 + x0 * pr175 - x0 * pr243;
+    let x807 = x1 * x239 - x0 * pr2;
+    let x808 = x261 * pr16 + x569 * pr107 + x0 * pr175 - x0 * pr243;
     let x809 = x720 * pr107 + x0 * pr231;
-    let x810 = x65 + x95 + x389 + mg * (x0 * x756 - x361 * pr17);
-    let x811 = mc * (x55 - x49 * pr16) + mf * (x230 - x91 * pr16)
-        + me * (x348 - x377 * pr16) - mg * (x385 * pr16 - x1 * x388);
+    let x810 = x65 + x95 + x275 + mg * (x0 * x756 - x247 * pr17);
+    let x811 = mc * (x55 - x49 * pr16) + mf * (x237 - x91 * pr16)
+        + me * (x233 - x263 * pr16) - mg * (x271 * pr16 - x1 * x274);
     let x812 = x54 * pr66;
     let x813 = (x1 * pr28 - x80 * pr194) * pr172 + x812;
     let x814 = x1 * pr3 - pr0 * pr16;
-    let x815 = x392 + me * (x83 + x1 * x228);
+    let x815 = x278 + me * (x83 + x1 * x583);
     let x816 = x812 + x54 * pr81;
     let x817 = me * (pr9 * pr196 + x0 * x790) + (x1 * pr15 + x0 * x10) * pr12;
     let x818 = x1 * pr50 - pr16 * pr29;
-    let x819 = x0 * x353 + x1 * pr2;
-    let x820 = x46 * x429;
-    let x821 = x46 * (x428 + x688);
-    let x822 = x347 * x695;
-    let x823 = x347 * x479;
-    let x824 = x94 * x500;
+    let x819 = x0 * x239 + x1 * pr2;
+    let x820 = x46 * x321;
+    let x821 = x46 * (x320 + x688);
+    let x822 = x232 * x695;
+    let x823 = x232 * x373;
+    let x824 = x94 * x396;
     let x825 = x94 * x704;
-    let x826 = x361 * x525;
+    let x826 = x247 * x422;
     let x827 = x2 * x127;
     let x828 = u3 - x3 * x120 - x827;
     let x829 = x123 * pr25;
@@ -4187,13 +4188,13 @@ pub fn dynamics_jacobian(
     let pr141 = u3 * ic31;
     let x836 = x832 * pr141;
     let pr256 = x120 * pr4;
-    let x837 = x272 * pr256;
+    let x837 = x293 * pr256;
     let x838 = ic22 * x123;
     let x839 = x4 * x132;
     let x840 = x5 * x135;
     let x841 = x838 + x839 + x840;
-    let x842 = x119 * x270 * pr4;
-    let x843 = x118 * x272 * pr4;
+    let x842 = x119 * x296 * pr4;
+    let x843 = x118 * x293 * pr4;
     let pr203 = x2 * x118;
     let x844 = pr203;
     let x845 = u3 - x3 * x145 - x827;
@@ -4213,112 +4214,112 @@ pub fn dynamics_jacobian(
     let pr261 = x852 * pr21;
     let x857 = x10 * pr261;
     let pr154 = u3 * x855;
-    let pr147 = u3 * x326;
-    let x858 = u4 * (x7 * pr154 - pr33 * pr147);
-    let x859 = u3 * (x455 + x457 - x491 + x856 * pr15 - x11 * x567 - x857) + x858;
+    let pr153 = u3 * x668;
+    let x858 = u4 * (x7 * pr154 - pr33 * pr153);
+    let x859 = u3 * (x349 + x351 - x387 + x856 * pr15 - x11 * x464 - x857) + x858;
     let pr217 = x4 * x852;
     let x860 = pr4 * pr217;
-    let pr258 = x326 * pr21;
-    let x861 = u4 * pr258;
+    let pr260 = x668 * pr21;
+    let x861 = u4 * pr260;
     let x862 = u3 * u5 * x854;
-    let x863 = u3 * (x4 * (x2 * x576 - x860) - x5 * (x161 + x162 + x163 + x782 - x853))
+    let x863 = u3 * (x4 * (x2 * x473 - x860) - x5 * (x161 + x162 + x163 + x782 - x853))
         - x861 + x862;
     let x864 = x14 * x155;
     let x865 = u3 * (x14 * x179 - ie22 * (x864 - x154 * pr8));
     let x866 = ie11 * x859;
     let x867 = ie31 * x863;
     let pr146 = u3 * x154;
-    let x868 = x237 * pr146;
+    let x868 = x591 * pr146;
     let x869 = x14 * pr261;
-    let x870 = u4 * (pr70 * pr147 + x6 * pr154);
+    let x870 = u4 * (pr70 * pr153 + x6 * pr154);
     let x871 = u3 * (x175 * pr8 + x10 * x179);
     let x872 = ie22
-        * (u3 * (x677 + x678 - x783 + x856 * pr1 + x15 * x567 + x869) - x870);
-    let x873 = u3 * x155 * x234;
-    let x874 = u3 * x153 * x237;
-    let x875 = ie22 * (x254 + x255);
+        * (u3 * (x579 + x580 - x783 + x856 * pr1 + x15 * x464 + x869) - x870);
+    let x873 = u3 * x155 * x588;
+    let x874 = u3 * x153 * x591;
+    let x875 = ie22 * (x607 + x608);
     let x876 = x14 * x175;
     let x877 = ie31 * x859;
     let x878 = ie33 * x863;
-    let x879 = x234 * pr146;
+    let x879 = x588 * pr146;
     let x880 = x161 + x163 + x202 - x782 - x853;
     let x881 = x864 - x199 * pr8;
     let x882 = u3 * (if11 * x881 - if22 * x881);
     let x883 = if11
-        * (x858 + u3 * (x455 + x457 - x491 - x857 + x880 * pr15 - x11 * x594));
-    let x884 = u3 * (x677 + x678 - x783 + x869 + x880 * pr1 + x15 * x594);
+        * (x858 + u3 * (x349 + x351 - x387 - x857 + x880 * pr15 - x11 * x491));
+    let x884 = u3 * (x579 + x580 - x783 + x869 + x880 * pr1 + x15 * x491);
     let x885 = x870 - x884;
-    let x886 = if11 * x263;
-    let x887 = if22 * x263;
+    let x886 = if11 * x616;
+    let x887 = if22 * x616;
     let x888 = if11
         * (x861 - x862
-            + u3 * (x4 * (x860 - x2 * x607) + x5 * (x161 + x163 + x202 + x782 - x853)));
-    let x889 = x215 * pr22 + x409 * x614 + x407 * x615
-        - u3 * (x395.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x353.powi(2i32));
-    let pr259 = x395 * pr0;
-    let x890 = x59 * pr31 + pr259 - x353 * pr2;
+            + u3 * (x4 * (x860 - x2 * x504) + x5 * (x161 + x163 + x202 + x782 - x853)));
+    let x889 = x215 * pr22 + x300 * x512 + x298 * x514
+        - u3 * (x281.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x239.powi(2i32));
+    let pr257 = x281 * pr0;
+    let x890 = x59 * pr31 + pr257 - x239 * pr2;
     let pr87 = x3 * x62.powi(2i32);
-    let x891 = pr87 - x395 * pr3 + x353 * pr10;
-    let x892 = x34 * x395;
-    let x893 = x35 * x353;
+    let x891 = pr87 - x281 * pr3 + x239 * pr10;
+    let x892 = x34 * x281;
+    let x893 = x35 * x239;
     let x894 = x892 + x893;
-    let x895 = x35 * x395 - x34 * x353;
+    let x895 = x35 * x281 - x34 * x239;
     let x896 = x33 * pr31 - x32 * x895;
     let x897 = x33 * x895 + x32 * pr31;
-    let x898 = u9 * x395;
+    let x898 = u9 * x281;
     let pr145 = u3 * x33;
     let pr144 = u3 * x32;
     let x899 = x896 * pr145 + x897 * pr144;
     let pr155 = u3 * x891;
     let pr156 = u3 * x894;
     let x900 = u3
-        * (x108 + x527 - x528 - x898 - u3 * x353 * x890 + x889 * pr2 - x407 * x619)
+        * (x108 + x424 - x425 - x898 - u3 * x239 * x890 + x889 * pr2 - x298 * x518)
         + u4 * (x35 * pr155 - pr10 * pr156) - x899 * pr63;
     let pr99 = u3 * x62;
-    let x901 = u3 * (x2 * x637 - x59 * x889 - x3 * (x340 + x890 * pr99))
+    let x901 = u3 * (x2 * x537 - x59 * x889 - x3 * (x399 + x890 * pr99))
         + u5 * (x896 * pr144 - x897 * pr145) - u4 * x894 * pr99;
-    let x902 = ig31 * pr31 + ig33 * x353;
+    let x902 = ig31 * pr31 + ig33 * x239;
     let x903 = ig31 * x900;
     let x904 = ig11 * x901;
-    let pr153 = u3 * x614;
-    let x905 = x902 * pr153;
-    let x906 = u3 * (x395 * x644 + ig22 * (x353 * x614 + x395 * x615));
+    let pr152 = u3 * x512;
+    let x905 = x902 * pr152;
+    let x906 = u3 * (x281 * x544 + ig22 * (x239 * x512 + x281 * x514));
     let x907 = x903 + x904 + x905 - x906;
-    let x908 = ig31 * x353;
-    let x909 = x238 + x908;
-    let x910 = u3 * (x353 * x657 - x644 * pr31)
+    let x908 = ig31 * x239;
+    let x909 = x592 + x908;
+    let x910 = u3 * (x239 * x557 - x544 * pr31)
         + ig22
-            * (u3 * (x229 + x797 + x798 - x801 + x409 * x619 + x890 * pr152 + x889 * pr0)
+            * (u3 * (x584 + x797 + x798 - x801 + x300 * x518 + x890 * pr151 + x889 * pr0)
                 - u4 * (pr3 * pr156 + x34 * pr155) - x899 * pr38) - u3 * x215 * x902
-        - u3 * x615 * x909;
-    let x911 = u3 * (x395 * x657 - ig22 * (x215 * x395 - x614 * pr31)) + ig33 * x900
-        + ig31 * x901 - x909 * pr153;
-    let x912 = x235 - x236 + x3 * x272;
+        - u3 * x514 * x909;
+    let x911 = u3 * (x281 * x557 - ig22 * (x215 * x281 - x512 * pr31)) + ig33 * x900
+        + ig31 * x901 - x909 * pr152;
+    let x912 = x589 - x590 + x3 * x293;
     let x913 = ie22 * x14 + if22 * x14;
     let pr52 = x3 * x46;
-    let pr27 = x3 * x347;
-    let pr68 = x2 * x347;
+    let pr27 = x3 * x232;
+    let pr68 = x2 * x232;
     let pr67 = x2 * x94;
-    let pr32 = x3 * x361;
-    let pr47 = x2 * x361;
+    let pr32 = x3 * x247;
+    let pr47 = x2 * x247;
     let x914 = pr44 * pr52
-        + x4 * (x3 * x270 + if11 * (x20 - x850) + x7 * x913 - x6 * x234)
-        + me * (x364 * pr27 + pr5 * pr68) + mf * (x368 * pr26 + pr7 * pr67)
-        + mg * (x372 * pr32 - pr20 * pr47) + x59 * x909 + ig22 * pr259 - x902 * pr2
+        + x4 * (x3 * x296 + if11 * (x20 - x850) + x7 * x913 - x6 * x588)
+        + me * (x250 * pr27 + pr5 * pr68) + mf * (x254 * pr26 + pr7 * pr67)
+        + mg * (x258 * pr32 - pr20 * pr47) + x59 * x909 + ig22 * pr257 - x902 * pr2
         - x5 * x912;
     let pr133 = ig22 * x34;
-    let x915 = x2 * (ic22 + id22) + x6 * x913 + x7 * (x232 - x233 + if11 * x10)
+    let x915 = x2 * (ic22 + id22) + x6 * x913 + x7 * (x586 - x587 + if11 * x10)
         + mc * (x2 * x46.powi(2i32) - x51 * pr117)
-        + me * (x2 * x347.powi(2i32) + x377 * x722)
-        + mf * (x2 * x94.powi(2i32) + x91 * x702) + x395 * pr133 + x35 * x902
-        - mg * (x385 * x723 - x388 * pr47);
+        + me * (x2 * x232.powi(2i32) + x263 * x722)
+        + mf * (x2 * x94.powi(2i32) + x91 * x702) + x281 * pr133 + x35 * x902
+        - mg * (x271 * x723 - x274 * pr47);
     let x916 = x6 * pr26;
-    let pr138 = x80 * x347;
+    let pr138 = x80 * x232;
     let pr36 = x4 * x80;
-    let x917 = x235 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x722 * pr36))
-        - (x916 + x7 * (x94 * pr25 + x4 * x702)) * pr12 - x412 * pr8;
+    let x917 = x589 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x722 * pr36))
+        - (x916 + x7 * (x94 * pr25 + x4 * x702)) * pr12 - x304 * pr8;
     let pr23 = l6 * mg;
-    let x918 = x238 + x908 - (pr3 * pr47 + x34 * pr32 - x723 * pr0) * pr23;
+    let x918 = x592 + x908 - (pr3 * pr47 + x34 * pr32 - x723 * pr0) * pr23;
     let x919 = x14.powi(2i32) * ir0;
     let pr230 = x14.powi(2i32) * x15.powi(2i32);
     let x920 = pr230 * ir0.powi(3i32);
@@ -4326,7 +4327,7 @@ pub fn dynamics_jacobian(
     let pr127 = x14 * x15.powi(2i32);
     let x922 = pr127 * ir0.powi(3i32);
     let x923 = x921 + x922;
-    let x924 = x830 * pr141 - u3 * ic33 * x832 + x270 * pr256
+    let x924 = x830 * pr141 - u3 * ic33 * x832 + x296 * pr256
         - u3 * (x2 * x132 + ic22 * (x844 - x120 * pr19))
         - u3 * (id22 * x849 - id11 * x849) - (x831 + x5 * x845) * pr142
         + u3 * (x875 - x876) + x877 - x878 - x879 - u3 * (x886 - x887) + x888;
@@ -4334,13 +4335,13 @@ pub fn dynamics_jacobian(
     let pr79 = rr.powi(2i32) * md;
     let pr159 = u4 * pr79;
     let x926 = x925 + 2.0 * pr159;
-    let x927 = x49 * x423;
+    let x927 = x49 * x315;
     let x928 = x46 * x727;
-    let x929 = x377 * x451;
-    let x930 = x347 * x734;
+    let x929 = x263 * x345;
+    let x930 = x232 * x734;
     let x931 = x94 * x747;
-    let x932 = x91 * x488;
-    let x933 = ic11 * x554;
+    let x932 = x91 * x383;
+    let x933 = ic11 * x451;
     let x934 = x2 * x735;
     let x935 = u7 + x115 + x117 - x119;
     let x936 = x113 - x116 + x168 - x169;
@@ -4355,13 +4356,13 @@ pub fn dynamics_jacobian(
     let x943 = x5 * x935;
     let pr97 = u3 * x5;
     let x944 = x129 - x160 * pr97
-        + x4 * (u3 * (x940 - x941 + x942 - x3 * x567) + u4 * x578);
-    let x945 = x452 + x939 + x943;
+        + x4 * (u3 * (x940 - x941 + x942 - x3 * x464) + u4 * x475);
+    let x945 = x346 + x939 + x943;
     let x946 = u7 * pr53;
-    let x947 = u3 * (x248 + x934 - x10 * x938) + x945 * pr76 - x946 - x6 * x944;
+    let x947 = u3 * (x602 + x934 - x10 * x938) + x945 * pr76 - x946 - x6 * x944;
     let x948 = x128
-        - u3 * (x4 * x577 + x5 * (x940 - x941 + x942) - x3 * (x4 * x938 + x5 * x576))
-        - x578 * pr35;
+        - u3 * (x4 * x474 + x5 * (x940 - x941 + x942) - x3 * (x4 * x938 + x5 * x473))
+        - x475 * pr35;
     let x949 = ie33 * x118 + ie31 * pr48;
     let x950 = x155 * pr53;
     let x951 = ie11 * x947;
@@ -4372,7 +4373,7 @@ pub fn dynamics_jacobian(
     let x956 = x2 * x769;
     let x957 = u7 * pr48;
     let x958 = ie31 * x118 + ie11 * pr48;
-    let x959 = ie22 * (u3 * (x249 - x956 + x14 * x938) + x957 - x945 * pr62 - x7 * x944);
+    let x959 = ie22 * (u3 * (x603 - x956 + x14 * x938) + x957 - x945 * pr62 - x7 * x944);
     let x960 = x155 * x958;
     let x961 = x179 * pr48;
     let x962 = x153 * x949;
@@ -4385,138 +4386,137 @@ pub fn dynamics_jacobian(
     let x969 = x4 * x967;
     let x970 = x3 * (x156 + x969);
     let x971 = x129 - x201 * pr97
-        - x4 * (u3 * (x941 - x942 - x970 + x3 * x594) - u4 * x609);
-    let x972 = x452 + x943 + x969;
+        - x4 * (u3 * (x941 - x942 - x970 + x3 * x491) - u4 * x506);
+    let x972 = x346 + x943 + x969;
     let x973 = x118 * x199;
     let x974 = if11
-        * (x946 - x950 - u3 * (x248 + x934 + x10 * x968) - x972 * pr76 + x6 * x971
+        * (x946 - x950 - u3 * (x602 + x934 + x10 * x968) - x972 * pr76 + x6 * x971
             + x973);
     let x975 = if22 * (x950 - x973);
-    let x976 = x957 + u3 * (x249 - x956 - x14 * x968) - x972 * pr62 - x7 * x971;
+    let x976 = x957 + u3 * (x603 - x956 - x14 * x968) - x972 * pr62 - x7 * x971;
     let x977 = u3
-        * (x3 * (x4 * x968 - x5 * x607) + x4 * x608 - x5 * (x941 - x942 - x970));
-    let x978 = x609 * pr35;
+        * (x3 * (x4 * x968 - x5 * x504) + x4 * x505 - x5 * (x941 - x942 - x970));
+    let x978 = x506 * pr35;
     let x979 = x199 * pr48;
     let x980 = pr0 * pr6;
     let x981 = x803 + x980;
     let x982 = u4 * pr10;
     let x983 = x982 + pr2 * pr6;
-    let x984 = x3 * (x216 + x253 + x617 - x618);
-    let x985 = x395 * x981;
-    let x986 = x353 * x983;
-    let x987 = x217 - x59 * x252 + x620 - x621 - x981 * pr0 - x983 * pr2;
-    let x988 = x216 + x253 + x617 - x618 - x981 * pr3 - x983 * pr10;
+    let x984 = x3 * (x216 + x516 - x517 - x606);
+    let x985 = x281 * x981;
+    let x986 = x239 * x983;
+    let x987 = x217 + x519 - x520 + x59 * x605 - x981 * pr0 - x983 * pr2;
+    let x988 = x216 + x516 - x517 - x606 - x981 * pr3 - x983 * pr10;
     let x989 = x34 * x981 - x35 * x983;
     let x990 = x35 * x981 + x34 * x983;
-    let x991 = x33 * x252 - x32 * x990;
-    let x992 = x32 * x252 + x33 * x990;
-    let x993 = x984 + x985 - x986 - x3 * x619;
+    let x991 = x33 * x605 + x32 * x990;
+    let x992 = x32 * x605 - x33 * x990;
+    let x993 = x984 + x985 - x986 - x3 * x518;
     let x994 = x33 * x991 + x32 * x992;
-    let x995 = u3 * (x2 * x514 + pr2 * pr14 + x353 * x987 - x616 * pr10 - x993 * pr2)
-        - u9 * x981 - x994 * pr63
-        - u4 * (x503 - x504 - x35 * x988 + x623 * pr2 + x989 * pr10);
-    let x996 = u4 * (x340 + x59 * x623 - x62 * x989) + u5 * (x32 * x991 - x33 * x992)
-        + u3
-            * (x711 - x3 * (x212 - x62 * x987 + x59 * x619) + x59 * (x984 + x985 - x986)
-                - x62 * x616);
-    let x997 = ig31 * x252 - ig33 * x983;
+    let x995 = u3 * (x2 * x411 + pr2 * pr14 + x239 * x987 - x515 * pr10 - x993 * pr2)
+        + x994 * pr63 - u9 * x981
+        - u4 * (x400 - x401 - x35 * x988 + x522 * pr2 + x989 * pr10);
+    let x996 = u5 * (x32 * x991 - x33 * x992) - u4 * (x399 + x59 * x522 - x62 * x989)
+        - u3
+            * (x711 - x3 * (x212 - x62 * x987 + x59 * x518) + x59 * (x984 + x985 - x986)
+                - x62 * x515);
+    let x997 = ig31 * x605 + ig33 * x983;
     let x998 = ig31 * x995;
-    let x999 = x614 * x997;
-    let x1000 = ig11 * x996;
-    let x1001 = x644 * x981;
-    let x1002 = ig22 * (x615 * x981 - x614 * x983);
-    let x1003 = x998 + x999 + x1000 - x1001 - x1002;
-    let x1004 = ig11 * x252 - ig31 * x983;
+    let x999 = ig11 * x996;
+    let x1000 = x512 * x997;
+    let x1001 = x544 * x981;
+    let x1002 = ig22 * (x514 * x981 - x512 * x983);
+    let x1003 = x998 - x999 - x1000 - x1001 - x1002;
+    let x1004 = ig11 * x605 + ig31 * x983;
     let x1005 = ig22
-        * (u3 * (x2 * (x650 - x651) + pr0 * pr14 - x395 * x987 - x616 * pr3 - x993 * pr0)
-            + u9 * x983 - x994 * pr38
-            - u4 * (x646 + x647 + x34 * x988 + x623 * pr0 + x989 * pr3)) - x252 * x644
-        - x215 * x997 - x657 * x983 - x615 * x1004;
-    let x1006 = ig22 * (x252 * x614 - x215 * x981) + ig33 * x995 - x614 * x1004
-        + ig31 * x996 + x657 * x981;
+        * (u3 * (x2 * (x550 - x551) + pr0 * pr14 - x281 * x987 - x515 * pr3 - x993 * pr0)
+            + x994 * pr38 + u9 * x983
+            - u4 * (x546 + x547 + x34 * x988 + x522 * pr0 + x989 * pr3)) + x544 * x605
+        + x215 * x997 + x514 * x1004 - x557 * x983;
+    let x1006 = ig33 * x995 - ig31 * x996 + x512 * x1004 + x557 * x981
+        - ig22 * (x512 * x605 + x215 * x981);
     let x1007 = x2 * x144;
     let x1008 = x2 * x141;
     let x1009 = x2 * x198;
     let pr202 = x2 * x59;
-    let pr94 = ig22 * x409;
-    let pr208 = x2 * x415;
+    let pr94 = ig22 * x300;
+    let pr207 = x2 * x307;
     let pr245 = ig22 * x35.powi(2i32);
-    let x1010 = x411 + x4 * (x190 + x191 - x405 - x1008 - x195 * pr57)
-        + me * (x2 * (x347.powi(2i32) + x364 * x377) - x377 * pr121)
-        + mf * (x2 * (x94.powi(2i32) + x91 * x368) - x91 * pr122)
-        + mg * (x2 * (x361.powi(2i32) + x372 * x756) + x756 * pr213) - x413 * pr202
-        + pr3 * pr94 + x410 * pr10 + pr2 * pr208
-        - x5 * (x406 - x7 * (x189 + x211) + x1007 + x1009 + x6 * (x186 + x187 + x210))
+    let x1010 = x302 + x4 * (x190 + x191 - x294 - x1008 - x195 * pr57)
+        + me * (x2 * (x232.powi(2i32) + x250 * x263) - x263 * pr121)
+        + mf * (x2 * (x94.powi(2i32) + x91 * x254) - x91 * pr122)
+        + mg * (x2 * (x247.powi(2i32) + x258 * x756) + x756 * pr213) - x305 * pr202
+        + pr3 * pr94 + x301 * pr10 + pr2 * pr207
+        - x5 * (x297 - x7 * (x189 + x211) + x1007 + x1009 + x6 * (x186 + x187 + x210))
         - x2
             * (if11 * x5.powi(2i32) + x62.powi(2i32) * pr245
                 - mc * (x46.powi(2i32) + x49 * x51)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x327 - 1.0)));
-    let x1011 = x2 * (pr0 * pr133 + x6 * x416 * pr1) + mc * (x49 * pr52 + x51 * pr52)
-        + me * (x377 * pr27 + x344 * x347) + mf * (x91 * pr26 + x94 * x351) - x195 * pr46
-        + x415 * pr116
-        + mg * (x358 * x388 - x385 * pr32 + x3 * (x361 * x385 + x388 * x756));
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x669 - 1.0)));
+    let x1011 = x2 * (pr0 * pr133 + x6 * x308 * pr1) + mc * (x49 * pr52 + x51 * pr52)
+        + me * (x263 * pr27 + x229 * x232) + mf * (x91 * pr26 + x94 * x236) - x195 * pr46
+        + x307 * pr116
+        + mg * (x244 * x274 - x271 * pr32 + x3 * (x247 * x271 + x274 * x756));
     let x1012 = x4 * x94;
     let x1013 = x5 * x91;
-    let x1014 = x5 * x351;
-    let x1015 = x2 * (x196 + x5 * x412)
+    let x1014 = x5 * x236;
+    let x1015 = x2 * (x196 + x5 * x304)
         - me
-            * (x7 * (pr8 * pr138 - x344 * pr28 - x3 * (x347 * pr36 + x377 * pr28))
-                + x377 * pr119)
+            * (x7 * (pr8 * pr138 - x229 * pr28 - x3 * (x232 * pr36 + x263 * pr28))
+                + x263 * pr119)
         - (x7 * (x94 * pr8 - x1014 - x3 * (x1012 + x1013)) + x91 * pr57) * pr12;
-    let x1016 = x361 * pr0;
-    let x1017 = x2 * x413
-        - (x3 * (x756 * pr3 + x1016) + x358 * pr3 - pr0 * pr32 - x756 * pr115) * pr23;
+    let x1016 = x247 * pr0;
+    let x1017 = x2 * x305
+        - (x3 * (x756 * pr3 + x1016) + x244 * pr3 - pr0 * pr32 - x756 * pr115) * pr23;
     let x1018 = x3 * x88;
     let x1019 = x15.powi(2i32) * ir0.powi(3i32);
     let x1020 = x17 + x1019;
-    let x1021 = if22 * (u8d + x172 + x602 + x604 - x605);
-    let x1022 = x137 - x120 * x243 + x555 + 2.0 * x556
-        + x6 * (x180 - x181 - x208 - x580 - x581 - x600) - ic33 * x552
-        - ie22 * (x963 - x154 * pr48) - x964 + x175 * pr53 - x965 - x966
-        - if11 * (x128 - x963 - x977 - x978 + x979) - if22 * (x963 - x979)
-        - x7 * (x182 - x183 + x589 + x1021);
-    let x1023 = x347 * x772;
-    let x1024 = ie11 * x588;
-    let x1025 = ie22 * x575;
+    let x1021 = if22 * (u8d + x172 + x500 - x501 - x502);
+    let x1022 = x137 + x452 + 2.0 * x453 + x6 * (x180 - x181 - x208 - x477 - x478 - x497)
+        - x120 * x597 - ic33 * x449 - ie22 * (x963 - x154 * pr48) - x964 + x175 * pr53
+        - x965 - x966 - if11 * (x128 - x963 - x977 - x978 + x979) - if22 * (x963 - x979)
+        - x7 * (x182 - x183 + x486 + x1021);
+    let x1023 = x232 * x772;
+    let x1024 = ie11 * x485;
+    let x1025 = ie22 * x472;
     let x1026 = x153.powi(2i32);
     let x1027 = ie22 * (x154.powi(2i32) - x1026);
-    let x1028 = ie31 * x588;
+    let x1028 = ie31 * x485;
     let x1029 = 2.0 * u7 + x115 + x117;
     let pr125 = x6 * x7;
     let pr226 = x7 * pr33;
     let pr168 = u8 * pr15;
     let x1030 = if11
-        * (x172 + u4 * (x5 * (x7 * x609 + u8 * pr125) - u8 * pr226 - x6 * x599)
-            + u3 * (x585 - x586 + x603 + x4 * (x7 * x201 - x6 * x264) - x10 * pr168)
+        * (x172 + u4 * (x5 * (x7 * x506 + u8 * pr125) - u8 * pr226 - x6 * x496)
+            + u3 * (x482 - x483 + x499 + x4 * (x7 * x201 - x6 * x617) - x10 * pr168)
             - x1029 * pr160 - x153 * x155);
     let x1031 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x609) + u8 * x5 * x6.powi(2i32) - x7 * x599);
-    let x1032 = u3 * (x563 - x564 + x598 + x14 * pr168 - x4 * (x6 * x201 + x7 * x264));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x506) + u8 * x5 * x6.powi(2i32) - x7 * x496);
+    let x1032 = u3 * (x460 - x461 + x495 + x14 * pr168 - x4 * (x6 * x201 + x7 * x617));
     let x1033 = x1029 * pr103;
     let x1034 = x171 - x1031 - x1032 - x1033;
     let x1035 = x154 * x199;
     let x1036 = if22 * (x1026 - x1035);
     let pr222 = x6 * pr69;
     let x1037 = if11
-        * (x1026 - u3 * (x5 * x264 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x1035);
-    let x1038 = x347 * pr9;
+        * (x1026 - u3 * (x5 * x617 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x1035);
+    let x1038 = x232 * pr9;
     let pr215 = x4 * x7.powi(2i32);
     let x1039 = x80.powi(2i32) * pr215;
     let x1040 = x189 + x211 - ie11 * x15 - if11 * x15;
     let x1041 = x186 + x187 + x210 - ie22 * x11 - if22 * x11;
     let x1042 = x15 * pr113 - x4 * (x6 * x1040 + x7 * x1041)
-        - me * (x2 * (x364 * pr30 + x347 * pr71) + x3 * (x1038 - x1039))
-        - (x916 - x7 * (d3 * x3 * pr1 - x2 * (x417 + x4 * x368))) * pr12;
+        - me * (x2 * (x250 * pr30 + x232 * pr71) + x3 * (x1038 - x1039))
+        - (x916 - x7 * (d3 * x3 * pr1 - x2 * (x309 + x4 * x254))) * pr12;
     let x1043 = 2.0 * x23 + 2.0 * x93;
-    let x1044 = x7 * x1040 + me * (x228 * x377 + x344 * pr71 + 2.0 * (pr27 * pr30))
-        + (x7 * (x1014 + x1043 * pr8) + x14 * x91) * pr12 - x6 * x1041;
+    let x1044 = x6 * x1041 - me * (x263 * x583 + x229 * pr71 + 2.0 * (pr27 * pr30))
+        - (x7 * (x1014 + x1043 * pr8) + x14 * x91) * pr12 - x7 * x1040;
     let pr209 = x2 * pr1;
     let pr220 = x6 * x94;
     let x1045 = ie31 * x15
         + me
-            * (x6 * (x344 * pr36 - pr19 * pr138 - x80.powi(2i32) * pr209)
-                + x7 * (x228 * pr36 - x80 * pr68 + x80.powi(2i32) * pr1 * pr19))
-        - (x94 * pr46 + pr19 * pr220 - x351 * pr15) * pr12;
+            * (x6 * (x229 * pr36 - pr19 * pr138 - x80.powi(2i32) * pr209)
+                + x7 * (x583 * pr36 - x80 * pr68 + x80.powi(2i32) * pr1 * pr19))
+        - (x94 * pr46 + pr19 * pr220 - x236 * pr15) * pr12;
     let pr72 = x11 * x14;
     let x1046 = pr72 * ir0;
     let pr233 = x15.powi(2i32) * pr72;
@@ -4525,49 +4525,49 @@ pub fn dynamics_jacobian(
     let pr228 = x11 * x15.powi(2i32);
     let x1049 = pr228 * ir0.powi(3i32);
     let x1050 = x1048 + x1049;
-    let x1051 = x29 - rf * (x675 - x7 * x1050);
-    let x1052 = x260 - x261 - x1027 - x1028 + x1036 - x1037;
-    let x1053 = ig22 * (x615.powi(2i32) - x614.powi(2i32));
-    let x1054 = ig31 * x655;
-    let x1055 = ig33 * x614.powi(2i32);
-    let x1056 = x615 * x644;
+    let x1051 = x29 - rf * (x575 - x7 * x1050);
+    let x1052 = x613 - x614 - x1027 - x1028 + x1036 - x1037;
+    let x1053 = ig22 * (x514.powi(2i32) - x512.powi(2i32));
+    let x1054 = ig31 * x555;
+    let x1055 = ig33 * x512.powi(2i32);
+    let x1056 = x514 * x544;
     let x1057 = x1053 + x1054 + x1055 + x1056;
-    let x1058 = ig22 * x635;
+    let x1058 = ig22 * x534;
     let pr246 = ig33 * x215;
-    let x1059 = x614 * pr246;
-    let x1060 = x614 * pr247;
-    let x1061 = x219 - x656 - ig22 * x215;
-    let x1062 = x34 * x361;
+    let x1059 = x512 * pr246;
+    let x1060 = x512 * pr247;
+    let x1061 = x219 - x556 - ig22 * x215;
+    let x1062 = x34 * x247;
     let x1063 = l6 * x35.powi(2i32) * x62;
-    let pr135 = ig33 * x409;
-    let x1064 = ig22 * (x407 * pr0 - x409 * pr2)
-        + (x2 * (x361 * pr3 + x372 * pr0) + x3 * (x1062 + x1063)) * pr23 - x409 * pr136
-        + x410 * pr0 + pr2 * pr135;
-    let x1065 = x388 * pr29;
-    let x1066 = x35 * x409;
-    let x1067 = x34 * x407;
-    let x1068 = x34 * x410 - x35 * pr135
-        - mg * (x3 * (x1065 + x361 * pr29) + x385 * pr130 + x358 * pr50)
+    let pr135 = ig33 * x300;
+    let x1064 = ig22 * (x298 * pr0 - x300 * pr2)
+        + (x2 * (x247 * pr3 + x258 * pr0) + x3 * (x1062 + x1063)) * pr23 - x300 * pr136
+        + x301 * pr0 + pr2 * pr135;
+    let x1065 = x274 * pr29;
+    let x1066 = x35 * x300;
+    let x1067 = x34 * x298;
+    let x1068 = x34 * x301 - x35 * pr135
+        - mg * (x3 * (x1065 + x247 * pr29) + x271 * pr130 + x244 * pr50)
         + ig22 * (x1066 + x1067);
-    let x1069 = ig31 * x409 - (x35 * pr47 + pr10 * pr32 - x358 * pr2) * pr23;
+    let x1069 = ig31 * x300 - (x35 * pr47 + pr10 * pr32 - x244 * pr2) * pr23;
     let pr129 = l6 * u2d;
-    let x1070 = x396 * pr129;
+    let x1070 = x282 * pr129;
     let pr128 = l6 * u1d;
-    let x1071 = x404 * pr128;
-    let x1072 = x658 - x659 - x660 - ig33 * x655 + ig31 * x614.powi(2i32) + x615 * x1061;
+    let x1071 = x291 * pr128;
+    let x1072 = x558 - x559 - x560 - ig33 * x555 + ig31 * x512.powi(2i32) + x514 * x1061;
     let x1073 = x15.powi(4i32) * ir0.powi(3i32);
     let x1074 = x5 * x923 * pr43;
     let x1075 = x865 + x866 - x867 + x868 + x882 + x883;
     let x1076 = x871 + x872 - x873 + x874 - if22 * x885;
     let x1077 = ig31 * pr10;
     let x1078 = ig33 * pr10;
-    let x1079 = x7 * (x273 - x274 + x91 * pr12 - x416 * pr33)
-        + x35 * (x277 + x1078 - x385 * pr23) - pr3 * pr133 + x377 * pr81;
-    let x1080 = x275 - x4 * x412 - me * (x1038 + x1039) - (pr220 + d3 * pr215) * pr12;
-    let x1081 = x276 + x1077 - (x1062 - x1063) * pr23;
+    let x1079 = x7 * (x622 - x623 + x91 * pr12 - x308 * pr33)
+        + x35 * (x626 + x1078 - x271 * pr23) - pr3 * pr133 + x263 * pr81;
+    let x1080 = x4 * x304 - x624 + me * (x1038 + x1039) + (pr220 + d3 * pr215) * pr12;
+    let x1081 = x625 + x1077 - (x1062 - x1063) * pr23;
     let x1082 = x951 + x952 - x953 + x954 - x955 - x974 - x975;
     let x1083 = if22 * x976;
-    let x1084 = x250 + x959 + x960 - x961 - x962 + x1083;
+    let x1084 = x604 + x959 + x960 - x961 - x962 + x1083;
     let x1085 = lam_1
         * (x42
             + x4
@@ -4575,17 +4575,17 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x921 + 5.0 * x922 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr127 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x673)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x573)
                         * pr43));
     let x1086 = x4
-        * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x416
+        * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x308
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x193 + x194 - x94 * pr12) - pr9 * pr109;
-    let x1087 = ie31 * pr1 + me * (x364 * pr5 - x80.powi(2i32) * pr226)
+    let x1087 = ie31 * pr1 + me * (x250 * pr5 - x80.powi(2i32) * pr226)
         + (rr - x28 - d3 * pr33 + x90) * pr66;
     let x1088 = x6 * x1050;
     let x1089 = pr223 * ir0;
-    let x1090 = x181 + x208 - x258 + x259 + x580 + x581 + x600 - x1025 - if22 * x1034;
+    let x1090 = x181 + x208 + x477 + x478 + x497 - x611 + x612 - x1025 - if22 * x1034;
     let pr106 = d3 * g;
     let x1091 = x14 * pr106;
     let x1092 = u1d * x721;
@@ -4593,24 +4593,24 @@ pub fn dynamics_jacobian(
     let x1094 = lam_1
         * (x43
             + rf
-                * (2.0 * x676 + 2.0 * x1046 + 5.0 * x1047 - pr227 * ir0.powi(3i32)
+                * (2.0 * x576 + 2.0 * x1046 + 5.0 * x1047 - pr227 * ir0.powi(3i32)
                     - pr72 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
     let x1095 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
-        - x34 * (x221 - x414 - x388 * pr23 + ig22 * pr2);
-    let x1096 = mg * x355 * pr20 + ig31 * pr0;
+        - x34 * (x221 - x306 - x274 * pr23 + ig22 * pr2);
+    let x1096 = mg * x241 * pr20 + ig31 * pr0;
     let pr201 = x1 * pr59;
     let x1097 = u1d * pr201;
     let pr195 = x0 * pr59;
     let x1098 = u2d * pr195;
     let x1099 = g * pr130;
-    let x1100 = x662 - x663 + x664 - x1058 - x1059 - x1060;
+    let x1100 = x562 - x563 + x564 - x1058 - x1059 - x1060;
     let x1101 = x838 + x839 + x840 + x925;
-    let x1102 = x533 - x759 + x760;
+    let x1102 = x430 - x759 + x760;
     let x1103 = d2 + rf * x7.powi(2i32) * x1020 * pr18;
-    let x1104 = ie31 * x6 - me * x6 * (x377 * pr36 + x347 * pr28)
-        - x6 * (x4 * x91 + x417) * pr12;
+    let x1104 = ie31 * x6 - me * x6 * (x263 * pr36 + x232 * pr28)
+        - x6 * (x4 * x91 + x309) * pr12;
     let pr188 = g * x2;
     let x1105 = pr30 * pr188;
     let x1106 = lam_1
@@ -4619,173 +4619,174 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x1048 + 5.0 * x1049 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr228 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x673))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x573))
         * pr18;
-    let x1107 = ig31 * x34 - (x385 * pr2 + x388 * pr10) * pr23;
+    let x1107 = ig31 * x34 - (x271 * pr2 + x274 * pr10) * pr23;
     let x1108 = pr29 * pr188;
     let x1109 = x10 * ir0;
-    let x1110 = x173 + x174 + if11 * x153 - x333 - pr112;
-    let x1111 = x176 + x207 - x332;
+    let x1110 = x173 + x174 + if11 * x153 - x675 - pr112;
+    let x1111 = x176 + x207 - x674;
     let x1112 = u5 * (2.0 * x47 - 2.0 * x48);
     let pr86 = x3 * x51;
-    let x1113 = u3 * (x18 + pr86 - x418) - x1112;
+    let x1113 = u3 * (x18 + pr86 - x310) - x1112;
     let x1114 = 2.0 * x44 + 2.0 * x45;
     let x1115 = 2.0 * x50 + x1114 * pr42 + 2.0 * (x51 * pr11);
-    let x1116 = 2.0 * x438 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x343 + x3 * x341)
-        - x4 * (2.0 * x279 - 2.0 * x284 + d2 * pr4);
-    let x1117 = x23 + x67 + x68 + x82 + x93 + x346;
-    let x1118 = x459 + x468 + x469 + u3 * x1117 + x2 * (x434 + u4 * x342)
-        - x3 * (x461 - x462 - x463 - u5 * (x22 + x82));
-    let x1119 = 2.0 * x39 + x280 + u3 * (2.0 * x25 + 2.0 * x350)
+    let x1116 = 2.0 * x331 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x228 + x3 * x226)
+        - x4 * (2.0 * x329 - 2.0 * x336 + d2 * pr4);
+    let x1117 = x23 + x67 + x68 + x82 + x93 + x231;
+    let x1118 = x353 + x362 + x363 + u3 * x1117 + x2 * (x326 + u4 * x227)
+        - x3 * (x355 - x356 - x357 - u5 * (x22 + x82));
+    let x1119 = 2.0 * x39 + x375 + u3 * (2.0 * x25 + 2.0 * x235)
         - u5 * (2.0 * x28 - x90);
     let x1120 = 2.0 * x23 + x93;
-    let x1121 = 2.0 * (x3 * pr170) + x489 + x492
+    let x1121 = 2.0 * (x3 * pr170) + x384 + x388
         + x4 * (u3 * x88 + x3 * (u5 * d1 + u5 * x88) - d2 * pr11) + u3 * x1120
-        - u4 * (x89 - x2 * x341);
-    let x1122 = x3 * (u4 * pr20 - x502 + x506 - x508 + x509) + x2 * (x530 + u4 * x355)
-        + u3 * (2.0 * x97 - 2.0 * x359 - 2.0 * x360) - l6 * (x108 + x527 - x528 + x898);
-    let x1123 = x511 + x516 + x518 + x519 - u3 * (x18 - x98 + x356 - 2.0 * x357 - x517)
-        + l6 * (x512 + 2.0 * x513);
+        - u4 * (x89 - x2 * x226);
+    let x1122 = x2 * (x427 + u4 * x241) + u3 * (2.0 * x97 - 2.0 * x245 - 2.0 * x246)
+        - l6 * (x108 + x424 - x425 + x898)
+        - x3 * (x398 - x403 + x405 - x406 - u4 * pr20);
+    let x1123 = x408 + x413 + x415 + x416 - u3 * (x18 - x98 + x242 - 2.0 * x243 - x414)
+        + l6 * (x409 + 2.0 * x410);
     let x1124 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
     let x1125 = x680 - x2 * (2.0 * rr - x47 + x48);
     let pr262 = x1124 * pr14;
     let x1126 = pr262 - x1114 * pr54;
-    let x1127 = 2.0 * x444 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x363);
-    let x1128 = x26 + x72 + x73 + x365 - x366 - x465;
-    let x1129 = 2.0 * x461 - 2.0 * x463 - x5 * (2.0 * x279 - 2.0 * x284);
+    let x1127 = 2.0 * x338 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x249);
+    let x1128 = x26 + x72 + x73 + x251 - x252 - x359;
+    let x1129 = 2.0 * x355 - 2.0 * x357 - x5 * (2.0 * x329 - 2.0 * x336);
     let x1130 = x3 * x1127 + x2 * x1129;
     let x1131 = 2.0 * x86 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x90);
-    let x1132 = x26 + x89 - x369 - x465;
-    let x1133 = 2.0 * u4 + 2.0 * x452;
-    let x1134 = x282 - x1133 * pr7 + u5 * x1120;
+    let x1132 = x26 + x89 - x255 - x359;
+    let x1133 = 2.0 * u4 + 2.0 * x346;
+    let x1134 = x385 - x1133 * pr7 + u5 * x1120;
     let x1135 = x3 * x1131 - x2 * x1134;
-    let x1136 = x502 - x506 + x508 - x509 + l6 * (x503 - 2.0 * x504 - 2.0 * x522);
-    let x1137 = x19 - x99 + x111 + x373 - x682 + x683;
-    let x1138 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x354 - 2.0 * x371);
+    let x1136 = x398 - x403 + x405 - x406 + l6 * (x400 - 2.0 * x401 - 2.0 * x419);
+    let x1137 = x19 - x99 + x111 + x259 - x682 + x683;
+    let x1138 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x240 - 2.0 * x257);
     let x1139 = x2 * x1136 - x3 * x1138;
     let x1140 = 2.0 * (x49 * pr4) + x1112;
     let pr163 = u5 * x1114;
     let x1141 = 2.0 * x725 + pr163;
-    let pr205 = x2 * x278;
-    let x1142 = x3 * x1140 + pr205;
-    let x1143 = x28 + x74 - x75 + x81 - x90 - x363;
-    let x1144 = 2.0 * x284 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1145 = 2.0 * x438 - x1143 * pr4 + x4 * x1144;
-    let x1146 = 2.0 * x463 + u3 * (x731 + x732 + pr27) - x5 * x1144;
+    let pr208 = x2 * x627;
+    let x1142 = x3 * x1140 + pr208;
+    let x1143 = x28 + x74 - x75 + x81 - x90 - x249;
+    let x1144 = 2.0 * x336 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1145 = 2.0 * x331 - x1143 * pr4 + x4 * x1144;
+    let x1146 = 2.0 * x357 + u3 * (x731 + x732 + pr27) - x5 * x1144;
     let x1147 = u4 * x1117 + x1143 * pr6;
     let x1148 = x3 * x1145 - x2 * x1147;
     let x1149 = 2.0 * x28 - 2.0 * x90;
-    let x1150 = 2.0 * x280 - x4 * x281 - x1149 * pr4;
-    let x1151 = x5 * x281 + 2.0 * x282 + 2.0 * x743;
+    let x1150 = 2.0 * x375 - x4 * x628 - x1149 * pr4;
+    let x1151 = 2.0 * x385 + x5 * x628 + 2.0 * x743;
     let x1152 = u4 * x1043 + x1149 * pr6;
     let x1153 = x3 * x1150 - x2 * x1152;
-    let x1154 = x100 + x354 + x371 + x383 - x384;
-    let x1155 = u4 * (x97 - x359 - x360 + x386 + x387) + x1154 * pr6;
-    let x1156 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x381);
-    let x1157 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x379);
-    let pr120 = x3 * x388;
+    let x1154 = x100 + x240 + x257 + x269 - x270;
+    let x1155 = u4 * (x97 - x245 - x246 + x272 + x273) + x1154 * pr6;
+    let x1156 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x267);
+    let x1157 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x265);
+    let pr120 = x3 * x274;
     let x1158 = u3 * (x752 - x753 - pr120) - x5 * x1157 - x4 * x1156;
     let x1159 = x1154 * pr4 + x4 * x1157 - x5 * x1156;
     let x1160 = x2 * x1155 + x3 * x1159;
     let x1161 = 2.0 * d3 + 2.0 * l3;
     let pr139 = x1161 * pr1;
     let x1162 = x6 * (u4 * x1161 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1163 = 2.0 * x283 + u3 * (x43 + x14 * x80 + x227) - x1161 * pr224;
-    let x1164 = x7 * (2.0 * x435 + x1161 * pr35) + pr6 * pr139;
+    let x1163 = 2.0 * x629 + u3 * (x43 + x14 * x80 + x582) - x1161 * pr224;
+    let x1164 = x7 * (2.0 * x327 + x1161 * pr35) + pr6 * pr139;
     let x1165 = x3 * x1162 + x2 * x1164;
     let x1166 = (2.0 * u5 + 2.0 * x114) * pr1 + x6 * x1133;
-    let x1167 = 2.0 * x231 + 2.0 * x315 - 2.0 * x316;
+    let x1167 = 2.0 * x585 + 2.0 * x657 - 2.0 * x658;
     let x1168 = 2.0 * u7 + 2.0 * x115 + 2.0 * x117;
     let pr80 = d3 * x1166;
     let pr96 = x1168 * pr7;
     let x1169 = x3 * pr80 + x2 * pr96;
-    let x1170 = 2.0 * x329 + 2.0 * x803 + 2.0 * x980;
-    let x1171 = 2.0 * x651 + 2.0 * x793 - (2.0 * x57 + 2.0 * x58) * pr38;
-    let x1172 = 2.0 * x647 + 2.0 * x795 + (2.0 * x60 - 2.0 * x61) * pr38
+    let x1170 = 2.0 * x671 + 2.0 * x803 + 2.0 * x980;
+    let x1171 = 2.0 * x551 + 2.0 * x793 - (2.0 * x57 + 2.0 * x58) * pr38;
+    let x1172 = 2.0 * x547 + 2.0 * x795 + (2.0 * x60 - 2.0 * x61) * pr38
         + 2.0 * (pr0 * pr4);
     let pr131 = l6 * x1170;
     let pr132 = l6 * x1172;
     let x1173 = x2 * pr131 + x3 * pr132;
-    let x1174 = x285 - x4 * x546;
-    let x1175 = x286 + x5 * x546;
+    let x1174 = x630 - x4 * x443;
+    let x1175 = x631 + x5 * x443;
     let x1176 = x3 * x119;
     let x1177 = ic11 * x1174;
     let x1178 = ic31 * x1175;
-    let x1179 = x272 * pr118;
+    let x1179 = x293 * pr118;
     let x1180 = ic22 * (x120 * pr18 + x1176);
-    let x1181 = x270 * pr204;
-    let x1182 = x272 * pr203;
+    let x1181 = x296 * pr204;
+    let x1182 = x293 * pr203;
     let x1183 = x3 * x118;
     let x1184 = x145 * pr18;
-    let x1185 = id11 * (x285 + x1176 - x4 * x560 + x1184);
+    let x1185 = id11 * (x630 + x1176 - x4 * x457 + x1184);
     let x1186 = id22 * (x1176 + x1184);
     let x1187 = x145 * pr25;
-    let x1188 = x21 + x291 - x292;
-    let x1189 = (x3 - x289 - x290) * pr35;
+    let x1188 = x21 + x303 - x635;
+    let x1189 = (x3 - x633 - x634) * pr35;
     let pr37 = x14 * x15;
     let pr90 = x10 * x11;
     let x1190 = u3 * (pr37 - x2 * pr69 + pr90);
     let x1191 = u7 * x3;
     let x1192 = x1189 + x1191 - x4 * (x157 + x158 - x159 + x1190);
-    let x1193 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x293) + u7 * pr25;
+    let x1193 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x636) + u7 * pr25;
     let x1194 = x7 * x1193;
     let pr140 = x1188 * pr21;
     let x1195 = x10 * pr140;
-    let x1196 = x288 - x572 - x6 * x1192 - x1194 - x1195;
+    let x1196 = x469 - x578 + x6 * x1192 + x1194 + x1195;
     let x1197 = pr140;
-    let x1198 = u4 * (x289 + x290);
-    let x1199 = x294 + x4 * (x3 * (u4 + x156 + x566 + x1197) - x1198)
-        + x5 * (x157 + x158 - x159 + x548 + x1190);
+    let x1198 = u4 * (x633 + x634);
+    let x1199 = x637 + x4 * (x3 * (u4 + x156 + x463 + x1197) - x1198)
+        + x5 * (x157 + x158 - x159 + x445 + x1190);
     let x1200 = x15 * x155;
-    let x1201 = ie31 * x1199;
-    let x1202 = ie11 * x1196;
+    let x1201 = ie11 * x1196;
+    let x1202 = ie31 * x1199;
     let x1203 = ie22 * (x1200 + x154 * pr18);
     let x1204 = x6 * x1193;
     let x1205 = x14 * pr140;
-    let x1206 = ie22 * (x297 + x587 + x1204 + x1205 - x7 * x1192);
+    let x1206 = ie22 * (x484 + x577 + x1204 + x1205 - x7 * x1192);
     let x1207 = x15 * x153;
     let x1208 = ie22 * (x11 * x154 + x1207);
-    let x1209 = ie33 * x1199;
-    let x1210 = ie31 * x1196;
+    let x1209 = ie31 * x1196;
+    let x1210 = ie33 * x1199;
     let x1211 = x1189 + x1191 - x4 * (x157 - x159 + x200 + x1190);
     let x1212 = x199 * pr18;
-    let x1213 = if11 * (x288 - x598 - x1194 - x1195 - x1200 - x6 * x1211 - x1212);
+    let x1213 = if11 * (x495 - x578 + x1194 + x1195 + x1200 + x6 * x1211 + x1212);
     let x1214 = if22 * (x1200 + x1212);
-    let x1215 = x297 + x603 + x1204 + x1205 - x7 * x1211;
+    let x1215 = x499 + x577 + x1204 + x1205 - x7 * x1211;
     let x1216 = x11 * x199;
     let x1217 = if11
-        * (x294 + x1207 + x5 * (x157 - x159 + x200 + x548 + x1190)
-            - x4 * (x1198 - x3 * (u4 + x156 + x593 + x1197)) + x1216);
+        * (x637 + x1207 + x5 * (x157 - x159 + x200 + x445 + x1190)
+            - x4 * (x1198 - x3 * (u4 + x156 + x490 + x1197)) + x1216);
     let x1218 = if22 * (x1207 + x1216);
-    let x1219 = x2 * pr87 - x395 * x409 - x353 * x407;
-    let x1220 = x59 * pr22 + x407 * pr2 - x409 * pr0;
-    let x1221 = x34 * x409;
-    let x1222 = x35 * x407;
+    let x1219 = x2 * pr87 - x281 * x300 - x239 * x298;
+    let x1220 = x59 * pr22 + x298 * pr2 - x300 * pr0;
+    let x1221 = x34 * x300;
+    let x1222 = x35 * x298;
     let x1223 = x1066 - x1067;
     let x1224 = x33 * pr22 + x32 * x1223;
     let x1225 = x32 * pr22 - x33 * x1223;
-    let x1226 = x2 - x2 * x62.powi(2i32) - x409 * pr3 + x407 * pr10;
+    let x1226 = x2 - x2 * x62.powi(2i32) - x300 * pr3 + x298 * pr10;
     let x1227 = x3 - x1221 - x1222;
     let x1228 = pr85 + u5 * (x33 * x1224 + x32 * x1225);
-    let x1229 = x611 - x629 - x630 + u9 * x409 - u3 * (x1219 * pr2 + x353 * x1220)
+    let x1229 = x508 - x528 - x529 + u9 * x300 - u3 * (x1219 * pr2 + x239 * x1220)
         - x34 * x1228 - u4 * (x35 * x1226 + x1227 * pr10);
-    let x1230 = x638 - x639 + x3 * (x251 + x636 + x1220 * pr99) - (x1221 + x1222) * pr157
+    let x1230 = x538 - x539 + x3 * (x535 + x536 + x1220 * pr99) - (x1221 + x1222) * pr157
         - u3 * x59 * x1219 - u5 * (x32 * x1224 - x33 * x1225);
-    let x1231 = ig22 * (x409 * x615 + x407 * x614);
+    let x1231 = ig22 * (x300 * x514 + x298 * x512);
     let x1232 = ig31 * x1229;
     let x1233 = ig11 * x1230;
-    let x1234 = x409 * x644;
-    let x1235 = x410 * x614;
+    let x1234 = x300 * x544;
+    let x1235 = x301 * x512;
     let x1236 = x1231 + x1232 - x1233 + x1234 + x1235;
     let x1237 = ig22
-        * (x649 + x652 - x653 + u4 * (x34 * x1226 - x1227 * pr3)
-            + u3 * (x395 * x1220 - x1219 * pr0) + u9 * x407 - x35 * x1228) - x644 * pr22
-        - x215 * x410 - x407 * x657 - x408 * x615;
-    let x1238 = ig22 * (x215 * x409 + x614 * pr22) + ig33 * x1229 - ig31 * x1230
-        - x409 * x657 - x408 * x614;
-    let x1239 = x3 * x132 + x302 + x303 - ic31 * x1174 + ic33 * x1175 + x270 * pr118
-        + ic22 * (x120 * pr25 + x1183) + id11 * (x286 - x1183 + x5 * x560 - x1187)
-        + id22 * (x1183 + x1187) - x1208 + x1209 + x1210 + x1217 - x1218;
+        * (x549 + x552 - x553 + u4 * (x34 * x1226 - x1227 * pr3)
+            + u3 * (x281 * x1220 - x1219 * pr0) + u9 * x298 - x35 * x1228) - x544 * pr22
+        - x215 * x301 - x298 * x557 - x299 * x514;
+    let x1238 = ig22 * (x215 * x300 + x512 * pr22) + ig33 * x1229 - ig31 * x1230
+        - x300 * x557 - x299 * x512;
+    let x1239 = x3 * x132 + x644 + x645 - ic31 * x1174 + ic33 * x1175 + x296 * pr118
+        + ic22 * (x120 * pr25 + x1183) + id11 * (x631 - x1183 + x5 * x457 - x1187)
+        + id22 * (x1183 + x1187) - x1208 - x1209 + x1210 + x1217 - x1218;
     let x1240 = u5 - x114;
     let x1241 = x1240 * pr177;
     let x1242 = x1240 * pr179;
@@ -4793,7 +4794,7 @@ pub fn dynamics_jacobian(
     let x1244 = id11 * (x5 * x145 - x5 * x1243);
     let pr218 = x4.powi(2i32) * x852;
     let x1245 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
-    let x1246 = x166 * pr33 - x1245 + x7 * x569;
+    let x1246 = x166 * pr33 - x1245 + x7 * x466;
     let x1247 = u3 * (2.0 * pr8 - x5 * pr217);
     let x1248 = x4 * x166 - x1247;
     let x1249 = x155 * pr1;
@@ -4801,39 +4802,39 @@ pub fn dynamics_jacobian(
     let x1251 = ie31 * x1248;
     let x1252 = ie22 * (x5 * x154 - x1249);
     let x1253 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
-    let x1254 = ie22 * (x166 * pr70 + x1253 - x6 * x569);
+    let x1254 = ie22 * (x166 * pr70 + x1253 - x6 * x466);
     let x1255 = ie31 * x1246;
     let x1256 = ie33 * x1248;
     let x1257 = x5 * x199;
     let x1258 = if22 * (x1249 - x1257);
-    let x1259 = if11 * (x204 * pr33 - x1245 + x1249 + x7 * x596 - x1257);
-    let x1260 = x204 * pr70 + x1253 - x6 * x596;
+    let x1259 = if11 * (x204 * pr33 - x1245 + x1249 + x7 * x493 - x1257);
+    let x1260 = x204 * pr70 + x1253 - x6 * x493;
     let x1261 = if11 * (x4 * x204 - x1247);
     let x1262 = x4 - x32 * x59 - x33 * x62;
     let x1263 = x5 - x33 * x59 + x32 * x62;
     let x1264 = x32 * x1262 + x33 * x1263;
-    let x1265 = x217 + x620 - x621 + u9 * x62;
-    let x1266 = x513 - x631 - x1264 * pr63 - x35 * x1265
-        + u3 * (x64 + x352 + x890 * pr2 + x339 * x353);
-    let x1267 = x640 - u5 * (x32 * x1263 - x33 * x1262)
-        - u3 * (x3 * (x60 - x61 + x62 * x339) - x59 * x890);
-    let x1268 = x415 * x614;
+    let x1265 = x217 + x519 - x520 + u9 * x62;
+    let x1266 = x410 - x530 - x1264 * pr63 - x35 * x1265
+        + u3 * (x64 + x238 + x890 * pr2 + x239 * x679);
+    let x1267 = x540 - u5 * (x32 * x1263 - x33 * x1262)
+        - u3 * (x3 * (x60 - x61 + x62 * x679) - x59 * x890);
+    let x1268 = x307 * x512;
     let x1269 = ig31 * x1266;
     let x1270 = ig11 * x1267;
-    let x1271 = x644 * pr0;
-    let x1272 = ig22 * (x615 * pr0 - x614 * pr2);
+    let x1271 = x544 * pr0;
+    let x1272 = ig22 * (x514 * pr0 - x512 * pr2);
     let x1273 = x1268 - x1269 + x1270 - x1271 - x1272;
     let x1274 = ig22
-        * (x651 + x654 + x1264 * pr38 + u3 * (x63 - x394 + x339 * x395 - x890 * pr0)
-            - x34 * x1265) - x59 * x644 - x215 * x415 - x657 * pr2 - x413 * x615;
-    let x1275 = ig22 * (x59 * x614 - x215 * pr0) - x413 * x614 - ig33 * x1266
-        + ig31 * x1267 + x657 * pr0;
-    let x1276 = x120 * x141 - x4 * pr82 - x4 * pr83 + x321 + x1240 * pr180
+        * (x551 + x554 + x1264 * pr38 + u3 * (x63 - x280 + x281 * x679 - x890 * pr0)
+            - x34 * x1265) - x59 * x544 - x215 * x307 - x557 * pr2 - x305 * x514;
+    let x1275 = ig22 * (x59 * x512 - x215 * pr0) - x305 * x512 - ig33 * x1266
+        + ig31 * x1267 + x557 * pr0;
+    let x1276 = x120 * x141 - x4 * pr82 - x4 * pr83 + x663 + x1240 * pr180
         - x1240 * pr178 + id11 * (x4 * x145 - x4 * x1243)
         - x4 * (x7 * x175 - ie22 * (x164 - x165)) + x1255 - x1256
-        + x4 * (if22 * x266 - if11 * x266) - x1261;
+        + x4 * (if22 * x619 - if11 * x619) - x1261;
     let x1277 = pr4 * pr79;
-    let x1278 = x2 + x324 + x325;
+    let x1278 = x2 + x666 + x667;
     let x1279 = u7 + x115 - x117 - x1278 * pr21;
     let x1280 = x1278 * pr97;
     let pr126 = x6 * x1279;
@@ -4847,20 +4848,20 @@ pub fn dynamics_jacobian(
     let x1287 = ie33 * (2.0 * x116 - x168 + x169 - x1280);
     let x1288 = if11 * (x6 * x155 + pr126);
     let x1289 = x2 + x892 + x893;
-    let x1290 = x632 + x633;
+    let x1290 = x531 + x532;
     let x1291 = 2.0 * x982 - x34 * x1290 + u3 * x1289 * pr2;
     let x1292 = u3 * (pr202 + x59 * x894);
-    let x1293 = x34 * x644;
-    let x1294 = ig33 * pr248;
-    let x1295 = ig31 * x1291;
-    let x1296 = ig11 * (2.0 * x251 + x641 - x642 - x1292);
-    let x1297 = ig22 * (x624 + x625);
-    let x1298 = x1293 - x1294 + x1295 + x1296 + x1297;
-    let x1299 = x35 * (x219 - 2.0 * x656 - pr246)
+    let x1293 = ig11 * (2.0 * x535 + x541 - x542 - x1292);
+    let x1294 = x34 * x544;
+    let x1295 = ig33 * pr248;
+    let x1296 = ig31 * x1291;
+    let x1297 = ig22 * (x523 + x524);
+    let x1298 = x1293 + x1294 - x1295 + x1296 + x1297;
+    let x1299 = x35 * (x219 - 2.0 * x556 - pr246)
         - ig22 * (2.0 * x803 - x35 * x1290 + x1289 * pr73);
     let x1300 = x34 * x1061 - ig33 * x1291
-        - ig31 * (2.0 * x251 + x624 + x641 - x642 - x1292);
-    let x1301 = 2.0 * x130 - x131 + x239 + ic22 * x118 + id22 * x118 + x6 * x175
+        - ig31 * (x523 + 2.0 * x535 + x541 - x542 - x1292);
+    let x1301 = 2.0 * x130 - x131 + x593 + ic22 * x118 + id22 * x118 + x6 * x175
         + x7 * pr111 - x1286 - x1287 - ie22 * (x168 + x169)
         - if11 * (2.0 * x116 - 2.0 * x168 - x1280) - if22 * (x168 + x205);
     let x1302 = u3 * (x5 * x10 + pr222);
@@ -4870,40 +4871,40 @@ pub fn dynamics_jacobian(
     let x1306 = ie22 * x1305;
     let x1307 = x148 - x1302;
     let x1308 = if11 * (x148 - 2.0 * x150 + 2.0 * x152 + x1302);
-    let x1309 = pr84 - if11 * (x115 - pr258);
-    let x1310 = x333 - if11 * (x147 - x1304);
-    let x1311 = u3 * (x59 * x353 + x34 * pr87);
-    let x1312 = x613 - x1311;
-    let x1313 = 2.0 * x220 + x615 * (ig11 - ig33)
-        + ig22 * (x214 + x335 - u3 * (x59 * x395 - x35 * pr87));
-    let x1314 = pr134 - ig33 * (x213 - x334 + x1311) - ig11 * x614;
-    let x1315 = x295 + x296 - x1201 - x1202 - x1203 - x1213 - x1214;
+    let x1309 = pr84 - if11 * (x115 - pr260);
+    let x1310 = x675 - if11 * (x147 - x1304);
+    let x1311 = u3 * (x59 * x239 + x34 * pr87);
+    let x1312 = x510 - x1311;
+    let x1313 = 2.0 * x220 + x514 * (ig11 - ig33)
+        + ig22 * (x214 + x513 - u3 * (x59 * x281 - x35 * pr87));
+    let x1314 = pr134 - ig33 * (x213 - x511 + x1311) - ig11 * x512;
+    let x1315 = x638 + x639 + x1201 - x1202 - x1203 + x1213 - x1214;
     let x1316 = if22 * x1215;
-    let x1317 = x298 + x299 - x300 - x301 + x1206 + x1316;
-    let x1318 = x313 - x314 - x1250 + x1251 - x1252 + x1258 - x1259;
+    let x1317 = x640 + x641 - x642 - x643 + x1206 + x1316;
+    let x1318 = x655 - x656 - x1250 + x1251 - x1252 + x1258 - x1259;
     let x1319 = if22 * x1260;
-    let x1320 = x317 + x318 - x319 - x320 + x1254 + x1319;
-    let x1321 = x328 - x1281 - x1282 - x1283 - x1288;
+    let x1320 = x659 + x660 - x661 - x662 + x1254 + x1319;
+    let x1321 = x670 - x1281 - x1282 - x1283 - x1288;
     let pr187 = if22 * pr89;
     let x1322 = x1284 + x1285 + pr187;
-    let x1323 = x176 + x207 - x330 + x1303 - x1308;
+    let x1323 = x176 + x207 - x672 + x1303 - x1308;
     let pr186 = if22 * x1305;
-    let x1324 = x173 + 2.0 * x174 - x331 - x1306 - pr186;
+    let x1324 = x173 + 2.0 * x174 - x673 - x1306 - pr186;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr199 = x1 * pr6;
-    let pr55 = rr * x432;
+    let pr55 = rr * x324;
     let pr49 = l6 * u9d;
-    dq[2usize] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x426 + x0 * x430)
-        + me * (x1 * x472 + x0 * x480) + mf * (x1 * x496 + x0 * x501)
-        - mg * (x0 * x544 - x1 * x537 + x404 * pr49) - u4d * x399 - u5d * x401
-        - u7d * x403 + u3d * x398 + x1 * x687 + x0 * x686;
+    dq[2usize] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x318 + x0 * x322)
+        + me * (x1 * x366 + x0 * x374) + mf * (x1 * x392 + x0 * x397)
+        - mg * (x0 * x441 - x1 * x434 + x291 * pr49) - u4d * x286 - u5d * x288
+        - u7d * x290 + u3d * x285 + x1 * x687 + x0 * x686;
     let pr40 = u3 * x0;
-    let pr260 = x409 * pr49;
+    let pr258 = x300 * pr49;
     let pr192 = x0 * pr4;
     let pr252 = u5d * x719;
     let pr191 = x0 * x724;
-    dq[3usize] = mg * (x1 * x715 + x712 * pr40 - x1 * pr260)
+    dq[3usize] = mg * (x1 * x715 + x712 * pr40 - x1 * pr258)
         + mc * (x1 * x692 - x689 * pr40) + md * (2.0 * (pr60 * pr192) + pr51 * pr55)
         + me * (x1 * x701 + x698 * pr40) + mf * (x1 * x708 + x705 * pr40) + u4d * x716
         - pr51 * pr252 + u7d * x721 - u3d * pr191;
@@ -4918,18 +4919,18 @@ pub fn dynamics_jacobian(
     let pr238 = l6 * u3d;
     dq[8usize] = -(mg
         * (x1 * x805 + x0 * x802 + u4d * pr201 + u5d * x806 + x807 * pr49
-            + x404 * pr238));
+            + x291 * pr238));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr193 = x0 * pr6;
-    dq[11usize] = mc * (x1 * x430 - x0 * x426)
-        - md * (2.0 * (pr60 * pr193) - pr17 * pr55) + me * (x1 * x480 - x0 * x472)
-        + mf * (x1 * x501 - x0 * x496) + x1 * x686 + u4d * x376 + u5d * x390 - u3d * x362
-        - u7d * x393 - mg * (x0 * x537 + x1 * x544 - x396 * pr49) - x0 * x687;
+    dq[11usize] = mc * (x1 * x322 - x0 * x318)
+        - md * (2.0 * (pr60 * pr193) - pr17 * pr55) + me * (x1 * x374 - x0 * x366)
+        + mf * (x1 * x397 - x0 * x392) + x1 * x686 + u4d * x262 + u5d * x276 - u3d * x248
+        - u7d * x279 - mg * (x0 * x434 + x1 * x441 - x282 * pr49) - x0 * x687;
     let pr41 = u3 * x1;
     let pr198 = x1 * pr4;
     let pr197 = x1 * x724;
-    dq[12usize] = mg * (x712 * pr41 - x0 * x715 + x0 * pr260)
+    dq[12usize] = mg * (x712 * pr41 - x0 * x715 + x0 * pr258)
         + md * (2.0 * (pr60 * pr198) - pr45 * pr55) + me * (x698 * pr41 - x0 * x701)
         + mf * (x705 * pr41 - x0 * x708) - u3d * pr197 - u4d * x808 + pr45 * pr252
         - u7d * x809 - mc * (x689 * pr41 + x0 * x692);
@@ -4942,143 +4943,143 @@ pub fn dynamics_jacobian(
     dq[16usize] = 0.0;
     dq[17usize] = -(mg
         * (x1 * x802 - x0 * x805 - u4d * pr195 + u5d * x818 - x819 * pr49
-            - x396 * pr238));
+            - x282 * pr238));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x222 + x225 * pr16) - u2d * x362 + u1d * x398;
+    dq[20usize] = fcl * (x1 * x222 + x225 * pr16) - u2d * x248 + u1d * x285;
     let pr254 = x51 * pr4;
-    let pr149 = u3 * x358;
+    let pr148 = u3 * x244;
     let pr78 = rf * pr1;
-    let pr148 = u3 * x344;
-    dq[21usize] = x267
+    let pr147 = u3 * x229;
+    dq[21usize] = x620
         + x2
-            * (x119 * x132 + x118 * x135 - ic22 * (x136 - x557) + x4 * x924
-                + id22 * (u6d - x136 + x557) - x62 * x907 + 2.0 * (pr6 * pr159)
+            * (x119 * x132 + x118 * x135 - ic22 * (x136 - x454) + x4 * x924
+                + id22 * (u6d - x136 + x454) - x62 * x907 + 2.0 * (pr6 * pr159)
                 - x5 * (x834 + x835 - x836 + x837 + x847 + x848))
-        + if22 * (x14 * x606 + x14 * u8d + x15 * x885)
+        + if22 * (x14 * x503 + x14 * u8d + x15 * x885)
         + mc
-            * (x2 * x51 * x426 + x689 * pr254 - x3 * (x820 + x821)
-                - x2 * (x46 * x423 - x46 * x691))
+            * (x2 * x51 * x318 + x689 * pr254 - x3 * (x820 + x821)
+                - x2 * (x46 * x315 - x46 * x691))
         + mf
-            * (x3 * (x824 + x825) - x705 * pr101 - x496 * x702
-                - x2 * (x94 * x488 + x94 * x707))
+            * (x3 * (x824 + x825) - x705 * pr101 - x392 * x702
+                - x2 * (x94 * x383 + x94 * x707))
         + mg
-            * (x2 * (x361 * x543 - x361 * x710) + x3 * (x361 * x714 - x826) + x537 * x723
-                - x712 * pr149) + x10 * x582 + x11 * (x865 + x866 - x867 + x868)
-        + x14 * x590 - x15 * (x871 + x872 - x873 + x874) + x11 * (x882 + x883)
-        + x395 * x661 - x409 * x910 - x353 * x666 - u2d * pr197
+            * (x2 * (x247 * x440 - x247 * x710) + x3 * (x247 * x714 - x826) + x434 * x723
+                - x712 * pr148) + x10 * x479 + x11 * (x865 + x866 - x867 + x868)
+        + x14 * x487 - x15 * (x871 + x872 - x873 + x874) + x11 * (x882 + x883)
+        + x281 * x561 - x300 * x910 - x239 * x566 - u2d * pr197
         + u3d
-            * (x10 * x188 + x11 * x234 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
+            * (x10 * x188 + x11 * x588 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
                 + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x912 + x270 * pr19
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x912 + x296 * pr19
                         - x62 * x909)
-                + x3 * (x270 * pr25 - x411 - x4 * (x190 + x191 - x405))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x358 * pr244)
-                + 2.0 * (x395 * pr94) - x353 * x410 - 2.0 * (x344 * pr173)
-                - 2.0 * (x351 * pr176) + x407 * x902) - u4d * x914 + u5d * x915
+                + x3 * (x296 * pr25 - x302 - x4 * (x190 + x191 - x294))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x244 * pr244)
+                + 2.0 * (x281 * pr94) - x239 * x301 - 2.0 * (x229 * pr173)
+                - 2.0 * (x236 * pr176) + x298 * x902) - u4d * x914 + u5d * x915
         + u7d * x917 - u9d * x918 - lam_5 * x923 * pr78 - u1d * pr191
         - me
-            * (x698 * pr148 + x472 * x722 + x3 * (x822 - x823)
-                + x2 * (x347 * x451 - x347 * x700)) - x10 * x601 + x407 * x911
-        - lam_4 * (x26 - x465 - rf * (x685 - x919 - x920))
+            * (x698 * pr147 + x366 * x722 + x3 * (x822 - x823)
+                + x2 * (x232 * x345 - x232 * x700)) - x10 * x498 + x298 * x911
+        - lam_4 * (x26 - x359 - rf * (x685 - x919 - x920))
         - x3
-            * (x667
+            * (x567
                 - x5
-                    * (x137 - x119 * pr82 - x119 * pr83 + x555 + x556
+                    * (x137 - x119 * pr82 - x119 * pr83 + x452 + x453
                         + id11
-                            * (x128 - x562 * pr35 + u3 * (x550 - x4 * x561)
+                            * (x128 - x459 * pr35 + u3 * (x447 - x4 * x458)
                                 + x119 * x145))
                 - x4
-                    * (x138 + x118 * pr82 + x118 * pr83 - x184 + x185 - x209 - x558
-                        - x559
+                    * (x138 + x118 * pr82 + x118 * pr83 - x184 + x185 - x209 - x455
+                        - x456
                         - id11
-                            * (x129 - u3 * (x553 + x5 * x561) + x562 * pr61
-                                + x118 * x145) + x591 + x592 + x610) + x841 * pr4 + x842
+                            * (x129 - u3 * (x450 + x5 * x458) + x459 * pr61
+                                + x118 * x145) + x488 + x489 + x507) + x841 * pr4 + x842
                 - x843 + x926 * pr4);
     let pr212 = x3 * x15;
     let pr219 = x5 * x15;
     let pr124 = x4.powi(2i32) * pr46;
-    dq[22usize] = -(x3 * (x244 + x245 - x246 + x247)
+    dq[22usize] = -(x3 * (x598 + x599 - x600 + x601)
         - mc
-            * (x2 * (x49 * x429 + x46 * x729) + x426 * pr52 + x728 * pr86
+            * (x2 * (x49 * x321 + x46 * x729) + x318 * pr52 + x728 * pr86
                 - x3 * (x927 + x928))
         - me
-            * (x472 * pr27 - x344 * x740 - x3 * (x929 + x930)
-                - x2 * (x377 * x479 + x347 * x741))
+            * (x366 * pr27 - x229 * x740 - x3 * (x929 + x930)
+                - x2 * (x263 * x373 + x232 * x741))
         - mf
-            * (x496 * pr26 - x351 * x749 - x3 * (x931 + x932)
-                - x2 * (x91 * x500 + x94 * x750))
+            * (x392 * pr26 - x236 * x749 - x3 * (x931 + x932)
+                - x2 * (x91 * x396 + x94 * x750))
         + mg
-            * (x358 * x758 - x537 * pr32 - x3 * (x543 * x756 - x361 * x761)
-                - x2 * (x361 * x755 + x525 * x756))
+            * (x244 * x758 - x434 * pr32 - x3 * (x440 * x756 - x247 * x761)
+                - x2 * (x247 * x755 + x422 * x756))
         - x11 * (x951 + x952 - x953 + x954 - x955)
-        + x15 * (x250 + x959 + x960 - x961 - x962) + x976 * pr56 + x409 * x1005
+        + x15 * (x604 + x959 + x960 - x961 - x962) + x976 * pr56 + x300 * x1005
         + fcl * (x0 * (x223 - x224) - x222 * pr17) - u2d * x810
         - u3d
             * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x344 * pr27) + 2.0 * (x347 * x377))
-                + mf * (2.0 * (x91 * x94) + 2.0 * (x351 * pr26)) - x2 * x11 * x195
-                + mg * (2.0 * (x361 * x756) + 2.0 * (x358 * pr32)) + x407 * pr208
+                + me * (2.0 * (x229 * pr27) + 2.0 * (x232 * x263))
+                + mf * (2.0 * (x91 * x94) + 2.0 * (x236 * pr26)) - x2 * x11 * x195
+                + mg * (2.0 * (x247 * x756) + 2.0 * (x244 * pr32)) + x298 * pr207
                 - x2
-                    * (x59 * x408 - 2.0 * (pr0 * pr94) - x410 * pr2 + x413 * pr22
-                        + x5 * (x190 + x191 - x405 - x1008)
+                    * (x59 * x299 - 2.0 * (pr0 * pr94) - x301 * pr2 + x305 * pr22
+                        + x5 * (x190 + x191 - x294 - x1008)
                         + x4
-                            * (x6 * x188 + x406 + x1007 + x1009
+                            * (x297 + x6 * x188 + x1007 + x1009
                                 - x7 * (2.0 * x189 + 2.0 * x211)
-                                + if11 * (2.0 * x21 + 2.0 * x291)))) - u4d * x1010
+                                + if11 * (2.0 * x21 + 2.0 * x303)))) - u4d * x1010
         - u5d * x1011 + u7d * x1015 + u9d * x1017
         - lam_4 * (x42 + x4 * ((pr212 * ir0 - x2 * x923) * pr43 + x1018)) + u1d * x768
-        + x11 * (x974 + x975) - x407 * x1006
+        + x11 * (x974 + x975) - x298 * x1006
         + lam_5 * (x28 - x90 - (pr219 * ir0 - x1020 * pr124) * pr43)
         + x2
-            * (x59 * x645 - x661 * pr0 - x666 * pr2
+            * (x59 * x545 - x561 * pr0 - x566 * pr2
                 - x5
-                    * (x138 - x184 + x185 - x209 + x241 - 2.0 * x558 - x559 + x591 + x592
-                        + x610 + x933) + x62 * x1003 + x4 * x1022));
+                    * (x138 - x184 + x185 - x209 - 2.0 * x455 - x456 + x488 + x489 + x507
+                        + x595 + x933) + x62 * x1003 + x4 * x1022));
     dq[23usize] = 0.0;
     let pr34 = x11 * x15;
     let pr123 = x4 * lam_5;
     dq[24usize] = me
-        * (x3 * (x451 * pr30 + x1023) + x228 * x472 - x344 * x773
-            - x2 * (x347 * x776 - x479 * pr30))
-        + mf * (d3 * (x501 * pr1 + x14 * x496) - x351 * x784 - x787 * pr67 + x781 * pr26)
-        + x15 * x582 - x11 * (x183 - x256 - x257 - x1024) - x11 * x590
-        - x15 * (x180 - x258 + x259 - x1025) - u2d * x815
+        * (x3 * (x345 * pr30 + x1023) + x366 * x583 - x229 * x773
+            - x2 * (x232 * x776 - x373 * pr30))
+        + mf * (d3 * (x397 * pr1 + x14 * x392) - x236 * x784 - x787 * pr67 + x781 * pr26)
+        + x15 * x479 - x11 * (x183 - x609 - x610 - x1024) - x11 * x487
+        - x15 * (x180 - x611 + x612 - x1025) - u2d * x815
         + u3d
             * (x15 * x188 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
-                + me * (2.0 * (x228 * x344) - 2.0 * (x347 * pr30))
-                + (2.0 * (x14 * x351) - 2.0 * (x94 * pr1)) * pr12) - u5d * x1044
-        + u7d * x1045 + lam_4 * (x43 + rf * (x676 + x1046 + x1047)) - u1d * x792
-        - x15 * x601 + x11 * (x265 + x1030) + u4d * x1042 + x1051 * pr123 - x1052 * pr18
-        - if22 * (x11 * x606 + x11 * u8d - x15 * x1034);
+                + me * (2.0 * (x229 * x583) - 2.0 * (x232 * pr30))
+                + (2.0 * (x14 * x236) - 2.0 * (x94 * pr1)) * pr12) + u5d * x1044
+        + u7d * x1045 + lam_4 * (x43 + rf * (x576 + x1046 + x1047)) - u1d * x792
+        - x15 * x498 + x11 * (x618 + x1030) + u4d * x1042 + x1051 * pr123 - x1052 * pr18
+        - if22 * (x11 * x503 + x11 * u8d - x15 * x1034);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x544 * pr0 - x395 * x537) + x358 * x802 - x804 * pr32 + x796 * pr47
-            + x1070 - x1071) - x1057 * pr22 - x409 * (x665 - x1058 - x1059 - x1060)
-        - x409 * x666
+        * (l6 * (x441 * pr0 - x281 * x434) + x244 * x802 - x804 * pr32 + x796 * pr47
+            + x1070 - x1071) - x1057 * pr22 - x300 * (x565 - x1058 - x1059 - x1060)
+        - x300 * x566
         - u3d
-            * (x407 * (2.0 * pr94 - pr135) + x409 * pr137 + x409 * x410
-                - (2.0 * x1016 - 2.0 * (x358 * x395)) * pr23) + u4d * x1064 - u9d * x1069
-        - u5d * x1068 - x407 * x1072;
+            * (x298 * (2.0 * pr94 - pr135) + x300 * pr137 + x300 * x301
+                - (2.0 * x1016 - 2.0 * (x244 * x281)) * pr23) + u4d * x1064 - u9d * x1069
+        - u5d * x1068 - x298 * x1072;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x267 - u1d * x399 + u2d * x376;
+    dq[29usize] = x620 - u1d * x286 + u2d * x262;
     let pr221 = x6 * x923;
-    dq[30usize] = pr16 * pr234 - g * (x2 * x375 + pr93 - me * x367 - pr110) + x691 * pr44
+    dq[30usize] = pr16 * pr234 - g * (x2 * x261 + pr93 - me * x253 - pr110) + x691 * pr44
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr55
-            + x3.powi(2i32) * pr55) * pr39 + me * (x364 * x700 + x695 * pr5)
-        + mg * (x714 * pr20 - x372 * x710) - x59 * x907 + u1d * x716 - u2d * x808
+            + x3.powi(2i32) * pr55) * pr39 + me * (x250 * x700 + x695 * pr5)
+        + mg * (x714 * pr20 - x258 * x710) - x59 * x907 + u1d * x716 - u2d * x808
         - u3d * x914
         + lam_5
             * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1074)
-                + x3 * (rr - x28 + x41 - rf * pr221)) - mf * (x368 * x707 + x704 * pr7)
+                + x3 * (rr - x28 + x41 - rf * pr221)) - mf * (x254 * x707 + x704 * pr7)
         + x910 * pr0 + x911 * pr2
         + lam_1
-            * (x26 - x465
+            * (x26 - x359
                 - rf
                     * (2.0 * x685 - 2.0 * x919 - 5.0 * x920 - x1019
                         + x14.powi(2i32) * ir0.powi(3i32)
@@ -5089,102 +5090,103 @@ pub fn dynamics_jacobian(
     let pr249 = u1d * pr51;
     let pr250 = u2d * pr45;
     let pr214 = x3 * pr78;
-    dq[31usize] = -(x268 - x667 - mc * (x820 + x51 * x729) + x59 * x1003 - x661 * pr3
-        - x666 * pr10 + x763 * pr249 - x763 * pr250 - u3d * x1010
-        - u4d
+    dq[31usize] = x567 - x621 + mc * (x820 + x51 * x729) - x59 * x1003 + x561 * pr3
+        + x566 * pr10 - x763 * pr249 + x763 * pr250 + u3d * x1010
+        + u4d
             * (2.0 * (x46 * pr44)
                 + x4
-                    * (2.0 * x142 + x143 + x196 + x197 - x269 - x6 * (x273 - x274)
+                    * (2.0 * x142 + x143 + x196 + x197 - x295 - x6 * (x622 - x623)
                         - x5
-                            * (if11 * (2.0 * x327 - 2.0)
+                            * (if11 * (2.0 * x669 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x364 * pr109) + 2.0 * (x368 * pr174) + 2.0 * (x372 * pr242)
-                + x62 * x413 + x59 * (x276 + x1077) + x415 * pr10
-                - 2.0 * (x59 * x62 * pr245) - (x277 + x1078) * pr2
-                - x5 * (x139 + 2.0 * x140 - x271 + x275 - ie33 * x4 + x6 * x195))
-        + u5d * x1079 + u7d * x1080 - u9d * x1081 + x1085
-        + me * (x823 + x364 * x741 - x734 * pr5) + mf * (x824 + x368 * x750 - x747 * pr7)
-        - mg * (x826 - x761 * pr20 + x372 * x755) - x1005 * pr0 - x1006 * pr2
-        + lam_5
+                + 2.0 * (x250 * pr109) + 2.0 * (x254 * pr174) + 2.0 * (x258 * pr242)
+                + x62 * x305 + x59 * (x625 + x1077) + x307 * pr10
+                - 2.0 * (x59 * x62 * pr245) - (x626 + x1078) * pr2
+                - x5 * (x139 + 2.0 * x140 - x292 + x6 * x195 + x624 - ie33 * x4))
+        - u5d * x1079 + u9d * x1081 - x1085 - me * (x823 + x250 * x741 - x734 * pr5)
+        - mf * (x824 + x254 * x750 - x747 * pr7)
+        + mg * (x826 - x761 * pr20 + x258 * x755) + x1005 * pr0 + x1006 * pr2
+        + u7d * x1080
+        - lam_5
             * (x1020 * pr57 * pr214
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x672 + x1020 * pr225) * pr43)
-                        - x15 * pr78 * ir0.powi(3i32))) + g * x3 * x763
-        + x4
-            * (x138 - x184 + x185 - x209 + x241 - 2.0 * x558 - x559 + x591 + x592 + x610
-                + x933 - x6 * x1082 - x7 * x1084) + x5 * x1022);
+                    * (x23 + x4 * (d1 + x30 + (x572 + x1020 * pr225) * pr43)
+                        - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x763
+        - x4
+            * (x138 - x184 + x185 - x209 - 2.0 * x455 - x456 + x488 + x489 + x507 + x595
+                + x933 - x6 * x1082 - x7 * x1084) - x5 * x1022;
     dq[32usize] = 0.0;
     let pr169 = rf * pr34;
     dq[33usize] = -(x4
-        * (x6 * (x182 - x256 - x257 - x265 + x589 + x1021 - x1024 - x1030) - x7 * x1090)
-        + me * (x364 * x776 - x451 * pr9 + x772 * pr5 - x479 * pr71 - g * x391)
-        + mf * (d3 * (x7 * (x779 - x780 - x5 * x500) - x6 * x488) + x368 * x787 + x1091)
+        * (x6 * (x182 + x486 - x609 - x610 - x618 + x1021 - x1024 - x1030) - x7 * x1090)
+        + me * (x250 * x776 - x345 * pr9 + x772 * pr5 - x373 * pr71 - g * x277)
+        + mf * (d3 * (x7 * (x779 - x780 - x5 * x396) - x6 * x383) + x254 * x787 + x1091)
         + x5 * x1052 - x1092 + x1093
         + u4d
             * ((x193 + 2.0 * x194 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
-                * pr1 + me * (2.0 * (x364 * pr71) - 2.0 * (x80.powi(2i32) * pr125))
-                - (2.0 * x30 - 2.0 * (x5 * x368)) * pr66) - u5d * x1086 + u7d * x1087
+                * pr1 + me * (2.0 * (x250 * pr71) - 2.0 * (x80.powi(2i32) * pr125))
+                - (2.0 * x30 - 2.0 * (x5 * x254)) * pr66) - u5d * x1086 + u7d * x1087
         + x1094
         + lam_5
             * (pr169 * ir0.powi(3i32) - x1051 * pr25 - x3 * (x30 + rf * (x1088 + x1089)))
         - u3d * x1042);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (x34 * x543 - x35 * x804 + x525 * pr3) + x372 * x796 - x1097 + x1098
+        * (l6 * (x34 * x440 - x35 * x804 + x422 * pr3) + x258 * x796 - x1097 + x1098
             + x1099) + x1100 * pr0 - x59 * x1057 + u3d * x1064
         + u4d
-            * ((2.0 * x221 - x414 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x372 * pr3) + 2.0 * (x34 * pr20)) * pr23) + u5d * x1095
+            * ((2.0 * x221 - x306 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x258 * pr3) + 2.0 * (x34 * pr20)) * pr23) + u5d * x1095
         + u9d * x1096 - x1072 * pr2;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x53) + u1d * x401
-        - u2d * x390);
-    let pr151 = u3 * x385;
-    let pr150 = u3 * x377;
-    dq[39usize] = -(x268 + x842 - x843 + x1085 + x1101 * pr4
+    dq[38usize] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x53) + u1d * x288
+        - u2d * x276);
+    let pr150 = u3 * x271;
+    let pr149 = u3 * x263;
+    dq[39usize] = -(x621 + x842 - x843 + x1085 + x1101 * pr4
         + g * (mc * pr52 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1076
-        - mf * (x825 + x705 * pr100) - mg * (x712 * pr151 + x388 * x714) + x34 * x910
+        - mf * (x825 + x705 * pr100) - mg * (x712 * pr150 + x274 * x714) + x34 * x910
         - x35 * x911 + x719 * pr249 - x719 * pr250 - u3d * x915
         + lam_5 * (x2 * (x23 + x4 * x40) + x923 * pr214) + mc * (x821 + x689 * pr98)
-        + me * (x822 - x698 * pr150)
-        - lam_4 * (x1074 + rf * (x674 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1075);
-    dq[40usize] = -(x244 + x245 - x246 + x247 - fcl * (d5 * x54 + d4_lateral * x52)
+        + me * (x822 - x698 * pr149)
+        - lam_4 * (x1074 + rf * (x574 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1075);
+    dq[40usize] = -(x598 + x599 - x600 + x601 - fcl * (d5 * x54 + d4_lateral * x52)
         + x6 * x1084 + x34 * x1005 - x35 * x1006 + u1d * x764 + u2d * x811 - u3d * x1011
         + u4d * x1079
         - x2 * lam_1
             * (x28 - x90
                 + ((2.0 * x17 + 5.0 * x1019 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x673)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x573)
                     * pr43)
         - lam_4
             * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
-                + x5 * x1103) + mc * (x927 + x928 - x46 * x426 + x49 * x728)
-        + me * (x929 + x930 - x377 * x740 - x347 * x472)
-        + mf * (x931 + x932 - x91 * x749 - x94 * x496)
-        - mg * (x385 * x758 + x385 * x543 + x388 * x1102)
+                + x5 * x1103) + mc * (x927 + x928 - x46 * x318 + x49 * x728)
+        + me * (x929 + x930 - x263 * x740 - x232 * x366)
+        + mf * (x931 + x932 - x91 * x749 - x94 * x392)
+        - mg * (x271 * x758 + x271 * x440 + x274 * x1102)
         - x3 * lam_5 * (x41 - x4 * x1103) - x7 * x1082
-        - g * (mc * pr117 + me * x2 * x377 + mf * x2 * x91 + x2 * mg * x385));
+        - g * (mc * pr117 + me * x2 * x263 + mf * x2 * x91 + x2 * mg * x271));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x182 - x256 - x257 - x265 + x589 + x1021 - x1024 - x1030 + g * pr12 * pr18)
-        + x6 * x1090 + mf * ((x5 * x496 - x4 * x488) * pr7 - x91 * x784 - x94 * x781)
-        - u1d * x789 - u2d * x816 + u3d * x1044 - u4d * x1086
+        * (x182 + x486 - x609 - x610 - x618 + x1021 - x1024 - x1030 + g * pr12 * pr18)
+        + x6 * x1090 + mf * ((x5 * x392 - x4 * x383) * pr7 - x91 * x784 - x94 * x781)
+        - u1d * x789 - u2d * x816 - u3d * x1044 - u4d * x1086
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
-                + (2.0 * (x5 * x377) - 2.0 * (x4 * x347)) * pr81
+                + (2.0 * (x5 * x263) - 2.0 * (x4 * x232)) * pr81
                 - (2.0 * x1012 - 2.0 * x1013) * pr66) - u7d * x1104 + x1106
         - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1051) - lam_5 * x1051 * pr8
-        - me * (x1023 - (x5 * x472 - x4 * x451) * pr5 + x377 * x773 - x1105));
+        - me * (x1023 - (x5 * x366 - x4 * x345) * pr5 + x263 * x773 - x1105));
     dq[43usize] = 0.0;
     let pr95 = x34 * x35;
     dq[44usize] = -(mg
-        * (x385 * x802 - x537 * pr50 - x543 * pr29 + x388 * x804 - x1108 + u1d * x806
+        * (x271 * x802 - x434 * pr50 - x440 * pr29 + x274 * x804 - x1108 + u1d * x806
             + u2d * x818) + x34 * x1100 + x35 * x1072 - u4d * x1095
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
-                - mg * (2.0 * x1065 - 2.0 * (x385 * pr50))) + u9d * x1107 + u3d * x1068);
+                - mg * (2.0 * x1065 - 2.0 * (x271 * pr50))) + u9d * x1107 + u3d * x1068);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
@@ -5196,7 +5198,7 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x403 + u2d * x393);
+    dq[56usize] = -(u1d * x290 + u2d * x279);
     let pr216 = x4 * lam_4;
     let pr255 = x80 * pr21;
     let pr189 = g * x80;
@@ -5211,38 +5213,38 @@ pub fn dynamics_jacobian(
         - mf * (x1091 + d3 * (x7 * (x705 * pr21 + x5 * x704) + x6 * x707))
         - me * (x7 * (x698 * pr255 - x695 * pr28) - x700 * pr9 + x14 * pr189);
     dq[58usize] = x964 + x965 + x966 - x1106 + u1d * x766 + u2d * x813 - u3d * x1015
-        - u4d * x1080
         - lam_4
             * (x5 * pr7
                 + rf
                     * ((x6 * x1020 - pr212 * ir0.powi(3i32)) * pr124
-                        + x5 * (x674 - x675)))
+                        + x5 * (x574 - x575)))
         + (x89
             + rf
                 * (x17
                     + (pr219 * ir0.powi(3i32) - x1109
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
                     - x3 * pr88 * ir0)) * pr123 + if11 * (x128 - x977 - x978)
+        + u4d * x1080
         - mf
             * (d3
                 * (x6 * x750
-                    - x7 * (x4 * (x483 - x486 + x748) + x5 * (x495 + x745 + x746)))
+                    - x7 * (x4 * (x378 - x381 + x748) + x5 * (x391 + x745 + x746)))
                 + pr106 * pr209)
         - me
             * (x1105
-                + x7 * (x4 * (x80 * x740 - x80 * x451) + x5 * (x80 * x472 - x80 * x734))
+                + x7 * (x4 * (x80 * x740 - x80 * x345) + x5 * (x80 * x366 - x80 * x734))
                 + x741 * pr9) - x1111 * pr48 - x1110 * pr53;
     dq[59usize] = 0.0;
     let pr229 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x260 - x261 - x1027 - x1028 + x1036 - x1037
+    dq[60usize] = -(x613 - x614 - x1027 - x1028 + x1036 - x1037
         - me
-            * (x6 * (x472 * pr36 + x451 * pr28 - x80 * x776)
-                - x7 * (x773 * pr36 + x772 * pr28 - x80 * x479) + x11 * pr189)
+            * (x6 * (x366 * pr36 + x345 * pr28 - x80 * x776)
+                - x7 * (x773 * pr36 + x772 * pr28 - x80 * x373) + x11 * pr189)
         - mf
             * (x11 * pr106
                 + d3
-                    * (x6 * (x4 * x496 + x5 * x488 - x785 - x786)
-                        + x7 * (x92 - x498 - x499 - x4 * x784 - x5 * x781))) + u2d * x817
+                    * (x6 * (x4 * x392 + x5 * x383 - x785 - x786)
+                        + x7 * (x92 - x394 - x395 - x4 * x784 - x5 * x781))) + u2d * x817
         - u3d * x1045 + u4d * x1087 - u5d * x1104
         - lam_1
             * (x26
@@ -5262,17 +5264,17 @@ pub fn dynamics_jacobian(
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    let pr257 = lam_5 * pr1;
+    let pr259 = lam_5 * pr1;
     dq[66usize] = -(rf
-        * (pr37 * pr257 * ir0.powi(3i32)
-            - lam_4 * (x672 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        * (pr37 * pr259 * ir0.powi(3i32)
+            - lam_4 * (x572 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x870 - x884 + x14 * u3d));
     dq[67usize] = -(x1083
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (lam_4 * pr37 * ir0.powi(3i32) + x15 * pr257 * ir0.powi(3i32))
+                        * (lam_4 * pr37 * ir0.powi(3i32) + x15 * pr259 * ir0.powi(3i32))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr18 + x5 * u4d)));
     dq[68usize] = 0.0;
@@ -5288,9 +5290,9 @@ pub fn dynamics_jacobian(
     dq[75usize] = -(x903 + x904 + x905 - x906
         + mg * (x1097 - x1098 - x1099 - l6 * (x34 * x710 + x714 * pr3 + x712 * pr73))
         + u3d * x918);
-    dq[76usize] = -(x998 + x999 + x1000 - x1001 - x1002 + u3d * x1017 - u4d * x1081
+    dq[76usize] = -(x998 - x999 - x1000 - x1001 - x1002 + u3d * x1017 - u4d * x1081
         - mg
-            * (x1108 + l6 * ((x538 + x539 + x757) * pr0 + x1102 * pr3 - x34 * x755)
+            * (x1108 + l6 * ((x435 + x436 + x757) * pr0 + x1102 * pr3 - x34 * x755)
                 - x767 * pr128 - x814 * pr129));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
@@ -5299,8 +5301,8 @@ pub fn dynamics_jacobian(
         + u4d * x1096
         - mg
             * (l6
-                * (x34 * x796 - x543 * pr10 + x804 * pr3 + x537 * pr2 + x802 * pr0
-                    - x35 * x525) + x807 * pr128 - x819 * pr129
+                * (x34 * x796 - x440 * pr10 + x804 * pr3 + x434 * pr2 + x802 * pr0
+                    - x35 * x422) + x807 * pr128 - x819 * pr129
                 + l6.powi(2i32) * u9d
                     * (2.0 * pr95 - 2.0 * (x62.powi(2i32) * pr95)
                         - 2.0 * (x59.powi(2i32) * pr95)) + g * pr239);
@@ -5338,83 +5340,83 @@ pub fn dynamics_jacobian(
     du[19usize] = 0.0;
     du[20usize] = x2
         * (x3 * x926 + x62 * x1236
-            - x5 * (x287 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186) - x4 * x1239)
-        + mc * (x1115 * pr86 - x46 * x1113) + me * (x344 * x1118 - x347 * x1116)
-        + mf * (x351 * x1121 - x94 * x1119) + mg * (x358 * x1122 + x361 * x1123)
-        + x3 * (x2 * x841 + x1181 - x1182) + x11 * (x295 + x296 - x1201 - x1202 - x1203)
-        + x15 * (x298 + x299 - x300 - x301 + x1206) + x1215 * pr56 + x409 * x1237
-        - x11 * (x1213 + x1214) - x407 * x1238;
+            - x5 * (x632 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186) - x4 * x1239)
+        + mc * (x1115 * pr86 - x46 * x1113) + me * (x229 * x1118 - x232 * x1116)
+        + mf * (x236 * x1121 - x94 * x1119) + mg * (x244 * x1122 + x247 * x1123)
+        + x3 * (x2 * x841 + x1181 - x1182) + x11 * (x638 + x639 + x1201 - x1202 - x1203)
+        + x15 * (x640 + x641 - x642 - x643 + x1206) + x11 * (x1213 - x1214)
+        + x1215 * pr56 + x300 * x1237 - x298 * x1238;
     du[21usize] = x2
-        * (x62 * x1273 + 2.0 * x1277 - x5 * (x304 - x305 - x312 - x1241 + x1242 + x1244)
+        * (x62 * x1273 + 2.0 * x1277 - x5 * (x646 - x647 - x654 - x1241 + x1242 + x1244)
             - x4 * x1276) + mc * (x1114 * pr253 - x46 * pr262 - x1125 * pr254)
-        + mg * (x1137 * pr149 - x1136 * pr47 + x1138 * pr32)
-        + x11 * (x313 - x314 - x1250 + x1251 - x1252)
-        + x15 * (x317 + x318 - x319 - x320 + x1254) + x11 * (x1258 - x1259)
-        + x1260 * pr56 + x409 * x1274
-        - me * (x1129 * pr68 + x1127 * pr27 + x1128 * pr148)
-        - mf * (x1131 * pr26 + x1132 * pr101 - x1134 * pr67) - x407 * x1275
-        - x3 * (x307 - x308 - x309 - x310 + x311 + x337);
+        + mg * (x1137 * pr148 - x1136 * pr47 + x1138 * pr32)
+        + x11 * (x655 - x656 - x1250 + x1251 - x1252)
+        + x15 * (x659 + x660 - x661 - x662 + x1254) + x11 * (x1258 - x1259)
+        + x1260 * pr56 + x300 * x1274
+        - me * (x1129 * pr68 + x1127 * pr27 + x1128 * pr147)
+        - mf * (x1131 * pr26 + x1132 * pr101 - x1134 * pr67) - x298 * x1275
+        - x3 * (x649 - x650 - x651 - x652 + x653 + x677);
     du[22usize] = x2
-        * (x62 * x1298 - x5 * (x133 - 2.0 * x134 - x242 - x322 - x323) - x4 * x1301)
-        + mc * (x46 * pr205 + x1141 * pr86 + x1140 * pr52)
-        + me * (x344 * x1146 + x1147 * pr68 - x1145 * pr27)
-        + mf * (x351 * x1151 + x1152 * pr67 - x1150 * pr26)
-        - mg * (x358 * x1158 - x1159 * pr32 - x1155 * pr47) - x11 * (x328 - x1288)
-        - x409 * x1299 + x11 * (x1281 + x1282 + x1283) - x15 * (x1284 + x1285)
-        - pr56 * pr89 + x407 * x1300;
-    du[23usize] = x336;
-    du[24usize] = me * (x344 * x1163 - x1164 * pr68 - x1162 * pr27)
-        + mf * (x351 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x176 - x330 + x1303)
-        + x15 * (x173 + 2.0 * x174 - x331 - x1306) - x1307 * pr114 - x11 * (x207 - x1308)
+        * (x62 * x1298 - x5 * (x133 - 2.0 * x134 - x596 - x664 - x665) - x4 * x1301)
+        + mc * (x46 * pr208 + x1141 * pr86 + x1140 * pr52)
+        + me * (x229 * x1146 + x1147 * pr68 - x1145 * pr27)
+        + mf * (x236 * x1151 + x1152 * pr67 - x1150 * pr26)
+        - mg * (x244 * x1158 - x1159 * pr32 - x1155 * pr47) - x11 * (x670 - x1288)
+        - x300 * x1299 + x11 * (x1281 + x1282 + x1283) - x15 * (x1284 + x1285)
+        - pr56 * pr89 + x298 * x1300;
+    du[23usize] = x676;
+    du[24usize] = me * (x229 * x1163 - x1164 * pr68 - x1162 * pr27)
+        + mf * (x236 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x176 - x672 + x1303)
+        + x15 * (x173 + 2.0 * x174 - x673 - x1306) - x1307 * pr114 - x11 * (x207 - x1308)
         - x1305 * pr56;
     du[25usize] = -(x11 * x1309 - x1310 * pr18);
-    du[26usize] = -(mg * (x358 * pr92 - pr32 * pr132 - pr47 * pr131) - x1312 * pr137
-        + x409 * x1313 + x407 * x1314);
+    du[26usize] = -(mg * (x244 * pr92 - pr32 * pr132 - pr47 * pr131) - x1312 * pr137
+        + x300 * x1313 + x298 * x1314);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = -(x5 * x1239 + x2 * (2.0 * x1277 + x1113 * pr44)
-        + me * (x1116 * pr206 - x1116 * pr121) + mf * (x1119 * pr207 - x1119 * pr122)
+        + me * (x1116 * pr205 - x1116 * pr121) + mf * (x1119 * pr206 - x1119 * pr122)
         - x59 * x1236 - x1123 * pr93 + x1237 * pr0 + x1238 * pr2
         - x4
-            * (x287 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186 - x7 * x1317
+            * (x632 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186 - x7 * x1317
                 + x6 * x1315));
     du[30usize] = x4
-        * (x304 - x305 - x312 - x1241 + x1242 + x1244 + x6 * x1318 - x7 * x1320)
-        + pr44 * pr163 - me * (x364 * x1129 - x1127 * pr5)
-        - mg * (x372 * x1136 - x1138 * pr20) + x59 * x1273
-        + mf * (x1131 * pr7 + x368 * x1134) - x1274 * pr0 - x1275 * pr2 - x5 * x1276;
-    du[31usize] = x278 * pr44
-        + x4 * (x133 - 2.0 * x134 - x242 - x322 - x323 + x7 * x1322 - x6 * x1321)
-        + me * (x364 * x1147 + x1145 * pr5) + mf * (x368 * x1152 + x1150 * pr7)
-        + mg * (x1159 * pr20 + x372 * x1155) + x59 * x1298 + x1299 * pr0 + x1300 * pr2
+        * (x646 - x647 - x654 - x1241 + x1242 + x1244 + x6 * x1318 - x7 * x1320)
+        + pr44 * pr163 - me * (x250 * x1129 - x1127 * pr5)
+        - mg * (x258 * x1136 - x1138 * pr20) + x59 * x1273
+        + mf * (x1131 * pr7 + x254 * x1134) - x1274 * pr0 - x1275 * pr2 - x5 * x1276;
+    du[31usize] = x627 * pr44
+        + x4 * (x133 - 2.0 * x134 - x596 - x664 - x665 + x7 * x1322 - x6 * x1321)
+        + me * (x250 * x1147 + x1145 * pr5) + mf * (x254 * x1152 + x1150 * pr7)
+        + mg * (x1159 * pr20 + x258 * x1155) + x59 * x1298 + x1299 * pr0 + x1300 * pr2
         - x5 * x1301;
     du[32usize] = -(id22 * x127);
-    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324) + me * (x364 * x1164 - x1162 * pr5)
-        + mf * (x368 * pr96 - d3.powi(2i32) * x7 * x1166) + x1307 * pr113);
+    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324) + me * (x250 * x1164 - x1162 * pr5)
+        + mf * (x254 * pr96 - d3.powi(2i32) * x7 * x1166) + x1307 * pr113);
     du[34usize] = -(x1309 * pr15 - x5 * x1310);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1172 + x372 * pr131) + x1312 * pr136
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1172 + x258 * pr131) + x1312 * pr136
         + x1313 * pr0 - x1314 * pr2;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x1181 - x1182 + x2 * x1101 + x6 * x1317 + x7 * x1315
-        - mc * (x49 * x1115 + x1113 * pr52) - me * (x377 * x1118 + x1116 * pr27)
-        - mf * (x91 * x1121 + x1119 * pr26) - mg * (x385 * x1122 - x1123 * pr120)
+        - mc * (x49 * x1115 + x1113 * pr52) - me * (x263 * x1118 + x1116 * pr27)
+        - mf * (x91 * x1121 + x1119 * pr26) - mg * (x271 * x1122 - x1123 * pr120)
         + x34 * x1237 - x35 * x1238;
-    du[39usize] = -(x307 - x308 - x309 - x310 + x311 + x337
-        + mc * (x1124 * pr102 - x1125 * pr98) + me * (x347 * x1127 - x1128 * pr150)
-        + mf * (x94 * x1131 - x1132 * pr100) + mg * (x1137 * pr151 - x388 * x1138)
+    du[39usize] = -(x649 - x650 - x651 - x652 + x653 + x677
+        + mc * (x1124 * pr102 - x1125 * pr98) + me * (x232 * x1127 - x1128 * pr149)
+        + mf * (x94 * x1131 - x1132 * pr100) + mg * (x1137 * pr150 - x274 * x1138)
         - x34 * x1274 + x35 * x1275 - x7 * x1318 - x6 * x1320);
     du[40usize] = -(x6 * x1322 + x7 * x1321 + mc * (x49 * x1141 - x46 * x1140)
-        + me * (x377 * x1146 + x347 * x1145) + mf * (x91 * x1151 + x94 * x1150)
-        - mg * (x385 * x1158 + x388 * x1159) + x34 * x1299 - x35 * x1300);
+        + me * (x263 * x1146 + x232 * x1145) + mf * (x91 * x1151 + x94 * x1150)
+        - mg * (x271 * x1158 + x274 * x1159) + x34 * x1299 - x35 * x1300);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1323 + me * (x377 * x1163 + x347 * x1162)
+    du[42usize] = -(x7 * x1323 + me * (x263 * x1163 + x232 * x1162)
         + mf * (x91 * pr65 + x94 * pr80) - x6 * x1324);
     du[43usize] = -(x7 * x1309);
-    du[44usize] = mg * (x385 * pr92 + x388 * pr132) - x34 * x1313 - x35 * x1314;
+    du[44usize] = mg * (x271 * pr92 + x274 * pr132) - x34 * x1313 - x35 * x1314;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = x336;
+    du[47usize] = x676;
     du[48usize] = -pr182;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
@@ -5423,16 +5425,16 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x302 + x303 - x1208 + x1209 + x1210 + x1217 - x1218
+    du[56usize] = -(x644 + x645 - x1208 - x1209 + x1210 + x1217 - x1218
         - me * (x7 * (x1118 * pr36 + x80 * x1116 * pr19) - x1116 * pr119)
         - (x7 * (x4 * x1121 + x1119 * pr19) - x1119 * pr57) * pr12);
-    du[57usize] = -(x321 + x1255 - x1256 - x1261 - x4 * (x7 * x1110 + x6 * x1111)
+    du[57usize] = -(x663 + x1255 - x1256 - x1261 - x4 * (x7 * x1110 + x6 * x1111)
         - me * (x7 * (x1127 * pr28 - x1128 * pr255) - x1129 * pr9)
         - (x7 * (x5 * x1131 - x1132 * pr21) + x6 * x1134) * pr12);
     du[58usize] = x1286 + x1287 - x6 * x1110
         + me * (x7 * (x1146 * pr36 + x1145 * pr28) + x1147 * pr9)
         + (x7 * (x4 * x1151 + x5 * x1150) + x6 * x1152) * pr12
-        + if11 * (2.0 * x116 - x168 + x205 - x1280) + x7 * (x176 + x207 - pr111 - x332);
+        + if11 * (2.0 * x116 - x168 + x205 - x1280) + x7 * (x176 + x207 - pr111 - x674);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1307
         - me * (x7 * (x1163 * pr36 + x1162 * pr28) - x1164 * pr9)
@@ -5451,10 +5453,10 @@ pub fn dynamics_jacobian(
     du[72usize] = 0.0;
     du[73usize] = 0.0;
     du[74usize] = x1231 + x1232 - x1233 + x1234 + x1235
-        - (x1122 * pr0 + x395 * x1123) * pr23;
+        - (x1122 * pr0 + x281 * x1123) * pr23;
     du[75usize] = x1268 - x1269 + x1270 - x1271 - x1272
         + (x34 * x1136 - x1137 * pr73 + x1138 * pr3) * pr23;
-    du[76usize] = x1293 - x1294 + x1295 + x1296 + x1297
+    du[76usize] = x1293 + x1294 - x1295 + x1296 + x1297
         - (x34 * x1155 - x1159 * pr3 - x1158 * pr0) * pr23;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
@@ -5569,14 +5571,14 @@ pub fn velocity_constraint_jacobian(
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
-    let x27 = -(u1 * x0 + u2 * x1);
-    let x28 = x2 * (rr + d1 * x5 - x16);
-    let x29 = x11 * ir0;
-    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
-    let x31 = x3 * ir0;
-    let x32 = x6 * x11 * ir0;
+    let x27 = x2 * (rr + d1 * x5 - x16);
+    let x28 = x11 * ir0;
+    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
+    let x30 = x3 * ir0;
+    let x31 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x33 = pr23 * ir0;
+    let x32 = pr23 * ir0;
+    let x33 = -(u1 * x0 + u2 * x1);
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
     let pr27 = x10.powi(2i32) * x11.powi(2i32);
@@ -5596,7 +5598,7 @@ pub fn velocity_constraint_jacobian(
     let pr24 = x9 * x11.powi(2i32);
     let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
-    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x48 = x17 - rf * (x31 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
     let x50 = x5 * x39 * pr0;
     let x51 = x23
@@ -5605,18 +5607,18 @@ pub fn velocity_constraint_jacobian(
                 - (x2
                     * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
                     * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
                 - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
     let pr15 = rf * x2;
     let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
@@ -5624,14 +5626,14 @@ pub fn velocity_constraint_jacobian(
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = u5 * x51 + u7 * x52
         - u4
-            * (x15 - x28
+            * (x15 - x27
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
@@ -5644,7 +5646,7 @@ pub fn velocity_constraint_jacobian(
         - (x16 - x26
             + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
                 - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
             * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
     let pr25 = x9.powi(2i32) * x11.powi(2i32);
@@ -5669,7 +5671,7 @@ pub fn velocity_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x27;
+    dq[20usize] = x33;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -5680,9 +5682,9 @@ pub fn velocity_constraint_jacobian(
     dq[28usize] = 0.0;
     dq[29usize] = x20;
     let pr9 = u8 * rf;
-    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
         - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
@@ -5691,19 +5693,19 @@ pub fn velocity_constraint_jacobian(
         + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
         + x55 * pr14);
     dq[32usize] = 0.0;
     let pr2 = x9 * x11;
     dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
         + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u3 * (x24 + rf * (x32 + x43 + x44))
         + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x27;
+    dq[38usize] = x33;
     let pr30 = x39 * pr3;
     let pr16 = rf * x6;
     let pr11 = x8 * x11.powi(2i32);
@@ -5727,7 +5729,7 @@ pub fn velocity_constraint_jacobian(
         - u4
             * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
                         - x11 * pr3 * ir0.powi(3i32)))
         + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[41usize] = 0.0;
@@ -5833,100 +5835,100 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let pr0 = x4 * x7;
-    let pr11 = u4 * x3;
-    let x41 = pr0 * pr11;
-    let x42 = x6 * pr2;
-    let x43 = u7 * pr0;
-    let pr65 = x4 * pr12;
-    let x44 = pr65;
-    let pr69 = x7 * pr2;
-    let x45 = pr69;
-    let pr4 = u4 * x2;
-    let x46 = pr0 * pr4;
-    let x47 = -(u3 * x1);
-    let pr51 = u3 * x0;
-    let x48 = pr51;
-    let x49 = -pr51;
-    let x50 = x24 + x25;
-    let pr16 = u5 * x4;
-    let x51 = x29 * pr16;
-    let x52 = rr + x18 - x19;
+    let x41 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x53 = pr36;
-    let x54 = u4 + x53;
-    let x55 = x6 * pr16;
-    let x56 = x55 - x7 * x54;
-    let x57 = u7 + x40;
-    let x58 = x3 * x56 + x57 * pr21;
-    let x59 = x2 * x52;
-    let x60 = u4 + 2.0 * x53;
-    let x61 = x57 * pr8 - x2 * x56;
+    let x42 = pr36;
+    let x43 = u4 + x42;
+    let pr16 = u5 * x4;
+    let x44 = x6 * pr16;
+    let x45 = x44 - x7 * x43;
+    let x46 = u7 + x40;
+    let x47 = x3 * x45 + x46 * pr21;
+    let x48 = x2 * x41;
+    let x49 = u4 + 2.0 * x42;
+    let x50 = x46 * pr8 - x2 * x45;
+    let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x62 = pr35;
-    let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x57 * pr17;
-    let x65 = x11 * ir0;
-    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
-    let x67 = x3 * ir0;
-    let x68 = pr68 * ir0;
-    let x69 = x67 - x68;
+    let x51 = pr35;
+    let x52 = x6 * x43 + x51;
+    let x53 = x2 * x52 - x46 * pr17;
+    let x54 = x11 * ir0;
+    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
+    let x56 = x3 * ir0;
+    let x57 = pr68 * ir0;
+    let x58 = x56 - x57;
     let pr70 = x8 * x11;
-    let x70 = pr70 * ir0;
-    let x71 = 2.0 * x55 - x7 * x60;
-    let x72 = 2.0 * u7 + x40;
+    let x59 = pr70 * ir0;
+    let x60 = 2.0 * x44 - x7 * x49;
+    let x61 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x74 = 2.0 * x62 + x6 * x60;
+    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x63 = 2.0 * x51 + x6 * x49;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x76 = 2.0 * x14 + 2.0 * x15;
-    let x77 = x3 * x63;
-    let x78 = x57 * pr7;
-    let x79 = x77 + x78;
-    let x80 = u5 * x29;
-    let x81 = x64 * ir0;
-    let pr5 = x11.powi(2i32) * x64;
-    let x82 = pr5 * ir0.powi(3i32);
-    let x83 = x81 + x82;
-    let x84 = x11 * pr12 * ir0;
-    let x85 = rf * (x84 + x7 * x83);
-    let x86 = x36 - x85;
-    let x87 = pr4 * ir0;
-    let pr14 = x11 * x64;
-    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let x65 = 2.0 * x14 + 2.0 * x15;
+    let x66 = x24 + x25;
+    let x67 = x3 * x52;
+    let x68 = x46 * pr7;
+    let x69 = x67 + x68;
+    let x70 = u5 * x29;
+    let x71 = x53 * ir0;
+    let pr5 = x11.powi(2i32) * x53;
+    let x72 = pr5 * ir0.powi(3i32);
+    let x73 = x71 + x72;
+    let x74 = x11 * pr12 * ir0;
+    let x75 = rf * (x74 + x7 * x73);
+    let x76 = x36 - x75;
+    let pr4 = u4 * x2;
+    let x77 = pr4 * ir0;
+    let pr14 = x11 * x53;
+    let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
-    let x89 = x11 * pr27 * ir0;
-    let x90 = x6 * x83;
-    let pr45 = x10 * x64;
-    let x91 = pr45 * ir0;
+    let x79 = x11 * pr27 * ir0;
+    let x80 = x6 * x73;
+    let pr45 = x10 * x53;
+    let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x92 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x79;
-    let x93 = pr82 * ir0;
+    let x82 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x69;
+    let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x94 = x64 * pr3 * ir0.powi(3i32);
-    let x95 = x79 * ir0;
-    let x96 = u4 * (rr - x19 + x30);
-    let x97 = u4 * (x20 - x22);
-    let x98 = x33 - x36 + x85;
-    let x99 = u3 * x11 * ir0 + u8 * ir0;
-    let x100 = u5 * ir0;
-    let x101 = x11 * x58 * ir0;
-    let pr42 = x8 * x64;
-    let x102 = pr42 * ir0;
-    let x103 = x8 * pr5 * ir0.powi(3i32);
-    let x104 = x29 * pr2;
-    let x105 = x86 * pr16;
+    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x85 = x69 * ir0;
+    let x86 = x29 * pr16;
+    let x87 = u4 * (rr - x19 + x30);
+    let x88 = u4 * (x20 - x22);
+    let x89 = x33 - x36 + x75;
+    let x90 = u3 * x11 * ir0 + u8 * ir0;
+    let x91 = u5 * ir0;
+    let x92 = x11 * x47 * ir0;
+    let pr42 = x8 * x53;
+    let x93 = pr42 * ir0;
+    let x94 = x8 * pr5 * ir0.powi(3i32);
+    let x95 = x29 * pr2;
+    let x96 = x76 * pr16;
+    let pr11 = u4 * x3;
+    let x97 = pr0 * pr11;
+    let x98 = x6 * pr2;
+    let x99 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x100 = pr65;
+    let pr69 = x7 * pr2;
+    let x101 = pr69;
+    let x102 = pr0 * pr4;
+    let x103 = -(u3 * x1);
+    let pr51 = u3 * x0;
+    let x104 = pr51;
+    let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x52 * pr11;
-    let x108 = x42 + x43;
+    let x107 = x41 * pr11;
+    let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x44 - x45;
+    let x110 = x100 - x101;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
@@ -5937,7 +5939,7 @@ pub fn acceleration_constraint_jacobian(
     let pr10 = x10 * x11.powi(2i32);
     let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
-    let x119 = x41 - x2 * x110;
+    let x119 = x97 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
@@ -5945,12 +5947,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x70 + x123 + x124;
+    let x125 = x59 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x68 - x7 * x128;
+    let x129 = x57 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -5961,13 +5963,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -5975,7 +5977,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -5984,7 +5986,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -5992,7 +5994,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x69;
+    let x147 = x5 * x58;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -6002,20 +6004,20 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x53;
-    let x158 = 2.0 * x42 + 2.0 * x43;
-    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x158 = 2.0 * x98 + 2.0 * x99;
+    let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x64;
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let pr15 = x11.powi(3i32) * x53;
+    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+        - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
     let x167 = pr45 * ir0.powi(3i32);
     let x168 = pr76 * ir0.powi(5i32);
@@ -6027,14 +6029,14 @@ pub fn acceleration_constraint_jacobian(
     let x174 = x172 + x173;
     let x175 = x118 * pr27;
     let x176 = x3 * x110;
-    let x177 = x46 + x176;
+    let x177 = x102 + x176;
     let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
     let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x64 * ir0.powi(3i32);
+    let x183 = x53 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -6043,30 +6045,30 @@ pub fn acceleration_constraint_jacobian(
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
     let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
     let x193 = x180 + x181 + pr53 * ir0;
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x100 + x194;
-    let x196 = x64 * pr1 * ir0.powi(3i32);
-    let x197 = x61 * ir0;
+    let x195 = x91 + x194;
+    let x196 = x53 * pr1 * ir0.powi(3i32);
+    let x197 = x50 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x81 + x82 - u7 * x128;
+    let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x64;
+    let pr71 = x9 * x53;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x61;
+    let pr79 = x11 * x50;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x58 * ir0;
+    let x210 = x47 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -6081,52 +6083,52 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x55 - x7 * x157;
+    let x222 = 2.0 * x44 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x62 + x6 * x157;
+    let x224 = 2.0 * x51 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x41 - x2 * x159;
+    let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
-    let x229 = x81 + x82 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
+    let x229 = x71 + x72 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x64.powi(2i32) * pr3;
-    let pr91 = x64 * x79;
-    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr94 = x53.powi(2i32) * pr3;
+    let pr91 = x53 * x69;
+    let pr23 = x11.powi(3i32) * x53.powi(2i32);
     let pr77 = x10 * pr23;
-    let pr97 = x79 * pr5;
-    let pr48 = x11.powi(5i32) * x64.powi(2i32);
-    let pr24 = x11.powi(4i32) * x64;
-    let pr46 = x10 * x75;
-    let pr95 = x75 * pr10;
+    let pr97 = x69 * pr5;
+    let pr48 = x11.powi(5i32) * x53.powi(2i32);
+    let pr24 = x11.powi(4i32) * x53;
+    let pr46 = x10 * x64;
+    let pr95 = x64 * pr10;
     dq[3usize] = rf
-        * (x66
-            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+        * (x55
+            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
             - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x59
+            * (x17 - x48
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
-    let pr80 = x11 * x64.powi(2i32);
-    let pr88 = x11.powi(2i32) * x75;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
+    let pr80 = x11 * x53.powi(2i32);
+    let pr88 = x11.powi(2i32) * x64;
     let pr38 = x2 * pr0;
-    let pr92 = x64 * x119;
+    let pr92 = x53 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -6134,9 +6136,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -6147,28 +6149,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x64.powi(2i32) * pr1;
-    let pr89 = x61 * x64;
+    let pr93 = x53.powi(2i32) * pr1;
+    let pr89 = x50 * x53;
     let pr74 = x9 * pr23;
-    let pr90 = x61 * pr5;
-    let pr81 = x11 * x73;
-    let pr44 = x9 * x75;
-    let pr96 = x75 * pr18;
+    let pr90 = x50 * pr5;
+    let pr81 = x11 * x62;
+    let pr44 = x9 * x64;
+    let pr96 = x64 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -6204,20 +6206,20 @@ pub fn acceleration_constraint_jacobian(
         * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
+                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
-    dq[31usize] = x105
+    dq[31usize] = x96
         + rf
             * (x4
                 * (x7
@@ -6228,12 +6230,12 @@ pub fn acceleration_constraint_jacobian(
                                 - x146 * pr2) + x188
                             + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
                 - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
                     * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
             * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
@@ -6249,14 +6251,14 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x64 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
-                    + x210 - x79 * pr1 * ir0.powi(3i32))
+                * (x209 + x53 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                    + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[34usize] = 0.0;
@@ -6268,21 +6270,21 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
+                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x51 - x97 + pr32 * pr52))
+            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
     let pr49 = x122 * pr13;
     let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
@@ -6296,37 +6298,37 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
-                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
             - u4 * pr47 * ir0.powi(3i32))
         + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x102 + x176 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
         + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
         - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
         - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
                 + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
-            * (x91 + x92 - x93
+            * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -6339,26 +6341,26 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
+            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -6368,8 +6370,8 @@ pub fn acceleration_constraint_jacobian(
         - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x47;
-    du[10usize] = x48;
+    du[9usize] = x103;
+    du[10usize] = x104;
     du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
@@ -6377,41 +6379,41 @@ pub fn acceleration_constraint_jacobian(
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x49;
-    du[19usize] = x47;
-    du[20usize] = -x50;
+    du[18usize] = x105;
+    du[19usize] = x103;
+    du[20usize] = -x66;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x47;
-    du[28usize] = x48;
-    du[29usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    du[27usize] = x103;
+    du[28usize] = x104;
+    du[29usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x59)
+    du[30usize] = u3 * (x17 - x48)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[31usize] = -(x4 * (2.0 * x80 + x37 * pr34)
+    du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x99
+                - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x69 * pr36));
+                    * pr0 + x58 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
-        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
             + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
-    du[34usize] = rf * (x94 - x95);
+        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+    du[34usize] = rf * (x84 - x85);
     du[35usize] = 0.0;
-    du[36usize] = x49;
-    du[37usize] = x47;
-    du[38usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[36usize] = x105;
+    du[37usize] = x103;
+    du[38usize] = -(x24 + x25 + x95 - x4 * x89);
     du[39usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
         + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[40usize] = -(x4
         * (rf
@@ -6421,8 +6423,8 @@ pub fn acceleration_constraint_jacobian(
         - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
@@ -6553,158 +6555,158 @@ pub fn upright_jacobians(
     let x42 = x0 * d4_lateral + x1 * d5;
     let x43 = x0 * d5;
     let x44 = x1 * d4_lateral;
-    let x45 = if22 * u8d;
-    let x46 = ic11 * x1;
+    let x45 = d4_lean * x18;
+    let x46 = d4_lean * x21;
     let x47 = ic33 * x0;
-    let x48 = ie31 * x0;
-    let x49 = ie33 * x0;
-    let x50 = ig11 * x21;
-    let x51 = ig31 * x21;
-    let x52 = ie11 * x0;
-    let x53 = x5 * x18;
-    let x54 = x4 * x18;
-    let x55 = l3 * x0;
-    let x56 = l3 * x1;
-    let x57 = l6 * x18;
-    let x58 = l6 * x4;
-    let x59 = l6 * x5;
-    let x60 = l6 * x21;
+    let x48 = ic11 * x1;
+    let x49 = ie33 + if11;
+    let x50 = l6 * x18;
+    let x51 = u5.powi(2i32) * x14;
+    let x52 = x25 * pr6;
+    let x53 = x25 * pr3;
+    let x54 = if22 * u8d;
+    let x55 = ie31 * x0;
+    let x56 = ie33 * x0;
+    let x57 = ig11 * x21;
+    let x58 = ig31 * x21;
+    let x59 = ie11 * x0;
+    let x60 = x5 * x18;
+    let x61 = x4 * x18;
+    let x62 = l3 * x0;
+    let x63 = l3 * x1;
+    let x64 = l6 * x4;
+    let x65 = l6 * x5;
+    let x66 = l6 * x21;
     let pr38 = mc * x11;
-    let x61 = pr38;
-    let x62 = d1 + d3 + l3;
-    let x63 = x1 * x62;
-    let x64 = x27 - x63;
-    let x65 = x0 * x62;
-    let x66 = x28 + x65;
-    let x67 = d1 + d3;
-    let x68 = x1 * x67;
-    let x69 = x3 - x68;
-    let x70 = x0 * x67;
-    let x71 = x2 + x70;
-    let x72 = x7 + x33 + x58;
-    let x73 = x6 - x32 + x59;
+    let x67 = pr38;
+    let x68 = d1 + d3 + l3;
+    let x69 = x1 * x68;
+    let x70 = x27 - x69;
+    let x71 = x0 * x68;
+    let x72 = x28 + x71;
+    let x73 = d1 + d3;
+    let x74 = x1 * x73;
+    let x75 = x3 - x74;
+    let x76 = x0 * x73;
+    let x77 = x2 + x76;
+    let x78 = x7 + x33 + x64;
+    let x79 = x6 - x32 + x65;
     let pr26 = me * x26;
     let pr10 = d3 * mf;
-    let x74 = pr26 + pr10;
-    let pr12 = me * x66;
-    let x75 = pr12;
-    let pr15 = mf * x71;
-    let x76 = pr15;
+    let x80 = pr26 + pr10;
+    let pr12 = me * x72;
+    let x81 = pr12;
+    let pr15 = mf * x77;
+    let x82 = pr15;
     let pr69 = mc * x14;
-    let x77 = pr69;
-    let x78 = me * x64;
-    let x79 = mf * x69;
-    let x80 = u5 + u8;
+    let x83 = pr69;
+    let x84 = me * x70;
+    let x85 = mf * x75;
+    let x86 = u5 + u8;
     let pr8 = u3 * x21;
-    let x81 = pr8;
+    let x87 = pr8;
     let pr5 = u3 * x18;
-    let x82 = pr5;
-    let x83 = ie11 * x1;
-    let x84 = x48 - x83;
-    let x85 = x38 - x49;
-    let x86 = x41 + x50;
-    let x87 = ig33 * x18;
-    let x88 = x51 + x87;
-    let x89 = x14 * x15;
-    let x90 = fcl * (x43 - x44);
-    let x91 = x38 + x52;
-    let x92 = x18 * x86;
-    let x93 = x40 - x51;
-    let x94 = x21 * x93;
-    let x95 = ig33 * x21;
-    let x96 = x41 - x95;
-    let x97 = x18 * x96;
-    let x98 = x14 * pr38;
-    let x99 = x21 * x88;
-    let x100 = x18 * x93;
-    let x101 = x21 * x96;
-    let x102 = x64 * pr26;
-    let x103 = x69 * pr10;
-    let x104 = d3 - rf * x1;
-    let x105 = ig22 * x18;
-    let x106 = fcl * x42;
-    let x107 = x26 * pr12;
-    let x108 = x71 * pr10;
-    let pr76 = lam_1 * x104;
-    let x109 = pr76;
+    let x88 = pr5;
+    let x89 = ie11 * x1;
+    let x90 = x55 - x89;
+    let x91 = x38 - x56;
+    let x92 = x41 + x57;
+    let x93 = ig33 * x18;
+    let x94 = x58 + x93;
+    let x95 = x14 * x15;
+    let x96 = fcl * (x43 - x44);
+    let x97 = x38 + x59;
+    let x98 = x18 * x92;
+    let x99 = x40 - x58;
+    let x100 = x21 * x99;
+    let x101 = ig33 * x21;
+    let x102 = x41 - x101;
+    let x103 = x18 * x102;
+    let x104 = x14 * pr38;
+    let x105 = x21 * x94;
+    let x106 = x18 * x99;
+    let x107 = x21 * x102;
+    let x108 = x70 * pr26;
+    let x109 = x75 * pr10;
+    let x110 = d3 - rf * x1;
+    let x111 = ig22 * x18;
+    let x112 = fcl * x42;
+    let x113 = x26 * pr12;
+    let x114 = x77 * pr10;
+    let pr76 = lam_1 * x110;
+    let x115 = pr76;
     let pr73 = ig22 * x21;
-    let x110 = pr73;
-    let x111 = lam_5 * x71;
+    let x116 = pr73;
+    let x117 = lam_5 * x77;
     let pr24 = rf * x0;
-    let x112 = lam_5 * pr24;
-    let x113 = x62 * pr3;
-    let x114 = x62 * pr6;
-    let pr29 = u3 * x69;
-    let x115 = pr29;
-    let x116 = x67 * pr3;
-    let x117 = x67 * pr6;
+    let x118 = lam_5 * pr24;
+    let x119 = x68 * pr3;
+    let x120 = x68 * pr6;
+    let x121 = x73 * pr3;
+    let pr29 = u3 * x75;
+    let x122 = pr29;
+    let x123 = x73 * pr6;
     let pr2 = u3 * mf;
     let pr25 = d3 * pr2;
-    let x118 = pr25;
-    let pr41 = if22 * x80;
-    let x119 = x0 * pr41;
-    let x120 = x5 * x21;
-    let x121 = x54 + x120;
-    let x122 = x4 * x21;
-    let x123 = x53 - x122;
-    let x124 = x86 * pr5;
-    let x125 = x88 * pr8;
-    let x126 = -u3;
-    let x127 = pr41;
-    let x128 = id22 * (u5 + u6);
-    let x129 = ig22 * pr5;
-    let x130 = ig22 * pr8;
-    let x131 = -u1;
-    let pr14 = u5 * x71;
-    let x132 = pr14;
-    let x133 = -(u3 * x104);
-    let x134 = u2d - u1 * u3;
-    let x135 = -(u1d + u2 * u3);
-    let x136 = d4_lean * x18;
-    let x137 = d4_lean * x21;
-    let x138 = ie33 + if11;
-    let x139 = u5.powi(2i32) * x14;
-    let x140 = x25 * pr6;
-    let x141 = x25 * pr3;
+    let x124 = pr25;
+    let pr41 = if22 * x86;
+    let x125 = x0 * pr41;
+    let x126 = x5 * x21;
+    let x127 = x61 + x126;
+    let x128 = x4 * x21;
+    let x129 = x60 - x128;
+    let x130 = x92 * pr5;
+    let x131 = x94 * pr8;
+    let x132 = -u3;
+    let x133 = pr41;
+    let x134 = id22 * (u5 + u6);
+    let x135 = ig22 * pr5;
+    let x136 = ig22 * pr8;
+    let x137 = -u1;
+    let pr14 = u5 * x77;
+    let x138 = pr14;
+    let x139 = -(u3 * x110);
+    let x140 = u2d - u1 * u3;
+    let x141 = -(u1d + u2 * u3);
     let x142 = ig22 - ig33;
     let x143 = 2.0 * x12 - 2.0 * x13;
     let x144 = 2.0 * x9 + 2.0 * x10;
     let x145 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
     let x146 = 2.0 * d2 + 2.0 * l4;
     let x147 = 2.0 * d3 + 2.0 * l3;
-    let x148 = x0 - x54 - x120;
-    let x149 = x1 - x53 + x122;
-    let x150 = x72 * pr6;
-    let x151 = x73 * pr3;
+    let x148 = x0 - x61 - x126;
+    let x149 = x1 - x60 + x128;
+    let x150 = x78 * pr6;
+    let x151 = x79 * pr3;
     let x152 = x150 + x151;
     let pr13 = u5 * x18;
     let pr22 = u5 * x21;
     let x153 = d4_lean * pr13 + l5 * pr22 + l6 * pr13 + x150 + x151;
-    let x154 = x30 - x60 - x137;
+    let x154 = x30 - x46 - x66;
     let pr16 = mg * x154;
-    let x155 = x61 + x75 + x76 + pr16;
-    let x156 = rr - x27 + x63;
-    let x157 = rr - x3 + x68;
-    let x158 = rr - x31 - x57 - x136;
+    let x155 = x67 + x81 + x82 + pr16;
+    let x156 = rr - x27 + x69;
+    let x157 = rr - x3 + x74;
+    let x158 = rr - x31 - x45 - x50;
     let pr37 = rr * md;
     let pr39 = me * x156;
     let pr40 = mf * x157;
     let pr42 = mg * x158;
     let x159 = mc * x15 + pr37 + pr39 + pr40 + pr42;
-    let x160 = x113 - x140;
-    let pr33 = u5 * x69;
+    let x160 = x52 - x119;
+    let pr33 = u5 * x75;
     let x161 = pr33;
-    let x162 = x113 - x140 - u5 * (x24 - x56) - x161;
-    let x163 = x8 - x116;
-    let x164 = x8 - x116 + x161;
-    let x165 = x73 * pr6;
-    let x166 = x72 * pr3;
+    let x162 = x52 - x119 + u5 * (x24 - x63) + x161;
+    let x163 = x8 - x121;
+    let x164 = x8 - x121 + x161;
+    let x165 = x79 * pr6;
+    let x166 = x78 * pr3;
     let x167 = x165 - x166;
     let x168 = d4_lean * pr22 - l5 * pr13 + l6 * pr22 + x165 - x166;
-    let x169 = x114 + x141;
-    let x170 = x114 + x132 + x141 + u5 * (x23 + x55);
-    let x171 = x29 + x117;
-    let x172 = x29 + x117 + x132;
+    let x169 = x53 + x120;
+    let x170 = x53 + x120 + x138 + u5 * (x23 + x62);
+    let x171 = x29 + x123;
+    let x172 = x29 + x123 + x138;
     let pr7 = u3 * mg;
     let x173 = x168 * pr7;
     let pr4 = u3 * mc;
@@ -6713,8 +6715,8 @@ pub fn upright_jacobians(
     let pr0 = u3 * me;
     let x175 = x170 * pr0;
     let x176 = x172 * pr2;
-    let x177 = u3.powi(2i32) * x14 + x139;
-    let x178 = x31 + x57 + x136;
+    let x177 = x51 + u3.powi(2i32) * x14;
+    let x178 = x31 + x45 + x50;
     let pr34 = u5 * x152;
     let x179 = pr34;
     let x180 = x179 + u3.powi(2i32) * x178;
@@ -6724,60 +6726,60 @@ pub fn upright_jacobians(
     let x184 = x4 * x181;
     let x185 = x33 + x184;
     let x186 = x1 * x185 + x0 * x183;
-    let x187 = x61 + x75 + x76 + mg * x186;
+    let x187 = x67 + x81 + x82 + mg * x186;
     let pr23 = u5 * x160;
     let x188 = pr23;
-    let x189 = x188 - u3.powi(2i32) * (x3 + x24 - x56 - x68);
+    let x189 = u3.powi(2i32) * (x3 + x24 - x63 - x74) + x188;
     let x190 = u5 * x163;
-    let x191 = x190 + u3.powi(2i32) * x69;
+    let x191 = x190 + u3.powi(2i32) * x75;
     let x192 = u5d * x187;
     let x193 = x0 * x185;
     let x194 = x1 * x183;
     let x195 = x193 - x194;
-    let x196 = x77 + x78 + x79 + mg * x195;
+    let x196 = x83 + x84 + x85 + mg * x195;
     let pr60 = u3.powi(2i32) * x11;
     let pr68 = u5.powi(2i32) * x11;
     let x197 = pr60 + pr68;
-    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x55 + x70);
+    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x62 + x76);
     let pr67 = u5 * x171;
-    let pr62 = u3.powi(2i32) * x71;
+    let pr62 = u3.powi(2i32) * x77;
     let x199 = pr67 + pr62;
     let pr32 = u3.powi(2i32) * x154;
     let pr66 = u5 * x167;
     let x200 = pr32 - pr66;
     let x201 = u3.powi(2i32) * x157;
     let x202 = u3.powi(2i32) * x158;
-    let x203 = rr - x3 - x24 + x56 + x68;
-    let x204 = x77 + x78 + x79 + mg * x178;
+    let x203 = rr - x3 - x24 + x63 + x74;
+    let x204 = x83 + x84 + x85 + mg * x178;
     let x205 = u3 * (x35 - x47);
-    let x206 = u3 * (x36 - x46);
+    let x206 = u3 * (x36 - x48);
     let x207 = id11 - id22;
-    let x208 = u3 * x84;
-    let x209 = u3 * x85;
+    let x208 = u3 * x90;
+    let x209 = u3 * x91;
     let x210 = if11 - if22;
-    let x211 = x18.powi(2i32) - 1.0 + x21.powi(2i32);
-    let x212 = u3 * x88;
-    let pr57 = u3 * x93;
+    let x211 = x21.powi(2i32) - 1.0 + x18.powi(2i32);
+    let x212 = u3 * x94;
+    let pr57 = u3 * x99;
     let x213 = x211 * pr57;
-    let x214 = x129 - x212 - x213;
-    let x215 = u3 * x86;
-    let pr58 = u3 * x96;
-    let x216 = x130 - x215 + x211 * pr58;
-    let x217 = x66.powi(2i32);
-    let x218 = x64 * x156;
-    let x219 = x71.powi(2i32);
-    let x220 = x69 * x157;
-    let x221 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x89) + me * (x217 - x218)
+    let x214 = x135 - x212 - x213;
+    let x215 = u3 * x92;
+    let pr58 = u3 * x102;
+    let x216 = x136 - x215 + x211 * pr58;
+    let x217 = x72.powi(2i32);
+    let x218 = x70 * x156;
+    let x219 = x77.powi(2i32);
+    let x220 = x75 * x157;
+    let x221 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x95) + me * (x217 - x218)
         + mf * (x219 - x220) - mg * (x158 * x195 - x154 * x186);
     let pr17 = u3 * x0;
     let x222 = ie22 * pr17 + x209;
     let pr9 = u3 * x1;
     let x223 = ie22 * pr9 + x208;
-    let x224 = rf - rr + x3 - x68;
+    let x224 = rf - rr + x3 - x74;
     let x225 = x206 + x208;
     let x226 = x0 * x225;
     let x227 = x205 + x209;
-    let x228 = x124 - x125;
+    let x228 = x130 - x131;
     let x229 = x1 * x227;
     let pr64 = u3.powi(2i32) * x207;
     let pr20 = u3.powi(2i32) * x210;
@@ -6792,137 +6794,137 @@ pub fn upright_jacobians(
     let x237 = x1 * x236;
     let x238 = u3 * (x34 + x35);
     let x239 = x0 * x236;
-    let x240 = u3 * (x39 + x48);
+    let x240 = u3 * (x39 + x55);
     let x241 = ie11 + ie22;
     let x242 = x1 * x241;
-    let x243 = u3 * x91;
+    let x243 = u3 * x97;
     let x244 = ie22 + ie33;
     let x245 = x0 * x244;
     let x246 = x38 - x245;
     let pr54 = u3 * x4;
-    let x247 = x121 * pr54;
+    let x247 = x127 * pr54;
     let pr55 = u3 * x5;
-    let x248 = x123 * pr55;
-    let x249 = u5 * pr5 + u5 * (x82 - x247 - x248);
-    let x250 = x121 * pr55;
-    let x251 = x123 * pr54;
-    let x252 = u5 * pr8 + u5 * (x81 - x250 + x251);
-    let x253 = u5 * (x130 + pr58);
+    let x248 = x129 * pr55;
+    let x249 = u5 * pr5 + u5 * (x88 - x247 - x248);
+    let x250 = x127 * pr55;
+    let x251 = x129 * pr54;
+    let x252 = u5 * pr8 + u5 * (x87 - x250 + x251);
+    let x253 = u5 * (x136 + pr58);
     let x254 = ig31 * x249;
     let x255 = ig11 * x252;
     let x256 = x253 + x254 + x255;
-    let x257 = x254 - ig33 * x252 - u5 * (x130 - x215);
+    let x257 = x254 - ig33 * x252 - u5 * (x136 - x215);
     let x258 = ig31 * x252;
-    let x259 = u5 * (x129 - pr57) + ig33 * x249 + x258;
-    let x260 = x48 - x102 - x103 + x1 * x138;
+    let x259 = u5 * (x135 - pr57) + ig33 * x249 + x258;
+    let x260 = x1 * x49 + x55 - x108 - x109;
     let pr1 = l6 * mg;
-    let x261 = x40 - x51 + x178 * pr1;
+    let x261 = x40 - x58 + x178 * pr1;
     let x262 = x0 * x241;
     let x263 = x1 * x244;
-    let x264 = x258 - u5 * (x129 - x212) - ig11 * x249;
-    let x265 = 2.0 * x36 + x37 + x39 - x46 + 2.0 * x48 - x83;
+    let x264 = x258 - u5 * (x135 - x212) - ig11 * x249;
+    let x265 = 2.0 * x36 + x37 + x39 - x48 + 2.0 * x55 - x89;
     let x266 = x0 * x265;
-    let x267 = x34 + 2.0 * x35 + 2.0 * x38 - x47 - x49 + x52;
+    let x267 = x34 + 2.0 * x35 + 2.0 * x38 - x47 - x56 + x59;
     let x268 = x1 * x267;
-    let x269 = x21 * x86 - x100 + x18 * x88 + x101 + mc * (x22 + x89) - x0 * x267
+    let x269 = x21 * x92 - x106 + x18 * x94 + x107 + mc * (x22 + x95) - x0 * x267
         - x1 * x265 + me * (x217 + x218) + mf * (x219 + x220)
         + mg * (x158 * x178 + x154.powi(2i32));
     let x270 = u5 * (x205 + u3 * (x35 + x233)) + u5 * (x238 + u3 * (x35 - x239))
         + u5 * (x243 + u3 * x246) + u5 * (x209 + u3 * (x38 + x262));
     let x271 = u5 * (x234 + u3 * (x36 - x235)) + u5 * (x206 + u3 * (x36 + x237))
-        + u5 * (x240 + u3 * (x48 - x242)) + u5 * (x208 + u3 * (x48 + x263));
-    let x272 = ie11 - ie22 + if11 - if22;
-    let x273 = x48 - x102 - x103 - x1 * x272;
-    let x274 = ie11 - ie22;
-    let x275 = u5 * if11;
-    let x276 = x45 - u5.powi(2i32) * ie31 + x222 * pr9 - x1 * pr72
-        + u3 * (x84 * pr17 - x85 * pr9);
-    let x277 = x223 * pr9 + u5.powi(2i32) * x274 - u5 * (x127 - x275)
+        + u5 * (x240 + u3 * (x55 - x242)) + u5 * (x208 + u3 * (x55 + x263));
+    let x272 = ie11 - ie22;
+    let x273 = u5 * if11;
+    let x274 = ie11 - ie22 + if11 - if22;
+    let x275 = x55 - x108 - x109 - x1 * x274;
+    let x276 = x54 - u5.powi(2i32) * ie31 + x222 * pr9 - x1 * pr72
+        + u3 * (x90 * pr17 - x91 * pr9);
+    let x277 = x223 * pr9 + u5.powi(2i32) * x272 - u5 * (x133 - x273)
         - x1.powi(2i32) * pr20;
-    let x278 = u5.powi(2i32) * ig31 - u3 * (x124 - pr5 * pr73);
-    let x279 = x88 * pr5;
+    let x278 = u5.powi(2i32) * ig31 - u3 * (x130 - pr5 * pr73);
+    let x279 = x94 * pr5;
     let x280 = u3 * (x279 - u3 * ig22 * x18.powi(2i32));
     let x281 = u5.powi(2i32) * x142;
     let x282 = x280 + x281;
     let x283 = x195 * pr1;
-    let x284 = x51 + x87 - x105 - x283;
-    let x285 = x38 - x107 - x108 - x0 * x138;
-    let x286 = x41 + x50 - x154 * pr1;
+    let x284 = x58 + x93 - x111 - x283;
+    let x285 = x38 - x0 * x49 - x113 - x114;
+    let x286 = x41 + x57 - x154 * pr1;
     let pr59 = u3 * x162;
-    let x287 = x66 * pr59;
-    let pr56 = u3 * x71;
+    let x287 = x72 * pr59;
+    let pr56 = u3 * x77;
     let x288 = x164 * pr56;
-    let x289 = x38 - x107 - x108 + x0 * x272;
-    let x290 = x41 - x95 + x110 - x186 * pr1;
-    let x291 = x86 * pr8;
+    let x289 = x38 - x113 - x114 + x0 * x274;
+    let x290 = x41 - x101 + x116 - x186 * pr1;
+    let x291 = x92 * pr8;
     let pr71 = x0 * x26;
-    let x292 = ie31 - me * (x64 * pr71 + x1 * x26 * x66) - (x0 * x69 + x1 * x71) * pr10;
-    let x293 = u3 * (x0 * x80 - u8 * x0);
+    let x292 = ie31 - me * (x70 * pr71 + x1 * x26 * x72) - (x0 * x75 + x1 * x77) * pr10;
+    let x293 = u3 * (x0 * x86 - u8 * x0);
     let x294 = ig31 - (x21 * x195 + x18 * x186) * pr1;
-    let x295 = x41 - x95 + x110;
+    let x295 = x41 - x101 + x116;
     let x296 = (ie22 - if11 + if22) * pr9;
-    let x297 = g * x74;
-    let x298 = 2.0 * x30 - 2.0 * x60 - 2.0 * x137;
-    let x299 = x2 + x23 + x28 + x55 + x65 + x70;
-    let x300 = 2.0 * x2 + 2.0 * x70;
-    let x301 = 2.0 * rr - 2.0 * x31 - 2.0 * x57 - 2.0 * x136;
-    let x302 = 2.0 * rr - x3 - x24 - x27 + x56 + x63 + x68;
-    let x303 = 2.0 * rr - 2.0 * x3 + 2.0 * x68;
-    let x304 = 2.0 * x114 + x146 * pr3;
-    let x305 = x117 + u5 * (2.0 * x2 + x70);
-    let x306 = x6 - 2.0 * x32 + x59 + x182;
-    let x307 = x7 + 2.0 * x33 + x58 + x184;
+    let x297 = g * x80;
+    let x298 = 2.0 * x30 - 2.0 * x46 - 2.0 * x66;
+    let x299 = x2 + x23 + x28 + x62 + x71 + x76;
+    let x300 = 2.0 * x2 + 2.0 * x76;
+    let x301 = 2.0 * rr - 2.0 * x31 - 2.0 * x45 - 2.0 * x50;
+    let x302 = 2.0 * rr - x3 - x24 - x27 + x63 + x69 + x74;
+    let x303 = 2.0 * rr - 2.0 * x3 + 2.0 * x74;
+    let x304 = 2.0 * x120 + x146 * pr3;
+    let x305 = x123 + u5 * (2.0 * x2 + x76);
+    let x306 = x6 - 2.0 * x32 + x65 + x182;
+    let x307 = x7 + 2.0 * x33 + x64 + x184;
     let x308 = x306 * pr6 - x307 * pr3;
     let pr11 = u5 * mc;
     let pr47 = x144 * pr11;
     let x309 = pr47;
     let x310 = mf * x305;
-    let x311 = x113 - x140 - u5 * x64;
-    let x312 = x116 - u5 * (2.0 * x3 - x68);
-    let pr65 = u5 * x66;
-    let x313 = x114 + x141 + pr65;
-    let x314 = x31 + x57 + x136 + x193 - x194;
-    let x315 = x3 + x24 + x27 - x56 - x63 - x68;
-    let x316 = 2.0 * x3 - 2.0 * x68;
-    let x317 = u5 * (2.0 * x48 - x83 + x263);
+    let x311 = x52 - x119 + u5 * x70;
+    let x312 = x121 - u5 * (2.0 * x3 - x74);
+    let pr65 = u5 * x72;
+    let x313 = x53 + x120 + pr65;
+    let x314 = x31 + x45 + x50 + x193 - x194;
+    let x315 = x3 + x24 + x27 - x63 - x69 - x74;
+    let x316 = 2.0 * x3 - 2.0 * x74;
+    let x317 = u5 * (2.0 * x55 - x89 + x263);
     let x318 = x16 + x17 + x4 * x148 + x5 * x149;
     let x319 = x19 - x20 - x4 * x149 + x5 * x148;
-    let x320 = x51 + x87 - x105;
+    let x320 = x58 + x93 - x111;
     let pr35 = u5 * x318;
     let x321 = ig11 * pr35;
     let pr36 = u5 * x319;
     let x322 = ig31 * pr36;
     let x323 = u5 * x320;
     let x324 = x321 - x322 - x323;
-    let x325 = x41 + x50 - x110;
+    let x325 = x41 + x57 - x116;
     let x326 = ig31 * pr35;
     let x327 = u5 * x325 + x326 - ig33 * pr36;
-    let x328 = u5 * (2.0 * x36 - x46 + x237) + x317;
-    let x329 = u5 * (2.0 * x38 - x49 + x262) + u5 * (2.0 * x35 - x47 + x233);
+    let x328 = u5 * (2.0 * x36 - x48 + x237) + x317;
+    let x329 = u5 * (2.0 * x38 - x56 + x262) + u5 * (2.0 * x35 - x47 + x233);
     let x330 = u5 * x295;
     let x331 = ig11 * pr36;
     let x332 = x326 + x330 + x331;
-    let x333 = x322 + ig33 * pr35 - u5 * (x40 - x51 - x105);
-    let x334 = u5 * (2.0 * x38 + x52 - x245);
+    let x333 = x322 + ig33 * pr35 - u5 * (x40 - x58 - x111);
+    let x334 = u5 * (2.0 * x38 + x59 - x245);
     let x335 = u5 * (x34 + 2.0 * x35 - x239) + x334;
-    let x336 = u5 * (2.0 * x36 + x37 - x235) + u5 * (x39 + 2.0 * x48 - x242);
-    let x337 = 2.0 * x82 - x247 - x248;
-    let x338 = 2.0 * x81 - x250 + x251;
-    let x339 = u3 * x325 + ig31 * x337 - ig33 * x338;
+    let x336 = u5 * (2.0 * x36 + x37 - x235) + u5 * (x39 + 2.0 * x55 - x242);
+    let x337 = 2.0 * x87 - x250 + x251;
+    let x338 = 2.0 * x88 - x247 - x248;
+    let x339 = u3 * x325 - ig33 * x337 + ig31 * x338;
     let x340 = u3 * x320;
-    let x341 = ig11 * x337;
-    let x342 = ig31 * x338;
-    let x343 = x340 - x341 + x342;
+    let x341 = ig31 * x337;
+    let x342 = ig11 * x338;
+    let x343 = x340 + x341 - x342;
     let x344 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x48 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x55 - x1 * (ie11 - ie22 - ie33));
     let x345 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
-    let x346 = x127 - 2.0 * x275 - u5 * (ie11 - ie22 + ie33);
+    let x346 = x133 - 2.0 * x273 - u5 * (ie11 - ie22 + ie33);
     let x347 = ig11 - ig22 + ig33;
     let x348 = x1 * (ie11 - ie22 - ie33 - if22);
     let x349 = u3 * x224;
     let x350 = u3 * pr14;
-    let x351 = u5d * x71 + x190;
+    let x351 = u5d * x77 + x190;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -7087,15 +7089,15 @@ pub fn upright_jacobians(
     k_u[80usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr75 = u7d * x74;
+    let pr75 = u7d * x80;
     let pr18 = u3 * x153;
     let pr27 = x14 * pr4;
     r_q[2usize] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x155 - u4d * x159
-        - 2.0 * (u5 * pr27) + x162 * pr0 - x164 * pr2;
+        - 2.0 * (u5 * pr27) - x162 * pr0 - x164 * pr2;
     r_q[3usize] = x173 - u3d * x159 - 2.0 * x174 - x175 - x176;
-    r_q[4usize] = -(mg * x180 + x192 - me * x189 + mf * x191 + mc * x177);
+    r_q[4usize] = -(mg * x180 + x192 + mf * x191 + mc * x177 + me * x189);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x74 + x0 * pr75);
+    r_q[6usize] = -(u3d * x80 + x0 * pr75);
     r_q[7usize] = 0.0;
     r_q[8usize] = (u3d + u9d * x21) * pr1;
     r_q[9usize] = 0.0;
@@ -7104,40 +7106,40 @@ pub fn upright_jacobians(
         + mg * x200);
     let pr63 = u3.powi(2i32) * x203;
     r_q[12usize] = -(u3.powi(2i32) * pr37 - x192 - mf * (x190 - x201)
-        - mg * (x179 - x202) + me * (x188 + pr63) - mc * (x139 - u3.powi(2i32) * x15));
+        - mg * (x179 - x202) - mc * (x51 - u3.powi(2i32) * x15) - me * (x188 - pr63));
     r_q[13usize] = x173 - 2.0 * x174 - x175 - x176 + u3d * x204 + u4d * x155;
     r_q[14usize] = 0.0;
     let pr28 = x26 * pr0;
-    r_q[15usize] = -(u3 * (x118 + pr28));
+    r_q[15usize] = -(u3 * (x124 + pr28));
     r_q[16usize] = 0.0;
     r_q[17usize] = u3.powi(2i32) * pr1;
     r_q[18usize] = 0.0;
     r_q[19usize] = 0.0;
     r_q[20usize] = -(u1d * x155);
     let pr74 = u1d * x159;
-    r_q[21usize] = id22 * u6d + x45 + u3 * (x124 - x125 + x226 - x229) + x0 * x230
+    r_q[21usize] = id22 * u6d + x54 + u3 * (x130 - x131 + x226 - x229) + x0 * x230
         + x1 * x231 + mc * (x15 * x197 - x15 * pr60 + x14 * pr68)
-        + me * (x156 * x198 - x66 * pr23 - x66 * pr63)
+        + me * (x156 * x198 - x72 * pr63 + x72 * pr23)
         + mf * (x157 * x199 - x157 * pr62 + x163 * pr14)
         + mg * (x158 * x200 + x154 * pr34 - x158 * pr32) - x214 * pr8 + u5d * x221 - pr74
         - lam_4 * x224 + x216 * pr5;
     let pr30 = u3 * x170;
     let pr19 = u3 * x168;
-    r_q[22usize] = -(x90 - x0 * x270 - x1 * x271
+    r_q[22usize] = -(x96 - x0 * x270 - x1 * x271
         - (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 + x21 * x256
         + x21 * x257 + x18 * x259 - u2d * x204 + u7d * x260 + u9d * x261
-        + me * (x66 * pr30 + x64 * pr59) + mf * (x172 * pr56 - x164 * pr29)
+        + me * (x72 * pr30 - x70 * pr59) + mf * (x172 * pr56 - x164 * pr29)
         - mg * (x154 * pr19 + x178 * pr18)
         + u3d
-            * (x92 + x94 + x97 - 2.0 * x98 - x99 + x266 - 2.0 * (x178 * pr16)
-                - 2.0 * (x64 * pr12) - 2.0 * (x69 * pr15) - x268) + lam_5 * x69
+            * (x98 + x100 + x103 - 2.0 * x104 - x105 + x266 - 2.0 * (x178 * pr16)
+                - 2.0 * (x70 * pr12) - 2.0 * (x75 * pr15) - x268) + lam_5 * x75
         + x18 * x264 - u4d * x269);
     r_q[23usize] = 0.0;
-    let pr77 = lam_4 * x104;
-    let pr43 = u1d * x74;
+    let pr77 = lam_4 * x110;
+    let pr43 = u1d * x80;
     let pr61 = u3.powi(2i32) * x26;
-    r_q[24usize] = pr77 - pr43 + x1 * x276 + me * (x26 * x198 - x66 * pr61) + pr10 * pr67
-        + u5d * x273 - x0 * x277;
+    r_q[24usize] = pr77 - pr43 + x1 * x276 + me * (x26 * x198 - x72 * pr61) + pr10 * pr67
+        + u5d * x275 - x0 * x277;
     r_q[25usize] = 0.0;
     r_q[26usize] = mg * (l6 * pr66 + l6 * u1d) + x228 * pr5 + x21 * x282 - u5d * x284
         + x18 * x278;
@@ -7148,37 +7150,37 @@ pub fn upright_jacobians(
         * (u3 * rr.powi(2i32) * md + x156 * x203 * pr0 + x157.powi(2i32) * pr2
             + x15.powi(2i32) * pr4 + x158.powi(2i32) * pr7) + g * x159 + x0 * x231
         + x214 * pr5 - lam_1 * x224 + x216 * pr8 - x1 * x230);
-    r_q[31usize] = -(x106 + x111 + x0 * x271 + x18 * x256 - u2d * x155
+    r_q[31usize] = -(x112 + x117 + x0 * x271 + x18 * x256 - u2d * x155
         - u4d
-            * (2.0 * (x15 * pr38) + x92 + x94 + x97 - x99 + x266 - x268
+            * (2.0 * (x15 * pr38) + x98 + x100 + x103 - x105 + x266 - x268
                 + 2.0 * (x156 * pr12) + 2.0 * (x157 * pr15) + 2.0 * (x158 * pr16))
-        + u7d * x285 - u9d * x286 + me * (x156 * pr30 + x287)
+        + u7d * x285 - u9d * x286 + me * (x156 * pr30 - x287)
         + mf * (u3 * x157 * x172 - x288) - mg * (x158 * pr19 + x154 * pr18) + x18 * x257
         - x21 * x259 - x21 * x264 - u3d * x269
         - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x270);
     r_q[32usize] = 0.0;
-    r_q[33usize] = -(x109 + x0 * x276 + me * (x156 * pr61 - x26 * pr23 + g * x26)
+    r_q[33usize] = -(x115 + x0 * x276 + me * (x156 * pr61 + x26 * pr23 + g * x26)
         + mf * (d3 * (x190 + x201) + d3 * g) + x1 * x277 - u5d * x289);
     r_q[34usize] = 0.0;
     r_q[35usize] = mg * (l6 * (x179 + x202) + g * l6) + x18 * x282 - x228 * pr8
         - u5d * x290 - x21 * x278;
     r_q[36usize] = 0.0;
     r_q[37usize] = 0.0;
-    r_q[38usize] = -(x90 - u2d * x196);
-    r_q[39usize] = -(x106 + x111 - mg * (x195 * pr19 + x186 * pr18) - u2d * x187
-        - u3d * x221 + me * (x287 + x64 * pr30) - mf * (x288 - x172 * pr29));
-    r_q[40usize] = lam_4 * x71
+    r_q[38usize] = -(x96 - u2d * x196);
+    r_q[39usize] = -(x112 + x117 - mg * (x195 * pr19 + x186 * pr18) - u2d * x187
+        - u3d * x221 - me * (x287 - x70 * pr30) - mf * (x288 - x172 * pr29));
+    r_q[40usize] = lam_4 * x77
         - u3
-            * (x93 * pr5 - x96 * pr8 - x279 + x0 * (x205 + x209 + x238 + x243)
+            * (x99 * pr5 - x102 * pr8 - x279 + x0 * (x205 + x209 + x238 + x243)
                 + x1 * (x206 + x208 + x234 + x240) - x291)
         + mc
             * (x11 * x197 - u5.powi(2i32) * x11.powi(2i32) - x14 * x177
                 + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x64 * x189 + x66 * x198 - x64 * pr23 - x169 * pr65)
-        + mf * (x71 * x199 - x171 * pr14 - x69 * x191 + x163 * pr33) - u1d * x187
-        + mg * (x195 * pr34 - x180 * x195 + x186 * pr32) + lam_1 * x69 + g * x196;
+        + me * (x72 * x198 - x169 * pr65 - x70 * x189 + x70 * pr23)
+        + mf * (x77 * x199 - x171 * pr14 - x75 * x191 + x163 * pr33) - u1d * x187
+        + mg * (x195 * pr34 - x180 * x195 + x186 * pr32) + lam_1 * x75 + g * x196;
     r_q[41usize] = 0.0;
-    r_q[42usize] = -(if22 * (x80 * pr17 - x293) - u4d * x289 - u7d * x292 - u3d * x273);
+    r_q[42usize] = -(if22 * (x86 * pr17 - x293) - u4d * x289 - u7d * x292 - u3d * x275);
     r_q[43usize] = 0.0;
     let pr51 = u3 * u5;
     r_q[44usize] = x254 + x142 * x252 - u9d * x294 - u3d * x284 - u4d * x290
@@ -7195,15 +7197,15 @@ pub fn upright_jacobians(
     r_q[54usize] = 0.0;
     r_q[55usize] = 0.0;
     r_q[56usize] = -pr43;
-    r_q[57usize] = -(x109 + u3 * (x208 + x296 + x203 * pr28 + x157 * pr25) + x297);
-    r_q[58usize] = x112 + x91 * pr51 - x170 * pr28 - x172 * pr25 - u3d * x260
-        - u4d * x285 - u3 * (x119 - u5 * x246);
+    r_q[57usize] = -(x115 + u3 * (x208 + x296 + x203 * pr28 + x157 * pr25) + x297);
+    r_q[58usize] = x118 + x97 * pr51 - x170 * pr28 - x172 * pr25 - u3d * x260
+        - u4d * x285 - u3 * (x125 - u5 * x246);
     r_q[59usize] = 0.0;
     r_q[60usize] = -(x1 * (x297 + u3 * (x208 + x296))
-        - me * (x198 * pr71 - u3.powi(2i32) * x26.powi(2i32) + x26 * x160 * pr3)
+        - me * (x198 * pr71 - u3.powi(2i32) * x26.powi(2i32) - x26 * x160 * pr3)
         - u5d * x292 - x0 * pr77 + x0 * pr43 + x1 * pr76
         + (u3.powi(2i32) * d3 - x0 * x199 + x163 * pr3) * pr10
-        - u5 * (x127 - u5 * x274 - x275));
+        - u5 * (x133 - u5 * x272 - x273));
     r_q[61usize] = 0.0;
     r_q[62usize] = 0.0;
     r_q[63usize] = 0.0;
@@ -7212,14 +7214,14 @@ pub fn upright_jacobians(
     r_q[66usize] = if22 * u3d;
     r_q[67usize] = 0.0;
     r_q[68usize] = 0.0;
-    r_q[69usize] = -(x112 + if22 * (x0 * u4d - x293 - x1 * u3d));
+    r_q[69usize] = -(x118 + if22 * (x0 * u4d - x293 - x1 * u3d));
     r_q[70usize] = 0.0;
     r_q[71usize] = 0.0;
     r_q[72usize] = 0.0;
     r_q[73usize] = 0.0;
     r_q[74usize] = u1d * pr1;
     let pr31 = u3 * pr1;
-    r_q[75usize] = g * pr1 - u3 * (x129 - x212 - x213 - x158 * pr31);
+    r_q[75usize] = g * pr1 - u3 * (x135 - x212 - x213 - x158 * pr31);
     r_q[76usize] = -(x253 + x254 + x255 + u3d * x261 - u4d * x286 + pr1 * pr19);
     r_q[77usize] = 0.0;
     r_q[78usize] = 0.0;
@@ -7235,13 +7237,13 @@ pub fn upright_jacobians(
         + x301 * pr7);
     r_u[4usize] = -(x309 + me * x304 + x310 - mg * x308);
     r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x118 + x147 * pr0);
+    r_u[6usize] = -(2.0 * x124 + x147 * pr0);
     r_u[7usize] = 0.0;
     r_u[8usize] = 2.0 * pr31;
     r_u[9usize] = 0.0;
     r_u[10usize] = 0.0;
     let pr46 = x143 * pr11;
-    r_u[11usize] = pr46 + mg * x153 - me * x311 - mf * x312;
+    r_u[11usize] = pr46 + me * x311 + mg * x153 - mf * x312;
     r_u[12usize] = x309 + x310 - mg * x168 + me * x313;
     let pr48 = x314 * pr7;
     let pr49 = x315 * pr0;
@@ -7253,20 +7255,20 @@ pub fn upright_jacobians(
     r_u[17usize] = 0.0;
     r_u[18usize] = 0.0;
     r_u[19usize] = 0.0;
-    r_u[20usize] = x1 * x329 + x11 * pr46 + x153 * pr16 - x21 * x324 - x18 * x327
-        - x311 * pr12 - x312 * pr15 - x0 * x328;
-    r_u[21usize] = x127 + x128 + x11 * pr47 + x313 * pr12 + x305 * pr15 + x21 * x332
+    r_u[20usize] = x1 * x329 + x11 * pr46 + x311 * pr12 + x153 * pr16 - x21 * x324
+        - x18 * x327 - x312 * pr15 - x0 * x328;
+    r_u[21usize] = x133 + x134 + x11 * pr47 + x313 * pr12 + x305 * pr15 + x21 * x332
         + x18 * x333 - x168 * pr16 - x1 * x336 - x0 * x335;
     r_u[22usize] = 2.0 * (x11 * pr27) - x0 * x344 - x18 * x339 + x154 * pr48 + x21 * x343
-        + x66 * pr49 + x71 * pr50 + x1 * x345;
+        + x72 * pr49 + x77 * pr50 + x1 * x345;
     r_u[23usize] = 0.0;
     r_u[24usize] = x1 * x346;
     r_u[25usize] = 0.0;
     r_u[26usize] = -(x347 * pr13);
     r_u[27usize] = 0.0;
     r_u[28usize] = 0.0;
-    r_u[29usize] = -(x127 + x128 + x0 * x329 + x1 * x328 - x21 * x327 - x15 * pr46
-        - x153 * pr42 + x18 * x324 + x311 * pr39 + x312 * pr40);
+    r_u[29usize] = -(x133 + x134 + x0 * x329 + x1 * x328 - x21 * x327 - x15 * pr46
+        - x311 * pr39 - x153 * pr42 + x18 * x324 + x312 * pr40);
     r_u[30usize] = x15 * pr47 + x0 * x336 - x168 * pr42 + x18 * x332 + x313 * pr39
         + x305 * pr40 - x21 * x333 - x1 * x335;
     r_u[31usize] = x158 * pr48 + x18 * x343 + x21 * x339 + x156 * pr49 + x157 * pr50
@@ -7279,27 +7281,27 @@ pub fn upright_jacobians(
     r_u[35usize] = x347 * pr22;
     r_u[36usize] = 0.0;
     r_u[37usize] = 0.0;
-    let pr45 = x64 * pr0;
-    let pr78 = x69 * pr2;
+    let pr45 = x70 * pr0;
+    let pr78 = x75 * pr2;
     let pr79 = x195 * pr7;
-    r_u[38usize] = x124 - x125 + x226 - x229
+    r_u[38usize] = x130 - x131 + x226 - x229
         + u3
-            * (x92 - 2.0 * x98 - x99 + x0 * (x36 - x46 + x48 - x83)
-                - x1 * (x35 + x38 - x47 - x49)) - x299 * pr45 - x300 * pr78
+            * (x98 - 2.0 * x104 - x105 + x0 * (x36 - x48 + x55 - x89)
+                - x1 * (x35 + x38 - x47 - x56)) - x299 * pr45 - x300 * pr78
         - x298 * pr79;
     r_u[39usize] = -(x279 + x291
         - u3
-            * (ic22 + id22 + ie22 + if22 + ig22 + x100 - x101
-                + x0 * (x34 + x35 + x38 + x52) + x1 * (x36 + x37 + x39 + x48))
+            * (ic22 + id22 + ie22 + if22 + ig22 + x106 - x107
+                + x0 * (x34 + x35 + x38 + x59) + x1 * (x36 + x37 + x39 + x55))
         - x0 * x227 - x1 * x225 + x302 * pr45 + x303 * pr78 + x145 * pr27 + x301 * pr79);
-    r_u[40usize] = -(me * (x64 * x304 + x66 * (2.0 * x113 - x146 * pr6))
-        + mf * (x69 * x305 + x71 * x312)
+    r_u[40usize] = -(me * (x70 * x304 + x72 * (2.0 * x119 - x146 * pr6))
+        + mf * (x75 * x305 + x77 * x312)
         - mg * (x195 * x308 + x186 * (x306 * pr3 + x307 * pr6))
         - mc * (x143 * pr21 - u5 * x14 * x144));
     r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x48 - 2.0 * x103 - x348) - x147 * pr45;
+    r_u[42usize] = u3 * (2.0 * x55 - 2.0 * x109 - x348) - x147 * pr45;
     r_u[43usize] = 0.0;
-    r_u[44usize] = u3 * (x40 - 2.0 * x51 - x87 + x105 + 2.0 * x283);
+    r_u[44usize] = u3 * (x40 - 2.0 * x58 - x93 + x111 + 2.0 * x283);
     r_u[45usize] = 0.0;
     r_u[46usize] = 0.0;
     r_u[47usize] = 0.0;
@@ -7311,9 +7313,9 @@ pub fn upright_jacobians(
     r_u[53usize] = 0.0;
     r_u[54usize] = 0.0;
     r_u[55usize] = 0.0;
-    r_u[56usize] = -(x1 * pr41 + x317 + x311 * pr26 + x312 * pr10);
-    r_u[57usize] = x119 - x334 + x313 * pr26 + x305 * pr10;
-    r_u[58usize] = -(u3 * (2.0 * x48 - x348) - x315 * pr28 - x316 * pr25);
+    r_u[56usize] = -(x1 * pr41 + x317 - x311 * pr26 + x312 * pr10);
+    r_u[57usize] = x125 - x334 + x313 * pr26 + x305 * pr10;
+    r_u[58usize] = -(u3 * (2.0 * x55 - x348) - x315 * pr28 - x316 * pr25);
     r_u[59usize] = 0.0;
     r_u[60usize] = 0.0;
     let pr70 = if22 * pr9;
@@ -7332,7 +7334,7 @@ pub fn upright_jacobians(
     r_u[73usize] = 0.0;
     r_u[74usize] = -(x321 - x322 - x323 + x153 * pr1);
     r_u[75usize] = x326 + x330 + x331 + x168 * pr1;
-    r_u[76usize] = x340 - x341 + x342 - x314 * pr31;
+    r_u[76usize] = x340 + x341 - x342 - x314 * pr31;
     r_u[77usize] = 0.0;
     r_u[78usize] = 0.0;
     r_u[79usize] = 0.0;
@@ -7402,7 +7404,7 @@ pub fn upright_jacobians(
     g_q[17usize] = 0.0;
     g_q[18usize] = 0.0;
     g_q[19usize] = 0.0;
-    g_q[20usize] = x131;
+    g_q[20usize] = x137;
     g_q[21usize] = 0.0;
     g_q[22usize] = 0.0;
     g_q[23usize] = 0.0;
@@ -7415,14 +7417,14 @@ pub fn upright_jacobians(
     g_q[30usize] = x349;
     g_q[31usize] = -pr14;
     g_q[32usize] = 0.0;
-    g_q[33usize] = x133;
+    g_q[33usize] = x139;
     g_q[34usize] = 0.0;
     g_q[35usize] = 0.0;
     g_q[36usize] = 0.0;
     g_q[37usize] = 0.0;
-    g_q[38usize] = x131;
-    g_q[39usize] = x132;
-    g_q[40usize] = x115;
+    g_q[38usize] = x137;
+    g_q[39usize] = x138;
+    g_q[40usize] = x122;
     g_q[41usize] = 0.0;
     g_q[42usize] = u8 * pr24;
     g_q[43usize] = 0.0;
@@ -7430,16 +7432,16 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr44 = u7d * x104;
+    let pr44 = u7d * x110;
     c_q[3usize] = pr44 - u4d * x224;
-    c_q[4usize] = u5.powi(2i32) * x71 - u5d * x69;
+    c_q[4usize] = u5.powi(2i32) * x77 - u5d * x75;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x104 + x1 * pr44;
+    c_q[6usize] = u4d * x110 + x1 * pr44;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
     c_q[10usize] = 0.0;
-    c_q[11usize] = x134;
+    c_q[11usize] = x140;
     c_q[12usize] = 0.0;
     c_q[13usize] = 0.0;
     c_q[14usize] = 0.0;
@@ -7448,7 +7450,7 @@ pub fn upright_jacobians(
     c_q[17usize] = 0.0;
     c_q[18usize] = 0.0;
     c_q[19usize] = 0.0;
-    c_q[20usize] = x135;
+    c_q[20usize] = x141;
     c_q[21usize] = 0.0;
     c_q[22usize] = 0.0;
     c_q[23usize] = 0.0;
@@ -7457,18 +7459,18 @@ pub fn upright_jacobians(
     c_q[26usize] = 0.0;
     c_q[27usize] = 0.0;
     c_q[28usize] = 0.0;
-    c_q[29usize] = x134;
+    c_q[29usize] = x140;
     c_q[30usize] = -(x350 - u3d * x224);
     c_q[31usize] = -x351;
     c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x104 - u3 * rf * pr6 + x0 * pr44);
+    c_q[33usize] = -(u3d * x110 - u3 * rf * pr6 + x0 * pr44);
     c_q[34usize] = 0.0;
     c_q[35usize] = 0.0;
     c_q[36usize] = 0.0;
     c_q[37usize] = 0.0;
-    c_q[38usize] = x135;
+    c_q[38usize] = x141;
     c_q[39usize] = x351;
-    c_q[40usize] = -(u7d * pr24 + x350 - u4d * x71 - u3d * x69);
+    c_q[40usize] = -(u7d * pr24 + x350 - u4d * x77 - u3d * x75);
     c_q[41usize] = 0.0;
     c_q[42usize] = rf * (x0 * u8d - u8 * pr3);
     c_q[43usize] = 0.0;
@@ -7491,9 +7493,9 @@ pub fn upright_jacobians(
     c_u[15usize] = 0.0;
     c_u[16usize] = 0.0;
     c_u[17usize] = 0.0;
-    c_u[18usize] = x126;
+    c_u[18usize] = x132;
     c_u[19usize] = 0.0;
-    c_u[20usize] = x131;
+    c_u[20usize] = x137;
     c_u[21usize] = 0.0;
     c_u[22usize] = 0.0;
     c_u[23usize] = 0.0;
@@ -7506,100 +7508,706 @@ pub fn upright_jacobians(
     c_u[30usize] = x349;
     c_u[31usize] = -x305;
     c_u[32usize] = 0.0;
-    c_u[33usize] = x133;
+    c_u[33usize] = x139;
     c_u[34usize] = 0.0;
     c_u[35usize] = 0.0;
-    c_u[36usize] = x126;
+    c_u[36usize] = x132;
     c_u[37usize] = 0.0;
     c_u[38usize] = -(u1 - x161);
     c_u[39usize] = x305;
-    c_u[40usize] = x115;
+    c_u[40usize] = x122;
     c_u[41usize] = 0.0;
     c_u[42usize] = -((u5 - u8) * pr24);
     c_u[43usize] = 0.0;
     c_u[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 549 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2600 operations.
 #[inline(never)]
-pub fn constrained_accelerations(
-    m: &[f64; NU * NU],
-    f: &[f64; NU],
-    b: &[f64; NC * NU],
-    bias: &[f64; NC],
+pub fn state_accelerations(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    r: &[f64; NR],
+    p: &[f64; NP],
     acc: &mut [f64; 9usize],
     pivots: &mut [f64; 13usize],
+    b: &mut [f64; 45usize],
 ) {
-    let m_0_0_ = m[0usize];
-    let m_0_2_ = m[2usize];
-    let m_0_3_ = m[3usize];
-    let m_0_4_ = m[4usize];
-    let m_0_6_ = m[6usize];
-    let m_0_8_ = m[8usize];
-    let m_1_1_ = m[10usize];
-    let m_1_2_ = m[11usize];
-    let m_1_3_ = m[12usize];
-    let m_1_4_ = m[13usize];
-    let m_1_6_ = m[15usize];
-    let m_1_8_ = m[17usize];
-    let m_2_2_ = m[20usize];
-    let m_2_3_ = m[21usize];
-    let m_2_4_ = m[22usize];
-    let m_2_5_ = m[23usize];
-    let m_2_6_ = m[24usize];
-    let m_2_7_ = m[25usize];
-    let m_2_8_ = m[26usize];
-    let m_3_3_ = m[30usize];
-    let m_3_4_ = m[31usize];
-    let m_3_6_ = m[33usize];
-    let m_3_7_ = m[34usize];
-    let m_3_8_ = m[35usize];
-    let m_4_4_ = m[40usize];
-    let m_4_5_ = m[41usize];
-    let m_4_6_ = m[42usize];
-    let m_4_7_ = m[43usize];
-    let m_4_8_ = m[44usize];
-    let m_5_5_ = m[50usize];
-    let m_6_6_ = m[60usize];
-    let m_7_7_ = m[70usize];
-    let m_8_8_ = m[80usize];
-    let f_0_ = f[0usize];
-    let f_1_ = f[1usize];
-    let f_2_ = f[2usize];
-    let f_3_ = f[3usize];
-    let f_4_ = f[4usize];
-    let f_5_ = f[5usize];
-    let f_6_ = f[6usize];
-    let f_7_ = f[7usize];
-    let f_8_ = f[8usize];
-    let b_0_3_ = b[3usize];
-    let b_0_4_ = b[4usize];
-    let b_0_6_ = b[6usize];
-    let b_1_0_ = b[9usize];
-    let b_1_1_ = b[10usize];
-    let b_1_4_ = b[13usize];
-    let b_1_5_ = b[14usize];
-    let b_2_0_ = b[18usize];
-    let b_2_1_ = b[19usize];
-    let b_3_0_ = b[27usize];
-    let b_3_1_ = b[28usize];
-    let b_3_2_ = b[29usize];
-    let b_3_4_ = b[31usize];
-    let b_3_6_ = b[33usize];
-    let b_3_7_ = b[34usize];
-    let b_4_0_ = b[36usize];
-    let b_4_1_ = b[37usize];
-    let b_4_2_ = b[38usize];
-    let b_4_3_ = b[39usize];
-    let b_4_4_ = b[40usize];
-    let b_4_6_ = b[42usize];
-    let b_4_7_ = b[43usize];
-    let b_0_ = bias[0usize];
-    let b_1_ = bias[1usize];
-    let b_2_ = bias[2usize];
-    let b_3_ = bias[3usize];
-    let b_4_ = bias[4usize];
-    let x0 = 1.0 / b_0_4_;
-    let elimination_0 = x0;
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let q3 = q[2usize];
+    let u3 = u[2usize];
+    let q4 = q[3usize];
+    let u4 = u[3usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let q7 = q[6usize];
+    let u7 = u[6usize];
+    let u8 = u[7usize];
+    let t4 = r[0usize];
+    let t6 = r[1usize];
+    let t7 = r[2usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4_lateral = p[26usize];
+    let d5 = p[27usize];
+    let fcl = r[3usize];
+    let q9 = q[8usize];
+    let u9 = u[8usize];
+    let d4_lean = p[28usize];
+    let l5 = p[29usize];
+    let l6 = p[30usize];
+    let lam_ = p[31usize];
+    let mg = p[32usize];
+    let ig11 = p[33usize];
+    let ig22 = p[34usize];
+    let ig33 = p[35usize];
+    let ig31 = p[36usize];
+    let k9 = p[37usize];
+    let c9 = p[38usize];
+    let t9 = r[4usize];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = -x1;
+    let x3 = q4.cos();
+    let x4 = q4.sin();
+    let x5 = q5.cos();
+    let x6 = q5.sin();
+    let x7 = q7.cos();
+    let x8 = q7.sin();
+    let pr16 = x3 * x8;
+    let pr17 = x4 * x6;
+    let x9 = pr16 + x7 * pr17;
+    let pr75 = x4 * x8;
+    let pr8 = x3 * x7;
+    let x10 = pr75 - x6 * pr8;
+    let x11 = pr8 - x8 * pr17;
+    let pr74 = x4 * x7;
+    let x12 = pr74 + x6 * pr16;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr37 = rr * x4;
+    let x14 = pr37;
+    let x15 = d1 * x5;
+    let x16 = d2 * x6;
+    let x17 = d3 * x9;
+    let x18 = d1 * x6;
+    let x19 = d2 * x5;
+    let pr6 = d3 * x8;
+    let x20 = pr6;
+    let x21 = d3 * x7;
+    let x22 = lam_.cos();
+    let x23 = lam_.sin();
+    let x24 = q9.cos();
+    let x25 = q9.sin();
+    let x26 = u1 * x0;
+    let x27 = u2 * x1;
+    let x28 = u2 * x0;
+    let x29 = u1 * x1;
+    let pr0 = u5 * x5;
+    let x30 = d2 * pr0;
+    let pr57 = u7 * x5;
+    let x31 = pr6 * pr57;
+    let pr36 = rf * x12;
+    let x32 = d1 + x21 + x8 * pr36 * ir0;
+    let x33 = x6 * x32;
+    let x34 = x20 - x7 * pr36 * ir0;
+    let x35 = l1 * x5 + l2 * x6;
+    let x36 = l2 * x5;
+    let x37 = l1 * x6;
+    let x38 = x36 - x37;
+    let x39 = rr - x36 + x37;
+    let x40 = x5 * x22 + x6 * x23;
+    let x41 = x5 * x23 - x6 * x22;
+    let x42 = x35.powi(2i32);
+    let pr61 = rr.powi(2i32) * md;
+    let x43 = pr61;
+    let pr25 = x5 * x7;
+    let x44 = l3 * pr25;
+    let x45 = l4 * x6;
+    let x46 = l3 * x9;
+    let x47 = l4 * x5;
+    let x48 = l3 * x6 * x7;
+    let x49 = u5 * d2;
+    let x50 = d2 + l4;
+    let x51 = d3 + l3;
+    let x52 = x5 * x50;
+    let pr1 = u5 * x6;
+    let x53 = d2 * pr1;
+    let pr34 = u7 * d3;
+    let x54 = x7 * pr34;
+    let x55 = u7 * pr6;
+    let x56 = d1 + x21;
+    let x57 = x6 * x56;
+    let x58 = x19 - x57;
+    let x59 = x5 * x56;
+    let x60 = x16 + x59;
+    let x61 = x60.powi(2i32);
+    let x62 = l5 * x41;
+    let x63 = l5 * x22;
+    let x64 = l5 * x23;
+    let pr31 = l6 * x24;
+    let x65 = d4_lean * x22 + x64 + x22 * pr31;
+    let x66 = d4_lean * x23 - x63 + x23 * pr31;
+    let pr15 = u3 * x4;
+    let x67 = pr15;
+    let pr10 = u3 * x3;
+    let x68 = x5 * pr10;
+    let pr21 = u4 * x6;
+    let x69 = pr21;
+    let pr14 = u4 * x5;
+    let x70 = x6 * pr10 - pr14;
+    let x71 = x68 + x69;
+    let x72 = u5 + x67;
+    let x73 = x6 * x70 + x5 * x71;
+    let x74 = u5 * x71;
+    let x75 = u5 * x70;
+    let x76 = ic31 * x71 - ic11 * x70;
+    let x77 = ic33 * x71 - ic31 * x70;
+    let x78 = x72 * x77;
+    let pr65 = ic22 * x72;
+    let x79 = x71 * pr65;
+    let x80 = x71 * x76;
+    let x81 = x70 * x77;
+    let x82 = ic31 * x6;
+    let x83 = ic31 * x5;
+    let x84 = u5 + u6 + x67;
+    let pr66 = id22 * x84;
+    let x85 = x71 * pr66;
+    let pr49 = u3 * x12;
+    let x86 = pr49;
+    let x87 = x8 * pr14;
+    let x88 = u5 * x7;
+    let x89 = u3 * x10 + x7 * pr14 + u5 * x8;
+    let x90 = x86 - x87 + x88;
+    let x91 = u7 + x68 + x69;
+    let x92 = x6 * x91;
+    let x93 = x9 * x89;
+    let x94 = x11 * x90;
+    let pr24 = x4 * x5;
+    let x95 = x91 * pr24;
+    let x96 = x8 * x89;
+    let x97 = x7 * x90;
+    let x98 = x5 * x91;
+    let x99 = x7 * x89;
+    let x100 = x99 - x8 * x90;
+    let x101 = u7 * x89;
+    let x102 = ie11 * x89 + ie31 * x91;
+    let x103 = ie31 * x89 + ie33 * x91;
+    let x104 = x90 * x103;
+    let pr67 = ie22 * x90;
+    let x105 = x91 * pr67;
+    let x106 = x91 * x102;
+    let x107 = x89 * x103;
+    let x108 = x89 * pr67;
+    let x109 = x90 * x102;
+    let x110 = ie11 * x10;
+    let pr29 = x3 * x5;
+    let x111 = ie31 * pr29;
+    let x112 = x110 + x111;
+    let x113 = ie31 * x10;
+    let x114 = ie33 * pr29;
+    let x115 = ie11 * pr25;
+    let x116 = ie31 * x6;
+    let x117 = ie31 * pr25;
+    let x118 = u8 + x86 - x87 + x88;
+    let x119 = x11 * x118;
+    let x120 = x7 * x118;
+    let x121 = x99 - x8 * x118;
+    let pr68 = if22 * x118;
+    let x122 = x91 * pr68;
+    let x123 = x89 * pr68;
+    let x124 = if22 * x12;
+    let x125 = u9 + x41 * pr10 + u4 * x40;
+    let pr72 = x3 * x41;
+    let x126 = ig11 * pr72;
+    let x127 = ig11 * x40;
+    let x128 = ig31 * x40;
+    let x129 = rr - x5 * d5 + x6 * d4_lateral;
+    let x130 = mc + md + me + mf + mg;
+    let x131 = x17 + x46 + x4 * (rr + x18 - x52);
+    let pr26 = x7 * x51;
+    let x132 = d1 + pr26;
+    let x133 = x6 * x50 + x5 * x132;
+    let x134 = rr + x18 - x19;
+    let x135 = x4 * x134;
+    let x136 = x17 + x135;
+    let pr13 = x24 * x40;
+    let x137 = x3 * x25 + x4 * pr13;
+    let pr91 = d4_lean * x40;
+    let x138 = pr91;
+    let x139 = l6 * x137;
+    let x140 = x4 * (rr - x62 - x138) - x139;
+    let pr5 = x24 * x41;
+    let x141 = l5 * x40 - l6 * pr5 - d4_lean * x41;
+    let x142 = x6 * x132;
+    let x143 = rr - x52 + x142;
+    let pr4 = x8 * x51;
+    let x144 = x4 * pr4 - x3 * x143;
+    let x145 = rr - x19 + x57;
+    let x146 = x4 * pr6 - x3 * x145;
+    let x147 = rr - x62 - x138 - l6 * pr13;
+    let pr12 = l6 * x25;
+    let x148 = x4 * pr12 + x3 * x147;
+    let pr39 = mc * x39;
+    let pr28 = rr * md;
+    let x149 = pr39 + pr28;
+    let x150 = x52 - x142;
+    let x151 = d4_lean + pr31;
+    let x152 = x64 + x22 * x151;
+    let x153 = x63 - x23 * x151;
+    let x154 = x5 * x152 - x6 * x153;
+    let x155 = x6 * x152 + x5 * x153;
+    let x156 = pr4 * pr17 - x51 * pr8;
+    let pr41 = x3 * x24;
+    let pr9 = x25 * x40;
+    let x157 = pr41 - x4 * pr9;
+    let x158 = x133.powi(2i32);
+    let x159 = x3 * (x82 - ic33 * x5);
+    let x160 = x83 - ic11 * x6;
+    let x161 = x4 * x25 - x3 * pr13;
+    let x162 = ig31 * x161;
+    let x163 = x126 - x162;
+    let x164 = x4 * x24 + x3 * pr9;
+    let x165 = ig31 * pr72 - ig33 * x161;
+    let x166 = ie22 * x12 + x124;
+    let x167 = ic22 + id22;
+    let x168 = ie33 + if11;
+    let x169 = ig31 * pr5;
+    let x170 = ig33 * pr5;
+    let x171 = ie22 + if22;
+    let pr77 = x4 * x38;
+    let x172 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
+    let x173 = u4.powi(2i32) * x39 + x172 * pr15 - u5.powi(2i32) * x38;
+    let pr22 = u5 * x4;
+    let pr3 = u4 * x3;
+    let x174 = u3
+        * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
+        + u5.powi(2i32) * x35;
+    let x175 = 2.0 * (u4 * u5 * x35) - x172 * pr10;
+    let pr81 = x4 * x173;
+    let x176 = pr81 - x3 * x175;
+    let x177 = u3.powi(2i32) + u4.powi(2i32);
+    let x178 = rr - x19 - x47 + x48 + x57;
+    let x179 = pr34 + u7 * x51;
+    let x180 = u5 * x58;
+    let pr18 = x5 * x8;
+    let pr56 = u7 * l3;
+    let x181 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x135)
+        - x50 * pr0 + x132 * pr1 + x179 * pr18 - x180;
+    let x182 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x183 = u5.powi(2i32) * x132 + u7.powi(2i32) * pr26;
+    let x184 = u4 * (u4 * x178 + 2.0 * (u7 * pr26)) + x6 * x183 + x181 * pr15
+        - x182 * pr0;
+    let x185 = u7 * x6;
+    let x186 = u4 + x185;
+    let x187 = x7 * pr0;
+    let x188 = x187 - x8 * x186;
+    let x189 = x4 * x188;
+    let x190 = u7 + x69;
+    let x191 = x190 * pr8;
+    let x192 = x189 + x191;
+    let x193 = x50 * pr1;
+    let x194 = x132 * pr0;
+    let x195 = x134 * pr3;
+    let x196 = (x15 + x16) * pr22;
+    let x197 = d3 * x192;
+    let pr27 = u4 * x4;
+    let pr58 = u7 * x11;
+    let x198 = u3
+        * (l3 * x192 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x178 * pr3 - pr4 * pr27 + x4 * (x193 + x194) + x195 + x196 + x197
+            + x51 * pr58) + x5 * x183 + x182 * pr1;
+    let x199 = u5 * x60;
+    let pr82 = x6 * x8;
+    let x200 = x181 * pr10 + u7.powi(2i32) * pr4
+        + u4
+            * (pr56 * pr82 + u4 * pr4 - x193 - x194 - u5 * (x44 + x45) - x199
+                + x179 * pr82);
+    let x201 = x4 * x184 + x3 * x200;
+    let x202 = x30 - 2.0 * x31 + x180 - u3 * x136 - x56 * pr1;
+    let x203 = x49 - 2.0 * x55;
+    let pr59 = u7.powi(2i32) * d3;
+    let x204 = x7 * pr59 + u5.powi(2i32) * x56;
+    let x205 = u4 * (2.0 * x54 + u4 * x145) + x6 * x204 - x202 * pr15 - x203 * pr0;
+    let x206 = x56 * pr0;
+    let x207 = x5 * x204 + x203 * pr1
+        - u3
+            * (pr6 * pr27 - x195 - x196 - u3 * x60 - x145 * pr3 - x4 * (x53 + x206)
+                - d3 * (x189 + x191 + pr58));
+    let x208 = u4 + 2.0 * x185;
+    let x209 = u7.powi(2i32) * pr6 - u4 * (x53 + x199 + x206 - x208 * pr6) - x202 * pr10;
+    let x210 = x4 * x205 + x3 * x209;
+    let x211 = u9 * pr9;
+    let x212 = u5 * pr5 - x211;
+    let x213 = x66 * pr0;
+    let x214 = x65 * pr1;
+    let x215 = u5 * pr13;
+    let pr2 = x25 * x41;
+    let x216 = u9 * pr2;
+    let pr32 = u5 * x40;
+    let pr33 = u5 * x41;
+    let pr78 = x4 * x41;
+    let pr88 = u9 * l6;
+    let x217 = d4_lean * pr32 + l6 * (x215 + x216) + l5 * pr33
+        - u3 * (x14 - l5 * pr78 - x139 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
+    let x218 = u9.powi(2i32) * pr12
+        - u4
+            * (d4_lean * pr33 - l5 * pr32 + l6 * x212 + x213 - x214
+                - l6 * (x211 + u4 * x25)) + x217 * pr10;
+    let pr89 = u9 * pr12;
+    let x219 = 2.0 * (x22 * pr89) - u5 * x66;
+    let x220 = 2.0 * (x23 * pr89) + u5 * x65;
+    let pr38 = rr * pr3;
+    let pr90 = u9.powi(2i32) * l6;
+    let x221 = u3
+        * (pr38 + pr12 * pr27 - d4_lean * (x40 * pr3 + x41 * pr22)
+            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u9 * pr41 + x4 * x212 - u4 * x161)
+            + u3 * x141 + x147 * pr3 - x4 * (x213 - x214) - x157 * pr88) + x219 * pr0
+        + x220 * pr1 - pr5 * pr90;
+    let x222 = u4 * (2.0 * (u9 * pr31) - u4 * x147) + x217 * pr15 - x219 * pr1
+        + x220 * pr0 + pr13 * pr90;
+    let x223 = x4 * x222 + x3 * x218;
+    let x224 = x4 * x73;
+    let x225 = u4 + x6 * x71 - x5 * x70;
+    let x226 = u5 * x3;
+    let x227 = x3 * x72 - x224 + x226;
+    let x228 = x225 * pr17;
+    let x229 = 2.0 * u5 + x67;
+    let x230 = x74 - u3 * (x5 * x227 - x228) - x229 * pr21;
+    let x231 = x225 * pr24;
+    let x232 = x75 - u3 * (x231 + x6 * x227) + x229 * pr14;
+    let x233 = ic11 * x230;
+    let x234 = ic31 * x232;
+    let x235 = u4 * x73 - x225 * pr10;
+    let x236 = x3 * x84 - x224 + x226;
+    let x237 = 2.0 * u5 + u6 + x67;
+    let x238 = id11 * (x74 - x237 * pr21 + u3 * (x228 - x5 * x236) + x71 * x84);
+    let x239 = x190 * pr74;
+    let x240 = x3 * x188;
+    let x241 = x5 * x100;
+    let x242 = x92 + x241;
+    let x243 = u5 * (2.0 * u7 + x68);
+    let pr48 = u3 * x5;
+    let x244 = x243 - (x93 + x94 - x95) * pr48 - (x96 + x97) * pr21;
+    let x245 = pr57;
+    let x246 = x98 - x6 * x100 + x245;
+    let pr52 = u4 * x8;
+    let x247 = u7 * x90 - x7 * x244 - u3 * (x239 - x240 + x9 * x242) + x246 * pr52;
+    let x248 = u5 * x100
+        + u3 * ((u4 + x92 + x241) * pr24 + x6 * (x93 + x94 - x95 + x226))
+        - (u5 + x96 + x97) * pr14;
+    let x249 = ie31 * x248;
+    let x250 = ie11 * x247;
+    let x251 = x8 * pr0;
+    let x252 = x7 * x186 + x251;
+    let x253 = x3 * x252;
+    let x254 = x190 * pr75;
+    let x255 = x253 - x254;
+    let pr51 = u4 * x7;
+    let x256 = ie22 * (x101 + u3 * (x253 - x254 + x11 * x242) - x246 * pr51 - x8 * x244);
+    let x257 = ie33 * x248;
+    let x258 = ie31 * x247;
+    let x259 = x5 * x121;
+    let x260 = x92 + x259;
+    let x261 = x243 - (x93 - x95 + x119) * pr48 - (x96 + x120) * pr21;
+    let x262 = x98 + x245 - x6 * x121;
+    let x263 = if11
+        * (u7 * x118 - x7 * x261 - u3 * (x239 - x240 + x9 * x260) + x262 * pr52
+            - x91 * x118);
+    let x264 = x101 + u3 * (x253 - x254 + x11 * x260) - x262 * pr51 - x8 * x261;
+    let x265 = if11
+        * (u5 * x121 + u3 * ((u4 + x92 + x259) * pr24 + x6 * (x93 - x95 + x119 + x226))
+            - (u5 + x96 + x120) * pr14 + x89 * x118);
+    let pr53 = u5 * x24;
+    let x266 = pr53 + u3 * x164 - u4 * pr2;
+    let pr54 = u5 * x25;
+    let x267 = pr54 + u3 * x161 + u4 * pr5;
+    let x268 = x125 * pr78 - x157 * x266 - x137 * x267;
+    let x269 = x40 * x125 + x267 * pr5 - x266 * pr2;
+    let x270 = x41 * x125 + x266 * pr9 - x267 * pr13;
+    let x271 = x24 * x266 + x25 * x267;
+    let x272 = x25 * x266 - x24 * x267;
+    let x273 = x23 * x125 + x22 * x272;
+    let x274 = x22 * x125 - x23 * x272;
+    let x275 = u9 + x23 * x273 + x22 * x274;
+    let pr76 = x4 * u9;
+    let x276 = u4 * (x215 + x216 + x25 * x270 + x271 * pr13) + u9 * x266 - x275 * pr53
+        - u3 * (x24 * pr76 - x3 * x212 + u4 * x137 + x268 * pr5 + x137 * x269);
+    let x277 = u3 * (x4 * (u4 * x41 + x41 * x269) + x3 * pr32 - x40 * x268)
+        - u4 * (pr33 + x41 * x271) - u5 * (x22 * x273 - x23 * x274);
+    let x278 = ig31 * x125 - ig33 * x267;
+    let x279 = ig31 * x276;
+    let x280 = ig11 * x277;
+    let x281 = x266 * x278;
+    let pr94 = ig22 * x266;
+    let x282 = x267 * pr94;
+    let x283 = x279 - x280 + x281 + x282;
+    let x284 = ig11 * x125 - ig31 * x267;
+    let x285 = ig22
+        * (u4 * (u5 * pr9 - u9 * pr5 + x271 * pr9 - x24 * x270) + u9 * x267 - x275 * pr54
+            - u3
+                * (x25 * pr76 - u4 * x157 - x3 * (u5 * pr2 + u9 * pr13) - x157 * x269
+                    + x268 * pr2)) - x125 * x278 - x267 * x284;
+    let x286 = ig33 * x276 - ig31 * x277 + x125 * pr94 - x266 * x284;
+    let x287 = x72 * x76 + x70 * pr65 + x70 * pr66 - x108 + x109 - x123 - ic31 * x230
+        - ic33 * x232 - id11 * (x75 - u3 * (x231 + x6 * x236) + x237 * pr14 + x70 * x84)
+        + x257 + x258 + x265;
+    let x288 = id22 * x235;
+    let x289 = x104 - x105 - x122 - x249 - x250 - x263;
+    let pr40 = if22 * x264;
+    let x290 = x106 - x107 + x256 + pr40;
+    let x291 = x4 * ir0 - x7 * x12 * ir0;
+    let x292 = x16 + x5 * x32;
+    let x293 = rr - x19 + x33;
+    let x294 = 2.0 * u7 + x69;
+    let pr55 = u5.powi(2i32) * x6;
+    let pr35 = u7 * x12;
+    let x295 = pr16 * pr55 + u4 * (x4 * (2.0 * x251 + x7 * x208) + x294 * pr16)
+        - u7 * (2.0 * (pr0 * pr8) - pr35);
+    let x296 = x4 * x252 + x190 * pr16;
+    let pr46 = x12.powi(2i32) * x255;
+    let x297 = x255 * ir0 + pr46 * ir0.powi(3i32);
+    let x298 = rf * (x7 * pr35 * ir0 + x8 * x297);
+    let x299 = x55 - x298;
+    let x300 = x8 * pr35 * ir0;
+    let x301 = x7 * x297;
+    let x302 = x32 * pr0;
+    let m_0_0_ = x130;
+    let pr7 = x0 * x4;
+    let m_0_2_ = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7)
+        + me * (x0 * x131 + x1 * x133) + mf * (x0 * x136 + x1 * x60)
+        + mg * (x0 * x140 + x1 * x141));
+    let pr63 = me * x144;
+    let pr64 = mf * x146;
+    let pr92 = mg * x148;
+    let m_0_3_ = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x149;
+    let pr11 = x1 * x4;
+    let m_0_4_ = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
+        + me * (x0 * x150 - x133 * pr11) + mg * (x0 * x154 - x155 * pr11);
+    let pr23 = d3 * mf;
+    let m_0_6_ = -(me * (x0 * x5 * pr4 - x1 * x156) + (x0 * pr18 + x1 * x11) * pr23);
+    let pr20 = l6 * mg;
+    let m_0_8_ = (x1 * x157 + x0 * pr2) * pr20;
+    let m_1_1_ = x130;
+    let m_1_2_ = -(pr11 * pr28 - mc * (x0 * x35 - x39 * pr11)
+        - me * (x0 * x133 - x1 * x131) - mf * (x0 * x60 - x1 * x136)
+        - mg * (x0 * x141 - x1 * x140));
+    let pr69 = x0 * x3;
+    let m_1_3_ = x149 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
+    let m_1_4_ = mc * (x1 * x38 + x35 * pr7) + mf * (x1 * x58 + x60 * pr7)
+        + me * (x1 * x150 + x133 * pr7) + mg * (x1 * x154 + x155 * pr7);
+    let pr70 = x1 * x5;
+    let m_1_6_ = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 + x0 * x156);
+    let m_1_8_ = (x1 * pr2 - x0 * x157) * pr20;
+    let pr71 = x3 * x6;
+    let m_2_2_ = x10 * x112 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
+        + x3
+            * (x5 * (x113 + x114 + if11 * pr29 - x159) - x160 * pr71 + id11 * x3
+                + x41 * x163) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x131.powi(2i32) + x158)
+        + mf * (x61 + x136.powi(2i32)) + mg * (x140.powi(2i32) + x141.powi(2i32))
+        + ig22 * x164.powi(2i32) - x161 * x165;
+    let pr42 = x3 * x35;
+    let pr44 = x3 * x133;
+    let pr80 = x4 * x133;
+    let pr43 = x3 * x60;
+    let pr79 = x4 * x60;
+    let pr73 = x3 * x141;
+    let pr30 = x4 * x141;
+    let m_2_3_ = pr39 * pr42
+        + x5 * (x3 * x160 + if11 * (pr71 + x7 * x10) + x7 * x112 - x8 * x166)
+        + x6 * (x113 + x114 - x159) + me * (x143 * pr44 - pr4 * pr80)
+        + mf * (x145 * pr43 - pr6 * pr79) + mg * (x147 * pr73 + pr12 * pr30) + x40 * x163
+        - ig22 * x164 * pr2 - x165 * pr5;
+    let pr93 = ig22 * x24;
+    let m_2_4_ = x4 * x167 + x7 * x166 + x8 * (x110 + x111 + if11 * x10)
+        + mc * (x4 * x35.powi(2i32) - x39 * pr77)
+        + me * (x4 * x133.powi(2i32) - x131 * x150)
+        + mf * (x4 * x60.powi(2i32) - x58 * x136) + x164 * pr93 - x25 * x165
+        - mg * (x140 * x154 - x155 * pr30);
+    let m_2_5_ = id22 * x4;
+    let pr45 = x5 * x51;
+    let pr47 = x51 * x133;
+    let m_2_6_ = x113 + x168 * pr29
+        + me * (x8 * (x131 * pr45 - pr17 * pr47) + pr8 * pr47)
+        + (x8 * (x5 * x136 - x60 * pr17) + x60 * pr8) * pr23;
+    let m_2_7_ = x124;
+    let m_2_8_ = x126 - x162 + (pr9 * pr30 - x141 * pr41 - x140 * pr2) * pr20;
+    let pr95 = x25.powi(2i32) * x41.powi(2i32);
+    let m_3_3_ = id11 + mc * x39.powi(2i32) + x43
+        + x5
+            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x171)
+                + x7 * (x115 + x116))
+        + x6 * (x83 + ic33 * x6 + x117 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x143.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x145.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x147.powi(2i32)) + x40 * (x127 - x169)
+        + ig22 * pr95 - (x128 - x170) * pr5;
+    let m_3_4_ = x8 * (x115 + x116 - x60 * pr23 - (ie22 - if11 + if22) * pr25)
+        - me * x133 * pr4 - pr2 * pr93 - x25 * (x128 - x170 - x155 * pr20);
+    let pr83 = x6 * x8.powi(2i32);
+    let m_3_6_ = x117 + x6 * x168 + me * (x143 * pr26 + x51.powi(2i32) * pr83)
+        + (d3 * pr83 + x7 * x145) * pr23;
+    let m_3_7_ = -(if22 * pr18);
+    let m_3_8_ = x127 - x169 + (l6 * x25.powi(2i32) * x40 - x24 * x147) * pr20;
+    let m_4_4_ = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
+        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x171
+        + x8.powi(2i32) * (ie11 + if11) + me * (x158 + x150.powi(2i32))
+        + mg * (x154.powi(2i32) + x155.powi(2i32));
+    let m_4_5_ = id22;
+    let m_4_6_ = ie31 * x8 - me * x8 * (x150 * pr45 + x6 * pr47)
+        - mf * (x5 * x58 + x6 * x60) * pr6;
+    let m_4_7_ = if22 * x7;
+    let m_4_8_ = -(ig31 * x25 - (x154 * pr2 + x155 * pr9) * pr20);
+    let m_5_5_ = id22;
+    let m_6_6_ = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
+    let m_7_7_ = if22;
+    let m_8_8_ = ig11
+        + l6.powi(2i32) * mg * (x24.powi(2i32) + pr95 + x25.powi(2i32) * x40.powi(2i32));
+    let pr50 = u3 * pr38;
+    let pr60 = rr * x177;
+    let f_0_ = -(mc * (x1 * x176 - x0 * x174) - md * (2.0 * (x0 * pr50) - pr11 * pr60)
+        + me * (x1 * x201 - x0 * x198) + mf * (x1 * x210 - x0 * x207)
+        - mg * (x0 * x221 + x1 * x223));
+    let f_1_ = fcl + md * (2.0 * (x1 * pr50) + pr7 * pr60) - mg * (x0 * x223 - x1 * x221)
+        + mc * (x1 * x174 + x0 * x176) + me * (x1 * x198 + x0 * x201)
+        + mf * (x1 * x207 + x0 * x210);
+    let f_2_ = -(x3
+        * (x41 * x283 + 2.0 * (u4 * pr15 * pr61)
+            - x6 * (x78 - x79 - x85 + x233 + x234 + x238) - x5 * x287)
+        + x4 * (x80 + x81 - ic22 * x235 - x288)
+        + mc * (x4 * x39 * x174 + x175 * pr42 - x35 * pr81)
+        + me * (x131 * x198 - x184 * pr80 - x200 * pr44)
+        + mf * (x136 * x207 - x205 * pr79 - x209 * pr43)
+        + mg * (x140 * x221 + x222 * pr30 + x218 * pr73)
+        + x10 * (x104 - x105 - x249 - x250) + x12 * (x106 - x107 + x256) + x12 * pr40
+        + x164 * x285 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x129 * pr11)
+        - x10 * (x122 + x263) - x161 * x286);
+    let f_3_ = t4 + fcl * x129 * pr69
+        + g
+            * (x4 * x149 + me * (x4 * x143 + x3 * pr4) + mf * (x3 * pr6 + x4 * x145)
+                - mg * (x3 * pr12 - x4 * x147)) + x6 * x287 - x175 * pr39
+        - x3 * (u4.powi(2i32) * pr37 - x177 * pr37) * pr28
+        - me * (x184 * pr4 - x143 * x200) - mf * (x205 * pr6 - x145 * x209)
+        - mg * (x222 * pr12 + x147 * x218) - x40 * x283 + x285 * pr2 + x286 * pr5
+        - x5 * (x78 - x79 - x85 + x233 + x234 + x238 - x8 * x290 + x7 * x289);
+    let f_4_ = -(x80 + x81
+        - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
+        - x167 * x235 - mc * (x38 * x174 + x35 * x173) - me * (x150 * x198 + x133 * x184)
+        - mf * (x58 * x207 + x60 * x205) - mg * (x154 * x221 - x155 * x222) + x24 * x285
+        - x25 * x286 + x8 * x289 + x7 * x290
+        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x155));
+    let f_5_ = t6 + x288;
+    let pr62 = d3 * x12;
+    let f_6_ = t7 - x108 + x109 - x123 + x257 + x258 + x265
+        - mf * (d3 * (x8 * (x5 * x207 + x6 * x205) - x7 * x209) - g * pr62)
+        - me * (x8 * (x198 * pr45 + x6 * x51 * x184) - x200 * pr26 - g * x12 * x51);
+    let f_7_ = -pr40;
+    let f_8_ = t9 - q9 * k9 - u9 * c9 - x279 + x280 - x281 - x282
+        - mg * (l6 * (x222 * pr9 - x221 * pr2 - x24 * x218) + g * l6 * x164);
+    let pr85 = x11 * x12;
+    let b_0_3_ = x17 + x135
+        - rf
+            * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x3
+        * (x16
+            + x5
+                * (d1 + x21
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
+    let pr84 = x10 * x12;
+    let b_0_6_ = pr62
+        - rf
+            * (pr84 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr84 * ir0));
+    let b_1_0_ = x0;
+    let b_1_1_ = x1;
+    let b_1_4_ = rr;
+    let b_1_5_ = rr;
+    let b_2_0_ = x2;
+    let b_2_1_ = x0;
+    let b_3_0_ = x0;
+    let b_3_1_ = x1;
+    let b_3_2_ = -(x17 - x11 * pr36 * ir0 + x135);
+    let b_3_4_ = x19 + rf * x3 * ir0 - x33;
+    let b_3_6_ = -(x5 * (x20 + rf * x291));
+    let b_3_7_ = rf * x11 * ir0;
+    let b_4_0_ = x2;
+    let b_4_1_ = x0;
+    let b_4_2_ = x292;
+    let b_4_3_ = -(rf * ir0 + x4 * x34 - x3 * x293);
+    let b_4_4_ = x4 * x292;
+    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    let b_4_7_ = rf * pr18 * ir0;
+    let pr87 = x12.powi(2i32) * x255.powi(2i32);
+    let pr86 = x12 * x295;
+    let b_0_ = d3
+        * (pr8 * pr55 + u4 * (x4 * (2.0 * x187 - x8 * x208) + x294 * pr8)
+            + u7 * (2.0 * (pr0 * pr16) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x195 + (2.0 * x15 + 2.0 * x16) * pr22)
+        + rf
+            * (x255.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
+                - 5.0 * (pr87 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x255.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x255.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
+                + x12.powi(3i32) * x295 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
+    let b_1_ = u3 * (x28 - x29);
+    let b_2_ = -(u3 * (x26 + x27));
+    let pr19 = x12 * x255;
+    let b_3_ = -(pr25 * pr59
+        + rf
+            * (u7
+                * (x5 * (pr3 * ir0 + x4 * pr19 * ir0.powi(3i32) + x300 - x301)
+                    - x291 * pr1) - u5 * (x3 * pr19 * ir0.powi(3i32) - pr27 * ir0)
+                - u8 * (x11 * pr19 * ir0.powi(3i32) - x296 * ir0)
+                - u3
+                    * (x11 * x255 * ir0 + x11 * pr46 * ir0.powi(3i32)
+                        - x12 * x296 * ir0)) + u5 * (x6 * (x49 - x55) + x302)
+        - x299 * pr1 - u3 * (x28 - x29 - x195 - x196 - x197));
+    let b_4_ = -(rf
+        * (u7
+            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
+                + x6 * pr19 * ir0.powi(3i32) - x12 * x192 * ir0 - x9 * x255 * ir0
+                - x9 * pr46 * ir0.powi(3i32))
+            + x8
+                * (u3 * (x12 * pr1 * ir0 - x5 * x297)
+                    - u8 * (x5 * pr19 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr19 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x180)
+        + x4
+            * (u4 * (x54 + rf * (x300 - x301)) + u4.powi(2i32) * x293 + x299 * pr0
+                - u5 * (x30 - x32 * pr1)) + x296 * pr34
+        - x3 * (u4 * (x302 + x6 * (x49 - x55 + x298)) + u4 * (x53 + x302 - u4 * x34)));
+    let x303 = 1.0 / b_0_4_;
+    let elimination_0 = x303;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -7612,8 +8220,8 @@ pub fn constrained_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x1 = 1.0 / b_1_0_;
-    let elimination_13 = x1;
+    let x304 = 1.0 / b_1_0_;
+    let elimination_13 = x304;
     let elimination_14 = b_2_0_ * elimination_13;
     let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
@@ -7632,8 +8240,8 @@ pub fn constrained_accelerations(
     let elimination_29 = b_1_5_ * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x2 = 1.0 / elimination_15;
-    let elimination_32 = x2;
+    let x305 = 1.0 / elimination_15;
+    let elimination_32 = x305;
     let elimination_33 = elimination_21 * elimination_32;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
@@ -7644,70 +8252,70 @@ pub fn constrained_accelerations(
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x3 = 1.0 / b_3_7_;
-    let elimination_43 = x3;
+    let x306 = 1.0 / b_3_7_;
+    let elimination_43 = x306;
     let elimination_44 = b_4_7_ * elimination_43;
     let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x4 = 1.0 / elimination_45;
-    let elimination_51 = x4;
+    let x307 = 1.0 / elimination_45;
+    let elimination_51 = x307;
     let elimination_52 = elimination_46 * elimination_51;
     let elimination_53 = elimination_47 * elimination_51;
     let elimination_54 = elimination_48 * elimination_51;
     let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x3;
+    let elimination_56 = x306;
     let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
     let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
     let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
     let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x2;
+    let elimination_61 = x305;
     let elimination_62 = elimination_16 * elimination_61;
     let elimination_63 = elimination_17 * elimination_61;
     let elimination_64 = elimination_18 * elimination_61;
     let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x1;
+    let elimination_66 = x304;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
     let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x0;
+    let elimination_71 = x303;
     let elimination_72 = -(b_0_3_ * elimination_71);
     let elimination_73 = -(b_0_6_ * elimination_71);
     let elimination_74 = -(b_0_ * elimination_71);
-    let x5 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x6 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x308 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
+    let x309 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x7 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x8 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x310 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
+    let x311 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x9 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+    let x312 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
         + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x10 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+    let x313 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x11 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x314 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x12 = m_2_5_ * elimination_53;
-    let x13 = m_0_6_ * elimination_69;
-    let x14 = m_1_6_ * elimination_64;
-    let x15 = m_2_6_ * elimination_54;
-    let x16 = m_4_6_ * elimination_73;
-    let x17 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x18 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x315 = m_2_5_ * elimination_53;
+    let x316 = m_0_6_ * elimination_69;
+    let x317 = m_1_6_ * elimination_64;
+    let x318 = m_2_6_ * elimination_54;
+    let x319 = m_4_6_ * elimination_73;
+    let x320 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x321 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x19 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x322 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x20 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x323 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x21 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x324 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x22 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x325 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x23 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x326 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x24 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let x327 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -7726,45 +8334,45 @@ pub fn constrained_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x25 = elimination_68 * x5;
-    let x26 = elimination_63 * x7;
-    let x27 = elimination_53 * x9;
-    let x28 = elimination_58 * x17;
-    let x29 = elimination_69 * x6;
-    let x30 = elimination_64 * x8;
-    let x31 = elimination_54 * x10;
-    let x32 = elimination_73 * x11;
-    let x33 = elimination_59 * x18;
-    let elimination_75 = x24;
+    let x328 = elimination_68 * x308;
+    let x329 = elimination_63 * x310;
+    let x330 = elimination_53 * x312;
+    let x331 = elimination_58 * x320;
+    let x332 = elimination_69 * x309;
+    let x333 = elimination_64 * x311;
+    let x334 = elimination_54 * x313;
+    let x335 = elimination_73 * x314;
+    let x336 = elimination_59 * x321;
+    let elimination_75 = x327;
     let i0 = 1.0 / elimination_75;
     let elimination_76 = i0;
     let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x5
-        + elimination_62 * x7 + elimination_52 * x9
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x308
+        + elimination_62 * x310 + elimination_52 * x312
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x17) * elimination_76;
+        + elimination_57 * x320) * elimination_76;
     let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x6 + elimination_62 * x8 + elimination_52 * x10
-        + elimination_72 * x11 + elimination_57 * x18) * elimination_76;
+        + elimination_67 * x309 + elimination_62 * x311 + elimination_52 * x313
+        + elimination_72 * x314 + elimination_57 * x321) * elimination_76;
     let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
         + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
-    let elimination_80 = m_5_5_ + x12 + x25 + x26 + x27 + x28
+    let elimination_80 = m_5_5_ + x315 + x328 + x329 + x330 + x331
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_80;
     let elimination_81 = i1;
-    let pr0 = elimination_75 * elimination_77;
+    let pr96 = elimination_75 * elimination_77;
     let elimination_82 = elimination_81
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
-            + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_78 * pr0);
+        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x309
+            + elimination_63 * x311 + elimination_53 * x313 + elimination_58 * x321
+            - elimination_78 * pr96);
     let elimination_83 = elimination_81
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_79 * pr0);
-    let elimination_84 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
-        - elimination_75 * elimination_78.powi(2i32)
+            - elimination_79 * pr96);
+    let elimination_84 = m_6_6_ + x316 + x317 + x318 + x319 + x332 + x333 + x334 + x335
+        + x336 - elimination_75 * elimination_78.powi(2i32)
         - elimination_80 * elimination_82.powi(2i32);
     let i2 = 1.0 / elimination_84;
     let elimination_85 = i2;
@@ -7778,15 +8386,15 @@ pub fn constrained_accelerations(
     let i3 = 1.0 / elimination_87;
     let elimination_89 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x19 + elimination_62 * x20 + elimination_52 * x21
-        + elimination_72 * x22 + elimination_57 * x23;
+        + elimination_67 * x322 + elimination_62 * x323 + elimination_52 * x324
+        + elimination_72 * x325 + elimination_57 * x326;
     let elimination_90 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x19 + elimination_63 * x20 + elimination_53 * x21
-        + elimination_58 * x23 - elimination_77 * elimination_89;
+        + elimination_68 * x322 + elimination_63 * x323 + elimination_53 * x324
+        + elimination_58 * x326 - elimination_77 * elimination_89;
     let elimination_91 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x19
-        + elimination_64 * x20 + elimination_54 * x21 + elimination_73 * x22
-        + elimination_59 * x23 - elimination_78 * elimination_89
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x322
+        + elimination_64 * x323 + elimination_54 * x324 + elimination_73 * x325
+        + elimination_59 * x326 - elimination_78 * elimination_89
         - elimination_82 * elimination_90;
     let elimination_92 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
         - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
@@ -7821,10 +8429,56 @@ pub fn constrained_accelerations(
     pivots[6usize] = elimination_80;
     pivots[7usize] = elimination_84;
     pivots[8usize] = elimination_87;
-    pivots[9usize] = x24;
-    pivots[10usize] = m_5_5_ + x12 + x25 + x26 + x27 + x28;
-    pivots[11usize] = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33;
+    pivots[9usize] = x327;
+    pivots[10usize] = m_5_5_ + x315 + x328 + x329 + x330 + x331;
+    pivots[11usize] = m_6_6_ + x316 + x317 + x318 + x319 + x332 + x333 + x334 + x335
+        + x336;
     pivots[12usize] = m_8_8_;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = b_0_3_;
+    b[4usize] = b_0_4_;
+    b[5usize] = 0.0;
+    b[6usize] = b_0_6_;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = b_1_0_;
+    b[10usize] = b_1_1_;
+    b[11usize] = 0.0;
+    b[12usize] = 0.0;
+    b[13usize] = b_1_4_;
+    b[14usize] = b_1_5_;
+    b[15usize] = 0.0;
+    b[16usize] = 0.0;
+    b[17usize] = 0.0;
+    b[18usize] = b_2_0_;
+    b[19usize] = b_2_1_;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = b_3_0_;
+    b[28usize] = b_3_1_;
+    b[29usize] = b_3_2_;
+    b[30usize] = 0.0;
+    b[31usize] = b_3_4_;
+    b[32usize] = 0.0;
+    b[33usize] = b_3_6_;
+    b[34usize] = b_3_7_;
+    b[35usize] = 0.0;
+    b[36usize] = b_4_0_;
+    b[37usize] = b_4_1_;
+    b[38usize] = b_4_2_;
+    b[39usize] = b_4_3_;
+    b[40usize] = b_4_4_;
+    b[41usize] = 0.0;
+    b[42usize] = b_4_6_;
+    b[43usize] = b_4_7_;
+    b[44usize] = 0.0;
 }
 /// The `lateral+lean` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -8026,24 +8680,16 @@ impl Model for LateralLean {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut m, mut f, mut b, mut bias) = (
-            [0.0; NU * NU],
-            [0.0; NU],
-            [0.0; NC * NU],
-            [0.0; NC],
-        );
-        state_terms(
+        let (mut pivots, mut b) = ([0.0; 13usize], [0.0; NC * NU]);
+        state_accelerations(
             q.try_into().ok()?,
             u.try_into().ok()?,
             r.try_into().ok()?,
             p.try_into().ok()?,
-            &mut m,
-            &mut f,
+            acc.try_into().ok()?,
+            &mut pivots,
             &mut b,
-            &mut bias,
         );
-        let mut pivots = [0.0; 13usize];
-        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
         Some(
             kane_runtime::fixed::pivots_are_safe::<
                 NU,

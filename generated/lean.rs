@@ -475,7 +475,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1756usize),
-        ("constrained_accelerations", 549usize),
+        ("state_accelerations", 2572usize),
     ],
     components: &["whipple", "lean"],
     roles: Roles {
@@ -1046,134 +1046,134 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x52 = ig11 * x24;
     let x53 = ig31 * x24;
     let x54 = mc + md + me + mf + mg;
-    let x55 = x38 - ic11 * x5;
-    let x56 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x55 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
     let pr34 = x6 * x29;
-    let x57 = d1 + pr34;
-    let x58 = x5 * x28 + x4 * x57;
-    let x59 = x12 + x3 * (rr + x13 - x14);
-    let x60 = d4 * x24;
+    let x56 = d1 + pr34;
+    let x57 = x5 * x28 + x4 * x56;
+    let x58 = x12 + x3 * (rr + x13 - x14);
+    let x59 = d4 * x24;
     let pr24 = x2 * x18;
     let pr30 = x3 * x17;
-    let x61 = x3 * (rr - x36 - x60) - l6 * (pr24 + x24 * pr30);
+    let x60 = x3 * (rr - x36 - x59) - l6 * (pr24 + x24 * pr30);
     let pr5 = x17 * x25;
-    let x62 = l5 * x24 - l6 * pr5 - d4 * x25;
+    let x61 = l5 * x24 - l6 * pr5 - d4 * x25;
     let pr2 = x0 * x3;
     let pr12 = rr * md;
-    let x63 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x56 + x1 * x58)
-        + mf * (x1 * x34 + x0 * x59) + mg * (x0 * x61 + x1 * x62));
-    let x64 = x5 * x57;
-    let x65 = rr - x30 + x64;
-    let pr26 = x2 * x65;
-    let x66 = x29 * pr0 - pr26;
-    let x67 = rr - x14 + x32;
+    let x62 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x55 + x1 * x57)
+        + mf * (x0 * x58 + x1 * x34) + mg * (x0 * x60 + x1 * x61));
+    let x63 = x5 * x56;
+    let x64 = rr - x30 + x63;
+    let pr26 = x2 * x64;
+    let x65 = x29 * pr0 - pr26;
+    let x66 = rr - x14 + x32;
     let pr17 = d3 * pr0;
-    let pr27 = x2 * x67;
-    let x68 = pr17 - pr27;
+    let pr27 = x2 * x66;
+    let x67 = pr17 - pr27;
     let pr35 = l6 * x17;
-    let x69 = rr - x36 - x60 - x24 * pr35;
+    let x68 = rr - x36 - x59 - x24 * pr35;
     let pr7 = x3 * x18;
     let pr36 = l6 * pr7;
-    let pr28 = x2 * x69;
-    let x70 = pr36 + pr28;
+    let pr28 = x2 * x68;
+    let x69 = pr36 + pr28;
     let pr18 = mc * x23;
-    let x71 = pr18 + pr12;
-    let pr20 = me * x66;
-    let pr21 = mf * x68;
-    let pr37 = mg * x70;
-    let pr29 = x2 * x71;
-    let x72 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
-    let x73 = x30 - x64;
-    let x74 = d4 + pr35;
-    let x75 = l5 * x16 + x15 * x74;
-    let x76 = l5 * x15 - x16 * x74;
-    let x77 = x4 * x75 - x5 * x76;
-    let x78 = x5 * x75 + x4 * x76;
+    let x70 = pr18 + pr12;
+    let pr20 = me * x65;
+    let pr21 = mf * x67;
+    let pr37 = mg * x69;
+    let pr29 = x2 * x70;
+    let x71 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
+    let x72 = x30 - x63;
+    let x73 = d4 + pr35;
+    let x74 = l5 * x16 + x15 * x73;
+    let x75 = l5 * x15 - x16 * x73;
+    let x76 = x4 * x74 - x5 * x75;
+    let x77 = x5 * x74 + x4 * x75;
     let pr3 = x1 * x3;
-    let x79 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
-        + me * (x0 * x73 - x58 * pr3) + mg * (x0 * x77 - x78 * pr3);
-    let x80 = x29 * pr33 - x29 * pr6;
+    let x78 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
+        + me * (x0 * x72 - x57 * pr3) + mg * (x0 * x76 - x77 * pr3);
+    let x79 = x29 * pr33 - x29 * pr6;
     let pr22 = x0 * pr8;
     let pr1 = d3 * mf;
-    let x81 = -(me * (x29 * pr22 - x1 * x80) + (pr22 + x1 * x10) * pr1);
+    let x80 = -(me * (x29 * pr22 - x1 * x79) + (pr22 + x1 * x10) * pr1);
     let pr14 = x2 * x17;
     let pr40 = x24 * pr7;
-    let x82 = pr14 - pr40;
+    let x81 = pr14 - pr40;
     let pr9 = x18 * x25;
     let pr4 = l6 * mg;
-    let x83 = (x1 * x82 + x0 * pr9) * pr4;
-    let x84 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x58 - x1 * x56)
-        - mf * (x0 * x34 - x1 * x59) - mg * (x0 * x62 - x1 * x61));
-    let x85 = x0 * pr29 + x0 * pr37 - x0 * pr20 - x0 * pr21;
-    let x86 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
-        + me * (x1 * x73 + x58 * pr2) + mg * (x1 * x77 + x78 * pr2);
+    let x82 = (x1 * x81 + x0 * pr9) * pr4;
+    let x83 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x57 - x1 * x55)
+        - mf * (x0 * x34 - x1 * x58) - mg * (x0 * x61 - x1 * x60));
+    let x84 = x0 * pr29 + x0 * pr37 - x0 * pr20 - x0 * pr21;
+    let x85 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
+        + me * (x1 * x72 + x57 * pr2) + mg * (x1 * x76 + x77 * pr2);
     let pr23 = x1 * pr8;
-    let x87 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 + x0 * x80);
-    let x88 = (x1 * pr9 - x0 * x82) * pr4;
-    let x89 = x58.powi(2i32);
-    let x90 = x2 * (x37 - ic33 * x4);
+    let x86 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 + x0 * x79);
+    let x87 = (x1 * pr9 - x0 * x81) * pr4;
+    let x88 = x57.powi(2i32);
+    let x89 = x2 * (x37 - ic33 * x4);
+    let x90 = x38 - ic11 * x5;
     let x91 = pr7 - x24 * pr14;
     let x92 = ig31 * x91;
     let x93 = x51 - x92;
     let x94 = pr30 + x24 * pr24;
     let x95 = ig31 * pr25 - ig33 * x91;
     let x96 = ie22 * x11 + x48;
-    let pr10 = x29 * x58;
+    let pr10 = x29 * x57;
     let pr38 = ig22 * x94;
     let x97 = x2 * x19 * pr18
-        + x4 * (x6 * x42 + x2 * x55 + if11 * (pr13 + x6 * x9) - x7 * x96)
-        + x5 * (x43 + x44 - x90) + me * (x58 * pr26 - pr0 * pr10)
-        + mf * (x34 * pr27 - x34 * pr17) + mg * (x62 * pr28 + x62 * pr36) + x24 * x93
+        + x4 * (x2 * x90 + if11 * (pr13 + x6 * x9) + x6 * x42 - x7 * x96)
+        + x5 * (x43 + x44 - x89) + me * (x57 * pr26 - pr0 * pr10)
+        + mf * (x34 * pr27 - x34 * pr17) + mg * (x61 * pr28 + x61 * pr36) + x24 * x93
         - pr9 * pr38 - x95 * pr5;
     let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x58.powi(2i32) - x56 * x73) + mf * (x3 * x34.powi(2i32) - x33 * x59)
-        + x17 * pr38 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
+        + me * (x3 * x57.powi(2i32) - x55 * x72) + mf * (x3 * x34.powi(2i32) - x33 * x58)
+        + x17 * pr38 - x18 * x95 - mg * (x60 * x76 - x3 * x61 * x77);
     let x99 = ie33 + if11;
     let pr31 = x4 * x29;
-    let x100 = x43 + x99 * pr11 + me * (x7 * (x56 * pr31 - pr10 * pr15) + pr6 * pr10)
-        + (x7 * (x4 * x59 - x34 * pr15) + x34 * pr6) * pr1;
-    let x101 = x51 - x92 + (x62 * pr40 - x62 * pr14 - x61 * pr9) * pr4;
+    let x100 = x43 + x99 * pr11 + me * (x7 * (x55 * pr31 - pr10 * pr15) + pr6 * pr10)
+        + (x7 * (x4 * x58 - x34 * pr15) + x34 * pr6) * pr1;
+    let x101 = x51 - x92 + (x61 * pr40 - x61 * pr14 - x60 * pr9) * pr4;
     let x102 = ig31 * pr5;
     let x103 = ig33 * pr5;
     let x104 = ie22 + if22;
     let pr19 = me * x7;
     let x105 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
-        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x78 * pr4);
+        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x77 * pr4);
     let pr32 = x5 * x7.powi(2i32);
-    let x106 = x47 + x5 * x99 + me * (x65 * pr34 + x29.powi(2i32) * pr32)
-        + (d3 * pr32 + x6 * x67) * pr1;
-    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x69) * pr4;
-    let x108 = ie31 * x7 - (x73 * pr31 + x5 * pr10) * pr19
+    let x106 = x47 + x5 * x99 + me * (x64 * pr34 + x29.powi(2i32) * pr32)
+        + (d3 * pr32 + x6 * x66) * pr1;
+    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x68) * pr4;
+    let x108 = ie31 * x7 - (x72 * pr31 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr1;
-    let x109 = -(ig31 * x18 - (x77 * pr9 + x18 * x24 * x78) * pr4);
+    let x109 = -(ig31 * x18 - (x76 * pr9 + x18 * x24 * x77) * pr4);
     m[0usize] = x54;
     m[1usize] = 0.0;
-    m[2usize] = x63;
-    m[3usize] = x72;
-    m[4usize] = x79;
+    m[2usize] = x62;
+    m[3usize] = x71;
+    m[4usize] = x78;
     m[5usize] = 0.0;
-    m[6usize] = x81;
+    m[6usize] = x80;
     m[7usize] = 0.0;
-    m[8usize] = x83;
+    m[8usize] = x82;
     m[9usize] = 0.0;
     m[10usize] = x54;
-    m[11usize] = x84;
-    m[12usize] = x85;
-    m[13usize] = x86;
+    m[11usize] = x83;
+    m[12usize] = x84;
+    m[13usize] = x85;
     m[14usize] = 0.0;
-    m[15usize] = x87;
+    m[15usize] = x86;
     m[16usize] = 0.0;
-    m[17usize] = x88;
-    m[18usize] = x63;
-    m[19usize] = x84;
+    m[17usize] = x87;
+    m[18usize] = x62;
+    m[19usize] = x83;
     m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x43 + x44 + if11 * pr11 - x90) - x55 * pr13 + id11 * x2 + x25 * x93)
+            * (x4 * (x43 + x44 + if11 * pr11 - x89) - x90 * pr13 + id11 * x2 + x25 * x93)
         + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x89)
-        + mf * (x35 + x59.powi(2i32)) + mg * (x61.powi(2i32) + x62.powi(2i32))
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x55.powi(2i32) + x88)
+        + mf * (x35 + x58.powi(2i32)) + mg * (x60.powi(2i32) + x61.powi(2i32))
         + ig22 * x94.powi(2i32) - x91 * x95;
     m[21usize] = x97;
     m[22usize] = x98;
@@ -1181,32 +1181,32 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[24usize] = x100;
     m[25usize] = x48;
     m[26usize] = x101;
-    m[27usize] = x72;
-    m[28usize] = x85;
+    m[27usize] = x71;
+    m[28usize] = x84;
     m[29usize] = x97;
     let pr39 = x18.powi(2i32) * x25.powi(2i32);
     m[30usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
-            * (ic11 * x4 + x37 + x6 * (x45 + x46)
-                + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104))
+            * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104)
+                + x6 * (x45 + x46))
         + x5 * (x38 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x65.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x67.powi(2i32))
-        + mg * (l6.powi(2i32) * x18.powi(2i32) + x69.powi(2i32)) + x24 * (x52 - x102)
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x64.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x66.powi(2i32))
+        + mg * (l6.powi(2i32) * x18.powi(2i32) + x68.powi(2i32)) + x24 * (x52 - x102)
         + ig22 * pr39 - (x53 - x103) * pr5;
     m[31usize] = x105;
     m[32usize] = 0.0;
     m[33usize] = x106;
     m[34usize] = x49;
     m[35usize] = x107;
-    m[36usize] = x79;
-    m[37usize] = x86;
+    m[36usize] = x78;
+    m[37usize] = x85;
     m[38usize] = x98;
     m[39usize] = x105;
     m[40usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * (x33.powi(2i32) + x35)
         + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x104
-        + x7.powi(2i32) * (ie11 + if11) + me * (x89 + x73.powi(2i32))
-        + mg * (x77.powi(2i32) + x78.powi(2i32));
+        + x7.powi(2i32) * (ie11 + if11) + me * (x88 + x72.powi(2i32))
+        + mg * (x76.powi(2i32) + x77.powi(2i32));
     m[41usize] = id22;
     m[42usize] = x108;
     m[43usize] = x50;
@@ -1220,8 +1220,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x81;
-    m[55usize] = x87;
+    m[54usize] = x80;
+    m[55usize] = x86;
     m[56usize] = x100;
     m[57usize] = x106;
     m[58usize] = x108;
@@ -1238,8 +1238,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x83;
-    m[73usize] = x88;
+    m[72usize] = x82;
+    m[73usize] = x87;
     m[74usize] = x101;
     m[75usize] = x107;
     m[76usize] = x109;
@@ -1423,92 +1423,92 @@ pub fn forcing(
     let x92 = x69 * pr43;
     let x93 = x67 * pr43;
     let x94 = u9 + x27 * pr3 + u4 * x26;
-    let pr0 = u5 * x4;
-    let x95 = x37 * pr0;
     let pr19 = x6 * x34;
-    let x96 = d1 + pr19;
-    let x97 = x5 * x33 + x4 * x96;
-    let x98 = rr + x15 - x16;
-    let x99 = x3 * x98;
-    let x100 = x14 + x99;
+    let x95 = d1 + pr19;
+    let x96 = x5 * x33 + x4 * x95;
+    let x97 = rr + x15 - x16;
+    let x98 = x3 * x97;
+    let x99 = x14 + x98;
     let pr12 = x19 * x26;
-    let x101 = x2 * x20 + x3 * pr12;
+    let x100 = x2 * x20 + x3 * pr12;
     let pr60 = d4 * x26;
-    let x102 = pr60;
-    let x103 = l6 * x101;
-    let x104 = l5 * x26 - x27 * pr4 - d4 * x27;
-    let x105 = x5 * x96;
-    let x106 = rr - x35 + x105;
-    let x107 = rr - x16 + x38;
-    let x108 = rr - x42 - x102 - x26 * pr4;
-    let x109 = d4 + pr4;
-    let x110 = x44 + x17 * x109;
-    let x111 = x43 - x18 * x109;
-    let x112 = x5 * x110 + x4 * x111;
+    let x101 = pr60;
+    let x102 = l6 * x100;
+    let x103 = l5 * x26 - x27 * pr4 - d4 * x27;
+    let x104 = x5 * x95;
+    let x105 = rr - x35 + x104;
+    let x106 = rr - x16 + x38;
+    let x107 = rr - x42 - x101 - x26 * pr4;
+    let x108 = d4 + pr4;
+    let x109 = x44 + x17 * x108;
+    let x110 = x43 - x18 * x108;
+    let x111 = x5 * x109 + x4 * x110;
     let pr45 = x2 * x19;
     let pr8 = x20 * x26;
-    let x113 = pr45 - x3 * pr8;
-    let x114 = x3 * x20 - x2 * pr12;
-    let x115 = x3 * x19 + x2 * pr8;
-    let x116 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x117 = u4.powi(2i32) * x25 + x116 * pr9 - u5.powi(2i32) * x24;
+    let x112 = pr45 - x3 * pr8;
+    let x113 = x3 * x20 - x2 * pr12;
+    let x114 = x3 * x19 + x2 * pr8;
+    let x115 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
+    let x116 = u4.powi(2i32) * x25 + x115 * pr9 - u5.powi(2i32) * x24;
     let pr17 = u5 * x3;
     let pr1 = u4 * x2;
-    let x118 = u3
+    let x117 = u3
         * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
         + u5.powi(2i32) * x21;
-    let x119 = 2.0 * (u4 * u5 * x21) - x116 * pr3;
-    let pr53 = x3 * x117;
-    let x120 = pr53 - x2 * x119;
-    let x121 = u3.powi(2i32) + u4.powi(2i32);
-    let x122 = rr - x16 - x31 + x32 + x38;
-    let x123 = u7 * d3 + u7 * x34;
-    let x124 = u5 * x39;
+    let x118 = 2.0 * (u4 * u5 * x21) - x115 * pr3;
+    let pr53 = x3 * x116;
+    let x119 = pr53 - x2 * x118;
+    let x120 = u3.powi(2i32) + u4.powi(2i32);
+    let x121 = rr - x16 - x31 + x32 + x38;
+    let x122 = u7 * d3 + u7 * x34;
+    let x123 = u5 * x39;
     let pr23 = u7 * x4;
-    let x125 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr16 + x99)
-        - x33 * pr0 + x96 * pr2 + x4 * x7 * x123 - x124;
+    let pr0 = u5 * x4;
+    let x124 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr16 + x98)
+        - x33 * pr0 + x95 * pr2 + x4 * x7 * x122 - x123;
     let pr10 = x7 * x34;
-    let x126 = u5 * x33 - 2.0 * (u7 * pr10);
-    let x127 = u5.powi(2i32) * x96 + u7.powi(2i32) * pr19;
-    let x128 = u4 * (u4 * x122 + 2.0 * (u7 * pr19)) + x5 * x127 + x125 * pr9
-        - x126 * pr0;
-    let x129 = u7 * x5;
-    let x130 = u4 + x129;
-    let x131 = x6 * pr0 - x7 * x130;
-    let x132 = x3 * x131;
-    let x133 = u7 + x49;
-    let x134 = x133 * pr27;
-    let x135 = x132 + x134;
-    let x136 = x33 * pr2;
-    let x137 = x96 * pr0;
-    let x138 = x98 * pr1;
-    let x139 = (d1 * x4 + x13) * pr17;
+    let x125 = u5 * x33 - 2.0 * (u7 * pr10);
+    let x126 = u5.powi(2i32) * x95 + u7.powi(2i32) * pr19;
+    let x127 = u4 * (u4 * x121 + 2.0 * (u7 * pr19)) + x5 * x126 + x124 * pr9
+        - x125 * pr0;
+    let x128 = u7 * x5;
+    let x129 = u4 + x128;
+    let x130 = x6 * pr0 - x7 * x129;
+    let x131 = x3 * x130;
+    let x132 = u7 + x49;
+    let x133 = x132 * pr27;
+    let x134 = x131 + x133;
+    let x135 = x33 * pr2;
+    let x136 = x95 * pr0;
+    let x137 = x97 * pr1;
+    let x138 = (d1 * x4 + x13) * pr17;
     let pr20 = u4 * x3;
     let pr36 = u7 * x10;
-    let x140 = u3
-        * (l3 * x135 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
-            + x122 * pr1 - pr10 * pr20 + x3 * (x136 + x137) + x138 + x139 + d3 * x135
-            + x34 * pr36) + x4 * x127 + x126 * pr2;
-    let x141 = u5 * x41;
-    let x142 = x125 * pr3 + u7.powi(2i32) * pr10
+    let x139 = u3
+        * (l3 * x134 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
+            + x121 * pr1 - pr10 * pr20 + x3 * (x135 + x136) + x137 + x138 + d3 * x134
+            + x34 * pr36) + x4 * x126 + x125 * pr2;
+    let x140 = u5 * x41;
+    let x141 = x124 * pr3 + u7.powi(2i32) * pr10
         + u4
-            * (u7 * l3 * pr18 + u4 * pr10 - x136 - x137 - u5 * (x28 + x29) - x141
-                + x123 * pr18);
-    let pr54 = x3 * x128;
-    let x143 = pr54 + x2 * x142;
+            * (u7 * l3 * pr18 + u4 * pr10 - x135 - x136 - u5 * (x28 + x29) - x140
+                + x122 * pr18);
+    let pr54 = x3 * x127;
+    let x142 = pr54 + x2 * x141;
     let pr7 = d3 * x7;
-    let x144 = d2 * pr0 - 2.0 * (pr7 * pr23) - x37 * pr2 + x124 - u3 * x100;
-    let x145 = u5 * d2 - 2.0 * (u7 * pr7);
-    let x146 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
-    let x147 = u4 * (2.0 * (u7 * pr25) + u4 * x107) + x5 * x146 - x144 * pr9
-        - x145 * pr0;
-    let x148 = x4 * x146 + x145 * pr2
+    let x143 = d2 * pr0 - 2.0 * (pr7 * pr23) + x123 - u3 * x99 - x37 * pr2;
+    let x144 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x145 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
+    let x146 = u4 * (2.0 * (u7 * pr25) + u4 * x106) + x5 * x145 - x143 * pr9
+        - x144 * pr0;
+    let x147 = x37 * pr0;
+    let x148 = x4 * x145 + x144 * pr2
         - u3
-            * (pr7 * pr20 - x138 - x139 - u3 * x41 - x107 * pr1 - x3 * (x36 + x95)
-                - d3 * (x132 + x134 + pr36));
-    let x149 = u7.powi(2i32) * pr7 - u4 * (x36 + x95 + x141 - (u4 + 2.0 * x129) * pr7)
-        - x144 * pr3;
-    let pr55 = x3 * x147;
+            * (pr7 * pr20 - x137 - x138 - u3 * x41 - x106 * pr1 - x3 * (x36 + x147)
+                - d3 * (x131 + x133 + pr36));
+    let x149 = u7.powi(2i32) * pr7 - u4 * (x36 + x140 + x147 - (u4 + 2.0 * x128) * pr7)
+        - x143 * pr3;
+    let pr55 = x3 * x146;
     let x150 = pr55 + x2 * x149;
     let x151 = u9 * pr8;
     let pr13 = x19 * x27;
@@ -1523,7 +1523,7 @@ pub fn forcing(
     let pr52 = x3 * x27;
     let pr57 = u9 * l6;
     let x157 = d4 * pr21 + l6 * (x155 + x156) + l5 * pr22
-        - u3 * (x12 - l5 * pr52 - x103 - x3 * pr60) + x45 * pr0 + x46 * pr2 + pr5 * pr57;
+        - u3 * (x12 - l5 * pr52 - x102 - x3 * pr60) + x45 * pr0 + x46 * pr2 + pr5 * pr57;
     let pr11 = l6 * x20;
     let x158 = u9.powi(2i32) * pr11
         - u4 * (d4 * pr22 - l5 * pr21 + l6 * x152 + x153 - x154 - l6 * (x151 + u4 * x20))
@@ -1535,10 +1535,10 @@ pub fn forcing(
     let pr59 = u9.powi(2i32) * pr4;
     let x161 = u3
         * (pr24 + pr11 * pr20 - d4 * (x26 * pr1 + x27 * pr17)
-            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x152 - u4 * x114)
-            + u3 * x104 + x108 * pr1 - x3 * (x153 - x154) - x113 * pr57) + x159 * pr0
+            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x152 - u4 * x113)
+            + u3 * x103 + x107 * pr1 - x3 * (x153 - x154) - x112 * pr57) + x159 * pr0
         + x160 * pr2 - x27 * pr59;
-    let x162 = u4 * (2.0 * (u9 * pr4) - u4 * x108) + x157 * pr9 - x159 * pr2 + x160 * pr0
+    let x162 = u4 * (2.0 * (u9 * pr4) - u4 * x107) + x157 * pr9 - x159 * pr2 + x160 * pr0
         + x26 * pr59;
     let pr56 = x3 * x162;
     let pr49 = x2 * x158;
@@ -1558,43 +1558,43 @@ pub fn forcing(
     let x176 = x2 * x62 - x164 + x166;
     let x177 = 2.0 * u5 + u6 + x47;
     let x178 = id11 * (x54 - x177 * pr14 + u3 * (x168 - x4 * x176) + x51 * x62);
-    let x179 = x133 * pr28;
-    let x180 = x2 * x131;
+    let x179 = x132 * pr28;
+    let x180 = x2 * x130;
     let x181 = x4 * x78;
     let x182 = x70 + x181;
     let x183 = u5 * (2.0 * u7 + x48);
     let pr30 = u3 * x4;
-    let x184 = (x71 + x72 - x73) * pr30 + (x74 + x75) * pr14 - x183;
+    let x184 = x183 - (x71 + x72 - x73) * pr30 - (x74 + x75) * pr14;
     let x185 = pr23;
     let x186 = x76 - x5 * x78 + x185;
     let pr33 = u4 * x7;
-    let x187 = u7 * x68 - u3 * (x179 - x180 + x8 * x182) + x186 * pr33 + x6 * x184;
+    let x187 = u7 * x68 - x6 * x184 - u3 * (x179 - x180 + x8 * x182) + x186 * pr33;
     let x188 = u5 * x78 + u3 * ((u4 + x70 + x181) * pr16 + x5 * (x71 + x72 - x73 + x166))
         - (u5 + x74 + x75) * pr6;
     let x189 = ie31 * x188;
     let x190 = ie11 * x187;
-    let x191 = x2 * (x6 * x130 + x7 * pr0);
-    let x192 = x133 * pr50;
+    let x191 = x2 * (x6 * x129 + x7 * pr0);
+    let x192 = x132 * pr50;
     let pr32 = u4 * x6;
-    let x193 = ie22 * (x79 + x7 * x184 + u3 * (x191 - x192 + x10 * x182) - x186 * pr32);
+    let x193 = ie22 * (x79 + u3 * (x191 - x192 + x10 * x182) - x186 * pr32 - x7 * x184);
     let x194 = ie33 * x188;
     let x195 = ie31 * x187;
     let x196 = x4 * x91;
     let x197 = x70 + x196;
-    let x198 = (x71 - x73 + x89) * pr30 + (x74 + x90) * pr14 - x183;
+    let x198 = x183 - (x71 - x73 + x89) * pr30 - (x74 + x90) * pr14;
     let x199 = x76 + x185 - x5 * x91;
     let x200 = if11
-        * (u7 * x88 - u3 * (x179 - x180 + x8 * x197) + x199 * pr33 + x6 * x198
+        * (u7 * x88 - x6 * x198 - u3 * (x179 - x180 + x8 * x197) + x199 * pr33
             - x69 * x88);
-    let x201 = x79 + x7 * x198 + u3 * (x191 - x192 + x10 * x197) - x199 * pr32;
+    let x201 = x79 + u3 * (x191 - x192 + x10 * x197) - x199 * pr32 - x7 * x198;
     let x202 = if11
         * (u5 * x91 + u3 * ((u4 + x70 + x196) * pr16 + x5 * (x71 - x73 + x89 + x166))
             - (u5 + x74 + x90) * pr6 + x67 * x88);
     let pr34 = u5 * x19;
-    let x203 = pr34 - u4 * pr5 + u3 * x115;
+    let x203 = pr34 + u3 * x114 - u4 * pr5;
     let pr35 = u5 * x20;
-    let x204 = pr35 + u4 * pr13 + u3 * x114;
-    let x205 = x94 * pr52 - x113 * x203 - x101 * x204;
+    let x204 = pr35 + u3 * x113 + u4 * pr13;
+    let x205 = x94 * pr52 - x112 * x203 - x100 * x204;
     let x206 = x26 * x94 + x204 * pr13 - x203 * pr5;
     let x207 = x27 * x94 + x203 * pr8 - x204 * pr12;
     let x208 = x19 * x203 + x20 * x204;
@@ -1604,7 +1604,7 @@ pub fn forcing(
     let x212 = u9 + x18 * x210 + x17 * x211;
     let pr51 = x3 * u9;
     let x213 = u4 * (x155 + x156 + x20 * x207 + x208 * pr12) + u9 * x203 - x212 * pr34
-        - u3 * (x19 * pr51 - x2 * x152 + u4 * x101 + x205 * pr13 + x101 * x206);
+        - u3 * (x19 * pr51 - x2 * x152 + u4 * x100 + x205 * pr13 + x100 * x206);
     let x214 = u3 * (x3 * (u4 * x27 + x27 * x206) + x2 * pr21 - x26 * x205)
         - u4 * (pr22 + x27 * x208) - u5 * (x17 * x210 - x18 * x211);
     let x215 = ig31 * x94 - ig33 * x204;
@@ -1619,7 +1619,7 @@ pub fn forcing(
         * (u4 * (u5 * pr8 - u9 * pr13 + x208 * pr8 - x19 * x207) + u9 * x204
             - x212 * pr35
             - u3
-                * (x20 * pr51 - u4 * x113 - x2 * (u5 * pr5 + u9 * pr12) - x113 * x206
+                * (x20 * pr51 - u4 * x112 - x2 * (u5 * pr5 + u9 * pr12) - x112 * x206
                     + x205 * pr5)) - x94 * x215 - x204 * x221;
     let x223 = ig33 * x213 - ig31 * x214 + x94 * pr61 - x203 * x221;
     let x224 = x52 * x56 + x50 * pr40 + x50 * pr41 - x86 + x87 - x93 - ic31 * x170
@@ -1630,49 +1630,49 @@ pub fn forcing(
     let pr26 = if22 * x201;
     let x227 = x84 - x85 + x193 + pr26;
     let pr31 = u3 * pr24;
-    let pr29 = x121 * pr15;
-    f[0usize] = -(mc * (x1 * x120 - x0 * x118) - md * (2.0 * (x0 * pr31) - x1 * pr29)
-        + me * (x1 * x143 - x0 * x140) + mf * (x1 * x150 - x0 * x148)
+    let pr29 = x120 * pr15;
+    f[0usize] = -(mc * (x1 * x119 - x0 * x117) - md * (2.0 * (x0 * pr31) - x1 * pr29)
+        + me * (x1 * x142 - x0 * x139) + mf * (x1 * x150 - x0 * x148)
         - mg * (x0 * x161 + x1 * x163));
     f[1usize] = md * (2.0 * (x1 * pr31) + x0 * pr29) - mg * (x0 * x163 - x1 * x161)
-        + mc * (x1 * x118 + x0 * x120) + me * (x1 * x140 + x0 * x143)
+        + mc * (x1 * x117 + x0 * x119) + me * (x1 * x139 + x0 * x142)
         + mf * (x1 * x148 + x0 * x150);
     let pr46 = x2 * x21;
-    let pr48 = x2 * x97;
+    let pr48 = x2 * x96;
     let pr47 = x2 * x41;
     f[2usize] = -(x2
         * (x27 * x220 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
             - x5 * (x58 - x59 - x63 + x173 + x174 + x178) - x4 * x224)
         + x3 * (x60 + x61 - ic22 * x175 - x225)
-        + mc * (x3 * x25 * x118 + x119 * pr46 - x21 * pr53)
-        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x140 - x97 * pr54 - x142 * pr48)
-        + mf * (x100 * x148 - x41 * pr55 - x149 * pr47)
-        + mg * ((x3 * (rr - x42 - x102) - x103) * x161 + x104 * pr56 + x104 * pr49)
+        + mc * (x3 * x25 * x117 + x118 * pr46 - x21 * pr53)
+        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x139 - x96 * pr54 - x141 * pr48)
+        + mf * (x99 * x148 - x41 * pr55 - x149 * pr47)
+        + mg * ((x3 * (rr - x42 - x101) - x102) * x161 + x103 * pr56 + x103 * pr49)
         + x9 * (x82 - x83 - x189 - x190) + x11 * (x84 - x85 + x193) + x11 * pr26
-        + x115 * x222 - x9 * (x92 + x200) - x114 * x223);
+        + x114 * x222 - x9 * (x92 + x200) - x113 * x223);
     let pr39 = mc * x25;
     let pr37 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (pr39 + pr37) + me * (x3 * x106 + x2 * pr10)
-                + mf * (x2 * pr7 + x3 * x107) - mg * (x2 * pr11 - x3 * x108)) + x5 * x224
-        - x119 * pr39 - x2 * (u4.powi(2i32) * pr15 - pr29) * pr37
-        - me * (x128 * pr10 - x106 * x142) - mf * (x147 * pr7 - x107 * x149)
-        - mg * (x162 * pr11 + x108 * x158) - x26 * x220 + x222 * pr5 + x223 * pr13
+            * (x3 * (pr39 + pr37) + me * (x3 * x105 + x2 * pr10)
+                + mf * (x2 * pr7 + x3 * x106) - mg * (x2 * pr11 - x3 * x107)) + x5 * x224
+        - x118 * pr39 - x2 * (u4.powi(2i32) * pr15 - pr29) * pr37
+        - me * (x127 * pr10 - x105 * x141) - mf * (x146 * pr7 - x106 * x149)
+        - mg * (x162 * pr11 + x107 * x158) - x26 * x220 + x222 * pr5 + x223 * pr13
         - x4 * (x58 - x59 - x63 + x173 + x174 + x178 - x7 * x227 + x6 * x226);
-    f[4usize] = -(x60 + x61 - (ic22 + id22) * x175 - mc * (x24 * x118 + x21 * x117)
-        - me * ((x35 - x105) * x140 + x97 * x128) - mf * (x39 * x148 + x41 * x147)
-        - mg * ((x4 * x110 - x5 * x111) * x161 - x112 * x162) + x19 * x222 - x20 * x223
+    f[4usize] = -(x60 + x61 - (ic22 + id22) * x175 - mc * (x24 * x117 + x21 * x116)
+        - me * ((x35 - x104) * x139 + x96 * x127) - mf * (x39 * x148 + x41 * x146)
+        - mg * ((x4 * x109 - x5 * x110) * x161 - x111 * x162) + x19 * x222 - x20 * x223
         + x7 * x226 + x6 * x227
-        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x112));
+        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x111));
     f[5usize] = t6 + x225;
     let pr44 = g * x11;
     f[6usize] = t7 - x86 + x87 - x93 + x194 + x195 + x202
-        - mf * (d3 * (x7 * (x4 * x148 + x5 * x147) - x6 * x149) - d3 * pr44)
-        - me * (x7 * (x4 * x34 * x140 + x5 * x34 * x128) - x142 * pr19 - x34 * pr44);
+        - mf * (d3 * (x7 * (x4 * x148 + x5 * x146) - x6 * x149) - d3 * pr44)
+        - me * (x7 * (x4 * x34 * x139 + x5 * x34 * x127) - x141 * pr19 - x34 * pr44);
     f[7usize] = -pr26;
     f[8usize] = t9 - q9 * k9 - u9 * c9 - x216 + x217 - x218 - x219
-        - mg * (l6 * (x162 * pr8 - x161 * pr5 - x19 * x158) + g * l6 * x115);
+        - mg * (l6 * (x162 * pr8 - x161 * pr5 - x19 * x158) + g * l6 * x114);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -1833,74 +1833,74 @@ pub fn constraint_bias(
     let pr15 = x7 * pr5;
     let x23 = pr15;
     let x24 = u4 * x5;
+    let x25 = u7 * x5;
+    let x26 = u4 + x25;
     let pr0 = u5 * x4;
-    let x25 = x21 * pr0;
-    let x26 = u7 * x5;
-    let x27 = u4 + x26;
-    let x28 = x6 * pr0;
-    let x29 = u7 + x24;
-    let x30 = x3 * (x28 - x7 * x27) + x29 * pr2;
+    let x27 = x6 * pr0;
+    let x28 = u7 + x24;
+    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
     let pr9 = u4 * x2;
-    let x31 = (rr + x14 - x15) * pr9;
-    let x32 = u4 + 2.0 * x26;
-    let x33 = x7 * pr0;
-    let x34 = x6 * x27 + x33;
-    let x35 = x2 * x34 - x29 * pr7;
-    let x36 = 2.0 * u7 + x24;
+    let x30 = (rr + x14 - x15) * pr9;
+    let x31 = u4 + 2.0 * x25;
+    let x32 = x7 * pr0;
+    let x33 = x6 * x26 + x32;
+    let x34 = x2 * x33 - x28 * pr7;
+    let x35 = 2.0 * u7 + x24;
     let pr11 = u5.powi(2i32) * x5;
     let pr6 = u7 * x10;
-    let x37 = pr3 * pr11 + u4 * (x3 * (2.0 * x33 + x6 * x32) + x36 * pr3)
+    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x38 = x3 * x34 + x29 * pr3;
-    let pr8 = x10.powi(2i32) * x35;
-    let x39 = x35 * ir0 + pr8 * ir0.powi(3i32);
-    let x40 = rf * (x6 * pr6 * ir0 + x7 * x39);
-    let x41 = x23 - x40;
-    let x42 = x7 * pr6 * ir0;
-    let x43 = x6 * x39;
+    let x37 = x3 * x33 + x28 * pr3;
+    let pr8 = x10.powi(2i32) * x34;
+    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
+    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
+    let x40 = x23 - x39;
+    let x41 = x7 * pr6 * ir0;
+    let x42 = x6 * x38;
+    let x43 = x21 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x35.powi(2i32);
-    let pr16 = x10 * x37;
+    let pr17 = x10.powi(2i32) * x34.powi(2i32);
+    let pr16 = x10 * x36;
     bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x28 - x7 * x32) + x36 * pr2)
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x31 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x35.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
+            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
                 - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x35.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x35.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x37 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
+                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
+                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
     bias[1usize] = u3 * (x19 - x20);
     bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x35;
+    let pr4 = x10 * x34;
     let pr1 = u5 * x5;
     bias[3usize] = -(u7.powi(2i32) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x42 - x43)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
                 - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x38 * ir0)
-                - u3 * (x9 * x35 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x38 * ir0))
-        + u5 * (x25 + x5 * (x22 - x23)) - x41 * pr1
-        - u3 * (x19 - x20 - x31 - (x12 + x13) * pr10 - d3 * x30));
+                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
+                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
+        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
+        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
     bias[4usize] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x30 * ir0 - x8 * x35 * ir0
+                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
                 - x8 * pr8 * ir0.powi(3i32))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x39)
+                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
             + u4 * pr4 * ir0.powi(3i32))
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x42 - x43)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x41 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x38 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
+                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
         - x2
-            * (u4 * (x25 + x5 * (x22 - x23 + x40))
-                + u4 * (d2 * pr1 + x25 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x43 + x5 * (x22 - x23 + x39))
+                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2023 operations.
 #[inline(never)]
@@ -2132,373 +2132,373 @@ pub fn state_terms(
     let x130 = ig11 * x40;
     let x131 = ig31 * x40;
     let x132 = mc + md + me + mf + mg;
-    let x133 = x83 - ic11 * x6;
-    let x134 = x56 * pr0;
-    let x135 = x32 * pr0;
-    let x136 = x17 + x46 + x4 * (rr + x18 - x52);
+    let x133 = x17 + x46 + x4 * (rr + x18 - x52);
     let pr27 = x7 * x51;
-    let x137 = d1 + pr27;
-    let x138 = x6 * x50 + x5 * x137;
-    let x139 = rr + x18 - x19;
-    let x140 = x4 * x139;
-    let x141 = x17 + x140;
+    let x134 = d1 + pr27;
+    let x135 = x6 * x50 + x5 * x134;
+    let x136 = rr + x18 - x19;
+    let x137 = x4 * x136;
+    let x138 = x17 + x137;
     let pr11 = x24 * x40;
-    let x142 = x3 * x25 + x4 * pr11;
+    let x139 = x3 * x25 + x4 * pr11;
     let pr92 = d4 * x40;
-    let x143 = pr92;
-    let x144 = l6 * x142;
-    let x145 = x4 * (rr - x62 - x143) - x144;
+    let x140 = pr92;
+    let x141 = l6 * x139;
+    let x142 = x4 * (rr - x62 - x140) - x141;
     let pr5 = x24 * x41;
-    let x146 = l5 * x40 - l6 * pr5 - d4 * x41;
+    let x143 = l5 * x40 - l6 * pr5 - d4 * x41;
     let pr63 = md * pr13;
     let pr23 = x0 * x4;
-    let x147 = -(x0 * pr63 + mc * (x1 * x35 + x39 * pr23) + me * (x0 * x136 + x1 * x138)
-        + mf * (x1 * x60 + x0 * x141) + mg * (x0 * x145 + x1 * x146));
-    let x148 = x6 * x137;
-    let x149 = rr - x52 + x148;
+    let x144 = -(x0 * pr63 + mc * (x1 * x35 + x39 * pr23) + me * (x0 * x133 + x1 * x135)
+        + mf * (x0 * x138 + x1 * x60) + mg * (x0 * x142 + x1 * x143));
+    let x145 = x6 * x134;
+    let x146 = rr - x52 + x145;
     let pr4 = x8 * x51;
-    let x150 = x4 * pr4 - x3 * x149;
-    let x151 = rr - x19 + x57;
-    let x152 = x4 * pr6 - x3 * x151;
-    let x153 = rr - x62 - x143 - l6 * pr11;
+    let x147 = x4 * pr4 - x3 * x146;
+    let x148 = rr - x19 + x57;
+    let x149 = x4 * pr6 - x3 * x148;
+    let x150 = rr - x62 - x140 - l6 * pr11;
     let pr10 = l6 * x25;
-    let x154 = x4 * pr10 + x3 * x153;
+    let x151 = x4 * pr10 + x3 * x150;
     let pr38 = mc * x39;
     let pr60 = rr * md;
-    let x155 = pr38 + pr60;
-    let pr64 = me * x150;
-    let pr65 = mf * x152;
-    let pr93 = mg * x154;
-    let pr73 = x3 * x155;
-    let x156 = x1 * pr64 + x1 * pr65 - x1 * pr93 - x1 * pr73;
-    let x157 = x52 - x148;
-    let x158 = d4 + pr31;
-    let x159 = x64 + x22 * x158;
-    let x160 = x63 - x23 * x158;
-    let x161 = x5 * x159 - x6 * x160;
-    let x162 = x6 * x159 + x5 * x160;
+    let x152 = pr38 + pr60;
+    let pr64 = me * x147;
+    let pr65 = mf * x149;
+    let pr93 = mg * x151;
+    let pr73 = x3 * x152;
+    let x153 = x1 * pr64 + x1 * pr65 - x1 * pr93 - x1 * pr73;
+    let x154 = x52 - x145;
+    let x155 = d4 + pr31;
+    let x156 = x64 + x22 * x155;
+    let x157 = x63 - x23 * x155;
+    let x158 = x5 * x156 - x6 * x157;
+    let x159 = x6 * x156 + x5 * x157;
     let pr24 = x1 * x4;
-    let x163 = mc * (x0 * x38 - x35 * pr24) + mf * (x0 * x58 - x60 * pr24)
-        + me * (x0 * x157 - x138 * pr24) + mg * (x0 * x161 - x162 * pr24);
-    let x164 = pr4 * pr16 - x51 * pr7;
+    let x160 = mc * (x0 * x38 - x35 * pr24) + mf * (x0 * x58 - x60 * pr24)
+        + me * (x0 * x154 - x135 * pr24) + mg * (x0 * x158 - x159 * pr24);
+    let x161 = pr4 * pr16 - x51 * pr7;
     let pr82 = x5 * pr4;
     let pr22 = d3 * mf;
-    let x165 = -(me * (x0 * pr82 - x1 * x164) + (x0 * pr17 + x1 * x11) * pr22);
+    let x162 = -(me * (x0 * pr82 - x1 * x161) + (x0 * pr17 + x1 * x11) * pr22);
     let pr40 = x3 * x24;
     let pr8 = x25 * x40;
-    let x166 = pr40 - x4 * pr8;
+    let x163 = pr40 - x4 * pr8;
     let pr2 = x25 * x41;
     let pr19 = l6 * mg;
-    let x167 = (x1 * x166 + x0 * pr2) * pr19;
-    let x168 = -(x1 * pr63 - mc * (x0 * x35 - x39 * pr24) - me * (x0 * x138 - x1 * x136)
-        - mf * (x0 * x60 - x1 * x141) - mg * (x0 * x146 - x1 * x145));
-    let x169 = x0 * pr73 + x0 * pr93 - x0 * pr64 - x0 * pr65;
-    let x170 = mc * (x1 * x38 + x35 * pr23) + mf * (x1 * x58 + x60 * pr23)
-        + me * (x1 * x157 + x138 * pr23) + mg * (x1 * x161 + x162 * pr23);
-    let x171 = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 + x0 * x164);
-    let x172 = (x1 * pr2 - x0 * x166) * pr19;
-    let x173 = x138.powi(2i32);
-    let x174 = x3 * (x82 - ic33 * x5);
-    let x175 = x4 * x25 - x3 * pr11;
-    let x176 = ig31 * x175;
-    let x177 = x129 - x176;
-    let x178 = x4 * x24 + x3 * pr8;
-    let x179 = ig31 * pr71 - ig33 * x175;
-    let x180 = ie22 * x12 + x125;
+    let x164 = (x1 * x163 + x0 * pr2) * pr19;
+    let x165 = -(x1 * pr63 - mc * (x0 * x35 - x39 * pr24) - me * (x0 * x135 - x1 * x133)
+        - mf * (x0 * x60 - x1 * x138) - mg * (x0 * x143 - x1 * x142));
+    let x166 = x0 * pr73 + x0 * pr93 - x0 * pr64 - x0 * pr65;
+    let x167 = mc * (x1 * x38 + x35 * pr23) + mf * (x1 * x58 + x60 * pr23)
+        + me * (x1 * x154 + x135 * pr23) + mg * (x1 * x158 + x159 * pr23);
+    let x168 = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 + x0 * x161);
+    let x169 = (x1 * pr2 - x0 * x163) * pr19;
+    let x170 = x135.powi(2i32);
+    let x171 = x3 * (x82 - ic33 * x5);
+    let x172 = x83 - ic11 * x6;
+    let x173 = x4 * x25 - x3 * pr11;
+    let x174 = ig31 * x173;
+    let x175 = x129 - x174;
+    let x176 = x4 * x24 + x3 * pr8;
+    let x177 = ig31 * pr71 - ig33 * x173;
+    let x178 = ie22 * x12 + x125;
     let pr41 = x3 * x35;
     let pr70 = x3 * x6;
-    let pr43 = x3 * x138;
-    let pr80 = x4 * x138;
+    let pr43 = x3 * x135;
+    let pr80 = x4 * x135;
     let pr42 = x3 * x60;
     let pr79 = x4 * x60;
-    let pr72 = x3 * x146;
-    let pr30 = x4 * x146;
-    let x181 = pr38 * pr41
-        + x5 * (x7 * x113 + x3 * x133 + if11 * (pr70 + x7 * x10) - x8 * x180)
-        + x6 * (x114 + x115 - x174) + me * (x149 * pr43 - pr4 * pr80)
-        + mf * (x151 * pr42 - pr6 * pr79) + mg * (x153 * pr72 + pr10 * pr30) + x40 * x177
-        - ig22 * x178 * pr2 - x179 * pr5;
-    let x182 = ic22 + id22;
+    let pr72 = x3 * x143;
+    let pr30 = x4 * x143;
+    let x179 = pr38 * pr41
+        + x5 * (x3 * x172 + if11 * (pr70 + x7 * x10) + x7 * x113 - x8 * x178)
+        + x6 * (x114 + x115 - x171) + me * (x146 * pr43 - pr4 * pr80)
+        + mf * (x148 * pr42 - pr6 * pr79) + mg * (x150 * pr72 + pr10 * pr30) + x40 * x175
+        - ig22 * x176 * pr2 - x177 * pr5;
+    let x180 = ic22 + id22;
     let pr77 = x4 * x38;
     let pr94 = ig22 * x24;
-    let x183 = x4 * x182 + x7 * x180 + x8 * (x111 + x112 + if11 * x10)
+    let x181 = x4 * x180 + x7 * x178 + x8 * (x111 + x112 + if11 * x10)
         + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x138.powi(2i32) - x136 * x157)
-        + mf * (x4 * x60.powi(2i32) - x58 * x141) + x178 * pr94 - x25 * x179
-        - mg * (x145 * x161 - x162 * pr30);
-    let x184 = ie33 + if11;
+        + me * (x4 * x135.powi(2i32) - x133 * x154)
+        + mf * (x4 * x60.powi(2i32) - x58 * x138) + x176 * pr94 - x25 * x177
+        - mg * (x142 * x158 - x159 * pr30);
+    let x182 = ie33 + if11;
     let pr44 = x5 * x51;
-    let pr46 = x51 * x138;
-    let x185 = x114 + x184 * pr29 + me * (x8 * (x136 * pr44 - pr16 * pr46) + pr7 * pr46)
-        + (x8 * (x5 * x141 - x60 * pr16) + x60 * pr7) * pr22;
-    let x186 = x129 - x176 + (pr8 * pr30 - x146 * pr40 - x145 * pr2) * pr19;
-    let x187 = ig31 * pr5;
-    let x188 = ig33 * pr5;
-    let x189 = ie22 + if22;
-    let x190 = x8 * (x116 + x117 - x60 * pr22 - (ie22 - if11 + if22) * pr26)
-        - me * x138 * pr4 - pr2 * pr94 - x25 * (x131 - x188 - x162 * pr19);
+    let pr46 = x51 * x135;
+    let x183 = x114 + x182 * pr29 + me * (x8 * (x133 * pr44 - pr16 * pr46) + pr7 * pr46)
+        + (x8 * (x5 * x138 - x60 * pr16) + x60 * pr7) * pr22;
+    let x184 = x129 - x174 + (pr8 * pr30 - x143 * pr40 - x142 * pr2) * pr19;
+    let x185 = ig31 * pr5;
+    let x186 = ig33 * pr5;
+    let x187 = ie22 + if22;
+    let x188 = x8 * (x116 + x117 - x60 * pr22 - (ie22 - if11 + if22) * pr26)
+        - me * x135 * pr4 - pr2 * pr94 - x25 * (x131 - x186 - x159 * pr19);
     let pr84 = x6 * x8.powi(2i32);
-    let x191 = x118 + x6 * x184 + me * (x149 * pr27 + x51.powi(2i32) * pr84)
-        + (d3 * pr84 + x7 * x151) * pr22;
-    let x192 = x130 - x187 + (l6 * x25.powi(2i32) * x40 - x24 * x153) * pr19;
-    let x193 = ie31 * x8 - me * x8 * (x157 * pr44 + x6 * pr46)
+    let x189 = x118 + x6 * x182 + me * (x146 * pr27 + x51.powi(2i32) * pr84)
+        + (d3 * pr84 + x7 * x148) * pr22;
+    let x190 = x130 - x185 + (l6 * x25.powi(2i32) * x40 - x24 * x150) * pr19;
+    let x191 = ie31 * x8 - me * x8 * (x154 * pr44 + x6 * pr46)
         - mf * (x5 * x58 + x6 * x60) * pr6;
-    let x194 = -(ig31 * x25 - (x161 * pr2 + x162 * pr8) * pr19);
-    let x195 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
-    let x196 = u4.powi(2i32) * x39 + x195 * pr14 - u5.powi(2i32) * x38;
+    let x192 = -(ig31 * x25 - (x158 * pr2 + x159 * pr8) * pr19);
+    let x193 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
+    let x194 = u4.powi(2i32) * x39 + x193 * pr14 - u5.powi(2i32) * x38;
     let pr21 = u5 * x4;
     let pr3 = u4 * x3;
-    let x197 = u3
+    let x195 = u3
         * (u3 * x35 + 2.0 * (x35 * pr21) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
         + u5.powi(2i32) * x35;
-    let x198 = 2.0 * (u4 * u5 * x35) - x195 * pr9;
-    let pr81 = x4 * x196;
-    let x199 = pr81 - x3 * x198;
-    let x200 = u3.powi(2i32) + u4.powi(2i32);
-    let x201 = rr - x19 - x47 + x48 + x57;
-    let x202 = pr34 + u7 * x51;
-    let x203 = u5 * x58;
+    let x196 = 2.0 * (u4 * u5 * x35) - x193 * pr9;
+    let pr81 = x4 * x194;
+    let x197 = pr81 - x3 * x196;
+    let x198 = u3.powi(2i32) + u4.powi(2i32);
+    let x199 = rr - x19 - x47 + x48 + x57;
+    let x200 = pr34 + u7 * x51;
+    let x201 = u5 * x58;
     let pr56 = u7 * l3;
-    let x204 = pr17 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr25 + x140)
-        - x50 * pr0 + x137 * pr1 + x202 * pr17 - x203;
-    let x205 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x206 = u5.powi(2i32) * x137 + u7.powi(2i32) * pr27;
-    let x207 = u4 * (u4 * x201 + 2.0 * (u7 * pr27)) + x6 * x206 + x204 * pr14
-        - x205 * pr0;
-    let x208 = u7 * x6;
-    let x209 = u4 + x208;
-    let x210 = x7 * pr0;
-    let x211 = x210 - x8 * x209;
-    let x212 = x4 * x211;
-    let x213 = u7 + x69;
-    let x214 = x213 * pr7;
-    let x215 = x212 + x214;
-    let x216 = x50 * pr1;
-    let x217 = x137 * pr0;
-    let x218 = x139 * pr3;
-    let x219 = (x15 + x16) * pr21;
-    let x220 = d3 * x215;
+    let x202 = pr17 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr25 + x137)
+        - x50 * pr0 + x134 * pr1 + x200 * pr17 - x201;
+    let x203 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x204 = u5.powi(2i32) * x134 + u7.powi(2i32) * pr27;
+    let x205 = u4 * (u4 * x199 + 2.0 * (u7 * pr27)) + x6 * x204 + x202 * pr14
+        - x203 * pr0;
+    let x206 = u7 * x6;
+    let x207 = u4 + x206;
+    let x208 = x7 * pr0;
+    let x209 = x208 - x8 * x207;
+    let x210 = x4 * x209;
+    let x211 = u7 + x69;
+    let x212 = x211 * pr7;
+    let x213 = x210 + x212;
+    let x214 = x50 * pr1;
+    let x215 = x134 * pr0;
+    let x216 = x136 * pr3;
+    let x217 = (x15 + x16) * pr21;
+    let x218 = d3 * x213;
     let pr28 = u4 * x4;
     let pr58 = u7 * x11;
-    let x221 = u3
-        * (l3 * x215 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x201 * pr3 - pr4 * pr28 + x4 * (x216 + x217) + x218 + x219 + x220
-            + x51 * pr58) + x5 * x206 + x205 * pr1;
-    let x222 = u5 * x60;
+    let x219 = u3
+        * (l3 * x213 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x199 * pr3 - pr4 * pr28 + x4 * (x214 + x215) + x216 + x217 + x218
+            + x51 * pr58) + x5 * x204 + x203 * pr1;
+    let x220 = u5 * x60;
     let pr83 = x6 * x8;
-    let x223 = x204 * pr9 + u7.powi(2i32) * pr4
+    let x221 = x202 * pr9 + u7.powi(2i32) * pr4
         + u4
-            * (pr56 * pr83 + u4 * pr4 - x216 - x217 - u5 * (x44 + x45) - x222
-                + x202 * pr83);
-    let x224 = x4 * x207 + x3 * x223;
-    let x225 = x30 - 2.0 * x31 - x56 * pr1 + x203 - u3 * x141;
-    let x226 = x49 - 2.0 * x55;
+            * (pr56 * pr83 + u4 * pr4 - x214 - x215 - u5 * (x44 + x45) - x220
+                + x200 * pr83);
+    let x222 = x4 * x205 + x3 * x221;
+    let x223 = x30 - 2.0 * x31 + x201 - u3 * x138 - x56 * pr1;
+    let x224 = x49 - 2.0 * x55;
     let pr59 = u7.powi(2i32) * d3;
-    let x227 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x228 = u4 * (2.0 * x54 + u4 * x151) + x6 * x227 - x225 * pr14 - x226 * pr0;
-    let x229 = x5 * x227 + x226 * pr1
+    let x225 = x7 * pr59 + u5.powi(2i32) * x56;
+    let x226 = u4 * (2.0 * x54 + u4 * x148) + x6 * x225 - x223 * pr14 - x224 * pr0;
+    let x227 = x56 * pr0;
+    let x228 = x5 * x225 + x224 * pr1
         - u3
-            * (pr6 * pr28 - x218 - x219 - u3 * x60 - x151 * pr3 - x4 * (x53 + x134)
-                - d3 * (x212 + x214 + pr58));
-    let x230 = u4 + 2.0 * x208;
-    let x231 = u7.powi(2i32) * pr6 - u4 * (x53 + x134 + x222 - x230 * pr6) - x225 * pr9;
-    let x232 = x4 * x228 + x3 * x231;
-    let x233 = u9 * pr8;
-    let x234 = u5 * pr5 - x233;
-    let x235 = x66 * pr0;
-    let x236 = x65 * pr1;
-    let x237 = u5 * pr11;
-    let x238 = u9 * pr2;
+            * (pr6 * pr28 - x216 - x217 - u3 * x60 - x148 * pr3 - x4 * (x53 + x227)
+                - d3 * (x210 + x212 + pr58));
+    let x229 = u4 + 2.0 * x206;
+    let x230 = u7.powi(2i32) * pr6 - u4 * (x53 + x220 + x227 - x229 * pr6) - x223 * pr9;
+    let x231 = x4 * x226 + x3 * x230;
+    let x232 = u9 * pr8;
+    let x233 = u5 * pr5 - x232;
+    let x234 = x66 * pr0;
+    let x235 = x65 * pr1;
+    let x236 = u5 * pr11;
+    let x237 = u9 * pr2;
     let pr32 = u5 * x40;
     let pr33 = u5 * x41;
     let pr78 = x4 * x41;
     let pr89 = u9 * l6;
-    let x239 = d4 * pr32 + l6 * (x237 + x238) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x144 - x4 * pr92) + x65 * pr0 + x66 * pr1 + pr2 * pr89;
-    let x240 = u9.powi(2i32) * pr10
-        - u4 * (d4 * pr33 - l5 * pr32 + l6 * x234 + x235 - x236 - l6 * (x233 + u4 * x25))
-        + x239 * pr9;
+    let x238 = d4 * pr32 + l6 * (x236 + x237) + l5 * pr33
+        - u3 * (x14 - l5 * pr78 - x141 - x4 * pr92) + x65 * pr0 + x66 * pr1 + pr2 * pr89;
+    let x239 = u9.powi(2i32) * pr10
+        - u4 * (d4 * pr33 - l5 * pr32 + l6 * x233 + x234 - x235 - l6 * (x232 + u4 * x25))
+        + x238 * pr9;
     let pr90 = u9 * pr10;
-    let x241 = 2.0 * (x22 * pr90) - u5 * x66;
-    let x242 = 2.0 * (x23 * pr90) + u5 * x65;
+    let x240 = 2.0 * (x22 * pr90) - u5 * x66;
+    let x241 = 2.0 * (x23 * pr90) + u5 * x65;
     let pr37 = rr * pr3;
     let pr91 = u9.powi(2i32) * l6;
-    let x243 = u3
+    let x242 = u3
         * (pr37 + pr10 * pr28 - d4 * (x40 * pr3 + x41 * pr21)
-            - l5 * (x41 * pr3 - x40 * pr21) - l6 * (u9 * pr40 + x4 * x234 - u4 * x175)
-            + u3 * x146 + x153 * pr3 - x4 * (x235 - x236) - x166 * pr89) + x241 * pr0
-        + x242 * pr1 - pr5 * pr91;
-    let x244 = u4 * (2.0 * (u9 * pr31) - u4 * x153) + x239 * pr14 - x241 * pr1
-        + x242 * pr0 + pr11 * pr91;
-    let x245 = x4 * x244 + x3 * x240;
-    let x246 = x4 * x73;
-    let x247 = u4 + x6 * x71 - x5 * x70;
-    let x248 = u5 * x3;
-    let x249 = x3 * x72 - x246 + x248;
-    let x250 = x247 * pr16;
-    let x251 = 2.0 * u5 + x67;
-    let x252 = x74 - u3 * (x5 * x249 - x250) - x251 * pr20;
-    let x253 = x247 * pr25;
-    let x254 = x75 - u3 * (x253 + x6 * x249) + x251 * pr12;
-    let x255 = ic11 * x252;
-    let x256 = ic31 * x254;
-    let x257 = u4 * x73 - x247 * pr9;
-    let x258 = x3 * x84 - x246 + x248;
-    let x259 = 2.0 * u5 + u6 + x67;
-    let x260 = id11 * (x74 - x259 * pr20 + u3 * (x250 - x5 * x258) + x71 * x84);
-    let x261 = x213 * pr74;
-    let x262 = x3 * x211;
-    let x263 = x5 * x101;
-    let x264 = x93 + x263;
-    let x265 = u5 * (2.0 * u7 + x68);
+            - l5 * (x41 * pr3 - x40 * pr21) - l6 * (u9 * pr40 + x4 * x233 - u4 * x173)
+            + u3 * x143 + x150 * pr3 - x4 * (x234 - x235) - x163 * pr89) + x240 * pr0
+        + x241 * pr1 - pr5 * pr91;
+    let x243 = u4 * (2.0 * (u9 * pr31) - u4 * x150) + x238 * pr14 - x240 * pr1
+        + x241 * pr0 + pr11 * pr91;
+    let x244 = x4 * x243 + x3 * x239;
+    let x245 = x4 * x73;
+    let x246 = u4 + x6 * x71 - x5 * x70;
+    let x247 = u5 * x3;
+    let x248 = x3 * x72 - x245 + x247;
+    let x249 = x246 * pr16;
+    let x250 = 2.0 * u5 + x67;
+    let x251 = x74 - u3 * (x5 * x248 - x249) - x250 * pr20;
+    let x252 = x246 * pr25;
+    let x253 = x75 - u3 * (x252 + x6 * x248) + x250 * pr12;
+    let x254 = ic11 * x251;
+    let x255 = ic31 * x253;
+    let x256 = u4 * x73 - x246 * pr9;
+    let x257 = x3 * x84 - x245 + x247;
+    let x258 = 2.0 * u5 + u6 + x67;
+    let x259 = id11 * (x74 - x258 * pr20 + u3 * (x249 - x5 * x257) + x71 * x84);
+    let x260 = x211 * pr74;
+    let x261 = x3 * x209;
+    let x262 = x5 * x101;
+    let x263 = x93 + x262;
+    let x264 = u5 * (2.0 * u7 + x68);
     let pr48 = u3 * x5;
-    let x266 = (x94 + x95 - x96) * pr48 + (x97 + x98) * pr20 - x265;
-    let x267 = pr57;
-    let x268 = x99 - x6 * x101 + x267;
+    let x265 = x264 - (x94 + x95 - x96) * pr48 - (x97 + x98) * pr20;
+    let x266 = pr57;
+    let x267 = x99 - x6 * x101 + x266;
     let pr52 = u4 * x8;
-    let x269 = u7 * x91 - u3 * (x261 - x262 + x9 * x264) + x268 * pr52 + x7 * x266;
-    let x270 = u5 * x101
-        + u3 * ((u4 + x93 + x263) * pr25 + x6 * (x94 + x95 - x96 + x248))
+    let x268 = u7 * x91 - x7 * x265 - u3 * (x260 - x261 + x9 * x263) + x267 * pr52;
+    let x269 = u5 * x101
+        + u3 * ((u4 + x93 + x262) * pr25 + x6 * (x94 + x95 - x96 + x247))
         - (u5 + x97 + x98) * pr12;
-    let x271 = ie31 * x270;
-    let x272 = ie11 * x269;
-    let x273 = x8 * pr0;
-    let x274 = x7 * x209 + x273;
-    let x275 = x3 * x274;
-    let x276 = x213 * pr75;
-    let x277 = x275 - x276;
+    let x270 = ie31 * x269;
+    let x271 = ie11 * x268;
+    let x272 = x8 * pr0;
+    let x273 = x7 * x207 + x272;
+    let x274 = x3 * x273;
+    let x275 = x211 * pr75;
+    let x276 = x274 - x275;
     let pr51 = u4 * x7;
-    let x278 = ie22 * (x102 + x8 * x266 + u3 * (x275 - x276 + x11 * x264) - x268 * pr51);
-    let x279 = ie33 * x270;
-    let x280 = ie31 * x269;
-    let x281 = x5 * x122;
-    let x282 = x93 + x281;
-    let x283 = (x94 - x96 + x120) * pr48 + (x97 + x121) * pr20 - x265;
-    let x284 = x99 + x267 - x6 * x122;
-    let x285 = if11
-        * (u7 * x119 - u3 * (x261 - x262 + x9 * x282) + x284 * pr52 + x7 * x283
+    let x277 = ie22 * (x102 + u3 * (x274 - x275 + x11 * x263) - x267 * pr51 - x8 * x265);
+    let x278 = ie33 * x269;
+    let x279 = ie31 * x268;
+    let x280 = x5 * x122;
+    let x281 = x93 + x280;
+    let x282 = x264 - (x94 - x96 + x120) * pr48 - (x97 + x121) * pr20;
+    let x283 = x99 + x266 - x6 * x122;
+    let x284 = if11
+        * (u7 * x119 - x7 * x282 - u3 * (x260 - x261 + x9 * x281) + x283 * pr52
             - x92 * x119);
-    let x286 = x102 + x8 * x283 + u3 * (x275 - x276 + x11 * x282) - x284 * pr51;
-    let x287 = if11
-        * (u5 * x122 + u3 * ((u4 + x93 + x281) * pr25 + x6 * (x94 - x96 + x120 + x248))
+    let x285 = x102 + u3 * (x274 - x275 + x11 * x281) - x283 * pr51 - x8 * x282;
+    let x286 = if11
+        * (u5 * x122 + u3 * ((u4 + x93 + x280) * pr25 + x6 * (x94 - x96 + x120 + x247))
             - (u5 + x97 + x121) * pr12 + x90 * x119);
     let pr53 = u5 * x24;
-    let x288 = pr53 - u4 * pr2 + u3 * x178;
+    let x287 = pr53 + u3 * x176 - u4 * pr2;
     let pr54 = u5 * x25;
-    let x289 = pr54 + u4 * pr5 + u3 * x175;
-    let x290 = x128 * pr78 - x166 * x288 - x142 * x289;
-    let x291 = x40 * x128 + x289 * pr5 - x288 * pr2;
-    let x292 = x41 * x128 + x288 * pr8 - x289 * pr11;
-    let x293 = x24 * x288 + x25 * x289;
-    let x294 = x25 * x288 - x24 * x289;
-    let x295 = x23 * x128 + x22 * x294;
-    let x296 = x22 * x128 - x23 * x294;
-    let x297 = u9 + x23 * x295 + x22 * x296;
+    let x288 = pr54 + u3 * x173 + u4 * pr5;
+    let x289 = x128 * pr78 - x163 * x287 - x139 * x288;
+    let x290 = x40 * x128 + x288 * pr5 - x287 * pr2;
+    let x291 = x41 * x128 + x287 * pr8 - x288 * pr11;
+    let x292 = x24 * x287 + x25 * x288;
+    let x293 = x25 * x287 - x24 * x288;
+    let x294 = x23 * x128 + x22 * x293;
+    let x295 = x22 * x128 - x23 * x293;
+    let x296 = u9 + x23 * x294 + x22 * x295;
     let pr76 = x4 * u9;
-    let x298 = u4 * (x237 + x238 + x25 * x292 + x293 * pr11) + u9 * x288 - x297 * pr53
-        - u3 * (x24 * pr76 - x3 * x234 + u4 * x142 + x290 * pr5 + x142 * x291);
-    let x299 = u3 * (x4 * (u4 * x41 + x41 * x291) + x3 * pr32 - x40 * x290)
-        - u4 * (pr33 + x41 * x293) - u5 * (x22 * x295 - x23 * x296);
-    let x300 = ig31 * x128 - ig33 * x289;
-    let x301 = ig31 * x298;
-    let x302 = ig11 * x299;
-    let x303 = x288 * x300;
-    let pr95 = ig22 * x288;
-    let x304 = x289 * pr95;
-    let x305 = x301 - x302 + x303 + x304;
-    let x306 = ig11 * x128 - ig31 * x289;
-    let x307 = ig22
-        * (u4 * (u5 * pr8 - u9 * pr5 + x293 * pr8 - x24 * x292) + u9 * x289 - x297 * pr54
+    let x297 = u4 * (x236 + x237 + x25 * x291 + x292 * pr11) + u9 * x287 - x296 * pr53
+        - u3 * (x24 * pr76 - x3 * x233 + u4 * x139 + x289 * pr5 + x139 * x290);
+    let x298 = u3 * (x4 * (u4 * x41 + x41 * x290) + x3 * pr32 - x40 * x289)
+        - u4 * (pr33 + x41 * x292) - u5 * (x22 * x294 - x23 * x295);
+    let x299 = ig31 * x128 - ig33 * x288;
+    let x300 = ig31 * x297;
+    let x301 = ig11 * x298;
+    let x302 = x287 * x299;
+    let pr95 = ig22 * x287;
+    let x303 = x288 * pr95;
+    let x304 = x300 - x301 + x302 + x303;
+    let x305 = ig11 * x128 - ig31 * x288;
+    let x306 = ig22
+        * (u4 * (u5 * pr8 - u9 * pr5 + x292 * pr8 - x24 * x291) + u9 * x288 - x296 * pr54
             - u3
-                * (x25 * pr76 - u4 * x166 - x3 * (u5 * pr2 + u9 * pr11) - x166 * x291
-                    + x290 * pr2)) - x128 * x300 - x289 * x306;
-    let x308 = ig33 * x298 - ig31 * x299 + x128 * pr95 - x288 * x306;
-    let x309 = x72 * x76 + x70 * pr66 + x70 * pr67 - x109 + x110 - x124 - ic31 * x252
-        - ic33 * x254 - id11 * (x75 - u3 * (x253 + x6 * x258) + x259 * pr12 + x70 * x84)
-        + x279 + x280 + x287;
-    let x310 = id22 * x257;
-    let x311 = x105 - x106 - x123 - x271 - x272 - x285;
-    let pr39 = if22 * x286;
-    let x312 = x107 - x108 + x278 + pr39;
-    let x313 = x4 * ir0 - x7 * x12 * ir0;
-    let x314 = x16 + x5 * x32;
-    let x315 = rr - x19 + x33;
-    let x316 = 2.0 * u7 + x69;
+                * (x25 * pr76 - u4 * x163 - x3 * (u5 * pr2 + u9 * pr11) - x163 * x290
+                    + x289 * pr2)) - x128 * x299 - x288 * x305;
+    let x307 = ig33 * x297 - ig31 * x298 + x128 * pr95 - x287 * x305;
+    let x308 = x72 * x76 + x70 * pr66 + x70 * pr67 - x109 + x110 - x124 - ic31 * x251
+        - ic33 * x253 - id11 * (x75 - u3 * (x252 + x6 * x257) + x258 * pr12 + x70 * x84)
+        + x278 + x279 + x286;
+    let x309 = id22 * x256;
+    let x310 = x105 - x106 - x123 - x270 - x271 - x284;
+    let pr39 = if22 * x285;
+    let x311 = x107 - x108 + x277 + pr39;
+    let x312 = x4 * ir0 - x7 * x12 * ir0;
+    let x313 = x16 + x5 * x32;
+    let x314 = rr - x19 + x33;
+    let x315 = 2.0 * u7 + x69;
     let pr55 = u5.powi(2i32) * x6;
     let pr35 = u7 * x12;
-    let x317 = pr15 * pr55 + u4 * (x4 * (2.0 * x273 + x7 * x230) + x316 * pr15)
+    let x316 = pr15 * pr55 + u4 * (x4 * (2.0 * x272 + x7 * x229) + x315 * pr15)
         - u7 * (2.0 * (pr0 * pr7) - pr35);
-    let x318 = x4 * x274 + x213 * pr15;
-    let pr45 = x12.powi(2i32) * x277;
-    let x319 = x277 * ir0 + pr45 * ir0.powi(3i32);
-    let x320 = rf * (x7 * pr35 * ir0 + x8 * x319);
-    let x321 = x55 - x320;
-    let x322 = x8 * pr35 * ir0;
-    let x323 = x7 * x319;
+    let x317 = x4 * x273 + x211 * pr15;
+    let pr45 = x12.powi(2i32) * x276;
+    let x318 = x276 * ir0 + pr45 * ir0.powi(3i32);
+    let x319 = rf * (x7 * pr35 * ir0 + x8 * x318);
+    let x320 = x55 - x319;
+    let x321 = x8 * pr35 * ir0;
+    let x322 = x7 * x318;
+    let x323 = x32 * pr0;
     m[0usize] = x132;
     m[1usize] = 0.0;
-    m[2usize] = x147;
-    m[3usize] = x156;
-    m[4usize] = x163;
+    m[2usize] = x144;
+    m[3usize] = x153;
+    m[4usize] = x160;
     m[5usize] = 0.0;
-    m[6usize] = x165;
+    m[6usize] = x162;
     m[7usize] = 0.0;
-    m[8usize] = x167;
+    m[8usize] = x164;
     m[9usize] = 0.0;
     m[10usize] = x132;
-    m[11usize] = x168;
-    m[12usize] = x169;
-    m[13usize] = x170;
+    m[11usize] = x165;
+    m[12usize] = x166;
+    m[13usize] = x167;
     m[14usize] = 0.0;
-    m[15usize] = x171;
+    m[15usize] = x168;
     m[16usize] = 0.0;
-    m[17usize] = x172;
-    m[18usize] = x147;
-    m[19usize] = x168;
+    m[17usize] = x169;
+    m[18usize] = x144;
+    m[19usize] = x165;
     m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x114 + x115 + if11 * pr29 - x174) - x133 * pr70 + id11 * x3
-                + x41 * x177) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x136.powi(2i32) + x173)
-        + mf * (x61 + x141.powi(2i32)) + mg * (x145.powi(2i32) + x146.powi(2i32))
-        + ig22 * x178.powi(2i32) - x175 * x179;
-    m[21usize] = x181;
-    m[22usize] = x183;
+            * (x5 * (x114 + x115 + if11 * pr29 - x171) - x172 * pr70 + id11 * x3
+                + x41 * x175) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x133.powi(2i32) + x170)
+        + mf * (x61 + x138.powi(2i32)) + mg * (x142.powi(2i32) + x143.powi(2i32))
+        + ig22 * x176.powi(2i32) - x173 * x177;
+    m[21usize] = x179;
+    m[22usize] = x181;
     m[23usize] = x86;
-    m[24usize] = x185;
+    m[24usize] = x183;
     m[25usize] = x125;
-    m[26usize] = x186;
-    m[27usize] = x156;
-    m[28usize] = x169;
-    m[29usize] = x181;
+    m[26usize] = x184;
+    m[27usize] = x153;
+    m[28usize] = x166;
+    m[29usize] = x179;
     let pr96 = x25.powi(2i32) * x41.powi(2i32);
     m[30usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
-            * (ic11 * x5 + x82 + x7 * (x116 + x117)
-                + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x189))
+            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x187)
+                + x7 * (x116 + x117))
         + x6 * (x83 + ic33 * x6 + x118 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x149.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x151.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x153.powi(2i32)) + x40 * (x130 - x187)
-        + ig22 * pr96 - (x131 - x188) * pr5;
-    m[31usize] = x190;
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x146.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x148.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x150.powi(2i32)) + x40 * (x130 - x185)
+        + ig22 * pr96 - (x131 - x186) * pr5;
+    m[31usize] = x188;
     m[32usize] = 0.0;
-    m[33usize] = x191;
+    m[33usize] = x189;
     m[34usize] = x126;
-    m[35usize] = x192;
-    m[36usize] = x163;
-    m[37usize] = x170;
-    m[38usize] = x183;
-    m[39usize] = x190;
+    m[35usize] = x190;
+    m[36usize] = x160;
+    m[37usize] = x167;
+    m[38usize] = x181;
+    m[39usize] = x188;
     m[40usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
-        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x189
-        + x8.powi(2i32) * (ie11 + if11) + me * (x173 + x157.powi(2i32))
-        + mg * (x161.powi(2i32) + x162.powi(2i32));
+        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x187
+        + x8.powi(2i32) * (ie11 + if11) + me * (x170 + x154.powi(2i32))
+        + mg * (x158.powi(2i32) + x159.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x193;
+    m[42usize] = x191;
     m[43usize] = x127;
-    m[44usize] = x194;
+    m[44usize] = x192;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
     m[47usize] = x86;
@@ -2508,11 +2508,11 @@ pub fn state_terms(
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x165;
-    m[55usize] = x171;
-    m[56usize] = x185;
-    m[57usize] = x191;
-    m[58usize] = x193;
+    m[54usize] = x162;
+    m[55usize] = x168;
+    m[56usize] = x183;
+    m[57usize] = x189;
+    m[58usize] = x191;
     m[59usize] = 0.0;
     m[60usize] = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
     m[61usize] = 0.0;
@@ -2526,59 +2526,59 @@ pub fn state_terms(
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x167;
-    m[73usize] = x172;
-    m[74usize] = x186;
-    m[75usize] = x192;
-    m[76usize] = x194;
+    m[72usize] = x164;
+    m[73usize] = x169;
+    m[74usize] = x184;
+    m[75usize] = x190;
+    m[76usize] = x192;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
         + l6.powi(2i32) * mg * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
     let pr50 = u3 * pr37;
-    let pr47 = x200 * pr13;
-    f[0usize] = -(mc * (x1 * x199 - x0 * x197) - md * (2.0 * (x0 * pr50) - x1 * pr47)
-        + me * (x1 * x224 - x0 * x221) + mf * (x1 * x232 - x0 * x229)
-        - mg * (x0 * x243 + x1 * x245));
-    f[1usize] = md * (2.0 * (x1 * pr50) + x0 * pr47) - mg * (x0 * x245 - x1 * x243)
-        + mc * (x1 * x197 + x0 * x199) + me * (x1 * x221 + x0 * x224)
-        + mf * (x1 * x229 + x0 * x232);
+    let pr47 = x198 * pr13;
+    f[0usize] = -(mc * (x1 * x197 - x0 * x195) - md * (2.0 * (x0 * pr50) - x1 * pr47)
+        + me * (x1 * x222 - x0 * x219) + mf * (x1 * x231 - x0 * x228)
+        - mg * (x0 * x242 + x1 * x244));
+    f[1usize] = md * (2.0 * (x1 * pr50) + x0 * pr47) - mg * (x0 * x244 - x1 * x242)
+        + mc * (x1 * x195 + x0 * x197) + me * (x1 * x219 + x0 * x222)
+        + mf * (x1 * x228 + x0 * x231);
     f[2usize] = -(x3
-        * (x41 * x305 + 2.0 * (u4 * pr14 * pr61)
-            - x6 * (x78 - x79 - x85 + x255 + x256 + x260) - x5 * x309)
-        + x4 * (x80 + x81 - ic22 * x257 - x310)
-        + mc * (x4 * x39 * x197 + x198 * pr41 - x35 * pr81)
-        + me * (x136 * x221 - x207 * pr80 - x223 * pr43)
-        + mf * (x141 * x229 - x228 * pr79 - x231 * pr42)
-        + mg * (x145 * x243 + x244 * pr30 + x240 * pr72)
-        + x10 * (x105 - x106 - x271 - x272) + x12 * (x107 - x108 + x278) + x12 * pr39
-        + x178 * x307 - x10 * (x123 + x285) - x175 * x308);
+        * (x41 * x304 + 2.0 * (u4 * pr14 * pr61)
+            - x6 * (x78 - x79 - x85 + x254 + x255 + x259) - x5 * x308)
+        + x4 * (x80 + x81 - ic22 * x256 - x309)
+        + mc * (x4 * x39 * x195 + x196 * pr41 - x35 * pr81)
+        + me * (x133 * x219 - x205 * pr80 - x221 * pr43)
+        + mf * (x138 * x228 - x226 * pr79 - x230 * pr42)
+        + mg * (x142 * x242 + x243 * pr30 + x239 * pr72)
+        + x10 * (x105 - x106 - x270 - x271) + x12 * (x107 - x108 + x277) + x12 * pr39
+        + x176 * x306 - x10 * (x123 + x284) - x173 * x307);
     f[3usize] = t4
         + g
-            * (x4 * x155 + me * (x4 * x149 + x3 * pr4) + mf * (x3 * pr6 + x4 * x151)
-                - mg * (x3 * pr10 - x4 * x153)) + x6 * x309 - x198 * pr38
-        - x3 * (u4.powi(2i32) * pr13 - pr47) * pr60 - me * (x207 * pr4 - x149 * x223)
-        - mf * (x228 * pr6 - x151 * x231) - mg * (x244 * pr10 + x153 * x240) - x40 * x305
-        + x307 * pr2 + x308 * pr5
-        - x5 * (x78 - x79 - x85 + x255 + x256 + x260 - x8 * x312 + x7 * x311);
-    f[4usize] = -(x80 + x81 - x182 * x257 - mc * (x38 * x197 + x35 * x196)
-        - me * (x157 * x221 + x138 * x207) - mf * (x58 * x229 + x60 * x228)
-        - mg * (x161 * x243 - x162 * x244) + x24 * x307 - x25 * x308 + x8 * x311
-        + x7 * x312 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x162));
-    f[5usize] = t6 + x310;
+            * (x4 * x152 + me * (x4 * x146 + x3 * pr4) + mf * (x3 * pr6 + x4 * x148)
+                - mg * (x3 * pr10 - x4 * x150)) + x6 * x308 - x196 * pr38
+        - x3 * (u4.powi(2i32) * pr13 - pr47) * pr60 - me * (x205 * pr4 - x146 * x221)
+        - mf * (x226 * pr6 - x148 * x230) - mg * (x243 * pr10 + x150 * x239) - x40 * x304
+        + x306 * pr2 + x307 * pr5
+        - x5 * (x78 - x79 - x85 + x254 + x255 + x259 - x8 * x311 + x7 * x310);
+    f[4usize] = -(x80 + x81 - x180 * x256 - mc * (x38 * x195 + x35 * x194)
+        - me * (x154 * x219 + x135 * x205) - mf * (x58 * x228 + x60 * x226)
+        - mg * (x158 * x242 - x159 * x243) + x24 * x306 - x25 * x307 + x8 * x310
+        + x7 * x311 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x159));
+    f[5usize] = t6 + x309;
     let pr62 = d3 * x12;
-    f[6usize] = t7 - x109 + x110 - x124 + x279 + x280 + x287
-        - mf * (d3 * (x8 * (x5 * x229 + x6 * x228) - x7 * x231) - g * pr62)
-        - me * (x8 * (x221 * pr44 + x6 * x51 * x207) - x223 * pr27 - g * x12 * x51);
+    f[6usize] = t7 - x109 + x110 - x124 + x278 + x279 + x286
+        - mf * (d3 * (x8 * (x5 * x228 + x6 * x226) - x7 * x230) - g * pr62)
+        - me * (x8 * (x219 * pr44 + x6 * x51 * x205) - x221 * pr27 - g * x12 * x51);
     f[7usize] = -pr39;
-    f[8usize] = t9 - q9 * k9 - u9 * c9 - x301 + x302 - x303 - x304
-        - mg * (l6 * (x244 * pr8 - x243 * pr2 - x24 * x240) + g * l6 * x178);
+    f[8usize] = t9 - q9 * k9 - u9 * c9 - x300 + x301 - x302 - x303
+        - mg * (l6 * (x243 * pr8 - x242 * pr2 - x24 * x239) + g * l6 * x176);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr86 = x11 * x12;
-    b[3usize] = x17 + x140
+    b[3usize] = x17 + x137
         - rf
             * (2.0 * (pr86 * ir0) - pr86 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2617,60 +2617,60 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x17 - x11 * pr36 * ir0 + x140);
+    b[29usize] = -(x17 - x11 * pr36 * ir0 + x137);
     b[30usize] = 0.0;
     b[31usize] = x19 + rf * x3 * ir0 - x33;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x20 + rf * x313));
+    b[33usize] = -(x5 * (x20 + rf * x312));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x314;
-    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x315);
-    b[40usize] = x4 * x314;
+    b[38usize] = x313;
+    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x314);
+    b[40usize] = x4 * x313;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * pr17 * ir0;
     b[44usize] = 0.0;
-    let pr88 = x12.powi(2i32) * x277.powi(2i32);
-    let pr87 = x12 * x317;
+    let pr88 = x12.powi(2i32) * x276.powi(2i32);
+    let pr87 = x12 * x316;
     bias[0usize] = d3
-        * (pr7 * pr55 + u4 * (x4 * (2.0 * x210 - x8 * x230) + x316 * pr7)
+        * (pr7 * pr55 + u4 * (x4 * (2.0 * x208 - x8 * x229) + x315 * pr7)
             + u7 * (2.0 * (pr0 * pr15) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x218 + (2.0 * x15 + 2.0 * x16) * pr21)
+        + u4 * (x216 + (2.0 * x15 + 2.0 * x16) * pr21)
         + rf
-            * (x277.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
+            * (x276.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
                 - 5.0 * (pr88 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x277.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x277.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
-                + x12.powi(3i32) * x317 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
+                - 3.0 * (x12.powi(4i32) * x276.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x276.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
+                + x12.powi(3i32) * x316 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
     bias[1usize] = u3 * (x28 - x29);
     bias[2usize] = -(u3 * (x26 + x27));
-    let pr18 = x12 * x277;
+    let pr18 = x12 * x276;
     bias[3usize] = -(pr26 * pr59
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3i32) + x322 - x323)
-                    - x313 * pr1) - u5 * (x3 * pr18 * ir0.powi(3i32) - pr28 * ir0)
-                - u8 * (x11 * pr18 * ir0.powi(3i32) - x318 * ir0)
+                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3i32) + x321 - x322)
+                    - x312 * pr1) - u5 * (x3 * pr18 * ir0.powi(3i32) - pr28 * ir0)
+                - u8 * (x11 * pr18 * ir0.powi(3i32) - x317 * ir0)
                 - u3
-                    * (x11 * x277 * ir0 + x11 * pr45 * ir0.powi(3i32)
-                        - x12 * x318 * ir0)) + u5 * (x135 + x6 * (x49 - x55))
-        - x321 * pr1 - u3 * (x28 - x29 - x218 - x219 - x220));
+                    * (x11 * x276 * ir0 + x11 * pr45 * ir0.powi(3i32)
+                        - x12 * x317 * ir0)) + u5 * (x6 * (x49 - x55) + x323)
+        - x320 * pr1 - u3 * (x28 - x29 - x216 - x217 - x218));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
-                + x6 * pr18 * ir0.powi(3i32) - x12 * x215 * ir0 - x9 * x277 * ir0
+                + x6 * pr18 * ir0.powi(3i32) - x12 * x213 * ir0 - x9 * x276 * ir0
                 - x9 * pr45 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x319)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x318)
                     - u8 * (x5 * pr18 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr18 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x203)
+            + u4 * pr18 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x201)
         + x4
-            * (u4 * (x54 + rf * (x322 - x323)) + u4.powi(2i32) * x315 + x321 * pr0
-                - u5 * (x30 - x32 * pr1)) + x318 * pr34
-        - x3 * (u4 * (x135 + x6 * (x49 - x55 + x320)) + u4 * (x53 + x135 - u4 * x34)));
+            * (u4 * (x54 + rf * (x321 - x322)) + u4.powi(2i32) * x314 + x320 * pr0
+                - u5 * (x30 - x32 * pr1)) + x317 * pr34
+        - x3 * (u4 * (x323 + x6 * (x49 - x55 + x319)) + u4 * (x53 + x323 - u4 * x34)));
 }
 /// The named outputs of `INFO.outputs` at a state. 749 operations.
 #[inline(never)]
@@ -2784,48 +2784,48 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x49 = ig11 * x25;
     let x50 = ig31 * x25;
     let x51 = mc + md + me + mf + mg;
-    let x52 = x39 - ic11 * x5;
-    let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x52 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
     let pr36 = x6 * x30;
-    let x54 = d1 + pr36;
-    let x55 = x5 * x29 + x4 * x54;
-    let x56 = x13 + x3 * (rr + x14 - x15);
+    let x53 = d1 + pr36;
+    let x54 = x5 * x29 + x4 * x53;
+    let x55 = x13 + x3 * (rr + x14 - x15);
     let pr38 = d4 * x25;
-    let x57 = pr38;
+    let x56 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x58 = x3 * (rr - x37 - x57) - l6 * (pr27 + x25 * pr32);
+    let x57 = x3 * (rr - x37 - x56) - l6 * (pr27 + x25 * pr32);
     let pr5 = x18 * x26;
-    let x59 = l5 * x25 - l6 * pr5 - d4 * x26;
-    let x60 = x5 * x54;
-    let x61 = rr - x31 + x60;
-    let pr28 = x2 * x61;
-    let x62 = x30 * pr0 - pr28;
-    let x63 = rr - x15 + x33;
+    let x58 = l5 * x25 - l6 * pr5 - d4 * x26;
+    let x59 = x5 * x53;
+    let x60 = rr - x31 + x59;
+    let pr28 = x2 * x60;
+    let x61 = x30 * pr0 - pr28;
+    let x62 = rr - x15 + x33;
     let pr20 = d3 * pr0;
-    let pr29 = x2 * x63;
-    let x64 = pr20 - pr29;
+    let pr29 = x2 * x62;
+    let x63 = pr20 - pr29;
     let pr39 = l6 * x18;
-    let x65 = rr - x37 - x57 - x25 * pr39;
+    let x64 = rr - x37 - x56 - x25 * pr39;
     let pr8 = x3 * x19;
     let pr40 = l6 * pr8;
-    let pr30 = x2 * x65;
-    let x66 = pr40 + pr30;
+    let pr30 = x2 * x64;
+    let x65 = pr40 + pr30;
     let pr21 = mc * x24;
     let pr12 = rr * md;
-    let x67 = pr21 + pr12;
-    let x68 = x31 - x60;
-    let x69 = d4 + pr39;
-    let x70 = l5 * x17 + x16 * x69;
-    let x71 = l5 * x16 - x17 * x69;
-    let x72 = x4 * x70 - x5 * x71;
-    let x73 = x5 * x70 + x4 * x71;
-    let x74 = x30 * pr35 - x30 * pr7;
+    let x66 = pr21 + pr12;
+    let x67 = x31 - x59;
+    let x68 = d4 + pr39;
+    let x69 = l5 * x17 + x16 * x68;
+    let x70 = l5 * x16 - x17 * x68;
+    let x71 = x4 * x69 - x5 * x70;
+    let x72 = x5 * x69 + x4 * x70;
+    let x73 = x30 * pr35 - x30 * pr7;
     let pr15 = x2 * x18;
     let pr44 = x25 * pr8;
-    let x75 = pr15 - pr44;
-    let x76 = x55.powi(2i32);
-    let x77 = x2 * (x38 - ic33 * x4);
+    let x74 = pr15 - pr44;
+    let x75 = x54.powi(2i32);
+    let x76 = x2 * (x38 - ic33 * x4);
+    let x77 = x39 - ic11 * x5;
     let x78 = pr8 - x25 * pr15;
     let x79 = ig31 * x78;
     let x80 = x48 - x79;
@@ -2839,7 +2839,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x88 = x2 * (x14 - x15);
     let pr19 = u6 * id22;
     let pr13 = u8 * if22;
-    let pr11 = x30 * x55;
+    let pr11 = x30 * x54;
     let pr10 = x19 * x26;
     let pr42 = ig22 * x81;
     let pr33 = x4 * x30;
@@ -2848,10 +2848,10 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr22 = me * x7;
-    let pr23 = me * x62;
-    let pr24 = mf * x64;
-    let pr41 = mg * x66;
-    let pr31 = x2 * x67;
+    let pr23 = me * x61;
+    let pr24 = mf * x63;
+    let pr41 = mg * x65;
+    let pr31 = x2 * x66;
     let pr43 = x19.powi(2i32) * x26.powi(2i32);
     let pr34 = x5 * x7.powi(2i32);
     let pr9 = x4 * x7;
@@ -2869,60 +2869,60 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
                             + if22 * x11.powi(2i32)
                             + x2
-                                * (x4 * (x43 + x44 + if11 * pr6 - x77) - x52 * pr14
+                                * (x4 * (x43 + x44 + if11 * pr6 - x76) - x77 * pr14
                                     + id11 * x2 + x26 * x80)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x53.powi(2i32) + x76) + mf * (x36 + x56.powi(2i32))
-                            + mg * (x58.powi(2i32) + x59.powi(2i32))
+                            + me * (x52.powi(2i32) + x75) + mf * (x36 + x55.powi(2i32))
+                            + mg * (x57.powi(2i32) + x58.powi(2i32))
                             + ig22 * x81.powi(2i32) - x78 * x82))
                 + u4
                     * (x2 * x20 * pr21
-                        + x4 * (x6 * x42 + x2 * x52 + if11 * (pr14 + x6 * x9) - x7 * x83)
-                        + x5 * (x43 + x44 - x77) + me * (x55 * pr28 - pr0 * pr11)
-                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x59 * pr30 + x59 * pr40)
+                        + x4 * (x2 * x77 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x83)
+                        + x5 * (x43 + x44 - x76) + me * (x54 * pr28 - pr0 * pr11)
+                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x58 * pr30 + x58 * pr40)
                         + x25 * x80 - pr10 * pr42 - x82 * pr5)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x55.powi(2i32) - x53 * x68)
-                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + x18 * pr42 - x19 * x82
-                        - mg * (x58 * x72 - x3 * x59 * x73))
+                        + me * (x3 * x54.powi(2i32) - x52 * x67)
+                        + mf * (x3 * x35.powi(2i32) - x34 * x55) + x18 * pr42 - x19 * x82
+                        - mg * (x57 * x71 - x3 * x58 * x72))
                 + u7
                     * (x43 + x84 * pr6
-                        + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
-                        + (x7 * (x4 * x56 - x35 * pr17) + x35 * pr7) * pr1)
-                + u9 * (x48 - x79 + (x59 * pr44 - x59 * pr15 - x58 * pr10) * pr4)
+                        + me * (x7 * (x52 * pr33 - pr11 * pr17) + pr7 * pr11)
+                        + (x7 * (x4 * x55 - x35 * pr17) + x35 * pr7) * pr1)
+                + u9 * (x48 - x79 + (x58 * pr44 - x58 * pr15 - x57 * pr10) * pr4)
                 - u1
                     * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
-                        + me * (x0 * x53 + x1 * x55) + mf * (x1 * x35 + x0 * x56)
-                        + mg * (x0 * x58 + x1 * x59))
+                        + me * (x0 * x52 + x1 * x54) + mf * (x0 * x55 + x1 * x35)
+                        + mg * (x0 * x57 + x1 * x58))
                 - u2
                     * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
-                        - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
-                        - mg * (x0 * x59 - x1 * x58)))
+                        - me * (x0 * x54 - x1 * x52) - mf * (x0 * x35 - x1 * x55)
+                        - mg * (x0 * x58 - x1 * x57)))
         + u5
             * (pr19 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
-                        + me * (x0 * x68 - x55 * pr3) + mg * (x0 * x72 - x73 * pr3))
+                        + me * (x0 * x67 - x54 * pr3) + mg * (x0 * x71 - x72 * pr3))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
-                        + me * (x1 * x68 + x55 * pr2) + mg * (x1 * x72 + x73 * pr2))
+                        + me * (x1 * x67 + x54 * pr2) + mg * (x1 * x71 + x72 * pr2))
                 + u4
                     * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
-                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x73 * pr4))
+                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x72 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
                             + mf * (x34.powi(2i32) + x36) + ig22 * x18.powi(2i32)
                             + ig33 * x19.powi(2i32) + x6.powi(2i32) * x87
-                            + x7.powi(2i32) * (ie11 + if11) + me * (x76 + x68.powi(2i32))
-                            + mg * (x72.powi(2i32) + x73.powi(2i32))))
+                            + x7.powi(2i32) * (ie11 + if11) + me * (x75 + x67.powi(2i32))
+                            + mg * (x71.powi(2i32) + x72.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x68 * pr33 + x5 * pr11) * pr22
+                    * (ie31 * x7 - (x67 * pr33 + x5 * pr11) * pr22
                         - x7 * (x4 * x34 + x5 * x35) * pr1)
-                - u9 * (ig31 * x19 - (x72 * pr10 + x19 * x25 * x73) * pr4))
+                - u9 * (ig31 * x19 - (x71 * pr10 + x19 * x25 * x72) * pr4))
         + u4
             * (u1 * (x1 * pr23 + x1 * pr24 - x1 * pr41 - x1 * pr31)
                 + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr23 - x0 * pr24)
@@ -2930,25 +2930,26 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                     * (u4
                         * (id11 + mc * x24.powi(2i32) + x28
                             + x4
-                                * (ic11 * x4 + x38 + x6 * (x45 + x46)
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87))
+                                * (ic11 * x4 + x38
+                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87)
+                                    + x6 * (x45 + x46))
                             + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x61.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32))
-                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x65.powi(2i32))
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x60.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x62.powi(2i32))
+                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x64.powi(2i32))
                             + x25 * (x49 - x85) + ig22 * pr43 - (x50 - x86) * pr5))
                 + u7
-                    * (x47 + x5 * x84 + me * (x61 * pr36 + x30.powi(2i32) * pr34)
-                        + (d3 * pr34 + x6 * x63) * pr1)
-                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x65) * pr4)
+                    * (x47 + x5 * x84 + me * (x60 * pr36 + x30.powi(2i32) * pr34)
+                        + (d3 * pr34 + x6 * x62) * pr1)
+                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x64) * pr4)
                 - pr9 * pr13)
         + u1
-            * (0.5 * (u1 * x51) + (x1 * x75 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 - x1 * x74) + (pr25 + x1 * x10) * pr1))
+            * (0.5 * (u1 * x51) + (x1 * x74 + x0 * pr10) * pr37
+                - u7 * (me * (x30 * pr25 - x1 * x73) + (pr25 + x1 * x10) * pr1))
         + u2
             * (0.5 * (u2 * x51)
-                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 + x0 * x74))
-                + (x1 * pr10 - x0 * x75) * pr37)
+                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 + x0 * x73))
+                + (x1 * pr10 - x0 * x74) * pr37)
         + 0.5
             * (u9.powi(2i32)
                 * (ig11
@@ -3389,531 +3390,531 @@ pub fn dynamics_jacobian(
     let x219 = ig31 * x214;
     let pr136 = ig31 * x58;
     let x220 = pr136;
-    let x221 = x0 * x93;
-    let x222 = l3 * x14;
-    let x223 = x43 + x222;
-    let x224 = u9 * pr116;
-    let x225 = x1 * x93;
-    let x226 = u3 * x14;
-    let x227 = ie11 * x10;
-    let x228 = ie31 * pr8;
-    let x229 = x227 - x228;
-    let x230 = ie31 * x10;
-    let x231 = ie33 * pr8;
-    let x232 = x230 - x231;
-    let x233 = ig11 * pr31;
-    let x234 = ic33 * x117;
-    let x235 = x129 + x234;
-    let x236 = x119 * x235;
-    let x237 = ic11 * x118;
-    let x238 = x133 + x237;
-    let x239 = x117 * x131;
-    let x240 = x118 * x238;
-    let x241 = x118 * x134;
-    let x242 = x117 * x235;
-    let pr62 = u4 * x6;
-    let x243 = pr8 * pr62;
-    let pr14 = u4 * x3;
-    let x244 = pr1 * pr14;
-    let x245 = x117 * x174;
-    let pr157 = u4 * x61;
-    let x246 = pr157;
-    let x247 = x58 * pr6 - x246;
-    let x248 = x61 * x247;
-    let x249 = x14 * x152;
-    let x250 = x10 * x153;
-    let x251 = ie31 * x153.powi(2i32);
-    let x252 = x154 * pr112;
-    let pr111 = ie11 * x153;
-    let x253 = x154 * pr111;
-    let x254 = x153 * pr184;
-    let x255 = ie11 * x153.powi(2i32);
-    let x256 = x152 * x174;
-    let x257 = x10 * x198;
-    let x258 = x249 + x257;
-    let x259 = x250 - x257;
-    let x260 = x152 * pr84;
-    let x261 = x163 - x202;
-    let pr177 = ic11 * x5;
-    let x262 = pr177;
-    let x263 = x141 - x262;
-    let pr178 = ic33 * x4;
-    let x264 = pr178;
-    let x265 = x139 - x264;
-    let x266 = ie11 * pr33;
-    let x267 = ie31 * x4;
-    let x268 = ie31 * pr33;
-    let x269 = ig11 * x61;
-    let x270 = ig31 * x61;
-    let pr102 = u4 * x46;
-    let x271 = 2.0 * pr102 + 2.0 * (x49 * pr6);
-    let x272 = u5 * x78;
-    let x273 = x87 * pr13;
-    let x274 = 2.0 * x75 - 2.0 * x86;
-    let x275 = x87 * pr24;
+    let x221 = rr + x27;
+    let x222 = rr + x27 - x80;
+    let x223 = x3 * x222;
+    let x224 = x25 + x69 + x223;
     let pr9 = x6 * x79;
-    let pr64 = u7 * pr9;
-    let x276 = x4 * pr64;
-    let pr5 = x7 * x79;
-    let x277 = u7 * pr5;
-    let x278 = x122 * pr17;
-    let x279 = x122 * pr8;
-    let x280 = x3 * x134;
-    let x281 = u7 * x15;
-    let x282 = x7 * x11;
-    let pr88 = x6 * x15;
-    let x283 = pr88;
-    let x284 = x6 * x11;
-    let pr222 = x7 * x15;
-    let x285 = pr222;
-    let x286 = x284 - x285;
-    let x287 = u5 * x286;
-    let x288 = x15 * x178;
-    let x289 = x153 * x191;
-    let x290 = u7 * x11;
-    let x291 = x174 * pr16;
-    let x292 = x154 * x187;
-    let x293 = x11 * x178;
-    let x294 = x152 * x191;
-    let x295 = x15 * x174;
-    let x296 = x153 * x187;
-    let x297 = x119 * x143;
-    let pr82 = ic22 * x119;
-    let x298 = x5 * pr82;
-    let x299 = x124 + x125 - 2.0 * pr6;
-    let x300 = ic22 * x299;
-    let x301 = x5 * x131;
-    let x302 = x118 * x140;
-    let x303 = x117 * x143;
-    let x304 = x4 * x134;
-    let pr83 = id22 * x144;
-    let x305 = x5 * pr83;
-    let x306 = x153 * x197;
-    let x307 = x178 * pr1;
-    let x308 = u7 * pr15;
-    let pr223 = x7 * pr13;
-    let x309 = pr223;
-    let x310 = x5 * x174;
-    let x311 = x154 * x194;
-    let x312 = x178 * pr15;
-    let x313 = x152 * x197;
-    let x314 = x153 * x194;
-    let x315 = ic22 * x118;
-    let x316 = id22 * x118;
-    let x317 = x7 * x10;
-    let x318 = x6 * x14;
-    let x319 = x317 + x318;
-    let x320 = x6.powi(2i32);
-    let x321 = x6 * pr84;
-    let x322 = u9 * x35;
-    let x323 = ie33 * x153;
-    let x324 = ie33 * x152;
-    let x325 = if11 * x198;
-    let x326 = pr185;
-    let pr0 = x35 * x61;
-    let x327 = u4 * pr0;
-    let pr2 = x34 * x61;
-    let x328 = u4 * pr2;
-    let pr181 = id22 * x122;
-    let x329 = x2 * pr181;
-    let pr182 = id22 * x299;
-    let x330 = pr182;
-    let x331 = mc * x46;
-    let x332 = x58.powi(2i32) + x61.powi(2i32);
-    let pr162 = u5 * x58;
-    let x333 = pr162;
-    let x334 = rr + x27;
-    let x335 = rr + x27 - x80;
-    let x336 = x3 * x335;
-    let x337 = x25 + x69 + x336;
-    let x338 = d1 + pr9;
-    let x339 = x4 * x338;
-    let x340 = x81 + x339;
-    let x341 = x1 * x340;
-    let x342 = rr + x27 - x28;
-    let x343 = x3 * x342;
-    let x344 = x25 + x343;
+    let x225 = d1 + pr9;
+    let x226 = x4 * x225;
+    let x227 = x81 + x226;
+    let x228 = x1 * x227;
+    let x229 = rr + x27 - x28;
+    let x230 = x3 * x229;
+    let x231 = x25 + x230;
+    let x232 = x1 * x93;
     let pr10 = x34 * x58;
-    let x345 = x3 * pr10;
-    let x346 = x63 + x345;
+    let x233 = x3 * pr10;
+    let x234 = x63 + x233;
     let pr91 = d4 * x58;
-    let x347 = pr91;
-    let x348 = rr - x99 - x347;
-    let x349 = x3 * x348;
-    let x350 = l6 * x346;
-    let x351 = x349 - x350;
-    let x352 = l6 * pr2;
-    let x353 = d4 * x61;
-    let x354 = x96 - x352 - x353;
+    let x235 = pr91;
+    let x236 = rr - x99 - x235;
+    let x237 = x3 * x236;
+    let x238 = l6 * x234;
+    let x239 = x237 - x238;
+    let pr2 = x34 * x61;
+    let x240 = l6 * pr2;
+    let x241 = d4 * x61;
+    let x242 = x96 - x240 - x241;
     let pr39 = rr * md;
-    let x355 = pr19 * pr39 + mc * (x54 + x51 * pr19) + me * (x0 * x337 + x341)
-        + mf * (x225 + x0 * x344) + mg * (x0 * x351 + x1 * x354);
-    let x356 = x5 * x338;
-    let x357 = rr - x80 + x356;
+    let x243 = pr19 * pr39 + mc * (x54 + x51 * pr19) + me * (x0 * x224 + x228)
+        + mf * (x0 * x231 + x232) + mg * (x0 * x239 + x1 * x242);
+    let x244 = x5 * x225;
+    let x245 = rr - x80 + x244;
+    let pr5 = x7 * x79;
     let pr121 = x3 * pr5;
-    let x358 = pr121;
-    let pr204 = x2 * x357;
-    let x359 = pr204;
-    let x360 = x358 - x359;
-    let x361 = rr - x28 + x89;
-    let pr205 = x2 * x361;
-    let x362 = pr205;
-    let x363 = x88 - x362;
-    let x364 = l6 * pr10;
-    let x365 = rr - x99 - x347 - x364;
-    let x366 = x2 * x365;
-    let x367 = x110 + x366;
+    let x246 = pr121;
+    let pr203 = x2 * x245;
+    let x247 = pr203;
+    let x248 = x246 - x247;
+    let x249 = rr - x28 + x89;
+    let pr204 = x2 * x249;
+    let x250 = pr204;
+    let x251 = x88 - x250;
+    let x252 = l6 * pr10;
+    let x253 = rr - x99 - x235 - x252;
+    let x254 = x2 * x253;
+    let x255 = x110 + x254;
     let pr44 = mc * x51;
-    let x368 = pr44 + pr39;
+    let x256 = pr44 + pr39;
     let pr108 = me * x1;
-    let pr110 = mf * x363;
-    let pr93 = mg * x367;
+    let pr110 = mf * x251;
+    let pr93 = mg * x255;
     let pr56 = x1 * x2;
-    let x369 = x360 * pr108 + x1 * pr110 - x1 * pr93 - x368 * pr56;
-    let x370 = x80 - x356;
-    let x371 = d4 + pr58;
-    let x372 = x32 * x371;
-    let x373 = x102 + x372;
-    let x374 = x33 * x371;
-    let x375 = x100 - x374;
-    let x376 = x4 * x373;
-    let x377 = x5 * x375;
-    let x378 = x376 - x377;
-    let x379 = x5 * x373;
-    let x380 = x4 * x375;
-    let x381 = x379 + x380;
-    let x382 = me * (x0 * x370 - x340 * pr20);
-    let x383 = x64 + x94 + x382 + mg * (x0 * x378 - x381 * pr20);
+    let x257 = x248 * pr108 + x1 * pr110 - x1 * pr93 - x256 * pr56;
+    let x258 = x80 - x244;
+    let x259 = d4 + pr58;
+    let x260 = x32 * x259;
+    let x261 = x102 + x260;
+    let x262 = x33 * x259;
+    let x263 = x100 - x262;
+    let x264 = x4 * x261;
+    let x265 = x5 * x263;
+    let x266 = x264 - x265;
+    let x267 = x5 * x261;
+    let x268 = x4 * x263;
+    let x269 = x267 + x268;
+    let x270 = me * (x0 * x258 - x227 * pr20);
+    let x271 = x64 + x94 + x270 + mg * (x0 * x266 - x269 * pr20);
     let pr119 = x2 * pr9;
-    let x384 = pr5 * pr17 - pr119;
+    let x272 = pr5 * pr17 - pr119;
     let pr12 = d3 * mf;
-    let x385 = (x0 * pr1 + x1 * x14) * pr12;
-    let x386 = me * (x82 - x1 * x384) + x385;
+    let x273 = (x0 * pr1 + x1 * x14) * pr12;
+    let x274 = me * (x82 - x1 * x272) + x273;
     let pr3 = x35 * x58;
-    let x387 = x3 * pr3;
-    let x388 = x62 - x387;
-    let x389 = x1 * x388 + x0 * pr0;
-    let x390 = x0 * x340;
-    let x391 = pr20 * pr39 - mc * (x55 - x51 * pr20) - me * (x390 - x1 * x337)
-        - mf * (x221 - x1 * x344) - mg * (x0 * x354 - x1 * x351);
+    let x275 = x3 * pr3;
+    let x276 = x62 - x275;
+    let pr0 = x35 * x61;
+    let x277 = x1 * x276 + x0 * pr0;
+    let x278 = x0 * x227;
+    let x279 = x0 * x93;
+    let x280 = pr20 * pr39 - mc * (x55 - x51 * pr20) - me * (x278 - x1 * x224)
+        - mf * (x279 - x1 * x231) - mg * (x0 * x242 - x1 * x239);
     let pr55 = x0 * x2;
     let pr107 = me * x0;
-    let x392 = x368 * pr55 + x0 * pr93 - x360 * pr107 - x0 * pr110;
-    let x393 = me * (x1 * x370 + x340 * pr19);
-    let x394 = x65 + x95 + x393 + mg * (x1 * x378 + x381 * pr19);
-    let x395 = (x0 * x14 - x1 * pr1) * pr12;
-    let x396 = x395 - me * (x83 + x0 * x384);
-    let x397 = x1 * pr0 - x0 * x388;
-    let x398 = x2 * x265;
-    let x399 = x2 * x263;
-    let x400 = x3 * x35 - x2 * pr10;
-    let x401 = ig11 * pr22 - ig31 * x400;
-    let x402 = x3 * x34 + x2 * pr3;
+    let x281 = x256 * pr55 + x0 * pr93 - x248 * pr107 - x0 * pr110;
+    let x282 = me * (x1 * x258 + x227 * pr19);
+    let x283 = x65 + x95 + x282 + mg * (x1 * x266 + x269 * pr19);
+    let x284 = (x0 * x14 - x1 * pr1) * pr12;
+    let x285 = x284 - me * (x83 + x0 * x272);
+    let x286 = x1 * pr0 - x0 * x276;
+    let pr178 = ic33 * x4;
+    let x287 = pr178;
+    let x288 = x139 - x287;
+    let x289 = x2 * x288;
+    let pr177 = ic11 * x5;
+    let x290 = pr177;
+    let x291 = x141 - x290;
+    let x292 = x2 * x291;
+    let x293 = x3 * x35 - x2 * pr10;
+    let x294 = ig11 * pr22 - ig31 * x293;
+    let x295 = x3 * x34 + x2 * pr3;
     let pr137 = ig31 * pr22;
-    let x403 = pr137 - ig33 * x400;
-    let x404 = x61 * x401;
-    let x405 = ie33 + if11;
-    let x406 = ig11 * x58 - ig31 * pr2;
-    let x407 = ig33 * pr2;
-    let x408 = x220 - x407;
-    let x409 = ie22 - if11 + if22;
-    let x410 = x5 * x93;
-    let x411 = x3 * x49;
+    let x296 = pr137 - ig33 * x293;
+    let x297 = x61 * x294;
+    let x298 = x6 * x11;
+    let x299 = ie33 + if11;
+    let x300 = ig11 * x58 - ig31 * pr2;
+    let x301 = ig33 * pr2;
+    let x302 = x220 - x301;
+    let x303 = ie22 - if11 + if22;
+    let x304 = x5 * x93;
+    let x305 = x3 * x49;
     let pr161 = u5 * x49;
-    let x412 = u3 * (x18 - x411) - 2.0 * pr161;
-    let x413 = u4.powi(2i32) * x51;
-    let x414 = x412 * pr4;
-    let x415 = u5.powi(2i32) * x49;
-    let x416 = x413 + x414 - x415;
+    let x306 = u3 * (x18 - x305) - 2.0 * pr161;
+    let x307 = u4.powi(2i32) * x51;
+    let x308 = x306 * pr4;
+    let x309 = u5.powi(2i32) * x49;
+    let x310 = x307 + x308 - x309;
     let pr60 = u4 * rr;
-    let x417 = pr60 + u4 * x51;
-    let x418 = u5.powi(2i32) * x46;
+    let x311 = pr60 + u4 * x51;
+    let x312 = u5.powi(2i32) * x46;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x419 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x417) + x418;
-    let x420 = u5 * pr102;
-    let x421 = x412 * pr6;
-    let x422 = 2.0 * x420 - x421;
-    let x423 = x3 * x416 - x2 * x422;
-    let x424 = u4.powi(2i32);
-    let x425 = u3.powi(2i32) + x424;
-    let x426 = rr - x28 - x73 + x74 + x89;
-    let x427 = u4 * x426;
+    let x313 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x311) + x312;
+    let pr102 = u4 * x46;
+    let x314 = u5 * pr102;
+    let x315 = x306 * pr6;
+    let x316 = 2.0 * x314 - x315;
+    let x317 = x3 * x310 - x2 * x316;
+    let x318 = u4.powi(2i32);
+    let x319 = u3.powi(2i32) + x318;
+    let x320 = rr - x28 - x73 + x74 + x89;
+    let x321 = u4 * x320;
     let pr77 = u7 * x79;
-    let x428 = pr77;
-    let x429 = u5 * (x73 - x74);
-    let x430 = x78 * pr24;
-    let x431 = x338 * pr13;
-    let x432 = pr105 + x428;
-    let x433 = x432 * pr1;
-    let x434 = u5 * x90;
-    let x435 = x76 - x429 + u3 * (x25 + x69 - x70 + x343) - x430 + x431 + x433 - x434;
-    let x436 = x272 - 2.0 * x277;
-    let x437 = pr64;
-    let x438 = u4 * (x427 + 2.0 * x437);
-    let x439 = u7.powi(2i32) * pr9;
-    let x440 = u5.powi(2i32) * x338 + x439;
-    let x441 = x5 * x440;
-    let x442 = x435 * pr4;
-    let x443 = x436 * pr24;
-    let x444 = x438 + x441 + x442 - x443;
+    let x322 = pr77;
+    let x323 = u5 * (x73 - x74);
+    let x324 = u5 * x78;
+    let x325 = x78 * pr24;
+    let x326 = x225 * pr13;
+    let x327 = pr105 + x322;
+    let x328 = x327 * pr1;
+    let x329 = u5 * x90;
+    let x330 = x76 - x323 + u3 * (x25 + x69 - x70 + x230) - x325 + x326 + x328 - x329;
+    let x331 = u7 * pr5;
+    let x332 = x324 - 2.0 * x331;
+    let pr64 = u7 * pr9;
+    let x333 = pr64;
+    let x334 = u4 * (x321 + 2.0 * x333);
+    let x335 = u7.powi(2i32) * pr9;
+    let x336 = u5.powi(2i32) * x225 + x335;
+    let x337 = x5 * x336;
+    let x338 = x330 * pr4;
+    let x339 = x332 * pr24;
+    let x340 = x334 + x337 + x338 - x339;
     let pr166 = u7 * x5;
-    let x445 = pr166;
-    let x446 = u4 + x445;
+    let x341 = pr166;
+    let x342 = u4 + x341;
     let pr164 = u5 * pr15;
-    let x447 = pr164 - x7 * x446;
-    let x448 = x3 * x447;
-    let x449 = u7 + x116;
-    let x450 = x449 * pr57;
-    let x451 = x448 + x450;
-    let x452 = l3 * x451;
-    let x453 = x23 + x66 + x67 + x92;
-    let x454 = u4 * pr5;
-    let x455 = x78 * pr13;
-    let x456 = x338 * pr24;
-    let x457 = x455 + x456;
-    let x458 = x2 * x342;
-    let x459 = x342 * pr11;
-    let x460 = x24 * pr42;
-    let x461 = d3 * x451;
-    let x462 = x14 * pr77;
-    let x463 = x4 * x440;
-    let x464 = x436 * pr13;
-    let x465 = u3
-        * (x452 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x453 + x426 * pr11 - pr5 * pr14
-            + x3 * x457 + x459 + x460 + x461 + x462) + x463 + x464;
-    let x466 = u5 * x68;
-    let x467 = u5 * x93;
-    let x468 = x432 * pr70;
-    let x469 = x435 * pr6;
-    let x470 = u7.powi(2i32) * pr5;
-    let x471 = u4 * (x77 + x454 - x455 - x456 - x466 - x467 + x468);
-    let x472 = x469 + x470 + x471;
-    let x473 = x3 * x444 + x2 * x472;
-    let pr101 = u3 * x344;
-    let x474 = x38 - 2.0 * x39 - x273 + x434 - pr101;
-    let x475 = x75 - 2.0 * x86;
-    let x476 = u4 * (2.0 * x85 + u4 * x361);
+    let x343 = pr164 - x7 * x342;
+    let x344 = x3 * x343;
+    let x345 = u7 + x116;
+    let x346 = x345 * pr57;
+    let x347 = x344 + x346;
+    let x348 = l3 * x347;
+    let x349 = x23 + x66 + x67 + x92;
+    let x350 = u4 * pr5;
+    let x351 = x78 * pr13;
+    let x352 = x225 * pr24;
+    let x353 = x351 + x352;
+    let x354 = x2 * x229;
+    let x355 = x229 * pr11;
+    let x356 = x24 * pr42;
+    let x357 = d3 * x347;
+    let x358 = x14 * pr77;
+    let x359 = x4 * x336;
+    let x360 = x332 * pr13;
+    let pr14 = u4 * x3;
+    let x361 = u3
+        * (x348 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x349 + x320 * pr11 - pr5 * pr14
+            + x3 * x353 + x355 + x356 + x357 + x358) + x359 + x360;
+    let x362 = u5 * x68;
+    let x363 = u5 * x93;
+    let x364 = x327 * pr70;
+    let x365 = x330 * pr6;
+    let x366 = u7.powi(2i32) * pr5;
+    let x367 = u4 * (x77 + x350 - x351 - x352 - x362 - x363 + x364);
+    let x368 = x365 + x366 + x367;
+    let x369 = x3 * x340 + x2 * x368;
+    let x370 = x87 * pr13;
+    let pr101 = u3 * x231;
+    let x371 = x38 - 2.0 * x39 + x329 - pr101 - x370;
+    let x372 = x75 - 2.0 * x86;
+    let x373 = u4 * (2.0 * x85 + u4 * x249);
     let pr167 = u7.powi(2i32) * x6;
-    let x477 = d3 * pr167 + u5.powi(2i32) * x87;
-    let x478 = x5 * x477;
-    let x479 = x474 * pr4;
-    let x480 = x475 * pr24;
-    let x481 = x476 + x478 - x479 - x480;
-    let x482 = x361 * pr11;
-    let x483 = x84 + x275;
-    let x484 = u7 * x14;
-    let x485 = d3 * (x448 + x450 + x484);
-    let x486 = x4 * x477;
-    let x487 = x475 * pr13;
-    let x488 = u3 * (pr7 * pr14 - x459 - x460 - u3 * x93 - x482 - x3 * x483 - x485);
-    let x489 = x486 + x487 - x488;
-    let x490 = u4 + 2.0 * x445;
-    let x491 = u4 * (x84 + x275 + x467 - x490 * pr7);
-    let x492 = x474 * pr6;
-    let x493 = x91 - x491 - x492;
-    let x494 = x3 * x481 + x2 * x493;
+    let x374 = d3 * pr167 + u5.powi(2i32) * x87;
+    let x375 = x5 * x374;
+    let x376 = x371 * pr4;
+    let x377 = x372 * pr24;
+    let x378 = x373 + x375 - x376 - x377;
+    let x379 = x249 * pr11;
+    let x380 = x87 * pr24;
+    let x381 = x84 + x380;
+    let x382 = u7 * x14;
+    let x383 = d3 * (x344 + x346 + x382);
+    let x384 = x4 * x374;
+    let x385 = x372 * pr13;
+    let x386 = u3 * (pr7 * pr14 - x355 - x356 - u3 * x93 - x379 - x3 * x381 - x383);
+    let x387 = x384 + x385 - x386;
+    let x388 = u4 + 2.0 * x341;
+    let x389 = u4 * (x84 + x363 + x380 - x388 * pr7);
+    let x390 = x371 * pr6;
+    let x391 = x91 - x389 - x390;
+    let x392 = x3 * x378 + x2 * x391;
     let pr104 = u5 * x61;
-    let x495 = d4 * pr104;
-    let x496 = u5 * pr2;
-    let x497 = u9 * pr3;
-    let x498 = x496 - x497;
-    let x499 = l5 * pr162;
-    let x500 = l6 * x498;
-    let x501 = x109 * pr24;
-    let x502 = x108 * pr13;
-    let x503 = x501 - x502;
-    let x504 = u5 * pr91;
-    let x505 = u5 * pr10;
-    let x506 = u9 * pr0;
-    let x507 = x505 + x506;
-    let x508 = l6 * x507;
-    let x509 = l5 * pr104;
-    let x510 = x3 * pr91;
-    let x511 = x108 * pr24;
-    let x512 = x109 * pr13;
+    let x393 = d4 * pr104;
+    let pr162 = u5 * x58;
+    let x394 = pr162;
+    let x395 = u5 * pr2;
+    let x396 = u9 * pr3;
+    let x397 = x395 - x396;
+    let x398 = l5 * pr162;
+    let x399 = l6 * x397;
+    let x400 = x109 * pr24;
+    let x401 = x108 * pr13;
+    let x402 = x400 - x401;
+    let x403 = u5 * pr91;
+    let x404 = u5 * pr10;
+    let x405 = u9 * pr0;
+    let x406 = x404 + x405;
+    let x407 = l6 * x406;
+    let x408 = l5 * pr104;
+    let x409 = x3 * pr91;
+    let x410 = x108 * pr24;
+    let x411 = x109 * pr13;
     let pr29 = l6 * pr0;
-    let x513 = u9 * pr29;
-    let x514 = x504 + x508 + x509 - u3 * (x18 - x97 - x350 - x510) + x511 + x512 + x513;
-    let x515 = u4 * x35;
-    let x516 = u4 * (x495 - x499 + x500 + x501 - x502 - l6 * (x497 + x515));
-    let x517 = x514 * pr6;
-    let x518 = x111 - x516 + x517;
-    let x519 = x58 * pr11 + u5 * pr31;
-    let x520 = x3 * x498;
-    let x521 = u4 * x400;
-    let x522 = x61 * pr11 - x58 * pr42;
-    let x523 = u4 * x365;
-    let x524 = 2.0 * x106 - u5 * x109;
-    let x525 = 2.0 * x105 + u5 * x108;
-    let pr130 = l6 * x388;
-    let x526 = u3
-        * (rr * pr11 + pr14 * pr18 - d4 * x519 - l5 * x522 - l6 * (x107 + x520 - x521)
-            + u3 * x354 + x365 * pr11 - x3 * x503 - u9 * pr130);
-    let x527 = x524 * pr24;
-    let x528 = x525 * pr13;
+    let x412 = u9 * pr29;
+    let x413 = x403 + x407 + x408 - u3 * (x18 - x97 - x238 - x409) + x410 + x411 + x412;
+    let x414 = u4 * x35;
+    let x415 = u4 * (x393 - x398 + x399 + x400 - x401 - l6 * (x396 + x414));
+    let x416 = x413 * pr6;
+    let x417 = x111 - x415 + x416;
+    let x418 = x58 * pr11 + u5 * pr31;
+    let x419 = x3 * x397;
+    let x420 = u4 * x293;
+    let x421 = x61 * pr11 - x58 * pr42;
+    let x422 = u4 * x253;
+    let x423 = 2.0 * x106 - u5 * x109;
+    let x424 = 2.0 * x105 + u5 * x108;
+    let pr130 = l6 * x276;
+    let x425 = u3
+        * (rr * pr11 + pr14 * pr18 - d4 * x418 - l5 * x421 - l6 * (x107 + x419 - x420)
+            + u3 * x242 + x253 * pr11 - x3 * x402 - u9 * pr130);
+    let x426 = x423 * pr24;
+    let x427 = x424 * pr13;
     let pr235 = u9.powi(2i32) * l6;
-    let x529 = pr2 * pr235;
-    let x530 = x526 + x527 + x528 - x529;
-    let x531 = u4 * (2.0 * x104 - x523);
-    let x532 = x514 * pr4;
-    let x533 = x524 * pr13;
-    let x534 = x525 * pr24;
-    let x535 = pr10 * pr235;
-    let x536 = x531 + x532 - x533 + x534 + x535;
-    let x537 = x3 * x536 + x2 * x518;
-    let x538 = x3 * x126;
-    let x539 = x123 - x538;
-    let x540 = u4 + x120 - x121;
+    let x428 = pr2 * pr235;
+    let x429 = x425 + x426 + x427 - x428;
+    let x430 = u4 * (2.0 * x104 - x422);
+    let x431 = x413 * pr4;
+    let x432 = x423 * pr13;
+    let x433 = x424 * pr24;
+    let x434 = pr10 * pr235;
+    let x435 = x430 + x431 - x432 + x433 + x434;
+    let x436 = x3 * x435 + x2 * x417;
+    let x437 = x3 * x126;
+    let x438 = x123 - x437;
+    let x439 = u4 + x120 - x121;
     let pr52 = u5 * x2;
-    let x541 = pr52;
-    let x542 = x123 - x538 + x541;
-    let x543 = x540 * pr17;
-    let x544 = 2.0 * u5 + x113;
-    let x545 = x127 - u3 * (x4 * x542 - x543) - x544 * pr35;
-    let x546 = x540 * pr8;
-    let x547 = x128 - u3 * (x546 + x5 * x542) + x544 * pr61;
-    let x548 = ic11 * x545;
-    let x549 = ic31 * x547;
-    let x550 = x540 * pr6;
-    let x551 = ic31 * x545;
-    let x552 = ic33 * x547;
-    let x553 = x145 - x538;
-    let x554 = x145 - x538 + x541;
-    let x555 = 2.0 * u5 + u6 + x113;
-    let x556 = x449 * pr208;
-    let x557 = x2 * x447;
-    let x558 = x556 - x557;
-    let x559 = x4 * x169;
-    let x560 = x155 + x559;
-    let x561 = x5 * x169;
-    let x562 = x166 - x561;
-    let x563 = u5 * (2.0 * u7 + x114);
+    let x440 = pr52;
+    let x441 = x123 - x437 + x440;
+    let x442 = x439 * pr17;
+    let x443 = 2.0 * u5 + x113;
+    let x444 = x127 - u3 * (x4 * x441 - x442) - x443 * pr35;
+    let x445 = x439 * pr8;
+    let x446 = x128 - u3 * (x445 + x5 * x441) + x443 * pr61;
+    let x447 = ic11 * x444;
+    let x448 = ic31 * x446;
+    let x449 = x439 * pr6;
+    let x450 = ic31 * x444;
+    let x451 = ic33 * x446;
+    let x452 = x145 - x437;
+    let x453 = x145 - x437 + x440;
+    let x454 = 2.0 * u5 + u6 + x113;
+    let x455 = x345 * pr208;
+    let x456 = x2 * x343;
+    let x457 = x455 - x456;
+    let x458 = x4 * x169;
+    let x459 = x155 + x458;
+    let x460 = x5 * x169;
+    let x461 = x166 - x460;
+    let x462 = u5 * (2.0 * u7 + x114);
     let pr21 = u3 * x4;
-    let x564 = x159 * pr21 + x165 * pr35 - x563;
-    let x565 = x10 * x560;
-    let x566 = u7 * x4;
-    let x567 = x166 - x561 + x566;
+    let x463 = x462 - x159 * pr21 - x165 * pr35;
+    let x464 = x10 * x459;
+    let x465 = u7 * x4;
+    let x466 = x166 - x460 + x465;
     let pr76 = u4 * x7;
-    let x568 = x170 - u3 * (x556 - x557 + x565) + x567 * pr76 + x6 * x564;
-    let x569 = u4 + x155 + x559;
-    let x570 = x156 + x157 - x158 + x541;
-    let x571 = u5 + x163 + x164;
-    let x572 = u5 * x169 + u3 * (x569 * pr8 + x5 * x570) - x571 * pr61;
-    let x573 = ie31 * x572;
-    let x574 = ie11 * x568;
-    let x575 = x179 - x180 - x573 - x574;
-    let x576 = u5 * pr1;
-    let x577 = x6 * x446 + x576;
-    let x578 = x2 * x577;
-    let x579 = x449 * pr209;
-    let x580 = x14 * x560;
-    let x581 = x171 + x7 * x564 + u3 * (x578 - x579 + x580) - x567 * pr62;
-    let x582 = ie22 * x581;
-    let x583 = x181 - x182 + x582;
-    let x584 = ie33 * x572;
-    let x585 = ie31 * x568;
-    let x586 = x4 * x205;
-    let x587 = x155 + x586;
-    let x588 = x5 * x205;
-    let x589 = x166 - x588;
-    let x590 = x200 * pr21 + x203 * pr35 - x563;
-    let x591 = x10 * x587;
-    let x592 = x166 + x566 - x588;
-    let x593 = if11
-        * (u7 * x198 - u3 * (x556 - x557 + x591) + x592 * pr76 + x6 * x590
+    let x467 = x170 - x6 * x463 - u3 * (x455 - x456 + x464) + x466 * pr76;
+    let x468 = u4 + x155 + x458;
+    let x469 = x156 + x157 - x158 + x440;
+    let x470 = u5 + x163 + x164;
+    let x471 = u5 * x169 + u3 * (x468 * pr8 + x5 * x469) - x470 * pr61;
+    let x472 = ie31 * x471;
+    let x473 = ie11 * x467;
+    let x474 = x179 - x180 - x472 - x473;
+    let x475 = u5 * pr1;
+    let x476 = x6 * x342 + x475;
+    let x477 = x2 * x476;
+    let x478 = x345 * pr209;
+    let x479 = x14 * x459;
+    let pr62 = u4 * x6;
+    let x480 = x171 + u3 * (x477 - x478 + x479) - x466 * pr62 - x7 * x463;
+    let x481 = ie22 * x480;
+    let x482 = x181 - x182 + x481;
+    let x483 = ie33 * x471;
+    let x484 = ie31 * x467;
+    let x485 = x4 * x205;
+    let x486 = x155 + x485;
+    let x487 = x5 * x205;
+    let x488 = x166 - x487;
+    let x489 = x462 - x200 * pr21 - x203 * pr35;
+    let x490 = x10 * x486;
+    let x491 = x166 + x465 - x487;
+    let x492 = if11
+        * (u7 * x198 - x6 * x489 - u3 * (x455 - x456 + x490) + x491 * pr76
             - x154 * x198);
-    let x594 = x207 + x593;
-    let x595 = x7 * x590;
-    let x596 = x14 * x587;
-    let x597 = u3 * (x578 - x579 + x596);
-    let x598 = x592 * pr62;
-    let x599 = x171 + x595 + x597 - x598;
-    let x600 = u4 + x155 + x586;
-    let x601 = x156 - x158 + x199 + x541;
-    let x602 = u5 + x163 + x202;
-    let x603 = if11
-        * (u5 * x205 + u3 * (x600 * pr8 + x5 * x601) - x602 * pr61 + x152 * x198);
-    let x604 = x2 * x498;
-    let x605 = u4 * x346;
-    let x606 = u3 * x402;
-    let x607 = x212 - x327 + x606;
-    let x608 = x213 + x328 + u3 * x400;
-    let x609 = x214 * pr31 - x388 * x607 - x346 * x608;
-    let x610 = x608 * pr2;
-    let x611 = x607 * pr0;
-    let x612 = x215 + x610 - x611;
-    let x613 = x607 * pr3;
-    let x614 = x608 * pr10;
-    let x615 = x216 + x613 - x614;
-    let x616 = x34 * x607 + x35 * x608;
-    let pr246 = x35 * x607;
-    let x617 = pr246;
-    let x618 = x34 * x608;
-    let x619 = x617 - x618;
-    let x620 = x33 * x214 + x32 * x619;
-    let x621 = x32 * x214 - x33 * x619;
-    let x622 = x609 * pr2;
-    let x623 = x346 * x612;
-    let x624 = x616 * pr10;
-    let x625 = x33 * x620;
-    let x626 = x32 * x621;
-    let x627 = u9 + x625 + x626;
-    let x628 = u4 * (x505 + x506 + x35 * x615 + x624) + u9 * x607 - x627 * pr63
-        - u3 * (x217 - x604 + x605 + x622 + x623);
-    let x629 = x61 * x612;
-    let x630 = x246 + x629;
-    let x631 = x58 * pr52;
-    let x632 = x58 * x609;
-    let x633 = x61 * x616;
-    let x634 = x32 * x620;
-    let x635 = x33 * x621;
-    let x636 = u3 * (x3 * x630 + x631 - x632) - u4 * (pr104 + x633) - u5 * (x634 - x635);
-    let x637 = x219 - ig33 * x608;
-    let pr134 = ig22 * x607;
-    let x638 = ig31 * x628 - ig11 * x636 + x607 * x637 + x608 * pr134;
-    let x639 = u5 * pr0;
-    let x640 = u9 * pr10;
-    let x641 = x639 + x640;
-    let x642 = x2 * x641;
-    let x643 = u5 * pr3;
-    let x644 = u9 * pr2;
-    let x645 = x388 * x612;
-    let x646 = x609 * pr0;
-    let x647 = x616 * pr3;
-    let x648 = u4 * (x643 - x644 + x647 - x34 * x615) + u9 * x608 - x627 * pr38
-        - u3 * (x35 * pr85 - u4 * x388 - x642 - x645 + x646);
-    let pr245 = ig31 * x608;
-    let x649 = pr245;
-    let x650 = x218 - x649;
-    let x651 = ig22 * x648;
-    let x652 = x214 * x637;
-    let x653 = x608 * x650;
-    let x654 = x651 - x652 - x653;
-    let x655 = ig33 * x628;
-    let x656 = ig31 * x636;
-    let x657 = x214 * pr134;
-    let x658 = x607 * x650;
-    let x659 = x655 - x656 + x657 - x658;
-    let x660 = x61 * x638;
-    let x661 = x2 * pr5;
-    let x662 = x3 * x357 + x661;
-    let x663 = x2 * pr7 + x3 * x361;
-    let x664 = x2 * pr18 - x3 * x365;
-    let x665 = x15 * ir0;
-    let x666 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x665;
-    let x667 = x3 * ir0;
-    let x668 = pr88 * ir0;
+    let x493 = x207 + x492;
+    let x494 = x14 * x486;
+    let x495 = u3 * (x477 - x478 + x494);
+    let x496 = x491 * pr62;
+    let x497 = x7 * x489;
+    let x498 = x171 + x495 - x496 - x497;
+    let x499 = u4 + x155 + x485;
+    let x500 = x156 - x158 + x199 + x440;
+    let x501 = u5 + x163 + x202;
+    let x502 = if11
+        * (u5 * x205 + u3 * (x499 * pr8 + x5 * x500) - x501 * pr61 + x152 * x198);
+    let x503 = x2 * x397;
+    let x504 = u4 * x234;
+    let x505 = u3 * x295;
+    let x506 = u4 * pr0;
+    let x507 = x212 + x505 - x506;
+    let x508 = u4 * pr2;
+    let x509 = x213 + u3 * x293 + x508;
+    let x510 = x214 * pr31 - x276 * x507 - x234 * x509;
+    let x511 = x509 * pr2;
+    let x512 = x507 * pr0;
+    let x513 = x215 + x511 - x512;
+    let x514 = x507 * pr3;
+    let x515 = x509 * pr10;
+    let x516 = x216 + x514 - x515;
+    let x517 = x34 * x507 + x35 * x509;
+    let pr246 = x35 * x507;
+    let x518 = pr246;
+    let x519 = x34 * x509;
+    let x520 = x518 - x519;
+    let x521 = x33 * x214 + x32 * x520;
+    let x522 = x32 * x214 - x33 * x520;
+    let x523 = x510 * pr2;
+    let x524 = x234 * x513;
+    let x525 = x517 * pr10;
+    let x526 = x33 * x521;
+    let x527 = x32 * x522;
+    let x528 = u9 + x526 + x527;
+    let x529 = u4 * (x404 + x405 + x35 * x516 + x525) + u9 * x507 - x528 * pr63
+        - u3 * (x217 - x503 + x504 + x523 + x524);
+    let pr157 = u4 * x61;
+    let x530 = pr157;
+    let x531 = x61 * x513;
+    let x532 = x530 + x531;
+    let x533 = x58 * pr52;
+    let x534 = x58 * x510;
+    let x535 = x61 * x517;
+    let x536 = x32 * x521;
+    let x537 = x33 * x522;
+    let x538 = u3 * (x3 * x532 + x533 - x534) - u4 * (pr104 + x535) - u5 * (x536 - x537);
+    let x539 = x219 - ig33 * x509;
+    let pr134 = ig22 * x507;
+    let x540 = ig31 * x529 - ig11 * x538 + x507 * x539 + x509 * pr134;
+    let x541 = u5 * pr0;
+    let x542 = u9 * pr10;
+    let x543 = x541 + x542;
+    let x544 = x2 * x543;
+    let x545 = u5 * pr3;
+    let x546 = u9 * pr2;
+    let x547 = x276 * x513;
+    let x548 = x510 * pr0;
+    let x549 = x517 * pr3;
+    let x550 = u4 * (x545 - x546 + x549 - x34 * x516) + u9 * x509 - x528 * pr38
+        - u3 * (x35 * pr85 - u4 * x276 - x544 - x547 + x548);
+    let pr245 = ig31 * x509;
+    let x551 = pr245;
+    let x552 = x218 - x551;
+    let x553 = ig22 * x550;
+    let x554 = x214 * x539;
+    let x555 = x509 * x552;
+    let x556 = x553 - x554 - x555;
+    let x557 = ig33 * x529;
+    let x558 = ig31 * x538;
+    let x559 = x214 * pr134;
+    let x560 = x507 * x552;
+    let x561 = x557 - x558 + x559 - x560;
+    let x562 = x61 * x540;
+    let x563 = x2 * pr5;
+    let x564 = x3 * x245 + x563;
+    let x565 = x2 * pr7 + x3 * x249;
+    let x566 = x2 * pr18 - x3 * x253;
+    let x567 = x15 * ir0;
+    let x568 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x567;
+    let x569 = x3 * ir0;
+    let pr88 = x6 * x15;
+    let x570 = pr88 * ir0;
     let pr226 = x10 * x15;
-    let x669 = pr226 * ir0;
-    let x670 = x3 * x577;
-    let x671 = x449 * pr45;
-    let x672 = x670 + x671;
+    let x571 = pr226 * ir0;
+    let x572 = u7 * x11;
+    let x573 = u7 * x15;
+    let x574 = x3 * x476;
+    let x575 = x345 * pr45;
+    let x576 = x574 + x575;
+    let x577 = l3 * x14;
+    let x578 = x43 + x577;
+    let x579 = u9 * pr116;
+    let x580 = u3 * x14;
+    let x581 = ie11 * x10;
+    let x582 = ie31 * pr8;
+    let x583 = x581 - x582;
+    let x584 = ie31 * x10;
+    let x585 = ie33 * pr8;
+    let x586 = x584 - x585;
+    let x587 = ig11 * pr31;
+    let x588 = ic33 * x117;
+    let x589 = x129 + x588;
+    let x590 = x119 * x589;
+    let x591 = ic11 * x118;
+    let x592 = x133 + x591;
+    let x593 = x117 * x131;
+    let x594 = x118 * x592;
+    let x595 = x118 * x134;
+    let x596 = x117 * x589;
+    let x597 = pr8 * pr62;
+    let x598 = pr1 * pr14;
+    let x599 = x117 * x174;
+    let x600 = x530 - x58 * pr6;
+    let x601 = x61 * x600;
+    let x602 = x14 * x152;
+    let x603 = x10 * x153;
+    let x604 = ie31 * x153.powi(2i32);
+    let x605 = x154 * pr112;
+    let pr111 = ie11 * x153;
+    let x606 = x154 * pr111;
+    let x607 = x153 * pr184;
+    let x608 = ie11 * x153.powi(2i32);
+    let x609 = x152 * x174;
+    let x610 = x10 * x198;
+    let x611 = x602 + x610;
+    let x612 = x603 - x610;
+    let x613 = x152 * pr84;
+    let x614 = x163 - x202;
+    let x615 = ie11 * pr33;
+    let x616 = ie31 * x4;
+    let x617 = ie31 * pr33;
+    let x618 = ig11 * x61;
+    let x619 = ig31 * x61;
+    let x620 = 2.0 * pr102 + 2.0 * (x49 * pr6);
+    let x621 = 2.0 * x75 - 2.0 * x86;
+    let x622 = x4 * pr64;
+    let x623 = x122 * pr17;
+    let x624 = x122 * pr8;
+    let x625 = x3 * x134;
+    let x626 = x7 * x11;
+    let x627 = pr88;
+    let pr222 = x7 * x15;
+    let x628 = pr222;
+    let x629 = x298 - x628;
+    let x630 = u5 * x629;
+    let x631 = x15 * x178;
+    let x632 = x153 * x191;
+    let x633 = x174 * pr16;
+    let x634 = x154 * x187;
+    let x635 = x11 * x178;
+    let x636 = x152 * x191;
+    let x637 = x15 * x174;
+    let x638 = x153 * x187;
+    let x639 = x119 * x143;
+    let pr82 = ic22 * x119;
+    let x640 = x5 * pr82;
+    let x641 = x124 + x125 - 2.0 * pr6;
+    let x642 = ic22 * x641;
+    let x643 = x5 * x131;
+    let x644 = x118 * x140;
+    let x645 = x117 * x143;
+    let x646 = x4 * x134;
+    let pr83 = id22 * x144;
+    let x647 = x5 * pr83;
+    let x648 = x153 * x197;
+    let x649 = x178 * pr1;
+    let x650 = u7 * pr15;
+    let pr223 = x7 * pr13;
+    let x651 = pr223;
+    let x652 = x5 * x174;
+    let x653 = x154 * x194;
+    let x654 = x178 * pr15;
+    let x655 = x152 * x197;
+    let x656 = x153 * x194;
+    let x657 = ic22 * x118;
+    let x658 = id22 * x118;
+    let x659 = x7 * x10;
+    let x660 = x6 * x14;
+    let x661 = x659 + x660;
+    let x662 = x6.powi(2i32);
+    let x663 = x6 * pr84;
+    let x664 = u9 * x35;
+    let x665 = ie33 * x153;
+    let x666 = ie33 * x152;
+    let x667 = if11 * x198;
+    let x668 = pr185;
+    let pr181 = id22 * x122;
+    let x669 = x2 * pr181;
+    let pr182 = id22 * x641;
+    let x670 = pr182;
+    let x671 = mc * x46;
+    let x672 = x61.powi(2i32) + x58.powi(2i32);
     let pr117 = x2 * x49;
     let x673 = pr117;
     let x674 = x19 - x673;
     let x675 = x2 * pr91;
-    let pr237 = l6 * x400;
+    let pr237 = l6 * x293;
     let x676 = pr237;
     let x677 = x19 - x98 - x675 + x676;
     let x678 = x15.powi(2i32) * ir0;
@@ -3922,134 +3923,134 @@ pub fn dynamics_jacobian(
     let pr75 = u3.powi(2i32) * x3;
     let x681 = x674 * pr75;
     let pr251 = x46 * pr52;
-    let x682 = x49 * pr14 + 2.0 * pr251 - x3 * x417;
+    let x682 = x49 * pr14 + 2.0 * pr251 - x3 * x311;
     let pr74 = u3.powi(2i32) * x2;
     let x683 = x674 * pr74;
-    let x684 = x414 - x683;
-    let x685 = x2 * (x413 - x415 + x683) + x3 * (2.0 * x420 + x681);
-    let x686 = x26 + x71 + x72 - x458;
+    let x684 = x308 - x683;
+    let x685 = x2 * (x307 - x309 + x683) + x3 * (2.0 * x314 + x681);
+    let x686 = x26 + x71 + x72 - x354;
     let x687 = x686 * pr75;
-    let x688 = x469 - x687;
-    let x689 = x342 * pr14;
+    let x688 = x365 - x687;
+    let x689 = x229 * pr14;
     let x690 = x24 * pr52;
-    let x691 = l3 * x558 - l4 * (u4 * pr8 + x2 * pr13) + x426 * pr14 + pr5 * pr11
-        - x2 * x457 + x689 + d3 * x558 + x15 * pr77 - x690;
+    let x691 = l3 * x457 - l4 * (u4 * pr8 + x2 * pr13) + x320 * pr14 + pr5 * pr11
+        - x2 * x353 + x689 + d3 * x457 + x15 * pr77 - x690;
     let x692 = x686 * pr74;
-    let x693 = x442 + x692;
-    let x694 = x2 * (x438 + x441 - x443 - x692) - x3 * (x470 + x471 + x687);
-    let x695 = x26 - x458;
+    let x693 = x338 + x692;
+    let x694 = x2 * (x334 + x337 - x339 - x692) - x3 * (x366 + x367 + x687);
+    let x695 = x26 - x354;
     let x696 = x695 * pr75;
-    let x697 = x492 + x696;
-    let x698 = pr7 * pr11 + x689 - x690 + x361 * pr14 - x2 * x483
-        + d3 * (x281 + x556 - x557);
+    let x697 = x390 + x696;
+    let x698 = pr7 * pr11 + x689 - x690 + x249 * pr14 - x2 * x381
+        + d3 * (x455 - x456 + x573);
     let x699 = x695 * pr74;
-    let x700 = x479 - x699;
-    let x701 = x2 * (x476 + x478 - x480 - x699) - x3 * (x91 - x491 + x696);
+    let x700 = x376 - x699;
+    let x701 = x2 * (x373 + x375 - x377 - x699) - x3 * (x91 - x389 + x696);
     let x702 = x677 * pr74;
-    let x703 = x532 + x702;
+    let x703 = x431 + x702;
     let x704 = u5 * pr22;
-    let pr59 = l6 * x402;
+    let pr59 = l6 * x295;
     let x705 = rr * pr14 - pr11 * pr18 - d4 * (x58 * pr14 - x704)
-        - l5 * (x61 * pr14 + x631) - l6 * (x217 - x604 + x605) + x365 * pr14 + x2 * x503
+        - l5 * (x533 + x61 * pr14) - l6 * (x217 - x503 + x504) + x253 * pr14 + x2 * x402
         - u9 * pr59;
     let x706 = x677 * pr75;
-    let x707 = x517 - x706;
-    let x708 = x3 * (x111 - x516 + x706) - x2 * (x531 - x533 + x534 + x535 - x702);
-    let pr175 = mf * x663;
-    let pr241 = mg * x664;
-    let x709 = x368 * pr20 + x662 * pr108 + x1 * pr175 - x1 * pr241;
-    let pr109 = me * x340;
+    let x707 = x416 - x706;
+    let x708 = x3 * (x111 - x415 + x706) - x2 * (x430 - x432 + x433 + x434 - x702);
+    let pr175 = mf * x565;
+    let pr241 = mg * x566;
+    let x709 = x256 * pr20 + x564 * pr108 + x1 * pr175 - x1 * pr241;
+    let pr109 = me * x227;
     let x710 = pr109;
     let pr174 = mf * x93;
     let x711 = pr174;
-    let x712 = x331 + x710 + x711 + mg * x381;
+    let x712 = x671 + x710 + x711 + mg * x269;
     let x713 = pr5 * pr25 + x3 * pr9;
     let pr230 = x15 * pr12;
     let x714 = x713 * pr108 + x1 * pr230;
-    let x715 = x26 + x71 - x2 * x335;
-    let x716 = x676 + x2 * x348;
+    let x715 = x26 + x71 - x2 * x222;
+    let x716 = x676 + x2 * x236;
     let pr242 = mg * x716;
     let pr173 = me * x715;
     let pr176 = mf * x695;
     let x717 = x2 * pr39 + x2 * pr44 + pr242 - pr173 - pr176;
     let x718 = x46 * pr4;
     let x719 = 2.0 * (u5 * x46) + x718;
-    let x720 = u4.powi(2i32) * x46 + x418 + x719 * pr4;
+    let x720 = x312 + u4.powi(2i32) * x46 + x719 * pr4;
     let pr98 = u3 * x49;
-    let x721 = x415 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
+    let x721 = x309 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
     let x722 = 2.0 * (u4 * pr161) - x719 * pr6;
     let x723 = x3 * x720 - x2 * x722;
     let x724 = x3 * x68;
     let pr26 = x3 * x93;
     let x725 = pr26;
-    let x726 = x77 - x455 - x456 - x466 - x467 + x468 - u3 * (x724 + x725);
-    let x727 = x463 + x464 + u4.powi(2i32) * x453 - x726 * pr4;
+    let x726 = x77 - x351 - x352 - x362 - x363 + x364 - u3 * (x724 + x725);
+    let x727 = x359 + x360 + u4.powi(2i32) * x349 - x726 * pr4;
     let x728 = x6 * pr13 + u7 * pr1;
     let x729 = pr11 * pr15 - x3 * x728;
     let x730 = u4 * x24;
     let x731 = u5 * (x27 - x28);
     let x732 = d3 * x729;
-    let x733 = x441 - x443
+    let x733 = x337 - x339
         - u3
             * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x729 + u3 * (x28 + x73 - x74 - x89)
-                + x3 * (x430 - x431) - x3 * (x731 + u7 * pr30) + x732
-                + x2 * (u4 * x453 + x730));
-    let x734 = u4 * (x76 - x429 - x430 + x431 + x433 - x434) - x726 * pr6;
+                + x3 * (x325 - x326) - x3 * (x731 + u7 * pr30) + x732
+                + x2 * (u4 * x349 + x730));
+    let x734 = u4 * (x76 - x323 - x325 + x326 + x328 - x329) - x726 * pr6;
     let x735 = x2 * x734 + x3 * x727;
     let x736 = x93 * pr4;
-    let x737 = x84 - 2.0 * (pr7 * pr166) + x275 + x467 + x736;
+    let x737 = x84 - 2.0 * (pr7 * pr166) + x363 + x380 + x736;
     let x738 = u4.powi(2i32) * x93;
     let x739 = x737 * pr4;
-    let x740 = x486 + x487 + x738 + x739;
+    let x740 = x384 + x385 + x738 + x739;
     let pr100 = u3 * x90;
     let x741 = u3
-        * (pr100 + x732 + x3 * (x38 - x273) - x3 * (x39 + x731)
+        * (pr100 + x732 + x3 * (x38 - x370) - x3 * (x39 + x731)
             + x2 * (u4 * x93 + x730));
-    let x742 = x478 - x480 - x741;
-    let x743 = x737 * pr6 - u4 * (x38 - 2.0 * x39 - x273 + x434);
+    let x742 = x375 - x377 - x741;
+    let x743 = x737 * pr6 - u4 * (x38 - 2.0 * x39 + x329 - x370);
     let x744 = x3 * x740 + x2 * x743;
     let x745 = d4 * pr31;
-    let x746 = x3 * (x96 - x352);
+    let x746 = x3 * (x96 - x240);
     let pr49 = l6 * pr3;
-    let x747 = x495 - x499 + x500 + x501 - x502 + u3 * (x745 - x746) - u9 * pr49;
-    let x748 = u4 * (x504 + x508 + x509 + x511 + x512 + x513) + x747 * pr6;
-    let x749 = x99 + x347 + x364;
+    let x747 = x393 - x398 + x399 + x400 - x401 + u3 * (x745 - x746) - u9 * pr49;
+    let x748 = u4 * (x403 + x407 + x408 + x410 + x411 + x412) + x747 * pr6;
+    let x749 = x99 + x235 + x252;
     let x750 = u3
-        * (d4 * x522 - l5 * x519 - l6 * (x3 * x507 - pr2 * pr11) - u3 * x749
-            - x3 * (x511 + x512) - x354 * pr11 - pr29 * pr85);
-    let x751 = x533 - x534 - x535 + x750;
-    let x752 = u4.powi(2i32) * x354;
+        * (d4 * x421 - l5 * x418 - l6 * (x3 * x406 - pr2 * pr11) - u3 * x749
+            - x3 * (x410 + x411) - x242 * pr11 - pr29 * pr85);
+    let x751 = x432 - x433 - x434 + x750;
+    let x752 = u4.powi(2i32) * x242;
     let x753 = x747 * pr4;
-    let x754 = x527 + x528 - x529 + x752 - x753;
+    let x754 = x426 + x427 - x428 + x752 - x753;
     let x755 = x2 * x748 - x3 * x754;
-    let pr240 = mg * x354;
-    let x756 = x331 + x710 + x711 + pr240;
-    let x757 = mc * (x55 + x49 * pr20) + mf * (x221 + x90 * pr20)
-        + me * (x390 + x370 * pr20) + mg * (x378 * pr20 + x0 * x381);
+    let pr240 = mg * x242;
+    let x756 = x671 + x710 + x711 + pr240;
+    let x757 = mc * (x55 + x49 * pr20) + mf * (x279 + x90 * pr20)
+        + me * (x278 + x258 * pr20) + mg * (x266 * pr20 + x0 * x269);
     let pr66 = mf * pr7;
     let x758 = x52 * pr66;
     let pr28 = x5 * x79;
     let pr172 = me * x7;
     let x759 = (x79 * pr198 + x0 * pr28) * pr172 + x758;
     let x760 = x0 * pr3 + pr0 * pr20;
-    let x761 = x65 + x95 + x393 + mg * (x1 * x749 + x354 * pr19);
-    let x762 = x308 - x309;
-    let x763 = x276 + l3 * x762 + u3 * x223 - pr5 * pr13 + d3 * x762;
-    let x764 = x470 + u5.powi(2i32) * pr5;
-    let x765 = u4 * (pr5 * pr35 + 2.0 * x277) + x5 * x764 - x763 * pr4
+    let x761 = x65 + x95 + x282 + mg * (x1 * x749 + x242 * pr19);
+    let x762 = x650 - x651;
+    let x763 = x622 + l3 * x762 + u3 * x578 - pr5 * pr13 + d3 * x762;
+    let x764 = x366 + u5.powi(2i32) * pr5;
+    let x765 = u4 * (2.0 * x331 + pr5 * pr35) + x5 * x764 - x763 * pr4
         - 2.0 * (pr24 * pr64);
     let pr71 = x5 * pr5;
     let x766 = u3
-        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x672 + l3 * x672 + pr30 * pr42
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x576 + l3 * x576 + pr30 * pr42
             + x10 * pr77) + x4 * x764 + 2.0 * (pr13 * pr64);
     let x767 = u7 * pr33;
-    let x768 = x576 + x767;
-    let x769 = x439 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x768 + d3 * x768 + u5 * pr30)
+    let x768 = x475 + x767;
+    let x769 = x335 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x768 + d3 * x768 + u5 * pr30)
         + x763 * pr6;
     let x770 = x3 * x765 - x2 * x769;
-    let x771 = x226 + 2.0 * x308 - 2.0 * x309;
+    let x771 = x580 + 2.0 * x650 - 2.0 * x651;
     let x772 = d3
-        * (x7 * (x5 * (x424 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x318 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr164));
     let pr171 = d3 * x771;
     let x773 = pr4 * pr171;
@@ -4057,60 +4058,60 @@ pub fn dynamics_jacobian(
     let x775 = pr42;
     let x776 = u7 * x10;
     let x777 = d3
-        * (u3 * (x670 + x671 + (u3 + x775) * pr1 + x776) + u5 * (x576 + 2.0 * x767)
+        * (u3 * (x574 + x575 + (u3 + x775) * pr1 + x776) + u5 * (x475 + 2.0 * x767)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
-    let x778 = d3 * (u4 * (2.0 * x576 + x6 * x490) + pr167);
+    let x778 = d3 * (u4 * (2.0 * x475 + x6 * x388) + pr167);
     let x779 = pr6 * pr171;
     let x780 = x778 + x779;
     let x781 = x3 * x774 - x2 * x780;
     let pr81 = me * pr5;
     let x782 = x758 + x52 * pr81;
-    let x783 = x661 + pr9 * pr17;
+    let x783 = x563 + pr9 * pr17;
     let pr216 = x4 * pr9;
     let x784 = me * (x0 * pr216 - x1 * x783) + (x0 * pr15 - x1 * x10) * pr12;
-    let x785 = x395 - me * (x83 - x0 * x223);
-    let pr152 = u3 * x388;
-    let x786 = pr152;
-    let x787 = u5 * pr49 + l6 * (x643 - 2.0 * x644 - x786);
+    let x785 = x284 - me * (x83 - x0 * x578);
+    let pr151 = u3 * x276;
+    let x786 = pr151;
+    let x787 = u5 * pr49 + l6 * (x545 - 2.0 * x546 - x786);
     let x788 = u4 * x34;
-    let x789 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x639 + 2.0 * x640 + x788))
+    let x789 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x541 + 2.0 * x542 + x788))
         - x787 * pr6;
-    let x790 = u4 * x402;
-    let x791 = x3 * x641;
+    let x790 = u4 * x295;
+    let x791 = x3 * x543;
     let x792 = 2.0 * (x34 * pr233) + x33 * pr38;
     let x793 = 2.0 * (x34 * pr234) - x32 * pr38;
-    let x794 = u9 * x346;
+    let x794 = u9 * x234;
     let pr73 = u3 * pr0;
     let pr238 = l6 * x792;
     let pr239 = l6 * x793;
-    let x795 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x224 + x790 + x791 + x794 + pr73))
+    let x795 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x579 + x790 + x791 + x794 + pr73))
         + pr24 * pr238 + pr13 * pr239 + u9.powi(2i32) * pr29;
     let x796 = u4 * pr3;
-    let x797 = l6 * (u4 * (2.0 * x322 + x796) + u9.powi(2i32) * pr3) + x787 * pr4
+    let x797 = l6 * (u4 * (2.0 * x664 + x796) + u9.powi(2i32) * pr3) + x787 * pr4
         + pr13 * pr238 - pr24 * pr239;
     let x798 = x2 * x789 - x3 * x797;
     let x799 = x0 * pr49 + pr20 * pr29;
-    let x800 = x1 * x346 - x0 * pr2;
-    let x801 = x368 * pr19 + x662 * pr107 + x0 * pr175 - x0 * pr241;
+    let x800 = x1 * x234 - x0 * pr2;
+    let x801 = x256 * pr19 + x564 * pr107 + x0 * pr175 - x0 * pr241;
     let x802 = x713 * pr107 + x0 * pr230;
-    let x803 = x64 + x94 + x382 + mg * (x0 * x749 - x354 * pr20);
-    let x804 = mc * (x54 - x49 * pr19) + mf * (x225 - x90 * pr19)
-        + me * (x341 - x370 * pr19) - mg * (x378 * pr19 - x1 * x381);
+    let x803 = x64 + x94 + x270 + mg * (x0 * x749 - x242 * pr20);
+    let x804 = mc * (x54 - x49 * pr19) + mf * (x232 - x90 * pr19)
+        + me * (x228 - x258 * pr19) - mg * (x266 * pr19 - x1 * x269);
     let x805 = x53 * pr66;
     let x806 = (x1 * pr28 - x79 * pr193) * pr172 + x805;
     let x807 = x1 * pr3 - pr0 * pr19;
-    let x808 = x385 + me * (x82 + x1 * x223);
+    let x808 = x273 + me * (x82 + x1 * x578);
     let x809 = x805 + x53 * pr81;
     let x810 = me * (x1 * pr216 + x0 * x783) + (x1 * pr15 + x0 * x10) * pr12;
     let x811 = x1 * pr49 - pr19 * pr29;
-    let x812 = x0 * x346 + x1 * pr2;
-    let x813 = x46 * x422;
-    let x814 = x46 * (x421 + x681);
-    let x815 = x340 * x688;
-    let x816 = x340 * x472;
-    let x817 = x93 * x493;
+    let x812 = x0 * x234 + x1 * pr2;
+    let x813 = x46 * x316;
+    let x814 = x46 * (x315 + x681);
+    let x815 = x227 * x688;
+    let x816 = x227 * x368;
+    let x817 = x93 * x391;
     let x818 = x93 * x697;
-    let x819 = x354 * x518;
+    let x819 = x242 * x417;
     let x820 = x2 * x126;
     let x821 = u3 - x3 * x119 - x820;
     let x822 = x122 * pr25;
@@ -4124,13 +4125,13 @@ pub fn dynamics_jacobian(
     let pr141 = u3 * ic31;
     let x829 = x825 * pr141;
     let pr254 = x119 * pr4;
-    let x830 = x265 * pr254;
+    let x830 = x288 * pr254;
     let x831 = ic22 * x122;
     let x832 = x4 * x131;
     let x833 = x5 * x134;
     let x834 = x831 + x832 + x833;
-    let x835 = x118 * x263 * pr4;
-    let x836 = x117 * x265 * pr4;
+    let x835 = x118 * x291 * pr4;
+    let x836 = x117 * x288 * pr4;
     let pr201 = x2 * x117;
     let x837 = pr201;
     let x838 = u3 - x3 * x144 - x820;
@@ -4150,112 +4151,112 @@ pub fn dynamics_jacobian(
     let pr259 = x845 * pr21;
     let x850 = x10 * pr259;
     let pr154 = u3 * x848;
-    let pr147 = u3 * x319;
-    let x851 = u4 * (x7 * pr154 - pr33 * pr147);
-    let x852 = u3 * (x448 + x450 - x484 + x849 * pr15 - x11 * x560 - x850) + x851;
+    let pr153 = u3 * x661;
+    let x851 = u4 * (x7 * pr154 - pr33 * pr153);
+    let x852 = u3 * (x344 + x346 - x382 + x849 * pr15 - x11 * x459 - x850) + x851;
     let pr215 = x4 * x845;
     let x853 = pr4 * pr215;
-    let pr256 = x319 * pr21;
-    let x854 = u4 * pr256;
+    let pr258 = x661 * pr21;
+    let x854 = u4 * pr258;
     let x855 = u3 * u5 * x847;
-    let x856 = u3 * (x4 * (x2 * x569 - x853) - x5 * (x160 + x161 + x162 + x775 - x846))
+    let x856 = u3 * (x4 * (x2 * x468 - x853) - x5 * (x160 + x161 + x162 + x775 - x846))
         - x854 + x855;
     let x857 = x14 * x154;
     let x858 = u3 * (x14 * x178 - ie22 * (x857 - x153 * pr8));
     let x859 = ie11 * x852;
     let x860 = ie31 * x856;
     let pr146 = u3 * x153;
-    let x861 = x232 * pr146;
+    let x861 = x586 * pr146;
     let x862 = x14 * pr259;
-    let x863 = u4 * (pr70 * pr147 + x6 * pr154);
+    let x863 = u4 * (pr70 * pr153 + x6 * pr154);
     let x864 = u3 * (x174 * pr8 + x10 * x178);
     let x865 = ie22
-        * (u3 * (x670 + x671 - x776 + x849 * pr1 + x15 * x560 + x862) - x863);
-    let x866 = u3 * x154 * x229;
-    let x867 = u3 * x152 * x232;
-    let x868 = ie22 * (x249 + x250);
+        * (u3 * (x574 + x575 - x776 + x849 * pr1 + x15 * x459 + x862) - x863);
+    let x866 = u3 * x154 * x583;
+    let x867 = u3 * x152 * x586;
+    let x868 = ie22 * (x602 + x603);
     let x869 = x14 * x174;
     let x870 = ie31 * x852;
     let x871 = ie33 * x856;
-    let x872 = x229 * pr146;
+    let x872 = x583 * pr146;
     let x873 = x160 + x162 + x201 - x775 - x846;
     let x874 = x857 - x198 * pr8;
     let x875 = u3 * (if11 * x874 - if22 * x874);
     let x876 = if11
-        * (x851 + u3 * (x448 + x450 - x484 - x850 + x873 * pr15 - x11 * x587));
-    let x877 = u3 * (x670 + x671 - x776 + x862 + x873 * pr1 + x15 * x587);
+        * (x851 + u3 * (x344 + x346 - x382 - x850 + x873 * pr15 - x11 * x486));
+    let x877 = u3 * (x574 + x575 - x776 + x862 + x873 * pr1 + x15 * x486);
     let x878 = x863 - x877;
-    let x879 = if11 * x258;
-    let x880 = if22 * x258;
+    let x879 = if11 * x611;
+    let x880 = if22 * x611;
     let x881 = if11
         * (x854 - x855
-            + u3 * (x4 * (x853 - x2 * x600) + x5 * (x160 + x162 + x201 + x775 - x846)));
-    let x882 = x214 * pr22 + x402 * x607 + x400 * x608
-        - u3 * (x388.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x346.powi(2i32));
-    let pr257 = x388 * pr0;
-    let x883 = x58 * pr31 + pr257 - x346 * pr2;
+            + u3 * (x4 * (x853 - x2 * x499) + x5 * (x160 + x162 + x201 + x775 - x846)));
+    let x882 = x214 * pr22 + x295 * x507 + x293 * x509
+        - u3 * (x276.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x234.powi(2i32));
+    let pr255 = x276 * pr0;
+    let x883 = x58 * pr31 + pr255 - x234 * pr2;
     let pr87 = x3 * x61.powi(2i32);
-    let x884 = pr87 - x388 * pr3 + x346 * pr10;
-    let x885 = x34 * x388;
-    let x886 = x35 * x346;
+    let x884 = pr87 - x276 * pr3 + x234 * pr10;
+    let x885 = x34 * x276;
+    let x886 = x35 * x234;
     let x887 = x885 + x886;
-    let x888 = x35 * x388 - x34 * x346;
+    let x888 = x35 * x276 - x34 * x234;
     let x889 = x33 * pr31 - x32 * x888;
     let x890 = x33 * x888 + x32 * pr31;
-    let x891 = u9 * x388;
+    let x891 = u9 * x276;
     let pr145 = u3 * x33;
     let pr144 = u3 * x32;
     let x892 = x889 * pr145 + x890 * pr144;
     let pr155 = u3 * x884;
     let pr156 = u3 * x887;
     let x893 = u3
-        * (x107 + x520 - x521 - x891 - u3 * x346 * x883 + x882 * pr2 - x400 * x612)
+        * (x107 + x419 - x420 - x891 - u3 * x234 * x883 + x882 * pr2 - x293 * x513)
         + u4 * (x35 * pr155 - pr10 * pr156) - x892 * pr63;
     let pr99 = u3 * x61;
-    let x894 = u3 * (x2 * x630 - x58 * x882 - x3 * (x333 + x883 * pr99))
+    let x894 = u3 * (x2 * x532 - x58 * x882 - x3 * (x394 + x883 * pr99))
         + u5 * (x889 * pr144 - x890 * pr145) - u4 * x887 * pr99;
-    let x895 = ig31 * pr31 + ig33 * x346;
+    let x895 = ig31 * pr31 + ig33 * x234;
     let x896 = ig31 * x893;
     let x897 = ig11 * x894;
-    let pr153 = u3 * x607;
-    let x898 = x895 * pr153;
-    let x899 = u3 * (x388 * x637 + ig22 * (x346 * x607 + x388 * x608));
+    let pr152 = u3 * x507;
+    let x898 = x895 * pr152;
+    let x899 = u3 * (x276 * x539 + ig22 * (x234 * x507 + x276 * x509));
     let x900 = x896 + x897 + x898 - x899;
-    let x901 = ig31 * x346;
-    let x902 = x233 + x901;
-    let x903 = u3 * (x346 * x650 - x637 * pr31)
+    let x901 = ig31 * x234;
+    let x902 = x587 + x901;
+    let x903 = u3 * (x234 * x552 - x539 * pr31)
         + ig22
-            * (u3 * (x224 + x790 + x791 - x794 + x402 * x612 + x883 * pr152 + x882 * pr0)
+            * (u3 * (x579 + x790 + x791 - x794 + x295 * x513 + x883 * pr151 + x882 * pr0)
                 - u4 * (pr3 * pr156 + x34 * pr155) - x892 * pr38) - u3 * x214 * x895
-        - u3 * x608 * x902;
-    let x904 = u3 * (x388 * x650 - ig22 * (x214 * x388 - x607 * pr31)) + ig33 * x893
-        + ig31 * x894 - x902 * pr153;
-    let x905 = x230 - x231 + x3 * x265;
+        - u3 * x509 * x902;
+    let x904 = u3 * (x276 * x552 - ig22 * (x214 * x276 - x507 * pr31)) + ig33 * x893
+        + ig31 * x894 - x902 * pr152;
+    let x905 = x584 - x585 + x3 * x288;
     let x906 = ie22 * x14 + if22 * x14;
     let pr50 = x3 * x46;
-    let pr27 = x3 * x340;
-    let pr68 = x2 * x340;
+    let pr27 = x3 * x227;
+    let pr68 = x2 * x227;
     let pr67 = x2 * x93;
-    let pr32 = x3 * x354;
-    let pr46 = x2 * x354;
+    let pr32 = x3 * x242;
+    let pr46 = x2 * x242;
     let x907 = pr44 * pr50
-        + x4 * (x3 * x263 + if11 * (x20 - x843) + x7 * x906 - x6 * x229)
-        + me * (x357 * pr27 + pr5 * pr68) + mf * (x361 * pr26 + pr7 * pr67)
-        + mg * (x365 * pr32 - pr18 * pr46) + x58 * x902 + ig22 * pr257 - x895 * pr2
+        + x4 * (x3 * x291 + if11 * (x20 - x843) + x7 * x906 - x6 * x583)
+        + me * (x245 * pr27 + pr5 * pr68) + mf * (x249 * pr26 + pr7 * pr67)
+        + mg * (x253 * pr32 - pr18 * pr46) + x58 * x902 + ig22 * pr255 - x895 * pr2
         - x5 * x905;
     let pr133 = ig22 * x34;
-    let x908 = x2 * (ic22 + id22) + x6 * x906 + x7 * (x227 - x228 + if11 * x10)
+    let x908 = x2 * (ic22 + id22) + x6 * x906 + x7 * (x581 - x582 + if11 * x10)
         + mc * (x2 * x46.powi(2i32) - x51 * pr117)
-        + me * (x2 * x340.powi(2i32) + x370 * x715)
-        + mf * (x2 * x93.powi(2i32) + x90 * x695) + x388 * pr133 + x35 * x895
-        - mg * (x378 * x716 - x381 * pr46);
+        + me * (x2 * x227.powi(2i32) + x258 * x715)
+        + mf * (x2 * x93.powi(2i32) + x90 * x695) + x276 * pr133 + x35 * x895
+        - mg * (x266 * x716 - x269 * pr46);
     let x909 = x6 * pr26;
-    let pr138 = x79 * x340;
+    let pr138 = x79 * x227;
     let pr36 = x4 * x79;
-    let x910 = x230 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x715 * pr36))
-        - (x909 + x7 * (x93 * pr25 + x4 * x695)) * pr12 - x405 * pr8;
+    let x910 = x584 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x715 * pr36))
+        - (x909 + x7 * (x93 * pr25 + x4 * x695)) * pr12 - x299 * pr8;
     let pr23 = l6 * mg;
-    let x911 = x233 + x901 - (pr3 * pr46 + x34 * pr32 - x716 * pr0) * pr23;
+    let x911 = x587 + x901 - (pr3 * pr46 + x34 * pr32 - x716 * pr0) * pr23;
     let x912 = x14.powi(2i32) * ir0;
     let pr229 = x14.powi(2i32) * x15.powi(2i32);
     let x913 = pr229 * ir0.powi(3i32);
@@ -4263,7 +4264,7 @@ pub fn dynamics_jacobian(
     let pr127 = x14 * x15.powi(2i32);
     let x915 = pr127 * ir0.powi(3i32);
     let x916 = x914 + x915;
-    let x917 = x823 * pr141 - u3 * ic33 * x825 + x263 * pr254
+    let x917 = x823 * pr141 - u3 * ic33 * x825 + x291 * pr254
         - u3 * (x2 * x131 + ic22 * (x837 - x119 * pr17))
         - u3 * (id22 * x842 - id11 * x842) - (x824 + x5 * x838) * pr142
         + u3 * (x868 - x869) + x870 - x871 - x872 - u3 * (x879 - x880) + x881;
@@ -4271,13 +4272,13 @@ pub fn dynamics_jacobian(
     let pr79 = rr.powi(2i32) * md;
     let pr159 = u4 * pr79;
     let x919 = x918 + 2.0 * pr159;
-    let x920 = x49 * x416;
+    let x920 = x49 * x310;
     let x921 = x46 * x720;
-    let x922 = x370 * x444;
-    let x923 = x340 * x727;
+    let x922 = x258 * x340;
+    let x923 = x227 * x727;
     let x924 = x93 * x740;
-    let x925 = x90 * x481;
-    let x926 = ic11 * x547;
+    let x925 = x90 * x378;
+    let x926 = ic11 * x446;
     let x927 = x2 * x728;
     let x928 = u7 + x114 + x116 - x118;
     let x929 = x112 - x115 + x167 - x168;
@@ -4292,13 +4293,13 @@ pub fn dynamics_jacobian(
     let x936 = x5 * x928;
     let pr97 = u3 * x5;
     let x937 = x128 - x159 * pr97
-        + x4 * (u3 * (x933 - x934 + x935 - x3 * x560) + u4 * x571);
-    let x938 = x445 + x932 + x936;
+        + x4 * (u3 * (x933 - x934 + x935 - x3 * x459) + u4 * x470);
+    let x938 = x341 + x932 + x936;
     let x939 = u7 * pr51;
-    let x940 = u3 * (x243 + x927 - x10 * x931) + x938 * pr76 - x939 - x6 * x937;
+    let x940 = u3 * (x597 + x927 - x10 * x931) + x938 * pr76 - x939 - x6 * x937;
     let x941 = x127
-        - u3 * (x4 * x570 + x5 * (x933 - x934 + x935) - x3 * (x4 * x931 + x5 * x569))
-        - x571 * pr35;
+        - u3 * (x4 * x469 + x5 * (x933 - x934 + x935) - x3 * (x4 * x931 + x5 * x468))
+        - x470 * pr35;
     let x942 = ie33 * x117 + ie31 * pr47;
     let x943 = x154 * pr51;
     let x944 = ie11 * x940;
@@ -4309,7 +4310,7 @@ pub fn dynamics_jacobian(
     let x949 = x2 * x762;
     let x950 = u7 * pr47;
     let x951 = ie31 * x117 + ie11 * pr47;
-    let x952 = ie22 * (u3 * (x244 - x949 + x14 * x931) + x950 - x938 * pr62 - x7 * x937);
+    let x952 = ie22 * (u3 * (x598 - x949 + x14 * x931) + x950 - x938 * pr62 - x7 * x937);
     let x953 = x154 * x951;
     let x954 = x178 * pr47;
     let x955 = x152 * x942;
@@ -4322,138 +4323,137 @@ pub fn dynamics_jacobian(
     let x962 = x4 * x960;
     let x963 = x3 * (x155 + x962);
     let x964 = x128 - x200 * pr97
-        - x4 * (u3 * (x934 - x935 - x963 + x3 * x587) - u4 * x602);
-    let x965 = x445 + x936 + x962;
+        - x4 * (u3 * (x934 - x935 - x963 + x3 * x486) - u4 * x501);
+    let x965 = x341 + x936 + x962;
     let x966 = x117 * x198;
     let x967 = if11
-        * (x939 - x943 - u3 * (x243 + x927 + x10 * x961) - x965 * pr76 + x6 * x964
+        * (x939 - x943 - u3 * (x597 + x927 + x10 * x961) - x965 * pr76 + x6 * x964
             + x966);
     let x968 = if22 * (x943 - x966);
-    let x969 = x950 + u3 * (x244 - x949 - x14 * x961) - x965 * pr62 - x7 * x964;
+    let x969 = x950 + u3 * (x598 - x949 - x14 * x961) - x965 * pr62 - x7 * x964;
     let x970 = u3
-        * (x3 * (x4 * x961 - x5 * x600) + x4 * x601 - x5 * (x934 - x935 - x963));
-    let x971 = x602 * pr35;
+        * (x3 * (x4 * x961 - x5 * x499) + x4 * x500 - x5 * (x934 - x935 - x963));
+    let x971 = x501 * pr35;
     let x972 = x198 * pr47;
     let x973 = pr0 * pr6;
     let x974 = x796 + x973;
     let x975 = u4 * pr10;
     let x976 = x975 + pr2 * pr6;
-    let x977 = x3 * (x215 + x248 + x610 - x611);
-    let x978 = x388 * x974;
-    let x979 = x346 * x976;
-    let x980 = x216 - x58 * x247 + x613 - x614 - x974 * pr0 - x976 * pr2;
-    let x981 = x215 + x248 + x610 - x611 - x974 * pr3 - x976 * pr10;
+    let x977 = x3 * (x215 + x511 - x512 - x601);
+    let x978 = x276 * x974;
+    let x979 = x234 * x976;
+    let x980 = x216 + x514 - x515 + x58 * x600 - x974 * pr0 - x976 * pr2;
+    let x981 = x215 + x511 - x512 - x601 - x974 * pr3 - x976 * pr10;
     let x982 = x34 * x974 - x35 * x976;
     let x983 = x35 * x974 + x34 * x976;
-    let x984 = x33 * x247 - x32 * x983;
-    let x985 = x32 * x247 + x33 * x983;
-    let x986 = x977 + x978 - x979 - x3 * x612;
+    let x984 = x33 * x600 + x32 * x983;
+    let x985 = x32 * x600 - x33 * x983;
+    let x986 = x977 + x978 - x979 - x3 * x513;
     let x987 = x33 * x984 + x32 * x985;
-    let x988 = u3 * (x2 * x507 + pr2 * pr14 + x346 * x980 - x609 * pr10 - x986 * pr2)
-        - u9 * x974 - x987 * pr63
-        - u4 * (x496 - x497 - x35 * x981 + x616 * pr2 + x982 * pr10);
-    let x989 = u4 * (x333 + x58 * x616 - x61 * x982) + u5 * (x32 * x984 - x33 * x985)
-        + u3
-            * (x704 - x3 * (x211 - x61 * x980 + x58 * x612) + x58 * (x977 + x978 - x979)
-                - x61 * x609);
-    let x990 = ig31 * x247 - ig33 * x976;
+    let x988 = u3 * (x2 * x406 + pr2 * pr14 + x234 * x980 - x510 * pr10 - x986 * pr2)
+        + x987 * pr63 - u9 * x974
+        - u4 * (x395 - x396 - x35 * x981 + x517 * pr2 + x982 * pr10);
+    let x989 = u5 * (x32 * x984 - x33 * x985) - u4 * (x394 + x58 * x517 - x61 * x982)
+        - u3
+            * (x704 - x3 * (x211 - x61 * x980 + x58 * x513) + x58 * (x977 + x978 - x979)
+                - x61 * x510);
+    let x990 = ig31 * x600 + ig33 * x976;
     let x991 = ig31 * x988;
-    let x992 = x607 * x990;
-    let x993 = ig11 * x989;
-    let x994 = x637 * x974;
-    let x995 = ig22 * (x608 * x974 - x607 * x976);
-    let x996 = x991 + x992 + x993 - x994 - x995;
-    let x997 = ig11 * x247 - ig31 * x976;
+    let x992 = ig11 * x989;
+    let x993 = x507 * x990;
+    let x994 = x539 * x974;
+    let x995 = ig22 * (x509 * x974 - x507 * x976);
+    let x996 = x991 - x992 - x993 - x994 - x995;
+    let x997 = ig11 * x600 + ig31 * x976;
     let x998 = ig22
-        * (u3 * (x2 * (x643 - x644) + pr0 * pr14 - x388 * x980 - x609 * pr3 - x986 * pr0)
-            + u9 * x976 - x987 * pr38
-            - u4 * (x639 + x640 + x34 * x981 + x616 * pr0 + x982 * pr3)) - x247 * x637
-        - x214 * x990 - x650 * x976 - x608 * x997;
-    let x999 = ig22 * (x247 * x607 - x214 * x974) + ig33 * x988 - x607 * x997
-        + ig31 * x989 + x650 * x974;
+        * (u3 * (x2 * (x545 - x546) + pr0 * pr14 - x276 * x980 - x510 * pr3 - x986 * pr0)
+            + x987 * pr38 + u9 * x976
+            - u4 * (x541 + x542 + x34 * x981 + x517 * pr0 + x982 * pr3)) + x539 * x600
+        + x214 * x990 + x509 * x997 - x552 * x976;
+    let x999 = ig33 * x988 - ig31 * x989 + x507 * x997 + x552 * x974
+        - ig22 * (x507 * x600 + x214 * x974);
     let x1000 = x2 * x143;
     let x1001 = x2 * x140;
     let x1002 = x2 * x197;
     let pr200 = x2 * x58;
-    let pr94 = ig22 * x402;
-    let pr206 = x2 * x408;
+    let pr94 = ig22 * x295;
+    let pr205 = x2 * x302;
     let pr243 = ig22 * x35.powi(2i32);
-    let x1003 = x404 + x4 * (x189 + x190 - x398 - x1001 - x194 * pr57)
-        + me * (x2 * (x340.powi(2i32) + x357 * x370) - x370 * pr121)
-        + mf * (x2 * (x93.powi(2i32) + x90 * x361) - x90 * pr122)
-        + mg * (x2 * (x354.powi(2i32) + x365 * x749) + x749 * pr211) - x406 * pr200
-        + pr3 * pr94 + x403 * pr10 + pr2 * pr206
-        - x5 * (x399 - x7 * (x188 + x210) + x1000 + x1002 + x6 * (x185 + x186 + x209))
+    let x1003 = x297 + x4 * (x189 + x190 - x289 - x1001 - x194 * pr57)
+        + me * (x2 * (x227.powi(2i32) + x245 * x258) - x258 * pr121)
+        + mf * (x2 * (x93.powi(2i32) + x90 * x249) - x90 * pr122)
+        + mg * (x2 * (x242.powi(2i32) + x253 * x749) + x749 * pr211) - x300 * pr200
+        + pr3 * pr94 + x296 * pr10 + pr2 * pr205
+        - x5 * (x292 - x7 * (x188 + x210) + x1000 + x1002 + x6 * (x185 + x186 + x209))
         - x2
             * (if11 * x5.powi(2i32) + x61.powi(2i32) * pr243
                 - mc * (x46.powi(2i32) + x49 * x51)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x320 - 1.0)));
-    let x1004 = x2 * (pr0 * pr133 + x6 * x409 * pr1) + mc * (x49 * pr50 + x51 * pr50)
-        + me * (x370 * pr27 + x337 * x340) + mf * (x90 * pr26 + x93 * x344) - x194 * pr45
-        + x408 * pr116
-        + mg * (x351 * x381 - x378 * pr32 + x3 * (x354 * x378 + x381 * x749));
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x662 - 1.0)));
+    let x1004 = x2 * (pr0 * pr133 + x6 * x303 * pr1) + mc * (x49 * pr50 + x51 * pr50)
+        + me * (x258 * pr27 + x224 * x227) + mf * (x90 * pr26 + x93 * x231) - x194 * pr45
+        + x302 * pr116
+        + mg * (x239 * x269 - x266 * pr32 + x3 * (x242 * x266 + x269 * x749));
     let x1005 = x4 * x93;
     let x1006 = x5 * x90;
-    let x1007 = x5 * x344;
-    let x1008 = x2 * (x195 + x5 * x405)
+    let x1007 = x5 * x231;
+    let x1008 = x2 * (x195 + x5 * x299)
         - me
-            * (x7 * (pr8 * pr138 - x337 * pr28 - x3 * (x340 * pr36 + x370 * pr28))
-                + x370 * pr119)
+            * (x7 * (pr8 * pr138 - x224 * pr28 - x3 * (x227 * pr36 + x258 * pr28))
+                + x258 * pr119)
         - (x7 * (x93 * pr8 - x1007 - x3 * (x1005 + x1006)) + x90 * pr57) * pr12;
-    let x1009 = x354 * pr0;
-    let x1010 = x2 * x406
-        - (x3 * (x749 * pr3 + x1009) + x351 * pr3 - pr0 * pr32 - x749 * pr115) * pr23;
+    let x1009 = x242 * pr0;
+    let x1010 = x2 * x300
+        - (x3 * (x749 * pr3 + x1009) + x239 * pr3 - pr0 * pr32 - x749 * pr115) * pr23;
     let x1011 = x3 * x87;
     let x1012 = x15.powi(2i32) * ir0.powi(3i32);
     let x1013 = x17 + x1012;
-    let x1014 = if22 * (u8d + x171 + x595 + x597 - x598);
-    let x1015 = x136 - x119 * x238 + x548 + 2.0 * x549
-        + x6 * (x179 - x180 - x207 - x573 - x574 - x593) - ic33 * x545
-        - ie22 * (x956 - x153 * pr47) - x957 + x174 * pr51 - x958 - x959
-        - if11 * (x127 - x956 - x970 - x971 + x972) - if22 * (x956 - x972)
-        - x7 * (x181 - x182 + x582 + x1014);
-    let x1016 = x340 * x765;
-    let x1017 = ie11 * x581;
-    let x1018 = ie22 * x568;
+    let x1014 = if22 * (u8d + x171 + x495 - x496 - x497);
+    let x1015 = x136 + x447 + 2.0 * x448 + x6 * (x179 - x180 - x207 - x472 - x473 - x492)
+        - x119 * x592 - ic33 * x444 - ie22 * (x956 - x153 * pr47) - x957 + x174 * pr51
+        - x958 - x959 - if11 * (x127 - x956 - x970 - x971 + x972) - if22 * (x956 - x972)
+        - x7 * (x181 - x182 + x481 + x1014);
+    let x1016 = x227 * x765;
+    let x1017 = ie11 * x480;
+    let x1018 = ie22 * x467;
     let x1019 = x152.powi(2i32);
     let x1020 = ie22 * (x153.powi(2i32) - x1019);
-    let x1021 = ie31 * x581;
+    let x1021 = ie31 * x480;
     let x1022 = 2.0 * u7 + x114 + x116;
     let pr125 = x6 * x7;
     let pr225 = x7 * pr33;
     let pr168 = u8 * pr15;
     let x1023 = if11
-        * (x171 + u4 * (x5 * (x7 * x602 + u8 * pr125) - u8 * pr225 - x6 * x592)
-            + u3 * (x578 - x579 + x596 + x4 * (x7 * x200 - x6 * x259) - x10 * pr168)
+        * (x171 + u4 * (x5 * (x7 * x501 + u8 * pr125) - u8 * pr225 - x6 * x491)
+            + u3 * (x477 - x478 + x494 + x4 * (x7 * x200 - x6 * x612) - x10 * pr168)
             - x1022 * pr160 - x152 * x154);
     let x1024 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x602) + u8 * x5 * x6.powi(2i32) - x7 * x592);
-    let x1025 = u3 * (x556 - x557 + x591 + x14 * pr168 - x4 * (x6 * x200 + x7 * x259));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x501) + u8 * x5 * x6.powi(2i32) - x7 * x491);
+    let x1025 = u3 * (x455 - x456 + x490 + x14 * pr168 - x4 * (x6 * x200 + x7 * x612));
     let x1026 = x1022 * pr103;
     let x1027 = x170 - x1024 - x1025 - x1026;
     let x1028 = x153 * x198;
     let x1029 = if22 * (x1019 - x1028);
     let pr221 = x6 * pr69;
     let x1030 = if11
-        * (x1019 - u3 * (x5 * x259 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x1028);
-    let x1031 = x340 * pr9;
+        * (x1019 - u3 * (x5 * x612 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x1028);
+    let x1031 = x227 * pr9;
     let pr213 = x4 * x7.powi(2i32);
     let x1032 = x79.powi(2i32) * pr213;
     let x1033 = x188 + x210 - ie11 * x15 - if11 * x15;
     let x1034 = x185 + x186 + x209 - ie22 * x11 - if22 * x11;
     let x1035 = x15 * pr113 - x4 * (x6 * x1033 + x7 * x1034)
-        - me * (x2 * (x357 * pr30 + x340 * pr71) + x3 * (x1031 - x1032))
-        - (x909 - x7 * (d3 * x3 * pr1 - x2 * (x410 + x4 * x361))) * pr12;
+        - me * (x2 * (x245 * pr30 + x227 * pr71) + x3 * (x1031 - x1032))
+        - (x909 - x7 * (d3 * x3 * pr1 - x2 * (x304 + x4 * x249))) * pr12;
     let x1036 = 2.0 * x23 + 2.0 * x92;
-    let x1037 = x7 * x1033 + me * (x223 * x370 + x337 * pr71 + 2.0 * (pr27 * pr30))
-        + (x7 * (x1007 + x1036 * pr8) + x14 * x90) * pr12 - x6 * x1034;
+    let x1037 = x6 * x1034 - me * (x258 * x578 + x224 * pr71 + 2.0 * (pr27 * pr30))
+        - (x7 * (x1007 + x1036 * pr8) + x14 * x90) * pr12 - x7 * x1033;
     let pr207 = x2 * pr1;
     let pr219 = x6 * x93;
     let x1038 = ie31 * x15
         + me
-            * (x6 * (x337 * pr36 - pr17 * pr138 - x79.powi(2i32) * pr207)
-                + x7 * (x223 * pr36 - x79 * pr68 + x79.powi(2i32) * pr1 * pr17))
-        - (x93 * pr45 + pr17 * pr219 - x344 * pr15) * pr12;
+            * (x6 * (x224 * pr36 - pr17 * pr138 - x79.powi(2i32) * pr207)
+                + x7 * (x578 * pr36 - x79 * pr68 + x79.powi(2i32) * pr1 * pr17))
+        - (x93 * pr45 + pr17 * pr219 - x231 * pr15) * pr12;
     let pr72 = x11 * x14;
     let x1039 = pr72 * ir0;
     let pr232 = x15.powi(2i32) * pr72;
@@ -4462,49 +4462,49 @@ pub fn dynamics_jacobian(
     let pr227 = x11 * x15.powi(2i32);
     let x1042 = pr227 * ir0.powi(3i32);
     let x1043 = x1041 + x1042;
-    let x1044 = x29 - rf * (x668 - x7 * x1043);
-    let x1045 = x255 - x256 - x1020 - x1021 + x1029 - x1030;
-    let x1046 = ig22 * (x608.powi(2i32) - x607.powi(2i32));
-    let x1047 = ig31 * x648;
-    let x1048 = ig33 * x607.powi(2i32);
-    let x1049 = x608 * x637;
+    let x1044 = x29 - rf * (x570 - x7 * x1043);
+    let x1045 = x608 - x609 - x1020 - x1021 + x1029 - x1030;
+    let x1046 = ig22 * (x509.powi(2i32) - x507.powi(2i32));
+    let x1047 = ig31 * x550;
+    let x1048 = ig33 * x507.powi(2i32);
+    let x1049 = x509 * x539;
     let x1050 = x1046 + x1047 + x1048 + x1049;
-    let x1051 = ig22 * x628;
+    let x1051 = ig22 * x529;
     let pr244 = ig33 * x214;
-    let x1052 = x607 * pr244;
-    let x1053 = x607 * pr245;
-    let x1054 = x218 - x649 - ig22 * x214;
-    let x1055 = x34 * x354;
+    let x1052 = x507 * pr244;
+    let x1053 = x507 * pr245;
+    let x1054 = x218 - x551 - ig22 * x214;
+    let x1055 = x34 * x242;
     let x1056 = l6 * x35.powi(2i32) * x61;
-    let pr135 = ig33 * x402;
-    let x1057 = ig22 * (x400 * pr0 - x402 * pr2)
-        + (x2 * (x354 * pr3 + x365 * pr0) + x3 * (x1055 + x1056)) * pr23 - x402 * pr136
-        + x403 * pr0 + pr2 * pr135;
-    let x1058 = x381 * pr29;
-    let x1059 = x35 * x402;
-    let x1060 = x34 * x400;
-    let x1061 = x34 * x403 - x35 * pr135
-        - mg * (x3 * (x1058 + x354 * pr29) + x378 * pr130 + x351 * pr49)
+    let pr135 = ig33 * x295;
+    let x1057 = ig22 * (x293 * pr0 - x295 * pr2)
+        + (x2 * (x242 * pr3 + x253 * pr0) + x3 * (x1055 + x1056)) * pr23 - x295 * pr136
+        + x296 * pr0 + pr2 * pr135;
+    let x1058 = x269 * pr29;
+    let x1059 = x35 * x295;
+    let x1060 = x34 * x293;
+    let x1061 = x34 * x296 - x35 * pr135
+        - mg * (x3 * (x1058 + x242 * pr29) + x266 * pr130 + x239 * pr49)
         + ig22 * (x1059 + x1060);
-    let x1062 = ig31 * x402 - (x35 * pr46 + pr10 * pr32 - x351 * pr2) * pr23;
+    let x1062 = ig31 * x295 - (x35 * pr46 + pr10 * pr32 - x239 * pr2) * pr23;
     let pr129 = l6 * u2d;
-    let x1063 = x389 * pr129;
+    let x1063 = x277 * pr129;
     let pr128 = l6 * u1d;
-    let x1064 = x397 * pr128;
-    let x1065 = x651 - x652 - x653 - ig33 * x648 + ig31 * x607.powi(2i32) + x608 * x1054;
+    let x1064 = x286 * pr128;
+    let x1065 = x553 - x554 - x555 - ig33 * x550 + ig31 * x507.powi(2i32) + x509 * x1054;
     let x1066 = x15.powi(4i32) * ir0.powi(3i32);
     let x1067 = x5 * x916 * pr43;
     let x1068 = x858 + x859 - x860 + x861 + x875 + x876;
     let x1069 = x864 + x865 - x866 + x867 - if22 * x878;
     let x1070 = ig31 * pr10;
     let x1071 = ig33 * pr10;
-    let x1072 = x7 * (x266 - x267 + x90 * pr12 - x409 * pr33)
-        + x35 * (x270 + x1071 - x378 * pr23) - pr3 * pr133 + x370 * pr81;
-    let x1073 = x268 - x4 * x405 - me * (x1031 + x1032) - (pr219 + d3 * pr213) * pr12;
-    let x1074 = x269 + x1070 - (x1055 - x1056) * pr23;
+    let x1072 = x7 * (x615 - x616 + x90 * pr12 - x303 * pr33)
+        + x35 * (x619 + x1071 - x266 * pr23) - pr3 * pr133 + x258 * pr81;
+    let x1073 = x4 * x299 - x617 + me * (x1031 + x1032) + (pr219 + d3 * pr213) * pr12;
+    let x1074 = x618 + x1070 - (x1055 - x1056) * pr23;
     let x1075 = x944 + x945 - x946 + x947 - x948 - x967 - x968;
     let x1076 = if22 * x969;
-    let x1077 = x245 + x952 + x953 - x954 - x955 + x1076;
+    let x1077 = x599 + x952 + x953 - x954 - x955 + x1076;
     let x1078 = lam_1
         * (x42
             + x4
@@ -4512,17 +4512,17 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x914 + 5.0 * x915 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr127 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x666)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x568)
                         * pr43));
     let x1079 = x4
-        * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x409
+        * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x303
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x192 + x193 - x93 * pr12) - pr9 * pr109;
-    let x1080 = ie31 * pr1 + me * (x357 * pr5 - x79.powi(2i32) * pr225)
+    let x1080 = ie31 * pr1 + me * (x245 * pr5 - x79.powi(2i32) * pr225)
         + (rr - x28 - d3 * pr33 + x89) * pr66;
     let x1081 = x6 * x1043;
     let x1082 = pr222 * ir0;
-    let x1083 = x180 + x207 - x253 + x254 + x573 + x574 + x593 - x1018 - if22 * x1027;
+    let x1083 = x180 + x207 + x472 + x473 + x492 - x606 + x607 - x1018 - if22 * x1027;
     let pr106 = d3 * g;
     let x1084 = x14 * pr106;
     let x1085 = u1d * x714;
@@ -4530,24 +4530,24 @@ pub fn dynamics_jacobian(
     let x1087 = lam_1
         * (x43
             + rf
-                * (2.0 * x669 + 2.0 * x1039 + 5.0 * x1040 - pr226 * ir0.powi(3i32)
+                * (2.0 * x571 + 2.0 * x1039 + 5.0 * x1040 - pr226 * ir0.powi(3i32)
                     - pr72 * ir0.powi(3i32) - 3.0 * (pr232 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
     let x1088 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
-        - x34 * (x220 - x407 - x381 * pr23 + ig22 * pr2);
-    let x1089 = mg * x348 * pr18 + ig31 * pr0;
+        - x34 * (x220 - x301 - x269 * pr23 + ig22 * pr2);
+    let x1089 = mg * x236 * pr18 + ig31 * pr0;
     let pr199 = x1 * pr59;
     let x1090 = u1d * pr199;
     let pr194 = x0 * pr59;
     let x1091 = u2d * pr194;
     let x1092 = g * pr130;
-    let x1093 = x655 - x656 + x657 - x1051 - x1052 - x1053;
+    let x1093 = x557 - x558 + x559 - x1051 - x1052 - x1053;
     let x1094 = x831 + x832 + x833 + x918;
-    let x1095 = x526 - x752 + x753;
+    let x1095 = x425 - x752 + x753;
     let x1096 = d2 + rf * x7.powi(2i32) * x1013 * pr16;
-    let x1097 = ie31 * x6 - me * x6 * (x370 * pr36 + x340 * pr28)
-        - x6 * (x4 * x90 + x410) * pr12;
+    let x1097 = ie31 * x6 - me * x6 * (x258 * pr36 + x227 * pr28)
+        - x6 * (x4 * x90 + x304) * pr12;
     let pr188 = g * x2;
     let x1098 = pr30 * pr188;
     let x1099 = lam_1
@@ -4556,173 +4556,174 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x1041 + 5.0 * x1042 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr227 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x666))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x568))
         * pr16;
-    let x1100 = ig31 * x34 - (x378 * pr2 + x381 * pr10) * pr23;
+    let x1100 = ig31 * x34 - (x266 * pr2 + x269 * pr10) * pr23;
     let x1101 = pr29 * pr188;
     let x1102 = x10 * ir0;
-    let x1103 = x172 + x173 + if11 * x152 - x326 - pr112;
-    let x1104 = x175 + x206 - x325;
+    let x1103 = x172 + x173 + if11 * x152 - x668 - pr112;
+    let x1104 = x175 + x206 - x667;
     let x1105 = u5 * (2.0 * x47 - 2.0 * x48);
     let pr86 = x3 * x51;
-    let x1106 = u3 * (x18 + pr86 - x411) - x1105;
+    let x1106 = u3 * (x18 + pr86 - x305) - x1105;
     let x1107 = 2.0 * x44 + 2.0 * x45;
     let x1108 = 2.0 * x50 + x1107 * pr42 + 2.0 * (x51 * pr11);
-    let x1109 = 2.0 * x431 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x336 + x3 * x334)
-        - x4 * (2.0 * x272 - 2.0 * x277 + d2 * pr4);
-    let x1110 = x23 + x66 + x67 + x81 + x92 + x339;
-    let x1111 = x452 + x461 + x462 + u3 * x1110 + x2 * (x427 + u4 * x335)
-        - x3 * (x454 - x455 - x456 - u5 * (x22 + x81));
-    let x1112 = 2.0 * x39 + x273 + u3 * (2.0 * x25 + 2.0 * x343)
+    let x1109 = 2.0 * x326 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x223 + x3 * x221)
+        - x4 * (2.0 * x324 - 2.0 * x331 + d2 * pr4);
+    let x1110 = x23 + x66 + x67 + x81 + x92 + x226;
+    let x1111 = x348 + x357 + x358 + u3 * x1110 + x2 * (x321 + u4 * x222)
+        - x3 * (x350 - x351 - x352 - u5 * (x22 + x81));
+    let x1112 = 2.0 * x39 + x370 + u3 * (2.0 * x25 + 2.0 * x230)
         - u5 * (2.0 * x28 - x89);
     let x1113 = 2.0 * x23 + x92;
-    let x1114 = 2.0 * (x3 * pr170) + x482 + x485
+    let x1114 = 2.0 * (x3 * pr170) + x379 + x383
         + x4 * (u3 * x87 + x3 * (u5 * d1 + u5 * x87) - d2 * pr11) + u3 * x1113
-        - u4 * (x88 - x2 * x334);
-    let x1115 = x3 * (u4 * pr18 - x495 + x499 - x501 + x502) + x2 * (x523 + u4 * x348)
-        + u3 * (2.0 * x96 - 2.0 * x352 - 2.0 * x353) - l6 * (x107 + x520 - x521 + x891);
-    let x1116 = x504 + x509 + x511 + x512 - u3 * (x18 - x97 + x349 - 2.0 * x350 - x510)
-        + l6 * (x505 + 2.0 * x506);
+        - u4 * (x88 - x2 * x221);
+    let x1115 = x2 * (x422 + u4 * x236) + u3 * (2.0 * x96 - 2.0 * x240 - 2.0 * x241)
+        - l6 * (x107 + x419 - x420 + x891)
+        - x3 * (x393 - x398 + x400 - x401 - u4 * pr18);
+    let x1116 = x403 + x408 + x410 + x411 - u3 * (x18 - x97 + x237 - 2.0 * x238 - x409)
+        + l6 * (x404 + 2.0 * x405);
     let x1117 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
     let x1118 = x673 - x2 * (2.0 * rr - x47 + x48);
     let pr260 = x1117 * pr14;
     let x1119 = pr260 - x1107 * pr52;
-    let x1120 = 2.0 * x437 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x356);
-    let x1121 = x26 + x71 + x72 + x358 - x359 - x458;
-    let x1122 = 2.0 * x454 - 2.0 * x456 - x5 * (2.0 * x272 - 2.0 * x277);
+    let x1120 = 2.0 * x333 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x244);
+    let x1121 = x26 + x71 + x72 + x246 - x247 - x354;
+    let x1122 = 2.0 * x350 - 2.0 * x352 - x5 * (2.0 * x324 - 2.0 * x331);
     let x1123 = x3 * x1120 + x2 * x1122;
     let x1124 = 2.0 * x85 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x89);
-    let x1125 = x26 + x88 - x362 - x458;
-    let x1126 = 2.0 * u4 + 2.0 * x445;
-    let x1127 = x275 - x1126 * pr7 + u5 * x1113;
+    let x1125 = x26 + x88 - x250 - x354;
+    let x1126 = 2.0 * u4 + 2.0 * x341;
+    let x1127 = x380 - x1126 * pr7 + u5 * x1113;
     let x1128 = x3 * x1124 - x2 * x1127;
-    let x1129 = x495 - x499 + x501 - x502 + l6 * (x496 - 2.0 * x497 - 2.0 * x515);
-    let x1130 = x19 - x98 + x110 + x366 - x675 + x676;
-    let x1131 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x347 - 2.0 * x364);
+    let x1129 = x393 - x398 + x400 - x401 + l6 * (x395 - 2.0 * x396 - 2.0 * x414);
+    let x1130 = x19 - x98 + x110 + x254 - x675 + x676;
+    let x1131 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x235 - 2.0 * x252);
     let x1132 = x2 * x1129 - x3 * x1131;
     let x1133 = 2.0 * (x49 * pr4) + x1105;
     let pr163 = u5 * x1107;
     let x1134 = 2.0 * x718 + pr163;
-    let pr203 = x2 * x271;
-    let x1135 = x3 * x1133 + pr203;
-    let x1136 = x28 + x73 - x74 + x80 - x89 - x356;
-    let x1137 = 2.0 * x277 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1138 = 2.0 * x431 - x1136 * pr4 + x4 * x1137;
-    let x1139 = 2.0 * x456 + u3 * (x724 + x725 + pr27) - x5 * x1137;
+    let pr206 = x2 * x620;
+    let x1135 = x3 * x1133 + pr206;
+    let x1136 = x28 + x73 - x74 + x80 - x89 - x244;
+    let x1137 = 2.0 * x331 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1138 = 2.0 * x326 - x1136 * pr4 + x4 * x1137;
+    let x1139 = 2.0 * x352 + u3 * (x724 + x725 + pr27) - x5 * x1137;
     let x1140 = u4 * x1110 + x1136 * pr6;
     let x1141 = x3 * x1138 - x2 * x1140;
     let x1142 = 2.0 * x28 - 2.0 * x89;
-    let x1143 = 2.0 * x273 - x4 * x274 - x1142 * pr4;
-    let x1144 = x5 * x274 + 2.0 * x275 + 2.0 * x736;
+    let x1143 = 2.0 * x370 - x4 * x621 - x1142 * pr4;
+    let x1144 = 2.0 * x380 + x5 * x621 + 2.0 * x736;
     let x1145 = u4 * x1036 + x1142 * pr6;
     let x1146 = x3 * x1143 - x2 * x1145;
-    let x1147 = x99 + x347 + x364 + x376 - x377;
-    let x1148 = u4 * (x96 - x352 - x353 + x379 + x380) + x1147 * pr6;
-    let x1149 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x374);
-    let x1150 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x372);
-    let pr120 = x3 * x381;
+    let x1147 = x99 + x235 + x252 + x264 - x265;
+    let x1148 = u4 * (x96 - x240 - x241 + x267 + x268) + x1147 * pr6;
+    let x1149 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x262);
+    let x1150 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x260);
+    let pr120 = x3 * x269;
     let x1151 = u3 * (x745 - x746 - pr120) - x5 * x1150 - x4 * x1149;
     let x1152 = x1147 * pr4 + x4 * x1150 - x5 * x1149;
     let x1153 = x2 * x1148 + x3 * x1152;
     let x1154 = 2.0 * d3 + 2.0 * l3;
     let pr139 = x1154 * pr1;
     let x1155 = x6 * (u4 * x1154 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1156 = 2.0 * x276 + u3 * (x43 + x14 * x79 + x222) - x1154 * pr223;
-    let x1157 = x7 * (2.0 * x428 + x1154 * pr35) + pr6 * pr139;
+    let x1156 = 2.0 * x622 + u3 * (x43 + x14 * x79 + x577) - x1154 * pr223;
+    let x1157 = x7 * (2.0 * x322 + x1154 * pr35) + pr6 * pr139;
     let x1158 = x3 * x1155 + x2 * x1157;
     let x1159 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1126;
-    let x1160 = 2.0 * x226 + 2.0 * x308 - 2.0 * x309;
+    let x1160 = 2.0 * x580 + 2.0 * x650 - 2.0 * x651;
     let x1161 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
     let pr80 = d3 * x1159;
     let pr96 = x1161 * pr7;
     let x1162 = x3 * pr80 + x2 * pr96;
-    let x1163 = 2.0 * x322 + 2.0 * x796 + 2.0 * x973;
-    let x1164 = 2.0 * x644 + 2.0 * x786 - (2.0 * x56 + 2.0 * x57) * pr38;
-    let x1165 = 2.0 * x640 + 2.0 * x788 + (2.0 * x59 - 2.0 * x60) * pr38
+    let x1163 = 2.0 * x664 + 2.0 * x796 + 2.0 * x973;
+    let x1164 = 2.0 * x546 + 2.0 * x786 - (2.0 * x56 + 2.0 * x57) * pr38;
+    let x1165 = 2.0 * x542 + 2.0 * x788 + (2.0 * x59 - 2.0 * x60) * pr38
         + 2.0 * (pr0 * pr4);
     let pr131 = l6 * x1163;
     let pr132 = l6 * x1165;
     let x1166 = x2 * pr131 + x3 * pr132;
-    let x1167 = x278 - x4 * x539;
-    let x1168 = x279 + x5 * x539;
+    let x1167 = x623 - x4 * x438;
+    let x1168 = x624 + x5 * x438;
     let x1169 = x3 * x118;
     let x1170 = ic11 * x1167;
     let x1171 = ic31 * x1168;
-    let x1172 = x265 * pr118;
+    let x1172 = x288 * pr118;
     let x1173 = ic22 * (x119 * pr16 + x1169);
-    let x1174 = x263 * pr202;
-    let x1175 = x265 * pr201;
+    let x1174 = x291 * pr202;
+    let x1175 = x288 * pr201;
     let x1176 = x3 * x117;
     let x1177 = x144 * pr16;
-    let x1178 = id11 * (x278 + x1169 - x4 * x553 + x1177);
+    let x1178 = id11 * (x623 + x1169 - x4 * x452 + x1177);
     let x1179 = id22 * (x1169 + x1177);
     let x1180 = x144 * pr25;
-    let x1181 = x21 + x284 - x285;
-    let x1182 = (x3 - x282 - x283) * pr35;
+    let x1181 = x21 + x298 - x628;
+    let x1182 = (x3 - x626 - x627) * pr35;
     let pr37 = x14 * x15;
     let pr90 = x10 * x11;
     let x1183 = u3 * (pr37 - x2 * pr69 + pr90);
     let x1184 = u7 * x3;
     let x1185 = x1182 + x1184 - x4 * (x156 + x157 - x158 + x1183);
-    let x1186 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x286) + u7 * pr25;
+    let x1186 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x629) + u7 * pr25;
     let x1187 = x7 * x1186;
     let pr140 = x1181 * pr21;
     let x1188 = x10 * pr140;
-    let x1189 = x281 - x565 - x6 * x1185 - x1187 - x1188;
+    let x1189 = x464 - x573 + x6 * x1185 + x1187 + x1188;
     let x1190 = pr140;
-    let x1191 = u4 * (x282 + x283);
-    let x1192 = x287 + x4 * (x3 * (u4 + x155 + x559 + x1190) - x1191)
-        + x5 * (x156 + x157 - x158 + x541 + x1183);
+    let x1191 = u4 * (x626 + x627);
+    let x1192 = x630 + x4 * (x3 * (u4 + x155 + x458 + x1190) - x1191)
+        + x5 * (x156 + x157 - x158 + x440 + x1183);
     let x1193 = x15 * x154;
-    let x1194 = ie31 * x1192;
-    let x1195 = ie11 * x1189;
+    let x1194 = ie11 * x1189;
+    let x1195 = ie31 * x1192;
     let x1196 = ie22 * (x1193 + x153 * pr16);
     let x1197 = x6 * x1186;
     let x1198 = x14 * pr140;
-    let x1199 = ie22 * (x290 + x580 + x1197 + x1198 - x7 * x1185);
+    let x1199 = ie22 * (x479 + x572 + x1197 + x1198 - x7 * x1185);
     let x1200 = x15 * x152;
     let x1201 = ie22 * (x11 * x153 + x1200);
-    let x1202 = ie33 * x1192;
-    let x1203 = ie31 * x1189;
+    let x1202 = ie31 * x1189;
+    let x1203 = ie33 * x1192;
     let x1204 = x1182 + x1184 - x4 * (x156 - x158 + x199 + x1183);
     let x1205 = x198 * pr16;
-    let x1206 = if11 * (x281 - x591 - x1187 - x1188 - x1193 - x6 * x1204 - x1205);
+    let x1206 = if11 * (x490 - x573 + x1187 + x1188 + x1193 + x6 * x1204 + x1205);
     let x1207 = if22 * (x1193 + x1205);
-    let x1208 = x290 + x596 + x1197 + x1198 - x7 * x1204;
+    let x1208 = x494 + x572 + x1197 + x1198 - x7 * x1204;
     let x1209 = x11 * x198;
     let x1210 = if11
-        * (x287 + x1200 + x5 * (x156 - x158 + x199 + x541 + x1183)
-            - x4 * (x1191 - x3 * (u4 + x155 + x586 + x1190)) + x1209);
+        * (x630 + x1200 + x5 * (x156 - x158 + x199 + x440 + x1183)
+            - x4 * (x1191 - x3 * (u4 + x155 + x485 + x1190)) + x1209);
     let x1211 = if22 * (x1200 + x1209);
-    let x1212 = x2 * pr87 - x388 * x402 - x346 * x400;
-    let x1213 = x58 * pr22 + x400 * pr2 - x402 * pr0;
-    let x1214 = x34 * x402;
-    let x1215 = x35 * x400;
+    let x1212 = x2 * pr87 - x276 * x295 - x234 * x293;
+    let x1213 = x58 * pr22 + x293 * pr2 - x295 * pr0;
+    let x1214 = x34 * x295;
+    let x1215 = x35 * x293;
     let x1216 = x1059 - x1060;
     let x1217 = x33 * pr22 + x32 * x1216;
     let x1218 = x32 * pr22 - x33 * x1216;
-    let x1219 = x2 - x2 * x61.powi(2i32) - x402 * pr3 + x400 * pr10;
+    let x1219 = x2 - x2 * x61.powi(2i32) - x295 * pr3 + x293 * pr10;
     let x1220 = x3 - x1214 - x1215;
     let x1221 = pr85 + u5 * (x33 * x1217 + x32 * x1218);
-    let x1222 = x604 - x622 - x623 + u9 * x402 - u3 * (x1212 * pr2 + x346 * x1213)
+    let x1222 = x503 - x523 - x524 + u9 * x295 - u3 * (x1212 * pr2 + x234 * x1213)
         - x34 * x1221 - u4 * (x35 * x1219 + x1220 * pr10);
-    let x1223 = x631 - x632 + x3 * (x246 + x629 + x1213 * pr99) - (x1214 + x1215) * pr157
+    let x1223 = x533 - x534 + x3 * (x530 + x531 + x1213 * pr99) - (x1214 + x1215) * pr157
         - u3 * x58 * x1212 - u5 * (x32 * x1217 - x33 * x1218);
-    let x1224 = ig22 * (x402 * x608 + x400 * x607);
+    let x1224 = ig22 * (x295 * x509 + x293 * x507);
     let x1225 = ig31 * x1222;
     let x1226 = ig11 * x1223;
-    let x1227 = x402 * x637;
-    let x1228 = x403 * x607;
+    let x1227 = x295 * x539;
+    let x1228 = x296 * x507;
     let x1229 = x1224 + x1225 - x1226 + x1227 + x1228;
     let x1230 = ig22
-        * (x642 + x645 - x646 + u4 * (x34 * x1219 - x1220 * pr3)
-            + u3 * (x388 * x1213 - x1212 * pr0) + u9 * x400 - x35 * x1221) - x637 * pr22
-        - x214 * x403 - x400 * x650 - x401 * x608;
-    let x1231 = ig22 * (x214 * x402 + x607 * pr22) + ig33 * x1222 - ig31 * x1223
-        - x402 * x650 - x401 * x607;
-    let x1232 = x3 * x131 + x295 + x296 - ic31 * x1167 + ic33 * x1168 + x263 * pr118
-        + ic22 * (x119 * pr25 + x1176) + id11 * (x279 - x1176 + x5 * x553 - x1180)
-        + id22 * (x1176 + x1180) - x1201 + x1202 + x1203 + x1210 - x1211;
+        * (x544 + x547 - x548 + u4 * (x34 * x1219 - x1220 * pr3)
+            + u3 * (x276 * x1213 - x1212 * pr0) + u9 * x293 - x35 * x1221) - x539 * pr22
+        - x214 * x296 - x293 * x552 - x294 * x509;
+    let x1231 = ig22 * (x214 * x295 + x507 * pr22) + ig33 * x1222 - ig31 * x1223
+        - x295 * x552 - x294 * x507;
+    let x1232 = x3 * x131 + x637 + x638 - ic31 * x1167 + ic33 * x1168 + x291 * pr118
+        + ic22 * (x119 * pr25 + x1176) + id11 * (x624 - x1176 + x5 * x452 - x1180)
+        + id22 * (x1176 + x1180) - x1201 - x1202 + x1203 + x1210 - x1211;
     let x1233 = u5 - x113;
     let x1234 = x1233 * pr177;
     let x1235 = x1233 * pr179;
@@ -4730,7 +4731,7 @@ pub fn dynamics_jacobian(
     let x1237 = id11 * (x5 * x144 - x5 * x1236);
     let pr217 = x4.powi(2i32) * x845;
     let x1238 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr217);
-    let x1239 = x165 * pr33 - x1238 + x7 * x562;
+    let x1239 = x165 * pr33 - x1238 + x7 * x461;
     let x1240 = u3 * (2.0 * pr8 - x5 * pr215);
     let x1241 = x4 * x165 - x1240;
     let x1242 = x154 * pr1;
@@ -4738,39 +4739,39 @@ pub fn dynamics_jacobian(
     let x1244 = ie31 * x1241;
     let x1245 = ie22 * (x5 * x153 - x1242);
     let x1246 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr217);
-    let x1247 = ie22 * (x165 * pr70 + x1246 - x6 * x562);
+    let x1247 = ie22 * (x165 * pr70 + x1246 - x6 * x461);
     let x1248 = ie31 * x1239;
     let x1249 = ie33 * x1241;
     let x1250 = x5 * x198;
     let x1251 = if22 * (x1242 - x1250);
-    let x1252 = if11 * (x203 * pr33 - x1238 + x1242 + x7 * x589 - x1250);
-    let x1253 = x203 * pr70 + x1246 - x6 * x589;
+    let x1252 = if11 * (x203 * pr33 - x1238 + x1242 + x7 * x488 - x1250);
+    let x1253 = x203 * pr70 + x1246 - x6 * x488;
     let x1254 = if11 * (x4 * x203 - x1240);
     let x1255 = x4 - x32 * x58 - x33 * x61;
     let x1256 = x5 - x33 * x58 + x32 * x61;
     let x1257 = x32 * x1255 + x33 * x1256;
-    let x1258 = x216 + x613 - x614 + u9 * x61;
-    let x1259 = x506 - x624 - x1257 * pr63 - x35 * x1258
-        + u3 * (x63 + x345 + x883 * pr2 + x332 * x346);
-    let x1260 = x633 - u5 * (x32 * x1256 - x33 * x1255)
-        - u3 * (x3 * (x59 - x60 + x61 * x332) - x58 * x883);
-    let x1261 = x408 * x607;
+    let x1258 = x216 + x514 - x515 + u9 * x61;
+    let x1259 = x405 - x525 - x1257 * pr63 - x35 * x1258
+        + u3 * (x63 + x233 + x883 * pr2 + x234 * x672);
+    let x1260 = x535 - u5 * (x32 * x1256 - x33 * x1255)
+        - u3 * (x3 * (x59 - x60 + x61 * x672) - x58 * x883);
+    let x1261 = x302 * x507;
     let x1262 = ig31 * x1259;
     let x1263 = ig11 * x1260;
-    let x1264 = x637 * pr0;
-    let x1265 = ig22 * (x608 * pr0 - x607 * pr2);
+    let x1264 = x539 * pr0;
+    let x1265 = ig22 * (x509 * pr0 - x507 * pr2);
     let x1266 = x1261 - x1262 + x1263 - x1264 - x1265;
     let x1267 = ig22
-        * (x644 + x647 + x1257 * pr38 + u3 * (x62 - x387 + x332 * x388 - x883 * pr0)
-            - x34 * x1258) - x58 * x637 - x214 * x408 - x650 * pr2 - x406 * x608;
-    let x1268 = ig22 * (x58 * x607 - x214 * pr0) - x406 * x607 - ig33 * x1259
-        + ig31 * x1260 + x650 * pr0;
-    let x1269 = x119 * x140 - x4 * pr82 - x4 * pr83 + x314 + x1233 * pr180
+        * (x546 + x549 + x1257 * pr38 + u3 * (x62 - x275 + x276 * x672 - x883 * pr0)
+            - x34 * x1258) - x58 * x539 - x214 * x302 - x552 * pr2 - x300 * x509;
+    let x1268 = ig22 * (x58 * x507 - x214 * pr0) - x300 * x507 - ig33 * x1259
+        + ig31 * x1260 + x552 * pr0;
+    let x1269 = x119 * x140 - x4 * pr82 - x4 * pr83 + x656 + x1233 * pr180
         - x1233 * pr178 + id11 * (x4 * x144 - x4 * x1236)
         - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1248 - x1249
-        + x4 * (if22 * x261 - if11 * x261) - x1254;
+        + x4 * (if22 * x614 - if11 * x614) - x1254;
     let x1270 = pr4 * pr79;
-    let x1271 = x2 + x317 + x318;
+    let x1271 = x2 + x659 + x660;
     let x1272 = u7 + x114 - x116 - x1271 * pr21;
     let x1273 = x1271 * pr97;
     let pr126 = x6 * x1272;
@@ -4784,20 +4785,20 @@ pub fn dynamics_jacobian(
     let x1280 = ie33 * (2.0 * x115 - x167 + x168 - x1273);
     let x1281 = if11 * (x6 * x154 + pr126);
     let x1282 = x2 + x885 + x886;
-    let x1283 = x625 + x626;
+    let x1283 = x526 + x527;
     let x1284 = 2.0 * x975 - x34 * x1283 + u3 * x1282 * pr2;
     let x1285 = u3 * (pr200 + x58 * x887);
-    let x1286 = x34 * x637;
-    let x1287 = ig33 * pr246;
-    let x1288 = ig31 * x1284;
-    let x1289 = ig11 * (2.0 * x246 + x634 - x635 - x1285);
-    let x1290 = ig22 * (x617 + x618);
-    let x1291 = x1286 - x1287 + x1288 + x1289 + x1290;
-    let x1292 = x35 * (x218 - 2.0 * x649 - pr244)
+    let x1286 = ig11 * (2.0 * x530 + x536 - x537 - x1285);
+    let x1287 = x34 * x539;
+    let x1288 = ig33 * pr246;
+    let x1289 = ig31 * x1284;
+    let x1290 = ig22 * (x518 + x519);
+    let x1291 = x1286 + x1287 - x1288 + x1289 + x1290;
+    let x1292 = x35 * (x218 - 2.0 * x551 - pr244)
         - ig22 * (2.0 * x796 - x35 * x1283 + x1282 * pr73);
     let x1293 = x34 * x1054 - ig33 * x1284
-        - ig31 * (2.0 * x246 + x617 + x634 - x635 - x1285);
-    let x1294 = 2.0 * x129 - x130 + x234 + ic22 * x117 + id22 * x117 + x6 * x174
+        - ig31 * (x518 + 2.0 * x530 + x536 - x537 - x1285);
+    let x1294 = 2.0 * x129 - x130 + x588 + ic22 * x117 + id22 * x117 + x6 * x174
         + x7 * pr111 - x1279 - x1280 - ie22 * (x167 + x168)
         - if11 * (2.0 * x115 - 2.0 * x167 - x1273) - if22 * (x167 + x204);
     let x1295 = u3 * (x5 * x10 + pr221);
@@ -4807,40 +4808,40 @@ pub fn dynamics_jacobian(
     let x1299 = ie22 * x1298;
     let x1300 = x147 - x1295;
     let x1301 = if11 * (x147 - 2.0 * x149 + 2.0 * x151 + x1295);
-    let x1302 = pr84 - if11 * (x114 - pr256);
-    let x1303 = x326 - if11 * (x146 - x1297);
-    let x1304 = u3 * (x58 * x346 + x34 * pr87);
-    let x1305 = x606 - x1304;
-    let x1306 = 2.0 * x219 + x608 * (ig11 - ig33)
-        + ig22 * (x213 + x328 - u3 * (x58 * x388 - x35 * pr87));
-    let x1307 = pr134 - ig33 * (x212 - x327 + x1304) - ig11 * x607;
-    let x1308 = x288 + x289 - x1194 - x1195 - x1196 - x1206 - x1207;
+    let x1302 = pr84 - if11 * (x114 - pr258);
+    let x1303 = x668 - if11 * (x146 - x1297);
+    let x1304 = u3 * (x58 * x234 + x34 * pr87);
+    let x1305 = x505 - x1304;
+    let x1306 = 2.0 * x219 + x509 * (ig11 - ig33)
+        + ig22 * (x213 + x508 - u3 * (x58 * x276 - x35 * pr87));
+    let x1307 = pr134 - ig33 * (x212 - x506 + x1304) - ig11 * x507;
+    let x1308 = x631 + x632 + x1194 - x1195 - x1196 + x1206 - x1207;
     let x1309 = if22 * x1208;
-    let x1310 = x291 + x292 - x293 - x294 + x1199 + x1309;
-    let x1311 = x306 - x307 - x1243 + x1244 - x1245 + x1251 - x1252;
+    let x1310 = x633 + x634 - x635 - x636 + x1199 + x1309;
+    let x1311 = x648 - x649 - x1243 + x1244 - x1245 + x1251 - x1252;
     let x1312 = if22 * x1253;
-    let x1313 = x310 + x311 - x312 - x313 + x1247 + x1312;
-    let x1314 = x321 - x1274 - x1275 - x1276 - x1281;
+    let x1313 = x652 + x653 - x654 - x655 + x1247 + x1312;
+    let x1314 = x663 - x1274 - x1275 - x1276 - x1281;
     let pr187 = if22 * pr89;
     let x1315 = x1277 + x1278 + pr187;
-    let x1316 = x175 + x206 - x323 + x1296 - x1301;
+    let x1316 = x175 + x206 - x665 + x1296 - x1301;
     let pr186 = if22 * x1298;
-    let x1317 = x172 + 2.0 * x173 - x324 - x1299 - pr186;
+    let x1317 = x172 + 2.0 * x173 - x666 - x1299 - pr186;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr197 = x1 * pr6;
-    let pr53 = rr * x425;
+    let pr53 = rr * x319;
     let pr48 = l6 * u9d;
-    dq[2usize] = md * (2.0 * (pr60 * pr197) + pr19 * pr53) + mc * (x1 * x419 + x0 * x423)
-        + me * (x1 * x465 + x0 * x473) + mf * (x1 * x489 + x0 * x494)
-        - mg * (x0 * x537 - x1 * x530 + x397 * pr48) - u4d * x392 - u5d * x394
-        - u7d * x396 + u3d * x391 + x1 * x680 + x0 * x679;
+    dq[2usize] = md * (2.0 * (pr60 * pr197) + pr19 * pr53) + mc * (x1 * x313 + x0 * x317)
+        + me * (x1 * x361 + x0 * x369) + mf * (x1 * x387 + x0 * x392)
+        - mg * (x0 * x436 - x1 * x429 + x286 * pr48) - u4d * x281 - u5d * x283
+        - u7d * x285 + u3d * x280 + x1 * x680 + x0 * x679;
     let pr40 = u3 * x0;
-    let pr258 = x402 * pr48;
+    let pr256 = x295 * pr48;
     let pr191 = x0 * pr4;
     let pr250 = u5d * x712;
     let pr190 = x0 * x717;
-    dq[3usize] = mg * (x1 * x708 + x705 * pr40 - x1 * pr258)
+    dq[3usize] = mg * (x1 * x708 + x705 * pr40 - x1 * pr256)
         + mc * (x1 * x685 - x682 * pr40) + md * (2.0 * (pr60 * pr191) + pr53 * pr56)
         + me * (x1 * x694 + x691 * pr40) + mf * (x1 * x701 + x698 * pr40) + u4d * x709
         - pr56 * pr250 + u7d * x714 - u3d * pr190;
@@ -4855,18 +4856,18 @@ pub fn dynamics_jacobian(
     let pr236 = l6 * u3d;
     dq[8usize] = -(mg
         * (x1 * x798 + x0 * x795 + u4d * pr199 + u5d * x799 + x800 * pr48
-            + x397 * pr236));
+            + x286 * pr236));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr192 = x0 * pr6;
-    dq[11usize] = mc * (x1 * x423 - x0 * x419)
-        - md * (2.0 * (pr60 * pr192) - pr20 * pr53) + me * (x1 * x473 - x0 * x465)
-        + mf * (x1 * x494 - x0 * x489) + x1 * x679 + u4d * x369 + u5d * x383 - u3d * x355
-        - u7d * x386 - mg * (x0 * x530 + x1 * x537 - x389 * pr48) - x0 * x680;
+    dq[11usize] = mc * (x1 * x317 - x0 * x313)
+        - md * (2.0 * (pr60 * pr192) - pr20 * pr53) + me * (x1 * x369 - x0 * x361)
+        + mf * (x1 * x392 - x0 * x387) + x1 * x679 + u4d * x257 + u5d * x271 - u3d * x243
+        - u7d * x274 - mg * (x0 * x429 + x1 * x436 - x277 * pr48) - x0 * x680;
     let pr41 = u3 * x1;
     let pr196 = x1 * pr4;
     let pr195 = x1 * x717;
-    dq[12usize] = mg * (x705 * pr41 - x0 * x708 + x0 * pr258)
+    dq[12usize] = mg * (x705 * pr41 - x0 * x708 + x0 * pr256)
         + md * (2.0 * (pr60 * pr196) - pr53 * pr55) + me * (x691 * pr41 - x0 * x694)
         + mf * (x698 * pr41 - x0 * x701) - u3d * pr195 - u4d * x801 + pr55 * pr250
         - u7d * x802 - mc * (x682 * pr41 + x0 * x685);
@@ -4879,142 +4880,142 @@ pub fn dynamics_jacobian(
     dq[16usize] = 0.0;
     dq[17usize] = -(mg
         * (x1 * x795 - x0 * x798 - u4d * pr194 + u5d * x811 - x812 * pr48
-            - x389 * pr236));
+            - x277 * pr236));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = -(u2d * x355 - u1d * x391);
+    dq[20usize] = -(u2d * x243 - u1d * x280);
     let pr252 = x51 * pr4;
-    let pr149 = u3 * x351;
+    let pr148 = u3 * x239;
     let pr78 = rf * pr1;
-    let pr148 = u3 * x337;
+    let pr147 = u3 * x224;
     dq[21usize] = x2
-        * (x118 * x131 + x117 * x134 - ic22 * (x135 - x550) + x4 * x917
-            + id22 * (u6d - x135 + x550) - x61 * x900 + 2.0 * (pr6 * pr159)
+        * (x118 * x131 + x117 * x134 - ic22 * (x135 - x449) + x4 * x917
+            + id22 * (u6d - x135 + x449) - x61 * x900 + 2.0 * (pr6 * pr159)
             - x5 * (x827 + x828 - x829 + x830 + x840 + x841))
-        + if22 * (x14 * x599 + x14 * u8d + x15 * x878)
+        + if22 * (x14 * x498 + x14 * u8d + x15 * x878)
         + mc
-            * (x2 * x51 * x419 + x682 * pr252 - x3 * (x813 + x814)
-                - x2 * (x46 * x416 - x46 * x684))
+            * (x2 * x51 * x313 + x682 * pr252 - x3 * (x813 + x814)
+                - x2 * (x46 * x310 - x46 * x684))
         + mf
-            * (x3 * (x817 + x818) - x698 * pr101 - x489 * x695
-                - x2 * (x93 * x481 + x93 * x700))
+            * (x3 * (x817 + x818) - x698 * pr101 - x387 * x695
+                - x2 * (x93 * x378 + x93 * x700))
         + mg
-            * (x2 * (x354 * x536 - x354 * x703) + x3 * (x354 * x707 - x819) + x530 * x716
-                - x705 * pr149) + x10 * x575 + x11 * (x858 + x859 - x860 + x861)
-        + x14 * x583 - x15 * (x864 + x865 - x866 + x867) + x11 * (x875 + x876)
-        + x388 * x654 - x402 * x903 - x346 * x659 - u2d * pr195
+            * (x2 * (x242 * x435 - x242 * x703) + x3 * (x242 * x707 - x819) + x429 * x716
+                - x705 * pr148) + x10 * x474 + x11 * (x858 + x859 - x860 + x861)
+        + x14 * x482 - x15 * (x864 + x865 - x866 + x867) + x11 * (x875 + x876)
+        + x276 * x556 - x295 * x903 - x234 * x561 - u2d * pr195
         + u3d
-            * (x10 * x187 + x11 * x229 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
+            * (x10 * x187 + x11 * x583 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
                 + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x905 + x263 * pr17
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x905 + x291 * pr17
                         - x61 * x902)
-                + x3 * (x263 * pr25 - x404 - x4 * (x189 + x190 - x398))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x351 * pr242)
-                + 2.0 * (x388 * pr94) - x346 * x403 - 2.0 * (x337 * pr173)
-                - 2.0 * (x344 * pr176) + x400 * x895) - u4d * x907 + u5d * x908
+                + x3 * (x291 * pr25 - x297 - x4 * (x189 + x190 - x289))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x239 * pr242)
+                + 2.0 * (x276 * pr94) - x234 * x296 - 2.0 * (x224 * pr173)
+                - 2.0 * (x231 * pr176) + x293 * x895) - u4d * x907 + u5d * x908
         + u7d * x910 - u9d * x911 - lam_5 * x916 * pr78 - u1d * pr190
         - me
-            * (x691 * pr148 + x465 * x715 + x3 * (x815 - x816)
-                + x2 * (x340 * x444 - x340 * x693)) - x10 * x594 + x400 * x904
-        - lam_4 * (x26 - x458 - rf * (x678 - x912 - x913))
+            * (x691 * pr147 + x361 * x715 + x3 * (x815 - x816)
+                + x2 * (x227 * x340 - x227 * x693)) - x10 * x493 + x293 * x904
+        - lam_4 * (x26 - x354 - rf * (x678 - x912 - x913))
         - x3
-            * (x660
+            * (x562
                 - x5
-                    * (x136 - x118 * pr82 - x118 * pr83 + x548 + x549
+                    * (x136 - x118 * pr82 - x118 * pr83 + x447 + x448
                         + id11
-                            * (x127 - x555 * pr35 + u3 * (x543 - x4 * x554)
+                            * (x127 - x454 * pr35 + u3 * (x442 - x4 * x453)
                                 + x118 * x144))
                 - x4
-                    * (x137 + x117 * pr82 + x117 * pr83 - x183 + x184 - x208 - x551
-                        - x552
+                    * (x137 + x117 * pr82 + x117 * pr83 - x183 + x184 - x208 - x450
+                        - x451
                         - id11
-                            * (x128 - u3 * (x546 + x5 * x554) + x555 * pr61
-                                + x117 * x144) + x584 + x585 + x603) + x834 * pr4 + x835
+                            * (x128 - u3 * (x445 + x5 * x453) + x454 * pr61
+                                + x117 * x144) + x483 + x484 + x502) + x834 * pr4 + x835
                 - x836 + x919 * pr4);
     let pr210 = x3 * x15;
     let pr218 = x5 * x15;
     let pr124 = x4.powi(2i32) * pr45;
-    dq[22usize] = -(x3 * (x239 + x240 - x241 + x242)
+    dq[22usize] = -(x3 * (x593 + x594 - x595 + x596)
         - mc
-            * (x2 * (x49 * x422 + x46 * x722) + x419 * pr50 + x721 * pr86
+            * (x2 * (x49 * x316 + x46 * x722) + x313 * pr50 + x721 * pr86
                 - x3 * (x920 + x921))
         - me
-            * (x465 * pr27 - x337 * x733 - x3 * (x922 + x923)
-                - x2 * (x370 * x472 + x340 * x734))
+            * (x361 * pr27 - x224 * x733 - x3 * (x922 + x923)
+                - x2 * (x258 * x368 + x227 * x734))
         - mf
-            * (x489 * pr26 - x344 * x742 - x3 * (x924 + x925)
-                - x2 * (x90 * x493 + x93 * x743))
+            * (x387 * pr26 - x231 * x742 - x3 * (x924 + x925)
+                - x2 * (x90 * x391 + x93 * x743))
         + mg
-            * (x351 * x751 - x530 * pr32 - x3 * (x536 * x749 - x354 * x754)
-                - x2 * (x354 * x748 + x518 * x749))
+            * (x239 * x751 - x429 * pr32 - x3 * (x435 * x749 - x242 * x754)
+                - x2 * (x242 * x748 + x417 * x749))
         - x11 * (x944 + x945 - x946 + x947 - x948)
-        + x15 * (x245 + x952 + x953 - x954 - x955) + x969 * pr54 + x402 * x998
+        + x15 * (x599 + x952 + x953 - x954 - x955) + x969 * pr54 + x295 * x998
         - u2d * x803
         - u3d
             * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x337 * pr27) + 2.0 * (x340 * x370))
-                + mf * (2.0 * (x90 * x93) + 2.0 * (x344 * pr26)) - x2 * x11 * x194
-                + mg * (2.0 * (x354 * x749) + 2.0 * (x351 * pr32)) + x400 * pr206
+                + me * (2.0 * (x224 * pr27) + 2.0 * (x227 * x258))
+                + mf * (2.0 * (x90 * x93) + 2.0 * (x231 * pr26)) - x2 * x11 * x194
+                + mg * (2.0 * (x242 * x749) + 2.0 * (x239 * pr32)) + x293 * pr205
                 - x2
-                    * (x58 * x401 - 2.0 * (pr0 * pr94) - x403 * pr2 + x406 * pr22
-                        + x5 * (x189 + x190 - x398 - x1001)
+                    * (x58 * x294 - 2.0 * (pr0 * pr94) - x296 * pr2 + x300 * pr22
+                        + x5 * (x189 + x190 - x289 - x1001)
                         + x4
-                            * (x6 * x187 + x399 + x1000 + x1002
+                            * (x292 + x6 * x187 + x1000 + x1002
                                 - x7 * (2.0 * x188 + 2.0 * x210)
-                                + if11 * (2.0 * x21 + 2.0 * x284)))) - u4d * x1003
+                                + if11 * (2.0 * x21 + 2.0 * x298)))) - u4d * x1003
         - u5d * x1004 + u7d * x1008 + u9d * x1010
         - lam_4 * (x42 + x4 * ((pr210 * ir0 - x2 * x916) * pr43 + x1011)) + u1d * x761
-        + x11 * (x967 + x968) - x400 * x999
+        + x11 * (x967 + x968) - x293 * x999
         + lam_5 * (x28 - x89 - (pr218 * ir0 - x1013 * pr124) * pr43)
         + x2
-            * (x58 * x638 - x654 * pr0 - x659 * pr2
+            * (x58 * x540 - x556 * pr0 - x561 * pr2
                 - x5
-                    * (x137 - x183 + x184 - x208 + x236 - 2.0 * x551 - x552 + x584 + x585
-                        + x603 + x926) + x61 * x996 + x4 * x1015));
+                    * (x137 - x183 + x184 - x208 - 2.0 * x450 - x451 + x483 + x484 + x502
+                        + x590 + x926) + x61 * x996 + x4 * x1015));
     dq[23usize] = 0.0;
     let pr34 = x11 * x15;
     let pr123 = x4 * lam_5;
     dq[24usize] = me
-        * (x3 * (x444 * pr30 + x1016) + x223 * x465 - x337 * x766
-            - x2 * (x340 * x769 - x472 * pr30))
-        + mf * (d3 * (x494 * pr1 + x14 * x489) - x344 * x777 - x780 * pr67 + x774 * pr26)
-        + x15 * x575 - x11 * (x182 - x251 - x252 - x1017) - x11 * x583
-        - x15 * (x179 - x253 + x254 - x1018) - u2d * x808
+        * (x3 * (x340 * pr30 + x1016) + x361 * x578 - x224 * x766
+            - x2 * (x227 * x769 - x368 * pr30))
+        + mf * (d3 * (x392 * pr1 + x14 * x387) - x231 * x777 - x780 * pr67 + x774 * pr26)
+        + x15 * x474 - x11 * (x182 - x604 - x605 - x1017) - x11 * x482
+        - x15 * (x179 - x606 + x607 - x1018) - u2d * x808
         + u3d
             * (x15 * x187 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
-                + me * (2.0 * (x223 * x337) - 2.0 * (x340 * pr30))
-                + (2.0 * (x14 * x344) - 2.0 * (x93 * pr1)) * pr12) - u5d * x1037
-        + u7d * x1038 + lam_4 * (x43 + rf * (x669 + x1039 + x1040)) - u1d * x785
-        - x15 * x594 + x11 * (x260 + x1023) + u4d * x1035 + x1044 * pr123 - x1045 * pr16
-        - if22 * (x11 * x599 + x11 * u8d - x15 * x1027);
+                + me * (2.0 * (x224 * x578) - 2.0 * (x227 * pr30))
+                + (2.0 * (x14 * x231) - 2.0 * (x93 * pr1)) * pr12) + u5d * x1037
+        + u7d * x1038 + lam_4 * (x43 + rf * (x571 + x1039 + x1040)) - u1d * x785
+        - x15 * x493 + x11 * (x613 + x1023) + u4d * x1035 + x1044 * pr123 - x1045 * pr16
+        - if22 * (x11 * x498 + x11 * u8d - x15 * x1027);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x537 * pr0 - x388 * x530) + x351 * x795 - x797 * pr32 + x789 * pr46
-            + x1063 - x1064) - x1050 * pr22 - x402 * (x658 - x1051 - x1052 - x1053)
-        - x402 * x659
+        * (l6 * (x436 * pr0 - x276 * x429) + x239 * x795 - x797 * pr32 + x789 * pr46
+            + x1063 - x1064) - x1050 * pr22 - x295 * (x560 - x1051 - x1052 - x1053)
+        - x295 * x561
         - u3d
-            * (x400 * (2.0 * pr94 - pr135) + x402 * pr137 + x402 * x403
-                - (2.0 * x1009 - 2.0 * (x351 * x388)) * pr23) + u4d * x1057 - u9d * x1062
-        - u5d * x1061 - x400 * x1065;
+            * (x293 * (2.0 * pr94 - pr135) + x295 * pr137 + x295 * x296
+                - (2.0 * x1009 - 2.0 * (x239 * x276)) * pr23) + u4d * x1057 - u9d * x1062
+        - u5d * x1061 - x293 * x1065;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = -(u1d * x392 - u2d * x369);
+    dq[29usize] = -(u1d * x281 - u2d * x257);
     let pr220 = x6 * x916;
-    dq[30usize] = -(g * (x2 * x368 + pr93 - me * x360 - pr110) - x684 * pr44
+    dq[30usize] = -(g * (x2 * x256 + pr93 - me * x248 - pr110) - x684 * pr44
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr53
-            + x3.powi(2i32) * pr53) * pr39 - me * (x357 * x693 + x688 * pr5)
-        - mg * (x707 * pr18 - x365 * x703) + x58 * x900 - u1d * x709 + u2d * x801
+            + x3.powi(2i32) * pr53) * pr39 - me * (x245 * x693 + x688 * pr5)
+        - mg * (x707 * pr18 - x253 * x703) + x58 * x900 - u1d * x709 + u2d * x801
         + u3d * x907
         - lam_5
             * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1067)
-                + x3 * (rr - x28 + x41 - rf * pr220)) + mf * (x361 * x700 + x697 * pr7)
+                + x3 * (rr - x28 + x41 - rf * pr220)) + mf * (x249 * x700 + x697 * pr7)
         - x903 * pr0 - x904 * pr2
         - lam_1
-            * (x26 - x458
+            * (x26 - x354
                 - rf
                     * (2.0 * x678 - 2.0 * x912 - 5.0 * x913 - x1012
                         + x14.powi(2i32) * ir0.powi(3i32)
@@ -5025,100 +5026,100 @@ pub fn dynamics_jacobian(
     let pr247 = u1d * pr56;
     let pr248 = u2d * pr55;
     let pr212 = x3 * pr78;
-    dq[31usize] = x660 + mc * (x813 + x51 * x722) - x58 * x996 + x654 * pr3 + x659 * pr10
+    dq[31usize] = x562 + mc * (x813 + x51 * x722) - x58 * x996 + x556 * pr3 + x561 * pr10
         - x756 * pr247 + x756 * pr248 + u3d * x1003
         + u4d
             * (2.0 * (x46 * pr44)
                 + x4
-                    * (2.0 * x141 + x142 + x195 + x196 - x262 - x6 * (x266 - x267)
+                    * (2.0 * x141 + x142 + x195 + x196 - x290 - x6 * (x615 - x616)
                         - x5
-                            * (if11 * (2.0 * x320 - 2.0)
+                            * (if11 * (2.0 * x662 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x357 * pr109) + 2.0 * (x361 * pr174) + 2.0 * (x365 * pr240)
-                + x61 * x406 + x58 * (x269 + x1070) + x408 * pr10
-                - 2.0 * (x58 * x61 * pr243) - (x270 + x1071) * pr2
-                - x5 * (x138 + 2.0 * x139 - x264 + x268 - ie33 * x4 + x6 * x194))
-        - u5d * x1072 - u7d * x1073 + u9d * x1074 - x1078
-        - me * (x816 + x357 * x734 - x727 * pr5) - mf * (x817 + x361 * x743 - x740 * pr7)
-        + mg * (x819 - x754 * pr18 + x365 * x748) + x998 * pr0 + x999 * pr2
+                + 2.0 * (x245 * pr109) + 2.0 * (x249 * pr174) + 2.0 * (x253 * pr240)
+                + x61 * x300 + x58 * (x618 + x1070) + x302 * pr10
+                - 2.0 * (x58 * x61 * pr243) - (x619 + x1071) * pr2
+                - x5 * (x138 + 2.0 * x139 - x287 + x6 * x194 + x617 - ie33 * x4))
+        - u5d * x1072 + u9d * x1074 - x1078 - me * (x816 + x245 * x734 - x727 * pr5)
+        - mf * (x817 + x249 * x743 - x740 * pr7)
+        + mg * (x819 - x754 * pr18 + x253 * x748) + x998 * pr0 + x999 * pr2 + u7d * x1073
         - lam_5
             * (x1013 * pr57 * pr212
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x665 + x1013 * pr224) * pr43)
+                    * (x23 + x4 * (d1 + x30 + (x567 + x1013 * pr224) * pr43)
                         - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x756
         - x4
-            * (x137 - x183 + x184 - x208 + x236 - 2.0 * x551 - x552 + x584 + x585 + x603
+            * (x137 - x183 + x184 - x208 - 2.0 * x450 - x451 + x483 + x484 + x502 + x590
                 + x926 - x6 * x1075 - x7 * x1077) - x5 * x1015;
     dq[32usize] = 0.0;
     let pr169 = rf * pr34;
     dq[33usize] = -(x4
-        * (x6 * (x181 - x251 - x252 - x260 + x582 + x1014 - x1017 - x1023) - x7 * x1083)
-        + me * (x357 * x769 - x444 * pr9 + x765 * pr5 - x472 * pr71 - g * x384)
-        + mf * (d3 * (x7 * (x772 - x773 - x5 * x493) - x6 * x481) + x361 * x780 + x1084)
+        * (x6 * (x181 + x481 - x604 - x605 - x613 + x1014 - x1017 - x1023) - x7 * x1083)
+        + me * (x245 * x769 - x340 * pr9 + x765 * pr5 - x368 * pr71 - g * x272)
+        + mf * (d3 * (x7 * (x772 - x773 - x5 * x391) - x6 * x378) + x249 * x780 + x1084)
         + x5 * x1045 - x1085 + x1086
         + u4d
             * ((x192 + 2.0 * x193 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
-                * pr1 + me * (2.0 * (x357 * pr71) - 2.0 * (x79.powi(2i32) * pr125))
-                - (2.0 * x30 - 2.0 * (x5 * x361)) * pr66) - u5d * x1079 + u7d * x1080
+                * pr1 + me * (2.0 * (x245 * pr71) - 2.0 * (x79.powi(2i32) * pr125))
+                - (2.0 * x30 - 2.0 * (x5 * x249)) * pr66) - u5d * x1079 + u7d * x1080
         + x1087
         + lam_5
             * (pr169 * ir0.powi(3i32) - x1044 * pr25 - x3 * (x30 + rf * (x1081 + x1082)))
         - u3d * x1035);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (x34 * x536 - x35 * x797 + x518 * pr3) + x365 * x789 - x1090 + x1091
+        * (l6 * (x34 * x435 - x35 * x797 + x417 * pr3) + x253 * x789 - x1090 + x1091
             + x1092) + x1093 * pr0 - x58 * x1050 + u3d * x1057
         + u4d
-            * ((2.0 * x220 - x407 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x365 * pr3) + 2.0 * (x34 * pr18)) * pr23) + u5d * x1088
+            * ((2.0 * x220 - x301 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x253 * pr3) + 2.0 * (x34 * pr18)) * pr23) + u5d * x1088
         + u9d * x1089 - x1065 * pr2;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(u1d * x394 - u2d * x383);
-    let pr151 = u3 * x378;
-    let pr150 = u3 * x370;
+    dq[38usize] = -(u1d * x283 - u2d * x271);
+    let pr150 = u3 * x266;
+    let pr149 = u3 * x258;
     dq[39usize] = -(x835 - x836 + x1078 + x1094 * pr4
         + g * (mc * pr50 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1069
-        - mf * (x818 + x698 * pr100) - mg * (x705 * pr151 + x381 * x707) + x34 * x903
+        - mf * (x818 + x698 * pr100) - mg * (x705 * pr150 + x269 * x707) + x34 * x903
         - x35 * x904 + x712 * pr247 - x712 * pr248 - u3d * x908
         + lam_5 * (x2 * (x23 + x4 * x40) + x916 * pr212) + mc * (x814 + x682 * pr98)
-        + me * (x815 - x691 * pr150)
-        - lam_4 * (x1067 + rf * (x667 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1068);
-    dq[40usize] = -(x239 + x240 - x241 + x242 + x6 * x1077 + x34 * x998 - x35 * x999
+        + me * (x815 - x691 * pr149)
+        - lam_4 * (x1067 + rf * (x569 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1068);
+    dq[40usize] = -(x593 + x594 - x595 + x596 + x6 * x1077 + x34 * x998 - x35 * x999
         + u1d * x757 + u2d * x804 - u3d * x1004 + u4d * x1072
         - x2 * lam_1
             * (x28 - x89
                 + ((2.0 * x17 + 5.0 * x1012 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x666)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x568)
                     * pr43)
         - lam_4
             * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr231 * ir0.powi(3i32))
-                + x5 * x1096) + mc * (x920 + x921 - x46 * x419 + x49 * x721)
-        + me * (x922 + x923 - x370 * x733 - x340 * x465)
-        + mf * (x924 + x925 - x90 * x742 - x93 * x489)
-        - mg * (x378 * x751 + x378 * x536 + x381 * x1095)
+                + x5 * x1096) + mc * (x920 + x921 - x46 * x313 + x49 * x721)
+        + me * (x922 + x923 - x258 * x733 - x227 * x361)
+        + mf * (x924 + x925 - x90 * x742 - x93 * x387)
+        - mg * (x266 * x751 + x266 * x435 + x269 * x1095)
         - x3 * lam_5 * (x41 - x4 * x1096) - x7 * x1075
-        - g * (mc * pr117 + me * x2 * x370 + mf * x2 * x90 + x2 * mg * x378));
+        - g * (mc * pr117 + me * x2 * x258 + mf * x2 * x90 + x2 * mg * x266));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x181 - x251 - x252 - x260 + x582 + x1014 - x1017 - x1023 + g * pr12 * pr16)
-        + x6 * x1083 + mf * ((x5 * x489 - x4 * x481) * pr7 - x90 * x777 - x93 * x774)
-        - u1d * x782 - u2d * x809 + u3d * x1037 - u4d * x1079
+        * (x181 + x481 - x604 - x605 - x613 + x1014 - x1017 - x1023 + g * pr12 * pr16)
+        + x6 * x1083 + mf * ((x5 * x387 - x4 * x378) * pr7 - x90 * x777 - x93 * x774)
+        - u1d * x782 - u2d * x809 - u3d * x1037 - u4d * x1079
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
-                + (2.0 * (x5 * x370) - 2.0 * (x4 * x340)) * pr81
+                + (2.0 * (x5 * x258) - 2.0 * (x4 * x227)) * pr81
                 - (2.0 * x1005 - 2.0 * x1006) * pr66) - u7d * x1097 + x1099
         - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1044) - lam_5 * x1044 * pr8
-        - me * (x1016 - (x5 * x465 - x4 * x444) * pr5 + x370 * x766 - x1098));
+        - me * (x1016 - (x5 * x361 - x4 * x340) * pr5 + x258 * x766 - x1098));
     dq[43usize] = 0.0;
     let pr95 = x34 * x35;
     dq[44usize] = -(mg
-        * (x378 * x795 - x530 * pr49 - x536 * pr29 + x381 * x797 - x1101 + u1d * x799
+        * (x266 * x795 - x429 * pr49 - x435 * pr29 + x269 * x797 - x1101 + u1d * x799
             + u2d * x811) + x34 * x1093 + x35 * x1065 - u4d * x1088
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
-                - mg * (2.0 * x1058 - 2.0 * (x378 * pr49))) + u9d * x1100 + u3d * x1061);
+                - mg * (2.0 * x1058 - 2.0 * (x266 * pr49))) + u9d * x1100 + u3d * x1061);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
@@ -5130,7 +5131,7 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x396 + u2d * x386);
+    dq[56usize] = -(u1d * x285 + u2d * x274);
     let pr214 = x4 * lam_4;
     let pr253 = x79 * pr21;
     let pr189 = g * x79;
@@ -5145,38 +5146,38 @@ pub fn dynamics_jacobian(
         - mf * (x1084 + d3 * (x7 * (x698 * pr21 + x5 * x697) + x6 * x700))
         - me * (x7 * (x691 * pr253 - x688 * pr28) - x693 * pr9 + x14 * pr189);
     dq[58usize] = x957 + x958 + x959 - x1099 + u1d * x759 + u2d * x806 - u3d * x1008
-        - u4d * x1073
         - lam_4
             * (x5 * pr7
                 + rf
                     * ((x6 * x1013 - pr210 * ir0.powi(3i32)) * pr124
-                        + x5 * (x667 - x668)))
+                        + x5 * (x569 - x570)))
         + (x88
             + rf
                 * (x17
                     + (pr218 * ir0.powi(3i32) - x1102
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr45
                     - x3 * pr88 * ir0)) * pr123 + if11 * (x127 - x970 - x971)
+        + u4d * x1073
         - mf
             * (d3
                 * (x6 * x743
-                    - x7 * (x4 * (x476 - x479 + x741) + x5 * (x488 + x738 + x739)))
+                    - x7 * (x4 * (x373 - x376 + x741) + x5 * (x386 + x738 + x739)))
                 + pr106 * pr207)
         - me
             * (x1098
-                + x7 * (x4 * (x79 * x733 - x79 * x444) + x5 * (x79 * x465 - x79 * x727))
+                + x7 * (x4 * (x79 * x733 - x79 * x340) + x5 * (x79 * x361 - x79 * x727))
                 + x734 * pr9) - x1104 * pr47 - x1103 * pr51;
     dq[59usize] = 0.0;
     let pr228 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x255 - x256 - x1020 - x1021 + x1029 - x1030
+    dq[60usize] = -(x608 - x609 - x1020 - x1021 + x1029 - x1030
         - me
-            * (x6 * (x465 * pr36 + x444 * pr28 - x79 * x769)
-                - x7 * (x766 * pr36 + x765 * pr28 - x79 * x472) + x11 * pr189)
+            * (x6 * (x361 * pr36 + x340 * pr28 - x79 * x769)
+                - x7 * (x766 * pr36 + x765 * pr28 - x79 * x368) + x11 * pr189)
         - mf
             * (x11 * pr106
                 + d3
-                    * (x6 * (x4 * x489 + x5 * x481 - x778 - x779)
-                        + x7 * (x91 - x491 - x492 - x4 * x777 - x5 * x774))) + u2d * x810
+                    * (x6 * (x4 * x387 + x5 * x378 - x778 - x779)
+                        + x7 * (x91 - x389 - x390 - x4 * x777 - x5 * x774))) + u2d * x810
         - u3d * x1038 + u4d * x1080 - u5d * x1097
         - lam_1
             * (x26
@@ -5196,17 +5197,17 @@ pub fn dynamics_jacobian(
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    let pr255 = lam_5 * pr1;
+    let pr257 = lam_5 * pr1;
     dq[66usize] = -(rf
-        * (pr37 * pr255 * ir0.powi(3i32)
-            - lam_4 * (x665 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        * (pr37 * pr257 * ir0.powi(3i32)
+            - lam_4 * (x567 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x863 - x877 + x14 * u3d));
     dq[67usize] = -(x1076
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (lam_4 * pr37 * ir0.powi(3i32) + x15 * pr255 * ir0.powi(3i32))
+                        * (lam_4 * pr37 * ir0.powi(3i32) + x15 * pr257 * ir0.powi(3i32))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr16 + x5 * u4d)));
     dq[68usize] = 0.0;
@@ -5222,9 +5223,9 @@ pub fn dynamics_jacobian(
     dq[75usize] = -(x896 + x897 + x898 - x899
         + mg * (x1090 - x1091 - x1092 - l6 * (x34 * x703 + x707 * pr3 + x705 * pr73))
         + u3d * x911);
-    dq[76usize] = -(x991 + x992 + x993 - x994 - x995 + u3d * x1010 - u4d * x1074
+    dq[76usize] = -(x991 - x992 - x993 - x994 - x995 + u3d * x1010 - u4d * x1074
         - mg
-            * (x1101 + l6 * ((x531 + x532 + x750) * pr0 + x1095 * pr3 - x34 * x748)
+            * (x1101 + l6 * ((x430 + x431 + x750) * pr0 + x1095 * pr3 - x34 * x748)
                 - x760 * pr128 - x807 * pr129));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
@@ -5233,8 +5234,8 @@ pub fn dynamics_jacobian(
         + u4d * x1089
         - mg
             * (l6
-                * (x34 * x789 - x536 * pr10 + x797 * pr3 + x530 * pr2 + x795 * pr0
-                    - x35 * x518) + x800 * pr128 - x812 * pr129
+                * (x34 * x789 - x435 * pr10 + x797 * pr3 + x429 * pr2 + x795 * pr0
+                    - x35 * x417) + x800 * pr128 - x812 * pr129
                 + l6.powi(2i32) * u9d
                     * (2.0 * pr95 - 2.0 * (x61.powi(2i32) * pr95)
                         - 2.0 * (x58.powi(2i32) * pr95)) + g * pr237);
@@ -5272,83 +5273,83 @@ pub fn dynamics_jacobian(
     du[19usize] = 0.0;
     du[20usize] = x2
         * (x3 * x919 + x61 * x1229
-            - x5 * (x280 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179) - x4 * x1232)
-        + mc * (x1108 * pr86 - x46 * x1106) + me * (x337 * x1111 - x340 * x1109)
-        + mf * (x344 * x1114 - x93 * x1112) + mg * (x351 * x1115 + x354 * x1116)
-        + x3 * (x2 * x834 + x1174 - x1175) + x11 * (x288 + x289 - x1194 - x1195 - x1196)
-        + x15 * (x291 + x292 - x293 - x294 + x1199) + x1208 * pr54 + x402 * x1230
-        - x11 * (x1206 + x1207) - x400 * x1231;
+            - x5 * (x625 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179) - x4 * x1232)
+        + mc * (x1108 * pr86 - x46 * x1106) + me * (x224 * x1111 - x227 * x1109)
+        + mf * (x231 * x1114 - x93 * x1112) + mg * (x239 * x1115 + x242 * x1116)
+        + x3 * (x2 * x834 + x1174 - x1175) + x11 * (x631 + x632 + x1194 - x1195 - x1196)
+        + x15 * (x633 + x634 - x635 - x636 + x1199) + x11 * (x1206 - x1207)
+        + x1208 * pr54 + x295 * x1230 - x293 * x1231;
     du[21usize] = x2
-        * (x61 * x1266 + 2.0 * x1270 - x5 * (x297 - x298 - x305 - x1234 + x1235 + x1237)
+        * (x61 * x1266 + 2.0 * x1270 - x5 * (x639 - x640 - x647 - x1234 + x1235 + x1237)
             - x4 * x1269) + mc * (x1107 * pr251 - x46 * pr260 - x1118 * pr252)
-        + mg * (x1130 * pr149 - x1129 * pr46 + x1131 * pr32)
-        + x11 * (x306 - x307 - x1243 + x1244 - x1245)
-        + x15 * (x310 + x311 - x312 - x313 + x1247) + x11 * (x1251 - x1252)
-        + x1253 * pr54 + x402 * x1267
-        - me * (x1122 * pr68 + x1120 * pr27 + x1121 * pr148)
-        - mf * (x1124 * pr26 + x1125 * pr101 - x1127 * pr67) - x400 * x1268
-        - x3 * (x300 - x301 - x302 - x303 + x304 + x330);
+        + mg * (x1130 * pr148 - x1129 * pr46 + x1131 * pr32)
+        + x11 * (x648 - x649 - x1243 + x1244 - x1245)
+        + x15 * (x652 + x653 - x654 - x655 + x1247) + x11 * (x1251 - x1252)
+        + x1253 * pr54 + x295 * x1267
+        - me * (x1122 * pr68 + x1120 * pr27 + x1121 * pr147)
+        - mf * (x1124 * pr26 + x1125 * pr101 - x1127 * pr67) - x293 * x1268
+        - x3 * (x642 - x643 - x644 - x645 + x646 + x670);
     du[22usize] = x2
-        * (x61 * x1291 - x5 * (x132 - 2.0 * x133 - x237 - x315 - x316) - x4 * x1294)
-        + mc * (x46 * pr203 + x1134 * pr86 + x1133 * pr50)
-        + me * (x337 * x1139 + x1140 * pr68 - x1138 * pr27)
-        + mf * (x344 * x1144 + x1145 * pr67 - x1143 * pr26)
-        - mg * (x351 * x1151 - x1152 * pr32 - x1148 * pr46) - x11 * (x321 - x1281)
-        - x402 * x1292 + x11 * (x1274 + x1275 + x1276) - x15 * (x1277 + x1278)
-        - pr54 * pr89 + x400 * x1293;
-    du[23usize] = x329;
-    du[24usize] = me * (x337 * x1156 - x1157 * pr68 - x1155 * pr27)
-        + mf * (x344 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x175 - x323 + x1296)
-        + x15 * (x172 + 2.0 * x173 - x324 - x1299) - x1300 * pr114 - x11 * (x206 - x1301)
+        * (x61 * x1291 - x5 * (x132 - 2.0 * x133 - x591 - x657 - x658) - x4 * x1294)
+        + mc * (x46 * pr206 + x1134 * pr86 + x1133 * pr50)
+        + me * (x224 * x1139 + x1140 * pr68 - x1138 * pr27)
+        + mf * (x231 * x1144 + x1145 * pr67 - x1143 * pr26)
+        - mg * (x239 * x1151 - x1152 * pr32 - x1148 * pr46) - x11 * (x663 - x1281)
+        - x295 * x1292 + x11 * (x1274 + x1275 + x1276) - x15 * (x1277 + x1278)
+        - pr54 * pr89 + x293 * x1293;
+    du[23usize] = x669;
+    du[24usize] = me * (x224 * x1156 - x1157 * pr68 - x1155 * pr27)
+        + mf * (x231 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x175 - x665 + x1296)
+        + x15 * (x172 + 2.0 * x173 - x666 - x1299) - x1300 * pr114 - x11 * (x206 - x1301)
         - x1298 * pr54;
     du[25usize] = -(x11 * x1302 - x1303 * pr16);
-    du[26usize] = -(mg * (x351 * pr92 - pr32 * pr132 - pr46 * pr131) - x1305 * pr137
-        + x402 * x1306 + x400 * x1307);
+    du[26usize] = -(mg * (x239 * pr92 - pr32 * pr132 - pr46 * pr131) - x1305 * pr137
+        + x295 * x1306 + x293 * x1307);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = -(x5 * x1232 + x2 * (2.0 * x1270 + x1106 * pr44)
-        + me * (x1109 * pr204 - x1109 * pr121) + mf * (x1112 * pr205 - x1112 * pr122)
+        + me * (x1109 * pr203 - x1109 * pr121) + mf * (x1112 * pr204 - x1112 * pr122)
         - x58 * x1229 - x1116 * pr93 + x1230 * pr0 + x1231 * pr2
         - x4
-            * (x280 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179 - x7 * x1310
+            * (x625 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179 - x7 * x1310
                 + x6 * x1308));
     du[30usize] = x4
-        * (x297 - x298 - x305 - x1234 + x1235 + x1237 + x6 * x1311 - x7 * x1313)
-        + pr44 * pr163 - me * (x357 * x1122 - x1120 * pr5)
-        - mg * (x365 * x1129 - x1131 * pr18) + x58 * x1266
-        + mf * (x1124 * pr7 + x361 * x1127) - x1267 * pr0 - x1268 * pr2 - x5 * x1269;
-    du[31usize] = x271 * pr44
-        + x4 * (x132 - 2.0 * x133 - x237 - x315 - x316 + x7 * x1315 - x6 * x1314)
-        + me * (x357 * x1140 + x1138 * pr5) + mf * (x361 * x1145 + x1143 * pr7)
-        + mg * (x1152 * pr18 + x365 * x1148) + x58 * x1291 + x1292 * pr0 + x1293 * pr2
+        * (x639 - x640 - x647 - x1234 + x1235 + x1237 + x6 * x1311 - x7 * x1313)
+        + pr44 * pr163 - me * (x245 * x1122 - x1120 * pr5)
+        - mg * (x253 * x1129 - x1131 * pr18) + x58 * x1266
+        + mf * (x1124 * pr7 + x249 * x1127) - x1267 * pr0 - x1268 * pr2 - x5 * x1269;
+    du[31usize] = x620 * pr44
+        + x4 * (x132 - 2.0 * x133 - x591 - x657 - x658 + x7 * x1315 - x6 * x1314)
+        + me * (x245 * x1140 + x1138 * pr5) + mf * (x249 * x1145 + x1143 * pr7)
+        + mg * (x1152 * pr18 + x253 * x1148) + x58 * x1291 + x1292 * pr0 + x1293 * pr2
         - x5 * x1294;
     du[32usize] = -(id22 * x126);
-    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317) + me * (x357 * x1157 - x1155 * pr5)
-        + mf * (x361 * pr96 - d3.powi(2i32) * x7 * x1159) + x1300 * pr113);
+    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317) + me * (x245 * x1157 - x1155 * pr5)
+        + mf * (x249 * pr96 - d3.powi(2i32) * x7 * x1159) + x1300 * pr113);
     du[34usize] = -(x1302 * pr15 - x5 * x1303);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1165 + x365 * pr131) + x1305 * pr136
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1165 + x253 * pr131) + x1305 * pr136
         + x1306 * pr0 - x1307 * pr2;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x1174 - x1175 + x2 * x1094 + x6 * x1310 + x7 * x1308
-        - mc * (x49 * x1108 + x1106 * pr50) - me * (x370 * x1111 + x1109 * pr27)
-        - mf * (x90 * x1114 + x1112 * pr26) - mg * (x378 * x1115 - x1116 * pr120)
+        - mc * (x49 * x1108 + x1106 * pr50) - me * (x258 * x1111 + x1109 * pr27)
+        - mf * (x90 * x1114 + x1112 * pr26) - mg * (x266 * x1115 - x1116 * pr120)
         + x34 * x1230 - x35 * x1231;
-    du[39usize] = -(x300 - x301 - x302 - x303 + x304 + x330
-        + mc * (x1117 * pr102 - x1118 * pr98) + me * (x340 * x1120 - x1121 * pr150)
-        + mf * (x93 * x1124 - x1125 * pr100) + mg * (x1130 * pr151 - x381 * x1131)
+    du[39usize] = -(x642 - x643 - x644 - x645 + x646 + x670
+        + mc * (x1117 * pr102 - x1118 * pr98) + me * (x227 * x1120 - x1121 * pr149)
+        + mf * (x93 * x1124 - x1125 * pr100) + mg * (x1130 * pr150 - x269 * x1131)
         - x34 * x1267 + x35 * x1268 - x7 * x1311 - x6 * x1313);
     du[40usize] = -(x6 * x1315 + x7 * x1314 + mc * (x49 * x1134 - x46 * x1133)
-        + me * (x370 * x1139 + x340 * x1138) + mf * (x90 * x1144 + x93 * x1143)
-        - mg * (x378 * x1151 + x381 * x1152) + x34 * x1292 - x35 * x1293);
+        + me * (x258 * x1139 + x227 * x1138) + mf * (x90 * x1144 + x93 * x1143)
+        - mg * (x266 * x1151 + x269 * x1152) + x34 * x1292 - x35 * x1293);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1316 + me * (x370 * x1156 + x340 * x1155)
+    du[42usize] = -(x7 * x1316 + me * (x258 * x1156 + x227 * x1155)
         + mf * (x90 * pr65 + x93 * pr80) - x6 * x1317);
     du[43usize] = -(x7 * x1302);
-    du[44usize] = mg * (x378 * pr92 + x381 * pr132) - x34 * x1306 - x35 * x1307;
+    du[44usize] = mg * (x266 * pr92 + x269 * pr132) - x34 * x1306 - x35 * x1307;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = x329;
+    du[47usize] = x669;
     du[48usize] = -pr182;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
@@ -5357,16 +5358,16 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x295 + x296 - x1201 + x1202 + x1203 + x1210 - x1211
+    du[56usize] = -(x637 + x638 - x1201 - x1202 + x1203 + x1210 - x1211
         - me * (x7 * (x1111 * pr36 + x79 * x1109 * pr17) - x1109 * pr119)
         - (x7 * (x4 * x1114 + x1112 * pr17) - x1112 * pr57) * pr12);
-    du[57usize] = -(x314 + x1248 - x1249 - x1254 - x4 * (x7 * x1103 + x6 * x1104)
+    du[57usize] = -(x656 + x1248 - x1249 - x1254 - x4 * (x7 * x1103 + x6 * x1104)
         - me * (x7 * (x1120 * pr28 - x1121 * pr253) - x1122 * pr9)
         - (x7 * (x5 * x1124 - x1125 * pr21) + x6 * x1127) * pr12);
     du[58usize] = x1279 + x1280 - x6 * x1103
         + me * (x7 * (x1139 * pr36 + x1138 * pr28) + x1140 * pr9)
         + (x7 * (x4 * x1144 + x5 * x1143) + x6 * x1145) * pr12
-        + if11 * (2.0 * x115 - x167 + x204 - x1273) + x7 * (x175 + x206 - pr111 - x325);
+        + if11 * (2.0 * x115 - x167 + x204 - x1273) + x7 * (x175 + x206 - pr111 - x667);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1300
         - me * (x7 * (x1156 * pr36 + x1155 * pr28) - x1157 * pr9)
@@ -5385,10 +5386,10 @@ pub fn dynamics_jacobian(
     du[72usize] = 0.0;
     du[73usize] = 0.0;
     du[74usize] = x1224 + x1225 - x1226 + x1227 + x1228
-        - (x1115 * pr0 + x388 * x1116) * pr23;
+        - (x1115 * pr0 + x276 * x1116) * pr23;
     du[75usize] = x1261 - x1262 + x1263 - x1264 - x1265
         + (x34 * x1129 - x1130 * pr73 + x1131 * pr3) * pr23;
-    du[76usize] = x1286 - x1287 + x1288 + x1289 + x1290
+    du[76usize] = x1286 + x1287 - x1288 + x1289 + x1290
         - (x34 * x1148 - x1152 * pr3 - x1151 * pr0) * pr23;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
@@ -5494,14 +5495,14 @@ pub fn velocity_constraint_jacobian(
     let x24 = d3 * x10;
     let x25 = d1 + x18;
     let x26 = x5 * x25;
-    let x27 = -(u1 * x0 + u2 * x1);
-    let x28 = x2 * (rr + d1 * x5 - x16);
-    let x29 = x11 * ir0;
-    let x30 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x29;
-    let x31 = x3 * ir0;
-    let x32 = x6 * x11 * ir0;
+    let x27 = x2 * (rr + d1 * x5 - x16);
+    let x28 = x11 * ir0;
+    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
+    let x30 = x3 * ir0;
+    let x31 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x33 = pr23 * ir0;
+    let x32 = pr23 * ir0;
+    let x33 = -(u1 * x0 + u2 * x1);
     let x34 = x11.powi(2i32) * ir0;
     let x35 = x10.powi(2i32) * ir0;
     let pr27 = x10.powi(2i32) * x11.powi(2i32);
@@ -5521,7 +5522,7 @@ pub fn velocity_constraint_jacobian(
     let pr24 = x9 * x11.powi(2i32);
     let x46 = pr24 * ir0.powi(3i32);
     let x47 = x45 + x46;
-    let x48 = x17 - rf * (x32 - x7 * x47);
+    let x48 = x17 - rf * (x31 - x7 * x47);
     let x49 = x11.powi(4i32) * ir0.powi(3i32);
     let x50 = x5 * x39 * pr0;
     let x51 = x23
@@ -5530,18 +5531,18 @@ pub fn velocity_constraint_jacobian(
                 - (x2
                     * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x30)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
                     * pr0);
     let x52 = x24
         + rf
-            * (2.0 * x33 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
+            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
                 - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
     let x53 = x6 * x47;
     let x54 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x31 - x2 * pr4 * ir0.powi(3i32);
+    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
     let pr15 = rf * x2;
     let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
     let x57 = x17
@@ -5549,14 +5550,14 @@ pub fn velocity_constraint_jacobian(
             * (x7
                 * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x30);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
     let x58 = x8 * ir0;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
     dq[3usize] = u5 * x51 + u7 * x52
         - u4
-            * (x15 - x28
+            * (x15 - x27
                 - rf
                     * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
@@ -5569,7 +5570,7 @@ pub fn velocity_constraint_jacobian(
         - (x16 - x26
             + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
                 - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x30) * pr0)
+                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
             * pr12 + x2 * x57 * pr6;
     dq[5usize] = 0.0;
     let pr25 = x9.powi(2i32) * x11.powi(2i32);
@@ -5594,7 +5595,7 @@ pub fn velocity_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x27;
+    dq[20usize] = x33;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -5605,9 +5606,9 @@ pub fn velocity_constraint_jacobian(
     dq[28usize] = 0.0;
     dq[29usize] = x20;
     let pr9 = u8 * rf;
-    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x28 - rf * (x34 - x35 - x36))
+    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
         - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x29 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
@@ -5616,19 +5617,19 @@ pub fn velocity_constraint_jacobian(
         + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x31 - x32)))
+                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
         + x55 * pr14);
     dq[32usize] = 0.0;
     let pr2 = x9 * x11;
     dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
         + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x33 + x43 + x44))
+        + u3 * (x24 + rf * (x32 + x43 + x44))
         + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x27;
+    dq[38usize] = x33;
     let pr30 = x39 * pr3;
     let pr16 = rf * x6;
     let pr11 = x8 * x11.powi(2i32);
@@ -5652,7 +5653,7 @@ pub fn velocity_constraint_jacobian(
         - u4
             * (x2 * x42 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x29 + x42 * pr22) * pr0)
+                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
                         - x11 * pr3 * ir0.powi(3i32)))
         + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
     dq[41usize] = 0.0;
@@ -5758,100 +5759,100 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let pr0 = x4 * x7;
-    let pr11 = u4 * x3;
-    let x41 = pr0 * pr11;
-    let x42 = x6 * pr2;
-    let x43 = u7 * pr0;
-    let pr65 = x4 * pr12;
-    let x44 = pr65;
-    let pr69 = x7 * pr2;
-    let x45 = pr69;
-    let pr4 = u4 * x2;
-    let x46 = pr0 * pr4;
-    let x47 = -(u3 * x1);
-    let pr51 = u3 * x0;
-    let x48 = pr51;
-    let x49 = -pr51;
-    let x50 = x24 + x25;
-    let pr16 = u5 * x4;
-    let x51 = x29 * pr16;
-    let x52 = rr + x18 - x19;
+    let x41 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x53 = pr36;
-    let x54 = u4 + x53;
-    let x55 = x6 * pr16;
-    let x56 = x55 - x7 * x54;
-    let x57 = u7 + x40;
-    let x58 = x3 * x56 + x57 * pr21;
-    let x59 = x2 * x52;
-    let x60 = u4 + 2.0 * x53;
-    let x61 = x57 * pr8 - x2 * x56;
+    let x42 = pr36;
+    let x43 = u4 + x42;
+    let pr16 = u5 * x4;
+    let x44 = x6 * pr16;
+    let x45 = x44 - x7 * x43;
+    let x46 = u7 + x40;
+    let x47 = x3 * x45 + x46 * pr21;
+    let x48 = x2 * x41;
+    let x49 = u4 + 2.0 * x42;
+    let x50 = x46 * pr8 - x2 * x45;
+    let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x62 = pr35;
-    let x63 = x6 * x54 + x62;
-    let x64 = x2 * x63 - x57 * pr17;
-    let x65 = x11 * ir0;
-    let x66 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x65;
-    let x67 = x3 * ir0;
-    let x68 = pr68 * ir0;
-    let x69 = x67 - x68;
+    let x51 = pr35;
+    let x52 = x6 * x43 + x51;
+    let x53 = x2 * x52 - x46 * pr17;
+    let x54 = x11 * ir0;
+    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
+    let x56 = x3 * ir0;
+    let x57 = pr68 * ir0;
+    let x58 = x56 - x57;
     let pr70 = x8 * x11;
-    let x70 = pr70 * ir0;
-    let x71 = 2.0 * x55 - x7 * x60;
-    let x72 = 2.0 * u7 + x40;
+    let x59 = pr70 * ir0;
+    let x60 = 2.0 * x44 - x7 * x49;
+    let x61 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x73 = pr20 * pr21 + u4 * (x3 * x71 + x72 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x74 = 2.0 * x62 + x6 * x60;
+    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x63 = 2.0 * x51 + x6 * x49;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x75 = pr7 * pr20 + u4 * (x3 * x74 + x72 * pr7)
+    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x76 = 2.0 * x14 + 2.0 * x15;
-    let x77 = x3 * x63;
-    let x78 = x57 * pr7;
-    let x79 = x77 + x78;
-    let x80 = u5 * x29;
-    let x81 = x64 * ir0;
-    let pr5 = x11.powi(2i32) * x64;
-    let x82 = pr5 * ir0.powi(3i32);
-    let x83 = x81 + x82;
-    let x84 = x11 * pr12 * ir0;
-    let x85 = rf * (x84 + x7 * x83);
-    let x86 = x36 - x85;
-    let x87 = pr4 * ir0;
-    let pr14 = x11 * x64;
-    let x88 = x3 * pr14 * ir0.powi(3i32);
+    let x65 = 2.0 * x14 + 2.0 * x15;
+    let x66 = x24 + x25;
+    let x67 = x3 * x52;
+    let x68 = x46 * pr7;
+    let x69 = x67 + x68;
+    let x70 = u5 * x29;
+    let x71 = x53 * ir0;
+    let pr5 = x11.powi(2i32) * x53;
+    let x72 = pr5 * ir0.powi(3i32);
+    let x73 = x71 + x72;
+    let x74 = x11 * pr12 * ir0;
+    let x75 = rf * (x74 + x7 * x73);
+    let x76 = x36 - x75;
+    let pr4 = u4 * x2;
+    let x77 = pr4 * ir0;
+    let pr14 = x11 * x53;
+    let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
-    let x89 = x11 * pr27 * ir0;
-    let x90 = x6 * x83;
-    let pr45 = x10 * x64;
-    let x91 = pr45 * ir0;
+    let x79 = x11 * pr27 * ir0;
+    let x80 = x6 * x73;
+    let pr45 = x10 * x53;
+    let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x92 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x79;
-    let x93 = pr82 * ir0;
+    let x82 = pr76 * ir0.powi(3i32);
+    let pr82 = x11 * x69;
+    let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x94 = x64 * pr3 * ir0.powi(3i32);
-    let x95 = x79 * ir0;
-    let x96 = u4 * (rr - x19 + x30);
-    let x97 = u4 * (x20 - x22);
-    let x98 = x33 - x36 + x85;
-    let x99 = u3 * x11 * ir0 + u8 * ir0;
-    let x100 = u5 * ir0;
-    let x101 = x11 * x58 * ir0;
-    let pr42 = x8 * x64;
-    let x102 = pr42 * ir0;
-    let x103 = x8 * pr5 * ir0.powi(3i32);
-    let x104 = x29 * pr2;
-    let x105 = x86 * pr16;
+    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x85 = x69 * ir0;
+    let x86 = x29 * pr16;
+    let x87 = u4 * (rr - x19 + x30);
+    let x88 = u4 * (x20 - x22);
+    let x89 = x33 - x36 + x75;
+    let x90 = u3 * x11 * ir0 + u8 * ir0;
+    let x91 = u5 * ir0;
+    let x92 = x11 * x47 * ir0;
+    let pr42 = x8 * x53;
+    let x93 = pr42 * ir0;
+    let x94 = x8 * pr5 * ir0.powi(3i32);
+    let x95 = x29 * pr2;
+    let x96 = x76 * pr16;
+    let pr11 = u4 * x3;
+    let x97 = pr0 * pr11;
+    let x98 = x6 * pr2;
+    let x99 = u7 * pr0;
+    let pr65 = x4 * pr12;
+    let x100 = pr65;
+    let pr69 = x7 * pr2;
+    let x101 = pr69;
+    let x102 = pr0 * pr4;
+    let x103 = -(u3 * x1);
+    let pr51 = u3 * x0;
+    let x104 = pr51;
+    let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x52 * pr11;
-    let x108 = x42 + x43;
+    let x107 = x41 * pr11;
+    let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x44 - x45;
+    let x110 = x100 - x101;
     let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
     let x112 = u7 * x8;
     let x113 = x10.powi(2i32) * ir0;
@@ -5862,7 +5863,7 @@ pub fn acceleration_constraint_jacobian(
     let pr10 = x10 * x11.powi(2i32);
     let x117 = pr10 * ir0.powi(3i32);
     let x118 = x116 + x117;
-    let x119 = x41 - x2 * x110;
+    let x119 = x97 - x2 * x110;
     let x120 = x3 * x37;
     let x121 = x11.powi(2i32) * ir0.powi(3i32);
     let x122 = x13 + x121;
@@ -5870,12 +5871,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x70 + x123 + x124;
+    let x125 = x59 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x68 - x7 * x128;
+    let x129 = x57 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -5886,13 +5887,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x66)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x65 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x70 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -5900,7 +5901,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x67 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -5909,7 +5910,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x66);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -5917,7 +5918,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x69;
+    let x147 = x5 * x58;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -5927,20 +5928,20 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x65 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x53;
-    let x158 = 2.0 * x42 + 2.0 * x43;
-    let x159 = 2.0 * x44 - 2.0 * x45;
+    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x158 = 2.0 * x98 + 2.0 * x99;
+    let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x50;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x64;
-    let x165 = 3.0 * x94 - x95 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x79 * ir0.powi(3i32);
+    let pr15 = x11.powi(3i32) * x53;
+    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+        - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
     let x167 = pr45 * ir0.powi(3i32);
     let x168 = pr76 * ir0.powi(5i32);
@@ -5952,14 +5953,14 @@ pub fn acceleration_constraint_jacobian(
     let x174 = x172 + x173;
     let x175 = x118 * pr27;
     let x176 = x3 * x110;
-    let x177 = x46 + x176;
+    let x177 = x102 + x176;
     let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
     let x179 = x122 * pr12 + x7 * x178;
     let x180 = x119 * ir0;
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x64 * ir0.powi(3i32);
+    let x183 = x53 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -5968,30 +5969,30 @@ pub fn acceleration_constraint_jacobian(
     let x189 = x167 + 3.0 * x168 - x169;
     let x190 = u8 * x189;
     let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x83;
+    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
     let x193 = x180 + x181 + pr53 * ir0;
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x100 + x194;
-    let x196 = x64 * pr1 * ir0.powi(3i32);
-    let x197 = x61 * ir0;
+    let x195 = x91 + x194;
+    let x196 = x53 * pr1 * ir0.powi(3i32);
+    let x197 = x50 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x61 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x81 + x82 - u7 * x128;
+    let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x64;
+    let pr71 = x9 * x53;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x61;
+    let pr79 = x11 * x50;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x58 * ir0;
+    let x210 = x47 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -6006,52 +6007,52 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x55 - x7 * x157;
+    let x222 = 2.0 * x44 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x62 + x6 * x157;
+    let x224 = 2.0 * x51 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x41 - x2 * x159;
+    let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x84 + x7 * (x81 + x82 + x122 * pr100));
-    let x229 = x81 + x82 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
+    let x229 = x71 + x72 + u4 * x118;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x64.powi(2i32) * pr3;
-    let pr91 = x64 * x79;
-    let pr23 = x11.powi(3i32) * x64.powi(2i32);
+    let pr94 = x53.powi(2i32) * pr3;
+    let pr91 = x53 * x69;
+    let pr23 = x11.powi(3i32) * x53.powi(2i32);
     let pr77 = x10 * pr23;
-    let pr97 = x79 * pr5;
-    let pr48 = x11.powi(5i32) * x64.powi(2i32);
-    let pr24 = x11.powi(4i32) * x64;
-    let pr46 = x10 * x75;
-    let pr95 = x75 * pr10;
+    let pr97 = x69 * pr5;
+    let pr48 = x11.powi(5i32) * x53.powi(2i32);
+    let pr24 = x11.powi(4i32) * x53;
+    let pr46 = x10 * x64;
+    let pr95 = x64 * pr10;
     dq[3usize] = rf
-        * (x66
-            * (pr17 * pr20 - u4 * (x2 * x74 - x72 * pr17)
+        * (x55
+            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
             - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x79 * pr24 * ir0.powi(5i32))
+            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x72 * pr8 - x2 * x71)
+            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x59
+            * (x17 - x48
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x76 * pr9);
-    let pr80 = x11 * x64.powi(2i32);
-    let pr88 = x11.powi(2i32) * x75;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
+    let pr80 = x11 * x53.powi(2i32);
+    let pr88 = x11.powi(2i32) * x64;
     let pr38 = x2 * pr0;
-    let pr92 = x64 * x119;
+    let pr92 = x53 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -6059,9 +6060,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x75 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x75 * ir0.powi(5i32)) + 2.0 * (x75 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -6072,28 +6073,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x66) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x64.powi(2i32) * pr1;
-    let pr89 = x61 * x64;
+    let pr93 = x53.powi(2i32) * pr1;
+    let pr89 = x50 * x53;
     let pr74 = x9 * pr23;
-    let pr90 = x61 * pr5;
-    let pr81 = x11 * x73;
-    let pr44 = x9 * x75;
-    let pr96 = x75 * pr18;
+    let pr90 = x50 * pr5;
+    let pr81 = x11 * x62;
+    let pr44 = x9 * x64;
+    let pr96 = x64 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x61 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x73 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x75 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -6129,20 +6130,20 @@ pub fn acceleration_constraint_jacobian(
         * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x79 * ir0) - pr15 * ir0.powi(3i32)
+                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x79 * pr10 * ir0.powi(3i32)))
+                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x81 + x82 - x10.powi(2i32) * x64 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x79 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x61 - x16 * pr9)
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x59 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
-    dq[31usize] = x105
+    dq[31usize] = x96
         + rf
             * (x4
                 * (x7
@@ -6153,12 +6154,12 @@ pub fn acceleration_constraint_jacobian(
                                 - x146 * pr2) + x188
                             + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
                             + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x87 + x88 + x89 - x90) * pr36 - pr9 * pr47 * ir0.powi(3i32)
+                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
                 - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
                 - u3
                     * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
                         + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x80 + d1 * pr34))
+        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
             * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
@@ -6174,14 +6175,14 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x64 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x61 * pr3 * ir0.powi(3i32)
-                    + x210 - x79 * pr1 * ir0.powi(3i32))
+                * (x209 + x53 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                    + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
-                * (x101 + x102 + x103 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x61 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x61 * pr10 * ir0.powi(3i32) - x9 * x79 * ir0
-                    - x79 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x79)
+                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
+                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
     dq[34usize] = 0.0;
@@ -6193,21 +6194,21 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x58 * ir0
-                + x58 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x79 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x79 * pr31 * ir0.powi(3i32)
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
+                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x64 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
         - x3
-            * (u4 * (x51 + x5 * x98) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x51 - x97 + pr32 * pr52))
+            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x89 - x90)) + x105 - u5 * (d2 * pr16 - x104)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x96 - pr26 * pr41 - x216));
+            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
+                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
     let pr49 = x122 * pr13;
     let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
@@ -6221,37 +6222,37 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x58 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
-                * (x4 * (x173 - x83 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x100 - x6 * x99 + x194))
+                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
+                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
             - u4 * pr47 * ir0.powi(3i32))
         + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x104 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x46 + x176 - u3 * x5 * x7) * pr25
+        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
+        + (x102 + x176 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x81 + x82 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
         + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
         - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
         + x3 * u5d * (x30 - x4 * x142)
         - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x86 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
                 + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
         * (u7
-            * (x91 + x92 - x93
+            * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x58 * ir0 - x58 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x61 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x61 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -6264,26 +6265,26 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x62 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x58 + u3 * x110);
+            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x76 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x91 + 10.0 * x92 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x81 + 10.0 * x82 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x76 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -6293,8 +6294,8 @@ pub fn acceleration_constraint_jacobian(
         - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x47;
-    du[10usize] = x48;
+    du[9usize] = x103;
+    du[10usize] = x104;
     du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
@@ -6302,41 +6303,41 @@ pub fn acceleration_constraint_jacobian(
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x49;
-    du[19usize] = x47;
-    du[20usize] = -x50;
+    du[18usize] = x105;
+    du[19usize] = x103;
+    du[20usize] = -x66;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x47;
-    du[28usize] = x48;
-    du[29usize] = x26 - x27 - x52 * pr4 - x16 * pr19 - d3 * x58 + rf * (x91 + x92 - x93);
+    du[27usize] = x103;
+    du[28usize] = x104;
+    du[29usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x59)
+    du[30usize] = u3 * (x17 - x48)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[31usize] = -(x4 * (2.0 * x80 + x37 * pr34)
+    du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x99
+                - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x69 * pr36));
+                    * pr0 + x58 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
-        * (x4 * (x87 + x88 - x90 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
+        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
             + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x44 - x45) - x130 * pr2);
-    du[34usize] = rf * (x94 - x95);
+        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+    du[34usize] = rf * (x84 - x85);
     du[35usize] = 0.0;
-    du[36usize] = x49;
-    du[37usize] = x47;
-    du[38usize] = -(x24 + x25 + x104 - x4 * x98);
+    du[36usize] = x105;
+    du[37usize] = x103;
+    du[38usize] = -(x24 + x25 + x95 - x4 * x89);
     du[39usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x51 - 2.0 * x97 + x5 * (x33 - x36 + rf * (x84 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x96 - x216 + rf * (x89 - x6 * x229))
+        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
+        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
         + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
     du[40usize] = -(x4
         * (rf
@@ -6346,8 +6347,8 @@ pub fn acceleration_constraint_jacobian(
         - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x101 - x102 - x103 + x4 * (x100 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x77 + x78 + x112 + u3 * pr0)
+        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
@@ -6472,156 +6473,156 @@ pub fn upright_jacobians(
     let x39 = ie33 * x1;
     let x40 = ig11 * x18;
     let x41 = ig31 * x18;
-    let x42 = if22 * u8d;
-    let x43 = ic11 * x1;
+    let x42 = d4 * x18;
+    let x43 = d4 * x21;
     let x44 = ic33 * x0;
-    let x45 = ie31 * x0;
-    let x46 = ie33 * x0;
-    let x47 = ig11 * x21;
-    let x48 = ig31 * x21;
-    let x49 = ie11 * x0;
-    let x50 = x5 * x18;
-    let x51 = x4 * x18;
-    let x52 = l3 * x0;
-    let x53 = l3 * x1;
-    let x54 = l6 * x18;
-    let x55 = l6 * x4;
-    let x56 = l6 * x5;
-    let x57 = l6 * x21;
+    let x45 = ic11 * x1;
+    let x46 = ie33 + if11;
+    let x47 = l6 * x18;
+    let x48 = u5.powi(2i32) * x14;
+    let x49 = x25 * pr6;
+    let x50 = x25 * pr3;
+    let x51 = if22 * u8d;
+    let x52 = ie31 * x0;
+    let x53 = ie33 * x0;
+    let x54 = ig11 * x21;
+    let x55 = ig31 * x21;
+    let x56 = ie11 * x0;
+    let x57 = x5 * x18;
+    let x58 = x4 * x18;
+    let x59 = l3 * x0;
+    let x60 = l3 * x1;
+    let x61 = l6 * x4;
+    let x62 = l6 * x5;
+    let x63 = l6 * x21;
     let pr38 = mc * x11;
-    let x58 = pr38;
-    let x59 = d1 + d3 + l3;
-    let x60 = x1 * x59;
-    let x61 = x27 - x60;
-    let x62 = x0 * x59;
-    let x63 = x28 + x62;
-    let x64 = d1 + d3;
-    let x65 = x1 * x64;
-    let x66 = x3 - x65;
-    let x67 = x0 * x64;
-    let x68 = x2 + x67;
-    let x69 = x7 + x33 + x55;
-    let x70 = x6 - x32 + x56;
+    let x64 = pr38;
+    let x65 = d1 + d3 + l3;
+    let x66 = x1 * x65;
+    let x67 = x27 - x66;
+    let x68 = x0 * x65;
+    let x69 = x28 + x68;
+    let x70 = d1 + d3;
+    let x71 = x1 * x70;
+    let x72 = x3 - x71;
+    let x73 = x0 * x70;
+    let x74 = x2 + x73;
+    let x75 = x7 + x33 + x61;
+    let x76 = x6 - x32 + x62;
     let pr26 = me * x26;
     let pr10 = d3 * mf;
-    let x71 = pr26 + pr10;
-    let pr12 = me * x63;
-    let x72 = pr12;
-    let pr15 = mf * x68;
-    let x73 = pr15;
+    let x77 = pr26 + pr10;
+    let pr12 = me * x69;
+    let x78 = pr12;
+    let pr15 = mf * x74;
+    let x79 = pr15;
     let pr69 = mc * x14;
-    let x74 = pr69;
-    let x75 = me * x61;
-    let x76 = mf * x66;
-    let x77 = u5 + u8;
+    let x80 = pr69;
+    let x81 = me * x67;
+    let x82 = mf * x72;
+    let x83 = u5 + u8;
     let pr8 = u3 * x21;
-    let x78 = pr8;
+    let x84 = pr8;
     let pr5 = u3 * x18;
-    let x79 = pr5;
-    let x80 = ie11 * x1;
-    let x81 = x45 - x80;
-    let x82 = x38 - x46;
-    let x83 = x41 + x47;
-    let x84 = ig33 * x18;
-    let x85 = x48 + x84;
-    let x86 = x14 * x15;
-    let x87 = x38 + x49;
-    let x88 = x18 * x83;
-    let x89 = x40 - x48;
-    let x90 = x21 * x89;
-    let x91 = ig33 * x21;
-    let x92 = x41 - x91;
-    let x93 = x18 * x92;
-    let x94 = x14 * pr38;
-    let x95 = x21 * x85;
-    let x96 = x18 * x89;
-    let x97 = x21 * x92;
-    let x98 = x61 * pr26;
-    let x99 = x66 * pr10;
-    let x100 = d3 - rf * x1;
-    let x101 = ig22 * x18;
-    let x102 = x26 * pr12;
-    let x103 = x68 * pr10;
-    let pr76 = lam_1 * x100;
-    let x104 = pr76;
+    let x85 = pr5;
+    let x86 = ie11 * x1;
+    let x87 = x52 - x86;
+    let x88 = x38 - x53;
+    let x89 = x41 + x54;
+    let x90 = ig33 * x18;
+    let x91 = x55 + x90;
+    let x92 = x14 * x15;
+    let x93 = x38 + x56;
+    let x94 = x18 * x89;
+    let x95 = x40 - x55;
+    let x96 = x21 * x95;
+    let x97 = ig33 * x21;
+    let x98 = x41 - x97;
+    let x99 = x18 * x98;
+    let x100 = x14 * pr38;
+    let x101 = x21 * x91;
+    let x102 = x18 * x95;
+    let x103 = x21 * x98;
+    let x104 = x67 * pr26;
+    let x105 = x72 * pr10;
+    let x106 = d3 - rf * x1;
+    let x107 = ig22 * x18;
+    let x108 = x26 * pr12;
+    let x109 = x74 * pr10;
+    let pr76 = lam_1 * x106;
+    let x110 = pr76;
     let pr73 = ig22 * x21;
-    let x105 = pr73;
-    let x106 = lam_5 * x68;
+    let x111 = pr73;
+    let x112 = lam_5 * x74;
     let pr24 = rf * x0;
-    let x107 = lam_5 * pr24;
-    let x108 = x59 * pr3;
-    let x109 = x59 * pr6;
-    let pr29 = u3 * x66;
-    let x110 = pr29;
-    let x111 = x64 * pr3;
-    let x112 = x64 * pr6;
+    let x113 = lam_5 * pr24;
+    let x114 = x65 * pr3;
+    let x115 = x65 * pr6;
+    let x116 = x70 * pr3;
+    let pr29 = u3 * x72;
+    let x117 = pr29;
+    let x118 = x70 * pr6;
     let pr2 = u3 * mf;
     let pr25 = d3 * pr2;
-    let x113 = pr25;
-    let pr41 = if22 * x77;
-    let x114 = x0 * pr41;
-    let x115 = x5 * x21;
-    let x116 = x51 + x115;
-    let x117 = x4 * x21;
-    let x118 = x50 - x117;
-    let x119 = x83 * pr5;
-    let x120 = x85 * pr8;
-    let x121 = -u3;
-    let x122 = pr41;
-    let x123 = id22 * (u5 + u6);
-    let x124 = ig22 * pr5;
-    let x125 = ig22 * pr8;
-    let x126 = -u1;
-    let pr14 = u5 * x68;
-    let x127 = pr14;
-    let x128 = -(u3 * x100);
-    let x129 = u2d - u1 * u3;
-    let x130 = -(u1d + u2 * u3);
-    let x131 = d4 * x18;
-    let x132 = d4 * x21;
-    let x133 = ie33 + if11;
-    let x134 = u5.powi(2i32) * x14;
-    let x135 = x25 * pr6;
-    let x136 = x25 * pr3;
+    let x119 = pr25;
+    let pr41 = if22 * x83;
+    let x120 = x0 * pr41;
+    let x121 = x5 * x21;
+    let x122 = x58 + x121;
+    let x123 = x4 * x21;
+    let x124 = x57 - x123;
+    let x125 = x89 * pr5;
+    let x126 = x91 * pr8;
+    let x127 = -u3;
+    let x128 = pr41;
+    let x129 = id22 * (u5 + u6);
+    let x130 = ig22 * pr5;
+    let x131 = ig22 * pr8;
+    let x132 = -u1;
+    let pr14 = u5 * x74;
+    let x133 = pr14;
+    let x134 = -(u3 * x106);
+    let x135 = u2d - u1 * u3;
+    let x136 = -(u1d + u2 * u3);
     let x137 = ig22 - ig33;
     let x138 = 2.0 * x12 - 2.0 * x13;
     let x139 = 2.0 * x9 + 2.0 * x10;
     let x140 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
     let x141 = 2.0 * d2 + 2.0 * l4;
     let x142 = 2.0 * d3 + 2.0 * l3;
-    let x143 = x0 - x51 - x115;
-    let x144 = x1 - x50 + x117;
-    let x145 = x69 * pr6;
-    let x146 = x70 * pr3;
+    let x143 = x0 - x58 - x121;
+    let x144 = x1 - x57 + x123;
+    let x145 = x75 * pr6;
+    let x146 = x76 * pr3;
     let x147 = x145 + x146;
     let pr13 = u5 * x18;
     let pr22 = u5 * x21;
     let x148 = d4 * pr13 + l5 * pr22 + l6 * pr13 + x145 + x146;
-    let x149 = x30 - x57 - x132;
+    let x149 = x30 - x43 - x63;
     let pr16 = mg * x149;
-    let x150 = x58 + x72 + x73 + pr16;
-    let x151 = rr - x27 + x60;
-    let x152 = rr - x3 + x65;
-    let x153 = rr - x31 - x54 - x131;
+    let x150 = x64 + x78 + x79 + pr16;
+    let x151 = rr - x27 + x66;
+    let x152 = rr - x3 + x71;
+    let x153 = rr - x31 - x42 - x47;
     let pr37 = rr * md;
     let pr39 = me * x151;
     let pr40 = mf * x152;
     let pr42 = mg * x153;
     let x154 = mc * x15 + pr37 + pr39 + pr40 + pr42;
-    let x155 = x108 - x135;
-    let pr33 = u5 * x66;
+    let x155 = x49 - x114;
+    let pr33 = u5 * x72;
     let x156 = pr33;
-    let x157 = x108 - x135 - u5 * (x24 - x53) - x156;
-    let x158 = x8 - x111;
-    let x159 = x8 - x111 + x156;
-    let x160 = x70 * pr6;
-    let x161 = x69 * pr3;
+    let x157 = x49 - x114 + u5 * (x24 - x60) + x156;
+    let x158 = x8 - x116;
+    let x159 = x8 - x116 + x156;
+    let x160 = x76 * pr6;
+    let x161 = x75 * pr3;
     let x162 = x160 - x161;
     let x163 = d4 * pr22 - l5 * pr13 + l6 * pr22 + x160 - x161;
-    let x164 = x109 + x136;
-    let x165 = x109 + x127 + x136 + u5 * (x23 + x52);
-    let x166 = x29 + x112;
-    let x167 = x29 + x112 + x127;
+    let x164 = x50 + x115;
+    let x165 = x50 + x115 + x133 + u5 * (x23 + x59);
+    let x166 = x29 + x118;
+    let x167 = x29 + x118 + x133;
     let pr7 = u3 * mg;
     let x168 = x163 * pr7;
     let pr4 = u3 * mc;
@@ -6630,8 +6631,8 @@ pub fn upright_jacobians(
     let pr0 = u3 * me;
     let x170 = x165 * pr0;
     let x171 = x167 * pr2;
-    let x172 = u3.powi(2i32) * x14 + x134;
-    let x173 = x31 + x54 + x131;
+    let x172 = x48 + u3.powi(2i32) * x14;
+    let x173 = x31 + x42 + x47;
     let pr34 = u5 * x147;
     let x174 = pr34;
     let x175 = x174 + u3.powi(2i32) * x173;
@@ -6641,60 +6642,60 @@ pub fn upright_jacobians(
     let x179 = x4 * x176;
     let x180 = x33 + x179;
     let x181 = x1 * x180 + x0 * x178;
-    let x182 = x58 + x72 + x73 + mg * x181;
+    let x182 = x64 + x78 + x79 + mg * x181;
     let pr23 = u5 * x155;
     let x183 = pr23;
-    let x184 = x183 - u3.powi(2i32) * (x3 + x24 - x53 - x65);
+    let x184 = u3.powi(2i32) * (x3 + x24 - x60 - x71) + x183;
     let x185 = u5 * x158;
-    let x186 = x185 + u3.powi(2i32) * x66;
+    let x186 = x185 + u3.powi(2i32) * x72;
     let x187 = u5d * x182;
     let x188 = x0 * x180;
     let x189 = x1 * x178;
     let x190 = x188 - x189;
-    let x191 = x74 + x75 + x76 + mg * x190;
+    let x191 = x80 + x81 + x82 + mg * x190;
     let pr60 = u3.powi(2i32) * x11;
     let pr68 = u5.powi(2i32) * x11;
     let x192 = pr60 + pr68;
-    let x193 = u5 * x164 + u3.powi(2i32) * (x2 + x23 + x52 + x67);
+    let x193 = u5 * x164 + u3.powi(2i32) * (x2 + x23 + x59 + x73);
     let pr67 = u5 * x166;
-    let pr62 = u3.powi(2i32) * x68;
+    let pr62 = u3.powi(2i32) * x74;
     let x194 = pr67 + pr62;
     let pr32 = u3.powi(2i32) * x149;
     let pr66 = u5 * x162;
     let x195 = pr32 - pr66;
     let x196 = u3.powi(2i32) * x152;
     let x197 = u3.powi(2i32) * x153;
-    let x198 = rr - x3 - x24 + x53 + x65;
-    let x199 = x74 + x75 + x76 + mg * x173;
+    let x198 = rr - x3 - x24 + x60 + x71;
+    let x199 = x80 + x81 + x82 + mg * x173;
     let x200 = u3 * (x35 - x44);
-    let x201 = u3 * (x36 - x43);
+    let x201 = u3 * (x36 - x45);
     let x202 = id11 - id22;
-    let x203 = u3 * x81;
-    let x204 = u3 * x82;
+    let x203 = u3 * x87;
+    let x204 = u3 * x88;
     let x205 = if11 - if22;
-    let x206 = x18.powi(2i32) - 1.0 + x21.powi(2i32);
-    let x207 = u3 * x85;
-    let pr57 = u3 * x89;
+    let x206 = x21.powi(2i32) - 1.0 + x18.powi(2i32);
+    let x207 = u3 * x91;
+    let pr57 = u3 * x95;
     let x208 = x206 * pr57;
-    let x209 = x124 - x207 - x208;
-    let x210 = u3 * x83;
-    let pr58 = u3 * x92;
-    let x211 = x125 - x210 + x206 * pr58;
-    let x212 = x63.powi(2i32);
-    let x213 = x61 * x151;
-    let x214 = x68.powi(2i32);
-    let x215 = x66 * x152;
-    let x216 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x86) + me * (x212 - x213)
+    let x209 = x130 - x207 - x208;
+    let x210 = u3 * x89;
+    let pr58 = u3 * x98;
+    let x211 = x131 - x210 + x206 * pr58;
+    let x212 = x69.powi(2i32);
+    let x213 = x67 * x151;
+    let x214 = x74.powi(2i32);
+    let x215 = x72 * x152;
+    let x216 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x92) + me * (x212 - x213)
         + mf * (x214 - x215) - mg * (x153 * x190 - x149 * x181);
     let pr17 = u3 * x0;
     let x217 = ie22 * pr17 + x204;
     let pr9 = u3 * x1;
     let x218 = ie22 * pr9 + x203;
-    let x219 = rf - rr + x3 - x65;
+    let x219 = rf - rr + x3 - x71;
     let x220 = x201 + x203;
     let x221 = x0 * x220;
     let x222 = x200 + x204;
-    let x223 = x119 - x120;
+    let x223 = x125 - x126;
     let x224 = x1 * x222;
     let pr64 = u3.powi(2i32) * x202;
     let pr20 = u3.powi(2i32) * x205;
@@ -6709,137 +6710,137 @@ pub fn upright_jacobians(
     let x232 = x1 * x231;
     let x233 = u3 * (x34 + x35);
     let x234 = x0 * x231;
-    let x235 = u3 * (x39 + x45);
+    let x235 = u3 * (x39 + x52);
     let x236 = ie11 + ie22;
     let x237 = x1 * x236;
-    let x238 = u3 * x87;
+    let x238 = u3 * x93;
     let x239 = ie22 + ie33;
     let x240 = x0 * x239;
     let x241 = x38 - x240;
     let pr54 = u3 * x4;
-    let x242 = x116 * pr54;
+    let x242 = x122 * pr54;
     let pr55 = u3 * x5;
-    let x243 = x118 * pr55;
-    let x244 = u5 * pr5 + u5 * (x79 - x242 - x243);
-    let x245 = x116 * pr55;
-    let x246 = x118 * pr54;
-    let x247 = u5 * pr8 + u5 * (x78 - x245 + x246);
-    let x248 = u5 * (x125 + pr58);
+    let x243 = x124 * pr55;
+    let x244 = u5 * pr5 + u5 * (x85 - x242 - x243);
+    let x245 = x122 * pr55;
+    let x246 = x124 * pr54;
+    let x247 = u5 * pr8 + u5 * (x84 - x245 + x246);
+    let x248 = u5 * (x131 + pr58);
     let x249 = ig31 * x244;
     let x250 = ig11 * x247;
     let x251 = x248 + x249 + x250;
-    let x252 = x249 - ig33 * x247 - u5 * (x125 - x210);
+    let x252 = x249 - ig33 * x247 - u5 * (x131 - x210);
     let x253 = ig31 * x247;
-    let x254 = u5 * (x124 - pr57) + ig33 * x244 + x253;
-    let x255 = x45 - x98 - x99 + x1 * x133;
+    let x254 = u5 * (x130 - pr57) + ig33 * x244 + x253;
+    let x255 = x1 * x46 + x52 - x104 - x105;
     let pr1 = l6 * mg;
-    let x256 = x40 - x48 + x173 * pr1;
+    let x256 = x40 - x55 + x173 * pr1;
     let x257 = x0 * x236;
     let x258 = x1 * x239;
-    let x259 = x253 - u5 * (x124 - x207) - ig11 * x244;
-    let x260 = 2.0 * x36 + x37 + x39 - x43 + 2.0 * x45 - x80;
+    let x259 = x253 - u5 * (x130 - x207) - ig11 * x244;
+    let x260 = 2.0 * x36 + x37 + x39 - x45 + 2.0 * x52 - x86;
     let x261 = x0 * x260;
-    let x262 = x34 + 2.0 * x35 + 2.0 * x38 - x44 - x46 + x49;
+    let x262 = x34 + 2.0 * x35 + 2.0 * x38 - x44 - x53 + x56;
     let x263 = x1 * x262;
-    let x264 = x21 * x83 - x96 + x18 * x85 + x97 + mc * (x22 + x86) - x0 * x262
+    let x264 = x21 * x89 - x102 + x18 * x91 + x103 + mc * (x22 + x92) - x0 * x262
         - x1 * x260 + me * (x212 + x213) + mf * (x214 + x215)
         + mg * (x153 * x173 + x149.powi(2i32));
     let x265 = u5 * (x200 + u3 * (x35 + x228)) + u5 * (x233 + u3 * (x35 - x234))
         + u5 * (x238 + u3 * x241) + u5 * (x204 + u3 * (x38 + x257));
     let x266 = u5 * (x229 + u3 * (x36 - x230)) + u5 * (x201 + u3 * (x36 + x232))
-        + u5 * (x235 + u3 * (x45 - x237)) + u5 * (x203 + u3 * (x45 + x258));
-    let x267 = ie11 - ie22 + if11 - if22;
-    let x268 = x45 - x98 - x99 - x1 * x267;
-    let x269 = ie11 - ie22;
-    let x270 = u5 * if11;
-    let x271 = x42 - u5.powi(2i32) * ie31 + x217 * pr9 - x1 * pr72
-        + u3 * (x81 * pr17 - x82 * pr9);
-    let x272 = x218 * pr9 + u5.powi(2i32) * x269 - u5 * (x122 - x270)
+        + u5 * (x235 + u3 * (x52 - x237)) + u5 * (x203 + u3 * (x52 + x258));
+    let x267 = ie11 - ie22;
+    let x268 = u5 * if11;
+    let x269 = ie11 - ie22 + if11 - if22;
+    let x270 = x52 - x104 - x105 - x1 * x269;
+    let x271 = x51 - u5.powi(2i32) * ie31 + x217 * pr9 - x1 * pr72
+        + u3 * (x87 * pr17 - x88 * pr9);
+    let x272 = x218 * pr9 + u5.powi(2i32) * x267 - u5 * (x128 - x268)
         - x1.powi(2i32) * pr20;
-    let x273 = u5.powi(2i32) * ig31 - u3 * (x119 - pr5 * pr73);
-    let x274 = x85 * pr5;
+    let x273 = u5.powi(2i32) * ig31 - u3 * (x125 - pr5 * pr73);
+    let x274 = x91 * pr5;
     let x275 = u3 * (x274 - u3 * ig22 * x18.powi(2i32));
     let x276 = u5.powi(2i32) * x137;
     let x277 = x275 + x276;
     let x278 = x190 * pr1;
-    let x279 = x48 + x84 - x101 - x278;
-    let x280 = x38 - x102 - x103 - x0 * x133;
-    let x281 = x41 + x47 - x149 * pr1;
+    let x279 = x55 + x90 - x107 - x278;
+    let x280 = x38 - x0 * x46 - x108 - x109;
+    let x281 = x41 + x54 - x149 * pr1;
     let pr59 = u3 * x157;
-    let x282 = x63 * pr59;
-    let pr56 = u3 * x68;
+    let x282 = x69 * pr59;
+    let pr56 = u3 * x74;
     let x283 = x159 * pr56;
-    let x284 = x38 - x102 - x103 + x0 * x267;
-    let x285 = x41 - x91 + x105 - x181 * pr1;
-    let x286 = x83 * pr8;
+    let x284 = x38 - x108 - x109 + x0 * x269;
+    let x285 = x41 - x97 + x111 - x181 * pr1;
+    let x286 = x89 * pr8;
     let pr71 = x0 * x26;
-    let x287 = ie31 - me * (x61 * pr71 + x1 * x26 * x63) - (x0 * x66 + x1 * x68) * pr10;
-    let x288 = u3 * (x0 * x77 - u8 * x0);
+    let x287 = ie31 - me * (x67 * pr71 + x1 * x26 * x69) - (x0 * x72 + x1 * x74) * pr10;
+    let x288 = u3 * (x0 * x83 - u8 * x0);
     let x289 = ig31 - (x21 * x190 + x18 * x181) * pr1;
-    let x290 = x41 - x91 + x105;
+    let x290 = x41 - x97 + x111;
     let x291 = (ie22 - if11 + if22) * pr9;
-    let x292 = g * x71;
-    let x293 = 2.0 * x30 - 2.0 * x57 - 2.0 * x132;
-    let x294 = x2 + x23 + x28 + x52 + x62 + x67;
-    let x295 = 2.0 * x2 + 2.0 * x67;
-    let x296 = 2.0 * rr - 2.0 * x31 - 2.0 * x54 - 2.0 * x131;
-    let x297 = 2.0 * rr - x3 - x24 - x27 + x53 + x60 + x65;
-    let x298 = 2.0 * rr - 2.0 * x3 + 2.0 * x65;
-    let x299 = 2.0 * x109 + x141 * pr3;
-    let x300 = x112 + u5 * (2.0 * x2 + x67);
-    let x301 = x6 - 2.0 * x32 + x56 + x177;
-    let x302 = x7 + 2.0 * x33 + x55 + x179;
+    let x292 = g * x77;
+    let x293 = 2.0 * x30 - 2.0 * x43 - 2.0 * x63;
+    let x294 = x2 + x23 + x28 + x59 + x68 + x73;
+    let x295 = 2.0 * x2 + 2.0 * x73;
+    let x296 = 2.0 * rr - 2.0 * x31 - 2.0 * x42 - 2.0 * x47;
+    let x297 = 2.0 * rr - x3 - x24 - x27 + x60 + x66 + x71;
+    let x298 = 2.0 * rr - 2.0 * x3 + 2.0 * x71;
+    let x299 = 2.0 * x115 + x141 * pr3;
+    let x300 = x118 + u5 * (2.0 * x2 + x73);
+    let x301 = x6 - 2.0 * x32 + x62 + x177;
+    let x302 = x7 + 2.0 * x33 + x61 + x179;
     let x303 = x301 * pr6 - x302 * pr3;
     let pr11 = u5 * mc;
     let pr47 = x139 * pr11;
     let x304 = pr47;
     let x305 = mf * x300;
-    let x306 = x108 - x135 - u5 * x61;
-    let x307 = x111 - u5 * (2.0 * x3 - x65);
-    let pr65 = u5 * x63;
-    let x308 = x109 + x136 + pr65;
-    let x309 = x31 + x54 + x131 + x188 - x189;
-    let x310 = x3 + x24 + x27 - x53 - x60 - x65;
-    let x311 = 2.0 * x3 - 2.0 * x65;
-    let x312 = u5 * (2.0 * x45 - x80 + x258);
+    let x306 = x49 - x114 + u5 * x67;
+    let x307 = x116 - u5 * (2.0 * x3 - x71);
+    let pr65 = u5 * x69;
+    let x308 = x50 + x115 + pr65;
+    let x309 = x31 + x42 + x47 + x188 - x189;
+    let x310 = x3 + x24 + x27 - x60 - x66 - x71;
+    let x311 = 2.0 * x3 - 2.0 * x71;
+    let x312 = u5 * (2.0 * x52 - x86 + x258);
     let x313 = x16 + x17 + x4 * x143 + x5 * x144;
     let x314 = x19 - x20 - x4 * x144 + x5 * x143;
-    let x315 = x48 + x84 - x101;
+    let x315 = x55 + x90 - x107;
     let pr35 = u5 * x313;
     let x316 = ig11 * pr35;
     let pr36 = u5 * x314;
     let x317 = ig31 * pr36;
     let x318 = u5 * x315;
     let x319 = x316 - x317 - x318;
-    let x320 = x41 + x47 - x105;
+    let x320 = x41 + x54 - x111;
     let x321 = ig31 * pr35;
     let x322 = u5 * x320 + x321 - ig33 * pr36;
-    let x323 = u5 * (2.0 * x36 - x43 + x232) + x312;
-    let x324 = u5 * (2.0 * x38 - x46 + x257) + u5 * (2.0 * x35 - x44 + x228);
+    let x323 = u5 * (2.0 * x36 - x45 + x232) + x312;
+    let x324 = u5 * (2.0 * x38 - x53 + x257) + u5 * (2.0 * x35 - x44 + x228);
     let x325 = u5 * x290;
     let x326 = ig11 * pr36;
     let x327 = x321 + x325 + x326;
-    let x328 = x317 + ig33 * pr35 - u5 * (x40 - x48 - x101);
-    let x329 = u5 * (2.0 * x38 + x49 - x240);
+    let x328 = x317 + ig33 * pr35 - u5 * (x40 - x55 - x107);
+    let x329 = u5 * (2.0 * x38 + x56 - x240);
     let x330 = u5 * (x34 + 2.0 * x35 - x234) + x329;
-    let x331 = u5 * (2.0 * x36 + x37 - x230) + u5 * (x39 + 2.0 * x45 - x237);
-    let x332 = 2.0 * x79 - x242 - x243;
-    let x333 = 2.0 * x78 - x245 + x246;
-    let x334 = u3 * x320 + ig31 * x332 - ig33 * x333;
+    let x331 = u5 * (2.0 * x36 + x37 - x230) + u5 * (x39 + 2.0 * x52 - x237);
+    let x332 = 2.0 * x84 - x245 + x246;
+    let x333 = 2.0 * x85 - x242 - x243;
+    let x334 = u3 * x320 - ig33 * x332 + ig31 * x333;
     let x335 = u3 * x315;
-    let x336 = ig11 * x332;
-    let x337 = ig31 * x333;
-    let x338 = x335 - x336 + x337;
+    let x336 = ig31 * x332;
+    let x337 = ig11 * x333;
+    let x338 = x335 + x336 - x337;
     let x339 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x45 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x52 - x1 * (ie11 - ie22 - ie33));
     let x340 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
-    let x341 = x122 - 2.0 * x270 - u5 * (ie11 - ie22 + ie33);
+    let x341 = x128 - 2.0 * x268 - u5 * (ie11 - ie22 + ie33);
     let x342 = ig11 - ig22 + ig33;
     let x343 = x1 * (ie11 - ie22 - ie33 - if22);
     let x344 = u3 * x219;
     let x345 = u3 * pr14;
-    let x346 = u5d * x68 + x185;
+    let x346 = u5d * x74 + x185;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -7004,15 +7005,15 @@ pub fn upright_jacobians(
     k_u[80usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr75 = u7d * x71;
+    let pr75 = u7d * x77;
     let pr18 = u3 * x148;
     let pr27 = x14 * pr4;
     r_q[2usize] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x150 - u4d * x154
-        - 2.0 * (u5 * pr27) + x157 * pr0 - x159 * pr2;
+        - 2.0 * (u5 * pr27) - x157 * pr0 - x159 * pr2;
     r_q[3usize] = x168 - u3d * x154 - 2.0 * x169 - x170 - x171;
-    r_q[4usize] = -(mg * x175 + x187 - me * x184 + mf * x186 + mc * x172);
+    r_q[4usize] = -(mg * x175 + x187 + mf * x186 + mc * x172 + me * x184);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x71 + x0 * pr75);
+    r_q[6usize] = -(u3d * x77 + x0 * pr75);
     r_q[7usize] = 0.0;
     r_q[8usize] = (u3d + u9d * x21) * pr1;
     r_q[9usize] = 0.0;
@@ -7021,20 +7022,20 @@ pub fn upright_jacobians(
         + mg * x195);
     let pr63 = u3.powi(2i32) * x198;
     r_q[12usize] = -(u3.powi(2i32) * pr37 - x187 - mf * (x185 - x196)
-        - mg * (x174 - x197) + me * (x183 + pr63) - mc * (x134 - u3.powi(2i32) * x15));
+        - mg * (x174 - x197) - mc * (x48 - u3.powi(2i32) * x15) - me * (x183 - pr63));
     r_q[13usize] = x168 - 2.0 * x169 - x170 - x171 + u3d * x199 + u4d * x150;
     r_q[14usize] = 0.0;
     let pr28 = x26 * pr0;
-    r_q[15usize] = -(u3 * (x113 + pr28));
+    r_q[15usize] = -(u3 * (x119 + pr28));
     r_q[16usize] = 0.0;
     r_q[17usize] = u3.powi(2i32) * pr1;
     r_q[18usize] = 0.0;
     r_q[19usize] = 0.0;
     r_q[20usize] = -(u1d * x150);
     let pr74 = u1d * x154;
-    r_q[21usize] = id22 * u6d + x42 + u3 * (x119 - x120 + x221 - x224) + x0 * x225
+    r_q[21usize] = id22 * u6d + x51 + u3 * (x125 - x126 + x221 - x224) + x0 * x225
         + x1 * x226 + mc * (x15 * x192 - x15 * pr60 + x14 * pr68)
-        + me * (x151 * x193 - x63 * pr23 - x63 * pr63)
+        + me * (x151 * x193 - x69 * pr63 + x69 * pr23)
         + mf * (x152 * x194 - x152 * pr62 + x158 * pr14)
         + mg * (x153 * x195 + x149 * pr34 - x153 * pr32) - x209 * pr8 + u5d * x216 - pr74
         - lam_4 * x219 + x211 * pr5;
@@ -7043,18 +7044,18 @@ pub fn upright_jacobians(
     r_q[22usize] = x0 * x265 + x1 * x266
         + (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 - x21 * x251
         - x21 * x252 - x18 * x254 + u2d * x199 - u7d * x255 - u9d * x256
-        - me * (x63 * pr30 + x61 * pr59) - mf * (x167 * pr56 - x159 * pr29)
+        - me * (x69 * pr30 - x67 * pr59) - mf * (x167 * pr56 - x159 * pr29)
         + mg * (x149 * pr19 + x173 * pr18)
         - u3d
-            * (x88 + x90 + x93 - 2.0 * x94 - x95 + x261 - 2.0 * (x173 * pr16)
-                - 2.0 * (x61 * pr12) - 2.0 * (x66 * pr15) - x263) - lam_5 * x66
+            * (x94 + x96 + x99 - 2.0 * x100 - x101 + x261 - 2.0 * (x173 * pr16)
+                - 2.0 * (x67 * pr12) - 2.0 * (x72 * pr15) - x263) - lam_5 * x72
         - x18 * x259 + u4d * x264;
     r_q[23usize] = 0.0;
-    let pr77 = lam_4 * x100;
-    let pr43 = u1d * x71;
+    let pr77 = lam_4 * x106;
+    let pr43 = u1d * x77;
     let pr61 = u3.powi(2i32) * x26;
-    r_q[24usize] = pr77 - pr43 + x1 * x271 + me * (x26 * x193 - x63 * pr61) + pr10 * pr67
-        + u5d * x268 - x0 * x272;
+    r_q[24usize] = pr77 - pr43 + x1 * x271 + me * (x26 * x193 - x69 * pr61) + pr10 * pr67
+        + u5d * x270 - x0 * x272;
     r_q[25usize] = 0.0;
     r_q[26usize] = mg * (l6 * pr66 + l6 * u1d) + x223 * pr5 + x21 * x277 - u5d * x279
         + x18 * x273;
@@ -7065,16 +7066,16 @@ pub fn upright_jacobians(
         * (u3 * rr.powi(2i32) * md + x151 * x198 * pr0 + x152.powi(2i32) * pr2
             + x15.powi(2i32) * pr4 + x153.powi(2i32) * pr7) + g * x154 + x0 * x226
         + x209 * pr5 - lam_1 * x219 + x211 * pr8 - x1 * x225);
-    r_q[31usize] = -(x106 + x0 * x266 + x18 * x251 - u2d * x150
+    r_q[31usize] = -(x112 + x0 * x266 + x18 * x251 - u2d * x150
         - u4d
-            * (2.0 * (x15 * pr38) + x88 + x90 + x93 - x95 + x261 - x263
+            * (2.0 * (x15 * pr38) + x94 + x96 + x99 - x101 + x261 - x263
                 + 2.0 * (x151 * pr12) + 2.0 * (x152 * pr15) + 2.0 * (x153 * pr16))
-        + u7d * x280 - u9d * x281 + me * (x151 * pr30 + x282)
+        + u7d * x280 - u9d * x281 + me * (x151 * pr30 - x282)
         + mf * (u3 * x152 * x167 - x283) - mg * (x153 * pr19 + x149 * pr18) + x18 * x252
         - x21 * x254 - x21 * x259 - u3d * x264
         - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x265);
     r_q[32usize] = 0.0;
-    r_q[33usize] = -(x104 + x0 * x271 + me * (x151 * pr61 - x26 * pr23 + g * x26)
+    r_q[33usize] = -(x110 + x0 * x271 + me * (x151 * pr61 + x26 * pr23 + g * x26)
         + mf * (d3 * (x185 + x196) + d3 * g) + x1 * x272 - u5d * x284);
     r_q[34usize] = 0.0;
     r_q[35usize] = mg * (l6 * (x174 + x197) + g * l6) + x18 * x277 - x223 * pr8
@@ -7082,20 +7083,20 @@ pub fn upright_jacobians(
     r_q[36usize] = 0.0;
     r_q[37usize] = 0.0;
     r_q[38usize] = u2d * x191;
-    r_q[39usize] = -(x106 - mg * (x190 * pr19 + x181 * pr18) - u2d * x182 - u3d * x216
-        + me * (x282 + x61 * pr30) - mf * (x283 - x167 * pr29));
-    r_q[40usize] = lam_4 * x68
+    r_q[39usize] = -(x112 - mg * (x190 * pr19 + x181 * pr18) - u2d * x182 - u3d * x216
+        - me * (x282 - x67 * pr30) - mf * (x283 - x167 * pr29));
+    r_q[40usize] = lam_4 * x74
         - u3
-            * (x89 * pr5 - x92 * pr8 - x274 + x0 * (x200 + x204 + x233 + x238)
+            * (x95 * pr5 - x98 * pr8 - x274 + x0 * (x200 + x204 + x233 + x238)
                 + x1 * (x201 + x203 + x229 + x235) - x286)
         + mc
             * (x11 * x192 - u5.powi(2i32) * x11.powi(2i32) - x14 * x172
                 + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x61 * x184 + x63 * x193 - x61 * pr23 - x164 * pr65)
-        + mf * (x68 * x194 - x166 * pr14 - x66 * x186 + x158 * pr33) - u1d * x182
-        + mg * (x190 * pr34 - x175 * x190 + x181 * pr32) + lam_1 * x66 + g * x191;
+        + me * (x69 * x193 - x164 * pr65 - x67 * x184 + x67 * pr23)
+        + mf * (x74 * x194 - x166 * pr14 - x72 * x186 + x158 * pr33) - u1d * x182
+        + mg * (x190 * pr34 - x175 * x190 + x181 * pr32) + lam_1 * x72 + g * x191;
     r_q[41usize] = 0.0;
-    r_q[42usize] = -(if22 * (x77 * pr17 - x288) - u4d * x284 - u7d * x287 - u3d * x268);
+    r_q[42usize] = -(if22 * (x83 * pr17 - x288) - u4d * x284 - u7d * x287 - u3d * x270);
     r_q[43usize] = 0.0;
     let pr51 = u3 * u5;
     r_q[44usize] = x249 + x137 * x247 - u9d * x289 - u3d * x279 - u4d * x285
@@ -7112,15 +7113,15 @@ pub fn upright_jacobians(
     r_q[54usize] = 0.0;
     r_q[55usize] = 0.0;
     r_q[56usize] = -pr43;
-    r_q[57usize] = -(x104 + u3 * (x203 + x291 + x198 * pr28 + x152 * pr25) + x292);
-    r_q[58usize] = x107 + x87 * pr51 - x165 * pr28 - x167 * pr25 - u3d * x255
-        - u4d * x280 - u3 * (x114 - u5 * x241);
+    r_q[57usize] = -(x110 + u3 * (x203 + x291 + x198 * pr28 + x152 * pr25) + x292);
+    r_q[58usize] = x113 + x93 * pr51 - x165 * pr28 - x167 * pr25 - u3d * x255
+        - u4d * x280 - u3 * (x120 - u5 * x241);
     r_q[59usize] = 0.0;
     r_q[60usize] = -(x1 * (x292 + u3 * (x203 + x291))
-        - me * (x193 * pr71 - u3.powi(2i32) * x26.powi(2i32) + x26 * x155 * pr3)
+        - me * (x193 * pr71 - u3.powi(2i32) * x26.powi(2i32) - x26 * x155 * pr3)
         - u5d * x287 - x0 * pr77 + x0 * pr43 + x1 * pr76
         + (u3.powi(2i32) * d3 - x0 * x194 + x158 * pr3) * pr10
-        - u5 * (x122 - u5 * x269 - x270));
+        - u5 * (x128 - u5 * x267 - x268));
     r_q[61usize] = 0.0;
     r_q[62usize] = 0.0;
     r_q[63usize] = 0.0;
@@ -7129,14 +7130,14 @@ pub fn upright_jacobians(
     r_q[66usize] = if22 * u3d;
     r_q[67usize] = 0.0;
     r_q[68usize] = 0.0;
-    r_q[69usize] = -(x107 + if22 * (x0 * u4d - x288 - x1 * u3d));
+    r_q[69usize] = -(x113 + if22 * (x0 * u4d - x288 - x1 * u3d));
     r_q[70usize] = 0.0;
     r_q[71usize] = 0.0;
     r_q[72usize] = 0.0;
     r_q[73usize] = 0.0;
     r_q[74usize] = u1d * pr1;
     let pr31 = u3 * pr1;
-    r_q[75usize] = g * pr1 - u3 * (x124 - x207 - x208 - x153 * pr31);
+    r_q[75usize] = g * pr1 - u3 * (x130 - x207 - x208 - x153 * pr31);
     r_q[76usize] = -(x248 + x249 + x250 + u3d * x256 - u4d * x281 + pr1 * pr19);
     r_q[77usize] = 0.0;
     r_q[78usize] = 0.0;
@@ -7152,13 +7153,13 @@ pub fn upright_jacobians(
         + x296 * pr7);
     r_u[4usize] = -(x304 + me * x299 + x305 - mg * x303);
     r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x113 + x142 * pr0);
+    r_u[6usize] = -(2.0 * x119 + x142 * pr0);
     r_u[7usize] = 0.0;
     r_u[8usize] = 2.0 * pr31;
     r_u[9usize] = 0.0;
     r_u[10usize] = 0.0;
     let pr46 = x138 * pr11;
-    r_u[11usize] = pr46 + mg * x148 - me * x306 - mf * x307;
+    r_u[11usize] = pr46 + me * x306 + mg * x148 - mf * x307;
     r_u[12usize] = x304 + x305 - mg * x163 + me * x308;
     let pr48 = x309 * pr7;
     let pr49 = x310 * pr0;
@@ -7170,20 +7171,20 @@ pub fn upright_jacobians(
     r_u[17usize] = 0.0;
     r_u[18usize] = 0.0;
     r_u[19usize] = 0.0;
-    r_u[20usize] = x1 * x324 + x11 * pr46 + x148 * pr16 - x21 * x319 - x18 * x322
-        - x306 * pr12 - x307 * pr15 - x0 * x323;
-    r_u[21usize] = x122 + x123 + x11 * pr47 + x308 * pr12 + x300 * pr15 + x21 * x327
+    r_u[20usize] = x1 * x324 + x11 * pr46 + x306 * pr12 + x148 * pr16 - x21 * x319
+        - x18 * x322 - x307 * pr15 - x0 * x323;
+    r_u[21usize] = x128 + x129 + x11 * pr47 + x308 * pr12 + x300 * pr15 + x21 * x327
         + x18 * x328 - x163 * pr16 - x1 * x331 - x0 * x330;
     r_u[22usize] = 2.0 * (x11 * pr27) - x0 * x339 - x18 * x334 + x149 * pr48 + x21 * x338
-        + x63 * pr49 + x68 * pr50 + x1 * x340;
+        + x69 * pr49 + x74 * pr50 + x1 * x340;
     r_u[23usize] = 0.0;
     r_u[24usize] = x1 * x341;
     r_u[25usize] = 0.0;
     r_u[26usize] = -(x342 * pr13);
     r_u[27usize] = 0.0;
     r_u[28usize] = 0.0;
-    r_u[29usize] = -(x122 + x123 + x0 * x324 + x1 * x323 - x21 * x322 - x15 * pr46
-        - x148 * pr42 + x18 * x319 + x306 * pr39 + x307 * pr40);
+    r_u[29usize] = -(x128 + x129 + x0 * x324 + x1 * x323 - x21 * x322 - x15 * pr46
+        - x306 * pr39 - x148 * pr42 + x18 * x319 + x307 * pr40);
     r_u[30usize] = x15 * pr47 + x0 * x331 - x163 * pr42 + x18 * x327 + x308 * pr39
         + x300 * pr40 - x21 * x328 - x1 * x330;
     r_u[31usize] = x153 * pr48 + x18 * x338 + x21 * x334 + x151 * pr49 + x152 * pr50
@@ -7196,27 +7197,27 @@ pub fn upright_jacobians(
     r_u[35usize] = x342 * pr22;
     r_u[36usize] = 0.0;
     r_u[37usize] = 0.0;
-    let pr45 = x61 * pr0;
-    let pr78 = x66 * pr2;
+    let pr45 = x67 * pr0;
+    let pr78 = x72 * pr2;
     let pr79 = x190 * pr7;
-    r_u[38usize] = x119 - x120 + x221 - x224
+    r_u[38usize] = x125 - x126 + x221 - x224
         + u3
-            * (x88 - 2.0 * x94 - x95 + x0 * (x36 - x43 + x45 - x80)
-                - x1 * (x35 + x38 - x44 - x46)) - x294 * pr45 - x295 * pr78
+            * (x94 - 2.0 * x100 - x101 + x0 * (x36 - x45 + x52 - x86)
+                - x1 * (x35 + x38 - x44 - x53)) - x294 * pr45 - x295 * pr78
         - x293 * pr79;
     r_u[39usize] = -(x274 + x286
         - u3
-            * (ic22 + id22 + ie22 + if22 + ig22 + x96 - x97
-                + x0 * (x34 + x35 + x38 + x49) + x1 * (x36 + x37 + x39 + x45))
+            * (ic22 + id22 + ie22 + if22 + ig22 + x102 - x103
+                + x0 * (x34 + x35 + x38 + x56) + x1 * (x36 + x37 + x39 + x52))
         - x0 * x222 - x1 * x220 + x297 * pr45 + x298 * pr78 + x140 * pr27 + x296 * pr79);
-    r_u[40usize] = -(me * (x61 * x299 + x63 * (2.0 * x108 - x141 * pr6))
-        + mf * (x66 * x300 + x68 * x307)
+    r_u[40usize] = -(me * (x67 * x299 + x69 * (2.0 * x114 - x141 * pr6))
+        + mf * (x72 * x300 + x74 * x307)
         - mg * (x190 * x303 + x181 * (x301 * pr3 + x302 * pr6))
         - mc * (x138 * pr21 - u5 * x14 * x139));
     r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x45 - 2.0 * x99 - x343) - x142 * pr45;
+    r_u[42usize] = u3 * (2.0 * x52 - 2.0 * x105 - x343) - x142 * pr45;
     r_u[43usize] = 0.0;
-    r_u[44usize] = u3 * (x40 - 2.0 * x48 - x84 + x101 + 2.0 * x278);
+    r_u[44usize] = u3 * (x40 - 2.0 * x55 - x90 + x107 + 2.0 * x278);
     r_u[45usize] = 0.0;
     r_u[46usize] = 0.0;
     r_u[47usize] = 0.0;
@@ -7228,9 +7229,9 @@ pub fn upright_jacobians(
     r_u[53usize] = 0.0;
     r_u[54usize] = 0.0;
     r_u[55usize] = 0.0;
-    r_u[56usize] = -(x1 * pr41 + x312 + x306 * pr26 + x307 * pr10);
-    r_u[57usize] = x114 - x329 + x308 * pr26 + x300 * pr10;
-    r_u[58usize] = -(u3 * (2.0 * x45 - x343) - x310 * pr28 - x311 * pr25);
+    r_u[56usize] = -(x1 * pr41 + x312 - x306 * pr26 + x307 * pr10);
+    r_u[57usize] = x120 - x329 + x308 * pr26 + x300 * pr10;
+    r_u[58usize] = -(u3 * (2.0 * x52 - x343) - x310 * pr28 - x311 * pr25);
     r_u[59usize] = 0.0;
     r_u[60usize] = 0.0;
     let pr70 = if22 * pr9;
@@ -7249,7 +7250,7 @@ pub fn upright_jacobians(
     r_u[73usize] = 0.0;
     r_u[74usize] = -(x316 - x317 - x318 + x148 * pr1);
     r_u[75usize] = x321 + x325 + x326 + x163 * pr1;
-    r_u[76usize] = x335 - x336 + x337 - x309 * pr31;
+    r_u[76usize] = x335 + x336 - x337 - x309 * pr31;
     r_u[77usize] = 0.0;
     r_u[78usize] = 0.0;
     r_u[79usize] = 0.0;
@@ -7310,7 +7311,7 @@ pub fn upright_jacobians(
     g_q[17usize] = 0.0;
     g_q[18usize] = 0.0;
     g_q[19usize] = 0.0;
-    g_q[20usize] = x126;
+    g_q[20usize] = x132;
     g_q[21usize] = 0.0;
     g_q[22usize] = 0.0;
     g_q[23usize] = 0.0;
@@ -7323,14 +7324,14 @@ pub fn upright_jacobians(
     g_q[30usize] = x344;
     g_q[31usize] = -pr14;
     g_q[32usize] = 0.0;
-    g_q[33usize] = x128;
+    g_q[33usize] = x134;
     g_q[34usize] = 0.0;
     g_q[35usize] = 0.0;
     g_q[36usize] = 0.0;
     g_q[37usize] = 0.0;
-    g_q[38usize] = x126;
-    g_q[39usize] = x127;
-    g_q[40usize] = x110;
+    g_q[38usize] = x132;
+    g_q[39usize] = x133;
+    g_q[40usize] = x117;
     g_q[41usize] = 0.0;
     g_q[42usize] = u8 * pr24;
     g_q[43usize] = 0.0;
@@ -7338,16 +7339,16 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr44 = u7d * x100;
+    let pr44 = u7d * x106;
     c_q[3usize] = pr44 - u4d * x219;
-    c_q[4usize] = u5.powi(2i32) * x68 - u5d * x66;
+    c_q[4usize] = u5.powi(2i32) * x74 - u5d * x72;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x100 + x1 * pr44;
+    c_q[6usize] = u4d * x106 + x1 * pr44;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
     c_q[10usize] = 0.0;
-    c_q[11usize] = x129;
+    c_q[11usize] = x135;
     c_q[12usize] = 0.0;
     c_q[13usize] = 0.0;
     c_q[14usize] = 0.0;
@@ -7356,7 +7357,7 @@ pub fn upright_jacobians(
     c_q[17usize] = 0.0;
     c_q[18usize] = 0.0;
     c_q[19usize] = 0.0;
-    c_q[20usize] = x130;
+    c_q[20usize] = x136;
     c_q[21usize] = 0.0;
     c_q[22usize] = 0.0;
     c_q[23usize] = 0.0;
@@ -7365,18 +7366,18 @@ pub fn upright_jacobians(
     c_q[26usize] = 0.0;
     c_q[27usize] = 0.0;
     c_q[28usize] = 0.0;
-    c_q[29usize] = x129;
+    c_q[29usize] = x135;
     c_q[30usize] = -(x345 - u3d * x219);
     c_q[31usize] = -x346;
     c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x100 - u3 * rf * pr6 + x0 * pr44);
+    c_q[33usize] = -(u3d * x106 - u3 * rf * pr6 + x0 * pr44);
     c_q[34usize] = 0.0;
     c_q[35usize] = 0.0;
     c_q[36usize] = 0.0;
     c_q[37usize] = 0.0;
-    c_q[38usize] = x130;
+    c_q[38usize] = x136;
     c_q[39usize] = x346;
-    c_q[40usize] = -(u7d * pr24 + x345 - u4d * x68 - u3d * x66);
+    c_q[40usize] = -(u7d * pr24 + x345 - u4d * x74 - u3d * x72);
     c_q[41usize] = 0.0;
     c_q[42usize] = rf * (x0 * u8d - u8 * pr3);
     c_q[43usize] = 0.0;
@@ -7399,9 +7400,9 @@ pub fn upright_jacobians(
     c_u[15usize] = 0.0;
     c_u[16usize] = 0.0;
     c_u[17usize] = 0.0;
-    c_u[18usize] = x121;
+    c_u[18usize] = x127;
     c_u[19usize] = 0.0;
-    c_u[20usize] = x126;
+    c_u[20usize] = x132;
     c_u[21usize] = 0.0;
     c_u[22usize] = 0.0;
     c_u[23usize] = 0.0;
@@ -7414,100 +7415,699 @@ pub fn upright_jacobians(
     c_u[30usize] = x344;
     c_u[31usize] = -x300;
     c_u[32usize] = 0.0;
-    c_u[33usize] = x128;
+    c_u[33usize] = x134;
     c_u[34usize] = 0.0;
     c_u[35usize] = 0.0;
-    c_u[36usize] = x121;
+    c_u[36usize] = x127;
     c_u[37usize] = 0.0;
     c_u[38usize] = -(u1 - x156);
     c_u[39usize] = x300;
-    c_u[40usize] = x110;
+    c_u[40usize] = x117;
     c_u[41usize] = 0.0;
     c_u[42usize] = -((u5 - u8) * pr24);
     c_u[43usize] = 0.0;
     c_u[44usize] = 0.0;
 }
-/// The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large. 549 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2572 operations.
 #[inline(never)]
-pub fn constrained_accelerations(
-    m: &[f64; NU * NU],
-    f: &[f64; NU],
-    b: &[f64; NC * NU],
-    bias: &[f64; NC],
+pub fn state_accelerations(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    r: &[f64; NR],
+    p: &[f64; NP],
     acc: &mut [f64; 9usize],
     pivots: &mut [f64; 13usize],
+    b: &mut [f64; 45usize],
 ) {
-    let m_0_0_ = m[0usize];
-    let m_0_2_ = m[2usize];
-    let m_0_3_ = m[3usize];
-    let m_0_4_ = m[4usize];
-    let m_0_6_ = m[6usize];
-    let m_0_8_ = m[8usize];
-    let m_1_1_ = m[10usize];
-    let m_1_2_ = m[11usize];
-    let m_1_3_ = m[12usize];
-    let m_1_4_ = m[13usize];
-    let m_1_6_ = m[15usize];
-    let m_1_8_ = m[17usize];
-    let m_2_2_ = m[20usize];
-    let m_2_3_ = m[21usize];
-    let m_2_4_ = m[22usize];
-    let m_2_5_ = m[23usize];
-    let m_2_6_ = m[24usize];
-    let m_2_7_ = m[25usize];
-    let m_2_8_ = m[26usize];
-    let m_3_3_ = m[30usize];
-    let m_3_4_ = m[31usize];
-    let m_3_6_ = m[33usize];
-    let m_3_7_ = m[34usize];
-    let m_3_8_ = m[35usize];
-    let m_4_4_ = m[40usize];
-    let m_4_5_ = m[41usize];
-    let m_4_6_ = m[42usize];
-    let m_4_7_ = m[43usize];
-    let m_4_8_ = m[44usize];
-    let m_5_5_ = m[50usize];
-    let m_6_6_ = m[60usize];
-    let m_7_7_ = m[70usize];
-    let m_8_8_ = m[80usize];
-    let f_0_ = f[0usize];
-    let f_1_ = f[1usize];
-    let f_2_ = f[2usize];
-    let f_3_ = f[3usize];
-    let f_4_ = f[4usize];
-    let f_5_ = f[5usize];
-    let f_6_ = f[6usize];
-    let f_7_ = f[7usize];
-    let f_8_ = f[8usize];
-    let b_0_3_ = b[3usize];
-    let b_0_4_ = b[4usize];
-    let b_0_6_ = b[6usize];
-    let b_1_0_ = b[9usize];
-    let b_1_1_ = b[10usize];
-    let b_1_4_ = b[13usize];
-    let b_1_5_ = b[14usize];
-    let b_2_0_ = b[18usize];
-    let b_2_1_ = b[19usize];
-    let b_3_0_ = b[27usize];
-    let b_3_1_ = b[28usize];
-    let b_3_2_ = b[29usize];
-    let b_3_4_ = b[31usize];
-    let b_3_6_ = b[33usize];
-    let b_3_7_ = b[34usize];
-    let b_4_0_ = b[36usize];
-    let b_4_1_ = b[37usize];
-    let b_4_2_ = b[38usize];
-    let b_4_3_ = b[39usize];
-    let b_4_4_ = b[40usize];
-    let b_4_6_ = b[42usize];
-    let b_4_7_ = b[43usize];
-    let b_0_ = bias[0usize];
-    let b_1_ = bias[1usize];
-    let b_2_ = bias[2usize];
-    let b_3_ = bias[3usize];
-    let b_4_ = bias[4usize];
-    let x0 = 1.0 / b_0_4_;
-    let elimination_0 = x0;
+    let u1 = u[0usize];
+    let u2 = u[1usize];
+    let q3 = q[2usize];
+    let u3 = u[2usize];
+    let q4 = q[3usize];
+    let u4 = u[3usize];
+    let q5 = q[4usize];
+    let u5 = u[4usize];
+    let u6 = u[5usize];
+    let q7 = q[6usize];
+    let u7 = u[6usize];
+    let u8 = u[7usize];
+    let t4 = r[0usize];
+    let t6 = r[1usize];
+    let t7 = r[2usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic22 = p[14usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie22 = p[20usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let q9 = q[8usize];
+    let u9 = u[8usize];
+    let d4 = p[26usize];
+    let l5 = p[27usize];
+    let l6 = p[28usize];
+    let lam_ = p[29usize];
+    let mg = p[30usize];
+    let ig11 = p[31usize];
+    let ig22 = p[32usize];
+    let ig33 = p[33usize];
+    let ig31 = p[34usize];
+    let k9 = p[35usize];
+    let c9 = p[36usize];
+    let t9 = r[3usize];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = -x1;
+    let x3 = q4.cos();
+    let x4 = q4.sin();
+    let x5 = q5.cos();
+    let x6 = q5.sin();
+    let x7 = q7.cos();
+    let x8 = q7.sin();
+    let pr15 = x3 * x8;
+    let pr16 = x4 * x6;
+    let x9 = pr15 + x7 * pr16;
+    let pr75 = x4 * x8;
+    let pr7 = x3 * x7;
+    let x10 = pr75 - x6 * pr7;
+    let x11 = pr7 - x8 * pr16;
+    let pr74 = x4 * x7;
+    let x12 = pr74 + x6 * pr15;
+    let x13 = -(x12.powi(2i32) - 1.0);
+    let r0 = x13.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr13 = rr * x4;
+    let x14 = pr13;
+    let x15 = d1 * x5;
+    let x16 = d2 * x6;
+    let x17 = d3 * x9;
+    let x18 = d1 * x6;
+    let x19 = d2 * x5;
+    let pr6 = d3 * x8;
+    let x20 = pr6;
+    let x21 = d3 * x7;
+    let x22 = lam_.cos();
+    let x23 = lam_.sin();
+    let x24 = q9.cos();
+    let x25 = q9.sin();
+    let x26 = u1 * x0;
+    let x27 = u2 * x1;
+    let x28 = u2 * x0;
+    let x29 = u1 * x1;
+    let pr0 = u5 * x5;
+    let x30 = d2 * pr0;
+    let pr57 = u7 * x5;
+    let x31 = pr6 * pr57;
+    let pr36 = rf * x12;
+    let x32 = d1 + x21 + x8 * pr36 * ir0;
+    let x33 = x6 * x32;
+    let x34 = x20 - x7 * pr36 * ir0;
+    let x35 = l1 * x5 + l2 * x6;
+    let x36 = l2 * x5;
+    let x37 = l1 * x6;
+    let x38 = x36 - x37;
+    let x39 = rr - x36 + x37;
+    let x40 = x5 * x22 + x6 * x23;
+    let x41 = x5 * x23 - x6 * x22;
+    let x42 = x35.powi(2i32);
+    let pr61 = rr.powi(2i32) * md;
+    let x43 = pr61;
+    let pr26 = x5 * x7;
+    let x44 = l3 * pr26;
+    let x45 = l4 * x6;
+    let x46 = l3 * x9;
+    let x47 = l4 * x5;
+    let x48 = l3 * x6 * x7;
+    let x49 = u5 * d2;
+    let x50 = d2 + l4;
+    let x51 = d3 + l3;
+    let x52 = x5 * x50;
+    let pr1 = u5 * x6;
+    let x53 = d2 * pr1;
+    let pr34 = u7 * d3;
+    let x54 = x7 * pr34;
+    let x55 = u7 * pr6;
+    let x56 = d1 + x21;
+    let x57 = x6 * x56;
+    let x58 = x19 - x57;
+    let x59 = x5 * x56;
+    let x60 = x16 + x59;
+    let x61 = x60.powi(2i32);
+    let x62 = l5 * x41;
+    let x63 = l5 * x22;
+    let x64 = l5 * x23;
+    let pr31 = l6 * x24;
+    let x65 = d4 * x22 + x64 + x22 * pr31;
+    let x66 = d4 * x23 - x63 + x23 * pr31;
+    let pr14 = u3 * x4;
+    let x67 = pr14;
+    let pr9 = u3 * x3;
+    let x68 = x5 * pr9;
+    let pr20 = u4 * x6;
+    let x69 = pr20;
+    let pr12 = u4 * x5;
+    let x70 = x6 * pr9 - pr12;
+    let x71 = x68 + x69;
+    let x72 = u5 + x67;
+    let x73 = x6 * x70 + x5 * x71;
+    let x74 = u5 * x71;
+    let x75 = u5 * x70;
+    let x76 = ic31 * x71 - ic11 * x70;
+    let x77 = ic33 * x71 - ic31 * x70;
+    let x78 = x72 * x77;
+    let pr66 = ic22 * x72;
+    let x79 = x71 * pr66;
+    let x80 = x71 * x76;
+    let x81 = x70 * x77;
+    let x82 = ic31 * x6;
+    let x83 = ic31 * x5;
+    let x84 = u5 + u6 + x67;
+    let pr67 = id22 * x84;
+    let x85 = x71 * pr67;
+    let pr49 = u3 * x12;
+    let x86 = pr49;
+    let x87 = x8 * pr12;
+    let x88 = u5 * x7;
+    let x89 = u3 * x10 + x7 * pr12 + u5 * x8;
+    let x90 = x86 - x87 + x88;
+    let x91 = u7 + x68 + x69;
+    let x92 = x6 * x91;
+    let x93 = x9 * x89;
+    let x94 = x11 * x90;
+    let pr25 = x4 * x5;
+    let x95 = x91 * pr25;
+    let x96 = x8 * x89;
+    let x97 = x7 * x90;
+    let x98 = x5 * x91;
+    let x99 = x7 * x89;
+    let x100 = x99 - x8 * x90;
+    let x101 = u7 * x89;
+    let x102 = ie11 * x89 + ie31 * x91;
+    let x103 = ie31 * x89 + ie33 * x91;
+    let x104 = x90 * x103;
+    let pr68 = ie22 * x90;
+    let x105 = x91 * pr68;
+    let x106 = x91 * x102;
+    let x107 = x89 * x103;
+    let x108 = x89 * pr68;
+    let x109 = x90 * x102;
+    let x110 = ie11 * x10;
+    let pr29 = x3 * x5;
+    let x111 = ie31 * pr29;
+    let x112 = x110 + x111;
+    let x113 = ie31 * x10;
+    let x114 = ie33 * pr29;
+    let x115 = ie11 * pr26;
+    let x116 = ie31 * x6;
+    let x117 = ie31 * pr26;
+    let x118 = u8 + x86 - x87 + x88;
+    let x119 = x11 * x118;
+    let x120 = x7 * x118;
+    let x121 = x99 - x8 * x118;
+    let pr69 = if22 * x118;
+    let x122 = x91 * pr69;
+    let x123 = x89 * pr69;
+    let x124 = if22 * x12;
+    let x125 = u9 + x41 * pr9 + u4 * x40;
+    let pr71 = x3 * x41;
+    let x126 = ig11 * pr71;
+    let x127 = ig11 * x40;
+    let x128 = ig31 * x40;
+    let x129 = mc + md + me + mf + mg;
+    let x130 = x17 + x46 + x4 * (rr + x18 - x52);
+    let pr27 = x7 * x51;
+    let x131 = d1 + pr27;
+    let x132 = x6 * x50 + x5 * x131;
+    let x133 = rr + x18 - x19;
+    let x134 = x4 * x133;
+    let x135 = x17 + x134;
+    let pr11 = x24 * x40;
+    let x136 = x3 * x25 + x4 * pr11;
+    let pr92 = d4 * x40;
+    let x137 = pr92;
+    let x138 = l6 * x136;
+    let x139 = x4 * (rr - x62 - x137) - x138;
+    let pr5 = x24 * x41;
+    let x140 = l5 * x40 - l6 * pr5 - d4 * x41;
+    let x141 = x6 * x131;
+    let x142 = rr - x52 + x141;
+    let pr4 = x8 * x51;
+    let x143 = x4 * pr4 - x3 * x142;
+    let x144 = rr - x19 + x57;
+    let x145 = x4 * pr6 - x3 * x144;
+    let x146 = rr - x62 - x137 - l6 * pr11;
+    let pr10 = l6 * x25;
+    let x147 = x4 * pr10 + x3 * x146;
+    let pr38 = mc * x39;
+    let pr60 = rr * md;
+    let x148 = pr38 + pr60;
+    let x149 = x52 - x141;
+    let x150 = d4 + pr31;
+    let x151 = x64 + x22 * x150;
+    let x152 = x63 - x23 * x150;
+    let x153 = x5 * x151 - x6 * x152;
+    let x154 = x6 * x151 + x5 * x152;
+    let x155 = pr4 * pr16 - x51 * pr7;
+    let pr40 = x3 * x24;
+    let pr8 = x25 * x40;
+    let x156 = pr40 - x4 * pr8;
+    let x157 = x132.powi(2i32);
+    let x158 = x3 * (x82 - ic33 * x5);
+    let x159 = x83 - ic11 * x6;
+    let x160 = x4 * x25 - x3 * pr11;
+    let x161 = ig31 * x160;
+    let x162 = x126 - x161;
+    let x163 = x4 * x24 + x3 * pr8;
+    let x164 = ig31 * pr71 - ig33 * x160;
+    let x165 = ie22 * x12 + x124;
+    let x166 = ic22 + id22;
+    let x167 = ie33 + if11;
+    let x168 = ig31 * pr5;
+    let x169 = ig33 * pr5;
+    let x170 = ie22 + if22;
+    let pr77 = x4 * x38;
+    let x171 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
+    let x172 = u4.powi(2i32) * x39 + x171 * pr14 - u5.powi(2i32) * x38;
+    let pr21 = u5 * x4;
+    let pr3 = u4 * x3;
+    let x173 = u3
+        * (u3 * x35 + 2.0 * (x35 * pr21) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
+        + u5.powi(2i32) * x35;
+    let x174 = 2.0 * (u4 * u5 * x35) - x171 * pr9;
+    let pr81 = x4 * x172;
+    let x175 = pr81 - x3 * x174;
+    let x176 = u3.powi(2i32) + u4.powi(2i32);
+    let x177 = rr - x19 - x47 + x48 + x57;
+    let x178 = pr34 + u7 * x51;
+    let x179 = u5 * x58;
+    let pr17 = x5 * x8;
+    let pr56 = u7 * l3;
+    let x180 = pr17 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr25 + x134)
+        - x50 * pr0 + x131 * pr1 + x178 * pr17 - x179;
+    let x181 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x182 = u5.powi(2i32) * x131 + u7.powi(2i32) * pr27;
+    let x183 = u4 * (u4 * x177 + 2.0 * (u7 * pr27)) + x6 * x182 + x180 * pr14
+        - x181 * pr0;
+    let x184 = u7 * x6;
+    let x185 = u4 + x184;
+    let x186 = x7 * pr0;
+    let x187 = x186 - x8 * x185;
+    let x188 = x4 * x187;
+    let x189 = u7 + x69;
+    let x190 = x189 * pr7;
+    let x191 = x188 + x190;
+    let x192 = x50 * pr1;
+    let x193 = x131 * pr0;
+    let x194 = x133 * pr3;
+    let x195 = (x15 + x16) * pr21;
+    let x196 = d3 * x191;
+    let pr28 = u4 * x4;
+    let pr58 = u7 * x11;
+    let x197 = u3
+        * (l3 * x191 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x177 * pr3 - pr4 * pr28 + x4 * (x192 + x193) + x194 + x195 + x196
+            + x51 * pr58) + x5 * x182 + x181 * pr1;
+    let x198 = u5 * x60;
+    let pr83 = x6 * x8;
+    let x199 = x180 * pr9 + u7.powi(2i32) * pr4
+        + u4
+            * (pr56 * pr83 + u4 * pr4 - x192 - x193 - u5 * (x44 + x45) - x198
+                + x178 * pr83);
+    let x200 = x4 * x183 + x3 * x199;
+    let x201 = x30 - 2.0 * x31 + x179 - u3 * x135 - x56 * pr1;
+    let x202 = x49 - 2.0 * x55;
+    let pr59 = u7.powi(2i32) * d3;
+    let x203 = x7 * pr59 + u5.powi(2i32) * x56;
+    let x204 = u4 * (2.0 * x54 + u4 * x144) + x6 * x203 - x201 * pr14 - x202 * pr0;
+    let x205 = x56 * pr0;
+    let x206 = x5 * x203 + x202 * pr1
+        - u3
+            * (pr6 * pr28 - x194 - x195 - u3 * x60 - x144 * pr3 - x4 * (x53 + x205)
+                - d3 * (x188 + x190 + pr58));
+    let x207 = u4 + 2.0 * x184;
+    let x208 = u7.powi(2i32) * pr6 - u4 * (x53 + x198 + x205 - x207 * pr6) - x201 * pr9;
+    let x209 = x4 * x204 + x3 * x208;
+    let x210 = u9 * pr8;
+    let x211 = u5 * pr5 - x210;
+    let x212 = x66 * pr0;
+    let x213 = x65 * pr1;
+    let x214 = u5 * pr11;
+    let pr2 = x25 * x41;
+    let x215 = u9 * pr2;
+    let pr32 = u5 * x40;
+    let pr33 = u5 * x41;
+    let pr78 = x4 * x41;
+    let pr89 = u9 * l6;
+    let x216 = d4 * pr32 + l6 * (x214 + x215) + l5 * pr33
+        - u3 * (x14 - l5 * pr78 - x138 - x4 * pr92) + x65 * pr0 + x66 * pr1 + pr2 * pr89;
+    let x217 = u9.powi(2i32) * pr10
+        - u4 * (d4 * pr33 - l5 * pr32 + l6 * x211 + x212 - x213 - l6 * (x210 + u4 * x25))
+        + x216 * pr9;
+    let pr90 = u9 * pr10;
+    let x218 = 2.0 * (x22 * pr90) - u5 * x66;
+    let x219 = 2.0 * (x23 * pr90) + u5 * x65;
+    let pr37 = rr * pr3;
+    let pr91 = u9.powi(2i32) * l6;
+    let x220 = u3
+        * (pr37 + pr10 * pr28 - d4 * (x40 * pr3 + x41 * pr21)
+            - l5 * (x41 * pr3 - x40 * pr21) - l6 * (u9 * pr40 + x4 * x211 - u4 * x160)
+            + u3 * x140 + x146 * pr3 - x4 * (x212 - x213) - x156 * pr89) + x218 * pr0
+        + x219 * pr1 - pr5 * pr91;
+    let x221 = u4 * (2.0 * (u9 * pr31) - u4 * x146) + x216 * pr14 - x218 * pr1
+        + x219 * pr0 + pr11 * pr91;
+    let x222 = x4 * x221 + x3 * x217;
+    let x223 = x4 * x73;
+    let x224 = u4 + x6 * x71 - x5 * x70;
+    let x225 = u5 * x3;
+    let x226 = x3 * x72 - x223 + x225;
+    let x227 = x224 * pr16;
+    let x228 = 2.0 * u5 + x67;
+    let x229 = x74 - u3 * (x5 * x226 - x227) - x228 * pr20;
+    let x230 = x224 * pr25;
+    let x231 = x75 - u3 * (x230 + x6 * x226) + x228 * pr12;
+    let x232 = ic11 * x229;
+    let x233 = ic31 * x231;
+    let x234 = u4 * x73 - x224 * pr9;
+    let x235 = x3 * x84 - x223 + x225;
+    let x236 = 2.0 * u5 + u6 + x67;
+    let x237 = id11 * (x74 - x236 * pr20 + u3 * (x227 - x5 * x235) + x71 * x84);
+    let x238 = x189 * pr74;
+    let x239 = x3 * x187;
+    let x240 = x5 * x100;
+    let x241 = x92 + x240;
+    let x242 = u5 * (2.0 * u7 + x68);
+    let pr48 = u3 * x5;
+    let x243 = x242 - (x93 + x94 - x95) * pr48 - (x96 + x97) * pr20;
+    let x244 = pr57;
+    let x245 = x98 - x6 * x100 + x244;
+    let pr52 = u4 * x8;
+    let x246 = u7 * x90 - x7 * x243 - u3 * (x238 - x239 + x9 * x241) + x245 * pr52;
+    let x247 = u5 * x100
+        + u3 * ((u4 + x92 + x240) * pr25 + x6 * (x93 + x94 - x95 + x225))
+        - (u5 + x96 + x97) * pr12;
+    let x248 = ie31 * x247;
+    let x249 = ie11 * x246;
+    let x250 = x8 * pr0;
+    let x251 = x7 * x185 + x250;
+    let x252 = x3 * x251;
+    let x253 = x189 * pr75;
+    let x254 = x252 - x253;
+    let pr51 = u4 * x7;
+    let x255 = ie22 * (x101 + u3 * (x252 - x253 + x11 * x241) - x245 * pr51 - x8 * x243);
+    let x256 = ie33 * x247;
+    let x257 = ie31 * x246;
+    let x258 = x5 * x121;
+    let x259 = x92 + x258;
+    let x260 = x242 - (x93 - x95 + x119) * pr48 - (x96 + x120) * pr20;
+    let x261 = x98 + x244 - x6 * x121;
+    let x262 = if11
+        * (u7 * x118 - x7 * x260 - u3 * (x238 - x239 + x9 * x259) + x261 * pr52
+            - x91 * x118);
+    let x263 = x101 + u3 * (x252 - x253 + x11 * x259) - x261 * pr51 - x8 * x260;
+    let x264 = if11
+        * (u5 * x121 + u3 * ((u4 + x92 + x258) * pr25 + x6 * (x93 - x95 + x119 + x225))
+            - (u5 + x96 + x120) * pr12 + x89 * x118);
+    let pr53 = u5 * x24;
+    let x265 = pr53 + u3 * x163 - u4 * pr2;
+    let pr54 = u5 * x25;
+    let x266 = pr54 + u3 * x160 + u4 * pr5;
+    let x267 = x125 * pr78 - x156 * x265 - x136 * x266;
+    let x268 = x40 * x125 + x266 * pr5 - x265 * pr2;
+    let x269 = x41 * x125 + x265 * pr8 - x266 * pr11;
+    let x270 = x24 * x265 + x25 * x266;
+    let x271 = x25 * x265 - x24 * x266;
+    let x272 = x23 * x125 + x22 * x271;
+    let x273 = x22 * x125 - x23 * x271;
+    let x274 = u9 + x23 * x272 + x22 * x273;
+    let pr76 = x4 * u9;
+    let x275 = u4 * (x214 + x215 + x25 * x269 + x270 * pr11) + u9 * x265 - x274 * pr53
+        - u3 * (x24 * pr76 - x3 * x211 + u4 * x136 + x267 * pr5 + x136 * x268);
+    let x276 = u3 * (x4 * (u4 * x41 + x41 * x268) + x3 * pr32 - x40 * x267)
+        - u4 * (pr33 + x41 * x270) - u5 * (x22 * x272 - x23 * x273);
+    let x277 = ig31 * x125 - ig33 * x266;
+    let x278 = ig31 * x275;
+    let x279 = ig11 * x276;
+    let x280 = x265 * x277;
+    let pr95 = ig22 * x265;
+    let x281 = x266 * pr95;
+    let x282 = x278 - x279 + x280 + x281;
+    let x283 = ig11 * x125 - ig31 * x266;
+    let x284 = ig22
+        * (u4 * (u5 * pr8 - u9 * pr5 + x270 * pr8 - x24 * x269) + u9 * x266 - x274 * pr54
+            - u3
+                * (x25 * pr76 - u4 * x156 - x3 * (u5 * pr2 + u9 * pr11) - x156 * x268
+                    + x267 * pr2)) - x125 * x277 - x266 * x283;
+    let x285 = ig33 * x275 - ig31 * x276 + x125 * pr95 - x265 * x283;
+    let x286 = x72 * x76 + x70 * pr66 + x70 * pr67 - x108 + x109 - x123 - ic31 * x229
+        - ic33 * x231 - id11 * (x75 - u3 * (x230 + x6 * x235) + x236 * pr12 + x70 * x84)
+        + x256 + x257 + x264;
+    let x287 = id22 * x234;
+    let x288 = x104 - x105 - x122 - x248 - x249 - x262;
+    let pr39 = if22 * x263;
+    let x289 = x106 - x107 + x255 + pr39;
+    let x290 = x4 * ir0 - x7 * x12 * ir0;
+    let x291 = x16 + x5 * x32;
+    let x292 = rr - x19 + x33;
+    let x293 = 2.0 * u7 + x69;
+    let pr55 = u5.powi(2i32) * x6;
+    let pr35 = u7 * x12;
+    let x294 = pr15 * pr55 + u4 * (x4 * (2.0 * x250 + x7 * x207) + x293 * pr15)
+        - u7 * (2.0 * (pr0 * pr7) - pr35);
+    let x295 = x4 * x251 + x189 * pr15;
+    let pr45 = x12.powi(2i32) * x254;
+    let x296 = x254 * ir0 + pr45 * ir0.powi(3i32);
+    let x297 = rf * (x7 * pr35 * ir0 + x8 * x296);
+    let x298 = x55 - x297;
+    let x299 = x8 * pr35 * ir0;
+    let x300 = x7 * x296;
+    let x301 = x32 * pr0;
+    let m_0_0_ = x129;
+    let pr63 = md * pr13;
+    let pr23 = x0 * x4;
+    let m_0_2_ = -(x0 * pr63 + mc * (x1 * x35 + x39 * pr23)
+        + me * (x0 * x130 + x1 * x132) + mf * (x0 * x135 + x1 * x60)
+        + mg * (x0 * x139 + x1 * x140));
+    let pr64 = me * x143;
+    let pr65 = mf * x145;
+    let pr93 = mg * x147;
+    let pr73 = x3 * x148;
+    let m_0_3_ = x1 * pr64 + x1 * pr65 - x1 * pr93 - x1 * pr73;
+    let pr24 = x1 * x4;
+    let m_0_4_ = mc * (x0 * x38 - x35 * pr24) + mf * (x0 * x58 - x60 * pr24)
+        + me * (x0 * x149 - x132 * pr24) + mg * (x0 * x153 - x154 * pr24);
+    let pr82 = x5 * pr4;
+    let pr22 = d3 * mf;
+    let m_0_6_ = -(me * (x0 * pr82 - x1 * x155) + (x0 * pr17 + x1 * x11) * pr22);
+    let pr19 = l6 * mg;
+    let m_0_8_ = (x1 * x156 + x0 * pr2) * pr19;
+    let m_1_1_ = x129;
+    let m_1_2_ = -(x1 * pr63 - mc * (x0 * x35 - x39 * pr24)
+        - me * (x0 * x132 - x1 * x130) - mf * (x0 * x60 - x1 * x135)
+        - mg * (x0 * x140 - x1 * x139));
+    let m_1_3_ = x0 * pr73 + x0 * pr93 - x0 * pr64 - x0 * pr65;
+    let m_1_4_ = mc * (x1 * x38 + x35 * pr23) + mf * (x1 * x58 + x60 * pr23)
+        + me * (x1 * x149 + x132 * pr23) + mg * (x1 * x153 + x154 * pr23);
+    let m_1_6_ = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 + x0 * x155);
+    let m_1_8_ = (x1 * pr2 - x0 * x156) * pr19;
+    let pr70 = x3 * x6;
+    let m_2_2_ = x10 * x112 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
+        + if22 * x12.powi(2i32)
+        + x3
+            * (x5 * (x113 + x114 + if11 * pr29 - x158) - x159 * pr70 + id11 * x3
+                + x41 * x162) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x130.powi(2i32) + x157)
+        + mf * (x61 + x135.powi(2i32)) + mg * (x139.powi(2i32) + x140.powi(2i32))
+        + ig22 * x163.powi(2i32) - x160 * x164;
+    let pr41 = x3 * x35;
+    let pr43 = x3 * x132;
+    let pr80 = x4 * x132;
+    let pr42 = x3 * x60;
+    let pr79 = x4 * x60;
+    let pr72 = x3 * x140;
+    let pr30 = x4 * x140;
+    let m_2_3_ = pr38 * pr41
+        + x5 * (x3 * x159 + if11 * (pr70 + x7 * x10) + x7 * x112 - x8 * x165)
+        + x6 * (x113 + x114 - x158) + me * (x142 * pr43 - pr4 * pr80)
+        + mf * (x144 * pr42 - pr6 * pr79) + mg * (x146 * pr72 + pr10 * pr30) + x40 * x162
+        - ig22 * x163 * pr2 - x164 * pr5;
+    let pr94 = ig22 * x24;
+    let m_2_4_ = x4 * x166 + x7 * x165 + x8 * (x110 + x111 + if11 * x10)
+        + mc * (x4 * x35.powi(2i32) - x39 * pr77)
+        + me * (x4 * x132.powi(2i32) - x130 * x149)
+        + mf * (x4 * x60.powi(2i32) - x58 * x135) + x163 * pr94 - x25 * x164
+        - mg * (x139 * x153 - x154 * pr30);
+    let m_2_5_ = id22 * x4;
+    let pr44 = x5 * x51;
+    let pr46 = x51 * x132;
+    let m_2_6_ = x113 + x167 * pr29
+        + me * (x8 * (x130 * pr44 - pr16 * pr46) + pr7 * pr46)
+        + (x8 * (x5 * x135 - x60 * pr16) + x60 * pr7) * pr22;
+    let m_2_7_ = x124;
+    let m_2_8_ = x126 - x161 + (pr8 * pr30 - x140 * pr40 - x139 * pr2) * pr19;
+    let pr96 = x25.powi(2i32) * x41.powi(2i32);
+    let m_3_3_ = id11 + mc * x39.powi(2i32) + x43
+        + x5
+            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x170)
+                + x7 * (x115 + x116))
+        + x6 * (x83 + ic33 * x6 + x117 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x142.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x144.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x146.powi(2i32)) + x40 * (x127 - x168)
+        + ig22 * pr96 - (x128 - x169) * pr5;
+    let m_3_4_ = x8 * (x115 + x116 - x60 * pr22 - (ie22 - if11 + if22) * pr26)
+        - me * x132 * pr4 - pr2 * pr94 - x25 * (x128 - x169 - x154 * pr19);
+    let pr84 = x6 * x8.powi(2i32);
+    let m_3_6_ = x117 + x6 * x167 + me * (x142 * pr27 + x51.powi(2i32) * pr84)
+        + (d3 * pr84 + x7 * x144) * pr22;
+    let m_3_7_ = -(if22 * pr17);
+    let m_3_8_ = x127 - x168 + (l6 * x25.powi(2i32) * x40 - x24 * x146) * pr19;
+    let m_4_4_ = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
+        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x170
+        + x8.powi(2i32) * (ie11 + if11) + me * (x157 + x149.powi(2i32))
+        + mg * (x153.powi(2i32) + x154.powi(2i32));
+    let m_4_5_ = id22;
+    let m_4_6_ = ie31 * x8 - me * x8 * (x149 * pr44 + x6 * pr46)
+        - mf * (x5 * x58 + x6 * x60) * pr6;
+    let m_4_7_ = if22 * x7;
+    let m_4_8_ = -(ig31 * x25 - (x153 * pr2 + x154 * pr8) * pr19);
+    let m_5_5_ = id22;
+    let m_6_6_ = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
+    let m_7_7_ = if22;
+    let m_8_8_ = ig11
+        + l6.powi(2i32) * mg * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
+    let pr50 = u3 * pr37;
+    let pr47 = x176 * pr13;
+    let f_0_ = -(mc * (x1 * x175 - x0 * x173) - md * (2.0 * (x0 * pr50) - x1 * pr47)
+        + me * (x1 * x200 - x0 * x197) + mf * (x1 * x209 - x0 * x206)
+        - mg * (x0 * x220 + x1 * x222));
+    let f_1_ = md * (2.0 * (x1 * pr50) + x0 * pr47) - mg * (x0 * x222 - x1 * x220)
+        + mc * (x1 * x173 + x0 * x175) + me * (x1 * x197 + x0 * x200)
+        + mf * (x1 * x206 + x0 * x209);
+    let f_2_ = -(x3
+        * (x41 * x282 + 2.0 * (u4 * pr14 * pr61)
+            - x6 * (x78 - x79 - x85 + x232 + x233 + x237) - x5 * x286)
+        + x4 * (x80 + x81 - ic22 * x234 - x287)
+        + mc * (x4 * x39 * x173 + x174 * pr41 - x35 * pr81)
+        + me * (x130 * x197 - x183 * pr80 - x199 * pr43)
+        + mf * (x135 * x206 - x204 * pr79 - x208 * pr42)
+        + mg * (x139 * x220 + x221 * pr30 + x217 * pr72)
+        + x10 * (x104 - x105 - x248 - x249) + x12 * (x106 - x107 + x255) + x12 * pr39
+        + x163 * x284 - x10 * (x122 + x262) - x160 * x285);
+    let f_3_ = t4
+        + g
+            * (x4 * x148 + me * (x4 * x142 + x3 * pr4) + mf * (x3 * pr6 + x4 * x144)
+                - mg * (x3 * pr10 - x4 * x146)) + x6 * x286 - x174 * pr38
+        - x3 * (u4.powi(2i32) * pr13 - pr47) * pr60 - me * (x183 * pr4 - x142 * x199)
+        - mf * (x204 * pr6 - x144 * x208) - mg * (x221 * pr10 + x146 * x217) - x40 * x282
+        + x284 * pr2 + x285 * pr5
+        - x5 * (x78 - x79 - x85 + x232 + x233 + x237 - x8 * x289 + x7 * x288);
+    let f_4_ = -(x80 + x81 - x166 * x234 - mc * (x38 * x173 + x35 * x172)
+        - me * (x149 * x197 + x132 * x183) - mf * (x58 * x206 + x60 * x204)
+        - mg * (x153 * x220 - x154 * x221) + x24 * x284 - x25 * x285 + x8 * x288
+        + x7 * x289 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x154));
+    let f_5_ = t6 + x287;
+    let pr62 = d3 * x12;
+    let f_6_ = t7 - x108 + x109 - x123 + x256 + x257 + x264
+        - mf * (d3 * (x8 * (x5 * x206 + x6 * x204) - x7 * x208) - g * pr62)
+        - me * (x8 * (x197 * pr44 + x6 * x51 * x183) - x199 * pr27 - g * x12 * x51);
+    let f_7_ = -pr39;
+    let f_8_ = t9 - q9 * k9 - u9 * c9 - x278 + x279 - x280 - x281
+        - mg * (l6 * (x221 * pr8 - x220 * pr2 - x24 * x217) + g * l6 * x163);
+    let pr86 = x11 * x12;
+    let b_0_3_ = x17 + x134
+        - rf
+            * (2.0 * (pr86 * ir0) - pr86 * ir0.powi(3i32)
+                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x3
+        * (x16
+            + x5
+                * (d1 + x21
+                    - rf * x8
+                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x12 * ir0)))));
+    let pr85 = x10 * x12;
+    let b_0_6_ = pr62
+        - rf
+            * (pr85 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr85 * ir0));
+    let b_1_0_ = x0;
+    let b_1_1_ = x1;
+    let b_1_4_ = rr;
+    let b_1_5_ = rr;
+    let b_2_0_ = x2;
+    let b_2_1_ = x0;
+    let b_3_0_ = x0;
+    let b_3_1_ = x1;
+    let b_3_2_ = -(x17 - x11 * pr36 * ir0 + x134);
+    let b_3_4_ = x19 + rf * x3 * ir0 - x33;
+    let b_3_6_ = -(x5 * (x20 + rf * x290));
+    let b_3_7_ = rf * x11 * ir0;
+    let b_4_0_ = x2;
+    let b_4_1_ = x0;
+    let b_4_2_ = x291;
+    let b_4_3_ = -(rf * ir0 + x4 * x34 - x3 * x292);
+    let b_4_4_ = x4 * x291;
+    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    let b_4_7_ = rf * pr17 * ir0;
+    let pr88 = x12.powi(2i32) * x254.powi(2i32);
+    let pr87 = x12 * x294;
+    let b_0_ = d3
+        * (pr7 * pr55 + u4 * (x4 * (2.0 * x186 - x8 * x207) + x293 * pr7)
+            + u7 * (2.0 * (pr0 * pr15) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
+        + u4 * (x194 + (2.0 * x15 + 2.0 * x16) * pr21)
+        + rf
+            * (x254.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
+                - 5.0 * (pr88 * ir0.powi(3i32))
+                - 3.0 * (x12.powi(4i32) * x254.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x254.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
+                + x12.powi(3i32) * x294 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
+    let b_1_ = u3 * (x28 - x29);
+    let b_2_ = -(u3 * (x26 + x27));
+    let pr18 = x12 * x254;
+    let b_3_ = -(pr26 * pr59
+        + rf
+            * (u7
+                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3i32) + x299 - x300)
+                    - x290 * pr1) - u5 * (x3 * pr18 * ir0.powi(3i32) - pr28 * ir0)
+                - u8 * (x11 * pr18 * ir0.powi(3i32) - x295 * ir0)
+                - u3
+                    * (x11 * x254 * ir0 + x11 * pr45 * ir0.powi(3i32)
+                        - x12 * x295 * ir0)) + u5 * (x6 * (x49 - x55) + x301)
+        - x298 * pr1 - u3 * (x28 - x29 - x194 - x195 - x196));
+    let b_4_ = -(rf
+        * (u7
+            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
+                + x6 * pr18 * ir0.powi(3i32) - x12 * x191 * ir0 - x9 * x254 * ir0
+                - x9 * pr45 * ir0.powi(3i32))
+            + x8
+                * (u3 * (x12 * pr1 * ir0 - x5 * x296)
+                    - u8 * (x5 * pr18 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr18 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x179)
+        + x4
+            * (u4 * (x54 + rf * (x299 - x300)) + u4.powi(2i32) * x292 + x298 * pr0
+                - u5 * (x30 - x32 * pr1)) + x295 * pr34
+        - x3 * (u4 * (x301 + x6 * (x49 - x55 + x297)) + u4 * (x53 + x301 - u4 * x34)));
+    let x302 = 1.0 / b_0_4_;
+    let elimination_0 = x302;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -7520,8 +8120,8 @@ pub fn constrained_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x1 = 1.0 / b_1_0_;
-    let elimination_13 = x1;
+    let x303 = 1.0 / b_1_0_;
+    let elimination_13 = x303;
     let elimination_14 = b_2_0_ * elimination_13;
     let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
@@ -7540,8 +8140,8 @@ pub fn constrained_accelerations(
     let elimination_29 = b_1_5_ * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x2 = 1.0 / elimination_15;
-    let elimination_32 = x2;
+    let x304 = 1.0 / elimination_15;
+    let elimination_32 = x304;
     let elimination_33 = elimination_21 * elimination_32;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
@@ -7552,70 +8152,70 @@ pub fn constrained_accelerations(
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x3 = 1.0 / b_3_7_;
-    let elimination_43 = x3;
+    let x305 = 1.0 / b_3_7_;
+    let elimination_43 = x305;
     let elimination_44 = b_4_7_ * elimination_43;
     let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x4 = 1.0 / elimination_45;
-    let elimination_51 = x4;
+    let x306 = 1.0 / elimination_45;
+    let elimination_51 = x306;
     let elimination_52 = elimination_46 * elimination_51;
     let elimination_53 = elimination_47 * elimination_51;
     let elimination_54 = elimination_48 * elimination_51;
     let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x3;
+    let elimination_56 = x305;
     let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
     let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
     let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
     let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x2;
+    let elimination_61 = x304;
     let elimination_62 = elimination_16 * elimination_61;
     let elimination_63 = elimination_17 * elimination_61;
     let elimination_64 = elimination_18 * elimination_61;
     let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x1;
+    let elimination_66 = x303;
     let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
     let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
     let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
     let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x0;
+    let elimination_71 = x302;
     let elimination_72 = -(b_0_3_ * elimination_71);
     let elimination_73 = -(b_0_6_ * elimination_71);
     let elimination_74 = -(b_0_ * elimination_71);
-    let x5 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x6 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x307 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
+    let x308 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x7 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x8 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x309 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
+    let x310 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x9 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+    let x311 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
         + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x10 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+    let x312 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x11 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x313 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x12 = m_2_5_ * elimination_53;
-    let x13 = m_0_6_ * elimination_69;
-    let x14 = m_1_6_ * elimination_64;
-    let x15 = m_2_6_ * elimination_54;
-    let x16 = m_4_6_ * elimination_73;
-    let x17 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x18 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x314 = m_2_5_ * elimination_53;
+    let x315 = m_0_6_ * elimination_69;
+    let x316 = m_1_6_ * elimination_64;
+    let x317 = m_2_6_ * elimination_54;
+    let x318 = m_4_6_ * elimination_73;
+    let x319 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x320 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x19 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x321 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x20 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x322 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x21 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x323 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x22 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x324 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x23 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x325 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x24 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let x326 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -7634,45 +8234,45 @@ pub fn constrained_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x25 = elimination_68 * x5;
-    let x26 = elimination_63 * x7;
-    let x27 = elimination_53 * x9;
-    let x28 = elimination_58 * x17;
-    let x29 = elimination_69 * x6;
-    let x30 = elimination_64 * x8;
-    let x31 = elimination_54 * x10;
-    let x32 = elimination_73 * x11;
-    let x33 = elimination_59 * x18;
-    let elimination_75 = x24;
+    let x327 = elimination_68 * x307;
+    let x328 = elimination_63 * x309;
+    let x329 = elimination_53 * x311;
+    let x330 = elimination_58 * x319;
+    let x331 = elimination_69 * x308;
+    let x332 = elimination_64 * x310;
+    let x333 = elimination_54 * x312;
+    let x334 = elimination_73 * x313;
+    let x335 = elimination_59 * x320;
+    let elimination_75 = x326;
     let i0 = 1.0 / elimination_75;
     let elimination_76 = i0;
     let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x5
-        + elimination_62 * x7 + elimination_52 * x9
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x307
+        + elimination_62 * x309 + elimination_52 * x311
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x17) * elimination_76;
+        + elimination_57 * x319) * elimination_76;
     let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x6 + elimination_62 * x8 + elimination_52 * x10
-        + elimination_72 * x11 + elimination_57 * x18) * elimination_76;
+        + elimination_67 * x308 + elimination_62 * x310 + elimination_52 * x312
+        + elimination_72 * x313 + elimination_57 * x320) * elimination_76;
     let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
         + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
-    let elimination_80 = m_5_5_ + x12 + x25 + x26 + x27 + x28
+    let elimination_80 = m_5_5_ + x314 + x327 + x328 + x329 + x330
         - elimination_75 * elimination_77.powi(2i32);
     let i1 = 1.0 / elimination_80;
     let elimination_81 = i1;
-    let pr0 = elimination_75 * elimination_77;
+    let pr97 = elimination_75 * elimination_77;
     let elimination_82 = elimination_81
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x6
-            + elimination_63 * x8 + elimination_53 * x10 + elimination_58 * x18
-            - elimination_78 * pr0);
+        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x308
+            + elimination_63 * x310 + elimination_53 * x312 + elimination_58 * x320
+            - elimination_78 * pr97);
     let elimination_83 = elimination_81
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_79 * pr0);
-    let elimination_84 = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33
-        - elimination_75 * elimination_78.powi(2i32)
+            - elimination_79 * pr97);
+    let elimination_84 = m_6_6_ + x315 + x316 + x317 + x318 + x331 + x332 + x333 + x334
+        + x335 - elimination_75 * elimination_78.powi(2i32)
         - elimination_80 * elimination_82.powi(2i32);
     let i2 = 1.0 / elimination_84;
     let elimination_85 = i2;
@@ -7686,15 +8286,15 @@ pub fn constrained_accelerations(
     let i3 = 1.0 / elimination_87;
     let elimination_89 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x19 + elimination_62 * x20 + elimination_52 * x21
-        + elimination_72 * x22 + elimination_57 * x23;
+        + elimination_67 * x321 + elimination_62 * x322 + elimination_52 * x323
+        + elimination_72 * x324 + elimination_57 * x325;
     let elimination_90 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x19 + elimination_63 * x20 + elimination_53 * x21
-        + elimination_58 * x23 - elimination_77 * elimination_89;
+        + elimination_68 * x321 + elimination_63 * x322 + elimination_53 * x323
+        + elimination_58 * x325 - elimination_77 * elimination_89;
     let elimination_91 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x19
-        + elimination_64 * x20 + elimination_54 * x21 + elimination_73 * x22
-        + elimination_59 * x23 - elimination_78 * elimination_89
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x321
+        + elimination_64 * x322 + elimination_54 * x323 + elimination_73 * x324
+        + elimination_59 * x325 - elimination_78 * elimination_89
         - elimination_82 * elimination_90;
     let elimination_92 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
         - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
@@ -7729,10 +8329,56 @@ pub fn constrained_accelerations(
     pivots[6usize] = elimination_80;
     pivots[7usize] = elimination_84;
     pivots[8usize] = elimination_87;
-    pivots[9usize] = x24;
-    pivots[10usize] = m_5_5_ + x12 + x25 + x26 + x27 + x28;
-    pivots[11usize] = m_6_6_ + x13 + x14 + x15 + x16 + x29 + x30 + x31 + x32 + x33;
+    pivots[9usize] = x326;
+    pivots[10usize] = m_5_5_ + x314 + x327 + x328 + x329 + x330;
+    pivots[11usize] = m_6_6_ + x315 + x316 + x317 + x318 + x331 + x332 + x333 + x334
+        + x335;
     pivots[12usize] = m_8_8_;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = b_0_3_;
+    b[4usize] = b_0_4_;
+    b[5usize] = 0.0;
+    b[6usize] = b_0_6_;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = b_1_0_;
+    b[10usize] = b_1_1_;
+    b[11usize] = 0.0;
+    b[12usize] = 0.0;
+    b[13usize] = b_1_4_;
+    b[14usize] = b_1_5_;
+    b[15usize] = 0.0;
+    b[16usize] = 0.0;
+    b[17usize] = 0.0;
+    b[18usize] = b_2_0_;
+    b[19usize] = b_2_1_;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = b_3_0_;
+    b[28usize] = b_3_1_;
+    b[29usize] = b_3_2_;
+    b[30usize] = 0.0;
+    b[31usize] = b_3_4_;
+    b[32usize] = 0.0;
+    b[33usize] = b_3_6_;
+    b[34usize] = b_3_7_;
+    b[35usize] = 0.0;
+    b[36usize] = b_4_0_;
+    b[37usize] = b_4_1_;
+    b[38usize] = b_4_2_;
+    b[39usize] = b_4_3_;
+    b[40usize] = b_4_4_;
+    b[41usize] = 0.0;
+    b[42usize] = b_4_6_;
+    b[43usize] = b_4_7_;
+    b[44usize] = 0.0;
 }
 /// The `lean` model: The Whipple bicycle with the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -7934,24 +8580,16 @@ impl Model for Lean {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut m, mut f, mut b, mut bias) = (
-            [0.0; NU * NU],
-            [0.0; NU],
-            [0.0; NC * NU],
-            [0.0; NC],
-        );
-        state_terms(
+        let (mut pivots, mut b) = ([0.0; 13usize], [0.0; NC * NU]);
+        state_accelerations(
             q.try_into().ok()?,
             u.try_into().ok()?,
             r.try_into().ok()?,
             p.try_into().ok()?,
-            &mut m,
-            &mut f,
+            acc.try_into().ok()?,
+            &mut pivots,
             &mut b,
-            &mut bias,
         );
-        let mut pivots = [0.0; 13usize];
-        constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
         Some(
             kane_runtime::fixed::pivots_are_safe::<
                 NU,

@@ -2,7 +2,8 @@
 //! the same Whipple bicycle, measured in one run on this machine and printed as ratios.
 //!
 //! Runs `cargo bench -p bicycle --bench analysis` (its output shown as it comes and kept), then
-//! `xtask/scripts/peers/peers.py`, which writes `target/peers.json`, then prints one table.
+//! `xtask/scripts/peers/peers.py`, which writes `target/peers.json`, then prints one table, then
+//! alternates PyDy's C timing loop with ours for the ratios of one state derivative.
 
 use anyhow::{bail, Context, Result};
 use serde_json::Value;
@@ -43,8 +44,64 @@ pub fn bench(root: &Path, args: &[String]) -> Result<()> {
     let text = std::fs::read_to_string(&json).with_context(|| format!("reading {}", json.display()))?;
     let peers: Value = serde_json::from_str(&text).with_context(|| format!("parsing {}", json.display()))?;
     print!("{}", table(&ours, &Peers(&peers), &ops_of_state_terms(root)));
+    print!("{}", interleaved(root)?);
     println!("(whole --peers run: {:.0} s)", start.elapsed().as_secs_f64());
     Ok(())
+}
+
+/// Rounds of the interleaved comparison, and repetitions of each side per round.
+const ROUNDS: usize = 9;
+const REPETITIONS_PER_ROUND: &str = "3";
+
+/// The ratios that decide "faster than PyDy's C", taken round by round: each round runs PyDy's C
+/// timing loop (`target/peers/c_cramer/time_mf`) and then ours (`examples/time_state_derivative.rs`),
+/// each a few 20 ms repetitions, and takes the ratio of their medians; printed are the median, the
+/// smallest and the largest ratio over the rounds. Sequential phases (the table above) see the
+/// machine in different moods; alternating the two cancels most of that.
+fn interleaved(root: &Path) -> Result<String> {
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--quiet", "--release", "-p", "bicycle", "--example", "time_state_derivative"])
+        .current_dir(root)
+        .status()?;
+    if !status.success() {
+        bail!("building examples/time_state_derivative.rs failed");
+    }
+    let ours = root.join("target/release/examples/time_state_derivative");
+    let peer = root.join("target/peers/c_cramer/time_mf");
+    let run = |program: &Path| -> Result<Value> {
+        let out = Command::new(program).arg(REPETITIONS_PER_ROUND).stderr(Stdio::inherit()).output()?;
+        if !out.status.success() {
+            bail!("{} failed", program.display());
+        }
+        serde_json::from_slice(&out.stdout)
+            .with_context(|| format!("parsing the output of {}", program.display()))
+    };
+    let median_of = |v: &Value, path: &str| -> Option<f64> {
+        let mut x: Vec<f64> = v.pointer(path)?.as_array()?.iter().filter_map(Value::as_f64).collect();
+        x.sort_by(f64::total_cmp);
+        x.get(x.len() / 2).copied()
+    };
+    let pairs = [("/state_terms", "/mf/ns_per_call"), ("/state_derivative", "/mf_lu/ns_per_call")];
+    let mut ratios = [Vec::new(), Vec::new()];
+    for _ in 0..ROUNDS {
+        let theirs = run(&peer)?;
+        let mine = run(&ours)?;
+        for (k, (o, p)) in pairs.iter().enumerate() {
+            if let (Some(o), Some(p)) = (median_of(&mine, o), median_of(&theirs, p)) {
+                ratios[k].push(o / p);
+            }
+        }
+    }
+    let mut out = format!("interleaved, {ROUNDS} rounds of PyDy's C then ours: ratio median [min .. max]\n");
+    for ((what, peer), mut r) in
+        [("M, F (and B, b)", "PyDy C M+F"), ("state derivative", "PyDy C M+F+LU")].into_iter().zip(ratios)
+    {
+        r.sort_by(f64::total_cmp);
+        if let (Some(lo), Some(hi)) = (r.first(), r.last()) {
+            out += &format!("  {what:<42} / {peer:<16} {:.2} [{lo:.2} .. {hi:.2}]\n", r[r.len() / 2]);
+        }
+    }
+    Ok(out)
 }
 
 /// Whether `tool --version` runs.

@@ -456,6 +456,7 @@ fn functions(
     roles: &Roles,
     outputs: &[NamedOutput],
     elimination: Option<&Elimination>,
+    factored_state_terms: &[Expr],
 ) -> Vec<Function> {
     use Arg::*;
     let (kq, ku) = eqs.kinematics_jacobian();
@@ -581,19 +582,40 @@ fn functions(
         lets: Vec::new(),
     });
     if let Some(e) = elimination {
+        // The elimination's symbols for the numbers of M, F, B and b bound to their (factored)
+        // expressions: one function from the state to the accelerations, so those numbers stay in
+        // registers and the two halves interleave.
+        let symbols = [&e.m[..], &e.f, &e.b, &e.bias].concat();
+        let mut lets: Vec<(Expr, Expr)> = Vec::new();
+        for (&symbol, &value) in symbols.iter().zip(factored_state_terms) {
+            if symbol.as_symbol().is_some() && !lets.iter().any(|l| l.0 == symbol) {
+                lets.push((symbol, value));
+            }
+        }
+        lets.extend(e.lets.iter().copied());
         functions.push(Function {
-            name: "constrained_accelerations",
-            doc: "The constrained accelerations from `M`, `F`, `B`, `b` by the elimination fixed at \
-                  generation, and its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the \
-                  `D` of the reduced mass matrix and its diagonal): valid only when every pivot is large."
+            name: "state_accelerations",
+            doc: "The constrained accelerations at a state by the elimination fixed at generation, with \
+                  its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the \
+                  reduced mass matrix and its diagonal) and `B` for their scale: valid only when every \
+                  pivot is large."
                 .to_string(),
-            args: vec![Mass, Forcing, Constraint, Bias],
-            outputs: vec![o("acc", e.acc.clone()), o("pivots", e.pivots.clone())],
+            args: vec![Q, U, R, P],
+            outputs: vec![o("acc", e.acc.clone()), o("pivots", e.pivots.clone()), o("b", e.b.clone())],
             in_trait: false,
-            lets: e.lets.clone(),
+            lets,
         });
     }
     functions
+}
+
+/// `M`, `F`, `B` and `b` (row-major, in that order), as one state derivative needs them.
+fn state_term_values(eqs: &EquationSet) -> Vec<Expr> {
+    let mut values = flatten(&eqs.mass_matrix);
+    values.extend(&eqs.forcing);
+    values.extend(flatten(&eqs.constraint_matrix));
+    values.extend(&eqs.constraint_bias);
+    values
 }
 
 /// The size constant of an argument array.
@@ -668,6 +690,9 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let eqs = &model.equations;
     let docs: HashMap<String, Variable> =
         model.variables.iter().map(|v| (v.name.clone(), v.clone())).collect();
+    // Factored before the elimination makes its symbols, so a function binding those symbols to
+    // these values meets the values' nodes first (increasing id order is the emission order).
+    let factored_state_terms = crate::optimize::factor_sums(&state_term_values(eqs));
     let elimination = crate::elimination::eliminate(eqs);
     let table = SymbolTable::new(eqs, elimination.as_ref());
     let (nq, nu, nr, np, nc, nh) = (
@@ -681,7 +706,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let mut items = TokenStream::new();
     let mut counts = Vec::new();
     let mut trait_methods = TokenStream::new();
-    for f in functions(eqs, &model.roles, &model.outputs, elimination.as_ref()) {
+    for f in functions(eqs, &model.roles, &model.outputs, elimination.as_ref(), &factored_state_terms) {
         let (body, ops) = emit_function(&f, &table);
         counts.push((f.name, ops));
         let name = format_ident!("{}", f.name);
@@ -731,10 +756,8 @@ pub fn emit_model(model: &ModelDescription) -> String {
                     p: &[f64],
                     acc: &mut [f64],
                 ) -> Option<bool> {
-                    let (mut m, mut f, mut b, mut bias) = ([0.0; NU * NU], [0.0; NU], [0.0; NC * NU], [0.0; NC]);
-                    state_terms(q.try_into().ok()?, u.try_into().ok()?, r.try_into().ok()?, p.try_into().ok()?, &mut m, &mut f, &mut b, &mut bias);
-                    let mut pivots = [0.0; #np];
-                    constrained_accelerations(&m, &f, &b, &bias, acc.try_into().ok()?, &mut pivots);
+                    let (mut pivots, mut b) = ([0.0; #np], [0.0; NC * NU]);
+                    state_accelerations(q.try_into().ok()?, u.try_into().ok()?, r.try_into().ok()?, p.try_into().ok()?, acc.try_into().ok()?, &mut pivots, &mut b);
                     Some(kane_runtime::fixed::pivots_are_safe::<NU, NC>(&b, &pivots, &[#(#rows),*]))
                 }
             }

@@ -24,9 +24,13 @@ pub fn pivots_are_safe<const NU: usize, const NC: usize>(
 ) -> bool {
     let ni = (pivots.len() - NC) / 2;
     for (k, &row) in rows.iter().enumerate() {
-        let scale = b[row * NU..(row + 1) * NU].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        // pivot > PIVOT_RATIO * max |b_row|, as independent comparisons (no chain of maxima).
         let pivot = pivots[k].abs();
-        if !(pivot.is_finite() && pivot > PIVOT_RATIO * scale) {
+        if !(pivot.is_finite() && pivot > 0.0) {
+            return false;
+        }
+        let bound = pivot / PIVOT_RATIO;
+        if !b[row * NU..(row + 1) * NU].iter().fold(true, |ok, v| ok & (v.abs() < bound)) {
             return false;
         }
     }

@@ -20,12 +20,23 @@ pub(crate) struct Lu {
     /// Reference magnitude of each row; rows are divided by it before factoring.
     pub(crate) scale: Vec<f64>,
     perm: Vec<usize>,
+    /// `1 / scale` and the reciprocal pivots, from [`Lu::factor`]: the solves multiply, as a
+    /// division takes several multiplications' time on the small solves' critical paths.
+    inverse_scale: Vec<f64>,
+    inverse_pivot: Vec<f64>,
 }
 
 impl Lu {
     /// Buffers for an `n x n` matrix.
     pub(crate) fn new(n: usize) -> Self {
-        Lu { n, a: vec![0.0; n * n], scale: vec![1.0; n], perm: vec![0; n] }
+        Lu {
+            n,
+            a: vec![0.0; n * n],
+            scale: vec![1.0; n],
+            perm: vec![0; n],
+            inverse_scale: vec![1.0; n],
+            inverse_pivot: vec![1.0; n],
+        }
     }
 
     /// Uses each row's own largest magnitude as its reference.
@@ -45,8 +56,10 @@ impl Lu {
             if !(s > 0.0 && s.is_finite()) {
                 return Err(i);
             }
+            let inverse = 1.0 / s;
+            self.inverse_scale[i] = inverse;
             for v in &mut self.a[i * n..(i + 1) * n] {
-                *v /= s;
+                *v *= inverse;
             }
         }
         let a = &mut self.a;
@@ -69,9 +82,10 @@ impl Lu {
                     a.swap(k * n + j, p * n + j);
                 }
             }
-            let pivot = a[k * n + k];
+            let inverse = 1.0 / a[k * n + k];
+            self.inverse_pivot[k] = inverse;
             for i in k + 1..n {
-                let l = a[i * n + k] / pivot;
+                let l = a[i * n + k] * inverse;
                 a[i * n + k] = l;
                 if l != 0.0 {
                     for j in k + 1..n {
@@ -87,8 +101,8 @@ impl Lu {
     pub(crate) fn solve(&self, b: &mut [f64]) {
         let n = self.n;
         let a = &self.a;
-        for (bi, s) in b.iter_mut().zip(&self.scale) {
-            *bi /= s;
+        for (bi, s) in b.iter_mut().zip(&self.inverse_scale) {
+            *bi *= s;
         }
         for k in 0..n {
             b.swap(k, self.perm[k]);
@@ -105,7 +119,7 @@ impl Lu {
             for j in i + 1..n {
                 s -= a[i * n + j] * b[j];
             }
-            b[i] = s / a[i * n + i];
+            b[i] = s * self.inverse_pivot[i];
         }
     }
 
@@ -114,9 +128,9 @@ impl Lu {
     pub(crate) fn solve_rows(&self, b: &mut [f64], m: usize) {
         let n = self.n;
         let a = &self.a;
-        for (row, s) in b.chunks_mut(m.max(1)).zip(&self.scale) {
+        for (row, s) in b.chunks_mut(m.max(1)).zip(&self.inverse_scale) {
             for v in row {
-                *v /= s;
+                *v *= s;
             }
         }
         for k in 0..n {
@@ -145,9 +159,9 @@ impl Lu {
                     *x -= u * y;
                 }
             }
-            let pivot = a[i * n + i];
+            let inverse = self.inverse_pivot[i];
             for x in row {
-                *x /= pivot;
+                *x *= inverse;
             }
         }
     }
@@ -162,7 +176,7 @@ impl Lu {
             for j in 0..i {
                 s -= a[j * n + i] * b[j];
             }
-            b[i] = s / a[i * n + i];
+            b[i] = s * self.inverse_pivot[i];
         }
         for i in (0..n).rev() {
             let mut s = b[i];
@@ -174,8 +188,8 @@ impl Lu {
         for k in (0..n).rev() {
             b.swap(k, self.perm[k]);
         }
-        for (bi, s) in b.iter_mut().zip(&self.scale) {
-            *bi /= s;
+        for (bi, s) in b.iter_mut().zip(&self.inverse_scale) {
+            *bi *= s;
         }
     }
 

@@ -5,18 +5,21 @@
  * KanesMethod's order) and state.h written by peers.py (NQ, NU, NR, NP and the state Q, U, R, P).
  * The generated code is a separate translation unit, so the compiler cannot hoist or drop calls.
  *
- * Prints one JSON object: ns per call of M+F and of M+F followed by a dense LU solve with partial
- * pivoting, for every repetition, and M, F and the solved accelerations at the state for checking,
- * with the error of the solve of a system whose solution is known. */
+ * Prints one JSON object (`time_mf [repetitions]`): ns per call of M+F and of M+F followed by a
+ * dense LU solve with partial pivoting, for every repetition, and M, F and the solved accelerations
+ * at the state for checking, with the error of the solve of a system whose solution is known. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <time.h>
 
 #include "state.h"
 #include "whipple_mf.h"
 
-#define REPETITIONS 21
+#define REPETITIONS 21 /* unless the first argument says how many */
 #define TARGET_NS 2.0e7 /* about 20 ms per repetition */
+
+static int repetitions = REPETITIONS;
 
 static double mass[NU * NU], forcing[NU];
 static volatile double sink;
@@ -74,7 +77,7 @@ static void mf_lu(long calls) {
     }
 }
 
-/* Calibrate the calls per repetition to about TARGET_NS, then time REPETITIONS repetitions. */
+/* Calibrate the calls per repetition to about TARGET_NS, then time `repetitions` repetitions. */
 static void time_it(const char *name, void (*f)(long)) {
     long calls = 1000;
     double t0 = now_ns();
@@ -83,7 +86,7 @@ static void time_it(const char *name, void (*f)(long)) {
     calls = (long)(TARGET_NS / (once > 1.0 ? once : 1.0));
     if (calls < 1000) calls = 1000;
     printf("  \"%s\": {\"calls_per_repetition\": %ld, \"ns_per_call\": [", name, calls);
-    for (int r = 0; r < REPETITIONS; r++) {
+    for (int r = 0; r < repetitions; r++) {
         t0 = now_ns();
         f(calls);
         printf("%s%.3f", r ? ", " : "", (now_ns() - t0) / (double)calls);
@@ -97,7 +100,8 @@ static void print_array(const char *name, const double *x, int n, const char *en
     printf("]%s\n", end);
 }
 
-int main(void) {
+int main(int argc, char **argv) {
+    if (argc > 1 && atoi(argv[1]) > 0) repetitions = atoi(argv[1]);
     printf("{\n");
     time_it("mf", mf);
     time_it("mf_lu", mf_lu);
