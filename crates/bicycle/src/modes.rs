@@ -127,6 +127,9 @@ type StepModes = (Vec<Complex<f64>>, StepVectors);
 /// Fewest steps per thread worth a thread of its own.
 const STEPS_PER_THREAD: usize = 32;
 
+/// Steps a thread finishes between reports of its progress.
+const PROGRESS_BATCH: usize = 32;
+
 /// `f` of every value, in order, spread over the available cores in contiguous chunks, each thread
 /// with its own state from `init`; the first error in the order of the values is returned.
 /// `progress` hears from this thread how many steps all threads have finished.
@@ -144,31 +147,28 @@ fn parallel_map<T: Send, S>(
     let threads = cores.min(values.len() / STEPS_PER_THREAD).max(1);
     let chunk = values.len().div_ceil(threads).max(1);
     let done = AtomicU64::new(0);
-    let step = |state: &mut S, x: f64| -> Result<T, BicycleError> {
-        let y = f(state, x)?;
-        done.fetch_add(1, Ordering::Relaxed);
-        Ok(y)
+    // Each thread counts its steps in batches: one shared counter bumped at every step keeps its
+    // cache line travelling between the cores.
+    let run = |part: &[f64], progress: Option<&dyn Progress>| -> Result<Vec<T>, BicycleError> {
+        let mut state = init();
+        let mut out = Vec::with_capacity(part.len());
+        for (k, &x) in part.iter().enumerate() {
+            out.push(f(&mut state, x)?);
+            if (k + 1) % PROGRESS_BATCH == 0 || k + 1 == part.len() {
+                let batch = (k % PROGRESS_BATCH + 1) as u64;
+                let finished = done.fetch_add(batch, Ordering::Relaxed) + batch;
+                if let Some(progress) = progress {
+                    progress.update("eigenvalues", finished, total);
+                }
+            }
+        }
+        Ok(out)
     };
     let mut parts = values.chunks(chunk);
     let first = parts.next().unwrap_or(&[]);
     let results: Vec<Result<Vec<T>, BicycleError>> = std::thread::scope(|scope| {
-        let workers: Vec<_> = parts
-            .map(|part| {
-                scope.spawn(|| {
-                    let mut state = init();
-                    part.iter().map(|&x| step(&mut state, x)).collect()
-                })
-            })
-            .collect();
-        let mut state = init();
-        let mine = first
-            .iter()
-            .map(|&x| {
-                progress.update("eigenvalues", done.load(Ordering::Relaxed), total);
-                step(&mut state, x)
-            })
-            .collect();
-        let mut all = vec![mine];
+        let workers: Vec<_> = parts.map(|part| scope.spawn(|| run(part, None))).collect();
+        let mut all = vec![run(first, Some(progress))];
         all.extend(workers.into_iter().map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p))));
         all
     });
