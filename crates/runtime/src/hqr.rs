@@ -33,21 +33,29 @@ pub(crate) fn hessenberg(a: &mut [f64], n: usize) {
             continue;
         }
         let beta = 2.0 / vv;
-        // From the left: rows k+1.., columns k...
-        for j in k..n {
-            let s: f64 = (k + 1..n).map(|i| v[i] * a[i * n + j]).sum();
-            let s = beta * s;
-            for i in k + 1..n {
-                a[i * n + j] -= s * v[i];
+        // From the left: rows k+1.., columns k..; w = beta v^T A, accumulated row by row (contiguous).
+        let mut w = [0.0; MAX_N];
+        let w = &mut w[k..n];
+        for (i, row) in a.chunks_exact(n).enumerate().skip(k + 1) {
+            for (w, x) in w.iter_mut().zip(&row[k..]) {
+                *w += v[i] * x;
+            }
+        }
+        for w in w.iter_mut() {
+            *w *= beta;
+        }
+        for (i, row) in a.chunks_exact_mut(n).enumerate().skip(k + 1) {
+            for (x, w) in row[k..].iter_mut().zip(w.iter()) {
+                *x -= w * v[i];
             }
         }
         // From the right: every row, columns k+1...
-        for i in 0..n {
-            let row = &mut a[i * n..(i + 1) * n];
-            let s: f64 = (k + 1..n).map(|j| row[j] * v[j]).sum();
+        let v = &v[k + 1..];
+        for row in a.chunks_exact_mut(n) {
+            let s: f64 = row[k + 1..].iter().zip(v).map(|(x, v)| x * v).sum();
             let s = beta * s;
-            for j in k + 1..n {
-                row[j] -= s * v[j];
+            for (x, v) in row[k + 1..].iter_mut().zip(v) {
+                *x -= s * v;
             }
         }
         a[(k + 1) * n + k] = alpha;
@@ -210,24 +218,42 @@ pub(crate) fn hessenberg_eigenvalues(
             let (inverse_s, inverse_p) = (1.0 / s, 1.0 / p);
             let (vx, vy, vz) = (p * inverse_s, q * inverse_s, r * inverse_s);
             let (q, r) = (q * inverse_p, r * inverse_p);
-            // Only the active block matters for its eigenvalues.
-            for j in k..=last {
-                let mut t = h[at(k, j)] + q * h[at(k + 1, j)];
-                if !end {
-                    t += r * h[at(k + 2, j)];
-                    h[at(k + 2, j)] -= t * vz;
+            // Only the active block matters for its eigenvalues. Rows and columns are taken as
+            // slices, so the loops carry no index checks.
+            let (upper, lower) = h.split_at_mut((k + 1) * n);
+            let row_k = &mut upper[k * n + k..=k * n + last];
+            let (row_k1, rest) = lower.split_at_mut(n);
+            let row_k1 = &mut row_k1[k..=last];
+            if end {
+                for (a, b) in row_k.iter_mut().zip(row_k1) {
+                    let t = *a + q * *b;
+                    *b -= t * vy;
+                    *a -= t * vx;
                 }
-                h[at(k + 1, j)] -= t * vy;
-                h[at(k, j)] -= t * vx;
+            } else {
+                let row_k2 = &mut rest[k..=last];
+                for ((a, b), c) in row_k.iter_mut().zip(row_k1).zip(row_k2) {
+                    let mut t = *a + q * *b;
+                    t += r * *c;
+                    *c -= t * vz;
+                    *b -= t * vy;
+                    *a -= t * vx;
+                }
             }
-            for i in lo..=last.min(k + 3) {
-                let mut t = vx * h[at(i, k)] + vy * h[at(i, k + 1)];
-                if !end {
-                    t += vz * h[at(i, k + 2)];
-                    h[at(i, k + 2)] -= t * r;
+            for row in h[lo * n..(last.min(k + 3) + 1) * n].chunks_exact_mut(n) {
+                if end {
+                    let c = &mut row[k..k + 2];
+                    let t = vx * c[0] + vy * c[1];
+                    c[1] -= t * q;
+                    c[0] -= t;
+                } else {
+                    let c = &mut row[k..k + 3];
+                    let mut t = vx * c[0] + vy * c[1];
+                    t += vz * c[2];
+                    c[2] -= t * r;
+                    c[1] -= t * q;
+                    c[0] -= t;
                 }
-                h[at(i, k + 1)] -= t * q;
-                h[at(i, k)] -= t;
             }
         }
     }
