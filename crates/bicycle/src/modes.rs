@@ -97,14 +97,19 @@ fn sweep(
     };
     let (states, _) = reduced_variables(system);
     // The eigenvectors name the modes; without them asked for, only the steps the names are read
-    // at compute theirs, once each (the same matrix, so the same eigenvalues in the same order).
+    // at compute theirs, once each, for the eigenvalues the sweep found there (in their order).
     let computed: Vec<std::cell::OnceCell<Option<StepVectors>>> =
         values.iter().map(|_| std::cell::OnceCell::new()).collect();
     let vectors_at = |step: usize| -> Option<StepVectors> {
         if vectors != Vectors::None {
             return Some(eigenvectors[step].clone());
         }
-        let compute = || Some(tracked(step, &eigensystem(&at(values[step]).ok()?, phase).ok()?.vectors));
+        let compute = || {
+            Some(tracked(
+                step,
+                &kane_runtime::eigenvectors(&at(values[step]).ok()?, &raw_values[step], phase).ok()?,
+            ))
+        };
         computed[step].get_or_init(compute).clone()
     };
     let names = names_by(system, &states, &eigenvalues, &vectors_at);
@@ -130,9 +135,14 @@ const STEPS_PER_THREAD: usize = 32;
 /// Steps a thread finishes between reports of its progress.
 const PROGRESS_BATCH: usize = 32;
 
-/// `f` of every value, in order, spread over the available cores in contiguous chunks, each thread
-/// with its own state from `init`; the first error in the order of the values is returned.
-/// `progress` hears from this thread how many steps all threads have finished.
+/// Steps one state from `init` serves (a warm-started solver): it starts afresh at every multiple
+/// of this step index and chunks begin at such steps, so each step's result is the same whatever
+/// the number of cores.
+const STATE_RUN: usize = 32;
+
+/// `f` of every value, in order, spread over the available cores in contiguous chunks, with a
+/// state from `init` for every [`STATE_RUN`] steps; the first error in the order of the values is
+/// returned. `progress` hears from this thread how many steps all threads have finished.
 fn parallel_map<T: Send, S>(
     values: &[f64],
     progress: &dyn Progress,
@@ -145,7 +155,7 @@ fn parallel_map<T: Send, S>(
     static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
     let cores = *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, usize::from));
     let threads = cores.min(values.len() / STEPS_PER_THREAD).max(1);
-    let chunk = values.len().div_ceil(threads).max(1);
+    let chunk = values.len().div_ceil(threads).max(1).next_multiple_of(STATE_RUN);
     let done = AtomicU64::new(0);
     // Each thread counts its steps in batches: one shared counter bumped at every step keeps its
     // cache line travelling between the cores.
@@ -153,6 +163,9 @@ fn parallel_map<T: Send, S>(
         let mut state = init();
         let mut out = Vec::with_capacity(part.len());
         for (k, &x) in part.iter().enumerate() {
+            if k > 0 && k % STATE_RUN == 0 {
+                state = init();
+            }
             out.push(f(&mut state, x)?);
             if (k + 1) % PROGRESS_BATCH == 0 || k + 1 == part.len() {
                 let batch = (k % PROGRESS_BATCH + 1) as u64;
@@ -653,4 +666,30 @@ fn names_by(
         names[b] = joint;
     }
     names
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_step_state_starts_at_the_same_steps_whatever_the_chunks() {
+        // A state that counts the steps it has served: with chunks at multiples of STATE_RUN and a
+        // fresh state every STATE_RUN steps, step i is served as number i % STATE_RUN + 1.
+        for n in [0, 1, 31, 32, 33, 100, 1000, 1001] {
+            let values = linspace(0.0, 1.0, n);
+            let counts = parallel_map(
+                &values,
+                &Silent,
+                || 0usize,
+                |count: &mut usize, _| {
+                    *count += 1;
+                    Ok(*count)
+                },
+            )
+            .unwrap();
+            let expected: Vec<usize> = (0..n).map(|i| i % STATE_RUN + 1).collect();
+            assert_eq!(counts, expected, "{n} steps");
+        }
+    }
 }

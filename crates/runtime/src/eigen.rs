@@ -125,6 +125,18 @@ impl EigenvalueSolver {
 /// Eigenvalues (sorted as by [`eigenvalues`]) and unit eigenvectors with the phase fixed by `phase`.
 pub fn eigensystem(a: &DMatrix<f64>, phase: Phase) -> Result<Eigensystem, RuntimeError> {
     let values = eigenvalues(a)?;
+    let vectors = eigenvectors(a, &values, phase)?;
+    Ok(Eigensystem { values, vectors })
+}
+
+/// Unit eigenvectors of `a` for its eigenvalues `values` (as [`eigenvalues`] or an
+/// [`EigenvalueSolver`] gave them, in their order), the phase fixed by `phase`.
+pub fn eigenvectors(
+    a: &DMatrix<f64>,
+    values: &[Complex<f64>],
+    phase: Phase,
+) -> Result<Vec<DVector<Complex<f64>>>, RuntimeError> {
+    check_square(a)?;
     let n = a.nrows();
     if let Phase::Component(k) = phase {
         if k >= n {
@@ -135,7 +147,7 @@ pub fn eigensystem(a: &DMatrix<f64>, phase: Phase) -> Result<Eigensystem, Runtim
     }
     let ac = a.map(|v| Complex::new(v, 0.0));
     let mut vectors = Vec::with_capacity(n);
-    for &lambda in &values {
+    for &lambda in values {
         let shifted = &ac - DMatrix::from_diagonal_element(n, n, lambda);
         let svd =
             nalgebra::SVD::try_new_unordered(shifted, false, true, f64::EPSILON, ITERATIONS_PER_DIM * n)
@@ -152,7 +164,7 @@ pub fn eigensystem(a: &DMatrix<f64>, phase: Phase) -> Result<Eigensystem, Runtim
         normalise(&mut v, phase);
         vectors.push(v);
     }
-    Ok(Eigensystem { values, vectors })
+    Ok(vectors)
 }
 
 /// Scales `v` to unit length and rotates it so the reference component is real and positive.

@@ -50,7 +50,9 @@ mod workspace;
 
 pub use configuration::{solve_configuration, ConfigurationReport, NewtonOptions};
 pub use dynamics::{accelerations, dependent_speeds, project, projected_state_derivative, state_derivative};
-pub use eigen::{eigensystem, eigenvalues, mode_order, track_modes, Eigensystem, EigenvalueSolver, Phase};
+pub use eigen::{
+    eigensystem, eigenvalues, eigenvectors, mode_order, track_modes, Eigensystem, EigenvalueSolver, Phase,
+};
 pub use error::RuntimeError;
 pub use linearize::{linearize, LinearSystem, Linearizer, SecondOrderSystem};
 pub use model::{ForwardSpeed, Jacobians, Model, ModelInfo, Roles, Var};
