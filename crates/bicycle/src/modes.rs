@@ -81,35 +81,33 @@ fn sweep(
             Ok((e.values, e.vectors))
         }
     };
-    let (raw_values, raw_vectors): (Vec<_>, Vec<_>) =
+    let (mut eigenvalues, raw_vectors): (Vec<_>, Vec<_>) =
         parallel_map(values, progress, EigenvalueSolver::new, analyse)?.into_iter().unzip();
-    let order = mode_order(&raw_values)?;
-    let pick =
-        |step: usize, o: &[usize]| -> Vec<Complex<f64>> { o.iter().map(|&j| raw_values[step][j]).collect() };
-    let eigenvalues: Vec<Vec<Complex<f64>>> = order.iter().enumerate().map(|(s, o)| pick(s, o)).collect();
-    let tracked = |step: usize, raw: &[DVector<Complex<f64>>]| -> Vec<DVector<Complex<f64>>> {
-        order[step].iter().map(|&j| raw[j].clone()).collect()
-    };
+    let order = mode_order(&eigenvalues)?;
+    // Each step's eigenvalues put in tracked order where they are (no copy of the sweep).
+    let mut scratch = Vec::new();
+    for (step, o) in eigenvalues.iter_mut().zip(&order) {
+        scratch.clear();
+        scratch.extend(o.iter().map(|&j| step[j]));
+        step.copy_from_slice(&scratch);
+    }
+    let eigenvalues = eigenvalues;
     let eigenvectors: Vec<Vec<DVector<Complex<f64>>>> = if vectors == Vectors::None {
         Vec::new()
     } else {
-        raw_vectors.iter().enumerate().map(|(s, raw)| tracked(s, raw)).collect()
+        let tracked = |(raw, o): (&StepVectors, &Vec<usize>)| o.iter().map(|&j| raw[j].clone()).collect();
+        raw_vectors.iter().zip(&order).map(tracked).collect()
     };
     let (states, _) = reduced_variables(system);
     // The eigenvectors name the modes; without them asked for, only the steps the names are read
-    // at compute theirs, once each, for the eigenvalues the sweep found there (in their order).
+    // at compute theirs, once each, for the eigenvalues the sweep found there (so in tracked order).
     let computed: Vec<std::cell::OnceCell<Option<StepVectors>>> =
         values.iter().map(|_| std::cell::OnceCell::new()).collect();
     let vectors_at = |step: usize| -> Option<StepVectors> {
         if vectors != Vectors::None {
             return Some(eigenvectors[step].clone());
         }
-        let compute = || {
-            Some(tracked(
-                step,
-                &kane_runtime::eigenvectors(&at(values[step]).ok()?, &raw_values[step], phase).ok()?,
-            ))
-        };
+        let compute = || kane_runtime::eigenvectors(&at(values[step]).ok()?, &eigenvalues[step], phase).ok();
         computed[step].get_or_init(compute).clone()
     };
     let names = names_by(system, &states, &eigenvalues, &vectors_at);
