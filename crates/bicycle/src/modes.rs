@@ -177,12 +177,18 @@ fn parallel_map<T: Send, S>(
     };
     let mut parts = values.chunks(chunk);
     let first = parts.next().unwrap_or(&[]);
-    let results: Vec<Result<Vec<T>, BicycleError>> = std::thread::scope(|scope| {
-        let workers: Vec<_> = parts.map(|part| scope.spawn(|| run(part, None))).collect();
-        let mut all = vec![run(first, Some(progress))];
-        all.extend(workers.into_iter().map(|w| w.join().unwrap_or_else(|p| std::panic::resume_unwind(p))));
-        all
+    // The other chunks go to rayon's persistent threads (starting and joining a thread costs about
+    // 100 us on the development machine, an eighth of a 1,000-speed sweep); this thread works on
+    // the first and reports progress.
+    let mut rest: Vec<Option<Result<Vec<T>, BicycleError>>> = parts.clone().map(|_| None).collect();
+    let mine = rayon::in_place_scope(|scope| {
+        for (slot, part) in rest.iter_mut().zip(parts) {
+            scope.spawn(|_| *slot = Some(run(part, None)));
+        }
+        run(first, Some(progress))
     });
+    let mut results = vec![mine];
+    results.extend(rest.into_iter().map(|r| r.expect("every chunk ran")));
     progress.update("eigenvalues", total, total);
     let mut out = Vec::with_capacity(values.len());
     for part in results {
