@@ -62,16 +62,17 @@ struct Samples {
 
 /// Median, quartiles and extremes of some values.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Stats {
-    median: f64,
+pub(crate) struct Stats {
+    pub(crate) median: f64,
     q1: f64,
     q3: f64,
-    min: f64,
-    max: f64,
+    pub(crate) min: f64,
+    pub(crate) max: f64,
 }
 
 impl Stats {
-    fn of(values: &[f64]) -> Option<Stats> {
+    /// Of the finite `values`; `None` if there are none.
+    pub(crate) fn of(values: &[f64]) -> Option<Stats> {
         let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
         if v.is_empty() {
             return None;

@@ -13,7 +13,7 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::Instant;
 
-use crate::bench::human;
+use crate::bench::{human, Stats};
 
 /// The peers script's exit status when this machine cannot provide the peers (no venv, no PyPI).
 const SCRIPT_CANNOT_RUN: i32 = 3;
@@ -77,9 +77,8 @@ fn interleaved(root: &Path) -> Result<String> {
             .with_context(|| format!("parsing the output of {}", program.display()))
     };
     let median_of = |v: &Value, path: &str| -> Option<f64> {
-        let mut x: Vec<f64> = v.pointer(path)?.as_array()?.iter().filter_map(Value::as_f64).collect();
-        x.sort_by(f64::total_cmp);
-        x.get(x.len() / 2).copied()
+        let x: Vec<f64> = v.pointer(path)?.as_array()?.iter().filter_map(Value::as_f64).collect();
+        Some(Stats::of(&x)?.median)
     };
     let pairs = [("/state_terms", "/mf/ns_per_call"), ("/state_derivative", "/mf_lu/ns_per_call")];
     let mut ratios = [Vec::new(), Vec::new()];
@@ -93,12 +92,11 @@ fn interleaved(root: &Path) -> Result<String> {
         }
     }
     let mut out = format!("interleaved, {ROUNDS} rounds of PyDy's C then ours: ratio median [min .. max]\n");
-    for ((what, peer), mut r) in
+    for ((what, peer), r) in
         [("M, F (and B, b)", "PyDy C M+F"), ("state derivative", "PyDy C M+F+LU")].into_iter().zip(ratios)
     {
-        r.sort_by(f64::total_cmp);
-        if let (Some(lo), Some(hi)) = (r.first(), r.last()) {
-            out += &format!("  {what:<42} / {peer:<16} {:.2} [{lo:.2} .. {hi:.2}]\n", r[r.len() / 2]);
+        if let Some(s) = Stats::of(&r) {
+            out += &format!("  {what:<42} / {peer:<16} {:.2} [{:.2} .. {:.2}]\n", s.median, s.min, s.max);
         }
     }
     Ok(out)

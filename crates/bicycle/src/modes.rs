@@ -91,7 +91,6 @@ fn sweep(
         scratch.extend(o.iter().map(|&j| step[j]));
         step.copy_from_slice(&scratch);
     }
-    let eigenvalues = eigenvalues;
     let eigenvectors: Vec<Vec<DVector<Complex<f64>>>> = if vectors == Vectors::None {
         Vec::new()
     } else {

@@ -27,11 +27,6 @@ enum Arg {
     Lam,
     R,
     P,
-    /// The numbers of `M`, `F`, `B`, `b` (for the elimination).
-    Mass,
-    Forcing,
-    Constraint,
-    Bias,
 }
 
 impl Arg {
@@ -45,10 +40,6 @@ impl Arg {
                 Arg::Lam => "lam",
                 Arg::R => "r",
                 Arg::P => "p",
-                Arg::Mass => "m",
-                Arg::Forcing => "f",
-                Arg::Constraint => "b",
-                Arg::Bias => "bias",
             }
         )
     }
@@ -119,15 +110,18 @@ impl SymbolTable {
         let mut slots = HashMap::new();
         let mut names = HashMap::new();
         let mut taken: Vec<String> = RESERVED.iter().map(|s| s.to_string()).collect();
-        let mut add = |list: &[Expr], arg: Arg, suffix: &str| {
+        // `arg: None` names a symbol bound inside a function (the elimination's numbers and steps).
+        let mut add = |list: &[Expr], arg: Option<Arg>, suffix: &str| {
             for (i, e) in list.iter().enumerate() {
                 // The elimination's arrays hold zeros where the matrices are structurally zero, and
                 // one symbol for both halves of the symmetric mass matrix.
                 let Some(s) = e.as_symbol() else { continue };
-                if slots.contains_key(&s) {
+                if names.contains_key(&s) {
                     continue;
                 }
-                slots.insert(s, (arg, i));
+                if let Some(arg) = arg {
+                    slots.insert(s, (arg, i));
+                }
                 let base = format!("{}{}", sanitize(&s.name().replace('\'', "")), suffix);
                 // Never shadow an argument, an output or a temporary (`x3`, `r0`), nor another symbol.
                 let mut name = base.clone();
@@ -138,23 +132,16 @@ impl SymbolTable {
                 names.insert(s, format_ident!("{}", name));
             }
         };
-        add(&eqs.coordinates, Arg::Q, "");
-        add(&eqs.speeds, Arg::U, "");
-        add(&eqs.accelerations(), Arg::A, "d");
-        add(&eqs.multipliers(), Arg::Lam, "");
-        add(&eqs.inputs, Arg::R, "");
-        add(&eqs.parameters, Arg::P, "");
+        add(&eqs.coordinates, Some(Arg::Q), "");
+        add(&eqs.speeds, Some(Arg::U), "");
+        add(&eqs.accelerations(), Some(Arg::A), "d");
+        add(&eqs.multipliers(), Some(Arg::Lam), "");
+        add(&eqs.inputs, Some(Arg::R), "");
+        add(&eqs.parameters, Some(Arg::P), "");
         if let Some(e) = elimination {
-            add(&e.m, Arg::Mass, "");
-            add(&e.f, Arg::Forcing, "");
-            add(&e.b, Arg::Constraint, "");
-            add(&e.bias, Arg::Bias, "");
-            // Intermediates get names but no argument slot.
-            let symbols: Vec<Expr> = e.lets.iter().map(|l| l.0).collect();
-            add(&symbols, Arg::Mass, "");
-            for l in &e.lets {
-                slots.remove(&l.0.as_symbol().expect("lets bind symbols"));
-            }
+            // `state_accelerations` binds these to their values: names, no argument slot.
+            let steps: Vec<Expr> = e.lets.iter().map(|l| l.0).collect();
+            add(&[&e.m[..], &e.f, &e.b, &e.bias, &steps].concat(), None, "");
         }
         SymbolTable { slots, names }
     }
@@ -626,10 +613,6 @@ fn arg_size(arg: Arg) -> TokenStream {
         Arg::Lam => quote!(NC),
         Arg::R => quote!(NR),
         Arg::P => quote!(NP),
-        Arg::Mass => quote!(NU * NU),
-        Arg::Forcing => quote!(NU),
-        Arg::Constraint => quote!(NC * NU),
-        Arg::Bias => quote!(NC),
     }
 }
 

@@ -38,7 +38,7 @@ pub struct Eigensystem {
 /// Eigenvalues of a real square matrix, sorted by real part then imaginary part.
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, RuntimeError> {
     let mut values = Vec::new();
-    EigenvalueSolver::new().solve(a, false, &mut values)?;
+    EigenvalueSolver::new().eigenvalues(a, &mut values)?;
     Ok(values)
 }
 
@@ -68,18 +68,9 @@ impl EigenvalueSolver {
 
     /// The eigenvalues of `a`, sorted as by [`eigenvalues`], into `out`.
     pub fn eigenvalues(&mut self, a: &DMatrix<f64>, out: &mut Vec<Complex<f64>>) -> Result<(), RuntimeError> {
-        self.solve(a, true, out)
-    }
-
-    fn solve(
-        &mut self,
-        a: &DMatrix<f64>,
-        warm: bool,
-        out: &mut Vec<Complex<f64>>,
-    ) -> Result<(), RuntimeError> {
         check_square(a)?;
         let n = a.nrows();
-        if !(warm && self.scale.len() == n && self.previous.len() == n) {
+        if !(self.scale.len() == n && self.previous.len() == n) {
             self.scale.clear();
             self.scale.resize(n, 1.0);
             self.previous.clear();
