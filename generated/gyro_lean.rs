@@ -518,6 +518,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1881usize),
         ("state_accelerations", 2775usize),
+        ("upright_linear", 624usize),
     ],
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
@@ -9161,6 +9162,434 @@ pub fn state_accelerations(
     b[48usize] = 0.0;
     b[49usize] = 0.0;
 }
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 624 operations.
+#[inline(never)]
+pub fn upright_linear(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    a_r: &mut [f64; 36usize],
+    b_r: &mut [f64; 18usize],
+    pivots: &mut [f64; 15usize],
+    b: &mut [f64; 50usize],
+) {
+    let q5 = q[4usize];
+    let u6 = u[5usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let u9 = u[8usize];
+    let mg_gyro = p[26usize];
+    let ig11_gyro = p[27usize];
+    let ig22_gyro = p[28usize];
+    let d4 = p[29usize];
+    let l5 = p[30usize];
+    let l6 = p[31usize];
+    let lam_ = p[32usize];
+    let mg_lean = p[33usize];
+    let ig11_lean = p[34usize];
+    let ig33 = p[36usize];
+    let ig31 = p[37usize];
+    let k9 = p[38usize];
+    let c9 = p[39usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x0;
+    let x3 = lam_.cos();
+    let x4 = lam_.sin();
+    let x5 = l1 * x0 + l2 * x1;
+    let x6 = rr - l2 * x0 + l1 * x1;
+    let x7 = x0 * x3 + x1 * x4;
+    let x8 = x0 * x4 - x1 * x3;
+    let x9 = d2 + l4;
+    let x10 = d3 + l3;
+    let x11 = d3 * x1;
+    let x12 = ic31 * x1;
+    let x13 = ic31 * x0;
+    let x14 = ie31 * x1;
+    let x15 = ig11_lean * x7;
+    let x16 = ig31 * x7;
+    let x17 = mc * x6;
+    let x18 = rr * md;
+    let x19 = mf + mg_gyro;
+    let x20 = ic33 * x0;
+    let x21 = ic11 * x1;
+    let x22 = if11 + ig11_gyro;
+    let x23 = x0 * x22;
+    let x24 = x1 * x22;
+    let x25 = ie33 + if11 + ig11_gyro;
+    let x26 = ie31 * x0;
+    let x27 = ie33 * x0;
+    let x28 = ig11_lean * x8;
+    let x29 = ig31 * x8;
+    let pr8 = mc * x5;
+    let x30 = pr8;
+    let x31 = d1 + d3 + l3;
+    let x32 = x1 * x9 + x0 * x31;
+    let x33 = d1 + d3;
+    let x34 = x1 * x33;
+    let x35 = d2 * x1 + x0 * x33;
+    let pr4 = me * x10;
+    let x36 = pr4;
+    let pr9 = me * x32;
+    let x37 = pr9;
+    let x38 = ie11 * x1;
+    let x39 = x16 + x28;
+    let x40 = x29 + ig33 * x7;
+    let x41 = d3 - rf * x1;
+    let pr2 = l6 * mg_lean;
+    let pr11 = g * pr2;
+    let x42 = -pr11;
+    let pr5 = d3 * x19;
+    let x43 = pr5 + x36;
+    let x44 = l5 * x7 - d4 * x8 - l6 * x8;
+    let x45 = rr - x0 * x9 + x1 * x31;
+    let x46 = rr - x2 + x34;
+    let x47 = rr - l5 * x8 - d4 * x7 - l6 * x7;
+    let x48 = me * x45;
+    let x49 = mg_lean * x47;
+    let x50 = d4 + l6;
+    let upright_1 = mc + md + me + mf + mg_gyro + mg_lean;
+    let pr10 = mf * x35;
+    let pr12 = mg_gyro * x35;
+    let pr13 = mg_lean * x44;
+    let upright_4 = x30 + x37 + pr10 + pr12 + pr13;
+    let upright_5 = x17 + x18 + x48 + x49 + x19 * x46;
+    let upright_6 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11_gyro
+        + mc * x5.powi(2i32) - x1 * (x13 - x21) - x1 * (x26 - x38) + x8 * x39 + x7 * x40
+        - x0 * (x12 + x14 - x20 - x23 - x27) + me * x32.powi(2i32) + mf * x35.powi(2i32)
+        + mg_gyro * x35.powi(2i32) + mg_lean * x44.powi(2i32);
+    let upright_7 = x6 * pr8 + x7 * x39 - x8 * x40 + x45 * pr9 + x46 * pr10 + x46 * pr12
+        + x47 * pr13 - x1 * (x12 + x14 - x20 - x27)
+        + x0 * (x13 - if11 * x1 - x1 * ig11_gyro - x21 + x24 + x26 - x38);
+    let upright_8 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x29)
+        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x23 + ie11 * x0)
+        + x1 * (x13 + ic33 * x1 + ie33 * x1 + x24 + x26) + me * x45.powi(2i32)
+        + mf * x46.powi(2i32) + mg_gyro * x46.powi(2i32) + mg_lean * x47.powi(2i32);
+    let upright_11 = if22 + ig22_gyro;
+    let upright_12 = -x35;
+    let upright_15 = rf + x2 - x34;
+    let upright_17 = -(rf - rr + x2 - x34);
+    let upright_18 = -upright_17;
+    let x51 = 1.0 / rf;
+    let upright_19 = x51;
+    let upright_20 = x35;
+    let upright_21 = 1.0 / upright_20;
+    let upright_22 = upright_18 * upright_21;
+    let upright_23 = x51;
+    let upright_24 = 1.0 / upright_12;
+    let x52 = upright_5 + upright_4 * upright_22;
+    let x53 = upright_7 + upright_6 * upright_22;
+    let x54 = upright_8 + upright_7 * upright_22 + upright_22 * x53;
+    let upright_25 = x54;
+    let i0 = 1.0 / upright_25;
+    let upright_26 = rr * upright_23;
+    let upright_27 = -rr;
+    let x55 = i0;
+    let upright_28 = x55;
+    let upright_29 = x43;
+    let upright_30 = -(x14 - x0 * x25 - x32 * pr4 - x35 * pr5);
+    let upright_31 = x1 * x25 + x26 + x46 * pr5 + x45 * pr4;
+    let upright_32 = x41;
+    let upright_33 = -upright_32;
+    let upright_34 = upright_21 * upright_33;
+    let x56 = upright_29 + upright_4 * upright_34;
+    let x57 = upright_30 + upright_6 * upright_34;
+    let upright_35 = upright_28
+        * (upright_31 + upright_7 * upright_34 + upright_22 * x57);
+    let upright_36 = -pr2;
+    let upright_37 = x16 + x28 - x44 * pr2;
+    let upright_38 = x15 - x29 - x47 * pr2;
+    let upright_39 = upright_28 * (upright_38 + upright_22 * upright_37);
+    let upright_40 = u6 * upright_26;
+    let x58 = u9 + upright_40;
+    let upright_41 = -(g
+        * (x30 + x37 + mg_lean * (x1 * (l5 * x4 + x3 * x50) + x0 * (l5 * x3 - x4 * x50))
+            + x19 * x35));
+    let upright_42 = u6 * upright_27;
+    let upright_43 = ig11_lean + l6.powi(2i32) * mg_lean;
+    let x59 = id22 + upright_1 * upright_27.powi(2i32)
+        + upright_11 * upright_26.powi(2i32);
+    let upright_44 = x59;
+    let upright_45 = 1.0 / upright_44;
+    let upright_46 = ie33 + if11 + ig11_gyro + me * x10.powi(2i32) + d3.powi(2i32) * x19;
+    let x60 = upright_30 * upright_34;
+    let x61 = upright_34 * x57;
+    let upright_47 = upright_46 + x60 + x61 - upright_25 * upright_35.powi(2i32);
+    let i1 = 1.0 / upright_47;
+    let x62 = i1;
+    let upright_48 = x62;
+    let upright_49 = upright_48
+        * (upright_34 * upright_37 - upright_25 * upright_35 * upright_39);
+    let upright_50 = ig22_gyro * upright_26 * upright_45;
+    let upright_51 = ig22_gyro - upright_44 * upright_50.powi(2i32);
+    let upright_53 = upright_43 - upright_25 * upright_39.powi(2i32)
+        - upright_47 * upright_49.powi(2i32);
+    let i2 = 1.0 / upright_53;
+    let upright_58 = -(rf - rr - d1 * x1 + x2 - x11);
+    let upright_66 = -(upright_24 * upright_58);
+    let upright_68 = x41;
+    let upright_73 = -(upright_24 * upright_68);
+    let upright_75 = g * (x17 + x18 + x48 + mf * x46 + mg_gyro * x46 + x49);
+    let upright_76 = upright_75 + upright_41 * upright_66;
+    let upright_81 = x42;
+    let upright_82 = g * x43;
+    let upright_83 = upright_82 + upright_41 * upright_73 - upright_35 * upright_76;
+    let upright_84 = upright_81 - upright_39 * upright_76 - upright_49 * upright_83;
+    let upright_85 = upright_84 * i2;
+    let upright_86 = upright_83 * i1 - upright_49 * upright_85;
+    let upright_87 = upright_76 * i0 - upright_39 * upright_85 - upright_35 * upright_86;
+    let upright_93 = x41;
+    let pr7 = rf * x0;
+    let upright_97 = pr7;
+    let upright_98 = upright_19 * upright_97;
+    let upright_101 = -(upright_24 * upright_93);
+    let upright_102 = -(rr * upright_98);
+    let upright_103 = upright_21 * upright_102;
+    let upright_107 = x11 - rf * x1.powi(2i32);
+    let upright_113 = -(upright_24 * upright_107);
+    let upright_117 = u6 * upright_103;
+    let pr0 = if22 * upright_40;
+    let x63 = x1 * pr0;
+    let pr1 = ig22_gyro * x58;
+    let x64 = x1 * pr1;
+    let pr3 = u6 * id22;
+    let x65 = x1 * pr3 + x63 + x64;
+    let x66 = x0 * x65;
+    let x67 = x0 * pr0;
+    let x68 = x0 * pr1;
+    let pr6 = x0 * x1;
+    let x69 = x66 - pr3 * pr6 - pr0 * pr6 - pr1 * pr6;
+    let upright_118 = upright_117 * x69;
+    let x70 = x0 * pr3 + x67 + x68;
+    let x71 = x0 * x70;
+    let x72 = x1 * x65 + x71;
+    let upright_119 = upright_117 * x72 + g * (x36 + d3 * mf + d3 * mg_gyro);
+    let x73 = -(upright_42 * upright_117);
+    let upright_120 = x73;
+    let upright_121 = -upright_120;
+    let upright_122 = x73;
+    let upright_123 = -upright_122;
+    let upright_124 = -(upright_121 - upright_123);
+    let upright_125 = upright_21 * upright_124;
+    let upright_126 = upright_22 * upright_118 + upright_119 + upright_41 * upright_101
+        - x53 * upright_125 - x52 * upright_121;
+    let x74 = x63 + x64;
+    let upright_131 = upright_117 * x74 + g * (d3 * (mf * x1 + x1 * mg_gyro) + x1 * pr4);
+    let upright_132 = upright_34 * upright_118 + upright_131 + upright_41 * upright_113
+        - x57 * upright_125 - x56 * upright_121 - upright_35 * upright_126;
+    let upright_133 = -(upright_37 * upright_125 + upright_36 * upright_121
+        + upright_39 * upright_126 + upright_49 * upright_132);
+    let upright_134 = upright_133 * i2;
+    let upright_135 = upright_132 * i1 - upright_49 * upright_134;
+    let upright_136 = upright_126 * i0 - upright_39 * upright_134
+        - upright_35 * upright_135;
+    let upright_143 = x42;
+    let upright_148 = -(k9 + x7 * pr11);
+    let upright_149 = -(upright_35 * upright_143);
+    let upright_150 = upright_148 - upright_39 * upright_143 - upright_49 * upright_149;
+    let upright_151 = upright_150 * i2;
+    let upright_152 = upright_149 * i1 - upright_49 * upright_151;
+    let upright_153 = upright_143 * i0 - upright_39 * upright_151
+        - upright_35 * upright_152;
+    let upright_154 = -(x71 - upright_22 * x69 + x1.powi(2i32) * pr3
+        + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
+    let upright_155 = x66 + upright_22 * x72 - x1 * x70;
+    let x75 = -(upright_22 * upright_42);
+    let upright_156 = x75;
+    let upright_157 = -upright_156;
+    let upright_158 = x75;
+    let upright_159 = -upright_158;
+    let upright_160 = -(upright_157 - upright_159);
+    let upright_161 = upright_21 * upright_160;
+    let upright_162 = upright_22 * upright_154 + upright_155 - x53 * upright_161
+        - x52 * upright_157;
+    let upright_163 = -(x67 + x68 - upright_22 * x74);
+    let upright_164 = upright_34 * upright_154 + upright_163 - x57 * upright_161
+        - x56 * upright_157 - upright_35 * upright_162;
+    let upright_165 = -(upright_37 * upright_161 + upright_36 * upright_157
+        + upright_39 * upright_162 + upright_49 * upright_164);
+    let upright_166 = upright_165 * i2;
+    let upright_167 = upright_164 * i1 - upright_49 * upright_166;
+    let upright_168 = upright_162 * i0 - upright_39 * upright_166
+        - upright_35 * upright_167;
+    let upright_169 = -(x63 + x64 - upright_34 * x69);
+    let upright_170 = upright_34 * x72 + x0 * (pr0 + pr1);
+    let pr14 = upright_34 * upright_42;
+    let upright_171 = -pr14;
+    let upright_172 = -upright_171;
+    let upright_173 = -(pr14 - upright_40 * pr7);
+    let upright_174 = -upright_173;
+    let upright_175 = -(upright_172 - upright_174);
+    let upright_176 = upright_21 * upright_175;
+    let upright_177 = upright_22 * upright_169 + upright_170 - x53 * upright_176
+        - x52 * upright_172;
+    let upright_178 = upright_34 * x74;
+    let upright_179 = upright_34 * upright_169 + upright_178 - x57 * upright_176
+        - x56 * upright_172 - upright_35 * upright_177;
+    let upright_180 = -(upright_37 * upright_176 + upright_36 * upright_172
+        + upright_39 * upright_177 + upright_49 * upright_179);
+    let upright_181 = upright_180 * i2;
+    let upright_182 = upright_179 * i1 - upright_49 * upright_181;
+    let upright_183 = upright_177 * i0 - upright_39 * upright_181
+        - upright_35 * upright_182;
+    let upright_184 = -c9;
+    let upright_185 = upright_184 * i2;
+    let upright_186 = -(upright_49 * upright_185);
+    let upright_187 = -(upright_39 * upright_185 + upright_35 * upright_186);
+    let upright_188 = -upright_35;
+    let upright_189 = -(upright_39 + upright_49 * upright_188);
+    let upright_190 = upright_189 * i2;
+    let upright_191 = upright_188 * i1 - upright_49 * upright_190;
+    let upright_192 = x55 - upright_39 * upright_190 - upright_35 * upright_191;
+    let upright_193 = -upright_49;
+    let upright_194 = upright_193 * i2;
+    let upright_195 = x62 - upright_49 * upright_194;
+    let upright_196 = -(upright_39 * upright_194 + upright_35 * upright_195);
+    let upright_197 = i2;
+    let upright_198 = -(upright_49 * upright_197);
+    let upright_199 = -(upright_39 * upright_197 + upright_35 * upright_198);
+    a_r[0usize] = 0.0;
+    a_r[1usize] = 0.0;
+    a_r[2usize] = 0.0;
+    a_r[3usize] = 1.0;
+    a_r[4usize] = 0.0;
+    a_r[5usize] = 0.0;
+    a_r[6usize] = 0.0;
+    a_r[7usize] = 0.0;
+    a_r[8usize] = 0.0;
+    a_r[9usize] = 0.0;
+    a_r[10usize] = 1.0;
+    a_r[11usize] = 0.0;
+    a_r[12usize] = 0.0;
+    a_r[13usize] = 0.0;
+    a_r[14usize] = 0.0;
+    a_r[15usize] = 0.0;
+    a_r[16usize] = 0.0;
+    a_r[17usize] = 1.0;
+    a_r[18usize] = upright_87;
+    a_r[19usize] = upright_136;
+    a_r[20usize] = upright_153;
+    a_r[21usize] = upright_168;
+    a_r[22usize] = upright_183;
+    a_r[23usize] = upright_187;
+    a_r[24usize] = upright_86;
+    a_r[25usize] = upright_135;
+    a_r[26usize] = upright_152;
+    a_r[27usize] = upright_167;
+    a_r[28usize] = upright_182;
+    a_r[29usize] = upright_186;
+    a_r[30usize] = upright_85;
+    a_r[31usize] = upright_134;
+    a_r[32usize] = upright_151;
+    a_r[33usize] = upright_166;
+    a_r[34usize] = upright_181;
+    a_r[35usize] = upright_185;
+    b_r[0usize] = 0.0;
+    b_r[1usize] = 0.0;
+    b_r[2usize] = 0.0;
+    b_r[3usize] = 0.0;
+    b_r[4usize] = 0.0;
+    b_r[5usize] = 0.0;
+    b_r[6usize] = 0.0;
+    b_r[7usize] = 0.0;
+    b_r[8usize] = 0.0;
+    b_r[9usize] = upright_192;
+    b_r[10usize] = upright_196;
+    b_r[11usize] = upright_199;
+    b_r[12usize] = upright_191;
+    b_r[13usize] = upright_195;
+    b_r[14usize] = upright_198;
+    b_r[15usize] = upright_190;
+    b_r[16usize] = upright_194;
+    b_r[17usize] = upright_197;
+    pivots[0usize] = upright_12;
+    pivots[1usize] = 1.0;
+    pivots[2usize] = 1.0;
+    pivots[3usize] = rf;
+    pivots[4usize] = upright_20;
+    pivots[5usize] = upright_25;
+    pivots[6usize] = upright_44;
+    pivots[7usize] = upright_47;
+    pivots[8usize] = upright_51;
+    pivots[9usize] = upright_53;
+    pivots[10usize] = x54;
+    pivots[11usize] = x59;
+    pivots[12usize] = upright_46 + x60 + x61;
+    pivots[13usize] = ig22_gyro;
+    pivots[14usize] = upright_43;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = 0.0;
+    b[4usize] = upright_12;
+    b[5usize] = 0.0;
+    b[6usize] = 0.0;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = 0.0;
+    b[10usize] = 1.0;
+    b[11usize] = 0.0;
+    b[12usize] = 0.0;
+    b[13usize] = 0.0;
+    b[14usize] = rr;
+    b[15usize] = rr;
+    b[16usize] = 0.0;
+    b[17usize] = 0.0;
+    b[18usize] = 0.0;
+    b[19usize] = 0.0;
+    b[20usize] = 0.0;
+    b[21usize] = 1.0;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = 0.0;
+    b[28usize] = 0.0;
+    b[29usize] = 0.0;
+    b[30usize] = 1.0;
+    b[31usize] = 0.0;
+    b[32usize] = 0.0;
+    b[33usize] = 0.0;
+    b[34usize] = upright_15;
+    b[35usize] = 0.0;
+    b[36usize] = 0.0;
+    b[37usize] = rf;
+    b[38usize] = 0.0;
+    b[39usize] = 0.0;
+    b[40usize] = 0.0;
+    b[41usize] = 1.0;
+    b[42usize] = upright_20;
+    b[43usize] = upright_17;
+    b[44usize] = 0.0;
+    b[45usize] = 0.0;
+    b[46usize] = upright_32;
+    b[47usize] = 0.0;
+    b[48usize] = 0.0;
+    b[49usize] = 0.0;
+}
 /// The `gyro+lean` model: The Whipple bicycle with a flywheel spinning in the front wheel, the GyroBike; and the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct GyroLean;
@@ -9412,5 +9841,34 @@ impl Model for GyroLean {
         };
         upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
         true
+    }
+    fn upright_linear(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        a: &mut [f64],
+        b: &mut [f64],
+    ) -> Option<bool> {
+        let (a_r, b_r): (&mut [f64; 36usize], &mut [f64; 18usize]) = (
+            a.try_into().ok()?,
+            b.try_into().ok()?,
+        );
+        let (mut pivots, mut bm) = ([0.0; 15usize], [0.0; NC * NU]);
+        upright_linear(
+            q.try_into().ok()?,
+            u.try_into().ok()?,
+            p.try_into().ok()?,
+            a_r,
+            b_r,
+            &mut pivots,
+            &mut bm,
+        );
+        Some(
+            kane_runtime::fixed::pivots_are_safe::<
+                NU,
+                NC,
+            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+        )
     }
 }

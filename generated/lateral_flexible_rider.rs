@@ -644,6 +644,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 2774usize),
         ("state_accelerations", 3839usize),
+        ("upright_linear", 1273usize),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
@@ -12477,6 +12478,776 @@ pub fn state_accelerations(
     b[53usize] = 0.0;
     b[54usize] = 0.0;
 }
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1273 operations.
+#[inline(never)]
+pub fn upright_linear(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    a_r: &mut [f64; 100usize],
+    b_r: &mut [f64; 60usize],
+    pivots: &mut [f64; 17usize],
+    b: &mut [f64; 55usize],
+) {
+    let q5 = q[4usize];
+    let u6 = u[5usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4_lateral = p[26usize];
+    let d5_lateral = p[27usize];
+    let lam_ = p[28usize];
+    let d4_flexible_rider = p[29usize];
+    let d5_flexible_rider = p[30usize];
+    let l5 = p[31usize];
+    let l6 = p[32usize];
+    let l7 = p[33usize];
+    let l8 = p[34usize];
+    let mh = p[35usize];
+    let mj = p[36usize];
+    let ih11 = p[37usize];
+    let ih33 = p[39usize];
+    let ih31 = p[40usize];
+    let ij11 = p[41usize];
+    let ij33 = p[43usize];
+    let ij31 = p[44usize];
+    let k9 = p[45usize];
+    let c9 = p[46usize];
+    let k10 = p[47usize];
+    let c10 = p[48usize];
+    let k11 = p[49usize];
+    let c11 = p[50usize];
+    let stiffness_factor = p[51usize];
+    let damping_factor = p[52usize];
+    let bfr01 = p[53usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x0;
+    let x3 = lam_.cos();
+    let x4 = lam_.sin();
+    let x5 = x0 * x3 + x1 * x4;
+    let x6 = x0 * x4 - x1 * x3;
+    let x7 = d4_flexible_rider * x6;
+    let x8 = d4_flexible_rider * x5;
+    let x9 = d5_flexible_rider - l6;
+    let x10 = l1 * x0 + l2 * x1;
+    let x11 = rr - l2 * x0 + l1 * x1;
+    let x12 = d2 + l4;
+    let x13 = d3 + l3;
+    let x14 = d3 * x1;
+    let x15 = ic31 * x1;
+    let x16 = ic31 * x0;
+    let x17 = ie31 * x1;
+    let x18 = ih11 * x5;
+    let x19 = ih31 * x5;
+    let x20 = bfr01 - 1.0;
+    let x21 = ic33 * x0;
+    let x22 = ic11 * x1;
+    let x23 = ie33 + if11;
+    let x24 = ie31 * x0;
+    let x25 = ie33 * x0;
+    let x26 = ih11 * x6;
+    let x27 = ih31 * x6;
+    let x28 = if11 * x0;
+    let x29 = l8 * x5;
+    let pr14 = mc * x10;
+    let x30 = pr14;
+    let x31 = x7 - l5 * x5 + l6 * x6;
+    let x32 = rr - x8 - l5 * x6 - l6 * x5;
+    let x33 = d1 + d3 + l3;
+    let x34 = x1 * x12 + x0 * x33;
+    let x35 = d1 + d3;
+    let x36 = x1 * x35;
+    let x37 = d2 * x1 + x0 * x35;
+    let pr5 = me * x13;
+    let pr4 = d3 * mf;
+    let x38 = pr5 + pr4;
+    let x39 = d5_flexible_rider + l8;
+    let pr8 = l6 * mh;
+    let pr3 = mj * x39;
+    let x40 = pr8 + pr3;
+    let pr22 = bfr01 * x9;
+    let x41 = l8 + pr22;
+    let pr15 = me * x34;
+    let x42 = pr15;
+    let pr16 = mf * x37;
+    let x43 = pr16;
+    let x44 = ie11 * x1;
+    let x45 = x19 + x26;
+    let x46 = x27 + ih33 * x5;
+    let x47 = ij11 * x6;
+    let x48 = ij31 * x5;
+    let x49 = x47 + x48;
+    let x50 = ij31 * x6;
+    let x51 = ij33 * x5;
+    let x52 = x50 + x51;
+    let x53 = ij11 * x5;
+    let x54 = ij33 * x6;
+    let x55 = d3 - rf * x1;
+    let pr0 = g * mj;
+    let pr10 = x5 * pr0;
+    let x56 = l7 * pr10;
+    let x57 = rr - x0 * x12 + x1 * x33;
+    let x58 = rr - x2 + x36;
+    let x59 = d4_flexible_rider + l6;
+    let x60 = d4_flexible_rider + d5_flexible_rider + l8;
+    let x61 = x7 - l7 * x5 + l8 * x6 + d5_flexible_rider * x6;
+    let x62 = rr - x8 - l7 * x6 - x29 - d5_flexible_rider * x5;
+    let x63 = -(g * x40);
+    let upright_1 = mc + md + me + mf + mh + mj;
+    let pr20 = mh * x31;
+    let pr11 = mj * x61;
+    let upright_4 = x30 - pr20 + x42 + x43 - pr11;
+    let pr21 = mj * x62;
+    let x64 = mc * x11 + rr * md + mh * x32 + me * x57 + mf * x58 + pr21;
+    let upright_5 = x64;
+    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x10.powi(2i32) - x1 * (x16 - x22)
+        - x1 * (x24 - x44) + x6 * x45 + x5 * x46 + x6 * x49 + x5 * x52
+        - x0 * (x15 + x17 - x21 - x25 - x28) + me * x34.powi(2i32) + mf * x37.powi(2i32)
+        + mh * x31.powi(2i32) + mj * x61.powi(2i32);
+    let upright_7 = x11 * pr14 + x5 * x45 + x5 * x49 - x6 * x46 - x6 * x52 - x32 * pr20
+        + x57 * pr15 + x58 * pr16 + x0 * (x16 - x22 + x24 - x44)
+        - x1 * (x15 + x17 - x21 - x25) - x62 * pr11;
+    let upright_8 = id11 + mc * x11.powi(2i32) + rr.powi(2i32) * md + x5 * (x18 - x27)
+        - x6 * (x19 - ih33 * x6) - x5 * (x50 - x53) - x6 * (x48 - x54)
+        + x0 * (ic11 * x0 + x15 + x17 + x28 + ie11 * x0)
+        + x1 * (x16 + ic33 * x1 + ie33 * x1 + if11 * x1 + x24) + me * x57.powi(2i32)
+        + mf * x58.powi(2i32) + mh * x32.powi(2i32) + mj * x62.powi(2i32);
+    let upright_10 = -x37;
+    let upright_13 = rf + x2 - x36;
+    let upright_15 = -(rf - rr + x2 - x36);
+    let upright_16 = -upright_15;
+    let x65 = 1.0 / rf;
+    let upright_17 = x65;
+    let upright_18 = x37;
+    let upright_19 = 1.0 / upright_18;
+    let upright_20 = upright_16 * upright_19;
+    let upright_21 = x65;
+    let upright_22 = 1.0 / upright_10;
+    let x66 = upright_5 + upright_4 * upright_20;
+    let x67 = upright_7 + upright_6 * upright_20;
+    let x68 = upright_8 + upright_7 * upright_20 + upright_20 * x67;
+    let upright_23 = x68;
+    let i0 = 1.0 / upright_23;
+    let upright_24 = rr * upright_21;
+    let upright_25 = -rr;
+    let x69 = i0;
+    let upright_26 = x69;
+    let upright_27 = x38;
+    let upright_28 = -(x17 - x0 * x23 - x34 * pr5 - x37 * pr4);
+    let upright_29 = x1 * x23 + x24 + x57 * pr5 + x58 * pr4;
+    let upright_30 = x55;
+    let upright_31 = -upright_30;
+    let upright_32 = upright_19 * upright_31;
+    let x70 = upright_27 + upright_4 * upright_32;
+    let x71 = upright_28 + upright_6 * upright_32;
+    let upright_33 = upright_26
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x71);
+    let upright_34 = -x40;
+    let upright_35 = x19 + x26 + x47 + x48 + x31 * pr8 + x61 * pr3;
+    let upright_36 = x18 - x27 - x50 + x53 - x62 * pr3 - x32 * pr8;
+    let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
+    let pr9 = mj * x41;
+    let upright_38 = -pr9;
+    let upright_39 = x47 + x48 + x61 * pr9;
+    let upright_40 = -(x50 - x53 + x62 * pr9);
+    let upright_41 = upright_26 * (upright_40 + upright_20 * upright_39);
+    let pr1 = l7 * x20;
+    let upright_42 = -(mj * pr1);
+    let upright_43 = x50 + x51 + pr1 * pr11;
+    let upright_44 = x48 - x54 - pr1 * pr21;
+    let upright_45 = upright_26 * (upright_44 + upright_20 * upright_43);
+    let upright_46 = u6 * upright_24;
+    let upright_47 = -(g
+        * (x30 + x42 + x43 + mh * (x1 * (l5 * x4 + x3 * x59) + x0 * (l5 * x3 - x4 * x59))
+            + mj * (x1 * (l7 * x4 + x3 * x60) + x0 * (l7 * x3 - x4 * x60))));
+    let upright_48 = u6 * upright_25;
+    let upright_49 = ij33 + l7.powi(2i32) * mj * x20.powi(2i32);
+    let x72 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
+    let upright_50 = x72;
+    let upright_52 = ie33 + if11 + me * x13.powi(2i32) + d3.powi(2i32) * mf;
+    let x73 = upright_28 * upright_32;
+    let x74 = upright_32 * x71;
+    let upright_53 = upright_52 + x73 + x74 - upright_23 * upright_33.powi(2i32);
+    let i1 = 1.0 / upright_53;
+    let x75 = i1;
+    let upright_54 = x75;
+    let pr12 = upright_23 * upright_33;
+    let upright_55 = upright_54 * (upright_32 * upright_43 - upright_45 * pr12);
+    let upright_56 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x39.powi(2i32);
+    let upright_57 = upright_54 * (upright_32 * upright_35 - upright_37 * pr12);
+    let upright_58 = upright_56 - upright_23 * upright_37.powi(2i32)
+        - upright_53 * upright_57.powi(2i32);
+    let i2 = 1.0 / upright_58;
+    let upright_59 = ij31 + pr1 * pr3;
+    let x76 = i2;
+    let upright_60 = x76;
+    let pr23 = upright_23 * upright_37;
+    let pr25 = upright_53 * upright_55;
+    let upright_61 = upright_60 * (upright_59 - upright_45 * pr23 - upright_57 * pr25);
+    let upright_62 = ij11 + mj * x41.powi(2i32);
+    let upright_63 = upright_54 * (upright_32 * upright_39 - upright_41 * pr12);
+    let upright_64 = ij11 + x41 * pr3;
+    let upright_65 = upright_60
+        * (upright_64 - upright_41 * pr23 - upright_53 * upright_57 * upright_63);
+    let upright_66 = upright_62 - upright_23 * upright_41.powi(2i32)
+        - upright_53 * upright_63.powi(2i32) - upright_58 * upright_65.powi(2i32);
+    let i3 = 1.0 / upright_66;
+    let upright_67 = ij31 + pr1 * pr9;
+    let x77 = i3;
+    let upright_68 = x77;
+    let upright_69 = upright_68
+        * (upright_67 - upright_23 * upright_41 * upright_45 - upright_63 * pr25
+            - upright_58 * upright_61 * upright_65);
+    let upright_70 = upright_49 - upright_23 * upright_45.powi(2i32)
+        - upright_53 * upright_55.powi(2i32) - upright_58 * upright_61.powi(2i32)
+        - upright_66 * upright_69.powi(2i32);
+    let i4 = 1.0 / upright_70;
+    let upright_74 = -(rf - rr - d1 * x1 + x2 - x14);
+    let upright_82 = -(upright_22 * upright_74);
+    let upright_84 = x55;
+    let upright_89 = -(upright_22 * upright_84);
+    let upright_90 = g * x64;
+    let upright_91 = upright_90 + upright_47 * upright_82;
+    let pr26 = pr0 * pr1;
+    let upright_96 = -pr26;
+    let upright_97 = g * pr5 + g * pr4;
+    let upright_98 = upright_97 + upright_47 * upright_89 - upright_33 * upright_91;
+    let upright_99 = x63;
+    let upright_100 = upright_99 - upright_37 * upright_91 - upright_57 * upright_98;
+    let upright_101 = -(x41 * pr0);
+    let upright_102 = upright_101 - upright_41 * upright_91 - upright_63 * upright_98
+        - upright_65 * upright_100;
+    let upright_103 = upright_96 - upright_45 * upright_91 - upright_55 * upright_98
+        - upright_61 * upright_100 - upright_69 * upright_102;
+    let upright_104 = upright_103 * i4;
+    let upright_105 = upright_102 * i3 - upright_69 * upright_104;
+    let upright_106 = upright_100 * i2 - upright_61 * upright_104
+        - upright_65 * upright_105;
+    let upright_107 = upright_98 * i1 - upright_55 * upright_104
+        - upright_63 * upright_105 - upright_57 * upright_106;
+    let upright_108 = upright_91 * i0 - upright_45 * upright_104
+        - upright_41 * upright_105 - upright_37 * upright_106 - upright_33 * upright_107;
+    let upright_114 = x55;
+    let pr13 = rf * x0;
+    let upright_118 = pr13;
+    let upright_119 = upright_17 * upright_118;
+    let upright_122 = -(upright_22 * upright_114);
+    let upright_123 = -(rr * upright_119);
+    let upright_124 = upright_19 * upright_123;
+    let upright_128 = x14 - rf * x1.powi(2i32);
+    let upright_134 = -(upright_22 * upright_128);
+    let upright_135 = u6 * upright_124;
+    let pr2 = if22 * upright_46;
+    let pr6 = x1 * pr2;
+    let x78 = pr6;
+    let pr7 = u6 * id22;
+    let x79 = x1 * pr7 + x78;
+    let x80 = x0 * x79;
+    let x81 = x0 * pr2;
+    let pr18 = x0 * pr7;
+    let x82 = x80 - x1 * pr18 - x0 * pr6;
+    let upright_136 = upright_135 * x82;
+    let x83 = pr18 + x81;
+    let x84 = x0 * x83;
+    let x85 = x1 * x79 + x84;
+    let upright_137 = g * x38 + upright_135 * x85;
+    let x86 = -(upright_48 * upright_135);
+    let upright_138 = x86;
+    let upright_139 = -upright_138;
+    let upright_140 = x86;
+    let upright_141 = -upright_140;
+    let upright_142 = -(upright_139 - upright_141);
+    let upright_143 = upright_19 * upright_142;
+    let upright_144 = upright_20 * upright_136 + upright_137 + upright_47 * upright_122
+        - x67 * upright_143 - x66 * upright_139;
+    let pr17 = g * x1;
+    let upright_149 = pr5 * pr17 + pr4 * pr17 + upright_135 * pr6;
+    let upright_150 = upright_32 * upright_136 + upright_149 + upright_47 * upright_134
+        - x71 * upright_143 - x70 * upright_139 - upright_33 * upright_144;
+    let upright_151 = -(upright_35 * upright_143 + upright_34 * upright_139
+        + upright_37 * upright_144 + upright_57 * upright_150);
+    let upright_152 = -(upright_39 * upright_143 + upright_38 * upright_139
+        + upright_41 * upright_144 + upright_63 * upright_150
+        + upright_65 * upright_151);
+    let upright_153 = -(upright_43 * upright_143 + upright_42 * upright_139
+        + upright_45 * upright_144 + upright_55 * upright_150 + upright_61 * upright_151
+        + upright_69 * upright_152);
+    let upright_154 = upright_153 * i4;
+    let upright_155 = upright_152 * i3 - upright_69 * upright_154;
+    let upright_156 = upright_151 * i2 - upright_61 * upright_154
+        - upright_65 * upright_155;
+    let upright_157 = upright_150 * i1 - upright_55 * upright_154
+        - upright_63 * upright_155 - upright_57 * upright_156;
+    let upright_158 = upright_144 * i0 - upright_45 * upright_154
+        - upright_41 * upright_155 - upright_37 * upright_156 - upright_33 * upright_157;
+    let upright_169 = x63;
+    let x87 = -(pr1 * pr10);
+    let upright_174 = x87;
+    let upright_175 = -(upright_33 * upright_169);
+    let upright_176 = -(d5_flexible_rider.powi(2i32) * k9 * stiffness_factor
+        + g * (x5 * pr8 + x5 * pr3));
+    let upright_177 = upright_176 - upright_37 * upright_169 - upright_57 * upright_175;
+    let upright_178 = -((x29 + x5 * pr22) * pr0);
+    let upright_179 = upright_178 - upright_41 * upright_169 - upright_63 * upright_175
+        - upright_65 * upright_177;
+    let upright_180 = upright_174 - upright_45 * upright_169 - upright_55 * upright_175
+        - upright_61 * upright_177 - upright_69 * upright_179;
+    let upright_181 = upright_180 * i4;
+    let upright_182 = upright_179 * i3 - upright_69 * upright_181;
+    let upright_183 = upright_177 * i2 - upright_61 * upright_181
+        - upright_65 * upright_182;
+    let upright_184 = upright_175 * i1 - upright_55 * upright_181
+        - upright_63 * upright_182 - upright_57 * upright_183;
+    let upright_185 = upright_169 * i0 - upright_45 * upright_181
+        - upright_41 * upright_182 - upright_37 * upright_183 - upright_33 * upright_184;
+    let upright_196 = -(l8 * pr0);
+    let upright_201 = x87;
+    let upright_202 = -(upright_33 * upright_196);
+    let pr19 = l8 * pr10;
+    let upright_203 = -pr19;
+    let upright_204 = upright_203 - upright_37 * upright_196 - upright_57 * upright_202;
+    let upright_205 = -(k10 * stiffness_factor + pr19);
+    let upright_206 = upright_205 - upright_41 * upright_196 - upright_63 * upright_202
+        - upright_65 * upright_204;
+    let upright_207 = upright_201 - upright_45 * upright_196 - upright_55 * upright_202
+        - upright_61 * upright_204 - upright_69 * upright_206;
+    let upright_208 = upright_207 * i4;
+    let upright_209 = upright_206 * i3 - upright_69 * upright_208;
+    let upright_210 = upright_204 * i2 - upright_61 * upright_208
+        - upright_65 * upright_209;
+    let upright_211 = upright_202 * i1 - upright_55 * upright_208
+        - upright_63 * upright_209 - upright_57 * upright_210;
+    let upright_212 = upright_196 * i0 - upright_45 * upright_208
+        - upright_41 * upright_209 - upright_37 * upright_210 - upright_33 * upright_211;
+    let upright_223 = l7 * pr0;
+    let upright_228 = -(k11 * stiffness_factor - x6 * pr26);
+    let upright_229 = -(upright_33 * upright_223);
+    let upright_230 = x56;
+    let upright_231 = upright_230 - upright_37 * upright_223 - upright_57 * upright_229;
+    let upright_232 = x56;
+    let upright_233 = upright_232 - upright_41 * upright_223 - upright_63 * upright_229
+        - upright_65 * upright_231;
+    let upright_234 = upright_228 - upright_45 * upright_223 - upright_55 * upright_229
+        - upright_61 * upright_231 - upright_69 * upright_233;
+    let upright_235 = upright_234 * i4;
+    let upright_236 = upright_233 * i3 - upright_69 * upright_235;
+    let upright_237 = upright_231 * i2 - upright_61 * upright_235
+        - upright_65 * upright_236;
+    let upright_238 = upright_229 * i1 - upright_55 * upright_235
+        - upright_63 * upright_236 - upright_57 * upright_237;
+    let upright_239 = upright_223 * i0 - upright_45 * upright_235
+        - upright_41 * upright_236 - upright_37 * upright_237 - upright_33 * upright_238;
+    let upright_240 = -(x84 - upright_20 * x82 + x1.powi(2i32) * pr7
+        + x1.powi(2i32) * pr2);
+    let upright_241 = x80 + upright_20 * x85 - x1 * x83;
+    let x88 = -(upright_20 * upright_48);
+    let upright_242 = x88;
+    let upright_243 = -upright_242;
+    let upright_244 = x88;
+    let upright_245 = -upright_244;
+    let upright_246 = -(upright_243 - upright_245);
+    let upright_247 = upright_19 * upright_246;
+    let upright_248 = upright_20 * upright_240 + upright_241 - x67 * upright_247
+        - x66 * upright_243;
+    let upright_249 = -(x81 - upright_20 * pr6);
+    let upright_250 = upright_32 * upright_240 + upright_249 - x71 * upright_247
+        - x70 * upright_243 - upright_33 * upright_248;
+    let upright_251 = -(upright_35 * upright_247 + upright_34 * upright_243
+        + upright_37 * upright_248 + upright_57 * upright_250);
+    let upright_252 = -(upright_39 * upright_247 + upright_38 * upright_243
+        + upright_41 * upright_248 + upright_63 * upright_250
+        + upright_65 * upright_251);
+    let upright_253 = -(upright_43 * upright_247 + upright_42 * upright_243
+        + upright_45 * upright_248 + upright_55 * upright_250 + upright_61 * upright_251
+        + upright_69 * upright_252);
+    let upright_254 = upright_253 * i4;
+    let upright_255 = upright_252 * i3 - upright_69 * upright_254;
+    let upright_256 = upright_251 * i2 - upright_61 * upright_254
+        - upright_65 * upright_255;
+    let upright_257 = upright_250 * i1 - upright_55 * upright_254
+        - upright_63 * upright_255 - upright_57 * upright_256;
+    let upright_258 = upright_248 * i0 - upright_45 * upright_254
+        - upright_41 * upright_255 - upright_37 * upright_256 - upright_33 * upright_257;
+    let upright_259 = -(x78 - upright_32 * x82);
+    let upright_260 = x81 + upright_32 * x85;
+    let pr24 = upright_32 * upright_48;
+    let upright_261 = -pr24;
+    let upright_262 = -upright_261;
+    let upright_263 = -(pr24 - upright_46 * pr13);
+    let upright_264 = -upright_263;
+    let upright_265 = -(upright_262 - upright_264);
+    let upright_266 = upright_19 * upright_265;
+    let upright_267 = upright_20 * upright_259 + upright_260 - x67 * upright_266
+        - x66 * upright_262;
+    let upright_268 = upright_32 * pr6;
+    let upright_269 = upright_32 * upright_259 + upright_268 - x71 * upright_266
+        - x70 * upright_262 - upright_33 * upright_267;
+    let upright_270 = -(upright_35 * upright_266 + upright_34 * upright_262
+        + upright_37 * upright_267 + upright_57 * upright_269);
+    let upright_271 = -(upright_39 * upright_266 + upright_38 * upright_262
+        + upright_41 * upright_267 + upright_63 * upright_269
+        + upright_65 * upright_270);
+    let upright_272 = -(upright_43 * upright_266 + upright_42 * upright_262
+        + upright_45 * upright_267 + upright_55 * upright_269 + upright_61 * upright_270
+        + upright_69 * upright_271);
+    let upright_273 = upright_272 * i4;
+    let upright_274 = upright_271 * i3 - upright_69 * upright_273;
+    let upright_275 = upright_270 * i2 - upright_61 * upright_273
+        - upright_65 * upright_274;
+    let upright_276 = upright_269 * i1 - upright_55 * upright_273
+        - upright_63 * upright_274 - upright_57 * upright_275;
+    let upright_277 = upright_267 * i0 - upright_45 * upright_273
+        - upright_41 * upright_274 - upright_37 * upright_275 - upright_33 * upright_276;
+    let upright_278 = -(d5_flexible_rider.powi(2i32) * c9 * damping_factor);
+    let upright_279 = -(upright_65 * upright_278);
+    let upright_280 = -(upright_61 * upright_278 + upright_69 * upright_279);
+    let upright_281 = upright_280 * i4;
+    let upright_282 = upright_279 * i3 - upright_69 * upright_281;
+    let upright_283 = upright_278 * i2 - upright_61 * upright_281
+        - upright_65 * upright_282;
+    let upright_284 = -(upright_55 * upright_281 + upright_63 * upright_282
+        + upright_57 * upright_283);
+    let upright_285 = -(upright_45 * upright_281 + upright_41 * upright_282
+        + upright_37 * upright_283 + upright_33 * upright_284);
+    let upright_286 = -(c10 * damping_factor);
+    let upright_287 = -(upright_69 * upright_286);
+    let upright_288 = upright_287 * i4;
+    let upright_289 = upright_286 * i3 - upright_69 * upright_288;
+    let upright_290 = -(upright_61 * upright_288 + upright_65 * upright_289);
+    let upright_291 = -(upright_55 * upright_288 + upright_63 * upright_289
+        + upright_57 * upright_290);
+    let upright_292 = -(upright_45 * upright_288 + upright_41 * upright_289
+        + upright_37 * upright_290 + upright_33 * upright_291);
+    let upright_293 = -(c11 * damping_factor);
+    let upright_294 = upright_293 * i4;
+    let upright_295 = -(upright_69 * upright_294);
+    let upright_296 = -(upright_61 * upright_294 + upright_65 * upright_295);
+    let upright_297 = -(upright_55 * upright_294 + upright_63 * upright_295
+        + upright_57 * upright_296);
+    let upright_298 = -(upright_45 * upright_294 + upright_41 * upright_295
+        + upright_37 * upright_296 + upright_33 * upright_297);
+    let upright_299 = -upright_33;
+    let upright_300 = -(upright_37 + upright_57 * upright_299);
+    let upright_301 = -(upright_41 + upright_63 * upright_299
+        + upright_65 * upright_300);
+    let upright_302 = -(upright_45 + upright_55 * upright_299 + upright_61 * upright_300
+        + upright_69 * upright_301);
+    let upright_303 = upright_302 * i4;
+    let upright_304 = upright_301 * i3 - upright_69 * upright_303;
+    let upright_305 = upright_300 * i2 - upright_61 * upright_303
+        - upright_65 * upright_304;
+    let upright_306 = upright_299 * i1 - upright_55 * upright_303
+        - upright_63 * upright_304 - upright_57 * upright_305;
+    let upright_307 = x69 - upright_45 * upright_303 - upright_41 * upright_304
+        - upright_37 * upright_305 - upright_33 * upright_306;
+    let upright_308 = -upright_57;
+    let upright_309 = -(upright_63 + upright_65 * upright_308);
+    let upright_310 = -(upright_55 + upright_61 * upright_308
+        + upright_69 * upright_309);
+    let upright_311 = upright_310 * i4;
+    let upright_312 = upright_309 * i3 - upright_69 * upright_311;
+    let upright_313 = upright_308 * i2 - upright_61 * upright_311
+        - upright_65 * upright_312;
+    let upright_314 = x75 - upright_55 * upright_311 - upright_63 * upright_312
+        - upright_57 * upright_313;
+    let upright_315 = -(upright_45 * upright_311 + upright_41 * upright_312
+        + upright_37 * upright_313 + upright_33 * upright_314);
+    let upright_316 = x0 * d4_lateral + x1 * d5_lateral;
+    let upright_317 = rr - x0 * d5_lateral + x1 * d4_lateral;
+    let upright_318 = upright_20 * upright_316 + upright_317;
+    let upright_319 = upright_32 * upright_316 - upright_33 * upright_318;
+    let upright_320 = -(upright_37 * upright_318 + upright_57 * upright_319);
+    let upright_321 = -(upright_41 * upright_318 + upright_63 * upright_319
+        + upright_65 * upright_320);
+    let upright_322 = -(upright_45 * upright_318 + upright_55 * upright_319
+        + upright_61 * upright_320 + upright_69 * upright_321);
+    let upright_323 = upright_322 * i4;
+    let upright_324 = upright_321 * i3 - upright_69 * upright_323;
+    let upright_325 = upright_320 * i2 - upright_61 * upright_323
+        - upright_65 * upright_324;
+    let upright_326 = upright_319 * i1 - upright_55 * upright_323
+        - upright_63 * upright_324 - upright_57 * upright_325;
+    let upright_327 = upright_318 * i0 - upright_45 * upright_323
+        - upright_41 * upright_324 - upright_37 * upright_325 - upright_33 * upright_326;
+    let upright_328 = -upright_65;
+    let upright_329 = -(upright_61 + upright_69 * upright_328);
+    let upright_330 = upright_329 * i4;
+    let upright_331 = upright_328 * i3 - upright_69 * upright_330;
+    let upright_332 = x76 - upright_61 * upright_330 - upright_65 * upright_331;
+    let upright_333 = -(upright_55 * upright_330 + upright_63 * upright_331
+        + upright_57 * upright_332);
+    let upright_334 = -(upright_45 * upright_330 + upright_41 * upright_331
+        + upright_37 * upright_332 + upright_33 * upright_333);
+    let upright_335 = -upright_69;
+    let upright_336 = upright_335 * i4;
+    let upright_337 = x77 - upright_69 * upright_336;
+    let upright_338 = -(upright_61 * upright_336 + upright_65 * upright_337);
+    let upright_339 = -(upright_55 * upright_336 + upright_63 * upright_337
+        + upright_57 * upright_338);
+    let upright_340 = -(upright_45 * upright_336 + upright_41 * upright_337
+        + upright_37 * upright_338 + upright_33 * upright_339);
+    let upright_341 = i4;
+    let upright_342 = -(upright_69 * upright_341);
+    let upright_343 = -(upright_61 * upright_341 + upright_65 * upright_342);
+    let upright_344 = -(upright_55 * upright_341 + upright_63 * upright_342
+        + upright_57 * upright_343);
+    let upright_345 = -(upright_45 * upright_341 + upright_41 * upright_342
+        + upright_37 * upright_343 + upright_33 * upright_344);
+    a_r[0usize] = 0.0;
+    a_r[1usize] = 0.0;
+    a_r[2usize] = 0.0;
+    a_r[3usize] = 0.0;
+    a_r[4usize] = 0.0;
+    a_r[5usize] = 1.0;
+    a_r[6usize] = 0.0;
+    a_r[7usize] = 0.0;
+    a_r[8usize] = 0.0;
+    a_r[9usize] = 0.0;
+    a_r[10usize] = 0.0;
+    a_r[11usize] = 0.0;
+    a_r[12usize] = 0.0;
+    a_r[13usize] = 0.0;
+    a_r[14usize] = 0.0;
+    a_r[15usize] = 0.0;
+    a_r[16usize] = 1.0;
+    a_r[17usize] = 0.0;
+    a_r[18usize] = 0.0;
+    a_r[19usize] = 0.0;
+    a_r[20usize] = 0.0;
+    a_r[21usize] = 0.0;
+    a_r[22usize] = 0.0;
+    a_r[23usize] = 0.0;
+    a_r[24usize] = 0.0;
+    a_r[25usize] = 0.0;
+    a_r[26usize] = 0.0;
+    a_r[27usize] = 1.0;
+    a_r[28usize] = 0.0;
+    a_r[29usize] = 0.0;
+    a_r[30usize] = 0.0;
+    a_r[31usize] = 0.0;
+    a_r[32usize] = 0.0;
+    a_r[33usize] = 0.0;
+    a_r[34usize] = 0.0;
+    a_r[35usize] = 0.0;
+    a_r[36usize] = 0.0;
+    a_r[37usize] = 0.0;
+    a_r[38usize] = 1.0;
+    a_r[39usize] = 0.0;
+    a_r[40usize] = 0.0;
+    a_r[41usize] = 0.0;
+    a_r[42usize] = 0.0;
+    a_r[43usize] = 0.0;
+    a_r[44usize] = 0.0;
+    a_r[45usize] = 0.0;
+    a_r[46usize] = 0.0;
+    a_r[47usize] = 0.0;
+    a_r[48usize] = 0.0;
+    a_r[49usize] = 1.0;
+    a_r[50usize] = upright_108;
+    a_r[51usize] = upright_158;
+    a_r[52usize] = upright_185;
+    a_r[53usize] = upright_212;
+    a_r[54usize] = upright_239;
+    a_r[55usize] = upright_258;
+    a_r[56usize] = upright_277;
+    a_r[57usize] = upright_285;
+    a_r[58usize] = upright_292;
+    a_r[59usize] = upright_298;
+    a_r[60usize] = upright_107;
+    a_r[61usize] = upright_157;
+    a_r[62usize] = upright_184;
+    a_r[63usize] = upright_211;
+    a_r[64usize] = upright_238;
+    a_r[65usize] = upright_257;
+    a_r[66usize] = upright_276;
+    a_r[67usize] = upright_284;
+    a_r[68usize] = upright_291;
+    a_r[69usize] = upright_297;
+    a_r[70usize] = upright_106;
+    a_r[71usize] = upright_156;
+    a_r[72usize] = upright_183;
+    a_r[73usize] = upright_210;
+    a_r[74usize] = upright_237;
+    a_r[75usize] = upright_256;
+    a_r[76usize] = upright_275;
+    a_r[77usize] = upright_283;
+    a_r[78usize] = upright_290;
+    a_r[79usize] = upright_296;
+    a_r[80usize] = upright_105;
+    a_r[81usize] = upright_155;
+    a_r[82usize] = upright_182;
+    a_r[83usize] = upright_209;
+    a_r[84usize] = upright_236;
+    a_r[85usize] = upright_255;
+    a_r[86usize] = upright_274;
+    a_r[87usize] = upright_282;
+    a_r[88usize] = upright_289;
+    a_r[89usize] = upright_295;
+    a_r[90usize] = upright_104;
+    a_r[91usize] = upright_154;
+    a_r[92usize] = upright_181;
+    a_r[93usize] = upright_208;
+    a_r[94usize] = upright_235;
+    a_r[95usize] = upright_254;
+    a_r[96usize] = upright_273;
+    a_r[97usize] = upright_281;
+    a_r[98usize] = upright_288;
+    a_r[99usize] = upright_294;
+    b_r[0usize] = 0.0;
+    b_r[1usize] = 0.0;
+    b_r[2usize] = 0.0;
+    b_r[3usize] = 0.0;
+    b_r[4usize] = 0.0;
+    b_r[5usize] = 0.0;
+    b_r[6usize] = 0.0;
+    b_r[7usize] = 0.0;
+    b_r[8usize] = 0.0;
+    b_r[9usize] = 0.0;
+    b_r[10usize] = 0.0;
+    b_r[11usize] = 0.0;
+    b_r[12usize] = 0.0;
+    b_r[13usize] = 0.0;
+    b_r[14usize] = 0.0;
+    b_r[15usize] = 0.0;
+    b_r[16usize] = 0.0;
+    b_r[17usize] = 0.0;
+    b_r[18usize] = 0.0;
+    b_r[19usize] = 0.0;
+    b_r[20usize] = 0.0;
+    b_r[21usize] = 0.0;
+    b_r[22usize] = 0.0;
+    b_r[23usize] = 0.0;
+    b_r[24usize] = 0.0;
+    b_r[25usize] = 0.0;
+    b_r[26usize] = 0.0;
+    b_r[27usize] = 0.0;
+    b_r[28usize] = 0.0;
+    b_r[29usize] = 0.0;
+    b_r[30usize] = upright_307;
+    b_r[31usize] = upright_315;
+    b_r[32usize] = upright_327;
+    b_r[33usize] = upright_334;
+    b_r[34usize] = upright_340;
+    b_r[35usize] = upright_345;
+    b_r[36usize] = upright_306;
+    b_r[37usize] = upright_314;
+    b_r[38usize] = upright_326;
+    b_r[39usize] = upright_333;
+    b_r[40usize] = upright_339;
+    b_r[41usize] = upright_344;
+    b_r[42usize] = upright_305;
+    b_r[43usize] = upright_313;
+    b_r[44usize] = upright_325;
+    b_r[45usize] = upright_332;
+    b_r[46usize] = upright_338;
+    b_r[47usize] = upright_343;
+    b_r[48usize] = upright_304;
+    b_r[49usize] = upright_312;
+    b_r[50usize] = upright_324;
+    b_r[51usize] = upright_331;
+    b_r[52usize] = upright_337;
+    b_r[53usize] = upright_342;
+    b_r[54usize] = upright_303;
+    b_r[55usize] = upright_311;
+    b_r[56usize] = upright_323;
+    b_r[57usize] = upright_330;
+    b_r[58usize] = upright_336;
+    b_r[59usize] = upright_341;
+    pivots[0usize] = upright_10;
+    pivots[1usize] = 1.0;
+    pivots[2usize] = 1.0;
+    pivots[3usize] = rf;
+    pivots[4usize] = upright_18;
+    pivots[5usize] = upright_23;
+    pivots[6usize] = upright_50;
+    pivots[7usize] = upright_53;
+    pivots[8usize] = upright_58;
+    pivots[9usize] = upright_66;
+    pivots[10usize] = upright_70;
+    pivots[11usize] = x68;
+    pivots[12usize] = x72;
+    pivots[13usize] = upright_52 + x73 + x74;
+    pivots[14usize] = upright_56;
+    pivots[15usize] = upright_62;
+    pivots[16usize] = upright_49;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = 0.0;
+    b[4usize] = upright_10;
+    b[5usize] = 0.0;
+    b[6usize] = 0.0;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = 0.0;
+    b[10usize] = 0.0;
+    b[11usize] = 1.0;
+    b[12usize] = 0.0;
+    b[13usize] = 0.0;
+    b[14usize] = 0.0;
+    b[15usize] = rr;
+    b[16usize] = rr;
+    b[17usize] = 0.0;
+    b[18usize] = 0.0;
+    b[19usize] = 0.0;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = 0.0;
+    b[23usize] = 1.0;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = 0.0;
+    b[28usize] = 0.0;
+    b[29usize] = 0.0;
+    b[30usize] = 0.0;
+    b[31usize] = 0.0;
+    b[32usize] = 0.0;
+    b[33usize] = 1.0;
+    b[34usize] = 0.0;
+    b[35usize] = 0.0;
+    b[36usize] = 0.0;
+    b[37usize] = upright_13;
+    b[38usize] = 0.0;
+    b[39usize] = 0.0;
+    b[40usize] = rf;
+    b[41usize] = 0.0;
+    b[42usize] = 0.0;
+    b[43usize] = 0.0;
+    b[44usize] = 0.0;
+    b[45usize] = 1.0;
+    b[46usize] = upright_18;
+    b[47usize] = upright_15;
+    b[48usize] = 0.0;
+    b[49usize] = 0.0;
+    b[50usize] = upright_30;
+    b[51usize] = 0.0;
+    b[52usize] = 0.0;
+    b[53usize] = 0.0;
+    b[54usize] = 0.0;
+}
 /// The `lateral+flexible_rider` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the de Lorenzo flexible rider: lower body leaning on a foot pivot with a lateral seat spring, upper body leaning and twisting at the hip (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LateralFlexibleRider;
@@ -12728,5 +13499,34 @@ impl Model for LateralFlexibleRider {
         };
         upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
         true
+    }
+    fn upright_linear(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        a: &mut [f64],
+        b: &mut [f64],
+    ) -> Option<bool> {
+        let (a_r, b_r): (&mut [f64; 100usize], &mut [f64; 60usize]) = (
+            a.try_into().ok()?,
+            b.try_into().ok()?,
+        );
+        let (mut pivots, mut bm) = ([0.0; 17usize], [0.0; NC * NU]);
+        upright_linear(
+            q.try_into().ok()?,
+            u.try_into().ok()?,
+            p.try_into().ok()?,
+            a_r,
+            b_r,
+            &mut pivots,
+            &mut bm,
+        );
+        Some(
+            kane_runtime::fixed::pivots_are_safe::<
+                NU,
+                NC,
+            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+        )
     }
 }

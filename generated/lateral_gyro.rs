@@ -441,6 +441,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1317usize),
         ("state_accelerations", 2189usize),
+        ("upright_linear", 451usize),
     ],
     components: &["whipple", "lateral", "gyro"],
     roles: Roles {
@@ -7372,6 +7373,333 @@ pub fn state_accelerations(
     b[43usize] = b_4_7_;
     b[44usize] = 0.0;
 }
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 451 operations.
+#[inline(never)]
+pub fn upright_linear(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    a_r: &mut [f64; 16usize],
+    b_r: &mut [f64; 12usize],
+    pivots: &mut [f64; 13usize],
+    b: &mut [f64; 45usize],
+) {
+    let q5 = q[4usize];
+    let u6 = u[5usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4 = p[26usize];
+    let d5 = p[27usize];
+    let u9 = u[8usize];
+    let mg = p[28usize];
+    let ig11 = p[29usize];
+    let ig22 = p[30usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x0;
+    let x3 = l1 * x0 + l2 * x1;
+    let x4 = rr - l2 * x0 + l1 * x1;
+    let x5 = d2 + l4;
+    let x6 = d3 + l3;
+    let x7 = d3 * x1;
+    let x8 = ic31 * x1;
+    let x9 = ic31 * x0;
+    let x10 = ie31 * x1;
+    let x11 = mc * x4;
+    let x12 = rr * md;
+    let x13 = mf + mg;
+    let x14 = ic33 * x0;
+    let x15 = ic11 * x1;
+    let x16 = if11 + ig11;
+    let x17 = x0 * x16;
+    let x18 = x1 * x16;
+    let x19 = ie33 + if11 + ig11;
+    let x20 = ie31 * x0;
+    let x21 = ie33 * x0;
+    let pr7 = mc * x3;
+    let x22 = pr7;
+    let x23 = d1 + d3 + l3;
+    let x24 = x1 * x5 + x0 * x23;
+    let x25 = d1 + d3;
+    let x26 = x1 * x25;
+    let x27 = d2 * x1 + x0 * x25;
+    let pr3 = me * x6;
+    let x28 = pr3;
+    let pr8 = me * x24;
+    let x29 = pr8;
+    let x30 = ie11 * x1;
+    let x31 = d3 - rf * x1;
+    let pr4 = d3 * x13;
+    let x32 = pr4 + x28;
+    let x33 = rr - x0 * x5 + x1 * x23;
+    let x34 = rr - x2 + x26;
+    let x35 = me * x33;
+    let upright_1 = mc + md + me + mf + mg;
+    let pr9 = mf * x27;
+    let pr10 = mg * x27;
+    let upright_4 = x22 + x29 + pr9 + pr10;
+    let upright_5 = x11 + x12 + x35 + x13 * x34;
+    let upright_6 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11
+        + mc * x3.powi(2i32) - x1 * (x9 - x15) - x1 * (x20 - x30)
+        - x0 * (x8 + x10 - x14 - x17 - x21) + me * x24.powi(2i32) + mf * x27.powi(2i32)
+        + mg * x27.powi(2i32);
+    let upright_7 = x4 * pr7 + x33 * pr8 + x34 * pr9 + x34 * pr10
+        - x1 * (x8 + x10 - x14 - x21)
+        + x0 * (x9 - if11 * x1 - x1 * ig11 - x15 + x18 + x20 - x30);
+    let upright_8 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
+        + x0 * (ic11 * x0 + x8 + x10 + x17 + ie11 * x0)
+        + x1 * (x9 + ic33 * x1 + ie33 * x1 + x18 + x20) + me * x33.powi(2i32)
+        + mf * x34.powi(2i32) + mg * x34.powi(2i32);
+    let upright_11 = if22 + ig22;
+    let upright_12 = -x27;
+    let upright_15 = rf + x2 - x26;
+    let upright_17 = -(rf - rr + x2 - x26);
+    let upright_18 = -upright_17;
+    let x36 = 1.0 / rf;
+    let upright_19 = x36;
+    let upright_20 = x27;
+    let upright_21 = 1.0 / upright_20;
+    let upright_22 = upright_18 * upright_21;
+    let upright_23 = x36;
+    let upright_24 = 1.0 / upright_12;
+    let x37 = upright_5 + upright_4 * upright_22;
+    let x38 = upright_7 + upright_6 * upright_22;
+    let x39 = upright_8 + upright_7 * upright_22 + upright_22 * x38;
+    let upright_25 = x39;
+    let i0 = 1.0 / upright_25;
+    let upright_26 = rr * upright_23;
+    let upright_27 = -rr;
+    let x40 = i0;
+    let upright_28 = x40;
+    let upright_29 = x32;
+    let upright_30 = -(x10 - x0 * x19 - x24 * pr3 - x27 * pr4);
+    let upright_31 = x1 * x19 + x20 + x34 * pr4 + x33 * pr3;
+    let upright_32 = x31;
+    let upright_33 = -upright_32;
+    let upright_34 = upright_21 * upright_33;
+    let x41 = upright_29 + upright_4 * upright_34;
+    let x42 = upright_30 + upright_6 * upright_34;
+    let upright_35 = upright_28
+        * (upright_31 + upright_7 * upright_34 + upright_22 * x42);
+    let upright_36 = u6 * upright_26;
+    let x43 = u9 + upright_36;
+    let upright_37 = -(g * (x22 + x29 + x13 * x27));
+    let upright_38 = u6 * upright_27;
+    let x44 = id22 + upright_1 * upright_27.powi(2i32)
+        + upright_11 * upright_26.powi(2i32);
+    let upright_39 = x44;
+    let upright_40 = 1.0 / upright_39;
+    let upright_41 = ig22 * upright_26 * upright_40;
+    let upright_42 = ie33 + if11 + ig11 + me * x6.powi(2i32) + d3.powi(2i32) * x13;
+    let x45 = upright_30 * upright_34;
+    let x46 = upright_34 * x42;
+    let upright_43 = upright_42 + x45 + x46 - upright_25 * upright_35.powi(2i32);
+    let i1 = 1.0 / upright_43;
+    let upright_45 = ig22 - upright_39 * upright_41.powi(2i32);
+    let upright_50 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_58 = -(upright_24 * upright_50);
+    let upright_60 = x31;
+    let upright_65 = -(upright_24 * upright_60);
+    let upright_67 = g * (x11 + x12 + x35 + mf * x34 + mg * x34);
+    let upright_68 = upright_67 + upright_37 * upright_58;
+    let upright_71 = g * x32;
+    let upright_72 = upright_71 + upright_37 * upright_65 - upright_35 * upright_68;
+    let upright_73 = upright_72 * i1;
+    let upright_74 = upright_68 * i0 - upright_35 * upright_73;
+    let upright_80 = x31;
+    let pr6 = rf * x0;
+    let upright_84 = pr6;
+    let upright_85 = upright_19 * upright_84;
+    let upright_88 = -(upright_24 * upright_80);
+    let upright_89 = -(rr * upright_85);
+    let upright_90 = upright_21 * upright_89;
+    let upright_94 = x7 - rf * x1.powi(2i32);
+    let upright_100 = -(upright_24 * upright_94);
+    let upright_104 = u6 * upright_90;
+    let pr0 = if22 * upright_36;
+    let x47 = x1 * pr0;
+    let pr1 = ig22 * x43;
+    let x48 = x1 * pr1;
+    let pr2 = u6 * id22;
+    let x49 = x1 * pr2 + x47 + x48;
+    let x50 = x0 * x49;
+    let x51 = x0 * pr0;
+    let x52 = x0 * pr1;
+    let pr5 = x0 * x1;
+    let x53 = x50 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_105 = upright_104 * x53;
+    let x54 = x0 * pr2 + x51 + x52;
+    let x55 = x0 * x54;
+    let x56 = x1 * x49 + x55;
+    let upright_106 = upright_104 * x56 + g * (x28 + d3 * mf + d3 * mg);
+    let x57 = -(upright_38 * upright_104);
+    let upright_107 = x57;
+    let upright_108 = -upright_107;
+    let upright_109 = x57;
+    let upright_110 = -upright_109;
+    let upright_111 = -(upright_108 - upright_110);
+    let upright_112 = upright_21 * upright_111;
+    let upright_113 = upright_22 * upright_105 + upright_106 + upright_37 * upright_88
+        - x38 * upright_112 - x37 * upright_108;
+    let x58 = x47 + x48;
+    let upright_116 = upright_104 * x58 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+    let upright_117 = upright_34 * upright_105 + upright_116 + upright_37 * upright_100
+        - x42 * upright_112 - x41 * upright_108 - upright_35 * upright_113;
+    let upright_118 = upright_117 * i1;
+    let upright_119 = upright_113 * i0 - upright_35 * upright_118;
+    let upright_120 = -(x55 - upright_22 * x53 + x1.powi(2i32) * pr2
+        + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
+    let upright_121 = x50 + upright_22 * x56 - x1 * x54;
+    let x59 = -(upright_22 * upright_38);
+    let upright_122 = x59;
+    let upright_123 = -upright_122;
+    let upright_124 = x59;
+    let upright_125 = -upright_124;
+    let upright_126 = -(upright_123 - upright_125);
+    let upright_127 = upright_21 * upright_126;
+    let upright_128 = upright_22 * upright_120 + upright_121 - x38 * upright_127
+        - x37 * upright_123;
+    let upright_129 = -(x51 + x52 - upright_22 * x58);
+    let upright_130 = upright_34 * upright_120 + upright_129 - x42 * upright_127
+        - x41 * upright_123 - upright_35 * upright_128;
+    let upright_131 = upright_130 * i1;
+    let upright_132 = upright_128 * i0 - upright_35 * upright_131;
+    let upright_133 = -(x47 + x48 - upright_34 * x53);
+    let upright_134 = upright_34 * x56 + x0 * (pr0 + pr1);
+    let pr11 = upright_34 * upright_38;
+    let upright_135 = -pr11;
+    let upright_136 = -upright_135;
+    let upright_137 = -(pr11 - upright_36 * pr6);
+    let upright_138 = -upright_137;
+    let upright_139 = -(upright_136 - upright_138);
+    let upright_140 = upright_21 * upright_139;
+    let upright_141 = upright_22 * upright_133 + upright_134 - x38 * upright_140
+        - x37 * upright_136;
+    let upright_142 = upright_34 * x58;
+    let upright_143 = upright_34 * upright_133 + upright_142 - x42 * upright_140
+        - x41 * upright_136 - upright_35 * upright_141;
+    let upright_144 = upright_143 * i1;
+    let upright_145 = upright_141 * i0 - upright_35 * upright_144;
+    let upright_146 = -upright_35;
+    let upright_147 = upright_146 * i1;
+    let upright_148 = x40 - upright_35 * upright_147;
+    let upright_149 = i1;
+    let upright_150 = -(upright_35 * upright_149);
+    let upright_151 = x0 * d4 + x1 * d5;
+    let upright_152 = rr - x0 * d5 + x1 * d4;
+    let upright_153 = upright_22 * upright_151 + upright_152;
+    let upright_154 = upright_34 * upright_151 - upright_35 * upright_153;
+    let upright_155 = upright_154 * i1;
+    let upright_156 = upright_153 * i0 - upright_35 * upright_155;
+    a_r[0usize] = 0.0;
+    a_r[1usize] = 0.0;
+    a_r[2usize] = 1.0;
+    a_r[3usize] = 0.0;
+    a_r[4usize] = 0.0;
+    a_r[5usize] = 0.0;
+    a_r[6usize] = 0.0;
+    a_r[7usize] = 1.0;
+    a_r[8usize] = upright_74;
+    a_r[9usize] = upright_119;
+    a_r[10usize] = upright_132;
+    a_r[11usize] = upright_145;
+    a_r[12usize] = upright_73;
+    a_r[13usize] = upright_118;
+    a_r[14usize] = upright_131;
+    a_r[15usize] = upright_144;
+    b_r[0usize] = 0.0;
+    b_r[1usize] = 0.0;
+    b_r[2usize] = 0.0;
+    b_r[3usize] = 0.0;
+    b_r[4usize] = 0.0;
+    b_r[5usize] = 0.0;
+    b_r[6usize] = upright_148;
+    b_r[7usize] = upright_150;
+    b_r[8usize] = upright_156;
+    b_r[9usize] = upright_147;
+    b_r[10usize] = upright_149;
+    b_r[11usize] = upright_155;
+    pivots[0usize] = upright_12;
+    pivots[1usize] = 1.0;
+    pivots[2usize] = 1.0;
+    pivots[3usize] = rf;
+    pivots[4usize] = upright_20;
+    pivots[5usize] = upright_25;
+    pivots[6usize] = upright_39;
+    pivots[7usize] = upright_43;
+    pivots[8usize] = upright_45;
+    pivots[9usize] = x39;
+    pivots[10usize] = x44;
+    pivots[11usize] = upright_42 + x45 + x46;
+    pivots[12usize] = ig22;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = 0.0;
+    b[4usize] = upright_12;
+    b[5usize] = 0.0;
+    b[6usize] = 0.0;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = 1.0;
+    b[10usize] = 0.0;
+    b[11usize] = 0.0;
+    b[12usize] = 0.0;
+    b[13usize] = rr;
+    b[14usize] = rr;
+    b[15usize] = 0.0;
+    b[16usize] = 0.0;
+    b[17usize] = 0.0;
+    b[18usize] = 0.0;
+    b[19usize] = 1.0;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = 1.0;
+    b[28usize] = 0.0;
+    b[29usize] = 0.0;
+    b[30usize] = 0.0;
+    b[31usize] = upright_15;
+    b[32usize] = 0.0;
+    b[33usize] = 0.0;
+    b[34usize] = rf;
+    b[35usize] = 0.0;
+    b[36usize] = 0.0;
+    b[37usize] = 1.0;
+    b[38usize] = upright_20;
+    b[39usize] = upright_17;
+    b[40usize] = 0.0;
+    b[41usize] = 0.0;
+    b[42usize] = upright_32;
+    b[43usize] = 0.0;
+    b[44usize] = 0.0;
+}
 /// The `lateral+gyro` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and a flywheel spinning in the front wheel, the GyroBike (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LateralGyro;
@@ -7623,5 +7951,34 @@ impl Model for LateralGyro {
         };
         upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
         true
+    }
+    fn upright_linear(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        a: &mut [f64],
+        b: &mut [f64],
+    ) -> Option<bool> {
+        let (a_r, b_r): (&mut [f64; 16usize], &mut [f64; 12usize]) = (
+            a.try_into().ok()?,
+            b.try_into().ok()?,
+        );
+        let (mut pivots, mut bm) = ([0.0; 13usize], [0.0; NC * NU]);
+        upright_linear(
+            q.try_into().ok()?,
+            u.try_into().ok()?,
+            p.try_into().ok()?,
+            a_r,
+            b_r,
+            &mut pivots,
+            &mut bm,
+        );
+        Some(
+            kane_runtime::fixed::pivots_are_safe::<
+                NU,
+                NC,
+            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+        )
     }
 }

@@ -497,6 +497,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1775usize),
         ("state_accelerations", 2600usize),
+        ("upright_linear", 589usize),
     ],
     components: &["whipple", "lateral", "lean"],
     roles: Roles {
@@ -8480,6 +8481,423 @@ pub fn state_accelerations(
     b[43usize] = b_4_7_;
     b[44usize] = 0.0;
 }
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 589 operations.
+#[inline(never)]
+pub fn upright_linear(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    a_r: &mut [f64; 36usize],
+    b_r: &mut [f64; 24usize],
+    pivots: &mut [f64; 13usize],
+    b: &mut [f64; 45usize],
+) {
+    let q5 = q[4usize];
+    let u6 = u[5usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4_lateral = p[26usize];
+    let d5 = p[27usize];
+    let d4_lean = p[28usize];
+    let l5 = p[29usize];
+    let l6 = p[30usize];
+    let lam_ = p[31usize];
+    let mg = p[32usize];
+    let ig11 = p[33usize];
+    let ig33 = p[35usize];
+    let ig31 = p[36usize];
+    let k9 = p[37usize];
+    let c9 = p[38usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x0;
+    let x3 = lam_.cos();
+    let x4 = lam_.sin();
+    let x5 = l1 * x0 + l2 * x1;
+    let x6 = rr - l2 * x0 + l1 * x1;
+    let x7 = x0 * x3 + x1 * x4;
+    let x8 = x0 * x4 - x1 * x3;
+    let x9 = d2 + l4;
+    let x10 = d3 + l3;
+    let x11 = d3 * x1;
+    let x12 = ic31 * x1;
+    let x13 = ic31 * x0;
+    let x14 = ie31 * x1;
+    let x15 = ig11 * x7;
+    let x16 = ig31 * x7;
+    let x17 = ic33 * x0;
+    let x18 = ic11 * x1;
+    let x19 = ie33 + if11;
+    let x20 = ie31 * x0;
+    let x21 = ie33 * x0;
+    let x22 = ig11 * x8;
+    let x23 = ig31 * x8;
+    let x24 = if11 * x0;
+    let pr7 = mc * x5;
+    let x25 = pr7;
+    let x26 = d1 + d3 + l3;
+    let x27 = x1 * x9 + x0 * x26;
+    let x28 = d1 + d3;
+    let x29 = x1 * x28;
+    let x30 = d2 * x1 + x0 * x28;
+    let pr2 = me * x10;
+    let pr1 = d3 * mf;
+    let x31 = pr2 + pr1;
+    let pr8 = me * x27;
+    let x32 = pr8;
+    let pr9 = mf * x30;
+    let x33 = pr9;
+    let x34 = ie11 * x1;
+    let x35 = x16 + x22;
+    let x36 = x23 + ig33 * x7;
+    let x37 = d3 - rf * x1;
+    let pr4 = l6 * mg;
+    let pr11 = g * pr4;
+    let x38 = -pr11;
+    let x39 = l5 * x7 - d4_lean * x8 - l6 * x8;
+    let x40 = rr - x0 * x9 + x1 * x26;
+    let x41 = rr - x2 + x29;
+    let x42 = rr - l5 * x8 - d4_lean * x7 - l6 * x7;
+    let x43 = mc * x6 + rr * md + me * x40 + mf * x41 + mg * x42;
+    let x44 = d4_lean + l6;
+    let upright_1 = mc + md + me + mf + mg;
+    let pr13 = mg * x39;
+    let upright_4 = x25 + x32 + x33 + pr13;
+    let upright_5 = x43;
+    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x5.powi(2i32) - x1 * (x13 - x18)
+        - x1 * (x20 - x34) + x8 * x35 + x7 * x36 - x0 * (x12 + x14 - x17 - x21 - x24)
+        + me * x27.powi(2i32) + mf * x30.powi(2i32) + mg * x39.powi(2i32);
+    let upright_7 = x6 * pr7 + x7 * x35 - x8 * x36 + x40 * pr8 + x41 * pr9 + x42 * pr13
+        + x0 * (x13 - x18 + x20 - x34) - x1 * (x12 + x14 - x17 - x21);
+    let upright_8 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x23)
+        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x24 + ie11 * x0)
+        + x1 * (x13 + ic33 * x1 + ie33 * x1 + if11 * x1 + x20) + me * x40.powi(2i32)
+        + mf * x41.powi(2i32) + mg * x42.powi(2i32);
+    let upright_10 = -x30;
+    let upright_13 = rf + x2 - x29;
+    let upright_15 = -(rf - rr + x2 - x29);
+    let upright_16 = -upright_15;
+    let x45 = 1.0 / rf;
+    let upright_17 = x45;
+    let upright_18 = x30;
+    let upright_19 = 1.0 / upright_18;
+    let upright_20 = upright_16 * upright_19;
+    let upright_21 = x45;
+    let upright_22 = 1.0 / upright_10;
+    let x46 = upright_5 + upright_4 * upright_20;
+    let x47 = upright_7 + upright_6 * upright_20;
+    let x48 = upright_8 + upright_7 * upright_20 + upright_20 * x47;
+    let upright_23 = x48;
+    let i0 = 1.0 / upright_23;
+    let upright_24 = rr * upright_21;
+    let upright_25 = -rr;
+    let x49 = i0;
+    let upright_26 = x49;
+    let upright_27 = x31;
+    let upright_28 = -(x14 - x0 * x19 - x27 * pr2 - x30 * pr1);
+    let upright_29 = x1 * x19 + x20 + x40 * pr2 + x41 * pr1;
+    let upright_30 = x37;
+    let upright_31 = -upright_30;
+    let upright_32 = upright_19 * upright_31;
+    let x50 = upright_27 + upright_4 * upright_32;
+    let x51 = upright_28 + upright_6 * upright_32;
+    let upright_33 = upright_26
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x51);
+    let upright_34 = -pr4;
+    let upright_35 = x16 + x22 - x39 * pr4;
+    let upright_36 = x15 - x23 - x42 * pr4;
+    let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
+    let upright_38 = u6 * upright_24;
+    let upright_39 = -(g
+        * (x25 + x32 + x33
+            + mg * (x1 * (l5 * x4 + x3 * x44) + x0 * (l5 * x3 - x4 * x44))));
+    let upright_40 = u6 * upright_25;
+    let upright_41 = ig11 + l6.powi(2i32) * mg;
+    let x52 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
+    let upright_42 = x52;
+    let upright_44 = ie33 + if11 + me * x10.powi(2i32) + d3.powi(2i32) * mf;
+    let x53 = upright_28 * upright_32;
+    let x54 = upright_32 * x51;
+    let upright_45 = upright_44 + x53 + x54 - upright_23 * upright_33.powi(2i32);
+    let i1 = 1.0 / upright_45;
+    let x55 = i1;
+    let upright_46 = x55;
+    let upright_47 = upright_46
+        * (upright_32 * upright_35 - upright_23 * upright_33 * upright_37);
+    let upright_48 = upright_41 - upright_23 * upright_37.powi(2i32)
+        - upright_45 * upright_47.powi(2i32);
+    let i2 = 1.0 / upright_48;
+    let upright_52 = -(rf - rr - d1 * x1 + x2 - x11);
+    let upright_60 = -(upright_22 * upright_52);
+    let upright_62 = x37;
+    let upright_67 = -(upright_22 * upright_62);
+    let upright_68 = g * x43;
+    let upright_69 = upright_68 + upright_39 * upright_60;
+    let upright_72 = x38;
+    let upright_73 = g * pr2 + g * pr1;
+    let upright_74 = upright_73 + upright_39 * upright_67 - upright_33 * upright_69;
+    let upright_75 = upright_72 - upright_37 * upright_69 - upright_47 * upright_74;
+    let upright_76 = upright_75 * i2;
+    let upright_77 = upright_74 * i1 - upright_47 * upright_76;
+    let upright_78 = upright_69 * i0 - upright_37 * upright_76 - upright_33 * upright_77;
+    let upright_84 = x37;
+    let pr6 = rf * x0;
+    let upright_88 = pr6;
+    let upright_89 = upright_17 * upright_88;
+    let upright_92 = -(upright_22 * upright_84);
+    let upright_93 = -(rr * upright_89);
+    let upright_94 = upright_19 * upright_93;
+    let upright_98 = x11 - rf * x1.powi(2i32);
+    let upright_104 = -(upright_22 * upright_98);
+    let upright_105 = u6 * upright_94;
+    let pr0 = if22 * upright_38;
+    let pr3 = x1 * pr0;
+    let x56 = pr3;
+    let pr5 = u6 * id22;
+    let x57 = x1 * pr5 + x56;
+    let x58 = x0 * x57;
+    let x59 = x0 * pr0;
+    let pr12 = x0 * pr5;
+    let x60 = x58 - x1 * pr12 - x0 * pr3;
+    let upright_106 = upright_105 * x60;
+    let x61 = pr12 + x59;
+    let x62 = x0 * x61;
+    let x63 = x1 * x57 + x62;
+    let upright_107 = g * x31 + upright_105 * x63;
+    let x64 = -(upright_40 * upright_105);
+    let upright_108 = x64;
+    let upright_109 = -upright_108;
+    let upright_110 = x64;
+    let upright_111 = -upright_110;
+    let upright_112 = -(upright_109 - upright_111);
+    let upright_113 = upright_19 * upright_112;
+    let upright_114 = upright_20 * upright_106 + upright_107 + upright_39 * upright_92
+        - x47 * upright_113 - x46 * upright_109;
+    let pr10 = g * x1;
+    let upright_117 = pr2 * pr10 + pr1 * pr10 + upright_105 * pr3;
+    let upright_118 = upright_32 * upright_106 + upright_117 + upright_39 * upright_104
+        - x51 * upright_113 - x50 * upright_109 - upright_33 * upright_114;
+    let upright_119 = -(upright_35 * upright_113 + upright_34 * upright_109
+        + upright_37 * upright_114 + upright_47 * upright_118);
+    let upright_120 = upright_119 * i2;
+    let upright_121 = upright_118 * i1 - upright_47 * upright_120;
+    let upright_122 = upright_114 * i0 - upright_37 * upright_120
+        - upright_33 * upright_121;
+    let upright_129 = x38;
+    let upright_132 = -(k9 + x7 * pr11);
+    let upright_133 = -(upright_33 * upright_129);
+    let upright_134 = upright_132 - upright_37 * upright_129 - upright_47 * upright_133;
+    let upright_135 = upright_134 * i2;
+    let upright_136 = upright_133 * i1 - upright_47 * upright_135;
+    let upright_137 = upright_129 * i0 - upright_37 * upright_135
+        - upright_33 * upright_136;
+    let upright_138 = -(x62 - upright_20 * x60 + x1.powi(2i32) * pr5
+        + x1.powi(2i32) * pr0);
+    let upright_139 = x58 + upright_20 * x63 - x1 * x61;
+    let x65 = -(upright_20 * upright_40);
+    let upright_140 = x65;
+    let upright_141 = -upright_140;
+    let upright_142 = x65;
+    let upright_143 = -upright_142;
+    let upright_144 = -(upright_141 - upright_143);
+    let upright_145 = upright_19 * upright_144;
+    let upright_146 = upright_20 * upright_138 + upright_139 - x47 * upright_145
+        - x46 * upright_141;
+    let upright_147 = -(x59 - upright_20 * pr3);
+    let upright_148 = upright_32 * upright_138 + upright_147 - x51 * upright_145
+        - x50 * upright_141 - upright_33 * upright_146;
+    let upright_149 = -(upright_35 * upright_145 + upright_34 * upright_141
+        + upright_37 * upright_146 + upright_47 * upright_148);
+    let upright_150 = upright_149 * i2;
+    let upright_151 = upright_148 * i1 - upright_47 * upright_150;
+    let upright_152 = upright_146 * i0 - upright_37 * upright_150
+        - upright_33 * upright_151;
+    let upright_153 = -(x56 - upright_32 * x60);
+    let upright_154 = x59 + upright_32 * x63;
+    let pr14 = upright_32 * upright_40;
+    let upright_155 = -pr14;
+    let upright_156 = -upright_155;
+    let upright_157 = -(pr14 - upright_38 * pr6);
+    let upright_158 = -upright_157;
+    let upright_159 = -(upright_156 - upright_158);
+    let upright_160 = upright_19 * upright_159;
+    let upright_161 = upright_20 * upright_153 + upright_154 - x47 * upright_160
+        - x46 * upright_156;
+    let upright_162 = upright_32 * pr3;
+    let upright_163 = upright_32 * upright_153 + upright_162 - x51 * upright_160
+        - x50 * upright_156 - upright_33 * upright_161;
+    let upright_164 = -(upright_35 * upright_160 + upright_34 * upright_156
+        + upright_37 * upright_161 + upright_47 * upright_163);
+    let upright_165 = upright_164 * i2;
+    let upright_166 = upright_163 * i1 - upright_47 * upright_165;
+    let upright_167 = upright_161 * i0 - upright_37 * upright_165
+        - upright_33 * upright_166;
+    let upright_168 = -c9;
+    let upright_169 = upright_168 * i2;
+    let upright_170 = -(upright_47 * upright_169);
+    let upright_171 = -(upright_37 * upright_169 + upright_33 * upright_170);
+    let upright_172 = -upright_33;
+    let upright_173 = -(upright_37 + upright_47 * upright_172);
+    let upright_174 = upright_173 * i2;
+    let upright_175 = upright_172 * i1 - upright_47 * upright_174;
+    let upright_176 = x49 - upright_37 * upright_174 - upright_33 * upright_175;
+    let upright_177 = -upright_47;
+    let upright_178 = upright_177 * i2;
+    let upright_179 = x55 - upright_47 * upright_178;
+    let upright_180 = -(upright_37 * upright_178 + upright_33 * upright_179);
+    let upright_181 = x0 * d4_lateral + x1 * d5;
+    let upright_182 = rr - x0 * d5 + x1 * d4_lateral;
+    let upright_183 = upright_20 * upright_181 + upright_182;
+    let upright_184 = upright_32 * upright_181 - upright_33 * upright_183;
+    let upright_185 = -(upright_37 * upright_183 + upright_47 * upright_184);
+    let upright_186 = upright_185 * i2;
+    let upright_187 = upright_184 * i1 - upright_47 * upright_186;
+    let upright_188 = upright_183 * i0 - upright_37 * upright_186
+        - upright_33 * upright_187;
+    let upright_189 = i2;
+    let upright_190 = -(upright_47 * upright_189);
+    let upright_191 = -(upright_37 * upright_189 + upright_33 * upright_190);
+    a_r[0usize] = 0.0;
+    a_r[1usize] = 0.0;
+    a_r[2usize] = 0.0;
+    a_r[3usize] = 1.0;
+    a_r[4usize] = 0.0;
+    a_r[5usize] = 0.0;
+    a_r[6usize] = 0.0;
+    a_r[7usize] = 0.0;
+    a_r[8usize] = 0.0;
+    a_r[9usize] = 0.0;
+    a_r[10usize] = 1.0;
+    a_r[11usize] = 0.0;
+    a_r[12usize] = 0.0;
+    a_r[13usize] = 0.0;
+    a_r[14usize] = 0.0;
+    a_r[15usize] = 0.0;
+    a_r[16usize] = 0.0;
+    a_r[17usize] = 1.0;
+    a_r[18usize] = upright_78;
+    a_r[19usize] = upright_122;
+    a_r[20usize] = upright_137;
+    a_r[21usize] = upright_152;
+    a_r[22usize] = upright_167;
+    a_r[23usize] = upright_171;
+    a_r[24usize] = upright_77;
+    a_r[25usize] = upright_121;
+    a_r[26usize] = upright_136;
+    a_r[27usize] = upright_151;
+    a_r[28usize] = upright_166;
+    a_r[29usize] = upright_170;
+    a_r[30usize] = upright_76;
+    a_r[31usize] = upright_120;
+    a_r[32usize] = upright_135;
+    a_r[33usize] = upright_150;
+    a_r[34usize] = upright_165;
+    a_r[35usize] = upright_169;
+    b_r[0usize] = 0.0;
+    b_r[1usize] = 0.0;
+    b_r[2usize] = 0.0;
+    b_r[3usize] = 0.0;
+    b_r[4usize] = 0.0;
+    b_r[5usize] = 0.0;
+    b_r[6usize] = 0.0;
+    b_r[7usize] = 0.0;
+    b_r[8usize] = 0.0;
+    b_r[9usize] = 0.0;
+    b_r[10usize] = 0.0;
+    b_r[11usize] = 0.0;
+    b_r[12usize] = upright_176;
+    b_r[13usize] = upright_180;
+    b_r[14usize] = upright_188;
+    b_r[15usize] = upright_191;
+    b_r[16usize] = upright_175;
+    b_r[17usize] = upright_179;
+    b_r[18usize] = upright_187;
+    b_r[19usize] = upright_190;
+    b_r[20usize] = upright_174;
+    b_r[21usize] = upright_178;
+    b_r[22usize] = upright_186;
+    b_r[23usize] = upright_189;
+    pivots[0usize] = upright_10;
+    pivots[1usize] = 1.0;
+    pivots[2usize] = 1.0;
+    pivots[3usize] = rf;
+    pivots[4usize] = upright_18;
+    pivots[5usize] = upright_23;
+    pivots[6usize] = upright_42;
+    pivots[7usize] = upright_45;
+    pivots[8usize] = upright_48;
+    pivots[9usize] = x48;
+    pivots[10usize] = x52;
+    pivots[11usize] = upright_44 + x53 + x54;
+    pivots[12usize] = upright_41;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = 0.0;
+    b[4usize] = upright_10;
+    b[5usize] = 0.0;
+    b[6usize] = 0.0;
+    b[7usize] = 0.0;
+    b[8usize] = 0.0;
+    b[9usize] = 1.0;
+    b[10usize] = 0.0;
+    b[11usize] = 0.0;
+    b[12usize] = 0.0;
+    b[13usize] = rr;
+    b[14usize] = rr;
+    b[15usize] = 0.0;
+    b[16usize] = 0.0;
+    b[17usize] = 0.0;
+    b[18usize] = 0.0;
+    b[19usize] = 1.0;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = 0.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = 1.0;
+    b[28usize] = 0.0;
+    b[29usize] = 0.0;
+    b[30usize] = 0.0;
+    b[31usize] = upright_13;
+    b[32usize] = 0.0;
+    b[33usize] = 0.0;
+    b[34usize] = rf;
+    b[35usize] = 0.0;
+    b[36usize] = 0.0;
+    b[37usize] = 1.0;
+    b[38usize] = upright_18;
+    b[39usize] = upright_15;
+    b[40usize] = 0.0;
+    b[41usize] = 0.0;
+    b[42usize] = upright_30;
+    b[43usize] = 0.0;
+    b[44usize] = 0.0;
+}
 /// The `lateral+lean` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LateralLean;
@@ -8731,5 +9149,34 @@ impl Model for LateralLean {
         };
         upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
         true
+    }
+    fn upright_linear(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        a: &mut [f64],
+        b: &mut [f64],
+    ) -> Option<bool> {
+        let (a_r, b_r): (&mut [f64; 36usize], &mut [f64; 24usize]) = (
+            a.try_into().ok()?,
+            b.try_into().ok()?,
+        );
+        let (mut pivots, mut bm) = ([0.0; 13usize], [0.0; NC * NU]);
+        upright_linear(
+            q.try_into().ok()?,
+            u.try_into().ok()?,
+            p.try_into().ok()?,
+            a_r,
+            b_r,
+            &mut pivots,
+            &mut bm,
+        );
+        Some(
+            kane_runtime::fixed::pivots_are_safe::<
+                NU,
+                NC,
+            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+        )
     }
 }

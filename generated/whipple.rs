@@ -378,6 +378,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1176usize),
         ("state_accelerations", 1974usize),
+        ("upright_linear", 374usize),
     ],
     components: &["whipple"],
     roles: Roles {
@@ -6542,6 +6543,292 @@ pub fn state_accelerations(
     b[38usize] = b_4_6_;
     b[39usize] = b_4_7_;
 }
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 374 operations.
+#[inline(never)]
+pub fn upright_linear(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    a_r: &mut [f64; 16usize],
+    b_r: &mut [f64; 8usize],
+    pivots: &mut [f64; 11usize],
+    b: &mut [f64; 40usize],
+) {
+    let q5 = q[4usize];
+    let u6 = u[5usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x0;
+    let x3 = l1 * x0 + l2 * x1;
+    let x4 = rr - l2 * x0 + l1 * x1;
+    let x5 = d2 + l4;
+    let x6 = d3 + l3;
+    let x7 = d3 * x1;
+    let x8 = ic31 * x1;
+    let x9 = ic31 * x0;
+    let x10 = ie31 * x1;
+    let x11 = ic33 * x0;
+    let x12 = ic11 * x1;
+    let x13 = ie33 + if11;
+    let x14 = ie31 * x0;
+    let x15 = ie33 * x0;
+    let x16 = if11 * x0;
+    let x17 = d1 + d3 + l3;
+    let x18 = x1 * x5 + x0 * x17;
+    let x19 = d1 + d3;
+    let x20 = x1 * x19;
+    let x21 = d2 * x1 + x0 * x19;
+    let pr2 = me * x6;
+    let pr1 = d3 * mf;
+    let x22 = pr2 + pr1;
+    let pr6 = mc * x3;
+    let pr7 = me * x18;
+    let pr8 = mf * x21;
+    let x23 = pr6 + pr7 + pr8;
+    let x24 = ie11 * x1;
+    let x25 = d3 - rf * x1;
+    let x26 = rr - x0 * x5 + x1 * x17;
+    let x27 = rr - x2 + x20;
+    let x28 = mc * x4 + rr * md + me * x26 + mf * x27;
+    let upright_1 = mc + md + me + mf;
+    let upright_4 = x23;
+    let upright_5 = x28;
+    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x3.powi(2i32) - x1 * (x9 - x12)
+        - x1 * (x14 - x24) - x0 * (x8 + x10 - x11 - x15 - x16) + me * x18.powi(2i32)
+        + mf * x21.powi(2i32);
+    let upright_7 = x4 * pr6 + x26 * pr7 + x27 * pr8 + x0 * (x9 - x12 + x14 - x24)
+        - x1 * (x8 + x10 - x11 - x15);
+    let upright_8 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
+        + x0 * (ic11 * x0 + x8 + x10 + x16 + ie11 * x0)
+        + x1 * (x9 + ic33 * x1 + ie33 * x1 + if11 * x1 + x14) + me * x26.powi(2i32)
+        + mf * x27.powi(2i32);
+    let upright_10 = -x21;
+    let upright_13 = rf + x2 - x20;
+    let upright_15 = -(rf - rr + x2 - x20);
+    let upright_16 = -upright_15;
+    let x29 = 1.0 / rf;
+    let upright_17 = x29;
+    let upright_18 = x21;
+    let upright_19 = 1.0 / upright_18;
+    let upright_20 = upright_16 * upright_19;
+    let upright_21 = x29;
+    let upright_22 = 1.0 / upright_10;
+    let x30 = upright_5 + upright_4 * upright_20;
+    let x31 = upright_7 + upright_6 * upright_20;
+    let x32 = upright_8 + upright_7 * upright_20 + upright_20 * x31;
+    let upright_23 = x32;
+    let i0 = 1.0 / upright_23;
+    let upright_24 = rr * upright_21;
+    let upright_25 = -rr;
+    let x33 = i0;
+    let upright_26 = x33;
+    let upright_27 = x22;
+    let upright_28 = -(x10 - x0 * x13 - x18 * pr2 - x21 * pr1);
+    let upright_29 = x1 * x13 + x14 + x26 * pr2 + x27 * pr1;
+    let upright_30 = x25;
+    let upright_31 = -upright_30;
+    let upright_32 = upright_19 * upright_31;
+    let x34 = upright_27 + upright_4 * upright_32;
+    let x35 = upright_28 + upright_6 * upright_32;
+    let upright_33 = upright_26
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x35);
+    let upright_34 = u6 * upright_24;
+    let upright_35 = -(g * x23);
+    let upright_36 = u6 * upright_25;
+    let upright_37 = ie33 + if11 + me * x6.powi(2i32) + d3.powi(2i32) * mf;
+    let x36 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
+    let upright_38 = x36;
+    let x37 = upright_28 * upright_32;
+    let x38 = upright_32 * x35;
+    let upright_40 = upright_37 + x37 + x38 - upright_23 * upright_33.powi(2i32);
+    let i1 = 1.0 / upright_40;
+    let upright_44 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_52 = -(upright_22 * upright_44);
+    let upright_54 = x25;
+    let upright_59 = -(upright_22 * upright_54);
+    let upright_60 = g * x28;
+    let upright_61 = upright_60 + upright_35 * upright_52;
+    let upright_63 = g * pr2 + g * pr1;
+    let upright_64 = upright_63 + upright_35 * upright_59 - upright_33 * upright_61;
+    let upright_65 = upright_64 * i1;
+    let upright_66 = upright_61 * i0 - upright_33 * upright_65;
+    let upright_72 = x25;
+    let pr5 = rf * x0;
+    let upright_76 = pr5;
+    let upright_77 = upright_17 * upright_76;
+    let upright_80 = -(upright_22 * upright_72);
+    let upright_81 = -(rr * upright_77);
+    let upright_82 = upright_19 * upright_81;
+    let upright_86 = x7 - rf * x1.powi(2i32);
+    let upright_92 = -(upright_22 * upright_86);
+    let upright_93 = u6 * upright_82;
+    let pr0 = if22 * upright_34;
+    let pr3 = x1 * pr0;
+    let x39 = pr3;
+    let pr4 = u6 * id22;
+    let x40 = x1 * pr4 + x39;
+    let x41 = x0 * x40;
+    let x42 = x0 * pr0;
+    let pr10 = x0 * pr4;
+    let x43 = x41 - x1 * pr10 - x0 * pr3;
+    let upright_94 = upright_93 * x43;
+    let x44 = pr10 + x42;
+    let x45 = x0 * x44;
+    let x46 = x1 * x40 + x45;
+    let upright_95 = g * x22 + upright_93 * x46;
+    let x47 = -(upright_36 * upright_93);
+    let upright_96 = x47;
+    let upright_97 = -upright_96;
+    let upright_98 = x47;
+    let upright_99 = -upright_98;
+    let upright_100 = -(upright_97 - upright_99);
+    let upright_101 = upright_19 * upright_100;
+    let upright_102 = upright_20 * upright_94 + upright_95 + upright_35 * upright_80
+        - x31 * upright_101 - x30 * upright_97;
+    let pr9 = g * x1;
+    let upright_104 = pr2 * pr9 + pr1 * pr9 + upright_93 * pr3;
+    let upright_105 = upright_32 * upright_94 + upright_104 + upright_35 * upright_92
+        - x35 * upright_101 - x34 * upright_97 - upright_33 * upright_102;
+    let upright_106 = upright_105 * i1;
+    let upright_107 = upright_102 * i0 - upright_33 * upright_106;
+    let upright_108 = -(x45 - upright_20 * x43 + x1.powi(2i32) * pr4
+        + x1.powi(2i32) * pr0);
+    let upright_109 = x41 + upright_20 * x46 - x1 * x44;
+    let x48 = -(upright_20 * upright_36);
+    let upright_110 = x48;
+    let upright_111 = -upright_110;
+    let upright_112 = x48;
+    let upright_113 = -upright_112;
+    let upright_114 = -(upright_111 - upright_113);
+    let upright_115 = upright_19 * upright_114;
+    let upright_116 = upright_20 * upright_108 + upright_109 - x31 * upright_115
+        - x30 * upright_111;
+    let upright_117 = -(x42 - upright_20 * pr3);
+    let upright_118 = upright_32 * upright_108 + upright_117 - x35 * upright_115
+        - x34 * upright_111 - upright_33 * upright_116;
+    let upright_119 = upright_118 * i1;
+    let upright_120 = upright_116 * i0 - upright_33 * upright_119;
+    let upright_121 = -(x39 - upright_32 * x43);
+    let upright_122 = x42 + upright_32 * x46;
+    let pr11 = upright_32 * upright_36;
+    let upright_123 = -pr11;
+    let upright_124 = -upright_123;
+    let upright_125 = -(pr11 - upright_34 * pr5);
+    let upright_126 = -upright_125;
+    let upright_127 = -(upright_124 - upright_126);
+    let upright_128 = upright_19 * upright_127;
+    let upright_129 = upright_20 * upright_121 + upright_122 - x31 * upright_128
+        - x30 * upright_124;
+    let upright_130 = upright_32 * pr3;
+    let upright_131 = upright_32 * upright_121 + upright_130 - x35 * upright_128
+        - x34 * upright_124 - upright_33 * upright_129;
+    let upright_132 = upright_131 * i1;
+    let upright_133 = upright_129 * i0 - upright_33 * upright_132;
+    let upright_134 = -upright_33;
+    let upright_135 = upright_134 * i1;
+    let upright_136 = x33 - upright_33 * upright_135;
+    let upright_137 = i1;
+    let upright_138 = -(upright_33 * upright_137);
+    a_r[0usize] = 0.0;
+    a_r[1usize] = 0.0;
+    a_r[2usize] = 1.0;
+    a_r[3usize] = 0.0;
+    a_r[4usize] = 0.0;
+    a_r[5usize] = 0.0;
+    a_r[6usize] = 0.0;
+    a_r[7usize] = 1.0;
+    a_r[8usize] = upright_66;
+    a_r[9usize] = upright_107;
+    a_r[10usize] = upright_120;
+    a_r[11usize] = upright_133;
+    a_r[12usize] = upright_65;
+    a_r[13usize] = upright_106;
+    a_r[14usize] = upright_119;
+    a_r[15usize] = upright_132;
+    b_r[0usize] = 0.0;
+    b_r[1usize] = 0.0;
+    b_r[2usize] = 0.0;
+    b_r[3usize] = 0.0;
+    b_r[4usize] = upright_136;
+    b_r[5usize] = upright_138;
+    b_r[6usize] = upright_135;
+    b_r[7usize] = upright_137;
+    pivots[0usize] = upright_10;
+    pivots[1usize] = 1.0;
+    pivots[2usize] = 1.0;
+    pivots[3usize] = rf;
+    pivots[4usize] = upright_18;
+    pivots[5usize] = upright_23;
+    pivots[6usize] = upright_38;
+    pivots[7usize] = upright_40;
+    pivots[8usize] = x32;
+    pivots[9usize] = x36;
+    pivots[10usize] = upright_37 + x37 + x38;
+    b[0usize] = 0.0;
+    b[1usize] = 0.0;
+    b[2usize] = 0.0;
+    b[3usize] = 0.0;
+    b[4usize] = upright_10;
+    b[5usize] = 0.0;
+    b[6usize] = 0.0;
+    b[7usize] = 0.0;
+    b[8usize] = 1.0;
+    b[9usize] = 0.0;
+    b[10usize] = 0.0;
+    b[11usize] = 0.0;
+    b[12usize] = rr;
+    b[13usize] = rr;
+    b[14usize] = 0.0;
+    b[15usize] = 0.0;
+    b[16usize] = 0.0;
+    b[17usize] = 1.0;
+    b[18usize] = 0.0;
+    b[19usize] = 0.0;
+    b[20usize] = 0.0;
+    b[21usize] = 0.0;
+    b[22usize] = 0.0;
+    b[23usize] = 0.0;
+    b[24usize] = 1.0;
+    b[25usize] = 0.0;
+    b[26usize] = 0.0;
+    b[27usize] = 0.0;
+    b[28usize] = upright_13;
+    b[29usize] = 0.0;
+    b[30usize] = 0.0;
+    b[31usize] = rf;
+    b[32usize] = 0.0;
+    b[33usize] = 1.0;
+    b[34usize] = upright_18;
+    b[35usize] = upright_15;
+    b[36usize] = 0.0;
+    b[37usize] = 0.0;
+    b[38usize] = upright_30;
+    b[39usize] = 0.0;
+}
 /// The `whipple` model: The Carvallo-Whipple bicycle in Moore's (2012) formulation: four rigid bodies, knife-edge wheels rolling without slip.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Whipple;
@@ -6793,5 +7080,34 @@ impl Model for Whipple {
         };
         upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
         true
+    }
+    fn upright_linear(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        a: &mut [f64],
+        b: &mut [f64],
+    ) -> Option<bool> {
+        let (a_r, b_r): (&mut [f64; 16usize], &mut [f64; 8usize]) = (
+            a.try_into().ok()?,
+            b.try_into().ok()?,
+        );
+        let (mut pivots, mut bm) = ([0.0; 11usize], [0.0; NC * NU]);
+        upright_linear(
+            q.try_into().ok()?,
+            u.try_into().ok()?,
+            p.try_into().ok()?,
+            a_r,
+            b_r,
+            &mut pivots,
+            &mut bm,
+        );
+        Some(
+            kane_runtime::fixed::pivots_are_safe::<
+                NU,
+                NC,
+            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+        )
     }
 }

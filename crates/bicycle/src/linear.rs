@@ -5,8 +5,8 @@ use std::cell::RefCell;
 use crate::error::BicycleError;
 use crate::system::System;
 use kane_runtime::{
-    dependent_speeds, solve_configuration, DMatrix, LinearSystem, Linearizer, Model, SecondOrderSystem,
-    Workspace,
+    dependent_speeds, eigenvalues, solve_configuration, Complex, DMatrix, EigenvalueSolver, LinearSystem,
+    Linearizer, Model, SecondOrderSystem, Workspace,
 };
 
 /// The upright operating point at forward speed `v`, with the system's other nominal speeds (for
@@ -26,19 +26,33 @@ fn upright_into(
     q: &mut [f64],
     u: &mut [f64],
 ) -> Result<(), BicycleError> {
+    operating_speeds(system, v, u)?;
+    upright_configuration(system, ws, q)?;
+    dependent_speeds(system.model, q, u, &system.p, ws)?;
+    Ok(())
+}
+
+/// The independent speeds of the upright motion at forward speed `v` into `u`: the forward rate
+/// and the system's nominal rates, every other speed zero (the dependent ones are not solved).
+fn operating_speeds(system: &System, v: f64, u: &mut [f64]) -> Result<(), BicycleError> {
     crate::limits::check_speed(v)?;
     let info = system.info();
-    q.fill(0.0);
-    for &(i, x) in info.roles.guesses {
-        q[i] = x;
-    }
     u.fill(0.0);
     let (speed, rate) = system.forward_rate(v)?;
     u[speed] = rate;
     check_nominal(system, speed)?;
     crate::evaluate::assign(system, info.speeds, "speed", &system.nominal, u)?;
+    Ok(())
+}
+
+/// The upright configuration into `q`: independent coordinates zero, the dependent ones solved
+/// from the model's guesses. It depends on the parameters only, not on the speed.
+fn upright_configuration(system: &System, ws: &mut Workspace, q: &mut [f64]) -> Result<(), BicycleError> {
+    q.fill(0.0);
+    for &(i, x) in system.info().roles.guesses {
+        q[i] = x;
+    }
     solve_configuration(system.model, q, &system.p, ws)?;
-    dependent_speeds(system.model, q, u, &system.p, ws)?;
     Ok(())
 }
 
@@ -46,13 +60,79 @@ fn upright_into(
 /// critical speeds linearises the same model thousands of times.
 struct Scratch {
     lin: Linearizer,
+    /// The upright configuration for the parameters `solved_for` (empty before the first solve).
     q: Vec<f64>,
+    solved_for: Vec<f64>,
     u: Vec<f64>,
     r: Vec<f64>,
+    /// The generated reduced model's `A` and `B`, row-major.
+    a: Vec<f64>,
+    b: Vec<f64>,
+    /// For [`reduced_eigenvalues`]: the reduced `A` and `B`, and an eigenvalue solver.
+    am: DMatrix<f64>,
+    bm: DMatrix<f64>,
+    eigen: EigenvalueSolver,
+}
+
+impl Scratch {
+    /// `q` as the upright configuration of `system`'s parameters, solved only when they changed
+    /// since the last solve (a sweep over speed, or a search for a critical speed, solves once).
+    fn configure(&mut self, system: &System) -> Result<(), BicycleError> {
+        let same = |x: &[f64], y: &[f64]| {
+            x.len() == y.len() && x.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits())
+        };
+        if same(&self.solved_for, &system.p) {
+            return Ok(());
+        }
+        self.solved_for.clear();
+        upright_configuration(system, self.lin.workspace(), &mut self.q)?;
+        self.solved_for.extend_from_slice(&system.p);
+        Ok(())
+    }
+
+    /// The reduced `A` and `B` at speed `v` from the model's generated upright linear model
+    /// (`Model::upright_linear`), or `false` if it has none or its pivots or result are not safe
+    /// to use (then [`linearize_into`] and the selection decide).
+    fn generated(
+        &mut self,
+        system: &System,
+        v: f64,
+        a: &mut DMatrix<f64>,
+        b: &mut DMatrix<f64>,
+    ) -> Result<bool, BicycleError> {
+        let roles = &system.info().roles;
+        let (n, nr) = (2 * roles.reduced_coordinates.len(), roles.reduced_inputs.len());
+        self.a.resize(n * n, 0.0);
+        self.b.resize(n * nr, 0.0);
+        operating_speeds(system, v, &mut self.u)?;
+        self.configure(system)?;
+        let safe = system.model.upright_linear(&self.q, &self.u, &system.p, &mut self.a, &mut self.b);
+        if safe != Some(true) || !self.a.iter().chain(&self.b).all(|x| x.is_finite()) {
+            return Ok(false);
+        }
+        copy_row_major(&self.a, a, n, n);
+        copy_row_major(&self.b, b, n, nr);
+        Ok(true)
+    }
+}
+
+/// The `rows x columns` row-major `values` into `m`, reusing its storage where the shape fits.
+fn copy_row_major(values: &[f64], m: &mut DMatrix<f64>, rows: usize, columns: usize) {
+    if m.shape() != (rows, columns) {
+        *m = DMatrix::zeros(rows, columns);
+    }
+    for (i, row) in values.chunks_exact(columns.max(1)).enumerate().take(rows) {
+        for (j, &x) in row.iter().enumerate() {
+            m[(i, j)] = x;
+        }
+    }
 }
 
 thread_local! {
-    static SCRATCH: RefCell<Vec<Scratch>> = const { RefCell::new(Vec::new()) };
+    // Boxed: taking a model's buffers out and putting them back moves a pointer, not the
+    // kilobyte of buffer headers a `Linearizer` holds.
+    #[allow(clippy::vec_box)]
+    static SCRATCH: RefCell<Vec<Box<Scratch>>> = const { RefCell::new(Vec::new()) };
 }
 
 /// Runs `f` with this thread's buffers for `model` (taken out while `f` runs, so a nested call
@@ -64,11 +144,19 @@ fn with_scratch<T>(model: &'static dyn Model, f: impl FnOnce(&mut Scratch) -> T)
         let at = all.iter().position(|s| std::ptr::eq(s.lin.info(), info));
         at.map(|i| all.swap_remove(i))
     });
-    let mut scratch = kept.unwrap_or_else(|| Scratch {
-        lin: Linearizer::new(model),
-        q: vec![0.0; info.nq()],
-        u: vec![0.0; info.nu()],
-        r: vec![0.0; info.nr()],
+    let mut scratch = kept.unwrap_or_else(|| {
+        Box::new(Scratch {
+            lin: Linearizer::new(model),
+            q: vec![0.0; info.nq()],
+            solved_for: Vec::new(),
+            u: vec![0.0; info.nu()],
+            r: vec![0.0; info.nr()],
+            a: Vec::new(),
+            b: Vec::new(),
+            am: DMatrix::zeros(0, 0),
+            bm: DMatrix::zeros(0, 0),
+            eigen: EigenvalueSolver::new(),
+        })
     });
     let out = f(&mut scratch);
     SCRATCH.with(|cell| cell.borrow_mut().push(scratch));
@@ -77,7 +165,9 @@ fn with_scratch<T>(model: &'static dyn Model, f: impl FnOnce(&mut Scratch) -> T)
 
 /// Linearises `system` at speed `v` into the buffers of `s`.
 fn linearize_into(system: &System, v: f64, s: &mut Scratch) -> Result<(), BicycleError> {
-    upright_into(system, v, s.lin.workspace(), &mut s.q, &mut s.u)?;
+    operating_speeds(system, v, &mut s.u)?;
+    s.configure(system)?;
+    dependent_speeds(system.model, &s.q, &mut s.u, &system.p, s.lin.workspace())?;
     s.lin.linearize(system.model, &s.q, &s.u, &s.r, &system.p)?;
     if s.lin.a().iter().chain(s.lin.b()).any(|x| !x.is_finite()) {
         check_finite(system, v, &s.lin.system())?;
@@ -89,11 +179,12 @@ fn linearize_into(system: &System, v: f64, s: &mut Scratch) -> Result<(), Bicycl
 /// a steady motion, and the forward speed is given by the speed itself.
 fn check_nominal(system: &System, forward: usize) -> Result<(), BicycleError> {
     let info = system.info();
-    let rates: Vec<&str> = info.roles.nominal_rates.iter().map(|&i| info.speeds[i].name).collect();
+    let is_rate = |name: &str| info.roles.nominal_rates.iter().any(|&i| info.speeds[i].name == name);
     for (name, _) in &system.nominal {
-        if rates.contains(&name.as_str()) {
+        if is_rate(name) {
             continue;
         }
+        let rates: Vec<&str> = info.roles.nominal_rates.iter().map(|&i| info.speeds[i].name).collect();
         let why = if info.speed(name) == Some(forward) {
             "it is the forward speed's, which the speed itself sets".to_string()
         } else if info.speed(name).is_some() {
@@ -172,9 +263,44 @@ pub(crate) fn reduced_matrices(
         (*a, *b) = (reduced.a, reduced.b);
         return Ok(());
     };
-    with_scratch(system.model, |s| {
+    with_scratch(system.model, |s| reduced_into(system, v, s, &states, &inputs, a, b))
+}
+
+/// The reduced `A` and `B` at speed `v` with the buffers of `s`: the generated upright model where
+/// the model has one and it is safe, else the runtime's linearisation and its selection of the
+/// reduced states (`states`) and inputs.
+fn reduced_into(
+    system: &System,
+    v: f64,
+    s: &mut Scratch,
+    states: &[usize],
+    inputs: &[usize],
+    a: &mut DMatrix<f64>,
+    b: &mut DMatrix<f64>,
+) -> Result<(), BicycleError> {
+    if !s.generated(system, v, a, b)? {
         linearize_into(system, v, s)?;
-        Ok(s.lin.select_into(&states, &inputs, a, b)?)
+        s.lin.select_into(states, inputs, a, b)?;
+    }
+    Ok(())
+}
+
+/// The eigenvalues of the reduced `A` at speed `v`, as [`eigenvalues`] of [`reduced_a`] gives them,
+/// with this thread's buffers (no allocation but the result).
+pub(crate) fn reduced_eigenvalues(system: &System, v: f64) -> Result<Vec<Complex<f64>>, BicycleError> {
+    let Some((states, inputs)) = reduced_indices(system) else {
+        return Ok(eigenvalues(&reduced_a(system, v)?)?);
+    };
+    with_scratch(system.model, |s| {
+        let (mut a, mut b) = (std::mem::take(&mut s.am), std::mem::take(&mut s.bm));
+        let done = reduced_into(system, v, s, &states, &inputs, &mut a, &mut b);
+        let mut values = Vec::new();
+        let solved = done.and_then(|()| {
+            s.eigen.reset();
+            Ok(s.eigen.eigenvalues(&a, &mut values)?)
+        });
+        (s.am, s.bm) = (a, b);
+        solved.map(|()| values)
     })
 }
 
@@ -352,6 +478,60 @@ mod tests {
                 assert!(ea < 1e-12 && eb < 1e-12, "{model} at {v} m/s: A off by {ea:e}, B by {eb:e}");
             }
         }
+    }
+
+    /// The generated upright linear model against the runtime's linearisation and selection, for
+    /// every model that has one, at the chapter's parameters and at perturbed ones.
+    #[test]
+    fn the_generated_upright_model_is_the_runtime_linearisation() {
+        let mut generated = 0;
+        for (model, params) in MODELS {
+            let mut s = System::new(model, params, &[]).unwrap();
+            if model.contains("gyro") {
+                s = s.with_nominal(&[("u9".to_string(), -30.0)]);
+            }
+            let (states, inputs) = reduced_indices(&s).unwrap();
+            let mut rng = 0x2545_f491_4f6c_dd1du64;
+            for round in 0..3 {
+                if round > 0 {
+                    // Every parameter but gravity moved by up to 5%.
+                    for (p, info) in s.p.iter_mut().zip(s.model.info().parameters) {
+                        rng ^= rng << 13;
+                        rng ^= rng >> 7;
+                        rng ^= rng << 17;
+                        if info.name != "g" {
+                            *p *= 1.0 + 0.1 * ((rng >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+                        }
+                    }
+                }
+                for v in [0.0, 1.5, 4.3, -2.0, 9.0] {
+                    with_scratch(s.model, |scratch| {
+                        let (mut a, mut b) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+                        if !scratch.generated(&s, v, &mut a, &mut b).unwrap() {
+                            assert!(s
+                                .model
+                                .info()
+                                .operation_counts
+                                .iter()
+                                .all(|(f, _)| *f != "upright_linear"));
+                            return;
+                        }
+                        generated += 1;
+                        let (mut a0, mut b0) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+                        linearize_into(&s, v, scratch).unwrap();
+                        scratch.lin.select_into(&states, &inputs, &mut a0, &mut b0).unwrap();
+                        let n = a.nrows();
+                        let ea = row_error(a.transpose().as_slice(), a0.transpose().as_slice(), n);
+                        let eb = row_error(b.transpose().as_slice(), b0.transpose().as_slice(), b.ncols());
+                        assert!(
+                            ea < 1e-12 && eb < 1e-12,
+                            "{model} round {round} at {v} m/s: A off by {ea:e}, B by {eb:e}"
+                        );
+                    });
+                }
+            }
+        }
+        assert!(generated > 0, "no model has a generated upright linear model");
     }
 
     #[test]

@@ -4,9 +4,7 @@ use crate::error::BicycleError;
 use crate::linear::{linearize_reduced, reduced_a, reduced_variables, SpeedPolynomial};
 use crate::progress::{Progress, Silent};
 use crate::system::System;
-use kane_runtime::{
-    eigensystem, eigenvalues, mode_order, Complex, DMatrix, DVector, EigenvalueSolver, Phase,
-};
+use kane_runtime::{eigensystem, mode_order, Complex, DMatrix, DVector, EigenvalueSolver, Phase};
 
 /// Eigenvalues (and optionally eigenvectors) of the reduced linear model over a sweep, each step
 /// ordered to continue the previous step's modes.
@@ -238,7 +236,7 @@ pub fn linspace(start: f64, stop: f64, count: usize) -> Vec<f64> {
 
 /// Eigenvalues of the reduced linear model at speed `v`, sorted by real part.
 pub fn eigenvalues_at(system: &System, v: f64) -> Result<Vec<Complex<f64>>, BicycleError> {
-    Ok(eigenvalues(&reduced_a(system, v)?)?)
+    crate::linear::reduced_eigenvalues(system, v)
 }
 
 /// Eigenvalues (and eigenvectors, if asked) over a sweep of speeds.

@@ -25,6 +25,8 @@ pub struct Elimination {
     pub bias: Vec<Expr>,
     /// The accelerations `u'`, length `nu`.
     pub acc: Vec<Expr>,
+    /// `C = -B_d^-1 B_i` (`nc x ni`): the dependent speeds are `u_d = C u_i`.
+    pub c: Vec<Vec<Expr>>,
     /// The pivots: those of `B_d` in elimination order, then the `D` of the reduced mass matrix, then
     /// its diagonal.
     pub pivots: Vec<Expr>,
@@ -51,10 +53,10 @@ impl Lets {
 }
 
 /// A small deterministic generator (xorshift64*) for the sample states.
-struct Rng(u64);
+pub(crate) struct Rng(pub(crate) u64);
 
 impl Rng {
-    fn next(&mut self) -> f64 {
+    pub(crate) fn next(&mut self) -> f64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
@@ -271,5 +273,6 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
     pivots.extend(d.iter().copied());
     pivots.extend((0..ni).map(|k| mr[k][k]));
     let pivot_rows = order.iter().map(|&(r, _)| r).collect();
-    Some(Elimination { m, f, b, bias, acc, pivots, pivot_rows, lets: lets.0 })
+    let c = (0..nc).map(|k| (0..ni).map(|a| cmat(k, a)).collect()).collect();
+    Some(Elimination { m, f, b, bias, acc, c, pivots, pivot_rows, lets: lets.0 })
 }

@@ -12,6 +12,7 @@ use crate::elimination::Elimination;
 use crate::kanes_method::{EquationSet, ExprMatrix};
 use crate::lower::{children, lower_for_code, reachable_in, Lowering, Term};
 use crate::subs::Substitution;
+use crate::upright::UprightLinear;
 use crate::Symbol;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -79,12 +80,14 @@ fn float_lit(x: f64) -> TokenStream {
 struct SymbolTable {
     slots: HashMap<Symbol, (Arg, usize)>,
     names: HashMap<Symbol, Ident>,
+    /// Every name given so far (and the reserved ones).
+    taken: Vec<String>,
 }
 
 /// Names of the generated functions' arguments and outputs, which symbol locals must not shadow.
-const RESERVED: [&str; 27] = [
+const RESERVED: [&str; 31] = [
     "q", "u", "a", "lam", "r", "p", "qdot", "dq", "du", "dr", "m", "f", "b", "bias", "fh", "jac", "out",
-    "k_q", "k_u", "r_q", "r_u", "r_r", "g_q", "c_q", "c_u", "self", "_",
+    "k_q", "k_u", "r_q", "r_u", "r_r", "g_q", "c_q", "c_u", "acc", "pivots", "a_r", "b_r", "self", "_",
 ];
 
 /// `x12`, `r3`, `i0`, `ir1` and `pr4` are the emitter's temporaries, shared roots, reciprocals and
@@ -107,43 +110,44 @@ fn sanitize(name: &str) -> String {
 
 impl SymbolTable {
     fn new(eqs: &EquationSet, elimination: Option<&Elimination>) -> SymbolTable {
-        let mut slots = HashMap::new();
-        let mut names = HashMap::new();
-        let mut taken: Vec<String> = RESERVED.iter().map(|s| s.to_string()).collect();
-        // `arg: None` names a symbol bound inside a function (the elimination's numbers and steps).
-        let mut add = |list: &[Expr], arg: Option<Arg>, suffix: &str| {
-            for (i, e) in list.iter().enumerate() {
-                // The elimination's arrays hold zeros where the matrices are structurally zero, and
-                // one symbol for both halves of the symmetric mass matrix.
-                let Some(s) = e.as_symbol() else { continue };
-                if names.contains_key(&s) {
-                    continue;
-                }
-                if let Some(arg) = arg {
-                    slots.insert(s, (arg, i));
-                }
-                let base = format!("{}{}", sanitize(&s.name().replace('\'', "")), suffix);
-                // Never shadow an argument, an output or a temporary (`x3`, `r0`), nor another symbol.
-                let mut name = base.clone();
-                while taken.contains(&name) || is_temporary(&name) {
-                    name.push('_');
-                }
-                taken.push(name.clone());
-                names.insert(s, format_ident!("{}", name));
-            }
-        };
-        add(&eqs.coordinates, Some(Arg::Q), "");
-        add(&eqs.speeds, Some(Arg::U), "");
-        add(&eqs.accelerations(), Some(Arg::A), "d");
-        add(&eqs.multipliers(), Some(Arg::Lam), "");
-        add(&eqs.inputs, Some(Arg::R), "");
-        add(&eqs.parameters, Some(Arg::P), "");
+        let taken = RESERVED.iter().map(|s| s.to_string()).collect();
+        let mut table = SymbolTable { slots: HashMap::new(), names: HashMap::new(), taken };
+        table.add(&eqs.coordinates, Some(Arg::Q), "");
+        table.add(&eqs.speeds, Some(Arg::U), "");
+        table.add(&eqs.accelerations(), Some(Arg::A), "d");
+        table.add(&eqs.multipliers(), Some(Arg::Lam), "");
+        table.add(&eqs.inputs, Some(Arg::R), "");
+        table.add(&eqs.parameters, Some(Arg::P), "");
         if let Some(e) = elimination {
             // `state_accelerations` binds these to their values: names, no argument slot.
             let steps: Vec<Expr> = e.lets.iter().map(|l| l.0).collect();
-            add(&[&e.m[..], &e.f, &e.b, &e.bias, &steps].concat(), None, "");
+            table.add(&[&e.m[..], &e.f, &e.b, &e.bias, &steps].concat(), None, "");
         }
-        SymbolTable { slots, names }
+        table
+    }
+
+    /// Names for the symbols of `list`, the `i`-th the `i`-th entry of `arg` (`None` names a symbol
+    /// bound inside a function: the elimination's numbers and steps).
+    fn add(&mut self, list: &[Expr], arg: Option<Arg>, suffix: &str) {
+        for (i, e) in list.iter().enumerate() {
+            // The elimination's arrays hold zeros where the matrices are structurally zero, and
+            // one symbol for both halves of the symmetric mass matrix.
+            let Some(s) = e.as_symbol() else { continue };
+            if self.names.contains_key(&s) {
+                continue;
+            }
+            if let Some(arg) = arg {
+                self.slots.insert(s, (arg, i));
+            }
+            let base = format!("{}{}", sanitize(&s.name().replace('\'', "")), suffix);
+            // Never shadow an argument, an output or a temporary (`x3`, `r0`), nor another symbol.
+            let mut name = base.clone();
+            while self.taken.contains(&name) || is_temporary(&name) {
+                name.push('_');
+            }
+            self.taken.push(name.clone());
+            self.names.insert(s, format_ident!("{}", name));
+        }
     }
 }
 
@@ -596,6 +600,24 @@ fn functions(
     functions
 }
 
+/// The generated reduced linear model at the upright motion (see [`crate::upright`]).
+fn upright_function(l: &UprightLinear) -> Function {
+    let o = |name, values: &Vec<Expr>| Output { name, values: values.clone() };
+    Function {
+        name: "upright_linear",
+        doc: "The reduced linear model at an upright motion with zero inputs: `A` over the reduced \
+              coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), \
+              the derivative of the state derivative taken at generation, with the elimination's pivots \
+              and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent \
+              coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed."
+            .to_string(),
+        args: vec![Arg::Q, Arg::U, Arg::P],
+        outputs: vec![o("a_r", &l.a), o("b_r", &l.b), o("pivots", &l.pivots), o("b", &l.constraint_matrix)],
+        in_trait: false,
+        lets: l.lets.clone(),
+    }
+}
+
 /// `M`, `F`, `B` and `b` (row-major, in that order), as one state derivative needs them.
 fn state_term_values(eqs: &EquationSet) -> Vec<Expr> {
     let mut values = flatten(&eqs.mass_matrix);
@@ -677,7 +699,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
     // these values meets the values' nodes first (increasing id order is the emission order).
     let factored_state_terms = crate::optimize::factor_sums(&state_term_values(eqs));
     let elimination = crate::elimination::eliminate(eqs);
-    let table = SymbolTable::new(eqs, elimination.as_ref());
+    let mut table = SymbolTable::new(eqs, elimination.as_ref());
     let (nq, nu, nr, np, nc, nh) = (
         eqs.coordinates.len(),
         eqs.speeds.len(),
@@ -689,8 +711,8 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let mut items = TokenStream::new();
     let mut counts = Vec::new();
     let mut trait_methods = TokenStream::new();
-    for f in functions(eqs, &model.roles, &model.outputs, elimination.as_ref(), &factored_state_terms) {
-        let (body, ops) = emit_function(&f, &table);
+    let mut emit = |f: &Function, table: &SymbolTable| {
+        let (body, ops) = emit_function(f, table);
         counts.push((f.name, ops));
         let name = format_ident!("{}", f.name);
         let doc = format!(" {} {} operations.", f.doc, ops);
@@ -725,6 +747,17 @@ pub fn emit_model(model: &ModelDescription) -> String {
                 fn #name(&self, #(#trait_params),*) { #name(#(#call_args),*) }
             });
         }
+    };
+    for f in functions(eqs, &model.roles, &model.outputs, elimination.as_ref(), &factored_state_terms) {
+        emit(&f, &table);
+    }
+    // Derived after the other functions are emitted, so their nodes (and so their text) do not move.
+    let upright = elimination
+        .as_ref()
+        .and_then(|e| crate::upright::upright_linear(eqs, &model.roles, e, &factored_state_terms));
+    if let Some(l) = &upright {
+        table.add(&l.lets.iter().map(|l| l.0).collect::<Vec<_>>(), None, "");
+        emit(&upright_function(l), &table);
     }
     let fixed = match &elimination {
         Some(e) => {
@@ -746,6 +779,22 @@ pub fn emit_model(model: &ModelDescription) -> String {
             }
         }
         None => TokenStream::new(),
+    };
+    let linear = match (&elimination, &upright) {
+        (Some(e), Some(l)) => {
+            let rows = &e.pivot_rows;
+            let np = e.pivots.len();
+            let (na, nb) = (l.a.len(), l.b.len());
+            quote! {
+                fn upright_linear(&self, q: &[f64], u: &[f64], p: &[f64], a: &mut [f64], b: &mut [f64]) -> Option<bool> {
+                    let (a_r, b_r): (&mut [f64; #na], &mut [f64; #nb]) = (a.try_into().ok()?, b.try_into().ok()?);
+                    let (mut pivots, mut bm) = ([0.0; #np], [0.0; NC * NU]);
+                    upright_linear(q.try_into().ok()?, u.try_into().ok()?, p.try_into().ok()?, a_r, b_r, &mut pivots, &mut bm);
+                    Some(kane_runtime::fixed::pivots_are_safe::<NU, NC>(&bm, &pivots, &[#(#rows),*]))
+                }
+            }
+        }
+        _ => TokenStream::new(),
     };
     let upright = quote! {
         fn upright_jacobians(
@@ -840,6 +889,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
             #trait_methods
             #fixed
             #upright
+            #linear
         }
     };
     let parsed: syn::File = syn::parse2(file).expect("the emitter produces valid Rust");

@@ -75,6 +75,7 @@ mod kanes_method;
 mod optimize;
 mod point;
 mod system;
+mod upright;
 mod vector;
 
 pub use body::{Inertia, Load, Particle, RigidBody};
@@ -87,4 +88,5 @@ pub use frame::{mat_mul, mat_vec, transpose, Mat3, ReferenceFrame, UnrelatedFram
 pub use kanes_method::{EquationSet, ExprMatrix, KanesMethod};
 pub use point::Point;
 pub use system::System;
+pub use upright::{upright_linear, UprightLinear};
 pub use vector::Vector;

@@ -24,6 +24,13 @@ impl Substitution {
         Substitution { memo: pairs.iter().copied().collect() }
     }
 
+    /// Also replace `from` by `to` from now on; `from` must not have been met yet (a symbol bound
+    /// before any expression holding it is substituted).
+    pub fn insert(&mut self, from: Expr, to: Expr) {
+        let earlier = self.memo.insert(from, to);
+        debug_assert!(earlier.is_none_or(|e| e == to), "a substitution changed after use");
+    }
+
     /// Apply to one expression.
     pub fn apply(&mut self, e: Expr) -> Expr {
         arena::with_mut(|a| subs_in(a, e, &mut self.memo))

@@ -260,6 +260,125 @@ pub(crate) fn hessenberg_eigenvalues(
     true
 }
 
+/// The monic characteristic polynomial `det(x I - H)` of the `n x n` upper Hessenberg `h`
+/// (row-major) into `c` (length `n + 1`, `c[k]` the coefficient of `x^k`), by La Budde's
+/// recurrence over the leading blocks (expansion along each block's last column).
+fn characteristic_polynomial(h: &[f64], n: usize, c: &mut [f64]) {
+    // p[m] is the polynomial of the leading m x m block, coefficients from x^0.
+    let mut p = [[0.0; QUARTIC + 1]; QUARTIC + 1];
+    p[0][0] = 1.0;
+    for m in 1..=n {
+        let (done, rest) = p.split_at_mut(m);
+        let next = &mut rest[0];
+        let last = &done[m - 1];
+        let diagonal = h[(m - 1) * n + m - 1];
+        for k in 0..m {
+            next[k + 1] += last[k];
+            next[k] -= diagonal * last[k];
+        }
+        let mut product = 1.0;
+        for i in 1..m {
+            product *= h[(m - i) * n + m - i - 1];
+            let factor = h[(m - 1 - i) * n + m - 1] * product;
+            for (x, y) in next.iter_mut().zip(&done[m - 1 - i][..m - i]) {
+                *x -= factor * y;
+            }
+        }
+    }
+    c[..=n].copy_from_slice(&p[n][..=n]);
+}
+
+/// The dimension [`quartic_shifts`] takes.
+pub(crate) const QUARTIC: usize = 4;
+
+/// The eigenvalues of the 4 x 4 upper Hessenberg `h` (row-major) as the roots of its
+/// characteristic polynomial in closed form (Ferrari's method), into `out`: first shifts for the QR
+/// iteration where no nearby matrix's eigenvalues are known. Polynomial roots can be far less
+/// accurate than the iteration's eigenvalues, but any shift is valid (a poor one costs only
+/// iterations); nothing is written unless every root is finite.
+pub(crate) fn quartic_shifts(h: &[f64], out: &mut Vec<Complex<f64>>) {
+    let mut c = [0.0; QUARTIC + 1];
+    characteristic_polynomial(h, QUARTIC, &mut c);
+    let [d, c1, b, a, _] = c;
+    // x = y - a/4: y^4 + p y^2 + q y + r.
+    let a4 = 0.25 * a;
+    let a2 = a * a;
+    let p = b - 0.375 * a2;
+    let q = c1 - 0.5 * a * b + 0.125 * a2 * a;
+    let r = d - a4 * c1 + a2 * b / 16.0 - 3.0 * a2 * a2 / 256.0;
+    let roots = if q == 0.0 {
+        // y^4 + p y^2 + r: y^2 is a root of z^2 + p z + r.
+        let [z1, z2] = quadratic(p, r);
+        [z1.sqrt(), -z1.sqrt(), z2.sqrt(), -z2.sqrt()]
+    } else {
+        // (y^2 + p/2 + m)^2 = (s y - q / (2 s))^2 with s^2 = 2 m, m the resolvent cubic's largest
+        // root: m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0, positive since it is negative at zero.
+        let Some(m) = largest_cubic_root(p, 0.25 * p * p - r, -0.125 * q * q) else { return };
+        if m.is_nan() || m <= 0.0 {
+            return;
+        }
+        let s = (2.0 * m).sqrt();
+        let t = 0.5 * q / s;
+        let [y1, y2] = quadratic(-s, 0.5 * p + m + t);
+        let [y3, y4] = quadratic(s, 0.5 * p + m - t);
+        [y1, y2, y3, y4]
+    };
+    if roots.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        out.extend(roots.iter().map(|z| Complex::new(z.re - a4, z.im)));
+    }
+}
+
+/// The roots of `x^2 + b x + c`; a real pair has zero imaginary parts exactly.
+fn quadratic(b: f64, c: f64) -> [Complex<f64>; 2] {
+    let half = -0.5 * b;
+    let disc = half * half - c;
+    if disc >= 0.0 {
+        // The larger root without cancellation, the other from the product.
+        let big = half + disc.sqrt().copysign(half);
+        let small = if big != 0.0 { c / big } else { 0.0 };
+        [Complex::new(big, 0.0), Complex::new(small, 0.0)]
+    } else {
+        let im = (-disc).sqrt();
+        [Complex::new(half, im), Complex::new(half, -im)]
+    }
+}
+
+/// The largest real root of `t^3 + a t^2 + b t + c` (Cardano's or the trigonometric form, then a
+/// Newton step), or `None` if it is not finite.
+fn largest_cubic_root(a: f64, b: f64, c: f64) -> Option<f64> {
+    // t = s - a/3: s^3 + p s + q.
+    let a3 = a / 3.0;
+    let p = b - a * a3;
+    let q = (2.0 * a3 * a3 - b) * a3 + c;
+    let half = 0.5 * q;
+    let third = p / 3.0;
+    let disc = half * half + third * third * third;
+    let s = if disc > 0.0 {
+        let root = disc.sqrt();
+        // The two cube roots without cancellation: u = cbrt(-q/2 -+ root), v = -p / (3 u).
+        let u = (-half - root.copysign(half)).cbrt();
+        if u != 0.0 {
+            u - third / u
+        } else {
+            0.0
+        }
+    } else if third < 0.0 {
+        let rho = (-third).sqrt();
+        let cos = (-half / (rho * rho * rho)).clamp(-1.0, 1.0);
+        2.0 * rho * (cos.acos() / 3.0).cos()
+    } else {
+        0.0
+    };
+    let mut t = s - a3;
+    // One Newton step mends the closed form's rounding.
+    let f = ((t + a) * t + b) * t + c;
+    let df = (3.0 * t + 2.0 * a) * t + b;
+    if df != 0.0 {
+        t -= f / df;
+    }
+    t.is_finite().then_some(t)
+}
+
 /// The double shift `(x, y, w)` (the shifts are the eigenvalues of `[[y, .], [., x]]` with `w` the
 /// product of its off-diagonal entries) moved to the hints nearest the standard shifts: the hint
 /// nearest the first and, for a real one, the real hint nearest the second (or itself again); a
@@ -301,6 +420,30 @@ mod tests {
         move || {
             state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+    }
+
+    /// The closed-form roots of the characteristic polynomial are the eigenvalues (to the
+    /// polynomial's conditioning) for random matrices with real and complex eigenvalues.
+    #[test]
+    fn quartic_shifts_are_the_eigenvalues_of_random_matrices() {
+        let mut next = numbers(7);
+        for trial in 0..200 {
+            let mut h: Vec<f64> = (0..QUARTIC * QUARTIC).map(|_| 3.0 * next()).collect();
+            hessenberg(&mut h, QUARTIC);
+            let mut shifts = Vec::new();
+            quartic_shifts(&h, &mut shifts);
+            let mut exact = vec![Complex::new(0.0, 0.0); QUARTIC];
+            assert!(hessenberg_eigenvalues(&mut h.clone(), QUARTIC, &mut exact, &[]));
+            assert_eq!(shifts.len(), QUARTIC, "trial {trial}: no shifts");
+            let scale = exact.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+            for z in &exact {
+                let nearest = shifts.iter().map(|s| (s - z).norm()).fold(f64::INFINITY, f64::min);
+                assert!(
+                    nearest < 1e-6 * scale,
+                    "trial {trial}: {z} is {nearest:e} from every shift {shifts:?}"
+                );
+            }
         }
     }
 

@@ -293,6 +293,18 @@ pub trait Model: Sync {
         let _ = (q, u, a, lam, r, p, out);
         false
     }
+
+    /// The reduced linear model at an upright motion with zero inputs, generated whole (the
+    /// derivative of the state derivative, see `kane::upright_linear`): `A` over the reduced states
+    /// (`ModelInfo::roles`: the reduced coordinates, then their speeds) and `B` against the reduced
+    /// inputs, row-major. `q` must hold the solved dependent coordinates and `u` the forward speed
+    /// and nominal rates; the dependent speeds are computed inside, other entries are not read.
+    /// `Some(true)` when the elimination's pivots were safe, `Some(false)` when the result must not be
+    /// used, `None` for a model without the function (then linearise with [`crate::Linearizer`]).
+    fn upright_linear(&self, q: &[f64], u: &[f64], p: &[f64], a: &mut [f64], b: &mut [f64]) -> Option<bool> {
+        let _ = (q, u, p, a, b);
+        None
+    }
 }
 
 /// The Jacobians a linearisation reads besides `df_h/dq`, row-major: `kq, ku` of the kinematics, `rq,

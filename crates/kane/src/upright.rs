@@ -1,0 +1,325 @@
+//! The reduced linear model about an upright motion, for code generation: the exact derivative of
+//! the state derivative (the kinematics and the generated elimination's accelerations) with respect
+//! to the reduced states and inputs, taken symbolically and evaluated at the upright motion.
+//!
+//! A linearisation then is one straight-line function of the parameters, the dependent coordinates
+//! and the forward speed and nominal rates, instead of numeric Jacobians and a numeric elimination.
+//! The total derivative follows the constraints: a dependent coordinate moves by `-J_d^-1 J_i` per
+//! independent one (the holonomic constraint), the dependent speeds are `u_d = C(q) u_i` (the
+//! elimination's `C`), and every step of the elimination is differentiated as the value it is, so
+//! the result is the linearisation the runtime computes numerically, to rounding.
+
+use std::collections::{HashMap, HashSet};
+
+use crate::arena::Expr;
+use crate::description::Roles;
+use crate::elimination::Elimination;
+use crate::eval::Interpreter;
+use crate::kanes_method::EquationSet;
+use crate::subs::Substitution;
+use crate::Symbol;
+
+/// The reduced linear model of one model at its upright motion.
+pub struct UprightLinear {
+    /// Intermediate values, in order: a symbol and the expression it stands for.
+    pub lets: Vec<(Expr, Expr)>,
+    /// `A` over the reduced states (the reduced coordinates, then their speeds), row-major.
+    pub a: Vec<Expr>,
+    /// `B` of those states' rates against the reduced inputs, row-major.
+    pub b: Vec<Expr>,
+    /// The elimination's pivots at the upright motion (as [`Elimination::pivots`]).
+    pub pivots: Vec<Expr>,
+    /// `B` at the upright motion, row-major (the scale of its pivots).
+    pub constraint_matrix: Vec<Expr>,
+}
+
+/// A perturbation the linear model is differentiated along.
+#[derive(Clone, Copy, PartialEq)]
+enum Direction {
+    Coordinate(Expr),
+    Speed(Expr),
+    Input(Expr),
+}
+
+/// The reduced upright linear model of `eqs`, or `None` where it cannot be written this way: more
+/// than one holonomic constraint, a reduced coordinate whose own speed is dependent, or a dropped
+/// state that is not structurally decoupled from the kept ones (then the runtime's linearisation,
+/// which checks the coupling numerically, is the one to use).
+///
+/// `state_terms` are the values of the elimination's symbols for `M`, `F`, `B` and `b` (row-major,
+/// in that order), as `state_accelerations` binds them.
+pub fn upright_linear(
+    eqs: &EquationSet,
+    roles: &Roles,
+    elimination: &Elimination,
+    state_terms: &[Expr],
+) -> Option<UprightLinear> {
+    if eqs.holonomic.len() > 1 {
+        return None;
+    }
+    let independent = |n: usize, dependent: &[usize]| (0..n).filter(|i| !dependent.contains(i)).collect();
+    let qi: Vec<usize> = independent(eqs.coordinates.len(), &eqs.dependent_coordinates);
+    let ui: Vec<usize> = independent(eqs.speeds.len(), &eqs.dependent_speeds);
+    let reduced: Vec<usize> = roles
+        .reduced_coordinates
+        .iter()
+        .map(|q| eqs.coordinates.iter().position(|c| c == q))
+        .collect::<Option<_>>()?;
+    if !reduced.iter().all(|c| qi.contains(c) && ui.contains(c)) {
+        eprintln!("DEBUG reduced {reduced:?} qi {qi:?} ui {ui:?}");
+        return None;
+    }
+
+    let mut b = Builder::new(eqs, roles, elimination, state_terms, &ui);
+    // The dependent coordinate's motion per independent one, from the holonomic constraint: a
+    // division by its one dependent entry, as the runtime's linearisation does (a vanishing entry
+    // gives a non-finite result, which the runtime does not use).
+    if let (Some(&f), Some(&d)) = (eqs.holonomic.first(), eqs.dependent_coordinates.first()) {
+        let entry = |b: &mut Builder, i: usize| b.at_point(f.diff(eqs.coordinates[i]));
+        let pivot = entry(&mut b, d);
+        let inverse = b.bind(pivot.recip());
+        let moves = qi.iter().map(|&i| (eqs.coordinates[i], entry(&mut b, i))).collect::<Vec<_>>();
+        let moves = moves.into_iter().map(|(q, e)| (q, b.bind(-(e * inverse)))).collect();
+        b.dependent_coordinate = Some((eqs.coordinates[d], moves));
+    }
+
+    // The reduced states' rates, and every direction they could depend on.
+    let rates: Vec<Expr> = (reduced.iter().map(|&c| eqs.kinematics[c]))
+        .chain(reduced.iter().map(|&c| elimination.acc[c]))
+        .collect();
+    let kept: Vec<Direction> = (reduced.iter().map(|&c| Direction::Coordinate(eqs.coordinates[c])))
+        .chain(reduced.iter().map(|&c| Direction::Speed(eqs.speeds[c])))
+        .collect();
+    let dropped: Vec<Direction> = (qi.iter().filter(|c| !reduced.contains(c)))
+        .map(|&c| Direction::Coordinate(eqs.coordinates[c]))
+        .chain(ui.iter().filter(|c| !reduced.contains(c)).map(|&c| Direction::Speed(eqs.speeds[c])))
+        .collect();
+    let inputs: Vec<Direction> = roles.reduced_inputs.iter().map(|&r| Direction::Input(r)).collect();
+    let mut a = Vec::with_capacity(rates.len() * kept.len());
+    let mut bm = Vec::with_capacity(rates.len() * inputs.len());
+    for &rate in &rates {
+        a.extend(kept.iter().map(|&d| b.derivative(rate, d)));
+        bm.extend(inputs.iter().map(|&d| b.derivative(rate, d)));
+    }
+    // The dropped states must not feed the kept ones. Through the elimination's steps that holds
+    // by symmetry (a bicycle's heading, position and wheel angles, its forward speed at zero lean),
+    // not term by term, so it is checked in numbers, at sample points: an analytic function that
+    // vanishes at random arguments is zero.
+    let coupling: Vec<Expr> = rates
+        .iter()
+        .flat_map(|&rate| dropped.iter().map(move |&d| (rate, d)))
+        .map(|(r, d)| b.derivative(r, d))
+        .collect();
+    if !vanishes(&b.lets, &coupling, &a, eqs, roles) {
+        return None;
+    }
+    let pivots: Vec<Expr> = elimination.pivots.iter().map(|&p| b.at_point(p)).collect();
+    let constraint_matrix: Vec<Expr> = elimination.b.iter().map(|&e| b.at_point(e)).collect();
+    let roots = [&a[..], &bm, &pivots, &constraint_matrix].concat();
+    Some(UprightLinear { lets: needed(b.lets, &roots), a, b: bm, pivots, constraint_matrix })
+}
+
+/// The `lets` that `roots` need, in their order (the coupling check's steps are not emitted).
+fn needed(lets: Vec<(Expr, Expr)>, roots: &[Expr]) -> Vec<(Expr, Expr)> {
+    let mut wanted: HashSet<Expr> = HashSet::new();
+    let mark = |e: Expr, wanted: &mut HashSet<Expr>| {
+        wanted.extend(e.free_symbols().into_iter().map(|s| s.expr()));
+    };
+    for &r in roots {
+        mark(r, &mut wanted);
+    }
+    let mut keep = vec![false; lets.len()];
+    for (i, &(symbol, value)) in lets.iter().enumerate().rev() {
+        if wanted.contains(&symbol) {
+            keep[i] = true;
+            mark(value, &mut wanted);
+        }
+    }
+    lets.into_iter().zip(keep).filter_map(|(l, k)| k.then_some(l)).collect()
+}
+
+/// Whether every entry of `coupling` is zero, against the entries of `a`, at two sample upright
+/// motions (random dependent coordinates, forward speed, nominal rates and parameters).
+fn vanishes(lets: &[(Expr, Expr)], coupling: &[Expr], a: &[Expr], eqs: &EquationSet, roles: &Roles) -> bool {
+    let mut rng = crate::elimination::Rng(0x0b1c_7c1e_5eed_0002);
+    (0..2).all(|_| {
+        let mut values: HashMap<Symbol, f64> = HashMap::new();
+        for &q in eqs.dependent_coordinates.iter().map(|&i| &eqs.coordinates[i]) {
+            values.insert(q.as_symbol().expect("coordinates are symbols"), 0.6 * rng.next() - 0.3);
+        }
+        let moving = roles.forward_speed.iter().map(|f| f.0).chain(roles.nominal_rates.iter().copied());
+        for u in moving.collect::<Vec<_>>() {
+            values.insert(u.as_symbol().expect("speeds are symbols"), 0.5 + rng.next());
+        }
+        for &p in &eqs.parameters {
+            values.insert(p.as_symbol().expect("parameters are symbols"), 0.5 + rng.next());
+        }
+        for &(symbol, value) in lets {
+            let x = Interpreter::new(&[value]).eval(|s| values.get(&s).copied().unwrap_or(0.0))[0];
+            values.insert(symbol.as_symbol().expect("lets bind symbols"), x);
+        }
+        let eval = |list: &[Expr]| Interpreter::new(list).eval(|s| values.get(&s).copied().unwrap_or(0.0));
+        let scale = eval(a).iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let coupling = eval(coupling);
+        scale.is_finite() && scale > 0.0 && coupling.iter().all(|x| x.abs() <= 1e-12 * scale)
+    })
+}
+
+/// Builds values at the upright motion and their derivatives, binding each step to a symbol.
+struct Builder {
+    /// The original values of the elimination's symbols, and of the dependent speeds (`C u_i`).
+    values: HashMap<Expr, Expr>,
+    /// From the original expressions to their values at the upright motion (each original symbol
+    /// with a value maps to its bound symbol once resolved).
+    point: Substitution,
+    resolved: HashSet<Expr>,
+    /// Derivatives of the symbols with values, per direction, at the upright motion.
+    derivatives: HashMap<(Expr, usize), Expr>,
+    directions: Vec<Direction>,
+    /// The independent coordinates (their perturbations are the coordinate directions).
+    coordinates: Vec<Expr>,
+    /// The independent speeds.
+    speeds: Vec<Expr>,
+    /// The dependent coordinate and its derivative along each independent coordinate.
+    dependent_coordinate: Option<(Expr, Vec<(Expr, Expr)>)>,
+    lets: Vec<(Expr, Expr)>,
+}
+
+impl Builder {
+    fn new(
+        eqs: &EquationSet,
+        roles: &Roles,
+        elimination: &Elimination,
+        state_terms: &[Expr],
+        ui: &[usize],
+    ) -> Builder {
+        let mut values = HashMap::new();
+        let symbols = [&elimination.m[..], &elimination.f, &elimination.b, &elimination.bias].concat();
+        for (&symbol, &value) in symbols.iter().zip(state_terms) {
+            if symbol.as_symbol().is_some() {
+                values.entry(symbol).or_insert(value);
+            }
+        }
+        values.extend(elimination.lets.iter().copied());
+        for (k, &d) in eqs.dependent_speeds.iter().enumerate() {
+            let u_d = Expr::sum(ui.iter().enumerate().map(|(a, &i)| elimination.c[k][a] * eqs.speeds[i]));
+            values.insert(eqs.speeds[d], u_d);
+        }
+        // The upright motion: independent coordinates zero, independent speeds zero but the forward
+        // speed and the nominal rates, inputs zero.
+        let zero = Expr::zero();
+        let moving =
+            |u: &Expr| roles.forward_speed.is_some_and(|f| f.0 == *u) || roles.nominal_rates.contains(u);
+        let independent_q: Vec<Expr> = (0..eqs.coordinates.len())
+            .filter(|i| !eqs.dependent_coordinates.contains(i))
+            .map(|i| eqs.coordinates[i])
+            .collect();
+        let independent_u: Vec<Expr> = ui.iter().map(|&i| eqs.speeds[i]).collect();
+        let mut zeros: Vec<(Expr, Expr)> = independent_q.iter().map(|&q| (q, zero)).collect();
+        zeros.extend(independent_u.iter().filter(|u| !moving(u)).map(|&u| (u, zero)));
+        zeros.extend(eqs.inputs.iter().map(|&r| (r, zero)));
+        Builder {
+            values,
+            point: Substitution::new(&zeros),
+            resolved: HashSet::new(),
+            derivatives: HashMap::new(),
+            directions: Vec::new(),
+            coordinates: independent_q,
+            speeds: independent_u,
+            dependent_coordinate: None,
+            lets: Vec::new(),
+        }
+    }
+
+    /// `value` as a symbol standing for it (a number or a symbol stays as it is).
+    fn bind(&mut self, value: Expr) -> Expr {
+        if value.as_symbol().is_some() || value.as_num().is_some() {
+            return value;
+        }
+        let symbol = Expr::constant(&format!("upright#{}", self.lets.len()));
+        self.lets.push((symbol, value));
+        symbol
+    }
+
+    /// The symbols of `e` that have values, each resolved (bound at the upright motion) first.
+    fn resolve_in(&mut self, e: Expr) {
+        for s in e.free_symbols() {
+            let s = s.expr();
+            if self.values.contains_key(&s) && !self.resolved.contains(&s) {
+                self.resolve(s);
+            }
+        }
+    }
+
+    fn resolve(&mut self, symbol: Expr) {
+        let value = self.values[&symbol];
+        self.resolve_in(value);
+        let at = self.point.apply(value);
+        let bound = self.bind(at);
+        self.point.insert(symbol, bound);
+        self.resolved.insert(symbol);
+    }
+
+    /// An original expression's value at the upright motion.
+    fn at_point(&mut self, e: Expr) -> Expr {
+        self.resolve_in(e);
+        self.point.apply(e)
+    }
+
+    fn direction_index(&mut self, d: Direction) -> usize {
+        match self.directions.iter().position(|&x| x == d) {
+            Some(i) => i,
+            None => {
+                self.directions.push(d);
+                self.directions.len() - 1
+            }
+        }
+    }
+
+    /// The derivative of the original expression `e` along `direction`, at the upright motion.
+    fn derivative(&mut self, e: Expr, direction: Direction) -> Expr {
+        let k = self.direction_index(direction);
+        self.derivative_at(e, k)
+    }
+
+    fn derivative_at(&mut self, e: Expr, k: usize) -> Expr {
+        self.resolve_in(e);
+        let mut terms = Vec::new();
+        for s in e.free_symbols() {
+            let s = s.expr();
+            let ds = self.symbol_derivative(s, k);
+            if ds.is_zero() {
+                continue;
+            }
+            let partial = self.point.apply(e.diff(s));
+            terms.push(partial * ds);
+        }
+        Expr::sum(terms)
+    }
+
+    /// The derivative of a symbol along direction `k`, at the upright motion.
+    fn symbol_derivative(&mut self, s: Expr, k: usize) -> Expr {
+        if let Some(&d) = self.derivatives.get(&(s, k)) {
+            return d;
+        }
+        let d = if let Some(&value) = self.values.get(&s) {
+            let d = self.derivative_at(value, k);
+            self.bind(d)
+        } else {
+            let unit = |hit: bool| if hit { Expr::one() } else { Expr::zero() };
+            match self.directions[k] {
+                Direction::Coordinate(q) if self.coordinates.contains(&s) => unit(s == q),
+                Direction::Coordinate(q) => match &self.dependent_coordinate {
+                    Some((d, moves)) if *d == s => {
+                        moves.iter().find(|m| m.0 == q).map_or(Expr::zero(), |m| m.1)
+                    }
+                    _ => Expr::zero(),
+                },
+                Direction::Speed(u) => unit(self.speeds.contains(&s) && s == u),
+                Direction::Input(r) => unit(s == r),
+            }
+        };
+        self.derivatives.insert((s, k), d);
+        d
+    }
+}
