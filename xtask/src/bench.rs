@@ -38,6 +38,18 @@ pub fn bench(root: &Path, filter: &[String]) -> Result<()> {
     Ok(())
 }
 
+/// Our derivation and generation times of every catalogue model, `(model, derive, generate)`, from
+/// `models/benches/catalogue.rs` (for `--peers`, beside SymPy's derivations).
+pub(crate) fn derivations(root: &Path) -> Result<Vec<(String, Stats, Stats)>> {
+    let mut runs = Runs::default();
+    runs.parse(&run_bench(root, "models", &[])?);
+    Ok(runs
+        .models
+        .iter()
+        .filter_map(|m| Some((m.clone(), runs.stats(m, "derive")?, runs.stats(m, "generate")?)))
+        .collect())
+}
+
 /// `cargo bench -p package --bench catalogue -- filter`: its standard output (its errors shown).
 fn run_bench(root: &Path, package: &str, filter: &[String]) -> Result<String> {
     let output = Command::new(env!("CARGO"))

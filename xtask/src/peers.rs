@@ -31,6 +31,14 @@ pub fn bench(root: &Path, args: &[String]) -> Result<()> {
         );
         return Ok(());
     }
+    // The peers script checks SymPy's models against `bicycle eval`.
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--quiet", "--release", "-p", "bicycle-cli"])
+        .current_dir(root)
+        .status()?;
+    if !status.success() {
+        bail!("building the bicycle command failed");
+    }
     let script = root.join("xtask/scripts/peers/peers.py");
     let status = Command::new("python3").arg(&script).current_dir(root).status()?;
     if status.code() == Some(SCRIPT_CANNOT_RUN) {
@@ -44,6 +52,8 @@ pub fn bench(root: &Path, args: &[String]) -> Result<()> {
     let text = std::fs::read_to_string(&json).with_context(|| format!("reading {}", json.display()))?;
     let peers: Value = serde_json::from_str(&text).with_context(|| format!("parsing {}", json.display()))?;
     print!("{}", table(&ours, &Peers(&peers), &ops_of_state_terms(root)));
+    eprintln!("cargo xtask bench --peers: our derivations (cargo bench -p models --bench catalogue)");
+    print!("{}", derivations(&crate::bench::derivations(root)?, &peers));
     print!("{}", interleaved(root)?);
     println!("(whole --peers run: {:.0} s)", start.elapsed().as_secs_f64());
     Ok(())
@@ -100,6 +110,44 @@ fn interleaved(root: &Path) -> Result<String> {
         }
     }
     Ok(out)
+}
+
+/// Every catalogue model's derivation: ours (Kane's method, and with the code emitted) beside
+/// SymPy's KanesMethod (CRAMER) on the same model, and the ratio of SymPy's to ours.
+fn derivations(ours: &[(String, Stats, Stats)], peers: &Value) -> String {
+    let sympy = peers.pointer("/sympy_catalogue").and_then(Value::as_array).cloned().unwrap_or_default();
+    let mut out = format!(
+        "{:<26}{:>12}{:>14}{:>22}{:>12}{:>12}{:>14}\n",
+        "derivation", "ours", "ours + emit", "SymPy KanesMethod", "SymPy/ours", "/ (+ emit)", "same u'"
+    );
+    for (model, derive, generate) in ours {
+        let theirs = sympy.iter().find(|m| m["model"] == model.as_str());
+        let (time, bound) = match theirs {
+            Some(m) if m["derivation_s"].is_f64() => (m["derivation_s"].as_f64(), ""),
+            Some(m) => (m["stopped_after_s"].as_f64(), "> "),
+            None => (None, ""),
+        };
+        let (cell, ratio, ratio_emit) = match time {
+            Some(t) => (
+                format!("{bound}{}", human(t)),
+                format!("{bound}{:.0}", t / derive.median),
+                format!("{bound}{:.0}", t / generate.median),
+            ),
+            None => ("n/a".to_string(), "n/a".to_string(), "n/a".to_string()),
+        };
+        let same = theirs
+            .and_then(|m| m["udot_difference"].as_f64())
+            .map_or_else(|| "n/a".to_string(), |e| format!("{e:.0e}"));
+        out += &format!(
+            "{model:<26}{:>12}{:>14}{cell:>22}{ratio:>12}{ratio_emit:>12}{same:>14}\n",
+            human(derive.median),
+            human(generate.median)
+        );
+    }
+    out + "(medians of ours; SymPy once per model in its own process, stopped at the limit shown with >; \
+           SymPy eliminates the dependent speeds symbolically, ours keeps the constraints and emits their \
+           elimination as code; same u': largest difference of SymPy's accelerations from `bicycle eval`'s \
+           at a state with every coordinate, speed and input nonzero, relative to the largest)\n"
 }
 
 /// Whether `tool --version` runs.

@@ -43,8 +43,8 @@ enum Direction {
 
 /// The reduced upright linear model of `eqs`, or `None` where it cannot be written this way: more
 /// than one holonomic constraint, a reduced coordinate whose own speed is dependent, or a dropped
-/// state that is not structurally decoupled from the kept ones (then the runtime's linearisation,
-/// which checks the coupling numerically, is the one to use).
+/// state that feeds a kept one at a sample upright motion (then the runtime's linearisation, which
+/// checks the coupling at the operating point, is the one to use).
 ///
 /// `state_terms` are the values of the elimination's symbols for `M`, `F`, `B` and `b` (row-major,
 /// in that order), as `state_accelerations` binds them.
@@ -66,7 +66,6 @@ pub fn upright_linear(
         .map(|q| eqs.coordinates.iter().position(|c| c == q))
         .collect::<Option<_>>()?;
     if !reduced.iter().all(|c| qi.contains(c) && ui.contains(c)) {
-        eprintln!("DEBUG reduced {reduced:?} qi {qi:?} ui {ui:?}");
         return None;
     }
 

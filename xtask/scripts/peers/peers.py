@@ -69,6 +69,13 @@ BENCHMARK_MOORE = {
 LAMBDA = 0.3141592653589793  # the benchmark's steer axis tilt pi/10: its nominal pitch q5
 
 
+# models/src/lib.rs CATALOGUE, each derived by sympy_whipple.py with the same components.
+CATALOGUE = ["whipple", "lateral", "gyro", "lean", "flexible_rider", "gyro+lean", "lateral+lean",
+             "lateral+gyro", "lateral+flexible_rider", "lateral+arms"]
+# How long one SymPy derivation may run: enough for every model but the arms (about 7 s the largest).
+DERIVATION_LIMIT_S = 60
+
+
 def log(msg):
     print(f"peers: {msg}", flush=True)
 
@@ -337,6 +344,28 @@ def main():
     log(f"{sol.nfev} evaluations, {spread(runs)['median']:.3f} s; q4(10 s) = {q_end[3]:.3e}, "
         f"holonomic drift {simulation['holonomic_residual_end']:.1e}")
 
+    # Every catalogue model derived by SymPy, each in its own process with a time limit (the arms'
+    # eight holonomic constraints make its symbolic elimination of a 13 x 13 block run for hours).
+    catalogue = []
+    for model in CATALOGUE:
+        log(f"SymPy derives {model} (at most {DERIVATION_LIMIT_S} s)")
+        script = [sys.executable, str(HERE.parent / "sympy_whipple.py"), model]
+        try:
+            out = subprocess.run(script, capture_output=True, text=True, timeout=DERIVATION_LIMIT_S)
+            if out.returncode != 0:
+                sys.exit(f"peers: SymPy's derivation of {model} failed:\n{out.stderr}")
+            catalogue.append(json.loads(out.stdout))
+            log(f"{model}: {catalogue[-1]['derivation_s']:.2f} s")
+        except subprocess.TimeoutExpired:
+            catalogue.append({"model": model, "stopped_after_s": DERIVATION_LIMIT_S})
+            log(f"{model}: stopped after {DERIVATION_LIMIT_S} s")
+    # The same models: SymPy's equations give our accelerations at a state with every coordinate,
+    # speed and input nonzero (`bicycle eval`, built by `cargo xtask bench --peers`).
+    import check_sympy_models
+    for entry in catalogue:
+        if "derivation_s" in entry:
+            entry["udot_difference"] = check_sympy_models.check(entry["model"])
+
     gcc_version = subprocess.run([gcc, "--version"], capture_output=True, text=True).stdout.splitlines()[0]
     result = {
         "about": "cargo xtask bench --peers: PyDy/SymPy on the Whipple bicycle, see xtask/scripts/peers/peers.py",
@@ -354,6 +383,7 @@ def main():
         "coordinates_order": names(kane.q),
         "mass_matrix_shape": list(M.shape),
         "sympy": sympy_figures,
+        "sympy_catalogue": catalogue,
         "c": c_cramer,
         "c_lu_nudged": c_lu,
         "cython_codegen_s": cython_codegen,
