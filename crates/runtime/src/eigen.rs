@@ -85,7 +85,7 @@ impl EigenvalueSolver {
         }
         self.hints.clear();
         if n == crate::hqr::QUARTIC {
-            // Shifts from the characteristic polynomial instead, below.
+            // Its shifts come from its characteristic polynomial, below.
         } else if self.before.len() == n {
             self.hints.extend(self.previous.iter().zip(&self.before).map(|(p, b)| p * 2.0 - b));
         } else {
