@@ -669,6 +669,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("velocity_constraint_jacobian", 982usize),
         ("acceleration_constraint_jacobian", 3769usize),
         ("upright_jacobians", 22286usize),
+        ("upright_holonomic", 230usize),
         ("state_accelerations", 7141usize),
     ],
     components: &["whipple", "lateral", "arms"],
@@ -25987,6 +25988,248 @@ pub fn upright_jacobians(
     c_u[206usize] = 0.0;
     c_u[207usize] = 0.0;
 }
+/// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 230 operations.
+#[inline(never)]
+pub fn upright_holonomic(
+    q: &[f64; NQ],
+    p: &[f64; NP],
+    fh: &mut [f64; 9usize],
+    jac: &mut [f64; 144usize],
+) {
+    let q5 = q[4usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let d6 = p[28usize];
+    let d7 = p[29usize];
+    let d8 = p[30usize];
+    let d9 = p[31usize];
+    let d10 = p[32usize];
+    let d11 = p[33usize];
+    let d12 = p[34usize];
+    let d13 = p[35usize];
+    let q9 = q[8usize];
+    let q10 = q[9usize];
+    let q11 = q[10usize];
+    let q12 = q[11usize];
+    let q13 = q[12usize];
+    let q14 = q[13usize];
+    let q15 = q[14usize];
+    let q16 = q[15usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = q9.cos();
+    let x3 = q9.sin();
+    let x4 = q10.cos();
+    let x5 = q10.sin();
+    let x6 = q11.cos();
+    let x7 = q11.sin();
+    let pr11 = x5 * x6;
+    let pr16 = x2 * x7;
+    let x8 = x3 * pr11 + pr16;
+    let pr17 = x3 * x7;
+    let x9 = pr17 - x2 * pr11;
+    let x10 = x2 * x6 - x5 * pr17;
+    let x11 = x5 * pr16 + x3 * x6;
+    let x12 = q12.cos();
+    let x13 = q12.sin();
+    let x14 = -(d3 + d9);
+    let pr8 = x3 * x4;
+    let x15 = d12 * pr8;
+    let pr0 = x2 * x4;
+    let x16 = d12 * pr0;
+    let pr9 = x4 * x6;
+    let x17 = x13 * pr9 + x5 * x12;
+    let x18 = d13 * (x8 * x13 - x12 * pr8);
+    let x19 = d13 * (x9 * x13 + x12 * pr0);
+    let x20 = q13.cos();
+    let x21 = q13.sin();
+    let x22 = q14.cos();
+    let x23 = q14.sin();
+    let x24 = q15.cos();
+    let x25 = q15.sin();
+    let pr15 = x23 * x24;
+    let pr18 = x20 * x25;
+    let x26 = x21 * pr15 + pr18;
+    let pr19 = x21 * x25;
+    let x27 = pr19 - x20 * pr15;
+    let x28 = x20 * x24 - x23 * pr19;
+    let x29 = x23 * pr18 + x21 * x24;
+    let x30 = q16.cos();
+    let x31 = q16.sin();
+    let pr12 = x21 * x22;
+    let x32 = d12 * pr12;
+    let pr1 = x20 * x22;
+    let x33 = d12 * pr1;
+    let pr13 = x22 * x24;
+    let x34 = x31 * pr13 + x23 * x30;
+    let x35 = d13 * (x26 * x31 - x30 * pr12);
+    let x36 = d13 * (x27 * x31 + x30 * pr1);
+    let x37 = d1 + d3;
+    fh[0usize] = rf - rr + d2 * x0 - x1 * x37;
+    let pr2 = d12 * x5;
+    let pr5 = d13 * x17;
+    fh[1usize] = -(d1 + d3 - d6 + d9 - pr2 - pr5);
+    fh[2usize] = 1.0 * d7 - 1.0 * d10 - x15 + x18;
+    fh[3usize] = -(d2 - d8 + d11 - x16 - x19);
+    let pr10 = x4 * x7;
+    fh[4usize] = x1 * pr10 + x0 * x11;
+    let pr3 = d12 * x23;
+    let pr7 = d13 * x34;
+    fh[5usize] = -(d1 + d3 - d6 + d9 - pr3 - pr7);
+    fh[6usize] = -(1.0 * d7 - 1.0 * d10 + x32 - x35);
+    fh[7usize] = -(d2 - d8 + d11 - x33 - x36);
+    let pr14 = x22 * x25;
+    fh[8usize] = x1 * pr14 + x0 * x29;
+    jac[0usize] = 0.0;
+    jac[1usize] = 0.0;
+    jac[2usize] = 0.0;
+    jac[3usize] = 0.0;
+    jac[4usize] = -(d2 * x1 + x0 * x37);
+    jac[5usize] = 0.0;
+    jac[6usize] = 0.0;
+    jac[7usize] = 0.0;
+    jac[8usize] = 0.0;
+    jac[9usize] = 0.0;
+    jac[10usize] = 0.0;
+    jac[11usize] = 0.0;
+    jac[12usize] = 0.0;
+    jac[13usize] = 0.0;
+    jac[14usize] = 0.0;
+    jac[15usize] = 0.0;
+    jac[16usize] = 0.0;
+    jac[17usize] = 0.0;
+    jac[18usize] = 0.0;
+    jac[19usize] = 0.0;
+    jac[20usize] = 0.0;
+    jac[21usize] = 0.0;
+    jac[22usize] = 1.0 * d10;
+    jac[23usize] = 0.0;
+    jac[24usize] = 0.0;
+    jac[25usize] = d12 * x4 - d13 * (x13 * pr11 - x4 * x12);
+    let pr4 = d13 * x13;
+    jac[26usize] = -(pr4 * pr10);
+    jac[27usize] = d13 * (x12 * pr9 - x5 * x13);
+    jac[28usize] = 0.0;
+    jac[29usize] = 0.0;
+    jac[30usize] = 0.0;
+    jac[31usize] = 0.0;
+    jac[32usize] = 0.0;
+    jac[33usize] = 0.0;
+    jac[34usize] = 0.0;
+    jac[35usize] = 0.0;
+    jac[36usize] = 0.0;
+    jac[37usize] = 0.0;
+    jac[38usize] = x14;
+    jac[39usize] = 0.0;
+    jac[40usize] = -(x16 + x19);
+    jac[41usize] = x3 * pr2 + x3 * pr5;
+    jac[42usize] = x10 * pr4;
+    jac[43usize] = d13 * (x8 * x12 + x13 * pr8);
+    jac[44usize] = 0.0;
+    jac[45usize] = 0.0;
+    jac[46usize] = 0.0;
+    jac[47usize] = 0.0;
+    jac[48usize] = 0.0;
+    jac[49usize] = 0.0;
+    jac[50usize] = 0.0;
+    jac[51usize] = 0.0;
+    jac[52usize] = 0.0;
+    jac[53usize] = 0.0;
+    jac[54usize] = 0.0;
+    jac[55usize] = 0.0;
+    jac[56usize] = -(x15 - x18);
+    jac[57usize] = -(x2 * pr2 + x2 * pr5);
+    jac[58usize] = x11 * pr4;
+    jac[59usize] = d13 * (x9 * x12 - x13 * pr0);
+    jac[60usize] = 0.0;
+    jac[61usize] = 0.0;
+    jac[62usize] = 0.0;
+    jac[63usize] = 0.0;
+    jac[64usize] = 0.0;
+    jac[65usize] = 0.0;
+    jac[66usize] = 0.0;
+    jac[67usize] = 0.0;
+    jac[68usize] = -(x1 * x11 - x0 * pr10);
+    jac[69usize] = 0.0;
+    jac[70usize] = 0.0;
+    jac[71usize] = 0.0;
+    jac[72usize] = x0 * x10;
+    jac[73usize] = x7 * (x0 * pr0 - x1 * x5);
+    jac[74usize] = -(x0 * x9 - x1 * pr9);
+    jac[75usize] = 0.0;
+    jac[76usize] = 0.0;
+    jac[77usize] = 0.0;
+    jac[78usize] = 0.0;
+    jac[79usize] = 0.0;
+    jac[80usize] = 0.0;
+    jac[81usize] = 0.0;
+    jac[82usize] = 0.0;
+    jac[83usize] = 0.0;
+    jac[84usize] = 0.0;
+    jac[85usize] = 0.0;
+    jac[86usize] = -(1.0 * d10);
+    jac[87usize] = 0.0;
+    jac[88usize] = 0.0;
+    jac[89usize] = 0.0;
+    jac[90usize] = 0.0;
+    jac[91usize] = 0.0;
+    jac[92usize] = 0.0;
+    jac[93usize] = d12 * x22 - d13 * (x31 * pr15 - x22 * x30);
+    let pr6 = d13 * x31;
+    jac[94usize] = -(pr6 * pr14);
+    jac[95usize] = d13 * (x30 * pr13 - x23 * x31);
+    jac[96usize] = 0.0;
+    jac[97usize] = 0.0;
+    jac[98usize] = 0.0;
+    jac[99usize] = 0.0;
+    jac[100usize] = 0.0;
+    jac[101usize] = 0.0;
+    jac[102usize] = x14;
+    jac[103usize] = 0.0;
+    jac[104usize] = 0.0;
+    jac[105usize] = 0.0;
+    jac[106usize] = 0.0;
+    jac[107usize] = 0.0;
+    jac[108usize] = -(x33 + x36);
+    jac[109usize] = x21 * pr3 + x21 * pr7;
+    jac[110usize] = x28 * pr6;
+    jac[111usize] = d13 * (x26 * x30 + x31 * pr12);
+    jac[112usize] = 0.0;
+    jac[113usize] = 0.0;
+    jac[114usize] = 0.0;
+    jac[115usize] = 0.0;
+    jac[116usize] = 0.0;
+    jac[117usize] = 0.0;
+    jac[118usize] = 0.0;
+    jac[119usize] = 0.0;
+    jac[120usize] = 0.0;
+    jac[121usize] = 0.0;
+    jac[122usize] = 0.0;
+    jac[123usize] = 0.0;
+    jac[124usize] = -(x32 - x35);
+    jac[125usize] = -(x20 * pr3 + x20 * pr7);
+    jac[126usize] = x29 * pr6;
+    jac[127usize] = d13 * (x27 * x30 - x31 * pr1);
+    jac[128usize] = 0.0;
+    jac[129usize] = 0.0;
+    jac[130usize] = 0.0;
+    jac[131usize] = 0.0;
+    jac[132usize] = -(x1 * x29 - x0 * pr14);
+    jac[133usize] = 0.0;
+    jac[134usize] = 0.0;
+    jac[135usize] = 0.0;
+    jac[136usize] = 0.0;
+    jac[137usize] = 0.0;
+    jac[138usize] = 0.0;
+    jac[139usize] = 0.0;
+    jac[140usize] = x0 * x28;
+    jac[141usize] = x25 * (x0 * pr1 - x1 * x23);
+    jac[142usize] = -(x0 * x27 - x1 * pr13);
+    jac[143usize] = 0.0;
+}
 /// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 7141 operations.
 #[inline(never)]
 pub fn state_accelerations(
@@ -28716,6 +28959,24 @@ impl Model for LateralArms {
             return false;
         };
         upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
+    }
+    fn upright_holonomic(
+        &self,
+        q: &[f64],
+        p: &[f64],
+        fh: &mut [f64],
+        jac: &mut [f64],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic(q, p, fh, jac);
         true
     }
 }

@@ -643,6 +643,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 2774usize),
+        ("upright_holonomic", 12usize),
         ("state_accelerations", 3839usize),
         ("upright_linear", 1273usize),
     ],
@@ -11119,6 +11120,36 @@ pub fn upright_jacobians(
     c_u[53usize] = 0.0;
     c_u[54usize] = 0.0;
 }
+/// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic(
+    q: &[f64; NQ],
+    p: &[f64; NP],
+    fh: &mut [f64; 1usize],
+    jac: &mut [f64; 11usize],
+) {
+    let q5 = q[4usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
+    jac[0usize] = 0.0;
+    jac[1usize] = 0.0;
+    jac[2usize] = 0.0;
+    jac[3usize] = 0.0;
+    jac[4usize] = -(d2 * x1 + x0 * x2);
+    jac[5usize] = 0.0;
+    jac[6usize] = 0.0;
+    jac[7usize] = 0.0;
+    jac[8usize] = 0.0;
+    jac[9usize] = 0.0;
+    jac[10usize] = 0.0;
+}
 /// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 3839 operations.
 #[inline(never)]
 pub fn state_accelerations(
@@ -13498,6 +13529,24 @@ impl Model for LateralFlexibleRider {
             return false;
         };
         upright_jacobians(q, u, a, lam, r, p, k_q, k_u, r_q, r_u, r_r, g_q, c_q, c_u);
+        true
+    }
+    fn upright_holonomic(
+        &self,
+        q: &[f64],
+        p: &[f64],
+        fh: &mut [f64],
+        jac: &mut [f64],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic(q, p, fh, jac);
         true
     }
     fn upright_linear(

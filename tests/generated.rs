@@ -210,7 +210,18 @@ fn upright_jacobians_equal_the_general_ones(
         let out = kane_runtime::Jacobians { kq, ku, rq, ru, rr, gq, cq, cu };
         assert!(model.upright_jacobians(&q, &u, a, lam, r, p, out), "{name} has upright Jacobians");
     }
-    let what = ["kq", "ku", "rq", "ru", "rr", "gq", "cq", "cu"];
+    let (nh, mut fh, mut jac) = (info.nh(), vec![0.0; info.nh()], vec![0.0; info.nh() * nq]);
+    if nh > 0 {
+        model.holonomic(&q, p, &mut fh);
+        model.holonomic_jacobian(&q, p, &mut jac);
+        general.extend([fh.clone(), jac.clone()]);
+        assert!(
+            model.upright_holonomic(&q, p, &mut fh, &mut jac),
+            "{name} has an upright holonomic function"
+        );
+        upright.extend([fh, jac]);
+    }
+    let what = ["kq", "ku", "rq", "ru", "rr", "gq", "cq", "cu", "fh", "jh"];
     for ((g, x), what) in general.iter().zip(&upright).zip(what) {
         let scale = g.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for (i, (g, x)) in g.iter().zip(x).enumerate() {

@@ -572,6 +572,22 @@ fn functions(
         in_trait: false,
         lets: Vec::new(),
     });
+    if !eqs.holonomic.is_empty() {
+        functions.push(Function {
+            name: "upright_holonomic",
+            doc: "`holonomic` and `holonomic_jacobian` in one call where every independent coordinate \
+                  is zero (an upright configuration, solved by Newton's method on the dependent ones); \
+                  elsewhere its values are not theirs."
+                .to_string(),
+            args: vec![Q, P],
+            outputs: vec![
+                o("fh", up(eqs.holonomic.clone())),
+                o("jac", up(flatten(&eqs.holonomic_jacobian()))),
+            ],
+            in_trait: false,
+            lets: Vec::new(),
+        });
+    }
     if let Some(e) = elimination {
         // The elimination's symbols for the numbers of M, F, B and b bound to their (factored)
         // expressions: one function from the state to the accelerations, so those numbers stay in
@@ -796,6 +812,19 @@ pub fn emit_model(model: &ModelDescription) -> String {
         }
         _ => TokenStream::new(),
     };
+    let holonomic = if eqs.holonomic.is_empty() {
+        TokenStream::new()
+    } else {
+        quote! {
+            fn upright_holonomic(&self, q: &[f64], p: &[f64], fh: &mut [f64], jac: &mut [f64]) -> bool {
+                let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (q.try_into(), p.try_into(), fh.try_into(), jac.try_into()) else {
+                    return false;
+                };
+                upright_holonomic(q, p, fh, jac);
+                true
+            }
+        }
+    };
     let upright = quote! {
         fn upright_jacobians(
             &self,
@@ -889,6 +918,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
             #trait_methods
             #fixed
             #upright
+            #holonomic
             #linear
         }
     };

@@ -69,7 +69,13 @@ pub fn solve_configuration<M: Model + ?Sized>(
         iterations,
     };
 
-    model.holonomic(q, p, &mut ws.fh);
+    // With every independent coordinate zero (an upright configuration, which the solve keeps) the
+    // model's specialised function gives the residual and the Jacobian at once, zeros substituted.
+    let zeros = (0..nq).all(|i| dep.contains(&i) || q[i] == 0.0);
+    let upright = zeros && model.upright_holonomic(q, p, &mut ws.fh, &mut ws.jh);
+    if !upright {
+        model.holonomic(q, p, &mut ws.fh);
+    }
     if let Some(i) = first_non_finite(&ws.fh) {
         return Err(RuntimeError::NonFinite {
             quantity: "holonomic residual",
@@ -79,7 +85,10 @@ pub fn solve_configuration<M: Model + ?Sized>(
     let mut res = max_abs(&ws.fh);
     let mut iteration = 0;
     loop {
-        model.holonomic_jacobian(q, p, &mut ws.jh);
+        // (Upright, the last accepted evaluation gave the Jacobian at `q` too.)
+        if !upright {
+            model.holonomic_jacobian(q, p, &mut ws.jh);
+        }
         if let Some(k) = first_non_finite(&ws.jh) {
             return Err(RuntimeError::NonFinite {
                 quantity: "holonomic Jacobian entry",
@@ -131,7 +140,11 @@ pub fn solve_configuration<M: Model + ?Sized>(
             for (&d, s) in dep.iter().zip(&ws.step) {
                 ws.q_trial[d] += alpha * s;
             }
-            model.holonomic(&ws.q_trial, p, &mut ws.fh);
+            if upright {
+                model.upright_holonomic(&ws.q_trial, p, &mut ws.fh, &mut ws.jh);
+            } else {
+                model.holonomic(&ws.q_trial, p, &mut ws.fh);
+            }
             let trial = max_abs(&ws.fh);
             if trial.is_finite() && trial < (1.0 - 1e-4 * alpha) * res {
                 accepted = Some(trial);

@@ -294,6 +294,14 @@ pub trait Model: Sync {
         false
     }
 
+    /// `holonomic` and `holonomic_jacobian` at once where every independent coordinate is zero (see
+    /// [`ModelInfo::is_upright`]), specialised to those zeros: `false`, and nothing written, for a
+    /// model without the function. Elsewhere its values are meaningless.
+    fn upright_holonomic(&self, q: &[f64], p: &[f64], fh: &mut [f64], jac: &mut [f64]) -> bool {
+        let _ = (q, p, fh, jac);
+        false
+    }
+
     /// The reduced linear model at an upright motion with zero inputs, generated whole (the
     /// derivative of the state derivative, see `kane::upright_linear`): `A` over the reduced states
     /// (`ModelInfo::roles`: the reduced coordinates, then their speeds) and `B` against the reduced
