@@ -41,19 +41,16 @@ def check(model):
     params = bicycle("params", SETS[model], "--model", model)["parameters"]
 
     def value(symbol):
-        # SymPy's component parameters are named after their component (`d4_lean`); ours only where
-        # two components share a name (`mg_lean`).
+        # SymPy names a component's parameters after it (`d4_lean`); ours are `d4`, or `d4_lean`
+        # where two components share the name.
         name = symbol.name
-        if name in params:
-            return params[name]
-        base, _, component = name.rpartition("_")
-        for candidate in [f"{base}_{component}", base]:
-            if candidate in params:
-                return params[candidate]
         for c in components:
-            if name.endswith("_" + c) and name[: -len(c) - 1] in params:
-                return params[name[: -len(c) - 1]]
-        sys.exit(f"{model}: no value for {name}")
+            if name.endswith("_" + c):
+                base = name[: -len(c) - 1]
+                name = name if name in params else base
+        if name not in params:
+            sys.exit(f"{model}: no value for {symbol.name}")
+        return params[name]
 
     # Independent coordinates and speeds, all nonzero (dependent ones are solved by `bicycle eval`).
     rng = np.random.default_rng(7)

@@ -427,21 +427,6 @@ fn term_tokens(
     }
 }
 
-/// The variables that are zero at an upright motion, paired with zero: the independent
-/// coordinates, and the independent speeds but the forward speed and the nominal rates (the
-/// dependent ones take whatever the constraints give).
-fn upright_zeros(eqs: &EquationSet, roles: &Roles) -> Vec<(Expr, Expr)> {
-    let zero = Expr::from(0);
-    let coordinates = (eqs.coordinates.iter().enumerate())
-        .filter(|(i, _)| !eqs.dependent_coordinates.contains(i))
-        .map(|(_, &q)| q);
-    let moving = |u: &Expr| roles.forward_speed.is_some_and(|f| f.0 == *u) || roles.nominal_rates.contains(u);
-    let speeds = (eqs.speeds.iter().enumerate())
-        .filter(|(i, u)| !eqs.dependent_speeds.contains(i) && !moving(u))
-        .map(|(_, &u)| u);
-    coordinates.chain(speeds).map(|x| (x, zero)).collect()
-}
-
 fn functions(
     eqs: &EquationSet,
     roles: &Roles,
@@ -548,7 +533,7 @@ fn functions(
         ),
     ];
     // The same Jacobians at the upright motion, sharing their subexpressions.
-    let mut at = Substitution::new(&upright_zeros(eqs, roles));
+    let mut at = Substitution::new(&crate::upright::upright_zeros(eqs, roles));
     let mut up = |values: Vec<Expr>| values.into_iter().map(|e| at.apply(e)).collect::<Vec<Expr>>();
     functions.push(Function {
         name: "upright_jacobians",

@@ -69,7 +69,7 @@ pub fn upright_linear(
         return None;
     }
 
-    let mut b = Builder::new(eqs, roles, elimination, state_terms, &ui);
+    let mut b = Builder::new(eqs, roles, elimination, state_terms, &qi, &ui);
     // The dependent coordinate's motion per independent one, from the holonomic constraint: a
     // division by its one dependent entry, as the runtime's linearisation does (a vanishing entry
     // gives a non-finite result, which the runtime does not use).
@@ -116,6 +116,21 @@ pub fn upright_linear(
     let constraint_matrix: Vec<Expr> = elimination.b.iter().map(|&e| b.at_point(e)).collect();
     let roots = [&a[..], &bm, &pivots, &constraint_matrix].concat();
     Some(UprightLinear { lets: needed(b.lets, &roots), a, b: bm, pivots, constraint_matrix })
+}
+
+/// The variables that are zero at an upright motion, paired with zero: the independent
+/// coordinates, and the independent speeds but the forward speed and the nominal rates (the
+/// dependent ones take whatever the constraints give).
+pub(crate) fn upright_zeros(eqs: &EquationSet, roles: &Roles) -> Vec<(Expr, Expr)> {
+    let zero = Expr::from(0);
+    let coordinates = (eqs.coordinates.iter().enumerate())
+        .filter(|(i, _)| !eqs.dependent_coordinates.contains(i))
+        .map(|(_, &q)| q);
+    let moving = |u: &Expr| roles.forward_speed.is_some_and(|f| f.0 == *u) || roles.nominal_rates.contains(u);
+    let speeds = (eqs.speeds.iter().enumerate())
+        .filter(|(i, u)| !eqs.dependent_speeds.contains(i) && !moving(u))
+        .map(|(_, &u)| u);
+    coordinates.chain(speeds).map(|x| (x, zero)).collect()
 }
 
 /// The `lets` that `roots` need, in their order (the coupling check's steps are not emitted).
@@ -190,6 +205,7 @@ impl Builder {
         roles: &Roles,
         elimination: &Elimination,
         state_terms: &[Expr],
+        qi: &[usize],
         ui: &[usize],
     ) -> Builder {
         let mut values = HashMap::new();
@@ -204,27 +220,17 @@ impl Builder {
             let u_d = Expr::sum(ui.iter().enumerate().map(|(a, &i)| elimination.c[k][a] * eqs.speeds[i]));
             values.insert(eqs.speeds[d], u_d);
         }
-        // The upright motion: independent coordinates zero, independent speeds zero but the forward
-        // speed and the nominal rates, inputs zero.
-        let zero = Expr::zero();
-        let moving =
-            |u: &Expr| roles.forward_speed.is_some_and(|f| f.0 == *u) || roles.nominal_rates.contains(u);
-        let independent_q: Vec<Expr> = (0..eqs.coordinates.len())
-            .filter(|i| !eqs.dependent_coordinates.contains(i))
-            .map(|i| eqs.coordinates[i])
-            .collect();
-        let independent_u: Vec<Expr> = ui.iter().map(|&i| eqs.speeds[i]).collect();
-        let mut zeros: Vec<(Expr, Expr)> = independent_q.iter().map(|&q| (q, zero)).collect();
-        zeros.extend(independent_u.iter().filter(|u| !moving(u)).map(|&u| (u, zero)));
-        zeros.extend(eqs.inputs.iter().map(|&r| (r, zero)));
+        // The upright motion, with zero inputs.
+        let mut zeros = upright_zeros(eqs, roles);
+        zeros.extend(eqs.inputs.iter().map(|&r| (r, Expr::zero())));
         Builder {
             values,
             point: Substitution::new(&zeros),
             resolved: HashSet::new(),
             derivatives: HashMap::new(),
             directions: Vec::new(),
-            coordinates: independent_q,
-            speeds: independent_u,
+            coordinates: qi.iter().map(|&i| eqs.coordinates[i]).collect(),
+            speeds: ui.iter().map(|&i| eqs.speeds[i]).collect(),
             dependent_coordinate: None,
             lets: Vec::new(),
         }

@@ -71,8 +71,7 @@ pub fn solve_configuration<M: Model + ?Sized>(
 
     // With every independent coordinate zero (an upright configuration, which the solve keeps) the
     // model's specialised function gives the residual and the Jacobian at once, zeros substituted.
-    let zeros = (0..nq).all(|i| dep.contains(&i) || q[i] == 0.0);
-    let upright = zeros && model.upright_holonomic(q, p, &mut ws.fh, &mut ws.jh);
+    let upright = info.is_upright_configuration(q) && model.upright_holonomic(q, p, &mut ws.fh, &mut ws.jh);
     if !upright {
         model.holonomic(q, p, &mut ws.fh);
     }

@@ -84,12 +84,13 @@ impl EigenvalueSolver {
             self.before.clear();
         }
         self.hints.clear();
-        if n == crate::hqr::QUARTIC {
-            // Its shifts come from its characteristic polynomial, below.
-        } else if self.before.len() == n {
-            self.hints.extend(self.previous.iter().zip(&self.before).map(|(p, b)| p * 2.0 - b));
-        } else {
-            self.hints.extend_from_slice(&self.previous);
+        // (A 4 x 4 takes its characteristic polynomial's roots instead, below.)
+        if n != crate::hqr::QUARTIC {
+            if self.before.len() == n {
+                self.hints.extend(self.previous.iter().zip(&self.before).map(|(p, b)| p * 2.0 - b));
+            } else {
+                self.hints.extend_from_slice(&self.previous);
+            }
         }
         out.clear();
         out.resize(n, Complex::new(0.0, 0.0));

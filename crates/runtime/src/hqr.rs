@@ -260,10 +260,11 @@ pub(crate) fn hessenberg_eigenvalues(
     true
 }
 
-/// The monic characteristic polynomial `det(x I - H)` of the `n x n` upper Hessenberg `h`
-/// (row-major) into `c` (length `n + 1`, `c[k]` the coefficient of `x^k`), by La Budde's
-/// recurrence over the leading blocks (expansion along each block's last column).
-fn characteristic_polynomial(h: &[f64], n: usize, c: &mut [f64]) {
+/// The monic characteristic polynomial `det(x I - H)` of the 4 x 4 upper Hessenberg `h`
+/// (row-major), `c[k]` the coefficient of `x^k`, by La Budde's recurrence over the leading blocks
+/// (expansion along each block's last column).
+fn characteristic_polynomial(h: &[f64]) -> [f64; QUARTIC + 1] {
+    let n = QUARTIC;
     // p[m] is the polynomial of the leading m x m block, coefficients from x^0.
     let mut p = [[0.0; QUARTIC + 1]; QUARTIC + 1];
     p[0][0] = 1.0;
@@ -285,7 +286,7 @@ fn characteristic_polynomial(h: &[f64], n: usize, c: &mut [f64]) {
             }
         }
     }
-    c[..=n].copy_from_slice(&p[n][..=n]);
+    p[n]
 }
 
 /// The dimension [`quartic_shifts`] takes.
@@ -293,13 +294,10 @@ pub(crate) const QUARTIC: usize = 4;
 
 /// The eigenvalues of the 4 x 4 upper Hessenberg `h` (row-major) as the roots of its
 /// characteristic polynomial in closed form (Ferrari's method), into `out`: first shifts for the QR
-/// iteration where no nearby matrix's eigenvalues are known. Polynomial roots can be far less
-/// accurate than the iteration's eigenvalues, but any shift is valid (a poor one costs only
-/// iterations); nothing is written unless every root is finite.
+/// iteration. Polynomial roots can be far less accurate than the iteration's eigenvalues, but any
+/// shift is valid (a poor one costs only iterations); nothing is written unless every root is finite.
 pub(crate) fn quartic_shifts(h: &[f64], out: &mut Vec<Complex<f64>>) {
-    let mut c = [0.0; QUARTIC + 1];
-    characteristic_polynomial(h, QUARTIC, &mut c);
-    let [d, c1, b, a, _] = c;
+    let [d, c1, b, a, _] = characteristic_polynomial(h);
     // x = y - a/4: y^4 + p y^2 + q y + r.
     let a4 = 0.25 * a;
     let a2 = a * a;
@@ -314,7 +312,7 @@ pub(crate) fn quartic_shifts(h: &[f64], out: &mut Vec<Complex<f64>>) {
         // (y^2 + p/2 + m)^2 = (s y - q / (2 s))^2 with s^2 = 2 m, m the resolvent cubic's largest
         // root: m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0, positive since it is negative at zero.
         let Some(m) = largest_cubic_root(p, 0.25 * p * p - r, -0.125 * q * q) else { return };
-        if m.is_nan() || m <= 0.0 {
+        if m <= 0.0 {
             return;
         }
         let s = (2.0 * m).sqrt();

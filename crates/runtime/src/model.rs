@@ -173,9 +173,14 @@ impl ModelInfo {
         let moving = |i: usize| {
             self.roles.forward_speed.is_some_and(|f| f.speed == i) || self.roles.nominal_rates.contains(&i)
         };
-        let still_q = (0..self.nq()).all(|i| self.dependent_coordinates.contains(&i) || q[i] == 0.0);
         let still_u = (0..self.nu()).all(|i| self.dependent_speeds.contains(&i) || moving(i) || u[i] == 0.0);
-        still_q && still_u
+        self.is_upright_configuration(q) && still_u
+    }
+
+    /// Whether every independent coordinate of `q` is exactly zero (the configuration of an upright
+    /// motion; the dependent coordinates may be anything).
+    pub fn is_upright_configuration(&self, q: &[f64]) -> bool {
+        (0..self.nq()).all(|i| self.dependent_coordinates.contains(&i) || q[i] == 0.0)
     }
 }
 
@@ -295,7 +300,7 @@ pub trait Model: Sync {
     }
 
     /// `holonomic` and `holonomic_jacobian` at once where every independent coordinate is zero (see
-    /// [`ModelInfo::is_upright`]), specialised to those zeros: `false`, and nothing written, for a
+    /// [`ModelInfo::is_upright_configuration`]), specialised to those zeros: `false`, and nothing written, for a
     /// model without the function. Elsewhere its values are meaningless.
     fn upright_holonomic(&self, q: &[f64], p: &[f64], fh: &mut [f64], jac: &mut [f64]) -> bool {
         let _ = (q, p, fh, jac);
