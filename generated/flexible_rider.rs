@@ -618,13 +618,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("outputs", 1230usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 13101usize),
+        ("dynamics_jacobian", 13103usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 2755usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 3811usize),
-        ("upright_linear", 1218usize),
+        ("state_accelerations", 3481usize),
+        ("upright_linear", 1213usize),
     ],
     components: &["whipple", "flexible_rider"],
     roles: Roles {
@@ -1409,265 +1409,265 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x75 = ij11 * x21.powi(2i32);
     let x76 = ij22 * x22.powi(2i32);
     let x77 = mc + md + me + mf + mh + mj;
-    let pr1 = x17 * x24;
-    let x78 = x25 - l5 * x23 + l6 * pr1;
+    let x78 = x43 * pr12 - x43 * pr49;
+    let x79 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
+    let x80 = x12 + x3 * (rr + x13 - x14);
     let pr16 = x17 * x23;
-    let x79 = x2 * x18 + x3 * pr16;
-    let x80 = l6 * x79;
-    let x81 = x3 * (rr - x26 - x33) - x80;
-    let pr21 = x16 * x27;
-    let x82 = x15 * x21 - x22 * pr21;
+    let x81 = x2 * x18 + x3 * pr16;
+    let x82 = l6 * x81;
+    let x83 = x3 * (rr - x26 - x33) - x82;
     let pr20 = x15 * x27;
-    let x83 = x16 * x21 + x22 * pr20;
-    let x84 = x4 * x82 + x5 * x83;
-    let x85 = x25 - l8 * x29 + d5 * pr1 - l7 * x84;
-    let x86 = x4 * x83 - x5 * x82;
-    let x87 = d5 * x79;
+    let x84 = x16 * x21 + x22 * pr20;
+    let pr21 = x16 * x27;
+    let x85 = x15 * x21 - x22 * pr21;
+    let x86 = x4 * x84 - x5 * x85;
+    let x87 = d5 * x81;
     let pr2 = x22 * x28;
     let x88 = l8 * (x2 * x27 + x3 * x30) + x87 - x3 * (rr - x26)
-        - l7 * (x2 * pr2 - x3 * x86) + bfr01 * (x80 - x87 + x34 * x79);
-    let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
+        - l7 * (x2 * pr2 - x3 * x86) + bfr01 * (x82 - x87 + x34 * x81);
     let pr50 = x6 * x43;
-    let x90 = d1 + pr50;
-    let x91 = x5 * x42 + x4 * x90;
-    let x92 = x12 + x3 * (rr + x13 - x14);
-    let pr3 = x0 * x3;
-    let pr22 = rr * md;
-    let x93 = -(pr3 * pr22 - mh * (x1 * x78 - x0 * x81) - mj * (x1 * x85 + x0 * x88)
-        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x89 + x1 * x91)
-        + mf * (x0 * x92 + x1 * x48));
-    let x94 = x5 * x90;
-    let x95 = rr - x44 + x94;
-    let pr38 = x2 * x95;
-    let x96 = x43 * pr5 - pr38;
-    let x97 = rr - x14 + x46;
+    let x89 = d1 + pr50;
+    let x90 = x5 * x89;
+    let x91 = x44 - x90;
+    let x92 = d4 + l6 * x17;
+    let x93 = l5 * x16 + x15 * x92;
+    let x94 = l5 * x15 - x16 * x92;
+    let x95 = x4 * x93 - x5 * x94;
+    let x96 = d4 + d5 * x17 + x52;
+    let x97 = x15 * x96 + l7 * x84;
+    let x98 = x16 * x96 - l7 * x85;
+    let x99 = x4 * x97 + x5 * x98;
+    let pr1 = x17 * x24;
+    let pr7 = x18 * x24;
+    let x100 = x32 * pr1 - x50 * pr7;
+    let x101 = x29 * pr15 - l8 * (x5 * pr20 - x4 * pr21) + pr7 * pr28;
+    let x102 = x16 * x22 - x21 * pr20;
+    let x103 = x15 * x22 + x21 * pr21;
+    let x104 = x4 * x103 + x5 * x102;
+    let x105 = bfr01 - 1.0;
+    let x106 = x5 * x42 + x4 * x89;
+    let x107 = x25 - l5 * x23 + l6 * pr1;
+    let x108 = x4 * x85 + x5 * x84;
+    let x109 = x25 - l8 * x29 + d5 * pr1 - l7 * x108;
+    let x110 = rr - x44 + x90;
+    let pr38 = x2 * x110;
+    let x111 = pr38 - x43 * pr5;
+    let x112 = rr - x14 + x46;
     let pr29 = d3 * pr5;
-    let pr39 = x2 * x97;
-    let x98 = pr29 - pr39;
-    let x99 = rr - x26 - x33 - l6 * pr16;
+    let pr39 = x2 * x112;
+    let x113 = pr29 - pr39;
+    let x114 = rr - x26 - x33 - l6 * pr16;
     let pr25 = x3 * x18;
     let pr51 = l6 * pr25;
-    let pr40 = x2 * x99;
-    let x100 = pr51 + pr40;
-    let x101 = rr - x26 - l8 * x30 - d5 * pr16 - l7 * x86;
-    let x102 = d5 * x18 + l8 * x27 - l7 * pr2;
-    let x103 = x2 * x101 + x3 * x102;
+    let pr40 = x2 * x114;
+    let x115 = pr51 + pr40;
+    let x116 = rr - x26 - l8 * x30 - d5 * pr16 - l7 * x86;
+    let x117 = d5 * x18 + l8 * x27 - l7 * pr2;
+    let x118 = x2 * x116 + x3 * x117;
     let pr30 = mc * x39;
-    let x104 = pr30 + pr22;
-    let pr32 = me * x96;
-    let pr33 = mf * x98;
-    let pr52 = mh * x100;
-    let pr53 = mj * x103;
-    let pr41 = x2 * x104;
-    let x105 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
-    let x106 = x44 - x94;
-    let x107 = d4 + l6 * x17;
-    let x108 = l5 * x16 + x15 * x107;
-    let x109 = l5 * x15 - x16 * x107;
-    let x110 = x4 * x108 - x5 * x109;
-    let x111 = x5 * x108 + x4 * x109;
-    let x112 = d4 + d5 * x17 + x52;
-    let x113 = x15 * x112 + l7 * x83;
-    let x114 = x16 * x112 - l7 * x82;
-    let x115 = x4 * x113 + x5 * x114;
-    let x116 = x4 * x114 - x5 * x113;
-    let pr4 = x1 * x3;
-    let x117 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
-        + me * (x0 * x106 - x91 * pr4) + mh * (x0 * x110 - x111 * pr4)
-        + mj * (x0 * x115 + x116 * pr4);
-    let x118 = x43 * pr49 - x43 * pr12;
-    let pr34 = x0 * pr14;
-    let pr9 = d3 * mf;
-    let x119 = -(me * (x43 * pr34 - x1 * x118) + (pr34 + x1 * x10) * pr9);
+    let pr22 = rr * md;
+    let x119 = pr30 + pr22;
+    let x120 = x5 * x93 + x4 * x94;
+    let x121 = x4 * x98 - x5 * x97;
     let pr36 = x2 * x17;
     let pr11 = x18 * x23;
-    let x120 = pr36 - x3 * pr11;
-    let pr7 = x18 * x24;
-    let x121 = x32 * pr1 - x50 * pr7;
-    let x122 = x32 * pr16 - x50 * pr11;
-    let x123 = x2 * x51 + x3 * x122;
-    let pr10 = l6 * mh;
-    let x124 = (x1 * x120 + x0 * pr7) * pr10 + mj * (x1 * x123 - x0 * x121);
-    let x125 = x29 * pr15 - l8 * (x5 * pr20 - x4 * pr21) + pr7 * pr28;
-    let x126 = x30 * pr15 - l8 * (x5 * pr21 + x4 * pr20) - pr11 * pr28;
-    let x127 = x2 * x53 + x3 * x126;
-    let x128 = mj * (x1 * x127 + x0 * x125);
-    let x129 = x16 * x22 - x21 * pr20;
-    let x130 = x15 * x22 + x21 * pr21;
-    let x131 = x4 * x130 + x5 * x129;
-    let x132 = bfr01 - 1.0;
-    let x133 = x5 * x130 - x4 * x129;
+    let x122 = pr36 - x3 * pr11;
+    let x123 = x32 * pr16 - x50 * pr11;
+    let x124 = x2 * x51 + x3 * x123;
+    let x125 = x30 * pr15 - l8 * (x5 * pr21 + x4 * pr20) - pr11 * pr28;
+    let x126 = x2 * x53 + x3 * x125;
+    let x127 = x5 * x103 - x4 * x102;
     let pr0 = x21 * x28;
-    let x134 = x3 * x133 - x2 * pr0;
-    let pr6 = l7 * mj;
-    let pr8 = x132 * pr6;
-    let x135 = -((x1 * x134 - x0 * x131) * pr8);
-    let x136 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x91 - x1 * x89)
-        - mf * (x0 * x48 - x1 * x92) + mh * (x1 * x81 + x0 * x78)
-        + mj * (x0 * x85 - x1 * x88));
-    let x137 = x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr32 - x0 * pr33;
-    let x138 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
-        + me * (x1 * x106 + x91 * pr3) + mh * (x1 * x110 + x111 * pr3)
-        + mj * (x1 * x115 - x116 * pr3);
-    let pr35 = x1 * pr14;
-    let x139 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 + x0 * x118);
-    let x140 = (x1 * pr7 - x0 * x120) * pr10 - mj * (x1 * x121 + x0 * x123);
-    let x141 = mj * (x1 * x125 - x0 * x127);
-    let x142 = (x1 * x131 + x0 * x134) * pr8;
-    let x143 = x91.powi(2i32);
-    let x144 = x2 * (x54 - ic33 * x4);
-    let x145 = x55 - ic11 * x5;
-    let x146 = pr25 - x2 * pr16;
-    let x147 = ih31 * x146;
-    let x148 = x68 - x147;
-    let x149 = x3 * x17 + x2 * pr11;
-    let x150 = ih31 * pr37 - ih33 * x146;
-    let x151 = x3 * pr2 + x2 * x86;
-    let x152 = ij31 * x31 + ij11 * x151;
-    let x153 = x3 * pr0 + x2 * x133;
-    let x154 = ij31 * x151;
-    let x155 = x71 + x154;
-    let x156 = ie22 * x11 + x65;
-    let pr17 = x43 * x91;
-    let pr19 = x2 * x85;
-    let pr13 = x3 * x85;
-    let pr54 = ih22 * x149;
-    let pr55 = ij22 * x131;
-    let x157 = x2 * x35 * pr30
-        + x4 * (x2 * x145 + if11 * (pr23 + x6 * x9) + x6 * x59 - x7 * x156)
-        + x5 * (x60 + x61 - x144) + me * (x91 * pr38 - pr5 * pr17)
-        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x84 * x152 + x29 * x155
-        - mh * (x78 * pr40 + x78 * pr51) - mj * (x101 * pr19 + x102 * pr13) - pr7 * pr54
-        - x150 * pr1 - x153 * pr55;
-    let pr42 = x3 * x78;
-    let x158 = x3 * (ic22 + id22) + x6 * x156 + x7 * (x57 + x58 + if11 * x9)
+    let x128 = x2 * pr0 - x3 * x127;
+    let x129 = x106.powi(2i32);
+    let x130 = x2 * (x54 - ic33 * x4);
+    let x131 = x55 - ic11 * x5;
+    let x132 = pr25 - x2 * pr16;
+    let x133 = ih31 * x132;
+    let x134 = x68 - x133;
+    let x135 = x3 * x17 + x2 * pr11;
+    let x136 = ih31 * pr37 - ih33 * x132;
+    let x137 = x3 * pr2 + x2 * x86;
+    let x138 = ij31 * x31 + ij11 * x137;
+    let x139 = x3 * pr0 + x2 * x127;
+    let x140 = ij31 * x137;
+    let x141 = x71 + x140;
+    let x142 = ie22 * x11 + x65;
+    let pr17 = x43 * x106;
+    let pr19 = x2 * x109;
+    let pr13 = x3 * x109;
+    let pr54 = ih22 * x135;
+    let pr55 = ij22 * x104;
+    let x143 = x2 * x35 * pr30
+        + x4 * (x2 * x131 + if11 * (pr23 + x6 * x9) + x6 * x59 - x7 * x142)
+        + x5 * (x60 + x61 - x130) + me * (x106 * pr38 - pr5 * pr17)
+        + mf * (x48 * pr39 - x48 * pr29) + x23 * x134 + x108 * x138 + x29 * x141
+        - mh * (x107 * pr40 + x107 * pr51) - mj * (x116 * pr19 + x117 * pr13)
+        - pr7 * pr54 - x136 * pr1 - x139 * pr55;
+    let pr42 = x3 * x107;
+    let x144 = x3 * (ic22 + id22) + x6 * x142 + x7 * (x57 + x58 + if11 * x9)
         + mc * (x3 * x35.powi(2i32) - x3 * x38 * x39)
-        + me * (x3 * x91.powi(2i32) - x89 * x106)
-        + mf * (x3 * x48.powi(2i32) - x47 * x92) + mj * (x116 * pr13 + x88 * x115)
-        + x17 * pr54 - x18 * x150 + x152 * pr2 + ij22 * x153 * pr0 - x27 * x155
-        - mh * (x81 * x110 + x111 * pr42);
-    let x159 = ie33 + if11;
+        + me * (x3 * x106.powi(2i32) - x79 * x91)
+        + mf * (x3 * x48.powi(2i32) - x47 * x80) + mj * (x121 * pr13 + x88 * x99)
+        + x17 * pr54 - x18 * x136 + x138 * pr2 + ij22 * x139 * pr0 - x27 * x141
+        - mh * (x83 * x95 + x120 * pr42);
+    let x145 = ie33 + if11;
     let pr45 = x4 * x43;
-    let x160 = x60 + x159 * pr18 + me * (x7 * (x89 * pr45 - pr17 * pr24) + pr12 * pr17)
-        + (x7 * (x4 * x92 - x48 * pr24) + x48 * pr12) * pr9;
-    let x161 = x21 * x152;
+    let pr9 = d3 * mf;
+    let x146 = x60 + x145 * pr18 + me * (x7 * (x79 * pr45 - pr17 * pr24) + pr12 * pr17)
+        + (x7 * (x4 * x80 - x48 * pr24) + x48 * pr12) * pr9;
+    let x147 = x21 * x138;
     let pr27 = ij22 * x22;
-    let x162 = x153 * pr27;
-    let x163 = x68 - x147 + (x78 * pr36 - pr11 * pr42 - x81 * pr7) * pr10
-        + mj * (x51 * pr19 + x122 * pr13 - x88 * x121) + x161 - x162;
-    let x164 = x161 - x162 + mj * (x88 * x125 + x53 * pr19 + x126 * pr13);
-    let x165 = x71 + x154 - (x133 * pr13 - x88 * x131 - pr0 * pr19) * pr8;
-    let x166 = ih31 * pr1;
-    let x167 = ih33 * pr1;
-    let x168 = ij31 * x29 + ij11 * x84;
-    let x169 = ij31 * x84;
-    let x170 = x72 + x169;
-    let x171 = ie22 + if22;
+    let x148 = x139 * pr27;
+    let pr10 = l6 * mh;
+    let x149 = x68 - x133 + (x107 * pr36 - pr11 * pr42 - x83 * pr7) * pr10
+        + mj * (x51 * pr19 + x123 * pr13 - x88 * x100) + x147 - x148;
+    let x150 = x147 - x148 + mj * (x88 * x101 + x53 * pr19 + x125 * pr13);
+    let pr6 = l7 * mj;
+    let pr8 = x105 * pr6;
+    let x151 = x71 + x140 - (x127 * pr13 - x88 * x104 - pr0 * pr19) * pr8;
+    let x152 = ih31 * pr1;
+    let x153 = ih33 * pr1;
+    let x154 = ij31 * x29 + ij11 * x108;
+    let x155 = ij31 * x108;
+    let x156 = x72 + x155;
+    let x157 = ie22 + if22;
     let pr31 = me * x7;
-    let x172 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x168 * pr2
-        - x27 * x170 - pr17 * pr31 - mj * x102 * x116 - ih22 * x18 * pr1 - pr0 * pr55
-        - x18 * (x70 - x167 - x111 * pr10);
+    let x158 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x154 * pr2
+        - x27 * x156 - pr17 * pr31 - mj * x117 * x121 - ih22 * x18 * pr1 - pr0 * pr55
+        - x18 * (x70 - x153 - x120 * pr10);
     let pr46 = x5 * x7.powi(2i32);
-    let x173 = x64 + x5 * x159 + me * (x95 * pr50 + x43.powi(2i32) * pr46)
-        + (d3 * pr46 + x6 * x97) * pr9;
-    let x174 = x21 * x168;
-    let x175 = x131 * pr27;
-    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x99) * pr10 + x174
-        - mj * (x51 * x101 + x102 * x122) + x175;
-    let x177 = x174 + x175 - mj * (x53 * x101 + x102 * x126);
-    let x178 = x72 + x169 - (x101 * pr0 - x102 * x133) * pr8;
-    let x179 = ij31 * x27 - ij11 * pr2;
-    let x180 = ij31 * pr2;
-    let x181 = ie31 * x7 - (x106 * pr45 + x5 * pr17) * pr31
+    let x159 = x64 + x5 * x145 + me * (x110 * pr50 + x43.powi(2i32) * pr46)
+        + (d3 * pr46 + x6 * x112) * pr9;
+    let x160 = x21 * x154;
+    let x161 = x104 * pr27;
+    let x162 = x69 - x152 + (l6 * x18.powi(2i32) * x23 - x17 * x114) * pr10 + x160
+        - mj * (x51 * x116 + x117 * x123) + x161;
+    let x163 = x160 + x161 - mj * (x53 * x116 + x117 * x125);
+    let x164 = x72 + x155 - (x116 * pr0 - x117 * x127) * pr8;
+    let x165 = ij31 * x27 - ij11 * pr2;
+    let x166 = ij31 * pr2;
+    let x167 = ie31 * x7 - (x91 * pr45 + x5 * pr17) * pr31
         - x7 * (x4 * x47 + x5 * x48) * pr9;
-    let x182 = pr0 * pr27;
-    let x183 = x21 * x179;
-    let x184 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x182 + x183
-        - (x110 * pr7 + x111 * pr11) * pr10);
-    let x185 = -(x182 + x183 - mj * (x115 * x125 + x116 * x126));
-    let x186 = -(x73 - x180 + (x116 * x133 - x115 * x131) * pr8);
-    let x187 = x75 + x76 + mj * (x51 * x53 - x121 * x125 + x122 * x126);
-    let x188 = x74 - (x121 * x131 + x122 * x133 - x51 * pr0) * pr8;
-    let x189 = x74 + (x125 * x131 + x53 * pr0 - x126 * x133) * pr8;
+    let x168 = pr0 * pr27;
+    let x169 = x21 * x165;
+    let x170 = -(ih31 * x18 - mj * (x121 * x123 - x99 * x100) + x168 + x169
+        - (x95 * pr7 + x120 * pr11) * pr10);
+    let x171 = -(x168 + x169 - mj * (x99 * x101 + x121 * x125));
+    let x172 = -(x73 - x166 + (x121 * x127 - x99 * x104) * pr8);
+    let x173 = x75 + x76 + mj * (x51 * x53 - x100 * x101 + x123 * x125);
+    let x174 = x74 - (x100 * x104 + x123 * x127 - x51 * pr0) * pr8;
+    let x175 = x74 + (x101 * x104 + x53 * pr0 - x125 * x127) * pr8;
+    let pr3 = x0 * x3;
+    let x176 = -(pr3 * pr22 - mh * (x1 * x107 - x0 * x83) - mj * (x1 * x109 + x0 * x88)
+        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x79 + x1 * x106)
+        + mf * (x1 * x48 + x0 * x80));
+    let pr33 = mf * x113;
+    let pr52 = mh * x115;
+    let pr53 = mj * x118;
+    let pr32 = me * x111;
+    let pr41 = x2 * x119;
+    let x177 = x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr32 - x1 * pr41;
+    let pr4 = x1 * x3;
+    let x178 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
+        + me * (x0 * x91 - x106 * pr4) + mh * (x0 * x95 - x120 * pr4)
+        + mj * (x0 * x99 + x121 * pr4);
+    let pr34 = x0 * pr14;
+    let x179 = -(me * (x43 * pr34 + x1 * x78) + (pr34 + x1 * x10) * pr9);
+    let x180 = (x1 * x122 + x0 * pr7) * pr10 + mj * (x1 * x124 - x0 * x100);
+    let x181 = mj * (x1 * x126 + x0 * x101);
+    let x182 = (x0 * x104 + x1 * x128) * pr8;
+    let x183 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x106 - x1 * x79)
+        - mf * (x0 * x48 - x1 * x80) + mh * (x1 * x83 + x0 * x107)
+        + mj * (x0 * x109 - x1 * x88));
+    let x184 = x0 * pr41 + x0 * pr32 + x0 * pr52 + x0 * pr53 - x0 * pr33;
+    let x185 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
+        + me * (x1 * x91 + x106 * pr3) + mh * (x1 * x95 + x120 * pr3)
+        + mj * (x1 * x99 - x121 * pr3);
+    let pr35 = x1 * pr14;
+    let x186 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 - x0 * x78);
+    let x187 = (x1 * pr7 - x0 * x122) * pr10 - mj * (x1 * x100 + x0 * x124);
+    let x188 = mj * (x1 * x101 - x0 * x126);
+    let x189 = -((x0 * x128 - x1 * x104) * pr8);
     m[0usize] = x77;
     m[1usize] = 0.0;
-    m[2usize] = x93;
-    m[3usize] = x105;
-    m[4usize] = x117;
+    m[2usize] = x176;
+    m[3usize] = x177;
+    m[4usize] = x178;
     m[5usize] = 0.0;
-    m[6usize] = x119;
+    m[6usize] = x179;
     m[7usize] = 0.0;
-    m[8usize] = x124;
-    m[9usize] = x128;
-    m[10usize] = x135;
+    m[8usize] = x180;
+    m[9usize] = x181;
+    m[10usize] = x182;
     m[11usize] = 0.0;
     m[12usize] = x77;
-    m[13usize] = x136;
-    m[14usize] = x137;
-    m[15usize] = x138;
+    m[13usize] = x183;
+    m[14usize] = x184;
+    m[15usize] = x185;
     m[16usize] = 0.0;
-    m[17usize] = x139;
+    m[17usize] = x186;
     m[18usize] = 0.0;
-    m[19usize] = x140;
-    m[20usize] = x141;
-    m[21usize] = x142;
-    m[22usize] = x93;
-    m[23usize] = x136;
+    m[19usize] = x187;
+    m[20usize] = x188;
+    m[21usize] = x189;
+    m[22usize] = x176;
+    m[23usize] = x183;
     m[24usize] = x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x60 + x61 + if11 * pr18 - x144) - x145 * pr23 + id11 * x2
-                + x24 * x148) + x3.powi(2i32) * (ic22 + id22 + x41)
-        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x89.powi(2i32) + x143)
-        + mf * (x49 + x92.powi(2i32)) + mh * (x81.powi(2i32) + x78.powi(2i32))
-        + mj * (x88.powi(2i32) + x85.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
-        + ij22 * x153.powi(2i32) + x31 * x155 - x146 * x150;
-    m[25usize] = x157;
-    m[26usize] = x158;
+            * (x4 * (x60 + x61 + if11 * pr18 - x130) - x131 * pr23 + id11 * x2
+                + x24 * x134) + x3.powi(2i32) * (ic22 + id22 + x41)
+        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x79.powi(2i32) + x129)
+        + mf * (x49 + x80.powi(2i32)) + mh * (x83.powi(2i32) + x107.powi(2i32))
+        + mj * (x88.powi(2i32) + x109.powi(2i32)) + ih22 * x135.powi(2i32) + x137 * x138
+        + ij22 * x139.powi(2i32) + x31 * x141 - x132 * x136;
+    m[25usize] = x143;
+    m[26usize] = x144;
     m[27usize] = x56;
-    m[28usize] = x160;
+    m[28usize] = x146;
     m[29usize] = x65;
-    m[30usize] = x163;
-    m[31usize] = x164;
-    m[32usize] = x165;
-    m[33usize] = x105;
-    m[34usize] = x137;
-    m[35usize] = x157;
+    m[30usize] = x149;
+    m[31usize] = x150;
+    m[32usize] = x151;
+    m[33usize] = x177;
+    m[34usize] = x184;
+    m[35usize] = x143;
     let pr56 = x18.powi(2i32) * x24.powi(2i32);
     m[36usize] = id11 + mc * x39.powi(2i32) + x41
         + x4
-            * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171)
+            * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x157)
                 + x6 * (x62 + x63))
         + x5 * (x55 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x43.powi(2i32) + x95.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
-        + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
-        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
-        + x84 * x168 + ij22 * x131.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
-    m[37usize] = x172;
+        + me * (x7.powi(2i32) * x43.powi(2i32) + x110.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x112.powi(2i32))
+        + mh * (l6.powi(2i32) * x18.powi(2i32) + x114.powi(2i32))
+        + mj * (x116.powi(2i32) + x117.powi(2i32)) + x23 * (x69 - x152) + ih22 * pr56
+        + x108 * x154 + ij22 * x104.powi(2i32) + x29 * x156 - (x70 - x153) * pr1;
+    m[37usize] = x158;
     m[38usize] = 0.0;
-    m[39usize] = x173;
+    m[39usize] = x159;
     m[40usize] = x66;
-    m[41usize] = x176;
-    m[42usize] = x177;
-    m[43usize] = x178;
-    m[44usize] = x117;
-    m[45usize] = x138;
-    m[46usize] = x158;
-    m[47usize] = x172;
+    m[41usize] = x162;
+    m[42usize] = x163;
+    m[43usize] = x164;
+    m[44usize] = x178;
+    m[45usize] = x185;
+    m[46usize] = x144;
+    m[47usize] = x158;
     let pr57 = x21.powi(2i32) * x28.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x40 + x38.powi(2i32)) + mf * (x47.powi(2i32) + x49)
-        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x171
-        + x7.powi(2i32) * (ie11 + if11) + me * (x143 + x106.powi(2i32))
-        + mh * (x110.powi(2i32) + x111.powi(2i32))
-        + mj * (x115.powi(2i32) + x116.powi(2i32)) + ij22 * pr57 - x179 * pr2
-        + x27 * (x73 - x180);
+        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x157
+        + x7.powi(2i32) * (ie11 + if11) + me * (x129 + x91.powi(2i32))
+        + mh * (x95.powi(2i32) + x120.powi(2i32))
+        + mj * (x99.powi(2i32) + x121.powi(2i32)) + ij22 * pr57 - x165 * pr2
+        + x27 * (x73 - x166);
     m[49usize] = id22;
-    m[50usize] = x181;
+    m[50usize] = x167;
     m[51usize] = x67;
-    m[52usize] = x184;
-    m[53usize] = x185;
-    m[54usize] = x186;
+    m[52usize] = x170;
+    m[53usize] = x171;
+    m[54usize] = x172;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
     m[57usize] = x56;
@@ -1679,11 +1679,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x119;
-    m[67usize] = x139;
-    m[68usize] = x160;
-    m[69usize] = x173;
-    m[70usize] = x181;
+    m[66usize] = x179;
+    m[67usize] = x186;
+    m[68usize] = x146;
+    m[69usize] = x159;
+    m[70usize] = x167;
     m[71usize] = 0.0;
     m[72usize] = ie33 + if11 + me * x43.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
@@ -1701,43 +1701,43 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x124;
-    m[89usize] = x140;
-    m[90usize] = x163;
-    m[91usize] = x176;
-    m[92usize] = x184;
+    m[88usize] = x180;
+    m[89usize] = x187;
+    m[90usize] = x149;
+    m[91usize] = x162;
+    m[92usize] = x170;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
     m[96usize] = ih11 + x75 + x76
         + l6.powi(2i32) * mh * (x17.powi(2i32) + pr56 + x18.powi(2i32) * x23.powi(2i32))
-        + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
-    m[97usize] = x187;
-    m[98usize] = x188;
-    m[99usize] = x128;
-    m[100usize] = x141;
-    m[101usize] = x164;
-    m[102usize] = x177;
-    m[103usize] = x185;
+        + mj * (x51.powi(2i32) + x100.powi(2i32) + x123.powi(2i32));
+    m[97usize] = x173;
+    m[98usize] = x174;
+    m[99usize] = x181;
+    m[100usize] = x188;
+    m[101usize] = x150;
+    m[102usize] = x163;
+    m[103usize] = x171;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x187;
-    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x125.powi(2i32) + x126.powi(2i32));
-    m[109usize] = x189;
-    m[110usize] = x135;
-    m[111usize] = x142;
-    m[112usize] = x165;
-    m[113usize] = x178;
-    m[114usize] = x186;
+    m[107usize] = x173;
+    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x101.powi(2i32) + x125.powi(2i32));
+    m[109usize] = x175;
+    m[110usize] = x182;
+    m[111usize] = x189;
+    m[112usize] = x151;
+    m[113usize] = x164;
+    m[114usize] = x172;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x188;
-    m[119usize] = x189;
+    m[118usize] = x174;
+    m[119usize] = x175;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj * x132.powi(2i32)
-            * (x131.powi(2i32) + pr57 + x133.powi(2i32));
+        + l7.powi(2i32) * mj * x105.powi(2i32)
+            * (x104.powi(2i32) + pr57 + x127.powi(2i32));
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 1951 operations.
 #[inline(never)]
@@ -1979,251 +1979,252 @@ pub fn forcing(
     let x130 = d5 * pr8;
     let pr7 = x18 * x24;
     let x131 = d5 * pr7;
-    let x132 = l6 * pr8;
-    let x133 = x26 - l5 * x24 + x132;
-    let x134 = x2 * x19 + x3 * pr7;
-    let x135 = l6 * x134;
-    let x136 = x16 * x22 - x23 * pr33;
+    let x132 = rr + x14 - x15;
+    let x133 = x3 * x132;
+    let x134 = x13 + x133;
+    let x135 = x2 * x19 + x3 * pr7;
+    let x136 = l6 * x135;
     let x137 = x17 * x22 + x23 * pr32;
-    let x138 = x4 * x136 + x5 * x137;
-    let x139 = x26 - l8 * x30 + x130 - l7 * x138;
-    let x140 = x4 * x137 - x5 * x136;
+    let x138 = x16 * x22 - x23 * pr33;
+    let x139 = x4 * x137 - x5 * x138;
     let pr13 = x23 * x29;
-    let x141 = x2 * pr13 - x3 * x140;
-    let x142 = d5 * x134;
-    let x143 = x135 - x142 + x44 * x134;
-    let x144 = rr - x27;
-    let x145 = x3 * x144;
-    let x146 = l7 * x141;
+    let x140 = x2 * pr13 - x3 * x139;
+    let x141 = d5 * x135;
+    let x142 = x136 - x141 + x44 * x135;
+    let x143 = rr - x27;
+    let x144 = x3 * x143;
+    let x145 = l7 * x140;
     let pr30 = x6 * x59;
-    let x147 = d1 + pr30;
-    let x148 = x5 * x58 + x4 * x147;
-    let x149 = rr + x14 - x15;
-    let x150 = x3 * x149;
-    let x151 = x13 + x150;
-    let x152 = x5 * x147;
-    let x153 = rr - x60 + x152;
-    let x154 = rr - x15 + x63;
-    let x155 = l6 * pr7;
-    let x156 = rr - x27 - x39 - x155;
-    let x157 = rr - x27 - l8 * x31 - x131 - l7 * x140;
-    let x158 = d5 * x19 + x35 - x76;
-    let x159 = d4 + pr47;
-    let x160 = x42 + x16 * x159;
-    let x161 = x40 - x17 * x159;
-    let x162 = x5 * x160 + x4 * x161;
-    let x163 = d4 + x45 + x72;
-    let x164 = l7 * x137;
-    let x165 = x16 * x163 + x164;
-    let x166 = l7 * x136;
-    let x167 = x17 * x163 - x166;
-    let x168 = x4 * x167 - x5 * x165;
+    let x146 = d1 + pr30;
+    let x147 = x5 * x146;
+    let x148 = d4 + pr47;
+    let x149 = x42 + x16 * x148;
+    let x150 = x40 - x17 * x148;
+    let x151 = d4 + x45 + x72;
+    let x152 = l7 * x137;
+    let x153 = x16 * x151 + x152;
+    let x154 = l7 * x138;
+    let x155 = x17 * x151 - x154;
+    let x156 = x17 * x23 - x22 * pr32;
+    let x157 = x16 * x23 + x22 * pr33;
+    let x158 = x4 * x157 + x5 * x156;
+    let x159 = bfr01 - 1.0;
+    let x160 = x5 * x58 + x4 * x146;
+    let x161 = l6 * pr8;
+    let x162 = x26 - l5 * x24 + x161;
+    let x163 = x4 * x138 + x5 * x137;
+    let x164 = x26 - l8 * x30 + x130 - l7 * x163;
+    let x165 = rr - x60 + x147;
+    let x166 = rr - x15 + x63;
+    let x167 = l6 * pr7;
+    let x168 = rr - x27 - x39 - x167;
+    let x169 = rr - x27 - l8 * x31 - x131 - l7 * x139;
+    let x170 = d5 * x19 + x35 - x76;
+    let x171 = x5 * x149 + x4 * x150;
+    let x172 = x4 * x155 - x5 * x153;
     let pr10 = x19 * x24;
-    let x169 = x2 * x18 - x3 * pr10;
-    let x170 = x17 * x23 - x22 * pr32;
-    let x171 = x16 * x23 + x22 * pr33;
-    let x172 = x4 * x171 + x5 * x170;
-    let x173 = bfr01 - 1.0;
-    let x174 = x5 * x171 - x4 * x170;
+    let x173 = x2 * x18 - x3 * pr10;
+    let x174 = x5 * x157 - x4 * x156;
     let pr16 = x22 * x29;
-    let x175 = x3 * x174 - x2 * pr16;
+    let x175 = x2 * pr16 - x3 * x174;
     let x176 = x3 * x19 - x2 * pr7;
     let x177 = x3 * x18 + x2 * pr10;
-    let x178 = x3 * pr13 + x2 * x140;
+    let x178 = x3 * pr13 + x2 * x139;
     let x179 = x3 * pr16 + x2 * x174;
-    let pr21 = rr * x3;
-    let x180 = u3 * (pr21 - x3 * x49) - 2.0 * (u5 * x49);
-    let x181 = u4.powi(2i32) * x50 + x180 * pr17 - u5.powi(2i32) * x49;
-    let pr28 = u5 * x3;
-    let pr12 = u4 * x2;
-    let pr34 = u4 * rr;
-    let x182 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
-        + u5.powi(2i32) * x46;
-    let x183 = 2.0 * (u4 * u5 * x46) - x180 * pr6;
-    let pr78 = x3 * x181;
-    let x184 = pr78 - x2 * x183;
-    let x185 = u3.powi(2i32) + u4.powi(2i32);
-    let x186 = rr - x15 - x56 + x57 + x63;
-    let x187 = u7 * d3 + u7 * x59;
-    let x188 = u5 * x64;
-    let pr37 = u7 * x4;
-    let pr0 = u5 * x4;
-    let x189 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr22 + x150)
-        - x58 * pr0 + x147 * pr2 + x4 * x7 * x187 - x188;
-    let pr18 = x7 * x59;
-    let x190 = u5 * x58 - 2.0 * (u7 * pr18);
-    let x191 = u5.powi(2i32) * x147 + u7.powi(2i32) * pr30;
-    let x192 = u4 * (u4 * x186 + 2.0 * (u7 * pr30)) + x5 * x191 + x189 * pr17
-        - x190 * pr0;
-    let x193 = u7 * x5;
-    let x194 = u4 + x193;
-    let x195 = x6 * pr0 - x7 * x194;
-    let x196 = x3 * x195;
-    let x197 = u7 + x80;
-    let x198 = x197 * pr40;
-    let x199 = x196 + x198;
-    let x200 = x58 * pr2;
-    let x201 = x147 * pr0;
-    let x202 = x149 * pr12;
-    let x203 = (d1 * x4 + x12) * pr28;
-    let pr27 = u4 * x3;
-    let pr62 = u7 * x10;
-    let x204 = u3
-        * (l3 * x199 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
-            + x186 * pr12 - pr18 * pr27 + x3 * (x200 + x201) + x202 + x203 + d3 * x199
-            + x59 * pr62) + x4 * x191 + x190 * pr2;
-    let x205 = u5 * x66;
-    let x206 = x189 * pr6 + u7.powi(2i32) * pr18
-        + u4
-            * (u7 * l3 * pr29 + u4 * pr18 - x200 - x201 - u5 * (x53 + x54) - x205
-                + x187 * pr29);
-    let pr79 = x3 * x192;
-    let x207 = pr79 + x2 * x206;
-    let pr15 = d3 * x7;
-    let x208 = d2 * pr0 - 2.0 * (pr15 * pr37) + x188 - u3 * x151 - x62 * pr2;
-    let x209 = u5 * d2 - 2.0 * (u7 * pr15);
-    let x210 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
-    let x211 = u4 * (2.0 * (u7 * pr38) + u4 * x154) + x5 * x210 - x208 * pr17
-        - x209 * pr0;
-    let x212 = x62 * pr0;
-    let x213 = x4 * x210 + x209 * pr2
-        - u3
-            * (pr15 * pr27 - x202 - x203 - u3 * x66 - x154 * pr12 - x3 * (x61 + x212)
-                - d3 * (x196 + x198 + pr62));
-    let x214 = u7.powi(2i32) * pr15 - u4 * (x61 + x205 + x212 - (u4 + 2.0 * x193) * pr15)
-        - x208 * pr6;
-    let pr80 = x3 * x211;
-    let x215 = pr80 + x2 * x214;
     let pr4 = u9 * x19;
     let pr93 = x24 * pr4;
-    let x216 = pr93;
-    let x217 = u5 * pr8 - x216;
+    let x180 = pr93;
+    let x181 = u5 * pr8 - x180;
     let pr3 = u9 * x18;
-    let x218 = x2 * pr3 + x3 * x217 - u4 * x176;
-    let x219 = l6 * x218;
-    let x220 = x67 * pr2;
-    let x221 = x68 * pr0;
+    let x182 = x2 * pr3 + x3 * x181 - u4 * x176;
+    let x183 = l6 * x182;
+    let x184 = x67 * pr2;
+    let pr0 = u5 * x4;
+    let x185 = x68 * pr0;
     let pr48 = l6 * pr4;
-    let x222 = 2.0 * (x16 * pr48) - u5 * x68;
-    let x223 = 2.0 * (x17 * pr48) + u5 * x67;
-    let x224 = x144 * pr12;
-    let x225 = pr28 * pr86;
+    let x186 = 2.0 * (x16 * pr48) - u5 * x68;
+    let x187 = 2.0 * (x17 * pr48) + u5 * x67;
+    let pr12 = u4 * x2;
+    let x188 = x143 * pr12;
+    let pr28 = u5 * x3;
+    let x189 = pr28 * pr86;
+    let pr27 = u4 * x3;
     let pr31 = l6 * x19;
     let pr84 = u9.powi(2i32) * l6;
-    let x226 = u3
-        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x219 - u3 * x133 + x156 * pr12
-            + x3 * (x220 - x221) + x224 - u9 * l6 * x169 - x225) + x222 * pr0
-        + x223 * pr2 - pr8 * pr84;
-    let x227 = l6 * x217;
-    let x228 = u5 * pr7;
-    let pr94 = x25 * pr4;
-    let x229 = pr94;
-    let x230 = x228 + x229;
-    let x231 = l6 * x230;
-    let pr35 = u5 * x24;
-    let x232 = d4 * pr35;
-    let pr36 = u5 * x25;
-    let pr77 = x3 * x25;
-    let x233 = x231 + l5 * pr36 + u3 * (l5 * pr77 + x135 - x145) + x67 * pr0 + x68 * pr2
-        + x232 + x25 * pr48;
-    let x234 = d4 * pr36;
-    let x235 = u9.powi(2i32) * pr31
-        + u4 * (x220 - x221 + l5 * pr35 - x227 + l6 * (x216 + u4 * x19) - x234)
-        + x233 * pr6;
-    let x236 = u4 * (2.0 * (l6 * pr3) - u4 * x156) + x233 * pr17 - x222 * pr2
-        + x223 * pr0 + pr7 * pr84;
-    let pr74 = x2 * x235;
-    let pr81 = x3 * x236;
-    let x237 = pr74 + pr81;
-    let x238 = u9 * x28 + u10 * x28;
+    let x190 = u3
+        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x183 - u3 * x162 + x168 * pr12
+            + x3 * (x184 - x185) + x188 - u9 * l6 * x173 - x189) + x186 * pr0
+        + x187 * pr2 - pr8 * pr84;
+    let x191 = u9 * x28 + u10 * x28;
     let pr9 = u11 * x22;
-    let x239 = x29 * pr9;
-    let x240 = x23 * x238;
-    let x241 = x239 - x240;
-    let x242 = u9 * x29;
-    let x243 = u10 * x29;
-    let x244 = x242 + x243;
-    let x245 = x23 * x244 + x28 * pr9;
+    let x192 = x29 * pr9;
+    let x193 = x23 * x191;
+    let x194 = x192 - x193;
+    let x195 = u9 * x29;
+    let x196 = u10 * x29;
+    let x197 = x195 + x196;
+    let x198 = x23 * x197 + x28 * pr9;
     let pr44 = u11 * x23;
-    let x246 = x17 * pr44 - x16 * x245;
-    let x247 = x16 * pr44 + x17 * x245;
-    let x248 = u5 * x138 + x4 * x246 - x5 * x247;
-    let pr50 = x17 * x238;
-    let pr49 = x16 * x238;
-    let x249 = x5 * pr50 + x4 * pr49 + u5 * x30;
-    let x250 = u4 * x157;
+    let x199 = x17 * pr44 - x16 * x198;
+    let x200 = x16 * pr44 + x17 * x198;
+    let x201 = u5 * x163 + x4 * x199 - x5 * x200;
+    let pr50 = x17 * x191;
+    let pr49 = x16 * x191;
+    let x202 = x5 * pr50 + x4 * pr49 + u5 * x30;
+    let x203 = u4 * x169;
     let pr58 = u4 * bfr01;
-    let x251 = (x131 - x155 - x44 * pr7) * pr58;
-    let x252 = d4 + x45;
-    let x253 = u5 * (l8 * pr24 + x164 + x16 * x252);
+    let x204 = (x131 - x167 - x44 * pr7) * pr58;
+    let x205 = d4 + x45;
+    let x206 = u5 * (l8 * pr24 + x152 + x16 * x205);
     let pr92 = x18 * x44;
     let pr59 = u5 * bfr01;
-    let x254 = (x16 * pr46 - x43 - x16 * pr92) * pr59;
-    let x255 = x253 - x254;
-    let x256 = u5 * (l8 * pr25 - x166 + x17 * x252);
-    let x257 = (x17 * pr46 - x41 - x17 * pr92) * pr59;
-    let x258 = x256 - x257;
-    let x259 = x5 * x255;
-    let x260 = x4 * x258;
-    let x261 = u9 * x69;
+    let x207 = (x16 * pr46 - x43 - x16 * pr92) * pr59;
+    let x208 = x206 - x207;
+    let x209 = u5 * (l8 * pr25 - x154 + x17 * x205);
+    let x210 = (x17 * pr46 - x41 - x17 * pr92) * pr59;
+    let x211 = x209 - x210;
+    let x212 = x5 * x208;
+    let x213 = x4 * x211;
+    let x214 = u9 * x69;
     let pr23 = bfr01 * x44;
-    let x262 = u10 * pr23;
-    let x263 = x261 + x262;
-    let x264 = d5 * x218;
-    let x265 = x36 * pr3 - x19 * x263;
+    let x215 = u10 * pr23;
+    let x216 = x214 + x215;
+    let x217 = d5 * x182;
+    let x218 = x36 * pr3 - x19 * x216;
     let pr85 = u10 * x77;
     let pr87 = d5 * pr4;
-    let pr1 = l7 * x173;
+    let pr1 = l7 * x159;
     let pr19 = u11 * pr1;
-    let x266 = x256 - x257 - l7 * x246 - l8 * pr49 + x16 * x265 - x16 * pr85 - x16 * pr87
-        + x170 * pr19;
-    let x267 = x253 - x254 - l7 * x247 + l8 * pr50 - x17 * x265 + x17 * pr85 + x17 * pr87
-        + x171 * pr19;
+    let x219 = x209 - x210 - l7 * x199 - l8 * pr49 + x16 * x218 - x16 * pr85 - x16 * pr87
+        + x156 * pr19;
+    let x220 = x206 - x207 - l7 * x200 + l8 * pr50 - x17 * x218 + x17 * pr85 + x17 * pr87
+        + x157 * pr19;
     let pr83 = u9 * x36;
     let pr89 = l7 * pr9;
     let pr54 = pr1 * pr9;
-    let x268 = pr83 + x21 * pr89 + 2.0 * (u10 * x36) - x21 * pr54;
-    let x269 = x20 * pr89 - x261 - x262 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
-    let x270 = x22 * (u11 * l7 - pr19) - u10 * l8;
+    let x221 = pr83 + x21 * pr89 + 2.0 * (u10 * x36) - x21 * pr54;
+    let x222 = x20 * pr89 - x214 - x215 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
+    let x223 = x22 * (u11 * l7 - pr19) - u10 * l8;
     let pr43 = u10.powi(2i32) * pr5;
     let pr26 = u3 * bfr01;
     let pr52 = x25 * pr3;
-    let pr42 = u10 * x270;
+    let pr42 = u10 * x223;
+    let pr94 = x25 * pr4;
     let pr45 = u11.powi(2i32) * pr1;
-    let x271 = x51 * pr43
+    let x224 = x51 * pr43
         + u3
-            * (x224 - x225 + l7 * (x2 * x241 + x3 * x248 - u4 * x178)
-                - l8 * (u4 * x33 + x2 * x244 - x3 * x249) - u3 * x139
-                + (x130 - x132 - x44 * pr8) * pr26 + x2 * (x250 + x251) + x158 * pr27
-                + x3 * (x259 - x260) - x169 * x263 - x134 * pr83
-                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x264 + x175 * pr19)
-        - (x219 + x44 * x218 - x264) * pr26 + x267 * pr2 + x269 * pr52 - x30 * pr42
-        - x266 * pr0 - x268 * pr94 - x138 * pr45;
-    let x272 = d5 * x217;
-    let x273 = x4 * x247;
-    let x274 = x5 * x246;
-    let x275 = u5 * x140;
+            * (x188 - x189 + l7 * (x2 * x194 + x3 * x201 - u4 * x178)
+                - l8 * (u4 * x33 + x2 * x197 - x3 * x202) - u3 * x164
+                + (x130 - x161 - x44 * pr8) * pr26 + x2 * (x203 + x204) + x170 * pr27
+                + x3 * (x212 - x213) - x173 * x216 - x135 * pr83
+                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x217 - x175 * pr19)
+        - (x183 + x44 * x182 - x217) * pr26 + x220 * pr2 + x222 * pr52 - x30 * pr42
+        - x219 * pr0 - x221 * pr94 - x163 * pr45;
+    let pr34 = u4 * rr;
+    let x225 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
+        + u5.powi(2i32) * x46;
+    let x226 = u7 * x5;
+    let x227 = u4 + x226;
+    let x228 = x6 * pr0 - x7 * x227;
+    let x229 = x3 * x228;
+    let x230 = u7 + x80;
+    let x231 = x230 * pr40;
+    let x232 = x229 + x231;
+    let x233 = rr - x15 - x56 + x57 + x63;
+    let x234 = x58 * pr2;
+    let x235 = x146 * pr0;
+    let pr18 = x7 * x59;
+    let x236 = u5 * x58 - 2.0 * (u7 * pr18);
+    let x237 = x132 * pr12;
+    let x238 = (d1 * x4 + x12) * pr28;
+    let x239 = u5.powi(2i32) * x146 + u7.powi(2i32) * pr30;
+    let pr62 = u7 * x10;
+    let x240 = u3
+        * (l3 * x232 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
+            + x233 * pr12 - pr18 * pr27 + x3 * (x234 + x235) + x237 + x238 + d3 * x232
+            + x59 * pr62) + x4 * x239 + x236 * pr2;
+    let x241 = x62 * pr0;
+    let pr15 = d3 * x7;
+    let x242 = u5 * d2 - 2.0 * (u7 * pr15);
+    let x243 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
+    let x244 = x4 * x243 + x242 * pr2
+        - u3
+            * (pr15 * pr27 - x237 - x238 - u3 * x66 - x166 * pr12 - x3 * (x61 + x241)
+                - d3 * (x229 + x231 + pr62));
+    let pr21 = rr * x3;
+    let x245 = u3 * (pr21 - x3 * x49) - 2.0 * (u5 * x49);
+    let x246 = 2.0 * (u4 * u5 * x46) - x245 * pr6;
+    let x247 = u4.powi(2i32) * x50 + x245 * pr17 - u5.powi(2i32) * x49;
+    let pr78 = x3 * x247;
+    let x248 = x2 * x246 - pr78;
+    let x249 = u3.powi(2i32) + u4.powi(2i32);
+    let x250 = u7 * d3 + u7 * x59;
+    let x251 = u5 * x64;
+    let pr37 = u7 * x4;
+    let x252 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr22 + x133)
+        - x58 * pr0 + x146 * pr2 + x4 * x7 * x250 - x251;
+    let x253 = u5 * x66;
+    let x254 = x252 * pr6 + u7.powi(2i32) * pr18
+        + u4
+            * (u7 * l3 * pr29 + u4 * pr18 - x234 - x235 - u5 * (x53 + x54) - x253
+                + x250 * pr29);
+    let x255 = u4 * (u4 * x233 + 2.0 * (u7 * pr30)) + x5 * x239 + x252 * pr17
+        - x236 * pr0;
+    let pr79 = x3 * x255;
+    let x256 = pr79 + x2 * x254;
+    let x257 = d2 * pr0 - 2.0 * (pr15 * pr37) + x251 - u3 * x134 - x62 * pr2;
+    let x258 = u7.powi(2i32) * pr15 - u4 * (x61 + x241 + x253 - (u4 + 2.0 * x226) * pr15)
+        - x257 * pr6;
+    let x259 = u4 * (2.0 * (u7 * pr38) + u4 * x166) + x5 * x243 - x257 * pr17
+        - x242 * pr0;
+    let pr80 = x3 * x259;
+    let x260 = pr80 + x2 * x258;
+    let x261 = l6 * x181;
+    let x262 = u5 * pr7;
+    let x263 = pr94;
+    let x264 = x262 + x263;
+    let x265 = l6 * x264;
+    let pr35 = u5 * x24;
+    let x266 = d4 * pr35;
+    let pr36 = u5 * x25;
+    let pr77 = x3 * x25;
+    let x267 = x265 + l5 * pr36 + u3 * (l5 * pr77 + x136 - x144) + x67 * pr0 + x68 * pr2
+        + x266 + x25 * pr48;
+    let x268 = d4 * pr36;
+    let x269 = u9.powi(2i32) * pr31
+        + u4 * (x184 - x185 + l5 * pr35 - x261 + l6 * (x180 + u4 * x19) - x268)
+        + x267 * pr6;
+    let x270 = u4 * (2.0 * (l6 * pr3) - u4 * x168) + x267 * pr17 - x186 * pr2
+        + x187 * pr0 + pr7 * pr84;
+    let pr74 = x2 * x269;
+    let pr81 = x3 * x270;
+    let x271 = pr74 + pr81;
+    let x272 = d5 * x181;
+    let x273 = x4 * x200;
+    let x274 = x5 * x199;
+    let x275 = u5 * x139;
     let x276 = u5 * x31;
     let x277 = x5 * pr49;
     let x278 = x4 * pr50;
-    let x279 = d5 * x230;
+    let x279 = d5 * x264;
     let pr11 = x19 * x25;
     let x280 = u3
-        * (x232 - l7 * (x273 + x274 - x275) + l8 * (x276 - x277 + x278) + x143 * pr26
-            + u3 * (x34 + x142 - x145 - x146) + x4 * x255 + x5 * x258 - x36 * pr52
-            + x263 * pr11 + u10 * (x70 - x71) + x279 + x172 * pr19)
-        + (x231 + x44 * x230 - x279) * pr26;
+        * (x266 - l7 * (x273 + x274 - x275) + l8 * (x276 - x277 + x278) + x142 * pr26
+            + u3 * (x34 + x141 - x144 - x145) + x4 * x208 + x5 * x211 - x36 * pr52
+            + x216 * pr11 + u10 * (x70 - x71) + x279 + x158 * pr19)
+        + (x265 + x44 * x264 - x279) * pr26;
     let pr51 = x24 * pr3;
-    let x281 = x29 * pr43 - x2 * x280 + x268 * pr3 + x28 * pr42
-        + (x227 + x44 * x217 - x272) * pr58 + x269 * pr4 - pr13 * pr45
-        + u4
-            * (x234 - u4 * x158 - x259 + x260 - l7 * x248 - l8 * x249 + x36 * pr51
-                - x263 * pr10 + u10 * (x74 - x75) + x272 - x174 * pr19);
+    let x281 = x29 * pr43
+        - u4
+            * (u4 * x170 + x212 - x213 - x268 + l7 * x201 + l8 * x202 - x36 * pr51
+                + x216 * pr10 - u10 * (x74 - x75) - x272 + x174 * pr19) - x2 * x280
+        + x221 * pr3 + x28 * pr42 + (x261 + x44 * x181 - x272) * pr58 + x222 * pr4
+        - pr13 * pr45;
     let x282 = x52 * pr43
         + u4
-            * (x36 * pr4 - x250 - x251 - l7 * x241 + l8 * x244 + x18 * x263
-                + u10 * (x72 + x73) + d5 * pr3 + x29 * pr54) + x3 * x280 + x267 * pr0
-        + x268 * pr93 - x31 * pr42 + x266 * pr2 - x269 * pr51 - x140 * pr45;
+            * (x36 * pr4 - x203 - x204 - l7 * x194 + l8 * x197 + x18 * x216
+                + u10 * (x72 + x73) + d5 * pr3 + x29 * pr54) + x3 * x280 + x220 * pr0
+        + x221 * pr93 - x31 * pr42 + x219 * pr2 - x222 * pr51 - x139 * pr45;
     let pr82 = x3 * x282;
     let pr75 = x2 * x281;
     let x283 = pr82 - pr75;
@@ -2242,8 +2243,8 @@ pub fn forcing(
     let x296 = x2 * x93 - x284 + x286;
     let x297 = 2.0 * u5 + u6 + x78;
     let x298 = id11 * (x85 - x297 * pr20 + u3 * (x288 - x4 * x296) + x82 * x93);
-    let x299 = x197 * pr41;
-    let x300 = x2 * x195;
+    let x299 = x230 * pr41;
+    let x300 = x2 * x228;
     let x301 = x4 * x109;
     let x302 = x101 + x301;
     let x303 = u5 * (2.0 * u7 + x79);
@@ -2258,8 +2259,8 @@ pub fn forcing(
         - (u5 + x105 + x106) * pr14;
     let x309 = ie31 * x308;
     let x310 = ie11 * x307;
-    let x311 = x2 * (x6 * x194 + x7 * pr0);
-    let x312 = x197 * pr76;
+    let x311 = x2 * (x6 * x227 + x7 * pr0);
+    let x312 = x230 * pr76;
     let pr56 = u4 * x6;
     let x313 = ie22 * (x110 + u3 * (x311 - x312 + x10 * x302) - x306 * pr56 - x7 * x304);
     let x314 = ie33 * x308;
@@ -2280,7 +2281,7 @@ pub fn forcing(
     let x323 = pr60 + u3 * x177 - u4 * pr11;
     let pr61 = u5 * x19;
     let x324 = pr61 + u3 * x176 + u4 * pr8;
-    let x325 = x125 * pr77 - x169 * x323 - x134 * x324;
+    let x325 = x125 * pr77 - x173 * x323 - x135 * x324;
     let x326 = x24 * x125 + x324 * pr8 - x323 * pr11;
     let x327 = x25 * x125 + x323 * pr10 - x324 * pr7;
     let x328 = x18 * x323 + x19 * x324;
@@ -2288,8 +2289,8 @@ pub fn forcing(
     let x330 = x17 * x125 + x16 * x329;
     let x331 = x16 * x125 - x17 * x329;
     let x332 = u9 + x17 * x330 + x16 * x331;
-    let x333 = u4 * (x228 + x229 + x19 * x327 + x328 * pr7) + u9 * x323 - x332 * pr60
-        - u3 * (x3 * pr3 - x2 * x217 + u4 * x134 + x325 * pr8 + x134 * x326);
+    let x333 = u4 * (x262 + x263 + x19 * x327 + x328 * pr7) + u9 * x323 - x332 * pr60
+        - u3 * (x3 * pr3 - x2 * x181 + u4 * x135 + x325 * pr8 + x135 * x326);
     let x334 = u3 * (x3 * (u4 * x25 + x25 * x326) + x2 * pr35 - x24 * x325)
         - u4 * (pr36 + x25 * x328) - u5 * (x16 * x330 - x17 * x331);
     let x335 = ih31 * x125 - ih33 * x324;
@@ -2303,46 +2304,46 @@ pub fn forcing(
     let x342 = ih22
         * (u4 * (u5 * pr10 - pr52 + x328 * pr10 - x18 * x327) + u9 * x324 - x332 * pr61
             - u3
-                * (x3 * pr4 - u4 * x169 - x2 * (u5 * pr11 + pr51) - x169 * x326
+                * (x3 * pr4 - u4 * x173 - x2 * (u5 * pr11 + pr51) - x173 * x326
                     + x325 * pr11)) - x125 * x335 - x324 * x341;
     let x343 = ih33 * x333 - ih31 * x334 + x125 * pr90 - x323 * x341;
     let x344 = u9 + u10;
-    let x345 = u3 * x179 + u5 * pr16 - u4 * x172 - x23 * x344;
-    let x346 = x22 * x344 + u3 * x178 + u4 * x138 + u5 * pr13;
-    let x347 = x30 * x129 + x138 * x346 - x172 * x345;
-    let x348 = x32 * x129 - x141 * x346 + x175 * x345;
+    let x345 = u3 * x179 + u5 * pr16 - u4 * x158 - x23 * x344;
+    let x346 = x22 * x344 + u3 * x178 + u4 * x163 + u5 * pr13;
+    let x347 = x30 * x129 + x163 * x346 - x158 * x345;
+    let x348 = x32 * x129 - x140 * x346 - x175 * x345;
     let x349 = x28 * x129 - x346 * pr13 - x345 * pr16;
-    let x350 = x31 * x129 + x140 * x346 + x174 * x345;
-    let x351 = x129 * pr24 + x137 * x346 - x170 * x345;
-    let x352 = x129 * pr25 - x136 * x346 + x171 * x345;
+    let x350 = x31 * x129 + x139 * x346 + x174 * x345;
+    let x351 = x129 * pr24 + x137 * x346 - x156 * x345;
+    let x352 = x129 * pr25 - x138 * x346 + x157 * x345;
     let x353 = x23 * x346 + x22 * x345;
     let x354 = x21 * x129 - x20 * x353;
     let x355 = x20 * x129 + x21 * x353;
     let x356 = u9 * (u11 + x20 * x355 + x21 * x354)
         + u10 * (2.0 * u11 + x126 + x127 - x128);
-    let x357 = u3 * (u4 * x141 + x3 * x241 - x2 * x248 + x141 * x347 + x138 * x348)
-        + u5 * (x239 - x240 + x136 * x351 + x137 * x352) - u11 * x345
-        - u4 * (x273 + x274 - x275 + x350 * pr13 + x140 * x349) - x23 * x356;
+    let x357 = u3 * (u4 * x140 + x3 * x194 - x2 * x201 + x140 * x347 + x163 * x348)
+        + u5 * (x192 - x193 + x138 * x351 + x137 * x352) - u11 * x345
+        - u4 * (x273 + x274 - x275 + x350 * pr13 + x139 * x349) - x23 * x356;
     let x358 = u4 * (x276 - x277 + x278 + x28 * x350 - x31 * x349)
         + u9 * (x21 * x355 - x20 * x354) + u10 * x353
-        - u5 * (x242 + x243 + x351 * pr25 - x352 * pr24)
-        - u3 * (x3 * x244 + x2 * x249 + u4 * x32 + x32 * x347 - x30 * x348);
+        - u5 * (x195 + x196 + x351 * pr25 - x352 * pr24)
+        - u3 * (x3 * x197 + x2 * x202 + u4 * x32 + x32 * x347 - x30 * x348);
     let x359 = ij33 * x129 + ij31 * x346;
     let pr91 = ij22 * x345;
     let x360 = ij11 * x357 + ij31 * x358 + x345 * x359 - x129 * pr91;
-    let x361 = x22 * x238;
+    let x361 = x22 * x191;
     let x362 = u11 * pr13;
-    let x363 = x22 * x244 - x28 * pr44;
+    let x363 = x22 * x197 - x28 * pr44;
     let x364 = x16 * pr9 + x17 * x363;
     let x365 = x17 * pr9 - x16 * x363;
     let x366 = ij31 * x129 + ij11 * x346;
     let x367 = ij22
-        * (u4 * (u5 * x174 - x4 * x364 - x5 * x365 - x350 * pr16 - x174 * x349)
-            + u11 * x346 - u5 * (x361 + x362 + x171 * x351 + x170 * x352)
-            - u3
-                * (x3 * (x361 + x362) - x2 * (u5 * x172 + x5 * x364 - x4 * x365)
-                    + u4 * x175 + x172 * x348 + x175 * x347) - x22 * x356) + x129 * x366
-        - x346 * x359;
+        * (u3
+            * (u4 * x175 - x3 * (x361 + x362) + x2 * (u5 * x158 + x5 * x364 - x4 * x365)
+                + x175 * x347 - x158 * x348)
+            + u4 * (u5 * x174 - x4 * x364 - x5 * x365 - x350 * pr16 - x174 * x349)
+            + u11 * x346 - u5 * (x361 + x362 + x157 * x351 + x156 * x352) - x22 * x356)
+        + x129 * x366 - x346 * x359;
     let x368 = ij31 * x357;
     let x369 = ij33 * x358;
     let x370 = x346 * pr91;
@@ -2358,70 +2359,70 @@ pub fn forcing(
     let x377 = x22 * x360;
     let x378 = x23 * x367;
     let pr95 = pr6 * pr34;
-    let pr53 = x185 * pr21;
-    f[0usize] = -(mc * (x1 * x184 - x0 * x182) - md * (2.0 * (x0 * pr95) - x1 * pr53)
-        + me * (x1 * x207 - x0 * x204) + mf * (x1 * x215 - x0 * x213)
-        - mh * (x1 * x237 + x0 * x226) - mj * (x1 * x283 + x0 * x271));
-    f[1usize] = md * (2.0 * (x1 * pr95) + x0 * pr53) - mh * (x0 * x237 - x1 * x226)
-        - mj * (x0 * x283 - x1 * x271) + mc * (x1 * x182 + x0 * x184)
-        + me * (x1 * x204 + x0 * x207) + mf * (x1 * x213 + x0 * x215);
+    let pr53 = x249 * pr21;
+    f[0usize] = md * (2.0 * (x0 * pr95) - x1 * pr53) - me * (x1 * x256 - x0 * x240)
+        - mf * (x1 * x260 - x0 * x244) + mh * (x1 * x271 + x0 * x190)
+        + mj * (x1 * x283 + x0 * x224) + mc * (x0 * x225 + x1 * x248);
+    f[1usize] = -(mc * (x0 * x248 - x1 * x225) - md * (2.0 * (x1 * pr95) + x0 * pr53)
+        + mh * (x0 * x271 - x1 * x190) + mj * (x0 * x283 - x1 * x224)
+        - me * (x1 * x240 + x0 * x256) - mf * (x1 * x244 + x0 * x260));
     let pr71 = x2 * x46;
-    let pr73 = x2 * x148;
+    let pr73 = x2 * x160;
     let pr72 = x2 * x66;
     f[2usize] = -(x2
         * (x25 * x340 + 2.0 * (u4 * rr.powi(2i32) * md * pr17)
             - x5 * (x89 - x90 - x94 + x293 + x294 + x298) - x4 * x373)
         + x3 * (x91 + x92 - ic22 * x295 - x374)
-        + mc * (x3 * x50 * x182 + x183 * pr71 - x46 * pr78)
-        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x204 - x148 * pr79 - x206 * pr73)
-        + mf * (x151 * x213 - x66 * pr80 - x214 * pr72)
-        + mh * ((x3 * (rr - x27 - x39) - x135) * x226 - x133 * pr74 - x133 * pr81)
+        + mc * (x3 * x50 * x225 + x246 * pr71 - x46 * pr78)
+        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x240 - x160 * pr79 - x254 * pr73)
+        + mf * (x134 * x244 - x66 * pr80 - x258 * pr72)
+        + mh * ((x3 * (rr - x27 - x39) - x136) * x190 - x162 * pr74 - x162 * pr81)
         + x9 * (x113 - x114 - x309 - x310) + x11 * (x115 - x116 + x313) + x11 * pr39
         + x177 * x342 + x178 * x360 + x179 * x367 + x33 * x372
         - mj
-            * (x139 * pr82 + (x34 + x142 - x145 - x146 + bfr01 * x143) * x271
-                - x139 * pr75) - x9 * (x123 + x320) - x176 * x343);
+            * (x164 * pr82 + (x34 + x141 - x144 - x145 + bfr01 * x142) * x224
+                - x164 * pr75) - x9 * (x123 + x320) - x176 * x343);
     let pr65 = mc * x50;
     let pr63 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (pr65 + pr63) + me * (x3 * x153 + x2 * pr18)
-                + mf * (x2 * pr15 + x3 * x154) + mj * (x3 * x157 - x2 * x158)
-                - mh * (x2 * pr31 - x3 * x156)) + x5 * x373 - x183 * pr65
-        - x2 * (u4.powi(2i32) * pr21 - pr53) * pr63 - me * (x192 * pr18 - x153 * x206)
-        - mf * (x211 * pr15 - x154 * x214) - mh * (x156 * x235 + x236 * pr31)
-        - mj * (x158 * x282 - x157 * x281) - x24 * x340 - x138 * x360 - x30 * x372
-        + x342 * pr11 + x343 * pr8 + x172 * x367
+            * (x3 * (pr65 + pr63) + me * (x3 * x165 + x2 * pr18)
+                + mf * (x2 * pr15 + x3 * x166) + mj * (x3 * x169 - x2 * x170)
+                - mh * (x2 * pr31 - x3 * x168)) + x5 * x373 - x246 * pr65
+        - x2 * (u4.powi(2i32) * pr21 - pr53) * pr63 - me * (x255 * pr18 - x165 * x254)
+        - mf * (x259 * pr15 - x166 * x258) - mh * (x168 * x269 + x270 * pr31)
+        - mj * (x170 * x282 - x169 * x281) - x24 * x340 - x163 * x360 - x30 * x372
+        + x342 * pr11 + x343 * pr8 + x158 * x367
         - x4 * (x89 - x90 - x94 + x293 + x294 + x298 - x7 * x376 + x6 * x375);
-    f[4usize] = -(x91 + x92 - (ic22 + id22) * x295 - mc * (x49 * x182 + x46 * x181)
-        - me * ((x60 - x152) * x204 + x148 * x192) - mf * (x64 * x213 + x66 * x211)
-        - mh * ((x4 * x160 - x5 * x161) * x226 - x162 * x236)
-        - mj * ((x4 * x165 + x5 * x167) * x271 + x168 * x282) + x18 * x342 - x19 * x343
+    f[4usize] = -(x91 + x92 - (ic22 + id22) * x295 - mc * (x49 * x225 + x46 * x247)
+        - me * ((x60 - x147) * x240 + x160 * x255) - mf * (x64 * x244 + x66 * x259)
+        - mh * ((x4 * x149 - x5 * x150) * x190 - x171 * x270)
+        - mj * ((x4 * x153 + x5 * x155) * x224 + x172 * x282) + x18 * x342 - x19 * x343
         + x360 * pr13 + x367 * pr16 - x28 * x372 + x7 * x375 + x6 * x376
-        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x168 + x2 * mh * x162));
+        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x172 + x2 * mh * x171));
     f[5usize] = t6 + x374;
     let pr70 = g * x11;
     f[6usize] = t7 - x117 + x118 - x124 + x314 + x315 + x322
-        - mf * (d3 * (x7 * (x4 * x213 + x5 * x211) - x6 * x214) - d3 * pr70)
-        - me * (x7 * (x4 * x59 * x204 + x5 * x59 * x192) - x206 * pr30 - x59 * pr70);
+        - mf * (d3 * (x7 * (x4 * x244 + x5 * x259) - x6 * x258) - d3 * pr70)
+        - me * (x7 * (x4 * x59 * x240 + x5 * x59 * x255) - x254 * pr30 - x59 * pr70);
     f[7usize] = -pr39;
     let pr88 = l6 * mh;
     f[8usize] = t9 - x336 + x337 - x338 - x339
-        - (x236 * pr10 - x18 * x235 - x226 * pr11) * pr88
+        - (x270 * pr10 - x18 * x269 - x190 * pr11) * pr88
         + mj
-            * ((x36 * pr7 - x69 * pr10) * x282 - (x36 * pr8 - x69 * pr11) * x271
+            * ((x36 * pr7 - x69 * pr10) * x282 - (x36 * pr8 - x69 * pr11) * x224
                 - (x18 * x69 + x19 * x36) * x281) - x377 + x378
         - d5.powi(2i32) * x18 * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
         - g * (x177 * pr88 + mj * (x69 * x177 + x36 * x176));
     f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x377
         + x378
         + mj
-            * ((x70 - x71 + pr11 * pr23) * x271 + (x74 - x75 - pr10 * pr23) * x282
+            * ((x70 - x71 + pr11 * pr23) * x224 + (x74 - x75 - pr10 * pr23) * x282
                 - (x18 * pr23 + x72 + x73) * x281
                 + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x177 * pr23));
     f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x368
         - x369 - x370 + x371
-        - mj * ((x174 * x282 + x281 * pr16 - x172 * x271) * pr1 + g * x179 * pr1);
+        - mj * ((x174 * x282 + x281 * pr16 - x158 * x224) * pr1 + g * x179 * pr1);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -2652,11 +2653,11 @@ pub fn constraint_bias(
             + x7
                 * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
+            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
         - x2
             * (u4 * (x43 + x5 * (x22 - x23 + x39))
                 + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
@@ -2968,609 +2969,610 @@ pub fn state_terms(
     let pr7 = x23 * x29;
     let x176 = d5 * pr7;
     let x177 = mc + md + me + mf + mh + mj;
-    let x178 = l6 * pr3;
-    let x179 = x31 - l5 * x29 + x178;
-    let x180 = x3 * x24 + x4 * pr7;
-    let x181 = l6 * x180;
-    let x182 = x4 * (rr - x32 - x44) - x181;
-    let x183 = x21 * x27 - x28 * pr48;
-    let x184 = x22 * x27 + x28 * pr47;
-    let x185 = x5 * x183 + x6 * x184;
-    let x186 = x31 - l8 * x35 + x175 - l7 * x185;
-    let x187 = x5 * x184 - x6 * x183;
-    let x188 = x3 * pr6 - x4 * x187;
-    let x189 = d5 * x180;
-    let x190 = x181 - x189 + x49 * x180;
-    let x191 = rr - x32;
-    let x192 = x4 * x191;
-    let x193 = l7 * x188;
-    let x194 = x39 + x189 - x192 - x193 + bfr01 * x190;
-    let x195 = x16 + x71 + x4 * (rr + x17 - x77);
+    let pr9 = x8 * x76;
+    let x178 = x76 * pr12 - pr9 * pr25;
+    let x179 = x16 + x71 + x4 * (rr + x17 - x77);
+    let x180 = rr + x17 - x18;
+    let x181 = x4 * x180;
+    let x182 = x16 + x181;
+    let x183 = x3 * x24 + x4 * pr7;
+    let x184 = l6 * x183;
+    let x185 = x4 * (rr - x32 - x44) - x184;
+    let x186 = x22 * x27 + x28 * pr47;
+    let x187 = x21 * x27 - x28 * pr48;
+    let x188 = x5 * x186 - x6 * x187;
+    let x189 = x3 * pr6 - x4 * x188;
+    let x190 = d5 * x183;
+    let x191 = x184 - x190 + x49 * x183;
+    let x192 = rr - x32;
+    let x193 = x4 * x192;
+    let x194 = l7 * x189;
+    let x195 = x39 + x190 - x193 - x194 + bfr01 * x191;
     let pr36 = x7 * x76;
     let x196 = d1 + pr36;
-    let x197 = x6 * x75 + x5 * x196;
-    let x198 = rr + x17 - x18;
-    let x199 = x4 * x198;
-    let x200 = x16 + x199;
-    let pr16 = x0 * x4;
-    let pr43 = rr * md;
-    let x201 = -(pr16 * pr43 - mh * (x1 * x179 - x0 * x182)
-        - mj * (x1 * x186 + x0 * x194) + mc * (x1 * x60 + x64 * pr16)
-        + me * (x0 * x195 + x1 * x197) + mf * (x0 * x200 + x1 * x85));
-    let x202 = x6 * x196;
-    let x203 = rr - x77 + x202;
-    let pr9 = x8 * x76;
-    let x204 = x4 * pr9 - x3 * x203;
-    let x205 = rr - x18 + x82;
-    let x206 = x4 * pr11 - x3 * x205;
-    let x207 = l6 * pr7;
-    let x208 = rr - x32 - x44 - x207;
-    let pr19 = l6 * x24;
-    let x209 = x4 * pr19 + x3 * x208;
-    let x210 = rr - x32 - l8 * x36 - x176 - l7 * x187;
-    let x211 = d5 * x24 + x40 - x98;
-    let x212 = x3 * x210 + x4 * x211;
-    let pr55 = mc * x64;
-    let x213 = pr55 + pr43;
-    let pr90 = me * x204;
-    let pr91 = mf * x206;
-    let pr123 = mh * x209;
-    let pr124 = mj * x212;
-    let pr98 = x3 * x213;
-    let x214 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * pr98;
-    let x215 = x77 - x202;
-    let x216 = d4 + pr68;
-    let x217 = x47 + x21 * x216;
-    let x218 = x45 - x22 * x216;
-    let x219 = x5 * x217 - x6 * x218;
-    let x220 = x6 * x217 + x5 * x218;
-    let x221 = d4 + x50 + x93;
-    let x222 = l7 * x184;
-    let x223 = x21 * x221 + x222;
-    let x224 = l7 * x183;
-    let x225 = x22 * x221 - x224;
-    let x226 = x5 * x223 + x6 * x225;
-    let x227 = x5 * x225 - x6 * x223;
-    let pr17 = x1 * x4;
-    let x228 = mc * (x0 * x63 - x60 * pr17) + mf * (x0 * x83 - x85 * pr17)
-        + me * (x0 * x215 - x197 * pr17) + mh * (x0 * x219 - x220 * pr17)
-        + mj * (x0 * x226 + x227 * pr17);
-    let x229 = pr9 * pr25 - x76 * pr12;
-    let pr106 = x5 * pr9;
-    let pr32 = d3 * mf;
-    let x230 = -(me * (x0 * pr106 - x1 * x229) + (x0 * pr27 + x1 * x11) * pr32);
-    let pr8 = x24 * x29;
-    let x231 = x3 * x23 - x4 * pr8;
+    let x197 = x6 * x196;
+    let x198 = x77 - x197;
+    let x199 = d4 + pr68;
+    let x200 = x47 + x21 * x199;
+    let x201 = x45 - x22 * x199;
+    let x202 = x5 * x200 - x6 * x201;
+    let x203 = d4 + x50 + x93;
+    let x204 = l7 * x186;
+    let x205 = x21 * x203 + x204;
+    let x206 = l7 * x187;
+    let x207 = x22 * x203 - x206;
+    let x208 = x5 * x205 + x6 * x207;
     let pr4 = x24 * x30;
-    let x232 = x41 * pr3 - x89 * pr4;
-    let x233 = x41 * pr7 - x89 * pr8;
-    let x234 = x3 * x92 + x4 * x233;
-    let pr18 = l6 * mh;
-    let x235 = (x1 * x231 + x0 * pr4) * pr18 + mj * (x1 * x234 - x0 * x232);
-    let x236 = x90 - x91 + pr4 * pr39;
-    let x237 = x95 - x96 - pr8 * pr39;
-    let x238 = x3 * x97 + x4 * x237;
-    let x239 = mj * (x1 * x238 + x0 * x236);
-    let x240 = x22 * x28 - x27 * pr47;
-    let x241 = x21 * x28 + x27 * pr48;
-    let x242 = x5 * x241 + x6 * x240;
-    let x243 = bfr01 - 1.0;
-    let x244 = x6 * x241 - x5 * x240;
+    let x209 = x41 * pr3 - x89 * pr4;
+    let x210 = x90 - x91 + pr4 * pr39;
+    let x211 = x22 * x28 - x27 * pr47;
+    let x212 = x21 * x28 + x27 * pr48;
+    let x213 = x5 * x212 + x6 * x211;
+    let x214 = bfr01 - 1.0;
+    let x215 = x6 * x75 + x5 * x196;
+    let x216 = l6 * pr3;
+    let x217 = x31 - l5 * x29 + x216;
+    let x218 = x5 * x187 + x6 * x186;
+    let x219 = x31 - l8 * x35 + x175 - l7 * x218;
+    let x220 = rr - x77 + x197;
+    let x221 = x3 * x220 - x4 * pr9;
+    let x222 = rr - x18 + x82;
+    let x223 = x4 * pr11 - x3 * x222;
+    let x224 = l6 * pr7;
+    let x225 = rr - x32 - x44 - x224;
+    let pr19 = l6 * x24;
+    let x226 = x4 * pr19 + x3 * x225;
+    let x227 = rr - x32 - l8 * x36 - x176 - l7 * x188;
+    let x228 = d5 * x24 + x40 - x98;
+    let x229 = x3 * x227 + x4 * x228;
+    let pr55 = mc * x64;
+    let pr43 = rr * md;
+    let x230 = pr55 + pr43;
+    let x231 = x6 * x200 + x5 * x201;
+    let x232 = x5 * x207 - x6 * x205;
+    let pr8 = x24 * x29;
+    let x233 = x3 * x23 - x4 * pr8;
+    let x234 = x41 * pr7 - x89 * pr8;
+    let x235 = x3 * x92 + x4 * x234;
+    let x236 = x95 - x96 - pr8 * pr39;
+    let x237 = x3 * x97 + x4 * x236;
+    let x238 = x6 * x212 - x5 * x211;
     let pr5 = x27 * x34;
-    let x245 = x4 * x244 - x3 * pr5;
-    let pr0 = l7 * x243;
-    let pr22 = mj * pr0;
-    let x246 = -((x1 * x245 - x0 * x242) * pr22);
-    let x247 = -(pr17 * pr43 - mc * (x0 * x60 - x64 * pr17)
-        - me * (x0 * x197 - x1 * x195) - mf * (x0 * x85 - x1 * x200)
-        + mh * (x1 * x182 + x0 * x179) + mj * (x0 * x186 - x1 * x194));
-    let x248 = x0 * pr98 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
-    let x249 = mc * (x1 * x63 + x60 * pr16) + mf * (x1 * x83 + x85 * pr16)
-        + me * (x1 * x215 + x197 * pr16) + mh * (x1 * x219 + x220 * pr16)
-        + mj * (x1 * x226 - x227 * pr16);
-    let x250 = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr106 + x0 * x229);
-    let x251 = (x1 * pr4 - x0 * x231) * pr18 - mj * (x1 * x232 + x0 * x234);
-    let x252 = mj * (x1 * x236 - x0 * x238);
-    let x253 = (x1 * x242 + x0 * x245) * pr22;
-    let x254 = x197.powi(2i32);
-    let x255 = x3 * (x115 - ic33 * x5);
-    let x256 = x116 - ic11 * x6;
-    let x257 = x4 * x24 - x3 * pr7;
-    let x258 = ih31 * x257;
-    let x259 = x162 - x258;
-    let x260 = x4 * x23 + x3 * pr8;
-    let x261 = ih31 * pr97 - ih33 * x257;
-    let x262 = x4 * pr6 + x3 * x187;
-    let x263 = ij31 * x38 + ij11 * x262;
-    let x264 = x4 * pr5 + x3 * x244;
-    let x265 = ij31 * x262;
-    let x266 = x169 + x265;
-    let x267 = ie22 * x12 + x158;
+    let x239 = x3 * pr5 - x4 * x238;
+    let x240 = x215.powi(2i32);
+    let x241 = x3 * (x115 - ic33 * x5);
+    let x242 = x116 - ic11 * x6;
+    let x243 = x4 * x24 - x3 * pr7;
+    let x244 = ih31 * x243;
+    let x245 = x162 - x244;
+    let x246 = x4 * x23 + x3 * pr8;
+    let x247 = ih31 * pr97 - ih33 * x243;
+    let x248 = x4 * pr6 + x3 * x188;
+    let x249 = ij31 * x38 + ij11 * x248;
+    let x250 = x4 * pr5 + x3 * x238;
+    let x251 = ij31 * x248;
+    let x252 = x169 + x251;
+    let x253 = ie22 * x12 + x158;
     let pr57 = x3 * x60;
     let pr96 = x3 * x6;
-    let pr60 = x3 * x197;
-    let pr104 = x4 * x197;
+    let pr59 = x3 * x215;
+    let pr104 = x4 * x215;
     let pr58 = x3 * x85;
     let pr103 = x4 * x85;
-    let pr59 = x3 * x179;
-    let pr45 = x4 * x179;
-    let pr33 = x3 * x186;
-    let pr26 = x4 * x186;
-    let pr126 = ih22 * x260;
-    let pr128 = ij22 * x242;
-    let x268 = pr55 * pr57
-        + x5 * (x3 * x256 + if11 * (pr96 + x7 * x10) + x7 * x146 - x8 * x267)
-        + x6 * (x147 + x148 - x255) + me * (x203 * pr60 - pr9 * pr104)
-        + mf * (x205 * pr58 - pr11 * pr103) + x29 * x259 + x185 * x263 + x35 * x266
-        - mh * (x208 * pr59 + pr19 * pr45) - mj * (x210 * pr33 + x211 * pr26)
-        - pr4 * pr126 - x261 * pr3 - x264 * pr128;
-    let x269 = ic22 + id22;
+    let pr60 = x3 * x217;
+    let pr45 = x4 * x217;
+    let pr33 = x3 * x219;
+    let pr26 = x4 * x219;
+    let pr126 = ih22 * x246;
+    let pr128 = ij22 * x213;
+    let x254 = pr55 * pr57
+        + x5 * (x3 * x242 + if11 * (pr96 + x7 * x10) + x7 * x146 - x8 * x253)
+        + x6 * (x147 + x148 - x241) + me * (x220 * pr59 - pr9 * pr104)
+        + mf * (x222 * pr58 - pr11 * pr103) + x29 * x245 + x218 * x249 + x35 * x252
+        - mh * (x225 * pr60 + pr19 * pr45) - mj * (x227 * pr33 + x228 * pr26)
+        - pr4 * pr126 - x247 * pr3 - x250 * pr128;
+    let x255 = ic22 + id22;
     let pr102 = x4 * x63;
-    let x270 = x4 * x269 + x7 * x267 + x8 * (x144 + x145 + if11 * x10)
+    let x256 = x4 * x255 + x7 * x253 + x8 * (x144 + x145 + if11 * x10)
         + mc * (x4 * x60.powi(2i32) - x64 * pr102)
-        + me * (x4 * x197.powi(2i32) - x195 * x215)
-        + mf * (x4 * x85.powi(2i32) - x83 * x200) + mj * (x227 * pr26 + x194 * x226)
-        + x23 * pr126 - x24 * x261 + x263 * pr6 + ij22 * x264 * pr5 - x33 * x266
-        - mh * (x182 * x219 + x220 * pr45);
-    let x271 = ie33 + if11;
+        + me * (x4 * x215.powi(2i32) - x179 * x198)
+        + mf * (x4 * x85.powi(2i32) - x83 * x182) + mj * (x232 * pr26 + x195 * x208)
+        + x23 * pr126 - x24 * x247 + x249 * pr6 + ij22 * x250 * pr5 - x33 * x252
+        - mh * (x185 * x202 + x231 * pr45);
+    let x257 = ie33 + if11;
     let pr61 = x5 * x76;
-    let pr72 = x76 * x197;
-    let x272 = x147 + x271 * pr44 + me * (x8 * (x195 * pr61 - pr25 * pr72) + pr12 * pr72)
-        + (x8 * (x5 * x200 - x85 * pr25) + x85 * pr12) * pr32;
-    let x273 = x27 * x263;
+    let pr72 = x76 * x215;
+    let pr32 = d3 * mf;
+    let x258 = x147 + x257 * pr44 + me * (x8 * (x179 * pr61 - pr25 * pr72) + pr12 * pr72)
+        + (x8 * (x5 * x182 - x85 * pr25) + x85 * pr12) * pr32;
+    let x259 = x27 * x249;
     let pr69 = ij22 * x28;
-    let x274 = x264 * pr69;
-    let x275 = x162 - x258 + (x23 * pr59 - pr8 * pr45 - x182 * pr4) * pr18
-        + mj * (x92 * pr33 + x233 * pr26 - x194 * x232) + x273 - x274;
-    let x276 = x273 - x274 + mj * (x194 * x236 + x97 * pr33 + x237 * pr26);
-    let x277 = x169 + x265 - (x244 * pr26 - x194 * x242 - pr5 * pr33) * pr22;
-    let x278 = ih31 * pr3;
-    let x279 = ih33 * pr3;
-    let x280 = ij31 * x35 + ij11 * x185;
-    let x281 = ij31 * x185;
-    let x282 = x170 + x281;
-    let x283 = ie22 + if22;
-    let pr125 = mj * x227;
-    let x284 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x280 * pr6
-        - x33 * x282 - me * x197 * pr9 - x211 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
-        - x24 * (x164 - x279 - x220 * pr18);
+    let x260 = x250 * pr69;
+    let pr18 = l6 * mh;
+    let x261 = x162 - x244 + (x23 * pr60 - pr8 * pr45 - x185 * pr4) * pr18
+        + mj * (x92 * pr33 + x234 * pr26 - x195 * x209) + x259 - x260;
+    let x262 = x259 - x260 + mj * (x195 * x210 + x97 * pr33 + x236 * pr26);
+    let pr0 = l7 * x214;
+    let pr22 = mj * pr0;
+    let x263 = x169 + x251 - (x238 * pr26 - x195 * x213 - pr5 * pr33) * pr22;
+    let x264 = ih31 * pr3;
+    let x265 = ih33 * pr3;
+    let x266 = ij31 * x35 + ij11 * x218;
+    let x267 = ij31 * x218;
+    let x268 = x170 + x267;
+    let x269 = ie22 + if22;
+    let pr125 = mj * x232;
+    let x270 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x266 * pr6
+        - x33 * x268 - me * x215 * pr9 - x228 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
+        - x24 * (x164 - x265 - x231 * pr18);
     let pr108 = x6 * x8.powi(2i32);
-    let x285 = x151 + x6 * x271 + me * (x203 * pr36 + x76.powi(2i32) * pr108)
-        + (d3 * pr108 + x7 * x205) * pr32;
-    let x286 = x27 * x280;
-    let x287 = x242 * pr69;
-    let x288 = x163 - x278 + (l6 * x24.powi(2i32) * x29 - x23 * x208) * pr18 + x286
-        - mj * (x92 * x210 + x211 * x233) + x287;
-    let x289 = x286 + x287 - mj * (x97 * x210 + x211 * x237);
-    let x290 = x170 + x281 - (x210 * pr5 - x211 * x244) * pr22;
-    let x291 = ij31 * x33 - ij11 * pr6;
-    let x292 = ij31 * pr6;
-    let x293 = ie31 * x8 - me * x8 * (x215 * pr61 + x6 * pr72)
+    let x271 = x151 + x6 * x257 + me * (x220 * pr36 + x76.powi(2i32) * pr108)
+        + (d3 * pr108 + x7 * x222) * pr32;
+    let x272 = x27 * x266;
+    let x273 = x213 * pr69;
+    let x274 = x163 - x264 + (l6 * x24.powi(2i32) * x29 - x23 * x225) * pr18 + x272
+        - mj * (x92 * x227 + x228 * x234) + x273;
+    let x275 = x272 + x273 - mj * (x97 * x227 + x228 * x236);
+    let x276 = x170 + x267 - (x227 * pr5 - x228 * x238) * pr22;
+    let x277 = ij31 * x33 - ij11 * pr6;
+    let x278 = ij31 * pr6;
+    let x279 = ie31 * x8 - me * x8 * (x198 * pr61 + x6 * pr72)
         - mf * (x5 * x83 + x6 * x85) * pr11;
-    let x294 = pr5 * pr69;
-    let x295 = x27 * x291;
-    let x296 = -(ih31 * x24 - mj * (x227 * x233 - x226 * x232) + x294 + x295
-        - (x219 * pr4 + x220 * pr8) * pr18);
-    let x297 = -(x294 + x295 - mj * (x226 * x236 + x227 * x237));
-    let x298 = -(x171 - x292 + (x227 * x244 - x226 * x242) * pr22);
-    let x299 = x173 + x174 + mj * (x92 * x97 - x232 * x236 + x233 * x237);
-    let x300 = x172 - (x232 * x242 + x233 * x244 - x92 * pr5) * pr22;
-    let x301 = x172 + (x236 * x242 + x97 * pr5 - x237 * x244) * pr22;
-    let pr54 = rr * x4;
-    let x302 = u3 * (pr54 - pr102) - 2.0 * (u5 * x63);
-    let x303 = u4.powi(2i32) * x64 + x302 * pr23 - u5.powi(2i32) * x63;
-    let pr31 = u5 * x4;
-    let pr10 = u4 * x3;
-    let x304 = u3
-        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
-        + u5.powi(2i32) * x60;
-    let x305 = 2.0 * (u4 * u5 * x60) - x302 * pr15;
-    let pr105 = x4 * x303;
-    let x306 = pr105 - x3 * x305;
-    let x307 = u3.powi(2i32) + u4.powi(2i32);
-    let x308 = rr - x18 - x72 + x73 + x82;
-    let x309 = pr51 + u7 * x76;
-    let x310 = u5 * x83;
-    let pr83 = u7 * l3;
-    let x311 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x199)
-        - x75 * pr1 + x196 * pr2 + x309 * pr27 - x310;
-    let x312 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x313 = u5.powi(2i32) * x196 + u7.powi(2i32) * pr36;
-    let x314 = u4 * (u4 * x308 + 2.0 * (u7 * pr36)) + x6 * x313 + x311 * pr23
-        - x312 * pr1;
-    let x315 = u7 * x6;
-    let x316 = u4 + x315;
-    let x317 = x7 * pr1;
-    let x318 = x317 - x8 * x316;
-    let x319 = x4 * x318;
-    let x320 = u7 + x102;
-    let x321 = x320 * pr12;
-    let x322 = x319 + x321;
-    let x323 = x75 * pr2;
-    let x324 = x196 * pr1;
-    let x325 = x198 * pr10;
-    let x326 = (x14 + x15) * pr31;
-    let x327 = d3 * x322;
-    let pr29 = u4 * x4;
-    let pr85 = u7 * x11;
-    let x328 = u3
-        * (l3 * x322 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
-            + x308 * pr10 - pr9 * pr29 + x4 * (x323 + x324) + x325 + x326 + x327
-            + x76 * pr85) + x5 * x313 + x312 * pr2;
-    let x329 = u5 * x85;
-    let pr107 = x6 * x8;
-    let x330 = x311 * pr15 + u7.powi(2i32) * pr9
-        + u4
-            * (pr83 * pr107 + u4 * pr9 - x323 - x324 - u5 * (x69 + x70) - x329
-                + x309 * pr107);
-    let x331 = x4 * x314 + x3 * x330;
-    let x332 = x55 - 2.0 * x56 + x310 - u3 * x200 - x81 * pr2;
-    let x333 = x74 - 2.0 * x80;
-    let pr86 = u7.powi(2i32) * d3;
-    let x334 = x7 * pr86 + u5.powi(2i32) * x81;
-    let x335 = u4 * (2.0 * x79 + u4 * x205) + x6 * x334 - x332 * pr23 - x333 * pr1;
-    let x336 = x81 * pr1;
-    let x337 = x5 * x334 + x333 * pr2
-        - u3
-            * (pr11 * pr29 - x325 - x326 - u3 * x85 - x205 * pr10 - x4 * (x78 + x336)
-                - d3 * (x319 + x321 + pr85));
-    let x338 = u4 + 2.0 * x315;
-    let x339 = u7.powi(2i32) * pr11 - u4 * (x78 + x329 + x336 - x338 * pr11)
-        - x332 * pr15;
-    let x340 = x4 * x335 + x3 * x339;
+    let x280 = pr5 * pr69;
+    let x281 = x27 * x277;
+    let x282 = -(ih31 * x24 - mj * (x232 * x234 - x208 * x209) + x280 + x281
+        - (x202 * pr4 + x231 * pr8) * pr18);
+    let x283 = -(x280 + x281 - mj * (x208 * x210 + x232 * x236));
+    let x284 = -(x171 - x278 + (x232 * x238 - x208 * x213) * pr22);
+    let x285 = x173 + x174 + mj * (x92 * x97 - x209 * x210 + x234 * x236);
+    let x286 = x172 - (x209 * x213 + x234 * x238 - x92 * pr5) * pr22;
+    let x287 = x172 + (x210 * x213 + x97 * pr5 - x236 * x238) * pr22;
     let pr114 = u9 * pr8;
-    let x341 = pr114;
-    let x342 = u5 * pr3 - x341;
+    let x288 = pr114;
+    let x289 = u5 * pr3 - x288;
     let pr21 = u9 * x23;
-    let x343 = x3 * pr21 + x4 * x342 - u4 * x257;
-    let x344 = l6 * x343;
-    let x345 = x87 * pr2;
-    let x346 = x88 * pr1;
+    let x290 = x3 * pr21 + x4 * x289 - u4 * x243;
+    let x291 = l6 * x290;
+    let x292 = x87 * pr2;
+    let x293 = x88 * pr1;
     let pr115 = u9 * pr19;
-    let x347 = 2.0 * (x21 * pr115) - u5 * x88;
-    let x348 = 2.0 * (x22 * pr115) + u5 * x87;
-    let x349 = x191 * pr10;
-    let x350 = pr31 * pr119;
+    let x294 = 2.0 * (x21 * pr115) - u5 * x88;
+    let x295 = 2.0 * (x22 * pr115) + u5 * x87;
+    let pr10 = u4 * x3;
+    let x296 = x192 * pr10;
+    let pr31 = u5 * x4;
+    let x297 = pr31 * pr119;
+    let pr29 = u4 * x4;
     let pr116 = u9.powi(2i32) * l6;
-    let x351 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x344 - u3 * x179 + x208 * pr10
-            + x4 * (x345 - x346) + x349 - u9 * l6 * x231 - x350) + x347 * pr1
-        + x348 * pr2 - pr3 * pr116;
-    let x352 = l6 * x342;
-    let x353 = u5 * pr7;
-    let pr63 = u9 * pr4;
-    let x354 = pr63;
-    let x355 = x353 + x354;
-    let x356 = l6 * x355;
-    let pr49 = u5 * x29;
-    let x357 = d4 * pr49;
-    let pr50 = u5 * x30;
-    let pr101 = x4 * x30;
-    let x358 = x356 + l5 * pr50 + u3 * (l5 * pr101 + x181 - x192) + x87 * pr1 + x88 * pr2
-        + x357 + l6 * pr63;
-    let x359 = d4 * pr50;
-    let x360 = u9.powi(2i32) * pr19
-        + u4 * (x345 - x346 + l5 * pr49 - x352 + l6 * (x341 + u4 * x24) - x359)
-        + x358 * pr15;
-    let x361 = u4 * (2.0 * (l6 * pr21) - u4 * x208) + x358 * pr23 - x347 * pr2
-        + x348 * pr1 + pr7 * pr116;
-    let x362 = x3 * x360 + x4 * x361;
-    let x363 = u9 * x33 + u10 * x33;
-    let x364 = u11 * pr5;
-    let x365 = x28 * x363;
-    let x366 = x364 - x365;
-    let x367 = u9 * x34;
-    let x368 = u10 * x34;
-    let x369 = x367 + x368;
+    let x298 = u3
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x291 - u3 * x217 + x225 * pr10
+            + x4 * (x292 - x293) + x296 - u9 * l6 * x233 - x297) + x294 * pr1
+        + x295 * pr2 - pr3 * pr116;
+    let x299 = u9 * x33 + u10 * x33;
+    let x300 = u11 * pr5;
+    let x301 = x28 * x299;
+    let x302 = x300 - x301;
+    let x303 = u9 * x34;
+    let x304 = u10 * x34;
+    let x305 = x303 + x304;
     let pr38 = u11 * x27;
-    let x370 = x28 * x369 + x33 * pr38;
+    let x306 = x28 * x305 + x33 * pr38;
     let pr65 = u11 * x28;
-    let x371 = x22 * pr65 - x21 * x370;
-    let x372 = x21 * pr65 + x22 * x370;
-    let x373 = u5 * x185 + x5 * x371 - x6 * x372;
-    let pr71 = x22 * x363;
-    let pr70 = x21 * x363;
-    let x374 = x6 * pr71 + x5 * pr70 + u5 * x35;
-    let x375 = u4 * x210;
+    let x307 = x22 * pr65 - x21 * x306;
+    let x308 = x21 * pr65 + x22 * x306;
+    let x309 = u5 * x218 + x5 * x307 - x6 * x308;
+    let pr71 = x22 * x299;
+    let pr70 = x21 * x299;
+    let x310 = x6 * pr71 + x5 * pr70 + u5 * x35;
+    let x311 = u4 * x227;
     let pr78 = u4 * bfr01;
-    let x376 = (x176 - x207 - x49 * pr7) * pr78;
-    let x377 = d4 + x50;
-    let x378 = u5 * (l8 * pr40 + x222 + x21 * x377);
+    let x312 = (x176 - x224 - x49 * pr7) * pr78;
+    let x313 = d4 + x50;
+    let x314 = u5 * (l8 * pr40 + x204 + x21 * x313);
     let pr130 = x23 * x49;
     let pr79 = u5 * bfr01;
-    let x379 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
-    let x380 = x378 - x379;
-    let x381 = u5 * (l8 * pr41 - x224 + x22 * x377);
-    let x382 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
-    let x383 = x381 - x382;
-    let x384 = x6 * x380;
-    let x385 = x5 * x383;
-    let x386 = u9 * x89;
-    let x387 = u10 * pr39;
-    let x388 = x386 + x387;
-    let x389 = d5 * x343;
-    let x390 = x41 * pr21 - x24 * x388;
+    let x315 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
+    let x316 = x314 - x315;
+    let x317 = u5 * (l8 * pr41 - x206 + x22 * x313);
+    let x318 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
+    let x319 = x317 - x318;
+    let x320 = x6 * x316;
+    let x321 = x5 * x319;
+    let x322 = u9 * x89;
+    let x323 = u10 * pr39;
+    let x324 = x322 + x323;
+    let x325 = d5 * x290;
+    let x326 = x41 * pr21 - x24 * x324;
     let pr117 = u10 * x99;
     let pr37 = u9 * x24;
     let pr120 = d5 * pr37;
     let pr13 = u11 * pr0;
-    let x391 = x381 - x382 - l7 * x371 - l8 * pr70 + x21 * x390 - x21 * pr117
-        - x21 * pr120 + x240 * pr13;
-    let x392 = x378 - x379 - l7 * x372 + l8 * pr71 - x22 * x390 + x22 * pr117
-        + x22 * pr120 + x241 * pr13;
+    let x327 = x317 - x318 - l7 * x307 - l8 * pr70 + x21 * x326 - x21 * pr117
+        - x21 * pr120 + x211 * pr13;
+    let x328 = x314 - x315 - l7 * x308 + l8 * pr71 - x22 * x326 + x22 * pr117
+        + x22 * pr120 + x212 * pr13;
     let pr46 = u9 * x41;
     let pr122 = l7 * pr38;
     let pr132 = x27 * pr13;
-    let x393 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
-    let x394 = x25 * pr122 - x386 - x387 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
-    let x395 = x27 * (u11 * l7 - pr13) - u10 * l8;
+    let x329 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
+    let x330 = x25 * pr122 - x322 - x323 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
+    let x331 = x27 * (u11 * l7 - pr13) - u10 * l8;
     let pr118 = u10.powi(2i32) * pr14;
     let pr42 = u3 * bfr01;
-    let pr113 = u9 * x394;
-    let pr64 = u10 * x395;
+    let pr113 = u9 * x330;
+    let pr64 = u10 * x331;
+    let pr63 = u9 * pr4;
     let pr66 = u11.powi(2i32) * pr0;
-    let x396 = x65 * pr118
+    let x332 = x65 * pr118
         + u3
-            * (x349 - x350 + l7 * (x3 * x366 + x4 * x373 - u4 * x262)
-                - l8 * (u4 * x38 + x3 * x369 - x4 * x374) - u3 * x186
-                + (x175 - x178 - x49 * pr3) * pr42 + x3 * (x375 + x376) + x211 * pr29
-                + x4 * (x384 - x385) - x231 * x388 - x180 * pr46
-                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr14) - x389 + x245 * pr13)
-        - (x344 + x49 * x343 - x389) * pr42 + x392 * pr2 + pr3 * pr113 - x35 * pr64
-        - x391 * pr1 - x393 * pr63 - x185 * pr66;
-    let x397 = d5 * x342;
-    let x398 = x5 * x372;
-    let x399 = x6 * x371;
-    let x400 = u5 * x187;
-    let x401 = u5 * x36;
-    let x402 = x6 * pr70;
-    let x403 = x5 * pr71;
-    let x404 = d5 * x355;
-    let x405 = u3
-        * (x357 - l7 * (x398 + x399 - x400) + l8 * (x401 - x402 + x403) + x190 * pr42
-            + u3 * (x39 + x189 - x192 - x193) + x5 * x380 + x6 * x383 - pr3 * pr46
-            + x388 * pr4 + u10 * (x90 - x91) + x404 + x242 * pr13)
-        + (x356 + x49 * x355 - x404) * pr42;
-    let x406 = u10.powi(2i32) * pr121 - x3 * x405 + x393 * pr21 + x33 * pr64
-        + (x352 + x49 * x342 - x397) * pr78 + x394 * pr37 - pr6 * pr66
+            * (x296 - x297 + l7 * (x3 * x302 + x4 * x309 - u4 * x248)
+                - l8 * (u4 * x38 + x3 * x305 - x4 * x310) - u3 * x219
+                + (x175 - x216 - x49 * pr3) * pr42 + x3 * (x311 + x312) + x228 * pr29
+                + x4 * (x320 - x321) - x233 * x324 - x183 * pr46
+                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr14) - x325 - x239 * pr13)
+        - (x291 + x49 * x290 - x325) * pr42 + x328 * pr2 + pr3 * pr113 - x35 * pr64
+        - x327 * pr1 - x329 * pr63 - x218 * pr66;
+    let x333 = u3
+        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
+        + u5.powi(2i32) * x60;
+    let x334 = u7 * x6;
+    let x335 = u4 + x334;
+    let x336 = x7 * pr1;
+    let x337 = x336 - x8 * x335;
+    let x338 = x4 * x337;
+    let x339 = u7 + x102;
+    let x340 = x339 * pr12;
+    let x341 = x338 + x340;
+    let x342 = rr - x18 - x72 + x73 + x82;
+    let x343 = x75 * pr2;
+    let x344 = x196 * pr1;
+    let x345 = u5 * x75 - 2.0 * (u7 * pr9);
+    let x346 = x180 * pr10;
+    let x347 = (x14 + x15) * pr31;
+    let x348 = d3 * x341;
+    let x349 = u5.powi(2i32) * x196 + u7.powi(2i32) * pr36;
+    let pr85 = u7 * x11;
+    let x350 = u3
+        * (l3 * x341 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
+            + x342 * pr10 - pr9 * pr29 + x4 * (x343 + x344) + x346 + x347 + x348
+            + x76 * pr85) + x5 * x349 + x345 * pr2;
+    let x351 = x81 * pr1;
+    let x352 = x74 - 2.0 * x80;
+    let pr86 = u7.powi(2i32) * d3;
+    let x353 = x7 * pr86 + u5.powi(2i32) * x81;
+    let x354 = x5 * x353 + x352 * pr2
+        - u3
+            * (pr11 * pr29 - x346 - x347 - u3 * x85 - x222 * pr10 - x4 * (x78 + x351)
+                - d3 * (x338 + x340 + pr85));
+    let pr54 = rr * x4;
+    let x355 = u3 * (pr54 - pr102) - 2.0 * (u5 * x63);
+    let x356 = 2.0 * (u4 * u5 * x60) - x355 * pr15;
+    let x357 = u4.powi(2i32) * x64 + x355 * pr23 - u5.powi(2i32) * x63;
+    let pr105 = x4 * x357;
+    let x358 = x3 * x356 - pr105;
+    let x359 = u3.powi(2i32) + u4.powi(2i32);
+    let x360 = pr51 + u7 * x76;
+    let x361 = u5 * x83;
+    let pr83 = u7 * l3;
+    let x362 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x181)
+        - x75 * pr1 + x196 * pr2 + x360 * pr27 - x361;
+    let x363 = u5 * x85;
+    let pr107 = x6 * x8;
+    let x364 = x362 * pr15 + u7.powi(2i32) * pr9
         + u4
-            * (x359 - u4 * x211 - x384 + x385 - l7 * x373 - l8 * x374 + pr7 * pr46
-                - x388 * pr8 + u10 * (x95 - x96) + x397 - x244 * pr13);
-    let x407 = x66 * pr118
+            * (pr83 * pr107 + u4 * pr9 - x343 - x344 - u5 * (x69 + x70) - x363
+                + x360 * pr107);
+    let x365 = u4 * (u4 * x342 + 2.0 * (u7 * pr36)) + x6 * x349 + x362 * pr23
+        - x345 * pr1;
+    let x366 = x4 * x365 + x3 * x364;
+    let x367 = x55 - 2.0 * x56 + x361 - u3 * x182 - x81 * pr2;
+    let x368 = u4 + 2.0 * x334;
+    let x369 = u7.powi(2i32) * pr11 - u4 * (x78 + x351 + x363 - x368 * pr11)
+        - x367 * pr15;
+    let x370 = u4 * (2.0 * x79 + u4 * x222) + x6 * x353 - x367 * pr23 - x352 * pr1;
+    let x371 = x4 * x370 + x3 * x369;
+    let x372 = l6 * x289;
+    let x373 = u5 * pr7;
+    let x374 = pr63;
+    let x375 = x373 + x374;
+    let x376 = l6 * x375;
+    let pr49 = u5 * x29;
+    let x377 = d4 * pr49;
+    let pr50 = u5 * x30;
+    let pr101 = x4 * x30;
+    let x378 = x376 + l5 * pr50 + u3 * (l5 * pr101 + x184 - x193) + x87 * pr1 + x88 * pr2
+        + x377 + l6 * pr63;
+    let x379 = d4 * pr50;
+    let x380 = u9.powi(2i32) * pr19
+        + u4 * (x292 - x293 + l5 * pr49 - x372 + l6 * (x288 + u4 * x24) - x379)
+        + x378 * pr15;
+    let x381 = u4 * (2.0 * (l6 * pr21) - u4 * x225) + x378 * pr23 - x294 * pr2
+        + x295 * pr1 + pr7 * pr116;
+    let x382 = x3 * x380 + x4 * x381;
+    let x383 = d5 * x289;
+    let x384 = x5 * x308;
+    let x385 = x6 * x307;
+    let x386 = u5 * x188;
+    let x387 = u5 * x36;
+    let x388 = x6 * pr70;
+    let x389 = x5 * pr71;
+    let x390 = d5 * x375;
+    let x391 = u3
+        * (x377 - l7 * (x384 + x385 - x386) + l8 * (x387 - x388 + x389) + x191 * pr42
+            + u3 * (x39 + x190 - x193 - x194) + x5 * x316 + x6 * x319 - pr3 * pr46
+            + x324 * pr4 + u10 * (x90 - x91) + x390 + x213 * pr13)
+        + (x376 + x49 * x375 - x390) * pr42;
+    let x392 = u10.powi(2i32) * pr121
+        - u4
+            * (u4 * x228 + x320 - x321 - x379 + l7 * x309 + l8 * x310 - pr7 * pr46
+                + x324 * pr8 - u10 * (x95 - x96) - x383 + x238 * pr13) - x3 * x391
+        + x329 * pr21 + x33 * pr64 + (x372 + x49 * x289 - x383) * pr78 + x330 * pr37
+        - pr6 * pr66;
+    let x393 = x66 * pr118
         + u4
-            * (x41 * pr37 - x375 - x376 - l7 * x366 + l8 * x369 + x23 * x388
-                + u10 * (x93 + x94) + d5 * pr21 + pr5 * pr13) + x4 * x405 + x392 * pr1
-        + x393 * pr114 - x36 * pr64 + x391 * pr2 - pr7 * pr113 - x187 * pr66;
-    let x408 = x4 * x407 - x3 * x406;
-    let x409 = x4 * x106;
-    let x410 = u4 + x6 * x104 - x5 * x103;
-    let x411 = u5 * x3;
-    let x412 = x3 * x105 - x409 + x411;
-    let x413 = x410 * pr25;
-    let x414 = 2.0 * u5 + x100;
-    let x415 = x107 - u3 * (x5 * x412 - x413) - x414 * pr30;
-    let x416 = x410 * pr34;
-    let x417 = x108 - u3 * (x416 + x6 * x412) + x414 * pr20;
-    let x418 = ic11 * x415;
-    let x419 = ic31 * x417;
-    let x420 = u4 * x106 - x410 * pr15;
-    let x421 = x3 * x117 - x409 + x411;
-    let x422 = 2.0 * u5 + u6 + x100;
-    let x423 = id11 * (x107 - x422 * pr30 + u3 * (x413 - x5 * x421) + x104 * x117);
-    let x424 = x320 * pr99;
-    let x425 = x3 * x318;
-    let x426 = x5 * x134;
-    let x427 = x126 + x426;
-    let x428 = u5 * (2.0 * u7 + x101);
+            * (x41 * pr37 - x311 - x312 - l7 * x302 + l8 * x305 + x23 * x324
+                + u10 * (x93 + x94) + d5 * pr21 + pr5 * pr13) + x4 * x391 + x328 * pr1
+        + x329 * pr114 - x36 * pr64 + x327 * pr2 - pr7 * pr113 - x188 * pr66;
+    let x394 = x4 * x393 - x3 * x392;
+    let x395 = x4 * x106;
+    let x396 = u4 + x6 * x104 - x5 * x103;
+    let x397 = u5 * x3;
+    let x398 = x3 * x105 - x395 + x397;
+    let x399 = x396 * pr25;
+    let x400 = 2.0 * u5 + x100;
+    let x401 = x107 - u3 * (x5 * x398 - x399) - x400 * pr30;
+    let x402 = x396 * pr34;
+    let x403 = x108 - u3 * (x402 + x6 * x398) + x400 * pr20;
+    let x404 = ic11 * x401;
+    let x405 = ic31 * x403;
+    let x406 = u4 * x106 - x396 * pr15;
+    let x407 = x3 * x117 - x395 + x397;
+    let x408 = 2.0 * u5 + u6 + x100;
+    let x409 = id11 * (x107 - x408 * pr30 + u3 * (x399 - x5 * x407) + x104 * x117);
+    let x410 = x339 * pr99;
+    let x411 = x3 * x337;
+    let x412 = x5 * x134;
+    let x413 = x126 + x412;
+    let x414 = u5 * (2.0 * u7 + x101);
     let pr74 = u3 * x5;
-    let x429 = x428 - (x127 + x128 - x129) * pr74 - (x130 + x131) * pr30;
-    let x430 = pr84;
-    let x431 = x132 - x6 * x134 + x430;
+    let x415 = x414 - (x127 + x128 - x129) * pr74 - (x130 + x131) * pr30;
+    let x416 = pr84;
+    let x417 = x132 - x6 * x134 + x416;
     let pr77 = u4 * x8;
-    let x432 = u7 * x124 - x7 * x429 - u3 * (x424 - x425 + x9 * x427) + x431 * pr77;
-    let x433 = u5 * x134
-        + u3 * ((u4 + x126 + x426) * pr34 + x6 * (x127 + x128 - x129 + x411))
+    let x418 = u7 * x124 - x7 * x415 - u3 * (x410 - x411 + x9 * x413) + x417 * pr77;
+    let x419 = u5 * x134
+        + u3 * ((u4 + x126 + x412) * pr34 + x6 * (x127 + x128 - x129 + x397))
         - (u5 + x130 + x131) * pr20;
-    let x434 = ie31 * x433;
-    let x435 = ie11 * x432;
-    let x436 = x8 * pr1;
-    let x437 = x7 * x316 + x436;
-    let x438 = x3 * x437;
-    let x439 = x320 * pr100;
-    let x440 = x438 - x439;
+    let x420 = ie31 * x419;
+    let x421 = ie11 * x418;
+    let x422 = x8 * pr1;
+    let x423 = x7 * x335 + x422;
+    let x424 = x3 * x423;
+    let x425 = x339 * pr100;
+    let x426 = x424 - x425;
     let pr76 = u4 * x7;
-    let x441 = ie22 * (x135 + u3 * (x438 - x439 + x11 * x427) - x431 * pr76 - x8 * x429);
-    let x442 = ie33 * x433;
-    let x443 = ie31 * x432;
-    let x444 = x5 * x155;
-    let x445 = x126 + x444;
-    let x446 = x428 - (x127 - x129 + x153) * pr74 - (x130 + x154) * pr30;
-    let x447 = x132 + x430 - x6 * x155;
-    let x448 = if11
-        * (u7 * x152 - x7 * x446 - u3 * (x424 - x425 + x9 * x445) + x447 * pr77
+    let x427 = ie22 * (x135 + u3 * (x424 - x425 + x11 * x413) - x417 * pr76 - x8 * x415);
+    let x428 = ie33 * x419;
+    let x429 = ie31 * x418;
+    let x430 = x5 * x155;
+    let x431 = x126 + x430;
+    let x432 = x414 - (x127 - x129 + x153) * pr74 - (x130 + x154) * pr30;
+    let x433 = x132 + x416 - x6 * x155;
+    let x434 = if11
+        * (u7 * x152 - x7 * x432 - u3 * (x410 - x411 + x9 * x431) + x433 * pr77
             - x125 * x152);
-    let x449 = x135 + u3 * (x438 - x439 + x11 * x445) - x447 * pr76 - x8 * x446;
-    let x450 = if11
+    let x435 = x135 + u3 * (x424 - x425 + x11 * x431) - x433 * pr76 - x8 * x432;
+    let x436 = if11
         * (u5 * x155
-            + u3 * ((u4 + x126 + x444) * pr34 + x6 * (x127 - x129 + x153 + x411))
+            + u3 * ((u4 + x126 + x430) * pr34 + x6 * (x127 - x129 + x153 + x397))
             - (u5 + x130 + x154) * pr20 + x123 * x152);
     let pr80 = u5 * x23;
-    let x451 = pr80 + u3 * x260 - u4 * pr4;
+    let x437 = pr80 + u3 * x246 - u4 * pr4;
     let pr81 = u5 * x24;
-    let x452 = pr81 + u3 * x257 + u4 * pr3;
-    let x453 = x161 * pr101 - x231 * x451 - x180 * x452;
-    let x454 = x29 * x161 + x452 * pr3 - x451 * pr4;
-    let x455 = x30 * x161 + x451 * pr8 - x452 * pr7;
-    let x456 = x23 * x451 + x24 * x452;
-    let x457 = x24 * x451 - x23 * x452;
-    let x458 = x22 * x161 + x21 * x457;
-    let x459 = x21 * x161 - x22 * x457;
-    let x460 = u9 + x22 * x458 + x21 * x459;
-    let x461 = u4 * (x353 + x354 + x24 * x455 + x456 * pr7) + u9 * x451 - x460 * pr80
-        - u3 * (x4 * pr21 - x3 * x342 + u4 * x180 + x453 * pr3 + x180 * x454);
-    let x462 = u3 * (x4 * (u4 * x30 + x30 * x454) + x3 * pr49 - x29 * x453)
-        - u4 * (pr50 + x30 * x456) - u5 * (x21 * x458 - x22 * x459);
-    let x463 = ih31 * x161 - ih33 * x452;
-    let x464 = ih31 * x461;
-    let x465 = ih11 * x462;
-    let x466 = x451 * x463;
-    let pr127 = ih22 * x451;
-    let x467 = x452 * pr127;
-    let x468 = x464 - x465 + x466 + x467;
-    let x469 = ih11 * x161 - ih31 * x452;
-    let x470 = ih22
-        * (u4 * (u5 * pr8 - u9 * pr3 + x456 * pr8 - x23 * x455) + u9 * x452 - x460 * pr81
+    let x438 = pr81 + u3 * x243 + u4 * pr3;
+    let x439 = x161 * pr101 - x233 * x437 - x183 * x438;
+    let x440 = x29 * x161 + x438 * pr3 - x437 * pr4;
+    let x441 = x30 * x161 + x437 * pr8 - x438 * pr7;
+    let x442 = x23 * x437 + x24 * x438;
+    let x443 = x24 * x437 - x23 * x438;
+    let x444 = x22 * x161 + x21 * x443;
+    let x445 = x21 * x161 - x22 * x443;
+    let x446 = u9 + x22 * x444 + x21 * x445;
+    let x447 = u4 * (x373 + x374 + x24 * x441 + x442 * pr7) + u9 * x437 - x446 * pr80
+        - u3 * (x4 * pr21 - x3 * x289 + u4 * x183 + x439 * pr3 + x183 * x440);
+    let x448 = u3 * (x4 * (u4 * x30 + x30 * x440) + x3 * pr49 - x29 * x439)
+        - u4 * (pr50 + x30 * x442) - u5 * (x21 * x444 - x22 * x445);
+    let x449 = ih31 * x161 - ih33 * x438;
+    let x450 = ih31 * x447;
+    let x451 = ih11 * x448;
+    let x452 = x437 * x449;
+    let pr127 = ih22 * x437;
+    let x453 = x438 * pr127;
+    let x454 = x450 - x451 + x452 + x453;
+    let x455 = ih11 * x161 - ih31 * x438;
+    let x456 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x442 * pr8 - x23 * x441) + u9 * x438 - x446 * pr81
             - u3
-                * (x4 * pr37 - u4 * x231 - x3 * (u5 * pr4 + u9 * pr7) - x231 * x454
-                    + x453 * pr4)) - x161 * x463 - x452 * x469;
-    let x471 = ih33 * x461 - ih31 * x462 + x161 * pr127 - x451 * x469;
-    let x472 = u9 + u10;
-    let x473 = u3 * x264 + u5 * pr5 - u4 * x242 - x28 * x472;
-    let x474 = x27 * x472 + u3 * x262 + u4 * x185 + u5 * pr6;
-    let x475 = x35 * x168 + x185 * x474 - x242 * x473;
-    let x476 = x37 * x168 - x188 * x474 + x245 * x473;
-    let x477 = x33 * x168 - x474 * pr6 - x473 * pr5;
-    let x478 = x36 * x168 + x187 * x474 + x244 * x473;
-    let x479 = x168 * pr40 + x184 * x474 - x240 * x473;
-    let x480 = x168 * pr41 - x183 * x474 + x241 * x473;
-    let x481 = x28 * x474 + x27 * x473;
-    let x482 = x26 * x168 - x25 * x481;
-    let x483 = x25 * x168 + x26 * x481;
-    let x484 = u9 * (u11 + x25 * x483 + x26 * x482)
+                * (x4 * pr37 - u4 * x233 - x3 * (u5 * pr4 + u9 * pr7) - x233 * x440
+                    + x439 * pr4)) - x161 * x449 - x438 * x455;
+    let x457 = ih33 * x447 - ih31 * x448 + x161 * pr127 - x437 * x455;
+    let x458 = u9 + u10;
+    let x459 = u3 * x250 + u5 * pr5 - u4 * x213 - x28 * x458;
+    let x460 = x27 * x458 + u3 * x248 + u4 * x218 + u5 * pr6;
+    let x461 = x35 * x168 + x218 * x460 - x213 * x459;
+    let x462 = x37 * x168 - x189 * x460 - x239 * x459;
+    let x463 = x33 * x168 - x460 * pr6 - x459 * pr5;
+    let x464 = x36 * x168 + x188 * x460 + x238 * x459;
+    let x465 = x168 * pr40 + x186 * x460 - x211 * x459;
+    let x466 = x168 * pr41 - x187 * x460 + x212 * x459;
+    let x467 = x28 * x460 + x27 * x459;
+    let x468 = x26 * x168 - x25 * x467;
+    let x469 = x25 * x168 + x26 * x467;
+    let x470 = u9 * (u11 + x25 * x469 + x26 * x468)
         + u10 * (2.0 * u11 + x165 + x166 - x167);
-    let x485 = u3 * (u4 * x188 + x4 * x366 - x3 * x373 + x188 * x475 + x185 * x476)
-        + u5 * (x364 - x365 + x183 * x479 + x184 * x480) - u11 * x473
-        - u4 * (x398 + x399 - x400 + x478 * pr6 + x187 * x477) - x28 * x484;
-    let x486 = u4 * (x401 - x402 + x403 + x33 * x478 - x36 * x477)
-        + u9 * (x26 * x483 - x25 * x482) + u10 * x481
-        - u5 * (x367 + x368 + x479 * pr41 - x480 * pr40)
-        - u3 * (x4 * x369 + x3 * x374 + u4 * x37 + x37 * x475 - x35 * x476);
-    let x487 = ij33 * x168 + ij31 * x474;
-    let pr129 = ij22 * x473;
-    let x488 = ij11 * x485 + ij31 * x486 + x473 * x487 - x168 * pr129;
-    let x489 = x27 * x363;
-    let x490 = u11 * pr6;
-    let x491 = x27 * x369 - x33 * pr65;
-    let x492 = x21 * pr38 + x22 * x491;
-    let x493 = x22 * pr38 - x21 * x491;
-    let x494 = ij31 * x168 + ij11 * x474;
-    let x495 = ij22
-        * (u4 * (u5 * x244 - x5 * x492 - x6 * x493 - x478 * pr5 - x244 * x477)
-            + u11 * x474 - u5 * (x489 + x490 + x241 * x479 + x240 * x480)
-            - u3
-                * (x4 * (x489 + x490) - x3 * (u5 * x242 + x6 * x492 - x5 * x493)
-                    + u4 * x245 + x242 * x476 + x245 * x475) - x27 * x484) + x168 * x494
-        - x474 * x487;
-    let x496 = ij31 * x485;
-    let x497 = ij33 * x486;
-    let x498 = x474 * pr129;
-    let x499 = x473 * x494;
-    let x500 = x496 + x497 + x498 - x499;
-    let x501 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x415
-        - ic33 * x417
-        - id11 * (x108 - u3 * (x416 + x6 * x421) + x422 * pr20 + x103 * x117) + x442
-        + x443 + x450;
-    let x502 = id22 * x420;
-    let x503 = x138 - x139 - x156 - x434 - x435 - x448;
-    let pr56 = if22 * x449;
-    let x504 = x140 - x141 + x441 + pr56;
-    let x505 = x27 * x488;
-    let x506 = x28 * x495;
-    let x507 = x4 * ir0 - x7 * x12 * ir0;
-    let x508 = x15 + x5 * x57;
-    let x509 = rr - x18 + x58;
-    let x510 = 2.0 * u7 + x102;
+    let x471 = u3 * (u4 * x189 + x4 * x302 - x3 * x309 + x189 * x461 + x218 * x462)
+        + u5 * (x300 - x301 + x187 * x465 + x186 * x466) - u11 * x459
+        - u4 * (x384 + x385 - x386 + x464 * pr6 + x188 * x463) - x28 * x470;
+    let x472 = u4 * (x387 - x388 + x389 + x33 * x464 - x36 * x463)
+        + u9 * (x26 * x469 - x25 * x468) + u10 * x467
+        - u5 * (x303 + x304 + x465 * pr41 - x466 * pr40)
+        - u3 * (x4 * x305 + x3 * x310 + u4 * x37 + x37 * x461 - x35 * x462);
+    let x473 = ij33 * x168 + ij31 * x460;
+    let pr129 = ij22 * x459;
+    let x474 = ij11 * x471 + ij31 * x472 + x459 * x473 - x168 * pr129;
+    let x475 = x27 * x299;
+    let x476 = u11 * pr6;
+    let x477 = x27 * x305 - x33 * pr65;
+    let x478 = x21 * pr38 + x22 * x477;
+    let x479 = x22 * pr38 - x21 * x477;
+    let x480 = ij31 * x168 + ij11 * x460;
+    let x481 = ij22
+        * (u3
+            * (u4 * x239 - x4 * (x475 + x476) + x3 * (u5 * x213 + x6 * x478 - x5 * x479)
+                + x239 * x461 - x213 * x462)
+            + u4 * (u5 * x238 - x5 * x478 - x6 * x479 - x464 * pr5 - x238 * x463)
+            + u11 * x460 - u5 * (x475 + x476 + x212 * x465 + x211 * x466) - x27 * x470)
+        + x168 * x480 - x460 * x473;
+    let x482 = ij31 * x471;
+    let x483 = ij33 * x472;
+    let x484 = x460 * pr129;
+    let x485 = x459 * x480;
+    let x486 = x482 + x483 + x484 - x485;
+    let x487 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x401
+        - ic33 * x403
+        - id11 * (x108 - u3 * (x402 + x6 * x407) + x408 * pr20 + x103 * x117) + x428
+        + x429 + x436;
+    let x488 = id22 * x406;
+    let x489 = x138 - x139 - x156 - x420 - x421 - x434;
+    let pr56 = if22 * x435;
+    let x490 = x140 - x141 + x427 + pr56;
+    let x491 = x27 * x474;
+    let x492 = x28 * x481;
+    let x493 = x4 * ir0 - x7 * x12 * ir0;
+    let x494 = x15 + x5 * x57;
+    let x495 = rr - x18 + x58;
+    let x496 = 2.0 * u7 + x102;
     let pr82 = u5.powi(2i32) * x6;
     let pr52 = u7 * x12;
-    let x511 = pr24 * pr82 + u4 * (x4 * (2.0 * x436 + x7 * x338) + x510 * pr24)
+    let x497 = pr24 * pr82 + u4 * (x4 * (2.0 * x422 + x7 * x368) + x496 * pr24)
         - u7 * (2.0 * (pr1 * pr12) - pr52);
-    let x512 = x4 * x437 + x320 * pr24;
-    let pr62 = x12.powi(2i32) * x440;
-    let x513 = x440 * ir0 + pr62 * ir0.powi(3i32);
-    let x514 = rf * (x7 * pr52 * ir0 + x8 * x513);
-    let x515 = x80 - x514;
-    let x516 = x8 * pr52 * ir0;
-    let x517 = x7 * x513;
-    let x518 = x57 * pr1;
+    let x498 = x4 * x423 + x339 * pr24;
+    let pr62 = x12.powi(2i32) * x426;
+    let x499 = x426 * ir0 + pr62 * ir0.powi(3i32);
+    let x500 = rf * (x7 * pr52 * ir0 + x8 * x499);
+    let x501 = x80 - x500;
+    let x502 = x8 * pr52 * ir0;
+    let x503 = x7 * x499;
+    let x504 = x57 * pr1;
+    let pr16 = x0 * x4;
+    let x505 = -(pr16 * pr43 - mh * (x1 * x217 - x0 * x185)
+        - mj * (x1 * x219 + x0 * x195) + mc * (x1 * x60 + x64 * pr16)
+        + me * (x0 * x179 + x1 * x215) + mf * (x1 * x85 + x0 * x182));
+    let pr91 = mf * x223;
+    let pr123 = mh * x226;
+    let pr124 = mj * x229;
+    let pr90 = me * x221;
+    let pr98 = x3 * x230;
+    let x506 = x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * pr90 - x1 * pr98;
+    let pr17 = x1 * x4;
+    let x507 = mc * (x0 * x63 - x60 * pr17) + mf * (x0 * x83 - x85 * pr17)
+        + me * (x0 * x198 - x215 * pr17) + mh * (x0 * x202 - x231 * pr17)
+        + mj * (x0 * x208 + x232 * pr17);
+    let pr106 = x5 * pr9;
+    let x508 = -(me * (x0 * pr106 + x1 * x178) + (x0 * pr27 + x1 * x11) * pr32);
+    let x509 = (x1 * x233 + x0 * pr4) * pr18 + mj * (x1 * x235 - x0 * x209);
+    let x510 = mj * (x1 * x237 + x0 * x210);
+    let x511 = (x0 * x213 + x1 * x239) * pr22;
+    let x512 = -(pr17 * pr43 - mc * (x0 * x60 - x64 * pr17)
+        - me * (x0 * x215 - x1 * x179) - mf * (x0 * x85 - x1 * x182)
+        + mh * (x1 * x185 + x0 * x217) + mj * (x0 * x219 - x1 * x195));
+    let x513 = x0 * pr98 + x0 * pr90 + x0 * pr123 + x0 * pr124 - x0 * pr91;
+    let x514 = mc * (x1 * x63 + x60 * pr16) + mf * (x1 * x83 + x85 * pr16)
+        + me * (x1 * x198 + x215 * pr16) + mh * (x1 * x202 + x231 * pr16)
+        + mj * (x1 * x208 - x232 * pr16);
+    let x515 = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr106 - x0 * x178);
+    let x516 = (x1 * pr4 - x0 * x233) * pr18 - mj * (x1 * x209 + x0 * x235);
+    let x517 = mj * (x1 * x210 - x0 * x237);
+    let x518 = -((x0 * x239 - x1 * x213) * pr22);
     m[0usize] = x177;
     m[1usize] = 0.0;
-    m[2usize] = x201;
-    m[3usize] = x214;
-    m[4usize] = x228;
+    m[2usize] = x505;
+    m[3usize] = x506;
+    m[4usize] = x507;
     m[5usize] = 0.0;
-    m[6usize] = x230;
+    m[6usize] = x508;
     m[7usize] = 0.0;
-    m[8usize] = x235;
-    m[9usize] = x239;
-    m[10usize] = x246;
+    m[8usize] = x509;
+    m[9usize] = x510;
+    m[10usize] = x511;
     m[11usize] = 0.0;
     m[12usize] = x177;
-    m[13usize] = x247;
-    m[14usize] = x248;
-    m[15usize] = x249;
+    m[13usize] = x512;
+    m[14usize] = x513;
+    m[15usize] = x514;
     m[16usize] = 0.0;
-    m[17usize] = x250;
+    m[17usize] = x515;
     m[18usize] = 0.0;
-    m[19usize] = x251;
-    m[20usize] = x252;
-    m[21usize] = x253;
-    m[22usize] = x201;
-    m[23usize] = x247;
+    m[19usize] = x516;
+    m[20usize] = x517;
+    m[21usize] = x518;
+    m[22usize] = x505;
+    m[23usize] = x512;
     m[24usize] = x10 * x146 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x147 + x148 + if11 * pr44 - x255) - x256 * pr96 + id11 * x3
-                + x30 * x259) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x195.powi(2i32) + x254)
-        + mf * (x86 + x200.powi(2i32)) + mh * (x182.powi(2i32) + x179.powi(2i32))
-        + mj * (x194.powi(2i32) + x186.powi(2i32)) + ih22 * x260.powi(2i32) + x262 * x263
-        + ij22 * x264.powi(2i32) + x38 * x266 - x257 * x261;
-    m[25usize] = x268;
-    m[26usize] = x270;
+            * (x5 * (x147 + x148 + if11 * pr44 - x241) - x242 * pr96 + id11 * x3
+                + x30 * x245) + x4.powi(2i32) * (ic22 + id22 + x68)
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x179.powi(2i32) + x240)
+        + mf * (x86 + x182.powi(2i32)) + mh * (x185.powi(2i32) + x217.powi(2i32))
+        + mj * (x195.powi(2i32) + x219.powi(2i32)) + ih22 * x246.powi(2i32) + x248 * x249
+        + ij22 * x250.powi(2i32) + x38 * x252 - x243 * x247;
+    m[25usize] = x254;
+    m[26usize] = x256;
     m[27usize] = x119;
-    m[28usize] = x272;
+    m[28usize] = x258;
     m[29usize] = x158;
-    m[30usize] = x275;
-    m[31usize] = x276;
-    m[32usize] = x277;
-    m[33usize] = x214;
-    m[34usize] = x248;
-    m[35usize] = x268;
+    m[30usize] = x261;
+    m[31usize] = x262;
+    m[32usize] = x263;
+    m[33usize] = x506;
+    m[34usize] = x513;
+    m[35usize] = x254;
     let pr131 = x24.powi(2i32) * x30.powi(2i32);
     m[36usize] = id11 + mc * x64.powi(2i32) + x68
         + x5
-            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x283)
+            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x269)
                 + x7 * (x149 + x150))
         + x6 * (x116 + ic33 * x6 + x151 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x203.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x205.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x208.powi(2i32))
-        + mj * (x210.powi(2i32) + x211.powi(2i32)) + x29 * (x163 - x278) + ih22 * pr131
-        + x185 * x280 + ij22 * x242.powi(2i32) + x35 * x282 - (x164 - x279) * pr3;
-    m[37usize] = x284;
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x220.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x222.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x225.powi(2i32))
+        + mj * (x227.powi(2i32) + x228.powi(2i32)) + x29 * (x163 - x264) + ih22 * pr131
+        + x218 * x266 + ij22 * x213.powi(2i32) + x35 * x268 - (x164 - x265) * pr3;
+    m[37usize] = x270;
     m[38usize] = 0.0;
-    m[39usize] = x285;
+    m[39usize] = x271;
     m[40usize] = x159;
-    m[41usize] = x288;
-    m[42usize] = x289;
-    m[43usize] = x290;
-    m[44usize] = x228;
-    m[45usize] = x249;
-    m[46usize] = x270;
-    m[47usize] = x284;
+    m[41usize] = x274;
+    m[42usize] = x275;
+    m[43usize] = x276;
+    m[44usize] = x507;
+    m[45usize] = x514;
+    m[46usize] = x256;
+    m[47usize] = x270;
     let pr133 = x27.powi(2i32) * x34.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x283
-        + x8.powi(2i32) * (ie11 + if11) + me * (x254 + x215.powi(2i32))
-        + mh * (x219.powi(2i32) + x220.powi(2i32))
-        + mj * (x226.powi(2i32) + x227.powi(2i32)) + ij22 * pr133 - x291 * pr6
-        + x33 * (x171 - x292);
+        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x269
+        + x8.powi(2i32) * (ie11 + if11) + me * (x240 + x198.powi(2i32))
+        + mh * (x202.powi(2i32) + x231.powi(2i32))
+        + mj * (x208.powi(2i32) + x232.powi(2i32)) + ij22 * pr133 - x277 * pr6
+        + x33 * (x171 - x278);
     m[49usize] = id22;
-    m[50usize] = x293;
+    m[50usize] = x279;
     m[51usize] = x160;
-    m[52usize] = x296;
-    m[53usize] = x297;
-    m[54usize] = x298;
+    m[52usize] = x282;
+    m[53usize] = x283;
+    m[54usize] = x284;
     m[55usize] = 0.0;
     m[56usize] = 0.0;
     m[57usize] = x119;
@@ -3582,11 +3584,11 @@ pub fn state_terms(
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = 0.0;
-    m[66usize] = x230;
-    m[67usize] = x250;
-    m[68usize] = x272;
-    m[69usize] = x285;
-    m[70usize] = x293;
+    m[66usize] = x508;
+    m[67usize] = x515;
+    m[68usize] = x258;
+    m[69usize] = x271;
+    m[70usize] = x279;
     m[71usize] = 0.0;
     m[72usize] = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
     m[73usize] = 0.0;
@@ -3604,105 +3606,105 @@ pub fn state_terms(
     m[85usize] = 0.0;
     m[86usize] = 0.0;
     m[87usize] = 0.0;
-    m[88usize] = x235;
-    m[89usize] = x251;
-    m[90usize] = x275;
-    m[91usize] = x288;
-    m[92usize] = x296;
+    m[88usize] = x509;
+    m[89usize] = x516;
+    m[90usize] = x261;
+    m[91usize] = x274;
+    m[92usize] = x282;
     m[93usize] = 0.0;
     m[94usize] = 0.0;
     m[95usize] = 0.0;
     m[96usize] = ih11 + x173 + x174
         + l6.powi(2i32) * mh * (x23.powi(2i32) + pr131 + x24.powi(2i32) * x29.powi(2i32))
-        + mj * (x92.powi(2i32) + x232.powi(2i32) + x233.powi(2i32));
-    m[97usize] = x299;
-    m[98usize] = x300;
-    m[99usize] = x239;
-    m[100usize] = x252;
-    m[101usize] = x276;
-    m[102usize] = x289;
-    m[103usize] = x297;
+        + mj * (x92.powi(2i32) + x209.powi(2i32) + x234.powi(2i32));
+    m[97usize] = x285;
+    m[98usize] = x286;
+    m[99usize] = x510;
+    m[100usize] = x517;
+    m[101usize] = x262;
+    m[102usize] = x275;
+    m[103usize] = x283;
     m[104usize] = 0.0;
     m[105usize] = 0.0;
     m[106usize] = 0.0;
-    m[107usize] = x299;
+    m[107usize] = x285;
     m[108usize] = x173 + x174
-        + mj * (x97.powi(2i32) + x236.powi(2i32) + x237.powi(2i32));
-    m[109usize] = x301;
-    m[110usize] = x246;
-    m[111usize] = x253;
-    m[112usize] = x277;
-    m[113usize] = x290;
-    m[114usize] = x298;
+        + mj * (x97.powi(2i32) + x210.powi(2i32) + x236.powi(2i32));
+    m[109usize] = x287;
+    m[110usize] = x511;
+    m[111usize] = x518;
+    m[112usize] = x263;
+    m[113usize] = x276;
+    m[114usize] = x284;
     m[115usize] = 0.0;
     m[116usize] = 0.0;
     m[117usize] = 0.0;
-    m[118usize] = x300;
-    m[119usize] = x301;
+    m[118usize] = x286;
+    m[119usize] = x287;
     m[120usize] = ij33
-        + l7.powi(2i32) * mj * x243.powi(2i32)
-            * (x242.powi(2i32) + pr133 + x244.powi(2i32));
+        + l7.powi(2i32) * mj * x214.powi(2i32)
+            * (x213.powi(2i32) + pr133 + x238.powi(2i32));
     let pr73 = u3 * rr;
     let pr134 = pr10 * pr73;
-    let pr87 = rr * x307;
-    f[0usize] = -(mc * (x1 * x306 - x0 * x304) - md * (2.0 * (x0 * pr134) - pr17 * pr87)
-        + me * (x1 * x331 - x0 * x328) + mf * (x1 * x340 - x0 * x337)
-        - mh * (x1 * x362 + x0 * x351) - mj * (x1 * x408 + x0 * x396));
-    f[1usize] = md * (2.0 * (x1 * pr134) + pr16 * pr87) - mh * (x0 * x362 - x1 * x351)
-        - mj * (x0 * x408 - x1 * x396) + mc * (x1 * x304 + x0 * x306)
-        + me * (x1 * x328 + x0 * x331) + mf * (x1 * x337 + x0 * x340);
+    let pr87 = rr * x359;
+    f[0usize] = md * (2.0 * (x0 * pr134) - pr17 * pr87) - me * (x1 * x366 - x0 * x350)
+        - mf * (x1 * x371 - x0 * x354) + mh * (x1 * x382 + x0 * x298)
+        + mj * (x1 * x394 + x0 * x332) + mc * (x0 * x333 + x1 * x358);
+    f[1usize] = -(mc * (x0 * x358 - x1 * x333) - md * (2.0 * (x1 * pr134) + pr16 * pr87)
+        + mh * (x0 * x382 - x1 * x298) + mj * (x0 * x394 - x1 * x332)
+        - me * (x1 * x350 + x0 * x366) - mf * (x1 * x354 + x0 * x371));
     f[2usize] = -(x3
-        * (x30 * x468 + 2.0 * (u4 * pr23 * pr88)
-            - x6 * (x111 - x112 - x118 + x418 + x419 + x423) - x5 * x501)
-        + x4 * (x113 + x114 - ic22 * x420 - x502)
-        + mc * (x4 * x64 * x304 + x305 * pr57 - x60 * pr105)
-        + me * (x195 * x328 - x314 * pr104 - x330 * pr60)
-        + mf * (x200 * x337 - x335 * pr103 - x339 * pr58)
-        + mh * (x182 * x351 - x360 * pr59 - x361 * pr45)
-        + x10 * (x138 - x139 - x434 - x435) + x12 * (x140 - x141 + x441) + x12 * pr56
-        + x260 * x470 + x262 * x488 + x264 * x495 + x38 * x500
-        - mj * (x407 * pr26 + x194 * x396 - x406 * pr33) - x10 * (x156 + x448)
-        - x257 * x471);
+        * (x30 * x454 + 2.0 * (u4 * pr23 * pr88)
+            - x6 * (x111 - x112 - x118 + x404 + x405 + x409) - x5 * x487)
+        + x4 * (x113 + x114 - ic22 * x406 - x488)
+        + mc * (x4 * x64 * x333 + x356 * pr57 - x60 * pr105)
+        + me * (x179 * x350 - x365 * pr104 - x364 * pr59)
+        + mf * (x182 * x354 - x370 * pr103 - x369 * pr58)
+        + mh * (x185 * x298 - x380 * pr60 - x381 * pr45)
+        + x10 * (x138 - x139 - x420 - x421) + x12 * (x140 - x141 + x427) + x12 * pr56
+        + x246 * x456 + x248 * x474 + x250 * x481 + x38 * x486
+        - mj * (x393 * pr26 + x195 * x332 - x392 * pr33) - x10 * (x156 + x434)
+        - x243 * x457);
     f[3usize] = t4
         + g
-            * (x4 * x213 + me * (x4 * x203 + x3 * pr9) + mf * (x3 * pr11 + x4 * x205)
-                + mj * (x4 * x210 - x3 * x211) - mh * (x3 * pr19 - x4 * x208))
-        + x6 * x501 - x305 * pr55 - x3 * (u4.powi(2i32) * pr54 - x307 * pr54) * pr43
-        - me * (x314 * pr9 - x203 * x330) - mf * (x335 * pr11 - x205 * x339)
-        - mh * (x208 * x360 + x361 * pr19) - mj * (x211 * x407 - x210 * x406)
-        - x29 * x468 - x185 * x488 - x35 * x500 + x470 * pr4 + x471 * pr3 + x242 * x495
-        - x5 * (x111 - x112 - x118 + x418 + x419 + x423 - x8 * x504 + x7 * x503);
-    f[4usize] = -(x113 + x114 - x269 * x420 - mc * (x63 * x304 + x60 * x303)
-        - me * (x215 * x328 + x197 * x314) - mf * (x83 * x337 + x85 * x335)
-        - mh * (x219 * x351 - x220 * x361) - mj * (x226 * x396 + x227 * x407)
-        + x23 * x470 - x24 * x471 + x488 * pr6 + x495 * pr5 - x33 * x500 + x8 * x503
-        + x7 * x504
-        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x220));
-    f[5usize] = t6 + x502;
+            * (x4 * x230 + me * (x4 * x220 + x3 * pr9) + mf * (x3 * pr11 + x4 * x222)
+                + mj * (x4 * x227 - x3 * x228) - mh * (x3 * pr19 - x4 * x225))
+        + x6 * x487 - x356 * pr55 - x3 * (u4.powi(2i32) * pr54 - x359 * pr54) * pr43
+        - me * (x365 * pr9 - x220 * x364) - mf * (x370 * pr11 - x222 * x369)
+        - mh * (x225 * x380 + x381 * pr19) - mj * (x228 * x393 - x227 * x392)
+        - x29 * x454 - x218 * x474 - x35 * x486 + x456 * pr4 + x457 * pr3 + x213 * x481
+        - x5 * (x111 - x112 - x118 + x404 + x405 + x409 - x8 * x490 + x7 * x489);
+    f[4usize] = -(x113 + x114 - x255 * x406 - mc * (x63 * x333 + x60 * x357)
+        - me * (x198 * x350 + x215 * x365) - mf * (x83 * x354 + x85 * x370)
+        - mh * (x202 * x298 - x231 * x381) - mj * (x208 * x332 + x232 * x393)
+        + x23 * x456 - x24 * x457 + x474 * pr6 + x481 * pr5 - x33 * x486 + x8 * x489
+        + x7 * x490
+        + g * (mc * pr57 + me * pr59 + mf * pr58 - x3 * pr125 + x3 * mh * x231));
+    f[5usize] = t6 + x488;
     let pr89 = d3 * x12;
-    f[6usize] = t7 - x142 + x143 - x157 + x442 + x443 + x450
-        - mf * (d3 * (x8 * (x5 * x337 + x6 * x335) - x7 * x339) - g * pr89)
-        - me * (x8 * (x328 * pr61 + x6 * x76 * x314) - x330 * pr36 - g * x12 * x76);
+    f[6usize] = t7 - x142 + x143 - x157 + x428 + x429 + x436
+        - mf * (d3 * (x8 * (x5 * x354 + x6 * x370) - x7 * x369) - g * pr89)
+        - me * (x8 * (x350 * pr61 + x6 * x76 * x365) - x364 * pr36 - g * x12 * x76);
     f[7usize] = -pr56;
-    f[8usize] = t9 - x464 + x465 - x466 - x467
-        - (x361 * pr8 - x23 * x360 - x351 * pr4) * pr18
-        + mj * (x233 * x407 - x232 * x396 - x92 * x406) - x505 + x506
+    f[8usize] = t9 - x450 + x451 - x452 - x453
+        - (x381 * pr8 - x23 * x380 - x298 * pr4) * pr18
+        + mj * (x234 * x393 - x209 * x332 - x92 * x392) - x491 + x492
         - d5.powi(2i32) * x23
             * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
-        - g * (x260 * pr18 + mj * (x89 * x260 + x41 * x257));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x505
-        + x506
+        - g * (x246 * pr18 + mj * (x89 * x246 + x41 * x243));
+    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x491
+        + x492
         + mj
-            * (x236 * x396 + x237 * x407 - x97 * x406
-                + g * (x38 * pr14 - l8 * (x4 * x34 + x3 * x66) - x260 * pr39));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x496
-        - x497 - x498 + x499
-        - mj * ((x244 * x407 + x406 * pr5 - x242 * x396) * pr0 + g * x264 * pr0);
+            * (x210 * x332 + x236 * x393 - x97 * x392
+                + g * (x38 * pr14 - l8 * (x4 * x34 + x3 * x66) - x246 * pr39));
+    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x482
+        - x483 - x484 + x485
+        - mj * ((x238 * x393 + x392 * pr5 - x213 * x332) * pr0 + g * x250 * pr0);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr110 = x11 * x12;
-    b[3usize] = x16 + x199
+    b[3usize] = x16 + x181
         - rf
             * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -3747,64 +3749,64 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x16 - x11 * pr53 * ir0 + x199);
+    b[35usize] = -(x16 - x11 * pr53 * ir0 + x181);
     b[36usize] = 0.0;
     b[37usize] = x18 + rf * x3 * ir0 - x58;
     b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x19 + rf * x507));
+    b[39usize] = -(x5 * (x19 + rf * x493));
     b[40usize] = rf * x11 * ir0;
     b[41usize] = 0.0;
     b[42usize] = 0.0;
     b[43usize] = 0.0;
     b[44usize] = x2;
     b[45usize] = x0;
-    b[46usize] = x508;
-    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x509);
-    b[48usize] = x4 * x508;
+    b[46usize] = x494;
+    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x495);
+    b[48usize] = x4 * x494;
     b[49usize] = 0.0;
     b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[51usize] = rf * pr27 * ir0;
     b[52usize] = 0.0;
     b[53usize] = 0.0;
     b[54usize] = 0.0;
-    let pr112 = x12.powi(2i32) * x440.powi(2i32);
-    let pr111 = x12 * x511;
+    let pr112 = x12.powi(2i32) * x426.powi(2i32);
+    let pr111 = x12 * x497;
     bias[0usize] = d3
-        * (pr12 * pr82 + u4 * (x4 * (2.0 * x317 - x8 * x338) + x510 * pr12)
+        * (pr12 * pr82 + u4 * (x4 * (2.0 * x336 - x8 * x368) + x496 * pr12)
             + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x325 + (2.0 * x14 + 2.0 * x15) * pr31)
+        + u4 * (x346 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x440.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
+            * (x426.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
                 - 5.0 * (pr112 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x440.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x440.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
-                + x12.powi(3i32) * x511 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
+                - 3.0 * (x12.powi(4i32) * x426.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x426.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
+                + x12.powi(3i32) * x497 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
     bias[1usize] = u3 * (x53 - x54);
     bias[2usize] = -(u3 * (x51 + x52));
-    let pr28 = x12 * x440;
+    let pr28 = x12 * x426;
     bias[3usize] = -(pr35 * pr86
         + rf
             * (u7
-                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x516 - x517)
-                    - x507 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr28 * ir0.powi(3i32) - x512 * ir0)
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x502 - x503)
+                    - x493 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3i32) - x498 * ir0)
                 - u3
-                    * (x11 * x440 * ir0 + x11 * pr62 * ir0.powi(3i32)
-                        - x12 * x512 * ir0)) + u5 * (x6 * (x74 - x80) + x518)
-        - x515 * pr2 - u3 * (x53 - x54 - x325 - x326 - x327));
+                    * (x11 * x426 * ir0 + x11 * pr62 * ir0.powi(3i32)
+                        - x12 * x498 * ir0)) + u5 * (x6 * (x74 - x80) + x504)
+        - x501 * pr2 - u3 * (x53 - x54 - x346 - x347 - x348));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0))
-                + x6 * pr28 * ir0.powi(3i32) - x12 * x322 * ir0 - x9 * x440 * ir0
+                + x6 * pr28 * ir0.powi(3i32) - x12 * x341 * ir0 - x9 * x426 * ir0
                 - x9 * pr62 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr2 * ir0 - x5 * x513)
+                * (u3 * (x12 * pr2 * ir0 - x5 * x499)
                     - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
-            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x310)
+            + u4 * pr28 * ir0.powi(3i32)) + x498 * pr51 + u3 * (x51 + x52 + x56 - x361)
         + x4
-            * (u4 * (x79 + rf * (x516 - x517)) + u4.powi(2i32) * x509 + x515 * pr1
-                - u5 * (x55 - x57 * pr2)) + x512 * pr51
-        - x3 * (u4 * (x518 + x6 * (x74 - x80 + x514)) + u4 * (x78 + x518 - u4 * x59)));
+            * (u4 * (x79 + rf * (x502 - x503)) + x501 * pr1 + u4.powi(2i32) * x495
+                - u5 * (x55 - x57 * pr2))
+        - x3 * (u4 * (x504 + x6 * (x74 - x80 + x500)) + u4 * (x78 + x504 - u4 * x59)));
 }
 /// The named outputs of `INFO.outputs` at a state. 1230 operations.
 #[inline(never)]
@@ -3963,78 +3965,78 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x72 = ij11 * x22.powi(2i32);
     let x73 = ij22 * x23.powi(2i32);
     let x74 = mc + md + me + mf + mh + mj;
-    let pr1 = x18 * x25;
-    let x75 = x26 - l5 * x24 + l6 * pr1;
+    let x75 = x44 * pr12 - x44 * pr51;
+    let x76 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
+    let x77 = x13 + x3 * (rr + x14 - x15);
     let pr17 = x18 * x24;
-    let x76 = x2 * x19 + x3 * pr17;
-    let x77 = l6 * x76;
-    let x78 = x3 * (rr - x27 - x34) - x77;
-    let pr22 = x17 * x28;
-    let x79 = x16 * x22 - x23 * pr22;
+    let x78 = x2 * x19 + x3 * pr17;
+    let x79 = l6 * x78;
+    let x80 = x3 * (rr - x27 - x34) - x79;
     let pr21 = x16 * x28;
-    let x80 = x17 * x22 + x23 * pr21;
-    let x81 = x4 * x79 + x5 * x80;
-    let x82 = x26 - l8 * x30 + d5 * pr1 - l7 * x81;
-    let x83 = x4 * x80 - x5 * x79;
-    let x84 = d5 * x76;
+    let x81 = x17 * x22 + x23 * pr21;
+    let pr22 = x17 * x28;
+    let x82 = x16 * x22 - x23 * pr22;
+    let x83 = x4 * x81 - x5 * x82;
+    let x84 = d5 * x78;
     let x85 = rr - x27;
     let pr2 = x23 * x29;
     let x86 = l8 * (x2 * x28 + x3 * x31) + x84 - x3 * x85 - l7 * (x2 * pr2 - x3 * x83)
-        + bfr01 * (x77 - x84 + x35 * x76);
-    let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
+        + bfr01 * (x79 - x84 + x35 * x78);
     let pr52 = x6 * x44;
-    let x88 = d1 + pr52;
-    let x89 = x5 * x43 + x4 * x88;
-    let x90 = x13 + x3 * (rr + x14 - x15);
-    let x91 = x5 * x88;
-    let x92 = rr - x45 + x91;
-    let pr40 = x2 * x92;
-    let x93 = x44 * pr5 - pr40;
-    let x94 = rr - x15 + x47;
+    let x87 = d1 + pr52;
+    let x88 = x5 * x87;
+    let x89 = x45 - x88;
+    let x90 = d4 + l6 * x18;
+    let x91 = l5 * x17 + x16 * x90;
+    let x92 = l5 * x16 - x17 * x90;
+    let x93 = x4 * x91 - x5 * x92;
+    let x94 = d4 + d5 * x18 + x53;
+    let x95 = x16 * x94 + l7 * x81;
+    let x96 = x17 * x94 - l7 * x82;
+    let x97 = x4 * x95 + x5 * x96;
+    let pr1 = x18 * x25;
+    let pr7 = x19 * x25;
+    let x98 = x33 * pr1 - x51 * pr7;
+    let x99 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
+    let x100 = x17 * x23 - x22 * pr21;
+    let x101 = x16 * x23 + x22 * pr22;
+    let x102 = x4 * x101 + x5 * x100;
+    let x103 = bfr01 - 1.0;
+    let x104 = x5 * x43 + x4 * x87;
+    let x105 = x26 - l5 * x24 + l6 * pr1;
+    let x106 = x4 * x82 + x5 * x81;
+    let x107 = x26 - l8 * x30 + d5 * pr1 - l7 * x106;
+    let x108 = rr - x45 + x88;
+    let pr40 = x2 * x108;
+    let x109 = pr40 - x44 * pr5;
+    let x110 = rr - x15 + x47;
     let pr32 = d3 * pr5;
-    let pr41 = x2 * x94;
-    let x95 = pr32 - pr41;
-    let x96 = rr - x27 - x34 - l6 * pr17;
+    let pr41 = x2 * x110;
+    let x111 = pr32 - pr41;
+    let x112 = rr - x27 - x34 - l6 * pr17;
     let pr27 = x3 * x19;
     let pr54 = l6 * pr27;
-    let pr42 = x2 * x96;
-    let x97 = pr54 + pr42;
-    let x98 = rr - x27 - l8 * x31 - d5 * pr17 - l7 * x83;
-    let x99 = d5 * x19 + l8 * x28 - l7 * pr2;
-    let x100 = x2 * x98 + x3 * x99;
+    let pr42 = x2 * x112;
+    let x113 = pr54 + pr42;
+    let x114 = rr - x27 - l8 * x31 - d5 * pr17 - l7 * x83;
+    let x115 = d5 * x19 + l8 * x28 - l7 * pr2;
+    let x116 = x2 * x114 + x3 * x115;
     let pr33 = mc * x40;
     let pr19 = rr * md;
-    let x101 = pr33 + pr19;
-    let x102 = x45 - x91;
-    let x103 = d4 + l6 * x18;
-    let x104 = l5 * x17 + x16 * x103;
-    let x105 = l5 * x16 - x17 * x103;
-    let x106 = x4 * x104 - x5 * x105;
-    let x107 = x5 * x104 + x4 * x105;
-    let x108 = d4 + d5 * x18 + x53;
-    let x109 = x16 * x108 + l7 * x80;
-    let x110 = x17 * x108 - l7 * x79;
-    let x111 = x4 * x109 + x5 * x110;
-    let x112 = x4 * x110 - x5 * x109;
-    let x113 = x44 * pr51 - x44 * pr12;
+    let x117 = pr33 + pr19;
+    let x118 = x5 * x91 + x4 * x92;
+    let x119 = x4 * x96 - x5 * x95;
     let pr39 = x2 * x18;
     let pr10 = x19 * x24;
-    let x114 = pr39 - x3 * pr10;
-    let pr7 = x19 * x25;
-    let x115 = x33 * pr1 - x51 * pr7;
-    let x116 = x33 * pr17 - x51 * pr10;
-    let x117 = x2 * x52 + x3 * x116;
-    let x118 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
-    let x119 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
-    let x120 = x2 * x54 + x3 * x119;
-    let x121 = x17 * x23 - x22 * pr21;
-    let x122 = x16 * x23 + x22 * pr22;
-    let x123 = x4 * x122 + x5 * x121;
-    let x124 = bfr01 - 1.0;
-    let x125 = x5 * x122 - x4 * x121;
+    let x120 = pr39 - x3 * pr10;
+    let x121 = x33 * pr17 - x51 * pr10;
+    let x122 = x2 * x52 + x3 * x121;
+    let x123 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
+    let x124 = x2 * x54 + x3 * x123;
+    let x125 = x5 * x101 - x4 * x100;
     let pr0 = x22 * x29;
-    let x126 = x3 * x125 - x2 * pr0;
-    let x127 = x89.powi(2i32);
+    let x126 = x2 * pr0 - x3 * x125;
+    let x127 = x104.powi(2i32);
     let x128 = x2 * (x55 - ic33 * x4);
     let x129 = x56 - ic11 * x5;
     let x130 = pr27 - x2 * pr17;
@@ -4054,12 +4056,12 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x143 = x137 * pr29;
     let x144 = ih31 * pr1;
     let x145 = ih33 * pr1;
-    let x146 = ij31 * x30 + ij11 * x81;
-    let x147 = ij31 * x81;
+    let x146 = ij31 * x30 + ij11 * x106;
+    let x147 = ij31 * x106;
     let x148 = x69 + x147;
     let x149 = ie22 + if22;
     let x150 = x22 * x146;
-    let x151 = x123 * pr29;
+    let x151 = x102 * pr29;
     let x152 = ij31 * x28 - ij11 * pr2;
     let x153 = ij31 * pr2;
     let x154 = pr0 * pr29;
@@ -4068,26 +4070,26 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x157 = x2 * (x14 - x15);
     let pr31 = u6 * id22;
     let pr23 = u8 * if22;
-    let pr18 = x44 * x89;
-    let pr20 = x2 * x82;
-    let pr13 = x3 * x82;
+    let pr18 = x44 * x104;
+    let pr20 = x2 * x107;
+    let pr13 = x3 * x107;
     let pr57 = ih22 * x133;
-    let pr58 = ij22 * x123;
-    let pr44 = x3 * x75;
+    let pr58 = ij22 * x102;
+    let pr44 = x3 * x105;
     let pr47 = x4 * x44;
     let pr8 = d3 * mf;
     let pr9 = l6 * mh;
-    let pr6 = l7 * x124;
+    let pr6 = l7 * x103;
     let pr16 = mj * pr6;
     let pr3 = x0 * x3;
     let pr4 = x1 * x3;
     let pr34 = me * x7;
     let pr60 = x22.powi(2i32) * x29.powi(2i32);
-    let pr35 = me * x93;
-    let pr36 = mf * x95;
-    let pr55 = mh * x97;
-    let pr56 = mj * x100;
-    let pr43 = x2 * x101;
+    let pr36 = mf * x111;
+    let pr55 = mh * x113;
+    let pr56 = mj * x116;
+    let pr35 = me * x109;
+    let pr43 = x2 * x117;
     let pr59 = x19.powi(2i32) * x25.powi(2i32);
     let pr48 = x5 * x7.powi(2i32);
     let pr14 = x4 * x7;
@@ -4109,9 +4111,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + id11 * x2 + x25 * x132)
                             + x3.powi(2i32) * (ic22 + id22 + x42)
                             + mc * (x41 + x3.powi(2i32) * x40.powi(2i32))
-                            + me * (x87.powi(2i32) + x127) + mf * (x50 + x90.powi(2i32))
-                            + mh * (x78.powi(2i32) + x75.powi(2i32))
-                            + mj * (x86.powi(2i32) + x82.powi(2i32))
+                            + me * (x76.powi(2i32) + x127) + mf * (x50 + x77.powi(2i32))
+                            + mh * (x80.powi(2i32) + x105.powi(2i32))
+                            + mj * (x86.powi(2i32) + x107.powi(2i32))
                             + ih22 * x133.powi(2i32) + x135 * x136
                             + ij22 * x137.powi(2i32) + x32 * x139 - x130 * x134))
                 + u4
@@ -4119,71 +4121,72 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         + x4
                             * (x2 * x129 + if11 * (pr24 + x6 * x9) + x6 * x59
                                 - x7 * x140) + x5 * (x60 + x61 - x128)
-                        + me * (x89 * pr40 - pr5 * pr18) + mf * (x49 * pr41 - x49 * pr32)
-                        + x24 * x132 + x81 * x136 + x30 * x139
-                        - mh * (x75 * pr42 + x75 * pr54) - mj * (x98 * pr20 + x99 * pr13)
-                        - pr7 * pr57 - x134 * pr1 - x137 * pr58)
+                        + me * (x104 * pr40 - pr5 * pr18)
+                        + mf * (x49 * pr41 - x49 * pr32) + x24 * x132 + x106 * x136
+                        + x30 * x139 - mh * (x105 * pr42 + x105 * pr54)
+                        - mj * (x114 * pr20 + x115 * pr13) - pr7 * pr57 - x134 * pr1
+                        - x137 * pr58)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
                         + mc * (x3 * x36.powi(2i32) - x3 * x39 * x40)
-                        + me * (x3 * x89.powi(2i32) - x87 * x102)
-                        + mf * (x3 * x49.powi(2i32) - x48 * x90)
-                        + mj * (x112 * pr13 + x86 * x111) + x18 * pr57 - x19 * x134
+                        + me * (x3 * x104.powi(2i32) - x76 * x89)
+                        + mf * (x3 * x49.powi(2i32) - x48 * x77)
+                        + mj * (x119 * pr13 + x86 * x97) + x18 * pr57 - x19 * x134
                         + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
-                        - mh * (x78 * x106 + x107 * pr44))
+                        - mh * (x80 * x93 + x118 * pr44))
                 + u7
                     * (x60 + x141 * pr11
-                        + me * (x7 * (x87 * pr47 - pr18 * pr26) + pr12 * pr18)
-                        + (x7 * (x4 * x90 - x49 * pr26) + x49 * pr12) * pr8)
+                        + me * (x7 * (x76 * pr47 - pr18 * pr26) + pr12 * pr18)
+                        + (x7 * (x4 * x77 - x49 * pr26) + x49 * pr12) * pr8)
                 + u9
-                    * (x65 - x131 + (x75 * pr39 - pr10 * pr44 - x78 * pr7) * pr9
-                        + mj * (x52 * pr20 + x116 * pr13 - x86 * x115) + x142 - x143)
-                + u10 * (x142 - x143 + mj * (x86 * x118 + x54 * pr20 + x119 * pr13))
-                + u11 * (x68 + x138 - (x125 * pr13 - x86 * x123 - pr0 * pr20) * pr16)
+                    * (x65 - x131 + (x105 * pr39 - pr10 * pr44 - x80 * pr7) * pr9
+                        + mj * (x52 * pr20 + x121 * pr13 - x86 * x98) + x142 - x143)
+                + u10 * (x142 - x143 + mj * (x86 * x99 + x54 * pr20 + x123 * pr13))
+                + u11 * (x68 + x138 - (x125 * pr13 - x86 * x102 - pr0 * pr20) * pr16)
                 - u1
-                    * (pr3 * pr19 - mh * (x1 * x75 - x0 * x78)
-                        - mj * (x1 * x82 + x0 * x86) + mc * (x1 * x36 + x40 * pr3)
-                        + me * (x0 * x87 + x1 * x89) + mf * (x0 * x90 + x1 * x49))
+                    * (pr3 * pr19 - mh * (x1 * x105 - x0 * x80)
+                        - mj * (x1 * x107 + x0 * x86) + mc * (x1 * x36 + x40 * pr3)
+                        + me * (x0 * x76 + x1 * x104) + mf * (x1 * x49 + x0 * x77))
                 - u2
                     * (pr4 * pr19 - mc * (x0 * x36 - x40 * pr4)
-                        - me * (x0 * x89 - x1 * x87) - mf * (x0 * x49 - x1 * x90)
-                        + mh * (x1 * x78 + x0 * x75) + mj * (x0 * x82 - x1 * x86)))
+                        - me * (x0 * x104 - x1 * x76) - mf * (x0 * x49 - x1 * x77)
+                        + mh * (x1 * x80 + x0 * x105) + mj * (x0 * x107 - x1 * x86)))
         + u5
             * (pr31 + x6 * pr23
                 + u1
                     * (mc * (x0 * x39 - x36 * pr4) + mf * (x0 * x48 - x49 * pr4)
-                        + me * (x0 * x102 - x89 * pr4) + mh * (x0 * x106 - x107 * pr4)
-                        + mj * (x0 * x111 + x112 * pr4))
+                        + me * (x0 * x89 - x104 * pr4) + mh * (x0 * x93 - x118 * pr4)
+                        + mj * (x0 * x97 + x119 * pr4))
                 + u2
                     * (mc * (x1 * x39 + x36 * pr3) + mf * (x1 * x48 + x49 * pr3)
-                        + me * (x1 * x102 + x89 * pr3) + mh * (x1 * x106 + x107 * pr3)
-                        + mj * (x1 * x111 - x112 * pr3))
+                        + me * (x1 * x89 + x104 * pr3) + mh * (x1 * x93 + x118 * pr3)
+                        + mj * (x1 * x97 - x119 * pr3))
                 + u4
                     * (x7 * (x62 + x63 - x49 * pr8 - (ie22 - if11 + if22) * pr28)
-                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x99 * x112
+                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x115 * x119
                         - ih22 * x19 * pr1 - pr0 * pr58
-                        - x19 * (x67 - x145 - x107 * pr9))
+                        - x19 * (x67 - x145 - x118 * pr9))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x41 + x39.powi(2i32))
                             + mf * (x48.powi(2i32) + x50) + ih22 * x18.powi(2i32)
                             + ih33 * x19.powi(2i32) + x6.powi(2i32) * x149
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x127 + x102.powi(2i32))
-                            + mh * (x106.powi(2i32) + x107.powi(2i32))
-                            + mj * (x111.powi(2i32) + x112.powi(2i32)) + ij22 * pr60
+                            + me * (x127 + x89.powi(2i32))
+                            + mh * (x93.powi(2i32) + x118.powi(2i32))
+                            + mj * (x97.powi(2i32) + x119.powi(2i32)) + ij22 * pr60
                             - x152 * pr2 + x28 * (x70 - x153)))
                 + u7
-                    * (ie31 * x7 - (x102 * pr47 + x5 * pr18) * pr34
+                    * (ie31 * x7 - (x89 * pr47 + x5 * pr18) * pr34
                         - x7 * (x4 * x48 + x5 * x49) * pr8)
                 - u9
-                    * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x154 + x155
-                        - (x106 * pr7 + x107 * pr10) * pr9)
-                - u10 * (x154 + x155 - mj * (x111 * x118 + x112 * x119))
-                - u11 * (x70 - x153 + (x112 * x125 - x111 * x123) * pr16))
+                    * (ih31 * x19 - mj * (x119 * x121 - x97 * x98) + x154 + x155
+                        - (x93 * pr7 + x118 * pr10) * pr9)
+                - u10 * (x154 + x155 - mj * (x97 * x99 + x119 * x123))
+                - u11 * (x70 - x153 + (x119 * x125 - x97 * x102) * pr16))
         + u4
-            * (u1 * (x1 * pr35 + x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr43)
-                + u2 * (x0 * pr43 + x0 * pr55 + x0 * pr56 - x0 * pr35 - x0 * pr36)
+            * (u1 * (x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr35 - x1 * pr43)
+                + u2 * (x0 * pr43 + x0 * pr35 + x0 * pr55 + x0 * pr56 - x0 * pr36)
                 + 0.5
                     * (u4
                         * (id11 + mc * x40.powi(2i32) + x42
@@ -4192,50 +4195,50 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149)
                                     + x6 * (x62 + x63))
                             + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x44.powi(2i32) + x92.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
-                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
-                            + mj * (x98.powi(2i32) + x99.powi(2i32)) + x24 * (x66 - x144)
-                            + ih22 * pr59 + x81 * x146 + ij22 * x123.powi(2i32)
-                            + x30 * x148 - (x67 - x145) * pr1))
+                            + me * (x7.powi(2i32) * x44.powi(2i32) + x108.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x110.powi(2i32))
+                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x112.powi(2i32))
+                            + mj * (x114.powi(2i32) + x115.powi(2i32))
+                            + x24 * (x66 - x144) + ih22 * pr59 + x106 * x146
+                            + ij22 * x102.powi(2i32) + x30 * x148 - (x67 - x145) * pr1))
                 + u7
-                    * (x64 + x5 * x141 + me * (x92 * pr52 + x44.powi(2i32) * pr48)
-                        + (d3 * pr48 + x6 * x94) * pr8)
+                    * (x64 + x5 * x141 + me * (x108 * pr52 + x44.powi(2i32) * pr48)
+                        + (d3 * pr48 + x6 * x110) * pr8)
                 + u9
-                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x96) * pr9 + x150
-                        - mj * (x52 * x98 + x99 * x116) + x151)
-                + u10 * (x150 + x151 - mj * (x54 * x98 + x99 * x119))
-                + u11 * (x69 + x147 - (x98 * pr0 - x99 * x125) * pr16) - pr14 * pr23)
+                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x112) * pr9 + x150
+                        - mj * (x52 * x114 + x115 * x121) + x151)
+                + u10 * (x150 + x151 - mj * (x54 * x114 + x115 * x123))
+                + u11 * (x69 + x147 - (x114 * pr0 - x115 * x125) * pr16) - pr14 * pr23)
         + u1
             * (0.5 * (u1 * x74)
-                + mj * (u10 * (x1 * x120 + x0 * x118) - (x1 * x126 - x0 * x123) * pr53)
-                + u9 * ((x1 * x114 + x0 * pr7) * pr9 + mj * (x1 * x117 - x0 * x115))
-                - u7 * (me * (x44 * pr37 - x1 * x113) + (pr37 + x1 * x10) * pr8))
+                + mj * (u10 * (x1 * x124 + x0 * x99) + (x0 * x102 + x1 * x126) * pr53)
+                + u9 * ((x1 * x120 + x0 * pr7) * pr9 + mj * (x1 * x122 - x0 * x98))
+                - u7 * (me * (x44 * pr37 + x1 * x75) + (pr37 + x1 * x10) * pr8))
         + u2
             * (0.5 * (u2 * x74)
-                + mj * (u10 * (x1 * x118 - x0 * x120) + (x1 * x123 + x0 * x126) * pr53)
-                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 + x0 * x113))
-                + u9 * ((x1 * pr7 - x0 * x114) * pr9 - mj * (x1 * x115 + x0 * x117)))
+                + mj * (u10 * (x1 * x99 - x0 * x124) - (x0 * x126 - x1 * x102) * pr53)
+                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 - x0 * x75))
+                + u9 * ((x1 * pr7 - x0 * x120) * pr9 - mj * (x1 * x98 + x0 * x122)))
         + u9
             * (0.5
                 * (u9
                     * (ih11 + x72 + x73
                         + l6.powi(2i32) * mh
                             * (x18.powi(2i32) + pr59 + x19.powi(2i32) * x24.powi(2i32))
-                        + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
-                + u10 * (x72 + x73 + mj * (x52 * x54 - x115 * x118 + x116 * x119))
-                + u11 * (x71 - (x115 * x123 + x116 * x125 - x52 * pr0) * pr16))
+                        + mj * (x52.powi(2i32) + x98.powi(2i32) + x121.powi(2i32))))
+                + u10 * (x72 + x73 + mj * (x52 * x54 - x98 * x99 + x121 * x123))
+                + u11 * (x71 - (x98 * x102 + x121 * x125 - x52 * pr0) * pr16))
         + u10
             * (0.5
                 * (u10
                     * (x72 + x73
-                        + mj * (x54.powi(2i32) + x118.powi(2i32) + x119.powi(2i32))))
-                + u11 * (x71 + (x118 * x123 + x54 * pr0 - x119 * x125) * pr16))
+                        + mj * (x54.powi(2i32) + x99.powi(2i32) + x123.powi(2i32))))
+                + u11 * (x71 + (x99 * x102 + x54 * pr0 - x123 * x125) * pr16))
         + 0.5
             * (u11.powi(2i32)
                 * (ij33
-                    + l7.powi(2i32) * mj * x124.powi(2i32)
-                        * (x123.powi(2i32) + pr60 + x125.powi(2i32))));
+                    + l7.powi(2i32) * mj * x103.powi(2i32)
+                        * (x102.powi(2i32) + pr60 + x125.powi(2i32))));
     out[1usize] = g * x2 * pr19
         + stiffness_factor
             * (0.5 * (d5.powi(2i32) * k9 * x19.powi(2i32)) + 0.5 * (q10.powi(2i32) * k10)
@@ -4319,7 +4322,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 13101 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 13103 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -4630,8 +4633,8 @@ pub fn dynamics_jacobian(
     let x161 = l8 * x107;
     let x162 = x62 * pr24;
     let pr3 = x38 * x55;
-    let pr206 = l7 * pr3;
-    let x163 = u10.powi(2i32) * pr206;
+    let pr207 = l7 * pr3;
+    let x163 = u10.powi(2i32) * pr207;
     let x164 = x106 * pr113;
     let x165 = x33 * x156;
     let x166 = x34 * x71;
@@ -4647,10 +4650,10 @@ pub fn dynamics_jacobian(
     let x175 = x52 * pr113;
     let x176 = x33 * x71;
     let x177 = x176 - x34 * x156;
-    let x178 = pr206;
+    let x178 = pr207;
     let x179 = x67 - x178;
-    let pr215 = x34 * pr44;
-    let x180 = x67 + pr215 - x178;
+    let pr216 = x34 * pr44;
+    let x180 = x67 + pr216 - x178;
     let pr10 = u3 * x2;
     let x181 = x5 * pr10;
     let pr7 = u3 * x3;
@@ -4693,8 +4696,8 @@ pub fn dynamics_jacobian(
     let x213 = u5 + u6 + x182;
     let x214 = x2 * x213;
     let x215 = u3 * x11;
-    let pr225 = u3 * x15;
-    let x216 = pr225;
+    let pr226 = u3 * x15;
+    let x216 = pr226;
     let x217 = u4 * pr29;
     let pr243 = u4 * pr6;
     let x218 = pr243;
@@ -4781,8 +4784,8 @@ pub fn dynamics_jacobian(
     let x287 = ih11 * x283;
     let x288 = ih31 * x283;
     let x289 = ih11 * x41;
-    let pr211 = ih31 * x41;
-    let x290 = pr211;
+    let pr212 = ih31 * x41;
+    let x290 = pr212;
     let x291 = u3 * x63;
     let x292 = u4 * x56;
     let x293 = u5 * x52;
@@ -4804,1252 +4807,1251 @@ pub fn dynamics_jacobian(
     let x306 = pr336;
     let pr9 = x33 * x41;
     let x307 = d5 * pr9;
-    let x308 = l6 * pr4;
-    let x309 = x45 - x75 + x308;
-    let x310 = x3 * pr9;
-    let x311 = x50 + x310;
-    let x312 = rr - x46 - x78;
-    let x313 = x3 * x312;
-    let x314 = l6 * x311;
-    let x315 = x313 - x314;
-    let pr33 = x38 * x52;
-    let x316 = x31 * x37 - x32 * pr33;
-    let x317 = x32 * x37 + x31 * pr33;
-    let x318 = x4 * x316 + x5 * x317;
-    let x319 = l7 * x318;
-    let x320 = x45 - x64 + x306 - x319;
-    let x321 = x4 * x317;
-    let x322 = x5 * x316;
-    let x323 = x321 - x322;
-    let x324 = x2 * pr3;
-    let x325 = x3 * x323;
-    let x326 = x324 - x325;
-    let x327 = d5 * x311;
-    let x328 = x314 - x327 + x83 * x311;
-    let x329 = rr - x46;
-    let x330 = x3 * x329;
-    let x331 = l7 * x326;
-    let x332 = bfr01 * x328;
-    let x333 = x65 + x327 - x330 - x331 + x332;
-    let x334 = rr + x26;
-    let x335 = rr + x26 - x129;
-    let x336 = x3 * x335;
-    let x337 = x24 + x118 + x336;
+    let x308 = mc * x93;
+    let pr47 = x3 * x142;
+    let x309 = pr47;
     let pr19 = x6 * x128;
-    let x338 = d1 + pr19;
-    let x339 = x4 * x338;
-    let x340 = x130 + x339;
-    let x341 = x1 * x340;
-    let x342 = rr + x26 - x27;
-    let x343 = x3 * x342;
-    let x344 = x24 + x343;
-    let x345 = x1 * x142;
-    let pr62 = rr * md;
-    let x346 = pr15 * pr62 - mh * (x1 * x309 - x0 * x315) - mj * (x1 * x320 + x0 * x333)
-        + mc * (x101 + x98 * pr15) + me * (x0 * x337 + x341) + mf * (x0 * x344 + x345);
-    let x347 = x5 * x338;
-    let x348 = rr - x129 + x347;
-    let pr13 = x7 * x128;
-    let pr191 = x3 * pr13;
-    let x349 = pr191;
-    let pr292 = x2 * x348;
-    let x350 = pr292;
-    let x351 = x349 - x350;
-    let x352 = rr - x27 + x138;
-    let pr293 = x2 * x352;
-    let x353 = pr293;
-    let x354 = x137 - x353;
-    let x355 = l6 * pr9;
-    let x356 = rr - x46 - x78 - x355;
-    let x357 = x2 * x356;
-    let x358 = x151 + x357;
-    let x359 = l7 * x323;
-    let x360 = rr - x46 - x68 - x307 - x359;
-    let x361 = x51 + x67 - x178;
-    let x362 = x2 * x360;
-    let pr299 = x3 * x361;
-    let x363 = pr299;
-    let x364 = x362 + x363;
-    let pr70 = mc * x98;
-    let x365 = pr70 + pr62;
-    let pr172 = me * x1;
-    let pr174 = mf * x354;
-    let pr148 = mh * x358;
-    let pr135 = x1 * mj;
-    let pr90 = x1 * x2;
-    let x366 = x351 * pr172 + x1 * pr174 - x1 * pr148 - x364 * pr135 - x365 * pr90;
-    let x367 = x129 - x347;
-    let x368 = d4 + pr114;
-    let x369 = x31 * x368;
-    let x370 = x81 + x369;
-    let x371 = x32 * x368;
-    let x372 = x79 - x371;
-    let x373 = x4 * x370;
-    let x374 = x5 * x372;
-    let x375 = x373 - x374;
-    let x376 = x5 * x370;
-    let x377 = x4 * x372;
-    let x378 = x376 + x377;
-    let x379 = d4 + x84 + x169;
-    let x380 = x31 * x379;
-    let x381 = l7 * x317;
-    let x382 = x380 + x381;
-    let x383 = x32 * x379;
-    let x384 = l7 * x316;
-    let x385 = x383 - x384;
-    let x386 = x4 * x382;
-    let x387 = x5 * x385;
-    let x388 = x386 + x387;
-    let x389 = x4 * x385;
-    let x390 = x5 * x382;
-    let x391 = x389 - x390;
-    let x392 = me * (x0 * x367 - x340 * pr16);
-    let x393 = x113 + x143 + x392 + mh * (x0 * x375 - x378 * pr16)
-        + mj * (x0 * x388 + x391 * pr16);
     let pr187 = x2 * pr19;
-    let x394 = pr13 * pr34 - pr187;
-    let pr22 = d3 * mf;
-    let x395 = (x0 * pr6 + x1 * x14) * pr22;
-    let x396 = me * (x131 - x1 * x394) + x395;
-    let pr5 = x34 * x41;
-    let x397 = x3 * pr5;
-    let x398 = x49 - x397;
-    let x399 = x71 * pr4;
+    let pr13 = x7 * x128;
+    let x310 = pr187 - pr13 * pr34;
+    let x311 = rr + x26;
+    let x312 = rr + x26 - x129;
+    let x313 = x3 * x312;
+    let x314 = x24 + x118 + x313;
+    let x315 = rr + x26 - x27;
+    let x316 = x3 * x315;
+    let x317 = x24 + x316;
+    let x318 = x3 * pr9;
+    let x319 = x50 + x318;
+    let x320 = rr - x46 - x78;
+    let x321 = x3 * x320;
+    let x322 = l6 * x319;
+    let x323 = x321 - x322;
+    let pr33 = x38 * x52;
+    let x324 = x32 * x37 + x31 * pr33;
+    let x325 = x31 * x37 - x32 * pr33;
+    let x326 = x4 * x324;
+    let x327 = x5 * x325;
+    let x328 = x326 - x327;
+    let x329 = x2 * pr3;
+    let x330 = x3 * x328;
+    let x331 = x329 - x330;
+    let x332 = d5 * x319;
+    let x333 = x322 - x332 + x83 * x319;
+    let x334 = rr - x46;
+    let x335 = x3 * x334;
+    let x336 = l7 * x331;
+    let x337 = bfr01 * x333;
+    let x338 = x65 + x332 - x335 - x336 + x337;
+    let x339 = d1 + pr19;
+    let x340 = x5 * x339;
+    let x341 = x129 - x340;
+    let x342 = d4 + pr114;
+    let x343 = x31 * x342;
+    let x344 = x81 + x343;
+    let x345 = x32 * x342;
+    let x346 = x79 - x345;
+    let x347 = x4 * x344;
+    let x348 = x5 * x346;
+    let x349 = x347 - x348;
+    let x350 = d4 + x84 + x169;
+    let x351 = x31 * x350;
+    let x352 = l7 * x324;
+    let x353 = x351 + x352;
+    let x354 = x32 * x350;
+    let x355 = l7 * x325;
+    let x356 = x354 - x355;
+    let x357 = x4 * x353;
+    let x358 = x5 * x356;
+    let x359 = x357 + x358;
+    let x360 = x71 * pr4;
     let pr2 = x34 * x44;
-    let x400 = x156 * pr2;
-    let x401 = x399 - x400;
-    let x402 = x71 * pr9;
-    let x403 = x156 * pr5;
-    let x404 = x402 - x403;
-    let x405 = x2 * x167 + x3 * x404;
-    let pr17 = l6 * mh;
-    let x406 = (x1 * x398 + x0 * pr2) * pr17;
-    let x407 = x406 + mj * (x1 * x405 - x0 * x401);
-    let x408 = pr2 * pr44;
-    let x409 = x158 - x159 + x408;
-    let x410 = pr5 * pr44;
-    let x411 = x172 - x173 - x410;
-    let x412 = x2 * x174 + x3 * x411;
-    let x413 = x1 * x412 + x0 * x409;
+    let x361 = x156 * pr2;
+    let x362 = x360 - x361;
+    let x363 = pr2 * pr44;
+    let x364 = x158 - x159 + x363;
     let pr23 = x37 * x52;
-    let x414 = x32 * x38 - x31 * pr23;
-    let x415 = x31 * x38 + x32 * pr23;
-    let x416 = x4 * x415 + x5 * x414;
-    let x417 = bfr01 - 1.0;
-    let x418 = x5 * x415;
-    let x419 = x4 * x414;
-    let x420 = x418 - x419;
-    let x421 = x3 * x420;
+    let x365 = x32 * x38 - x31 * pr23;
+    let x366 = x31 * x38 + x32 * pr23;
+    let x367 = x4 * x366 + x5 * x365;
+    let x368 = bfr01 - 1.0;
+    let x369 = x4 * x339;
+    let x370 = x130 + x369;
+    let x371 = l6 * pr4;
+    let x372 = x45 - x75 + x371;
+    let x373 = x4 * x325 + x5 * x324;
+    let x374 = l7 * x373;
+    let x375 = x45 - x64 + x306 - x374;
+    let pr173 = me * x370;
+    let x376 = pr173;
+    let pr262 = mf * x142;
+    let x377 = pr262;
+    let pr344 = mh * x372;
+    let pr347 = mj * x375;
+    let x378 = x308 + x376 + x377 - pr344 - pr347;
+    let x379 = rr - x129 + x340;
+    let pr292 = x2 * x379;
+    let x380 = pr292;
+    let pr191 = x3 * pr13;
+    let x381 = pr191;
+    let x382 = x380 - x381;
+    let x383 = rr - x27 + x138;
+    let pr293 = x2 * x383;
+    let x384 = pr293;
+    let x385 = x137 - x384;
+    let x386 = l6 * pr9;
+    let x387 = rr - x46 - x78 - x386;
+    let x388 = x2 * x387;
+    let x389 = x151 + x388;
+    let x390 = l7 * x328;
+    let x391 = rr - x46 - x68 - x307 - x390;
+    let x392 = x51 + x67 - x178;
+    let x393 = x2 * x391;
+    let pr299 = x3 * x392;
+    let x394 = pr299;
+    let x395 = x393 + x394;
+    let pr70 = mc * x98;
+    let pr62 = rr * md;
+    let x396 = pr70 + pr62;
+    let x397 = x5 * x344;
+    let x398 = x4 * x346;
+    let x399 = x397 + x398;
+    let x400 = x4 * x356;
+    let x401 = x5 * x353;
+    let x402 = x400 - x401;
+    let x403 = x308 + x376 + x377 - mj * x402 + mh * x399;
+    let pr5 = x34 * x41;
+    let x404 = x3 * pr5;
+    let x405 = x49 - x404;
+    let x406 = x71 * pr9;
+    let x407 = x156 * pr5;
+    let x408 = x406 - x407;
+    let x409 = x2 * x167 + x3 * x408;
+    let pr17 = l6 * mh;
+    let x410 = x405 * pr17;
+    let x411 = pr5 * pr44;
+    let x412 = x172 - x173 - x411;
+    let x413 = x2 * x174 + x3 * x412;
+    let x414 = x5 * x366;
+    let x415 = x4 * x365;
+    let x416 = x414 - x415;
     let pr0 = x37 * x55;
-    let x422 = x421 - x2 * pr0;
-    let x423 = x1 * x422 - x0 * x416;
-    let x424 = x0 * x340;
-    let x425 = x0 * x142;
-    let x426 = pr16 * pr62 - mc * (x102 - x98 * pr16) - me * (x424 - x1 * x337)
-        - mf * (x425 - x1 * x344) + mh * (x1 * x315 + x0 * x309)
-        + mj * (x0 * x320 - x1 * x333);
-    let pr89 = x0 * x2;
-    let pr134 = x0 * mj;
-    let pr171 = me * x0;
-    let x427 = x365 * pr89 + x0 * pr148 + x364 * pr134 - x351 * pr171 - x0 * pr174;
-    let x428 = me * (x1 * x367 + x340 * pr15);
-    let x429 = x114 + x144 + x428 + mh * (x1 * x375 + x378 * pr15)
-        + mj * (x1 * x388 - x391 * pr15);
-    let x430 = (x0 * x14 - x1 * pr6) * pr22;
-    let x431 = x430 - me * (x132 + x0 * x394);
-    let x432 = (x1 * pr2 - x0 * x398) * pr17;
-    let x433 = x432 - mj * (x1 * x401 + x0 * x405);
-    let x434 = x1 * x409 - x0 * x412;
-    let x435 = x1 * x416 + x0 * x422;
+    let x417 = x2 * pr0;
+    let x418 = x3 * x416;
+    let x419 = x417 - x418;
     let pr266 = ic33 * x4;
-    let x436 = pr266;
-    let x437 = x208 - x436;
-    let x438 = x2 * x437;
+    let x420 = pr266;
+    let x421 = x208 - x420;
+    let x422 = x2 * x421;
     let pr265 = ic11 * x5;
-    let x439 = pr265;
-    let x440 = x210 - x439;
-    let x441 = x2 * x440;
-    let x442 = x3 * x34 - x2 * pr9;
-    let x443 = ih11 * pr35 - ih31 * x442;
-    let x444 = x3 * x33 + x2 * pr5;
-    let pr212 = ih31 * pr35;
-    let x445 = pr212 - ih33 * x442;
-    let x446 = x3 * pr3 + x2 * x323;
-    let x447 = ij31 * x63 + ij11 * x446;
-    let x448 = x3 * pr0 + x2 * x420;
-    let x449 = ij33 * x63 + ij31 * x446;
-    let x450 = x44 * x443;
-    let x451 = x6 * x11;
-    let x452 = ie33 + if11;
-    let x453 = ih31 * pr4;
-    let x454 = x289 - x453;
-    let x455 = ih33 * pr4;
-    let x456 = x290 - x455;
-    let x457 = ij11 * x318;
-    let x458 = x304 + x457;
-    let x459 = ij33 * x56 + ij31 * x318;
-    let x460 = ie22 - if11 + if22;
-    let x461 = ij11 * pr3;
-    let x462 = x305 - x461;
-    let x463 = ij33 * x52 - ij31 * pr3;
-    let x464 = x5 * x142;
-    let x465 = x416.powi(2i32);
-    let x466 = x3 * x96;
-    let pr248 = u5 * x96;
-    let x467 = u3 * (x18 - x466) - 2.0 * pr248;
-    let x468 = u4.powi(2i32) * x98;
-    let x469 = x467 * pr7;
-    let x470 = u5.powi(2i32) * x96;
-    let x471 = x468 + x469 - x470;
-    let pr98 = u4 * rr;
-    let x472 = pr98 + u4 * x98;
-    let x473 = u5.powi(2i32) * x93;
-    let pr46 = u5 * x3;
-    let pr18 = u4 * x2;
-    let x474 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x472) + x473;
-    let pr167 = u4 * x93;
-    let x475 = u5 * pr167;
-    let x476 = x467 * pr10;
-    let x477 = 2.0 * x475 - x476;
-    let x478 = x3 * x471 - x2 * x477;
-    let x479 = u4.powi(2i32);
-    let x480 = u3.powi(2i32) + x479;
-    let x481 = rr - x27 - x122 + x123 + x138;
-    let x482 = u4 * x481;
-    let pr126 = u7 * x128;
-    let x483 = pr126;
-    let x484 = u5 * (x122 - x123);
-    let x485 = u5 * x127;
-    let x486 = x127 * pr12;
-    let x487 = x338 * pr11;
-    let x488 = pr170 + x483;
-    let x489 = x488 * pr6;
-    let x490 = u5 * x139;
-    let x491 = x125 - x484 + u3 * (x24 + x118 - x119 + x343) - x486 + x487 + x489 - x490;
-    let x492 = u7 * pr13;
-    let x493 = x485 - 2.0 * x492;
-    let pr102 = u7 * pr19;
-    let x494 = pr102;
-    let x495 = u4 * (x482 + 2.0 * x494);
-    let x496 = u7.powi(2i32) * pr19;
-    let x497 = u5.powi(2i32) * x338 + x496;
-    let x498 = x5 * x497;
-    let x499 = x491 * pr7;
-    let x500 = x493 * pr12;
-    let x501 = x495 + x498 + x499 - x500;
-    let pr252 = u7 * x5;
-    let x502 = pr252;
-    let x503 = u4 + x502;
-    let pr310 = x6 * pr12;
-    let x504 = pr310 - x7 * x503;
-    let x505 = x3 * x504;
-    let x506 = u7 + x185;
-    let x507 = x506 * pr91;
-    let x508 = x505 + x507;
-    let x509 = l3 * x508;
-    let x510 = x22 + x115 + x116 + x141;
-    let x511 = u4 * pr13;
-    let x512 = x127 * pr11;
-    let x513 = x338 * pr12;
-    let x514 = x512 + x513;
-    let x515 = x2 * x342;
-    let x516 = x342 * pr18;
-    let x517 = x23 * pr46;
-    let x518 = d3 * x508;
-    let x519 = x14 * pr126;
-    let x520 = x4 * x497;
-    let x521 = x493 * pr11;
-    let pr21 = u4 * x3;
-    let x522 = u3
-        * (x509 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x510 + x481 * pr18 - pr13 * pr21
-            + x3 * x514 + x516 + x517 + x518 + x519) + x520 + x521;
-    let x523 = u5 * x117;
-    let x524 = u5 * x142;
-    let x525 = x488 * pr109;
-    let x526 = x491 * pr10;
-    let x527 = u7.powi(2i32) * pr13;
-    let x528 = u4 * (x126 + x511 - x512 - x513 - x523 - x524 + x525);
-    let x529 = x526 + x527 + x528;
-    let x530 = x3 * x501 + x2 * x529;
-    let x531 = x136 * pr11;
-    let pr159 = u3 * x344;
-    let x532 = x85 - 2.0 * x86 + x490 - pr159 - x531;
-    let x533 = x124 - 2.0 * x135;
-    let x534 = u4 * (2.0 * x134 + u4 * x352);
-    let pr253 = u7.powi(2i32) * x6;
-    let x535 = d3 * pr253 + u5.powi(2i32) * x136;
-    let x536 = x5 * x535;
-    let x537 = x532 * pr7;
-    let x538 = x533 * pr12;
-    let x539 = x534 + x536 - x537 - x538;
-    let x540 = x352 * pr18;
-    let x541 = x136 * pr12;
-    let x542 = x133 + x541;
-    let x543 = u7 * x14;
-    let x544 = d3 * (x505 + x507 + x543);
-    let x545 = x4 * x535;
-    let x546 = x533 * pr11;
-    let x547 = u3 * (pr14 * pr21 - x516 - x517 - u3 * x142 - x540 - x3 * x542 - x544);
-    let x548 = x545 + x546 - x547;
-    let x549 = u4 + 2.0 * x502;
-    let x550 = u4 * (x133 + x524 + x541 - x549 * pr14);
-    let x551 = x532 * pr10;
-    let x552 = x140 - x550 - x551;
-    let x553 = x3 * x539 + x2 * x552;
-    let x554 = u5 * x41;
-    let x555 = u5 * pr4;
+    let x423 = pr265;
+    let x424 = x210 - x423;
+    let x425 = x2 * x424;
+    let x426 = x3 * x34 - x2 * pr9;
+    let x427 = ih11 * pr35 - ih31 * x426;
+    let x428 = x3 * x33 + x2 * pr5;
+    let pr213 = ih31 * pr35;
+    let x429 = pr213 - ih33 * x426;
+    let x430 = x3 * pr3 + x2 * x328;
+    let x431 = ij31 * x63 + ij11 * x430;
+    let x432 = x3 * pr0 + x2 * x416;
+    let x433 = ij33 * x63 + ij31 * x430;
+    let x434 = x44 * x427;
+    let x435 = x6 * x11;
+    let x436 = ie33 + if11;
+    let x437 = ih31 * pr4;
+    let x438 = x289 - x437;
+    let x439 = ih33 * pr4;
+    let x440 = x290 - x439;
+    let x441 = ij11 * x373;
+    let x442 = x304 + x441;
+    let x443 = ij33 * x56 + ij31 * x373;
+    let x444 = ie22 - if11 + if22;
+    let x445 = ij11 * pr3;
+    let x446 = x305 - x445;
+    let x447 = ij33 * x52 - ij31 * pr3;
+    let x448 = x5 * x142;
+    let x449 = u5 * x41;
+    let x450 = u5 * pr4;
     let pr94 = u9 * pr5;
-    let x556 = pr94;
-    let x557 = x555 - x556;
-    let x558 = x3 * x557;
-    let x559 = u4 * x442;
-    let x560 = x148 + x558 - x559;
-    let x561 = l6 * x560;
-    let x562 = u4 * x356;
-    let x563 = x149 * pr11;
-    let x564 = x150 * pr12;
-    let x565 = x563 - x564;
-    let x566 = 2.0 * x147 - u5 * x150;
-    let x567 = 2.0 * x146 + u5 * x149;
-    let x568 = x2 * x329;
-    let x569 = x329 * pr18;
-    let x570 = pr46 * pr335;
-    let pr202 = l6 * x398;
-    let x571 = u3
-        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x561 - u3 * x309 + x356 * pr18
-            + x3 * x565 + x569 - u9 * pr202 - x570);
-    let x572 = x566 * pr12;
-    let x573 = x567 * pr11;
+    let x451 = pr94;
+    let x452 = x450 - x451;
+    let x453 = x3 * x452;
+    let x454 = u4 * x426;
+    let x455 = x148 + x453 - x454;
+    let x456 = l6 * x455;
+    let x457 = u4 * x387;
+    let x458 = x149 * pr11;
+    let x459 = x150 * pr12;
+    let x460 = x458 - x459;
+    let x461 = 2.0 * x147 - u5 * x150;
+    let x462 = 2.0 * x146 + u5 * x149;
+    let x463 = x2 * x334;
+    let pr18 = u4 * x2;
+    let x464 = x334 * pr18;
+    let pr46 = u5 * x3;
+    let x465 = pr46 * pr335;
+    let pr21 = u4 * x3;
+    let pr202 = l6 * x405;
+    let x466 = u3
+        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x456 - u3 * x372 + x387 * pr18
+            + x3 * x460 + x464 - u9 * pr202 - x465);
+    let x467 = x461 * pr12;
+    let x468 = x462 * pr11;
     let pr328 = u9.powi(2i32) * l6;
-    let x574 = pr4 * pr328;
-    let x575 = x571 + x572 + x573 - x574;
-    let pr246 = u5 * l5;
-    let x576 = x41 * pr246;
-    let x577 = l6 * x557;
-    let x578 = u5 * pr9;
-    let pr92 = u9 * pr2;
-    let x579 = pr92;
-    let x580 = x578 + x579;
-    let x581 = l6 * x580;
-    let x582 = x44 * pr246;
-    let x583 = x149 * pr12;
-    let x584 = x150 * pr11;
-    let pr169 = u5 * d4;
-    let x585 = x41 * pr169;
-    let pr60 = l6 * pr2;
-    let x586 = u9 * pr60;
-    let x587 = x581 + x582 + u3 * (x76 + x314 - x330) + x583 + x584 + x585 + x586;
-    let x588 = u4 * x34;
-    let x589 = x44 * pr169;
-    let x590 = u4 * (x563 - x564 + x576 - x577 + l6 * (x556 + x588) - x589);
-    let x591 = x587 * pr10;
-    let x592 = x152 + x590 + x591;
-    let x593 = u4 * (2.0 * x145 - x562);
-    let x594 = x587 * pr7;
-    let x595 = x566 * pr11;
-    let x596 = x567 * pr12;
-    let x597 = pr9 * pr328;
-    let x598 = x593 + x594 - x595 + x596 + x597;
-    let x599 = x2 * x592 + x3 * x598;
-    let x600 = u9 * x52;
-    let x601 = u10 * x52;
-    let x602 = x600 + x601;
-    let x603 = u11 * pr0;
-    let x604 = x38 * x602;
-    let x605 = x603 - x604;
-    let x606 = u9 * x55;
-    let x607 = u10 * x55;
-    let x608 = x606 + x607;
-    let x609 = x38 * x608;
-    let x610 = u11 * pr23;
-    let x611 = x609 + x610;
+    let x469 = pr4 * pr328;
+    let x470 = x466 + x467 + x468 - x469;
+    let x471 = u9 * x52;
+    let x472 = u10 * x52;
+    let x473 = x471 + x472;
+    let x474 = u11 * pr0;
+    let x475 = x38 * x473;
+    let x476 = x474 - x475;
+    let x477 = u9 * x55;
+    let x478 = u10 * x55;
+    let x479 = x477 + x478;
+    let x480 = x38 * x479;
+    let x481 = u11 * pr23;
+    let x482 = x480 + x481;
     let pr144 = u11 * x38;
-    let x612 = x32 * pr144 - x31 * x611;
-    let x613 = x31 * pr144 + x32 * x611;
-    let x614 = u5 * x318;
-    let x615 = x4 * x612;
-    let x616 = x5 * x613;
-    let x617 = x614 + x615 - x616;
-    let x618 = x2 * x605;
-    let x619 = x3 * x617;
-    let x620 = u4 * x446;
-    let x621 = x602 * pr76;
-    let x622 = x602 * pr73;
-    let x623 = u5 * x56;
-    let x624 = x621 + x622 + x623;
-    let x625 = u4 * x63;
-    let x626 = x2 * x608;
-    let x627 = x3 * x624;
-    let x628 = l7 * (x618 + x619 - x620);
-    let x629 = l8 * (x625 + x626 - x627);
-    let x630 = x83 * pr4;
-    let x631 = x306 - x308 - x630;
-    let x632 = x307 - x355 - x83 * pr9;
-    let x633 = u4 * x360;
+    let x483 = x32 * pr144 - x31 * x482;
+    let x484 = x31 * pr144 + x32 * x482;
+    let x485 = u5 * x373;
+    let x486 = x4 * x483;
+    let x487 = x5 * x484;
+    let x488 = x485 + x486 - x487;
+    let x489 = x2 * x476;
+    let x490 = x3 * x488;
+    let x491 = u4 * x430;
+    let x492 = x473 * pr76;
+    let x493 = x473 * pr73;
+    let x494 = u5 * x56;
+    let x495 = x492 + x493 + x494;
+    let x496 = u4 * x63;
+    let x497 = x2 * x479;
+    let x498 = x3 * x495;
+    let x499 = l7 * (x489 + x490 - x491);
+    let x500 = l8 * (x496 + x497 - x498);
+    let x501 = x83 * pr4;
+    let x502 = x306 - x371 - x501;
+    let x503 = x307 - x386 - x83 * pr9;
+    let x504 = u4 * x391;
     let pr100 = u4 * bfr01;
-    let x634 = x632 * pr100;
-    let x635 = x633 + x634;
-    let x636 = u4 * x361;
-    let x637 = d4 + x84;
-    let x638 = x31 * x637;
-    let x639 = u5 * (x70 + x381 + x638);
-    let pr361 = x33 * x83;
+    let x505 = x503 * pr100;
+    let x506 = x504 + x505;
+    let x507 = u4 * x392;
+    let x508 = d4 + x84;
+    let x509 = x31 * x508;
+    let x510 = u5 * (x70 + x352 + x509);
+    let pr360 = x33 * x83;
     let pr247 = u5 * bfr01;
-    let x640 = (x31 * pr145 - x82 - x31 * pr361) * pr247;
-    let x641 = x639 - x640;
-    let x642 = x32 * x637;
-    let x643 = u5 * (x69 - x384 + x642);
-    let x644 = (x32 * pr145 - x80 - x32 * pr361) * pr247;
-    let x645 = x643 - x644;
-    let x646 = x5 * x641;
-    let x647 = x4 * x645;
-    let x648 = x646 - x647;
-    let x649 = u9 * x156;
-    let x650 = u10 * pr44;
-    let x651 = x649 + x650;
-    let x652 = x398 * x651;
-    let x653 = x311 * pr78;
-    let x654 = u10 * (x161 + x162);
-    let x655 = x83 * x560;
-    let x656 = d5 * x560;
-    let x657 = l7 * x612;
-    let x658 = x71 * pr42;
-    let x659 = x34 * x651;
-    let x660 = x658 - x659;
-    let pr1 = l7 * x417;
+    let x511 = (x31 * pr145 - x82 - x31 * pr360) * pr247;
+    let x512 = x510 - x511;
+    let x513 = x32 * x508;
+    let x514 = u5 * (x69 - x355 + x513);
+    let x515 = (x32 * pr145 - x80 - x32 * pr360) * pr247;
+    let x516 = x514 - x515;
+    let x517 = x5 * x512;
+    let x518 = x4 * x516;
+    let x519 = x517 - x518;
+    let x520 = u9 * x156;
+    let x521 = u10 * pr44;
+    let x522 = x520 + x521;
+    let x523 = x405 * x522;
+    let x524 = x319 * pr78;
+    let x525 = u10 * (x161 + x162);
+    let x526 = x83 * x455;
+    let x527 = d5 * x455;
+    let x528 = l7 * x483;
+    let x529 = x71 * pr42;
+    let x530 = x34 * x522;
+    let x531 = x529 - x530;
+    let pr1 = l7 * x368;
     let pr20 = u11 * pr1;
-    let x661 = x414 * pr20;
-    let pr207 = l8 * x602;
+    let x532 = x365 * pr20;
+    let pr208 = l8 * x473;
     let pr198 = u10 * x31;
     let pr201 = d5 * pr36;
-    let x662 = x643 - x644 - x657 - x31 * pr207 + x31 * x660 - x179 * pr198 - x31 * pr201
-        + x661;
-    let x663 = l7 * x613;
-    let x664 = x32 * x179;
-    let x665 = x415 * pr20;
+    let x533 = x514 - x515 - x528 - x31 * pr208 + x31 * x531 - x179 * pr198 - x31 * pr201
+        + x532;
+    let x534 = l7 * x484;
+    let x535 = x32 * x179;
+    let x536 = x366 * pr20;
     let pr199 = u10 * x32;
-    let x666 = x639 - x640 - x663 + x32 * pr207 - x32 * x660 + x179 * pr199 + x32 * pr201
-        + x665;
-    let pr364 = x36 * pr20;
-    let x667 = x153 + x36 * pr334 + 2.0 * (u10 * x71) - x37 * pr364;
-    let x668 = u10 * x74;
-    let pr363 = x35 * pr20;
-    let x669 = x37 * pr363;
-    let x670 = x155 - x649 - x650 - 2.0 * x668 - x669;
-    let x671 = u11 * l7 - pr20;
-    let x672 = x37 * x671;
-    let x673 = u10 * l8;
-    let x674 = x672 - x673;
-    let x675 = x422 * pr20;
+    let x537 = x510 - x511 - x534 + x32 * pr208 - x32 * x531 + x179 * pr199 + x32 * pr201
+        + x536;
+    let pr363 = x36 * pr20;
+    let x538 = x153 + x36 * pr334 + 2.0 * (u10 * x71) - x37 * pr363;
+    let x539 = u10 * x74;
+    let pr362 = x35 * pr20;
+    let x540 = x37 * pr362;
+    let x541 = x155 - x520 - x521 - 2.0 * x539 - x540;
+    let x542 = u11 * l7 - pr20;
+    let x543 = x37 * x542;
+    let x544 = u10 * l8;
+    let x545 = x543 - x544;
+    let x546 = x419 * pr20;
     let pr40 = u3 * bfr01;
-    let x676 = u3
-        * (x569 - x570 + x628 - x629 - u3 * x320 + x631 * pr40 + x2 * x635 + x361 * pr21
-            + x3 * x648 - x652 - x653 - x654 - x656 + x675);
-    let x677 = (x561 + x655 - x656) * pr40;
-    let x678 = x666 * pr11;
+    let x547 = u3
+        * (x464 - x465 + x499 - x500 - u3 * x375 + x502 * pr40 + x2 * x506 + x392 * pr21
+            + x3 * x519 - x523 - x524 - x525 - x527 - x546);
+    let x548 = (x456 + x526 - x527) * pr40;
+    let x549 = x537 * pr11;
     let pr93 = u9 * pr4;
-    let x679 = x670 * pr93;
-    let pr96 = u10 * x674;
-    let x680 = x56 * pr96;
-    let x681 = x662 * pr12;
-    let x682 = x667 * pr92;
+    let x550 = x541 * pr93;
+    let pr96 = u10 * x545;
+    let x551 = x56 * pr96;
+    let x552 = x533 * pr12;
+    let pr92 = u9 * pr2;
+    let x553 = x538 * pr92;
     let pr63 = u11.powi(2i32) * pr1;
-    let x683 = x318 * pr63;
-    let x684 = x157 + x676 - x677 + x678 + x679 - x680 - x681 - x682 - x683;
-    let x685 = l7 * x617;
-    let x686 = l8 * x624;
-    let x687 = pr9 * pr78;
-    let x688 = x651 * pr5;
-    let x689 = u10 * (x172 - x173);
-    let x690 = d5 * x557;
-    let x691 = x577 + x83 * x557 - x690;
-    let x692 = x4 * x613;
-    let x693 = x5 * x612;
-    let x694 = u5 * x323;
-    let x695 = x692 + x693 - x694;
-    let x696 = u5 * x59;
-    let x697 = x602 * pr75;
-    let x698 = x602 * pr74;
-    let x699 = x696 - x697 + x698;
-    let x700 = l7 * x695;
-    let x701 = l8 * x699;
-    let x702 = x4 * x641;
-    let x703 = x5 * x645;
-    let x704 = pr4 * pr78;
-    let x705 = x651 * pr2;
+    let x554 = x373 * pr63;
+    let x555 = x157 + x547 - x548 + x549 + x550 - x551 - x552 - x553 - x554;
+    let pr98 = u4 * rr;
+    let x556 = pr98 + u4 * x98;
+    let x557 = u5.powi(2i32) * x93;
+    let x558 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x556) + x557;
+    let pr252 = u7 * x5;
+    let x559 = pr252;
+    let x560 = u4 + x559;
+    let pr310 = x6 * pr12;
+    let x561 = pr310 - x7 * x560;
+    let x562 = x3 * x561;
+    let x563 = u7 + x185;
+    let x564 = x563 * pr91;
+    let x565 = x562 + x564;
+    let x566 = l3 * x565;
+    let x567 = x22 + x115 + x116 + x141;
+    let x568 = rr - x27 - x122 + x123 + x138;
+    let x569 = u4 * x568;
+    let x570 = u4 * pr13;
+    let x571 = u5 * x127;
+    let x572 = x127 * pr11;
+    let x573 = x339 * pr12;
+    let x574 = x572 + x573;
+    let pr126 = u7 * x128;
+    let x575 = pr126;
+    let x576 = u7 * pr13;
+    let x577 = x571 - 2.0 * x576;
+    let x578 = x2 * x315;
+    let x579 = x315 * pr18;
+    let x580 = x23 * pr46;
+    let x581 = d3 * x565;
+    let x582 = x14 * pr126;
+    let x583 = u7.powi(2i32) * pr19;
+    let x584 = u5.powi(2i32) * x339 + x583;
+    let x585 = x4 * x584;
+    let x586 = x577 * pr11;
+    let x587 = u3
+        * (x566 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x567 + x568 * pr18 - pr13 * pr21
+            + x3 * x574 + x579 + x580 + x581 + x582) + x585 + x586;
+    let x588 = x383 * pr18;
+    let x589 = x136 * pr12;
+    let x590 = x133 + x589;
+    let x591 = x124 - 2.0 * x135;
+    let x592 = u7 * x14;
+    let x593 = d3 * (x562 + x564 + x592);
+    let pr253 = u7.powi(2i32) * x6;
+    let x594 = d3 * pr253 + u5.powi(2i32) * x136;
+    let x595 = x4 * x594;
+    let x596 = x591 * pr11;
+    let x597 = u3 * (pr14 * pr21 - x579 - x580 - u3 * x142 - x588 - x3 * x590 - x593);
+    let x598 = x595 + x596 - x597;
+    let x599 = x3 * x96;
+    let pr248 = u5 * x96;
+    let x600 = u3 * (x18 - x599) - 2.0 * pr248;
+    let pr167 = u4 * x93;
+    let x601 = u5 * pr167;
+    let x602 = x600 * pr10;
+    let x603 = 2.0 * x601 - x602;
+    let x604 = u4.powi(2i32) * x98;
+    let x605 = x600 * pr7;
+    let x606 = u5.powi(2i32) * x96;
+    let x607 = x604 + x605 - x606;
+    let x608 = x2 * x603 - x3 * x607;
+    let x609 = u4.powi(2i32);
+    let x610 = u3.powi(2i32) + x609;
+    let x611 = u5 * x117;
+    let x612 = u5 * (x122 - x123);
+    let x613 = x127 * pr12;
+    let x614 = x339 * pr11;
+    let x615 = pr170 + x575;
+    let x616 = x615 * pr6;
+    let x617 = u5 * x139;
+    let x618 = x125 - x612 + u3 * (x24 + x118 - x119 + x316) - x613 + x614 + x616 - x617;
+    let x619 = u5 * x142;
+    let x620 = x615 * pr109;
+    let x621 = x618 * pr10;
+    let x622 = u7.powi(2i32) * pr13;
+    let x623 = u4 * (x126 + x570 - x572 - x573 - x611 - x619 + x620);
+    let x624 = x621 + x622 + x623;
+    let pr102 = u7 * pr19;
+    let x625 = pr102;
+    let x626 = u4 * (x569 + 2.0 * x625);
+    let x627 = x5 * x584;
+    let x628 = x618 * pr7;
+    let x629 = x577 * pr12;
+    let x630 = x626 + x627 + x628 - x629;
+    let x631 = x3 * x630 + x2 * x624;
+    let x632 = x136 * pr11;
+    let pr159 = u3 * x317;
+    let x633 = x85 - 2.0 * x86 + x617 - pr159 - x632;
+    let x634 = u4 + 2.0 * x559;
+    let x635 = u4 * (x133 + x589 + x619 - x634 * pr14);
+    let x636 = x633 * pr10;
+    let x637 = x140 - x635 - x636;
+    let x638 = u4 * (2.0 * x134 + u4 * x383);
+    let x639 = x5 * x594;
+    let x640 = x633 * pr7;
+    let x641 = x591 * pr12;
+    let x642 = x638 + x639 - x640 - x641;
+    let x643 = x3 * x642 + x2 * x637;
+    let pr246 = u5 * l5;
+    let x644 = x41 * pr246;
+    let x645 = l6 * x452;
+    let x646 = u5 * pr9;
+    let x647 = pr92;
+    let x648 = x646 + x647;
+    let x649 = l6 * x648;
+    let x650 = x44 * pr246;
+    let x651 = x149 * pr12;
+    let x652 = x150 * pr11;
+    let pr169 = u5 * d4;
+    let x653 = x41 * pr169;
+    let pr60 = l6 * pr2;
+    let x654 = u9 * pr60;
+    let x655 = x649 + x650 + u3 * (x76 + x322 - x335) + x651 + x652 + x653 + x654;
+    let x656 = u4 * x34;
+    let x657 = x44 * pr169;
+    let x658 = u4 * (x458 - x459 + x644 - x645 + l6 * (x451 + x656) - x657);
+    let x659 = x655 * pr10;
+    let x660 = x152 + x658 + x659;
+    let x661 = u4 * (2.0 * x145 - x457);
+    let x662 = x655 * pr7;
+    let x663 = x461 * pr11;
+    let x664 = x462 * pr12;
+    let x665 = pr9 * pr328;
+    let x666 = x661 + x662 - x663 + x664 + x665;
+    let x667 = x2 * x660 + x3 * x666;
+    let x668 = l7 * x488;
+    let x669 = l8 * x495;
+    let x670 = pr9 * pr78;
+    let x671 = x522 * pr5;
+    let x672 = u10 * (x172 - x173);
+    let x673 = d5 * x452;
+    let x674 = x645 + x83 * x452 - x673;
+    let x675 = x4 * x484;
+    let x676 = x5 * x483;
+    let x677 = u5 * x328;
+    let x678 = x675 + x676 - x677;
+    let x679 = u5 * x59;
+    let x680 = x473 * pr75;
+    let x681 = x473 * pr74;
+    let x682 = x679 - x680 + x681;
+    let x683 = l7 * x678;
+    let x684 = l8 * x682;
+    let x685 = x4 * x512;
+    let x686 = x5 * x516;
+    let x687 = pr4 * pr78;
+    let x688 = x522 * pr2;
     let pr330 = u10 * x160;
-    let x706 = pr330;
-    let x707 = x83 * x580;
-    let x708 = d5 * x580;
-    let x709 = x581 + x707 - x708;
-    let x710 = x416 * pr20;
-    let x711 = u3
-        * (x585 - x700 + x701 + x328 * pr40 + u3 * (x65 + x327 - x330 - x331) + x702
-            + x703 - x704 + x705 + x706 + x708 + x710) + x709 * pr40;
-    let x712 = x420 * pr20;
-    let x713 = x2 * x711;
-    let x714 = x667 * pr42;
-    let x715 = x52 * pr96;
-    let x716 = x691 * pr100;
-    let x717 = x670 * pr36;
-    let x718 = pr3 * pr63;
-    let x719 = u4
-        * (x589 - x636 - x646 + x647 - x685 - x686 + x687 - x688 + x689 + x690 - x712);
-    let x720 = x163 - x713 + x714 + x715 + x716 + x717 - x718 + x719;
-    let x721 = l7 * x605;
-    let x722 = l8 * x608;
-    let x723 = x721 - x722;
-    let x724 = x33 * x651;
-    let x725 = x154 + x724;
-    let x726 = u10 * x171;
-    let x727 = d5 * pr42;
-    let pr222 = pr0 * pr20;
-    let x728 = pr222;
-    let x729 = u4 * (x154 - x633 - x634 - x721 + x722 + x724 + x726 + x727 + x728);
-    let x730 = x3 * x711;
-    let x731 = x666 * pr12;
-    let x732 = x667 * pr94;
-    let x733 = x59 * pr96;
-    let x734 = x662 * pr11;
+    let x689 = pr330;
+    let x690 = x83 * x648;
+    let x691 = d5 * x648;
+    let x692 = x649 + x690 - x691;
+    let x693 = x367 * pr20;
+    let x694 = u3
+        * (x653 - x683 + x684 + x333 * pr40 + u3 * (x65 + x332 - x335 - x336) + x685
+            + x686 - x687 + x688 + x689 + x691 + x693) + x692 * pr40;
+    let x695 = x416 * pr20;
+    let x696 = u4
+        * (x507 + x517 - x518 - x657 + x668 + x669 - x670 + x671 - x672 - x673 + x695);
+    let x697 = x2 * x694;
+    let x698 = x538 * pr42;
+    let x699 = x52 * pr96;
+    let x700 = x674 * pr100;
+    let x701 = x541 * pr36;
+    let x702 = pr3 * pr63;
+    let x703 = x163 - x696 - x697 + x698 + x699 + x700 + x701 - x702;
+    let x704 = l7 * x476;
+    let x705 = l8 * x479;
+    let x706 = x704 - x705;
+    let x707 = x33 * x522;
+    let x708 = x154 + x707;
+    let x709 = u10 * x171;
+    let x710 = d5 * pr42;
+    let pr223 = pr0 * pr20;
+    let x711 = pr223;
+    let x712 = u4 * (x154 - x504 - x505 - x704 + x705 + x707 + x709 + x710 + x711);
+    let x713 = x3 * x694;
+    let x714 = x537 * pr12;
+    let x715 = x538 * pr94;
+    let x716 = x59 * pr96;
+    let x717 = x533 * pr11;
     let pr95 = u9 * pr9;
-    let x735 = x670 * pr95;
-    let x736 = x323 * pr63;
-    let x737 = x164 + x729 + x730 + x731 + x732 - x733 + x734 - x735 - x736;
-    let x738 = x3 * x737 - x2 * x720;
-    let x739 = x3 * x195;
-    let x740 = x192 - x739;
-    let x741 = u4 + x189 - x190;
+    let x718 = x541 * pr95;
+    let x719 = x328 * pr63;
+    let x720 = x164 + x712 + x713 + x714 + x715 - x716 + x717 - x718 - x719;
+    let x721 = x3 * x720 - x2 * x703;
+    let x722 = x3 * x195;
+    let x723 = x192 - x722;
+    let x724 = u4 + x189 - x190;
     let pr86 = u5 * x2;
-    let x742 = pr86;
-    let x743 = x192 - x739 + x742;
-    let x744 = x741 * pr34;
-    let x745 = 2.0 * u5 + x182;
-    let x746 = x196 - u3 * (x4 * x743 - x744) - x745 * pr57;
-    let x747 = x741 * pr26;
-    let x748 = x197 - u3 * (x747 + x5 * x743) + x745 * pr99;
-    let x749 = ic11 * x746;
-    let x750 = ic31 * x748;
-    let x751 = x741 * pr10;
-    let x752 = ic31 * x746;
-    let x753 = ic33 * x748;
-    let x754 = x214 - x739;
-    let x755 = x214 - x739 + x742;
-    let x756 = 2.0 * u5 + u6 + x182;
-    let x757 = x506 * pr296;
-    let x758 = x2 * x504;
-    let x759 = x757 - x758;
-    let x760 = x4 * x238;
-    let x761 = x224 + x760;
-    let x762 = x5 * x238;
-    let x763 = x235 - x762;
-    let x764 = u5 * (2.0 * u7 + x183);
+    let x725 = pr86;
+    let x726 = x192 - x722 + x725;
+    let x727 = x724 * pr34;
+    let x728 = 2.0 * u5 + x182;
+    let x729 = x196 - u3 * (x4 * x726 - x727) - x728 * pr57;
+    let x730 = x724 * pr26;
+    let x731 = x197 - u3 * (x730 + x5 * x726) + x728 * pr99;
+    let x732 = ic11 * x729;
+    let x733 = ic31 * x731;
+    let x734 = x724 * pr10;
+    let x735 = ic31 * x729;
+    let x736 = ic33 * x731;
+    let x737 = x214 - x722;
+    let x738 = x214 - x722 + x725;
+    let x739 = 2.0 * u5 + u6 + x182;
+    let x740 = x563 * pr296;
+    let x741 = x2 * x561;
+    let x742 = x740 - x741;
+    let x743 = x4 * x238;
+    let x744 = x224 + x743;
+    let x745 = x5 * x238;
+    let x746 = x235 - x745;
+    let x747 = u5 * (2.0 * u7 + x183);
     let pr37 = u3 * x4;
-    let x765 = x764 - x228 * pr37 - x234 * pr57;
-    let x766 = x10 * x761;
-    let x767 = u7 * x4;
-    let x768 = x235 - x762 + x767;
+    let x748 = x747 - x228 * pr37 - x234 * pr57;
+    let x749 = x10 * x744;
+    let x750 = u7 * x4;
+    let x751 = x235 - x745 + x750;
     let pr124 = u4 * x7;
-    let x769 = x239 - x6 * x765 - u3 * (x757 - x758 + x766) + x768 * pr124;
-    let x770 = u4 + x224 + x760;
-    let x771 = x225 + x226 - x227 + x742;
-    let x772 = u5 + x232 + x233;
-    let x773 = u5 * x238 + u3 * (x770 * pr26 + x5 * x771) - x772 * pr99;
-    let x774 = ie31 * x773;
-    let x775 = ie11 * x769;
-    let x776 = x248 - x249 - x774 - x775;
-    let x777 = u5 * pr6;
-    let x778 = x6 * x503 + x777;
-    let x779 = x2 * x778;
-    let x780 = x506 * pr297;
-    let x781 = x14 * x761;
+    let x752 = x239 - x6 * x748 - u3 * (x740 - x741 + x749) + x751 * pr124;
+    let x753 = u4 + x224 + x743;
+    let x754 = x225 + x226 - x227 + x725;
+    let x755 = u5 + x232 + x233;
+    let x756 = u5 * x238 + u3 * (x753 * pr26 + x5 * x754) - x755 * pr99;
+    let x757 = ie31 * x756;
+    let x758 = ie11 * x752;
+    let x759 = x248 - x249 - x757 - x758;
+    let x760 = u5 * pr6;
+    let x761 = x6 * x560 + x760;
+    let x762 = x2 * x761;
+    let x763 = x563 * pr297;
+    let x764 = x14 * x744;
     let pr123 = u4 * x6;
-    let x782 = x240 + u3 * (x779 - x780 + x781) - x768 * pr123 - x7 * x765;
-    let x783 = ie22 * x782;
-    let x784 = x250 - x251 + x783;
-    let x785 = ie33 * x773;
-    let x786 = ie31 * x769;
-    let x787 = x4 * x274;
-    let x788 = x224 + x787;
-    let x789 = x5 * x274;
-    let x790 = x235 - x789;
-    let x791 = x764 - x269 * pr37 - x272 * pr57;
-    let x792 = x10 * x788;
-    let x793 = x235 + x767 - x789;
-    let x794 = if11
-        * (u7 * x267 - x6 * x791 - u3 * (x757 - x758 + x792) + x793 * pr124
+    let x765 = x240 + u3 * (x762 - x763 + x764) - x751 * pr123 - x7 * x748;
+    let x766 = ie22 * x765;
+    let x767 = x250 - x251 + x766;
+    let x768 = ie33 * x756;
+    let x769 = ie31 * x752;
+    let x770 = x4 * x274;
+    let x771 = x224 + x770;
+    let x772 = x5 * x274;
+    let x773 = x235 - x772;
+    let x774 = x747 - x269 * pr37 - x272 * pr57;
+    let x775 = x10 * x771;
+    let x776 = x235 + x750 - x772;
+    let x777 = if11
+        * (u7 * x267 - x6 * x774 - u3 * (x740 - x741 + x775) + x776 * pr124
             - x223 * x267);
-    let x795 = x276 + x794;
-    let x796 = x14 * x788;
-    let x797 = u3 * (x779 - x780 + x796);
-    let x798 = x793 * pr123;
-    let x799 = x7 * x791;
-    let x800 = x240 + x797 - x798 - x799;
-    let x801 = u4 + x224 + x787;
-    let x802 = x225 - x227 + x268 + x742;
-    let x803 = u5 + x232 + x271;
-    let x804 = if11
-        * (u5 * x274 + u3 * (x801 * pr26 + x5 * x802) - x803 * pr99 + x221 * x267);
-    let x805 = x2 * x557;
-    let x806 = u4 * x311;
-    let x807 = x286 - x805 + x806;
-    let x808 = u3 * x444;
-    let x809 = u4 * pr2;
-    let x810 = x281 + x808 - x809;
-    let x811 = u4 * pr4;
-    let x812 = x282 + u3 * x442 + x811;
-    let x813 = x283 * pr58 - x398 * x810 - x311 * x812;
-    let x814 = x812 * pr4;
-    let x815 = x810 * pr2;
-    let x816 = x284 + x814 - x815;
-    let x817 = x810 * pr5;
-    let x818 = x812 * pr9;
-    let x819 = x285 + x817 - x818;
-    let x820 = x33 * x810 + x34 * x812;
-    let pr362 = x34 * x810;
-    let x821 = pr362;
-    let x822 = x33 * x812;
-    let x823 = x821 - x822;
-    let x824 = x32 * x283 + x31 * x823;
-    let x825 = x31 * x283 - x32 * x823;
-    let x826 = x813 * pr4;
-    let x827 = x311 * x816;
-    let x828 = x820 * pr9;
-    let x829 = x32 * x824;
-    let x830 = x31 * x825;
-    let x831 = u9 + x829 + x830;
-    let x832 = u4 * (x578 + x579 + x34 * x819 + x828) + u9 * x810 - x831 * pr101
-        - u3 * (x286 - x805 + x806 + x826 + x827);
+    let x778 = x276 + x777;
+    let x779 = x14 * x771;
+    let x780 = u3 * (x762 - x763 + x779);
+    let x781 = x776 * pr123;
+    let x782 = x7 * x774;
+    let x783 = x240 + x780 - x781 - x782;
+    let x784 = u4 + x224 + x770;
+    let x785 = x225 - x227 + x268 + x725;
+    let x786 = u5 + x232 + x271;
+    let x787 = if11
+        * (u5 * x274 + u3 * (x784 * pr26 + x5 * x785) - x786 * pr99 + x221 * x267);
+    let x788 = x2 * x452;
+    let x789 = u4 * x319;
+    let x790 = x286 - x788 + x789;
+    let x791 = u3 * x428;
+    let x792 = u4 * pr2;
+    let x793 = x281 + x791 - x792;
+    let x794 = u4 * pr4;
+    let x795 = x282 + u3 * x426 + x794;
+    let x796 = x283 * pr58 - x405 * x793 - x319 * x795;
+    let x797 = x795 * pr4;
+    let x798 = x793 * pr2;
+    let x799 = x284 + x797 - x798;
+    let x800 = x793 * pr5;
+    let x801 = x795 * pr9;
+    let x802 = x285 + x800 - x801;
+    let x803 = x33 * x793 + x34 * x795;
+    let pr361 = x34 * x793;
+    let x804 = pr361;
+    let x805 = x33 * x795;
+    let x806 = x804 - x805;
+    let x807 = x32 * x283 + x31 * x806;
+    let x808 = x31 * x283 - x32 * x806;
+    let x809 = x796 * pr4;
+    let x810 = x319 * x799;
+    let x811 = x803 * pr9;
+    let x812 = x32 * x807;
+    let x813 = x31 * x808;
+    let x814 = u9 + x812 + x813;
+    let x815 = u4 * (x646 + x647 + x34 * x802 + x811) + u9 * x793 - x814 * pr101
+        - u3 * (x286 - x788 + x789 + x809 + x810);
     let pr125 = u4 * x44;
-    let x833 = pr125;
-    let x834 = x44 * x816;
-    let x835 = x833 + x834;
-    let x836 = x41 * pr86;
-    let x837 = x41 * x813;
-    let x838 = x44 * x820;
-    let x839 = x31 * x824;
-    let x840 = x32 * x825;
-    let x841 = u3 * (x3 * x835 + x836 - x837) - u4 * (u5 * x44 + x838)
-        - u5 * (x839 - x840);
-    let x842 = x288 - ih33 * x812;
-    let pr209 = ih22 * x810;
-    let x843 = ih31 * x832 - ih11 * x841 + x810 * x842 + x812 * pr209;
-    let x844 = u5 * pr2;
-    let x845 = pr95;
-    let x846 = x844 + x845;
-    let x847 = x2 * x846;
-    let x848 = u5 * pr5;
-    let x849 = pr93;
-    let x850 = x848 - x849;
-    let x851 = x398 * x816;
-    let x852 = x813 * pr2;
-    let x853 = x820 * pr5;
-    let x854 = u4 * (x848 - x849 + x853 - x33 * x819) + u9 * x812 - x831 * pr61
-        - u3 * (x3 * pr36 - u4 * x398 - x847 - x851 + x852);
-    let pr354 = ih31 * x812;
-    let x855 = pr354;
-    let x856 = x287 - x855;
-    let x857 = ih22 * x854;
-    let x858 = x283 * x842;
-    let x859 = x812 * x856;
-    let x860 = x857 - x858 - x859;
-    let x861 = ih33 * x832;
-    let x862 = ih31 * x841;
-    let x863 = x283 * pr209;
-    let x864 = x810 * x856;
-    let x865 = x861 - x862 + x863 - x864;
-    let x866 = u4 * x326;
-    let x867 = x3 * x605;
-    let x868 = x2 * x617;
-    let x869 = u9 + u10;
-    let x870 = u3 * x448;
-    let x871 = u5 * pr0;
-    let x872 = u4 * x416;
-    let x873 = x38 * x869;
-    let x874 = x870 + x871 - x872 - x873;
-    let x875 = x37 * x869;
-    let x876 = x875 + u3 * x446 + u4 * x318 + u5 * pr3;
-    let x877 = x318 * x876;
-    let x878 = x416 * x874;
-    let x879 = x295 + x877 - x878;
-    let x880 = x62 * x294 - x326 * x876 + x422 * x874;
-    let x881 = x876 * pr3;
-    let x882 = x874 * pr0;
-    let x883 = x296 - x881 - x882;
-    let x884 = x323 * x876;
-    let x885 = x420 * x874;
-    let x886 = x297 + x884 + x885;
-    let x887 = x294 * pr31 + x317 * x876 - x414 * x874;
-    let x888 = x294 * pr32 - x316 * x876 + x415 * x874;
-    let x889 = x38 * x876;
-    let x890 = x37 * x874;
-    let x891 = x889 + x890;
-    let x892 = x35 * x891;
-    let x893 = x298 - x892;
-    let x894 = x36 * x891;
-    let x895 = x299 + x894;
-    let x896 = x35 * x895;
-    let x897 = x36 * x893;
-    let x898 = u9 * (u11 + x896 + x897) + u10 * (2.0 * u11 + x291 + x292 - x293);
-    let x899 = x326 * x879;
-    let x900 = x318 * x880;
-    let x901 = x886 * pr3;
-    let x902 = x323 * x883;
-    let x903 = x316 * x887;
-    let x904 = x317 * x888;
-    let x905 = u3 * (x866 + x867 - x868 + x899 + x900) + u5 * (x603 - x604 + x903 + x904)
-        - u11 * x874 - u4 * (x692 + x693 - x694 + x901 + x902) - x38 * x898;
-    let x906 = x3 * x608;
-    let x907 = x2 * x624;
-    let x908 = u4 * x62;
-    let x909 = x62 * x879;
-    let x910 = x56 * x880;
-    let x911 = x52 * x886;
-    let x912 = x59 * x883;
-    let x913 = x887 * pr32;
-    let x914 = x888 * pr31;
-    let x915 = x36 * x895;
-    let x916 = x35 * x893;
-    let x917 = u4 * (x696 - x697 + x698 + x911 - x912) + u9 * (x915 - x916) + u10 * x891
-        - u5 * (x606 + x607 + x913 - x914) - u3 * (x906 + x907 + x908 + x909 - x910);
-    let pr359 = ij31 * x876;
-    let x918 = pr359;
-    let x919 = x303 + x918;
-    let x920 = ij11 * x905;
-    let x921 = ij31 * x917;
-    let x922 = x874 * x919;
-    let pr213 = ij22 * x294;
-    let x923 = x874 * pr213;
-    let x924 = x920 + x921 + x922 - x923;
-    let x925 = x37 * x602;
-    let x926 = u11 * pr3;
-    let x927 = x925 + x926;
-    let x928 = x37 * x608;
-    let x929 = u11 * pr33;
-    let x930 = x928 - x929;
-    let x931 = x32 * x930;
-    let x932 = x300 + x931;
-    let x933 = x31 * x930;
-    let x934 = x301 - x933;
-    let x935 = u5 * x416;
-    let x936 = x5 * x932;
-    let x937 = x4 * x934;
-    let x938 = x935 + x936 - x937;
-    let x939 = x3 * x927;
-    let x940 = x2 * x938;
-    let x941 = u5 * x420;
-    let x942 = x4 * x932;
-    let x943 = x5 * x934;
-    let x944 = x416 * x880;
-    let x945 = x422 * x879;
-    let x946 = x886 * pr0;
-    let x947 = x420 * x883;
-    let x948 = x415 * x887;
-    let x949 = x414 * x888;
-    let x950 = u4 * (x941 - x942 - x943 - x946 - x947) + u11 * x876
-        - u5 * (x925 + x926 + x948 + x949) - u3 * (x939 - x940 + u4 * x422 + x944 + x945)
-        - x37 * x898;
-    let x951 = ij11 * x876;
-    let x952 = x302 + x951;
-    let x953 = ij22 * x950;
-    let x954 = x294 * x952;
-    let x955 = x876 * x919;
-    let x956 = x953 + x954 - x955;
-    let pr357 = ij22 * x874;
-    let x957 = ij31 * x905 + ij33 * x917 + x876 * pr357 - x874 * x952;
-    let x958 = x44 * x843;
-    let x959 = x2 * pr13;
-    let x960 = x3 * x348 + x959;
-    let x961 = x2 * pr14 + x3 * x352;
-    let x962 = x2 * pr43 - x3 * x356;
-    let x963 = x3 * x360 - x2 * x361;
-    let x964 = x15 * ir0;
-    let x965 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x964;
-    let x966 = x3 * ir0;
+    let x816 = pr125;
+    let x817 = x44 * x799;
+    let x818 = x816 + x817;
+    let x819 = x41 * pr86;
+    let x820 = x41 * x796;
+    let x821 = x44 * x803;
+    let x822 = x31 * x807;
+    let x823 = x32 * x808;
+    let x824 = u3 * (x3 * x818 + x819 - x820) - u4 * (u5 * x44 + x821)
+        - u5 * (x822 - x823);
+    let x825 = x288 - ih33 * x795;
+    let pr210 = ih22 * x793;
+    let x826 = ih31 * x815 - ih11 * x824 + x793 * x825 + x795 * pr210;
+    let x827 = u5 * pr2;
+    let x828 = pr95;
+    let x829 = x827 + x828;
+    let x830 = x2 * x829;
+    let x831 = u5 * pr5;
+    let x832 = pr93;
+    let x833 = x831 - x832;
+    let x834 = x405 * x799;
+    let x835 = x796 * pr2;
+    let x836 = x803 * pr5;
+    let x837 = u4 * (x831 - x832 + x836 - x33 * x802) + u9 * x795 - x814 * pr61
+        - u3 * (x3 * pr36 - u4 * x405 - x830 - x834 + x835);
+    let pr353 = ih31 * x795;
+    let x838 = pr353;
+    let x839 = x287 - x838;
+    let x840 = ih22 * x837;
+    let x841 = x283 * x825;
+    let x842 = x795 * x839;
+    let x843 = x840 - x841 - x842;
+    let x844 = ih33 * x815;
+    let x845 = ih31 * x824;
+    let x846 = x283 * pr210;
+    let x847 = x793 * x839;
+    let x848 = x844 - x845 + x846 - x847;
+    let x849 = u4 * x331;
+    let x850 = x3 * x476;
+    let x851 = x2 * x488;
+    let x852 = u9 + u10;
+    let x853 = u3 * x432;
+    let x854 = u5 * pr0;
+    let x855 = u4 * x367;
+    let x856 = x38 * x852;
+    let x857 = x853 + x854 - x855 - x856;
+    let x858 = x37 * x852;
+    let x859 = x858 + u3 * x430 + u4 * x373 + u5 * pr3;
+    let x860 = x373 * x859;
+    let x861 = x367 * x857;
+    let x862 = x295 + x860 - x861;
+    let x863 = x62 * x294 - x331 * x859 - x419 * x857;
+    let x864 = x859 * pr3;
+    let x865 = x857 * pr0;
+    let x866 = x296 - x864 - x865;
+    let x867 = x328 * x859;
+    let x868 = x416 * x857;
+    let x869 = x297 + x867 + x868;
+    let x870 = x294 * pr31 + x324 * x859 - x365 * x857;
+    let x871 = x294 * pr32 - x325 * x859 + x366 * x857;
+    let x872 = x38 * x859;
+    let x873 = x37 * x857;
+    let x874 = x872 + x873;
+    let x875 = x35 * x874;
+    let x876 = x298 - x875;
+    let x877 = x36 * x874;
+    let x878 = x299 + x877;
+    let x879 = x35 * x878;
+    let x880 = x36 * x876;
+    let x881 = u9 * (u11 + x879 + x880) + u10 * (2.0 * u11 + x291 + x292 - x293);
+    let x882 = x331 * x862;
+    let x883 = x373 * x863;
+    let x884 = x869 * pr3;
+    let x885 = x328 * x866;
+    let x886 = x325 * x870;
+    let x887 = x324 * x871;
+    let x888 = u3 * (x849 + x850 - x851 + x882 + x883) + u5 * (x474 - x475 + x886 + x887)
+        - u11 * x857 - u4 * (x675 + x676 - x677 + x884 + x885) - x38 * x881;
+    let x889 = x3 * x479;
+    let x890 = x2 * x495;
+    let x891 = u4 * x62;
+    let x892 = x62 * x862;
+    let x893 = x56 * x863;
+    let x894 = x52 * x869;
+    let x895 = x59 * x866;
+    let x896 = x870 * pr32;
+    let x897 = x871 * pr31;
+    let x898 = x36 * x878;
+    let x899 = x35 * x876;
+    let x900 = u4 * (x679 - x680 + x681 + x894 - x895) + u9 * (x898 - x899) + u10 * x874
+        - u5 * (x477 + x478 + x896 - x897) - u3 * (x889 + x890 + x891 + x892 - x893);
+    let pr358 = ij31 * x859;
+    let x901 = pr358;
+    let x902 = x303 + x901;
+    let x903 = ij11 * x888;
+    let x904 = ij31 * x900;
+    let x905 = x857 * x902;
+    let pr214 = ij22 * x294;
+    let x906 = x857 * pr214;
+    let x907 = x903 + x904 + x905 - x906;
+    let x908 = x37 * x473;
+    let x909 = u11 * pr3;
+    let x910 = x908 + x909;
+    let x911 = x37 * x479;
+    let x912 = u11 * pr33;
+    let x913 = x911 - x912;
+    let x914 = x32 * x913;
+    let x915 = x300 + x914;
+    let x916 = x31 * x913;
+    let x917 = x301 - x916;
+    let x918 = u5 * x367;
+    let x919 = x5 * x915;
+    let x920 = x4 * x917;
+    let x921 = x918 + x919 - x920;
+    let x922 = x3 * x910;
+    let x923 = x2 * x921;
+    let x924 = u5 * x416;
+    let x925 = x4 * x915;
+    let x926 = x5 * x917;
+    let x927 = x419 * x862;
+    let x928 = x367 * x863;
+    let x929 = x869 * pr0;
+    let x930 = x416 * x866;
+    let x931 = x366 * x870;
+    let x932 = x365 * x871;
+    let x933 = u3 * (u4 * x419 - x922 + x923 + x927 - x928)
+        + u4 * (x924 - x925 - x926 - x929 - x930) + u11 * x859
+        - u5 * (x908 + x909 + x931 + x932) - x37 * x881;
+    let x934 = ij11 * x859;
+    let x935 = x302 + x934;
+    let x936 = ij22 * x933;
+    let x937 = x294 * x935;
+    let x938 = x859 * x902;
+    let x939 = x936 + x937 - x938;
+    let pr356 = ij22 * x857;
+    let x940 = ij31 * x888 + ij33 * x900 + x859 * pr356 - x857 * x935;
+    let x941 = x44 * x826;
+    let x942 = x2 * pr13;
+    let x943 = x3 * x379 + x942;
+    let x944 = x2 * pr14 + x3 * x383;
+    let x945 = x2 * pr43 - x3 * x387;
+    let x946 = x3 * x391 - x2 * x392;
+    let x947 = x15 * ir0;
+    let x948 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x947;
+    let x949 = x3 * ir0;
     let pr140 = x6 * x15;
-    let x967 = pr140 * ir0;
+    let x950 = pr140 * ir0;
     let pr316 = x10 * x15;
-    let x968 = pr316 * ir0;
-    let x969 = u7 * x11;
-    let x970 = u7 * x15;
-    let x971 = x3 * x778;
-    let x972 = x506 * pr71;
-    let x973 = x971 + x972;
-    let x974 = d4 * pr125;
-    let x975 = d4 * pr58;
-    let x976 = l3 * x14;
-    let x977 = x90 + x976;
-    let x978 = x2 * pr36;
-    let x979 = x56 * pr113;
-    let x980 = x59 * pr113;
-    let x981 = x31 * pr146;
-    let x982 = x32 * pr146;
-    let x983 = x105 * pr24;
-    let x984 = x106 * pr24;
-    let x985 = x176 - x34 * x74;
-    let x986 = x64 + x983;
-    let x987 = x68 + x984;
-    let x988 = u3 * x14;
-    let x989 = ie11 * x10;
-    let x990 = ie31 * pr26;
-    let x991 = x989 - x990;
-    let x992 = ie31 * x10;
-    let x993 = ie33 * pr26;
-    let x994 = x992 - x993;
-    let x995 = ih11 * pr58;
-    let x996 = ij33 * x62;
-    let x997 = ic33 * x186;
-    let x998 = x198 + x997;
-    let x999 = x188 * x998;
-    let x1000 = ic11 * x187;
-    let x1001 = x202 + x1000;
-    let x1002 = x186 * x200;
-    let x1003 = x187 * x1001;
-    let x1004 = x187 * x203;
-    let x1005 = x186 * x998;
-    let x1006 = pr21 * pr29;
-    let x1007 = pr6 * pr21;
-    let x1008 = x186 * x243;
-    let x1009 = x833 - x41 * pr10;
-    let x1010 = x44 * x1009;
-    let x1011 = x56 * pr10 - u4 * x59;
-    let x1012 = x62 * x1011;
-    let x1013 = x14 * x221;
-    let x1014 = x10 * x222;
-    let x1015 = ie31 * x222.powi(2i32);
-    let x1016 = x223 * pr176;
+    let x951 = pr316 * ir0;
+    let x952 = u7 * x11;
+    let x953 = u7 * x15;
+    let x954 = x3 * x761;
+    let x955 = x563 * pr71;
+    let x956 = x954 + x955;
+    let x957 = pr46;
+    let x958 = d4 * pr125;
+    let x959 = d4 * pr58;
+    let x960 = x0 * x142;
+    let x961 = l3 * x14;
+    let x962 = x90 + x961;
+    let x963 = x2 * pr36;
+    let x964 = x56 * pr113;
+    let x965 = x59 * pr113;
+    let x966 = x31 * pr146;
+    let x967 = x32 * pr146;
+    let x968 = x105 * pr24;
+    let x969 = x106 * pr24;
+    let x970 = x176 - x34 * x74;
+    let x971 = x64 + x968;
+    let x972 = x68 + x969;
+    let x973 = x1 * x142;
+    let x974 = u3 * x14;
+    let x975 = ie11 * x10;
+    let x976 = ie31 * pr26;
+    let x977 = x975 - x976;
+    let x978 = ie31 * x10;
+    let x979 = ie33 * pr26;
+    let x980 = x978 - x979;
+    let x981 = ih11 * pr58;
+    let x982 = ij33 * x62;
+    let x983 = ic33 * x186;
+    let x984 = x198 + x983;
+    let x985 = x188 * x984;
+    let x986 = ic11 * x187;
+    let x987 = x202 + x986;
+    let x988 = x186 * x200;
+    let x989 = x187 * x987;
+    let x990 = x187 * x203;
+    let x991 = x186 * x984;
+    let x992 = pr21 * pr29;
+    let x993 = pr6 * pr21;
+    let x994 = x186 * x243;
+    let x995 = x816 - x41 * pr10;
+    let x996 = x44 * x995;
+    let x997 = x56 * pr10 - u4 * x59;
+    let x998 = x62 * x997;
+    let x999 = x14 * x221;
+    let x1000 = x10 * x222;
+    let x1001 = ie31 * x222.powi(2i32);
+    let x1002 = x223 * pr176;
     let pr175 = ie11 * x222;
-    let x1017 = x223 * pr175;
-    let x1018 = x222 * pr272;
-    let x1019 = ie11 * x222.powi(2i32);
-    let x1020 = x221 * x243;
-    let x1021 = x10 * x267;
-    let x1022 = x1013 + x1021;
-    let x1023 = x1014 - x1021;
-    let x1024 = x221 * pr133;
-    let x1025 = x232 - x271;
-    let x1026 = u3 * x110;
-    let x1027 = u4 * x105;
-    let x1028 = u5 * x55;
-    let x1029 = x1026 + x1027 + x1028;
-    let x1030 = d5 * pr2;
-    let x1031 = ij33 * x110;
-    let x1032 = ie11 * pr54;
-    let x1033 = ie31 * x4;
-    let x1034 = ie31 * pr54;
-    let x1035 = ih11 * x44;
-    let x1036 = ih31 * x44;
-    let x1037 = ij33 * x59;
-    let x1038 = d5 * pr5;
-    let x1039 = ij33 * x105;
-    let x1040 = ij33 * x55;
-    let x1041 = ij31 * x38;
-    let x1042 = x110 * pr24;
-    let x1043 = 2.0 * pr167 + 2.0 * (x96 * pr10);
-    let x1044 = 2.0 * x124 - 2.0 * x135;
-    let x1045 = x4 * pr102;
-    let x1046 = x191 * pr34;
-    let x1047 = x191 * pr26;
-    let x1048 = x3 * x203;
-    let x1049 = x7 * x11;
-    let x1050 = pr140;
+    let x1003 = x223 * pr175;
+    let x1004 = x222 * pr272;
+    let x1005 = ie11 * x222.powi(2i32);
+    let x1006 = x221 * x243;
+    let x1007 = x10 * x267;
+    let x1008 = x999 + x1007;
+    let x1009 = x1000 - x1007;
+    let x1010 = x221 * pr133;
+    let x1011 = x232 - x271;
+    let x1012 = u3 * x110;
+    let x1013 = u4 * x105;
+    let x1014 = u5 * x55;
+    let x1015 = x1012 + x1013 + x1014;
+    let x1016 = d5 * pr2;
+    let x1017 = ij33 * x110;
+    let x1018 = ie11 * pr54;
+    let x1019 = ie31 * x4;
+    let x1020 = ie31 * pr54;
+    let x1021 = ih11 * x44;
+    let x1022 = ih31 * x44;
+    let x1023 = ij33 * x59;
+    let x1024 = d5 * pr5;
+    let x1025 = ij33 * x105;
+    let x1026 = ij33 * x55;
+    let x1027 = ij31 * x38;
+    let x1028 = x110 * pr24;
+    let x1029 = 2.0 * pr167 + 2.0 * (x96 * pr10);
+    let x1030 = 2.0 * x124 - 2.0 * x135;
+    let x1031 = x4 * pr102;
+    let x1032 = x191 * pr34;
+    let x1033 = x191 * pr26;
+    let x1034 = x3 * x203;
+    let x1035 = x7 * x11;
+    let x1036 = pr140;
     let pr312 = x7 * x15;
-    let x1051 = pr312;
-    let x1052 = x451 - x1051;
-    let x1053 = u5 * x1052;
-    let x1054 = x15 * x247;
-    let x1055 = x222 * x260;
-    let x1056 = x243 * pr28;
-    let x1057 = x223 * x256;
-    let x1058 = x11 * x247;
-    let x1059 = x221 * x260;
-    let x1060 = x15 * x243;
-    let x1061 = x222 * x256;
-    let x1062 = x59 * x63;
-    let x1063 = x188 * x212;
+    let x1037 = pr312;
+    let x1038 = x435 - x1037;
+    let x1039 = u5 * x1038;
+    let x1040 = x15 * x247;
+    let x1041 = x222 * x260;
+    let x1042 = x243 * pr28;
+    let x1043 = x223 * x256;
+    let x1044 = x11 * x247;
+    let x1045 = x221 * x260;
+    let x1046 = x15 * x243;
+    let x1047 = x222 * x256;
+    let x1048 = x59 * x63;
+    let x1049 = x188 * x212;
     let pr131 = ic22 * x188;
-    let x1064 = x5 * pr131;
-    let x1065 = x193 + x194 - 2.0 * pr10;
-    let x1066 = ic22 * x1065;
-    let x1067 = x5 * x200;
-    let x1068 = x187 * x209;
-    let x1069 = x186 * x212;
-    let x1070 = x4 * x203;
+    let x1050 = x5 * pr131;
+    let x1051 = x193 + x194 - 2.0 * pr10;
+    let x1052 = ic22 * x1051;
+    let x1053 = x5 * x200;
+    let x1054 = x187 * x209;
+    let x1055 = x186 * x212;
+    let x1056 = x4 * x203;
     let pr132 = id22 * x213;
-    let x1071 = x5 * pr132;
-    let x1072 = x222 * x266;
-    let x1073 = x247 * pr6;
-    let x1074 = u7 * pr29;
+    let x1057 = x5 * pr132;
+    let x1058 = x222 * x266;
+    let x1059 = x247 * pr6;
+    let x1060 = u7 * pr29;
     let pr313 = x7 * pr11;
-    let x1075 = pr313;
-    let x1076 = x5 * x243;
-    let x1077 = x223 * x263;
-    let x1078 = x247 * pr29;
-    let x1079 = x221 * x266;
-    let x1080 = x222 * x263;
-    let x1081 = x56.powi(2i32);
-    let x1082 = x56 * pr32;
-    let x1083 = ic22 * x187;
-    let x1084 = id22 * x187;
-    let x1085 = x7 * x10;
-    let x1086 = x6 * x14;
-    let x1087 = x1085 + x1086;
-    let x1088 = x6.powi(2i32);
-    let x1089 = x6 * pr133;
-    let x1090 = pr36;
-    let x1091 = x52 * x62;
-    let x1092 = ie33 * x222;
-    let x1093 = ie33 * x221;
-    let x1094 = if11 * x267;
-    let x1095 = pr273;
+    let x1061 = pr313;
+    let x1062 = x5 * x243;
+    let x1063 = x223 * x263;
+    let x1064 = x247 * pr29;
+    let x1065 = x221 * x266;
+    let x1066 = x222 * x263;
+    let x1067 = x56 * pr32;
+    let x1068 = ic22 * x187;
+    let x1069 = id22 * x187;
+    let x1070 = x7 * x10;
+    let x1071 = x6 * x14;
+    let x1072 = x1070 + x1071;
+    let x1073 = x6.powi(2i32);
+    let x1074 = x6 * pr133;
+    let x1075 = pr36;
+    let x1076 = x52 * x62;
+    let x1077 = ie33 * x222;
+    let x1078 = ie33 * x221;
+    let x1079 = if11 * x267;
+    let x1080 = pr273;
     let pr269 = id22 * x191;
-    let x1096 = x2 * pr269;
-    let pr270 = id22 * x1065;
-    let x1097 = pr270;
-    let x1098 = mc * x93;
-    let x1099 = x44.powi(2i32) + x41.powi(2i32);
+    let x1081 = x2 * pr269;
+    let pr270 = id22 * x1051;
+    let x1082 = pr270;
+    let x1083 = x44.powi(2i32) + x41.powi(2i32);
+    let x1084 = x1 * x370;
+    let x1085 = pr15 * pr62 - mh * (x1 * x372 - x0 * x323) - mj * (x1 * x375 + x0 * x338)
+        + mc * (x101 + x98 * pr15) + me * (x0 * x314 + x1084) + mf * (x973 + x0 * x317);
+    let pr174 = mf * x385;
+    let pr148 = mh * x389;
+    let pr135 = x1 * mj;
+    let pr172 = me * x1;
+    let pr90 = x1 * x2;
+    let x1086 = x1 * pr174 - x1 * pr148 - x395 * pr135 - x382 * pr172 - x396 * pr90;
+    let x1087 = me * (x0 * x341 - x370 * pr16);
+    let x1088 = x113 + x143 + x1087 + mh * (x0 * x349 - x399 * pr16)
+        + mj * (x0 * x359 + x402 * pr16);
+    let pr22 = d3 * mf;
+    let x1089 = (x0 * pr6 + x1 * x14) * pr22;
+    let x1090 = me * (x131 + x1 * x310) + x1089;
+    let x1091 = (x1 * x405 + x0 * pr2) * pr17;
+    let x1092 = x1091 + mj * (x1 * x409 - x0 * x362);
+    let x1093 = x1 * x413 + x0 * x364;
+    let x1094 = x0 * x367 + x1 * x419;
+    let x1095 = x0 * x370;
+    let x1096 = pr16 * pr62 - mc * (x102 - x98 * pr16) - me * (x1095 - x1 * x314)
+        - mf * (x960 - x1 * x317) + mh * (x1 * x323 + x0 * x372)
+        + mj * (x0 * x375 - x1 * x338);
+    let pr89 = x0 * x2;
+    let pr171 = me * x0;
+    let pr134 = x0 * mj;
+    let x1097 = x396 * pr89 + x382 * pr171 + x0 * pr148 + x395 * pr134 - x0 * pr174;
+    let x1098 = me * (x1 * x341 + x370 * pr15);
+    let x1099 = x114 + x144 + x1098 + mh * (x1 * x349 + x399 * pr15)
+        + mj * (x1 * x359 - x402 * pr15);
+    let x1100 = (x0 * x14 - x1 * pr6) * pr22;
+    let x1101 = x1100 - me * (x132 - x0 * x310);
+    let x1102 = (x1 * pr2 - x0 * x405) * pr17;
+    let x1103 = x1102 - mj * (x1 * x362 + x0 * x409);
+    let x1104 = x1 * x364 - x0 * x413;
+    let x1105 = x0 * x419 - x1 * x367;
     let pr183 = x2 * x96;
-    let x1100 = pr183;
-    let x1101 = rr * x2 - x1100;
-    let pr337 = l6 * x442;
-    let x1102 = pr337;
-    let x1103 = x77 - x568 - x1102;
-    let x1104 = l7 * x446;
-    let x1105 = d5 * x442;
-    let x1106 = x66 - x568 + x1104 - x1105;
-    let x1107 = x15.powi(2i32) * ir0;
-    let x1108 = lam_3 + lam_5;
-    let x1109 = lam_2 + lam_4;
+    let x1106 = pr183;
+    let x1107 = rr * x2 - x1106;
+    let pr337 = l6 * x426;
+    let x1108 = pr337;
+    let x1109 = x77 - x463 - x1108;
+    let x1110 = l7 * x430;
+    let x1111 = d5 * x426;
+    let x1112 = x66 - x463 + x1110 - x1111;
+    let x1113 = x15.powi(2i32) * ir0;
+    let x1114 = lam_3 + lam_5;
+    let x1115 = lam_2 + lam_4;
     let pr122 = u3.powi(2i32) * x3;
-    let x1110 = x1101 * pr122;
-    let pr374 = x93 * pr86;
-    let x1111 = x96 * pr21 + 2.0 * pr374 - x3 * x472;
+    let x1116 = x1107 * pr122;
+    let pr373 = x93 * pr86;
+    let x1117 = x96 * pr21 + 2.0 * pr373 - x3 * x556;
     let pr121 = u3.powi(2i32) * x2;
-    let x1112 = x1101 * pr121;
-    let x1113 = x469 - x1112;
-    let x1114 = x2 * (x468 - x470 + x1112) + x3 * (2.0 * x475 + x1110);
-    let x1115 = x25 + x120 + x121 - x515;
-    let x1116 = x1115 * pr122;
-    let x1117 = x526 - x1116;
-    let x1118 = x342 * pr21;
-    let x1119 = x23 * pr86;
-    let x1120 = l3 * x759 - l4 * (x4 * pr21 + x2 * pr11) + x481 * pr21 + pr13 * pr18
-        - x2 * x514 + x1118 + d3 * x759 + x15 * pr126 - x1119;
-    let x1121 = x1115 * pr121;
-    let x1122 = x499 + x1121;
-    let x1123 = x2 * (x495 + x498 - x500 - x1121) - x3 * (x527 + x528 + x1116);
-    let x1124 = x25 - x515;
-    let x1125 = x1124 * pr122;
-    let x1126 = x551 + x1125;
-    let x1127 = pr14 * pr18 + x1118 - x1119 + x352 * pr21 - x2 * x542
-        + d3 * (x757 - x758 + x970);
-    let x1128 = x1124 * pr121;
-    let x1129 = x537 - x1128;
-    let x1130 = x2 * (x534 + x536 - x538 - x1128) - x3 * (x140 - x550 + x1125);
-    let x1131 = l6 * x807;
-    let x1132 = x329 * pr21;
-    let x1133 = pr35 * pr169;
-    let pr327 = u9 * x444;
-    let x1134 = pr18 * pr43 + l5 * (x836 + x44 * pr21) + x1131 - x356 * pr21 + x2 * x565
-        - x1132 + l6 * pr327 - x1133;
-    let x1135 = x1103 * pr121;
-    let x1136 = x594 - x1135;
-    let x1137 = x1103 * pr122;
-    let x1138 = x591 + x1137;
-    let x1139 = x3 * (x152 + x590 - x1137) - x2 * (x593 - x595 + x596 + x597 + x1135);
-    let x1140 = d5 * x807;
-    let x1141 = u3
-        * (x1132 + x1133 + l7 * (x866 + x867 - x868) - l8 * (x906 + x907 + x908)
-            + x3 * x635 - x361 * pr18 - x2 * x648 - x444 * x651 - x442 * pr78
-            + u10 * (x63 * pr24 - l8 * x110) - x1140 - x448 * pr20)
-        - (x1131 + x83 * x807 - x1140) * pr40;
-    let x1142 = (x1102 - x1105 + x83 * x442) * pr40;
-    let x1143 = x1142 - u3 * x1106;
-    let x1144 = x1143 * pr10;
-    let x1145 = x730 + x1144;
-    let x1146 = x1143 * pr7;
-    let x1147 = x713 - x1146;
-    let x1148 = x2 * (x164 + x729 + x731 + x732 - x733 + x734 - x735 - x736 - x1144)
-        + x3 * (x163 + x714 + x715 + x716 + x717 - x718 + x719 - x1146);
-    let x1149 = x1102 + x2 * x312;
-    let x1150 = x25 + x120 - x2 * x335;
-    let pr347 = mh * x1149;
-    let pr351 = mj * x1106;
-    let pr261 = me * x1150;
-    let pr264 = mf * x1124;
-    let x1151 = x2 * pr62 + pr347 + x2 * pr70 - pr351 - pr261 - pr264;
-    let pr263 = mf * x961;
-    let pr346 = mh * x962;
-    let x1152 = x365 * pr16 + x960 * pr172 + x1 * pr263 + x963 * pr135 - x1 * pr346;
-    let pr173 = me * x340;
-    let x1153 = pr173;
-    let pr262 = mf * x142;
-    let x1154 = pr262;
-    let x1155 = x1098 + x1153 + x1154 - mj * x391 + mh * x378;
-    let x1156 = pr13 * pr41 + x3 * pr19;
+    let x1118 = x1107 * pr121;
+    let x1119 = x605 - x1118;
+    let x1120 = x2 * (x604 - x606 + x1118) + x3 * (2.0 * x601 + x1116);
+    let x1121 = x25 + x120 + x121 - x578;
+    let x1122 = x1121 * pr122;
+    let x1123 = x621 - x1122;
+    let x1124 = x315 * pr21;
+    let x1125 = x23 * pr86;
+    let x1126 = l3 * x742 - l4 * (x4 * pr21 + x2 * pr11) + x568 * pr21 + pr13 * pr18
+        - x2 * x574 + x1124 + d3 * x742 + x15 * pr126 - x1125;
+    let x1127 = x1121 * pr121;
+    let x1128 = x628 + x1127;
+    let x1129 = x2 * (x626 + x627 - x629 - x1127) - x3 * (x622 + x623 + x1122);
+    let x1130 = x25 - x578;
+    let x1131 = x1130 * pr122;
+    let x1132 = x636 + x1131;
+    let x1133 = pr14 * pr18 + x1124 - x1125 + x383 * pr21 - x2 * x590
+        + d3 * (x740 - x741 + x953);
+    let x1134 = x1130 * pr121;
+    let x1135 = x640 - x1134;
+    let x1136 = x2 * (x638 + x639 - x641 - x1134) - x3 * (x140 - x635 + x1131);
+    let x1137 = l6 * x790;
+    let x1138 = x334 * pr21;
+    let x1139 = pr35 * pr169;
+    let pr327 = u9 * x428;
+    let x1140 = pr18 * pr43 + l5 * (x819 + x44 * pr21) + x1137 - x387 * pr21 + x2 * x460
+        - x1138 + l6 * pr327 - x1139;
+    let x1141 = x1109 * pr121;
+    let x1142 = x662 - x1141;
+    let x1143 = x1109 * pr122;
+    let x1144 = x659 + x1143;
+    let x1145 = x3 * (x152 + x658 - x1143) - x2 * (x661 - x663 + x664 + x665 + x1141);
+    let x1146 = d5 * x790;
+    let x1147 = u3
+        * (x1138 + x1139 + l7 * (x849 + x850 - x851) - l8 * (x889 + x890 + x891)
+            + x3 * x506 - x392 * pr18 - x2 * x519 - x428 * x522 - x426 * pr78
+            + u10 * (x63 * pr24 - l8 * x110) - x1146 - x432 * pr20)
+        - (x1137 + x83 * x790 - x1146) * pr40;
+    let x1148 = (x1108 - x1111 + x83 * x426) * pr40;
+    let x1149 = x1148 - u3 * x1112;
+    let x1150 = x1149 * pr10;
+    let x1151 = x713 + x1150;
+    let x1152 = x1149 * pr7;
+    let x1153 = x697 - x1152;
+    let x1154 = x2 * (x164 + x712 + x714 + x715 - x716 + x717 - x718 - x719 - x1150)
+        + x3 * (x163 - x696 + x698 + x699 + x700 + x701 - x702 - x1152);
+    let x1155 = x1108 + x2 * x320;
+    let x1156 = x25 + x120 - x2 * x312;
+    let pr346 = mh * x1155;
+    let pr350 = mj * x1112;
+    let pr261 = me * x1156;
+    let pr264 = mf * x1130;
+    let x1157 = x2 * pr70 + x2 * pr62 + pr346 - pr350 - pr261 - pr264;
+    let pr263 = mf * x944;
+    let pr345 = mh * x945;
+    let x1158 = x396 * pr16 + x943 * pr172 + x1 * pr263 + x946 * pr135 - x1 * pr345;
+    let x1159 = pr13 * pr41 + x3 * pr19;
     let pr320 = x15 * pr22;
-    let x1157 = x1156 * pr172 + x1 * pr320;
-    let x1158 = x3 * x167 - x2 * x404;
-    let pr384 = x444 * pr17;
-    let x1159 = x1 * pr384;
-    let x1160 = x1159 + x1158 * pr135;
-    let x1161 = x3 * x174 - x2 * x411;
-    let x1162 = x93 * pr7;
-    let x1163 = 2.0 * (u5 * x93) + x1162;
-    let x1164 = x473 + u4.powi(2i32) * x93 + x1163 * pr7;
+    let x1160 = x1159 * pr172 + x1 * pr320;
+    let x1161 = x3 * x167 - x2 * x408;
+    let pr383 = x428 * pr17;
+    let x1162 = x1 * pr383;
+    let x1163 = x1162 + x1161 * pr135;
+    let x1164 = x3 * x174 - x2 * x412;
+    let x1165 = x93 * pr7;
+    let x1166 = 2.0 * (u5 * x93) + x1165;
+    let x1167 = x557 + u4.powi(2i32) * x93 + x1166 * pr7;
     let pr157 = u3 * x96;
-    let x1165 = x470 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
-    let x1166 = 2.0 * (u4 * pr248) - x1163 * pr10;
-    let x1167 = x3 * x1164 - x2 * x1166;
-    let x1168 = x3 * x117;
-    let pr47 = x3 * x142;
-    let x1169 = pr47;
-    let x1170 = x126 - x512 - x513 - x523 - x524 + x525 - u3 * (x1168 + x1169);
-    let x1171 = x520 + x521 + u4.powi(2i32) * x510 - x1170 * pr7;
-    let x1172 = x6 * pr11 + u7 * pr6;
-    let x1173 = pr18 * pr29 - x3 * x1172;
-    let x1174 = u4 * x23;
-    let x1175 = u5 * (x26 - x27);
-    let x1176 = d3 * x1173;
-    let x1177 = x498 - x500
+    let x1168 = x606 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
+    let x1169 = 2.0 * (u4 * pr248) - x1166 * pr10;
+    let x1170 = x3 * x1167 - x2 * x1169;
+    let x1171 = x3 * x117;
+    let x1172 = x126 - x572 - x573 - x611 - x619 + x620 - u3 * (x309 + x1171);
+    let x1173 = x585 + x586 + u4.powi(2i32) * x567 - x1172 * pr7;
+    let x1174 = x6 * pr11 + u7 * pr6;
+    let x1175 = pr18 * pr29 - x3 * x1174;
+    let x1176 = u4 * x23;
+    let x1177 = u5 * (x26 - x27);
+    let x1178 = d3 * x1175;
+    let x1179 = x627 - x629
         - u3
-            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1173
-                + u3 * (x27 + x122 - x123 - x138) + x3 * (x486 - x487)
-                - x3 * (x1175 + u7 * pr52) + x1176 + x2 * (u4 * x510 + x1174));
-    let x1178 = u4 * (x125 - x484 - x486 + x487 + x489 - x490) - x1170 * pr10;
-    let x1179 = x2 * x1178 + x3 * x1171;
-    let x1180 = x142 * pr7;
-    let x1181 = x133 - 2.0 * (pr14 * pr252) + x524 + x541 + x1180;
-    let x1182 = u4.powi(2i32) * x142;
-    let x1183 = x1181 * pr7;
-    let x1184 = x545 + x546 + x1182 + x1183;
+            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1175
+                + u3 * (x27 + x122 - x123 - x138) + x3 * (x613 - x614)
+                - x3 * (x1177 + u7 * pr52) + x1178 + x2 * (u4 * x567 + x1176));
+    let x1180 = u4 * (x125 - x612 - x613 + x614 + x616 - x617) - x1172 * pr10;
+    let x1181 = x2 * x1180 + x3 * x1173;
+    let x1182 = x142 * pr7;
+    let x1183 = x133 - 2.0 * (pr14 * pr252) + x589 + x619 + x1182;
+    let x1184 = u4.powi(2i32) * x142;
+    let x1185 = x1183 * pr7;
+    let x1186 = x595 + x596 + x1184 + x1185;
     let pr158 = u3 * x139;
-    let x1185 = u3
-        * (pr158 + x1176 + x3 * (x85 - x531) - x3 * (x86 + x1175)
-            + x2 * (u4 * x142 + x1174));
-    let x1186 = x536 - x538 - x1185;
-    let x1187 = x1181 * pr10 - u4 * (x85 - 2.0 * x86 + x490 - x531);
-    let x1188 = x3 * x1184 + x2 * x1187;
-    let x1189 = x3 * x580 - pr4 * pr18;
-    let x1190 = l6 * x1189;
-    let x1191 = x46 + x78 + x355;
-    let x1192 = u3
-        * (l5 * (x41 * pr18 + x44 * pr46) + x1190 + u3 * x1191 + x3 * (x583 + x584)
-            - x2 * (x974 + u4 * x309) + x3 * (x585 + x586));
-    let x1193 = x595 - x596 - x597 - x1192;
-    let x1194 = x3 * (x75 - x308);
+    let x1187 = u3
+        * (pr158 + x1178 + x3 * (x85 - x632) - x3 * (x86 + x1177)
+            + x2 * (u4 * x142 + x1176));
+    let x1188 = x639 - x641 - x1187;
+    let x1189 = x1183 * pr10 - u4 * (x85 - 2.0 * x86 + x617 - x632);
+    let x1190 = x3 * x1186 + x2 * x1189;
+    let x1191 = x3 * x648 - pr4 * pr18;
+    let x1192 = l6 * x1191;
+    let x1193 = x46 + x78 + x386;
+    let x1194 = u3
+        * (l5 * (x41 * pr18 + x44 * pr46) + x1192 + u3 * x1193 + x3 * (x651 + x652)
+            - x2 * (x958 + u4 * x372) + x3 * (x653 + x654));
+    let x1195 = x663 - x664 - x665 - x1194;
+    let x1196 = x3 * (x75 - x371);
     let pr79 = l6 * pr5;
-    let x1195 = x563 - x564 + x576 - x577 - x589 - u3 * (x975 - x1194) + u9 * pr79;
-    let x1196 = u4 * (x581 + x582 + x583 + x584 + x585 + x586) - x1195 * pr10;
-    let x1197 = u4.powi(2i32) * x309;
-    let x1198 = x1195 * pr7;
-    let x1199 = x572 + x573 - x574 - x1197 + x1198;
-    let x1200 = x2 * x1196 - x3 * x1199;
-    let x1201 = x46 + x68 + x307 + x359;
-    let x1202 = x632 * pr40;
-    let x1203 = u4 * x320;
-    let x1204 = x631 * pr100;
-    let x1205 = d5 * x1189;
-    let x1206 = (x1190 + x83 * x1189 - x1205) * pr40;
-    let x1207 = u3
-        * (l7 * (x318 * pr18 - x3 * x695) + l8 * (x56 * pr18 + x3 * x699) + u3 * x1201
-            - x1202 + x3 * (x702 + x703) - x3 * (x704 - x705) + x3 * pr330 + x1205
-            - x2 * (x974 + x1203 - x1204) + x3 * (x585 + x710));
-    let x1208 = x164 + x731 + x732 - x733 + x734 - x735 - x736 + x1206 + x1207;
-    let x1209 = x3 * (x64 + x319);
-    let x1210 = x3 * (x45 + x306);
-    let x1211 = (x1194 - x3 * (x75 + x630) + x3 * pr336) * pr40;
-    let x1212 = x691 * pr40
-        + u3
-            * (x589 - x646 + x647 - x685 - x686 + x687 - x688 + x689 + x690 - x712
-                - x1211 - u3 * (x1209 - x1210));
-    let x1213 = u4
-        * (x585 - x700 + x701 + x702 + x703 - x704 + x705 + x706 + x708 + x710)
-        + x709 * pr100 + x2 * x1212;
-    let x1214 = u4 * (x1203 - x1204);
-    let x1215 = x3 * x1212;
-    let x1216 = x157 + x678 + x679 - x680 - x681 - x682 - x683 - x1214 - x1215;
-    let x1217 = x2 * x1213 - x3 * x1216;
-    let x1218 = x114 + x144 + x428 + mh * (x1 * x1191 - x309 * pr15)
-        + mj * (x1 * x1201 - x320 * pr15);
-    let pr345 = mh * x309;
-    let pr348 = mj * x320;
-    let x1219 = x1098 + x1153 + x1154 - pr345 - pr348;
-    let x1220 = mc * (x102 + x96 * pr16) + mf * (x425 + x139 * pr16)
-        + me * (x424 + x367 * pr16) - mj * (x0 * x391 - x388 * pr16)
-        + mh * (x375 * pr16 + x0 * x378);
+    let x1197 = x458 - x459 + x644 - x645 - x657 - u3 * (x959 - x1196) + u9 * pr79;
+    let x1198 = u4 * (x649 + x650 + x651 + x652 + x653 + x654) - x1197 * pr10;
+    let x1199 = u4.powi(2i32) * x372;
+    let x1200 = x1197 * pr7;
+    let x1201 = x467 + x468 - x469 - x1199 + x1200;
+    let x1202 = x2 * x1198 - x3 * x1201;
+    let x1203 = x46 + x68 + x307 + x390;
+    let x1204 = x503 * pr40;
+    let x1205 = u4 * x375;
+    let x1206 = x502 * pr100;
+    let x1207 = d5 * x1191;
+    let x1208 = (x1192 + x83 * x1191 - x1207) * pr40;
+    let x1209 = u3
+        * (l7 * (x373 * pr18 - x3 * x678) + l8 * (x56 * pr18 + x3 * x682) + u3 * x1203
+            - x1204 + x3 * (x685 + x686) - x3 * (x687 - x688) + x3 * pr330 + x1207
+            - x2 * (x958 + x1205 - x1206) + x3 * (x653 + x693));
+    let x1210 = x164 + x714 + x715 - x716 + x717 - x718 - x719 + x1208 + x1209;
+    let x1211 = x3 * (x64 + x374);
+    let x1212 = x3 * (x45 + x306);
+    let x1213 = (x1196 - x3 * (x75 + x501) + x3 * pr336) * pr40;
+    let x1214 = u3
+        * (x517 - x518 - x657 + x668 + x669 - x670 + x671 - x672 - x673 + x695 + x1213
+            + u3 * (x1211 - x1212)) - x674 * pr40;
+    let x1215 = u4
+        * (x653 - x683 + x684 + x685 + x686 - x687 + x688 + x689 + x691 + x693)
+        - x2 * x1214 + x692 * pr100;
+    let x1216 = u4 * (x1205 - x1206);
+    let x1217 = x3 * x1214;
+    let x1218 = x157 + x549 + x550 - x551 - x552 - x553 - x554 - x1216 + x1217;
+    let x1219 = x2 * x1215 - x3 * x1218;
+    let x1220 = x114 + x144 + x1098 + mh * (x1 * x1193 - x372 * pr15)
+        + mj * (x1 * x1203 - x375 * pr15);
+    let x1221 = mc * (x102 + x96 * pr16) + mf * (x960 + x139 * pr16)
+        + me * (x1095 + x341 * pr16) - mj * (x0 * x402 - x359 * pr16)
+        + mh * (x349 * pr16 + x0 * x399);
     let pr104 = mf * pr14;
-    let x1221 = x99 * pr104;
+    let x1222 = x99 * pr104;
     let pr49 = x4 * x128;
     let pr50 = x5 * x128;
     let pr260 = me * x7;
-    let x1222 = (pr16 * pr49 + x0 * pr50) * pr260 + x1221;
-    let x1223 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x404 + x401 * pr16);
-    let x1224 = x0 * x411 - x409 * pr16;
-    let x1225 = x0 * x420 + x416 * pr16;
-    let x1226 = x1074 - x1075;
-    let x1227 = x1045 + l3 * x1226 + u3 * x977 - pr11 * pr13 + d3 * x1226;
-    let x1228 = x527 + u5.powi(2i32) * pr13;
-    let x1229 = u4 * (2.0 * x492 + pr13 * pr57) + x5 * x1228 - x1227 * pr7
+    let x1223 = (pr16 * pr49 + x0 * pr50) * pr260 + x1222;
+    let x1224 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x408 + x362 * pr16);
+    let x1225 = x0 * x412 - x364 * pr16;
+    let x1226 = x0 * x416 + x367 * pr16;
+    let x1227 = x1060 - x1061;
+    let x1228 = x1031 + l3 * x1227 + u3 * x962 - pr11 * pr13 + d3 * x1227;
+    let x1229 = x622 + u5.powi(2i32) * pr13;
+    let x1230 = u4 * (2.0 * x576 + pr13 * pr57) + x5 * x1229 - x1228 * pr7
         - 2.0 * (pr12 * pr102);
     let pr110 = x5 * pr13;
-    let x1230 = u3
-        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x973 + l3 * x973 + pr46 * pr52
-            + x10 * pr126) + x4 * x1228 + 2.0 * (pr11 * pr102);
-    let x1231 = u7 * pr54;
-    let x1232 = x777 + x1231;
-    let x1233 = x496
-        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1232 + d3 * x1232 + u5 * pr52)
-        + x1227 * pr10;
-    let x1234 = x3 * x1229 - x2 * x1233;
-    let x1235 = x988 + 2.0 * x1074 - 2.0 * x1075;
-    let x1236 = d3
-        * (x7 * (x5 * (x479 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x1231 = u3
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x956 + l3 * x956 + pr46 * pr52
+            + x10 * pr126) + x4 * x1229 + 2.0 * (pr11 * pr102);
+    let x1232 = u7 * pr54;
+    let x1233 = x760 + x1232;
+    let x1234 = x583
+        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1233 + d3 * x1233 + u5 * pr52)
+        + x1228 * pr10;
+    let x1235 = x3 * x1230 - x2 * x1234;
+    let x1236 = x974 + 2.0 * x1060 - 2.0 * x1061;
+    let x1237 = d3
+        * (x7 * (x5 * (x609 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr310));
-    let pr258 = d3 * x1235;
-    let x1237 = pr7 * pr258;
-    let x1238 = x1236 - x1237;
-    let x1239 = pr46;
+    let pr258 = d3 * x1236;
+    let x1238 = pr7 * pr258;
+    let x1239 = x1237 - x1238;
     let x1240 = u7 * x10;
     let x1241 = d3
-        * (u3 * (x971 + x972 + (u3 + x1239) * pr6 + x1240) + u5 * (x777 + 2.0 * x1231)
-            + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
-    let x1242 = d3 * (u4 * (2.0 * x777 + x6 * x549) + pr253);
+        * (u3 * (x954 + x955 + (u3 + x957) * pr6 + x1240) + u5 * (x760 + 2.0 * x1232)
+            + u7.powi(2i32) * pr6) + u4 * d3 * pr226;
+    let x1242 = d3 * (u4 * (2.0 * x760 + x6 * x634) + pr253);
     let x1243 = pr10 * pr258;
     let x1244 = x1242 + x1243;
-    let x1245 = x3 * x1238 - x2 * x1244;
-    let x1246 = x430 - me * (x132 - x0 * x977);
+    let x1245 = x3 * x1239 - x2 * x1244;
+    let x1246 = x1100 - me * (x132 - x0 * x962);
     let pr130 = me * pr13;
-    let x1247 = x1221 + x99 * pr130;
-    let x1248 = x959 + pr19 * pr34;
+    let x1247 = x1222 + x99 * pr130;
+    let x1248 = x942 + pr19 * pr34;
     let pr305 = x4 * pr19;
     let x1249 = me * (x0 * pr305 - x1 * x1248) + (x0 * pr29 - x1 * x10) * pr22;
-    let pr241 = u4 * x444;
+    let pr241 = u4 * x428;
     let x1250 = pr241;
-    let x1251 = x3 * x846;
-    let x1252 = x978 + x1250 + x1251;
+    let x1251 = x3 * x829;
+    let x1252 = x963 + x1250 + x1251;
     let x1253 = 2.0 * (x31 * pr42) + x32 * pr61;
     let x1254 = 2.0 * (x32 * pr42) - x31 * pr61;
-    let x1255 = u9 * x311;
+    let x1255 = u9 * x319;
     let pr120 = u3 * pr2;
     let pr338 = l6 * x1253;
     let pr339 = l6 * x1254;
     let x1256 = u3
-        * (l6 * pr241 + pr46 * pr60 + l6 * (x978 + x1250 + x1251 + x1255 + pr120))
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x963 + x1250 + x1251 + x1255 + pr120))
         + pr12 * pr338 + pr11 * pr339 + u9.powi(2i32) * pr60;
-    let x1257 = u3 * x398;
-    let x1258 = u5 * pr79 + l6 * (x848 - 2.0 * x849 - x1257);
+    let x1257 = u3 * x405;
+    let x1258 = u5 * pr79 + l6 * (x831 - 2.0 * x832 - x1257);
     let x1259 = u4 * x33;
     let x1260 = u9.powi(2i32) * pr114
-        + u4 * (u5 * pr60 + l6 * (x844 + 2.0 * x845 + x1259)) - x1258 * pr10;
+        + u4 * (u5 * pr60 + l6 * (x827 + 2.0 * x828 + x1259)) - x1258 * pr10;
     let x1261 = u4 * pr5;
-    let x1262 = l6 * (u4 * (2.0 * x1090 + x1261) + u9.powi(2i32) * pr5) + x1258 * pr7
+    let x1262 = l6 * (u4 * (2.0 * x1075 + x1261) + u9.powi(2i32) * pr5) + x1258 * pr7
         + pr11 * pr338 - pr12 * pr339;
     let x1263 = x2 * x1260 - x3 * x1262;
     let pr51 = x44 * pr3;
-    let x1264 = x605 * pr73 + x605 * pr76 + u5 * pr51;
+    let x1264 = x476 * pr73 + x476 * pr76 + u5 * pr51;
     let x1265 = x3 * pr33;
     let pr84 = x41 * pr3;
     let x1266 = x2 * pr84;
     let x1267 = x1265 - x1266;
-    let x1268 = x608 * pr76 + x608 * pr73 - u5 * x105;
-    let x1269 = l7 * (x2 * x611 + x3 * x1264 - u4 * x1267);
-    let x1270 = l8 * (u4 * x110 + x2 * x602 + x3 * x1268);
+    let x1268 = x479 * pr76 + x479 * pr73 - u5 * x105;
+    let x1269 = l7 * (x2 * x482 + x3 * x1264 - u4 * x1267);
+    let x1270 = l8 * (u4 * x110 + x2 * x473 + x3 * x1268);
     let x1271 = l7 * pr51;
     let x1272 = x159 + x1271;
-    let x1273 = x159 - x1030 + x1271;
+    let x1273 = x159 - x1016 + x1271;
     let x1274 = l7 * pr84;
     let x1275 = x173 - x1274;
-    let x1276 = x173 + x1038 - x1274;
+    let x1276 = x173 + x1024 - x1274;
     let x1277 = x84 + x169 + x170;
     let x1278 = x31 * x179;
-    let x1279 = x981 + x1278;
-    let x1280 = x664 + x982;
+    let x1279 = x966 + x1278;
+    let x1280 = x535 + x967;
     let x1281 = x1279 * pr11;
     let x1282 = x1280 * pr12;
     let x1283 = u10 * (x65 - x107 * pr24);
     let pr45 = x41 * pr0;
     let x1284 = x2 * pr23 + x3 * pr45;
     let x1285 = d5 * x1252;
-    let x1286 = x31 * x723;
+    let x1286 = x31 * x706;
     let x1287 = x171 * pr198;
-    let x1288 = x727 + x728;
-    let x1289 = u5 * x1280 - x1286 + x31 * x725 + x1287 + x31 * x1288;
-    let x1290 = x32 * x723;
+    let x1288 = x710 + x711;
+    let x1289 = u5 * x1280 - x1286 + x31 * x708 + x1287 + x31 * x1288;
+    let x1290 = x32 * x706;
     let x1291 = x171 * pr199;
-    let x1292 = u5 * x1279 + x1290 - x32 * x725 - x1291 - x32 * x1288;
+    let x1292 = u5 * x1279 + x1290 - x32 * x708 - x1291 - x32 * x1288;
     let x1293 = x1284 * pr20;
     let x1294 = x105 * pr96;
-    let x1295 = x667 * pr93;
+    let x1295 = x538 * pr93;
     let x1296 = pr51 * pr63;
-    let x1297 = x979 + (l6 * x1252 - x1285 + x83 * x1252) * pr40 + x1289 * pr12
-        - x670 * pr92 + x1294 - x1292 * pr11 - x1295 + x1296
+    let x1297 = x964 + (l6 * x1252 - x1285 + x83 * x1252) * pr40 + x1289 * pr12
+        - x541 * pr92 + x1294 - x1292 * pr11 - x1295 + x1296
         - u3
             * (x1269 - x1270 + u3 * x1273 - x1276 * pr18 - x1277 * pr21
-                + x3 * (x1281 - x1282) - x311 * x651 + x398 * pr78 - x1283 - x1285
+                + x3 * (x1281 - x1282) - x319 * x522 + x405 * pr78 - x1283 - x1285
                 - x1293);
     let x1298 = l8 * x1268;
     let x1299 = l7 * x1264;
     let x1300 = pr5 * pr78;
-    let x1301 = u10 * x987;
-    let x1302 = d5 * x846;
+    let x1301 = u10 * x972;
+    let x1302 = d5 * x829;
     let x1303 = u5 * pr84;
-    let x1304 = x605 * pr74;
-    let x1305 = x605 * pr75;
+    let x1304 = x476 * pr74;
+    let x1305 = x476 * pr75;
     let x1306 = u5 * x106;
-    let x1307 = x608 * pr75;
-    let x1308 = x608 * pr74;
+    let x1307 = x479 * pr75;
+    let x1308 = x479 * pr74;
     let x1309 = l7 * (x1303 - x1304 + x1305);
     let x1310 = l8 * (x1306 + x1307 - x1308);
     let x1311 = x2 * pr33 + x3 * pr84;
     let x1312 = l7 * x1311;
     let x1313 = x161 + x1312;
-    let x1314 = d5 * x398;
-    let x1315 = pr202 - x1314 + x83 * x398;
+    let x1314 = d5 * x405;
+    let x1315 = pr202 - x1314 + x83 * x405;
     let x1316 = x1315 * pr40;
     let x1317 = pr2 * pr78;
-    let x1318 = u10 * x986;
-    let x1319 = d5 * x850;
+    let x1318 = u10 * x971;
+    let x1319 = d5 * x833;
     let pr30 = x44 * pr0;
     let x1320 = pr20 * pr30;
-    let x1321 = (l6 * x850 - x1319 + x83 * x850) * pr40
+    let x1321 = (l6 * x833 - x1319 + x83 * x833) * pr40
         - u3
             * (x1309 - x1310 + u3 * (x161 + x1312 + x1314) + x1316 - x1279 * pr12
-                - x1280 * pr11 + x1317 + x651 * pr4 - x1318 - x1319 + x1320);
+                - x1280 * pr11 + x1317 + x522 * pr4 - x1318 - x1319 + x1320);
     let x1322 = pr20 * pr45;
-    let x1323 = x667 * pr36;
+    let x1323 = x538 * pr36;
     let x1324 = x55 * pr96;
     let x1325 = pr33 * pr63;
     let x1326 = x175
         + u4
-            * (u4 * x1277 - x1281 + x1282 + x1298 - x1299 + x1300 + x651 * pr9 + x1301
+            * (u4 * x1277 - x1281 + x1282 + x1298 - x1299 + x1300 + x522 * pr9 + x1301
                 + x1302 + x1322) + x1323 - x1324
-        + (l6 * x846 - x1302 + x83 * x846) * pr100 - x2 * x1321 - x670 * pr42 - x1325;
-    let x1327 = l7 * x611;
-    let x1328 = pr207;
+        + (l6 * x829 - x1302 + x83 * x829) * pr100 - x2 * x1321 - x541 * pr42 - x1325;
+    let x1327 = l7 * x482;
+    let x1328 = pr208;
     let x1329 = u10 * x179;
     let x1330 = pr20 * pr23;
-    let x1331 = x667 * pr95;
+    let x1331 = x538 * pr95;
     let x1332 = x106 * pr96;
     let x1333 = pr63 * pr84;
-    let x1334 = x980 - x3 * x1321 - x1289 * pr11 + x1331 + x1332 - x1292 * pr12
-        + x670 * pr94 - x1333
-        + u4 * (x658 - x659 - u4 * x1276 + x1327 - x1328 - x1329 - pr201 - x1330);
+    let x1334 = x965 - x3 * x1321 - x1289 * pr11 + x1331 + x1332 - x1292 * pr12
+        + x541 * pr94 - x1333
+        + u4 * (x529 - x530 - u4 * x1276 + x1327 - x1328 - x1329 - pr201 - x1330);
     let x1335 = x2 * x1326 + x3 * x1334;
     let x1336 = x161 + x1312 + x1314 + bfr01 * x1315;
-    let x1337 = x432 - mj * (x1 * x1273 + x0 * x1336);
+    let x1337 = x1102 - mj * (x1 * x1273 + x0 * x1336);
     let x1338 = x2 * x1276 + x3 * x1277;
-    let x1339 = x1159 + x1338 * pr135;
-    let x1340 = x361 * pr73 + x361 * pr76;
-    let x1341 = x361 * pr74 - x361 * pr75;
+    let x1339 = x1162 + x1338 * pr135;
+    let x1340 = x392 * pr73 + x392 * pr76;
+    let x1341 = x392 * pr74 - x392 * pr75;
     let x1342 = mh * (x0 * pr79 + pr16 * pr60) + mj * (x0 * x1340 + x1341 * pr16);
     let x1343 = x71 * pr2;
     let x1344 = x1343 + x156 * pr4;
     let x1345 = x71 * pr5;
     let x1346 = x1345 + x156 * pr9;
     let x1347 = x2 * x177 - x3 * x1346;
-    let x1348 = (x1 * x311 - x0 * pr4) * pr17 - mj * (x0 * x1344 + x1 * x1347);
-    let x1349 = x64 + x983 - pr4 * pr44;
-    let x1350 = x68 + x984 + pr9 * pr44;
+    let x1348 = (x1 * x319 - x0 * pr4) * pr17 - mj * (x0 * x1344 + x1 * x1347);
+    let x1349 = x64 + x968 - pr4 * pr44;
+    let x1350 = x68 + x969 + pr9 * pr44;
     let x1351 = x2 * x180 + x3 * x1350;
     let x1352 = x1 * x1351 + x0 * x1349;
     let x1353 = x1 * x1284 - x0 * pr30;
@@ -6060,14 +6062,14 @@ pub fn dynamics_jacobian(
     let x1357 = x166 + x33 * x74;
     let pr323 = u9 * x31;
     let pr249 = u5 * x179;
-    let x1358 = x1286 - x1287 - x1357 * pr323 - x32 * pr249 - x31 * pr222;
+    let x1358 = x1286 - x1287 - x1357 * pr323 - x32 * pr249 - x31 * pr223;
     let pr324 = u9 * x32;
-    let x1359 = x1290 - x1291 - x1357 * pr324 + x31 * pr249 - x32 * pr222;
-    let x1360 = u9 * x74 - x155 + 2.0 * x668 + x669;
-    let x1361 = x979 + x1294 - x1295 + x1296
+    let x1359 = x1290 - x1291 - x1357 * pr324 + x31 * pr249 - x32 * pr223;
+    let x1360 = u9 * x74 - x155 + 2.0 * x539 + x540;
+    let x1361 = x964 + x1294 - x1295 + x1296
         - u3
             * (x1269 - x1270 - x1283 - x1293 - u4 * x1355 + x1356 * pr46
-                + u9 * (x71 * x398 - x74 * x311) + u3 * x1272) - x1358 * pr12
+                + u9 * (x71 * x405 - x74 * x319) + u3 * x1272) - x1358 * pr12
         - x1359 * pr11 + x1360 * pr92;
     let x1362 = x1345 + x74 * pr9;
     let x1363 = x179 * pr73 + x179 * pr76;
@@ -6076,108 +6078,107 @@ pub fn dynamics_jacobian(
     let x1366 = x175 + x1323 - x1324 - x1325
         + u4 * (u4 * x171 + x1298 - x1299 + x1301 + x1322 - u5 * x1356 + u9 * x1362)
         + x1365 * pr10 + x1360 * pr42;
-    let x1367 = x980 + x1331 + x1332 - x1333
-        + u4 * (x1327 - x1328 - x1329 - x1330 + u9 * x985 - u4 * x1275) + x1365 * pr7
+    let x1367 = x965 + x1331 + x1332 - x1333
+        + u4 * (x1327 - x1328 - x1329 - x1330 + u9 * x970 - u4 * x1275) + x1365 * pr7
         + x1358 * pr11 - x1359 * pr12 - x1360 * pr94;
     let x1368 = x2 * x1366 + x3 * x1367;
     let x1369 = x1 * x1272 + x0 * x1313;
     let x1370 = x0 * x1363 - x1356 * pr16;
-    let x1371 = x2 * x985 - x3 * x1362;
+    let x1371 = x2 * x970 - x3 * x1362;
     let x1372 = x0 * x1364 + x1 * x1371;
-    let x1373 = x2 * x179 + x3 * x987;
-    let x1374 = x0 * x986 + x1 * x1373;
-    let x1375 = u4 * x448;
-    let x1376 = x2 * x927;
-    let x1377 = x3 * x938;
-    let pr205 = l7 * pr0;
-    let x1378 = pr205 * pr323 + x317 * pr20
-        - l7 * (x301 - x933 - u5 * x415 - pr0 * pr198);
-    let x1379 = pr205 * pr324 + l7 * (x300 + x931 + pr0 * pr199 + u5 * x414)
-        - x316 * pr20;
+    let x1373 = x2 * x179 + x3 * x972;
+    let x1374 = x0 * x971 + x1 * x1373;
+    let x1375 = u4 * x432;
+    let x1376 = x2 * x910;
+    let x1377 = x3 * x921;
+    let pr206 = l7 * pr0;
+    let x1378 = pr206 * pr323 + x324 * pr20
+        - l7 * (x301 - x916 - u5 * x366 - pr0 * pr198);
+    let x1379 = pr206 * pr324 + l7 * (x300 + x914 + pr0 * pr199 + u5 * x365)
+        - x325 * pr20;
     let pr112 = u10 * x37;
-    let pr386 = x869 * pr8;
-    let x1380 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr386 + x38 * pr364;
-    let x1381 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr386 - x38 * pr363;
+    let pr385 = x852 * pr8;
+    let x1380 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr385 + x38 * pr363;
+    let x1381 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr385 - x38 * pr362;
     let x1382 = x62 * pr112;
     let pr332 = u10.powi(2i32) * pr8;
-    let pr115 = l7 * x448;
-    let pr56 = l7 * x416;
+    let pr115 = l7 * x432;
+    let pr56 = l7 * x367;
     let pr200 = u10 * x38;
-    let pr385 = x671 * pr200;
+    let pr384 = x542 * pr200;
     let x1383 = x105 * pr332
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x398 + x35 * x311) * pr8
-                + l7 * (x1375 + x1376 + x1377 + x1382 + u3 * x416) - x326 * pr20)
-        - x1378 * pr12 - x1379 * pr11 + x56 * pr385 + x416 * pr63 - x1380 * pr92
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x405 + x35 * x319) * pr8
+                + l7 * (x1375 + x1376 + x1377 + x1382 + u3 * x367) - x331 * pr20)
+        - x1378 * pr12 - x1379 * pr11 + x56 * pr384 + x367 * pr63 - x1380 * pr92
         - x1381 * pr93;
     let x1384 = x35 * pr9 - x36 * pr5;
     let x1385 = x35 * pr4 - x36 * pr2;
-    let x1386 = x318 * pr20;
-    let pr64 = l7 * x420;
+    let x1386 = x373 * pr20;
+    let pr64 = l7 * x416;
     let pr66 = x1385 * pr8;
-    let pr160 = u3 * x422;
-    let x1387 = u5 * pr64 - u9 * pr66 + l7 * (x941 - x942 - x943 + x56 * pr112 + pr160)
-        + x1386;
-    let x1388 = x323 * pr20;
+    let x1387 = u5 * pr64 - u9 * pr66
+        + l7 * (x924 - x925 - x926 + x56 * pr112 - u3 * x419) + x1386;
+    let x1388 = x328 * pr20;
     let pr65 = x1384 * pr8;
     let pr242 = u4 * pr0;
-    let x1389 = u10.powi(2i32) * pr205
+    let x1389 = u10.powi(2i32) * pr206
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x935 + x936 - x937 + pr242 + x59 * pr112)
-                + x1388) - x1387 * pr10 - x1381 * pr36 + x1380 * pr42 - u10 * x671 * pr33
+            * (u5 * pr56 + u9 * pr65 + l7 * (x918 + x919 - x920 + pr242 + x59 * pr112)
+                + x1388) - x1387 * pr10 - x1381 * pr36 + x1380 * pr42 - u10 * x542 * pr33
         - pr0 * pr63;
-    let x1390 = u4 * x420;
+    let x1390 = u4 * x416;
     let x1391 = pr3 * pr20;
     let pr85 = x52 * pr8;
     let pr331 = u10 * pr23;
     let x1392 = x106 * pr332
-        + u4 * (u9 * pr85 + l7 * (x925 + x926 + pr331 + x1390) - x1391) + x1387 * pr7
-        + x1378 * pr11 - x1379 * pr12 + x1380 * pr94 + x1381 * pr95 + x59 * pr385
-        - x420 * pr63;
+        + u4 * (u9 * pr85 + l7 * (x908 + x909 + pr331 + x1390) - x1391) + x1387 * pr7
+        + x1378 * pr11 - x1379 * pr12 + x1380 * pr94 + x1381 * pr95 + x59 * pr384
+        - x416 * pr63;
     let x1393 = x2 * x1389 - x3 * x1392;
     let x1394 = x0 * pr64 + pr16 * pr56;
     let x1395 = x2 * pr85 + x3 * pr65;
     let x1396 = x1 * x1395 - x0 * pr66;
-    let x1397 = x0 * x318 - x1 * x326;
-    let x1398 = x365 * pr15 + x960 * pr171 + x0 * pr263 + x963 * pr134 - x0 * pr346;
-    let x1399 = x1156 * pr171 + x0 * pr320;
-    let x1400 = x0 * pr384;
-    let x1401 = x1400 + x1158 * pr134;
-    let x1402 = x113 + x143 + x392 + mh * (x0 * x1191 + x309 * pr16)
-        + mj * (x0 * x1201 + x320 * pr16);
-    let x1403 = mc * (x101 - x96 * pr15) + mf * (x345 - x139 * pr15)
-        + me * (x341 - x367 * pr15) - mh * (x375 * pr15 - x1 * x378)
-        - mj * (x1 * x391 + x388 * pr15);
+    let x1397 = x0 * x373 - x1 * x331;
+    let x1398 = x396 * pr15 + x943 * pr171 + x0 * pr263 + x946 * pr134 - x0 * pr345;
+    let x1399 = x1159 * pr171 + x0 * pr320;
+    let x1400 = x0 * pr383;
+    let x1401 = x1400 + x1161 * pr134;
+    let x1402 = x113 + x143 + x1087 + mh * (x0 * x1193 + x372 * pr16)
+        + mj * (x0 * x1203 + x375 * pr16);
+    let x1403 = mc * (x101 - x96 * pr15) + mf * (x973 - x139 * pr15)
+        + me * (x1084 - x341 * pr15) - mh * (x349 * pr15 - x1 * x399)
+        - mj * (x1 * x402 + x359 * pr15);
     let x1404 = x100 * pr104;
     let x1405 = (x1 * pr50 - pr15 * pr49) * pr260 + x1404;
-    let x1406 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x404 - x401 * pr15);
-    let x1407 = x409 * pr15 + x1 * x411;
-    let x1408 = x1 * x420 - x416 * pr15;
-    let x1409 = x395 + me * (x131 + x1 * x977);
+    let x1406 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x408 - x362 * pr15);
+    let x1407 = x364 * pr15 + x1 * x412;
+    let x1408 = x1 * x416 - x367 * pr15;
+    let x1409 = x1089 + me * (x131 + x1 * x962);
     let x1410 = x1404 + x100 * pr130;
     let x1411 = me * (x1 * pr305 + x0 * x1248) + (x1 * pr29 + x0 * x10) * pr22;
-    let x1412 = x406 + mj * (x1 * x1336 - x0 * x1273);
+    let x1412 = x1091 + mj * (x1 * x1336 - x0 * x1273);
     let x1413 = x1400 + x1338 * pr134;
     let x1414 = mh * (x1 * pr79 - pr15 * pr60) + mj * (x1 * x1340 - x1341 * pr15);
-    let x1415 = (x0 * x311 + x1 * pr4) * pr17 - mj * (x0 * x1347 - x1 * x1344);
+    let x1415 = (x0 * x319 + x1 * pr4) * pr17 - mj * (x0 * x1347 - x1 * x1344);
     let x1416 = x0 * x1351 - x1 * x1349;
     let x1417 = x1 * pr30 + x0 * x1284;
     let x1418 = x1417 * pr39;
     let x1419 = x1 * x1313 - x0 * x1272;
     let x1420 = x1 * x1363 + x1356 * pr15;
     let x1421 = x0 * x1371 - x1 * x1364;
-    let x1422 = x1 * x986 - x0 * x1373;
+    let x1422 = x1 * x971 - x0 * x1373;
     let x1423 = x1 * pr64 - pr15 * pr56;
     let x1424 = x1 * pr66 + x0 * x1395;
-    let x1425 = x0 * x326 + x1 * x318;
-    let x1426 = x93 * x477;
-    let x1427 = x93 * (x476 + x1110);
-    let x1428 = x340 * x1117;
-    let x1429 = x340 * x529;
-    let x1430 = x142 * x552;
-    let x1431 = x142 * x1126;
-    let x1432 = x309 * x592;
-    let x1433 = x320 * x720;
+    let x1425 = x0 * x331 + x1 * x373;
+    let x1426 = x93 * x603;
+    let x1427 = x93 * (x602 + x1116);
+    let x1428 = x370 * x1123;
+    let x1429 = x370 * x624;
+    let x1430 = x142 * x637;
+    let x1431 = x142 * x1132;
+    let x1432 = x372 * x660;
+    let x1433 = x375 * x703;
     let x1434 = x2 * x195;
     let x1435 = u3 - x3 * x188 - x1434;
     let x1436 = x191 * pr41;
@@ -6188,23 +6189,23 @@ pub fn dynamics_jacobian(
     let x1440 = pr291;
     let x1441 = u3 * (x2 * x203 - ic22 * (x1440 - x188 * pr26));
     let x1442 = u3 * ic11 * x1437;
-    let pr223 = u3 * ic31;
-    let x1443 = x1439 * pr223;
-    let pr378 = x188 * pr7;
-    let x1444 = x437 * pr378;
+    let pr224 = u3 * ic31;
+    let x1443 = x1439 * pr224;
+    let pr377 = x188 * pr7;
+    let x1444 = x421 * pr377;
     let x1445 = ic22 * x191;
     let x1446 = x4 * x200;
     let x1447 = x5 * x203;
     let x1448 = x1445 + x1446 + x1447;
-    let x1449 = x187 * x440 * pr7;
-    let x1450 = x186 * x437 * pr7;
+    let x1449 = x187 * x424 * pr7;
+    let x1450 = x186 * x421 * pr7;
     let pr290 = x2 * x186;
     let x1451 = pr290;
     let x1452 = u3 - x3 * x213 - x1434;
     let x1453 = x1440 - x213 * pr26;
     let x1454 = u3 * (id11 * x1453 - id22 * x1453);
-    let pr224 = u3 * id11;
-    let x1455 = (x1436 - x4 * x1452) * pr224;
+    let pr225 = u3 * id11;
+    let x1455 = (x1436 - x4 * x1452) * pr225;
     let x1456 = x1451 - x213 * pr34;
     let x1457 = x6 * x10;
     let x1458 = x7 * x14;
@@ -6213,178 +6214,177 @@ pub fn dynamics_jacobian(
     let x1461 = x1457 - x1458;
     let pr108 = x3 * x4.powi(2i32);
     let x1462 = x5 * x1461 + pr108;
-    let x1463 = x229 + x230 + x231 - x1239 - x1460;
-    let pr389 = x1459 * pr37;
-    let x1464 = x10 * pr389;
-    let pr238 = u3 * x1462;
-    let pr237 = u3 * x1087;
-    let x1465 = u4 * (x7 * pr238 - pr54 * pr237);
-    let x1466 = u3 * (x505 + x507 - x543 + x1463 * pr29 - x11 * x761 - x1464) + x1465;
+    let x1463 = x229 + x230 + x231 - x957 - x1460;
+    let pr388 = x1459 * pr37;
+    let x1464 = x10 * pr388;
+    let pr239 = u3 * x1462;
+    let pr238 = u3 * x1072;
+    let x1465 = u4 * (x7 * pr239 - pr54 * pr238);
+    let x1466 = u3 * (x562 + x564 - x592 + x1463 * pr29 - x11 * x744 - x1464) + x1465;
     let pr304 = x4 * x1459;
     let x1467 = pr7 * pr304;
-    let pr388 = x1087 * pr37;
-    let x1468 = u4 * pr388;
+    let pr387 = x1072 * pr37;
+    let x1468 = u4 * pr387;
     let x1469 = u3 * u5 * x1461;
     let x1470 = u3
-        * (x4 * (x2 * x770 - x1467) - x5 * (x229 + x230 + x231 + x1239 - x1460)) - x1468
+        * (x4 * (x2 * x753 - x1467) - x5 * (x229 + x230 + x231 + x957 - x1460)) - x1468
         + x1469;
     let x1471 = x14 * x223;
     let x1472 = u3 * (x14 * x247 - ie22 * (x1471 - x222 * pr26));
     let x1473 = ie11 * x1466;
     let x1474 = ie31 * x1470;
-    let pr230 = u3 * x222;
-    let x1475 = x994 * pr230;
-    let x1476 = x14 * pr389;
-    let x1477 = u4 * (pr109 * pr237 + x6 * pr238);
+    let pr231 = u3 * x222;
+    let x1475 = x980 * pr231;
+    let x1476 = x14 * pr388;
+    let x1477 = u4 * (pr109 * pr238 + x6 * pr239);
     let x1478 = u3 * (x243 * pr26 + x10 * x247);
     let x1479 = ie22
-        * (u3 * (x971 + x972 - x1240 + x1463 * pr6 + x15 * x761 + x1476) - x1477);
-    let x1480 = u3 * x223 * x991;
-    let x1481 = u3 * x221 * x994;
-    let x1482 = ie22 * (x1013 + x1014);
+        * (u3 * (x954 + x955 - x1240 + x1463 * pr6 + x15 * x744 + x1476) - x1477);
+    let x1480 = u3 * x223 * x977;
+    let x1481 = u3 * x221 * x980;
+    let x1482 = ie22 * (x999 + x1000);
     let x1483 = x14 * x243;
     let x1484 = ie31 * x1466;
     let x1485 = ie33 * x1470;
-    let x1486 = x991 * pr230;
-    let x1487 = x229 + x231 + x270 - x1239 - x1460;
+    let x1486 = x977 * pr231;
+    let x1487 = x229 + x231 + x270 - x957 - x1460;
     let x1488 = x1471 - x267 * pr26;
     let x1489 = u3 * (if11 * x1488 - if22 * x1488);
     let x1490 = if11
-        * (x1465 + u3 * (x505 + x507 - x543 - x1464 + x1487 * pr29 - x11 * x788));
-    let x1491 = u3 * (x971 + x972 - x1240 + x1476 + x1487 * pr6 + x15 * x788);
+        * (x1465 + u3 * (x562 + x564 - x592 - x1464 + x1487 * pr29 - x11 * x771));
+    let x1491 = u3 * (x954 + x955 - x1240 + x1476 + x1487 * pr6 + x15 * x771);
     let x1492 = x1477 - x1491;
-    let x1493 = if11 * x1022;
-    let x1494 = if22 * x1022;
+    let x1493 = if11 * x1008;
+    let x1494 = if22 * x1008;
     let x1495 = if11
         * (x1468 - x1469
             + u3
-                * (x4 * (x1467 - x2 * x801)
-                    + x5 * (x229 + x231 + x270 + x1239 - x1460)));
-    let x1496 = x283 * pr35 + x444 * x810 + x442 * x812
-        - u3 * (x398.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x311.powi(2i32));
-    let pr379 = x398 * pr2;
-    let x1497 = x41 * pr58 + pr379 - x311 * pr4;
+                * (x4 * (x1467 - x2 * x784) + x5 * (x229 + x231 + x270 + x957 - x1460)));
+    let x1496 = x283 * pr35 + x428 * x793 + x426 * x795
+        - u3 * (x405.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x319.powi(2i32));
+    let pr382 = x405 * pr2;
+    let x1497 = x41 * pr58 + pr382 - x319 * pr4;
     let pr138 = x3 * x44.powi(2i32);
-    let x1498 = pr138 - x398 * pr5 + x311 * pr9;
-    let x1499 = x33 * x398;
-    let x1500 = x34 * x311;
+    let x1498 = pr138 - x405 * pr5 + x319 * pr9;
+    let x1499 = x33 * x405;
+    let x1500 = x34 * x319;
     let x1501 = x1499 + x1500;
-    let x1502 = x34 * x398 - x33 * x311;
+    let x1502 = x34 * x405 - x33 * x319;
     let x1503 = x32 * pr58 - x31 * x1502;
     let x1504 = x32 * x1502 + x31 * pr58;
-    let x1505 = u9 * x398;
-    let pr227 = u3 * x32;
-    let pr226 = u3 * x31;
-    let x1506 = x1503 * pr227 + x1504 * pr226;
-    let pr161 = u3 * x1497;
-    let pr239 = u3 * x1498;
-    let pr162 = u3 * x1501;
+    let x1505 = u9 * x405;
+    let pr228 = u3 * x32;
+    let pr227 = u3 * x31;
+    let x1506 = x1503 * pr228 + x1504 * pr227;
+    let pr160 = u3 * x1497;
+    let pr240 = u3 * x1498;
+    let pr161 = u3 * x1501;
     let x1507 = u3
-        * (x148 + x558 - x559 - x1505 - x311 * pr161 + x1496 * pr4 - x442 * x816)
-        + u4 * (x34 * pr239 - pr9 * pr162) - x1506 * pr101;
-    let x1508 = u3 * (x2 * x835 - x41 * x1496 - x3 * (x554 + x44 * pr161))
-        + u5 * (x1503 * pr226 - x1504 * pr227) - pr125 * pr162;
-    let x1509 = ih31 * pr58 + ih33 * x311;
+        * (x148 + x453 - x454 - x1505 - x319 * pr160 + x1496 * pr4 - x426 * x799)
+        + u4 * (x34 * pr240 - pr9 * pr161) - x1506 * pr101;
+    let x1508 = u3 * (x2 * x818 - x41 * x1496 - x3 * (x449 + x44 * pr160))
+        + u5 * (x1503 * pr227 - x1504 * pr228) - pr125 * pr161;
+    let x1509 = ih31 * pr58 + ih33 * x319;
     let x1510 = ih31 * x1507;
     let x1511 = ih11 * x1508;
-    let pr235 = u3 * x810;
-    let x1512 = x1509 * pr235;
-    let x1513 = u3 * (x398 * x842 + ih22 * (x311 * x810 + x398 * x812));
+    let pr236 = u3 * x793;
+    let x1512 = x1509 * pr236;
+    let x1513 = u3 * (x405 * x825 + ih22 * (x319 * x793 + x405 * x795));
     let x1514 = x1510 + x1511 + x1512 - x1513;
-    let x1515 = ih31 * x311;
-    let x1516 = x995 + x1515;
-    let x1517 = u3 * (x311 * x856 - x842 * pr58)
+    let x1515 = ih31 * x319;
+    let x1516 = x981 + x1515;
+    let x1517 = u3 * (x319 * x839 - x825 * pr58)
         + ih22
             * (u3
-                * (x978 + x1250 + x1251 - x1255 + x444 * x816 + x398 * pr161
-                    + x1496 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1506 * pr61)
-        - u3 * x283 * x1509 - u3 * x812 * x1516;
-    let x1518 = u3 * (x398 * x856 - ih22 * (x283 * x398 - x810 * pr58)) + ih33 * x1507
-        + ih31 * x1508 - x1516 * pr235;
-    let x1519 = x56 * x62 - x318 * x326 - x416 * x422;
-    let x1520 = x63 * x294 + x446 * x876 + x448 * x874
-        - u3 * (x326.powi(2i32) + x422.powi(2i32) + x62.powi(2i32));
-    let x1521 = x326 * pr3;
-    let x1522 = x422 * pr0;
-    let x1523 = x1091 + x1521 - x1522;
-    let x1524 = x323 * x326 - x59 * x62 - x420 * x422;
-    let x1525 = x317 * x326 + x414 * x422 - x62 * pr31;
-    let x1526 = x316 * x326 + x62 * pr32 + x415 * x422;
-    let x1527 = x38 * x326 - x37 * x422;
+                * (x963 + x1250 + x1251 - x1255 + x428 * x799 + x405 * pr160
+                    + x1496 * pr2) - u4 * (pr5 * pr161 + x33 * pr240) - x1506 * pr61)
+        - u3 * x283 * x1509 - u3 * x795 * x1516;
+    let x1518 = u3 * (x405 * x839 - ih22 * (x283 * x405 - x793 * pr58)) + ih33 * x1507
+        + ih31 * x1508 - x1516 * pr236;
+    let x1519 = x56 * x62 - x331 * x373 + x367 * x419;
+    let x1520 = x63 * x294 + x430 * x859 + x432 * x857
+        - u3 * (x331.powi(2i32) + x419.powi(2i32) + x62.powi(2i32));
+    let x1521 = x331 * pr3;
+    let x1522 = x419 * pr0;
+    let x1523 = x1076 + x1521 + x1522;
+    let x1524 = x328 * x331 + x416 * x419 - x59 * x62;
+    let x1525 = x324 * x331 - x62 * pr31 - x365 * x419;
+    let x1526 = x325 * x331 - x366 * x419 + x62 * pr32;
+    let x1527 = x38 * x331 + x37 * x419;
     let x1528 = x35 * x1527 + x36 * x62;
     let x1529 = x36 * x1527 - x35 * x62;
-    let pr229 = u3 * x36;
-    let pr228 = u3 * x35;
-    let x1530 = x1528 * pr229 - x1529 * pr228;
-    let pr240 = u3 * x1519;
+    let pr230 = u3 * x36;
+    let pr229 = u3 * x35;
+    let x1530 = x1528 * pr230 - x1529 * pr229;
+    let pr162 = u3 * x1519;
     let pr163 = u3 * x1523;
     let pr164 = u3 * x1524;
     let pr165 = u3 * x1525;
     let pr166 = u3 * x1526;
     let pr326 = u9 * x38;
     let x1531 = u3
-        * (x618 + x619 - x620 - x446 * x879 + x318 * x1520 + x62 * pr200 + u11 * x422
-            - x326 * pr240) + u4 * (x323 * pr163 - pr3 * pr164)
-        + u5 * (x316 * pr165 - x317 * pr166) + x1530 * pr326;
-    let x1532 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1529 * pr229 + x1528 * pr228)
+        * (x489 + x490 - x491 - u11 * x419 - x430 * x862 + x373 * x1520 + x62 * pr200
+            - x331 * pr162) + u4 * (x328 * pr163 - pr3 * pr164)
+        + u5 * (x325 * pr165 - x324 * pr166) + x1530 * pr326;
+    let x1532 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1529 * pr230 + x1528 * pr229)
         + u3 * u10 * x1527 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x625 + x626 - x627 - x56 * x1520 + x63 * x879 - x62 * pr240);
-    let x1533 = ij31 * x326;
-    let x1534 = x996 - x1533;
-    let pr236 = u3 * x874;
-    let x1535 = u3 * (ij22 * (x62 * x874 + x294 * x422) - x422 * x919) + ij11 * x1531
-        + ij31 * x1532 - x1534 * pr236;
-    let x1536 = ij31 * x62 - ij11 * x326;
+        - u3 * (x496 + x497 - x498 - x56 * x1520 + x63 * x862 - x62 * pr162);
+    let x1533 = ij31 * x331;
+    let x1534 = x982 - x1533;
+    let pr237 = u3 * x857;
+    let x1535 = u3 * (x419 * x902 - ij22 * (x294 * x419 - x62 * x857)) + ij11 * x1531
+        + ij31 * x1532 - x1534 * pr237;
+    let x1536 = ij31 * x62 - ij11 * x331;
     let pr325 = u9 * x37;
-    let x1537 = u3 * (x62 * x952 + x326 * x919)
+    let x1537 = u3 * (x62 * x935 + x331 * x902)
         + ij22
             * (u3
-                * (x1375 + x1376 + x1377 - x1382 - u11 * x326 - x1519 * pr160
-                    + x448 * x879 + x416 * x1520) + u5 * (x415 * pr165 - x414 * pr166)
-                - x1530 * pr325 - u4 * (x420 * pr163 - pr0 * pr164)) + u3 * x294 * x1536
-        - u3 * x876 * x1534;
-    let x1538 = u3 * (ij22 * (x326 * x874 - x422 * x876) + x422 * x952);
+                * (x1375 + x1376 + x1377 - x1382 - u11 * x331 + x432 * x862
+                    + x419 * pr162 + x367 * x1520) + u5 * (x366 * pr165 - x365 * pr166)
+                - x1530 * pr325 - u4 * (x416 * pr163 - pr0 * pr164)) + u3 * x294 * x1536
+        - u3 * x859 * x1534;
+    let x1538 = u3 * (ij22 * (x331 * x857 + x419 * x859) - x419 * x935);
     let x1539 = ij31 * x1531;
     let x1540 = ij33 * x1532;
-    let x1541 = x1536 * pr236;
+    let x1541 = x1536 * pr237;
     let x1542 = x1538 + x1539 + x1540 + x1541;
-    let x1543 = x992 - x993 + x3 * x437;
+    let x1543 = x978 - x979 + x3 * x421;
     let x1544 = ie22 * x14 + if22 * x14;
     let pr81 = x3 * x93;
-    let pr48 = x3 * x340;
-    let pr107 = x2 * x340;
+    let pr48 = x3 * x370;
+    let pr107 = x2 * x370;
     let pr106 = x2 * x142;
-    let pr116 = ij22 * x416;
-    let pr53 = x3 * x309;
-    let pr72 = x2 * x309;
-    let pr27 = x3 * x320;
-    let pr38 = x2 * x320;
+    let pr53 = x3 * x372;
+    let pr72 = x2 * x372;
+    let pr27 = x3 * x375;
+    let pr38 = x2 * x375;
+    let pr116 = ij22 * x367;
     let x1545 = pr70 * pr81
-        + x4 * (x3 * x440 + if11 * (x19 - x1457) + x7 * x1544 - x6 * x991)
-        + me * (x348 * pr48 + pr13 * pr107) + mf * (x352 * pr47 + pr14 * pr106)
-        + x41 * x1516 - x422 * pr116 - mh * (x356 * pr53 - pr43 * pr72)
-        - mj * (x360 * pr27 - x361 * pr38) + ih22 * pr379 - x1509 * pr4 + x318 * x1536
-        + x56 * x1534 - x5 * x1543;
-    let pr208 = ih22 * x33;
-    let pr358 = ij22 * pr0;
-    let x1546 = x2 * (ic22 + id22) + x6 * x1544 + x7 * (x989 - x990 + if11 * x10)
+        + x4 * (x3 * x424 + if11 * (x19 - x1457) + x7 * x1544 - x6 * x977)
+        + me * (x379 * pr48 + pr13 * pr107) + mf * (x383 * pr47 + pr14 * pr106)
+        + x41 * x1516 - mh * (x387 * pr53 - pr43 * pr72)
+        - mj * (x391 * pr27 - x392 * pr38) + ih22 * pr382 - x1509 * pr4 + x373 * x1536
+        + x419 * pr116 + x56 * x1534 - x5 * x1543;
+    let pr209 = ih22 * x33;
+    let pr357 = ij22 * pr0;
+    let x1546 = x2 * (ic22 + id22) + x6 * x1544 + x7 * (x975 - x976 + if11 * x10)
         + mc * (x2 * x93.powi(2i32) - x98 * pr183)
-        + me * (x2 * x340.powi(2i32) + x367 * x1150)
-        + mf * (x2 * x142.powi(2i32) + x139 * x1124) + mj * (x391 * pr38 + x388 * x1106)
-        + x398 * pr208 + x34 * x1509 - mh * (x375 * x1149 + x378 * pr72) - x1536 * pr3
-        - x422 * pr358 + x52 * x1534;
+        + me * (x2 * x370.powi(2i32) + x341 * x1156)
+        + mf * (x2 * x142.powi(2i32) + x139 * x1130) + mj * (x402 * pr38 + x359 * x1112)
+        + x405 * pr209 + x34 * x1509 + x419 * pr357 - mh * (x349 * x1155 + x399 * pr72)
+        - x1536 * pr3 + x52 * x1534;
     let x1547 = x6 * pr47;
-    let pr219 = x128 * x340;
-    let x1548 = x992 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1150 * pr49))
-        - (x1547 + x7 * (x142 * pr41 + x4 * x1124)) * pr22 - x452 * pr26;
-    let x1549 = x37 * x1536;
+    let pr220 = x128 * x370;
+    let x1548 = x978 - me * (pr19 * pr48 + x7 * (pr41 * pr220 + x1156 * pr49))
+        - (x1547 + x7 * (x142 * pr41 + x4 * x1130)) * pr22 - x436 * pr26;
     let pr83 = ij22 * x38;
-    let x1550 = x422 * pr83;
-    let x1551 = x995 + x1515 + mj * (x167 * pr27 - x404 * pr38 + x401 * x1106)
-        + (x33 * pr53 + pr5 * pr72 + x1149 * pr2) * pr17 + x1549 - x1550;
-    let x1552 = x1549 - x1550 - mj * (x409 * x1106 - x174 * pr27 + x411 * pr38);
+    let x1549 = x419 * pr83;
+    let x1550 = x37 * x1536;
+    let x1551 = x981 + x1515 + mj * (x167 * pr27 - x408 * pr38 + x362 * x1112) + x1549
+        + (x33 * pr53 + pr5 * pr72 + x1155 * pr2) * pr17 + x1550;
+    let x1552 = x1549 + x1550 - mj * (x364 * x1112 - x174 * pr27 + x412 * pr38);
     let pr25 = mj * pr1;
-    let x1553 = x996 - x1533 + (x420 * pr38 - x416 * x1106 + pr0 * pr27) * pr25;
+    let x1553 = x982 - x1533 + (x416 * pr38 - x367 * x1112 + pr0 * pr27) * pr25;
     let x1554 = x14.powi(2i32) * ir0;
     let pr319 = x14.powi(2i32) * x15.powi(2i32);
     let x1555 = pr319 * ir0.powi(3i32);
@@ -6396,18 +6396,18 @@ pub fn dynamics_jacobian(
     let pr128 = rr.powi(2i32) * md;
     let pr244 = u4 * pr128;
     let x1560 = x1559 + 2.0 * pr244;
-    let x1561 = x1437 * pr223 - u3 * ic33 * x1439 + x440 * pr378
+    let x1561 = x1437 * pr224 - u3 * ic33 * x1439 + x424 * pr377
         - u3 * (x2 * x200 + ic22 * (x1451 - x188 * pr34))
-        - u3 * (id22 * x1456 - id11 * x1456) - (x1438 + x5 * x1452) * pr224
+        - u3 * (id22 * x1456 - id11 * x1456) - (x1438 + x5 * x1452) * pr225
         + u3 * (x1482 - x1483) + x1484 - x1485 - x1486 - u3 * (x1493 - x1494) + x1495;
-    let x1562 = x96 * x471;
-    let x1563 = x93 * x1164;
-    let x1564 = x367 * x501;
-    let x1565 = x340 * x1171;
-    let x1566 = x142 * x1184;
-    let x1567 = x139 * x539;
-    let x1568 = ic11 * x748;
-    let x1569 = x2 * x1172;
+    let x1562 = x96 * x607;
+    let x1563 = x93 * x1167;
+    let x1564 = x341 * x630;
+    let x1565 = x370 * x1173;
+    let x1566 = x142 * x1186;
+    let x1567 = x139 * x642;
+    let x1568 = ic11 * x731;
+    let x1569 = x2 * x1174;
     let x1570 = u7 + x183 + x185 - x187;
     let x1571 = x181 - x184 + x236 - x237;
     let x1572 = x4 * x1570;
@@ -6421,13 +6421,13 @@ pub fn dynamics_jacobian(
     let x1578 = x5 * x1570;
     let pr156 = u3 * x5;
     let x1579 = x197 - x228 * pr156
-        + x4 * (u3 * (x1575 - x1576 + x1577 - x3 * x761) + u4 * x772);
-    let x1580 = x502 + x1574 + x1578;
+        + x4 * (u3 * (x1575 - x1576 + x1577 - x3 * x744) + u4 * x755);
+    let x1580 = x559 + x1574 + x1578;
     let x1581 = u7 * pr82;
-    let x1582 = u3 * (x1006 + x1569 - x10 * x1573) + x1580 * pr124 - x1581 - x6 * x1579;
+    let x1582 = u3 * (x992 + x1569 - x10 * x1573) + x1580 * pr124 - x1581 - x6 * x1579;
     let x1583 = x196
-        - u3 * (x4 * x771 + x5 * (x1575 - x1576 + x1577) - x3 * (x4 * x1573 + x5 * x770))
-        - x772 * pr57;
+        - u3 * (x4 * x754 + x5 * (x1575 - x1576 + x1577) - x3 * (x4 * x1573 + x5 * x753))
+        - x755 * pr57;
     let x1584 = ie33 * x186 + ie31 * pr77;
     let x1585 = x223 * pr82;
     let x1586 = ie11 * x1582;
@@ -6435,11 +6435,11 @@ pub fn dynamics_jacobian(
     let x1588 = x222 * x1584;
     let x1589 = ie31 * x1583;
     let x1590 = ie22 * (x1585 - x186 * x222);
-    let x1591 = x2 * x1226;
+    let x1591 = x2 * x1227;
     let x1592 = u7 * pr77;
     let x1593 = ie31 * x186 + ie11 * pr77;
     let x1594 = ie22
-        * (u3 * (x1007 - x1591 + x14 * x1573) + x1592 - x1580 * pr123 - x7 * x1579);
+        * (u3 * (x993 - x1591 + x14 * x1573) + x1592 - x1580 * pr123 - x7 * x1579);
     let x1595 = x223 * x1593;
     let x1596 = x247 * pr77;
     let x1597 = x221 * x1584;
@@ -6452,202 +6452,202 @@ pub fn dynamics_jacobian(
     let x1604 = x4 * x1602;
     let x1605 = x3 * (x224 + x1604);
     let x1606 = x197 - x269 * pr156
-        - x4 * (u3 * (x1576 - x1577 - x1605 + x3 * x788) - u4 * x803);
-    let x1607 = x502 + x1578 + x1604;
+        - x4 * (u3 * (x1576 - x1577 - x1605 + x3 * x771) - u4 * x786);
+    let x1607 = x559 + x1578 + x1604;
     let x1608 = x186 * x267;
     let x1609 = if11
-        * (x1581 - x1585 - u3 * (x1006 + x1569 + x10 * x1603) - x1607 * pr124
-            + x6 * x1606 + x1608);
+        * (x1581 - x1585 - u3 * (x992 + x1569 + x10 * x1603) - x1607 * pr124 + x6 * x1606
+            + x1608);
     let x1610 = if22 * (x1585 - x1608);
-    let x1611 = x1592 + u3 * (x1007 - x1591 - x14 * x1603) - x1607 * pr123 - x7 * x1606;
+    let x1611 = x1592 + u3 * (x993 - x1591 - x14 * x1603) - x1607 * pr123 - x7 * x1606;
     let x1612 = u3
-        * (x3 * (x4 * x1603 - x5 * x801) + x4 * x802 - x5 * (x1576 - x1577 - x1605));
-    let x1613 = x803 * pr57;
+        * (x3 * (x4 * x1603 - x5 * x784) + x4 * x785 - x5 * (x1576 - x1577 - x1605));
+    let x1613 = x786 * pr57;
     let x1614 = x267 * pr77;
     let x1615 = pr2 * pr10;
     let x1616 = x1261 + x1615;
     let x1617 = u4 * pr9;
     let x1618 = x1617 + pr4 * pr10;
-    let x1619 = x3 * (x284 + x814 - x815 - x1010);
-    let x1620 = x398 * x1616;
-    let x1621 = x311 * x1618;
-    let x1622 = x285 + x817 - x818 + x41 * x1009 - x1616 * pr2 - x1618 * pr4;
-    let x1623 = x284 + x814 - x815 - x1010 - x1616 * pr5 - x1618 * pr9;
+    let x1619 = x3 * (x284 + x797 - x798 - x996);
+    let x1620 = x405 * x1616;
+    let x1621 = x319 * x1618;
+    let x1622 = x285 + x800 - x801 + x41 * x995 - x1616 * pr2 - x1618 * pr4;
+    let x1623 = x284 + x797 - x798 - x996 - x1616 * pr5 - x1618 * pr9;
     let x1624 = x33 * x1616 - x34 * x1618;
     let x1625 = x34 * x1616 + x33 * x1618;
-    let x1626 = x32 * x1009 + x31 * x1625;
-    let x1627 = x31 * x1009 - x32 * x1625;
-    let x1628 = x1619 + x1620 - x1621 - x3 * x816;
+    let x1626 = x32 * x995 + x31 * x1625;
+    let x1627 = x31 * x995 - x32 * x1625;
+    let x1628 = x1619 + x1620 - x1621 - x3 * x799;
     let x1629 = x32 * x1626 + x31 * x1627;
-    let x1630 = u3 * (x2 * x580 + pr4 * pr21 + x311 * x1622 - x813 * pr9 - x1628 * pr4)
+    let x1630 = u3 * (x2 * x648 + pr4 * pr21 + x319 * x1622 - x796 * pr9 - x1628 * pr4)
         + x1629 * pr101 - u9 * x1616
-        - u4 * (x555 - x556 - x34 * x1623 + x820 * pr4 + x1624 * pr9);
+        - u4 * (x450 - x451 - x34 * x1623 + x803 * pr4 + x1624 * pr9);
     let x1631 = u3
-        * (x3 * (x280 - x44 * x1622 + x41 * x816) - x41 * (x1619 + x1620 - x1621)
-            - u5 * pr35 + x44 * x813) + u5 * (x31 * x1626 - x32 * x1627)
-        - u4 * (x554 + x41 * x820 - x44 * x1624);
-    let x1632 = ih31 * x1009 + ih33 * x1618;
+        * (x3 * (x280 - x44 * x1622 + x41 * x799) - x41 * (x1619 + x1620 - x1621)
+            - u5 * pr35 + x44 * x796) + u5 * (x31 * x1626 - x32 * x1627)
+        - u4 * (x449 + x41 * x803 - x44 * x1624);
+    let x1632 = ih31 * x995 + ih33 * x1618;
     let x1633 = ih31 * x1630;
     let x1634 = ih11 * x1631;
-    let x1635 = x810 * x1632;
-    let x1636 = x842 * x1616;
-    let x1637 = ih22 * (x812 * x1616 - x810 * x1618);
+    let x1635 = x793 * x1632;
+    let x1636 = x825 * x1616;
+    let x1637 = ih22 * (x795 * x1616 - x793 * x1618);
     let x1638 = x1633 - x1634 - x1635 - x1636 - x1637;
-    let x1639 = ih11 * x1009 + ih31 * x1618;
+    let x1639 = ih11 * x995 + ih31 * x1618;
     let x1640 = ih22
-        * (u3 * (x2 * x850 + pr2 * pr21 - x398 * x1622 - x813 * pr5 - x1628 * pr2)
+        * (u3 * (x2 * x833 + pr2 * pr21 - x405 * x1622 - x796 * pr5 - x1628 * pr2)
             + x1629 * pr61 + u9 * x1618
-            - u4 * (x844 + x845 + x33 * x1623 + x820 * pr2 + x1624 * pr5)) + x842 * x1009
-        + x283 * x1632 + x812 * x1639 - x856 * x1618;
-    let x1641 = ih33 * x1630 - ih31 * x1631 + x810 * x1639 + x856 * x1616
-        - ih22 * (x810 * x1009 + x283 * x1616);
-    let x1642 = x1390 + x416 * pr10;
-    let x1643 = x318 * pr10 - u4 * x323;
-    let x1644 = x297 + x884 + x885 - x56 * x1011 - x318 * x1643 - x416 * x1642;
-    let x1645 = x326 * x1643;
-    let x1646 = x422 * x1642;
-    let pr190 = x3 * x879;
-    let x1647 = x1012 + pr190 - x1645 - x1646;
-    let x1648 = x52 * x1011 - x1643 * pr3 + x1642 * pr0;
-    let x1649 = x295 + x877 - x878 + x59 * x1011 + x323 * x1643 - x420 * x1642;
-    let x1650 = x1011 * pr31 + x317 * x1643 + x414 * x1642;
-    let x1651 = x1011 * pr32 - x316 * x1643 - x415 * x1642;
+            - u4 * (x827 + x828 + x33 * x1623 + x803 * pr2 + x1624 * pr5)) + x825 * x995
+        + x283 * x1632 + x795 * x1639 - x839 * x1618;
+    let x1641 = ih33 * x1630 - ih31 * x1631 + x793 * x1639 + x839 * x1616
+        - ih22 * (x793 * x995 + x283 * x1616);
+    let x1642 = x1390 + x367 * pr10;
+    let x1643 = x373 * pr10 - u4 * x328;
+    let x1644 = x297 + x867 + x868 - x56 * x997 - x373 * x1643 - x367 * x1642;
+    let x1645 = x331 * x1643;
+    let x1646 = x419 * x1642;
+    let pr190 = x3 * x862;
+    let x1647 = x998 + pr190 - x1645 + x1646;
+    let x1648 = x52 * x997 - x1643 * pr3 + x1642 * pr0;
+    let x1649 = x295 + x860 - x861 + x59 * x997 + x328 * x1643 - x416 * x1642;
+    let x1650 = x997 * pr31 + x324 * x1643 + x365 * x1642;
+    let x1651 = x997 * pr32 - x325 * x1643 - x366 * x1642;
     let x1652 = x38 * x1643 - x37 * x1642;
-    let x1653 = x36 * x1011 - x35 * x1652;
-    let x1654 = x35 * x1011 + x36 * x1652;
-    let x1655 = u9 * (x35 * x1654 + x36 * x1653) + u10 * x1011;
+    let x1653 = x36 * x997 - x35 * x1652;
+    let x1654 = x35 * x997 + x36 * x1652;
+    let x1655 = u9 * (x35 * x1654 + x36 * x1653) + u10 * x997;
     let x1656 = u3
-        * (x318 * pr21 + x2 * x695 + x318 * pr190 + x326 * x1644 - x318 * x1647
-            + x323 * x880) + x38 * x1655 - u11 * x1642
-        - u5 * (x316 * x1650 + x317 * x1651)
-        - u4 * (x614 + x615 - x616 - x1649 * pr3 - x318 * x883 - x323 * x1648);
-    let x1657 = u4 * (x621 + x622 + x623 + x52 * x1649 - x56 * x883 - x59 * x1648)
+        * (x373 * pr21 + x2 * x678 + x373 * pr190 + x331 * x1644 - x373 * x1647
+            + x328 * x863) + x38 * x1655 - u11 * x1642
+        - u5 * (x325 * x1650 + x324 * x1651)
+        - u4 * (x485 + x486 - x487 - x1649 * pr3 - x373 * x866 - x328 * x1648);
+    let x1657 = u4 * (x492 + x493 + x494 + x52 * x1649 - x56 * x866 - x59 * x1648)
         + u9 * (x36 * x1654 - x35 * x1653) + u10 * x1652
         - u5 * (x1650 * pr32 - x1651 * pr31)
         - u3
-            * (x56 * pr21 - x2 * x699 - x56 * x1647 - x62 * x1644 + x56 * pr190
-                + x59 * x880);
-    let x1658 = ij33 * x1011 + ij31 * x1643;
-    let x1659 = ij22 * (x874 * x1011 - x294 * x1642) + ij11 * x1656 - ij31 * x1657
-        - x874 * x1658 + x919 * x1642;
-    let x1660 = ij31 * x1011 + ij11 * x1643;
+            * (x56 * pr21 - x2 * x682 - x56 * x1647 - x62 * x1644 + x56 * pr190
+                + x59 * x863);
+    let x1658 = ij33 * x997 + ij31 * x1643;
+    let x1659 = ij22 * (x857 * x997 - x294 * x1642) + ij11 * x1656 - ij31 * x1657
+        - x857 * x1658 + x902 * x1642;
+    let x1660 = ij31 * x997 + ij11 * x1643;
     let x1661 = ij22
         * (u3
-            * (x2 * (x941 - x942 - x943) + x416 * pr21 + x422 * x1644 - x420 * x880
-                - x416 * (x1012 - x1645 - x1646)) + u11 * x1643
-            - u5 * (x415 * x1650 + x414 * x1651) - x37 * x1655
-            - u4 * (x935 + x936 - x937 - x416 * x883 + x1649 * pr0 + x420 * x1648))
-        + x952 * x1011 + x294 * x1660 - x919 * x1643 - x876 * x1658;
+            * (x2 * (x924 - x925 - x926) + x367 * pr21 - x419 * x1644 - x416 * x863
+                - x367 * (x998 - x1645 + x1646)) + u11 * x1643
+            - u5 * (x366 * x1650 + x365 * x1651) - x37 * x1655
+            - u4 * (x918 + x919 - x920 - x367 * x866 + x1649 * pr0 + x416 * x1648))
+        + x935 * x997 + x294 * x1660 - x902 * x1643 - x859 * x1658;
     let x1662 = ij31 * x1656;
     let x1663 = ij33 * x1657;
-    let x1664 = x874 * x1660;
-    let x1665 = x952 * x1642;
-    let x1666 = ij22 * (x874 * x1643 - x876 * x1642);
+    let x1664 = x857 * x1660;
+    let x1665 = x935 * x1642;
+    let x1666 = ij22 * (x857 * x1643 - x859 * x1642);
     let x1667 = x1662 - x1663 + x1664 - x1665 - x1666;
     let x1668 = x2 * x212;
     let x1669 = x2 * x209;
     let x1670 = x2 * x266;
     let pr289 = x2 * x41;
-    let pr149 = ih22 * x444;
-    let pr136 = x2 * x458;
-    let pr151 = ij22 * x448;
-    let pr137 = x2 * x459;
-    let pr185 = x2 * x456;
-    let pr352 = ih22 * x34.powi(2i32);
-    let x1671 = x450 + x4 * (x258 + x259 - x438 - x1669 - x263 * pr91)
-        + me * (x2 * (x340.powi(2i32) + x348 * x367) - x367 * pr191)
-        + mf * (x2 * (x142.powi(2i32) + x139 * x352) - x139 * pr192) - x454 * pr289
-        + pr5 * pr149 + x445 * pr9 + x323 * x447 - x318 * pr136 + x420 * pr151
-        + x59 * x449 - x56 * pr137
-        + mh * (x2 * (x309.powi(2i32) + x356 * x1191) + x1191 * pr300)
-        + mj * (x2 * (x320.powi(2i32) + x360 * x1201) + x1201 * pr299) + pr4 * pr185
-        - x5 * (x441 - x7 * (x257 + x279) + x1668 + x1670 + x6 * (x254 + x255 + x278))
+    let pr149 = ih22 * x428;
+    let pr136 = x2 * x442;
+    let pr151 = ij22 * x432;
+    let pr137 = x2 * x443;
+    let pr185 = x2 * x440;
+    let pr351 = ih22 * x34.powi(2i32);
+    let x1671 = x434 + x4 * (x258 + x259 - x422 - x1669 - x263 * pr91)
+        + me * (x2 * (x370.powi(2i32) + x341 * x379) - x341 * pr191)
+        + mf * (x2 * (x142.powi(2i32) + x139 * x383) - x139 * pr192) - x438 * pr289
+        + pr5 * pr149 + x429 * pr9 + x328 * x431 - x373 * pr136 + x416 * pr151
+        + x59 * x433 - x56 * pr137
+        + mh * (x2 * (x372.powi(2i32) + x387 * x1193) + x1193 * pr300)
+        + mj * (x2 * (x375.powi(2i32) + x391 * x1203) + x1203 * pr299) + pr4 * pr185
+        - x5 * (x425 - x7 * (x257 + x279) + x1668 + x1670 + x6 * (x254 + x255 + x278))
         - x2
-            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr352 + ij22 * x416.powi(2i32)
+            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr351 + ij22 * x367.powi(2i32)
                 - mc * (x93.powi(2i32) + x96 * x98)
                 + x4.powi(2i32)
-                    * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1088 - 1.0)));
-    let x1672 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x460 * pr6)
-        + mc * (x96 * pr81 + x98 * pr81) + me * (x367 * pr48 + x337 * x340)
-        + mf * (x139 * pr47 + x142 * x344)
-        - mh * (x3 * (x309 * x375 - x378 * x1191) - x375 * pr53 - x315 * x378)
-        - mj * (x3 * (x391 * x1201 + x320 * x388) - x388 * pr27 - x333 * x391)
+                    * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1073 - 1.0)));
+    let x1672 = x2 * (pr2 * pr209 + pr0 * pr116 + x6 * x444 * pr6)
+        + mc * (x96 * pr81 + x98 * pr81) + me * (x341 * pr48 + x314 * x370)
+        + mf * (x139 * pr47 + x142 * x317)
+        - mh * (x3 * (x349 * x372 - x399 * x1193) - x349 * pr53 - x323 * x399)
+        - mj * (x3 * (x402 * x1203 + x359 * x375) - x359 * pr27 - x338 * x402)
         - x263 * pr71 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
     let x1673 = x4 * x142;
     let x1674 = x5 * x139;
-    let x1675 = x5 * x344;
-    let x1676 = x2 * (x264 + x5 * x452)
+    let x1675 = x5 * x317;
+    let x1676 = x2 * (x264 + x5 * x436)
         - me
-            * (x7 * (pr26 * pr219 - x337 * pr50 - x3 * (x340 * pr49 + x367 * pr50))
-                + x367 * pr187)
+            * (x7 * (pr26 * pr220 - x314 * pr50 - x3 * (x370 * pr49 + x341 * pr50))
+                + x341 * pr187)
         - (x7 * (x142 * pr26 - x1675 - x3 * (x1673 + x1674)) + x139 * pr91) * pr22;
-    let x1677 = x309 * pr2;
+    let x1677 = x372 * pr2;
     let x1678 = x37 * pr136;
-    let pr382 = x416 * pr83;
-    let pr186 = x2 * x1201;
-    let x1679 = x2 * (x289 - x453 + pr382)
-        - (x3 * (x1191 * pr5 - x1677) + x315 * pr5 + pr2 * pr53 - x1191 * pr288) * pr17
+    let pr380 = x367 * pr83;
+    let pr186 = x2 * x1203;
+    let x1679 = x2 * (x289 - x437 + pr380)
+        - (x3 * (x1193 * pr5 - x1677) + x323 * pr5 + pr2 * pr53 - x1193 * pr288) * pr17
         + mj
-            * (x3 * (x404 * x1201 - x320 * x401) + x167 * pr186 + x401 * pr27
-                - x333 * x404) + x1678;
+            * (x3 * (x408 * x1203 - x362 * x375) + x167 * pr186 + x362 * pr27
+                - x338 * x408) + x1678;
     let x1680 = x1678
         - mj
-            * (x409 * pr27 + x333 * x411 - x174 * pr186
-                - x3 * (x411 * x1201 + x320 * x409)) + x2 * pr382;
-    let x1681 = x320 * x416;
+            * (x364 * pr27 + x338 * x412 - x174 * pr186
+                - x3 * (x412 * x1203 + x364 * x375)) + x2 * pr380;
+    let x1681 = x367 * x375;
     let x1682 = pr137
-        - (x3 * (x420 * x1201 - x1681) + x416 * pr27 - pr0 * pr186 - x333 * x420) * pr25;
+        - (x3 * (x416 * x1203 - x1681) + x367 * pr27 - pr0 * pr186 - x338 * x416) * pr25;
     let x1683 = x3 * x136;
     let x1684 = x15.powi(2i32) * ir0.powi(3i32);
     let x1685 = x17 + x1684;
-    let x1686 = if22 * (u8d + x240 + x797 - x798 - x799);
-    let x1687 = x205 + x749 + 2.0 * x750 + x6 * (x248 - x249 - x276 - x774 - x775 - x794)
-        - x188 * x1001 - ic33 * x746 - ie22 * (x1598 - x222 * pr77) - x1599 + x243 * pr82
+    let x1686 = if22 * (u8d + x240 + x780 - x781 - x782);
+    let x1687 = x205 + x732 + 2.0 * x733 + x6 * (x248 - x249 - x276 - x757 - x758 - x777)
+        - x188 * x987 - ic33 * x729 - ie22 * (x1598 - x222 * pr77) - x1599 + x243 * pr82
         - x1600 - x1601 - if11 * (x196 - x1598 - x1612 - x1613 + x1614)
-        - if22 * (x1598 - x1614) - x7 * (x250 - x251 + x783 + x1686);
-    let x1688 = x340 * x1229;
-    let x1689 = ie11 * x782;
-    let x1690 = ie22 * x769;
+        - if22 * (x1598 - x1614) - x7 * (x250 - x251 + x766 + x1686);
+    let x1688 = x370 * x1230;
+    let x1689 = ie11 * x765;
+    let x1690 = ie22 * x752;
     let x1691 = x221.powi(2i32);
     let x1692 = ie22 * (x222.powi(2i32) - x1691);
-    let x1693 = ie31 * x782;
+    let x1693 = ie31 * x765;
     let x1694 = 2.0 * u7 + x183 + x185;
     let pr195 = x6 * x7;
     let pr315 = x7 * pr54;
     let pr254 = u8 * pr29;
     let x1695 = if11
-        * (x240 + u4 * (x5 * (x7 * x803 + u8 * pr195) - u8 * pr315 - x6 * x793)
-            + u3 * (x779 - x780 + x796 + x4 * (x7 * x269 - x6 * x1023) - x10 * pr254)
+        * (x240 + u4 * (x5 * (x7 * x786 + u8 * pr195) - u8 * pr315 - x6 * x776)
+            + u3 * (x762 - x763 + x779 + x4 * (x7 * x269 - x6 * x1009) - x10 * pr254)
             - x1694 * pr245 - x221 * x223);
     let x1696 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x803) + u8 * x5 * x6.powi(2i32) - x7 * x793);
-    let x1697 = u3 * (x757 - x758 + x792 + x14 * pr254 - x4 * (x6 * x269 + x7 * x1023));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x786) + u8 * x5 * x6.powi(2i32) - x7 * x776);
+    let x1697 = u3 * (x740 - x741 + x775 + x14 * pr254 - x4 * (x6 * x269 + x7 * x1009));
     let x1698 = x1694 * pr168;
     let x1699 = x239 - x1696 - x1697 - x1698;
     let x1700 = x222 * x267;
     let x1701 = if22 * (x1691 - x1700);
     let pr311 = x6 * pr108;
     let x1702 = if11
-        * (x1691 - u3 * (x5 * x1023 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1700);
-    let x1703 = x340 * pr19;
+        * (x1691 - u3 * (x5 * x1009 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1700);
+    let x1703 = x370 * pr19;
     let pr302 = x4 * x7.powi(2i32);
     let x1704 = x128.powi(2i32) * pr302;
     let x1705 = x257 + x279 - ie11 * x15 - if11 * x15;
     let x1706 = x254 + x255 + x278 - ie22 * x11 - if22 * x11;
     let pr259 = d3 * pr6;
     let x1707 = x15 * pr177 - x4 * (x6 * x1705 + x7 * x1706)
-        - me * (x2 * (x348 * pr52 + x340 * pr110) + x3 * (x1703 - x1704))
-        - (x1547 - x7 * (x3 * pr259 - x2 * (x464 + x4 * x352))) * pr22;
+        - me * (x2 * (x379 * pr52 + x370 * pr110) + x3 * (x1703 - x1704))
+        - (x1547 - x7 * (x3 * pr259 - x2 * (x448 + x4 * x383))) * pr22;
     let x1708 = 2.0 * x22 + 2.0 * x141;
-    let x1709 = x6 * x1706 - me * (x367 * x977 + x337 * pr110 + 2.0 * (pr48 * pr52))
+    let x1709 = x6 * x1706 - me * (x341 * x962 + x314 * pr110 + 2.0 * (pr48 * pr52))
         - (x7 * (x1675 + x1708 * pr26) + x14 * x139) * pr22 - x7 * x1705;
-    let pr377 = x128.powi(2i32) * pr6;
+    let pr376 = x128.powi(2i32) * pr6;
     let pr308 = x6 * x142;
     let x1710 = ie31 * x15
         + me
-            * (x6 * (x337 * pr49 - pr34 * pr219 - x2 * pr377)
-                + x7 * (x977 * pr49 - x128 * pr107 + pr34 * pr377))
-        - (x142 * pr71 + pr34 * pr308 - x344 * pr29) * pr22;
+            * (x6 * (x314 * pr49 - pr34 * pr220 - x2 * pr376)
+                + x7 * (x962 * pr49 - x128 * pr107 + pr34 * pr376))
+        - (x142 * pr71 + pr34 * pr308 - x317 * pr29) * pr22;
     let pr111 = x11 * x14;
     let x1711 = pr111 * ir0;
     let pr322 = x15.powi(2i32) * pr111;
@@ -6656,143 +6656,143 @@ pub fn dynamics_jacobian(
     let pr317 = x11 * x15.powi(2i32);
     let x1714 = pr317 * ir0.powi(3i32);
     let x1715 = x1713 + x1714;
-    let x1716 = x28 - rf * (x967 - x7 * x1715);
-    let x1717 = x1019 - x1020 - x1692 - x1693 + x1701 - x1702;
-    let x1718 = ih22 * (x812.powi(2i32) - x810.powi(2i32));
-    let x1719 = ih31 * x854;
-    let x1720 = ih33 * x810.powi(2i32);
-    let x1721 = x812 * x842;
+    let x1716 = x28 - rf * (x950 - x7 * x1715);
+    let x1717 = x1005 - x1006 - x1692 - x1693 + x1701 - x1702;
+    let x1718 = ih22 * (x795.powi(2i32) - x793.powi(2i32));
+    let x1719 = ih31 * x837;
+    let x1720 = ih33 * x793.powi(2i32);
+    let x1721 = x795 * x825;
     let x1722 = x1718 + x1719 + x1720 + x1721;
-    let x1723 = ih22 * x832;
-    let pr353 = ih33 * x283;
-    let x1724 = x810 * pr353;
-    let x1725 = x810 * pr354;
-    let x1726 = x287 - x855 - ih22 * x283;
+    let x1723 = ih22 * x815;
+    let pr352 = ih33 * x283;
+    let x1724 = x793 * pr352;
+    let x1725 = x793 * pr353;
+    let x1726 = x287 - x838 - ih22 * x283;
     let x1727 = x3 * pr23;
     let x1728 = x2 * pr45;
     let x1729 = x1727 - x1728;
     let x1730 = u3 * x1729 + u5 * pr23 + u4 * pr30;
     let x1731 = u3 * x1267 + u4 * pr51 + u5 * pr33;
-    let x1732 = x105 * x294 + x56 * x1029 + x876 * pr51 + x318 * x1731 + x874 * pr30
-        - x416 * x1730;
-    let x1733 = x107 * x294 - x62 * x1029 + x876 * x1311 + x326 * x1731 + x874 * x1284
-        - x422 * x1730;
-    let x1734 = x55 * x294 - x52 * x1029 + x876 * pr33 + x1731 * pr3 + x874 * pr23
+    let x1732 = x105 * x294 + x56 * x1015 + x859 * pr51 + x373 * x1731 + x857 * pr30
+        - x367 * x1730;
+    let x1733 = x107 * x294 - x62 * x1015 + x859 * x1311 + x331 * x1731 + x857 * x1284
+        + x419 * x1730;
+    let x1734 = x55 * x294 - x52 * x1015 + x859 * pr33 + x1731 * pr3 + x857 * pr23
         + x1730 * pr0;
-    let x1735 = x106 * x294 + x59 * x1029 - x876 * pr84 + x323 * x1731 - x874 * pr45
-        + x420 * x1730;
-    let x1736 = x296 - x881 - x882 + x55 * x1029;
-    let x1737 = x317 * x1731 - x414 * x1730 + x31 * x1736;
-    let x1738 = x316 * x1731 - x415 * x1730 - x32 * x1736;
+    let x1735 = x106 * x294 + x59 * x1015 - x859 * pr84 + x328 * x1731 - x857 * pr45
+        + x416 * x1730;
+    let x1736 = x296 - x864 - x865 + x55 * x1015;
+    let x1737 = x324 * x1731 - x365 * x1730 + x31 * x1736;
+    let x1738 = x325 * x1731 - x366 * x1730 - x32 * x1736;
     let x1739 = x38 * x1731;
     let x1740 = x37 * x1730;
     let x1741 = x1739 + x1740;
-    let x1742 = x36 * x1029 - x35 * x1741;
-    let x1743 = x35 * x1029 + x36 * x1741;
+    let x1742 = x36 * x1015 - x35 * x1741;
+    let x1743 = x35 * x1015 + x36 * x1741;
     let x1744 = u3
-        * (u4 * x1311 + x3 * x611 - x2 * x1264 + x879 * x1311 + x326 * x1732
-            - x318 * x1733 + x880 * pr51);
-    let x1745 = x32 * x887 - x31 * x888;
-    let x1746 = u5 * (x609 + x610 + x1745 * pr3 - x317 * x1738 + x316 * x1737);
-    let x1747 = u10 * x1029;
+        * (u4 * x1311 + x3 * x482 - x2 * x1264 + x862 * x1311 + x331 * x1732
+            - x373 * x1733 + x863 * pr51);
+    let x1745 = x32 * x870 - x31 * x871;
+    let x1746 = u5 * (x480 + x481 + x1745 * pr3 - x324 * x1738 + x325 * x1737);
+    let x1747 = u10 * x1015;
     let x1748 = x1747 + u9 * (x35 * x1743 + x36 * x1742);
     let x1749 = u11 * x1730;
     let x1750 = u4
-        * (x1303 - x1304 + x1305 - x323 * x1734 + x886 * pr33 - x883 * pr84
+        * (x1303 - x1304 + x1305 - x328 * x1734 + x869 * pr33 - x866 * pr84
             + x1735 * pr3);
     let x1751 = x1744 + x1746 - x1749 - x38 * x1748 - x1750;
     let x1752 = u3
-        * (u4 * x107 + x2 * x1268 - x3 * x602 - x56 * x1733 + x107 * x879 - x62 * x1732
-            + x105 * x880);
+        * (u4 * x107 + x2 * x1268 - x3 * x473 - x56 * x1733 + x107 * x862 - x62 * x1732
+            + x105 * x863);
     let x1753 = u4
-        * (x1306 + x1307 - x1308 - x55 * x886 + x59 * x1734 + x52 * x1735 - x106 * x883);
+        * (x1306 + x1307 - x1308 - x55 * x869 + x59 * x1734 + x52 * x1735 - x106 * x866);
     let x1754 = u10 * x1741;
     let x1755 = u5
-        * (x600 + x601 + x32 * (x52 * x887 + x55 * x1737)
-            + x31 * (x55 * x1738 - x52 * x888));
+        * (x471 + x472 + x32 * (x52 * x870 + x55 * x1737)
+            + x31 * (x55 * x1738 - x52 * x871));
     let x1756 = x1752 + x1753 + u9 * (x36 * x1743 - x35 * x1742) + x1754 - x1755;
-    let x1757 = ij33 * x1029 + ij31 * x1731;
-    let x1758 = x919 * x1730;
-    let x1759 = x874 * x1757;
-    let x1760 = ij22 * (x294 * x1730 + x874 * x1029);
+    let x1757 = ij33 * x1015 + ij31 * x1731;
+    let x1758 = x902 * x1730;
+    let x1759 = x857 * x1757;
+    let x1760 = ij22 * (x294 * x1730 + x857 * x1015);
     let x1761 = ij11 * x1751 + ij31 * x1756 + x1758 + x1759 - x1760;
     let x1762 = u3
-        * (u4 * x1284 + x3 * x930 - x2 * (u5 * pr30 - x927 * pr76 - x927 * pr73)
-            + x879 * x1284 + x880 * pr30 - x422 * x1732 + x416 * x1733);
-    let x1763 = u5 * (x928 - x929 + x1745 * pr0 - x415 * x1737 + x414 * x1738);
+        * (u4 * x1284 + x3 * x913 - x2 * (u5 * pr30 - x910 * pr76 - x910 * pr73)
+            + x862 * x1284 + x419 * x1732 + x863 * pr30 + x367 * x1733);
+    let x1763 = u5 * (x911 - x912 + x1745 * pr0 - x366 * x1737 + x365 * x1738);
     let x1764 = u11 * x1731;
     let x1765 = u4
-        * (u5 * pr45 - x927 * pr75 + x927 * pr74 - x420 * x1734 + x886 * pr23
-            - x883 * pr45 + x1735 * pr0);
-    let x1766 = ij31 * x1029 + ij11 * x1731;
-    let x1767 = x952 * x1029;
+        * (u5 * pr45 - x910 * pr75 + x910 * pr74 - x416 * x1734 + x869 * pr23
+            - x866 * pr45 + x1735 * pr0);
+    let x1766 = ij31 * x1015 + ij11 * x1731;
+    let x1767 = x935 * x1015;
     let x1768 = x294 * x1766;
-    let x1769 = x919 * x1731;
-    let x1770 = x876 * x1757;
+    let x1769 = x902 * x1731;
+    let x1770 = x859 * x1757;
     let x1771 = ij22 * (x1762 + x1763 + x1764 - x37 * x1748 - x1765) + x1767 + x1768
         - x1769 - x1770;
-    let x1772 = ij22 * (x874 * x1731 + x876 * x1730);
+    let x1772 = ij22 * (x857 * x1731 + x859 * x1730);
     let x1773 = ij31 * x1751;
     let x1774 = ij33 * x1756;
-    let x1775 = x952 * x1730;
-    let x1776 = x874 * x1766;
+    let x1775 = x935 * x1730;
+    let x1776 = x857 * x1766;
     let x1777 = x1772 + x1773 + x1774 - x1775 - x1776;
     let x1778 = ij31 * x110 + ij11 * x1267;
     let x1779 = ij31 * x1267;
-    let x1780 = x1031 + x1779;
-    let x1781 = x447 * x1267;
-    let x1782 = x446 * x1778;
+    let x1780 = x1017 + x1779;
+    let x1781 = x431 * x1267;
+    let x1782 = x430 * x1778;
     let x1783 = x1729 * pr151;
-    let x1784 = x110 * x449;
+    let x1784 = x110 * x433;
     let x1785 = x63 * x1780;
-    let x1786 = x33 * x309;
+    let x1786 = x33 * x372;
     let x1787 = l6 * x34.powi(2i32) * x44;
-    let x1788 = ij22 * (x448 * pr30 - x416 * x1729);
-    let x1789 = x447 * pr51;
-    let x1790 = x318 * x1778;
-    let x1791 = x105 * x449;
+    let x1788 = ij22 * (x432 * pr30 - x367 * x1729);
+    let x1789 = x431 * pr51;
+    let x1790 = x373 * x1778;
+    let x1791 = x105 * x433;
     let x1792 = x56 * x1780;
-    let pr210 = ih33 * x444;
-    let x1793 = x1788 + x444 * pr211 + x1789 + x1790 + x1791 + x1792
-        + (x2 * (x309 * pr5 - x356 * pr2) + x3 * (x1786 - x1787)) * pr17
-        + mj * (x2 * (x360 * x1273 + x320 * x1276) + x3 * (x361 * x1273 + x320 * x1277))
-        - x445 * pr2 - pr4 * pr210 - ih22 * (x442 * pr2 - x444 * pr4);
-    let x1794 = x378 * pr60;
-    let x1795 = x34 * x444;
-    let x1796 = x33 * x442;
-    let x1797 = x447 * pr33;
+    let pr211 = ih33 * x428;
+    let x1793 = x1788 + x428 * pr212 + x1789 + x1790 + x1791 + x1792
+        + (x2 * (x372 * pr5 - x387 * pr2) + x3 * (x1786 - x1787)) * pr17
+        + mj * (x2 * (x391 * x1273 + x375 * x1276) + x3 * (x392 * x1273 + x375 * x1277))
+        - x429 * pr2 - pr4 * pr211 - ih22 * (x426 * pr2 - x428 * pr4);
+    let x1794 = x399 * pr60;
+    let x1795 = x34 * x428;
+    let x1796 = x33 * x426;
+    let x1797 = x431 * pr33;
     let x1798 = x1778 * pr3;
-    let x1799 = x55 * x449;
+    let x1799 = x55 * x433;
     let x1800 = x52 * x1780;
-    let x1801 = ij22 * (x448 * pr23 + x1729 * pr0);
-    let x1802 = mh * (x3 * (x1794 - x309 * pr60) + x375 * pr202 + x315 * pr79)
-        + mj * (x3 * (x391 * x1273 - x320 * x1341) + x388 * x1336 - x333 * x1340)
-        - x33 * x445 + x34 * pr210 - x1797 - x1798 - x1799 + x1800 - x1801
+    let x1801 = ij22 * (x432 * pr23 + x1729 * pr0);
+    let x1802 = mh * (x3 * (x1794 - x372 * pr60) + x349 * pr202 + x323 * pr79)
+        + mj * (x3 * (x402 * x1273 - x375 * x1341) + x359 * x1336 - x338 * x1340)
+        - x33 * x429 + x34 * pr211 - x1797 - x1798 - x1799 + x1800 - x1801
         - ih22 * (x1795 + x1796);
     let x1803 = x37 * x1778;
     let x1804 = x1729 * pr83;
-    let x1805 = ih31 * x444 + (x34 * pr72 + pr9 * pr53 + x315 * pr4) * pr17
+    let x1805 = ih31 * x428 + (x34 * pr72 + pr9 * pr53 + x323 * pr4) * pr17
         - mj
-            * (x2 * (x167 * x1273 + x177 * x320) + x3 * (x404 * x1273 - x320 * x1346)
-                + x333 * x1344 - x401 * x1336) + x1803 - x1804;
+            * (x2 * (x167 * x1273 + x177 * x375) + x3 * (x408 * x1273 - x375 * x1346)
+                + x338 * x1344 - x362 * x1336) + x1803 - x1804;
     let x1806 = x1803 - x1804
         - mj
-            * (x2 * (x174 * x1273 - x180 * x320) - x333 * x1349 + x409 * x1336
-                - x3 * (x320 * x1350 - x411 * x1273));
-    let x1807 = x320 * pr23;
-    let x1808 = x320 * pr45;
-    let x1809 = x333 * pr30;
-    let x1810 = x1031 + x1779
-        + (x3 * (x1808 + x420 * x1273) - x1809 - x416 * x1336
+            * (x2 * (x174 * x1273 - x180 * x375) - x338 * x1349 + x364 * x1336
+                - x3 * (x375 * x1350 - x412 * x1273));
+    let x1807 = x375 * pr23;
+    let x1808 = x375 * pr45;
+    let x1809 = x338 * pr30;
+    let x1810 = x1017 + x1779
+        + (x3 * (x1808 + x416 * x1273) - x1809 - x367 * x1336
             - x2 * (x1273 * pr0 - x1807)) * pr25;
-    let x1811 = x857 - x858 - x859 - ih33 * x854 + ih31 * x810.powi(2i32) + x812 * x1726;
-    let x1812 = x924 * x1267;
-    let x1813 = x956 * x1729;
-    let x1814 = x110 * x957;
+    let x1811 = x840 - x841 - x842 - ih33 * x837 + ih31 * x793.powi(2i32) + x795 * x1726;
+    let x1812 = x907 * x1267;
+    let x1813 = x939 * x1729;
+    let x1814 = x110 * x940;
     let x1815 = u11 + x291 + x292 - x293 + x1739 + x1740;
-    let x1816 = x889 + x890 - x1026 - x1027 - x1028;
-    let x1817 = x298 - x892 + x35 * x1816 - x36 * x1815;
-    let x1818 = x299 + x894 - x35 * x1815 - x36 * x1816;
+    let x1816 = x872 + x873 - x1012 - x1013 - x1014;
+    let x1817 = x298 - x875 + x35 * x1816 - x36 * x1815;
+    let x1818 = x299 + x877 - x35 * x1815 - x36 * x1816;
     let x1819 = x1747 - u9 * (x35 * x1817 - x36 * x1818);
     let x1820 = x1744 + x1746 - x1749 - x1750 - x38 * x1819;
     let x1821 = x1752 + x1753 + x1754 - x1755 - u9 * (x35 * x1818 + x36 * x1817);
@@ -6803,80 +6803,80 @@ pub fn dynamics_jacobian(
     let x1825 = ij33 * x1821;
     let x1826 = x1772 - x1775 - x1776 + x1824 + x1825;
     let x1827 = x1788 + x1789 + x1790 + x1791 + x1792
-        + mj * (x2 * (x360 * x1272 + x320 * x1275) + x3 * (x361 * x1272 + x171 * x320));
+        + mj * (x2 * (x391 * x1272 + x375 * x1275) + x3 * (x392 * x1272 + x171 * x375));
     let x1828 = x1797 + x1798 + x1799 - x1800 + x1801
-        - mj * (x3 * (x391 * x1272 + x320 * x1356) + x388 * x1313 - x333 * x1363);
+        - mj * (x3 * (x402 * x1272 + x375 * x1356) + x359 * x1313 - x338 * x1363);
     let x1829 = x1803 - x1804
         - mj
-            * (x2 * (x167 * x1272 + x320 * x985) + x3 * (x404 * x1272 - x320 * x1362)
-                + x333 * x1364 - x401 * x1313);
+            * (x2 * (x167 * x1272 + x375 * x970) + x3 * (x408 * x1272 - x375 * x1362)
+                + x338 * x1364 - x362 * x1313);
     let x1830 = x1803 - x1804
         - mj
-            * (x2 * (x174 * x1272 - x179 * x320) - x333 * x986 + x409 * x1313
-                - x3 * (x320 * x987 - x411 * x1272));
-    let x1831 = x1031 + x1779
-        - (x1809 - x2 * (x1807 - x1272 * pr0) - x3 * (x1808 + x420 * x1272)
-            + x416 * x1313) * pr25;
-    let x1832 = ij11 * x950;
-    let x1833 = ij31 * x874.powi(2i32);
-    let x1834 = x876 * pr213;
-    let x1835 = x955 - x1832 - x1833 - x1834;
-    let x1836 = ij22 * x905;
-    let pr356 = ij11 * x294;
-    let x1837 = x874 * pr356;
-    let x1838 = x874 * pr359;
-    let x1839 = ij22 * (x874.powi(2i32) - x876.powi(2i32));
-    let x1840 = ij31 * x950;
-    let x1841 = ij11 * x874.powi(2i32);
-    let x1842 = x876 * x952;
+            * (x2 * (x174 * x1272 - x179 * x375) - x338 * x971 + x364 * x1313
+                - x3 * (x375 * x972 - x412 * x1272));
+    let x1831 = x1017 + x1779
+        - (x1809 - x2 * (x1807 - x1272 * pr0) - x3 * (x1808 + x416 * x1272)
+            + x367 * x1313) * pr25;
+    let x1832 = ij11 * x933;
+    let x1833 = ij31 * x857.powi(2i32);
+    let x1834 = x859 * pr214;
+    let x1835 = x938 - x1832 - x1833 - x1834;
+    let x1836 = ij22 * x888;
+    let pr355 = ij11 * x294;
+    let x1837 = x857 * pr355;
+    let x1838 = x857 * pr358;
+    let x1839 = ij22 * (x857.powi(2i32) - x859.powi(2i32));
+    let x1840 = ij31 * x933;
+    let x1841 = ij11 * x857.powi(2i32);
+    let x1842 = x859 * x935;
     let x1843 = x1839 + x1840 - x1841 + x1842;
-    let x1844 = x320 * pr0;
-    let x1845 = x361 * x416;
-    let pr150 = ij11 * x448;
-    let pr152 = ij31 * x448;
+    let x1844 = x375 * pr0;
+    let x1845 = x367 * x392;
+    let pr150 = ij11 * x432;
+    let pr152 = ij31 * x432;
     let pr97 = l7 * mj;
-    let x1846 = x318 * pr150 + x56 * pr152
-        + (x2 * (x320 * x420 - x360 * x416) + x3 * (x1844 - x1845)) * pr97 - x416 * x447
-        - ij22 * (x318 * x448 - x416 * x446);
-    let x1847 = x391 * pr56;
-    let pr343 = l7 * x422;
-    let x1848 = mj * (x3 * (x320 * pr56 + x1847) + x388 * pr343 + x333 * pr64)
-        + x447 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x448 * pr3 + x446 * pr0);
-    let x1849 = x37 * x448;
-    let x1850 = x38 * x446;
+    let x1846 = x373 * pr150 + x56 * pr152
+        + (x2 * (x375 * x416 - x367 * x391) + x3 * (x1844 - x1845)) * pr97 - x367 * x431
+        - ij22 * (x373 * x432 - x367 * x430);
+    let x1847 = x402 * pr56;
+    let pr205 = l7 * x419;
+    let x1848 = mj * (x3 * (x375 * pr56 + x1847) - x359 * pr205 + x338 * pr64)
+        + x431 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x432 * pr3 + x430 * pr0);
+    let x1849 = x37 * x432;
+    let x1850 = x38 * x430;
     let x1851 = x37 * pr150;
-    let x1852 = x38 * x447;
+    let x1852 = x38 * x431;
     let x1853 = ij22 * (x1849 - x1850);
     let x1854 = mj
-        * (l7 * (x405 * x416 - x401 * x422) + pr38 * pr85 + pr27 * pr65 - x333 * pr66)
+        * (l7 * (x367 * x409 + x362 * x419) + pr38 * pr85 + pr27 * pr65 - x338 * pr66)
         + x1851 - x1852 - x1853;
     let x1855 = x1851 - x1852 - x1853
-        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x333) + x412 * x416 + x409 * x422)
+        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x338) + x367 * x413 - x364 * x419)
             * pr97;
-    let x1856 = pr152 + (x323 * pr27 - pr3 * pr38 + x318 * x333) * pr25;
+    let x1856 = pr152 + (x328 * pr27 - pr3 * pr38 + x338 * x373) * pr25;
     let x1857 = x15.powi(4i32) * ir0.powi(3i32);
     let x1858 = x5 * x1558 * pr69;
     let x1859 = x1472 + x1473 - x1474 + x1475 + x1489 + x1490;
     let x1860 = x1478 + x1479 - x1480 + x1481 - if22 * x1492;
     let x1861 = ih31 * pr9;
     let x1862 = ih33 * pr9;
-    let x1863 = ij31 * x59 + ij11 * x323;
-    let x1864 = ij31 * x323;
-    let x1865 = x1037 + x1864;
-    let pr349 = mj * x361;
-    let x1866 = x7 * (x1032 - x1033 + x139 * pr22 - x460 * pr54)
-        + x34 * (x1036 + x1862 - x375 * pr17) - pr5 * pr208 - x1863 * pr3 - x420 * pr358
-        + x52 * x1865 + x367 * pr130 - x388 * pr349;
-    let x1867 = x4 * x452 - x1034 + me * (x1703 + x1704) + (pr308 + d3 * pr302) * pr22;
+    let x1863 = ij31 * x59 + ij11 * x328;
+    let x1864 = ij31 * x328;
+    let x1865 = x1023 + x1864;
+    let pr348 = mj * x392;
+    let x1866 = x7 * (x1018 - x1019 + x139 * pr22 - x444 * pr54)
+        + x34 * (x1022 + x1862 - x349 * pr17) - pr5 * pr209 - x1863 * pr3 - x416 * pr357
+        + x52 * x1865 + x341 * pr130 - x359 * pr348;
+    let x1867 = x4 * x436 - x1020 + me * (x1703 + x1704) + (pr308 + d3 * pr302) * pr22;
     let x1868 = x37 * x1863;
-    let x1869 = x420 * pr83;
-    let x1870 = x1035 + x1861 + x1868 - x1869 + mj * (x167 * x320 - x361 * x401)
+    let x1869 = x416 * pr83;
+    let x1870 = x1021 + x1861 + x1868 - x1869 + mj * (x167 * x375 - x362 * x392)
         + (x1786 + x1787) * pr17;
-    let x1871 = x1868 - x1869 + mj * (x174 * x320 + x361 * x409);
-    let x1872 = x1037 + x1864 + (x1844 + x1845) * pr25;
+    let x1871 = x1868 - x1869 + mj * (x174 * x375 + x364 * x392);
+    let x1872 = x1023 + x1864 + (x1844 + x1845) * pr25;
     let x1873 = x1586 + x1587 - x1588 + x1589 - x1590 - x1609 - x1610;
     let x1874 = if22 * x1611;
-    let x1875 = x1008 + x1594 + x1595 - x1596 - x1597 + x1874;
+    let x1875 = x994 + x1594 + x1595 - x1596 - x1597 + x1874;
     let x1876 = lam_1
         * (x89
             + x4
@@ -6884,697 +6884,697 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x1556 + 5.0 * x1557 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr197 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x965)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x948)
                         * pr69));
     let x1877 = x4
-        * (me * x7.powi(2i32) * x128.powi(2i32) - x6.powi(2i32) * x460
+        * (me * x7.powi(2i32) * x128.powi(2i32) - x6.powi(2i32) * x444
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x261 + x262 - x142 * pr22) - pr19 * pr173;
-    let x1878 = ie31 * pr6 + me * (x348 * pr13 - x128.powi(2i32) * pr315)
+    let x1878 = ie31 * pr6 + me * (x379 * pr13 - x128.powi(2i32) * pr315)
         + (rr - x27 - d3 * pr54 + x138) * pr104;
     let x1879 = x6 * x1715;
     let x1880 = pr312 * ir0;
-    let x1881 = x249 + x276 + x774 + x775 + x794 - x1017 + x1018 - x1690 - if22 * x1699;
+    let x1881 = x249 + x276 + x757 + x758 + x777 - x1003 + x1004 - x1690 - if22 * x1699;
     let pr257 = d3 * g;
     let x1882 = x14 * pr257;
-    let x1883 = u1d * x1157;
+    let x1883 = u1d * x1160;
     let x1884 = u2d * x1399;
     let x1885 = lam_1
         * (x90
             + rf
-                * (2.0 * x968 + 2.0 * x1711 + 5.0 * x1712 - pr316 * ir0.powi(3i32)
+                * (2.0 * x951 + 2.0 * x1711 + 5.0 * x1712 - pr316 * ir0.powi(3i32)
                     - pr111 * ir0.powi(3i32) - 3.0 * (pr322 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
     let x1886 = ij31 * x105 + ij11 * pr51;
     let x1887 = ij31 * pr51;
-    let x1888 = x1039 + x1887;
-    let x1889 = x458 * pr51;
-    let x1890 = x318 * x1886;
+    let x1888 = x1025 + x1887;
+    let x1889 = x442 * pr51;
+    let x1890 = x373 * x1886;
     let x1891 = pr30 * pr116;
-    let x1892 = x105 * x459;
+    let x1892 = x105 * x443;
     let x1893 = x56 * x1888;
-    let x1894 = x458 * pr33;
+    let x1894 = x442 * pr33;
     let x1895 = x1886 * pr3;
-    let x1896 = x55 * x459;
+    let x1896 = x55 * x443;
     let x1897 = x52 * x1888;
-    let x1898 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x416 * pr23);
+    let x1898 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x367 * pr23);
     let pr341 = l6.powi(2i32) * mh;
     let x1899 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1894 - x1895 - x1896 + x1897
-        - x1898 - mj * (x391 * x1277 - x361 * x1341)
-        - x33 * (x290 - x455 - x378 * pr17 + ih22 * pr4);
+        - x1898 - mj * (x402 * x1277 - x392 * x1341)
+        - x33 * (x290 - x439 - x399 * pr17 + ih22 * pr4);
     let x1900 = x37 * x1886;
     let x1901 = pr30 * pr83;
-    let x1902 = x34 * x312 * pr17 - x1900
-        - mj * (x167 * x1276 + x177 * x360 + x404 * x1277 - x361 * x1346) + ih31 * pr2
+    let x1902 = x34 * x320 * pr17 - x1900
+        - mj * (x167 * x1276 + x177 * x391 + x408 * x1277 - x392 * x1346) + ih31 * pr2
         + x1901;
     let x1903 = x1900 - x1901
-        - mj * (x361 * x1350 - x174 * x1276 + x180 * x360 - x411 * x1277);
-    let x1904 = x360 * pr23;
-    let x1905 = x361 * pr45;
-    let x1906 = x1039 + x1887 + (x1276 * pr0 - x1904 - x1905 - x420 * x1277) * pr25;
-    let x1907 = x398 * pr17;
-    let x1908 = x861 - x862 + x863 - x1723 - x1724 - x1725;
-    let x1909 = x924 * pr51;
-    let x1910 = x105 * x957;
-    let x1911 = x956 * pr30;
-    let x1912 = x1894 + x1895 + x1896 - x1897 + x1898
-        + mj * (x171 * x391 + x361 * x1356);
+        - mj * (x392 * x1350 - x174 * x1276 + x180 * x391 - x412 * x1277);
+    let x1904 = x391 * pr23;
+    let x1905 = x392 * pr45;
+    let x1906 = x1025 + x1887 + (x1276 * pr0 - x1904 - x1905 - x416 * x1277) * pr25;
+    let x1907 = x844 - x845 + x846 - x1723 - x1724 - x1725;
+    let x1908 = x907 * pr51;
+    let x1909 = x105 * x940;
+    let x1910 = x939 * pr30;
+    let x1911 = x1894 + x1895 + x1896 - x1897 + x1898
+        + mj * (x171 * x402 + x392 * x1356);
+    let x1912 = x1900 - x1901
+        + mj * (x167 * x1275 + x391 * x970 + x171 * x408 - x392 * x1362);
     let x1913 = x1900 - x1901
-        + mj * (x167 * x1275 + x360 * x985 + x171 * x404 - x361 * x1362);
-    let x1914 = x1900 - x1901
-        - mj * (x361 * x987 - x174 * x1275 + x179 * x360 - x171 * x411);
-    let x1915 = x1039 + x1887 - (x1904 + x1905 - x1275 * pr0 + x171 * x420) * pr25;
-    let x1916 = ij22 * x318;
-    let x1917 = x416 * (x305 - (ij11 - ij22) * pr3)
-        + (x304 + x457 - x1916 + x391 * pr97) * pr0 - pr56 * pr349;
-    let x1918 = x38 * x318;
-    let x1919 = x37 * x416;
-    let x1920 = ij22 * (x1918 + x1919);
-    let x1921 = x38 * x458;
-    let pr355 = ij11 * x37;
-    let x1922 = x416 * pr355;
-    let x1923 = x1920 - x1921
-        - mj * (x360 * pr85 + x361 * pr65 - l7 * (x167 * x420 + x404 * pr0)) - x1922;
-    let x1924 = x1920 - x1921 - x1922
-        - (x37 * (x59 * x361 + x52 * x360) - x174 * x420 - x411 * pr0) * pr97;
-    let x1925 = ij31 * x416 - (x360 * pr3 - x323 * x361) * pr25;
-    let x1926 = x920 + x921 - x923 - x1836 + x1837 - x1838;
-    let x1927 = x1445 + x1446 + x1447 + x1559;
-    let x1928 = x571 + x1197 - x1198;
-    let x1929 = d2 + rf * x7.powi(2i32) * x1685 * pr28;
-    let x1930 = ie31 * x6 - me * x6 * (x367 * pr49 + x340 * pr50)
-        - x6 * (x4 * x139 + x464) * pr22;
+        - mj * (x392 * x972 - x174 * x1275 + x179 * x391 - x171 * x412);
+    let x1914 = x1025 + x1887 - (x1904 + x1905 - x1275 * pr0 + x171 * x416) * pr25;
+    let x1915 = ij22 * x373;
+    let x1916 = x367 * (x305 - (ij11 - ij22) * pr3)
+        + (x304 + x441 - x1915 + x402 * pr97) * pr0 - pr56 * pr348;
+    let x1917 = x38 * x373;
+    let x1918 = x37 * x367;
+    let x1919 = ij22 * (x1917 + x1918);
+    let x1920 = x38 * x442;
+    let pr354 = ij11 * x37;
+    let x1921 = x367 * pr354;
+    let x1922 = x1919 - x1920
+        - mj * (x391 * pr85 + x392 * pr65 - l7 * (x167 * x416 + x408 * pr0)) - x1921;
+    let x1923 = x1919 - x1920 - x1921
+        - (x37 * (x59 * x392 + x52 * x391) - x174 * x416 - x412 * pr0) * pr97;
+    let x1924 = ij31 * x367 - (x391 * pr3 - x328 * x392) * pr25;
+    let x1925 = x903 + x904 - x906 - x1836 + x1837 - x1838;
+    let x1926 = x1445 + x1446 + x1447 + x1559;
+    let x1927 = x466 + x1199 - x1200;
+    let x1928 = d2 + rf * x7.powi(2i32) * x1685 * pr28;
+    let x1929 = ie31 * x6 - me * x6 * (x341 * pr49 + x370 * pr50)
+        - x6 * (x4 * x139 + x448) * pr22;
     let pr105 = g * x2;
-    let x1931 = pr52 * pr105;
-    let x1932 = lam_1
+    let x1930 = pr52 * pr105;
+    let x1931 = lam_1
         * (x28
             + rf
                 * (x7
                     * (2.0 * x1713 + 5.0 * x1714 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr317 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x965))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x948))
         * pr28;
-    let x1933 = ij31 * x55 + ij11 * pr33;
-    let x1934 = ij31 * pr33;
-    let x1935 = x1933 * pr3;
+    let x1932 = ij31 * x55 + ij11 * pr33;
+    let x1933 = ij31 * pr33;
+    let x1934 = x1932 * pr3;
     let pr117 = x37.powi(2i32) * x55;
-    let pr218 = x52 * pr117;
-    let x1936 = ij22 * pr218;
-    let x1937 = x52 * (x1040 + x1934);
-    let x1938 = x462 * pr33;
-    let x1939 = x55 * x463;
-    let x1940 = x37 * x1933;
-    let x1941 = pr23 * pr83;
-    let x1942 = ih31 * x33
-        + mj * (x404 * x1341 + x391 * x1346 - x401 * x1340 - x388 * x1344) + x1940
-        - x1941 - (x375 * pr4 + x378 * pr9) * pr17;
-    let x1943 = x1940 - x1941
-        + mj * (x388 * x1349 + x391 * x1350 + x409 * x1340 + x411 * x1341);
-    let x1944 = x391 * pr45;
-    let x1945 = x388 * pr30;
-    let x1946 = x1040 + x1934 + (x1944 - x420 * x1341 - x1945 + x416 * x1340) * pr25;
+    let pr219 = x52 * pr117;
+    let x1935 = ij22 * pr219;
+    let x1936 = x52 * (x1026 + x1933);
+    let x1937 = x446 * pr33;
+    let x1938 = x55 * x447;
+    let x1939 = x37 * x1932;
+    let x1940 = pr23 * pr83;
+    let x1941 = ih31 * x33
+        + mj * (x408 * x1341 + x402 * x1346 - x362 * x1340 - x359 * x1344) + x1939
+        - x1940 - (x349 * pr4 + x399 * pr9) * pr17;
+    let x1942 = x1939 - x1940
+        + mj * (x359 * x1349 + x402 * x1350 + x364 * x1340 + x412 * x1341);
+    let x1943 = x402 * pr45;
+    let x1944 = x359 * pr30;
+    let x1945 = x1026 + x1933 + (x1943 - x416 * x1341 - x1944 + x367 * x1340) * pr25;
     let pr295 = x2 * pr2;
-    let x1947 = pr17 * pr295;
-    let x1948 = x924 * pr33;
-    let x1949 = x956 * pr23;
-    let x1950 = x55 * x957;
-    let x1951 = x1940 - x1941
-        + mj * (x391 * x1362 - x401 * x1363 - x388 * x1364 - x404 * x1356);
-    let x1952 = x1940 - x1941
-        + mj * (x388 * x986 + x391 * x987 - x411 * x1356 + x409 * x1363);
-    let x1953 = x1040 + x1934 + (x1944 - x1945 + x416 * x1363 + x420 * x1356) * pr25;
-    let x1954 = ij11 * pr117;
-    let x1955 = x38 * x462;
-    let x1956 = ij22 * (pr117 - x38.powi(2i32) * x55);
-    let x1957 = mj * (x404 * pr56 + x391 * pr65 - x401 * pr64 - x388 * pr66) + x1954
-        + x1955 - x1956;
-    let x1958 = x1954 + x1955 - x1956
-        + mj * (x409 * pr64 + x411 * pr56 + (x56 * x388 + x59 * x391) * pr8);
-    let x1959 = ij31 * pr0 + (x318 * x388 + x323 * x391) * pr25;
-    let x1960 = x953 + x954 - x1832 - x1833 - x1834;
-    let x1961 = x10 * ir0;
-    let x1962 = x241 + x242 + if11 * x221 - x1095 - pr176;
-    let x1963 = x244 + x275 - x1094;
-    let x1964 = x156 * x398;
-    let x1965 = x71 * x311;
-    let x1966 = x37 * x1535;
-    let x1967 = x38 * x1537;
-    let x1968 = x729 + x730 - x1206 - x1207;
-    let x1969 = x37 * x1659;
-    let x1970 = x38 * x1661;
-    let x1971 = x71 * x444;
-    let x1972 = x174 * x177 - x167 * x180 + x409 * x1344 - x404 * x1350 + x401 * x1349
-        - x411 * x1346;
-    let x1973 = x401 * pr30;
-    let x1974 = x404 * pr45;
-    let x1975 = x167 * pr23;
-    let x1976 = x1973 - x416 * x1344 + x1974 - x420 * x1346 - x177 * pr0 + x1975;
-    let x1977 = x37 * x1761;
-    let x1978 = x38 * x1771;
-    let x1979 = x174 * x985 - x167 * x179 + x409 * x1364 - x404 * x987 + x401 * x986
-        - x411 * x1362;
-    let x1980 = x1973 + x1974 + x1975 - x416 * x1364 - x420 * x1362 - x985 * pr0;
-    let x1981 = x37 * x1822;
-    let x1982 = x38 * x1823;
-    let pr365 = x37 * x38;
-    let x1983 = (2.0 * ij11 - 2.0 * ij22) * pr365;
-    let x1984 = x1983
+    let x1946 = pr17 * pr295;
+    let x1947 = x907 * pr33;
+    let x1948 = x939 * pr23;
+    let x1949 = x55 * x940;
+    let x1950 = x1939 - x1940
+        + mj * (x402 * x1362 - x362 * x1363 - x359 * x1364 - x408 * x1356);
+    let x1951 = x1939 - x1940
+        + mj * (x359 * x971 + x402 * x972 - x412 * x1356 + x364 * x1363);
+    let x1952 = x1026 + x1933 + (x1943 - x1944 + x367 * x1363 + x416 * x1356) * pr25;
+    let x1953 = ij11 * pr117;
+    let x1954 = x38 * x446;
+    let x1955 = ij22 * (pr117 - x38.powi(2i32) * x55);
+    let x1956 = mj * (x408 * pr56 + x402 * pr65 - x362 * pr64 - x359 * pr66) + x1953
+        + x1954 - x1955;
+    let x1957 = x1953 + x1954 - x1955
+        + mj * (x364 * pr64 + x412 * pr56 + (x56 * x359 + x59 * x402) * pr8);
+    let x1958 = ij31 * pr0 + (x359 * x373 + x328 * x402) * pr25;
+    let x1959 = x936 + x937 - x1832 - x1833 - x1834;
+    let x1960 = x10 * ir0;
+    let x1961 = x241 + x242 + if11 * x221 - x1080 - pr176;
+    let x1962 = x244 + x275 - x1079;
+    let x1963 = x156 * x405;
+    let x1964 = x71 * x319;
+    let x1965 = x37 * x1535;
+    let x1966 = x38 * x1537;
+    let x1967 = x712 + x713 - x1208 - x1209;
+    let x1968 = x37 * x1659;
+    let x1969 = x38 * x1661;
+    let x1970 = x71 * x428;
+    let x1971 = x174 * x177 - x167 * x180 + x364 * x1344 - x408 * x1350 + x362 * x1349
+        - x412 * x1346;
+    let x1972 = x362 * pr30;
+    let x1973 = x408 * pr45;
+    let x1974 = x167 * pr23;
+    let x1975 = x1972 - x367 * x1344 + x1973 - x416 * x1346 - x177 * pr0 + x1974;
+    let x1976 = x37 * x1761;
+    let x1977 = x38 * x1771;
+    let x1978 = x174 * x970 - x167 * x179 + x364 * x1364 - x408 * x972 + x362 * x971
+        - x412 * x1362;
+    let x1979 = x1972 + x1973 + x1974 - x367 * x1364 - x416 * x1362 - x970 * pr0;
+    let x1980 = x37 * x1822;
+    let x1981 = x38 * x1823;
+    let pr364 = x37 * x38;
+    let x1982 = (2.0 * ij11 - 2.0 * ij22) * pr364;
+    let x1983 = x1982
         - mj
-            * (x174 * pr85 + (x52 * x167 + x59 * x404 - x56 * x401) * pr8 - x409 * pr66
-                + x411 * pr65);
-    let x1985 = x1041
-        + (x416 * pr66 + x420 * pr65 - x323 * x404 - l7 * pr218 + x167 * pr3
-            + x318 * x401) * pr25;
-    let x1986 = x37 * x1960;
-    let x1987 = x38 * x1926;
-    let x1988 = x398 * pr44;
-    let x1989 = x409 * pr30;
-    let x1990 = x174 * pr23;
-    let x1991 = x411 * pr45;
-    let x1992 = x1989 - x1990 - x180 * pr0 + x420 * x1350 - x416 * x1349 - x1991;
-    let x1993 = x1989 - x1990 - x1991 - x179 * pr0 + x420 * x987 - x416 * x986;
-    let x1994 = x1041
-        + (x174 * pr3 - x318 * x409 - x323 * x411
-            - (x52 * pr0 - x59 * x420 + x56 * x416) * pr8) * pr25;
-    let x1995 = x737 * pr45;
-    let x1996 = x720 * pr23;
-    let x1997 = x684 * pr30;
+            * (x174 * pr85 + (x52 * x167 + x59 * x408 - x56 * x362) * pr8 - x364 * pr66
+                + x412 * pr65);
+    let x1984 = x1027
+        + (x367 * pr66 + x416 * pr65 - x328 * x408 - l7 * pr219 + x167 * pr3
+            + x362 * x373) * pr25;
+    let x1985 = x37 * x1959;
+    let x1986 = x38 * x1925;
+    let x1987 = x405 * pr44;
+    let x1988 = x364 * pr30;
+    let x1989 = x174 * pr23;
+    let x1990 = x412 * pr45;
+    let x1991 = x1988 - x1989 - x180 * pr0 + x416 * x1350 - x367 * x1349 - x1990;
+    let x1992 = x1988 - x1989 - x1990 - x179 * pr0 + x416 * x972 - x367 * x971;
+    let x1993 = x1027
+        + (x174 * pr3 - x364 * x373 - x328 * x412
+            - (x52 * pr0 - x59 * x416 + x56 * x367) * pr8) * pr25;
+    let x1994 = x720 * pr45;
+    let x1995 = x703 * pr23;
+    let x1996 = x555 * pr30;
     let pr119 = u2d * pr1;
-    let x1998 = x1417 * pr119;
-    let pr344 = l7.powi(2i32) * u11d;
-    let pr383 = x417.powi(2i32) * pr344;
-    let x1999 = (2.0 * (x416 * pr30) - 2.0 * pr218 + 2.0 * (x420 * pr45)) * pr383;
+    let x1997 = x1417 * pr119;
+    let pr343 = l7.powi(2i32) * u11d;
+    let pr381 = x368.powi(2i32) * pr343;
+    let x1998 = (2.0 * (x367 * pr30) - 2.0 * pr219 + 2.0 * (x416 * pr45)) * pr381;
     let pr179 = g * pr1;
-    let x2000 = x1729 * pr179;
+    let x1999 = x1729 * pr179;
     let pr118 = u1d * pr1;
-    let x2001 = x1353 * pr118;
-    let x2002 = u5 * (2.0 * x94 - 2.0 * x95);
+    let x2000 = x1353 * pr118;
+    let x2001 = u5 * (2.0 * x94 - 2.0 * x95);
     let pr139 = x3 * x98;
-    let x2003 = u3 * (x18 + pr139 - x466) - x2002;
-    let x2004 = 2.0 * x91 + 2.0 * x92;
-    let x2005 = 2.0 * x97 + x2004 * pr46 + 2.0 * (x98 * pr18);
-    let x2006 = 2.0 * x487 + u3 * (2.0 * x24 + 2.0 * x118 - x119 + x336 + x3 * x334)
-        - x4 * (2.0 * x485 - 2.0 * x492 + d2 * pr7);
-    let x2007 = x22 + x115 + x116 + x130 + x141 + x339;
-    let x2008 = x509 + x518 + x519 + u3 * x2007 + x2 * (x482 + u4 * x335)
-        - x3 * (x511 - x512 - x513 - u5 * (x21 + x130));
-    let x2009 = 2.0 * x86 + x531 + u3 * (2.0 * x24 + 2.0 * x343)
+    let x2002 = u3 * (x18 + pr139 - x599) - x2001;
+    let x2003 = 2.0 * x91 + 2.0 * x92;
+    let x2004 = 2.0 * x97 + x2003 * pr46 + 2.0 * (x98 * pr18);
+    let x2005 = 2.0 * x614 + u3 * (2.0 * x24 + 2.0 * x118 - x119 + x313 + x3 * x311)
+        - x4 * (2.0 * x571 - 2.0 * x576 + d2 * pr7);
+    let x2006 = x22 + x115 + x116 + x130 + x141 + x369;
+    let x2007 = x566 + x581 + x582 + u3 * x2006 + x2 * (x569 + u4 * x312)
+        - x3 * (x570 - x572 - x573 - u5 * (x21 + x130));
+    let x2008 = 2.0 * x86 + x632 + u3 * (2.0 * x24 + 2.0 * x316)
         - u5 * (2.0 * x27 - x138);
-    let x2010 = 2.0 * x22 + x141;
-    let x2011 = 2.0 * (x3 * pr256) + x540 + x544
-        + x4 * (u3 * x136 + x3 * (u5 * d1 + u5 * x136) - d2 * pr18) + u3 * x2010
-        - u4 * (x137 - x2 * x334);
-    let x2012 = x3 * (u4 * pr43 + x563 - x564 + x576 - x589) + x2 * (x562 + u4 * x312)
-        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x308) - l6 * (x148 + x558 - x559 + x1505);
-    let x2013 = x582 + x583 + x584 + x585 + l6 * (x578 + 2.0 * x579)
-        + u3 * (x76 - x313 + 2.0 * x314 - x330);
-    let x2014 = x628 - x629 - x652 - x653 - x654 - x656 + x675
-        + x2 * (x633 + x634 + u4 * x329) - bfr01 * (x561 - u3 * x631 + x655 - x656)
-        - x3 * (x589 - x636 - x646 + x647)
-        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x306 - 2.0 * x319);
-    let x2015 = x585 - x700 + x701 + x702 + x703 - x704 + x705 + x706 + x708 + x710
-        + bfr01 * (x581 + u3 * x328 + x707 - x708)
-        + u3 * (2.0 * x65 + 2.0 * x327 - 2.0 * x330 - 2.0 * x331 + x332);
-    let x2016 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
-    let x2017 = x1100 - x2 * (2.0 * rr - x94 + x95);
-    let pr390 = x2016 * pr21;
-    let x2018 = pr390 - x2004 * pr86;
-    let x2019 = 2.0 * x494 + u4 * (2.0 * rr - x27 - x122 + x123 - x129 + x138 + x347);
-    let x2020 = x25 + x120 + x121 + x349 - x350 - x515;
-    let x2021 = 2.0 * x511 - 2.0 * x513 - x5 * (2.0 * x485 - 2.0 * x492);
-    let x2022 = x3 * x2019 + x2 * x2021;
-    let x2023 = 2.0 * x134 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x138);
-    let x2024 = x25 + x137 - x353 - x515;
-    let x2025 = 2.0 * u4 + 2.0 * x502;
-    let x2026 = x541 - x2025 * pr14 + u5 * x2010;
-    let x2027 = x3 * x2023 - x2 * x2026;
-    let x2028 = x77 - x151 - x357 - x568 - x1102;
-    let x2029 = x563 - x564 + x576 - x589 - l6 * (x555 - 2.0 * x556 - 2.0 * x588);
-    let x2030 = 2.0 * x145 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x355);
-    let x2031 = x2 * x2029 + x3 * x2030;
-    let x2032 = x1142 - u3 * (x66 - x362 - x363 - x568 + x1104 - x1105);
-    let x2033 = x589 - x646 + x647 - x685 - x686 + x687 - x688 + x689 + x690 - x712
-        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x178) + bfr01 * x691;
-    let x2034 = x634 + x721 - x722 - x724 - x726 - x728
-        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x307 - 2.0 * x359)
+    let x2009 = 2.0 * x22 + x141;
+    let x2010 = 2.0 * (x3 * pr256) + x588 + x593
+        + x4 * (u3 * x136 - d2 * pr18 + x3 * (u5 * d1 + u5 * x136)) + u3 * x2009
+        - u4 * (x137 - x2 * x311);
+    let x2011 = x3 * (u4 * pr43 + x458 - x459 + x644 - x657) + x2 * (x457 + u4 * x320)
+        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x371) - l6 * (x148 + x453 - x454 + x1505);
+    let x2012 = x650 + x651 + x652 + x653 + l6 * (x646 + 2.0 * x647)
+        + u3 * (x76 - x321 + 2.0 * x322 - x335);
+    let x2013 = x499 - x500 - x523 - x524 - x525 - x527 - x546
+        + x3 * (x507 + x517 - x518 - x657) + x2 * (x504 + x505 + u4 * x334)
+        - bfr01 * (x456 - u3 * x502 + x526 - x527)
+        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x306 - 2.0 * x374);
+    let x2014 = x653 - x683 + x684 + x685 + x686 - x687 + x688 + x689 + x691 + x693
+        + bfr01 * (x649 + u3 * x333 + x690 - x691)
+        + u3 * (2.0 * x65 + 2.0 * x332 - 2.0 * x335 - 2.0 * x336 + x337);
+    let x2015 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
+    let x2016 = x1106 - x2 * (2.0 * rr - x94 + x95);
+    let pr389 = x2015 * pr21;
+    let x2017 = pr389 - x2003 * pr86;
+    let x2018 = 2.0 * x625 + u4 * (2.0 * rr - x27 - x122 + x123 - x129 + x138 + x340);
+    let x2019 = x25 + x120 + x121 - x380 + x381 - x578;
+    let x2020 = 2.0 * x570 - 2.0 * x573 - x5 * (2.0 * x571 - 2.0 * x576);
+    let x2021 = x3 * x2018 + x2 * x2020;
+    let x2022 = 2.0 * x134 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x138);
+    let x2023 = x25 + x137 - x384 - x578;
+    let x2024 = 2.0 * u4 + 2.0 * x559;
+    let x2025 = x589 - x2024 * pr14 + u5 * x2009;
+    let x2026 = x3 * x2022 - x2 * x2025;
+    let x2027 = x77 - x151 - x388 - x463 - x1108;
+    let x2028 = x458 - x459 + x644 - x657 - l6 * (x450 - 2.0 * x451 - 2.0 * x656);
+    let x2029 = 2.0 * x145 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x386);
+    let x2030 = x2 * x2028 + x3 * x2029;
+    let x2031 = x1148 - u3 * (x66 - x393 - x394 - x463 + x1110 - x1111);
+    let x2032 = x517 - x518 - x657 + x668 + x669 - x670 + x671 - x672 - x673 + x695
+        + u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x178) - bfr01 * x674;
+    let x2033 = x505 + x704 - x705 - x707 - x709 - x711
+        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x307 - 2.0 * x390)
         - u9 * (x84 + x166);
-    let x2035 = x3 * x2034 + x2 * x2033;
-    let x2036 = 2.0 * (x96 * pr7) + x2002;
-    let pr250 = u5 * x2004;
-    let x2037 = 2.0 * x1162 + pr250;
-    let pr294 = x2 * x1043;
-    let x2038 = x3 * x2036 + pr294;
-    let x2039 = x27 + x122 - x123 + x129 - x138 - x347;
-    let x2040 = 2.0 * x492 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2041 = 2.0 * x487 - x2039 * pr7 + x4 * x2040;
-    let x2042 = 2.0 * x513 + u3 * (x1168 + x1169 + pr48) - x5 * x2040;
-    let x2043 = u4 * x2007 + x2039 * pr10;
-    let x2044 = x3 * x2041 - x2 * x2043;
-    let x2045 = 2.0 * x27 - 2.0 * x138;
-    let x2046 = 2.0 * x531 - x4 * x1044 - x2045 * pr7;
-    let x2047 = 2.0 * x541 + x5 * x1044 + 2.0 * x1180;
-    let x2048 = u4 * x1708 + x2045 * pr10;
-    let x2049 = x3 * x2046 - x2 * x2048;
-    let x2050 = 2.0 * x147 - u5 * (x47 - 2.0 * x79 + x80 + x371);
-    let x2051 = 2.0 * x146 + u5 * (x48 + 2.0 * x81 + x82 + x369);
-    let pr188 = x3 * x378;
-    let x2052 = u3 * (x975 - x1194 - pr188) - x5 * x2051 - x4 * x2050;
-    let x2053 = x46 + x78 + x355 + x373 - x374;
-    let x2054 = u4 * (x45 - x75 + x308 - x376 - x377) - x2053 * pr10;
-    let x2055 = x2053 * pr7 + x4 * x2051 - x5 * x2050;
-    let x2056 = x2 * x2054 - x3 * x2055;
-    let x2057 = x659 + x1328 + x1329 + u9 * (x51 - x176);
-    let x2058 = x644 + x657 - x661 - u5 * (x69 + x383 - 2.0 * x384 + x642) + x31 * x2057;
-    let x2059 = x640 + x663 - x665 - x32 * x2057 - u5 * (x70 + x380 + 2.0 * x381 + x638);
-    let pr189 = x3 * x391;
-    let x2060 = x1211 + x4 * x2058 - x5 * x2059 + u3 * (x1209 - x1210 - pr189);
-    let x2061 = x1202 - u3 * (x46 + x68 + x307 + x359 + x386 + x387);
-    let x2062 = x1204 - u4 * (x45 - x64 + x306 - x319 + x389 - x390) - x2 * x2061;
-    let x2063 = x3 * x2061 + x5 * x2058 + x4 * x2059;
-    let x2064 = x2 * x2062 - x3 * x2063;
-    let x2065 = 2.0 * d3 + 2.0 * l3;
-    let pr220 = x2065 * pr6;
-    let x2066 = x6 * (u4 * x2065 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
-    let x2067 = 2.0 * x1045 + u3 * (x90 + x14 * x128 + x976) - x2065 * pr313;
-    let x2068 = x7 * (2.0 * x483 + x2065 * pr57) + pr10 * pr220;
-    let x2069 = x3 * x2066 + x2 * x2068;
-    let x2070 = (2.0 * u5 + 2.0 * x182) * pr6 + x6 * x2025;
-    let x2071 = 2.0 * x988 + 2.0 * x1074 - 2.0 * x1075;
-    let x2072 = 2.0 * u7 + 2.0 * x183 + 2.0 * x185;
-    let pr129 = d3 * x2070;
-    let pr155 = x2072 * pr14;
-    let x2073 = x3 * pr129 + x2 * pr155;
-    let x2074 = 2.0 * x849 + 2.0 * x1257 - (2.0 * x39 + 2.0 * x40) * pr61;
-    let x2075 = 2.0 * x1090 + 2.0 * x1261 + 2.0 * x1615;
-    let x2076 = 2.0 * x845 + 2.0 * x1259 + (2.0 * x42 - 2.0 * x43) * pr61
+    let x2034 = x2 * x2032 - x3 * x2033;
+    let x2035 = 2.0 * (x96 * pr7) + x2001;
+    let pr250 = u5 * x2003;
+    let x2036 = 2.0 * x1165 + pr250;
+    let pr294 = x2 * x1029;
+    let x2037 = x3 * x2035 + pr294;
+    let x2038 = x27 + x122 - x123 + x129 - x138 - x340;
+    let x2039 = 2.0 * x576 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2040 = 2.0 * x614 - x2038 * pr7 + x4 * x2039;
+    let x2041 = 2.0 * x573 + u3 * (x309 + x1171 + pr48) - x5 * x2039;
+    let x2042 = u4 * x2006 + x2038 * pr10;
+    let x2043 = x3 * x2040 - x2 * x2042;
+    let x2044 = 2.0 * x27 - 2.0 * x138;
+    let x2045 = 2.0 * x632 - x4 * x1030 - x2044 * pr7;
+    let x2046 = 2.0 * x589 + x5 * x1030 + 2.0 * x1182;
+    let x2047 = u4 * x1708 + x2044 * pr10;
+    let x2048 = x3 * x2045 - x2 * x2047;
+    let x2049 = 2.0 * x147 - u5 * (x47 - 2.0 * x79 + x80 + x345);
+    let x2050 = 2.0 * x146 + u5 * (x48 + 2.0 * x81 + x82 + x343);
+    let pr188 = x3 * x399;
+    let x2051 = u3 * (x959 - x1196 - pr188) - x5 * x2050 - x4 * x2049;
+    let x2052 = x46 + x78 + x347 - x348 + x386;
+    let x2053 = u4 * (x45 - x75 + x371 - x397 - x398) - x2052 * pr10;
+    let x2054 = x2052 * pr7 + x4 * x2050 - x5 * x2049;
+    let x2055 = x2 * x2053 - x3 * x2054;
+    let x2056 = x530 + x1328 + x1329 + u9 * (x51 - x176);
+    let x2057 = x515 + x528 - x532 - u5 * (x69 + x354 - 2.0 * x355 + x513) + x31 * x2056;
+    let x2058 = x511 + x534 - x536 - x32 * x2056 - u5 * (x70 + x351 + 2.0 * x352 + x509);
+    let pr189 = x3 * x402;
+    let x2059 = x1213 + x4 * x2057 - x5 * x2058 + u3 * (x1211 - x1212 - pr189);
+    let x2060 = x1204 - u3 * (x46 + x68 + x307 + x357 + x358 + x390);
+    let x2061 = x1206 - u4 * (x45 - x64 + x306 - x374 + x400 - x401) - x2 * x2060;
+    let x2062 = x3 * x2060 + x5 * x2057 + x4 * x2058;
+    let x2063 = x2 * x2061 - x3 * x2062;
+    let x2064 = 2.0 * d3 + 2.0 * l3;
+    let pr221 = x2064 * pr6;
+    let x2065 = x6 * (u4 * x2064 + 2.0 * (u7 * pr50)) + pr7 * pr221 + u5 * pr221;
+    let x2066 = 2.0 * x1031 + u3 * (x90 + x14 * x128 + x961) - x2064 * pr313;
+    let x2067 = x7 * (2.0 * x575 + x2064 * pr57) + pr10 * pr221;
+    let x2068 = x3 * x2065 + x2 * x2067;
+    let x2069 = (2.0 * u5 + 2.0 * x182) * pr6 + x6 * x2024;
+    let x2070 = 2.0 * x974 + 2.0 * x1060 - 2.0 * x1061;
+    let x2071 = 2.0 * u7 + 2.0 * x183 + 2.0 * x185;
+    let pr129 = d3 * x2069;
+    let pr155 = x2071 * pr14;
+    let x2072 = x3 * pr129 + x2 * pr155;
+    let x2073 = 2.0 * x832 + 2.0 * x1257 - (2.0 * x39 + 2.0 * x40) * pr61;
+    let x2074 = 2.0 * x1075 + 2.0 * x1261 + 2.0 * x1615;
+    let x2075 = 2.0 * x828 + 2.0 * x1259 + (2.0 * x42 - 2.0 * x43) * pr61
         + 2.0 * (pr2 * pr7);
-    let pr203 = l6 * x2075;
-    let pr204 = l6 * x2076;
-    let x2077 = x2 * pr203 + x3 * pr204;
-    let x2078 = x981 + x1278 - x31 * x177;
-    let x2079 = x664 + x982 - x32 * x177;
-    let x2080 = x672 - 2.0 * x673;
+    let pr203 = l6 * x2074;
+    let pr204 = l6 * x2075;
+    let x2076 = x2 * pr203 + x3 * pr204;
+    let x2077 = x966 + x1278 - x31 * x177;
+    let x2078 = x535 + x967 - x32 * x177;
+    let x2079 = x543 - 2.0 * x544;
     let pr143 = u10 * pr24;
-    let x2081 = 2.0 * x153 + 2.0 * (x35 * pr143) + x36 * x2080;
-    let x2082 = 2.0 * (x36 * pr143) + x650 + u9 * (2.0 * d5 + 2.0 * x72 + 2.0 * x73)
-        - x35 * x2080;
-    let x2083 = x1316 + u3 * (x161 + x1312 + x1314 + x1964 + x1965) - x2078 * pr12
-        - x2079 * pr11 + x2081 * pr2 + x2082 * pr4;
-    let x2084 = x159 + x399 - x400 - x1030 + x1271;
-    let x2085 = u4 * (x173 - x402 + x403 + x1038 - x1274) - x2084 * pr10 + x34 * x2082
-        - x33 * x2081;
-    let x2086 = u4 * (x84 + x165 + x166 + x169 + x170) - x2084 * pr7 - x2078 * pr11
-        + x2079 * pr12 + x2081 * pr5 + x2082 * pr9;
-    let x2087 = x2 * x2085 + x3 * x2086;
-    let x2088 = x31 * pr215 + 2.0 * x1278;
-    let x2089 = x32 * pr215 + 2.0 * x664;
-    let x2090 = 2.0 * x72 + 2.0 * x73 + pr44;
-    let x2091 = 2.0 * (x105 * pr143) - 2.0 * x1317
-        - u3 * (2.0 * x161 + x162 + x1312 + x1988) + x2088 * pr12 + x2089 * pr11
-        - x56 * x2080 - x2090 * pr93;
-    let x2092 = x158 - 2.0 * x159 + x408 - x1271;
-    let x2093 = 2.0 * x658 + 2.0 * (u10 * pr206)
-        + u4 * (x172 - 2.0 * x173 - x410 + x1274) - x2090 * pr36 + x52 * x2080
-        - x2092 * pr10;
-    let x2094 = 2.0 * (x106 * pr143) + 2.0 * x1300
-        + u4 * (x168 + 2.0 * x169 + 2.0 * x170) - x2088 * pr11 + x2089 * pr12
-        + x2090 * pr95 - x59 * x2080 + x2092 * pr7;
-    let x2095 = x2 * x2093 - x3 * x2094;
-    let x2096 = l7 - pr1;
-    let x2097 = l7 * x415 - x415 * pr1;
-    let pr80 = x37 * x2096;
+    let x2080 = 2.0 * x153 + 2.0 * (x35 * pr143) + x36 * x2079;
+    let x2081 = 2.0 * (x36 * pr143) + x521 + u9 * (2.0 * d5 + 2.0 * x72 + 2.0 * x73)
+        - x35 * x2079;
+    let x2082 = x1316 + u3 * (x161 + x1312 + x1314 + x1963 + x1964) - x2077 * pr12
+        - x2078 * pr11 + x2080 * pr2 + x2081 * pr4;
+    let x2083 = x159 + x360 - x361 - x1016 + x1271;
+    let x2084 = u4 * (x173 - x406 + x407 + x1024 - x1274) - x2083 * pr10 + x34 * x2081
+        - x33 * x2080;
+    let x2085 = u4 * (x84 + x165 + x166 + x169 + x170) - x2083 * pr7 - x2077 * pr11
+        + x2078 * pr12 + x2080 * pr5 + x2081 * pr9;
+    let x2086 = x2 * x2084 + x3 * x2085;
+    let x2087 = x31 * pr216 + 2.0 * x1278;
+    let x2088 = x32 * pr216 + 2.0 * x535;
+    let x2089 = 2.0 * x72 + 2.0 * x73 + pr44;
+    let x2090 = 2.0 * (x105 * pr143) - 2.0 * x1317
+        - u3 * (2.0 * x161 + x162 + x1312 + x1987) + x2087 * pr12 + x2088 * pr11
+        - x56 * x2079 - x2089 * pr93;
+    let x2091 = x158 - 2.0 * x159 + x363 - x1271;
+    let x2092 = 2.0 * x529 + 2.0 * (u10 * pr207)
+        + u4 * (x172 - 2.0 * x173 - x411 + x1274) - x2089 * pr36 + x52 * x2079
+        - x2091 * pr10;
+    let x2093 = 2.0 * (x106 * pr143) + 2.0 * x1300
+        + u4 * (x168 + 2.0 * x169 + 2.0 * x170) - x2087 * pr11 + x2088 * pr12
+        + x2089 * pr95 - x59 * x2079 + x2091 * pr7;
+    let x2094 = x2 * x2092 - x3 * x2093;
+    let x2095 = l7 - pr1;
+    let x2096 = l7 * x366 - x366 * pr1;
+    let pr80 = x37 * x2095;
     let pr329 = u10 * x56;
-    let pr380 = x414 * x2096;
-    let pr217 = x36 * pr80;
-    let pr216 = x35 * pr80;
-    let x2098 = 2.0 * x1386 + x2097 * pr11 + pr80 * pr329 - pr12 * pr380 + pr92 * pr217
-        - pr93 * pr216 + x2096 * pr160;
-    let pr381 = x416 * x2096;
-    let x2099 = 2.0 * x1391 - u4 * (pr64 - x420 * pr1) - pr36 * pr216 - pr42 * pr217
-        - x2096 * pr331 - pr10 * pr381;
-    let x2100 = 2.0 * x1388 + x2096 * pr242 + x2097 * pr12 - pr94 * pr217 + pr95 * pr216
-        + u10 * x59 * pr80 + pr7 * pr381 + pr11 * pr380;
-    let x2101 = x3 * x2100 - x2 * x2099;
-    let x2102 = x1046 - x4 * x740;
-    let x2103 = x1047 + x5 * x740;
-    let x2104 = x3 * x187;
-    let x2105 = ic11 * x2102;
-    let x2106 = ic31 * x2103;
-    let x2107 = x437 * pr184;
-    let x2108 = ic22 * (x188 * pr28 + x2104);
-    let x2109 = x440 * pr291;
-    let x2110 = x437 * pr290;
-    let x2111 = x3 * x186;
-    let x2112 = x213 * pr28;
-    let x2113 = id11 * (x1046 + x2104 - x4 * x754 + x2112);
-    let x2114 = id22 * (x2104 + x2112);
-    let x2115 = x213 * pr41;
-    let x2116 = x20 + x451 - x1051;
-    let x2117 = (x3 - x1049 - x1050) * pr57;
+    let pr378 = x365 * x2095;
+    let pr218 = x36 * pr80;
+    let pr217 = x35 * pr80;
+    let x2097 = 2.0 * x1386 + x2096 * pr11 + pr80 * pr329 - pr12 * pr378 + pr92 * pr218
+        - pr93 * pr217 + u3 * (x419 * pr1 - pr205);
+    let pr379 = x367 * x2095;
+    let x2098 = 2.0 * x1391 - u4 * (pr64 - x416 * pr1) - pr36 * pr217 - pr42 * pr218
+        - x2095 * pr331 - pr10 * pr379;
+    let x2099 = 2.0 * x1388 + x2095 * pr242 + x2096 * pr12 - pr94 * pr218 + pr95 * pr217
+        + u10 * x59 * pr80 + pr7 * pr379 + pr11 * pr378;
+    let x2100 = x3 * x2099 - x2 * x2098;
+    let x2101 = x1032 - x4 * x723;
+    let x2102 = x1033 + x5 * x723;
+    let x2103 = x3 * x187;
+    let x2104 = ic11 * x2101;
+    let x2105 = ic31 * x2102;
+    let x2106 = x421 * pr184;
+    let x2107 = ic22 * (x188 * pr28 + x2103);
+    let x2108 = x424 * pr291;
+    let x2109 = x421 * pr290;
+    let x2110 = x3 * x186;
+    let x2111 = x213 * pr28;
+    let x2112 = id11 * (x1032 + x2103 - x4 * x737 + x2111);
+    let x2113 = id22 * (x2103 + x2111);
+    let x2114 = x213 * pr41;
+    let x2115 = x20 + x435 - x1037;
+    let x2116 = (x3 - x1035 - x1036) * pr57;
     let pr59 = x14 * x15;
     let pr142 = x10 * x11;
-    let x2118 = u3 * (pr59 - x2 * pr108 + pr142);
-    let x2119 = u7 * x3;
-    let x2120 = x2117 + x2119 - x4 * (x225 + x226 - x227 + x2118);
-    let x2121 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x1052) + u7 * pr41;
-    let x2122 = x7 * x2121;
-    let pr221 = x2116 * pr37;
-    let x2123 = x10 * pr221;
-    let x2124 = x766 - x970 + x6 * x2120 + x2122 + x2123;
-    let x2125 = pr221;
-    let x2126 = u4 * (x1049 + x1050);
-    let x2127 = x1053 + x4 * (x3 * (u4 + x224 + x760 + x2125) - x2126)
-        + x5 * (x225 + x226 - x227 + x742 + x2118);
-    let x2128 = x15 * x223;
-    let x2129 = ie11 * x2124;
-    let x2130 = ie31 * x2127;
-    let x2131 = ie22 * (x2128 + x222 * pr28);
-    let x2132 = x6 * x2121;
-    let x2133 = x14 * pr221;
-    let x2134 = ie22 * (x781 + x969 + x2132 + x2133 - x7 * x2120);
-    let x2135 = x15 * x221;
-    let x2136 = ie22 * (x11 * x222 + x2135);
-    let x2137 = ie31 * x2124;
-    let x2138 = ie33 * x2127;
-    let x2139 = x2117 + x2119 - x4 * (x225 - x227 + x268 + x2118);
-    let x2140 = x267 * pr28;
-    let x2141 = if11 * (x792 - x970 + x2122 + x2123 + x2128 + x6 * x2139 + x2140);
-    let x2142 = if22 * (x2128 + x2140);
-    let x2143 = x796 + x969 + x2132 + x2133 - x7 * x2139;
-    let x2144 = x11 * x267;
-    let x2145 = if11
-        * (x1053 + x2135 + x5 * (x225 - x227 + x268 + x742 + x2118)
-            - x4 * (x2126 - x3 * (u4 + x224 + x787 + x2125)) + x2144);
-    let x2146 = if22 * (x2135 + x2144);
-    let x2147 = x2 * pr138 - x398 * x444 - x311 * x442;
-    let x2148 = x41 * pr35 + x442 * pr4 - x444 * pr2;
-    let x2149 = x33 * x444;
-    let x2150 = x34 * x442;
-    let x2151 = x1795 - x1796;
-    let x2152 = x32 * pr35 + x31 * x2151;
-    let x2153 = x31 * pr35 - x32 * x2151;
-    let x2154 = x2 - x2 * x44.powi(2i32) - x444 * pr5 + x442 * pr9;
-    let x2155 = x3 - x2149 - x2150;
-    let x2156 = x3 * u9 + u5 * (x32 * x2152 + x31 * x2153);
-    let x2157 = x805 - x826 - x827 + pr327 - u3 * (x2147 * pr4 + x311 * x2148)
-        - x33 * x2156 - u4 * (x34 * x2154 + x2155 * pr9);
-    let x2158 = x836 - x837 + x3 * (x833 + x834 + u3 * x44 * x2148)
-        - (x2149 + x2150) * pr125 - u3 * x41 * x2147 - u5 * (x31 * x2152 - x32 * x2153);
-    let x2159 = ih22 * (x444 * x812 + x442 * x810);
-    let x2160 = ih31 * x2157;
-    let x2161 = ih11 * x2158;
-    let x2162 = x444 * x842;
-    let x2163 = x445 * x810;
-    let x2164 = x2159 + x2160 - x2161 + x2162 + x2163;
-    let x2165 = ih22
-        * (x847 + x851 - x852 + u4 * (x33 * x2154 - x2155 * pr5)
-            + u3 * (x398 * x2148 - x2147 * pr2) + u9 * x442 - x34 * x2156) - x842 * pr35
-        - x283 * x445 - x442 * x856 - x443 * x812;
-    let x2166 = ih22 * (x283 * x444 + x810 * pr35) + ih33 * x2157 - ih31 * x2158
-        - x444 * x856 - x443 * x810;
-    let x2167 = x56 * x63 + x318 * x446 - x416 * x448;
-    let x2168 = x62 * x63 - x326 * x446 + x422 * x448;
-    let x2169 = x52 * x63 - x446 * pr3 - x448 * pr0;
-    let x2170 = x323 * x446;
-    let x2171 = x420 * x448;
-    let x2172 = x63 * pr31 + x317 * x446 - x414 * x448;
-    let x2173 = x63 * pr32 - x316 * x446 + x415 * x448;
-    let x2174 = x1849 + x1850;
-    let x2175 = x36 * x63 - x35 * x2174;
-    let x2176 = x35 * x63 + x36 * x2174;
-    let x2177 = x2 - x1062 - x2170 - x2171;
-    let x2178 = u10 * x63 + u9 * (x35 * x2176 + x36 * x2175);
-    let x2179 = x867 - x868 + x899 + x900 + u3 * (x326 * x2167 + x318 * x2168)
-        + u5 * (x316 * x2172 + x317 * x2173) - u11 * x448 - x38 * x2178
-        - u4 * (x325 - x2177 * pr3 + x323 * x2169);
-    let x2180 = x906 + x907 + x909 - x910 - u9 * (x36 * x2176 - x35 * x2175)
-        - u10 * x2174 + u5 * (x2172 * pr32 - x2173 * pr31)
-        + u3 * (x62 * x2167 - x56 * x2168)
-        + u4 * (x60 + x61 - x52 * (x1062 + x2170 + x2171) + x59 * x2169);
-    let x2181 = ij11 * x2179 + x448 * x919 + x449 * x874 - ij31 * x2180
-        - ij22 * (x294 * x448 + x63 * x874);
-    let x2182 = x63 * x952 + x294 * x447 - x446 * x919 - x449 * x876
+    let x2117 = u3 * (pr59 - x2 * pr108 + pr142);
+    let x2118 = u7 * x3;
+    let x2119 = x2116 + x2118 - x4 * (x225 + x226 - x227 + x2117);
+    let x2120 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x1038) + u7 * pr41;
+    let x2121 = x7 * x2120;
+    let pr222 = x2115 * pr37;
+    let x2122 = x10 * pr222;
+    let x2123 = x749 - x953 + x6 * x2119 + x2121 + x2122;
+    let x2124 = pr222;
+    let x2125 = u4 * (x1035 + x1036);
+    let x2126 = x1039 + x4 * (x3 * (u4 + x224 + x743 + x2124) - x2125)
+        + x5 * (x225 + x226 - x227 + x725 + x2117);
+    let x2127 = x15 * x223;
+    let x2128 = ie11 * x2123;
+    let x2129 = ie31 * x2126;
+    let x2130 = ie22 * (x2127 + x222 * pr28);
+    let x2131 = x6 * x2120;
+    let x2132 = x14 * pr222;
+    let x2133 = ie22 * (x764 + x952 + x2131 + x2132 - x7 * x2119);
+    let x2134 = x15 * x221;
+    let x2135 = ie22 * (x11 * x222 + x2134);
+    let x2136 = ie31 * x2123;
+    let x2137 = ie33 * x2126;
+    let x2138 = x2116 + x2118 - x4 * (x225 - x227 + x268 + x2117);
+    let x2139 = x267 * pr28;
+    let x2140 = if11 * (x775 - x953 + x2121 + x2122 + x2127 + x6 * x2138 + x2139);
+    let x2141 = if22 * (x2127 + x2139);
+    let x2142 = x779 + x952 + x2131 + x2132 - x7 * x2138;
+    let x2143 = x11 * x267;
+    let x2144 = if11
+        * (x1039 + x2134 + x5 * (x225 - x227 + x268 + x725 + x2117)
+            - x4 * (x2125 - x3 * (u4 + x224 + x770 + x2124)) + x2143);
+    let x2145 = if22 * (x2134 + x2143);
+    let x2146 = x2 * pr138 - x405 * x428 - x319 * x426;
+    let x2147 = x41 * pr35 + x426 * pr4 - x428 * pr2;
+    let x2148 = x33 * x428;
+    let x2149 = x34 * x426;
+    let x2150 = x1795 - x1796;
+    let x2151 = x32 * pr35 + x31 * x2150;
+    let x2152 = x31 * pr35 - x32 * x2150;
+    let x2153 = x2 - x2 * x44.powi(2i32) - x428 * pr5 + x426 * pr9;
+    let x2154 = x3 - x2148 - x2149;
+    let x2155 = x3 * u9 + u5 * (x32 * x2151 + x31 * x2152);
+    let x2156 = x788 - x809 - x810 + pr327 - u3 * (x2146 * pr4 + x319 * x2147)
+        - x33 * x2155 - u4 * (x34 * x2153 + x2154 * pr9);
+    let x2157 = x819 - x820 + x3 * (x816 + x817 + u3 * x44 * x2147)
+        - (x2148 + x2149) * pr125 - u3 * x41 * x2146 - u5 * (x31 * x2151 - x32 * x2152);
+    let x2158 = ih22 * (x428 * x795 + x426 * x793);
+    let x2159 = ih31 * x2156;
+    let x2160 = ih11 * x2157;
+    let x2161 = x428 * x825;
+    let x2162 = x429 * x793;
+    let x2163 = x2158 + x2159 - x2160 + x2161 + x2162;
+    let x2164 = ih22
+        * (x830 + x834 - x835 + u4 * (x33 * x2153 - x2154 * pr5)
+            + u3 * (x405 * x2147 - x2146 * pr2) + u9 * x426 - x34 * x2155) - x825 * pr35
+        - x283 * x429 - x426 * x839 - x427 * x795;
+    let x2165 = ih22 * (x283 * x428 + x793 * pr35) + ih33 * x2156 - ih31 * x2157
+        - x428 * x839 - x427 * x793;
+    let x2166 = x56 * x63 + x373 * x430 - x367 * x432;
+    let x2167 = x62 * x63 - x331 * x430 - x419 * x432;
+    let x2168 = x52 * x63 - x430 * pr3 - x432 * pr0;
+    let x2169 = x328 * x430;
+    let x2170 = x416 * x432;
+    let x2171 = x63 * pr31 + x324 * x430 - x365 * x432;
+    let x2172 = x63 * pr32 - x325 * x430 + x366 * x432;
+    let x2173 = x1849 + x1850;
+    let x2174 = x36 * x63 - x35 * x2173;
+    let x2175 = x35 * x63 + x36 * x2173;
+    let x2176 = x2 - x1048 - x2169 - x2170;
+    let x2177 = u10 * x63 + u9 * (x35 * x2175 + x36 * x2174);
+    let x2178 = x850 - x851 + x882 + x883 + u3 * (x331 * x2166 + x373 * x2167)
+        + u5 * (x325 * x2171 + x324 * x2172) - u11 * x432 - x38 * x2177
+        - u4 * (x330 - x2176 * pr3 + x328 * x2168);
+    let x2179 = x889 + x890 + x892 - x893 - u9 * (x36 * x2175 - x35 * x2174)
+        - u10 * x2173 + u5 * (x2171 * pr32 - x2172 * pr31)
+        + u3 * (x62 * x2166 - x56 * x2167)
+        + u4 * (x60 + x61 - x52 * (x1048 + x2169 + x2170) + x59 * x2168);
+    let x2180 = ij11 * x2178 + x432 * x902 + x433 * x857 - ij31 * x2179
+        - ij22 * (x294 * x432 + x63 * x857);
+    let x2181 = x63 * x935 + x294 * x431 - x430 * x902 - x433 * x859
         - ij22
-            * (x939 - x940 + x944 + x945 - u11 * x446
-                + u5 * (x415 * x2172 + x414 * x2173) + u3 * (x416 * x2168 + x422 * x2167)
-                + x37 * x2178 + u4 * (x421 - x2177 * pr0 + x420 * x2169));
-    let x2183 = ij22 * (x446 * x874 + x448 * x876);
-    let x2184 = ij31 * x2179;
-    let x2185 = x448 * x952;
-    let x2186 = x447 * x874;
-    let x2187 = ij33 * x2180;
-    let x2188 = x2183 + x2184 - x2185 - x2186 - x2187;
-    let x2189 = x3 * x200 + x1060 + x1061 - ic31 * x2102 + ic33 * x2103 + x440 * pr184
-        + ic22 * (x188 * pr41 + x2111) + id11 * (x1047 - x2111 + x5 * x754 - x2115)
-        + id22 * (x2111 + x2115) - x2136 - x2137 + x2138 + x2145 - x2146;
-    let x2190 = u5 - x182;
-    let x2191 = x2190 * pr265;
-    let x2192 = x2190 * pr267;
-    let x2193 = u5 + u6 - x182;
-    let x2194 = id11 * (x5 * x213 - x5 * x2193);
+            * (x922 - x923 - x927 + x928 - u3 * (x419 * x2166 - x367 * x2167)
+                - u11 * x430 + u5 * (x366 * x2171 + x365 * x2172) + x37 * x2177
+                + u4 * (x418 - x2176 * pr0 + x416 * x2168));
+    let x2182 = ij22 * (x430 * x857 + x432 * x859);
+    let x2183 = ij31 * x2178;
+    let x2184 = x432 * x935;
+    let x2185 = x431 * x857;
+    let x2186 = ij33 * x2179;
+    let x2187 = x2182 + x2183 - x2184 - x2185 - x2186;
+    let x2188 = x3 * x200 + x1046 + x1047 - ic31 * x2101 + ic33 * x2102 + x424 * pr184
+        + ic22 * (x188 * pr41 + x2110) + id11 * (x1033 - x2110 + x5 * x737 - x2114)
+        + id22 * (x2110 + x2114) - x2135 - x2136 + x2137 + x2144 - x2145;
+    let x2189 = u5 - x182;
+    let x2190 = x2189 * pr265;
+    let x2191 = x2189 * pr267;
+    let x2192 = u5 + u6 - x182;
+    let x2193 = id11 * (x5 * x213 - x5 * x2192);
     let pr306 = x4.powi(2i32) * x1459;
-    let x2195 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr306);
-    let x2196 = x234 * pr54 - x2195 + x7 * x763;
-    let x2197 = u3 * (2.0 * pr26 - x5 * pr304);
-    let x2198 = x4 * x234 - x2197;
-    let x2199 = x223 * pr6;
-    let x2200 = ie11 * x2196;
-    let x2201 = ie31 * x2198;
-    let x2202 = ie22 * (x5 * x222 - x2199);
-    let x2203 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr306);
-    let x2204 = ie22 * (x234 * pr109 + x2203 - x6 * x763);
-    let x2205 = ie31 * x2196;
-    let x2206 = ie33 * x2198;
-    let x2207 = x5 * x267;
-    let x2208 = if22 * (x2199 - x2207);
-    let x2209 = if11 * (x272 * pr54 - x2195 + x2199 + x7 * x790 - x2207);
-    let x2210 = x272 * pr109 + x2203 - x6 * x790;
-    let x2211 = if11 * (x4 * x272 - x2197);
-    let x2212 = x4 - x31 * x41 - x32 * x44;
-    let x2213 = x5 - x32 * x41 + x31 * x44;
-    let x2214 = x31 * x2212 + x32 * x2213;
-    let x2215 = x285 + x817 - x818 + u9 * x44;
-    let x2216 = x579 - x828 - x2214 * pr101 - x34 * x2215
-        + u3 * (x50 + x310 + x1497 * pr4 + x311 * x1099);
-    let x2217 = x838 - u5 * (x31 * x2213 - x32 * x2212)
-        - u3 * (x3 * (x42 - x43 + x44 * x1099) - x41 * x1497);
-    let x2218 = x456 * x810;
-    let x2219 = ih31 * x2216;
-    let x2220 = ih11 * x2217;
-    let x2221 = x842 * pr2;
-    let x2222 = ih22 * (x812 * pr2 - x810 * pr4);
-    let x2223 = x2218 - x2219 + x2220 - x2221 - x2222;
-    let x2224 = ih22
-        * (x849 + x853 + x2214 * pr61 + u3 * (x49 - x397 + x398 * x1099 - x1497 * pr2)
-            - x33 * x2215) - x41 * x842 - x283 * x456 - x856 * pr4 - x454 * x812;
-    let x2225 = ih22 * (x41 * x810 - x283 * pr2) - x454 * x810 - ih33 * x2216
-        + ih31 * x2217 + x856 * pr2;
-    let x2226 = x318.powi(2i32);
-    let x2227 = x465 + x1081 + x2226;
-    let x2228 = x52 * x56 - x318 * pr3 + x416 * pr0;
-    let x2229 = x56 * x59 + x318 * x323 - x416 * x420;
-    let x2230 = x56 * pr31 + x317 * x318 + x414 * x416;
-    let x2231 = x316 * x318;
-    let x2232 = x415 * x416;
-    let x2233 = x1082 - x2231 - x2232;
-    let x2234 = x1918 - x1919;
-    let x2235 = x36 * x56 - x35 * x2234;
-    let x2236 = x35 * x56 + x36 * x2234;
-    let x2237 = u9 * (x35 * x2236 + x36 * x2235) + pr329;
-    let x2238 = x692 + x693 + x901 + x902 + x38 * x2237
-        + u4 * (x2229 * pr3 + x323 * x2228) - u11 * x416
-        - u3 * (x324 - x325 + x326 * x2227 + x318 * x1519)
-        - u5 * (x321 - x322 + x316 * x2230 + x317 * x2233);
-    let x2239 = x697 - x698 - x911 + x912
-        - u5 * (x31 * (x4 * x55 + x55 * x2233) + x32 * (x5 * x55 - x55 * x2230))
-        - u4 * (x52 * x2229 - x59 * x2228) - u9 * (x36 * x2236 - x35 * x2235)
-        - u10 * x2234 + u3 * (x60 + x61 + x62 * x2227 - x56 * x1519);
-    let x2240 = ij22 * (x56 * x874 - x294 * x416) + ij11 * x2238 - x459 * x874
-        + ij31 * x2239 + x416 * x919;
-    let x2241 = x56 * x952 + x294 * x458 - x318 * x919 - x459 * x876
+    let x2194 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr306);
+    let x2195 = x234 * pr54 - x2194 + x7 * x746;
+    let x2196 = u3 * (2.0 * pr26 - x5 * pr304);
+    let x2197 = x4 * x234 - x2196;
+    let x2198 = x223 * pr6;
+    let x2199 = ie11 * x2195;
+    let x2200 = ie31 * x2197;
+    let x2201 = ie22 * (x5 * x222 - x2198);
+    let x2202 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr306);
+    let x2203 = ie22 * (x234 * pr109 + x2202 - x6 * x746);
+    let x2204 = ie31 * x2195;
+    let x2205 = ie33 * x2197;
+    let x2206 = x5 * x267;
+    let x2207 = if22 * (x2198 - x2206);
+    let x2208 = if11 * (x272 * pr54 - x2194 + x2198 + x7 * x773 - x2206);
+    let x2209 = x272 * pr109 + x2202 - x6 * x773;
+    let x2210 = if11 * (x4 * x272 - x2196);
+    let x2211 = x4 - x31 * x41 - x32 * x44;
+    let x2212 = x5 - x32 * x41 + x31 * x44;
+    let x2213 = x31 * x2211 + x32 * x2212;
+    let x2214 = x285 + x800 - x801 + u9 * x44;
+    let x2215 = x647 - x811 - x2213 * pr101 - x34 * x2214
+        + u3 * (x50 + x318 + x1497 * pr4 + x319 * x1083);
+    let x2216 = x821 - u5 * (x31 * x2212 - x32 * x2211)
+        - u3 * (x3 * (x42 - x43 + x44 * x1083) - x41 * x1497);
+    let x2217 = x440 * x793;
+    let x2218 = ih31 * x2215;
+    let x2219 = ih11 * x2216;
+    let x2220 = x825 * pr2;
+    let x2221 = ih22 * (x795 * pr2 - x793 * pr4);
+    let x2222 = x2217 - x2218 + x2219 - x2220 - x2221;
+    let x2223 = ih22
+        * (x832 + x836 + x2213 * pr61 + u3 * (x49 - x404 + x405 * x1083 - x1497 * pr2)
+            - x33 * x2214) - x41 * x825 - x283 * x440 - x839 * pr4 - x438 * x795;
+    let x2224 = ih22 * (x41 * x793 - x283 * pr2) - x438 * x793 - ih33 * x2215
+        + ih31 * x2216 + x839 * pr2;
+    let x2225 = x367.powi(2i32) + x56.powi(2i32) + x373.powi(2i32);
+    let x2226 = x52 * x56 - x373 * pr3 + x367 * pr0;
+    let x2227 = x56 * x59 + x328 * x373 - x367 * x416;
+    let x2228 = x56 * pr31 + x324 * x373 + x365 * x367;
+    let x2229 = x325 * x373;
+    let x2230 = x366 * x367;
+    let x2231 = x1067 - x2229 - x2230;
+    let x2232 = x1917 - x1918;
+    let x2233 = x36 * x56 - x35 * x2232;
+    let x2234 = x35 * x56 + x36 * x2232;
+    let x2235 = u9 * (x35 * x2234 + x36 * x2233) + pr329;
+    let x2236 = x675 + x676 + x884 + x885 + x38 * x2235
+        + u4 * (x2227 * pr3 + x328 * x2226) - u11 * x367
+        - u3 * (x329 - x330 + x331 * x2225 + x373 * x1519)
+        - u5 * (x326 - x327 + x325 * x2228 + x324 * x2231);
+    let x2237 = x680 - x681 - x894 + x895
+        - u5 * (x31 * (x4 * x55 + x55 * x2231) + x32 * (x5 * x55 - x55 * x2228))
+        - u4 * (x52 * x2227 - x59 * x2226) - u9 * (x36 * x2234 - x35 * x2233)
+        - u10 * x2232 + u3 * (x60 + x61 + x62 * x2225 - x56 * x1519);
+    let x2238 = ij22 * (x56 * x857 - x294 * x367) + ij11 * x2236 - x443 * x857
+        + ij31 * x2237 + x367 * x902;
+    let x2239 = x56 * x935 + x294 * x442 - x373 * x902 - x443 * x859
         - ij22
-            * (x942 + x943 + x946 + x947
-                - u5 * (x418 - x415 * x2230 - x414 * (x4 + x1082 - x2231 - x2232))
-                - u11 * x318 + u4 * (x2229 * pr0 + x420 * x2228) + x37 * x2237
-                + u3 * (x416 * x1519 + x422 * (1.0 + x465 + x1081 + x2226)));
-    let x2242 = ij31 * x2238;
-    let x2243 = x458 * x874;
-    let x2244 = ij33 * x2239;
-    let x2245 = x416 * x952;
-    let x2246 = ij22 * (x318 * x874 - x416 * x876);
-    let x2247 = x2242 + x2243 + x2244 - x2245 - x2246;
-    let x2248 = x188 * x209 - x4 * pr131 - x4 * pr132 + x1080 + x2190 * pr268
-        - x2190 * pr266 + id11 * (x4 * x213 - x4 * x2193)
-        - x4 * (x7 * x243 - ie22 * (x232 - x233)) + x2205 - x2206
-        + x4 * (if22 * x1025 - if11 * x1025) - x2211;
-    let x2249 = pr7 * pr128;
-    let x2250 = x2 + x1085 + x1086;
-    let x2251 = u7 + x183 - x185 - x2250 * pr37;
-    let x2252 = x2250 * pr156;
-    let pr196 = x6 * x2251;
-    let x2253 = ie11 * pr196;
-    let x2254 = x6 * (x245 + x246 - ie22 * x223);
-    let x2255 = ie31 * (2.0 * x184 - x236 + 2.0 * x237 - x2252);
-    let pr141 = x7 * x2251;
-    let x2256 = ie22 * pr141;
-    let x2257 = x7 * (2.0 * x245 + x246 - ie11 * x223);
-    let x2258 = ie31 * pr196;
-    let x2259 = ie33 * (2.0 * x184 - x236 + x237 - x2252);
-    let x2260 = if11 * (x6 * x223 + pr196);
-    let x2261 = x2 + x1499 + x1500;
-    let x2262 = x829 + x830;
-    let x2263 = 2.0 * x1617 - x33 * x2262 + u3 * x2261 * pr4;
-    let x2264 = u3 * (pr289 + x41 * x1501);
-    let x2265 = ih11 * (2.0 * x833 + x839 - x840 - x2264);
-    let x2266 = x33 * x842;
-    let x2267 = ih33 * pr362;
-    let x2268 = ih31 * x2263;
-    let x2269 = ih22 * (x821 + x822);
-    let x2270 = x2265 + x2266 - x2267 + x2268 + x2269;
-    let x2271 = x34 * (x287 - 2.0 * x855 - pr353)
-        - ih22 * (2.0 * x1261 - x34 * x2262 + x2261 * pr120);
-    let x2272 = x33 * x1726 - ih33 * x2263
-        - ih31 * (x821 + 2.0 * x833 + x839 - x840 - x2264);
-    let x2273 = x52.powi(2i32) + x55.powi(2i32);
-    let x2274 = x52 * x59 - x323 * pr3 - x420 * pr0;
-    let x2275 = x52 * pr31 - x317 * pr3 + x414 * pr0;
-    let x2276 = x52 * pr32 + x316 * pr3 - x415 * pr0;
-    let x2277 = x34 - x35 * x52 + x36 * x55;
-    let x2278 = x33 - x36 * x52 - x35 * x55;
-    let x2279 = x35 * x2277 + x36 * x2278;
-    let x2280 = x903 + x904 + u4 * (x321 - x322 + x323 * x2273 + x2274 * pr3)
-        - u5 * (x317 * x2276 + x316 * x2275)
-        - u3 * (x2 * x318 + x318 * x1523 + x326 * x2228) - x2279 * pr326;
-    let x2281 = x913 - x914 + u9 * (x35 * x2278 - x36 * x2277)
-        + u3 * (x2 * x56 + x56 * x1523 - x62 * x2228)
-        + u5 * (x2276 * pr31 - x2275 * pr32)
-        - u4 * (x57 + x58 + x59 * x2273 - x52 * x2274);
-    let x2282 = ij11 * x2280 - ij31 * x2281 + x919 * pr0 - x463 * x874
-        - ij22 * (x294 * pr0 - x52 * x874);
-    let x2283 = ij22
-        * (x948 + x949 + x2279 * pr325 - u5 * (x415 * x2275 + x414 * x2276)
-            - u4 * (x418 - x419 + x420 * x2273 + x2274 * pr0)
-            - u3 * (x422 * x2228 + x416 * (x2 + x1091 + x1521 - x1522))) + x52 * x952
-        + x919 * pr3 + x294 * x462 - x463 * x876;
-    let x2284 = ij22 * (x874 * pr3 + x876 * pr0);
-    let x2285 = ij31 * x2280;
-    let x2286 = ij33 * x2281;
-    let x2287 = x952 * pr0;
-    let x2288 = x462 * x874;
-    let x2289 = x2284 + x2285 - x2286 - x2287 + x2288;
-    let x2290 = 2.0 * x198 - x199 + x997 + ic22 * x186 + id22 * x186 + x6 * x243
-        + x7 * pr175 - x2258 - x2259 - ie22 * (x236 + x237)
-        - if11 * (2.0 * x184 - 2.0 * x236 - x2252) - if22 * (x236 + x273);
-    let x2291 = u3 * (x5 * x10 + pr311);
-    let x2292 = ie11 * (x218 - x220 - x2291);
-    let x2293 = u3 * (x7 * pr108 - x5 * x14);
-    let x2294 = x217 + x219 + x2293;
-    let x2295 = ie22 * x2294;
-    let x2296 = x216 - x2291;
-    let x2297 = if11 * (x216 - 2.0 * x218 + 2.0 * x220 + x2291);
-    let x2298 = pr133 - if11 * (x183 - pr388);
-    let x2299 = x1095 - if11 * (x215 - x2293);
-    let x2300 = u3 * (x41 * x311 + x33 * pr138);
-    let x2301 = x808 - x2300;
-    let x2302 = 2.0 * x288 + x812 * (ih11 - ih33)
-        + ih22 * (x282 + x811 - u3 * (x41 * x398 - x34 * pr138));
-    let x2303 = pr209 - ih33 * (x281 - x809 + x2300) - ih11 * x810;
-    let x2304 = x37 * x318 + x38 * x416;
-    let x2305 = x37 * x326 + x38 * x422;
-    let x2306 = x37 * x323 - x38 * x420;
-    let x2307 = x37 * x317 + x38 * x414;
-    let x2308 = x37 * x316 + x38 * x415;
-    let x2309 = u3 * (x1265 - x1266 - x326 * x2304 + x318 * x2305);
-    let x2310 = u4 * (pr51 + x2306 * pr3);
-    let x2311 = u5 * (pr33 - x316 * x2307 + x317 * x2308);
-    let x2312 = x896 + x897;
-    let x2313 = x2309 + x2310 + x2311 + x38 * x2312;
-    let x2314 = u3 * (x108 + x109 + x56 * x2305 + x62 * x2304);
-    let x2315 = u4 * (x103 - x104 - x52 * x2306);
-    let x2316 = u5 * (x53 - x54 + x2307 * pr32 + x2308 * pr31);
-    let x2317 = x38 * (x303 + x918 - pr213);
-    let x2318 = x2317 + ij11 * x2313
-        - ij31 * (x890 + x915 - x916 - x2314 - x2315 - x2316);
-    let x2319 = u3 * (x1727 - x1728 + x422 * x2304 - x416 * x2305);
-    let x2320 = u4 * (pr30 + x2306 * pr0);
-    let x2321 = u5 * (pr23 + x415 * x2307 - x414 * x2308);
-    let x2322 = x37 * (x303 + 2.0 * x918 - pr356);
-    let x2323 = x2322 + ij22 * (x2319 + x2320 + x2321 + x37 * x2312);
-    let x2324 = ij22 * (x889 - x890);
-    let x2325 = ij31 * x2313;
-    let x2326 = x874 * pr355;
-    let x2327 = x38 * x952;
-    let x2328 = ij33 * (x915 - x916 - x2314 - x2315 - x2316);
-    let x2329 = x2324 + x2325 + x2326 - x2327 - x2328;
-    let x2330 = x38 * x294 + x2309 + x2310 + x2311;
-    let x2331 = x2317 - ij31 * (x889 + 2.0 * x890 - x2314 - x2315 - x2316)
-        + ij11 * x2330;
-    let x2332 = x2322 + ij22 * (x37 * x294 + x2319 + x2320 + x2321);
-    let x2333 = ij31 * x2330;
-    let x2334 = ij33 * (x889 + x890 - x2314 - x2315 - x2316);
-    let x2335 = x2324 + x2326 - x2327 + x2333 - x2334;
-    let x2336 = u4 * (x52 * x323 + x59 * pr3);
-    let x2337 = u5 * (x316 * pr31 + x317 * pr32);
-    let x2338 = u3 * (x56 * x326 + x62 * x318);
-    let x2339 = pr357 + ij11 * (x873 + x2336 - x2337 - x2338) - ij33 * x874;
-    let x2340 = 2.0 * x302 + x951
+            * (x925 + x926 + x929 + x930
+                - u5 * (x414 - x366 * x2228 - x365 * (x4 + x1067 - x2229 - x2230))
+                - u3 * (x417 - x418 + x419 * x2225 - x367 * x1519) - u11 * x373
+                + u4 * (x2227 * pr0 + x416 * x2226) + x37 * x2235);
+    let x2240 = ij31 * x2236;
+    let x2241 = x442 * x857;
+    let x2242 = ij33 * x2237;
+    let x2243 = x367 * x935;
+    let x2244 = ij22 * (x373 * x857 - x367 * x859);
+    let x2245 = x2240 + x2241 + x2242 - x2243 - x2244;
+    let x2246 = x188 * x209 - x4 * pr131 - x4 * pr132 + x1066 + x2189 * pr268
+        - x2189 * pr266 + id11 * (x4 * x213 - x4 * x2192)
+        - x4 * (x7 * x243 - ie22 * (x232 - x233)) + x2204 - x2205
+        + x4 * (if22 * x1011 - if11 * x1011) - x2210;
+    let x2247 = pr7 * pr128;
+    let x2248 = x2 + x1070 + x1071;
+    let x2249 = u7 + x183 - x185 - x2248 * pr37;
+    let x2250 = x2248 * pr156;
+    let pr196 = x6 * x2249;
+    let x2251 = ie11 * pr196;
+    let x2252 = x6 * (x245 + x246 - ie22 * x223);
+    let x2253 = ie31 * (2.0 * x184 - x236 + 2.0 * x237 - x2250);
+    let pr141 = x7 * x2249;
+    let x2254 = ie22 * pr141;
+    let x2255 = x7 * (2.0 * x245 + x246 - ie11 * x223);
+    let x2256 = ie31 * pr196;
+    let x2257 = ie33 * (2.0 * x184 - x236 + x237 - x2250);
+    let x2258 = if11 * (x6 * x223 + pr196);
+    let x2259 = x2 + x1499 + x1500;
+    let x2260 = x812 + x813;
+    let x2261 = 2.0 * x1617 - x33 * x2260 + u3 * x2259 * pr4;
+    let x2262 = u3 * (pr289 + x41 * x1501);
+    let x2263 = ih11 * (2.0 * x816 + x822 - x823 - x2262);
+    let x2264 = x33 * x825;
+    let x2265 = ih33 * pr361;
+    let x2266 = ih31 * x2261;
+    let x2267 = ih22 * (x804 + x805);
+    let x2268 = x2263 + x2264 - x2265 + x2266 + x2267;
+    let x2269 = x34 * (x287 - 2.0 * x838 - pr352)
+        - ih22 * (2.0 * x1261 - x34 * x2260 + x2259 * pr120);
+    let x2270 = x33 * x1726 - ih33 * x2261
+        - ih31 * (x804 + 2.0 * x816 + x822 - x823 - x2262);
+    let x2271 = x52.powi(2i32) + x55.powi(2i32);
+    let x2272 = x52 * x59 - x328 * pr3 - x416 * pr0;
+    let x2273 = x52 * pr31 - x324 * pr3 + x365 * pr0;
+    let x2274 = x52 * pr32 + x325 * pr3 - x366 * pr0;
+    let x2275 = x34 - x35 * x52 + x36 * x55;
+    let x2276 = x33 - x36 * x52 - x35 * x55;
+    let x2277 = x35 * x2275 + x36 * x2276;
+    let x2278 = x886 + x887 + u4 * (x326 - x327 + x328 * x2271 + x2272 * pr3)
+        - u5 * (x324 * x2274 + x325 * x2273)
+        - u3 * (x2 * x373 + x373 * x1523 + x331 * x2226) - x2277 * pr326;
+    let x2279 = x896 - x897 + u9 * (x35 * x2276 - x36 * x2275)
+        + u3 * (x2 * x56 + x56 * x1523 - x62 * x2226)
+        + u5 * (x2274 * pr31 - x2273 * pr32)
+        - u4 * (x57 + x58 + x59 * x2271 - x52 * x2272);
+    let x2280 = ij11 * x2278 - ij31 * x2279 + x902 * pr0 - x447 * x857
+        - ij22 * (x294 * pr0 - x52 * x857);
+    let x2281 = ij22
+        * (x931 + x932 + x2277 * pr325
+            + u3 * (x419 * x2226 - x367 * (x2 + x1076 + x1521 + x1522))
+            - u5 * (x366 * x2273 + x365 * x2274)
+            - u4 * (x414 - x415 + x416 * x2271 + x2272 * pr0)) + x52 * x935 + x902 * pr3
+        + x294 * x446 - x447 * x859;
+    let x2282 = ij22 * (x857 * pr3 + x859 * pr0);
+    let x2283 = ij31 * x2278;
+    let x2284 = ij33 * x2279;
+    let x2285 = x935 * pr0;
+    let x2286 = x446 * x857;
+    let x2287 = x2282 + x2283 - x2284 - x2285 + x2286;
+    let x2288 = 2.0 * x198 - x199 + x983 + ic22 * x186 + id22 * x186 + x6 * x243
+        + x7 * pr175 - x2256 - x2257 - ie22 * (x236 + x237)
+        - if11 * (2.0 * x184 - 2.0 * x236 - x2250) - if22 * (x236 + x273);
+    let x2289 = u3 * (x5 * x10 + pr311);
+    let x2290 = ie11 * (x218 - x220 - x2289);
+    let x2291 = u3 * (x7 * pr108 - x5 * x14);
+    let x2292 = x217 + x219 + x2291;
+    let x2293 = ie22 * x2292;
+    let x2294 = x216 - x2289;
+    let x2295 = if11 * (x216 - 2.0 * x218 + 2.0 * x220 + x2289);
+    let x2296 = pr133 - if11 * (x183 - pr387);
+    let x2297 = x1080 - if11 * (x215 - x2291);
+    let x2298 = u3 * (x41 * x319 + x33 * pr138);
+    let x2299 = x791 - x2298;
+    let x2300 = 2.0 * x288 + x795 * (ih11 - ih33)
+        + ih22 * (x282 + x794 - u3 * (x41 * x405 - x34 * pr138));
+    let x2301 = pr210 - ih33 * (x281 - x792 + x2298) - ih11 * x793;
+    let x2302 = x37 * x373 + x38 * x367;
+    let x2303 = x37 * x331 - x38 * x419;
+    let x2304 = x37 * x328 - x38 * x416;
+    let x2305 = x37 * x324 + x38 * x365;
+    let x2306 = x37 * x325 + x38 * x366;
+    let x2307 = u3 * (x1265 - x1266 - x331 * x2302 + x373 * x2303);
+    let x2308 = u4 * (pr51 + x2304 * pr3);
+    let x2309 = u5 * (pr33 - x325 * x2305 + x324 * x2306);
+    let x2310 = x879 + x880;
+    let x2311 = x2307 + x2308 + x2309 + x38 * x2310;
+    let x2312 = u3 * (x108 + x109 + x56 * x2303 + x62 * x2302);
+    let x2313 = u4 * (x103 - x104 - x52 * x2304);
+    let x2314 = u5 * (x53 - x54 + x2305 * pr32 + x2306 * pr31);
+    let x2315 = x38 * (x303 + x901 - pr214);
+    let x2316 = x2315 + ij11 * x2311
+        - ij31 * (x873 + x898 - x899 - x2312 - x2313 - x2314);
+    let x2317 = u3 * (x1727 - x1728 - x419 * x2302 - x367 * x2303);
+    let x2318 = u4 * (pr30 + x2304 * pr0);
+    let x2319 = u5 * (pr23 + x366 * x2305 - x365 * x2306);
+    let x2320 = x37 * (x303 + 2.0 * x901 - pr355);
+    let x2321 = x2320 + ij22 * (x2317 + x2318 + x2319 + x37 * x2310);
+    let x2322 = ij22 * (x872 - x873);
+    let x2323 = ij31 * x2311;
+    let x2324 = x857 * pr354;
+    let x2325 = x38 * x935;
+    let x2326 = ij33 * (x898 - x899 - x2312 - x2313 - x2314);
+    let x2327 = x2322 + x2323 + x2324 - x2325 - x2326;
+    let x2328 = x38 * x294 + x2307 + x2308 + x2309;
+    let x2329 = x2315 - ij31 * (x872 + 2.0 * x873 - x2312 - x2313 - x2314)
+        + ij11 * x2328;
+    let x2330 = x2320 + ij22 * (x37 * x294 + x2317 + x2318 + x2319);
+    let x2331 = ij31 * x2328;
+    let x2332 = ij33 * (x872 + x873 - x2312 - x2313 - x2314);
+    let x2333 = x2322 + x2324 - x2325 + x2331 - x2332;
+    let x2334 = u4 * (x52 * x328 + x59 * pr3);
+    let x2335 = u5 * (x325 * pr31 + x324 * pr32);
+    let x2336 = u3 * (x56 * x331 + x62 * x373);
+    let x2337 = pr356 + ij11 * (x856 + x2334 - x2335 - x2336) - ij33 * x857;
+    let x2338 = 2.0 * x302 + x934
         - ij22
-            * (x875 + u3 * (x56 * x422 + x62 * x416) + u4 * (x52 * x420 + x59 * pr0)
-                + u5 * (x415 * pr31 + x414 * pr32)) - ij33 * x876;
-    let x2341 = x870 + x871 - x872 + x2336 - x2337 - x2338;
-    let x2342 = x1054 + x1055 + x2129 - x2130 - x2131 + x2141 - x2142;
-    let x2343 = if22 * x2143;
-    let x2344 = x1056 + x1057 - x1058 - x1059 + x2134 + x2343;
-    let x2345 = x1072 - x1073 - x2200 + x2201 - x2202 + x2208 - x2209;
-    let x2346 = if22 * x2210;
-    let x2347 = x1076 + x1077 - x1078 - x1079 + x2204 + x2346;
-    let x2348 = x1089 - x2253 - x2254 - x2255 - x2260;
+            * (x858 + u4 * (x52 * x416 + x59 * pr0) + u5 * (x366 * pr31 + x365 * pr32)
+                - u3 * (x56 * x419 - x62 * x367)) - ij33 * x859;
+    let x2339 = x853 + x854 - x855 + x2334 - x2335 - x2336;
+    let x2340 = x1040 + x1041 + x2128 - x2129 - x2130 + x2140 - x2141;
+    let x2341 = if22 * x2142;
+    let x2342 = x1042 + x1043 - x1044 - x1045 + x2133 + x2341;
+    let x2343 = x1058 - x1059 - x2199 + x2200 - x2201 + x2207 - x2208;
+    let x2344 = if22 * x2209;
+    let x2345 = x1062 + x1063 - x1064 - x1065 + x2203 + x2344;
+    let x2346 = x1074 - x2251 - x2252 - x2253 - x2258;
     let pr275 = if22 * pr141;
-    let x2349 = x2256 + x2257 + pr275;
-    let x2350 = x244 + x275 - x1092 + x2292 - x2297;
-    let pr274 = if22 * x2294;
-    let x2351 = x241 + 2.0 * x242 - x1093 - x2295 - pr274;
-    let x2352 = x37 * x2181;
-    let x2353 = x38 * x2182;
-    let x2354 = x37 * x2240;
-    let x2355 = x38 * x2241;
-    let x2356 = x37 * x2282;
-    let x2357 = x38 * x2283;
-    let x2358 = x37 * x2318;
-    let x2359 = x38 * x2323;
-    let x2360 = x37 * x2331;
-    let x2361 = x38 * x2332;
-    let x2362 = x37 * x2339;
-    let x2363 = x38 * x2340;
+    let x2347 = x2254 + x2255 + pr275;
+    let x2348 = x244 + x275 - x1077 + x2290 - x2295;
+    let pr274 = if22 * x2292;
+    let x2349 = x241 + 2.0 * x242 - x1078 - x2293 - pr274;
+    let x2350 = x37 * x2180;
+    let x2351 = x38 * x2181;
+    let x2352 = x37 * x2238;
+    let x2353 = x38 * x2239;
+    let x2354 = x37 * x2280;
+    let x2355 = x38 * x2281;
+    let x2356 = x37 * x2316;
+    let x2357 = x38 * x2321;
+    let x2358 = x37 * x2329;
+    let x2359 = x38 * x2330;
+    let x2360 = x37 * x2337;
+    let x2361 = x38 * x2338;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr287 = x1 * pr10;
-    let pr87 = rr * x480;
-    dq[2usize] = md * (2.0 * (pr98 * pr287) + pr15 * pr87) - mh * (x0 * x599 - x1 * x575)
-        + mc * (x1 * x474 + x0 * x478) + me * (x1 * x522 + x0 * x530)
-        + mf * (x1 * x548 + x0 * x553)
-        - mj * (x0 * x738 - x1 * x684 + u10d * x434 + x435 * pr39) - u4d * x427
-        - u5d * x429 - u7d * x431 - u9d * x433 + u3d * x426 + x1 * x1109 + x0 * x1108;
-    let pr371 = u10d * x1161;
-    let pr284 = x1 * x448;
+    let pr87 = rr * x610;
+    dq[2usize] = -(mc * (x0 * x608 - x1 * x558)
+        - md * (2.0 * (pr98 * pr287) + pr15 * pr87) + mh * (x0 * x667 - x1 * x470)
+        - me * (x1 * x587 + x0 * x631) - mf * (x1 * x598 + x0 * x643)
+        + mj * (x0 * x721 - x1 * x555 + u10d * x1104 - x1105 * pr39) + u4d * x1097
+        + u5d * x1099 + u7d * x1101 + u9d * x1103 - u3d * x1096 - x1 * x1115
+        - x0 * x1114);
+    let pr370 = u10d * x1164;
+    let pr284 = x1 * x432;
     let pr67 = u3 * x0;
     let pr281 = x0 * pr7;
-    let pr280 = x0 * x1151;
-    let pr369 = u5d * x1155;
-    dq[3usize] = mj * (x0 * x1141 - x1 * x1148 - x1 * pr371 - pr39 * pr284)
-        + mc * (x1 * x1114 - x1111 * pr67) + md * (2.0 * (pr98 * pr281) + pr87 * pr90)
-        + me * (x1 * x1123 + x1120 * pr67) + mf * (x1 * x1130 + x1127 * pr67)
-        + mh * (x1 * x1139 - x1134 * pr67) - u3d * pr280 + u4d * x1152 - pr90 * pr369
-        + u7d * x1157 - u9d * x1160;
-    let pr368 = u4d * x1219;
-    dq[4usize] = mc * (x1 * x1167 - x0 * x1165) + mf * (x1 * x1188 + x0 * x1186)
-        + mh * (x0 * x1193 - x1 * x1200) - u3d * x1218 - pr90 * pr368 - u5d * x1220
-        + u7d * x1222 - u9d * x1223 + me * (x0 * x1177 + x1 * x1179)
-        - mj * (x0 * x1208 + x1 * x1217 - u10d * x1224 + x1225 * pr39);
+    let pr280 = x0 * x1157;
+    let pr368 = u5d * x403;
+    dq[3usize] = mj * (x0 * x1147 - x1 * x1154 - x1 * pr370 - pr39 * pr284)
+        + mc * (x1 * x1120 - x1117 * pr67) + md * (2.0 * (pr98 * pr281) + pr87 * pr90)
+        + me * (x1 * x1129 + x1126 * pr67) + mf * (x1 * x1136 + x1133 * pr67)
+        + mh * (x1 * x1145 - x1140 * pr67) - u3d * pr280 + u4d * x1158 - pr90 * pr368
+        + u7d * x1160 - u9d * x1163;
+    let pr367 = u4d * x378;
+    dq[4usize] = mc * (x1 * x1170 - x0 * x1168) + mf * (x1 * x1190 + x0 * x1188)
+        + mh * (x0 * x1195 - x1 * x1202) - u3d * x1220 - pr90 * pr367 - u5d * x1221
+        + u7d * x1223 - u9d * x1224 + me * (x0 * x1179 + x1 * x1181)
+        - mj * (x0 * x1210 + x1 * x1219 - u10d * x1225 + x1226 * pr39);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x1234 - x0 * x1230) + mf * (x1 * x1245 - x0 * x1241)
-        + u3d * x1246 - u4d * x1157 - u5d * x1247 + u7d * x1249);
+    dq[6usize] = -(me * (x1 * x1235 - x0 * x1231) + mf * (x1 * x1245 - x0 * x1241)
+        + u3d * x1246 - u4d * x1160 - u5d * x1247 + u7d * x1249);
     dq[7usize] = 0.0;
     dq[8usize] = -(mj * (x1 * x1335 + x0 * x1297 + u10d * x1352 + x1354)
         + mh * (x1 * x1263 + x0 * x1256) + u4d * x1339 + u5d * x1342 + u9d * x1348
@@ -7583,35 +7583,35 @@ pub fn dynamics_jacobian(
     dq[9usize] = -(mj
         * (x1354 + x0 * x1361 + x1 * x1368 - u3d * x1369 + x1355 * pr283 + u5d * x1370
             + u10d * x1374 - u9d * x1372));
-    let pr373 = u10d * pr8;
     let pr342 = l7 * u3d;
+    let pr372 = u10d * pr8;
     dq[10usize] = mj
-        * (x1 * x1393 - x0 * x1383 + pr115 * pr283 + u5d * x1394 + u9d * x1396
-            + x111 * pr373 + x435 * pr342 + x1397 * pr39);
+        * (x1 * x1393 - x0 * x1383 - x1105 * pr342 + pr115 * pr283 + u5d * x1394
+            + u9d * x1396 + x111 * pr372 + x1397 * pr39);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     let pr282 = x0 * pr10;
-    dq[13usize] = mc * (x1 * x478 - x0 * x474)
-        - md * (2.0 * (pr98 * pr282) - pr16 * pr87) + me * (x1 * x530 - x0 * x522)
-        + mf * (x1 * x553 - x0 * x548) - mh * (x1 * x599 + x0 * x575) + x1 * x1108
-        + u4d * x366 + u5d * x393 + u9d * x407 - u3d * x346 - u7d * x396 - x0 * x1109
-        - mj * (x1 * x738 + x0 * x684 - u10d * x413 + x423 * pr39);
-    let pr279 = x0 * x448;
+    dq[13usize] = -(md * (2.0 * (pr98 * pr282) - pr16 * pr87)
+        - me * (x1 * x631 - x0 * x587) - mf * (x1 * x643 - x0 * x598)
+        + mh * (x1 * x667 + x0 * x470) + mc * (x0 * x558 + x1 * x608) - x1 * x1114
+        - u4d * x1086 - u5d * x1088 - u9d * x1092 + u3d * x1085 + u7d * x1090
+        + x0 * x1115 + mj * (x1 * x721 + x0 * x555 - u10d * x1093 - x1094 * pr39));
+    let pr279 = x0 * x432;
     let pr286 = x1 * pr7;
     let pr68 = u3 * x1;
-    let pr285 = x1 * x1151;
-    dq[14usize] = mj * (x1 * x1141 + x0 * x1148 + x0 * pr371 + pr39 * pr279)
-        + md * (2.0 * (pr98 * pr286) - pr87 * pr89) + me * (x1120 * pr68 - x0 * x1123)
-        + mf * (x1127 * pr68 - x0 * x1130) - mh * (x0 * x1139 + x1134 * pr68)
-        - u3d * pr285 - u4d * x1398 + pr89 * pr369 - u7d * x1399 + u9d * x1401
-        - mc * (x1111 * pr68 + x0 * x1114);
-    dq[15usize] = mj * (x0 * x1217 - x1 * x1208 + u10d * x1407 - x1408 * pr39)
-        - me * (x0 * x1179 - x1 * x1177) - mf * (x0 * x1188 - x1 * x1186)
-        + mh * (x0 * x1200 + x1 * x1193) + u3d * x1402 + pr89 * pr368 - u5d * x1403
-        + u7d * x1405 - u9d * x1406 - mc * (x1 * x1165 + x0 * x1167);
+    let pr285 = x1 * x1157;
+    dq[14usize] = mj * (x1 * x1147 + x0 * x1154 + x0 * pr370 + pr39 * pr279)
+        + md * (2.0 * (pr98 * pr286) - pr87 * pr89) + me * (x1126 * pr68 - x0 * x1129)
+        + mf * (x1133 * pr68 - x0 * x1136) - mh * (x0 * x1145 + x1140 * pr68)
+        - u3d * pr285 - u4d * x1398 + pr89 * pr368 - u7d * x1399 + u9d * x1401
+        - mc * (x1117 * pr68 + x0 * x1120);
+    dq[15usize] = mj * (x0 * x1219 - x1 * x1210 + u10d * x1407 - x1408 * pr39)
+        - me * (x0 * x1181 - x1 * x1179) - mf * (x0 * x1190 - x1 * x1188)
+        + mh * (x0 * x1202 + x1 * x1195) + u3d * x1402 + pr89 * pr367 - u5d * x1403
+        + u7d * x1405 - u9d * x1406 - mc * (x1 * x1168 + x0 * x1170);
     dq[16usize] = 0.0;
     dq[17usize] = -(u3d * x1409 + u4d * x1399 - u5d * x1410 + u7d * x1411
-        - me * (x1 * x1230 + x0 * x1234) - mf * (x1 * x1241 + x0 * x1245));
+        - me * (x1 * x1231 + x0 * x1235) - mf * (x1 * x1241 + x0 * x1245));
     dq[18usize] = 0.0;
     dq[19usize] = mj * (x0 * x1335 - x1 * x1297 + u10d * x1416 + x1418)
         + mh * (x0 * x1263 - x1 * x1256) + u4d * x1413 - u5d * x1414 + u9d * x1415
@@ -7621,348 +7621,346 @@ pub fn dynamics_jacobian(
         * (x1418 + x0 * x1368 - x1 * x1361 + u3d * x1419 + x1355 * pr278 - u5d * x1420
             - u9d * x1421 - u10d * x1422);
     dq[21usize] = -(mj
-        * (x0 * x1393 + x1 * x1383 + pr115 * pr278 - u5d * x1423 - x423 * pr342
-            + u9d * x1424 - x112 * pr373 - x1425 * pr39));
+        * (x0 * x1393 + x1 * x1383 + x1094 * pr342 + pr115 * pr278 - u5d * x1423
+            + u9d * x1424 - x112 * pr372 - x1425 * pr39));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = u1d * x426 - u2d * x346;
-    let pr375 = x98 * pr7;
-    let pr231 = u3 * x315;
+    dq[24usize] = u1d * x1096 - u2d * x1085;
+    let pr374 = x98 * pr7;
+    let pr233 = u3 * x323;
     let pr127 = rf * pr6;
-    let pr232 = u3 * x337;
+    let pr232 = u3 * x314;
     dq[25usize] = x2
-        * (x187 * x200 + x186 * x203 - ic22 * (x204 - x751) + x4 * x1561
-            + id22 * (u6d - x204 + x751) - x44 * x1514 + 2.0 * (pr10 * pr244)
+        * (x187 * x200 + x186 * x203 - ic22 * (x204 - x734) + x4 * x1561
+            + id22 * (u6d - x204 + x734) - x44 * x1514 + 2.0 * (pr10 * pr244)
             - x5 * (x1441 + x1442 - x1443 + x1444 + x1454 + x1455))
-        + if22 * (x14 * x800 + x14 * u8d + x15 * x1492)
+        + if22 * (x14 * x783 + x14 * u8d + x15 * x1492)
         + mc
-            * (x2 * x98 * x474 + x1111 * pr375 - x3 * (x1426 + x1427)
-                - x2 * (x93 * x471 - x93 * x1113))
+            * (x2 * x98 * x558 + x1117 * pr374 - x3 * (x1426 + x1427)
+                - x2 * (x93 * x607 - x93 * x1119))
         + mf
-            * (x3 * (x1430 + x1431) - x1127 * pr159 - x548 * x1124
-                - x2 * (x142 * x539 + x142 * x1129))
+            * (x3 * (x1430 + x1431) - x1133 * pr159 - x598 * x1130
+                - x2 * (x142 * x642 + x142 * x1135))
         + mh
-            * (x2 * (x309 * x1136 - x309 * x598) + x3 * (x1432 - x309 * x1138)
-                + x575 * x1149 + x1134 * pr231)
+            * (x2 * (x372 * x1142 - x372 * x666) + x3 * (x1432 - x372 * x1144)
+                + x470 * x1155 + x1140 * pr233)
         + mj
-            * (x2 * (x320 * x1145 - x320 * x737) - x684 * x1106 + x333 * x1141
-                - x3 * (x320 * x1147 + x1433)) + x10 * x776
-        + x11 * (x1472 + x1473 - x1474 + x1475) + x14 * x784
-        - x15 * (x1478 + x1479 - x1480 + x1481) + x11 * (x1489 + x1490) + x398 * x860
-        - x444 * x1517 - x311 * x865 + x326 * x924 + x446 * x1535 - x448 * x1537
-        + x63 * x1542 - x62 * x957 - u1d * pr280 - u2d * pr285
+            * (x2 * (x375 * x1151 - x375 * x720) - x555 * x1112 + x338 * x1147
+                - x3 * (x375 * x1153 + x1433)) + x10 * x759
+        + x11 * (x1472 + x1473 - x1474 + x1475) + x14 * x767
+        - x15 * (x1478 + x1479 - x1480 + x1481) + x11 * (x1489 + x1490) + x405 * x843
+        - x428 * x1517 - x319 * x848 + x331 * x907 + x430 * x1535 + x419 * x939
+        - x432 * x1537 + x63 * x1542 - x62 * x940 - u1d * pr280 - u2d * pr285
         + u3d
-            * (x10 * x256 + x11 * x991 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
+            * (x10 * x256 + x11 * x977 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1543 + x440 * pr34
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1543 + x424 * pr34
                         - x44 * x1516)
-                + x3 * (x440 * pr41 - x450 - x4 * (x258 + x259 - x438))
-                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x315 * pr347)
-                + 2.0 * (x333 * pr351) + 2.0 * (x398 * pr149) - x311 * x445 + x326 * x447
-                - x62 * x449 - 2.0 * (x337 * pr261) - 2.0 * (x344 * pr264) + x442 * x1509
-                - x446 * x1536 - 2.0 * (x422 * pr151) - x63 * x1534) - u4d * x1545
-        + u5d * x1546 + u7d * x1548 - u9d * x1551 - lam_5 * x1558 * pr127
+                + x3 * (x424 * pr41 - x434 - x4 * (x258 + x259 - x422))
+                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x323 * pr346)
+                + 2.0 * (x338 * pr350) + 2.0 * (x405 * pr149) - x319 * x429 + x331 * x431
+                + 2.0 * (x419 * pr151) - x62 * x433 - 2.0 * (x314 * pr261)
+                - 2.0 * (x317 * pr264) + x426 * x1509 - x430 * x1536 - x63 * x1534)
+        - u4d * x1545 + u5d * x1546 + u7d * x1548 - u9d * x1551 - lam_5 * x1558 * pr127
         - me
-            * (x1120 * pr232 + x522 * x1150 + x3 * (x1428 - x1429)
-                + x2 * (x340 * x501 - x340 * x1122)) - x10 * x795 + x442 * x1518
-        - x422 * x956 - u10d * x1552 - u11d * x1553
-        - lam_4 * (x25 - x515 - rf * (x1107 - x1554 - x1555))
+            * (x1126 * pr232 + x587 * x1156 + x3 * (x1428 - x1429)
+                + x2 * (x370 * x630 - x370 * x1128)) - x10 * x778 + x426 * x1518
+        - u10d * x1552 - u11d * x1553
+        - lam_4 * (x25 - x578 - rf * (x1113 - x1554 - x1555))
         - x3
-            * (x958
+            * (x941
                 - x5
-                    * (x205 - x187 * pr131 - x187 * pr132 + x749 + x750
+                    * (x205 - x187 * pr131 - x187 * pr132 + x732 + x733
                         + id11
-                            * (x196 - x756 * pr57 + u3 * (x744 - x4 * x755)
+                            * (x196 - x739 * pr57 + u3 * (x727 - x4 * x738)
                                 + x187 * x213))
                 - x4
-                    * (x206 + x186 * pr131 + x186 * pr132 - x252 + x253 - x277 - x752
-                        - x753
+                    * (x206 + x186 * pr131 + x186 * pr132 - x252 + x253 - x277 - x735
+                        - x736
                         - id11
-                            * (x197 - u3 * (x747 + x5 * x755) + x756 * pr99
-                                + x186 * x213) + x785 + x786 + x804) + x1448 * pr7 + x1449
+                            * (x197 - u3 * (x730 + x5 * x738) + x739 * pr99
+                                + x186 * x213) + x768 + x769 + x787) + x1448 * pr7 + x1449
                 - x1450 + x1560 * pr7);
     let pr298 = x3 * x15;
     let pr307 = x5 * x15;
     let pr194 = x4.powi(2i32) * pr71;
-    dq[26usize] = -(x3 * (x1002 + x1003 - x1004 + x1005)
+    dq[26usize] = -(x3 * (x988 + x989 - x990 + x991)
         - mc
-            * (x2 * (x96 * x477 + x93 * x1166) + x474 * pr81 + x1165 * pr139
+            * (x2 * (x96 * x603 + x93 * x1169) + x558 * pr81 + x1168 * pr139
                 - x3 * (x1562 + x1563))
         - me
-            * (x522 * pr48 - x337 * x1177 - x3 * (x1564 + x1565)
-                - x2 * (x367 * x529 + x340 * x1178))
+            * (x587 * pr48 - x314 * x1179 - x3 * (x1564 + x1565)
+                - x2 * (x341 * x624 + x370 * x1180))
         - mf
-            * (x548 * pr47 - x344 * x1186 - x3 * (x1566 + x1567)
-                - x2 * (x139 * x552 + x142 * x1187))
+            * (x598 * pr47 - x317 * x1188 - x3 * (x1566 + x1567)
+                - x2 * (x139 * x637 + x142 * x1189))
         - mh
-            * (x3 * (x598 * x1191 + x309 * x1199) - x315 * x1193 - x575 * pr53
-                - x2 * (x309 * x1196 - x592 * x1191))
+            * (x3 * (x666 * x1193 + x372 * x1201) - x323 * x1195 - x470 * pr53
+                - x2 * (x372 * x1198 - x660 * x1193))
         - mj
-            * (x3 * (x737 * x1201 + x320 * x1216) - x333 * x1208 - x684 * pr27
-                - x2 * (x320 * x1213 + x720 * x1201))
+            * (x3 * (x720 * x1203 + x375 * x1218) - x338 * x1210 - x555 * pr27
+                - x2 * (x375 * x1215 + x703 * x1203))
         - x11 * (x1586 + x1587 - x1588 + x1589 - x1590)
-        + x15 * (x1008 + x1594 + x1595 - x1596 - x1597) + x1611 * pr88 + x444 * x1640
-        - x446 * x1659 + x448 * x1661 - x63 * x1667 + u1d * x1218 - u2d * x1402
+        + x15 * (x994 + x1594 + x1595 - x1596 - x1597) + x1611 * pr88 + x428 * x1640
+        - x430 * x1659 + x432 * x1661 - x63 * x1667 + u1d * x1220 - u2d * x1402
         - u3d
             * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
-                + me * (2.0 * (x337 * pr48) + 2.0 * (x340 * x367))
-                + mf * (2.0 * (x139 * x142) + 2.0 * (x344 * pr47))
-                + mj * (2.0 * (x333 * pr27) - 2.0 * (x320 * x1201)) - x2 * x11 * x263
-                - x446 * pr136 - x63 * pr137
-                - mh * (2.0 * (x309 * x1191) + 2.0 * (x315 * pr53)) + x442 * pr185
+                + me * (2.0 * (x314 * pr48) + 2.0 * (x341 * x370))
+                + mf * (2.0 * (x139 * x142) + 2.0 * (x317 * pr47))
+                + mj * (2.0 * (x338 * pr27) - 2.0 * (x375 * x1203)) - x2 * x11 * x263
+                - x430 * pr136 - x63 * pr137
+                - mh * (2.0 * (x372 * x1193) + 2.0 * (x323 * pr53)) + x426 * pr185
                 - x2
-                    * (x41 * x443 + x318 * x447 + x56 * x449 - 2.0 * (pr2 * pr149)
-                        - x445 * pr4 - 2.0 * (x448 * pr116) + x454 * pr35
-                        + x5 * (x258 + x259 - x438 - x1669)
+                    * (x41 * x427 + x373 * x431 + x56 * x433 - 2.0 * (pr2 * pr149)
+                        - x429 * pr4 - 2.0 * (x432 * pr116) + x438 * pr35
+                        + x5 * (x258 + x259 - x422 - x1669)
                         + x4
-                            * (x441 + x6 * x256 + x1668 + x1670
+                            * (x425 + x6 * x256 + x1668 + x1670
                                 - x7 * (2.0 * x257 + 2.0 * x279)
-                                + if11 * (2.0 * x20 + 2.0 * x451)))) - u4d * x1671
+                                + if11 * (2.0 * x20 + 2.0 * x435)))) - u4d * x1671
         - u5d * x1672 + u7d * x1676 + u9d * x1679 + u10d * x1680 + u11d * x1682
         - lam_4 * (x89 + x4 * ((pr298 * ir0 - x2 * x1558) * pr69 + x1683))
-        + x11 * (x1609 + x1610) - x442 * x1641
+        + x11 * (x1609 + x1610) - x426 * x1641
         + lam_5 * (x27 - x138 - (pr307 * ir0 - x1685 * pr194) * pr69)
         + x2
-            * (x41 * x843 + x318 * x924 + x56 * x957 - x860 * pr2 - x865 * pr4
-                - x416 * x956
+            * (x41 * x826 + x373 * x907 + x56 * x940 - x843 * pr2 - x848 * pr4
+                - x367 * x939
                 - x5
-                    * (x206 - x252 + x253 - x277 - 2.0 * x752 - x753 + x785 + x786 + x804
-                        + x999 + x1568) + x44 * x1638 + x4 * x1687));
+                    * (x206 - x252 + x253 - x277 - 2.0 * x735 - x736 + x768 + x769 + x787
+                        + x985 + x1568) + x44 * x1638 + x4 * x1687));
     dq[27usize] = 0.0;
     let pr55 = x11 * x15;
     let pr193 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x501 * pr52 + x1688) + x522 * x977 - x337 * x1230
-            - x2 * (x340 * x1233 - x529 * pr52))
+        * (x3 * (x630 * pr52 + x1688) + x587 * x962 - x314 * x1231
+            - x2 * (x370 * x1234 - x624 * pr52))
         + mf
-            * (d3 * (x553 * pr6 + x14 * x548) - x344 * x1241 - x1244 * pr106
-                + x1238 * pr47) + x15 * x776 - x11 * (x251 - x1015 - x1016 - x1689)
-        - x11 * x784 - x15 * (x248 - x1017 + x1018 - x1690) - u1d * x1246 - u2d * x1409
+            * (d3 * (x643 * pr6 + x14 * x598) - x317 * x1241 - x1244 * pr106
+                + x1239 * pr47) + x15 * x759 - x11 * (x251 - x1001 - x1002 - x1689)
+        - x11 * x767 - x15 * (x248 - x1003 + x1004 - x1690) - u1d * x1246 - u2d * x1409
         + u3d
             * (x15 * x256 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
-                + me * (2.0 * (x337 * x977) - 2.0 * (x340 * pr52))
-                + (2.0 * (x14 * x344) - 2.0 * (x142 * pr6)) * pr22) + u5d * x1709
-        + u7d * x1710 + lam_4 * (x90 + rf * (x968 + x1711 + x1712)) - x15 * x795
-        + x11 * (x1024 + x1695) + u4d * x1707 + x1716 * pr193 - x1717 * pr28
-        - if22 * (x11 * x800 + x11 * u8d - x15 * x1699);
+                + me * (2.0 * (x314 * x962) - 2.0 * (x370 * pr52))
+                + (2.0 * (x14 * x317) - 2.0 * (x142 * pr6)) * pr22) + u5d * x1709
+        + u7d * x1710 + lam_4 * (x90 + rf * (x951 + x1711 + x1712)) - x15 * x778
+        + x11 * (x1010 + x1695) + u4d * x1707 + x1716 * pr193 - x1717 * pr28
+        - if22 * (x11 * x783 + x11 * u8d - x15 * x1699);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x599 * pr2 - x398 * x575) + x315 * x1256 - x1260 * pr72 + x1262 * pr53)
-        - x444 * (x864 - x1723 - x1724 - x1725) - x444 * x865 - x1812 - x446 * x1761
-        - x1813 - x448 * x1771 - x1814 - x63 * x1777
+        * (l6 * (x667 * pr2 - x405 * x470) + x323 * x1256 - x1260 * pr72 + x1262 * pr53)
+        - x428 * (x847 - x1723 - x1724 - x1725) - x428 * x848 - x1812 - x430 * x1761
+        - x1813 - x432 * x1771 - x1814 - x63 * x1777
         - u3d
-            * (x442 * (2.0 * pr149 - pr210) + (2.0 * x1677 + 2.0 * (x315 * x398)) * pr17
-                + x444 * pr212 + x444 * x445 + x1781 + x1782 + 2.0 * x1783 + x1784
-                + x1785 - mj * (2.0 * (x320 * x1273) + 2.0 * (x333 * x1336)))
+            * (x426 * (2.0 * pr149 - pr211) + (2.0 * x1677 + 2.0 * (x323 * x405)) * pr17
+                + x428 * pr213 + x428 * x429 + x1781 + x1782 + 2.0 * x1783 + x1784
+                + x1785 - mj * (2.0 * (x375 * x1273) + 2.0 * (x338 * x1336)))
         - u4d * x1793 + u5d * x1802 - u9d * x1805 - u10d * x1806 - u11d * x1810
         - mj
-            * (x684 * x1336 + x333 * x1297 + x3 * (x737 * x1273 + x320 * x1334)
-                + x2 * (x320 * x1326 - x720 * x1273)) - u1d * x1337 + u2d * x1412
-        - x442 * x1811 - x1722 * pr35;
+            * (x555 * x1336 + x338 * x1297 + x3 * (x720 * x1273 + x375 * x1334)
+                + x2 * (x375 * x1326 - x703 * x1273)) - u1d * x1337 + u2d * x1412
+        - x426 * x1811 - x1722 * pr35;
     dq[31usize] = -(x1812 + x1813 + x1814
         + mj
-            * (x2 * (x320 * x1366 - x720 * x1272) + x3 * (x737 * x1272 + x320 * x1367)
-                + x684 * x1313 + x333 * x1361 - u1d * x1369 - u2d * x1419) + x446 * x1822
-        + x448 * x1823 + x63 * x1826
+            * (x2 * (x375 * x1366 - x703 * x1272) + x3 * (x720 * x1272 + x375 * x1367)
+                + x555 * x1313 + x338 * x1361 - u1d * x1369 - u2d * x1419) + x430 * x1822
+        + x432 * x1823 + x63 * x1826
         + u3d
             * (x1781 + x1782 + 2.0 * x1783 + x1784 + x1785
-                - mj * (2.0 * (x320 * x1272) + 2.0 * (x333 * x1313))) + u4d * x1827
+                - mj * (2.0 * (x375 * x1272) + 2.0 * (x338 * x1313))) + u4d * x1827
         + u5d * x1828 + u9d * x1829 + u10d * x1830 + u11d * x1831);
-    dq[32usize] = x448 * x924 - x446 * x1835 - x446 * x956
-        - x448 * (x922 + x1836 - x1837 + x1838) + x63 * x1843
+    dq[32usize] = mj
+        * (l7 * (x419 * x555 - x367 * x721) - x338 * x1383 + x1389 * pr38 - x1392 * pr27
+            - l7 * u1d * x1105 - l7 * u2d * x1094) + x432 * x907 - x430 * x1835
+        - x430 * x939 - x432 * (x905 + x1836 - x1837 + x1838) + x63 * x1843
         + u3d
-            * ((2.0 * x1681 + 2.0 * (x333 * x422)) * pr97 + x447 * x448 + x446 * pr150
-                - 2.0 * (x446 * pr151) + x63 * pr152) + u4d * x1846 + u5d * x1848
-        + u9d * x1854 + u10d * x1855 + u11d * x1856
-        - mj
-            * (x333 * x1383 - x1389 * pr38 + x1392 * pr27
-                + l7 * (x422 * x684 + x416 * x738) - l7 * u1d * x435 - l7 * u2d * x423);
+            * ((2.0 * x1681 - 2.0 * (x338 * x419)) * pr97 + x431 * x432 + x430 * pr150
+                - 2.0 * (x430 * pr151) + x63 * pr152) + u4d * x1846 + u5d * x1848
+        + u9d * x1854 + u10d * x1855 + u11d * x1856;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = -(u1d * x427 - u2d * x366);
-    let pr350 = mj * x364;
+    dq[35usize] = -(u1d * x1097 - u2d * x1086);
+    let pr349 = mj * x395;
     let pr309 = x6 * x1558;
-    dq[36usize] = -(g * (x2 * x365 + pr148 + pr350 - me * x351 - pr174) - x1113 * pr70
+    dq[36usize] = -(g * (x2 * x396 + me * x382 + pr148 + pr349 - pr174) - x1119 * pr70
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr87
-            + x3.powi(2i32) * pr87) * pr62 - me * (x348 * x1122 + x1117 * pr13)
-        + mh * (x356 * x1136 - x1138 * pr43) + mj * (x360 * x1145 - x361 * x1147)
-        + x41 * x1514 - x318 * x1535 - x56 * x1542 - u1d * x1152 + u2d * x1398
+            + x3.powi(2i32) * pr87) * pr62 - me * (x379 * x1128 + x1123 * pr13)
+        + mh * (x387 * x1142 - x1144 * pr43) + mj * (x391 * x1151 - x392 * x1153)
+        + x41 * x1514 - x373 * x1535 - x56 * x1542 - u1d * x1158 + u2d * x1398
         + u3d * x1545
         - lam_5
             * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1858)
                 + x3 * (rr - x27 + x88 - rf * pr309))
-        + mf * (x352 * x1129 + x1126 * pr14) - x1517 * pr2 - x1518 * pr4 - x416 * x1537
+        + mf * (x383 * x1135 + x1132 * pr14) - x1517 * pr2 - x1518 * pr4 - x367 * x1537
         - lam_1
-            * (x25 - x515
+            * (x25 - x578
                 - rf
-                    * (2.0 * x1107 - 2.0 * x1554 - 5.0 * x1555 - x1684
+                    * (2.0 * x1113 - 2.0 * x1554 - 5.0 * x1555 - x1684
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr319 * ir0.powi(5i32)) + x1857
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         - x5 * x1561
         - x4
             * (x1441 + x1442 - x1443 + x1444 + x1454 + x1455 + x7 * x1860 + x6 * x1859));
-    let pr366 = u1d * pr90;
-    let pr367 = u2d * pr89;
+    let pr365 = u1d * pr90;
+    let pr366 = u2d * pr89;
     let pr301 = x3 * pr127;
-    dq[37usize] = x958 + mc * (x1426 + x98 * x1166)
-        + mj * (x1433 + x360 * x1213 - x361 * x1216) - x41 * x1638 + x860 * pr5
-        + x865 * pr9 + x323 * x924 + x318 * x1659 + x420 * x956 + x59 * x957
-        + x56 * x1667 - x1219 * pr366 + x1219 * pr367 + u3d * x1671
+    dq[37usize] = x941 + mc * (x1426 + x98 * x1169)
+        + mj * (x1433 + x391 * x1215 - x392 * x1218) - x41 * x1638 + x843 * pr5
+        + x848 * pr9 + x328 * x907 + x373 * x1659 + x416 * x939 + x59 * x940
+        + x56 * x1667 - x378 * pr365 + x378 * pr366 + u3d * x1671
         + u4d
             * (2.0 * (x93 * pr70)
                 + x4
-                    * (2.0 * x210 + x211 + x264 + x265 - x439 - x6 * (x1032 - x1033)
+                    * (2.0 * x210 + x211 + x264 + x265 - x423 - x6 * (x1018 - x1019)
                         - x5
-                            * (if11 * (2.0 * x1088 - 2.0)
+                            * (if11 * (2.0 * x1073 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x348 * pr173) + 2.0 * (x352 * pr262) - 2.0 * (x356 * pr345)
-                - 2.0 * (x360 * pr348) + x44 * x454 + x41 * (x1035 + x1861) + x456 * pr9
-                + x323 * x458 + x318 * x1863 + x59 * x459 + x56 * x1865
-                - 2.0 * (x41 * x44 * pr352) - (x1036 + x1862) * pr4
-                - 2.0 * (x420 * pr116)
-                - x5 * (x207 + 2.0 * x208 - x436 + x6 * x263 + x1034 - ie33 * x4))
+                + 2.0 * (x379 * pr173) + 2.0 * (x383 * pr262) - 2.0 * (x387 * pr344)
+                - 2.0 * (x391 * pr347) + x44 * x438 + x41 * (x1021 + x1861) + x440 * pr9
+                + x328 * x442 + x373 * x1863 + x59 * x443 + x56 * x1865
+                - 2.0 * (x41 * x44 * pr351) - (x1022 + x1862) * pr4
+                - 2.0 * (x416 * pr116)
+                - x5 * (x207 + 2.0 * x208 - x420 + x6 * x263 + x1020 - ie33 * x4))
         - u5d * x1866 + u9d * x1870 + u10d * x1871 + u11d * x1872 - x1876
-        - me * (x1429 + x348 * x1178 - x1171 * pr13)
-        - mf * (x1430 + x352 * x1187 - x1184 * pr14)
-        - mh * (x1432 - x356 * x1196 + x1199 * pr43) + x1640 * pr2 + x1641 * pr4
-        + x416 * x1661 + u7d * x1867
+        - me * (x1429 + x379 * x1180 - x1173 * pr13)
+        - mf * (x1430 + x383 * x1189 - x1186 * pr14)
+        - mh * (x1432 - x387 * x1198 + x1201 * pr43) + x1640 * pr2 + x1641 * pr4
+        + x367 * x1661 + u7d * x1867
         - lam_5
             * (x1685 * pr91 * pr301
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x964 + x1685 * pr314) * pr69)
-                        - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x1219
+                    * (x22 + x4 * (d1 + x29 + (x947 + x1685 * pr314) * pr69)
+                        - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x378
         - x4
-            * (x206 - x252 + x253 - x277 - 2.0 * x752 - x753 + x785 + x786 + x804 + x999
+            * (x206 - x252 + x253 - x277 - 2.0 * x735 - x736 + x768 + x769 + x787 + x985
                 + x1568 - x6 * x1873 - x7 * x1875) - x5 * x1687;
     dq[38usize] = 0.0;
     let pr255 = rf * pr55;
     dq[39usize] = -(x4
-        * (x6 * (x250 + x783 - x1015 - x1016 - x1024 + x1686 - x1689 - x1695)
+        * (x6 * (x250 + x766 - x1001 - x1002 - x1010 + x1686 - x1689 - x1695)
             - x7 * x1881)
-        + me * (x348 * x1233 - x501 * pr19 + x1229 * pr13 - x529 * pr110 - g * x394)
+        + me * (x379 * x1234 - x630 * pr19 + x1230 * pr13 - x624 * pr110 + g * x310)
         + mf
-            * (d3 * (x7 * (x1236 - x1237 - x5 * x552) - x6 * x539) + x352 * x1244
+            * (d3 * (x7 * (x1237 - x1238 - x5 * x637) - x6 * x642) + x383 * x1244
                 + x1882) + x5 * x1717 - x1883 + x1884
         + u4d
             * ((x261 + 2.0 * x262 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
-                * pr6 + me * (2.0 * (x348 * pr110) - 2.0 * (x128.powi(2i32) * pr195))
-                - (2.0 * x29 - 2.0 * (x5 * x352)) * pr104) - u5d * x1877 + u7d * x1878
+                * pr6 + me * (2.0 * (x379 * pr110) - 2.0 * (x128.powi(2i32) * pr195))
+                - (2.0 * x29 - 2.0 * (x5 * x383)) * pr104) - u5d * x1877 + u7d * x1878
         + x1885
         + lam_5
             * (pr255 * ir0.powi(3i32) - x1716 * pr41 - x3 * (x29 + rf * (x1879 + x1880)))
         - u3d * x1707);
     dq[40usize] = 0.0;
-    dq[41usize] = x1908 * pr2
-        + mh * (l6 * (x592 * pr5 + x33 * x598 - x34 * x1262) + x356 * x1260)
-        + mj * (x360 * x1326 + x737 * x1277 - x720 * x1276 + x361 * x1334) - x41 * x1722
-        - x1909 - x318 * x1761 - x1910 - x56 * x1777 - u1d * x1339 + u2d * x1413
+    dq[41usize] = g * (x410 - mj * (x3 * x1276 - x2 * x1277)) + x1907 * pr2
+        + mh * (l6 * (x660 * pr5 + x33 * x666 - x34 * x1262) + x387 * x1260)
+        + mj * (x391 * x1326 + x720 * x1277 - x703 * x1276 + x392 * x1334) - x41 * x1722
+        - x1908 - x373 * x1761 - x1909 - x56 * x1777 - u1d * x1339 + u2d * x1413
         - u3d * x1793
         + u4d
-            * ((2.0 * x290 - x455 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x356 * pr5) + 2.0 * (x33 * pr43)) * pr17
-                + mj * (2.0 * (x360 * x1276) + 2.0 * (x361 * x1277)) - x1889 - x1890
+            * ((2.0 * x290 - x439 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x387 * pr5) + 2.0 * (x33 * pr43)) * pr17
+                + mj * (2.0 * (x391 * x1276) + 2.0 * (x392 * x1277)) - x1889 - x1890
                 + 2.0 * x1891 - x1892 - x1893) + u5d * x1899 - u10d * x1903
-        - u11d * x1906 - x1911 + x416 * x1771 + u9d * x1902 - x1811 * pr4
-        - g * (mj * (x3 * x1276 - x2 * x1277) - x1907);
+        - u11d * x1906 - x1910 + x367 * x1771 + u9d * x1902 - x1811 * pr4;
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
-    dq[42usize] = -(x1909 + x1910 + x1911 + x318 * x1822 + x56 * x1826 + u3d * x1827
+    dq[42usize] = -(x1908 + x1909 + x1910 + x373 * x1822 + x56 * x1826 + u3d * x1827
         + u4d
             * (x1889 + x1890 - 2.0 * x1891 + x1892 + x1893
-                - mj * (2.0 * (x360 * x1275) + 2.0 * (x171 * x361))) + u5d * x1912
-        + u9d * x1913 + u10d * x1914 + u11d * x1915 - x416 * x1823
+                - mj * (2.0 * (x391 * x1275) + 2.0 * (x171 * x392))) + u5d * x1911
+        + u9d * x1912 + u10d * x1913 + u11d * x1914 - x367 * x1823
         - mj
-            * (x360 * x1366 + x171 * x737 + x361 * x1367 - x720 * x1275
+            * (x391 * x1366 + x171 * x720 + x392 * x1367 - x703 * x1275
                 - g * (x3 * x1275 - x2 * x171) - x1355 * pr181 + x1355 * pr180));
     dq[43usize] = -(mj
-        * (l7 * (x737 * pr0 - x420 * x720) + x360 * x1389 - x361 * x1392 - g * pr343
-            - pr115 * pr181 + pr115 * pr180) + x416 * x1926 + x318 * x1835 + x318 * x956
+        * (l7 * (x720 * pr0 - x416 * x703) + x391 * x1389 - x392 * x1392 - pr115 * pr181
+            + pr115 * pr180 + g * pr205) + x367 * x1925 + x373 * x1835 + x373 * x939
         - x56 * x1843 - u3d * x1846
         + u4d
-            * (x416 * (2.0 * x304 + 2.0 * x457 - 2.0 * x1916)
-                + (2.0 * (x360 * x420) + 2.0 * (x361 * pr0)) * pr97) - u5d * x1917
-        - u9d * x1923 - u10d * x1924 + u11d * x1925);
+            * (x367 * (2.0 * x304 + 2.0 * x441 - 2.0 * x1915)
+                + (2.0 * (x391 * x416) + 2.0 * (x392 * pr0)) * pr97) - u5d * x1916
+        - u9d * x1922 - u10d * x1923 + u11d * x1924);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = -(u1d * x429 - u2d * x393);
-    let pr233 = u3 * x367;
-    let pr234 = u3 * x375;
+    dq[46usize] = -(u1d * x1099 - u2d * x1088);
+    let pr234 = u3 * x341;
+    let pr235 = u3 * x349;
     dq[47usize] = -(x1449 - x1450 + x1876
-        + g * (mc * pr81 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1927 * pr7
-        + x6 * x1860 - mf * (x1431 + x1127 * pr158) - mj * (x388 * x1141 - x391 * x1147)
+        + g * (mc * pr81 + mf * pr47 + me * pr48 + mh * pr188 - mj * pr189) + x1926 * pr7
+        + x6 * x1860 - mf * (x1431 + x1133 * pr158) - mj * (x359 * x1147 - x402 * x1153)
         + x33 * x1517 - x34 * x1518 - x1535 * pr3 + x1537 * pr0 + x52 * x1542
-        + x1155 * pr366 - x1155 * pr367 - u3d * x1546
-        + lam_5 * (x2 * (x22 + x4 * x87) + x1558 * pr301) + mc * (x1427 + x1111 * pr157)
-        + me * (x1428 - x1120 * pr233) + mh * (x1134 * pr234 - x378 * x1138)
-        - lam_4 * (x1858 + rf * (x966 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1859);
+        + x403 * pr365 - x403 * pr366 - u3d * x1546
+        + lam_5 * (x2 * (x22 + x4 * x87) + x1558 * pr301) + mc * (x1427 + x1117 * pr157)
+        + me * (x1428 - x1126 * pr234) + mh * (x1140 * pr235 - x399 * x1144)
+        - lam_4 * (x1858 + rf * (x949 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1859);
     let pr182 = x2 * mj;
-    dq[48usize] = -(x1002 + x1003 - x1004 + x1005 + x6 * x1875
-        + mj * (x391 * x684 - x391 * x1216 - x388 * x737 + x388 * x1208) + x33 * x1640
-        - x34 * x1641 - x1659 * pr3 + x1661 * pr0 + x52 * x1667 + u1d * x1220
+    dq[48usize] = -(x988 + x989 - x990 + x991 + x6 * x1875
+        + mj * (x402 * x555 - x402 * x1218 - x359 * x720 + x359 * x1210) + x33 * x1640
+        - x34 * x1641 - x1659 * pr3 + x1661 * pr0 + x52 * x1667 + u1d * x1221
         + u2d * x1403 - u3d * x1672 + u4d * x1866
         - x2 * lam_1
             * (x27 - x138
                 + ((2.0 * x17 + 5.0 * x1684 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x965)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x948)
                     * pr69)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr321 * ir0.powi(3i32))
-                + x5 * x1929) + mc * (x1562 + x1563 - x93 * x474 + x96 * x1165)
-        + me * (x1564 + x1565 - x367 * x1177 - x340 * x522)
-        + mf * (x1566 + x1567 - x139 * x1186 - x142 * x548)
-        - mh * (x375 * x1193 + x375 * x598 + x378 * x1928)
-        - x3 * lam_5 * (x88 - x4 * x1929) - x7 * x1873
+                + x5 * x1928) + mc * (x1562 + x1563 - x93 * x558 + x96 * x1168)
+        + me * (x1564 + x1565 - x341 * x1179 - x370 * x587)
+        + mf * (x1566 + x1567 - x139 * x1188 - x142 * x598)
+        - mh * (x349 * x1195 + x349 * x666 + x399 * x1927)
+        - x3 * lam_5 * (x88 - x4 * x1928) - x7 * x1873
         - g
-            * (mc * pr183 + me * x2 * x367 + mf * x2 * x139 + x2 * mh * x375
-                + x388 * pr182));
+            * (mc * pr183 + me * x2 * x341 + mf * x2 * x139 + x2 * mh * x349
+                + x359 * pr182));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x250 + x783 - x1015 - x1016 - x1024 + x1686 - x1689 - x1695 + g * pr22 * pr28)
+        * (x250 + x766 - x1001 - x1002 - x1010 + x1686 - x1689 - x1695 + g * pr22 * pr28)
         + x6 * x1881
-        + mf * ((x5 * x548 - x4 * x539) * pr14 - x139 * x1241 - x142 * x1238)
+        + mf * ((x5 * x598 - x4 * x642) * pr14 - x139 * x1241 - x142 * x1239)
         - u1d * x1247 - u2d * x1410 - u3d * x1709 - u4d * x1877
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
-                + (2.0 * (x5 * x367) - 2.0 * (x4 * x340)) * pr130
-                - (2.0 * x1673 - 2.0 * x1674) * pr104) - u7d * x1930 + x1932
+                + (2.0 * (x5 * x341) - 2.0 * (x4 * x370)) * pr130
+                - (2.0 * x1673 - 2.0 * x1674) * pr104) - u7d * x1929 + x1931
         - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1716) - lam_5 * x1716 * pr26
-        - me * (x1688 - (x5 * x522 - x4 * x501) * pr13 + x367 * x1230 - x1931));
+        - me * (x1688 - (x5 * x587 - x4 * x630) * pr13 + x341 * x1231 - x1930));
     dq[51usize] = 0.0;
     let pr154 = x33 * x34;
-    dq[52usize] = -(x33 * x1908 + x34 * x1811
-        + mh * (x375 * x1256 - x575 * pr79 - x598 * pr60 + x378 * x1262)
-        + mj * (x388 * x1297 - x684 * x1340 - x737 * x1341 + x391 * x1334) + x1948
-        + x1761 * pr3 + x1949 + x1771 * pr0 + x1950 - x52 * x1777 + u1d * x1342
+    dq[52usize] = -(x33 * x1907 + x34 * x1811
+        + mh * (x349 * x1256 - x470 * pr79 - x666 * pr60 + x399 * x1262)
+        + mj * (x359 * x1297 - x555 * x1340 - x720 * x1341 + x402 * x1334) + x1947
+        + x1761 * pr3 + x1948 + x1771 * pr0 + x1949 - x52 * x1777 + u1d * x1342
         + u2d * x1414 - u3d * x1802 - u4d * x1899
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
-                + mj * (2.0 * (x388 * x1340) + 2.0 * (x391 * x1341)) + x1935
-                + 2.0 * x1936 - x1937 - mh * (2.0 * x1794 - 2.0 * (x375 * pr79)) - x1938
-                - x1939) + u9d * x1942 + u10d * x1943 + u11d * x1946
-        - g * (x1947 + x1341 * pr182));
-    dq[53usize] = -(x1948 + x1949 + x1950 + x1822 * pr3 + x1823 * pr0 - x52 * x1826
-        + u3d * x1828 + u4d * x1912
+                + mj * (2.0 * (x359 * x1340) + 2.0 * (x402 * x1341)) + x1934
+                + 2.0 * x1935 - x1936 - mh * (2.0 * x1794 - 2.0 * (x349 * pr79)) - x1937
+                - x1938) + u9d * x1941 + u10d * x1942 + u11d * x1945
+        - g * (x1946 + x1341 * pr182));
+    dq[53usize] = -(x1947 + x1948 + x1949 + x1822 * pr3 + x1823 * pr0 - x52 * x1826
+        + u3d * x1828 + u4d * x1911
         + u5d
-            * (x1935 + 2.0 * x1936 - x1937 - x1938 - x1939
-                + mj * (2.0 * (x388 * x1363) - 2.0 * (x391 * x1356))) + u9d * x1951
-        + u10d * x1952 + u11d * x1953
+            * (x1934 + 2.0 * x1935 - x1936 - x1937 - x1938
+                + mj * (2.0 * (x359 * x1363) - 2.0 * (x402 * x1356))) + u9d * x1950
+        + u10d * x1951 + u11d * x1952
         - mj
-            * (x684 * x1363 - x391 * x1367 - x388 * x1361 - x737 * x1356 - u1d * x1370
+            * (x555 * x1363 - x402 * x1367 - x359 * x1361 - x720 * x1356 - u1d * x1370
                 - u2d * x1420 - x1356 * pr105));
     dq[54usize] = -(mj
-        * (x684 * pr64 + x391 * x1392 + x737 * pr56 + x388 * x1383 + pr56 * pr105
-            - u1d * x1394 - u2d * x1423) + x1960 * pr3 + x52 * x1843 - u3d * x1848
-        - u4d * x1917
+        * (x555 * pr64 + x402 * x1392 + x720 * pr56 + x359 * x1383 + pr56 * pr105
+            - u1d * x1394 - u2d * x1423) + x1959 * pr3 + x52 * x1843 - u3d * x1848
+        - u4d * x1916
         - u5d
-            * (mj * (2.0 * x1847 + 2.0 * (x388 * pr64))
-                - (2.0 * x305 - x461 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1957
-        - u10d * x1958 - u11d * x1959 - x1926 * pr0);
+            * (mj * (2.0 * x1847 + 2.0 * (x359 * pr64))
+                - (2.0 * x305 - x445 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1956
+        - u10d * x1957 - u11d * x1958 - x1925 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
     dq[57usize] = 0.0;
@@ -7976,9 +7974,9 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x431 + u2d * x396);
+    dq[68usize] = -(u1d * x1101 + u2d * x1090);
     let pr303 = x4 * lam_4;
-    let pr376 = x128 * pr37;
+    let pr375 = x128 * pr37;
     let pr276 = g * x128;
     dq[69usize] = x1484 - x1485 - x1486 + x1495 + x1883 - x1884 - x1885
         + u3 * (x1482 - x1483 - x1493 + x1494) + u3d * x1548
@@ -7988,48 +7986,48 @@ pub fn dynamics_jacobian(
                     * (pr55 * ir0 + x5 * pr59 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr197 * ir0.powi(3i32)))
         - rf * (pr309 - x2 * ir0 - x3 * pr59 * ir0.powi(3i32)) * pr303
-        - mf * (x1882 + d3 * (x7 * (x1127 * pr37 + x5 * x1126) + x6 * x1129))
-        - me * (x7 * (x1120 * pr376 - x1117 * pr50) - x1122 * pr19 + x14 * pr276);
-    dq[70usize] = x1599 + x1600 + x1601 - x1932 + u1d * x1222 + u2d * x1405 - u3d * x1676
+        - mf * (x1882 + d3 * (x7 * (x1133 * pr37 + x5 * x1132) + x6 * x1135))
+        - me * (x7 * (x1126 * pr375 - x1123 * pr50) - x1128 * pr19 + x14 * pr276);
+    dq[70usize] = x1599 + x1600 + x1601 - x1931 + u1d * x1223 + u2d * x1405 - u3d * x1676
         - lam_4
             * (x5 * pr14
                 + rf
                     * ((x6 * x1685 - pr298 * ir0.powi(3i32)) * pr194
-                        + x5 * (x966 - x967)))
+                        + x5 * (x949 - x950)))
         + (x137
             + rf
                 * (x17
-                    + (pr307 * ir0.powi(3i32) - x1961
+                    + (pr307 * ir0.powi(3i32) - x1960
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr71
                     - x3 * pr140 * ir0)) * pr193 + if11 * (x196 - x1612 - x1613)
         + u4d * x1867
         - mf
             * (d3
-                * (x6 * x1187
-                    - x7 * (x4 * (x534 - x537 + x1185) + x5 * (x547 + x1182 + x1183)))
+                * (x6 * x1189
+                    - x7 * (x4 * (x638 - x640 + x1187) + x5 * (x597 + x1184 + x1185)))
                 + pr105 * pr259)
         - me
-            * (x1931
+            * (x1930
                 + x7
-                    * (x4 * (x128 * x1177 - x128 * x501)
-                        + x5 * (x128 * x522 - x128 * x1171)) + x1178 * pr19)
-        - x1963 * pr77 - x1962 * pr82;
+                    * (x4 * (x128 * x1179 - x128 * x630)
+                        + x5 * (x128 * x587 - x128 * x1173)) + x1180 * pr19)
+        - x1962 * pr77 - x1961 * pr82;
     dq[71usize] = 0.0;
     let pr318 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x1019 - x1020 - x1692 - x1693 + x1701 - x1702
+    dq[72usize] = -(x1005 - x1006 - x1692 - x1693 + x1701 - x1702
         - me
-            * (x6 * (x522 * pr49 + x501 * pr50 - x128 * x1233)
-                - x7 * (x1230 * pr49 + x1229 * pr50 - x128 * x529) + x11 * pr276)
+            * (x6 * (x587 * pr49 + x630 * pr50 - x128 * x1234)
+                - x7 * (x1231 * pr49 + x1230 * pr50 - x128 * x624) + x11 * pr276)
         - mf
             * (x11 * pr257
                 + d3
-                    * (x6 * (x4 * x548 + x5 * x539 - x1242 - x1243)
-                        + x7 * (x140 - x550 - x551 - x4 * x1241 - x5 * x1238)))
-        + u2d * x1411 - u3d * x1710 + u4d * x1878 - u5d * x1930
+                    * (x6 * (x4 * x598 + x5 * x642 - x1242 - x1243)
+                        + x7 * (x140 - x635 - x636 - x4 * x1241 - x5 * x1239)))
+        + u2d * x1411 - u3d * x1710 + u4d * x1878 - u5d * x1929
         - lam_1
             * (x25
                 - rf
-                    * (2.0 * x1107 - x1684 + x1857 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x1113 - x1684 + x1857 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr318 * ir0.powi(5i32)) - 5.0 * (pr318 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -8046,23 +8044,23 @@ pub fn dynamics_jacobian(
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
-    let pr387 = lam_5 * pr6;
+    let pr386 = lam_5 * pr6;
     dq[80usize] = -(rf
-        * (pr59 * pr387 * ir0.powi(3i32)
-            - lam_4 * (x964 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+        * (pr59 * pr386 * ir0.powi(3i32)
+            - lam_4 * (x947 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x1477 - x1491 + x14 * u3d));
     dq[81usize] = -(x1874
         + x7
             * (rf
                 * (x4
                     * (x2
-                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr387 * ir0.powi(3i32))
+                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr386 * ir0.powi(3i32))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr28 + x5 * u4d)));
     dq[82usize] = 0.0;
     dq[83usize] = -(rf
         * ((x6 * ir0 - x7 * pr55 * ir0.powi(3i32)) * pr193
-            - lam_4 * (x1961 + x14 * pr55 * ir0.powi(3i32)))
+            - lam_4 * (x1960 + x14 * pr55 * ir0.powi(3i32)))
         + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x239 + x1696 + x1697 + x1698));
     dq[84usize] = 0.0;
     dq[85usize] = 0.0;
@@ -8070,277 +8068,277 @@ pub fn dynamics_jacobian(
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x433 - u2d * x407);
+    dq[90usize] = -(u1d * x1103 - u2d * x1092);
     dq[91usize] = -(x1510 + x1511 + x1512 - x1513
-        + (x1134 * pr120 - x1138 * pr5 - x33 * x1136) * pr17
-        - mj * (x167 * x1145 - x404 * x1147 - x401 * x1141) - x1966 - x1967 + u1d * x1160
-        - u2d * x1401 + u3d * x1551 - g * (x1907 + mj * (x1964 + x1965)));
+        + (x1140 * pr120 - x1144 * pr5 - x33 * x1142) * pr17
+        - mj * (x167 * x1151 - x408 * x1153 - x362 * x1147) - x1965 - x1966 + u1d * x1163
+        - u2d * x1401 + u3d * x1551 - g * (x410 + mj * (x1963 + x1964)));
     dq[92usize] = -(x1633 - x1634 - x1635 - x1636 - x1637
-        - ((x593 + x594 - x1192) * pr2 + x1928 * pr5 - x33 * x1196) * pr17
-        + mj * (x401 * x1968 + x404 * x684 + x167 * x1213 - x404 * x1216) - x1969 - x1970
-        + u1d * x1223 + u2d * x1406 + u3d * x1679 - u4d * x1870
-        - g * (x1947 - x401 * pr182));
+        - ((x661 + x662 - x1194) * pr2 + x1927 * pr5 - x33 * x1198) * pr17
+        + mj * (x362 * x1967 + x408 * x555 + x167 * x1215 - x408 * x1218) - x1968 - x1969
+        + u1d * x1224 + u2d * x1406 + u3d * x1679 - u4d * x1870
+        - g * (x1946 - x362 * pr182));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
-    let pr360 = k9 * stiffness_factor;
-    let pr214 = c9 * damping_factor;
+    let pr359 = k9 * stiffness_factor;
+    let pr215 = c9 * damping_factor;
     dq[96usize] = -(x1718 + x1719 + x1720 + x1721
         + mj
-            * (x167 * x1326 - x737 * x1346 - x401 * x1297 + x684 * x1344 - x177 * x720
-                + x404 * x1334 - g * (x1971 - x156 * x442) - u10d * x1972 + x1976 * pr39)
-        + x1977 - x1978 + u1d * x1348 - u2d * x1415 + u3d * x1805 + u5d * x1942
+            * (x167 * x1326 - x720 * x1346 - x362 * x1297 + x555 * x1344 - x177 * x703
+                + x408 * x1334 - g * (x1970 - x156 * x426) - u10d * x1971 + x1975 * pr39)
+        + x1976 - x1977 + u1d * x1348 - u2d * x1415 + u3d * x1805 + u5d * x1941
         + u9d
             * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
                 - 2.0 * (x41.powi(2i32) * pr154)) * pr341
                 - mj
-                    * (2.0 * (x167 * x177) - 2.0 * (x401 * x1344)
-                        - 2.0 * (x404 * x1346))) - u4d * x1902
+                    * (2.0 * (x167 * x177) - 2.0 * (x362 * x1344)
+                        - 2.0 * (x408 * x1346))) - u4d * x1902
         - mh
             * (l6
-                * (x598 * pr9 - x1262 * pr5 - x33 * x1260 + x34 * x592 - x575 * pr4
+                * (x666 * pr9 - x1262 * pr5 - x33 * x1260 + x34 * x660 - x470 * pr4
                     - x1256 * pr2) - g * pr337)
         - d5
-            * ((x33 * pr360 - pr36 * pr214) * pr145
-                - (x34 * pr360 + pr42 * pr214) * pr146));
+            * ((x33 * pr359 - pr36 * pr215) * pr145
+                - (x34 * pr359 + pr42 * pr215) * pr146));
     dq[97usize] = mj
-        * (x401 * x1361 - x167 * x1366 - x404 * x1367 + x737 * x1362 - x684 * x1364
-            + x720 * x985 + g * (x1971 - x74 * x442) - u2d * x1421 + u10d * x1979
+        * (x362 * x1361 - x167 * x1366 - x408 * x1367 + x720 * x1362 - x555 * x1364
+            + x703 * x970 + g * (x1970 - x74 * x426) - u2d * x1421 + u10d * x1978
             + u1d * x1372
-            + u9d * (2.0 * (x167 * x985) - 2.0 * (x401 * x1364) - 2.0 * (x404 * x1362))
-            - x1980 * pr39) - x1981 + x1982 - u3d * x1829 - u4d * x1913 - u5d * x1951;
+            + u9d * (2.0 * (x167 * x970) - 2.0 * (x362 * x1364) - 2.0 * (x408 * x1362))
+            - x1979 * pr39) - x1980 + x1981 - u3d * x1829 - u4d * x1912 - u5d * x1950;
     let pr277 = g * pr8;
-    dq[98usize] = -(x1986 + x1987 - u3d * x1854 - u4d * x1923 - u5d * x1957
+    dq[98usize] = -(x1985 + x1986 - u3d * x1854 - u4d * x1922 - u5d * x1956
         - u9d
-            * (mj * (2.0 * (x167 * pr85) + 2.0 * (x401 * pr66) + 2.0 * (x404 * pr65))
-                - x1983) + u10d * x1984 + u11d * x1985
+            * (mj * (2.0 * (x167 * pr85) + 2.0 * (x362 * pr66) + 2.0 * (x408 * pr65))
+                - x1982) + u10d * x1983 + u11d * x1984
         - mj
-            * (x401 * x1383 + x167 * x1389 - x404 * x1392 - x737 * pr65 + x684 * pr66
-                + x720 * pr85 + u1d * x1396 + (x36 * x444 + x35 * x442) * pr277
+            * (x362 * x1383 + x167 * x1389 - x408 * x1392 - x720 * pr65 + x555 * pr66
+                + x703 * pr85 + u1d * x1396 + (x36 * x428 + x35 * x426) * pr277
                 - u2d * x1424));
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x434 - u2d * x413));
-    dq[102usize] = x1966 + x1967
+    dq[101usize] = -(mj * (u1d * x1104 - u2d * x1093));
+    dq[102usize] = x1965 + x1966
         + mj
-            * (x174 * x1145 + x409 * x1141 - x411 * x1147 + g * (x161 + x162 + x1988)
-                - x1161 * pr181 + x1161 * pr180) - u3d * x1552;
-    dq[103usize] = x1969 + x1970
+            * (x174 * x1151 + x364 * x1147 - x412 * x1153 + g * (x161 + x162 + x1987)
+                - x1164 * pr181 + x1164 * pr180) - u3d * x1552;
+    dq[103usize] = x1968 + x1969
         + mj
-            * (x409 * x1968 - x174 * x1213 - x411 * (x676 - x677 + x1214 + x1215)
-                + g * (x2 * x160 + pr44 * pr295) + u1d * x1224 + u2d * x1407)
+            * (x364 * x1967 - x174 * x1215 - x412 * (x547 - x548 + x1216 - x1217)
+                + g * (x2 * x160 + pr44 * pr295) + u1d * x1225 + u2d * x1407)
         - u3d * x1680 + u4d * x1871;
     dq[104usize] = 0.0;
     dq[105usize] = 0.0;
     dq[106usize] = 0.0;
-    dq[107usize] = -(x1977 - x1978 + u3d * x1806 + u4d * x1903 + u5d * x1943
+    dq[107usize] = -(x1976 - x1977 + u3d * x1806 + u4d * x1903 + u5d * x1942
         - mj
-            * (x684 * x1349 + x737 * x1350 - x411 * x1334 - x174 * x1326 - x409 * x1297
-                - x180 * x720 - u1d * x1352 + u2d * x1416 + u9d * x1972
+            * (x555 * x1349 + x720 * x1350 - x412 * x1334 - x174 * x1326 - x364 * x1297
+                - x180 * x703 - u1d * x1352 + u2d * x1416 + u9d * x1971
                 - u10d
-                    * (2.0 * (x174 * x180) + 2.0 * (x409 * x1349) + 2.0 * (x411 * x1350))
-                + x1992 * pr39 + g * (x66 + x1042 - x442 * pr44)));
-    dq[108usize] = k10 * stiffness_factor - x1981 + x1982
+                    * (2.0 * (x174 * x180) + 2.0 * (x364 * x1349) + 2.0 * (x412 * x1350))
+                + x1991 * pr39 + g * (x66 + x1028 - x426 * pr44)));
+    dq[108usize] = k10 * stiffness_factor - x1980 + x1981
         + mj
-            * (x684 * x986 - x409 * x1361 + x737 * x987 - x174 * x1366 - x411 * x1367
-                - x179 * x720 + g * (x66 + x1042) - u1d * x1374 + u9d * x1979
+            * (x555 * x971 - x364 * x1361 + x720 * x972 - x174 * x1366 - x412 * x1367
+                - x179 * x703 + g * (x66 + x1028) - u1d * x1374 + u9d * x1978
                 - u2d * x1422
                 - u10d
-                    * (2.0 * (x174 * x179) + 2.0 * (x409 * x986) + 2.0 * (x411 * x987))
-                + x1993 * pr39) - u3d * x1830 - u4d * x1914 - u5d * x1952;
-    dq[109usize] = -(x1986 + x1987
+                    * (2.0 * (x174 * x179) + 2.0 * (x364 * x971) + 2.0 * (x412 * x972))
+                + x1992 * pr39) - u3d * x1830 - u4d * x1913 - u5d * x1951;
+    dq[109usize] = -(x1985 + x1986
         + mj
-            * ((x56 * x684 + x59 * x737 - x52 * x720) * pr8 + x409 * x1383 - x174 * x1389
-                + x411 * x1392 + x63 * pr277 - u1d * x111 * pr8 - u2d * x112 * pr8)
-        - u3d * x1855 - u4d * x1924 - u5d * x1958 + u9d * x1984
+            * ((x56 * x555 + x59 * x720 - x52 * x703) * pr8 + x364 * x1383 - x174 * x1389
+                + x412 * x1392 + x63 * pr277 - u1d * x111 * pr8 - u2d * x112 * pr8)
+        - u3d * x1855 - u4d * x1923 - u5d * x1957 + u9d * x1983
         + u10d
-            * (x1983
-                - mj * (2.0 * (x52 * x174) + 2.0 * (x56 * x409) + 2.0 * (x59 * x411))
-                    * pr8) + u11d * x1994);
+            * (x1982
+                - mj * (2.0 * (x52 * x174) + 2.0 * (x56 * x364) + 2.0 * (x59 * x412))
+                    * pr8) + u11d * x1993);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = -(mj * (x435 * pr118 + x423 * pr119));
+    dq[112usize] = mj * (x1094 * pr119 + x1105 * pr118);
     dq[113usize] = x1538 + x1539 + x1540 + x1541
         + mj
-            * ((x1145 * pr0 + x420 * x1147 + x416 * x1141) * pr1 - x422 * pr179
+            * ((x1151 * pr0 + x416 * x1153 + x367 * x1147) * pr1 + x419 * pr179
                 - pr118 * pr284 + pr119 * pr279) - u3d * x1553;
     dq[114usize] = x1662 - x1663 + x1664 - x1665 - x1666 - u3d * x1682 + u4d * x1872
         - mj
-            * ((x1213 * pr0 - x420 * x684 + x420 * x1216 - x416 * x1968) * pr1
-                - x416 * pr1 * pr105 + x1225 * pr118 + x1408 * pr119);
+            * ((x1215 * pr0 - x416 * x555 + x416 * x1218 - x367 * x1967) * pr1
+                - x367 * pr1 * pr105 + x1226 * pr118 + x1408 * pr119);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
-    let pr370 = u9d * pr1;
-    let pr372 = u10d * pr1;
+    let pr369 = u9d * pr1;
+    let pr371 = u10d * pr1;
     dq[118usize] = -(x1772 + x1773 + x1774 - x1775 - x1776
         + mj
-            * ((x1326 * pr0 - x1995 + x1996 + x1997 + x416 * x1297 - x420 * x1334) * pr1
-                - x1998 - x1999 + x2000 + x2001 + x1976 * pr370 - x1992 * pr372)
-        + u3d * x1810 + u4d * x1906 + u5d * x1946);
-    dq[119usize] = -(x1772 - x1775 - x1776 + x1824 + x1825 + u3d * x1831 + u4d * x1915
-        + u5d * x1953
+            * ((x1326 * pr0 - x1994 + x1995 + x1996 + x367 * x1297 - x416 * x1334) * pr1
+                - x1997 - x1998 + x1999 + x2000 + x1975 * pr369 - x1991 * pr371)
+        + u3d * x1810 + u4d * x1906 + u5d * x1945);
+    dq[119usize] = -(x1772 - x1775 - x1776 + x1824 + x1825 + u3d * x1831 + u4d * x1914
+        + u5d * x1952
         - mj
-            * (x1998 + x1999 - x2000 - x2001
-                + (x1995 - x1996 - x1997 - x1366 * pr0 - x416 * x1361 + x420 * x1367)
-                    * pr1 - x1980 * pr370 + x1993 * pr372));
+            * (x1997 + x1998 - x1999 - x2000
+                + (x1994 - x1995 - x1996 - x1366 * pr0 - x367 * x1361 + x416 * x1367)
+                    * pr1 - x1979 * pr369 + x1992 * pr371));
     dq[120usize] = k11 * stiffness_factor + x1839 + x1840 - x1841 + x1842
         + mj
-            * ((x1389 * pr0 - x318 * x684 - x416 * x1383 + x420 * x1392 - x323 * x737
-                - x720 * pr3) * pr1
-                - (2.0 * (x55.powi(2i32) * pr365) + 2.0 * (x323 * x420)
-                    - 2.0 * (x318 * x416)) * pr383 - x446 * pr179 + x1397 * pr118
-                + x1425 * pr119) + u3d * x1856 + u5d * x1959 - u10d * x1994 - u4d * x1925
-        - u9d * x1985;
+            * ((x1389 * pr0 - x373 * x555 - x367 * x1383 + x416 * x1392 - x328 * x720
+                - x703 * pr3) * pr1
+                - (2.0 * (x55.powi(2i32) * pr364) + 2.0 * (x328 * x416)
+                    - 2.0 * (x367 * x373)) * pr381 - x430 * pr179 + x1397 * pr118
+                + x1425 * pr119) + u3d * x1856 + u5d * x1958 - u10d * x1993 - u4d * x1924
+        - u9d * x1984;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x2003 - x0 * x2005)
-        - (2.0 * (x0 * pr18) - 2.0 * pr286) * pr62 + me * (x1 * x2006 - x0 * x2008)
-        + mf * (x1 * x2009 - x0 * x2011) - mh * (x0 * x2012 + x1 * x2013)
-        - mj * (x0 * x2014 + x1 * x2015);
-    du[3usize] = mc * (x1 * x2018 + x2017 * pr67)
-        - (2.0 * pr282 - 2.0 * (u4 * pr16)) * pr62 + me * (x1 * x2022 + x2020 * pr67)
-        + mf * (x1 * x2027 + x2024 * pr67) - mh * (x1 * x2031 - x2028 * pr67)
-        - mj * (x0 * x2032 - x1 * x2035);
-    du[4usize] = -(mc * (x1 * x2038 + x0 * x2037) - me * (x1 * x2044 - x0 * x2042)
-        - mf * (x1 * x2049 - x0 * x2047) - mh * (x1 * x2056 + x0 * x2052)
-        + mj * (x0 * x2060 + x1 * x2064));
+    du[2usize] = mc * (x1 * x2002 - x0 * x2004)
+        - (2.0 * (x0 * pr18) - 2.0 * pr286) * pr62 + me * (x1 * x2005 - x0 * x2007)
+        + mf * (x1 * x2008 - x0 * x2010) - mh * (x0 * x2011 + x1 * x2012)
+        - mj * (x0 * x2013 + x1 * x2014);
+    du[3usize] = mc * (x1 * x2017 + x2016 * pr67)
+        - (2.0 * pr282 - 2.0 * (u4 * pr16)) * pr62 + me * (x1 * x2021 + x2019 * pr67)
+        + mf * (x1 * x2026 + x2023 * pr67) - mh * (x1 * x2030 - x2027 * pr67)
+        - mj * (x1 * x2034 + x0 * x2031);
+    du[4usize] = -(mc * (x1 * x2037 + x0 * x2036) - me * (x1 * x2043 - x0 * x2041)
+        - mf * (x1 * x2048 - x0 * x2046) - mh * (x1 * x2055 + x0 * x2051)
+        + mj * (x0 * x2059 + x1 * x2063));
     du[5usize] = 0.0;
-    let pr103 = d3 * x2071;
-    du[6usize] = me * (x1 * x2069 - x0 * x2067) + mf * (x1 * x2073 - x0 * pr103);
+    let pr103 = d3 * x2070;
+    du[6usize] = me * (x1 * x2068 - x0 * x2066) + mf * (x1 * x2072 - x0 * pr103);
     du[7usize] = 0.0;
-    let pr147 = l6 * x2074;
-    du[8usize] = mh * (x0 * pr147 - x1 * x2077) + mj * (x0 * x2083 - x1 * x2087);
-    du[9usize] = mj * (x1 * x2095 - x0 * x2091);
-    du[10usize] = mj * (x0 * x2098 + x1 * x2101);
+    let pr147 = l6 * x2073;
+    du[8usize] = mh * (x0 * pr147 - x1 * x2076) + mj * (x0 * x2082 - x1 * x2086);
+    du[9usize] = mj * (x1 * x2094 - x0 * x2090);
+    du[10usize] = mj * (x0 * x2097 + x1 * x2100);
     du[11usize] = 0.0;
     du[12usize] = 0.0;
-    du[13usize] = -(mc * (x1 * x2005 + x0 * x2003)
-        + (2.0 * (x1 * pr18) + 2.0 * pr281) * pr62 + me * (x1 * x2008 + x0 * x2006)
-        + mf * (x1 * x2011 + x0 * x2009) + mh * (x1 * x2012 - x0 * x2013)
-        + mj * (x1 * x2014 - x0 * x2015));
-    du[14usize] = mc * (x2017 * pr68 - x0 * x2018)
-        - (2.0 * pr287 + 2.0 * (u4 * pr15)) * pr62 - me * (x0 * x2022 - x2020 * pr68)
-        - mf * (x0 * x2027 - x2024 * pr68) + mh * (x2028 * pr68 + x0 * x2031)
-        - mj * (x1 * x2032 + x0 * x2035);
-    du[15usize] = mc * (x0 * x2038 - x1 * x2037) - mh * (x0 * x2056 - x1 * x2052)
-        - mj * (x1 * x2060 - x0 * x2064) - me * (x1 * x2042 + x0 * x2044)
-        - mf * (x1 * x2047 + x0 * x2049);
+    du[13usize] = -(mc * (x1 * x2004 + x0 * x2002)
+        + (2.0 * (x1 * pr18) + 2.0 * pr281) * pr62 + me * (x1 * x2007 + x0 * x2005)
+        + mf * (x1 * x2010 + x0 * x2008) + mh * (x1 * x2011 - x0 * x2012)
+        + mj * (x1 * x2013 - x0 * x2014));
+    du[14usize] = mc * (x2016 * pr68 - x0 * x2017)
+        - (2.0 * pr287 + 2.0 * (u4 * pr15)) * pr62 - me * (x0 * x2021 - x2019 * pr68)
+        - mf * (x0 * x2026 - x2023 * pr68) + mj * (x0 * x2034 - x1 * x2031)
+        + mh * (x2027 * pr68 + x0 * x2030);
+    du[15usize] = mc * (x0 * x2037 - x1 * x2036) - mh * (x0 * x2055 - x1 * x2051)
+        - mj * (x1 * x2059 - x0 * x2063) - me * (x1 * x2041 + x0 * x2043)
+        - mf * (x1 * x2046 + x0 * x2048);
     du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2069 + x1 * x2067) + mf * (x0 * x2073 + x1 * pr103));
+    du[17usize] = -(me * (x0 * x2068 + x1 * x2066) + mf * (x0 * x2072 + x1 * pr103));
     du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2077 + x1 * pr147) + mj * (x0 * x2087 + x1 * x2083);
-    du[20usize] = -(mj * (x0 * x2095 + x1 * x2091));
-    du[21usize] = -(mj * (x0 * x2101 - x1 * x2098));
+    du[19usize] = mh * (x0 * x2076 + x1 * pr147) + mj * (x0 * x2086 + x1 * x2082);
+    du[20usize] = -(mj * (x0 * x2094 + x1 * x2090));
+    du[21usize] = -(mj * (x0 * x2100 - x1 * x2097));
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = x2
-        * (x3 * x1560 + x44 * x2164
-            - x5 * (x1048 + x2105 - x2106 - x2107 - x2108 + x2113 - x2114) - x4 * x2189)
-        + mc * (x2005 * pr139 - x93 * x2003) + me * (x337 * x2008 - x340 * x2006)
-        + mf * (x344 * x2011 - x142 * x2009) + mh * (x315 * x2012 - x309 * x2013)
-        + x3 * (x2 * x1448 + x2109 - x2110)
-        + x11 * (x1054 + x1055 + x2129 - x2130 - x2131)
-        + x15 * (x1056 + x1057 - x1058 - x1059 + x2134) + x11 * (x2141 - x2142)
-        + x2143 * pr88 + x444 * x2165 + x446 * x2181 + x448 * x2182 + x63 * x2188
-        - mj * (x333 * x2014 + x320 * x2015) - x442 * x2166;
+        * (x3 * x1560 + x44 * x2163
+            - x5 * (x1034 + x2104 - x2105 - x2106 - x2107 + x2112 - x2113) - x4 * x2188)
+        + mc * (x2004 * pr139 - x93 * x2002) + me * (x314 * x2007 - x370 * x2005)
+        + mf * (x317 * x2010 - x142 * x2008) + mh * (x323 * x2011 - x372 * x2012)
+        + x3 * (x2 * x1448 + x2108 - x2109)
+        + x11 * (x1040 + x1041 + x2128 - x2129 - x2130)
+        + x15 * (x1042 + x1043 - x1044 - x1045 + x2133) + x11 * (x2140 - x2141)
+        + x2142 * pr88 + x428 * x2164 + x430 * x2180 + x432 * x2181 + x63 * x2187
+        - mj * (x338 * x2013 + x375 * x2014) - x426 * x2165;
     du[25usize] = x2
-        * (x44 * x2223 + 2.0 * x2249
-            - x5 * (x1063 - x1064 - x1071 - x2191 + x2192 + x2194) - x4 * x2248)
-        + mc * (x2004 * pr374 - x93 * pr390 - x2017 * pr375)
-        + mj * (x2034 * pr27 - x333 * x2032 + x2033 * pr38)
-        + x11 * (x1072 - x1073 - x2200 + x2201 - x2202)
-        + x15 * (x1076 + x1077 - x1078 - x1079 + x2204) + x11 * (x2208 - x2209)
-        + x2210 * pr88 + x444 * x2224 - x446 * x2240 + x448 * x2241 - x63 * x2247
-        - me * (x2021 * pr107 + x2019 * pr48 + x2020 * pr232)
-        - mf * (x2023 * pr47 + x2024 * pr159 - x2026 * pr106)
-        - mh * (x2028 * pr231 + x2029 * pr72 + x2030 * pr53) - x442 * x2225
-        - x3 * (x1066 - x1067 - x1068 - x1069 + x1070 + x1097);
+        * (x44 * x2222 + 2.0 * x2247
+            - x5 * (x1049 - x1050 - x1057 - x2190 + x2191 + x2193) - x4 * x2246)
+        + mc * (x2003 * pr373 - x93 * pr389 - x2016 * pr374)
+        + x11 * (x1058 - x1059 - x2199 + x2200 - x2201)
+        + x15 * (x1062 + x1063 - x1064 - x1065 + x2203) + x11 * (x2207 - x2208)
+        + x2209 * pr88 + x428 * x2223 - x430 * x2238 + x432 * x2239 - x63 * x2245
+        - me * (x2020 * pr107 + x2018 * pr48 + x2019 * pr232)
+        - mf * (x2022 * pr47 + x2023 * pr159 - x2025 * pr106)
+        - mh * (x2027 * pr233 + x2028 * pr72 + x2029 * pr53)
+        - mj * (x2032 * pr38 - x2033 * pr27 + x338 * x2031) - x426 * x2224
+        - x3 * (x1052 - x1053 - x1054 - x1055 + x1056 + x1082);
     du[26usize] = x2
-        * (x44 * x2270 - x5 * (x201 - 2.0 * x202 - x1000 - x1083 - x1084) - x4 * x2290)
-        + mc * (x93 * pr294 + x2037 * pr139 + x2036 * pr81)
-        + me * (x337 * x2042 + x2043 * pr107 - x2041 * pr48)
-        + mf * (x344 * x2047 + x2048 * pr106 - x2046 * pr47)
-        - mh * (x315 * x2052 - x2054 * pr72 + x2055 * pr53)
-        - mj * (x333 * x2060 + x2062 * pr38 - x2063 * pr27) - x11 * (x1089 - x2260)
-        - x444 * x2271 + x446 * x2282 - x448 * x2283 + x63 * x2289
-        + x11 * (x2253 + x2254 + x2255) - x15 * (x2256 + x2257) - pr88 * pr141
-        + x442 * x2272;
-    du[27usize] = x1096;
-    du[28usize] = me * (x337 * x2067 - x2068 * pr107 - x2066 * pr48)
-        + mf * (x344 * pr103 - pr106 * pr155 - pr47 * pr129)
-        - x11 * (x244 - x1092 + x2292) + x15 * (x241 + 2.0 * x242 - x1093 - x2295)
-        - x2296 * pr178 - x11 * (x275 - x2297) - x2294 * pr88;
-    du[29usize] = -(x11 * x2298 - x2299 * pr28);
-    du[30usize] = -(mh * (x315 * pr147 + pr72 * pr203 + pr53 * pr204)
-        + mj * (x2085 * pr38 + x2086 * pr27 - x333 * x2083) + x444 * x2302 + x446 * x2318
-        + x448 * x2323 + x63 * x2329 + x442 * x2303 - x2301 * pr212);
-    du[31usize] = -(mj * (x333 * x2091 - x2093 * pr38 + x2094 * pr27) + x446 * x2331
-        + x448 * x2332 + x63 * x2335);
-    let pr153 = ij31 * x2341;
-    du[32usize] = mj * (x333 * x2098 + x2100 * pr27 - x2099 * pr38) - x446 * x2339
-        + x448 * x2340 - x63 * pr153;
+        * (x44 * x2268 - x5 * (x201 - 2.0 * x202 - x986 - x1068 - x1069) - x4 * x2288)
+        + mc * (x93 * pr294 + x2036 * pr139 + x2035 * pr81)
+        + me * (x314 * x2041 + x2042 * pr107 - x2040 * pr48)
+        + mf * (x317 * x2046 + x2047 * pr106 - x2045 * pr47)
+        - mh * (x323 * x2051 - x2053 * pr72 + x2054 * pr53)
+        - mj * (x338 * x2059 + x2061 * pr38 - x2062 * pr27) - x11 * (x1074 - x2258)
+        - x428 * x2269 + x430 * x2280 - x432 * x2281 + x63 * x2287
+        + x11 * (x2251 + x2252 + x2253) - x15 * (x2254 + x2255) - pr88 * pr141
+        + x426 * x2270;
+    du[27usize] = x1081;
+    du[28usize] = me * (x314 * x2066 - x2067 * pr107 - x2065 * pr48)
+        + mf * (x317 * pr103 - pr106 * pr155 - pr47 * pr129)
+        - x11 * (x244 - x1077 + x2290) + x15 * (x241 + 2.0 * x242 - x1078 - x2293)
+        - x2294 * pr178 - x11 * (x275 - x2295) - x2292 * pr88;
+    du[29usize] = -(x11 * x2296 - x2297 * pr28);
+    du[30usize] = -(mh * (x323 * pr147 + pr72 * pr203 + pr53 * pr204)
+        + mj * (x2084 * pr38 + x2085 * pr27 - x338 * x2082) + x428 * x2300 + x430 * x2316
+        + x432 * x2321 + x63 * x2327 + x426 * x2301 - x2299 * pr213);
+    du[31usize] = -(mj * (x338 * x2090 - x2092 * pr38 + x2093 * pr27) + x430 * x2329
+        + x432 * x2330 + x63 * x2333);
+    let pr153 = ij31 * x2339;
+    du[32usize] = mj * (x338 * x2097 + x2099 * pr27 - x2098 * pr38) - x430 * x2337
+        + x432 * x2338 - x63 * pr153;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2189 + x2 * (2.0 * x2249 + x2003 * pr70)
-        + me * (x2006 * pr292 - x2006 * pr191) + mf * (x2009 * pr293 - x2009 * pr192)
-        - x41 * x2164 - x318 * x2181 - x56 * x2188 - x2013 * pr148 - x2015 * pr350
-        + x2165 * pr2 + x2166 * pr4 + x416 * x2182
+    du[35usize] = -(x5 * x2188 + x2 * (2.0 * x2247 + x2002 * pr70)
+        + me * (x2005 * pr292 - x2005 * pr191) + mf * (x2008 * pr293 - x2008 * pr192)
+        - x41 * x2163 - x373 * x2180 - x56 * x2187 - x2012 * pr148 - x2014 * pr349
+        + x2164 * pr2 + x2165 * pr4 + x367 * x2181
         - x4
-            * (x1048 + x2105 - x2106 - x2107 - x2108 + x2113 - x2114 - x7 * x2344
-                + x6 * x2342));
+            * (x1034 + x2104 - x2105 - x2106 - x2107 + x2112 - x2113 - x7 * x2342
+                + x6 * x2340));
     du[36usize] = x4
-        * (x1063 - x1064 - x1071 - x2191 + x2192 + x2194 + x6 * x2345 - x7 * x2347)
-        + pr70 * pr250 - me * (x348 * x2021 - x2019 * pr13) + x41 * x2223 - x318 * x2240
-        - x56 * x2247 + mf * (x2023 * pr14 + x352 * x2026)
-        + mh * (x356 * x2029 + x2030 * pr43) - mj * (x361 * x2034 + x360 * x2033)
-        - x2224 * pr2 - x2225 * pr4 - x416 * x2241 - x5 * x2248;
-    du[37usize] = x1043 * pr70
-        + x4 * (x201 - 2.0 * x202 - x1000 - x1083 - x1084 + x7 * x2349 - x6 * x2348)
-        + me * (x348 * x2043 + x2041 * pr13) + mf * (x352 * x2048 + x2046 * pr14)
-        - mh * (x356 * x2054 - x2055 * pr43) + x318 * x2282 + x56 * x2289
-        + mj * (x360 * x2062 - x361 * x2063) + x41 * x2270 + x2271 * pr2 + x2272 * pr4
-        + x416 * x2283 - x5 * x2290;
+        * (x1049 - x1050 - x1057 - x2190 + x2191 + x2193 + x6 * x2343 - x7 * x2345)
+        + pr70 * pr250 - me * (x379 * x2020 - x2018 * pr13)
+        + mj * (x391 * x2032 - x392 * x2033) + x41 * x2222 - x373 * x2238 - x56 * x2245
+        + mf * (x2022 * pr14 + x383 * x2025) + mh * (x387 * x2028 + x2029 * pr43)
+        - x2223 * pr2 - x2224 * pr4 - x367 * x2239 - x5 * x2246;
+    du[37usize] = x1029 * pr70
+        + x4 * (x201 - 2.0 * x202 - x986 - x1068 - x1069 + x7 * x2347 - x6 * x2346)
+        + me * (x379 * x2042 + x2040 * pr13) + mf * (x383 * x2047 + x2045 * pr14)
+        - mh * (x387 * x2053 - x2054 * pr43) + x373 * x2280 + x56 * x2287
+        + mj * (x391 * x2061 - x392 * x2062) + x41 * x2268 + x2269 * pr2 + x2270 * pr4
+        + x367 * x2281 - x5 * x2288;
     du[38usize] = -(id22 * x195);
-    du[39usize] = -(x4 * (x6 * x2350 + x7 * x2351) + me * (x348 * x2068 - x2066 * pr13)
-        + mf * (x352 * pr155 - d3.powi(2i32) * x7 * x2070) + x2296 * pr177);
-    du[40usize] = -(x2298 * pr29 - x5 * x2299);
-    du[41usize] = mh * (x356 * pr203 + l6.powi(2i32) * x34 * x2076)
-        + mj * (x360 * x2085 + x361 * x2086) + x2301 * pr211 - x318 * x2318 - x56 * x2329
-        + x2302 * pr2 - x2303 * pr4 + x416 * x2323;
-    du[42usize] = -(mj * (x360 * x2093 - x361 * x2094) - x416 * x2332 + x318 * x2331
-        + x56 * x2335);
-    du[43usize] = -(mj * (x361 * x2100 - x360 * x2099) + x318 * x2339 + x56 * pr153
-        + x416 * x2340);
+    du[39usize] = -(x4 * (x6 * x2348 + x7 * x2349) + me * (x379 * x2067 - x2065 * pr13)
+        + mf * (x383 * pr155 - d3.powi(2i32) * x7 * x2069) + x2294 * pr177);
+    du[40usize] = -(x2296 * pr29 - x5 * x2297);
+    du[41usize] = mh * (x387 * pr203 + l6.powi(2i32) * x34 * x2075)
+        + mj * (x391 * x2084 + x392 * x2085) + x2299 * pr212 - x373 * x2316 - x56 * x2327
+        + x2300 * pr2 - x2301 * pr4 + x367 * x2321;
+    du[42usize] = -(mj * (x391 * x2092 - x392 * x2093) - x367 * x2330 + x373 * x2329
+        + x56 * x2333);
+    du[43usize] = -(mj * (x392 * x2099 - x391 * x2098) + x373 * x2337 + x56 * pr153
+        + x367 * x2338);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
-    du[46usize] = x2109 - x2110 + x2 * x1927 + x6 * x2344 + x7 * x2342
-        - mc * (x96 * x2005 + x2003 * pr81) - me * (x367 * x2008 + x2006 * pr48)
-        - mf * (x139 * x2011 + x2009 * pr47) - mh * (x375 * x2012 - x2013 * pr188)
-        - mj * (x388 * x2014 + x2015 * pr189) + x33 * x2165 - x34 * x2166 + x2181 * pr3
-        + x2182 * pr0 - x52 * x2188;
-    du[47usize] = -(x1066 - x1067 - x1068 - x1069 + x1070 + x1097
-        + mc * (x2016 * pr167 - x2017 * pr157) + me * (x340 * x2019 - x2020 * pr233)
-        + mf * (x142 * x2023 - x2024 * pr158) + mj * (x388 * x2032 - x391 * x2034)
-        - x33 * x2224 + x34 * x2225 + x2240 * pr3 - x2241 * pr0 - x52 * x2247
-        - mh * (x378 * x2030 + x2028 * pr234) - x7 * x2345 - x6 * x2347);
-    du[48usize] = -(x6 * x2349 + x7 * x2348 + mc * (x96 * x2037 - x93 * x2036)
-        + me * (x367 * x2042 + x340 * x2041) + mf * (x139 * x2047 + x142 * x2046)
-        - mh * (x375 * x2052 + x378 * x2055) + x33 * x2271 - x34 * x2272 - x2282 * pr3
-        + x2283 * pr0 + x52 * x2289 + mj * (x388 * x2060 - x391 * x2063));
+    du[46usize] = x2108 - x2109 + x2 * x1926 + x6 * x2342 + x7 * x2340
+        - mc * (x96 * x2004 + x2002 * pr81) - me * (x341 * x2007 + x2005 * pr48)
+        - mf * (x139 * x2010 + x2008 * pr47) - mh * (x349 * x2011 - x2012 * pr188)
+        - mj * (x359 * x2013 + x2014 * pr189) + x33 * x2164 - x34 * x2165 + x2180 * pr3
+        + x2181 * pr0 - x52 * x2187;
+    du[47usize] = -(x1052 - x1053 - x1054 - x1055 + x1056 + x1082
+        + mc * (x2015 * pr167 - x2016 * pr157) + me * (x370 * x2018 - x2019 * pr234)
+        + mf * (x142 * x2022 - x2023 * pr158) + mj * (x359 * x2031 - x402 * x2033)
+        - x33 * x2223 + x34 * x2224 + x2238 * pr3 - x2239 * pr0 - x52 * x2245
+        - mh * (x399 * x2029 + x2027 * pr235) - x7 * x2343 - x6 * x2345);
+    du[48usize] = -(x6 * x2347 + x7 * x2346 + mc * (x96 * x2036 - x93 * x2035)
+        + me * (x341 * x2041 + x370 * x2040) + mf * (x139 * x2046 + x142 * x2045)
+        - mh * (x349 * x2051 + x399 * x2054) + x33 * x2269 - x34 * x2270 - x2280 * pr3
+        + x2281 * pr0 + x52 * x2287 + mj * (x359 * x2059 - x402 * x2062));
     du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2350 + me * (x367 * x2067 + x340 * x2066)
-        + mf * (x139 * pr103 + x142 * pr129) - x6 * x2351);
-    du[51usize] = -(x7 * x2298);
-    du[52usize] = mh * (x375 * pr147 + x378 * pr204) + mj * (x388 * x2083 - x391 * x2086)
-        - x33 * x2302 - x34 * x2303 - x2318 * pr3 - x2323 * pr0 + x52 * x2329;
-    du[53usize] = -(mj * (x391 * x2094 + x388 * x2091) + x2331 * pr3 + x2332 * pr0
-        - x52 * x2335);
-    du[54usize] = -(x2339 * pr3 - x2340 * pr0 - x52 * pr153
-        - mj * (x391 * x2100 + x388 * x2098));
+    du[50usize] = -(x7 * x2348 + me * (x341 * x2066 + x370 * x2065)
+        + mf * (x139 * pr103 + x142 * pr129) - x6 * x2349);
+    du[51usize] = -(x7 * x2296);
+    du[52usize] = mh * (x349 * pr147 + x399 * pr204) + mj * (x359 * x2082 - x402 * x2085)
+        - x33 * x2300 - x34 * x2301 - x2316 * pr3 - x2321 * pr0 + x52 * x2327;
+    du[53usize] = -(mj * (x402 * x2093 + x359 * x2090) + x2329 * pr3 + x2330 * pr0
+        - x52 * x2333);
+    du[54usize] = -(x2337 * pr3 - x2338 * pr0 - x52 * pr153
+        - mj * (x402 * x2099 + x359 * x2097));
     du[55usize] = 0.0;
     du[56usize] = 0.0;
-    du[57usize] = x1096;
+    du[57usize] = x1081;
     du[58usize] = -pr270;
     du[59usize] = 0.0;
     du[60usize] = 0.0;
@@ -8351,28 +8349,28 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = -(x1060 + x1061 - x2136 - x2137 + x2138 + x2145 - x2146
-        - me * (x7 * (x2008 * pr49 + x128 * x2006 * pr34) - x2006 * pr187)
-        - (x7 * (x4 * x2011 + x2009 * pr34) - x2009 * pr91) * pr22);
-    du[69usize] = -(x1080 + x2205 - x2206 - x2211 - x4 * (x7 * x1962 + x6 * x1963)
-        - me * (x7 * (x2019 * pr50 - x2020 * pr376) - x2021 * pr19)
-        - (x7 * (x5 * x2023 - x2024 * pr37) + x6 * x2026) * pr22);
-    du[70usize] = x2258 + x2259 - x6 * x1962
-        + me * (x7 * (x2042 * pr49 + x2041 * pr50) + x2043 * pr19)
-        + (x7 * (x4 * x2047 + x5 * x2046) + x6 * x2048) * pr22
-        + if11 * (2.0 * x184 - x236 + x273 - x2252) + x7 * (x244 + x275 - pr175 - x1094);
+    du[68usize] = -(x1046 + x1047 - x2135 - x2136 + x2137 + x2144 - x2145
+        - me * (x7 * (x2007 * pr49 + x128 * x2005 * pr34) - x2005 * pr187)
+        - (x7 * (x4 * x2010 + x2008 * pr34) - x2008 * pr91) * pr22);
+    du[69usize] = -(x1066 + x2204 - x2205 - x2210 - x4 * (x7 * x1961 + x6 * x1962)
+        - me * (x7 * (x2018 * pr50 - x2019 * pr375) - x2020 * pr19)
+        - (x7 * (x5 * x2022 - x2023 * pr37) + x6 * x2025) * pr22);
+    du[70usize] = x2256 + x2257 - x6 * x1961
+        + me * (x7 * (x2041 * pr49 + x2040 * pr50) + x2042 * pr19)
+        + (x7 * (x4 * x2046 + x5 * x2045) + x6 * x2047) * pr22
+        + if11 * (2.0 * x184 - x236 + x273 - x2250) + x7 * (x244 + x275 - pr175 - x1079);
     du[71usize] = 0.0;
-    du[72usize] = -(ie31 * x2296
-        - me * (x7 * (x2067 * pr49 + x2066 * pr50) - x2068 * pr19)
+    du[72usize] = -(ie31 * x2294
+        - me * (x7 * (x2066 * pr49 + x2065 * pr50) - x2067 * pr19)
         - (x7 * (x4 * pr103 + x5 * pr129) - x6 * pr155) * pr22);
-    du[73usize] = x2299;
+    du[73usize] = x2297;
     du[74usize] = 0.0;
     du[75usize] = 0.0;
     du[76usize] = 0.0;
     du[77usize] = 0.0;
     du[78usize] = 0.0;
-    du[79usize] = x2343;
-    du[80usize] = x2346;
+    du[79usize] = x2341;
+    du[80usize] = x2344;
     du[81usize] = -pr275;
     du[82usize] = 0.0;
     du[83usize] = -pr274;
@@ -8382,52 +8380,52 @@ pub fn dynamics_jacobian(
     du[87usize] = 0.0;
     du[88usize] = 0.0;
     du[89usize] = 0.0;
-    du[90usize] = x2159 + x2160 - x2161 + x2162 + x2163
-        - mj * (x405 * x2015 - x401 * x2014) + x2352 - x2353
-        - (x2012 * pr2 + x398 * x2013) * pr17;
-    du[91usize] = x2218 - x2219 + x2220 - x2221 - x2222
-        + (x2028 * pr120 + x2030 * pr5 - x33 * x2029) * pr17 - x2354 - x2355
-        + mj * (x404 * x2034 + x401 * x2032 + x167 * x2033);
-    du[92usize] = x2265 + x2266 - x2267 + x2268 + x2269
-        + mj * (x401 * x2060 - x167 * x2062 + x404 * x2063) + x2356 + x2357
-        + (x2055 * pr5 + x33 * x2054 + x2052 * pr2) * pr17;
+    du[90usize] = x2158 + x2159 - x2160 + x2161 + x2162
+        - mj * (x409 * x2014 - x362 * x2013) + x2350 - x2351
+        - (x2011 * pr2 + x405 * x2012) * pr17;
+    du[91usize] = x2217 - x2218 + x2219 - x2220 - x2221
+        + (x2027 * pr120 + x2029 * pr5 - x33 * x2028) * pr17
+        - mj * (x167 * x2032 - x408 * x2033 - x362 * x2031) - x2352 - x2353;
+    du[92usize] = x2263 + x2264 - x2265 + x2266 + x2267
+        + mj * (x362 * x2059 - x167 * x2061 + x408 * x2062) + x2354 + x2355
+        + (x2054 * pr5 + x33 * x2053 + x2051 * pr2) * pr17;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
-    du[96usize] = d5.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2301 - x2358 + x2359
-        + (x2076 * pr79 - x2075 * pr114 + x2074 * pr60) * pr17
-        - mj * (x167 * x2085 + x404 * x2086 + x401 * x2083);
-    du[97usize] = mj * (x401 * x2091 + x167 * x2093 - x404 * x2094) - x2360 + x2361;
-    du[98usize] = -(mj * (x401 * x2098 - x404 * x2100 + x167 * x2099) + x2362 + x2363);
+    du[96usize] = d5.powi(2i32) * x33.powi(2i32) * pr215 + ih31 * x2299 - x2356 + x2357
+        + (x2075 * pr79 - x2074 * pr114 + x2073 * pr60) * pr17
+        - mj * (x167 * x2084 + x408 * x2085 + x362 * x2082);
+    du[97usize] = mj * (x362 * x2090 + x167 * x2092 - x408 * x2093) - x2358 + x2359;
+    du[98usize] = -(mj * (x362 * x2097 - x408 * x2099 + x167 * x2098) + x2360 + x2361);
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2352 - x2353 - mj * (x409 * x2014 + x412 * x2015);
-    du[102usize] = -(x2354 + x2355 + mj * (x409 * x2032 - x411 * x2034 - x174 * x2033));
-    du[103usize] = x2356 + x2357 - mj * (x409 * x2060 - x411 * x2063 + x174 * x2062);
+    du[101usize] = x2350 - x2351 - mj * (x364 * x2013 + x413 * x2014);
+    du[102usize] = -(x2352 + x2353 + mj * (x174 * x2032 + x364 * x2031 - x412 * x2033));
+    du[103usize] = x2354 + x2355 - mj * (x364 * x2059 - x412 * x2062 + x174 * x2061);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = -(x2358 - x2359 + mj * (x174 * x2085 - x409 * x2083 + x411 * x2086));
-    du[108usize] = c10 * damping_factor - x2360 + x2361
-        - mj * (x409 * x2091 - x174 * x2093 + x411 * x2094);
-    du[109usize] = -(x2362 + x2363 - mj * (x409 * x2098 + x411 * x2100 - x174 * x2099));
+    du[107usize] = -(x2356 - x2357 + mj * (x174 * x2084 - x364 * x2082 + x412 * x2085));
+    du[108usize] = c10 * damping_factor - x2358 + x2359
+        - mj * (x364 * x2090 - x174 * x2092 + x412 * x2093);
+    du[109usize] = -(x2360 + x2361 - mj * (x364 * x2097 + x412 * x2099 - x174 * x2098));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
-    du[112usize] = x2183 + x2184 - x2185 - x2186 - x2187
-        + (x422 * x2015 - x416 * x2014) * pr25;
-    du[113usize] = -(x2242 + x2243 + x2244 - x2245 - x2246
-        + (x420 * x2034 - x2033 * pr0 + x416 * x2032) * pr25);
-    du[114usize] = x2284 + x2285 - x2286 - x2287 + x2288
-        - (x416 * x2060 + x2062 * pr0 + x420 * x2063) * pr25;
+    du[112usize] = x2182 + x2183 - x2184 - x2185 - x2186
+        - (x367 * x2013 + x419 * x2014) * pr25;
+    du[113usize] = -(x2240 + x2241 + x2242 - x2243 - x2244
+        + (x2032 * pr0 + x416 * x2033 + x367 * x2031) * pr25);
+    du[114usize] = x2282 + x2283 - x2284 - x2285 + x2286
+        - (x367 * x2059 + x2061 * pr0 + x416 * x2062) * pr25;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
-    du[118usize] = -(x2324 + x2325 + x2326 - x2327 - x2328
-        + (x2085 * pr0 - x420 * x2086 - x416 * x2083) * pr25);
-    du[119usize] = -(x2324 + x2326 - x2327 + x2333 - x2334
-        - (x2093 * pr0 - x416 * x2091 + x420 * x2094) * pr25);
+    du[118usize] = -(x2322 + x2323 + x2324 - x2325 - x2326
+        + (x2084 * pr0 - x416 * x2085 - x367 * x2082) * pr25);
+    du[119usize] = -(x2322 + x2324 - x2325 + x2331 - x2332
+        - (x2092 * pr0 - x367 * x2090 + x416 * x2093) * pr25);
     du[120usize] = c11 * damping_factor - pr153
-        + (x416 * x2098 - x420 * x2100 - x2099 * pr0) * pr25;
+        + (x367 * x2097 - x416 * x2099 - x2098 * pr0) * pr25;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -8831,49 +8829,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -8881,19 +8879,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -8901,207 +8899,207 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x95 = d2 * pr4;
+    let pr19 = u5 * x3;
+    let x96 = x29 * pr19;
+    let x97 = x76 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x98 = pr0 * pr11;
+    let x99 = x6 * pr2;
+    let x100 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
+    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x102 = pr69;
+    let x103 = pr0 * pr4;
+    let x104 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
+    let x105 = pr51;
+    let x106 = -pr51;
+    let x107 = x29 * pr2;
+    let x108 = x11.powi(2i32) * ir0;
+    let x109 = x42 * pr11;
+    let x110 = x99 + x100;
+    let x111 = pr4 * pr39 - x3 * x110;
+    let x112 = x101 - x102;
+    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x114 = u7 * x8;
+    let x115 = x10.powi(2i32) * ir0;
     let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
+    let x116 = pr78 * ir0.powi(3i32);
+    let x117 = x108 - x115 - x116;
+    let x118 = x10 * ir0;
     let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x119 = pr10 * ir0.powi(3i32);
+    let x120 = x118 + x119;
+    let x121 = x98 - x2 * x112;
+    let x122 = x3 * x37;
+    let x123 = x11.powi(2i32) * ir0.powi(3i32);
+    let x124 = x13 + x123;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x125 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
-    let x126 = x9 * ir0;
+    let x126 = pr73 * ir0.powi(3i32);
+    let x127 = x60 + x125 + x126;
+    let x128 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x129 = pr18 * ir0.powi(3i32);
+    let x130 = x128 + x129;
+    let x131 = x58 - x7 * x130;
+    let x132 = x20 - rf * x131;
+    let x133 = x11.powi(4i32) * ir0.powi(3i32);
+    let pr32 = x120 * pr6;
+    let x134 = x5 * pr32;
+    let x135 = x31
         + x4
-            * (x120
+            * (x122
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
+    let x137 = x15 + x136;
+    let x138 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x139 = x6 * x130;
+    let x140 = x7 * x11 * ir0;
+    let x141 = x139 + x140;
+    let x142 = x21 + rf * x141;
+    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2i32) * x124;
+    let x144 = d2 + x2 * pr28 * pr30;
+    let x145 = x20
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
+    let pr41 = x6 * x120;
+    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
-    let x148 = x8 * ir0;
+    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
+    let x149 = x5 * x59;
+    let x150 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
+    let x152 = x11 * pr8 * ir0;
+    let x153 = x3 * pr1 * ir0.powi(3i32);
+    let x154 = x139 + x140 - x153;
+    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
+    let x158 = 2.0 * u4 + 2.0 * x43;
+    let x159 = 2.0 * x99 + 2.0 * x100;
+    let x160 = 2.0 * x101 - 2.0 * x102;
+    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
+    let x162 = x16 * pr4;
+    let x163 = 2.0 * x18 - 2.0 * x19;
+    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
+    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let pr15 = x11.powi(3i32) * x54;
+    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x167 = x7 * x166 + x120 * pr12;
+    let x168 = pr45 * ir0.powi(3i32);
+    let x169 = pr76 * ir0.powi(5i32);
+    let x170 = pr82 * ir0.powi(3i32);
+    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
+    let x172 = x6 * x166;
+    let x173 = u4 * pr3 * ir0.powi(3i32);
+    let x174 = pr14 * ir0.powi(3i32);
+    let x175 = x173 + x174;
+    let x176 = x120 * pr27;
+    let x177 = x3 * x112;
+    let x178 = x103 + x177;
+    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x180 = x124 * pr12 + x7 * x179;
+    let x181 = x121 * ir0;
+    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x183 = x180 * pr37 - x181 - x182;
+    let x184 = x54 * ir0.powi(3i32);
+    let x185 = pr5 * ir0.powi(5i32);
+    let x186 = x184 + 3.0 * x185;
+    let x187 = x6 * x179;
+    let x188 = x124 * pr27;
+    let x189 = u3 * x166;
+    let x190 = x168 + 3.0 * x169 - x170;
+    let x191 = u8 * x190;
+    let x192 = u8d * pr3 * ir0.powi(3i32);
+    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x194 = x181 + x182 + pr53 * ir0;
+    let pr47 = x11 * x121;
+    let x195 = pr47 * ir0.powi(3i32);
+    let x196 = x91 + x195;
+    let x197 = x54 * pr1 * ir0.powi(3i32);
+    let x198 = x51 * ir0;
+    let x199 = x9 * pr15 * ir0.powi(5i32);
+    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
+    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
+    let x202 = x71 + x72 - u7 * x130;
+    let x203 = x7 * x201 - x6 * x202;
+    let x204 = x35 + rf * x203;
+    let pr71 = x9 * x54;
+    let x205 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x206 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x51;
+    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
+    let x208 = x7 * x202;
+    let x209 = x6 * x201;
+    let x210 = x8 * pr14 * ir0.powi(3i32);
+    let x211 = x48 * ir0;
+    let x212 = u3 * x120;
+    let x213 = u8 * pr3 * ir0.powi(3i32);
+    let x214 = x212 + x213;
+    let x215 = pr71 * ir0;
+    let x216 = pr72 * ir0.powi(3i32);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
+    let pr33 = x120 * pr13;
+    let x217 = u5 * pr33;
+    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
+    let x219 = u3 * x131;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x221 = u4 * x142 + x132 * pr16;
+    let x222 = 2.0 * x45 - x7 * x158;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x158;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
+    let x226 = 2.0 * x98 - x2 * x160;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
+    let x229 = x71 + x72 + u4 * x120;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -9111,66 +9109,66 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
+                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
+                        + x133
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
+    let pr92 = x54 * x121;
+    let pr98 = x121 * pr5;
+    let pr83 = x11 * x161;
     let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
+    let pr99 = x145 * pr37;
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
         - x2 * u5d
             * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
         + u7d
             * (x17
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
@@ -9180,7 +9178,7 @@ pub fn acceleration_constraint_jacobian(
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
-    dq[13usize] = x163;
+    dq[13usize] = x164;
     dq[14usize] = 0.0;
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
@@ -9191,7 +9189,7 @@ pub fn acceleration_constraint_jacobian(
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = x164;
+    dq[24usize] = x165;
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
@@ -9202,126 +9200,126 @@ pub fn acceleration_constraint_jacobian(
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x163;
-    let pr57 = rf * x166;
+    dq[35usize] = x164;
+    let pr57 = rf * x167;
     dq[36usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
                     - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
+            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
+        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[37usize] = x96
+    let pr54 = u5 * x183;
+    dq[37usize] = x97
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
+                                - x148 * pr2) + x189
+                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
+                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
                 + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
+                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
+                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
+                        + x11 * x178 * ir0))
         + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
+        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
     dq[38usize] = 0.0;
-    let pr64 = x4 * x130;
+    let pr64 = x4 * x132;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x132;
     let pr63 = x4 * u7d;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x210 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
+                    + x211 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
+        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
     dq[42usize] = 0.0;
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
-    dq[46usize] = x164;
+    dq[46usize] = x165;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
                 + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
+                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
+    let pr49 = x124 * pr13;
     let pr101 = pr4 * pr49;
     dq[48usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x218 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
+                        + u4 * x186
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x210 + x211
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
+                + x5 * x193)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
+                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
+                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
             - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
+        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
+        + (x103 + x177 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
+        + x3 * u5d * (x30 - x4 * x144)
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
                 + pr13 * pr54));
     dq[49usize] = 0.0;
     dq[50usize] = rf
@@ -9329,24 +9327,24 @@ pub fn acceleration_constraint_jacobian(
             * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
+                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
-                * (x6 * x192
+                * (x6 * x193
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
+                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
             - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
+                - x4 * (u5 * x204 + u5d * x132))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
+        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
@@ -9355,22 +9353,22 @@ pub fn acceleration_constraint_jacobian(
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
             - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
             - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
         - d3 * (x2 * x224 - x223 * pr17));
@@ -9378,8 +9376,8 @@ pub fn acceleration_constraint_jacobian(
     du[8usize] = 0.0;
     du[9usize] = 0.0;
     du[10usize] = 0.0;
-    du[11usize] = x103;
-    du[12usize] = x104;
+    du[11usize] = x104;
+    du[12usize] = x105;
     du[13usize] = x28;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
@@ -9389,9 +9387,9 @@ pub fn acceleration_constraint_jacobian(
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
-    du[22usize] = x105;
-    du[23usize] = x103;
-    du[24usize] = -x66;
+    du[22usize] = x106;
+    du[23usize] = x104;
+    du[24usize] = -x41;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
     du[27usize] = 0.0;
@@ -9400,45 +9398,45 @@ pub fn acceleration_constraint_jacobian(
     du[30usize] = 0.0;
     du[31usize] = 0.0;
     du[32usize] = 0.0;
-    du[33usize] = x103;
-    du[34usize] = x104;
-    du[35usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[33usize] = x104;
+    du[34usize] = x105;
+    du[35usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[36usize] = u3 * (x17 - x48)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[36usize] = u3 * (x17 - x49)
+        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
     du[37usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
+                    * pr0 + x59 * pr36));
     du[38usize] = 0.0;
     du[39usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
+            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
     du[40usize] = rf * (x84 - x85);
     du[41usize] = 0.0;
     du[42usize] = 0.0;
     du[43usize] = 0.0;
-    du[44usize] = x105;
-    du[45usize] = x103;
-    du[46usize] = -(x24 + x25 + x95 - x4 * x89);
+    du[44usize] = x106;
+    du[45usize] = x104;
+    du[46usize] = -(x24 + x25 + x107 - x4 * x89);
     du[47usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
+        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
+        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
     du[48usize] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
+            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
+                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
+        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
     du[49usize] = 0.0;
     du[50usize] = -(rf
         * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[51usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[52usize] = 0.0;
@@ -9587,95 +9585,95 @@ pub fn upright_jacobians(
     let x43 = ie33 * x1;
     let x44 = ih11 * x8;
     let x45 = ih31 * x8;
-    let x46 = bfr01 - 1.0;
-    let x47 = ic33 * x0;
-    let x48 = ic11 * x1;
-    let x49 = ie33 + if11;
-    let x50 = l6 * x8;
-    let x51 = u5.powi(2i32) * x27;
-    let x52 = x32 * pr13;
-    let x53 = x32 * pr9;
-    let pr5 = u5 * x8;
-    let x54 = l5 * pr5;
-    let pr7 = u5 * x11;
-    let x55 = l5 * pr7;
-    let x56 = if22 * u8d;
-    let x57 = ie31 * x0;
-    let x58 = ie33 * x0;
-    let x59 = ih11 * x11;
-    let x60 = ih31 * x11;
-    let x61 = ie11 * x0;
-    let x62 = x5 * x8;
-    let x63 = x4 * x8;
-    let x64 = l3 * x0;
-    let x65 = l3 * x1;
-    let x66 = l6 * x5;
-    let x67 = l6 * x4;
-    let x68 = l6 * x11;
-    let x69 = l7 * x4;
-    let x70 = l8 * x5;
-    let x71 = l7 * x5;
-    let x72 = l8 * x4;
-    let x73 = l7 * x11;
-    let x74 = l8 * x8;
-    let x75 = l7 * x8;
-    let x76 = l8 * x11;
+    let pr89 = mc * x27;
+    let x46 = pr89;
     let pr52 = mc * x24;
-    let x77 = pr52;
-    let x78 = x12 - x16 + x68;
-    let x79 = d5 * x11;
-    let x80 = x68 + x11 * x20 - x79;
-    let x81 = bfr01 * x80;
-    let x82 = x12 - x75 + x76 + x79 + x81;
-    let x83 = rr - x13 - x17 - x50;
-    let x84 = d5 * x8;
-    let x85 = x50 + x8 * x20 - x84;
-    let x86 = bfr01 * x85;
-    let x87 = rr - x13 - x73 - x74 - x84 - x86;
-    let x88 = d1 + d3 + l3;
-    let x89 = x1 * x88;
-    let x90 = x34 - x89;
-    let x91 = x0 * x88;
-    let x92 = x35 + x91;
-    let x93 = d1 + d3;
-    let x94 = x1 * x93;
-    let x95 = x3 - x94;
-    let x96 = x0 * x93;
-    let x97 = x2 + x96;
-    let x98 = x15 + x19 + x67;
-    let x99 = x14 - x18 + x66;
+    let x47 = pr52;
     let pr39 = me * x33;
     let pr18 = d3 * mf;
-    let x100 = pr39 + pr18;
-    let x101 = d5 + l8;
+    let x48 = pr39 + pr18;
+    let x49 = bfr01 - 1.0;
+    let x50 = ic33 * x0;
+    let x51 = ic11 * x1;
+    let x52 = ie33 + if11;
+    let x53 = l6 * x8;
+    let x54 = x32 * pr9;
+    let x55 = u5.powi(2i32) * x27;
+    let x56 = x32 * pr13;
+    let pr5 = u5 * x8;
+    let x57 = l5 * pr5;
+    let pr7 = u5 * x11;
+    let x58 = l5 * pr7;
+    let x59 = if22 * u8d;
+    let x60 = ie31 * x0;
+    let x61 = ie33 * x0;
+    let x62 = ih11 * x11;
+    let x63 = ih31 * x11;
+    let x64 = ie11 * x0;
+    let x65 = x5 * x8;
+    let x66 = x4 * x8;
+    let x67 = l3 * x0;
+    let x68 = l3 * x1;
+    let x69 = l6 * x5;
+    let x70 = l6 * x4;
+    let x71 = l6 * x11;
+    let x72 = l7 * x4;
+    let x73 = l8 * x5;
+    let x74 = l7 * x5;
+    let x75 = l8 * x4;
+    let x76 = l7 * x11;
+    let x77 = l8 * x8;
+    let x78 = l7 * x8;
+    let x79 = l8 * x11;
+    let x80 = x12 - x16 + x71;
+    let x81 = d5 * x11;
+    let x82 = x71 + x11 * x20 - x81;
+    let x83 = bfr01 * x82;
+    let x84 = x12 - x78 + x79 + x81 + x83;
+    let x85 = rr - x13 - x17 - x53;
+    let x86 = d5 * x8;
+    let x87 = x53 + x8 * x20 - x86;
+    let x88 = bfr01 * x87;
+    let x89 = rr - x13 - x76 - x77 - x86 - x88;
+    let x90 = d1 + d3 + l3;
+    let x91 = x1 * x90;
+    let x92 = x34 - x91;
+    let x93 = x0 * x90;
+    let x94 = x35 + x93;
+    let x95 = d1 + d3;
+    let x96 = x1 * x95;
+    let x97 = x3 - x96;
+    let x98 = x0 * x95;
+    let x99 = x2 + x98;
+    let x100 = x15 + x19 + x70;
+    let x101 = x14 - x18 + x69;
+    let x102 = d5 + l8;
     let pr2 = l6 * mh;
-    let pr8 = mj * x101;
-    let x102 = pr2 + pr8;
-    let x103 = l8 + x37;
-    let x104 = x13 + x17 + x50;
-    let x105 = x13 + x73 + x74 + x84 + x86;
-    let pr21 = me * x92;
-    let x106 = pr21;
-    let pr26 = mf * x97;
-    let x107 = pr26;
-    let x108 = x11 * pr2 + x11 * pr8;
-    let x109 = x76 + x11 * pr59;
-    let x110 = x74 + x8 * pr59;
-    let pr89 = mc * x27;
-    let x111 = pr89;
-    let x112 = me * x90;
-    let x113 = mf * x95;
+    let pr8 = mj * x102;
+    let x103 = pr2 + pr8;
+    let x104 = l8 + x37;
+    let x105 = x13 + x17 + x53;
+    let x106 = x13 + x76 + x77 + x86 + x88;
+    let pr21 = me * x94;
+    let x107 = pr21;
+    let pr26 = mf * x99;
+    let x108 = pr26;
+    let x109 = x11 * pr2 + x11 * pr8;
+    let x110 = x79 + x11 * pr59;
+    let x111 = x77 + x8 * pr59;
+    let x112 = me * x92;
+    let x113 = mf * x97;
     let x114 = u5 + u8;
     let pr4 = u3 * x11;
     let x115 = pr4;
     let pr1 = u3 * x8;
     let x116 = pr1;
     let x117 = ie11 * x1;
-    let x118 = x57 - x117;
-    let x119 = x42 - x58;
-    let x120 = x45 + x59;
+    let x118 = x60 - x117;
+    let x119 = x42 - x61;
+    let x120 = x45 + x62;
     let x121 = ih33 * x8;
-    let x122 = x60 + x121;
+    let x122 = x63 + x121;
     let x123 = ij11 * x11;
     let x124 = ij31 * x8;
     let x125 = x123 + x124;
@@ -9683,9 +9681,9 @@ pub fn upright_jacobians(
     let x127 = ij33 * x8;
     let x128 = x126 + x127;
     let x129 = x27 * x28;
-    let x130 = x42 + x61;
+    let x130 = x42 + x64;
     let x131 = x8 * x120;
-    let x132 = x44 - x60;
+    let x132 = x44 - x63;
     let x133 = x11 * x132;
     let x134 = ih33 * x11;
     let x135 = x45 - x134;
@@ -9704,35 +9702,35 @@ pub fn upright_jacobians(
     let x148 = x11 * x135;
     let x149 = x8 * x139;
     let x150 = x11 * x141;
-    let x151 = x44 - x60 - x126 + x138 + x105 * pr8 + x104 * pr2;
-    let pr14 = mj * x103;
-    let x152 = x126 - x138 - x105 * pr14;
-    let x153 = x90 * pr39;
-    let x154 = x95 * pr18;
+    let x151 = x44 - x63 - x126 + x138 + x106 * pr8 + x105 * pr2;
+    let pr14 = mj * x104;
+    let x152 = x126 - x138 - x106 * pr14;
+    let x153 = x92 * pr39;
+    let x154 = x97 * pr18;
     let x155 = d3 - rf * x1;
     let x156 = u5.powi(2i32) * ij31;
-    let x157 = u1d * x102;
+    let x157 = u1d * x103;
     let x158 = ih22 * x8;
     let x159 = ij22 * x8;
     let pr95 = ij22 * x11;
     let x160 = pr95;
-    let x161 = x45 + x59 + x123 + x124 + x82 * pr8 + x78 * pr2;
-    let x162 = x123 + x124 + x82 * pr14;
+    let x161 = x45 + x62 + x123 + x124 + x84 * pr8 + x80 * pr2;
+    let x162 = x123 + x124 + x84 * pr14;
     let x163 = x33 * pr21;
-    let x164 = x97 * pr18;
+    let x164 = x99 * pr18;
     let pr100 = lam_1 * x155;
     let x165 = pr100;
     let pr94 = ih22 * x11;
     let x166 = pr94;
-    let x167 = lam_5 * x97;
+    let x167 = lam_5 * x99;
     let pr37 = rf * x0;
     let x168 = lam_5 * pr37;
-    let x169 = x88 * pr9;
-    let x170 = x88 * pr13;
-    let x171 = x93 * pr9;
-    let pr43 = u3 * x95;
+    let x169 = x90 * pr9;
+    let x170 = x90 * pr13;
+    let x171 = x95 * pr9;
+    let pr43 = u3 * x97;
     let x172 = pr43;
-    let x173 = x93 * pr13;
+    let x173 = x95 * pr13;
     let pr6 = u3 * mf;
     let pr38 = d3 * pr6;
     let x174 = pr38;
@@ -9741,9 +9739,9 @@ pub fn upright_jacobians(
     let pr55 = if22 * x114;
     let x176 = x0 * pr55;
     let x177 = x5 * x11;
-    let x178 = x63 + x177;
+    let x178 = x66 + x177;
     let x179 = x4 * x11;
-    let x180 = x62 - x179;
+    let x180 = x65 - x179;
     let x181 = x120 * pr1;
     let x182 = x122 * pr4;
     let x183 = x125 * pr1;
@@ -9756,7 +9754,7 @@ pub fn upright_jacobians(
     let x190 = ij22 * pr1;
     let x191 = ij22 * pr4;
     let x192 = -u1;
-    let pr35 = u5 * x97;
+    let pr35 = u5 * x99;
     let x193 = pr35;
     let x194 = -(u3 * x155);
     let x195 = u2d - u1 * u3;
@@ -9766,24 +9764,24 @@ pub fn upright_jacobians(
     let x199 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
     let x200 = 2.0 * d2 + 2.0 * l4;
     let x201 = 2.0 * d3 + 2.0 * l3;
-    let pr0 = l7 * x46;
+    let pr0 = l7 * x49;
     let x202 = l7 - pr0;
-    let x203 = x0 - x63 - x177;
-    let x204 = x1 - x62 + x179;
+    let x203 = x0 - x66 - x177;
+    let x204 = x1 - x65 + x179;
     let x205 = l6 * pr5;
-    let x206 = x98 * pr13;
-    let x207 = x99 * pr9;
+    let x206 = x100 * pr13;
+    let x207 = x101 * pr9;
     let x208 = x206 + x207;
-    let x209 = x55 + d4 * pr5 + x205 + x206 + x207;
+    let x209 = x58 + d4 * pr5 + x205 + x206 + x207;
     let x210 = l7 * pr7;
     let x211 = d4 + d5;
     let x212 = x4 * x211;
     let pr83 = u5 * bfr01;
-    let x213 = (x67 + x4 * x20 - d5 * x4) * pr83;
-    let x214 = u5 * (x71 + x72 + x212) + x213;
+    let x213 = (x70 + x4 * x20 - d5 * x4) * pr83;
+    let x214 = u5 * (x74 + x75 + x212) + x213;
     let x215 = x5 * x211;
-    let x216 = (x66 + x5 * x20 - d5 * x5) * pr83;
-    let x217 = x216 - u5 * (x69 - x70 - x215);
+    let x216 = (x69 + x5 * x20 - d5 * x5) * pr83;
+    let x217 = x216 - u5 * (x72 - x73 - x215);
     let x218 = x0 * x214;
     let x219 = x1 * x217;
     let x220 = x218 + x219;
@@ -9791,32 +9789,32 @@ pub fn upright_jacobians(
     let pr30 = u3 * bfr01;
     let x222 = (x205 + x20 * pr5 - d5 * pr5) * pr30;
     let x223 = x221 + x222;
-    let pr27 = mh * x78;
-    let pr22 = mj * x82;
-    let x224 = x77 - pr27 - pr22 + x106 + x107;
-    let x225 = rr - x34 + x89;
-    let x226 = rr - x3 + x94;
+    let pr27 = mh * x80;
+    let pr22 = mj * x84;
+    let x224 = x47 - pr27 - pr22 + x107 + x108;
+    let x225 = rr - x34 + x91;
+    let x226 = rr - x3 + x96;
     let pr51 = rr * md;
-    let pr58 = mh * x83;
-    let pr28 = mj * x87;
+    let pr58 = mh * x85;
+    let pr28 = mj * x89;
     let pr53 = me * x225;
     let pr54 = mf * x226;
     let x227 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
-    let x228 = x52 - x169;
-    let pr49 = u5 * x95;
+    let x228 = x56 - x169;
+    let pr49 = u5 * x97;
     let x229 = pr49;
-    let x230 = x52 - x169 + u5 * (x31 - x65) + x229;
+    let x230 = x56 - x169 + u5 * (x31 - x68) + x229;
     let x231 = x21 - x171;
     let x232 = x21 - x171 + x229;
-    let x233 = x53 + x170;
-    let x234 = x53 + x170 + x193 + u5 * (x30 + x64);
+    let x233 = x54 + x170;
+    let x234 = x54 + x170 + x193 + u5 * (x30 + x67);
     let x235 = x36 + x173;
     let x236 = x36 + x173 + x193;
     let x237 = l6 * pr7;
-    let x238 = x99 * pr13;
-    let x239 = x98 * pr9;
+    let x238 = x101 * pr13;
+    let x239 = x100 * pr9;
     let x240 = x238 - x239;
-    let x241 = x54 - d4 * pr7 - x237 - x238 + x239;
+    let x241 = x57 - d4 * pr7 - x237 - x238 + x239;
     let x242 = x0 * x217;
     let x243 = x1 * x214;
     let x244 = l7 * pr5;
@@ -9831,7 +9829,7 @@ pub fn upright_jacobians(
     let pr12 = u3 * mh;
     let x249 = x241 * pr12;
     let x250 = mj * x245;
-    let x251 = x51 + u3.powi(2i32) * x27;
+    let x251 = x55 + u3.powi(2i32) * x27;
     let x252 = d4 + l6;
     let x253 = x5 * x252;
     let x254 = x18 - x253;
@@ -9840,23 +9838,23 @@ pub fn upright_jacobians(
     let x257 = x1 * x256 + x0 * x254;
     let x258 = d4 + d5 + l8;
     let x259 = x5 * x258;
-    let x260 = x69 - x259;
+    let x260 = x72 - x259;
     let x261 = x4 * x258;
-    let x262 = x71 + x261;
+    let x262 = x74 + x261;
     let x263 = x1 * x262 + x0 * x260;
-    let x264 = x77 + x106 + x107 + mh * x257 + mj * x263;
+    let x264 = x47 + x107 + x108 + mh * x257 + mj * x263;
     let pr36 = u5 * x228;
     let x265 = pr36;
-    let x266 = u3.powi(2i32) * (x3 + x31 - x65 - x94) + x265;
+    let x266 = u3.powi(2i32) * (x3 + x31 - x68 - x96) + x265;
     let x267 = u5 * x231;
-    let x268 = x267 + u3.powi(2i32) * x95;
+    let x268 = x267 + u3.powi(2i32) * x97;
     let pr50 = u5 * x208;
     let x269 = pr50;
-    let x270 = x269 + u3.powi(2i32) * x104;
-    let x271 = x85 * pr30;
+    let x270 = x269 + u3.powi(2i32) * x105;
+    let x271 = x87 * pr30;
     let pr25 = u5 * x220;
     let x272 = pr25;
-    let x273 = x272 + u3 * (u3 * (x13 + x73 + x74 + x84) + x271);
+    let x273 = x272 + u3 * (u3 * (x13 + x76 + x77 + x86) + x271);
     let x274 = u5d * x264;
     let pr62 = u11d * pr0;
     let x275 = x11 * pr62;
@@ -9868,30 +9866,30 @@ pub fn upright_jacobians(
     let x281 = x1 * x260;
     let x282 = x280 - x281;
     let pr19 = mj * x282;
-    let x283 = x111 + x112 + x113 + mh * x279 + pr19;
+    let x283 = x46 + x112 + x113 + mh * x279 + pr19;
     let pr78 = u3.powi(2i32) * x24;
     let pr88 = u5.powi(2i32) * x24;
     let x284 = pr78 + pr88;
-    let x285 = u5 * x233 + u3.powi(2i32) * (x2 + x30 + x64 + x96);
+    let x285 = u5 * x233 + u3.powi(2i32) * (x2 + x30 + x67 + x98);
     let pr85 = u5 * x235;
-    let pr80 = u3.powi(2i32) * x97;
+    let pr80 = u3.powi(2i32) * x99;
     let x286 = pr85 + pr80;
     let pr86 = u5 * x240;
-    let pr48 = u3.powi(2i32) * x78;
+    let pr48 = u3.powi(2i32) * x80;
     let x287 = pr86 + pr48;
-    let x288 = x80 * pr30;
-    let x289 = u3 * (x12 - x75 + x76 + x79) + x288;
+    let x288 = x82 * pr30;
+    let x289 = u3 * (x12 - x78 + x79 + x81) + x288;
     let x290 = u5 * (x242 - x243);
     let pr76 = u3 * x289;
     let x291 = pr76;
     let x292 = x290 + x291;
     let x293 = u3.powi(2i32) * x226;
-    let x294 = rr - x3 - x31 + x65 + x94;
-    let x295 = u3.powi(2i32) * x83;
-    let x296 = x271 - u3 * (rr - x13 - x73 - x74 - x84);
-    let x297 = x111 + x112 + x113 + mh * x104 + mj * x105;
-    let x298 = u3 * (x39 - x47);
-    let x299 = u3 * (x40 - x48);
+    let x294 = rr - x3 - x31 + x68 + x96;
+    let x295 = u3.powi(2i32) * x85;
+    let x296 = x271 - u3 * (rr - x13 - x76 - x77 - x86);
+    let x297 = x46 + x112 + x113 + mh * x105 + mj * x106;
+    let x298 = u3 * (x39 - x50);
+    let x299 = u3 * (x40 - x51);
     let x300 = id11 - id22;
     let x301 = u3 * x118;
     let x302 = u3 * x119;
@@ -9908,18 +9906,18 @@ pub fn upright_jacobians(
     let x312 = u3 * x125;
     let x313 = x141 * pr24;
     let x314 = x191 - x312 + x313;
-    let x315 = x92.powi(2i32);
-    let x316 = x90 * x225;
-    let x317 = x97.powi(2i32);
-    let x318 = x95 * x226;
+    let x315 = x94.powi(2i32);
+    let x316 = x92 * x225;
+    let x317 = x99.powi(2i32);
+    let x318 = x97 * x226;
     let x319 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x129)
-        + me * (x315 - x316) + mf * (x317 - x318) - mh * (x83 * x279 + x78 * x257)
-        - mj * (x87 * x282 + x82 * x263);
+        + me * (x315 - x316) + mf * (x317 - x318) - mh * (x85 * x279 + x80 * x257)
+        - mj * (x89 * x282 + x84 * x263);
     let pr29 = u3 * x0;
     let x320 = ie22 * pr29 + x302;
     let pr15 = u3 * x1;
     let x321 = ie22 * pr15 + x301;
-    let x322 = rf - rr + x3 - x94;
+    let x322 = rf - rr + x3 - x96;
     let x323 = x299 + x301;
     let x324 = x0 * x323;
     let x325 = x298 + x302;
@@ -9937,7 +9935,7 @@ pub fn upright_jacobians(
     let x334 = x1 * x333;
     let x335 = u3 * (x38 + x39);
     let x336 = x0 * x333;
-    let x337 = u3 * (x43 + x57);
+    let x337 = u3 * (x43 + x60);
     let x338 = ie11 + ie22;
     let x339 = x1 * x338;
     let x340 = u3 * x130;
@@ -9961,9 +9959,9 @@ pub fn upright_jacobians(
     let x356 = ij11 * x346;
     let x357 = ij31 * x349;
     let x358 = x356 - x357 + u5 * (x190 - x309);
-    let x359 = x1 * x49 + x57 - x153 - x154;
+    let x359 = x1 * x52 + x60 - x153 - x154;
     let pr10 = mj * pr0;
-    let x360 = x124 - x140 + x105 * pr10;
+    let x360 = x124 - x140 + x106 * pr10;
     let x361 = x0 * x338;
     let x362 = x1 * x341;
     let x363 = x354 - u5 * (x188 - x305) - ih11 * x346;
@@ -9976,23 +9974,23 @@ pub fn upright_jacobians(
     let x370 = ij33 * x346;
     let x371 = x357 + x369 + x370;
     let x372 = x366 - u5 * (x191 - x312) - ij33 * x349;
-    let x373 = 2.0 * x40 + x41 + x43 - x48 + 2.0 * x57 - x117;
+    let x373 = 2.0 * x40 + x41 + x43 - x51 + 2.0 * x60 - x117;
     let x374 = x0 * x373;
-    let x375 = x38 + 2.0 * x39 + 2.0 * x42 - x47 - x58 + x61;
+    let x375 = x38 + 2.0 * x39 + 2.0 * x42 - x50 - x61 + x64;
     let x376 = x1 * x375;
     let x377 = x11 * x120 - x147 + x8 * x122 + x11 * x125 + x8 * x128
-        + mh * (x83 * x104 + x78.powi(2i32)) + mj * (x87 * x105 + x82.powi(2i32)) + x148
+        + mh * (x85 * x105 + x80.powi(2i32)) + mj * (x89 * x106 + x84.powi(2i32)) + x148
         + x149 + x150 + mc * (x29 + x129) - x0 * x375 - x1 * x373 + me * (x315 + x316)
         + mf * (x317 + x318);
     let x378 = u5 * (x298 + u3 * (x39 + x330)) + u5 * (x335 + u3 * (x39 - x336))
         + u5 * (x340 + u3 * x343) + u5 * (x302 + u3 * (x42 + x361));
     let x379 = u5 * (x331 + u3 * (x40 - x332)) + u5 * (x299 + u3 * (x40 + x334))
-        + u5 * (x337 + u3 * (x57 - x339)) + u5 * (x301 + u3 * (x57 + x362));
+        + u5 * (x337 + u3 * (x60 - x339)) + u5 * (x301 + u3 * (x60 + x362));
     let x380 = ie11 - ie22;
     let x381 = u5 * if11;
     let x382 = ie11 - ie22 + if11 - if22;
-    let x383 = x57 - x153 - x154 - x1 * x382;
-    let x384 = x56 - u5.powi(2i32) * ie31 + x320 * pr15 - x1 * pr92
+    let x383 = x60 - x153 - x154 - x1 * x382;
+    let x384 = x59 - u5.powi(2i32) * ie31 + x320 * pr15 - x1 * pr92
         + u3 * (x118 * pr29 - x119 * pr15);
     let x385 = x321 * pr15 + u5.powi(2i32) * x380 - u5 * (x186 - x381)
         - x1.powi(2i32) * pr33;
@@ -10012,11 +10010,11 @@ pub fn upright_jacobians(
     let x397 = x394 + x396;
     let x398 = x183 - x184;
     let x399 = x279 * pr2;
-    let x400 = x60 + x121 + x126 + x127 - x158 - x159 - x399 - x282 * pr8;
+    let x400 = x63 + x121 + x126 + x127 - x158 - x159 - x399 - x282 * pr8;
     let x401 = x11 * x397;
     let x402 = x398 * pr1;
     let x403 = x8 * x390;
-    let x404 = x290 + x291 - u3.powi(2i32) * x82;
+    let x404 = x290 + x291 - u3.powi(2i32) * x84;
     let x405 = x126 + x127 - x159 - l8 * pr19;
     let x406 = x156 - u3 * (x184 - x388);
     let x407 = x125 * pr4;
@@ -10025,31 +10023,31 @@ pub fn upright_jacobians(
     let x410 = x408 - x409;
     let x411 = x123 + x124 - x160 - l7 * pr19;
     let x412 = x398 * pr4;
-    let x413 = x42 - x0 * x49 - x163 - x164;
-    let x414 = x126 + x127 + x82 * pr10;
+    let x413 = x42 - x0 * x52 - x163 - x164;
+    let x414 = x126 + x127 + x84 * pr10;
     let pr75 = u3 * x230;
-    let x415 = x92 * pr75;
-    let pr74 = u3 * x97;
+    let x415 = x94 * pr75;
+    let pr74 = u3 * x99;
     let x416 = x232 * pr74;
     let x417 = x42 - x163 - x164 + x0 * x382;
     let x418 = x45 + x124 - x134 - x140 + x160 + x166 - x257 * pr2 - x263 * pr8;
     let x419 = x8 * x397;
     let x420 = x11 * x390;
-    let x421 = g * x102;
-    let x422 = x272 + u3.powi(2i32) * x87;
+    let x421 = g * x103;
+    let x422 = x272 + u3.powi(2i32) * x89;
     let pr57 = l8 * mj;
     let x423 = x124 - x140 + x160 - x263 * pr57;
     let pr56 = l7 * mj;
     let x424 = x126 - x138 + x159 + x263 * pr56;
     let x425 = x120 * pr4;
     let pr91 = x0 * x33;
-    let x426 = ie31 - me * (x90 * pr91 + x1 * x33 * x92) - (x0 * x95 + x1 * x97) * pr18;
+    let x426 = ie31 - me * (x92 * pr91 + x1 * x33 * x94) - (x0 * x97 + x1 * x99) * pr18;
     let x427 = u3 * (x0 * x114 - u8 * x0);
-    let pr97 = x11 * x101;
+    let pr97 = x11 * x102;
     let pr96 = x8 * x263;
-    let x428 = ih31 + ij31 - mj * (x282 * pr97 + x101 * pr96)
+    let x428 = ih31 + ij31 - mj * (x282 * pr97 + x102 * pr96)
         - (x11 * x279 + x8 * x257) * pr2;
-    let x429 = ij31 - mj * (x109 * x282 + x110 * x263);
+    let x429 = ij31 - mj * (x110 * x282 + x111 * x263);
     let x430 = x11 * x282 + pr96;
     let x431 = ij33 - x430 * pr10;
     let x432 = x45 + x124 - x134 - x140 + x160 + x166;
@@ -10063,56 +10061,56 @@ pub fn upright_jacobians(
     let x440 = x126 - x138 + x159;
     let x441 = u5 * x440;
     let x442 = (ie22 - if11 + if22) * pr15;
-    let x443 = g * x100;
+    let x443 = g * x48;
     let x444 = ih11 + ij11;
     let x445 = x11 * x292;
     let pr103 = x220 * pr5;
     let x446 = pr103;
-    let pr32 = u3.powi(2i32) * x101;
+    let pr32 = u3.powi(2i32) * x102;
     let x447 = x445 - pr32 + x446;
     let x448 = g * x8 + x11 * u1d;
     let x449 = l8 * x448;
     let x450 = u5d * x435;
     let x451 = l7 * x448;
     let x452 = u5d * x438;
-    let x453 = x445 + x446 - u3.powi(2i32) * x103;
+    let x453 = x445 + x446 - u3.powi(2i32) * x104;
     let x454 = x448 * pr0;
     let x455 = u5d * x431;
-    let x456 = x2 + x30 + x35 + x64 + x91 + x96;
-    let x457 = 2.0 * x2 + 2.0 * x96;
-    let x458 = 2.0 * x12 - 2.0 * x16 + 2.0 * x68;
-    let x459 = x288 + u3 * (2.0 * x12 - 2.0 * x75 + 2.0 * x76 + 2.0 * x79 + x81);
-    let x460 = 2.0 * rr - x3 - x31 - x34 + x65 + x89 + x94;
-    let x461 = 2.0 * rr - 2.0 * x3 + 2.0 * x94;
-    let x462 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x50;
+    let x456 = x2 + x30 + x35 + x67 + x93 + x98;
+    let x457 = 2.0 * x2 + 2.0 * x98;
+    let x458 = 2.0 * x12 - 2.0 * x16 + 2.0 * x71;
+    let x459 = x288 + u3 * (2.0 * x12 - 2.0 * x78 + 2.0 * x79 + 2.0 * x81 + x83);
+    let x460 = 2.0 * rr - x3 - x31 - x34 + x68 + x91 + x96;
+    let x461 = 2.0 * rr - 2.0 * x3 + 2.0 * x96;
+    let x462 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x53;
     let x463 = x271
-        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x73 - 2.0 * x74 - 2.0 * x84 - x86);
-    let x464 = x14 - 2.0 * x18 + x66 + x253;
-    let x465 = x15 + 2.0 * x19 + x67 + x255;
+        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x76 - 2.0 * x77 - 2.0 * x86 - x88);
+    let x464 = x14 - 2.0 * x18 + x69 + x253;
+    let x465 = x15 + 2.0 * x19 + x70 + x255;
     let x466 = x464 * pr13 - x465 * pr9;
-    let x467 = x216 - u5 * (2.0 * x69 - x70 - x215 - x259);
-    let x468 = x213 + u5 * (2.0 * x71 + x72 + x212 + x261);
+    let x467 = x216 - u5 * (2.0 * x72 - x73 - x215 - x259);
+    let x468 = x213 + u5 * (2.0 * x74 + x75 + x212 + x261);
     let x469 = x0 * x467 - x1 * x468;
     let x470 = 2.0 * x170 + x200 * pr9;
-    let x471 = x173 + u5 * (2.0 * x2 + x96);
+    let x471 = x173 + u5 * (2.0 * x2 + x98);
     let pr20 = u5 * mc;
     let pr65 = x198 * pr20;
     let x472 = pr65;
     let x473 = mf * x471;
     let x474 = 2.0 * d5 + 2.0 * l8;
     let x475 = 2.0 * l8 + x37;
-    let x476 = x55 + x206 + x207 + x252 * pr5;
-    let x477 = x52 - x169 + u5 * x90;
-    let x478 = x171 - u5 * (2.0 * x3 - x94);
+    let x476 = x58 + x206 + x207 + x252 * pr5;
+    let x477 = x56 - x169 + u5 * x92;
+    let x478 = x171 - u5 * (2.0 * x3 - x96);
     let x479 = x210 + x218 + x219 + x258 * pr5;
     let x480 = x242 - x243 - x244 + x258 * pr7;
-    let pr84 = u5 * x92;
-    let x481 = x53 + x170 + pr84;
-    let x482 = x54 - x238 + x239 - x252 * pr7;
-    let x483 = x3 + x31 + x34 - x65 - x89 - x94;
-    let x484 = 2.0 * x3 - 2.0 * x94;
-    let x485 = x13 + x17 + x50 + x277 - x278;
-    let x486 = x271 + u3 * (x13 + x73 + x74 + x84 + x280 - x281);
+    let pr84 = u5 * x94;
+    let x481 = x54 + x170 + pr84;
+    let x482 = x57 - x238 + x239 - x252 * pr7;
+    let x483 = x3 + x31 + x34 - x68 - x91 - x96;
+    let x484 = 2.0 * x3 - 2.0 * x96;
+    let x485 = x13 + x17 + x53 + x277 - x278;
+    let x486 = x271 + u3 * (x13 + x76 + x77 + x86 + x280 - x281);
     let x487 = x6 + x7 + x4 * x203 + x5 * x204;
     let x488 = x9 - x10 - x4 * x204 + x5 * x203;
     let x489 = x126 + x127 - x159;
@@ -10127,24 +10125,24 @@ pub fn upright_jacobians(
     let x496 = ij33 * pr17;
     let x497 = u5 * x494;
     let x498 = x495 - x496 + x497;
-    let x499 = u5 * (2.0 * x57 - x117 + x362);
-    let x500 = x60 + x121 - x158;
+    let x499 = u5 * (2.0 * x60 - x117 + x362);
+    let x500 = x63 + x121 - x158;
     let x501 = ih31 * pr17;
     let x502 = ih11 * pr16 - x501 - u5 * x500;
-    let x503 = x45 + x59 - x166;
+    let x503 = x45 + x62 - x166;
     let x504 = ih31 * pr16;
     let x505 = u5 * x503 + x504 - ih33 * pr17;
-    let x506 = u5 * (2.0 * x40 - x48 + x334) + x499;
-    let x507 = u5 * (2.0 * x42 - x58 + x361) + u5 * (2.0 * x39 - x47 + x330);
+    let x506 = u5 * (2.0 * x40 - x51 + x334) + x499;
+    let x507 = u5 * (2.0 * x42 - x61 + x361) + u5 * (2.0 * x39 - x50 + x330);
     let x508 = x504 + u5 * (x45 - x134 + x166) + ih11 * pr17;
-    let x509 = x501 + ih33 * pr16 - u5 * (x44 - x60 - x158);
-    let x510 = u5 * (2.0 * x42 + x61 - x342);
+    let x509 = x501 + ih33 * pr16 - u5 * (x44 - x63 - x158);
+    let x510 = u5 * (2.0 * x42 + x64 - x342);
     let x511 = ij11 * pr17;
     let x512 = x437 + x495 + x511;
     let x513 = ij33 * pr16;
     let x514 = x441 + x492 + x513;
     let x515 = u5 * (x38 + 2.0 * x39 - x336) + x510;
-    let x516 = u5 * (2.0 * x40 + x41 - x332) + u5 * (x43 + 2.0 * x57 - x339);
+    let x516 = u5 * (2.0 * x40 + x41 - x332) + u5 * (x43 + 2.0 * x60 - x339);
     let x517 = 2.0 * x115 - x347 + x348;
     let x518 = 2.0 * x116 - x344 - x345;
     let x519 = u3 * x503 - ih33 * x517 + ih31 * x518;
@@ -10160,7 +10158,7 @@ pub fn upright_jacobians(
     let x529 = ij33 * x517;
     let x530 = x527 + x528 - x529;
     let x531 = u3 * (2.0 * x40 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x57 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x60 - x1 * (ie11 - ie22 - ie33));
     let x532 = u3 * (2.0 * x39 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x42 + x0 * (ie11 + ie22 - ie33));
     let x533 = x186 - 2.0 * x381 - u5 * (ie11 - ie22 + ie33);
@@ -10172,13 +10170,13 @@ pub fn upright_jacobians(
     let x537 = pr105;
     let x538 = x535 * pr7;
     let x539 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x540 = x60 + x121 + x126 + x127 - x158 - x159;
+    let x540 = x63 + x121 + x126 + x127 - x158 - x159;
     let x541 = ih31 + ij31;
     let x542 = -pr87;
     let x543 = u3 * x322;
     let pr23 = u3 * u5;
-    let x544 = x97 * pr23;
-    let x545 = u5d * x97 + x267;
+    let x544 = x99 * pr23;
+    let x545 = u5d * x99 + x267;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -10423,17 +10421,17 @@ pub fn upright_jacobians(
     k_u[120usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr99 = u7d * x100;
+    let pr99 = u7d * x48;
     let pr40 = x27 * pr11;
-    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x102 - x209 * pr12 - u3d * x224
+    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x103 - x209 * pr12 - u3d * x224
         - u4d * x227 - 2.0 * (u5 * pr40) - x230 * pr3 - x232 * pr6
-        - mj * (x221 + x222 - u10d * x103 - pr62);
+        - mj * (x221 + x222 - u10d * x104 - pr62);
     r_q[3usize] = -(u3d * x227 + 2.0 * x246 + x247 + x248 + x249 - x250);
     r_q[4usize] = -(x274 + mf * x268 + mh * x270 + mj * x273 + mc * x251 + me * x266);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x100 + x0 * pr99);
+    r_q[6usize] = -(u3d * x48 + x0 * pr99);
     r_q[7usize] = 0.0;
-    r_q[8usize] = u3d * x102 + u9d * x108 + mj * (u10d * x109 + x275);
+    r_q[8usize] = u3d * x103 + u9d * x109 + mj * (u10d * x110 + x275);
     r_q[9usize] = mj * (x275 + l8 * x276);
     r_q[10usize] = -(mj * (l7 * x276 - x8 * pr62));
     r_q[11usize] = 0.0;
@@ -10443,7 +10441,7 @@ pub fn upright_jacobians(
     let pr77 = u3 * x296;
     let pr81 = u3.powi(2i32) * x294;
     r_q[14usize] = -(u3.powi(2i32) * pr51 - x274 - mf * (x267 - x293)
-        - mh * (x269 - x295) - mj * (x272 + pr77) - mc * (x51 - u3.powi(2i32) * x28)
+        - mh * (x269 - x295) - mj * (x272 + pr77) - mc * (x55 - u3.powi(2i32) * x28)
         - me * (x265 - pr81));
     r_q[15usize] = -(2.0 * x246 + x247 + x248 + x249 - x250 - u3d * x297 - u4d * x224);
     r_q[16usize] = 0.0;
@@ -10457,35 +10455,35 @@ pub fn upright_jacobians(
     r_q[23usize] = 0.0;
     r_q[24usize] = -(u1d * x224);
     let pr98 = u1d * x227;
-    r_q[25usize] = id22 * u6d + x56 + u3 * (x181 - x182 + x183 - x184 + x324 - x326)
+    r_q[25usize] = id22 * u6d + x59 + u3 * (x181 - x182 + x183 - x184 + x324 - x326)
         + x0 * x327 + x1 * x328 + mc * (x28 * x284 - x28 * pr78 + x27 * pr88)
-        + me * (x225 * x285 - x92 * pr81 + x92 * pr36)
+        + me * (x225 * x285 - x94 * pr81 + x94 * pr36)
         + mf * (x226 * x286 - x226 * pr80 + x231 * pr35) - x306 * pr4 + x314 * pr1 - pr98
-        + u5d * x319 - mh * (x78 * pr50 + x83 * x287 - x83 * pr48)
-        - mj * (x82 * pr25 + x87 * x292 + x82 * pr77) - lam_4 * x322 + x308 * pr1
+        + u5d * x319 - mh * (x80 * pr50 + x85 * x287 - x85 * pr48)
+        - mj * (x84 * pr25 + x89 * x292 + x84 * pr77) - lam_4 * x322 + x308 * pr1
         - x311 * pr4;
     let pr44 = u3 * x209;
     let pr31 = u3 * x241;
     let pr45 = u3 * x234;
     r_q[26usize] = -(u9d * x151 - u10d * x152 - x0 * x378 - x1 * x379
         - (2.0 * (u5 * x27.powi(2i32)) - 2.0 * (u5 * x24.powi(2i32))) * pr11
-        - mh * (x104 * pr44 + x78 * pr31) - mj * (x105 * x223 - x82 * x245) + x11 * x352
+        - mh * (x105 * pr44 + x80 * pr31) - mj * (x106 * x223 - x84 * x245) + x11 * x352
         + x11 * x353 + x8 * x355 - u2d * x297 + u7d * x359 + u11d * x360
-        + me * (x92 * pr45 - x90 * pr75) + mf * (x236 * pr74 - x232 * pr43) + x11 * x368
+        + me * (x94 * pr45 - x92 * pr75) + mf * (x236 * pr74 - x232 * pr43) + x11 * x368
         + x8 * x371
         + u3d
-            * (x131 + x133 + x136 + x137 + x142 - 2.0 * x143 + 2.0 * (x104 * pr27)
-                + 2.0 * (x105 * pr22) - x144 - x145 - x146 + x374 - 2.0 * (x90 * pr21)
-                - 2.0 * (x95 * pr26) - x376) - x8 * x358 + lam_5 * x95 + x8 * x363
+            * (x131 + x133 + x136 + x137 + x142 - 2.0 * x143 + 2.0 * (x105 * pr27)
+                + 2.0 * (x106 * pr22) - x144 - x145 - x146 + x374 - 2.0 * (x92 * pr21)
+                - 2.0 * (x97 * pr26) - x376) - x8 * x358 + lam_5 * x97 + x8 * x363
         + x11 * x372 - u4d * x377);
     r_q[27usize] = 0.0;
-    let pr60 = u1d * x100;
+    let pr60 = u1d * x48;
     let pr101 = lam_4 * x155;
     let pr79 = u3.powi(2i32) * x33;
-    r_q[28usize] = -(pr60 - pr101 - x1 * x384 - me * (x33 * x285 - x92 * pr79)
+    r_q[28usize] = -(pr60 - pr101 - x1 * x384 - me * (x33 * x285 - x94 * pr79)
         - pr18 * pr85 - u5d * x383 + x0 * x385);
     r_q[29usize] = 0.0;
-    r_q[30usize] = x157 + x386 * pr1 - mj * (x82 * pr32 - x101 * x292) + x11 * x392
+    r_q[30usize] = x157 + x386 * pr1 - mj * (x84 * pr32 - x102 * x292) + x11 * x392
         + x401 + x402 - u5d * x400 + x8 * x387 + x403 + pr2 * pr86;
     r_q[31usize] = x401 + x402 + x403 - u5d * x405 + mj * (l8 * x404 + l8 * u1d);
     r_q[32usize] = -(x412 - x8 * x410 - u5d * x411 - x11 * x406
@@ -10495,24 +10493,24 @@ pub fn upright_jacobians(
     r_q[35usize] = -pr98;
     r_q[36usize] = -(u3
         * (u3 * rr.powi(2i32) * md + x225 * x294 * pr3 + x226.powi(2i32) * pr6
-            - x296 * pr28 + x28.powi(2i32) * pr11 + x83.powi(2i32) * pr12) + g * x227
+            - x296 * pr28 + x28.powi(2i32) * pr11 + x85.powi(2i32) * pr12) + g * x227
         + x0 * x328 + x306 * pr1 + x314 * pr4 - lam_1 * x322 + x311 * pr1 + x308 * pr4
         - x1 * x327);
     r_q[37usize] = u9d * x161 + u10d * x162 - x167 - x0 * x379 - x8 * x352 + x11 * x371
         + u2d * x224
         + u4d
             * (2.0 * (x28 * pr52) + x131 + x133 + x136 + x137 + x142 - x144 - x145 - x146
-                - 2.0 * (x83 * pr27) - 2.0 * (x87 * pr22) + x374 - x376
+                - 2.0 * (x85 * pr27) - 2.0 * (x89 * pr22) + x374 - x376
                 + 2.0 * (x225 * pr21) + 2.0 * (x226 * pr26)) - u7d * x413 + u11d * x414
         - me * (x225 * pr45 - x415) - mf * (u3 * x226 * x236 - x416)
-        - mh * (x78 * pr44 + x83 * pr31) - mj * (x82 * x223 - x87 * x245) - x8 * x353
+        - mh * (x80 * pr44 + x85 * pr31) - mj * (x84 * x223 - x89 * x245) - x8 * x353
         + x11 * x355 - x8 * x368 - x11 * x358 - x8 * x372 + x11 * x363 + u3d * x377
         + (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 + x1 * x378;
     r_q[38usize] = 0.0;
     r_q[39usize] = -(x165 + x0 * x384 + me * (x225 * pr79 + x33 * pr36 + g * x33)
         + mf * (d3 * (x267 + x293) + d3 * g) + x1 * x385 - u5d * x417);
     r_q[40usize] = 0.0;
-    r_q[41usize] = -(x412 - (x269 + x295) * pr2 - mj * (x87 * pr32 + x101 * pr25)
+    r_q[41usize] = -(x412 - (x269 + x295) * pr2 - mj * (x89 * pr32 + x102 * pr25)
         - x8 * x392 + x386 * pr4 - x419 + u5d * x418 + x11 * x387 + x420 - x421);
     r_q[42usize] = -(x412 - x419 + x420 + u5d * x423 - mj * (l8 * x422 + g * l8));
     r_q[43usize] = -(x402 + mj * (l7 * x422 + g * l7) + x11 * x410 + u5d * x424
@@ -10521,9 +10519,9 @@ pub fn upright_jacobians(
     r_q[45usize] = 0.0;
     r_q[46usize] = u2d * x283;
     r_q[47usize] = -(x167 - u2d * x264 - u3d * x319 + mh * (x279 * pr31 - x257 * pr44)
-        - me * (x415 - x90 * pr45) - mf * (x416 - x236 * pr43)
+        - me * (x415 - x92 * pr45) - mf * (x416 - x236 * pr43)
         - mj * (x223 * x263 + x245 * x282));
-    r_q[48usize] = lam_4 * x97
+    r_q[48usize] = lam_4 * x99
         - u3
             * (x132 * pr1 - x135 * pr4 - x141 * pr4 - x139 * pr1 - x391 - x393 - x407
                 + x0 * (x298 + x302 + x335 + x340) + x1 * (x299 + x301 + x331 + x337)
@@ -10531,10 +10529,10 @@ pub fn upright_jacobians(
         + mc
             * (x24 * x284 - u5.powi(2i32) * x24.powi(2i32) - x27 * x251
                 + u5.powi(2i32) * x27.powi(2i32))
-        + me * (x92 * x285 - x233 * pr84 - x90 * x266 + x90 * pr36)
-        + mf * (x97 * x286 - x235 * pr35 - x95 * x268 + x231 * pr49) - u1d * x264
+        + me * (x94 * x285 - x233 * pr84 - x92 * x266 + x92 * pr36)
+        + mf * (x99 * x286 - x235 * pr35 - x97 * x268 + x231 * pr49) - u1d * x264
         + mh * (x279 * pr50 - x270 * x279 - x257 * pr48)
-        + mj * (x282 * pr25 - x273 * x282 - x263 * pr76) + lam_1 * x95 + g * x283;
+        + mj * (x282 * pr25 - x273 * x282 - x263 * pr76) + lam_1 * x97 + g * x283;
     r_q[49usize] = 0.0;
     r_q[50usize] = -(if22 * (x114 * pr29 - x427) - u4d * x417 - u7d * x426 - u3d * x383);
     r_q[51usize] = 0.0;
@@ -10587,18 +10585,18 @@ pub fn upright_jacobians(
     r_q[90usize] = x157;
     r_q[91usize] = x421
         + u3
-            * (x305 + x309 - u3 * (x158 + x159) - x296 * pr8 + x83 * pr46
-                + (x44 - x60 - x126 + x138) * pr24);
+            * (x305 + x309 - u3 * (x158 + x159) - x296 * pr8 + x85 * pr46
+                + (x44 - x63 - x126 + x138) * pr24);
     r_q[92usize] = -(u3d * x151 - u4d * x161 + x351 + x366
         + u5 * (x350 + x364 + u3 * (x160 + x166)) + x349 * x444 - pr2 * pr31
         + x245 * pr8);
     r_q[93usize] = 0.0;
     r_q[94usize] = 0.0;
     r_q[95usize] = 0.0;
-    r_q[96usize] = d5.powi(2i32) * k9 * stiffness_factor + u1d * x108
+    r_q[96usize] = d5.powi(2i32) * k9 * stiffness_factor + u1d * x109
         + u3 * (x391 + x393 - u3 * (pr93 + ij22 * x8.powi(2i32))) + u5.powi(2i32) * x433
         + g * (x8 * pr2 + x8 * pr8) - u5d * x428
-        + mj * (x292 * pr97 - u3.powi(2i32) * x101.powi(2i32) + x101 * pr103)
+        + mj * (x292 * pr97 - u3.powi(2i32) * x102.powi(2i32) + x102 * pr103)
         - (u3.powi(2i32) * l6 - x11 * x287 - x208 * pr5) * pr2;
     r_q[97usize] = x394 + x396 + mj * (l8 * x447 + x449) - x450;
     r_q[98usize] = x156 - x389 - mj * (l7 * x447 + x451) + x452;
@@ -10611,7 +10609,7 @@ pub fn upright_jacobians(
     r_q[105usize] = 0.0;
     r_q[106usize] = 0.0;
     r_q[107usize] = x394 + x396
-        + mj * (x109 * x292 + x110 * pr25 - x103 * pr32 + g * x110 + u1d * x109)
+        + mj * (x110 * x292 + x111 * pr25 - x104 * pr32 + g * x111 + u1d * x110)
         - u5d * x429;
     r_q[108usize] = k10 * stiffness_factor + x394 + x396 - x450
         + mj * (x449 + l8 * x453);
@@ -10667,8 +10665,8 @@ pub fn upright_jacobians(
     r_u[25usize] = x186 + x187 + x24 * pr65 + x481 * pr21 + x471 * pr26 + x11 * x508
         + x8 * x509 - x482 * pr27 + x11 * x512 + x8 * x514 + x480 * pr22 - x1 * x516
         - x0 * x515;
-    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x531 - x78 * pr68 - x486 * pr22 - x8 * x519
-        + x11 * x523 + x11 * x526 - x8 * x530 + x92 * pr66 + x97 * pr67 + x1 * x532;
+    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x531 - x80 * pr68 - x486 * pr22 - x8 * x519
+        + x11 * x523 + x11 * x526 - x8 * x530 + x94 * pr66 + x99 * pr67 + x1 * x532;
     r_u[27usize] = 0.0;
     r_u[28usize] = x1 * x533;
     r_u[29usize] = 0.0;
@@ -10682,7 +10680,7 @@ pub fn upright_jacobians(
         - x11 * x498);
     r_u[36usize] = x28 * pr65 + x0 * x516 + x8 * x508 - x11 * x514 + x481 * pr53
         + x471 * pr54 + x482 * pr58 - x11 * x509 + x8 * x512 - x480 * pr28 - x1 * x515;
-    r_u[37usize] = x8 * x523 + x11 * x530 + x83 * pr68 + x486 * pr28 + x8 * x526
+    r_u[37usize] = x8 * x523 + x11 * x530 + x85 * pr68 + x486 * pr28 + x8 * x526
         + x11 * x519 + x225 * pr66 + x226 * pr67 - x1 * x531 - x0 * x532
         - u3 * (id22 + if22 - 2.0 * (x28 * pr89));
     let pr69 = u3 * id22;
@@ -10695,32 +10693,32 @@ pub fn upright_jacobians(
     r_u[43usize] = x537;
     r_u[44usize] = 0.0;
     r_u[45usize] = 0.0;
-    let pr63 = x90 * pr3;
-    let pr102 = x95 * pr6;
+    let pr63 = x92 * pr3;
+    let pr102 = x97 * pr6;
     let pr104 = x279 * pr12;
     r_u[46usize] = x181 - x182 + x183 - x184 + x324 - x326
         + u3
-            * (x131 + x137 - 2.0 * x143 - x144 - x146 + x0 * (x40 - x48 + x57 - x117)
-                - x1 * (x39 + x42 - x47 - x58)) - x456 * pr63 - x457 * pr102
+            * (x131 + x137 - 2.0 * x143 - x144 - x146 + x0 * (x40 - x51 + x60 - x117)
+                - x1 * (x39 + x42 - x50 - x61)) - x456 * pr63 - x457 * pr102
         + x458 * pr104 + x459 * pr19;
     r_u[47usize] = -(x391 + x393 + x407 + x425
         - u3
             * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x147 - x148 - x149 - x150
-                + x0 * (x38 + x39 + x42 + x61) + x1 * (x40 + x41 + x43 + x57))
+                + x0 * (x38 + x39 + x42 + x64) + x1 * (x40 + x41 + x43 + x60))
         - x0 * x325 - x1 * x323 + x460 * pr63 + x461 * pr102 - x463 * pr19 + x199 * pr40
         + x462 * pr104);
-    r_u[48usize] = -(me * (x90 * x470 + x92 * (2.0 * x169 - x200 * pr13))
-        + mf * (x95 * x471 + x97 * x478)
+    r_u[48usize] = -(me * (x92 * x470 + x94 * (2.0 * x169 - x200 * pr13))
+        + mf * (x97 * x471 + x99 * x478)
         - mh * (x279 * x466 + x257 * (x464 * pr9 + x465 * pr13))
         - mj * (x282 * x469 + x263 * (x1 * x467 + x0 * x468))
         - mc * (x197 * pr34 - u5 * x27 * x198));
     r_u[49usize] = 0.0;
-    r_u[50usize] = u3 * (2.0 * x57 - 2.0 * x154 - x539) - x201 * pr63;
+    r_u[50usize] = u3 * (2.0 * x60 - 2.0 * x154 - x539) - x201 * pr63;
     r_u[51usize] = 0.0;
     let pr47 = u3 * pr19;
     r_u[52usize] = x474 * pr47
         + u3
-            * (x44 - 2.0 * x60 - x121 - 2.0 * x126 - x127 + x138 + x158 + x159
+            * (x44 - 2.0 * x63 - x121 - 2.0 * x126 - x127 + x138 + x158 + x159
                 + 2.0 * x399);
     r_u[53usize] = -(u3 * (2.0 * x126 + x127 - x138 - x159) - x475 * pr47);
     r_u[54usize] = u3 * (x123 + 2.0 * x124 - x140 - x160) - x202 * pr47;
@@ -10739,7 +10737,7 @@ pub fn upright_jacobians(
     r_u[67usize] = 0.0;
     r_u[68usize] = -(x1 * pr55 + x499 - x477 * pr39 + x478 * pr18);
     r_u[69usize] = x176 - x510 + x481 * pr39 + x471 * pr18;
-    r_u[70usize] = -(u3 * (2.0 * x57 - x539) - x483 * pr41 - x484 * pr38);
+    r_u[70usize] = -(u3 * (2.0 * x60 - x539) - x483 * pr41 - x484 * pr38);
     r_u[71usize] = 0.0;
     r_u[72usize] = 0.0;
     let pr90 = if22 * pr15;
@@ -10917,7 +10915,7 @@ pub fn upright_jacobians(
     c_q[2usize] = 0.0;
     let pr61 = u7d * x155;
     c_q[3usize] = pr61 - u4d * x322;
-    c_q[4usize] = u5.powi(2i32) * x97 - u5d * x95;
+    c_q[4usize] = u5.powi(2i32) * x99 - u5d * x97;
     c_q[5usize] = 0.0;
     c_q[6usize] = u4d * x155 + x1 * pr61;
     c_q[7usize] = 0.0;
@@ -10961,7 +10959,7 @@ pub fn upright_jacobians(
     c_q[45usize] = 0.0;
     c_q[46usize] = x196;
     c_q[47usize] = x545;
-    c_q[48usize] = -(u7d * pr37 + x544 - u4d * x97 - u3d * x95);
+    c_q[48usize] = -(u7d * pr37 + x544 - u4d * x99 - u3d * x97);
     c_q[49usize] = 0.0;
     c_q[50usize] = rf * (x0 * u8d - u8 * pr9);
     c_q[51usize] = 0.0;
@@ -11054,7 +11052,7 @@ pub fn upright_holonomic(
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 3811 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 3481 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -11062,9 +11060,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 11usize],
-    pivots: &mut [f64; 17usize],
-    b: &mut [f64; 55usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -11143,921 +11139,884 @@ pub fn state_accelerations(
     let t11 = r[5usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
-    let x2 = -x1;
-    let x3 = q4.cos();
-    let x4 = q4.sin();
-    let x5 = q5.cos();
-    let x6 = q5.sin();
-    let x7 = q7.cos();
-    let x8 = q7.sin();
-    let pr24 = x3 * x8;
-    let pr25 = x4 * x6;
-    let x9 = pr24 + x7 * pr25;
-    let pr103 = x4 * x8;
-    let pr12 = x3 * x7;
-    let x10 = pr103 - x6 * pr12;
-    let x11 = pr12 - x8 * pr25;
-    let pr102 = x4 * x7;
-    let x12 = pr102 + x6 * pr24;
-    let x13 = -(x12.powi(2i32) - 1.0);
-    let r0 = x13.sqrt();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr23 = x2 * x7;
+    let pr24 = x3 * x5;
+    let x8 = pr23 + x6 * pr24;
+    let pr99 = x3 * x7;
+    let pr12 = x2 * x6;
+    let x9 = pr99 - x5 * pr12;
+    let x10 = pr12 - x7 * pr24;
+    let pr98 = x3 * x6;
+    let x11 = pr98 + x5 * pr23;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x14 = d1 * x5;
-    let x15 = d2 * x6;
-    let x16 = d3 * x9;
-    let x17 = d1 * x6;
-    let x18 = d2 * x5;
-    let pr11 = d3 * x8;
-    let x19 = pr11;
-    let x20 = d3 * x7;
-    let x21 = lam_.cos();
-    let x22 = lam_.sin();
-    let x23 = q9.cos();
-    let x24 = q9.sin();
-    let x25 = q10.cos();
-    let x26 = q10.sin();
-    let x27 = q11.cos();
-    let x28 = q11.sin();
-    let x29 = x5 * x21 + x6 * x22;
-    let x30 = x5 * x22 - x6 * x21;
-    let pr122 = d4 * x30;
-    let x31 = pr122;
-    let x32 = d4 * x29;
-    let x33 = x23 * x26 + x24 * x25;
-    let x34 = x23 * x25 - x24 * x26;
-    let pr40 = x21 * x34;
-    let pr41 = x22 * x34;
-    let x35 = x6 * pr40 - x5 * pr41;
-    let x36 = x6 * pr41 + x5 * pr40;
-    let x37 = x3 * x33 + x4 * x36;
-    let x38 = x3 * x36 - x4 * x33;
-    let x39 = l8 * x37;
-    let x40 = l8 * x33;
-    let pr14 = l7 * x28;
-    let x41 = x25 * pr14 - l8 * x26;
-    let x42 = x26 * pr14;
-    let x43 = l8 * x25;
-    let x44 = l5 * x30;
-    let x45 = l5 * x21;
-    let pr69 = l6 * x23;
-    let x46 = x22 * pr69;
-    let x47 = l5 * x22;
-    let x48 = x21 * pr69;
-    let x49 = d5 - l6;
-    let pr68 = d5 * x23;
-    let x50 = pr68;
-    let x51 = u1 * x0;
-    let x52 = u2 * x1;
-    let x53 = u2 * x0;
-    let x54 = u1 * x1;
-    let pr1 = u5 * x5;
-    let x55 = d2 * pr1;
-    let pr87 = u7 * x5;
-    let x56 = pr11 * pr87;
-    let pr54 = rf * x12;
-    let x57 = d1 + x20 + x8 * pr54 * ir0;
-    let x58 = x6 * x57;
-    let x59 = x19 - x7 * pr54 * ir0;
-    let x60 = l1 * x5 + l2 * x6;
-    let x61 = l2 * x5;
-    let x62 = l1 * x6;
-    let x63 = x61 - x62;
-    let x64 = rr - x61 + x62;
-    let pr47 = x21 * x33;
-    let pr48 = x22 * x33;
-    let x65 = x6 * pr47 - x5 * pr48;
-    let x66 = x6 * pr48 + x5 * pr47;
-    let x67 = x60.powi(2i32);
-    let pr91 = rr.powi(2i32) * md;
-    let x68 = pr91;
-    let pr35 = x5 * x7;
-    let x69 = l3 * pr35;
-    let x70 = l4 * x6;
-    let x71 = l3 * x9;
-    let x72 = l4 * x5;
-    let x73 = l3 * x6 * x7;
-    let x74 = u5 * d2;
-    let x75 = d2 + l4;
-    let x76 = d3 + l3;
-    let x77 = x5 * x75;
-    let pr2 = u5 * x6;
-    let x78 = d2 * pr2;
-    let pr52 = u7 * d3;
-    let x79 = x7 * pr52;
-    let x80 = u7 * pr11;
-    let x81 = d1 + x20;
-    let x82 = x6 * x81;
-    let x83 = x18 - x82;
-    let x84 = x5 * x81;
-    let x85 = x15 + x84;
-    let x86 = x85.powi(2i32);
-    let x87 = d4 * x21 + x47 + x48;
-    let x88 = d4 * x22 - x45 + x46;
-    let x89 = d5 + x42 + x43;
-    let x90 = x35 * pr14;
-    let x91 = l8 * x65;
-    let x92 = x23 * x89 + x24 * x41;
-    let x93 = l8 * x34;
-    let x94 = x33 * pr14;
-    let x95 = x36 * pr14;
-    let x96 = l8 * x66;
-    let pr39 = bfr01 * x49;
-    let x97 = x23 * pr39 + x93 + x94;
-    let pr6 = x28 * x34;
-    let pr124 = l7 * pr6;
-    let x98 = pr124;
-    let x99 = x40 - x98;
-    let pr23 = u3 * x4;
-    let x100 = pr23;
-    let pr15 = u3 * x3;
-    let x101 = x5 * pr15;
-    let pr30 = u4 * x6;
-    let x102 = pr30;
-    let pr20 = u4 * x5;
-    let x103 = x6 * pr15 - pr20;
-    let x104 = x101 + x102;
-    let x105 = u5 + x100;
-    let x106 = x6 * x103 + x5 * x104;
-    let x107 = u5 * x104;
-    let x108 = u5 * x103;
-    let x109 = ic31 * x104 - ic11 * x103;
-    let x110 = ic33 * x104 - ic31 * x103;
-    let x111 = x105 * x110;
-    let pr95 = ic22 * x105;
-    let x112 = x104 * pr95;
-    let x113 = x104 * x109;
-    let x114 = x103 * x110;
-    let x115 = ic31 * x6;
-    let x116 = ic31 * x5;
-    let x117 = u5 + u6 + x100;
-    let pr96 = id22 * x117;
-    let x118 = x104 * pr96;
-    let pr78 = u3 * x12;
-    let x119 = pr78;
-    let x120 = x8 * pr20;
-    let x121 = u5 * x7;
-    let x122 = u3 * x10 + x7 * pr20 + u5 * x8;
-    let x123 = x119 - x120 + x121;
-    let x124 = u7 + x101 + x102;
-    let x125 = x6 * x124;
-    let x126 = x9 * x122;
-    let x127 = x11 * x123;
-    let pr34 = x4 * x5;
-    let x128 = x124 * pr34;
-    let x129 = x8 * x122;
-    let x130 = x7 * x123;
-    let x131 = x5 * x124;
-    let x132 = x7 * x122;
-    let x133 = x132 - x8 * x123;
-    let x134 = u7 * x122;
-    let x135 = ie11 * x122 + ie31 * x124;
-    let x136 = ie31 * x122 + ie33 * x124;
-    let x137 = x123 * x136;
-    let pr97 = ie22 * x123;
-    let x138 = x124 * pr97;
-    let x139 = x124 * x135;
-    let x140 = x122 * x136;
-    let x141 = x122 * pr97;
-    let x142 = x123 * x135;
-    let x143 = ie11 * x10;
-    let pr44 = x3 * x5;
-    let x144 = ie31 * pr44;
-    let x145 = x143 + x144;
-    let x146 = ie31 * x10;
-    let x147 = ie33 * pr44;
-    let x148 = ie11 * pr35;
-    let x149 = ie31 * x6;
-    let x150 = ie31 * pr35;
-    let x151 = u8 + x119 - x120 + x121;
-    let x152 = x11 * x151;
-    let x153 = x7 * x151;
-    let x154 = x132 - x8 * x151;
-    let pr98 = if22 * x151;
-    let x155 = x124 * pr98;
-    let x156 = x122 * pr98;
-    let x157 = if22 * x12;
-    let x158 = u9 + x30 * pr15 + u4 * x29;
-    let pr100 = x3 * x30;
-    let x159 = ih11 * pr100;
-    let x160 = ih11 * x29;
-    let x161 = ih31 * x29;
-    let x162 = u3 * x38;
-    let x163 = u4 * x35;
-    let x164 = u5 * x33;
-    let x165 = u11 + x162 + x163 - x164;
-    let x166 = ij33 * x38;
-    let x167 = ij33 * x35;
-    let x168 = ij33 * x33;
-    let x169 = ij31 * x27;
-    let x170 = ij11 * x27.powi(2i32);
-    let x171 = ij22 * x28.powi(2i32);
-    let pr3 = x23 * x30;
-    let x172 = d5 * pr3;
-    let pr7 = x23 * x29;
-    let x173 = d5 * pr7;
-    let x174 = mc + md + me + mf + mh + mj;
-    let x175 = l6 * pr3;
-    let x176 = x31 - l5 * x29 + x175;
-    let x177 = x3 * x24 + x4 * pr7;
-    let x178 = l6 * x177;
-    let x179 = x4 * (rr - x32 - x44) - x178;
-    let x180 = x21 * x27 - x28 * pr48;
-    let x181 = x22 * x27 + x28 * pr47;
-    let x182 = x5 * x180 + x6 * x181;
-    let x183 = x31 - l8 * x35 + x172 - l7 * x182;
-    let x184 = x5 * x181 - x6 * x180;
-    let x185 = x3 * pr6 - x4 * x184;
-    let x186 = d5 * x177;
-    let x187 = x178 - x186 + x49 * x177;
-    let x188 = rr - x32;
-    let x189 = x4 * x188;
-    let x190 = l7 * x185;
-    let x191 = x39 + x186 - x189 - x190 + bfr01 * x187;
-    let x192 = x16 + x71 + x4 * (rr + x17 - x77);
-    let pr36 = x7 * x76;
-    let x193 = d1 + pr36;
-    let x194 = x6 * x75 + x5 * x193;
-    let x195 = rr + x17 - x18;
-    let x196 = x4 * x195;
-    let x197 = x16 + x196;
-    let x198 = x6 * x193;
-    let x199 = rr - x77 + x198;
-    let pr9 = x8 * x76;
-    let x200 = x4 * pr9 - x3 * x199;
-    let x201 = rr - x18 + x82;
-    let x202 = x4 * pr11 - x3 * x201;
-    let x203 = l6 * pr7;
-    let x204 = rr - x32 - x44 - x203;
-    let pr19 = l6 * x24;
-    let x205 = x4 * pr19 + x3 * x204;
-    let x206 = rr - x32 - l8 * x36 - x173 - l7 * x184;
-    let x207 = d5 * x24 + x40 - x98;
-    let x208 = x3 * x206 + x4 * x207;
-    let pr56 = mc * x64;
-    let pr43 = rr * md;
-    let x209 = pr56 + pr43;
-    let x210 = x77 - x198;
-    let x211 = d4 + pr69;
-    let x212 = x47 + x21 * x211;
-    let x213 = x45 - x22 * x211;
-    let x214 = x5 * x212 - x6 * x213;
-    let x215 = x6 * x212 + x5 * x213;
-    let x216 = d4 + x50 + x93;
-    let x217 = l7 * x181;
-    let x218 = x21 * x216 + x217;
-    let x219 = l7 * x180;
-    let x220 = x22 * x216 - x219;
-    let x221 = x5 * x218 + x6 * x220;
-    let x222 = x5 * x220 - x6 * x218;
-    let x223 = pr9 * pr25 - x76 * pr12;
-    let pr8 = x24 * x29;
-    let x224 = x3 * x23 - x4 * pr8;
-    let pr4 = x24 * x30;
-    let x225 = x41 * pr3 - x89 * pr4;
-    let x226 = x41 * pr7 - x89 * pr8;
-    let x227 = x3 * x92 + x4 * x226;
-    let x228 = x90 - x91 + pr4 * pr39;
-    let x229 = x95 - x96 - pr8 * pr39;
-    let x230 = x3 * x97 + x4 * x229;
-    let x231 = x22 * x28 - x27 * pr47;
-    let x232 = x21 * x28 + x27 * pr48;
-    let x233 = x5 * x232 + x6 * x231;
-    let x234 = bfr01 - 1.0;
-    let x235 = x6 * x232 - x5 * x231;
-    let pr5 = x27 * x34;
-    let x236 = x4 * x235 - x3 * pr5;
-    let x237 = x194.powi(2i32);
-    let x238 = x3 * (x115 - ic33 * x5);
-    let x239 = x116 - ic11 * x6;
-    let x240 = x4 * x24 - x3 * pr7;
-    let x241 = ih31 * x240;
-    let x242 = x159 - x241;
-    let x243 = x4 * x23 + x3 * pr8;
-    let x244 = ih31 * pr100 - ih33 * x240;
-    let x245 = x4 * pr6 + x3 * x184;
-    let x246 = ij31 * x38 + ij11 * x245;
-    let x247 = x4 * pr5 + x3 * x235;
-    let x248 = ij31 * x245;
-    let x249 = x166 + x248;
-    let x250 = ie22 * x12 + x157;
-    let x251 = ic22 + id22;
-    let x252 = ie33 + if11;
-    let x253 = x27 * x246;
-    let pr70 = ij22 * x28;
-    let x254 = x247 * pr70;
-    let x255 = ih31 * pr3;
-    let x256 = ih33 * pr3;
-    let x257 = ij31 * x35 + ij11 * x182;
-    let x258 = ij31 * x182;
-    let x259 = x167 + x258;
-    let x260 = ie22 + if22;
-    let x261 = x27 * x257;
-    let x262 = x233 * pr70;
-    let x263 = ij31 * x33 - ij11 * pr6;
-    let x264 = ij31 * pr6;
-    let x265 = pr5 * pr70;
-    let x266 = x27 * x263;
-    let pr55 = rr * x4;
-    let pr105 = x4 * x63;
-    let x267 = u3 * (pr55 - pr105) - 2.0 * (u5 * x63);
-    let x268 = u4.powi(2i32) * x64 + x267 * pr23 - u5.powi(2i32) * x63;
-    let pr31 = u5 * x4;
-    let pr10 = u4 * x3;
-    let x269 = u3
-        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
-        + u5.powi(2i32) * x60;
-    let x270 = 2.0 * (u4 * u5 * x60) - x267 * pr15;
-    let pr108 = x4 * x268;
-    let x271 = pr108 - x3 * x270;
-    let x272 = u3.powi(2i32) + u4.powi(2i32);
-    let x273 = rr - x18 - x72 + x73 + x82;
-    let x274 = pr52 + u7 * x76;
-    let x275 = u5 * x83;
-    let pr27 = x5 * x8;
-    let pr86 = u7 * l3;
-    let x276 = pr27 * pr86 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x196)
-        - x75 * pr1 + x193 * pr2 + x274 * pr27 - x275;
-    let x277 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x278 = u5.powi(2i32) * x193 + u7.powi(2i32) * pr36;
-    let x279 = u4 * (u4 * x273 + 2.0 * (u7 * pr36)) + x6 * x278 + x276 * pr23
-        - x277 * pr1;
-    let x280 = u7 * x6;
-    let x281 = u4 + x280;
-    let x282 = x7 * pr1;
-    let x283 = x282 - x8 * x281;
-    let x284 = x4 * x283;
-    let x285 = u7 + x102;
-    let x286 = x285 * pr12;
-    let x287 = x284 + x286;
-    let x288 = x75 * pr2;
-    let x289 = x193 * pr1;
-    let x290 = x195 * pr10;
-    let x291 = (x14 + x15) * pr31;
-    let x292 = d3 * x287;
-    let pr29 = u4 * x4;
-    let pr88 = u7 * x11;
-    let x293 = u3
-        * (l3 * x287 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
-            + x273 * pr10 - pr9 * pr29 + x4 * (x288 + x289) + x290 + x291 + x292
-            + x76 * pr88) + x5 * x278 + x277 * pr2;
-    let x294 = u5 * x85;
-    let pr110 = x6 * x8;
-    let x295 = x276 * pr15 + u7.powi(2i32) * pr9
-        + u4
-            * (pr86 * pr110 + u4 * pr9 - x288 - x289 - u5 * (x69 + x70) - x294
-                + x274 * pr110);
-    let x296 = x4 * x279 + x3 * x295;
-    let x297 = x55 - 2.0 * x56 + x275 - u3 * x197 - x81 * pr2;
-    let x298 = x74 - 2.0 * x80;
-    let pr89 = u7.powi(2i32) * d3;
-    let x299 = x7 * pr89 + u5.powi(2i32) * x81;
-    let x300 = u4 * (2.0 * x79 + u4 * x201) + x6 * x299 - x297 * pr23 - x298 * pr1;
-    let x301 = x81 * pr1;
-    let x302 = x5 * x299 + x298 * pr2
-        - u3
-            * (pr11 * pr29 - x290 - x291 - u3 * x85 - x201 * pr10 - x4 * (x78 + x301)
-                - d3 * (x284 + x286 + pr88));
-    let x303 = u4 + 2.0 * x280;
-    let x304 = u7.powi(2i32) * pr11 - u4 * (x78 + x294 + x301 - x303 * pr11)
-        - x297 * pr15;
-    let x305 = x4 * x300 + x3 * x304;
-    let pr117 = u9 * pr8;
-    let x306 = pr117;
-    let x307 = u5 * pr3 - x306;
-    let pr21 = u9 * x23;
-    let x308 = x3 * pr21 + x4 * x307 - u4 * x240;
-    let x309 = l6 * x308;
-    let x310 = x87 * pr2;
-    let x311 = x88 * pr1;
-    let pr118 = u9 * pr19;
-    let x312 = 2.0 * (x21 * pr118) - u5 * x88;
-    let x313 = 2.0 * (x22 * pr118) + u5 * x87;
-    let x314 = x188 * pr10;
-    let x315 = pr31 * pr122;
-    let pr119 = u9.powi(2i32) * l6;
-    let x316 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x309 - u3 * x176 + x204 * pr10
-            + x4 * (x310 - x311) + x314 - u9 * l6 * x224 - x315) + x312 * pr1
-        + x313 * pr2 - pr3 * pr119;
-    let x317 = l6 * x307;
-    let x318 = u5 * pr7;
-    let pr64 = u9 * pr4;
-    let x319 = pr64;
-    let x320 = x318 + x319;
-    let x321 = l6 * x320;
-    let pr50 = u5 * x29;
-    let x322 = d4 * pr50;
-    let pr51 = u5 * x30;
-    let pr104 = x4 * x30;
-    let x323 = x321 + l5 * pr51 + u3 * (l5 * pr104 + x178 - x189) + x87 * pr1 + x88 * pr2
-        + x322 + l6 * pr64;
-    let x324 = d4 * pr51;
-    let x325 = u9.powi(2i32) * pr19
-        + u4 * (x310 - x311 + l5 * pr50 - x317 + l6 * (x306 + u4 * x24) - x324)
-        + x323 * pr15;
-    let x326 = u4 * (2.0 * (l6 * pr21) - u4 * x204) + x323 * pr23 - x312 * pr2
-        + x313 * pr1 + pr7 * pr119;
-    let x327 = x3 * x325 + x4 * x326;
-    let x328 = u9 * x33 + u10 * x33;
-    let x329 = u11 * pr5;
-    let x330 = x28 * x328;
-    let x331 = x329 - x330;
-    let x332 = u9 * x34;
-    let x333 = u10 * x34;
-    let x334 = x332 + x333;
-    let pr38 = u11 * x27;
-    let x335 = x28 * x334 + x33 * pr38;
-    let pr66 = u11 * x28;
-    let x336 = x22 * pr66 - x21 * x335;
-    let x337 = x21 * pr66 + x22 * x335;
-    let x338 = u5 * x182 + x5 * x336 - x6 * x337;
-    let pr72 = x22 * x328;
-    let pr71 = x21 * x328;
-    let x339 = x6 * pr72 + x5 * pr71 + u5 * x35;
-    let x340 = u4 * x206;
-    let pr81 = u4 * bfr01;
-    let x341 = (x173 - x203 - x49 * pr7) * pr81;
-    let x342 = d4 + x50;
-    let x343 = u5 * (l8 * pr40 + x217 + x21 * x342);
-    let pr133 = x23 * x49;
-    let pr82 = u5 * bfr01;
-    let x344 = (x21 * pr68 - x48 - x21 * pr133) * pr82;
-    let x345 = x343 - x344;
-    let x346 = u5 * (l8 * pr41 - x219 + x22 * x342);
-    let x347 = (x22 * pr68 - x46 - x22 * pr133) * pr82;
-    let x348 = x346 - x347;
-    let x349 = x6 * x345;
-    let x350 = x5 * x348;
-    let x351 = u9 * x89;
-    let x352 = u10 * pr39;
-    let x353 = x351 + x352;
-    let x354 = d5 * x308;
-    let x355 = x41 * pr21 - x24 * x353;
-    let pr120 = u10 * x99;
-    let pr37 = u9 * x24;
-    let pr123 = d5 * pr37;
-    let pr0 = l7 * x234;
+    let x13 = d1 * x4;
+    let x14 = d2 * x5;
+    let x15 = d3 * x8;
+    let x16 = d1 * x5;
+    let pr89 = d2 * x4;
+    let x17 = pr89;
+    let pr10 = d3 * x7;
+    let x18 = pr10;
+    let x19 = d3 * x6;
+    let x20 = lam_.cos();
+    let x21 = lam_.sin();
+    let x22 = q9.cos();
+    let x23 = q9.sin();
+    let x24 = q10.cos();
+    let x25 = q10.sin();
+    let x26 = q11.cos();
+    let x27 = q11.sin();
+    let x28 = x4 * x20 + x5 * x21;
+    let x29 = x4 * x21 - x5 * x20;
+    let pr118 = d4 * x29;
+    let x30 = pr118;
+    let x31 = d4 * x28;
+    let x32 = x22 * x25 + x23 * x24;
+    let x33 = x22 * x24 - x23 * x25;
+    let pr39 = x20 * x33;
+    let pr40 = x21 * x33;
+    let x34 = x5 * pr39 - x4 * pr40;
+    let x35 = x5 * pr40 + x4 * pr39;
+    let x36 = x2 * x32 + x3 * x35;
+    let x37 = x2 * x35 - x3 * x32;
+    let x38 = l8 * x36;
+    let x39 = l8 * x32;
+    let pr14 = l7 * x27;
+    let x40 = x24 * pr14 - l8 * x25;
+    let x41 = x25 * pr14;
+    let x42 = l8 * x24;
+    let x43 = l5 * x29;
+    let x44 = l5 * x20;
+    let pr67 = l6 * x22;
+    let x45 = x21 * pr67;
+    let x46 = l5 * x21;
+    let x47 = x20 * pr67;
+    let x48 = d5 - l6;
+    let pr66 = d5 * x22;
+    let x49 = pr66;
+    let pr85 = u7 * x4;
+    let x50 = pr10 * pr85;
+    let pr53 = rf * x11;
+    let x51 = d1 + x19 + x7 * pr53 * ir0;
+    let x52 = x5 * x51;
+    let x53 = x18 - x6 * pr53 * ir0;
+    let x54 = l1 * x4 + l2 * x5;
+    let x55 = l2 * x4;
+    let x56 = l1 * x5;
+    let x57 = x55 - x56;
+    let x58 = rr - x55 + x56;
+    let pr46 = x20 * x32;
+    let pr47 = x21 * x32;
+    let x59 = x5 * pr46 - x4 * pr47;
+    let x60 = x5 * pr47 + x4 * pr46;
+    let x61 = x54.powi(2i32);
+    let pr88 = rr.powi(2i32) * md;
+    let x62 = pr88;
+    let pr33 = x4 * x6;
+    let x63 = l3 * pr33;
+    let x64 = l4 * x5;
+    let x65 = l3 * x8;
+    let x66 = l4 * x4;
+    let x67 = l3 * x5 * x6;
+    let x68 = u5 * d2;
+    let x69 = d2 + l4;
+    let x70 = d3 + l3;
+    let x71 = x4 * x69;
+    let pr3 = u5 * x5;
+    let x72 = d2 * pr3;
+    let pr51 = u7 * d3;
+    let x73 = x6 * pr51;
+    let x74 = u7 * pr10;
+    let x75 = d1 + x19;
+    let x76 = x5 * x75;
+    let x77 = x17 - x76;
+    let x78 = x4 * x75;
+    let x79 = x14 + x78;
+    let x80 = x79.powi(2i32);
+    let x81 = d4 * x20 + x46 + x47;
+    let x82 = d4 * x21 - x44 + x45;
+    let x83 = d5 + x41 + x42;
+    let x84 = x34 * pr14;
+    let x85 = l8 * x59;
+    let x86 = x22 * x83 + x23 * x40;
+    let x87 = l8 * x33;
+    let x88 = x32 * pr14;
+    let x89 = x35 * pr14;
+    let x90 = l8 * x60;
+    let pr38 = bfr01 * x48;
+    let x91 = x22 * pr38 + x87 + x88;
+    let pr6 = x27 * x33;
+    let pr120 = l7 * pr6;
+    let x92 = pr120;
+    let x93 = x39 - x92;
+    let pr27 = u3 * x3;
+    let x94 = pr27;
+    let pr15 = u3 * x2;
+    let x95 = x4 * pr15;
+    let pr28 = u4 * x5;
+    let x96 = pr28;
+    let pr19 = u4 * x4;
+    let x97 = x5 * pr15 - pr19;
+    let x98 = x95 + x96;
+    let x99 = u5 + x94;
+    let x100 = x5 * x97 + x4 * x98;
+    let x101 = u5 * x98;
+    let x102 = u5 * x97;
+    let x103 = ic31 * x98 - ic11 * x97;
+    let x104 = ic33 * x98 - ic31 * x97;
+    let x105 = x99 * x104;
+    let pr91 = ic22 * x99;
+    let x106 = x98 * pr91;
+    let x107 = x98 * x103;
+    let x108 = x97 * x104;
+    let x109 = ic31 * x5;
+    let x110 = ic31 * x4;
+    let x111 = u5 + u6 + x94;
+    let pr92 = id22 * x111;
+    let x112 = x98 * pr92;
+    let pr76 = u3 * x11;
+    let x113 = pr76;
+    let x114 = x7 * pr19;
+    let x115 = u5 * x6;
+    let x116 = u3 * x9 + x6 * pr19 + u5 * x7;
+    let x117 = x113 - x114 + x115;
+    let x118 = u7 + x95 + x96;
+    let x119 = x5 * x118;
+    let x120 = x8 * x116;
+    let x121 = x10 * x117;
+    let pr32 = x3 * x4;
+    let x122 = x118 * pr32;
+    let x123 = x7 * x116;
+    let x124 = x6 * x117;
+    let x125 = x4 * x118;
+    let x126 = x6 * x116;
+    let x127 = x126 - x7 * x117;
+    let x128 = u7 * x116;
+    let x129 = ie11 * x116 + ie31 * x118;
+    let x130 = ie31 * x116 + ie33 * x118;
+    let x131 = x117 * x130;
+    let pr93 = ie22 * x117;
+    let x132 = x118 * pr93;
+    let x133 = x118 * x129;
+    let x134 = x116 * x130;
+    let x135 = x116 * pr93;
+    let x136 = x117 * x129;
+    let x137 = ie11 * x9;
+    let pr43 = x2 * x4;
+    let x138 = ie31 * pr43;
+    let x139 = x137 + x138;
+    let x140 = ie31 * x9;
+    let x141 = ie33 * pr43;
+    let x142 = ie11 * pr33;
+    let x143 = ie31 * x5;
+    let x144 = ie31 * pr33;
+    let x145 = u8 + x113 - x114 + x115;
+    let x146 = x10 * x145;
+    let x147 = x6 * x145;
+    let x148 = x126 - x7 * x145;
+    let pr94 = if22 * x145;
+    let x149 = x118 * pr94;
+    let x150 = x116 * pr94;
+    let x151 = if22 * x11;
+    let x152 = u9 + x29 * pr15 + u4 * x28;
+    let pr96 = x2 * x29;
+    let x153 = ih11 * pr96;
+    let x154 = ih11 * x28;
+    let x155 = ih31 * x28;
+    let x156 = u3 * x37;
+    let x157 = u4 * x34;
+    let x158 = u5 * x32;
+    let x159 = u11 + x156 + x157 - x158;
+    let x160 = ij33 * x37;
+    let x161 = ij33 * x34;
+    let x162 = ij33 * x32;
+    let x163 = ij31 * x26;
+    let x164 = ij11 * x26.powi(2i32);
+    let x165 = ij22 * x27.powi(2i32);
+    let pr2 = x22 * x29;
+    let x166 = d5 * pr2;
+    let pr7 = x22 * x28;
+    let x167 = d5 * pr7;
+    let x168 = mc + md + me + mf + mh + mj;
+    let x169 = mc * x54;
+    let heading_ux = u1 * x0 + u2 * x1;
+    let heading_uy = u2 * x0 - u1 * x1;
+    let x170 = x15 + x65 + x3 * (rr + x16 - x71);
+    let x171 = rr + x16 - x17;
+    let x172 = x3 * x171;
+    let x173 = x15 + x172;
+    let x174 = x2 * x23 + x3 * pr7;
+    let x175 = l6 * x174;
+    let x176 = x3 * (rr - x31 - x43) - x175;
+    let x177 = x21 * x26 + x27 * pr46;
+    let x178 = x20 * x26 - x27 * pr47;
+    let x179 = x4 * x177 - x5 * x178;
+    let x180 = x2 * pr6 - x3 * x179;
+    let x181 = d5 * x174;
+    let x182 = x175 - x181 + x48 * x174;
+    let x183 = rr - x31;
+    let x184 = x3 * x183;
+    let x185 = l7 * x180;
+    let x186 = x38 + x181 - x184 - x185 + bfr01 * x182;
+    let pr35 = x6 * x70;
+    let x187 = d1 + pr35;
+    let x188 = x5 * x187;
+    let x189 = x71 - x188;
+    let x190 = d4 + pr67;
+    let x191 = x46 + x20 * x190;
+    let x192 = x44 - x21 * x190;
+    let x193 = x4 * x191 - x5 * x192;
+    let x194 = d4 + x49 + x87;
+    let x195 = l7 * x177;
+    let x196 = x20 * x194 + x195;
+    let x197 = l7 * x178;
+    let x198 = x21 * x194 - x197;
+    let x199 = x4 * x196 + x5 * x198;
+    let pr4 = x23 * x29;
+    let x200 = x40 * pr2 - x83 * pr4;
+    let x201 = x84 - x85 + pr4 * pr38;
+    let x202 = x21 * x27 - x26 * pr46;
+    let x203 = x20 * x27 + x26 * pr47;
+    let x204 = x4 * x203 + x5 * x202;
+    let x205 = bfr01 - 1.0;
+    let x206 = x5 * x69 + x4 * x187;
+    let x207 = l6 * pr2;
+    let x208 = x30 - l5 * x28 + x207;
+    let x209 = x4 * x178 + x5 * x177;
+    let x210 = x30 - l8 * x34 + x166 - l7 * x209;
+    let pr55 = me * x206;
+    let x211 = pr55;
+    let x212 = mf * x79;
+    let x213 = rr - x71 + x188;
+    let x214 = rr - x17 + x76;
+    let x215 = l6 * pr7;
+    let x216 = rr - x31 - x43 - x215;
+    let x217 = rr - x31 - l8 * x35 - x167 - l7 * x179;
+    let x218 = d5 * x23 + x39 - x92;
+    let pr42 = mc * x58;
+    let pr29 = rr * md;
+    let x219 = pr42 + pr29;
+    let x220 = x5 * x191 + x4 * x192;
+    let x221 = x4 * x198 - x5 * x196;
+    let pr8 = x23 * x28;
+    let x222 = x2 * x22 - x3 * pr8;
+    let x223 = x40 * pr7 - x83 * pr8;
+    let x224 = x89 - x90 - pr8 * pr38;
+    let x225 = x5 * x203 - x4 * x202;
+    let pr5 = x26 * x33;
+    let x226 = x2 * pr5 - x3 * x225;
+    let x227 = x206.powi(2i32);
+    let x228 = x2 * (x109 - ic33 * x4);
+    let x229 = x110 - ic11 * x5;
+    let x230 = x3 * x23 - x2 * pr7;
+    let x231 = ih31 * x230;
+    let x232 = x153 - x231;
+    let x233 = x3 * x22 + x2 * pr8;
+    let x234 = ih31 * pr96 - ih33 * x230;
+    let x235 = x3 * pr6 + x2 * x179;
+    let x236 = ij31 * x37 + ij11 * x235;
+    let x237 = x3 * pr5 + x2 * x225;
+    let x238 = ij31 * x235;
+    let x239 = x160 + x238;
+    let x240 = ie22 * x11 + x151;
+    let x241 = ic22 + id22;
+    let x242 = ie33 + if11;
+    let x243 = x26 * x236;
+    let pr69 = ij22 * x27;
+    let x244 = x237 * pr69;
+    let x245 = ih31 * pr2;
+    let x246 = ih33 * pr2;
+    let x247 = ij31 * x34 + ij11 * x209;
+    let x248 = ij31 * x209;
+    let x249 = x161 + x248;
+    let x250 = ie22 + if22;
+    let x251 = x26 * x247;
+    let x252 = x204 * pr69;
+    let x253 = ij31 * x32 - ij11 * pr6;
+    let x254 = ij31 * pr6;
+    let x255 = pr5 * pr69;
+    let x256 = x26 * x253;
+    let pr113 = u9 * pr8;
+    let x257 = pr113;
+    let x258 = u5 * pr2 - x257;
+    let pr21 = u9 * x22;
+    let x259 = x2 * pr21 + x3 * x258 - u4 * x230;
+    let x260 = l6 * x259;
+    let x261 = x81 * pr3;
+    let pr1 = u5 * x4;
+    let x262 = x82 * pr1;
+    let pr17 = l6 * x23;
+    let pr114 = u9 * pr17;
+    let x263 = 2.0 * (x20 * pr114) - u5 * x82;
+    let x264 = 2.0 * (x21 * pr114) + u5 * x81;
+    let pr9 = u4 * x2;
+    let x265 = x183 * pr9;
+    let pr20 = u5 * x3;
+    let x266 = pr20 * pr118;
+    let pr18 = u4 * x3;
+    let pr115 = u9.powi(2i32) * l6;
+    let x267 = u3
+        * (pr17 * pr18 - l5 * (x29 * pr9 - x28 * pr20) - x260 - u3 * x208 + x216 * pr9
+            + x3 * (x261 - x262) + x265 - u9 * l6 * x222 - x266) + x263 * pr1
+        + x264 * pr3 - pr2 * pr115;
+    let x268 = u9 * x32 + u10 * x32;
+    let x269 = u11 * pr5;
+    let x270 = x27 * x268;
+    let x271 = x269 - x270;
+    let x272 = u9 * x33;
+    let x273 = u10 * x33;
+    let x274 = x272 + x273;
+    let pr37 = u11 * x26;
+    let x275 = x27 * x274 + x32 * pr37;
+    let pr64 = u11 * x27;
+    let x276 = x21 * pr64 - x20 * x275;
+    let x277 = x20 * pr64 + x21 * x275;
+    let x278 = u5 * x209 + x4 * x276 - x5 * x277;
+    let pr71 = x21 * x268;
+    let pr70 = x20 * x268;
+    let x279 = x5 * pr71 + x4 * pr70 + u5 * x34;
+    let x280 = u4 * x217;
+    let pr79 = u4 * bfr01;
+    let x281 = (x167 - x215 - x48 * pr7) * pr79;
+    let x282 = d4 + x49;
+    let x283 = u5 * (l8 * pr39 + x195 + x20 * x282);
+    let pr127 = x22 * x48;
+    let pr80 = u5 * bfr01;
+    let x284 = (x20 * pr66 - x47 - x20 * pr127) * pr80;
+    let x285 = x283 - x284;
+    let x286 = u5 * (l8 * pr40 - x197 + x21 * x282);
+    let x287 = (x21 * pr66 - x45 - x21 * pr127) * pr80;
+    let x288 = x286 - x287;
+    let x289 = x5 * x285;
+    let x290 = x4 * x288;
+    let x291 = u9 * x83;
+    let x292 = u10 * pr38;
+    let x293 = x291 + x292;
+    let x294 = d5 * x259;
+    let x295 = x40 * pr21 - x23 * x293;
+    let pr116 = u10 * x93;
+    let pr36 = u9 * x23;
+    let pr119 = d5 * pr36;
+    let pr0 = l7 * x205;
     let pr13 = u11 * pr0;
-    let x356 = x346 - x347 - l7 * x336 - l8 * pr71 + x21 * x355 - x21 * pr120
-        - x21 * pr123 + x231 * pr13;
-    let x357 = x343 - x344 - l7 * x337 + l8 * pr72 - x22 * x355 + x22 * pr120
-        + x22 * pr123 + x232 * pr13;
-    let pr46 = u9 * x41;
-    let pr125 = l7 * pr38;
-    let pr135 = x27 * pr13;
-    let x358 = pr46 + x26 * pr125 + 2.0 * (u10 * x41) - x26 * pr135;
-    let x359 = x25 * pr125 - x351 - x352 - 2.0 * (u10 * (x42 + x43)) - x25 * pr135;
-    let x360 = x27 * (u11 * l7 - pr13) - u10 * l8;
-    let pr121 = u10.powi(2i32) * pr14;
-    let pr42 = u3 * bfr01;
-    let pr116 = u9 * x359;
-    let pr65 = u10 * x360;
-    let pr67 = u11.powi(2i32) * pr0;
-    let x361 = x65 * pr121
+    let x296 = x286 - x287 - l7 * x276 - l8 * pr70 + x20 * x295 - x20 * pr116
+        - x20 * pr119 + x202 * pr13;
+    let x297 = x283 - x284 - l7 * x277 + l8 * pr71 - x21 * x295 + x21 * pr116
+        + x21 * pr119 + x203 * pr13;
+    let pr45 = u9 * x40;
+    let pr121 = l7 * pr37;
+    let pr129 = x26 * pr13;
+    let x298 = pr45 + x25 * pr121 + 2.0 * (u10 * x40) - x25 * pr129;
+    let x299 = x24 * pr121 - x291 - x292 - 2.0 * (u10 * (x41 + x42)) - x24 * pr129;
+    let x300 = x26 * (u11 * l7 - pr13) - u10 * l8;
+    let pr117 = u10.powi(2i32) * pr14;
+    let pr41 = u3 * bfr01;
+    let pr112 = u9 * x299;
+    let pr63 = u10 * x300;
+    let pr62 = u9 * pr4;
+    let pr65 = u11.powi(2i32) * pr0;
+    let x301 = x59 * pr117
         + u3
-            * (x314 - x315 + l7 * (x3 * x331 + x4 * x338 - u4 * x245)
-                - l8 * (u4 * x38 + x3 * x334 - x4 * x339) - u3 * x183
-                + (x172 - x175 - x49 * pr3) * pr42 + x3 * (x340 + x341) + x207 * pr29
-                + x4 * (x349 - x350) - x224 * x353 - x177 * pr46
-                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr14) - x354 + x236 * pr13)
-        - (x309 + x49 * x308 - x354) * pr42 + x357 * pr2 + pr3 * pr116 - x35 * pr65
-        - x356 * pr1 - x358 * pr64 - x182 * pr67;
-    let x362 = d5 * x307;
-    let x363 = x5 * x337;
-    let x364 = x6 * x336;
-    let x365 = u5 * x184;
-    let x366 = u5 * x36;
-    let x367 = x6 * pr71;
-    let x368 = x5 * pr72;
-    let x369 = d5 * x320;
-    let x370 = u3
-        * (x322 - l7 * (x363 + x364 - x365) + l8 * (x366 - x367 + x368) + x187 * pr42
-            + u3 * (x39 + x186 - x189 - x190) + x5 * x345 + x6 * x348 - pr3 * pr46
-            + x353 * pr4 + u10 * (x90 - x91) + x369 + x233 * pr13)
-        + (x321 + x49 * x320 - x369) * pr42;
-    let x371 = u10.powi(2i32) * pr124 - x3 * x370 + x358 * pr21 + x33 * pr65
-        + (x317 + x49 * x307 - x362) * pr81 + x359 * pr37 - pr6 * pr67
+            * (x265 - x266 + l7 * (x2 * x271 + x3 * x278 - u4 * x235)
+                - l8 * (u4 * x37 + x2 * x274 - x3 * x279) - u3 * x210
+                + (x166 - x207 - x48 * pr2) * pr41 + x2 * (x280 + x281) + x218 * pr18
+                + x3 * (x289 - x290) - x222 * x293 - x174 * pr45
+                - u10 * (l8 * (x2 * x33 - x3 * x60) + x36 * pr14) - x294 - x226 * pr13)
+        - (x260 + x48 * x259 - x294) * pr41 + x297 * pr3 + pr2 * pr112 - x34 * pr63
+        - x296 * pr1 - x298 * pr62 - x209 * pr65;
+    let x302 = u3
+        * (u3 * x54 + 2.0 * (x54 * pr20) - x57 * pr9 + x2 * (u4 * rr + u4 * x58))
+        + u5.powi(2i32) * x54;
+    let x303 = u7 * x5;
+    let x304 = u4 + x303;
+    let x305 = x6 * pr1;
+    let x306 = x305 - x7 * x304;
+    let x307 = x3 * x306;
+    let x308 = u7 + x96;
+    let x309 = x308 * pr12;
+    let x310 = x307 + x309;
+    let x311 = rr - x17 - x66 + x67 + x76;
+    let x312 = x69 * pr3;
+    let x313 = x187 * pr1;
+    let pr11 = x7 * x70;
+    let x314 = u5 * x69 - 2.0 * (u7 * pr11);
+    let x315 = x171 * pr9;
+    let x316 = (x13 + x14) * pr20;
+    let x317 = d3 * x310;
+    let x318 = u5.powi(2i32) * x187 + u7.powi(2i32) * pr35;
+    let pr86 = u7 * x10;
+    let x319 = u3
+        * (l3 * x310 - l4 * (x4 * pr9 - x3 * pr3) + u3 * (x14 + x63 + x64 + x78)
+            + x311 * pr9 - pr11 * pr18 + x3 * (x312 + x313) + x315 + x316 + x317
+            + x70 * pr86) + x4 * x318 + x314 * pr3;
+    let x320 = x75 * pr1;
+    let x321 = x68 - 2.0 * x74;
+    let pr87 = u7.powi(2i32) * d3;
+    let x322 = x6 * pr87 + u5.powi(2i32) * x75;
+    let x323 = x4 * x322 + x321 * pr3
+        - u3
+            * (pr10 * pr18 - x315 - x316 - u3 * x79 - x214 * pr9 - x3 * (x72 + x320)
+                - d3 * (x307 + x309 + pr86));
+    let pr54 = rr * x3;
+    let pr101 = x3 * x57;
+    let x324 = u3 * (pr54 - pr101) - 2.0 * (u5 * x57);
+    let x325 = 2.0 * (u4 * u5 * x54) - x324 * pr15;
+    let x326 = u4.powi(2i32) * x58 + x324 * pr27 - u5.powi(2i32) * x57;
+    let x327 = u3.powi(2i32) + u4.powi(2i32);
+    let x328 = pr51 + u7 * x70;
+    let x329 = u5 * x77;
+    let pr34 = x4 * x7;
+    let pr84 = u7 * l3;
+    let x330 = pr34 * pr84 - u5 * (x66 - x67) + u3 * (x15 + x65 - l4 * pr32 + x172)
+        - x69 * pr1 + x187 * pr3 + x328 * pr34 - x329;
+    let x331 = u5 * x79;
+    let pr106 = x5 * x7;
+    let x332 = x330 * pr15 + u7.powi(2i32) * pr11
         + u4
-            * (x324 - u4 * x207 - x349 + x350 - l7 * x338 - l8 * x339 + pr7 * pr46
-                - x353 * pr8 + u10 * (x95 - x96) + x362 - x235 * pr13);
-    let x372 = x66 * pr121
+            * (pr84 * pr106 + u4 * pr11 - x312 - x313 - u5 * (x63 + x64) - x331
+                + x328 * pr106);
+    let x333 = u4 * (u4 * x311 + 2.0 * (u7 * pr35)) + x5 * x318 + x330 * pr27
+        - x314 * pr1;
+    let x334 = d2 * pr1 - 2.0 * x50 + x329 - u3 * x173 - x75 * pr3;
+    let x335 = u4 + 2.0 * x303;
+    let x336 = u7.powi(2i32) * pr10 - u4 * (x72 + x320 + x331 - x335 * pr10)
+        - x334 * pr15;
+    let x337 = u4 * (2.0 * x73 + u4 * x214) + x5 * x322 - x334 * pr27 - x321 * pr1;
+    let x338 = l6 * x258;
+    let x339 = u5 * pr7;
+    let x340 = pr62;
+    let x341 = x339 + x340;
+    let x342 = l6 * x341;
+    let pr49 = u5 * x28;
+    let x343 = d4 * pr49;
+    let pr50 = u5 * x29;
+    let pr100 = x3 * x29;
+    let x344 = x342 + l5 * pr50 + u3 * (l5 * pr100 + x175 - x184) + x81 * pr1 + x82 * pr3
+        + x343 + l6 * pr62;
+    let x345 = d4 * pr50;
+    let x346 = u9.powi(2i32) * pr17
+        + u4 * (x261 - x262 + l5 * pr49 - x338 + l6 * (x257 + u4 * x23) - x345)
+        + x344 * pr15;
+    let x347 = u4 * (2.0 * (l6 * pr21) - u4 * x216) + x344 * pr27 - x263 * pr3
+        + x264 * pr1 + pr7 * pr115;
+    let x348 = d5 * x258;
+    let x349 = x4 * x277;
+    let x350 = x5 * x276;
+    let x351 = u5 * x179;
+    let x352 = u5 * x35;
+    let x353 = x5 * pr70;
+    let x354 = x4 * pr71;
+    let x355 = d5 * x341;
+    let x356 = u3
+        * (x343 - l7 * (x349 + x350 - x351) + l8 * (x352 - x353 + x354) + x182 * pr41
+            + u3 * (x38 + x181 - x184 - x185) + x4 * x285 + x5 * x288 - pr2 * pr45
+            + x293 * pr4 + u10 * (x84 - x85) + x355 + x204 * pr13)
+        + (x342 + x48 * x341 - x355) * pr41;
+    let x357 = u10.powi(2i32) * pr120
+        - u4
+            * (u4 * x218 + x289 - x290 - x345 + l7 * x278 + l8 * x279 - pr7 * pr45
+                + x293 * pr8 - u10 * (x89 - x90) - x348 + x225 * pr13) - x2 * x356
+        + x298 * pr21 + x32 * pr63 + (x338 + x48 * x258 - x348) * pr79 + x299 * pr36
+        - pr6 * pr65;
+    let x358 = x60 * pr117
         + u4
-            * (x41 * pr37 - x340 - x341 - l7 * x331 + l8 * x334 + x23 * x353
-                + u10 * (x93 + x94) + d5 * pr21 + pr5 * pr13) + x4 * x370 + x357 * pr1
-        + x358 * pr117 - x36 * pr65 + x356 * pr2 - pr7 * pr116 - x184 * pr67;
-    let x373 = x4 * x372 - x3 * x371;
-    let x374 = x4 * x106;
-    let x375 = u4 + x6 * x104 - x5 * x103;
-    let x376 = u5 * x3;
-    let x377 = x3 * x105 - x374 + x376;
-    let x378 = x375 * pr25;
-    let x379 = 2.0 * u5 + x100;
-    let x380 = x107 - u3 * (x5 * x377 - x378) - x379 * pr30;
-    let x381 = x375 * pr34;
-    let x382 = x108 - u3 * (x381 + x6 * x377) + x379 * pr20;
-    let x383 = ic11 * x380;
-    let x384 = ic31 * x382;
-    let x385 = u4 * x106 - x375 * pr15;
-    let x386 = x3 * x117 - x374 + x376;
-    let x387 = 2.0 * u5 + u6 + x100;
-    let x388 = id11 * (x107 - x387 * pr30 + u3 * (x378 - x5 * x386) + x104 * x117);
-    let x389 = x285 * pr102;
-    let x390 = x3 * x283;
-    let x391 = x5 * x133;
-    let x392 = x125 + x391;
-    let x393 = u5 * (2.0 * u7 + x101);
-    let pr77 = u3 * x5;
-    let x394 = x393 - (x126 + x127 - x128) * pr77 - (x129 + x130) * pr30;
-    let x395 = pr87;
-    let x396 = x131 - x6 * x133 + x395;
-    let pr80 = u4 * x8;
-    let x397 = u7 * x123 - x7 * x394 - u3 * (x389 - x390 + x9 * x392) + x396 * pr80;
-    let x398 = u5 * x133
-        + u3 * ((u4 + x125 + x391) * pr34 + x6 * (x126 + x127 - x128 + x376))
-        - (u5 + x129 + x130) * pr20;
-    let x399 = ie31 * x398;
-    let x400 = ie11 * x397;
-    let x401 = x8 * pr1;
-    let x402 = x7 * x281 + x401;
-    let x403 = x3 * x402;
-    let x404 = x285 * pr103;
-    let x405 = x403 - x404;
-    let pr79 = u4 * x7;
-    let x406 = ie22 * (x134 + u3 * (x403 - x404 + x11 * x392) - x396 * pr79 - x8 * x394);
-    let x407 = ie33 * x398;
-    let x408 = ie31 * x397;
-    let x409 = x5 * x154;
-    let x410 = x125 + x409;
-    let x411 = x393 - (x126 - x128 + x152) * pr77 - (x129 + x153) * pr30;
-    let x412 = x131 + x395 - x6 * x154;
-    let x413 = if11
-        * (u7 * x151 - x7 * x411 - u3 * (x389 - x390 + x9 * x410) + x412 * pr80
-            - x124 * x151);
-    let x414 = x134 + u3 * (x403 - x404 + x11 * x410) - x412 * pr79 - x8 * x411;
-    let x415 = if11
-        * (u5 * x154
-            + u3 * ((u4 + x125 + x409) * pr34 + x6 * (x126 - x128 + x152 + x376))
-            - (u5 + x129 + x153) * pr20 + x122 * x151);
-    let pr83 = u5 * x23;
-    let x416 = pr83 + u3 * x243 - u4 * pr4;
-    let pr84 = u5 * x24;
-    let x417 = pr84 + u3 * x240 + u4 * pr3;
-    let x418 = x158 * pr104 - x224 * x416 - x177 * x417;
-    let x419 = x29 * x158 + x417 * pr3 - x416 * pr4;
-    let x420 = x30 * x158 + x416 * pr8 - x417 * pr7;
-    let x421 = x23 * x416 + x24 * x417;
-    let x422 = x24 * x416 - x23 * x417;
-    let x423 = x22 * x158 + x21 * x422;
-    let x424 = x21 * x158 - x22 * x422;
-    let x425 = u9 + x22 * x423 + x21 * x424;
-    let x426 = u4 * (x318 + x319 + x24 * x420 + x421 * pr7) + u9 * x416 - x425 * pr83
-        - u3 * (x4 * pr21 - x3 * x307 + u4 * x177 + x418 * pr3 + x177 * x419);
-    let x427 = u3 * (x4 * (u4 * x30 + x30 * x419) + x3 * pr50 - x29 * x418)
-        - u4 * (pr51 + x30 * x421) - u5 * (x21 * x423 - x22 * x424);
-    let x428 = ih31 * x158 - ih33 * x417;
-    let x429 = ih31 * x426;
-    let x430 = ih11 * x427;
-    let x431 = x416 * x428;
-    let pr130 = ih22 * x416;
-    let x432 = x417 * pr130;
-    let x433 = x429 - x430 + x431 + x432;
-    let x434 = ih11 * x158 - ih31 * x417;
-    let x435 = ih22
-        * (u4 * (u5 * pr8 - u9 * pr3 + x421 * pr8 - x23 * x420) + u9 * x417 - x425 * pr84
+            * (x40 * pr36 - x280 - x281 - l7 * x271 + l8 * x274 + x22 * x293
+                + u10 * (x87 + x88) + d5 * pr21 + pr5 * pr13) + x3 * x356 + x297 * pr1
+        + x298 * pr113 - x35 * pr63 + x296 * pr3 - pr7 * pr112 - x179 * pr65;
+    let x359 = x3 * x100;
+    let x360 = u4 + x5 * x98 - x4 * x97;
+    let x361 = u5 * x2;
+    let x362 = x2 * x99 - x359 + x361;
+    let x363 = x360 * pr24;
+    let x364 = 2.0 * u5 + x94;
+    let x365 = x101 - u3 * (x4 * x362 - x363) - x364 * pr28;
+    let x366 = x360 * pr32;
+    let x367 = x102 - u3 * (x366 + x5 * x362) + x364 * pr19;
+    let x368 = ic11 * x365;
+    let x369 = ic31 * x367;
+    let x370 = u4 * x100 - x360 * pr15;
+    let x371 = x2 * x111 - x359 + x361;
+    let x372 = 2.0 * u5 + u6 + x94;
+    let x373 = id11 * (x101 - x372 * pr28 + u3 * (x363 - x4 * x371) + x98 * x111);
+    let x374 = x308 * pr98;
+    let x375 = x2 * x306;
+    let x376 = x4 * x127;
+    let x377 = x119 + x376;
+    let x378 = u5 * (2.0 * u7 + x95);
+    let pr75 = u3 * x4;
+    let x379 = x378 - (x120 + x121 - x122) * pr75 - (x123 + x124) * pr28;
+    let x380 = pr85;
+    let x381 = x125 - x5 * x127 + x380;
+    let pr78 = u4 * x7;
+    let x382 = u7 * x117 - x6 * x379 - u3 * (x374 - x375 + x8 * x377) + x381 * pr78;
+    let x383 = u5 * x127
+        + u3 * ((u4 + x119 + x376) * pr32 + x5 * (x120 + x121 - x122 + x361))
+        - (u5 + x123 + x124) * pr19;
+    let x384 = ie31 * x383;
+    let x385 = ie11 * x382;
+    let x386 = x7 * pr1;
+    let x387 = x6 * x304 + x386;
+    let x388 = x2 * x387;
+    let x389 = x308 * pr99;
+    let x390 = x388 - x389;
+    let pr77 = u4 * x6;
+    let x391 = ie22 * (x128 + u3 * (x388 - x389 + x10 * x377) - x381 * pr77 - x7 * x379);
+    let x392 = ie33 * x383;
+    let x393 = ie31 * x382;
+    let x394 = x4 * x148;
+    let x395 = x119 + x394;
+    let x396 = x378 - (x120 - x122 + x146) * pr75 - (x123 + x147) * pr28;
+    let x397 = x125 + x380 - x5 * x148;
+    let x398 = if11
+        * (u7 * x145 - x6 * x396 - u3 * (x374 - x375 + x8 * x395) + x397 * pr78
+            - x118 * x145);
+    let x399 = x128 + u3 * (x388 - x389 + x10 * x395) - x397 * pr77 - x7 * x396;
+    let x400 = if11
+        * (u5 * x148
+            + u3 * ((u4 + x119 + x394) * pr32 + x5 * (x120 - x122 + x146 + x361))
+            - (u5 + x123 + x147) * pr19 + x116 * x145);
+    let pr81 = u5 * x22;
+    let x401 = pr81 + u3 * x233 - u4 * pr4;
+    let pr82 = u5 * x23;
+    let x402 = pr82 + u3 * x230 + u4 * pr2;
+    let x403 = x152 * pr100 - x222 * x401 - x174 * x402;
+    let x404 = x28 * x152 + x402 * pr2 - x401 * pr4;
+    let x405 = x29 * x152 + x401 * pr8 - x402 * pr7;
+    let x406 = x22 * x401 + x23 * x402;
+    let x407 = x23 * x401 - x22 * x402;
+    let x408 = x21 * x152 + x20 * x407;
+    let x409 = x20 * x152 - x21 * x407;
+    let x410 = u9 + x21 * x408 + x20 * x409;
+    let x411 = u4 * (x339 + x340 + x23 * x405 + x406 * pr7) + u9 * x401 - x410 * pr81
+        - u3 * (x3 * pr21 - x2 * x258 + u4 * x174 + x403 * pr2 + x174 * x404);
+    let x412 = u3 * (x3 * (u4 * x29 + x29 * x404) + x2 * pr49 - x28 * x403)
+        - u4 * (pr50 + x29 * x406) - u5 * (x20 * x408 - x21 * x409);
+    let x413 = ih31 * x152 - ih33 * x402;
+    let x414 = ih31 * x411;
+    let x415 = ih11 * x412;
+    let x416 = x401 * x413;
+    let pr124 = ih22 * x401;
+    let x417 = x402 * pr124;
+    let x418 = x414 - x415 + x416 + x417;
+    let x419 = ih11 * x152 - ih31 * x402;
+    let x420 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr2 + x406 * pr8 - x22 * x405) + u9 * x402 - x410 * pr82
             - u3
-                * (x4 * pr37 - u4 * x224 - x3 * (u5 * pr4 + u9 * pr7) - x224 * x419
-                    + x418 * pr4)) - x158 * x428 - x417 * x434;
-    let x436 = ih33 * x426 - ih31 * x427 + x158 * pr130 - x416 * x434;
-    let x437 = u9 + u10;
-    let x438 = u3 * x247 + u5 * pr5 - u4 * x233 - x28 * x437;
-    let x439 = x27 * x437 + u3 * x245 + u4 * x182 + u5 * pr6;
-    let x440 = x35 * x165 + x182 * x439 - x233 * x438;
-    let x441 = x37 * x165 - x185 * x439 + x236 * x438;
-    let x442 = x33 * x165 - x439 * pr6 - x438 * pr5;
-    let x443 = x36 * x165 + x184 * x439 + x235 * x438;
-    let x444 = x165 * pr40 + x181 * x439 - x231 * x438;
-    let x445 = x165 * pr41 - x180 * x439 + x232 * x438;
-    let x446 = x28 * x439 + x27 * x438;
-    let x447 = x26 * x165 - x25 * x446;
-    let x448 = x25 * x165 + x26 * x446;
-    let x449 = u9 * (u11 + x25 * x448 + x26 * x447)
-        + u10 * (2.0 * u11 + x162 + x163 - x164);
-    let x450 = u3 * (u4 * x185 + x4 * x331 - x3 * x338 + x185 * x440 + x182 * x441)
-        + u5 * (x329 - x330 + x180 * x444 + x181 * x445) - u11 * x438
-        - u4 * (x363 + x364 - x365 + x443 * pr6 + x184 * x442) - x28 * x449;
-    let x451 = u4 * (x366 - x367 + x368 + x33 * x443 - x36 * x442)
-        + u9 * (x26 * x448 - x25 * x447) + u10 * x446
-        - u5 * (x332 + x333 + x444 * pr41 - x445 * pr40)
-        - u3 * (x4 * x334 + x3 * x339 + u4 * x37 + x37 * x440 - x35 * x441);
-    let x452 = ij33 * x165 + ij31 * x439;
-    let pr132 = ij22 * x438;
-    let x453 = ij11 * x450 + ij31 * x451 + x438 * x452 - x165 * pr132;
-    let x454 = x27 * x328;
-    let x455 = u11 * pr6;
-    let x456 = x27 * x334 - x33 * pr66;
-    let x457 = x21 * pr38 + x22 * x456;
-    let x458 = x22 * pr38 - x21 * x456;
-    let x459 = ij31 * x165 + ij11 * x439;
-    let x460 = ij22
-        * (u4 * (u5 * x235 - x5 * x457 - x6 * x458 - x443 * pr5 - x235 * x442)
-            + u11 * x439 - u5 * (x454 + x455 + x232 * x444 + x231 * x445)
-            - u3
-                * (x4 * (x454 + x455) - x3 * (u5 * x233 + x6 * x457 - x5 * x458)
-                    + u4 * x236 + x233 * x441 + x236 * x440) - x27 * x449) + x165 * x459
-        - x439 * x452;
-    let x461 = ij31 * x450;
-    let x462 = ij33 * x451;
-    let x463 = x439 * pr132;
-    let x464 = x438 * x459;
-    let x465 = x461 + x462 + x463 - x464;
-    let x466 = x105 * x109 + x103 * pr95 + x103 * pr96 - x141 + x142 - x156 - ic31 * x380
-        - ic33 * x382
-        - id11 * (x108 - u3 * (x381 + x6 * x386) + x387 * pr20 + x103 * x117) + x407
-        + x408 + x415;
-    let x467 = id22 * x385;
-    let x468 = x137 - x138 - x155 - x399 - x400 - x413;
-    let pr57 = if22 * x414;
-    let x469 = x139 - x140 + x406 + pr57;
-    let x470 = x27 * x453;
-    let x471 = x28 * x460;
-    let x472 = x4 * ir0 - x7 * x12 * ir0;
-    let x473 = x15 + x5 * x57;
-    let x474 = rr - x18 + x58;
-    let x475 = 2.0 * u7 + x102;
-    let pr85 = u5.powi(2i32) * x6;
-    let pr53 = u7 * x12;
-    let x476 = pr24 * pr85 + u4 * (x4 * (2.0 * x401 + x7 * x303) + x475 * pr24)
-        - u7 * (2.0 * (pr1 * pr12) - pr53);
-    let x477 = x4 * x402 + x285 * pr24;
-    let pr63 = x12.powi(2i32) * x405;
-    let x478 = x405 * ir0 + pr63 * ir0.powi(3i32);
-    let x479 = rf * (x7 * pr53 * ir0 + x8 * x478);
-    let x480 = x80 - x479;
-    let x481 = x8 * pr53 * ir0;
-    let x482 = x7 * x478;
-    let x483 = x57 * pr1;
-    let m_0_0_ = x174;
-    let pr16 = x0 * x4;
-    let m_0_2_ = -(pr16 * pr43 - mh * (x1 * x176 - x0 * x179)
-        - mj * (x1 * x183 + x0 * x191) + mc * (x1 * x60 + x64 * pr16)
-        + me * (x0 * x192 + x1 * x194) + mf * (x0 * x197 + x1 * x85));
-    let pr93 = me * x200;
-    let pr94 = mf * x202;
-    let pr126 = mh * x205;
-    let pr127 = mj * x208;
-    let pr101 = x3 * x209;
-    let m_0_3_ = x1 * pr93 + x1 * pr94 - x1 * pr126 - x1 * pr127 - x1 * pr101;
-    let pr17 = x1 * x4;
-    let m_0_4_ = mc * (x0 * x63 - x60 * pr17) + mf * (x0 * x83 - x85 * pr17)
-        + me * (x0 * x210 - x194 * pr17) + mh * (x0 * x214 - x215 * pr17)
-        + mj * (x0 * x221 + x222 * pr17);
-    let pr109 = x5 * pr9;
-    let pr32 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * pr109 - x1 * x223) + (x0 * pr27 + x1 * x11) * pr32);
-    let pr18 = l6 * mh;
-    let m_0_8_ = (x1 * x224 + x0 * pr4) * pr18 + mj * (x1 * x227 - x0 * x225);
-    let m_0_9_ = mj * (x1 * x230 + x0 * x228);
+                * (x3 * pr36 - u4 * x222 - x2 * (u5 * pr4 + u9 * pr7) - x222 * x404
+                    + x403 * pr4)) - x152 * x413 - x402 * x419;
+    let x421 = ih33 * x411 - ih31 * x412 + x152 * pr124 - x401 * x419;
+    let x422 = u9 + u10;
+    let x423 = u3 * x237 + u5 * pr5 - u4 * x204 - x27 * x422;
+    let x424 = x26 * x422 + u3 * x235 + u4 * x209 + u5 * pr6;
+    let x425 = x34 * x159 + x209 * x424 - x204 * x423;
+    let x426 = x36 * x159 - x180 * x424 - x226 * x423;
+    let x427 = x32 * x159 - x424 * pr6 - x423 * pr5;
+    let x428 = x35 * x159 + x179 * x424 + x225 * x423;
+    let x429 = x159 * pr39 + x177 * x424 - x202 * x423;
+    let x430 = x159 * pr40 - x178 * x424 + x203 * x423;
+    let x431 = x27 * x424 + x26 * x423;
+    let x432 = x25 * x159 - x24 * x431;
+    let x433 = x24 * x159 + x25 * x431;
+    let x434 = u9 * (u11 + x24 * x433 + x25 * x432)
+        + u10 * (2.0 * u11 + x156 + x157 - x158);
+    let x435 = u3 * (u4 * x180 + x3 * x271 - x2 * x278 + x180 * x425 + x209 * x426)
+        + u5 * (x269 - x270 + x178 * x429 + x177 * x430) - u11 * x423
+        - u4 * (x349 + x350 - x351 + x428 * pr6 + x179 * x427) - x27 * x434;
+    let x436 = u4 * (x352 - x353 + x354 + x32 * x428 - x35 * x427)
+        + u9 * (x25 * x433 - x24 * x432) + u10 * x431
+        - u5 * (x272 + x273 + x429 * pr40 - x430 * pr39)
+        - u3 * (x3 * x274 + x2 * x279 + u4 * x36 + x36 * x425 - x34 * x426);
+    let x437 = ij33 * x159 + ij31 * x424;
+    let pr126 = ij22 * x423;
+    let x438 = ij11 * x435 + ij31 * x436 + x423 * x437 - x159 * pr126;
+    let x439 = x26 * x268;
+    let x440 = u11 * pr6;
+    let x441 = x26 * x274 - x32 * pr64;
+    let x442 = x20 * pr37 + x21 * x441;
+    let x443 = x21 * pr37 - x20 * x441;
+    let x444 = ij31 * x159 + ij11 * x424;
+    let x445 = ij22
+        * (u3
+            * (u4 * x226 - x3 * (x439 + x440) + x2 * (u5 * x204 + x5 * x442 - x4 * x443)
+                + x226 * x425 - x204 * x426)
+            + u4 * (u5 * x225 - x4 * x442 - x5 * x443 - x428 * pr5 - x225 * x427)
+            + u11 * x424 - u5 * (x439 + x440 + x203 * x429 + x202 * x430) - x26 * x434)
+        + x159 * x444 - x424 * x437;
+    let x446 = ij31 * x435;
+    let x447 = ij33 * x436;
+    let x448 = x424 * pr126;
+    let x449 = x423 * x444;
+    let x450 = x446 + x447 + x448 - x449;
+    let x451 = x99 * x103 + x97 * pr91 + x97 * pr92 - x135 + x136 - x150 - ic31 * x365
+        - ic33 * x367
+        - id11 * (x102 - u3 * (x366 + x5 * x371) + x372 * pr19 + x97 * x111) + x392
+        + x393 + x400;
+    let x452 = id22 * x370;
+    let x453 = x131 - x132 - x149 - x384 - x385 - x398;
+    let pr56 = if22 * x399;
+    let x454 = x133 - x134 + x391 + pr56;
+    let x455 = x26 * x438;
+    let x456 = x27 * x445;
+    let x457 = x3 * ir0 - x6 * x11 * ir0;
+    let x458 = x14 + x4 * x51;
+    let x459 = rr - x17 + x52;
+    let x460 = 2.0 * u7 + x96;
+    let pr83 = u5.powi(2i32) * x5;
+    let pr52 = u7 * x11;
+    let x461 = pr23 * pr83 + u4 * (x3 * (2.0 * x386 + x6 * x335) + x460 * pr23)
+        - u7 * (2.0 * (pr1 * pr12) - pr52);
+    let x462 = x3 * x387 + x308 * pr23;
+    let pr61 = x11.powi(2i32) * x390;
+    let x463 = x390 * ir0 + pr61 * ir0.powi(3i32);
+    let x464 = rf * (x6 * pr52 * ir0 + x7 * x463);
+    let x465 = x74 - x464;
+    let x466 = x7 * pr52 * ir0;
+    let x467 = x6 * x463;
+    let x468 = x51 * pr1;
+    let m_0_0_ = x168;
+    let pr105 = x3 * pr29;
+    let m_0_2_ = -(pr105 + x3 * pr42 + me * x170 + mf * x173 + mh * x176 - mj * x186);
+    let m_0_4_ = mc * x57 + mf * x77 + me * x189 + mh * x193 + mj * x199;
+    let pr30 = d3 * mf;
+    let m_0_6_ = -((me * x70 + pr30) * pr34);
+    let pr16 = l6 * mh;
+    let m_0_8_ = -(mj * x200 - pr4 * pr16);
+    let m_0_9_ = mj * x201;
     let pr22 = mj * pr0;
-    let m_0_10_ = -((x1 * x236 - x0 * x233) * pr22);
-    let m_1_1_ = x174;
-    let m_1_2_ = -(pr17 * pr43 - mc * (x0 * x60 - x64 * pr17)
-        - me * (x0 * x194 - x1 * x192) - mf * (x0 * x85 - x1 * x197)
-        + mh * (x1 * x179 + x0 * x176) + mj * (x0 * x183 - x1 * x191));
-    let m_1_3_ = x0 * pr101 + x0 * pr126 + x0 * pr127 - x0 * pr93 - x0 * pr94;
-    let m_1_4_ = mc * (x1 * x63 + x60 * pr16) + mf * (x1 * x83 + x85 * pr16)
-        + me * (x1 * x210 + x194 * pr16) + mh * (x1 * x214 + x215 * pr16)
-        + mj * (x1 * x221 - x222 * pr16);
-    let m_1_6_ = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr109 + x0 * x223);
-    let m_1_8_ = (x1 * pr4 - x0 * x224) * pr18 - mj * (x1 * x225 + x0 * x227);
-    let m_1_9_ = mj * (x1 * x228 - x0 * x230);
-    let m_1_10_ = (x1 * x233 + x0 * x236) * pr22;
-    let pr99 = x3 * x6;
-    let m_2_2_ = x10 * x145 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
-        + x3
-            * (x5 * (x146 + x147 + if11 * pr44 - x238) - x239 * pr99 + id11 * x3
-                + x30 * x242) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x192.powi(2i32) + x237)
-        + mf * (x86 + x197.powi(2i32)) + mh * (x179.powi(2i32) + x176.powi(2i32))
-        + mj * (x191.powi(2i32) + x183.powi(2i32)) + ih22 * x243.powi(2i32) + x245 * x246
-        + ij22 * x247.powi(2i32) + x38 * x249 - x240 * x244;
-    let pr58 = x3 * x60;
-    let pr61 = x3 * x194;
-    let pr107 = x4 * x194;
-    let pr59 = x3 * x85;
-    let pr106 = x4 * x85;
-    let pr60 = x3 * x176;
-    let pr45 = x4 * x176;
-    let pr33 = x3 * x183;
-    let pr26 = x4 * x183;
-    let pr129 = ih22 * x243;
-    let pr131 = ij22 * x233;
-    let m_2_3_ = pr56 * pr58
-        + x5 * (x3 * x239 + if11 * (pr99 + x7 * x10) + x7 * x145 - x8 * x250)
-        + x6 * (x146 + x147 - x238) + me * (x199 * pr61 - pr9 * pr107)
-        + mf * (x201 * pr59 - pr11 * pr106) + x29 * x242 + x182 * x246 + x35 * x249
-        - mh * (x204 * pr60 + pr19 * pr45) - mj * (x206 * pr33 + x207 * pr26)
-        - pr4 * pr129 - x244 * pr3 - x247 * pr131;
-    let m_2_4_ = x4 * x251 + x7 * x250 + x8 * (x143 + x144 + if11 * x10)
-        + mc * (x4 * x60.powi(2i32) - x64 * pr105)
-        + me * (x4 * x194.powi(2i32) - x192 * x210)
-        + mf * (x4 * x85.powi(2i32) - x83 * x197) + mj * (x222 * pr26 + x191 * x221)
-        + x23 * pr129 - x24 * x244 + x246 * pr6 + ij22 * x247 * pr5 - x33 * x249
-        - mh * (x179 * x214 + x215 * pr45);
-    let m_2_5_ = id22 * x4;
-    let pr62 = x5 * x76;
-    let pr73 = x76 * x194;
-    let m_2_6_ = x146 + x252 * pr44
-        + me * (x8 * (x192 * pr62 - pr25 * pr73) + pr12 * pr73)
-        + (x8 * (x5 * x197 - x85 * pr25) + x85 * pr12) * pr32;
-    let m_2_7_ = x157;
-    let m_2_8_ = x159 - x241 + (x23 * pr60 - pr8 * pr45 - x179 * pr4) * pr18
-        + mj * (x92 * pr33 + x226 * pr26 - x191 * x225) + x253 - x254;
-    let m_2_9_ = x253 - x254 + mj * (x191 * x228 + x97 * pr33 + x229 * pr26);
-    let m_2_10_ = x166 + x248 - (x235 * pr26 - x191 * x233 - pr5 * pr33) * pr22;
-    let pr134 = x24.powi(2i32) * x30.powi(2i32);
-    let m_3_3_ = id11 + mc * x64.powi(2i32) + x68
-        + x5
-            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x260)
-                + x7 * (x148 + x149))
-        + x6 * (x116 + ic33 * x6 + x150 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x199.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x201.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x204.powi(2i32))
-        + mj * (x206.powi(2i32) + x207.powi(2i32)) + x29 * (x160 - x255) + ih22 * pr134
-        + x182 * x257 + ij22 * x233.powi(2i32) + x35 * x259 - (x161 - x256) * pr3;
-    let pr128 = mj * x222;
-    let m_3_4_ = x8 * (x148 + x149 - x85 * pr32 - (ie22 - if11 + if22) * pr35)
-        + x257 * pr6 - x33 * x259 - me * x194 * pr9 - x207 * pr128 - ih22 * x24 * pr3
-        - pr5 * pr131 - x24 * (x161 - x256 - x215 * pr18);
-    let pr111 = x6 * x8.powi(2i32);
-    let m_3_6_ = x150 + x6 * x252 + me * (x199 * pr36 + x76.powi(2i32) * pr111)
-        + (d3 * pr111 + x7 * x201) * pr32;
-    let m_3_7_ = -(if22 * pr27);
-    let m_3_8_ = x160 - x255 + (l6 * x24.powi(2i32) * x29 - x23 * x204) * pr18 + x261
-        - mj * (x92 * x206 + x207 * x226) + x262;
-    let m_3_9_ = x261 + x262 - mj * (x97 * x206 + x207 * x229);
-    let m_3_10_ = x167 + x258 - (x206 * pr5 - x207 * x235) * pr22;
-    let pr136 = x27.powi(2i32) * x34.powi(2i32);
-    let m_4_4_ = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x260
-        + x8.powi(2i32) * (ie11 + if11) + me * (x237 + x210.powi(2i32))
-        + mh * (x214.powi(2i32) + x215.powi(2i32))
-        + mj * (x221.powi(2i32) + x222.powi(2i32)) + ij22 * pr136 - x263 * pr6
-        + x33 * (x168 - x264);
+    let m_0_10_ = x204 * pr22;
+    let m_1_2_ = x169 + x211 + x212 - mh * x208 - mj * x210;
+    let m_1_3_ = x2 * x219 + me * (x2 * x213 - x3 * pr11) + mh * (x3 * pr17 + x2 * x216)
+        + mj * (x2 * x217 + x3 * x218) - mf * (x3 * pr10 - x2 * x214);
+    let pr68 = mj * x221;
+    let pr122 = mh * x220;
+    let m_1_4_ = x3 * (x169 + x211 + x212 - pr68 + pr122);
+    let m_1_6_ = me * (x70 * pr12 - pr11 * pr24) + x10 * pr30;
+    let m_1_8_ = -(mj * (x2 * x86 + x3 * x223) + x222 * pr16);
+    let m_1_9_ = -(mj * (x2 * x91 + x3 * x224));
+    let m_1_10_ = -(x226 * pr22);
+    let pr95 = x2 * x5;
+    let m_2_2_ = x9 * x139 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
+        + x2
+            * (x4 * (x140 + x141 + if11 * pr43 - x228) - x229 * pr95 + id11 * x2
+                + x29 * x232) + x3.powi(2i32) * (ic22 + id22 + x62)
+        + mc * (x61 + x3.powi(2i32) * x58.powi(2i32)) + me * (x170.powi(2i32) + x227)
+        + mf * (x80 + x173.powi(2i32)) + mh * (x176.powi(2i32) + x208.powi(2i32))
+        + mj * (x186.powi(2i32) + x210.powi(2i32)) + ih22 * x233.powi(2i32) + x235 * x236
+        + ij22 * x237.powi(2i32) + x37 * x239 - x230 * x234;
+    let pr57 = x2 * x54;
+    let pr97 = x2 * x206;
+    let pr103 = x3 * x206;
+    let pr58 = x2 * x79;
+    let pr102 = x3 * x79;
+    let pr59 = x2 * x208;
+    let pr44 = x3 * x208;
+    let pr31 = x2 * x210;
+    let pr25 = x3 * x210;
+    let pr123 = ih22 * x233;
+    let pr125 = ij22 * x204;
+    let m_2_3_ = pr42 * pr57
+        + x4 * (x2 * x229 + if11 * (pr95 + x6 * x9) + x6 * x139 - x7 * x240)
+        + x5 * (x140 + x141 - x228) + me * (x213 * pr97 - pr11 * pr103)
+        + mf * (x214 * pr58 - pr10 * pr102) + x28 * x232 + x209 * x236 + x34 * x239
+        - mh * (x216 * pr59 + pr17 * pr44) - mj * (x217 * pr31 + x218 * pr25)
+        - pr4 * pr123 - x234 * pr2 - x237 * pr125;
+    let m_2_4_ = x3 * x241 + x6 * x240 + x7 * (x137 + x138 + if11 * x9)
+        + mc * (x3 * x54.powi(2i32) - x58 * pr101)
+        + me * (x3 * x206.powi(2i32) - x170 * x189)
+        + mf * (x3 * x79.powi(2i32) - x77 * x173) + mj * (x221 * pr25 + x186 * x199)
+        + x22 * pr123 - x23 * x234 + x236 * pr6 + ij22 * x237 * pr5 - x32 * x239
+        - mh * (x176 * x193 + x220 * pr44);
+    let m_2_5_ = id22 * x3;
+    let pr60 = x4 * x70;
+    let pr72 = x70 * x206;
+    let m_2_6_ = x140 + x242 * pr43
+        + me * (x7 * (x170 * pr60 - pr24 * pr72) + pr12 * pr72)
+        + (x7 * (x4 * x173 - x79 * pr24) + x79 * pr12) * pr30;
+    let m_2_7_ = x151;
+    let m_2_8_ = x153 - x231 + (x22 * pr59 - pr8 * pr44 - x176 * pr4) * pr16
+        + mj * (x86 * pr31 + x223 * pr25 - x186 * x200) + x243 - x244;
+    let m_2_9_ = x243 - x244 + mj * (x186 * x201 + x91 * pr31 + x224 * pr25);
+    let m_2_10_ = x160 + x238 - (x225 * pr25 - x186 * x204 - pr5 * pr31) * pr22;
+    let pr128 = x23.powi(2i32) * x29.powi(2i32);
+    let m_3_3_ = id11 + mc * x58.powi(2i32) + x62
+        + x4
+            * (ic11 * x4 + x109 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x250)
+                + x6 * (x142 + x143))
+        + x5 * (x110 + ic33 * x5 + x144 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x70.powi(2i32) + x213.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x214.powi(2i32))
+        + mh * (l6.powi(2i32) * x23.powi(2i32) + x216.powi(2i32))
+        + mj * (x217.powi(2i32) + x218.powi(2i32)) + x28 * (x154 - x245) + ih22 * pr128
+        + x209 * x247 + ij22 * x204.powi(2i32) + x34 * x249 - (x155 - x246) * pr2;
+    let m_3_4_ = x7 * (x142 + x143 - x79 * pr30 - (ie22 - if11 + if22) * pr33)
+        + x247 * pr6 - x32 * x249 - pr11 * pr55 - x218 * pr68 - ih22 * x23 * pr2
+        - pr5 * pr125 - x23 * (x155 - x246 - x220 * pr16);
+    let pr107 = x5 * x7.powi(2i32);
+    let m_3_6_ = x144 + x5 * x242 + me * (x213 * pr35 + x70.powi(2i32) * pr107)
+        + (d3 * pr107 + x6 * x214) * pr30;
+    let m_3_7_ = -(if22 * pr34);
+    let m_3_8_ = x154 - x245 + (l6 * x23.powi(2i32) * x28 - x22 * x216) * pr16 + x251
+        - mj * (x86 * x217 + x218 * x223) + x252;
+    let m_3_9_ = x251 + x252 - mj * (x91 * x217 + x218 * x224);
+    let m_3_10_ = x161 + x248 - (x217 * pr5 - x218 * x225) * pr22;
+    let pr130 = x26.powi(2i32) * x33.powi(2i32);
+    let m_4_4_ = ic22 + id22 + mc * (x61 + x57.powi(2i32)) + mf * (x77.powi(2i32) + x80)
+        + ih22 * x22.powi(2i32) + ih33 * x23.powi(2i32) + x6.powi(2i32) * x250
+        + x7.powi(2i32) * (ie11 + if11) + me * (x227 + x189.powi(2i32))
+        + mh * (x193.powi(2i32) + x220.powi(2i32))
+        + mj * (x199.powi(2i32) + x221.powi(2i32)) + ij22 * pr130 - x253 * pr6
+        + x32 * (x162 - x254);
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x210 * pr62 + x6 * pr73)
-        - mf * (x5 * x83 + x6 * x85) * pr11;
-    let m_4_7_ = if22 * x7;
-    let m_4_8_ = -(ih31 * x24 - mj * (x222 * x226 - x221 * x225) + x265 + x266
-        - (x214 * pr4 + x215 * pr8) * pr18);
-    let m_4_9_ = -(x265 + x266 - mj * (x221 * x228 + x222 * x229));
-    let m_4_10_ = -(x168 - x264 + (x222 * x235 - x221 * x233) * pr22);
+    let m_4_6_ = ie31 * x7 - me * x7 * (x189 * pr60 + x5 * pr72)
+        - mf * (x4 * x77 + x5 * x79) * pr10;
+    let m_4_7_ = if22 * x6;
+    let m_4_8_ = -(ih31 * x23 - mj * (x221 * x223 - x199 * x200) + x255 + x256
+        - (x193 * pr4 + x220 * pr8) * pr16);
+    let m_4_9_ = -(x255 + x256 - mj * (x199 * x201 + x221 * x224));
+    let m_4_10_ = -(x162 - x254 + (x221 * x225 - x199 * x204) * pr22);
     let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
+    let m_6_6_ = ie33 + if11 + me * x70.powi(2i32) + d3.powi(2i32) * mf;
     let m_7_7_ = if22;
-    let m_8_8_ = ih11 + x170 + x171
-        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr134 + x24.powi(2i32) * x29.powi(2i32))
-        + mj * (x92.powi(2i32) + x225.powi(2i32) + x226.powi(2i32));
-    let m_8_9_ = x170 + x171 + mj * (x92 * x97 - x225 * x228 + x226 * x229);
-    let m_8_10_ = x169 - (x225 * x233 + x226 * x235 - x92 * pr5) * pr22;
-    let m_9_9_ = x170 + x171 + mj * (x97.powi(2i32) + x228.powi(2i32) + x229.powi(2i32));
-    let m_9_10_ = x169 + (x228 * x233 + x97 * pr5 - x229 * x235) * pr22;
+    let m_8_8_ = ih11 + x164 + x165
+        + l6.powi(2i32) * mh * (x22.powi(2i32) + pr128 + x23.powi(2i32) * x28.powi(2i32))
+        + mj * (x86.powi(2i32) + x200.powi(2i32) + x223.powi(2i32));
+    let m_8_9_ = x164 + x165 + mj * (x86 * x91 - x200 * x201 + x223 * x224);
+    let m_8_10_ = x163 - (x200 * x204 + x223 * x225 - x86 * pr5) * pr22;
+    let m_9_9_ = x164 + x165 + mj * (x91.powi(2i32) + x201.powi(2i32) + x224.powi(2i32));
+    let m_9_10_ = x163 + (x201 * x204 + x91 * pr5 - x224 * x225) * pr22;
     let m_10_10_ = ij33
-        + l7.powi(2i32) * mj * x234.powi(2i32)
-            * (x233.powi(2i32) + pr136 + x235.powi(2i32));
-    let pr76 = u3 * rr;
-    let pr140 = pr10 * pr76;
-    let pr90 = rr * x272;
-    let f_0_ = -(mc * (x1 * x271 - x0 * x269) - md * (2.0 * (x0 * pr140) - pr17 * pr90)
-        + me * (x1 * x296 - x0 * x293) + mf * (x1 * x305 - x0 * x302)
-        - mh * (x1 * x327 + x0 * x316) - mj * (x1 * x373 + x0 * x361));
-    let f_1_ = md * (2.0 * (x1 * pr140) + pr16 * pr90) - mh * (x0 * x327 - x1 * x316)
-        - mj * (x0 * x373 - x1 * x361) + mc * (x1 * x269 + x0 * x271)
-        + me * (x1 * x293 + x0 * x296) + mf * (x1 * x302 + x0 * x305);
-    let f_2_ = -(x3
-        * (x30 * x433 + 2.0 * (u4 * pr23 * pr91)
-            - x6 * (x111 - x112 - x118 + x383 + x384 + x388) - x5 * x466)
-        + x4 * (x113 + x114 - ic22 * x385 - x467)
-        + mc * (x4 * x64 * x269 + x270 * pr58 - x60 * pr108)
-        + me * (x192 * x293 - x279 * pr107 - x295 * pr61)
-        + mf * (x197 * x302 - x300 * pr106 - x304 * pr59)
-        + mh * (x179 * x316 - x325 * pr60 - x326 * pr45)
-        + x10 * (x137 - x138 - x399 - x400) + x12 * (x139 - x140 + x406) + x12 * pr57
-        + x243 * x435 + x245 * x453 + x247 * x460 + x38 * x465
-        - mj * (x372 * pr26 + x191 * x361 - x371 * pr33) - x10 * (x155 + x413)
-        - x240 * x436);
+        + l7.powi(2i32) * mj * x205.powi(2i32)
+            * (x204.powi(2i32) + pr130 + x225.powi(2i32));
+    let f_0_ = 2.0 * (u3 * pr9 * pr29) + mh * x267 + mj * x301 + mc * x302 + me * x319
+        + mf * x323;
+    let pr104 = x3 * x326;
+    let f_2_ = -(x2
+        * (x29 * x418 + 2.0 * (u3 * pr18 * pr88)
+            - x5 * (x105 - x106 - x112 + x368 + x369 + x373) - x4 * x451)
+        + x3 * (x107 + x108 - ic22 * x370 - x452)
+        + mc * (x3 * x58 * x302 + x325 * pr57 - x54 * pr104)
+        + me * (x170 * x319 - x333 * pr103 - x332 * pr97)
+        + mf * (x173 * x323 - x337 * pr102 - x336 * pr58)
+        + mh * (x176 * x267 - x346 * pr59 - x347 * pr44)
+        + x9 * (x131 - x132 - x384 - x385) + x11 * (x133 - x134 + x391) + x11 * pr56
+        + x233 * x420 + x235 * x438 + x237 * x445 + x37 * x450
+        - mj * (x358 * pr25 + x186 * x301 - x357 * pr31) - x9 * (x149 + x398)
+        - x230 * x421);
     let f_3_ = t4
         + g
-            * (x4 * x209 + me * (x4 * x199 + x3 * pr9) + mf * (x3 * pr11 + x4 * x201)
-                + mj * (x4 * x206 - x3 * x207) - mh * (x3 * pr19 - x4 * x204))
-        + x6 * x466 - x270 * pr56 - x3 * (u4.powi(2i32) * pr55 - x272 * pr55) * pr43
-        - me * (x279 * pr9 - x199 * x295) - mf * (x300 * pr11 - x201 * x304)
-        - mh * (x204 * x325 + x326 * pr19) - mj * (x207 * x372 - x206 * x371)
-        - x29 * x433 - x182 * x453 - x35 * x465 + x435 * pr4 + x436 * pr3 + x233 * x460
-        - x5 * (x111 - x112 - x118 + x383 + x384 + x388 - x8 * x469 + x7 * x468);
-    let f_4_ = -(x113 + x114 - x251 * x385 - mc * (x63 * x269 + x60 * x268)
-        - me * (x210 * x293 + x194 * x279) - mf * (x83 * x302 + x85 * x300)
-        - mh * (x214 * x316 - x215 * x326) - mj * (x221 * x361 + x222 * x372)
-        + x23 * x435 - x24 * x436 + x453 * pr6 + x460 * pr5 - x33 * x465 + x8 * x468
-        + x7 * x469
-        + g * (mc * pr58 + me * pr61 + mf * pr59 - x3 * pr128 + x3 * mh * x215));
-    let f_5_ = t6 + x467;
-    let pr92 = d3 * x12;
-    let f_6_ = t7 - x141 + x142 - x156 + x407 + x408 + x415
-        - mf * (d3 * (x8 * (x5 * x302 + x6 * x300) - x7 * x304) - g * pr92)
-        - me * (x8 * (x293 * pr62 + x6 * x76 * x279) - x295 * pr36 - g * x12 * x76);
-    let f_7_ = -pr57;
-    let f_8_ = t9 - x429 + x430 - x431 - x432
-        - (x326 * pr8 - x23 * x325 - x316 * pr4) * pr18
-        + mj * (x226 * x372 - x225 * x361 - x92 * x371) - x470 + x471
-        - d5.powi(2i32) * x23
-            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
-        - g * (x243 * pr18 + mj * (x89 * x243 + x41 * x240));
-    let f_9_ = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x470
-        + x471
+            * (x3 * x219 + me * (x3 * x213 + x2 * pr11) + mf * (x2 * pr10 + x3 * x214)
+                + mj * (x3 * x217 - x2 * x218) - mh * (x2 * pr17 - x3 * x216))
+        + x5 * x451 - x325 * pr42 - x2 * (u4.powi(2i32) * pr54 - x327 * pr54) * pr29
+        - me * (x333 * pr11 - x213 * x332) - mf * (x337 * pr10 - x214 * x336)
+        - mh * (x216 * x346 + x347 * pr17) - mj * (x218 * x358 - x217 * x357)
+        - x28 * x418 - x209 * x438 - x34 * x450 + x420 * pr4 + x421 * pr2 + x204 * x445
+        - x4 * (x105 - x106 - x112 + x368 + x369 + x373 - x7 * x454 + x6 * x453);
+    let f_4_ = -(x107 + x108 - x241 * x370 - mc * (x57 * x302 + x54 * x326)
+        - me * (x189 * x319 + x206 * x333) - mf * (x77 * x323 + x79 * x337)
+        - mh * (x193 * x267 - x220 * x347) - mj * (x199 * x301 + x221 * x358)
+        + x22 * x420 - x23 * x421 + x438 * pr6 + x445 * pr5 - x32 * x450 + x7 * x453
+        + x6 * x454 + g * (mc * pr57 + x2 * pr55 + mf * pr58 - x2 * pr68 + x2 * pr122));
+    let f_5_ = t6 + x452;
+    let pr90 = d3 * x11;
+    let f_6_ = t7 - x135 + x136 - x150 + x392 + x393 + x400
+        - mf * (d3 * (x7 * (x4 * x323 + x5 * x337) - x6 * x336) - g * pr90)
+        - me * (x7 * (x319 * pr60 + x5 * x70 * x333) - x332 * pr35 - g * x11 * x70);
+    let f_7_ = -pr56;
+    let f_8_ = t9 - x414 + x415 - x416 - x417
+        - (x347 * pr8 - x22 * x346 - x267 * pr4) * pr16
+        + mj * (x223 * x358 - x200 * x301 - x86 * x357) - x455 + x456
+        - d5.powi(2i32) * x22
+            * (k9 * stiffness_factor * x23 + c9 * damping_factor * pr21)
+        - g * (x233 * pr16 + mj * (x83 * x233 + x40 * x230));
+    let f_9_ = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x455
+        + x456
         + mj
-            * (x228 * x361 + x229 * x372 - x97 * x371
-                + g * (x38 * pr14 - l8 * (x4 * x34 + x3 * x66) - x243 * pr39));
-    let f_10_ = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x461
-        - x462 - x463 + x464
-        - mj * ((x235 * x372 + x371 * pr5 - x233 * x361) * pr0 + g * x247 * pr0);
-    let pr113 = x11 * x12;
-    let b_0_3_ = x16 + x196
+            * (x201 * x301 + x224 * x358 - x91 * x357
+                + g * (x37 * pr14 - l8 * (x3 * x33 + x2 * x60) - x233 * pr38));
+    let f_10_ = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x446
+        - x447 - x448 + x449
+        - mj * ((x225 * x358 + x357 * pr5 - x204 * x301) * pr0 + g * x237 * pr0);
+    let pr109 = x10 * x11;
+    let b_0_3_ = x15 + x172
         - rf
-            * (2.0 * (pr113 * ir0) - pr113 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    let b_0_4_ = -(x3
-        * (x15
-            + x5
-                * (d1 + x20
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
-    let pr112 = x10 * x12;
-    let b_0_6_ = pr92
+            * (2.0 * (pr109 * ir0) - pr109 * ir0.powi(3i32)
+                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x2
+        * (x14
+            + x4
+                * (d1 + x19
+                    - rf * x7
+                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x11 * ir0)))));
+    let pr108 = x9 * x11;
+    let b_0_6_ = pr90
         - rf
-            * (pr112 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr112 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
+            * (pr108 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr108 * ir0));
+    let b_1_0_ = 1.0;
     let b_1_4_ = rr;
     let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr54 * ir0 + x196);
-    let b_3_4_ = x18 + rf * x3 * ir0 - x58;
-    let b_3_6_ = -(x5 * (x19 + rf * x472));
-    let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x473;
-    let b_4_3_ = -(rf * ir0 + x4 * x59 - x3 * x474);
-    let b_4_4_ = x4 * x473;
-    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    let b_4_7_ = rf * pr27 * ir0;
-    let pr115 = x12.powi(2i32) * x405.powi(2i32);
-    let pr114 = x12 * x476;
+    let b_2_1_ = 1.0;
+    let b_3_0_ = 1.0;
+    let b_3_2_ = -(x15 - x10 * pr53 * ir0 + x172);
+    let b_3_4_ = x17 + rf * x2 * ir0 - x52;
+    let b_3_6_ = -(x4 * (x18 + rf * x457));
+    let b_3_7_ = rf * x10 * ir0;
+    let b_4_1_ = 1.0;
+    let b_4_2_ = x458;
+    let b_4_3_ = -(rf * ir0 + x3 * x53 - x2 * x459);
+    let b_4_4_ = x3 * x458;
+    let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
+    let b_4_7_ = rf * pr34 * ir0;
+    let pr111 = x11.powi(2i32) * x390.powi(2i32);
+    let pr110 = x11 * x461;
     let b_0_ = d3
-        * (pr12 * pr85 + u4 * (x4 * (2.0 * x282 - x8 * x303) + x475 * pr12)
-            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x290 + (2.0 * x14 + 2.0 * x15) * pr31)
+        * (pr12 * pr83 + u4 * (x3 * (2.0 * x305 - x7 * x335) + x460 * pr12)
+            + u7 * (2.0 * (pr1 * pr23) - u7 * x9)) + u5.powi(2i32) * x2 * (x16 - x17)
+        + u4 * (x315 + (2.0 * x13 + 2.0 * x14) * pr20)
         + rf
-            * (x405.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr115 * ir0.powi(5i32))
-                - 5.0 * (pr115 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x405.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x405.powi(2i32) * ir0) - pr114 * ir0.powi(3i32)
-                + x12.powi(3i32) * x476 * ir0.powi(3i32) + 2.0 * (pr114 * ir0));
-    let b_1_ = u3 * (x53 - x54);
-    let b_2_ = -(u3 * (x51 + x52));
-    let pr28 = x12 * x405;
-    let b_3_ = -(pr35 * pr89
+            * (x390.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr111 * ir0.powi(5i32))
+                - 5.0 * (pr111 * ir0.powi(3i32))
+                - 3.0 * (x11.powi(4i32) * x390.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x390.powi(2i32) * ir0) - pr110 * ir0.powi(3i32)
+                + x11.powi(3i32) * x461 * ir0.powi(3i32) + 2.0 * (pr110 * ir0));
+    let b_1_ = u3 * heading_uy;
+    let b_2_ = -(u3 * heading_ux);
+    let pr26 = x11 * x390;
+    let b_3_ = -(pr33 * pr87
         + rf
             * (u7
-                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x481 - x482)
-                    - x472 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr28 * ir0.powi(3i32) - x477 * ir0)
+                * (x4 * (pr9 * ir0 + x3 * pr26 * ir0.powi(3i32) + x466 - x467)
+                    - x457 * pr3) - u5 * (x2 * pr26 * ir0.powi(3i32) - pr18 * ir0)
+                - u8 * (x10 * pr26 * ir0.powi(3i32) - x462 * ir0)
                 - u3
-                    * (x11 * x405 * ir0 + x11 * pr63 * ir0.powi(3i32)
-                        - x12 * x477 * ir0)) + u5 * (x6 * (x74 - x80) + x483)
-        - x480 * pr2 - u3 * (x53 - x54 - x290 - x291 - x292));
+                    * (x10 * x390 * ir0 + x10 * pr61 * ir0.powi(3i32)
+                        - x11 * x462 * ir0)) + u5 * (x5 * (x68 - x74) + x468)
+        - x465 * pr3 - u3 * (heading_uy - x315 - x316 - x317));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr78 * ir0 + u8 * ir0))
-                + x6 * pr28 * ir0.powi(3i32) - x12 * x287 * ir0 - x9 * x405 * ir0
-                - x9 * pr63 * ir0.powi(3i32))
-            + x8
-                * (u3 * (x12 * pr2 * ir0 - x5 * x478)
-                    - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
-            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x275)
-        + x4
-            * (u4 * (x79 + rf * (x481 - x482)) + u4.powi(2i32) * x474 + x480 * pr1
-                - u5 * (x55 - x57 * pr2)) + x477 * pr52
-        - x3 * (u4 * (x483 + x6 * (x74 - x80 + x479)) + u4 * (x78 + x483 - u4 * x59)));
-    let x484 = 1.0 / b_0_4_;
-    let elimination_0 = x484;
+            * (x4 * (u5 * ir0 - x6 * (pr76 * ir0 + u8 * ir0))
+                + x5 * pr26 * ir0.powi(3i32) - x11 * x310 * ir0 - x8 * x390 * ir0
+                - x8 * pr61 * ir0.powi(3i32))
+            + x7
+                * (u3 * (x11 * pr3 * ir0 - x4 * x463)
+                    - u8 * (x4 * pr26 * ir0.powi(3i32) - pr3 * ir0))
+            + u4 * pr26 * ir0.powi(3i32))
+        + u5 * (x5 * (u3 * x75 - d2 * pr9 + x51 * pr20) - (u3 + pr20) * pr89)
+        + u4 * (x459 * pr18 - x2 * (x468 - u4 * x53)) + u3 * (x50 + heading_ux)
+        + x3 * (u4 * (x73 + rf * (x466 - x467)) + x465 * pr1) + x462 * pr51
+        - (x468 + x5 * (x68 - x74 + x464)) * pr9);
+    let x469 = 1.0 / b_0_4_;
+    let elimination_0 = x469;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -12070,342 +12029,238 @@ pub fn state_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x485 = 1.0 / b_1_0_;
-    let elimination_13 = x485;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
-    let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
-    let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
-    let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
-    let elimination_24 = elimination_7 - elimination_3 * elimination_20;
-    let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
-    let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
-    let elimination_30 = elimination_11 - elimination_3 * elimination_26;
-    let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x486 = 1.0 / elimination_15;
-    let elimination_32 = x486;
-    let elimination_33 = elimination_21 * elimination_32;
-    let elimination_34 = elimination_22 - elimination_16 * elimination_33;
-    let elimination_35 = elimination_23 - elimination_17 * elimination_33;
-    let elimination_36 = elimination_24 - elimination_18 * elimination_33;
-    let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
-    let elimination_39 = elimination_28 - elimination_16 * elimination_38;
-    let elimination_40 = elimination_29 - elimination_17 * elimination_38;
-    let elimination_41 = elimination_30 - elimination_18 * elimination_38;
-    let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x487 = 1.0 / b_3_7_;
-    let elimination_43 = x487;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
-    let elimination_46 = elimination_39 - elimination_34 * elimination_44;
-    let elimination_47 = elimination_40 - elimination_35 * elimination_44;
-    let elimination_48 = elimination_41 - elimination_36 * elimination_44;
-    let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x488 = 1.0 / elimination_45;
-    let elimination_51 = x488;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x487;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x486;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x485;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x484;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x489 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x490 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
-        + m_0_4_ * elimination_73;
-    let x491 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x492 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
-        + m_1_4_ * elimination_73;
-    let x493 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
-        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x494 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
-        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x495 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
-        + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x496 = m_2_5_ * elimination_53;
-    let x497 = m_0_6_ * elimination_69;
-    let x498 = m_1_6_ * elimination_64;
-    let x499 = m_2_6_ * elimination_54;
-    let x500 = m_4_6_ * elimination_73;
-    let x501 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x502 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x503 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
-        - m_0_4_ * elimination_74;
-    let x504 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
-        - m_1_4_ * elimination_74;
-    let x505 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
-        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x506 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
-        - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x507 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
-    let x508 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
-        + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
-        + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
-                + m_0_4_ * elimination_72)
-        + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
-                + m_1_4_ * elimination_72)
-        + elimination_52
-            * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
-                + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
-                + m_2_7_ * elimination_57)
-        + elimination_72
-            * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
-                + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
-                + m_4_7_ * elimination_57)
-        + elimination_57
-            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
-    let x509 = elimination_68 * x489;
-    let x510 = elimination_63 * x491;
-    let x511 = elimination_53 * x493;
-    let x512 = elimination_58 * x501;
-    let x513 = elimination_69 * x490;
-    let x514 = elimination_64 * x492;
-    let x515 = elimination_54 * x494;
-    let x516 = elimination_73 * x495;
-    let x517 = elimination_59 * x502;
-    let elimination_75 = x508;
-    let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x489
-        + elimination_62 * x491 + elimination_52 * x493
-        + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
-                + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x501) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
-        + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x490 + elimination_62 * x492 + elimination_52 * x494
-        + elimination_72 * x495 + elimination_57 * x502) * elimination_76;
-    let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
-        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
-    let elimination_80 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
-        + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_76;
-    let elimination_81 = (m_3_10_ + m_0_10_ * elimination_67 + m_1_10_ * elimination_62
-        + m_2_10_ * elimination_52 + m_4_10_ * elimination_72) * elimination_76;
-    let elimination_82 = m_5_5_ + x496 + x509 + x510 + x511 + x512
+    let x470 = 1.0 / b_1_0_;
+    let elimination_13 = x470;
+    let elimination_14 = b_3_0_ * elimination_13;
+    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
+    let elimination_16 = b_1_5_ * elimination_14;
+    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
+    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
+    let x471 = 1.0 / b_2_1_;
+    let elimination_19 = x471;
+    let elimination_20 = b_4_1_ * elimination_19;
+    let elimination_21 = elimination_12 + b_2_ * elimination_20;
+    let x472 = 1.0 / b_3_7_;
+    let elimination_22 = x472;
+    let elimination_23 = b_4_7_ * elimination_22;
+    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_25 = elimination_10 - elimination_15 * elimination_23;
+    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_27 = elimination_11 - elimination_17 * elimination_23;
+    let elimination_28 = elimination_21 - elimination_18 * elimination_23;
+    let x473 = 1.0 / elimination_24;
+    let elimination_30 = x473;
+    let elimination_31 = elimination_25 * elimination_30;
+    let elimination_32 = elimination_26 * elimination_30;
+    let elimination_33 = elimination_27 * elimination_30;
+    let elimination_34 = elimination_28 * elimination_30;
+    let elimination_35 = x472;
+    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
+    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_40 = x471;
+    let elimination_41 = -(b_2_ * elimination_40);
+    let elimination_42 = x470;
+    let elimination_43 = elimination_2 * elimination_42;
+    let elimination_44 = -(b_1_5_ * elimination_42);
+    let elimination_45 = elimination_3 * elimination_42;
+    let elimination_46 = elimination_4 * elimination_42;
+    let elimination_47 = x469;
+    let elimination_48 = -(b_0_3_ * elimination_47);
+    let elimination_49 = -(b_0_6_ * elimination_47);
+    let elimination_50 = -(b_0_ * elimination_47);
+    let x474 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
+    let x475 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+        + m_0_4_ * elimination_49;
+    let x476 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+        + m_2_7_ * elimination_37;
+    let x477 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
+        + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
+    let x478 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+        + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
+    let x479 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
+    let x480 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
+        + m_7_7_ * elimination_38;
+    let x481 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+        - m_0_4_ * elimination_50;
+    let x482 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
+        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
+    let x483 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+        - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
+    let x484 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
+        - m_7_7_ * elimination_39;
+    let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
+        + m_3_7_ * elimination_36
+        + elimination_43
+            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
+                + m_0_4_ * elimination_48)
+        + elimination_31
+            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
+                + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
+        + elimination_48
+            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+                + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
+        + elimination_36
+            * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
+                + m_7_7_ * elimination_36);
+    let i0 = 1.0 / elimination_51;
+    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x474
+        + elimination_32 * x476 + elimination_37 * x479;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_45 * x475 + elimination_33 * x477
+        + elimination_49 * x478 + elimination_38 * x480;
+    let elimination_54 = i0;
+    let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
+        + elimination_43 * x474 + elimination_31 * x476
+        + elimination_48
+            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x479) * elimination_54;
+    let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
+        + m_3_7_ * elimination_38 + elimination_43 * x475 + elimination_31 * x477
+        + elimination_48 * x478 + elimination_36 * x480) * elimination_54;
+    let elimination_57 = (m_3_8_ + m_0_8_ * elimination_43 + m_2_8_ * elimination_31
+        + m_4_8_ * elimination_48) * elimination_54;
+    let elimination_58 = (m_3_9_ + m_0_9_ * elimination_43 + m_2_9_ * elimination_31
+        + m_4_9_ * elimination_48) * elimination_54;
+    let elimination_59 = (m_3_10_ + m_0_10_ * elimination_43 + m_2_10_ * elimination_31
+        + m_4_10_ * elimination_48) * elimination_54;
+    let elimination_60 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+    let i1 = 1.0 / elimination_60;
+    let elimination_61 = i1;
+    let pr48 = elimination_51 * elimination_55;
+    let elimination_62 = elimination_61
+        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x475
+            + elimination_32 * x477 + elimination_37 * x480 - elimination_56 * pr48);
+    let elimination_63 = elimination_61
+        * (m_0_8_ * elimination_44 + m_2_8_ * elimination_32 - elimination_57 * pr48);
+    let elimination_64 = elimination_61
+        * (m_0_9_ * elimination_44 + m_2_9_ * elimination_32 - elimination_58 * pr48);
+    let elimination_65 = elimination_61
+        * (m_0_10_ * elimination_44 + m_2_10_ * elimination_32 - elimination_59 * pr48);
+    let elimination_66 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
+        - elimination_60 * elimination_62.powi(2i32);
+    let i2 = 1.0 / elimination_66;
+    let elimination_67 = i2;
+    let pr73 = elimination_51 * elimination_56;
+    let pr74 = elimination_60 * elimination_62;
+    let elimination_68 = elimination_67
+        * (m_0_8_ * elimination_45 + m_2_8_ * elimination_33 + m_4_8_ * elimination_49
+            - elimination_57 * pr73 - elimination_63 * pr74);
+    let elimination_69 = elimination_67
+        * (m_0_9_ * elimination_45 + m_2_9_ * elimination_33 + m_4_9_ * elimination_49
+            - elimination_58 * pr73 - elimination_64 * pr74);
+    let elimination_70 = elimination_67
+        * (m_0_10_ * elimination_45 + m_2_10_ * elimination_33 + m_4_10_ * elimination_49
+            - elimination_59 * pr73 - elimination_65 * pr74);
+    let elimination_71 = m_8_8_ - elimination_51 * elimination_57.powi(2i32)
+        - elimination_60 * elimination_63.powi(2i32)
+        - elimination_66 * elimination_68.powi(2i32);
+    let i3 = 1.0 / elimination_71;
+    let elimination_72 = i3;
+    let pr131 = elimination_51 * elimination_57;
+    let pr132 = elimination_60 * elimination_63;
+    let pr133 = elimination_66 * elimination_68;
+    let elimination_73 = elimination_72
+        * (m_8_9_ - elimination_58 * pr131 - elimination_64 * pr132
+            - elimination_69 * pr133);
+    let elimination_74 = elimination_72
+        * (m_8_10_ - elimination_59 * pr131 - elimination_65 * pr132
+            - elimination_70 * pr133);
+    let elimination_75 = m_9_9_ - elimination_51 * elimination_58.powi(2i32)
+        - elimination_60 * elimination_64.powi(2i32)
+        - elimination_66 * elimination_69.powi(2i32)
+        - elimination_71 * elimination_73.powi(2i32);
+    let i4 = 1.0 / elimination_75;
+    let elimination_76 = i4;
+    let elimination_77 = elimination_76
+        * (m_9_10_ - elimination_51 * elimination_58 * elimination_59
+            - elimination_60 * elimination_64 * elimination_65
+            - elimination_66 * elimination_69 * elimination_70
+            - elimination_71 * elimination_73 * elimination_74);
+    let elimination_78 = m_10_10_ - elimination_51 * elimination_59.powi(2i32)
+        - elimination_60 * elimination_65.powi(2i32)
+        - elimination_66 * elimination_70.powi(2i32)
+        - elimination_71 * elimination_74.powi(2i32)
         - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_82;
-    let elimination_83 = i1;
-    let pr49 = elimination_75 * elimination_77;
-    let elimination_84 = elimination_83
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x490
-            + elimination_63 * x492 + elimination_53 * x494 + elimination_58 * x502
-            - elimination_78 * pr49);
-    let elimination_85 = elimination_83
-        * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_79 * pr49);
-    let elimination_86 = elimination_83
-        * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
-            - elimination_80 * pr49);
-    let elimination_87 = elimination_83
-        * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
-            - elimination_81 * pr49);
-    let elimination_88 = m_6_6_ + x497 + x498 + x499 + x500 + x513 + x514 + x515 + x516
-        + x517 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_82 * elimination_84.powi(2i32);
-    let i2 = 1.0 / elimination_88;
-    let elimination_89 = i2;
-    let pr74 = elimination_75 * elimination_78;
-    let pr75 = elimination_82 * elimination_84;
-    let elimination_90 = elimination_89
-        * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
-            + m_4_8_ * elimination_73 - elimination_79 * pr74 - elimination_85 * pr75);
-    let elimination_91 = elimination_89
-        * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_80 * pr74 - elimination_86 * pr75);
-    let elimination_92 = elimination_89
-        * (m_0_10_ * elimination_69 + m_1_10_ * elimination_64 + m_2_10_ * elimination_54
-            + m_4_10_ * elimination_73 - elimination_81 * pr74 - elimination_87 * pr75);
-    let elimination_93 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
-        - elimination_82 * elimination_85.powi(2i32)
-        - elimination_88 * elimination_90.powi(2i32);
-    let i3 = 1.0 / elimination_93;
-    let elimination_94 = i3;
-    let pr137 = elimination_75 * elimination_79;
-    let pr138 = elimination_82 * elimination_85;
-    let pr139 = elimination_88 * elimination_90;
-    let elimination_95 = elimination_94
-        * (m_8_9_ - elimination_80 * pr137 - elimination_86 * pr138
-            - elimination_91 * pr139);
-    let elimination_96 = elimination_94
-        * (m_8_10_ - elimination_81 * pr137 - elimination_87 * pr138
-            - elimination_92 * pr139);
-    let elimination_97 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
-        - elimination_82 * elimination_86.powi(2i32)
-        - elimination_88 * elimination_91.powi(2i32)
-        - elimination_93 * elimination_95.powi(2i32);
-    let i4 = 1.0 / elimination_97;
-    let elimination_98 = i4;
-    let elimination_99 = elimination_98
-        * (m_9_10_ - elimination_75 * elimination_80 * elimination_81
-            - elimination_82 * elimination_86 * elimination_87
-            - elimination_88 * elimination_91 * elimination_92
-            - elimination_93 * elimination_95 * elimination_96);
-    let elimination_100 = m_10_10_ - elimination_75 * elimination_81.powi(2i32)
-        - elimination_82 * elimination_87.powi(2i32)
-        - elimination_88 * elimination_92.powi(2i32)
-        - elimination_93 * elimination_96.powi(2i32)
-        - elimination_97 * elimination_99.powi(2i32);
-    let i5 = 1.0 / elimination_100;
-    let elimination_102 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
-        - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x503 + elimination_62 * x504 + elimination_52 * x505
-        + elimination_72 * x506 + elimination_57 * x507;
-    let elimination_103 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x503 + elimination_63 * x504 + elimination_53 * x505
-        + elimination_58 * x507 - elimination_77 * elimination_102;
-    let elimination_104 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x503
-        + elimination_64 * x504 + elimination_54 * x505 + elimination_73 * x506
-        + elimination_59 * x507 - elimination_78 * elimination_102
-        - elimination_84 * elimination_103;
-    let elimination_105 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
-        - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
-        - elimination_79 * elimination_102 - elimination_85 * elimination_103
-        - elimination_90 * elimination_104;
-    let elimination_106 = f_9_ - m_0_9_ * elimination_70 - m_1_9_ * elimination_65
-        - m_2_9_ * elimination_55 - m_4_9_ * elimination_74
-        - elimination_80 * elimination_102 - elimination_86 * elimination_103
-        - elimination_91 * elimination_104 - elimination_95 * elimination_105;
-    let elimination_107 = f_10_ - m_0_10_ * elimination_70 - m_1_10_ * elimination_65
-        - m_2_10_ * elimination_55 - m_4_10_ * elimination_74
-        - elimination_81 * elimination_102 - elimination_87 * elimination_103
-        - elimination_92 * elimination_104 - elimination_96 * elimination_105
-        - elimination_99 * elimination_106;
-    let elimination_108 = elimination_107 * i5;
-    let elimination_109 = elimination_106 * i4 - elimination_99 * elimination_108;
-    let elimination_110 = elimination_105 * i3 - elimination_95 * elimination_109
-        - elimination_96 * elimination_108;
-    let elimination_111 = elimination_104 * i2 - elimination_90 * elimination_110
-        - elimination_91 * elimination_109 - elimination_92 * elimination_108;
-    let elimination_112 = elimination_103 * i1 - elimination_84 * elimination_111
-        - elimination_85 * elimination_110 - elimination_86 * elimination_109
-        - elimination_87 * elimination_108;
-    let elimination_113 = elimination_102 * i0 - elimination_77 * elimination_112
-        - elimination_78 * elimination_111 - elimination_79 * elimination_110
-        - elimination_80 * elimination_109 - elimination_81 * elimination_108;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_113
-        + elimination_68 * elimination_112 + elimination_69 * elimination_111;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_113
-        + elimination_63 * elimination_112 + elimination_64 * elimination_111;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_113
-        + elimination_53 * elimination_112 + elimination_54 * elimination_111;
-    acc[3usize] = elimination_113;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_113
-        + elimination_73 * elimination_111;
-    acc[5usize] = elimination_112;
-    acc[6usize] = elimination_111;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_113
-        + elimination_58 * elimination_112 + elimination_59 * elimination_111;
-    acc[8usize] = elimination_110;
-    acc[9usize] = elimination_109;
-    acc[10usize] = elimination_108;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_82;
-    pivots[7usize] = elimination_88;
-    pivots[8usize] = elimination_93;
-    pivots[9usize] = elimination_97;
-    pivots[10usize] = elimination_100;
-    pivots[11usize] = x508;
-    pivots[12usize] = m_5_5_ + x496 + x509 + x510 + x511 + x512;
-    pivots[13usize] = m_6_6_ + x497 + x498 + x499 + x500 + x513 + x514 + x515 + x516
-        + x517;
-    pivots[14usize] = m_8_8_;
-    pivots[15usize] = m_9_9_;
-    pivots[16usize] = m_10_10_;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = b_1_0_;
-    b[12usize] = b_1_1_;
-    b[13usize] = 0.0;
-    b[14usize] = 0.0;
-    b[15usize] = b_1_4_;
-    b[16usize] = b_1_5_;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = b_2_0_;
-    b[23usize] = b_2_1_;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = b_3_0_;
-    b[34usize] = b_3_1_;
-    b[35usize] = b_3_2_;
-    b[36usize] = 0.0;
-    b[37usize] = b_3_4_;
-    b[38usize] = 0.0;
-    b[39usize] = b_3_6_;
-    b[40usize] = b_3_7_;
-    b[41usize] = 0.0;
-    b[42usize] = 0.0;
-    b[43usize] = 0.0;
-    b[44usize] = b_4_0_;
-    b[45usize] = b_4_1_;
-    b[46usize] = b_4_2_;
-    b[47usize] = b_4_3_;
-    b[48usize] = b_4_4_;
-    b[49usize] = 0.0;
-    b[50usize] = b_4_6_;
-    b[51usize] = b_4_7_;
-    b[52usize] = 0.0;
-    b[53usize] = 0.0;
-    b[54usize] = 0.0;
+    let i5 = 1.0 / elimination_78;
+    let elimination_80 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x481
+        + elimination_31 * x482 + elimination_48 * x483 + elimination_36 * x484;
+    let elimination_81 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
+        + elimination_44 * x481 + elimination_32 * x482 + elimination_37 * x484
+        - elimination_55 * elimination_80;
+    let elimination_82 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x481
+        + elimination_33 * x482 + elimination_49 * x483 + elimination_38 * x484
+        - elimination_56 * elimination_80 - elimination_62 * elimination_81;
+    let elimination_83 = f_8_ - m_0_8_ * elimination_46 - m_1_8_ * elimination_41
+        - m_2_8_ * elimination_34 - m_4_8_ * elimination_50
+        - elimination_57 * elimination_80 - elimination_63 * elimination_81
+        - elimination_68 * elimination_82;
+    let elimination_84 = f_9_ - m_0_9_ * elimination_46 - m_1_9_ * elimination_41
+        - m_2_9_ * elimination_34 - m_4_9_ * elimination_50
+        - elimination_58 * elimination_80 - elimination_64 * elimination_81
+        - elimination_69 * elimination_82 - elimination_73 * elimination_83;
+    let elimination_85 = f_10_ - m_0_10_ * elimination_46 - m_1_10_ * elimination_41
+        - m_2_10_ * elimination_34 - m_4_10_ * elimination_50
+        - elimination_59 * elimination_80 - elimination_65 * elimination_81
+        - elimination_70 * elimination_82 - elimination_74 * elimination_83
+        - elimination_77 * elimination_84;
+    let elimination_86 = elimination_85 * i5;
+    let elimination_87 = elimination_84 * i4 - elimination_77 * elimination_86;
+    let elimination_88 = elimination_83 * i3 - elimination_73 * elimination_87
+        - elimination_74 * elimination_86;
+    let elimination_89 = elimination_82 * i2 - elimination_68 * elimination_88
+        - elimination_69 * elimination_87 - elimination_70 * elimination_86;
+    let elimination_90 = elimination_81 * i1 - elimination_62 * elimination_89
+        - elimination_63 * elimination_88 - elimination_64 * elimination_87
+        - elimination_65 * elimination_86;
+    let elimination_91 = elimination_80 * i0 - elimination_55 * elimination_90
+        - elimination_56 * elimination_89 - elimination_57 * elimination_88
+        - elimination_58 * elimination_87 - elimination_59 * elimination_86;
+    let x485 = elimination_46 + elimination_43 * elimination_91
+        + elimination_44 * elimination_90 + elimination_45 * elimination_89;
+    acc[0usize] = x0 * x485 - x1 * elimination_41;
+    acc[1usize] = x1 * x485 + x0 * elimination_41;
+    acc[2usize] = elimination_34 + elimination_31 * elimination_91
+        + elimination_32 * elimination_90 + elimination_33 * elimination_89;
+    acc[3usize] = elimination_91;
+    acc[4usize] = elimination_50 + elimination_48 * elimination_91
+        + elimination_49 * elimination_89;
+    acc[5usize] = elimination_90;
+    acc[6usize] = elimination_89;
+    acc[7usize] = elimination_39 + elimination_36 * elimination_91
+        + elimination_37 * elimination_90 + elimination_38 * elimination_89;
+    acc[8usize] = elimination_88;
+    acc[9usize] = elimination_87;
+    acc[10usize] = elimination_86;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_24,
+            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [
+                elimination_51,
+                elimination_60,
+                elimination_66,
+                elimination_71,
+                elimination_75,
+                elimination_78,
+            ],
+            [elimination_51, elimination_52, elimination_53, m_8_8_, m_9_9_, m_10_10_],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1218 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1213 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -12413,9 +12268,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 100usize],
     b_r: &mut [f64; 50usize],
-    pivots: &mut [f64; 17usize],
-    b: &mut [f64; 55usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -12486,41 +12339,41 @@ pub fn upright_linear(
     let x17 = ie31 * x1;
     let x18 = ih11 * x5;
     let x19 = ih31 * x5;
-    let x20 = bfr01 - 1.0;
-    let x21 = ic33 * x0;
-    let x22 = ic11 * x1;
-    let x23 = ie33 + if11;
-    let x24 = ie31 * x0;
-    let x25 = ie33 * x0;
-    let x26 = ih11 * x6;
-    let x27 = ih31 * x6;
-    let x28 = if11 * x0;
-    let x29 = l8 * x5;
     let pr14 = mc * x10;
-    let x30 = pr14;
-    let x31 = x7 - l5 * x5 + l6 * x6;
-    let x32 = rr - x8 - l5 * x6 - l6 * x5;
-    let x33 = d1 + d3 + l3;
-    let x34 = x1 * x12 + x0 * x33;
-    let x35 = d1 + d3;
-    let x36 = x1 * x35;
-    let x37 = d2 * x1 + x0 * x35;
+    let x20 = pr14;
     let pr5 = me * x13;
     let pr4 = d3 * mf;
-    let x38 = pr5 + pr4;
+    let x21 = pr5 + pr4;
+    let x22 = bfr01 - 1.0;
+    let x23 = ic33 * x0;
+    let x24 = ic11 * x1;
+    let x25 = ie33 + if11;
+    let x26 = ie31 * x0;
+    let x27 = ie33 * x0;
+    let x28 = ih11 * x6;
+    let x29 = ih31 * x6;
+    let x30 = if11 * x0;
+    let x31 = l8 * x5;
+    let x32 = x7 - l5 * x5 + l6 * x6;
+    let x33 = rr - x8 - l5 * x6 - l6 * x5;
+    let x34 = d1 + d3 + l3;
+    let x35 = x1 * x12 + x0 * x34;
+    let x36 = d1 + d3;
+    let x37 = x1 * x36;
+    let x38 = d2 * x1 + x0 * x36;
     let x39 = d5 + l8;
     let pr8 = l6 * mh;
     let pr3 = mj * x39;
     let x40 = pr8 + pr3;
     let pr22 = bfr01 * x9;
     let x41 = l8 + pr22;
-    let pr15 = me * x34;
+    let pr15 = me * x35;
     let x42 = pr15;
-    let pr16 = mf * x37;
+    let pr16 = mf * x38;
     let x43 = pr16;
     let x44 = ie11 * x1;
-    let x45 = x19 + x26;
-    let x46 = x27 + ih33 * x5;
+    let x45 = x19 + x28;
+    let x46 = x29 + ih33 * x5;
     let x47 = ij11 * x6;
     let x48 = ij31 * x5;
     let x49 = x47 + x48;
@@ -12533,396 +12386,394 @@ pub fn upright_linear(
     let pr0 = g * mj;
     let pr10 = x5 * pr0;
     let x56 = l7 * pr10;
-    let x57 = rr - x0 * x12 + x1 * x33;
-    let x58 = rr - x2 + x36;
+    let x57 = rr - x0 * x12 + x1 * x34;
+    let x58 = rr - x2 + x37;
     let x59 = d4 + l6;
     let x60 = d4 + d5 + l8;
     let x61 = x7 - l7 * x5 + l8 * x6 + d5 * x6;
-    let x62 = rr - x8 - l7 * x6 - x29 - d5 * x5;
+    let x62 = rr - x8 - l7 * x6 - x31 - d5 * x5;
     let x63 = -(g * x40);
     let upright_1 = mc + md + me + mf + mh + mj;
-    let pr20 = mh * x31;
+    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x10.powi(2i32) - x1 * (x16 - x24)
+        - x1 * (x26 - x44) + x6 * x45 + x5 * x46 + x6 * x49 + x5 * x52
+        - x0 * (x15 + x17 - x23 - x27 - x30) + me * x35.powi(2i32) + mf * x38.powi(2i32)
+        + mh * x32.powi(2i32) + mj * x61.powi(2i32);
+    let pr20 = mh * x32;
     let pr11 = mj * x61;
-    let upright_4 = x30 - pr20 + x42 + x43 - pr11;
-    let pr21 = mj * x62;
-    let x64 = mc * x11 + rr * md + mh * x32 + me * x57 + mf * x58 + pr21;
-    let upright_5 = x64;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x10.powi(2i32) - x1 * (x16 - x22)
-        - x1 * (x24 - x44) + x6 * x45 + x5 * x46 + x6 * x49 + x5 * x52
-        - x0 * (x15 + x17 - x21 - x25 - x28) + me * x34.powi(2i32) + mf * x37.powi(2i32)
-        + mh * x31.powi(2i32) + mj * x61.powi(2i32);
-    let upright_7 = x11 * pr14 + x5 * x45 + x5 * x49 - x6 * x46 - x6 * x52 - x32 * pr20
-        + x57 * pr15 + x58 * pr16 + x0 * (x16 - x22 + x24 - x44)
-        - x1 * (x15 + x17 - x21 - x25) - x62 * pr11;
-    let upright_8 = id11 + mc * x11.powi(2i32) + rr.powi(2i32) * md + x5 * (x18 - x27)
+    let upright_4 = x11 * pr14 + x5 * x45 + x5 * x49 - x6 * x46 - x6 * x52 - x33 * pr20
+        + x57 * pr15 + x58 * pr16 + x0 * (x16 - x24 + x26 - x44)
+        - x1 * (x15 + x17 - x23 - x27) - x62 * pr11;
+    let upright_5 = id11 + mc * x11.powi(2i32) + rr.powi(2i32) * md + x5 * (x18 - x29)
         - x6 * (x19 - ih33 * x6) - x5 * (x50 - x53) - x6 * (x48 - x54)
-        + x0 * (ic11 * x0 + x15 + x17 + x28 + ie11 * x0)
-        + x1 * (x16 + ic33 * x1 + ie33 * x1 + if11 * x1 + x24) + me * x57.powi(2i32)
-        + mf * x58.powi(2i32) + mh * x32.powi(2i32) + mj * x62.powi(2i32);
-    let upright_10 = -x37;
-    let upright_13 = rf + x2 - x36;
-    let upright_15 = -(rf - rr + x2 - x36);
-    let upright_16 = -upright_15;
-    let x65 = 1.0 / rf;
-    let upright_17 = x65;
-    let upright_18 = x37;
-    let upright_19 = 1.0 / upright_18;
-    let upright_20 = upright_16 * upright_19;
-    let upright_21 = x65;
-    let upright_22 = 1.0 / upright_10;
-    let x66 = upright_5 + upright_4 * upright_20;
-    let x67 = upright_7 + upright_6 * upright_20;
-    let x68 = upright_8 + upright_7 * upright_20 + upright_20 * x67;
-    let upright_23 = x68;
-    let i0 = 1.0 / upright_23;
-    let upright_24 = rr * upright_21;
-    let upright_25 = -rr;
-    let x69 = i0;
-    let upright_26 = x69;
-    let upright_27 = x38;
-    let upright_28 = -(x17 - x0 * x23 - x34 * pr5 - x37 * pr4);
-    let upright_29 = x1 * x23 + x24 + x57 * pr5 + x58 * pr4;
-    let upright_30 = x55;
-    let upright_31 = -upright_30;
-    let upright_32 = upright_19 * upright_31;
-    let x70 = upright_27 + upright_4 * upright_32;
-    let x71 = upright_28 + upright_6 * upright_32;
-    let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x71);
-    let upright_34 = -x40;
-    let upright_35 = x19 + x26 + x47 + x48 + x31 * pr8 + x61 * pr3;
-    let upright_36 = x18 - x27 - x50 + x53 - x62 * pr3 - x32 * pr8;
-    let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
+        + x0 * (ic11 * x0 + x15 + x17 + x30 + ie11 * x0)
+        + x1 * (x16 + ic33 * x1 + ie33 * x1 + if11 * x1 + x26) + me * x57.powi(2i32)
+        + mf * x58.powi(2i32) + mh * x33.powi(2i32) + mj * x62.powi(2i32);
+    let upright_7 = -(rf - rr + x2 - x37);
+    let upright_8 = -x38;
+    let upright_10 = -upright_7;
+    let upright_12 = rf + x2 - x37;
+    let x64 = 1.0 / rf;
+    let upright_14 = x64;
+    let upright_15 = x38;
+    let upright_16 = 1.0 / upright_15;
+    let upright_17 = upright_10 * upright_16;
+    let upright_18 = x64;
+    let upright_19 = 1.0 / upright_8;
+    let x65 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x65;
+    let i0 = 1.0 / upright_20;
+    let upright_21 = rr * upright_18;
+    let upright_22 = -rr;
+    let x66 = i0;
+    let upright_23 = x66;
+    let upright_24 = -(x17 - x0 * x25 - x35 * pr5 - x38 * pr4);
+    let upright_25 = x1 * x25 + x26 + x57 * pr5 + x58 * pr4;
+    let upright_26 = x55;
+    let upright_27 = -upright_26;
+    let upright_28 = upright_16 * upright_27;
+    let x67 = upright_24 + upright_3 * upright_28;
+    let upright_29 = upright_23
+        * (upright_25 + upright_4 * upright_28 + upright_17 * x67);
+    let upright_30 = x19 + x28 + x47 + x48 + x32 * pr8 + x61 * pr3;
+    let upright_31 = x18 - x29 - x50 + x53 - x62 * pr3 - x33 * pr8;
+    let upright_32 = upright_23 * (upright_31 + upright_17 * upright_30);
     let pr9 = mj * x41;
-    let upright_38 = -pr9;
-    let upright_39 = x47 + x48 + x61 * pr9;
-    let upright_40 = -(x50 - x53 + x62 * pr9);
-    let upright_41 = upright_26 * (upright_40 + upright_20 * upright_39);
-    let pr1 = l7 * x20;
-    let upright_42 = -(mj * pr1);
-    let upright_43 = x50 + x51 + pr1 * pr11;
-    let upright_44 = x48 - x54 - pr1 * pr21;
-    let upright_45 = upright_26 * (upright_44 + upright_20 * upright_43);
-    let upright_46 = u6 * upright_24;
-    let upright_47 = -(g
-        * (x30 + x42 + x43 + mh * (x1 * (l5 * x4 + x3 * x59) + x0 * (l5 * x3 - x4 * x59))
+    let upright_33 = x47 + x48 + x61 * pr9;
+    let upright_34 = -(x50 - x53 + x62 * pr9);
+    let upright_35 = upright_23 * (upright_34 + upright_17 * upright_33);
+    let pr1 = l7 * x22;
+    let upright_36 = x50 + x51 + pr1 * pr11;
+    let pr21 = mj * x62;
+    let upright_37 = x48 - x54 - pr1 * pr21;
+    let upright_38 = upright_23 * (upright_37 + upright_17 * upright_36);
+    let upright_39 = x20 - pr20 + x42 + x43 - pr11;
+    let x68 = mc * x11 + rr * md + mh * x33 + me * x57 + mf * x58 + pr21;
+    let upright_40 = x68;
+    let upright_41 = u6 * upright_21;
+    let upright_42 = -(g
+        * (x20 + x42 + x43 + mh * (x1 * (l5 * x4 + x3 * x59) + x0 * (l5 * x3 - x4 * x59))
             + mj * (x1 * (l7 * x4 + x3 * x60) + x0 * (l7 * x3 - x4 * x60))));
-    let upright_48 = u6 * upright_25;
-    let upright_49 = ij33 + l7.powi(2i32) * mj * x20.powi(2i32);
-    let x72 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
-    let upright_50 = x72;
-    let upright_52 = ie33 + if11 + me * x13.powi(2i32) + d3.powi(2i32) * mf;
-    let x73 = upright_28 * upright_32;
-    let x74 = upright_32 * x71;
-    let upright_53 = upright_52 + x73 + x74 - upright_23 * upright_33.powi(2i32);
-    let i1 = 1.0 / upright_53;
-    let x75 = i1;
-    let upright_54 = x75;
-    let pr12 = upright_23 * upright_33;
-    let upright_55 = upright_54 * (upright_32 * upright_43 - upright_45 * pr12);
-    let upright_56 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x39.powi(2i32);
-    let upright_57 = upright_54 * (upright_32 * upright_35 - upright_37 * pr12);
-    let upright_58 = upright_56 - upright_23 * upright_37.powi(2i32)
-        - upright_53 * upright_57.powi(2i32);
-    let i2 = 1.0 / upright_58;
-    let upright_59 = ij31 + pr1 * pr3;
-    let x76 = i2;
-    let upright_60 = x76;
-    let pr23 = upright_23 * upright_37;
-    let pr25 = upright_53 * upright_55;
-    let upright_61 = upright_60 * (upright_59 - upright_45 * pr23 - upright_57 * pr25);
-    let upright_62 = ij11 + mj * x41.powi(2i32);
-    let upright_63 = upright_54 * (upright_32 * upright_39 - upright_41 * pr12);
-    let upright_64 = ij11 + x41 * pr3;
-    let upright_65 = upright_60
-        * (upright_64 - upright_41 * pr23 - upright_53 * upright_57 * upright_63);
-    let upright_66 = upright_62 - upright_23 * upright_41.powi(2i32)
-        - upright_53 * upright_63.powi(2i32) - upright_58 * upright_65.powi(2i32);
-    let i3 = 1.0 / upright_66;
-    let upright_67 = ij31 + pr1 * pr9;
-    let x77 = i3;
-    let upright_68 = x77;
-    let upright_69 = upright_68
-        * (upright_67 - upright_23 * upright_41 * upright_45 - upright_63 * pr25
-            - upright_58 * upright_61 * upright_65);
-    let upright_70 = upright_49 - upright_23 * upright_45.powi(2i32)
-        - upright_53 * upright_55.powi(2i32) - upright_58 * upright_61.powi(2i32)
-        - upright_66 * upright_69.powi(2i32);
-    let i4 = 1.0 / upright_70;
-    let upright_74 = -(rf - rr - d1 * x1 + x2 - x14);
-    let upright_82 = -(upright_22 * upright_74);
-    let upright_84 = x55;
-    let upright_89 = -(upright_22 * upright_84);
-    let upright_90 = g * x64;
-    let upright_91 = upright_90 + upright_47 * upright_82;
+    let upright_43 = u6 * upright_22;
+    let upright_44 = ij33 + l7.powi(2i32) * mj * x22.powi(2i32);
+    let upright_45 = id22 + upright_1 * upright_22.powi(2i32)
+        + if22 * upright_21.powi(2i32);
+    let upright_47 = ie33 + if11 + me * x13.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_48 = upright_47 + upright_24 * upright_28 + upright_28 * x67;
+    let upright_49 = upright_48 - upright_20 * upright_29.powi(2i32);
+    let i1 = 1.0 / upright_49;
+    let x69 = i1;
+    let upright_50 = x69;
+    let pr12 = upright_20 * upright_29;
+    let upright_51 = upright_50 * (upright_28 * upright_36 - upright_38 * pr12);
+    let upright_52 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x39.powi(2i32);
+    let upright_53 = upright_50 * (upright_28 * upright_30 - upright_32 * pr12);
+    let upright_54 = upright_52 - upright_20 * upright_32.powi(2i32)
+        - upright_49 * upright_53.powi(2i32);
+    let i2 = 1.0 / upright_54;
+    let upright_55 = ij31 + pr1 * pr3;
+    let x70 = i2;
+    let upright_56 = x70;
+    let pr23 = upright_20 * upright_32;
+    let pr25 = upright_49 * upright_51;
+    let upright_57 = upright_56 * (upright_55 - upright_38 * pr23 - upright_53 * pr25);
+    let upright_58 = ij11 + mj * x41.powi(2i32);
+    let upright_59 = upright_50 * (upright_28 * upright_33 - upright_35 * pr12);
+    let upright_60 = ij11 + x41 * pr3;
+    let upright_61 = upright_56
+        * (upright_60 - upright_35 * pr23 - upright_49 * upright_53 * upright_59);
+    let upright_62 = upright_58 - upright_20 * upright_35.powi(2i32)
+        - upright_49 * upright_59.powi(2i32) - upright_54 * upright_61.powi(2i32);
+    let i3 = 1.0 / upright_62;
+    let upright_63 = ij31 + pr1 * pr9;
+    let x71 = i3;
+    let upright_64 = x71;
+    let upright_65 = upright_64
+        * (upright_63 - upright_20 * upright_35 * upright_38 - upright_59 * pr25
+            - upright_54 * upright_57 * upright_61);
+    let upright_66 = upright_44 - upright_20 * upright_38.powi(2i32)
+        - upright_49 * upright_51.powi(2i32) - upright_54 * upright_57.powi(2i32)
+        - upright_62 * upright_65.powi(2i32);
+    let i4 = 1.0 / upright_66;
+    let upright_67 = -(mj * pr1);
+    let upright_68 = x21;
+    let upright_69 = -x40;
+    let upright_70 = -pr9;
+    let upright_73 = -(rf - rr - d1 * x1 + x2 - x14);
+    let upright_81 = -(upright_19 * upright_73);
+    let upright_83 = x55;
+    let upright_88 = -(upright_19 * upright_83);
+    let upright_90 = g * x68;
+    let upright_91 = upright_90 + upright_42 * upright_81;
     let pr26 = pr0 * pr1;
     let upright_96 = -pr26;
-    let upright_97 = g * pr5 + g * pr4;
-    let upright_98 = upright_97 + upright_47 * upright_89 - upright_33 * upright_91;
+    let upright_97 = g * pr4 + g * pr5;
+    let upright_98 = upright_97 + upright_42 * upright_88 - upright_29 * upright_91;
     let upright_99 = x63;
-    let upright_100 = upright_99 - upright_37 * upright_91 - upright_57 * upright_98;
+    let upright_100 = upright_99 - upright_32 * upright_91 - upright_53 * upright_98;
     let upright_101 = -(x41 * pr0);
-    let upright_102 = upright_101 - upright_41 * upright_91 - upright_63 * upright_98
-        - upright_65 * upright_100;
-    let upright_103 = upright_96 - upright_45 * upright_91 - upright_55 * upright_98
-        - upright_61 * upright_100 - upright_69 * upright_102;
+    let upright_102 = upright_101 - upright_35 * upright_91 - upright_59 * upright_98
+        - upright_61 * upright_100;
+    let upright_103 = upright_96 - upright_38 * upright_91 - upright_51 * upright_98
+        - upright_57 * upright_100 - upright_65 * upright_102;
     let upright_104 = upright_103 * i4;
-    let upright_105 = upright_102 * i3 - upright_69 * upright_104;
-    let upright_106 = upright_100 * i2 - upright_61 * upright_104
-        - upright_65 * upright_105;
-    let upright_107 = upright_98 * i1 - upright_55 * upright_104
-        - upright_63 * upright_105 - upright_57 * upright_106;
-    let upright_108 = upright_91 * i0 - upright_45 * upright_104
-        - upright_41 * upright_105 - upright_37 * upright_106 - upright_33 * upright_107;
+    let upright_105 = upright_102 * i3 - upright_65 * upright_104;
+    let upright_106 = upright_100 * i2 - upright_57 * upright_104
+        - upright_61 * upright_105;
+    let upright_107 = upright_98 * i1 - upright_51 * upright_104
+        - upright_59 * upright_105 - upright_53 * upright_106;
+    let upright_108 = upright_91 * i0 - upright_38 * upright_104
+        - upright_35 * upright_105 - upright_32 * upright_106 - upright_29 * upright_107;
     let upright_114 = x55;
     let pr13 = rf * x0;
     let upright_118 = pr13;
-    let upright_119 = upright_17 * upright_118;
-    let upright_122 = -(upright_22 * upright_114);
+    let upright_119 = upright_14 * upright_118;
+    let upright_122 = -(upright_19 * upright_114);
     let upright_123 = -(rr * upright_119);
-    let upright_124 = upright_19 * upright_123;
+    let upright_124 = upright_16 * upright_123;
     let upright_128 = x14 - rf * x1.powi(2i32);
-    let upright_134 = -(upright_22 * upright_128);
+    let upright_134 = -(upright_19 * upright_128);
     let upright_135 = u6 * upright_124;
-    let pr2 = if22 * upright_46;
+    let pr2 = if22 * upright_41;
     let pr6 = x1 * pr2;
-    let x78 = pr6;
+    let x72 = pr6;
     let pr7 = u6 * id22;
-    let x79 = x1 * pr7 + x78;
-    let x80 = x0 * x79;
-    let x81 = x0 * pr2;
+    let x73 = x1 * pr7 + x72;
+    let x74 = x0 * x73;
+    let x75 = x0 * pr2;
     let pr18 = x0 * pr7;
-    let x82 = x80 - x1 * pr18 - x0 * pr6;
-    let upright_136 = upright_135 * x82;
-    let x83 = pr18 + x81;
-    let x84 = x0 * x83;
-    let x85 = x1 * x79 + x84;
-    let upright_137 = g * x38 + upright_135 * x85;
-    let x86 = -(upright_48 * upright_135);
-    let upright_138 = x86;
-    let upright_139 = -upright_138;
-    let upright_140 = x86;
-    let upright_141 = -upright_140;
-    let upright_142 = -(upright_139 - upright_141);
-    let upright_143 = upright_19 * upright_142;
-    let upright_144 = upright_20 * upright_136 + upright_137 + upright_47 * upright_122
-        - x67 * upright_143 - x66 * upright_139;
+    let x76 = x74 - x1 * pr18 - x0 * pr6;
+    let upright_136 = upright_135 * x76;
+    let x77 = pr18 + x75;
+    let x78 = x0 * x77;
+    let x79 = x1 * x73 + x78;
+    let upright_137 = g * x21 + upright_135 * x79;
+    let x80 = -(upright_43 * upright_135);
+    let upright_138 = x80;
+    let upright_139 = x80;
+    let upright_140 = -upright_139;
+    let upright_141 = upright_138 + upright_140;
+    let upright_142 = upright_16 * upright_141;
+    let upright_143 = -upright_138;
+    let x81 = upright_40 + upright_17 * upright_39;
+    let upright_144 = upright_17 * upright_136 + upright_137 + upright_42 * upright_122
+        - x65 * upright_142 - upright_143 * x81;
     let pr17 = g * x1;
     let upright_149 = pr5 * pr17 + pr4 * pr17 + upright_135 * pr6;
-    let upright_150 = upright_32 * upright_136 + upright_149 + upright_47 * upright_134
-        - x71 * upright_143 - x70 * upright_139 - upright_33 * upright_144;
-    let upright_151 = -(upright_35 * upright_143 + upright_34 * upright_139
-        + upright_37 * upright_144 + upright_57 * upright_150);
-    let upright_152 = -(upright_39 * upright_143 + upright_38 * upright_139
-        + upright_41 * upright_144 + upright_63 * upright_150
-        + upright_65 * upright_151);
-    let upright_153 = -(upright_43 * upright_143 + upright_42 * upright_139
-        + upright_45 * upright_144 + upright_55 * upright_150 + upright_61 * upright_151
-        + upright_69 * upright_152);
+    let x82 = upright_68 + upright_28 * upright_39;
+    let upright_150 = upright_28 * upright_136 + upright_149 + upright_42 * upright_134
+        - x67 * upright_142 - upright_143 * x82 - upright_29 * upright_144;
+    let upright_151 = -(upright_30 * upright_142 + upright_69 * upright_143
+        + upright_32 * upright_144 + upright_53 * upright_150);
+    let upright_152 = -(upright_33 * upright_142 + upright_70 * upright_143
+        + upright_35 * upright_144 + upright_59 * upright_150
+        + upright_61 * upright_151);
+    let upright_153 = -(upright_36 * upright_142 + upright_67 * upright_143
+        + upright_38 * upright_144 + upright_51 * upright_150 + upright_57 * upright_151
+        + upright_65 * upright_152);
     let upright_154 = upright_153 * i4;
-    let upright_155 = upright_152 * i3 - upright_69 * upright_154;
-    let upright_156 = upright_151 * i2 - upright_61 * upright_154
-        - upright_65 * upright_155;
-    let upright_157 = upright_150 * i1 - upright_55 * upright_154
-        - upright_63 * upright_155 - upright_57 * upright_156;
-    let upright_158 = upright_144 * i0 - upright_45 * upright_154
-        - upright_41 * upright_155 - upright_37 * upright_156 - upright_33 * upright_157;
+    let upright_155 = upright_152 * i3 - upright_65 * upright_154;
+    let upright_156 = upright_151 * i2 - upright_57 * upright_154
+        - upright_61 * upright_155;
+    let upright_157 = upright_150 * i1 - upright_51 * upright_154
+        - upright_59 * upright_155 - upright_53 * upright_156;
+    let upright_158 = upright_144 * i0 - upright_38 * upright_154
+        - upright_35 * upright_155 - upright_32 * upright_156 - upright_29 * upright_157;
     let upright_169 = x63;
-    let x87 = -(pr1 * pr10);
-    let upright_174 = x87;
-    let upright_175 = -(upright_33 * upright_169);
+    let x83 = -(pr1 * pr10);
+    let upright_174 = x83;
+    let upright_175 = -(upright_29 * upright_169);
     let upright_176 = -(d5.powi(2i32) * k9 * stiffness_factor
         + g * (x5 * pr8 + x5 * pr3));
-    let upright_177 = upright_176 - upright_37 * upright_169 - upright_57 * upright_175;
-    let upright_178 = -((x29 + x5 * pr22) * pr0);
-    let upright_179 = upright_178 - upright_41 * upright_169 - upright_63 * upright_175
-        - upright_65 * upright_177;
-    let upright_180 = upright_174 - upright_45 * upright_169 - upright_55 * upright_175
-        - upright_61 * upright_177 - upright_69 * upright_179;
+    let upright_177 = upright_176 - upright_32 * upright_169 - upright_53 * upright_175;
+    let upright_178 = -((x31 + x5 * pr22) * pr0);
+    let upright_179 = upright_178 - upright_35 * upright_169 - upright_59 * upright_175
+        - upright_61 * upright_177;
+    let upright_180 = upright_174 - upright_38 * upright_169 - upright_51 * upright_175
+        - upright_57 * upright_177 - upright_65 * upright_179;
     let upright_181 = upright_180 * i4;
-    let upright_182 = upright_179 * i3 - upright_69 * upright_181;
-    let upright_183 = upright_177 * i2 - upright_61 * upright_181
-        - upright_65 * upright_182;
-    let upright_184 = upright_175 * i1 - upright_55 * upright_181
-        - upright_63 * upright_182 - upright_57 * upright_183;
-    let upright_185 = upright_169 * i0 - upright_45 * upright_181
-        - upright_41 * upright_182 - upright_37 * upright_183 - upright_33 * upright_184;
+    let upright_182 = upright_179 * i3 - upright_65 * upright_181;
+    let upright_183 = upright_177 * i2 - upright_57 * upright_181
+        - upright_61 * upright_182;
+    let upright_184 = upright_175 * i1 - upright_51 * upright_181
+        - upright_59 * upright_182 - upright_53 * upright_183;
+    let upright_185 = upright_169 * i0 - upright_38 * upright_181
+        - upright_35 * upright_182 - upright_32 * upright_183 - upright_29 * upright_184;
     let upright_196 = -(l8 * pr0);
-    let upright_201 = x87;
-    let upright_202 = -(upright_33 * upright_196);
+    let upright_201 = x83;
+    let upright_202 = -(upright_29 * upright_196);
     let pr19 = l8 * pr10;
     let upright_203 = -pr19;
-    let upright_204 = upright_203 - upright_37 * upright_196 - upright_57 * upright_202;
+    let upright_204 = upright_203 - upright_32 * upright_196 - upright_53 * upright_202;
     let upright_205 = -(k10 * stiffness_factor + pr19);
-    let upright_206 = upright_205 - upright_41 * upright_196 - upright_63 * upright_202
-        - upright_65 * upright_204;
-    let upright_207 = upright_201 - upright_45 * upright_196 - upright_55 * upright_202
-        - upright_61 * upright_204 - upright_69 * upright_206;
+    let upright_206 = upright_205 - upright_35 * upright_196 - upright_59 * upright_202
+        - upright_61 * upright_204;
+    let upright_207 = upright_201 - upright_38 * upright_196 - upright_51 * upright_202
+        - upright_57 * upright_204 - upright_65 * upright_206;
     let upright_208 = upright_207 * i4;
-    let upright_209 = upright_206 * i3 - upright_69 * upright_208;
-    let upright_210 = upright_204 * i2 - upright_61 * upright_208
-        - upright_65 * upright_209;
-    let upright_211 = upright_202 * i1 - upright_55 * upright_208
-        - upright_63 * upright_209 - upright_57 * upright_210;
-    let upright_212 = upright_196 * i0 - upright_45 * upright_208
-        - upright_41 * upright_209 - upright_37 * upright_210 - upright_33 * upright_211;
+    let upright_209 = upright_206 * i3 - upright_65 * upright_208;
+    let upright_210 = upright_204 * i2 - upright_57 * upright_208
+        - upright_61 * upright_209;
+    let upright_211 = upright_202 * i1 - upright_51 * upright_208
+        - upright_59 * upright_209 - upright_53 * upright_210;
+    let upright_212 = upright_196 * i0 - upright_38 * upright_208
+        - upright_35 * upright_209 - upright_32 * upright_210 - upright_29 * upright_211;
     let upright_223 = l7 * pr0;
     let upright_228 = -(k11 * stiffness_factor - x6 * pr26);
-    let upright_229 = -(upright_33 * upright_223);
+    let upright_229 = -(upright_29 * upright_223);
     let upright_230 = x56;
-    let upright_231 = upright_230 - upright_37 * upright_223 - upright_57 * upright_229;
+    let upright_231 = upright_230 - upright_32 * upright_223 - upright_53 * upright_229;
     let upright_232 = x56;
-    let upright_233 = upright_232 - upright_41 * upright_223 - upright_63 * upright_229
-        - upright_65 * upright_231;
-    let upright_234 = upright_228 - upright_45 * upright_223 - upright_55 * upright_229
-        - upright_61 * upright_231 - upright_69 * upright_233;
+    let upright_233 = upright_232 - upright_35 * upright_223 - upright_59 * upright_229
+        - upright_61 * upright_231;
+    let upright_234 = upright_228 - upright_38 * upright_223 - upright_51 * upright_229
+        - upright_57 * upright_231 - upright_65 * upright_233;
     let upright_235 = upright_234 * i4;
-    let upright_236 = upright_233 * i3 - upright_69 * upright_235;
-    let upright_237 = upright_231 * i2 - upright_61 * upright_235
-        - upright_65 * upright_236;
-    let upright_238 = upright_229 * i1 - upright_55 * upright_235
-        - upright_63 * upright_236 - upright_57 * upright_237;
-    let upright_239 = upright_223 * i0 - upright_45 * upright_235
-        - upright_41 * upright_236 - upright_37 * upright_237 - upright_33 * upright_238;
-    let upright_240 = -(x84 - upright_20 * x82 + x1.powi(2i32) * pr7
+    let upright_236 = upright_233 * i3 - upright_65 * upright_235;
+    let upright_237 = upright_231 * i2 - upright_57 * upright_235
+        - upright_61 * upright_236;
+    let upright_238 = upright_229 * i1 - upright_51 * upright_235
+        - upright_59 * upright_236 - upright_53 * upright_237;
+    let upright_239 = upright_223 * i0 - upright_38 * upright_235
+        - upright_35 * upright_236 - upright_32 * upright_237 - upright_29 * upright_238;
+    let upright_240 = -(x78 - upright_17 * x76 + x1.powi(2i32) * pr7
         + x1.powi(2i32) * pr2);
-    let upright_241 = x80 + upright_20 * x85 - x1 * x83;
-    let x88 = -(upright_20 * upright_48);
-    let upright_242 = x88;
-    let upright_243 = -upright_242;
-    let upright_244 = x88;
-    let upright_245 = -upright_244;
-    let upright_246 = -(upright_243 - upright_245);
-    let upright_247 = upright_19 * upright_246;
-    let upright_248 = upright_20 * upright_240 + upright_241 - x67 * upright_247
-        - x66 * upright_243;
-    let upright_249 = -(x81 - upright_20 * pr6);
-    let upright_250 = upright_32 * upright_240 + upright_249 - x71 * upright_247
-        - x70 * upright_243 - upright_33 * upright_248;
-    let upright_251 = -(upright_35 * upright_247 + upright_34 * upright_243
-        + upright_37 * upright_248 + upright_57 * upright_250);
-    let upright_252 = -(upright_39 * upright_247 + upright_38 * upright_243
-        + upright_41 * upright_248 + upright_63 * upright_250
-        + upright_65 * upright_251);
-    let upright_253 = -(upright_43 * upright_247 + upright_42 * upright_243
-        + upright_45 * upright_248 + upright_55 * upright_250 + upright_61 * upright_251
-        + upright_69 * upright_252);
+    let upright_241 = x74 + upright_17 * x79 - x1 * x77;
+    let x84 = -(upright_17 * upright_43);
+    let upright_242 = x84;
+    let upright_243 = x84;
+    let upright_244 = -upright_243;
+    let upright_245 = upright_242 + upright_244;
+    let upright_246 = upright_16 * upright_245;
+    let upright_247 = -upright_242;
+    let upright_248 = upright_17 * upright_240 + upright_241 - x65 * upright_246
+        - x81 * upright_247;
+    let upright_249 = -(x75 - upright_17 * pr6);
+    let upright_250 = upright_28 * upright_240 + upright_249 - x67 * upright_246
+        - x82 * upright_247 - upright_29 * upright_248;
+    let upright_251 = -(upright_30 * upright_246 + upright_69 * upright_247
+        + upright_32 * upright_248 + upright_53 * upright_250);
+    let upright_252 = -(upright_33 * upright_246 + upright_70 * upright_247
+        + upright_35 * upright_248 + upright_59 * upright_250
+        + upright_61 * upright_251);
+    let upright_253 = -(upright_36 * upright_246 + upright_67 * upright_247
+        + upright_38 * upright_248 + upright_51 * upright_250 + upright_57 * upright_251
+        + upright_65 * upright_252);
     let upright_254 = upright_253 * i4;
-    let upright_255 = upright_252 * i3 - upright_69 * upright_254;
-    let upright_256 = upright_251 * i2 - upright_61 * upright_254
-        - upright_65 * upright_255;
-    let upright_257 = upright_250 * i1 - upright_55 * upright_254
-        - upright_63 * upright_255 - upright_57 * upright_256;
-    let upright_258 = upright_248 * i0 - upright_45 * upright_254
-        - upright_41 * upright_255 - upright_37 * upright_256 - upright_33 * upright_257;
-    let upright_259 = -(x78 - upright_32 * x82);
-    let upright_260 = x81 + upright_32 * x85;
-    let pr24 = upright_32 * upright_48;
+    let upright_255 = upright_252 * i3 - upright_65 * upright_254;
+    let upright_256 = upright_251 * i2 - upright_57 * upright_254
+        - upright_61 * upright_255;
+    let upright_257 = upright_250 * i1 - upright_51 * upright_254
+        - upright_59 * upright_255 - upright_53 * upright_256;
+    let upright_258 = upright_248 * i0 - upright_38 * upright_254
+        - upright_35 * upright_255 - upright_32 * upright_256 - upright_29 * upright_257;
+    let upright_259 = -(x72 - upright_28 * x76);
+    let upright_260 = x75 + upright_28 * x79;
+    let pr24 = upright_28 * upright_43;
     let upright_261 = -pr24;
-    let upright_262 = -upright_261;
-    let upright_263 = -(pr24 - upright_46 * pr13);
-    let upright_264 = -upright_263;
-    let upright_265 = -(upright_262 - upright_264);
-    let upright_266 = upright_19 * upright_265;
-    let upright_267 = upright_20 * upright_259 + upright_260 - x67 * upright_266
-        - x66 * upright_262;
-    let upright_268 = upright_32 * pr6;
-    let upright_269 = upright_32 * upright_259 + upright_268 - x71 * upright_266
-        - x70 * upright_262 - upright_33 * upright_267;
-    let upright_270 = -(upright_35 * upright_266 + upright_34 * upright_262
-        + upright_37 * upright_267 + upright_57 * upright_269);
-    let upright_271 = -(upright_39 * upright_266 + upright_38 * upright_262
-        + upright_41 * upright_267 + upright_63 * upright_269
-        + upright_65 * upright_270);
-    let upright_272 = -(upright_43 * upright_266 + upright_42 * upright_262
-        + upright_45 * upright_267 + upright_55 * upright_269 + upright_61 * upright_270
-        + upright_69 * upright_271);
+    let upright_262 = -(pr24 - upright_41 * pr13);
+    let upright_263 = -upright_262;
+    let upright_264 = upright_261 + upright_263;
+    let upright_265 = upright_16 * upright_264;
+    let upright_266 = -upright_261;
+    let upright_267 = upright_17 * upright_259 + upright_260 - x65 * upright_265
+        - x81 * upright_266;
+    let upright_268 = upright_28 * pr6;
+    let upright_269 = upright_28 * upright_259 + upright_268 - x67 * upright_265
+        - x82 * upright_266 - upright_29 * upright_267;
+    let upright_270 = -(upright_30 * upright_265 + upright_69 * upright_266
+        + upright_32 * upright_267 + upright_53 * upright_269);
+    let upright_271 = -(upright_33 * upright_265 + upright_70 * upright_266
+        + upright_35 * upright_267 + upright_59 * upright_269
+        + upright_61 * upright_270);
+    let upright_272 = -(upright_36 * upright_265 + upright_67 * upright_266
+        + upright_38 * upright_267 + upright_51 * upright_269 + upright_57 * upright_270
+        + upright_65 * upright_271);
     let upright_273 = upright_272 * i4;
-    let upright_274 = upright_271 * i3 - upright_69 * upright_273;
-    let upright_275 = upright_270 * i2 - upright_61 * upright_273
-        - upright_65 * upright_274;
-    let upright_276 = upright_269 * i1 - upright_55 * upright_273
-        - upright_63 * upright_274 - upright_57 * upright_275;
-    let upright_277 = upright_267 * i0 - upright_45 * upright_273
-        - upright_41 * upright_274 - upright_37 * upright_275 - upright_33 * upright_276;
+    let upright_274 = upright_271 * i3 - upright_65 * upright_273;
+    let upright_275 = upright_270 * i2 - upright_57 * upright_273
+        - upright_61 * upright_274;
+    let upright_276 = upright_269 * i1 - upright_51 * upright_273
+        - upright_59 * upright_274 - upright_53 * upright_275;
+    let upright_277 = upright_267 * i0 - upright_38 * upright_273
+        - upright_35 * upright_274 - upright_32 * upright_275 - upright_29 * upright_276;
     let upright_278 = -(d5.powi(2i32) * c9 * damping_factor);
-    let upright_279 = -(upright_65 * upright_278);
-    let upright_280 = -(upright_61 * upright_278 + upright_69 * upright_279);
+    let upright_279 = -(upright_61 * upright_278);
+    let upright_280 = -(upright_57 * upright_278 + upright_65 * upright_279);
     let upright_281 = upright_280 * i4;
-    let upright_282 = upright_279 * i3 - upright_69 * upright_281;
-    let upright_283 = upright_278 * i2 - upright_61 * upright_281
-        - upright_65 * upright_282;
-    let upright_284 = -(upright_55 * upright_281 + upright_63 * upright_282
-        + upright_57 * upright_283);
-    let upright_285 = -(upright_45 * upright_281 + upright_41 * upright_282
-        + upright_37 * upright_283 + upright_33 * upright_284);
+    let upright_282 = upright_279 * i3 - upright_65 * upright_281;
+    let upright_283 = upright_278 * i2 - upright_57 * upright_281
+        - upright_61 * upright_282;
+    let upright_284 = -(upright_51 * upright_281 + upright_59 * upright_282
+        + upright_53 * upright_283);
+    let upright_285 = -(upright_38 * upright_281 + upright_35 * upright_282
+        + upright_32 * upright_283 + upright_29 * upright_284);
     let upright_286 = -(c10 * damping_factor);
-    let upright_287 = -(upright_69 * upright_286);
+    let upright_287 = -(upright_65 * upright_286);
     let upright_288 = upright_287 * i4;
-    let upright_289 = upright_286 * i3 - upright_69 * upright_288;
-    let upright_290 = -(upright_61 * upright_288 + upright_65 * upright_289);
-    let upright_291 = -(upright_55 * upright_288 + upright_63 * upright_289
-        + upright_57 * upright_290);
-    let upright_292 = -(upright_45 * upright_288 + upright_41 * upright_289
-        + upright_37 * upright_290 + upright_33 * upright_291);
+    let upright_289 = upright_286 * i3 - upright_65 * upright_288;
+    let upright_290 = -(upright_57 * upright_288 + upright_61 * upright_289);
+    let upright_291 = -(upright_51 * upright_288 + upright_59 * upright_289
+        + upright_53 * upright_290);
+    let upright_292 = -(upright_38 * upright_288 + upright_35 * upright_289
+        + upright_32 * upright_290 + upright_29 * upright_291);
     let upright_293 = -(c11 * damping_factor);
     let upright_294 = upright_293 * i4;
-    let upright_295 = -(upright_69 * upright_294);
-    let upright_296 = -(upright_61 * upright_294 + upright_65 * upright_295);
-    let upright_297 = -(upright_55 * upright_294 + upright_63 * upright_295
-        + upright_57 * upright_296);
-    let upright_298 = -(upright_45 * upright_294 + upright_41 * upright_295
-        + upright_37 * upright_296 + upright_33 * upright_297);
-    let upright_299 = -upright_33;
-    let upright_300 = -(upright_37 + upright_57 * upright_299);
-    let upright_301 = -(upright_41 + upright_63 * upright_299
-        + upright_65 * upright_300);
-    let upright_302 = -(upright_45 + upright_55 * upright_299 + upright_61 * upright_300
-        + upright_69 * upright_301);
+    let upright_295 = -(upright_65 * upright_294);
+    let upright_296 = -(upright_57 * upright_294 + upright_61 * upright_295);
+    let upright_297 = -(upright_51 * upright_294 + upright_59 * upright_295
+        + upright_53 * upright_296);
+    let upright_298 = -(upright_38 * upright_294 + upright_35 * upright_295
+        + upright_32 * upright_296 + upright_29 * upright_297);
+    let upright_299 = -upright_29;
+    let upright_300 = -(upright_32 + upright_53 * upright_299);
+    let upright_301 = -(upright_35 + upright_59 * upright_299
+        + upright_61 * upright_300);
+    let upright_302 = -(upright_38 + upright_51 * upright_299 + upright_57 * upright_300
+        + upright_65 * upright_301);
     let upright_303 = upright_302 * i4;
-    let upright_304 = upright_301 * i3 - upright_69 * upright_303;
-    let upright_305 = upright_300 * i2 - upright_61 * upright_303
-        - upright_65 * upright_304;
-    let upright_306 = upright_299 * i1 - upright_55 * upright_303
-        - upright_63 * upright_304 - upright_57 * upright_305;
-    let upright_307 = x69 - upright_45 * upright_303 - upright_41 * upright_304
-        - upright_37 * upright_305 - upright_33 * upright_306;
-    let upright_308 = -upright_57;
-    let upright_309 = -(upright_63 + upright_65 * upright_308);
-    let upright_310 = -(upright_55 + upright_61 * upright_308
-        + upright_69 * upright_309);
+    let upright_304 = upright_301 * i3 - upright_65 * upright_303;
+    let upright_305 = upright_300 * i2 - upright_57 * upright_303
+        - upright_61 * upright_304;
+    let upright_306 = upright_299 * i1 - upright_51 * upright_303
+        - upright_59 * upright_304 - upright_53 * upright_305;
+    let upright_307 = x66 - upright_38 * upright_303 - upright_35 * upright_304
+        - upright_32 * upright_305 - upright_29 * upright_306;
+    let upright_308 = -upright_53;
+    let upright_309 = -(upright_59 + upright_61 * upright_308);
+    let upright_310 = -(upright_51 + upright_57 * upright_308
+        + upright_65 * upright_309);
     let upright_311 = upright_310 * i4;
-    let upright_312 = upright_309 * i3 - upright_69 * upright_311;
-    let upright_313 = upright_308 * i2 - upright_61 * upright_311
-        - upright_65 * upright_312;
-    let upright_314 = x75 - upright_55 * upright_311 - upright_63 * upright_312
-        - upright_57 * upright_313;
-    let upright_315 = -(upright_45 * upright_311 + upright_41 * upright_312
-        + upright_37 * upright_313 + upright_33 * upright_314);
-    let upright_316 = -upright_65;
-    let upright_317 = -(upright_61 + upright_69 * upright_316);
+    let upright_312 = upright_309 * i3 - upright_65 * upright_311;
+    let upright_313 = upright_308 * i2 - upright_57 * upright_311
+        - upright_61 * upright_312;
+    let upright_314 = x69 - upright_51 * upright_311 - upright_59 * upright_312
+        - upright_53 * upright_313;
+    let upright_315 = -(upright_38 * upright_311 + upright_35 * upright_312
+        + upright_32 * upright_313 + upright_29 * upright_314);
+    let upright_316 = -upright_61;
+    let upright_317 = -(upright_57 + upright_65 * upright_316);
     let upright_318 = upright_317 * i4;
-    let upright_319 = upright_316 * i3 - upright_69 * upright_318;
-    let upright_320 = x76 - upright_61 * upright_318 - upright_65 * upright_319;
-    let upright_321 = -(upright_55 * upright_318 + upright_63 * upright_319
-        + upright_57 * upright_320);
-    let upright_322 = -(upright_45 * upright_318 + upright_41 * upright_319
-        + upright_37 * upright_320 + upright_33 * upright_321);
-    let upright_323 = -upright_69;
+    let upright_319 = upright_316 * i3 - upright_65 * upright_318;
+    let upright_320 = x70 - upright_57 * upright_318 - upright_61 * upright_319;
+    let upright_321 = -(upright_51 * upright_318 + upright_59 * upright_319
+        + upright_53 * upright_320);
+    let upright_322 = -(upright_38 * upright_318 + upright_35 * upright_319
+        + upright_32 * upright_320 + upright_29 * upright_321);
+    let upright_323 = -upright_65;
     let upright_324 = upright_323 * i4;
-    let upright_325 = x77 - upright_69 * upright_324;
-    let upright_326 = -(upright_61 * upright_324 + upright_65 * upright_325);
-    let upright_327 = -(upright_55 * upright_324 + upright_63 * upright_325
-        + upright_57 * upright_326);
-    let upright_328 = -(upright_45 * upright_324 + upright_41 * upright_325
-        + upright_37 * upright_326 + upright_33 * upright_327);
+    let upright_325 = x71 - upright_65 * upright_324;
+    let upright_326 = -(upright_57 * upright_324 + upright_61 * upright_325);
+    let upright_327 = -(upright_51 * upright_324 + upright_59 * upright_325
+        + upright_53 * upright_326);
+    let upright_328 = -(upright_38 * upright_324 + upright_35 * upright_325
+        + upright_32 * upright_326 + upright_29 * upright_327);
     let upright_329 = i4;
-    let upright_330 = -(upright_69 * upright_329);
-    let upright_331 = -(upright_61 * upright_329 + upright_65 * upright_330);
-    let upright_332 = -(upright_55 * upright_329 + upright_63 * upright_330
-        + upright_57 * upright_331);
-    let upright_333 = -(upright_45 * upright_329 + upright_41 * upright_330
-        + upright_37 * upright_331 + upright_33 * upright_332);
+    let upright_330 = -(upright_65 * upright_329);
+    let upright_331 = -(upright_57 * upright_329 + upright_61 * upright_330);
+    let upright_332 = -(upright_51 * upright_329 + upright_59 * upright_330
+        + upright_53 * upright_331);
+    let upright_333 = -(upright_38 * upright_329 + upright_35 * upright_330
+        + upright_32 * upright_331 + upright_29 * upright_332);
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 0.0;
@@ -13073,78 +12924,20 @@ pub fn upright_linear(
     b_r[47usize] = upright_318;
     b_r[48usize] = upright_324;
     b_r[49usize] = upright_329;
-    pivots[0usize] = upright_10;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_18;
-    pivots[5usize] = upright_23;
-    pivots[6usize] = upright_50;
-    pivots[7usize] = upright_53;
-    pivots[8usize] = upright_58;
-    pivots[9usize] = upright_66;
-    pivots[10usize] = upright_70;
-    pivots[11usize] = x68;
-    pivots[12usize] = x72;
-    pivots[13usize] = upright_52 + x73 + x74;
-    pivots[14usize] = upright_56;
-    pivots[15usize] = upright_62;
-    pivots[16usize] = upright_49;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_10;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = 1.0;
-    b[12usize] = 0.0;
-    b[13usize] = 0.0;
-    b[14usize] = 0.0;
-    b[15usize] = rr;
-    b[16usize] = rr;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 1.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = 1.0;
-    b[34usize] = 0.0;
-    b[35usize] = 0.0;
-    b[36usize] = 0.0;
-    b[37usize] = upright_13;
-    b[38usize] = 0.0;
-    b[39usize] = 0.0;
-    b[40usize] = rf;
-    b[41usize] = 0.0;
-    b[42usize] = 0.0;
-    b[43usize] = 0.0;
-    b[44usize] = 0.0;
-    b[45usize] = 1.0;
-    b[46usize] = upright_18;
-    b[47usize] = upright_15;
-    b[48usize] = 0.0;
-    b[49usize] = 0.0;
-    b[50usize] = upright_30;
-    b[51usize] = 0.0;
-    b[52usize] = 0.0;
-    b[53usize] = 0.0;
-    b[54usize] = 0.0;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_8, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_12]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_15,
+            [1.0, upright_7, upright_26],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_20, upright_45, upright_49, upright_54, upright_62, upright_66],
+            [upright_20, upright_45, upright_48, upright_52, upright_58, upright_44],
+        ),
+    ])
 }
 /// The `flexible_rider` model: The Whipple bicycle with the de Lorenzo flexible rider: lower body leaning on a foot pivot with a lateral seat spring, upper body leaning and twisting at the hip (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -13346,21 +13139,14 @@ impl Model for FlexibleRider {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 17usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -13428,21 +13214,14 @@ impl Model for FlexibleRider {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 17usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

@@ -415,13 +415,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("outputs", 567usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 5698usize),
+        ("dynamics_jacobian", 5700usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1296usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 2161usize),
-        ("upright_linear", 435usize),
+        ("state_accelerations", 1919usize),
+        ("upright_linear", 430usize),
     ],
     components: &["whipple", "gyro"],
     roles: Roles {
@@ -933,132 +933,132 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x47 = mc + md + me + mf + mg;
     let x48 = x43 + x44;
     let x49 = if22 + ig22;
-    let x50 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x50 = x23 * pr5 - x23 * pr23;
+    let x51 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x52 = x12 + x3 * (rr + x13 - x14);
     let pr24 = x6 * x23;
-    let x51 = d1 + pr24;
-    let x52 = x5 * x22 + x4 * x51;
-    let x53 = x12 + x3 * (rr + x13 - x14);
-    let x54 = x0 * x53 + x1 * x28;
-    let pr8 = rr * md;
-    let x55 = -(pr3 * pr8 + mc * (x1 * x15 + x19 * pr3) + me * (x0 * x50 + x1 * x52)
-        + mf * x54 + mg * x54);
-    let x56 = x5 * x51;
-    let x57 = rr - x24 + x56;
-    let pr18 = x2 * x57;
-    let x58 = x23 * pr0 - pr18;
-    let x59 = rr - x14 + x26;
+    let x53 = d1 + pr24;
+    let x54 = x5 * x53;
+    let x55 = x24 - x54;
+    let x56 = mf + mg;
+    let x57 = x5 * x22 + x4 * x53;
+    let x58 = rr - x24 + x54;
+    let pr18 = x2 * x58;
+    let x59 = pr18 - x23 * pr0;
+    let x60 = rr - x14 + x26;
     let pr12 = d3 * pr0;
-    let pr19 = x2 * x59;
-    let x60 = pr12 - pr19;
+    let pr19 = x2 * x60;
+    let x61 = pr12 - pr19;
     let pr13 = mc * x19;
-    let x61 = pr13 + pr8;
-    let x62 = mf + mg;
-    let pr25 = x60 * x62;
-    let pr15 = me * x58;
-    let pr20 = x2 * x61;
-    let x63 = x1 * pr25 + x1 * pr15 - x1 * pr20;
-    let x64 = x24 - x56;
-    let x65 = mc * (x0 * x18 - x15 * pr4) + mf * x29 + mg * x29
-        + me * (x0 * x64 - x52 * pr4);
-    let x66 = x23 * pr23 - x23 * pr5;
-    let pr16 = x0 * pr1;
-    let pr2 = d3 * x62;
-    let x67 = -(me * (x23 * pr16 - x1 * x66) + (pr16 + x1 * x10) * pr2);
-    let x68 = x0 * x28 - x1 * x53;
-    let x69 = -(pr4 * pr8 - mc * (x0 * x15 - x19 * pr4) - me * (x0 * x52 - x1 * x50)
-        - mf * x68 - mg * x68);
-    let x70 = x0 * pr20 - x0 * pr15 - x0 * pr25;
-    let x71 = mc * (x1 * x18 + x15 * pr3) + mf * x30 + mg * x30
-        + me * (x1 * x64 + x52 * pr3);
-    let pr17 = x1 * pr1;
-    let x72 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 + x0 * x66);
-    let x73 = x52.powi(2i32);
-    let x74 = x31 + x53.powi(2i32);
-    let x75 = x2 * (x33 - ic33 * x4);
-    let x76 = x34 - ic11 * x5;
-    let x77 = if11 + ig11;
-    let x78 = x28 * pr19 - x28 * pr12;
-    let x79 = x36 + x37 + if11 * x9 + x9 * ig11;
-    let x80 = ie22 * x11 + x43 + x44;
-    let pr6 = x23 * x52;
-    let x81 = x2 * x15 * pr13 + x4 * (x2 * x76 + x6 * x79 + x77 * pr9 - x7 * x80)
-        + x5 * (x38 + x39 - x75) + me * (x52 * pr18 - pr0 * pr6) + mf * x78 + mg * x78;
-    let x82 = x3 * x28.powi(2i32) - x27 * x53;
-    let x83 = x6 * x80 + x7 * x79 + x3 * (ic22 + id22)
+    let pr8 = rr * md;
+    let x62 = pr13 + pr8;
+    let x63 = x57.powi(2i32);
+    let x64 = x31 + x52.powi(2i32);
+    let x65 = x2 * (x33 - ic33 * x4);
+    let x66 = x34 - ic11 * x5;
+    let x67 = if11 + ig11;
+    let x68 = x28 * pr19 - x28 * pr12;
+    let x69 = x36 + x37 + if11 * x9 + x9 * ig11;
+    let x70 = ie22 * x11 + x43 + x44;
+    let pr6 = x23 * x57;
+    let x71 = x2 * x15 * pr13 + x4 * (x2 * x66 + x6 * x69 + x67 * pr9 - x7 * x70)
+        + x5 * (x38 + x39 - x65) + me * (x57 * pr18 - pr0 * pr6) + mf * x68 + mg * x68;
+    let x72 = x3 * x28.powi(2i32) - x27 * x52;
+    let x73 = x6 * x70 + x7 * x69 + x3 * (ic22 + id22)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x52.powi(2i32) - x50 * x64) + mf * x82 + mg * x82;
-    let x84 = ie33 + if11 + ig11;
+        + me * (x3 * x57.powi(2i32) - x51 * x55) + mf * x72 + mg * x72;
+    let x74 = ie33 + if11 + ig11;
+    let pr2 = d3 * x56;
     let pr21 = x4 * x23;
-    let x85 = x38 + x84 * pr7 + (x7 * (x4 * x53 - x28 * pr10) + x28 * pr5) * pr2
-        + me * (x7 * (x50 * pr21 - pr6 * pr10) + pr5 * pr6);
-    let x86 = d3.powi(2i32) * x7.powi(2i32) + x59.powi(2i32);
-    let x87 = ie22 + if22 + ig22;
+    let x75 = x38 + x74 * pr7 + (x7 * (x4 * x52 - x28 * pr10) + x28 * pr5) * pr2
+        + me * (x7 * (x51 * pr21 - pr6 * pr10) + pr5 * pr6);
+    let x76 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
+    let x77 = ie22 + if22 + ig22;
     let pr14 = me * x7;
-    let x88 = x7
+    let x78 = x7
         * (x40 + x41 - d3 * (mf * x28 + mg * x28)
             - (ie22 - if11 + if22 - ig11 + ig22) * pr11) - pr6 * pr14;
     let pr22 = x5 * x7.powi(2i32);
-    let x89 = x42 + x5 * x84 + (d3 * pr22 + x6 * x59) * pr2
-        + me * (x57 * pr24 + x23.powi(2i32) * pr22);
-    let x90 = -(x49 * pr1);
-    let x91 = ie31 * x7 - (x64 * pr21 + x5 * pr6) * pr14
+    let x79 = x42 + x5 * x74 + (d3 * pr22 + x6 * x60) * pr2
+        + me * (x58 * pr24 + x23.powi(2i32) * pr22);
+    let x80 = -(x49 * pr1);
+    let x81 = ie31 * x7 - (x55 * pr21 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr2;
-    let x92 = x6 * x49;
+    let x82 = x6 * x49;
+    let x83 = x1 * x28 + x0 * x52;
+    let x84 = -(pr3 * pr8 + mc * (x1 * x15 + x19 * pr3) + me * (x0 * x51 + x1 * x57)
+        + mf * x83 + mg * x83);
+    let pr25 = x56 * x61;
+    let pr15 = me * x59;
+    let pr20 = x2 * x62;
+    let x85 = x1 * pr25 - x1 * pr15 - x1 * pr20;
+    let x86 = mc * (x0 * x18 - x15 * pr4) + mf * x29 + mg * x29
+        + me * (x0 * x55 - x57 * pr4);
+    let pr16 = x0 * pr1;
+    let x87 = -(me * (x23 * pr16 + x1 * x50) + (pr16 + x1 * x10) * pr2);
+    let x88 = x0 * x28 - x1 * x52;
+    let x89 = -(pr4 * pr8 - mc * (x0 * x15 - x19 * pr4) - me * (x0 * x57 - x1 * x51)
+        - mf * x88 - mg * x88);
+    let x90 = x0 * pr20 + x0 * pr15 - x0 * pr25;
+    let x91 = mc * (x1 * x18 + x15 * pr3) + mf * x30 + mg * x30
+        + me * (x1 * x55 + x57 * pr3);
+    let pr17 = x1 * pr1;
+    let x92 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 - x0 * x50);
     m[0usize] = x47;
     m[1usize] = 0.0;
-    m[2usize] = x55;
-    m[3usize] = x63;
-    m[4usize] = x65;
+    m[2usize] = x84;
+    m[3usize] = x85;
+    m[4usize] = x86;
     m[5usize] = 0.0;
-    m[6usize] = x67;
+    m[6usize] = x87;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = 0.0;
     m[10usize] = x47;
-    m[11usize] = x69;
-    m[12usize] = x70;
-    m[13usize] = x71;
+    m[11usize] = x89;
+    m[12usize] = x90;
+    m[13usize] = x91;
     m[14usize] = 0.0;
-    m[15usize] = x72;
+    m[15usize] = x92;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x55;
-    m[19usize] = x69;
+    m[18usize] = x84;
+    m[19usize] = x89;
     m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
-        + x2 * (x4 * (x38 + x39 - x75 + x77 * pr7) - x76 * pr9 + id11 * x2)
+        + x2 * (x4 * (x38 + x39 - x65 + x67 * pr7) - x66 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x50.powi(2i32) + x73)
-        + mf * x74 + mg * x74;
-    m[21usize] = x81;
-    m[22usize] = x83;
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x63)
+        + mf * x64 + mg * x64;
+    m[21usize] = x71;
+    m[22usize] = x73;
     m[23usize] = x35;
-    m[24usize] = x85;
+    m[24usize] = x75;
     m[25usize] = x48;
     m[26usize] = x44;
-    m[27usize] = x63;
-    m[28usize] = x70;
-    m[29usize] = x81;
+    m[27usize] = x85;
+    m[28usize] = x90;
+    m[29usize] = x71;
     m[30usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
-            * (ic11 * x4 + x33 + x4 * (x7.powi(2i32) * x87 + x6.powi(2i32) * x77)
-                + x6 * (x40 + x41)) + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x77)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x57.powi(2i32)) + mf * x86 + mg * x86;
-    m[31usize] = x88;
+            * (ic11 * x4 + x33 + x4 * (x7.powi(2i32) * x77 + x6.powi(2i32) * x67)
+                + x6 * (x40 + x41)) + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x67)
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x58.powi(2i32)) + mf * x76 + mg * x76;
+    m[31usize] = x78;
     m[32usize] = 0.0;
-    m[33usize] = x89;
-    m[34usize] = x90;
+    m[33usize] = x79;
+    m[34usize] = x80;
     m[35usize] = x45;
-    m[36usize] = x65;
-    m[37usize] = x71;
-    m[38usize] = x83;
-    m[39usize] = x88;
+    m[36usize] = x86;
+    m[37usize] = x91;
+    m[38usize] = x73;
+    m[39usize] = x78;
     m[40usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * x32 + mg * x32
-        + x6.powi(2i32) * x87 + x7.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x73 + x64.powi(2i32));
+        + x6.powi(2i32) * x77 + x7.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x63 + x55.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x91;
-    m[43usize] = x92;
+    m[42usize] = x81;
+    m[43usize] = x82;
     m[44usize] = x46;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
@@ -1069,20 +1069,20 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x67;
-    m[55usize] = x72;
-    m[56usize] = x85;
-    m[57usize] = x89;
-    m[58usize] = x91;
+    m[54usize] = x87;
+    m[55usize] = x92;
+    m[56usize] = x75;
+    m[57usize] = x79;
+    m[58usize] = x81;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x62;
+    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x56;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = x48;
-    m[66usize] = x90;
-    m[67usize] = x92;
+    m[66usize] = x80;
+    m[67usize] = x82;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = x49;
@@ -1254,186 +1254,186 @@ pub fn forcing(
     let pr40 = ig22 * x82;
     let x86 = x57 * pr40;
     let x87 = x55 * pr40;
+    let x88 = rr + x14 - x15;
+    let x89 = x3 * x88;
+    let x90 = x13 + x89;
     let pr12 = x6 * x27;
-    let x88 = d1 + pr12;
-    let x89 = x5 * x26 + x4 * x88;
-    let x90 = rr + x14 - x15;
-    let x91 = x3 * x90;
-    let x92 = x13 + x91;
-    let x93 = x5 * x88;
-    let x94 = rr - x28 + x93;
-    let x95 = rr - x15 + x31;
-    let x96 = mf + mg;
-    let pr9 = rr * x3;
-    let x97 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
-    let x98 = u4.powi(2i32) * x20 + x97 * pr8 - u5.powi(2i32) * x19;
+    let x91 = d1 + pr12;
+    let x92 = x5 * x91;
+    let x93 = mf + mg;
+    let x94 = x5 * x26 + x4 * x91;
+    let x95 = rr - x28 + x92;
+    let x96 = rr - x15 + x31;
     let pr23 = u5 * x3;
     let pr10 = u4 * x2;
     let pr14 = u4 * rr;
-    let x99 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
+    let x97 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
         + u5.powi(2i32) * x16;
-    let x100 = 2.0 * (u4 * u5 * x16) - x97 * pr1;
-    let pr37 = x3 * x98;
-    let x101 = pr37 - x2 * x100;
-    let x102 = u3.powi(2i32) + u4.powi(2i32);
-    let x103 = rr - x15 - x24 + x25 + x31;
-    let x104 = u7 * d3 + u7 * x27;
-    let x105 = u5 * x32;
-    let pr17 = u7 * x4;
+    let x98 = u7 * x5;
+    let x99 = u4 + x98;
     let pr2 = u5 * x4;
-    let x106 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr6 + x91)
-        - x26 * pr2 + x88 * pr3 + x4 * x7 * x104 - x105;
+    let x100 = x6 * pr2 - x7 * x99;
+    let x101 = x3 * x100;
+    let x102 = u7 + x37;
+    let x103 = x102 * pr19;
+    let x104 = x101 + x103;
+    let x105 = rr - x15 - x24 + x25 + x31;
+    let x106 = x26 * pr3;
+    let x107 = x91 * pr2;
     let pr7 = x7 * x27;
-    let x107 = u5 * x26 - 2.0 * (u7 * pr7);
-    let x108 = u5.powi(2i32) * x88 + u7.powi(2i32) * pr12;
-    let x109 = u4 * (u4 * x103 + 2.0 * (u7 * pr12)) + x5 * x108 + x106 * pr8
-        - x107 * pr2;
-    let x110 = u7 * x5;
-    let x111 = u4 + x110;
-    let x112 = x6 * pr2 - x7 * x111;
-    let x113 = x3 * x112;
-    let x114 = u7 + x37;
-    let x115 = x114 * pr19;
-    let x116 = x113 + x115;
-    let x117 = x26 * pr3;
-    let x118 = x88 * pr2;
-    let x119 = x90 * pr10;
-    let x120 = (d1 * x4 + x12) * pr23;
+    let x108 = u5 * x26 - 2.0 * (u7 * pr7);
+    let x109 = x88 * pr10;
+    let x110 = (d1 * x4 + x12) * pr23;
+    let x111 = u5.powi(2i32) * x91 + u7.powi(2i32) * pr12;
     let pr22 = u4 * x3;
     let pr24 = u7 * x10;
-    let x121 = u3
-        * (l3 * x116 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
-            + x103 * pr10 - pr7 * pr22 + x3 * (x117 + x118) + x119 + x120 + d3 * x116
-            + x27 * pr24) + x4 * x108 + x107 * pr3;
-    let x122 = u5 * x34;
-    let x123 = x106 * pr1 + u7.powi(2i32) * pr7
-        + u4
-            * (u7 * l3 * pr11 + u4 * pr7 - x117 - x118 - u5 * (x21 + x22) - x122
-                + x104 * pr11);
-    let pr38 = x3 * x109;
-    let x124 = pr38 + x2 * x123;
+    let x112 = u3
+        * (l3 * x104 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x105 * pr10 - pr7 * pr22 + x3 * (x106 + x107) + x109 + x110 + d3 * x104
+            + x27 * pr24) + x4 * x111 + x108 * pr3;
+    let x113 = x30 * pr2;
     let pr4 = d3 * x7;
-    let x125 = d2 * pr2 - 2.0 * (pr4 * pr17) + x105 - u3 * x92 - x30 * pr3;
-    let x126 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x127 = u7.powi(2i32) * pr18 + u5.powi(2i32) * x30;
-    let x128 = u4 * (2.0 * (u7 * pr18) + u4 * x95) + x5 * x127 - x125 * pr8 - x126 * pr2;
-    let x129 = x30 * pr2;
-    let x130 = x4 * x127 + x126 * pr3
+    let x114 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x115 = u7.powi(2i32) * pr18 + u5.powi(2i32) * x30;
+    let x116 = x4 * x115 + x114 * pr3
         - u3
-            * (pr4 * pr22 - x119 - x120 - u3 * x34 - x95 * pr10 - x3 * (x29 + x129)
-                - d3 * (x113 + x115 + pr24));
-    let x131 = u7.powi(2i32) * pr4 - u4 * (x29 + x122 + x129 - (u4 + 2.0 * x110) * pr4)
-        - x125 * pr1;
-    let pr39 = x3 * x128;
-    let x132 = pr39 + x2 * x131;
-    let x133 = x1 * x132 - x0 * x130;
+            * (pr4 * pr22 - x109 - x110 - u3 * x34 - x96 * pr10 - x3 * (x29 + x113)
+                - d3 * (x101 + x103 + pr24));
+    let pr9 = rr * x3;
+    let x117 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x118 = 2.0 * (u4 * u5 * x16) - x117 * pr1;
+    let x119 = u4.powi(2i32) * x20 + x117 * pr8 - u5.powi(2i32) * x19;
+    let pr37 = x3 * x119;
+    let x120 = x2 * x118 - pr37;
+    let x121 = u3.powi(2i32) + u4.powi(2i32);
+    let x122 = u7 * d3 + u7 * x27;
+    let x123 = u5 * x32;
+    let pr17 = u7 * x4;
+    let x124 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr6 + x89)
+        - x26 * pr2 + x91 * pr3 + x4 * x7 * x122 - x123;
+    let x125 = u5 * x34;
+    let x126 = x124 * pr1 + u7.powi(2i32) * pr7
+        + u4
+            * (u7 * l3 * pr11 + u4 * pr7 - x106 - x107 - u5 * (x21 + x22) - x125
+                + x122 * pr11);
+    let x127 = u4 * (u4 * x105 + 2.0 * (u7 * pr12)) + x5 * x111 + x124 * pr8
+        - x108 * pr2;
+    let pr38 = x3 * x127;
+    let x128 = pr38 + x2 * x126;
+    let x129 = d2 * pr2 - 2.0 * (pr4 * pr17) + x123 - u3 * x90 - x30 * pr3;
+    let x130 = u7.powi(2i32) * pr4 - u4 * (x29 + x113 + x125 - (u4 + 2.0 * x98) * pr4)
+        - x129 * pr1;
+    let x131 = u4 * (2.0 * (u7 * pr18) + u4 * x96) + x5 * x115 - x129 * pr8 - x114 * pr2;
+    let pr39 = x3 * x131;
+    let x132 = pr39 + x2 * x130;
     let pr34 = x2 * x34;
-    let x134 = x92 * x130 - x34 * pr39 - x131 * pr34;
-    let x135 = x3 * x41;
-    let x136 = u4 + x5 * x39 - x4 * x38;
-    let x137 = u5 * x2;
-    let x138 = x2 * x40 - x135 + x137;
-    let x139 = x3 * x5 * x136;
-    let x140 = 2.0 * u5 + x35;
-    let x141 = x42 - u3 * (x4 * x138 - x139) - x140 * pr5;
-    let x142 = x136 * pr6;
-    let x143 = x43 - u3 * (x142 + x5 * x138) + x140 * pr0;
-    let x144 = ic11 * x141;
-    let x145 = ic31 * x143;
-    let x146 = u4 * x41 - x136 * pr1;
-    let x147 = x2 * x50 - x135 + x137;
-    let x148 = 2.0 * u5 + u6 + x35;
-    let x149 = id11 * (x42 - x148 * pr5 + u3 * (x139 - x4 * x147) + x39 * x50);
-    let x150 = x114 * pr20;
-    let x151 = x2 * x112;
-    let x152 = x4 * x66;
-    let x153 = x58 + x152;
-    let x154 = u5 * (2.0 * u7 + x36);
+    let x133 = x90 * x116 - x34 * pr39 - x130 * pr34;
+    let x134 = x3 * x41;
+    let x135 = u4 + x5 * x39 - x4 * x38;
+    let x136 = u5 * x2;
+    let x137 = x2 * x40 - x134 + x136;
+    let x138 = x3 * x5 * x135;
+    let x139 = 2.0 * u5 + x35;
+    let x140 = x42 - u3 * (x4 * x137 - x138) - x139 * pr5;
+    let x141 = x135 * pr6;
+    let x142 = x43 - u3 * (x141 + x5 * x137) + x139 * pr0;
+    let x143 = ic11 * x140;
+    let x144 = ic31 * x142;
+    let x145 = u4 * x41 - x135 * pr1;
+    let x146 = x2 * x50 - x134 + x136;
+    let x147 = 2.0 * u5 + u6 + x35;
+    let x148 = id11 * (x42 - x147 * pr5 + u3 * (x138 - x4 * x146) + x39 * x50);
+    let x149 = x102 * pr20;
+    let x150 = x2 * x100;
+    let x151 = x4 * x66;
+    let x152 = x58 + x151;
+    let x153 = u5 * (2.0 * u7 + x36);
     let pr13 = u3 * x4;
-    let x155 = x154 - (x59 + x60 - x61) * pr13 - (x62 + x63) * pr5;
-    let x156 = pr17;
-    let x157 = x64 - x5 * x66 + x156;
+    let x154 = x153 - (x59 + x60 - x61) * pr13 - (x62 + x63) * pr5;
+    let x155 = pr17;
+    let x156 = x64 - x5 * x66 + x155;
     let pr16 = u4 * x7;
-    let x158 = u7 * x56 - x6 * x155 - u3 * (x150 - x151 + x8 * x153) + x157 * pr16;
-    let x159 = u5 * x66 + u3 * ((u4 + x58 + x152) * pr6 + x5 * (x59 + x60 - x61 + x137))
+    let x157 = u7 * x56 - x6 * x154 - u3 * (x149 - x150 + x8 * x152) + x156 * pr16;
+    let x158 = u5 * x66 + u3 * ((u4 + x58 + x151) * pr6 + x5 * (x59 + x60 - x61 + x136))
         - (u5 + x62 + x63) * pr0;
-    let x160 = ie31 * x159;
-    let x161 = ie11 * x158;
-    let x162 = x2 * (x6 * x111 + x7 * pr2);
-    let x163 = x114 * pr36;
+    let x159 = ie31 * x158;
+    let x160 = ie11 * x157;
+    let x161 = x2 * (x6 * x99 + x7 * pr2);
+    let x162 = x102 * pr36;
     let pr15 = u4 * x6;
-    let x164 = ie22 * (x67 + u3 * (x162 - x163 + x10 * x153) - x157 * pr15 - x7 * x155);
-    let x165 = ie33 * x159;
-    let x166 = ie31 * x158;
-    let x167 = x4 * x79;
-    let x168 = x58 + x167;
-    let x169 = x154 - (x59 - x61 + x77) * pr13 - (x62 + x78) * pr5;
-    let x170 = x64 + x156 - x5 * x79;
-    let x171 = if11
-        * (u7 * x76 - x6 * x169 - u3 * (x150 - x151 + x8 * x168) + x170 * pr16
+    let x163 = ie22 * (x67 + u3 * (x161 - x162 + x10 * x152) - x156 * pr15 - x7 * x154);
+    let x164 = ie33 * x158;
+    let x165 = ie31 * x157;
+    let x166 = x4 * x79;
+    let x167 = x58 + x166;
+    let x168 = x153 - (x59 - x61 + x77) * pr13 - (x62 + x78) * pr5;
+    let x169 = x64 + x155 - x5 * x79;
+    let x170 = if11
+        * (u7 * x76 - x6 * x168 - u3 * (x149 - x150 + x8 * x167) + x169 * pr16
             - x57 * x76);
-    let x172 = x67 + u3 * (x162 - x163 + x10 * x168) - x170 * pr15 - x7 * x169;
-    let x173 = if11
-        * (u5 * x79 + u3 * ((u4 + x58 + x167) * pr6 + x5 * (x59 - x61 + x77 + x137))
+    let x171 = x67 + u3 * (x161 - x162 + x10 * x167) - x169 * pr15 - x7 * x168;
+    let x172 = if11
+        * (u5 * x79 + u3 * ((u4 + x58 + x166) * pr6 + x5 * (x59 - x61 + x77 + x136))
             - (u5 + x62 + x78) * pr0 + x55 * x76);
-    let x174 = x4 * x85;
-    let x175 = x58 + x174;
-    let x176 = x154 - (x59 - x61 + x83) * pr13 - (x62 + x84) * pr5;
-    let x177 = x64 + x156 - x5 * x85;
-    let x178 = ig11
-        * (u7 * x82 - x6 * x176 - u3 * (x150 - x151 + x8 * x175) + x177 * pr16
+    let x173 = x4 * x85;
+    let x174 = x58 + x173;
+    let x175 = x153 - (x59 - x61 + x83) * pr13 - (x62 + x84) * pr5;
+    let x176 = x64 + x155 - x5 * x85;
+    let x177 = ig11
+        * (u7 * x82 - x6 * x175 - u3 * (x149 - x150 + x8 * x174) + x176 * pr16
             - x57 * x82);
-    let x179 = x67 + u3 * (x162 - x163 + x10 * x175) - x177 * pr15 - x7 * x176;
-    let x180 = ig11
-        * (u5 * x85 + u3 * ((u4 + x58 + x174) * pr6 + x5 * (x59 - x61 + x83 + x137))
+    let x178 = x67 + u3 * (x161 - x162 + x10 * x174) - x176 * pr15 - x7 * x175;
+    let x179 = ig11
+        * (u5 * x85 + u3 * ((u4 + x58 + x173) * pr6 + x5 * (x59 - x61 + x83 + x136))
             - (u5 + x62 + x84) * pr0 + x55 * x82);
-    let x181 = x40 * x44 + x38 * pr28 + x38 * pr29 - x74 + x75 - x81 - x87 - ic31 * x141
-        - ic33 * x143 - id11 * (x43 - u3 * (x142 + x5 * x147) + x148 * pr0 + x38 * x50)
-        + x165 + x166 + x173 + x180;
-    let x182 = id22 * x146;
-    let x183 = x128 * pr4 - x95 * x131;
-    let x184 = x2 * pr4 + x3 * x95;
-    let x185 = x70 - x71 - x80 - x86 - x160 - x161 - x171 - x178;
-    let pr32 = if22 * x172;
-    let x186 = pr32;
-    let pr41 = ig22 * x179;
-    let x187 = pr41;
-    let x188 = x72 - x73 + x164 + x186 + x187;
-    let x189 = x32 * x130 + x34 * x128;
+    let x180 = x40 * x44 + x38 * pr28 + x38 * pr29 - x74 + x75 - x81 - x87 - ic31 * x140
+        - ic33 * x142 - id11 * (x43 - u3 * (x141 + x5 * x146) + x147 * pr0 + x38 * x50)
+        + x164 + x165 + x172 + x179;
+    let x181 = id22 * x145;
+    let x182 = x131 * pr4 - x96 * x130;
+    let x183 = x2 * pr4 + x3 * x96;
+    let x184 = x70 - x71 - x80 - x86 - x159 - x160 - x170 - x177;
+    let pr32 = if22 * x171;
+    let x185 = pr32;
+    let pr41 = ig22 * x178;
+    let x186 = pr41;
+    let x187 = x72 - x73 + x163 + x185 + x186;
+    let x188 = x32 * x116 + x34 * x131;
+    let x189 = x1 * x132 - x0 * x116;
     let pr42 = pr1 * pr14;
-    let pr21 = x102 * pr9;
-    f[0usize] = -(mc * (x1 * x101 - x0 * x99) - md * (2.0 * (x0 * pr42) - x1 * pr21)
-        + me * (x1 * x124 - x0 * x121) + mf * x133 + mg * x133);
-    f[1usize] = md * (2.0 * (x1 * pr42) + x0 * pr21) + mc * (x1 * x99 + x0 * x101)
-        + me * (x1 * x121 + x0 * x124) + x96 * (x1 * x130 + x0 * x132);
+    let pr21 = x121 * pr9;
+    f[0usize] = md * (2.0 * (x0 * pr42) - x1 * pr21) - me * (x1 * x128 - x0 * x112)
+        - mf * x189 - mg * x189 + mc * (x0 * x97 + x1 * x120);
+    f[1usize] = -(mc * (x0 * x120 - x1 * x97) - md * (2.0 * (x1 * pr42) + x0 * pr21)
+        - me * (x1 * x112 + x0 * x128) - x93 * (x1 * x116 + x0 * x132));
     let pr33 = x2 * x16;
-    let pr35 = x2 * x89;
+    let pr35 = x2 * x94;
     f[2usize] = -(x2
         * (2.0 * (u4 * rr.powi(2i32) * md * pr8)
-            - x5 * (x46 - x47 - x51 + x144 + x145 + x149) - x4 * x181)
-        + x3 * (x48 + x49 - ic22 * x146 - x182)
-        + mc * (x3 * x20 * x99 + x100 * pr33 - x16 * pr37)
-        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x121 - x89 * pr38 - x123 * pr35)
-        + mf * x134 + mg * x134 + x9 * (x70 - x71 - x160 - x161)
-        + x11 * (x72 - x73 + x164) + x11 * pr32 + x11 * pr41 - x9 * (x80 + x171)
-        - x9 * (x86 + x178));
+            - x5 * (x46 - x47 - x51 + x143 + x144 + x148) - x4 * x180)
+        + x3 * (x48 + x49 - ic22 * x145 - x181)
+        + mc * (x3 * x20 * x97 + x118 * pr33 - x16 * pr37)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x112 - x94 * pr38 - x126 * pr35)
+        + mf * x133 + mg * x133 + x9 * (x70 - x71 - x159 - x160)
+        + x11 * (x72 - x73 + x163) + x11 * pr32 + x11 * pr41 - x9 * (x80 + x170)
+        - x9 * (x86 + x177));
     let pr27 = mc * x20;
     let pr25 = rr * md;
     f[3usize] = t4
-        + g * (x3 * (pr27 + pr25) + me * (x3 * x94 + x2 * pr7) + mf * x184 + mg * x184)
-        + x5 * x181 - x100 * pr27 - x2 * (u4.powi(2i32) * pr9 - pr21) * pr25
-        - me * (x109 * pr7 - x94 * x123) - mf * x183 - mg * x183
-        - x4 * (x46 - x47 - x51 + x144 + x145 + x149 - x7 * x188 + x6 * x185);
-    f[4usize] = -(x48 + x49 - (ic22 + id22) * x146 - mc * (x19 * x99 + x16 * x98)
-        - me * ((x28 - x93) * x121 + x89 * x109) - mf * x189 - mg * x189 + x7 * x185
-        + x6 * x188 + g * (mc * pr33 + me * pr35 + x96 * pr34));
-    f[5usize] = t6 + x182;
-    f[6usize] = t7 - x74 + x75 - x81 - x87 + x165 + x166 + x173 + x180
+        + g * (x3 * (pr27 + pr25) + me * (x3 * x95 + x2 * pr7) + mf * x183 + mg * x183)
+        + x5 * x180 - x118 * pr27 - x2 * (u4.powi(2i32) * pr9 - pr21) * pr25
+        - me * (x127 * pr7 - x95 * x126) - mf * x182 - mg * x182
+        - x4 * (x46 - x47 - x51 + x143 + x144 + x148 - x7 * x187 + x6 * x184);
+    f[4usize] = -(x48 + x49 - (ic22 + id22) * x145 - mc * (x19 * x97 + x16 * x119)
+        - me * ((x28 - x92) * x112 + x94 * x127) - mf * x188 - mg * x188 + x7 * x184
+        + x6 * x187 + g * (mc * pr33 + me * pr35 + x93 * pr34));
+    f[5usize] = t6 + x181;
+    f[6usize] = t7 - x74 + x75 - x81 - x87 + x164 + x165 + x172 + x179
         + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x27)
-        - me * (x7 * (x4 * x27 * x121 + x5 * x27 * x109) - x123 * pr12)
-        - d3 * x96 * (x7 * (x4 * x130 + x5 * x128) - x6 * x131);
-    f[7usize] = -(x186 + x187);
-    f[8usize] = t9 - x187;
+        - me * (x7 * (x4 * x27 * x112 + x5 * x27 * x127) - x126 * pr12)
+        - d3 * x93 * (x7 * (x4 * x116 + x5 * x131) - x6 * x130);
+    f[7usize] = -(x185 + x186);
+    f[8usize] = t9 - x186;
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -1654,11 +1654,11 @@ pub fn constraint_bias(
             + x7
                 * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
+            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
         - x2
             * (u4 * (x43 + x5 * (x22 - x23 + x39))
                 + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
@@ -1880,296 +1880,296 @@ pub fn state_terms(
     let x125 = mc + md + me + mf + mg;
     let x126 = x115 + x122;
     let x127 = if22 + ig22;
-    let x128 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr18 = x7 * x44;
-    let x129 = d1 + pr18;
-    let x130 = x6 * x43 + x5 * x129;
-    let x131 = rr + x17 - x18;
-    let x132 = x4 * x131;
-    let x133 = x16 + x132;
-    let x134 = x0 * x133 + x1 * x53;
-    let pr8 = rr * x4;
-    let pr47 = md * pr8;
-    let x135 = -(x0 * pr47 + mc * (x1 * x30 + x34 * pr20) + me * (x0 * x128 + x1 * x130)
-        + mf * x134 + mg * x134);
-    let x136 = x6 * x129;
-    let x137 = rr - x45 + x136;
     let pr4 = x8 * x44;
-    let x138 = x4 * pr4 - x3 * x137;
-    let x139 = rr - x18 + x50;
-    let x140 = x4 * pr3 - x3 * x139;
+    let x128 = x44 * pr5 - pr4 * pr11;
+    let x129 = x16 + x39 + x4 * (rr + x17 - x45);
+    let x130 = rr + x17 - x18;
+    let x131 = x4 * x130;
+    let x132 = x16 + x131;
+    let pr18 = x7 * x44;
+    let x133 = d1 + pr18;
+    let x134 = x6 * x133;
+    let x135 = x45 - x134;
+    let x136 = mf + mg;
+    let x137 = x6 * x43 + x5 * x133;
+    let x138 = rr - x45 + x134;
+    let x139 = x3 * x138 - x4 * pr4;
+    let x140 = rr - x18 + x50;
+    let x141 = x4 * pr3 - x3 * x140;
     let pr31 = mc * x34;
     let pr45 = rr * md;
-    let x141 = pr31 + pr45;
-    let x142 = mf + mg;
-    let pr72 = x140 * x142;
-    let pr48 = me * x138;
-    let pr57 = x3 * x141;
-    let x143 = x1 * pr72 + x1 * pr48 - x1 * pr57;
-    let x144 = x45 - x136;
-    let x145 = mc * (x0 * x33 - x30 * pr21) + mf * x54 + mg * x54
-        + me * (x0 * x144 - x130 * pr21);
-    let x146 = pr4 * pr11 - x44 * pr5;
-    let pr54 = x0 * pr0;
-    let pr15 = d3 * x142;
-    let x147 = -(me * (x44 * pr54 - x1 * x146) + (pr54 + x1 * x11) * pr15);
-    let x148 = x0 * x53 - x1 * x133;
-    let x149 = -(x1 * pr47 - mc * (x0 * x30 - x34 * pr21) - me * (x0 * x130 - x1 * x128)
-        - mf * x148 - mg * x148);
-    let x150 = x0 * pr57 - x0 * pr48 - x0 * pr72;
-    let x151 = mc * (x1 * x33 + x30 * pr20) + mf * x55 + mg * x55
-        + me * (x1 * x144 + x130 * pr20);
-    let pr55 = x1 * pr0;
-    let x152 = (x0 * x11 - pr55) * pr15 - me * (x44 * pr55 + x0 * x146);
-    let x153 = x130.powi(2i32);
-    let x154 = x56 + x133.powi(2i32);
-    let x155 = x3 * (x73 - ic33 * x5);
-    let x156 = x74 - ic11 * x6;
-    let x157 = if11 + ig11;
+    let x142 = pr31 + pr45;
+    let x143 = x137.powi(2i32);
+    let x144 = x56 + x132.powi(2i32);
+    let x145 = x3 * (x73 - ic33 * x5);
+    let x146 = x74 - ic11 * x6;
+    let x147 = if11 + ig11;
     let pr33 = x3 * x53;
     let pr61 = x4 * x53;
-    let x158 = x139 * pr33 - pr3 * pr61;
-    let x159 = x102 + x103 + if11 * x10 + x10 * ig11;
-    let x160 = ie22 * x12 + x115 + x122;
+    let x148 = x140 * pr33 - pr3 * pr61;
+    let x149 = x102 + x103 + if11 * x10 + x10 * ig11;
+    let x150 = ie22 * x12 + x115 + x122;
     let pr32 = x3 * x30;
     let pr56 = x3 * x6;
-    let pr34 = x3 * x130;
-    let pr62 = x4 * x130;
-    let x161 = pr31 * pr32 + x5 * (x3 * x156 + x7 * x159 + x157 * pr56 - x8 * x160)
-        + x6 * (x104 + x105 - x155) + me * (x137 * pr34 - pr4 * pr62) + mf * x158
-        + mg * x158;
-    let x162 = x4 * x53.powi(2i32) - x51 * x133;
-    let x163 = ic22 + id22;
+    let pr34 = x3 * x137;
+    let pr62 = x4 * x137;
+    let x151 = pr31 * pr32 + x5 * (x3 * x146 + x7 * x149 + x147 * pr56 - x8 * x150)
+        + x6 * (x104 + x105 - x145) + me * (x138 * pr34 - pr4 * pr62) + mf * x148
+        + mg * x148;
+    let x152 = x4 * x53.powi(2i32) - x51 * x132;
+    let x153 = ic22 + id22;
     let pr60 = x4 * x33;
-    let x164 = x7 * x160 + x8 * x159 + x4 * x163
+    let x154 = x7 * x150 + x8 * x149 + x4 * x153
         + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x130.powi(2i32) - x128 * x144) + mf * x162 + mg * x162;
-    let x165 = ie33 + if11 + ig11;
+        + me * (x4 * x137.powi(2i32) - x129 * x135) + mf * x152 + mg * x152;
+    let x155 = ie33 + if11 + ig11;
+    let pr15 = d3 * x136;
     let pr35 = x5 * x44;
-    let pr37 = x44 * x130;
-    let x166 = x104 + x165 * pr22 + (x8 * (x5 * x133 - x53 * pr11) + x53 * pr5) * pr15
-        + me * (x8 * (x128 * pr35 - pr11 * pr37) + pr5 * pr37);
-    let x167 = d3.powi(2i32) * x8.powi(2i32) + x139.powi(2i32);
-    let x168 = ie22 + if22 + ig22;
-    let x169 = x8
+    let pr37 = x44 * x137;
+    let x156 = x104 + x155 * pr22 + (x8 * (x5 * x132 - x53 * pr11) + x53 * pr5) * pr15
+        + me * (x8 * (x129 * pr35 - pr11 * pr37) + pr5 * pr37);
+    let x157 = d3.powi(2i32) * x8.powi(2i32) + x140.powi(2i32);
+    let x158 = ie22 + if22 + ig22;
+    let x159 = x8
         * (x106 + x107 - d3 * (mf * x53 + mg * x53)
-            - (ie22 - if11 + if22 - ig11 + ig22) * pr17) - me * x130 * pr4;
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr17) - me * x137 * pr4;
     let pr65 = x6 * x8.powi(2i32);
-    let x170 = x108 + x6 * x165 + (d3 * pr65 + x7 * x139) * pr15
-        + me * (x137 * pr18 + x44.powi(2i32) * pr65);
-    let x171 = -(x127 * pr0);
-    let x172 = ie31 * x8 - me * x8 * (x144 * pr35 + x6 * pr37)
-        - x142 * (x5 * x51 + x6 * x53) * pr3;
-    let x173 = x7 * x127;
-    let x174 = u3 * (pr8 - pr60) - 2.0 * (u5 * x33);
-    let x175 = u4.powi(2i32) * x34 + x174 * pr13 - u5.powi(2i32) * x33;
+    let x160 = x108 + x6 * x155 + (d3 * pr65 + x7 * x140) * pr15
+        + me * (x138 * pr18 + x44.powi(2i32) * pr65);
+    let x161 = -(x127 * pr0);
+    let x162 = ie31 * x8 - me * x8 * (x135 * pr35 + x6 * pr37)
+        - x136 * (x5 * x51 + x6 * x53) * pr3;
+    let x163 = x7 * x127;
     let pr28 = u5 * x4;
     let pr14 = u4 * x3;
     let pr24 = u4 * rr;
-    let x176 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr14 + x3 * (pr24 + u4 * x34))
+    let x164 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr14 + x3 * (pr24 + u4 * x34))
         + u5.powi(2i32) * x30;
-    let x177 = 2.0 * (u4 * u5 * x30) - x174 * pr6;
-    let pr63 = x4 * x175;
-    let x178 = pr63 - x3 * x177;
-    let x179 = u3.powi(2i32) + u4.powi(2i32);
-    let x180 = rr - x18 - x40 + x41 + x50;
-    let x181 = pr19 + u7 * x44;
-    let x182 = u5 * x51;
-    let pr42 = u7 * l3;
-    let x183 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr10 + x132)
-        - x43 * pr2 + x129 * pr1 + x181 * pr0 - x182;
-    let x184 = u5 * x43 - 2.0 * (u7 * pr4);
-    let x185 = u5.powi(2i32) * x129 + u7.powi(2i32) * pr18;
-    let x186 = u4 * (u4 * x180 + 2.0 * (u7 * pr18)) + x6 * x185 + x183 * pr13
-        - x184 * pr2;
-    let x187 = u7 * x6;
-    let x188 = u4 + x187;
-    let x189 = x7 * pr2;
-    let x190 = x189 - x8 * x188;
-    let x191 = x4 * x190;
-    let x192 = u7 + x60;
-    let x193 = x192 * pr5;
-    let x194 = x191 + x193;
-    let x195 = x43 * pr1;
-    let x196 = x129 * pr2;
-    let x197 = x131 * pr14;
-    let x198 = (x14 + x15) * pr28;
-    let x199 = d3 * x194;
+    let x165 = u7 * x6;
+    let x166 = u4 + x165;
+    let x167 = x7 * pr2;
+    let x168 = x167 - x8 * x166;
+    let x169 = x4 * x168;
+    let x170 = u7 + x60;
+    let x171 = x170 * pr5;
+    let x172 = x169 + x171;
+    let x173 = rr - x18 - x40 + x41 + x50;
+    let x174 = x43 * pr1;
+    let x175 = x133 * pr2;
+    let x176 = u5 * x43 - 2.0 * (u7 * pr4);
+    let x177 = x130 * pr14;
+    let x178 = (x14 + x15) * pr28;
+    let x179 = d3 * x172;
+    let x180 = u5.powi(2i32) * x133 + u7.powi(2i32) * pr18;
     let pr25 = u4 * x4;
     let pr43 = u7 * x11;
-    let x200 = u3
-        * (l3 * x194 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x180 * pr14 - pr4 * pr25 + x4 * (x195 + x196) + x197 + x198 + x199
-            + x44 * pr43) + x5 * x185 + x184 * pr1;
-    let x201 = u5 * x53;
-    let pr64 = x6 * x8;
-    let x202 = x183 * pr6 + u7.powi(2i32) * pr4
-        + u4
-            * (pr42 * pr64 + u4 * pr4 - x195 - x196 - u5 * (x37 + x38) - x201
-                + x181 * pr64);
-    let x203 = x4 * x186 + x3 * x202;
-    let x204 = x25 - 2.0 * x26 + x182 - u3 * x133 - x49 * pr1;
-    let x205 = x42 - 2.0 * x48;
+    let x181 = u3
+        * (l3 * x172 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x173 * pr14 - pr4 * pr25 + x4 * (x174 + x175) + x177 + x178 + x179
+            + x44 * pr43) + x5 * x180 + x176 * pr1;
+    let x182 = x49 * pr2;
+    let x183 = x42 - 2.0 * x48;
     let pr44 = u7.powi(2i32) * d3;
-    let x206 = x7 * pr44 + u5.powi(2i32) * x49;
-    let x207 = u4 * (2.0 * x47 + u4 * x139) + x6 * x206 - x204 * pr13 - x205 * pr2;
-    let x208 = x49 * pr2;
-    let x209 = x5 * x206 + x205 * pr1
+    let x184 = x7 * pr44 + u5.powi(2i32) * x49;
+    let x185 = x5 * x184 + x183 * pr1
         - u3
-            * (pr3 * pr25 - x197 - x198 - u3 * x53 - x139 * pr14 - x4 * (x46 + x208)
-                - d3 * (x191 + x193 + pr43));
-    let x210 = u4 + 2.0 * x187;
-    let x211 = u7.powi(2i32) * pr3 - u4 * (x46 + x201 + x208 - x210 * pr3) - x204 * pr6;
-    let x212 = x4 * x207 + x3 * x211;
-    let x213 = x1 * x212 - x0 * x209;
-    let x214 = x133 * x209 - x207 * pr61 - x211 * pr33;
-    let x215 = x4 * x64;
-    let x216 = u4 + x6 * x62 - x5 * x61;
+            * (pr3 * pr25 - x177 - x178 - u3 * x53 - x140 * pr14 - x4 * (x46 + x182)
+                - d3 * (x169 + x171 + pr43));
+    let pr8 = rr * x4;
+    let x186 = u3 * (pr8 - pr60) - 2.0 * (u5 * x33);
+    let x187 = 2.0 * (u4 * u5 * x30) - x186 * pr6;
+    let x188 = u4.powi(2i32) * x34 + x186 * pr13 - u5.powi(2i32) * x33;
+    let pr63 = x4 * x188;
+    let x189 = x3 * x187 - pr63;
+    let x190 = u3.powi(2i32) + u4.powi(2i32);
+    let x191 = pr19 + u7 * x44;
+    let x192 = u5 * x51;
+    let pr42 = u7 * l3;
+    let x193 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr10 + x131)
+        - x43 * pr2 + x133 * pr1 + x191 * pr0 - x192;
+    let x194 = u5 * x53;
+    let pr64 = x6 * x8;
+    let x195 = x193 * pr6 + u7.powi(2i32) * pr4
+        + u4
+            * (pr42 * pr64 + u4 * pr4 - x174 - x175 - u5 * (x37 + x38) - x194
+                + x191 * pr64);
+    let x196 = u4 * (u4 * x173 + 2.0 * (u7 * pr18)) + x6 * x180 + x193 * pr13
+        - x176 * pr2;
+    let x197 = x4 * x196 + x3 * x195;
+    let x198 = x25 - 2.0 * x26 + x192 - u3 * x132 - x49 * pr1;
+    let x199 = u4 + 2.0 * x165;
+    let x200 = u7.powi(2i32) * pr3 - u4 * (x46 + x182 + x194 - x199 * pr3) - x198 * pr6;
+    let x201 = u4 * (2.0 * x47 + u4 * x140) + x6 * x184 - x198 * pr13 - x183 * pr2;
+    let x202 = x4 * x201 + x3 * x200;
+    let x203 = x132 * x185 - x201 * pr61 - x200 * pr33;
+    let x204 = x4 * x64;
+    let x205 = u4 + x6 * x62 - x5 * x61;
     let pr40 = u5 * x3;
-    let x217 = pr40;
-    let x218 = x3 * x63 - x215 + x217;
-    let x219 = x216 * pr11;
-    let x220 = 2.0 * u5 + x58;
-    let x221 = x65 - u3 * (x5 * x218 - x219) - x220 * pr9;
-    let x222 = x216 * pr10;
-    let x223 = x66 - u3 * (x222 + x6 * x218) + x220 * pr7;
-    let x224 = ic11 * x221;
-    let x225 = ic31 * x223;
-    let x226 = u4 * x64 - x216 * pr6;
-    let x227 = x3 * x75 - x215 + x217;
-    let x228 = 2.0 * u5 + u6 + x58;
-    let x229 = id11 * (x65 - x228 * pr9 + u3 * (x219 - x5 * x227) + x62 * x75);
-    let x230 = x192 * pr58;
-    let x231 = x3 * x190;
-    let x232 = x5 * x92;
-    let x233 = x84 + x232;
-    let x234 = u5 * (2.0 * u7 + x59);
+    let x206 = pr40;
+    let x207 = x3 * x63 - x204 + x206;
+    let x208 = x205 * pr11;
+    let x209 = 2.0 * u5 + x58;
+    let x210 = x65 - u3 * (x5 * x207 - x208) - x209 * pr9;
+    let x211 = x205 * pr10;
+    let x212 = x66 - u3 * (x211 + x6 * x207) + x209 * pr7;
+    let x213 = ic11 * x210;
+    let x214 = ic31 * x212;
+    let x215 = u4 * x64 - x205 * pr6;
+    let x216 = x3 * x75 - x204 + x206;
+    let x217 = 2.0 * u5 + u6 + x58;
+    let x218 = id11 * (x65 - x217 * pr9 + u3 * (x208 - x5 * x216) + x62 * x75);
+    let x219 = x170 * pr58;
+    let x220 = x3 * x168;
+    let x221 = x5 * x92;
+    let x222 = x84 + x221;
+    let x223 = u5 * (2.0 * u7 + x59);
     let pr23 = u3 * x5;
-    let x235 = x234 - (x85 + x86 - x87) * pr23 - (x88 + x89) * pr9;
-    let x236 = u7 * x5;
-    let x237 = x90 - x6 * x92 + x236;
+    let x224 = x223 - (x85 + x86 - x87) * pr23 - (x88 + x89) * pr9;
+    let x225 = u7 * x5;
+    let x226 = x90 - x6 * x92 + x225;
     let pr27 = u4 * x8;
-    let x238 = u7 * x82 - x7 * x235 - u3 * (x230 - x231 + x9 * x233) + x237 * pr27;
-    let x239 = u5 * x92 + u3 * ((u4 + x84 + x232) * pr10 + x6 * (x85 + x86 - x87 + x217))
+    let x227 = u7 * x82 - x7 * x224 - u3 * (x219 - x220 + x9 * x222) + x226 * pr27;
+    let x228 = u5 * x92 + u3 * ((u4 + x84 + x221) * pr10 + x6 * (x85 + x86 - x87 + x206))
         - (u5 + x88 + x89) * pr7;
-    let x240 = ie31 * x239;
-    let x241 = ie11 * x238;
-    let x242 = u5 * pr0;
-    let x243 = x7 * x188 + x242;
-    let x244 = x3 * x243;
-    let x245 = x192 * pr59;
-    let x246 = x244 - x245;
+    let x229 = ie31 * x228;
+    let x230 = ie11 * x227;
+    let x231 = u5 * pr0;
+    let x232 = x7 * x166 + x231;
+    let x233 = x3 * x232;
+    let x234 = x170 * pr59;
+    let x235 = x233 - x234;
     let pr26 = u4 * x7;
-    let x247 = ie22 * (x93 + u3 * (x244 - x245 + x11 * x233) - x237 * pr26 - x8 * x235);
-    let x248 = ie33 * x239;
-    let x249 = ie31 * x238;
-    let x250 = x5 * x112;
-    let x251 = x84 + x250;
-    let x252 = x234 - (x85 - x87 + x110) * pr23 - (x88 + x111) * pr9;
-    let x253 = x90 + x236 - x6 * x112;
-    let x254 = if11
-        * (u7 * x109 - x7 * x252 - u3 * (x230 - x231 + x9 * x251) + x253 * pr27
+    let x236 = ie22 * (x93 + u3 * (x233 - x234 + x11 * x222) - x226 * pr26 - x8 * x224);
+    let x237 = ie33 * x228;
+    let x238 = ie31 * x227;
+    let x239 = x5 * x112;
+    let x240 = x84 + x239;
+    let x241 = x223 - (x85 - x87 + x110) * pr23 - (x88 + x111) * pr9;
+    let x242 = x90 + x225 - x6 * x112;
+    let x243 = if11
+        * (u7 * x109 - x7 * x241 - u3 * (x219 - x220 + x9 * x240) + x242 * pr27
             - x83 * x109);
-    let x255 = x93 + u3 * (x244 - x245 + x11 * x251) - x253 * pr26 - x8 * x252;
-    let x256 = if11
-        * (u5 * x112 + u3 * ((u4 + x84 + x250) * pr10 + x6 * (x85 - x87 + x110 + x217))
+    let x244 = x93 + u3 * (x233 - x234 + x11 * x240) - x242 * pr26 - x8 * x241;
+    let x245 = if11
+        * (u5 * x112 + u3 * ((u4 + x84 + x239) * pr10 + x6 * (x85 - x87 + x110 + x206))
             - (u5 + x88 + x111) * pr7 + x81 * x109);
-    let x257 = x5 * x119;
-    let x258 = x84 + x257;
-    let x259 = x234 - (x85 - x87 + x117) * pr23 - (x88 + x118) * pr9;
-    let x260 = x90 + x236 - x6 * x119;
-    let x261 = ig11
-        * (u7 * x116 - x7 * x259 - u3 * (x230 - x231 + x9 * x258) + x260 * pr27
+    let x246 = x5 * x119;
+    let x247 = x84 + x246;
+    let x248 = x223 - (x85 - x87 + x117) * pr23 - (x88 + x118) * pr9;
+    let x249 = x90 + x225 - x6 * x119;
+    let x250 = ig11
+        * (u7 * x116 - x7 * x248 - u3 * (x219 - x220 + x9 * x247) + x249 * pr27
             - x83 * x116);
-    let x262 = x93 + u3 * (x244 - x245 + x11 * x258) - x260 * pr26 - x8 * x259;
-    let x263 = ig11
-        * (u5 * x119 + u3 * ((u4 + x84 + x257) * pr10 + x6 * (x85 - x87 + x117 + x217))
+    let x251 = x93 + u3 * (x233 - x234 + x11 * x247) - x249 * pr26 - x8 * x248;
+    let x252 = ig11
+        * (u5 * x119 + u3 * ((u4 + x84 + x246) * pr10 + x6 * (x85 - x87 + x117 + x206))
             - (u5 + x88 + x118) * pr7 + x81 * x116);
-    let x264 = x63 * x67 + x61 * pr49 + x61 * pr50 - x100 + x101 - x114 - x121
-        - ic31 * x221 - ic33 * x223
-        - id11 * (x66 - u3 * (x222 + x6 * x227) + x228 * pr7 + x61 * x75) + x248 + x249
-        + x256 + x263;
-    let x265 = id22 * x226;
-    let x266 = x207 * pr3 - x139 * x211;
-    let x267 = x3 * pr3 + x4 * x139;
-    let x268 = x96 - x97 - x113 - x120 - x240 - x241 - x254 - x261;
-    let x269 = if22 * x255;
-    let x270 = ig22 * x262;
-    let x271 = x98 - x99 + x247 + x269 + x270;
-    let x272 = x51 * x209 + x53 * x207;
-    let x273 = x4 * ir0 - x7 * x12 * ir0;
-    let x274 = x15 + x5 * x27;
-    let x275 = rr - x18 + x28;
-    let x276 = 2.0 * u7 + x60;
+    let x253 = x63 * x67 + x61 * pr49 + x61 * pr50 - x100 + x101 - x114 - x121
+        - ic31 * x210 - ic33 * x212
+        - id11 * (x66 - u3 * (x211 + x6 * x216) + x217 * pr7 + x61 * x75) + x237 + x238
+        + x245 + x252;
+    let x254 = id22 * x215;
+    let x255 = x201 * pr3 - x140 * x200;
+    let x256 = x3 * pr3 + x4 * x140;
+    let x257 = x96 - x97 - x113 - x120 - x229 - x230 - x243 - x250;
+    let x258 = if22 * x244;
+    let x259 = ig22 * x251;
+    let x260 = x98 - x99 + x236 + x258 + x259;
+    let x261 = x51 * x185 + x53 * x201;
+    let x262 = x4 * ir0 - x7 * x12 * ir0;
+    let x263 = x15 + x5 * x27;
+    let x264 = rr - x18 + x28;
+    let x265 = 2.0 * u7 + x60;
     let pr41 = u5.powi(2i32) * x6;
     let pr29 = u7 * x12;
-    let x277 = pr16 * pr41 + u4 * (x4 * (2.0 * x242 + x7 * x210) + x276 * pr16)
+    let x266 = pr16 * pr41 + u4 * (x4 * (2.0 * x231 + x7 * x199) + x265 * pr16)
         - u7 * (2.0 * (pr2 * pr5) - pr29);
-    let x278 = x4 * x243 + x192 * pr16;
-    let pr36 = x12.powi(2i32) * x246;
-    let x279 = x246 * ir0 + pr36 * ir0.powi(3i32);
-    let x280 = rf * (x7 * pr29 * ir0 + x8 * x279);
-    let x281 = x48 - x280;
-    let x282 = x8 * pr29 * ir0;
-    let x283 = x7 * x279;
-    let x284 = x27 * pr2;
+    let x267 = x4 * x232 + x170 * pr16;
+    let pr36 = x12.powi(2i32) * x235;
+    let x268 = x235 * ir0 + pr36 * ir0.powi(3i32);
+    let x269 = rf * (x7 * pr29 * ir0 + x8 * x268);
+    let x270 = x48 - x269;
+    let x271 = x8 * pr29 * ir0;
+    let x272 = x7 * x268;
+    let x273 = x27 * pr2;
+    let x274 = x1 * x53 + x0 * x132;
+    let pr47 = md * pr8;
+    let x275 = -(x0 * pr47 + mc * (x1 * x30 + x34 * pr20) + me * (x0 * x129 + x1 * x137)
+        + mf * x274 + mg * x274);
+    let pr72 = x136 * x141;
+    let pr48 = me * x139;
+    let pr57 = x3 * x142;
+    let x276 = x1 * pr72 - x1 * pr48 - x1 * pr57;
+    let x277 = mc * (x0 * x33 - x30 * pr21) + mf * x54 + mg * x54
+        + me * (x0 * x135 - x137 * pr21);
+    let pr54 = x0 * pr0;
+    let x278 = -(me * (x44 * pr54 + x1 * x128) + (pr54 + x1 * x11) * pr15);
+    let x279 = x0 * x53 - x1 * x132;
+    let x280 = -(x1 * pr47 - mc * (x0 * x30 - x34 * pr21) - me * (x0 * x137 - x1 * x129)
+        - mf * x279 - mg * x279);
+    let x281 = x0 * pr57 + x0 * pr48 - x0 * pr72;
+    let x282 = mc * (x1 * x33 + x30 * pr20) + mf * x55 + mg * x55
+        + me * (x1 * x135 + x137 * pr20);
+    let pr55 = x1 * pr0;
+    let x283 = (x0 * x11 - pr55) * pr15 - me * (x44 * pr55 - x0 * x128);
+    let x284 = x1 * x202 - x0 * x185;
     m[0usize] = x125;
     m[1usize] = 0.0;
-    m[2usize] = x135;
-    m[3usize] = x143;
-    m[4usize] = x145;
+    m[2usize] = x275;
+    m[3usize] = x276;
+    m[4usize] = x277;
     m[5usize] = 0.0;
-    m[6usize] = x147;
+    m[6usize] = x278;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = 0.0;
     m[10usize] = x125;
-    m[11usize] = x149;
-    m[12usize] = x150;
-    m[13usize] = x151;
+    m[11usize] = x280;
+    m[12usize] = x281;
+    m[13usize] = x282;
     m[14usize] = 0.0;
-    m[15usize] = x152;
+    m[15usize] = x283;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x135;
-    m[19usize] = x149;
+    m[18usize] = x275;
+    m[19usize] = x280;
     m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x3 * (x5 * (x104 + x105 - x155 + x157 * pr22) - x156 * pr56 + id11 * x3)
+        + x3 * (x5 * (x104 + x105 - x145 + x147 * pr22) - x146 * pr56 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x128.powi(2i32) + x153)
-        + mf * x154 + mg * x154;
-    m[21usize] = x161;
-    m[22usize] = x164;
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x129.powi(2i32) + x143)
+        + mf * x144 + mg * x144;
+    m[21usize] = x151;
+    m[22usize] = x154;
     m[23usize] = x77;
-    m[24usize] = x166;
+    m[24usize] = x156;
     m[25usize] = x126;
     m[26usize] = x122;
-    m[27usize] = x143;
-    m[28usize] = x150;
-    m[29usize] = x161;
+    m[27usize] = x276;
+    m[28usize] = x281;
+    m[29usize] = x151;
     m[30usize] = id11 + mc * x34.powi(2i32) + x36
         + x5
-            * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x168 + x7.powi(2i32) * x157)
+            * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x158 + x7.powi(2i32) * x147)
                 + x7 * (x106 + x107))
-        + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x157)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x137.powi(2i32)) + mf * x167
-        + mg * x167;
-    m[31usize] = x169;
+        + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x147)
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x138.powi(2i32)) + mf * x157
+        + mg * x157;
+    m[31usize] = x159;
     m[32usize] = 0.0;
-    m[33usize] = x170;
-    m[34usize] = x171;
+    m[33usize] = x160;
+    m[34usize] = x161;
     m[35usize] = x123;
-    m[36usize] = x145;
-    m[37usize] = x151;
-    m[38usize] = x164;
-    m[39usize] = x169;
+    m[36usize] = x277;
+    m[37usize] = x282;
+    m[38usize] = x154;
+    m[39usize] = x159;
     m[40usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
-        + x7.powi(2i32) * x168 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x153 + x144.powi(2i32));
+        + x7.powi(2i32) * x158 + x8.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x143 + x135.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x172;
-    m[43usize] = x173;
+    m[42usize] = x162;
+    m[43usize] = x163;
     m[44usize] = x124;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
@@ -2180,20 +2180,20 @@ pub fn state_terms(
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x147;
-    m[55usize] = x152;
-    m[56usize] = x166;
-    m[57usize] = x170;
-    m[58usize] = x172;
+    m[54usize] = x278;
+    m[55usize] = x283;
+    m[56usize] = x156;
+    m[57usize] = x160;
+    m[58usize] = x162;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x142;
+    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x136;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
     m[64usize] = 0.0;
     m[65usize] = x126;
-    m[66usize] = x171;
-    m[67usize] = x173;
+    m[66usize] = x161;
+    m[67usize] = x163;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = x127;
@@ -2208,38 +2208,38 @@ pub fn state_terms(
     m[79usize] = ig22;
     m[80usize] = ig22;
     let pr73 = pr6 * pr24;
-    let pr38 = x179 * pr8;
-    f[0usize] = -(mc * (x1 * x178 - x0 * x176) - md * (2.0 * (x0 * pr73) - x1 * pr38)
-        + me * (x1 * x203 - x0 * x200) + mf * x213 + mg * x213);
-    f[1usize] = md * (2.0 * (x1 * pr73) + x0 * pr38) + mc * (x1 * x176 + x0 * x178)
-        + me * (x1 * x200 + x0 * x203) + x142 * (x1 * x209 + x0 * x212);
+    let pr38 = x190 * pr8;
+    f[0usize] = md * (2.0 * (x0 * pr73) - x1 * pr38) - me * (x1 * x197 - x0 * x181)
+        - mf * x284 - mg * x284 + mc * (x0 * x164 + x1 * x189);
+    f[1usize] = -(mc * (x0 * x189 - x1 * x164) - md * (2.0 * (x1 * pr73) + x0 * pr38)
+        - me * (x1 * x181 + x0 * x197) - x136 * (x1 * x185 + x0 * x202));
     f[2usize] = -(x3
-        * (2.0 * (u4 * pr13 * pr46) - x6 * (x69 - x70 - x76 + x224 + x225 + x229)
-            - x5 * x264) + x4 * (x71 + x72 - ic22 * x226 - x265)
-        + mc * (x4 * x34 * x176 + x177 * pr32 - x30 * pr63)
-        + me * (x128 * x200 - x186 * pr62 - x202 * pr34) + mf * x214 + mg * x214
-        + x10 * (x96 - x97 - x240 - x241) + x12 * (x98 - x99 + x247) + x255 * pr52
-        + x262 * pr68 - x10 * (x113 + x254) - x10 * (x120 + x261));
+        * (2.0 * (u4 * pr13 * pr46) - x6 * (x69 - x70 - x76 + x213 + x214 + x218)
+            - x5 * x253) + x4 * (x71 + x72 - ic22 * x215 - x254)
+        + mc * (x4 * x34 * x164 + x187 * pr32 - x30 * pr63)
+        + me * (x129 * x181 - x196 * pr62 - x195 * pr34) + mf * x203 + mg * x203
+        + x10 * (x96 - x97 - x229 - x230) + x12 * (x98 - x99 + x236) + x244 * pr52
+        + x251 * pr68 - x10 * (x113 + x243) - x10 * (x120 + x250));
     f[3usize] = t4
-        + g * (x4 * x141 + me * (x4 * x137 + x3 * pr4) + mf * x267 + mg * x267)
-        + x6 * x264 - x177 * pr31 - x3 * (u4.powi(2i32) * pr8 - pr38) * pr45
-        - me * (x186 * pr4 - x137 * x202) - mf * x266 - mg * x266
-        - x5 * (x69 - x70 - x76 + x224 + x225 + x229 - x8 * x271 + x7 * x268);
-    f[4usize] = -(x71 + x72 - x163 * x226 - mc * (x33 * x176 + x30 * x175)
-        - me * (x144 * x200 + x130 * x186) - mf * x272 - mg * x272 + x8 * x268
-        + x7 * x271 + g * (mc * pr32 + me * pr34 + x142 * pr33));
-    f[5usize] = t6 + x265;
-    f[6usize] = t7 - x100 + x101 - x114 - x121 + x248 + x249 + x256 + x263
+        + g * (x4 * x142 + me * (x4 * x138 + x3 * pr4) + mf * x256 + mg * x256)
+        + x6 * x253 - x187 * pr31 - x3 * (u4.powi(2i32) * pr8 - pr38) * pr45
+        - me * (x196 * pr4 - x138 * x195) - mf * x255 - mg * x255
+        - x5 * (x69 - x70 - x76 + x213 + x214 + x218 - x8 * x260 + x7 * x257);
+    f[4usize] = -(x71 + x72 - x153 * x215 - mc * (x33 * x164 + x30 * x188)
+        - me * (x135 * x181 + x137 * x196) - mf * x261 - mg * x261 + x8 * x257
+        + x7 * x260 + g * (mc * pr32 + me * pr34 + x136 * pr33));
+    f[5usize] = t6 + x254;
+    f[6usize] = t7 - x100 + x101 - x114 - x121 + x237 + x238 + x245 + x252
         + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
-        - me * (x8 * (x200 * pr35 + x6 * x44 * x186) - x202 * pr18)
-        - (x8 * (x5 * x209 + x6 * x207) - x7 * x211) * pr15;
-    f[7usize] = -(x269 + x270);
-    f[8usize] = t9 - x270;
+        - me * (x8 * (x181 * pr35 + x6 * x44 * x196) - x195 * pr18)
+        - (x8 * (x5 * x185 + x6 * x201) - x7 * x200) * pr15;
+    f[7usize] = -(x258 + x259);
+    f[8usize] = t9 - x259;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr67 = x11 * x12;
-    b[3usize] = x16 + x132
+    b[3usize] = x16 + x131
         - rf
             * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2278,60 +2278,60 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x16 - x11 * pr30 * ir0 + x132);
+    b[29usize] = -(x16 - x11 * pr30 * ir0 + x131);
     b[30usize] = 0.0;
     b[31usize] = x18 + rf * x3 * ir0 - x28;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x19 + rf * x273));
+    b[33usize] = -(x5 * (x19 + rf * x262));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x274;
-    b[39usize] = -(rf * ir0 + x4 * x29 - x3 * x275);
-    b[40usize] = x4 * x274;
+    b[38usize] = x263;
+    b[39usize] = -(rf * ir0 + x4 * x29 - x3 * x264);
+    b[40usize] = x4 * x263;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * pr0 * ir0;
     b[44usize] = 0.0;
-    let pr70 = x12.powi(2i32) * x246.powi(2i32);
-    let pr69 = x12 * x277;
+    let pr70 = x12.powi(2i32) * x235.powi(2i32);
+    let pr69 = x12 * x266;
     bias[0usize] = d3
-        * (pr5 * pr41 + u4 * (x4 * (2.0 * x189 - x8 * x210) + x276 * pr5)
+        * (pr5 * pr41 + u4 * (x4 * (2.0 * x167 - x8 * x199) + x265 * pr5)
             + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x197 + (2.0 * x14 + 2.0 * x15) * pr28)
+        + u4 * (x177 + (2.0 * x14 + 2.0 * x15) * pr28)
         + rf
-            * (x246.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
+            * (x235.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
                 - 5.0 * (pr70 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x246.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x246.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
-                + x12.powi(3i32) * x277 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
+                - 3.0 * (x12.powi(4i32) * x235.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x235.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
+                + x12.powi(3i32) * x266 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
     bias[1usize] = u3 * (x23 - x24);
     bias[2usize] = -(u3 * (x21 + x22));
-    let pr12 = x12 * x246;
+    let pr12 = x12 * x235;
     bias[3usize] = -(pr17 * pr44
         + rf
             * (u7
-                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x282 - x283)
-                    - x273 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr25 * ir0)
-                - u8 * (x11 * pr12 * ir0.powi(3i32) - x278 * ir0)
+                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x271 - x272)
+                    - x262 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr25 * ir0)
+                - u8 * (x11 * pr12 * ir0.powi(3i32) - x267 * ir0)
                 - u3
-                    * (x11 * x246 * ir0 + x11 * pr36 * ir0.powi(3i32)
-                        - x12 * x278 * ir0)) + u5 * (x6 * (x42 - x48) + x284)
-        - x281 * pr1 - u3 * (x23 - x24 - x197 - x198 - x199));
+                    * (x11 * x235 * ir0 + x11 * pr36 * ir0.powi(3i32)
+                        - x12 * x267 * ir0)) + u5 * (x6 * (x42 - x48) + x273)
+        - x270 * pr1 - u3 * (x23 - x24 - x177 - x178 - x179));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
-                + x6 * pr12 * ir0.powi(3i32) - x12 * x194 * ir0 - x9 * x246 * ir0
+                + x6 * pr12 * ir0.powi(3i32) - x12 * x172 * ir0 - x9 * x235 * ir0
                 - x9 * pr36 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x279)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x268)
                     - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x182)
+            + u4 * pr12 * ir0.powi(3i32)) + x267 * pr19 + u3 * (x21 + x22 + x26 - x192)
         + x4
-            * (u4 * (x47 + rf * (x282 - x283)) + u4.powi(2i32) * x275 + x281 * pr2
-                - u5 * (x25 - x27 * pr1)) + x278 * pr19
-        - x3 * (u4 * (x284 + x6 * (x42 - x48 + x280)) + u4 * (x46 + x284 - u4 * x29)));
+            * (u4 * (x47 + rf * (x271 - x272)) + x270 * pr2 + u4.powi(2i32) * x264
+                - u5 * (x25 - x27 * pr1))
+        - x3 * (u4 * (x273 + x6 * (x42 - x48 + x269)) + u4 * (x46 + x273 - u4 * x29)));
 }
 /// The named outputs of `INFO.outputs` at a state. 567 operations.
 #[inline(never)]
@@ -2433,50 +2433,50 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x44 = x11 * ig22;
     let x45 = mc + md + me + mf + mg;
     let x46 = if22 + ig22;
-    let x47 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x47 = x24 * pr6 - x24 * pr26;
+    let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x49 = x13 + x3 * (rr + x14 - x15);
     let pr27 = x6 * x24;
-    let x48 = d1 + pr27;
-    let x49 = x5 * x23 + x4 * x48;
-    let x50 = x13 + x3 * (rr + x14 - x15);
-    let x51 = x0 * x50 + x1 * x29;
-    let x52 = x5 * x48;
-    let x53 = rr - x25 + x52;
-    let pr21 = x2 * x53;
-    let x54 = x24 * pr0 - pr21;
-    let x55 = rr - x15 + x27;
+    let x50 = d1 + pr27;
+    let x51 = x5 * x50;
+    let x52 = x25 - x51;
+    let x53 = mf + mg;
+    let x54 = x5 * x23 + x4 * x50;
+    let x55 = rr - x25 + x51;
+    let pr21 = x2 * x55;
+    let x56 = pr21 - x24 * pr0;
+    let x57 = rr - x15 + x27;
     let pr15 = d3 * pr0;
-    let pr22 = x2 * x55;
-    let x56 = pr15 - pr22;
+    let pr22 = x2 * x57;
+    let x58 = pr15 - pr22;
     let pr16 = mc * x20;
     let pr8 = rr * md;
-    let x57 = pr16 + pr8;
-    let x58 = mf + mg;
-    let x59 = x25 - x52;
-    let x60 = x24 * pr26 - x24 * pr6;
-    let x61 = x0 * x29 - x1 * x50;
-    let x62 = x49.powi(2i32);
-    let x63 = x32 + x50.powi(2i32);
-    let x64 = x2 * (x34 - ic33 * x4);
-    let x65 = x35 - ic11 * x5;
-    let x66 = if11 + ig11;
-    let x67 = x29 * pr22 - x29 * pr15;
-    let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
-    let x69 = ie22 * x11 + x43 + x44;
-    let x70 = x3 * x29.powi(2i32) - x28 * x50;
-    let x71 = ie33 + if11 + ig11;
-    let x72 = d3.powi(2i32) * x7.powi(2i32) + x55.powi(2i32);
-    let x73 = ie22 + if22 + ig22;
+    let x59 = pr16 + pr8;
+    let x60 = x54.powi(2i32);
+    let x61 = x32 + x49.powi(2i32);
+    let x62 = x2 * (x34 - ic33 * x4);
+    let x63 = x35 - ic11 * x5;
+    let x64 = if11 + ig11;
+    let x65 = x29 * pr22 - x29 * pr15;
+    let x66 = x36 + x37 + if11 * x9 + x9 * ig11;
+    let x67 = ie22 * x11 + x43 + x44;
+    let x68 = x3 * x29.powi(2i32) - x28 * x49;
+    let x69 = ie33 + if11 + ig11;
+    let x70 = d3.powi(2i32) * x7.powi(2i32) + x57.powi(2i32);
+    let x71 = ie22 + if22 + ig22;
+    let x72 = x1 * x29 + x0 * x49;
+    let x73 = x0 * x29 - x1 * x49;
     let x74 = x2 * (x14 - x15);
     let pr14 = u6 * id22;
     let pr9 = u9 * ig22;
-    let pr7 = x24 * x49;
-    let pr2 = d3 * x58;
+    let pr7 = x24 * x54;
+    let pr2 = d3 * x53;
     let pr24 = x4 * x24;
     let pr17 = me * x7;
     let pr10 = u8 * x46;
-    let pr28 = x56 * x58;
-    let pr18 = me * x54;
-    let pr23 = x2 * x57;
+    let pr28 = x53 * x58;
+    let pr18 = me * x56;
+    let pr23 = x2 * x59;
     let pr25 = x5 * x7.powi(2i32);
     let pr1 = x4 * x7;
     let pr20 = x1 * pr1;
@@ -2491,36 +2491,36 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
                             + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
                             + x2
-                                * (x4 * (x38 + x39 - x64 + x66 * pr5) - x65 * pr11
+                                * (x4 * (x38 + x39 - x62 + x64 * pr5) - x63 * pr11
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x47.powi(2i32) + x62) + mf * x63 + mg * x63))
+                            + me * (x48.powi(2i32) + x60) + mf * x61 + mg * x61))
                 + u4
                     * (x2 * x16 * pr16
-                        + x4 * (x2 * x65 + x6 * x68 + x66 * pr11 - x7 * x69)
-                        + x5 * (x38 + x39 - x64) + me * (x49 * pr21 - pr0 * pr7)
-                        + mf * x67 + mg * x67)
+                        + x4 * (x2 * x63 + x6 * x66 + x64 * pr11 - x7 * x67)
+                        + x5 * (x38 + x39 - x62) + me * (x54 * pr21 - pr0 * pr7)
+                        + mf * x65 + mg * x65)
                 + u5
-                    * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
+                    * (x6 * x67 + x7 * x66 + x3 * (ic22 + id22)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x49.powi(2i32) - x47 * x59) + mf * x70 + mg * x70)
+                        + me * (x3 * x54.powi(2i32) - x48 * x52) + mf * x68 + mg * x68)
                 + u7
-                    * (x38 + x71 * pr5 + (x7 * (x4 * x50 - x29 * pr12) + x29 * pr6) * pr2
-                        + me * (x7 * (x47 * pr24 - pr7 * pr12) + pr6 * pr7))
+                    * (x38 + x69 * pr5 + (x7 * (x4 * x49 - x29 * pr12) + x29 * pr6) * pr2
+                        + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
                 - u1
                     * (pr3 * pr8 + mc * (x1 * x16 + x20 * pr3)
-                        + me * (x0 * x47 + x1 * x49) + mf * x51 + mg * x51)
+                        + me * (x0 * x48 + x1 * x54) + mf * x72 + mg * x72)
                 - u2
                     * (pr4 * pr8 - mc * (x0 * x16 - x20 * pr4)
-                        - me * (x0 * x49 - x1 * x47) - mf * x61 - mg * x61))
+                        - me * (x0 * x54 - x1 * x48) - mf * x73 - mg * x73))
         + u5
             * (pr14 + x6 * pr9
                 + u1
                     * (mc * (x0 * x19 - x16 * pr4) + mf * x30 + mg * x30
-                        + me * (x0 * x59 - x49 * pr4))
+                        + me * (x0 * x52 - x54 * pr4))
                 + u2
                     * (mc * (x1 * x19 + x16 * pr3) + mf * x31 + mg * x31
-                        + me * (x1 * x59 + x49 * pr3))
+                        + me * (x1 * x52 + x54 * pr3))
                 + u4
                     * (x7
                         * (x40 + x41 - d3 * (mf * x29 + mg * x29)
@@ -2528,38 +2528,38 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
-                            + mg * x33 + x6.powi(2i32) * x73
+                            + mg * x33 + x6.powi(2i32) * x71
                             + x7.powi(2i32) * (ie11 + if11 + ig11)
-                            + me * (x62 + x59.powi(2i32))))
+                            + me * (x60 + x52.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x59 * pr24 + x5 * pr7) * pr17
+                    * (ie31 * x7 - (x52 * pr24 + x5 * pr7) * pr17
                         - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
         + u4
-            * (u1 * (x1 * pr28 + x1 * pr18 - x1 * pr23)
-                + u2 * (x0 * pr23 - x0 * pr18 - x0 * pr28)
+            * (u1 * (x1 * pr28 - x1 * pr18 - x1 * pr23)
+                + u2 * (x0 * pr23 + x0 * pr18 - x0 * pr28)
                 + 0.5
                     * (u4
                         * (id11 + mc * x20.powi(2i32) + x22
                             + x4
                                 * (ic11 * x4 + x34
-                                    + x4 * (x7.powi(2i32) * x73 + x6.powi(2i32) * x66)
+                                    + x4 * (x7.powi(2i32) * x71 + x6.powi(2i32) * x64)
                                     + x6 * (x40 + x41))
-                            + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x66)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x53.powi(2i32))
-                            + mf * x72 + mg * x72))
+                            + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x64)
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x55.powi(2i32))
+                            + mf * x70 + mg * x70))
                 + u7
-                    * (x42 + x5 * x71 + (d3 * pr25 + x6 * x55) * pr2
-                        + me * (x53 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
+                    * (x42 + x5 * x69 + (d3 * pr25 + x6 * x57) * pr2
+                        + me * (x55 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
                 - pr1 * pr9)
         + u7
-            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 + x0 * x60))
+            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 - x0 * x47))
                 + 0.5
                     * (u7
                         * (ie33 + if11 + ig11 + me * x24.powi(2i32)
-                            + d3.powi(2i32) * x58))
-                - u1 * (me * (x24 * pr19 - x1 * x60) + (pr19 + x1 * x10) * pr2))
+                            + d3.powi(2i32) * x53))
+                - u1 * (me * (x24 * pr19 + x1 * x47) + (pr19 + x1 * x10) * pr2))
         + u8 * (0.5 * pr10 + pr9);
-    out[1usize] = g * x2 * pr8 + g * x58 * (x12 - d3 * x9 + x74)
+    out[1usize] = g * x2 * pr8 + g * x53 * (x12 - d3 * x9 + x74)
         + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
@@ -2635,7 +2635,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5698 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5700 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2943,547 +2943,547 @@ pub fn dynamics_jacobian(
     let pr58 = x15 * ig22;
     let x190 = pr58;
     let x191 = if22 + ig22;
-    let x192 = rr + x24;
-    let x193 = rr + x24 - x62;
-    let x194 = x3 * x193;
-    let x195 = x22 + x51 + x194;
+    let x192 = pr13;
     let pr8 = x6 * x61;
-    let x196 = d1 + pr8;
-    let x197 = x4 * x196;
-    let x198 = x63 + x197;
-    let x199 = x1 * x198;
-    let x200 = rr + x24 - x25;
-    let x201 = x3 * x200;
-    let x202 = x22 + x201;
-    let x203 = x1 * x75;
-    let x204 = x0 * x202 + x203;
-    let pr26 = rr * md;
-    let pr31 = x0 * x3;
-    let x205 = pr26 * pr31 + mc * (x45 + x42 * pr31) + me * (x0 * x195 + x199)
-        + mf * x204 + mg * x204;
-    let x206 = x5 * x196;
-    let x207 = rr - x62 + x206;
-    let pr2 = x7 * x61;
-    let pr100 = x3 * pr2;
-    let x208 = pr100;
-    let pr158 = x2 * x207;
-    let x209 = pr158;
-    let x210 = x208 - x209;
-    let x211 = rr - x25 + x71;
-    let pr159 = x2 * x211;
-    let x212 = pr159;
-    let x213 = x70 - x212;
-    let pr30 = mc * x42;
-    let x214 = pr30 + pr26;
-    let x215 = mf + mg;
-    let pr109 = x213 * x215;
-    let pr86 = me * x1;
-    let pr97 = x2 * x214;
-    let x216 = x1 * pr109 + x210 * pr86 - x1 * pr97;
-    let x217 = x62 - x206;
-    let pr14 = x3 * x198;
-    let x218 = me * (x0 * x217 - x1 * pr14);
-    let x219 = x47 + mf * x76 + mg * x76 + x218;
     let pr98 = x2 * pr8;
-    let x220 = pr2 * pr10 - pr98;
-    let pr4 = d3 * x215;
-    let x221 = (x0 * pr0 + x1 * x14) * pr4;
-    let x222 = me * (x64 - x1 * x220) + x221;
-    let x223 = x0 * x198;
-    let x224 = x0 * x75;
-    let x225 = x224 - x1 * x202;
-    let pr32 = x1 * x3;
-    let x226 = pr26 * pr32 - mc * (x46 - x42 * pr32) - me * (x223 - x1 * x195)
-        - mf * x225 - mg * x225;
-    let pr85 = me * x0;
-    let x227 = x0 * pr97 - x210 * pr85 - x0 * pr109;
-    let x228 = mc * (x1 * x40 + x0 * pr24) + mf * x77 + mg * x77
-        + me * (x1 * x217 + x0 * pr14);
-    let x229 = (x0 * x14 - x1 * pr0) * pr4;
-    let x230 = x229 - me * (x65 + x0 * x220);
-    let pr139 = ic33 * x4;
-    let x231 = pr139;
-    let x232 = x105 - x231;
-    let x233 = x2 * x232;
-    let pr138 = ic11 * x5;
-    let x234 = pr138;
-    let x235 = x107 - x234;
-    let x236 = x2 * x235;
-    let x237 = if11 + ig11;
-    let x238 = ie33 + if11 + ig11;
-    let x239 = ie22 - if11 + if22 - ig11 + ig22;
+    let pr2 = x7 * x61;
+    let x193 = pr98 - pr2 * pr10;
+    let x194 = rr + x24;
+    let x195 = rr + x24 - x62;
+    let x196 = x3 * x195;
+    let x197 = x22 + x51 + x196;
+    let x198 = rr + x24 - x25;
+    let x199 = x3 * x198;
+    let x200 = x22 + x199;
+    let x201 = d1 + pr8;
+    let x202 = x5 * x201;
+    let x203 = x62 - x202;
+    let x204 = mf + mg;
+    let x205 = x4 * x201;
+    let x206 = x63 + x205;
     let pr137 = mf * x75;
-    let x240 = pr137;
+    let x207 = pr137;
     let pr183 = mg * x75;
-    let x241 = pr183;
-    let x242 = x5 * x75;
-    let x243 = x3 * x40;
-    let pr125 = u5 * x40;
-    let x244 = u3 * (x18 - x243) - 2.0 * pr125;
-    let x245 = u4.powi(2i32) * x42;
-    let x246 = x244 * pr1;
-    let x247 = u5.powi(2i32) * x40;
-    let x248 = x245 + x246 - x247;
+    let x208 = pr183;
+    let pr88 = me * x206;
+    let x209 = mc * x37 + pr88 + x207 + x208;
+    let x210 = rr - x62 + x202;
+    let pr158 = x2 * x210;
+    let x211 = pr158;
+    let pr100 = x3 * pr2;
+    let x212 = pr100;
+    let x213 = x211 - x212;
+    let x214 = rr - x25 + x71;
+    let pr159 = x2 * x214;
+    let x215 = pr159;
+    let x216 = x70 - x215;
+    let pr30 = mc * x42;
+    let pr26 = rr * md;
+    let x217 = pr30 + pr26;
+    let pr139 = ic33 * x4;
+    let x218 = pr139;
+    let x219 = x105 - x218;
+    let x220 = x2 * x219;
+    let pr138 = ic11 * x5;
+    let x221 = pr138;
+    let x222 = x107 - x221;
+    let x223 = x2 * x222;
+    let x224 = if11 + ig11;
+    let x225 = ie33 + if11 + ig11;
+    let x226 = ie22 - if11 + if22 - ig11 + ig22;
+    let x227 = x5 * x75;
     let pr45 = u4 * rr;
-    let x249 = pr45 + u4 * x42;
-    let x250 = u5.powi(2i32) * x37;
+    let x228 = pr45 + u4 * x42;
+    let x229 = u5.powi(2i32) * x37;
     let pr18 = u4 * x2;
-    let x251 = u3 * (x41 + 2.0 * (u5 * pr24) - x40 * pr18 + x2 * x249) + x250;
-    let pr80 = u4 * x37;
-    let x252 = u5 * pr80;
-    let x253 = x244 * pr9;
-    let x254 = 2.0 * x252 - x253;
-    let x255 = x3 * x248 - x2 * x254;
-    let x256 = u4.powi(2i32);
-    let x257 = u3.powi(2i32) + x256;
-    let x258 = rr - x25 - x55 + x56 + x71;
-    let x259 = u4 * x258;
-    let pr42 = u7 * x61;
-    let x260 = pr42;
-    let x261 = u5 * (x55 - x56);
-    let x262 = u5 * x60;
-    let x263 = x60 * pr41;
-    let x264 = x196 * pr28;
-    let x265 = pr83 + x260;
-    let x266 = x265 * pr0;
-    let x267 = u5 * x72;
-    let x268 = x58 - x261 + u3 * (x22 + x51 - x52 + x201) - x263 + x264 + x266 - x267;
-    let x269 = u7 * pr2;
-    let x270 = x262 - 2.0 * x269;
-    let pr129 = u7 * pr8;
-    let x271 = pr129;
-    let x272 = u4 * (x259 + 2.0 * x271);
-    let x273 = u7.powi(2i32) * pr8;
-    let x274 = u5.powi(2i32) * x196 + x273;
-    let x275 = x5 * x274;
-    let x276 = x268 * pr1;
-    let x277 = x270 * pr41;
-    let x278 = x272 + x275 + x276 - x277;
+    let x230 = u3 * (x41 + 2.0 * (u5 * pr24) - x40 * pr18 + x2 * x228) + x229;
     let pr84 = u7 * x5;
-    let x279 = pr84;
-    let x280 = u4 + x279;
+    let x231 = pr84;
+    let x232 = u4 + x231;
     let pr82 = u5 * pr3;
-    let x281 = pr82 - x7 * x280;
-    let x282 = x3 * x281;
-    let x283 = u7 + x82;
-    let x284 = x283 * pr50;
-    let x285 = x282 + x284;
-    let x286 = l3 * x285;
-    let x287 = x20 + x48 + x49 + x74;
+    let x233 = pr82 - x7 * x232;
+    let x234 = x3 * x233;
+    let x235 = u7 + x82;
+    let x236 = x235 * pr50;
+    let x237 = x234 + x236;
+    let x238 = l3 * x237;
+    let x239 = x20 + x48 + x49 + x74;
+    let x240 = rr - x25 - x55 + x56 + x71;
+    let x241 = u4 * x240;
     let pr121 = u4 * pr2;
-    let x288 = pr121;
-    let x289 = x60 * pr28;
-    let x290 = x196 * pr41;
-    let x291 = x289 + x290;
-    let x292 = x2 * x200;
-    let x293 = x200 * pr18;
+    let x242 = pr121;
+    let x243 = u5 * x60;
+    let x244 = x60 * pr28;
+    let x245 = x201 * pr41;
+    let x246 = x244 + x245;
+    let pr42 = u7 * x61;
+    let x247 = pr42;
+    let x248 = u7 * pr2;
+    let x249 = x243 - 2.0 * x248;
+    let x250 = x2 * x198;
+    let x251 = x198 * pr18;
     let pr47 = u5 * x3;
-    let x294 = x21 * pr47;
-    let x295 = d3 * x285;
-    let x296 = x14 * pr42;
-    let x297 = x4 * x274;
-    let x298 = x270 * pr28;
+    let x252 = x21 * pr47;
+    let x253 = d3 * x237;
+    let x254 = x14 * pr42;
+    let x255 = u7.powi(2i32) * pr8;
+    let x256 = u5.powi(2i32) * x201 + x255;
+    let x257 = x4 * x256;
+    let x258 = x249 * pr28;
     let pr16 = u4 * x3;
-    let x299 = u3
-        * (x286 - l4 * (u4 * pr7 - u5 * pr10) + u3 * x287 + x258 * pr18 - pr2 * pr16
-            + x3 * x291 + x293 + x294 + x295 + x296) + x297 + x298;
-    let x300 = u5 * x50;
-    let x301 = u5 * x75;
-    let x302 = x265 * pr22;
-    let x303 = x268 * pr9;
-    let x304 = u7.powi(2i32) * pr2;
-    let x305 = u4 * (x59 + x288 - x289 - x290 - x300 - x301 + x302);
-    let x306 = x303 + x304 + x305;
-    let x307 = x3 * x278 + x2 * x306;
-    let x308 = x69 * pr28;
-    let pr77 = u3 * x202;
-    let x309 = x29 - 2.0 * x30 + x267 - pr77 - x308;
-    let x310 = x57 - 2.0 * x68;
-    let x311 = u4 * (2.0 * x67 + u4 * x211);
+    let x259 = u3
+        * (x238 - l4 * (u4 * pr7 - u5 * pr10) + u3 * x239 + x240 * pr18 - pr2 * pr16
+            + x3 * x246 + x251 + x252 + x253 + x254) + x257 + x258;
+    let x260 = x214 * pr18;
+    let x261 = x69 * pr41;
+    let x262 = x66 + x261;
+    let x263 = x57 - 2.0 * x68;
+    let x264 = u7 * x14;
+    let x265 = d3 * (x234 + x236 + x264);
     let pr130 = u7.powi(2i32) * x6;
-    let x312 = d3 * pr130 + u5.powi(2i32) * x69;
-    let x313 = x5 * x312;
-    let x314 = x309 * pr1;
-    let x315 = x310 * pr41;
-    let x316 = x311 + x313 - x314 - x315;
-    let x317 = x211 * pr18;
-    let x318 = x69 * pr41;
-    let x319 = x66 + x318;
-    let x320 = u7 * x14;
-    let x321 = d3 * (x282 + x284 + x320);
-    let x322 = x4 * x312;
-    let x323 = x310 * pr28;
-    let x324 = u3 * (pr6 * pr16 - x293 - x294 - u3 * x75 - x317 - x3 * x319 - x321);
-    let x325 = x322 + x323 - x324;
-    let x326 = u4 + 2.0 * x279;
-    let x327 = u4 * (x66 + x301 + x318 - x326 * pr6);
-    let x328 = x309 * pr9;
-    let x329 = x73 - x327 - x328;
-    let x330 = x3 * x316 + x2 * x329;
-    let x331 = x1 * x330 - x0 * x325;
-    let x332 = x3 * x92;
-    let x333 = x89 - x332;
-    let x334 = u4 + x86 - x87;
+    let x266 = d3 * pr130 + u5.powi(2i32) * x69;
+    let x267 = x4 * x266;
+    let x268 = x263 * pr28;
+    let x269 = u3 * (pr6 * pr16 - x251 - x252 - u3 * x75 - x260 - x3 * x262 - x265);
+    let x270 = x267 + x268 - x269;
+    let x271 = x3 * x40;
+    let pr125 = u5 * x40;
+    let x272 = u3 * (x18 - x271) - 2.0 * pr125;
+    let pr80 = u4 * x37;
+    let x273 = u5 * pr80;
+    let x274 = x272 * pr9;
+    let x275 = 2.0 * x273 - x274;
+    let x276 = u4.powi(2i32) * x42;
+    let x277 = x272 * pr1;
+    let x278 = u5.powi(2i32) * x40;
+    let x279 = x276 + x277 - x278;
+    let x280 = x2 * x275 - x3 * x279;
+    let x281 = u4.powi(2i32);
+    let x282 = u3.powi(2i32) + x281;
+    let x283 = u5 * x50;
+    let x284 = u5 * (x55 - x56);
+    let x285 = x60 * pr41;
+    let x286 = x201 * pr28;
+    let x287 = pr83 + x247;
+    let x288 = x287 * pr0;
+    let x289 = u5 * x72;
+    let x290 = x58 - x284 + u3 * (x22 + x51 - x52 + x199) - x285 + x286 + x288 - x289;
+    let x291 = u5 * x75;
+    let x292 = x287 * pr22;
+    let x293 = x290 * pr9;
+    let x294 = u7.powi(2i32) * pr2;
+    let x295 = u4 * (x59 + x242 - x244 - x245 - x283 - x291 + x292);
+    let x296 = x293 + x294 + x295;
+    let pr129 = u7 * pr8;
+    let x297 = pr129;
+    let x298 = u4 * (x241 + 2.0 * x297);
+    let x299 = x5 * x256;
+    let x300 = x290 * pr1;
+    let x301 = x249 * pr41;
+    let x302 = x298 + x299 + x300 - x301;
+    let x303 = x3 * x302 + x2 * x296;
+    let x304 = x69 * pr28;
+    let pr77 = u3 * x200;
+    let x305 = x29 - 2.0 * x30 + x289 - pr77 - x304;
+    let x306 = u4 + 2.0 * x231;
+    let x307 = u4 * (x66 + x261 + x291 - x306 * pr6);
+    let x308 = x305 * pr9;
+    let x309 = x73 - x307 - x308;
+    let x310 = u4 * (2.0 * x67 + u4 * x214);
+    let x311 = x5 * x266;
+    let x312 = x305 * pr1;
+    let x313 = x263 * pr41;
+    let x314 = x310 + x311 - x312 - x313;
+    let x315 = x3 * x314 + x2 * x309;
+    let x316 = x3 * x92;
+    let x317 = x89 - x316;
+    let x318 = u4 + x86 - x87;
     let pr46 = u5 * x2;
-    let x335 = pr46;
-    let x336 = x89 - x332 + x335;
-    let x337 = x334 * pr10;
-    let x338 = 2.0 * u5 + x79;
-    let x339 = x93 - u3 * (x4 * x336 - x337) - x338 * pr19;
-    let x340 = x334 * pr5;
-    let x341 = x94 - u3 * (x340 + x5 * x336) + x338 * pr38;
-    let x342 = ic11 * x339;
-    let x343 = ic31 * x341;
-    let x344 = x334 * pr9;
-    let x345 = ic31 * x339;
-    let x346 = ic33 * x341;
-    let x347 = x111 - x332;
-    let x348 = x111 - x332 + x335;
-    let x349 = 2.0 * u5 + u6 + x79;
-    let x350 = x283 * pr34;
-    let x351 = x2 * x281;
-    let x352 = x350 - x351;
-    let x353 = x4 * x135;
-    let x354 = x121 + x353;
-    let x355 = x5 * x135;
-    let x356 = x132 - x355;
-    let x357 = u5 * (2.0 * u7 + x80);
+    let x319 = pr46;
+    let x320 = x89 - x316 + x319;
+    let x321 = x318 * pr10;
+    let x322 = 2.0 * u5 + x79;
+    let x323 = x93 - u3 * (x4 * x320 - x321) - x322 * pr19;
+    let x324 = x318 * pr5;
+    let x325 = x94 - u3 * (x324 + x5 * x320) + x322 * pr38;
+    let x326 = ic11 * x323;
+    let x327 = ic31 * x325;
+    let x328 = x318 * pr9;
+    let x329 = ic31 * x323;
+    let x330 = ic33 * x325;
+    let x331 = x111 - x316;
+    let x332 = x111 - x316 + x319;
+    let x333 = 2.0 * u5 + u6 + x79;
+    let x334 = x235 * pr34;
+    let x335 = x2 * x233;
+    let x336 = x334 - x335;
+    let x337 = x4 * x135;
+    let x338 = x121 + x337;
+    let x339 = x5 * x135;
+    let x340 = x132 - x339;
+    let x341 = u5 * (2.0 * u7 + x80);
     let pr12 = u3 * x4;
-    let x358 = x357 - x125 * pr12 - x131 * pr19;
-    let x359 = x10 * x354;
-    let x360 = u7 * x4;
-    let x361 = x132 - x355 + x360;
+    let x342 = x341 - x125 * pr12 - x131 * pr19;
+    let x343 = x10 * x338;
+    let x344 = u7 * x4;
+    let x345 = x132 - x339 + x344;
     let pr40 = u4 * x7;
-    let x362 = x136 - x6 * x358 - u3 * (x350 - x351 + x359) + x361 * pr40;
-    let x363 = u4 + x121 + x353;
-    let x364 = x122 + x123 - x124 + x335;
-    let x365 = u5 + x129 + x130;
-    let x366 = u5 * x135 + u3 * (x363 * pr5 + x5 * x364) - x365 * pr38;
-    let x367 = ie31 * x366;
-    let x368 = ie11 * x362;
-    let x369 = x145 - x146 - x367 - x368;
-    let x370 = u5 * pr0;
-    let x371 = x6 * x280 + x370;
-    let x372 = x2 * x371;
-    let x373 = x283 * pr162;
-    let x374 = x14 * x354;
+    let x346 = x136 - x6 * x342 - u3 * (x334 - x335 + x343) + x345 * pr40;
+    let x347 = u4 + x121 + x337;
+    let x348 = x122 + x123 - x124 + x319;
+    let x349 = u5 + x129 + x130;
+    let x350 = u5 * x135 + u3 * (x347 * pr5 + x5 * x348) - x349 * pr38;
+    let x351 = ie31 * x350;
+    let x352 = ie11 * x346;
+    let x353 = x145 - x146 - x351 - x352;
+    let x354 = u5 * pr0;
+    let x355 = x6 * x232 + x354;
+    let x356 = x2 * x355;
+    let x357 = x235 * pr162;
+    let x358 = x14 * x338;
     let pr39 = u4 * x6;
-    let x375 = x137 + u3 * (x372 - x373 + x374) - x361 * pr39 - x7 * x358;
-    let x376 = ie22 * x375;
-    let x377 = x147 - x148 + x376;
-    let x378 = ie33 * x366;
-    let x379 = ie31 * x362;
-    let x380 = x4 * x171;
-    let x381 = x121 + x380;
-    let x382 = x5 * x171;
-    let x383 = x132 - x382;
-    let x384 = x357 - x166 * pr12 - x169 * pr19;
-    let x385 = x10 * x381;
-    let x386 = x132 + x360 - x382;
-    let x387 = if11
-        * (u7 * x164 - x6 * x384 - u3 * (x350 - x351 + x385) + x386 * pr40
+    let x359 = x137 + u3 * (x356 - x357 + x358) - x345 * pr39 - x7 * x342;
+    let x360 = ie22 * x359;
+    let x361 = x147 - x148 + x360;
+    let x362 = ie33 * x350;
+    let x363 = ie31 * x346;
+    let x364 = x4 * x171;
+    let x365 = x121 + x364;
+    let x366 = x5 * x171;
+    let x367 = x132 - x366;
+    let x368 = x341 - x166 * pr12 - x169 * pr19;
+    let x369 = x10 * x365;
+    let x370 = x132 + x344 - x366;
+    let x371 = if11
+        * (u7 * x164 - x6 * x368 - u3 * (x334 - x335 + x369) + x370 * pr40
             - x120 * x164);
-    let x388 = x173 + x387;
-    let x389 = x14 * x381;
-    let x390 = x137 + u3 * (x372 - x373 + x389) - x386 * pr39 - x7 * x384;
-    let x391 = u4 + x121 + x380;
-    let x392 = x122 - x124 + x165 + x335;
-    let x393 = u5 + x129 + x168;
-    let x394 = if11
-        * (u5 * x171 + u3 * (x391 * pr5 + x5 * x392) - x393 * pr38 + x118 * x164);
-    let x395 = x4 * x184;
-    let x396 = x121 + x395;
-    let x397 = x5 * x184;
-    let x398 = x132 - x397;
-    let x399 = x357 - x179 * pr12 - x182 * pr19;
-    let x400 = x10 * x396;
-    let x401 = x132 + x360 - x397;
-    let x402 = ig11
-        * (u7 * x177 - x6 * x399 - u3 * (x350 - x351 + x400) + x401 * pr40
+    let x372 = x173 + x371;
+    let x373 = x14 * x365;
+    let x374 = x137 + u3 * (x356 - x357 + x373) - x370 * pr39 - x7 * x368;
+    let x375 = u4 + x121 + x364;
+    let x376 = x122 - x124 + x165 + x319;
+    let x377 = u5 + x129 + x168;
+    let x378 = if11
+        * (u5 * x171 + u3 * (x375 * pr5 + x5 * x376) - x377 * pr38 + x118 * x164);
+    let x379 = x4 * x184;
+    let x380 = x121 + x379;
+    let x381 = x5 * x184;
+    let x382 = x132 - x381;
+    let x383 = x341 - x179 * pr12 - x182 * pr19;
+    let x384 = x10 * x380;
+    let x385 = x132 + x344 - x381;
+    let x386 = ig11
+        * (u7 * x177 - x6 * x383 - u3 * (x334 - x335 + x384) + x385 * pr40
             - x120 * x177);
-    let x403 = x187 + x402;
-    let x404 = x14 * x396;
-    let x405 = u3 * (x372 - x373 + x404);
-    let x406 = x401 * pr39;
-    let x407 = x7 * x399;
-    let x408 = x137 + x405 - x406 - x407;
-    let x409 = u4 + x121 + x395;
-    let x410 = x122 - x124 + x178 + x335;
-    let x411 = u5 + x129 + x181;
-    let x412 = ig11
-        * (u5 * x184 + u3 * (x409 * pr5 + x5 * x410) - x411 * pr38 + x118 * x177);
-    let x413 = x2 * pr2;
-    let x414 = x3 * x207 + x413;
-    let x415 = x2 * pr6 + x3 * x211;
-    let x416 = if22 * x390;
-    let x417 = x15 * ir0;
-    let x418 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x417;
-    let x419 = x3 * ir0;
+    let x387 = x187 + x386;
+    let x388 = x14 * x380;
+    let x389 = u3 * (x356 - x357 + x388);
+    let x390 = x385 * pr39;
+    let x391 = x7 * x383;
+    let x392 = x137 + x389 - x390 - x391;
+    let x393 = u4 + x121 + x379;
+    let x394 = x122 - x124 + x178 + x319;
+    let x395 = u5 + x129 + x181;
+    let x396 = ig11
+        * (u5 * x184 + u3 * (x393 * pr5 + x5 * x394) - x395 * pr38 + x118 * x177);
+    let x397 = x2 * pr2;
+    let x398 = x3 * x210 + x397;
+    let x399 = x2 * pr6 + x3 * x214;
+    let x400 = if22 * x374;
+    let x401 = x15 * ir0;
+    let x402 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x401;
+    let x403 = x3 * ir0;
     let pr105 = x6 * x15;
-    let x420 = pr105 * ir0;
+    let x404 = pr105 * ir0;
     let pr175 = x10 * x15;
-    let x421 = pr175 * ir0;
-    let x422 = u7 * x11;
-    let x423 = u7 * x15;
-    let x424 = x3 * x371;
-    let x425 = x283 * pr33;
-    let x426 = x424 + x425;
-    let x427 = x224 + x72 * pr32;
-    let x428 = l3 * x14;
-    let x429 = x34 + x428;
-    let x430 = x203 - x72 * pr31;
-    let x431 = u3 * x14;
-    let x432 = ie11 * x10;
-    let x433 = ie31 * pr5;
-    let x434 = x432 - x433;
-    let x435 = ie31 * x10;
-    let x436 = ie33 * pr5;
-    let x437 = x435 - x436;
-    let x438 = if22 * x14;
-    let x439 = x14 * ig22;
-    let x440 = x438 + x439;
-    let x441 = ic33 * x83;
-    let x442 = x95 + x441;
-    let x443 = x85 * x442;
-    let x444 = ic11 * x84;
-    let x445 = x99 + x444;
-    let x446 = x83 * x97;
-    let x447 = x84 * x445;
-    let x448 = x84 * x100;
-    let x449 = x83 * x442;
-    let x450 = pr3 * pr16;
-    let x451 = pr0 * pr16;
-    let x452 = x83 * x140;
-    let x453 = x14 * x118;
-    let x454 = x10 * x119;
-    let x455 = ie31 * x119.powi(2i32);
-    let x456 = x120 * pr90;
+    let x405 = pr175 * ir0;
+    let x406 = u7 * x11;
+    let x407 = u7 * x15;
+    let x408 = x3 * x355;
+    let x409 = x235 * pr33;
+    let x410 = x408 + x409;
+    let x411 = pr47;
+    let x412 = x0 * x75;
+    let pr32 = x1 * x3;
+    let x413 = x412 + x72 * pr32;
+    let x414 = l3 * x14;
+    let x415 = x34 + x414;
+    let x416 = x1 * x75;
+    let pr31 = x0 * x3;
+    let x417 = x416 - x72 * pr31;
+    let x418 = u3 * x14;
+    let x419 = ie11 * x10;
+    let x420 = ie31 * pr5;
+    let x421 = x419 - x420;
+    let x422 = ie31 * x10;
+    let x423 = ie33 * pr5;
+    let x424 = x422 - x423;
+    let x425 = if22 * x14;
+    let x426 = x14 * ig22;
+    let x427 = x425 + x426;
+    let x428 = ic33 * x83;
+    let x429 = x95 + x428;
+    let x430 = x85 * x429;
+    let x431 = ic11 * x84;
+    let x432 = x99 + x431;
+    let x433 = x83 * x97;
+    let x434 = x84 * x432;
+    let x435 = x84 * x100;
+    let x436 = x83 * x429;
+    let x437 = pr3 * pr16;
+    let x438 = pr0 * pr16;
+    let x439 = x83 * x140;
+    let x440 = x14 * x118;
+    let x441 = x10 * x119;
+    let x442 = ie31 * x119.powi(2i32);
+    let x443 = x120 * pr90;
     let pr89 = ie11 * x119;
-    let x457 = x120 * pr89;
-    let x458 = x119 * pr145;
-    let x459 = ie11 * x119.powi(2i32);
-    let x460 = x118 * x140;
-    let x461 = x10 * x164;
-    let x462 = x453 + x461;
-    let x463 = x454 - x461;
-    let x464 = x118 * pr67;
-    let x465 = x129 - x168;
-    let x466 = x10 * x177;
-    let x467 = x453 + x466;
-    let x468 = x454 - x466;
-    let x469 = x118 * pr72;
-    let x470 = if22 * x11;
-    let x471 = x11 * ig22;
-    let x472 = x470 + x471;
-    let x473 = ie11 * pr15;
-    let x474 = ie31 * x4;
-    let x475 = ie31 * pr15;
-    let x476 = 2.0 * pr80 + 2.0 * (x40 * pr9);
-    let x477 = 2.0 * x57 - 2.0 * x68;
-    let x478 = pr3 * pr42;
-    let x479 = x88 * pr10;
-    let x480 = x88 * pr5;
-    let x481 = x3 * x100;
-    let x482 = x7 * x11;
-    let x483 = pr105;
-    let x484 = x6 * x11;
+    let x444 = x120 * pr89;
+    let x445 = x119 * pr145;
+    let x446 = ie11 * x119.powi(2i32);
+    let x447 = x118 * x140;
+    let x448 = x10 * x164;
+    let x449 = x440 + x448;
+    let x450 = x441 - x448;
+    let x451 = x118 * pr67;
+    let x452 = x129 - x168;
+    let x453 = x10 * x177;
+    let x454 = x440 + x453;
+    let x455 = x441 - x453;
+    let x456 = x118 * pr72;
+    let x457 = if22 * x11;
+    let x458 = x11 * ig22;
+    let x459 = x457 + x458;
+    let x460 = ie11 * pr15;
+    let x461 = ie31 * x4;
+    let x462 = ie31 * pr15;
+    let x463 = 2.0 * pr80 + 2.0 * (x40 * pr9);
+    let x464 = 2.0 * x57 - 2.0 * x68;
+    let x465 = pr3 * pr42;
+    let x466 = x88 * pr10;
+    let x467 = x88 * pr5;
+    let x468 = x3 * x100;
+    let x469 = x7 * x11;
+    let x470 = pr105;
+    let x471 = x6 * x11;
     let pr172 = x7 * x15;
-    let x485 = pr172;
-    let x486 = x484 - x485;
-    let x487 = u5 * x486;
-    let x488 = x15 * x144;
-    let x489 = x119 * x157;
-    let x490 = x140 * pr7;
-    let x491 = x120 * x153;
-    let x492 = x11 * x144;
-    let x493 = x118 * x157;
-    let x494 = x15 * x140;
-    let x495 = x119 * x153;
-    let x496 = x85 * x109;
+    let x472 = pr172;
+    let x473 = x471 - x472;
+    let x474 = u5 * x473;
+    let x475 = x15 * x144;
+    let x476 = x119 * x157;
+    let x477 = x140 * pr7;
+    let x478 = x120 * x153;
+    let x479 = x11 * x144;
+    let x480 = x118 * x157;
+    let x481 = x15 * x140;
+    let x482 = x119 * x153;
+    let x483 = x85 * x109;
     let pr65 = ic22 * x85;
-    let x497 = x5 * pr65;
-    let x498 = x90 + x91 - 2.0 * pr9;
-    let x499 = ic22 * x498;
-    let x500 = x5 * x97;
-    let x501 = x84 * x106;
-    let x502 = x83 * x109;
-    let x503 = x4 * x100;
+    let x484 = x5 * pr65;
+    let x485 = x90 + x91 - 2.0 * pr9;
+    let x486 = ic22 * x485;
+    let x487 = x5 * x97;
+    let x488 = x84 * x106;
+    let x489 = x83 * x109;
+    let x490 = x4 * x100;
     let pr66 = id22 * x110;
-    let x504 = x5 * pr66;
-    let x505 = x119 * x163;
-    let x506 = x144 * pr0;
-    let x507 = u7 * pr3;
+    let x491 = x5 * pr66;
+    let x492 = x119 * x163;
+    let x493 = x144 * pr0;
+    let x494 = u7 * pr3;
     let pr127 = u5 * pr22;
-    let x508 = pr127;
-    let x509 = x5 * x140;
-    let x510 = x120 * x160;
-    let x511 = x144 * pr3;
-    let x512 = x118 * x163;
-    let x513 = x119 * x160;
-    let x514 = ic22 * x84;
-    let x515 = id22 * x84;
-    let x516 = x7 * x10;
-    let x517 = x6 * x14;
-    let x518 = x516 + x517;
-    let x519 = x6.powi(2i32);
-    let x520 = x6 * pr67;
-    let x521 = ie33 * x119;
-    let x522 = ie33 * x118;
-    let x523 = if11 * x164;
-    let x524 = ig11 * x177;
-    let x525 = pr67;
-    let x526 = pr146;
-    let x527 = pr72;
-    let x528 = pr184;
+    let x495 = pr127;
+    let x496 = x5 * x140;
+    let x497 = x120 * x160;
+    let x498 = x144 * pr3;
+    let x499 = x118 * x163;
+    let x500 = x119 * x160;
+    let x501 = ic22 * x84;
+    let x502 = id22 * x84;
+    let x503 = x7 * x10;
+    let x504 = x6 * x14;
+    let x505 = x503 + x504;
+    let x506 = x6.powi(2i32);
+    let x507 = x6 * pr67;
+    let x508 = ie33 * x119;
+    let x509 = ie33 * x118;
+    let x510 = if11 * x164;
+    let x511 = ig11 * x177;
+    let x512 = pr67;
+    let x513 = pr146;
+    let x514 = pr72;
+    let x515 = pr184;
     let pr142 = id22 * x88;
-    let x529 = x2 * pr142;
-    let pr143 = id22 * x498;
-    let x530 = pr143;
-    let x531 = u8 + u9;
+    let x516 = x2 * pr142;
+    let pr143 = id22 * x485;
+    let x517 = pr143;
+    let x518 = u8 + u9;
+    let x519 = x1 * x206;
+    let x520 = x416 + x0 * x200;
+    let x521 = pr26 * pr31 + mc * (x45 + x42 * pr31) + me * (x0 * x197 + x519)
+        + mf * x520 + mg * x520;
+    let pr109 = x204 * x216;
+    let pr86 = me * x1;
+    let pr97 = x2 * x217;
+    let x522 = x1 * pr109 - x213 * pr86 - x1 * pr97;
+    let pr14 = x3 * x206;
+    let x523 = me * (x0 * x203 - x1 * pr14);
+    let x524 = x47 + mf * x76 + mg * x76 + x523;
+    let pr4 = d3 * x204;
+    let x525 = (x0 * pr0 + x1 * x14) * pr4;
+    let x526 = me * (x64 + x1 * x193) + x525;
+    let x527 = x0 * x206;
+    let x528 = x412 - x1 * x200;
+    let x529 = pr26 * pr32 - mc * (x46 - x42 * pr32) - me * (x527 - x1 * x197)
+        - mf * x528 - mg * x528;
+    let pr85 = me * x0;
+    let x530 = x0 * pr97 + x213 * pr85 - x0 * pr109;
+    let x531 = mc * (x1 * x40 + x0 * pr24) + mf * x77 + mg * x77
+        + me * (x1 * x203 + x0 * pr14);
+    let x532 = (x0 * x14 - x1 * pr0) * pr4;
+    let x533 = x532 - me * (x65 - x0 * x193);
+    let x534 = x1 * x315 - x0 * x270;
     let pr95 = x2 * x40;
-    let x532 = pr95;
-    let x533 = rr * x2 - x532;
-    let x534 = x15.powi(2i32) * ir0;
-    let x535 = lam_3 + lam_5;
-    let x536 = lam_2 + lam_4;
+    let x535 = pr95;
+    let x536 = rr * x2 - x535;
+    let x537 = x15.powi(2i32) * ir0;
+    let x538 = lam_3 + lam_5;
+    let x539 = lam_2 + lam_4;
     let pr79 = u3.powi(2i32) * x3;
-    let x537 = x533 * pr79;
+    let x540 = x536 * pr79;
     let pr187 = x37 * pr46;
-    let x538 = x40 * pr16 + 2.0 * pr187 - x3 * x249;
+    let x541 = x40 * pr16 + 2.0 * pr187 - x3 * x228;
     let pr78 = u3.powi(2i32) * x2;
-    let x539 = x533 * pr78;
-    let x540 = x246 - x539;
-    let x541 = x2 * (x245 - x247 + x539) + x3 * (2.0 * x252 + x537);
-    let x542 = x23 + x53 + x54 - x292;
-    let x543 = x542 * pr79;
-    let x544 = x303 - x543;
-    let x545 = x200 * pr16;
-    let x546 = x21 * pr46;
-    let x547 = l3 * x352 - l4 * (u4 * pr5 + u5 * pr11) + x258 * pr16 + pr2 * pr18
-        - x2 * x291 + x545 + d3 * x352 + x15 * pr42 - x546;
-    let x548 = x542 * pr78;
-    let x549 = x276 + x548;
-    let x550 = x2 * (x272 + x275 - x277 - x548) - x3 * (x304 + x305 + x543);
-    let x551 = x23 - x292;
-    let x552 = x551 * pr79;
-    let x553 = x328 + x552;
-    let x554 = pr6 * pr18 + x545 - x546 + x211 * pr16 - x2 * x319
-        + d3 * (x350 - x351 + x423);
-    let x555 = x551 * pr78;
-    let x556 = x314 - x555;
-    let x557 = x2 * (x311 + x313 - x315 - x555) - x3 * (x73 - x327 + x552);
+    let x542 = x536 * pr78;
+    let x543 = x277 - x542;
+    let x544 = x2 * (x276 - x278 + x542) + x3 * (2.0 * x273 + x540);
+    let x545 = x23 + x53 + x54 - x250;
+    let x546 = x545 * pr79;
+    let x547 = x293 - x546;
+    let x548 = x198 * pr16;
+    let x549 = x21 * pr46;
+    let x550 = l3 * x336 - l4 * (u4 * pr5 + u5 * pr11) + x240 * pr16 + pr2 * pr18
+        - x2 * x246 + x548 + d3 * x336 + x15 * pr42 - x549;
+    let x551 = x545 * pr78;
+    let x552 = x300 + x551;
+    let x553 = x2 * (x298 + x299 - x301 - x551) - x3 * (x294 + x295 + x546);
+    let x554 = x23 - x250;
+    let x555 = x554 * pr79;
+    let x556 = x308 + x555;
+    let x557 = pr6 * pr18 + x548 - x549 + x214 * pr16 - x2 * x262
+        + d3 * (x334 - x335 + x407);
+    let x558 = x554 * pr78;
+    let x559 = x312 - x558;
+    let x560 = x2 * (x310 + x311 - x313 - x558) - x3 * (x73 - x307 + x555);
     let pr36 = u3 * x0;
-    let x558 = x1 * x557 + x554 * pr36;
-    let pr192 = x215 * x415;
-    let x559 = x214 * pr32 + x1 * pr192 + x414 * pr86;
-    let pr88 = me * x198;
-    let x560 = x240 + x241 + mc * x37 + pr88;
-    let x561 = pr2 * pr11 + x3 * pr8;
+    let x561 = x1 * x560 + x557 * pr36;
+    let pr192 = x204 * x399;
+    let x562 = x217 * pr32 + x1 * pr192 + x398 * pr86;
+    let x563 = pr2 * pr11 + x3 * pr8;
     let pr180 = x15 * pr4;
-    let x562 = x1 * pr180 + x561 * pr86;
-    let x563 = x23 + x53 - x2 * x193;
-    let pr136 = me * x563;
-    let x564 = x2 * pr26 + x2 * pr30 - pr136 - x215 * x551;
-    let x565 = x37 * pr1;
-    let x566 = 2.0 * (u5 * x37) + x565;
-    let x567 = x250 + u4.powi(2i32) * x37 + x566 * pr1;
+    let x564 = x1 * pr180 + x563 * pr86;
+    let x565 = x23 + x53 - x2 * x195;
+    let pr136 = me * x565;
+    let x566 = x2 * pr30 + x2 * pr26 - pr136 - x204 * x554;
+    let x567 = x37 * pr1;
+    let x568 = 2.0 * (u5 * x37) + x567;
+    let x569 = x229 + u4.powi(2i32) * x37 + x568 * pr1;
     let pr75 = u3 * x40;
-    let x568 = x247 + u3 * (pr75 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr47));
-    let x569 = 2.0 * (u4 * pr125) - x566 * pr9;
-    let x570 = x3 * x567 - x2 * x569;
-    let x571 = x3 * x50;
-    let x572 = pr13;
-    let x573 = x59 - x289 - x290 - x300 - x301 + x302 - u3 * (x571 + x572);
-    let x574 = x297 + x298 + u4.powi(2i32) * x287 - x573 * pr1;
-    let x575 = u5 * pr15 + u7 * pr0;
-    let x576 = pr3 * pr18 - x3 * x575;
-    let x577 = u4 * x21;
-    let x578 = u5 * (x24 - x25);
-    let x579 = d3 * x576;
-    let x580 = x275 - x277
+    let x570 = x278 + u3 * (pr75 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr47));
+    let x571 = 2.0 * (u4 * pr125) - x568 * pr9;
+    let x572 = x3 * x569 - x2 * x571;
+    let x573 = x3 * x50;
+    let x574 = x59 - x244 - x245 - x283 - x291 + x292 - u3 * (x192 + x573);
+    let x575 = x257 + x258 + u4.powi(2i32) * x239 - x574 * pr1;
+    let x576 = u5 * pr15 + u7 * pr0;
+    let x577 = pr3 * pr18 - x3 * x576;
+    let x578 = u4 * x21;
+    let x579 = u5 * (x24 - x25);
+    let x580 = d3 * x577;
+    let x581 = x299 - x301
         - u3
-            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x576 + u3 * (x25 + x55 - x56 - x71)
-                + x3 * (x263 - x264) - x3 * (x578 + u7 * pr21) + x579
-                + x2 * (u4 * x287 + x577));
-    let x581 = u4 * (x58 - x261 - x263 + x264 + x266 - x267) - x573 * pr9;
-    let x582 = x2 * x581 + x3 * x574;
-    let x583 = x75 * pr1;
-    let x584 = x66 - 2.0 * (pr6 * pr84) + x301 + x318 + x583;
-    let x585 = u4.powi(2i32) * x75;
-    let x586 = x584 * pr1;
-    let x587 = x322 + x323 + x585 + x586;
+            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x577 + u3 * (x25 + x55 - x56 - x71)
+                + x3 * (x285 - x286) - x3 * (x579 + u7 * pr21) + x580
+                + x2 * (u4 * x239 + x578));
+    let x582 = u4 * (x58 - x284 - x285 + x286 + x288 - x289) - x574 * pr9;
+    let x583 = x2 * x582 + x3 * x575;
+    let x584 = x75 * pr1;
+    let x585 = x66 - 2.0 * (pr6 * pr84) + x261 + x291 + x584;
+    let x586 = u4.powi(2i32) * x75;
+    let x587 = x585 * pr1;
+    let x588 = x267 + x268 + x586 + x587;
     let pr76 = u3 * x72;
-    let x588 = u3
-        * (pr76 + x579 + x3 * (x29 - x308) - x3 * (x30 + x578) + x2 * (u4 * x75 + x577));
-    let x589 = x313 - x315 - x588;
-    let x590 = x584 * pr9 - u4 * (x29 - 2.0 * x30 + x267 - x308);
-    let x591 = x3 * x587 + x2 * x590;
-    let x592 = x1 * x591 + x0 * x589;
-    let x593 = mc * (x46 + x40 * pr32) + mf * x427 + mg * x427
-        + me * (x223 + x217 * pr32);
+    let x589 = u3
+        * (pr76 + x580 + x3 * (x29 - x304) - x3 * (x30 + x579) + x2 * (u4 * x75 + x578));
+    let x590 = x311 - x313 - x589;
+    let x591 = x585 * pr9 - u4 * (x29 - 2.0 * x30 + x289 - x304);
+    let x592 = x3 * x588 + x2 * x591;
+    let x593 = x1 * x592 + x0 * x590;
+    let x594 = mc * (x46 + x40 * pr32) + mf * x413 + mg * x413
+        + me * (x527 + x203 * pr32);
     let pr55 = x7 * pr4;
-    let x594 = x43 * pr55;
+    let x595 = x43 * pr55;
     let pr151 = x1 * x61;
     let pr20 = x5 * x61;
     let pr135 = me * x7;
-    let x595 = x594 + (pr5 * pr151 + x0 * pr20) * pr135;
-    let x596 = x507 - x508;
-    let x597 = x478 + l3 * x596 + u3 * x429 - pr2 * pr28 + d3 * x596;
-    let x598 = x304 + u5.powi(2i32) * pr2;
-    let x599 = u4 * (2.0 * x269 + pr2 * pr19) + x5 * x598 - x597 * pr1
+    let x596 = x595 + (pr5 * pr151 + x0 * pr20) * pr135;
+    let x597 = x494 - x495;
+    let x598 = x465 + l3 * x597 + u3 * x415 - pr2 * pr28 + d3 * x597;
+    let x599 = x294 + u5.powi(2i32) * pr2;
+    let x600 = u4 * (2.0 * x248 + pr2 * pr19) + x5 * x599 - x598 * pr1
         - 2.0 * (pr42 * pr82);
-    let x600 = u3
-        * (u3 * pr21 + pr11 * pr121 + pr8 * pr16 + d3 * x426 + l3 * x426 + pr21 * pr47
-            + x10 * pr42) + x4 * x598 + 2.0 * (pr28 * pr129);
-    let x601 = u7 * pr15;
-    let x602 = x370 + x601;
-    let x603 = x273 + u4 * (u4 * pr8 + pr8 * pr84 + l3 * x602 + d3 * x602 + u5 * pr21)
-        + x597 * pr9;
-    let x604 = x3 * x599 - x2 * x603;
-    let x605 = x431 + 2.0 * x507 - 2.0 * x508;
-    let x606 = d3
-        * (x7 * (x5 * (x256 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x601 = u3
+        * (u3 * pr21 + pr11 * pr121 + pr8 * pr16 + d3 * x410 + l3 * x410 + pr21 * pr47
+            + x10 * pr42) + x4 * x599 + 2.0 * (pr28 * pr129);
+    let x602 = u7 * pr15;
+    let x603 = x354 + x602;
+    let x604 = x255 + u4 * (u4 * pr8 + pr8 * pr84 + l3 * x603 + d3 * x603 + u5 * pr21)
+        + x598 * pr9;
+    let x605 = x3 * x600 - x2 * x604;
+    let x606 = x418 + 2.0 * x494 - 2.0 * x495;
+    let x607 = d3
+        * (x7 * (x5 * (x281 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr82));
-    let pr134 = d3 * x605;
-    let x607 = pr1 * pr134;
-    let x608 = x606 - x607;
-    let x609 = pr47;
+    let pr134 = d3 * x606;
+    let x608 = pr1 * pr134;
+    let x609 = x607 - x608;
     let x610 = u7 * x10;
     let x611 = d3
-        * (u3 * (x424 + x425 + (u3 + x609) * pr0 + x610) + u5 * (x370 + 2.0 * x601)
+        * (u3 * (x408 + x409 + (u3 + x411) * pr0 + x610) + u5 * (x354 + 2.0 * x602)
             + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
-    let x612 = d3 * (u4 * (2.0 * x370 + x6 * x326) + pr130);
+    let x612 = d3 * (u4 * (2.0 * x354 + x6 * x306) + pr130);
     let x613 = pr9 * pr134;
     let x614 = x612 + x613;
-    let x615 = x3 * x608 - x2 * x614;
+    let x615 = x3 * x609 - x2 * x614;
     let x616 = x1 * x615 - x0 * x611;
     let pr64 = me * pr2;
-    let x617 = x594 + x43 * pr64;
-    let x618 = x413 + pr8 * pr10;
+    let x617 = x595 + x43 * pr64;
+    let x618 = x397 + pr8 * pr10;
     let pr147 = x0 * x61;
     let x619 = me * (pr3 * pr147 - x1 * x618) + (x0 * pr3 - x1 * x10) * pr4;
-    let x620 = x229 - me * (x65 - x0 * x429);
+    let x620 = x532 - me * (x65 - x0 * x415);
     let pr37 = u3 * x1;
-    let x621 = x554 * pr37 - x0 * x557;
-    let x622 = x214 * pr31 + x0 * pr192 + x414 * pr85;
-    let x623 = x0 * pr180 + x561 * pr85;
-    let x624 = x0 * x591 - x1 * x589;
-    let x625 = x47 + x218 + x76 * x215;
-    let x626 = mc * (x45 - x40 * pr31) + mf * x430 + mg * x430
-        + me * (x199 - x217 * pr31);
+    let x621 = x557 * pr37 - x0 * x560;
+    let x622 = x217 * pr31 + x0 * pr192 + x398 * pr85;
+    let x623 = x0 * pr180 + x563 * pr85;
+    let x624 = x0 * x592 - x1 * x590;
+    let x625 = x47 + x523 + x76 * x204;
+    let x626 = mc * (x45 - x40 * pr31) + mf * x417 + mg * x417
+        + me * (x519 - x203 * pr31);
     let x627 = x44 * pr55;
     let x628 = x627 + (x1 * pr20 - pr5 * pr147) * pr135;
-    let x629 = x221 + me * (x64 + x1 * x429);
+    let x629 = x525 + me * (x64 + x1 * x415);
     let x630 = x627 + x44 * pr64;
     let x631 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x618);
-    let x632 = x37 * x254;
-    let x633 = x37 * (x253 + x537);
-    let x634 = x198 * x544;
-    let x635 = x198 * x306;
-    let x636 = x75 * x329;
-    let x637 = x75 * x553;
-    let x638 = x3 * (x636 + x637) - x554 * pr77 - x325 * x551
-        - x2 * (x75 * x316 + x75 * x556);
+    let x632 = x37 * x275;
+    let x633 = x37 * (x274 + x540);
+    let x634 = x206 * x547;
+    let x635 = x206 * x296;
+    let x636 = x75 * x309;
+    let x637 = x75 * x556;
+    let x638 = x3 * (x636 + x637) - x557 * pr77 - x270 * x554
+        - x2 * (x75 * x314 + x75 * x559);
     let x639 = x2 * x92;
     let x640 = u3 - x3 * x85 - x639;
     let x641 = x88 * pr11;
@@ -3497,13 +3497,13 @@ pub fn dynamics_jacobian(
     let pr113 = u3 * ic31;
     let x648 = x644 * pr113;
     let pr190 = x85 * pr1;
-    let x649 = x232 * pr190;
+    let x649 = x219 * pr190;
     let x650 = ic22 * x88;
     let x651 = x4 * x97;
     let x652 = x5 * x100;
     let x653 = x650 + x651 + x652;
-    let x654 = x84 * x235 * pr1;
-    let x655 = x83 * x232 * pr1;
+    let x654 = x84 * x222 * pr1;
+    let x655 = x83 * x219 * pr1;
     let pr155 = x2 * x83;
     let x656 = pr155;
     let x657 = u3 - x3 * x110 - x639;
@@ -3519,19 +3519,19 @@ pub fn dynamics_jacobian(
     let x666 = x662 - x663;
     let pr99 = x3 * x4.powi(2i32);
     let x667 = x5 * x666 + pr99;
-    let x668 = x126 + x127 + x128 - x609 - x665;
+    let x668 = x126 + x127 + x128 - x411 - x665;
     let pr195 = x664 * pr12;
     let x669 = x10 * pr195;
     let pr120 = u3 * x667;
-    let pr119 = u3 * x518;
+    let pr119 = u3 * x505;
     let x670 = u4 * (x7 * pr120 - pr15 * pr119);
-    let x671 = u3 * (x282 + x284 - x320 + x668 * pr3 - x11 * x354 - x669) + x670;
+    let x671 = u3 * (x234 + x236 - x264 + x668 * pr3 - x11 * x338 - x669) + x670;
     let pr167 = x4 * x664;
     let x672 = pr1 * pr167;
-    let pr193 = x518 * pr12;
+    let pr193 = x505 * pr12;
     let x673 = u4 * pr193;
     let x674 = u3 * u5 * x666;
-    let x675 = u3 * (x4 * (x2 * x363 - x672) - x5 * (x126 + x127 + x128 + x609 - x665))
+    let x675 = u3 * (x4 * (x2 * x347 - x672) - x5 * (x126 + x127 + x128 + x411 - x665))
         - x673 + x674;
     let pr178 = x14 * x120;
     let x676 = pr178;
@@ -3539,60 +3539,60 @@ pub fn dynamics_jacobian(
     let x678 = ie11 * x671;
     let x679 = ie31 * x675;
     let pr116 = u3 * x119;
-    let x680 = x437 * pr116;
+    let x680 = x424 * pr116;
     let x681 = x14 * pr195;
     let x682 = u4 * (pr22 * pr119 + x6 * pr120);
     let x683 = u3 * (x140 * pr5 + x10 * x144);
     let x684 = ie22
-        * (u3 * (x424 + x425 - x610 + x668 * pr0 + x15 * x354 + x681) - x682);
-    let x685 = u3 * x120 * x434;
-    let x686 = u3 * x118 * x437;
-    let x687 = ie22 * (x453 + x454);
+        * (u3 * (x408 + x409 - x610 + x668 * pr0 + x15 * x338 + x681) - x682);
+    let x685 = u3 * x120 * x421;
+    let x686 = u3 * x118 * x424;
+    let x687 = ie22 * (x440 + x441);
     let x688 = x14 * x140;
     let x689 = ie31 * x671;
     let x690 = ie33 * x675;
-    let x691 = x434 * pr116;
-    let x692 = x126 + x128 + x167 - x609 - x665;
+    let x691 = x421 * pr116;
+    let x692 = x126 + x128 + x167 - x411 - x665;
     let x693 = x676 - x164 * pr5;
     let x694 = u3 * (if11 * x693 - if22 * x693);
     let x695 = if11
-        * (x670 + u3 * (x282 + x284 - x320 - x669 + x692 * pr3 - x11 * x381));
-    let x696 = x682 - u3 * (x424 + x425 - x610 + x681 + x692 * pr0 + x15 * x381);
-    let x697 = if11 * x462;
-    let x698 = if22 * x462;
+        * (x670 + u3 * (x234 + x236 - x264 - x669 + x692 * pr3 - x11 * x365));
+    let x696 = x682 - u3 * (x408 + x409 - x610 + x681 + x692 * pr0 + x15 * x365);
+    let x697 = if11 * x449;
+    let x698 = if22 * x449;
     let x699 = if11
         * (x673 - x674
-            + u3 * (x4 * (x672 - x2 * x391) + x5 * (x126 + x128 + x167 + x609 - x665)));
-    let x700 = x126 + x128 + x180 - x609 - x665;
-    let x701 = x186 - x524;
+            + u3 * (x4 * (x672 - x2 * x375) + x5 * (x126 + x128 + x167 + x411 - x665)));
+    let x700 = x126 + x128 + x180 - x411 - x665;
+    let x701 = x186 - x511;
     let x702 = u3 * (x701 * pr5 + ig11 * pr178 - x14 * pr72);
     let x703 = ig11
-        * (x670 + u3 * (x282 + x284 - x320 - x669 + x700 * pr3 - x11 * x396));
-    let x704 = u3 * (x424 + x425 - x610 + x681 + x700 * pr0 + x15 * x396);
+        * (x670 + u3 * (x234 + x236 - x264 - x669 + x700 * pr3 - x11 * x380));
+    let x704 = u3 * (x408 + x409 - x610 + x681 + x700 * pr0 + x15 * x380);
     let x705 = x682 - x704;
-    let x706 = ig11 * x467;
-    let x707 = ig22 * x467;
+    let x706 = ig11 * x454;
+    let x707 = ig22 * x454;
     let x708 = ig11
         * (x673 - x674
-            + u3 * (x4 * (x672 - x2 * x409) + x5 * (x126 + x128 + x180 + x609 - x665)));
+            + u3 * (x4 * (x672 - x2 * x393) + x5 * (x126 + x128 + x180 + x411 - x665)));
     let x709 = 2.0 * if11 + 2.0 * ig11;
-    let x710 = x435 - x436 + x3 * x232;
+    let x710 = x422 - x423 + x3 * x219;
     let pr51 = x2 * x75;
-    let x711 = x211 * pr13 + pr6 * pr51;
-    let x712 = x432 - x433 + if11 * x10 + x10 * ig11;
-    let x713 = x438 + x439 + ie22 * x14;
-    let pr52 = x2 * x198;
-    let x714 = pr24 * pr30 + x4 * (x3 * x235 + x7 * x713 + x237 * pr10 - x6 * x712)
-        + me * (x207 * pr14 + pr2 * pr52) + mf * x711 + mg * x711 - x5 * x710;
-    let x715 = x2 * x75.powi(2i32) + x72 * x551;
+    let x711 = x214 * pr13 + pr6 * pr51;
+    let x712 = x419 - x420 + if11 * x10 + x10 * ig11;
+    let x713 = x425 + x426 + ie22 * x14;
+    let pr52 = x2 * x206;
+    let x714 = pr24 * pr30 + x4 * (x3 * x222 + x7 * x713 + x224 * pr10 - x6 * x712)
+        + me * (x210 * pr14 + pr2 * pr52) + mf * x711 + mg * x711 - x5 * x710;
+    let x715 = x2 * x75.powi(2i32) + x72 * x554;
     let x716 = x6 * x713 + x7 * x712 + x2 * (ic22 + id22)
         + mc * (x2 * x37.powi(2i32) - x42 * pr95)
-        + me * (x2 * x198.powi(2i32) + x217 * x563) + mf * x715 + mg * x715;
+        + me * (x2 * x206.powi(2i32) + x203 * x565) + mf * x715 + mg * x715;
     let x717 = x6 * pr13;
-    let pr108 = x61 * x198;
+    let pr108 = x61 * x206;
     let pr25 = x4 * x61;
-    let x718 = x435 - me * (pr8 * pr14 + x7 * (pr11 * pr108 + x563 * pr25))
-        - (x717 + x7 * (x75 * pr11 + x4 * x551)) * pr4 - x238 * pr5;
+    let x718 = x422 - me * (pr8 * pr14 + x7 * (pr11 * pr108 + x565 * pr25))
+        - (x717 + x7 * (x75 * pr11 + x4 * x554)) * pr4 - x225 * pr5;
     let x719 = x14.powi(2i32) * ir0;
     let pr179 = x14.powi(2i32) * x15.powi(2i32);
     let x720 = pr179 * ir0.powi(3i32);
@@ -3600,7 +3600,7 @@ pub fn dynamics_jacobian(
     let pr107 = x14 * x15.powi(2i32);
     let x722 = pr107 * ir0.powi(3i32);
     let x723 = x721 + x722;
-    let x724 = x642 * pr113 - u3 * ic33 * x644 + x235 * pr190
+    let x724 = x642 * pr113 - u3 * ic33 * x644 + x222 * pr190
         - u3 * (x2 * x97 + ic22 * (x656 - x85 * pr10)) - u3 * (id22 * x661 - id11 * x661)
         - (x643 + x5 * x657) * pr114 + u3 * (x687 - x688) + x689 - x690 - x691
         - u3 * (x697 - x698) + x699 - u3 * (x706 - x707) + x708;
@@ -3608,16 +3608,16 @@ pub fn dynamics_jacobian(
     let pr62 = rr.powi(2i32) * md;
     let pr122 = u4 * pr62;
     let x726 = x725 + 2.0 * pr122;
-    let x727 = x40 * x248;
-    let x728 = x37 * x567;
-    let x729 = x217 * x278;
-    let x730 = x198 * x574;
-    let x731 = x75 * x587;
-    let x732 = x72 * x316;
-    let x733 = x325 * pr13 - x202 * x589 - x3 * (x731 + x732)
-        - x2 * (x72 * x329 + x75 * x590);
-    let x734 = ic11 * x341;
-    let x735 = x2 * x575;
+    let x727 = x40 * x279;
+    let x728 = x37 * x569;
+    let x729 = x203 * x302;
+    let x730 = x206 * x575;
+    let x731 = x75 * x588;
+    let x732 = x72 * x314;
+    let x733 = x270 * pr13 - x200 * x590 - x3 * (x731 + x732)
+        - x2 * (x72 * x309 + x75 * x591);
+    let x734 = ic11 * x325;
+    let x735 = x2 * x576;
     let x736 = u7 + x80 + x82 - x84;
     let x737 = x78 - x81 + x133 - x134;
     let x738 = x4 * x736;
@@ -3631,13 +3631,13 @@ pub fn dynamics_jacobian(
     let x744 = x5 * x736;
     let pr59 = u3 * x5;
     let x745 = x94 - x125 * pr59
-        + x4 * (u3 * (x741 - x742 + x743 - x3 * x354) + u4 * x365);
-    let x746 = x279 + x740 + x744;
+        + x4 * (u3 * (x741 - x742 + x743 - x3 * x338) + u4 * x349);
+    let x746 = x231 + x740 + x744;
     let x747 = u7 * pr35;
-    let x748 = u3 * (x450 + x735 - x10 * x739) + x746 * pr40 - x747 - x6 * x745;
+    let x748 = u3 * (x437 + x735 - x10 * x739) + x746 * pr40 - x747 - x6 * x745;
     let x749 = x93
-        - u3 * (x4 * x364 + x5 * (x741 - x742 + x743) - x3 * (x4 * x739 + x5 * x363))
-        - x365 * pr19;
+        - u3 * (x4 * x348 + x5 * (x741 - x742 + x743) - x3 * (x4 * x739 + x5 * x347))
+        - x349 * pr19;
     let x750 = ie33 * x83 + ie31 * pr27;
     let x751 = x120 * pr35;
     let x752 = ie11 * x748;
@@ -3645,10 +3645,10 @@ pub fn dynamics_jacobian(
     let x754 = x119 * x750;
     let x755 = ie31 * x749;
     let x756 = ie22 * (x751 - x83 * x119);
-    let x757 = x2 * x596;
+    let x757 = x2 * x597;
     let x758 = u7 * pr27;
     let x759 = ie31 * x83 + ie11 * pr27;
-    let x760 = ie22 * (u3 * (x451 - x757 + x14 * x739) + x758 - x746 * pr39 - x7 * x745);
+    let x760 = ie22 * (u3 * (x438 - x757 + x14 * x739) + x758 - x746 * pr39 - x7 * x745);
     let x761 = x120 * x759;
     let x762 = x144 * pr27;
     let x763 = x118 * x750;
@@ -3661,84 +3661,84 @@ pub fn dynamics_jacobian(
     let x770 = x4 * x768;
     let x771 = x3 * (x121 + x770);
     let x772 = x94 - x166 * pr59
-        - x4 * (u3 * (x742 - x743 - x771 + x3 * x381) - u4 * x393);
-    let x773 = x279 + x744 + x770;
+        - x4 * (u3 * (x742 - x743 - x771 + x3 * x365) - u4 * x377);
+    let x773 = x231 + x744 + x770;
     let x774 = x83 * x164;
     let x775 = if11
-        * (x747 - x751 - u3 * (x450 + x735 + x10 * x769) - x773 * pr40 + x6 * x772
+        * (x747 - x751 - u3 * (x437 + x735 + x10 * x769) - x773 * pr40 + x6 * x772
             + x774);
     let x776 = if22 * (x751 - x774);
-    let x777 = x758 + u3 * (x451 - x757 - x14 * x769) - x773 * pr39 - x7 * x772;
+    let x777 = x758 + u3 * (x438 - x757 - x14 * x769) - x773 * pr39 - x7 * x772;
     let x778 = u3
-        * (x3 * (x4 * x769 - x5 * x391) + x4 * x392 - x5 * (x742 - x743 - x771));
-    let x779 = x393 * pr19;
+        * (x3 * (x4 * x769 - x5 * x375) + x4 * x376 - x5 * (x742 - x743 - x771));
+    let x779 = x377 * pr19;
     let x780 = x164 * pr27;
     let x781 = x78 - x81 + x133 - x183;
     let x782 = x738 - x5 * x781;
     let x783 = x4 * x781;
     let x784 = x3 * (x121 + x783);
     let x785 = x94 - x179 * pr59
-        - x4 * (u3 * (x742 - x743 - x784 + x3 * x396) - u4 * x411);
-    let x786 = x279 + x744 + x783;
+        - x4 * (u3 * (x742 - x743 - x784 + x3 * x380) - u4 * x395);
+    let x786 = x231 + x744 + x783;
     let x787 = x83 * x177;
     let x788 = ig11
-        * (x747 - x751 - u3 * (x450 + x735 + x10 * x782) - x786 * pr40 + x6 * x785
+        * (x747 - x751 - u3 * (x437 + x735 + x10 * x782) - x786 * pr40 + x6 * x785
             + x787);
     let x789 = ig22 * (x751 - x787);
-    let x790 = u3 * (x451 - x757 - x14 * x782);
+    let x790 = u3 * (x438 - x757 - x14 * x782);
     let x791 = x786 * pr39;
     let x792 = x7 * x785;
     let x793 = x758 + x790 - x791 - x792;
     let x794 = u3
-        * (x3 * (x4 * x782 - x5 * x409) + x4 * x410 - x5 * (x742 - x743 - x784));
-    let x795 = x411 * pr19;
+        * (x3 * (x4 * x782 - x5 * x393) + x4 * x394 - x5 * (x742 - x743 - x784));
+    let x795 = x395 * pr19;
     let x796 = x177 * pr27;
-    let x797 = 2.0 * (x72 * x75) + 2.0 * (x202 * pr13);
+    let x797 = 2.0 * (x72 * x75) + 2.0 * (x200 * pr13);
     let x798 = x2 * x109;
     let x799 = x2 * x106;
     let x800 = x2 * x163;
-    let x801 = x2 * (x75.powi(2i32) + x72 * x211) - x72 * pr101;
-    let x802 = x519 - 1.0;
+    let x801 = x2 * (x75.powi(2i32) + x72 * x214) - x72 * pr101;
+    let x802 = x506 - 1.0;
     let x803 = x2
-        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x237
+        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x224
             - x4.powi(2i32)
                 * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x802 + ig11 * x802))
-        + x4 * (x155 + x156 - x233 - x799 - x160 * pr50)
-        + me * (x2 * (x198.powi(2i32) + x207 * x217) - x217 * pr100) + mf * x801
+        + x4 * (x155 + x156 - x220 - x799 - x160 * pr50)
+        + me * (x2 * (x206.powi(2i32) + x203 * x210) - x203 * pr100) + mf * x801
         + mg * x801
         - x5
-            * (x236 + x6 * (x151 + x152 + x175 + x189) - x7 * (x154 + x176 + x190) + x798
+            * (x223 + x6 * (x151 + x152 + x175 + x189) - x7 * (x154 + x176 + x190) + x798
                 + x800);
-    let x804 = x72 * pr13 + x75 * x202;
+    let x804 = x72 * pr13 + x75 * x200;
     let pr157 = x2 * x160;
-    let x805 = mc * (x40 * pr24 + x42 * pr24) + me * (x217 * pr14 + x195 * x198)
-        + mf * x804 + mg * x804 - x7 * (pr157 - x2 * x239 * pr3);
+    let x805 = mc * (x40 * pr24 + x42 * pr24) + me * (x203 * pr14 + x197 * x206)
+        + mf * x804 + mg * x804 - x7 * (pr157 - x2 * x226 * pr3);
     let x806 = x4 * x75;
     let x807 = x5 * x72;
-    let x808 = x5 * x202;
-    let x809 = x2 * (x161 + x5 * x238)
+    let x808 = x5 * x200;
+    let x809 = x2 * (x161 + x5 * x225)
         - me
-            * (x7 * (pr5 * pr108 - x195 * pr20 - x3 * (x198 * pr25 + x217 * pr20))
-                + x217 * pr98)
+            * (x7 * (pr5 * pr108 - x197 * pr20 - x3 * (x206 * pr25 + x203 * pr20))
+                + x203 * pr98)
         - (x7 * (x75 * pr5 - x808 - x3 * (x806 + x807)) + x72 * pr50) * pr4;
     let x810 = x3 * x69;
     let x811 = x15.powi(2i32) * ir0.powi(3i32);
     let x812 = x17 + x811;
-    let x813 = ig22 * (u9d + x137 + x405 - x406 - x407);
-    let x814 = x102 + x342 + 2.0 * x343
-        + x6 * (x145 - x146 - x173 - x187 - x367 - x368 - x387 - x402) - x85 * x445
-        - ic33 * x339 - ie22 * (x764 - x119 * pr27) - x765 + x140 * pr35 - x766 - x767
+    let x813 = ig22 * (u9d + x137 + x389 - x390 - x391);
+    let x814 = x102 + x326 + 2.0 * x327
+        + x6 * (x145 - x146 - x173 - x187 - x351 - x352 - x371 - x386) - x85 * x432
+        - ic33 * x323 - ie22 * (x764 - x119 * pr27) - x765 + x140 * pr35 - x766 - x767
         - if11 * (x93 - x764 - x778 - x779 + x780) - if22 * (x764 - x780)
         - ig11 * (x93 - x764 - x794 - x795 + x796) - ig22 * (x764 - x796)
-        - x7 * (x147 - x148 + x376 + x416 + x813);
-    let x815 = u1d * x228;
-    let x816 = x198 * x599;
-    let x817 = d3 * (x330 * pr0 + x14 * x325) - x202 * x611 - x614 * pr51 + x608 * pr13;
-    let x818 = ie11 * x375;
-    let x819 = ie22 * x362;
+        - x7 * (x147 - x148 + x360 + x400 + x813);
+    let x815 = u1d * x531;
+    let x816 = x206 * x600;
+    let x817 = d3 * (x315 * pr0 + x14 * x270) - x200 * x611 - x614 * pr51 + x609 * pr13;
+    let x818 = ie11 * x359;
+    let x819 = ie22 * x346;
     let x820 = x118.powi(2i32);
     let x821 = ie22 * (x119.powi(2i32) - x820);
-    let x822 = ie31 * x375;
+    let x822 = ie31 * x359;
     let x823 = 2.0 * u7 + x80 + x82;
     let x824 = x823 * pr124;
     let x825 = x118 * x120;
@@ -3746,51 +3746,51 @@ pub fn dynamics_jacobian(
     let pr106 = x7 * pr15;
     let pr131 = u8 * pr3;
     let x826 = if11
-        * (x137 + u4 * (x5 * (x7 * x393 + u8 * pr70) - u8 * pr106 - x6 * x386)
-            + u3 * (x372 - x373 + x389 + x4 * (x7 * x166 - x6 * x463) - x10 * pr131)
+        * (x137 + u4 * (x5 * (x7 * x377 + u8 * pr70) - u8 * pr106 - x6 * x370)
+            + u3 * (x356 - x357 + x373 + x4 * (x7 * x166 - x6 * x450) - x10 * pr131)
             - x824 - x825);
     let x827 = x823 * pr60;
     let pr169 = x5 * x6.powi(2i32);
     let x828 = x136
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x393) + u8 * pr169 - x7 * x386)
-        - u3 * (x350 - x351 + x385 + x14 * pr131 - x4 * (x6 * x166 + x7 * x463)) - x827;
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x377) + u8 * pr169 - x7 * x370)
+        - u3 * (x334 - x335 + x369 + x14 * pr131 - x4 * (x6 * x166 + x7 * x450)) - x827;
     let x829 = x119 * x164;
     let x830 = if22 * (x820 - x829);
     let pr104 = x4.powi(2i32) * pr34;
     let x831 = if11
-        * (x820 - u3 * (x5 * x463 - u8 * pr104) - u8 * pr81 + u8 * pr60 - x829);
-    let pr194 = x531 * pr3;
+        * (x820 - u3 * (x5 * x450 - u8 * pr104) - u8 * pr81 + u8 * pr60 - x829);
+    let pr194 = x518 * pr3;
     let x832 = ig11
         * (x137 - x824 - x825
-            + u4 * (x5 * (x7 * x411 + x531 * pr70) - x531 * pr106 - x6 * x401)
-            + u3 * (x372 - x373 + x404 + x4 * (x7 * x179 - x6 * x468) - x10 * pr194));
-    let x833 = u4 * (x5 * (x7.powi(2i32) * x531 - x6 * x411) + x531 * pr169 - x7 * x401);
-    let x834 = u3 * (x350 - x351 + x400 + x14 * pr194 - x4 * (x6 * x179 + x7 * x468));
+            + u4 * (x5 * (x7 * x395 + x518 * pr70) - x518 * pr106 - x6 * x385)
+            + u3 * (x356 - x357 + x388 + x4 * (x7 * x179 - x6 * x455) - x10 * pr194));
+    let x833 = u4 * (x5 * (x7.powi(2i32) * x518 - x6 * x395) + x518 * pr169 - x7 * x385);
+    let x834 = u3 * (x334 - x335 + x384 + x14 * pr194 - x4 * (x6 * x179 + x7 * x455));
     let x835 = x136 - x827 - x833 - x834;
     let x836 = x119 * x177;
     let x837 = ig22 * (x820 - x836);
     let x838 = ig11
-        * (x820 - u3 * (x5 * x468 - x531 * pr104) - x531 * pr81 + x531 * pr60 - x836);
-    let x839 = x198 * pr8;
+        * (x820 - u3 * (x5 * x455 - x518 * pr104) - x518 * pr81 + x518 * pr60 - x836);
+    let x839 = x206 * pr8;
     let pr165 = x4 * x7.powi(2i32);
     let x840 = x61.powi(2i32) * pr165;
     let x841 = x154 + x176 + x190 - ie11 * x15 - if11 * x15 - x15 * ig11;
-    let x842 = x151 + x152 + x175 + x189 - x470 - x471 - ie22 * x11;
+    let x842 = x151 + x152 + x175 + x189 - x457 - x458 - ie22 * x11;
     let pr164 = x3 * pr0;
     let pr69 = x5 * pr2;
     let x843 = x15 * pr91 - x4 * (x6 * x841 + x7 * x842)
-        - (x717 - x7 * (d3 * pr164 - x2 * (x242 + x4 * x211))) * pr4
-        - me * (x2 * (x207 * pr21 + x198 * pr69) + x3 * (x839 - x840));
+        - (x717 - x7 * (d3 * pr164 - x2 * (x227 + x4 * x214))) * pr4
+        - me * (x2 * (x210 * pr21 + x206 * pr69) + x3 * (x839 - x840));
     let x844 = 2.0 * x20 + 2.0 * x74;
     let x845 = x7 * x841 + (x7 * (x808 + x844 * pr5) + x14 * x72) * pr4
-        + me * (x217 * x429 + x195 * pr69 + 2.0 * (pr14 * pr21)) - x6 * x842;
+        + me * (x203 * x415 + x197 * pr69 + 2.0 * (pr14 * pr21)) - x6 * x842;
     let pr53 = x2 * pr0;
     let pr171 = x6 * x75;
     let x846 = ie31 * x15
         + me
-            * (x6 * (x195 * pr25 - pr10 * pr108 - x61.powi(2i32) * pr53)
-                + x7 * (x429 * pr25 - x61 * pr52 + x61.powi(2i32) * pr0 * pr10))
-        - (x75 * pr33 + pr10 * pr171 - x202 * pr3) * pr4;
+            * (x6 * (x197 * pr25 - pr10 * pr108 - x61.powi(2i32) * pr53)
+                + x7 * (x415 * pr25 - x61 * pr52 + x61.powi(2i32) * pr0 * pr10))
+        - (x75 * pr33 + pr10 * pr171 - x200 * pr3) * pr4;
     let pr57 = x11 * x14;
     let x847 = pr57 * ir0;
     let pr182 = x15.powi(2i32) * pr57;
@@ -3799,8 +3799,8 @@ pub fn dynamics_jacobian(
     let pr176 = x11 * x15.powi(2i32);
     let x850 = pr176 * ir0.powi(3i32);
     let x851 = x849 + x850;
-    let x852 = x26 - rf * (x420 - x7 * x851);
-    let x853 = x459 - x460 - x821 - x822 + x830 - x831 + x837 - x838;
+    let x852 = x26 - rf * (x404 - x7 * x851);
+    let x853 = x446 - x447 - x821 - x822 + x830 - x831 + x837 - x838;
     let x854 = x15.powi(4i32) * ir0.powi(3i32);
     let pr61 = rf * x723;
     let x855 = pr22 * pr61;
@@ -3808,15 +3808,15 @@ pub fn dynamics_jacobian(
     let x857 = if22 * x696;
     let x858 = ig22 * x705;
     let x859 = x683 + x684 - x685 + x686 - x857 - x858;
-    let x860 = 2.0 * x519 - 2.0;
-    let x861 = x7 * (x473 - x474 + d3 * (mf * x72 + mg * x72) - x239 * pr15)
-        + x217 * pr64;
-    let x862 = x4 * x238 - x475 + me * (x839 + x840) + (pr171 + d3 * pr165) * pr4;
+    let x860 = 2.0 * x506 - 2.0;
+    let x861 = x7 * (x460 - x461 + d3 * (mf * x72 + mg * x72) - x226 * pr15)
+        + x203 * pr64;
+    let x862 = x4 * x225 - x462 + me * (x839 + x840) + (pr171 + d3 * pr165) * pr4;
     let x863 = x752 + x753 - x754 + x755 - x756 - x775 - x776 - x788 - x789;
     let x864 = if22 * x777;
     let x865 = ig22 * x793;
-    let x866 = x452 + x760 + x761 - x762 - x763 + x864 + x865;
-    let pr44 = x2 * x560;
+    let x866 = x439 + x760 + x761 - x762 - x763 + x864 + x865;
+    let pr44 = x2 * x209;
     let pr94 = x1 * pr44;
     let x867 = u1d * pr94;
     let pr93 = x0 * pr44;
@@ -3828,104 +3828,104 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x721 + 5.0 * x722 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr107 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x418)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x402)
                         * pr29));
-    let x870 = d3 * (x7 * (x606 - x607 - x5 * x329) - x6 * x316) + x211 * x614;
+    let x870 = d3 * (x7 * (x607 - x608 - x5 * x309) - x6 * x314) + x214 * x614;
     let x871 = x4
-        * (me * x7.powi(2i32) * x61.powi(2i32) - x6.powi(2i32) * x239
+        * (me * x7.powi(2i32) * x61.powi(2i32) - x6.powi(2i32) * x226
             - x7.powi(2i32)
-                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x215))
-        + x6 * (x158 + x159 - d3 * (x240 + x241)) - pr8 * pr88;
+                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x204))
+        + x6 * (x158 + x159 - d3 * (x207 + x208)) - pr8 * pr88;
     let x872 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x71) * pr55
-        + me * (x207 * pr2 - x61.powi(2i32) * pr106);
+        + me * (x210 * pr2 - x61.powi(2i32) * pr106);
     let x873 = x6 * x851;
     let x874 = pr172 * ir0;
     let x875 = if22 * x828;
     let x876 = ig22 * x835;
-    let x877 = x146 + x173 + x187 + x367 + x368 + x387 + x402 - x457 + x458 - x819 - x875
+    let x877 = x146 + x173 + x187 + x351 + x352 + x371 + x386 - x444 + x445 - x819 - x875
         - x876;
-    let x878 = u1d * x562;
+    let x878 = u1d * x564;
     let x879 = u2d * x623;
     let x880 = lam_1
         * (x34
             + rf
-                * (2.0 * x421 + 2.0 * x847 + 5.0 * x848 - pr175 * ir0.powi(3i32)
+                * (2.0 * x405 + 2.0 * x847 + 5.0 * x848 - pr175 * ir0.powi(3i32)
                     - pr57 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr57 * ir0.powi(5i32))));
-    let x881 = x637 + x554 * pr76;
+    let x881 = x637 + x557 * pr76;
     let x882 = x650 + x651 + x652 + x725;
     let pr132 = rf * x812;
     let x883 = d2 + x7.powi(2i32) * pr7 * pr132;
-    let x884 = (x5 * x325 - x4 * x316) * pr6 - x72 * x611 - x75 * x608;
-    let x885 = ie31 * x6 - me * x6 * (x217 * pr25 + x198 * pr20)
-        - x6 * (x4 * x72 + x242) * pr4;
+    let x884 = (x5 * x270 - x4 * x314) * pr6 - x72 * x611 - x75 * x609;
+    let x885 = ie31 * x6 - me * x6 * (x203 * pr25 + x206 * pr20)
+        - x6 * (x4 * x72 + x227) * pr4;
     let x886 = lam_1
         * (x26
             + rf
                 * (x7
                     * (2.0 * x849 + 5.0 * x850 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr176 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x418))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x402))
         * pr7;
     let x887 = x10 * ir0;
-    let x888 = x138 + x139 + if11 * x118 + x185 - x526 - x528 - pr90;
-    let x889 = x141 + x172 + x186 - x523 - x524;
+    let x888 = x138 + x139 + if11 * x118 + x185 - x513 - x515 - pr90;
+    let x889 = x141 + x172 + x186 - x510 - x511;
     let x890 = u5 * (2.0 * x38 - 2.0 * x39);
     let pr68 = x3 * x42;
-    let x891 = u3 * (x18 + pr68 - x243) - x890;
+    let x891 = u3 * (x18 + pr68 - x271) - x890;
     let x892 = 2.0 * x35 + 2.0 * x36;
     let x893 = 2.0 * x41 + x892 * pr47 + 2.0 * (x42 * pr18);
-    let x894 = 2.0 * x264 + u3 * (2.0 * x22 + 2.0 * x51 - x52 + x194 + x3 * x192)
-        - x4 * (2.0 * x262 - 2.0 * x269 + d2 * pr1);
-    let x895 = x20 + x48 + x49 + x63 + x74 + x197;
-    let x896 = x286 + x295 + x296 + u3 * x895 + x2 * (x259 + u4 * x193)
-        - x3 * (x288 - x289 - x290 - u5 * (x19 + x63));
-    let x897 = 2.0 * x30 + x308 + u3 * (2.0 * x22 + 2.0 * x201) - u5 * (2.0 * x25 - x71);
+    let x894 = 2.0 * x286 + u3 * (2.0 * x22 + 2.0 * x51 - x52 + x196 + x3 * x194)
+        - x4 * (2.0 * x243 - 2.0 * x248 + d2 * pr1);
+    let x895 = x20 + x48 + x49 + x63 + x74 + x205;
+    let x896 = x238 + x253 + x254 + u3 * x895 + x2 * (x241 + u4 * x195)
+        - x3 * (x242 - x244 - x245 - u5 * (x19 + x63));
+    let x897 = 2.0 * x30 + x304 + u3 * (2.0 * x22 + 2.0 * x199) - u5 * (2.0 * x25 - x71);
     let x898 = 2.0 * x20 + x74;
-    let x899 = 2.0 * (pr10 * pr123) + x317 + x321
-        + x4 * (u3 * x69 + x3 * (u5 * d1 + u5 * x69) - d2 * pr18) + u3 * x898
-        - u4 * (x70 - x2 * x192);
+    let x899 = 2.0 * (pr10 * pr123) + x260 + x265
+        + x4 * (u3 * x69 - d2 * pr18 + x3 * (u5 * d1 + u5 * x69)) + u3 * x898
+        - u4 * (x70 - x2 * x194);
     let x900 = x1 * x897 - x0 * x899;
     let x901 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
-    let x902 = x532 - x2 * (2.0 * rr - x38 + x39);
+    let x902 = x535 - x2 * (2.0 * rr - x38 + x39);
     let pr196 = x901 * pr16;
     let x903 = pr196 - x892 * pr46;
-    let x904 = 2.0 * x271 + u4 * (2.0 * rr - x25 - x55 + x56 - x62 + x71 + x206);
-    let x905 = x23 + x53 + x54 + x208 - x209 - x292;
-    let x906 = 2.0 * x288 - 2.0 * x290 - x5 * (2.0 * x262 - 2.0 * x269);
+    let x904 = 2.0 * x297 + u4 * (2.0 * rr - x25 - x55 + x56 - x62 + x71 + x202);
+    let x905 = x23 + x53 + x54 - x211 + x212 - x250;
+    let x906 = 2.0 * x242 - 2.0 * x245 - x5 * (2.0 * x243 - 2.0 * x248);
     let x907 = x3 * x904 + x2 * x906;
     let x908 = 2.0 * x67 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x71);
-    let x909 = x23 + x70 - x212 - x292;
-    let x910 = 2.0 * u4 + 2.0 * x279;
-    let x911 = x318 - x910 * pr6 + u5 * x898;
+    let x909 = x23 + x70 - x215 - x250;
+    let x910 = 2.0 * u4 + 2.0 * x231;
+    let x911 = x261 - x910 * pr6 + u5 * x898;
     let x912 = x3 * x908 - x2 * x911;
     let x913 = x1 * x912 + x909 * pr36;
     let x914 = 2.0 * (x40 * pr1) + x890;
     let pr126 = u5 * x892;
-    let x915 = 2.0 * x565 + pr126;
-    let pr160 = x2 * x476;
+    let x915 = 2.0 * x567 + pr126;
+    let pr160 = x2 * x463;
     let x916 = x3 * x914 + pr160;
-    let x917 = x25 + x55 - x56 + x62 - x71 - x206;
-    let x918 = 2.0 * x269 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x919 = 2.0 * x264 - x917 * pr1 + x4 * x918;
-    let x920 = 2.0 * x290 + u3 * (x571 + x572 + pr14) - x5 * x918;
+    let x917 = x25 + x55 - x56 + x62 - x71 - x202;
+    let x918 = 2.0 * x248 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x919 = 2.0 * x286 - x917 * pr1 + x4 * x918;
+    let x920 = 2.0 * x245 + u3 * (x192 + x573 + pr14) - x5 * x918;
     let x921 = u4 * x895 + x917 * pr9;
     let x922 = x3 * x919 - x2 * x921;
     let x923 = 2.0 * x25 - 2.0 * x71;
-    let x924 = 2.0 * x308 - x4 * x477 - x923 * pr1;
-    let x925 = 2.0 * x318 + x5 * x477 + 2.0 * x583;
+    let x924 = 2.0 * x304 - x4 * x464 - x923 * pr1;
+    let x925 = 2.0 * x261 + x5 * x464 + 2.0 * x584;
     let x926 = u4 * x844 + x923 * pr9;
     let x927 = x3 * x924 - x2 * x926;
     let x928 = x1 * x927 - x0 * x925;
     let x929 = 2.0 * d3 + 2.0 * l3;
     let pr111 = x929 * pr0;
     let x930 = x6 * (u4 * x929 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
-    let x931 = 2.0 * x478 + u3 * (x34 + x14 * x61 + x428) - x929 * pr127;
-    let x932 = x7 * (2.0 * x260 + x929 * pr19) + pr9 * pr111;
+    let x931 = 2.0 * x465 + u3 * (x34 + x14 * x61 + x414) - x929 * pr127;
+    let x932 = x7 * (2.0 * x247 + x929 * pr19) + pr9 * pr111;
     let x933 = x3 * x930 + x2 * x932;
     let x934 = (2.0 * u5 + 2.0 * x79) * pr0 + x6 * x910;
-    let x935 = 2.0 * x431 + 2.0 * x507 - 2.0 * x508;
+    let x935 = 2.0 * x418 + 2.0 * x494 - 2.0 * x495;
     let x936 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
     let pr63 = d3 * x934;
     let pr74 = x936 * pr6;
@@ -3935,70 +3935,70 @@ pub fn dynamics_jacobian(
     let x939 = x1 * x899 + x0 * x897;
     let x940 = x0 * x912 - x909 * pr37;
     let x941 = x0 * x937 + x1 * pr48;
-    let x942 = x202 * x899 - x75 * x897;
-    let x943 = x479 - x4 * x333;
-    let x944 = x480 + x5 * x333;
+    let x942 = x200 * x899 - x75 * x897;
+    let x943 = x466 - x4 * x317;
+    let x944 = x467 + x5 * x317;
     let x945 = x3 * x84;
     let x946 = ic11 * x943;
     let x947 = ic31 * x944;
-    let x948 = x232 * pr96;
+    let x948 = x219 * pr96;
     let x949 = ic22 * (x85 * pr7 + x945);
-    let x950 = x235 * pr156;
-    let x951 = x232 * pr155;
+    let x950 = x222 * pr156;
+    let x951 = x219 * pr155;
     let x952 = x3 * x83;
     let x953 = x110 * pr7;
-    let x954 = id11 * (x479 + x945 - x4 * x347 + x953);
+    let x954 = id11 * (x466 + x945 - x4 * x331 + x953);
     let x955 = id22 * (x945 + x953);
     let x956 = x110 * pr11;
-    let x957 = pr11 + x484 - x485;
-    let x958 = (x3 - x482 - x483) * pr19;
+    let x957 = pr11 + x471 - x472;
+    let x958 = (x3 - x469 - x470) * pr19;
     let pr23 = x14 * x15;
     let pr56 = x10 * x11;
     let x959 = u3 * (pr23 - x2 * pr99 + pr56);
     let x960 = u7 * x3;
     let x961 = x958 + x960 - x4 * (x122 + x123 - x124 + x959);
-    let x962 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x486) + u7 * pr11;
+    let x962 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x473) + u7 * pr11;
     let x963 = x7 * x962;
     let pr112 = x957 * pr12;
     let x964 = x10 * pr112;
-    let x965 = x359 - x423 + x6 * x961 + x963 + x964;
+    let x965 = x343 - x407 + x6 * x961 + x963 + x964;
     let x966 = pr112;
-    let x967 = u4 * (x482 + x483);
-    let x968 = x487 + x4 * (x3 * (u4 + x121 + x353 + x966) - x967)
-        + x5 * (x122 + x123 - x124 + x335 + x959);
+    let x967 = u4 * (x469 + x470);
+    let x968 = x474 + x4 * (x3 * (u4 + x121 + x337 + x966) - x967)
+        + x5 * (x122 + x123 - x124 + x319 + x959);
     let x969 = x15 * x120;
     let x970 = ie11 * x965;
     let x971 = ie31 * x968;
     let x972 = ie22 * (x969 + x119 * pr7);
     let x973 = x6 * x962;
     let x974 = x14 * pr112;
-    let x975 = ie22 * (x374 + x422 + x973 + x974 - x7 * x961);
+    let x975 = ie22 * (x358 + x406 + x973 + x974 - x7 * x961);
     let x976 = x15 * x118;
     let x977 = ie22 * (x11 * x119 + x976);
     let x978 = ie31 * x965;
     let x979 = ie33 * x968;
     let x980 = x958 + x960 - x4 * (x122 - x124 + x165 + x959);
     let x981 = x164 * pr7;
-    let x982 = if11 * (x385 - x423 + x963 + x964 + x969 + x6 * x980 + x981);
+    let x982 = if11 * (x369 - x407 + x963 + x964 + x969 + x6 * x980 + x981);
     let x983 = if22 * (x969 + x981);
-    let x984 = x389 + x422 + x973 + x974 - x7 * x980;
+    let x984 = x373 + x406 + x973 + x974 - x7 * x980;
     let x985 = x11 * x164;
     let x986 = if11
-        * (x487 + x976 + x5 * (x122 - x124 + x165 + x335 + x959)
-            - x4 * (x967 - x3 * (u4 + x121 + x380 + x966)) + x985);
+        * (x474 + x976 + x5 * (x122 - x124 + x165 + x319 + x959)
+            - x4 * (x967 - x3 * (u4 + x121 + x364 + x966)) + x985);
     let x987 = if22 * (x976 + x985);
     let x988 = x958 + x960 - x4 * (x122 - x124 + x178 + x959);
     let x989 = x177 * pr7;
-    let x990 = ig11 * (x400 - x423 + x963 + x964 + x969 + x6 * x988 + x989);
+    let x990 = ig11 * (x384 - x407 + x963 + x964 + x969 + x6 * x988 + x989);
     let x991 = ig22 * (x969 + x989);
-    let x992 = x404 + x422 + x973 + x974 - x7 * x988;
+    let x992 = x388 + x406 + x973 + x974 - x7 * x988;
     let x993 = x11 * x177;
     let x994 = ig11
-        * (x487 + x976 + x5 * (x122 - x124 + x178 + x335 + x959)
-            - x4 * (x967 - x3 * (u4 + x121 + x395 + x966)) + x993);
+        * (x474 + x976 + x5 * (x122 - x124 + x178 + x319 + x959)
+            - x4 * (x967 - x3 * (u4 + x121 + x379 + x966)) + x993);
     let x995 = ig22 * (x976 + x993);
-    let x996 = x3 * x97 + x494 + x495 - ic31 * x943 + ic33 * x944 + x235 * pr96
-        + ic22 * (x85 * pr11 + x952) + id11 * (x480 - x952 + x5 * x347 - x956)
+    let x996 = x3 * x97 + x481 + x482 - ic31 * x943 + ic33 * x944 + x222 * pr96
+        + ic22 * (x85 * pr11 + x952) + id11 * (x467 - x952 + x5 * x331 - x956)
         + id22 * (x952 + x956) - x977 - x978 + x979 + x986 - x987 + x994 - x995;
     let x997 = u5 - x79;
     let x998 = x997 * pr138;
@@ -4007,7 +4007,7 @@ pub fn dynamics_jacobian(
     let x1001 = id11 * (x5 * x110 - x5 * x1000);
     let pr168 = x4.powi(2i32) * x664;
     let x1002 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr168);
-    let x1003 = x131 * pr15 - x1002 + x7 * x356;
+    let x1003 = x131 * pr15 - x1002 + x7 * x340;
     let x1004 = u3 * (2.0 * pr5 - x5 * pr167);
     let x1005 = x4 * x131 - x1004;
     let x1006 = x120 * pr0;
@@ -4015,26 +4015,26 @@ pub fn dynamics_jacobian(
     let x1008 = ie31 * x1005;
     let x1009 = ie22 * (x5 * x119 - x1006);
     let x1010 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr168);
-    let x1011 = ie22 * (x131 * pr22 + x1010 - x6 * x356);
+    let x1011 = ie22 * (x131 * pr22 + x1010 - x6 * x340);
     let x1012 = ie31 * x1003;
     let x1013 = ie33 * x1005;
     let x1014 = x5 * x164;
     let x1015 = if22 * (x1006 - x1014);
-    let x1016 = if11 * (x169 * pr15 - x1002 + x1006 + x7 * x383 - x1014);
-    let x1017 = x169 * pr22 + x1010 - x6 * x383;
+    let x1016 = if11 * (x169 * pr15 - x1002 + x1006 + x7 * x367 - x1014);
+    let x1017 = x169 * pr22 + x1010 - x6 * x367;
     let x1018 = if11 * (x4 * x169 - x1004);
     let x1019 = x5 * x177;
     let x1020 = ig22 * (x1006 - x1019);
-    let x1021 = ig11 * (x182 * pr15 - x1002 + x1006 + x7 * x398 - x1019);
-    let x1022 = x182 * pr22 + x1010 - x6 * x398;
+    let x1021 = ig11 * (x182 * pr15 - x1002 + x1006 + x7 * x382 - x1019);
+    let x1022 = x182 * pr22 + x1010 - x6 * x382;
     let x1023 = ig11 * (x4 * x182 - x1004);
-    let x1024 = x85 * x106 - x4 * pr65 - x4 * pr66 + x513 + x997 * pr141 - x997 * pr139
+    let x1024 = x85 * x106 - x4 * pr65 - x4 * pr66 + x500 + x997 * pr141 - x997 * pr139
         + id11 * (x4 * x110 - x4 * x1000) - x4 * (x7 * x140 - ie22 * (x129 - x130))
-        + x1012 - x1013 + x4 * (if22 * x465 - if11 * x465) - x1018 - x1023
-        - x4 * (x6 * x701 + x7 * (x185 - x528));
+        + x1012 - x1013 + x4 * (if22 * x452 - if11 * x452) - x1018 - x1023
+        - x4 * (x6 * x701 + x7 * (x185 - x515));
     let x1025 = pr1 * pr62;
-    let x1026 = x202 * x925 + x926 * pr51 - x924 * pr13;
-    let x1027 = x2 + x516 + x517;
+    let x1026 = x200 * x925 + x926 * pr51 - x924 * pr13;
+    let x1027 = x2 + x503 + x504;
     let x1028 = u7 + x80 - x82 - x1027 * pr12;
     let x1029 = x1027 * pr59;
     let pr71 = x6 * x1028;
@@ -4049,11 +4049,11 @@ pub fn dynamics_jacobian(
     let x1037 = if11 * (x6 * x120 + pr71);
     let x1038 = 2.0 * x81 - 2.0 * x133 - x1029;
     let x1039 = ig11 * pr71;
-    let x1040 = x6 * (ig11 * x120 - x527);
-    let x1041 = 2.0 * x95 - x96 + x441 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr89
+    let x1040 = x6 * (ig11 * x120 - x514);
+    let x1041 = 2.0 * x95 - x96 + x428 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr89
         - x1035 - x1036 - ie22 * (x133 + x134) - if11 * x1038 - if22 * (x133 + x170)
         - ig11 * x1038 - ig22 * (x133 + x183);
-    let x1042 = x202 * pr48 - pr51 * pr74 - pr13 * pr63;
+    let x1042 = x200 * pr48 - pr51 * pr74 - pr13 * pr63;
     let x1043 = u3 * (x5 * x10 + pr104);
     let x1044 = ie11 * (x115 - x117 - x1043);
     let x1045 = u3 * (x7 * pr99 - x5 * x14);
@@ -4067,31 +4067,31 @@ pub fn dynamics_jacobian(
     let x1053 = if11 * x1052;
     let x1054 = x112 - x1045;
     let x1055 = ig11 * x1052;
-    let x1056 = x527 - x1055;
+    let x1056 = x514 - x1055;
     let x1057 = ig11 * x1054;
-    let x1058 = x528 - x1057;
-    let x1059 = x526 + x528 - if11 * x1054 - x1057;
+    let x1058 = x515 - x1057;
+    let x1059 = x513 + x515 - if11 * x1054 - x1057;
     let x1060 = x11 * x1056;
     let x1061 = x897 * pr159 - x897 * pr101;
-    let x1062 = x488 + x489 + x970 - x971 - x972 + x982 - x983 + x990 - x991;
+    let x1062 = x475 + x476 + x970 - x971 - x972 + x982 - x983 + x990 - x991;
     let x1063 = if22 * x984;
     let x1064 = ig22 * x992;
-    let x1065 = x490 + x491 - x492 - x493 + x975 + x1063 + x1064;
-    let x1066 = x505 - x506 - x1007 + x1008 - x1009 + x1015 - x1016 + x1020 - x1021;
+    let x1065 = x477 + x478 - x479 - x480 + x975 + x1063 + x1064;
+    let x1066 = x492 - x493 - x1007 + x1008 - x1009 + x1015 - x1016 + x1020 - x1021;
     let x1067 = if22 * x1017;
     let x1068 = ig22 * x1022;
-    let x1069 = x509 + x510 - x511 - x512 + x1011 + x1067 + x1068;
-    let x1070 = x211 * x926 + x924 * pr6;
-    let x1071 = x520 - x1030 - x1031 - x1032 - x1037 - x1039 - x1040;
+    let x1069 = x496 + x497 - x498 - x499 + x1011 + x1067 + x1068;
+    let x1070 = x214 * x926 + x924 * pr6;
+    let x1071 = x507 - x1030 - x1031 - x1032 - x1037 - x1039 - x1040;
     let pr191 = x191 * pr54;
     let x1072 = x1033 + x1034 + pr191;
-    let x1073 = x211 * pr74 - d3.powi(2i32) * x7 * x934;
-    let x1074 = x141 + x172 + x186 - x521 + x1044 - x1050 - x1051;
+    let x1073 = x214 * pr74 - d3.powi(2i32) * x7 * x934;
+    let x1074 = x141 + x172 + x186 - x508 + x1044 - x1050 - x1051;
     let x1075 = if22 * x1046;
     let pr185 = ig22 * x1046;
     let x1076 = pr185;
-    let x1077 = x138 + 2.0 * x139 - x522 - x1047 - x1075 - x1076;
-    let x1078 = x525 + x527 - x1053 - x1055;
+    let x1077 = x138 + 2.0 * x139 - x509 - x1047 - x1075 - x1076;
+    let x1078 = x512 + x514 - x1053 - x1055;
     let x1079 = x72 * x899 + x897 * pr13;
     let x1080 = x75 * x908 - x909 * pr76;
     let x1081 = x72 * x925 + x75 * x924;
@@ -4099,114 +4099,115 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr154 = x1 * pr9;
-    let pr43 = rr * x257;
-    dq[2usize] = md * (2.0 * (pr45 * pr154) + pr31 * pr43) + mc * (x1 * x251 + x0 * x255)
-        + me * (x1 * x299 + x0 * x307) + x215 * (x1 * x325 + x0 * x330) - u4d * x227
-        - u5d * x228 - u7d * x230 + u3d * x226 + x1 * x536 + x0 * x535;
+    let pr43 = rr * x282;
+    dq[2usize] = -(mc * (x0 * x280 - x1 * x230)
+        - md * (2.0 * (pr45 * pr154) + pr31 * pr43) - me * (x1 * x259 + x0 * x303)
+        - x204 * (x1 * x270 + x0 * x315) + u4d * x530 + u5d * x531 + u7d * x533
+        - u3d * x529 - x1 * x539 - x0 * x538);
     let pr149 = x0 * pr1;
     let pr161 = x2 * pr43;
-    let pr148 = x0 * x564;
-    dq[3usize] = mc * (x1 * x541 - x538 * pr36)
-        + md * (2.0 * (pr45 * pr149) + x1 * pr161) + me * (x1 * x550 + x547 * pr36)
-        + mf * x558 + mg * x558 + u4d * x559 - u5d * pr94 + u7d * x562 - u3d * pr148;
-    dq[4usize] = mc * (x1 * x570 - x0 * x568) + mf * x592 + mg * x592 - u4d * pr94
-        - u5d * x593 + u7d * x595 - u3d * x228 + me * (x0 * x580 + x1 * x582);
+    let pr148 = x0 * x566;
+    dq[3usize] = mc * (x1 * x544 - x541 * pr36)
+        + md * (2.0 * (pr45 * pr149) + x1 * pr161) + me * (x1 * x553 + x550 * pr36)
+        + mf * x561 + mg * x561 + u4d * x562 - u5d * pr94 + u7d * x564 - u3d * pr148;
+    dq[4usize] = mc * (x1 * x572 - x0 * x570) + mf * x593 + mg * x593 - u4d * pr94
+        - u5d * x594 + u7d * x596 - u3d * x531 + me * (x0 * x581 + x1 * x583);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x604 - x0 * x600) + mf * x616 + mg * x616 - u4d * x562
+    dq[6usize] = -(me * (x1 * x605 - x0 * x601) + mf * x616 + mg * x616 - u4d * x564
         - u5d * x617 + u3d * x620 + u7d * x619);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr150 = x0 * pr9;
-    dq[11usize] = mc * (x1 * x255 - x0 * x251)
-        - md * (2.0 * (pr45 * pr150) - pr32 * pr43) + me * (x1 * x307 - x0 * x299)
-        + mf * x331 + mg * x331 + x1 * x535 + u4d * x216 + u5d * x219 - u3d * x205
-        - u7d * x222 - x0 * x536;
+    dq[11usize] = -(md * (2.0 * (pr45 * pr150) - pr32 * pr43)
+        - me * (x1 * x303 - x0 * x259) - mf * x534 - mg * x534
+        + mc * (x0 * x230 + x1 * x280) - x1 * x538 - u4d * x522 - u5d * x524 + u3d * x521
+        + u7d * x526 + x0 * x539);
     let pr153 = x1 * pr1;
-    let pr152 = x1 * x564;
+    let pr152 = x1 * x566;
     dq[12usize] = md * (2.0 * (pr45 * pr153) - x0 * pr161)
-        + me * (x547 * pr37 - x0 * x550) + mf * x621 + mg * x621 - u3d * pr152
-        - u4d * x622 + u5d * pr93 - u7d * x623 - mc * (x538 * pr37 + x0 * x541);
-    dq[13usize] = -(me * (x0 * x582 - x1 * x580) + mf * x624 + mg * x624 - u3d * x625
-        - u4d * pr93 + u5d * x626 - u7d * x628 + mc * (x1 * x568 + x0 * x570));
+        + me * (x550 * pr37 - x0 * x553) + mf * x621 + mg * x621 - u3d * pr152
+        - u4d * x622 + u5d * pr93 - u7d * x623 - mc * (x541 * pr37 + x0 * x544);
+    dq[13usize] = -(me * (x0 * x583 - x1 * x581) + mf * x624 + mg * x624 - u3d * x625
+        - u4d * pr93 + u5d * x626 - u7d * x628 + mc * (x1 * x570 + x0 * x572));
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x629 + u4d * x623 - u5d * x630 + u7d * x631
-        - me * (x1 * x600 + x0 * x604) - x215 * (x1 * x611 + x0 * x615));
+        - me * (x1 * x601 + x0 * x605) - x204 * (x1 * x611 + x0 * x615));
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = -(u2d * x205 - u1d * x226);
+    dq[20usize] = -(u2d * x521 - u1d * x529);
     let pr188 = x42 * pr1;
     let pr110 = lam_5 * pr0;
-    let pr117 = u3 * x195;
-    dq[21usize] = u8d * x440
+    let pr117 = u3 * x197;
+    dq[21usize] = u8d * x427
         + x2
-            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x344) + x4 * x724
-                + id22 * (u6d - x101 + x344) + 2.0 * (pr9 * pr122)
+            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x328) + x4 * x724
+                + id22 * (u6d - x101 + x328) + 2.0 * (pr9 * pr122)
                 - x5 * (x646 + x647 - x648 + x649 + x659 + x660))
         + x3
             * (x5
-                * (x102 - x84 * pr65 - x84 * pr66 + x342 + x343
-                    + id11 * (x93 - x349 * pr19 + u3 * (x337 - x4 * x348) + x84 * x110))
+                * (x102 - x84 * pr65 - x84 * pr66 + x326 + x327
+                    + id11 * (x93 - x333 * pr19 + u3 * (x321 - x4 * x332) + x84 * x110))
                 + x4
-                    * (x103 + x83 * pr65 + x83 * pr66 - x149 + x150 - x174 - x188 - x345
-                        - x346
+                    * (x103 + x83 * pr65 + x83 * pr66 - x149 + x150 - x174 - x188 - x329
+                        - x330
                         - id11
-                            * (x94 - u3 * (x340 + x5 * x348) + x349 * pr38 + x83 * x110)
-                        + x378 + x379 + x394 + x412) - x653 * pr1 - x654 + x655
-                - x726 * pr1) + ig22 * (x14 * x408 + x14 * u9d + x15 * x705)
-        + if22 * (x14 * x390 + x15 * x696)
+                            * (x94 - u3 * (x324 + x5 * x332) + x333 * pr38 + x83 * x110)
+                        + x362 + x363 + x378 + x396) - x653 * pr1 - x654 + x655
+                - x726 * pr1) + ig22 * (x14 * x392 + x14 * u9d + x15 * x705)
+        + if22 * (x14 * x374 + x15 * x696)
         + mc
-            * (x2 * x42 * x251 + x538 * pr188 - x3 * (x632 + x633)
-                - x2 * (x37 * x248 - x37 * x540)) + mf * x638 + mg * x638 + x10 * x369
-        + x11 * (x677 + x678 - x679 + x680) + x14 * x377
+            * (x2 * x42 * x230 + x541 * pr188 - x3 * (x632 + x633)
+                - x2 * (x37 * x279 - x37 * x543)) + mf * x638 + mg * x638 + x10 * x353
+        + x11 * (x677 + x678 - x679 + x680) + x14 * x361
         - x15 * (x683 + x684 - x685 + x686) + x11 * (x694 + x695) + x11 * (x702 + x703)
         - u2d * pr152
         + u3d
-            * (x10 * x153 + x11 * x434 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr56)
+            * (x10 * x153 + x11 * x421 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr56)
                 + 2.0 * (if22 * pr23) + 2.0 * (ig11 * pr56) + 2.0 * (ig22 * pr23)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr62
-                            - x4.powi(2i32) * x709) + x4 * x710 + x235 * pr10)
-                + x3 * (x235 * pr11 - x4 * (x155 + x156 - x233))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x195 * pr136)
-                - x551 * (2.0 * (mf * x202) + 2.0 * (mg * x202))) - u4d * x714
+                            - x4.powi(2i32) * x709) + x4 * x710 + x222 * pr10)
+                + x3 * (x222 * pr11 - x4 * (x155 + x156 - x220))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x197 * pr136)
+                - x554 * (2.0 * (mf * x200) + 2.0 * (mg * x200))) - u4d * x714
         + u5d * x716 + u7d * x718 - pr61 * pr110 - u1d * pr148
         - me
-            * (x547 * pr117 + x299 * x563 + x3 * (x634 - x635)
-                + x2 * (x198 * x278 - x198 * x549)) - x10 * x388 - x10 * x403
-        - lam_4 * (x23 - x292 - rf * (x534 - x719 - x720));
+            * (x550 * pr117 + x259 * x565 + x3 * (x634 - x635)
+                + x2 * (x206 * x302 - x206 * x552)) - x10 * x372 - x10 * x387
+        - lam_4 * (x23 - x250 - rf * (x537 - x719 - x720));
     let pr73 = u8d * x191;
     let pr163 = x3 * x15;
     let pr170 = x5 * x15;
     let pr103 = x4.powi(2i32) * pr33;
-    dq[22usize] = -(x3 * (x446 + x447 - x448 + x449)
+    dq[22usize] = -(x3 * (x433 + x434 - x435 + x436)
         - x2
             * (x5
-                * (x103 - x149 + x150 - x174 - x188 - 2.0 * x345 - x346 + x378 + x379
-                    + x394 + x412 + x443 + x734) - x4 * x814)
+                * (x103 - x149 + x150 - x174 - x188 - 2.0 * x329 - x330 + x362 + x363
+                    + x378 + x396 + x430 + x734) - x4 * x814)
         - mc
-            * (x2 * (x40 * x254 + x37 * x569) + x251 * pr24 + x568 * pr68
+            * (x2 * (x40 * x275 + x37 * x571) + x230 * pr24 + x570 * pr68
                 - x3 * (x727 + x728))
         - me
-            * (x299 * pr14 - x195 * x580 - x3 * (x729 + x730)
-                - x2 * (x217 * x306 + x198 * x581)) - mf * x733 - mg * x733
+            * (x259 * pr14 - x197 * x581 - x3 * (x729 + x730)
+                - x2 * (x203 * x296 + x206 * x582)) - mf * x733 - mg * x733
         - x11 * (x752 + x753 - x754 + x755 - x756)
-        + x15 * (x452 + x760 + x761 - x762 - x763) + x777 * pr49 + x793 * pr58
+        + x15 * (x439 + x760 + x761 - x762 - x763) + x777 * pr49 + x793 * pr58
         - u2d * x625
         - u3d
             * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x195 * pr14) + 2.0 * (x198 * x217)) + mf * x797
+                + me * (2.0 * (x197 * pr14) + 2.0 * (x203 * x206)) + mf * x797
                 + mg * x797 - x11 * pr157
                 - x2
                     * (x4
-                        * (x236 + x798 + x800
+                        * (x223 + x798 + x800
                             - x7 * (2.0 * x154 + 2.0 * x176 + 2.0 * x190) + x709 * pr11
                             + x6 * (x151 + x152 + 2.0 * x175 + 2.0 * x189))
-                        + x5 * (x155 + x156 - x233 - x799))) - u4d * x803 - u5d * x805
+                        + x5 * (x155 + x156 - x220 - x799))) - u4d * x803 - u5d * x805
         + u7d * x809 - pr53 * pr73
         - lam_4 * (x33 + x4 * ((pr163 * ir0 - x2 * x723) * pr29 + x810)) + x815
         + x11 * (x775 + x776) + x11 * (x788 + x789)
@@ -4214,78 +4215,78 @@ pub fn dynamics_jacobian(
     dq[23usize] = 0.0;
     let pr17 = x11 * x15;
     let pr102 = x4 * lam_5;
-    dq[24usize] = -(u8d * x472
+    dq[24usize] = -(u8d * x459
         - me
-            * (x3 * (x278 * pr21 + x816) + x299 * x429 - x195 * x600
-                - x2 * (x198 * x603 - x306 * pr21)) - mf * x817 - mg * x817 - x15 * x369
-        + x11 * (x148 - x455 - x456 - x818) + x11 * x377
-        + x15 * (x145 - x457 + x458 - x819) + u2d * x629
+            * (x3 * (x302 * pr21 + x816) + x259 * x415 - x197 * x601
+                - x2 * (x206 * x604 - x296 * pr21)) - mf * x817 - mg * x817 - x15 * x353
+        + x11 * (x148 - x442 - x443 - x818) + x11 * x361
+        + x15 * (x145 - x444 + x445 - x819) + u2d * x629
         - u3d
             * (x15 * x153 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr92
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
-                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x202) - 2.0 * (x75 * pr0)) * pr4
-                + me * (2.0 * (x195 * x429) - 2.0 * (x198 * pr21))) + u5d * x845
-        - u7d * x846 - lam_4 * (x34 + rf * (x421 + x847 + x848)) + u1d * x620
-        + x15 * x388 - x11 * (x464 + x826) + x15 * x403 - x11 * (x469 + x832)
-        - u4d * x843 - x852 * pr102 + if22 * (x11 * x390 - x15 * x828)
-        + ig22 * (x11 * x408 + x11 * u9d - x15 * x835) + x853 * pr7);
+                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x200) - 2.0 * (x75 * pr0)) * pr4
+                + me * (2.0 * (x197 * x415) - 2.0 * (x206 * pr21))) + u5d * x845
+        - u7d * x846 - lam_4 * (x34 + rf * (x405 + x847 + x848)) + u1d * x620
+        + x15 * x372 - x11 * (x451 + x826) + x15 * x387 - x11 * (x456 + x832)
+        - u4d * x843 - x852 * pr102 + if22 * (x11 * x374 - x15 * x828)
+        + ig22 * (x11 * x392 + x11 * u9d - x15 * x835) + x853 * pr7);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = -(u1d * x227 - u2d * x216);
-    dq[30usize] = -(g * (pr97 - me * x210 - pr109) + x215 * (x211 * x556 + x553 * pr6)
-        - x540 * pr30
+    dq[29usize] = -(u1d * x530 - u2d * x522);
+    dq[30usize] = -(g * (pr97 + me * x213 - pr109) + x204 * (x214 * x559 + x556 * pr6)
+        - x543 * pr30
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr43
-            + x3.powi(2i32) * pr43) * pr26 - me * (x207 * x549 + x544 * pr2) - u1d * x559
+            + x3.powi(2i32) * pr43) * pr26 - me * (x210 * x552 + x547 * pr2) - u1d * x562
         + u2d * x622 + u3d * x714
         - lam_5
             * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr105 * ir0 - x855)
                 + x3 * (rr - x25 + x32 - x6 * pr61))
         - lam_1
-            * (x23 - x292
+            * (x23 - x250
                 - rf
-                    * (2.0 * x534 - 2.0 * x719 - 5.0 * x720 - x811
+                    * (2.0 * x537 - 2.0 * x719 - 5.0 * x720 - x811
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr179 * ir0.powi(5i32)) + x854
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         - x5 * x724
         - x4 * (x646 + x647 - x648 + x649 + x659 + x660 + x7 * x859 + x6 * x856));
-    dq[31usize] = mc * (x632 + x42 * x569) - x867 + x868 + u3d * x803
+    dq[31usize] = mc * (x632 + x42 * x571) - x867 + x868 + u3d * x803
         + u4d
             * (2.0 * (x37 * pr30)
                 + x4
-                    * (2.0 * x107 + x108 + x161 + x162 - x234 - x6 * (x473 - x474)
+                    * (2.0 * x107 + x108 + x161 + x162 - x221 - x6 * (x460 - x461)
                         - x5
                             * (if11 * x860 + ig11 * x860
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (x207 * pr88) + 2.0 * (x211 * pr137) + 2.0 * (x211 * pr183)
-                - x5 * (x104 + 2.0 * x105 - x231 + x6 * x160 + x475 - ie33 * x4))
-        - u5d * x861 - x869 + pr22 * pr73 - me * (x635 + x207 * x581 - x574 * pr2)
+                + 2.0 * (x210 * pr88) + 2.0 * (x214 * pr137) + 2.0 * (x214 * pr183)
+                - x5 * (x104 + 2.0 * x105 - x218 + x6 * x160 + x462 - ie33 * x4))
+        - u5d * x861 - x869 + pr22 * pr73 - me * (x635 + x210 * x582 - x575 * pr2)
         + u7d * x862
         - lam_5
             * (pr34 * pr53 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + (x417 + x812 * pr174) * pr29)
+                    * (x20 + x4 * (d1 + x27 + (x401 + x812 * pr174) * pr29)
                         - rf * x15 * pr0 * ir0.powi(3i32)))
-        - x215 * (x636 + x211 * x590 - x587 * pr6) - g * x3 * x560
+        - x204 * (x636 + x214 * x591 - x588 * pr6) - g * x3 * x209
         - x4
-            * (x103 - x149 + x150 - x174 - x188 - 2.0 * x345 - x346 + x378 + x379 + x394
-                + x412 + x443 + x734 - x6 * x863 - x7 * x866) - x5 * x814;
+            * (x103 - x149 + x150 - x174 - x188 - 2.0 * x329 - x330 + x362 + x363 + x378
+                + x396 + x430 + x734 - x6 * x863 - x7 * x866) - x5 * x814;
     dq[32usize] = 0.0;
     let pr133 = rf * pr17;
     dq[33usize] = -(x4
         * (x6
-            * (x147 + x376 + x416 - x455 - x456 - x464 - x469 + x813 - x818 - x826
-                - x832) - x7 * x877) + g * (x14 * pr4 - me * x220) + x5 * x853
-        + me * (x207 * x603 - x278 * pr8 + x599 * pr2 - x306 * pr69) + mf * x870
+            * (x147 + x360 + x400 - x442 - x443 - x451 - x456 + x813 - x818 - x826
+                - x832) - x7 * x877) + g * (me * x193 + x14 * pr4) + x5 * x853
+        + me * (x210 * x604 - x302 * pr8 + x600 * pr2 - x296 * pr69) + mf * x870
         + mg * x870 - x878 + x879
         + u4d
             * ((x158 + 2.0 * x159
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
                     * pr3) * pr0
-                + me * (2.0 * (x207 * pr69) - 2.0 * (x61.powi(2i32) * pr70))
-                - (2.0 * x27 - 2.0 * (x5 * x211)) * pr55) - u5d * x871 + u7d * x872
+                + me * (2.0 * (x210 * pr69) - 2.0 * (x61.powi(2i32) * pr70))
+                - (2.0 * x27 - 2.0 * (x5 * x214)) * pr55) - u5d * x871 + u7d * x872
         + x880
         + lam_5
             * (pr133 * ir0.powi(3i32) - x852 * pr11 - x3 * (x27 + rf * (x873 + x874)))
@@ -4294,38 +4295,38 @@ pub fn dynamics_jacobian(
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(x815 - u2d * x219);
-    let pr118 = u3 * x217;
+    dq[38usize] = -(x815 - u2d * x524);
+    let pr118 = u3 * x203;
     dq[39usize] = -(x654 - x655 + x867 - x868 + x869 + x882 * pr1
-        + g * (x215 * pr13 + mc * pr24 + me * pr14) + x6 * x859 - mf * x881 - mg * x881
+        + g * (mc * pr24 + x204 * pr13 + me * pr14) + x6 * x859 - mf * x881 - mg * x881
         - u3d * x716 + lam_5 * (x2 * (x20 + x4 * x31) + pr61 * pr164)
-        + mc * (x633 + x538 * pr75) + me * (x634 - x547 * pr118)
-        - lam_4 * (x855 + rf * (x419 - x2 * pr23 * ir0.powi(3i32))) - x7 * x856);
-    dq[40usize] = -(x446 + x447 - x448 + x449 + x6 * x866
-        + x215 * (x731 + x732 - x72 * x589 - x75 * x325) + u1d * x593 + u2d * x626
+        + mc * (x633 + x541 * pr75) + me * (x634 - x550 * pr118)
+        - lam_4 * (x855 + rf * (x403 - x2 * pr23 * ir0.powi(3i32))) - x7 * x856);
+    dq[40usize] = -(x433 + x434 - x435 + x436 + x6 * x866
+        + x204 * (x731 + x732 - x72 * x590 - x75 * x270) + u1d * x594 + u2d * x626
         - u3d * x805 + u4d * x861
         - x2 * lam_1
             * (x25 - x71
                 + ((2.0 * x17 + 5.0 * x811 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr103 + x5 * x418)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr103 + x5 * x402)
                     * pr29)
         - lam_4
             * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
-                + x5 * x883) + mc * (x727 + x728 - x37 * x251 + x40 * x568)
-        + me * (x729 + x730 - x217 * x580 - x198 * x299) - x3 * lam_5 * (x32 - x4 * x883)
-        - x7 * x863 - g * (mc * pr95 + me * x2 * x217 + x2 * x72 * x215));
+                + x5 * x883) + mc * (x727 + x728 - x37 * x230 + x40 * x570)
+        + me * (x729 + x730 - x203 * x581 - x206 * x259) - x3 * lam_5 * (x32 - x4 * x883)
+        - x7 * x863 - g * (mc * pr95 + me * x2 * x203 + x2 * x72 * x204));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x147 + x376 + x416 - x455 - x456 - x464 - x469 + x813 - x818 - x826 - x832
+        * (x147 + x360 + x400 - x442 - x443 - x451 - x456 + x813 - x818 - x826 - x832
             + g * pr4 * pr7) + x6 * x877 + mf * x884 + mg * x884 - u1d * x617
         - u2d * x630 + u3d * x845 - u4d * x871
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                - 2.0 * ig22) * pr70 + (2.0 * (x5 * x217) - 2.0 * (x4 * x198)) * pr64
+                - 2.0 * ig22) * pr70 + (2.0 * (x5 * x203) - 2.0 * (x4 * x206)) * pr64
                 - (2.0 * x806 - 2.0 * x807) * pr55) - u7d * x885 + x7 * pr73 + x886
         - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x852) - lam_5 * x852 * pr5
-        - me * (x816 - (x5 * x299 - x4 * x278) * pr2 + x217 * x600 - g * x2 * pr21));
+        - me * (x816 - (x5 * x259 - x4 * x302) * pr2 + x203 * x601 - g * x2 * pr21));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
@@ -4339,30 +4340,30 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x230 + u2d * x222);
+    dq[56usize] = -(u1d * x533 + u2d * x526);
     let pr189 = x61 * pr12;
     let pr166 = x4 * lam_4;
     let pr87 = me * x61;
     dq[57usize] = x689 - x690 - x691 + x699 + x708 + x878 - x879 - x880
         + u3 * (x687 - x688 - x697 + x698 - x706 + x707)
-        - me * (x7 * (x547 * pr189 - x544 * pr20) - x549 * pr8) + u3d * x718
+        - me * (x7 * (x550 * pr189 - x547 * pr20) - x552 * pr8) + u3d * x718
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr17 * ir0 + x5 * pr23 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr107 * ir0.powi(3i32)))
         - rf * (x6 * x723 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr166
-        - (x7 * (x554 * pr12 + x5 * x553) + x6 * x556) * pr4
+        - (x7 * (x557 * pr12 + x5 * x556) + x6 * x559) * pr4
         - g * (x14 * pr87 + d3 * (mf * x14 + x14 * mg));
     dq[58usize] = x765 + x766 + x767 - x886
         - me
-            * (x7 * (x4 * (x61 * x580 - x61 * x278) + x5 * (x61 * x299 - x61 * x574))
-                + x581 * pr8) + u1d * x595 + u2d * x628 - u3d * x809
+            * (x7 * (x4 * (x61 * x581 - x61 * x302) + x5 * (x61 * x259 - x61 * x575))
+                + x582 * pr8) + u1d * x596 + u2d * x628 - u3d * x809
         - lam_4
             * (x5 * pr6
                 + rf
                     * ((x6 * x812 - pr163 * ir0.powi(3i32)) * pr103
-                        + x5 * (x419 - x420)))
+                        + x5 * (x403 - x404)))
         + (x70
             + rf
                 * (x17
@@ -4370,22 +4371,22 @@ pub fn dynamics_jacobian(
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr33
                     - x15 * pr34 * ir0)) * pr102 + if11 * (x93 - x778 - x779)
         + ig11 * (x93 - x794 - x795) + u4d * x862
-        - (x6 * x590 - x7 * (x4 * (x311 - x314 + x588) + x5 * (x324 + x585 + x586)))
+        - (x6 * x591 - x7 * (x4 * (x310 - x312 + x589) + x5 * (x269 + x586 + x587)))
             * pr4 - g * (pr4 + pr87) * pr53 - x889 * pr27 - x888 * pr35;
     dq[59usize] = 0.0;
     let pr177 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x459 - x460 - x821 - x822 + x830 - x831 + x837 - x838
+    dq[60usize] = -(x446 - x447 - x821 - x822 + x830 - x831 + x837 - x838
         - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr87)
-        - (x6 * (x4 * x325 + x5 * x316 - x612 - x613)
-            + x7 * (x73 - x327 - x328 - x4 * x611 - x5 * x608)) * pr4
+        - (x6 * (x4 * x270 + x5 * x314 - x612 - x613)
+            + x7 * (x73 - x307 - x308 - x4 * x611 - x5 * x609)) * pr4
         - me
-            * (x6 * (x299 * pr25 + x278 * pr20 - x61 * x603)
-                - x7 * (x600 * pr25 + x599 * pr20 - x61 * x306)) + u2d * x631
+            * (x6 * (x259 * pr25 + x302 * pr20 - x61 * x604)
+                - x7 * (x601 * pr25 + x600 * pr20 - x61 * x296)) + u2d * x631
         - u3d * x846 + u4d * x872 - u5d * x885
         - lam_1
             * (x23
                 - rf
-                    * (2.0 * x534 - x811 + x854 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x537 - x811 + x854 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr177 * ir0.powi(5i32)) - 5.0 * (pr177 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -4400,10 +4401,10 @@ pub fn dynamics_jacobian(
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    dq[66usize] = u3d * x440 + x857 + x858
+    dq[66usize] = u3d * x427 + x857 + x858
         - rf
             * (pr23 * pr110 * ir0.powi(3i32)
-                - lam_4 * (x417 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+                - lam_4 * (x401 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
     let pr186 = u4d * x191;
     dq[67usize] = -(x864 + x865
         + (x4
@@ -4412,7 +4413,7 @@ pub fn dynamics_jacobian(
         - pr22 * pr186);
     dq[68usize] = 0.0;
     let pr173 = x7 * u5d;
-    dq[69usize] = -(u3d * x472 - x875 - x876
+    dq[69usize] = -(u3d * x459 - x875 - x876
         + rf
             * ((x6 * ir0 - x7 * pr17 * ir0.powi(3i32)) * pr102
                 - lam_4 * (x887 + x14 * pr17 * ir0.powi(3i32))) + x191 * pr173
@@ -4450,7 +4451,7 @@ pub fn dynamics_jacobian(
         - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr26 - me * (x0 * x907 - x905 * pr37)
         - mf * x940 - mg * x940;
     du[13usize] = mc * (x0 * x916 - x1 * x915) - me * (x1 * x920 + x0 * x922)
-        - x215 * (x1 * x925 + x0 * x927);
+        - x204 * (x1 * x925 + x0 * x927);
     du[14usize] = 0.0;
     du[15usize] = -(me * (x0 * x933 + x1 * x931) + mf * x941 + mg * x941);
     du[16usize] = 0.0;
@@ -4458,70 +4459,70 @@ pub fn dynamics_jacobian(
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x3 * x726 - x5 * (x481 + x946 - x947 - x948 - x949 + x954 - x955) - x4 * x996)
-        + mc * (x893 * pr68 - x37 * x891) + me * (x195 * x896 - x198 * x894) + mf * x942
+        * (x3 * x726 - x5 * (x468 + x946 - x947 - x948 - x949 + x954 - x955) - x4 * x996)
+        + mc * (x893 * pr68 - x37 * x891) + me * (x197 * x896 - x206 * x894) + mf * x942
         + mg * x942 + x3 * (x2 * x653 + x950 - x951)
-        + x11 * (x488 + x489 + x970 - x971 - x972)
-        + x15 * (x490 + x491 - x492 - x493 + x975) + x11 * (x982 - x983) + x984 * pr49
+        + x11 * (x475 + x476 + x970 - x971 - x972)
+        + x15 * (x477 + x478 - x479 - x480 + x975) + x11 * (x982 - x983) + x984 * pr49
         + x11 * (x990 - x991) + x992 * pr58;
     du[21usize] = x2
-        * (2.0 * x1025 - x5 * (x496 - x497 - x504 - x998 + x999 + x1001) - x4 * x1024)
+        * (2.0 * x1025 - x5 * (x483 - x484 - x491 - x998 + x999 + x1001) - x4 * x1024)
         + mc * (x892 * pr187 - x37 * pr196 - x902 * pr188)
-        + x11 * (x505 - x506 - x1007 + x1008 - x1009)
-        + x15 * (x509 + x510 - x511 - x512 + x1011) + x11 * (x1015 - x1016)
+        + x11 * (x492 - x493 - x1007 + x1008 - x1009)
+        + x15 * (x496 + x497 - x498 - x499 + x1011) + x11 * (x1015 - x1016)
         + x1017 * pr49 + x11 * (x1020 - x1021) + x1022 * pr58
         - me * (x906 * pr52 + x904 * pr14 + x905 * pr117)
-        - x215 * (x908 * pr13 + x909 * pr77 - x911 * pr51)
-        - x3 * (x499 - x500 - x501 - x502 + x503 + x530);
+        - x204 * (x908 * pr13 + x909 * pr77 - x911 * pr51)
+        - x3 * (x486 - x487 - x488 - x489 + x490 + x517);
     du[22usize] = mc * (x37 * pr160 + x915 * pr68 + x914 * pr24)
-        + me * (x195 * x920 + x921 * pr52 - x919 * pr14) + mf * x1026 + mg * x1026
-        - x11 * (x520 - x1037) + x11 * (x1030 + x1031 + x1032) - x15 * (x1033 + x1034)
+        + me * (x197 * x920 + x921 * pr52 - x919 * pr14) + mf * x1026 + mg * x1026
+        - x11 * (x507 - x1037) + x11 * (x1030 + x1031 + x1032) - x15 * (x1033 + x1034)
         + x11 * (x1039 + x1040) - (x176 + x190) * pr54
-        - x2 * (x4 * x1041 + x5 * (x98 - 2.0 * x99 - x444 - x514 - x515));
-    du[23usize] = x529;
-    du[24usize] = me * (x195 * x931 - x932 * pr52 - x930 * pr14) + mf * x1042
-        + mg * x1042 - x11 * (x141 - x521 + x1044)
-        + x15 * (x138 + 2.0 * x139 - x522 - x1047) - x1048 * pr92 - x11 * (x172 - x1050)
+        - x2 * (x4 * x1041 + x5 * (x98 - 2.0 * x99 - x431 - x501 - x502));
+    du[23usize] = x516;
+    du[24usize] = me * (x197 * x931 - x932 * pr52 - x930 * pr14) + mf * x1042
+        + mg * x1042 - x11 * (x141 - x508 + x1044)
+        + x15 * (x138 + 2.0 * x139 - x509 - x1047) - x1048 * pr92 - x11 * (x172 - x1050)
         - x1046 * pr49 - x11 * (x186 - x1051) - x1046 * pr58;
-    du[25usize] = x1059 * pr7 - x11 * (x525 - x1053) - x1060;
+    du[25usize] = x1059 * pr7 - x11 * (x512 - x1053) - x1060;
     du[26usize] = -(x1060 - x1058 * pr7);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = -(x5 * x996 + x2 * (2.0 * x1025 + x891 * pr30)
         + me * (x894 * pr158 - x894 * pr100) + mf * x1061 + mg * x1061
         - x4
-            * (x481 + x946 - x947 - x948 - x949 + x954 - x955 - x7 * x1065
+            * (x468 + x946 - x947 - x948 - x949 + x954 - x955 - x7 * x1065
                 + x6 * x1062));
     du[30usize] = x4
-        * (x496 - x497 - x504 - x998 + x999 + x1001 + x6 * x1066 - x7 * x1069)
-        + x215 * (x908 * pr6 + x211 * x911) + pr30 * pr126
-        - me * (x207 * x906 - x904 * pr2) - x5 * x1024;
-    du[31usize] = x476 * pr30
-        + x4 * (x98 - 2.0 * x99 - x444 - x514 - x515 + x7 * x1072 - x6 * x1071)
-        + me * (x207 * x921 + x919 * pr2) + mf * x1070 + mg * x1070 - x5 * x1041;
+        * (x483 - x484 - x491 - x998 + x999 + x1001 + x6 * x1066 - x7 * x1069)
+        + x204 * (x908 * pr6 + x214 * x911) + pr30 * pr126
+        - me * (x210 * x906 - x904 * pr2) - x5 * x1024;
+    du[31usize] = x463 * pr30
+        + x4 * (x98 - 2.0 * x99 - x431 - x501 - x502 + x7 * x1072 - x6 * x1071)
+        + me * (x210 * x921 + x919 * pr2) + mf * x1070 + mg * x1070 - x5 * x1041;
     du[32usize] = -(id22 * x92);
-    du[33usize] = -(x4 * (x6 * x1074 + x7 * x1077) + me * (x207 * x932 - x930 * pr2)
+    du[33usize] = -(x4 * (x6 * x1074 + x7 * x1077) + me * (x210 * x932 - x930 * pr2)
         + mf * x1073 + mg * x1073 + x1048 * pr91);
     du[34usize] = x5 * x1059 - x1078 * pr3;
     du[35usize] = -(x1056 * pr3 - x5 * x1058);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x950 - x951 + x2 * x882 + x6 * x1065 + x7 * x1062
-        - mc * (x40 * x893 + x891 * pr24) - me * (x217 * x896 + x894 * pr14) - mf * x1079
+        - mc * (x40 * x893 + x891 * pr24) - me * (x203 * x896 + x894 * pr14) - mf * x1079
         - mg * x1079;
-    du[39usize] = -(x499 - x500 - x501 - x502 + x503 + x530
-        + mc * (x901 * pr80 - x902 * pr75) + me * (x198 * x904 - x905 * pr118)
+    du[39usize] = -(x486 - x487 - x488 - x489 + x490 + x517
+        + mc * (x901 * pr80 - x902 * pr75) + me * (x206 * x904 - x905 * pr118)
         + mf * x1080 + mg * x1080 - x7 * x1066 - x6 * x1069);
     du[40usize] = -(x6 * x1072 + x7 * x1071 + mc * (x40 * x915 - x37 * x914)
-        + me * (x217 * x920 + x198 * x919) + mf * x1081 + mg * x1081);
+        + me * (x203 * x920 + x206 * x919) + mf * x1081 + mg * x1081);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1074 + me * (x217 * x931 + x198 * x930) + mf * x1082
+    du[42usize] = -(x7 * x1074 + me * (x203 * x931 + x206 * x930) + mf * x1082
         + mg * x1082 - x6 * x1077);
     du[43usize] = -(x7 * x1078);
     du[44usize] = -(x7 * x1056);
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = x529;
+    du[47usize] = x516;
     du[48usize] = -pr143;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
@@ -4530,10 +4531,10 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x494 + x495 - x977 - x978 + x979 + x986 - x987 + x994 - x995
+    du[56usize] = -(x481 + x482 - x977 - x978 + x979 + x986 - x987 + x994 - x995
         - (x7 * (x4 * x899 + x897 * pr10) - x897 * pr50) * pr4
         - me * (x7 * (x896 * pr25 + x61 * x894 * pr10) - x894 * pr98));
-    du[57usize] = -(x513 + x1012 - x1013 - x1018 - x1023 - x4 * (x7 * x888 + x6 * x889)
+    du[57usize] = -(x500 + x1012 - x1013 - x1018 - x1023 - x4 * (x7 * x888 + x6 * x889)
         - (x7 * (x5 * x908 - x909 * pr12) + x6 * x911) * pr4
         - me * (x7 * (x904 * pr20 - x905 * pr189) - x906 * pr8));
     du[58usize] = x1035 + x1036 - x6 * x888
@@ -4541,7 +4542,7 @@ pub fn dynamics_jacobian(
         + if11 * (2.0 * x81 - x133 + x170 - x1029)
         + ig11 * (2.0 * x81 - x133 + x183 - x1029)
         + (x7 * (x4 * x925 + x5 * x924) + x6 * x926) * pr4
-        + x7 * (x141 + x172 + x186 - pr89 - x523 - x524);
+        + x7 * (x141 + x172 + x186 - pr89 - x510 - x511);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1048 - me * (x7 * (x931 * pr25 + x930 * pr20) - x932 * pr8)
         - (x7 * (x4 * pr48 + x5 * pr63) - x6 * pr74) * pr4);
@@ -4928,49 +4929,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -4978,19 +4979,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -4998,207 +4999,207 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x95 = d2 * pr4;
+    let pr19 = u5 * x3;
+    let x96 = x29 * pr19;
+    let x97 = x76 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x98 = pr0 * pr11;
+    let x99 = x6 * pr2;
+    let x100 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
+    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x102 = pr69;
+    let x103 = pr0 * pr4;
+    let x104 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
+    let x105 = pr51;
+    let x106 = -pr51;
+    let x107 = x29 * pr2;
+    let x108 = x11.powi(2i32) * ir0;
+    let x109 = x42 * pr11;
+    let x110 = x99 + x100;
+    let x111 = pr4 * pr39 - x3 * x110;
+    let x112 = x101 - x102;
+    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x114 = u7 * x8;
+    let x115 = x10.powi(2i32) * ir0;
     let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
+    let x116 = pr78 * ir0.powi(3i32);
+    let x117 = x108 - x115 - x116;
+    let x118 = x10 * ir0;
     let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x119 = pr10 * ir0.powi(3i32);
+    let x120 = x118 + x119;
+    let x121 = x98 - x2 * x112;
+    let x122 = x3 * x37;
+    let x123 = x11.powi(2i32) * ir0.powi(3i32);
+    let x124 = x13 + x123;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x125 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
-    let x126 = x9 * ir0;
+    let x126 = pr73 * ir0.powi(3i32);
+    let x127 = x60 + x125 + x126;
+    let x128 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x129 = pr18 * ir0.powi(3i32);
+    let x130 = x128 + x129;
+    let x131 = x58 - x7 * x130;
+    let x132 = x20 - rf * x131;
+    let x133 = x11.powi(4i32) * ir0.powi(3i32);
+    let pr32 = x120 * pr6;
+    let x134 = x5 * pr32;
+    let x135 = x31
         + x4
-            * (x120
+            * (x122
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
+    let x137 = x15 + x136;
+    let x138 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x139 = x6 * x130;
+    let x140 = x7 * x11 * ir0;
+    let x141 = x139 + x140;
+    let x142 = x21 + rf * x141;
+    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2i32) * x124;
+    let x144 = d2 + x2 * pr28 * pr30;
+    let x145 = x20
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
+    let pr41 = x6 * x120;
+    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
-    let x148 = x8 * ir0;
+    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
+    let x149 = x5 * x59;
+    let x150 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
+    let x152 = x11 * pr8 * ir0;
+    let x153 = x3 * pr1 * ir0.powi(3i32);
+    let x154 = x139 + x140 - x153;
+    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
+    let x158 = 2.0 * u4 + 2.0 * x43;
+    let x159 = 2.0 * x99 + 2.0 * x100;
+    let x160 = 2.0 * x101 - 2.0 * x102;
+    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
+    let x162 = x16 * pr4;
+    let x163 = 2.0 * x18 - 2.0 * x19;
+    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
+    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let pr15 = x11.powi(3i32) * x54;
+    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x167 = x7 * x166 + x120 * pr12;
+    let x168 = pr45 * ir0.powi(3i32);
+    let x169 = pr76 * ir0.powi(5i32);
+    let x170 = pr82 * ir0.powi(3i32);
+    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
+    let x172 = x6 * x166;
+    let x173 = u4 * pr3 * ir0.powi(3i32);
+    let x174 = pr14 * ir0.powi(3i32);
+    let x175 = x173 + x174;
+    let x176 = x120 * pr27;
+    let x177 = x3 * x112;
+    let x178 = x103 + x177;
+    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x180 = x124 * pr12 + x7 * x179;
+    let x181 = x121 * ir0;
+    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x183 = x180 * pr37 - x181 - x182;
+    let x184 = x54 * ir0.powi(3i32);
+    let x185 = pr5 * ir0.powi(5i32);
+    let x186 = x184 + 3.0 * x185;
+    let x187 = x6 * x179;
+    let x188 = x124 * pr27;
+    let x189 = u3 * x166;
+    let x190 = x168 + 3.0 * x169 - x170;
+    let x191 = u8 * x190;
+    let x192 = u8d * pr3 * ir0.powi(3i32);
+    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x194 = x181 + x182 + pr53 * ir0;
+    let pr47 = x11 * x121;
+    let x195 = pr47 * ir0.powi(3i32);
+    let x196 = x91 + x195;
+    let x197 = x54 * pr1 * ir0.powi(3i32);
+    let x198 = x51 * ir0;
+    let x199 = x9 * pr15 * ir0.powi(5i32);
+    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
+    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
+    let x202 = x71 + x72 - u7 * x130;
+    let x203 = x7 * x201 - x6 * x202;
+    let x204 = x35 + rf * x203;
+    let pr71 = x9 * x54;
+    let x205 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x206 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x51;
+    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
+    let x208 = x7 * x202;
+    let x209 = x6 * x201;
+    let x210 = x8 * pr14 * ir0.powi(3i32);
+    let x211 = x48 * ir0;
+    let x212 = u3 * x120;
+    let x213 = u8 * pr3 * ir0.powi(3i32);
+    let x214 = x212 + x213;
+    let x215 = pr71 * ir0;
+    let x216 = pr72 * ir0.powi(3i32);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
+    let pr33 = x120 * pr13;
+    let x217 = u5 * pr33;
+    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
+    let x219 = u3 * x131;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x221 = u4 * x142 + x132 * pr16;
+    let x222 = 2.0 * x45 - x7 * x158;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x158;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
+    let x226 = 2.0 * x98 - x2 * x160;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
+    let x229 = x71 + x72 + u4 * x120;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -5208,66 +5209,66 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
+                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
+                        + x133
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
+    let pr92 = x54 * x121;
+    let pr98 = x121 * pr5;
+    let pr83 = x11 * x161;
     let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
+    let pr99 = x145 * pr37;
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
         - x2 * u5d
             * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
         + u7d
             * (x17
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
@@ -5275,7 +5276,7 @@ pub fn acceleration_constraint_jacobian(
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x163;
+    dq[11usize] = x164;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -5284,7 +5285,7 @@ pub fn acceleration_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x164;
+    dq[20usize] = x165;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -5293,124 +5294,124 @@ pub fn acceleration_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x163;
-    let pr57 = rf * x166;
+    dq[29usize] = x164;
+    let pr57 = rf * x167;
     dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
                     - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
+            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
+        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[31usize] = x96
+    let pr54 = u5 * x183;
+    dq[31usize] = x97
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
+                                - x148 * pr2) + x189
+                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
+                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
                 + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
+                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
+                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
+                        + x11 * x178 * ir0))
         + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
+        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
     dq[32usize] = 0.0;
-    let pr64 = x4 * x130;
+    let pr64 = x4 * x132;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x132;
     let pr63 = x4 * u7d;
     dq[33usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x210 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
+                    + x211 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
+        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x164;
+    dq[38usize] = x165;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
                 + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
+                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
+    let pr49 = x124 * pr13;
     let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x218 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
+                        + u4 * x186
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x210 + x211
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
+                + x5 * x193)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
+                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
+                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
             - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
+        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
+        + (x103 + x177 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
+        + x3 * u5d * (x30 - x4 * x144)
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
                 + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
@@ -5418,53 +5419,53 @@ pub fn acceleration_constraint_jacobian(
             * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
+                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
-                * (x6 * x192
+                * (x6 * x193
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
+                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
             - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
+                - x4 * (u5 * x204 + u5d * x132))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
+        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
             - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
             - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
         - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x103;
-    du[10usize] = x104;
+    du[9usize] = x104;
+    du[10usize] = x105;
     du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
@@ -5472,52 +5473,52 @@ pub fn acceleration_constraint_jacobian(
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x105;
-    du[19usize] = x103;
-    du[20usize] = -x66;
+    du[18usize] = x106;
+    du[19usize] = x104;
+    du[20usize] = -x41;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x103;
-    du[28usize] = x104;
-    du[29usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[27usize] = x104;
+    du[28usize] = x105;
+    du[29usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x48)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[30usize] = u3 * (x17 - x49)
+        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
     du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
+                    * pr0 + x59 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
+            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
     du[34usize] = rf * (x84 - x85);
     du[35usize] = 0.0;
-    du[36usize] = x105;
-    du[37usize] = x103;
-    du[38usize] = -(x24 + x25 + x95 - x4 * x89);
+    du[36usize] = x106;
+    du[37usize] = x104;
+    du[38usize] = -(x24 + x25 + x107 - x4 * x89);
     du[39usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
+        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
+        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
     du[40usize] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
+            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
+                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
+        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
         * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
@@ -5620,87 +5621,87 @@ pub fn upright_jacobians(
     let x24 = ie31 * x1;
     let x25 = ie33 * x1;
     let x26 = if22 + ig22;
-    let x27 = mf + mg;
-    let x28 = ic33 * x0;
-    let x29 = ic11 * x1;
-    let x30 = ie33 + if11 + ig11;
-    let x31 = u5.powi(2i32) * x10;
-    let x32 = x15 * pr6;
-    let x33 = x15 * pr4;
-    let x34 = ig22 * u9d;
-    let x35 = ie31 * x0;
-    let x36 = ie33 * x0;
-    let x37 = ie11 * x0;
-    let x38 = l3 * x0;
-    let x39 = l3 * x1;
-    let x40 = d1 + d3 + l3;
-    let x41 = x1 * x40;
-    let x42 = x17 - x41;
-    let x43 = x0 * x40;
-    let x44 = x18 + x43;
-    let x45 = d1 + d3;
-    let x46 = x1 * x45;
-    let x47 = x3 - x46;
-    let x48 = x0 * x45;
-    let x49 = x2 + x48;
-    let pr27 = mf * x49;
-    let x50 = pr27;
-    let pr28 = mg * x49;
-    let x51 = pr28;
-    let pr25 = mc * x7;
-    let pr7 = me * x44;
-    let x52 = pr25 + pr7 + x50 + x51;
-    let x53 = u5d * x52;
     let pr51 = mc * x10;
-    let x54 = pr51;
-    let x55 = me * x42;
-    let x56 = mf * x47;
-    let x57 = mg * x47;
-    let x58 = x54 + x55 + x56 + x57;
-    let x59 = u5 + u8;
-    let x60 = u5 + u8 + u9;
-    let x61 = ie11 * x1;
-    let x62 = x35 - x61;
-    let x63 = x24 - x36;
-    let x64 = x10 * x11;
-    let x65 = x24 + x37;
-    let x66 = x10 * pr25;
+    let x27 = pr51;
+    let x28 = mf + mg;
+    let pr1 = d3 * x28;
     let pr16 = me * x16;
-    let x67 = x42 * pr16;
-    let x68 = d3 - rf * x1;
-    let x69 = x16 * pr7;
-    let pr63 = lam_1 * x68;
-    let x70 = pr63;
-    let x71 = u2d * x52;
-    let x72 = lam_5 * x49;
+    let x29 = pr1 + pr16;
+    let x30 = ic33 * x0;
+    let x31 = ic11 * x1;
+    let x32 = ie33 + if11 + ig11;
+    let x33 = x15 * pr4;
+    let x34 = u5.powi(2i32) * x10;
+    let x35 = x15 * pr6;
+    let x36 = ig22 * u9d;
+    let x37 = ie31 * x0;
+    let x38 = ie33 * x0;
+    let x39 = ie11 * x0;
+    let x40 = l3 * x0;
+    let x41 = l3 * x1;
+    let x42 = d1 + d3 + l3;
+    let x43 = x1 * x42;
+    let x44 = x17 - x43;
+    let x45 = x0 * x42;
+    let x46 = x18 + x45;
+    let x47 = d1 + d3;
+    let x48 = x1 * x47;
+    let x49 = x3 - x48;
+    let x50 = x0 * x47;
+    let x51 = x2 + x50;
+    let pr27 = mf * x51;
+    let x52 = pr27;
+    let pr28 = mg * x51;
+    let x53 = pr28;
+    let pr25 = mc * x7;
+    let pr7 = me * x46;
+    let x54 = pr25 + pr7 + x52 + x53;
+    let x55 = u5d * x54;
+    let x56 = me * x44;
+    let x57 = mf * x49;
+    let x58 = mg * x49;
+    let x59 = x27 + x56 + x57 + x58;
+    let x60 = u5 + u8;
+    let x61 = u5 + u8 + u9;
+    let x62 = ie11 * x1;
+    let x63 = x37 - x62;
+    let x64 = x24 - x38;
+    let x65 = x10 * x11;
+    let x66 = x24 + x39;
+    let x67 = x10 * pr25;
+    let x68 = x44 * pr16;
+    let x69 = d3 - rf * x1;
+    let x70 = x16 * pr7;
+    let pr63 = lam_1 * x69;
+    let x71 = pr63;
+    let x72 = u2d * x54;
+    let x73 = lam_5 * x51;
     let pr15 = rf * x0;
-    let x73 = lam_5 * pr15;
-    let x74 = x40 * pr4;
-    let x75 = x40 * pr6;
-    let x76 = x45 * pr4;
-    let pr38 = u3 * x47;
-    let x77 = pr38;
-    let x78 = x45 * pr6;
-    let x79 = -u3;
-    let x80 = if22 * x59;
-    let x81 = ig22 * x60;
-    let x82 = id22 * (u5 + u6);
-    let x83 = -u1;
-    let pr10 = u5 * x49;
-    let x84 = pr10;
-    let x85 = -(u3 * x68);
-    let x86 = u2d - u1 * u3;
-    let x87 = -(u1d + u2 * u3);
-    let x88 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
-    let pr1 = d3 * x27;
-    let x89 = pr1 + pr16;
+    let x74 = lam_5 * pr15;
+    let x75 = x42 * pr4;
+    let x76 = x42 * pr6;
+    let x77 = x47 * pr4;
+    let pr38 = u3 * x49;
+    let x78 = pr38;
+    let x79 = x47 * pr6;
+    let x80 = -u3;
+    let x81 = if22 * x60;
+    let x82 = ig22 * x61;
+    let x83 = id22 * (u5 + u6);
+    let x84 = -u1;
+    let pr10 = u5 * x51;
+    let x85 = pr10;
+    let x86 = -(u3 * x69);
+    let x87 = u2d - u1 * u3;
+    let x88 = -(u1d + u2 * u3);
+    let x89 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
     let x90 = 2.0 * x8 - 2.0 * x9;
     let x91 = 2.0 * x5 + 2.0 * x6;
     let x92 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
     let x93 = 2.0 * d2 + 2.0 * l4;
     let x94 = 2.0 * d3 + 2.0 * l3;
-    let x95 = rr - x17 + x41;
-    let x96 = rr - x3 + x46;
+    let x95 = rr - x17 + x43;
+    let x96 = rr - x3 + x48;
     let pr52 = mf * x96;
     let x97 = pr52;
     let pr57 = mg * x96;
@@ -5708,62 +5709,62 @@ pub fn upright_jacobians(
     let pr24 = rr * md;
     let pr26 = me * x95;
     let x99 = mc * x11 + pr24 + pr26 + x97 + x98;
-    let x100 = x32 - x74;
-    let pr23 = u5 * x47;
+    let x100 = x35 - x75;
+    let pr23 = u5 * x49;
     let x101 = pr23;
-    let x102 = x32 - x74 + u5 * (x14 - x39) + x101;
-    let x103 = x4 - x76;
-    let x104 = x4 - x76 + x101;
-    let x105 = x33 + x75;
-    let x106 = x33 + x75 + x84 + u5 * (x13 + x38);
-    let x107 = x19 + x78;
-    let x108 = x19 + x78 + x84;
-    let pr8 = u3 * x27;
+    let x102 = x35 - x75 + u5 * (x14 - x41) + x101;
+    let x103 = x4 - x77;
+    let x104 = x4 - x77 + x101;
+    let x105 = x33 + x76;
+    let x106 = x33 + x76 + x85 + u5 * (x13 + x40);
+    let x107 = x19 + x79;
+    let x108 = x19 + x79 + x85;
+    let pr8 = u3 * x28;
     let x109 = x108 * pr8;
     let pr2 = u3 * mc;
     let pr13 = u5 * x7;
     let x110 = pr2 * pr13;
     let pr0 = u3 * me;
     let x111 = x106 * pr0;
-    let x112 = x31 + u3.powi(2i32) * x10;
+    let x112 = x34 + u3.powi(2i32) * x10;
     let pr14 = u5 * x100;
     let x113 = pr14;
-    let x114 = u3.powi(2i32) * (x3 + x14 - x39 - x46) + x113;
+    let x114 = u3.powi(2i32) * (x3 + x14 - x41 - x48) + x113;
     let x115 = u5 * x103;
-    let x116 = x115 + u3.powi(2i32) * x47;
+    let x116 = x115 + u3.powi(2i32) * x49;
     let pr44 = u3.powi(2i32) * x7;
     let pr50 = u5.powi(2i32) * x7;
     let x117 = pr44 + pr50;
-    let x118 = u5 * x105 + u3.powi(2i32) * (x2 + x13 + x38 + x48);
+    let x118 = u5 * x105 + u3.powi(2i32) * (x2 + x13 + x40 + x50);
     let pr49 = u5 * x107;
-    let pr46 = u3.powi(2i32) * x49;
+    let pr46 = u3.powi(2i32) * x51;
     let x119 = pr49 + pr46;
     let x120 = u3.powi(2i32) * x96;
     let x121 = x115 - x120;
-    let x122 = rr - x3 - x14 + x39 + x46;
-    let x123 = x54 + x55 + x27 * x47;
+    let x122 = rr - x3 - x14 + x41 + x48;
+    let x123 = x27 + x56 + x28 * x49;
     let x124 = x96 * x119 - x96 * pr46 + x103 * pr10;
-    let x125 = u3 * (x21 - x28);
+    let x125 = u3 * (x21 - x30);
     let pr11 = u3 * x0;
     let x126 = u3 * (ic22 * pr11 + x125);
-    let x127 = u3 * (x22 - x29);
+    let x127 = u3 * (x22 - x31);
     let x128 = id11 - id22;
     let pr9 = u3.powi(2i32) * x0;
     let x129 = x128 * pr9;
     let pr22 = u3.powi(2i32) * x1;
     let x130 = x128 * pr22;
-    let x131 = u3 * x62;
-    let x132 = u3 * x63;
+    let x131 = u3 * x63;
+    let x132 = u3 * x64;
     let x133 = if11 - if22;
     let x134 = x133 * pr22;
     let x135 = ig11 - ig22;
     let x136 = x135 * pr22;
-    let x137 = x44.powi(2i32);
-    let x138 = x42 * x95;
-    let x139 = x49.powi(2i32);
-    let x140 = x47 * x96;
+    let x137 = x46.powi(2i32);
+    let x138 = x44 * x95;
+    let x139 = x51.powi(2i32);
+    let x140 = x49 * x96;
     let x141 = x139 - x140;
-    let x142 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x64) + me * (x137 - x138)
+    let x142 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x65) + me * (x137 - x138)
         + mf * x141 + mg * x141;
     let pr3 = u3 * x1;
     let x143 = u3 * (ic22 * pr3 + x127);
@@ -5773,7 +5774,7 @@ pub fn upright_jacobians(
     let x147 = u3 * x146;
     let x148 = x133 * pr9;
     let x149 = x135 * pr9;
-    let x150 = rf - rr + x3 - x46;
+    let x150 = rf - rr + x3 - x48;
     let x151 = x127 + x131;
     let x152 = x125 + x132;
     let x153 = ic11 + ic22;
@@ -5784,92 +5785,92 @@ pub fn upright_jacobians(
     let x158 = x1 * x157;
     let x159 = u3 * (x20 + x21);
     let x160 = x0 * x157;
-    let x161 = u3 * (x25 + x35);
+    let x161 = u3 * (x25 + x37);
     let x162 = ie11 + ie22;
     let x163 = x1 * x162;
-    let pr39 = u3 * x65;
+    let pr39 = u3 * x66;
     let x164 = pr39;
     let x165 = ie22 + ie33;
     let x166 = x0 * x165;
-    let x167 = x1 * x30 + x35 - x67 - x47 * pr1;
+    let x167 = x1 * x32 + x37 - x68 - x49 * pr1;
     let pr12 = u3 * x108;
-    let x168 = x49 * pr12 - x104 * pr38;
+    let x168 = x51 * pr12 - x104 * pr38;
     let x169 = x0 * x162;
     let x170 = x1 * x165;
-    let x171 = 2.0 * x22 + x23 + x25 - x29 + 2.0 * x35 - x61;
+    let x171 = 2.0 * x22 + x23 + x25 - x31 + 2.0 * x37 - x62;
     let x172 = x0 * x171;
-    let x173 = x20 + 2.0 * x21 + 2.0 * x24 - x28 - x36 + x37;
+    let x173 = x20 + 2.0 * x21 + 2.0 * x24 - x30 - x38 + x39;
     let x174 = x1 * x173;
     let x175 = x139 + x140;
-    let x176 = mc * (x12 + x64) - x0 * x173 - x1 * x171 + me * (x137 + x138) + mf * x175
+    let x176 = mc * (x12 + x65) - x0 * x173 - x1 * x171 + me * (x137 + x138) + mf * x175
         + mg * x175;
     let x177 = u5 * (x125 + u3 * (x21 + x154)) + u5 * (x159 + u3 * (x21 - x160))
         + u5 * (x164 + u3 * (x24 - x166)) + u5 * (x132 + u3 * (x24 + x169));
     let x178 = u5 * (x155 + u3 * (x22 - x156)) + u5 * (x127 + u3 * (x22 + x158))
-        + u5 * (x161 + u3 * (x35 - x163)) + u5 * (x131 + u3 * (x35 + x170));
-    let x179 = x56 + x57;
-    let x180 = x35 - x67 - x1 * x88 - d3 * x179;
+        + u5 * (x161 + u3 * (x37 - x163)) + u5 * (x131 + u3 * (x37 + x170));
+    let x179 = x57 + x58;
+    let x180 = x37 - x68 - x1 * x89 - d3 * x179;
     let x181 = ie11 - ie22;
     let x182 = u5 * if11;
     let x183 = u5 * ig11;
     let pr56 = x1 * pr9;
-    let x184 = x34 - u5.powi(2i32) * ie31 + x144 * pr3 - x133 * pr56 - x135 * pr56
-        + u3 * (x62 * pr11 - x63 * pr3);
+    let x184 = x36 - u5.powi(2i32) * ie31 + x144 * pr3 - x133 * pr56 - x135 * pr56
+        + u3 * (x63 * pr11 - x64 * pr3);
     let pr43 = u3.powi(2i32) * x1.powi(2i32);
-    let x185 = x146 * pr3 + u5.powi(2i32) * x181 - u5 * (x80 - x182) - x133 * pr43
-        - u5 * (x81 - x183) - x135 * pr43;
+    let x185 = x146 * pr3 + u5.powi(2i32) * x181 - u5 * (x81 - x182) - x133 * pr43
+        - u5 * (x82 - x183) - x135 * pr43;
     let x186 = x97 + x98;
-    let x187 = x50 + x51;
+    let x187 = x52 + x53;
     let x188 = d3 * x187;
-    let x189 = x24 - x0 * x30 - x69 - x188;
+    let x189 = x24 - x0 * x32 - x70 - x188;
     let pr41 = u3 * x102;
-    let x190 = x44 * pr41;
-    let x191 = u3 * x49 * x104;
+    let x190 = x46 * pr41;
+    let x191 = u3 * x51 * x104;
     let x192 = x96 * pr12 - x191;
-    let x193 = x24 - x69 - x188 + x0 * x88;
-    let x194 = g * x89;
-    let x195 = x49 * x119 - x107 * pr10 - x47 * x116 + x103 * pr23;
+    let x193 = x24 - x70 - x188 + x0 * x89;
+    let x194 = g * x29;
+    let x195 = x51 * x119 - x107 * pr10 - x49 * x116 + x103 * pr23;
     let pr54 = x0 * x16;
-    let x196 = ie31 - me * (x42 * pr54 + x1 * x16 * x44) - (x0 * x47 + x1 * x49) * pr1;
-    let x197 = x0 * x60 - x0 * (u8 + u9);
-    let x198 = x80 + x81;
-    let x199 = u3 * if22 * (x0 * x59 - u8 * x0);
+    let x196 = ie31 - me * (x44 * pr54 + x1 * x16 * x46) - (x0 * x49 + x1 * x51) * pr1;
+    let x197 = x0 * x61 - x0 * (u8 + u9);
+    let x198 = x81 + x82;
+    let x199 = u3 * if22 * (x0 * x60 - u8 * x0);
     let pr19 = u3 * ig22;
     let x200 = x197 * pr19;
     let x201 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
-    let x202 = x2 + x13 + x18 + x38 + x43 + x48;
-    let x203 = 2.0 * x2 + 2.0 * x48;
-    let x204 = 2.0 * rr - x3 - x14 - x17 + x39 + x41 + x46;
-    let x205 = 2.0 * rr - 2.0 * x3 + 2.0 * x46;
-    let x206 = 2.0 * x75 + x93 * pr4;
-    let x207 = x78 + u5 * (2.0 * x2 + x48);
+    let x202 = x2 + x13 + x18 + x40 + x45 + x50;
+    let x203 = 2.0 * x2 + 2.0 * x50;
+    let x204 = 2.0 * rr - x3 - x14 - x17 + x41 + x43 + x48;
+    let x205 = 2.0 * rr - 2.0 * x3 + 2.0 * x48;
+    let x206 = 2.0 * x76 + x93 * pr4;
+    let x207 = x79 + u5 * (2.0 * x2 + x50);
     let pr5 = u5 * mc;
     let pr34 = x91 * pr5;
     let x208 = pr34;
     let x209 = mf * x207;
     let x210 = mg * x207;
-    let x211 = x32 - x74 + u5 * x42;
-    let x212 = x76 - u5 * (2.0 * x3 - x46);
-    let pr48 = u5 * x44;
-    let x213 = x33 + x75 + pr48;
-    let x214 = x3 + x14 + x17 - x39 - x41 - x46;
-    let x215 = 2.0 * x3 - 2.0 * x46;
-    let x216 = u5 * (2.0 * x35 - x61 + x170);
-    let x217 = u5 * (2.0 * x22 - x29 + x158) + x216;
-    let x218 = u5 * (2.0 * x24 - x36 + x169) + u5 * (2.0 * x21 - x28 + x154);
-    let x219 = u5 * (2.0 * x24 + x37 - x166);
+    let x211 = x35 - x75 + u5 * x44;
+    let x212 = x77 - u5 * (2.0 * x3 - x48);
+    let pr48 = u5 * x46;
+    let x213 = x33 + x76 + pr48;
+    let x214 = x3 + x14 + x17 - x41 - x43 - x48;
+    let x215 = 2.0 * x3 - 2.0 * x48;
+    let x216 = u5 * (2.0 * x37 - x62 + x170);
+    let x217 = u5 * (2.0 * x22 - x31 + x158) + x216;
+    let x218 = u5 * (2.0 * x24 - x38 + x169) + u5 * (2.0 * x21 - x30 + x154);
+    let x219 = u5 * (2.0 * x24 + x39 - x166);
     let x220 = u5 * (x20 + 2.0 * x21 - x160) + x219;
-    let x221 = u5 * (2.0 * x22 + x23 - x156) + u5 * (x25 + 2.0 * x35 - x163);
+    let x221 = u5 * (2.0 * x22 + x23 - x156) + u5 * (x25 + 2.0 * x37 - x163);
     let x222 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x35 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x37 - x1 * (ie11 - ie22 - ie33));
     let x223 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
-    let x224 = x80 + x81 - 2.0 * x182 - 2.0 * x183 - u5 * (ie11 - ie22 + ie33);
-    let x225 = x47 * x207 + x49 * x212;
+    let x224 = x81 + x82 - 2.0 * x182 - 2.0 * x183 - u5 * (ie11 - ie22 + ie33);
+    let x225 = x49 * x207 + x51 * x212;
     let x226 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
     let x227 = u3 * x150;
     let x228 = u3 * pr10;
-    let x229 = u5d * x49 + x115;
+    let x229 = u5d * x51 + x115;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -6034,24 +6035,24 @@ pub fn upright_jacobians(
     k_u[80usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr61 = u7d * x89;
+    let pr61 = u7d * x29;
     let pr17 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - u3d * x52 - u4d * x99 - pr61 - 2.0 * (u5 * pr17)
+    r_q[2usize] = lam_3 + lam_5 - u3d * x54 - u4d * x99 - pr61 - 2.0 * (u5 * pr17)
         - x102 * pr0 - x104 * pr8;
     r_q[3usize] = -(x109 + u3d * x99 + 2.0 * x110 + x111);
-    r_q[4usize] = -(x53 + mf * x116 + mg * x116 + mc * x112 + me * x114);
+    r_q[4usize] = -(x55 + mf * x116 + mg * x116 + mc * x112 + me * x114);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x89 + x0 * pr61);
+    r_q[6usize] = -(u3d * x29 + x0 * pr61);
     r_q[7usize] = 0.0;
     r_q[8usize] = 0.0;
     r_q[9usize] = 0.0;
     r_q[10usize] = 0.0;
-    r_q[11usize] = -(lam_2 + lam_4 - u5d * x58 + mc * x117 + me * x118 + mf * x119
+    r_q[11usize] = -(lam_2 + lam_4 - u5d * x59 + mc * x117 + me * x118 + mf * x119
         + mg * x119);
     let pr47 = u3.powi(2i32) * x122;
-    r_q[12usize] = x53 - u3.powi(2i32) * pr24 + mf * x121 + mg * x121
-        + mc * (x31 - u3.powi(2i32) * x11) + me * (x113 - pr47);
-    r_q[13usize] = -(x109 + 2.0 * x110 + x111 - u3d * x123 - u4d * x52);
+    r_q[12usize] = x55 - u3.powi(2i32) * pr24 + mf * x121 + mg * x121
+        + mc * (x34 - u3.powi(2i32) * x11) + me * (x113 - pr47);
+    r_q[13usize] = -(x109 + 2.0 * x110 + x111 - u3d * x123 - u4d * x54);
     r_q[14usize] = 0.0;
     let pr18 = x16 * pr0;
     r_q[15usize] = -(u3 * (u3 * pr1 + pr18));
@@ -6059,29 +6060,29 @@ pub fn upright_jacobians(
     r_q[17usize] = 0.0;
     r_q[18usize] = 0.0;
     r_q[19usize] = 0.0;
-    let pr59 = u1d * x52;
+    let pr59 = u1d * x54;
     r_q[20usize] = -pr59;
     let pr31 = u8d * x26;
     let pr60 = u1d * x99;
-    r_q[21usize] = id22 * u6d + pr31 + x34
+    r_q[21usize] = id22 * u6d + pr31 + x36
         + x0 * (x130 + x134 + x136 - x143 - x147 + u3 * x151)
         + x1 * (x126 - x129 + x145 - x148 - x149 - u3 * x152)
         + mc * (x11 * x117 - x11 * pr44 + x10 * pr50)
-        + me * (x95 * x118 - x44 * pr47 + x44 * pr14) + mf * x124 + mg * x124
+        + me * (x95 * x118 - x46 * pr47 + x46 * pr14) + mf * x124 + mg * x124
         + u5d * x142 - pr60 - lam_4 * x150;
     let pr20 = u3 * x106;
     r_q[22usize] = x0 * x177 + x1 * x178
         + (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 + u2d * x123
-        - u7d * x167 - me * (x44 * pr20 - x42 * pr41) - mf * x168 - mg * x168
-        - lam_5 * x47
+        - u7d * x167 - me * (x46 * pr20 - x44 * pr41) - mf * x168 - mg * x168
+        - lam_5 * x49
         + u3d
-            * (2.0 * x66 - x172 + 2.0 * (x42 * pr7) + x47 * (2.0 * x50 + 2.0 * x51)
+            * (2.0 * x67 - x172 + 2.0 * (x44 * pr7) + x49 * (2.0 * x52 + 2.0 * x53)
                 + x174) + u4d * x176;
     r_q[23usize] = 0.0;
-    let pr64 = lam_4 * x68;
+    let pr64 = lam_4 * x69;
     let pr45 = u3.powi(2i32) * x16;
-    let pr29 = u1d * x89;
-    r_q[24usize] = pr64 + x1 * x184 + pr1 * pr49 + me * (x16 * x118 - x44 * pr45) - pr29
+    let pr29 = u1d * x29;
+    r_q[24usize] = pr64 + x1 * x184 + pr1 * pr49 + me * (x16 * x118 - x46 * pr45) - pr29
         + x1 * pr31 + u5d * x180 - x0 * x185;
     r_q[25usize] = 0.0;
     r_q[26usize] = 0.0;
@@ -6093,29 +6094,29 @@ pub fn upright_jacobians(
         * (x186 * pr40 + u3 * rr.powi(2i32) * md + x95 * x122 * pr0
             + x11.powi(2i32) * pr2) + g * x99 + x0 * (x126 - x129 + x145 - x148 - x149)
         - lam_1 * x150 - x1 * (x130 + x134 + x136 - x143 - x147));
-    r_q[31usize] = x71 - x72 - x0 * x178
+    r_q[31usize] = x72 - x73 - x0 * x178
         + u4d
             * (2.0 * (x11 * pr25) + x172 - x174 + 2.0 * (x95 * pr7) + 2.0 * (x96 * pr27)
                 + 2.0 * (x96 * pr28)) - u7d * x189 - me * (x95 * pr20 - x190) - mf * x192
         - mg * x192 + u3d * x176 + (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2
         + x1 * x177;
     r_q[32usize] = 0.0;
-    r_q[33usize] = -(x70 + x0 * x184 + x194 + x1 * x185 + (x115 + x120) * pr1
+    r_q[33usize] = -(x71 + x0 * x184 + x194 + x1 * x185 + (x115 + x120) * pr1
         + me * (x95 * pr45 + x16 * pr14) - u5d * x193 + x0 * pr31);
     r_q[34usize] = 0.0;
     r_q[35usize] = 0.0;
     r_q[36usize] = 0.0;
     r_q[37usize] = 0.0;
-    r_q[38usize] = u2d * x58;
-    r_q[39usize] = x71 - x72 + x27 * (x191 - x47 * pr12) + u3d * x142
-        + me * (x190 - x42 * pr20);
-    r_q[40usize] = -(pr59 - lam_4 * x49
+    r_q[38usize] = u2d * x59;
+    r_q[39usize] = x72 - x73 + x28 * (x191 - x49 * pr12) + u3d * x142
+        + me * (x190 - x44 * pr20);
+    r_q[40usize] = -(pr59 - lam_4 * x51
         + u3 * (x0 * (x125 + x132 + x159 + x164) + x1 * (x127 + x131 + x155 + x161))
         - mc
             * (x7 * x117 - u5.powi(2i32) * x7.powi(2i32) - x10 * x112
                 + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x44 * x118 - x105 * pr48 - x42 * x114 + x42 * pr14) - mf * x195
-        - mg * x195 - lam_1 * x47 - g * x58);
+        - me * (x46 * x118 - x105 * pr48 - x44 * x114 + x44 * pr14) - mf * x195
+        - mg * x195 - lam_1 * x49 - g * x59);
     r_q[41usize] = 0.0;
     r_q[42usize] = -(x198 * pr11 - u4d * x193 - u7d * x196 - x199 - x200 - u3d * x180);
     r_q[43usize] = 0.0;
@@ -6132,15 +6133,15 @@ pub fn upright_jacobians(
     r_q[54usize] = 0.0;
     r_q[55usize] = 0.0;
     r_q[56usize] = -pr29;
-    r_q[57usize] = -(x70 + x194 + u3 * (x131 + x201 + pr1 * pr40 + x122 * pr18));
-    r_q[58usize] = x73 + u3 * (ie31 * pr4 - x0 * (x80 + x81 + u5 * x165)) + u5 * pr39
+    r_q[57usize] = -(x71 + x194 + u3 * (x131 + x201 + pr1 * pr40 + x122 * pr18));
+    r_q[58usize] = x74 + u3 * (ie31 * pr4 - x0 * (x81 + x82 + u5 * x165)) + u5 * pr39
         - x106 * pr18 - u3d * x167 - u4d * x189 - pr1 * pr12;
     r_q[59usize] = 0.0;
     r_q[60usize] = -(x1 * (x194 + u3 * (x131 + x201))
         + (u3.powi(2i32) * d3 - x0 * x119 + x103 * pr4) * pr1
         - me * (x118 * pr54 - u3.powi(2i32) * x16.powi(2i32) - x16 * x100 * pr4)
         - u5d * x196 - x0 * pr64 + x0 * pr29 + x1 * pr63
-        - u5 * (x80 + x81 - u5 * x181 - x182 - x183));
+        - u5 * (x81 + x82 - u5 * x181 - x182 - x183));
     r_q[61usize] = 0.0;
     r_q[62usize] = 0.0;
     r_q[63usize] = 0.0;
@@ -6151,7 +6152,7 @@ pub fn upright_jacobians(
     r_q[68usize] = 0.0;
     let pr53 = x0 * u4d;
     let pr55 = x1 * u3d;
-    r_q[69usize] = -(x73 - x199 - x200 + x26 * pr53 - x26 * pr55);
+    r_q[69usize] = -(x74 - x199 - x200 + x26 * pr53 - x26 * pr55);
     r_q[70usize] = 0.0;
     r_q[71usize] = 0.0;
     r_q[72usize] = 0.0;
@@ -6175,7 +6176,7 @@ pub fn upright_jacobians(
     r_u[9usize] = 0.0;
     r_u[10usize] = 0.0;
     let pr33 = x90 * pr5;
-    r_u[11usize] = pr33 + me * x211 - x27 * x212;
+    r_u[11usize] = pr33 + me * x211 - x28 * x212;
     r_u[12usize] = x208 + x209 + x210 + me * x213;
     let pr35 = x214 * pr0;
     r_u[13usize] = 2.0 * pr17 + x215 * pr8 + pr35;
@@ -6186,17 +6187,17 @@ pub fn upright_jacobians(
     r_u[18usize] = 0.0;
     r_u[19usize] = 0.0;
     r_u[20usize] = x1 * x218 + x7 * pr33 + x211 * pr7 - x187 * x212 - x0 * x217;
-    r_u[21usize] = x80 + x81 + x82 + x7 * pr34 + x213 * pr7 + x207 * pr27 + x207 * pr28
+    r_u[21usize] = x81 + x82 + x83 + x7 * pr34 + x213 * pr7 + x207 * pr27 + x207 * pr28
         - x1 * x221 - x0 * x220;
     let pr21 = u3 * x215;
-    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x222 + x44 * pr35 + x187 * pr21 + x1 * x223;
+    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x222 + x46 * pr35 + x187 * pr21 + x1 * x223;
     r_u[23usize] = 0.0;
     r_u[24usize] = x1 * x224;
     r_u[25usize] = 0.0;
     r_u[26usize] = 0.0;
     r_u[27usize] = 0.0;
     r_u[28usize] = 0.0;
-    r_u[29usize] = -(x80 + x81 + x82 + x0 * x218 + x1 * x217 + x186 * x212 - x11 * pr33
+    r_u[29usize] = -(x81 + x82 + x83 + x0 * x218 + x1 * x217 + x186 * x212 - x11 * pr33
         - x211 * pr26);
     r_u[30usize] = x11 * pr34 + x0 * x221 + x213 * pr26 + x207 * pr52 + x207 * pr57
         - x1 * x220;
@@ -6210,18 +6211,18 @@ pub fn upright_jacobians(
     r_u[35usize] = -pr19;
     r_u[36usize] = 0.0;
     r_u[37usize] = 0.0;
-    let pr32 = x42 * pr0;
+    let pr32 = x44 * pr0;
     let pr42 = u3 * x179;
     r_u[38usize] = x0 * x151 - x202 * pr32 - x203 * pr42 - x1 * x152
-        - u3 * (2.0 * x66 - x0 * (x22 - x29 + x35 - x61) + x1 * (x21 + x24 - x28 - x36));
+        - u3 * (2.0 * x67 - x0 * (x22 - x31 + x37 - x62) + x1 * (x21 + x24 - x30 - x38));
     r_u[39usize] = u3
-        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x37)
-            + x1 * (x22 + x23 + x25 + x35)) + x0 * x152 + x1 * x151 - x204 * pr32
+        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x39)
+            + x1 * (x22 + x23 + x25 + x37)) + x0 * x152 + x1 * x151 - x204 * pr32
         - x92 * pr17 - x205 * pr42;
-    r_u[40usize] = -(me * (x42 * x206 + x44 * (2.0 * x74 - x93 * pr6)) + mf * x225
+    r_u[40usize] = -(me * (x44 * x206 + x46 * (2.0 * x75 - x93 * pr6)) + mf * x225
         + mg * x225 - mc * (x90 * pr13 - u5 * x10 * x91));
     r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x35 - d3 * (2.0 * x56 + 2.0 * x57) - x226) - x94 * pr32;
+    r_u[42usize] = u3 * (2.0 * x37 - d3 * (2.0 * x57 + 2.0 * x58) - x226) - x94 * pr32;
     r_u[43usize] = 0.0;
     r_u[44usize] = 0.0;
     r_u[45usize] = 0.0;
@@ -6237,7 +6238,7 @@ pub fn upright_jacobians(
     r_u[55usize] = 0.0;
     r_u[56usize] = -(x216 + x212 * pr1 + x1 * x198 - x211 * pr16);
     r_u[57usize] = x0 * x198 - x219 + x213 * pr16 + d3 * (x209 + x210);
-    r_u[58usize] = -(u3 * (2.0 * x35 - x226) - x214 * pr18 - pr1 * pr21);
+    r_u[58usize] = -(u3 * (2.0 * x37 - x226) - x214 * pr18 - pr1 * pr21);
     r_u[59usize] = 0.0;
     r_u[60usize] = 0.0;
     let pr62 = x26 * pr3;
@@ -6318,7 +6319,7 @@ pub fn upright_jacobians(
     g_q[17usize] = 0.0;
     g_q[18usize] = 0.0;
     g_q[19usize] = 0.0;
-    g_q[20usize] = x83;
+    g_q[20usize] = x84;
     g_q[21usize] = 0.0;
     g_q[22usize] = 0.0;
     g_q[23usize] = 0.0;
@@ -6331,14 +6332,14 @@ pub fn upright_jacobians(
     g_q[30usize] = x227;
     g_q[31usize] = -pr10;
     g_q[32usize] = 0.0;
-    g_q[33usize] = x85;
+    g_q[33usize] = x86;
     g_q[34usize] = 0.0;
     g_q[35usize] = 0.0;
     g_q[36usize] = 0.0;
     g_q[37usize] = 0.0;
-    g_q[38usize] = x83;
-    g_q[39usize] = x84;
-    g_q[40usize] = x77;
+    g_q[38usize] = x84;
+    g_q[39usize] = x85;
+    g_q[40usize] = x78;
     g_q[41usize] = 0.0;
     g_q[42usize] = u8 * pr15;
     g_q[43usize] = 0.0;
@@ -6346,16 +6347,16 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr30 = u7d * x68;
+    let pr30 = u7d * x69;
     c_q[3usize] = pr30 - u4d * x150;
-    c_q[4usize] = u5.powi(2i32) * x49 - u5d * x47;
+    c_q[4usize] = u5.powi(2i32) * x51 - u5d * x49;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x68 + x1 * pr30;
+    c_q[6usize] = u4d * x69 + x1 * pr30;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
     c_q[10usize] = 0.0;
-    c_q[11usize] = x86;
+    c_q[11usize] = x87;
     c_q[12usize] = 0.0;
     c_q[13usize] = 0.0;
     c_q[14usize] = 0.0;
@@ -6364,7 +6365,7 @@ pub fn upright_jacobians(
     c_q[17usize] = 0.0;
     c_q[18usize] = 0.0;
     c_q[19usize] = 0.0;
-    c_q[20usize] = x87;
+    c_q[20usize] = x88;
     c_q[21usize] = 0.0;
     c_q[22usize] = 0.0;
     c_q[23usize] = 0.0;
@@ -6373,18 +6374,18 @@ pub fn upright_jacobians(
     c_q[26usize] = 0.0;
     c_q[27usize] = 0.0;
     c_q[28usize] = 0.0;
-    c_q[29usize] = x86;
+    c_q[29usize] = x87;
     c_q[30usize] = -(x228 - u3d * x150);
     c_q[31usize] = -x229;
     c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x68 - u3 * rf * pr6 + x0 * pr30);
+    c_q[33usize] = -(u3d * x69 - u3 * rf * pr6 + x0 * pr30);
     c_q[34usize] = 0.0;
     c_q[35usize] = 0.0;
     c_q[36usize] = 0.0;
     c_q[37usize] = 0.0;
-    c_q[38usize] = x87;
+    c_q[38usize] = x88;
     c_q[39usize] = x229;
-    c_q[40usize] = -(u7d * pr15 + x228 - u4d * x49 - u3d * x47);
+    c_q[40usize] = -(u7d * pr15 + x228 - u4d * x51 - u3d * x49);
     c_q[41usize] = 0.0;
     c_q[42usize] = rf * (x0 * u8d - u8 * pr4);
     c_q[43usize] = 0.0;
@@ -6407,9 +6408,9 @@ pub fn upright_jacobians(
     c_u[15usize] = 0.0;
     c_u[16usize] = 0.0;
     c_u[17usize] = 0.0;
-    c_u[18usize] = x79;
+    c_u[18usize] = x80;
     c_u[19usize] = 0.0;
-    c_u[20usize] = x83;
+    c_u[20usize] = x84;
     c_u[21usize] = 0.0;
     c_u[22usize] = 0.0;
     c_u[23usize] = 0.0;
@@ -6422,14 +6423,14 @@ pub fn upright_jacobians(
     c_u[30usize] = x227;
     c_u[31usize] = -x207;
     c_u[32usize] = 0.0;
-    c_u[33usize] = x85;
+    c_u[33usize] = x86;
     c_u[34usize] = 0.0;
     c_u[35usize] = 0.0;
-    c_u[36usize] = x79;
+    c_u[36usize] = x80;
     c_u[37usize] = 0.0;
     c_u[38usize] = -(u1 - x101);
     c_u[39usize] = x207;
-    c_u[40usize] = x77;
+    c_u[40usize] = x78;
     c_u[41usize] = 0.0;
     c_u[42usize] = -((u5 - u8) * pr15);
     c_u[43usize] = 0.0;
@@ -6463,7 +6464,7 @@ pub fn upright_holonomic(
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2161 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 1919 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -6471,9 +6472,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 9usize],
-    pivots: &mut [f64; 13usize],
-    b: &mut [f64; 45usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -6522,524 +6521,493 @@ pub fn state_accelerations(
     let t9 = r[3usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
-    let x2 = -x1;
-    let x3 = q4.cos();
-    let x4 = q4.sin();
-    let x5 = q5.cos();
-    let x6 = q5.sin();
-    let x7 = q7.cos();
-    let x8 = q7.sin();
-    let pr16 = x3 * x8;
-    let pr11 = x4 * x6;
-    let x9 = pr16 + x7 * pr11;
-    let pr59 = x4 * x8;
-    let pr5 = x3 * x7;
-    let x10 = pr59 - x6 * pr5;
-    let x11 = pr5 - x8 * pr11;
-    let pr58 = x4 * x7;
-    let x12 = pr58 + x6 * pr16;
-    let x13 = -(x12.powi(2i32) - 1.0);
-    let r0 = x13.sqrt();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr9 = x2 * x7;
+    let pr11 = x3 * x5;
+    let x8 = pr9 + x6 * pr11;
+    let pr53 = x3 * x7;
+    let pr5 = x2 * x6;
+    let x9 = pr53 - x5 * pr5;
+    let x10 = pr5 - x7 * pr11;
+    let pr52 = x3 * x6;
+    let x11 = pr52 + x5 * pr9;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x14 = d1 * x5;
-    let x15 = d2 * x6;
-    let x16 = d3 * x9;
-    let x17 = d1 * x6;
-    let x18 = d2 * x5;
-    let pr3 = d3 * x8;
-    let x19 = pr3;
-    let x20 = d3 * x7;
-    let x21 = u1 * x0;
-    let x22 = u2 * x1;
-    let x23 = u2 * x0;
-    let x24 = u1 * x1;
-    let pr2 = u5 * x5;
-    let x25 = d2 * pr2;
-    let pr0 = x5 * x8;
-    let pr19 = u7 * d3;
-    let x26 = pr0 * pr19;
-    let pr30 = rf * x12;
-    let x27 = d1 + x20 + x8 * pr30 * ir0;
-    let x28 = x6 * x27;
-    let x29 = x19 - x7 * pr30 * ir0;
-    let x30 = l1 * x5 + l2 * x6;
-    let x31 = l2 * x5;
-    let x32 = l1 * x6;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = x30.powi(2i32);
-    let pr46 = rr.powi(2i32) * md;
-    let x36 = pr46;
-    let pr17 = x5 * x7;
-    let x37 = l3 * pr17;
-    let x38 = l4 * x6;
-    let x39 = l3 * x9;
-    let x40 = l4 * x5;
-    let x41 = l3 * x6 * x7;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x5 * x43;
-    let pr1 = u5 * x6;
-    let x46 = d2 * pr1;
-    let x47 = x7 * pr19;
-    let x48 = u7 * pr3;
-    let x49 = d1 + x20;
-    let x50 = x6 * x49;
-    let x51 = x18 - x50;
-    let x52 = x5 * x49;
-    let x53 = x15 + x52;
-    let pr21 = x1 * x4;
-    let x54 = x0 * x51 - x53 * pr21;
-    let pr20 = x0 * x4;
-    let x55 = x1 * x51 + x53 * pr20;
-    let x56 = x53.powi(2i32);
-    let x57 = x51.powi(2i32) + x56;
-    let pr13 = u3 * x4;
-    let x58 = pr13;
-    let pr6 = u3 * x3;
-    let x59 = x5 * pr6;
-    let pr9 = u4 * x6;
-    let x60 = pr9;
-    let pr7 = u4 * x5;
-    let x61 = x6 * pr6 - pr7;
-    let x62 = x59 + x60;
-    let x63 = u5 + x58;
-    let x64 = x6 * x61 + x5 * x62;
-    let x65 = u5 * x62;
-    let x66 = u5 * x61;
-    let x67 = ic31 * x62 - ic11 * x61;
-    let x68 = ic33 * x62 - ic31 * x61;
-    let x69 = x63 * x68;
-    let pr49 = ic22 * x63;
-    let x70 = x62 * pr49;
-    let x71 = x62 * x67;
-    let x72 = x61 * x68;
-    let x73 = ic31 * x6;
-    let x74 = ic31 * x5;
-    let x75 = u5 + u6 + x58;
-    let pr50 = id22 * x75;
-    let x76 = x62 * pr50;
-    let pr39 = u3 * x12;
-    let x77 = pr39;
-    let x78 = u4 * pr0;
-    let x79 = u5 * x7;
-    let x80 = u3 * x10 + x7 * pr7 + u5 * x8;
-    let x81 = x77 - x78 + x79;
-    let x82 = u7 + x59 + x60;
-    let x83 = x6 * x82;
-    let x84 = x9 * x80;
-    let x85 = x11 * x81;
-    let pr10 = x4 * x5;
-    let x86 = x82 * pr10;
-    let x87 = x8 * x80;
-    let x88 = x7 * x81;
-    let x89 = x5 * x82;
-    let x90 = x7 * x80;
-    let x91 = x90 - x8 * x81;
-    let x92 = u7 * x80;
-    let x93 = ie11 * x80 + ie31 * x82;
-    let x94 = ie31 * x80 + ie33 * x82;
-    let x95 = x81 * x94;
-    let pr51 = ie22 * x81;
-    let x96 = x82 * pr51;
-    let x97 = x82 * x93;
-    let x98 = x80 * x94;
-    let x99 = x80 * pr51;
-    let x100 = x81 * x93;
-    let x101 = ie11 * x10;
-    let pr22 = x3 * x5;
-    let x102 = ie31 * pr22;
-    let x103 = ie31 * x10;
-    let x104 = ie33 * pr22;
-    let x105 = ie11 * pr17;
-    let x106 = ie31 * x6;
-    let x107 = ie31 * pr17;
-    let x108 = u8 + x77 - x78 + x79;
-    let x109 = x11 * x108;
-    let x110 = x7 * x108;
-    let x111 = x90 - x8 * x108;
-    let pr53 = if22 * x108;
-    let x112 = x82 * pr53;
-    let x113 = x80 * pr53;
-    let pr52 = if22 * x12;
-    let x114 = pr52;
-    let x115 = u8 + u9 + x77 - x78 + x79;
-    let x116 = x11 * x115;
-    let x117 = x7 * x115;
-    let x118 = x90 - x8 * x115;
-    let pr71 = ig22 * x115;
-    let x119 = x82 * pr71;
-    let x120 = x80 * pr71;
-    let pr68 = x12 * ig22;
-    let x121 = pr68;
-    let x122 = mc + md + me + mf + mg;
-    let x123 = if22 + ig22;
-    let x124 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr18 = x7 * x44;
-    let x125 = d1 + pr18;
-    let x126 = x6 * x43 + x5 * x125;
-    let x127 = rr + x17 - x18;
-    let x128 = x4 * x127;
-    let x129 = x16 + x128;
-    let x130 = x0 * x129 + x1 * x53;
-    let x131 = x6 * x125;
-    let x132 = rr - x45 + x131;
-    let pr4 = x8 * x44;
-    let x133 = x4 * pr4 - x3 * x132;
-    let x134 = rr - x18 + x50;
-    let x135 = x4 * pr3 - x3 * x134;
-    let pr31 = mc * x34;
-    let pr45 = rr * md;
-    let x136 = pr31 + pr45;
-    let x137 = mf + mg;
-    let x138 = x45 - x131;
-    let x139 = pr4 * pr11 - x44 * pr5;
-    let x140 = x0 * x53 - x1 * x129;
-    let x141 = x126.powi(2i32);
-    let x142 = x56 + x129.powi(2i32);
-    let x143 = x3 * (x73 - ic33 * x5);
-    let x144 = x74 - ic11 * x6;
-    let x145 = if11 + ig11;
-    let pr33 = x3 * x53;
-    let pr61 = x4 * x53;
-    let x146 = x134 * pr33 - pr3 * pr61;
-    let x147 = x101 + x102 + if11 * x10 + x10 * ig11;
-    let x148 = ie22 * x12 + x114 + x121;
-    let x149 = x4 * x53.powi(2i32) - x51 * x129;
-    let x150 = ic22 + id22;
-    let x151 = ie33 + if11 + ig11;
-    let x152 = d3.powi(2i32) * x8.powi(2i32) + x134.powi(2i32);
-    let x153 = ie22 + if22 + ig22;
-    let pr8 = rr * x4;
-    let pr60 = x4 * x33;
-    let x154 = u3 * (pr8 - pr60) - 2.0 * (u5 * x33);
-    let x155 = u4.powi(2i32) * x34 + x154 * pr13 - u5.powi(2i32) * x33;
-    let pr28 = u5 * x4;
-    let pr14 = u4 * x3;
-    let pr24 = u4 * rr;
-    let x156 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr14 + x3 * (pr24 + u4 * x34))
-        + u5.powi(2i32) * x30;
-    let x157 = 2.0 * (u4 * u5 * x30) - x154 * pr6;
-    let pr63 = x4 * x155;
-    let x158 = pr63 - x3 * x157;
-    let x159 = u3.powi(2i32) + u4.powi(2i32);
-    let x160 = rr - x18 - x40 + x41 + x50;
-    let x161 = pr19 + u7 * x44;
-    let x162 = u5 * x51;
-    let pr42 = u7 * l3;
-    let x163 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr10 + x128)
-        - x43 * pr2 + x125 * pr1 + x161 * pr0 - x162;
-    let x164 = u5 * x43 - 2.0 * (u7 * pr4);
-    let x165 = u5.powi(2i32) * x125 + u7.powi(2i32) * pr18;
-    let x166 = u4 * (u4 * x160 + 2.0 * (u7 * pr18)) + x6 * x165 + x163 * pr13
-        - x164 * pr2;
-    let x167 = u7 * x6;
-    let x168 = u4 + x167;
-    let x169 = x7 * pr2;
-    let x170 = x169 - x8 * x168;
-    let x171 = x4 * x170;
-    let x172 = u7 + x60;
-    let x173 = x172 * pr5;
-    let x174 = x171 + x173;
-    let x175 = x43 * pr1;
-    let x176 = x125 * pr2;
-    let x177 = x127 * pr14;
-    let x178 = (x14 + x15) * pr28;
-    let x179 = d3 * x174;
-    let pr25 = u4 * x4;
-    let pr43 = u7 * x11;
-    let x180 = u3
-        * (l3 * x174 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x160 * pr14 - pr4 * pr25 + x4 * (x175 + x176) + x177 + x178 + x179
-            + x44 * pr43) + x5 * x165 + x164 * pr1;
-    let x181 = u5 * x53;
-    let pr64 = x6 * x8;
-    let x182 = x163 * pr6 + u7.powi(2i32) * pr4
-        + u4
-            * (pr42 * pr64 + u4 * pr4 - x175 - x176 - u5 * (x37 + x38) - x181
-                + x161 * pr64);
-    let x183 = x4 * x166 + x3 * x182;
-    let x184 = x25 - 2.0 * x26 + x162 - u3 * x129 - x49 * pr1;
-    let x185 = x42 - 2.0 * x48;
-    let pr44 = u7.powi(2i32) * d3;
-    let x186 = x7 * pr44 + u5.powi(2i32) * x49;
-    let x187 = u4 * (2.0 * x47 + u4 * x134) + x6 * x186 - x184 * pr13 - x185 * pr2;
-    let x188 = x49 * pr2;
-    let x189 = x5 * x186 + x185 * pr1
+    let x13 = d1 * x4;
+    let x14 = d2 * x5;
+    let x15 = d3 * x8;
+    let x16 = d1 * x5;
+    let pr43 = d2 * x4;
+    let x17 = pr43;
+    let pr2 = d3 * x7;
+    let x18 = pr2;
+    let x19 = d3 * x6;
+    let pr39 = u7 * x4;
+    let x20 = pr2 * pr39;
+    let pr28 = rf * x11;
+    let x21 = d1 + x19 + x7 * pr28 * ir0;
+    let x22 = x5 * x21;
+    let x23 = x18 - x6 * pr28 * ir0;
+    let x24 = l1 * x4 + l2 * x5;
+    let x25 = l2 * x4;
+    let x26 = l1 * x5;
+    let x27 = x25 - x26;
+    let x28 = rr - x25 + x26;
+    let x29 = x24.powi(2i32);
+    let pr42 = rr.powi(2i32) * md;
+    let x30 = pr42;
+    let pr18 = x4 * x6;
+    let x31 = l3 * pr18;
+    let x32 = l4 * x5;
+    let x33 = l3 * x8;
+    let x34 = l4 * x4;
+    let x35 = l3 * x5 * x6;
+    let x36 = u5 * d2;
+    let x37 = d2 + l4;
+    let x38 = d3 + l3;
+    let x39 = x4 * x37;
+    let pr1 = u5 * x5;
+    let x40 = d2 * pr1;
+    let pr26 = u7 * d3;
+    let x41 = x6 * pr26;
+    let x42 = u7 * pr2;
+    let x43 = d1 + x19;
+    let x44 = x5 * x43;
+    let x45 = x17 - x44;
+    let x46 = x4 * x43;
+    let x47 = x14 + x46;
+    let x48 = x47.powi(2i32);
+    let x49 = x45.powi(2i32) + x48;
+    let pr14 = u3 * x3;
+    let x50 = pr14;
+    let pr7 = u3 * x2;
+    let x51 = x4 * pr7;
+    let pr8 = u4 * x5;
+    let x52 = pr8;
+    let pr6 = u4 * x4;
+    let x53 = x5 * pr7 - pr6;
+    let x54 = x51 + x52;
+    let x55 = u5 + x50;
+    let x56 = x5 * x53 + x4 * x54;
+    let x57 = u5 * x54;
+    let x58 = u5 * x53;
+    let x59 = ic31 * x54 - ic11 * x53;
+    let x60 = ic33 * x54 - ic31 * x53;
+    let x61 = x55 * x60;
+    let pr45 = ic22 * x55;
+    let x62 = x54 * pr45;
+    let x63 = x54 * x59;
+    let x64 = x53 * x60;
+    let x65 = ic31 * x5;
+    let x66 = ic31 * x4;
+    let x67 = u5 + u6 + x50;
+    let pr46 = id22 * x67;
+    let x68 = x54 * pr46;
+    let pr36 = u3 * x11;
+    let x69 = pr36;
+    let x70 = x7 * pr6;
+    let x71 = u5 * x6;
+    let x72 = u3 * x9 + x6 * pr6 + u5 * x7;
+    let x73 = x69 - x70 + x71;
+    let x74 = u7 + x51 + x52;
+    let x75 = x5 * x74;
+    let x76 = x8 * x72;
+    let x77 = x10 * x73;
+    let pr10 = x3 * x4;
+    let x78 = x74 * pr10;
+    let x79 = x7 * x72;
+    let x80 = x6 * x73;
+    let x81 = x4 * x74;
+    let x82 = x6 * x72;
+    let x83 = x82 - x7 * x73;
+    let x84 = u7 * x72;
+    let x85 = ie11 * x72 + ie31 * x74;
+    let x86 = ie31 * x72 + ie33 * x74;
+    let x87 = x73 * x86;
+    let pr47 = ie22 * x73;
+    let x88 = x74 * pr47;
+    let x89 = x74 * x85;
+    let x90 = x72 * x86;
+    let x91 = x72 * pr47;
+    let x92 = x73 * x85;
+    let x93 = ie11 * x9;
+    let pr22 = x2 * x4;
+    let x94 = ie31 * pr22;
+    let x95 = ie31 * x9;
+    let x96 = ie33 * pr22;
+    let x97 = ie11 * pr18;
+    let x98 = ie31 * x5;
+    let x99 = ie31 * pr18;
+    let x100 = u8 + x69 - x70 + x71;
+    let x101 = x10 * x100;
+    let x102 = x6 * x100;
+    let x103 = x82 - x7 * x100;
+    let pr49 = if22 * x100;
+    let x104 = x74 * pr49;
+    let x105 = x72 * pr49;
+    let pr48 = if22 * x11;
+    let x106 = pr48;
+    let x107 = u8 + u9 + x69 - x70 + x71;
+    let x108 = x10 * x107;
+    let x109 = x6 * x107;
+    let x110 = x82 - x7 * x107;
+    let pr66 = ig22 * x107;
+    let x111 = x74 * pr66;
+    let x112 = x72 * pr66;
+    let pr63 = x11 * ig22;
+    let x113 = pr63;
+    let x114 = mc + md + me + mf + mg;
+    let x115 = if22 + ig22;
+    let heading_ux = u1 * x0 + u2 * x1;
+    let heading_uy = u2 * x0 - u1 * x1;
+    let x116 = x15 + x33 + x3 * (rr + x16 - x39);
+    let x117 = rr + x16 - x17;
+    let x118 = x3 * x117;
+    let x119 = x15 + x118;
+    let pr19 = x6 * x38;
+    let x120 = d1 + pr19;
+    let x121 = x5 * x120;
+    let x122 = x39 - x121;
+    let x123 = mf + mg;
+    let x124 = x5 * x37 + x4 * x120;
+    let x125 = mf * x47;
+    let x126 = mg * x47;
+    let pr30 = me * x124;
+    let x127 = mc * x24 + pr30 + x125 + x126;
+    let x128 = rr - x39 + x121;
+    let x129 = rr - x17 + x44;
+    let pr21 = mc * x28;
+    let pr16 = rr * md;
+    let x130 = pr21 + pr16;
+    let x131 = x124.powi(2i32);
+    let x132 = x48 + x119.powi(2i32);
+    let x133 = x2 * (x65 - ic33 * x4);
+    let x134 = x66 - ic11 * x5;
+    let x135 = if11 + ig11;
+    let pr32 = x2 * x47;
+    let pr55 = x3 * x47;
+    let x136 = x129 * pr32 - pr2 * pr55;
+    let x137 = x93 + x94 + if11 * x9 + x9 * ig11;
+    let x138 = ie22 * x11 + x106 + x113;
+    let x139 = x3 * x47.powi(2i32) - x45 * x119;
+    let x140 = ic22 + id22;
+    let x141 = ie33 + if11 + ig11;
+    let x142 = d3.powi(2i32) * x7.powi(2i32) + x129.powi(2i32);
+    let x143 = ie22 + if22 + ig22;
+    let pr15 = u5 * x3;
+    let pr4 = u4 * x2;
+    let x144 = u3
+        * (u3 * x24 + 2.0 * (x24 * pr15) - x27 * pr4 + x2 * (u4 * rr + u4 * x28))
+        + u5.powi(2i32) * x24;
+    let x145 = u7 * x5;
+    let x146 = u4 + x145;
+    let pr0 = u5 * x4;
+    let x147 = x6 * pr0;
+    let x148 = x147 - x7 * x146;
+    let x149 = x3 * x148;
+    let x150 = u7 + x52;
+    let x151 = x150 * pr5;
+    let x152 = x149 + x151;
+    let x153 = rr - x17 - x34 + x35 + x44;
+    let x154 = x37 * pr1;
+    let x155 = x120 * pr0;
+    let pr3 = x7 * x38;
+    let x156 = u5 * x37 - 2.0 * (u7 * pr3);
+    let x157 = x117 * pr4;
+    let x158 = (x13 + x14) * pr15;
+    let x159 = d3 * x152;
+    let x160 = u5.powi(2i32) * x120 + u7.powi(2i32) * pr19;
+    let pr20 = u4 * x3;
+    let pr40 = u7 * x10;
+    let x161 = u3
+        * (l3 * x152 - l4 * (x4 * pr4 - x3 * pr1) + u3 * (x14 + x31 + x32 + x46)
+            + x153 * pr4 - pr3 * pr20 + x3 * (x154 + x155) + x157 + x158 + x159
+            + x38 * pr40) + x4 * x160 + x156 * pr1;
+    let x162 = x43 * pr0;
+    let x163 = x36 - 2.0 * x42;
+    let pr41 = u7.powi(2i32) * d3;
+    let x164 = x6 * pr41 + u5.powi(2i32) * x43;
+    let x165 = x4 * x164 + x163 * pr1
         - u3
-            * (pr3 * pr25 - x177 - x178 - u3 * x53 - x134 * pr14 - x4 * (x46 + x188)
-                - d3 * (x171 + x173 + pr43));
-    let x190 = u4 + 2.0 * x167;
-    let x191 = u7.powi(2i32) * pr3 - u4 * (x46 + x181 + x188 - x190 * pr3) - x184 * pr6;
-    let x192 = x4 * x187 + x3 * x191;
-    let x193 = x1 * x192 - x0 * x189;
-    let x194 = x129 * x189 - x187 * pr61 - x191 * pr33;
-    let x195 = x4 * x64;
-    let x196 = u4 + x6 * x62 - x5 * x61;
-    let pr40 = u5 * x3;
-    let x197 = pr40;
-    let x198 = x3 * x63 - x195 + x197;
-    let x199 = x196 * pr11;
-    let x200 = 2.0 * u5 + x58;
-    let x201 = x65 - u3 * (x5 * x198 - x199) - x200 * pr9;
-    let x202 = x196 * pr10;
-    let x203 = x66 - u3 * (x202 + x6 * x198) + x200 * pr7;
-    let x204 = ic11 * x201;
-    let x205 = ic31 * x203;
-    let x206 = u4 * x64 - x196 * pr6;
-    let x207 = x3 * x75 - x195 + x197;
-    let x208 = 2.0 * u5 + u6 + x58;
-    let x209 = id11 * (x65 - x208 * pr9 + u3 * (x199 - x5 * x207) + x62 * x75);
-    let x210 = x172 * pr58;
-    let x211 = x3 * x170;
-    let x212 = x5 * x91;
-    let x213 = x83 + x212;
-    let x214 = u5 * (2.0 * u7 + x59);
-    let pr23 = u3 * x5;
-    let x215 = x214 - (x84 + x85 - x86) * pr23 - (x87 + x88) * pr9;
-    let x216 = u7 * x5;
-    let x217 = x89 - x6 * x91 + x216;
-    let pr27 = u4 * x8;
-    let x218 = u7 * x81 - x7 * x215 - u3 * (x210 - x211 + x9 * x213) + x217 * pr27;
-    let x219 = u5 * x91 + u3 * ((u4 + x83 + x212) * pr10 + x6 * (x84 + x85 - x86 + x197))
-        - (u5 + x87 + x88) * pr7;
-    let x220 = ie31 * x219;
-    let x221 = ie11 * x218;
-    let x222 = u5 * pr0;
-    let x223 = x7 * x168 + x222;
-    let x224 = x3 * x223;
-    let x225 = x172 * pr59;
-    let x226 = x224 - x225;
-    let pr26 = u4 * x7;
-    let x227 = ie22 * (x92 + u3 * (x224 - x225 + x11 * x213) - x217 * pr26 - x8 * x215);
-    let x228 = ie33 * x219;
-    let x229 = ie31 * x218;
-    let x230 = x5 * x111;
-    let x231 = x83 + x230;
-    let x232 = x214 - (x84 - x86 + x109) * pr23 - (x87 + x110) * pr9;
-    let x233 = x89 + x216 - x6 * x111;
-    let x234 = if11
-        * (u7 * x108 - x7 * x232 - u3 * (x210 - x211 + x9 * x231) + x233 * pr27
-            - x82 * x108);
-    let x235 = x92 + u3 * (x224 - x225 + x11 * x231) - x233 * pr26 - x8 * x232;
-    let x236 = if11
-        * (u5 * x111 + u3 * ((u4 + x83 + x230) * pr10 + x6 * (x84 - x86 + x109 + x197))
-            - (u5 + x87 + x110) * pr7 + x80 * x108);
-    let x237 = x5 * x118;
-    let x238 = x83 + x237;
-    let x239 = x214 - (x84 - x86 + x116) * pr23 - (x87 + x117) * pr9;
-    let x240 = x89 + x216 - x6 * x118;
-    let x241 = ig11
-        * (u7 * x115 - x7 * x239 - u3 * (x210 - x211 + x9 * x238) + x240 * pr27
-            - x82 * x115);
-    let x242 = x92 + u3 * (x224 - x225 + x11 * x238) - x240 * pr26 - x8 * x239;
-    let x243 = ig11
-        * (u5 * x118 + u3 * ((u4 + x83 + x237) * pr10 + x6 * (x84 - x86 + x116 + x197))
-            - (u5 + x87 + x117) * pr7 + x80 * x115);
-    let x244 = x63 * x67 + x61 * pr49 + x61 * pr50 - x99 + x100 - x113 - x120
-        - ic31 * x201 - ic33 * x203
-        - id11 * (x66 - u3 * (x202 + x6 * x207) + x208 * pr7 + x61 * x75) + x228 + x229
-        + x236 + x243;
-    let x245 = id22 * x206;
-    let x246 = x187 * pr3 - x134 * x191;
-    let x247 = x3 * pr3 + x4 * x134;
-    let x248 = x95 - x96 - x112 - x119 - x220 - x221 - x234 - x241;
-    let x249 = if22 * x235;
-    let x250 = ig22 * x242;
-    let x251 = x97 - x98 + x227 + x249 + x250;
-    let x252 = x51 * x189 + x53 * x187;
-    let x253 = x4 * ir0 - x7 * x12 * ir0;
-    let x254 = x15 + x5 * x27;
-    let x255 = rr - x18 + x28;
-    let x256 = 2.0 * u7 + x60;
-    let pr41 = u5.powi(2i32) * x6;
-    let pr29 = u7 * x12;
-    let x257 = pr16 * pr41 + u4 * (x4 * (2.0 * x222 + x7 * x190) + x256 * pr16)
-        - u7 * (2.0 * (pr2 * pr5) - pr29);
-    let x258 = x4 * x223 + x172 * pr16;
-    let pr36 = x12.powi(2i32) * x226;
-    let x259 = x226 * ir0 + pr36 * ir0.powi(3i32);
-    let x260 = rf * (x7 * pr29 * ir0 + x8 * x259);
-    let x261 = x48 - x260;
-    let x262 = x8 * pr29 * ir0;
-    let x263 = x7 * x259;
-    let x264 = x27 * pr2;
-    let m_0_0_ = x122;
-    let pr47 = md * pr8;
-    let m_0_2_ = -(x0 * pr47 + mc * (x1 * x30 + x34 * pr20)
-        + me * (x0 * x124 + x1 * x126) + mf * x130 + mg * x130);
-    let pr72 = x135 * x137;
-    let pr48 = me * x133;
-    let pr57 = x3 * x136;
-    let m_0_3_ = x1 * pr72 + x1 * pr48 - x1 * pr57;
-    let m_0_4_ = mc * (x0 * x33 - x30 * pr21) + mf * x54 + mg * x54
-        + me * (x0 * x138 - x126 * pr21);
-    let pr54 = x0 * pr0;
-    let pr15 = d3 * x137;
-    let m_0_6_ = -(me * (x44 * pr54 - x1 * x139) + (pr54 + x1 * x11) * pr15);
-    let m_1_1_ = x122;
-    let m_1_2_ = -(x1 * pr47 - mc * (x0 * x30 - x34 * pr21)
-        - me * (x0 * x126 - x1 * x124) - mf * x140 - mg * x140);
-    let m_1_3_ = x0 * pr57 - x0 * pr48 - x0 * pr72;
-    let m_1_4_ = mc * (x1 * x33 + x30 * pr20) + mf * x55 + mg * x55
-        + me * (x1 * x138 + x126 * pr20);
-    let pr55 = x1 * pr0;
-    let m_1_6_ = (x0 * x11 - pr55) * pr15 - me * (x44 * pr55 + x0 * x139);
-    let pr56 = x3 * x6;
-    let m_2_2_ = x10 * (x101 + x102) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x3 * (x5 * (x103 + x104 - x143 + x145 * pr22) - x144 * pr56 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x124.powi(2i32) + x141)
-        + mf * x142 + mg * x142;
-    let pr32 = x3 * x30;
-    let pr34 = x3 * x126;
-    let pr62 = x4 * x126;
-    let m_2_3_ = pr31 * pr32 + x5 * (x3 * x144 + x7 * x147 + x145 * pr56 - x8 * x148)
-        + x6 * (x103 + x104 - x143) + me * (x132 * pr34 - pr4 * pr62) + mf * x146
-        + mg * x146;
-    let m_2_4_ = x7 * x148 + x8 * x147 + x4 * x150
-        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x126.powi(2i32) - x124 * x138) + mf * x149 + mg * x149;
-    let m_2_5_ = id22 * x4;
-    let pr35 = x5 * x44;
-    let pr37 = x44 * x126;
-    let m_2_6_ = x103 + x151 * pr22 + (x8 * (x5 * x129 - x53 * pr11) + x53 * pr5) * pr15
-        + me * (x8 * (x124 * pr35 - pr11 * pr37) + pr5 * pr37);
-    let m_2_7_ = x114 + x121;
-    let m_2_8_ = x121;
-    let m_3_3_ = id11 + mc * x34.powi(2i32) + x36
-        + x5
-            * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x153 + x7.powi(2i32) * x145)
-                + x7 * (x105 + x106))
-        + x6 * (x74 + ic33 * x6 + x107 + ie33 * x6 + x6 * x145)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x132.powi(2i32)) + mf * x152
-        + mg * x152;
-    let m_3_4_ = x8
-        * (x105 + x106 - d3 * (mf * x53 + mg * x53)
-            - (ie22 - if11 + if22 - ig11 + ig22) * pr17) - me * x126 * pr4;
-    let pr65 = x6 * x8.powi(2i32);
-    let m_3_6_ = x107 + x6 * x151 + (d3 * pr65 + x7 * x134) * pr15
-        + me * (x132 * pr18 + x44.powi(2i32) * pr65);
-    let m_3_7_ = -(x123 * pr0);
-    let m_3_8_ = -(ig22 * pr0);
-    let m_4_4_ = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
-        + x7.powi(2i32) * x153 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x141 + x138.powi(2i32));
+            * (pr2 * pr20 - x157 - x158 - u3 * x47 - x129 * pr4 - x3 * (x40 + x162)
+                - d3 * (x149 + x151 + pr40));
+    let pr29 = rr * x3;
+    let pr54 = x3 * x27;
+    let x166 = u3 * (pr29 - pr54) - 2.0 * (u5 * x27);
+    let x167 = 2.0 * (u4 * u5 * x24) - x166 * pr7;
+    let x168 = u4.powi(2i32) * x28 + x166 * pr14 - u5.powi(2i32) * x27;
+    let x169 = u3.powi(2i32) + u4.powi(2i32);
+    let x170 = pr26 + u7 * x38;
+    let x171 = u5 * x45;
+    let pr12 = x4 * x7;
+    let pr38 = u7 * l3;
+    let x172 = pr12 * pr38 - u5 * (x34 - x35) + u3 * (x15 + x33 - l4 * pr10 + x118)
+        - x37 * pr0 + x120 * pr1 + x170 * pr12 - x171;
+    let x173 = u5 * x47;
+    let pr59 = x5 * x7;
+    let x174 = x172 * pr7 + u7.powi(2i32) * pr3
+        + u4
+            * (pr38 * pr59 + u4 * pr3 - x154 - x155 - u5 * (x31 + x32) - x173
+                + x170 * pr59);
+    let x175 = u4 * (u4 * x153 + 2.0 * (u7 * pr19)) + x5 * x160 + x172 * pr14
+        - x156 * pr0;
+    let x176 = d2 * pr0 - 2.0 * x20 + x171 - u3 * x119 - x43 * pr1;
+    let x177 = u4 + 2.0 * x145;
+    let x178 = u7.powi(2i32) * pr2 - u4 * (x40 + x162 + x173 - x177 * pr2) - x176 * pr7;
+    let x179 = u4 * (2.0 * x41 + u4 * x129) + x5 * x164 - x176 * pr14 - x163 * pr0;
+    let x180 = x119 * x165 - x179 * pr55 - x178 * pr32;
+    let x181 = x3 * x56;
+    let x182 = u4 + x5 * x54 - x4 * x53;
+    let x183 = u5 * x2;
+    let x184 = x2 * x55 - x181 + x183;
+    let x185 = x182 * pr11;
+    let x186 = 2.0 * u5 + x50;
+    let x187 = x57 - u3 * (x4 * x184 - x185) - x186 * pr8;
+    let x188 = x182 * pr10;
+    let x189 = x58 - u3 * (x188 + x5 * x184) + x186 * pr6;
+    let x190 = ic11 * x187;
+    let x191 = ic31 * x189;
+    let x192 = u4 * x56 - x182 * pr7;
+    let x193 = x2 * x67 - x181 + x183;
+    let x194 = 2.0 * u5 + u6 + x50;
+    let x195 = id11 * (x57 - x194 * pr8 + u3 * (x185 - x4 * x193) + x54 * x67);
+    let x196 = x150 * pr52;
+    let x197 = x2 * x148;
+    let x198 = x4 * x83;
+    let x199 = x75 + x198;
+    let x200 = u5 * (2.0 * u7 + x51);
+    let pr23 = u3 * x4;
+    let x201 = x200 - (x76 + x77 - x78) * pr23 - (x79 + x80) * pr8;
+    let x202 = pr39;
+    let x203 = x81 - x5 * x83 + x202;
+    let pr25 = u4 * x7;
+    let x204 = u7 * x73 - x6 * x201 - u3 * (x196 - x197 + x8 * x199) + x203 * pr25;
+    let x205 = u5 * x83 + u3 * ((u4 + x75 + x198) * pr10 + x5 * (x76 + x77 - x78 + x183))
+        - (u5 + x79 + x80) * pr6;
+    let x206 = ie31 * x205;
+    let x207 = ie11 * x204;
+    let x208 = x7 * pr0;
+    let x209 = x6 * x146 + x208;
+    let x210 = x2 * x209;
+    let x211 = x150 * pr53;
+    let x212 = x210 - x211;
+    let pr24 = u4 * x6;
+    let x213 = ie22 * (x84 + u3 * (x210 - x211 + x10 * x199) - x203 * pr24 - x7 * x201);
+    let x214 = ie33 * x205;
+    let x215 = ie31 * x204;
+    let x216 = x4 * x103;
+    let x217 = x75 + x216;
+    let x218 = x200 - (x76 - x78 + x101) * pr23 - (x79 + x102) * pr8;
+    let x219 = x81 + x202 - x5 * x103;
+    let x220 = if11
+        * (u7 * x100 - x6 * x218 - u3 * (x196 - x197 + x8 * x217) + x219 * pr25
+            - x74 * x100);
+    let x221 = x84 + u3 * (x210 - x211 + x10 * x217) - x219 * pr24 - x7 * x218;
+    let x222 = if11
+        * (u5 * x103 + u3 * ((u4 + x75 + x216) * pr10 + x5 * (x76 - x78 + x101 + x183))
+            - (u5 + x79 + x102) * pr6 + x72 * x100);
+    let x223 = x4 * x110;
+    let x224 = x75 + x223;
+    let x225 = x200 - (x76 - x78 + x108) * pr23 - (x79 + x109) * pr8;
+    let x226 = x81 + x202 - x5 * x110;
+    let x227 = ig11
+        * (u7 * x107 - x6 * x225 - u3 * (x196 - x197 + x8 * x224) + x226 * pr25
+            - x74 * x107);
+    let x228 = x84 + u3 * (x210 - x211 + x10 * x224) - x226 * pr24 - x7 * x225;
+    let x229 = ig11
+        * (u5 * x110 + u3 * ((u4 + x75 + x223) * pr10 + x5 * (x76 - x78 + x108 + x183))
+            - (u5 + x79 + x109) * pr6 + x72 * x107);
+    let x230 = x55 * x59 + x53 * pr45 + x53 * pr46 - x91 + x92 - x105 - x112
+        - ic31 * x187 - ic33 * x189
+        - id11 * (x58 - u3 * (x188 + x5 * x193) + x194 * pr6 + x53 * x67) + x214 + x215
+        + x222 + x229;
+    let x231 = id22 * x192;
+    let x232 = x179 * pr2 - x129 * x178;
+    let x233 = x2 * pr2 + x3 * x129;
+    let x234 = x87 - x88 - x104 - x111 - x206 - x207 - x220 - x227;
+    let x235 = if22 * x221;
+    let x236 = ig22 * x228;
+    let x237 = x89 - x90 + x213 + x235 + x236;
+    let x238 = x45 * x165 + x47 * x179;
+    let x239 = x3 * ir0 - x6 * x11 * ir0;
+    let x240 = x14 + x4 * x21;
+    let x241 = rr - x17 + x22;
+    let x242 = 2.0 * u7 + x52;
+    let pr37 = u5.powi(2i32) * x5;
+    let pr27 = u7 * x11;
+    let x243 = pr9 * pr37 + u4 * (x3 * (2.0 * x208 + x6 * x177) + x242 * pr9)
+        - u7 * (2.0 * (pr0 * pr5) - pr27);
+    let x244 = x3 * x209 + x150 * pr9;
+    let pr34 = x11.powi(2i32) * x212;
+    let x245 = x212 * ir0 + pr34 * ir0.powi(3i32);
+    let x246 = rf * (x6 * pr27 * ir0 + x7 * x245);
+    let x247 = x42 - x246;
+    let x248 = x7 * pr27 * ir0;
+    let x249 = x6 * x245;
+    let x250 = x21 * pr0;
+    let m_0_0_ = x114;
+    let pr58 = x3 * pr16;
+    let m_0_2_ = -(pr58 + x3 * pr21 + me * x116 + mf * x119 + mg * x119);
+    let m_0_4_ = mc * x27 + mf * x45 + mg * x45 + me * x122;
+    let pr17 = d3 * x123;
+    let pr44 = me * x38;
+    let m_0_6_ = -((pr17 + pr44) * pr12);
+    let m_1_2_ = x127;
+    let m_1_3_ = x2 * x130 + me * (x2 * x128 - x3 * pr3) - x123 * (x3 * pr2 - x2 * x129);
+    let m_1_4_ = x3 * x127;
+    let m_1_6_ = me * (x38 * pr5 - pr3 * pr11) + x10 * pr17;
+    let pr50 = x2 * x5;
+    let m_2_2_ = x9 * (x93 + x94) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
+        + x2 * (x4 * (x95 + x96 - x133 + x135 * pr22) - x134 * pr50 + id11 * x2)
+        + x3.powi(2i32) * (ic22 + id22 + x30)
+        + mc * (x29 + x3.powi(2i32) * x28.powi(2i32)) + me * (x116.powi(2i32) + x131)
+        + mf * x132 + mg * x132;
+    let pr31 = x2 * x24;
+    let pr51 = x2 * x124;
+    let pr56 = x3 * x124;
+    let m_2_3_ = pr21 * pr31 + x4 * (x2 * x134 + x6 * x137 + x135 * pr50 - x7 * x138)
+        + x5 * (x95 + x96 - x133) + me * (x128 * pr51 - pr3 * pr56) + mf * x136
+        + mg * x136;
+    let m_2_4_ = x6 * x138 + x7 * x137 + x3 * x140
+        + mc * (x3 * x24.powi(2i32) - x28 * pr54)
+        + me * (x3 * x124.powi(2i32) - x116 * x122) + mf * x139 + mg * x139;
+    let m_2_5_ = id22 * x3;
+    let pr33 = x4 * x38;
+    let pr35 = x38 * x124;
+    let m_2_6_ = x95 + x141 * pr22 + (x7 * (x4 * x119 - x47 * pr11) + x47 * pr5) * pr17
+        + me * (x7 * (x116 * pr33 - pr11 * pr35) + pr5 * pr35);
+    let m_2_7_ = x106 + x113;
+    let m_2_8_ = x113;
+    let m_3_3_ = id11 + mc * x28.powi(2i32) + x30
+        + x4
+            * (ic11 * x4 + x65 + x4 * (x7.powi(2i32) * x143 + x6.powi(2i32) * x135)
+                + x6 * (x97 + x98))
+        + x5 * (x66 + ic33 * x5 + x99 + ie33 * x5 + x5 * x135)
+        + me * (x7.powi(2i32) * x38.powi(2i32) + x128.powi(2i32)) + mf * x142
+        + mg * x142;
+    let m_3_4_ = x7
+        * (x97 + x98 - d3 * (x125 + x126) - (ie22 - if11 + if22 - ig11 + ig22) * pr18)
+        - pr3 * pr30;
+    let pr60 = x5 * x7.powi(2i32);
+    let m_3_6_ = x99 + x5 * x141 + (d3 * pr60 + x6 * x129) * pr17
+        + me * (x128 * pr19 + x38.powi(2i32) * pr60);
+    let m_3_7_ = -(x115 * pr12);
+    let m_3_8_ = -(ig22 * pr12);
+    let m_4_4_ = ic22 + id22 + mc * (x29 + x27.powi(2i32)) + mf * x49 + mg * x49
+        + x6.powi(2i32) * x143 + x7.powi(2i32) * (ie11 + if11 + ig11)
+        + me * (x131 + x122.powi(2i32));
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x138 * pr35 + x6 * pr37)
-        - x137 * (x5 * x51 + x6 * x53) * pr3;
-    let m_4_7_ = x7 * x123;
-    let m_4_8_ = x7 * ig22;
+    let m_4_6_ = ie31 * x7 - me * x7 * (x122 * pr33 + x5 * pr35)
+        - x123 * (x4 * x45 + x5 * x47) * pr2;
+    let m_4_7_ = x6 * x115;
+    let m_4_8_ = x6 * ig22;
     let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x137;
-    let m_7_7_ = x123;
+    let m_6_6_ = ie33 + if11 + ig11 + me * x38.powi(2i32) + d3.powi(2i32) * x123;
+    let m_7_7_ = x115;
     let m_7_8_ = ig22;
     let m_8_8_ = ig22;
-    let pr74 = pr6 * pr24;
-    let pr38 = x159 * pr8;
-    let f_0_ = -(mc * (x1 * x158 - x0 * x156) - md * (2.0 * (x0 * pr74) - x1 * pr38)
-        + me * (x1 * x183 - x0 * x180) + mf * x193 + mg * x193);
-    let f_1_ = md * (2.0 * (x1 * pr74) + x0 * pr38) + mc * (x1 * x156 + x0 * x158)
-        + me * (x1 * x180 + x0 * x183) + x137 * (x1 * x189 + x0 * x192);
-    let f_2_ = -(x3
-        * (2.0 * (u4 * pr13 * pr46) - x6 * (x69 - x70 - x76 + x204 + x205 + x209)
-            - x5 * x244) + x4 * (x71 + x72 - ic22 * x206 - x245)
-        + mc * (x4 * x34 * x156 + x157 * pr32 - x30 * pr63)
-        + me * (x124 * x180 - x166 * pr62 - x182 * pr34) + mf * x194 + mg * x194
-        + x10 * (x95 - x96 - x220 - x221) + x12 * (x97 - x98 + x227) + x235 * pr52
-        + x242 * pr68 - x10 * (x112 + x234) - x10 * (x119 + x241));
-    let f_3_ = t4 + g * (x4 * x136 + me * (x4 * x132 + x3 * pr4) + mf * x247 + mg * x247)
-        + x6 * x244 - x157 * pr31 - x3 * (u4.powi(2i32) * pr8 - pr38) * pr45
-        - me * (x166 * pr4 - x132 * x182) - mf * x246 - mg * x246
-        - x5 * (x69 - x70 - x76 + x204 + x205 + x209 - x8 * x251 + x7 * x248);
-    let f_4_ = -(x71 + x72 - x150 * x206 - mc * (x33 * x156 + x30 * x155)
-        - me * (x138 * x180 + x126 * x166) - mf * x252 - mg * x252 + x8 * x248
-        + x7 * x251 + g * (mc * pr32 + me * pr34 + x137 * pr33));
-    let f_5_ = t6 + x245;
-    let f_6_ = t7 - x99 + x100 - x113 - x120 + x228 + x229 + x236 + x243
-        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
-        - me * (x8 * (x180 * pr35 + x6 * x44 * x166) - x182 * pr18)
-        - (x8 * (x5 * x189 + x6 * x187) - x7 * x191) * pr15;
-    let f_7_ = -(x249 + x250);
-    let f_8_ = t9 - x250;
-    let pr67 = x11 * x12;
-    let b_0_3_ = x16 + x128
+    let f_0_ = 2.0 * (u3 * pr4 * pr16) + mc * x144 + me * x161 + mf * x165 + mg * x165;
+    let pr57 = x3 * x168;
+    let f_2_ = -(x2
+        * (2.0 * (u4 * pr14 * pr42) - x5 * (x61 - x62 - x68 + x190 + x191 + x195)
+            - x4 * x230) + x3 * (x63 + x64 - ic22 * x192 - x231)
+        + mc * (x3 * x28 * x144 + x167 * pr31 - x24 * pr57)
+        + me * (x116 * x161 - x175 * pr56 - x174 * pr51) + mf * x180 + mg * x180
+        + x9 * (x87 - x88 - x206 - x207) + x11 * (x89 - x90 + x213) + x221 * pr48
+        + x228 * pr63 - x9 * (x104 + x220) - x9 * (x111 + x227));
+    let f_3_ = t4 + g * (x3 * x130 + me * (x3 * x128 + x2 * pr3) + mf * x233 + mg * x233)
+        + x5 * x230 - x167 * pr21 - x2 * (u4.powi(2i32) * pr29 - x169 * pr29) * pr16
+        - me * (x175 * pr3 - x128 * x174) - mf * x232 - mg * x232
+        - x4 * (x61 - x62 - x68 + x190 + x191 + x195 - x7 * x237 + x6 * x234);
+    let f_4_ = -(x63 + x64 - x140 * x192 - mc * (x27 * x144 + x24 * x168)
+        - me * (x122 * x161 + x124 * x175) - mf * x238 - mg * x238 + x7 * x234
+        + x6 * x237 + g * (mc * pr31 + x2 * pr30 + x123 * pr32));
+    let f_5_ = t6 + x231;
+    let f_6_ = t7 - x91 + x92 - x105 - x112 + x214 + x215 + x222 + x229
+        + g * (d3 * (mf * x11 + x11 * mg) + x11 * pr44)
+        - me * (x7 * (x161 * pr33 + x5 * x38 * x175) - x174 * pr19)
+        - (x7 * (x4 * x165 + x5 * x179) - x6 * x178) * pr17;
+    let f_7_ = -(x235 + x236);
+    let f_8_ = t9 - x236;
+    let pr62 = x10 * x11;
+    let b_0_3_ = x15 + x118
         - rf
-            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    let b_0_4_ = -(x3
-        * (x15
-            + x5
-                * (d1 + x20
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
-    let pr66 = x10 * x12;
-    let b_0_6_ = d3 * x12
+            * (2.0 * (pr62 * ir0) - pr62 * ir0.powi(3i32)
+                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x2
+        * (x14
+            + x4
+                * (d1 + x19
+                    - rf * x7
+                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x11 * ir0)))));
+    let pr61 = x9 * x11;
+    let b_0_6_ = d3 * x11
         - rf
-            * (pr66 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr66 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
+            * (pr61 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr61 * ir0));
+    let b_1_0_ = 1.0;
     let b_1_4_ = rr;
     let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr30 * ir0 + x128);
-    let b_3_4_ = x18 + rf * x3 * ir0 - x28;
-    let b_3_6_ = -(x5 * (x19 + rf * x253));
-    let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x254;
-    let b_4_3_ = -(rf * ir0 + x4 * x29 - x3 * x255);
-    let b_4_4_ = x4 * x254;
-    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    let b_4_7_ = rf * pr0 * ir0;
-    let pr70 = x12.powi(2i32) * x226.powi(2i32);
-    let pr69 = x12 * x257;
+    let b_2_1_ = 1.0;
+    let b_3_0_ = 1.0;
+    let b_3_2_ = -(x15 - x10 * pr28 * ir0 + x118);
+    let b_3_4_ = x17 + rf * x2 * ir0 - x22;
+    let b_3_6_ = -(x4 * (x18 + rf * x239));
+    let b_3_7_ = rf * x10 * ir0;
+    let b_4_1_ = 1.0;
+    let b_4_2_ = x240;
+    let b_4_3_ = -(rf * ir0 + x3 * x23 - x2 * x241);
+    let b_4_4_ = x3 * x240;
+    let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
+    let b_4_7_ = rf * pr12 * ir0;
+    let pr65 = x11.powi(2i32) * x212.powi(2i32);
+    let pr64 = x11 * x243;
     let b_0_ = d3
-        * (pr5 * pr41 + u4 * (x4 * (2.0 * x169 - x8 * x190) + x256 * pr5)
-            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x177 + (2.0 * x14 + 2.0 * x15) * pr28)
+        * (pr5 * pr37 + u4 * (x3 * (2.0 * x147 - x7 * x177) + x242 * pr5)
+            + u7 * (2.0 * (pr0 * pr9) - u7 * x9)) + u5.powi(2i32) * x2 * (x16 - x17)
+        + u4 * (x157 + (2.0 * x13 + 2.0 * x14) * pr15)
         + rf
-            * (x226.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
-                - 5.0 * (pr70 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x226.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x226.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
-                + x12.powi(3i32) * x257 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
-    let b_1_ = u3 * (x23 - x24);
-    let b_2_ = -(u3 * (x21 + x22));
-    let pr12 = x12 * x226;
-    let b_3_ = -(pr17 * pr44
+            * (x212.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr65 * ir0.powi(5i32))
+                - 5.0 * (pr65 * ir0.powi(3i32))
+                - 3.0 * (x11.powi(4i32) * x212.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x212.powi(2i32) * ir0) - pr64 * ir0.powi(3i32)
+                + x11.powi(3i32) * x243 * ir0.powi(3i32) + 2.0 * (pr64 * ir0));
+    let b_1_ = u3 * heading_uy;
+    let b_2_ = -(u3 * heading_ux);
+    let pr13 = x11 * x212;
+    let b_3_ = -(pr18 * pr41
         + rf
             * (u7
-                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x262 - x263)
-                    - x253 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr25 * ir0)
-                - u8 * (x11 * pr12 * ir0.powi(3i32) - x258 * ir0)
+                * (x4 * (pr4 * ir0 + x3 * pr13 * ir0.powi(3i32) + x248 - x249)
+                    - x239 * pr1) - u5 * (x2 * pr13 * ir0.powi(3i32) - pr20 * ir0)
+                - u8 * (x10 * pr13 * ir0.powi(3i32) - x244 * ir0)
                 - u3
-                    * (x11 * x226 * ir0 + x11 * pr36 * ir0.powi(3i32)
-                        - x12 * x258 * ir0)) + u5 * (x6 * (x42 - x48) + x264)
-        - x261 * pr1 - u3 * (x23 - x24 - x177 - x178 - x179));
+                    * (x10 * x212 * ir0 + x10 * pr34 * ir0.powi(3i32)
+                        - x11 * x244 * ir0)) + u5 * (x5 * (x36 - x42) + x250)
+        - x247 * pr1 - u3 * (heading_uy - x157 - x158 - x159));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
-                + x6 * pr12 * ir0.powi(3i32) - x12 * x174 * ir0 - x9 * x226 * ir0
-                - x9 * pr36 * ir0.powi(3i32))
-            + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x259)
-                    - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x162)
-        + x4
-            * (u4 * (x47 + rf * (x262 - x263)) + u4.powi(2i32) * x255 + x261 * pr2
-                - u5 * (x25 - x27 * pr1)) + x258 * pr19
-        - x3 * (u4 * (x264 + x6 * (x42 - x48 + x260)) + u4 * (x46 + x264 - u4 * x29)));
-    let x265 = 1.0 / b_0_4_;
-    let elimination_0 = x265;
+            * (x4 * (u5 * ir0 - x6 * (pr36 * ir0 + u8 * ir0))
+                + x5 * pr13 * ir0.powi(3i32) - x11 * x152 * ir0 - x8 * x212 * ir0
+                - x8 * pr34 * ir0.powi(3i32))
+            + x7
+                * (u3 * (x11 * pr1 * ir0 - x4 * x245)
+                    - u8 * (x4 * pr13 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr13 * ir0.powi(3i32))
+        + u5 * (x5 * (u3 * x43 - d2 * pr4 + x21 * pr15) - (u3 + pr15) * pr43)
+        + u4 * (x241 * pr20 - x2 * (x250 - u4 * x23)) + u3 * (x20 + heading_ux)
+        + x3 * (u4 * (x41 + rf * (x248 - x249)) + x247 * pr0) + x244 * pr26
+        - (x250 + x5 * (x36 - x42 + x246)) * pr4);
+    let x251 = 1.0 / b_0_4_;
+    let elimination_0 = x251;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -7052,265 +7020,171 @@ pub fn state_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x266 = 1.0 / b_1_0_;
-    let elimination_13 = x266;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
-    let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
-    let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
-    let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
-    let elimination_24 = elimination_7 - elimination_3 * elimination_20;
-    let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
-    let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
-    let elimination_30 = elimination_11 - elimination_3 * elimination_26;
-    let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x267 = 1.0 / elimination_15;
-    let elimination_32 = x267;
-    let elimination_33 = elimination_21 * elimination_32;
-    let elimination_34 = elimination_22 - elimination_16 * elimination_33;
-    let elimination_35 = elimination_23 - elimination_17 * elimination_33;
-    let elimination_36 = elimination_24 - elimination_18 * elimination_33;
-    let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
-    let elimination_39 = elimination_28 - elimination_16 * elimination_38;
-    let elimination_40 = elimination_29 - elimination_17 * elimination_38;
-    let elimination_41 = elimination_30 - elimination_18 * elimination_38;
-    let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x268 = 1.0 / b_3_7_;
-    let elimination_43 = x268;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
-    let elimination_46 = elimination_39 - elimination_34 * elimination_44;
-    let elimination_47 = elimination_40 - elimination_35 * elimination_44;
-    let elimination_48 = elimination_41 - elimination_36 * elimination_44;
-    let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x269 = 1.0 / elimination_45;
-    let elimination_51 = x269;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x268;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x267;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x266;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x265;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x270 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x271 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
-        + m_0_4_ * elimination_73;
-    let x272 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x273 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
-        + m_1_4_ * elimination_73;
-    let x274 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
-        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x275 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
-        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x276 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
-        + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x277 = m_2_5_ * elimination_53;
-    let x278 = m_0_6_ * elimination_69;
-    let x279 = m_1_6_ * elimination_64;
-    let x280 = m_2_6_ * elimination_54;
-    let x281 = m_4_6_ * elimination_73;
-    let x282 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x283 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x284 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
-        - m_0_4_ * elimination_74;
-    let x285 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
-        - m_1_4_ * elimination_74;
-    let x286 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
-        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x287 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
-        - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x288 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
-    let x289 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
-        + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
-        + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
-                + m_0_4_ * elimination_72)
-        + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
-                + m_1_4_ * elimination_72)
-        + elimination_52
-            * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
-                + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
-                + m_2_7_ * elimination_57)
-        + elimination_72
-            * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
-                + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
-                + m_4_7_ * elimination_57)
-        + elimination_57
-            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
-    let x290 = elimination_68 * x270;
-    let x291 = elimination_63 * x272;
-    let x292 = elimination_53 * x274;
-    let x293 = elimination_58 * x282;
-    let x294 = elimination_69 * x271;
-    let x295 = elimination_64 * x273;
-    let x296 = elimination_54 * x275;
-    let x297 = elimination_73 * x276;
-    let x298 = elimination_59 * x283;
-    let elimination_75 = x289;
-    let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x270
-        + elimination_62 * x272 + elimination_52 * x274
-        + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
-                + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x282) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
-        + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x271 + elimination_62 * x273 + elimination_52 * x275
-        + elimination_72 * x276 + elimination_57 * x283) * elimination_76;
-    let elimination_79 = (m_3_8_ + m_2_8_ * elimination_52 + m_4_8_ * elimination_72
-        + m_7_8_ * elimination_57) * elimination_76;
-    let elimination_80 = m_5_5_ + x277 + x290 + x291 + x292 + x293
-        - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_80;
-    let elimination_81 = i1;
-    let pr73 = elimination_75 * elimination_77;
-    let elimination_82 = elimination_81
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x271
-            + elimination_63 * x273 + elimination_53 * x275 + elimination_58 * x283
-            - elimination_78 * pr73);
-    let elimination_83 = elimination_81
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr73);
-    let elimination_84 = m_6_6_ + x278 + x279 + x280 + x281 + x294 + x295 + x296 + x297
-        + x298 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_80 * elimination_82.powi(2i32);
-    let i2 = 1.0 / elimination_84;
-    let elimination_85 = i2;
-    let elimination_86 = elimination_85
-        * (m_2_8_ * elimination_54 + m_4_8_ * elimination_73 + m_7_8_ * elimination_59
-            - elimination_75 * elimination_78 * elimination_79
-            - elimination_80 * elimination_82 * elimination_83);
-    let elimination_87 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
-        - elimination_80 * elimination_83.powi(2i32)
-        - elimination_84 * elimination_86.powi(2i32);
-    let i3 = 1.0 / elimination_87;
-    let elimination_89 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
-        - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x284 + elimination_62 * x285 + elimination_52 * x286
-        + elimination_72 * x287 + elimination_57 * x288;
-    let elimination_90 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x284 + elimination_63 * x285 + elimination_53 * x286
-        + elimination_58 * x288 - elimination_77 * elimination_89;
-    let elimination_91 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x284
-        + elimination_64 * x285 + elimination_54 * x286 + elimination_73 * x287
-        + elimination_59 * x288 - elimination_78 * elimination_89
-        - elimination_82 * elimination_90;
-    let elimination_92 = f_8_ - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
-        - m_7_8_ * elimination_60 - elimination_79 * elimination_89
-        - elimination_83 * elimination_90 - elimination_86 * elimination_91;
-    let elimination_93 = elimination_92 * i3;
-    let elimination_94 = elimination_91 * i2 - elimination_86 * elimination_93;
-    let elimination_95 = elimination_90 * i1 - elimination_82 * elimination_94
-        - elimination_83 * elimination_93;
-    let elimination_96 = elimination_89 * i0 - elimination_77 * elimination_95
-        - elimination_78 * elimination_94 - elimination_79 * elimination_93;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_96
-        + elimination_68 * elimination_95 + elimination_69 * elimination_94;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_96
-        + elimination_63 * elimination_95 + elimination_64 * elimination_94;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_96
-        + elimination_53 * elimination_95 + elimination_54 * elimination_94;
-    acc[3usize] = elimination_96;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_96
-        + elimination_73 * elimination_94;
-    acc[5usize] = elimination_95;
-    acc[6usize] = elimination_94;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_96
-        + elimination_58 * elimination_95 + elimination_59 * elimination_94;
-    acc[8usize] = elimination_93;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_80;
-    pivots[7usize] = elimination_84;
-    pivots[8usize] = elimination_87;
-    pivots[9usize] = x289;
-    pivots[10usize] = m_5_5_ + x277 + x290 + x291 + x292 + x293;
-    pivots[11usize] = m_6_6_ + x278 + x279 + x280 + x281 + x294 + x295 + x296 + x297
-        + x298;
-    pivots[12usize] = m_8_8_;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = b_1_0_;
-    b[10usize] = b_1_1_;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = b_1_4_;
-    b[14usize] = b_1_5_;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = b_2_0_;
-    b[19usize] = b_2_1_;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = b_3_0_;
-    b[28usize] = b_3_1_;
-    b[29usize] = b_3_2_;
-    b[30usize] = 0.0;
-    b[31usize] = b_3_4_;
-    b[32usize] = 0.0;
-    b[33usize] = b_3_6_;
-    b[34usize] = b_3_7_;
-    b[35usize] = 0.0;
-    b[36usize] = b_4_0_;
-    b[37usize] = b_4_1_;
-    b[38usize] = b_4_2_;
-    b[39usize] = b_4_3_;
-    b[40usize] = b_4_4_;
-    b[41usize] = 0.0;
-    b[42usize] = b_4_6_;
-    b[43usize] = b_4_7_;
-    b[44usize] = 0.0;
+    let x252 = 1.0 / b_1_0_;
+    let elimination_13 = x252;
+    let elimination_14 = b_3_0_ * elimination_13;
+    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
+    let elimination_16 = b_1_5_ * elimination_14;
+    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
+    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
+    let x253 = 1.0 / b_2_1_;
+    let elimination_19 = x253;
+    let elimination_20 = b_4_1_ * elimination_19;
+    let elimination_21 = elimination_12 + b_2_ * elimination_20;
+    let x254 = 1.0 / b_3_7_;
+    let elimination_22 = x254;
+    let elimination_23 = b_4_7_ * elimination_22;
+    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_25 = elimination_10 - elimination_15 * elimination_23;
+    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_27 = elimination_11 - elimination_17 * elimination_23;
+    let elimination_28 = elimination_21 - elimination_18 * elimination_23;
+    let x255 = 1.0 / elimination_24;
+    let elimination_30 = x255;
+    let elimination_31 = elimination_25 * elimination_30;
+    let elimination_32 = elimination_26 * elimination_30;
+    let elimination_33 = elimination_27 * elimination_30;
+    let elimination_34 = elimination_28 * elimination_30;
+    let elimination_35 = x254;
+    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
+    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_40 = x253;
+    let elimination_41 = -(b_2_ * elimination_40);
+    let elimination_42 = x252;
+    let elimination_43 = elimination_2 * elimination_42;
+    let elimination_44 = -(b_1_5_ * elimination_42);
+    let elimination_45 = elimination_3 * elimination_42;
+    let elimination_46 = elimination_4 * elimination_42;
+    let elimination_47 = x251;
+    let elimination_48 = -(b_0_3_ * elimination_47);
+    let elimination_49 = -(b_0_6_ * elimination_47);
+    let elimination_50 = -(b_0_ * elimination_47);
+    let x256 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
+    let x257 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+        + m_0_4_ * elimination_49;
+    let x258 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+        + m_2_7_ * elimination_37;
+    let x259 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
+        + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
+    let x260 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+        + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
+    let x261 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
+    let x262 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
+        + m_7_7_ * elimination_38;
+    let x263 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+        - m_0_4_ * elimination_50;
+    let x264 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
+        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
+    let x265 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+        - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
+    let x266 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
+        - m_7_7_ * elimination_39;
+    let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
+        + m_3_7_ * elimination_36
+        + elimination_43
+            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
+                + m_0_4_ * elimination_48)
+        + elimination_31
+            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
+                + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
+        + elimination_48
+            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+                + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
+        + elimination_36
+            * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
+                + m_7_7_ * elimination_36);
+    let i0 = 1.0 / elimination_51;
+    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x256
+        + elimination_32 * x258 + elimination_37 * x261;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_45 * x257 + elimination_33 * x259
+        + elimination_49 * x260 + elimination_38 * x262;
+    let elimination_54 = i0;
+    let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
+        + elimination_43 * x256 + elimination_31 * x258
+        + elimination_48
+            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x261) * elimination_54;
+    let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
+        + m_3_7_ * elimination_38 + elimination_43 * x257 + elimination_31 * x259
+        + elimination_48 * x260 + elimination_36 * x262) * elimination_54;
+    let elimination_57 = (m_3_8_ + m_2_8_ * elimination_31 + m_4_8_ * elimination_48
+        + m_7_8_ * elimination_36) * elimination_54;
+    let elimination_58 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+    let i1 = 1.0 / elimination_58;
+    let elimination_59 = i1;
+    let pr67 = elimination_51 * elimination_55;
+    let elimination_60 = elimination_59
+        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x257
+            + elimination_32 * x259 + elimination_37 * x262 - elimination_56 * pr67);
+    let elimination_61 = elimination_59
+        * (m_2_8_ * elimination_32 + m_7_8_ * elimination_37 - elimination_57 * pr67);
+    let elimination_62 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
+        - elimination_58 * elimination_60.powi(2i32);
+    let i2 = 1.0 / elimination_62;
+    let elimination_63 = i2;
+    let elimination_64 = elimination_63
+        * (m_2_8_ * elimination_33 + m_4_8_ * elimination_49 + m_7_8_ * elimination_38
+            - elimination_51 * elimination_56 * elimination_57
+            - elimination_58 * elimination_60 * elimination_61);
+    let elimination_65 = m_8_8_ - elimination_51 * elimination_57.powi(2i32)
+        - elimination_58 * elimination_61.powi(2i32)
+        - elimination_62 * elimination_64.powi(2i32);
+    let i3 = 1.0 / elimination_65;
+    let elimination_67 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x263
+        + elimination_31 * x264 + elimination_48 * x265 + elimination_36 * x266;
+    let elimination_68 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
+        + elimination_44 * x263 + elimination_32 * x264 + elimination_37 * x266
+        - elimination_55 * elimination_67;
+    let elimination_69 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x263
+        + elimination_33 * x264 + elimination_49 * x265 + elimination_38 * x266
+        - elimination_56 * elimination_67 - elimination_60 * elimination_68;
+    let elimination_70 = f_8_ - m_2_8_ * elimination_34 - m_4_8_ * elimination_50
+        - m_7_8_ * elimination_39 - elimination_57 * elimination_67
+        - elimination_61 * elimination_68 - elimination_64 * elimination_69;
+    let elimination_71 = elimination_70 * i3;
+    let elimination_72 = elimination_69 * i2 - elimination_64 * elimination_71;
+    let elimination_73 = elimination_68 * i1 - elimination_60 * elimination_72
+        - elimination_61 * elimination_71;
+    let elimination_74 = elimination_67 * i0 - elimination_55 * elimination_73
+        - elimination_56 * elimination_72 - elimination_57 * elimination_71;
+    let x267 = elimination_46 + elimination_43 * elimination_74
+        + elimination_44 * elimination_73 + elimination_45 * elimination_72;
+    acc[0usize] = x0 * x267 - x1 * elimination_41;
+    acc[1usize] = x1 * x267 + x0 * elimination_41;
+    acc[2usize] = elimination_34 + elimination_31 * elimination_74
+        + elimination_32 * elimination_73 + elimination_33 * elimination_72;
+    acc[3usize] = elimination_74;
+    acc[4usize] = elimination_50 + elimination_48 * elimination_74
+        + elimination_49 * elimination_72;
+    acc[5usize] = elimination_73;
+    acc[6usize] = elimination_72;
+    acc[7usize] = elimination_39 + elimination_36 * elimination_74
+        + elimination_37 * elimination_73 + elimination_38 * elimination_72;
+    acc[8usize] = elimination_71;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_24,
+            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [elimination_51, elimination_58, elimination_62, elimination_65],
+            [elimination_51, elimination_52, elimination_53, m_8_8_],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 435 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 430 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -7318,9 +7192,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 16usize],
     b_r: &mut [f64; 8usize],
-    pivots: &mut [f64; 13usize],
-    b: &mut [f64; 45usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -7362,186 +7234,183 @@ pub fn upright_linear(
     let x8 = ic31 * x1;
     let x9 = ic31 * x0;
     let x10 = ie31 * x1;
-    let x11 = mc * x4;
-    let x12 = rr * md;
-    let x13 = mf + mg;
-    let x14 = ic33 * x0;
-    let x15 = ic11 * x1;
-    let x16 = if11 + ig11;
-    let x17 = x0 * x16;
-    let x18 = x1 * x16;
-    let x19 = ie33 + if11 + ig11;
-    let x20 = ie31 * x0;
-    let x21 = ie33 * x0;
     let pr7 = mc * x3;
-    let x22 = pr7;
-    let x23 = d1 + d3 + l3;
-    let x24 = x1 * x5 + x0 * x23;
-    let x25 = d1 + d3;
-    let x26 = x1 * x25;
-    let x27 = d2 * x1 + x0 * x25;
+    let x11 = pr7;
+    let x12 = mf + mg;
     let pr3 = me * x6;
-    let x28 = pr3;
-    let pr8 = me * x24;
-    let x29 = pr8;
-    let x30 = ie11 * x1;
-    let x31 = d3 - rf * x1;
-    let pr4 = d3 * x13;
-    let x32 = pr4 + x28;
-    let x33 = rr - x0 * x5 + x1 * x23;
-    let x34 = rr - x2 + x26;
+    let x13 = pr3;
+    let pr4 = d3 * x12;
+    let x14 = pr4 + x13;
+    let x15 = mc * x4;
+    let x16 = rr * md;
+    let x17 = ic33 * x0;
+    let x18 = ic11 * x1;
+    let x19 = if11 + ig11;
+    let x20 = x0 * x19;
+    let x21 = x1 * x19;
+    let x22 = ie33 + if11 + ig11;
+    let x23 = ie31 * x0;
+    let x24 = ie33 * x0;
+    let x25 = d1 + d3 + l3;
+    let x26 = x1 * x5 + x0 * x25;
+    let x27 = d1 + d3;
+    let x28 = x1 * x27;
+    let x29 = d2 * x1 + x0 * x27;
+    let pr8 = me * x26;
+    let x30 = pr8;
+    let x31 = ie11 * x1;
+    let x32 = d3 - rf * x1;
+    let x33 = rr - x0 * x5 + x1 * x25;
+    let x34 = rr - x2 + x28;
     let x35 = me * x33;
     let upright_1 = mc + md + me + mf + mg;
-    let pr9 = mf * x27;
-    let pr10 = mg * x27;
-    let upright_4 = x22 + x29 + pr9 + pr10;
-    let upright_5 = x11 + x12 + x35 + x13 * x34;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11
-        + mc * x3.powi(2i32) - x1 * (x9 - x15) - x1 * (x20 - x30)
-        - x0 * (x8 + x10 - x14 - x17 - x21) + me * x24.powi(2i32) + mf * x27.powi(2i32)
-        + mg * x27.powi(2i32);
-    let upright_7 = x4 * pr7 + x33 * pr8 + x34 * pr9 + x34 * pr10
-        - x1 * (x8 + x10 - x14 - x21)
-        + x0 * (x9 - if11 * x1 - x1 * ig11 - x15 + x18 + x20 - x30);
-    let upright_8 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x8 + x10 + x17 + ie11 * x0)
-        + x1 * (x9 + ic33 * x1 + ie33 * x1 + x18 + x20) + me * x33.powi(2i32)
+    let upright_3 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11
+        + mc * x3.powi(2i32) - x1 * (x9 - x18) - x1 * (x23 - x31)
+        - x0 * (x8 + x10 - x17 - x20 - x24) + me * x26.powi(2i32) + mf * x29.powi(2i32)
+        + mg * x29.powi(2i32);
+    let pr9 = mf * x29;
+    let pr10 = mg * x29;
+    let upright_4 = x4 * pr7 + x33 * pr8 + x34 * pr9 + x34 * pr10
+        - x1 * (x8 + x10 - x17 - x24)
+        + x0 * (x9 - if11 * x1 - x1 * ig11 - x18 + x21 + x23 - x31);
+    let upright_5 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
+        + x0 * (ic11 * x0 + x8 + x10 + x20 + ie11 * x0)
+        + x1 * (x9 + ic33 * x1 + ie33 * x1 + x21 + x23) + me * x33.powi(2i32)
         + mf * x34.powi(2i32) + mg * x34.powi(2i32);
-    let upright_11 = if22 + ig22;
-    let upright_12 = -x27;
-    let upright_15 = rf + x2 - x26;
-    let upright_17 = -(rf - rr + x2 - x26);
-    let upright_18 = -upright_17;
+    let upright_8 = if22 + ig22;
+    let upright_9 = -(rf - rr + x2 - x28);
+    let upright_10 = -x29;
+    let upright_12 = -upright_9;
+    let upright_14 = rf + x2 - x28;
     let x36 = 1.0 / rf;
-    let upright_19 = x36;
-    let upright_20 = x27;
-    let upright_21 = 1.0 / upright_20;
-    let upright_22 = upright_18 * upright_21;
-    let upright_23 = x36;
-    let upright_24 = 1.0 / upright_12;
-    let x37 = upright_5 + upright_4 * upright_22;
-    let x38 = upright_7 + upright_6 * upright_22;
-    let x39 = upright_8 + upright_7 * upright_22 + upright_22 * x38;
-    let upright_25 = x39;
-    let i0 = 1.0 / upright_25;
-    let upright_26 = rr * upright_23;
-    let upright_27 = -rr;
-    let x40 = i0;
-    let upright_28 = x40;
-    let upright_29 = x32;
-    let upright_30 = -(x10 - x0 * x19 - x24 * pr3 - x27 * pr4);
-    let upright_31 = x1 * x19 + x20 + x34 * pr4 + x33 * pr3;
-    let upright_32 = x31;
-    let upright_33 = -upright_32;
-    let upright_34 = upright_21 * upright_33;
-    let x41 = upright_29 + upright_4 * upright_34;
-    let x42 = upright_30 + upright_6 * upright_34;
-    let upright_35 = upright_28
-        * (upright_31 + upright_7 * upright_34 + upright_22 * x42);
-    let upright_36 = u6 * upright_26;
-    let x43 = u9 + upright_36;
-    let upright_37 = -(g * (x22 + x29 + x13 * x27));
-    let upright_38 = u6 * upright_27;
-    let x44 = id22 + upright_1 * upright_27.powi(2i32)
-        + upright_11 * upright_26.powi(2i32);
-    let upright_39 = x44;
-    let upright_40 = 1.0 / upright_39;
-    let upright_41 = ig22 * upright_26 * upright_40;
-    let upright_42 = ie33 + if11 + ig11 + me * x6.powi(2i32) + d3.powi(2i32) * x13;
-    let x45 = upright_30 * upright_34;
-    let x46 = upright_34 * x42;
-    let upright_43 = upright_42 + x45 + x46 - upright_25 * upright_35.powi(2i32);
-    let i1 = 1.0 / upright_43;
-    let upright_45 = ig22 - upright_39 * upright_41.powi(2i32);
-    let upright_50 = -(rf - rr - d1 * x1 + x2 - x7);
-    let upright_58 = -(upright_24 * upright_50);
-    let upright_60 = x31;
-    let upright_65 = -(upright_24 * upright_60);
-    let upright_67 = g * (x11 + x12 + x35 + mf * x34 + mg * x34);
-    let upright_68 = upright_67 + upright_37 * upright_58;
-    let upright_71 = g * x32;
-    let upright_72 = upright_71 + upright_37 * upright_65 - upright_35 * upright_68;
+    let upright_16 = x36;
+    let upright_17 = x29;
+    let upright_18 = 1.0 / upright_17;
+    let upright_19 = upright_12 * upright_18;
+    let upright_20 = x36;
+    let upright_21 = 1.0 / upright_10;
+    let x37 = upright_4 + upright_3 * upright_19;
+    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x37;
+    let i0 = 1.0 / upright_22;
+    let upright_23 = rr * upright_20;
+    let upright_24 = -rr;
+    let x38 = i0;
+    let upright_25 = x38;
+    let upright_26 = -(x10 - x0 * x22 - x26 * pr3 - x29 * pr4);
+    let upright_27 = x1 * x22 + x23 + x34 * pr4 + x33 * pr3;
+    let upright_28 = x32;
+    let upright_29 = -upright_28;
+    let upright_30 = upright_18 * upright_29;
+    let x39 = upright_26 + upright_3 * upright_30;
+    let upright_31 = upright_25
+        * (upright_27 + upright_4 * upright_30 + upright_19 * x39);
+    let upright_32 = x11 + x30 + pr9 + pr10;
+    let upright_33 = x15 + x16 + x35 + x12 * x34;
+    let upright_34 = u6 * upright_23;
+    let x40 = u9 + upright_34;
+    let upright_35 = -(g * (x11 + x30 + x12 * x29));
+    let upright_36 = u6 * upright_24;
+    let upright_37 = id22 + upright_1 * upright_24.powi(2i32)
+        + upright_8 * upright_23.powi(2i32);
+    let upright_38 = 1.0 / upright_37;
+    let upright_39 = ig22 * upright_23 * upright_38;
+    let upright_40 = ie33 + if11 + ig11 + me * x6.powi(2i32) + d3.powi(2i32) * x12;
+    let upright_41 = upright_40 + upright_26 * upright_30 + upright_30 * x39;
+    let upright_42 = upright_41 - upright_22 * upright_31.powi(2i32);
+    let i1 = 1.0 / upright_42;
+    let upright_44 = ig22 - upright_37 * upright_39.powi(2i32);
+    let upright_45 = x14;
+    let upright_49 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_57 = -(upright_21 * upright_49);
+    let upright_59 = x32;
+    let upright_64 = -(upright_21 * upright_59);
+    let upright_67 = g * (x15 + x16 + x35 + mf * x34 + mg * x34);
+    let upright_68 = upright_67 + upright_35 * upright_57;
+    let upright_71 = g * x14;
+    let upright_72 = upright_71 + upright_35 * upright_64 - upright_31 * upright_68;
     let upright_73 = upright_72 * i1;
-    let upright_74 = upright_68 * i0 - upright_35 * upright_73;
-    let upright_80 = x31;
+    let upright_74 = upright_68 * i0 - upright_31 * upright_73;
+    let upright_80 = x32;
     let pr6 = rf * x0;
     let upright_84 = pr6;
-    let upright_85 = upright_19 * upright_84;
-    let upright_88 = -(upright_24 * upright_80);
+    let upright_85 = upright_16 * upright_84;
+    let upright_88 = -(upright_21 * upright_80);
     let upright_89 = -(rr * upright_85);
-    let upright_90 = upright_21 * upright_89;
+    let upright_90 = upright_18 * upright_89;
     let upright_94 = x7 - rf * x1.powi(2i32);
-    let upright_100 = -(upright_24 * upright_94);
+    let upright_100 = -(upright_21 * upright_94);
     let upright_104 = u6 * upright_90;
-    let pr0 = if22 * upright_36;
-    let x47 = x1 * pr0;
-    let pr1 = ig22 * x43;
-    let x48 = x1 * pr1;
+    let pr0 = if22 * upright_34;
+    let x41 = x1 * pr0;
+    let pr1 = ig22 * x40;
+    let x42 = x1 * pr1;
     let pr2 = u6 * id22;
-    let x49 = x1 * pr2 + x47 + x48;
-    let x50 = x0 * x49;
-    let x51 = x0 * pr0;
-    let x52 = x0 * pr1;
+    let x43 = x1 * pr2 + x41 + x42;
+    let x44 = x0 * x43;
+    let x45 = x0 * pr0;
+    let x46 = x0 * pr1;
     let pr5 = x0 * x1;
-    let x53 = x50 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
-    let upright_105 = upright_104 * x53;
-    let x54 = x0 * pr2 + x51 + x52;
-    let x55 = x0 * x54;
-    let x56 = x1 * x49 + x55;
-    let upright_106 = upright_104 * x56 + g * (x28 + d3 * mf + d3 * mg);
-    let x57 = -(upright_38 * upright_104);
-    let upright_107 = x57;
-    let upright_108 = -upright_107;
-    let upright_109 = x57;
-    let upright_110 = -upright_109;
-    let upright_111 = -(upright_108 - upright_110);
-    let upright_112 = upright_21 * upright_111;
-    let upright_113 = upright_22 * upright_105 + upright_106 + upright_37 * upright_88
-        - x38 * upright_112 - x37 * upright_108;
-    let x58 = x47 + x48;
-    let upright_116 = upright_104 * x58 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
-    let upright_117 = upright_34 * upright_105 + upright_116 + upright_37 * upright_100
-        - x42 * upright_112 - x41 * upright_108 - upright_35 * upright_113;
+    let x47 = x44 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_105 = upright_104 * x47;
+    let x48 = x0 * pr2 + x45 + x46;
+    let x49 = x0 * x48;
+    let x50 = x1 * x43 + x49;
+    let upright_106 = upright_104 * x50 + g * (x13 + d3 * mf + d3 * mg);
+    let x51 = -(upright_36 * upright_104);
+    let upright_107 = x51;
+    let upright_108 = x51;
+    let upright_109 = -upright_108;
+    let upright_110 = upright_107 + upright_109;
+    let upright_111 = upright_18 * upright_110;
+    let upright_112 = -upright_107;
+    let x52 = upright_33 + upright_19 * upright_32;
+    let upright_113 = upright_19 * upright_105 + upright_106 + upright_35 * upright_88
+        - x37 * upright_111 - upright_112 * x52;
+    let x53 = x41 + x42;
+    let upright_116 = upright_104 * x53 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+    let x54 = upright_45 + upright_30 * upright_32;
+    let upright_117 = upright_30 * upright_105 + upright_116 + upright_35 * upright_100
+        - x39 * upright_111 - upright_112 * x54 - upright_31 * upright_113;
     let upright_118 = upright_117 * i1;
-    let upright_119 = upright_113 * i0 - upright_35 * upright_118;
-    let upright_120 = -(x55 - upright_22 * x53 + x1.powi(2i32) * pr2
+    let upright_119 = upright_113 * i0 - upright_31 * upright_118;
+    let upright_120 = -(x49 - upright_19 * x47 + x1.powi(2i32) * pr2
         + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_121 = x50 + upright_22 * x56 - x1 * x54;
-    let x59 = -(upright_22 * upright_38);
-    let upright_122 = x59;
-    let upright_123 = -upright_122;
-    let upright_124 = x59;
-    let upright_125 = -upright_124;
-    let upright_126 = -(upright_123 - upright_125);
-    let upright_127 = upright_21 * upright_126;
-    let upright_128 = upright_22 * upright_120 + upright_121 - x38 * upright_127
-        - x37 * upright_123;
-    let upright_129 = -(x51 + x52 - upright_22 * x58);
-    let upright_130 = upright_34 * upright_120 + upright_129 - x42 * upright_127
-        - x41 * upright_123 - upright_35 * upright_128;
+    let upright_121 = x44 + upright_19 * x50 - x1 * x48;
+    let x55 = -(upright_19 * upright_36);
+    let upright_122 = x55;
+    let upright_123 = x55;
+    let upright_124 = -upright_123;
+    let upright_125 = upright_122 + upright_124;
+    let upright_126 = upright_18 * upright_125;
+    let upright_127 = -upright_122;
+    let upright_128 = upright_19 * upright_120 + upright_121 - x37 * upright_126
+        - x52 * upright_127;
+    let upright_129 = -(x45 + x46 - upright_19 * x53);
+    let upright_130 = upright_30 * upright_120 + upright_129 - x39 * upright_126
+        - x54 * upright_127 - upright_31 * upright_128;
     let upright_131 = upright_130 * i1;
-    let upright_132 = upright_128 * i0 - upright_35 * upright_131;
-    let upright_133 = -(x47 + x48 - upright_34 * x53);
-    let upright_134 = upright_34 * x56 + x0 * (pr0 + pr1);
-    let pr11 = upright_34 * upright_38;
+    let upright_132 = upright_128 * i0 - upright_31 * upright_131;
+    let upright_133 = -(x41 + x42 - upright_30 * x47);
+    let upright_134 = upright_30 * x50 + x0 * (pr0 + pr1);
+    let pr11 = upright_30 * upright_36;
     let upright_135 = -pr11;
-    let upright_136 = -upright_135;
-    let upright_137 = -(pr11 - upright_36 * pr6);
-    let upright_138 = -upright_137;
-    let upright_139 = -(upright_136 - upright_138);
-    let upright_140 = upright_21 * upright_139;
-    let upright_141 = upright_22 * upright_133 + upright_134 - x38 * upright_140
-        - x37 * upright_136;
-    let upright_142 = upright_34 * x58;
-    let upright_143 = upright_34 * upright_133 + upright_142 - x42 * upright_140
-        - x41 * upright_136 - upright_35 * upright_141;
+    let upright_136 = -(pr11 - upright_34 * pr6);
+    let upright_137 = -upright_136;
+    let upright_138 = upright_135 + upright_137;
+    let upright_139 = upright_18 * upright_138;
+    let upright_140 = -upright_135;
+    let upright_141 = upright_19 * upright_133 + upright_134 - x37 * upright_139
+        - x52 * upright_140;
+    let upright_142 = upright_30 * x53;
+    let upright_143 = upright_30 * upright_133 + upright_142 - x39 * upright_139
+        - x54 * upright_140 - upright_31 * upright_141;
     let upright_144 = upright_143 * i1;
-    let upright_145 = upright_141 * i0 - upright_35 * upright_144;
-    let upright_146 = -upright_35;
+    let upright_145 = upright_141 * i0 - upright_31 * upright_144;
+    let upright_146 = -upright_31;
     let upright_147 = upright_146 * i1;
-    let upright_148 = x40 - upright_35 * upright_147;
+    let upright_148 = x38 - upright_31 * upright_147;
     let upright_149 = i1;
-    let upright_150 = -(upright_35 * upright_149);
+    let upright_150 = -(upright_31 * upright_149);
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 1.0;
@@ -7566,64 +7435,20 @@ pub fn upright_linear(
     b_r[5usize] = upright_150;
     b_r[6usize] = upright_147;
     b_r[7usize] = upright_149;
-    pivots[0usize] = upright_12;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_20;
-    pivots[5usize] = upright_25;
-    pivots[6usize] = upright_39;
-    pivots[7usize] = upright_43;
-    pivots[8usize] = upright_45;
-    pivots[9usize] = x39;
-    pivots[10usize] = x44;
-    pivots[11usize] = upright_42 + x45 + x46;
-    pivots[12usize] = ig22;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_12;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 1.0;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 1.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 1.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = upright_15;
-    b[32usize] = 0.0;
-    b[33usize] = 0.0;
-    b[34usize] = rf;
-    b[35usize] = 0.0;
-    b[36usize] = 0.0;
-    b[37usize] = 1.0;
-    b[38usize] = upright_20;
-    b[39usize] = upright_17;
-    b[40usize] = 0.0;
-    b[41usize] = 0.0;
-    b[42usize] = upright_32;
-    b[43usize] = 0.0;
-    b[44usize] = 0.0;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_14]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_17,
+            [1.0, upright_9, upright_28],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_22, upright_37, upright_42, upright_44],
+            [upright_22, upright_37, upright_41, ig22],
+        ),
+    ])
 }
 /// The `gyro` model: The Whipple bicycle with a flywheel spinning in the front wheel, the GyroBike (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -7825,21 +7650,14 @@ impl Model for Gyro {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 13usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -7907,21 +7725,14 @@ impl Model for Gyro {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 13usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

@@ -513,13 +513,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("outputs", 800usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 7866usize),
+        ("dynamics_jacobian", 7868usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1881usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 2775usize),
-        ("upright_linear", 624usize),
+        ("state_accelerations", 2497usize),
+        ("upright_linear", 619usize),
     ],
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
@@ -1158,185 +1158,183 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x57 = mc + md + me + mf + mg_gyro + mg_lean;
     let x58 = x50 + x51;
     let x59 = if22 + ig22_gyro;
-    let x60 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
-    let pr33 = x6 * x29;
-    let x61 = d1 + pr33;
-    let x62 = x5 * x28 + x4 * x61;
-    let x63 = x12 + x3 * (rr + x13 - x14);
-    let x64 = x0 * x63 + x1 * x34;
-    let x65 = d4 * x24;
+    let x60 = x29 * pr7 - x29 * pr32;
+    let x61 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x62 = x12 + x3 * (rr + x13 - x14);
+    let x63 = d4 * x24;
     let pr23 = x2 * x18;
     let pr29 = x3 * x17;
-    let x66 = x3 * (rr - x39 - x65) - l6 * (pr23 + x24 * pr29);
-    let pr5 = x17 * x25;
-    let x67 = l5 * x24 - l6 * pr5 - d4 * x25;
-    let pr12 = rr * md;
-    let x68 = -(pr1 * pr12 + mc * (x1 * x19 + x23 * pr1) + me * (x0 * x60 + x1 * x62)
-        + mf * x64 + mg_gyro * x64 + mg_lean * (x0 * x66 + x1 * x67));
-    let x69 = x5 * x61;
-    let x70 = rr - x30 + x69;
-    let pr25 = x2 * x70;
-    let x71 = x29 * pr0 - pr25;
-    let x72 = rr - x14 + x32;
-    let pr17 = d3 * pr0;
-    let pr26 = x2 * x72;
-    let x73 = pr17 - pr26;
+    let x64 = x3 * (rr - x39 - x63) - l6 * (pr23 + x24 * pr29);
+    let pr33 = x6 * x29;
+    let x65 = d1 + pr33;
+    let x66 = x5 * x65;
+    let x67 = x30 - x66;
     let pr34 = l6 * x17;
-    let x74 = rr - x39 - x65 - x24 * pr34;
+    let x68 = d4 + pr34;
+    let x69 = l5 * x16 + x15 * x68;
+    let x70 = l5 * x15 - x16 * x68;
+    let x71 = x4 * x69 - x5 * x70;
+    let x72 = mf + mg_gyro;
+    let x73 = x5 * x28 + x4 * x65;
+    let pr5 = x17 * x25;
+    let x74 = l5 * x24 - l6 * pr5 - d4 * x25;
+    let x75 = rr - x30 + x66;
+    let pr25 = x2 * x75;
+    let x76 = pr25 - x29 * pr0;
+    let x77 = rr - x14 + x32;
+    let pr17 = d3 * pr0;
+    let pr26 = x2 * x77;
+    let x78 = pr17 - pr26;
+    let x79 = rr - x39 - x63 - x24 * pr34;
     let pr8 = x3 * x18;
     let pr35 = l6 * pr8;
-    let pr27 = x2 * x74;
-    let x75 = pr35 + pr27;
+    let pr27 = x2 * x79;
+    let x80 = pr35 + pr27;
     let pr18 = mc * x23;
-    let x76 = pr18 + pr12;
-    let x77 = mf + mg_gyro;
-    let pr40 = x73 * x77;
-    let pr20 = me * x71;
-    let pr36 = mg_lean * x75;
-    let pr28 = x2 * x76;
-    let x78 = x1 * pr40 + x1 * pr20 - x1 * pr36 - x1 * pr28;
-    let x79 = x30 - x69;
-    let x80 = d4 + pr34;
-    let x81 = l5 * x16 + x15 * x80;
-    let x82 = l5 * x15 - x16 * x80;
-    let x83 = x4 * x81 - x5 * x82;
-    let x84 = x5 * x81 + x4 * x82;
-    let x85 = mc * (x0 * x22 - x19 * pr2) + mf * x35 + mg_gyro * x35
-        + me * (x0 * x79 - x62 * pr2) + mg_lean * (x0 * x83 - x84 * pr2);
-    let x86 = x29 * pr32 - x29 * pr7;
-    let pr21 = x0 * pr3;
-    let pr6 = d3 * x77;
-    let x87 = -(me * (x29 * pr21 - x1 * x86) + (pr21 + x1 * x10) * pr6);
+    let pr12 = rr * md;
+    let x81 = pr18 + pr12;
+    let x82 = x5 * x69 + x4 * x70;
     let pr14 = x2 * x17;
     let pr39 = x24 * pr8;
-    let x88 = pr14 - pr39;
+    let x83 = pr14 - pr39;
+    let x84 = x73.powi(2i32);
+    let x85 = x37 + x62.powi(2i32);
+    let x86 = x2 * (x40 - ic33 * x4);
+    let x87 = x41 - ic11 * x5;
+    let x88 = pr8 - x24 * pr14;
+    let x89 = ig31 * x88;
+    let x90 = x54 - x89;
+    let x91 = pr29 + x24 * pr23;
+    let x92 = ig31 * pr24 - ig33 * x88;
+    let x93 = if11 + ig11_gyro;
+    let x94 = x34 * pr26 - x34 * pr17;
+    let x95 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
+    let x96 = ie22 * x11 + x50 + x51;
+    let pr10 = x29 * x73;
     let pr9 = x18 * x25;
-    let pr4 = l6 * mg_lean;
-    let x89 = (x1 * x88 + x0 * pr9) * pr4;
-    let x90 = x0 * x34 - x1 * x63;
-    let x91 = -(pr2 * pr12 - mc * (x0 * x19 - x23 * pr2) - me * (x0 * x62 - x1 * x60)
-        - mf * x90 - mg_gyro * x90 - mg_lean * (x0 * x67 - x1 * x66));
-    let x92 = x0 * pr28 + x0 * pr36 - x0 * pr20 - x0 * pr40;
-    let x93 = mc * (x1 * x22 + x19 * pr1) + mf * x36 + mg_gyro * x36
-        + me * (x1 * x79 + x62 * pr1) + mg_lean * (x1 * x83 + x84 * pr1);
-    let pr22 = x1 * pr3;
-    let x94 = (x0 * x10 - pr22) * pr6 - me * (x29 * pr22 + x0 * x86);
-    let x95 = (x1 * pr9 - x0 * x88) * pr4;
-    let x96 = x62.powi(2i32);
-    let x97 = x37 + x63.powi(2i32);
-    let x98 = x2 * (x40 - ic33 * x4);
-    let x99 = x41 - ic11 * x5;
-    let x100 = pr8 - x24 * pr14;
-    let x101 = ig31 * x100;
-    let x102 = x54 - x101;
-    let x103 = pr29 + x24 * pr23;
-    let x104 = ig31 * pr24 - ig33 * x100;
-    let x105 = if11 + ig11_gyro;
-    let x106 = x34 * pr26 - x34 * pr17;
-    let x107 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
-    let x108 = ie22 * x11 + x50 + x51;
-    let pr10 = x29 * x62;
-    let pr37 = ig22_lean * x103;
-    let x109 = x2 * x19 * pr18 + x4 * (x2 * x99 + x6 * x107 + x105 * pr13 - x7 * x108)
-        + x5 * (x45 + x46 - x98) + me * (x62 * pr25 - pr0 * pr10) + mf * x106
-        + mg_gyro * x106 + mg_lean * (x67 * pr27 + x67 * pr35) + x24 * x102 - pr9 * pr37
-        - x104 * pr5;
-    let x110 = x3 * x34.powi(2i32) - x33 * x63;
-    let x111 = x6 * x108 + x7 * x107 + x3 * (ic22 + id22)
+    let pr37 = ig22_lean * x91;
+    let x97 = x2 * x19 * pr18 + x4 * (x2 * x87 + x6 * x95 + x93 * pr13 - x7 * x96)
+        + x5 * (x45 + x46 - x86) + me * (x73 * pr25 - pr0 * pr10) + mf * x94
+        + mg_gyro * x94 + mg_lean * (x74 * pr27 + x74 * pr35) + x24 * x90 - pr9 * pr37
+        - x92 * pr5;
+    let x98 = x3 * x34.powi(2i32) - x33 * x62;
+    let x99 = x6 * x96 + x7 * x95 + x3 * (ic22 + id22)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x62.powi(2i32) - x60 * x79) + mf * x110 + mg_gyro * x110
-        + x17 * pr37 - x18 * x104 - mg_lean * (x66 * x83 - x3 * x67 * x84);
-    let x112 = ie33 + if11 + ig11_gyro;
+        + me * (x3 * x73.powi(2i32) - x61 * x67) + mf * x98 + mg_gyro * x98 + x17 * pr37
+        - x18 * x92 - mg_lean * (x64 * x71 - x3 * x74 * x82);
+    let x100 = ie33 + if11 + ig11_gyro;
+    let pr6 = d3 * x72;
     let pr30 = x4 * x29;
-    let x113 = x45 + x112 * pr11 + (x7 * (x4 * x63 - x34 * pr15) + x34 * pr7) * pr6
-        + me * (x7 * (x60 * pr30 - pr10 * pr15) + pr7 * pr10);
-    let x114 = x54 - x101 + (x67 * pr39 - x67 * pr14 - x66 * pr9) * pr4;
-    let x115 = d3.powi(2i32) * x7.powi(2i32) + x72.powi(2i32);
-    let x116 = ig31 * pr5;
-    let x117 = ig33 * pr5;
-    let x118 = ie22 + if22 + ig22_gyro;
+    let x101 = x45 + x100 * pr11 + (x7 * (x4 * x62 - x34 * pr15) + x34 * pr7) * pr6
+        + me * (x7 * (x61 * pr30 - pr10 * pr15) + pr7 * pr10);
+    let pr4 = l6 * mg_lean;
+    let x102 = x54 - x89 + (x74 * pr39 - x74 * pr14 - x64 * pr9) * pr4;
+    let x103 = d3.powi(2i32) * x7.powi(2i32) + x77.powi(2i32);
+    let x104 = ig31 * pr5;
+    let x105 = ig33 * pr5;
+    let x106 = ie22 + if22 + ig22_gyro;
     let pr19 = me * x7;
-    let x119 = x7
+    let x107 = x7
         * (x47 + x48 - d3 * (mf * x34 + mg_gyro * x34)
             - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr16) - pr10 * pr19
-        - ig22_lean * x18 * pr5 - x18 * (x56 - x117 - x84 * pr4);
+        - ig22_lean * x18 * pr5 - x18 * (x56 - x105 - x82 * pr4);
     let pr31 = x5 * x7.powi(2i32);
-    let x120 = x49 + x5 * x112 + (d3 * pr31 + x6 * x72) * pr6
-        + me * (x70 * pr33 + x29.powi(2i32) * pr31);
-    let x121 = -(x59 * pr3);
-    let x122 = x55 - x116 + (l6 * x18.powi(2i32) * x24 - x17 * x74) * pr4;
-    let x123 = ie31 * x7 - (x79 * pr30 + x5 * pr10) * pr19
+    let x108 = x49 + x5 * x100 + (d3 * pr31 + x6 * x77) * pr6
+        + me * (x75 * pr33 + x29.powi(2i32) * pr31);
+    let x109 = -(x59 * pr3);
+    let x110 = x55 - x104 + (l6 * x18.powi(2i32) * x24 - x17 * x79) * pr4;
+    let x111 = ie31 * x7 - (x67 * pr30 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr6;
-    let x124 = x6 * x59;
-    let x125 = -(ig31 * x18 - (x83 * pr9 + x18 * x24 * x84) * pr4);
+    let x112 = x6 * x59;
+    let x113 = -(ig31 * x18 - (x71 * pr9 + x18 * x24 * x82) * pr4);
+    let x114 = x1 * x34 + x0 * x62;
+    let x115 = -(pr1 * pr12 + mc * (x1 * x19 + x23 * pr1) + me * (x0 * x61 + x1 * x73)
+        + mf * x114 + mg_gyro * x114 + mg_lean * (x0 * x64 + x1 * x74));
+    let pr40 = x72 * x78;
+    let pr36 = mg_lean * x80;
+    let pr20 = me * x76;
+    let pr28 = x2 * x81;
+    let x116 = x1 * pr40 - x1 * pr36 - x1 * pr20 - x1 * pr28;
+    let x117 = mc * (x0 * x22 - x19 * pr2) + mf * x35 + mg_gyro * x35
+        + me * (x0 * x67 - x73 * pr2) + mg_lean * (x0 * x71 - x82 * pr2);
+    let pr21 = x0 * pr3;
+    let x118 = -(me * (x29 * pr21 + x1 * x60) + (pr21 + x1 * x10) * pr6);
+    let x119 = (x1 * x83 + x0 * pr9) * pr4;
+    let x120 = x0 * x34 - x1 * x62;
+    let x121 = -(pr2 * pr12 - mc * (x0 * x19 - x23 * pr2) - me * (x0 * x73 - x1 * x61)
+        - mf * x120 - mg_gyro * x120 - mg_lean * (x0 * x74 - x1 * x64));
+    let x122 = x0 * pr28 + x0 * pr20 + x0 * pr36 - x0 * pr40;
+    let x123 = mc * (x1 * x22 + x19 * pr1) + mf * x36 + mg_gyro * x36
+        + me * (x1 * x67 + x73 * pr1) + mg_lean * (x1 * x71 + x82 * pr1);
+    let pr22 = x1 * pr3;
+    let x124 = (x0 * x10 - pr22) * pr6 - me * (x29 * pr22 - x0 * x60);
+    let x125 = (x1 * pr9 - x0 * x83) * pr4;
     m[0usize] = x57;
     m[1usize] = 0.0;
-    m[2usize] = x68;
-    m[3usize] = x78;
-    m[4usize] = x85;
+    m[2usize] = x115;
+    m[3usize] = x116;
+    m[4usize] = x117;
     m[5usize] = 0.0;
-    m[6usize] = x87;
+    m[6usize] = x118;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x89;
+    m[9usize] = x119;
     m[10usize] = 0.0;
     m[11usize] = x57;
-    m[12usize] = x91;
-    m[13usize] = x92;
-    m[14usize] = x93;
+    m[12usize] = x121;
+    m[13usize] = x122;
+    m[14usize] = x123;
     m[15usize] = 0.0;
-    m[16usize] = x94;
+    m[16usize] = x124;
     m[17usize] = 0.0;
     m[18usize] = 0.0;
-    m[19usize] = x95;
-    m[20usize] = x68;
-    m[21usize] = x91;
+    m[19usize] = x125;
+    m[20usize] = x115;
+    m[21usize] = x121;
     m[22usize] = x9 * (x43 + x44) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
-        + x2
-            * (x4 * (x45 + x46 - x98 + x105 * pr11) - x99 * pr13 + id11 * x2
-                + x25 * x102) + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x60.powi(2i32) + x96)
-        + mf * x97 + mg_gyro * x97 + mg_lean * (x66.powi(2i32) + x67.powi(2i32))
-        + ig22_lean * x103.powi(2i32) - x100 * x104;
-    m[23usize] = x109;
-    m[24usize] = x111;
+        + x2 * (x4 * (x45 + x46 - x86 + x93 * pr11) - x87 * pr13 + id11 * x2 + x25 * x90)
+        + x3.powi(2i32) * (ic22 + id22 + x27)
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x61.powi(2i32) + x84)
+        + mf * x85 + mg_gyro * x85 + mg_lean * (x64.powi(2i32) + x74.powi(2i32))
+        + ig22_lean * x91.powi(2i32) - x88 * x92;
+    m[23usize] = x97;
+    m[24usize] = x99;
     m[25usize] = x42;
-    m[26usize] = x113;
+    m[26usize] = x101;
     m[27usize] = x58;
     m[28usize] = x51;
-    m[29usize] = x114;
-    m[30usize] = x78;
-    m[31usize] = x92;
-    m[32usize] = x109;
+    m[29usize] = x102;
+    m[30usize] = x116;
+    m[31usize] = x122;
+    m[32usize] = x97;
     let pr38 = x18.powi(2i32) * x25.powi(2i32);
     m[33usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
-            * (ic11 * x4 + x40 + x4 * (x7.powi(2i32) * x118 + x6.powi(2i32) * x105)
-                + x6 * (x47 + x48))
-        + x5 * (x41 + ic33 * x5 + x49 + ie33 * x5 + x5 * x105)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x70.powi(2i32)) + mf * x115
-        + mg_gyro * x115 + mg_lean * (l6.powi(2i32) * x18.powi(2i32) + x74.powi(2i32))
-        + x24 * (x55 - x116) + ig22_lean * pr38 - (x56 - x117) * pr5;
-    m[34usize] = x119;
+            * (ic11 * x4 + x40 + x4 * (x7.powi(2i32) * x106 + x6.powi(2i32) * x93)
+                + x6 * (x47 + x48)) + x5 * (x41 + ic33 * x5 + x49 + ie33 * x5 + x5 * x93)
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x75.powi(2i32)) + mf * x103
+        + mg_gyro * x103 + mg_lean * (l6.powi(2i32) * x18.powi(2i32) + x79.powi(2i32))
+        + x24 * (x55 - x104) + ig22_lean * pr38 - (x56 - x105) * pr5;
+    m[34usize] = x107;
     m[35usize] = 0.0;
-    m[36usize] = x120;
-    m[37usize] = x121;
+    m[36usize] = x108;
+    m[37usize] = x109;
     m[38usize] = x52;
-    m[39usize] = x122;
-    m[40usize] = x85;
-    m[41usize] = x93;
-    m[42usize] = x111;
-    m[43usize] = x119;
+    m[39usize] = x110;
+    m[40usize] = x117;
+    m[41usize] = x123;
+    m[42usize] = x99;
+    m[43usize] = x107;
     m[44usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * x38 + mg_gyro * x38
-        + ig22_lean * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x118
-        + x7.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x96 + x79.powi(2i32))
-        + mg_lean * (x83.powi(2i32) + x84.powi(2i32));
+        + ig22_lean * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x106
+        + x7.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x84 + x67.powi(2i32))
+        + mg_lean * (x71.powi(2i32) + x82.powi(2i32));
     m[45usize] = id22;
-    m[46usize] = x123;
-    m[47usize] = x124;
+    m[46usize] = x111;
+    m[47usize] = x112;
     m[48usize] = x53;
-    m[49usize] = x125;
+    m[49usize] = x113;
     m[50usize] = 0.0;
     m[51usize] = 0.0;
     m[52usize] = x42;
@@ -1347,21 +1345,21 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[57usize] = 0.0;
     m[58usize] = 0.0;
     m[59usize] = 0.0;
-    m[60usize] = x87;
-    m[61usize] = x94;
-    m[62usize] = x113;
-    m[63usize] = x120;
-    m[64usize] = x123;
+    m[60usize] = x118;
+    m[61usize] = x124;
+    m[62usize] = x101;
+    m[63usize] = x108;
+    m[64usize] = x111;
     m[65usize] = 0.0;
-    m[66usize] = ie33 + if11 + ig11_gyro + me * x29.powi(2i32) + d3.powi(2i32) * x77;
+    m[66usize] = ie33 + if11 + ig11_gyro + me * x29.powi(2i32) + d3.powi(2i32) * x72;
     m[67usize] = 0.0;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = 0.0;
     m[71usize] = 0.0;
     m[72usize] = x58;
-    m[73usize] = x121;
-    m[74usize] = x124;
+    m[73usize] = x109;
+    m[74usize] = x112;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = x59;
@@ -1377,11 +1375,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     m[87usize] = ig22_gyro;
     m[88usize] = ig22_gyro;
     m[89usize] = 0.0;
-    m[90usize] = x89;
-    m[91usize] = x95;
-    m[92usize] = x114;
-    m[93usize] = x122;
-    m[94usize] = x125;
+    m[90usize] = x119;
+    m[91usize] = x125;
+    m[92usize] = x102;
+    m[93usize] = x110;
+    m[94usize] = x113;
     m[95usize] = 0.0;
     m[96usize] = 0.0;
     m[97usize] = 0.0;
@@ -1576,278 +1574,278 @@ pub fn forcing(
     let x98 = x69 * pr56;
     let x99 = x67 * pr56;
     let x100 = u10 + x27 * pr3 + u4 * x26;
-    let pr19 = x6 * x34;
-    let x101 = d1 + pr19;
-    let x102 = x5 * x33 + x4 * x101;
-    let x103 = rr + x15 - x16;
-    let x104 = x3 * x103;
-    let x105 = x14 + x104;
+    let x101 = rr + x15 - x16;
+    let x102 = x3 * x101;
+    let x103 = x14 + x102;
     let pr14 = x19 * x26;
-    let x106 = x2 * x20 + x3 * pr14;
+    let x104 = x2 * x20 + x3 * pr14;
     let pr61 = d4 * x26;
-    let x107 = pr61;
-    let x108 = l6 * x106;
-    let x109 = l5 * x26 - x27 * pr5 - d4 * x27;
-    let x110 = x5 * x101;
-    let x111 = rr - x35 + x110;
-    let x112 = rr - x16 + x38;
-    let x113 = rr - x42 - x107 - x26 * pr5;
-    let x114 = mf + mg_gyro;
-    let x115 = d4 + pr5;
-    let x116 = x44 + x17 * x115;
-    let x117 = x43 - x18 * x115;
-    let x118 = x5 * x116 + x4 * x117;
+    let x105 = pr61;
+    let x106 = l6 * x104;
+    let pr19 = x6 * x34;
+    let x107 = d1 + pr19;
+    let x108 = x5 * x107;
+    let x109 = d4 + pr5;
+    let x110 = x44 + x17 * x109;
+    let x111 = x43 - x18 * x109;
+    let x112 = mf + mg_gyro;
+    let x113 = x5 * x33 + x4 * x107;
+    let x114 = l5 * x26 - x27 * pr5 - d4 * x27;
+    let x115 = rr - x35 + x108;
+    let x116 = rr - x16 + x38;
+    let x117 = rr - x42 - x105 - x26 * pr5;
+    let x118 = x5 * x110 + x4 * x111;
     let pr44 = x2 * x19;
     let pr8 = x20 * x26;
     let x119 = pr44 - x3 * pr8;
     let x120 = x3 * x20 - x2 * pr14;
     let x121 = x3 * x19 + x2 * pr8;
-    let x122 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x123 = u4.powi(2i32) * x25 + x122 * pr9 - u5.powi(2i32) * x24;
     let pr17 = u5 * x3;
     let pr1 = u4 * x2;
-    let x124 = u3
+    let x122 = u3
         * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
         + u5.powi(2i32) * x21;
-    let x125 = 2.0 * (u4 * u5 * x21) - x122 * pr3;
-    let pr52 = x3 * x123;
-    let x126 = pr52 - x2 * x125;
-    let x127 = u3.powi(2i32) + u4.powi(2i32);
-    let x128 = rr - x16 - x31 + x32 + x38;
-    let x129 = u7 * d3 + u7 * x34;
-    let x130 = u5 * x39;
-    let pr26 = u7 * x4;
+    let x123 = u7 * x5;
+    let x124 = u4 + x123;
     let pr0 = u5 * x4;
-    let x131 = l3 * x7 * pr26 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr11 + x104)
-        - x33 * pr0 + x101 * pr2 + x4 * x7 * x129 - x130;
+    let x125 = x6 * pr0 - x7 * x124;
+    let x126 = x3 * x125;
+    let x127 = u7 + x49;
+    let x128 = x127 * pr29;
+    let x129 = x126 + x128;
+    let x130 = rr - x16 - x31 + x32 + x38;
+    let x131 = x33 * pr2;
+    let x132 = x107 * pr0;
     let pr12 = x7 * x34;
-    let x132 = u5 * x33 - 2.0 * (u7 * pr12);
-    let x133 = u5.powi(2i32) * x101 + u7.powi(2i32) * pr19;
-    let x134 = u4 * (u4 * x128 + 2.0 * (u7 * pr19)) + x5 * x133 + x131 * pr9
-        - x132 * pr0;
-    let x135 = u7 * x5;
-    let x136 = u4 + x135;
-    let x137 = x6 * pr0 - x7 * x136;
-    let x138 = x3 * x137;
-    let x139 = u7 + x49;
-    let x140 = x139 * pr29;
-    let x141 = x138 + x140;
-    let x142 = x33 * pr2;
-    let x143 = x101 * pr0;
-    let x144 = x103 * pr1;
-    let x145 = (d1 * x4 + x13) * pr17;
+    let x133 = u5 * x33 - 2.0 * (u7 * pr12);
+    let x134 = x101 * pr1;
+    let x135 = (d1 * x4 + x13) * pr17;
+    let x136 = u5.powi(2i32) * x107 + u7.powi(2i32) * pr19;
     let pr21 = u4 * x3;
     let pr35 = u7 * x10;
-    let x146 = u3
-        * (l3 * x141 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
-            + x128 * pr1 - pr12 * pr21 + x3 * (x142 + x143) + x144 + x145 + d3 * x141
-            + x34 * pr35) + x4 * x133 + x132 * pr2;
-    let x147 = u5 * x41;
-    let x148 = x131 * pr3 + u7.powi(2i32) * pr12
-        + u4
-            * (u7 * l3 * pr18 + u4 * pr12 - x142 - x143 - u5 * (x28 + x29) - x147
-                + x129 * pr18);
-    let pr53 = x3 * x134;
-    let x149 = pr53 + x2 * x148;
+    let x137 = u3
+        * (l3 * x129 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
+            + x130 * pr1 - pr12 * pr21 + x3 * (x131 + x132) + x134 + x135 + d3 * x129
+            + x34 * pr35) + x4 * x136 + x133 * pr2;
+    let x138 = x37 * pr0;
     let pr7 = d3 * x7;
-    let x150 = d2 * pr0 - 2.0 * (pr7 * pr26) + x130 - u3 * x105 - x37 * pr2;
-    let x151 = u5 * d2 - 2.0 * (u7 * pr7);
-    let x152 = u7.powi(2i32) * pr28 + u5.powi(2i32) * x37;
-    let x153 = u4 * (2.0 * (u7 * pr28) + u4 * x112) + x5 * x152 - x150 * pr9
-        - x151 * pr0;
-    let x154 = x37 * pr0;
-    let x155 = x4 * x152 + x151 * pr2
+    let x139 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x140 = u7.powi(2i32) * pr28 + u5.powi(2i32) * x37;
+    let x141 = x4 * x140 + x139 * pr2
         - u3
-            * (pr7 * pr21 - x144 - x145 - u3 * x41 - x112 * pr1 - x3 * (x36 + x154)
-                - d3 * (x138 + x140 + pr35));
-    let x156 = u7.powi(2i32) * pr7 - u4 * (x36 + x147 + x154 - (u4 + 2.0 * x135) * pr7)
-        - x150 * pr3;
-    let pr54 = x3 * x153;
-    let x157 = pr54 + x2 * x156;
-    let x158 = x1 * x157 - x0 * x155;
-    let x159 = u10 * pr8;
+            * (pr7 * pr21 - x134 - x135 - u3 * x41 - x116 * pr1 - x3 * (x36 + x138)
+                - d3 * (x126 + x128 + pr35));
+    let x142 = u10 * pr8;
     let pr15 = x19 * x27;
-    let x160 = u5 * pr15 - x159;
-    let x161 = x46 * pr0;
-    let x162 = x45 * pr2;
-    let x163 = u5 * pr14;
+    let x143 = u5 * pr15 - x142;
+    let x144 = x45 * pr2;
+    let x145 = x46 * pr0;
+    let pr13 = l6 * x20;
+    let pr59 = u10 * pr13;
+    let x146 = 2.0 * (x17 * pr59) - u5 * x46;
+    let x147 = 2.0 * (x18 * pr59) + u5 * x45;
+    let pr27 = rr * pr1;
+    let pr58 = u10 * l6;
+    let pr60 = u10.powi(2i32) * pr5;
+    let x148 = u3
+        * (pr27 + pr13 * pr21 - d4 * (x26 * pr1 + x27 * pr17)
+            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u10 * pr44 + x3 * x143 - u4 * x120)
+            + u3 * x114 + x117 * pr1 + x3 * (x144 - x145) - x119 * pr58) + x146 * pr0
+        + x147 * pr2 - x27 * pr60;
+    let x149 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
+    let x150 = 2.0 * (u4 * u5 * x21) - x149 * pr3;
+    let x151 = u4.powi(2i32) * x25 + x149 * pr9 - u5.powi(2i32) * x24;
+    let pr52 = x3 * x151;
+    let x152 = x2 * x150 - pr52;
+    let x153 = u3.powi(2i32) + u4.powi(2i32);
+    let x154 = u7 * d3 + u7 * x34;
+    let x155 = u5 * x39;
+    let pr26 = u7 * x4;
+    let x156 = l3 * x7 * pr26 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr11 + x102)
+        - x33 * pr0 + x107 * pr2 + x4 * x7 * x154 - x155;
+    let x157 = u5 * x41;
+    let x158 = x156 * pr3 + u7.powi(2i32) * pr12
+        + u4
+            * (u7 * l3 * pr18 + u4 * pr12 - x131 - x132 - u5 * (x28 + x29) - x157
+                + x154 * pr18);
+    let x159 = u4 * (u4 * x130 + 2.0 * (u7 * pr19)) + x5 * x136 + x156 * pr9
+        - x133 * pr0;
+    let pr53 = x3 * x159;
+    let x160 = pr53 + x2 * x158;
+    let x161 = d2 * pr0 - 2.0 * (pr7 * pr26) + x155 - u3 * x103 - x37 * pr2;
+    let x162 = u7.powi(2i32) * pr7 - u4 * (x36 + x138 + x157 - (u4 + 2.0 * x123) * pr7)
+        - x161 * pr3;
+    let x163 = u4 * (2.0 * (u7 * pr28) + u4 * x116) + x5 * x140 - x161 * pr9
+        - x139 * pr0;
+    let pr54 = x3 * x163;
+    let x164 = pr54 + x2 * x162;
+    let x165 = u5 * pr14;
     let pr6 = x20 * x27;
-    let x164 = u10 * pr6;
+    let x166 = u10 * pr6;
     let pr24 = u5 * x26;
     let pr25 = u5 * x27;
     let pr51 = x3 * x27;
-    let pr58 = u10 * l6;
-    let x165 = d4 * pr24 + l6 * (x163 + x164) + l5 * pr25
-        - u3 * (x12 - l5 * pr51 - x108 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr6 * pr58;
-    let pr13 = l6 * x20;
-    let x166 = u10.powi(2i32) * pr13
-        - u4 * (d4 * pr25 - l5 * pr24 + l6 * x160 + x161 - x162 - l6 * (x159 + u4 * x20))
-        + x165 * pr3;
-    let pr59 = u10 * pr13;
-    let x167 = 2.0 * (x17 * pr59) - u5 * x46;
-    let x168 = 2.0 * (x18 * pr59) + u5 * x45;
-    let pr27 = rr * pr1;
-    let pr60 = u10.powi(2i32) * pr5;
-    let x169 = u3
-        * (pr27 + pr13 * pr21 - d4 * (x26 * pr1 + x27 * pr17)
-            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u10 * pr44 + x3 * x160 - u4 * x120)
-            + u3 * x109 + x113 * pr1 - x3 * (x161 - x162) - x119 * pr58) + x167 * pr0
-        + x168 * pr2 - x27 * pr60;
-    let x170 = u4 * (2.0 * (u10 * pr5) - u4 * x113) + x165 * pr9 - x167 * pr2
-        + x168 * pr0 + x26 * pr60;
-    let pr55 = x3 * x170;
-    let pr48 = x2 * x166;
-    let x171 = pr55 + pr48;
+    let x167 = d4 * pr24 + l6 * (x165 + x166) + l5 * pr25
+        - u3 * (x12 - l5 * pr51 - x106 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr6 * pr58;
+    let x168 = u4 * (2.0 * (u10 * pr5) - u4 * x117) + x167 * pr9 - x146 * pr2
+        + x147 * pr0 + x26 * pr60;
+    let x169 = u10.powi(2i32) * pr13 + x167 * pr3
+        + u4
+            * (x144 - x145 - d4 * pr25 + l5 * pr24 - l6 * x143 + l6 * (x142 + u4 * x20));
+    let pr55 = x3 * x168;
+    let pr48 = x2 * x169;
+    let x170 = pr55 + pr48;
     let pr46 = x2 * x41;
-    let x172 = x105 * x155 - x41 * pr54 - x156 * pr46;
-    let x173 = x3 * x53;
-    let x174 = u4 + x5 * x51 - x4 * x50;
-    let x175 = u5 * x2;
-    let x176 = x2 * x52 - x173 + x175;
-    let x177 = x3 * x5 * x174;
-    let x178 = 2.0 * u5 + x47;
-    let x179 = x54 - u3 * (x4 * x176 - x177) - x178 * pr10;
-    let x180 = x174 * pr11;
-    let x181 = x55 - u3 * (x180 + x5 * x176) + x178 * pr4;
-    let x182 = ic11 * x179;
-    let x183 = ic31 * x181;
-    let x184 = u4 * x53 - x174 * pr3;
-    let x185 = x2 * x62 - x173 + x175;
-    let x186 = 2.0 * u5 + u6 + x47;
-    let x187 = id11 * (x54 - x186 * pr10 + u3 * (x177 - x4 * x185) + x51 * x62);
-    let x188 = x139 * pr30;
-    let x189 = x2 * x137;
-    let x190 = x4 * x78;
-    let x191 = x70 + x190;
-    let x192 = u5 * (2.0 * u7 + x48);
+    let x171 = x103 * x141 - x41 * pr54 - x162 * pr46;
+    let x172 = x3 * x53;
+    let x173 = u4 + x5 * x51 - x4 * x50;
+    let x174 = u5 * x2;
+    let x175 = x2 * x52 - x172 + x174;
+    let x176 = x3 * x5 * x173;
+    let x177 = 2.0 * u5 + x47;
+    let x178 = x54 - u3 * (x4 * x175 - x176) - x177 * pr10;
+    let x179 = x173 * pr11;
+    let x180 = x55 - u3 * (x179 + x5 * x175) + x177 * pr4;
+    let x181 = ic11 * x178;
+    let x182 = ic31 * x180;
+    let x183 = u4 * x53 - x173 * pr3;
+    let x184 = x2 * x62 - x172 + x174;
+    let x185 = 2.0 * u5 + u6 + x47;
+    let x186 = id11 * (x54 - x185 * pr10 + u3 * (x176 - x4 * x184) + x51 * x62);
+    let x187 = x127 * pr30;
+    let x188 = x2 * x125;
+    let x189 = x4 * x78;
+    let x190 = x70 + x189;
+    let x191 = u5 * (2.0 * u7 + x48);
     let pr20 = u3 * x4;
-    let x193 = x192 - (x71 + x72 - x73) * pr20 - (x74 + x75) * pr10;
-    let x194 = pr26;
-    let x195 = x76 - x5 * x78 + x194;
+    let x192 = x191 - (x71 + x72 - x73) * pr20 - (x74 + x75) * pr10;
+    let x193 = pr26;
+    let x194 = x76 - x5 * x78 + x193;
     let pr23 = u4 * x7;
-    let x196 = u7 * x68 - x6 * x193 - u3 * (x188 - x189 + x8 * x191) + x195 * pr23;
-    let x197 = u5 * x78 + u3 * ((u4 + x70 + x190) * pr11 + x5 * (x71 + x72 - x73 + x175))
+    let x195 = u7 * x68 - x6 * x192 - u3 * (x187 - x188 + x8 * x190) + x194 * pr23;
+    let x196 = u5 * x78 + u3 * ((u4 + x70 + x189) * pr11 + x5 * (x71 + x72 - x73 + x174))
         - (u5 + x74 + x75) * pr4;
-    let x198 = ie31 * x197;
-    let x199 = ie11 * x196;
-    let x200 = x2 * (x6 * x136 + x7 * pr0);
-    let x201 = x139 * pr49;
+    let x197 = ie31 * x196;
+    let x198 = ie11 * x195;
+    let x199 = x2 * (x6 * x124 + x7 * pr0);
+    let x200 = x127 * pr49;
     let pr22 = u4 * x6;
-    let x202 = ie22 * (x79 + u3 * (x200 - x201 + x10 * x191) - x195 * pr22 - x7 * x193);
-    let x203 = ie33 * x197;
-    let x204 = ie31 * x196;
-    let x205 = x4 * x91;
-    let x206 = x70 + x205;
-    let x207 = x192 - (x71 - x73 + x89) * pr20 - (x74 + x90) * pr10;
-    let x208 = x76 + x194 - x5 * x91;
-    let x209 = if11
-        * (u7 * x88 - x6 * x207 - u3 * (x188 - x189 + x8 * x206) + x208 * pr23
+    let x201 = ie22 * (x79 + u3 * (x199 - x200 + x10 * x190) - x194 * pr22 - x7 * x192);
+    let x202 = ie33 * x196;
+    let x203 = ie31 * x195;
+    let x204 = x4 * x91;
+    let x205 = x70 + x204;
+    let x206 = x191 - (x71 - x73 + x89) * pr20 - (x74 + x90) * pr10;
+    let x207 = x76 + x193 - x5 * x91;
+    let x208 = if11
+        * (u7 * x88 - x6 * x206 - u3 * (x187 - x188 + x8 * x205) + x207 * pr23
             - x69 * x88);
-    let x210 = x79 + u3 * (x200 - x201 + x10 * x206) - x208 * pr22 - x7 * x207;
-    let x211 = if11
-        * (u5 * x91 + u3 * ((u4 + x70 + x205) * pr11 + x5 * (x71 - x73 + x89 + x175))
+    let x209 = x79 + u3 * (x199 - x200 + x10 * x205) - x207 * pr22 - x7 * x206;
+    let x210 = if11
+        * (u5 * x91 + u3 * ((u4 + x70 + x204) * pr11 + x5 * (x71 - x73 + x89 + x174))
             - (u5 + x74 + x90) * pr4 + x67 * x88);
-    let x212 = x4 * x97;
-    let x213 = x70 + x212;
-    let x214 = x192 - (x71 - x73 + x95) * pr20 - (x74 + x96) * pr10;
-    let x215 = x76 + x194 - x5 * x97;
-    let x216 = ig11_gyro
-        * (u7 * x94 - x6 * x214 - u3 * (x188 - x189 + x8 * x213) + x215 * pr23
+    let x211 = x4 * x97;
+    let x212 = x70 + x211;
+    let x213 = x191 - (x71 - x73 + x95) * pr20 - (x74 + x96) * pr10;
+    let x214 = x76 + x193 - x5 * x97;
+    let x215 = ig11_gyro
+        * (u7 * x94 - x6 * x213 - u3 * (x187 - x188 + x8 * x212) + x214 * pr23
             - x69 * x94);
-    let x217 = x79 + u3 * (x200 - x201 + x10 * x213) - x215 * pr22 - x7 * x214;
-    let x218 = ig11_gyro
-        * (u5 * x97 + u3 * ((u4 + x70 + x212) * pr11 + x5 * (x71 - x73 + x95 + x175))
+    let x216 = x79 + u3 * (x199 - x200 + x10 * x212) - x214 * pr22 - x7 * x213;
+    let x217 = ig11_gyro
+        * (u5 * x97 + u3 * ((u4 + x70 + x211) * pr11 + x5 * (x71 - x73 + x95 + x174))
             - (u5 + x74 + x96) * pr4 + x67 * x94);
     let pr33 = u5 * x19;
-    let x219 = pr33 + u3 * x121 - u4 * pr6;
+    let x218 = pr33 + u3 * x121 - u4 * pr6;
     let pr34 = u5 * x20;
-    let x220 = pr34 + u3 * x120 + u4 * pr15;
-    let x221 = x100 * pr51 - x119 * x219 - x106 * x220;
-    let x222 = x26 * x100 + x220 * pr15 - x219 * pr6;
-    let x223 = x27 * x100 + x219 * pr8 - x220 * pr14;
-    let x224 = x19 * x219 + x20 * x220;
-    let x225 = x20 * x219 - x19 * x220;
-    let x226 = x18 * x100 + x17 * x225;
-    let x227 = x17 * x100 - x18 * x225;
-    let x228 = u10 + x18 * x226 + x17 * x227;
+    let x219 = pr34 + u3 * x120 + u4 * pr15;
+    let x220 = x100 * pr51 - x119 * x218 - x104 * x219;
+    let x221 = x26 * x100 + x219 * pr15 - x218 * pr6;
+    let x222 = x27 * x100 + x218 * pr8 - x219 * pr14;
+    let x223 = x19 * x218 + x20 * x219;
+    let x224 = x20 * x218 - x19 * x219;
+    let x225 = x18 * x100 + x17 * x224;
+    let x226 = x17 * x100 - x18 * x224;
+    let x227 = u10 + x18 * x225 + x17 * x226;
     let pr50 = x3 * u10;
-    let x229 = u4 * (x163 + x164 + x20 * x223 + x224 * pr14) + u10 * x219 - x228 * pr33
-        - u3 * (x19 * pr50 - x2 * x160 + u4 * x106 + x221 * pr15 + x106 * x222);
-    let x230 = u3 * (x3 * (u4 * x27 + x27 * x222) + x2 * pr24 - x26 * x221)
-        - u4 * (pr25 + x27 * x224) - u5 * (x17 * x226 - x18 * x227);
-    let x231 = ig31 * x100 - ig33 * x220;
-    let x232 = ig31 * x229;
-    let x233 = ig11_lean * x230;
-    let x234 = x219 * x231;
-    let pr62 = ig22_lean * x219;
-    let x235 = x220 * pr62;
-    let x236 = x232 - x233 + x234 + x235;
-    let x237 = ig11_lean * x100 - ig31 * x220;
-    let x238 = ig22_lean
-        * (u4 * (u5 * pr8 - u10 * pr15 + x224 * pr8 - x19 * x223) + u10 * x220
-            - x228 * pr34
+    let x228 = u4 * (x165 + x166 + x20 * x222 + x223 * pr14) + u10 * x218 - x227 * pr33
+        - u3 * (x19 * pr50 - x2 * x143 + u4 * x104 + x220 * pr15 + x104 * x221);
+    let x229 = u3 * (x3 * (u4 * x27 + x27 * x221) + x2 * pr24 - x26 * x220)
+        - u4 * (pr25 + x27 * x223) - u5 * (x17 * x225 - x18 * x226);
+    let x230 = ig31 * x100 - ig33 * x219;
+    let x231 = ig31 * x228;
+    let x232 = ig11_lean * x229;
+    let x233 = x218 * x230;
+    let pr62 = ig22_lean * x218;
+    let x234 = x219 * pr62;
+    let x235 = x231 - x232 + x233 + x234;
+    let x236 = ig11_lean * x100 - ig31 * x219;
+    let x237 = ig22_lean
+        * (u4 * (u5 * pr8 - u10 * pr15 + x223 * pr8 - x19 * x222) + u10 * x219
+            - x227 * pr34
             - u3
-                * (x20 * pr50 - u4 * x119 - x2 * (u5 * pr6 + u10 * pr14) - x119 * x222
-                    + x221 * pr6)) - x100 * x231 - x220 * x237;
-    let x239 = ig33 * x229 - ig31 * x230 + x100 * pr62 - x219 * x237;
-    let x240 = x52 * x56 + x50 * pr39 + x50 * pr40 - x86 + x87 - x93 - x99 - ic31 * x179
-        - ic33 * x181 - id11 * (x55 - u3 * (x180 + x5 * x185) + x186 * pr4 + x50 * x62)
-        + x203 + x204 + x211 + x218;
-    let x241 = id22 * x184;
-    let x242 = x153 * pr7 - x112 * x156;
-    let x243 = x2 * pr7 + x3 * x112;
-    let x244 = x82 - x83 - x92 - x98 - x198 - x199 - x209 - x216;
-    let pr43 = if22 * x210;
-    let x245 = pr43;
-    let pr57 = ig22_gyro * x217;
-    let x246 = pr57;
-    let x247 = x84 - x85 + x202 + x245 + x246;
-    let x248 = x39 * x155 + x41 * x153;
+                * (x20 * pr50 - u4 * x119 - x2 * (u5 * pr6 + u10 * pr14) - x119 * x221
+                    + x220 * pr6)) - x100 * x230 - x219 * x236;
+    let x238 = ig33 * x228 - ig31 * x229 + x100 * pr62 - x218 * x236;
+    let x239 = x52 * x56 + x50 * pr39 + x50 * pr40 - x86 + x87 - x93 - x99 - ic31 * x178
+        - ic33 * x180 - id11 * (x55 - u3 * (x179 + x5 * x184) + x185 * pr4 + x50 * x62)
+        + x202 + x203 + x210 + x217;
+    let x240 = id22 * x183;
+    let x241 = x163 * pr7 - x116 * x162;
+    let x242 = x2 * pr7 + x3 * x116;
+    let x243 = x82 - x83 - x92 - x98 - x197 - x198 - x208 - x215;
+    let pr43 = if22 * x209;
+    let x244 = pr43;
+    let pr57 = ig22_gyro * x216;
+    let x245 = pr57;
+    let x246 = x84 - x85 + x201 + x244 + x245;
+    let x247 = x39 * x141 + x41 * x163;
+    let x248 = x1 * x164 - x0 * x141;
     let pr32 = u3 * pr27;
-    let pr31 = x127 * pr16;
-    f[0usize] = -(mc * (x1 * x126 - x0 * x124) - md * (2.0 * (x0 * pr32) - x1 * pr31)
-        + me * (x1 * x149 - x0 * x146) + mf * x158 + mg_gyro * x158
-        - mg_lean * (x0 * x169 + x1 * x171));
-    f[1usize] = md * (2.0 * (x1 * pr32) + x0 * pr31) - mg_lean * (x0 * x171 - x1 * x169)
-        + mc * (x1 * x124 + x0 * x126) + me * (x1 * x146 + x0 * x149)
-        + x114 * (x1 * x155 + x0 * x157);
+    let pr31 = x153 * pr16;
+    f[0usize] = md * (2.0 * (x0 * pr32) - x1 * pr31) - me * (x1 * x160 - x0 * x137)
+        - mf * x248 - mg_gyro * x248 + mc * (x0 * x122 + x1 * x152)
+        + mg_lean * (x0 * x148 + x1 * x170);
+    f[1usize] = -(mc * (x0 * x152 - x1 * x122) - md * (2.0 * (x1 * pr32) + x0 * pr31)
+        + mg_lean * (x0 * x170 - x1 * x148) - me * (x1 * x137 + x0 * x160)
+        - x112 * (x1 * x141 + x0 * x164));
     let pr45 = x2 * x21;
-    let pr47 = x2 * x102;
+    let pr47 = x2 * x113;
     f[2usize] = -(x2
-        * (x27 * x236 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
-            - x5 * (x58 - x59 - x63 + x182 + x183 + x187) - x4 * x240)
-        + x3 * (x60 + x61 - ic22 * x184 - x241)
-        + mc * (x3 * x25 * x124 + x125 * pr45 - x21 * pr52)
-        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x146 - x102 * pr53 - x148 * pr47)
-        + mf * x172 + mg_gyro * x172
-        + mg_lean * ((x3 * (rr - x42 - x107) - x108) * x169 + x109 * pr55 + x109 * pr48)
-        + x9 * (x82 - x83 - x198 - x199) + x11 * (x84 - x85 + x202) + x11 * pr43
-        + x11 * pr57 + x121 * x238 - x9 * (x92 + x209) - x9 * (x98 + x216)
-        - x120 * x239);
+        * (x27 * x235 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
+            - x5 * (x58 - x59 - x63 + x181 + x182 + x186) - x4 * x239)
+        + x3 * (x60 + x61 - ic22 * x183 - x240)
+        + mc * (x3 * x25 * x122 + x150 * pr45 - x21 * pr52)
+        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x137 - x113 * pr53 - x158 * pr47)
+        + mf * x171 + mg_gyro * x171
+        + mg_lean * ((x3 * (rr - x42 - x105) - x106) * x148 + x114 * pr55 + x114 * pr48)
+        + x9 * (x82 - x83 - x197 - x198) + x11 * (x84 - x85 + x201) + x11 * pr43
+        + x11 * pr57 + x121 * x237 - x9 * (x92 + x208) - x9 * (x98 + x215)
+        - x120 * x238);
     let pr38 = mc * x25;
     let pr36 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (pr38 + pr36) + me * (x3 * x111 + x2 * pr12) + mf * x243
-                + mg_gyro * x243 - mg_lean * (x2 * pr13 - x3 * x113)) + x5 * x240
-        - x125 * pr38 - x2 * (u4.powi(2i32) * pr16 - pr31) * pr36
-        - me * (x134 * pr12 - x111 * x148) - mf * x242 - mg_gyro * x242
-        - mg_lean * (x170 * pr13 + x113 * x166) - x26 * x236 + x238 * pr6 + x239 * pr15
-        - x4 * (x58 - x59 - x63 + x182 + x183 + x187 - x7 * x247 + x6 * x244);
-    f[4usize] = -(x60 + x61 - (ic22 + id22) * x184 - mc * (x24 * x124 + x21 * x123)
-        - me * ((x35 - x110) * x146 + x102 * x134) - mf * x248 - mg_gyro * x248
-        - mg_lean * ((x4 * x116 - x5 * x117) * x169 - x118 * x170) + x19 * x238
-        - x20 * x239 + x7 * x244 + x6 * x247
-        + g * (mc * pr45 + me * pr47 + x2 * mg_lean * x118 + x114 * pr46));
-    f[5usize] = t6 + x241;
-    f[6usize] = t7 - x86 + x87 - x93 - x99 + x203 + x204 + x211 + x218
+            * (x3 * (pr38 + pr36) + me * (x3 * x115 + x2 * pr12) + mf * x242
+                + mg_gyro * x242 - mg_lean * (x2 * pr13 - x3 * x117)) + x5 * x239
+        - x150 * pr38 - x2 * (u4.powi(2i32) * pr16 - pr31) * pr36
+        - me * (x159 * pr12 - x115 * x158) - mf * x241 - mg_gyro * x241
+        - mg_lean * (x168 * pr13 + x117 * x169) - x26 * x235 + x237 * pr6 + x238 * pr15
+        - x4 * (x58 - x59 - x63 + x181 + x182 + x186 - x7 * x246 + x6 * x243);
+    f[4usize] = -(x60 + x61 - (ic22 + id22) * x183 - mc * (x24 * x122 + x21 * x151)
+        - me * ((x35 - x108) * x137 + x113 * x159) - mf * x247 - mg_gyro * x247
+        - mg_lean * ((x4 * x110 - x5 * x111) * x148 - x118 * x168) + x19 * x237
+        - x20 * x238 + x7 * x243 + x6 * x246
+        + g * (mc * pr45 + me * pr47 + x2 * mg_lean * x118 + x112 * pr46));
+    f[5usize] = t6 + x240;
+    f[6usize] = t7 - x86 + x87 - x93 - x99 + x202 + x203 + x210 + x217
         + g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x34)
-        - me * (x7 * (x4 * x34 * x146 + x5 * x34 * x134) - x148 * pr19)
-        - d3 * x114 * (x7 * (x4 * x155 + x5 * x153) - x6 * x156);
-    f[7usize] = -(x245 + x246);
-    f[8usize] = t9 - x246;
-    f[9usize] = t10 - q10 * k9 - u10 * c9 - x232 + x233 - x234 - x235
-        - mg_lean * (l6 * (x170 * pr8 - x169 * pr6 - x19 * x166) + g * l6 * x121);
+        - me * (x7 * (x4 * x34 * x137 + x5 * x34 * x159) - x158 * pr19)
+        - d3 * x112 * (x7 * (x4 * x141 + x5 * x163) - x6 * x162);
+    f[7usize] = -(x244 + x245);
+    f[8usize] = t9 - x245;
+    f[9usize] = t10 - q10 * k9 - u10 * c9 - x231 + x232 - x233 - x234
+        - mg_lean * (l6 * (x168 * pr8 - x148 * pr6 - x19 * x169) + g * l6 * x121);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -2073,11 +2071,11 @@ pub fn constraint_bias(
             + x7
                 * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
+            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
         - x2
             * (u4 * (x43 + x5 * (x22 - x23 + x39))
                 + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
@@ -2333,405 +2331,405 @@ pub fn state_terms(
     let x141 = mc + md + me + mf + mg_gyro + mg_lean;
     let x142 = x127 + x134;
     let x143 = if22 + ig22_gyro;
-    let x144 = x17 + x46 + x4 * (rr + x18 - x52);
-    let pr27 = x7 * x51;
-    let x145 = d1 + pr27;
-    let x146 = x6 * x50 + x5 * x145;
-    let x147 = rr + x18 - x19;
-    let x148 = x4 * x147;
-    let x149 = x17 + x148;
-    let x150 = x0 * x149 + x1 * x60;
-    let pr12 = x24 * x40;
-    let x151 = x3 * x25 + x4 * pr12;
-    let pr92 = d4 * x40;
-    let x152 = pr92;
-    let x153 = l6 * x151;
-    let x154 = x4 * (rr - x65 - x152) - x153;
-    let pr5 = x24 * x41;
-    let x155 = l5 * x40 - l6 * pr5 - d4 * x41;
-    let pr61 = md * pr13;
-    let x156 = -(x0 * pr61 + mc * (x1 * x35 + x39 * pr24) + me * (x0 * x144 + x1 * x146)
-        + mf * x150 + mg_gyro * x150 + mg_lean * (x0 * x154 + x1 * x155));
-    let x157 = x6 * x145;
-    let x158 = rr - x52 + x157;
     let pr4 = x8 * x51;
-    let x159 = x4 * pr4 - x3 * x158;
-    let x160 = rr - x19 + x57;
-    let x161 = x4 * pr6 - x3 * x160;
-    let x162 = rr - x65 - x152 - l6 * pr12;
+    let x144 = x51 * pr7 - pr4 * pr19;
+    let x145 = x17 + x46 + x4 * (rr + x18 - x52);
+    let x146 = rr + x18 - x19;
+    let x147 = x4 * x146;
+    let x148 = x17 + x147;
+    let pr12 = x24 * x40;
+    let x149 = x3 * x25 + x4 * pr12;
+    let pr92 = d4 * x40;
+    let x150 = pr92;
+    let x151 = l6 * x149;
+    let x152 = x4 * (rr - x65 - x150) - x151;
+    let pr27 = x7 * x51;
+    let x153 = d1 + pr27;
+    let x154 = x6 * x153;
+    let x155 = x52 - x154;
+    let x156 = d4 + pr31;
+    let x157 = x67 + x22 * x156;
+    let x158 = x66 - x23 * x156;
+    let x159 = x5 * x157 - x6 * x158;
+    let x160 = mf + mg_gyro;
+    let x161 = x6 * x50 + x5 * x153;
+    let pr5 = x24 * x41;
+    let x162 = l5 * x40 - l6 * pr5 - d4 * x41;
+    let x163 = rr - x52 + x154;
+    let x164 = x3 * x163 - x4 * pr4;
+    let x165 = rr - x19 + x57;
+    let x166 = x4 * pr6 - x3 * x165;
+    let x167 = rr - x65 - x150 - l6 * pr12;
     let pr11 = l6 * x25;
-    let x163 = x4 * pr11 + x3 * x162;
+    let x168 = x4 * pr11 + x3 * x167;
     let pr41 = mc * x39;
     let pr59 = rr * md;
-    let x164 = pr41 + pr59;
-    let x165 = mf + mg_gyro;
-    let pr97 = x161 * x165;
-    let pr62 = me * x159;
-    let pr93 = mg_lean * x163;
-    let pr71 = x3 * x164;
-    let x166 = x1 * pr97 + x1 * pr62 - x1 * pr93 - x1 * pr71;
-    let x167 = x52 - x157;
-    let x168 = d4 + pr31;
-    let x169 = x67 + x22 * x168;
-    let x170 = x66 - x23 * x168;
-    let x171 = x5 * x169 - x6 * x170;
-    let x172 = x6 * x169 + x5 * x170;
-    let x173 = mc * (x0 * x38 - x35 * pr25) + mf * x61 + mg_gyro * x61
-        + me * (x0 * x167 - x146 * pr25) + mg_lean * (x0 * x171 - x172 * pr25);
-    let x174 = pr4 * pr19 - x51 * pr7;
-    let pr80 = x5 * pr4;
-    let pr23 = d3 * x165;
-    let x175 = -(me * (x0 * pr80 - x1 * x174) + (x0 * pr14 + x1 * x11) * pr23);
+    let x169 = pr41 + pr59;
+    let x170 = x6 * x157 + x5 * x158;
     let pr42 = x3 * x24;
     let pr8 = x25 * x40;
-    let x176 = pr42 - x4 * pr8;
-    let pr2 = x25 * x41;
-    let pr21 = l6 * mg_lean;
-    let x177 = (x1 * x176 + x0 * pr2) * pr21;
-    let x178 = x0 * x60 - x1 * x149;
-    let x179 = -(x1 * pr61 - mc * (x0 * x35 - x39 * pr25) - me * (x0 * x146 - x1 * x144)
-        - mf * x178 - mg_gyro * x178 - mg_lean * (x0 * x155 - x1 * x154));
-    let x180 = x0 * pr71 + x0 * pr93 - x0 * pr62 - x0 * pr97;
-    let x181 = mc * (x1 * x38 + x35 * pr24) + mf * x62 + mg_gyro * x62
-        + me * (x1 * x167 + x146 * pr24) + mg_lean * (x1 * x171 + x172 * pr24);
-    let x182 = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr80 + x0 * x174);
-    let x183 = (x1 * pr2 - x0 * x176) * pr21;
-    let x184 = x146.powi(2i32);
-    let x185 = x63 + x149.powi(2i32);
-    let x186 = x3 * (x85 - ic33 * x5);
-    let x187 = x86 - ic11 * x6;
-    let x188 = x4 * x25 - x3 * pr12;
-    let x189 = ig31 * x188;
-    let x190 = x138 - x189;
-    let x191 = x4 * x24 + x3 * pr8;
-    let x192 = ig31 * pr69 - ig33 * x188;
-    let x193 = if11 + ig11_gyro;
+    let x171 = pr42 - x4 * pr8;
+    let x172 = x161.powi(2i32);
+    let x173 = x63 + x148.powi(2i32);
+    let x174 = x3 * (x85 - ic33 * x5);
+    let x175 = x86 - ic11 * x6;
+    let x176 = x4 * x25 - x3 * pr12;
+    let x177 = ig31 * x176;
+    let x178 = x138 - x177;
+    let x179 = x4 * x24 + x3 * pr8;
+    let x180 = ig31 * pr69 - ig33 * x176;
+    let x181 = if11 + ig11_gyro;
     let pr44 = x3 * x60;
     let pr77 = x4 * x60;
-    let x194 = x160 * pr44 - pr6 * pr77;
-    let x195 = x114 + x115 + if11 * x10 + x10 * ig11_gyro;
-    let x196 = ie22 * x12 + x127 + x134;
+    let x182 = x165 * pr44 - pr6 * pr77;
+    let x183 = x114 + x115 + if11 * x10 + x10 * ig11_gyro;
+    let x184 = ie22 * x12 + x127 + x134;
     let pr43 = x3 * x35;
     let pr68 = x3 * x6;
-    let pr45 = x3 * x146;
-    let pr78 = x4 * x146;
-    let pr70 = x3 * x155;
-    let pr30 = x4 * x155;
-    let x197 = pr41 * pr43 + x5 * (x3 * x187 + x7 * x195 + x193 * pr68 - x8 * x196)
-        + x6 * (x116 + x117 - x186) + me * (x158 * pr45 - pr4 * pr78) + mf * x194
-        + mg_gyro * x194 + mg_lean * (x162 * pr70 + pr11 * pr30) + x40 * x190
-        - ig22_lean * x191 * pr2 - x192 * pr5;
-    let x198 = x4 * x60.powi(2i32) - x58 * x149;
-    let x199 = ic22 + id22;
+    let pr45 = x3 * x161;
+    let pr78 = x4 * x161;
+    let pr70 = x3 * x162;
+    let pr30 = x4 * x162;
+    let pr2 = x25 * x41;
+    let x185 = pr41 * pr43 + x5 * (x3 * x175 + x7 * x183 + x181 * pr68 - x8 * x184)
+        + x6 * (x116 + x117 - x174) + me * (x163 * pr45 - pr4 * pr78) + mf * x182
+        + mg_gyro * x182 + mg_lean * (x167 * pr70 + pr11 * pr30) + x40 * x178
+        - ig22_lean * x179 * pr2 - x180 * pr5;
+    let x186 = x4 * x60.powi(2i32) - x58 * x148;
+    let x187 = ic22 + id22;
     let pr75 = x4 * x38;
     let pr94 = ig22_lean * x24;
-    let x200 = x7 * x196 + x8 * x195 + x4 * x199
+    let x188 = x7 * x184 + x8 * x183 + x4 * x187
         + mc * (x4 * x35.powi(2i32) - x39 * pr75)
-        + me * (x4 * x146.powi(2i32) - x144 * x167) + mf * x198 + mg_gyro * x198
-        + x191 * pr94 - x25 * x192 - mg_lean * (x154 * x171 - x172 * pr30);
-    let x201 = ie33 + if11 + ig11_gyro;
+        + me * (x4 * x161.powi(2i32) - x145 * x155) + mf * x186 + mg_gyro * x186
+        + x179 * pr94 - x25 * x180 - mg_lean * (x152 * x159 - x170 * pr30);
+    let x189 = ie33 + if11 + ig11_gyro;
+    let pr23 = d3 * x160;
     let pr46 = x5 * x51;
-    let pr48 = x51 * x146;
-    let x202 = x116 + x201 * pr29 + (x8 * (x5 * x149 - x60 * pr19) + x60 * pr7) * pr23
-        + me * (x8 * (x144 * pr46 - pr19 * pr48) + pr7 * pr48);
-    let x203 = x138 - x189 + (pr8 * pr30 - x155 * pr42 - x154 * pr2) * pr21;
-    let x204 = d3.powi(2i32) * x8.powi(2i32) + x160.powi(2i32);
-    let x205 = ig31 * pr5;
-    let x206 = ig33 * pr5;
-    let x207 = ie22 + if22 + ig22_gyro;
-    let x208 = x8
+    let pr48 = x51 * x161;
+    let x190 = x116 + x189 * pr29 + (x8 * (x5 * x148 - x60 * pr19) + x60 * pr7) * pr23
+        + me * (x8 * (x145 * pr46 - pr19 * pr48) + pr7 * pr48);
+    let pr21 = l6 * mg_lean;
+    let x191 = x138 - x177 + (pr8 * pr30 - x162 * pr42 - x152 * pr2) * pr21;
+    let x192 = d3.powi(2i32) * x8.powi(2i32) + x165.powi(2i32);
+    let x193 = ig31 * pr5;
+    let x194 = ig33 * pr5;
+    let x195 = ie22 + if22 + ig22_gyro;
+    let x196 = x8
         * (x118 + x119 - d3 * (mf * x60 + mg_gyro * x60)
-            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x146 * pr4
-        - pr2 * pr94 - x25 * (x140 - x206 - x172 * pr21);
+            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x161 * pr4
+        - pr2 * pr94 - x25 * (x140 - x194 - x170 * pr21);
     let pr82 = x6 * x8.powi(2i32);
-    let x209 = x120 + x6 * x201 + (d3 * pr82 + x7 * x160) * pr23
-        + me * (x158 * pr27 + x51.powi(2i32) * pr82);
-    let x210 = -(x143 * pr14);
-    let x211 = x139 - x205 + (l6 * x25.powi(2i32) * x40 - x24 * x162) * pr21;
-    let x212 = ie31 * x8 - me * x8 * (x167 * pr46 + x6 * pr48)
-        - x165 * (x5 * x58 + x6 * x60) * pr6;
-    let x213 = x7 * x143;
-    let x214 = -(ig31 * x25 - (x171 * pr2 + x172 * pr8) * pr21);
-    let x215 = u3 * (x14 - pr75) - 2.0 * (u5 * x38);
-    let x216 = u4.powi(2i32) * x39 + x215 * pr15 - u5.powi(2i32) * x38;
+    let x197 = x120 + x6 * x189 + (d3 * pr82 + x7 * x165) * pr23
+        + me * (x163 * pr27 + x51.powi(2i32) * pr82);
+    let x198 = -(x143 * pr14);
+    let x199 = x139 - x193 + (l6 * x25.powi(2i32) * x40 - x24 * x167) * pr21;
+    let x200 = ie31 * x8 - me * x8 * (x155 * pr46 + x6 * pr48)
+        - x160 * (x5 * x58 + x6 * x60) * pr6;
+    let x201 = x7 * x143;
+    let x202 = -(ig31 * x25 - (x159 * pr2 + x170 * pr8) * pr21);
     let pr22 = u5 * x4;
     let pr3 = u4 * x3;
-    let x217 = u3
+    let x203 = u3
         * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
         + u5.powi(2i32) * x35;
-    let x218 = 2.0 * (u4 * u5 * x35) - x215 * pr9;
-    let pr79 = x4 * x216;
-    let x219 = pr79 - x3 * x218;
-    let x220 = u3.powi(2i32) + u4.powi(2i32);
-    let x221 = rr - x19 - x47 + x48 + x57;
-    let x222 = pr37 + u7 * x51;
-    let x223 = u5 * x58;
-    let pr55 = u7 * l3;
-    let x224 = pr14 * pr55 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr18 + x148)
-        - x50 * pr0 + x145 * pr1 + x222 * pr14 - x223;
-    let x225 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x226 = u5.powi(2i32) * x145 + u7.powi(2i32) * pr27;
-    let x227 = u4 * (u4 * x221 + 2.0 * (u7 * pr27)) + x6 * x226 + x224 * pr15
-        - x225 * pr0;
-    let x228 = u7 * x6;
-    let x229 = u4 + x228;
-    let x230 = x7 * pr0;
-    let x231 = x230 - x8 * x229;
-    let x232 = x4 * x231;
-    let x233 = u7 + x72;
-    let x234 = x233 * pr7;
-    let x235 = x232 + x234;
-    let x236 = x50 * pr1;
-    let x237 = x145 * pr0;
-    let x238 = x147 * pr3;
-    let x239 = (x15 + x16) * pr22;
-    let x240 = d3 * x235;
+    let x204 = u7 * x6;
+    let x205 = u4 + x204;
+    let x206 = x7 * pr0;
+    let x207 = x206 - x8 * x205;
+    let x208 = x4 * x207;
+    let x209 = u7 + x72;
+    let x210 = x209 * pr7;
+    let x211 = x208 + x210;
+    let x212 = rr - x19 - x47 + x48 + x57;
+    let x213 = x50 * pr1;
+    let x214 = x153 * pr0;
+    let x215 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x216 = x146 * pr3;
+    let x217 = (x15 + x16) * pr22;
+    let x218 = d3 * x211;
+    let x219 = u5.powi(2i32) * x153 + u7.powi(2i32) * pr27;
     let pr28 = u4 * x4;
     let pr57 = u7 * x11;
-    let x241 = u3
-        * (l3 * x235 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x221 * pr3 - pr4 * pr28 + x4 * (x236 + x237) + x238 + x239 + x240
-            + x51 * pr57) + x5 * x226 + x225 * pr1;
-    let x242 = u5 * x60;
-    let pr81 = x6 * x8;
-    let x243 = x224 * pr9 + u7.powi(2i32) * pr4
-        + u4
-            * (pr55 * pr81 + u4 * pr4 - x236 - x237 - u5 * (x44 + x45) - x242
-                + x222 * pr81);
-    let x244 = x4 * x227 + x3 * x243;
-    let x245 = x30 - 2.0 * x31 + x223 - u3 * x149 - x56 * pr1;
-    let x246 = x49 - 2.0 * x55;
+    let x220 = u3
+        * (l3 * x211 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x212 * pr3 - pr4 * pr28 + x4 * (x213 + x214) + x216 + x217 + x218
+            + x51 * pr57) + x5 * x219 + x215 * pr1;
+    let x221 = x56 * pr0;
+    let x222 = x49 - 2.0 * x55;
     let pr58 = u7.powi(2i32) * d3;
-    let x247 = x7 * pr58 + u5.powi(2i32) * x56;
-    let x248 = u4 * (2.0 * x54 + u4 * x160) + x6 * x247 - x245 * pr15 - x246 * pr0;
-    let x249 = x56 * pr0;
-    let x250 = x5 * x247 + x246 * pr1
+    let x223 = x7 * pr58 + u5.powi(2i32) * x56;
+    let x224 = x5 * x223 + x222 * pr1
         - u3
-            * (pr6 * pr28 - x238 - x239 - u3 * x60 - x160 * pr3 - x4 * (x53 + x249)
-                - d3 * (x232 + x234 + pr57));
-    let x251 = u4 + 2.0 * x228;
-    let x252 = u7.powi(2i32) * pr6 - u4 * (x53 + x242 + x249 - x251 * pr6) - x245 * pr9;
-    let x253 = x4 * x248 + x3 * x252;
-    let x254 = x1 * x253 - x0 * x250;
-    let x255 = u10 * pr8;
-    let x256 = u5 * pr5 - x255;
-    let x257 = x69 * pr0;
-    let x258 = x68 * pr1;
-    let x259 = u5 * pr12;
-    let x260 = u10 * pr2;
+            * (pr6 * pr28 - x216 - x217 - u3 * x60 - x165 * pr3 - x4 * (x53 + x221)
+                - d3 * (x208 + x210 + pr57));
+    let x225 = u10 * pr8;
+    let x226 = u5 * pr5 - x225;
+    let x227 = x68 * pr1;
+    let x228 = x69 * pr0;
+    let pr90 = u10 * pr11;
+    let x229 = 2.0 * (x22 * pr90) - u5 * x69;
+    let x230 = 2.0 * (x23 * pr90) + u5 * x68;
+    let pr40 = rr * pr3;
+    let pr89 = u10 * l6;
+    let pr91 = u10.powi(2i32) * l6;
+    let x231 = u3
+        * (pr40 + pr11 * pr28 - d4 * (x40 * pr3 + x41 * pr22)
+            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u10 * pr42 + x4 * x226 - u4 * x176)
+            + u3 * x162 + x167 * pr3 + x4 * (x227 - x228) - x171 * pr89) + x229 * pr0
+        + x230 * pr1 - pr5 * pr91;
+    let x232 = u3 * (x14 - pr75) - 2.0 * (u5 * x38);
+    let x233 = 2.0 * (u4 * u5 * x35) - x232 * pr9;
+    let x234 = u4.powi(2i32) * x39 + x232 * pr15 - u5.powi(2i32) * x38;
+    let pr79 = x4 * x234;
+    let x235 = x3 * x233 - pr79;
+    let x236 = u3.powi(2i32) + u4.powi(2i32);
+    let x237 = pr37 + u7 * x51;
+    let x238 = u5 * x58;
+    let pr55 = u7 * l3;
+    let x239 = pr14 * pr55 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr18 + x147)
+        - x50 * pr0 + x153 * pr1 + x237 * pr14 - x238;
+    let x240 = u5 * x60;
+    let pr81 = x6 * x8;
+    let x241 = x239 * pr9 + u7.powi(2i32) * pr4
+        + u4
+            * (pr55 * pr81 + u4 * pr4 - x213 - x214 - u5 * (x44 + x45) - x240
+                + x237 * pr81);
+    let x242 = u4 * (u4 * x212 + 2.0 * (u7 * pr27)) + x6 * x219 + x239 * pr15
+        - x215 * pr0;
+    let x243 = x4 * x242 + x3 * x241;
+    let x244 = x30 - 2.0 * x31 + x238 - u3 * x148 - x56 * pr1;
+    let x245 = u4 + 2.0 * x204;
+    let x246 = u7.powi(2i32) * pr6 - u4 * (x53 + x221 + x240 - x245 * pr6) - x244 * pr9;
+    let x247 = u4 * (2.0 * x54 + u4 * x165) + x6 * x223 - x244 * pr15 - x222 * pr0;
+    let x248 = x4 * x247 + x3 * x246;
+    let x249 = u5 * pr12;
+    let x250 = u10 * pr2;
     let pr35 = u5 * x40;
     let pr36 = u5 * x41;
     let pr76 = x4 * x41;
-    let pr89 = u10 * l6;
-    let x261 = d4 * pr35 + l6 * (x259 + x260) + l5 * pr36
-        - u3 * (x14 - l5 * pr76 - x153 - x4 * pr92) + x68 * pr0 + x69 * pr1 + pr2 * pr89;
-    let x262 = u10.powi(2i32) * pr11
-        - u4 * (d4 * pr36 - l5 * pr35 + l6 * x256 + x257 - x258 - l6 * (x255 + u4 * x25))
-        + x261 * pr9;
-    let pr90 = u10 * pr11;
-    let x263 = 2.0 * (x22 * pr90) - u5 * x69;
-    let x264 = 2.0 * (x23 * pr90) + u5 * x68;
-    let pr40 = rr * pr3;
-    let pr91 = u10.powi(2i32) * l6;
-    let x265 = u3
-        * (pr40 + pr11 * pr28 - d4 * (x40 * pr3 + x41 * pr22)
-            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u10 * pr42 + x4 * x256 - u4 * x188)
-            + u3 * x155 + x162 * pr3 - x4 * (x257 - x258) - x176 * pr89) + x263 * pr0
-        + x264 * pr1 - pr5 * pr91;
-    let x266 = u4 * (2.0 * (u10 * pr31) - u4 * x162) + x261 * pr15 - x263 * pr1
-        + x264 * pr0 + pr12 * pr91;
-    let x267 = x4 * x266 + x3 * x262;
-    let x268 = x149 * x250 - x248 * pr77 - x252 * pr44;
-    let x269 = x4 * x76;
-    let x270 = u4 + x6 * x74 - x5 * x73;
-    let x271 = u5 * x3;
-    let x272 = x3 * x75 - x269 + x271;
-    let x273 = x270 * pr19;
-    let x274 = 2.0 * u5 + x70;
-    let x275 = x77 - u3 * (x5 * x272 - x273) - x274 * pr16;
-    let x276 = x270 * pr18;
-    let x277 = x78 - u3 * (x276 + x6 * x272) + x274 * pr10;
-    let x278 = ic11 * x275;
-    let x279 = ic31 * x277;
-    let x280 = u4 * x76 - x270 * pr9;
-    let x281 = x3 * x87 - x269 + x271;
-    let x282 = 2.0 * u5 + u6 + x70;
-    let x283 = id11 * (x77 - x282 * pr16 + u3 * (x273 - x5 * x281) + x74 * x87);
-    let x284 = x233 * pr72;
-    let x285 = x3 * x231;
-    let x286 = x5 * x104;
-    let x287 = x96 + x286;
-    let x288 = u5 * (2.0 * u7 + x71);
+    let x251 = d4 * pr35 + l6 * (x249 + x250) + l5 * pr36
+        - u3 * (x14 - l5 * pr76 - x151 - x4 * pr92) + x68 * pr0 + x69 * pr1 + pr2 * pr89;
+    let x252 = u4 * (2.0 * (u10 * pr31) - u4 * x167) + x251 * pr15 - x229 * pr1
+        + x230 * pr0 + pr12 * pr91;
+    let x253 = u10.powi(2i32) * pr11 + x251 * pr9
+        + u4
+            * (x227 - x228 - d4 * pr36 + l5 * pr35 - l6 * x226 + l6 * (x225 + u4 * x25));
+    let x254 = x4 * x252 + x3 * x253;
+    let x255 = x148 * x224 - x247 * pr77 - x246 * pr44;
+    let x256 = x4 * x76;
+    let x257 = u4 + x6 * x74 - x5 * x73;
+    let x258 = u5 * x3;
+    let x259 = x3 * x75 - x256 + x258;
+    let x260 = x257 * pr19;
+    let x261 = 2.0 * u5 + x70;
+    let x262 = x77 - u3 * (x5 * x259 - x260) - x261 * pr16;
+    let x263 = x257 * pr18;
+    let x264 = x78 - u3 * (x263 + x6 * x259) + x261 * pr10;
+    let x265 = ic11 * x262;
+    let x266 = ic31 * x264;
+    let x267 = u4 * x76 - x257 * pr9;
+    let x268 = x3 * x87 - x256 + x258;
+    let x269 = 2.0 * u5 + u6 + x70;
+    let x270 = id11 * (x77 - x269 * pr16 + u3 * (x260 - x5 * x268) + x74 * x87);
+    let x271 = x209 * pr72;
+    let x272 = x3 * x207;
+    let x273 = x5 * x104;
+    let x274 = x96 + x273;
+    let x275 = u5 * (2.0 * u7 + x71);
     let pr32 = u3 * x5;
-    let x289 = x288 - (x97 + x98 - x99) * pr32 - (x100 + x101) * pr16;
-    let x290 = pr56;
-    let x291 = x102 - x6 * x104 + x290;
+    let x276 = x275 - (x97 + x98 - x99) * pr32 - (x100 + x101) * pr16;
+    let x277 = pr56;
+    let x278 = x102 - x6 * x104 + x277;
     let pr34 = u4 * x8;
-    let x292 = u7 * x94 - x7 * x289 - u3 * (x284 - x285 + x9 * x287) + x291 * pr34;
-    let x293 = u5 * x104
-        + u3 * ((u4 + x96 + x286) * pr18 + x6 * (x97 + x98 - x99 + x271))
+    let x279 = u7 * x94 - x7 * x276 - u3 * (x271 - x272 + x9 * x274) + x278 * pr34;
+    let x280 = u5 * x104
+        + u3 * ((u4 + x96 + x273) * pr18 + x6 * (x97 + x98 - x99 + x258))
         - (u5 + x100 + x101) * pr10;
-    let x294 = ie31 * x293;
-    let x295 = ie11 * x292;
-    let x296 = x8 * pr0;
-    let x297 = x7 * x229 + x296;
-    let x298 = x3 * x297;
-    let x299 = x233 * pr73;
-    let x300 = x298 - x299;
+    let x281 = ie31 * x280;
+    let x282 = ie11 * x279;
+    let x283 = x8 * pr0;
+    let x284 = x7 * x205 + x283;
+    let x285 = x3 * x284;
+    let x286 = x209 * pr73;
+    let x287 = x285 - x286;
     let pr33 = u4 * x7;
-    let x301 = ie22 * (x105 + u3 * (x298 - x299 + x11 * x287) - x291 * pr33 - x8 * x289);
-    let x302 = ie33 * x293;
-    let x303 = ie31 * x292;
-    let x304 = x5 * x124;
-    let x305 = x96 + x304;
-    let x306 = x288 - (x97 - x99 + x122) * pr32 - (x100 + x123) * pr16;
-    let x307 = x102 + x290 - x6 * x124;
-    let x308 = if11
-        * (u7 * x121 - x7 * x306 - u3 * (x284 - x285 + x9 * x305) + x307 * pr34
+    let x288 = ie22 * (x105 + u3 * (x285 - x286 + x11 * x274) - x278 * pr33 - x8 * x276);
+    let x289 = ie33 * x280;
+    let x290 = ie31 * x279;
+    let x291 = x5 * x124;
+    let x292 = x96 + x291;
+    let x293 = x275 - (x97 - x99 + x122) * pr32 - (x100 + x123) * pr16;
+    let x294 = x102 + x277 - x6 * x124;
+    let x295 = if11
+        * (u7 * x121 - x7 * x293 - u3 * (x271 - x272 + x9 * x292) + x294 * pr34
             - x95 * x121);
-    let x309 = x105 + u3 * (x298 - x299 + x11 * x305) - x307 * pr33 - x8 * x306;
-    let x310 = if11
-        * (u5 * x124 + u3 * ((u4 + x96 + x304) * pr18 + x6 * (x97 - x99 + x122 + x271))
+    let x296 = x105 + u3 * (x285 - x286 + x11 * x292) - x294 * pr33 - x8 * x293;
+    let x297 = if11
+        * (u5 * x124 + u3 * ((u4 + x96 + x291) * pr18 + x6 * (x97 - x99 + x122 + x258))
             - (u5 + x100 + x123) * pr10 + x93 * x121);
-    let x311 = x5 * x131;
-    let x312 = x96 + x311;
-    let x313 = x288 - (x97 - x99 + x129) * pr32 - (x100 + x130) * pr16;
-    let x314 = x102 + x290 - x6 * x131;
-    let x315 = ig11_gyro
-        * (u7 * x128 - x7 * x313 - u3 * (x284 - x285 + x9 * x312) + x314 * pr34
+    let x298 = x5 * x131;
+    let x299 = x96 + x298;
+    let x300 = x275 - (x97 - x99 + x129) * pr32 - (x100 + x130) * pr16;
+    let x301 = x102 + x277 - x6 * x131;
+    let x302 = ig11_gyro
+        * (u7 * x128 - x7 * x300 - u3 * (x271 - x272 + x9 * x299) + x301 * pr34
             - x95 * x128);
-    let x316 = x105 + u3 * (x298 - x299 + x11 * x312) - x314 * pr33 - x8 * x313;
-    let x317 = ig11_gyro
-        * (u5 * x131 + u3 * ((u4 + x96 + x311) * pr18 + x6 * (x97 - x99 + x129 + x271))
+    let x303 = x105 + u3 * (x285 - x286 + x11 * x299) - x301 * pr33 - x8 * x300;
+    let x304 = ig11_gyro
+        * (u5 * x131 + u3 * ((u4 + x96 + x298) * pr18 + x6 * (x97 - x99 + x129 + x258))
             - (u5 + x100 + x130) * pr10 + x93 * x128);
     let pr52 = u5 * x24;
-    let x318 = pr52 + u3 * x191 - u4 * pr2;
+    let x305 = pr52 + u3 * x179 - u4 * pr2;
     let pr53 = u5 * x25;
-    let x319 = pr53 + u3 * x188 + u4 * pr5;
-    let x320 = x137 * pr76 - x176 * x318 - x151 * x319;
-    let x321 = x40 * x137 + x319 * pr5 - x318 * pr2;
-    let x322 = x41 * x137 + x318 * pr8 - x319 * pr12;
-    let x323 = x24 * x318 + x25 * x319;
-    let x324 = x25 * x318 - x24 * x319;
-    let x325 = x23 * x137 + x22 * x324;
-    let x326 = x22 * x137 - x23 * x324;
-    let x327 = u10 + x23 * x325 + x22 * x326;
+    let x306 = pr53 + u3 * x176 + u4 * pr5;
+    let x307 = x137 * pr76 - x171 * x305 - x149 * x306;
+    let x308 = x40 * x137 + x306 * pr5 - x305 * pr2;
+    let x309 = x41 * x137 + x305 * pr8 - x306 * pr12;
+    let x310 = x24 * x305 + x25 * x306;
+    let x311 = x25 * x305 - x24 * x306;
+    let x312 = x23 * x137 + x22 * x311;
+    let x313 = x22 * x137 - x23 * x311;
+    let x314 = u10 + x23 * x312 + x22 * x313;
     let pr74 = x4 * u10;
-    let x328 = u4 * (x259 + x260 + x25 * x322 + x323 * pr12) + u10 * x318 - x327 * pr52
-        - u3 * (x24 * pr74 - x3 * x256 + u4 * x151 + x320 * pr5 + x151 * x321);
-    let x329 = u3 * (x4 * (u4 * x41 + x41 * x321) + x3 * pr35 - x40 * x320)
-        - u4 * (pr36 + x41 * x323) - u5 * (x22 * x325 - x23 * x326);
-    let x330 = ig31 * x137 - ig33 * x319;
-    let x331 = ig31 * x328;
-    let x332 = ig11_lean * x329;
-    let x333 = x318 * x330;
-    let pr95 = ig22_lean * x318;
-    let x334 = x319 * pr95;
-    let x335 = x331 - x332 + x333 + x334;
-    let x336 = ig11_lean * x137 - ig31 * x319;
-    let x337 = ig22_lean
-        * (u4 * (u5 * pr8 - u10 * pr5 + x323 * pr8 - x24 * x322) + u10 * x319
-            - x327 * pr53
+    let x315 = u4 * (x249 + x250 + x25 * x309 + x310 * pr12) + u10 * x305 - x314 * pr52
+        - u3 * (x24 * pr74 - x3 * x226 + u4 * x149 + x307 * pr5 + x149 * x308);
+    let x316 = u3 * (x4 * (u4 * x41 + x41 * x308) + x3 * pr35 - x40 * x307)
+        - u4 * (pr36 + x41 * x310) - u5 * (x22 * x312 - x23 * x313);
+    let x317 = ig31 * x137 - ig33 * x306;
+    let x318 = ig31 * x315;
+    let x319 = ig11_lean * x316;
+    let x320 = x305 * x317;
+    let pr95 = ig22_lean * x305;
+    let x321 = x306 * pr95;
+    let x322 = x318 - x319 + x320 + x321;
+    let x323 = ig11_lean * x137 - ig31 * x306;
+    let x324 = ig22_lean
+        * (u4 * (u5 * pr8 - u10 * pr5 + x310 * pr8 - x24 * x309) + u10 * x306
+            - x314 * pr53
             - u3
-                * (x25 * pr74 - u4 * x176 - x3 * (u5 * pr2 + u10 * pr12) - x176 * x321
-                    + x320 * pr2)) - x137 * x330 - x319 * x336;
-    let x338 = ig33 * x328 - ig31 * x329 + x137 * pr95 - x318 * x336;
-    let x339 = x75 * x79 + x73 * pr63 + x73 * pr64 - x112 + x113 - x126 - x133
-        - ic31 * x275 - ic33 * x277
-        - id11 * (x78 - u3 * (x276 + x6 * x281) + x282 * pr10 + x73 * x87) + x302 + x303
-        + x310 + x317;
-    let x340 = id22 * x280;
-    let x341 = x248 * pr6 - x160 * x252;
-    let x342 = x3 * pr6 + x4 * x160;
-    let x343 = x108 - x109 - x125 - x132 - x294 - x295 - x308 - x315;
-    let x344 = if22 * x309;
-    let x345 = ig22_gyro * x316;
-    let x346 = x110 - x111 + x301 + x344 + x345;
-    let x347 = x58 * x250 + x60 * x248;
-    let x348 = x4 * ir0 - x7 * x12 * ir0;
-    let x349 = x16 + x5 * x32;
-    let x350 = rr - x19 + x33;
-    let x351 = 2.0 * u7 + x72;
+                * (x25 * pr74 - u4 * x171 - x3 * (u5 * pr2 + u10 * pr12) - x171 * x308
+                    + x307 * pr2)) - x137 * x317 - x306 * x323;
+    let x325 = ig33 * x315 - ig31 * x316 + x137 * pr95 - x305 * x323;
+    let x326 = x75 * x79 + x73 * pr63 + x73 * pr64 - x112 + x113 - x126 - x133
+        - ic31 * x262 - ic33 * x264
+        - id11 * (x78 - u3 * (x263 + x6 * x268) + x269 * pr10 + x73 * x87) + x289 + x290
+        + x297 + x304;
+    let x327 = id22 * x267;
+    let x328 = x247 * pr6 - x165 * x246;
+    let x329 = x3 * pr6 + x4 * x165;
+    let x330 = x108 - x109 - x125 - x132 - x281 - x282 - x295 - x302;
+    let x331 = if22 * x296;
+    let x332 = ig22_gyro * x303;
+    let x333 = x110 - x111 + x288 + x331 + x332;
+    let x334 = x58 * x224 + x60 * x247;
+    let x335 = x4 * ir0 - x7 * x12 * ir0;
+    let x336 = x16 + x5 * x32;
+    let x337 = rr - x19 + x33;
+    let x338 = 2.0 * u7 + x72;
     let pr54 = u5.powi(2i32) * x6;
     let pr38 = u7 * x12;
-    let x352 = pr17 * pr54 + u4 * (x4 * (2.0 * x296 + x7 * x251) + x351 * pr17)
+    let x339 = pr17 * pr54 + u4 * (x4 * (2.0 * x283 + x7 * x245) + x338 * pr17)
         - u7 * (2.0 * (pr0 * pr7) - pr38);
-    let x353 = x4 * x297 + x233 * pr17;
-    let pr47 = x12.powi(2i32) * x300;
-    let x354 = x300 * ir0 + pr47 * ir0.powi(3i32);
-    let x355 = rf * (x7 * pr38 * ir0 + x8 * x354);
-    let x356 = x55 - x355;
-    let x357 = x8 * pr38 * ir0;
-    let x358 = x7 * x354;
-    let x359 = x32 * pr0;
+    let x340 = x4 * x284 + x209 * pr17;
+    let pr47 = x12.powi(2i32) * x287;
+    let x341 = x287 * ir0 + pr47 * ir0.powi(3i32);
+    let x342 = rf * (x7 * pr38 * ir0 + x8 * x341);
+    let x343 = x55 - x342;
+    let x344 = x8 * pr38 * ir0;
+    let x345 = x7 * x341;
+    let x346 = x32 * pr0;
+    let x347 = x1 * x60 + x0 * x148;
+    let pr61 = md * pr13;
+    let x348 = -(x0 * pr61 + mc * (x1 * x35 + x39 * pr24) + me * (x0 * x145 + x1 * x161)
+        + mf * x347 + mg_gyro * x347 + mg_lean * (x0 * x152 + x1 * x162));
+    let pr97 = x160 * x166;
+    let pr93 = mg_lean * x168;
+    let pr62 = me * x164;
+    let pr71 = x3 * x169;
+    let x349 = x1 * pr97 - x1 * pr93 - x1 * pr62 - x1 * pr71;
+    let x350 = mc * (x0 * x38 - x35 * pr25) + mf * x61 + mg_gyro * x61
+        + me * (x0 * x155 - x161 * pr25) + mg_lean * (x0 * x159 - x170 * pr25);
+    let pr80 = x5 * pr4;
+    let x351 = -(me * (x0 * pr80 + x1 * x144) + (x0 * pr14 + x1 * x11) * pr23);
+    let x352 = (x1 * x171 + x0 * pr2) * pr21;
+    let x353 = x0 * x60 - x1 * x148;
+    let x354 = -(x1 * pr61 - mc * (x0 * x35 - x39 * pr25) - me * (x0 * x161 - x1 * x145)
+        - mf * x353 - mg_gyro * x353 - mg_lean * (x0 * x162 - x1 * x152));
+    let x355 = x0 * pr71 + x0 * pr62 + x0 * pr93 - x0 * pr97;
+    let x356 = mc * (x1 * x38 + x35 * pr24) + mf * x62 + mg_gyro * x62
+        + me * (x1 * x155 + x161 * pr24) + mg_lean * (x1 * x159 + x170 * pr24);
+    let x357 = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr80 - x0 * x144);
+    let x358 = (x1 * pr2 - x0 * x171) * pr21;
+    let x359 = x1 * x248 - x0 * x224;
     m[0usize] = x141;
     m[1usize] = 0.0;
-    m[2usize] = x156;
-    m[3usize] = x166;
-    m[4usize] = x173;
+    m[2usize] = x348;
+    m[3usize] = x349;
+    m[4usize] = x350;
     m[5usize] = 0.0;
-    m[6usize] = x175;
+    m[6usize] = x351;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
-    m[9usize] = x177;
+    m[9usize] = x352;
     m[10usize] = 0.0;
     m[11usize] = x141;
-    m[12usize] = x179;
-    m[13usize] = x180;
-    m[14usize] = x181;
+    m[12usize] = x354;
+    m[13usize] = x355;
+    m[14usize] = x356;
     m[15usize] = 0.0;
-    m[16usize] = x182;
+    m[16usize] = x357;
     m[17usize] = 0.0;
     m[18usize] = 0.0;
-    m[19usize] = x183;
-    m[20usize] = x156;
-    m[21usize] = x179;
+    m[19usize] = x358;
+    m[20usize] = x348;
+    m[21usize] = x354;
     m[22usize] = x10 * (x114 + x115) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
         + x3
-            * (x5 * (x116 + x117 - x186 + x193 * pr29) - x187 * pr68 + id11 * x3
-                + x41 * x190) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x144.powi(2i32) + x184)
-        + mf * x185 + mg_gyro * x185 + mg_lean * (x154.powi(2i32) + x155.powi(2i32))
-        + ig22_lean * x191.powi(2i32) - x188 * x192;
-    m[23usize] = x197;
-    m[24usize] = x200;
+            * (x5 * (x116 + x117 - x174 + x181 * pr29) - x175 * pr68 + id11 * x3
+                + x41 * x178) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x145.powi(2i32) + x172)
+        + mf * x173 + mg_gyro * x173 + mg_lean * (x152.powi(2i32) + x162.powi(2i32))
+        + ig22_lean * x179.powi(2i32) - x176 * x180;
+    m[23usize] = x185;
+    m[24usize] = x188;
     m[25usize] = x89;
-    m[26usize] = x202;
+    m[26usize] = x190;
     m[27usize] = x142;
     m[28usize] = x134;
-    m[29usize] = x203;
-    m[30usize] = x166;
-    m[31usize] = x180;
-    m[32usize] = x197;
+    m[29usize] = x191;
+    m[30usize] = x349;
+    m[31usize] = x355;
+    m[32usize] = x185;
     let pr96 = x25.powi(2i32) * x41.powi(2i32);
     m[33usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
-            * (ic11 * x5 + x85 + x5 * (x8.powi(2i32) * x207 + x7.powi(2i32) * x193)
+            * (ic11 * x5 + x85 + x5 * (x8.powi(2i32) * x195 + x7.powi(2i32) * x181)
                 + x7 * (x118 + x119))
-        + x6 * (x86 + ic33 * x6 + x120 + ie33 * x6 + x6 * x193)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x158.powi(2i32)) + mf * x204
-        + mg_gyro * x204 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x162.powi(2i32))
-        + x40 * (x139 - x205) + ig22_lean * pr96 - (x140 - x206) * pr5;
-    m[34usize] = x208;
+        + x6 * (x86 + ic33 * x6 + x120 + ie33 * x6 + x6 * x181)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x163.powi(2i32)) + mf * x192
+        + mg_gyro * x192 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x167.powi(2i32))
+        + x40 * (x139 - x193) + ig22_lean * pr96 - (x140 - x194) * pr5;
+    m[34usize] = x196;
     m[35usize] = 0.0;
-    m[36usize] = x209;
-    m[37usize] = x210;
+    m[36usize] = x197;
+    m[37usize] = x198;
     m[38usize] = x135;
-    m[39usize] = x211;
-    m[40usize] = x173;
-    m[41usize] = x181;
-    m[42usize] = x200;
-    m[43usize] = x208;
+    m[39usize] = x199;
+    m[40usize] = x350;
+    m[41usize] = x356;
+    m[42usize] = x188;
+    m[43usize] = x196;
     m[44usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * x64 + mg_gyro * x64
-        + ig22_lean * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x207
-        + x8.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x184 + x167.powi(2i32))
-        + mg_lean * (x171.powi(2i32) + x172.powi(2i32));
+        + ig22_lean * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x195
+        + x8.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x172 + x155.powi(2i32))
+        + mg_lean * (x159.powi(2i32) + x170.powi(2i32));
     m[45usize] = id22;
-    m[46usize] = x212;
-    m[47usize] = x213;
+    m[46usize] = x200;
+    m[47usize] = x201;
     m[48usize] = x136;
-    m[49usize] = x214;
+    m[49usize] = x202;
     m[50usize] = 0.0;
     m[51usize] = 0.0;
     m[52usize] = x89;
@@ -2742,21 +2740,21 @@ pub fn state_terms(
     m[57usize] = 0.0;
     m[58usize] = 0.0;
     m[59usize] = 0.0;
-    m[60usize] = x175;
-    m[61usize] = x182;
-    m[62usize] = x202;
-    m[63usize] = x209;
-    m[64usize] = x212;
+    m[60usize] = x351;
+    m[61usize] = x357;
+    m[62usize] = x190;
+    m[63usize] = x197;
+    m[64usize] = x200;
     m[65usize] = 0.0;
-    m[66usize] = ie33 + if11 + ig11_gyro + me * x51.powi(2i32) + d3.powi(2i32) * x165;
+    m[66usize] = ie33 + if11 + ig11_gyro + me * x51.powi(2i32) + d3.powi(2i32) * x160;
     m[67usize] = 0.0;
     m[68usize] = 0.0;
     m[69usize] = 0.0;
     m[70usize] = 0.0;
     m[71usize] = 0.0;
     m[72usize] = x142;
-    m[73usize] = x210;
-    m[74usize] = x213;
+    m[73usize] = x198;
+    m[74usize] = x201;
     m[75usize] = 0.0;
     m[76usize] = 0.0;
     m[77usize] = x143;
@@ -2772,11 +2770,11 @@ pub fn state_terms(
     m[87usize] = ig22_gyro;
     m[88usize] = ig22_gyro;
     m[89usize] = 0.0;
-    m[90usize] = x177;
-    m[91usize] = x183;
-    m[92usize] = x203;
-    m[93usize] = x211;
-    m[94usize] = x214;
+    m[90usize] = x352;
+    m[91usize] = x358;
+    m[92usize] = x191;
+    m[93usize] = x199;
+    m[94usize] = x202;
     m[95usize] = 0.0;
     m[96usize] = 0.0;
     m[97usize] = 0.0;
@@ -2785,49 +2783,49 @@ pub fn state_terms(
         + l6.powi(2i32) * mg_lean
             * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
     let pr51 = u3 * pr40;
-    let pr49 = x220 * pr13;
-    f[0usize] = -(mc * (x1 * x219 - x0 * x217) - md * (2.0 * (x0 * pr51) - x1 * pr49)
-        + me * (x1 * x244 - x0 * x241) + mf * x254 + mg_gyro * x254
-        - mg_lean * (x0 * x265 + x1 * x267));
-    f[1usize] = md * (2.0 * (x1 * pr51) + x0 * pr49) - mg_lean * (x0 * x267 - x1 * x265)
-        + mc * (x1 * x217 + x0 * x219) + me * (x1 * x241 + x0 * x244)
-        + x165 * (x1 * x250 + x0 * x253);
+    let pr49 = x236 * pr13;
+    f[0usize] = md * (2.0 * (x0 * pr51) - x1 * pr49) - me * (x1 * x243 - x0 * x220)
+        - mf * x359 - mg_gyro * x359 + mc * (x0 * x203 + x1 * x235)
+        + mg_lean * (x0 * x231 + x1 * x254);
+    f[1usize] = -(mc * (x0 * x235 - x1 * x203) - md * (2.0 * (x1 * pr51) + x0 * pr49)
+        + mg_lean * (x0 * x254 - x1 * x231) - me * (x1 * x220 + x0 * x243)
+        - x160 * (x1 * x224 + x0 * x248));
     f[2usize] = -(x3
-        * (x41 * x335 + 2.0 * (u4 * pr15 * pr60)
-            - x6 * (x81 - x82 - x88 + x278 + x279 + x283) - x5 * x339)
-        + x4 * (x83 + x84 - ic22 * x280 - x340)
-        + mc * (x4 * x39 * x217 + x218 * pr43 - x35 * pr79)
-        + me * (x144 * x241 - x227 * pr78 - x243 * pr45) + mf * x268 + mg_gyro * x268
-        + mg_lean * (x154 * x265 + x266 * pr30 + x262 * pr70)
-        + x10 * (x108 - x109 - x294 - x295) + x12 * (x110 - x111 + x301) + x309 * pr66
-        + x316 * pr85 + x191 * x337 - x10 * (x125 + x308) - x10 * (x132 + x315)
-        - x188 * x338);
+        * (x41 * x322 + 2.0 * (u4 * pr15 * pr60)
+            - x6 * (x81 - x82 - x88 + x265 + x266 + x270) - x5 * x326)
+        + x4 * (x83 + x84 - ic22 * x267 - x327)
+        + mc * (x4 * x39 * x203 + x233 * pr43 - x35 * pr79)
+        + me * (x145 * x220 - x242 * pr78 - x241 * pr45) + mf * x255 + mg_gyro * x255
+        + mg_lean * (x152 * x231 + x252 * pr30 + x253 * pr70)
+        + x10 * (x108 - x109 - x281 - x282) + x12 * (x110 - x111 + x288) + x296 * pr66
+        + x303 * pr85 + x179 * x324 - x10 * (x125 + x295) - x10 * (x132 + x302)
+        - x176 * x325);
     f[3usize] = t4
         + g
-            * (x4 * x164 + me * (x4 * x158 + x3 * pr4) + mf * x342 + mg_gyro * x342
-                - mg_lean * (x3 * pr11 - x4 * x162)) + x6 * x339 - x218 * pr41
-        - x3 * (u4.powi(2i32) * pr13 - pr49) * pr59 - me * (x227 * pr4 - x158 * x243)
-        - mf * x341 - mg_gyro * x341 - mg_lean * (x266 * pr11 + x162 * x262) - x40 * x335
-        + x337 * pr2 + x338 * pr5
-        - x5 * (x81 - x82 - x88 + x278 + x279 + x283 - x8 * x346 + x7 * x343);
-    f[4usize] = -(x83 + x84 - x199 * x280 - mc * (x38 * x217 + x35 * x216)
-        - me * (x167 * x241 + x146 * x227) - mf * x347 - mg_gyro * x347
-        - mg_lean * (x171 * x265 - x172 * x266) + x24 * x337 - x25 * x338 + x8 * x343
-        + x7 * x346 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x172 + x165 * pr44));
-    f[5usize] = t6 + x340;
-    f[6usize] = t7 - x112 + x113 - x126 - x133 + x302 + x303 + x310 + x317
+            * (x4 * x169 + me * (x4 * x163 + x3 * pr4) + mf * x329 + mg_gyro * x329
+                - mg_lean * (x3 * pr11 - x4 * x167)) + x6 * x326 - x233 * pr41
+        - x3 * (u4.powi(2i32) * pr13 - pr49) * pr59 - me * (x242 * pr4 - x163 * x241)
+        - mf * x328 - mg_gyro * x328 - mg_lean * (x252 * pr11 + x167 * x253) - x40 * x322
+        + x324 * pr2 + x325 * pr5
+        - x5 * (x81 - x82 - x88 + x265 + x266 + x270 - x8 * x333 + x7 * x330);
+    f[4usize] = -(x83 + x84 - x187 * x267 - mc * (x38 * x203 + x35 * x234)
+        - me * (x155 * x220 + x161 * x242) - mf * x334 - mg_gyro * x334
+        - mg_lean * (x159 * x231 - x170 * x252) + x24 * x324 - x25 * x325 + x8 * x330
+        + x7 * x333 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x170 + x160 * pr44));
+    f[5usize] = t6 + x327;
+    f[6usize] = t7 - x112 + x113 - x126 - x133 + x289 + x290 + x297 + x304
         + g * (d3 * (mf * x12 + x12 * mg_gyro) + me * x12 * x51)
-        - me * (x8 * (x241 * pr46 + x6 * x51 * x227) - x243 * pr27)
-        - (x8 * (x5 * x250 + x6 * x248) - x7 * x252) * pr23;
-    f[7usize] = -(x344 + x345);
-    f[8usize] = t9 - x345;
-    f[9usize] = t10 - q10 * k9 - u10 * c9 - x331 + x332 - x333 - x334
-        - mg_lean * (l6 * (x266 * pr8 - x265 * pr2 - x24 * x262) + g * l6 * x191);
+        - me * (x8 * (x220 * pr46 + x6 * x51 * x242) - x241 * pr27)
+        - (x8 * (x5 * x224 + x6 * x247) - x7 * x246) * pr23;
+    f[7usize] = -(x331 + x332);
+    f[8usize] = t9 - x332;
+    f[9usize] = t10 - q10 * k9 - u10 * c9 - x318 + x319 - x320 - x321
+        - mg_lean * (l6 * (x252 * pr8 - x231 * pr2 - x24 * x253) + g * l6 * x179);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr84 = x11 * x12;
-    b[3usize] = x17 + x148
+    b[3usize] = x17 + x147
         - rf
             * (2.0 * (pr84 * ir0) - pr84 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2869,62 +2867,62 @@ pub fn state_terms(
     b[29usize] = 0.0;
     b[30usize] = x0;
     b[31usize] = x1;
-    b[32usize] = -(x17 - x11 * pr39 * ir0 + x148);
+    b[32usize] = -(x17 - x11 * pr39 * ir0 + x147);
     b[33usize] = 0.0;
     b[34usize] = x19 + rf * x3 * ir0 - x33;
     b[35usize] = 0.0;
-    b[36usize] = -(x5 * (x20 + rf * x348));
+    b[36usize] = -(x5 * (x20 + rf * x335));
     b[37usize] = rf * x11 * ir0;
     b[38usize] = 0.0;
     b[39usize] = 0.0;
     b[40usize] = x2;
     b[41usize] = x0;
-    b[42usize] = x349;
-    b[43usize] = -(rf * ir0 + x4 * x34 - x3 * x350);
-    b[44usize] = x4 * x349;
+    b[42usize] = x336;
+    b[43usize] = -(rf * ir0 + x4 * x34 - x3 * x337);
+    b[44usize] = x4 * x336;
     b[45usize] = 0.0;
     b[46usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[47usize] = rf * pr14 * ir0;
     b[48usize] = 0.0;
     b[49usize] = 0.0;
-    let pr87 = x12.powi(2i32) * x300.powi(2i32);
-    let pr86 = x12 * x352;
+    let pr87 = x12.powi(2i32) * x287.powi(2i32);
+    let pr86 = x12 * x339;
     bias[0usize] = d3
-        * (pr7 * pr54 + u4 * (x4 * (2.0 * x230 - x8 * x251) + x351 * pr7)
+        * (pr7 * pr54 + u4 * (x4 * (2.0 * x206 - x8 * x245) + x338 * pr7)
             + u7 * (2.0 * (pr0 * pr17) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x238 + (2.0 * x15 + 2.0 * x16) * pr22)
+        + u4 * (x216 + (2.0 * x15 + 2.0 * x16) * pr22)
         + rf
-            * (x300.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
+            * (x287.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
                 - 5.0 * (pr87 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x300.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x300.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
-                + x12.powi(3i32) * x352 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
+                - 3.0 * (x12.powi(4i32) * x287.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x287.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
+                + x12.powi(3i32) * x339 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
     bias[1usize] = u3 * (x28 - x29);
     bias[2usize] = -(u3 * (x26 + x27));
-    let pr20 = x12 * x300;
+    let pr20 = x12 * x287;
     bias[3usize] = -(pr26 * pr58
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3i32) + x357 - x358)
-                    - x348 * pr1) - u5 * (x3 * pr20 * ir0.powi(3i32) - pr28 * ir0)
-                - u8 * (x11 * pr20 * ir0.powi(3i32) - x353 * ir0)
+                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3i32) + x344 - x345)
+                    - x335 * pr1) - u5 * (x3 * pr20 * ir0.powi(3i32) - pr28 * ir0)
+                - u8 * (x11 * pr20 * ir0.powi(3i32) - x340 * ir0)
                 - u3
-                    * (x11 * x300 * ir0 + x11 * pr47 * ir0.powi(3i32)
-                        - x12 * x353 * ir0)) + u5 * (x6 * (x49 - x55) + x359)
-        - x356 * pr1 - u3 * (x28 - x29 - x238 - x239 - x240));
+                    * (x11 * x287 * ir0 + x11 * pr47 * ir0.powi(3i32)
+                        - x12 * x340 * ir0)) + u5 * (x6 * (x49 - x55) + x346)
+        - x343 * pr1 - u3 * (x28 - x29 - x216 - x217 - x218));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr50 * ir0 + u8 * ir0))
-                + x6 * pr20 * ir0.powi(3i32) - x12 * x235 * ir0 - x9 * x300 * ir0
+                + x6 * pr20 * ir0.powi(3i32) - x12 * x211 * ir0 - x9 * x287 * ir0
                 - x9 * pr47 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x354)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x341)
                     - u8 * (x5 * pr20 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr20 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x223)
+            + u4 * pr20 * ir0.powi(3i32)) + x340 * pr37 + u3 * (x26 + x27 + x31 - x238)
         + x4
-            * (u4 * (x54 + rf * (x357 - x358)) + u4.powi(2i32) * x350 + x356 * pr0
-                - u5 * (x30 - x32 * pr1)) + x353 * pr37
-        - x3 * (u4 * (x359 + x6 * (x49 - x55 + x355)) + u4 * (x53 + x359 - u4 * x34)));
+            * (u4 * (x54 + rf * (x344 - x345)) + x343 * pr0 + u4.powi(2i32) * x337
+                - u5 * (x30 - x32 * pr1))
+        - x3 * (u4 * (x346 + x6 * (x49 - x55 + x342)) + u4 * (x53 + x346 - u4 * x34)));
 }
 /// The named outputs of `INFO.outputs` at a state. 800 operations.
 #[inline(never)]
@@ -3049,82 +3047,82 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x54 = ig31 * x25;
     let x55 = mc + md + me + mf + mg_gyro + mg_lean;
     let x56 = if22 + ig22_gyro;
-    let x57 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
-    let pr36 = x6 * x30;
-    let x58 = d1 + pr36;
-    let x59 = x5 * x29 + x4 * x58;
-    let x60 = x13 + x3 * (rr + x14 - x15);
-    let x61 = x0 * x60 + x1 * x35;
+    let x57 = x30 * pr8 - x30 * pr35;
+    let x58 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x59 = x13 + x3 * (rr + x14 - x15);
     let pr38 = d4 * x25;
-    let x62 = pr38;
+    let x60 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x63 = x3 * (rr - x40 - x62) - l6 * (pr27 + x25 * pr32);
-    let pr5 = x18 * x26;
-    let x64 = l5 * x25 - l6 * pr5 - d4 * x26;
-    let x65 = x5 * x58;
-    let x66 = rr - x31 + x65;
-    let pr28 = x2 * x66;
-    let x67 = x30 * pr0 - pr28;
-    let x68 = rr - x15 + x33;
-    let pr21 = d3 * pr0;
-    let pr29 = x2 * x68;
-    let x69 = pr21 - pr29;
+    let x61 = x3 * (rr - x40 - x60) - l6 * (pr27 + x25 * pr32);
+    let pr36 = x6 * x30;
+    let x62 = d1 + pr36;
+    let x63 = x5 * x62;
+    let x64 = x31 - x63;
     let pr39 = l6 * x18;
-    let x70 = rr - x40 - x62 - x25 * pr39;
+    let x65 = d4 + pr39;
+    let x66 = l5 * x17 + x16 * x65;
+    let x67 = l5 * x16 - x17 * x65;
+    let x68 = x4 * x66 - x5 * x67;
+    let x69 = mf + mg_gyro;
+    let x70 = x5 * x29 + x4 * x62;
+    let pr5 = x18 * x26;
+    let x71 = l5 * x25 - l6 * pr5 - d4 * x26;
+    let x72 = rr - x31 + x63;
+    let pr28 = x2 * x72;
+    let x73 = pr28 - x30 * pr0;
+    let x74 = rr - x15 + x33;
+    let pr21 = d3 * pr0;
+    let pr29 = x2 * x74;
+    let x75 = pr21 - pr29;
+    let x76 = rr - x40 - x60 - x25 * pr39;
     let pr9 = x3 * x19;
     let pr40 = l6 * pr9;
-    let pr30 = x2 * x70;
-    let x71 = pr40 + pr30;
+    let pr30 = x2 * x76;
+    let x77 = pr40 + pr30;
     let pr22 = mc * x24;
     let pr12 = rr * md;
-    let x72 = pr22 + pr12;
-    let x73 = mf + mg_gyro;
-    let x74 = x31 - x65;
-    let x75 = d4 + pr39;
-    let x76 = l5 * x17 + x16 * x75;
-    let x77 = l5 * x16 - x17 * x75;
-    let x78 = x4 * x76 - x5 * x77;
-    let x79 = x5 * x76 + x4 * x77;
-    let x80 = x30 * pr35 - x30 * pr8;
+    let x78 = pr22 + pr12;
+    let x79 = x5 * x66 + x4 * x67;
     let pr16 = x2 * x18;
     let pr44 = x25 * pr9;
-    let x81 = pr16 - pr44;
-    let x82 = x0 * x35 - x1 * x60;
-    let x83 = x59.powi(2i32);
-    let x84 = x38 + x60.powi(2i32);
-    let x85 = x2 * (x41 - ic33 * x4);
-    let x86 = x42 - ic11 * x5;
-    let x87 = pr9 - x25 * pr16;
-    let x88 = ig31 * x87;
-    let x89 = x52 - x88;
-    let x90 = pr32 + x25 * pr27;
-    let x91 = ig31 * pr17 - ig33 * x87;
-    let x92 = if11 + ig11_gyro;
-    let x93 = x35 * pr29 - x35 * pr21;
-    let x94 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
-    let x95 = ie22 * x11 + x50 + x51;
-    let x96 = x3 * x35.powi(2i32) - x34 * x60;
-    let x97 = ie33 + if11 + ig11_gyro;
-    let x98 = d3.powi(2i32) * x7.powi(2i32) + x68.powi(2i32);
-    let x99 = ig31 * pr5;
-    let x100 = ig33 * pr5;
-    let x101 = ie22 + if22 + ig22_gyro;
+    let x80 = pr16 - pr44;
+    let x81 = x70.powi(2i32);
+    let x82 = x38 + x59.powi(2i32);
+    let x83 = x2 * (x41 - ic33 * x4);
+    let x84 = x42 - ic11 * x5;
+    let x85 = pr9 - x25 * pr16;
+    let x86 = ig31 * x85;
+    let x87 = x52 - x86;
+    let x88 = pr32 + x25 * pr27;
+    let x89 = ig31 * pr17 - ig33 * x85;
+    let x90 = if11 + ig11_gyro;
+    let x91 = x35 * pr29 - x35 * pr21;
+    let x92 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
+    let x93 = ie22 * x11 + x50 + x51;
+    let x94 = x3 * x35.powi(2i32) - x34 * x59;
+    let x95 = ie33 + if11 + ig11_gyro;
+    let x96 = d3.powi(2i32) * x7.powi(2i32) + x74.powi(2i32);
+    let x97 = ig31 * pr5;
+    let x98 = ig33 * pr5;
+    let x99 = ie22 + if22 + ig22_gyro;
+    let x100 = x1 * x35 + x0 * x59;
+    let x101 = x0 * x35 - x1 * x59;
     let x102 = x2 * (x14 - x15);
     let pr20 = u6 * id22;
     let pr13 = u9 * ig22_gyro;
-    let pr11 = x30 * x59;
+    let pr11 = x30 * x70;
     let pr10 = x19 * x26;
-    let pr42 = ig22_lean * x90;
-    let pr6 = d3 * x73;
+    let pr42 = ig22_lean * x88;
+    let pr6 = d3 * x69;
     let pr33 = x4 * x30;
     let pr4 = l6 * mg_lean;
     let pr23 = me * x7;
     let pr14 = u8 * x56;
-    let pr45 = x69 * x73;
-    let pr24 = me * x67;
-    let pr41 = mg_lean * x71;
-    let pr31 = x2 * x72;
+    let pr45 = x69 * x75;
+    let pr41 = mg_lean * x77;
+    let pr24 = me * x73;
+    let pr31 = x2 * x78;
     let pr43 = x19.powi(2i32) * x26.powi(2i32);
     let pr34 = x5 * x7.powi(2i32);
     let pr3 = x4 * x7;
@@ -3140,102 +3138,102 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
                             + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
                             + x2
-                                * (x4 * (x45 + x46 - x85 + x92 * pr7) - x86 * pr15
-                                    + id11 * x2 + x26 * x89)
+                                * (x4 * (x45 + x46 - x83 + x90 * pr7) - x84 * pr15
+                                    + id11 * x2 + x26 * x87)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x57.powi(2i32) + x83) + mf * x84 + mg_gyro * x84
-                            + mg_lean * (x63.powi(2i32) + x64.powi(2i32))
-                            + ig22_lean * x90.powi(2i32) - x87 * x91))
+                            + me * (x58.powi(2i32) + x81) + mf * x82 + mg_gyro * x82
+                            + mg_lean * (x61.powi(2i32) + x71.powi(2i32))
+                            + ig22_lean * x88.powi(2i32) - x85 * x89))
                 + u4
                     * (x2 * x20 * pr22
-                        + x4 * (x2 * x86 + x6 * x94 + x92 * pr15 - x7 * x95)
-                        + x5 * (x45 + x46 - x85) + me * (x59 * pr28 - pr0 * pr11)
-                        + mf * x93 + mg_gyro * x93 + mg_lean * (x64 * pr30 + x64 * pr40)
-                        + x25 * x89 - pr10 * pr42 - x91 * pr5)
+                        + x4 * (x2 * x84 + x6 * x92 + x90 * pr15 - x7 * x93)
+                        + x5 * (x45 + x46 - x83) + me * (x70 * pr28 - pr0 * pr11)
+                        + mf * x91 + mg_gyro * x91 + mg_lean * (x71 * pr30 + x71 * pr40)
+                        + x25 * x87 - pr10 * pr42 - x89 * pr5)
                 + u5
-                    * (x6 * x95 + x7 * x94 + x3 * (ic22 + id22)
+                    * (x6 * x93 + x7 * x92 + x3 * (ic22 + id22)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x59.powi(2i32) - x57 * x74) + mf * x96
-                        + mg_gyro * x96 + x18 * pr42 - x19 * x91
-                        - mg_lean * (x63 * x78 - x3 * x64 * x79))
+                        + me * (x3 * x70.powi(2i32) - x58 * x64) + mf * x94
+                        + mg_gyro * x94 + x18 * pr42 - x19 * x89
+                        - mg_lean * (x61 * x68 - x3 * x71 * x79))
                 + u7
-                    * (x45 + x97 * pr7 + (x7 * (x4 * x60 - x35 * pr18) + x35 * pr8) * pr6
-                        + me * (x7 * (x57 * pr33 - pr11 * pr18) + pr8 * pr11))
-                + u10 * (x52 - x88 + (x64 * pr44 - x64 * pr16 - x63 * pr10) * pr4)
+                    * (x45 + x95 * pr7 + (x7 * (x4 * x59 - x35 * pr18) + x35 * pr8) * pr6
+                        + me * (x7 * (x58 * pr33 - pr11 * pr18) + pr8 * pr11))
+                + u10 * (x52 - x86 + (x71 * pr44 - x71 * pr16 - x61 * pr10) * pr4)
                 - u1
                     * (pr1 * pr12 + mc * (x1 * x20 + x24 * pr1)
-                        + me * (x0 * x57 + x1 * x59) + mf * x61 + mg_gyro * x61
-                        + mg_lean * (x0 * x63 + x1 * x64))
+                        + me * (x0 * x58 + x1 * x70) + mf * x100 + mg_gyro * x100
+                        + mg_lean * (x0 * x61 + x1 * x71))
                 - u2
                     * (pr2 * pr12 - mc * (x0 * x20 - x24 * pr2)
-                        - me * (x0 * x59 - x1 * x57) - mf * x82 - mg_gyro * x82
-                        - mg_lean * (x0 * x64 - x1 * x63)))
+                        - me * (x0 * x70 - x1 * x58) - mf * x101 - mg_gyro * x101
+                        - mg_lean * (x0 * x71 - x1 * x61)))
         + u5
             * (pr20 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr2) + mf * x36 + mg_gyro * x36
-                        + me * (x0 * x74 - x59 * pr2) + mg_lean * (x0 * x78 - x79 * pr2))
+                        + me * (x0 * x64 - x70 * pr2) + mg_lean * (x0 * x68 - x79 * pr2))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr1) + mf * x37 + mg_gyro * x37
-                        + me * (x1 * x74 + x59 * pr1) + mg_lean * (x1 * x78 + x79 * pr1))
+                        + me * (x1 * x64 + x70 * pr1) + mg_lean * (x1 * x68 + x79 * pr1))
                 + u4
                     * (x7
                         * (x47 + x48 - d3 * (mf * x35 + mg_gyro * x35)
                             - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr19)
                         - pr11 * pr23 - ig22_lean * x19 * pr5
-                        - x19 * (x54 - x100 - x79 * pr4))
+                        - x19 * (x54 - x98 - x79 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32)) + mf * x39
                             + mg_gyro * x39 + ig22_lean * x18.powi(2i32)
-                            + ig33 * x19.powi(2i32) + x6.powi(2i32) * x101
+                            + ig33 * x19.powi(2i32) + x6.powi(2i32) * x99
                             + x7.powi(2i32) * (ie11 + if11 + ig11_gyro)
-                            + me * (x83 + x74.powi(2i32))
-                            + mg_lean * (x78.powi(2i32) + x79.powi(2i32))))
+                            + me * (x81 + x64.powi(2i32))
+                            + mg_lean * (x68.powi(2i32) + x79.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x74 * pr33 + x5 * pr11) * pr23
+                    * (ie31 * x7 - (x64 * pr33 + x5 * pr11) * pr23
                         - x7 * (x4 * x34 + x5 * x35) * pr6) + x6 * pr14
-                - u10 * (ig31 * x19 - (x78 * pr10 + x19 * x25 * x79) * pr4))
+                - u10 * (ig31 * x19 - (x68 * pr10 + x19 * x25 * x79) * pr4))
         + u4
-            * (u1 * (x1 * pr45 + x1 * pr24 - x1 * pr41 - x1 * pr31)
-                + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr24 - x0 * pr45)
+            * (u1 * (x1 * pr45 - x1 * pr41 - x1 * pr24 - x1 * pr31)
+                + u2 * (x0 * pr31 + x0 * pr24 + x0 * pr41 - x0 * pr45)
                 + 0.5
                     * (u4
                         * (id11 + mc * x24.powi(2i32) + x28
                             + x4
                                 * (ic11 * x4 + x41
-                                    + x4 * (x7.powi(2i32) * x101 + x6.powi(2i32) * x92)
+                                    + x4 * (x7.powi(2i32) * x99 + x6.powi(2i32) * x90)
                                     + x6 * (x47 + x48))
-                            + x5 * (x42 + ic33 * x5 + x49 + ie33 * x5 + x5 * x92)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x66.powi(2i32))
-                            + mf * x98 + mg_gyro * x98
-                            + mg_lean * (l6.powi(2i32) * x19.powi(2i32) + x70.powi(2i32))
-                            + x25 * (x53 - x99) + ig22_lean * pr43 - (x54 - x100) * pr5))
+                            + x5 * (x42 + ic33 * x5 + x49 + ie33 * x5 + x5 * x90)
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x72.powi(2i32))
+                            + mf * x96 + mg_gyro * x96
+                            + mg_lean * (l6.powi(2i32) * x19.powi(2i32) + x76.powi(2i32))
+                            + x25 * (x53 - x97) + ig22_lean * pr43 - (x54 - x98) * pr5))
                 + u7
-                    * (x49 + x5 * x97 + (d3 * pr34 + x6 * x68) * pr6
-                        + me * (x66 * pr36 + x30.powi(2i32) * pr34))
-                + u10 * (x53 - x99 + (l6 * x19.powi(2i32) * x25 - x18 * x70) * pr4)
+                    * (x49 + x5 * x95 + (d3 * pr34 + x6 * x74) * pr6
+                        + me * (x72 * pr36 + x30.powi(2i32) * pr34))
+                + u10 * (x53 - x97 + (l6 * x19.powi(2i32) * x25 - x18 * x76) * pr4)
                 - pr3 * pr14 - pr3 * pr13)
         + u1
-            * (0.5 * (u1 * x55) + (x1 * x81 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 - x1 * x80) + (pr25 + x1 * x10) * pr6))
+            * (0.5 * (u1 * x55) + (x1 * x80 + x0 * pr10) * pr37
+                - u7 * (me * (x30 * pr25 + x1 * x57) + (pr25 + x1 * x10) * pr6))
         + u2
             * (0.5 * (u2 * x55)
-                + u7 * ((x0 * x10 - pr26) * pr6 - me * (x30 * pr26 + x0 * x80))
-                + (x1 * pr10 - x0 * x81) * pr37) + u8 * (0.5 * pr14 + pr13)
+                + u7 * ((x0 * x10 - pr26) * pr6 - me * (x30 * pr26 - x0 * x57))
+                + (x1 * pr10 - x0 * x80) * pr37) + u8 * (0.5 * pr14 + pr13)
         + 0.5
             * (u7.powi(2i32)
-                * (ie33 + if11 + ig11_gyro + me * x30.powi(2i32) + d3.powi(2i32) * x73))
+                * (ie33 + if11 + ig11_gyro + me * x30.powi(2i32) + d3.powi(2i32) * x69))
         + 0.5
             * (u10.powi(2i32)
                 * (ig11_lean
                     + l6.powi(2i32) * mg_lean
                         * (x18.powi(2i32) + pr43 + x19.powi(2i32) * x25.powi(2i32))));
     out[1usize] = g * x2 * pr12 + 0.5 * (q10.powi(2i32) * k9)
-        + g * x73 * (x12 - d3 * x9 + x102) + mc * g * (x12 - x2 * x23)
+        + g * x69 * (x12 - d3 * x9 + x102) + mc * g * (x12 - x2 * x23)
         + me * g * (x12 - l4 * pr7 - x9 * x30 + x102)
-        + g * mg_lean * (x12 - l5 * pr17 - x2 * pr38 + l6 * x87);
+        + g * mg_lean * (x12 - l5 * pr17 - x2 * pr38 + l6 * x85);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -3311,7 +3309,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10usize]
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7866 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7868 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -3690,781 +3688,781 @@ pub fn dynamics_jacobian(
     let pr144 = ig31 * x56;
     let x234 = pr144;
     let x235 = if22 + ig22_gyro;
-    let x236 = rr + x25;
-    let x237 = rr + x25 - x78;
-    let x238 = x3 * x237;
-    let x239 = x23 + x67 + x238;
+    let x236 = mc * x44;
+    let pr29 = x3 * x91;
+    let x237 = pr29;
     let pr13 = x6 * x77;
-    let x240 = d1 + pr13;
-    let x241 = x4 * x240;
-    let x242 = x79 + x241;
-    let x243 = x1 * x242;
-    let x244 = rr + x25 - x26;
-    let x245 = x3 * x244;
-    let x246 = x23 + x245;
-    let x247 = x1 * x91;
-    let x248 = x0 * x246 + x247;
-    let pr10 = x32 * x56;
-    let x249 = x3 * pr10;
-    let x250 = x61 + x249;
-    let pr95 = d4 * x56;
-    let x251 = pr95;
-    let x252 = rr - x99 - x251;
-    let x253 = x3 * x252;
-    let x254 = l6 * x250;
-    let x255 = x253 - x254;
-    let pr2 = x32 * x59;
-    let x256 = l6 * pr2;
-    let x257 = d4 * x59;
-    let x258 = x96 - x256 - x257;
-    let pr40 = rr * md;
-    let x259 = pr20 * pr40 + mc * (x52 + x49 * pr20) + me * (x0 * x239 + x243)
-        + mf * x248 + mg_gyro * x248 + mg_lean * (x0 * x255 + x1 * x258);
-    let x260 = x5 * x240;
-    let x261 = rr - x78 + x260;
-    let pr5 = x7 * x77;
-    let pr128 = x3 * pr5;
-    let x262 = pr128;
-    let pr207 = x2 * x261;
-    let x263 = pr207;
-    let x264 = x262 - x263;
-    let x265 = rr - x26 + x87;
-    let pr208 = x2 * x265;
-    let x266 = pr208;
-    let x267 = x86 - x266;
-    let x268 = l6 * pr10;
-    let x269 = rr - x99 - x251 - x268;
-    let x270 = x2 * x269;
-    let x271 = x110 + x270;
-    let pr45 = mc * x49;
-    let x272 = pr45 + pr40;
-    let x273 = mf + mg_gyro;
-    let pr147 = x267 * x273;
-    let pr114 = me * x1;
-    let pr97 = mg_lean * x271;
-    let pr61 = x1 * x2;
-    let x274 = x1 * pr147 + x264 * pr114 - x1 * pr97 - x272 * pr61;
-    let x275 = x78 - x260;
-    let x276 = d4 + pr62;
-    let x277 = x30 * x276;
-    let x278 = x102 + x277;
-    let x279 = x31 * x276;
-    let x280 = x100 - x279;
-    let x281 = x4 * x278;
-    let x282 = x5 * x280;
-    let x283 = x281 - x282;
-    let x284 = x5 * x278;
-    let x285 = x4 * x280;
-    let x286 = x284 + x285;
-    let x287 = me * (x0 * x275 - x242 * pr21);
-    let x288 = x62 + mf * x92 + mg_gyro * x92 + x287
-        + mg_lean * (x0 * x283 - x286 * pr21);
     let pr125 = x2 * pr13;
-    let x289 = pr5 * pr17 - pr125;
-    let pr8 = d3 * x273;
-    let x290 = (x0 * pr1 + x1 * x14) * pr8;
-    let x291 = me * (x80 - x1 * x289) + x290;
-    let pr3 = x33 * x56;
-    let x292 = x3 * pr3;
-    let x293 = x60 - x292;
-    let pr0 = x33 * x59;
-    let x294 = x1 * x293 + x0 * pr0;
-    let x295 = x0 * x242;
-    let x296 = x0 * x91;
-    let x297 = x296 - x1 * x246;
-    let x298 = pr21 * pr40 - mc * (x53 - x49 * pr21) - me * (x295 - x1 * x239)
-        - mf * x297 - mg_gyro * x297 - mg_lean * (x0 * x258 - x1 * x255);
-    let pr60 = x0 * x2;
-    let pr113 = me * x0;
-    let x299 = x272 * pr60 + x0 * pr97 - x264 * pr113 - x0 * pr147;
-    let x300 = me * (x1 * x275 + x242 * pr20);
-    let x301 = x63 + x94 + x95 + x300 + mg_lean * (x1 * x283 + x286 * pr20);
-    let x302 = (x0 * x14 - x1 * pr1) * pr8;
-    let x303 = x302 - me * (x81 + x0 * x289);
-    let x304 = x1 * pr0 - x0 * x293;
-    let pr185 = ic33 * x4;
-    let x305 = pr185;
-    let x306 = x139 - x305;
-    let x307 = x2 * x306;
-    let pr184 = ic11 * x5;
-    let x308 = pr184;
-    let x309 = x141 - x308;
-    let x310 = x2 * x309;
-    let x311 = x3 * x33 - x2 * pr10;
-    let x312 = ig11_lean * pr23 - ig31 * x311;
-    let x313 = x3 * x32 + x2 * pr3;
-    let pr145 = ig31 * pr23;
-    let x314 = pr145 - ig33 * x311;
-    let x315 = if11 + ig11_gyro;
-    let x316 = x59 * x312;
-    let x317 = ie33 + if11 + ig11_gyro;
-    let x318 = ig11_lean * x56 - ig31 * pr2;
-    let x319 = ig33 * pr2;
-    let x320 = x234 - x319;
-    let x321 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
+    let pr5 = x7 * x77;
+    let x238 = pr125 - pr5 * pr17;
+    let x239 = rr + x25;
+    let x240 = rr + x25 - x78;
+    let x241 = x3 * x240;
+    let x242 = x23 + x67 + x241;
+    let x243 = rr + x25 - x26;
+    let x244 = x3 * x243;
+    let x245 = x23 + x244;
+    let pr10 = x32 * x56;
+    let x246 = x3 * pr10;
+    let x247 = x61 + x246;
+    let pr95 = d4 * x56;
+    let x248 = pr95;
+    let x249 = rr - x99 - x248;
+    let x250 = x3 * x249;
+    let x251 = l6 * x247;
+    let x252 = x250 - x251;
+    let x253 = d1 + pr13;
+    let x254 = x5 * x253;
+    let x255 = x78 - x254;
+    let x256 = d4 + pr62;
+    let x257 = x30 * x256;
+    let x258 = x102 + x257;
+    let x259 = x31 * x256;
+    let x260 = x100 - x259;
+    let x261 = x4 * x258;
+    let x262 = x5 * x260;
+    let x263 = x261 - x262;
+    let x264 = mf + mg_gyro;
+    let x265 = x4 * x253;
+    let x266 = x79 + x265;
+    let pr2 = x32 * x59;
+    let x267 = l6 * pr2;
+    let x268 = d4 * x59;
+    let x269 = x96 - x267 - x268;
+    let pr116 = me * x266;
+    let x270 = pr116;
     let pr183 = mf * x91;
-    let x322 = pr183;
+    let x271 = pr183;
     let pr234 = mg_gyro * x91;
-    let x323 = pr234;
-    let x324 = x5 * x91;
-    let x325 = x3 * x47;
-    let pr170 = u5 * x47;
-    let x326 = u3 * (x18 - x325) - 2.0 * pr170;
-    let x327 = u4.powi(2i32) * x49;
-    let x328 = x326 * pr4;
-    let x329 = u5.powi(2i32) * x47;
-    let x330 = x327 + x328 - x329;
+    let x272 = pr234;
+    let pr244 = mg_lean * x269;
+    let x273 = x236 + x270 + x271 + x272 + pr244;
+    let x274 = rr - x78 + x254;
+    let pr207 = x2 * x274;
+    let x275 = pr207;
+    let pr128 = x3 * pr5;
+    let x276 = pr128;
+    let x277 = x275 - x276;
+    let x278 = rr - x26 + x87;
+    let pr208 = x2 * x278;
+    let x279 = pr208;
+    let x280 = x86 - x279;
+    let x281 = l6 * pr10;
+    let x282 = rr - x99 - x248 - x281;
+    let x283 = x2 * x282;
+    let x284 = x110 + x283;
+    let pr45 = mc * x49;
+    let pr40 = rr * md;
+    let x285 = pr45 + pr40;
+    let x286 = x5 * x258;
+    let x287 = x4 * x260;
+    let x288 = x286 + x287;
+    let x289 = x236 + x270 + x271 + x272 + mg_lean * x288;
+    let pr3 = x33 * x56;
+    let x290 = x3 * pr3;
+    let x291 = x60 - x290;
+    let pr185 = ic33 * x4;
+    let x292 = pr185;
+    let x293 = x139 - x292;
+    let x294 = x2 * x293;
+    let pr184 = ic11 * x5;
+    let x295 = pr184;
+    let x296 = x141 - x295;
+    let x297 = x2 * x296;
+    let x298 = x3 * x33 - x2 * pr10;
+    let x299 = ig11_lean * pr23 - ig31 * x298;
+    let x300 = x3 * x32 + x2 * pr3;
+    let pr145 = ig31 * pr23;
+    let x301 = pr145 - ig33 * x298;
+    let x302 = if11 + ig11_gyro;
+    let x303 = x59 * x299;
+    let x304 = ie33 + if11 + ig11_gyro;
+    let x305 = ig11_lean * x56 - ig31 * pr2;
+    let x306 = ig33 * pr2;
+    let x307 = x234 - x306;
+    let x308 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
+    let x309 = x5 * x91;
     let pr64 = u4 * rr;
-    let x331 = pr64 + u4 * x49;
-    let x332 = u5.powi(2i32) * x44;
+    let x310 = pr64 + u4 * x49;
+    let x311 = u5.powi(2i32) * x44;
     let pr44 = u5 * x3;
     let pr12 = u4 * x2;
-    let x333 = u3 * (x48 + 2.0 * (x44 * pr44) - x47 * pr12 + x2 * x331) + x332;
-    let pr106 = u4 * x44;
-    let x334 = u5 * pr106;
-    let x335 = x326 * pr7;
-    let x336 = 2.0 * x334 - x335;
-    let x337 = x3 * x330 - x2 * x336;
-    let x338 = u4.powi(2i32);
-    let x339 = u3.powi(2i32) + x338;
-    let x340 = rr - x26 - x71 + x72 + x87;
-    let x341 = u4 * x340;
-    let pr58 = u7 * x77;
-    let x342 = pr58;
-    let x343 = u5 * (x71 - x72);
-    let x344 = u5 * x76;
-    let x345 = x76 * pr28;
-    let x346 = x240 * pr15;
-    let x347 = pr110 + x342;
-    let x348 = x347 * pr1;
-    let x349 = u5 * x88;
-    let x350 = x74 - x343 + u3 * (x23 + x67 - x68 + x245) - x345 + x346 + x348 - x349;
-    let x351 = u7 * pr5;
-    let x352 = x344 - 2.0 * x351;
-    let pr174 = u7 * pr13;
-    let x353 = pr174;
-    let x354 = u4 * (x341 + 2.0 * x353);
-    let x355 = u7.powi(2i32) * pr13;
-    let x356 = u5.powi(2i32) * x240 + x355;
-    let x357 = x5 * x356;
-    let x358 = x350 * pr4;
-    let x359 = x352 * pr28;
-    let x360 = x354 + x357 + x358 - x359;
+    let x312 = u3 * (x48 + 2.0 * (x44 * pr44) - x47 * pr12 + x2 * x310) + x311;
     let pr111 = u7 * x5;
-    let x361 = pr111;
-    let x362 = u4 + x361;
+    let x313 = pr111;
+    let x314 = u4 + x313;
     let pr109 = u5 * pr6;
-    let x363 = pr109 - x7 * x362;
-    let x364 = x3 * x363;
-    let x365 = u7 + x116;
-    let x366 = x365 * pr68;
-    let x367 = x364 + x366;
-    let x368 = l3 * x367;
-    let x369 = x21 + x64 + x65 + x90;
-    let x370 = u4 * pr5;
-    let x371 = x76 * pr15;
-    let x372 = x240 * pr28;
-    let x373 = x371 + x372;
-    let x374 = x2 * x244;
-    let x375 = x244 * pr12;
-    let x376 = x22 * pr44;
-    let x377 = d3 * x367;
-    let x378 = x14 * pr58;
-    let x379 = x4 * x356;
-    let x380 = x352 * pr15;
+    let x315 = pr109 - x7 * x314;
+    let x316 = x3 * x315;
+    let x317 = u7 + x116;
+    let x318 = x317 * pr68;
+    let x319 = x316 + x318;
+    let x320 = l3 * x319;
+    let x321 = x21 + x64 + x65 + x90;
+    let x322 = rr - x26 - x71 + x72 + x87;
+    let x323 = u4 * x322;
+    let x324 = u4 * pr5;
+    let x325 = u5 * x76;
+    let x326 = x76 * pr15;
+    let x327 = x253 * pr28;
+    let x328 = x326 + x327;
+    let pr58 = u7 * x77;
+    let x329 = pr58;
+    let x330 = u7 * pr5;
+    let x331 = x325 - 2.0 * x330;
+    let x332 = x2 * x243;
+    let x333 = x243 * pr12;
+    let x334 = x22 * pr44;
+    let x335 = d3 * x319;
+    let x336 = x14 * pr58;
+    let x337 = u7.powi(2i32) * pr13;
+    let x338 = u5.powi(2i32) * x253 + x337;
+    let x339 = x4 * x338;
+    let x340 = x331 * pr15;
     let pr14 = u4 * x3;
-    let x381 = u3
-        * (x368 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x369 + x340 * pr12 - pr5 * pr14
-            + x3 * x373 + x375 + x376 + x377 + x378) + x379 + x380;
-    let x382 = u5 * x66;
-    let x383 = u5 * x91;
-    let x384 = x347 * pr48;
-    let x385 = x350 * pr7;
-    let x386 = u7.powi(2i32) * pr5;
-    let x387 = u4 * (x75 + x370 - x371 - x372 - x382 - x383 + x384);
-    let x388 = x385 + x386 + x387;
-    let x389 = x3 * x360 + x2 * x388;
-    let x390 = x85 * pr15;
-    let pr105 = u3 * x246;
-    let x391 = x36 - 2.0 * x37 + x349 - pr105 - x390;
-    let x392 = x73 - 2.0 * x84;
-    let x393 = u4 * (2.0 * x83 + u4 * x265);
+    let x341 = u3
+        * (x320 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x321 + x322 * pr12 - pr5 * pr14
+            + x3 * x328 + x333 + x334 + x335 + x336) + x339 + x340;
+    let x342 = x278 * pr12;
+    let x343 = x85 * pr28;
+    let x344 = x82 + x343;
+    let x345 = x73 - 2.0 * x84;
+    let x346 = u7 * x14;
+    let x347 = d3 * (x316 + x318 + x346);
     let pr175 = u7.powi(2i32) * x6;
-    let x394 = d3 * pr175 + u5.powi(2i32) * x85;
-    let x395 = x5 * x394;
-    let x396 = x391 * pr4;
-    let x397 = x392 * pr28;
-    let x398 = x393 + x395 - x396 - x397;
-    let x399 = x265 * pr12;
-    let x400 = x85 * pr28;
-    let x401 = x82 + x400;
-    let x402 = u7 * x14;
-    let x403 = d3 * (x364 + x366 + x402);
-    let x404 = x4 * x394;
-    let x405 = x392 * pr15;
-    let x406 = u3 * (pr11 * pr14 - x375 - x376 - u3 * x91 - x399 - x3 * x401 - x403);
-    let x407 = x404 + x405 - x406;
-    let x408 = u4 + 2.0 * x361;
-    let x409 = u4 * (x82 + x383 + x400 - x408 * pr11);
-    let x410 = x391 * pr7;
-    let x411 = x89 - x409 - x410;
-    let x412 = x3 * x398 + x2 * x411;
-    let x413 = x1 * x412 - x0 * x407;
-    let pr108 = u5 * x59;
-    let x414 = d4 * pr108;
+    let x348 = d3 * pr175 + u5.powi(2i32) * x85;
+    let x349 = x4 * x348;
+    let x350 = x345 * pr15;
+    let x351 = u3 * (pr11 * pr14 - x333 - x334 - u3 * x91 - x342 - x3 * x344 - x347);
+    let x352 = x349 + x350 - x351;
+    let x353 = x56 * pr12 + u5 * pr34;
     let pr171 = u5 * x56;
-    let x415 = pr171;
-    let x416 = u5 * pr2;
-    let x417 = u10 * pr3;
-    let x418 = x416 - x417;
-    let x419 = l5 * pr171;
-    let x420 = l6 * x418;
-    let x421 = x109 * pr28;
-    let x422 = x108 * pr15;
-    let x423 = x421 - x422;
-    let x424 = u5 * pr95;
-    let x425 = u5 * pr10;
-    let x426 = u10 * pr0;
-    let x427 = x425 + x426;
-    let x428 = l6 * x427;
-    let x429 = l5 * pr108;
-    let x430 = x3 * pr95;
-    let x431 = x108 * pr28;
-    let x432 = x109 * pr15;
-    let pr32 = l6 * pr0;
-    let x433 = u10 * pr32;
-    let x434 = x424 + x428 + x429 - u3 * (x18 - x97 - x254 - x430) + x431 + x432 + x433;
-    let x435 = u4 * x33;
-    let x436 = u4 * (x414 - x419 + x420 + x421 - x422 - l6 * (x417 + x435));
-    let x437 = x434 * pr7;
-    let x438 = x111 - x436 + x437;
-    let x439 = x56 * pr12 + u5 * pr34;
-    let x440 = x3 * x418;
-    let x441 = u4 * x311;
-    let x442 = x59 * pr12 - x56 * pr44;
-    let x443 = u4 * x269;
-    let x444 = 2.0 * x106 - u5 * x109;
-    let x445 = 2.0 * x105 + u5 * x108;
-    let pr138 = l6 * x293;
-    let x446 = u3
-        * (rr * pr12 + pr14 * pr18 - d4 * x439 - l5 * x442 - l6 * (x107 + x440 - x441)
-            + u3 * x258 + x269 * pr12 - x3 * x423 - u10 * pr138);
-    let x447 = x444 * pr28;
-    let x448 = x445 * pr15;
+    let x354 = pr171;
+    let x355 = u5 * pr2;
+    let x356 = u10 * pr3;
+    let x357 = x355 - x356;
+    let x358 = x3 * x357;
+    let x359 = u4 * x298;
+    let x360 = x59 * pr12 - x56 * pr44;
+    let x361 = u4 * x282;
+    let x362 = x108 * pr15;
+    let x363 = x109 * pr28;
+    let x364 = x362 - x363;
+    let x365 = 2.0 * x106 - u5 * x109;
+    let x366 = 2.0 * x105 + u5 * x108;
+    let pr138 = l6 * x291;
+    let x367 = u3
+        * (rr * pr12 + pr14 * pr18 - d4 * x353 - l5 * x360 - l6 * (x107 + x358 - x359)
+            + u3 * x269 + x282 * pr12 + x3 * x364 - u10 * pr138);
+    let x368 = x365 * pr28;
+    let x369 = x366 * pr15;
     let pr239 = u10.powi(2i32) * l6;
-    let x449 = pr2 * pr239;
-    let x450 = x446 + x447 + x448 - x449;
-    let x451 = u4 * (2.0 * x104 - x443);
-    let x452 = x434 * pr4;
-    let x453 = x444 * pr15;
-    let x454 = x445 * pr28;
-    let x455 = pr10 * pr239;
-    let x456 = x451 + x452 - x453 + x454 + x455;
-    let x457 = x3 * x456 + x2 * x438;
-    let x458 = x3 * x126;
-    let x459 = x123 - x458;
-    let x460 = u4 + x120 - x121;
+    let x370 = pr2 * pr239;
+    let x371 = x367 + x368 + x369 - x370;
+    let x372 = x3 * x47;
+    let pr170 = u5 * x47;
+    let x373 = u3 * (x18 - x372) - 2.0 * pr170;
+    let pr106 = u4 * x44;
+    let x374 = u5 * pr106;
+    let x375 = x373 * pr7;
+    let x376 = 2.0 * x374 - x375;
+    let x377 = u4.powi(2i32) * x49;
+    let x378 = x373 * pr4;
+    let x379 = u5.powi(2i32) * x47;
+    let x380 = x377 + x378 - x379;
+    let x381 = x2 * x376 - x3 * x380;
+    let x382 = u4.powi(2i32);
+    let x383 = u3.powi(2i32) + x382;
+    let x384 = u5 * x66;
+    let x385 = u5 * (x71 - x72);
+    let x386 = x76 * pr28;
+    let x387 = x253 * pr15;
+    let x388 = pr110 + x329;
+    let x389 = x388 * pr1;
+    let x390 = u5 * x88;
+    let x391 = x74 - x385 + u3 * (x23 + x67 - x68 + x244) - x386 + x387 + x389 - x390;
+    let x392 = u5 * x91;
+    let x393 = x388 * pr48;
+    let x394 = x391 * pr7;
+    let x395 = u7.powi(2i32) * pr5;
+    let x396 = u4 * (x75 + x324 - x326 - x327 - x384 - x392 + x393);
+    let x397 = x394 + x395 + x396;
+    let pr174 = u7 * pr13;
+    let x398 = pr174;
+    let x399 = u4 * (x323 + 2.0 * x398);
+    let x400 = x5 * x338;
+    let x401 = x391 * pr4;
+    let x402 = x331 * pr28;
+    let x403 = x399 + x400 + x401 - x402;
+    let x404 = x3 * x403 + x2 * x397;
+    let x405 = x85 * pr15;
+    let pr105 = u3 * x245;
+    let x406 = x36 - 2.0 * x37 + x390 - pr105 - x405;
+    let x407 = u4 + 2.0 * x313;
+    let x408 = u4 * (x82 + x343 + x392 - x407 * pr11);
+    let x409 = x406 * pr7;
+    let x410 = x89 - x408 - x409;
+    let x411 = u4 * (2.0 * x83 + u4 * x278);
+    let x412 = x5 * x348;
+    let x413 = x406 * pr4;
+    let x414 = x345 * pr28;
+    let x415 = x411 + x412 - x413 - x414;
+    let x416 = x3 * x415 + x2 * x410;
+    let x417 = u5 * pr95;
+    let x418 = u5 * pr10;
+    let pr0 = x33 * x59;
+    let x419 = u10 * pr0;
+    let x420 = x418 + x419;
+    let x421 = l6 * x420;
+    let pr108 = u5 * x59;
+    let x422 = l5 * pr108;
+    let x423 = x3 * pr95;
+    let x424 = x108 * pr28;
+    let x425 = x109 * pr15;
+    let pr32 = l6 * pr0;
+    let x426 = u10 * pr32;
+    let x427 = x417 + x421 + x422 - u3 * (x18 - x97 - x251 - x423) + x424 + x425 + x426;
+    let x428 = u4 * (2.0 * x104 - x361);
+    let x429 = x427 * pr4;
+    let x430 = x365 * pr15;
+    let x431 = x366 * pr28;
+    let x432 = pr10 * pr239;
+    let x433 = x428 + x429 - x430 + x431 + x432;
+    let x434 = d4 * pr108;
+    let x435 = l5 * pr171;
+    let x436 = l6 * x357;
+    let x437 = u4 * x33;
+    let x438 = x427 * pr7;
+    let x439 = u4 * (x362 - x363 - x434 + x435 - x436 + l6 * (x356 + x437));
+    let x440 = x111 + x438 + x439;
+    let x441 = x3 * x433 + x2 * x440;
+    let x442 = x3 * x126;
+    let x443 = x123 - x442;
+    let x444 = u4 + x120 - x121;
     let pr57 = u5 * x2;
-    let x461 = pr57;
-    let x462 = x123 - x458 + x461;
-    let x463 = x460 * pr17;
-    let x464 = 2.0 * u5 + x113;
-    let x465 = x127 - u3 * (x4 * x462 - x463) - x464 * pr27;
-    let x466 = x460 * pr9;
-    let x467 = x128 - u3 * (x466 + x5 * x462) + x464 * pr54;
-    let x468 = ic11 * x465;
-    let x469 = ic31 * x467;
-    let x470 = x460 * pr7;
-    let x471 = ic31 * x465;
-    let x472 = ic33 * x467;
-    let x473 = x145 - x458;
-    let x474 = x145 - x458 + x461;
-    let x475 = 2.0 * u5 + u6 + x113;
-    let x476 = x365 * pr51;
-    let x477 = x2 * x363;
-    let x478 = x476 - x477;
-    let x479 = x4 * x169;
-    let x480 = x155 + x479;
-    let x481 = x5 * x169;
-    let x482 = x166 - x481;
-    let x483 = u5 * (2.0 * u7 + x114);
+    let x445 = pr57;
+    let x446 = x123 - x442 + x445;
+    let x447 = x444 * pr17;
+    let x448 = 2.0 * u5 + x113;
+    let x449 = x127 - u3 * (x4 * x446 - x447) - x448 * pr27;
+    let x450 = x444 * pr9;
+    let x451 = x128 - u3 * (x450 + x5 * x446) + x448 * pr54;
+    let x452 = ic11 * x449;
+    let x453 = ic31 * x451;
+    let x454 = x444 * pr7;
+    let x455 = ic31 * x449;
+    let x456 = ic33 * x451;
+    let x457 = x145 - x442;
+    let x458 = x145 - x442 + x445;
+    let x459 = 2.0 * u5 + u6 + x113;
+    let x460 = x317 * pr51;
+    let x461 = x2 * x315;
+    let x462 = x460 - x461;
+    let x463 = x4 * x169;
+    let x464 = x155 + x463;
+    let x465 = x5 * x169;
+    let x466 = x166 - x465;
+    let x467 = u5 * (2.0 * u7 + x114);
     let pr19 = u3 * x4;
-    let x484 = x483 - x159 * pr19 - x165 * pr27;
-    let x485 = x10 * x480;
-    let x486 = u7 * x4;
-    let x487 = x166 - x481 + x486;
+    let x468 = x467 - x159 * pr19 - x165 * pr27;
+    let x469 = x10 * x464;
+    let x470 = u7 * x4;
+    let x471 = x166 - x465 + x470;
     let pr56 = u4 * x7;
-    let x488 = x170 - x6 * x484 - u3 * (x476 - x477 + x485) + x487 * pr56;
-    let x489 = u4 + x155 + x479;
-    let x490 = x156 + x157 - x158 + x461;
-    let x491 = u5 + x163 + x164;
-    let x492 = u5 * x169 + u3 * (x489 * pr9 + x5 * x490) - x491 * pr54;
-    let x493 = ie31 * x492;
-    let x494 = ie11 * x488;
-    let x495 = x179 - x180 - x493 - x494;
-    let x496 = u5 * pr1;
-    let x497 = x6 * x362 + x496;
-    let x498 = x2 * x497;
-    let x499 = x365 * pr211;
-    let x500 = x14 * x480;
+    let x472 = x170 - x6 * x468 - u3 * (x460 - x461 + x469) + x471 * pr56;
+    let x473 = u4 + x155 + x463;
+    let x474 = x156 + x157 - x158 + x445;
+    let x475 = u5 + x163 + x164;
+    let x476 = u5 * x169 + u3 * (x473 * pr9 + x5 * x474) - x475 * pr54;
+    let x477 = ie31 * x476;
+    let x478 = ie11 * x472;
+    let x479 = x179 - x180 - x477 - x478;
+    let x480 = u5 * pr1;
+    let x481 = x6 * x314 + x480;
+    let x482 = x2 * x481;
+    let x483 = x317 * pr211;
+    let x484 = x14 * x464;
     let pr55 = u4 * x6;
-    let x501 = x171 + u3 * (x498 - x499 + x500) - x487 * pr55 - x7 * x484;
-    let x502 = ie22 * x501;
-    let x503 = x181 - x182 + x502;
-    let x504 = ie33 * x492;
-    let x505 = ie31 * x488;
-    let x506 = x4 * x205;
-    let x507 = x155 + x506;
-    let x508 = x5 * x205;
-    let x509 = x166 - x508;
-    let x510 = x483 - x200 * pr19 - x203 * pr27;
-    let x511 = x10 * x507;
-    let x512 = x166 + x486 - x508;
-    let x513 = if11
-        * (u7 * x198 - x6 * x510 - u3 * (x476 - x477 + x511) + x512 * pr56
+    let x485 = x171 + u3 * (x482 - x483 + x484) - x471 * pr55 - x7 * x468;
+    let x486 = ie22 * x485;
+    let x487 = x181 - x182 + x486;
+    let x488 = ie33 * x476;
+    let x489 = ie31 * x472;
+    let x490 = x4 * x205;
+    let x491 = x155 + x490;
+    let x492 = x5 * x205;
+    let x493 = x166 - x492;
+    let x494 = x467 - x200 * pr19 - x203 * pr27;
+    let x495 = x10 * x491;
+    let x496 = x166 + x470 - x492;
+    let x497 = if11
+        * (u7 * x198 - x6 * x494 - u3 * (x460 - x461 + x495) + x496 * pr56
             - x154 * x198);
-    let x514 = x207 + x513;
-    let x515 = x14 * x507;
-    let x516 = x171 + u3 * (x498 - x499 + x515) - x512 * pr55 - x7 * x510;
-    let x517 = u4 + x155 + x506;
-    let x518 = x156 - x158 + x199 + x461;
-    let x519 = u5 + x163 + x202;
-    let x520 = if11
-        * (u5 * x205 + u3 * (x517 * pr9 + x5 * x518) - x519 * pr54 + x152 * x198);
-    let x521 = x4 * x218;
-    let x522 = x155 + x521;
-    let x523 = x5 * x218;
-    let x524 = x166 - x523;
-    let x525 = x483 - x213 * pr19 - x216 * pr27;
-    let x526 = x10 * x522;
-    let x527 = x166 + x486 - x523;
-    let x528 = ig11_gyro
-        * (u7 * x211 - x6 * x525 - u3 * (x476 - x477 + x526) + x527 * pr56
+    let x498 = x207 + x497;
+    let x499 = x14 * x491;
+    let x500 = x171 + u3 * (x482 - x483 + x499) - x496 * pr55 - x7 * x494;
+    let x501 = u4 + x155 + x490;
+    let x502 = x156 - x158 + x199 + x445;
+    let x503 = u5 + x163 + x202;
+    let x504 = if11
+        * (u5 * x205 + u3 * (x501 * pr9 + x5 * x502) - x503 * pr54 + x152 * x198);
+    let x505 = x4 * x218;
+    let x506 = x155 + x505;
+    let x507 = x5 * x218;
+    let x508 = x166 - x507;
+    let x509 = x467 - x213 * pr19 - x216 * pr27;
+    let x510 = x10 * x506;
+    let x511 = x166 + x470 - x507;
+    let x512 = ig11_gyro
+        * (u7 * x211 - x6 * x509 - u3 * (x460 - x461 + x510) + x511 * pr56
             - x154 * x211);
-    let x529 = x221 + x528;
-    let x530 = x14 * x522;
-    let x531 = u3 * (x498 - x499 + x530);
-    let x532 = x527 * pr55;
-    let x533 = x7 * x525;
-    let x534 = x171 + x531 - x532 - x533;
-    let x535 = u4 + x155 + x521;
-    let x536 = x156 - x158 + x212 + x461;
-    let x537 = u5 + x163 + x215;
-    let x538 = ig11_gyro
-        * (u5 * x218 + u3 * (x535 * pr9 + x5 * x536) - x537 * pr54 + x152 * x211);
-    let x539 = x2 * x418;
-    let x540 = u4 * x250;
-    let x541 = u3 * x313;
-    let x542 = u4 * pr0;
-    let x543 = x226 + x541 - x542;
-    let x544 = u4 * pr2;
-    let x545 = x227 + u3 * x311 + x544;
-    let x546 = x228 * pr34 - x293 * x543 - x250 * x545;
-    let x547 = x545 * pr2;
-    let x548 = x543 * pr0;
-    let x549 = x229 + x547 - x548;
-    let x550 = x543 * pr3;
-    let x551 = x545 * pr10;
-    let x552 = x230 + x550 - x551;
-    let x553 = x32 * x543 + x33 * x545;
-    let pr250 = x33 * x543;
-    let x554 = pr250;
-    let x555 = x32 * x545;
-    let x556 = x554 - x555;
-    let x557 = x31 * x228 + x30 * x556;
-    let x558 = x30 * x228 - x31 * x556;
-    let x559 = x546 * pr2;
-    let x560 = x250 * x549;
-    let x561 = x553 * pr10;
-    let x562 = x31 * x557;
-    let x563 = x30 * x558;
-    let x564 = u10 + x562 + x563;
-    let x565 = u4 * (x425 + x426 + x33 * x552 + x561) + u10 * x543 - x564 * pr65
-        - u3 * (x231 - x539 + x540 + x559 + x560);
+    let x513 = x221 + x512;
+    let x514 = x14 * x506;
+    let x515 = u3 * (x482 - x483 + x514);
+    let x516 = x511 * pr55;
+    let x517 = x7 * x509;
+    let x518 = x171 + x515 - x516 - x517;
+    let x519 = u4 + x155 + x505;
+    let x520 = x156 - x158 + x212 + x445;
+    let x521 = u5 + x163 + x215;
+    let x522 = ig11_gyro
+        * (u5 * x218 + u3 * (x519 * pr9 + x5 * x520) - x521 * pr54 + x152 * x211);
+    let x523 = x2 * x357;
+    let x524 = u4 * x247;
+    let x525 = u3 * x300;
+    let x526 = u4 * pr0;
+    let x527 = x226 + x525 - x526;
+    let x528 = u4 * pr2;
+    let x529 = x227 + u3 * x298 + x528;
+    let x530 = x228 * pr34 - x291 * x527 - x247 * x529;
+    let x531 = x529 * pr2;
+    let x532 = x527 * pr0;
+    let x533 = x229 + x531 - x532;
+    let x534 = x527 * pr3;
+    let x535 = x529 * pr10;
+    let x536 = x230 + x534 - x535;
+    let x537 = x32 * x527 + x33 * x529;
+    let pr250 = x33 * x527;
+    let x538 = pr250;
+    let x539 = x32 * x529;
+    let x540 = x538 - x539;
+    let x541 = x31 * x228 + x30 * x540;
+    let x542 = x30 * x228 - x31 * x540;
+    let x543 = x530 * pr2;
+    let x544 = x247 * x533;
+    let x545 = x537 * pr10;
+    let x546 = x31 * x541;
+    let x547 = x30 * x542;
+    let x548 = u10 + x546 + x547;
+    let x549 = u4 * (x418 + x419 + x33 * x536 + x545) + u10 * x527 - x548 * pr65
+        - u3 * (x231 - x523 + x524 + x543 + x544);
     let pr167 = u4 * x59;
-    let x566 = pr167;
-    let x567 = x59 * x549;
-    let x568 = x566 + x567;
-    let x569 = x56 * pr57;
-    let x570 = x56 * x546;
-    let x571 = x59 * x553;
-    let x572 = x30 * x557;
-    let x573 = x31 * x558;
-    let x574 = u3 * (x3 * x568 + x569 - x570) - u4 * (pr108 + x571) - u5 * (x572 - x573);
-    let x575 = x233 - ig33 * x545;
-    let pr142 = ig22_lean * x543;
-    let x576 = ig31 * x565 - ig11_lean * x574 + x543 * x575 + x545 * pr142;
-    let x577 = u5 * pr0;
-    let x578 = u10 * pr10;
-    let x579 = x577 + x578;
-    let x580 = x2 * x579;
-    let x581 = u5 * pr3;
-    let x582 = u10 * pr2;
-    let x583 = x293 * x549;
-    let x584 = x546 * pr0;
-    let x585 = x553 * pr3;
-    let x586 = u4 * (x581 - x582 + x585 - x32 * x552) + u10 * x545 - x564 * pr38
-        - u3 * (x33 * pr89 - u4 * x293 - x580 - x583 + x584);
-    let pr249 = ig31 * x545;
-    let x587 = pr249;
-    let x588 = x232 - x587;
-    let x589 = ig22_lean * x586;
-    let x590 = x228 * x575;
-    let x591 = x545 * x588;
-    let x592 = x589 - x590 - x591;
-    let x593 = ig33 * x565;
-    let x594 = ig31 * x574;
-    let x595 = x228 * pr142;
-    let x596 = x543 * x588;
-    let x597 = x593 - x594 + x595 - x596;
-    let x598 = x59 * x576;
-    let x599 = x2 * pr5;
-    let x600 = x3 * x261 + x599;
-    let x601 = x2 * pr11 + x3 * x265;
-    let x602 = x2 * pr18 - x3 * x269;
-    let x603 = if22 * x516;
-    let x604 = x15 * ir0;
-    let x605 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x604;
-    let x606 = x3 * ir0;
+    let x550 = pr167;
+    let x551 = x59 * x533;
+    let x552 = x550 + x551;
+    let x553 = x56 * pr57;
+    let x554 = x56 * x530;
+    let x555 = x59 * x537;
+    let x556 = x30 * x541;
+    let x557 = x31 * x542;
+    let x558 = u3 * (x3 * x552 + x553 - x554) - u4 * (pr108 + x555) - u5 * (x556 - x557);
+    let x559 = x233 - ig33 * x529;
+    let pr142 = ig22_lean * x527;
+    let x560 = ig31 * x549 - ig11_lean * x558 + x527 * x559 + x529 * pr142;
+    let x561 = u5 * pr0;
+    let x562 = u10 * pr10;
+    let x563 = x561 + x562;
+    let x564 = x2 * x563;
+    let x565 = u5 * pr3;
+    let x566 = u10 * pr2;
+    let x567 = x291 * x533;
+    let x568 = x530 * pr0;
+    let x569 = x537 * pr3;
+    let x570 = u4 * (x565 - x566 + x569 - x32 * x536) + u10 * x529 - x548 * pr38
+        - u3 * (x33 * pr89 - u4 * x291 - x564 - x567 + x568);
+    let pr249 = ig31 * x529;
+    let x571 = pr249;
+    let x572 = x232 - x571;
+    let x573 = ig22_lean * x570;
+    let x574 = x228 * x559;
+    let x575 = x529 * x572;
+    let x576 = x573 - x574 - x575;
+    let x577 = ig33 * x549;
+    let x578 = ig31 * x558;
+    let x579 = x228 * pr142;
+    let x580 = x527 * x572;
+    let x581 = x577 - x578 + x579 - x580;
+    let x582 = x59 * x560;
+    let x583 = x2 * pr5;
+    let x584 = x3 * x274 + x583;
+    let x585 = x2 * pr11 + x3 * x278;
+    let x586 = x2 * pr18 - x3 * x282;
+    let x587 = if22 * x500;
+    let x588 = x15 * ir0;
+    let x589 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x588;
+    let x590 = x3 * ir0;
     let pr133 = x6 * x15;
-    let x607 = pr133 * ir0;
+    let x591 = pr133 * ir0;
     let pr226 = x10 * x15;
-    let x608 = pr226 * ir0;
-    let x609 = u7 * x11;
-    let x610 = u7 * x15;
-    let x611 = x3 * x497;
-    let x612 = x365 * pr46;
-    let x613 = x611 + x612;
-    let x614 = x296 + x88 * pr21;
-    let x615 = l3 * x14;
-    let x616 = x41 + x615;
-    let x617 = u10 * pr122;
-    let x618 = x247 - x88 * pr20;
-    let x619 = u3 * x14;
-    let x620 = ie11 * x10;
-    let x621 = ie31 * pr9;
-    let x622 = x620 - x621;
-    let x623 = ie31 * x10;
-    let x624 = ie33 * pr9;
-    let x625 = x623 - x624;
-    let x626 = ig11_lean * pr34;
-    let x627 = if22 * x14;
-    let x628 = x14 * ig22_gyro;
-    let x629 = x627 + x628;
-    let x630 = ic33 * x117;
-    let x631 = x129 + x630;
-    let x632 = x119 * x631;
-    let x633 = ic11 * x118;
-    let x634 = x133 + x633;
-    let x635 = x117 * x131;
-    let x636 = x118 * x634;
-    let x637 = x118 * x134;
-    let x638 = x117 * x631;
-    let x639 = pr6 * pr14;
-    let x640 = pr1 * pr14;
-    let x641 = x117 * x174;
-    let x642 = x566 - x56 * pr7;
-    let x643 = x59 * x642;
-    let x644 = x14 * x152;
-    let x645 = x10 * x153;
-    let x646 = ie31 * x153.powi(2i32);
-    let x647 = x154 * pr118;
+    let x592 = pr226 * ir0;
+    let x593 = u7 * x11;
+    let x594 = u7 * x15;
+    let x595 = x3 * x481;
+    let x596 = x317 * pr46;
+    let x597 = x595 + x596;
+    let x598 = pr44;
+    let x599 = x0 * x91;
+    let x600 = x599 + x88 * pr21;
+    let x601 = l3 * x14;
+    let x602 = x41 + x601;
+    let x603 = u10 * pr122;
+    let x604 = x1 * x91;
+    let x605 = x604 - x88 * pr20;
+    let x606 = u3 * x14;
+    let x607 = ie11 * x10;
+    let x608 = ie31 * pr9;
+    let x609 = x607 - x608;
+    let x610 = ie31 * x10;
+    let x611 = ie33 * pr9;
+    let x612 = x610 - x611;
+    let x613 = ig11_lean * pr34;
+    let x614 = if22 * x14;
+    let x615 = x14 * ig22_gyro;
+    let x616 = x614 + x615;
+    let x617 = ic33 * x117;
+    let x618 = x129 + x617;
+    let x619 = x119 * x618;
+    let x620 = ic11 * x118;
+    let x621 = x133 + x620;
+    let x622 = x117 * x131;
+    let x623 = x118 * x621;
+    let x624 = x118 * x134;
+    let x625 = x117 * x618;
+    let x626 = pr6 * pr14;
+    let x627 = pr1 * pr14;
+    let x628 = x117 * x174;
+    let x629 = x550 - x56 * pr7;
+    let x630 = x59 * x629;
+    let x631 = x14 * x152;
+    let x632 = x10 * x153;
+    let x633 = ie31 * x153.powi(2i32);
+    let x634 = x154 * pr118;
     let pr117 = ie11 * x153;
-    let x648 = x154 * pr117;
-    let x649 = x153 * pr191;
-    let x650 = ie11 * x153.powi(2i32);
-    let x651 = x152 * x174;
-    let x652 = x10 * x198;
-    let x653 = x644 + x652;
-    let x654 = x645 - x652;
-    let x655 = x152 * pr88;
-    let x656 = x163 - x202;
-    let x657 = x10 * x211;
-    let x658 = x644 + x657;
-    let x659 = x645 - x657;
-    let x660 = x152 * pr94;
-    let x661 = if22 * x11;
-    let x662 = x11 * ig22_gyro;
-    let x663 = x661 + x662;
-    let x664 = ie11 * pr25;
-    let x665 = ie31 * x4;
-    let x666 = ie31 * pr25;
-    let x667 = ig11_lean * x59;
-    let x668 = ig31 * x59;
-    let x669 = 2.0 * pr106 + 2.0 * (x47 * pr7);
-    let x670 = 2.0 * x73 - 2.0 * x84;
-    let x671 = pr6 * pr58;
-    let x672 = x122 * pr17;
-    let x673 = x122 * pr9;
-    let x674 = x3 * x134;
-    let x675 = x7 * x11;
-    let x676 = pr133;
-    let x677 = x6 * x11;
+    let x635 = x154 * pr117;
+    let x636 = x153 * pr191;
+    let x637 = ie11 * x153.powi(2i32);
+    let x638 = x152 * x174;
+    let x639 = x10 * x198;
+    let x640 = x631 + x639;
+    let x641 = x632 - x639;
+    let x642 = x152 * pr88;
+    let x643 = x163 - x202;
+    let x644 = x10 * x211;
+    let x645 = x631 + x644;
+    let x646 = x632 - x644;
+    let x647 = x152 * pr94;
+    let x648 = if22 * x11;
+    let x649 = x11 * ig22_gyro;
+    let x650 = x648 + x649;
+    let x651 = ie11 * pr25;
+    let x652 = ie31 * x4;
+    let x653 = ie31 * pr25;
+    let x654 = ig11_lean * x59;
+    let x655 = ig31 * x59;
+    let x656 = 2.0 * pr106 + 2.0 * (x47 * pr7);
+    let x657 = 2.0 * x73 - 2.0 * x84;
+    let x658 = pr6 * pr58;
+    let x659 = x122 * pr17;
+    let x660 = x122 * pr9;
+    let x661 = x3 * x134;
+    let x662 = x7 * x11;
+    let x663 = pr133;
+    let x664 = x6 * x11;
     let pr222 = x7 * x15;
-    let x678 = pr222;
-    let x679 = x677 - x678;
-    let x680 = u5 * x679;
-    let x681 = x15 * x178;
-    let x682 = x153 * x191;
-    let x683 = x174 * pr16;
-    let x684 = x154 * x187;
-    let x685 = x11 * x178;
-    let x686 = x152 * x191;
-    let x687 = x15 * x174;
-    let x688 = x153 * x187;
-    let x689 = x119 * x143;
+    let x665 = pr222;
+    let x666 = x664 - x665;
+    let x667 = u5 * x666;
+    let x668 = x15 * x178;
+    let x669 = x153 * x191;
+    let x670 = x174 * pr16;
+    let x671 = x154 * x187;
+    let x672 = x11 * x178;
+    let x673 = x152 * x191;
+    let x674 = x15 * x174;
+    let x675 = x153 * x187;
+    let x676 = x119 * x143;
     let pr86 = ic22 * x119;
-    let x690 = x5 * pr86;
-    let x691 = x124 + x125 - 2.0 * pr7;
-    let x692 = ic22 * x691;
-    let x693 = x5 * x131;
-    let x694 = x118 * x140;
-    let x695 = x117 * x143;
-    let x696 = x4 * x134;
+    let x677 = x5 * pr86;
+    let x678 = x124 + x125 - 2.0 * pr7;
+    let x679 = ic22 * x678;
+    let x680 = x5 * x131;
+    let x681 = x118 * x140;
+    let x682 = x117 * x143;
+    let x683 = x4 * x134;
     let pr87 = id22 * x144;
-    let x697 = x5 * pr87;
-    let x698 = x153 * x197;
-    let x699 = x178 * pr1;
-    let x700 = u7 * pr6;
+    let x684 = x5 * pr87;
+    let x685 = x153 * x197;
+    let x686 = x178 * pr1;
+    let x687 = u7 * pr6;
     let pr224 = x7 * pr15;
-    let x701 = pr224;
-    let x702 = x5 * x174;
-    let x703 = x154 * x194;
-    let x704 = x178 * pr6;
-    let x705 = x152 * x197;
-    let x706 = x153 * x194;
-    let x707 = ic22 * x118;
-    let x708 = id22 * x118;
-    let x709 = x7 * x10;
-    let x710 = x6 * x14;
-    let x711 = x709 + x710;
-    let x712 = x6.powi(2i32);
-    let x713 = x6 * pr88;
-    let x714 = u10 * x33;
-    let x715 = ie33 * x153;
-    let x716 = ie33 * x152;
-    let x717 = if11 * x198;
-    let x718 = ig11_gyro * x211;
-    let x719 = pr88;
-    let x720 = pr192;
-    let x721 = pr94;
-    let x722 = pr235;
+    let x688 = pr224;
+    let x689 = x5 * x174;
+    let x690 = x154 * x194;
+    let x691 = x178 * pr6;
+    let x692 = x152 * x197;
+    let x693 = x153 * x194;
+    let x694 = ic22 * x118;
+    let x695 = id22 * x118;
+    let x696 = x7 * x10;
+    let x697 = x6 * x14;
+    let x698 = x696 + x697;
+    let x699 = x6.powi(2i32);
+    let x700 = x6 * pr88;
+    let x701 = u10 * x33;
+    let x702 = ie33 * x153;
+    let x703 = ie33 * x152;
+    let x704 = if11 * x198;
+    let x705 = ig11_gyro * x211;
+    let x706 = pr88;
+    let x707 = pr192;
+    let x708 = pr94;
+    let x709 = pr235;
     let pr188 = id22 * x122;
-    let x723 = x2 * pr188;
-    let pr189 = id22 * x691;
-    let x724 = pr189;
-    let x725 = mc * x44;
-    let x726 = u8 + u9;
-    let x727 = x59.powi(2i32) + x56.powi(2i32);
+    let x710 = x2 * pr188;
+    let pr189 = id22 * x678;
+    let x711 = pr189;
+    let x712 = u8 + u9;
+    let x713 = x59.powi(2i32) + x56.powi(2i32);
+    let x714 = x1 * x266;
+    let x715 = x604 + x0 * x245;
+    let x716 = pr20 * pr40 + mc * (x52 + x49 * pr20) + me * (x0 * x242 + x714)
+        + mf * x715 + mg_gyro * x715 + mg_lean * (x0 * x252 + x1 * x269);
+    let pr147 = x264 * x280;
+    let pr97 = mg_lean * x284;
+    let pr114 = me * x1;
+    let pr61 = x1 * x2;
+    let x717 = x1 * pr147 - x1 * pr97 - x277 * pr114 - x285 * pr61;
+    let x718 = me * (x0 * x255 - x266 * pr21);
+    let x719 = x62 + mf * x92 + mg_gyro * x92 + x718
+        + mg_lean * (x0 * x263 - x288 * pr21);
+    let pr8 = d3 * x264;
+    let x720 = (x0 * pr1 + x1 * x14) * pr8;
+    let x721 = me * (x80 + x1 * x238) + x720;
+    let x722 = x1 * x291 + x0 * pr0;
+    let x723 = x0 * x266;
+    let x724 = x599 - x1 * x245;
+    let x725 = pr21 * pr40 - mc * (x53 - x49 * pr21) - me * (x723 - x1 * x242)
+        - mf * x724 - mg_gyro * x724 - mg_lean * (x0 * x269 - x1 * x252);
+    let pr60 = x0 * x2;
+    let pr113 = me * x0;
+    let x726 = x285 * pr60 + x277 * pr113 + x0 * pr97 - x0 * pr147;
+    let x727 = me * (x1 * x255 + x266 * pr20);
+    let x728 = x63 + x94 + x95 + x727 + mg_lean * (x1 * x263 + x288 * pr20);
+    let x729 = (x0 * x14 - x1 * pr1) * pr8;
+    let x730 = x729 - me * (x81 - x0 * x238);
+    let x731 = x1 * pr0 - x0 * x291;
+    let x732 = x1 * x416 - x0 * x352;
     let pr123 = x2 * x47;
-    let x728 = pr123;
-    let x729 = x19 - x728;
-    let x730 = x2 * pr95;
-    let pr241 = l6 * x311;
-    let x731 = pr241;
-    let x732 = x19 - x98 - x730 + x731;
-    let x733 = x15.powi(2i32) * ir0;
-    let x734 = lam_3 + lam_5;
-    let x735 = lam_2 + lam_4;
+    let x733 = pr123;
+    let x734 = x19 - x733;
+    let x735 = x2 * pr95;
+    let pr241 = l6 * x298;
+    let x736 = pr241;
+    let x737 = x19 - x98 - x735 + x736;
+    let x738 = x15.powi(2i32) * ir0;
+    let x739 = lam_3 + lam_5;
+    let x740 = lam_2 + lam_4;
     let pr81 = u3.powi(2i32) * x3;
-    let x736 = x729 * pr81;
+    let x741 = x734 * pr81;
     let pr256 = x44 * pr57;
-    let x737 = x47 * pr14 + 2.0 * pr256 - x3 * x331;
+    let x742 = x47 * pr14 + 2.0 * pr256 - x3 * x310;
     let pr80 = u3.powi(2i32) * x2;
-    let x738 = x729 * pr80;
-    let x739 = x328 - x738;
-    let x740 = x2 * (x327 - x329 + x738) + x3 * (2.0 * x334 + x736);
-    let x741 = x24 + x69 + x70 - x374;
-    let x742 = x741 * pr81;
-    let x743 = x385 - x742;
-    let x744 = x244 * pr14;
-    let x745 = x22 * pr57;
-    let x746 = l3 * x478 - l4 * (u4 * pr9 + x2 * pr15) + x340 * pr14 + pr5 * pr12
-        - x2 * x373 + x744 + d3 * x478 + x15 * pr58 - x745;
-    let x747 = x741 * pr80;
-    let x748 = x358 + x747;
-    let x749 = x2 * (x354 + x357 - x359 - x747) - x3 * (x386 + x387 + x742);
-    let x750 = x24 - x374;
-    let x751 = x750 * pr81;
-    let x752 = x410 + x751;
-    let x753 = pr11 * pr12 + x744 - x745 + x265 * pr14 - x2 * x401
-        + d3 * (x476 - x477 + x610);
-    let x754 = x750 * pr80;
-    let x755 = x396 - x754;
-    let x756 = x2 * (x393 + x395 - x397 - x754) - x3 * (x89 - x409 + x751);
+    let x743 = x734 * pr80;
+    let x744 = x378 - x743;
+    let x745 = x2 * (x377 - x379 + x743) + x3 * (2.0 * x374 + x741);
+    let x746 = x24 + x69 + x70 - x332;
+    let x747 = x746 * pr81;
+    let x748 = x394 - x747;
+    let x749 = x243 * pr14;
+    let x750 = x22 * pr57;
+    let x751 = l3 * x462 - l4 * (u4 * pr9 + x2 * pr15) + x322 * pr14 + pr5 * pr12
+        - x2 * x328 + x749 + d3 * x462 + x15 * pr58 - x750;
+    let x752 = x746 * pr80;
+    let x753 = x401 + x752;
+    let x754 = x2 * (x399 + x400 - x402 - x752) - x3 * (x395 + x396 + x747);
+    let x755 = x24 - x332;
+    let x756 = x755 * pr81;
+    let x757 = x409 + x756;
+    let x758 = pr11 * pr12 + x749 - x750 + x278 * pr14 - x2 * x344
+        + d3 * (x460 - x461 + x594);
+    let x759 = x755 * pr80;
+    let x760 = x413 - x759;
+    let x761 = x2 * (x411 + x412 - x414 - x759) - x3 * (x89 - x408 + x756);
     let pr42 = u3 * x0;
-    let x757 = x1 * x756 + x753 * pr42;
-    let x758 = x732 * pr80;
-    let x759 = x452 + x758;
-    let x760 = u5 * pr23;
-    let pr63 = l6 * x313;
-    let x761 = rr * pr14 - pr12 * pr18 - d4 * (x56 * pr14 - x760)
-        - l5 * (x569 + x59 * pr14) - l6 * (x231 - x539 + x540) + x269 * pr14 + x2 * x423
+    let x762 = x1 * x761 + x758 * pr42;
+    let x763 = x737 * pr80;
+    let x764 = x429 + x763;
+    let x765 = u5 * pr23;
+    let pr63 = l6 * x300;
+    let x766 = rr * pr14 - pr12 * pr18 - d4 * (x56 * pr14 - x765)
+        - l5 * (x553 + x59 * pr14) - l6 * (x231 - x523 + x524) + x282 * pr14 - x2 * x364
         - u10 * pr63;
-    let x762 = x732 * pr81;
-    let x763 = x437 - x762;
-    let x764 = x3 * (x111 - x436 + x762) - x2 * (x451 - x453 + x454 + x455 - x758);
-    let pr261 = x273 * x601;
-    let pr245 = mg_lean * x602;
-    let x765 = x272 * pr21 + x1 * pr261 + x600 * pr114 - x1 * pr245;
-    let pr116 = me * x242;
-    let x766 = pr116;
-    let x767 = x322 + x323 + x725 + x766 + mg_lean * x286;
-    let x768 = pr5 * pr22 + x3 * pr13;
+    let x767 = x737 * pr81;
+    let x768 = x438 - x767;
+    let x769 = x3 * (x111 + x439 + x767) - x2 * (x428 - x430 + x431 + x432 - x763);
+    let pr261 = x264 * x585;
+    let pr245 = mg_lean * x586;
+    let x770 = x285 * pr21 + x1 * pr261 + x584 * pr114 - x1 * pr245;
+    let x771 = pr5 * pr22 + x3 * pr13;
     let pr231 = x15 * pr8;
-    let x769 = x1 * pr231 + x768 * pr114;
-    let x770 = x24 + x69 - x2 * x237;
-    let x771 = x731 + x2 * x252;
-    let pr246 = mg_lean * x771;
-    let pr182 = me * x770;
-    let x772 = x2 * pr40 + x2 * pr45 + pr246 - pr182 - x273 * x750;
-    let x773 = x44 * pr4;
-    let x774 = 2.0 * (u5 * x44) + x773;
-    let x775 = x332 + u4.powi(2i32) * x44 + x774 * pr4;
+    let x772 = x1 * pr231 + x771 * pr114;
+    let x773 = x24 + x69 - x2 * x240;
+    let x774 = x736 + x2 * x249;
+    let pr246 = mg_lean * x774;
+    let pr182 = me * x773;
+    let x775 = x2 * pr45 + x2 * pr40 + pr246 - pr182 - x264 * x755;
+    let x776 = x44 * pr4;
+    let x777 = 2.0 * (u5 * x44) + x776;
+    let x778 = x311 + u4.powi(2i32) * x44 + x777 * pr4;
     let pr102 = u3 * x47;
-    let x776 = x329 + u3 * (pr102 + 2.0 * (x44 * pr12) + 2.0 * (x47 * pr44));
-    let x777 = 2.0 * (u4 * pr170) - x774 * pr7;
-    let x778 = x3 * x775 - x2 * x777;
-    let x779 = x3 * x66;
-    let pr29 = x3 * x91;
-    let x780 = pr29;
-    let x781 = x75 - x371 - x372 - x382 - x383 + x384 - u3 * (x779 + x780);
-    let x782 = x379 + x380 + u4.powi(2i32) * x369 - x781 * pr4;
-    let x783 = x6 * pr15 + u7 * pr1;
-    let x784 = pr6 * pr12 - x3 * x783;
-    let x785 = u4 * x22;
-    let x786 = u5 * (x25 - x26);
-    let x787 = d3 * x784;
-    let x788 = x357 - x359
+    let x779 = x379 + u3 * (pr102 + 2.0 * (x44 * pr12) + 2.0 * (x47 * pr44));
+    let x780 = 2.0 * (u4 * pr170) - x777 * pr7;
+    let x781 = x3 * x778 - x2 * x780;
+    let x782 = x3 * x66;
+    let x783 = x75 - x326 - x327 - x384 - x392 + x393 - u3 * (x237 + x782);
+    let x784 = x339 + x340 + u4.powi(2i32) * x321 - x783 * pr4;
+    let x785 = x6 * pr15 + u7 * pr1;
+    let x786 = pr6 * pr12 - x3 * x785;
+    let x787 = u4 * x22;
+    let x788 = u5 * (x25 - x26);
+    let x789 = d3 * x786;
+    let x790 = x400 - x402
         - u3
-            * (l4 * (x5 * pr12 + u5 * pr9) + l3 * x784 + u3 * (x26 + x71 - x72 - x87)
-                + x3 * (x345 - x346) - x3 * (x786 + u7 * pr33) + x787
-                + x2 * (u4 * x369 + x785));
-    let x789 = u4 * (x74 - x343 - x345 + x346 + x348 - x349) - x781 * pr7;
-    let x790 = x2 * x789 + x3 * x782;
-    let x791 = x91 * pr4;
-    let x792 = x82 - 2.0 * (pr11 * pr111) + x383 + x400 + x791;
-    let x793 = u4.powi(2i32) * x91;
-    let x794 = x792 * pr4;
-    let x795 = x404 + x405 + x793 + x794;
+            * (l4 * (x5 * pr12 + u5 * pr9) + l3 * x786 + u3 * (x26 + x71 - x72 - x87)
+                + x3 * (x386 - x387) - x3 * (x788 + u7 * pr33) + x789
+                + x2 * (u4 * x321 + x787));
+    let x791 = u4 * (x74 - x385 - x386 + x387 + x389 - x390) - x783 * pr7;
+    let x792 = x2 * x791 + x3 * x784;
+    let x793 = x91 * pr4;
+    let x794 = x82 - 2.0 * (pr11 * pr111) + x343 + x392 + x793;
+    let x795 = u4.powi(2i32) * x91;
+    let x796 = x794 * pr4;
+    let x797 = x349 + x350 + x795 + x796;
     let pr104 = u3 * x88;
-    let x796 = u3
-        * (pr104 + x787 + x3 * (x36 - x390) - x3 * (x37 + x786)
-            + x2 * (u4 * x91 + x785));
-    let x797 = x395 - x397 - x796;
-    let x798 = x792 * pr7 - u4 * (x36 - 2.0 * x37 + x349 - x390);
-    let x799 = x3 * x795 + x2 * x798;
-    let x800 = x1 * x799 + x0 * x797;
-    let x801 = d4 * pr34;
-    let x802 = x3 * (x96 - x256);
+    let x798 = u3
+        * (pr104 + x789 + x3 * (x36 - x405) - x3 * (x37 + x788)
+            + x2 * (u4 * x91 + x787));
+    let x799 = x412 - x414 - x798;
+    let x800 = x794 * pr7 - u4 * (x36 - 2.0 * x37 + x390 - x405);
+    let x801 = x3 * x797 + x2 * x800;
+    let x802 = x1 * x801 + x0 * x799;
+    let x803 = d4 * pr34;
+    let x804 = x3 * (x96 - x267);
     let pr50 = l6 * pr3;
-    let x803 = x414 - x419 + x420 + x421 - x422 + u3 * (x801 - x802) - u10 * pr50;
-    let x804 = u4 * (x424 + x428 + x429 + x431 + x432 + x433) + x803 * pr7;
-    let x805 = x99 + x251 + x268;
-    let x806 = u3
-        * (d4 * x442 - l5 * x439 - l6 * (x3 * x427 - pr2 * pr12) - u3 * x805
-            - x3 * (x431 + x432) - x258 * pr12 - pr32 * pr89);
-    let x807 = x453 - x454 - x455 + x806;
-    let x808 = u4.powi(2i32) * x258;
-    let x809 = x803 * pr4;
-    let x810 = x447 + x448 - x449 + x808 - x809;
-    let x811 = x2 * x804 - x3 * x810;
-    let pr244 = mg_lean * x258;
-    let x812 = x322 + x323 + x725 + x766 + pr244;
-    let x813 = mc * (x53 + x47 * pr21) + mf * x614 + mg_gyro * x614
-        + me * (x295 + x275 * pr21) + mg_lean * (x283 * pr21 + x0 * x286);
+    let x805 = x362 - x363 - x434 + x435 - x436 - u3 * (x803 - x804) + u10 * pr50;
+    let x806 = u4 * (x417 + x421 + x422 + x424 + x425 + x426) - x805 * pr7;
+    let x807 = x99 + x248 + x281;
+    let x808 = u3
+        * (d4 * x360 - l5 * x353 - l6 * (x3 * x420 - pr2 * pr12) - u3 * x807
+            - x3 * (x424 + x425) - x269 * pr12 - pr32 * pr89);
+    let x809 = x430 - x431 - x432 + x808;
+    let x810 = u4.powi(2i32) * x269;
+    let x811 = x805 * pr4;
+    let x812 = x368 + x369 - x370 + x810 + x811;
+    let x813 = x2 * x806 - x3 * x812;
+    let x814 = mc * (x53 + x47 * pr21) + mf * x600 + mg_gyro * x600
+        + me * (x723 + x255 * pr21) + mg_lean * (x263 * pr21 + x0 * x288);
     let pr74 = x7 * pr8;
-    let x814 = x50 * pr74;
+    let x815 = x50 * pr74;
     let pr199 = x1 * x77;
     let pr31 = x5 * x77;
     let pr181 = me * x7;
-    let x815 = x814 + (pr9 * pr199 + x0 * pr31) * pr181;
-    let x816 = x0 * pr3 + pr0 * pr21;
-    let x817 = x63 + x94 + x95 + x300 + mg_lean * (x1 * x805 + x258 * pr20);
-    let x818 = x700 - x701;
-    let x819 = x671 + l3 * x818 + u3 * x616 - pr5 * pr15 + d3 * x818;
-    let x820 = x386 + u5.powi(2i32) * pr5;
-    let x821 = u4 * (2.0 * x351 + pr5 * pr27) + x5 * x820 - x819 * pr4
+    let x816 = x815 + (pr9 * pr199 + x0 * pr31) * pr181;
+    let x817 = x0 * pr3 + pr0 * pr21;
+    let x818 = x63 + x94 + x95 + x727 + mg_lean * (x1 * x807 + x269 * pr20);
+    let x819 = x687 - x688;
+    let x820 = x658 + l3 * x819 + u3 * x602 - pr5 * pr15 + d3 * x819;
+    let x821 = x395 + u5.powi(2i32) * pr5;
+    let x822 = u4 * (2.0 * x330 + pr5 * pr27) + x5 * x821 - x820 * pr4
         - 2.0 * (pr58 * pr109);
     let pr72 = x5 * pr5;
-    let x822 = u3
-        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x613 + l3 * x613 + pr33 * pr44
-            + x10 * pr58) + x4 * x820 + 2.0 * (pr15 * pr174);
-    let x823 = u7 * pr25;
-    let x824 = x496 + x823;
-    let x825 = x355 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x824 + d3 * x824 + u5 * pr33)
-        + x819 * pr7;
-    let x826 = x3 * x821 - x2 * x825;
-    let x827 = x619 + 2.0 * x700 - 2.0 * x701;
-    let x828 = d3
-        * (x7 * (x5 * (x338 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x823 = u3
+        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x597 + l3 * x597 + pr33 * pr44
+            + x10 * pr58) + x4 * x821 + 2.0 * (pr15 * pr174);
+    let x824 = u7 * pr25;
+    let x825 = x480 + x824;
+    let x826 = x337 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x825 + d3 * x825 + u5 * pr33)
+        + x820 * pr7;
+    let x827 = x3 * x822 - x2 * x826;
+    let x828 = x606 + 2.0 * x687 - 2.0 * x688;
+    let x829 = d3
+        * (x7 * (x5 * (x382 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr109));
-    let pr180 = d3 * x827;
-    let x829 = pr4 * pr180;
-    let x830 = x828 - x829;
-    let x831 = pr44;
+    let pr180 = d3 * x828;
+    let x830 = pr4 * pr180;
+    let x831 = x829 - x830;
     let x832 = u7 * x10;
     let x833 = d3
-        * (u3 * (x611 + x612 + (u3 + x831) * pr1 + x832) + u5 * (x496 + 2.0 * x823)
+        * (u3 * (x595 + x596 + (u3 + x598) * pr1 + x832) + u5 * (x480 + 2.0 * x824)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr153;
-    let x834 = d3 * (u4 * (2.0 * x496 + x6 * x408) + pr175);
+    let x834 = d3 * (u4 * (2.0 * x480 + x6 * x407) + pr175);
     let x835 = pr7 * pr180;
     let x836 = x834 + x835;
-    let x837 = x3 * x830 - x2 * x836;
+    let x837 = x3 * x831 - x2 * x836;
     let x838 = x1 * x837 - x0 * x833;
     let pr85 = me * pr5;
-    let x839 = x814 + x50 * pr85;
-    let x840 = x599 + pr13 * pr17;
+    let x839 = x815 + x50 * pr85;
+    let x840 = x583 + pr13 * pr17;
     let pr194 = x0 * x77;
     let x841 = me * (pr6 * pr194 - x1 * x840) + (x0 * pr6 - x1 * x10) * pr8;
-    let x842 = x302 - me * (x81 - x0 * x616);
-    let pr161 = u3 * x293;
+    let x842 = x729 - me * (x81 - x0 * x602);
+    let pr161 = u3 * x291;
     let x843 = pr161;
-    let x844 = u5 * pr50 + l6 * (x581 - 2.0 * x582 - x843);
+    let x844 = u5 * pr50 + l6 * (x565 - 2.0 * x566 - x843);
     let x845 = u4 * x32;
-    let x846 = u10.powi(2i32) * pr62 + u4 * (u5 * pr32 + l6 * (x577 + 2.0 * x578 + x845))
+    let x846 = u10.powi(2i32) * pr62 + u4 * (u5 * pr32 + l6 * (x561 + 2.0 * x562 + x845))
         - x844 * pr7;
-    let x847 = u4 * x313;
-    let x848 = x3 * x579;
+    let x847 = u4 * x300;
+    let x848 = x3 * x563;
     let x849 = 2.0 * (x32 * pr237) + x31 * pr38;
     let x850 = 2.0 * (x32 * pr238) - x30 * pr38;
-    let x851 = u10 * x250;
+    let x851 = u10 * x247;
     let pr79 = u3 * pr0;
     let pr242 = l6 * x849;
     let pr243 = l6 * x850;
-    let x852 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x617 + x847 + x848 + x851 + pr79))
+    let x852 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x603 + x847 + x848 + x851 + pr79))
         + pr28 * pr242 + pr15 * pr243 + u10.powi(2i32) * pr32;
     let x853 = u4 * pr3;
-    let x854 = l6 * (u4 * (2.0 * x714 + x853) + u10.powi(2i32) * pr3) + x844 * pr4
+    let x854 = l6 * (u4 * (2.0 * x701 + x853) + u10.powi(2i32) * pr3) + x844 * pr4
         + pr15 * pr242 - pr28 * pr243;
     let x855 = x2 * x846 - x3 * x854;
     let x856 = x0 * pr50 + pr21 * pr32;
-    let x857 = x1 * x250 - x0 * pr2;
+    let x857 = x1 * x247 - x0 * pr2;
     let pr43 = u3 * x1;
-    let x858 = x753 * pr43 - x0 * x756;
-    let x859 = x272 * pr20 + x0 * pr261 + x600 * pr113 - x0 * pr245;
-    let x860 = x0 * pr231 + x768 * pr113;
-    let x861 = x0 * x799 - x1 * x797;
-    let x862 = x62 + x287 + x92 * x273 + mg_lean * (x0 * x805 - x258 * pr21);
-    let x863 = mc * (x52 - x47 * pr20) + mf * x618 + mg_gyro * x618
-        + me * (x243 - x275 * pr20) - mg_lean * (x283 * pr20 - x1 * x286);
+    let x858 = x758 * pr43 - x0 * x761;
+    let x859 = x285 * pr20 + x0 * pr261 + x584 * pr113 - x0 * pr245;
+    let x860 = x0 * pr231 + x771 * pr113;
+    let x861 = x0 * x801 - x1 * x799;
+    let x862 = x62 + x718 + x92 * x264 + mg_lean * (x0 * x807 - x269 * pr21);
+    let x863 = mc * (x52 - x47 * pr20) + mf * x605 + mg_gyro * x605
+        + me * (x714 - x255 * pr20) - mg_lean * (x263 * pr20 - x1 * x288);
     let x864 = x51 * pr74;
     let x865 = x864 + (x1 * pr31 - pr9 * pr194) * pr181;
     let x866 = x1 * pr3 - pr0 * pr20;
-    let x867 = x290 + me * (x80 + x1 * x616);
+    let x867 = x720 + me * (x80 + x1 * x602);
     let x868 = x864 + x51 * pr85;
     let x869 = (x1 * pr6 + x0 * x10) * pr8 + me * (pr6 * pr199 + x0 * x840);
     let x870 = x1 * pr50 - pr20 * pr32;
-    let x871 = x0 * x250 + x1 * pr2;
-    let x872 = x44 * x336;
-    let x873 = x44 * (x335 + x736);
-    let x874 = x242 * x743;
-    let x875 = x242 * x388;
-    let x876 = x91 * x411;
-    let x877 = x91 * x752;
-    let x878 = x3 * (x876 + x877) - x753 * pr105 - x407 * x750
-        - x2 * (x91 * x398 + x91 * x755);
-    let x879 = x258 * x438;
+    let x871 = x0 * x247 + x1 * pr2;
+    let x872 = x44 * x376;
+    let x873 = x44 * (x375 + x741);
+    let x874 = x266 * x748;
+    let x875 = x266 * x397;
+    let x876 = x91 * x410;
+    let x877 = x91 * x757;
+    let x878 = x3 * (x876 + x877) - x758 * pr105 - x352 * x755
+        - x2 * (x91 * x415 + x91 * x760);
+    let x879 = x269 * x440;
     let x880 = x2 * x126;
     let x881 = u3 - x3 * x119 - x880;
     let x882 = x122 * pr22;
@@ -4478,13 +4476,13 @@ pub fn dynamics_jacobian(
     let pr151 = u3 * ic31;
     let x889 = x885 * pr151;
     let pr259 = x119 * pr4;
-    let x890 = x306 * pr259;
+    let x890 = x293 * pr259;
     let x891 = ic22 * x122;
     let x892 = x4 * x131;
     let x893 = x5 * x134;
     let x894 = x891 + x892 + x893;
-    let x895 = x118 * x309 * pr4;
-    let x896 = x117 * x306 * pr4;
+    let x895 = x118 * x296 * pr4;
+    let x896 = x117 * x293 * pr4;
     let pr205 = x2 * x117;
     let x897 = pr205;
     let x898 = u3 - x3 * x144 - x880;
@@ -4500,19 +4498,19 @@ pub fn dynamics_jacobian(
     let x907 = x903 - x904;
     let pr126 = x3 * x4.powi(2i32);
     let x908 = x5 * x907 + pr126;
-    let x909 = x160 + x161 + x162 - x831 - x906;
+    let x909 = x160 + x161 + x162 - x598 - x906;
     let pr266 = x905 * pr19;
     let x910 = x10 * pr266;
     let pr164 = u3 * x908;
-    let pr163 = u3 * x711;
+    let pr163 = u3 * x698;
     let x911 = u4 * (x7 * pr164 - pr25 * pr163);
-    let x912 = u3 * (x364 + x366 - x402 + x909 * pr6 - x11 * x480 - x910) + x911;
+    let x912 = u3 * (x316 + x318 - x346 + x909 * pr6 - x11 * x464 - x910) + x911;
     let pr217 = x4 * x905;
     let x913 = pr4 * pr217;
-    let pr264 = x711 * pr19;
+    let pr264 = x698 * pr19;
     let x914 = u4 * pr264;
     let x915 = u3 * u5 * x907;
-    let x916 = u3 * (x4 * (x2 * x489 - x913) - x5 * (x160 + x161 + x162 + x831 - x906))
+    let x916 = u3 * (x4 * (x2 * x473 - x913) - x5 * (x160 + x161 + x162 + x598 - x906))
         - x914 + x915;
     let pr229 = x14 * x154;
     let x917 = pr229;
@@ -4520,110 +4518,110 @@ pub fn dynamics_jacobian(
     let x919 = ie11 * x912;
     let x920 = ie31 * x916;
     let pr156 = u3 * x153;
-    let x921 = x625 * pr156;
+    let x921 = x612 * pr156;
     let x922 = x14 * pr266;
     let x923 = u4 * (pr48 * pr163 + x6 * pr164);
     let x924 = u3 * (x174 * pr9 + x10 * x178);
     let x925 = ie22
-        * (u3 * (x611 + x612 - x832 + x909 * pr1 + x15 * x480 + x922) - x923);
-    let x926 = u3 * x154 * x622;
-    let x927 = u3 * x152 * x625;
-    let x928 = ie22 * (x644 + x645);
+        * (u3 * (x595 + x596 - x832 + x909 * pr1 + x15 * x464 + x922) - x923);
+    let x926 = u3 * x154 * x609;
+    let x927 = u3 * x152 * x612;
+    let x928 = ie22 * (x631 + x632);
     let x929 = x14 * x174;
     let x930 = ie31 * x912;
     let x931 = ie33 * x916;
-    let x932 = x622 * pr156;
-    let x933 = x160 + x162 + x201 - x831 - x906;
+    let x932 = x609 * pr156;
+    let x933 = x160 + x162 + x201 - x598 - x906;
     let x934 = x917 - x198 * pr9;
     let x935 = u3 * (if11 * x934 - if22 * x934);
     let x936 = if11
-        * (x911 + u3 * (x364 + x366 - x402 - x910 + x933 * pr6 - x11 * x507));
-    let x937 = x923 - u3 * (x611 + x612 - x832 + x922 + x933 * pr1 + x15 * x507);
-    let x938 = if11 * x653;
-    let x939 = if22 * x653;
+        * (x911 + u3 * (x316 + x318 - x346 - x910 + x933 * pr6 - x11 * x491));
+    let x937 = x923 - u3 * (x595 + x596 - x832 + x922 + x933 * pr1 + x15 * x491);
+    let x938 = if11 * x640;
+    let x939 = if22 * x640;
     let x940 = if11
         * (x914 - x915
-            + u3 * (x4 * (x913 - x2 * x517) + x5 * (x160 + x162 + x201 + x831 - x906)));
-    let x941 = x160 + x162 + x214 - x831 - x906;
-    let x942 = x220 - x718;
+            + u3 * (x4 * (x913 - x2 * x501) + x5 * (x160 + x162 + x201 + x598 - x906)));
+    let x941 = x160 + x162 + x214 - x598 - x906;
+    let x942 = x220 - x705;
     let x943 = u3 * (x942 * pr9 + ig11_gyro * pr229 - x14 * pr94);
     let x944 = ig11_gyro
-        * (x911 + u3 * (x364 + x366 - x402 - x910 + x941 * pr6 - x11 * x522));
-    let x945 = u3 * (x611 + x612 - x832 + x922 + x941 * pr1 + x15 * x522);
+        * (x911 + u3 * (x316 + x318 - x346 - x910 + x941 * pr6 - x11 * x506));
+    let x945 = u3 * (x595 + x596 - x832 + x922 + x941 * pr1 + x15 * x506);
     let x946 = x923 - x945;
-    let x947 = ig11_gyro * x658;
-    let x948 = ig22_gyro * x658;
+    let x947 = ig11_gyro * x645;
+    let x948 = ig22_gyro * x645;
     let x949 = ig11_gyro
         * (x914 - x915
-            + u3 * (x4 * (x913 - x2 * x535) + x5 * (x160 + x162 + x214 + x831 - x906)));
-    let x950 = x228 * pr23 + x313 * x543 + x311 * x545
-        - u3 * (x293.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x250.powi(2i32));
-    let pr262 = x293 * pr0;
-    let x951 = x56 * pr34 + pr262 - x250 * pr2;
+            + u3 * (x4 * (x913 - x2 * x519) + x5 * (x160 + x162 + x214 + x598 - x906)));
+    let x950 = x228 * pr23 + x300 * x527 + x298 * x529
+        - u3 * (x291.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x247.powi(2i32));
+    let pr262 = x291 * pr0;
+    let x951 = x56 * pr34 + pr262 - x247 * pr2;
     let pr91 = x3 * x59.powi(2i32);
-    let x952 = pr91 - x293 * pr3 + x250 * pr10;
-    let x953 = x32 * x293;
-    let x954 = x33 * x250;
+    let x952 = pr91 - x291 * pr3 + x247 * pr10;
+    let x953 = x32 * x291;
+    let x954 = x33 * x247;
     let x955 = x953 + x954;
-    let x956 = x33 * x293 - x32 * x250;
+    let x956 = x33 * x291 - x32 * x247;
     let x957 = x31 * pr34 - x30 * x956;
     let x958 = x31 * x956 + x30 * pr34;
-    let x959 = u10 * x293;
+    let x959 = u10 * x291;
     let pr155 = u3 * x31;
     let pr154 = u3 * x30;
     let x960 = x957 * pr155 + x958 * pr154;
     let pr165 = u3 * x952;
     let pr166 = u3 * x955;
     let x961 = u3
-        * (x107 + x440 - x441 - x959 - u3 * x250 * x951 + x950 * pr2 - x311 * x549)
+        * (x107 + x358 - x359 - x959 - u3 * x247 * x951 + x950 * pr2 - x298 * x533)
         + u4 * (x33 * pr165 - pr10 * pr166) - x960 * pr65;
     let pr103 = u3 * x59;
-    let x962 = u3 * (x2 * x568 - x56 * x950 - x3 * (x415 + x951 * pr103))
+    let x962 = u3 * (x2 * x552 - x56 * x950 - x3 * (x354 + x951 * pr103))
         + u5 * (x957 * pr154 - x958 * pr155) - u4 * x955 * pr103;
-    let x963 = ig31 * pr34 + ig33 * x250;
+    let x963 = ig31 * pr34 + ig33 * x247;
     let x964 = ig31 * x961;
     let x965 = ig11_lean * x962;
-    let pr162 = u3 * x543;
+    let pr162 = u3 * x527;
     let x966 = x963 * pr162;
-    let x967 = u3 * (x293 * x575 + ig22_lean * (x250 * x543 + x293 * x545));
+    let x967 = u3 * (x291 * x559 + ig22_lean * (x247 * x527 + x291 * x529));
     let x968 = x964 + x965 + x966 - x967;
-    let x969 = ig31 * x250;
-    let x970 = x626 + x969;
-    let x971 = u3 * (x250 * x588 - x575 * pr34)
+    let x969 = ig31 * x247;
+    let x970 = x613 + x969;
+    let x971 = u3 * (x247 * x572 - x559 * pr34)
         + ig22_lean
-            * (u3 * (x617 + x847 + x848 - x851 + x313 * x549 + x951 * pr161 + x950 * pr0)
+            * (u3 * (x603 + x847 + x848 - x851 + x300 * x533 + x951 * pr161 + x950 * pr0)
                 - u4 * (pr3 * pr166 + x32 * pr165) - x960 * pr38) - u3 * x228 * x963
-        - u3 * x545 * x970;
-    let x972 = u3 * (x293 * x588 - ig22_lean * (x228 * x293 - x543 * pr34)) + ig33 * x961
+        - u3 * x529 * x970;
+    let x972 = u3 * (x291 * x572 - ig22_lean * (x228 * x291 - x527 * pr34)) + ig33 * x961
         + ig31 * x962 - x970 * pr162;
     let x973 = 2.0 * if11 + 2.0 * ig11_gyro;
-    let x974 = x623 - x624 + x3 * x306;
+    let x974 = x610 - x611 + x3 * x293;
     let pr69 = x2 * x91;
-    let x975 = x265 * pr29 + pr11 * pr69;
-    let x976 = x620 - x621 + if11 * x10 + x10 * ig11_gyro;
-    let x977 = x627 + x628 + ie22 * x14;
+    let x975 = x278 * pr29 + pr11 * pr69;
+    let x976 = x607 - x608 + if11 * x10 + x10 * ig11_gyro;
+    let x977 = x614 + x615 + ie22 * x14;
     let pr52 = x3 * x44;
-    let pr30 = x3 * x242;
-    let pr70 = x2 * x242;
-    let pr35 = x3 * x258;
-    let pr47 = x2 * x258;
-    let x978 = pr45 * pr52 + x4 * (x3 * x309 + x7 * x977 + x315 * pr17 - x6 * x976)
-        + me * (x261 * pr30 + pr5 * pr70) + mf * x975 + mg_gyro * x975
-        + mg_lean * (x269 * pr35 - pr18 * pr47) + x56 * x970 + ig22_lean * pr262
+    let pr30 = x3 * x266;
+    let pr70 = x2 * x266;
+    let pr35 = x3 * x269;
+    let pr47 = x2 * x269;
+    let x978 = pr45 * pr52 + x4 * (x3 * x296 + x7 * x977 + x302 * pr17 - x6 * x976)
+        + me * (x274 * pr30 + pr5 * pr70) + mf * x975 + mg_gyro * x975
+        + mg_lean * (x282 * pr35 - pr18 * pr47) + x56 * x970 + ig22_lean * pr262
         - x963 * pr2 - x5 * x974;
-    let x979 = x2 * x91.powi(2i32) + x88 * x750;
+    let x979 = x2 * x91.powi(2i32) + x88 * x755;
     let pr141 = ig22_lean * x32;
     let x980 = x6 * x977 + x7 * x976 + x2 * (ic22 + id22)
         + mc * (x2 * x44.powi(2i32) - x49 * pr123)
-        + me * (x2 * x242.powi(2i32) + x275 * x770) + mf * x979 + mg_gyro * x979
-        + x293 * pr141 + x33 * x963 - mg_lean * (x283 * x771 - x286 * pr47);
+        + me * (x2 * x266.powi(2i32) + x255 * x773) + mf * x979 + mg_gyro * x979
+        + x291 * pr141 + x33 * x963 - mg_lean * (x263 * x774 - x288 * pr47);
     let x981 = x6 * pr29;
-    let pr146 = x77 * x242;
+    let pr146 = x77 * x266;
     let pr37 = x4 * x77;
-    let x982 = x623 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x770 * pr37))
-        - (x981 + x7 * (x91 * pr22 + x4 * x750)) * pr8 - x317 * pr9;
+    let x982 = x610 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x773 * pr37))
+        - (x981 + x7 * (x91 * pr22 + x4 * x755)) * pr8 - x304 * pr9;
     let pr24 = l6 * mg_lean;
-    let x983 = x626 + x969 - (pr3 * pr47 + x32 * pr35 - x771 * pr0) * pr24;
+    let x983 = x613 + x969 - (pr3 * pr47 + x32 * pr35 - x774 * pr0) * pr24;
     let x984 = x14.powi(2i32) * ir0;
     let pr230 = x14.powi(2i32) * x15.powi(2i32);
     let x985 = pr230 * ir0.powi(3i32);
@@ -4631,7 +4629,7 @@ pub fn dynamics_jacobian(
     let pr135 = x14 * x15.powi(2i32);
     let x987 = pr135 * ir0.powi(3i32);
     let x988 = x986 + x987;
-    let x989 = x883 * pr151 - u3 * ic33 * x885 + x309 * pr259
+    let x989 = x883 * pr151 - u3 * ic33 * x885 + x296 * pr259
         - u3 * (x2 * x131 + ic22 * (x897 - x119 * pr17))
         - u3 * (id22 * x902 - id11 * x902) - (x884 + x5 * x898) * pr152
         + u3 * (x928 - x929) + x930 - x931 - x932 - u3 * (x938 - x939) + x940
@@ -4640,16 +4638,16 @@ pub fn dynamics_jacobian(
     let pr83 = rr.powi(2i32) * md;
     let pr168 = u4 * pr83;
     let x991 = x990 + 2.0 * pr168;
-    let x992 = x47 * x330;
-    let x993 = x44 * x775;
-    let x994 = x275 * x360;
-    let x995 = x242 * x782;
-    let x996 = x91 * x795;
-    let x997 = x88 * x398;
-    let x998 = x407 * pr29 - x246 * x797 - x3 * (x996 + x997)
-        - x2 * (x88 * x411 + x91 * x798);
-    let x999 = ic11 * x467;
-    let x1000 = x2 * x783;
+    let x992 = x47 * x380;
+    let x993 = x44 * x778;
+    let x994 = x255 * x403;
+    let x995 = x266 * x784;
+    let x996 = x91 * x797;
+    let x997 = x88 * x415;
+    let x998 = x352 * pr29 - x245 * x799 - x3 * (x996 + x997)
+        - x2 * (x88 * x410 + x91 * x800);
+    let x999 = ic11 * x451;
+    let x1000 = x2 * x785;
     let x1001 = u7 + x114 + x116 - x118;
     let x1002 = x112 - x115 + x167 - x168;
     let x1003 = x4 * x1001;
@@ -4663,13 +4661,13 @@ pub fn dynamics_jacobian(
     let x1009 = x5 * x1001;
     let pr78 = u3 * x5;
     let x1010 = x128 - x159 * pr78
-        + x4 * (u3 * (x1006 - x1007 + x1008 - x3 * x480) + u4 * x491);
-    let x1011 = x361 + x1005 + x1009;
+        + x4 * (u3 * (x1006 - x1007 + x1008 - x3 * x464) + u4 * x475);
+    let x1011 = x313 + x1005 + x1009;
     let x1012 = u7 * pr53;
-    let x1013 = u3 * (x639 + x1000 - x10 * x1004) + x1011 * pr56 - x1012 - x6 * x1010;
+    let x1013 = u3 * (x626 + x1000 - x10 * x1004) + x1011 * pr56 - x1012 - x6 * x1010;
     let x1014 = x127
-        - u3 * (x4 * x490 + x5 * (x1006 - x1007 + x1008) - x3 * (x4 * x1004 + x5 * x489))
-        - x491 * pr27;
+        - u3 * (x4 * x474 + x5 * (x1006 - x1007 + x1008) - x3 * (x4 * x1004 + x5 * x473))
+        - x475 * pr27;
     let x1015 = ie33 * x117 + ie31 * pr41;
     let x1016 = x154 * pr53;
     let x1017 = ie11 * x1013;
@@ -4677,11 +4675,11 @@ pub fn dynamics_jacobian(
     let x1019 = x153 * x1015;
     let x1020 = ie31 * x1014;
     let x1021 = ie22 * (x1016 - x117 * x153);
-    let x1022 = x2 * x818;
+    let x1022 = x2 * x819;
     let x1023 = u7 * pr41;
     let x1024 = ie31 * x117 + ie11 * pr41;
     let x1025 = ie22
-        * (u3 * (x640 - x1022 + x14 * x1004) + x1023 - x1011 * pr55 - x7 * x1010);
+        * (u3 * (x627 - x1022 + x14 * x1004) + x1023 - x1011 * pr55 - x7 * x1010);
     let x1026 = x154 * x1024;
     let x1027 = x178 * pr41;
     let x1028 = x152 * x1015;
@@ -4694,133 +4692,133 @@ pub fn dynamics_jacobian(
     let x1035 = x4 * x1033;
     let x1036 = x3 * (x155 + x1035);
     let x1037 = x128 - x200 * pr78
-        - x4 * (u3 * (x1007 - x1008 - x1036 + x3 * x507) - u4 * x519);
-    let x1038 = x361 + x1009 + x1035;
+        - x4 * (u3 * (x1007 - x1008 - x1036 + x3 * x491) - u4 * x503);
+    let x1038 = x313 + x1009 + x1035;
     let x1039 = x117 * x198;
     let x1040 = if11
-        * (x1012 - x1016 - u3 * (x639 + x1000 + x10 * x1034) - x1038 * pr56 + x6 * x1037
+        * (x1012 - x1016 - u3 * (x626 + x1000 + x10 * x1034) - x1038 * pr56 + x6 * x1037
             + x1039);
     let x1041 = if22 * (x1016 - x1039);
-    let x1042 = x1023 + u3 * (x640 - x1022 - x14 * x1034) - x1038 * pr55 - x7 * x1037;
+    let x1042 = x1023 + u3 * (x627 - x1022 - x14 * x1034) - x1038 * pr55 - x7 * x1037;
     let x1043 = u3
-        * (x3 * (x4 * x1034 - x5 * x517) + x4 * x518 - x5 * (x1007 - x1008 - x1036));
-    let x1044 = x519 * pr27;
+        * (x3 * (x4 * x1034 - x5 * x501) + x4 * x502 - x5 * (x1007 - x1008 - x1036));
+    let x1044 = x503 * pr27;
     let x1045 = x198 * pr41;
     let x1046 = x112 - x115 + x167 - x217;
     let x1047 = x1003 - x5 * x1046;
     let x1048 = x4 * x1046;
     let x1049 = x3 * (x155 + x1048);
     let x1050 = x128 - x213 * pr78
-        - x4 * (u3 * (x1007 - x1008 - x1049 + x3 * x522) - u4 * x537);
-    let x1051 = x361 + x1009 + x1048;
+        - x4 * (u3 * (x1007 - x1008 - x1049 + x3 * x506) - u4 * x521);
+    let x1051 = x313 + x1009 + x1048;
     let x1052 = x117 * x211;
     let x1053 = ig11_gyro
-        * (x1012 - x1016 - u3 * (x639 + x1000 + x10 * x1047) - x1051 * pr56 + x6 * x1050
+        * (x1012 - x1016 - u3 * (x626 + x1000 + x10 * x1047) - x1051 * pr56 + x6 * x1050
             + x1052);
     let x1054 = ig22_gyro * (x1016 - x1052);
-    let x1055 = u3 * (x640 - x1022 - x14 * x1047);
+    let x1055 = u3 * (x627 - x1022 - x14 * x1047);
     let x1056 = x1051 * pr55;
     let x1057 = x7 * x1050;
     let x1058 = x1023 + x1055 - x1056 - x1057;
     let x1059 = u3
-        * (x3 * (x4 * x1047 - x5 * x535) + x4 * x536 - x5 * (x1007 - x1008 - x1049));
-    let x1060 = x537 * pr27;
+        * (x3 * (x4 * x1047 - x5 * x519) + x4 * x520 - x5 * (x1007 - x1008 - x1049));
+    let x1060 = x521 * pr27;
     let x1061 = x211 * pr41;
     let x1062 = pr0 * pr7;
     let x1063 = x853 + x1062;
     let x1064 = u4 * pr10;
     let x1065 = x1064 + pr2 * pr7;
-    let x1066 = x3 * (x229 + x547 - x548 - x643);
-    let x1067 = x293 * x1063;
-    let x1068 = x250 * x1065;
-    let x1069 = x230 + x550 - x551 + x56 * x642 - x1063 * pr0 - x1065 * pr2;
-    let x1070 = x229 + x547 - x548 - x643 - x1063 * pr3 - x1065 * pr10;
+    let x1066 = x3 * (x229 + x531 - x532 - x630);
+    let x1067 = x291 * x1063;
+    let x1068 = x247 * x1065;
+    let x1069 = x230 + x534 - x535 + x56 * x629 - x1063 * pr0 - x1065 * pr2;
+    let x1070 = x229 + x531 - x532 - x630 - x1063 * pr3 - x1065 * pr10;
     let x1071 = x32 * x1063 - x33 * x1065;
     let x1072 = x33 * x1063 + x32 * x1065;
-    let x1073 = x31 * x642 + x30 * x1072;
-    let x1074 = x30 * x642 - x31 * x1072;
-    let x1075 = x1066 + x1067 - x1068 - x3 * x549;
+    let x1073 = x31 * x629 + x30 * x1072;
+    let x1074 = x30 * x629 - x31 * x1072;
+    let x1075 = x1066 + x1067 - x1068 - x3 * x533;
     let x1076 = x31 * x1073 + x30 * x1074;
-    let x1077 = u3 * (x2 * x427 + pr2 * pr14 + x250 * x1069 - x546 * pr10 - x1075 * pr2)
+    let x1077 = u3 * (x2 * x420 + pr2 * pr14 + x247 * x1069 - x530 * pr10 - x1075 * pr2)
         + x1076 * pr65 - u10 * x1063
-        - u4 * (x416 - x417 - x33 * x1070 + x553 * pr2 + x1071 * pr10);
-    let x1078 = u5 * (x30 * x1073 - x31 * x1074) - u4 * (x415 + x56 * x553 - x59 * x1071)
+        - u4 * (x355 - x356 - x33 * x1070 + x537 * pr2 + x1071 * pr10);
+    let x1078 = u5 * (x30 * x1073 - x31 * x1074) - u4 * (x354 + x56 * x537 - x59 * x1071)
         - u3
-            * (x760 - x3 * (x225 - x59 * x1069 + x56 * x549)
-                + x56 * (x1066 + x1067 - x1068) - x59 * x546);
-    let x1079 = ig31 * x642 + ig33 * x1065;
+            * (x765 - x3 * (x225 - x59 * x1069 + x56 * x533)
+                + x56 * (x1066 + x1067 - x1068) - x59 * x530);
+    let x1079 = ig31 * x629 + ig33 * x1065;
     let x1080 = ig31 * x1077;
     let x1081 = ig11_lean * x1078;
-    let x1082 = x543 * x1079;
-    let x1083 = x575 * x1063;
-    let x1084 = ig22_lean * (x545 * x1063 - x543 * x1065);
+    let x1082 = x527 * x1079;
+    let x1083 = x559 * x1063;
+    let x1084 = ig22_lean * (x529 * x1063 - x527 * x1065);
     let x1085 = x1080 - x1081 - x1082 - x1083 - x1084;
-    let x1086 = ig11_lean * x642 + ig31 * x1065;
+    let x1086 = ig11_lean * x629 + ig31 * x1065;
     let x1087 = ig22_lean
         * (u3
-            * (x2 * (x581 - x582) + pr0 * pr14 - x293 * x1069 - x546 * pr3 - x1075 * pr0)
+            * (x2 * (x565 - x566) + pr0 * pr14 - x291 * x1069 - x530 * pr3 - x1075 * pr0)
             + x1076 * pr38 + u10 * x1065
-            - u4 * (x577 + x578 + x32 * x1070 + x553 * pr0 + x1071 * pr3)) + x575 * x642
-        + x228 * x1079 + x545 * x1086 - x588 * x1065;
-    let x1088 = ig33 * x1077 - ig31 * x1078 + x543 * x1086 + x588 * x1063
-        - ig22_lean * (x543 * x642 + x228 * x1063);
-    let x1089 = 2.0 * (x88 * x91) + 2.0 * (x246 * pr29);
+            - u4 * (x561 + x562 + x32 * x1070 + x537 * pr0 + x1071 * pr3)) + x559 * x629
+        + x228 * x1079 + x529 * x1086 - x572 * x1065;
+    let x1088 = ig33 * x1077 - ig31 * x1078 + x527 * x1086 + x572 * x1063
+        - ig22_lean * (x527 * x629 + x228 * x1063);
+    let x1089 = 2.0 * (x88 * x91) + 2.0 * (x245 * pr29);
     let x1090 = x2 * x143;
     let x1091 = x2 * x140;
     let x1092 = x2 * x197;
-    let x1093 = x2 * (x91.powi(2i32) + x88 * x265) - x88 * pr129;
-    let x1094 = x712 - 1.0;
+    let x1093 = x2 * (x91.powi(2i32) + x88 * x278) - x88 * pr129;
+    let x1094 = x699 - 1.0;
     let pr204 = x2 * x56;
-    let pr98 = ig22_lean * x313;
-    let pr209 = x2 * x320;
+    let pr98 = ig22_lean * x300;
+    let pr209 = x2 * x307;
     let pr247 = ig22_lean * x33.powi(2i32);
-    let x1095 = x316 + x4 * (x189 + x190 - x307 - x1091 - x194 * pr68)
-        + me * (x2 * (x242.powi(2i32) + x261 * x275) - x275 * pr128) + mf * x1093
+    let x1095 = x303 + x4 * (x189 + x190 - x294 - x1091 - x194 * pr68)
+        + me * (x2 * (x266.powi(2i32) + x255 * x274) - x255 * pr128) + mf * x1093
         + mg_gyro * x1093
-        + mg_lean * (x2 * (x258.powi(2i32) + x269 * x805) + x805 * pr214) - x318 * pr204
-        + pr3 * pr98 + x314 * pr10 + pr2 * pr209
+        + mg_lean * (x2 * (x269.powi(2i32) + x282 * x807) + x807 * pr214) - x305 * pr204
+        + pr3 * pr98 + x301 * pr10 + pr2 * pr209
         - x5
-            * (x310 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
+            * (x297 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
                 + x1090 + x1092)
         - x2
             * (x59.powi(2i32) * pr247 - mc * (x44.powi(2i32) + x47 * x49)
-                + x5.powi(2i32) * x315
+                + x5.powi(2i32) * x302
                 + x4.powi(2i32)
                     * (x7.powi(2i32) * (ie22 + if22 + ig22_gyro) + if11 * x1094
                         + ig11_gyro * x1094));
-    let x1096 = x88 * pr29 + x91 * x246;
-    let x1097 = x2 * (pr0 * pr141 + x6 * x321 * pr1) + mc * (x47 * pr52 + x49 * pr52)
-        + me * (x275 * pr30 + x239 * x242) + mf * x1096 + mg_gyro * x1096 - x194 * pr46
-        + x320 * pr122
-        + mg_lean * (x255 * x286 - x283 * pr35 + x3 * (x258 * x283 + x286 * x805));
+    let x1096 = x88 * pr29 + x91 * x245;
+    let x1097 = x2 * (pr0 * pr141 + x6 * x308 * pr1) + mc * (x47 * pr52 + x49 * pr52)
+        + me * (x255 * pr30 + x242 * x266) + mf * x1096 + mg_gyro * x1096 - x194 * pr46
+        + x307 * pr122
+        + mg_lean * (x252 * x288 - x263 * pr35 + x3 * (x263 * x269 + x288 * x807));
     let x1098 = x4 * x91;
     let x1099 = x5 * x88;
-    let x1100 = x5 * x246;
-    let x1101 = x2 * (x195 + x5 * x317)
+    let x1100 = x5 * x245;
+    let x1101 = x2 * (x195 + x5 * x304)
         - me
-            * (x7 * (pr9 * pr146 - x239 * pr31 - x3 * (x242 * pr37 + x275 * pr31))
-                + x275 * pr125)
+            * (x7 * (pr9 * pr146 - x242 * pr31 - x3 * (x266 * pr37 + x255 * pr31))
+                + x255 * pr125)
         - (x7 * (x91 * pr9 - x1100 - x3 * (x1098 + x1099)) + x88 * pr68) * pr8;
-    let x1102 = x258 * pr0;
-    let x1103 = x2 * x318
-        - (x3 * (x805 * pr3 + x1102) + x255 * pr3 - pr0 * pr35 - x805 * pr121) * pr24;
+    let x1102 = x269 * pr0;
+    let x1103 = x2 * x305
+        - (x3 * (x807 * pr3 + x1102) + x252 * pr3 - pr0 * pr35 - x807 * pr121) * pr24;
     let x1104 = x3 * x85;
     let x1105 = x15.powi(2i32) * ir0.powi(3i32);
     let x1106 = x17 + x1105;
-    let x1107 = ig22_gyro * (u9d + x171 + x531 - x532 - x533);
-    let x1108 = x136 + x468 + 2.0 * x469
-        + x6 * (x179 - x180 - x207 - x221 - x493 - x494 - x513 - x528) - x119 * x634
-        - ic33 * x465 - ie22 * (x1029 - x153 * pr41) - x1030 + x174 * pr53 - x1031
+    let x1107 = ig22_gyro * (u9d + x171 + x515 - x516 - x517);
+    let x1108 = x136 + x452 + 2.0 * x453
+        + x6 * (x179 - x180 - x207 - x221 - x477 - x478 - x497 - x512) - x119 * x621
+        - ic33 * x449 - ie22 * (x1029 - x153 * pr41) - x1030 + x174 * pr53 - x1031
         - x1032 - if11 * (x127 - x1029 - x1043 - x1044 + x1045) - if22 * (x1029 - x1045)
         - ig11_gyro * (x127 - x1029 - x1059 - x1060 + x1061)
-        - ig22_gyro * (x1029 - x1061) - x7 * (x181 - x182 + x502 + x603 + x1107);
-    let x1109 = x242 * x821;
-    let x1110 = d3 * (x412 * pr1 + x14 * x407) - x246 * x833 - x836 * pr69 + x830 * pr29;
-    let x1111 = ie11 * x501;
-    let x1112 = ie22 * x488;
+        - ig22_gyro * (x1029 - x1061) - x7 * (x181 - x182 + x486 + x587 + x1107);
+    let x1109 = x266 * x822;
+    let x1110 = d3 * (x416 * pr1 + x14 * x352) - x245 * x833 - x836 * pr69 + x831 * pr29;
+    let x1111 = ie11 * x485;
+    let x1112 = ie22 * x472;
     let x1113 = x152.powi(2i32);
     let x1114 = ie22 * (x153.powi(2i32) - x1113);
-    let x1115 = ie31 * x501;
+    let x1115 = ie31 * x485;
     let x1116 = 2.0 * u7 + x114 + x116;
     let x1117 = x1116 * pr169;
     let x1118 = x152 * x154;
@@ -4828,51 +4826,51 @@ pub fn dynamics_jacobian(
     let pr134 = x7 * pr25;
     let pr176 = u8 * pr6;
     let x1119 = if11
-        * (x171 + u4 * (x5 * (x7 * x519 + u8 * pr92) - u8 * pr134 - x6 * x512)
-            + u3 * (x498 - x499 + x515 + x4 * (x7 * x200 - x6 * x654) - x10 * pr176)
+        * (x171 + u4 * (x5 * (x7 * x503 + u8 * pr92) - u8 * pr134 - x6 * x496)
+            + u3 * (x482 - x483 + x499 + x4 * (x7 * x200 - x6 * x641) - x10 * pr176)
             - x1117 - x1118);
     let x1120 = x1116 * pr82;
     let pr219 = x5 * x6.powi(2i32);
     let x1121 = x170
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x519) + u8 * pr219 - x7 * x512)
-        - u3 * (x476 - x477 + x511 + x14 * pr176 - x4 * (x6 * x200 + x7 * x654)) - x1120;
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x503) + u8 * pr219 - x7 * x496)
+        - u3 * (x460 - x461 + x495 + x14 * pr176 - x4 * (x6 * x200 + x7 * x641)) - x1120;
     let x1122 = x153 * x198;
     let x1123 = if22 * (x1113 - x1122);
     let pr132 = x4.powi(2i32) * pr51;
     let x1124 = if11
-        * (x1113 - u3 * (x5 * x654 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1122);
-    let pr265 = x726 * pr6;
+        * (x1113 - u3 * (x5 * x641 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1122);
+    let pr265 = x712 * pr6;
     let x1125 = ig11_gyro
         * (x171 - x1117 - x1118
-            + u4 * (x5 * (x7 * x537 + x726 * pr92) - x726 * pr134 - x6 * x527)
-            + u3 * (x498 - x499 + x530 + x4 * (x7 * x213 - x6 * x659) - x10 * pr265));
+            + u4 * (x5 * (x7 * x521 + x712 * pr92) - x712 * pr134 - x6 * x511)
+            + u3 * (x482 - x483 + x514 + x4 * (x7 * x213 - x6 * x646) - x10 * pr265));
     let x1126 = u4
-        * (x5 * (x7.powi(2i32) * x726 - x6 * x537) + x726 * pr219 - x7 * x527);
-    let x1127 = u3 * (x476 - x477 + x526 + x14 * pr265 - x4 * (x6 * x213 + x7 * x659));
+        * (x5 * (x7.powi(2i32) * x712 - x6 * x521) + x712 * pr219 - x7 * x511);
+    let x1127 = u3 * (x460 - x461 + x510 + x14 * pr265 - x4 * (x6 * x213 + x7 * x646));
     let x1128 = x170 - x1120 - x1126 - x1127;
     let x1129 = x153 * x211;
     let x1130 = ig22_gyro * (x1113 - x1129);
     let x1131 = ig11_gyro
-        * (x1113 - u3 * (x5 * x659 - x726 * pr132) - x726 * pr107 + x726 * pr82 - x1129);
-    let x1132 = x242 * pr13;
+        * (x1113 - u3 * (x5 * x646 - x712 * pr132) - x712 * pr107 + x712 * pr82 - x1129);
+    let x1132 = x266 * pr13;
     let pr215 = x4 * x7.powi(2i32);
     let x1133 = x77.powi(2i32) * pr215;
     let x1134 = x188 + x210 + x224 - ie11 * x15 - if11 * x15 - x15 * ig11_gyro;
-    let x1135 = x185 + x186 + x209 + x223 - x661 - x662 - ie22 * x11;
+    let x1135 = x185 + x186 + x209 + x223 - x648 - x649 - ie22 * x11;
     let pr213 = x3 * pr1;
     let x1136 = x15 * pr119 - x4 * (x6 * x1134 + x7 * x1135)
-        - (x981 - x7 * (d3 * pr213 - x2 * (x324 + x4 * x265))) * pr8
-        - me * (x2 * (x261 * pr33 + x242 * pr72) + x3 * (x1132 - x1133));
+        - (x981 - x7 * (d3 * pr213 - x2 * (x309 + x4 * x278))) * pr8
+        - me * (x2 * (x274 * pr33 + x266 * pr72) + x3 * (x1132 - x1133));
     let x1137 = 2.0 * x21 + 2.0 * x90;
     let x1138 = x7 * x1134 + (x7 * (x1100 + x1137 * pr9) + x14 * x88) * pr8
-        + me * (x275 * x616 + x239 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1135;
+        + me * (x255 * x602 + x242 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1135;
     let pr71 = x2 * pr1;
     let pr221 = x6 * x91;
     let x1139 = ie31 * x15
         + me
-            * (x6 * (x239 * pr37 - pr17 * pr146 - x77.powi(2i32) * pr71)
-                + x7 * (x616 * pr37 - x77 * pr70 + x77.powi(2i32) * pr1 * pr17))
-        - (x91 * pr46 + pr17 * pr221 - x246 * pr6) * pr8;
+            * (x6 * (x242 * pr37 - pr17 * pr146 - x77.powi(2i32) * pr71)
+                + x7 * (x602 * pr37 - x77 * pr70 + x77.powi(2i32) * pr1 * pr17))
+        - (x91 * pr46 + pr17 * pr221 - x245 * pr6) * pr8;
     let pr76 = x11 * x14;
     let x1140 = pr76 * ir0;
     let pr233 = x15.powi(2i32) * pr76;
@@ -4881,36 +4879,36 @@ pub fn dynamics_jacobian(
     let pr227 = x11 * x15.powi(2i32);
     let x1143 = pr227 * ir0.powi(3i32);
     let x1144 = x1142 + x1143;
-    let x1145 = x27 - rf * (x607 - x7 * x1144);
-    let x1146 = x650 - x651 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131;
-    let x1147 = ig22_lean * (x545.powi(2i32) - x543.powi(2i32));
-    let x1148 = ig31 * x586;
-    let x1149 = ig33 * x543.powi(2i32);
-    let x1150 = x545 * x575;
+    let x1145 = x27 - rf * (x591 - x7 * x1144);
+    let x1146 = x637 - x638 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131;
+    let x1147 = ig22_lean * (x529.powi(2i32) - x527.powi(2i32));
+    let x1148 = ig31 * x570;
+    let x1149 = ig33 * x527.powi(2i32);
+    let x1150 = x529 * x559;
     let x1151 = x1147 + x1148 + x1149 + x1150;
-    let x1152 = ig22_lean * x565;
+    let x1152 = ig22_lean * x549;
     let pr248 = ig33 * x228;
-    let x1153 = x543 * pr248;
-    let x1154 = x543 * pr249;
-    let x1155 = x232 - x587 - ig22_lean * x228;
-    let x1156 = x32 * x258;
+    let x1153 = x527 * pr248;
+    let x1154 = x527 * pr249;
+    let x1155 = x232 - x571 - ig22_lean * x228;
+    let x1156 = x32 * x269;
     let x1157 = l6 * x33.powi(2i32) * x59;
-    let pr143 = ig33 * x313;
-    let x1158 = ig22_lean * (x311 * pr0 - x313 * pr2)
-        + (x2 * (x258 * pr3 + x269 * pr0) + x3 * (x1156 + x1157)) * pr24 - x313 * pr144
-        + x314 * pr0 + pr2 * pr143;
-    let x1159 = x286 * pr32;
-    let x1160 = x33 * x313;
-    let x1161 = x32 * x311;
-    let x1162 = x32 * x314 - x33 * pr143
-        - mg_lean * (x3 * (x1159 + x258 * pr32) + x283 * pr138 + x255 * pr50)
+    let pr143 = ig33 * x300;
+    let x1158 = ig22_lean * (x298 * pr0 - x300 * pr2)
+        + (x2 * (x269 * pr3 + x282 * pr0) + x3 * (x1156 + x1157)) * pr24 - x300 * pr144
+        + x301 * pr0 + pr2 * pr143;
+    let x1159 = x288 * pr32;
+    let x1160 = x33 * x300;
+    let x1161 = x32 * x298;
+    let x1162 = x32 * x301 - x33 * pr143
+        - mg_lean * (x3 * (x1159 + x269 * pr32) + x263 * pr138 + x252 * pr50)
         + ig22_lean * (x1160 + x1161);
-    let x1163 = ig31 * x313 - (x33 * pr47 + pr10 * pr35 - x255 * pr2) * pr24;
+    let x1163 = ig31 * x300 - (x33 * pr47 + pr10 * pr35 - x252 * pr2) * pr24;
     let pr137 = l6 * u2d;
-    let x1164 = x294 * pr137;
+    let x1164 = x722 * pr137;
     let pr136 = l6 * u1d;
-    let x1165 = x304 * pr136;
-    let x1166 = x589 - x590 - x591 - ig33 * x586 + ig31 * x543.powi(2i32) + x545 * x1155;
+    let x1165 = x731 * pr136;
+    let x1166 = x573 - x574 - x575 - ig33 * x570 + ig31 * x527.powi(2i32) + x529 * x1155;
     let x1167 = x15.powi(4i32) * ir0.powi(3i32);
     let x1168 = x5 * x988 * pr39;
     let x1169 = x918 + x919 - x920 + x921 + x935 + x936 + x943 + x944;
@@ -4919,15 +4917,15 @@ pub fn dynamics_jacobian(
     let x1172 = x924 + x925 - x926 + x927 - x1170 - x1171;
     let x1173 = ig31 * pr10;
     let x1174 = ig33 * pr10;
-    let x1175 = 2.0 * x712 - 2.0;
-    let x1176 = x7 * (x664 - x665 + d3 * (mf * x88 + mg_gyro * x88) - x321 * pr25)
-        + x33 * (x668 + x1174 - x283 * pr24) - pr3 * pr141 + x275 * pr85;
-    let x1177 = x4 * x317 - x666 + me * (x1132 + x1133) + (pr221 + d3 * pr215) * pr8;
-    let x1178 = x667 + x1173 - (x1156 - x1157) * pr24;
+    let x1175 = 2.0 * x699 - 2.0;
+    let x1176 = x7 * (x651 - x652 + d3 * (mf * x88 + mg_gyro * x88) - x308 * pr25)
+        + x33 * (x655 + x1174 - x263 * pr24) - pr3 * pr141 + x255 * pr85;
+    let x1177 = x4 * x304 - x653 + me * (x1132 + x1133) + (pr221 + d3 * pr215) * pr8;
+    let x1178 = x654 + x1173 - (x1156 - x1157) * pr24;
     let x1179 = x1017 + x1018 - x1019 + x1020 - x1021 - x1040 - x1041 - x1053 - x1054;
     let x1180 = if22 * x1042;
     let x1181 = ig22_gyro * x1058;
-    let x1182 = x641 + x1025 + x1026 - x1027 - x1028 + x1180 + x1181;
+    let x1182 = x628 + x1025 + x1026 - x1027 - x1028 + x1180 + x1181;
     let x1183 = lam_1
         * (x40
             + x4
@@ -4935,145 +4933,144 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x986 + 5.0 * x987 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr135 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x605)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x589)
                         * pr39));
-    let x1184 = d3 * (x7 * (x828 - x829 - x5 * x411) - x6 * x398) + x265 * x836;
+    let x1184 = d3 * (x7 * (x829 - x830 - x5 * x410) - x6 * x415) + x278 * x836;
     let x1185 = x4
-        * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x321
+        * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x308
             - x7.powi(2i32)
                 * (ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro
-                    - d3.powi(2i32) * x273)) + x6 * (x192 + x193 - d3 * (x322 + x323))
+                    - d3.powi(2i32) * x264)) + x6 * (x192 + x193 - d3 * (x271 + x272))
         - pr13 * pr116;
     let x1186 = ie31 * pr1 + (rr - x26 - d3 * pr25 + x87) * pr74
-        + me * (x261 * pr5 - x77.powi(2i32) * pr134);
+        + me * (x274 * pr5 - x77.powi(2i32) * pr134);
     let x1187 = x6 * x1144;
     let x1188 = pr222 * ir0;
     let x1189 = if22 * x1121;
     let x1190 = ig22_gyro * x1128;
-    let x1191 = x180 + x207 + x221 + x493 + x494 + x513 + x528 - x648 + x649 - x1112
+    let x1191 = x180 + x207 + x221 + x477 + x478 + x497 + x512 - x635 + x636 - x1112
         - x1189 - x1190;
-    let x1192 = u1d * x769;
+    let x1192 = u1d * x772;
     let x1193 = u2d * x860;
     let x1194 = lam_1
         * (x41
             + rf
-                * (2.0 * x608 + 2.0 * x1140 + 5.0 * x1141 - pr226 * ir0.powi(3i32)
+                * (2.0 * x592 + 2.0 * x1140 + 5.0 * x1141 - pr226 * ir0.powi(3i32)
                     - pr76 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr76 * ir0.powi(5i32))));
     let x1195 = x33 * ((ig22_lean - ig33) * pr0 + l6.powi(2i32) * mg_lean * pr0)
-        - x32 * (x234 - x319 - x286 * pr24 + ig22_lean * pr2);
-    let x1196 = mg_lean * x252 * pr18 + ig31 * pr0;
+        - x32 * (x234 - x306 - x288 * pr24 + ig22_lean * pr2);
+    let x1196 = mg_lean * x249 * pr18 + ig31 * pr0;
     let pr203 = x1 * pr63;
     let x1197 = u1d * pr203;
     let pr198 = x0 * pr63;
     let x1198 = u2d * pr198;
     let x1199 = g * pr138;
-    let x1200 = x593 - x594 + x595 - x1152 - x1153 - x1154;
-    let x1201 = x877 + x753 * pr104;
+    let x1200 = x577 - x578 + x579 - x1152 - x1153 - x1154;
+    let x1201 = x877 + x758 * pr104;
     let x1202 = x891 + x892 + x893 + x990;
-    let x1203 = x446 - x808 + x809;
+    let x1203 = x367 - x810 - x811;
     let pr177 = rf * x1106;
     let x1204 = d2 + x7.powi(2i32) * pr16 * pr177;
-    let x1205 = (x5 * x407 - x4 * x398) * pr11 - x88 * x833 - x91 * x830;
-    let x1206 = ie31 * x6 - me * x6 * (x275 * pr37 + x242 * pr31)
-        - x6 * (x4 * x88 + x324) * pr8;
+    let x1205 = (x5 * x352 - x4 * x415) * pr11 - x88 * x833 - x91 * x831;
+    let x1206 = ie31 * x6 - me * x6 * (x255 * pr37 + x266 * pr31)
+        - x6 * (x4 * x88 + x309) * pr8;
     let x1207 = lam_1
         * (x27
             + rf
                 * (x7
                     * (2.0 * x1142 + 5.0 * x1143 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr227 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x605))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x589))
         * pr16;
-    let x1208 = ig31 * x32 - (x283 * pr2 + x286 * pr10) * pr24;
+    let x1208 = ig31 * x32 - (x263 * pr2 + x288 * pr10) * pr24;
     let pr193 = g * x2;
     let x1209 = pr32 * pr193;
     let x1210 = x10 * ir0;
-    let x1211 = x172 + x173 + if11 * x152 + x219 - x720 - x722 - pr118;
-    let x1212 = x175 + x206 + x220 - x717 - x718;
+    let x1211 = x172 + x173 + if11 * x152 + x219 - x707 - x709 - pr118;
+    let x1212 = x175 + x206 + x220 - x704 - x705;
     let x1213 = u5 * (2.0 * x45 - 2.0 * x46);
     let pr90 = x3 * x49;
-    let x1214 = u3 * (x18 + pr90 - x325) - x1213;
+    let x1214 = u3 * (x18 + pr90 - x372) - x1213;
     let x1215 = 2.0 * x42 + 2.0 * x43;
     let x1216 = 2.0 * x48 + x1215 * pr44 + 2.0 * (x49 * pr12);
-    let x1217 = 2.0 * x346 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x238 + x3 * x236)
-        - x4 * (2.0 * x344 - 2.0 * x351 + d2 * pr4);
-    let x1218 = x21 + x64 + x65 + x79 + x90 + x241;
-    let x1219 = x368 + x377 + x378 + u3 * x1218 + x2 * (x341 + u4 * x237)
-        - x3 * (x370 - x371 - x372 - u5 * (x20 + x79));
-    let x1220 = 2.0 * x37 + x390 + u3 * (2.0 * x23 + 2.0 * x245)
+    let x1217 = 2.0 * x387 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x241 + x3 * x239)
+        - x4 * (2.0 * x325 - 2.0 * x330 + d2 * pr4);
+    let x1218 = x21 + x64 + x65 + x79 + x90 + x265;
+    let x1219 = x320 + x335 + x336 + u3 * x1218 + x2 * (x323 + u4 * x240)
+        - x3 * (x324 - x326 - x327 - u5 * (x20 + x79));
+    let x1220 = 2.0 * x37 + x405 + u3 * (2.0 * x23 + 2.0 * x244)
         - u5 * (2.0 * x26 - x87);
     let x1221 = 2.0 * x21 + x90;
-    let x1222 = 2.0 * (x3 * pr179) + x399 + x403
-        + x4 * (u3 * x85 + x3 * (u5 * d1 + u5 * x85) - d2 * pr12) + u3 * x1221
-        - u4 * (x86 - x2 * x236);
+    let x1222 = 2.0 * (x3 * pr179) + x342 + x347
+        + x4 * (u3 * x85 - d2 * pr12 + x3 * (u5 * d1 + u5 * x85)) + u3 * x1221
+        - u4 * (x86 - x2 * x239);
     let x1223 = x1 * x1220 - x0 * x1222;
-    let x1224 = x2 * (x443 + u4 * x252) + u3 * (2.0 * x96 - 2.0 * x256 - 2.0 * x257)
-        - l6 * (x107 + x440 - x441 + x959)
-        - x3 * (x414 - x419 + x421 - x422 - u4 * pr18);
-    let x1225 = x424 + x429 + x431 + x432 - u3 * (x18 - x97 + x253 - 2.0 * x254 - x430)
-        + l6 * (x425 + 2.0 * x426);
+    let x1224 = x3 * (x362 - x363 - x434 + x435 + u4 * pr18) + x2 * (x361 + u4 * x249)
+        + u3 * (2.0 * x96 - 2.0 * x267 - 2.0 * x268) - l6 * (x107 + x358 - x359 + x959);
+    let x1225 = x417 + x422 + x424 + x425 - u3 * (x18 - x97 + x250 - 2.0 * x251 - x423)
+        + l6 * (x418 + 2.0 * x419);
     let x1226 = 2.0 * rr - 2.0 * x45 + 2.0 * x46;
-    let x1227 = x728 - x2 * (2.0 * rr - x45 + x46);
+    let x1227 = x733 - x2 * (2.0 * rr - x45 + x46);
     let pr267 = x1226 * pr14;
     let x1228 = pr267 - x1215 * pr57;
-    let x1229 = 2.0 * x353 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x260);
-    let x1230 = x24 + x69 + x70 + x262 - x263 - x374;
-    let x1231 = 2.0 * x370 - 2.0 * x372 - x5 * (2.0 * x344 - 2.0 * x351);
+    let x1229 = 2.0 * x398 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x254);
+    let x1230 = x24 + x69 + x70 - x275 + x276 - x332;
+    let x1231 = 2.0 * x324 - 2.0 * x327 - x5 * (2.0 * x325 - 2.0 * x330);
     let x1232 = x3 * x1229 + x2 * x1231;
     let x1233 = 2.0 * x83 + u4 * (2.0 * rr - 2.0 * x26 + 2.0 * x87);
-    let x1234 = x24 + x86 - x266 - x374;
-    let x1235 = 2.0 * u4 + 2.0 * x361;
-    let x1236 = x400 - x1235 * pr11 + u5 * x1221;
+    let x1234 = x24 + x86 - x279 - x332;
+    let x1235 = 2.0 * u4 + 2.0 * x313;
+    let x1236 = x343 - x1235 * pr11 + u5 * x1221;
     let x1237 = x3 * x1233 - x2 * x1236;
     let x1238 = x1 * x1237 + x1234 * pr42;
-    let x1239 = x414 - x419 + x421 - x422 + l6 * (x416 - 2.0 * x417 - 2.0 * x435);
-    let x1240 = x19 - x98 + x110 + x270 - x730 + x731;
-    let x1241 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x251 - 2.0 * x268);
-    let x1242 = x2 * x1239 - x3 * x1241;
+    let x1239 = x362 - x363 - x434 + x435 - l6 * (x355 - 2.0 * x356 - 2.0 * x437);
+    let x1240 = x19 - x98 + x110 + x283 - x735 + x736;
+    let x1241 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x248 - 2.0 * x281);
+    let x1242 = x2 * x1239 + x3 * x1241;
     let x1243 = 2.0 * (x47 * pr4) + x1213;
     let pr172 = u5 * x1215;
-    let x1244 = 2.0 * x773 + pr172;
-    let pr210 = x2 * x669;
+    let x1244 = 2.0 * x776 + pr172;
+    let pr210 = x2 * x656;
     let x1245 = x3 * x1243 + pr210;
-    let x1246 = x26 + x71 - x72 + x78 - x87 - x260;
-    let x1247 = 2.0 * x351 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1248 = 2.0 * x346 - x1246 * pr4 + x4 * x1247;
-    let x1249 = 2.0 * x372 + u3 * (x779 + x780 + pr30) - x5 * x1247;
+    let x1246 = x26 + x71 - x72 + x78 - x87 - x254;
+    let x1247 = 2.0 * x330 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1248 = 2.0 * x387 - x1246 * pr4 + x4 * x1247;
+    let x1249 = 2.0 * x327 + u3 * (x237 + x782 + pr30) - x5 * x1247;
     let x1250 = u4 * x1218 + x1246 * pr7;
     let x1251 = x3 * x1248 - x2 * x1250;
     let x1252 = 2.0 * x26 - 2.0 * x87;
-    let x1253 = 2.0 * x390 - x4 * x670 - x1252 * pr4;
-    let x1254 = 2.0 * x400 + x5 * x670 + 2.0 * x791;
+    let x1253 = 2.0 * x405 - x4 * x657 - x1252 * pr4;
+    let x1254 = 2.0 * x343 + x5 * x657 + 2.0 * x793;
     let x1255 = u4 * x1137 + x1252 * pr7;
     let x1256 = x3 * x1253 - x2 * x1255;
     let x1257 = x1 * x1256 - x0 * x1254;
-    let x1258 = x99 + x251 + x268 + x281 - x282;
-    let x1259 = u4 * (x96 - x256 - x257 + x284 + x285) + x1258 * pr7;
-    let x1260 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x279);
-    let x1261 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x277);
-    let pr127 = x3 * x286;
-    let x1262 = u3 * (x801 - x802 - pr127) - x5 * x1261 - x4 * x1260;
+    let x1258 = x99 + x248 + x261 - x262 + x281;
+    let x1259 = u4 * (x96 - x267 - x268 + x286 + x287) + x1258 * pr7;
+    let x1260 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x259);
+    let x1261 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x257);
+    let pr127 = x3 * x288;
+    let x1262 = u3 * (x803 - x804 - pr127) - x5 * x1261 - x4 * x1260;
     let x1263 = x1258 * pr4 + x4 * x1261 - x5 * x1260;
     let x1264 = x2 * x1259 + x3 * x1263;
     let x1265 = 2.0 * d3 + 2.0 * l3;
     let pr149 = x1265 * pr1;
     let x1266 = x6 * (u4 * x1265 + 2.0 * (u7 * pr31)) + pr4 * pr149 + u5 * pr149;
-    let x1267 = 2.0 * x671 + u3 * (x41 + x14 * x77 + x615) - x1265 * pr224;
-    let x1268 = x7 * (2.0 * x342 + x1265 * pr27) + pr7 * pr149;
+    let x1267 = 2.0 * x658 + u3 * (x41 + x14 * x77 + x601) - x1265 * pr224;
+    let x1268 = x7 * (2.0 * x329 + x1265 * pr27) + pr7 * pr149;
     let x1269 = x3 * x1266 + x2 * x1268;
     let x1270 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1235;
-    let x1271 = 2.0 * x619 + 2.0 * x700 - 2.0 * x701;
+    let x1271 = 2.0 * x606 + 2.0 * x687 - 2.0 * x688;
     let x1272 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
     let pr84 = d3 * x1270;
     let pr101 = x1272 * pr11;
     let x1273 = x3 * pr84 + x2 * pr101;
     let pr66 = d3 * x1271;
     let x1274 = x1 * x1273 - x0 * pr66;
-    let x1275 = 2.0 * x714 + 2.0 * x853 + 2.0 * x1062;
-    let x1276 = 2.0 * x582 + 2.0 * x843 - (2.0 * x54 + 2.0 * x55) * pr38;
-    let x1277 = 2.0 * x578 + 2.0 * x845 + (2.0 * x57 - 2.0 * x58) * pr38
+    let x1275 = 2.0 * x701 + 2.0 * x853 + 2.0 * x1062;
+    let x1276 = 2.0 * x566 + 2.0 * x843 - (2.0 * x54 + 2.0 * x55) * pr38;
+    let x1277 = 2.0 * x562 + 2.0 * x845 + (2.0 * x57 - 2.0 * x58) * pr38
         + 2.0 * (pr0 * pr4);
     let pr139 = l6 * x1275;
     let pr140 = l6 * x1277;
@@ -5081,96 +5078,96 @@ pub fn dynamics_jacobian(
     let x1279 = x1 * x1222 + x0 * x1220;
     let x1280 = x0 * x1237 - x1234 * pr43;
     let x1281 = x0 * x1273 + x1 * pr66;
-    let x1282 = x246 * x1222 - x91 * x1220;
-    let x1283 = x672 - x4 * x459;
-    let x1284 = x673 + x5 * x459;
+    let x1282 = x245 * x1222 - x91 * x1220;
+    let x1283 = x659 - x4 * x443;
+    let x1284 = x660 + x5 * x443;
     let x1285 = x3 * x118;
     let x1286 = ic11 * x1283;
     let x1287 = ic31 * x1284;
-    let x1288 = x306 * pr124;
+    let x1288 = x293 * pr124;
     let x1289 = ic22 * (x119 * pr16 + x1285);
-    let x1290 = x309 * pr206;
-    let x1291 = x306 * pr205;
+    let x1290 = x296 * pr206;
+    let x1291 = x293 * pr205;
     let x1292 = x3 * x117;
     let x1293 = x144 * pr16;
-    let x1294 = id11 * (x672 + x1285 - x4 * x473 + x1293);
+    let x1294 = id11 * (x659 + x1285 - x4 * x457 + x1293);
     let x1295 = id22 * (x1285 + x1293);
     let x1296 = x144 * pr22;
-    let x1297 = pr22 + x677 - x678;
-    let x1298 = (x3 - x675 - x676) * pr27;
+    let x1297 = pr22 + x664 - x665;
+    let x1298 = (x3 - x662 - x663) * pr27;
     let pr36 = x14 * x15;
     let pr75 = x10 * x11;
     let x1299 = u3 * (pr36 - x2 * pr126 + pr75);
     let x1300 = u7 * x3;
     let x1301 = x1298 + x1300 - x4 * (x156 + x157 - x158 + x1299);
-    let x1302 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x679) + u7 * pr22;
+    let x1302 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x666) + u7 * pr22;
     let x1303 = x7 * x1302;
     let pr150 = x1297 * pr19;
     let x1304 = x10 * pr150;
-    let x1305 = x485 - x610 + x6 * x1301 + x1303 + x1304;
+    let x1305 = x469 - x594 + x6 * x1301 + x1303 + x1304;
     let x1306 = pr150;
-    let x1307 = u4 * (x675 + x676);
-    let x1308 = x680 + x4 * (x3 * (u4 + x155 + x479 + x1306) - x1307)
-        + x5 * (x156 + x157 - x158 + x461 + x1299);
+    let x1307 = u4 * (x662 + x663);
+    let x1308 = x667 + x4 * (x3 * (u4 + x155 + x463 + x1306) - x1307)
+        + x5 * (x156 + x157 - x158 + x445 + x1299);
     let x1309 = x15 * x154;
     let x1310 = ie11 * x1305;
     let x1311 = ie31 * x1308;
     let x1312 = ie22 * (x1309 + x153 * pr16);
     let x1313 = x6 * x1302;
     let x1314 = x14 * pr150;
-    let x1315 = ie22 * (x500 + x609 + x1313 + x1314 - x7 * x1301);
+    let x1315 = ie22 * (x484 + x593 + x1313 + x1314 - x7 * x1301);
     let x1316 = x15 * x152;
     let x1317 = ie22 * (x11 * x153 + x1316);
     let x1318 = ie31 * x1305;
     let x1319 = ie33 * x1308;
     let x1320 = x1298 + x1300 - x4 * (x156 - x158 + x199 + x1299);
     let x1321 = x198 * pr16;
-    let x1322 = if11 * (x511 - x610 + x1303 + x1304 + x1309 + x6 * x1320 + x1321);
+    let x1322 = if11 * (x495 - x594 + x1303 + x1304 + x1309 + x6 * x1320 + x1321);
     let x1323 = if22 * (x1309 + x1321);
-    let x1324 = x515 + x609 + x1313 + x1314 - x7 * x1320;
+    let x1324 = x499 + x593 + x1313 + x1314 - x7 * x1320;
     let x1325 = x11 * x198;
     let x1326 = if11
-        * (x680 + x1316 + x5 * (x156 - x158 + x199 + x461 + x1299)
-            - x4 * (x1307 - x3 * (u4 + x155 + x506 + x1306)) + x1325);
+        * (x667 + x1316 + x5 * (x156 - x158 + x199 + x445 + x1299)
+            - x4 * (x1307 - x3 * (u4 + x155 + x490 + x1306)) + x1325);
     let x1327 = if22 * (x1316 + x1325);
     let x1328 = x1298 + x1300 - x4 * (x156 - x158 + x212 + x1299);
     let x1329 = x211 * pr16;
-    let x1330 = ig11_gyro * (x526 - x610 + x1303 + x1304 + x1309 + x6 * x1328 + x1329);
+    let x1330 = ig11_gyro * (x510 - x594 + x1303 + x1304 + x1309 + x6 * x1328 + x1329);
     let x1331 = ig22_gyro * (x1309 + x1329);
-    let x1332 = x530 + x609 + x1313 + x1314 - x7 * x1328;
+    let x1332 = x514 + x593 + x1313 + x1314 - x7 * x1328;
     let x1333 = x11 * x211;
     let x1334 = ig11_gyro
-        * (x680 + x1316 + x5 * (x156 - x158 + x212 + x461 + x1299)
-            - x4 * (x1307 - x3 * (u4 + x155 + x521 + x1306)) + x1333);
+        * (x667 + x1316 + x5 * (x156 - x158 + x212 + x445 + x1299)
+            - x4 * (x1307 - x3 * (u4 + x155 + x505 + x1306)) + x1333);
     let x1335 = ig22_gyro * (x1316 + x1333);
-    let x1336 = x2 * pr91 - x293 * x313 - x250 * x311;
-    let x1337 = x56 * pr23 + x311 * pr2 - x313 * pr0;
-    let x1338 = x32 * x313;
-    let x1339 = x33 * x311;
+    let x1336 = x2 * pr91 - x291 * x300 - x247 * x298;
+    let x1337 = x56 * pr23 + x298 * pr2 - x300 * pr0;
+    let x1338 = x32 * x300;
+    let x1339 = x33 * x298;
     let x1340 = x1160 - x1161;
     let x1341 = x31 * pr23 + x30 * x1340;
     let x1342 = x30 * pr23 - x31 * x1340;
-    let x1343 = x2 - x2 * x59.powi(2i32) - x313 * pr3 + x311 * pr10;
+    let x1343 = x2 - x2 * x59.powi(2i32) - x300 * pr3 + x298 * pr10;
     let x1344 = x3 - x1338 - x1339;
     let x1345 = pr89 + u5 * (x31 * x1341 + x30 * x1342);
-    let x1346 = x539 - x559 - x560 + u10 * x313 - u3 * (x1336 * pr2 + x250 * x1337)
+    let x1346 = x523 - x543 - x544 + u10 * x300 - u3 * (x1336 * pr2 + x247 * x1337)
         - x32 * x1345 - u4 * (x33 * x1343 + x1344 * pr10);
-    let x1347 = x569 - x570 + x3 * (x566 + x567 + x1337 * pr103)
+    let x1347 = x553 - x554 + x3 * (x550 + x551 + x1337 * pr103)
         - (x1338 + x1339) * pr167 - u3 * x56 * x1336 - u5 * (x30 * x1341 - x31 * x1342);
-    let x1348 = ig22_lean * (x313 * x545 + x311 * x543);
+    let x1348 = ig22_lean * (x300 * x529 + x298 * x527);
     let x1349 = ig31 * x1346;
     let x1350 = ig11_lean * x1347;
-    let x1351 = x313 * x575;
-    let x1352 = x314 * x543;
+    let x1351 = x300 * x559;
+    let x1352 = x301 * x527;
     let x1353 = x1348 + x1349 - x1350 + x1351 + x1352;
     let x1354 = ig22_lean
-        * (x580 + x583 - x584 + u4 * (x32 * x1343 - x1344 * pr3)
-            + u3 * (x293 * x1337 - x1336 * pr0) + u10 * x311 - x33 * x1345) - x575 * pr23
-        - x228 * x314 - x311 * x588 - x312 * x545;
-    let x1355 = ig22_lean * (x228 * x313 + x543 * pr23) + ig33 * x1346 - ig31 * x1347
-        - x313 * x588 - x312 * x543;
-    let x1356 = x3 * x131 + x687 + x688 - ic31 * x1283 + ic33 * x1284 + x309 * pr124
-        + ic22 * (x119 * pr22 + x1292) + id11 * (x673 - x1292 + x5 * x473 - x1296)
+        * (x564 + x567 - x568 + u4 * (x32 * x1343 - x1344 * pr3)
+            + u3 * (x291 * x1337 - x1336 * pr0) + u10 * x298 - x33 * x1345) - x559 * pr23
+        - x228 * x301 - x298 * x572 - x299 * x529;
+    let x1355 = ig22_lean * (x228 * x300 + x527 * pr23) + ig33 * x1346 - ig31 * x1347
+        - x300 * x572 - x299 * x527;
+    let x1356 = x3 * x131 + x674 + x675 - ic31 * x1283 + ic33 * x1284 + x296 * pr124
+        + ic22 * (x119 * pr22 + x1292) + id11 * (x660 - x1292 + x5 * x457 - x1296)
         + id22 * (x1292 + x1296) - x1317 - x1318 + x1319 + x1326 - x1327 + x1334 - x1335;
     let x1357 = u5 - x113;
     let x1358 = x1357 * pr184;
@@ -5179,7 +5176,7 @@ pub fn dynamics_jacobian(
     let x1361 = id11 * (x5 * x144 - x5 * x1360);
     let pr218 = x4.powi(2i32) * x905;
     let x1362 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
-    let x1363 = x165 * pr25 - x1362 + x7 * x482;
+    let x1363 = x165 * pr25 - x1362 + x7 * x466;
     let x1364 = u3 * (2.0 * pr9 - x5 * pr217);
     let x1365 = x4 * x165 - x1364;
     let x1366 = x154 * pr1;
@@ -5187,46 +5184,46 @@ pub fn dynamics_jacobian(
     let x1368 = ie31 * x1365;
     let x1369 = ie22 * (x5 * x153 - x1366);
     let x1370 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
-    let x1371 = ie22 * (x165 * pr48 + x1370 - x6 * x482);
+    let x1371 = ie22 * (x165 * pr48 + x1370 - x6 * x466);
     let x1372 = ie31 * x1363;
     let x1373 = ie33 * x1365;
     let x1374 = x5 * x198;
     let x1375 = if22 * (x1366 - x1374);
-    let x1376 = if11 * (x203 * pr25 - x1362 + x1366 + x7 * x509 - x1374);
-    let x1377 = x203 * pr48 + x1370 - x6 * x509;
+    let x1376 = if11 * (x203 * pr25 - x1362 + x1366 + x7 * x493 - x1374);
+    let x1377 = x203 * pr48 + x1370 - x6 * x493;
     let x1378 = if11 * (x4 * x203 - x1364);
     let x1379 = x5 * x211;
     let x1380 = ig22_gyro * (x1366 - x1379);
-    let x1381 = ig11_gyro * (x216 * pr25 - x1362 + x1366 + x7 * x524 - x1379);
-    let x1382 = x216 * pr48 + x1370 - x6 * x524;
+    let x1381 = ig11_gyro * (x216 * pr25 - x1362 + x1366 + x7 * x508 - x1379);
+    let x1382 = x216 * pr48 + x1370 - x6 * x508;
     let x1383 = ig11_gyro * (x4 * x216 - x1364);
     let x1384 = x4 - x30 * x56 - x31 * x59;
     let x1385 = x5 - x31 * x56 + x30 * x59;
     let x1386 = x30 * x1384 + x31 * x1385;
-    let x1387 = x230 + x550 - x551 + u10 * x59;
-    let x1388 = x426 - x561 - x1386 * pr65 - x33 * x1387
-        + u3 * (x61 + x249 + x951 * pr2 + x250 * x727);
-    let x1389 = x571 - u5 * (x30 * x1385 - x31 * x1384)
-        - u3 * (x3 * (x57 - x58 + x59 * x727) - x56 * x951);
-    let x1390 = x320 * x543;
+    let x1387 = x230 + x534 - x535 + u10 * x59;
+    let x1388 = x419 - x545 - x1386 * pr65 - x33 * x1387
+        + u3 * (x61 + x246 + x951 * pr2 + x247 * x713);
+    let x1389 = x555 - u5 * (x30 * x1385 - x31 * x1384)
+        - u3 * (x3 * (x57 - x58 + x59 * x713) - x56 * x951);
+    let x1390 = x307 * x527;
     let x1391 = ig31 * x1388;
     let x1392 = ig11_lean * x1389;
-    let x1393 = x575 * pr0;
-    let x1394 = ig22_lean * (x545 * pr0 - x543 * pr2);
+    let x1393 = x559 * pr0;
+    let x1394 = ig22_lean * (x529 * pr0 - x527 * pr2);
     let x1395 = x1390 - x1391 + x1392 - x1393 - x1394;
     let x1396 = ig22_lean
-        * (x582 + x585 + x1386 * pr38 + u3 * (x60 - x292 + x293 * x727 - x951 * pr0)
-            - x32 * x1387) - x56 * x575 - x228 * x320 - x588 * pr2 - x318 * x545;
-    let x1397 = ig22_lean * (x56 * x543 - x228 * pr0) - x318 * x543 - ig33 * x1388
-        + ig31 * x1389 + x588 * pr0;
-    let x1398 = x119 * x140 - x4 * pr86 - x4 * pr87 + x706 + x1357 * pr187
+        * (x566 + x569 + x1386 * pr38 + u3 * (x60 - x290 + x291 * x713 - x951 * pr0)
+            - x32 * x1387) - x56 * x559 - x228 * x307 - x572 * pr2 - x305 * x529;
+    let x1397 = ig22_lean * (x56 * x527 - x228 * pr0) - x305 * x527 - ig33 * x1388
+        + ig31 * x1389 + x572 * pr0;
+    let x1398 = x119 * x140 - x4 * pr86 - x4 * pr87 + x693 + x1357 * pr187
         - x1357 * pr185 + id11 * (x4 * x144 - x4 * x1360)
         - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1372 - x1373
-        + x4 * (if22 * x656 - if11 * x656) - x1378 - x1383
-        - x4 * (x6 * x942 + x7 * (x219 - x722));
+        + x4 * (if22 * x643 - if11 * x643) - x1378 - x1383
+        - x4 * (x6 * x942 + x7 * (x219 - x709));
     let x1399 = pr4 * pr83;
-    let x1400 = x246 * x1254 + x1255 * pr69 - x1253 * pr29;
-    let x1401 = x2 + x709 + x710;
+    let x1400 = x245 * x1254 + x1255 * pr69 - x1253 * pr29;
+    let x1401 = x2 + x696 + x697;
     let x1402 = u7 + x114 - x116 - x1401 * pr19;
     let x1403 = x1401 * pr78;
     let pr93 = x6 * x1402;
@@ -5241,25 +5238,25 @@ pub fn dynamics_jacobian(
     let x1411 = if11 * (x6 * x154 + pr93);
     let x1412 = 2.0 * x115 - 2.0 * x167 - x1403;
     let x1413 = ig11_gyro * pr93;
-    let x1414 = x6 * (ig11_gyro * x154 - x721);
+    let x1414 = x6 * (ig11_gyro * x154 - x708);
     let x1415 = x2 + x953 + x954;
-    let x1416 = x562 + x563;
+    let x1416 = x546 + x547;
     let x1417 = 2.0 * x1064 - x32 * x1416 + u3 * x1415 * pr2;
     let x1418 = u3 * (pr204 + x56 * x955);
-    let x1419 = ig11_lean * (2.0 * x566 + x572 - x573 - x1418);
-    let x1420 = x32 * x575;
+    let x1419 = ig11_lean * (2.0 * x550 + x556 - x557 - x1418);
+    let x1420 = x32 * x559;
     let x1421 = ig33 * pr250;
     let x1422 = ig31 * x1417;
-    let x1423 = ig22_lean * (x554 + x555);
+    let x1423 = ig22_lean * (x538 + x539);
     let x1424 = x1419 + x1420 - x1421 + x1422 + x1423;
-    let x1425 = x33 * (x232 - 2.0 * x587 - pr248)
+    let x1425 = x33 * (x232 - 2.0 * x571 - pr248)
         - ig22_lean * (2.0 * x853 - x33 * x1416 + x1415 * pr79);
     let x1426 = x32 * x1155 - ig33 * x1417
-        - ig31 * (x554 + 2.0 * x566 + x572 - x573 - x1418);
-    let x1427 = 2.0 * x129 - x130 + x630 + ic22 * x117 + id22 * x117 + x6 * x174
+        - ig31 * (x538 + 2.0 * x550 + x556 - x557 - x1418);
+    let x1427 = 2.0 * x129 - x130 + x617 + ic22 * x117 + id22 * x117 + x6 * x174
         + x7 * pr117 - x1409 - x1410 - ie22 * (x167 + x168) - if11 * x1412
         - if22 * (x167 + x204) - ig11_gyro * x1412 - ig22_gyro * (x167 + x217);
-    let x1428 = x246 * pr66 - pr69 * pr101 - pr29 * pr84;
+    let x1428 = x245 * pr66 - pr69 * pr101 - pr29 * pr84;
     let x1429 = u3 * (x5 * x10 + pr132);
     let x1430 = ie11 * (x149 - x151 - x1429);
     let x1431 = u3 * (x7 * pr126 - x5 * x14);
@@ -5273,36 +5270,36 @@ pub fn dynamics_jacobian(
     let x1439 = if11 * x1438;
     let x1440 = x146 - x1431;
     let x1441 = ig11_gyro * x1438;
-    let x1442 = x721 - x1441;
+    let x1442 = x708 - x1441;
     let x1443 = ig11_gyro * x1440;
-    let x1444 = x722 - x1443;
-    let x1445 = x720 + x722 - if11 * x1440 - x1443;
+    let x1444 = x709 - x1443;
+    let x1445 = x707 + x709 - if11 * x1440 - x1443;
     let x1446 = x11 * x1442;
-    let x1447 = u3 * (x56 * x250 + x32 * pr91);
-    let x1448 = x541 - x1447;
-    let x1449 = 2.0 * x233 + x545 * (ig11_lean - ig33)
-        + ig22_lean * (x227 + x544 - u3 * (x56 * x293 - x33 * pr91));
-    let x1450 = pr142 - ig33 * (x226 - x542 + x1447) - ig11_lean * x543;
+    let x1447 = u3 * (x56 * x247 + x32 * pr91);
+    let x1448 = x525 - x1447;
+    let x1449 = 2.0 * x233 + x529 * (ig11_lean - ig33)
+        + ig22_lean * (x227 + x528 - u3 * (x56 * x291 - x33 * pr91));
+    let x1450 = pr142 - ig33 * (x226 - x526 + x1447) - ig11_lean * x527;
     let x1451 = x1220 * pr208 - x1220 * pr129;
-    let x1452 = x681 + x682 + x1310 - x1311 - x1312 + x1322 - x1323 + x1330 - x1331;
+    let x1452 = x668 + x669 + x1310 - x1311 - x1312 + x1322 - x1323 + x1330 - x1331;
     let x1453 = if22 * x1324;
     let x1454 = ig22_gyro * x1332;
-    let x1455 = x683 + x684 - x685 - x686 + x1315 + x1453 + x1454;
-    let x1456 = x698 - x699 - x1367 + x1368 - x1369 + x1375 - x1376 + x1380 - x1381;
+    let x1455 = x670 + x671 - x672 - x673 + x1315 + x1453 + x1454;
+    let x1456 = x685 - x686 - x1367 + x1368 - x1369 + x1375 - x1376 + x1380 - x1381;
     let x1457 = if22 * x1377;
     let x1458 = ig22_gyro * x1382;
-    let x1459 = x702 + x703 - x704 - x705 + x1371 + x1457 + x1458;
-    let x1460 = x265 * x1255 + x1253 * pr11;
-    let x1461 = x713 - x1404 - x1405 - x1406 - x1411 - x1413 - x1414;
+    let x1459 = x689 + x690 - x691 - x692 + x1371 + x1457 + x1458;
+    let x1460 = x278 * x1255 + x1253 * pr11;
+    let x1461 = x700 - x1404 - x1405 - x1406 - x1411 - x1413 - x1414;
     let pr260 = x235 * pr73;
     let x1462 = x1407 + x1408 + pr260;
-    let x1463 = x265 * pr101 - d3.powi(2i32) * x7 * x1270;
-    let x1464 = x175 + x206 + x220 - x715 + x1430 - x1436 - x1437;
+    let x1463 = x278 * pr101 - d3.powi(2i32) * x7 * x1270;
+    let x1464 = x175 + x206 + x220 - x702 + x1430 - x1436 - x1437;
     let x1465 = if22 * x1432;
     let pr236 = ig22_gyro * x1432;
     let x1466 = pr236;
-    let x1467 = x172 + 2.0 * x173 - x716 - x1433 - x1465 - x1466;
-    let x1468 = x719 + x721 - x1439 - x1441;
+    let x1467 = x172 + 2.0 * x173 - x703 - x1433 - x1465 - x1466;
+    let x1468 = x706 + x708 - x1439 - x1441;
     let x1469 = x88 * x1222 + x1220 * pr29;
     let x1470 = x91 * x1233 - x1234 * pr104;
     let x1471 = x88 * x1254 + x91 * x1253;
@@ -5310,195 +5307,196 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr202 = x1 * pr7;
-    let pr59 = rr * x339;
+    let pr59 = rr * x383;
     let pr49 = l6 * u10d;
-    dq[2usize] = md * (2.0 * (pr64 * pr202) + pr20 * pr59) + mc * (x1 * x333 + x0 * x337)
-        + me * (x1 * x381 + x0 * x389) + x273 * (x1 * x407 + x0 * x412)
-        - mg_lean * (x0 * x457 - x1 * x450 + x304 * pr49) - u4d * x299 - u5d * x301
-        - u7d * x303 + u3d * x298 + x1 * x735 + x0 * x734;
-    let pr263 = x313 * pr49;
+    dq[2usize] = -(mc * (x0 * x381 - x1 * x312)
+        - md * (2.0 * (pr64 * pr202) + pr20 * pr59) - me * (x1 * x341 + x0 * x404)
+        - x264 * (x1 * x352 + x0 * x416)
+        + mg_lean * (x0 * x441 - x1 * x371 + x731 * pr49) + u4d * x726 + u5d * x728
+        + u7d * x730 - u3d * x725 - x1 * x740 - x0 * x739);
+    let pr263 = x300 * pr49;
     let pr196 = x0 * pr4;
-    let pr255 = u5d * x767;
-    let pr195 = x0 * x772;
-    dq[3usize] = mg_lean * (x1 * x764 + x761 * pr42 - x1 * pr263)
-        + mc * (x1 * x740 - x737 * pr42) + md * (2.0 * (pr64 * pr196) + pr59 * pr61)
-        + me * (x1 * x749 + x746 * pr42) + mf * x757 + mg_gyro * x757 + u4d * x765
-        - pr61 * pr255 + u7d * x769 - u3d * pr195;
-    let pr254 = u4d * x812;
-    dq[4usize] = mc * (x1 * x778 - x0 * x776) + mf * x800 + mg_gyro * x800 - pr61 * pr254
-        - u5d * x813 + u7d * x815 - u3d * x817 + me * (x0 * x788 + x1 * x790)
-        - mg_lean * (x1 * x811 - x0 * x807 + x816 * pr49);
+    let pr255 = u5d * x289;
+    let pr195 = x0 * x775;
+    dq[3usize] = mg_lean * (x1 * x769 + x766 * pr42 - x1 * pr263)
+        + mc * (x1 * x745 - x742 * pr42) + md * (2.0 * (pr64 * pr196) + pr59 * pr61)
+        + me * (x1 * x754 + x751 * pr42) + mf * x762 + mg_gyro * x762 + u4d * x770
+        - pr61 * pr255 + u7d * x772 - u3d * pr195;
+    let pr254 = u4d * x273;
+    dq[4usize] = mc * (x1 * x781 - x0 * x779) + mf * x802 + mg_gyro * x802 - pr61 * pr254
+        - u5d * x814 + u7d * x816 - u3d * x818 + me * (x0 * x790 + x1 * x792)
+        - mg_lean * (x1 * x813 - x0 * x809 + x817 * pr49);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x826 - x0 * x822) + mf * x838 + mg_gyro * x838 - u4d * x769
+    dq[6usize] = -(me * (x1 * x827 - x0 * x823) + mf * x838 + mg_gyro * x838 - u4d * x772
         - u5d * x839 + u3d * x842 + u7d * x841);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     let pr240 = l6 * u3d;
     dq[9usize] = -(mg_lean
         * (x1 * x855 + x0 * x852 + u4d * pr203 + u5d * x856 + x857 * pr49
-            + x304 * pr240));
+            + x731 * pr240));
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
     let pr197 = x0 * pr7;
-    dq[12usize] = mc * (x1 * x337 - x0 * x333)
-        - md * (2.0 * (pr64 * pr197) - pr21 * pr59) + me * (x1 * x389 - x0 * x381)
-        + mf * x413 + mg_gyro * x413 + x1 * x734 + u4d * x274 + u5d * x288 - u3d * x259
-        - u7d * x291 - mg_lean * (x0 * x450 + x1 * x457 - x294 * pr49) - x0 * x735;
+    dq[12usize] = -(md * (2.0 * (pr64 * pr197) - pr21 * pr59)
+        - me * (x1 * x404 - x0 * x341) - mf * x732 - mg_gyro * x732
+        + mc * (x0 * x312 + x1 * x381) - x1 * x739 - u4d * x717 - u5d * x719 + u3d * x716
+        + u7d * x721 + mg_lean * (x0 * x371 + x1 * x441 - x722 * pr49) + x0 * x740);
     let pr201 = x1 * pr4;
-    let pr200 = x1 * x772;
-    dq[13usize] = mg_lean * (x761 * pr43 - x0 * x764 + x0 * pr263)
-        + md * (2.0 * (pr64 * pr201) - pr59 * pr60) + me * (x746 * pr43 - x0 * x749)
+    let pr200 = x1 * x775;
+    dq[13usize] = mg_lean * (x766 * pr43 - x0 * x769 + x0 * pr263)
+        + md * (2.0 * (pr64 * pr201) - pr59 * pr60) + me * (x751 * pr43 - x0 * x754)
         + mf * x858 + mg_gyro * x858 - u3d * pr200 - u4d * x859 + pr60 * pr255
-        - u7d * x860 - mc * (x737 * pr43 + x0 * x740);
-    dq[14usize] = mg_lean * (x1 * x807 + x0 * x811 - x866 * pr49)
-        - me * (x0 * x790 - x1 * x788) - mf * x861 - mg_gyro * x861 + u3d * x862
-        + pr60 * pr254 - u5d * x863 + u7d * x865 - mc * (x1 * x776 + x0 * x778);
+        - u7d * x860 - mc * (x742 * pr43 + x0 * x745);
+    dq[14usize] = mg_lean * (x1 * x809 + x0 * x813 - x866 * pr49)
+        - me * (x0 * x792 - x1 * x790) - mf * x861 - mg_gyro * x861 + u3d * x862
+        + pr60 * pr254 - u5d * x863 + u7d * x865 - mc * (x1 * x779 + x0 * x781);
     dq[15usize] = 0.0;
     dq[16usize] = -(u3d * x867 + u4d * x860 - u5d * x868 + u7d * x869
-        - me * (x1 * x822 + x0 * x826) - x273 * (x1 * x833 + x0 * x837));
+        - me * (x1 * x823 + x0 * x827) - x264 * (x1 * x833 + x0 * x837));
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = -(mg_lean
         * (x1 * x852 - x0 * x855 - u4d * pr198 + u5d * x870 - x871 * pr49
-            - x294 * pr240));
+            - x722 * pr240));
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
-    dq[22usize] = -(u2d * x259 - u1d * x298);
+    dq[22usize] = -(u2d * x716 - u1d * x725);
     let pr257 = x49 * pr4;
-    let pr158 = u3 * x255;
+    let pr158 = u3 * x252;
     let pr112 = rf * x988;
     let pr148 = lam_5 * pr1;
-    let pr157 = u3 * x239;
-    dq[23usize] = u8d * x629
+    let pr157 = u3 * x242;
+    dq[23usize] = u8d * x616
         + x2
-            * (x118 * x131 + x117 * x134 - ic22 * (x135 - x470) + x4 * x989
-                + id22 * (u6d - x135 + x470) - x59 * x968 + 2.0 * (pr7 * pr168)
+            * (x118 * x131 + x117 * x134 - ic22 * (x135 - x454) + x4 * x989
+                + id22 * (u6d - x135 + x454) - x59 * x968 + 2.0 * (pr7 * pr168)
                 - x5 * (x887 + x888 - x889 + x890 + x900 + x901))
-        + ig22_gyro * (x14 * x534 + x14 * u9d + x15 * x946)
-        + if22 * (x14 * x516 + x15 * x937)
+        + ig22_gyro * (x14 * x518 + x14 * u9d + x15 * x946)
+        + if22 * (x14 * x500 + x15 * x937)
         + mc
-            * (x2 * x49 * x333 + x737 * pr257 - x3 * (x872 + x873)
-                - x2 * (x44 * x330 - x44 * x739)) + mf * x878 + mg_gyro * x878
+            * (x2 * x49 * x312 + x742 * pr257 - x3 * (x872 + x873)
+                - x2 * (x44 * x380 - x44 * x744)) + mf * x878 + mg_gyro * x878
         + mg_lean
-            * (x2 * (x258 * x456 - x258 * x759) + x3 * (x258 * x763 - x879) + x450 * x771
-                - x761 * pr158) + x10 * x495 + x11 * (x918 + x919 - x920 + x921)
-        + x14 * x503 - x15 * (x924 + x925 - x926 + x927) + x11 * (x935 + x936)
-        + x11 * (x943 + x944) + x293 * x592 - x313 * x971 - x250 * x597 - u2d * pr200
+            * (x2 * (x269 * x433 - x269 * x764) + x3 * (x269 * x768 - x879) + x371 * x774
+                - x766 * pr158) + x10 * x479 + x11 * (x918 + x919 - x920 + x921)
+        + x14 * x487 - x15 * (x924 + x925 - x926 + x927) + x11 * (x935 + x936)
+        + x11 * (x943 + x944) + x291 * x576 - x300 * x971 - x247 * x581 - u2d * pr200
         + u3d
-            * (x10 * x187 + x11 * x622 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr75)
+            * (x10 * x187 + x11 * x609 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr75)
                 + 2.0 * (if22 * pr36) + 2.0 * (ig11_gyro * pr75)
                 + 2.0 * (ig22_gyro * pr36)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr83
-                            - x4.powi(2i32) * x973) + x4 * x974 + x309 * pr17
+                            - x4.powi(2i32) * x973) + x4 * x974 + x296 * pr17
                         - x59 * x970)
-                + x3 * (x309 * pr22 - x316 - x4 * (x189 + x190 - x307))
-                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (x255 * pr246)
-                + 2.0 * (x293 * pr98) - x250 * x314 - 2.0 * (x239 * pr182) + x311 * x963
-                - x750 * (2.0 * (mf * x246) + 2.0 * (mg_gyro * x246))) - u4d * x978
+                + x3 * (x296 * pr22 - x303 - x4 * (x189 + x190 - x294))
+                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (x252 * pr246)
+                + 2.0 * (x291 * pr98) - x247 * x301 - 2.0 * (x242 * pr182) + x298 * x963
+                - x755 * (2.0 * (mf * x245) + 2.0 * (mg_gyro * x245))) - u4d * x978
         + u5d * x980 + u7d * x982 - u10d * x983 - pr112 * pr148 - u1d * pr195
         - me
-            * (x746 * pr157 + x381 * x770 + x3 * (x874 - x875)
-                + x2 * (x242 * x360 - x242 * x748)) - x10 * x514 - x10 * x529
-        + x311 * x972 - lam_4 * (x24 - x374 - rf * (x733 - x984 - x985))
+            * (x751 * pr157 + x341 * x773 + x3 * (x874 - x875)
+                + x2 * (x266 * x403 - x266 * x753)) - x10 * x498 - x10 * x513
+        + x298 * x972 - lam_4 * (x24 - x332 - rf * (x738 - x984 - x985))
         - x3
-            * (x598
+            * (x582
                 - x5
-                    * (x136 - x118 * pr86 - x118 * pr87 + x468 + x469
+                    * (x136 - x118 * pr86 - x118 * pr87 + x452 + x453
                         + id11
-                            * (x127 - x475 * pr27 + u3 * (x463 - x4 * x474)
+                            * (x127 - x459 * pr27 + u3 * (x447 - x4 * x458)
                                 + x118 * x144))
                 - x4
                     * (x137 + x117 * pr86 + x117 * pr87 - x183 + x184 - x208 - x222
-                        - x471 - x472
+                        - x455 - x456
                         - id11
-                            * (x128 - u3 * (x466 + x5 * x474) + x475 * pr54
-                                + x117 * x144) + x504 + x505 + x520 + x538) + x894 * pr4
+                            * (x128 - u3 * (x450 + x5 * x458) + x459 * pr54
+                                + x117 * x144) + x488 + x489 + x504 + x522) + x894 * pr4
                 + x895 - x896 + x991 * pr4);
     let pr100 = u8d * x235;
     let pr212 = x3 * x15;
     let pr220 = x5 * x15;
     let pr131 = x4.powi(2i32) * pr46;
-    dq[24usize] = -(x3 * (x635 + x636 - x637 + x638)
+    dq[24usize] = -(x3 * (x622 + x623 - x624 + x625)
         - mc
-            * (x2 * (x47 * x336 + x44 * x777) + x333 * pr52 + x776 * pr90
+            * (x2 * (x47 * x376 + x44 * x780) + x312 * pr52 + x779 * pr90
                 - x3 * (x992 + x993))
         - me
-            * (x381 * pr30 - x239 * x788 - x3 * (x994 + x995)
-                - x2 * (x275 * x388 + x242 * x789)) - mf * x998 - mg_gyro * x998
+            * (x341 * pr30 - x242 * x790 - x3 * (x994 + x995)
+                - x2 * (x255 * x397 + x266 * x791)) - mf * x998 - mg_gyro * x998
         + mg_lean
-            * (x255 * x807 - x450 * pr35 - x3 * (x456 * x805 - x258 * x810)
-                - x2 * (x258 * x804 + x438 * x805))
+            * (x252 * x809 - x371 * pr35 - x3 * (x433 * x807 - x269 * x812)
+                - x2 * (x269 * x806 + x440 * x807))
         - x11 * (x1017 + x1018 - x1019 + x1020 - x1021)
-        + x15 * (x641 + x1025 + x1026 - x1027 - x1028) + x1042 * pr67 + x1058 * pr77
-        + x313 * x1087 - u2d * x862
+        + x15 * (x628 + x1025 + x1026 - x1027 - x1028) + x1042 * pr67 + x1058 * pr77
+        + x300 * x1087 - u2d * x862
         - u3d
             * (mc * (2.0 * (x44 * x47) + 2.0 * (x3.powi(2i32) * x44 * x49))
-                + me * (2.0 * (x239 * pr30) + 2.0 * (x242 * x275)) + mf * x1089
+                + me * (2.0 * (x242 * pr30) + 2.0 * (x255 * x266)) + mf * x1089
                 + mg_gyro * x1089 - x2 * x11 * x194
-                + mg_lean * (2.0 * (x258 * x805) + 2.0 * (x255 * pr35)) + x311 * pr209
+                + mg_lean * (2.0 * (x269 * x807) + 2.0 * (x252 * pr35)) + x298 * pr209
                 - x2
-                    * (x56 * x312 - 2.0 * (pr0 * pr98) - x314 * pr2 + x318 * pr23
-                        + x5 * (x189 + x190 - x307 - x1091)
+                    * (x56 * x299 - 2.0 * (pr0 * pr98) - x301 * pr2 + x305 * pr23
+                        + x5 * (x189 + x190 - x294 - x1091)
                         + x4
-                            * (x310 + x1090 + x1092
+                            * (x297 + x1090 + x1092
                                 - x7 * (2.0 * x188 + 2.0 * x210 + 2.0 * x224) + x973 * pr22
                                 + x6 * (x185 + x186 + 2.0 * x209 + 2.0 * x223))))
         - u4d * x1095 - u5d * x1097 + u7d * x1101 - pr71 * pr100 + u10d * x1103
-        - lam_4 * (x40 + x4 * ((pr212 * ir0 - x2 * x988) * pr39 + x1104)) + u1d * x817
-        + x11 * (x1040 + x1041) + x11 * (x1053 + x1054) - x311 * x1088
+        - lam_4 * (x40 + x4 * ((pr212 * ir0 - x2 * x988) * pr39 + x1104)) + u1d * x818
+        + x11 * (x1040 + x1041) + x11 * (x1053 + x1054) - x298 * x1088
         + lam_5 * (x26 - x87 - (pr220 * ir0 - x1106 * pr131) * pr39)
         + x2
-            * (x56 * x576 - x592 * pr0 - x597 * pr2
+            * (x56 * x560 - x576 * pr0 - x581 * pr2
                 - x5
-                    * (x137 - x183 + x184 - x208 - x222 - 2.0 * x471 - x472 + x504 + x505
-                        + x520 + x538 + x632 + x999) + x59 * x1085 + x4 * x1108));
+                    * (x137 - x183 + x184 - x208 - x222 - 2.0 * x455 - x456 + x488 + x489
+                        + x504 + x522 + x619 + x999) + x59 * x1085 + x4 * x1108));
     dq[25usize] = 0.0;
     let pr26 = x11 * x15;
     let pr130 = x4 * lam_5;
-    dq[26usize] = -(u8d * x663
+    dq[26usize] = -(u8d * x650
         - me
-            * (x3 * (x360 * pr33 + x1109) + x381 * x616 - x239 * x822
-                - x2 * (x242 * x825 - x388 * pr33)) - mf * x1110 - mg_gyro * x1110
-        - x15 * x495 + x11 * (x182 - x646 - x647 - x1111) + x11 * x503
-        + x15 * (x179 - x648 + x649 - x1112) + u2d * x867
+            * (x3 * (x403 * pr33 + x1109) + x341 * x602 - x242 * x823
+                - x2 * (x266 * x826 - x397 * pr33)) - mf * x1110 - mg_gyro * x1110
+        - x15 * x479 + x11 * (x182 - x633 - x634 - x1111) + x11 * x487
+        + x15 * (x179 - x635 + x636 - x1112) + u2d * x867
         - u3d
             * (x15 * x187 + ie11 * pr26 - 2.0 * (ie22 * pr26) + x15 * pr120
                 + 2.0 * (if11 * pr26) - 2.0 * (if22 * pr26) + 2.0 * (ig11_gyro * pr26)
                 - 2.0 * (ig22_gyro * pr26)
-                + (2.0 * (x14 * x246) - 2.0 * (x91 * pr1)) * pr8
-                + me * (2.0 * (x239 * x616) - 2.0 * (x242 * pr33))) + u5d * x1138
-        - u7d * x1139 - lam_4 * (x41 + rf * (x608 + x1140 + x1141)) + u1d * x842
-        + x15 * x514 - x11 * (x655 + x1119) + x15 * x529 - x11 * (x660 + x1125)
-        - u4d * x1136 - x1145 * pr130 + if22 * (x11 * x516 - x15 * x1121)
-        + ig22_gyro * (x11 * x534 + x11 * u9d - x15 * x1128) + x1146 * pr16);
+                + (2.0 * (x14 * x245) - 2.0 * (x91 * pr1)) * pr8
+                + me * (2.0 * (x242 * x602) - 2.0 * (x266 * pr33))) + u5d * x1138
+        - u7d * x1139 - lam_4 * (x41 + rf * (x592 + x1140 + x1141)) + u1d * x842
+        + x15 * x498 - x11 * (x642 + x1119) + x15 * x513 - x11 * (x647 + x1125)
+        - u4d * x1136 - x1145 * pr130 + if22 * (x11 * x500 - x15 * x1121)
+        + ig22_gyro * (x11 * x518 + x11 * u9d - x15 * x1128) + x1146 * pr16);
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
     dq[29usize] = mg_lean
-        * (l6 * (x457 * pr0 - x293 * x450) + x255 * x852 - x854 * pr35 + x846 * pr47
-            + x1164 - x1165) - x1151 * pr23 - x313 * (x596 - x1152 - x1153 - x1154)
-        - x313 * x597
+        * (l6 * (x441 * pr0 - x291 * x371) + x252 * x852 - x854 * pr35 + x846 * pr47
+            + x1164 - x1165) - x1151 * pr23 - x300 * (x580 - x1152 - x1153 - x1154)
+        - x300 * x581
         - u3d
-            * (x311 * (2.0 * pr98 - pr143) + x313 * pr145 + x313 * x314
-                - (2.0 * x1102 - 2.0 * (x255 * x293)) * pr24) + u4d * x1158
-        - u10d * x1163 - u5d * x1162 - x311 * x1166;
+            * (x298 * (2.0 * pr98 - pr143) + x300 * pr145 + x300 * x301
+                - (2.0 * x1102 - 2.0 * (x252 * x291)) * pr24) + u4d * x1158
+        - u10d * x1163 - u5d * x1162 - x298 * x1166;
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
-    dq[32usize] = -(u1d * x299 - u2d * x274);
-    dq[33usize] = -(g * (x2 * x272 + pr97 - me * x264 - pr147)
-        + x273 * (x265 * x755 + x752 * pr11) - x739 * pr45
+    dq[32usize] = -(u1d * x726 - u2d * x717);
+    dq[33usize] = -(g * (x2 * x285 + me * x277 + pr97 - pr147)
+        + x264 * (x278 * x760 + x757 * pr11) - x744 * pr45
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr59
-            + x3.powi(2i32) * pr59) * pr40 - me * (x261 * x748 + x743 * pr5)
-        - mg_lean * (x763 * pr18 - x269 * x759) + x56 * x968 - u1d * x765 + u2d * x859
+            + x3.powi(2i32) * pr59) * pr40 - me * (x274 * x753 + x748 * pr5)
+        - mg_lean * (x768 * pr18 - x282 * x764) + x56 * x968 - u1d * x770 + u2d * x859
         + u3d * x978
         - lam_5
             * (rf * pr36 * ir0.powi(3i32) + x2 * (x27 - rf * pr133 * ir0 - x1168)
                 + x3 * (rr - x26 + x39 - x6 * pr112)) - x971 * pr0 - x972 * pr2
         - lam_1
-            * (x24 - x374
+            * (x24 - x332
                 - rf
-                    * (2.0 * x733 - 2.0 * x984 - 5.0 * x985 - x1105
+                    * (2.0 * x738 - 2.0 * x984 - 5.0 * x985 - x1105
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr230 * ir0.powi(5i32)) + x1167
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
@@ -5506,47 +5504,47 @@ pub fn dynamics_jacobian(
         - x4 * (x887 + x888 - x889 + x890 + x900 + x901 + x7 * x1172 + x6 * x1169));
     let pr251 = u1d * pr61;
     let pr252 = u2d * pr60;
-    dq[34usize] = x598 + mc * (x872 + x49 * x777) - x56 * x1085 + x592 * pr3
-        + x597 * pr10 - x812 * pr251 + x812 * pr252 + u3d * x1095
+    dq[34usize] = x582 + mc * (x872 + x49 * x780) - x56 * x1085 + x576 * pr3
+        + x581 * pr10 - x273 * pr251 + x273 * pr252 + u3d * x1095
         + u4d
             * (2.0 * (x44 * pr45)
                 + x4
-                    * (2.0 * x141 + x142 + x195 + x196 - x308 - x6 * (x664 - x665)
+                    * (2.0 * x141 + x142 + x195 + x196 - x295 - x6 * (x651 - x652)
                         - x5
                             * (if11 * x1175 + ig11_gyro * x1175
                                 + x7.powi(2i32)
                                     * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22_gyro)))
-                + 2.0 * (x261 * pr116) + 2.0 * (x265 * pr183) + 2.0 * (x265 * pr234)
-                + 2.0 * (x269 * pr244) + x59 * x318 + x56 * (x667 + x1173) + x320 * pr10
-                - 2.0 * (x56 * x59 * pr247) - (x668 + x1174) * pr2
-                - x5 * (x138 + 2.0 * x139 - x305 + x6 * x194 + x666 - ie33 * x4))
+                + 2.0 * (x274 * pr116) + 2.0 * (x278 * pr183) + 2.0 * (x278 * pr234)
+                + 2.0 * (x282 * pr244) + x59 * x305 + x56 * (x654 + x1173) + x307 * pr10
+                - 2.0 * (x56 * x59 * pr247) - (x655 + x1174) * pr2
+                - x5 * (x138 + 2.0 * x139 - x292 + x6 * x194 + x653 - ie33 * x4))
         - u5d * x1176 + u10d * x1178 - x1183 + pr48 * pr100
-        - me * (x875 + x261 * x789 - x782 * pr5)
-        + mg_lean * (x879 - x810 * pr18 + x269 * x804) + x1087 * pr0 + x1088 * pr2
+        - me * (x875 + x274 * x791 - x784 * pr5)
+        + mg_lean * (x879 - x812 * pr18 + x282 * x806) + x1087 * pr0 + x1088 * pr2
         + u7d * x1177
         - lam_5
             * (pr51 * pr71 * pr177
                 + x2
-                    * (x21 + x4 * (d1 + x28 + (x604 + x1106 * pr225) * pr39)
+                    * (x21 + x4 * (d1 + x28 + (x588 + x1106 * pr225) * pr39)
                         - rf * x15 * pr1 * ir0.powi(3i32)))
-        - x273 * (x876 + x265 * x798 - x795 * pr11) - g * x3 * x812
+        - x264 * (x876 + x278 * x800 - x797 * pr11) - g * x3 * x273
         - x4
-            * (x137 - x183 + x184 - x208 - x222 - 2.0 * x471 - x472 + x504 + x505 + x520
-                + x538 + x632 + x999 - x6 * x1179 - x7 * x1182) - x5 * x1108;
+            * (x137 - x183 + x184 - x208 - x222 - 2.0 * x455 - x456 + x488 + x489 + x504
+                + x522 + x619 + x999 - x6 * x1179 - x7 * x1182) - x5 * x1108;
     dq[35usize] = 0.0;
     let pr178 = rf * pr26;
     dq[36usize] = -(x4
         * (x6
-            * (x181 + x502 + x603 - x646 - x647 - x655 - x660 + x1107 - x1111 - x1119
-                - x1125) - x7 * x1191) + g * (x14 * pr8 - me * x289) + x5 * x1146
-        + me * (x261 * x825 - x360 * pr13 + x821 * pr5 - x388 * pr72) + mf * x1184
+            * (x181 + x486 + x587 - x633 - x634 - x642 - x647 + x1107 - x1111 - x1119
+                - x1125) - x7 * x1191) + g * (me * x238 + x14 * pr8) + x5 * x1146
+        + me * (x274 * x826 - x403 * pr13 + x822 * pr5 - x397 * pr72) + mf * x1184
         + mg_gyro * x1184 - x1192 + x1193
         + u4d
             * ((x192 + 2.0 * x193
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                     - 2.0 * ig22_gyro) * pr6) * pr1
-                + me * (2.0 * (x261 * pr72) - 2.0 * (x77.powi(2i32) * pr92))
-                - (2.0 * x28 - 2.0 * (x5 * x265)) * pr74) - u5d * x1185 + u7d * x1186
+                + me * (2.0 * (x274 * pr72) - 2.0 * (x77.powi(2i32) * pr92))
+                - (2.0 * x28 - 2.0 * (x5 * x278)) * pr74) - u5d * x1185 + u7d * x1186
         + x1194
         + lam_5
             * (pr178 * ir0.powi(3i32) - x1145 * pr22 - x3 * (x28 + rf * (x1187 + x1188)))
@@ -5554,61 +5552,61 @@ pub fn dynamics_jacobian(
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = mg_lean
-        * (l6 * (x32 * x456 - x33 * x854 + x438 * pr3) + x269 * x846 - x1197 + x1198
+        * (l6 * (x32 * x433 - x33 * x854 + x440 * pr3) + x282 * x846 - x1197 + x1198
             + x1199) + x1200 * pr0 - x56 * x1151 + u3d * x1158
         + u4d
-            * ((2.0 * x234 - x319 + (2.0 * ig22_lean - ig33) * pr2) * pr0
-                + (2.0 * (x269 * pr3) + 2.0 * (x32 * pr18)) * pr24) + u5d * x1195
+            * ((2.0 * x234 - x306 + (2.0 * ig22_lean - ig33) * pr2) * pr0
+                + (2.0 * (x282 * pr3) + 2.0 * (x32 * pr18)) * pr24) + u5d * x1195
         + u10d * x1196 - x1166 * pr2;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
-    dq[42usize] = -(u1d * x301 - u2d * x288);
-    let pr160 = u3 * x283;
-    let pr159 = u3 * x275;
+    dq[42usize] = -(u1d * x728 - u2d * x719);
+    let pr160 = u3 * x263;
+    let pr159 = u3 * x255;
     dq[43usize] = -(x895 - x896 + x1183
-        + g * (x273 * pr29 + mc * pr52 + me * pr30 + mg_lean * pr127) + x1202 * pr4
+        + g * (mc * pr52 + x264 * pr29 + me * pr30 + mg_lean * pr127) + x1202 * pr4
         + x6 * x1172 - mf * x1201 - mg_gyro * x1201
-        - mg_lean * (x761 * pr160 + x286 * x763) + x32 * x971 - x33 * x972 + x767 * pr251
-        - x767 * pr252 - u3d * x980 + lam_5 * (x2 * (x21 + x4 * x38) + pr112 * pr213)
-        + mc * (x873 + x737 * pr102) + me * (x874 - x746 * pr159)
-        - lam_4 * (x1168 + rf * (x606 - x2 * pr36 * ir0.powi(3i32))) - x7 * x1169);
-    dq[44usize] = -(x635 + x636 - x637 + x638 + x6 * x1182
-        + x273 * (x996 + x997 - x88 * x797 - x91 * x407) + x32 * x1087 - x33 * x1088
-        + u1d * x813 + u2d * x863 - u3d * x1097 + u4d * x1176
+        - mg_lean * (x766 * pr160 + x288 * x768) + x32 * x971 - x33 * x972 + x289 * pr251
+        - x289 * pr252 - u3d * x980 + lam_5 * (x2 * (x21 + x4 * x38) + pr112 * pr213)
+        + mc * (x873 + x742 * pr102) + me * (x874 - x751 * pr159)
+        - lam_4 * (x1168 + rf * (x590 - x2 * pr36 * ir0.powi(3i32))) - x7 * x1169);
+    dq[44usize] = -(x622 + x623 - x624 + x625 + x6 * x1182
+        + x264 * (x996 + x997 - x88 * x799 - x91 * x352) + x32 * x1087 - x33 * x1088
+        + u1d * x814 + u2d * x863 - u3d * x1097 + u4d * x1176
         - x2 * lam_1
             * (x26 - x87
                 + ((2.0 * x17 + 5.0 * x1105 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr131 + x5 * x605)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr131 + x5 * x589)
                     * pr39)
         - lam_4
             * (x4 * (d1 + x28 + x29 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
-                + x5 * x1204) + mc * (x992 + x993 - x44 * x333 + x47 * x776)
-        + me * (x994 + x995 - x275 * x788 - x242 * x381)
-        - mg_lean * (x283 * x807 + x283 * x456 + x286 * x1203)
+                + x5 * x1204) + mc * (x992 + x993 - x44 * x312 + x47 * x779)
+        + me * (x994 + x995 - x255 * x790 - x266 * x341)
+        - mg_lean * (x263 * x809 + x263 * x433 + x288 * x1203)
         - x3 * lam_5 * (x39 - x4 * x1204) - x7 * x1179
-        - g * (mc * pr123 + me * x2 * x275 + x2 * mg_lean * x283 + x2 * x88 * x273));
+        - g * (mc * pr123 + me * x2 * x255 + x2 * mg_lean * x263 + x2 * x88 * x264));
     dq[45usize] = 0.0;
     dq[46usize] = -(x7
-        * (x181 + x502 + x603 - x646 - x647 - x655 - x660 + x1107 - x1111 - x1119 - x1125
+        * (x181 + x486 + x587 - x633 - x634 - x642 - x647 + x1107 - x1111 - x1119 - x1125
             + g * pr8 * pr16) + x6 * x1191 + mf * x1205 + mg_gyro * x1205 - u1d * x839
         - u2d * x868 + u3d * x1138 - u4d * x1185
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                 - 2.0 * ig22_gyro) * pr92
-                + (2.0 * (x5 * x275) - 2.0 * (x4 * x242)) * pr85
+                + (2.0 * (x5 * x255) - 2.0 * (x4 * x266)) * pr85
                 - (2.0 * x1098 - 2.0 * x1099) * pr74) - u7d * x1206 + x7 * pr100 + x1207
         - lam_4 * (x2 * pr178 * ir0.powi(3i32) - x5 * x1145) - lam_5 * x1145 * pr9
-        - me * (x1109 - (x5 * x381 - x4 * x360) * pr5 + x275 * x822 - pr33 * pr193));
+        - me * (x1109 - (x5 * x341 - x4 * x403) * pr5 + x255 * x823 - pr33 * pr193));
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     let pr99 = x32 * x33;
     dq[49usize] = -(mg_lean
-        * (x283 * x852 - x450 * pr50 - x456 * pr32 + x286 * x854 - x1209 + u1d * x856
+        * (x263 * x852 - x371 * pr50 - x433 * pr32 + x288 * x854 - x1209 + u1d * x856
             + u2d * x870) + x32 * x1200 + x33 * x1166 - u4d * x1195
         + u5d
             * ((2.0 * ig22_lean - 2.0 * ig33) * pr99
-                - mg_lean * (2.0 * x1159 - 2.0 * (x283 * pr50))) + u10d * x1208
+                - mg_lean * (2.0 * x1159 - 2.0 * (x263 * pr50))) + u10d * x1208
         + u3d * x1162);
     dq[50usize] = 0.0;
     dq[51usize] = 0.0;
@@ -5622,30 +5620,30 @@ pub fn dynamics_jacobian(
     dq[59usize] = 0.0;
     dq[60usize] = 0.0;
     dq[61usize] = 0.0;
-    dq[62usize] = -(u1d * x303 + u2d * x291);
+    dq[62usize] = -(u1d * x730 + u2d * x721);
     let pr258 = x77 * pr19;
     let pr216 = x4 * lam_4;
     let pr115 = me * x77;
     dq[63usize] = x930 - x931 - x932 + x940 + x949 + x1192 - x1193 - x1194
         + u3 * (x928 - x929 - x938 + x939 - x947 + x948)
-        - me * (x7 * (x746 * pr258 - x743 * pr31) - x748 * pr13) + u3d * x982
+        - me * (x7 * (x751 * pr258 - x748 * pr31) - x753 * pr13) + u3d * x982
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr26 * ir0 + x5 * pr36 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr135 * ir0.powi(3i32)))
         - rf * (x6 * x988 - x2 * ir0 - x3 * pr36 * ir0.powi(3i32)) * pr216
-        - (x7 * (x753 * pr19 + x5 * x752) + x6 * x755) * pr8
+        - (x7 * (x758 * pr19 + x5 * x757) + x6 * x760) * pr8
         - g * (x14 * pr115 + d3 * (mf * x14 + x14 * mg_gyro));
     dq[64usize] = x1030 + x1031 + x1032 - x1207
         - me
-            * (x7 * (x4 * (x77 * x788 - x77 * x360) + x5 * (x77 * x381 - x77 * x782))
-                + x789 * pr13) + u1d * x815 + u2d * x865 - u3d * x1101
+            * (x7 * (x4 * (x77 * x790 - x77 * x403) + x5 * (x77 * x341 - x77 * x784))
+                + x791 * pr13) + u1d * x816 + u2d * x865 - u3d * x1101
         - lam_4
             * (x5 * pr11
                 + rf
                     * ((x6 * x1106 - pr212 * ir0.powi(3i32)) * pr131
-                        + x5 * (x606 - x607)))
+                        + x5 * (x590 - x591)))
         + (x86
             + rf
                 * (x17
@@ -5653,22 +5651,22 @@ pub fn dynamics_jacobian(
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
                     - x15 * pr51 * ir0)) * pr130 + if11 * (x127 - x1043 - x1044)
         + ig11_gyro * (x127 - x1059 - x1060) + u4d * x1177
-        - (x6 * x798 - x7 * (x4 * (x393 - x396 + x796) + x5 * (x406 + x793 + x794)))
+        - (x6 * x800 - x7 * (x4 * (x411 - x413 + x798) + x5 * (x351 + x795 + x796)))
             * pr8 - g * (pr8 + pr115) * pr71 - x1212 * pr41 - x1211 * pr53;
     dq[65usize] = 0.0;
     let pr228 = x11.powi(2i32) * x15.powi(2i32);
-    dq[66usize] = -(x650 - x651 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131
+    dq[66usize] = -(x637 - x638 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131
         - g * (d3 * (mf * x11 + x11 * mg_gyro) + x11 * pr115)
-        - (x6 * (x4 * x407 + x5 * x398 - x834 - x835)
-            + x7 * (x89 - x409 - x410 - x4 * x833 - x5 * x830)) * pr8
+        - (x6 * (x4 * x352 + x5 * x415 - x834 - x835)
+            + x7 * (x89 - x408 - x409 - x4 * x833 - x5 * x831)) * pr8
         - me
-            * (x6 * (x381 * pr37 + x360 * pr31 - x77 * x825)
-                - x7 * (x822 * pr37 + x821 * pr31 - x77 * x388)) + u2d * x869
+            * (x6 * (x341 * pr37 + x403 * pr31 - x77 * x826)
+                - x7 * (x823 * pr37 + x822 * pr31 - x77 * x397)) + u2d * x869
         - u3d * x1139 + u4d * x1186 - u5d * x1206
         - lam_1
             * (x24
                 - rf
-                    * (2.0 * x733 - x1105 + x1167 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x738 - x1105 + x1167 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr228 * ir0.powi(5i32)) - 5.0 * (pr228 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -5684,10 +5682,10 @@ pub fn dynamics_jacobian(
     dq[70usize] = 0.0;
     dq[71usize] = 0.0;
     dq[72usize] = 0.0;
-    dq[73usize] = u3d * x629 + x1170 + x1171
+    dq[73usize] = u3d * x616 + x1170 + x1171
         - rf
             * (pr36 * pr148 * ir0.powi(3i32)
-                - lam_4 * (x604 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+                - lam_4 * (x588 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
     let pr253 = u4d * x235;
     dq[74usize] = -(x1180 + x1181
         + (x4
@@ -5696,7 +5694,7 @@ pub fn dynamics_jacobian(
         - pr48 * pr253);
     dq[75usize] = 0.0;
     let pr223 = x7 * u5d;
-    dq[76usize] = -(u3d * x663 - x1189 - x1190
+    dq[76usize] = -(u3d * x650 - x1189 - x1190
         + rf
             * ((x6 * ir0 - x7 * pr26 * ir0.powi(3i32)) * pr130
                 - lam_4 * (x1210 + x14 * pr26 * ir0.powi(3i32))) + x235 * pr223
@@ -5721,12 +5719,12 @@ pub fn dynamics_jacobian(
     dq[92usize] = mg_lean * (x1164 - x1165);
     dq[93usize] = -(x964 + x965 + x966 - x967
         + mg_lean
-            * (x1197 - x1198 - x1199 - l6 * (x32 * x759 + x763 * pr3 + x761 * pr79))
+            * (x1197 - x1198 - x1199 - l6 * (x32 * x764 + x768 * pr3 + x766 * pr79))
         + u3d * x983);
     dq[94usize] = -(x1080 - x1081 - x1082 - x1083 - x1084 + u3d * x1103 - u4d * x1178
         - mg_lean
-            * (x1209 + l6 * ((x451 + x452 + x806) * pr0 + x1203 * pr3 - x32 * x804)
-                - x816 * pr136 - x866 * pr137));
+            * (x1209 + l6 * ((x428 + x429 + x808) * pr0 + x1203 * pr3 - x32 * x806)
+                - x817 * pr136 - x866 * pr137));
     dq[95usize] = 0.0;
     dq[96usize] = 0.0;
     dq[97usize] = 0.0;
@@ -5735,8 +5733,8 @@ pub fn dynamics_jacobian(
         + u4d * x1196
         - mg_lean
             * (l6
-                * (x32 * x846 - x456 * pr10 + x854 * pr3 + x450 * pr2 + x852 * pr0
-                    - x33 * x438) + x857 * pr136 - x871 * pr137
+                * (x32 * x846 - x433 * pr10 + x854 * pr3 + x371 * pr2 + x852 * pr0
+                    - x33 * x440) + x857 * pr136 - x871 * pr137
                 + l6.powi(2i32) * u10d
                     * (2.0 * pr99 - 2.0 * (x59.powi(2i32) * pr99)
                         - 2.0 * (x56.powi(2i32) * pr99)) + g * pr241);
@@ -5747,7 +5745,7 @@ pub fn dynamics_jacobian(
         + mf * x1223 + mg_gyro * x1223 - mg_lean * (x0 * x1224 + x1 * x1225);
     du[3usize] = mc * (x1 * x1228 + x1227 * pr42)
         - (2.0 * pr197 - 2.0 * (x1 * pr14)) * pr40 + me * (x1 * x1232 + x1230 * pr42)
-        + mf * x1238 + mg_gyro * x1238 + mg_lean * (x1 * x1242 - x1240 * pr42);
+        + mf * x1238 + mg_gyro * x1238 - mg_lean * (x1240 * pr42 + x1 * x1242);
     du[4usize] = -(mc * (x1 * x1245 + x0 * x1244) - me * (x1 * x1251 - x0 * x1249)
         - mf * x1257 - mg_gyro * x1257 + mg_lean * (x1 * x1264 - x0 * x1262));
     du[5usize] = 0.0;
@@ -5763,9 +5761,9 @@ pub fn dynamics_jacobian(
         + mf * x1279 + mg_gyro * x1279 + mg_lean * (x1 * x1224 - x0 * x1225));
     du[13usize] = mc * (x1227 * pr43 - x0 * x1228)
         - (2.0 * pr202 + 2.0 * (x0 * pr14)) * pr40 - me * (x0 * x1232 - x1230 * pr43)
-        - mf * x1280 - mg_gyro * x1280 - mg_lean * (x0 * x1242 + x1240 * pr43);
+        - mf * x1280 - mg_gyro * x1280 - mg_lean * (x1240 * pr43 - x0 * x1242);
     du[14usize] = mc * (x0 * x1245 - x1 * x1244) + mg_lean * (x0 * x1264 + x1 * x1262)
-        - me * (x1 * x1249 + x0 * x1251) - x273 * (x1 * x1254 + x0 * x1256);
+        - me * (x1 * x1249 + x0 * x1251) - x264 * (x1 * x1254 + x0 * x1256);
     du[15usize] = 0.0;
     du[16usize] = -(me * (x0 * x1269 + x1 * x1267) + mf * x1281 + mg_gyro * x1281);
     du[17usize] = 0.0;
@@ -5775,87 +5773,88 @@ pub fn dynamics_jacobian(
     du[21usize] = 0.0;
     du[22usize] = x2
         * (x3 * x991 + x59 * x1353
-            - x5 * (x674 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295) - x4 * x1356)
-        + mc * (x1216 * pr90 - x44 * x1214) + me * (x239 * x1219 - x242 * x1217)
-        + mf * x1282 + mg_gyro * x1282 + mg_lean * (x255 * x1224 + x258 * x1225)
-        + x3 * (x2 * x894 + x1290 - x1291) + x11 * (x681 + x682 + x1310 - x1311 - x1312)
-        + x15 * (x683 + x684 - x685 - x686 + x1315) + x11 * (x1322 - x1323)
-        + x1324 * pr67 + x11 * (x1330 - x1331) + x1332 * pr77 + x313 * x1354
-        - x311 * x1355;
+            - x5 * (x661 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295) - x4 * x1356)
+        + mc * (x1216 * pr90 - x44 * x1214) + me * (x242 * x1219 - x266 * x1217)
+        + mf * x1282 + mg_gyro * x1282 + mg_lean * (x252 * x1224 + x269 * x1225)
+        + x3 * (x2 * x894 + x1290 - x1291) + x11 * (x668 + x669 + x1310 - x1311 - x1312)
+        + x15 * (x670 + x671 - x672 - x673 + x1315) + x11 * (x1322 - x1323)
+        + x1324 * pr67 + x11 * (x1330 - x1331) + x1332 * pr77 + x300 * x1354
+        - x298 * x1355;
     du[23usize] = x2
-        * (x59 * x1395 + 2.0 * x1399 - x5 * (x689 - x690 - x697 - x1358 + x1359 + x1361)
+        * (x59 * x1395 + 2.0 * x1399 - x5 * (x676 - x677 - x684 - x1358 + x1359 + x1361)
             - x4 * x1398) + mc * (x1215 * pr256 - x44 * pr267 - x1227 * pr257)
-        + mg_lean * (x1240 * pr158 - x1239 * pr47 + x1241 * pr35)
-        + x11 * (x698 - x699 - x1367 + x1368 - x1369)
-        + x15 * (x702 + x703 - x704 - x705 + x1371) + x11 * (x1375 - x1376)
-        + x1377 * pr67 + x11 * (x1380 - x1381) + x1382 * pr77 + x313 * x1396
-        - me * (x1231 * pr70 + x1229 * pr30 + x1230 * pr157) - x311 * x1397
-        - x273 * (x1233 * pr29 + x1234 * pr105 - x1236 * pr69)
-        - x3 * (x692 - x693 - x694 - x695 + x696 + x724);
+        + mg_lean * (x1240 * pr158 + x1241 * pr35 + x1239 * pr47)
+        + x11 * (x685 - x686 - x1367 + x1368 - x1369)
+        + x15 * (x689 + x690 - x691 - x692 + x1371) + x11 * (x1375 - x1376)
+        + x1377 * pr67 + x11 * (x1380 - x1381) + x1382 * pr77 + x300 * x1396
+        - me * (x1231 * pr70 + x1229 * pr30 + x1230 * pr157) - x298 * x1397
+        - x264 * (x1233 * pr29 + x1234 * pr105 - x1236 * pr69)
+        - x3 * (x679 - x680 - x681 - x682 + x683 + x711);
     du[24usize] = x2
-        * (x59 * x1424 - x5 * (x132 - 2.0 * x133 - x633 - x707 - x708) - x4 * x1427)
+        * (x59 * x1424 - x5 * (x132 - 2.0 * x133 - x620 - x694 - x695) - x4 * x1427)
         + mc * (x44 * pr210 + x1244 * pr90 + x1243 * pr52)
-        + me * (x239 * x1249 + x1250 * pr70 - x1248 * pr30) + mf * x1400
-        + mg_gyro * x1400 - mg_lean * (x255 * x1262 - x1263 * pr35 - x1259 * pr47)
-        - x11 * (x713 - x1411) - x313 * x1425 + x11 * (x1404 + x1405 + x1406)
-        - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x311 * x1426
+        + me * (x242 * x1249 + x1250 * pr70 - x1248 * pr30) + mf * x1400
+        + mg_gyro * x1400 - mg_lean * (x252 * x1262 - x1263 * pr35 - x1259 * pr47)
+        - x11 * (x700 - x1411) - x300 * x1425 + x11 * (x1404 + x1405 + x1406)
+        - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x298 * x1426
         - (x210 + x224) * pr73;
-    du[25usize] = x723;
-    du[26usize] = me * (x239 * x1267 - x1268 * pr70 - x1266 * pr30) + mf * x1428
-        + mg_gyro * x1428 - x11 * (x175 - x715 + x1430)
-        + x15 * (x172 + 2.0 * x173 - x716 - x1433) - x1434 * pr120 - x11 * (x206 - x1436)
+    du[25usize] = x710;
+    du[26usize] = me * (x242 * x1267 - x1268 * pr70 - x1266 * pr30) + mf * x1428
+        + mg_gyro * x1428 - x11 * (x175 - x702 + x1430)
+        + x15 * (x172 + 2.0 * x173 - x703 - x1433) - x1434 * pr120 - x11 * (x206 - x1436)
         - x1432 * pr67 - x11 * (x220 - x1437) - x1432 * pr77;
-    du[27usize] = x1445 * pr16 - x11 * (x719 - x1439) - x1446;
+    du[27usize] = x1445 * pr16 - x11 * (x706 - x1439) - x1446;
     du[28usize] = -(x1446 - x1444 * pr16);
-    du[29usize] = -(mg_lean * (x255 * pr96 - pr35 * pr140 - pr47 * pr139) - x1448 * pr145
-        + x313 * x1449 + x311 * x1450);
+    du[29usize] = -(mg_lean * (x252 * pr96 - pr35 * pr140 - pr47 * pr139) - x1448 * pr145
+        + x300 * x1449 + x298 * x1450);
     du[30usize] = 0.0;
     du[31usize] = 0.0;
     du[32usize] = -(x5 * x1356 + x2 * (2.0 * x1399 + x1214 * pr45)
         + me * (x1217 * pr207 - x1217 * pr128) + mf * x1451 + mg_gyro * x1451
         - x56 * x1353 - x1225 * pr97 + x1354 * pr0 + x1355 * pr2
         - x4
-            * (x674 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295 - x7 * x1455
+            * (x661 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295 - x7 * x1455
                 + x6 * x1452));
     du[33usize] = x4
-        * (x689 - x690 - x697 - x1358 + x1359 + x1361 + x6 * x1456 - x7 * x1459)
-        + x273 * (x1233 * pr11 + x265 * x1236) + pr45 * pr172
-        - me * (x261 * x1231 - x1229 * pr5) - mg_lean * (x269 * x1239 - x1241 * pr18)
-        + x56 * x1395 - x1396 * pr0 - x1397 * pr2 - x5 * x1398;
-    du[34usize] = x669 * pr45
-        + x4 * (x132 - 2.0 * x133 - x633 - x707 - x708 + x7 * x1462 - x6 * x1461)
-        + me * (x261 * x1250 + x1248 * pr5) + mf * x1460 + mg_gyro * x1460
-        + mg_lean * (x1263 * pr18 + x269 * x1259) + x56 * x1424 + x1425 * pr0
+        * (x676 - x677 - x684 - x1358 + x1359 + x1361 + x6 * x1456 - x7 * x1459)
+        + x264 * (x1233 * pr11 + x278 * x1236) + pr45 * pr172
+        - me * (x274 * x1231 - x1229 * pr5) + x56 * x1395
+        + mg_lean * (x1241 * pr18 + x282 * x1239) - x1396 * pr0 - x1397 * pr2
+        - x5 * x1398;
+    du[34usize] = x656 * pr45
+        + x4 * (x132 - 2.0 * x133 - x620 - x694 - x695 + x7 * x1462 - x6 * x1461)
+        + me * (x274 * x1250 + x1248 * pr5) + mf * x1460 + mg_gyro * x1460
+        + mg_lean * (x1263 * pr18 + x282 * x1259) + x56 * x1424 + x1425 * pr0
         + x1426 * pr2 - x5 * x1427;
     du[35usize] = -(id22 * x126);
-    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467) + me * (x261 * x1268 - x1266 * pr5)
+    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467) + me * (x274 * x1268 - x1266 * pr5)
         + mf * x1463 + mg_gyro * x1463 + x1434 * pr119);
     du[37usize] = x5 * x1445 - x1468 * pr6;
     du[38usize] = -(x1442 * pr6 - x5 * x1444);
-    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1277 + x269 * pr139) + x1448 * pr144
+    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1277 + x282 * pr139) + x1448 * pr144
         + x1449 * pr0 - x1450 * pr2;
     du[40usize] = 0.0;
     du[41usize] = 0.0;
     du[42usize] = x1290 - x1291 + x2 * x1202 + x6 * x1455 + x7 * x1452
-        - mc * (x47 * x1216 + x1214 * pr52) - me * (x275 * x1219 + x1217 * pr30)
-        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x283 * x1224 - x1225 * pr127)
+        - mc * (x47 * x1216 + x1214 * pr52) - me * (x255 * x1219 + x1217 * pr30)
+        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x263 * x1224 - x1225 * pr127)
         + x32 * x1354 - x33 * x1355;
-    du[43usize] = -(x692 - x693 - x694 - x695 + x696 + x724
-        + mc * (x1226 * pr106 - x1227 * pr102) + me * (x242 * x1229 - x1230 * pr159)
-        + mf * x1470 + mg_gyro * x1470 + mg_lean * (x1240 * pr160 - x286 * x1241)
+    du[43usize] = -(x679 - x680 - x681 - x682 + x683 + x711
+        + mc * (x1226 * pr106 - x1227 * pr102) + me * (x266 * x1229 - x1230 * pr159)
+        + mf * x1470 + mg_gyro * x1470 + mg_lean * (x1240 * pr160 - x288 * x1241)
         - x32 * x1396 + x33 * x1397 - x7 * x1456 - x6 * x1459);
     du[44usize] = -(x6 * x1462 + x7 * x1461 + mc * (x47 * x1244 - x44 * x1243)
-        + me * (x275 * x1249 + x242 * x1248) + mf * x1471 + mg_gyro * x1471
-        - mg_lean * (x283 * x1262 + x286 * x1263) + x32 * x1425 - x33 * x1426);
+        + me * (x255 * x1249 + x266 * x1248) + mf * x1471 + mg_gyro * x1471
+        - mg_lean * (x263 * x1262 + x288 * x1263) + x32 * x1425 - x33 * x1426);
     du[45usize] = 0.0;
-    du[46usize] = -(x7 * x1464 + me * (x275 * x1267 + x242 * x1266) + mf * x1472
+    du[46usize] = -(x7 * x1464 + me * (x255 * x1267 + x266 * x1266) + mf * x1472
         + mg_gyro * x1472 - x6 * x1467);
     du[47usize] = -(x7 * x1468);
     du[48usize] = -(x7 * x1442);
-    du[49usize] = mg_lean * (x283 * pr96 + x286 * pr140) - x32 * x1449 - x33 * x1450;
+    du[49usize] = mg_lean * (x263 * pr96 + x288 * pr140) - x32 * x1449 - x33 * x1450;
     du[50usize] = 0.0;
     du[51usize] = 0.0;
-    du[52usize] = x723;
+    du[52usize] = x710;
     du[53usize] = -pr189;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
@@ -5865,10 +5864,10 @@ pub fn dynamics_jacobian(
     du[59usize] = 0.0;
     du[60usize] = 0.0;
     du[61usize] = 0.0;
-    du[62usize] = -(x687 + x688 - x1317 - x1318 + x1319 + x1326 - x1327 + x1334 - x1335
+    du[62usize] = -(x674 + x675 - x1317 - x1318 + x1319 + x1326 - x1327 + x1334 - x1335
         - (x7 * (x4 * x1222 + x1220 * pr17) - x1220 * pr68) * pr8
         - me * (x7 * (x1219 * pr37 + x77 * x1217 * pr17) - x1217 * pr125));
-    du[63usize] = -(x706 + x1372 - x1373 - x1378 - x1383 - x4 * (x7 * x1211 + x6 * x1212)
+    du[63usize] = -(x693 + x1372 - x1373 - x1378 - x1383 - x4 * (x7 * x1211 + x6 * x1212)
         - (x7 * (x5 * x1233 - x1234 * pr19) + x6 * x1236) * pr8
         - me * (x7 * (x1229 * pr31 - x1230 * pr258) - x1231 * pr13));
     du[64usize] = x1409 + x1410 - x6 * x1211
@@ -5876,7 +5875,7 @@ pub fn dynamics_jacobian(
         + if11 * (2.0 * x115 - x167 + x204 - x1403)
         + ig11_gyro * (2.0 * x115 - x167 + x217 - x1403)
         + (x7 * (x4 * x1254 + x5 * x1253) + x6 * x1255) * pr8
-        + x7 * (x175 + x206 + x220 - pr117 - x717 - x718);
+        + x7 * (x175 + x206 + x220 - pr117 - x704 - x705);
     du[65usize] = 0.0;
     du[66usize] = -(ie31 * x1434
         - me * (x7 * (x1267 * pr37 + x1266 * pr31) - x1268 * pr13)
@@ -5907,9 +5906,9 @@ pub fn dynamics_jacobian(
     du[90usize] = 0.0;
     du[91usize] = 0.0;
     du[92usize] = x1348 + x1349 - x1350 + x1351 + x1352
-        - (x1224 * pr0 + x293 * x1225) * pr24;
+        - (x1224 * pr0 + x291 * x1225) * pr24;
     du[93usize] = x1390 - x1391 + x1392 - x1393 - x1394
-        + (x32 * x1239 - x1240 * pr79 + x1241 * pr3) * pr24;
+        - (x1240 * pr79 + x32 * x1239 - x1241 * pr3) * pr24;
     du[94usize] = x1419 + x1420 - x1421 + x1422 + x1423
         - (x32 * x1259 - x1263 * pr3 - x1262 * pr0) * pr24;
     du[95usize] = 0.0;
@@ -6300,49 +6299,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -6350,19 +6349,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -6370,207 +6369,207 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x95 = d2 * pr4;
+    let pr19 = u5 * x3;
+    let x96 = x29 * pr19;
+    let x97 = x76 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x98 = pr0 * pr11;
+    let x99 = x6 * pr2;
+    let x100 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
+    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x102 = pr69;
+    let x103 = pr0 * pr4;
+    let x104 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
+    let x105 = pr51;
+    let x106 = -pr51;
+    let x107 = x29 * pr2;
+    let x108 = x11.powi(2i32) * ir0;
+    let x109 = x42 * pr11;
+    let x110 = x99 + x100;
+    let x111 = pr4 * pr39 - x3 * x110;
+    let x112 = x101 - x102;
+    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x114 = u7 * x8;
+    let x115 = x10.powi(2i32) * ir0;
     let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
+    let x116 = pr78 * ir0.powi(3i32);
+    let x117 = x108 - x115 - x116;
+    let x118 = x10 * ir0;
     let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x119 = pr10 * ir0.powi(3i32);
+    let x120 = x118 + x119;
+    let x121 = x98 - x2 * x112;
+    let x122 = x3 * x37;
+    let x123 = x11.powi(2i32) * ir0.powi(3i32);
+    let x124 = x13 + x123;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x125 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
-    let x126 = x9 * ir0;
+    let x126 = pr73 * ir0.powi(3i32);
+    let x127 = x60 + x125 + x126;
+    let x128 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x129 = pr18 * ir0.powi(3i32);
+    let x130 = x128 + x129;
+    let x131 = x58 - x7 * x130;
+    let x132 = x20 - rf * x131;
+    let x133 = x11.powi(4i32) * ir0.powi(3i32);
+    let pr32 = x120 * pr6;
+    let x134 = x5 * pr32;
+    let x135 = x31
         + x4
-            * (x120
+            * (x122
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
+    let x137 = x15 + x136;
+    let x138 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x139 = x6 * x130;
+    let x140 = x7 * x11 * ir0;
+    let x141 = x139 + x140;
+    let x142 = x21 + rf * x141;
+    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2i32) * x124;
+    let x144 = d2 + x2 * pr28 * pr30;
+    let x145 = x20
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
+    let pr41 = x6 * x120;
+    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
-    let x148 = x8 * ir0;
+    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
+    let x149 = x5 * x59;
+    let x150 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
+    let x152 = x11 * pr8 * ir0;
+    let x153 = x3 * pr1 * ir0.powi(3i32);
+    let x154 = x139 + x140 - x153;
+    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
+    let x158 = 2.0 * u4 + 2.0 * x43;
+    let x159 = 2.0 * x99 + 2.0 * x100;
+    let x160 = 2.0 * x101 - 2.0 * x102;
+    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
+    let x162 = x16 * pr4;
+    let x163 = 2.0 * x18 - 2.0 * x19;
+    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
+    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let pr15 = x11.powi(3i32) * x54;
+    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x167 = x7 * x166 + x120 * pr12;
+    let x168 = pr45 * ir0.powi(3i32);
+    let x169 = pr76 * ir0.powi(5i32);
+    let x170 = pr82 * ir0.powi(3i32);
+    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
+    let x172 = x6 * x166;
+    let x173 = u4 * pr3 * ir0.powi(3i32);
+    let x174 = pr14 * ir0.powi(3i32);
+    let x175 = x173 + x174;
+    let x176 = x120 * pr27;
+    let x177 = x3 * x112;
+    let x178 = x103 + x177;
+    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x180 = x124 * pr12 + x7 * x179;
+    let x181 = x121 * ir0;
+    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x183 = x180 * pr37 - x181 - x182;
+    let x184 = x54 * ir0.powi(3i32);
+    let x185 = pr5 * ir0.powi(5i32);
+    let x186 = x184 + 3.0 * x185;
+    let x187 = x6 * x179;
+    let x188 = x124 * pr27;
+    let x189 = u3 * x166;
+    let x190 = x168 + 3.0 * x169 - x170;
+    let x191 = u8 * x190;
+    let x192 = u8d * pr3 * ir0.powi(3i32);
+    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x194 = x181 + x182 + pr53 * ir0;
+    let pr47 = x11 * x121;
+    let x195 = pr47 * ir0.powi(3i32);
+    let x196 = x91 + x195;
+    let x197 = x54 * pr1 * ir0.powi(3i32);
+    let x198 = x51 * ir0;
+    let x199 = x9 * pr15 * ir0.powi(5i32);
+    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
+    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
+    let x202 = x71 + x72 - u7 * x130;
+    let x203 = x7 * x201 - x6 * x202;
+    let x204 = x35 + rf * x203;
+    let pr71 = x9 * x54;
+    let x205 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x206 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x51;
+    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
+    let x208 = x7 * x202;
+    let x209 = x6 * x201;
+    let x210 = x8 * pr14 * ir0.powi(3i32);
+    let x211 = x48 * ir0;
+    let x212 = u3 * x120;
+    let x213 = u8 * pr3 * ir0.powi(3i32);
+    let x214 = x212 + x213;
+    let x215 = pr71 * ir0;
+    let x216 = pr72 * ir0.powi(3i32);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
+    let pr33 = x120 * pr13;
+    let x217 = u5 * pr33;
+    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
+    let x219 = u3 * x131;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x221 = u4 * x142 + x132 * pr16;
+    let x222 = 2.0 * x45 - x7 * x158;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x158;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
+    let x226 = 2.0 * x98 - x2 * x160;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
+    let x229 = x71 + x72 + u4 * x120;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -6580,66 +6579,66 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
+                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
+                        + x133
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
+    let pr92 = x54 * x121;
+    let pr98 = x121 * pr5;
+    let pr83 = x11 * x161;
     let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
+    let pr99 = x145 * pr37;
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
         - x2 * u5d
             * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
         + u7d
             * (x17
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
@@ -6648,7 +6647,7 @@ pub fn acceleration_constraint_jacobian(
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     dq[11usize] = 0.0;
-    dq[12usize] = x163;
+    dq[12usize] = x164;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
     dq[15usize] = 0.0;
@@ -6658,7 +6657,7 @@ pub fn acceleration_constraint_jacobian(
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
-    dq[22usize] = x164;
+    dq[22usize] = x165;
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
@@ -6668,125 +6667,125 @@ pub fn acceleration_constraint_jacobian(
     dq[29usize] = 0.0;
     dq[30usize] = 0.0;
     dq[31usize] = 0.0;
-    dq[32usize] = x163;
-    let pr57 = rf * x166;
+    dq[32usize] = x164;
+    let pr57 = rf * x167;
     dq[33usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
                     - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
+            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
+        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[34usize] = x96
+    let pr54 = u5 * x183;
+    dq[34usize] = x97
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
+                                - x148 * pr2) + x189
+                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
+                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
                 + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
+                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
+                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
+                        + x11 * x178 * ir0))
         + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
+        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
     dq[35usize] = 0.0;
-    let pr64 = x4 * x130;
+    let pr64 = x4 * x132;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x132;
     let pr63 = x4 * u7d;
     dq[36usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x210 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
+                    + x211 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
+        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
     dq[37usize] = 0.0;
     dq[38usize] = 0.0;
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
-    dq[42usize] = x164;
+    dq[42usize] = x165;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
     dq[43usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
                 + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
+                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
+    let pr49 = x124 * pr13;
     let pr101 = pr4 * pr49;
     dq[44usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x218 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
+                        + u4 * x186
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x210 + x211
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
+                + x5 * x193)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
+                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
+                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
             - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
+        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
+        + (x103 + x177 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
+        + x3 * u5d * (x30 - x4 * x144)
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
                 + pr13 * pr54));
     dq[45usize] = 0.0;
     dq[46usize] = rf
@@ -6794,24 +6793,24 @@ pub fn acceleration_constraint_jacobian(
             * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
+                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
-                * (x6 * x192
+                * (x6 * x193
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
+                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
             - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
+                - x4 * (u5 * x204 + u5d * x132))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
+        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
@@ -6819,30 +6818,30 @@ pub fn acceleration_constraint_jacobian(
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
             - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
             - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
         - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
     du[9usize] = 0.0;
-    du[10usize] = x103;
-    du[11usize] = x104;
+    du[10usize] = x104;
+    du[11usize] = x105;
     du[12usize] = x28;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
@@ -6851,9 +6850,9 @@ pub fn acceleration_constraint_jacobian(
     du[17usize] = 0.0;
     du[18usize] = 0.0;
     du[19usize] = 0.0;
-    du[20usize] = x105;
-    du[21usize] = x103;
-    du[22usize] = -x66;
+    du[20usize] = x106;
+    du[21usize] = x104;
+    du[22usize] = -x41;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
@@ -6861,44 +6860,44 @@ pub fn acceleration_constraint_jacobian(
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = 0.0;
-    du[30usize] = x103;
-    du[31usize] = x104;
-    du[32usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[30usize] = x104;
+    du[31usize] = x105;
+    du[32usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[33usize] = u3 * (x17 - x48)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[33usize] = u3 * (x17 - x49)
+        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
     du[34usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
+                    * pr0 + x59 * pr36));
     du[35usize] = 0.0;
     du[36usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
+            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
     du[37usize] = rf * (x84 - x85);
     du[38usize] = 0.0;
     du[39usize] = 0.0;
-    du[40usize] = x105;
-    du[41usize] = x103;
-    du[42usize] = -(x24 + x25 + x95 - x4 * x89);
+    du[40usize] = x106;
+    du[41usize] = x104;
+    du[42usize] = -(x24 + x25 + x107 - x4 * x89);
     du[43usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
+        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
+        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
     du[44usize] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
+            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
+                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
+        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
     du[45usize] = 0.0;
     du[46usize] = -(rf
         * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[47usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[48usize] = 0.0;
@@ -7030,137 +7029,137 @@ pub fn upright_jacobians(
     let x40 = ig11_lean * x18;
     let x41 = ig31 * x18;
     let x42 = if22 + ig22_gyro;
-    let x43 = d4 * x18;
-    let x44 = d4 * x21;
-    let x45 = mf + mg_gyro;
-    let x46 = ic33 * x0;
-    let x47 = ic11 * x1;
-    let x48 = ie33 + if11 + ig11_gyro;
-    let x49 = l6 * x18;
-    let x50 = u5.powi(2i32) * x14;
-    let x51 = x25 * pr7;
-    let x52 = x25 * pr2;
-    let x53 = ig22_gyro * u9d;
-    let x54 = ie31 * x0;
-    let x55 = ie33 * x0;
-    let x56 = ig11_lean * x21;
-    let x57 = ig31 * x21;
-    let x58 = ie11 * x0;
-    let x59 = x5 * x18;
-    let x60 = x4 * x18;
-    let x61 = l3 * x0;
-    let x62 = l3 * x1;
-    let x63 = l6 * x4;
-    let x64 = l6 * x5;
-    let x65 = l6 * x21;
-    let pr39 = mc * x11;
-    let x66 = pr39;
-    let x67 = d1 + d3 + l3;
-    let x68 = x1 * x67;
-    let x69 = x27 - x68;
-    let x70 = x0 * x67;
-    let x71 = x28 + x70;
-    let x72 = d1 + d3;
-    let x73 = x1 * x72;
-    let x74 = x3 - x73;
-    let x75 = x0 * x72;
-    let x76 = x2 + x75;
-    let x77 = x7 + x33 + x63;
-    let x78 = x6 - x32 + x64;
-    let pr11 = me * x71;
-    let x79 = pr11;
-    let pr41 = mf * x76;
-    let x80 = pr41;
-    let pr42 = mg_gyro * x76;
-    let x81 = pr42;
     let pr72 = mc * x14;
-    let x82 = pr72;
-    let x83 = me * x69;
-    let x84 = mf * x74;
-    let x85 = mg_gyro * x74;
-    let x86 = u5 + u8;
-    let x87 = u5 + u8 + u9;
-    let pr9 = u3 * x21;
-    let x88 = pr9;
-    let pr6 = u3 * x18;
-    let x89 = pr6;
-    let x90 = ie11 * x1;
-    let x91 = x54 - x90;
-    let x92 = x38 - x55;
-    let x93 = x41 + x56;
-    let x94 = ig33 * x18;
-    let x95 = x57 + x94;
-    let x96 = x14 * x15;
-    let x97 = x38 + x58;
-    let x98 = x18 * x93;
-    let x99 = x40 - x57;
-    let x100 = x21 * x99;
-    let x101 = ig33 * x21;
-    let x102 = x41 - x101;
-    let x103 = x18 * x102;
-    let x104 = x14 * pr39;
-    let x105 = x21 * x95;
-    let x106 = x18 * x99;
-    let x107 = x21 * x102;
+    let x43 = pr72;
+    let pr39 = mc * x11;
+    let x44 = pr39;
+    let x45 = d4 * x18;
+    let x46 = mf + mg_gyro;
+    let pr3 = d3 * x46;
     let pr25 = me * x26;
-    let x108 = x69 * pr25;
-    let x109 = d3 - rf * x1;
-    let x110 = ig22_lean * x18;
-    let x111 = x26 * pr11;
-    let pr84 = lam_1 * x109;
-    let x112 = pr84;
+    let x47 = pr3 + pr25;
+    let x48 = d4 * x21;
+    let x49 = ic33 * x0;
+    let x50 = ic11 * x1;
+    let x51 = ie33 + if11 + ig11_gyro;
+    let x52 = l6 * x18;
+    let x53 = x25 * pr2;
+    let x54 = u5.powi(2i32) * x14;
+    let x55 = x25 * pr7;
+    let x56 = ig22_gyro * u9d;
+    let x57 = ie31 * x0;
+    let x58 = ie33 * x0;
+    let x59 = ig11_lean * x21;
+    let x60 = ig31 * x21;
+    let x61 = ie11 * x0;
+    let x62 = x5 * x18;
+    let x63 = x4 * x18;
+    let x64 = l3 * x0;
+    let x65 = l3 * x1;
+    let x66 = l6 * x4;
+    let x67 = l6 * x5;
+    let x68 = l6 * x21;
+    let x69 = d1 + d3 + l3;
+    let x70 = x1 * x69;
+    let x71 = x27 - x70;
+    let x72 = x0 * x69;
+    let x73 = x28 + x72;
+    let x74 = d1 + d3;
+    let x75 = x1 * x74;
+    let x76 = x3 - x75;
+    let x77 = x0 * x74;
+    let x78 = x2 + x77;
+    let x79 = x7 + x33 + x66;
+    let x80 = x6 - x32 + x67;
+    let pr11 = me * x73;
+    let x81 = pr11;
+    let pr41 = mf * x78;
+    let x82 = pr41;
+    let pr42 = mg_gyro * x78;
+    let x83 = pr42;
+    let x84 = me * x71;
+    let x85 = mf * x76;
+    let x86 = mg_gyro * x76;
+    let x87 = u5 + u8;
+    let x88 = u5 + u8 + u9;
+    let pr9 = u3 * x21;
+    let x89 = pr9;
+    let pr6 = u3 * x18;
+    let x90 = pr6;
+    let x91 = ie11 * x1;
+    let x92 = x57 - x91;
+    let x93 = x38 - x58;
+    let x94 = x41 + x59;
+    let x95 = ig33 * x18;
+    let x96 = x60 + x95;
+    let x97 = x14 * x15;
+    let x98 = x38 + x61;
+    let x99 = x18 * x94;
+    let x100 = x40 - x60;
+    let x101 = x21 * x100;
+    let x102 = ig33 * x21;
+    let x103 = x41 - x102;
+    let x104 = x18 * x103;
+    let x105 = x14 * pr39;
+    let x106 = x21 * x96;
+    let x107 = x18 * x100;
+    let x108 = x21 * x103;
+    let x109 = x71 * pr25;
+    let x110 = d3 - rf * x1;
+    let x111 = ig22_lean * x18;
+    let x112 = x26 * pr11;
+    let pr84 = lam_1 * x110;
+    let x113 = pr84;
     let pr80 = ig22_lean * x21;
-    let x113 = pr80;
-    let x114 = lam_5 * x76;
+    let x114 = pr80;
+    let x115 = lam_5 * x78;
     let pr24 = rf * x0;
-    let x115 = lam_5 * pr24;
-    let x116 = x67 * pr2;
-    let x117 = x67 * pr7;
-    let x118 = x72 * pr2;
-    let pr57 = u3 * x74;
-    let x119 = pr57;
-    let x120 = x72 * pr7;
-    let x121 = x5 * x21;
-    let x122 = x60 + x121;
-    let x123 = x4 * x21;
-    let x124 = x59 - x123;
-    let x125 = x93 * pr6;
-    let x126 = x95 * pr9;
-    let x127 = -u3;
-    let x128 = if22 * x86;
-    let x129 = ig22_gyro * x87;
-    let x130 = id22 * (u5 + u6);
-    let x131 = ig22_lean * pr6;
-    let x132 = ig22_lean * pr9;
-    let x133 = -u1;
-    let pr15 = u5 * x76;
-    let x134 = pr15;
-    let x135 = -(u3 * x109);
-    let x136 = u2d - u1 * u3;
-    let x137 = -(u1d + u2 * u3);
-    let x138 = ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro;
-    let x139 = ig22_lean - ig33;
-    let pr3 = d3 * x45;
-    let x140 = pr3 + pr25;
+    let x116 = lam_5 * pr24;
+    let x117 = x69 * pr2;
+    let x118 = x69 * pr7;
+    let x119 = x74 * pr2;
+    let pr57 = u3 * x76;
+    let x120 = pr57;
+    let x121 = x74 * pr7;
+    let x122 = x5 * x21;
+    let x123 = x63 + x122;
+    let x124 = x4 * x21;
+    let x125 = x62 - x124;
+    let x126 = x94 * pr6;
+    let x127 = x96 * pr9;
+    let x128 = -u3;
+    let x129 = if22 * x87;
+    let x130 = ig22_gyro * x88;
+    let x131 = id22 * (u5 + u6);
+    let x132 = ig22_lean * pr6;
+    let x133 = ig22_lean * pr9;
+    let x134 = -u1;
+    let pr15 = u5 * x78;
+    let x135 = pr15;
+    let x136 = -(u3 * x110);
+    let x137 = u2d - u1 * u3;
+    let x138 = -(u1d + u2 * u3);
+    let x139 = ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro;
+    let x140 = ig22_lean - ig33;
     let x141 = 2.0 * x12 - 2.0 * x13;
     let x142 = 2.0 * x9 + 2.0 * x10;
     let x143 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
     let x144 = 2.0 * d2 + 2.0 * l4;
     let x145 = 2.0 * d3 + 2.0 * l3;
-    let x146 = x0 - x60 - x121;
-    let x147 = x1 - x59 + x123;
-    let x148 = x77 * pr7;
-    let x149 = x78 * pr2;
+    let x146 = x0 - x63 - x122;
+    let x147 = x1 - x62 + x124;
+    let x148 = x79 * pr7;
+    let x149 = x80 * pr2;
     let x150 = x148 + x149;
     let pr14 = u5 * x18;
     let pr22 = u5 * x21;
     let x151 = d4 * pr14 + l5 * pr22 + l6 * pr14 + x148 + x149;
-    let x152 = x30 - x44 - x65;
+    let x152 = x30 - x48 - x68;
     let pr16 = mg_lean * x152;
-    let x153 = x66 + x79 + x80 + x81 + pr16;
-    let x154 = rr - x27 + x68;
-    let x155 = rr - x3 + x73;
-    let x156 = rr - x31 - x43 - x49;
+    let x153 = x44 + x81 + x82 + x83 + pr16;
+    let x154 = rr - x27 + x70;
+    let x155 = rr - x3 + x75;
+    let x156 = rr - x31 - x45 - x52;
     let pr73 = mf * x155;
     let x157 = pr73;
     let pr78 = mg_gyro * x155;
@@ -7169,20 +7168,20 @@ pub fn upright_jacobians(
     let pr40 = me * x154;
     let pr43 = mg_lean * x156;
     let x159 = mc * x15 + pr38 + pr40 + x157 + x158 + pr43;
-    let x160 = x51 - x116;
-    let pr34 = u5 * x74;
+    let x160 = x55 - x117;
+    let pr34 = u5 * x76;
     let x161 = pr34;
-    let x162 = x51 - x116 + u5 * (x24 - x62) + x161;
-    let x163 = x8 - x118;
-    let x164 = x8 - x118 + x161;
-    let x165 = x78 * pr7;
-    let x166 = x77 * pr2;
+    let x162 = x55 - x117 + u5 * (x24 - x65) + x161;
+    let x163 = x8 - x119;
+    let x164 = x8 - x119 + x161;
+    let x165 = x80 * pr7;
+    let x166 = x79 * pr2;
     let x167 = x165 - x166;
     let x168 = d4 * pr22 - l5 * pr14 + l6 * pr22 + x165 - x166;
-    let x169 = x52 + x117;
-    let x170 = x52 + x117 + x134 + u5 * (x23 + x61);
-    let x171 = x29 + x120;
-    let x172 = x29 + x120 + x134;
+    let x169 = x53 + x118;
+    let x170 = x53 + x118 + x135 + u5 * (x23 + x64);
+    let x171 = x29 + x121;
+    let x172 = x29 + x121 + x135;
     let pr8 = u3 * mg_lean;
     let x173 = x168 * pr8;
     let pr4 = u3 * mc;
@@ -7190,10 +7189,10 @@ pub fn upright_jacobians(
     let x174 = pr4 * pr21;
     let pr0 = u3 * me;
     let x175 = x170 * pr0;
-    let pr12 = u3 * x45;
+    let pr12 = u3 * x46;
     let x176 = x172 * pr12;
-    let x177 = x50 + u3.powi(2i32) * x14;
-    let x178 = x31 + x43 + x49;
+    let x177 = x54 + u3.powi(2i32) * x14;
+    let x178 = x31 + x45 + x52;
     let pr35 = u5 * x150;
     let x179 = pr35;
     let x180 = x179 + u3.powi(2i32) * x178;
@@ -7203,23 +7202,23 @@ pub fn upright_jacobians(
     let x184 = x4 * x181;
     let x185 = x33 + x184;
     let x186 = x1 * x185 + x0 * x183;
-    let x187 = x66 + x79 + x80 + x81 + mg_lean * x186;
+    let x187 = x44 + x81 + x82 + x83 + mg_lean * x186;
     let pr23 = u5 * x160;
     let x188 = pr23;
-    let x189 = u3.powi(2i32) * (x3 + x24 - x62 - x73) + x188;
+    let x189 = u3.powi(2i32) * (x3 + x24 - x65 - x75) + x188;
     let x190 = u5 * x163;
-    let x191 = x190 + u3.powi(2i32) * x74;
+    let x191 = x190 + u3.powi(2i32) * x76;
     let x192 = u5d * x187;
     let x193 = x0 * x185;
     let x194 = x1 * x183;
     let x195 = x193 - x194;
-    let x196 = x82 + x83 + x84 + x85 + mg_lean * x195;
+    let x196 = x43 + x84 + x85 + x86 + mg_lean * x195;
     let pr64 = u3.powi(2i32) * x11;
     let pr71 = u5.powi(2i32) * x11;
     let x197 = pr64 + pr71;
-    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x61 + x75);
+    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x64 + x77);
     let pr70 = u5 * x171;
-    let pr66 = u3.powi(2i32) * x76;
+    let pr66 = u3.powi(2i32) * x78;
     let x199 = pr70 + pr66;
     let pr33 = u3.powi(2i32) * x152;
     let pr69 = u5 * x167;
@@ -7227,38 +7226,38 @@ pub fn upright_jacobians(
     let x201 = u3.powi(2i32) * x155;
     let x202 = x190 - x201;
     let x203 = u3.powi(2i32) * x156;
-    let x204 = rr - x3 - x24 + x62 + x73;
-    let x205 = x82 + x83 + x45 * x74 + mg_lean * x178;
+    let x204 = rr - x3 - x24 + x65 + x75;
+    let x205 = x43 + x84 + x46 * x76 + mg_lean * x178;
     let x206 = x155 * x199 - x155 * pr66 + x163 * pr15;
-    let x207 = u3 * (x35 - x46);
+    let x207 = u3 * (x35 - x49);
     let pr17 = u3 * x0;
     let x208 = u3 * (ic22 * pr17 + x207);
-    let x209 = u3 * (x36 - x47);
+    let x209 = u3 * (x36 - x50);
     let x210 = id11 - id22;
     let pr13 = u3.powi(2i32) * x0;
     let x211 = x210 * pr13;
     let pr32 = u3.powi(2i32) * x1;
     let x212 = x210 * pr32;
-    let x213 = u3 * x91;
-    let x214 = u3 * x92;
+    let x213 = u3 * x92;
+    let x214 = u3 * x93;
     let x215 = if11 - if22;
     let x216 = x215 * pr32;
     let x217 = ig11_gyro - ig22_gyro;
     let x218 = x217 * pr32;
     let x219 = x21.powi(2i32) - 1.0 + x18.powi(2i32);
-    let x220 = u3 * x95;
-    let pr58 = u3 * x99;
+    let x220 = u3 * x96;
+    let pr58 = u3 * x100;
     let x221 = x219 * pr58;
-    let x222 = x131 - x220 - x221;
-    let x223 = u3 * x93;
-    let pr59 = u3 * x102;
-    let x224 = x132 - x223 + x219 * pr59;
-    let x225 = x71.powi(2i32);
-    let x226 = x69 * x154;
-    let x227 = x76.powi(2i32);
-    let x228 = x74 * x155;
+    let x222 = x132 - x220 - x221;
+    let x223 = u3 * x94;
+    let pr59 = u3 * x103;
+    let x224 = x133 - x223 + x219 * pr59;
+    let x225 = x73.powi(2i32);
+    let x226 = x71 * x154;
+    let x227 = x78.powi(2i32);
+    let x228 = x76 * x155;
     let x229 = x227 - x228;
-    let x230 = ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + mc * (x22 - x96)
+    let x230 = ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + mc * (x22 - x97)
         + me * (x225 - x226) + mf * x229 + mg_gyro * x229
         - mg_lean * (x156 * x195 - x152 * x186);
     let pr5 = u3 * x1;
@@ -7269,10 +7268,10 @@ pub fn upright_jacobians(
     let x235 = u3 * x234;
     let x236 = x215 * pr13;
     let x237 = x217 * pr13;
-    let x238 = rf - rr + x3 - x73;
+    let x238 = rf - rr + x3 - x75;
     let x239 = x209 + x213;
     let x240 = x207 + x214;
-    let x241 = x125 - x126;
+    let x241 = x126 - x127;
     let x242 = ic11 + ic22;
     let x243 = x0 * x242;
     let x244 = u3 * (x36 + x37);
@@ -7281,152 +7280,152 @@ pub fn upright_jacobians(
     let x247 = x1 * x246;
     let x248 = u3 * (x34 + x35);
     let x249 = x0 * x246;
-    let x250 = u3 * (x39 + x54);
+    let x250 = u3 * (x39 + x57);
     let x251 = ie11 + ie22;
     let x252 = x1 * x251;
-    let x253 = u3 * x97;
+    let x253 = u3 * x98;
     let x254 = ie22 + ie33;
     let x255 = x0 * x254;
     let pr54 = u3 * x4;
-    let x256 = x122 * pr54;
+    let x256 = x123 * pr54;
     let pr55 = u3 * x5;
-    let x257 = x124 * pr55;
-    let x258 = u5 * pr6 + u5 * (x89 - x256 - x257);
-    let x259 = x122 * pr55;
-    let x260 = x124 * pr54;
-    let x261 = u5 * pr9 + u5 * (x88 - x259 + x260);
-    let x262 = u5 * (x132 + pr59);
+    let x257 = x125 * pr55;
+    let x258 = u5 * pr6 + u5 * (x90 - x256 - x257);
+    let x259 = x123 * pr55;
+    let x260 = x125 * pr54;
+    let x261 = u5 * pr9 + u5 * (x89 - x259 + x260);
+    let x262 = u5 * (x133 + pr59);
     let x263 = ig31 * x258;
     let x264 = ig11_lean * x261;
     let x265 = x262 + x263 + x264;
-    let x266 = x263 - ig33 * x261 - u5 * (x132 - x223);
+    let x266 = x263 - ig33 * x261 - u5 * (x133 - x223);
     let x267 = ig31 * x261;
-    let x268 = u5 * (x131 - pr58) + ig33 * x258 + x267;
-    let x269 = x1 * x48 + x54 - x108 - x74 * pr3;
+    let x268 = u5 * (x132 - pr58) + ig33 * x258 + x267;
+    let x269 = x1 * x51 + x57 - x109 - x76 * pr3;
     let pr1 = l6 * mg_lean;
-    let x270 = x40 - x57 + x178 * pr1;
+    let x270 = x40 - x60 + x178 * pr1;
     let pr20 = u3 * x172;
-    let x271 = x76 * pr20 - x164 * pr57;
+    let x271 = x78 * pr20 - x164 * pr57;
     let x272 = x0 * x251;
     let x273 = x1 * x254;
-    let x274 = x267 - u5 * (x131 - x220) - ig11_lean * x258;
-    let x275 = 2.0 * x36 + x37 + x39 - x47 + 2.0 * x54 - x90;
+    let x274 = x267 - u5 * (x132 - x220) - ig11_lean * x258;
+    let x275 = 2.0 * x36 + x37 + x39 - x50 + 2.0 * x57 - x91;
     let x276 = x0 * x275;
-    let x277 = x34 + 2.0 * x35 + 2.0 * x38 - x46 - x55 + x58;
+    let x277 = x34 + 2.0 * x35 + 2.0 * x38 - x49 - x58 + x61;
     let x278 = x1 * x277;
     let x279 = x227 + x228;
-    let x280 = x21 * x93 - x106 + x18 * x95 + x107 + mc * (x22 + x96) - x0 * x277
+    let x280 = x21 * x94 - x107 + x18 * x96 + x108 + mc * (x22 + x97) - x0 * x277
         - x1 * x275 + me * (x225 + x226) + mf * x279 + mg_gyro * x279
         + mg_lean * (x156 * x178 + x152.powi(2i32));
     let x281 = u5 * (x207 + u3 * (x35 + x243)) + u5 * (x248 + u3 * (x35 - x249))
         + u5 * (x253 + u3 * (x38 - x255)) + u5 * (x214 + u3 * (x38 + x272));
     let x282 = u5 * (x244 + u3 * (x36 - x245)) + u5 * (x209 + u3 * (x36 + x247))
-        + u5 * (x250 + u3 * (x54 - x252)) + u5 * (x213 + u3 * (x54 + x273));
-    let x283 = x84 + x85;
-    let x284 = x54 - x108 - x1 * x138 - d3 * x283;
+        + u5 * (x250 + u3 * (x57 - x252)) + u5 * (x213 + u3 * (x57 + x273));
+    let x283 = x85 + x86;
+    let x284 = x57 - x109 - x1 * x139 - d3 * x283;
     let x285 = ie11 - ie22;
     let x286 = u5 * if11;
     let x287 = u5 * ig11_gyro;
     let pr77 = x1 * pr13;
-    let x288 = x53 - u5.powi(2i32) * ie31 + x232 * pr5 - x215 * pr77 - x217 * pr77
-        + u3 * (x91 * pr17 - x92 * pr5);
+    let x288 = x56 - u5.powi(2i32) * ie31 + x232 * pr5 - x215 * pr77 - x217 * pr77
+        + u3 * (x92 * pr17 - x93 * pr5);
     let pr63 = u3.powi(2i32) * x1.powi(2i32);
-    let x289 = x234 * pr5 + u5.powi(2i32) * x285 - u5 * (x128 - x286) - x215 * pr63
-        - u5 * (x129 - x287) - x217 * pr63;
-    let x290 = u5.powi(2i32) * ig31 - u3 * (x125 - pr6 * pr80);
-    let x291 = x95 * pr6;
+    let x289 = x234 * pr5 + u5.powi(2i32) * x285 - u5 * (x129 - x286) - x215 * pr63
+        - u5 * (x130 - x287) - x217 * pr63;
+    let x290 = u5.powi(2i32) * ig31 - u3 * (x126 - pr6 * pr80);
+    let x291 = x96 * pr6;
     let x292 = u3 * (x291 - u3 * ig22_lean * x18.powi(2i32));
-    let x293 = u5.powi(2i32) * x139;
+    let x293 = u5.powi(2i32) * x140;
     let x294 = x292 + x293;
     let x295 = x195 * pr1;
-    let x296 = x57 + x94 - x110 - x295;
+    let x296 = x60 + x95 - x111 - x295;
     let x297 = x157 + x158;
-    let x298 = x80 + x81;
+    let x298 = x82 + x83;
     let x299 = d3 * x298;
-    let x300 = x38 - x0 * x48 - x111 - x299;
-    let x301 = x41 + x56 - x152 * pr1;
+    let x300 = x38 - x0 * x51 - x112 - x299;
+    let x301 = x41 + x59 - x152 * pr1;
     let pr61 = u3 * x162;
-    let x302 = x71 * pr61;
-    let x303 = u3 * x76 * x164;
+    let x302 = x73 * pr61;
+    let x303 = u3 * x78 * x164;
     let x304 = x155 * pr20 - x303;
-    let x305 = x38 - x111 - x299 + x0 * x138;
-    let x306 = g * x140;
-    let x307 = x41 - x101 + x113 - x186 * pr1;
-    let x308 = x76 * x199 - x171 * pr15 - x74 * x191 + x163 * pr34;
-    let x309 = x93 * pr9;
+    let x305 = x38 - x112 - x299 + x0 * x139;
+    let x306 = g * x47;
+    let x307 = x41 - x102 + x114 - x186 * pr1;
+    let x308 = x78 * x199 - x171 * pr15 - x76 * x191 + x163 * pr34;
+    let x309 = x94 * pr9;
     let pr75 = x0 * x26;
-    let x310 = ie31 - me * (x69 * pr75 + x1 * x26 * x71) - (x0 * x74 + x1 * x76) * pr3;
-    let x311 = x0 * x87 - x0 * (u8 + u9);
-    let x312 = x128 + x129;
-    let x313 = u3 * if22 * (x0 * x86 - u8 * x0);
+    let x310 = ie31 - me * (x71 * pr75 + x1 * x26 * x73) - (x0 * x76 + x1 * x78) * pr3;
+    let x311 = x0 * x88 - x0 * (u8 + u9);
+    let x312 = x129 + x130;
+    let x313 = u3 * if22 * (x0 * x87 - u8 * x0);
     let pr28 = u3 * ig22_gyro;
     let x314 = x311 * pr28;
     let x315 = ig31 - (x21 * x195 + x18 * x186) * pr1;
-    let x316 = x41 - x101 + x113;
+    let x316 = x41 - x102 + x114;
     let x317 = (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr5;
-    let x318 = 2.0 * x30 - 2.0 * x44 - 2.0 * x65;
-    let x319 = x2 + x23 + x28 + x61 + x70 + x75;
-    let x320 = 2.0 * x2 + 2.0 * x75;
-    let x321 = 2.0 * rr - 2.0 * x31 - 2.0 * x43 - 2.0 * x49;
-    let x322 = 2.0 * rr - x3 - x24 - x27 + x62 + x68 + x73;
-    let x323 = 2.0 * rr - 2.0 * x3 + 2.0 * x73;
-    let x324 = 2.0 * x117 + x144 * pr2;
-    let x325 = x120 + u5 * (2.0 * x2 + x75);
-    let x326 = x6 - 2.0 * x32 + x64 + x182;
-    let x327 = x7 + 2.0 * x33 + x63 + x184;
+    let x318 = 2.0 * x30 - 2.0 * x48 - 2.0 * x68;
+    let x319 = x2 + x23 + x28 + x64 + x72 + x77;
+    let x320 = 2.0 * x2 + 2.0 * x77;
+    let x321 = 2.0 * rr - 2.0 * x31 - 2.0 * x45 - 2.0 * x52;
+    let x322 = 2.0 * rr - x3 - x24 - x27 + x65 + x70 + x75;
+    let x323 = 2.0 * rr - 2.0 * x3 + 2.0 * x75;
+    let x324 = 2.0 * x118 + x144 * pr2;
+    let x325 = x121 + u5 * (2.0 * x2 + x77);
+    let x326 = x6 - 2.0 * x32 + x67 + x182;
+    let x327 = x7 + 2.0 * x33 + x66 + x184;
     let x328 = x326 * pr7 - x327 * pr2;
     let pr10 = u5 * mc;
     let pr49 = x142 * pr10;
     let x329 = pr49;
     let x330 = mf * x325;
     let x331 = mg_gyro * x325;
-    let x332 = x51 - x116 + u5 * x69;
-    let x333 = x118 - u5 * (2.0 * x3 - x73);
-    let pr68 = u5 * x71;
-    let x334 = x52 + x117 + pr68;
-    let x335 = x31 + x43 + x49 + x193 - x194;
-    let x336 = x3 + x24 + x27 - x62 - x68 - x73;
-    let x337 = 2.0 * x3 - 2.0 * x73;
-    let x338 = u5 * (2.0 * x54 - x90 + x273);
+    let x332 = x55 - x117 + u5 * x71;
+    let x333 = x119 - u5 * (2.0 * x3 - x75);
+    let pr68 = u5 * x73;
+    let x334 = x53 + x118 + pr68;
+    let x335 = x31 + x45 + x52 + x193 - x194;
+    let x336 = x3 + x24 + x27 - x65 - x70 - x75;
+    let x337 = 2.0 * x3 - 2.0 * x75;
+    let x338 = u5 * (2.0 * x57 - x91 + x273);
     let x339 = x16 + x17 + x4 * x146 + x5 * x147;
     let x340 = x19 - x20 - x4 * x147 + x5 * x146;
-    let x341 = x57 + x94 - x110;
+    let x341 = x60 + x95 - x111;
     let pr36 = u5 * x339;
     let x342 = ig11_lean * pr36;
     let pr37 = u5 * x340;
     let x343 = ig31 * pr37;
     let x344 = u5 * x341;
     let x345 = x342 - x343 - x344;
-    let x346 = x41 + x56 - x113;
+    let x346 = x41 + x59 - x114;
     let x347 = ig31 * pr36;
     let x348 = u5 * x346 + x347 - ig33 * pr37;
-    let x349 = u5 * (2.0 * x36 - x47 + x247) + x338;
-    let x350 = u5 * (2.0 * x38 - x55 + x272) + u5 * (2.0 * x35 - x46 + x243);
+    let x349 = u5 * (2.0 * x36 - x50 + x247) + x338;
+    let x350 = u5 * (2.0 * x38 - x58 + x272) + u5 * (2.0 * x35 - x49 + x243);
     let x351 = u5 * x316;
     let x352 = ig11_lean * pr37;
     let x353 = x347 + x351 + x352;
-    let x354 = x343 + ig33 * pr36 - u5 * (x40 - x57 - x110);
-    let x355 = u5 * (2.0 * x38 + x58 - x255);
+    let x354 = x343 + ig33 * pr36 - u5 * (x40 - x60 - x111);
+    let x355 = u5 * (2.0 * x38 + x61 - x255);
     let x356 = u5 * (x34 + 2.0 * x35 - x249) + x355;
-    let x357 = u5 * (2.0 * x36 + x37 - x245) + u5 * (x39 + 2.0 * x54 - x252);
-    let x358 = 2.0 * x88 - x259 + x260;
-    let x359 = 2.0 * x89 - x256 - x257;
+    let x357 = u5 * (2.0 * x36 + x37 - x245) + u5 * (x39 + 2.0 * x57 - x252);
+    let x358 = 2.0 * x89 - x259 + x260;
+    let x359 = 2.0 * x90 - x256 - x257;
     let x360 = u3 * x346 - ig33 * x358 + ig31 * x359;
     let x361 = u3 * x341;
     let x362 = ig31 * x358;
     let x363 = ig11_lean * x359;
     let x364 = x361 + x362 - x363;
     let x365 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x54 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x57 - x1 * (ie11 - ie22 - ie33));
     let x366 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
-    let x367 = x128 + x129 - 2.0 * x286 - 2.0 * x287 - u5 * (ie11 - ie22 + ie33);
+    let x367 = x129 + x130 - 2.0 * x286 - 2.0 * x287 - u5 * (ie11 - ie22 + ie33);
     let x368 = ig11_lean - ig22_lean + ig33;
-    let x369 = x74 * x325 + x76 * x333;
+    let x369 = x76 * x325 + x78 * x333;
     let x370 = x1 * (ie11 - ie22 - ie33 - if22 - ig22_gyro);
     let x371 = u3 * x238;
     let x372 = u3 * pr15;
-    let x373 = u5d * x76 + x190;
+    let x373 = u5d * x78 + x190;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -7630,7 +7629,7 @@ pub fn upright_jacobians(
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
     let pr18 = u3 * x151;
-    let pr82 = u7d * x140;
+    let pr82 = u7d * x47;
     let pr26 = x14 * pr4;
     r_q[2usize] = lam_3 + lam_5 + mg_lean * (l6 * u10d - pr18) - u3d * x153 - u4d * x159
         - pr82 - 2.0 * (u5 * pr26) - x162 * pr0 - x164 * pr12;
@@ -7638,7 +7637,7 @@ pub fn upright_jacobians(
     r_q[4usize] = -(mg_lean * x180 + x192 + mf * x191 + mg_gyro * x191 + mc * x177
         + me * x189);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x140 + x0 * pr82);
+    r_q[6usize] = -(u3d * x47 + x0 * pr82);
     r_q[7usize] = 0.0;
     r_q[8usize] = 0.0;
     r_q[9usize] = (u3d + u10d * x21) * pr1;
@@ -7648,7 +7647,7 @@ pub fn upright_jacobians(
         + mg_gyro * x199 + mg_lean * x200);
     let pr67 = u3.powi(2i32) * x204;
     r_q[13usize] = -(u3.powi(2i32) * pr38 - x192 - mf * x202 - mg_gyro * x202
-        - mg_lean * (x179 - x203) - mc * (x50 - u3.powi(2i32) * x15)
+        - mg_lean * (x179 - x203) - mc * (x54 - u3.powi(2i32) * x15)
         - me * (x188 - pr67));
     r_q[14usize] = x173 - 2.0 * x174 - x175 - x176 + u3d * x205 + u4d * x153;
     r_q[15usize] = 0.0;
@@ -7662,11 +7661,11 @@ pub fn upright_jacobians(
     r_q[22usize] = -(u1d * x153);
     let pr46 = u8d * x42;
     let pr81 = u1d * x159;
-    r_q[23usize] = id22 * u6d + pr46 + x53
+    r_q[23usize] = id22 * u6d + pr46 + x56
         + x0 * (x212 + x216 + x218 - x231 - x235 + u3 * x239)
         + x1 * (x208 - x211 + x233 - x236 - x237 - u3 * x240) + u3 * x241
         + mc * (x15 * x197 - x15 * pr64 + x14 * pr71)
-        + me * (x154 * x198 - x71 * pr67 + x71 * pr23) + mf * x206 + mg_gyro * x206
+        + me * (x154 * x198 - x73 * pr67 + x73 * pr23) + mf * x206 + mg_gyro * x206
         + mg_lean * (x156 * x200 + x152 * pr35 - x156 * pr33) - x222 * pr9 + u5d * x230
         - pr81 - lam_4 * x238 + x224 * pr6;
     let pr29 = u3 * x170;
@@ -7674,17 +7673,17 @@ pub fn upright_jacobians(
     r_q[24usize] = x0 * x281 + x1 * x282
         + (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 - x21 * x265
         - x21 * x266 - x18 * x268 + u2d * x205 - u7d * x269 - u10d * x270
-        - me * (x71 * pr29 - x69 * pr61) - mf * x271 - mg_gyro * x271
+        - me * (x73 * pr29 - x71 * pr61) - mf * x271 - mg_gyro * x271
         + mg_lean * (x152 * pr19 + x178 * pr18)
         - u3d
-            * (x98 + x100 + x103 - 2.0 * x104 - x105 + x276 - 2.0 * (x178 * pr16)
-                - 2.0 * (x69 * pr11) - x74 * (2.0 * x80 + 2.0 * x81) - x278)
-        - lam_5 * x74 - x18 * x274 + u4d * x280;
+            * (x99 + x101 + x104 - 2.0 * x105 - x106 + x276 - 2.0 * (x178 * pr16)
+                - 2.0 * (x71 * pr11) - x76 * (2.0 * x82 + 2.0 * x83) - x278)
+        - lam_5 * x76 - x18 * x274 + u4d * x280;
     r_q[25usize] = 0.0;
-    let pr85 = lam_4 * x109;
+    let pr85 = lam_4 * x110;
     let pr65 = u3.powi(2i32) * x26;
-    let pr44 = u1d * x140;
-    r_q[26usize] = pr85 + x1 * x288 + pr3 * pr70 + me * (x26 * x198 - x71 * pr65) - pr44
+    let pr44 = u1d * x47;
+    r_q[26usize] = pr85 + x1 * x288 + pr3 * pr70 + me * (x26 * x198 - x73 * pr65) - pr44
         + x1 * pr46 + u5d * x284 - x0 * x289;
     r_q[27usize] = 0.0;
     r_q[28usize] = 0.0;
@@ -7699,16 +7698,16 @@ pub fn upright_jacobians(
             + x15.powi(2i32) * pr4 + x156.powi(2i32) * pr8) + g * x159
         + x0 * (x208 - x211 + x233 - x236 - x237) + x222 * pr6 - lam_1 * x238
         + x224 * pr9 - x1 * (x212 + x216 + x218 - x231 - x235));
-    r_q[34usize] = -(x114 + x0 * x282 + x18 * x265 - u2d * x153
+    r_q[34usize] = -(x115 + x0 * x282 + x18 * x265 - u2d * x153
         - u4d
-            * (2.0 * (x15 * pr39) + x98 + x100 + x103 - x105 + x276 - x278
+            * (2.0 * (x15 * pr39) + x99 + x101 + x104 - x106 + x276 - x278
                 + 2.0 * (x154 * pr11) + 2.0 * (x155 * pr41) + 2.0 * (x155 * pr42)
                 + 2.0 * (x156 * pr16)) + u7d * x300 - u10d * x301
         + me * (x154 * pr29 - x302) + mf * x304 + mg_gyro * x304
         - mg_lean * (x156 * pr19 + x152 * pr18) + x18 * x266 - x21 * x268 - x21 * x274
         - u3d * x280 - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x281);
     r_q[35usize] = 0.0;
-    r_q[36usize] = -(x112 + x0 * x288 + x306 + x1 * x289 + (x190 + x201) * pr3
+    r_q[36usize] = -(x113 + x0 * x288 + x306 + x1 * x289 + (x190 + x201) * pr3
         + me * (x154 * pr65 + x26 * pr23) - u5d * x305 + x0 * pr46);
     r_q[37usize] = 0.0;
     r_q[38usize] = 0.0;
@@ -7717,25 +7716,25 @@ pub fn upright_jacobians(
     r_q[40usize] = 0.0;
     r_q[41usize] = 0.0;
     r_q[42usize] = u2d * x196;
-    r_q[43usize] = -(x114 - x45 * (x303 - x74 * pr20)
+    r_q[43usize] = -(x115 - x46 * (x303 - x76 * pr20)
         - mg_lean * (x195 * pr19 + x186 * pr18) - u2d * x187 - u3d * x230
-        - me * (x302 - x69 * pr29));
-    r_q[44usize] = lam_4 * x76
+        - me * (x302 - x71 * pr29));
+    r_q[44usize] = lam_4 * x78
         - u3
-            * (x99 * pr6 - x102 * pr9 - x291 + x0 * (x207 + x214 + x248 + x253)
+            * (x100 * pr6 - x103 * pr9 - x291 + x0 * (x207 + x214 + x248 + x253)
                 + x1 * (x209 + x213 + x244 + x250) - x309)
         + mc
             * (x11 * x197 - u5.powi(2i32) * x11.powi(2i32) - x14 * x177
                 + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x71 * x198 - x169 * pr68 - x69 * x189 + x69 * pr23) + mf * x308
+        + me * (x73 * x198 - x169 * pr68 - x71 * x189 + x71 * pr23) + mf * x308
         + mg_gyro * x308 - u1d * x187
-        + mg_lean * (x195 * pr35 - x180 * x195 + x186 * pr33) + lam_1 * x74 + g * x196;
+        + mg_lean * (x195 * pr35 - x180 * x195 + x186 * pr33) + lam_1 * x76 + g * x196;
     r_q[45usize] = 0.0;
     r_q[46usize] = -(x312 * pr17 - u4d * x305 - u7d * x310 - x313 - x314 - u3d * x284);
     r_q[47usize] = 0.0;
     r_q[48usize] = 0.0;
     let pr52 = u3 * u5;
-    r_q[49usize] = x263 + x139 * x261 - u10d * x315 - u3d * x296 - u4d * x307
+    r_q[49usize] = x263 + x140 * x261 - u10d * x315 - u3d * x296 - u4d * x307
         - x316 * pr52;
     r_q[50usize] = 0.0;
     r_q[51usize] = 0.0;
@@ -7750,15 +7749,15 @@ pub fn upright_jacobians(
     r_q[60usize] = 0.0;
     r_q[61usize] = 0.0;
     r_q[62usize] = -pr44;
-    r_q[63usize] = -(x112 + x306 + u3 * (x213 + x317 + pr3 * pr60 + x204 * pr27));
-    r_q[64usize] = x115 + u3 * (ie31 * pr2 - x0 * (x128 + x129 + u5 * x254)) + x97 * pr52
+    r_q[63usize] = -(x113 + x306 + u3 * (x213 + x317 + pr3 * pr60 + x204 * pr27));
+    r_q[64usize] = x116 + u3 * (ie31 * pr2 - x0 * (x129 + x130 + u5 * x254)) + x98 * pr52
         - x170 * pr27 - u3d * x269 - u4d * x300 - pr3 * pr20;
     r_q[65usize] = 0.0;
     r_q[66usize] = -(x1 * (x306 + u3 * (x213 + x317))
         + (u3.powi(2i32) * d3 - x0 * x199 + x163 * pr2) * pr3
         - me * (x198 * pr75 - u3.powi(2i32) * x26.powi(2i32) - x26 * x160 * pr2)
         - u5d * x310 - x0 * pr85 + x0 * pr44 + x1 * pr84
-        - u5 * (x128 + x129 - u5 * x285 - x286 - x287));
+        - u5 * (x129 + x130 - u5 * x285 - x286 - x287));
     r_q[67usize] = 0.0;
     r_q[68usize] = 0.0;
     r_q[69usize] = 0.0;
@@ -7770,7 +7769,7 @@ pub fn upright_jacobians(
     r_q[75usize] = 0.0;
     let pr74 = x0 * u4d;
     let pr76 = x1 * u3d;
-    r_q[76usize] = -(x115 - x313 - x314 + x42 * pr74 - x42 * pr76);
+    r_q[76usize] = -(x116 - x313 - x314 + x42 * pr74 - x42 * pr76);
     r_q[77usize] = 0.0;
     r_q[78usize] = 0.0;
     r_q[79usize] = 0.0;
@@ -7788,7 +7787,7 @@ pub fn upright_jacobians(
     r_q[91usize] = 0.0;
     r_q[92usize] = u1d * pr1;
     let pr31 = u3 * pr1;
-    r_q[93usize] = g * pr1 - u3 * (x131 - x220 - x221 - x156 * pr31);
+    r_q[93usize] = g * pr1 - u3 * (x132 - x220 - x221 - x156 * pr31);
     r_q[94usize] = -(x262 + x263 + x264 + u3d * x270 - u4d * x301 + pr1 * pr19);
     r_q[95usize] = 0.0;
     r_q[96usize] = 0.0;
@@ -7812,7 +7811,7 @@ pub fn upright_jacobians(
     r_u[10usize] = 0.0;
     r_u[11usize] = 0.0;
     let pr48 = x141 * pr10;
-    r_u[12usize] = pr48 + me * x332 + mg_lean * x151 - x45 * x333;
+    r_u[12usize] = pr48 + me * x332 + mg_lean * x151 - x46 * x333;
     r_u[13usize] = x329 + x330 + x331 - mg_lean * x168 + me * x334;
     let pr50 = x335 * pr8;
     let pr51 = x336 * pr0;
@@ -7826,11 +7825,11 @@ pub fn upright_jacobians(
     r_u[21usize] = 0.0;
     r_u[22usize] = x1 * x350 + x11 * pr48 + x332 * pr11 + x151 * pr16 - x21 * x345
         - x18 * x348 - x298 * x333 - x0 * x349;
-    r_u[23usize] = x128 + x129 + x130 + x11 * pr49 + x334 * pr11 + x325 * pr41
+    r_u[23usize] = x129 + x130 + x131 + x11 * pr49 + x334 * pr11 + x325 * pr41
         + x325 * pr42 + x21 * x353 + x18 * x354 - x168 * pr16 - x1 * x357 - x0 * x356;
     let pr30 = u3 * x337;
     r_u[24usize] = 2.0 * (x11 * pr26) - x0 * x365 - x18 * x360 + x152 * pr50 + x21 * x364
-        + x71 * pr51 + x298 * pr30 + x1 * x366;
+        + x73 * pr51 + x298 * pr30 + x1 * x366;
     r_u[25usize] = 0.0;
     r_u[26usize] = x1 * x367;
     r_u[27usize] = 0.0;
@@ -7838,7 +7837,7 @@ pub fn upright_jacobians(
     r_u[29usize] = -(x368 * pr14);
     r_u[30usize] = 0.0;
     r_u[31usize] = 0.0;
-    r_u[32usize] = -(x128 + x129 + x130 + x0 * x350 + x1 * x349 + x297 * x333
+    r_u[32usize] = -(x129 + x130 + x131 + x0 * x350 + x1 * x349 + x297 * x333
         - x21 * x348 - x15 * pr48 - x332 * pr40 - x151 * pr43 + x18 * x345);
     r_u[33usize] = x15 * pr49 + x0 * x357 - x168 * pr43 + x18 * x353 + x334 * pr40
         + x325 * pr73 + x325 * pr78 - x21 * x354 - x1 * x356;
@@ -7853,27 +7852,27 @@ pub fn upright_jacobians(
     r_u[39usize] = x368 * pr22;
     r_u[40usize] = 0.0;
     r_u[41usize] = 0.0;
-    let pr47 = x69 * pr0;
+    let pr47 = x71 * pr0;
     let pr86 = x195 * pr8;
     let pr62 = u3 * x283;
-    r_u[42usize] = x125 - x126
+    r_u[42usize] = x126 - x127
         + u3
-            * (x98 - 2.0 * x104 - x105 + x0 * (x36 - x47 + x54 - x90)
-                - x1 * (x35 + x38 - x46 - x55)) + x0 * x239 - x319 * pr47 - x318 * pr86
+            * (x99 - 2.0 * x105 - x106 + x0 * (x36 - x50 + x57 - x91)
+                - x1 * (x35 + x38 - x49 - x58)) + x0 * x239 - x319 * pr47 - x318 * pr86
         - x320 * pr62 - x1 * x240;
     r_u[43usize] = -(x291 + x309
         - u3
-            * (ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + x106 - x107
-                + x0 * (x34 + x35 + x38 + x58) + x1 * (x36 + x37 + x39 + x54))
+            * (ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + x107 - x108
+                + x0 * (x34 + x35 + x38 + x61) + x1 * (x36 + x37 + x39 + x57))
         - x0 * x240 - x1 * x239 + x322 * pr47 + x143 * pr26 + x321 * pr86 + x323 * pr62);
-    r_u[44usize] = -(me * (x69 * x324 + x71 * (2.0 * x116 - x144 * pr7)) + mf * x369
+    r_u[44usize] = -(me * (x71 * x324 + x73 * (2.0 * x117 - x144 * pr7)) + mf * x369
         + mg_gyro * x369 - mg_lean * (x195 * x328 + x186 * (x326 * pr2 + x327 * pr7))
         - mc * (x141 * pr21 - u5 * x14 * x142));
     r_u[45usize] = 0.0;
-    r_u[46usize] = u3 * (2.0 * x54 - d3 * (2.0 * x84 + 2.0 * x85) - x370) - x145 * pr47;
+    r_u[46usize] = u3 * (2.0 * x57 - d3 * (2.0 * x85 + 2.0 * x86) - x370) - x145 * pr47;
     r_u[47usize] = 0.0;
     r_u[48usize] = 0.0;
-    r_u[49usize] = u3 * (x40 - 2.0 * x57 - x94 + x110 + 2.0 * x295);
+    r_u[49usize] = u3 * (x40 - 2.0 * x60 - x95 + x111 + 2.0 * x295);
     r_u[50usize] = 0.0;
     r_u[51usize] = 0.0;
     r_u[52usize] = 0.0;
@@ -7888,7 +7887,7 @@ pub fn upright_jacobians(
     r_u[61usize] = 0.0;
     r_u[62usize] = -(x338 + x333 * pr3 + x1 * x312 - x332 * pr25);
     r_u[63usize] = x0 * x312 - x355 + x334 * pr25 + d3 * (x330 + x331);
-    r_u[64usize] = -(u3 * (2.0 * x54 - x370) - x336 * pr27 - pr3 * pr30);
+    r_u[64usize] = -(u3 * (2.0 * x57 - x370) - x336 * pr27 - pr3 * pr30);
     r_u[65usize] = 0.0;
     r_u[66usize] = 0.0;
     let pr83 = x42 * pr5;
@@ -7998,7 +7997,7 @@ pub fn upright_jacobians(
     g_q[19usize] = 0.0;
     g_q[20usize] = 0.0;
     g_q[21usize] = 0.0;
-    g_q[22usize] = x133;
+    g_q[22usize] = x134;
     g_q[23usize] = 0.0;
     g_q[24usize] = 0.0;
     g_q[25usize] = 0.0;
@@ -8012,15 +8011,15 @@ pub fn upright_jacobians(
     g_q[33usize] = x371;
     g_q[34usize] = -pr15;
     g_q[35usize] = 0.0;
-    g_q[36usize] = x135;
+    g_q[36usize] = x136;
     g_q[37usize] = 0.0;
     g_q[38usize] = 0.0;
     g_q[39usize] = 0.0;
     g_q[40usize] = 0.0;
     g_q[41usize] = 0.0;
-    g_q[42usize] = x133;
-    g_q[43usize] = x134;
-    g_q[44usize] = x119;
+    g_q[42usize] = x134;
+    g_q[43usize] = x135;
+    g_q[44usize] = x120;
     g_q[45usize] = 0.0;
     g_q[46usize] = u8 * pr24;
     g_q[47usize] = 0.0;
@@ -8029,17 +8028,17 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr45 = u7d * x109;
+    let pr45 = u7d * x110;
     c_q[3usize] = pr45 - u4d * x238;
-    c_q[4usize] = u5.powi(2i32) * x76 - u5d * x74;
+    c_q[4usize] = u5.powi(2i32) * x78 - u5d * x76;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x109 + x1 * pr45;
+    c_q[6usize] = u4d * x110 + x1 * pr45;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
     c_q[10usize] = 0.0;
     c_q[11usize] = 0.0;
-    c_q[12usize] = x136;
+    c_q[12usize] = x137;
     c_q[13usize] = 0.0;
     c_q[14usize] = 0.0;
     c_q[15usize] = 0.0;
@@ -8049,7 +8048,7 @@ pub fn upright_jacobians(
     c_q[19usize] = 0.0;
     c_q[20usize] = 0.0;
     c_q[21usize] = 0.0;
-    c_q[22usize] = x137;
+    c_q[22usize] = x138;
     c_q[23usize] = 0.0;
     c_q[24usize] = 0.0;
     c_q[25usize] = 0.0;
@@ -8059,19 +8058,19 @@ pub fn upright_jacobians(
     c_q[29usize] = 0.0;
     c_q[30usize] = 0.0;
     c_q[31usize] = 0.0;
-    c_q[32usize] = x136;
+    c_q[32usize] = x137;
     c_q[33usize] = -(x372 - u3d * x238);
     c_q[34usize] = -x373;
     c_q[35usize] = 0.0;
-    c_q[36usize] = -(u3d * x109 - u3 * rf * pr7 + x0 * pr45);
+    c_q[36usize] = -(u3d * x110 - u3 * rf * pr7 + x0 * pr45);
     c_q[37usize] = 0.0;
     c_q[38usize] = 0.0;
     c_q[39usize] = 0.0;
     c_q[40usize] = 0.0;
     c_q[41usize] = 0.0;
-    c_q[42usize] = x137;
+    c_q[42usize] = x138;
     c_q[43usize] = x373;
-    c_q[44usize] = -(u7d * pr24 + x372 - u4d * x76 - u3d * x74);
+    c_q[44usize] = -(u7d * pr24 + x372 - u4d * x78 - u3d * x76);
     c_q[45usize] = 0.0;
     c_q[46usize] = rf * (x0 * u8d - u8 * pr2);
     c_q[47usize] = 0.0;
@@ -8097,9 +8096,9 @@ pub fn upright_jacobians(
     c_u[17usize] = 0.0;
     c_u[18usize] = 0.0;
     c_u[19usize] = 0.0;
-    c_u[20usize] = x127;
+    c_u[20usize] = x128;
     c_u[21usize] = 0.0;
-    c_u[22usize] = x133;
+    c_u[22usize] = x134;
     c_u[23usize] = 0.0;
     c_u[24usize] = 0.0;
     c_u[25usize] = 0.0;
@@ -8113,15 +8112,15 @@ pub fn upright_jacobians(
     c_u[33usize] = x371;
     c_u[34usize] = -x325;
     c_u[35usize] = 0.0;
-    c_u[36usize] = x135;
+    c_u[36usize] = x136;
     c_u[37usize] = 0.0;
     c_u[38usize] = 0.0;
     c_u[39usize] = 0.0;
-    c_u[40usize] = x127;
+    c_u[40usize] = x128;
     c_u[41usize] = 0.0;
     c_u[42usize] = -(u1 - x161);
     c_u[43usize] = x325;
-    c_u[44usize] = x119;
+    c_u[44usize] = x120;
     c_u[45usize] = 0.0;
     c_u[46usize] = -((u5 - u8) * pr24);
     c_u[47usize] = 0.0;
@@ -8157,7 +8156,7 @@ pub fn upright_holonomic(
     jac[8usize] = 0.0;
     jac[9usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2775 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 2497 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -8165,9 +8164,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 10usize],
-    pivots: &mut [f64; 15usize],
-    b: &mut [f64; 50usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -8230,664 +8227,630 @@ pub fn state_accelerations(
     let t10 = r[4usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
-    let x2 = -x1;
-    let x3 = q4.cos();
-    let x4 = q4.sin();
-    let x5 = q5.cos();
-    let x6 = q5.sin();
-    let x7 = q7.cos();
-    let x8 = q7.sin();
-    let pr17 = x3 * x8;
-    let pr19 = x4 * x6;
-    let x9 = pr17 + x7 * pr19;
-    let pr74 = x4 * x8;
-    let pr7 = x3 * x7;
-    let x10 = pr74 - x6 * pr7;
-    let x11 = pr7 - x8 * pr19;
-    let pr73 = x4 * x7;
-    let x12 = pr73 + x6 * pr17;
-    let x13 = -(x12.powi(2i32) - 1.0);
-    let r0 = x13.sqrt();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr16 = x2 * x7;
+    let pr18 = x3 * x5;
+    let x8 = pr16 + x6 * pr18;
+    let pr69 = x3 * x7;
+    let pr7 = x2 * x6;
+    let x9 = pr69 - x5 * pr7;
+    let x10 = pr7 - x7 * pr18;
+    let pr68 = x3 * x6;
+    let x11 = pr68 + x5 * pr16;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let pr13 = rr * x4;
-    let x14 = pr13;
-    let x15 = d1 * x5;
-    let x16 = d2 * x6;
-    let x17 = d3 * x9;
-    let x18 = d1 * x6;
-    let x19 = d2 * x5;
-    let pr6 = d3 * x8;
-    let x20 = pr6;
-    let x21 = d3 * x7;
-    let x22 = lam_.cos();
-    let x23 = lam_.sin();
-    let x24 = q10.cos();
-    let x25 = q10.sin();
-    let x26 = u1 * x0;
-    let x27 = u2 * x1;
-    let x28 = u2 * x0;
-    let x29 = u1 * x1;
-    let pr0 = u5 * x5;
-    let x30 = d2 * pr0;
-    let pr57 = u7 * x5;
-    let x31 = pr6 * pr57;
-    let pr39 = rf * x12;
-    let x32 = d1 + x21 + x8 * pr39 * ir0;
-    let x33 = x6 * x32;
-    let x34 = x20 - x7 * pr39 * ir0;
-    let x35 = l1 * x5 + l2 * x6;
-    let x36 = l2 * x5;
-    let x37 = l1 * x6;
-    let x38 = x36 - x37;
-    let x39 = rr - x36 + x37;
-    let x40 = x5 * x22 + x6 * x23;
-    let x41 = x5 * x23 - x6 * x22;
-    let x42 = x35.powi(2i32);
-    let pr61 = rr.powi(2i32) * md;
-    let x43 = pr61;
-    let pr26 = x5 * x7;
-    let x44 = l3 * pr26;
-    let x45 = l4 * x6;
-    let x46 = l3 * x9;
-    let x47 = l4 * x5;
-    let x48 = l3 * x6 * x7;
-    let x49 = u5 * d2;
-    let x50 = d2 + l4;
-    let x51 = d3 + l3;
-    let x52 = x5 * x50;
-    let pr1 = u5 * x6;
-    let x53 = d2 * pr1;
-    let pr37 = u7 * d3;
-    let x54 = x7 * pr37;
-    let x55 = u7 * pr6;
-    let x56 = d1 + x21;
-    let x57 = x6 * x56;
-    let x58 = x19 - x57;
-    let x59 = x5 * x56;
-    let x60 = x16 + x59;
-    let pr25 = x1 * x4;
-    let x61 = x0 * x58 - x60 * pr25;
-    let pr24 = x0 * x4;
-    let x62 = x1 * x58 + x60 * pr24;
-    let x63 = x60.powi(2i32);
-    let x64 = x58.powi(2i32) + x63;
-    let x65 = l5 * x41;
-    let x66 = l5 * x22;
-    let x67 = l5 * x23;
-    let pr31 = l6 * x24;
-    let x68 = d4 * x22 + x67 + x22 * pr31;
-    let x69 = d4 * x23 - x66 + x23 * pr31;
-    let pr15 = u3 * x4;
-    let x70 = pr15;
-    let pr9 = u3 * x3;
-    let x71 = x5 * pr9;
-    let pr16 = u4 * x6;
-    let x72 = pr16;
-    let pr10 = u4 * x5;
-    let x73 = x6 * pr9 - pr10;
-    let x74 = x71 + x72;
-    let x75 = u5 + x70;
-    let x76 = x6 * x73 + x5 * x74;
-    let x77 = u5 * x74;
-    let x78 = u5 * x73;
-    let x79 = ic31 * x74 - ic11 * x73;
-    let x80 = ic33 * x74 - ic31 * x73;
-    let x81 = x75 * x80;
-    let pr64 = ic22 * x75;
-    let x82 = x74 * pr64;
-    let x83 = x74 * x79;
-    let x84 = x73 * x80;
-    let x85 = ic31 * x6;
-    let x86 = ic31 * x5;
-    let x87 = u5 + u6 + x70;
-    let pr65 = id22 * x87;
-    let x88 = x74 * pr65;
-    let pr51 = u3 * x12;
-    let x89 = pr51;
-    let x90 = x8 * pr10;
-    let x91 = u5 * x7;
-    let x92 = u3 * x10 + x7 * pr10 + u5 * x8;
-    let x93 = x89 - x90 + x91;
-    let x94 = u7 + x71 + x72;
-    let x95 = x6 * x94;
-    let x96 = x9 * x92;
-    let x97 = x11 * x93;
-    let pr18 = x4 * x5;
-    let x98 = x94 * pr18;
-    let x99 = x8 * x92;
-    let x100 = x7 * x93;
-    let x101 = x5 * x94;
-    let x102 = x7 * x92;
-    let x103 = x102 - x8 * x93;
-    let x104 = u7 * x92;
-    let x105 = ie11 * x92 + ie31 * x94;
-    let x106 = ie31 * x92 + ie33 * x94;
-    let x107 = x93 * x106;
-    let pr66 = ie22 * x93;
-    let x108 = x94 * pr66;
-    let x109 = x94 * x105;
-    let x110 = x92 * x106;
-    let x111 = x92 * pr66;
-    let x112 = x93 * x105;
-    let x113 = ie11 * x10;
-    let pr29 = x3 * x5;
-    let x114 = ie31 * pr29;
-    let x115 = ie31 * x10;
-    let x116 = ie33 * pr29;
-    let x117 = ie11 * pr26;
-    let x118 = ie31 * x6;
-    let x119 = ie31 * pr26;
-    let x120 = u8 + x89 - x90 + x91;
-    let x121 = x11 * x120;
-    let x122 = x7 * x120;
-    let x123 = x102 - x8 * x120;
-    let pr68 = if22 * x120;
-    let x124 = x94 * pr68;
-    let x125 = x92 * pr68;
-    let pr67 = if22 * x12;
-    let x126 = pr67;
-    let x127 = u8 + u9 + x89 - x90 + x91;
-    let x128 = x11 * x127;
-    let x129 = x7 * x127;
-    let x130 = x102 - x8 * x127;
-    let pr89 = ig22_gyro * x127;
-    let x131 = x94 * pr89;
-    let x132 = x92 * pr89;
-    let pr86 = x12 * ig22_gyro;
-    let x133 = pr86;
-    let x134 = u10 + x41 * pr9 + u4 * x40;
-    let pr70 = x3 * x41;
-    let x135 = ig11_lean * pr70;
-    let x136 = ig11_lean * x40;
-    let x137 = ig31 * x40;
-    let x138 = mc + md + me + mf + mg_gyro + mg_lean;
-    let x139 = if22 + ig22_gyro;
-    let x140 = x17 + x46 + x4 * (rr + x18 - x52);
-    let pr27 = x7 * x51;
-    let x141 = d1 + pr27;
-    let x142 = x6 * x50 + x5 * x141;
-    let x143 = rr + x18 - x19;
-    let x144 = x4 * x143;
-    let x145 = x17 + x144;
-    let x146 = x0 * x145 + x1 * x60;
-    let pr12 = x24 * x40;
-    let x147 = x3 * x25 + x4 * pr12;
-    let pr93 = d4 * x40;
-    let x148 = pr93;
-    let x149 = l6 * x147;
-    let x150 = x4 * (rr - x65 - x148) - x149;
-    let pr5 = x24 * x41;
-    let x151 = l5 * x40 - l6 * pr5 - d4 * x41;
-    let x152 = x6 * x141;
-    let x153 = rr - x52 + x152;
-    let pr4 = x8 * x51;
-    let x154 = x4 * pr4 - x3 * x153;
-    let x155 = rr - x19 + x57;
-    let x156 = x4 * pr6 - x3 * x155;
-    let x157 = rr - x65 - x148 - l6 * pr12;
-    let pr11 = l6 * x25;
-    let x158 = x4 * pr11 + x3 * x157;
-    let pr41 = mc * x39;
-    let pr60 = rr * md;
-    let x159 = pr41 + pr60;
-    let x160 = mf + mg_gyro;
-    let x161 = x52 - x152;
-    let x162 = d4 + pr31;
-    let x163 = x67 + x22 * x162;
-    let x164 = x66 - x23 * x162;
-    let x165 = x5 * x163 - x6 * x164;
-    let x166 = x6 * x163 + x5 * x164;
-    let x167 = pr4 * pr19 - x51 * pr7;
-    let pr42 = x3 * x24;
-    let pr8 = x25 * x40;
-    let x168 = pr42 - x4 * pr8;
-    let x169 = x0 * x60 - x1 * x145;
-    let x170 = x142.powi(2i32);
-    let x171 = x63 + x145.powi(2i32);
-    let x172 = x3 * (x85 - ic33 * x5);
-    let x173 = x86 - ic11 * x6;
-    let x174 = x4 * x25 - x3 * pr12;
-    let x175 = ig31 * x174;
-    let x176 = x135 - x175;
-    let x177 = x4 * x24 + x3 * pr8;
-    let x178 = ig31 * pr70 - ig33 * x174;
-    let x179 = if11 + ig11_gyro;
-    let pr44 = x3 * x60;
-    let pr78 = x4 * x60;
-    let x180 = x155 * pr44 - pr6 * pr78;
-    let x181 = x113 + x114 + if11 * x10 + x10 * ig11_gyro;
-    let x182 = ie22 * x12 + x126 + x133;
-    let x183 = x4 * x60.powi(2i32) - x58 * x145;
-    let x184 = ic22 + id22;
-    let x185 = ie33 + if11 + ig11_gyro;
-    let x186 = d3.powi(2i32) * x8.powi(2i32) + x155.powi(2i32);
-    let x187 = ig31 * pr5;
-    let x188 = ig33 * pr5;
-    let x189 = ie22 + if22 + ig22_gyro;
-    let pr76 = x4 * x38;
-    let x190 = u3 * (x14 - pr76) - 2.0 * (u5 * x38);
-    let x191 = u4.powi(2i32) * x39 + x190 * pr15 - u5.powi(2i32) * x38;
-    let pr22 = u5 * x4;
-    let pr3 = u4 * x3;
-    let x192 = u3
-        * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
-        + u5.powi(2i32) * x35;
-    let x193 = 2.0 * (u4 * u5 * x35) - x190 * pr9;
-    let pr80 = x4 * x191;
-    let x194 = pr80 - x3 * x193;
-    let x195 = u3.powi(2i32) + u4.powi(2i32);
-    let x196 = rr - x19 - x47 + x48 + x57;
-    let x197 = pr37 + u7 * x51;
-    let x198 = u5 * x58;
-    let pr14 = x5 * x8;
-    let pr56 = u7 * l3;
-    let x199 = pr14 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr18 + x144)
-        - x50 * pr0 + x141 * pr1 + x197 * pr14 - x198;
-    let x200 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x201 = u5.powi(2i32) * x141 + u7.powi(2i32) * pr27;
-    let x202 = u4 * (u4 * x196 + 2.0 * (u7 * pr27)) + x6 * x201 + x199 * pr15
-        - x200 * pr0;
-    let x203 = u7 * x6;
-    let x204 = u4 + x203;
-    let x205 = x7 * pr0;
-    let x206 = x205 - x8 * x204;
-    let x207 = x4 * x206;
-    let x208 = u7 + x72;
-    let x209 = x208 * pr7;
-    let x210 = x207 + x209;
-    let x211 = x50 * pr1;
-    let x212 = x141 * pr0;
-    let x213 = x143 * pr3;
-    let x214 = (x15 + x16) * pr22;
-    let x215 = d3 * x210;
-    let pr28 = u4 * x4;
-    let pr58 = u7 * x11;
-    let x216 = u3
-        * (l3 * x210 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x196 * pr3 - pr4 * pr28 + x4 * (x211 + x212) + x213 + x214 + x215
-            + x51 * pr58) + x5 * x201 + x200 * pr1;
-    let x217 = u5 * x60;
-    let pr82 = x6 * x8;
-    let x218 = x199 * pr9 + u7.powi(2i32) * pr4
-        + u4
-            * (pr56 * pr82 + u4 * pr4 - x211 - x212 - u5 * (x44 + x45) - x217
-                + x197 * pr82);
-    let x219 = x4 * x202 + x3 * x218;
-    let x220 = x30 - 2.0 * x31 + x198 - u3 * x145 - x56 * pr1;
-    let x221 = x49 - 2.0 * x55;
-    let pr59 = u7.powi(2i32) * d3;
-    let x222 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x223 = u4 * (2.0 * x54 + u4 * x155) + x6 * x222 - x220 * pr15 - x221 * pr0;
-    let x224 = x56 * pr0;
-    let x225 = x5 * x222 + x221 * pr1
+    let pr39 = rr * x3;
+    let x13 = pr39;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = d3 * x8;
+    let x17 = d1 * x5;
+    let pr57 = d2 * x4;
+    let x18 = pr57;
+    let pr5 = d3 * x7;
+    let x19 = pr5;
+    let x20 = d3 * x6;
+    let x21 = lam_.cos();
+    let x22 = lam_.sin();
+    let x23 = q10.cos();
+    let x24 = q10.sin();
+    let pr53 = u7 * x4;
+    let x25 = pr5 * pr53;
+    let pr38 = rf * x11;
+    let x26 = d1 + x20 + x7 * pr38 * ir0;
+    let x27 = x5 * x26;
+    let x28 = x19 - x6 * pr38 * ir0;
+    let x29 = l1 * x4 + l2 * x5;
+    let x30 = l2 * x4;
+    let x31 = l1 * x5;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x4 * x21 + x5 * x22;
+    let x35 = x4 * x22 - x5 * x21;
+    let x36 = x29.powi(2i32);
+    let pr56 = rr.powi(2i32) * md;
+    let x37 = pr56;
+    let pr25 = x4 * x6;
+    let x38 = l3 * pr25;
+    let x39 = l4 * x5;
+    let x40 = l3 * x8;
+    let x41 = l4 * x4;
+    let x42 = l3 * x5 * x6;
+    let x43 = u5 * d2;
+    let x44 = d2 + l4;
+    let x45 = d3 + l3;
+    let x46 = x4 * x44;
+    let pr1 = u5 * x5;
+    let x47 = d2 * pr1;
+    let pr36 = u7 * d3;
+    let x48 = x6 * pr36;
+    let x49 = u7 * pr5;
+    let x50 = d1 + x20;
+    let x51 = x5 * x50;
+    let x52 = x18 - x51;
+    let x53 = x4 * x50;
+    let x54 = x15 + x53;
+    let x55 = x54.powi(2i32);
+    let x56 = x52.powi(2i32) + x55;
+    let x57 = l5 * x35;
+    let x58 = l5 * x21;
+    let x59 = l5 * x22;
+    let pr30 = l6 * x23;
+    let x60 = d4 * x21 + x59 + x21 * pr30;
+    let x61 = d4 * x22 - x58 + x22 * pr30;
+    let pr14 = u3 * x3;
+    let x62 = pr14;
+    let pr9 = u3 * x2;
+    let x63 = x4 * pr9;
+    let pr15 = u4 * x5;
+    let x64 = pr15;
+    let pr10 = u4 * x4;
+    let x65 = x5 * pr9 - pr10;
+    let x66 = x63 + x64;
+    let x67 = u5 + x62;
+    let x68 = x5 * x65 + x4 * x66;
+    let x69 = u5 * x66;
+    let x70 = u5 * x65;
+    let x71 = ic31 * x66 - ic11 * x65;
+    let x72 = ic33 * x66 - ic31 * x65;
+    let x73 = x67 * x72;
+    let pr59 = ic22 * x67;
+    let x74 = x66 * pr59;
+    let x75 = x66 * x71;
+    let x76 = x65 * x72;
+    let x77 = ic31 * x5;
+    let x78 = ic31 * x4;
+    let x79 = u5 + u6 + x62;
+    let pr60 = id22 * x79;
+    let x80 = x66 * pr60;
+    let pr48 = u3 * x11;
+    let x81 = pr48;
+    let x82 = x7 * pr10;
+    let x83 = u5 * x6;
+    let x84 = u3 * x9 + x6 * pr10 + u5 * x7;
+    let x85 = x81 - x82 + x83;
+    let x86 = u7 + x63 + x64;
+    let x87 = x5 * x86;
+    let x88 = x8 * x84;
+    let x89 = x10 * x85;
+    let pr17 = x3 * x4;
+    let x90 = x86 * pr17;
+    let x91 = x7 * x84;
+    let x92 = x6 * x85;
+    let x93 = x4 * x86;
+    let x94 = x6 * x84;
+    let x95 = x94 - x7 * x85;
+    let x96 = u7 * x84;
+    let x97 = ie11 * x84 + ie31 * x86;
+    let x98 = ie31 * x84 + ie33 * x86;
+    let x99 = x85 * x98;
+    let pr61 = ie22 * x85;
+    let x100 = x86 * pr61;
+    let x101 = x86 * x97;
+    let x102 = x84 * x98;
+    let x103 = x84 * pr61;
+    let x104 = x85 * x97;
+    let x105 = ie11 * x9;
+    let pr28 = x2 * x4;
+    let x106 = ie31 * pr28;
+    let x107 = ie31 * x9;
+    let x108 = ie33 * pr28;
+    let x109 = ie11 * pr25;
+    let x110 = ie31 * x5;
+    let x111 = ie31 * pr25;
+    let x112 = u8 + x81 - x82 + x83;
+    let x113 = x10 * x112;
+    let x114 = x6 * x112;
+    let x115 = x94 - x7 * x112;
+    let pr63 = if22 * x112;
+    let x116 = x86 * pr63;
+    let x117 = x84 * pr63;
+    let pr62 = if22 * x11;
+    let x118 = pr62;
+    let x119 = u8 + u9 + x81 - x82 + x83;
+    let x120 = x10 * x119;
+    let x121 = x6 * x119;
+    let x122 = x94 - x7 * x119;
+    let pr84 = ig22_gyro * x119;
+    let x123 = x86 * pr84;
+    let x124 = x84 * pr84;
+    let pr81 = x11 * ig22_gyro;
+    let x125 = pr81;
+    let x126 = u10 + x35 * pr9 + u4 * x34;
+    let pr65 = x2 * x35;
+    let x127 = ig11_lean * pr65;
+    let x128 = ig11_lean * x34;
+    let x129 = ig31 * x34;
+    let x130 = mc + md + me + mf + mg_gyro + mg_lean;
+    let x131 = if22 + ig22_gyro;
+    let x132 = mc * x29;
+    let heading_ux = u1 * x0 + u2 * x1;
+    let heading_uy = u2 * x0 - u1 * x1;
+    let x133 = x16 + x40 + x3 * (rr + x17 - x46);
+    let x134 = rr + x17 - x18;
+    let x135 = x3 * x134;
+    let x136 = x16 + x135;
+    let pr12 = x23 * x34;
+    let x137 = x2 * x24 + x3 * pr12;
+    let pr88 = d4 * x34;
+    let x138 = pr88;
+    let x139 = l6 * x137;
+    let x140 = x3 * (rr - x57 - x138) - x139;
+    let pr26 = x6 * x45;
+    let x141 = d1 + pr26;
+    let x142 = x5 * x141;
+    let x143 = x46 - x142;
+    let x144 = d4 + pr30;
+    let x145 = x59 + x21 * x144;
+    let x146 = x58 - x22 * x144;
+    let x147 = x4 * x145 - x5 * x146;
+    let x148 = mf + mg_gyro;
+    let x149 = x5 * x44 + x4 * x141;
+    let pr3 = x23 * x35;
+    let x150 = l5 * x34 - l6 * pr3 - d4 * x35;
+    let pr40 = me * x149;
+    let x151 = pr40;
+    let x152 = mf * x54;
+    let x153 = mg_gyro * x54;
+    let x154 = rr - x46 + x142;
+    let x155 = rr - x18 + x51;
+    let x156 = rr - x57 - x138 - l6 * pr12;
+    let pr27 = mc * x33;
+    let pr23 = rr * md;
+    let x157 = pr27 + pr23;
+    let x158 = x5 * x145 + x4 * x146;
+    let pr41 = x2 * x23;
+    let pr8 = x24 * x34;
+    let x159 = pr41 - x3 * pr8;
+    let x160 = x149.powi(2i32);
+    let x161 = x55 + x136.powi(2i32);
+    let x162 = x2 * (x77 - ic33 * x4);
+    let x163 = x78 - ic11 * x5;
+    let x164 = x3 * x24 - x2 * pr12;
+    let x165 = ig31 * x164;
+    let x166 = x127 - x165;
+    let x167 = x3 * x23 + x2 * pr8;
+    let x168 = ig31 * pr65 - ig33 * x164;
+    let x169 = if11 + ig11_gyro;
+    let pr43 = x2 * x54;
+    let pr73 = x3 * x54;
+    let x170 = x155 * pr43 - pr5 * pr73;
+    let x171 = x105 + x106 + if11 * x9 + x9 * ig11_gyro;
+    let x172 = ie22 * x11 + x118 + x125;
+    let x173 = x3 * x54.powi(2i32) - x52 * x136;
+    let x174 = ic22 + id22;
+    let x175 = ie33 + if11 + ig11_gyro;
+    let x176 = d3.powi(2i32) * x7.powi(2i32) + x155.powi(2i32);
+    let x177 = ig31 * pr3;
+    let x178 = ig33 * pr3;
+    let x179 = ie22 + if22 + ig22_gyro;
+    let pr13 = u5 * x3;
+    let pr2 = u4 * x2;
+    let x180 = u3
+        * (u3 * x29 + 2.0 * (x29 * pr13) - x32 * pr2 + x2 * (u4 * rr + u4 * x33))
+        + u5.powi(2i32) * x29;
+    let x181 = u7 * x5;
+    let x182 = u4 + x181;
+    let pr0 = u5 * x4;
+    let x183 = x6 * pr0;
+    let x184 = x183 - x7 * x182;
+    let x185 = x3 * x184;
+    let x186 = u7 + x64;
+    let x187 = x186 * pr7;
+    let x188 = x185 + x187;
+    let x189 = rr - x18 - x41 + x42 + x51;
+    let x190 = x44 * pr1;
+    let x191 = x141 * pr0;
+    let pr6 = x7 * x45;
+    let x192 = u5 * x44 - 2.0 * (u7 * pr6);
+    let x193 = x134 * pr2;
+    let x194 = (x14 + x15) * pr13;
+    let x195 = d3 * x188;
+    let x196 = u5.powi(2i32) * x141 + u7.powi(2i32) * pr26;
+    let pr22 = u4 * x3;
+    let pr54 = u7 * x10;
+    let x197 = u3
+        * (l3 * x188 - l4 * (x4 * pr2 - x3 * pr1) + u3 * (x15 + x38 + x39 + x53)
+            + x189 * pr2 - pr6 * pr22 + x3 * (x190 + x191) + x193 + x194 + x195
+            + x45 * pr54) + x4 * x196 + x192 * pr1;
+    let x198 = x50 * pr0;
+    let x199 = x43 - 2.0 * x49;
+    let pr55 = u7.powi(2i32) * d3;
+    let x200 = x6 * pr55 + u5.powi(2i32) * x50;
+    let x201 = x4 * x200 + x199 * pr1
         - u3
-            * (pr6 * pr28 - x213 - x214 - u3 * x60 - x155 * pr3 - x4 * (x53 + x224)
-                - d3 * (x207 + x209 + pr58));
-    let x226 = u4 + 2.0 * x203;
-    let x227 = u7.powi(2i32) * pr6 - u4 * (x53 + x217 + x224 - x226 * pr6) - x220 * pr9;
-    let x228 = x4 * x223 + x3 * x227;
-    let x229 = x1 * x228 - x0 * x225;
-    let x230 = u10 * pr8;
-    let x231 = u5 * pr5 - x230;
-    let x232 = x69 * pr0;
-    let x233 = x68 * pr1;
-    let x234 = u5 * pr12;
-    let pr2 = x25 * x41;
-    let x235 = u10 * pr2;
-    let pr35 = u5 * x40;
-    let pr36 = u5 * x41;
-    let pr77 = x4 * x41;
-    let pr90 = u10 * l6;
-    let x236 = d4 * pr35 + l6 * (x234 + x235) + l5 * pr36
-        - u3 * (x14 - l5 * pr77 - x149 - x4 * pr93) + x68 * pr0 + x69 * pr1 + pr2 * pr90;
-    let x237 = u10.powi(2i32) * pr11
-        - u4 * (d4 * pr36 - l5 * pr35 + l6 * x231 + x232 - x233 - l6 * (x230 + u4 * x25))
-        + x236 * pr9;
-    let pr91 = u10 * pr11;
-    let x238 = 2.0 * (x22 * pr91) - u5 * x69;
-    let x239 = 2.0 * (x23 * pr91) + u5 * x68;
-    let pr40 = rr * pr3;
-    let pr92 = u10.powi(2i32) * l6;
-    let x240 = u3
-        * (pr40 + pr11 * pr28 - d4 * (x40 * pr3 + x41 * pr22)
-            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u10 * pr42 + x4 * x231 - u4 * x174)
-            + u3 * x151 + x157 * pr3 - x4 * (x232 - x233) - x168 * pr90) + x238 * pr0
-        + x239 * pr1 - pr5 * pr92;
-    let x241 = u4 * (2.0 * (u10 * pr31) - u4 * x157) + x236 * pr15 - x238 * pr1
-        + x239 * pr0 + pr12 * pr92;
-    let x242 = x4 * x241 + x3 * x237;
-    let x243 = x145 * x225 - x223 * pr78 - x227 * pr44;
-    let x244 = x4 * x76;
-    let x245 = u4 + x6 * x74 - x5 * x73;
-    let x246 = u5 * x3;
-    let x247 = x3 * x75 - x244 + x246;
-    let x248 = x245 * pr19;
-    let x249 = 2.0 * u5 + x70;
-    let x250 = x77 - u3 * (x5 * x247 - x248) - x249 * pr16;
-    let x251 = x245 * pr18;
-    let x252 = x78 - u3 * (x251 + x6 * x247) + x249 * pr10;
-    let x253 = ic11 * x250;
-    let x254 = ic31 * x252;
-    let x255 = u4 * x76 - x245 * pr9;
-    let x256 = x3 * x87 - x244 + x246;
-    let x257 = 2.0 * u5 + u6 + x70;
-    let x258 = id11 * (x77 - x257 * pr16 + u3 * (x248 - x5 * x256) + x74 * x87);
-    let x259 = x208 * pr73;
-    let x260 = x3 * x206;
-    let x261 = x5 * x103;
-    let x262 = x95 + x261;
-    let x263 = u5 * (2.0 * u7 + x71);
-    let pr32 = u3 * x5;
-    let x264 = x263 - (x96 + x97 - x98) * pr32 - (x99 + x100) * pr16;
-    let x265 = pr57;
-    let x266 = x101 - x6 * x103 + x265;
-    let pr34 = u4 * x8;
-    let x267 = u7 * x93 - x7 * x264 - u3 * (x259 - x260 + x9 * x262) + x266 * pr34;
-    let x268 = u5 * x103
-        + u3 * ((u4 + x95 + x261) * pr18 + x6 * (x96 + x97 - x98 + x246))
-        - (u5 + x99 + x100) * pr10;
-    let x269 = ie31 * x268;
-    let x270 = ie11 * x267;
-    let x271 = x8 * pr0;
-    let x272 = x7 * x204 + x271;
-    let x273 = x3 * x272;
-    let x274 = x208 * pr74;
-    let x275 = x273 - x274;
+            * (pr5 * pr22 - x193 - x194 - u3 * x54 - x155 * pr2 - x3 * (x47 + x198)
+                - d3 * (x185 + x187 + pr54));
+    let x202 = u10 * pr8;
+    let x203 = u5 * pr3 - x202;
+    let x204 = x60 * pr1;
+    let x205 = x61 * pr0;
+    let pr11 = l6 * x24;
+    let pr86 = u10 * pr11;
+    let x206 = 2.0 * (x21 * pr86) - u5 * x61;
+    let x207 = 2.0 * (x22 * pr86) + u5 * x60;
+    let pr85 = u10 * l6;
+    let pr87 = u10.powi(2i32) * l6;
+    let x208 = u3
+        * (rr * pr2 + pr11 * pr22 - d4 * (x34 * pr2 + x35 * pr13)
+            - l5 * (x35 * pr2 - x34 * pr13) - l6 * (u10 * pr41 + x3 * x203 - u4 * x164)
+            + u3 * x150 + x156 * pr2 + x3 * (x204 - x205) - x159 * pr85) + x206 * pr0
+        + x207 * pr1 - pr3 * pr87;
+    let pr71 = x3 * x32;
+    let x209 = u3 * (x13 - pr71) - 2.0 * (u5 * x32);
+    let x210 = 2.0 * (u4 * u5 * x29) - x209 * pr9;
+    let x211 = u4.powi(2i32) * x33 + x209 * pr14 - u5.powi(2i32) * x32;
+    let x212 = u3.powi(2i32) + u4.powi(2i32);
+    let x213 = pr36 + u7 * x45;
+    let x214 = u5 * x52;
+    let pr19 = x4 * x7;
+    let pr52 = u7 * l3;
+    let x215 = pr19 * pr52 - u5 * (x41 - x42) + u3 * (x16 + x40 - l4 * pr17 + x135)
+        - x44 * pr0 + x141 * pr1 + x213 * pr19 - x214;
+    let x216 = u5 * x54;
+    let pr77 = x5 * x7;
+    let x217 = x215 * pr9 + u7.powi(2i32) * pr6
+        + u4
+            * (pr52 * pr77 + u4 * pr6 - x190 - x191 - u5 * (x38 + x39) - x216
+                + x213 * pr77);
+    let x218 = u4 * (u4 * x189 + 2.0 * (u7 * pr26)) + x5 * x196 + x215 * pr14
+        - x192 * pr0;
+    let x219 = d2 * pr0 - 2.0 * x25 + x214 - u3 * x136 - x50 * pr1;
+    let x220 = u4 + 2.0 * x181;
+    let x221 = u7.powi(2i32) * pr5 - u4 * (x47 + x198 + x216 - x220 * pr5) - x219 * pr9;
+    let x222 = u4 * (2.0 * x48 + u4 * x155) + x5 * x200 - x219 * pr14 - x199 * pr0;
+    let x223 = u5 * pr12;
+    let pr4 = x24 * x35;
+    let x224 = u10 * pr4;
+    let pr34 = u5 * x34;
+    let pr35 = u5 * x35;
+    let pr72 = x3 * x35;
+    let x225 = d4 * pr34 + l6 * (x223 + x224) + l5 * pr35
+        - u3 * (x13 - l5 * pr72 - x139 - x3 * pr88) + x60 * pr0 + x61 * pr1 + pr4 * pr85;
+    let x226 = u4 * (2.0 * (u10 * pr30) - u4 * x156) + x225 * pr14 - x206 * pr1
+        + x207 * pr0 + pr12 * pr87;
+    let x227 = u10.powi(2i32) * pr11 + x225 * pr9
+        + u4
+            * (x204 - x205 - d4 * pr35 + l5 * pr34 - l6 * x203 + l6 * (x202 + u4 * x24));
+    let x228 = x136 * x201 - x222 * pr73 - x221 * pr43;
+    let x229 = x3 * x68;
+    let x230 = u4 + x5 * x66 - x4 * x65;
+    let x231 = u5 * x2;
+    let x232 = x2 * x67 - x229 + x231;
+    let x233 = x230 * pr18;
+    let x234 = 2.0 * u5 + x62;
+    let x235 = x69 - u3 * (x4 * x232 - x233) - x234 * pr15;
+    let x236 = x230 * pr17;
+    let x237 = x70 - u3 * (x236 + x5 * x232) + x234 * pr10;
+    let x238 = ic11 * x235;
+    let x239 = ic31 * x237;
+    let x240 = u4 * x68 - x230 * pr9;
+    let x241 = x2 * x79 - x229 + x231;
+    let x242 = 2.0 * u5 + u6 + x62;
+    let x243 = id11 * (x69 - x242 * pr15 + u3 * (x233 - x4 * x241) + x66 * x79);
+    let x244 = x186 * pr68;
+    let x245 = x2 * x184;
+    let x246 = x4 * x95;
+    let x247 = x87 + x246;
+    let x248 = u5 * (2.0 * u7 + x63);
+    let pr31 = u3 * x4;
+    let x249 = x248 - (x88 + x89 - x90) * pr31 - (x91 + x92) * pr15;
+    let x250 = pr53;
+    let x251 = x93 - x5 * x95 + x250;
     let pr33 = u4 * x7;
-    let x276 = ie22 * (x104 + u3 * (x273 - x274 + x11 * x262) - x266 * pr33 - x8 * x264);
-    let x277 = ie33 * x268;
-    let x278 = ie31 * x267;
-    let x279 = x5 * x123;
-    let x280 = x95 + x279;
-    let x281 = x263 - (x96 - x98 + x121) * pr32 - (x99 + x122) * pr16;
-    let x282 = x101 + x265 - x6 * x123;
-    let x283 = if11
-        * (u7 * x120 - x7 * x281 - u3 * (x259 - x260 + x9 * x280) + x282 * pr34
-            - x94 * x120);
-    let x284 = x104 + u3 * (x273 - x274 + x11 * x280) - x282 * pr33 - x8 * x281;
-    let x285 = if11
-        * (u5 * x123 + u3 * ((u4 + x95 + x279) * pr18 + x6 * (x96 - x98 + x121 + x246))
-            - (u5 + x99 + x122) * pr10 + x92 * x120);
-    let x286 = x5 * x130;
-    let x287 = x95 + x286;
-    let x288 = x263 - (x96 - x98 + x128) * pr32 - (x99 + x129) * pr16;
-    let x289 = x101 + x265 - x6 * x130;
-    let x290 = ig11_gyro
-        * (u7 * x127 - x7 * x288 - u3 * (x259 - x260 + x9 * x287) + x289 * pr34
-            - x94 * x127);
-    let x291 = x104 + u3 * (x273 - x274 + x11 * x287) - x289 * pr33 - x8 * x288;
-    let x292 = ig11_gyro
-        * (u5 * x130 + u3 * ((u4 + x95 + x286) * pr18 + x6 * (x96 - x98 + x128 + x246))
-            - (u5 + x99 + x129) * pr10 + x92 * x127);
-    let pr53 = u5 * x24;
-    let x293 = pr53 + u3 * x177 - u4 * pr2;
-    let pr54 = u5 * x25;
-    let x294 = pr54 + u3 * x174 + u4 * pr5;
-    let x295 = x134 * pr77 - x168 * x293 - x147 * x294;
-    let x296 = x40 * x134 + x294 * pr5 - x293 * pr2;
-    let x297 = x41 * x134 + x293 * pr8 - x294 * pr12;
-    let x298 = x24 * x293 + x25 * x294;
-    let x299 = x25 * x293 - x24 * x294;
-    let x300 = x23 * x134 + x22 * x299;
-    let x301 = x22 * x134 - x23 * x299;
-    let x302 = u10 + x23 * x300 + x22 * x301;
-    let pr75 = x4 * u10;
-    let x303 = u4 * (x234 + x235 + x25 * x297 + x298 * pr12) + u10 * x293 - x302 * pr53
-        - u3 * (x24 * pr75 - x3 * x231 + u4 * x147 + x295 * pr5 + x147 * x296);
-    let x304 = u3 * (x4 * (u4 * x41 + x41 * x296) + x3 * pr35 - x40 * x295)
-        - u4 * (pr36 + x41 * x298) - u5 * (x22 * x300 - x23 * x301);
-    let x305 = ig31 * x134 - ig33 * x294;
-    let x306 = ig31 * x303;
-    let x307 = ig11_lean * x304;
-    let x308 = x293 * x305;
-    let pr96 = ig22_lean * x293;
-    let x309 = x294 * pr96;
-    let x310 = x306 - x307 + x308 + x309;
-    let x311 = ig11_lean * x134 - ig31 * x294;
-    let x312 = ig22_lean
-        * (u4 * (u5 * pr8 - u10 * pr5 + x298 * pr8 - x24 * x297) + u10 * x294
-            - x302 * pr54
+    let x252 = u7 * x85 - x6 * x249 - u3 * (x244 - x245 + x8 * x247) + x251 * pr33;
+    let x253 = u5 * x95 + u3 * ((u4 + x87 + x246) * pr17 + x5 * (x88 + x89 - x90 + x231))
+        - (u5 + x91 + x92) * pr10;
+    let x254 = ie31 * x253;
+    let x255 = ie11 * x252;
+    let x256 = x7 * pr0;
+    let x257 = x6 * x182 + x256;
+    let x258 = x2 * x257;
+    let x259 = x186 * pr69;
+    let x260 = x258 - x259;
+    let pr32 = u4 * x6;
+    let x261 = ie22 * (x96 + u3 * (x258 - x259 + x10 * x247) - x251 * pr32 - x7 * x249);
+    let x262 = ie33 * x253;
+    let x263 = ie31 * x252;
+    let x264 = x4 * x115;
+    let x265 = x87 + x264;
+    let x266 = x248 - (x88 - x90 + x113) * pr31 - (x91 + x114) * pr15;
+    let x267 = x93 + x250 - x5 * x115;
+    let x268 = if11
+        * (u7 * x112 - x6 * x266 - u3 * (x244 - x245 + x8 * x265) + x267 * pr33
+            - x86 * x112);
+    let x269 = x96 + u3 * (x258 - x259 + x10 * x265) - x267 * pr32 - x7 * x266;
+    let x270 = if11
+        * (u5 * x115 + u3 * ((u4 + x87 + x264) * pr17 + x5 * (x88 - x90 + x113 + x231))
+            - (u5 + x91 + x114) * pr10 + x84 * x112);
+    let x271 = x4 * x122;
+    let x272 = x87 + x271;
+    let x273 = x248 - (x88 - x90 + x120) * pr31 - (x91 + x121) * pr15;
+    let x274 = x93 + x250 - x5 * x122;
+    let x275 = ig11_gyro
+        * (u7 * x119 - x6 * x273 - u3 * (x244 - x245 + x8 * x272) + x274 * pr33
+            - x86 * x119);
+    let x276 = x96 + u3 * (x258 - x259 + x10 * x272) - x274 * pr32 - x7 * x273;
+    let x277 = ig11_gyro
+        * (u5 * x122 + u3 * ((u4 + x87 + x271) * pr17 + x5 * (x88 - x90 + x120 + x231))
+            - (u5 + x91 + x121) * pr10 + x84 * x119);
+    let pr49 = u5 * x23;
+    let x278 = pr49 + u3 * x167 - u4 * pr4;
+    let pr50 = u5 * x24;
+    let x279 = pr50 + u3 * x164 + u4 * pr3;
+    let x280 = x126 * pr72 - x159 * x278 - x137 * x279;
+    let x281 = x34 * x126 + x279 * pr3 - x278 * pr4;
+    let x282 = x35 * x126 + x278 * pr8 - x279 * pr12;
+    let x283 = x23 * x278 + x24 * x279;
+    let x284 = x24 * x278 - x23 * x279;
+    let x285 = x22 * x126 + x21 * x284;
+    let x286 = x21 * x126 - x22 * x284;
+    let x287 = u10 + x22 * x285 + x21 * x286;
+    let pr70 = x3 * u10;
+    let x288 = u4 * (x223 + x224 + x24 * x282 + x283 * pr12) + u10 * x278 - x287 * pr49
+        - u3 * (x23 * pr70 - x2 * x203 + u4 * x137 + x280 * pr3 + x137 * x281);
+    let x289 = u3 * (x3 * (u4 * x35 + x35 * x281) + x2 * pr34 - x34 * x280)
+        - u4 * (pr35 + x35 * x283) - u5 * (x21 * x285 - x22 * x286);
+    let x290 = ig31 * x126 - ig33 * x279;
+    let x291 = ig31 * x288;
+    let x292 = ig11_lean * x289;
+    let x293 = x278 * x290;
+    let pr91 = ig22_lean * x278;
+    let x294 = x279 * pr91;
+    let x295 = x291 - x292 + x293 + x294;
+    let x296 = ig11_lean * x126 - ig31 * x279;
+    let x297 = ig22_lean
+        * (u4 * (u5 * pr8 - u10 * pr3 + x283 * pr8 - x23 * x282) + u10 * x279
+            - x287 * pr50
             - u3
-                * (x25 * pr75 - u4 * x168 - x3 * (u5 * pr2 + u10 * pr12) - x168 * x296
-                    + x295 * pr2)) - x134 * x305 - x294 * x311;
-    let x313 = ig33 * x303 - ig31 * x304 + x134 * pr96 - x293 * x311;
-    let x314 = x75 * x79 + x73 * pr64 + x73 * pr65 - x111 + x112 - x125 - x132
-        - ic31 * x250 - ic33 * x252
-        - id11 * (x78 - u3 * (x251 + x6 * x256) + x257 * pr10 + x73 * x87) + x277 + x278
-        + x285 + x292;
-    let x315 = id22 * x255;
-    let x316 = x223 * pr6 - x155 * x227;
-    let x317 = x3 * pr6 + x4 * x155;
-    let x318 = x107 - x108 - x124 - x131 - x269 - x270 - x283 - x290;
-    let x319 = if22 * x284;
-    let x320 = ig22_gyro * x291;
-    let x321 = x109 - x110 + x276 + x319 + x320;
-    let x322 = x58 * x225 + x60 * x223;
-    let x323 = x4 * ir0 - x7 * x12 * ir0;
-    let x324 = x16 + x5 * x32;
-    let x325 = rr - x19 + x33;
-    let x326 = 2.0 * u7 + x72;
-    let pr55 = u5.powi(2i32) * x6;
-    let pr38 = u7 * x12;
-    let x327 = pr17 * pr55 + u4 * (x4 * (2.0 * x271 + x7 * x226) + x326 * pr17)
-        - u7 * (2.0 * (pr0 * pr7) - pr38);
-    let x328 = x4 * x272 + x208 * pr17;
-    let pr47 = x12.powi(2i32) * x275;
-    let x329 = x275 * ir0 + pr47 * ir0.powi(3i32);
-    let x330 = rf * (x7 * pr38 * ir0 + x8 * x329);
-    let x331 = x55 - x330;
-    let x332 = x8 * pr38 * ir0;
-    let x333 = x7 * x329;
-    let x334 = x32 * pr0;
-    let m_0_0_ = x138;
-    let pr62 = md * pr13;
-    let m_0_2_ = -(x0 * pr62 + mc * (x1 * x35 + x39 * pr24)
-        + me * (x0 * x140 + x1 * x142) + mf * x146 + mg_gyro * x146
-        + mg_lean * (x0 * x150 + x1 * x151));
-    let pr98 = x156 * x160;
-    let pr63 = me * x154;
-    let pr94 = mg_lean * x158;
-    let pr72 = x3 * x159;
-    let m_0_3_ = x1 * pr98 + x1 * pr63 - x1 * pr94 - x1 * pr72;
-    let m_0_4_ = mc * (x0 * x38 - x35 * pr25) + mf * x61 + mg_gyro * x61
-        + me * (x0 * x161 - x142 * pr25) + mg_lean * (x0 * x165 - x166 * pr25);
-    let pr81 = x5 * pr4;
-    let pr23 = d3 * x160;
-    let m_0_6_ = -(me * (x0 * pr81 - x1 * x167) + (x0 * pr14 + x1 * x11) * pr23);
+                * (x24 * pr70 - u4 * x159 - x2 * (u5 * pr4 + u10 * pr12) - x159 * x281
+                    + x280 * pr4)) - x126 * x290 - x279 * x296;
+    let x298 = ig33 * x288 - ig31 * x289 + x126 * pr91 - x278 * x296;
+    let x299 = x67 * x71 + x65 * pr59 + x65 * pr60 - x103 + x104 - x117 - x124
+        - ic31 * x235 - ic33 * x237
+        - id11 * (x70 - u3 * (x236 + x5 * x241) + x242 * pr10 + x65 * x79) + x262 + x263
+        + x270 + x277;
+    let x300 = id22 * x240;
+    let x301 = x222 * pr5 - x155 * x221;
+    let x302 = x2 * pr5 + x3 * x155;
+    let x303 = x99 - x100 - x116 - x123 - x254 - x255 - x268 - x275;
+    let x304 = if22 * x269;
+    let x305 = ig22_gyro * x276;
+    let x306 = x101 - x102 + x261 + x304 + x305;
+    let x307 = x52 * x201 + x54 * x222;
+    let x308 = x3 * ir0 - x6 * x11 * ir0;
+    let x309 = x15 + x4 * x26;
+    let x310 = rr - x18 + x27;
+    let x311 = 2.0 * u7 + x64;
+    let pr51 = u5.powi(2i32) * x5;
+    let pr37 = u7 * x11;
+    let x312 = pr16 * pr51 + u4 * (x3 * (2.0 * x256 + x6 * x220) + x311 * pr16)
+        - u7 * (2.0 * (pr0 * pr7) - pr37);
+    let x313 = x3 * x257 + x186 * pr16;
+    let pr45 = x11.powi(2i32) * x260;
+    let x314 = x260 * ir0 + pr45 * ir0.powi(3i32);
+    let x315 = rf * (x6 * pr37 * ir0 + x7 * x314);
+    let x316 = x49 - x315;
+    let x317 = x7 * pr37 * ir0;
+    let x318 = x6 * x314;
+    let x319 = x26 * pr0;
+    let m_0_0_ = x130;
+    let pr76 = x3 * pr23;
+    let m_0_2_ = -(pr76 + x3 * pr27 + me * x133 + mf * x136 + mg_gyro * x136
+        + mg_lean * x140);
+    let m_0_4_ = mc * x32 + mf * x52 + mg_gyro * x52 + me * x143 + mg_lean * x147;
+    let pr24 = d3 * x148;
+    let pr58 = me * x45;
+    let m_0_6_ = -((pr24 + pr58) * pr19);
     let pr21 = l6 * mg_lean;
-    let m_0_9_ = (x1 * x168 + x0 * pr2) * pr21;
-    let m_1_1_ = x138;
-    let m_1_2_ = -(x1 * pr62 - mc * (x0 * x35 - x39 * pr25)
-        - me * (x0 * x142 - x1 * x140) - mf * x169 - mg_gyro * x169
-        - mg_lean * (x0 * x151 - x1 * x150));
-    let m_1_3_ = x0 * pr72 + x0 * pr94 - x0 * pr63 - x0 * pr98;
-    let m_1_4_ = mc * (x1 * x38 + x35 * pr24) + mf * x62 + mg_gyro * x62
-        + me * (x1 * x161 + x142 * pr24) + mg_lean * (x1 * x165 + x166 * pr24);
-    let m_1_6_ = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr81 + x0 * x167);
-    let m_1_9_ = (x1 * pr2 - x0 * x168) * pr21;
-    let pr69 = x3 * x6;
-    let m_2_2_ = x10 * (x113 + x114) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
-        + x3
-            * (x5 * (x115 + x116 - x172 + x179 * pr29) - x173 * pr69 + id11 * x3
-                + x41 * x176) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x140.powi(2i32) + x170)
-        + mf * x171 + mg_gyro * x171 + mg_lean * (x150.powi(2i32) + x151.powi(2i32))
-        + ig22_lean * x177.powi(2i32) - x174 * x178;
-    let pr43 = x3 * x35;
-    let pr45 = x3 * x142;
-    let pr79 = x4 * x142;
-    let pr71 = x3 * x151;
-    let pr30 = x4 * x151;
-    let m_2_3_ = pr41 * pr43 + x5 * (x3 * x173 + x7 * x181 + x179 * pr69 - x8 * x182)
-        + x6 * (x115 + x116 - x172) + me * (x153 * pr45 - pr4 * pr79) + mf * x180
-        + mg_gyro * x180 + mg_lean * (x157 * pr71 + pr11 * pr30) + x40 * x176
-        - ig22_lean * x177 * pr2 - x178 * pr5;
-    let pr95 = ig22_lean * x24;
-    let m_2_4_ = x7 * x182 + x8 * x181 + x4 * x184
-        + mc * (x4 * x35.powi(2i32) - x39 * pr76)
-        + me * (x4 * x142.powi(2i32) - x140 * x161) + mf * x183 + mg_gyro * x183
-        + x177 * pr95 - x25 * x178 - mg_lean * (x150 * x165 - x166 * pr30);
-    let m_2_5_ = id22 * x4;
-    let pr46 = x5 * x51;
-    let pr48 = x51 * x142;
-    let m_2_6_ = x115 + x185 * pr29 + (x8 * (x5 * x145 - x60 * pr19) + x60 * pr7) * pr23
-        + me * (x8 * (x140 * pr46 - pr19 * pr48) + pr7 * pr48);
-    let m_2_7_ = x126 + x133;
-    let m_2_8_ = x133;
-    let m_2_9_ = x135 - x175 + (pr8 * pr30 - x151 * pr42 - x150 * pr2) * pr21;
-    let pr97 = x25.powi(2i32) * x41.powi(2i32);
-    let m_3_3_ = id11 + mc * x39.powi(2i32) + x43
-        + x5
-            * (ic11 * x5 + x85 + x5 * (x8.powi(2i32) * x189 + x7.powi(2i32) * x179)
-                + x7 * (x117 + x118))
-        + x6 * (x86 + ic33 * x6 + x119 + ie33 * x6 + x6 * x179)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x153.powi(2i32)) + mf * x186
-        + mg_gyro * x186 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x157.powi(2i32))
-        + x40 * (x136 - x187) + ig22_lean * pr97 - (x137 - x188) * pr5;
-    let m_3_4_ = x8
-        * (x117 + x118 - d3 * (mf * x60 + mg_gyro * x60)
-            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x142 * pr4
-        - pr2 * pr95 - x25 * (x137 - x188 - x166 * pr21);
-    let pr83 = x6 * x8.powi(2i32);
-    let m_3_6_ = x119 + x6 * x185 + (d3 * pr83 + x7 * x155) * pr23
-        + me * (x153 * pr27 + x51.powi(2i32) * pr83);
-    let m_3_7_ = -(x139 * pr14);
-    let m_3_8_ = -(ig22_gyro * pr14);
-    let m_3_9_ = x136 - x187 + (l6 * x25.powi(2i32) * x40 - x24 * x157) * pr21;
-    let m_4_4_ = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * x64 + mg_gyro * x64
-        + ig22_lean * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x189
-        + x8.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x170 + x161.powi(2i32))
-        + mg_lean * (x165.powi(2i32) + x166.powi(2i32));
+    let m_0_9_ = pr4 * pr21;
+    let m_1_2_ = x132 + x151 + x152 + x153 + mg_lean * x150;
+    let m_1_3_ = x2 * x157 + me * (x2 * x154 - x3 * pr6)
+        + mg_lean * (x3 * pr11 + x2 * x156) - x148 * (x3 * pr5 - x2 * x155);
+    let pr89 = mg_lean * x158;
+    let m_1_4_ = x3 * (x132 + x151 + x152 + x153 + pr89);
+    let m_1_6_ = me * (x45 * pr7 - pr6 * pr18) + x10 * pr24;
+    let m_1_9_ = -(x159 * pr21);
+    let pr64 = x2 * x5;
+    let m_2_2_ = x9 * (x105 + x106) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
+        + x2
+            * (x4 * (x107 + x108 - x162 + x169 * pr28) - x163 * pr64 + id11 * x2
+                + x35 * x166) + x3.powi(2i32) * (ic22 + id22 + x37)
+        + mc * (x36 + x3.powi(2i32) * x33.powi(2i32)) + me * (x133.powi(2i32) + x160)
+        + mf * x161 + mg_gyro * x161 + mg_lean * (x140.powi(2i32) + x150.powi(2i32))
+        + ig22_lean * x167.powi(2i32) - x164 * x168;
+    let pr42 = x2 * x29;
+    let pr66 = x2 * x149;
+    let pr74 = x3 * x149;
+    let pr67 = x2 * x150;
+    let pr29 = x3 * x150;
+    let pr90 = ig22_lean * x167;
+    let m_2_3_ = pr27 * pr42 + x4 * (x2 * x163 + x6 * x171 + x169 * pr64 - x7 * x172)
+        + x5 * (x107 + x108 - x162) + me * (x154 * pr66 - pr6 * pr74) + mf * x170
+        + mg_gyro * x170 + mg_lean * (x156 * pr67 + pr11 * pr29) + x34 * x166
+        - pr4 * pr90 - x168 * pr3;
+    let m_2_4_ = x6 * x172 + x7 * x171 + x3 * x174
+        + mc * (x3 * x29.powi(2i32) - x33 * pr71)
+        + me * (x3 * x149.powi(2i32) - x133 * x143) + mf * x173 + mg_gyro * x173
+        + x23 * pr90 - x24 * x168 - mg_lean * (x140 * x147 - x158 * pr29);
+    let m_2_5_ = id22 * x3;
+    let pr44 = x4 * x45;
+    let pr46 = x45 * x149;
+    let m_2_6_ = x107 + x175 * pr28 + (x7 * (x4 * x136 - x54 * pr18) + x54 * pr7) * pr24
+        + me * (x7 * (x133 * pr44 - pr18 * pr46) + pr7 * pr46);
+    let m_2_7_ = x118 + x125;
+    let m_2_8_ = x125;
+    let m_2_9_ = x127 - x165 + (pr8 * pr29 - x150 * pr41 - x140 * pr4) * pr21;
+    let pr92 = x24.powi(2i32) * x35.powi(2i32);
+    let m_3_3_ = id11 + mc * x33.powi(2i32) + x37
+        + x4
+            * (ic11 * x4 + x77 + x4 * (x7.powi(2i32) * x179 + x6.powi(2i32) * x169)
+                + x6 * (x109 + x110))
+        + x5 * (x78 + ic33 * x5 + x111 + ie33 * x5 + x5 * x169)
+        + me * (x7.powi(2i32) * x45.powi(2i32) + x154.powi(2i32)) + mf * x176
+        + mg_gyro * x176 + mg_lean * (l6.powi(2i32) * x24.powi(2i32) + x156.powi(2i32))
+        + x34 * (x128 - x177) + ig22_lean * pr92 - (x129 - x178) * pr3;
+    let m_3_4_ = x7
+        * (x109 + x110 - d3 * (x152 + x153)
+            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr25) - pr6 * pr40
+        - ig22_lean * x24 * pr3 - x24 * (x129 - x178 - x158 * pr21);
+    let pr78 = x5 * x7.powi(2i32);
+    let m_3_6_ = x111 + x5 * x175 + (d3 * pr78 + x6 * x155) * pr24
+        + me * (x154 * pr26 + x45.powi(2i32) * pr78);
+    let m_3_7_ = -(x131 * pr19);
+    let m_3_8_ = -(ig22_gyro * pr19);
+    let m_3_9_ = x128 - x177 + (l6 * x24.powi(2i32) * x34 - x23 * x156) * pr21;
+    let m_4_4_ = ic22 + id22 + mc * (x36 + x32.powi(2i32)) + mf * x56 + mg_gyro * x56
+        + ig22_lean * x23.powi(2i32) + ig33 * x24.powi(2i32) + x6.powi(2i32) * x179
+        + x7.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x160 + x143.powi(2i32))
+        + mg_lean * (x147.powi(2i32) + x158.powi(2i32));
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x161 * pr46 + x6 * pr48)
-        - x160 * (x5 * x58 + x6 * x60) * pr6;
-    let m_4_7_ = x7 * x139;
-    let m_4_8_ = x7 * ig22_gyro;
-    let m_4_9_ = -(ig31 * x25 - (x165 * pr2 + x166 * pr8) * pr21);
+    let m_4_6_ = ie31 * x7 - me * x7 * (x143 * pr44 + x5 * pr46)
+        - x148 * (x4 * x52 + x5 * x54) * pr5;
+    let m_4_7_ = x6 * x131;
+    let m_4_8_ = x6 * ig22_gyro;
+    let m_4_9_ = -(ig31 * x24 - (x147 * pr4 + x158 * pr8) * pr21);
     let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + ig11_gyro + me * x51.powi(2i32) + d3.powi(2i32) * x160;
-    let m_7_7_ = x139;
+    let m_6_6_ = ie33 + if11 + ig11_gyro + me * x45.powi(2i32) + d3.powi(2i32) * x148;
+    let m_7_7_ = x131;
     let m_7_8_ = ig22_gyro;
     let m_8_8_ = ig22_gyro;
     let m_9_9_ = ig11_lean
         + l6.powi(2i32) * mg_lean
-            * (x24.powi(2i32) + pr97 + x25.powi(2i32) * x40.powi(2i32));
-    let pr52 = u3 * pr40;
-    let pr49 = x195 * pr13;
-    let f_0_ = -(mc * (x1 * x194 - x0 * x192) - md * (2.0 * (x0 * pr52) - x1 * pr49)
-        + me * (x1 * x219 - x0 * x216) + mf * x229 + mg_gyro * x229
-        - mg_lean * (x0 * x240 + x1 * x242));
-    let f_1_ = md * (2.0 * (x1 * pr52) + x0 * pr49) - mg_lean * (x0 * x242 - x1 * x240)
-        + mc * (x1 * x192 + x0 * x194) + me * (x1 * x216 + x0 * x219)
-        + x160 * (x1 * x225 + x0 * x228);
-    let f_2_ = -(x3
-        * (x41 * x310 + 2.0 * (u4 * pr15 * pr61)
-            - x6 * (x81 - x82 - x88 + x253 + x254 + x258) - x5 * x314)
-        + x4 * (x83 + x84 - ic22 * x255 - x315)
-        + mc * (x4 * x39 * x192 + x193 * pr43 - x35 * pr80)
-        + me * (x140 * x216 - x202 * pr79 - x218 * pr45) + mf * x243 + mg_gyro * x243
-        + mg_lean * (x150 * x240 + x241 * pr30 + x237 * pr71)
-        + x10 * (x107 - x108 - x269 - x270) + x12 * (x109 - x110 + x276) + x284 * pr67
-        + x291 * pr86 + x177 * x312 - x10 * (x124 + x283) - x10 * (x131 + x290)
-        - x174 * x313);
+            * (x23.powi(2i32) + pr92 + x24.powi(2i32) * x34.powi(2i32));
+    let f_0_ = 2.0 * (u3 * pr2 * pr23) + mc * x180 + me * x197 + mf * x201
+        + mg_gyro * x201 + mg_lean * x208;
+    let pr75 = x3 * x211;
+    let f_2_ = -(x2
+        * (x35 * x295 + 2.0 * (u4 * pr14 * pr56)
+            - x5 * (x73 - x74 - x80 + x238 + x239 + x243) - x4 * x299)
+        + x3 * (x75 + x76 - ic22 * x240 - x300)
+        + mc * (x3 * x33 * x180 + x210 * pr42 - x29 * pr75)
+        + me * (x133 * x197 - x218 * pr74 - x217 * pr66) + mf * x228 + mg_gyro * x228
+        + mg_lean * (x140 * x208 + x226 * pr29 + x227 * pr67)
+        + x9 * (x99 - x100 - x254 - x255) + x11 * (x101 - x102 + x261) + x269 * pr62
+        + x276 * pr81 + x167 * x297 - x9 * (x116 + x268) - x9 * (x123 + x275)
+        - x164 * x298);
     let f_3_ = t4
         + g
-            * (x4 * x159 + me * (x4 * x153 + x3 * pr4) + mf * x317 + mg_gyro * x317
-                - mg_lean * (x3 * pr11 - x4 * x157)) + x6 * x314 - x193 * pr41
-        - x3 * (u4.powi(2i32) * pr13 - pr49) * pr60 - me * (x202 * pr4 - x153 * x218)
-        - mf * x316 - mg_gyro * x316 - mg_lean * (x241 * pr11 + x157 * x237) - x40 * x310
-        + x312 * pr2 + x313 * pr5
-        - x5 * (x81 - x82 - x88 + x253 + x254 + x258 - x8 * x321 + x7 * x318);
-    let f_4_ = -(x83 + x84 - x184 * x255 - mc * (x38 * x192 + x35 * x191)
-        - me * (x161 * x216 + x142 * x202) - mf * x322 - mg_gyro * x322
-        - mg_lean * (x165 * x240 - x166 * x241) + x24 * x312 - x25 * x313 + x8 * x318
-        + x7 * x321 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x166 + x160 * pr44));
-    let f_5_ = t6 + x315;
-    let f_6_ = t7 - x111 + x112 - x125 - x132 + x277 + x278 + x285 + x292
-        + g * (d3 * (mf * x12 + x12 * mg_gyro) + me * x12 * x51)
-        - me * (x8 * (x216 * pr46 + x6 * x51 * x202) - x218 * pr27)
-        - (x8 * (x5 * x225 + x6 * x223) - x7 * x227) * pr23;
-    let f_7_ = -(x319 + x320);
-    let f_8_ = t9 - x320;
-    let f_9_ = t10 - q10 * k9 - u10 * c9 - x306 + x307 - x308 - x309
-        - mg_lean * (l6 * (x241 * pr8 - x240 * pr2 - x24 * x237) + g * l6 * x177);
-    let pr85 = x11 * x12;
-    let b_0_3_ = x17 + x144
+            * (x3 * x157 + me * (x3 * x154 + x2 * pr6) + mf * x302 + mg_gyro * x302
+                - mg_lean * (x2 * pr11 - x3 * x156)) + x5 * x299 - x210 * pr27
+        - x2 * (u4.powi(2i32) * pr39 - x212 * pr39) * pr23
+        - me * (x218 * pr6 - x154 * x217) - mf * x301 - mg_gyro * x301
+        - mg_lean * (x226 * pr11 + x156 * x227) - x34 * x295 + x297 * pr4 + x298 * pr3
+        - x4 * (x73 - x74 - x80 + x238 + x239 + x243 - x7 * x306 + x6 * x303);
+    let f_4_ = -(x75 + x76 - x174 * x240 - mc * (x32 * x180 + x29 * x211)
+        - me * (x143 * x197 + x149 * x218) - mf * x307 - mg_gyro * x307
+        - mg_lean * (x147 * x208 - x158 * x226) + x23 * x297 - x24 * x298 + x7 * x303
+        + x6 * x306 + g * (mc * pr42 + x2 * pr40 + x2 * pr89 + x148 * pr43));
+    let f_5_ = t6 + x300;
+    let f_6_ = t7 - x103 + x104 - x117 - x124 + x262 + x263 + x270 + x277
+        + g * (d3 * (mf * x11 + x11 * mg_gyro) + x11 * pr58)
+        - me * (x7 * (x197 * pr44 + x5 * x45 * x218) - x217 * pr26)
+        - (x7 * (x4 * x201 + x5 * x222) - x6 * x221) * pr24;
+    let f_7_ = -(x304 + x305);
+    let f_8_ = t9 - x305;
+    let f_9_ = t10 - q10 * k9 - u10 * c9 - x291 + x292 - x293 - x294
+        - mg_lean * (l6 * (x226 * pr8 - x208 * pr4 - x23 * x227) + g * l6 * x167);
+    let pr80 = x10 * x11;
+    let b_0_3_ = x16 + x135
         - rf
-            * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    let b_0_4_ = -(x3
-        * (x16
-            + x5
-                * (d1 + x21
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
-    let pr84 = x10 * x12;
-    let b_0_6_ = d3 * x12
+            * (2.0 * (pr80 * ir0) - pr80 * ir0.powi(3i32)
+                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x2
+        * (x15
+            + x4
+                * (d1 + x20
+                    - rf * x7
+                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x11 * ir0)))));
+    let pr79 = x9 * x11;
+    let b_0_6_ = d3 * x11
         - rf
-            * (pr84 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr84 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
+            * (pr79 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr79 * ir0));
+    let b_1_0_ = 1.0;
     let b_1_4_ = rr;
     let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x17 - x11 * pr39 * ir0 + x144);
-    let b_3_4_ = x19 + rf * x3 * ir0 - x33;
-    let b_3_6_ = -(x5 * (x20 + rf * x323));
-    let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x324;
-    let b_4_3_ = -(rf * ir0 + x4 * x34 - x3 * x325);
-    let b_4_4_ = x4 * x324;
-    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    let b_4_7_ = rf * pr14 * ir0;
-    let pr88 = x12.powi(2i32) * x275.powi(2i32);
-    let pr87 = x12 * x327;
+    let b_2_1_ = 1.0;
+    let b_3_0_ = 1.0;
+    let b_3_2_ = -(x16 - x10 * pr38 * ir0 + x135);
+    let b_3_4_ = x18 + rf * x2 * ir0 - x27;
+    let b_3_6_ = -(x4 * (x19 + rf * x308));
+    let b_3_7_ = rf * x10 * ir0;
+    let b_4_1_ = 1.0;
+    let b_4_2_ = x309;
+    let b_4_3_ = -(rf * ir0 + x3 * x28 - x2 * x310);
+    let b_4_4_ = x3 * x309;
+    let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
+    let b_4_7_ = rf * pr19 * ir0;
+    let pr83 = x11.powi(2i32) * x260.powi(2i32);
+    let pr82 = x11 * x312;
     let b_0_ = d3
-        * (pr7 * pr55 + u4 * (x4 * (2.0 * x205 - x8 * x226) + x326 * pr7)
-            + u7 * (2.0 * (pr0 * pr17) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x213 + (2.0 * x15 + 2.0 * x16) * pr22)
+        * (pr7 * pr51 + u4 * (x3 * (2.0 * x183 - x7 * x220) + x311 * pr7)
+            + u7 * (2.0 * (pr0 * pr16) - u7 * x9)) + u5.powi(2i32) * x2 * (x17 - x18)
+        + u4 * (x193 + (2.0 * x14 + 2.0 * x15) * pr13)
         + rf
-            * (x275.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
-                - 5.0 * (pr88 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x275.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x275.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
-                + x12.powi(3i32) * x327 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
-    let b_1_ = u3 * (x28 - x29);
-    let b_2_ = -(u3 * (x26 + x27));
-    let pr20 = x12 * x275;
-    let b_3_ = -(pr26 * pr59
+            * (x260.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr83 * ir0.powi(5i32))
+                - 5.0 * (pr83 * ir0.powi(3i32))
+                - 3.0 * (x11.powi(4i32) * x260.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x260.powi(2i32) * ir0) - pr82 * ir0.powi(3i32)
+                + x11.powi(3i32) * x312 * ir0.powi(3i32) + 2.0 * (pr82 * ir0));
+    let b_1_ = u3 * heading_uy;
+    let b_2_ = -(u3 * heading_ux);
+    let pr20 = x11 * x260;
+    let b_3_ = -(pr25 * pr55
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3i32) + x332 - x333)
-                    - x323 * pr1) - u5 * (x3 * pr20 * ir0.powi(3i32) - pr28 * ir0)
-                - u8 * (x11 * pr20 * ir0.powi(3i32) - x328 * ir0)
+                * (x4 * (pr2 * ir0 + x3 * pr20 * ir0.powi(3i32) + x317 - x318)
+                    - x308 * pr1) - u5 * (x2 * pr20 * ir0.powi(3i32) - pr22 * ir0)
+                - u8 * (x10 * pr20 * ir0.powi(3i32) - x313 * ir0)
                 - u3
-                    * (x11 * x275 * ir0 + x11 * pr47 * ir0.powi(3i32)
-                        - x12 * x328 * ir0)) + u5 * (x6 * (x49 - x55) + x334)
-        - x331 * pr1 - u3 * (x28 - x29 - x213 - x214 - x215));
+                    * (x10 * x260 * ir0 + x10 * pr45 * ir0.powi(3i32)
+                        - x11 * x313 * ir0)) + u5 * (x5 * (x43 - x49) + x319)
+        - x316 * pr1 - u3 * (heading_uy - x193 - x194 - x195));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr51 * ir0 + u8 * ir0))
-                + x6 * pr20 * ir0.powi(3i32) - x12 * x210 * ir0 - x9 * x275 * ir0
-                - x9 * pr47 * ir0.powi(3i32))
-            + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x329)
-                    - u8 * (x5 * pr20 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr20 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x198)
-        + x4
-            * (u4 * (x54 + rf * (x332 - x333)) + u4.powi(2i32) * x325 + x331 * pr0
-                - u5 * (x30 - x32 * pr1)) + x328 * pr37
-        - x3 * (u4 * (x334 + x6 * (x49 - x55 + x330)) + u4 * (x53 + x334 - u4 * x34)));
-    let x335 = 1.0 / b_0_4_;
-    let elimination_0 = x335;
+            * (x4 * (u5 * ir0 - x6 * (pr48 * ir0 + u8 * ir0))
+                + x5 * pr20 * ir0.powi(3i32) - x11 * x188 * ir0 - x8 * x260 * ir0
+                - x8 * pr45 * ir0.powi(3i32))
+            + x7
+                * (u3 * (x11 * pr1 * ir0 - x4 * x314)
+                    - u8 * (x4 * pr20 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr20 * ir0.powi(3i32))
+        + u5 * (x5 * (u3 * x50 - d2 * pr2 + x26 * pr13) - (u3 + pr13) * pr57)
+        + u4 * (x310 * pr22 - x2 * (x319 - u4 * x28)) + u3 * (x25 + heading_ux)
+        + x3 * (u4 * (x48 + rf * (x317 - x318)) + x316 * pr0) + x313 * pr36
+        - (x319 + x5 * (x43 - x49 + x315)) * pr2);
+    let x320 = 1.0 / b_0_4_;
+    let elimination_0 = x320;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -8900,299 +8863,203 @@ pub fn state_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x336 = 1.0 / b_1_0_;
-    let elimination_13 = x336;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
-    let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
-    let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
-    let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
-    let elimination_24 = elimination_7 - elimination_3 * elimination_20;
-    let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
-    let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
-    let elimination_30 = elimination_11 - elimination_3 * elimination_26;
-    let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x337 = 1.0 / elimination_15;
-    let elimination_32 = x337;
-    let elimination_33 = elimination_21 * elimination_32;
-    let elimination_34 = elimination_22 - elimination_16 * elimination_33;
-    let elimination_35 = elimination_23 - elimination_17 * elimination_33;
-    let elimination_36 = elimination_24 - elimination_18 * elimination_33;
-    let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
-    let elimination_39 = elimination_28 - elimination_16 * elimination_38;
-    let elimination_40 = elimination_29 - elimination_17 * elimination_38;
-    let elimination_41 = elimination_30 - elimination_18 * elimination_38;
-    let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x338 = 1.0 / b_3_7_;
-    let elimination_43 = x338;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
-    let elimination_46 = elimination_39 - elimination_34 * elimination_44;
-    let elimination_47 = elimination_40 - elimination_35 * elimination_44;
-    let elimination_48 = elimination_41 - elimination_36 * elimination_44;
-    let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x339 = 1.0 / elimination_45;
-    let elimination_51 = x339;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x338;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x337;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x336;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x335;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x340 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x341 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
-        + m_0_4_ * elimination_73;
-    let x342 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x343 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
-        + m_1_4_ * elimination_73;
-    let x344 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
-        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x345 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
-        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x346 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
-        + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x347 = m_2_5_ * elimination_53;
-    let x348 = m_0_6_ * elimination_69;
-    let x349 = m_1_6_ * elimination_64;
-    let x350 = m_2_6_ * elimination_54;
-    let x351 = m_4_6_ * elimination_73;
-    let x352 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x353 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x354 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
-        - m_0_4_ * elimination_74;
-    let x355 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
-        - m_1_4_ * elimination_74;
-    let x356 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
-        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x357 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
-        - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x358 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
-    let x359 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
-        + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
-        + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
-                + m_0_4_ * elimination_72)
-        + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
-                + m_1_4_ * elimination_72)
-        + elimination_52
-            * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
-                + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
-                + m_2_7_ * elimination_57)
-        + elimination_72
-            * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
-                + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
-                + m_4_7_ * elimination_57)
-        + elimination_57
-            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
-    let x360 = elimination_68 * x340;
-    let x361 = elimination_63 * x342;
-    let x362 = elimination_53 * x344;
-    let x363 = elimination_58 * x352;
-    let x364 = elimination_69 * x341;
-    let x365 = elimination_64 * x343;
-    let x366 = elimination_54 * x345;
-    let x367 = elimination_73 * x346;
-    let x368 = elimination_59 * x353;
-    let elimination_75 = x359;
-    let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x340
-        + elimination_62 * x342 + elimination_52 * x344
-        + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
-                + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x352) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
-        + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x341 + elimination_62 * x343 + elimination_52 * x345
-        + elimination_72 * x346 + elimination_57 * x353) * elimination_76;
-    let elimination_79 = (m_3_8_ + m_2_8_ * elimination_52 + m_4_8_ * elimination_72
-        + m_7_8_ * elimination_57) * elimination_76;
-    let elimination_80 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
-        + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_76;
-    let elimination_81 = m_5_5_ + x347 + x360 + x361 + x362 + x363
-        - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_81;
-    let elimination_82 = i1;
-    let pr50 = elimination_75 * elimination_77;
-    let elimination_83 = elimination_82
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x341
-            + elimination_63 * x343 + elimination_53 * x345 + elimination_58 * x353
-            - elimination_78 * pr50);
-    let elimination_84 = elimination_82
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr50);
-    let elimination_85 = elimination_82
-        * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
-            - elimination_80 * pr50);
-    let elimination_86 = m_6_6_ + x348 + x349 + x350 + x351 + x364 + x365 + x366 + x367
-        + x368 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_81 * elimination_83.powi(2i32);
-    let i2 = 1.0 / elimination_86;
-    let elimination_87 = i2;
-    let pr99 = elimination_75 * elimination_78;
-    let pr100 = elimination_81 * elimination_83;
-    let elimination_88 = elimination_87
-        * (m_2_8_ * elimination_54 + m_4_8_ * elimination_73 + m_7_8_ * elimination_59
-            - elimination_79 * pr99 - elimination_84 * pr100);
-    let elimination_89 = elimination_87
-        * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_80 * pr99 - elimination_85 * pr100);
-    let elimination_90 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
-        - elimination_81 * elimination_84.powi(2i32)
-        - elimination_86 * elimination_88.powi(2i32);
-    let i3 = 1.0 / elimination_90;
-    let elimination_91 = i3;
-    let elimination_92 = -(elimination_91
-        * (elimination_75 * elimination_79 * elimination_80
-            + elimination_81 * elimination_84 * elimination_85
-            + elimination_86 * elimination_88 * elimination_89));
-    let elimination_93 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
-        - elimination_81 * elimination_85.powi(2i32)
-        - elimination_86 * elimination_89.powi(2i32)
-        - elimination_90 * elimination_92.powi(2i32);
-    let i4 = 1.0 / elimination_93;
-    let elimination_95 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
-        - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x354 + elimination_62 * x355 + elimination_52 * x356
-        + elimination_72 * x357 + elimination_57 * x358;
-    let elimination_96 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x354 + elimination_63 * x355 + elimination_53 * x356
-        + elimination_58 * x358 - elimination_77 * elimination_95;
-    let elimination_97 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x354
-        + elimination_64 * x355 + elimination_54 * x356 + elimination_73 * x357
-        + elimination_59 * x358 - elimination_78 * elimination_95
-        - elimination_83 * elimination_96;
-    let elimination_98 = f_8_ - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
-        - m_7_8_ * elimination_60 - elimination_79 * elimination_95
-        - elimination_84 * elimination_96 - elimination_88 * elimination_97;
-    let elimination_99 = f_9_ - m_0_9_ * elimination_70 - m_1_9_ * elimination_65
-        - m_2_9_ * elimination_55 - m_4_9_ * elimination_74
-        - elimination_80 * elimination_95 - elimination_85 * elimination_96
-        - elimination_89 * elimination_97 - elimination_92 * elimination_98;
-    let elimination_100 = elimination_99 * i4;
-    let elimination_101 = elimination_98 * i3 - elimination_92 * elimination_100;
-    let elimination_102 = elimination_97 * i2 - elimination_88 * elimination_101
-        - elimination_89 * elimination_100;
-    let elimination_103 = elimination_96 * i1 - elimination_83 * elimination_102
-        - elimination_84 * elimination_101 - elimination_85 * elimination_100;
-    let elimination_104 = elimination_95 * i0 - elimination_77 * elimination_103
-        - elimination_78 * elimination_102 - elimination_79 * elimination_101
-        - elimination_80 * elimination_100;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_104
-        + elimination_68 * elimination_103 + elimination_69 * elimination_102;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_104
-        + elimination_63 * elimination_103 + elimination_64 * elimination_102;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_104
-        + elimination_53 * elimination_103 + elimination_54 * elimination_102;
-    acc[3usize] = elimination_104;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_104
-        + elimination_73 * elimination_102;
-    acc[5usize] = elimination_103;
-    acc[6usize] = elimination_102;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_104
-        + elimination_58 * elimination_103 + elimination_59 * elimination_102;
-    acc[8usize] = elimination_101;
-    acc[9usize] = elimination_100;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_81;
-    pivots[7usize] = elimination_86;
-    pivots[8usize] = elimination_90;
-    pivots[9usize] = elimination_93;
-    pivots[10usize] = x359;
-    pivots[11usize] = m_5_5_ + x347 + x360 + x361 + x362 + x363;
-    pivots[12usize] = m_6_6_ + x348 + x349 + x350 + x351 + x364 + x365 + x366 + x367
-        + x368;
-    pivots[13usize] = m_8_8_;
-    pivots[14usize] = m_9_9_;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = b_1_0_;
-    b[11usize] = b_1_1_;
-    b[12usize] = 0.0;
-    b[13usize] = 0.0;
-    b[14usize] = b_1_4_;
-    b[15usize] = b_1_5_;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = b_2_0_;
-    b[21usize] = b_2_1_;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = b_3_0_;
-    b[31usize] = b_3_1_;
-    b[32usize] = b_3_2_;
-    b[33usize] = 0.0;
-    b[34usize] = b_3_4_;
-    b[35usize] = 0.0;
-    b[36usize] = b_3_6_;
-    b[37usize] = b_3_7_;
-    b[38usize] = 0.0;
-    b[39usize] = 0.0;
-    b[40usize] = b_4_0_;
-    b[41usize] = b_4_1_;
-    b[42usize] = b_4_2_;
-    b[43usize] = b_4_3_;
-    b[44usize] = b_4_4_;
-    b[45usize] = 0.0;
-    b[46usize] = b_4_6_;
-    b[47usize] = b_4_7_;
-    b[48usize] = 0.0;
-    b[49usize] = 0.0;
+    let x321 = 1.0 / b_1_0_;
+    let elimination_13 = x321;
+    let elimination_14 = b_3_0_ * elimination_13;
+    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
+    let elimination_16 = b_1_5_ * elimination_14;
+    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
+    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
+    let x322 = 1.0 / b_2_1_;
+    let elimination_19 = x322;
+    let elimination_20 = b_4_1_ * elimination_19;
+    let elimination_21 = elimination_12 + b_2_ * elimination_20;
+    let x323 = 1.0 / b_3_7_;
+    let elimination_22 = x323;
+    let elimination_23 = b_4_7_ * elimination_22;
+    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_25 = elimination_10 - elimination_15 * elimination_23;
+    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_27 = elimination_11 - elimination_17 * elimination_23;
+    let elimination_28 = elimination_21 - elimination_18 * elimination_23;
+    let x324 = 1.0 / elimination_24;
+    let elimination_30 = x324;
+    let elimination_31 = elimination_25 * elimination_30;
+    let elimination_32 = elimination_26 * elimination_30;
+    let elimination_33 = elimination_27 * elimination_30;
+    let elimination_34 = elimination_28 * elimination_30;
+    let elimination_35 = x323;
+    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
+    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_40 = x322;
+    let elimination_41 = -(b_2_ * elimination_40);
+    let elimination_42 = x321;
+    let elimination_43 = elimination_2 * elimination_42;
+    let elimination_44 = -(b_1_5_ * elimination_42);
+    let elimination_45 = elimination_3 * elimination_42;
+    let elimination_46 = elimination_4 * elimination_42;
+    let elimination_47 = x320;
+    let elimination_48 = -(b_0_3_ * elimination_47);
+    let elimination_49 = -(b_0_6_ * elimination_47);
+    let elimination_50 = -(b_0_ * elimination_47);
+    let x325 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
+    let x326 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+        + m_0_4_ * elimination_49;
+    let x327 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+        + m_2_7_ * elimination_37;
+    let x328 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
+        + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
+    let x329 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+        + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
+    let x330 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
+    let x331 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
+        + m_7_7_ * elimination_38;
+    let x332 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+        - m_0_4_ * elimination_50;
+    let x333 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
+        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
+    let x334 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+        - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
+    let x335 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
+        - m_7_7_ * elimination_39;
+    let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
+        + m_3_7_ * elimination_36
+        + elimination_43
+            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
+                + m_0_4_ * elimination_48)
+        + elimination_31
+            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
+                + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
+        + elimination_48
+            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+                + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
+        + elimination_36
+            * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
+                + m_7_7_ * elimination_36);
+    let i0 = 1.0 / elimination_51;
+    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x325
+        + elimination_32 * x327 + elimination_37 * x330;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_45 * x326 + elimination_33 * x328
+        + elimination_49 * x329 + elimination_38 * x331;
+    let elimination_54 = i0;
+    let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
+        + elimination_43 * x325 + elimination_31 * x327
+        + elimination_48
+            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x330) * elimination_54;
+    let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
+        + m_3_7_ * elimination_38 + elimination_43 * x326 + elimination_31 * x328
+        + elimination_48 * x329 + elimination_36 * x331) * elimination_54;
+    let elimination_57 = (m_3_8_ + m_2_8_ * elimination_31 + m_4_8_ * elimination_48
+        + m_7_8_ * elimination_36) * elimination_54;
+    let elimination_58 = (m_3_9_ + m_0_9_ * elimination_43 + m_2_9_ * elimination_31
+        + m_4_9_ * elimination_48) * elimination_54;
+    let elimination_59 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+    let i1 = 1.0 / elimination_59;
+    let elimination_60 = i1;
+    let pr47 = elimination_51 * elimination_55;
+    let elimination_61 = elimination_60
+        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x326
+            + elimination_32 * x328 + elimination_37 * x331 - elimination_56 * pr47);
+    let elimination_62 = elimination_60
+        * (m_2_8_ * elimination_32 + m_7_8_ * elimination_37 - elimination_57 * pr47);
+    let elimination_63 = elimination_60
+        * (m_0_9_ * elimination_44 + m_2_9_ * elimination_32 - elimination_58 * pr47);
+    let elimination_64 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
+        - elimination_59 * elimination_61.powi(2i32);
+    let i2 = 1.0 / elimination_64;
+    let elimination_65 = i2;
+    let pr93 = elimination_51 * elimination_56;
+    let pr94 = elimination_59 * elimination_61;
+    let elimination_66 = elimination_65
+        * (m_2_8_ * elimination_33 + m_4_8_ * elimination_49 + m_7_8_ * elimination_38
+            - elimination_57 * pr93 - elimination_62 * pr94);
+    let elimination_67 = elimination_65
+        * (m_0_9_ * elimination_45 + m_2_9_ * elimination_33 + m_4_9_ * elimination_49
+            - elimination_58 * pr93 - elimination_63 * pr94);
+    let elimination_68 = m_8_8_ - elimination_51 * elimination_57.powi(2i32)
+        - elimination_59 * elimination_62.powi(2i32)
+        - elimination_64 * elimination_66.powi(2i32);
+    let i3 = 1.0 / elimination_68;
+    let elimination_69 = i3;
+    let elimination_70 = -(elimination_69
+        * (elimination_51 * elimination_57 * elimination_58
+            + elimination_59 * elimination_62 * elimination_63
+            + elimination_64 * elimination_66 * elimination_67));
+    let elimination_71 = m_9_9_ - elimination_51 * elimination_58.powi(2i32)
+        - elimination_59 * elimination_63.powi(2i32)
+        - elimination_64 * elimination_67.powi(2i32)
+        - elimination_68 * elimination_70.powi(2i32);
+    let i4 = 1.0 / elimination_71;
+    let elimination_73 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x332
+        + elimination_31 * x333 + elimination_48 * x334 + elimination_36 * x335;
+    let elimination_74 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
+        + elimination_44 * x332 + elimination_32 * x333 + elimination_37 * x335
+        - elimination_55 * elimination_73;
+    let elimination_75 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x332
+        + elimination_33 * x333 + elimination_49 * x334 + elimination_38 * x335
+        - elimination_56 * elimination_73 - elimination_61 * elimination_74;
+    let elimination_76 = f_8_ - m_2_8_ * elimination_34 - m_4_8_ * elimination_50
+        - m_7_8_ * elimination_39 - elimination_57 * elimination_73
+        - elimination_62 * elimination_74 - elimination_66 * elimination_75;
+    let elimination_77 = f_9_ - m_0_9_ * elimination_46 - m_1_9_ * elimination_41
+        - m_2_9_ * elimination_34 - m_4_9_ * elimination_50
+        - elimination_58 * elimination_73 - elimination_63 * elimination_74
+        - elimination_67 * elimination_75 - elimination_70 * elimination_76;
+    let elimination_78 = elimination_77 * i4;
+    let elimination_79 = elimination_76 * i3 - elimination_70 * elimination_78;
+    let elimination_80 = elimination_75 * i2 - elimination_66 * elimination_79
+        - elimination_67 * elimination_78;
+    let elimination_81 = elimination_74 * i1 - elimination_61 * elimination_80
+        - elimination_62 * elimination_79 - elimination_63 * elimination_78;
+    let elimination_82 = elimination_73 * i0 - elimination_55 * elimination_81
+        - elimination_56 * elimination_80 - elimination_57 * elimination_79
+        - elimination_58 * elimination_78;
+    let x336 = elimination_46 + elimination_43 * elimination_82
+        + elimination_44 * elimination_81 + elimination_45 * elimination_80;
+    acc[0usize] = x0 * x336 - x1 * elimination_41;
+    acc[1usize] = x1 * x336 + x0 * elimination_41;
+    acc[2usize] = elimination_34 + elimination_31 * elimination_82
+        + elimination_32 * elimination_81 + elimination_33 * elimination_80;
+    acc[3usize] = elimination_82;
+    acc[4usize] = elimination_50 + elimination_48 * elimination_82
+        + elimination_49 * elimination_80;
+    acc[5usize] = elimination_81;
+    acc[6usize] = elimination_80;
+    acc[7usize] = elimination_39 + elimination_36 * elimination_82
+        + elimination_37 * elimination_81 + elimination_38 * elimination_80;
+    acc[8usize] = elimination_79;
+    acc[9usize] = elimination_78;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_24,
+            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [
+                elimination_51,
+                elimination_59,
+                elimination_64,
+                elimination_68,
+                elimination_71,
+            ],
+            [elimination_51, elimination_52, elimination_53, m_8_8_, m_9_9_],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 624 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 619 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -9200,9 +9067,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 36usize],
     b_r: &mut [f64; 18usize],
-    pivots: &mut [f64; 15usize],
-    b: &mut [f64; 50usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -9260,246 +9125,243 @@ pub fn upright_linear(
     let x14 = ie31 * x1;
     let x15 = ig11_lean * x7;
     let x16 = ig31 * x7;
-    let x17 = mc * x6;
-    let x18 = rr * md;
-    let x19 = mf + mg_gyro;
-    let x20 = ic33 * x0;
-    let x21 = ic11 * x1;
-    let x22 = if11 + ig11_gyro;
-    let x23 = x0 * x22;
-    let x24 = x1 * x22;
-    let x25 = ie33 + if11 + ig11_gyro;
-    let x26 = ie31 * x0;
-    let x27 = ie33 * x0;
-    let x28 = ig11_lean * x8;
-    let x29 = ig31 * x8;
     let pr8 = mc * x5;
-    let x30 = pr8;
-    let x31 = d1 + d3 + l3;
-    let x32 = x1 * x9 + x0 * x31;
-    let x33 = d1 + d3;
-    let x34 = x1 * x33;
-    let x35 = d2 * x1 + x0 * x33;
+    let x17 = pr8;
+    let x18 = mf + mg_gyro;
     let pr4 = me * x10;
-    let x36 = pr4;
-    let pr9 = me * x32;
-    let x37 = pr9;
-    let x38 = ie11 * x1;
-    let x39 = x16 + x28;
-    let x40 = x29 + ig33 * x7;
-    let x41 = d3 - rf * x1;
+    let x19 = pr4;
+    let pr5 = d3 * x18;
+    let x20 = pr5 + x19;
+    let x21 = mc * x6;
+    let x22 = rr * md;
+    let x23 = ic33 * x0;
+    let x24 = ic11 * x1;
+    let x25 = if11 + ig11_gyro;
+    let x26 = x0 * x25;
+    let x27 = x1 * x25;
+    let x28 = ie33 + if11 + ig11_gyro;
+    let x29 = ie31 * x0;
+    let x30 = ie33 * x0;
+    let x31 = ig11_lean * x8;
+    let x32 = ig31 * x8;
+    let x33 = d1 + d3 + l3;
+    let x34 = x1 * x9 + x0 * x33;
+    let x35 = d1 + d3;
+    let x36 = x1 * x35;
+    let x37 = d2 * x1 + x0 * x35;
+    let pr9 = me * x34;
+    let x38 = pr9;
+    let x39 = ie11 * x1;
+    let x40 = x16 + x31;
+    let x41 = x32 + ig33 * x7;
+    let x42 = d3 - rf * x1;
     let pr2 = l6 * mg_lean;
     let pr11 = g * pr2;
-    let x42 = -pr11;
-    let pr5 = d3 * x19;
-    let x43 = pr5 + x36;
+    let x43 = -pr11;
     let x44 = l5 * x7 - d4 * x8 - l6 * x8;
-    let x45 = rr - x0 * x9 + x1 * x31;
-    let x46 = rr - x2 + x34;
+    let x45 = rr - x0 * x9 + x1 * x33;
+    let x46 = rr - x2 + x36;
     let x47 = rr - l5 * x8 - d4 * x7 - l6 * x7;
     let x48 = me * x45;
     let x49 = mg_lean * x47;
     let x50 = d4 + l6;
     let upright_1 = mc + md + me + mf + mg_gyro + mg_lean;
-    let pr10 = mf * x35;
-    let pr12 = mg_gyro * x35;
+    let upright_3 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11_gyro
+        + mc * x5.powi(2i32) - x1 * (x13 - x24) - x1 * (x29 - x39) + x8 * x40 + x7 * x41
+        - x0 * (x12 + x14 - x23 - x26 - x30) + me * x34.powi(2i32) + mf * x37.powi(2i32)
+        + mg_gyro * x37.powi(2i32) + mg_lean * x44.powi(2i32);
+    let pr10 = mf * x37;
+    let pr12 = mg_gyro * x37;
     let pr13 = mg_lean * x44;
-    let upright_4 = x30 + x37 + pr10 + pr12 + pr13;
-    let upright_5 = x17 + x18 + x48 + x49 + x19 * x46;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11_gyro
-        + mc * x5.powi(2i32) - x1 * (x13 - x21) - x1 * (x26 - x38) + x8 * x39 + x7 * x40
-        - x0 * (x12 + x14 - x20 - x23 - x27) + me * x32.powi(2i32) + mf * x35.powi(2i32)
-        + mg_gyro * x35.powi(2i32) + mg_lean * x44.powi(2i32);
-    let upright_7 = x6 * pr8 + x7 * x39 - x8 * x40 + x45 * pr9 + x46 * pr10 + x46 * pr12
-        + x47 * pr13 - x1 * (x12 + x14 - x20 - x27)
-        + x0 * (x13 - if11 * x1 - x1 * ig11_gyro - x21 + x24 + x26 - x38);
-    let upright_8 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x29)
-        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x23 + ie11 * x0)
-        + x1 * (x13 + ic33 * x1 + ie33 * x1 + x24 + x26) + me * x45.powi(2i32)
+    let upright_4 = x6 * pr8 + x7 * x40 - x8 * x41 + x45 * pr9 + x46 * pr10 + x46 * pr12
+        + x47 * pr13 - x1 * (x12 + x14 - x23 - x30)
+        + x0 * (x13 - if11 * x1 - x1 * ig11_gyro - x24 + x27 + x29 - x39);
+    let upright_5 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x32)
+        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x26 + ie11 * x0)
+        + x1 * (x13 + ic33 * x1 + ie33 * x1 + x27 + x29) + me * x45.powi(2i32)
         + mf * x46.powi(2i32) + mg_gyro * x46.powi(2i32) + mg_lean * x47.powi(2i32);
-    let upright_11 = if22 + ig22_gyro;
-    let upright_12 = -x35;
-    let upright_15 = rf + x2 - x34;
-    let upright_17 = -(rf - rr + x2 - x34);
-    let upright_18 = -upright_17;
+    let upright_8 = if22 + ig22_gyro;
+    let upright_9 = -(rf - rr + x2 - x36);
+    let upright_10 = -x37;
+    let upright_12 = -upright_9;
+    let upright_14 = rf + x2 - x36;
     let x51 = 1.0 / rf;
-    let upright_19 = x51;
-    let upright_20 = x35;
-    let upright_21 = 1.0 / upright_20;
-    let upright_22 = upright_18 * upright_21;
-    let upright_23 = x51;
-    let upright_24 = 1.0 / upright_12;
-    let x52 = upright_5 + upright_4 * upright_22;
-    let x53 = upright_7 + upright_6 * upright_22;
-    let x54 = upright_8 + upright_7 * upright_22 + upright_22 * x53;
-    let upright_25 = x54;
-    let i0 = 1.0 / upright_25;
-    let upright_26 = rr * upright_23;
-    let upright_27 = -rr;
-    let x55 = i0;
-    let upright_28 = x55;
-    let upright_29 = x43;
-    let upright_30 = -(x14 - x0 * x25 - x32 * pr4 - x35 * pr5);
-    let upright_31 = x1 * x25 + x26 + x46 * pr5 + x45 * pr4;
-    let upright_32 = x41;
-    let upright_33 = -upright_32;
-    let upright_34 = upright_21 * upright_33;
-    let x56 = upright_29 + upright_4 * upright_34;
-    let x57 = upright_30 + upright_6 * upright_34;
-    let upright_35 = upright_28
-        * (upright_31 + upright_7 * upright_34 + upright_22 * x57);
-    let upright_36 = -pr2;
-    let upright_37 = x16 + x28 - x44 * pr2;
-    let upright_38 = x15 - x29 - x47 * pr2;
-    let upright_39 = upright_28 * (upright_38 + upright_22 * upright_37);
-    let upright_40 = u6 * upright_26;
-    let x58 = u9 + upright_40;
-    let upright_41 = -(g
-        * (x30 + x37 + mg_lean * (x1 * (l5 * x4 + x3 * x50) + x0 * (l5 * x3 - x4 * x50))
-            + x19 * x35));
-    let upright_42 = u6 * upright_27;
-    let upright_43 = ig11_lean + l6.powi(2i32) * mg_lean;
-    let x59 = id22 + upright_1 * upright_27.powi(2i32)
-        + upright_11 * upright_26.powi(2i32);
-    let upright_44 = x59;
-    let upright_45 = 1.0 / upright_44;
-    let upright_46 = ie33 + if11 + ig11_gyro + me * x10.powi(2i32) + d3.powi(2i32) * x19;
-    let x60 = upright_30 * upright_34;
-    let x61 = upright_34 * x57;
-    let upright_47 = upright_46 + x60 + x61 - upright_25 * upright_35.powi(2i32);
-    let i1 = 1.0 / upright_47;
-    let x62 = i1;
-    let upright_48 = x62;
-    let upright_49 = upright_48
-        * (upright_34 * upright_37 - upright_25 * upright_35 * upright_39);
-    let upright_50 = ig22_gyro * upright_26 * upright_45;
-    let upright_51 = ig22_gyro - upright_44 * upright_50.powi(2i32);
-    let upright_53 = upright_43 - upright_25 * upright_39.powi(2i32)
-        - upright_47 * upright_49.powi(2i32);
-    let i2 = 1.0 / upright_53;
-    let upright_58 = -(rf - rr - d1 * x1 + x2 - x11);
-    let upright_66 = -(upright_24 * upright_58);
-    let upright_68 = x41;
-    let upright_73 = -(upright_24 * upright_68);
-    let upright_75 = g * (x17 + x18 + x48 + mf * x46 + mg_gyro * x46 + x49);
-    let upright_76 = upright_75 + upright_41 * upright_66;
-    let upright_81 = x42;
-    let upright_82 = g * x43;
-    let upright_83 = upright_82 + upright_41 * upright_73 - upright_35 * upright_76;
-    let upright_84 = upright_81 - upright_39 * upright_76 - upright_49 * upright_83;
+    let upright_16 = x51;
+    let upright_17 = x37;
+    let upright_18 = 1.0 / upright_17;
+    let upright_19 = upright_12 * upright_18;
+    let upright_20 = x51;
+    let upright_21 = 1.0 / upright_10;
+    let x52 = upright_4 + upright_3 * upright_19;
+    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x52;
+    let i0 = 1.0 / upright_22;
+    let upright_23 = rr * upright_20;
+    let upright_24 = -rr;
+    let x53 = i0;
+    let upright_25 = x53;
+    let upright_26 = -(x14 - x0 * x28 - x34 * pr4 - x37 * pr5);
+    let upright_27 = x1 * x28 + x29 + x46 * pr5 + x45 * pr4;
+    let upright_28 = x42;
+    let upright_29 = -upright_28;
+    let upright_30 = upright_18 * upright_29;
+    let x54 = upright_26 + upright_3 * upright_30;
+    let upright_31 = upright_25
+        * (upright_27 + upright_4 * upright_30 + upright_19 * x54);
+    let upright_32 = x16 + x31 - x44 * pr2;
+    let upright_33 = x15 - x32 - x47 * pr2;
+    let upright_34 = upright_25 * (upright_33 + upright_19 * upright_32);
+    let upright_35 = x17 + x38 + pr10 + pr12 + pr13;
+    let upright_36 = x21 + x22 + x48 + x49 + x18 * x46;
+    let upright_37 = u6 * upright_23;
+    let x55 = u9 + upright_37;
+    let upright_38 = -(g
+        * (x17 + x38 + mg_lean * (x1 * (l5 * x4 + x3 * x50) + x0 * (l5 * x3 - x4 * x50))
+            + x18 * x37));
+    let upright_39 = u6 * upright_24;
+    let upright_40 = ig11_lean + l6.powi(2i32) * mg_lean;
+    let upright_41 = id22 + upright_1 * upright_24.powi(2i32)
+        + upright_8 * upright_23.powi(2i32);
+    let upright_42 = 1.0 / upright_41;
+    let upright_43 = ie33 + if11 + ig11_gyro + me * x10.powi(2i32) + d3.powi(2i32) * x18;
+    let upright_44 = upright_43 + upright_26 * upright_30 + upright_30 * x54;
+    let upright_45 = upright_44 - upright_22 * upright_31.powi(2i32);
+    let i1 = 1.0 / upright_45;
+    let x56 = i1;
+    let upright_46 = x56;
+    let upright_47 = upright_46
+        * (upright_30 * upright_32 - upright_22 * upright_31 * upright_34);
+    let upright_48 = ig22_gyro * upright_23 * upright_42;
+    let upright_49 = ig22_gyro - upright_41 * upright_48.powi(2i32);
+    let upright_51 = upright_40 - upright_22 * upright_34.powi(2i32)
+        - upright_45 * upright_47.powi(2i32);
+    let i2 = 1.0 / upright_51;
+    let upright_52 = -pr2;
+    let upright_53 = x20;
+    let upright_57 = -(rf - rr - d1 * x1 + x2 - x11);
+    let upright_65 = -(upright_21 * upright_57);
+    let upright_67 = x42;
+    let upright_72 = -(upright_21 * upright_67);
+    let upright_75 = g * (x21 + x22 + x48 + mf * x46 + mg_gyro * x46 + x49);
+    let upright_76 = upright_75 + upright_38 * upright_65;
+    let upright_81 = x43;
+    let upright_82 = g * x20;
+    let upright_83 = upright_82 + upright_38 * upright_72 - upright_31 * upright_76;
+    let upright_84 = upright_81 - upright_34 * upright_76 - upright_47 * upright_83;
     let upright_85 = upright_84 * i2;
-    let upright_86 = upright_83 * i1 - upright_49 * upright_85;
-    let upright_87 = upright_76 * i0 - upright_39 * upright_85 - upright_35 * upright_86;
-    let upright_93 = x41;
+    let upright_86 = upright_83 * i1 - upright_47 * upright_85;
+    let upright_87 = upright_76 * i0 - upright_34 * upright_85 - upright_31 * upright_86;
+    let upright_93 = x42;
     let pr7 = rf * x0;
     let upright_97 = pr7;
-    let upright_98 = upright_19 * upright_97;
-    let upright_101 = -(upright_24 * upright_93);
+    let upright_98 = upright_16 * upright_97;
+    let upright_101 = -(upright_21 * upright_93);
     let upright_102 = -(rr * upright_98);
-    let upright_103 = upright_21 * upright_102;
+    let upright_103 = upright_18 * upright_102;
     let upright_107 = x11 - rf * x1.powi(2i32);
-    let upright_113 = -(upright_24 * upright_107);
+    let upright_113 = -(upright_21 * upright_107);
     let upright_117 = u6 * upright_103;
-    let pr0 = if22 * upright_40;
-    let x63 = x1 * pr0;
-    let pr1 = ig22_gyro * x58;
-    let x64 = x1 * pr1;
+    let pr0 = if22 * upright_37;
+    let x57 = x1 * pr0;
+    let pr1 = ig22_gyro * x55;
+    let x58 = x1 * pr1;
     let pr3 = u6 * id22;
-    let x65 = x1 * pr3 + x63 + x64;
-    let x66 = x0 * x65;
-    let x67 = x0 * pr0;
-    let x68 = x0 * pr1;
+    let x59 = x1 * pr3 + x57 + x58;
+    let x60 = x0 * x59;
+    let x61 = x0 * pr0;
+    let x62 = x0 * pr1;
     let pr6 = x0 * x1;
-    let x69 = x66 - pr3 * pr6 - pr0 * pr6 - pr1 * pr6;
-    let upright_118 = upright_117 * x69;
-    let x70 = x0 * pr3 + x67 + x68;
-    let x71 = x0 * x70;
-    let x72 = x1 * x65 + x71;
-    let upright_119 = upright_117 * x72 + g * (x36 + d3 * mf + d3 * mg_gyro);
-    let x73 = -(upright_42 * upright_117);
-    let upright_120 = x73;
-    let upright_121 = -upright_120;
-    let upright_122 = x73;
-    let upright_123 = -upright_122;
-    let upright_124 = -(upright_121 - upright_123);
-    let upright_125 = upright_21 * upright_124;
-    let upright_126 = upright_22 * upright_118 + upright_119 + upright_41 * upright_101
-        - x53 * upright_125 - x52 * upright_121;
-    let x74 = x63 + x64;
-    let upright_131 = upright_117 * x74 + g * (d3 * (mf * x1 + x1 * mg_gyro) + x1 * pr4);
-    let upright_132 = upright_34 * upright_118 + upright_131 + upright_41 * upright_113
-        - x57 * upright_125 - x56 * upright_121 - upright_35 * upright_126;
-    let upright_133 = -(upright_37 * upright_125 + upright_36 * upright_121
-        + upright_39 * upright_126 + upright_49 * upright_132);
+    let x63 = x60 - pr3 * pr6 - pr0 * pr6 - pr1 * pr6;
+    let upright_118 = upright_117 * x63;
+    let x64 = x0 * pr3 + x61 + x62;
+    let x65 = x0 * x64;
+    let x66 = x1 * x59 + x65;
+    let upright_119 = upright_117 * x66 + g * (x19 + d3 * mf + d3 * mg_gyro);
+    let x67 = -(upright_39 * upright_117);
+    let upright_120 = x67;
+    let upright_121 = x67;
+    let upright_122 = -upright_121;
+    let upright_123 = upright_120 + upright_122;
+    let upright_124 = upright_18 * upright_123;
+    let upright_125 = -upright_120;
+    let x68 = upright_36 + upright_19 * upright_35;
+    let upright_126 = upright_19 * upright_118 + upright_119 + upright_38 * upright_101
+        - x52 * upright_124 - upright_125 * x68;
+    let x69 = x57 + x58;
+    let upright_131 = upright_117 * x69 + g * (d3 * (mf * x1 + x1 * mg_gyro) + x1 * pr4);
+    let x70 = upright_53 + upright_30 * upright_35;
+    let upright_132 = upright_30 * upright_118 + upright_131 + upright_38 * upright_113
+        - x54 * upright_124 - upright_125 * x70 - upright_31 * upright_126;
+    let upright_133 = -(upright_32 * upright_124 + upright_52 * upright_125
+        + upright_34 * upright_126 + upright_47 * upright_132);
     let upright_134 = upright_133 * i2;
-    let upright_135 = upright_132 * i1 - upright_49 * upright_134;
-    let upright_136 = upright_126 * i0 - upright_39 * upright_134
-        - upright_35 * upright_135;
-    let upright_143 = x42;
+    let upright_135 = upright_132 * i1 - upright_47 * upright_134;
+    let upright_136 = upright_126 * i0 - upright_34 * upright_134
+        - upright_31 * upright_135;
+    let upright_143 = x43;
     let upright_148 = -(k9 + x7 * pr11);
-    let upright_149 = -(upright_35 * upright_143);
-    let upright_150 = upright_148 - upright_39 * upright_143 - upright_49 * upright_149;
+    let upright_149 = -(upright_31 * upright_143);
+    let upright_150 = upright_148 - upright_34 * upright_143 - upright_47 * upright_149;
     let upright_151 = upright_150 * i2;
-    let upright_152 = upright_149 * i1 - upright_49 * upright_151;
-    let upright_153 = upright_143 * i0 - upright_39 * upright_151
-        - upright_35 * upright_152;
-    let upright_154 = -(x71 - upright_22 * x69 + x1.powi(2i32) * pr3
+    let upright_152 = upright_149 * i1 - upright_47 * upright_151;
+    let upright_153 = upright_143 * i0 - upright_34 * upright_151
+        - upright_31 * upright_152;
+    let upright_154 = -(x65 - upright_19 * x63 + x1.powi(2i32) * pr3
         + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_155 = x66 + upright_22 * x72 - x1 * x70;
-    let x75 = -(upright_22 * upright_42);
-    let upright_156 = x75;
-    let upright_157 = -upright_156;
-    let upright_158 = x75;
-    let upright_159 = -upright_158;
-    let upright_160 = -(upright_157 - upright_159);
-    let upright_161 = upright_21 * upright_160;
-    let upright_162 = upright_22 * upright_154 + upright_155 - x53 * upright_161
-        - x52 * upright_157;
-    let upright_163 = -(x67 + x68 - upright_22 * x74);
-    let upright_164 = upright_34 * upright_154 + upright_163 - x57 * upright_161
-        - x56 * upright_157 - upright_35 * upright_162;
-    let upright_165 = -(upright_37 * upright_161 + upright_36 * upright_157
-        + upright_39 * upright_162 + upright_49 * upright_164);
+    let upright_155 = x60 + upright_19 * x66 - x1 * x64;
+    let x71 = -(upright_19 * upright_39);
+    let upright_156 = x71;
+    let upright_157 = x71;
+    let upright_158 = -upright_157;
+    let upright_159 = upright_156 + upright_158;
+    let upright_160 = upright_18 * upright_159;
+    let upright_161 = -upright_156;
+    let upright_162 = upright_19 * upright_154 + upright_155 - x52 * upright_160
+        - x68 * upright_161;
+    let upright_163 = -(x61 + x62 - upright_19 * x69);
+    let upright_164 = upright_30 * upright_154 + upright_163 - x54 * upright_160
+        - x70 * upright_161 - upright_31 * upright_162;
+    let upright_165 = -(upright_32 * upright_160 + upright_52 * upright_161
+        + upright_34 * upright_162 + upright_47 * upright_164);
     let upright_166 = upright_165 * i2;
-    let upright_167 = upright_164 * i1 - upright_49 * upright_166;
-    let upright_168 = upright_162 * i0 - upright_39 * upright_166
-        - upright_35 * upright_167;
-    let upright_169 = -(x63 + x64 - upright_34 * x69);
-    let upright_170 = upright_34 * x72 + x0 * (pr0 + pr1);
-    let pr14 = upright_34 * upright_42;
+    let upright_167 = upright_164 * i1 - upright_47 * upright_166;
+    let upright_168 = upright_162 * i0 - upright_34 * upright_166
+        - upright_31 * upright_167;
+    let upright_169 = -(x57 + x58 - upright_30 * x63);
+    let upright_170 = upright_30 * x66 + x0 * (pr0 + pr1);
+    let pr14 = upright_30 * upright_39;
     let upright_171 = -pr14;
-    let upright_172 = -upright_171;
-    let upright_173 = -(pr14 - upright_40 * pr7);
-    let upright_174 = -upright_173;
-    let upright_175 = -(upright_172 - upright_174);
-    let upright_176 = upright_21 * upright_175;
-    let upright_177 = upright_22 * upright_169 + upright_170 - x53 * upright_176
-        - x52 * upright_172;
-    let upright_178 = upright_34 * x74;
-    let upright_179 = upright_34 * upright_169 + upright_178 - x57 * upright_176
-        - x56 * upright_172 - upright_35 * upright_177;
-    let upright_180 = -(upright_37 * upright_176 + upright_36 * upright_172
-        + upright_39 * upright_177 + upright_49 * upright_179);
+    let upright_172 = -(pr14 - upright_37 * pr7);
+    let upright_173 = -upright_172;
+    let upright_174 = upright_171 + upright_173;
+    let upright_175 = upright_18 * upright_174;
+    let upright_176 = -upright_171;
+    let upright_177 = upright_19 * upright_169 + upright_170 - x52 * upright_175
+        - x68 * upright_176;
+    let upright_178 = upright_30 * x69;
+    let upright_179 = upright_30 * upright_169 + upright_178 - x54 * upright_175
+        - x70 * upright_176 - upright_31 * upright_177;
+    let upright_180 = -(upright_32 * upright_175 + upright_52 * upright_176
+        + upright_34 * upright_177 + upright_47 * upright_179);
     let upright_181 = upright_180 * i2;
-    let upright_182 = upright_179 * i1 - upright_49 * upright_181;
-    let upright_183 = upright_177 * i0 - upright_39 * upright_181
-        - upright_35 * upright_182;
+    let upright_182 = upright_179 * i1 - upright_47 * upright_181;
+    let upright_183 = upright_177 * i0 - upright_34 * upright_181
+        - upright_31 * upright_182;
     let upright_184 = -c9;
     let upright_185 = upright_184 * i2;
-    let upright_186 = -(upright_49 * upright_185);
-    let upright_187 = -(upright_39 * upright_185 + upright_35 * upright_186);
-    let upright_188 = -upright_35;
-    let upright_189 = -(upright_39 + upright_49 * upright_188);
+    let upright_186 = -(upright_47 * upright_185);
+    let upright_187 = -(upright_34 * upright_185 + upright_31 * upright_186);
+    let upright_188 = -upright_31;
+    let upright_189 = -(upright_34 + upright_47 * upright_188);
     let upright_190 = upright_189 * i2;
-    let upright_191 = upright_188 * i1 - upright_49 * upright_190;
-    let upright_192 = x55 - upright_39 * upright_190 - upright_35 * upright_191;
-    let upright_193 = -upright_49;
+    let upright_191 = upright_188 * i1 - upright_47 * upright_190;
+    let upright_192 = x53 - upright_34 * upright_190 - upright_31 * upright_191;
+    let upright_193 = -upright_47;
     let upright_194 = upright_193 * i2;
-    let upright_195 = x62 - upright_49 * upright_194;
-    let upright_196 = -(upright_39 * upright_194 + upright_35 * upright_195);
+    let upright_195 = x56 - upright_47 * upright_194;
+    let upright_196 = -(upright_34 * upright_194 + upright_31 * upright_195);
     let upright_197 = i2;
-    let upright_198 = -(upright_49 * upright_197);
-    let upright_199 = -(upright_39 * upright_197 + upright_35 * upright_198);
+    let upright_198 = -(upright_47 * upright_197);
+    let upright_199 = -(upright_34 * upright_197 + upright_31 * upright_198);
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 0.0;
@@ -9554,71 +9416,20 @@ pub fn upright_linear(
     b_r[15usize] = upright_190;
     b_r[16usize] = upright_194;
     b_r[17usize] = upright_197;
-    pivots[0usize] = upright_12;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_20;
-    pivots[5usize] = upright_25;
-    pivots[6usize] = upright_44;
-    pivots[7usize] = upright_47;
-    pivots[8usize] = upright_51;
-    pivots[9usize] = upright_53;
-    pivots[10usize] = x54;
-    pivots[11usize] = x59;
-    pivots[12usize] = upright_46 + x60 + x61;
-    pivots[13usize] = ig22_gyro;
-    pivots[14usize] = upright_43;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_12;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 1.0;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = 0.0;
-    b[14usize] = rr;
-    b[15usize] = rr;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 1.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 1.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = 0.0;
-    b[34usize] = upright_15;
-    b[35usize] = 0.0;
-    b[36usize] = 0.0;
-    b[37usize] = rf;
-    b[38usize] = 0.0;
-    b[39usize] = 0.0;
-    b[40usize] = 0.0;
-    b[41usize] = 1.0;
-    b[42usize] = upright_20;
-    b[43usize] = upright_17;
-    b[44usize] = 0.0;
-    b[45usize] = 0.0;
-    b[46usize] = upright_32;
-    b[47usize] = 0.0;
-    b[48usize] = 0.0;
-    b[49usize] = 0.0;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_14]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_17,
+            [1.0, upright_9, upright_28],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_22, upright_41, upright_45, upright_49, upright_51],
+            [upright_22, upright_41, upright_44, ig22_gyro, upright_40],
+        ),
+    ])
 }
 /// The `gyro+lean` model: The Whipple bicycle with a flywheel spinning in the front wheel, the GyroBike; and the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -9820,21 +9631,14 @@ impl Model for GyroLean {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 15usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -9902,21 +9706,14 @@ impl Model for GyroLean {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 15usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

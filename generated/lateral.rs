@@ -399,8 +399,8 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1197usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 2002usize),
-        ("upright_linear", 390usize),
+        ("state_accelerations", 1988usize),
+        ("upright_linear", 388usize),
     ],
     components: &["whipple", "lateral"],
     roles: Roles {
@@ -860,74 +860,74 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x42 = -(if22 * pr5);
     let x43 = if22 * x6;
     let x44 = mc + md + me + mf;
-    let x45 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x45 = x23 * pr4 - x23 * pr24;
+    let x46 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
     let pr25 = x6 * x23;
-    let x46 = d1 + pr25;
-    let x47 = x5 * x22 + x4 * x46;
-    let x48 = x12 + x3 * (rr + x13 - x14);
+    let x47 = d1 + pr25;
+    let x48 = x5 * x22 + x4 * x47;
+    let x49 = x12 + x3 * (rr + x13 - x14);
     let pr2 = x0 * x3;
     let pr8 = rr * md;
-    let x49 = -(pr2 * pr8 + mc * (x1 * x15 + x19 * pr2) + me * (x0 * x45 + x1 * x47)
-        + mf * (x0 * x48 + x1 * x28));
-    let x50 = x5 * x46;
-    let x51 = rr - x24 + x50;
-    let pr19 = x2 * x51;
-    let x52 = x23 * pr0 - pr19;
-    let x53 = rr - x14 + x26;
+    let x50 = -(pr2 * pr8 + mc * (x1 * x15 + x19 * pr2) + me * (x0 * x46 + x1 * x48)
+        + mf * (x0 * x49 + x1 * x28));
+    let x51 = x5 * x47;
+    let x52 = rr - x24 + x51;
+    let pr19 = x2 * x52;
+    let x53 = x23 * pr0 - pr19;
+    let x54 = rr - x14 + x26;
     let pr12 = d3 * pr0;
-    let pr20 = x2 * x53;
-    let x54 = pr12 - pr20;
+    let pr20 = x2 * x54;
+    let x55 = pr12 - pr20;
     let pr13 = mc * x19;
-    let x55 = pr13 + pr8;
-    let pr15 = me * x52;
-    let pr16 = mf * x54;
-    let pr21 = x2 * x55;
-    let x56 = x1 * pr15 + x1 * pr16 - x1 * pr21;
-    let x57 = x24 - x50;
+    let x56 = pr13 + pr8;
+    let pr15 = me * x53;
+    let pr16 = mf * x55;
+    let pr21 = x2 * x56;
+    let x57 = x1 * pr15 + x1 * pr16 - x1 * pr21;
+    let x58 = x24 - x51;
     let pr3 = x1 * x3;
-    let x58 = mc * (x0 * x18 - x15 * pr3) + mf * (x0 * x27 - x28 * pr3)
-        + me * (x0 * x57 - x47 * pr3);
-    let x59 = x23 * pr24 - x23 * pr4;
+    let x59 = mc * (x0 * x18 - x15 * pr3) + mf * (x0 * x27 - x28 * pr3)
+        + me * (x0 * x58 - x48 * pr3);
     let pr17 = x0 * pr5;
     let pr1 = d3 * mf;
-    let x60 = -(me * (x23 * pr17 - x1 * x59) + (pr17 + x1 * x10) * pr1);
-    let x61 = -(pr3 * pr8 - mc * (x0 * x15 - x19 * pr3) - me * (x0 * x47 - x1 * x45)
-        - mf * (x0 * x28 - x1 * x48));
+    let x60 = -(me * (x23 * pr17 + x1 * x45) + (pr17 + x1 * x10) * pr1);
+    let x61 = -(pr3 * pr8 - mc * (x0 * x15 - x19 * pr3) - me * (x0 * x48 - x1 * x46)
+        - mf * (x0 * x28 - x1 * x49));
     let x62 = x0 * pr21 - x0 * pr15 - x0 * pr16;
     let x63 = mc * (x1 * x18 + x15 * pr2) + mf * (x1 * x27 + x28 * pr2)
-        + me * (x1 * x57 + x47 * pr2);
+        + me * (x1 * x58 + x48 * pr2);
     let pr18 = x1 * pr5;
-    let x64 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 + x0 * x59);
-    let x65 = x47.powi(2i32);
+    let x64 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 - x0 * x45);
+    let x65 = x48.powi(2i32);
     let x66 = x2 * (x30 - ic33 * x4);
     let x67 = x31 - ic11 * x5;
     let x68 = ie22 * x11 + x41;
-    let pr6 = x23 * x47;
+    let pr6 = x23 * x48;
     let x69 = x2 * x15 * pr13
         + x4 * (x2 * x67 + if11 * (pr9 + x6 * x9) + x6 * x35 - x7 * x68)
-        + x5 * (x36 + x37 - x66) + me * (x47 * pr19 - pr0 * pr6)
+        + x5 * (x36 + x37 - x66) + me * (x48 * pr19 - pr0 * pr6)
         + mf * (x28 * pr20 - x28 * pr12);
     let x70 = x3 * (ic22 + id22) + x6 * x68 + x7 * (x33 + x34 + if11 * x9)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x47.powi(2i32) - x45 * x57)
-        + mf * (x3 * x28.powi(2i32) - x27 * x48);
+        + me * (x3 * x48.powi(2i32) - x46 * x58)
+        + mf * (x3 * x28.powi(2i32) - x27 * x49);
     let x71 = ie33 + if11;
     let pr22 = x4 * x23;
-    let x72 = x36 + x71 * pr7 + me * (x7 * (x45 * pr22 - pr6 * pr10) + pr4 * pr6)
-        + (x7 * (x4 * x48 - x28 * pr10) + x28 * pr4) * pr1;
+    let x72 = x36 + x71 * pr7 + me * (x7 * (x46 * pr22 - pr6 * pr10) + pr4 * pr6)
+        + (x7 * (x4 * x49 - x28 * pr10) + x28 * pr4) * pr1;
     let x73 = ie22 + if22;
     let pr14 = me * x7;
     let x74 = x7 * (x38 + x39 - x28 * pr1 - (ie22 - if11 + if22) * pr11) - pr6 * pr14;
     let pr23 = x5 * x7.powi(2i32);
-    let x75 = x40 + x5 * x71 + me * (x51 * pr25 + x23.powi(2i32) * pr23)
-        + (d3 * pr23 + x6 * x53) * pr1;
-    let x76 = ie31 * x7 - (x57 * pr22 + x5 * pr6) * pr14
+    let x75 = x40 + x5 * x71 + me * (x52 * pr25 + x23.powi(2i32) * pr23)
+        + (d3 * pr23 + x6 * x54) * pr1;
+    let x76 = ie31 * x7 - (x58 * pr22 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr1;
     m[0usize] = x44;
     m[1usize] = 0.0;
-    m[2usize] = x49;
-    m[3usize] = x56;
-    m[4usize] = x58;
+    m[2usize] = x50;
+    m[3usize] = x57;
+    m[4usize] = x59;
     m[5usize] = 0.0;
     m[6usize] = x60;
     m[7usize] = 0.0;
@@ -939,20 +939,20 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     m[13usize] = 0.0;
     m[14usize] = x64;
     m[15usize] = 0.0;
-    m[16usize] = x49;
+    m[16usize] = x50;
     m[17usize] = x61;
     m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2 * (x4 * (x36 + x37 + if11 * pr7 - x66) - x67 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x45.powi(2i32) + x65)
-        + mf * (x29 + x48.powi(2i32));
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x65)
+        + mf * (x29 + x49.powi(2i32));
     m[19usize] = x69;
     m[20usize] = x70;
     m[21usize] = x32;
     m[22usize] = x72;
     m[23usize] = x41;
-    m[24usize] = x56;
+    m[24usize] = x57;
     m[25usize] = x62;
     m[26usize] = x69;
     m[27usize] = id11 + mc * x19.powi(2i32) + x21
@@ -960,19 +960,19 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
             * (ic11 * x4 + x30 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x73)
                 + x6 * (x38 + x39))
         + x5 * (x31 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x51.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x53.powi(2i32));
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x52.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x54.powi(2i32));
     m[28usize] = x74;
     m[29usize] = 0.0;
     m[30usize] = x75;
     m[31usize] = x42;
-    m[32usize] = x58;
+    m[32usize] = x59;
     m[33usize] = x63;
     m[34usize] = x70;
     m[35usize] = x74;
     m[36usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * (x27.powi(2i32) + x29)
         + x6.powi(2i32) * x73 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x65 + x57.powi(2i32));
+        + me * (x65 + x58.powi(2i32));
     m[37usize] = id22;
     m[38usize] = x76;
     m[39usize] = x43;
@@ -1738,75 +1738,75 @@ pub fn state_terms(
     let x115 = if22 * x7;
     let x116 = rr - x5 * d5 + x6 * d4;
     let x117 = mc + md + me + mf;
-    let x118 = x16 + x39 + x4 * (rr + x17 - x45);
+    let pr2 = x8 * x44;
+    let x118 = x44 * pr4 - pr2 * pr10;
+    let x119 = x16 + x39 + x4 * (rr + x17 - x45);
     let pr19 = x7 * x44;
-    let x119 = d1 + pr19;
-    let x120 = x6 * x43 + x5 * x119;
-    let x121 = rr + x17 - x18;
-    let x122 = x4 * x121;
-    let x123 = x16 + x122;
+    let x120 = d1 + pr19;
+    let x121 = x6 * x43 + x5 * x120;
+    let x122 = rr + x17 - x18;
+    let x123 = x4 * x122;
+    let x124 = x16 + x123;
     let pr7 = x0 * x4;
     let pr20 = rr * md;
-    let x124 = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7) + me * (x0 * x118 + x1 * x120)
-        + mf * (x0 * x123 + x1 * x53));
-    let x125 = x6 * x119;
-    let x126 = rr - x45 + x125;
-    let pr2 = x8 * x44;
-    let x127 = x4 * pr2 - x3 * x126;
-    let x128 = rr - x18 + x50;
-    let x129 = x4 * pr3 - x3 * x128;
+    let x125 = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7) + me * (x0 * x119 + x1 * x121)
+        + mf * (x0 * x124 + x1 * x53));
+    let x126 = x6 * x120;
+    let x127 = rr - x45 + x126;
+    let x128 = x4 * pr2 - x3 * x127;
+    let x129 = rr - x18 + x50;
+    let x130 = x4 * pr3 - x3 * x129;
     let pr29 = mc * x34;
-    let x130 = pr29 + pr20;
-    let pr49 = me * x127;
-    let pr50 = mf * x129;
-    let x131 = x1 * pr49 + x1 * pr50 - x1 * x3 * x130;
-    let x132 = x45 - x125;
+    let x131 = pr29 + pr20;
+    let pr49 = me * x128;
+    let pr50 = mf * x130;
+    let x132 = x1 * pr49 + x1 * pr50 - x1 * x3 * x131;
+    let x133 = x45 - x126;
     let pr8 = x1 * x4;
-    let x133 = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
-        + me * (x0 * x132 - x120 * pr8);
-    let x134 = pr2 * pr10 - x44 * pr4;
+    let x134 = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
+        + me * (x0 * x133 - x121 * pr8);
     let pr16 = d3 * mf;
-    let x135 = -(me * (x0 * x5 * pr2 - x1 * x134) + (x0 * pr11 + x1 * x11) * pr16);
-    let x136 = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8) - me * (x0 * x120 - x1 * x118)
-        - mf * (x0 * x53 - x1 * x123));
+    let x135 = -(me * (x0 * x5 * pr2 + x1 * x118) + (x0 * pr11 + x1 * x11) * pr16);
+    let x136 = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8) - me * (x0 * x121 - x1 * x119)
+        - mf * (x0 * x53 - x1 * x124));
     let pr55 = x0 * x3;
-    let x137 = x130 * pr55 - x0 * pr49 - x0 * pr50;
+    let x137 = x131 * pr55 - x0 * pr49 - x0 * pr50;
     let x138 = mc * (x1 * x33 + x30 * pr7) + mf * (x1 * x51 + x53 * pr7)
-        + me * (x1 * x132 + x120 * pr7);
+        + me * (x1 * x133 + x121 * pr7);
     let pr56 = x1 * x5;
-    let x139 = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 + x0 * x134);
-    let x140 = x120.powi(2i32);
+    let x139 = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 - x0 * x118);
+    let x140 = x121.powi(2i32);
     let x141 = x3 * (x70 - ic33 * x5);
     let x142 = x71 - ic11 * x6;
     let x143 = ie22 * x12 + x113;
     let pr31 = x3 * x30;
     let pr57 = x3 * x6;
-    let pr33 = x3 * x120;
-    let pr62 = x4 * x120;
+    let pr33 = x3 * x121;
+    let pr62 = x4 * x121;
     let pr32 = x3 * x53;
     let pr61 = x4 * x53;
     let x144 = pr29 * pr31
         + x5 * (x3 * x142 + if11 * (pr57 + x7 * x10) + x7 * x101 - x8 * x143)
-        + x6 * (x102 + x103 - x141) + me * (x126 * pr33 - pr2 * pr62)
-        + mf * (x128 * pr32 - pr3 * pr61);
+        + x6 * (x102 + x103 - x141) + me * (x127 * pr33 - pr2 * pr62)
+        + mf * (x129 * pr32 - pr3 * pr61);
     let x145 = ic22 + id22;
     let pr60 = x4 * x33;
     let x146 = x4 * x145 + x7 * x143 + x8 * (x99 + x100 + if11 * x10)
         + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x120.powi(2i32) - x118 * x132)
-        + mf * (x4 * x53.powi(2i32) - x51 * x123);
+        + me * (x4 * x121.powi(2i32) - x119 * x133)
+        + mf * (x4 * x53.powi(2i32) - x51 * x124);
     let x147 = ie33 + if11;
     let pr34 = x5 * x44;
-    let pr36 = x44 * x120;
-    let x148 = x102 + x147 * pr21 + me * (x8 * (x118 * pr34 - pr10 * pr36) + pr4 * pr36)
-        + (x8 * (x5 * x123 - x53 * pr10) + x53 * pr4) * pr16;
+    let pr36 = x44 * x121;
+    let x148 = x102 + x147 * pr21 + me * (x8 * (x119 * pr34 - pr10 * pr36) + pr4 * pr36)
+        + (x8 * (x5 * x124 - x53 * pr10) + x53 * pr4) * pr16;
     let x149 = ie22 + if22;
     let x150 = x8 * (x104 + x105 - x53 * pr16 - (ie22 - if11 + if22) * pr18)
-        - me * x120 * pr2;
+        - me * x121 * pr2;
     let pr65 = x6 * x8.powi(2i32);
-    let x151 = x106 + x6 * x147 + me * (x126 * pr19 + x44.powi(2i32) * pr65)
-        + (d3 * pr65 + x7 * x128) * pr16;
-    let x152 = ie31 * x8 - me * x8 * (x132 * pr34 + x6 * pr36)
+    let x151 = x106 + x6 * x147 + me * (x127 * pr19 + x44.powi(2i32) * pr65)
+        + (d3 * pr65 + x7 * x129) * pr16;
+    let x152 = ie31 * x8 - me * x8 * (x133 * pr34 + x6 * pr36)
         - mf * (x5 * x51 + x6 * x53) * pr3;
     let pr28 = rr * x4;
     let x153 = u3 * (pr28 - pr60) - 2.0 * (u5 * x33);
@@ -1824,10 +1824,10 @@ pub fn state_terms(
     let x160 = pr25 + u7 * x44;
     let x161 = u5 * x51;
     let pr42 = u7 * l3;
-    let x162 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x122)
-        - x43 * pr0 + x119 * pr1 + x160 * pr11 - x161;
+    let x162 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x123)
+        - x43 * pr0 + x120 * pr1 + x160 * pr11 - x161;
     let x163 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x164 = u5.powi(2i32) * x119 + u7.powi(2i32) * pr19;
+    let x164 = u5.powi(2i32) * x120 + u7.powi(2i32) * pr19;
     let x165 = u4 * (u4 * x159 + 2.0 * (u7 * pr19)) + x6 * x164 + x162 * pr13
         - x163 * pr0;
     let x166 = u7 * x6;
@@ -1839,8 +1839,8 @@ pub fn state_terms(
     let x172 = x171 * pr4;
     let x173 = x170 + x172;
     let x174 = x43 * pr1;
-    let x175 = x119 * pr0;
-    let x176 = x121 * pr14;
+    let x175 = x120 * pr0;
+    let x176 = x122 * pr14;
     let x177 = (x14 + x15) * pr24;
     let x178 = d3 * x173;
     let pr23 = u4 * x4;
@@ -1856,15 +1856,15 @@ pub fn state_terms(
             * (pr42 * pr64 + u4 * pr2 - x174 - x175 - u5 * (x37 + x38) - x180
                 + x160 * pr64);
     let x182 = x4 * x165 + x3 * x181;
-    let x183 = x25 - 2.0 * x26 + x161 - u3 * x123 - x49 * pr1;
+    let x183 = x25 - 2.0 * x26 + x161 - u3 * x124 - x49 * pr1;
     let x184 = x42 - 2.0 * x48;
     let pr45 = u7.powi(2i32) * d3;
     let x185 = x7 * pr45 + u5.powi(2i32) * x49;
-    let x186 = u4 * (2.0 * x47 + u4 * x128) + x6 * x185 - x183 * pr13 - x184 * pr0;
+    let x186 = u4 * (2.0 * x47 + u4 * x129) + x6 * x185 - x183 * pr13 - x184 * pr0;
     let x187 = x49 * pr0;
     let x188 = x5 * x185 + x184 * pr1
         - u3
-            * (pr3 * pr23 - x176 - x177 - u3 * x53 - x128 * pr14 - x4 * (x46 + x187)
+            * (pr3 * pr23 - x176 - x177 - u3 * x53 - x129 * pr14 - x4 * (x46 + x187)
                 - d3 * (x170 + x172 + pr44));
     let x189 = u4 + 2.0 * x166;
     let x190 = u7.powi(2i32) * pr3 - u4 * (x46 + x180 + x187 - x189 * pr3) - x183 * pr5;
@@ -1944,9 +1944,9 @@ pub fn state_terms(
     let x249 = x27 * pr0;
     m[0usize] = x117;
     m[1usize] = 0.0;
-    m[2usize] = x124;
-    m[3usize] = x131;
-    m[4usize] = x133;
+    m[2usize] = x125;
+    m[3usize] = x132;
+    m[4usize] = x134;
     m[5usize] = 0.0;
     m[6usize] = x135;
     m[7usize] = 0.0;
@@ -1958,20 +1958,20 @@ pub fn state_terms(
     m[13usize] = 0.0;
     m[14usize] = x139;
     m[15usize] = 0.0;
-    m[16usize] = x124;
+    m[16usize] = x125;
     m[17usize] = x136;
     m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3 * (x5 * (x102 + x103 + if11 * pr21 - x141) - x142 * pr57 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x118.powi(2i32) + x140)
-        + mf * (x54 + x123.powi(2i32));
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x119.powi(2i32) + x140)
+        + mf * (x54 + x124.powi(2i32));
     m[19usize] = x144;
     m[20usize] = x146;
     m[21usize] = x74;
     m[22usize] = x148;
     m[23usize] = x113;
-    m[24usize] = x131;
+    m[24usize] = x132;
     m[25usize] = x137;
     m[26usize] = x144;
     m[27usize] = id11 + mc * x34.powi(2i32) + x36
@@ -1979,19 +1979,19 @@ pub fn state_terms(
             * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x149)
                 + x7 * (x104 + x105))
         + x6 * (x71 + ic33 * x6 + x106 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x126.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x128.powi(2i32));
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x127.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x129.powi(2i32));
     m[28usize] = x150;
     m[29usize] = 0.0;
     m[30usize] = x151;
     m[31usize] = x114;
-    m[32usize] = x133;
+    m[32usize] = x134;
     m[33usize] = x138;
     m[34usize] = x146;
     m[35usize] = x150;
     m[36usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
         + x7.powi(2i32) * x149 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x140 + x132.powi(2i32));
+        + me * (x140 + x133.powi(2i32));
     m[37usize] = id22;
     m[38usize] = x152;
     m[39usize] = x115;
@@ -2030,17 +2030,17 @@ pub fn state_terms(
         * (2.0 * (u4 * pr13 * pr47) - x6 * (x66 - x67 - x73 + x201 + x202 + x206)
             - x5 * x234) + x4 * (x68 + x69 - ic22 * x203 - x235)
         + mc * (x4 * x34 * x155 + x156 * pr31 - x30 * pr63)
-        + me * (x118 * x179 - x165 * pr62 - x181 * pr33)
-        + mf * (x123 * x188 - x186 * pr61 - x190 * pr32)
+        + me * (x119 * x179 - x165 * pr62 - x181 * pr33)
+        + mf * (x124 * x188 - x186 * pr61 - x190 * pr32)
         + x10 * (x93 - x94 - x217 - x218) + x12 * (x95 - x96 + x224) + x12 * pr30
         - fcl * (x0 * (x5 * d4 + x6 * d5) - x116 * pr8) - x10 * (x111 + x231));
     f[3usize] = t4 + fcl * x116 * pr55
-        + g * (x4 * x130 + me * (x4 * x126 + x3 * pr2) + mf * (x3 * pr3 + x4 * x128))
+        + g * (x4 * x131 + me * (x4 * x127 + x3 * pr2) + mf * (x3 * pr3 + x4 * x129))
         + x6 * x234 - x156 * pr29 - x3 * (u4.powi(2i32) * pr28 - x158 * pr28) * pr20
-        - me * (x165 * pr2 - x126 * x181) - mf * (x186 * pr3 - x128 * x190)
+        - me * (x165 * pr2 - x127 * x181) - mf * (x186 * pr3 - x129 * x190)
         - x5 * (x66 - x67 - x73 + x201 + x202 + x206 - x8 * x237 + x7 * x236);
     f[4usize] = -(x68 + x69 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
-        - x145 * x203 - mc * (x33 * x155 + x30 * x154) - me * (x132 * x179 + x120 * x165)
+        - x145 * x203 - mc * (x33 * x155 + x30 * x154) - me * (x133 * x179 + x121 * x165)
         - mf * (x51 * x188 + x53 * x186) + x8 * x236 + x7 * x237
         + g * (mc * pr31 + me * pr33 + mf * pr32));
     f[5usize] = t6 + x235;
@@ -2053,7 +2053,7 @@ pub fn state_terms(
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr67 = x11 * x12;
-    b[3usize] = x16 + x122
+    b[3usize] = x16 + x123
         - rf
             * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2089,7 +2089,7 @@ pub fn state_terms(
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = -(x16 - x11 * pr27 * ir0 + x122);
+    b[26usize] = -(x16 - x11 * pr27 * ir0 + x123);
     b[27usize] = 0.0;
     b[28usize] = x18 + rf * x3 * ir0 - x28;
     b[29usize] = 0.0;
@@ -2231,25 +2231,25 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x39 = ie31 * x5;
     let x40 = ie31 * pr12;
     let x41 = mc + md + me + mf;
-    let x42 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x42 = x24 * pr5 - x24 * pr26;
+    let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
     let pr27 = x6 * x24;
-    let x43 = d1 + pr27;
-    let x44 = x5 * x23 + x4 * x43;
-    let x45 = x13 + x3 * (rr + x14 - x15);
-    let x46 = x5 * x43;
-    let x47 = rr - x25 + x46;
-    let pr21 = x2 * x47;
-    let x48 = x24 * pr0 - pr21;
-    let x49 = rr - x15 + x27;
+    let x44 = d1 + pr27;
+    let x45 = x5 * x23 + x4 * x44;
+    let x46 = x13 + x3 * (rr + x14 - x15);
+    let x47 = x5 * x44;
+    let x48 = rr - x25 + x47;
+    let pr21 = x2 * x48;
+    let x49 = x24 * pr0 - pr21;
+    let x50 = rr - x15 + x27;
     let pr14 = d3 * pr0;
-    let pr22 = x2 * x49;
-    let x50 = pr14 - pr22;
+    let pr22 = x2 * x50;
+    let x51 = pr14 - pr22;
     let pr15 = mc * x20;
     let pr8 = rr * md;
-    let x51 = pr15 + pr8;
-    let x52 = x25 - x46;
-    let x53 = x24 * pr26 - x24 * pr5;
-    let x54 = x44.powi(2i32);
+    let x52 = pr15 + pr8;
+    let x53 = x25 - x47;
+    let x54 = x45.powi(2i32);
     let x55 = x2 * (x31 - ic33 * x4);
     let x56 = x32 - ic11 * x5;
     let x57 = ie22 * x11 + if22 * x11;
@@ -2258,15 +2258,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x60 = x2 * (x14 - x15);
     let pr13 = u6 * id22;
     let pr9 = u8 * if22;
-    let pr7 = x24 * x44;
+    let pr7 = x24 * x45;
     let pr24 = x4 * x24;
     let pr1 = d3 * mf;
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr16 = me * x7;
-    let pr17 = me * x48;
-    let pr18 = mf * x50;
-    let pr23 = x2 * x51;
+    let pr17 = me * x49;
+    let pr18 = mf * x51;
+    let pr23 = x2 * x52;
     let pr25 = x5 * x7.powi(2i32);
     let pr6 = x4 * x7;
     let pr20 = x1 * pr6;
@@ -2283,35 +2283,35 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                 * (x4 * (x36 + x37 + if11 * pr4 - x55) - x56 * pr10
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x42.powi(2i32) + x54) + mf * (x30 + x45.powi(2i32))))
+                            + me * (x43.powi(2i32) + x54) + mf * (x30 + x46.powi(2i32))))
                 + u4
                     * (x2 * x16 * pr15
                         + x4 * (x2 * x56 + if11 * (pr10 + x6 * x9) + x6 * x35 - x7 * x57)
-                        + x5 * (x36 + x37 - x55) + me * (x44 * pr21 - pr0 * pr7)
+                        + x5 * (x36 + x37 - x55) + me * (x45 * pr21 - pr0 * pr7)
                         + mf * (x29 * pr22 - x29 * pr14))
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x44.powi(2i32) - x42 * x52)
-                        + mf * (x3 * x29.powi(2i32) - x28 * x45))
+                        + me * (x3 * x45.powi(2i32) - x43 * x53)
+                        + mf * (x3 * x29.powi(2i32) - x28 * x46))
                 + u7
                     * (x36 + x58 * pr4
-                        + me * (x7 * (x42 * pr24 - pr7 * pr11) + pr5 * pr7)
-                        + (x7 * (x4 * x45 - x29 * pr11) + x29 * pr5) * pr1)
+                        + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
+                        + (x7 * (x4 * x46 - x29 * pr11) + x29 * pr5) * pr1)
                 - u1
                     * (pr2 * pr8 + mc * (x1 * x16 + x20 * pr2)
-                        + me * (x0 * x42 + x1 * x44) + mf * (x0 * x45 + x1 * x29))
+                        + me * (x0 * x43 + x1 * x45) + mf * (x0 * x46 + x1 * x29))
                 - u2
                     * (pr3 * pr8 - mc * (x0 * x16 - x20 * pr3)
-                        - me * (x0 * x44 - x1 * x42) - mf * (x0 * x29 - x1 * x45)))
+                        - me * (x0 * x45 - x1 * x43) - mf * (x0 * x29 - x1 * x46)))
         + u5
             * (pr13 + x6 * pr9
                 + u1
                     * (mc * (x0 * x19 - x16 * pr3) + mf * (x0 * x28 - x29 * pr3)
-                        + me * (x0 * x52 - x44 * pr3))
+                        + me * (x0 * x53 - x45 * pr3))
                 + u2
                     * (mc * (x1 * x19 + x16 * pr2) + mf * (x1 * x28 + x29 * pr2)
-                        + me * (x1 * x52 + x44 * pr2))
+                        + me * (x1 * x53 + x45 * pr2))
                 + u4
                     * (x7 * (x38 + x39 - x29 * pr1 - (ie22 - if11 + if22) * pr12)
                         - pr7 * pr16)
@@ -2320,9 +2320,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
                             + mf * (x28.powi(2i32) + x30) + x6.powi(2i32) * x59
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x54 + x52.powi(2i32))))
+                            + me * (x54 + x53.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x52 * pr24 + x5 * pr7) * pr16
+                    * (ie31 * x7 - (x53 * pr24 + x5 * pr7) * pr16
                         - x7 * (x4 * x28 + x5 * x29) * pr1))
         + u4
             * (u1 * (x1 * pr17 + x1 * pr18 - x1 * pr23)
@@ -2335,15 +2335,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x59)
                                     + x6 * (x38 + x39))
                             + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x47.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x49.powi(2i32))))
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x48.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x50.powi(2i32))))
                 + u7
-                    * (x40 + x5 * x58 + me * (x47 * pr27 + x24.powi(2i32) * pr25)
-                        + (d3 * pr25 + x6 * x49) * pr1) - pr6 * pr9)
+                    * (x40 + x5 * x58 + me * (x48 * pr27 + x24.powi(2i32) * pr25)
+                        + (d3 * pr25 + x6 * x50) * pr1) - pr6 * pr9)
         + u7
             * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
-                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 + x0 * x53))
-                - u1 * (me * (x24 * pr19 - x1 * x53) + (pr19 + x1 * x10) * pr1));
+                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 - x0 * x42))
+                - u1 * (me * (x24 * pr19 + x1 * x42) + (pr19 + x1 * x10) * pr1));
     out[1usize] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
         + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
 }
@@ -2711,466 +2711,466 @@ pub fn dynamics_jacobian(
     let x177 = x4 * d5;
     let x178 = x5 * d4;
     let x179 = rr - x177 + x178;
-    let x180 = rr + x26;
-    let x181 = rr + x26 - x64;
-    let x182 = x3 * x181;
-    let x183 = x24 + x53 + x182;
+    let pr12 = x3 * x77;
+    let x180 = pr12;
     let pr5 = x6 * x63;
-    let x184 = d1 + pr5;
-    let x185 = x4 * x184;
-    let x186 = x65 + x185;
-    let x187 = x1 * x186;
-    let x188 = rr + x26 - x27;
-    let x189 = x3 * x188;
-    let x190 = x24 + x189;
-    let x191 = x1 * x77;
+    let pr90 = x2 * pr5;
+    let pr2 = x7 * x63;
+    let x181 = pr90 - pr2 * pr9;
+    let x182 = rr + x26;
+    let x183 = rr + x26 - x64;
+    let x184 = x3 * x183;
+    let x185 = x24 + x53 + x184;
+    let x186 = d1 + pr5;
+    let x187 = x4 * x186;
+    let x188 = x65 + x187;
+    let x189 = x1 * x188;
+    let x190 = rr + x26 - x27;
+    let x191 = x3 * x190;
+    let x192 = x24 + x191;
+    let x193 = x1 * x77;
     let pr26 = rr * md;
     let pr27 = x0 * x3;
-    let x192 = pr26 * pr27 + mc * (x48 + x44 * pr27) + me * (x0 * x183 + x187)
-        + mf * (x0 * x190 + x191);
-    let x193 = x5 * x184;
-    let x194 = rr - x64 + x193;
-    let pr2 = x7 * x63;
+    let x194 = pr26 * pr27 + mc * (x48 + x44 * pr27) + me * (x0 * x185 + x189)
+        + mf * (x0 * x192 + x193);
+    let x195 = x5 * x186;
+    let x196 = rr - x64 + x195;
     let pr91 = x3 * pr2;
-    let x195 = pr91;
-    let pr156 = x2 * x194;
-    let x196 = pr156;
-    let x197 = x195 - x196;
-    let x198 = rr - x27 + x73;
-    let pr157 = x2 * x198;
-    let x199 = pr157;
-    let x200 = x72 - x199;
+    let x197 = pr91;
+    let pr156 = x2 * x196;
+    let x198 = pr156;
+    let x199 = x197 - x198;
+    let x200 = rr - x27 + x73;
+    let pr157 = x2 * x200;
+    let x201 = pr157;
+    let x202 = x72 - x201;
     let pr30 = mc * x44;
-    let x201 = pr30 + pr26;
+    let x203 = pr30 + pr26;
     let pr82 = me * x1;
-    let pr84 = mf * x200;
+    let pr84 = mf * x202;
     let pr41 = x1 * x2;
-    let x202 = x197 * pr82 + x1 * pr84 - x201 * pr41;
-    let x203 = x64 - x193;
+    let x204 = x199 * pr82 + x1 * pr84 - x203 * pr41;
+    let x205 = x64 - x195;
     let pr20 = x3 * x39;
-    let pr12 = x3 * x77;
-    let pr13 = x3 * x186;
-    let x204 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x74 - x1 * pr12)
-        + me * (x0 * x203 - x1 * pr13);
-    let pr90 = x2 * pr5;
-    let x205 = pr2 * pr9 - pr90;
+    let pr13 = x3 * x188;
+    let x206 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x74 - x1 * pr12)
+        + me * (x0 * x205 - x1 * pr13);
     let pr7 = d3 * mf;
-    let x206 = (x0 * pr0 + x1 * x14) * pr7;
-    let x207 = me * (x66 - x1 * x205) + x206;
-    let x208 = x0 * x186;
-    let x209 = x0 * x77;
+    let x207 = (x0 * pr0 + x1 * x14) * pr7;
+    let x208 = me * (x66 + x1 * x181) + x207;
+    let x209 = x0 * x188;
+    let x210 = x0 * x77;
     let pr28 = x1 * x3;
-    let x210 = pr26 * pr28 - mc * (x49 - x44 * pr28) - me * (x208 - x1 * x183)
-        - mf * (x209 - x1 * x190);
+    let x211 = pr26 * pr28 - mc * (x49 - x44 * pr28) - me * (x209 - x1 * x185)
+        - mf * (x210 - x1 * x192);
     let pr33 = x0 * x2;
     let pr81 = me * x0;
-    let x211 = x201 * pr33 - x197 * pr81 - x0 * pr84;
-    let x212 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x74 + x0 * pr12)
-        + me * (x1 * x203 + x0 * pr13);
-    let x213 = (x0 * x14 - x1 * pr0) * pr7;
-    let x214 = x213 - me * (x67 + x0 * x205);
+    let x212 = x203 * pr33 - x199 * pr81 - x0 * pr84;
+    let x213 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x74 + x0 * pr12)
+        + me * (x1 * x205 + x0 * pr13);
+    let x214 = (x0 * x14 - x1 * pr0) * pr7;
+    let x215 = x214 - me * (x67 - x0 * x181);
     let pr131 = ic33 * x4;
-    let x215 = pr131;
-    let x216 = x105 - x215;
-    let x217 = x2 * x216;
+    let x216 = pr131;
+    let x217 = x105 - x216;
+    let x218 = x2 * x217;
     let pr130 = ic11 * x5;
-    let x218 = pr130;
-    let x219 = x107 - x218;
-    let x220 = x2 * x219;
-    let x221 = x6 * x11;
-    let x222 = x6 * x153;
-    let x223 = ie33 + if11;
-    let x224 = ie22 - if11 + if22;
-    let x225 = x5 * x77;
-    let x226 = x3 * x42;
+    let x219 = pr130;
+    let x220 = x107 - x219;
+    let x221 = x2 * x220;
+    let x222 = x6 * x11;
+    let x223 = x6 * x153;
+    let x224 = ie33 + if11;
+    let x225 = ie22 - if11 + if22;
+    let x226 = x5 * x77;
+    let x227 = x3 * x42;
     let pr116 = u5 * x42;
-    let x227 = u3 * (x18 - x226) - 2.0 * pr116;
-    let x228 = u4.powi(2i32) * x44;
-    let x229 = x227 * pr1;
-    let x230 = u5.powi(2i32) * x42;
-    let x231 = x228 + x229 - x230;
+    let x228 = u3 * (x18 - x227) - 2.0 * pr116;
+    let x229 = u4.powi(2i32) * x44;
+    let x230 = x228 * pr1;
+    let x231 = u5.powi(2i32) * x42;
+    let x232 = x229 + x230 - x231;
     let pr43 = u4 * rr;
-    let x232 = pr43 + u4 * x44;
-    let x233 = u5.powi(2i32) * x39;
+    let x233 = pr43 + u4 * x44;
+    let x234 = u5.powi(2i32) * x39;
     let pr19 = u4 * x2;
-    let x234 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x232) + x233;
+    let x235 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x233) + x234;
     let pr76 = u4 * x39;
-    let x235 = u5 * pr76;
-    let x236 = x227 * pr8;
-    let x237 = 2.0 * x235 - x236;
-    let x238 = x3 * x231 - x2 * x237;
-    let x239 = u4.powi(2i32);
-    let x240 = u3.powi(2i32) + x239;
-    let x241 = rr - x27 - x57 + x58 + x73;
-    let x242 = u4 * x241;
+    let x236 = u5 * pr76;
+    let x237 = x228 * pr8;
+    let x238 = 2.0 * x236 - x237;
+    let x239 = x3 * x232 - x2 * x238;
+    let x240 = u4.powi(2i32);
+    let x241 = u3.powi(2i32) + x240;
+    let x242 = rr - x27 - x57 + x58 + x73;
+    let x243 = u4 * x242;
     let pr56 = u7 * x63;
-    let x243 = pr56;
-    let x244 = u5 * (x57 - x58);
-    let x245 = u5 * x62;
-    let x246 = x62 * pr32;
-    let x247 = x184 * pr23;
-    let x248 = pr78 + x243;
-    let x249 = x248 * pr0;
-    let x250 = u5 * x74;
-    let x251 = x60 - x244 + u3 * (x24 + x53 - x54 + x189) - x246 + x247 + x249 - x250;
-    let x252 = u7 * pr2;
-    let x253 = x245 - 2.0 * x252;
+    let x244 = pr56;
+    let x245 = u5 * (x57 - x58);
+    let x246 = u5 * x62;
+    let x247 = x62 * pr32;
+    let x248 = x186 * pr23;
+    let x249 = pr78 + x244;
+    let x250 = x249 * pr0;
+    let x251 = u5 * x74;
+    let x252 = x60 - x245 + u3 * (x24 + x53 - x54 + x191) - x247 + x248 + x250 - x251;
+    let x253 = u7 * pr2;
+    let x254 = x246 - 2.0 * x253;
     let pr47 = u7 * pr5;
-    let x254 = pr47;
-    let x255 = u4 * (x242 + 2.0 * x254);
-    let x256 = u7.powi(2i32) * pr5;
-    let x257 = u5.powi(2i32) * x184 + x256;
-    let x258 = x5 * x257;
-    let x259 = x251 * pr1;
-    let x260 = x253 * pr32;
-    let x261 = x255 + x258 + x259 - x260;
+    let x255 = pr47;
+    let x256 = u4 * (x243 + 2.0 * x255);
+    let x257 = u7.powi(2i32) * pr5;
+    let x258 = u5.powi(2i32) * x186 + x257;
+    let x259 = x5 * x258;
+    let x260 = x252 * pr1;
+    let x261 = x254 * pr32;
+    let x262 = x256 + x259 + x260 - x261;
     let pr120 = u7 * x5;
-    let x262 = pr120;
-    let x263 = u4 + x262;
+    let x263 = pr120;
+    let x264 = u4 + x263;
     let pr118 = u5 * pr10;
-    let x264 = pr118 - x7 * x263;
-    let x265 = x3 * x264;
-    let x266 = u7 + x82;
-    let x267 = x266 * pr42;
-    let x268 = x265 + x267;
-    let x269 = l3 * x268;
-    let x270 = x22 + x50 + x51 + x76;
+    let x265 = pr118 - x7 * x264;
+    let x266 = x3 * x265;
+    let x267 = u7 + x82;
+    let x268 = x267 * pr42;
+    let x269 = x266 + x268;
+    let x270 = l3 * x269;
+    let x271 = x22 + x50 + x51 + x76;
     let pr112 = u4 * pr2;
-    let x271 = pr112;
-    let x272 = x62 * pr23;
-    let x273 = x184 * pr32;
-    let x274 = x272 + x273;
-    let x275 = x2 * x188;
-    let x276 = x188 * pr19;
+    let x272 = pr112;
+    let x273 = x62 * pr23;
+    let x274 = x186 * pr32;
+    let x275 = x273 + x274;
+    let x276 = x2 * x190;
+    let x277 = x190 * pr19;
     let pr46 = u5 * x3;
-    let x277 = x23 * pr46;
-    let x278 = d3 * x268;
-    let x279 = x14 * pr56;
-    let x280 = x4 * x257;
-    let x281 = x253 * pr23;
+    let x278 = x23 * pr46;
+    let x279 = d3 * x269;
+    let x280 = x14 * pr56;
+    let x281 = x4 * x258;
+    let x282 = x254 * pr23;
     let pr15 = u4 * x3;
-    let x282 = u3
-        * (x269 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x270 + x241 * pr19 - pr2 * pr15
-            + x3 * x274 + x276 + x277 + x278 + x279) + x280 + x281;
-    let x283 = u5 * x52;
-    let x284 = u5 * x77;
-    let x285 = x248 * pr53;
-    let x286 = x251 * pr8;
-    let x287 = u7.powi(2i32) * pr2;
-    let x288 = u4 * (x61 + x271 - x272 - x273 - x283 - x284 + x285);
-    let x289 = x286 + x287 + x288;
-    let x290 = x3 * x261 + x2 * x289;
-    let x291 = x71 * pr23;
-    let pr73 = u3 * x190;
-    let x292 = x31 - 2.0 * x32 + x250 - pr73 - x291;
-    let x293 = x59 - 2.0 * x70;
-    let x294 = u4 * (2.0 * x69 + u4 * x198);
+    let x283 = u3
+        * (x270 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x271 + x242 * pr19 - pr2 * pr15
+            + x3 * x275 + x277 + x278 + x279 + x280) + x281 + x282;
+    let x284 = u5 * x52;
+    let x285 = u5 * x77;
+    let x286 = x249 * pr53;
+    let x287 = x252 * pr8;
+    let x288 = u7.powi(2i32) * pr2;
+    let x289 = u4 * (x61 + x272 - x273 - x274 - x284 - x285 + x286);
+    let x290 = x287 + x288 + x289;
+    let x291 = x3 * x262 + x2 * x290;
+    let x292 = x71 * pr23;
+    let pr73 = u3 * x192;
+    let x293 = x31 - 2.0 * x32 + x251 - pr73 - x292;
+    let x294 = x59 - 2.0 * x70;
+    let x295 = u4 * (2.0 * x69 + u4 * x200);
     let pr121 = u7.powi(2i32) * x6;
-    let x295 = d3 * pr121 + u5.powi(2i32) * x71;
-    let x296 = x5 * x295;
-    let x297 = x292 * pr1;
-    let x298 = x293 * pr32;
-    let x299 = x294 + x296 - x297 - x298;
-    let x300 = x198 * pr19;
-    let x301 = x71 * pr32;
-    let x302 = x68 + x301;
-    let x303 = u7 * x14;
-    let x304 = d3 * (x265 + x267 + x303);
-    let x305 = x4 * x295;
-    let x306 = x293 * pr23;
-    let x307 = u3 * (pr3 * pr15 - x276 - x277 - u3 * x77 - x300 - x3 * x302 - x304);
-    let x308 = x305 + x306 - x307;
-    let x309 = u4 + 2.0 * x262;
-    let x310 = u4 * (x68 + x284 + x301 - x309 * pr3);
-    let x311 = x292 * pr8;
-    let x312 = x75 - x310 - x311;
-    let x313 = x3 * x299 + x2 * x312;
-    let x314 = x3 * x92;
-    let x315 = x89 - x314;
-    let x316 = u4 + x86 - x87;
+    let x296 = d3 * pr121 + u5.powi(2i32) * x71;
+    let x297 = x5 * x296;
+    let x298 = x293 * pr1;
+    let x299 = x294 * pr32;
+    let x300 = x295 + x297 - x298 - x299;
+    let x301 = x200 * pr19;
+    let x302 = x71 * pr32;
+    let x303 = x68 + x302;
+    let x304 = u7 * x14;
+    let x305 = d3 * (x266 + x268 + x304);
+    let x306 = x4 * x296;
+    let x307 = x294 * pr23;
+    let x308 = u3 * (pr3 * pr15 - x277 - x278 - u3 * x77 - x301 - x3 * x303 - x305);
+    let x309 = x306 + x307 - x308;
+    let x310 = u4 + 2.0 * x263;
+    let x311 = u4 * (x68 + x285 + x302 - x310 * pr3);
+    let x312 = x293 * pr8;
+    let x313 = x75 - x311 - x312;
+    let x314 = x3 * x300 + x2 * x313;
+    let x315 = x3 * x92;
+    let x316 = x89 - x315;
+    let x317 = u4 + x86 - x87;
     let pr45 = u5 * x2;
-    let x317 = pr45;
-    let x318 = x89 - x314 + x317;
-    let x319 = x316 * pr9;
-    let x320 = 2.0 * u5 + x79;
-    let x321 = x93 - u3 * (x4 * x318 - x319) - x320 * pr22;
-    let x322 = x316 * pr4;
-    let x323 = x94 - u3 * (x322 + x5 * x318) + x320 * pr44;
-    let x324 = ic11 * x321;
-    let x325 = ic31 * x323;
-    let x326 = x316 * pr8;
-    let x327 = ic31 * x321;
-    let x328 = ic33 * x323;
-    let x329 = x111 - x314;
-    let x330 = x111 - x314 + x317;
-    let x331 = 2.0 * u5 + u6 + x79;
-    let x332 = x266 * pr160;
-    let x333 = x2 * x264;
-    let x334 = x332 - x333;
-    let x335 = x4 * x135;
-    let x336 = x121 + x335;
-    let x337 = x5 * x135;
-    let x338 = x132 - x337;
-    let x339 = u5 * (2.0 * u7 + x80);
+    let x318 = pr45;
+    let x319 = x89 - x315 + x318;
+    let x320 = x317 * pr9;
+    let x321 = 2.0 * u5 + x79;
+    let x322 = x93 - u3 * (x4 * x319 - x320) - x321 * pr22;
+    let x323 = x317 * pr4;
+    let x324 = x94 - u3 * (x323 + x5 * x319) + x321 * pr44;
+    let x325 = ic11 * x322;
+    let x326 = ic31 * x324;
+    let x327 = x317 * pr8;
+    let x328 = ic31 * x322;
+    let x329 = ic33 * x324;
+    let x330 = x111 - x315;
+    let x331 = x111 - x315 + x318;
+    let x332 = 2.0 * u5 + u6 + x79;
+    let x333 = x267 * pr160;
+    let x334 = x2 * x265;
+    let x335 = x333 - x334;
+    let x336 = x4 * x135;
+    let x337 = x121 + x336;
+    let x338 = x5 * x135;
+    let x339 = x132 - x338;
+    let x340 = u5 * (2.0 * u7 + x80);
     let pr14 = u3 * x4;
-    let x340 = x339 - x125 * pr14 - x131 * pr22;
-    let x341 = x10 * x336;
-    let x342 = u7 * x4;
-    let x343 = x132 - x337 + x342;
+    let x341 = x340 - x125 * pr14 - x131 * pr22;
+    let x342 = x10 * x337;
+    let x343 = u7 * x4;
+    let x344 = x132 - x338 + x343;
     let pr55 = u4 * x7;
-    let x344 = x136 - x6 * x340 - u3 * (x332 - x333 + x341) + x343 * pr55;
-    let x345 = u4 + x121 + x335;
-    let x346 = x122 + x123 - x124 + x317;
-    let x347 = u5 + x129 + x130;
-    let x348 = u5 * x135 + u3 * (x345 * pr4 + x5 * x346) - x347 * pr44;
-    let x349 = ie31 * x348;
-    let x350 = ie11 * x344;
-    let x351 = x145 - x146 - x349 - x350;
-    let x352 = u5 * pr0;
-    let x353 = x6 * x263 + x352;
-    let x354 = x2 * x353;
-    let x355 = x266 * pr161;
-    let x356 = x14 * x336;
+    let x345 = x136 - x6 * x341 - u3 * (x333 - x334 + x342) + x344 * pr55;
+    let x346 = u4 + x121 + x336;
+    let x347 = x122 + x123 - x124 + x318;
+    let x348 = u5 + x129 + x130;
+    let x349 = u5 * x135 + u3 * (x346 * pr4 + x5 * x347) - x348 * pr44;
+    let x350 = ie31 * x349;
+    let x351 = ie11 * x345;
+    let x352 = x145 - x146 - x350 - x351;
+    let x353 = u5 * pr0;
+    let x354 = x6 * x264 + x353;
+    let x355 = x2 * x354;
+    let x356 = x267 * pr161;
+    let x357 = x14 * x337;
     let pr38 = u4 * x6;
-    let x357 = x137 + u3 * (x354 - x355 + x356) - x343 * pr38 - x7 * x340;
-    let x358 = ie22 * x357;
-    let x359 = x147 - x148 + x358;
-    let x360 = ie33 * x348;
-    let x361 = ie31 * x344;
-    let x362 = x4 * x171;
-    let x363 = x121 + x362;
-    let x364 = x5 * x171;
-    let x365 = x132 - x364;
-    let x366 = x339 - x166 * pr14 - x169 * pr22;
-    let x367 = x10 * x363;
-    let x368 = x132 + x342 - x364;
-    let x369 = if11
-        * (u7 * x164 - x6 * x366 - u3 * (x332 - x333 + x367) + x368 * pr55
+    let x358 = x137 + u3 * (x355 - x356 + x357) - x344 * pr38 - x7 * x341;
+    let x359 = ie22 * x358;
+    let x360 = x147 - x148 + x359;
+    let x361 = ie33 * x349;
+    let x362 = ie31 * x345;
+    let x363 = x4 * x171;
+    let x364 = x121 + x363;
+    let x365 = x5 * x171;
+    let x366 = x132 - x365;
+    let x367 = x340 - x166 * pr14 - x169 * pr22;
+    let x368 = x10 * x364;
+    let x369 = x132 + x343 - x365;
+    let x370 = if11
+        * (u7 * x164 - x6 * x367 - u3 * (x333 - x334 + x368) + x369 * pr55
             - x120 * x164);
-    let x370 = x173 + x369;
-    let x371 = x14 * x363;
-    let x372 = u3 * (x354 - x355 + x371);
-    let x373 = x368 * pr38;
-    let x374 = x7 * x366;
-    let x375 = x137 + x372 - x373 - x374;
-    let x376 = u4 + x121 + x362;
-    let x377 = x122 - x124 + x165 + x317;
-    let x378 = u5 + x129 + x168;
-    let x379 = if11
-        * (u5 * x171 + u3 * (x376 * pr4 + x5 * x377) - x378 * pr44 + x118 * x164);
-    let x380 = x2 * pr2;
-    let x381 = x3 * x194 + x380;
-    let x382 = x2 * pr3 + x3 * x198;
-    let x383 = x15 * ir0;
-    let x384 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x383;
-    let x385 = x3 * ir0;
+    let x371 = x173 + x370;
+    let x372 = x14 * x364;
+    let x373 = u3 * (x355 - x356 + x372);
+    let x374 = x369 * pr38;
+    let x375 = x7 * x367;
+    let x376 = x137 + x373 - x374 - x375;
+    let x377 = u4 + x121 + x363;
+    let x378 = x122 - x124 + x165 + x318;
+    let x379 = u5 + x129 + x168;
+    let x380 = if11
+        * (u5 * x171 + u3 * (x377 * pr4 + x5 * x378) - x379 * pr44 + x118 * x164);
+    let x381 = x2 * pr2;
+    let x382 = x3 * x196 + x381;
+    let x383 = x2 * pr3 + x3 * x200;
+    let x384 = x15 * ir0;
+    let x385 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x384;
+    let x386 = x3 * ir0;
     let pr66 = x6 * x15;
-    let x386 = pr66 * ir0;
+    let x387 = pr66 * ir0;
     let pr176 = x10 * x15;
-    let x387 = pr176 * ir0;
-    let x388 = u7 * x11;
-    let x389 = u7 * x15;
-    let x390 = x3 * x353;
-    let x391 = x266 * pr34;
-    let x392 = x390 + x391;
-    let x393 = l3 * x14;
-    let x394 = x36 + x393;
-    let x395 = u3 * x14;
-    let x396 = ie11 * x10;
-    let x397 = ie31 * pr4;
-    let x398 = x396 - x397;
-    let x399 = ie31 * x10;
-    let x400 = ie33 * pr4;
-    let x401 = x399 - x400;
-    let x402 = ic33 * x83;
-    let x403 = x95 + x402;
-    let x404 = x85 * x403;
-    let x405 = ic11 * x84;
-    let x406 = x99 + x405;
-    let x407 = x83 * x97;
-    let x408 = x84 * x406;
-    let x409 = x84 * x100;
-    let x410 = x83 * x403;
-    let x411 = pr4 * pr38;
-    let x412 = pr0 * pr15;
-    let x413 = x83 * x140;
-    let x414 = x14 * x118;
-    let x415 = x10 * x119;
-    let x416 = ie31 * x119.powi(2i32);
-    let x417 = x120 * pr86;
+    let x388 = pr176 * ir0;
+    let x389 = u7 * x11;
+    let x390 = u7 * x15;
+    let x391 = x3 * x354;
+    let x392 = x267 * pr34;
+    let x393 = x391 + x392;
+    let x394 = l3 * x14;
+    let x395 = x36 + x394;
+    let x396 = u3 * x14;
+    let x397 = ie11 * x10;
+    let x398 = ie31 * pr4;
+    let x399 = x397 - x398;
+    let x400 = ie31 * x10;
+    let x401 = ie33 * pr4;
+    let x402 = x400 - x401;
+    let x403 = ic33 * x83;
+    let x404 = x95 + x403;
+    let x405 = x85 * x404;
+    let x406 = ic11 * x84;
+    let x407 = x99 + x406;
+    let x408 = x83 * x97;
+    let x409 = x84 * x407;
+    let x410 = x84 * x100;
+    let x411 = x83 * x404;
+    let x412 = pr4 * pr38;
+    let x413 = pr0 * pr15;
+    let x414 = x83 * x140;
+    let x415 = x14 * x118;
+    let x416 = x10 * x119;
+    let x417 = ie31 * x119.powi(2i32);
+    let x418 = x120 * pr86;
     let pr85 = ie11 * x119;
-    let x418 = x120 * pr85;
-    let x419 = x119 * pr137;
-    let x420 = ie11 * x119.powi(2i32);
-    let x421 = x118 * x140;
-    let x422 = x10 * x164;
-    let x423 = x414 + x422;
-    let x424 = x415 - x422;
-    let x425 = x118 * pr63;
-    let x426 = x129 - x168;
+    let x419 = x120 * pr85;
+    let x420 = x119 * pr137;
+    let x421 = ie11 * x119.powi(2i32);
+    let x422 = x118 * x140;
+    let x423 = x10 * x164;
+    let x424 = x415 + x423;
+    let x425 = x416 - x423;
+    let x426 = x118 * pr63;
+    let x427 = x129 - x168;
     let pr183 = fcl * x179;
-    let x427 = pr41 * pr183;
-    let x428 = fcl * x176 * pr33;
-    let x429 = ie11 * pr16;
-    let x430 = ie31 * x4;
-    let x431 = ie31 * pr16;
-    let x432 = 2.0 * pr76 + 2.0 * (x42 * pr8);
-    let x433 = 2.0 * x59 - 2.0 * x70;
-    let x434 = x4 * pr47;
-    let x435 = x88 * pr9;
-    let x436 = x88 * pr4;
-    let x437 = x3 * x100;
-    let x438 = x7 * x11;
-    let x439 = pr66;
+    let x428 = pr41 * pr183;
+    let x429 = fcl * x176 * pr33;
+    let x430 = ie11 * pr16;
+    let x431 = ie31 * x4;
+    let x432 = ie31 * pr16;
+    let x433 = 2.0 * pr76 + 2.0 * (x42 * pr8);
+    let x434 = 2.0 * x59 - 2.0 * x70;
+    let x435 = x4 * pr47;
+    let x436 = x88 * pr9;
+    let x437 = x88 * pr4;
+    let x438 = x3 * x100;
+    let x439 = x7 * x11;
+    let x440 = pr66;
     let pr172 = x7 * x15;
-    let x440 = pr172;
-    let x441 = x221 - x440;
-    let x442 = u5 * x441;
-    let x443 = x15 * x144;
-    let x444 = x119 * x157;
-    let x445 = x140 * pr6;
-    let x446 = x120 * x153;
-    let x447 = x11 * x144;
-    let x448 = x118 * x157;
-    let x449 = x15 * x140;
-    let x450 = x119 * x153;
-    let x451 = x85 * x109;
+    let x441 = pr172;
+    let x442 = x222 - x441;
+    let x443 = u5 * x442;
+    let x444 = x15 * x144;
+    let x445 = x119 * x157;
+    let x446 = x140 * pr6;
+    let x447 = x120 * x153;
+    let x448 = x11 * x144;
+    let x449 = x118 * x157;
+    let x450 = x15 * x140;
+    let x451 = x119 * x153;
+    let x452 = x85 * x109;
     let pr61 = ic22 * x85;
-    let x452 = x5 * pr61;
-    let x453 = x90 + x91 - 2.0 * pr8;
-    let x454 = ic22 * x453;
-    let x455 = x5 * x97;
-    let x456 = x84 * x106;
-    let x457 = x83 * x109;
-    let x458 = x4 * x100;
+    let x453 = x5 * pr61;
+    let x454 = x90 + x91 - 2.0 * pr8;
+    let x455 = ic22 * x454;
+    let x456 = x5 * x97;
+    let x457 = x84 * x106;
+    let x458 = x83 * x109;
+    let x459 = x4 * x100;
     let pr62 = id22 * x110;
-    let x459 = x5 * pr62;
-    let x460 = x119 * x163;
-    let x461 = x144 * pr0;
-    let x462 = u7 * pr10;
+    let x460 = x5 * pr62;
+    let x461 = x119 * x163;
+    let x462 = x144 * pr0;
+    let x463 = u7 * pr10;
     let pr175 = x7 * pr23;
-    let x463 = pr175;
-    let x464 = x5 * x140;
-    let x465 = x120 * x160;
-    let x466 = x144 * pr10;
-    let x467 = x118 * x163;
-    let x468 = x119 * x160;
-    let x469 = ic22 * x84;
-    let x470 = id22 * x84;
-    let x471 = x7 * x10;
-    let x472 = x6 * x14;
-    let x473 = x471 + x472;
-    let x474 = x6.powi(2i32);
-    let x475 = x6 * pr63;
-    let x476 = ie33 * x119;
-    let x477 = ie33 * x118;
-    let x478 = if11 * x164;
-    let x479 = pr138;
+    let x464 = pr175;
+    let x465 = x5 * x140;
+    let x466 = x120 * x160;
+    let x467 = x144 * pr10;
+    let x468 = x118 * x163;
+    let x469 = x119 * x160;
+    let x470 = ic22 * x84;
+    let x471 = id22 * x84;
+    let x472 = x7 * x10;
+    let x473 = x6 * x14;
+    let x474 = x472 + x473;
+    let x475 = x6.powi(2i32);
+    let x476 = x6 * pr63;
+    let x477 = ie33 * x119;
+    let x478 = ie33 * x118;
+    let x479 = if11 * x164;
+    let x480 = pr138;
     let pr134 = id22 * x88;
-    let x480 = x2 * pr134;
-    let pr135 = id22 * x453;
-    let x481 = pr135;
+    let x481 = x2 * pr134;
+    let pr135 = id22 * x454;
+    let x482 = pr135;
     let pr152 = x2 * x42;
-    let x482 = pr152;
-    let x483 = rr * x2 - x482;
-    let x484 = x15.powi(2i32) * ir0;
-    let x485 = lam_3 + lam_5;
-    let x486 = lam_2 + lam_4;
+    let x483 = pr152;
+    let x484 = rr * x2 - x483;
+    let x485 = x15.powi(2i32) * ir0;
+    let x486 = lam_3 + lam_5;
+    let x487 = lam_2 + lam_4;
     let pr75 = u3.powi(2i32) * x3;
-    let x487 = x483 * pr75;
+    let x488 = x484 * pr75;
     let pr184 = x39 * pr45;
-    let x488 = x42 * pr15 + 2.0 * pr184 - x3 * x232;
+    let x489 = x42 * pr15 + 2.0 * pr184 - x3 * x233;
     let pr74 = u3.powi(2i32) * x2;
-    let x489 = x483 * pr74;
-    let x490 = x229 - x489;
-    let x491 = x2 * (x228 - x230 + x489) + x3 * (2.0 * x235 + x487);
-    let x492 = x25 + x55 + x56 - x275;
-    let x493 = x492 * pr75;
-    let x494 = x286 - x493;
-    let x495 = x188 * pr15;
-    let x496 = x23 * pr45;
-    let x497 = l3 * x334 - l4 * (u4 * pr4 + u5 * pr11) + x241 * pr15 + pr2 * pr19
-        - x2 * x274 + x495 + d3 * x334 + x15 * pr56 - x496;
-    let x498 = x492 * pr74;
-    let x499 = x259 + x498;
-    let x500 = x2 * (x255 + x258 - x260 - x498) - x3 * (x287 + x288 + x493);
-    let x501 = x25 - x275;
-    let x502 = x501 * pr75;
-    let x503 = x311 + x502;
-    let x504 = pr3 * pr19 + x495 - x496 + x198 * pr15 - x2 * x302
-        + d3 * (x332 - x333 + x389);
-    let x505 = x501 * pr74;
-    let x506 = x297 - x505;
-    let x507 = x2 * (x294 + x296 - x298 - x505) - x3 * (x75 - x310 + x502);
-    let pr128 = mf * x382;
-    let x508 = x201 * pr28 + x381 * pr82 + x1 * pr128;
-    let pr83 = me * x186;
+    let x490 = x484 * pr74;
+    let x491 = x230 - x490;
+    let x492 = x2 * (x229 - x231 + x490) + x3 * (2.0 * x236 + x488);
+    let x493 = x25 + x55 + x56 - x276;
+    let x494 = x493 * pr75;
+    let x495 = x287 - x494;
+    let x496 = x190 * pr15;
+    let x497 = x23 * pr45;
+    let x498 = l3 * x335 - l4 * (u4 * pr4 + u5 * pr11) + x242 * pr15 + pr2 * pr19
+        - x2 * x275 + x496 + d3 * x335 + x15 * pr56 - x497;
+    let x499 = x493 * pr74;
+    let x500 = x260 + x499;
+    let x501 = x2 * (x256 + x259 - x261 - x499) - x3 * (x288 + x289 + x494);
+    let x502 = x25 - x276;
+    let x503 = x502 * pr75;
+    let x504 = x312 + x503;
+    let x505 = pr3 * pr19 + x496 - x497 + x200 * pr15 - x2 * x303
+        + d3 * (x333 - x334 + x390);
+    let x506 = x502 * pr74;
+    let x507 = x298 - x506;
+    let x508 = x2 * (x295 + x297 - x299 - x506) - x3 * (x75 - x311 + x503);
+    let pr128 = mf * x383;
+    let x509 = x203 * pr28 + x382 * pr82 + x1 * pr128;
+    let pr83 = me * x188;
     let pr127 = mf * x77;
-    let x509 = mc * x39 + pr83 + pr127;
-    let x510 = pr2 * pr11 + x3 * pr5;
+    let x510 = mc * x39 + pr83 + pr127;
+    let x511 = pr2 * pr11 + x3 * pr5;
     let pr180 = x15 * pr7;
-    let x511 = x510 * pr82 + x1 * pr180;
-    let x512 = x25 + x55 - x2 * x181;
-    let pr126 = me * x512;
-    let pr129 = mf * x501;
-    let x513 = x2 * pr26 + x2 * pr30 - pr126 - pr129;
-    let x514 = x39 * pr1;
-    let x515 = 2.0 * (u5 * x39) + x514;
-    let x516 = x233 + u4.powi(2i32) * x39 + x515 * pr1;
+    let x512 = x511 * pr82 + x1 * pr180;
+    let x513 = x25 + x55 - x2 * x183;
+    let pr126 = me * x513;
+    let pr129 = mf * x502;
+    let x514 = x2 * pr30 + x2 * pr26 - pr126 - pr129;
+    let x515 = x39 * pr1;
+    let x516 = 2.0 * (u5 * x39) + x515;
+    let x517 = x234 + u4.powi(2i32) * x39 + x516 * pr1;
     let pr71 = u3 * x42;
-    let x517 = x230 + u3 * (pr71 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr46));
-    let x518 = 2.0 * (u4 * pr116) - x515 * pr8;
-    let x519 = x3 * x516 - x2 * x518;
-    let x520 = x3 * x52;
-    let x521 = pr12;
-    let x522 = x61 - x272 - x273 - x283 - x284 + x285 - u3 * (x520 + x521);
-    let x523 = x280 + x281 + u4.powi(2i32) * x270 - x522 * pr1;
+    let x518 = x231 + u3 * (pr71 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr46));
+    let x519 = 2.0 * (u4 * pr116) - x516 * pr8;
+    let x520 = x3 * x517 - x2 * x519;
+    let x521 = x3 * x52;
+    let x522 = x61 - x273 - x274 - x284 - x285 + x286 - u3 * (x180 + x521);
+    let x523 = x281 + x282 + u4.powi(2i32) * x271 - x522 * pr1;
     let x524 = u5 * pr16 + u7 * pr0;
     let x525 = pr6 * pr38 - x3 * x524;
     let x526 = u4 * x23;
     let x527 = u5 * (x26 - x27);
     let x528 = d3 * x525;
-    let x529 = x258 - x260
+    let x529 = x259 - x261
         - u3
             * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x525 + u3 * (x27 + x57 - x58 - x73)
-                + x3 * (x246 - x247) - x3 * (x527 + u7 * pr18) + x528
-                + x2 * (u4 * x270 + x526));
-    let x530 = u4 * (x60 - x244 - x246 + x247 + x249 - x250) - x522 * pr8;
+                + x3 * (x247 - x248) - x3 * (x527 + u7 * pr18) + x528
+                + x2 * (u4 * x271 + x526));
+    let x530 = u4 * (x60 - x245 - x247 + x248 + x250 - x251) - x522 * pr8;
     let x531 = x2 * x530 + x3 * x523;
     let x532 = x77 * pr1;
-    let x533 = x68 - 2.0 * (pr3 * pr120) + x284 + x301 + x532;
+    let x533 = x68 - 2.0 * (pr3 * pr120) + x285 + x302 + x532;
     let x534 = u4.powi(2i32) * x77;
     let x535 = x533 * pr1;
-    let x536 = x305 + x306 + x534 + x535;
+    let x536 = x306 + x307 + x534 + x535;
     let pr72 = u3 * x74;
     let x537 = u3
-        * (pr72 + x528 + x3 * (x31 - x291) - x3 * (x32 + x527) + x2 * (u4 * x77 + x526));
-    let x538 = x296 - x298 - x537;
-    let x539 = x533 * pr8 - u4 * (x31 - 2.0 * x32 + x250 - x291);
+        * (pr72 + x528 + x3 * (x31 - x292) - x3 * (x32 + x527) + x2 * (u4 * x77 + x526));
+    let x538 = x297 - x299 - x537;
+    let x539 = x533 * pr8 - u4 * (x31 - 2.0 * x32 + x251 - x292);
     let x540 = x3 * x536 + x2 * x539;
-    let x541 = mc * (x49 + x42 * pr28) + mf * (x209 + x74 * pr28)
-        + me * (x208 + x203 * pr28);
+    let x541 = mc * (x49 + x42 * pr28) + mf * (x210 + x74 * pr28)
+        + me * (x209 + x205 * pr28);
     let pr49 = mf * pr3;
     let x542 = x46 * pr49;
     let pr17 = x5 * x63;
     let pr125 = me * x7;
     let x543 = (x63 * pr150 + x0 * pr17) * pr125 + x542;
-    let x544 = x462 - x463;
-    let x545 = x434 + l3 * x544 + u3 * x394 - pr2 * pr23 + d3 * x544;
-    let x546 = x287 + u5.powi(2i32) * pr2;
-    let x547 = u4 * (2.0 * x252 + pr2 * pr22) + x5 * x546 - x545 * pr1
+    let x544 = x463 - x464;
+    let x545 = x435 + l3 * x544 + u3 * x395 - pr2 * pr23 + d3 * x544;
+    let x546 = x288 + u5.powi(2i32) * pr2;
+    let x547 = u4 * (2.0 * x253 + pr2 * pr22) + x5 * x546 - x545 * pr1
         - 2.0 * (pr32 * pr47);
     let x548 = u3
-        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x392 + l3 * x392 + pr18 * pr46
+        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x393 + l3 * x393 + pr18 * pr46
             + x10 * pr56) + x4 * x546 + 2.0 * (pr23 * pr47);
     let x549 = u7 * pr16;
-    let x550 = x352 + x549;
-    let x551 = x256 + u4 * (u4 * pr5 + x5 * pr47 + l3 * x550 + d3 * x550 + u5 * pr18)
+    let x550 = x353 + x549;
+    let x551 = x257 + u4 * (u4 * pr5 + x5 * pr47 + l3 * x550 + d3 * x550 + u5 * pr18)
         + x545 * pr8;
     let x552 = x3 * x547 - x2 * x551;
-    let x553 = x395 + 2.0 * x462 - 2.0 * x463;
+    let x553 = x396 + 2.0 * x463 - 2.0 * x464;
     let x554 = d3
-        * (x7 * (x5 * (x239 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x240 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr118));
     let pr124 = d3 * x553;
     let x555 = pr1 * pr124;
@@ -3178,33 +3178,33 @@ pub fn dynamics_jacobian(
     let x557 = pr46;
     let x558 = u7 * x10;
     let x559 = d3
-        * (u3 * (x390 + x391 + (u3 + x557) * pr0 + x558) + u5 * (x352 + 2.0 * x549)
+        * (u3 * (x391 + x392 + (u3 + x557) * pr0 + x558) + u5 * (x353 + 2.0 * x549)
             + u7.powi(2i32) * pr0) + u4 * d3 * pr105;
-    let x560 = d3 * (u4 * (2.0 * x352 + x6 * x309) + pr121);
+    let x560 = d3 * (u4 * (2.0 * x353 + x6 * x310) + pr121);
     let x561 = pr8 * pr124;
     let x562 = x560 + x561;
     let x563 = x3 * x556 - x2 * x562;
     let pr60 = me * pr2;
     let x564 = x542 + x46 * pr60;
-    let x565 = x380 + pr5 * pr9;
+    let x565 = x381 + pr5 * pr9;
     let pr142 = x0 * x4;
     let x566 = me * (pr5 * pr142 - x1 * x565) + (x0 * pr10 - x1 * x10) * pr7;
-    let x567 = x213 - me * (x67 - x0 * x394);
-    let x568 = x201 * pr27 + x381 * pr81 + x0 * pr128;
-    let x569 = x510 * pr81 + x0 * pr180;
-    let x570 = mc * (x48 - x42 * pr27) + mf * (x191 - x74 * pr27)
-        + me * (x187 - x203 * pr27);
+    let x567 = x214 - me * (x67 - x0 * x395);
+    let x568 = x203 * pr27 + x382 * pr81 + x0 * pr128;
+    let x569 = x511 * pr81 + x0 * pr180;
+    let x570 = mc * (x48 - x42 * pr27) + mf * (x193 - x74 * pr27)
+        + me * (x189 - x205 * pr27);
     let x571 = x47 * pr49;
     let x572 = (x1 * pr17 - x63 * pr145) * pr125 + x571;
-    let x573 = x206 + me * (x66 + x1 * x394);
+    let x573 = x207 + me * (x66 + x1 * x395);
     let x574 = x571 + x47 * pr60;
     let x575 = me * (pr5 * pr147 + x0 * x565) + (x1 * pr10 + x0 * x10) * pr7;
-    let x576 = x39 * x237;
-    let x577 = x39 * (x236 + x487);
-    let x578 = x186 * x494;
-    let x579 = x186 * x289;
-    let x580 = x77 * x312;
-    let x581 = x77 * x503;
+    let x576 = x39 * x238;
+    let x577 = x39 * (x237 + x488);
+    let x578 = x188 * x495;
+    let x579 = x188 * x290;
+    let x580 = x77 * x313;
+    let x581 = x77 * x504;
     let x582 = x2 * x92;
     let x583 = u3 - x3 * x85 - x582;
     let x584 = x88 * pr11;
@@ -3218,13 +3218,13 @@ pub fn dynamics_jacobian(
     let pr103 = u3 * ic31;
     let x591 = x587 * pr103;
     let pr187 = x85 * pr1;
-    let x592 = x216 * pr187;
+    let x592 = x217 * pr187;
     let x593 = ic22 * x88;
     let x594 = x4 * x97;
     let x595 = x5 * x100;
     let x596 = x593 + x594 + x595;
-    let x597 = x84 * x219 * pr1;
-    let x598 = x83 * x216 * pr1;
+    let x597 = x84 * x220 * pr1;
+    let x598 = x83 * x217 * pr1;
     let pr153 = x2 * x83;
     let x599 = pr153;
     let x600 = u3 - x3 * x110 - x582;
@@ -3244,62 +3244,62 @@ pub fn dynamics_jacobian(
     let pr190 = x607 * pr14;
     let x612 = x10 * pr190;
     let pr110 = u3 * x610;
-    let pr109 = u3 * x473;
+    let pr109 = u3 * x474;
     let x613 = u4 * (x7 * pr110 - pr16 * pr109);
-    let x614 = u3 * (x265 + x267 - x303 + x611 * pr10 - x11 * x336 - x612) + x613;
+    let x614 = u3 * (x266 + x268 - x304 + x611 * pr10 - x11 * x337 - x612) + x613;
     let pr166 = x4 * x607;
     let x615 = pr1 * pr166;
-    let pr189 = x473 * pr14;
+    let pr189 = x474 * pr14;
     let x616 = u4 * pr189;
     let x617 = u3 * u5 * x609;
-    let x618 = u3 * (x4 * (x2 * x345 - x615) - x5 * (x126 + x127 + x128 + x557 - x608))
+    let x618 = u3 * (x4 * (x2 * x346 - x615) - x5 * (x126 + x127 + x128 + x557 - x608))
         - x616 + x617;
     let x619 = x14 * x120;
     let x620 = u3 * (x14 * x144 - ie22 * (x619 - x119 * pr4));
     let x621 = ie11 * x614;
     let x622 = ie31 * x618;
     let pr106 = u3 * x119;
-    let x623 = x401 * pr106;
+    let x623 = x402 * pr106;
     let x624 = x14 * pr190;
     let x625 = u4 * (pr53 * pr109 + x6 * pr110);
     let x626 = u3 * (x140 * pr4 + x10 * x144);
     let x627 = ie22
-        * (u3 * (x390 + x391 - x558 + x611 * pr0 + x15 * x336 + x624) - x625);
-    let x628 = u3 * x120 * x398;
-    let x629 = u3 * x118 * x401;
-    let x630 = ie22 * (x414 + x415);
+        * (u3 * (x391 + x392 - x558 + x611 * pr0 + x15 * x337 + x624) - x625);
+    let x628 = u3 * x120 * x399;
+    let x629 = u3 * x118 * x402;
+    let x630 = ie22 * (x415 + x416);
     let x631 = x14 * x140;
     let x632 = ie31 * x614;
     let x633 = ie33 * x618;
-    let x634 = x398 * pr106;
+    let x634 = x399 * pr106;
     let x635 = x126 + x128 + x167 - x557 - x608;
     let x636 = x619 - x164 * pr4;
     let x637 = u3 * (if11 * x636 - if22 * x636);
     let x638 = if11
-        * (x613 + u3 * (x265 + x267 - x303 - x612 + x635 * pr10 - x11 * x363));
-    let x639 = u3 * (x390 + x391 - x558 + x624 + x635 * pr0 + x15 * x363);
+        * (x613 + u3 * (x266 + x268 - x304 - x612 + x635 * pr10 - x11 * x364));
+    let x639 = u3 * (x391 + x392 - x558 + x624 + x635 * pr0 + x15 * x364);
     let x640 = x625 - x639;
-    let x641 = if11 * x423;
-    let x642 = if22 * x423;
+    let x641 = if11 * x424;
+    let x642 = if22 * x424;
     let x643 = if11
         * (x616 - x617
-            + u3 * (x4 * (x615 - x2 * x376) + x5 * (x126 + x128 + x167 + x557 - x608)));
-    let x644 = x399 - x400 + x3 * x216;
+            + u3 * (x4 * (x615 - x2 * x377) + x5 * (x126 + x128 + x167 + x557 - x608)));
+    let x644 = x400 - x401 + x3 * x217;
     let x645 = ie22 * x14 + if22 * x14;
-    let pr51 = x2 * x186;
+    let pr51 = x2 * x188;
     let pr50 = x2 * x77;
     let x646 = pr20 * pr30
-        + x4 * (x3 * x219 + if11 * (x19 - x605) + x7 * x645 - x6 * x398)
-        + me * (x194 * pr13 + pr2 * pr51) + mf * (x198 * pr12 + pr3 * pr50) - x5 * x644;
-    let x647 = x2 * (ic22 + id22) + x6 * x645 + x7 * (x396 - x397 + if11 * x10)
+        + x4 * (x3 * x220 + if11 * (x19 - x605) + x7 * x645 - x6 * x399)
+        + me * (x196 * pr13 + pr2 * pr51) + mf * (x200 * pr12 + pr3 * pr50) - x5 * x644;
+    let x647 = x2 * (ic22 + id22) + x6 * x645 + x7 * (x397 - x398 + if11 * x10)
         + mc * (x2 * x39.powi(2i32) - x44 * pr152)
-        + me * (x2 * x186.powi(2i32) + x203 * x512)
-        + mf * (x2 * x77.powi(2i32) + x74 * x501);
+        + me * (x2 * x188.powi(2i32) + x205 * x513)
+        + mf * (x2 * x77.powi(2i32) + x74 * x502);
     let x648 = x6 * pr12;
-    let pr98 = x63 * x186;
+    let pr98 = x63 * x188;
     let pr24 = x4 * x63;
-    let x649 = x399 - me * (pr5 * pr13 + x7 * (pr11 * pr98 + x512 * pr24))
-        - (x648 + x7 * (x77 * pr11 + x4 * x501)) * pr7 - x223 * pr4;
+    let x649 = x400 - me * (pr5 * pr13 + x7 * (pr11 * pr98 + x513 * pr24))
+        - (x648 + x7 * (x77 * pr11 + x4 * x502)) * pr7 - x224 * pr4;
     let x650 = x14.powi(2i32) * ir0;
     let pr179 = x14.powi(2i32) * x15.powi(2i32);
     let x651 = pr179 * ir0.powi(3i32);
@@ -3307,7 +3307,7 @@ pub fn dynamics_jacobian(
     let pr97 = x14 * x15.powi(2i32);
     let x653 = pr97 * ir0.powi(3i32);
     let x654 = x652 + x653;
-    let x655 = x585 * pr103 - u3 * ic33 * x587 + x219 * pr187
+    let x655 = x585 * pr103 - u3 * ic33 * x587 + x220 * pr187
         - u3 * (x2 * x97 + ic22 * (x599 - x85 * pr9)) - u3 * (id22 * x604 - id11 * x604)
         - (x586 + x5 * x600) * pr104 + u3 * (x630 - x631) + x632 - x633 - x634
         - u3 * (x641 - x642) + x643;
@@ -3315,13 +3315,13 @@ pub fn dynamics_jacobian(
     let pr58 = rr.powi(2i32) * md;
     let pr113 = u4 * pr58;
     let x657 = x656 + 2.0 * pr113;
-    let x658 = x42 * x231;
-    let x659 = x39 * x516;
-    let x660 = x203 * x261;
-    let x661 = x186 * x523;
+    let x658 = x42 * x232;
+    let x659 = x39 * x517;
+    let x660 = x205 * x262;
+    let x661 = x188 * x523;
     let x662 = x77 * x536;
-    let x663 = x74 * x299;
-    let x664 = ic11 * x323;
+    let x663 = x74 * x300;
+    let x664 = ic11 * x324;
     let x665 = x2 * x524;
     let x666 = u7 + x80 + x82 - x84;
     let x667 = x78 - x81 + x133 - x134;
@@ -3336,13 +3336,13 @@ pub fn dynamics_jacobian(
     let x674 = x5 * x666;
     let pr70 = u3 * x5;
     let x675 = x94 - x125 * pr70
-        + x4 * (u3 * (x671 - x672 + x673 - x3 * x336) + u4 * x347);
-    let x676 = x262 + x670 + x674;
+        + x4 * (u3 * (x671 - x672 + x673 - x3 * x337) + u4 * x348);
+    let x676 = x263 + x670 + x674;
     let x677 = u7 * pr35;
-    let x678 = u3 * (x411 + x665 - x10 * x669) + x676 * pr55 - x677 - x6 * x675;
+    let x678 = u3 * (x412 + x665 - x10 * x669) + x676 * pr55 - x677 - x6 * x675;
     let x679 = x93
-        - u3 * (x4 * x346 + x5 * (x671 - x672 + x673) - x3 * (x4 * x669 + x5 * x345))
-        - x347 * pr22;
+        - u3 * (x4 * x347 + x5 * (x671 - x672 + x673) - x3 * (x4 * x669 + x5 * x346))
+        - x348 * pr22;
     let x680 = ie33 * x83 + ie31 * pr31;
     let x681 = x120 * pr35;
     let x682 = ie11 * x678;
@@ -3353,7 +3353,7 @@ pub fn dynamics_jacobian(
     let x687 = x2 * x544;
     let x688 = u7 * pr31;
     let x689 = ie31 * x83 + ie11 * pr31;
-    let x690 = ie22 * (u3 * (x412 - x687 + x14 * x669) + x688 - x676 * pr38 - x7 * x675);
+    let x690 = ie22 * (u3 * (x413 - x687 + x14 * x669) + x688 - x676 * pr38 - x7 * x675);
     let x691 = x120 * x689;
     let x692 = x144 * pr31;
     let x693 = x118 * x680;
@@ -3366,93 +3366,93 @@ pub fn dynamics_jacobian(
     let x700 = x4 * x698;
     let x701 = x3 * (x121 + x700);
     let x702 = x94 - x166 * pr70
-        - x4 * (u3 * (x672 - x673 - x701 + x3 * x363) - u4 * x378);
-    let x703 = x262 + x674 + x700;
+        - x4 * (u3 * (x672 - x673 - x701 + x3 * x364) - u4 * x379);
+    let x703 = x263 + x674 + x700;
     let x704 = x83 * x164;
     let x705 = if11
-        * (x677 - x681 - u3 * (x411 + x665 + x10 * x699) - x703 * pr55 + x6 * x702
+        * (x677 - x681 - u3 * (x412 + x665 + x10 * x699) - x703 * pr55 + x6 * x702
             + x704);
     let x706 = if22 * (x681 - x704);
-    let x707 = x688 + u3 * (x412 - x687 - x14 * x699) - x703 * pr38 - x7 * x702;
+    let x707 = x688 + u3 * (x413 - x687 - x14 * x699) - x703 * pr38 - x7 * x702;
     let x708 = u3
-        * (x3 * (x4 * x699 - x5 * x376) + x4 * x377 - x5 * (x672 - x673 - x701));
-    let x709 = x378 * pr22;
+        * (x3 * (x4 * x699 - x5 * x377) + x4 * x378 - x5 * (x672 - x673 - x701));
+    let x709 = x379 * pr22;
     let x710 = x164 * pr31;
     let x711 = x2 * x109;
     let x712 = x2 * x106;
     let x713 = x2 * x163;
     let pr80 = mc * x2;
     let x714 = x4
-        * (x155 + x156 - x217 - x712 - x160 * pr42
-            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x474 - 1.0)) * pr6)
+        * (x155 + x156 - x218 - x712 - x160 * pr42
+            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x475 - 1.0)) * pr6)
         + (x39.powi(2i32) + x42 * x44) * pr80
-        + me * (x2 * (x186.powi(2i32) + x194 * x203) - x203 * pr91)
-        + mf * (x2 * (x77.powi(2i32) + x74 * x198) - x74 * pr92)
-        - x5 * (x220 + if11 * (x20 + x221) + x222 - x7 * (x154 + x175) + x711 + x713);
+        + me * (x2 * (x188.powi(2i32) + x196 * x205) - x205 * pr91)
+        + mf * (x2 * (x77.powi(2i32) + x74 * x200) - x74 * pr92)
+        - x5 * (x221 + if11 * (x20 + x222) + x223 - x7 * (x154 + x175) + x711 + x713);
     let pr155 = x2 * x160;
-    let x715 = mc * (x42 * pr20 + x44 * pr20) + me * (x203 * pr13 + x183 * x186)
-        + mf * (x74 * pr12 + x77 * x190) - x7 * (pr155 - x6 * x224 * pr6);
+    let x715 = mc * (x42 * pr20 + x44 * pr20) + me * (x205 * pr13 + x185 * x188)
+        + mf * (x74 * pr12 + x77 * x192) - x7 * (pr155 - x6 * x225 * pr6);
     let x716 = x4 * x77;
     let x717 = x5 * x74;
-    let x718 = x5 * x190;
-    let x719 = x2 * (x161 + x5 * x223)
+    let x718 = x5 * x192;
+    let x719 = x2 * (x161 + x5 * x224)
         - me
-            * (x7 * (pr4 * pr98 - x183 * pr17 - x3 * (x186 * pr24 + x203 * pr17))
-                + x203 * pr90)
+            * (x7 * (pr4 * pr98 - x185 * pr17 - x3 * (x188 * pr24 + x205 * pr17))
+                + x205 * pr90)
         - (x7 * (x77 * pr4 - x718 - x3 * (x716 + x717)) + x74 * pr42) * pr7;
     let x720 = x3 * x71;
     let x721 = x15.powi(2i32) * ir0.powi(3i32);
     let x722 = x17 + x721;
-    let x723 = if22 * (u8d + x137 + x372 - x373 - x374);
-    let x724 = x102 + x324 + 2.0 * x325 + x6 * (x145 - x146 - x173 - x349 - x350 - x369)
-        - x85 * x406 - ic33 * x321 - ie22 * (x694 - x119 * pr31) - x695 + x140 * pr35
+    let x723 = if22 * (u8d + x137 + x373 - x374 - x375);
+    let x724 = x102 + x325 + 2.0 * x326 + x6 * (x145 - x146 - x173 - x350 - x351 - x370)
+        - x85 * x407 - ic33 * x322 - ie22 * (x694 - x119 * pr31) - x695 + x140 * pr35
         - x696 - x697 - if11 * (x93 - x694 - x708 - x709 + x710) - if22 * (x694 - x710)
-        - x7 * (x147 - x148 + x358 + x723);
-    let x725 = u2d * x204;
-    let x726 = u1d * x212;
-    let x727 = x186 * x547;
-    let x728 = ie11 * x357;
-    let x729 = ie22 * x344;
+        - x7 * (x147 - x148 + x359 + x723);
+    let x725 = u2d * x206;
+    let x726 = u1d * x213;
+    let x727 = x188 * x547;
+    let x728 = ie11 * x358;
+    let x729 = ie22 * x345;
     let x730 = x118.powi(2i32);
     let x731 = ie22 * (x119.powi(2i32) - x730);
-    let x732 = ie31 * x357;
+    let x732 = ie31 * x358;
     let x733 = 2.0 * u7 + x80 + x82;
     let pr95 = x6 * x7;
     let pr174 = x7 * pr16;
     let pr122 = u8 * pr10;
     let x734 = if11
-        * (x137 + u4 * (x5 * (x7 * x378 + u8 * pr95) - u8 * pr174 - x6 * x368)
-            + u3 * (x354 - x355 + x371 + x4 * (x7 * x166 - x6 * x424) - x10 * pr122)
+        * (x137 + u4 * (x5 * (x7 * x379 + u8 * pr95) - u8 * pr174 - x6 * x369)
+            + u3 * (x355 - x356 + x372 + x4 * (x7 * x166 - x6 * x425) - x10 * pr122)
             - x733 * pr115 - x118 * x120);
     let x735 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x378) + u8 * x5 * x6.powi(2i32) - x7 * x368);
-    let x736 = u3 * (x332 - x333 + x367 + x14 * pr122 - x4 * (x6 * x166 + x7 * x424));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x379) + u8 * x5 * x6.powi(2i32) - x7 * x369);
+    let x736 = u3 * (x333 - x334 + x368 + x14 * pr122 - x4 * (x6 * x166 + x7 * x425));
     let x737 = x733 * pr77;
     let x738 = x136 - x735 - x736 - x737;
     let x739 = x119 * x164;
     let x740 = if22 * (x730 - x739);
     let pr171 = x6 * pr52;
     let x741 = if11
-        * (x730 - u3 * (x5 * x424 - u8 * pr171) - u8 * pr111 + u8 * pr77 - x739);
-    let x742 = x186 * pr5;
+        * (x730 - u3 * (x5 * x425 - u8 * pr171) - u8 * pr111 + u8 * pr77 - x739);
+    let x742 = x188 * pr5;
     let pr164 = x4 * x7.powi(2i32);
     let x743 = x63.powi(2i32) * pr164;
     let x744 = x154 + x175 - ie11 * x15 - if11 * x15;
     let x745 = x151 + x152 + if11 * x11 - ie22 * x11 - if22 * x11;
     let pr65 = x5 * pr2;
     let x746 = x15 * pr87 - x4 * (x6 * x744 + x7 * x745)
-        - me * (x2 * (x194 * pr18 + x186 * pr65) + x3 * (x742 - x743))
-        - (x648 - x7 * (d3 * x3 * pr0 - x2 * (x225 + x4 * x198))) * pr7;
+        - me * (x2 * (x196 * pr18 + x188 * pr65) + x3 * (x742 - x743))
+        - (x648 - x7 * (d3 * x3 * pr0 - x2 * (x226 + x4 * x200))) * pr7;
     let x747 = 2.0 * x22 + 2.0 * x76;
-    let x748 = x6 * x745 - me * (x203 * x394 + x183 * pr65 + 2.0 * (pr13 * pr18))
+    let x748 = x6 * x745 - me * (x205 * x395 + x185 * pr65 + 2.0 * (pr13 * pr18))
         - (x7 * (x718 + x747 * pr4) + x14 * x74) * pr7 - x7 * x744;
     let pr159 = x2 * pr0;
     let pr169 = x6 * x77;
     let x749 = ie31 * x15
         + me
-            * (x6 * (x183 * pr24 - pr9 * pr98 - x63.powi(2i32) * pr159)
-                + x7 * (x394 * pr24 - x63 * pr51 + x63.powi(2i32) * pr0 * pr9))
-        - (x77 * pr34 + pr9 * pr169 - x190 * pr10) * pr7;
+            * (x6 * (x185 * pr24 - pr9 * pr98 - x63.powi(2i32) * pr159)
+                + x7 * (x395 * pr24 - x63 * pr51 + x63.powi(2i32) * pr0 * pr9))
+        - (x77 * pr34 + pr9 * pr169 - x192 * pr10) * pr7;
     let pr54 = x11 * x14;
     let x750 = pr54 * ir0;
     let pr182 = x15.powi(2i32) * pr54;
@@ -3461,20 +3461,20 @@ pub fn dynamics_jacobian(
     let pr177 = x11 * x15.powi(2i32);
     let x753 = pr177 * ir0.powi(3i32);
     let x754 = x752 + x753;
-    let x755 = x28 - rf * (x386 - x7 * x754);
-    let x756 = x420 - x421 - x731 - x732 + x740 - x741;
+    let x755 = x28 - rf * (x387 - x7 * x754);
+    let x756 = x421 - x422 - x731 - x732 + x740 - x741;
     let x757 = x15.powi(4i32) * ir0.powi(3i32);
     let x758 = x5 * x654 * pr29;
     let x759 = x620 + x621 - x622 + x623 + x637 + x638;
     let x760 = x626 + x627 - x628 + x629 - if22 * x640;
-    let x761 = x7 * (x429 - x430 + x74 * pr7 - x224 * pr16) + x203 * pr60;
-    let x762 = x4 * x223 - x431 + me * (x742 + x743) + (pr169 + d3 * pr164) * pr7;
+    let x761 = x7 * (x430 - x431 + x74 * pr7 - x225 * pr16) + x205 * pr60;
+    let x762 = x4 * x224 - x432 + me * (x742 + x743) + (pr169 + d3 * pr164) * pr7;
     let x763 = x682 + x683 - x684 + x685 - x686 - x705 - x706;
     let x764 = if22 * x707;
-    let x765 = x413 + x690 + x691 - x692 - x693 + x764;
-    let pr100 = x509 * pr41;
+    let x765 = x414 + x690 + x691 - x692 - x693 + x764;
+    let pr100 = x510 * pr41;
     let x766 = u1d * pr100;
-    let pr99 = x509 * pr33;
+    let pr99 = x510 * pr33;
     let x767 = u2d * pr99;
     let x768 = lam_1
         * (x35
@@ -3483,32 +3483,32 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x652 + 5.0 * x653 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr97 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x384)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x385)
                         * pr29));
     let x769 = x4
-        * (me * x7.powi(2i32) * x63.powi(2i32) - x6.powi(2i32) * x224
+        * (me * x7.powi(2i32) * x63.powi(2i32) - x6.powi(2i32) * x225
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x158 + x159 - x77 * pr7) - pr5 * pr83;
-    let x770 = ie31 * pr0 + me * (x194 * pr2 - x63.powi(2i32) * pr174)
+    let x770 = ie31 * pr0 + me * (x196 * pr2 - x63.powi(2i32) * pr174)
         + (rr - x27 - d3 * pr16 + x73) * pr49;
     let x771 = x6 * x754;
     let x772 = pr172 * ir0;
-    let x773 = x146 + x173 + x349 + x350 + x369 - x418 + x419 - x729 - if22 * x738;
+    let x773 = x146 + x173 + x350 + x351 + x370 - x419 + x420 - x729 - if22 * x738;
     let pr79 = d3 * g;
     let x774 = x14 * pr79;
-    let x775 = u1d * x511;
+    let x775 = u1d * x512;
     let x776 = u2d * x569;
     let x777 = lam_1
         * (x36
             + rf
-                * (2.0 * x387 + 2.0 * x750 + 5.0 * x751 - pr176 * ir0.powi(3i32)
+                * (2.0 * x388 + 2.0 * x750 + 5.0 * x751 - pr176 * ir0.powi(3i32)
                     - pr54 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr54 * ir0.powi(5i32))));
     let x778 = x593 + x594 + x595 + x656;
     let x779 = d2 + rf * x7.powi(2i32) * x722 * pr6;
-    let x780 = ie31 * x6 - me * x6 * (x203 * pr24 + x186 * pr17)
-        - x6 * (x4 * x74 + x225) * pr7;
+    let x780 = ie31 * x6 - me * x6 * (x205 * pr24 + x188 * pr17)
+        - x6 * (x4 * x74 + x226) * pr7;
     let x781 = g * x2 * pr18;
     let x782 = lam_1
         * (x28
@@ -3516,120 +3516,120 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x752 + 5.0 * x753 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr177 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x384))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x385))
         * pr6;
     let x783 = x10 * ir0;
-    let x784 = x138 + x139 + if11 * x118 - x479 - pr86;
-    let x785 = x141 + x172 - x478;
+    let x784 = x138 + x139 + if11 * x118 - x480 - pr86;
+    let x785 = x141 + x172 - x479;
     let x786 = u5 * (2.0 * x40 - 2.0 * x41);
     let pr64 = x3 * x44;
-    let x787 = u3 * (x18 + pr64 - x226) - x786;
+    let x787 = u3 * (x18 + pr64 - x227) - x786;
     let x788 = 2.0 * x37 + 2.0 * x38;
     let x789 = 2.0 * x43 + x788 * pr46 + 2.0 * (x44 * pr19);
-    let x790 = 2.0 * x247 + u3 * (2.0 * x24 + 2.0 * x53 - x54 + x182 + x3 * x180)
-        - x4 * (2.0 * x245 - 2.0 * x252 + d2 * pr1);
-    let x791 = x22 + x50 + x51 + x65 + x76 + x185;
-    let x792 = x269 + x278 + x279 + u3 * x791 + x2 * (x242 + u4 * x181)
-        - x3 * (x271 - x272 - x273 - u5 * (x21 + x65));
-    let x793 = 2.0 * x32 + x291 + u3 * (2.0 * x24 + 2.0 * x189) - u5 * (2.0 * x27 - x73);
+    let x790 = 2.0 * x248 + u3 * (2.0 * x24 + 2.0 * x53 - x54 + x184 + x3 * x182)
+        - x4 * (2.0 * x246 - 2.0 * x253 + d2 * pr1);
+    let x791 = x22 + x50 + x51 + x65 + x76 + x187;
+    let x792 = x270 + x279 + x280 + u3 * x791 + x2 * (x243 + u4 * x183)
+        - x3 * (x272 - x273 - x274 - u5 * (x21 + x65));
+    let x793 = 2.0 * x32 + x292 + u3 * (2.0 * x24 + 2.0 * x191) - u5 * (2.0 * x27 - x73);
     let x794 = 2.0 * x22 + x76;
-    let x795 = 2.0 * (pr9 * pr114) + x300 + x304
+    let x795 = 2.0 * (pr9 * pr114) + x301 + x305
         + x4 * (u3 * x71 + x3 * (u5 * d1 + u5 * x71) - d2 * pr19) + u3 * x794
-        - u4 * (x72 - x2 * x180);
+        - u4 * (x72 - x2 * x182);
     let x796 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
-    let x797 = x482 - x2 * (2.0 * rr - x40 + x41);
+    let x797 = x483 - x2 * (2.0 * rr - x40 + x41);
     let pr191 = x796 * pr15;
     let x798 = pr191 - x788 * pr45;
-    let x799 = 2.0 * x254 + u4 * (2.0 * rr - x27 - x57 + x58 - x64 + x73 + x193);
-    let x800 = x25 + x55 + x56 + x195 - x196 - x275;
-    let x801 = 2.0 * x271 - 2.0 * x273 - x5 * (2.0 * x245 - 2.0 * x252);
+    let x799 = 2.0 * x255 + u4 * (2.0 * rr - x27 - x57 + x58 - x64 + x73 + x195);
+    let x800 = x25 + x55 + x56 + x197 - x198 - x276;
+    let x801 = 2.0 * x272 - 2.0 * x274 - x5 * (2.0 * x246 - 2.0 * x253);
     let x802 = x3 * x799 + x2 * x801;
     let x803 = 2.0 * x69 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x73);
-    let x804 = x25 + x72 - x199 - x275;
-    let x805 = 2.0 * u4 + 2.0 * x262;
-    let x806 = x301 - x805 * pr3 + u5 * x794;
+    let x804 = x25 + x72 - x201 - x276;
+    let x805 = 2.0 * u4 + 2.0 * x263;
+    let x806 = x302 - x805 * pr3 + u5 * x794;
     let x807 = x3 * x803 - x2 * x806;
     let x808 = 2.0 * (x42 * pr1) + x786;
     let pr117 = u5 * x788;
-    let x809 = 2.0 * x514 + pr117;
-    let pr158 = x2 * x432;
+    let x809 = 2.0 * x515 + pr117;
+    let pr158 = x2 * x433;
     let x810 = x3 * x808 + pr158;
-    let x811 = x27 + x57 - x58 + x64 - x73 - x193;
-    let x812 = 2.0 * x252 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x813 = 2.0 * x247 - x811 * pr1 + x4 * x812;
-    let x814 = 2.0 * x273 + u3 * (x520 + x521 + pr13) - x5 * x812;
+    let x811 = x27 + x57 - x58 + x64 - x73 - x195;
+    let x812 = 2.0 * x253 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x813 = 2.0 * x248 - x811 * pr1 + x4 * x812;
+    let x814 = 2.0 * x274 + u3 * (x180 + x521 + pr13) - x5 * x812;
     let x815 = u4 * x791 + x811 * pr8;
     let x816 = x3 * x813 - x2 * x815;
     let x817 = 2.0 * x27 - 2.0 * x73;
-    let x818 = 2.0 * x291 - x4 * x433 - x817 * pr1;
-    let x819 = 2.0 * x301 + x5 * x433 + 2.0 * x532;
+    let x818 = 2.0 * x292 - x4 * x434 - x817 * pr1;
+    let x819 = 2.0 * x302 + x5 * x434 + 2.0 * x532;
     let x820 = u4 * x747 + x817 * pr8;
     let x821 = x3 * x818 - x2 * x820;
     let x822 = 2.0 * d3 + 2.0 * l3;
     let pr101 = x822 * pr0;
     let x823 = x6 * (u4 * x822 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
-    let x824 = 2.0 * x434 + u3 * (x36 + x14 * x63 + x393) - x822 * pr175;
-    let x825 = x7 * (2.0 * x243 + x822 * pr22) + pr8 * pr101;
+    let x824 = 2.0 * x435 + u3 * (x36 + x14 * x63 + x394) - x822 * pr175;
+    let x825 = x7 * (2.0 * x244 + x822 * pr22) + pr8 * pr101;
     let x826 = x3 * x823 + x2 * x825;
     let x827 = (2.0 * u5 + 2.0 * x79) * pr0 + x6 * x805;
-    let x828 = 2.0 * x395 + 2.0 * x462 - 2.0 * x463;
+    let x828 = 2.0 * x396 + 2.0 * x463 - 2.0 * x464;
     let x829 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
     let pr59 = d3 * x827;
     let pr69 = x829 * pr3;
     let x830 = x3 * pr59 + x2 * pr69;
-    let x831 = x435 - x4 * x315;
-    let x832 = x436 + x5 * x315;
+    let x831 = x436 - x4 * x316;
+    let x832 = x437 + x5 * x316;
     let x833 = x3 * x84;
     let x834 = ic11 * x831;
     let x835 = ic31 * x832;
-    let x836 = x216 * pr89;
+    let x836 = x217 * pr89;
     let x837 = ic22 * (x85 * pr6 + x833);
-    let x838 = x219 * pr154;
-    let x839 = x216 * pr153;
+    let x838 = x220 * pr154;
+    let x839 = x217 * pr153;
     let x840 = x3 * x83;
     let x841 = x110 * pr6;
-    let x842 = id11 * (x435 + x833 - x4 * x329 + x841);
+    let x842 = id11 * (x436 + x833 - x4 * x330 + x841);
     let x843 = id22 * (x833 + x841);
     let x844 = x110 * pr11;
-    let x845 = x20 + x221 - x440;
-    let x846 = (x3 - x438 - x439) * pr22;
+    let x845 = x20 + x222 - x441;
+    let x846 = (x3 - x439 - x440) * pr22;
     let pr25 = x14 * x15;
     let pr68 = x10 * x11;
     let x847 = u3 * (pr25 - x2 * pr52 + pr68);
     let x848 = u7 * x3;
     let x849 = x846 + x848 - x4 * (x122 + x123 - x124 + x847);
-    let x850 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x441) + u7 * pr11;
+    let x850 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x442) + u7 * pr11;
     let x851 = x7 * x850;
     let pr102 = x845 * pr14;
     let x852 = x10 * pr102;
-    let x853 = x341 - x389 + x6 * x849 + x851 + x852;
+    let x853 = x342 - x390 + x6 * x849 + x851 + x852;
     let x854 = pr102;
-    let x855 = u4 * (x438 + x439);
-    let x856 = x442 + x4 * (x3 * (u4 + x121 + x335 + x854) - x855)
-        + x5 * (x122 + x123 - x124 + x317 + x847);
+    let x855 = u4 * (x439 + x440);
+    let x856 = x443 + x4 * (x3 * (u4 + x121 + x336 + x854) - x855)
+        + x5 * (x122 + x123 - x124 + x318 + x847);
     let x857 = x15 * x120;
     let x858 = ie11 * x853;
     let x859 = ie31 * x856;
     let x860 = ie22 * (x857 + x119 * pr6);
     let x861 = x6 * x850;
     let x862 = x14 * pr102;
-    let x863 = ie22 * (x356 + x388 + x861 + x862 - x7 * x849);
+    let x863 = ie22 * (x357 + x389 + x861 + x862 - x7 * x849);
     let x864 = x15 * x118;
     let x865 = ie22 * (x11 * x119 + x864);
     let x866 = ie31 * x853;
     let x867 = ie33 * x856;
     let x868 = x846 + x848 - x4 * (x122 - x124 + x165 + x847);
     let x869 = x164 * pr6;
-    let x870 = if11 * (x367 - x389 + x851 + x852 + x857 + x6 * x868 + x869);
+    let x870 = if11 * (x368 - x390 + x851 + x852 + x857 + x6 * x868 + x869);
     let x871 = if22 * (x857 + x869);
-    let x872 = x371 + x388 + x861 + x862 - x7 * x868;
+    let x872 = x372 + x389 + x861 + x862 - x7 * x868;
     let x873 = x11 * x164;
     let x874 = if11
-        * (x442 + x864 + x5 * (x122 - x124 + x165 + x317 + x847)
-            - x4 * (x855 - x3 * (u4 + x121 + x362 + x854)) + x873);
+        * (x443 + x864 + x5 * (x122 - x124 + x165 + x318 + x847)
+            - x4 * (x855 - x3 * (u4 + x121 + x363 + x854)) + x873);
     let x875 = if22 * (x864 + x873);
-    let x876 = x3 * x97 + x449 + x450 - ic31 * x831 + ic33 * x832 + x219 * pr89
-        + ic22 * (x85 * pr11 + x840) + id11 * (x436 - x840 + x5 * x329 - x844)
+    let x876 = x3 * x97 + x450 + x451 - ic31 * x831 + ic33 * x832 + x220 * pr89
+        + ic22 * (x85 * pr11 + x840) + id11 * (x437 - x840 + x5 * x330 - x844)
         + id22 * (x840 + x844) - x865 - x866 + x867 + x874 - x875;
     let x877 = u5 - x79;
     let x878 = x877 * pr130;
@@ -3638,7 +3638,7 @@ pub fn dynamics_jacobian(
     let x881 = id11 * (x5 * x110 - x5 * x880);
     let pr167 = x4.powi(2i32) * x607;
     let x882 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x883 = x131 * pr16 - x882 + x7 * x338;
+    let x883 = x131 * pr16 - x882 + x7 * x339;
     let x884 = u3 * (2.0 * pr4 - x5 * pr166);
     let x885 = x4 * x131 - x884;
     let x886 = x120 * pr0;
@@ -3646,19 +3646,19 @@ pub fn dynamics_jacobian(
     let x888 = ie31 * x885;
     let x889 = ie22 * (x5 * x119 - x886);
     let x890 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x891 = ie22 * (x131 * pr53 + x890 - x6 * x338);
+    let x891 = ie22 * (x131 * pr53 + x890 - x6 * x339);
     let x892 = ie31 * x883;
     let x893 = ie33 * x885;
     let x894 = x5 * x164;
     let x895 = if22 * (x886 - x894);
-    let x896 = if11 * (x169 * pr16 - x882 + x886 + x7 * x365 - x894);
-    let x897 = x169 * pr53 + x890 - x6 * x365;
+    let x896 = if11 * (x169 * pr16 - x882 + x886 + x7 * x366 - x894);
+    let x897 = x169 * pr53 + x890 - x6 * x366;
     let x898 = if11 * (x4 * x169 - x884);
-    let x899 = x85 * x106 - x4 * pr61 - x4 * pr62 + x468 + x877 * pr133 - x877 * pr131
+    let x899 = x85 * x106 - x4 * pr61 - x4 * pr62 + x469 + x877 * pr133 - x877 * pr131
         + id11 * (x4 * x110 - x4 * x880) - x4 * (x7 * x140 - ie22 * (x129 - x130)) + x892
-        - x893 + x4 * (if22 * x426 - if11 * x426) - x898;
+        - x893 + x4 * (if22 * x427 - if11 * x427) - x898;
     let x900 = pr1 * pr58;
-    let x901 = x2 + x471 + x472;
+    let x901 = x2 + x472 + x473;
     let x902 = u7 + x80 - x82 - x901 * pr14;
     let x903 = x901 * pr70;
     let pr96 = x6 * x902;
@@ -3671,7 +3671,7 @@ pub fn dynamics_jacobian(
     let x909 = ie31 * pr96;
     let x910 = ie33 * (2.0 * x81 - x133 + x134 - x903);
     let x911 = if11 * (x6 * x120 + pr96);
-    let x912 = 2.0 * x95 - x96 + x402 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr85
+    let x912 = 2.0 * x95 - x96 + x403 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr85
         - x909 - x910 - ie22 * (x133 + x134) - if11 * (2.0 * x81 - 2.0 * x133 - x903)
         - if22 * (x133 + x170);
     let x913 = u3 * (x5 * x10 + pr171);
@@ -3682,133 +3682,133 @@ pub fn dynamics_jacobian(
     let x918 = x113 - x913;
     let x919 = if11 * (x113 - 2.0 * x115 + 2.0 * x117 + x913);
     let x920 = pr63 - if11 * (x80 - pr189);
-    let x921 = x479 - if11 * (x112 - x915);
-    let x922 = x443 + x444 + x858 - x859 - x860 + x870 - x871;
+    let x921 = x480 - if11 * (x112 - x915);
+    let x922 = x444 + x445 + x858 - x859 - x860 + x870 - x871;
     let x923 = if22 * x872;
-    let x924 = x445 + x446 - x447 - x448 + x863 + x923;
-    let x925 = x460 - x461 - x887 + x888 - x889 + x895 - x896;
+    let x924 = x446 + x447 - x448 - x449 + x863 + x923;
+    let x925 = x461 - x462 - x887 + x888 - x889 + x895 - x896;
     let x926 = if22 * x897;
-    let x927 = x464 + x465 - x466 - x467 + x891 + x926;
-    let x928 = x475 - x904 - x905 - x906 - x911;
+    let x927 = x465 + x466 - x467 - x468 + x891 + x926;
+    let x928 = x476 - x904 - x905 - x906 - x911;
     let pr140 = if22 * pr67;
     let x929 = x907 + x908 + pr140;
-    let x930 = x141 + x172 - x476 + x914 - x919;
+    let x930 = x141 + x172 - x477 + x914 - x919;
     let pr139 = if22 * x916;
-    let x931 = x138 + 2.0 * x139 - x477 - x917 - pr139;
+    let x931 = x138 + 2.0 * x139 - x478 - x917 - pr139;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr151 = x1 * pr8;
-    let pr39 = rr * x240;
-    dq[2usize] = md * (2.0 * (pr43 * pr151) + pr27 * pr39) + mc * (x1 * x234 + x0 * x238)
-        + me * (x1 * x282 + x0 * x290) + mf * (x1 * x308 + x0 * x313) - u4d * x211
-        - u5d * x212 - u7d * x214 + u3d * x210 + x1 * x486 + x0 * x485;
+    let pr39 = rr * x241;
+    dq[2usize] = md * (2.0 * (pr43 * pr151) + pr27 * pr39) + mc * (x1 * x235 + x0 * x239)
+        + me * (x1 * x283 + x0 * x291) + mf * (x1 * x309 + x0 * x314) - u4d * x212
+        - u5d * x213 - u7d * x215 + u3d * x211 + x1 * x487 + x0 * x486;
     let pr36 = u3 * x0;
     let pr144 = x0 * pr1;
-    let pr143 = x0 * x513;
-    dq[3usize] = mc * (x1 * x491 - x488 * pr36)
-        + md * (2.0 * (pr43 * pr144) + pr39 * pr41) + me * (x1 * x500 + x497 * pr36)
-        + mf * (x1 * x507 + x504 * pr36) + u4d * x508 - u5d * pr100 + u7d * x511
+    let pr143 = x0 * x514;
+    dq[3usize] = mc * (x1 * x492 - x489 * pr36)
+        + md * (2.0 * (pr43 * pr144) + pr39 * pr41) + me * (x1 * x501 + x498 * pr36)
+        + mf * (x1 * x508 + x505 * pr36) + u4d * x509 - u5d * pr100 + u7d * x512
         - u3d * pr143;
-    dq[4usize] = mc * (x1 * x519 - x0 * x517) + mf * (x1 * x540 + x0 * x538)
-        - u4d * pr100 - u5d * x541 + u7d * x543 - u3d * x212
+    dq[4usize] = mc * (x1 * x520 - x0 * x518) + mf * (x1 * x540 + x0 * x538)
+        - u4d * pr100 - u5d * x541 + u7d * x543 - u3d * x213
         + me * (x0 * x529 + x1 * x531);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x552 - x0 * x548) + mf * (x1 * x563 - x0 * x559)
-        - u4d * x511 - u5d * x564 + u3d * x567 + u7d * x566);
+        - u4d * x512 - u5d * x564 + u3d * x567 + u7d * x566);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     let pr146 = x0 * pr8;
-    dq[10usize] = mc * (x1 * x238 - x0 * x234)
-        - md * (2.0 * (pr43 * pr146) - pr28 * pr39) + me * (x1 * x290 - x0 * x282)
-        + mf * (x1 * x313 - x0 * x308) + x1 * x485 + u4d * x202 + u5d * x204 - u3d * x192
-        - u7d * x207 - x0 * x486;
+    dq[10usize] = mc * (x1 * x239 - x0 * x235)
+        - md * (2.0 * (pr43 * pr146) - pr28 * pr39) + me * (x1 * x291 - x0 * x283)
+        + mf * (x1 * x314 - x0 * x309) + x1 * x486 + u4d * x204 + u5d * x206 - u3d * x194
+        - u7d * x208 - x0 * x487;
     let pr149 = x1 * pr1;
     let pr37 = u3 * x1;
-    let pr148 = x1 * x513;
+    let pr148 = x1 * x514;
     dq[11usize] = md * (2.0 * (pr43 * pr149) - pr33 * pr39)
-        + me * (x497 * pr37 - x0 * x500) + mf * (x504 * pr37 - x0 * x507) - u3d * pr148
-        - u4d * x568 + u5d * pr99 - u7d * x569 - mc * (x488 * pr37 + x0 * x491);
+        + me * (x498 * pr37 - x0 * x501) + mf * (x505 * pr37 - x0 * x508) - u3d * pr148
+        - u4d * x568 + u5d * pr99 - u7d * x569 - mc * (x489 * pr37 + x0 * x492);
     dq[12usize] = -(me * (x0 * x531 - x1 * x529) + mf * (x0 * x540 - x1 * x538)
-        - u3d * x204 - u4d * pr99 + u5d * x570 - u7d * x572
-        + mc * (x1 * x517 + x0 * x519));
+        - u3d * x206 - u4d * pr99 + u5d * x570 - u7d * x572
+        + mc * (x1 * x518 + x0 * x520));
     dq[13usize] = 0.0;
     dq[14usize] = -(u3d * x573 + u4d * x569 - u5d * x574 + u7d * x575
         - me * (x1 * x548 + x0 * x552) - mf * (x1 * x559 + x0 * x563));
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = fcl * (x1 * x176 + x179 * pr27) - u2d * x192 + u1d * x210;
+    dq[18usize] = fcl * (x1 * x176 + x179 * pr27) - u2d * x194 + u1d * x211;
     let pr185 = x44 * pr1;
     let pr57 = rf * pr0;
-    let pr107 = u3 * x183;
-    dq[19usize] = x427
+    let pr107 = u3 * x185;
+    dq[19usize] = x428
         + x2
-            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x326) + x4 * x655
-                + id22 * (u6d - x101 + x326) + 2.0 * (pr8 * pr113)
+            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x327) + x4 * x655
+                + id22 * (u6d - x101 + x327) + 2.0 * (pr8 * pr113)
                 - x5 * (x589 + x590 - x591 + x592 + x602 + x603))
         + x3
             * (x5
-                * (x102 - x84 * pr61 - x84 * pr62 + x324 + x325
-                    + id11 * (x93 - x331 * pr22 + u3 * (x319 - x4 * x330) + x84 * x110))
+                * (x102 - x84 * pr61 - x84 * pr62 + x325 + x326
+                    + id11 * (x93 - x332 * pr22 + u3 * (x320 - x4 * x331) + x84 * x110))
                 + x4
-                    * (x103 + x83 * pr61 + x83 * pr62 - x149 + x150 - x174 - x327 - x328
+                    * (x103 + x83 * pr61 + x83 * pr62 - x149 + x150 - x174 - x328 - x329
                         - id11
-                            * (x94 - u3 * (x322 + x5 * x330) + x331 * pr44 + x83 * x110)
-                        + x360 + x361 + x379) - x596 * pr1 - x597 + x598 - x657 * pr1)
-        + if22 * (x14 * x375 + x14 * u8d + x15 * x640)
+                            * (x94 - u3 * (x323 + x5 * x331) + x332 * pr44 + x83 * x110)
+                        + x361 + x362 + x380) - x596 * pr1 - x597 + x598 - x657 * pr1)
+        + if22 * (x14 * x376 + x14 * u8d + x15 * x640)
         + mc
-            * (x2 * x44 * x234 + x488 * pr185 - x3 * (x576 + x577)
-                - x2 * (x39 * x231 - x39 * x490))
+            * (x2 * x44 * x235 + x489 * pr185 - x3 * (x576 + x577)
+                - x2 * (x39 * x232 - x39 * x491))
         + mf
-            * (x3 * (x580 + x581) - x504 * pr73 - x308 * x501
-                - x2 * (x77 * x299 + x77 * x506)) + x10 * x351
-        + x11 * (x620 + x621 - x622 + x623) + x14 * x359
+            * (x3 * (x580 + x581) - x505 * pr73 - x309 * x502
+                - x2 * (x77 * x300 + x77 * x507)) + x10 * x352
+        + x11 * (x620 + x621 - x622 + x623) + x14 * x360
         - x15 * (x626 + x627 - x628 + x629) + x11 * (x637 + x638) - u2d * pr148
         + u3d
-            * (x10 * x153 + x11 * x398 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr68)
+            * (x10 * x153 + x11 * x399 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr68)
                 + 2.0 * (if22 * pr25)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr58
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x644 + x219 * pr9)
-                + x3 * (x219 * pr11 - x4 * (x155 + x156 - x217))
-                + 2.0 * (x3 * x44.powi(2i32) * pr80) - 2.0 * (x183 * pr126)
-                - 2.0 * (x190 * pr129)) - u4d * x646 + u5d * x647 + u7d * x649
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x644 + x220 * pr9)
+                + x3 * (x220 * pr11 - x4 * (x155 + x156 - x218))
+                + 2.0 * (x3 * x44.powi(2i32) * pr80) - 2.0 * (x185 * pr126)
+                - 2.0 * (x192 * pr129)) - u4d * x646 + u5d * x647 + u7d * x649
         - lam_5 * x654 * pr57 - u1d * pr143
         - me
-            * (x497 * pr107 + x282 * x512 + x3 * (x578 - x579)
-                + x2 * (x186 * x261 - x186 * x499)) - x10 * x370
-        - lam_4 * (x25 - x275 - rf * (x484 - x650 - x651));
+            * (x498 * pr107 + x283 * x513 + x3 * (x578 - x579)
+                + x2 * (x188 * x262 - x188 * x500)) - x10 * x371
+        - lam_4 * (x25 - x276 - rf * (x485 - x650 - x651));
     let pr162 = x3 * x15;
     let pr168 = x5 * x15;
     let pr94 = x4.powi(2i32) * pr34;
-    dq[20usize] = -(x3 * (x407 + x408 - x409 + x410)
+    dq[20usize] = -(x3 * (x408 + x409 - x410 + x411)
         - x2
             * (x5
-                * (x103 - x149 + x150 - x174 - 2.0 * x327 - x328 + x360 + x361 + x379
-                    + x404 + x664) - x4 * x724)
+                * (x103 - x149 + x150 - x174 - 2.0 * x328 - x329 + x361 + x362 + x380
+                    + x405 + x664) - x4 * x724)
         - mc
-            * (x2 * (x42 * x237 + x39 * x518) + x234 * pr20 + x517 * pr64
+            * (x2 * (x42 * x238 + x39 * x519) + x235 * pr20 + x518 * pr64
                 - x3 * (x658 + x659))
         - me
-            * (x282 * pr13 - x183 * x529 - x3 * (x660 + x661)
-                - x2 * (x203 * x289 + x186 * x530))
+            * (x283 * pr13 - x185 * x529 - x3 * (x660 + x661)
+                - x2 * (x205 * x290 + x188 * x530))
         - mf
-            * (x308 * pr12 - x190 * x538 - x3 * (x662 + x663)
-                - x2 * (x74 * x312 + x77 * x539))
+            * (x309 * pr12 - x192 * x538 - x3 * (x662 + x663)
+                - x2 * (x74 * x313 + x77 * x539))
         - x11 * (x682 + x683 - x684 + x685 - x686)
-        + x15 * (x413 + x690 + x691 - x692 - x693) + x707 * pr40
+        + x15 * (x414 + x690 + x691 - x692 - x693) + x707 * pr40
         + fcl * (x0 * (x177 - x178) - x176 * pr28) - x725
         - u3d
             * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
-                + me * (2.0 * (x183 * pr13) + 2.0 * (x186 * x203))
-                + mf * (2.0 * (x74 * x77) + 2.0 * (x190 * pr12)) - x11 * pr155
+                + me * (2.0 * (x185 * pr13) + 2.0 * (x188 * x205))
+                + mf * (2.0 * (x74 * x77) + 2.0 * (x192 * pr12)) - x11 * pr155
                 - x2
                     * (x4
-                        * (x220 + x222 + x711 + x713 - x7 * (2.0 * x154 + 2.0 * x175)
-                            + if11 * (2.0 * x20 + 2.0 * x221))
-                        + x5 * (x155 + x156 - x217 - x712))) - u4d * x714 - u5d * x715
+                        * (x221 + x223 + x711 + x713 - x7 * (2.0 * x154 + 2.0 * x175)
+                            + if11 * (2.0 * x20 + 2.0 * x222))
+                        + x5 * (x155 + x156 - x218 - x712))) - u4d * x714 - u5d * x715
         + u7d * x719 - lam_4 * (x35 + x4 * ((pr162 * ir0 - x2 * x654) * pr29 + x720))
         + x726 + x11 * (x705 + x706)
         + lam_5 * (x27 - x73 - (pr168 * ir0 - x722 * pr94) * pr29));
@@ -3816,73 +3816,73 @@ pub fn dynamics_jacobian(
     let pr21 = x11 * x15;
     let pr93 = x4 * lam_5;
     dq[22usize] = me
-        * (x3 * (x261 * pr18 + x727) + x282 * x394 - x183 * x548
-            - x2 * (x186 * x551 - x289 * pr18))
-        + mf * (d3 * (x313 * pr0 + x14 * x308) - x190 * x559 - x562 * pr50 + x556 * pr12)
-        + x15 * x351 - x11 * (x148 - x416 - x417 - x728) - x11 * x359
-        - x15 * (x145 - x418 + x419 - x729) - u2d * x573
+        * (x3 * (x262 * pr18 + x727) + x283 * x395 - x185 * x548
+            - x2 * (x188 * x551 - x290 * pr18))
+        + mf * (d3 * (x314 * pr0 + x14 * x309) - x192 * x559 - x562 * pr50 + x556 * pr12)
+        + x15 * x352 - x11 * (x148 - x417 - x418 - x728) - x11 * x360
+        - x15 * (x145 - x419 + x420 - x729) - u2d * x573
         + u3d
             * (x15 * x153 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x15 * pr88
                 + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
-                + me * (2.0 * (x183 * x394) - 2.0 * (x186 * pr18))
-                + (2.0 * (x14 * x190) - 2.0 * (x77 * pr0)) * pr7) + u5d * x748
-        + u7d * x749 + lam_4 * (x36 + rf * (x387 + x750 + x751)) - u1d * x567
-        - x15 * x370 + x11 * (x425 + x734) + u4d * x746 + x755 * pr93 - x756 * pr6
-        - if22 * (x11 * x375 + x11 * u8d - x15 * x738);
+                + me * (2.0 * (x185 * x395) - 2.0 * (x188 * pr18))
+                + (2.0 * (x14 * x192) - 2.0 * (x77 * pr0)) * pr7) + u5d * x748
+        + u7d * x749 + lam_4 * (x36 + rf * (x388 + x750 + x751)) - u1d * x567
+        - x15 * x371 + x11 * (x426 + x734) + u4d * x746 + x755 * pr93 - x756 * pr6
+        - if22 * (x11 * x376 + x11 * u8d - x15 * x738);
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = x427 - u1d * x211 + u2d * x202;
+    dq[26usize] = x428 - u1d * x212 + u2d * x204;
     let pr170 = x6 * x654;
-    dq[27usize] = pr27 * pr183 - g * (x2 * x201 - me * x197 - pr84) + x490 * pr30
+    dq[27usize] = pr27 * pr183 - g * (x2 * x203 - me * x199 - pr84) + x491 * pr30
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr39
-            + x3.powi(2i32) * pr39) * pr26 + me * (x194 * x499 + x494 * pr2) + u1d * x508
+            + x3.powi(2i32) * pr39) * pr26 + me * (x196 * x500 + x495 * pr2) + u1d * x509
         - u2d * x568 - u3d * x646
         + lam_5
             * (rf * pr25 * ir0.powi(3i32) + x2 * (x28 - rf * pr66 * ir0 - x758)
-                + x3 * (rr - x27 + x34 - rf * pr170)) - mf * (x198 * x506 + x503 * pr3)
+                + x3 * (rr - x27 + x34 - rf * pr170)) - mf * (x200 * x507 + x504 * pr3)
         + lam_1
-            * (x25 - x275
+            * (x25 - x276
                 - rf
-                    * (2.0 * x484 - 2.0 * x650 - 5.0 * x651 - x721
+                    * (2.0 * x485 - 2.0 * x650 - 5.0 * x651 - x721
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr179 * ir0.powi(5i32)) + x757
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         + x5 * x655
         + x4 * (x589 + x590 - x591 + x592 + x602 + x603 + x7 * x760 + x6 * x759);
     let pr163 = x3 * pr57;
-    dq[28usize] = -(x428 - mc * (x576 + x44 * x518 - g * pr20) + x766 - x767 - u3d * x714
+    dq[28usize] = -(x429 - mc * (x576 + x44 * x519 - g * pr20) + x766 - x767 - u3d * x714
         - u4d
             * (2.0 * (x39 * pr30)
                 + x4
-                    * (2.0 * x107 + x108 + x161 + x162 - x218 - x6 * (x429 - x430)
+                    * (2.0 * x107 + x108 + x161 + x162 - x219 - x6 * (x430 - x431)
                         - x5
-                            * (if11 * (2.0 * x474 - 2.0)
+                            * (if11 * (2.0 * x475 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x194 * pr83) + 2.0 * (x198 * pr127)
-                - x5 * (x104 + 2.0 * x105 - x215 + x6 * x160 + x431 - ie33 * x4))
+                + 2.0 * (x196 * pr83) + 2.0 * (x200 * pr127)
+                - x5 * (x104 + 2.0 * x105 - x216 + x6 * x160 + x432 - ie33 * x4))
         + u5d * x761 + x768 - u7d * x762
         + lam_5
             * (x722 * pr42 * pr163
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x383 + x722 * pr173) * pr29)
+                    * (x22 + x4 * (d1 + x29 + (x384 + x722 * pr173) * pr29)
                         - x15 * pr57 * ir0.powi(3i32)))
-        + mf * (x580 + x198 * x539 - x536 * pr3 + g * pr12)
-        + me * (x579 + x194 * x530 - x523 * pr2 + g * pr13)
+        + mf * (x580 + x200 * x539 - x536 * pr3 + g * pr12)
+        + me * (x579 + x196 * x530 - x523 * pr2 + g * pr13)
         + x4
-            * (x103 - x149 + x150 - x174 - 2.0 * x327 - x328 + x360 + x361 + x379 + x404
+            * (x103 - x149 + x150 - x174 - 2.0 * x328 - x329 + x361 + x362 + x380 + x405
                 + x664 - x6 * x763 - x7 * x765) + x5 * x724);
     dq[29usize] = 0.0;
     let pr123 = rf * pr21;
     dq[30usize] = -(x4
-        * (x6 * (x147 + x358 - x416 - x417 - x425 + x723 - x728 - x734) - x7 * x773)
-        + me * (x194 * x551 - x261 * pr5 + x547 * pr2 - x289 * pr65 - g * x205)
-        + mf * (d3 * (x7 * (x554 - x555 - x5 * x312) - x6 * x299) + x198 * x562 + x774)
+        * (x6 * (x147 + x359 - x417 - x418 - x426 + x723 - x728 - x734) - x7 * x773)
+        + me * (x196 * x551 - x262 * pr5 + x547 * pr2 - x290 * pr65 + g * x181)
+        + mf * (d3 * (x7 * (x554 - x555 - x5 * x313) - x6 * x300) + x200 * x562 + x774)
         + x5 * x756 - x775 + x776
         + u4d
             * ((x158 + 2.0 * x159 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
-                * pr0 + me * (2.0 * (x194 * pr65) - 2.0 * (x63.powi(2i32) * pr95))
-                - (2.0 * x29 - 2.0 * (x5 * x198)) * pr49) - u5d * x769 + u7d * x770
+                * pr0 + me * (2.0 * (x196 * pr65) - 2.0 * (x63.powi(2i32) * pr95))
+                - (2.0 * x29 - 2.0 * (x5 * x200)) * pr49) - u5d * x769 + u7d * x770
         + x777
         + lam_5
             * (pr123 * ir0.powi(3i32) - x755 * pr11 - x3 * (x29 + rf * (x771 + x772)))
@@ -3891,37 +3891,37 @@ pub fn dynamics_jacobian(
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = -(fcl * (d5 * (pr142 - x1 * pr9) - d4 * x46) - x725 + x726);
-    let pr108 = u3 * x203;
-    dq[35usize] = -(x428 + x597 - x598 + x766 - x767 + x768 + x778 * pr1
-        + g * (mc * pr20 + me * pr13 + mf * pr12) + x6 * x760 - mf * (x581 + x504 * pr72)
+    let pr108 = u3 * x205;
+    dq[35usize] = -(x429 + x597 - x598 + x766 - x767 + x768 + x778 * pr1
+        + g * (mc * pr20 + mf * pr12 + me * pr13) + x6 * x760 - mf * (x581 + x505 * pr72)
         - u3d * x647 + lam_5 * (x2 * (x22 + x4 * x33) + x654 * pr163)
-        + mc * (x577 + x488 * pr71) + me * (x578 - x497 * pr108)
-        - lam_4 * (x758 + rf * (x385 - x2 * pr25 * ir0.powi(3i32))) - x7 * x759);
-    dq[36usize] = -(x407 + x408 - x409 + x410 - fcl * (d5 * x47 + d4 * x45) + x6 * x765
+        + mc * (x577 + x489 * pr71) + me * (x578 - x498 * pr108)
+        - lam_4 * (x758 + rf * (x386 - x2 * pr25 * ir0.powi(3i32))) - x7 * x759);
+    dq[36usize] = -(x408 + x409 - x410 + x411 - fcl * (d5 * x47 + d4 * x45) + x6 * x765
         + u1d * x541 + u2d * x570 - u3d * x715 + u4d * x761
         - x2 * lam_1
             * (x27 - x73
                 + ((2.0 * x17 + 5.0 * x721 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr94 + x5 * x384)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr94 + x5 * x385)
                     * pr29)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
-                + x5 * x779) + mc * (x658 + x659 - x39 * x234 + x42 * x517)
-        + me * (x660 + x661 - x203 * x529 - x186 * x282)
-        + mf * (x662 + x663 - x74 * x538 - x77 * x308) - x3 * lam_5 * (x34 - x4 * x779)
-        - x7 * x763 - g * (x42 * pr80 + me * x2 * x203 + mf * x2 * x74));
+                + x5 * x779) + mc * (x658 + x659 - x39 * x235 + x42 * x518)
+        + me * (x660 + x661 - x205 * x529 - x188 * x283)
+        + mf * (x662 + x663 - x74 * x538 - x77 * x309) - x3 * lam_5 * (x34 - x4 * x779)
+        - x7 * x763 - g * (x42 * pr80 + me * x2 * x205 + mf * x2 * x74));
     dq[37usize] = 0.0;
     dq[38usize] = -(x7
-        * (x147 + x358 - x416 - x417 - x425 + x723 - x728 - x734 + g * pr6 * pr7)
-        + x6 * x773 + mf * ((x5 * x308 - x4 * x299) * pr3 - x74 * x559 - x77 * x556)
+        * (x147 + x359 - x417 - x418 - x426 + x723 - x728 - x734 + g * pr6 * pr7)
+        + x6 * x773 + mf * ((x5 * x309 - x4 * x300) * pr3 - x74 * x559 - x77 * x556)
         - u1d * x564 - u2d * x574 - u3d * x748 - u4d * x769
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr95
-                + (2.0 * (x5 * x203) - 2.0 * (x4 * x186)) * pr60
+                + (2.0 * (x5 * x205) - 2.0 * (x4 * x188)) * pr60
                 - (2.0 * x716 - 2.0 * x717) * pr49) - u7d * x780 + x782
         - lam_4 * (x2 * pr123 * ir0.powi(3i32) - x5 * x755) - lam_5 * x755 * pr4
-        - me * (x727 - (x5 * x282 - x4 * x261) * pr2 + x203 * x548 - x781));
+        - me * (x727 - (x5 * x283 - x4 * x262) * pr2 + x205 * x548 - x781));
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
@@ -3933,7 +3933,7 @@ pub fn dynamics_jacobian(
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
-    dq[50usize] = -(u1d * x214 + u2d * x207);
+    dq[50usize] = -(u1d * x215 + u2d * x208);
     let pr165 = x4 * lam_4;
     let pr186 = x63 * pr14;
     let pr141 = g * x63;
@@ -3945,13 +3945,13 @@ pub fn dynamics_jacobian(
                     * (pr21 * ir0 + x5 * pr25 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr97 * ir0.powi(3i32)))
         - rf * (pr170 - x2 * ir0 - x3 * pr25 * ir0.powi(3i32)) * pr165
-        - mf * (x774 + d3 * (x7 * (x504 * pr14 + x5 * x503) + x6 * x506))
-        - me * (x7 * (x497 * pr186 - x494 * pr17) - x499 * pr5 + x14 * pr141);
+        - mf * (x774 + d3 * (x7 * (x505 * pr14 + x5 * x504) + x6 * x507))
+        - me * (x7 * (x498 * pr186 - x495 * pr17) - x500 * pr5 + x14 * pr141);
     dq[52usize] = x695 + x696 + x697 - x782 + u1d * x543 + u2d * x572 - u3d * x719
         - lam_4
             * (x5 * pr3
                 + rf
-                    * ((x6 * x722 - pr162 * ir0.powi(3i32)) * pr94 + x5 * (x385 - x386)))
+                    * ((x6 * x722 - pr162 * ir0.powi(3i32)) * pr94 + x5 * (x386 - x387)))
         + (x72
             + rf
                 * (x17
@@ -3961,28 +3961,28 @@ pub fn dynamics_jacobian(
         - mf
             * (d3
                 * (x6 * x539
-                    - x7 * (x4 * (x294 - x297 + x537) + x5 * (x307 + x534 + x535)))
+                    - x7 * (x4 * (x295 - x298 + x537) + x5 * (x308 + x534 + x535)))
                 + pr79 * pr159)
         - me
             * (x781
-                + x7 * (x4 * (x63 * x529 - x63 * x261) + x5 * (x63 * x282 - x63 * x523))
+                + x7 * (x4 * (x63 * x529 - x63 * x262) + x5 * (x63 * x283 - x63 * x523))
                 + x530 * pr5) - x785 * pr31 - x784 * pr35;
     dq[53usize] = 0.0;
     let pr178 = x11.powi(2i32) * x15.powi(2i32);
-    dq[54usize] = -(x420 - x421 - x731 - x732 + x740 - x741
+    dq[54usize] = -(x421 - x422 - x731 - x732 + x740 - x741
         - me
-            * (x6 * (x282 * pr24 + x261 * pr17 - x63 * x551)
-                - x7 * (x548 * pr24 + x547 * pr17 - x63 * x289) + x11 * pr141)
+            * (x6 * (x283 * pr24 + x262 * pr17 - x63 * x551)
+                - x7 * (x548 * pr24 + x547 * pr17 - x63 * x290) + x11 * pr141)
         - mf
             * (x11 * pr79
                 + d3
-                    * (x6 * (x4 * x308 + x5 * x299 - x560 - x561)
-                        + x7 * (x75 - x310 - x311 - x4 * x559 - x5 * x556))) + u2d * x575
+                    * (x6 * (x4 * x309 + x5 * x300 - x560 - x561)
+                        + x7 * (x75 - x311 - x312 - x4 * x559 - x5 * x556))) + u2d * x575
         - u3d * x749 + u4d * x770 - u5d * x780
         - lam_1
             * (x25
                 - rf
-                    * (2.0 * x484 - x721 + x757 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x485 - x721 + x757 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr178 * ir0.powi(5i32)) - 5.0 * (pr178 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -3999,7 +3999,7 @@ pub fn dynamics_jacobian(
     let pr188 = lam_5 * pr0;
     dq[59usize] = -(rf
         * (pr25 * pr188 * ir0.powi(3i32)
-            - lam_4 * (x383 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+            - lam_4 * (x384 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x625 - x639 + x14 * u3d));
     dq[60usize] = -(x764
         + x7
@@ -4044,62 +4044,62 @@ pub fn dynamics_jacobian(
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = x2
-        * (x3 * x657 - x5 * (x437 + x834 - x835 - x836 - x837 + x842 - x843) - x4 * x876)
-        + mc * (x789 * pr64 - x39 * x787) + me * (x183 * x792 - x186 * x790)
-        + mf * (x190 * x795 - x77 * x793) + x3 * (x2 * x596 + x838 - x839)
-        + x11 * (x443 + x444 + x858 - x859 - x860)
-        + x15 * (x445 + x446 - x447 - x448 + x863) + x11 * (x870 - x871) + x872 * pr40;
+        * (x3 * x657 - x5 * (x438 + x834 - x835 - x836 - x837 + x842 - x843) - x4 * x876)
+        + mc * (x789 * pr64 - x39 * x787) + me * (x185 * x792 - x188 * x790)
+        + mf * (x192 * x795 - x77 * x793) + x3 * (x2 * x596 + x838 - x839)
+        + x11 * (x444 + x445 + x858 - x859 - x860)
+        + x15 * (x446 + x447 - x448 - x449 + x863) + x11 * (x870 - x871) + x872 * pr40;
     du[19usize] = x2
-        * (2.0 * x900 - x5 * (x451 - x452 - x459 - x878 + x879 + x881) - x4 * x899)
+        * (2.0 * x900 - x5 * (x452 - x453 - x460 - x878 + x879 + x881) - x4 * x899)
         + mc * (x788 * pr184 - x39 * pr191 - x797 * pr185)
-        + x11 * (x460 - x461 - x887 + x888 - x889)
-        + x15 * (x464 + x465 - x466 - x467 + x891) + x11 * (x895 - x896) + x897 * pr40
+        + x11 * (x461 - x462 - x887 + x888 - x889)
+        + x15 * (x465 + x466 - x467 - x468 + x891) + x11 * (x895 - x896) + x897 * pr40
         - me * (x801 * pr51 + x799 * pr13 + x800 * pr107)
         - mf * (x803 * pr12 + x804 * pr73 - x806 * pr50)
-        - x3 * (x454 - x455 - x456 - x457 + x458 + x481);
+        - x3 * (x455 - x456 - x457 - x458 + x459 + x482);
     du[20usize] = mc * (x39 * pr158 + x809 * pr64 + x808 * pr20)
-        + me * (x183 * x814 + x815 * pr51 - x813 * pr13)
-        + mf * (x190 * x819 + x820 * pr50 - x818 * pr12) - x11 * (x475 - x911)
+        + me * (x185 * x814 + x815 * pr51 - x813 * pr13)
+        + mf * (x192 * x819 + x820 * pr50 - x818 * pr12) - x11 * (x476 - x911)
         + x11 * (x904 + x905 + x906) - x15 * (x907 + x908) - pr40 * pr67
-        - x2 * (x4 * x912 + x5 * (x98 - 2.0 * x99 - x405 - x469 - x470));
-    du[21usize] = x480;
-    du[22usize] = me * (x183 * x824 - x825 * pr51 - x823 * pr13)
-        + mf * (x190 * pr48 - pr50 * pr69 - pr12 * pr59) - x11 * (x141 - x476 + x914)
-        + x15 * (x138 + 2.0 * x139 - x477 - x917) - x918 * pr88 - x11 * (x172 - x919)
+        - x2 * (x4 * x912 + x5 * (x98 - 2.0 * x99 - x406 - x470 - x471));
+    du[21usize] = x481;
+    du[22usize] = me * (x185 * x824 - x825 * pr51 - x823 * pr13)
+        + mf * (x192 * pr48 - pr50 * pr69 - pr12 * pr59) - x11 * (x141 - x477 + x914)
+        + x15 * (x138 + 2.0 * x139 - x478 - x917) - x918 * pr88 - x11 * (x172 - x919)
         - x916 * pr40;
     du[23usize] = -(x11 * x920 - x921 * pr6);
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = -(x5 * x876 + x2 * (2.0 * x900 + x787 * pr30)
         + me * (x790 * pr156 - x790 * pr91) + mf * (x793 * pr157 - x793 * pr92)
-        - x4 * (x437 + x834 - x835 - x836 - x837 + x842 - x843 - x7 * x924 + x6 * x922));
-    du[27usize] = x4 * (x451 - x452 - x459 - x878 + x879 + x881 + x6 * x925 - x7 * x927)
-        + pr30 * pr117 - me * (x194 * x801 - x799 * pr2)
-        + mf * (x803 * pr3 + x198 * x806) - x5 * x899;
-    du[28usize] = x432 * pr30
-        + x4 * (x98 - 2.0 * x99 - x405 - x469 - x470 + x7 * x929 - x6 * x928)
-        + me * (x194 * x815 + x813 * pr2) + mf * (x198 * x820 + x818 * pr3) - x5 * x912;
+        - x4 * (x438 + x834 - x835 - x836 - x837 + x842 - x843 - x7 * x924 + x6 * x922));
+    du[27usize] = x4 * (x452 - x453 - x460 - x878 + x879 + x881 + x6 * x925 - x7 * x927)
+        + pr30 * pr117 - me * (x196 * x801 - x799 * pr2)
+        + mf * (x803 * pr3 + x200 * x806) - x5 * x899;
+    du[28usize] = x433 * pr30
+        + x4 * (x98 - 2.0 * x99 - x406 - x470 - x471 + x7 * x929 - x6 * x928)
+        + me * (x196 * x815 + x813 * pr2) + mf * (x200 * x820 + x818 * pr3) - x5 * x912;
     du[29usize] = -(id22 * x92);
-    du[30usize] = -(x4 * (x6 * x930 + x7 * x931) + me * (x194 * x825 - x823 * pr2)
-        + mf * (x198 * pr69 - d3.powi(2i32) * x7 * x827) + x918 * pr87);
+    du[30usize] = -(x4 * (x6 * x930 + x7 * x931) + me * (x196 * x825 - x823 * pr2)
+        + mf * (x200 * pr69 - d3.powi(2i32) * x7 * x827) + x918 * pr87);
     du[31usize] = -(x920 * pr10 - x5 * x921);
     du[32usize] = 0.0;
     du[33usize] = 0.0;
     du[34usize] = x838 - x839 + x2 * x778 + x6 * x924 + x7 * x922
-        - mc * (x42 * x789 + x787 * pr20) - me * (x203 * x792 + x790 * pr13)
+        - mc * (x42 * x789 + x787 * pr20) - me * (x205 * x792 + x790 * pr13)
         - mf * (x74 * x795 + x793 * pr12);
-    du[35usize] = -(x454 - x455 - x456 - x457 + x458 + x481
-        + mc * (x796 * pr76 - x797 * pr71) + me * (x186 * x799 - x800 * pr108)
+    du[35usize] = -(x455 - x456 - x457 - x458 + x459 + x482
+        + mc * (x796 * pr76 - x797 * pr71) + me * (x188 * x799 - x800 * pr108)
         + mf * (x77 * x803 - x804 * pr72) - x7 * x925 - x6 * x927);
     du[36usize] = -(x6 * x929 + x7 * x928 + mc * (x42 * x809 - x39 * x808)
-        + me * (x203 * x814 + x186 * x813) + mf * (x74 * x819 + x77 * x818));
+        + me * (x205 * x814 + x188 * x813) + mf * (x74 * x819 + x77 * x818));
     du[37usize] = 0.0;
-    du[38usize] = -(x7 * x930 + me * (x203 * x824 + x186 * x823)
+    du[38usize] = -(x7 * x930 + me * (x205 * x824 + x188 * x823)
         + mf * (x74 * pr48 + x77 * pr59) - x6 * x931);
     du[39usize] = -(x7 * x920);
     du[40usize] = 0.0;
     du[41usize] = 0.0;
-    du[42usize] = x480;
+    du[42usize] = x481;
     du[43usize] = -pr135;
     du[44usize] = 0.0;
     du[45usize] = 0.0;
@@ -4107,16 +4107,16 @@ pub fn dynamics_jacobian(
     du[47usize] = 0.0;
     du[48usize] = 0.0;
     du[49usize] = 0.0;
-    du[50usize] = -(x449 + x450 - x865 - x866 + x867 + x874 - x875
+    du[50usize] = -(x450 + x451 - x865 - x866 + x867 + x874 - x875
         - me * (x7 * (x792 * pr24 + x63 * x790 * pr9) - x790 * pr90)
         - (x7 * (x4 * x795 + x793 * pr9) - x793 * pr42) * pr7);
-    du[51usize] = -(x468 + x892 - x893 - x898 - x4 * (x7 * x784 + x6 * x785)
+    du[51usize] = -(x469 + x892 - x893 - x898 - x4 * (x7 * x784 + x6 * x785)
         - me * (x7 * (x799 * pr17 - x800 * pr186) - x801 * pr5)
         - (x7 * (x5 * x803 - x804 * pr14) + x6 * x806) * pr7);
     du[52usize] = x909 + x910 - x6 * x784
         + me * (x7 * (x814 * pr24 + x813 * pr17) + x815 * pr5)
         + (x7 * (x4 * x819 + x5 * x818) + x6 * x820) * pr7
-        + if11 * (2.0 * x81 - x133 + x170 - x903) + x7 * (x141 + x172 - pr85 - x478);
+        + if11 * (2.0 * x81 - x133 + x170 - x903) + x7 * (x141 + x172 - pr85 - x479);
     du[53usize] = 0.0;
     du[54usize] = -(ie31 * x918 - me * (x7 * (x824 * pr24 + x823 * pr17) - x825 * pr5)
         - (x7 * (x4 * pr48 + x5 * pr59) - x6 * pr69) * pr7);
@@ -4483,49 +4483,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -4533,19 +4533,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -4553,8 +4553,8 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
     let x95 = x29 * pr2;
@@ -4573,7 +4573,7 @@ pub fn acceleration_constraint_jacobian(
     let x104 = pr51;
     let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
+    let x107 = x42 * pr11;
     let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x100 - x101;
@@ -4595,12 +4595,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
+    let x125 = x60 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
+    let x129 = x58 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -4611,13 +4611,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x55 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -4625,7 +4625,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -4634,7 +4634,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -4642,7 +4642,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
+    let x147 = x5 * x59;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -4652,18 +4652,18 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x157 = 2.0 * u4 + 2.0 * x43;
     let x158 = 2.0 * x98 + 2.0 * x99;
     let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x41;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
+    let pr15 = x11.powi(3i32) * x54;
     let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
@@ -4684,7 +4684,7 @@ pub fn acceleration_constraint_jacobian(
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
+    let x183 = x54 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -4699,24 +4699,24 @@ pub fn acceleration_constraint_jacobian(
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
     let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
+    let x196 = x54 * pr1 * ir0.powi(3i32);
+    let x197 = x51 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x51 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
+    let pr71 = x9 * x54;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
+    let pr79 = x11 * x51;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
+    let x210 = x48 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -4731,9 +4731,9 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x222 = 2.0 * x45 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
@@ -4742,18 +4742,18 @@ pub fn acceleration_constraint_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -4763,20 +4763,20 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
+    let pr92 = x54 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -4784,9 +4784,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -4797,28 +4797,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -4855,12 +4855,12 @@ pub fn acceleration_constraint_jacobian(
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
                     + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x51 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x49 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
@@ -4896,13 +4896,13 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                * (x209 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
                     + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
                     - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
@@ -4914,12 +4914,12 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[35usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
                 + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
@@ -4942,7 +4942,7 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
@@ -4970,9 +4970,9 @@ pub fn acceleration_constraint_jacobian(
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -4985,14 +4985,14 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x110);
     dq[39usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
@@ -5003,7 +5003,7 @@ pub fn acceleration_constraint_jacobian(
         * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -5022,7 +5022,7 @@ pub fn acceleration_constraint_jacobian(
     du[15usize] = 0.0;
     du[16usize] = x105;
     du[17usize] = x103;
-    du[18usize] = -x66;
+    du[18usize] = -x41;
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
@@ -5030,9 +5030,9 @@ pub fn acceleration_constraint_jacobian(
     du[23usize] = 0.0;
     du[24usize] = x103;
     du[25usize] = x104;
-    du[26usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[26usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[27usize] = u3 * (x17 - x48)
+    du[27usize] = u3 * (x17 - x49)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
     du[28usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
@@ -5040,7 +5040,7 @@ pub fn acceleration_constraint_jacobian(
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    * pr0 + x59 * pr36));
     du[29usize] = 0.0;
     du[30usize] = -(rf
         * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
@@ -5165,77 +5165,77 @@ pub fn upright_jacobians(
     let x26 = x0 * d4 + x1 * d5;
     let x27 = x0 * d5;
     let x28 = x1 * d4;
-    let x29 = ic33 * x0;
-    let x30 = ic11 * x1;
-    let x31 = ie33 + if11;
-    let x32 = u5.powi(2i32) * x10;
-    let x33 = x15 * pr7;
-    let x34 = x15 * pr4;
-    let x35 = if22 * u8d;
-    let x36 = ie31 * x0;
-    let x37 = ie33 * x0;
-    let x38 = ie11 * x0;
-    let x39 = l3 * x0;
-    let x40 = l3 * x1;
-    let x41 = d1 + d3 + l3;
-    let x42 = x1 * x41;
-    let x43 = x17 - x42;
-    let x44 = x0 * x41;
-    let x45 = x18 + x44;
-    let x46 = d1 + d3;
-    let x47 = x1 * x46;
-    let x48 = x3 - x47;
-    let x49 = x0 * x46;
-    let x50 = x2 + x49;
+    let x29 = fcl * x26;
+    let x30 = ic33 * x0;
+    let x31 = ic11 * x1;
+    let x32 = ie33 + if11;
+    let x33 = u5.powi(2i32) * x10;
+    let x34 = x15 * pr7;
+    let x35 = x15 * pr4;
+    let x36 = if22 * u8d;
+    let x37 = ie31 * x0;
+    let x38 = ie33 * x0;
+    let x39 = ie11 * x0;
+    let x40 = l3 * x0;
+    let x41 = l3 * x1;
+    let x42 = d1 + d3 + l3;
+    let x43 = x1 * x42;
+    let x44 = x17 - x43;
+    let x45 = x0 * x42;
+    let x46 = x18 + x45;
+    let x47 = d1 + d3;
+    let x48 = x1 * x47;
+    let x49 = x3 - x48;
+    let x50 = x0 * x47;
+    let x51 = x2 + x50;
     let pr17 = me * x16;
     let pr5 = d3 * mf;
-    let x51 = pr17 + pr5;
+    let x52 = pr17 + pr5;
     let pr24 = mc * x7;
-    let pr8 = me * x45;
-    let pr10 = mf * x50;
-    let x52 = pr24 + pr8 + pr10;
-    let x53 = u5d * x52;
+    let pr8 = me * x46;
+    let pr10 = mf * x51;
+    let x53 = pr24 + pr8 + pr10;
+    let x54 = u5d * x53;
     let pr48 = mc * x10;
-    let x54 = pr48 + me * x43 + mf * x48;
-    let x55 = u5 + u8;
-    let x56 = ie11 * x1;
-    let x57 = x36 - x56;
-    let x58 = x24 - x37;
-    let x59 = x10 * x11;
-    let x60 = fcl * (x27 - x28);
-    let x61 = x24 + x38;
-    let x62 = x10 * pr24;
-    let x63 = x43 * pr17;
-    let x64 = x48 * pr5;
-    let x65 = d3 - rf * x1;
-    let x66 = fcl * x26;
+    let x55 = pr48 + me * x44 + mf * x49;
+    let x56 = u5 + u8;
+    let x57 = ie11 * x1;
+    let x58 = x37 - x57;
+    let x59 = x24 - x38;
+    let x60 = x10 * x11;
+    let x61 = fcl * (x27 - x28);
+    let x62 = x24 + x39;
+    let x63 = x10 * pr24;
+    let x64 = x44 * pr17;
+    let x65 = x49 * pr5;
+    let x66 = d3 - rf * x1;
     let x67 = x16 * pr8;
-    let x68 = x50 * pr5;
-    let pr55 = lam_1 * x65;
+    let x68 = x51 * pr5;
+    let pr55 = lam_1 * x66;
     let x69 = pr55;
-    let x70 = u2d * x54;
-    let x71 = u2d * x52;
-    let x72 = lam_5 * x50;
+    let x70 = u2d * x55;
+    let x71 = u2d * x53;
+    let x72 = lam_5 * x51;
     let pr15 = rf * x0;
     let x73 = lam_5 * pr15;
-    let x74 = x41 * pr4;
-    let x75 = x41 * pr7;
-    let x76 = x46 * pr4;
-    let pr20 = u3 * x48;
+    let x74 = x42 * pr4;
+    let x75 = x42 * pr7;
+    let x76 = x47 * pr4;
+    let pr20 = u3 * x49;
     let x77 = pr20;
-    let x78 = x46 * pr7;
+    let x78 = x47 * pr7;
     let pr1 = u3 * mf;
     let pr16 = d3 * pr1;
     let x79 = pr16;
-    let pr27 = if22 * x55;
+    let pr27 = if22 * x56;
     let x80 = x0 * pr27;
     let x81 = -u3;
     let x82 = pr27;
     let x83 = id22 * (u5 + u6);
     let x84 = -u1;
-    let pr9 = u5 * x50;
+    let pr9 = u5 * x51;
     let x85 = pr9;
-    let x86 = -(u3 * x65);
+    let x86 = -(u3 * x66);
     let x87 = u2d - u1 * u3;
     let x88 = -(u1d + u2 * u3);
     let x89 = 2.0 * x8 - 2.0 * x9;
@@ -5243,20 +5243,20 @@ pub fn upright_jacobians(
     let x91 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
     let x92 = 2.0 * d2 + 2.0 * l4;
     let x93 = 2.0 * d3 + 2.0 * l3;
-    let x94 = rr - x17 + x42;
-    let x95 = rr - x3 + x47;
+    let x94 = rr - x17 + x43;
+    let x95 = rr - x3 + x48;
     let pr23 = rr * md;
     let pr25 = me * x94;
     let pr26 = mf * x95;
     let x96 = mc * x11 + pr23 + pr25 + pr26;
-    let x97 = x33 - x74;
-    let pr22 = u5 * x48;
+    let x97 = x34 - x74;
+    let pr22 = u5 * x49;
     let x98 = pr22;
-    let x99 = x33 - x74 + u5 * (x14 - x40) + x98;
+    let x99 = x34 - x74 + u5 * (x14 - x41) + x98;
     let x100 = x4 - x76;
     let x101 = x4 - x76 + x98;
-    let x102 = x34 + x75;
-    let x103 = x34 + x75 + x85 + u5 * (x13 + x39);
+    let x102 = x35 + x75;
+    let x103 = x35 + x75 + x85 + u5 * (x13 + x40);
     let x104 = x19 + x78;
     let x105 = x19 + x78 + x85;
     let pr2 = u3 * mc;
@@ -5265,39 +5265,39 @@ pub fn upright_jacobians(
     let pr0 = u3 * me;
     let x107 = x103 * pr0;
     let x108 = x105 * pr1;
-    let x109 = x32 + u3.powi(2i32) * x10;
+    let x109 = x33 + u3.powi(2i32) * x10;
     let pr14 = u5 * x97;
     let x110 = pr14;
-    let x111 = u3.powi(2i32) * (x3 + x14 - x40 - x47) + x110;
+    let x111 = u3.powi(2i32) * (x3 + x14 - x41 - x48) + x110;
     let x112 = u5 * x100;
-    let x113 = x112 + u3.powi(2i32) * x48;
+    let x113 = x112 + u3.powi(2i32) * x49;
     let pr40 = u3.powi(2i32) * x7;
     let pr47 = u5.powi(2i32) * x7;
     let x114 = pr40 + pr47;
-    let x115 = u5 * x102 + u3.powi(2i32) * (x2 + x13 + x39 + x49);
+    let x115 = u5 * x102 + u3.powi(2i32) * (x2 + x13 + x40 + x50);
     let pr46 = u5 * x104;
-    let pr42 = u3.powi(2i32) * x50;
+    let pr42 = u3.powi(2i32) * x51;
     let x116 = pr46 + pr42;
     let x117 = u3.powi(2i32) * x95;
-    let x118 = rr - x3 - x14 + x40 + x47;
-    let x119 = u3 * (x21 - x29);
+    let x118 = rr - x3 - x14 + x41 + x48;
+    let x119 = u3 * (x21 - x30);
     let pr11 = u3 * x0;
     let x120 = u3 * (ic22 * pr11 + x119);
-    let x121 = u3 * (x22 - x30);
+    let x121 = u3 * (x22 - x31);
     let x122 = id11 - id22;
     let pr44 = u3.powi(2i32) * x122;
     let x123 = x0 * pr44;
     let x124 = x1 * pr44;
-    let x125 = u3 * x57;
-    let x126 = u3 * x58;
+    let x125 = u3 * x58;
+    let x126 = u3 * x59;
     let x127 = if11 - if22;
     let pr12 = u3.powi(2i32) * x127;
     let x128 = x1 * pr12;
-    let x129 = x45.powi(2i32);
-    let x130 = x43 * x94;
-    let x131 = x50.powi(2i32);
-    let x132 = x48 * x95;
-    let x133 = ic22 + id22 + ie22 + if22 + mc * (x12 - x59) + me * (x129 - x130)
+    let x129 = x46.powi(2i32);
+    let x130 = x44 * x94;
+    let x131 = x51.powi(2i32);
+    let x132 = x49 * x95;
+    let x133 = ic22 + id22 + ie22 + if22 + mc * (x12 - x60) + me * (x129 - x130)
         + mf * (x131 - x132);
     let pr3 = u3 * x1;
     let x134 = u3 * (ic22 * pr3 + x121);
@@ -5307,7 +5307,7 @@ pub fn upright_jacobians(
     let x138 = u3 * x137;
     let pr51 = x0 * pr12;
     let x139 = pr51;
-    let x140 = rf - rr + x3 - x47;
+    let x140 = rf - rr + x3 - x48;
     let x141 = x121 + x125;
     let x142 = x119 + x126;
     let x143 = ic11 + ic22;
@@ -5318,77 +5318,77 @@ pub fn upright_jacobians(
     let x148 = x1 * x147;
     let x149 = u3 * (x20 + x21);
     let x150 = x0 * x147;
-    let x151 = u3 * (x25 + x36);
+    let x151 = u3 * (x25 + x37);
     let x152 = ie11 + ie22;
     let x153 = x1 * x152;
-    let pr38 = u3 * x61;
+    let pr38 = u3 * x62;
     let x154 = pr38;
     let x155 = ie22 + ie33;
     let x156 = x0 * x155;
     let x157 = x24 - x156;
-    let x158 = x1 * x31 + x36 - x63 - x64;
+    let x158 = x1 * x32 + x37 - x64 - x65;
     let x159 = x0 * x152;
     let x160 = x1 * x155;
-    let x161 = 2.0 * x22 + x23 + x25 - x30 + 2.0 * x36 - x56;
+    let x161 = 2.0 * x22 + x23 + x25 - x31 + 2.0 * x37 - x57;
     let x162 = x0 * x161;
-    let x163 = x20 + 2.0 * x21 + 2.0 * x24 - x29 - x37 + x38;
+    let x163 = x20 + 2.0 * x21 + 2.0 * x24 - x30 - x38 + x39;
     let x164 = x1 * x163;
     let x165 = x0 * x163 + x1 * x161 - me * (x129 + x130) - mf * (x131 + x132)
-        - mc * (x12 + x59);
+        - mc * (x12 + x60);
     let x166 = u5 * (x119 + u3 * (x21 + x144)) + u5 * (x149 + u3 * (x21 - x150))
         + u5 * (x154 + u3 * x157) + u5 * (x126 + u3 * (x24 + x159));
     let x167 = u5 * (x145 + u3 * (x22 - x146)) + u5 * (x121 + u3 * (x22 + x148))
-        + u5 * (x151 + u3 * (x36 - x153)) + u5 * (x125 + u3 * (x36 + x160));
+        + u5 * (x151 + u3 * (x37 - x153)) + u5 * (x125 + u3 * (x37 + x160));
     let x168 = ie11 - ie22;
     let x169 = u5 * if11;
     let x170 = ie11 - ie22 + if11 - if22;
-    let x171 = x36 - x63 - x64 - x1 * x170;
-    let x172 = x35 - u5.powi(2i32) * ie31 + x135 * pr3 - x1 * pr51
-        + u3 * (x57 * pr11 - x58 * pr3);
+    let x171 = x37 - x64 - x65 - x1 * x170;
+    let x172 = x36 - u5.powi(2i32) * ie31 + x135 * pr3 - x1 * pr51
+        + u3 * (x58 * pr11 - x59 * pr3);
     let x173 = x137 * pr3 + u5.powi(2i32) * x168 - u5 * (x82 - x169)
         - x1.powi(2i32) * pr12;
-    let x174 = x24 - x0 * x31 - x67 - x68;
+    let x174 = x24 - x0 * x32 - x67 - x68;
     let pr39 = u3 * x99;
-    let x175 = x45 * pr39;
-    let pr37 = u3 * x50;
+    let x175 = x46 * pr39;
+    let pr37 = u3 * x51;
     let x176 = x101 * pr37;
     let x177 = x24 - x67 - x68 + x0 * x170;
     let pr50 = x0 * x16;
-    let x178 = ie31 - me * (x43 * pr50 + x1 * x16 * x45) - (x0 * x48 + x1 * x50) * pr5;
-    let x179 = u3 * (x0 * x55 - u8 * x0);
+    let x178 = ie31 - me * (x44 * pr50 + x1 * x16 * x46) - (x0 * x49 + x1 * x51) * pr5;
+    let x179 = u3 * (x0 * x56 - u8 * x0);
     let x180 = (ie22 - if11 + if22) * pr3;
-    let x181 = g * x51;
-    let x182 = x2 + x13 + x18 + x39 + x44 + x49;
-    let x183 = 2.0 * x2 + 2.0 * x49;
-    let x184 = 2.0 * rr - x3 - x14 - x17 + x40 + x42 + x47;
-    let x185 = 2.0 * rr - 2.0 * x3 + 2.0 * x47;
+    let x181 = g * x52;
+    let x182 = x2 + x13 + x18 + x40 + x45 + x50;
+    let x183 = 2.0 * x2 + 2.0 * x50;
+    let x184 = 2.0 * rr - x3 - x14 - x17 + x41 + x43 + x48;
+    let x185 = 2.0 * rr - 2.0 * x3 + 2.0 * x48;
     let x186 = 2.0 * x75 + x92 * pr4;
-    let x187 = x78 + u5 * (2.0 * x2 + x49);
+    let x187 = x78 + u5 * (2.0 * x2 + x50);
     let pr6 = u5 * mc;
     let pr32 = x90 * pr6;
     let x188 = pr32;
     let x189 = mf * x187;
-    let x190 = x33 - x74 + u5 * x43;
-    let x191 = x76 - u5 * (2.0 * x3 - x47);
-    let pr45 = u5 * x45;
-    let x192 = x34 + x75 + pr45;
-    let x193 = x3 + x14 + x17 - x40 - x42 - x47;
-    let x194 = 2.0 * x3 - 2.0 * x47;
-    let x195 = u5 * (2.0 * x36 - x56 + x160);
-    let x196 = u5 * (2.0 * x22 - x30 + x148) + x195;
-    let x197 = u5 * (2.0 * x24 - x37 + x159) + u5 * (2.0 * x21 - x29 + x144);
-    let x198 = u5 * (2.0 * x24 + x38 - x156);
+    let x190 = x34 - x74 + u5 * x44;
+    let x191 = x76 - u5 * (2.0 * x3 - x48);
+    let pr45 = u5 * x46;
+    let x192 = x35 + x75 + pr45;
+    let x193 = x3 + x14 + x17 - x41 - x43 - x48;
+    let x194 = 2.0 * x3 - 2.0 * x48;
+    let x195 = u5 * (2.0 * x37 - x57 + x160);
+    let x196 = u5 * (2.0 * x22 - x31 + x148) + x195;
+    let x197 = u5 * (2.0 * x24 - x38 + x159) + u5 * (2.0 * x21 - x30 + x144);
+    let x198 = u5 * (2.0 * x24 + x39 - x156);
     let x199 = u5 * (x20 + 2.0 * x21 - x150) + x198;
-    let x200 = u5 * (2.0 * x22 + x23 - x146) + u5 * (x25 + 2.0 * x36 - x153);
+    let x200 = u5 * (2.0 * x22 + x23 - x146) + u5 * (x25 + 2.0 * x37 - x153);
     let x201 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x36 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x37 - x1 * (ie11 - ie22 - ie33));
     let x202 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
     let x203 = x82 - 2.0 * x169 - u5 * (ie11 - ie22 + ie33);
     let x204 = x1 * (ie11 - ie22 - ie33 - if22);
     let x205 = u3 * x140;
     let x206 = u3 * pr9;
-    let x207 = u5d * x50 + x112;
+    let x207 = u5d * x51 + x112;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -5519,47 +5519,47 @@ pub fn upright_jacobians(
     k_u[63usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr54 = u7d * x51;
+    let pr54 = u7d * x52;
     let pr18 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x52 - u4d * x96 - 2.0 * (u5 * pr18)
+    r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x53 - u4d * x96 - 2.0 * (u5 * pr18)
         - x99 * pr0 - x101 * pr1;
     r_q[3usize] = -(u3d * x96 + 2.0 * x106 + x107 + x108);
-    r_q[4usize] = -(x53 + mf * x113 + mc * x109 + me * x111);
+    r_q[4usize] = -(x54 + mf * x113 + mc * x109 + me * x111);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x51 + x0 * pr54);
+    r_q[6usize] = -(u3d * x52 + x0 * pr54);
     r_q[7usize] = 0.0;
     r_q[8usize] = 0.0;
     r_q[9usize] = 0.0;
-    r_q[10usize] = -(lam_2 + lam_4 - u5d * x54 + mc * x114 + me * x115 + mf * x116);
+    r_q[10usize] = -(lam_2 + lam_4 - u5d * x55 + mc * x114 + me * x115 + mf * x116);
     let pr43 = u3.powi(2i32) * x118;
-    r_q[11usize] = x53 - u3.powi(2i32) * pr23 + mf * (x112 - x117)
-        + mc * (x32 - u3.powi(2i32) * x11) + me * (x110 - pr43);
-    r_q[12usize] = -(2.0 * x106 + x107 + x108 - u3d * x54 - u4d * x52);
+    r_q[11usize] = x54 - u3.powi(2i32) * pr23 + mf * (x112 - x117)
+        + mc * (x33 - u3.powi(2i32) * x11) + me * (x110 - pr43);
+    r_q[12usize] = -(2.0 * x106 + x107 + x108 - u3d * x55 - u4d * x53);
     r_q[13usize] = 0.0;
     let pr19 = x16 * pr0;
     r_q[14usize] = -(u3 * (x79 + pr19));
     r_q[15usize] = 0.0;
     r_q[16usize] = 0.0;
     r_q[17usize] = 0.0;
-    let pr52 = u1d * x52;
+    let pr52 = u1d * x53;
     r_q[18usize] = -pr52;
     let pr53 = u1d * x96;
-    r_q[19usize] = id22 * u6d + x35 + x0 * (x124 + x128 - x134 - x138 + u3 * x141)
+    r_q[19usize] = id22 * u6d + x36 + x0 * (x124 + x128 - x134 - x138 + u3 * x141)
         + x1 * (x120 - x123 + x136 - x139 - u3 * x142)
         + mc * (x11 * x114 - x11 * pr40 + x10 * pr47)
-        + me * (x94 * x115 - x45 * pr43 + x45 * pr14)
+        + me * (x94 * x115 - x46 * pr43 + x46 * pr14)
         + mf * (x95 * x116 - x95 * pr42 + x100 * pr9) + u5d * x133 - pr53 - lam_4 * x140;
     let pr21 = u3 * x103;
-    r_q[20usize] = -(x60 - x70 - x0 * x166 - x1 * x167
+    r_q[20usize] = -(x61 - x70 - x0 * x166 - x1 * x167
         - (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 + u7d * x158
-        + me * (x45 * pr21 - x43 * pr39) + mf * (x105 * pr37 - x101 * pr20) + u4d * x165
-        + lam_5 * x48
-        - u3d * (2.0 * x62 - x162 + 2.0 * (x43 * pr8) + 2.0 * (x48 * pr10) + x164));
+        + me * (x46 * pr21 - x44 * pr39) + mf * (x105 * pr37 - x101 * pr20) + u4d * x165
+        + lam_5 * x49
+        - u3d * (2.0 * x63 - x162 + 2.0 * (x44 * pr8) + 2.0 * (x49 * pr10) + x164));
     r_q[21usize] = 0.0;
-    let pr56 = lam_4 * x65;
-    let pr28 = u1d * x51;
+    let pr56 = lam_4 * x66;
+    let pr28 = u1d * x52;
     let pr41 = u3.powi(2i32) * x16;
-    r_q[22usize] = pr56 - pr28 + x1 * x172 + me * (x16 * x115 - x45 * pr41) + pr5 * pr46
+    r_q[22usize] = pr56 - pr28 + x1 * x172 + me * (x16 * x115 - x46 * pr41) + pr5 * pr46
         + u5d * x171 - x0 * x173;
     r_q[23usize] = 0.0;
     r_q[24usize] = 0.0;
@@ -5569,7 +5569,7 @@ pub fn upright_jacobians(
         * (u3 * rr.powi(2i32) * md + x94 * x118 * pr0 + x95.powi(2i32) * pr1
             + x11.powi(2i32) * pr2) + g * x96 + x0 * (x120 - x123 + x136 - x139)
         - lam_1 * x140 - x1 * (x124 + x128 - x134 - x138));
-    r_q[28usize] = -(x66 - x71 + x72 + x0 * x167
+    r_q[28usize] = -(x29 - x71 + x72 + x0 * x167
         - u4d
             * (2.0 * (x11 * pr24) + x162 - x164 + 2.0 * (x94 * pr8) + 2.0 * (x95 * pr10))
         + u7d * x174 + me * (x94 * pr21 - x175) + mf * (u3 * x95 * x105 - x176)
@@ -5580,19 +5580,19 @@ pub fn upright_jacobians(
     r_q[31usize] = 0.0;
     r_q[32usize] = 0.0;
     r_q[33usize] = 0.0;
-    r_q[34usize] = -(x60 - x70);
-    r_q[35usize] = -(x66 - x71 + x72 - u3d * x133 - me * (x175 - x43 * pr21)
+    r_q[34usize] = -(x61 - x70);
+    r_q[35usize] = -(x29 - x71 + x72 - u3d * x133 - me * (x175 - x44 * pr21)
         - mf * (x176 - x105 * pr20));
-    r_q[36usize] = -(pr52 - lam_4 * x50
+    r_q[36usize] = -(pr52 - lam_4 * x51
         + u3 * (x0 * (x119 + x126 + x149 + x154) + x1 * (x121 + x125 + x145 + x151))
         - mc
             * (x7 * x114 - u5.powi(2i32) * x7.powi(2i32) - x10 * x109
                 + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x45 * x115 - x102 * pr45 - x43 * x111 + x43 * pr14)
-        - mf * (x50 * x116 - x104 * pr9 - x48 * x113 + x100 * pr22) - lam_1 * x48
-        - g * x54);
+        - me * (x46 * x115 - x102 * pr45 - x44 * x111 + x44 * pr14)
+        - mf * (x51 * x116 - x104 * pr9 - x49 * x113 + x100 * pr22) - lam_1 * x49
+        - g * x55);
     r_q[37usize] = 0.0;
-    r_q[38usize] = -(if22 * (x55 * pr11 - x179) - u4d * x177 - u7d * x178 - u3d * x171);
+    r_q[38usize] = -(if22 * (x56 * pr11 - x179) - u4d * x177 - u7d * x178 - u3d * x171);
     r_q[39usize] = 0.0;
     r_q[40usize] = 0.0;
     r_q[41usize] = 0.0;
@@ -5647,7 +5647,7 @@ pub fn upright_jacobians(
     r_u[18usize] = x1 * x197 + x7 * pr31 + x190 * pr8 - x191 * pr10 - x0 * x196;
     r_u[19usize] = x82 + x83 + x7 * pr32 + x192 * pr8 + x187 * pr10 - x1 * x200
         - x0 * x199;
-    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x201 + x45 * pr33 + x50 * pr34 + x1 * x202;
+    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x201 + x46 * pr33 + x51 * pr34 + x1 * x202;
     r_u[21usize] = 0.0;
     r_u[22usize] = x1 * x203;
     r_u[23usize] = 0.0;
@@ -5665,18 +5665,18 @@ pub fn upright_jacobians(
     r_u[31usize] = -pr36;
     r_u[32usize] = 0.0;
     r_u[33usize] = 0.0;
-    let pr30 = x43 * pr0;
-    let pr57 = x48 * pr1;
+    let pr30 = x44 * pr0;
+    let pr57 = x49 * pr1;
     r_u[34usize] = x0 * x141 - x182 * pr30 - x183 * pr57 - x1 * x142
-        - u3 * (2.0 * x62 - x0 * (x22 - x30 + x36 - x56) + x1 * (x21 + x24 - x29 - x37));
+        - u3 * (2.0 * x63 - x0 * (x22 - x31 + x37 - x57) + x1 * (x21 + x24 - x30 - x38));
     r_u[35usize] = u3
-        * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x38)
-            + x1 * (x22 + x23 + x25 + x36)) + x0 * x142 + x1 * x141 - x184 * pr30
+        * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x39)
+            + x1 * (x22 + x23 + x25 + x37)) + x0 * x142 + x1 * x141 - x184 * pr30
         - x185 * pr57 - x91 * pr18;
-    r_u[36usize] = -(me * (x43 * x186 + x45 * (2.0 * x74 - x92 * pr7))
-        + mf * (x48 * x187 + x50 * x191) - mc * (x89 * pr13 - u5 * x10 * x90));
+    r_u[36usize] = -(me * (x44 * x186 + x46 * (2.0 * x74 - x92 * pr7))
+        + mf * (x49 * x187 + x51 * x191) - mc * (x89 * pr13 - u5 * x10 * x90));
     r_u[37usize] = 0.0;
-    r_u[38usize] = u3 * (2.0 * x36 - 2.0 * x64 - x204) - x93 * pr30;
+    r_u[38usize] = u3 * (2.0 * x37 - 2.0 * x65 - x204) - x93 * pr30;
     r_u[39usize] = 0.0;
     r_u[40usize] = 0.0;
     r_u[41usize] = 0.0;
@@ -5690,7 +5690,7 @@ pub fn upright_jacobians(
     r_u[49usize] = 0.0;
     r_u[50usize] = -(x1 * pr27 + x195 - x190 * pr17 + x191 * pr5);
     r_u[51usize] = x80 - x198 + x192 * pr17 + x187 * pr5;
-    r_u[52usize] = -(u3 * (2.0 * x36 - x204) - x193 * pr19 - x194 * pr16);
+    r_u[52usize] = -(u3 * (2.0 * x37 - x204) - x193 * pr19 - x194 * pr16);
     r_u[53usize] = 0.0;
     r_u[54usize] = 0.0;
     let pr49 = if22 * pr3;
@@ -5778,11 +5778,11 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr29 = u7d * x65;
+    let pr29 = u7d * x66;
     c_q[3usize] = pr29 - u4d * x140;
-    c_q[4usize] = u5.powi(2i32) * x50 - u5d * x48;
+    c_q[4usize] = u5.powi(2i32) * x51 - u5d * x49;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x65 + x1 * pr29;
+    c_q[6usize] = u4d * x66 + x1 * pr29;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
@@ -5806,13 +5806,13 @@ pub fn upright_jacobians(
     c_q[27usize] = -(x206 - u3d * x140);
     c_q[28usize] = -x207;
     c_q[29usize] = 0.0;
-    c_q[30usize] = -(u3d * x65 - u3 * rf * pr7 + x0 * pr29);
+    c_q[30usize] = -(u3d * x66 - u3 * rf * pr7 + x0 * pr29);
     c_q[31usize] = 0.0;
     c_q[32usize] = 0.0;
     c_q[33usize] = 0.0;
     c_q[34usize] = x88;
     c_q[35usize] = x207;
-    c_q[36usize] = -(u7d * pr15 + x206 - u4d * x50 - u3d * x48);
+    c_q[36usize] = -(u7d * pr15 + x206 - u4d * x51 - u3d * x49);
     c_q[37usize] = 0.0;
     c_q[38usize] = rf * (x0 * u8d - u8 * pr4);
     c_q[39usize] = 0.0;
@@ -5884,7 +5884,7 @@ pub fn upright_holonomic(
     jac[6usize] = 0.0;
     jac[7usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2002 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 1988 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -5892,9 +5892,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 8usize],
-    pivots: &mut [f64; 11usize],
-    b: &mut [f64; 40usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -6080,25 +6078,25 @@ pub fn state_accelerations(
     let x112 = if22 * x12;
     let x113 = rr - x5 * d5 + x6 * d4;
     let x114 = mc + md + me + mf;
-    let x115 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr19 = x7 * x44;
-    let x116 = d1 + pr19;
-    let x117 = x6 * x43 + x5 * x116;
-    let x118 = rr + x17 - x18;
-    let x119 = x4 * x118;
-    let x120 = x16 + x119;
-    let x121 = x6 * x116;
-    let x122 = rr - x45 + x121;
     let pr2 = x8 * x44;
-    let x123 = x4 * pr2 - x3 * x122;
-    let x124 = rr - x18 + x50;
-    let x125 = x4 * pr3 - x3 * x124;
+    let x115 = x44 * pr4 - pr2 * pr10;
+    let x116 = x16 + x39 + x4 * (rr + x17 - x45);
+    let pr19 = x7 * x44;
+    let x117 = d1 + pr19;
+    let x118 = x6 * x43 + x5 * x117;
+    let x119 = rr + x17 - x18;
+    let x120 = x4 * x119;
+    let x121 = x16 + x120;
+    let x122 = x6 * x117;
+    let x123 = rr - x45 + x122;
+    let x124 = x4 * pr2 - x3 * x123;
+    let x125 = rr - x18 + x50;
+    let x126 = x4 * pr3 - x3 * x125;
     let pr29 = mc * x34;
     let pr20 = rr * md;
-    let x126 = pr29 + pr20;
-    let x127 = x45 - x121;
-    let x128 = pr2 * pr10 - x44 * pr4;
-    let x129 = x117.powi(2i32);
+    let x127 = pr29 + pr20;
+    let x128 = x45 - x122;
+    let x129 = x118.powi(2i32);
     let x130 = x3 * (x70 - ic33 * x5);
     let x131 = x71 - ic11 * x6;
     let x132 = ie22 * x12 + x112;
@@ -6123,10 +6121,10 @@ pub fn state_accelerations(
     let x144 = u5 * x51;
     let pr11 = x5 * x8;
     let pr42 = u7 * l3;
-    let x145 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x119)
-        - x43 * pr0 + x116 * pr1 + x143 * pr11 - x144;
+    let x145 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x120)
+        - x43 * pr0 + x117 * pr1 + x143 * pr11 - x144;
     let x146 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x147 = u5.powi(2i32) * x116 + u7.powi(2i32) * pr19;
+    let x147 = u5.powi(2i32) * x117 + u7.powi(2i32) * pr19;
     let x148 = u4 * (u4 * x142 + 2.0 * (u7 * pr19)) + x6 * x147 + x145 * pr13
         - x146 * pr0;
     let x149 = u7 * x6;
@@ -6138,8 +6136,8 @@ pub fn state_accelerations(
     let x155 = x154 * pr4;
     let x156 = x153 + x155;
     let x157 = x43 * pr1;
-    let x158 = x116 * pr0;
-    let x159 = x118 * pr14;
+    let x158 = x117 * pr0;
+    let x159 = x119 * pr14;
     let x160 = (x14 + x15) * pr24;
     let x161 = d3 * x156;
     let pr23 = u4 * x4;
@@ -6155,15 +6153,15 @@ pub fn state_accelerations(
             * (pr42 * pr64 + u4 * pr2 - x157 - x158 - u5 * (x37 + x38) - x163
                 + x143 * pr64);
     let x165 = x4 * x148 + x3 * x164;
-    let x166 = x25 - 2.0 * x26 + x144 - u3 * x120 - x49 * pr1;
+    let x166 = x25 - 2.0 * x26 + x144 - u3 * x121 - x49 * pr1;
     let x167 = x42 - 2.0 * x48;
     let pr45 = u7.powi(2i32) * d3;
     let x168 = x7 * pr45 + u5.powi(2i32) * x49;
-    let x169 = u4 * (2.0 * x47 + u4 * x124) + x6 * x168 - x166 * pr13 - x167 * pr0;
+    let x169 = u4 * (2.0 * x47 + u4 * x125) + x6 * x168 - x166 * pr13 - x167 * pr0;
     let x170 = x49 * pr0;
     let x171 = x5 * x168 + x167 * pr1
         - u3
-            * (pr3 * pr23 - x159 - x160 - u3 * x53 - x124 * pr14 - x4 * (x46 + x170)
+            * (pr3 * pr23 - x159 - x160 - u3 * x53 - x125 * pr14 - x4 * (x46 + x170)
                 - d3 * (x153 + x155 + pr44));
     let x172 = u4 + 2.0 * x149;
     let x173 = u7.powi(2i32) * pr3 - u4 * (x46 + x163 + x170 - x172 * pr3) - x166 * pr5;
@@ -6244,69 +6242,69 @@ pub fn state_accelerations(
     let m_0_0_ = x114;
     let pr7 = x0 * x4;
     let m_0_2_ = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7)
-        + me * (x0 * x115 + x1 * x117) + mf * (x0 * x120 + x1 * x53));
-    let pr49 = me * x123;
-    let pr50 = mf * x125;
-    let m_0_3_ = x1 * pr49 + x1 * pr50 - x1 * x3 * x126;
+        + me * (x0 * x116 + x1 * x118) + mf * (x0 * x121 + x1 * x53));
+    let pr49 = me * x124;
+    let pr50 = mf * x126;
+    let m_0_3_ = x1 * pr49 + x1 * pr50 - x1 * x3 * x127;
     let pr8 = x1 * x4;
     let m_0_4_ = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
-        + me * (x0 * x127 - x117 * pr8);
+        + me * (x0 * x128 - x118 * pr8);
     let pr16 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * x5 * pr2 - x1 * x128) + (x0 * pr11 + x1 * x11) * pr16);
+    let m_0_6_ = -(me * (x0 * x5 * pr2 + x1 * x115) + (x0 * pr11 + x1 * x11) * pr16);
     let m_1_1_ = x114;
     let m_1_2_ = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8)
-        - me * (x0 * x117 - x1 * x115) - mf * (x0 * x53 - x1 * x120));
+        - me * (x0 * x118 - x1 * x116) - mf * (x0 * x53 - x1 * x121));
     let pr55 = x0 * x3;
-    let m_1_3_ = x126 * pr55 - x0 * pr49 - x0 * pr50;
+    let m_1_3_ = x127 * pr55 - x0 * pr49 - x0 * pr50;
     let m_1_4_ = mc * (x1 * x33 + x30 * pr7) + mf * (x1 * x51 + x53 * pr7)
-        + me * (x1 * x127 + x117 * pr7);
+        + me * (x1 * x128 + x118 * pr7);
     let pr56 = x1 * x5;
-    let m_1_6_ = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 + x0 * x128);
+    let m_1_6_ = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 - x0 * x115);
     let pr57 = x3 * x6;
     let m_2_2_ = x10 * x100 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3 * (x5 * (x101 + x102 + if11 * pr21 - x130) - x131 * pr57 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x115.powi(2i32) + x129)
-        + mf * (x54 + x120.powi(2i32));
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x116.powi(2i32) + x129)
+        + mf * (x54 + x121.powi(2i32));
     let pr31 = x3 * x30;
-    let pr33 = x3 * x117;
-    let pr62 = x4 * x117;
+    let pr33 = x3 * x118;
+    let pr62 = x4 * x118;
     let pr32 = x3 * x53;
     let pr61 = x4 * x53;
     let m_2_3_ = pr29 * pr31
         + x5 * (x3 * x131 + if11 * (pr57 + x7 * x10) + x7 * x100 - x8 * x132)
-        + x6 * (x101 + x102 - x130) + me * (x122 * pr33 - pr2 * pr62)
-        + mf * (x124 * pr32 - pr3 * pr61);
+        + x6 * (x101 + x102 - x130) + me * (x123 * pr33 - pr2 * pr62)
+        + mf * (x125 * pr32 - pr3 * pr61);
     let m_2_4_ = x4 * x133 + x7 * x132 + x8 * (x98 + x99 + if11 * x10)
         + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x117.powi(2i32) - x115 * x127)
-        + mf * (x4 * x53.powi(2i32) - x51 * x120);
+        + me * (x4 * x118.powi(2i32) - x116 * x128)
+        + mf * (x4 * x53.powi(2i32) - x51 * x121);
     let m_2_5_ = id22 * x4;
     let pr34 = x5 * x44;
-    let pr36 = x44 * x117;
+    let pr36 = x44 * x118;
     let m_2_6_ = x101 + x134 * pr21
-        + me * (x8 * (x115 * pr34 - pr10 * pr36) + pr4 * pr36)
-        + (x8 * (x5 * x120 - x53 * pr10) + x53 * pr4) * pr16;
+        + me * (x8 * (x116 * pr34 - pr10 * pr36) + pr4 * pr36)
+        + (x8 * (x5 * x121 - x53 * pr10) + x53 * pr4) * pr16;
     let m_2_7_ = x112;
     let m_3_3_ = id11 + mc * x34.powi(2i32) + x36
         + x5
             * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x135)
                 + x7 * (x103 + x104))
         + x6 * (x71 + ic33 * x6 + x105 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x122.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x124.powi(2i32));
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x123.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x125.powi(2i32));
     let m_3_4_ = x8 * (x103 + x104 - x53 * pr16 - (ie22 - if11 + if22) * pr18)
-        - me * x117 * pr2;
+        - me * x118 * pr2;
     let pr65 = x6 * x8.powi(2i32);
-    let m_3_6_ = x105 + x6 * x134 + me * (x122 * pr19 + x44.powi(2i32) * pr65)
-        + (d3 * pr65 + x7 * x124) * pr16;
+    let m_3_6_ = x105 + x6 * x134 + me * (x123 * pr19 + x44.powi(2i32) * pr65)
+        + (d3 * pr65 + x7 * x125) * pr16;
     let m_3_7_ = -(if22 * pr11);
     let m_4_4_ = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
         + x7.powi(2i32) * x135 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x129 + x127.powi(2i32));
+        + me * (x129 + x128.powi(2i32));
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x127 * pr34 + x6 * pr36)
+    let m_4_6_ = ie31 * x8 - me * x8 * (x128 * pr34 + x6 * pr36)
         - mf * (x5 * x51 + x6 * x53) * pr3;
     let m_4_7_ = if22 * x7;
     let m_5_5_ = id22;
@@ -6322,17 +6320,17 @@ pub fn state_accelerations(
         * (2.0 * (u4 * pr13 * pr47) - x6 * (x66 - x67 - x73 + x184 + x185 + x189)
             - x5 * x217) + x4 * (x68 + x69 - ic22 * x186 - x218)
         + mc * (x4 * x34 * x138 + x139 * pr31 - x30 * pr63)
-        + me * (x115 * x162 - x148 * pr62 - x164 * pr33)
-        + mf * (x120 * x171 - x169 * pr61 - x173 * pr32)
+        + me * (x116 * x162 - x148 * pr62 - x164 * pr33)
+        + mf * (x121 * x171 - x169 * pr61 - x173 * pr32)
         + x10 * (x92 - x93 - x200 - x201) + x12 * (x94 - x95 + x207) + x12 * pr30
         - fcl * (x0 * (x5 * d4 + x6 * d5) - x113 * pr8) - x10 * (x110 + x214));
     let f_3_ = t4 + fcl * x113 * pr55
-        + g * (x4 * x126 + me * (x4 * x122 + x3 * pr2) + mf * (x3 * pr3 + x4 * x124))
+        + g * (x4 * x127 + me * (x4 * x123 + x3 * pr2) + mf * (x3 * pr3 + x4 * x125))
         + x6 * x217 - x139 * pr29 - x3 * (u4.powi(2i32) * pr28 - x141 * pr28) * pr20
-        - me * (x148 * pr2 - x122 * x164) - mf * (x169 * pr3 - x124 * x173)
+        - me * (x148 * pr2 - x123 * x164) - mf * (x169 * pr3 - x125 * x173)
         - x5 * (x66 - x67 - x73 + x184 + x185 + x189 - x8 * x220 + x7 * x219);
     let f_4_ = -(x68 + x69 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
-        - x133 * x186 - mc * (x33 * x138 + x30 * x137) - me * (x127 * x162 + x117 * x148)
+        - x133 * x186 - mc * (x33 * x138 + x30 * x137) - me * (x128 * x162 + x118 * x148)
         - mf * (x51 * x171 + x53 * x169) + x8 * x219 + x7 * x220
         + g * (mc * pr31 + me * pr33 + mf * pr32));
     let f_5_ = t6 + x218;
@@ -6342,7 +6340,7 @@ pub fn state_accelerations(
         - me * (x8 * (x162 * pr34 + x6 * x44 * x148) - x164 * pr19 - g * x12 * x44);
     let f_7_ = -pr30;
     let pr67 = x11 * x12;
-    let b_0_3_ = x16 + x119
+    let b_0_3_ = x16 + x120
         - rf
             * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -6366,7 +6364,7 @@ pub fn state_accelerations(
     let b_2_1_ = x0;
     let b_3_0_ = x0;
     let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr27 * ir0 + x119);
+    let b_3_2_ = -(x16 - x11 * pr27 * ir0 + x120);
     let b_3_4_ = x18 + rf * x3 * ir0 - x28;
     let b_3_6_ = -(x5 * (x19 + rf * x221));
     let b_3_7_ = rf * x11 * ir0;
@@ -6506,25 +6504,20 @@ pub fn state_accelerations(
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
     let x244 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x245 = m_2_5_ * elimination_53;
-    let x246 = m_0_6_ * elimination_69;
-    let x247 = m_1_6_ * elimination_64;
-    let x248 = m_2_6_ * elimination_54;
-    let x249 = m_4_6_ * elimination_73;
-    let x250 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x251 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x245 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x246 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x252 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x247 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x253 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x248 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x254 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x249 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x255 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x250 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x256 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x251 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x257 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let elimination_75 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -6543,124 +6536,83 @@ pub fn state_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x258 = elimination_68 * x238;
-    let x259 = elimination_63 * x240;
-    let x260 = elimination_53 * x242;
-    let x261 = elimination_58 * x250;
-    let x262 = elimination_69 * x239;
-    let x263 = elimination_64 * x241;
-    let x264 = elimination_54 * x243;
-    let x265 = elimination_73 * x244;
-    let x266 = elimination_59 * x251;
-    let elimination_75 = x257;
     let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
+    let elimination_76 = m_5_5_ + m_2_5_ * elimination_53 + elimination_68 * x238
+        + elimination_63 * x240 + elimination_53 * x242 + elimination_58 * x245;
+    let elimination_77 = m_6_6_ + m_0_6_ * elimination_69 + m_1_6_ * elimination_64
+        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x239
+        + elimination_64 * x241 + elimination_54 * x243 + elimination_73 * x244
+        + elimination_59 * x246;
+    let elimination_78 = i0;
+    let elimination_79 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
         + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x238
         + elimination_62 * x240 + elimination_52 * x242
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x250) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
+        + elimination_57 * x245) * elimination_78;
+    let elimination_80 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
         + elimination_67 * x239 + elimination_62 * x241 + elimination_52 * x243
-        + elimination_72 * x244 + elimination_57 * x251) * elimination_76;
-    let elimination_79 = m_5_5_ + x245 + x258 + x259 + x260 + x261
-        - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_79;
-    let elimination_80 = i1;
-    let elimination_81 = elimination_80
+        + elimination_72 * x244 + elimination_57 * x246) * elimination_78;
+    let elimination_81 = elimination_76 - elimination_75 * elimination_79.powi(2i32);
+    let i1 = 1.0 / elimination_81;
+    let elimination_82 = i1;
+    let elimination_83 = elimination_82
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x239
-            + elimination_63 * x241 + elimination_53 * x243 + elimination_58 * x251
-            - elimination_75 * elimination_77 * elimination_78);
-    let elimination_82 = m_6_6_ + x246 + x247 + x248 + x249 + x262 + x263 + x264 + x265
-        + x266 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_79 * elimination_81.powi(2i32);
-    let i2 = 1.0 / elimination_82;
-    let elimination_84 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
+            + elimination_63 * x241 + elimination_53 * x243 + elimination_58 * x246
+            - elimination_75 * elimination_79 * elimination_80);
+    let elimination_84 = elimination_77 - elimination_75 * elimination_80.powi(2i32)
+        - elimination_81 * elimination_83.powi(2i32);
+    let i2 = 1.0 / elimination_84;
+    let elimination_86 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x252 + elimination_62 * x253 + elimination_52 * x254
-        + elimination_72 * x255 + elimination_57 * x256;
-    let elimination_85 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x252 + elimination_63 * x253 + elimination_53 * x254
-        + elimination_58 * x256 - elimination_77 * elimination_84;
-    let elimination_86 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x252
-        + elimination_64 * x253 + elimination_54 * x254 + elimination_73 * x255
-        + elimination_59 * x256 - elimination_78 * elimination_84
-        - elimination_81 * elimination_85;
-    let elimination_87 = elimination_86 * i2;
-    let elimination_88 = elimination_85 * i1 - elimination_81 * elimination_87;
-    let elimination_89 = elimination_84 * i0 - elimination_77 * elimination_88
-        - elimination_78 * elimination_87;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_89
-        + elimination_68 * elimination_88 + elimination_69 * elimination_87;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_89
-        + elimination_63 * elimination_88 + elimination_64 * elimination_87;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_89
-        + elimination_53 * elimination_88 + elimination_54 * elimination_87;
-    acc[3usize] = elimination_89;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_89
-        + elimination_73 * elimination_87;
-    acc[5usize] = elimination_88;
-    acc[6usize] = elimination_87;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_89
-        + elimination_58 * elimination_88 + elimination_59 * elimination_87;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_79;
-    pivots[7usize] = elimination_82;
-    pivots[8usize] = x257;
-    pivots[9usize] = m_5_5_ + x245 + x258 + x259 + x260 + x261;
-    pivots[10usize] = m_6_6_ + x246 + x247 + x248 + x249 + x262 + x263 + x264 + x265
-        + x266;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = b_1_0_;
-    b[9usize] = b_1_1_;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = b_1_4_;
-    b[13usize] = b_1_5_;
-    b[14usize] = 0.0;
-    b[15usize] = 0.0;
-    b[16usize] = b_2_0_;
-    b[17usize] = b_2_1_;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = b_3_0_;
-    b[25usize] = b_3_1_;
-    b[26usize] = b_3_2_;
-    b[27usize] = 0.0;
-    b[28usize] = b_3_4_;
-    b[29usize] = 0.0;
-    b[30usize] = b_3_6_;
-    b[31usize] = b_3_7_;
-    b[32usize] = b_4_0_;
-    b[33usize] = b_4_1_;
-    b[34usize] = b_4_2_;
-    b[35usize] = b_4_3_;
-    b[36usize] = b_4_4_;
-    b[37usize] = 0.0;
-    b[38usize] = b_4_6_;
-    b[39usize] = b_4_7_;
+        + elimination_67 * x247 + elimination_62 * x248 + elimination_52 * x249
+        + elimination_72 * x250 + elimination_57 * x251;
+    let elimination_87 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
+        + elimination_68 * x247 + elimination_63 * x248 + elimination_53 * x249
+        + elimination_58 * x251 - elimination_79 * elimination_86;
+    let elimination_88 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x247
+        + elimination_64 * x248 + elimination_54 * x249 + elimination_73 * x250
+        + elimination_59 * x251 - elimination_80 * elimination_86
+        - elimination_83 * elimination_87;
+    let elimination_89 = elimination_88 * i2;
+    let elimination_90 = elimination_87 * i1 - elimination_83 * elimination_89;
+    let elimination_91 = elimination_86 * i0 - elimination_79 * elimination_90
+        - elimination_80 * elimination_89;
+    acc[0usize] = elimination_70 + elimination_67 * elimination_91
+        + elimination_68 * elimination_90 + elimination_69 * elimination_89;
+    acc[1usize] = elimination_65 + elimination_62 * elimination_91
+        + elimination_63 * elimination_90 + elimination_64 * elimination_89;
+    acc[2usize] = elimination_55 + elimination_52 * elimination_91
+        + elimination_53 * elimination_90 + elimination_54 * elimination_89;
+    acc[3usize] = elimination_91;
+    acc[4usize] = elimination_74 + elimination_72 * elimination_91
+        + elimination_73 * elimination_89;
+    acc[5usize] = elimination_90;
+    acc[6usize] = elimination_89;
+    acc[7usize] = elimination_60 + elimination_57 * elimination_91
+        + elimination_58 * elimination_90 + elimination_59 * elimination_89;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_1_, b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [b_2_0_, b_2_1_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_1_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_45,
+            [b_4_0_, b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [elimination_75, elimination_81, elimination_84],
+            [elimination_75, elimination_76, elimination_77],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 390 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 388 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -6668,9 +6620,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 16usize],
     b_r: &mut [f64; 12usize],
-    pivots: &mut [f64; 11usize],
-    b: &mut [f64; 40usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -6758,126 +6708,124 @@ pub fn upright_linear(
     let upright_22 = 1.0 / upright_10;
     let x30 = upright_5 + upright_4 * upright_20;
     let x31 = upright_7 + upright_6 * upright_20;
-    let x32 = upright_8 + upright_7 * upright_20 + upright_20 * x31;
-    let upright_23 = x32;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x31;
     let i0 = 1.0 / upright_23;
     let upright_24 = rr * upright_21;
     let upright_25 = -rr;
-    let x33 = i0;
-    let upright_26 = x33;
+    let x32 = i0;
+    let upright_26 = x32;
     let upright_27 = x22;
     let upright_28 = -(x10 - x0 * x13 - x18 * pr2 - x21 * pr1);
     let upright_29 = x1 * x13 + x14 + x26 * pr2 + x27 * pr1;
     let upright_30 = x25;
     let upright_31 = -upright_30;
     let upright_32 = upright_19 * upright_31;
-    let x34 = upright_27 + upright_4 * upright_32;
-    let x35 = upright_28 + upright_6 * upright_32;
+    let x33 = upright_27 + upright_4 * upright_32;
+    let x34 = upright_28 + upright_6 * upright_32;
     let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x35);
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x34);
     let upright_34 = u6 * upright_24;
     let upright_35 = -(g * x23);
     let upright_36 = u6 * upright_25;
     let upright_37 = ie33 + if11 + me * x6.powi(2i32) + d3.powi(2i32) * mf;
-    let x36 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
-    let upright_38 = x36;
-    let x37 = upright_28 * upright_32;
-    let x38 = upright_32 * x35;
-    let upright_40 = upright_37 + x37 + x38 - upright_23 * upright_33.powi(2i32);
-    let i1 = 1.0 / upright_40;
-    let upright_44 = -(rf - rr - d1 * x1 + x2 - x7);
-    let upright_52 = -(upright_22 * upright_44);
-    let upright_54 = x25;
-    let upright_59 = -(upright_22 * upright_54);
-    let upright_60 = g * x28;
-    let upright_61 = upright_60 + upright_35 * upright_52;
-    let upright_63 = g * pr2 + g * pr1;
-    let upright_64 = upright_63 + upright_35 * upright_59 - upright_33 * upright_61;
-    let upright_65 = upright_64 * i1;
-    let upright_66 = upright_61 * i0 - upright_33 * upright_65;
-    let upright_72 = x25;
+    let upright_38 = upright_37 + upright_28 * upright_32 + upright_32 * x34;
+    let upright_39 = id22 + upright_1 * upright_25.powi(2i32)
+        + if22 * upright_24.powi(2i32);
+    let upright_41 = upright_38 - upright_23 * upright_33.powi(2i32);
+    let i1 = 1.0 / upright_41;
+    let upright_45 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_53 = -(upright_22 * upright_45);
+    let upright_55 = x25;
+    let upright_60 = -(upright_22 * upright_55);
+    let upright_61 = g * x28;
+    let upright_62 = upright_61 + upright_35 * upright_53;
+    let upright_64 = g * pr1 + g * pr2;
+    let upright_65 = upright_64 + upright_35 * upright_60 - upright_33 * upright_62;
+    let upright_66 = upright_65 * i1;
+    let upright_67 = upright_62 * i0 - upright_33 * upright_66;
+    let upright_73 = x25;
     let pr5 = rf * x0;
-    let upright_76 = pr5;
-    let upright_77 = upright_17 * upright_76;
-    let upright_80 = -(upright_22 * upright_72);
-    let upright_81 = -(rr * upright_77);
-    let upright_82 = upright_19 * upright_81;
-    let upright_86 = x7 - rf * x1.powi(2i32);
-    let upright_92 = -(upright_22 * upright_86);
-    let upright_93 = u6 * upright_82;
+    let upright_77 = pr5;
+    let upright_78 = upright_17 * upright_77;
+    let upright_81 = -(upright_22 * upright_73);
+    let upright_82 = -(rr * upright_78);
+    let upright_83 = upright_19 * upright_82;
+    let upright_87 = x7 - rf * x1.powi(2i32);
+    let upright_93 = -(upright_22 * upright_87);
+    let upright_94 = u6 * upright_83;
     let pr0 = if22 * upright_34;
     let pr3 = x1 * pr0;
-    let x39 = pr3;
+    let x35 = pr3;
     let pr4 = u6 * id22;
-    let x40 = x1 * pr4 + x39;
-    let x41 = x0 * x40;
-    let x42 = x0 * pr0;
+    let x36 = x1 * pr4 + x35;
+    let x37 = x0 * x36;
+    let x38 = x0 * pr0;
     let pr10 = x0 * pr4;
-    let x43 = x41 - x1 * pr10 - x0 * pr3;
-    let upright_94 = upright_93 * x43;
-    let x44 = pr10 + x42;
-    let x45 = x0 * x44;
-    let x46 = x1 * x40 + x45;
-    let upright_95 = g * x22 + upright_93 * x46;
-    let x47 = -(upright_36 * upright_93);
-    let upright_96 = x47;
-    let upright_97 = -upright_96;
-    let upright_98 = x47;
-    let upright_99 = -upright_98;
-    let upright_100 = -(upright_97 - upright_99);
-    let upright_101 = upright_19 * upright_100;
-    let upright_102 = upright_20 * upright_94 + upright_95 + upright_35 * upright_80
-        - x31 * upright_101 - x30 * upright_97;
+    let x39 = x37 - x1 * pr10 - x0 * pr3;
+    let upright_95 = upright_94 * x39;
+    let x40 = pr10 + x38;
+    let x41 = x0 * x40;
+    let x42 = x1 * x36 + x41;
+    let upright_96 = g * x22 + upright_94 * x42;
+    let x43 = -(upright_36 * upright_94);
+    let upright_97 = x43;
+    let upright_98 = -upright_97;
+    let upright_99 = x43;
+    let upright_100 = -upright_99;
+    let upright_101 = -(upright_98 - upright_100);
+    let upright_102 = upright_19 * upright_101;
+    let upright_103 = upright_20 * upright_95 + upright_96 + upright_35 * upright_81
+        - x31 * upright_102 - x30 * upright_98;
     let pr9 = g * x1;
-    let upright_104 = pr2 * pr9 + pr1 * pr9 + upright_93 * pr3;
-    let upright_105 = upright_32 * upright_94 + upright_104 + upright_35 * upright_92
-        - x35 * upright_101 - x34 * upright_97 - upright_33 * upright_102;
-    let upright_106 = upright_105 * i1;
-    let upright_107 = upright_102 * i0 - upright_33 * upright_106;
-    let upright_108 = -(x45 - upright_20 * x43 + x1.powi(2i32) * pr4
+    let upright_105 = pr2 * pr9 + pr1 * pr9 + upright_94 * pr3;
+    let upright_106 = upright_32 * upright_95 + upright_105 + upright_35 * upright_93
+        - x34 * upright_102 - x33 * upright_98 - upright_33 * upright_103;
+    let upright_107 = upright_106 * i1;
+    let upright_108 = upright_103 * i0 - upright_33 * upright_107;
+    let upright_109 = -(x41 - upright_20 * x39 + x1.powi(2i32) * pr4
         + x1.powi(2i32) * pr0);
-    let upright_109 = x41 + upright_20 * x46 - x1 * x44;
-    let x48 = -(upright_20 * upright_36);
-    let upright_110 = x48;
-    let upright_111 = -upright_110;
-    let upright_112 = x48;
-    let upright_113 = -upright_112;
-    let upright_114 = -(upright_111 - upright_113);
-    let upright_115 = upright_19 * upright_114;
-    let upright_116 = upright_20 * upright_108 + upright_109 - x31 * upright_115
-        - x30 * upright_111;
-    let upright_117 = -(x42 - upright_20 * pr3);
-    let upright_118 = upright_32 * upright_108 + upright_117 - x35 * upright_115
-        - x34 * upright_111 - upright_33 * upright_116;
-    let upright_119 = upright_118 * i1;
-    let upright_120 = upright_116 * i0 - upright_33 * upright_119;
-    let upright_121 = -(x39 - upright_32 * x43);
-    let upright_122 = x42 + upright_32 * x46;
+    let upright_110 = x37 + upright_20 * x42 - x1 * x40;
+    let x44 = -(upright_20 * upright_36);
+    let upright_111 = x44;
+    let upright_112 = -upright_111;
+    let upright_113 = x44;
+    let upright_114 = -upright_113;
+    let upright_115 = -(upright_112 - upright_114);
+    let upright_116 = upright_19 * upright_115;
+    let upright_117 = upright_20 * upright_109 + upright_110 - x31 * upright_116
+        - x30 * upright_112;
+    let upright_118 = -(x38 - upright_20 * pr3);
+    let upright_119 = upright_32 * upright_109 + upright_118 - x34 * upright_116
+        - x33 * upright_112 - upright_33 * upright_117;
+    let upright_120 = upright_119 * i1;
+    let upright_121 = upright_117 * i0 - upright_33 * upright_120;
+    let upright_122 = -(x35 - upright_32 * x39);
+    let upright_123 = x38 + upright_32 * x42;
     let pr11 = upright_32 * upright_36;
-    let upright_123 = -pr11;
-    let upright_124 = -upright_123;
-    let upright_125 = -(pr11 - upright_34 * pr5);
-    let upright_126 = -upright_125;
-    let upright_127 = -(upright_124 - upright_126);
-    let upright_128 = upright_19 * upright_127;
-    let upright_129 = upright_20 * upright_121 + upright_122 - x31 * upright_128
-        - x30 * upright_124;
-    let upright_130 = upright_32 * pr3;
-    let upright_131 = upright_32 * upright_121 + upright_130 - x35 * upright_128
-        - x34 * upright_124 - upright_33 * upright_129;
-    let upright_132 = upright_131 * i1;
-    let upright_133 = upright_129 * i0 - upright_33 * upright_132;
-    let upright_134 = -upright_33;
-    let upright_135 = upright_134 * i1;
-    let upright_136 = x33 - upright_33 * upright_135;
-    let upright_137 = i1;
-    let upright_138 = -(upright_33 * upright_137);
-    let upright_139 = x0 * d4 + x1 * d5;
-    let upright_140 = rr - x0 * d5 + x1 * d4;
-    let upright_141 = upright_20 * upright_139 + upright_140;
-    let upright_142 = upright_32 * upright_139 - upright_33 * upright_141;
-    let upright_143 = upright_142 * i1;
-    let upright_144 = upright_141 * i0 - upright_33 * upright_143;
+    let upright_124 = -pr11;
+    let upright_125 = -upright_124;
+    let upright_126 = -(pr11 - upright_34 * pr5);
+    let upright_127 = -upright_126;
+    let upright_128 = -(upright_125 - upright_127);
+    let upright_129 = upright_19 * upright_128;
+    let upright_130 = upright_20 * upright_122 + upright_123 - x31 * upright_129
+        - x30 * upright_125;
+    let upright_131 = upright_32 * pr3;
+    let upright_132 = upright_32 * upright_122 + upright_131 - x34 * upright_129
+        - x33 * upright_125 - upright_33 * upright_130;
+    let upright_133 = upright_132 * i1;
+    let upright_134 = upright_130 * i0 - upright_33 * upright_133;
+    let upright_135 = -upright_33;
+    let upright_136 = upright_135 * i1;
+    let upright_137 = x32 - upright_33 * upright_136;
+    let upright_138 = i1;
+    let upright_139 = -(upright_33 * upright_138);
+    let upright_140 = x0 * d4 + x1 * d5;
+    let upright_141 = rr - x0 * d5 + x1 * d4;
+    let upright_142 = upright_20 * upright_140 + upright_141;
+    let upright_143 = upright_32 * upright_140 - upright_33 * upright_142;
+    let upright_144 = upright_143 * i1;
+    let upright_145 = upright_142 * i0 - upright_33 * upright_144;
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 1.0;
@@ -6886,77 +6834,40 @@ pub fn upright_linear(
     a_r[5usize] = 0.0;
     a_r[6usize] = 0.0;
     a_r[7usize] = 1.0;
-    a_r[8usize] = upright_66;
-    a_r[9usize] = upright_107;
-    a_r[10usize] = upright_120;
-    a_r[11usize] = upright_133;
-    a_r[12usize] = upright_65;
-    a_r[13usize] = upright_106;
-    a_r[14usize] = upright_119;
-    a_r[15usize] = upright_132;
+    a_r[8usize] = upright_67;
+    a_r[9usize] = upright_108;
+    a_r[10usize] = upright_121;
+    a_r[11usize] = upright_134;
+    a_r[12usize] = upright_66;
+    a_r[13usize] = upright_107;
+    a_r[14usize] = upright_120;
+    a_r[15usize] = upright_133;
     b_r[0usize] = 0.0;
     b_r[1usize] = 0.0;
     b_r[2usize] = 0.0;
     b_r[3usize] = 0.0;
     b_r[4usize] = 0.0;
     b_r[5usize] = 0.0;
-    b_r[6usize] = upright_136;
-    b_r[7usize] = upright_138;
-    b_r[8usize] = upright_144;
-    b_r[9usize] = upright_135;
-    b_r[10usize] = upright_137;
-    b_r[11usize] = upright_143;
-    pivots[0usize] = upright_10;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_18;
-    pivots[5usize] = upright_23;
-    pivots[6usize] = upright_38;
-    pivots[7usize] = upright_40;
-    pivots[8usize] = x32;
-    pivots[9usize] = x36;
-    pivots[10usize] = upright_37 + x37 + x38;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_10;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 1.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = rr;
-    b[13usize] = rr;
-    b[14usize] = 0.0;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 1.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 1.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = upright_13;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = rf;
-    b[32usize] = 0.0;
-    b[33usize] = 1.0;
-    b[34usize] = upright_18;
-    b[35usize] = upright_15;
-    b[36usize] = 0.0;
-    b[37usize] = 0.0;
-    b[38usize] = upright_30;
-    b[39usize] = 0.0;
+    b_r[6usize] = upright_137;
+    b_r[7usize] = upright_139;
+    b_r[8usize] = upright_145;
+    b_r[9usize] = upright_136;
+    b_r[10usize] = upright_138;
+    b_r[11usize] = upright_144;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_13]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_18,
+            [1.0, upright_15, upright_30],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_23, upright_39, upright_41],
+            [upright_23, upright_39, upright_38],
+        ),
+    ])
 }
 /// The `lateral` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -7158,21 +7069,14 @@ impl Model for Lateral {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 11usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -7240,21 +7144,14 @@ impl Model for Lateral {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 11usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

@@ -644,8 +644,8 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 2774usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 3839usize),
-        ("upright_linear", 1273usize),
+        ("state_accelerations", 3825usize),
+        ("upright_linear", 1271usize),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
@@ -1442,76 +1442,76 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x75 = ij11 * x21.powi(2i32);
     let x76 = ij22 * x22.powi(2i32);
     let x77 = mc + md + me + mf + mh + mj;
+    let x78 = x43 * pr12 - x43 * pr49;
     let pr1 = x17 * x24;
-    let x78 = x25 - l5 * x23 + l6 * pr1;
+    let x79 = x25 - l5 * x23 + l6 * pr1;
     let pr16 = x17 * x23;
-    let x79 = x2 * x18 + x3 * pr16;
-    let x80 = l6 * x79;
-    let x81 = x3 * (rr - x26 - x33) - x80;
+    let x80 = x2 * x18 + x3 * pr16;
+    let x81 = l6 * x80;
+    let x82 = x3 * (rr - x26 - x33) - x81;
     let pr21 = x16 * x27;
-    let x82 = x15 * x21 - x22 * pr21;
+    let x83 = x15 * x21 - x22 * pr21;
     let pr20 = x15 * x27;
-    let x83 = x16 * x21 + x22 * pr20;
-    let x84 = x4 * x82 + x5 * x83;
-    let x85 = x25 - l8 * x29 + d5_flexible_rider * pr1 - l7 * x84;
-    let x86 = x4 * x83 - x5 * x82;
-    let x87 = d5_flexible_rider * x79;
+    let x84 = x16 * x21 + x22 * pr20;
+    let x85 = x4 * x83 + x5 * x84;
+    let x86 = x25 - l8 * x29 + d5_flexible_rider * pr1 - l7 * x85;
+    let x87 = x4 * x84 - x5 * x83;
+    let x88 = d5_flexible_rider * x80;
     let pr2 = x22 * x28;
-    let x88 = l8 * (x2 * x27 + x3 * x30) + x87 - x3 * (rr - x26)
-        - l7 * (x2 * pr2 - x3 * x86) + bfr01 * (x80 - x87 + x34 * x79);
-    let x89 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
+    let x89 = l8 * (x2 * x27 + x3 * x30) + x88 - x3 * (rr - x26)
+        - l7 * (x2 * pr2 - x3 * x87) + bfr01 * (x81 - x88 + x34 * x80);
+    let x90 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
     let pr50 = x6 * x43;
-    let x90 = d1 + pr50;
-    let x91 = x5 * x42 + x4 * x90;
-    let x92 = x12 + x3 * (rr + x13 - x14);
+    let x91 = d1 + pr50;
+    let x92 = x5 * x42 + x4 * x91;
+    let x93 = x12 + x3 * (rr + x13 - x14);
     let pr3 = x0 * x3;
     let pr22 = rr * md;
-    let x93 = -(pr3 * pr22 - mh * (x1 * x78 - x0 * x81) - mj * (x1 * x85 + x0 * x88)
-        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x89 + x1 * x91)
-        + mf * (x0 * x92 + x1 * x48));
-    let x94 = x5 * x90;
-    let x95 = rr - x44 + x94;
-    let pr38 = x2 * x95;
-    let x96 = x43 * pr5 - pr38;
-    let x97 = rr - x14 + x46;
+    let x94 = -(pr3 * pr22 - mh * (x1 * x79 - x0 * x82) - mj * (x1 * x86 + x0 * x89)
+        + mc * (x1 * x35 + x39 * pr3) + me * (x0 * x90 + x1 * x92)
+        + mf * (x0 * x93 + x1 * x48));
+    let x95 = x5 * x91;
+    let x96 = rr - x44 + x95;
+    let pr38 = x2 * x96;
+    let x97 = x43 * pr5 - pr38;
+    let x98 = rr - x14 + x46;
     let pr29 = d3 * pr5;
-    let pr39 = x2 * x97;
-    let x98 = pr29 - pr39;
-    let x99 = rr - x26 - x33 - l6 * pr16;
+    let pr39 = x2 * x98;
+    let x99 = pr29 - pr39;
+    let x100 = rr - x26 - x33 - l6 * pr16;
     let pr25 = x3 * x18;
     let pr51 = l6 * pr25;
-    let pr40 = x2 * x99;
-    let x100 = pr51 + pr40;
-    let x101 = rr - x26 - l8 * x30 - d5_flexible_rider * pr16 - l7 * x86;
-    let x102 = d5_flexible_rider * x18 + l8 * x27 - l7 * pr2;
-    let x103 = x2 * x101 + x3 * x102;
+    let pr40 = x2 * x100;
+    let x101 = pr51 + pr40;
+    let x102 = rr - x26 - l8 * x30 - d5_flexible_rider * pr16 - l7 * x87;
+    let x103 = d5_flexible_rider * x18 + l8 * x27 - l7 * pr2;
+    let x104 = x2 * x102 + x3 * x103;
     let pr30 = mc * x39;
-    let x104 = pr30 + pr22;
-    let pr32 = me * x96;
-    let pr33 = mf * x98;
-    let pr52 = mh * x100;
-    let pr53 = mj * x103;
-    let pr41 = x2 * x104;
-    let x105 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
-    let x106 = x44 - x94;
-    let x107 = d4_flexible_rider + l6 * x17;
-    let x108 = l5 * x16 + x15 * x107;
-    let x109 = l5 * x15 - x16 * x107;
-    let x110 = x4 * x108 - x5 * x109;
-    let x111 = x5 * x108 + x4 * x109;
-    let x112 = d4_flexible_rider + d5_flexible_rider * x17 + x52;
-    let x113 = x15 * x112 + l7 * x83;
-    let x114 = x16 * x112 - l7 * x82;
-    let x115 = x4 * x113 + x5 * x114;
-    let x116 = x4 * x114 - x5 * x113;
+    let x105 = pr30 + pr22;
+    let pr32 = me * x97;
+    let pr33 = mf * x99;
+    let pr52 = mh * x101;
+    let pr53 = mj * x104;
+    let pr41 = x2 * x105;
+    let x106 = x1 * pr32 + x1 * pr33 - x1 * pr52 - x1 * pr53 - x1 * pr41;
+    let x107 = x44 - x95;
+    let x108 = d4_flexible_rider + l6 * x17;
+    let x109 = l5 * x16 + x15 * x108;
+    let x110 = l5 * x15 - x16 * x108;
+    let x111 = x4 * x109 - x5 * x110;
+    let x112 = x5 * x109 + x4 * x110;
+    let x113 = d4_flexible_rider + d5_flexible_rider * x17 + x52;
+    let x114 = x15 * x113 + l7 * x84;
+    let x115 = x16 * x113 - l7 * x83;
+    let x116 = x4 * x114 + x5 * x115;
+    let x117 = x4 * x115 - x5 * x114;
     let pr4 = x1 * x3;
-    let x117 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
-        + me * (x0 * x106 - x91 * pr4) + mh * (x0 * x110 - x111 * pr4)
-        + mj * (x0 * x115 + x116 * pr4);
-    let x118 = x43 * pr49 - x43 * pr12;
+    let x118 = mc * (x0 * x38 - x35 * pr4) + mf * (x0 * x47 - x48 * pr4)
+        + me * (x0 * x107 - x92 * pr4) + mh * (x0 * x111 - x112 * pr4)
+        + mj * (x0 * x116 + x117 * pr4);
     let pr34 = x0 * pr14;
     let pr9 = d3 * mf;
-    let x119 = -(me * (x43 * pr34 - x1 * x118) + (pr34 + x1 * x10) * pr9);
+    let x119 = -(me * (x43 * pr34 + x1 * x78) + (pr34 + x1 * x10) * pr9);
     let pr36 = x2 * x17;
     let pr11 = x18 * x23;
     let x120 = pr36 - x3 * pr11;
@@ -1535,19 +1535,19 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let pr6 = l7 * mj;
     let pr8 = x132 * pr6;
     let x135 = -((x1 * x134 - x0 * x131) * pr8);
-    let x136 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x91 - x1 * x89)
-        - mf * (x0 * x48 - x1 * x92) + mh * (x1 * x81 + x0 * x78)
-        + mj * (x0 * x85 - x1 * x88));
+    let x136 = -(pr4 * pr22 - mc * (x0 * x35 - x39 * pr4) - me * (x0 * x92 - x1 * x90)
+        - mf * (x0 * x48 - x1 * x93) + mh * (x1 * x82 + x0 * x79)
+        + mj * (x0 * x86 - x1 * x89));
     let x137 = x0 * pr41 + x0 * pr52 + x0 * pr53 - x0 * pr32 - x0 * pr33;
     let x138 = mc * (x1 * x38 + x35 * pr3) + mf * (x1 * x47 + x48 * pr3)
-        + me * (x1 * x106 + x91 * pr3) + mh * (x1 * x110 + x111 * pr3)
-        + mj * (x1 * x115 - x116 * pr3);
+        + me * (x1 * x107 + x92 * pr3) + mh * (x1 * x111 + x112 * pr3)
+        + mj * (x1 * x116 - x117 * pr3);
     let pr35 = x1 * pr14;
-    let x139 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 + x0 * x118);
+    let x139 = (x0 * x10 - pr35) * pr9 - me * (x43 * pr35 - x0 * x78);
     let x140 = (x1 * pr7 - x0 * x120) * pr10 - mj * (x1 * x121 + x0 * x123);
     let x141 = mj * (x1 * x125 - x0 * x127);
     let x142 = (x1 * x131 + x0 * x134) * pr8;
-    let x143 = x91.powi(2i32);
+    let x143 = x92.powi(2i32);
     let x144 = x2 * (x54 - ic33 * x4);
     let x145 = x55 - ic11 * x5;
     let x146 = pr25 - x2 * pr16;
@@ -1555,78 +1555,78 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x148 = x68 - x147;
     let x149 = x3 * x17 + x2 * pr11;
     let x150 = ih31 * pr37 - ih33 * x146;
-    let x151 = x3 * pr2 + x2 * x86;
+    let x151 = x3 * pr2 + x2 * x87;
     let x152 = ij31 * x31 + ij11 * x151;
     let x153 = x3 * pr0 + x2 * x133;
     let x154 = ij31 * x151;
     let x155 = x71 + x154;
     let x156 = ie22 * x11 + x65;
-    let pr17 = x43 * x91;
-    let pr19 = x2 * x85;
-    let pr13 = x3 * x85;
+    let pr17 = x43 * x92;
+    let pr19 = x2 * x86;
+    let pr13 = x3 * x86;
     let pr54 = ih22 * x149;
     let pr55 = ij22 * x131;
     let x157 = x2 * x35 * pr30
         + x4 * (x2 * x145 + if11 * (pr23 + x6 * x9) + x6 * x59 - x7 * x156)
-        + x5 * (x60 + x61 - x144) + me * (x91 * pr38 - pr5 * pr17)
-        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x84 * x152 + x29 * x155
-        - mh * (x78 * pr40 + x78 * pr51) - mj * (x101 * pr19 + x102 * pr13) - pr7 * pr54
+        + x5 * (x60 + x61 - x144) + me * (x92 * pr38 - pr5 * pr17)
+        + mf * (x48 * pr39 - x48 * pr29) + x23 * x148 + x85 * x152 + x29 * x155
+        - mh * (x79 * pr40 + x79 * pr51) - mj * (x102 * pr19 + x103 * pr13) - pr7 * pr54
         - x150 * pr1 - x153 * pr55;
-    let pr42 = x3 * x78;
+    let pr42 = x3 * x79;
     let x158 = x3 * (ic22 + id22) + x6 * x156 + x7 * (x57 + x58 + if11 * x9)
         + mc * (x3 * x35.powi(2i32) - x3 * x38 * x39)
-        + me * (x3 * x91.powi(2i32) - x89 * x106)
-        + mf * (x3 * x48.powi(2i32) - x47 * x92) + mj * (x116 * pr13 + x88 * x115)
+        + me * (x3 * x92.powi(2i32) - x90 * x107)
+        + mf * (x3 * x48.powi(2i32) - x47 * x93) + mj * (x117 * pr13 + x89 * x116)
         + x17 * pr54 - x18 * x150 + x152 * pr2 + ij22 * x153 * pr0 - x27 * x155
-        - mh * (x81 * x110 + x111 * pr42);
+        - mh * (x82 * x111 + x112 * pr42);
     let x159 = ie33 + if11;
     let pr45 = x4 * x43;
-    let x160 = x60 + x159 * pr18 + me * (x7 * (x89 * pr45 - pr17 * pr24) + pr12 * pr17)
-        + (x7 * (x4 * x92 - x48 * pr24) + x48 * pr12) * pr9;
+    let x160 = x60 + x159 * pr18 + me * (x7 * (x90 * pr45 - pr17 * pr24) + pr12 * pr17)
+        + (x7 * (x4 * x93 - x48 * pr24) + x48 * pr12) * pr9;
     let x161 = x21 * x152;
     let pr27 = ij22 * x22;
     let x162 = x153 * pr27;
-    let x163 = x68 - x147 + (x78 * pr36 - pr11 * pr42 - x81 * pr7) * pr10
-        + mj * (x51 * pr19 + x122 * pr13 - x88 * x121) + x161 - x162;
-    let x164 = x161 - x162 + mj * (x88 * x125 + x53 * pr19 + x126 * pr13);
-    let x165 = x71 + x154 - (x133 * pr13 - x88 * x131 - pr0 * pr19) * pr8;
+    let x163 = x68 - x147 + (x79 * pr36 - pr11 * pr42 - x82 * pr7) * pr10
+        + mj * (x51 * pr19 + x122 * pr13 - x89 * x121) + x161 - x162;
+    let x164 = x161 - x162 + mj * (x89 * x125 + x53 * pr19 + x126 * pr13);
+    let x165 = x71 + x154 - (x133 * pr13 - x89 * x131 - pr0 * pr19) * pr8;
     let x166 = ih31 * pr1;
     let x167 = ih33 * pr1;
-    let x168 = ij31 * x29 + ij11 * x84;
-    let x169 = ij31 * x84;
+    let x168 = ij31 * x29 + ij11 * x85;
+    let x169 = ij31 * x85;
     let x170 = x72 + x169;
     let x171 = ie22 + if22;
     let pr31 = me * x7;
     let x172 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x168 * pr2
-        - x27 * x170 - pr17 * pr31 - mj * x102 * x116 - ih22 * x18 * pr1 - pr0 * pr55
-        - x18 * (x70 - x167 - x111 * pr10);
+        - x27 * x170 - pr17 * pr31 - mj * x103 * x117 - ih22 * x18 * pr1 - pr0 * pr55
+        - x18 * (x70 - x167 - x112 * pr10);
     let pr46 = x5 * x7.powi(2i32);
-    let x173 = x64 + x5 * x159 + me * (x95 * pr50 + x43.powi(2i32) * pr46)
-        + (d3 * pr46 + x6 * x97) * pr9;
+    let x173 = x64 + x5 * x159 + me * (x96 * pr50 + x43.powi(2i32) * pr46)
+        + (d3 * pr46 + x6 * x98) * pr9;
     let x174 = x21 * x168;
     let x175 = x131 * pr27;
-    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x99) * pr10 + x174
-        - mj * (x51 * x101 + x102 * x122) + x175;
-    let x177 = x174 + x175 - mj * (x53 * x101 + x102 * x126);
-    let x178 = x72 + x169 - (x101 * pr0 - x102 * x133) * pr8;
+    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x100) * pr10 + x174
+        - mj * (x51 * x102 + x103 * x122) + x175;
+    let x177 = x174 + x175 - mj * (x53 * x102 + x103 * x126);
+    let x178 = x72 + x169 - (x102 * pr0 - x103 * x133) * pr8;
     let x179 = ij31 * x27 - ij11 * pr2;
     let x180 = ij31 * pr2;
-    let x181 = ie31 * x7 - (x106 * pr45 + x5 * pr17) * pr31
+    let x181 = ie31 * x7 - (x107 * pr45 + x5 * pr17) * pr31
         - x7 * (x4 * x47 + x5 * x48) * pr9;
     let x182 = pr0 * pr27;
     let x183 = x21 * x179;
-    let x184 = -(ih31 * x18 - mj * (x116 * x122 - x115 * x121) + x182 + x183
-        - (x110 * pr7 + x111 * pr11) * pr10);
-    let x185 = -(x182 + x183 - mj * (x115 * x125 + x116 * x126));
-    let x186 = -(x73 - x180 + (x116 * x133 - x115 * x131) * pr8);
+    let x184 = -(ih31 * x18 - mj * (x117 * x122 - x116 * x121) + x182 + x183
+        - (x111 * pr7 + x112 * pr11) * pr10);
+    let x185 = -(x182 + x183 - mj * (x116 * x125 + x117 * x126));
+    let x186 = -(x73 - x180 + (x117 * x133 - x116 * x131) * pr8);
     let x187 = x75 + x76 + mj * (x51 * x53 - x121 * x125 + x122 * x126);
     let x188 = x74 - (x121 * x131 + x122 * x133 - x51 * pr0) * pr8;
     let x189 = x74 + (x125 * x131 + x53 * pr0 - x126 * x133) * pr8;
     m[0usize] = x77;
     m[1usize] = 0.0;
-    m[2usize] = x93;
-    m[3usize] = x105;
-    m[4usize] = x117;
+    m[2usize] = x94;
+    m[3usize] = x106;
+    m[4usize] = x118;
     m[5usize] = 0.0;
     m[6usize] = x119;
     m[7usize] = 0.0;
@@ -1644,16 +1644,16 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[19usize] = x140;
     m[20usize] = x141;
     m[21usize] = x142;
-    m[22usize] = x93;
+    m[22usize] = x94;
     m[23usize] = x136;
     m[24usize] = x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
             * (x4 * (x60 + x61 + if11 * pr18 - x144) - x145 * pr23 + id11 * x2
                 + x24 * x148) + x3.powi(2i32) * (ic22 + id22 + x41)
-        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x89.powi(2i32) + x143)
-        + mf * (x49 + x92.powi(2i32)) + mh * (x81.powi(2i32) + x78.powi(2i32))
-        + mj * (x88.powi(2i32) + x85.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
+        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x90.powi(2i32) + x143)
+        + mf * (x49 + x93.powi(2i32)) + mh * (x82.powi(2i32) + x79.powi(2i32))
+        + mj * (x89.powi(2i32) + x86.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
         + ij22 * x153.powi(2i32) + x31 * x155 - x146 * x150;
     m[25usize] = x157;
     m[26usize] = x158;
@@ -1663,7 +1663,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[30usize] = x163;
     m[31usize] = x164;
     m[32usize] = x165;
-    m[33usize] = x105;
+    m[33usize] = x106;
     m[34usize] = x137;
     m[35usize] = x157;
     let pr56 = x18.powi(2i32) * x24.powi(2i32);
@@ -1672,11 +1672,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
             * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171)
                 + x6 * (x62 + x63))
         + x5 * (x55 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x43.powi(2i32) + x95.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x97.powi(2i32))
-        + mh * (l6.powi(2i32) * x18.powi(2i32) + x99.powi(2i32))
-        + mj * (x101.powi(2i32) + x102.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
-        + x84 * x168 + ij22 * x131.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
+        + me * (x7.powi(2i32) * x43.powi(2i32) + x96.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x98.powi(2i32))
+        + mh * (l6.powi(2i32) * x18.powi(2i32) + x100.powi(2i32))
+        + mj * (x102.powi(2i32) + x103.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
+        + x85 * x168 + ij22 * x131.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
     m[37usize] = x172;
     m[38usize] = 0.0;
     m[39usize] = x173;
@@ -1684,16 +1684,16 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     m[41usize] = x176;
     m[42usize] = x177;
     m[43usize] = x178;
-    m[44usize] = x117;
+    m[44usize] = x118;
     m[45usize] = x138;
     m[46usize] = x158;
     m[47usize] = x172;
     let pr57 = x21.powi(2i32) * x28.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x40 + x38.powi(2i32)) + mf * (x47.powi(2i32) + x49)
         + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x171
-        + x7.powi(2i32) * (ie11 + if11) + me * (x143 + x106.powi(2i32))
-        + mh * (x110.powi(2i32) + x111.powi(2i32))
-        + mj * (x115.powi(2i32) + x116.powi(2i32)) + ij22 * pr57 - x179 * pr2
+        + x7.powi(2i32) * (ie11 + if11) + me * (x143 + x107.powi(2i32))
+        + mh * (x111.powi(2i32) + x112.powi(2i32))
+        + mj * (x116.powi(2i32) + x117.powi(2i32)) + ij22 * pr57 - x179 * pr2
         + x27 * (x73 - x180);
     m[49usize] = id22;
     m[50usize] = x181;
@@ -3014,75 +3014,75 @@ pub fn state_terms(
     let pr7 = x23 * x29;
     let x177 = d5_flexible_rider * pr7;
     let x178 = mc + md + me + mf + mh + mj;
-    let x179 = l6 * pr3;
-    let x180 = x31 - l5 * x29 + x179;
-    let x181 = x3 * x24 + x4 * pr7;
-    let x182 = l6 * x181;
-    let x183 = x4 * (rr - x32 - x44) - x182;
-    let x184 = x21 * x27 - x28 * pr48;
-    let x185 = x22 * x27 + x28 * pr47;
-    let x186 = x5 * x184 + x6 * x185;
-    let x187 = x31 - l8 * x35 + x176 - l7 * x186;
-    let x188 = x5 * x185 - x6 * x184;
-    let x189 = x3 * pr6 - x4 * x188;
-    let x190 = d5_flexible_rider * x181;
-    let x191 = x182 - x190 + x49 * x181;
-    let x192 = rr - x32;
-    let x193 = x4 * x192;
-    let x194 = l7 * x189;
-    let x195 = x39 + x190 - x193 - x194 + bfr01 * x191;
-    let x196 = x16 + x71 + x4 * (rr + x17 - x77);
+    let pr9 = x8 * x76;
+    let x179 = x76 * pr14 - pr9 * pr25;
+    let x180 = l6 * pr3;
+    let x181 = x31 - l5 * x29 + x180;
+    let x182 = x3 * x24 + x4 * pr7;
+    let x183 = l6 * x182;
+    let x184 = x4 * (rr - x32 - x44) - x183;
+    let x185 = x21 * x27 - x28 * pr48;
+    let x186 = x22 * x27 + x28 * pr47;
+    let x187 = x5 * x185 + x6 * x186;
+    let x188 = x31 - l8 * x35 + x176 - l7 * x187;
+    let x189 = x5 * x186 - x6 * x185;
+    let x190 = x3 * pr6 - x4 * x189;
+    let x191 = d5_flexible_rider * x182;
+    let x192 = x183 - x191 + x49 * x182;
+    let x193 = rr - x32;
+    let x194 = x4 * x193;
+    let x195 = l7 * x190;
+    let x196 = x39 + x191 - x194 - x195 + bfr01 * x192;
+    let x197 = x16 + x71 + x4 * (rr + x17 - x77);
     let pr36 = x7 * x76;
-    let x197 = d1 + pr36;
-    let x198 = x6 * x75 + x5 * x197;
-    let x199 = rr + x17 - x18;
-    let x200 = x4 * x199;
-    let x201 = x16 + x200;
+    let x198 = d1 + pr36;
+    let x199 = x6 * x75 + x5 * x198;
+    let x200 = rr + x17 - x18;
+    let x201 = x4 * x200;
+    let x202 = x16 + x201;
     let pr12 = x0 * x4;
     let pr43 = rr * md;
-    let x202 = -(pr12 * pr43 - mh * (x1 * x180 - x0 * x183)
-        - mj * (x1 * x187 + x0 * x195) + mc * (x1 * x60 + x64 * pr12)
-        + me * (x0 * x196 + x1 * x198) + mf * (x0 * x201 + x1 * x85));
-    let x203 = x6 * x197;
-    let x204 = rr - x77 + x203;
-    let pr9 = x8 * x76;
-    let x205 = x4 * pr9 - x3 * x204;
-    let x206 = rr - x18 + x82;
-    let x207 = x4 * pr11 - x3 * x206;
-    let x208 = l6 * pr7;
-    let x209 = rr - x32 - x44 - x208;
+    let x203 = -(pr12 * pr43 - mh * (x1 * x181 - x0 * x184)
+        - mj * (x1 * x188 + x0 * x196) + mc * (x1 * x60 + x64 * pr12)
+        + me * (x0 * x197 + x1 * x199) + mf * (x0 * x202 + x1 * x85));
+    let x204 = x6 * x198;
+    let x205 = rr - x77 + x204;
+    let x206 = x4 * pr9 - x3 * x205;
+    let x207 = rr - x18 + x82;
+    let x208 = x4 * pr11 - x3 * x207;
+    let x209 = l6 * pr7;
+    let x210 = rr - x32 - x44 - x209;
     let pr19 = l6 * x24;
-    let x210 = x4 * pr19 + x3 * x209;
-    let x211 = rr - x32 - l8 * x36 - x177 - l7 * x188;
-    let x212 = d5_flexible_rider * x24 + x40 - x98;
-    let x213 = x3 * x211 + x4 * x212;
+    let x211 = x4 * pr19 + x3 * x210;
+    let x212 = rr - x32 - l8 * x36 - x177 - l7 * x189;
+    let x213 = d5_flexible_rider * x24 + x40 - x98;
+    let x214 = x3 * x212 + x4 * x213;
     let pr55 = mc * x64;
-    let x214 = pr55 + pr43;
-    let pr90 = me * x205;
-    let pr91 = mf * x207;
-    let pr123 = mh * x210;
-    let pr124 = mj * x213;
-    let x215 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * x3 * x214;
-    let x216 = x77 - x203;
-    let x217 = d4_flexible_rider + pr68;
-    let x218 = x47 + x21 * x217;
-    let x219 = x45 - x22 * x217;
-    let x220 = x5 * x218 - x6 * x219;
-    let x221 = x6 * x218 + x5 * x219;
-    let x222 = d4_flexible_rider + x50 + x93;
-    let x223 = l7 * x185;
-    let x224 = x21 * x222 + x223;
-    let x225 = l7 * x184;
-    let x226 = x22 * x222 - x225;
-    let x227 = x5 * x224 + x6 * x226;
-    let x228 = x5 * x226 - x6 * x224;
+    let x215 = pr55 + pr43;
+    let pr90 = me * x206;
+    let pr91 = mf * x208;
+    let pr123 = mh * x211;
+    let pr124 = mj * x214;
+    let x216 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * x3 * x215;
+    let x217 = x77 - x204;
+    let x218 = d4_flexible_rider + pr68;
+    let x219 = x47 + x21 * x218;
+    let x220 = x45 - x22 * x218;
+    let x221 = x5 * x219 - x6 * x220;
+    let x222 = x6 * x219 + x5 * x220;
+    let x223 = d4_flexible_rider + x50 + x93;
+    let x224 = l7 * x186;
+    let x225 = x21 * x223 + x224;
+    let x226 = l7 * x185;
+    let x227 = x22 * x223 - x226;
+    let x228 = x5 * x225 + x6 * x227;
+    let x229 = x5 * x227 - x6 * x225;
     let pr13 = x1 * x4;
-    let x229 = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
-        + me * (x0 * x216 - x198 * pr13) + mh * (x0 * x220 - x221 * pr13)
-        + mj * (x0 * x227 + x228 * pr13);
-    let x230 = pr9 * pr25 - x76 * pr14;
+    let x230 = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
+        + me * (x0 * x217 - x199 * pr13) + mh * (x0 * x221 - x222 * pr13)
+        + mj * (x0 * x228 + x229 * pr13);
     let pr32 = d3 * mf;
-    let x231 = -(me * (x0 * x5 * pr9 - x1 * x230) + (x0 * pr27 + x1 * x11) * pr32);
+    let x231 = -(me * (x0 * x5 * pr9 + x1 * x179) + (x0 * pr27 + x1 * x11) * pr32);
     let pr8 = x24 * x29;
     let x232 = x3 * x23 - x4 * pr8;
     let pr4 = x24 * x30;
@@ -3106,19 +3106,19 @@ pub fn state_terms(
     let pr22 = mj * pr0;
     let x247 = -((x1 * x246 - x0 * x243) * pr22);
     let x248 = -(pr13 * pr43 - mc * (x0 * x60 - x64 * pr13)
-        - me * (x0 * x198 - x1 * x196) - mf * (x0 * x85 - x1 * x201)
-        + mh * (x1 * x183 + x0 * x180) + mj * (x0 * x187 - x1 * x195));
+        - me * (x0 * x199 - x1 * x197) - mf * (x0 * x85 - x1 * x202)
+        + mh * (x1 * x184 + x0 * x181) + mj * (x0 * x188 - x1 * x196));
     let pr96 = x0 * x3;
-    let x249 = x214 * pr96 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
+    let x249 = x215 * pr96 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
     let x250 = mc * (x1 * x63 + x60 * pr12) + mf * (x1 * x83 + x85 * pr12)
-        + me * (x1 * x216 + x198 * pr12) + mh * (x1 * x220 + x221 * pr12)
-        + mj * (x1 * x227 - x228 * pr12);
+        + me * (x1 * x217 + x199 * pr12) + mh * (x1 * x221 + x222 * pr12)
+        + mj * (x1 * x228 - x229 * pr12);
     let pr97 = x1 * x5;
-    let x251 = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr97 + x0 * x230);
+    let x251 = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr97 - x0 * x179);
     let x252 = (x1 * pr4 - x0 * x232) * pr18 - mj * (x1 * x233 + x0 * x235);
     let x253 = mj * (x1 * x237 - x0 * x239);
     let x254 = (x1 * x243 + x0 * x246) * pr22;
-    let x255 = x198.powi(2i32);
+    let x255 = x199.powi(2i32);
     let x256 = x3 * (x115 - ic33 * x5);
     let x257 = x116 - ic11 * x6;
     let x258 = x4 * x24 - x3 * pr7;
@@ -3126,7 +3126,7 @@ pub fn state_terms(
     let x260 = x162 - x259;
     let x261 = x4 * x23 + x3 * pr8;
     let x262 = ih31 * pr99 - ih33 * x258;
-    let x263 = x4 * pr6 + x3 * x188;
+    let x263 = x4 * pr6 + x3 * x189;
     let x264 = ij31 * x38 + ij11 * x263;
     let x265 = x4 * pr5 + x3 * x245;
     let x266 = ij31 * x263;
@@ -3134,71 +3134,71 @@ pub fn state_terms(
     let x268 = ie22 * x12 + x158;
     let pr57 = x3 * x60;
     let pr98 = x3 * x6;
-    let pr60 = x3 * x198;
-    let pr105 = x4 * x198;
+    let pr60 = x3 * x199;
+    let pr105 = x4 * x199;
     let pr58 = x3 * x85;
     let pr104 = x4 * x85;
-    let pr59 = x3 * x180;
-    let pr45 = x4 * x180;
-    let pr33 = x3 * x187;
-    let pr26 = x4 * x187;
+    let pr59 = x3 * x181;
+    let pr45 = x4 * x181;
+    let pr33 = x3 * x188;
+    let pr26 = x4 * x188;
     let pr126 = ih22 * x261;
     let pr128 = ij22 * x243;
     let x269 = pr55 * pr57
         + x5 * (x3 * x257 + if11 * (pr98 + x7 * x10) + x7 * x146 - x8 * x268)
-        + x6 * (x147 + x148 - x256) + me * (x204 * pr60 - pr9 * pr105)
-        + mf * (x206 * pr58 - pr11 * pr104) + x29 * x260 + x186 * x264 + x35 * x267
-        - mh * (x209 * pr59 + pr19 * pr45) - mj * (x211 * pr33 + x212 * pr26)
+        + x6 * (x147 + x148 - x256) + me * (x205 * pr60 - pr9 * pr105)
+        + mf * (x207 * pr58 - pr11 * pr104) + x29 * x260 + x187 * x264 + x35 * x267
+        - mh * (x210 * pr59 + pr19 * pr45) - mj * (x212 * pr33 + x213 * pr26)
         - pr4 * pr126 - x262 * pr3 - x265 * pr128;
     let x270 = ic22 + id22;
     let pr103 = x4 * x63;
     let x271 = x4 * x270 + x7 * x268 + x8 * (x144 + x145 + if11 * x10)
         + mc * (x4 * x60.powi(2i32) - x64 * pr103)
-        + me * (x4 * x198.powi(2i32) - x196 * x216)
-        + mf * (x4 * x85.powi(2i32) - x83 * x201) + mj * (x228 * pr26 + x195 * x227)
+        + me * (x4 * x199.powi(2i32) - x197 * x217)
+        + mf * (x4 * x85.powi(2i32) - x83 * x202) + mj * (x229 * pr26 + x196 * x228)
         + x23 * pr126 - x24 * x262 + x264 * pr6 + ij22 * x265 * pr5 - x33 * x267
-        - mh * (x183 * x220 + x221 * pr45);
+        - mh * (x184 * x221 + x222 * pr45);
     let x272 = ie33 + if11;
     let pr61 = x5 * x76;
-    let pr72 = x76 * x198;
-    let x273 = x147 + x272 * pr44 + me * (x8 * (x196 * pr61 - pr25 * pr72) + pr14 * pr72)
-        + (x8 * (x5 * x201 - x85 * pr25) + x85 * pr14) * pr32;
+    let pr72 = x76 * x199;
+    let x273 = x147 + x272 * pr44 + me * (x8 * (x197 * pr61 - pr25 * pr72) + pr14 * pr72)
+        + (x8 * (x5 * x202 - x85 * pr25) + x85 * pr14) * pr32;
     let x274 = x27 * x264;
     let pr69 = ij22 * x28;
     let x275 = x265 * pr69;
-    let x276 = x162 - x259 + (x23 * pr59 - pr8 * pr45 - x183 * pr4) * pr18
-        + mj * (x92 * pr33 + x234 * pr26 - x195 * x233) + x274 - x275;
-    let x277 = x274 - x275 + mj * (x195 * x237 + x97 * pr33 + x238 * pr26);
-    let x278 = x169 + x266 - (x245 * pr26 - x195 * x243 - pr5 * pr33) * pr22;
+    let x276 = x162 - x259 + (x23 * pr59 - pr8 * pr45 - x184 * pr4) * pr18
+        + mj * (x92 * pr33 + x234 * pr26 - x196 * x233) + x274 - x275;
+    let x277 = x274 - x275 + mj * (x196 * x237 + x97 * pr33 + x238 * pr26);
+    let x278 = x169 + x266 - (x245 * pr26 - x196 * x243 - pr5 * pr33) * pr22;
     let x279 = ih31 * pr3;
     let x280 = ih33 * pr3;
-    let x281 = ij31 * x35 + ij11 * x186;
-    let x282 = ij31 * x186;
+    let x281 = ij31 * x35 + ij11 * x187;
+    let x282 = ij31 * x187;
     let x283 = x170 + x282;
     let x284 = ie22 + if22;
-    let pr125 = mj * x228;
+    let pr125 = mj * x229;
     let x285 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x281 * pr6
-        - x33 * x283 - me * x198 * pr9 - x212 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
-        - x24 * (x164 - x280 - x221 * pr18);
+        - x33 * x283 - me * x199 * pr9 - x213 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
+        - x24 * (x164 - x280 - x222 * pr18);
     let pr108 = x6 * x8.powi(2i32);
-    let x286 = x151 + x6 * x272 + me * (x204 * pr36 + x76.powi(2i32) * pr108)
-        + (d3 * pr108 + x7 * x206) * pr32;
+    let x286 = x151 + x6 * x272 + me * (x205 * pr36 + x76.powi(2i32) * pr108)
+        + (d3 * pr108 + x7 * x207) * pr32;
     let x287 = x27 * x281;
     let x288 = x243 * pr69;
-    let x289 = x163 - x279 + (l6 * x24.powi(2i32) * x29 - x23 * x209) * pr18 + x287
-        - mj * (x92 * x211 + x212 * x234) + x288;
-    let x290 = x287 + x288 - mj * (x97 * x211 + x212 * x238);
-    let x291 = x170 + x282 - (x211 * pr5 - x212 * x245) * pr22;
+    let x289 = x163 - x279 + (l6 * x24.powi(2i32) * x29 - x23 * x210) * pr18 + x287
+        - mj * (x92 * x212 + x213 * x234) + x288;
+    let x290 = x287 + x288 - mj * (x97 * x212 + x213 * x238);
+    let x291 = x170 + x282 - (x212 * pr5 - x213 * x245) * pr22;
     let x292 = ij31 * x33 - ij11 * pr6;
     let x293 = ij31 * pr6;
-    let x294 = ie31 * x8 - me * x8 * (x216 * pr61 + x6 * pr72)
+    let x294 = ie31 * x8 - me * x8 * (x217 * pr61 + x6 * pr72)
         - mf * (x5 * x83 + x6 * x85) * pr11;
     let x295 = pr5 * pr69;
     let x296 = x27 * x292;
-    let x297 = -(ih31 * x24 - mj * (x228 * x234 - x227 * x233) + x295 + x296
-        - (x220 * pr4 + x221 * pr8) * pr18);
-    let x298 = -(x295 + x296 - mj * (x227 * x237 + x228 * x238));
-    let x299 = -(x171 - x293 + (x228 * x245 - x227 * x243) * pr22);
+    let x297 = -(ih31 * x24 - mj * (x229 * x234 - x228 * x233) + x295 + x296
+        - (x221 * pr4 + x222 * pr8) * pr18);
+    let x298 = -(x295 + x296 - mj * (x228 * x237 + x229 * x238));
+    let x299 = -(x171 - x293 + (x229 * x245 - x228 * x243) * pr22);
     let x300 = x173 + x174 + mj * (x92 * x97 - x233 * x237 + x234 * x238);
     let x301 = x172 - (x233 * x243 + x234 * x245 - x92 * pr5) * pr22;
     let x302 = x172 + (x237 * x243 + x97 * pr5 - x238 * x245) * pr22;
@@ -3218,10 +3218,10 @@ pub fn state_terms(
     let x310 = pr51 + u7 * x76;
     let x311 = u5 * x83;
     let pr83 = u7 * l3;
-    let x312 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x200)
-        - x75 * pr1 + x197 * pr2 + x310 * pr27 - x311;
+    let x312 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x201)
+        - x75 * pr1 + x198 * pr2 + x310 * pr27 - x311;
     let x313 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x314 = u5.powi(2i32) * x197 + u7.powi(2i32) * pr36;
+    let x314 = u5.powi(2i32) * x198 + u7.powi(2i32) * pr36;
     let x315 = u4 * (u4 * x309 + 2.0 * (u7 * pr36)) + x6 * x314 + x312 * pr23
         - x313 * pr1;
     let x316 = u7 * x6;
@@ -3233,8 +3233,8 @@ pub fn state_terms(
     let x322 = x321 * pr14;
     let x323 = x320 + x322;
     let x324 = x75 * pr2;
-    let x325 = x197 * pr1;
-    let x326 = x199 * pr10;
+    let x325 = x198 * pr1;
+    let x326 = x200 * pr10;
     let x327 = (x14 + x15) * pr31;
     let x328 = d3 * x323;
     let pr29 = u4 * x4;
@@ -3250,15 +3250,15 @@ pub fn state_terms(
             * (pr83 * pr107 + u4 * pr9 - x324 - x325 - u5 * (x69 + x70) - x330
                 + x310 * pr107);
     let x332 = x4 * x315 + x3 * x331;
-    let x333 = x55 - 2.0 * x56 + x311 - u3 * x201 - x81 * pr2;
+    let x333 = x55 - 2.0 * x56 + x311 - u3 * x202 - x81 * pr2;
     let x334 = x74 - 2.0 * x80;
     let pr86 = u7.powi(2i32) * d3;
     let x335 = x7 * pr86 + u5.powi(2i32) * x81;
-    let x336 = u4 * (2.0 * x79 + u4 * x206) + x6 * x335 - x333 * pr23 - x334 * pr1;
+    let x336 = u4 * (2.0 * x79 + u4 * x207) + x6 * x335 - x333 * pr23 - x334 * pr1;
     let x337 = x81 * pr1;
     let x338 = x5 * x335 + x334 * pr2
         - u3
-            * (pr11 * pr29 - x326 - x327 - u3 * x85 - x206 * pr10 - x4 * (x78 + x337)
+            * (pr11 * pr29 - x326 - x327 - u3 * x85 - x207 * pr10 - x4 * (x78 + x337)
                 - d3 * (x320 + x322 + pr85));
     let x339 = u4 + 2.0 * x316;
     let x340 = u7.powi(2i32) * pr11 - u4 * (x78 + x330 + x337 - x339 * pr11)
@@ -3275,11 +3275,11 @@ pub fn state_terms(
     let pr115 = u9 * pr19;
     let x348 = 2.0 * (x21 * pr115) - u5 * x88;
     let x349 = 2.0 * (x22 * pr115) + u5 * x87;
-    let x350 = x192 * pr10;
+    let x350 = x193 * pr10;
     let x351 = pr31 * pr119;
     let pr116 = u9.powi(2i32) * l6;
     let x352 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x345 - u3 * x180 + x209 * pr10
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x345 - u3 * x181 + x210 * pr10
             + x4 * (x346 - x347) + x350 - u9 * l6 * x232 - x351) + x348 * pr1
         + x349 * pr2 - pr3 * pr116;
     let x353 = l6 * x343;
@@ -3292,13 +3292,13 @@ pub fn state_terms(
     let x358 = d4_flexible_rider * pr49;
     let pr50 = u5 * x30;
     let pr102 = x4 * x30;
-    let x359 = x357 + l5 * pr50 + u3 * (l5 * pr102 + x182 - x193) + x87 * pr1 + x88 * pr2
+    let x359 = x357 + l5 * pr50 + u3 * (l5 * pr102 + x183 - x194) + x87 * pr1 + x88 * pr2
         + x358 + l6 * pr63;
     let x360 = d4_flexible_rider * pr50;
     let x361 = u9.powi(2i32) * pr19
         + u4 * (x346 - x347 + l5 * pr49 - x353 + l6 * (x342 + u4 * x24) - x360)
         + x359 * pr17;
-    let x362 = u4 * (2.0 * (l6 * pr21) - u4 * x209) + x359 * pr23 - x348 * pr2
+    let x362 = u4 * (2.0 * (l6 * pr21) - u4 * x210) + x359 * pr23 - x348 * pr2
         + x349 * pr1 + pr7 * pr116;
     let x363 = x3 * x361 + x4 * x362;
     let x364 = u9 * x33 + u10 * x33;
@@ -3313,20 +3313,20 @@ pub fn state_terms(
     let pr65 = u11 * x28;
     let x372 = x22 * pr65 - x21 * x371;
     let x373 = x21 * pr65 + x22 * x371;
-    let x374 = u5 * x186 + x5 * x372 - x6 * x373;
+    let x374 = u5 * x187 + x5 * x372 - x6 * x373;
     let pr71 = x22 * x364;
     let pr70 = x21 * x364;
     let x375 = x6 * pr71 + x5 * pr70 + u5 * x35;
-    let x376 = u4 * x211;
+    let x376 = u4 * x212;
     let pr78 = u4 * bfr01;
-    let x377 = (x177 - x208 - x49 * pr7) * pr78;
+    let x377 = (x177 - x209 - x49 * pr7) * pr78;
     let x378 = d4_flexible_rider + x50;
-    let x379 = u5 * (l8 * pr40 + x223 + x21 * x378);
+    let x379 = u5 * (l8 * pr40 + x224 + x21 * x378);
     let pr130 = x23 * x49;
     let pr79 = u5 * bfr01;
     let x380 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
     let x381 = x379 - x380;
-    let x382 = u5 * (l8 * pr41 - x225 + x22 * x378);
+    let x382 = u5 * (l8 * pr41 - x226 + x22 * x378);
     let x383 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
     let x384 = x382 - x383;
     let x385 = x6 * x381;
@@ -3358,36 +3358,36 @@ pub fn state_terms(
     let x397 = x65 * pr118
         + u3
             * (x350 - x351 + l7 * (x3 * x367 + x4 * x374 - u4 * x263)
-                - l8 * (u4 * x38 + x3 * x370 - x4 * x375) - u3 * x187
-                + (x176 - x179 - x49 * pr3) * pr42 + x3 * (x376 + x377) + x212 * pr29
-                + x4 * (x385 - x386) - x232 * x389 - x181 * pr46
+                - l8 * (u4 * x38 + x3 * x370 - x4 * x375) - u3 * x188
+                + (x176 - x180 - x49 * pr3) * pr42 + x3 * (x376 + x377) + x213 * pr29
+                + x4 * (x385 - x386) - x232 * x389 - x182 * pr46
                 - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr16) - x390 + x246 * pr15)
         - (x345 + x49 * x344 - x390) * pr42 + x393 * pr2 + pr3 * pr113 - x35 * pr64
-        - x392 * pr1 - x394 * pr63 - x186 * pr66;
+        - x392 * pr1 - x394 * pr63 - x187 * pr66;
     let x398 = d5_flexible_rider * x343;
     let x399 = x5 * x373;
     let x400 = x6 * x372;
-    let x401 = u5 * x188;
+    let x401 = u5 * x189;
     let x402 = u5 * x36;
     let x403 = x6 * pr70;
     let x404 = x5 * pr71;
     let x405 = d5_flexible_rider * x356;
     let x406 = u3
-        * (x358 - l7 * (x399 + x400 - x401) + l8 * (x402 - x403 + x404) + x191 * pr42
-            + u3 * (x39 + x190 - x193 - x194) + x5 * x381 + x6 * x384 - pr3 * pr46
+        * (x358 - l7 * (x399 + x400 - x401) + l8 * (x402 - x403 + x404) + x192 * pr42
+            + u3 * (x39 + x191 - x194 - x195) + x5 * x381 + x6 * x384 - pr3 * pr46
             + x389 * pr4 + u10 * (x90 - x91) + x405 + x243 * pr15)
         + (x357 + x49 * x356 - x405) * pr42;
     let x407 = u10.powi(2i32) * pr121 - x3 * x406 + x394 * pr21 + x33 * pr64
         + (x353 + x49 * x343 - x398) * pr78 + x395 * pr37 - pr6 * pr66
         + u4
-            * (x360 - u4 * x212 - x385 + x386 - l7 * x374 - l8 * x375 + pr7 * pr46
+            * (x360 - u4 * x213 - x385 + x386 - l7 * x374 - l8 * x375 + pr7 * pr46
                 - x389 * pr8 + u10 * (x95 - x96) + x398 - x245 * pr15);
     let x408 = x66 * pr118
         + u4
             * (x41 * pr37 - x376 - x377 - l7 * x367 + l8 * x370 + x23 * x389
                 + u10 * (x93 + x94) + d5_flexible_rider * pr21 + pr5 * pr15) + x4 * x406
         + x393 * pr1 + x394 * pr114 - x36 * pr64 + x392 * pr2 - pr7 * pr113
-        - x188 * pr66;
+        - x189 * pr66;
     let x409 = x4 * x408 - x3 * x407;
     let x410 = x4 * x106;
     let x411 = u4 + x6 * x104 - x5 * x103;
@@ -3445,7 +3445,7 @@ pub fn state_terms(
     let x452 = pr80 + u3 * x261 - u4 * pr4;
     let pr81 = u5 * x24;
     let x453 = pr81 + u3 * x258 + u4 * pr3;
-    let x454 = x161 * pr102 - x232 * x452 - x181 * x453;
+    let x454 = x161 * pr102 - x232 * x452 - x182 * x453;
     let x455 = x29 * x161 + x453 * pr3 - x452 * pr4;
     let x456 = x30 * x161 + x452 * pr8 - x453 * pr7;
     let x457 = x23 * x452 + x24 * x453;
@@ -3454,7 +3454,7 @@ pub fn state_terms(
     let x460 = x21 * x161 - x22 * x458;
     let x461 = u9 + x22 * x459 + x21 * x460;
     let x462 = u4 * (x354 + x355 + x24 * x456 + x457 * pr7) + u9 * x452 - x461 * pr80
-        - u3 * (x4 * pr21 - x3 * x343 + u4 * x181 + x454 * pr3 + x181 * x455);
+        - u3 * (x4 * pr21 - x3 * x343 + u4 * x182 + x454 * pr3 + x182 * x455);
     let x463 = u3 * (x4 * (u4 * x30 + x30 * x455) + x3 * pr49 - x29 * x454)
         - u4 * (pr50 + x30 * x457) - u5 * (x21 * x459 - x22 * x460);
     let x464 = ih31 * x161 - ih33 * x453;
@@ -3473,21 +3473,21 @@ pub fn state_terms(
     let x472 = ih33 * x462 - ih31 * x463 + x161 * pr127 - x452 * x470;
     let x473 = u9 + u10;
     let x474 = u3 * x265 + u5 * pr5 - u4 * x243 - x28 * x473;
-    let x475 = x27 * x473 + u3 * x263 + u4 * x186 + u5 * pr6;
-    let x476 = x35 * x168 + x186 * x475 - x243 * x474;
-    let x477 = x37 * x168 - x189 * x475 + x246 * x474;
+    let x475 = x27 * x473 + u3 * x263 + u4 * x187 + u5 * pr6;
+    let x476 = x35 * x168 + x187 * x475 - x243 * x474;
+    let x477 = x37 * x168 - x190 * x475 + x246 * x474;
     let x478 = x33 * x168 - x475 * pr6 - x474 * pr5;
-    let x479 = x36 * x168 + x188 * x475 + x245 * x474;
-    let x480 = x168 * pr40 + x185 * x475 - x241 * x474;
-    let x481 = x168 * pr41 - x184 * x475 + x242 * x474;
+    let x479 = x36 * x168 + x189 * x475 + x245 * x474;
+    let x480 = x168 * pr40 + x186 * x475 - x241 * x474;
+    let x481 = x168 * pr41 - x185 * x475 + x242 * x474;
     let x482 = x28 * x475 + x27 * x474;
     let x483 = x26 * x168 - x25 * x482;
     let x484 = x25 * x168 + x26 * x482;
     let x485 = u9 * (u11 + x25 * x484 + x26 * x483)
         + u10 * (2.0 * u11 + x165 + x166 - x167);
-    let x486 = u3 * (u4 * x189 + x4 * x367 - x3 * x374 + x189 * x476 + x186 * x477)
-        + u5 * (x365 - x366 + x184 * x480 + x185 * x481) - u11 * x474
-        - u4 * (x399 + x400 - x401 + x479 * pr6 + x188 * x478) - x28 * x485;
+    let x486 = u3 * (u4 * x190 + x4 * x367 - x3 * x374 + x190 * x476 + x187 * x477)
+        + u5 * (x365 - x366 + x185 * x480 + x186 * x481) - u11 * x474
+        - u4 * (x399 + x400 - x401 + x479 * pr6 + x189 * x478) - x28 * x485;
     let x487 = u4 * (x402 - x403 + x404 + x33 * x479 - x36 * x478)
         + u9 * (x26 * x484 - x25 * x483) + u10 * x482
         - u5 * (x368 + x369 + x480 * pr41 - x481 * pr40)
@@ -3541,9 +3541,9 @@ pub fn state_terms(
     let x519 = x57 * pr1;
     m[0usize] = x178;
     m[1usize] = 0.0;
-    m[2usize] = x202;
-    m[3usize] = x215;
-    m[4usize] = x229;
+    m[2usize] = x203;
+    m[3usize] = x216;
+    m[4usize] = x230;
     m[5usize] = 0.0;
     m[6usize] = x231;
     m[7usize] = 0.0;
@@ -3561,16 +3561,16 @@ pub fn state_terms(
     m[19usize] = x252;
     m[20usize] = x253;
     m[21usize] = x254;
-    m[22usize] = x202;
+    m[22usize] = x203;
     m[23usize] = x248;
     m[24usize] = x10 * x146 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
             * (x5 * (x147 + x148 + if11 * pr44 - x256) - x257 * pr98 + id11 * x3
                 + x30 * x260) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x196.powi(2i32) + x255)
-        + mf * (x86 + x201.powi(2i32)) + mh * (x183.powi(2i32) + x180.powi(2i32))
-        + mj * (x195.powi(2i32) + x187.powi(2i32)) + ih22 * x261.powi(2i32) + x263 * x264
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x197.powi(2i32) + x255)
+        + mf * (x86 + x202.powi(2i32)) + mh * (x184.powi(2i32) + x181.powi(2i32))
+        + mj * (x196.powi(2i32) + x188.powi(2i32)) + ih22 * x261.powi(2i32) + x263 * x264
         + ij22 * x265.powi(2i32) + x38 * x267 - x258 * x262;
     m[25usize] = x269;
     m[26usize] = x271;
@@ -3580,7 +3580,7 @@ pub fn state_terms(
     m[30usize] = x276;
     m[31usize] = x277;
     m[32usize] = x278;
-    m[33usize] = x215;
+    m[33usize] = x216;
     m[34usize] = x249;
     m[35usize] = x269;
     let pr131 = x24.powi(2i32) * x30.powi(2i32);
@@ -3589,11 +3589,11 @@ pub fn state_terms(
             * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x284)
                 + x7 * (x149 + x150))
         + x6 * (x116 + ic33 * x6 + x151 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x204.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x206.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x209.powi(2i32))
-        + mj * (x211.powi(2i32) + x212.powi(2i32)) + x29 * (x163 - x279) + ih22 * pr131
-        + x186 * x281 + ij22 * x243.powi(2i32) + x35 * x283 - (x164 - x280) * pr3;
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x205.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x207.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x210.powi(2i32))
+        + mj * (x212.powi(2i32) + x213.powi(2i32)) + x29 * (x163 - x279) + ih22 * pr131
+        + x187 * x281 + ij22 * x243.powi(2i32) + x35 * x283 - (x164 - x280) * pr3;
     m[37usize] = x285;
     m[38usize] = 0.0;
     m[39usize] = x286;
@@ -3601,16 +3601,16 @@ pub fn state_terms(
     m[41usize] = x289;
     m[42usize] = x290;
     m[43usize] = x291;
-    m[44usize] = x229;
+    m[44usize] = x230;
     m[45usize] = x250;
     m[46usize] = x271;
     m[47usize] = x285;
     let pr133 = x27.powi(2i32) * x34.powi(2i32);
     m[48usize] = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
         + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x284
-        + x8.powi(2i32) * (ie11 + if11) + me * (x255 + x216.powi(2i32))
-        + mh * (x220.powi(2i32) + x221.powi(2i32))
-        + mj * (x227.powi(2i32) + x228.powi(2i32)) + ij22 * pr133 - x292 * pr6
+        + x8.powi(2i32) * (ie11 + if11) + me * (x255 + x217.powi(2i32))
+        + mh * (x221.powi(2i32) + x222.powi(2i32))
+        + mj * (x228.powi(2i32) + x229.powi(2i32)) + ij22 * pr133 - x292 * pr6
         + x33 * (x171 - x293);
     m[49usize] = id22;
     m[50usize] = x294;
@@ -3704,30 +3704,30 @@ pub fn state_terms(
             - x6 * (x111 - x112 - x118 + x419 + x420 + x424) - x5 * x502)
         + x4 * (x113 + x114 - ic22 * x421 - x503)
         + mc * (x4 * x64 * x305 + x306 * pr57 - x60 * pr106)
-        + me * (x196 * x329 - x315 * pr105 - x331 * pr60)
-        + mf * (x201 * x338 - x336 * pr104 - x340 * pr58)
-        + mh * (x183 * x352 - x361 * pr59 - x362 * pr45)
+        + me * (x197 * x329 - x315 * pr105 - x331 * pr60)
+        + mf * (x202 * x338 - x336 * pr104 - x340 * pr58)
+        + mh * (x184 * x352 - x361 * pr59 - x362 * pr45)
         + x10 * (x138 - x139 - x435 - x436) + x12 * (x140 - x141 + x442) + x12 * pr56
         + x261 * x471 + x263 * x489 + x265 * x496 + x38 * x501
         - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x175 * pr13)
-        - mj * (x408 * pr26 + x195 * x397 - x407 * pr33) - x10 * (x156 + x449)
+        - mj * (x408 * pr26 + x196 * x397 - x407 * pr33) - x10 * (x156 + x449)
         - x258 * x472);
     f[3usize] = t4 + fcl * x175 * pr96
         + g
-            * (x4 * x214 + me * (x4 * x204 + x3 * pr9) + mf * (x3 * pr11 + x4 * x206)
-                + mj * (x4 * x211 - x3 * x212) - mh * (x3 * pr19 - x4 * x209))
+            * (x4 * x215 + me * (x4 * x205 + x3 * pr9) + mf * (x3 * pr11 + x4 * x207)
+                + mj * (x4 * x212 - x3 * x213) - mh * (x3 * pr19 - x4 * x210))
         + x6 * x502 - x306 * pr55 - x3 * (u4.powi(2i32) * pr54 - x308 * pr54) * pr43
-        - me * (x315 * pr9 - x204 * x331) - mf * (x336 * pr11 - x206 * x340)
-        - mh * (x209 * x361 + x362 * pr19) - mj * (x212 * x408 - x211 * x407)
-        - x29 * x469 - x186 * x489 - x35 * x501 + x471 * pr4 + x472 * pr3 + x243 * x496
+        - me * (x315 * pr9 - x205 * x331) - mf * (x336 * pr11 - x207 * x340)
+        - mh * (x210 * x361 + x362 * pr19) - mj * (x213 * x408 - x212 * x407)
+        - x29 * x469 - x187 * x489 - x35 * x501 + x471 * pr4 + x472 * pr3 + x243 * x496
         - x5 * (x111 - x112 - x118 + x419 + x420 + x424 - x8 * x505 + x7 * x504);
     f[4usize] = -(x113 + x114
         - fcl * (d5_lateral * (pr97 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
-        - x270 * x421 - mc * (x63 * x305 + x60 * x304) - me * (x216 * x329 + x198 * x315)
-        - mf * (x83 * x338 + x85 * x336) - mh * (x220 * x352 - x221 * x362)
-        - mj * (x227 * x397 + x228 * x408) + x23 * x471 - x24 * x472 + x489 * pr6
+        - x270 * x421 - mc * (x63 * x305 + x60 * x304) - me * (x217 * x329 + x199 * x315)
+        - mf * (x83 * x338 + x85 * x336) - mh * (x221 * x352 - x222 * x362)
+        - mj * (x228 * x397 + x229 * x408) + x23 * x471 - x24 * x472 + x489 * pr6
         + x496 * pr5 - x33 * x501 + x8 * x504 + x7 * x505
-        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x221));
+        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x222));
     f[5usize] = t6 + x503;
     let pr89 = d3 * x12;
     f[6usize] = t7 - x142 + x143 - x157 + x443 + x444 + x451
@@ -3752,7 +3752,7 @@ pub fn state_terms(
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr110 = x11 * x12;
-    b[3usize] = x16 + x200
+    b[3usize] = x16 + x201
         - rf
             * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -3797,7 +3797,7 @@ pub fn state_terms(
     b[32usize] = 0.0;
     b[33usize] = x0;
     b[34usize] = x1;
-    b[35usize] = -(x16 - x11 * pr53 * ir0 + x200);
+    b[35usize] = -(x16 - x11 * pr53 * ir0 + x201);
     b[36usize] = 0.0;
     b[37usize] = x18 + rf * x3 * ir0 - x58;
     b[38usize] = 0.0;
@@ -4013,60 +4013,60 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x72 = ij11 * x22.powi(2i32);
     let x73 = ij22 * x23.powi(2i32);
     let x74 = mc + md + me + mf + mh + mj;
+    let x75 = x44 * pr12 - x44 * pr51;
     let pr1 = x18 * x25;
-    let x75 = x26 - l5 * x24 + l6 * pr1;
+    let x76 = x26 - l5 * x24 + l6 * pr1;
     let pr17 = x18 * x24;
-    let x76 = x2 * x19 + x3 * pr17;
-    let x77 = l6 * x76;
-    let x78 = x3 * (rr - x27 - x34) - x77;
+    let x77 = x2 * x19 + x3 * pr17;
+    let x78 = l6 * x77;
+    let x79 = x3 * (rr - x27 - x34) - x78;
     let pr22 = x17 * x28;
-    let x79 = x16 * x22 - x23 * pr22;
+    let x80 = x16 * x22 - x23 * pr22;
     let pr21 = x16 * x28;
-    let x80 = x17 * x22 + x23 * pr21;
-    let x81 = x4 * x79 + x5 * x80;
-    let x82 = x26 - l8 * x30 + d5_flexible_rider * pr1 - l7 * x81;
-    let x83 = x4 * x80 - x5 * x79;
-    let x84 = d5_flexible_rider * x76;
-    let x85 = rr - x27;
+    let x81 = x17 * x22 + x23 * pr21;
+    let x82 = x4 * x80 + x5 * x81;
+    let x83 = x26 - l8 * x30 + d5_flexible_rider * pr1 - l7 * x82;
+    let x84 = x4 * x81 - x5 * x80;
+    let x85 = d5_flexible_rider * x77;
+    let x86 = rr - x27;
     let pr2 = x23 * x29;
-    let x86 = l8 * (x2 * x28 + x3 * x31) + x84 - x3 * x85 - l7 * (x2 * pr2 - x3 * x83)
-        + bfr01 * (x77 - x84 + x35 * x76);
-    let x87 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
+    let x87 = l8 * (x2 * x28 + x3 * x31) + x85 - x3 * x86 - l7 * (x2 * pr2 - x3 * x84)
+        + bfr01 * (x78 - x85 + x35 * x77);
+    let x88 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
     let pr52 = x6 * x44;
-    let x88 = d1 + pr52;
-    let x89 = x5 * x43 + x4 * x88;
-    let x90 = x13 + x3 * (rr + x14 - x15);
-    let x91 = x5 * x88;
-    let x92 = rr - x45 + x91;
-    let pr40 = x2 * x92;
-    let x93 = x44 * pr5 - pr40;
-    let x94 = rr - x15 + x47;
+    let x89 = d1 + pr52;
+    let x90 = x5 * x43 + x4 * x89;
+    let x91 = x13 + x3 * (rr + x14 - x15);
+    let x92 = x5 * x89;
+    let x93 = rr - x45 + x92;
+    let pr40 = x2 * x93;
+    let x94 = x44 * pr5 - pr40;
+    let x95 = rr - x15 + x47;
     let pr32 = d3 * pr5;
-    let pr41 = x2 * x94;
-    let x95 = pr32 - pr41;
-    let x96 = rr - x27 - x34 - l6 * pr17;
+    let pr41 = x2 * x95;
+    let x96 = pr32 - pr41;
+    let x97 = rr - x27 - x34 - l6 * pr17;
     let pr27 = x3 * x19;
     let pr54 = l6 * pr27;
-    let pr42 = x2 * x96;
-    let x97 = pr54 + pr42;
-    let x98 = rr - x27 - l8 * x31 - d5_flexible_rider * pr17 - l7 * x83;
-    let x99 = d5_flexible_rider * x19 + l8 * x28 - l7 * pr2;
-    let x100 = x2 * x98 + x3 * x99;
+    let pr42 = x2 * x97;
+    let x98 = pr54 + pr42;
+    let x99 = rr - x27 - l8 * x31 - d5_flexible_rider * pr17 - l7 * x84;
+    let x100 = d5_flexible_rider * x19 + l8 * x28 - l7 * pr2;
+    let x101 = x2 * x99 + x3 * x100;
     let pr33 = mc * x40;
     let pr19 = rr * md;
-    let x101 = pr33 + pr19;
-    let x102 = x45 - x91;
-    let x103 = d4_flexible_rider + l6 * x18;
-    let x104 = l5 * x17 + x16 * x103;
-    let x105 = l5 * x16 - x17 * x103;
-    let x106 = x4 * x104 - x5 * x105;
-    let x107 = x5 * x104 + x4 * x105;
-    let x108 = d4_flexible_rider + d5_flexible_rider * x18 + x53;
-    let x109 = x16 * x108 + l7 * x80;
-    let x110 = x17 * x108 - l7 * x79;
-    let x111 = x4 * x109 + x5 * x110;
-    let x112 = x4 * x110 - x5 * x109;
-    let x113 = x44 * pr51 - x44 * pr12;
+    let x102 = pr33 + pr19;
+    let x103 = x45 - x92;
+    let x104 = d4_flexible_rider + l6 * x18;
+    let x105 = l5 * x17 + x16 * x104;
+    let x106 = l5 * x16 - x17 * x104;
+    let x107 = x4 * x105 - x5 * x106;
+    let x108 = x5 * x105 + x4 * x106;
+    let x109 = d4_flexible_rider + d5_flexible_rider * x18 + x53;
+    let x110 = x16 * x109 + l7 * x81;
+    let x111 = x17 * x109 - l7 * x80;
+    let x112 = x4 * x110 + x5 * x111;
+    let x113 = x4 * x111 - x5 * x110;
     let pr39 = x2 * x18;
     let pr10 = x19 * x24;
     let x114 = pr39 - x3 * pr10;
@@ -4084,7 +4084,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x125 = x5 * x122 - x4 * x121;
     let pr0 = x22 * x29;
     let x126 = x3 * x125 - x2 * pr0;
-    let x127 = x89.powi(2i32);
+    let x127 = x90.powi(2i32);
     let x128 = x2 * (x55 - ic33 * x4);
     let x129 = x56 - ic11 * x5;
     let x130 = pr27 - x2 * pr17;
@@ -4092,7 +4092,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x132 = x65 - x131;
     let x133 = x3 * x18 + x2 * pr10;
     let x134 = ih31 * pr25 - ih33 * x130;
-    let x135 = x3 * pr2 + x2 * x83;
+    let x135 = x3 * pr2 + x2 * x84;
     let x136 = ij31 * x32 + ij11 * x135;
     let x137 = x3 * pr0 + x2 * x125;
     let x138 = ij31 * x135;
@@ -4104,8 +4104,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x143 = x137 * pr29;
     let x144 = ih31 * pr1;
     let x145 = ih33 * pr1;
-    let x146 = ij31 * x30 + ij11 * x81;
-    let x147 = ij31 * x81;
+    let x146 = ij31 * x30 + ij11 * x82;
+    let x147 = ij31 * x82;
     let x148 = x69 + x147;
     let x149 = ie22 + if22;
     let x150 = x22 * x146;
@@ -4114,16 +4114,16 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x153 = ij31 * pr2;
     let x154 = pr0 * pr29;
     let x155 = x22 * x152;
-    let x156 = x2 * x85;
+    let x156 = x2 * x86;
     let x157 = x2 * (x14 - x15);
     let pr31 = u6 * id22;
     let pr23 = u8 * if22;
-    let pr18 = x44 * x89;
-    let pr20 = x2 * x82;
-    let pr13 = x3 * x82;
+    let pr18 = x44 * x90;
+    let pr20 = x2 * x83;
+    let pr13 = x3 * x83;
     let pr57 = ih22 * x133;
     let pr58 = ij22 * x123;
-    let pr44 = x3 * x75;
+    let pr44 = x3 * x76;
     let pr47 = x4 * x44;
     let pr8 = d3 * mf;
     let pr9 = l6 * mh;
@@ -4133,11 +4133,11 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr4 = x1 * x3;
     let pr34 = me * x7;
     let pr60 = x22.powi(2i32) * x29.powi(2i32);
-    let pr35 = me * x93;
-    let pr36 = mf * x95;
-    let pr55 = mh * x97;
-    let pr56 = mj * x100;
-    let pr43 = x2 * x101;
+    let pr35 = me * x94;
+    let pr36 = mf * x96;
+    let pr55 = mh * x98;
+    let pr56 = mj * x101;
+    let pr43 = x2 * x102;
     let pr59 = x19.powi(2i32) * x25.powi(2i32);
     let pr48 = x5 * x7.powi(2i32);
     let pr14 = x4 * x7;
@@ -4159,9 +4159,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + id11 * x2 + x25 * x132)
                             + x3.powi(2i32) * (ic22 + id22 + x42)
                             + mc * (x41 + x3.powi(2i32) * x40.powi(2i32))
-                            + me * (x87.powi(2i32) + x127) + mf * (x50 + x90.powi(2i32))
-                            + mh * (x78.powi(2i32) + x75.powi(2i32))
-                            + mj * (x86.powi(2i32) + x82.powi(2i32))
+                            + me * (x88.powi(2i32) + x127) + mf * (x50 + x91.powi(2i32))
+                            + mh * (x79.powi(2i32) + x76.powi(2i32))
+                            + mj * (x87.powi(2i32) + x83.powi(2i32))
                             + ih22 * x133.powi(2i32) + x135 * x136
                             + ij22 * x137.powi(2i32) + x32 * x139 - x130 * x134))
                 + u4
@@ -4169,68 +4169,69 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         + x4
                             * (x2 * x129 + if11 * (pr24 + x6 * x9) + x6 * x59
                                 - x7 * x140) + x5 * (x60 + x61 - x128)
-                        + me * (x89 * pr40 - pr5 * pr18) + mf * (x49 * pr41 - x49 * pr32)
-                        + x24 * x132 + x81 * x136 + x30 * x139
-                        - mh * (x75 * pr42 + x75 * pr54) - mj * (x98 * pr20 + x99 * pr13)
-                        - pr7 * pr57 - x134 * pr1 - x137 * pr58)
+                        + me * (x90 * pr40 - pr5 * pr18) + mf * (x49 * pr41 - x49 * pr32)
+                        + x24 * x132 + x82 * x136 + x30 * x139
+                        - mh * (x76 * pr42 + x76 * pr54)
+                        - mj * (x99 * pr20 + x100 * pr13) - pr7 * pr57 - x134 * pr1
+                        - x137 * pr58)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
                         + mc * (x3 * x36.powi(2i32) - x3 * x39 * x40)
-                        + me * (x3 * x89.powi(2i32) - x87 * x102)
-                        + mf * (x3 * x49.powi(2i32) - x48 * x90)
-                        + mj * (x112 * pr13 + x86 * x111) + x18 * pr57 - x19 * x134
+                        + me * (x3 * x90.powi(2i32) - x88 * x103)
+                        + mf * (x3 * x49.powi(2i32) - x48 * x91)
+                        + mj * (x113 * pr13 + x87 * x112) + x18 * pr57 - x19 * x134
                         + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
-                        - mh * (x78 * x106 + x107 * pr44))
+                        - mh * (x79 * x107 + x108 * pr44))
                 + u7
                     * (x60 + x141 * pr11
-                        + me * (x7 * (x87 * pr47 - pr18 * pr26) + pr12 * pr18)
-                        + (x7 * (x4 * x90 - x49 * pr26) + x49 * pr12) * pr8)
+                        + me * (x7 * (x88 * pr47 - pr18 * pr26) + pr12 * pr18)
+                        + (x7 * (x4 * x91 - x49 * pr26) + x49 * pr12) * pr8)
                 + u9
-                    * (x65 - x131 + (x75 * pr39 - pr10 * pr44 - x78 * pr7) * pr9
-                        + mj * (x52 * pr20 + x116 * pr13 - x86 * x115) + x142 - x143)
-                + u10 * (x142 - x143 + mj * (x86 * x118 + x54 * pr20 + x119 * pr13))
-                + u11 * (x68 + x138 - (x125 * pr13 - x86 * x123 - pr0 * pr20) * pr16)
+                    * (x65 - x131 + (x76 * pr39 - pr10 * pr44 - x79 * pr7) * pr9
+                        + mj * (x52 * pr20 + x116 * pr13 - x87 * x115) + x142 - x143)
+                + u10 * (x142 - x143 + mj * (x87 * x118 + x54 * pr20 + x119 * pr13))
+                + u11 * (x68 + x138 - (x125 * pr13 - x87 * x123 - pr0 * pr20) * pr16)
                 - u1
-                    * (pr3 * pr19 - mh * (x1 * x75 - x0 * x78)
-                        - mj * (x1 * x82 + x0 * x86) + mc * (x1 * x36 + x40 * pr3)
-                        + me * (x0 * x87 + x1 * x89) + mf * (x0 * x90 + x1 * x49))
+                    * (pr3 * pr19 - mh * (x1 * x76 - x0 * x79)
+                        - mj * (x1 * x83 + x0 * x87) + mc * (x1 * x36 + x40 * pr3)
+                        + me * (x0 * x88 + x1 * x90) + mf * (x0 * x91 + x1 * x49))
                 - u2
                     * (pr4 * pr19 - mc * (x0 * x36 - x40 * pr4)
-                        - me * (x0 * x89 - x1 * x87) - mf * (x0 * x49 - x1 * x90)
-                        + mh * (x1 * x78 + x0 * x75) + mj * (x0 * x82 - x1 * x86)))
+                        - me * (x0 * x90 - x1 * x88) - mf * (x0 * x49 - x1 * x91)
+                        + mh * (x1 * x79 + x0 * x76) + mj * (x0 * x83 - x1 * x87)))
         + u5
             * (pr31 + x6 * pr23
                 + u1
                     * (mc * (x0 * x39 - x36 * pr4) + mf * (x0 * x48 - x49 * pr4)
-                        + me * (x0 * x102 - x89 * pr4) + mh * (x0 * x106 - x107 * pr4)
-                        + mj * (x0 * x111 + x112 * pr4))
+                        + me * (x0 * x103 - x90 * pr4) + mh * (x0 * x107 - x108 * pr4)
+                        + mj * (x0 * x112 + x113 * pr4))
                 + u2
                     * (mc * (x1 * x39 + x36 * pr3) + mf * (x1 * x48 + x49 * pr3)
-                        + me * (x1 * x102 + x89 * pr3) + mh * (x1 * x106 + x107 * pr3)
-                        + mj * (x1 * x111 - x112 * pr3))
+                        + me * (x1 * x103 + x90 * pr3) + mh * (x1 * x107 + x108 * pr3)
+                        + mj * (x1 * x112 - x113 * pr3))
                 + u4
                     * (x7 * (x62 + x63 - x49 * pr8 - (ie22 - if11 + if22) * pr28)
-                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x99 * x112
+                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x100 * x113
                         - ih22 * x19 * pr1 - pr0 * pr58
-                        - x19 * (x67 - x145 - x107 * pr9))
+                        - x19 * (x67 - x145 - x108 * pr9))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x41 + x39.powi(2i32))
                             + mf * (x48.powi(2i32) + x50) + ih22 * x18.powi(2i32)
                             + ih33 * x19.powi(2i32) + x6.powi(2i32) * x149
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x127 + x102.powi(2i32))
-                            + mh * (x106.powi(2i32) + x107.powi(2i32))
-                            + mj * (x111.powi(2i32) + x112.powi(2i32)) + ij22 * pr60
+                            + me * (x127 + x103.powi(2i32))
+                            + mh * (x107.powi(2i32) + x108.powi(2i32))
+                            + mj * (x112.powi(2i32) + x113.powi(2i32)) + ij22 * pr60
                             - x152 * pr2 + x28 * (x70 - x153)))
                 + u7
-                    * (ie31 * x7 - (x102 * pr47 + x5 * pr18) * pr34
+                    * (ie31 * x7 - (x103 * pr47 + x5 * pr18) * pr34
                         - x7 * (x4 * x48 + x5 * x49) * pr8)
                 - u9
-                    * (ih31 * x19 - mj * (x112 * x116 - x111 * x115) + x154 + x155
-                        - (x106 * pr7 + x107 * pr10) * pr9)
-                - u10 * (x154 + x155 - mj * (x111 * x118 + x112 * x119))
-                - u11 * (x70 - x153 + (x112 * x125 - x111 * x123) * pr16))
+                    * (ih31 * x19 - mj * (x113 * x116 - x112 * x115) + x154 + x155
+                        - (x107 * pr7 + x108 * pr10) * pr9)
+                - u10 * (x154 + x155 - mj * (x112 * x118 + x113 * x119))
+                - u11 * (x70 - x153 + (x113 * x125 - x112 * x123) * pr16))
         + u4
             * (u1 * (x1 * pr35 + x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr43)
                 + u2 * (x0 * pr43 + x0 * pr55 + x0 * pr56 - x0 * pr35 - x0 * pr36)
@@ -4242,29 +4243,29 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149)
                                     + x6 * (x62 + x63))
                             + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x44.powi(2i32) + x92.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x94.powi(2i32))
-                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x96.powi(2i32))
-                            + mj * (x98.powi(2i32) + x99.powi(2i32)) + x24 * (x66 - x144)
-                            + ih22 * pr59 + x81 * x146 + ij22 * x123.powi(2i32)
-                            + x30 * x148 - (x67 - x145) * pr1))
+                            + me * (x7.powi(2i32) * x44.powi(2i32) + x93.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x95.powi(2i32))
+                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x97.powi(2i32))
+                            + mj * (x99.powi(2i32) + x100.powi(2i32))
+                            + x24 * (x66 - x144) + ih22 * pr59 + x82 * x146
+                            + ij22 * x123.powi(2i32) + x30 * x148 - (x67 - x145) * pr1))
                 + u7
-                    * (x64 + x5 * x141 + me * (x92 * pr52 + x44.powi(2i32) * pr48)
-                        + (d3 * pr48 + x6 * x94) * pr8)
+                    * (x64 + x5 * x141 + me * (x93 * pr52 + x44.powi(2i32) * pr48)
+                        + (d3 * pr48 + x6 * x95) * pr8)
                 + u9
-                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x96) * pr9 + x150
-                        - mj * (x52 * x98 + x99 * x116) + x151)
-                + u10 * (x150 + x151 - mj * (x54 * x98 + x99 * x119))
-                + u11 * (x69 + x147 - (x98 * pr0 - x99 * x125) * pr16) - pr14 * pr23)
+                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x97) * pr9 + x150
+                        - mj * (x52 * x99 + x100 * x116) + x151)
+                + u10 * (x150 + x151 - mj * (x54 * x99 + x100 * x119))
+                + u11 * (x69 + x147 - (x99 * pr0 - x100 * x125) * pr16) - pr14 * pr23)
         + u1
             * (0.5 * (u1 * x74)
                 + mj * (u10 * (x1 * x120 + x0 * x118) - (x1 * x126 - x0 * x123) * pr53)
                 + u9 * ((x1 * x114 + x0 * pr7) * pr9 + mj * (x1 * x117 - x0 * x115))
-                - u7 * (me * (x44 * pr37 - x1 * x113) + (pr37 + x1 * x10) * pr8))
+                - u7 * (me * (x44 * pr37 + x1 * x75) + (pr37 + x1 * x10) * pr8))
         + u2
             * (0.5 * (u2 * x74)
                 + mj * (u10 * (x1 * x118 - x0 * x120) + (x1 * x123 + x0 * x126) * pr53)
-                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 + x0 * x113))
+                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 - x0 * x75))
                 + u9 * ((x1 * pr7 - x0 * x114) * pr9 - mj * (x1 * x115 + x0 * x117)))
         + u9
             * (0.5
@@ -4863,1109 +4864,1109 @@ pub fn dynamics_jacobian(
     let x311 = pr338;
     let pr9 = x33 * x41;
     let x312 = d5_flexible_rider * pr9;
-    let x313 = l6 * pr4;
-    let x314 = x45 - x75 + x313;
-    let x315 = x3 * pr9;
-    let x316 = x50 + x315;
-    let x317 = rr - x46 - x78;
-    let x318 = x3 * x317;
-    let x319 = l6 * x316;
-    let x320 = x318 - x319;
-    let pr33 = x38 * x52;
-    let x321 = x31 * x37 - x32 * pr33;
-    let x322 = x32 * x37 + x31 * pr33;
-    let x323 = x4 * x321 + x5 * x322;
-    let x324 = l7 * x323;
-    let x325 = x45 - x64 + x311 - x324;
-    let x326 = x4 * x322;
-    let x327 = x5 * x321;
-    let x328 = x326 - x327;
-    let x329 = x2 * pr3;
-    let x330 = x3 * x328;
-    let x331 = x329 - x330;
-    let x332 = d5_flexible_rider * x316;
-    let x333 = x319 - x332 + x83 * x316;
-    let x334 = rr - x46;
-    let x335 = x3 * x334;
-    let x336 = l7 * x331;
-    let x337 = bfr01 * x333;
-    let x338 = x65 + x332 - x335 - x336 + x337;
-    let x339 = rr + x26;
-    let x340 = rr + x26 - x130;
-    let x341 = x3 * x340;
-    let x342 = x24 + x119 + x341;
+    let x313 = mc * x93;
+    let pr47 = x3 * x143;
+    let x314 = pr47;
     let pr19 = x6 * x129;
-    let x343 = d1 + pr19;
-    let x344 = x4 * x343;
-    let x345 = x131 + x344;
-    let x346 = x1 * x345;
-    let x347 = rr + x26 - x27;
-    let x348 = x3 * x347;
-    let x349 = x24 + x348;
-    let x350 = x1 * x143;
-    let pr62 = rr * md;
-    let x351 = pr14 * pr62 - mh * (x1 * x314 - x0 * x320) - mj * (x1 * x325 + x0 * x338)
-        + mc * (x102 + x98 * pr14) + me * (x0 * x342 + x346) + mf * (x0 * x349 + x350);
-    let x352 = x5 * x343;
-    let x353 = rr - x130 + x352;
+    let pr187 = x2 * pr19;
     let pr13 = x7 * x129;
+    let x315 = pr187 - pr13 * pr34;
+    let x316 = l6 * pr4;
+    let x317 = x45 - x75 + x316;
+    let x318 = x3 * pr9;
+    let x319 = x50 + x318;
+    let x320 = rr - x46 - x78;
+    let x321 = x3 * x320;
+    let x322 = l6 * x319;
+    let x323 = x321 - x322;
+    let pr33 = x38 * x52;
+    let x324 = x31 * x37 - x32 * pr33;
+    let x325 = x32 * x37 + x31 * pr33;
+    let x326 = x4 * x324 + x5 * x325;
+    let x327 = l7 * x326;
+    let x328 = x45 - x64 + x311 - x327;
+    let x329 = x4 * x325;
+    let x330 = x5 * x324;
+    let x331 = x329 - x330;
+    let x332 = x2 * pr3;
+    let x333 = x3 * x331;
+    let x334 = x332 - x333;
+    let x335 = d5_flexible_rider * x319;
+    let x336 = x322 - x335 + x83 * x319;
+    let x337 = rr - x46;
+    let x338 = x3 * x337;
+    let x339 = l7 * x334;
+    let x340 = bfr01 * x336;
+    let x341 = x65 + x335 - x338 - x339 + x340;
+    let x342 = rr + x26;
+    let x343 = rr + x26 - x130;
+    let x344 = x3 * x343;
+    let x345 = x24 + x119 + x344;
+    let x346 = d1 + pr19;
+    let x347 = x4 * x346;
+    let x348 = x131 + x347;
+    let x349 = x1 * x348;
+    let x350 = rr + x26 - x27;
+    let x351 = x3 * x350;
+    let x352 = x24 + x351;
+    let x353 = x1 * x143;
+    let pr62 = rr * md;
+    let x354 = pr14 * pr62 - mh * (x1 * x317 - x0 * x323) - mj * (x1 * x328 + x0 * x341)
+        + mc * (x102 + x98 * pr14) + me * (x0 * x345 + x349) + mf * (x0 * x352 + x353);
+    let x355 = x5 * x346;
+    let x356 = rr - x130 + x355;
     let pr191 = x3 * pr13;
-    let x354 = pr191;
-    let pr294 = x2 * x353;
-    let x355 = pr294;
-    let x356 = x354 - x355;
-    let x357 = rr - x27 + x139;
-    let pr295 = x2 * x357;
-    let x358 = pr295;
-    let x359 = x138 - x358;
-    let x360 = l6 * pr9;
-    let x361 = rr - x46 - x78 - x360;
-    let x362 = x2 * x361;
-    let x363 = x152 + x362;
-    let x364 = l7 * x328;
-    let x365 = rr - x46 - x68 - x312 - x364;
-    let x366 = x51 + x67 - x179;
-    let x367 = x2 * x365;
-    let pr301 = x3 * x366;
-    let x368 = pr301;
-    let x369 = x367 + x368;
+    let x357 = pr191;
+    let pr294 = x2 * x356;
+    let x358 = pr294;
+    let x359 = x357 - x358;
+    let x360 = rr - x27 + x139;
+    let pr295 = x2 * x360;
+    let x361 = pr295;
+    let x362 = x138 - x361;
+    let x363 = l6 * pr9;
+    let x364 = rr - x46 - x78 - x363;
+    let x365 = x2 * x364;
+    let x366 = x152 + x365;
+    let x367 = l7 * x331;
+    let x368 = rr - x46 - x68 - x312 - x367;
+    let x369 = x51 + x67 - x179;
+    let x370 = x2 * x368;
+    let pr301 = x3 * x369;
+    let x371 = pr301;
+    let x372 = x370 + x371;
     let pr70 = mc * x98;
-    let x370 = pr70 + pr62;
+    let x373 = pr70 + pr62;
     let pr172 = me * x1;
-    let pr174 = mf * x359;
-    let pr148 = mh * x363;
+    let pr174 = mf * x362;
+    let pr148 = mh * x366;
     let pr135 = x1 * mj;
     let pr82 = x1 * x2;
-    let x371 = x356 * pr172 + x1 * pr174 - x1 * pr148 - x369 * pr135 - x370 * pr82;
-    let x372 = x130 - x352;
-    let x373 = d4_flexible_rider + pr114;
-    let x374 = x31 * x373;
-    let x375 = x81 + x374;
-    let x376 = x32 * x373;
-    let x377 = x79 - x376;
-    let x378 = x4 * x375;
-    let x379 = x5 * x377;
-    let x380 = x378 - x379;
-    let x381 = x5 * x375;
-    let x382 = x4 * x377;
-    let x383 = x381 + x382;
-    let x384 = d4_flexible_rider + x84 + x170;
-    let x385 = x31 * x384;
-    let x386 = l7 * x322;
-    let x387 = x385 + x386;
-    let x388 = x32 * x384;
-    let x389 = l7 * x321;
-    let x390 = x388 - x389;
-    let x391 = x4 * x387;
-    let x392 = x5 * x390;
-    let x393 = x391 + x392;
+    let x374 = x359 * pr172 + x1 * pr174 - x1 * pr148 - x372 * pr135 - x373 * pr82;
+    let x375 = x130 - x355;
+    let x376 = d4_flexible_rider + pr114;
+    let x377 = x31 * x376;
+    let x378 = x81 + x377;
+    let x379 = x32 * x376;
+    let x380 = x79 - x379;
+    let x381 = x4 * x378;
+    let x382 = x5 * x380;
+    let x383 = x381 - x382;
+    let x384 = x5 * x378;
+    let x385 = x4 * x380;
+    let x386 = x384 + x385;
+    let x387 = d4_flexible_rider + x84 + x170;
+    let x388 = x31 * x387;
+    let x389 = l7 * x325;
+    let x390 = x388 + x389;
+    let x391 = x32 * x387;
+    let x392 = l7 * x324;
+    let x393 = x391 - x392;
     let x394 = x4 * x390;
-    let x395 = x5 * x387;
-    let x396 = x394 - x395;
-    let x397 = me * (x0 * x372 - x345 * pr15);
-    let x398 = x114 + x144 + x397 + mh * (x0 * x380 - x383 * pr15)
-        + mj * (x0 * x393 + x396 * pr15);
-    let pr187 = x2 * pr19;
-    let x399 = pr13 * pr34 - pr187;
+    let x395 = x5 * x393;
+    let x396 = x394 + x395;
+    let x397 = x4 * x393;
+    let x398 = x5 * x390;
+    let x399 = x397 - x398;
+    let x400 = me * (x0 * x375 - x348 * pr15);
+    let x401 = x114 + x144 + x400 + mh * (x0 * x383 - x386 * pr15)
+        + mj * (x0 * x396 + x399 * pr15);
     let pr22 = d3 * mf;
-    let x400 = (x0 * pr6 + x1 * x14) * pr22;
-    let x401 = me * (x132 - x1 * x399) + x400;
+    let x402 = (x0 * pr6 + x1 * x14) * pr22;
+    let x403 = me * (x132 + x1 * x315) + x402;
     let pr5 = x34 * x41;
-    let x402 = x3 * pr5;
-    let x403 = x49 - x402;
-    let x404 = x71 * pr4;
+    let x404 = x3 * pr5;
+    let x405 = x49 - x404;
+    let x406 = x71 * pr4;
     let pr2 = x34 * x44;
-    let x405 = x157 * pr2;
-    let x406 = x404 - x405;
-    let x407 = x71 * pr9;
-    let x408 = x157 * pr5;
-    let x409 = x407 - x408;
-    let x410 = x2 * x168 + x3 * x409;
+    let x407 = x157 * pr2;
+    let x408 = x406 - x407;
+    let x409 = x71 * pr9;
+    let x410 = x157 * pr5;
+    let x411 = x409 - x410;
+    let x412 = x2 * x168 + x3 * x411;
     let pr17 = l6 * mh;
-    let x411 = (x1 * x403 + x0 * pr2) * pr17;
-    let x412 = x411 + mj * (x1 * x410 - x0 * x406);
-    let x413 = pr2 * pr44;
-    let x414 = x159 - x160 + x413;
-    let x415 = pr5 * pr44;
-    let x416 = x173 - x174 - x415;
-    let x417 = x2 * x175 + x3 * x416;
-    let x418 = x1 * x417 + x0 * x414;
+    let x413 = (x1 * x405 + x0 * pr2) * pr17;
+    let x414 = x413 + mj * (x1 * x412 - x0 * x408);
+    let x415 = pr2 * pr44;
+    let x416 = x159 - x160 + x415;
+    let x417 = pr5 * pr44;
+    let x418 = x173 - x174 - x417;
+    let x419 = x2 * x175 + x3 * x418;
+    let x420 = x1 * x419 + x0 * x416;
     let pr23 = x37 * x52;
-    let x419 = x32 * x38 - x31 * pr23;
-    let x420 = x31 * x38 + x32 * pr23;
-    let x421 = x4 * x420 + x5 * x419;
-    let x422 = bfr01 - 1.0;
-    let x423 = x5 * x420;
-    let x424 = x4 * x419;
-    let x425 = x423 - x424;
-    let x426 = x3 * x425;
+    let x421 = x32 * x38 - x31 * pr23;
+    let x422 = x31 * x38 + x32 * pr23;
+    let x423 = x4 * x422 + x5 * x421;
+    let x424 = bfr01 - 1.0;
+    let x425 = x5 * x422;
+    let x426 = x4 * x421;
+    let x427 = x425 - x426;
+    let x428 = x3 * x427;
     let pr0 = x37 * x55;
-    let x427 = x426 - x2 * pr0;
-    let x428 = x1 * x427 - x0 * x421;
-    let x429 = x0 * x345;
-    let x430 = x0 * x143;
-    let x431 = pr15 * pr62 - mc * (x103 - x98 * pr15) - me * (x429 - x1 * x342)
-        - mf * (x430 - x1 * x349) + mh * (x1 * x320 + x0 * x314)
-        + mj * (x0 * x325 - x1 * x338);
+    let x429 = x428 - x2 * pr0;
+    let x430 = x1 * x429 - x0 * x423;
+    let x431 = x0 * x348;
+    let x432 = x0 * x143;
+    let x433 = pr15 * pr62 - mc * (x103 - x98 * pr15) - me * (x431 - x1 * x345)
+        - mf * (x432 - x1 * x352) + mh * (x1 * x323 + x0 * x317)
+        + mj * (x0 * x328 - x1 * x341);
     let pr71 = x0 * x2;
     let pr134 = x0 * mj;
     let pr171 = me * x0;
-    let x432 = x370 * pr71 + x0 * pr148 + x369 * pr134 - x356 * pr171 - x0 * pr174;
-    let x433 = me * (x1 * x372 + x345 * pr14);
-    let x434 = x115 + x145 + x433 + mh * (x1 * x380 + x383 * pr14)
-        + mj * (x1 * x393 - x396 * pr14);
-    let x435 = (x0 * x14 - x1 * pr6) * pr22;
-    let x436 = x435 - me * (x133 + x0 * x399);
-    let x437 = (x1 * pr2 - x0 * x403) * pr17;
-    let x438 = x437 - mj * (x1 * x406 + x0 * x410);
-    let x439 = x1 * x414 - x0 * x417;
-    let x440 = x1 * x421 + x0 * x427;
+    let x434 = x373 * pr71 + x0 * pr148 + x372 * pr134 - x359 * pr171 - x0 * pr174;
+    let x435 = me * (x1 * x375 + x348 * pr14);
+    let x436 = x115 + x145 + x435 + mh * (x1 * x383 + x386 * pr14)
+        + mj * (x1 * x396 - x399 * pr14);
+    let x437 = (x0 * x14 - x1 * pr6) * pr22;
+    let x438 = x437 - me * (x133 - x0 * x315);
+    let x439 = (x1 * pr2 - x0 * x405) * pr17;
+    let x440 = x439 - mj * (x1 * x408 + x0 * x412);
+    let x441 = x1 * x416 - x0 * x419;
+    let x442 = x1 * x423 + x0 * x429;
     let pr266 = ic33 * x4;
-    let x441 = pr266;
-    let x442 = x209 - x441;
-    let x443 = x2 * x442;
+    let x443 = pr266;
+    let x444 = x209 - x443;
+    let x445 = x2 * x444;
     let pr265 = ic11 * x5;
-    let x444 = pr265;
-    let x445 = x211 - x444;
-    let x446 = x2 * x445;
-    let x447 = x3 * x34 - x2 * pr9;
-    let x448 = ih11 * pr35 - ih31 * x447;
-    let x449 = x3 * x33 + x2 * pr5;
+    let x446 = pr265;
+    let x447 = x211 - x446;
+    let x448 = x2 * x447;
+    let x449 = x3 * x34 - x2 * pr9;
+    let x450 = ih11 * pr35 - ih31 * x449;
+    let x451 = x3 * x33 + x2 * pr5;
     let pr212 = ih31 * pr35;
-    let x450 = pr212 - ih33 * x447;
-    let x451 = x3 * pr3 + x2 * x328;
-    let x452 = ij31 * x63 + ij11 * x451;
-    let x453 = x3 * pr0 + x2 * x425;
-    let x454 = ij33 * x63 + ij31 * x451;
-    let x455 = x44 * x448;
-    let x456 = x6 * x11;
-    let x457 = ie33 + if11;
-    let x458 = ih31 * pr4;
-    let x459 = x290 - x458;
-    let x460 = ih33 * pr4;
-    let x461 = x291 - x460;
-    let x462 = ij11 * x323;
-    let x463 = x305 + x462;
-    let x464 = ij33 * x56 + ij31 * x323;
-    let x465 = ie22 - if11 + if22;
-    let x466 = ij11 * pr3;
-    let x467 = x306 - x466;
-    let x468 = ij33 * x52 - ij31 * pr3;
-    let x469 = x5 * x143;
-    let x470 = x421.powi(2i32);
-    let x471 = x3 * x96;
+    let x452 = pr212 - ih33 * x449;
+    let x453 = x3 * pr3 + x2 * x331;
+    let x454 = ij31 * x63 + ij11 * x453;
+    let x455 = x3 * pr0 + x2 * x427;
+    let x456 = ij33 * x63 + ij31 * x453;
+    let x457 = x44 * x450;
+    let x458 = x6 * x11;
+    let x459 = ie33 + if11;
+    let x460 = ih31 * pr4;
+    let x461 = x290 - x460;
+    let x462 = ih33 * pr4;
+    let x463 = x291 - x462;
+    let x464 = ij11 * x326;
+    let x465 = x305 + x464;
+    let x466 = ij33 * x56 + ij31 * x326;
+    let x467 = ie22 - if11 + if22;
+    let x468 = ij11 * pr3;
+    let x469 = x306 - x468;
+    let x470 = ij33 * x52 - ij31 * pr3;
+    let x471 = x5 * x143;
+    let x472 = x423.powi(2i32);
+    let x473 = x3 * x96;
     let pr248 = u5 * x96;
-    let x472 = u3 * (x18 - x471) - 2.0 * pr248;
-    let x473 = u4.powi(2i32) * x98;
-    let x474 = x472 * pr7;
-    let x475 = u5.powi(2i32) * x96;
-    let x476 = x473 + x474 - x475;
+    let x474 = u3 * (x18 - x473) - 2.0 * pr248;
+    let x475 = u4.powi(2i32) * x98;
+    let x476 = x474 * pr7;
+    let x477 = u5.powi(2i32) * x96;
+    let x478 = x475 + x476 - x477;
     let pr98 = u4 * rr;
-    let x477 = pr98 + u4 * x98;
-    let x478 = u5.powi(2i32) * x93;
+    let x479 = pr98 + u4 * x98;
+    let x480 = u5.powi(2i32) * x93;
     let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x479 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x477) + x478;
+    let x481 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x479) + x480;
     let pr167 = u4 * x93;
-    let x480 = u5 * pr167;
-    let x481 = x472 * pr10;
-    let x482 = 2.0 * x480 - x481;
-    let x483 = x3 * x476 - x2 * x482;
-    let x484 = u4.powi(2i32);
-    let x485 = u3.powi(2i32) + x484;
-    let x486 = rr - x27 - x123 + x124 + x139;
-    let x487 = u4 * x486;
+    let x482 = u5 * pr167;
+    let x483 = x474 * pr10;
+    let x484 = 2.0 * x482 - x483;
+    let x485 = x3 * x478 - x2 * x484;
+    let x486 = u4.powi(2i32);
+    let x487 = u3.powi(2i32) + x486;
+    let x488 = rr - x27 - x123 + x124 + x139;
+    let x489 = u4 * x488;
     let pr126 = u7 * x129;
-    let x488 = pr126;
-    let x489 = u5 * (x123 - x124);
-    let x490 = u5 * x128;
-    let x491 = x128 * pr12;
-    let x492 = x343 * pr11;
-    let x493 = pr170 + x488;
-    let x494 = x493 * pr6;
-    let x495 = u5 * x140;
-    let x496 = x126 - x489 + u3 * (x24 + x119 - x120 + x348) - x491 + x492 + x494 - x495;
-    let x497 = u7 * pr13;
-    let x498 = x490 - 2.0 * x497;
+    let x490 = pr126;
+    let x491 = u5 * (x123 - x124);
+    let x492 = u5 * x128;
+    let x493 = x128 * pr12;
+    let x494 = x346 * pr11;
+    let x495 = pr170 + x490;
+    let x496 = x495 * pr6;
+    let x497 = u5 * x140;
+    let x498 = x126 - x491 + u3 * (x24 + x119 - x120 + x351) - x493 + x494 + x496 - x497;
+    let x499 = u7 * pr13;
+    let x500 = x492 - 2.0 * x499;
     let pr102 = u7 * pr19;
-    let x499 = pr102;
-    let x500 = u4 * (x487 + 2.0 * x499);
-    let x501 = u7.powi(2i32) * pr19;
-    let x502 = u5.powi(2i32) * x343 + x501;
-    let x503 = x5 * x502;
-    let x504 = x496 * pr7;
-    let x505 = x498 * pr12;
-    let x506 = x500 + x503 + x504 - x505;
+    let x501 = pr102;
+    let x502 = u4 * (x489 + 2.0 * x501);
+    let x503 = u7.powi(2i32) * pr19;
+    let x504 = u5.powi(2i32) * x346 + x503;
+    let x505 = x5 * x504;
+    let x506 = x498 * pr7;
+    let x507 = x500 * pr12;
+    let x508 = x502 + x505 + x506 - x507;
     let pr252 = u7 * x5;
-    let x507 = pr252;
-    let x508 = u4 + x507;
+    let x509 = pr252;
+    let x510 = u4 + x509;
     let pr311 = x6 * pr12;
-    let x509 = pr311 - x7 * x508;
-    let x510 = x3 * x509;
-    let x511 = u7 + x186;
-    let x512 = x511 * pr91;
-    let x513 = x510 + x512;
-    let x514 = l3 * x513;
-    let x515 = x22 + x116 + x117 + x142;
-    let x516 = u4 * pr13;
-    let x517 = x128 * pr11;
-    let x518 = x343 * pr12;
-    let x519 = x517 + x518;
-    let x520 = x2 * x347;
-    let x521 = x347 * pr18;
-    let x522 = x23 * pr46;
-    let x523 = d3 * x513;
-    let x524 = x14 * pr126;
-    let x525 = x4 * x502;
-    let x526 = x498 * pr11;
+    let x511 = pr311 - x7 * x510;
+    let x512 = x3 * x511;
+    let x513 = u7 + x186;
+    let x514 = x513 * pr91;
+    let x515 = x512 + x514;
+    let x516 = l3 * x515;
+    let x517 = x22 + x116 + x117 + x142;
+    let x518 = u4 * pr13;
+    let x519 = x128 * pr11;
+    let x520 = x346 * pr12;
+    let x521 = x519 + x520;
+    let x522 = x2 * x350;
+    let x523 = x350 * pr18;
+    let x524 = x23 * pr46;
+    let x525 = d3 * x515;
+    let x526 = x14 * pr126;
+    let x527 = x4 * x504;
+    let x528 = x500 * pr11;
     let pr21 = u4 * x3;
-    let x527 = u3
-        * (x514 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x515 + x486 * pr18 - pr13 * pr21
-            + x3 * x519 + x521 + x522 + x523 + x524) + x525 + x526;
-    let x528 = u5 * x118;
-    let x529 = u5 * x143;
-    let x530 = x493 * pr109;
-    let x531 = x496 * pr10;
-    let x532 = u7.powi(2i32) * pr13;
-    let x533 = u4 * (x127 + x516 - x517 - x518 - x528 - x529 + x530);
-    let x534 = x531 + x532 + x533;
-    let x535 = x3 * x506 + x2 * x534;
-    let x536 = x137 * pr11;
-    let pr159 = u3 * x349;
-    let x537 = x85 - 2.0 * x86 + x495 - pr159 - x536;
-    let x538 = x125 - 2.0 * x136;
-    let x539 = u4 * (2.0 * x135 + u4 * x357);
+    let x529 = u3
+        * (x516 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x517 + x488 * pr18 - pr13 * pr21
+            + x3 * x521 + x523 + x524 + x525 + x526) + x527 + x528;
+    let x530 = u5 * x118;
+    let x531 = u5 * x143;
+    let x532 = x495 * pr109;
+    let x533 = x498 * pr10;
+    let x534 = u7.powi(2i32) * pr13;
+    let x535 = u4 * (x127 + x518 - x519 - x520 - x530 - x531 + x532);
+    let x536 = x533 + x534 + x535;
+    let x537 = x3 * x508 + x2 * x536;
+    let x538 = x137 * pr11;
+    let pr159 = u3 * x352;
+    let x539 = x85 - 2.0 * x86 + x497 - pr159 - x538;
+    let x540 = x125 - 2.0 * x136;
+    let x541 = u4 * (2.0 * x135 + u4 * x360);
     let pr253 = u7.powi(2i32) * x6;
-    let x540 = d3 * pr253 + u5.powi(2i32) * x137;
-    let x541 = x5 * x540;
-    let x542 = x537 * pr7;
-    let x543 = x538 * pr12;
-    let x544 = x539 + x541 - x542 - x543;
-    let x545 = x357 * pr18;
-    let x546 = x137 * pr12;
-    let x547 = x134 + x546;
-    let x548 = u7 * x14;
-    let x549 = d3 * (x510 + x512 + x548);
-    let x550 = x4 * x540;
-    let x551 = x538 * pr11;
-    let x552 = u3 * (pr16 * pr21 - x521 - x522 - u3 * x143 - x545 - x3 * x547 - x549);
-    let x553 = x550 + x551 - x552;
-    let x554 = u4 + 2.0 * x507;
-    let x555 = u4 * (x134 + x529 + x546 - x554 * pr16);
-    let x556 = x537 * pr10;
-    let x557 = x141 - x555 - x556;
-    let x558 = x3 * x544 + x2 * x557;
-    let x559 = u5 * x41;
-    let x560 = u5 * pr4;
+    let x542 = d3 * pr253 + u5.powi(2i32) * x137;
+    let x543 = x5 * x542;
+    let x544 = x539 * pr7;
+    let x545 = x540 * pr12;
+    let x546 = x541 + x543 - x544 - x545;
+    let x547 = x360 * pr18;
+    let x548 = x137 * pr12;
+    let x549 = x134 + x548;
+    let x550 = u7 * x14;
+    let x551 = d3 * (x512 + x514 + x550);
+    let x552 = x4 * x542;
+    let x553 = x540 * pr11;
+    let x554 = u3 * (pr16 * pr21 - x523 - x524 - u3 * x143 - x547 - x3 * x549 - x551);
+    let x555 = x552 + x553 - x554;
+    let x556 = u4 + 2.0 * x509;
+    let x557 = u4 * (x134 + x531 + x548 - x556 * pr16);
+    let x558 = x539 * pr10;
+    let x559 = x141 - x557 - x558;
+    let x560 = x3 * x546 + x2 * x559;
+    let x561 = u5 * x41;
+    let x562 = u5 * pr4;
     let pr94 = u9 * pr5;
-    let x561 = pr94;
-    let x562 = x560 - x561;
-    let x563 = x3 * x562;
-    let x564 = u4 * x447;
-    let x565 = x149 + x563 - x564;
-    let x566 = l6 * x565;
-    let x567 = u4 * x361;
-    let x568 = x150 * pr11;
-    let x569 = x151 * pr12;
-    let x570 = x568 - x569;
-    let x571 = 2.0 * x148 - u5 * x151;
-    let x572 = 2.0 * x147 + u5 * x150;
-    let x573 = x2 * x334;
-    let x574 = x334 * pr18;
-    let x575 = pr46 * pr337;
-    let pr202 = l6 * x403;
-    let x576 = u3
-        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x566 - u3 * x314 + x361 * pr18
-            + x3 * x570 + x574 - u9 * pr202 - x575);
-    let x577 = x571 * pr12;
-    let x578 = x572 * pr11;
+    let x563 = pr94;
+    let x564 = x562 - x563;
+    let x565 = x3 * x564;
+    let x566 = u4 * x449;
+    let x567 = x149 + x565 - x566;
+    let x568 = l6 * x567;
+    let x569 = u4 * x364;
+    let x570 = x150 * pr11;
+    let x571 = x151 * pr12;
+    let x572 = x570 - x571;
+    let x573 = 2.0 * x148 - u5 * x151;
+    let x574 = 2.0 * x147 + u5 * x150;
+    let x575 = x2 * x337;
+    let x576 = x337 * pr18;
+    let x577 = pr46 * pr337;
+    let pr202 = l6 * x405;
+    let x578 = u3
+        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x568 - u3 * x317 + x364 * pr18
+            + x3 * x572 + x576 - u9 * pr202 - x577);
+    let x579 = x573 * pr12;
+    let x580 = x574 * pr11;
     let pr330 = u9.powi(2i32) * l6;
-    let x579 = pr4 * pr330;
-    let x580 = x576 + x577 + x578 - x579;
+    let x581 = pr4 * pr330;
+    let x582 = x578 + x579 + x580 - x581;
     let pr246 = u5 * l5;
-    let x581 = x41 * pr246;
-    let x582 = l6 * x562;
-    let x583 = u5 * pr9;
+    let x583 = x41 * pr246;
+    let x584 = l6 * x564;
+    let x585 = u5 * pr9;
     let pr92 = u9 * pr2;
-    let x584 = pr92;
-    let x585 = x583 + x584;
-    let x586 = l6 * x585;
-    let x587 = x44 * pr246;
-    let x588 = x150 * pr12;
-    let x589 = x151 * pr11;
+    let x586 = pr92;
+    let x587 = x585 + x586;
+    let x588 = l6 * x587;
+    let x589 = x44 * pr246;
+    let x590 = x150 * pr12;
+    let x591 = x151 * pr11;
     let pr169 = u5 * d4_flexible_rider;
-    let x590 = x41 * pr169;
+    let x592 = x41 * pr169;
     let pr60 = l6 * pr2;
-    let x591 = u9 * pr60;
-    let x592 = x586 + x587 + u3 * (x76 + x319 - x335) + x588 + x589 + x590 + x591;
-    let x593 = u4 * x34;
-    let x594 = x44 * pr169;
-    let x595 = u4 * (x568 - x569 + x581 - x582 + l6 * (x561 + x593) - x594);
-    let x596 = x592 * pr10;
-    let x597 = x153 + x595 + x596;
-    let x598 = u4 * (2.0 * x146 - x567);
-    let x599 = x592 * pr7;
-    let x600 = x571 * pr11;
-    let x601 = x572 * pr12;
-    let x602 = pr9 * pr330;
-    let x603 = x598 + x599 - x600 + x601 + x602;
-    let x604 = x2 * x597 + x3 * x603;
-    let x605 = u9 * x52;
-    let x606 = u10 * x52;
-    let x607 = x605 + x606;
-    let x608 = u11 * pr0;
-    let x609 = x38 * x607;
-    let x610 = x608 - x609;
-    let x611 = u9 * x55;
-    let x612 = u10 * x55;
-    let x613 = x611 + x612;
-    let x614 = x38 * x613;
-    let x615 = u11 * pr23;
-    let x616 = x614 + x615;
+    let x593 = u9 * pr60;
+    let x594 = x588 + x589 + u3 * (x76 + x322 - x338) + x590 + x591 + x592 + x593;
+    let x595 = u4 * x34;
+    let x596 = x44 * pr169;
+    let x597 = u4 * (x570 - x571 + x583 - x584 + l6 * (x563 + x595) - x596);
+    let x598 = x594 * pr10;
+    let x599 = x153 + x597 + x598;
+    let x600 = u4 * (2.0 * x146 - x569);
+    let x601 = x594 * pr7;
+    let x602 = x573 * pr11;
+    let x603 = x574 * pr12;
+    let x604 = pr9 * pr330;
+    let x605 = x600 + x601 - x602 + x603 + x604;
+    let x606 = x2 * x599 + x3 * x605;
+    let x607 = u9 * x52;
+    let x608 = u10 * x52;
+    let x609 = x607 + x608;
+    let x610 = u11 * pr0;
+    let x611 = x38 * x609;
+    let x612 = x610 - x611;
+    let x613 = u9 * x55;
+    let x614 = u10 * x55;
+    let x615 = x613 + x614;
+    let x616 = x38 * x615;
+    let x617 = u11 * pr23;
+    let x618 = x616 + x617;
     let pr144 = u11 * x38;
-    let x617 = x32 * pr144 - x31 * x616;
-    let x618 = x31 * pr144 + x32 * x616;
-    let x619 = u5 * x323;
-    let x620 = x4 * x617;
-    let x621 = x5 * x618;
-    let x622 = x619 + x620 - x621;
-    let x623 = x2 * x610;
-    let x624 = x3 * x622;
-    let x625 = u4 * x451;
-    let x626 = x607 * pr77;
-    let x627 = x607 * pr74;
-    let x628 = u5 * x56;
-    let x629 = x626 + x627 + x628;
-    let x630 = u4 * x63;
-    let x631 = x2 * x613;
-    let x632 = x3 * x629;
-    let x633 = l7 * (x623 + x624 - x625);
-    let x634 = l8 * (x630 + x631 - x632);
-    let x635 = x83 * pr4;
-    let x636 = x311 - x313 - x635;
-    let x637 = x312 - x360 - x83 * pr9;
-    let x638 = u4 * x365;
+    let x619 = x32 * pr144 - x31 * x618;
+    let x620 = x31 * pr144 + x32 * x618;
+    let x621 = u5 * x326;
+    let x622 = x4 * x619;
+    let x623 = x5 * x620;
+    let x624 = x621 + x622 - x623;
+    let x625 = x2 * x612;
+    let x626 = x3 * x624;
+    let x627 = u4 * x453;
+    let x628 = x609 * pr77;
+    let x629 = x609 * pr74;
+    let x630 = u5 * x56;
+    let x631 = x628 + x629 + x630;
+    let x632 = u4 * x63;
+    let x633 = x2 * x615;
+    let x634 = x3 * x631;
+    let x635 = l7 * (x625 + x626 - x627);
+    let x636 = l8 * (x632 + x633 - x634);
+    let x637 = x83 * pr4;
+    let x638 = x311 - x316 - x637;
+    let x639 = x312 - x363 - x83 * pr9;
+    let x640 = u4 * x368;
     let pr100 = u4 * bfr01;
-    let x639 = x637 * pr100;
-    let x640 = x638 + x639;
-    let x641 = u4 * x366;
-    let x642 = d4_flexible_rider + x84;
-    let x643 = x31 * x642;
-    let x644 = u5 * (x70 + x386 + x643);
+    let x641 = x639 * pr100;
+    let x642 = x640 + x641;
+    let x643 = u4 * x369;
+    let x644 = d4_flexible_rider + x84;
+    let x645 = x31 * x644;
+    let x646 = u5 * (x70 + x389 + x645);
     let pr363 = x33 * x83;
     let pr247 = u5 * bfr01;
-    let x645 = (x31 * pr145 - x82 - x31 * pr363) * pr247;
-    let x646 = x644 - x645;
-    let x647 = x32 * x642;
-    let x648 = u5 * (x69 - x389 + x647);
-    let x649 = (x32 * pr145 - x80 - x32 * pr363) * pr247;
-    let x650 = x648 - x649;
-    let x651 = x5 * x646;
-    let x652 = x4 * x650;
-    let x653 = x651 - x652;
-    let x654 = u9 * x157;
-    let x655 = u10 * pr44;
-    let x656 = x654 + x655;
-    let x657 = x403 * x656;
-    let x658 = x316 * pr79;
-    let x659 = u10 * (x162 + x163);
-    let x660 = x83 * x565;
-    let x661 = d5_flexible_rider * x565;
-    let x662 = l7 * x617;
-    let x663 = x71 * pr42;
-    let x664 = x34 * x656;
-    let x665 = x663 - x664;
-    let pr1 = l7 * x422;
+    let x647 = (x31 * pr145 - x82 - x31 * pr363) * pr247;
+    let x648 = x646 - x647;
+    let x649 = x32 * x644;
+    let x650 = u5 * (x69 - x392 + x649);
+    let x651 = (x32 * pr145 - x80 - x32 * pr363) * pr247;
+    let x652 = x650 - x651;
+    let x653 = x5 * x648;
+    let x654 = x4 * x652;
+    let x655 = x653 - x654;
+    let x656 = u9 * x157;
+    let x657 = u10 * pr44;
+    let x658 = x656 + x657;
+    let x659 = x405 * x658;
+    let x660 = x319 * pr79;
+    let x661 = u10 * (x162 + x163);
+    let x662 = x83 * x567;
+    let x663 = d5_flexible_rider * x567;
+    let x664 = l7 * x619;
+    let x665 = x71 * pr42;
+    let x666 = x34 * x658;
+    let x667 = x665 - x666;
+    let pr1 = l7 * x424;
     let pr20 = u11 * pr1;
-    let x666 = x419 * pr20;
-    let pr207 = l8 * x607;
+    let x668 = x421 * pr20;
+    let pr207 = l8 * x609;
     let pr198 = u10 * x31;
     let pr201 = d5_flexible_rider * pr36;
-    let x667 = x648 - x649 - x662 - x31 * pr207 + x31 * x665 - x180 * pr198 - x31 * pr201
-        + x666;
-    let x668 = l7 * x618;
-    let x669 = x32 * x180;
-    let x670 = x420 * pr20;
+    let x669 = x650 - x651 - x664 - x31 * pr207 + x31 * x667 - x180 * pr198 - x31 * pr201
+        + x668;
+    let x670 = l7 * x620;
+    let x671 = x32 * x180;
+    let x672 = x422 * pr20;
     let pr199 = u10 * x32;
-    let x671 = x644 - x645 - x668 + x32 * pr207 - x32 * x665 + x180 * pr199 + x32 * pr201
-        + x670;
+    let x673 = x646 - x647 - x670 + x32 * pr207 - x32 * x667 + x180 * pr199 + x32 * pr201
+        + x672;
     let pr366 = x36 * pr20;
-    let x672 = x154 + x36 * pr336 + 2.0 * (u10 * x71) - x37 * pr366;
-    let x673 = u10 * x74;
+    let x674 = x154 + x36 * pr336 + 2.0 * (u10 * x71) - x37 * pr366;
+    let x675 = u10 * x74;
     let pr365 = x35 * pr20;
-    let x674 = x37 * pr365;
-    let x675 = x156 - x654 - x655 - 2.0 * x673 - x674;
-    let x676 = u11 * l7 - pr20;
-    let x677 = x37 * x676;
-    let x678 = u10 * l8;
-    let x679 = x677 - x678;
-    let x680 = x427 * pr20;
+    let x676 = x37 * pr365;
+    let x677 = x156 - x656 - x657 - 2.0 * x675 - x676;
+    let x678 = u11 * l7 - pr20;
+    let x679 = x37 * x678;
+    let x680 = u10 * l8;
+    let x681 = x679 - x680;
+    let x682 = x429 * pr20;
     let pr40 = u3 * bfr01;
-    let x681 = u3
-        * (x574 - x575 + x633 - x634 - u3 * x325 + x636 * pr40 + x2 * x640 + x366 * pr21
-            + x3 * x653 - x657 - x658 - x659 - x661 + x680);
-    let x682 = (x566 + x660 - x661) * pr40;
-    let x683 = x671 * pr11;
+    let x683 = u3
+        * (x576 - x577 + x635 - x636 - u3 * x328 + x638 * pr40 + x2 * x642 + x369 * pr21
+            + x3 * x655 - x659 - x660 - x661 - x663 + x682);
+    let x684 = (x568 + x662 - x663) * pr40;
+    let x685 = x673 * pr11;
     let pr93 = u9 * pr4;
-    let x684 = x675 * pr93;
-    let pr96 = u10 * x679;
-    let x685 = x56 * pr96;
-    let x686 = x667 * pr12;
-    let x687 = x672 * pr92;
+    let x686 = x677 * pr93;
+    let pr96 = u10 * x681;
+    let x687 = x56 * pr96;
+    let x688 = x669 * pr12;
+    let x689 = x674 * pr92;
     let pr63 = u11.powi(2i32) * pr1;
-    let x688 = x323 * pr63;
-    let x689 = x158 + x681 - x682 + x683 + x684 - x685 - x686 - x687 - x688;
-    let x690 = l7 * x622;
-    let x691 = l8 * x629;
-    let x692 = pr9 * pr79;
-    let x693 = x656 * pr5;
-    let x694 = u10 * (x173 - x174);
-    let x695 = d5_flexible_rider * x562;
-    let x696 = x582 + x83 * x562 - x695;
-    let x697 = x4 * x618;
-    let x698 = x5 * x617;
-    let x699 = u5 * x328;
-    let x700 = x697 + x698 - x699;
-    let x701 = u5 * x59;
-    let x702 = x607 * pr76;
-    let x703 = x607 * pr75;
-    let x704 = x701 - x702 + x703;
-    let x705 = l7 * x700;
-    let x706 = l8 * x704;
-    let x707 = x4 * x646;
-    let x708 = x5 * x650;
-    let x709 = pr4 * pr79;
-    let x710 = x656 * pr2;
+    let x690 = x326 * pr63;
+    let x691 = x158 + x683 - x684 + x685 + x686 - x687 - x688 - x689 - x690;
+    let x692 = l7 * x624;
+    let x693 = l8 * x631;
+    let x694 = pr9 * pr79;
+    let x695 = x658 * pr5;
+    let x696 = u10 * (x173 - x174);
+    let x697 = d5_flexible_rider * x564;
+    let x698 = x584 + x83 * x564 - x697;
+    let x699 = x4 * x620;
+    let x700 = x5 * x619;
+    let x701 = u5 * x331;
+    let x702 = x699 + x700 - x701;
+    let x703 = u5 * x59;
+    let x704 = x609 * pr76;
+    let x705 = x609 * pr75;
+    let x706 = x703 - x704 + x705;
+    let x707 = l7 * x702;
+    let x708 = l8 * x706;
+    let x709 = x4 * x648;
+    let x710 = x5 * x652;
+    let x711 = pr4 * pr79;
+    let x712 = x658 * pr2;
     let pr332 = u10 * x161;
-    let x711 = pr332;
-    let x712 = x83 * x585;
-    let x713 = d5_flexible_rider * x585;
-    let x714 = x586 + x712 - x713;
-    let x715 = x421 * pr20;
-    let x716 = u3
-        * (x590 - x705 + x706 + x333 * pr40 + u3 * (x65 + x332 - x335 - x336) + x707
-            + x708 - x709 + x710 + x711 + x713 + x715) + x714 * pr40;
-    let x717 = x425 * pr20;
-    let x718 = x2 * x716;
-    let x719 = x672 * pr42;
-    let x720 = x52 * pr96;
-    let x721 = x696 * pr100;
-    let x722 = x675 * pr36;
-    let x723 = pr3 * pr63;
-    let x724 = u4
-        * (x594 - x641 - x651 + x652 - x690 - x691 + x692 - x693 + x694 + x695 - x717);
-    let x725 = x164 - x718 + x719 + x720 + x721 + x722 - x723 + x724;
-    let x726 = l7 * x610;
-    let x727 = l8 * x613;
-    let x728 = x726 - x727;
-    let x729 = x33 * x656;
-    let x730 = x155 + x729;
-    let x731 = u10 * x172;
-    let x732 = d5_flexible_rider * pr42;
+    let x713 = pr332;
+    let x714 = x83 * x587;
+    let x715 = d5_flexible_rider * x587;
+    let x716 = x588 + x714 - x715;
+    let x717 = x423 * pr20;
+    let x718 = u3
+        * (x592 - x707 + x708 + x336 * pr40 + u3 * (x65 + x335 - x338 - x339) + x709
+            + x710 - x711 + x712 + x713 + x715 + x717) + x716 * pr40;
+    let x719 = x427 * pr20;
+    let x720 = x2 * x718;
+    let x721 = x674 * pr42;
+    let x722 = x52 * pr96;
+    let x723 = x698 * pr100;
+    let x724 = x677 * pr36;
+    let x725 = pr3 * pr63;
+    let x726 = u4
+        * (x596 - x643 - x653 + x654 - x692 - x693 + x694 - x695 + x696 + x697 - x719);
+    let x727 = x164 - x720 + x721 + x722 + x723 + x724 - x725 + x726;
+    let x728 = l7 * x612;
+    let x729 = l8 * x615;
+    let x730 = x728 - x729;
+    let x731 = x33 * x658;
+    let x732 = x155 + x731;
+    let x733 = u10 * x172;
+    let x734 = d5_flexible_rider * pr42;
     let pr222 = pr0 * pr20;
-    let x733 = pr222;
-    let x734 = u4 * (x155 - x638 - x639 - x726 + x727 + x729 + x731 + x732 + x733);
-    let x735 = x3 * x716;
-    let x736 = x671 * pr12;
-    let x737 = x672 * pr94;
-    let x738 = x59 * pr96;
-    let x739 = x667 * pr11;
+    let x735 = pr222;
+    let x736 = u4 * (x155 - x640 - x641 - x728 + x729 + x731 + x733 + x734 + x735);
+    let x737 = x3 * x718;
+    let x738 = x673 * pr12;
+    let x739 = x674 * pr94;
+    let x740 = x59 * pr96;
+    let x741 = x669 * pr11;
     let pr95 = u9 * pr9;
-    let x740 = x675 * pr95;
-    let x741 = x328 * pr63;
-    let x742 = x165 + x734 + x735 + x736 + x737 - x738 + x739 - x740 - x741;
-    let x743 = x3 * x742 - x2 * x725;
-    let x744 = x3 * x196;
-    let x745 = x193 - x744;
-    let x746 = u4 + x190 - x191;
+    let x742 = x677 * pr95;
+    let x743 = x331 * pr63;
+    let x744 = x165 + x736 + x737 + x738 + x739 - x740 + x741 - x742 - x743;
+    let x745 = x3 * x744 - x2 * x727;
+    let x746 = x3 * x196;
+    let x747 = x193 - x746;
+    let x748 = u4 + x190 - x191;
     let pr88 = u5 * x2;
-    let x747 = pr88;
-    let x748 = x193 - x744 + x747;
-    let x749 = x746 * pr34;
-    let x750 = 2.0 * u5 + x183;
-    let x751 = x197 - u3 * (x4 * x748 - x749) - x750 * pr57;
-    let x752 = x746 * pr26;
-    let x753 = x198 - u3 * (x752 + x5 * x748) + x750 * pr99;
-    let x754 = ic11 * x751;
-    let x755 = ic31 * x753;
-    let x756 = x746 * pr10;
-    let x757 = ic31 * x751;
-    let x758 = ic33 * x753;
-    let x759 = x215 - x744;
-    let x760 = x215 - x744 + x747;
-    let x761 = 2.0 * u5 + u6 + x183;
-    let x762 = x511 * pr298;
-    let x763 = x2 * x509;
-    let x764 = x762 - x763;
-    let x765 = x4 * x239;
-    let x766 = x225 + x765;
-    let x767 = x5 * x239;
-    let x768 = x236 - x767;
-    let x769 = u5 * (2.0 * u7 + x184);
+    let x749 = pr88;
+    let x750 = x193 - x746 + x749;
+    let x751 = x748 * pr34;
+    let x752 = 2.0 * u5 + x183;
+    let x753 = x197 - u3 * (x4 * x750 - x751) - x752 * pr57;
+    let x754 = x748 * pr26;
+    let x755 = x198 - u3 * (x754 + x5 * x750) + x752 * pr99;
+    let x756 = ic11 * x753;
+    let x757 = ic31 * x755;
+    let x758 = x748 * pr10;
+    let x759 = ic31 * x753;
+    let x760 = ic33 * x755;
+    let x761 = x215 - x746;
+    let x762 = x215 - x746 + x749;
+    let x763 = 2.0 * u5 + u6 + x183;
+    let x764 = x513 * pr298;
+    let x765 = x2 * x511;
+    let x766 = x764 - x765;
+    let x767 = x4 * x239;
+    let x768 = x225 + x767;
+    let x769 = x5 * x239;
+    let x770 = x236 - x769;
+    let x771 = u5 * (2.0 * u7 + x184);
     let pr37 = u3 * x4;
-    let x770 = x769 - x229 * pr37 - x235 * pr57;
-    let x771 = x10 * x766;
-    let x772 = u7 * x4;
-    let x773 = x236 - x767 + x772;
+    let x772 = x771 - x229 * pr37 - x235 * pr57;
+    let x773 = x10 * x768;
+    let x774 = u7 * x4;
+    let x775 = x236 - x769 + x774;
     let pr124 = u4 * x7;
-    let x774 = x240 - x6 * x770 - u3 * (x762 - x763 + x771) + x773 * pr124;
-    let x775 = u4 + x225 + x765;
-    let x776 = x226 + x227 - x228 + x747;
-    let x777 = u5 + x233 + x234;
-    let x778 = u5 * x239 + u3 * (x775 * pr26 + x5 * x776) - x777 * pr99;
-    let x779 = ie31 * x778;
-    let x780 = ie11 * x774;
-    let x781 = x249 - x250 - x779 - x780;
-    let x782 = u5 * pr6;
-    let x783 = x6 * x508 + x782;
-    let x784 = x2 * x783;
-    let x785 = x511 * pr299;
-    let x786 = x14 * x766;
+    let x776 = x240 - x6 * x772 - u3 * (x764 - x765 + x773) + x775 * pr124;
+    let x777 = u4 + x225 + x767;
+    let x778 = x226 + x227 - x228 + x749;
+    let x779 = u5 + x233 + x234;
+    let x780 = u5 * x239 + u3 * (x777 * pr26 + x5 * x778) - x779 * pr99;
+    let x781 = ie31 * x780;
+    let x782 = ie11 * x776;
+    let x783 = x249 - x250 - x781 - x782;
+    let x784 = u5 * pr6;
+    let x785 = x6 * x510 + x784;
+    let x786 = x2 * x785;
+    let x787 = x513 * pr299;
+    let x788 = x14 * x768;
     let pr123 = u4 * x6;
-    let x787 = x241 + u3 * (x784 - x785 + x786) - x773 * pr123 - x7 * x770;
-    let x788 = ie22 * x787;
-    let x789 = x251 - x252 + x788;
-    let x790 = ie33 * x778;
-    let x791 = ie31 * x774;
-    let x792 = x4 * x275;
-    let x793 = x225 + x792;
-    let x794 = x5 * x275;
-    let x795 = x236 - x794;
-    let x796 = x769 - x270 * pr37 - x273 * pr57;
-    let x797 = x10 * x793;
-    let x798 = x236 + x772 - x794;
-    let x799 = if11
-        * (u7 * x268 - x6 * x796 - u3 * (x762 - x763 + x797) + x798 * pr124
+    let x789 = x241 + u3 * (x786 - x787 + x788) - x775 * pr123 - x7 * x772;
+    let x790 = ie22 * x789;
+    let x791 = x251 - x252 + x790;
+    let x792 = ie33 * x780;
+    let x793 = ie31 * x776;
+    let x794 = x4 * x275;
+    let x795 = x225 + x794;
+    let x796 = x5 * x275;
+    let x797 = x236 - x796;
+    let x798 = x771 - x270 * pr37 - x273 * pr57;
+    let x799 = x10 * x795;
+    let x800 = x236 + x774 - x796;
+    let x801 = if11
+        * (u7 * x268 - x6 * x798 - u3 * (x764 - x765 + x799) + x800 * pr124
             - x224 * x268);
-    let x800 = x277 + x799;
-    let x801 = x14 * x793;
-    let x802 = u3 * (x784 - x785 + x801);
-    let x803 = x798 * pr123;
-    let x804 = x7 * x796;
-    let x805 = x241 + x802 - x803 - x804;
-    let x806 = u4 + x225 + x792;
-    let x807 = x226 - x228 + x269 + x747;
-    let x808 = u5 + x233 + x272;
-    let x809 = if11
-        * (u5 * x275 + u3 * (x806 * pr26 + x5 * x807) - x808 * pr99 + x222 * x268);
-    let x810 = x2 * x562;
-    let x811 = u4 * x316;
-    let x812 = x287 - x810 + x811;
-    let x813 = u3 * x449;
-    let x814 = u4 * pr2;
-    let x815 = x282 + x813 - x814;
-    let x816 = u4 * pr4;
-    let x817 = x283 + u3 * x447 + x816;
-    let x818 = x284 * pr58 - x403 * x815 - x316 * x817;
-    let x819 = x817 * pr4;
-    let x820 = x815 * pr2;
-    let x821 = x285 + x819 - x820;
-    let x822 = x815 * pr5;
-    let x823 = x817 * pr9;
-    let x824 = x286 + x822 - x823;
-    let x825 = x33 * x815 + x34 * x817;
-    let pr364 = x34 * x815;
-    let x826 = pr364;
-    let x827 = x33 * x817;
-    let x828 = x826 - x827;
-    let x829 = x32 * x284 + x31 * x828;
-    let x830 = x31 * x284 - x32 * x828;
-    let x831 = x818 * pr4;
-    let x832 = x316 * x821;
-    let x833 = x825 * pr9;
-    let x834 = x32 * x829;
-    let x835 = x31 * x830;
-    let x836 = u9 + x834 + x835;
-    let x837 = u4 * (x583 + x584 + x34 * x824 + x833) + u9 * x815 - x836 * pr101
-        - u3 * (x287 - x810 + x811 + x831 + x832);
+    let x802 = x277 + x801;
+    let x803 = x14 * x795;
+    let x804 = u3 * (x786 - x787 + x803);
+    let x805 = x800 * pr123;
+    let x806 = x7 * x798;
+    let x807 = x241 + x804 - x805 - x806;
+    let x808 = u4 + x225 + x794;
+    let x809 = x226 - x228 + x269 + x749;
+    let x810 = u5 + x233 + x272;
+    let x811 = if11
+        * (u5 * x275 + u3 * (x808 * pr26 + x5 * x809) - x810 * pr99 + x222 * x268);
+    let x812 = x2 * x564;
+    let x813 = u4 * x319;
+    let x814 = x287 - x812 + x813;
+    let x815 = u3 * x451;
+    let x816 = u4 * pr2;
+    let x817 = x282 + x815 - x816;
+    let x818 = u4 * pr4;
+    let x819 = x283 + u3 * x449 + x818;
+    let x820 = x284 * pr58 - x405 * x817 - x319 * x819;
+    let x821 = x819 * pr4;
+    let x822 = x817 * pr2;
+    let x823 = x285 + x821 - x822;
+    let x824 = x817 * pr5;
+    let x825 = x819 * pr9;
+    let x826 = x286 + x824 - x825;
+    let x827 = x33 * x817 + x34 * x819;
+    let pr364 = x34 * x817;
+    let x828 = pr364;
+    let x829 = x33 * x819;
+    let x830 = x828 - x829;
+    let x831 = x32 * x284 + x31 * x830;
+    let x832 = x31 * x284 - x32 * x830;
+    let x833 = x820 * pr4;
+    let x834 = x319 * x823;
+    let x835 = x827 * pr9;
+    let x836 = x32 * x831;
+    let x837 = x31 * x832;
+    let x838 = u9 + x836 + x837;
+    let x839 = u4 * (x585 + x586 + x34 * x826 + x835) + u9 * x817 - x838 * pr101
+        - u3 * (x287 - x812 + x813 + x833 + x834);
     let pr125 = u4 * x44;
-    let x838 = pr125;
-    let x839 = x44 * x821;
-    let x840 = x838 + x839;
-    let x841 = x41 * pr88;
-    let x842 = x41 * x818;
-    let x843 = x44 * x825;
-    let x844 = x31 * x829;
-    let x845 = x32 * x830;
-    let x846 = u3 * (x3 * x840 + x841 - x842) - u4 * (u5 * x44 + x843)
-        - u5 * (x844 - x845);
-    let x847 = x289 - ih33 * x817;
-    let pr209 = ih22 * x815;
-    let x848 = ih31 * x837 - ih11 * x846 + x815 * x847 + x817 * pr209;
-    let x849 = u5 * pr2;
-    let x850 = pr95;
-    let x851 = x849 + x850;
-    let x852 = x2 * x851;
-    let x853 = u5 * pr5;
-    let x854 = pr93;
-    let x855 = x853 - x854;
-    let x856 = x403 * x821;
-    let x857 = x818 * pr2;
-    let x858 = x825 * pr5;
-    let x859 = u4 * (x853 - x854 + x858 - x33 * x824) + u9 * x817 - x836 * pr61
-        - u3 * (x3 * pr36 - u4 * x403 - x852 - x856 + x857);
-    let pr356 = ih31 * x817;
-    let x860 = pr356;
-    let x861 = x288 - x860;
-    let x862 = ih22 * x859;
-    let x863 = x284 * x847;
-    let x864 = x817 * x861;
-    let x865 = x862 - x863 - x864;
-    let x866 = ih33 * x837;
-    let x867 = ih31 * x846;
-    let x868 = x284 * pr209;
-    let x869 = x815 * x861;
-    let x870 = x866 - x867 + x868 - x869;
-    let x871 = u4 * x331;
-    let x872 = x3 * x610;
-    let x873 = x2 * x622;
-    let x874 = u9 + u10;
-    let x875 = u3 * x453;
-    let x876 = u5 * pr0;
-    let x877 = u4 * x421;
-    let x878 = x38 * x874;
-    let x879 = x875 + x876 - x877 - x878;
-    let x880 = x37 * x874;
-    let x881 = x880 + u3 * x451 + u4 * x323 + u5 * pr3;
-    let x882 = x323 * x881;
-    let x883 = x421 * x879;
-    let x884 = x296 + x882 - x883;
-    let x885 = x62 * x295 - x331 * x881 + x427 * x879;
-    let x886 = x881 * pr3;
-    let x887 = x879 * pr0;
-    let x888 = x297 - x886 - x887;
-    let x889 = x328 * x881;
-    let x890 = x425 * x879;
-    let x891 = x298 + x889 + x890;
-    let x892 = x295 * pr31 + x322 * x881 - x419 * x879;
-    let x893 = x295 * pr32 - x321 * x881 + x420 * x879;
-    let x894 = x38 * x881;
-    let x895 = x37 * x879;
-    let x896 = x894 + x895;
-    let x897 = x35 * x896;
-    let x898 = x299 - x897;
-    let x899 = x36 * x896;
-    let x900 = x300 + x899;
-    let x901 = x35 * x900;
-    let x902 = x36 * x898;
-    let x903 = u9 * (u11 + x901 + x902) + u10 * (2.0 * u11 + x292 + x293 - x294);
-    let x904 = x331 * x884;
-    let x905 = x323 * x885;
-    let x906 = x891 * pr3;
-    let x907 = x328 * x888;
-    let x908 = x321 * x892;
-    let x909 = x322 * x893;
-    let x910 = u3 * (x871 + x872 - x873 + x904 + x905) + u5 * (x608 - x609 + x908 + x909)
-        - u11 * x879 - u4 * (x697 + x698 - x699 + x906 + x907) - x38 * x903;
-    let x911 = x3 * x613;
-    let x912 = x2 * x629;
-    let x913 = u4 * x62;
-    let x914 = x62 * x884;
-    let x915 = x56 * x885;
-    let x916 = x52 * x891;
-    let x917 = x59 * x888;
-    let x918 = x892 * pr32;
-    let x919 = x893 * pr31;
-    let x920 = x36 * x900;
-    let x921 = x35 * x898;
-    let x922 = u4 * (x701 - x702 + x703 + x916 - x917) + u9 * (x920 - x921) + u10 * x896
-        - u5 * (x611 + x612 + x918 - x919) - u3 * (x911 + x912 + x913 + x914 - x915);
-    let pr361 = ij31 * x881;
-    let x923 = pr361;
-    let x924 = x304 + x923;
-    let x925 = ij11 * x910;
-    let x926 = ij31 * x922;
-    let x927 = x879 * x924;
+    let x840 = pr125;
+    let x841 = x44 * x823;
+    let x842 = x840 + x841;
+    let x843 = x41 * pr88;
+    let x844 = x41 * x820;
+    let x845 = x44 * x827;
+    let x846 = x31 * x831;
+    let x847 = x32 * x832;
+    let x848 = u3 * (x3 * x842 + x843 - x844) - u4 * (u5 * x44 + x845)
+        - u5 * (x846 - x847);
+    let x849 = x289 - ih33 * x819;
+    let pr209 = ih22 * x817;
+    let x850 = ih31 * x839 - ih11 * x848 + x817 * x849 + x819 * pr209;
+    let x851 = u5 * pr2;
+    let x852 = pr95;
+    let x853 = x851 + x852;
+    let x854 = x2 * x853;
+    let x855 = u5 * pr5;
+    let x856 = pr93;
+    let x857 = x855 - x856;
+    let x858 = x405 * x823;
+    let x859 = x820 * pr2;
+    let x860 = x827 * pr5;
+    let x861 = u4 * (x855 - x856 + x860 - x33 * x826) + u9 * x819 - x838 * pr61
+        - u3 * (x3 * pr36 - u4 * x405 - x854 - x858 + x859);
+    let pr356 = ih31 * x819;
+    let x862 = pr356;
+    let x863 = x288 - x862;
+    let x864 = ih22 * x861;
+    let x865 = x284 * x849;
+    let x866 = x819 * x863;
+    let x867 = x864 - x865 - x866;
+    let x868 = ih33 * x839;
+    let x869 = ih31 * x848;
+    let x870 = x284 * pr209;
+    let x871 = x817 * x863;
+    let x872 = x868 - x869 + x870 - x871;
+    let x873 = u4 * x334;
+    let x874 = x3 * x612;
+    let x875 = x2 * x624;
+    let x876 = u9 + u10;
+    let x877 = u3 * x455;
+    let x878 = u5 * pr0;
+    let x879 = u4 * x423;
+    let x880 = x38 * x876;
+    let x881 = x877 + x878 - x879 - x880;
+    let x882 = x37 * x876;
+    let x883 = x882 + u3 * x453 + u4 * x326 + u5 * pr3;
+    let x884 = x326 * x883;
+    let x885 = x423 * x881;
+    let x886 = x296 + x884 - x885;
+    let x887 = x62 * x295 - x334 * x883 + x429 * x881;
+    let x888 = x883 * pr3;
+    let x889 = x881 * pr0;
+    let x890 = x297 - x888 - x889;
+    let x891 = x331 * x883;
+    let x892 = x427 * x881;
+    let x893 = x298 + x891 + x892;
+    let x894 = x295 * pr31 + x325 * x883 - x421 * x881;
+    let x895 = x295 * pr32 - x324 * x883 + x422 * x881;
+    let x896 = x38 * x883;
+    let x897 = x37 * x881;
+    let x898 = x896 + x897;
+    let x899 = x35 * x898;
+    let x900 = x299 - x899;
+    let x901 = x36 * x898;
+    let x902 = x300 + x901;
+    let x903 = x35 * x902;
+    let x904 = x36 * x900;
+    let x905 = u9 * (u11 + x903 + x904) + u10 * (2.0 * u11 + x292 + x293 - x294);
+    let x906 = x334 * x886;
+    let x907 = x326 * x887;
+    let x908 = x893 * pr3;
+    let x909 = x331 * x890;
+    let x910 = x324 * x894;
+    let x911 = x325 * x895;
+    let x912 = u3 * (x873 + x874 - x875 + x906 + x907) + u5 * (x610 - x611 + x910 + x911)
+        - u11 * x881 - u4 * (x699 + x700 - x701 + x908 + x909) - x38 * x905;
+    let x913 = x3 * x615;
+    let x914 = x2 * x631;
+    let x915 = u4 * x62;
+    let x916 = x62 * x886;
+    let x917 = x56 * x887;
+    let x918 = x52 * x893;
+    let x919 = x59 * x890;
+    let x920 = x894 * pr32;
+    let x921 = x895 * pr31;
+    let x922 = x36 * x902;
+    let x923 = x35 * x900;
+    let x924 = u4 * (x703 - x704 + x705 + x918 - x919) + u9 * (x922 - x923) + u10 * x898
+        - u5 * (x613 + x614 + x920 - x921) - u3 * (x913 + x914 + x915 + x916 - x917);
+    let pr361 = ij31 * x883;
+    let x925 = pr361;
+    let x926 = x304 + x925;
+    let x927 = ij11 * x912;
+    let x928 = ij31 * x924;
+    let x929 = x881 * x926;
     let pr213 = ij22 * x295;
-    let x928 = x879 * pr213;
-    let x929 = x925 + x926 + x927 - x928;
-    let x930 = x37 * x607;
-    let x931 = u11 * pr3;
-    let x932 = x930 + x931;
-    let x933 = x37 * x613;
-    let x934 = u11 * pr33;
-    let x935 = x933 - x934;
-    let x936 = x32 * x935;
-    let x937 = x301 + x936;
-    let x938 = x31 * x935;
-    let x939 = x302 - x938;
-    let x940 = u5 * x421;
-    let x941 = x5 * x937;
-    let x942 = x4 * x939;
-    let x943 = x940 + x941 - x942;
-    let x944 = x3 * x932;
-    let x945 = x2 * x943;
-    let x946 = u5 * x425;
-    let x947 = x4 * x937;
-    let x948 = x5 * x939;
-    let x949 = x421 * x885;
-    let x950 = x427 * x884;
-    let x951 = x891 * pr0;
-    let x952 = x425 * x888;
-    let x953 = x420 * x892;
-    let x954 = x419 * x893;
-    let x955 = u4 * (x946 - x947 - x948 - x951 - x952) + u11 * x881
-        - u5 * (x930 + x931 + x953 + x954) - u3 * (x944 - x945 + u4 * x427 + x949 + x950)
-        - x37 * x903;
-    let x956 = ij11 * x881;
-    let x957 = x303 + x956;
-    let x958 = ij22 * x955;
-    let x959 = x295 * x957;
-    let x960 = x881 * x924;
-    let x961 = x958 + x959 - x960;
-    let pr359 = ij22 * x879;
-    let x962 = ij31 * x910 + ij33 * x922 + x881 * pr359 - x879 * x957;
-    let x963 = x44 * x848;
-    let x964 = x2 * pr13;
-    let x965 = x3 * x353 + x964;
-    let x966 = x2 * pr16 + x3 * x357;
-    let x967 = x2 * pr43 - x3 * x361;
-    let x968 = x3 * x365 - x2 * x366;
-    let x969 = x15 * ir0;
-    let x970 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x969;
-    let x971 = x3 * ir0;
+    let x930 = x881 * pr213;
+    let x931 = x927 + x928 + x929 - x930;
+    let x932 = x37 * x609;
+    let x933 = u11 * pr3;
+    let x934 = x932 + x933;
+    let x935 = x37 * x615;
+    let x936 = u11 * pr33;
+    let x937 = x935 - x936;
+    let x938 = x32 * x937;
+    let x939 = x301 + x938;
+    let x940 = x31 * x937;
+    let x941 = x302 - x940;
+    let x942 = u5 * x423;
+    let x943 = x5 * x939;
+    let x944 = x4 * x941;
+    let x945 = x942 + x943 - x944;
+    let x946 = x3 * x934;
+    let x947 = x2 * x945;
+    let x948 = u5 * x427;
+    let x949 = x4 * x939;
+    let x950 = x5 * x941;
+    let x951 = x423 * x887;
+    let x952 = x429 * x886;
+    let x953 = x893 * pr0;
+    let x954 = x427 * x890;
+    let x955 = x422 * x894;
+    let x956 = x421 * x895;
+    let x957 = u4 * (x948 - x949 - x950 - x953 - x954) + u11 * x883
+        - u5 * (x932 + x933 + x955 + x956) - u3 * (x946 - x947 + u4 * x429 + x951 + x952)
+        - x37 * x905;
+    let x958 = ij11 * x883;
+    let x959 = x303 + x958;
+    let x960 = ij22 * x957;
+    let x961 = x295 * x959;
+    let x962 = x883 * x926;
+    let x963 = x960 + x961 - x962;
+    let pr359 = ij22 * x881;
+    let x964 = ij31 * x912 + ij33 * x924 + x883 * pr359 - x881 * x959;
+    let x965 = x44 * x850;
+    let x966 = x2 * pr13;
+    let x967 = x3 * x356 + x966;
+    let x968 = x2 * pr16 + x3 * x360;
+    let x969 = x2 * pr43 - x3 * x364;
+    let x970 = x3 * x368 - x2 * x369;
+    let x971 = x15 * ir0;
+    let x972 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x971;
+    let x973 = x3 * ir0;
     let pr140 = x6 * x15;
-    let x972 = pr140 * ir0;
+    let x974 = pr140 * ir0;
     let pr317 = x10 * x15;
-    let x973 = pr317 * ir0;
-    let x974 = u7 * x11;
-    let x975 = u7 * x15;
-    let x976 = x3 * x783;
-    let x977 = x511 * pr72;
-    let x978 = x976 + x977;
-    let x979 = d4_flexible_rider * pr125;
-    let x980 = d4_flexible_rider * pr58;
-    let x981 = l3 * x14;
-    let x982 = x90 + x981;
-    let x983 = x2 * pr36;
-    let x984 = x56 * pr113;
-    let x985 = x59 * pr113;
-    let x986 = x31 * pr146;
-    let x987 = x32 * pr146;
-    let x988 = x106 * pr24;
-    let x989 = x107 * pr24;
-    let x990 = x177 - x34 * x74;
-    let x991 = x64 + x988;
-    let x992 = x68 + x989;
-    let x993 = u3 * x14;
-    let x994 = ie11 * x10;
-    let x995 = ie31 * pr26;
-    let x996 = x994 - x995;
-    let x997 = ie31 * x10;
-    let x998 = ie33 * pr26;
-    let x999 = x997 - x998;
-    let x1000 = ih11 * pr58;
-    let x1001 = ij33 * x62;
-    let x1002 = ic33 * x187;
-    let x1003 = x199 + x1002;
-    let x1004 = x189 * x1003;
-    let x1005 = ic11 * x188;
-    let x1006 = x203 + x1005;
-    let x1007 = x187 * x201;
-    let x1008 = x188 * x1006;
-    let x1009 = x188 * x204;
-    let x1010 = x187 * x1003;
-    let x1011 = pr21 * pr29;
-    let x1012 = pr6 * pr21;
-    let x1013 = x187 * x244;
-    let x1014 = x838 - x41 * pr10;
-    let x1015 = x44 * x1014;
-    let x1016 = x56 * pr10 - u4 * x59;
-    let x1017 = x62 * x1016;
-    let x1018 = x14 * x222;
-    let x1019 = x10 * x223;
-    let x1020 = ie31 * x223.powi(2i32);
-    let x1021 = x224 * pr176;
+    let x975 = pr317 * ir0;
+    let x976 = u7 * x11;
+    let x977 = u7 * x15;
+    let x978 = x3 * x785;
+    let x979 = x513 * pr72;
+    let x980 = x978 + x979;
+    let x981 = d4_flexible_rider * pr125;
+    let x982 = d4_flexible_rider * pr58;
+    let x983 = l3 * x14;
+    let x984 = x90 + x983;
+    let x985 = x2 * pr36;
+    let x986 = x56 * pr113;
+    let x987 = x59 * pr113;
+    let x988 = x31 * pr146;
+    let x989 = x32 * pr146;
+    let x990 = x106 * pr24;
+    let x991 = x107 * pr24;
+    let x992 = x177 - x34 * x74;
+    let x993 = x64 + x990;
+    let x994 = x68 + x991;
+    let x995 = u3 * x14;
+    let x996 = ie11 * x10;
+    let x997 = ie31 * pr26;
+    let x998 = x996 - x997;
+    let x999 = ie31 * x10;
+    let x1000 = ie33 * pr26;
+    let x1001 = x999 - x1000;
+    let x1002 = ih11 * pr58;
+    let x1003 = ij33 * x62;
+    let x1004 = ic33 * x187;
+    let x1005 = x199 + x1004;
+    let x1006 = x189 * x1005;
+    let x1007 = ic11 * x188;
+    let x1008 = x203 + x1007;
+    let x1009 = x187 * x201;
+    let x1010 = x188 * x1008;
+    let x1011 = x188 * x204;
+    let x1012 = x187 * x1005;
+    let x1013 = pr21 * pr29;
+    let x1014 = pr6 * pr21;
+    let x1015 = x187 * x244;
+    let x1016 = x840 - x41 * pr10;
+    let x1017 = x44 * x1016;
+    let x1018 = x56 * pr10 - u4 * x59;
+    let x1019 = x62 * x1018;
+    let x1020 = x14 * x222;
+    let x1021 = x10 * x223;
+    let x1022 = ie31 * x223.powi(2i32);
+    let x1023 = x224 * pr176;
     let pr175 = ie11 * x223;
-    let x1022 = x224 * pr175;
-    let x1023 = x223 * pr272;
-    let x1024 = ie11 * x223.powi(2i32);
-    let x1025 = x222 * x244;
-    let x1026 = x10 * x268;
-    let x1027 = x1018 + x1026;
-    let x1028 = x1019 - x1026;
-    let x1029 = x222 * pr133;
-    let x1030 = x233 - x272;
-    let x1031 = u3 * x111;
-    let x1032 = u4 * x106;
-    let x1033 = u5 * x55;
-    let x1034 = x1031 + x1032 + x1033;
-    let x1035 = d5_flexible_rider * pr2;
-    let x1036 = ij33 * x111;
+    let x1024 = x224 * pr175;
+    let x1025 = x223 * pr272;
+    let x1026 = ie11 * x223.powi(2i32);
+    let x1027 = x222 * x244;
+    let x1028 = x10 * x268;
+    let x1029 = x1020 + x1028;
+    let x1030 = x1021 - x1028;
+    let x1031 = x222 * pr133;
+    let x1032 = x233 - x272;
+    let x1033 = u3 * x111;
+    let x1034 = u4 * x106;
+    let x1035 = u5 * x55;
+    let x1036 = x1033 + x1034 + x1035;
+    let x1037 = d5_flexible_rider * pr2;
+    let x1038 = ij33 * x111;
     let pr324 = fcl * x310;
-    let x1037 = pr82 * pr324;
-    let x1038 = fcl * x307 * pr71;
-    let x1039 = ie11 * pr54;
-    let x1040 = ie31 * x4;
-    let x1041 = ie31 * pr54;
-    let x1042 = ih11 * x44;
-    let x1043 = ih31 * x44;
-    let x1044 = ij33 * x59;
-    let x1045 = d5_flexible_rider * pr5;
-    let x1046 = ij33 * x106;
-    let x1047 = ij33 * x55;
-    let x1048 = ij31 * x38;
-    let x1049 = x111 * pr24;
-    let x1050 = 2.0 * pr167 + 2.0 * (x96 * pr10);
-    let x1051 = 2.0 * x125 - 2.0 * x136;
-    let x1052 = x4 * pr102;
-    let x1053 = x192 * pr34;
-    let x1054 = x192 * pr26;
-    let x1055 = x3 * x204;
-    let x1056 = x7 * x11;
-    let x1057 = pr140;
+    let x1039 = pr82 * pr324;
+    let x1040 = fcl * x307 * pr71;
+    let x1041 = ie11 * pr54;
+    let x1042 = ie31 * x4;
+    let x1043 = ie31 * pr54;
+    let x1044 = ih11 * x44;
+    let x1045 = ih31 * x44;
+    let x1046 = ij33 * x59;
+    let x1047 = d5_flexible_rider * pr5;
+    let x1048 = ij33 * x106;
+    let x1049 = ij33 * x55;
+    let x1050 = ij31 * x38;
+    let x1051 = x111 * pr24;
+    let x1052 = 2.0 * pr167 + 2.0 * (x96 * pr10);
+    let x1053 = 2.0 * x125 - 2.0 * x136;
+    let x1054 = x4 * pr102;
+    let x1055 = x192 * pr34;
+    let x1056 = x192 * pr26;
+    let x1057 = x3 * x204;
+    let x1058 = x7 * x11;
+    let x1059 = pr140;
     let pr313 = x7 * x15;
-    let x1058 = pr313;
-    let x1059 = x456 - x1058;
-    let x1060 = u5 * x1059;
-    let x1061 = x15 * x248;
-    let x1062 = x223 * x261;
-    let x1063 = x244 * pr28;
-    let x1064 = x224 * x257;
-    let x1065 = x11 * x248;
-    let x1066 = x222 * x261;
-    let x1067 = x15 * x244;
-    let x1068 = x223 * x257;
-    let x1069 = x59 * x63;
-    let x1070 = x189 * x213;
+    let x1060 = pr313;
+    let x1061 = x458 - x1060;
+    let x1062 = u5 * x1061;
+    let x1063 = x15 * x248;
+    let x1064 = x223 * x261;
+    let x1065 = x244 * pr28;
+    let x1066 = x224 * x257;
+    let x1067 = x11 * x248;
+    let x1068 = x222 * x261;
+    let x1069 = x15 * x244;
+    let x1070 = x223 * x257;
+    let x1071 = x59 * x63;
+    let x1072 = x189 * x213;
     let pr131 = ic22 * x189;
-    let x1071 = x5 * pr131;
-    let x1072 = x194 + x195 - 2.0 * pr10;
-    let x1073 = ic22 * x1072;
-    let x1074 = x5 * x201;
-    let x1075 = x188 * x210;
-    let x1076 = x187 * x213;
-    let x1077 = x4 * x204;
+    let x1073 = x5 * pr131;
+    let x1074 = x194 + x195 - 2.0 * pr10;
+    let x1075 = ic22 * x1074;
+    let x1076 = x5 * x201;
+    let x1077 = x188 * x210;
+    let x1078 = x187 * x213;
+    let x1079 = x4 * x204;
     let pr132 = id22 * x214;
-    let x1078 = x5 * pr132;
-    let x1079 = x223 * x267;
-    let x1080 = x248 * pr6;
-    let x1081 = u7 * pr29;
+    let x1080 = x5 * pr132;
+    let x1081 = x223 * x267;
+    let x1082 = x248 * pr6;
+    let x1083 = u7 * pr29;
     let pr314 = x7 * pr11;
-    let x1082 = pr314;
-    let x1083 = x5 * x244;
-    let x1084 = x224 * x264;
-    let x1085 = x248 * pr29;
-    let x1086 = x222 * x267;
-    let x1087 = x223 * x264;
-    let x1088 = x56.powi(2i32);
-    let x1089 = x56 * pr32;
-    let x1090 = ic22 * x188;
-    let x1091 = id22 * x188;
-    let x1092 = x7 * x10;
-    let x1093 = x6 * x14;
-    let x1094 = x1092 + x1093;
-    let x1095 = x6.powi(2i32);
-    let x1096 = x6 * pr133;
-    let x1097 = pr36;
-    let x1098 = x52 * x62;
-    let x1099 = ie33 * x223;
-    let x1100 = ie33 * x222;
-    let x1101 = if11 * x268;
-    let x1102 = pr273;
+    let x1084 = pr314;
+    let x1085 = x5 * x244;
+    let x1086 = x224 * x264;
+    let x1087 = x248 * pr29;
+    let x1088 = x222 * x267;
+    let x1089 = x223 * x264;
+    let x1090 = x56.powi(2i32);
+    let x1091 = x56 * pr32;
+    let x1092 = ic22 * x188;
+    let x1093 = id22 * x188;
+    let x1094 = x7 * x10;
+    let x1095 = x6 * x14;
+    let x1096 = x1094 + x1095;
+    let x1097 = x6.powi(2i32);
+    let x1098 = x6 * pr133;
+    let x1099 = pr36;
+    let x1100 = x52 * x62;
+    let x1101 = ie33 * x223;
+    let x1102 = ie33 * x222;
+    let x1103 = if11 * x268;
+    let x1104 = pr273;
     let pr269 = id22 * x192;
-    let x1103 = x2 * pr269;
-    let pr270 = id22 * x1072;
-    let x1104 = pr270;
-    let x1105 = mc * x93;
-    let x1106 = x44.powi(2i32) + x41.powi(2i32);
+    let x1105 = x2 * pr269;
+    let pr270 = id22 * x1074;
+    let x1106 = pr270;
+    let x1107 = x44.powi(2i32) + x41.powi(2i32);
     let pr183 = x2 * x96;
-    let x1107 = pr183;
-    let x1108 = rr * x2 - x1107;
-    let pr339 = l6 * x447;
-    let x1109 = pr339;
-    let x1110 = x77 - x573 - x1109;
-    let x1111 = l7 * x451;
-    let x1112 = d5_flexible_rider * x447;
-    let x1113 = x66 - x573 + x1111 - x1112;
-    let x1114 = x15.powi(2i32) * ir0;
-    let x1115 = lam_3 + lam_5;
-    let x1116 = lam_2 + lam_4;
+    let x1108 = pr183;
+    let x1109 = rr * x2 - x1108;
+    let pr339 = l6 * x449;
+    let x1110 = pr339;
+    let x1111 = x77 - x575 - x1110;
+    let x1112 = l7 * x453;
+    let x1113 = d5_flexible_rider * x449;
+    let x1114 = x66 - x575 + x1112 - x1113;
+    let x1115 = x15.powi(2i32) * ir0;
+    let x1116 = lam_3 + lam_5;
+    let x1117 = lam_2 + lam_4;
     let pr122 = u3.powi(2i32) * x3;
-    let x1117 = x1108 * pr122;
+    let x1118 = x1109 * pr122;
     let pr376 = x93 * pr88;
-    let x1118 = x96 * pr21 + 2.0 * pr376 - x3 * x477;
+    let x1119 = x96 * pr21 + 2.0 * pr376 - x3 * x479;
     let pr121 = u3.powi(2i32) * x2;
-    let x1119 = x1108 * pr121;
-    let x1120 = x474 - x1119;
-    let x1121 = x2 * (x473 - x475 + x1119) + x3 * (2.0 * x480 + x1117);
-    let x1122 = x25 + x121 + x122 - x520;
-    let x1123 = x1122 * pr122;
-    let x1124 = x531 - x1123;
-    let x1125 = x347 * pr21;
-    let x1126 = x23 * pr88;
-    let x1127 = l3 * x764 - l4 * (x4 * pr21 + x2 * pr11) + x486 * pr21 + pr13 * pr18
-        - x2 * x519 + x1125 + d3 * x764 + x15 * pr126 - x1126;
-    let x1128 = x1122 * pr121;
-    let x1129 = x504 + x1128;
-    let x1130 = x2 * (x500 + x503 - x505 - x1128) - x3 * (x532 + x533 + x1123);
-    let x1131 = x25 - x520;
-    let x1132 = x1131 * pr122;
-    let x1133 = x556 + x1132;
-    let x1134 = pr16 * pr18 + x1125 - x1126 + x357 * pr21 - x2 * x547
-        + d3 * (x762 - x763 + x975);
-    let x1135 = x1131 * pr121;
-    let x1136 = x542 - x1135;
-    let x1137 = x2 * (x539 + x541 - x543 - x1135) - x3 * (x141 - x555 + x1132);
-    let x1138 = l6 * x812;
-    let x1139 = x334 * pr21;
-    let x1140 = pr35 * pr169;
-    let pr329 = u9 * x449;
-    let x1141 = pr18 * pr43 + l5 * (x841 + x44 * pr21) + x1138 - x361 * pr21 + x2 * x570
-        - x1139 + l6 * pr329 - x1140;
-    let x1142 = x1110 * pr121;
-    let x1143 = x599 - x1142;
-    let x1144 = x1110 * pr122;
-    let x1145 = x596 + x1144;
-    let x1146 = x3 * (x153 + x595 - x1144) - x2 * (x598 - x600 + x601 + x602 + x1142);
-    let x1147 = d5_flexible_rider * x812;
-    let x1148 = u3
-        * (x1139 + x1140 + l7 * (x871 + x872 - x873) - l8 * (x911 + x912 + x913)
-            + x3 * x640 - x366 * pr18 - x2 * x653 - x449 * x656 - x447 * pr79
-            + u10 * (x63 * pr24 - l8 * x111) - x1147 - x453 * pr20)
-        - (x1138 + x83 * x812 - x1147) * pr40;
-    let x1149 = (x1109 - x1112 + x83 * x447) * pr40;
-    let x1150 = x1149 - u3 * x1113;
-    let x1151 = x1150 * pr10;
-    let x1152 = x735 + x1151;
-    let x1153 = x1150 * pr7;
-    let x1154 = x718 - x1153;
-    let x1155 = x2 * (x165 + x734 + x736 + x737 - x738 + x739 - x740 - x741 - x1151)
-        + x3 * (x164 + x719 + x720 + x721 + x722 - x723 + x724 - x1153);
-    let x1156 = x1109 + x2 * x317;
-    let x1157 = x25 + x121 - x2 * x340;
-    let pr349 = mh * x1156;
-    let pr353 = mj * x1113;
-    let pr261 = me * x1157;
-    let pr264 = mf * x1131;
-    let x1158 = x2 * pr62 + pr349 + x2 * pr70 - pr353 - pr261 - pr264;
-    let pr263 = mf * x966;
-    let pr348 = mh * x967;
-    let x1159 = x370 * pr15 + x965 * pr172 + x1 * pr263 + x968 * pr135 - x1 * pr348;
-    let pr173 = me * x345;
-    let x1160 = pr173;
+    let x1120 = x1109 * pr121;
+    let x1121 = x476 - x1120;
+    let x1122 = x2 * (x475 - x477 + x1120) + x3 * (2.0 * x482 + x1118);
+    let x1123 = x25 + x121 + x122 - x522;
+    let x1124 = x1123 * pr122;
+    let x1125 = x533 - x1124;
+    let x1126 = x350 * pr21;
+    let x1127 = x23 * pr88;
+    let x1128 = l3 * x766 - l4 * (x4 * pr21 + x2 * pr11) + x488 * pr21 + pr13 * pr18
+        - x2 * x521 + x1126 + d3 * x766 + x15 * pr126 - x1127;
+    let x1129 = x1123 * pr121;
+    let x1130 = x506 + x1129;
+    let x1131 = x2 * (x502 + x505 - x507 - x1129) - x3 * (x534 + x535 + x1124);
+    let x1132 = x25 - x522;
+    let x1133 = x1132 * pr122;
+    let x1134 = x558 + x1133;
+    let x1135 = pr16 * pr18 + x1126 - x1127 + x360 * pr21 - x2 * x549
+        + d3 * (x764 - x765 + x977);
+    let x1136 = x1132 * pr121;
+    let x1137 = x544 - x1136;
+    let x1138 = x2 * (x541 + x543 - x545 - x1136) - x3 * (x141 - x557 + x1133);
+    let x1139 = l6 * x814;
+    let x1140 = x337 * pr21;
+    let x1141 = pr35 * pr169;
+    let pr329 = u9 * x451;
+    let x1142 = pr18 * pr43 + l5 * (x843 + x44 * pr21) + x1139 - x364 * pr21 + x2 * x572
+        - x1140 + l6 * pr329 - x1141;
+    let x1143 = x1111 * pr121;
+    let x1144 = x601 - x1143;
+    let x1145 = x1111 * pr122;
+    let x1146 = x598 + x1145;
+    let x1147 = x3 * (x153 + x597 - x1145) - x2 * (x600 - x602 + x603 + x604 + x1143);
+    let x1148 = d5_flexible_rider * x814;
+    let x1149 = u3
+        * (x1140 + x1141 + l7 * (x873 + x874 - x875) - l8 * (x913 + x914 + x915)
+            + x3 * x642 - x369 * pr18 - x2 * x655 - x451 * x658 - x449 * pr79
+            + u10 * (x63 * pr24 - l8 * x111) - x1148 - x455 * pr20)
+        - (x1139 + x83 * x814 - x1148) * pr40;
+    let x1150 = (x1110 - x1113 + x83 * x449) * pr40;
+    let x1151 = x1150 - u3 * x1114;
+    let x1152 = x1151 * pr10;
+    let x1153 = x737 + x1152;
+    let x1154 = x1151 * pr7;
+    let x1155 = x720 - x1154;
+    let x1156 = x2 * (x165 + x736 + x738 + x739 - x740 + x741 - x742 - x743 - x1152)
+        + x3 * (x164 + x721 + x722 + x723 + x724 - x725 + x726 - x1154);
+    let x1157 = x1110 + x2 * x320;
+    let x1158 = x25 + x121 - x2 * x343;
+    let pr349 = mh * x1157;
+    let pr353 = mj * x1114;
+    let pr261 = me * x1158;
+    let pr264 = mf * x1132;
+    let x1159 = x2 * pr70 + x2 * pr62 + pr349 - pr353 - pr261 - pr264;
+    let pr263 = mf * x968;
+    let pr348 = mh * x969;
+    let x1160 = x373 * pr15 + x967 * pr172 + x1 * pr263 + x970 * pr135 - x1 * pr348;
+    let pr173 = me * x348;
+    let x1161 = pr173;
     let pr262 = mf * x143;
-    let x1161 = pr262;
-    let x1162 = x1105 + x1160 + x1161 - mj * x396 + mh * x383;
-    let x1163 = pr13 * pr41 + x3 * pr19;
+    let x1162 = pr262;
+    let x1163 = x313 + x1161 + x1162 - mj * x399 + mh * x386;
+    let x1164 = pr13 * pr41 + x3 * pr19;
     let pr321 = x15 * pr22;
-    let x1164 = x1163 * pr172 + x1 * pr321;
-    let x1165 = x3 * x168 - x2 * x409;
-    let pr386 = x449 * pr17;
-    let x1166 = x1 * pr386;
-    let x1167 = x1166 + x1165 * pr135;
-    let x1168 = x3 * x175 - x2 * x416;
-    let x1169 = x93 * pr7;
-    let x1170 = 2.0 * (u5 * x93) + x1169;
-    let x1171 = x478 + u4.powi(2i32) * x93 + x1170 * pr7;
+    let x1165 = x1164 * pr172 + x1 * pr321;
+    let x1166 = x3 * x168 - x2 * x411;
+    let pr386 = x451 * pr17;
+    let x1167 = x1 * pr386;
+    let x1168 = x1167 + x1166 * pr135;
+    let x1169 = x3 * x175 - x2 * x418;
+    let x1170 = x93 * pr7;
+    let x1171 = 2.0 * (u5 * x93) + x1170;
+    let x1172 = x480 + u4.powi(2i32) * x93 + x1171 * pr7;
     let pr157 = u3 * x96;
-    let x1172 = x475 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
-    let x1173 = 2.0 * (u4 * pr248) - x1170 * pr10;
-    let x1174 = x3 * x1171 - x2 * x1173;
-    let x1175 = x3 * x118;
-    let pr47 = x3 * x143;
-    let x1176 = pr47;
-    let x1177 = x127 - x517 - x518 - x528 - x529 + x530 - u3 * (x1175 + x1176);
-    let x1178 = x525 + x526 + u4.powi(2i32) * x515 - x1177 * pr7;
+    let x1173 = x477 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
+    let x1174 = 2.0 * (u4 * pr248) - x1171 * pr10;
+    let x1175 = x3 * x1172 - x2 * x1174;
+    let x1176 = x3 * x118;
+    let x1177 = x127 - x519 - x520 - x530 - x531 + x532 - u3 * (x314 + x1176);
+    let x1178 = x527 + x528 + u4.powi(2i32) * x517 - x1177 * pr7;
     let x1179 = x6 * pr11 + u7 * pr6;
     let x1180 = pr18 * pr29 - x3 * x1179;
     let x1181 = u4 * x23;
     let x1182 = u5 * (x26 - x27);
     let x1183 = d3 * x1180;
-    let x1184 = x503 - x505
+    let x1184 = x505 - x507
         - u3
             * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1180
-                + u3 * (x27 + x123 - x124 - x139) + x3 * (x491 - x492)
-                - x3 * (x1182 + u7 * pr52) + x1183 + x2 * (u4 * x515 + x1181));
-    let x1185 = u4 * (x126 - x489 - x491 + x492 + x494 - x495) - x1177 * pr10;
+                + u3 * (x27 + x123 - x124 - x139) + x3 * (x493 - x494)
+                - x3 * (x1182 + u7 * pr52) + x1183 + x2 * (u4 * x517 + x1181));
+    let x1185 = u4 * (x126 - x491 - x493 + x494 + x496 - x497) - x1177 * pr10;
     let x1186 = x2 * x1185 + x3 * x1178;
     let x1187 = x143 * pr7;
-    let x1188 = x134 - 2.0 * (pr16 * pr252) + x529 + x546 + x1187;
+    let x1188 = x134 - 2.0 * (pr16 * pr252) + x531 + x548 + x1187;
     let x1189 = u4.powi(2i32) * x143;
     let x1190 = x1188 * pr7;
-    let x1191 = x550 + x551 + x1189 + x1190;
+    let x1191 = x552 + x553 + x1189 + x1190;
     let pr158 = u3 * x140;
     let x1192 = u3
-        * (pr158 + x1183 + x3 * (x85 - x536) - x3 * (x86 + x1182)
+        * (pr158 + x1183 + x3 * (x85 - x538) - x3 * (x86 + x1182)
             + x2 * (u4 * x143 + x1181));
-    let x1193 = x541 - x543 - x1192;
-    let x1194 = x1188 * pr10 - u4 * (x85 - 2.0 * x86 + x495 - x536);
+    let x1193 = x543 - x545 - x1192;
+    let x1194 = x1188 * pr10 - u4 * (x85 - 2.0 * x86 + x497 - x538);
     let x1195 = x3 * x1191 + x2 * x1194;
-    let x1196 = x3 * x585 - pr4 * pr18;
+    let x1196 = x3 * x587 - pr4 * pr18;
     let x1197 = l6 * x1196;
-    let x1198 = x46 + x78 + x360;
+    let x1198 = x46 + x78 + x363;
     let x1199 = u3
-        * (l5 * (x41 * pr18 + x44 * pr46) + x1197 + u3 * x1198 + x3 * (x588 + x589)
-            - x2 * (x979 + u4 * x314) + x3 * (x590 + x591));
-    let x1200 = x600 - x601 - x602 - x1199;
-    let x1201 = x3 * (x75 - x313);
+        * (l5 * (x41 * pr18 + x44 * pr46) + x1197 + u3 * x1198 + x3 * (x590 + x591)
+            - x2 * (x981 + u4 * x317) + x3 * (x592 + x593));
+    let x1200 = x602 - x603 - x604 - x1199;
+    let x1201 = x3 * (x75 - x316);
     let pr80 = l6 * pr5;
-    let x1202 = x568 - x569 + x581 - x582 - x594 - u3 * (x980 - x1201) + u9 * pr80;
-    let x1203 = u4 * (x586 + x587 + x588 + x589 + x590 + x591) - x1202 * pr10;
-    let x1204 = u4.powi(2i32) * x314;
+    let x1202 = x570 - x571 + x583 - x584 - x596 - u3 * (x982 - x1201) + u9 * pr80;
+    let x1203 = u4 * (x588 + x589 + x590 + x591 + x592 + x593) - x1202 * pr10;
+    let x1204 = u4.powi(2i32) * x317;
     let x1205 = x1202 * pr7;
-    let x1206 = x577 + x578 - x579 - x1204 + x1205;
+    let x1206 = x579 + x580 - x581 - x1204 + x1205;
     let x1207 = x2 * x1203 - x3 * x1206;
-    let x1208 = x46 + x68 + x312 + x364;
-    let x1209 = x637 * pr40;
-    let x1210 = u4 * x325;
-    let x1211 = x636 * pr100;
+    let x1208 = x46 + x68 + x312 + x367;
+    let x1209 = x639 * pr40;
+    let x1210 = u4 * x328;
+    let x1211 = x638 * pr100;
     let x1212 = d5_flexible_rider * x1196;
     let x1213 = (x1197 + x83 * x1196 - x1212) * pr40;
     let x1214 = u3
-        * (l7 * (x323 * pr18 - x3 * x700) + l8 * (x56 * pr18 + x3 * x704) + u3 * x1208
-            - x1209 + x3 * (x707 + x708) - x3 * (x709 - x710) + x3 * pr332 + x1212
-            - x2 * (x979 + x1210 - x1211) + x3 * (x590 + x715));
-    let x1215 = x165 + x736 + x737 - x738 + x739 - x740 - x741 + x1213 + x1214;
-    let x1216 = x3 * (x64 + x324);
+        * (l7 * (x326 * pr18 - x3 * x702) + l8 * (x56 * pr18 + x3 * x706) + u3 * x1208
+            - x1209 + x3 * (x709 + x710) - x3 * (x711 - x712) + x3 * pr332 + x1212
+            - x2 * (x981 + x1210 - x1211) + x3 * (x592 + x717));
+    let x1215 = x165 + x738 + x739 - x740 + x741 - x742 - x743 + x1213 + x1214;
+    let x1216 = x3 * (x64 + x327);
     let x1217 = x3 * (x45 + x311);
-    let x1218 = (x1201 - x3 * (x75 + x635) + x3 * pr338) * pr40;
-    let x1219 = x696 * pr40
+    let x1218 = (x1201 - x3 * (x75 + x637) + x3 * pr338) * pr40;
+    let x1219 = x698 * pr40
         + u3
-            * (x594 - x651 + x652 - x690 - x691 + x692 - x693 + x694 + x695 - x717
+            * (x596 - x653 + x654 - x692 - x693 + x694 - x695 + x696 + x697 - x719
                 - x1218 - u3 * (x1216 - x1217));
     let x1220 = u4
-        * (x590 - x705 + x706 + x707 + x708 - x709 + x710 + x711 + x713 + x715)
-        + x714 * pr100 + x2 * x1219;
+        * (x592 - x707 + x708 + x709 + x710 - x711 + x712 + x713 + x715 + x717)
+        + x716 * pr100 + x2 * x1219;
     let x1221 = u4 * (x1210 - x1211);
     let x1222 = x3 * x1219;
-    let x1223 = x158 + x683 + x684 - x685 - x686 - x687 - x688 - x1221 - x1222;
+    let x1223 = x158 + x685 + x686 - x687 - x688 - x689 - x690 - x1221 - x1222;
     let x1224 = x2 * x1220 - x3 * x1223;
-    let x1225 = x115 + x145 + x433 + mh * (x1 * x1198 - x314 * pr14)
-        + mj * (x1 * x1208 - x325 * pr14);
-    let pr347 = mh * x314;
-    let pr350 = mj * x325;
-    let x1226 = x1105 + x1160 + x1161 - pr347 - pr350;
-    let x1227 = mc * (x103 + x96 * pr15) + mf * (x430 + x140 * pr15)
-        + me * (x429 + x372 * pr15) - mj * (x0 * x396 - x393 * pr15)
-        + mh * (x380 * pr15 + x0 * x383);
+    let x1225 = x115 + x145 + x435 + mh * (x1 * x1198 - x317 * pr14)
+        + mj * (x1 * x1208 - x328 * pr14);
+    let pr347 = mh * x317;
+    let pr350 = mj * x328;
+    let x1226 = x313 + x1161 + x1162 - pr347 - pr350;
+    let x1227 = mc * (x103 + x96 * pr15) + mf * (x432 + x140 * pr15)
+        + me * (x431 + x375 * pr15) - mj * (x0 * x399 - x396 * pr15)
+        + mh * (x383 * pr15 + x0 * x386);
     let pr104 = mf * pr16;
     let x1228 = x100 * pr104;
     let pr49 = x4 * x129;
     let pr50 = x5 * x129;
     let pr260 = me * x7;
     let x1229 = (pr15 * pr49 + x0 * pr50) * pr260 + x1228;
-    let x1230 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x409 + x406 * pr15);
-    let x1231 = x0 * x416 - x414 * pr15;
-    let x1232 = x0 * x425 + x421 * pr15;
-    let x1233 = x1081 - x1082;
-    let x1234 = x1052 + l3 * x1233 + u3 * x982 - pr11 * pr13 + d3 * x1233;
-    let x1235 = x532 + u5.powi(2i32) * pr13;
-    let x1236 = u4 * (2.0 * x497 + pr13 * pr57) + x5 * x1235 - x1234 * pr7
+    let x1230 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x411 + x408 * pr15);
+    let x1231 = x0 * x418 - x416 * pr15;
+    let x1232 = x0 * x427 + x423 * pr15;
+    let x1233 = x1083 - x1084;
+    let x1234 = x1054 + l3 * x1233 + u3 * x984 - pr11 * pr13 + d3 * x1233;
+    let x1235 = x534 + u5.powi(2i32) * pr13;
+    let x1236 = u4 * (2.0 * x499 + pr13 * pr57) + x5 * x1235 - x1234 * pr7
         - 2.0 * (pr12 * pr102);
     let pr110 = x5 * pr13;
     let x1237 = u3
-        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x978 + l3 * x978 + pr46 * pr52
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x980 + l3 * x980 + pr46 * pr52
             + x10 * pr126) + x4 * x1235 + 2.0 * (pr11 * pr102);
     let x1238 = u7 * pr54;
-    let x1239 = x782 + x1238;
-    let x1240 = x501
+    let x1239 = x784 + x1238;
+    let x1240 = x503
         + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1239 + d3 * x1239 + u5 * pr52)
         + x1234 * pr10;
     let x1241 = x3 * x1236 - x2 * x1240;
-    let x1242 = x993 + 2.0 * x1081 - 2.0 * x1082;
+    let x1242 = x995 + 2.0 * x1083 - 2.0 * x1084;
     let x1243 = d3
-        * (x7 * (x5 * (x484 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x486 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr311));
     let pr258 = d3 * x1242;
     let x1244 = pr7 * pr258;
@@ -5973,145 +5974,145 @@ pub fn dynamics_jacobian(
     let x1246 = pr46;
     let x1247 = u7 * x10;
     let x1248 = d3
-        * (u3 * (x976 + x977 + (u3 + x1246) * pr6 + x1247) + u5 * (x782 + 2.0 * x1238)
+        * (u3 * (x978 + x979 + (u3 + x1246) * pr6 + x1247) + u5 * (x784 + 2.0 * x1238)
             + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
-    let x1249 = d3 * (u4 * (2.0 * x782 + x6 * x554) + pr253);
+    let x1249 = d3 * (u4 * (2.0 * x784 + x6 * x556) + pr253);
     let x1250 = pr10 * pr258;
     let x1251 = x1249 + x1250;
     let x1252 = x3 * x1245 - x2 * x1251;
-    let x1253 = x435 - me * (x133 - x0 * x982);
+    let x1253 = x437 - me * (x133 - x0 * x984);
     let pr130 = me * pr13;
     let x1254 = x1228 + x100 * pr130;
-    let x1255 = x964 + pr19 * pr34;
+    let x1255 = x966 + pr19 * pr34;
     let pr278 = x0 * x4;
     let x1256 = me * (pr19 * pr278 - x1 * x1255) + (x0 * pr29 - x1 * x10) * pr22;
-    let pr241 = u4 * x449;
+    let pr241 = u4 * x451;
     let x1257 = pr241;
-    let x1258 = x3 * x851;
-    let x1259 = x983 + x1257 + x1258;
+    let x1258 = x3 * x853;
+    let x1259 = x985 + x1257 + x1258;
     let x1260 = 2.0 * (x31 * pr42) + x32 * pr61;
     let x1261 = 2.0 * (x32 * pr42) - x31 * pr61;
-    let x1262 = u9 * x316;
+    let x1262 = u9 * x319;
     let pr120 = u3 * pr2;
     let pr340 = l6 * x1260;
     let pr341 = l6 * x1261;
     let x1263 = u3
-        * (l6 * pr241 + pr46 * pr60 + l6 * (x983 + x1257 + x1258 + x1262 + pr120))
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x985 + x1257 + x1258 + x1262 + pr120))
         + pr12 * pr340 + pr11 * pr341 + u9.powi(2i32) * pr60;
-    let x1264 = u3 * x403;
-    let x1265 = u5 * pr80 + l6 * (x853 - 2.0 * x854 - x1264);
+    let x1264 = u3 * x405;
+    let x1265 = u5 * pr80 + l6 * (x855 - 2.0 * x856 - x1264);
     let x1266 = u4 * x33;
     let x1267 = u9.powi(2i32) * pr114
-        + u4 * (u5 * pr60 + l6 * (x849 + 2.0 * x850 + x1266)) - x1265 * pr10;
+        + u4 * (u5 * pr60 + l6 * (x851 + 2.0 * x852 + x1266)) - x1265 * pr10;
     let x1268 = u4 * pr5;
-    let x1269 = l6 * (u4 * (2.0 * x1097 + x1268) + u9.powi(2i32) * pr5) + x1265 * pr7
+    let x1269 = l6 * (u4 * (2.0 * x1099 + x1268) + u9.powi(2i32) * pr5) + x1265 * pr7
         + pr11 * pr340 - pr12 * pr341;
     let x1270 = x2 * x1267 - x3 * x1269;
     let pr51 = x44 * pr3;
-    let x1271 = x610 * pr74 + x610 * pr77 + u5 * pr51;
+    let x1271 = x612 * pr74 + x612 * pr77 + u5 * pr51;
     let x1272 = x3 * pr33;
     let pr86 = x41 * pr3;
     let x1273 = x2 * pr86;
     let x1274 = x1272 - x1273;
-    let x1275 = x613 * pr77 + x613 * pr74 - u5 * x106;
-    let x1276 = l7 * (x2 * x616 + x3 * x1271 - u4 * x1274);
-    let x1277 = l8 * (u4 * x111 + x2 * x607 + x3 * x1275);
+    let x1275 = x615 * pr77 + x615 * pr74 - u5 * x106;
+    let x1276 = l7 * (x2 * x618 + x3 * x1271 - u4 * x1274);
+    let x1277 = l8 * (u4 * x111 + x2 * x609 + x3 * x1275);
     let x1278 = l7 * pr51;
     let x1279 = x160 + x1278;
-    let x1280 = x160 - x1035 + x1278;
+    let x1280 = x160 - x1037 + x1278;
     let x1281 = l7 * pr86;
     let x1282 = x174 - x1281;
-    let x1283 = x174 + x1045 - x1281;
+    let x1283 = x174 + x1047 - x1281;
     let x1284 = x84 + x170 + x171;
     let x1285 = x31 * x180;
-    let x1286 = x986 + x1285;
-    let x1287 = x669 + x987;
+    let x1286 = x988 + x1285;
+    let x1287 = x671 + x989;
     let x1288 = x1286 * pr11;
     let x1289 = x1287 * pr12;
     let x1290 = u10 * (x65 - x108 * pr24);
     let pr45 = x41 * pr0;
     let x1291 = x2 * pr23 + x3 * pr45;
     let x1292 = d5_flexible_rider * x1259;
-    let x1293 = x31 * x728;
+    let x1293 = x31 * x730;
     let x1294 = x172 * pr198;
-    let x1295 = x732 + x733;
-    let x1296 = u5 * x1287 - x1293 + x31 * x730 + x1294 + x31 * x1295;
-    let x1297 = x32 * x728;
+    let x1295 = x734 + x735;
+    let x1296 = u5 * x1287 - x1293 + x31 * x732 + x1294 + x31 * x1295;
+    let x1297 = x32 * x730;
     let x1298 = x172 * pr199;
-    let x1299 = u5 * x1286 + x1297 - x32 * x730 - x1298 - x32 * x1295;
+    let x1299 = u5 * x1286 + x1297 - x32 * x732 - x1298 - x32 * x1295;
     let x1300 = x1291 * pr20;
     let x1301 = x106 * pr96;
-    let x1302 = x672 * pr93;
+    let x1302 = x674 * pr93;
     let x1303 = pr51 * pr63;
-    let x1304 = x984 + (l6 * x1259 - x1292 + x83 * x1259) * pr40 + x1296 * pr12
-        - x675 * pr92 + x1301 - x1299 * pr11 - x1302 + x1303
+    let x1304 = x986 + (l6 * x1259 - x1292 + x83 * x1259) * pr40 + x1296 * pr12
+        - x677 * pr92 + x1301 - x1299 * pr11 - x1302 + x1303
         - u3
             * (x1276 - x1277 + u3 * x1280 - x1283 * pr18 - x1284 * pr21
-                + x3 * (x1288 - x1289) - x316 * x656 + x403 * pr79 - x1290 - x1292
+                + x3 * (x1288 - x1289) - x319 * x658 + x405 * pr79 - x1290 - x1292
                 - x1300);
     let x1305 = l8 * x1275;
     let x1306 = l7 * x1271;
     let x1307 = pr5 * pr79;
-    let x1308 = u10 * x992;
-    let x1309 = d5_flexible_rider * x851;
+    let x1308 = u10 * x994;
+    let x1309 = d5_flexible_rider * x853;
     let x1310 = u5 * pr86;
-    let x1311 = x610 * pr75;
-    let x1312 = x610 * pr76;
+    let x1311 = x612 * pr75;
+    let x1312 = x612 * pr76;
     let x1313 = u5 * x107;
-    let x1314 = x613 * pr76;
-    let x1315 = x613 * pr75;
+    let x1314 = x615 * pr76;
+    let x1315 = x615 * pr75;
     let x1316 = l7 * (x1310 - x1311 + x1312);
     let x1317 = l8 * (x1313 + x1314 - x1315);
     let x1318 = x2 * pr33 + x3 * pr86;
     let x1319 = l7 * x1318;
     let x1320 = x162 + x1319;
-    let x1321 = d5_flexible_rider * x403;
-    let x1322 = pr202 - x1321 + x83 * x403;
+    let x1321 = d5_flexible_rider * x405;
+    let x1322 = pr202 - x1321 + x83 * x405;
     let x1323 = x1322 * pr40;
     let x1324 = pr2 * pr79;
-    let x1325 = u10 * x991;
-    let x1326 = d5_flexible_rider * x855;
+    let x1325 = u10 * x993;
+    let x1326 = d5_flexible_rider * x857;
     let pr30 = x44 * pr0;
     let x1327 = pr20 * pr30;
-    let x1328 = (l6 * x855 - x1326 + x83 * x855) * pr40
+    let x1328 = (l6 * x857 - x1326 + x83 * x857) * pr40
         - u3
             * (x1316 - x1317 + u3 * (x162 + x1319 + x1321) + x1323 - x1286 * pr12
-                - x1287 * pr11 + x1324 + x656 * pr4 - x1325 - x1326 + x1327);
+                - x1287 * pr11 + x1324 + x658 * pr4 - x1325 - x1326 + x1327);
     let x1329 = pr20 * pr45;
-    let x1330 = x672 * pr36;
+    let x1330 = x674 * pr36;
     let x1331 = x55 * pr96;
     let x1332 = pr33 * pr63;
     let x1333 = x176
         + u4
-            * (u4 * x1284 - x1288 + x1289 + x1305 - x1306 + x1307 + x656 * pr9 + x1308
+            * (u4 * x1284 - x1288 + x1289 + x1305 - x1306 + x1307 + x658 * pr9 + x1308
                 + x1309 + x1329) + x1330 - x1331
-        + (l6 * x851 - x1309 + x83 * x851) * pr100 - x2 * x1328 - x675 * pr42 - x1332;
-    let x1334 = l7 * x616;
+        + (l6 * x853 - x1309 + x83 * x853) * pr100 - x2 * x1328 - x677 * pr42 - x1332;
+    let x1334 = l7 * x618;
     let x1335 = pr207;
     let x1336 = u10 * x180;
     let x1337 = pr20 * pr23;
-    let x1338 = x672 * pr95;
+    let x1338 = x674 * pr95;
     let x1339 = x107 * pr96;
     let x1340 = pr63 * pr86;
-    let x1341 = x985 - x3 * x1328 - x1296 * pr11 + x1338 + x1339 - x1299 * pr12
-        + x675 * pr94 - x1340
-        + u4 * (x663 - x664 - u4 * x1283 + x1334 - x1335 - x1336 - pr201 - x1337);
+    let x1341 = x987 - x3 * x1328 - x1296 * pr11 + x1338 + x1339 - x1299 * pr12
+        + x677 * pr94 - x1340
+        + u4 * (x665 - x666 - u4 * x1283 + x1334 - x1335 - x1336 - pr201 - x1337);
     let x1342 = x2 * x1333 + x3 * x1341;
     let x1343 = x162 + x1319 + x1321 + bfr01 * x1322;
-    let x1344 = x437 - mj * (x1 * x1280 + x0 * x1343);
+    let x1344 = x439 - mj * (x1 * x1280 + x0 * x1343);
     let x1345 = x2 * x1283 + x3 * x1284;
-    let x1346 = x1166 + x1345 * pr135;
-    let x1347 = x366 * pr74 + x366 * pr77;
-    let x1348 = x366 * pr75 - x366 * pr76;
+    let x1346 = x1167 + x1345 * pr135;
+    let x1347 = x369 * pr74 + x369 * pr77;
+    let x1348 = x369 * pr75 - x369 * pr76;
     let x1349 = mh * (x0 * pr80 + pr15 * pr60) + mj * (x0 * x1347 + x1348 * pr15);
     let x1350 = x71 * pr2;
     let x1351 = x1350 + x157 * pr4;
     let x1352 = x71 * pr5;
     let x1353 = x1352 + x157 * pr9;
     let x1354 = x2 * x178 - x3 * x1353;
-    let x1355 = (x1 * x316 - x0 * pr4) * pr17 - mj * (x0 * x1351 + x1 * x1354);
-    let x1356 = x64 + x988 - pr4 * pr44;
-    let x1357 = x68 + x989 + pr9 * pr44;
+    let x1355 = (x1 * x319 - x0 * pr4) * pr17 - mj * (x0 * x1351 + x1 * x1354);
+    let x1356 = x64 + x990 - pr4 * pr44;
+    let x1357 = x68 + x991 + pr9 * pr44;
     let x1358 = x2 * x181 + x3 * x1357;
     let x1359 = x1 * x1358 + x0 * x1356;
     let x1360 = x1 * x1291 - x0 * pr30;
@@ -6125,11 +6126,11 @@ pub fn dynamics_jacobian(
     let x1365 = x1293 - x1294 - x1364 * pr325 - x32 * pr249 - x31 * pr222;
     let pr326 = u9 * x32;
     let x1366 = x1297 - x1298 - x1364 * pr326 + x31 * pr249 - x32 * pr222;
-    let x1367 = u9 * x74 - x156 + 2.0 * x673 + x674;
-    let x1368 = x984 + x1301 - x1302 + x1303
+    let x1367 = u9 * x74 - x156 + 2.0 * x675 + x676;
+    let x1368 = x986 + x1301 - x1302 + x1303
         - u3
             * (x1276 - x1277 - x1290 - x1300 - u4 * x1362 + x1363 * pr46
-                + u9 * (x71 * x403 - x74 * x316) + u3 * x1279) - x1365 * pr12
+                + u9 * (x71 * x405 - x74 * x319) + u3 * x1279) - x1365 * pr12
         - x1366 * pr11 + x1367 * pr92;
     let x1369 = x1352 + x74 * pr9;
     let x1370 = x180 * pr74 + x180 * pr77;
@@ -6138,108 +6139,108 @@ pub fn dynamics_jacobian(
     let x1373 = x176 + x1330 - x1331 - x1332
         + u4 * (u4 * x172 + x1305 - x1306 + x1308 + x1329 - u5 * x1363 + u9 * x1369)
         + x1372 * pr10 + x1367 * pr42;
-    let x1374 = x985 + x1338 + x1339 - x1340
-        + u4 * (x1334 - x1335 - x1336 - x1337 + u9 * x990 - u4 * x1282) + x1372 * pr7
+    let x1374 = x987 + x1338 + x1339 - x1340
+        + u4 * (x1334 - x1335 - x1336 - x1337 + u9 * x992 - u4 * x1282) + x1372 * pr7
         + x1365 * pr11 - x1366 * pr12 - x1367 * pr94;
     let x1375 = x2 * x1373 + x3 * x1374;
     let x1376 = x1 * x1279 + x0 * x1320;
     let x1377 = x0 * x1370 - x1363 * pr15;
-    let x1378 = x2 * x990 - x3 * x1369;
+    let x1378 = x2 * x992 - x3 * x1369;
     let x1379 = x0 * x1371 + x1 * x1378;
-    let x1380 = x2 * x180 + x3 * x992;
-    let x1381 = x0 * x991 + x1 * x1380;
-    let x1382 = u4 * x453;
-    let x1383 = x2 * x932;
-    let x1384 = x3 * x943;
+    let x1380 = x2 * x180 + x3 * x994;
+    let x1381 = x0 * x993 + x1 * x1380;
+    let x1382 = u4 * x455;
+    let x1383 = x2 * x934;
+    let x1384 = x3 * x945;
     let pr205 = l7 * pr0;
-    let x1385 = pr205 * pr325 + x322 * pr20
-        - l7 * (x302 - x938 - u5 * x420 - pr0 * pr198);
-    let x1386 = pr205 * pr326 + l7 * (x301 + x936 + pr0 * pr199 + u5 * x419)
-        - x321 * pr20;
+    let x1385 = pr205 * pr325 + x325 * pr20
+        - l7 * (x302 - x940 - u5 * x422 - pr0 * pr198);
+    let x1386 = pr205 * pr326 + l7 * (x301 + x938 + pr0 * pr199 + u5 * x421)
+        - x324 * pr20;
     let pr112 = u10 * x37;
-    let pr388 = x874 * pr8;
+    let pr388 = x876 * pr8;
     let x1387 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr388 + x38 * pr366;
     let x1388 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr388 - x38 * pr365;
     let x1389 = x62 * pr112;
     let pr334 = u10.powi(2i32) * pr8;
-    let pr115 = l7 * x453;
-    let pr56 = l7 * x421;
+    let pr115 = l7 * x455;
+    let pr56 = l7 * x423;
     let pr200 = u10 * x38;
-    let pr387 = x676 * pr200;
+    let pr387 = x678 * pr200;
     let x1390 = x106 * pr334
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x403 + x35 * x316) * pr8
-                + l7 * (x1382 + x1383 + x1384 + x1389 + u3 * x421) - x331 * pr20)
-        - x1385 * pr12 - x1386 * pr11 + x56 * pr387 + x421 * pr63 - x1387 * pr92
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x405 + x35 * x319) * pr8
+                + l7 * (x1382 + x1383 + x1384 + x1389 + u3 * x423) - x334 * pr20)
+        - x1385 * pr12 - x1386 * pr11 + x56 * pr387 + x423 * pr63 - x1387 * pr92
         - x1388 * pr93;
     let x1391 = x35 * pr9 - x36 * pr5;
     let x1392 = x35 * pr4 - x36 * pr2;
-    let x1393 = x323 * pr20;
-    let pr64 = l7 * x425;
+    let x1393 = x326 * pr20;
+    let pr64 = l7 * x427;
     let pr66 = x1392 * pr8;
-    let pr160 = u3 * x427;
-    let x1394 = u5 * pr64 - u9 * pr66 + l7 * (x946 - x947 - x948 + x56 * pr112 + pr160)
+    let pr160 = u3 * x429;
+    let x1394 = u5 * pr64 - u9 * pr66 + l7 * (x948 - x949 - x950 + x56 * pr112 + pr160)
         + x1393;
-    let x1395 = x328 * pr20;
+    let x1395 = x331 * pr20;
     let pr65 = x1391 * pr8;
     let pr242 = u4 * pr0;
     let x1396 = u10.powi(2i32) * pr205
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x940 + x941 - x942 + pr242 + x59 * pr112)
-                + x1395) - x1394 * pr10 - x1388 * pr36 + x1387 * pr42 - u10 * x676 * pr33
+            * (u5 * pr56 + u9 * pr65 + l7 * (x942 + x943 - x944 + pr242 + x59 * pr112)
+                + x1395) - x1394 * pr10 - x1388 * pr36 + x1387 * pr42 - u10 * x678 * pr33
         - pr0 * pr63;
-    let x1397 = u4 * x425;
+    let x1397 = u4 * x427;
     let x1398 = pr3 * pr20;
     let pr87 = x52 * pr8;
     let pr333 = u10 * pr23;
     let x1399 = x107 * pr334
-        + u4 * (u9 * pr87 + l7 * (x930 + x931 + pr333 + x1397) - x1398) + x1394 * pr7
+        + u4 * (u9 * pr87 + l7 * (x932 + x933 + pr333 + x1397) - x1398) + x1394 * pr7
         + x1385 * pr11 - x1386 * pr12 + x1387 * pr94 + x1388 * pr95 + x59 * pr387
-        - x425 * pr63;
+        - x427 * pr63;
     let x1400 = x2 * x1396 - x3 * x1399;
     let x1401 = x0 * pr64 + pr15 * pr56;
     let x1402 = x2 * pr87 + x3 * pr65;
     let x1403 = x1 * x1402 - x0 * pr66;
-    let x1404 = x0 * x323 - x1 * x331;
-    let x1405 = x370 * pr14 + x965 * pr171 + x0 * pr263 + x968 * pr134 - x0 * pr348;
-    let x1406 = x1163 * pr171 + x0 * pr321;
+    let x1404 = x0 * x326 - x1 * x334;
+    let x1405 = x373 * pr14 + x967 * pr171 + x0 * pr263 + x970 * pr134 - x0 * pr348;
+    let x1406 = x1164 * pr171 + x0 * pr321;
     let x1407 = x0 * pr386;
-    let x1408 = x1407 + x1165 * pr134;
-    let x1409 = x114 + x144 + x397 + mh * (x0 * x1198 + x314 * pr15)
-        + mj * (x0 * x1208 + x325 * pr15);
-    let x1410 = mc * (x102 - x96 * pr14) + mf * (x350 - x140 * pr14)
-        + me * (x346 - x372 * pr14) - mh * (x380 * pr14 - x1 * x383)
-        - mj * (x1 * x396 + x393 * pr14);
+    let x1408 = x1407 + x1166 * pr134;
+    let x1409 = x114 + x144 + x400 + mh * (x0 * x1198 + x317 * pr15)
+        + mj * (x0 * x1208 + x328 * pr15);
+    let x1410 = mc * (x102 - x96 * pr14) + mf * (x353 - x140 * pr14)
+        + me * (x349 - x375 * pr14) - mh * (x383 * pr14 - x1 * x386)
+        - mj * (x1 * x399 + x396 * pr14);
     let x1411 = x101 * pr104;
     let x1412 = (x1 * pr50 - pr14 * pr49) * pr260 + x1411;
-    let x1413 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x409 - x406 * pr14);
-    let x1414 = x414 * pr14 + x1 * x416;
-    let x1415 = x1 * x425 - x421 * pr14;
-    let x1416 = x400 + me * (x132 + x1 * x982);
+    let x1413 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x411 - x408 * pr14);
+    let x1414 = x416 * pr14 + x1 * x418;
+    let x1415 = x1 * x427 - x423 * pr14;
+    let x1416 = x402 + me * (x132 + x1 * x984);
     let x1417 = x1411 + x101 * pr130;
     let x1418 = me * (pr19 * pr284 + x0 * x1255) + (x1 * pr29 + x0 * x10) * pr22;
-    let x1419 = x411 + mj * (x1 * x1343 - x0 * x1280);
+    let x1419 = x413 + mj * (x1 * x1343 - x0 * x1280);
     let x1420 = x1407 + x1345 * pr134;
     let x1421 = mh * (x1 * pr80 - pr14 * pr60) + mj * (x1 * x1347 - x1348 * pr14);
-    let x1422 = (x0 * x316 + x1 * pr4) * pr17 - mj * (x0 * x1354 - x1 * x1351);
+    let x1422 = (x0 * x319 + x1 * pr4) * pr17 - mj * (x0 * x1354 - x1 * x1351);
     let x1423 = x0 * x1358 - x1 * x1356;
     let x1424 = x1 * pr30 + x0 * x1291;
     let x1425 = x1424 * pr39;
     let x1426 = x1 * x1320 - x0 * x1279;
     let x1427 = x1 * x1370 + x1363 * pr14;
     let x1428 = x0 * x1378 - x1 * x1371;
-    let x1429 = x1 * x991 - x0 * x1380;
+    let x1429 = x1 * x993 - x0 * x1380;
     let x1430 = x1 * pr64 - pr14 * pr56;
     let x1431 = x1 * pr66 + x0 * x1402;
-    let x1432 = x0 * x331 + x1 * x323;
-    let x1433 = x93 * x482;
-    let x1434 = x93 * (x481 + x1117);
-    let x1435 = x345 * x1124;
-    let x1436 = x345 * x534;
-    let x1437 = x143 * x557;
-    let x1438 = x143 * x1133;
-    let x1439 = x314 * x597;
-    let x1440 = x325 * x725;
+    let x1432 = x0 * x334 + x1 * x326;
+    let x1433 = x93 * x484;
+    let x1434 = x93 * (x483 + x1118);
+    let x1435 = x348 * x1125;
+    let x1436 = x348 * x536;
+    let x1437 = x143 * x559;
+    let x1438 = x143 * x1134;
+    let x1439 = x317 * x599;
+    let x1440 = x328 * x727;
     let x1441 = x2 * x196;
     let x1442 = u3 - x3 * x189 - x1441;
     let x1443 = x192 * pr41;
@@ -6253,13 +6254,13 @@ pub fn dynamics_jacobian(
     let pr223 = u3 * ic31;
     let x1450 = x1446 * pr223;
     let pr380 = x189 * pr7;
-    let x1451 = x442 * pr380;
+    let x1451 = x444 * pr380;
     let x1452 = ic22 * x192;
     let x1453 = x4 * x201;
     let x1454 = x5 * x204;
     let x1455 = x1452 + x1453 + x1454;
-    let x1456 = x188 * x445 * pr7;
-    let x1457 = x187 * x442 * pr7;
+    let x1456 = x188 * x447 * pr7;
+    let x1457 = x187 * x444 * pr7;
     let pr292 = x2 * x187;
     let x1458 = pr292;
     let x1459 = u3 - x3 * x214 - x1441;
@@ -6279,62 +6280,62 @@ pub fn dynamics_jacobian(
     let pr391 = x1466 * pr37;
     let x1471 = x10 * pr391;
     let pr238 = u3 * x1469;
-    let pr237 = u3 * x1094;
+    let pr237 = u3 * x1096;
     let x1472 = u4 * (x7 * pr238 - pr54 * pr237);
-    let x1473 = u3 * (x510 + x512 - x548 + x1470 * pr29 - x11 * x766 - x1471) + x1472;
+    let x1473 = u3 * (x512 + x514 - x550 + x1470 * pr29 - x11 * x768 - x1471) + x1472;
     let pr306 = x4 * x1466;
     let x1474 = pr7 * pr306;
-    let pr390 = x1094 * pr37;
+    let pr390 = x1096 * pr37;
     let x1475 = u4 * pr390;
     let x1476 = u3 * u5 * x1468;
     let x1477 = u3
-        * (x4 * (x2 * x775 - x1474) - x5 * (x230 + x231 + x232 + x1246 - x1467)) - x1475
+        * (x4 * (x2 * x777 - x1474) - x5 * (x230 + x231 + x232 + x1246 - x1467)) - x1475
         + x1476;
     let x1478 = x14 * x224;
     let x1479 = u3 * (x14 * x248 - ie22 * (x1478 - x223 * pr26));
     let x1480 = ie11 * x1473;
     let x1481 = ie31 * x1477;
     let pr230 = u3 * x223;
-    let x1482 = x999 * pr230;
+    let x1482 = x1001 * pr230;
     let x1483 = x14 * pr391;
     let x1484 = u4 * (pr109 * pr237 + x6 * pr238);
     let x1485 = u3 * (x244 * pr26 + x10 * x248);
     let x1486 = ie22
-        * (u3 * (x976 + x977 - x1247 + x1470 * pr6 + x15 * x766 + x1483) - x1484);
-    let x1487 = u3 * x224 * x996;
-    let x1488 = u3 * x222 * x999;
-    let x1489 = ie22 * (x1018 + x1019);
+        * (u3 * (x978 + x979 - x1247 + x1470 * pr6 + x15 * x768 + x1483) - x1484);
+    let x1487 = u3 * x224 * x998;
+    let x1488 = u3 * x222 * x1001;
+    let x1489 = ie22 * (x1020 + x1021);
     let x1490 = x14 * x244;
     let x1491 = ie31 * x1473;
     let x1492 = ie33 * x1477;
-    let x1493 = x996 * pr230;
+    let x1493 = x998 * pr230;
     let x1494 = x230 + x232 + x271 - x1246 - x1467;
     let x1495 = x1478 - x268 * pr26;
     let x1496 = u3 * (if11 * x1495 - if22 * x1495);
     let x1497 = if11
-        * (x1472 + u3 * (x510 + x512 - x548 - x1471 + x1494 * pr29 - x11 * x793));
-    let x1498 = u3 * (x976 + x977 - x1247 + x1483 + x1494 * pr6 + x15 * x793);
+        * (x1472 + u3 * (x512 + x514 - x550 - x1471 + x1494 * pr29 - x11 * x795));
+    let x1498 = u3 * (x978 + x979 - x1247 + x1483 + x1494 * pr6 + x15 * x795);
     let x1499 = x1484 - x1498;
-    let x1500 = if11 * x1027;
-    let x1501 = if22 * x1027;
+    let x1500 = if11 * x1029;
+    let x1501 = if22 * x1029;
     let x1502 = if11
         * (x1475 - x1476
             + u3
-                * (x4 * (x1474 - x2 * x806)
+                * (x4 * (x1474 - x2 * x808)
                     + x5 * (x230 + x232 + x271 + x1246 - x1467)));
-    let x1503 = x284 * pr35 + x449 * x815 + x447 * x817
-        - u3 * (x403.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x316.powi(2i32));
-    let pr381 = x403 * pr2;
-    let x1504 = x41 * pr58 + pr381 - x316 * pr4;
+    let x1503 = x284 * pr35 + x451 * x817 + x449 * x819
+        - u3 * (x405.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x319.powi(2i32));
+    let pr381 = x405 * pr2;
+    let x1504 = x41 * pr58 + pr381 - x319 * pr4;
     let pr138 = x3 * x44.powi(2i32);
-    let x1505 = pr138 - x403 * pr5 + x316 * pr9;
-    let x1506 = x33 * x403;
-    let x1507 = x34 * x316;
+    let x1505 = pr138 - x405 * pr5 + x319 * pr9;
+    let x1506 = x33 * x405;
+    let x1507 = x34 * x319;
     let x1508 = x1506 + x1507;
-    let x1509 = x34 * x403 - x33 * x316;
+    let x1509 = x34 * x405 - x33 * x319;
     let x1510 = x32 * pr58 - x31 * x1509;
     let x1511 = x32 * x1509 + x31 * pr58;
-    let x1512 = u9 * x403;
+    let x1512 = u9 * x405;
     let pr227 = u3 * x32;
     let pr226 = u3 * x31;
     let x1513 = x1510 * pr227 + x1511 * pr226;
@@ -6342,37 +6343,37 @@ pub fn dynamics_jacobian(
     let pr239 = u3 * x1505;
     let pr162 = u3 * x1508;
     let x1514 = u3
-        * (x149 + x563 - x564 - x1512 - x316 * pr161 + x1503 * pr4 - x447 * x821)
+        * (x149 + x565 - x566 - x1512 - x319 * pr161 + x1503 * pr4 - x449 * x823)
         + u4 * (x34 * pr239 - pr9 * pr162) - x1513 * pr101;
-    let x1515 = u3 * (x2 * x840 - x41 * x1503 - x3 * (x559 + x44 * pr161))
+    let x1515 = u3 * (x2 * x842 - x41 * x1503 - x3 * (x561 + x44 * pr161))
         + u5 * (x1510 * pr226 - x1511 * pr227) - pr125 * pr162;
-    let x1516 = ih31 * pr58 + ih33 * x316;
+    let x1516 = ih31 * pr58 + ih33 * x319;
     let x1517 = ih31 * x1514;
     let x1518 = ih11 * x1515;
-    let pr235 = u3 * x815;
+    let pr235 = u3 * x817;
     let x1519 = x1516 * pr235;
-    let x1520 = u3 * (x403 * x847 + ih22 * (x316 * x815 + x403 * x817));
+    let x1520 = u3 * (x405 * x849 + ih22 * (x319 * x817 + x405 * x819));
     let x1521 = x1517 + x1518 + x1519 - x1520;
-    let x1522 = ih31 * x316;
-    let x1523 = x1000 + x1522;
-    let x1524 = u3 * (x316 * x861 - x847 * pr58)
+    let x1522 = ih31 * x319;
+    let x1523 = x1002 + x1522;
+    let x1524 = u3 * (x319 * x863 - x849 * pr58)
         + ih22
             * (u3
-                * (x983 + x1257 + x1258 - x1262 + x449 * x821 + x403 * pr161
+                * (x985 + x1257 + x1258 - x1262 + x451 * x823 + x405 * pr161
                     + x1503 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1513 * pr61)
-        - u3 * x284 * x1516 - u3 * x817 * x1523;
-    let x1525 = u3 * (x403 * x861 - ih22 * (x284 * x403 - x815 * pr58)) + ih33 * x1514
+        - u3 * x284 * x1516 - u3 * x819 * x1523;
+    let x1525 = u3 * (x405 * x863 - ih22 * (x284 * x405 - x817 * pr58)) + ih33 * x1514
         + ih31 * x1515 - x1523 * pr235;
-    let x1526 = x56 * x62 - x323 * x331 - x421 * x427;
-    let x1527 = x63 * x295 + x451 * x881 + x453 * x879
-        - u3 * (x331.powi(2i32) + x427.powi(2i32) + x62.powi(2i32));
-    let x1528 = x331 * pr3;
-    let x1529 = x427 * pr0;
-    let x1530 = x1098 + x1528 - x1529;
-    let x1531 = x328 * x331 - x59 * x62 - x425 * x427;
-    let x1532 = x322 * x331 + x419 * x427 - x62 * pr31;
-    let x1533 = x321 * x331 + x62 * pr32 + x420 * x427;
-    let x1534 = x38 * x331 - x37 * x427;
+    let x1526 = x56 * x62 - x326 * x334 - x423 * x429;
+    let x1527 = x63 * x295 + x453 * x883 + x455 * x881
+        - u3 * (x334.powi(2i32) + x429.powi(2i32) + x62.powi(2i32));
+    let x1528 = x334 * pr3;
+    let x1529 = x429 * pr0;
+    let x1530 = x1100 + x1528 - x1529;
+    let x1531 = x331 * x334 - x59 * x62 - x427 * x429;
+    let x1532 = x325 * x334 + x421 * x429 - x62 * pr31;
+    let x1533 = x324 * x334 + x62 * pr32 + x422 * x429;
+    let x1534 = x38 * x334 - x37 * x429;
     let x1535 = x35 * x1534 + x36 * x62;
     let x1536 = x36 * x1534 - x35 * x62;
     let pr229 = u3 * x36;
@@ -6385,68 +6386,68 @@ pub fn dynamics_jacobian(
     let pr166 = u3 * x1533;
     let pr328 = u9 * x38;
     let x1538 = u3
-        * (x623 + x624 - x625 - x451 * x884 + x323 * x1527 + x62 * pr200 + u11 * x427
-            - x331 * pr240) + u4 * (x328 * pr163 - pr3 * pr164)
-        + u5 * (x321 * pr165 - x322 * pr166) + x1537 * pr328;
+        * (x625 + x626 - x627 - x453 * x886 + x326 * x1527 + x62 * pr200 + u11 * x429
+            - x334 * pr240) + u4 * (x331 * pr163 - pr3 * pr164)
+        + u5 * (x324 * pr165 - x325 * pr166) + x1537 * pr328;
     let x1539 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1536 * pr229 + x1535 * pr228)
         + u3 * u10 * x1534 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x630 + x631 - x632 - x56 * x1527 + x63 * x884 - x62 * pr240);
-    let x1540 = ij31 * x331;
-    let x1541 = x1001 - x1540;
-    let pr236 = u3 * x879;
-    let x1542 = u3 * (ij22 * (x62 * x879 + x295 * x427) - x427 * x924) + ij11 * x1538
+        - u3 * (x632 + x633 - x634 - x56 * x1527 + x63 * x886 - x62 * pr240);
+    let x1540 = ij31 * x334;
+    let x1541 = x1003 - x1540;
+    let pr236 = u3 * x881;
+    let x1542 = u3 * (ij22 * (x62 * x881 + x295 * x429) - x429 * x926) + ij11 * x1538
         + ij31 * x1539 - x1541 * pr236;
-    let x1543 = ij31 * x62 - ij11 * x331;
+    let x1543 = ij31 * x62 - ij11 * x334;
     let pr327 = u9 * x37;
-    let x1544 = u3 * (x62 * x957 + x331 * x924)
+    let x1544 = u3 * (x62 * x959 + x334 * x926)
         + ij22
             * (u3
-                * (x1382 + x1383 + x1384 - x1389 - u11 * x331 - x1526 * pr160
-                    + x453 * x884 + x421 * x1527) + u5 * (x420 * pr165 - x419 * pr166)
-                - x1537 * pr327 - u4 * (x425 * pr163 - pr0 * pr164)) + u3 * x295 * x1543
-        - u3 * x881 * x1541;
-    let x1545 = u3 * (ij22 * (x331 * x879 - x427 * x881) + x427 * x957);
+                * (x1382 + x1383 + x1384 - x1389 - u11 * x334 - x1526 * pr160
+                    + x455 * x886 + x423 * x1527) + u5 * (x422 * pr165 - x421 * pr166)
+                - x1537 * pr327 - u4 * (x427 * pr163 - pr0 * pr164)) + u3 * x295 * x1543
+        - u3 * x883 * x1541;
+    let x1545 = u3 * (ij22 * (x334 * x881 - x429 * x883) + x429 * x959);
     let x1546 = ij31 * x1538;
     let x1547 = ij33 * x1539;
     let x1548 = x1543 * pr236;
     let x1549 = x1545 + x1546 + x1547 + x1548;
-    let x1550 = x997 - x998 + x3 * x442;
+    let x1550 = x999 - x1000 + x3 * x444;
     let x1551 = ie22 * x14 + if22 * x14;
     let pr83 = x3 * x93;
-    let pr48 = x3 * x345;
-    let pr107 = x2 * x345;
+    let pr48 = x3 * x348;
+    let pr107 = x2 * x348;
     let pr106 = x2 * x143;
-    let pr116 = ij22 * x421;
-    let pr53 = x3 * x314;
-    let pr73 = x2 * x314;
-    let pr27 = x3 * x325;
-    let pr38 = x2 * x325;
+    let pr116 = ij22 * x423;
+    let pr53 = x3 * x317;
+    let pr73 = x2 * x317;
+    let pr27 = x3 * x328;
+    let pr38 = x2 * x328;
     let x1552 = pr70 * pr83
-        + x4 * (x3 * x445 + if11 * (x19 - x1464) + x7 * x1551 - x6 * x996)
-        + me * (x353 * pr48 + pr13 * pr107) + mf * (x357 * pr47 + pr16 * pr106)
-        + x41 * x1523 - x427 * pr116 - mh * (x361 * pr53 - pr43 * pr73)
-        - mj * (x365 * pr27 - x366 * pr38) + ih22 * pr381 - x1516 * pr4 + x323 * x1543
+        + x4 * (x3 * x447 + if11 * (x19 - x1464) + x7 * x1551 - x6 * x998)
+        + me * (x356 * pr48 + pr13 * pr107) + mf * (x360 * pr47 + pr16 * pr106)
+        + x41 * x1523 - x429 * pr116 - mh * (x364 * pr53 - pr43 * pr73)
+        - mj * (x368 * pr27 - x369 * pr38) + ih22 * pr381 - x1516 * pr4 + x326 * x1543
         + x56 * x1541 - x5 * x1550;
     let pr208 = ih22 * x33;
     let pr360 = ij22 * pr0;
-    let x1553 = x2 * (ic22 + id22) + x6 * x1551 + x7 * (x994 - x995 + if11 * x10)
+    let x1553 = x2 * (ic22 + id22) + x6 * x1551 + x7 * (x996 - x997 + if11 * x10)
         + mc * (x2 * x93.powi(2i32) - x98 * pr183)
-        + me * (x2 * x345.powi(2i32) + x372 * x1157)
-        + mf * (x2 * x143.powi(2i32) + x140 * x1131) + mj * (x396 * pr38 + x393 * x1113)
-        + x403 * pr208 + x34 * x1516 - mh * (x380 * x1156 + x383 * pr73) - x1543 * pr3
-        - x427 * pr360 + x52 * x1541;
+        + me * (x2 * x348.powi(2i32) + x375 * x1158)
+        + mf * (x2 * x143.powi(2i32) + x140 * x1132) + mj * (x399 * pr38 + x396 * x1114)
+        + x405 * pr208 + x34 * x1516 - mh * (x383 * x1157 + x386 * pr73) - x1543 * pr3
+        - x429 * pr360 + x52 * x1541;
     let x1554 = x6 * pr47;
-    let pr219 = x129 * x345;
-    let x1555 = x997 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1157 * pr49))
-        - (x1554 + x7 * (x143 * pr41 + x4 * x1131)) * pr22 - x457 * pr26;
+    let pr219 = x129 * x348;
+    let x1555 = x999 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1158 * pr49))
+        - (x1554 + x7 * (x143 * pr41 + x4 * x1132)) * pr22 - x459 * pr26;
     let x1556 = x37 * x1543;
     let pr85 = ij22 * x38;
-    let x1557 = x427 * pr85;
-    let x1558 = x1000 + x1522 + mj * (x168 * pr27 - x409 * pr38 + x406 * x1113)
-        + (x33 * pr53 + pr5 * pr73 + x1156 * pr2) * pr17 + x1556 - x1557;
-    let x1559 = x1556 - x1557 - mj * (x414 * x1113 - x175 * pr27 + x416 * pr38);
+    let x1557 = x429 * pr85;
+    let x1558 = x1002 + x1522 + mj * (x168 * pr27 - x411 * pr38 + x408 * x1114)
+        + (x33 * pr53 + pr5 * pr73 + x1157 * pr2) * pr17 + x1556 - x1557;
+    let x1559 = x1556 - x1557 - mj * (x416 * x1114 - x175 * pr27 + x418 * pr38);
     let pr25 = mj * pr1;
-    let x1560 = x1001 - x1540 + (x425 * pr38 - x421 * x1113 + pr0 * pr27) * pr25;
+    let x1560 = x1003 - x1540 + (x427 * pr38 - x423 * x1114 + pr0 * pr27) * pr25;
     let x1561 = x14.powi(2i32) * ir0;
     let pr320 = x14.powi(2i32) * x15.powi(2i32);
     let x1562 = pr320 * ir0.powi(3i32);
@@ -6458,17 +6459,17 @@ pub fn dynamics_jacobian(
     let pr128 = rr.powi(2i32) * md;
     let pr244 = u4 * pr128;
     let x1567 = x1566 + 2.0 * pr244;
-    let x1568 = x1444 * pr223 - u3 * ic33 * x1446 + x445 * pr380
+    let x1568 = x1444 * pr223 - u3 * ic33 * x1446 + x447 * pr380
         - u3 * (x2 * x201 + ic22 * (x1458 - x189 * pr34))
         - u3 * (id22 * x1463 - id11 * x1463) - (x1445 + x5 * x1459) * pr224
         + u3 * (x1489 - x1490) + x1491 - x1492 - x1493 - u3 * (x1500 - x1501) + x1502;
-    let x1569 = x96 * x476;
-    let x1570 = x93 * x1171;
-    let x1571 = x372 * x506;
-    let x1572 = x345 * x1178;
+    let x1569 = x96 * x478;
+    let x1570 = x93 * x1172;
+    let x1571 = x375 * x508;
+    let x1572 = x348 * x1178;
     let x1573 = x143 * x1191;
-    let x1574 = x140 * x544;
-    let x1575 = ic11 * x753;
+    let x1574 = x140 * x546;
+    let x1575 = ic11 * x755;
     let x1576 = x2 * x1179;
     let x1577 = u7 + x184 + x186 - x188;
     let x1578 = x182 - x185 + x237 - x238;
@@ -6483,13 +6484,13 @@ pub fn dynamics_jacobian(
     let x1585 = x5 * x1577;
     let pr156 = u3 * x5;
     let x1586 = x198 - x229 * pr156
-        + x4 * (u3 * (x1582 - x1583 + x1584 - x3 * x766) + u4 * x777);
-    let x1587 = x507 + x1581 + x1585;
+        + x4 * (u3 * (x1582 - x1583 + x1584 - x3 * x768) + u4 * x779);
+    let x1587 = x509 + x1581 + x1585;
     let x1588 = u7 * pr84;
-    let x1589 = u3 * (x1011 + x1576 - x10 * x1580) + x1587 * pr124 - x1588 - x6 * x1586;
+    let x1589 = u3 * (x1013 + x1576 - x10 * x1580) + x1587 * pr124 - x1588 - x6 * x1586;
     let x1590 = x197
-        - u3 * (x4 * x776 + x5 * (x1582 - x1583 + x1584) - x3 * (x4 * x1580 + x5 * x775))
-        - x777 * pr57;
+        - u3 * (x4 * x778 + x5 * (x1582 - x1583 + x1584) - x3 * (x4 * x1580 + x5 * x777))
+        - x779 * pr57;
     let x1591 = ie33 * x187 + ie31 * pr78;
     let x1592 = x224 * pr84;
     let x1593 = ie11 * x1589;
@@ -6501,7 +6502,7 @@ pub fn dynamics_jacobian(
     let x1599 = u7 * pr78;
     let x1600 = ie31 * x187 + ie11 * pr78;
     let x1601 = ie22
-        * (u3 * (x1012 - x1598 + x14 * x1580) + x1599 - x1587 * pr123 - x7 * x1586);
+        * (u3 * (x1014 - x1598 + x14 * x1580) + x1599 - x1587 * pr123 - x7 * x1586);
     let x1602 = x224 * x1600;
     let x1603 = x248 * pr78;
     let x1604 = x222 * x1591;
@@ -6514,202 +6515,202 @@ pub fn dynamics_jacobian(
     let x1611 = x4 * x1609;
     let x1612 = x3 * (x225 + x1611);
     let x1613 = x198 - x270 * pr156
-        - x4 * (u3 * (x1583 - x1584 - x1612 + x3 * x793) - u4 * x808);
-    let x1614 = x507 + x1585 + x1611;
+        - x4 * (u3 * (x1583 - x1584 - x1612 + x3 * x795) - u4 * x810);
+    let x1614 = x509 + x1585 + x1611;
     let x1615 = x187 * x268;
     let x1616 = if11
-        * (x1588 - x1592 - u3 * (x1011 + x1576 + x10 * x1610) - x1614 * pr124
+        * (x1588 - x1592 - u3 * (x1013 + x1576 + x10 * x1610) - x1614 * pr124
             + x6 * x1613 + x1615);
     let x1617 = if22 * (x1592 - x1615);
-    let x1618 = x1599 + u3 * (x1012 - x1598 - x14 * x1610) - x1614 * pr123 - x7 * x1613;
+    let x1618 = x1599 + u3 * (x1014 - x1598 - x14 * x1610) - x1614 * pr123 - x7 * x1613;
     let x1619 = u3
-        * (x3 * (x4 * x1610 - x5 * x806) + x4 * x807 - x5 * (x1583 - x1584 - x1612));
-    let x1620 = x808 * pr57;
+        * (x3 * (x4 * x1610 - x5 * x808) + x4 * x809 - x5 * (x1583 - x1584 - x1612));
+    let x1620 = x810 * pr57;
     let x1621 = x268 * pr78;
     let x1622 = pr2 * pr10;
     let x1623 = x1268 + x1622;
     let x1624 = u4 * pr9;
     let x1625 = x1624 + pr4 * pr10;
-    let x1626 = x3 * (x285 + x819 - x820 - x1015);
-    let x1627 = x403 * x1623;
-    let x1628 = x316 * x1625;
-    let x1629 = x286 + x822 - x823 + x41 * x1014 - x1623 * pr2 - x1625 * pr4;
-    let x1630 = x285 + x819 - x820 - x1015 - x1623 * pr5 - x1625 * pr9;
+    let x1626 = x3 * (x285 + x821 - x822 - x1017);
+    let x1627 = x405 * x1623;
+    let x1628 = x319 * x1625;
+    let x1629 = x286 + x824 - x825 + x41 * x1016 - x1623 * pr2 - x1625 * pr4;
+    let x1630 = x285 + x821 - x822 - x1017 - x1623 * pr5 - x1625 * pr9;
     let x1631 = x33 * x1623 - x34 * x1625;
     let x1632 = x34 * x1623 + x33 * x1625;
-    let x1633 = x32 * x1014 + x31 * x1632;
-    let x1634 = x31 * x1014 - x32 * x1632;
-    let x1635 = x1626 + x1627 - x1628 - x3 * x821;
+    let x1633 = x32 * x1016 + x31 * x1632;
+    let x1634 = x31 * x1016 - x32 * x1632;
+    let x1635 = x1626 + x1627 - x1628 - x3 * x823;
     let x1636 = x32 * x1633 + x31 * x1634;
-    let x1637 = u3 * (x2 * x585 + pr4 * pr21 + x316 * x1629 - x818 * pr9 - x1635 * pr4)
+    let x1637 = u3 * (x2 * x587 + pr4 * pr21 + x319 * x1629 - x820 * pr9 - x1635 * pr4)
         + x1636 * pr101 - u9 * x1623
-        - u4 * (x560 - x561 - x34 * x1630 + x825 * pr4 + x1631 * pr9);
+        - u4 * (x562 - x563 - x34 * x1630 + x827 * pr4 + x1631 * pr9);
     let x1638 = u3
-        * (x3 * (x281 - x44 * x1629 + x41 * x821) - x41 * (x1626 + x1627 - x1628)
-            - u5 * pr35 + x44 * x818) + u5 * (x31 * x1633 - x32 * x1634)
-        - u4 * (x559 + x41 * x825 - x44 * x1631);
-    let x1639 = ih31 * x1014 + ih33 * x1625;
+        * (x3 * (x281 - x44 * x1629 + x41 * x823) - x41 * (x1626 + x1627 - x1628)
+            - u5 * pr35 + x44 * x820) + u5 * (x31 * x1633 - x32 * x1634)
+        - u4 * (x561 + x41 * x827 - x44 * x1631);
+    let x1639 = ih31 * x1016 + ih33 * x1625;
     let x1640 = ih31 * x1637;
     let x1641 = ih11 * x1638;
-    let x1642 = x815 * x1639;
-    let x1643 = x847 * x1623;
-    let x1644 = ih22 * (x817 * x1623 - x815 * x1625);
+    let x1642 = x817 * x1639;
+    let x1643 = x849 * x1623;
+    let x1644 = ih22 * (x819 * x1623 - x817 * x1625);
     let x1645 = x1640 - x1641 - x1642 - x1643 - x1644;
-    let x1646 = ih11 * x1014 + ih31 * x1625;
+    let x1646 = ih11 * x1016 + ih31 * x1625;
     let x1647 = ih22
-        * (u3 * (x2 * x855 + pr2 * pr21 - x403 * x1629 - x818 * pr5 - x1635 * pr2)
+        * (u3 * (x2 * x857 + pr2 * pr21 - x405 * x1629 - x820 * pr5 - x1635 * pr2)
             + x1636 * pr61 + u9 * x1625
-            - u4 * (x849 + x850 + x33 * x1630 + x825 * pr2 + x1631 * pr5)) + x847 * x1014
-        + x284 * x1639 + x817 * x1646 - x861 * x1625;
-    let x1648 = ih33 * x1637 - ih31 * x1638 + x815 * x1646 + x861 * x1623
-        - ih22 * (x815 * x1014 + x284 * x1623);
-    let x1649 = x1397 + x421 * pr10;
-    let x1650 = x323 * pr10 - u4 * x328;
-    let x1651 = x298 + x889 + x890 - x56 * x1016 - x323 * x1650 - x421 * x1649;
-    let x1652 = x331 * x1650;
-    let x1653 = x427 * x1649;
-    let pr190 = x3 * x884;
-    let x1654 = x1017 + pr190 - x1652 - x1653;
-    let x1655 = x52 * x1016 - x1650 * pr3 + x1649 * pr0;
-    let x1656 = x296 + x882 - x883 + x59 * x1016 + x328 * x1650 - x425 * x1649;
-    let x1657 = x1016 * pr31 + x322 * x1650 + x419 * x1649;
-    let x1658 = x1016 * pr32 - x321 * x1650 - x420 * x1649;
+            - u4 * (x851 + x852 + x33 * x1630 + x827 * pr2 + x1631 * pr5)) + x849 * x1016
+        + x284 * x1639 + x819 * x1646 - x863 * x1625;
+    let x1648 = ih33 * x1637 - ih31 * x1638 + x817 * x1646 + x863 * x1623
+        - ih22 * (x817 * x1016 + x284 * x1623);
+    let x1649 = x1397 + x423 * pr10;
+    let x1650 = x326 * pr10 - u4 * x331;
+    let x1651 = x298 + x891 + x892 - x56 * x1018 - x326 * x1650 - x423 * x1649;
+    let x1652 = x334 * x1650;
+    let x1653 = x429 * x1649;
+    let pr190 = x3 * x886;
+    let x1654 = x1019 + pr190 - x1652 - x1653;
+    let x1655 = x52 * x1018 - x1650 * pr3 + x1649 * pr0;
+    let x1656 = x296 + x884 - x885 + x59 * x1018 + x331 * x1650 - x427 * x1649;
+    let x1657 = x1018 * pr31 + x325 * x1650 + x421 * x1649;
+    let x1658 = x1018 * pr32 - x324 * x1650 - x422 * x1649;
     let x1659 = x38 * x1650 - x37 * x1649;
-    let x1660 = x36 * x1016 - x35 * x1659;
-    let x1661 = x35 * x1016 + x36 * x1659;
-    let x1662 = u9 * (x35 * x1661 + x36 * x1660) + u10 * x1016;
+    let x1660 = x36 * x1018 - x35 * x1659;
+    let x1661 = x35 * x1018 + x36 * x1659;
+    let x1662 = u9 * (x35 * x1661 + x36 * x1660) + u10 * x1018;
     let x1663 = u3
-        * (x323 * pr21 + x2 * x700 + x323 * pr190 + x331 * x1651 - x323 * x1654
-            + x328 * x885) + x38 * x1662 - u11 * x1649
-        - u5 * (x321 * x1657 + x322 * x1658)
-        - u4 * (x619 + x620 - x621 - x1656 * pr3 - x323 * x888 - x328 * x1655);
-    let x1664 = u4 * (x626 + x627 + x628 + x52 * x1656 - x56 * x888 - x59 * x1655)
+        * (x326 * pr21 + x2 * x702 + x326 * pr190 + x334 * x1651 - x326 * x1654
+            + x331 * x887) + x38 * x1662 - u11 * x1649
+        - u5 * (x324 * x1657 + x325 * x1658)
+        - u4 * (x621 + x622 - x623 - x1656 * pr3 - x326 * x890 - x331 * x1655);
+    let x1664 = u4 * (x628 + x629 + x630 + x52 * x1656 - x56 * x890 - x59 * x1655)
         + u9 * (x36 * x1661 - x35 * x1660) + u10 * x1659
         - u5 * (x1657 * pr32 - x1658 * pr31)
         - u3
-            * (x56 * pr21 - x2 * x704 - x56 * x1654 - x62 * x1651 + x56 * pr190
-                + x59 * x885);
-    let x1665 = ij33 * x1016 + ij31 * x1650;
-    let x1666 = ij22 * (x879 * x1016 - x295 * x1649) + ij11 * x1663 - ij31 * x1664
-        - x879 * x1665 + x924 * x1649;
-    let x1667 = ij31 * x1016 + ij11 * x1650;
+            * (x56 * pr21 - x2 * x706 - x56 * x1654 - x62 * x1651 + x56 * pr190
+                + x59 * x887);
+    let x1665 = ij33 * x1018 + ij31 * x1650;
+    let x1666 = ij22 * (x881 * x1018 - x295 * x1649) + ij11 * x1663 - ij31 * x1664
+        - x881 * x1665 + x926 * x1649;
+    let x1667 = ij31 * x1018 + ij11 * x1650;
     let x1668 = ij22
         * (u3
-            * (x2 * (x946 - x947 - x948) + x421 * pr21 + x427 * x1651 - x425 * x885
-                - x421 * (x1017 - x1652 - x1653)) + u11 * x1650
-            - u5 * (x420 * x1657 + x419 * x1658) - x37 * x1662
-            - u4 * (x940 + x941 - x942 - x421 * x888 + x1656 * pr0 + x425 * x1655))
-        + x957 * x1016 + x295 * x1667 - x924 * x1650 - x881 * x1665;
+            * (x2 * (x948 - x949 - x950) + x423 * pr21 + x429 * x1651 - x427 * x887
+                - x423 * (x1019 - x1652 - x1653)) + u11 * x1650
+            - u5 * (x422 * x1657 + x421 * x1658) - x37 * x1662
+            - u4 * (x942 + x943 - x944 - x423 * x890 + x1656 * pr0 + x427 * x1655))
+        + x959 * x1018 + x295 * x1667 - x926 * x1650 - x883 * x1665;
     let x1669 = ij31 * x1663;
     let x1670 = ij33 * x1664;
-    let x1671 = x879 * x1667;
-    let x1672 = x957 * x1649;
-    let x1673 = ij22 * (x879 * x1650 - x881 * x1649);
+    let x1671 = x881 * x1667;
+    let x1672 = x959 * x1649;
+    let x1673 = ij22 * (x881 * x1650 - x883 * x1649);
     let x1674 = x1669 - x1670 + x1671 - x1672 - x1673;
     let x1675 = x2 * x213;
     let x1676 = x2 * x210;
     let x1677 = x2 * x267;
     let pr291 = x2 * x41;
-    let pr149 = ih22 * x449;
-    let pr136 = x2 * x463;
-    let pr151 = ij22 * x453;
-    let pr137 = x2 * x464;
-    let pr185 = x2 * x461;
+    let pr149 = ih22 * x451;
+    let pr136 = x2 * x465;
+    let pr151 = ij22 * x455;
+    let pr137 = x2 * x466;
+    let pr185 = x2 * x463;
     let pr354 = ih22 * x34.powi(2i32);
-    let x1678 = x455 + x4 * (x259 + x260 - x443 - x1676 - x264 * pr91)
-        + me * (x2 * (x345.powi(2i32) + x353 * x372) - x372 * pr191)
-        + mf * (x2 * (x143.powi(2i32) + x140 * x357) - x140 * pr192) - x459 * pr291
-        + pr5 * pr149 + x450 * pr9 + x328 * x452 - x323 * pr136 + x425 * pr151
-        + x59 * x454 - x56 * pr137
-        + mh * (x2 * (x314.powi(2i32) + x361 * x1198) + x1198 * pr302)
-        + mj * (x2 * (x325.powi(2i32) + x365 * x1208) + x1208 * pr301) + pr4 * pr185
-        - x5 * (x446 - x7 * (x258 + x280) + x1675 + x1677 + x6 * (x255 + x256 + x279))
+    let x1678 = x457 + x4 * (x259 + x260 - x445 - x1676 - x264 * pr91)
+        + me * (x2 * (x348.powi(2i32) + x356 * x375) - x375 * pr191)
+        + mf * (x2 * (x143.powi(2i32) + x140 * x360) - x140 * pr192) - x461 * pr291
+        + pr5 * pr149 + x452 * pr9 + x331 * x454 - x326 * pr136 + x427 * pr151
+        + x59 * x456 - x56 * pr137
+        + mh * (x2 * (x317.powi(2i32) + x364 * x1198) + x1198 * pr302)
+        + mj * (x2 * (x328.powi(2i32) + x368 * x1208) + x1208 * pr301) + pr4 * pr185
+        - x5 * (x448 - x7 * (x258 + x280) + x1675 + x1677 + x6 * (x255 + x256 + x279))
         - x2
-            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr354 + ij22 * x421.powi(2i32)
+            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr354 + ij22 * x423.powi(2i32)
                 - mc * (x93.powi(2i32) + x96 * x98)
                 + x4.powi(2i32)
-                    * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1095 - 1.0)));
-    let x1679 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x465 * pr6)
-        + mc * (x96 * pr83 + x98 * pr83) + me * (x372 * pr48 + x342 * x345)
-        + mf * (x140 * pr47 + x143 * x349)
-        - mh * (x3 * (x314 * x380 - x383 * x1198) - x380 * pr53 - x320 * x383)
-        - mj * (x3 * (x396 * x1208 + x325 * x393) - x393 * pr27 - x338 * x396)
+                    * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1097 - 1.0)));
+    let x1679 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x467 * pr6)
+        + mc * (x96 * pr83 + x98 * pr83) + me * (x375 * pr48 + x345 * x348)
+        + mf * (x140 * pr47 + x143 * x352)
+        - mh * (x3 * (x317 * x383 - x386 * x1198) - x383 * pr53 - x323 * x386)
+        - mj * (x3 * (x399 * x1208 + x328 * x396) - x396 * pr27 - x341 * x399)
         - x264 * pr72 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
     let x1680 = x4 * x143;
     let x1681 = x5 * x140;
-    let x1682 = x5 * x349;
-    let x1683 = x2 * (x265 + x5 * x457)
+    let x1682 = x5 * x352;
+    let x1683 = x2 * (x265 + x5 * x459)
         - me
-            * (x7 * (pr26 * pr219 - x342 * pr50 - x3 * (x345 * pr49 + x372 * pr50))
-                + x372 * pr187)
+            * (x7 * (pr26 * pr219 - x345 * pr50 - x3 * (x348 * pr49 + x375 * pr50))
+                + x375 * pr187)
         - (x7 * (x143 * pr26 - x1682 - x3 * (x1680 + x1681)) + x140 * pr91) * pr22;
-    let x1684 = x314 * pr2;
+    let x1684 = x317 * pr2;
     let x1685 = x37 * pr136;
-    let pr384 = x421 * pr85;
+    let pr384 = x423 * pr85;
     let pr186 = x2 * x1208;
-    let x1686 = x2 * (x290 - x458 + pr384)
-        - (x3 * (x1198 * pr5 - x1684) + x320 * pr5 + pr2 * pr53 - x1198 * pr290) * pr17
+    let x1686 = x2 * (x290 - x460 + pr384)
+        - (x3 * (x1198 * pr5 - x1684) + x323 * pr5 + pr2 * pr53 - x1198 * pr290) * pr17
         + mj
-            * (x3 * (x409 * x1208 - x325 * x406) + x168 * pr186 + x406 * pr27
-                - x338 * x409) + x1685;
+            * (x3 * (x411 * x1208 - x328 * x408) + x168 * pr186 + x408 * pr27
+                - x341 * x411) + x1685;
     let x1687 = x1685
         - mj
-            * (x414 * pr27 + x338 * x416 - x175 * pr186
-                - x3 * (x416 * x1208 + x325 * x414)) + x2 * pr384;
-    let x1688 = x325 * x421;
+            * (x416 * pr27 + x341 * x418 - x175 * pr186
+                - x3 * (x418 * x1208 + x328 * x416)) + x2 * pr384;
+    let x1688 = x328 * x423;
     let x1689 = pr137
-        - (x3 * (x425 * x1208 - x1688) + x421 * pr27 - pr0 * pr186 - x338 * x425) * pr25;
+        - (x3 * (x427 * x1208 - x1688) + x423 * pr27 - pr0 * pr186 - x341 * x427) * pr25;
     let x1690 = x3 * x137;
     let x1691 = x15.powi(2i32) * ir0.powi(3i32);
     let x1692 = x17 + x1691;
-    let x1693 = if22 * (u8d + x241 + x802 - x803 - x804);
-    let x1694 = x206 + x754 + 2.0 * x755 + x6 * (x249 - x250 - x277 - x779 - x780 - x799)
-        - x189 * x1006 - ic33 * x751 - ie22 * (x1605 - x223 * pr78) - x1606 + x244 * pr84
+    let x1693 = if22 * (u8d + x241 + x804 - x805 - x806);
+    let x1694 = x206 + x756 + 2.0 * x757 + x6 * (x249 - x250 - x277 - x781 - x782 - x801)
+        - x189 * x1008 - ic33 * x753 - ie22 * (x1605 - x223 * pr78) - x1606 + x244 * pr84
         - x1607 - x1608 - if11 * (x197 - x1605 - x1619 - x1620 + x1621)
-        - if22 * (x1605 - x1621) - x7 * (x251 - x252 + x788 + x1693);
-    let x1695 = x345 * x1236;
-    let x1696 = ie11 * x787;
-    let x1697 = ie22 * x774;
+        - if22 * (x1605 - x1621) - x7 * (x251 - x252 + x790 + x1693);
+    let x1695 = x348 * x1236;
+    let x1696 = ie11 * x789;
+    let x1697 = ie22 * x776;
     let x1698 = x222.powi(2i32);
     let x1699 = ie22 * (x223.powi(2i32) - x1698);
-    let x1700 = ie31 * x787;
+    let x1700 = ie31 * x789;
     let x1701 = 2.0 * u7 + x184 + x186;
     let pr195 = x6 * x7;
     let pr316 = x7 * pr54;
     let pr254 = u8 * pr29;
     let x1702 = if11
-        * (x241 + u4 * (x5 * (x7 * x808 + u8 * pr195) - u8 * pr316 - x6 * x798)
-            + u3 * (x784 - x785 + x801 + x4 * (x7 * x270 - x6 * x1028) - x10 * pr254)
+        * (x241 + u4 * (x5 * (x7 * x810 + u8 * pr195) - u8 * pr316 - x6 * x800)
+            + u3 * (x786 - x787 + x803 + x4 * (x7 * x270 - x6 * x1030) - x10 * pr254)
             - x1701 * pr245 - x222 * x224);
     let x1703 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x808) + u8 * x5 * x6.powi(2i32) - x7 * x798);
-    let x1704 = u3 * (x762 - x763 + x797 + x14 * pr254 - x4 * (x6 * x270 + x7 * x1028));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x810) + u8 * x5 * x6.powi(2i32) - x7 * x800);
+    let x1704 = u3 * (x764 - x765 + x799 + x14 * pr254 - x4 * (x6 * x270 + x7 * x1030));
     let x1705 = x1701 * pr168;
     let x1706 = x240 - x1703 - x1704 - x1705;
     let x1707 = x223 * x268;
     let x1708 = if22 * (x1698 - x1707);
     let pr312 = x6 * pr108;
     let x1709 = if11
-        * (x1698 - u3 * (x5 * x1028 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1707);
-    let x1710 = x345 * pr19;
+        * (x1698 - u3 * (x5 * x1030 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1707);
+    let x1710 = x348 * pr19;
     let pr304 = x4 * x7.powi(2i32);
     let x1711 = x129.powi(2i32) * pr304;
     let x1712 = x258 + x280 - ie11 * x15 - if11 * x15;
     let x1713 = x255 + x256 + x279 - ie22 * x11 - if22 * x11;
     let pr259 = d3 * pr6;
     let x1714 = x15 * pr177 - x4 * (x6 * x1712 + x7 * x1713)
-        - me * (x2 * (x353 * pr52 + x345 * pr110) + x3 * (x1710 - x1711))
-        - (x1554 - x7 * (x3 * pr259 - x2 * (x469 + x4 * x357))) * pr22;
+        - me * (x2 * (x356 * pr52 + x348 * pr110) + x3 * (x1710 - x1711))
+        - (x1554 - x7 * (x3 * pr259 - x2 * (x471 + x4 * x360))) * pr22;
     let x1715 = 2.0 * x22 + 2.0 * x142;
-    let x1716 = x6 * x1713 - me * (x372 * x982 + x342 * pr110 + 2.0 * (pr48 * pr52))
+    let x1716 = x6 * x1713 - me * (x375 * x984 + x345 * pr110 + 2.0 * (pr48 * pr52))
         - (x7 * (x1682 + x1715 * pr26) + x14 * x140) * pr22 - x7 * x1712;
     let pr379 = x129.powi(2i32) * pr6;
     let pr309 = x6 * x143;
     let x1717 = ie31 * x15
         + me
-            * (x6 * (x342 * pr49 - pr34 * pr219 - x2 * pr379)
-                + x7 * (x982 * pr49 - x129 * pr107 + pr34 * pr379))
-        - (x143 * pr72 + pr34 * pr309 - x349 * pr29) * pr22;
+            * (x6 * (x345 * pr49 - pr34 * pr219 - x2 * pr379)
+                + x7 * (x984 * pr49 - x129 * pr107 + pr34 * pr379))
+        - (x143 * pr72 + pr34 * pr309 - x352 * pr29) * pr22;
     let pr111 = x11 * x14;
     let x1718 = pr111 * ir0;
     let pr323 = x15.powi(2i32) * pr111;
@@ -6718,143 +6719,143 @@ pub fn dynamics_jacobian(
     let pr318 = x11 * x15.powi(2i32);
     let x1721 = pr318 * ir0.powi(3i32);
     let x1722 = x1720 + x1721;
-    let x1723 = x28 - rf * (x972 - x7 * x1722);
-    let x1724 = x1024 - x1025 - x1699 - x1700 + x1708 - x1709;
-    let x1725 = ih22 * (x817.powi(2i32) - x815.powi(2i32));
-    let x1726 = ih31 * x859;
-    let x1727 = ih33 * x815.powi(2i32);
-    let x1728 = x817 * x847;
+    let x1723 = x28 - rf * (x974 - x7 * x1722);
+    let x1724 = x1026 - x1027 - x1699 - x1700 + x1708 - x1709;
+    let x1725 = ih22 * (x819.powi(2i32) - x817.powi(2i32));
+    let x1726 = ih31 * x861;
+    let x1727 = ih33 * x817.powi(2i32);
+    let x1728 = x819 * x849;
     let x1729 = x1725 + x1726 + x1727 + x1728;
-    let x1730 = ih22 * x837;
+    let x1730 = ih22 * x839;
     let pr355 = ih33 * x284;
-    let x1731 = x815 * pr355;
-    let x1732 = x815 * pr356;
-    let x1733 = x288 - x860 - ih22 * x284;
+    let x1731 = x817 * pr355;
+    let x1732 = x817 * pr356;
+    let x1733 = x288 - x862 - ih22 * x284;
     let x1734 = x3 * pr23;
     let x1735 = x2 * pr45;
     let x1736 = x1734 - x1735;
     let x1737 = u3 * x1736 + u5 * pr23 + u4 * pr30;
     let x1738 = u3 * x1274 + u4 * pr51 + u5 * pr33;
-    let x1739 = x106 * x295 + x56 * x1034 + x881 * pr51 + x323 * x1738 + x879 * pr30
-        - x421 * x1737;
-    let x1740 = x108 * x295 - x62 * x1034 + x881 * x1318 + x331 * x1738 + x879 * x1291
-        - x427 * x1737;
-    let x1741 = x55 * x295 - x52 * x1034 + x881 * pr33 + x1738 * pr3 + x879 * pr23
+    let x1739 = x106 * x295 + x56 * x1036 + x883 * pr51 + x326 * x1738 + x881 * pr30
+        - x423 * x1737;
+    let x1740 = x108 * x295 - x62 * x1036 + x883 * x1318 + x334 * x1738 + x881 * x1291
+        - x429 * x1737;
+    let x1741 = x55 * x295 - x52 * x1036 + x883 * pr33 + x1738 * pr3 + x881 * pr23
         + x1737 * pr0;
-    let x1742 = x107 * x295 + x59 * x1034 - x881 * pr86 + x328 * x1738 - x879 * pr45
-        + x425 * x1737;
-    let x1743 = x297 - x886 - x887 + x55 * x1034;
-    let x1744 = x322 * x1738 - x419 * x1737 + x31 * x1743;
-    let x1745 = x321 * x1738 - x420 * x1737 - x32 * x1743;
+    let x1742 = x107 * x295 + x59 * x1036 - x883 * pr86 + x331 * x1738 - x881 * pr45
+        + x427 * x1737;
+    let x1743 = x297 - x888 - x889 + x55 * x1036;
+    let x1744 = x325 * x1738 - x421 * x1737 + x31 * x1743;
+    let x1745 = x324 * x1738 - x422 * x1737 - x32 * x1743;
     let x1746 = x38 * x1738;
     let x1747 = x37 * x1737;
     let x1748 = x1746 + x1747;
-    let x1749 = x36 * x1034 - x35 * x1748;
-    let x1750 = x35 * x1034 + x36 * x1748;
+    let x1749 = x36 * x1036 - x35 * x1748;
+    let x1750 = x35 * x1036 + x36 * x1748;
     let x1751 = u3
-        * (u4 * x1318 + x3 * x616 - x2 * x1271 + x884 * x1318 + x331 * x1739
-            - x323 * x1740 + x885 * pr51);
-    let x1752 = x32 * x892 - x31 * x893;
-    let x1753 = u5 * (x614 + x615 + x1752 * pr3 - x322 * x1745 + x321 * x1744);
-    let x1754 = u10 * x1034;
+        * (u4 * x1318 + x3 * x618 - x2 * x1271 + x886 * x1318 + x334 * x1739
+            - x326 * x1740 + x887 * pr51);
+    let x1752 = x32 * x894 - x31 * x895;
+    let x1753 = u5 * (x616 + x617 + x1752 * pr3 - x325 * x1745 + x324 * x1744);
+    let x1754 = u10 * x1036;
     let x1755 = x1754 + u9 * (x35 * x1750 + x36 * x1749);
     let x1756 = u11 * x1737;
     let x1757 = u4
-        * (x1310 - x1311 + x1312 - x328 * x1741 + x891 * pr33 - x888 * pr86
+        * (x1310 - x1311 + x1312 - x331 * x1741 + x893 * pr33 - x890 * pr86
             + x1742 * pr3);
     let x1758 = x1751 + x1753 - x1756 - x38 * x1755 - x1757;
     let x1759 = u3
-        * (u4 * x108 + x2 * x1275 - x3 * x607 - x56 * x1740 + x108 * x884 - x62 * x1739
-            + x106 * x885);
+        * (u4 * x108 + x2 * x1275 - x3 * x609 - x56 * x1740 + x108 * x886 - x62 * x1739
+            + x106 * x887);
     let x1760 = u4
-        * (x1313 + x1314 - x1315 - x55 * x891 + x59 * x1741 + x52 * x1742 - x107 * x888);
+        * (x1313 + x1314 - x1315 - x55 * x893 + x59 * x1741 + x52 * x1742 - x107 * x890);
     let x1761 = u10 * x1748;
     let x1762 = u5
-        * (x605 + x606 + x32 * (x52 * x892 + x55 * x1744)
-            + x31 * (x55 * x1745 - x52 * x893));
+        * (x607 + x608 + x32 * (x52 * x894 + x55 * x1744)
+            + x31 * (x55 * x1745 - x52 * x895));
     let x1763 = x1759 + x1760 + u9 * (x36 * x1750 - x35 * x1749) + x1761 - x1762;
-    let x1764 = ij33 * x1034 + ij31 * x1738;
-    let x1765 = x924 * x1737;
-    let x1766 = x879 * x1764;
-    let x1767 = ij22 * (x295 * x1737 + x879 * x1034);
+    let x1764 = ij33 * x1036 + ij31 * x1738;
+    let x1765 = x926 * x1737;
+    let x1766 = x881 * x1764;
+    let x1767 = ij22 * (x295 * x1737 + x881 * x1036);
     let x1768 = ij11 * x1758 + ij31 * x1763 + x1765 + x1766 - x1767;
     let x1769 = u3
-        * (u4 * x1291 + x3 * x935 - x2 * (u5 * pr30 - x932 * pr77 - x932 * pr74)
-            + x884 * x1291 + x885 * pr30 - x427 * x1739 + x421 * x1740);
-    let x1770 = u5 * (x933 - x934 + x1752 * pr0 - x420 * x1744 + x419 * x1745);
+        * (u4 * x1291 + x3 * x937 - x2 * (u5 * pr30 - x934 * pr77 - x934 * pr74)
+            + x886 * x1291 + x887 * pr30 - x429 * x1739 + x423 * x1740);
+    let x1770 = u5 * (x935 - x936 + x1752 * pr0 - x422 * x1744 + x421 * x1745);
     let x1771 = u11 * x1738;
     let x1772 = u4
-        * (u5 * pr45 - x932 * pr76 + x932 * pr75 - x425 * x1741 + x891 * pr23
-            - x888 * pr45 + x1742 * pr0);
-    let x1773 = ij31 * x1034 + ij11 * x1738;
-    let x1774 = x957 * x1034;
+        * (u5 * pr45 - x934 * pr76 + x934 * pr75 - x427 * x1741 + x893 * pr23
+            - x890 * pr45 + x1742 * pr0);
+    let x1773 = ij31 * x1036 + ij11 * x1738;
+    let x1774 = x959 * x1036;
     let x1775 = x295 * x1773;
-    let x1776 = x924 * x1738;
-    let x1777 = x881 * x1764;
+    let x1776 = x926 * x1738;
+    let x1777 = x883 * x1764;
     let x1778 = ij22 * (x1769 + x1770 + x1771 - x37 * x1755 - x1772) + x1774 + x1775
         - x1776 - x1777;
-    let x1779 = ij22 * (x879 * x1738 + x881 * x1737);
+    let x1779 = ij22 * (x881 * x1738 + x883 * x1737);
     let x1780 = ij31 * x1758;
     let x1781 = ij33 * x1763;
-    let x1782 = x957 * x1737;
-    let x1783 = x879 * x1773;
+    let x1782 = x959 * x1737;
+    let x1783 = x881 * x1773;
     let x1784 = x1779 + x1780 + x1781 - x1782 - x1783;
     let x1785 = ij31 * x111 + ij11 * x1274;
     let x1786 = ij31 * x1274;
-    let x1787 = x1036 + x1786;
-    let x1788 = x452 * x1274;
-    let x1789 = x451 * x1785;
+    let x1787 = x1038 + x1786;
+    let x1788 = x454 * x1274;
+    let x1789 = x453 * x1785;
     let x1790 = x1736 * pr151;
-    let x1791 = x111 * x454;
+    let x1791 = x111 * x456;
     let x1792 = x63 * x1787;
-    let x1793 = x33 * x314;
+    let x1793 = x33 * x317;
     let x1794 = l6 * x34.powi(2i32) * x44;
-    let x1795 = ij22 * (x453 * pr30 - x421 * x1736);
-    let x1796 = x452 * pr51;
-    let x1797 = x323 * x1785;
-    let x1798 = x106 * x454;
+    let x1795 = ij22 * (x455 * pr30 - x423 * x1736);
+    let x1796 = x454 * pr51;
+    let x1797 = x326 * x1785;
+    let x1798 = x106 * x456;
     let x1799 = x56 * x1787;
-    let pr210 = ih33 * x449;
-    let x1800 = x1795 + x449 * pr211 + x1796 + x1797 + x1798 + x1799
-        + (x2 * (x314 * pr5 - x361 * pr2) + x3 * (x1793 - x1794)) * pr17
-        + mj * (x2 * (x365 * x1280 + x325 * x1283) + x3 * (x366 * x1280 + x325 * x1284))
-        - x450 * pr2 - pr4 * pr210 - ih22 * (x447 * pr2 - x449 * pr4);
-    let x1801 = x383 * pr60;
-    let x1802 = x34 * x449;
-    let x1803 = x33 * x447;
-    let x1804 = x452 * pr33;
+    let pr210 = ih33 * x451;
+    let x1800 = x1795 + x451 * pr211 + x1796 + x1797 + x1798 + x1799
+        + (x2 * (x317 * pr5 - x364 * pr2) + x3 * (x1793 - x1794)) * pr17
+        + mj * (x2 * (x368 * x1280 + x328 * x1283) + x3 * (x369 * x1280 + x328 * x1284))
+        - x452 * pr2 - pr4 * pr210 - ih22 * (x449 * pr2 - x451 * pr4);
+    let x1801 = x386 * pr60;
+    let x1802 = x34 * x451;
+    let x1803 = x33 * x449;
+    let x1804 = x454 * pr33;
     let x1805 = x1785 * pr3;
-    let x1806 = x55 * x454;
+    let x1806 = x55 * x456;
     let x1807 = x52 * x1787;
-    let x1808 = ij22 * (x453 * pr23 + x1736 * pr0);
-    let x1809 = mh * (x3 * (x1801 - x314 * pr60) + x380 * pr202 + x320 * pr80)
-        + mj * (x3 * (x396 * x1280 - x325 * x1348) + x393 * x1343 - x338 * x1347)
-        - x33 * x450 + x34 * pr210 - x1804 - x1805 - x1806 + x1807 - x1808
+    let x1808 = ij22 * (x455 * pr23 + x1736 * pr0);
+    let x1809 = mh * (x3 * (x1801 - x317 * pr60) + x383 * pr202 + x323 * pr80)
+        + mj * (x3 * (x399 * x1280 - x328 * x1348) + x396 * x1343 - x341 * x1347)
+        - x33 * x452 + x34 * pr210 - x1804 - x1805 - x1806 + x1807 - x1808
         - ih22 * (x1802 + x1803);
     let x1810 = x37 * x1785;
     let x1811 = x1736 * pr85;
-    let x1812 = ih31 * x449 + (x34 * pr73 + pr9 * pr53 + x320 * pr4) * pr17
+    let x1812 = ih31 * x451 + (x34 * pr73 + pr9 * pr53 + x323 * pr4) * pr17
         - mj
-            * (x2 * (x168 * x1280 + x178 * x325) + x3 * (x409 * x1280 - x325 * x1353)
-                + x338 * x1351 - x406 * x1343) + x1810 - x1811;
+            * (x2 * (x168 * x1280 + x178 * x328) + x3 * (x411 * x1280 - x328 * x1353)
+                + x341 * x1351 - x408 * x1343) + x1810 - x1811;
     let x1813 = x1810 - x1811
         - mj
-            * (x2 * (x175 * x1280 - x181 * x325) - x338 * x1356 + x414 * x1343
-                - x3 * (x325 * x1357 - x416 * x1280));
-    let x1814 = x325 * pr23;
-    let x1815 = x325 * pr45;
-    let x1816 = x338 * pr30;
-    let x1817 = x1036 + x1786
-        + (x3 * (x1815 + x425 * x1280) - x1816 - x421 * x1343
+            * (x2 * (x175 * x1280 - x181 * x328) - x341 * x1356 + x416 * x1343
+                - x3 * (x328 * x1357 - x418 * x1280));
+    let x1814 = x328 * pr23;
+    let x1815 = x328 * pr45;
+    let x1816 = x341 * pr30;
+    let x1817 = x1038 + x1786
+        + (x3 * (x1815 + x427 * x1280) - x1816 - x423 * x1343
             - x2 * (x1280 * pr0 - x1814)) * pr25;
-    let x1818 = x862 - x863 - x864 - ih33 * x859 + ih31 * x815.powi(2i32) + x817 * x1733;
-    let x1819 = x929 * x1274;
-    let x1820 = x961 * x1736;
-    let x1821 = x111 * x962;
+    let x1818 = x864 - x865 - x866 - ih33 * x861 + ih31 * x817.powi(2i32) + x819 * x1733;
+    let x1819 = x931 * x1274;
+    let x1820 = x963 * x1736;
+    let x1821 = x111 * x964;
     let x1822 = u11 + x292 + x293 - x294 + x1746 + x1747;
-    let x1823 = x894 + x895 - x1031 - x1032 - x1033;
-    let x1824 = x299 - x897 + x35 * x1823 - x36 * x1822;
-    let x1825 = x300 + x899 - x35 * x1822 - x36 * x1823;
+    let x1823 = x896 + x897 - x1033 - x1034 - x1035;
+    let x1824 = x299 - x899 + x35 * x1823 - x36 * x1822;
+    let x1825 = x300 + x901 - x35 * x1822 - x36 * x1823;
     let x1826 = x1754 - u9 * (x35 * x1824 - x36 * x1825);
     let x1827 = x1751 + x1753 - x1756 - x1757 - x38 * x1826;
     let x1828 = x1759 + x1760 + x1761 - x1762 - u9 * (x35 * x1825 + x36 * x1824);
@@ -6865,80 +6866,80 @@ pub fn dynamics_jacobian(
     let x1832 = ij33 * x1828;
     let x1833 = x1779 - x1782 - x1783 + x1831 + x1832;
     let x1834 = x1795 + x1796 + x1797 + x1798 + x1799
-        + mj * (x2 * (x365 * x1279 + x325 * x1282) + x3 * (x366 * x1279 + x172 * x325));
+        + mj * (x2 * (x368 * x1279 + x328 * x1282) + x3 * (x369 * x1279 + x172 * x328));
     let x1835 = x1804 + x1805 + x1806 - x1807 + x1808
-        - mj * (x3 * (x396 * x1279 + x325 * x1363) + x393 * x1320 - x338 * x1370);
+        - mj * (x3 * (x399 * x1279 + x328 * x1363) + x396 * x1320 - x341 * x1370);
     let x1836 = x1810 - x1811
         - mj
-            * (x2 * (x168 * x1279 + x325 * x990) + x3 * (x409 * x1279 - x325 * x1369)
-                + x338 * x1371 - x406 * x1320);
+            * (x2 * (x168 * x1279 + x328 * x992) + x3 * (x411 * x1279 - x328 * x1369)
+                + x341 * x1371 - x408 * x1320);
     let x1837 = x1810 - x1811
         - mj
-            * (x2 * (x175 * x1279 - x180 * x325) - x338 * x991 + x414 * x1320
-                - x3 * (x325 * x992 - x416 * x1279));
-    let x1838 = x1036 + x1786
-        - (x1816 - x2 * (x1814 - x1279 * pr0) - x3 * (x1815 + x425 * x1279)
-            + x421 * x1320) * pr25;
-    let x1839 = ij11 * x955;
-    let x1840 = ij31 * x879.powi(2i32);
-    let x1841 = x881 * pr213;
-    let x1842 = x960 - x1839 - x1840 - x1841;
-    let x1843 = ij22 * x910;
+            * (x2 * (x175 * x1279 - x180 * x328) - x341 * x993 + x416 * x1320
+                - x3 * (x328 * x994 - x418 * x1279));
+    let x1838 = x1038 + x1786
+        - (x1816 - x2 * (x1814 - x1279 * pr0) - x3 * (x1815 + x427 * x1279)
+            + x423 * x1320) * pr25;
+    let x1839 = ij11 * x957;
+    let x1840 = ij31 * x881.powi(2i32);
+    let x1841 = x883 * pr213;
+    let x1842 = x962 - x1839 - x1840 - x1841;
+    let x1843 = ij22 * x912;
     let pr358 = ij11 * x295;
-    let x1844 = x879 * pr358;
-    let x1845 = x879 * pr361;
-    let x1846 = ij22 * (x879.powi(2i32) - x881.powi(2i32));
-    let x1847 = ij31 * x955;
-    let x1848 = ij11 * x879.powi(2i32);
-    let x1849 = x881 * x957;
+    let x1844 = x881 * pr358;
+    let x1845 = x881 * pr361;
+    let x1846 = ij22 * (x881.powi(2i32) - x883.powi(2i32));
+    let x1847 = ij31 * x957;
+    let x1848 = ij11 * x881.powi(2i32);
+    let x1849 = x883 * x959;
     let x1850 = x1846 + x1847 - x1848 + x1849;
-    let x1851 = x325 * pr0;
-    let x1852 = x366 * x421;
-    let pr150 = ij11 * x453;
-    let pr152 = ij31 * x453;
+    let x1851 = x328 * pr0;
+    let x1852 = x369 * x423;
+    let pr150 = ij11 * x455;
+    let pr152 = ij31 * x455;
     let pr97 = l7 * mj;
-    let x1853 = x323 * pr150 + x56 * pr152
-        + (x2 * (x325 * x425 - x365 * x421) + x3 * (x1851 - x1852)) * pr97 - x421 * x452
-        - ij22 * (x323 * x453 - x421 * x451);
-    let x1854 = x396 * pr56;
-    let pr345 = l7 * x427;
-    let x1855 = mj * (x3 * (x325 * pr56 + x1854) + x393 * pr345 + x338 * pr64)
-        + x452 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x453 * pr3 + x451 * pr0);
-    let x1856 = x37 * x453;
-    let x1857 = x38 * x451;
+    let x1853 = x326 * pr150 + x56 * pr152
+        + (x2 * (x328 * x427 - x368 * x423) + x3 * (x1851 - x1852)) * pr97 - x423 * x454
+        - ij22 * (x326 * x455 - x423 * x453);
+    let x1854 = x399 * pr56;
+    let pr345 = l7 * x429;
+    let x1855 = mj * (x3 * (x328 * pr56 + x1854) + x396 * pr345 + x341 * pr64)
+        + x454 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x455 * pr3 + x453 * pr0);
+    let x1856 = x37 * x455;
+    let x1857 = x38 * x453;
     let x1858 = x37 * pr150;
-    let x1859 = x38 * x452;
+    let x1859 = x38 * x454;
     let x1860 = ij22 * (x1856 - x1857);
     let x1861 = mj
-        * (l7 * (x410 * x421 - x406 * x427) + pr38 * pr87 + pr27 * pr65 - x338 * pr66)
+        * (l7 * (x412 * x423 - x408 * x429) + pr38 * pr87 + pr27 * pr65 - x341 * pr66)
         + x1858 - x1859 - x1860;
     let x1862 = x1858 - x1859 - x1860
-        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x338) + x417 * x421 + x414 * x427)
+        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x341) + x419 * x423 + x416 * x429)
             * pr97;
-    let x1863 = pr152 + (x328 * pr27 - pr3 * pr38 + x323 * x338) * pr25;
+    let x1863 = pr152 + (x331 * pr27 - pr3 * pr38 + x326 * x341) * pr25;
     let x1864 = x15.powi(4i32) * ir0.powi(3i32);
     let x1865 = x5 * x1565 * pr69;
     let x1866 = x1479 + x1480 - x1481 + x1482 + x1496 + x1497;
     let x1867 = x1485 + x1486 - x1487 + x1488 - if22 * x1499;
     let x1868 = ih31 * pr9;
     let x1869 = ih33 * pr9;
-    let x1870 = ij31 * x59 + ij11 * x328;
-    let x1871 = ij31 * x328;
-    let x1872 = x1044 + x1871;
-    let pr351 = mj * x366;
-    let x1873 = x7 * (x1039 - x1040 + x140 * pr22 - x465 * pr54)
-        + x34 * (x1043 + x1869 - x380 * pr17) - pr5 * pr208 - x1870 * pr3 - x425 * pr360
-        + x52 * x1872 + x372 * pr130 - x393 * pr351;
-    let x1874 = x4 * x457 - x1041 + me * (x1710 + x1711) + (pr309 + d3 * pr304) * pr22;
+    let x1870 = ij31 * x59 + ij11 * x331;
+    let x1871 = ij31 * x331;
+    let x1872 = x1046 + x1871;
+    let pr351 = mj * x369;
+    let x1873 = x7 * (x1041 - x1042 + x140 * pr22 - x467 * pr54)
+        + x34 * (x1045 + x1869 - x383 * pr17) - pr5 * pr208 - x1870 * pr3 - x427 * pr360
+        + x52 * x1872 + x375 * pr130 - x396 * pr351;
+    let x1874 = x4 * x459 - x1043 + me * (x1710 + x1711) + (pr309 + d3 * pr304) * pr22;
     let x1875 = x37 * x1870;
-    let x1876 = x425 * pr85;
-    let x1877 = x1042 + x1868 + x1875 - x1876 + mj * (x168 * x325 - x366 * x406)
+    let x1876 = x427 * pr85;
+    let x1877 = x1044 + x1868 + x1875 - x1876 + mj * (x168 * x328 - x369 * x408)
         + (x1793 + x1794) * pr17;
-    let x1878 = x1875 - x1876 + mj * (x175 * x325 + x366 * x414);
-    let x1879 = x1044 + x1871 + (x1851 + x1852) * pr25;
+    let x1878 = x1875 - x1876 + mj * (x175 * x328 + x369 * x416);
+    let x1879 = x1046 + x1871 + (x1851 + x1852) * pr25;
     let x1880 = x1593 + x1594 - x1595 + x1596 - x1597 - x1616 - x1617;
     let x1881 = if22 * x1618;
-    let x1882 = x1013 + x1601 + x1602 - x1603 - x1604 + x1881;
+    let x1882 = x1015 + x1601 + x1602 - x1603 - x1604 + x1881;
     let x1883 = lam_1
         * (x89
             + x4
@@ -6946,87 +6947,87 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x1563 + 5.0 * x1564 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr197 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x970)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x972)
                         * pr69));
     let x1884 = x4
-        * (me * x7.powi(2i32) * x129.powi(2i32) - x6.powi(2i32) * x465
+        * (me * x7.powi(2i32) * x129.powi(2i32) - x6.powi(2i32) * x467
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x262 + x263 - x143 * pr22) - pr19 * pr173;
-    let x1885 = ie31 * pr6 + me * (x353 * pr13 - x129.powi(2i32) * pr316)
+    let x1885 = ie31 * pr6 + me * (x356 * pr13 - x129.powi(2i32) * pr316)
         + (rr - x27 - d3 * pr54 + x139) * pr104;
     let x1886 = x6 * x1722;
     let x1887 = pr313 * ir0;
-    let x1888 = x250 + x277 + x779 + x780 + x799 - x1022 + x1023 - x1697 - if22 * x1706;
+    let x1888 = x250 + x277 + x781 + x782 + x801 - x1024 + x1025 - x1697 - if22 * x1706;
     let pr257 = d3 * g;
     let x1889 = x14 * pr257;
-    let x1890 = u1d * x1164;
+    let x1890 = u1d * x1165;
     let x1891 = u2d * x1406;
     let x1892 = lam_1
         * (x90
             + rf
-                * (2.0 * x973 + 2.0 * x1718 + 5.0 * x1719 - pr317 * ir0.powi(3i32)
+                * (2.0 * x975 + 2.0 * x1718 + 5.0 * x1719 - pr317 * ir0.powi(3i32)
                     - pr111 * ir0.powi(3i32) - 3.0 * (pr323 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
     let x1893 = ij31 * x106 + ij11 * pr51;
     let x1894 = ij31 * pr51;
-    let x1895 = x1046 + x1894;
-    let x1896 = x463 * pr51;
-    let x1897 = x323 * x1893;
+    let x1895 = x1048 + x1894;
+    let x1896 = x465 * pr51;
+    let x1897 = x326 * x1893;
     let x1898 = pr30 * pr116;
-    let x1899 = x106 * x464;
+    let x1899 = x106 * x466;
     let x1900 = x56 * x1895;
-    let x1901 = x463 * pr33;
+    let x1901 = x465 * pr33;
     let x1902 = x1893 * pr3;
-    let x1903 = x55 * x464;
+    let x1903 = x55 * x466;
     let x1904 = x52 * x1895;
-    let x1905 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x421 * pr23);
+    let x1905 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x423 * pr23);
     let pr343 = l6.powi(2i32) * mh;
     let x1906 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1901 - x1902 - x1903 + x1904
-        - x1905 - mj * (x396 * x1284 - x366 * x1348)
-        - x33 * (x291 - x460 - x383 * pr17 + ih22 * pr4);
+        - x1905 - mj * (x399 * x1284 - x369 * x1348)
+        - x33 * (x291 - x462 - x386 * pr17 + ih22 * pr4);
     let x1907 = x37 * x1893;
     let x1908 = pr30 * pr85;
-    let x1909 = x34 * x317 * pr17 - x1907
-        - mj * (x168 * x1283 + x178 * x365 + x409 * x1284 - x366 * x1353) + ih31 * pr2
+    let x1909 = x34 * x320 * pr17 - x1907
+        - mj * (x168 * x1283 + x178 * x368 + x411 * x1284 - x369 * x1353) + ih31 * pr2
         + x1908;
     let x1910 = x1907 - x1908
-        - mj * (x366 * x1357 - x175 * x1283 + x181 * x365 - x416 * x1284);
-    let x1911 = x365 * pr23;
-    let x1912 = x366 * pr45;
-    let x1913 = x1046 + x1894 + (x1283 * pr0 - x1911 - x1912 - x425 * x1284) * pr25;
-    let x1914 = x403 * pr17;
-    let x1915 = x866 - x867 + x868 - x1730 - x1731 - x1732;
-    let x1916 = x929 * pr51;
-    let x1917 = x106 * x962;
-    let x1918 = x961 * pr30;
+        - mj * (x369 * x1357 - x175 * x1283 + x181 * x368 - x418 * x1284);
+    let x1911 = x368 * pr23;
+    let x1912 = x369 * pr45;
+    let x1913 = x1048 + x1894 + (x1283 * pr0 - x1911 - x1912 - x427 * x1284) * pr25;
+    let x1914 = x405 * pr17;
+    let x1915 = x868 - x869 + x870 - x1730 - x1731 - x1732;
+    let x1916 = x931 * pr51;
+    let x1917 = x106 * x964;
+    let x1918 = x963 * pr30;
     let x1919 = x1901 + x1902 + x1903 - x1904 + x1905
-        + mj * (x172 * x396 + x366 * x1363);
+        + mj * (x172 * x399 + x369 * x1363);
     let x1920 = x1907 - x1908
-        + mj * (x168 * x1282 + x365 * x990 + x172 * x409 - x366 * x1369);
+        + mj * (x168 * x1282 + x368 * x992 + x172 * x411 - x369 * x1369);
     let x1921 = x1907 - x1908
-        - mj * (x366 * x992 - x175 * x1282 + x180 * x365 - x172 * x416);
-    let x1922 = x1046 + x1894 - (x1911 + x1912 - x1282 * pr0 + x172 * x425) * pr25;
-    let x1923 = ij22 * x323;
-    let x1924 = x421 * (x306 - (ij11 - ij22) * pr3)
-        + (x305 + x462 - x1923 + x396 * pr97) * pr0 - pr56 * pr351;
-    let x1925 = x38 * x323;
-    let x1926 = x37 * x421;
+        - mj * (x369 * x994 - x175 * x1282 + x180 * x368 - x172 * x418);
+    let x1922 = x1048 + x1894 - (x1911 + x1912 - x1282 * pr0 + x172 * x427) * pr25;
+    let x1923 = ij22 * x326;
+    let x1924 = x423 * (x306 - (ij11 - ij22) * pr3)
+        + (x305 + x464 - x1923 + x399 * pr97) * pr0 - pr56 * pr351;
+    let x1925 = x38 * x326;
+    let x1926 = x37 * x423;
     let x1927 = ij22 * (x1925 + x1926);
-    let x1928 = x38 * x463;
+    let x1928 = x38 * x465;
     let pr357 = ij11 * x37;
-    let x1929 = x421 * pr357;
+    let x1929 = x423 * pr357;
     let x1930 = x1927 - x1928
-        - mj * (x365 * pr87 + x366 * pr65 - l7 * (x168 * x425 + x409 * pr0)) - x1929;
+        - mj * (x368 * pr87 + x369 * pr65 - l7 * (x168 * x427 + x411 * pr0)) - x1929;
     let x1931 = x1927 - x1928 - x1929
-        - (x37 * (x59 * x366 + x52 * x365) - x175 * x425 - x416 * pr0) * pr97;
-    let x1932 = ij31 * x421 - (x365 * pr3 - x328 * x366) * pr25;
-    let x1933 = x925 + x926 - x928 - x1843 + x1844 - x1845;
+        - (x37 * (x59 * x369 + x52 * x368) - x175 * x427 - x418 * pr0) * pr97;
+    let x1932 = ij31 * x423 - (x368 * pr3 - x331 * x369) * pr25;
+    let x1933 = x927 + x928 - x930 - x1843 + x1844 - x1845;
     let x1934 = x1452 + x1453 + x1454 + x1566;
-    let x1935 = x576 + x1204 - x1205;
+    let x1935 = x578 + x1204 - x1205;
     let x1936 = d2 + rf * x7.powi(2i32) * x1692 * pr28;
-    let x1937 = ie31 * x6 - me * x6 * (x372 * pr49 + x345 * pr50)
-        - x6 * (x4 * x140 + x469) * pr22;
+    let x1937 = ie31 * x6 - me * x6 * (x375 * pr49 + x348 * pr50)
+        - x6 * (x4 * x140 + x471) * pr22;
     let pr105 = g * x2;
     let x1938 = pr52 * pr105;
     let x1939 = lam_1
@@ -7035,7 +7036,7 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x1720 + 5.0 * x1721 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr318 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x970))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x972))
         * pr28;
     let x1940 = ij31 * x55 + ij11 * pr33;
     let x1941 = ij31 * pr33;
@@ -7043,352 +7044,352 @@ pub fn dynamics_jacobian(
     let pr117 = x37.powi(2i32) * x55;
     let pr218 = x52 * pr117;
     let x1943 = ij22 * pr218;
-    let x1944 = x52 * (x1047 + x1941);
-    let x1945 = x467 * pr33;
-    let x1946 = x55 * x468;
+    let x1944 = x52 * (x1049 + x1941);
+    let x1945 = x469 * pr33;
+    let x1946 = x55 * x470;
     let x1947 = x37 * x1940;
     let x1948 = pr23 * pr85;
     let x1949 = ih31 * x33
-        + mj * (x409 * x1348 + x396 * x1353 - x406 * x1347 - x393 * x1351) + x1947
-        - x1948 - (x380 * pr4 + x383 * pr9) * pr17;
+        + mj * (x411 * x1348 + x399 * x1353 - x408 * x1347 - x396 * x1351) + x1947
+        - x1948 - (x383 * pr4 + x386 * pr9) * pr17;
     let x1950 = x1947 - x1948
-        + mj * (x393 * x1356 + x396 * x1357 + x414 * x1347 + x416 * x1348);
-    let x1951 = x396 * pr45;
-    let x1952 = x393 * pr30;
-    let x1953 = x1047 + x1941 + (x1951 - x425 * x1348 - x1952 + x421 * x1347) * pr25;
+        + mj * (x396 * x1356 + x399 * x1357 + x416 * x1347 + x418 * x1348);
+    let x1951 = x399 * pr45;
+    let x1952 = x396 * pr30;
+    let x1953 = x1049 + x1941 + (x1951 - x427 * x1348 - x1952 + x423 * x1347) * pr25;
     let pr297 = x2 * pr2;
     let x1954 = pr17 * pr297;
-    let x1955 = x929 * pr33;
-    let x1956 = x961 * pr23;
-    let x1957 = x55 * x962;
+    let x1955 = x931 * pr33;
+    let x1956 = x963 * pr23;
+    let x1957 = x55 * x964;
     let x1958 = x1947 - x1948
-        + mj * (x396 * x1369 - x406 * x1370 - x393 * x1371 - x409 * x1363);
+        + mj * (x399 * x1369 - x408 * x1370 - x396 * x1371 - x411 * x1363);
     let x1959 = x1947 - x1948
-        + mj * (x393 * x991 + x396 * x992 - x416 * x1363 + x414 * x1370);
-    let x1960 = x1047 + x1941 + (x1951 - x1952 + x421 * x1370 + x425 * x1363) * pr25;
+        + mj * (x396 * x993 + x399 * x994 - x418 * x1363 + x416 * x1370);
+    let x1960 = x1049 + x1941 + (x1951 - x1952 + x423 * x1370 + x427 * x1363) * pr25;
     let x1961 = ij11 * pr117;
-    let x1962 = x38 * x467;
+    let x1962 = x38 * x469;
     let x1963 = ij22 * (pr117 - x38.powi(2i32) * x55);
-    let x1964 = mj * (x409 * pr56 + x396 * pr65 - x406 * pr64 - x393 * pr66) + x1961
+    let x1964 = mj * (x411 * pr56 + x399 * pr65 - x408 * pr64 - x396 * pr66) + x1961
         + x1962 - x1963;
     let x1965 = x1961 + x1962 - x1963
-        + mj * (x414 * pr64 + x416 * pr56 + (x56 * x393 + x59 * x396) * pr8);
-    let x1966 = ij31 * pr0 + (x323 * x393 + x328 * x396) * pr25;
-    let x1967 = x958 + x959 - x1839 - x1840 - x1841;
+        + mj * (x416 * pr64 + x418 * pr56 + (x56 * x396 + x59 * x399) * pr8);
+    let x1966 = ij31 * pr0 + (x326 * x396 + x331 * x399) * pr25;
+    let x1967 = x960 + x961 - x1839 - x1840 - x1841;
     let x1968 = x10 * ir0;
-    let x1969 = x242 + x243 + if11 * x222 - x1102 - pr176;
-    let x1970 = x245 + x276 - x1101;
-    let x1971 = x157 * x403;
-    let x1972 = x71 * x316;
+    let x1969 = x242 + x243 + if11 * x222 - x1104 - pr176;
+    let x1970 = x245 + x276 - x1103;
+    let x1971 = x157 * x405;
+    let x1972 = x71 * x319;
     let x1973 = x37 * x1542;
     let x1974 = x38 * x1544;
-    let x1975 = x734 + x735 - x1213 - x1214;
+    let x1975 = x736 + x737 - x1213 - x1214;
     let x1976 = x37 * x1666;
     let x1977 = x38 * x1668;
-    let x1978 = x71 * x449;
-    let x1979 = x175 * x178 - x168 * x181 + x414 * x1351 - x409 * x1357 + x406 * x1356
-        - x416 * x1353;
-    let x1980 = x406 * pr30;
-    let x1981 = x409 * pr45;
+    let x1978 = x71 * x451;
+    let x1979 = x175 * x178 - x168 * x181 + x416 * x1351 - x411 * x1357 + x408 * x1356
+        - x418 * x1353;
+    let x1980 = x408 * pr30;
+    let x1981 = x411 * pr45;
     let x1982 = x168 * pr23;
-    let x1983 = x1980 - x421 * x1351 + x1981 - x425 * x1353 - x178 * pr0 + x1982;
+    let x1983 = x1980 - x423 * x1351 + x1981 - x427 * x1353 - x178 * pr0 + x1982;
     let x1984 = x37 * x1768;
     let x1985 = x38 * x1778;
-    let x1986 = x175 * x990 - x168 * x180 + x414 * x1371 - x409 * x992 + x406 * x991
-        - x416 * x1369;
-    let x1987 = x1980 + x1981 + x1982 - x421 * x1371 - x425 * x1369 - x990 * pr0;
+    let x1986 = x175 * x992 - x168 * x180 + x416 * x1371 - x411 * x994 + x408 * x993
+        - x418 * x1369;
+    let x1987 = x1980 + x1981 + x1982 - x423 * x1371 - x427 * x1369 - x992 * pr0;
     let x1988 = x37 * x1829;
     let x1989 = x38 * x1830;
     let pr367 = x37 * x38;
     let x1990 = (2.0 * ij11 - 2.0 * ij22) * pr367;
     let x1991 = x1990
         - mj
-            * (x175 * pr87 + (x52 * x168 + x59 * x409 - x56 * x406) * pr8 - x414 * pr66
-                + x416 * pr65);
-    let x1992 = x1048
-        + (x421 * pr66 + x425 * pr65 - x328 * x409 - l7 * pr218 + x168 * pr3
-            + x323 * x406) * pr25;
+            * (x175 * pr87 + (x52 * x168 + x59 * x411 - x56 * x408) * pr8 - x416 * pr66
+                + x418 * pr65);
+    let x1992 = x1050
+        + (x423 * pr66 + x427 * pr65 - x331 * x411 - l7 * pr218 + x168 * pr3
+            + x326 * x408) * pr25;
     let x1993 = x37 * x1967;
     let x1994 = x38 * x1933;
-    let x1995 = x403 * pr44;
-    let x1996 = x414 * pr30;
+    let x1995 = x405 * pr44;
+    let x1996 = x416 * pr30;
     let x1997 = x175 * pr23;
-    let x1998 = x416 * pr45;
-    let x1999 = x1996 - x1997 - x181 * pr0 + x425 * x1357 - x421 * x1356 - x1998;
-    let x2000 = x1996 - x1997 - x1998 - x180 * pr0 + x425 * x992 - x421 * x991;
-    let x2001 = x1048
-        + (x175 * pr3 - x323 * x414 - x328 * x416
-            - (x52 * pr0 - x59 * x425 + x56 * x421) * pr8) * pr25;
-    let x2002 = x742 * pr45;
-    let x2003 = x725 * pr23;
-    let x2004 = x689 * pr30;
+    let x1998 = x418 * pr45;
+    let x1999 = x1996 - x1997 - x181 * pr0 + x427 * x1357 - x423 * x1356 - x1998;
+    let x2000 = x1996 - x1997 - x1998 - x180 * pr0 + x427 * x994 - x423 * x993;
+    let x2001 = x1050
+        + (x175 * pr3 - x326 * x416 - x331 * x418
+            - (x52 * pr0 - x59 * x427 + x56 * x423) * pr8) * pr25;
+    let x2002 = x744 * pr45;
+    let x2003 = x727 * pr23;
+    let x2004 = x691 * pr30;
     let pr119 = u2d * pr1;
     let x2005 = x1424 * pr119;
     let pr346 = l7.powi(2i32) * u11d;
-    let pr385 = x422.powi(2i32) * pr346;
-    let x2006 = (2.0 * (x421 * pr30) - 2.0 * pr218 + 2.0 * (x425 * pr45)) * pr385;
+    let pr385 = x424.powi(2i32) * pr346;
+    let x2006 = (2.0 * (x423 * pr30) - 2.0 * pr218 + 2.0 * (x427 * pr45)) * pr385;
     let pr179 = g * pr1;
     let x2007 = x1736 * pr179;
     let pr118 = u1d * pr1;
     let x2008 = x1360 * pr118;
     let x2009 = u5 * (2.0 * x94 - 2.0 * x95);
     let pr139 = x3 * x98;
-    let x2010 = u3 * (x18 + pr139 - x471) - x2009;
+    let x2010 = u3 * (x18 + pr139 - x473) - x2009;
     let x2011 = 2.0 * x91 + 2.0 * x92;
     let x2012 = 2.0 * x97 + x2011 * pr46 + 2.0 * (x98 * pr18);
-    let x2013 = 2.0 * x492 + u3 * (2.0 * x24 + 2.0 * x119 - x120 + x341 + x3 * x339)
-        - x4 * (2.0 * x490 - 2.0 * x497 + d2 * pr7);
-    let x2014 = x22 + x116 + x117 + x131 + x142 + x344;
-    let x2015 = x514 + x523 + x524 + u3 * x2014 + x2 * (x487 + u4 * x340)
-        - x3 * (x516 - x517 - x518 - u5 * (x21 + x131));
-    let x2016 = 2.0 * x86 + x536 + u3 * (2.0 * x24 + 2.0 * x348)
+    let x2013 = 2.0 * x494 + u3 * (2.0 * x24 + 2.0 * x119 - x120 + x344 + x3 * x342)
+        - x4 * (2.0 * x492 - 2.0 * x499 + d2 * pr7);
+    let x2014 = x22 + x116 + x117 + x131 + x142 + x347;
+    let x2015 = x516 + x525 + x526 + u3 * x2014 + x2 * (x489 + u4 * x343)
+        - x3 * (x518 - x519 - x520 - u5 * (x21 + x131));
+    let x2016 = 2.0 * x86 + x538 + u3 * (2.0 * x24 + 2.0 * x351)
         - u5 * (2.0 * x27 - x139);
     let x2017 = 2.0 * x22 + x142;
-    let x2018 = 2.0 * (x3 * pr256) + x545 + x549
+    let x2018 = 2.0 * (x3 * pr256) + x547 + x551
         + x4 * (u3 * x137 + x3 * (u5 * d1 + u5 * x137) - d2 * pr18) + u3 * x2017
-        - u4 * (x138 - x2 * x339);
-    let x2019 = x3 * (u4 * pr43 + x568 - x569 + x581 - x594) + x2 * (x567 + u4 * x317)
-        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x313) - l6 * (x149 + x563 - x564 + x1512);
-    let x2020 = x587 + x588 + x589 + x590 + l6 * (x583 + 2.0 * x584)
-        + u3 * (x76 - x318 + 2.0 * x319 - x335);
-    let x2021 = x633 - x634 - x657 - x658 - x659 - x661 + x680
-        + x2 * (x638 + x639 + u4 * x334) - bfr01 * (x566 - u3 * x636 + x660 - x661)
-        - x3 * (x594 - x641 - x651 + x652)
-        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x311 - 2.0 * x324);
-    let x2022 = x590 - x705 + x706 + x707 + x708 - x709 + x710 + x711 + x713 + x715
-        + bfr01 * (x586 + u3 * x333 + x712 - x713)
-        + u3 * (2.0 * x65 + 2.0 * x332 - 2.0 * x335 - 2.0 * x336 + x337);
+        - u4 * (x138 - x2 * x342);
+    let x2019 = x3 * (u4 * pr43 + x570 - x571 + x583 - x596) + x2 * (x569 + u4 * x320)
+        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x316) - l6 * (x149 + x565 - x566 + x1512);
+    let x2020 = x589 + x590 + x591 + x592 + l6 * (x585 + 2.0 * x586)
+        + u3 * (x76 - x321 + 2.0 * x322 - x338);
+    let x2021 = x635 - x636 - x659 - x660 - x661 - x663 + x682
+        + x2 * (x640 + x641 + u4 * x337) - bfr01 * (x568 - u3 * x638 + x662 - x663)
+        - x3 * (x596 - x643 - x653 + x654)
+        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x311 - 2.0 * x327);
+    let x2022 = x592 - x707 + x708 + x709 + x710 - x711 + x712 + x713 + x715 + x717
+        + bfr01 * (x588 + u3 * x336 + x714 - x715)
+        + u3 * (2.0 * x65 + 2.0 * x335 - 2.0 * x338 - 2.0 * x339 + x340);
     let x2023 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
-    let x2024 = x1107 - x2 * (2.0 * rr - x94 + x95);
+    let x2024 = x1108 - x2 * (2.0 * rr - x94 + x95);
     let pr392 = x2023 * pr21;
     let x2025 = pr392 - x2011 * pr88;
-    let x2026 = 2.0 * x499 + u4 * (2.0 * rr - x27 - x123 + x124 - x130 + x139 + x352);
-    let x2027 = x25 + x121 + x122 + x354 - x355 - x520;
-    let x2028 = 2.0 * x516 - 2.0 * x518 - x5 * (2.0 * x490 - 2.0 * x497);
+    let x2026 = 2.0 * x501 + u4 * (2.0 * rr - x27 - x123 + x124 - x130 + x139 + x355);
+    let x2027 = x25 + x121 + x122 + x357 - x358 - x522;
+    let x2028 = 2.0 * x518 - 2.0 * x520 - x5 * (2.0 * x492 - 2.0 * x499);
     let x2029 = x3 * x2026 + x2 * x2028;
     let x2030 = 2.0 * x135 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x139);
-    let x2031 = x25 + x138 - x358 - x520;
-    let x2032 = 2.0 * u4 + 2.0 * x507;
-    let x2033 = x546 - x2032 * pr16 + u5 * x2017;
+    let x2031 = x25 + x138 - x361 - x522;
+    let x2032 = 2.0 * u4 + 2.0 * x509;
+    let x2033 = x548 - x2032 * pr16 + u5 * x2017;
     let x2034 = x3 * x2030 - x2 * x2033;
-    let x2035 = x77 - x152 - x362 - x573 - x1109;
-    let x2036 = x568 - x569 + x581 - x594 - l6 * (x560 - 2.0 * x561 - 2.0 * x593);
-    let x2037 = 2.0 * x146 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x360);
+    let x2035 = x77 - x152 - x365 - x575 - x1110;
+    let x2036 = x570 - x571 + x583 - x596 - l6 * (x562 - 2.0 * x563 - 2.0 * x595);
+    let x2037 = 2.0 * x146 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x363);
     let x2038 = x2 * x2036 + x3 * x2037;
-    let x2039 = x1149 - u3 * (x66 - x367 - x368 - x573 + x1111 - x1112);
-    let x2040 = x594 - x651 + x652 - x690 - x691 + x692 - x693 + x694 + x695 - x717
-        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x179) + bfr01 * x696;
-    let x2041 = x639 + x726 - x727 - x729 - x731 - x733
-        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x312 - 2.0 * x364)
+    let x2039 = x1150 - u3 * (x66 - x370 - x371 - x575 + x1112 - x1113);
+    let x2040 = x596 - x653 + x654 - x692 - x693 + x694 - x695 + x696 + x697 - x719
+        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x179) + bfr01 * x698;
+    let x2041 = x641 + x728 - x729 - x731 - x733 - x735
+        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x312 - 2.0 * x367)
         - u9 * (x84 + x167);
     let x2042 = x3 * x2041 + x2 * x2040;
     let x2043 = 2.0 * (x96 * pr7) + x2009;
     let pr250 = u5 * x2011;
-    let x2044 = 2.0 * x1169 + pr250;
-    let pr296 = x2 * x1050;
+    let x2044 = 2.0 * x1170 + pr250;
+    let pr296 = x2 * x1052;
     let x2045 = x3 * x2043 + pr296;
-    let x2046 = x27 + x123 - x124 + x130 - x139 - x352;
-    let x2047 = 2.0 * x497 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2048 = 2.0 * x492 - x2046 * pr7 + x4 * x2047;
-    let x2049 = 2.0 * x518 + u3 * (x1175 + x1176 + pr48) - x5 * x2047;
+    let x2046 = x27 + x123 - x124 + x130 - x139 - x355;
+    let x2047 = 2.0 * x499 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x2048 = 2.0 * x494 - x2046 * pr7 + x4 * x2047;
+    let x2049 = 2.0 * x520 + u3 * (x314 + x1176 + pr48) - x5 * x2047;
     let x2050 = u4 * x2014 + x2046 * pr10;
     let x2051 = x3 * x2048 - x2 * x2050;
     let x2052 = 2.0 * x27 - 2.0 * x139;
-    let x2053 = 2.0 * x536 - x4 * x1051 - x2052 * pr7;
-    let x2054 = 2.0 * x546 + x5 * x1051 + 2.0 * x1187;
+    let x2053 = 2.0 * x538 - x4 * x1053 - x2052 * pr7;
+    let x2054 = 2.0 * x548 + x5 * x1053 + 2.0 * x1187;
     let x2055 = u4 * x1715 + x2052 * pr10;
     let x2056 = x3 * x2053 - x2 * x2055;
-    let x2057 = 2.0 * x148 - u5 * (x47 - 2.0 * x79 + x80 + x376);
-    let x2058 = 2.0 * x147 + u5 * (x48 + 2.0 * x81 + x82 + x374);
-    let pr188 = x3 * x383;
-    let x2059 = u3 * (x980 - x1201 - pr188) - x5 * x2058 - x4 * x2057;
-    let x2060 = x46 + x78 + x360 + x378 - x379;
-    let x2061 = u4 * (x45 - x75 + x313 - x381 - x382) - x2060 * pr10;
+    let x2057 = 2.0 * x148 - u5 * (x47 - 2.0 * x79 + x80 + x379);
+    let x2058 = 2.0 * x147 + u5 * (x48 + 2.0 * x81 + x82 + x377);
+    let pr188 = x3 * x386;
+    let x2059 = u3 * (x982 - x1201 - pr188) - x5 * x2058 - x4 * x2057;
+    let x2060 = x46 + x78 + x363 + x381 - x382;
+    let x2061 = u4 * (x45 - x75 + x316 - x384 - x385) - x2060 * pr10;
     let x2062 = x2060 * pr7 + x4 * x2058 - x5 * x2057;
     let x2063 = x2 * x2061 - x3 * x2062;
-    let x2064 = x664 + x1335 + x1336 + u9 * (x51 - x177);
-    let x2065 = x649 + x662 - x666 - u5 * (x69 + x388 - 2.0 * x389 + x647) + x31 * x2064;
-    let x2066 = x645 + x668 - x670 - x32 * x2064 - u5 * (x70 + x385 + 2.0 * x386 + x643);
-    let pr189 = x3 * x396;
+    let x2064 = x666 + x1335 + x1336 + u9 * (x51 - x177);
+    let x2065 = x651 + x664 - x668 - u5 * (x69 + x391 - 2.0 * x392 + x649) + x31 * x2064;
+    let x2066 = x647 + x670 - x672 - x32 * x2064 - u5 * (x70 + x388 + 2.0 * x389 + x645);
+    let pr189 = x3 * x399;
     let x2067 = x1218 + x4 * x2065 - x5 * x2066 + u3 * (x1216 - x1217 - pr189);
-    let x2068 = x1209 - u3 * (x46 + x68 + x312 + x364 + x391 + x392);
-    let x2069 = x1211 - u4 * (x45 - x64 + x311 - x324 + x394 - x395) - x2 * x2068;
+    let x2068 = x1209 - u3 * (x46 + x68 + x312 + x367 + x394 + x395);
+    let x2069 = x1211 - u4 * (x45 - x64 + x311 - x327 + x397 - x398) - x2 * x2068;
     let x2070 = x3 * x2068 + x5 * x2065 + x4 * x2066;
     let x2071 = x2 * x2069 - x3 * x2070;
     let x2072 = 2.0 * d3 + 2.0 * l3;
     let pr220 = x2072 * pr6;
     let x2073 = x6 * (u4 * x2072 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
-    let x2074 = 2.0 * x1052 + u3 * (x90 + x14 * x129 + x981) - x2072 * pr314;
-    let x2075 = x7 * (2.0 * x488 + x2072 * pr57) + pr10 * pr220;
+    let x2074 = 2.0 * x1054 + u3 * (x90 + x14 * x129 + x983) - x2072 * pr314;
+    let x2075 = x7 * (2.0 * x490 + x2072 * pr57) + pr10 * pr220;
     let x2076 = x3 * x2073 + x2 * x2075;
     let x2077 = (2.0 * u5 + 2.0 * x183) * pr6 + x6 * x2032;
-    let x2078 = 2.0 * x993 + 2.0 * x1081 - 2.0 * x1082;
+    let x2078 = 2.0 * x995 + 2.0 * x1083 - 2.0 * x1084;
     let x2079 = 2.0 * u7 + 2.0 * x184 + 2.0 * x186;
     let pr129 = d3 * x2077;
     let pr155 = x2079 * pr16;
     let x2080 = x3 * pr129 + x2 * pr155;
-    let x2081 = 2.0 * x854 + 2.0 * x1264 - (2.0 * x39 + 2.0 * x40) * pr61;
-    let x2082 = 2.0 * x1097 + 2.0 * x1268 + 2.0 * x1622;
-    let x2083 = 2.0 * x850 + 2.0 * x1266 + (2.0 * x42 - 2.0 * x43) * pr61
+    let x2081 = 2.0 * x856 + 2.0 * x1264 - (2.0 * x39 + 2.0 * x40) * pr61;
+    let x2082 = 2.0 * x1099 + 2.0 * x1268 + 2.0 * x1622;
+    let x2083 = 2.0 * x852 + 2.0 * x1266 + (2.0 * x42 - 2.0 * x43) * pr61
         + 2.0 * (pr2 * pr7);
     let pr203 = l6 * x2082;
     let pr204 = l6 * x2083;
     let x2084 = x2 * pr203 + x3 * pr204;
-    let x2085 = x986 + x1285 - x31 * x178;
-    let x2086 = x669 + x987 - x32 * x178;
-    let x2087 = x677 - 2.0 * x678;
+    let x2085 = x988 + x1285 - x31 * x178;
+    let x2086 = x671 + x989 - x32 * x178;
+    let x2087 = x679 - 2.0 * x680;
     let pr143 = u10 * pr24;
     let x2088 = 2.0 * x154 + 2.0 * (x35 * pr143) + x36 * x2087;
-    let x2089 = 2.0 * (x36 * pr143) + x655
+    let x2089 = 2.0 * (x36 * pr143) + x657
         + u9 * (2.0 * d5_flexible_rider + 2.0 * x72 + 2.0 * x73) - x35 * x2087;
     let x2090 = x1323 + u3 * (x162 + x1319 + x1321 + x1971 + x1972) - x2085 * pr12
         - x2086 * pr11 + x2088 * pr2 + x2089 * pr4;
-    let x2091 = x160 + x404 - x405 - x1035 + x1278;
-    let x2092 = u4 * (x174 - x407 + x408 + x1045 - x1281) - x2091 * pr10 + x34 * x2089
+    let x2091 = x160 + x406 - x407 - x1037 + x1278;
+    let x2092 = u4 * (x174 - x409 + x410 + x1047 - x1281) - x2091 * pr10 + x34 * x2089
         - x33 * x2088;
     let x2093 = u4 * (x84 + x166 + x167 + x170 + x171) - x2091 * pr7 - x2085 * pr11
         + x2086 * pr12 + x2088 * pr5 + x2089 * pr9;
     let x2094 = x2 * x2092 + x3 * x2093;
     let x2095 = x31 * pr215 + 2.0 * x1285;
-    let x2096 = x32 * pr215 + 2.0 * x669;
+    let x2096 = x32 * pr215 + 2.0 * x671;
     let x2097 = 2.0 * x72 + 2.0 * x73 + pr44;
     let x2098 = 2.0 * (x106 * pr143) - 2.0 * x1324
         - u3 * (2.0 * x162 + x163 + x1319 + x1995) + x2095 * pr12 + x2096 * pr11
         - x56 * x2087 - x2097 * pr93;
-    let x2099 = x159 - 2.0 * x160 + x413 - x1278;
-    let x2100 = 2.0 * x663 + 2.0 * (u10 * pr206)
-        + u4 * (x173 - 2.0 * x174 - x415 + x1281) - x2097 * pr36 + x52 * x2087
+    let x2099 = x159 - 2.0 * x160 + x415 - x1278;
+    let x2100 = 2.0 * x665 + 2.0 * (u10 * pr206)
+        + u4 * (x173 - 2.0 * x174 - x417 + x1281) - x2097 * pr36 + x52 * x2087
         - x2099 * pr10;
     let x2101 = 2.0 * (x107 * pr143) + 2.0 * x1307
         + u4 * (x169 + 2.0 * x170 + 2.0 * x171) - x2095 * pr11 + x2096 * pr12
         + x2097 * pr95 - x59 * x2087 + x2099 * pr7;
     let x2102 = x2 * x2100 - x3 * x2101;
     let x2103 = l7 - pr1;
-    let x2104 = l7 * x420 - x420 * pr1;
+    let x2104 = l7 * x422 - x422 * pr1;
     let pr81 = x37 * x2103;
     let pr331 = u10 * x56;
-    let pr382 = x419 * x2103;
+    let pr382 = x421 * x2103;
     let pr217 = x36 * pr81;
     let pr216 = x35 * pr81;
     let x2105 = 2.0 * x1393 + x2104 * pr11 + pr81 * pr331 - pr12 * pr382 + pr92 * pr217
         - pr93 * pr216 + x2103 * pr160;
-    let pr383 = x421 * x2103;
-    let x2106 = 2.0 * x1398 - u4 * (pr64 - x425 * pr1) - pr36 * pr216 - pr42 * pr217
+    let pr383 = x423 * x2103;
+    let x2106 = 2.0 * x1398 - u4 * (pr64 - x427 * pr1) - pr36 * pr216 - pr42 * pr217
         - x2103 * pr333 - pr10 * pr383;
     let x2107 = 2.0 * x1395 + x2103 * pr242 + x2104 * pr12 - pr94 * pr217 + pr95 * pr216
         + u10 * x59 * pr81 + pr7 * pr383 + pr11 * pr382;
     let x2108 = x3 * x2107 - x2 * x2106;
-    let x2109 = x1053 - x4 * x745;
-    let x2110 = x1054 + x5 * x745;
+    let x2109 = x1055 - x4 * x747;
+    let x2110 = x1056 + x5 * x747;
     let x2111 = x3 * x188;
     let x2112 = ic11 * x2109;
     let x2113 = ic31 * x2110;
-    let x2114 = x442 * pr184;
+    let x2114 = x444 * pr184;
     let x2115 = ic22 * (x189 * pr28 + x2111);
-    let x2116 = x445 * pr293;
-    let x2117 = x442 * pr292;
+    let x2116 = x447 * pr293;
+    let x2117 = x444 * pr292;
     let x2118 = x3 * x187;
     let x2119 = x214 * pr28;
-    let x2120 = id11 * (x1053 + x2111 - x4 * x759 + x2119);
+    let x2120 = id11 * (x1055 + x2111 - x4 * x761 + x2119);
     let x2121 = id22 * (x2111 + x2119);
     let x2122 = x214 * pr41;
-    let x2123 = x20 + x456 - x1058;
-    let x2124 = (x3 - x1056 - x1057) * pr57;
+    let x2123 = x20 + x458 - x1060;
+    let x2124 = (x3 - x1058 - x1059) * pr57;
     let pr59 = x14 * x15;
     let pr142 = x10 * x11;
     let x2125 = u3 * (pr59 - x2 * pr108 + pr142);
     let x2126 = u7 * x3;
     let x2127 = x2124 + x2126 - x4 * (x226 + x227 - x228 + x2125);
-    let x2128 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x1059) + u7 * pr41;
+    let x2128 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x1061) + u7 * pr41;
     let x2129 = x7 * x2128;
     let pr221 = x2123 * pr37;
     let x2130 = x10 * pr221;
-    let x2131 = x771 - x975 + x6 * x2127 + x2129 + x2130;
+    let x2131 = x773 - x977 + x6 * x2127 + x2129 + x2130;
     let x2132 = pr221;
-    let x2133 = u4 * (x1056 + x1057);
-    let x2134 = x1060 + x4 * (x3 * (u4 + x225 + x765 + x2132) - x2133)
-        + x5 * (x226 + x227 - x228 + x747 + x2125);
+    let x2133 = u4 * (x1058 + x1059);
+    let x2134 = x1062 + x4 * (x3 * (u4 + x225 + x767 + x2132) - x2133)
+        + x5 * (x226 + x227 - x228 + x749 + x2125);
     let x2135 = x15 * x224;
     let x2136 = ie11 * x2131;
     let x2137 = ie31 * x2134;
     let x2138 = ie22 * (x2135 + x223 * pr28);
     let x2139 = x6 * x2128;
     let x2140 = x14 * pr221;
-    let x2141 = ie22 * (x786 + x974 + x2139 + x2140 - x7 * x2127);
+    let x2141 = ie22 * (x788 + x976 + x2139 + x2140 - x7 * x2127);
     let x2142 = x15 * x222;
     let x2143 = ie22 * (x11 * x223 + x2142);
     let x2144 = ie31 * x2131;
     let x2145 = ie33 * x2134;
     let x2146 = x2124 + x2126 - x4 * (x226 - x228 + x269 + x2125);
     let x2147 = x268 * pr28;
-    let x2148 = if11 * (x797 - x975 + x2129 + x2130 + x2135 + x6 * x2146 + x2147);
+    let x2148 = if11 * (x799 - x977 + x2129 + x2130 + x2135 + x6 * x2146 + x2147);
     let x2149 = if22 * (x2135 + x2147);
-    let x2150 = x801 + x974 + x2139 + x2140 - x7 * x2146;
+    let x2150 = x803 + x976 + x2139 + x2140 - x7 * x2146;
     let x2151 = x11 * x268;
     let x2152 = if11
-        * (x1060 + x2142 + x5 * (x226 - x228 + x269 + x747 + x2125)
-            - x4 * (x2133 - x3 * (u4 + x225 + x792 + x2132)) + x2151);
+        * (x1062 + x2142 + x5 * (x226 - x228 + x269 + x749 + x2125)
+            - x4 * (x2133 - x3 * (u4 + x225 + x794 + x2132)) + x2151);
     let x2153 = if22 * (x2142 + x2151);
-    let x2154 = x2 * pr138 - x403 * x449 - x316 * x447;
-    let x2155 = x41 * pr35 + x447 * pr4 - x449 * pr2;
-    let x2156 = x33 * x449;
-    let x2157 = x34 * x447;
+    let x2154 = x2 * pr138 - x405 * x451 - x319 * x449;
+    let x2155 = x41 * pr35 + x449 * pr4 - x451 * pr2;
+    let x2156 = x33 * x451;
+    let x2157 = x34 * x449;
     let x2158 = x1802 - x1803;
     let x2159 = x32 * pr35 + x31 * x2158;
     let x2160 = x31 * pr35 - x32 * x2158;
-    let x2161 = x2 - x2 * x44.powi(2i32) - x449 * pr5 + x447 * pr9;
+    let x2161 = x2 - x2 * x44.powi(2i32) - x451 * pr5 + x449 * pr9;
     let x2162 = x3 - x2156 - x2157;
     let x2163 = x3 * u9 + u5 * (x32 * x2159 + x31 * x2160);
-    let x2164 = x810 - x831 - x832 + pr329 - u3 * (x2154 * pr4 + x316 * x2155)
+    let x2164 = x812 - x833 - x834 + pr329 - u3 * (x2154 * pr4 + x319 * x2155)
         - x33 * x2163 - u4 * (x34 * x2161 + x2162 * pr9);
-    let x2165 = x841 - x842 + x3 * (x838 + x839 + u3 * x44 * x2155)
+    let x2165 = x843 - x844 + x3 * (x840 + x841 + u3 * x44 * x2155)
         - (x2156 + x2157) * pr125 - u3 * x41 * x2154 - u5 * (x31 * x2159 - x32 * x2160);
-    let x2166 = ih22 * (x449 * x817 + x447 * x815);
+    let x2166 = ih22 * (x451 * x819 + x449 * x817);
     let x2167 = ih31 * x2164;
     let x2168 = ih11 * x2165;
-    let x2169 = x449 * x847;
-    let x2170 = x450 * x815;
+    let x2169 = x451 * x849;
+    let x2170 = x452 * x817;
     let x2171 = x2166 + x2167 - x2168 + x2169 + x2170;
     let x2172 = ih22
-        * (x852 + x856 - x857 + u4 * (x33 * x2161 - x2162 * pr5)
-            + u3 * (x403 * x2155 - x2154 * pr2) + u9 * x447 - x34 * x2163) - x847 * pr35
-        - x284 * x450 - x447 * x861 - x448 * x817;
-    let x2173 = ih22 * (x284 * x449 + x815 * pr35) + ih33 * x2164 - ih31 * x2165
-        - x449 * x861 - x448 * x815;
-    let x2174 = x56 * x63 + x323 * x451 - x421 * x453;
-    let x2175 = x62 * x63 - x331 * x451 + x427 * x453;
-    let x2176 = x52 * x63 - x451 * pr3 - x453 * pr0;
-    let x2177 = x328 * x451;
-    let x2178 = x425 * x453;
-    let x2179 = x63 * pr31 + x322 * x451 - x419 * x453;
-    let x2180 = x63 * pr32 - x321 * x451 + x420 * x453;
+        * (x854 + x858 - x859 + u4 * (x33 * x2161 - x2162 * pr5)
+            + u3 * (x405 * x2155 - x2154 * pr2) + u9 * x449 - x34 * x2163) - x849 * pr35
+        - x284 * x452 - x449 * x863 - x450 * x819;
+    let x2173 = ih22 * (x284 * x451 + x817 * pr35) + ih33 * x2164 - ih31 * x2165
+        - x451 * x863 - x450 * x817;
+    let x2174 = x56 * x63 + x326 * x453 - x423 * x455;
+    let x2175 = x62 * x63 - x334 * x453 + x429 * x455;
+    let x2176 = x52 * x63 - x453 * pr3 - x455 * pr0;
+    let x2177 = x331 * x453;
+    let x2178 = x427 * x455;
+    let x2179 = x63 * pr31 + x325 * x453 - x421 * x455;
+    let x2180 = x63 * pr32 - x324 * x453 + x422 * x455;
     let x2181 = x1856 + x1857;
     let x2182 = x36 * x63 - x35 * x2181;
     let x2183 = x35 * x63 + x36 * x2181;
-    let x2184 = x2 - x1069 - x2177 - x2178;
+    let x2184 = x2 - x1071 - x2177 - x2178;
     let x2185 = u10 * x63 + u9 * (x35 * x2183 + x36 * x2182);
-    let x2186 = x872 - x873 + x904 + x905 + u3 * (x331 * x2174 + x323 * x2175)
-        + u5 * (x321 * x2179 + x322 * x2180) - u11 * x453 - x38 * x2185
-        - u4 * (x330 - x2184 * pr3 + x328 * x2176);
-    let x2187 = x911 + x912 + x914 - x915 - u9 * (x36 * x2183 - x35 * x2182)
+    let x2186 = x874 - x875 + x906 + x907 + u3 * (x334 * x2174 + x326 * x2175)
+        + u5 * (x324 * x2179 + x325 * x2180) - u11 * x455 - x38 * x2185
+        - u4 * (x333 - x2184 * pr3 + x331 * x2176);
+    let x2187 = x913 + x914 + x916 - x917 - u9 * (x36 * x2183 - x35 * x2182)
         - u10 * x2181 + u5 * (x2179 * pr32 - x2180 * pr31)
         + u3 * (x62 * x2174 - x56 * x2175)
-        + u4 * (x60 + x61 - x52 * (x1069 + x2177 + x2178) + x59 * x2176);
-    let x2188 = ij11 * x2186 + x453 * x924 + x454 * x879 - ij31 * x2187
-        - ij22 * (x295 * x453 + x63 * x879);
-    let x2189 = x63 * x957 + x295 * x452 - x451 * x924 - x454 * x881
+        + u4 * (x60 + x61 - x52 * (x1071 + x2177 + x2178) + x59 * x2176);
+    let x2188 = ij11 * x2186 + x455 * x926 + x456 * x881 - ij31 * x2187
+        - ij22 * (x295 * x455 + x63 * x881);
+    let x2189 = x63 * x959 + x295 * x454 - x453 * x926 - x456 * x883
         - ij22
-            * (x944 - x945 + x949 + x950 - u11 * x451
-                + u5 * (x420 * x2179 + x419 * x2180) + u3 * (x421 * x2175 + x427 * x2174)
-                + x37 * x2185 + u4 * (x426 - x2184 * pr0 + x425 * x2176));
-    let x2190 = ij22 * (x451 * x879 + x453 * x881);
+            * (x946 - x947 + x951 + x952 - u11 * x453
+                + u5 * (x422 * x2179 + x421 * x2180) + u3 * (x423 * x2175 + x429 * x2174)
+                + x37 * x2185 + u4 * (x428 - x2184 * pr0 + x427 * x2176));
+    let x2190 = ij22 * (x453 * x881 + x455 * x883);
     let x2191 = ij31 * x2186;
-    let x2192 = x453 * x957;
-    let x2193 = x452 * x879;
+    let x2192 = x455 * x959;
+    let x2193 = x454 * x881;
     let x2194 = ij33 * x2187;
     let x2195 = x2190 + x2191 - x2192 - x2193 - x2194;
-    let x2196 = x3 * x201 + x1067 + x1068 - ic31 * x2109 + ic33 * x2110 + x445 * pr184
-        + ic22 * (x189 * pr41 + x2118) + id11 * (x1054 - x2118 + x5 * x759 - x2122)
+    let x2196 = x3 * x201 + x1069 + x1070 - ic31 * x2109 + ic33 * x2110 + x447 * pr184
+        + ic22 * (x189 * pr41 + x2118) + id11 * (x1056 - x2118 + x5 * x761 - x2122)
         + id22 * (x2118 + x2122) - x2143 - x2144 + x2145 + x2152 - x2153;
     let x2197 = u5 - x183;
     let x2198 = x2197 * pr265;
@@ -7397,7 +7398,7 @@ pub fn dynamics_jacobian(
     let x2201 = id11 * (x5 * x214 - x5 * x2200);
     let pr307 = x4.powi(2i32) * x1466;
     let x2202 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr307);
-    let x2203 = x235 * pr54 - x2202 + x7 * x768;
+    let x2203 = x235 * pr54 - x2202 + x7 * x770;
     let x2204 = u3 * (2.0 * pr26 - x5 * pr306);
     let x2205 = x4 * x235 - x2204;
     let x2206 = x224 * pr6;
@@ -7405,73 +7406,73 @@ pub fn dynamics_jacobian(
     let x2208 = ie31 * x2205;
     let x2209 = ie22 * (x5 * x223 - x2206);
     let x2210 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr307);
-    let x2211 = ie22 * (x235 * pr109 + x2210 - x6 * x768);
+    let x2211 = ie22 * (x235 * pr109 + x2210 - x6 * x770);
     let x2212 = ie31 * x2203;
     let x2213 = ie33 * x2205;
     let x2214 = x5 * x268;
     let x2215 = if22 * (x2206 - x2214);
-    let x2216 = if11 * (x273 * pr54 - x2202 + x2206 + x7 * x795 - x2214);
-    let x2217 = x273 * pr109 + x2210 - x6 * x795;
+    let x2216 = if11 * (x273 * pr54 - x2202 + x2206 + x7 * x797 - x2214);
+    let x2217 = x273 * pr109 + x2210 - x6 * x797;
     let x2218 = if11 * (x4 * x273 - x2204);
     let x2219 = x4 - x31 * x41 - x32 * x44;
     let x2220 = x5 - x32 * x41 + x31 * x44;
     let x2221 = x31 * x2219 + x32 * x2220;
-    let x2222 = x286 + x822 - x823 + u9 * x44;
-    let x2223 = x584 - x833 - x2221 * pr101 - x34 * x2222
-        + u3 * (x50 + x315 + x1504 * pr4 + x316 * x1106);
-    let x2224 = x843 - u5 * (x31 * x2220 - x32 * x2219)
-        - u3 * (x3 * (x42 - x43 + x44 * x1106) - x41 * x1504);
-    let x2225 = x461 * x815;
+    let x2222 = x286 + x824 - x825 + u9 * x44;
+    let x2223 = x586 - x835 - x2221 * pr101 - x34 * x2222
+        + u3 * (x50 + x318 + x1504 * pr4 + x319 * x1107);
+    let x2224 = x845 - u5 * (x31 * x2220 - x32 * x2219)
+        - u3 * (x3 * (x42 - x43 + x44 * x1107) - x41 * x1504);
+    let x2225 = x463 * x817;
     let x2226 = ih31 * x2223;
     let x2227 = ih11 * x2224;
-    let x2228 = x847 * pr2;
-    let x2229 = ih22 * (x817 * pr2 - x815 * pr4);
+    let x2228 = x849 * pr2;
+    let x2229 = ih22 * (x819 * pr2 - x817 * pr4);
     let x2230 = x2225 - x2226 + x2227 - x2228 - x2229;
     let x2231 = ih22
-        * (x854 + x858 + x2221 * pr61 + u3 * (x49 - x402 + x403 * x1106 - x1504 * pr2)
-            - x33 * x2222) - x41 * x847 - x284 * x461 - x861 * pr4 - x459 * x817;
-    let x2232 = ih22 * (x41 * x815 - x284 * pr2) - x459 * x815 - ih33 * x2223
-        + ih31 * x2224 + x861 * pr2;
-    let x2233 = x323.powi(2i32);
-    let x2234 = x470 + x1088 + x2233;
-    let x2235 = x52 * x56 - x323 * pr3 + x421 * pr0;
-    let x2236 = x56 * x59 + x323 * x328 - x421 * x425;
-    let x2237 = x56 * pr31 + x322 * x323 + x419 * x421;
-    let x2238 = x321 * x323;
-    let x2239 = x420 * x421;
-    let x2240 = x1089 - x2238 - x2239;
+        * (x856 + x860 + x2221 * pr61 + u3 * (x49 - x404 + x405 * x1107 - x1504 * pr2)
+            - x33 * x2222) - x41 * x849 - x284 * x463 - x863 * pr4 - x461 * x819;
+    let x2232 = ih22 * (x41 * x817 - x284 * pr2) - x461 * x817 - ih33 * x2223
+        + ih31 * x2224 + x863 * pr2;
+    let x2233 = x326.powi(2i32);
+    let x2234 = x472 + x1090 + x2233;
+    let x2235 = x52 * x56 - x326 * pr3 + x423 * pr0;
+    let x2236 = x56 * x59 + x326 * x331 - x423 * x427;
+    let x2237 = x56 * pr31 + x325 * x326 + x421 * x423;
+    let x2238 = x324 * x326;
+    let x2239 = x422 * x423;
+    let x2240 = x1091 - x2238 - x2239;
     let x2241 = x1925 - x1926;
     let x2242 = x36 * x56 - x35 * x2241;
     let x2243 = x35 * x56 + x36 * x2241;
     let x2244 = u9 * (x35 * x2243 + x36 * x2242) + pr331;
-    let x2245 = x697 + x698 + x906 + x907 + x38 * x2244
-        + u4 * (x2236 * pr3 + x328 * x2235) - u11 * x421
-        - u3 * (x329 - x330 + x331 * x2234 + x323 * x1526)
-        - u5 * (x326 - x327 + x321 * x2237 + x322 * x2240);
-    let x2246 = x702 - x703 - x916 + x917
+    let x2245 = x699 + x700 + x908 + x909 + x38 * x2244
+        + u4 * (x2236 * pr3 + x331 * x2235) - u11 * x423
+        - u3 * (x332 - x333 + x334 * x2234 + x326 * x1526)
+        - u5 * (x329 - x330 + x324 * x2237 + x325 * x2240);
+    let x2246 = x704 - x705 - x918 + x919
         - u5 * (x31 * (x4 * x55 + x55 * x2240) + x32 * (x5 * x55 - x55 * x2237))
         - u4 * (x52 * x2236 - x59 * x2235) - u9 * (x36 * x2243 - x35 * x2242)
         - u10 * x2241 + u3 * (x60 + x61 + x62 * x2234 - x56 * x1526);
-    let x2247 = ij22 * (x56 * x879 - x295 * x421) + ij11 * x2245 - x464 * x879
-        + ij31 * x2246 + x421 * x924;
-    let x2248 = x56 * x957 + x295 * x463 - x323 * x924 - x464 * x881
+    let x2247 = ij22 * (x56 * x881 - x295 * x423) + ij11 * x2245 - x466 * x881
+        + ij31 * x2246 + x423 * x926;
+    let x2248 = x56 * x959 + x295 * x465 - x326 * x926 - x466 * x883
         - ij22
-            * (x947 + x948 + x951 + x952
-                - u5 * (x423 - x420 * x2237 - x419 * (x4 + x1089 - x2238 - x2239))
-                - u11 * x323 + u4 * (x2236 * pr0 + x425 * x2235) + x37 * x2244
-                + u3 * (x421 * x1526 + x427 * (1.0 + x470 + x1088 + x2233)));
+            * (x949 + x950 + x953 + x954
+                - u5 * (x425 - x422 * x2237 - x421 * (x4 + x1091 - x2238 - x2239))
+                - u11 * x326 + u4 * (x2236 * pr0 + x427 * x2235) + x37 * x2244
+                + u3 * (x423 * x1526 + x429 * (1.0 + x472 + x1090 + x2233)));
     let x2249 = ij31 * x2245;
-    let x2250 = x463 * x879;
+    let x2250 = x465 * x881;
     let x2251 = ij33 * x2246;
-    let x2252 = x421 * x957;
-    let x2253 = ij22 * (x323 * x879 - x421 * x881);
+    let x2252 = x423 * x959;
+    let x2253 = ij22 * (x326 * x881 - x423 * x883);
     let x2254 = x2249 + x2250 + x2251 - x2252 - x2253;
-    let x2255 = x189 * x210 - x4 * pr131 - x4 * pr132 + x1087 + x2197 * pr268
+    let x2255 = x189 * x210 - x4 * pr131 - x4 * pr132 + x1089 + x2197 * pr268
         - x2197 * pr266 + id11 * (x4 * x214 - x4 * x2200)
         - x4 * (x7 * x244 - ie22 * (x233 - x234)) + x2212 - x2213
-        + x4 * (if22 * x1030 - if11 * x1030) - x2218;
+        + x4 * (if22 * x1032 - if11 * x1032) - x2218;
     let x2256 = pr7 * pr128;
-    let x2257 = x2 + x1092 + x1093;
+    let x2257 = x2 + x1094 + x1095;
     let x2258 = u7 + x184 - x186 - x2257 * pr37;
     let x2259 = x2257 * pr156;
     let pr196 = x6 * x2258;
@@ -7485,47 +7486,47 @@ pub fn dynamics_jacobian(
     let x2266 = ie33 * (2.0 * x185 - x237 + x238 - x2259);
     let x2267 = if11 * (x6 * x224 + pr196);
     let x2268 = x2 + x1506 + x1507;
-    let x2269 = x834 + x835;
+    let x2269 = x836 + x837;
     let x2270 = 2.0 * x1624 - x33 * x2269 + u3 * x2268 * pr4;
     let x2271 = u3 * (pr291 + x41 * x1508);
-    let x2272 = ih11 * (2.0 * x838 + x844 - x845 - x2271);
-    let x2273 = x33 * x847;
+    let x2272 = ih11 * (2.0 * x840 + x846 - x847 - x2271);
+    let x2273 = x33 * x849;
     let x2274 = ih33 * pr364;
     let x2275 = ih31 * x2270;
-    let x2276 = ih22 * (x826 + x827);
+    let x2276 = ih22 * (x828 + x829);
     let x2277 = x2272 + x2273 - x2274 + x2275 + x2276;
-    let x2278 = x34 * (x288 - 2.0 * x860 - pr355)
+    let x2278 = x34 * (x288 - 2.0 * x862 - pr355)
         - ih22 * (2.0 * x1268 - x34 * x2269 + x2268 * pr120);
     let x2279 = x33 * x1733 - ih33 * x2270
-        - ih31 * (x826 + 2.0 * x838 + x844 - x845 - x2271);
+        - ih31 * (x828 + 2.0 * x840 + x846 - x847 - x2271);
     let x2280 = x52.powi(2i32) + x55.powi(2i32);
-    let x2281 = x52 * x59 - x328 * pr3 - x425 * pr0;
-    let x2282 = x52 * pr31 - x322 * pr3 + x419 * pr0;
-    let x2283 = x52 * pr32 + x321 * pr3 - x420 * pr0;
+    let x2281 = x52 * x59 - x331 * pr3 - x427 * pr0;
+    let x2282 = x52 * pr31 - x325 * pr3 + x421 * pr0;
+    let x2283 = x52 * pr32 + x324 * pr3 - x422 * pr0;
     let x2284 = x34 - x35 * x52 + x36 * x55;
     let x2285 = x33 - x36 * x52 - x35 * x55;
     let x2286 = x35 * x2284 + x36 * x2285;
-    let x2287 = x908 + x909 + u4 * (x326 - x327 + x328 * x2280 + x2281 * pr3)
-        - u5 * (x322 * x2283 + x321 * x2282)
-        - u3 * (x2 * x323 + x323 * x1530 + x331 * x2235) - x2286 * pr328;
-    let x2288 = x918 - x919 + u9 * (x35 * x2285 - x36 * x2284)
+    let x2287 = x910 + x911 + u4 * (x329 - x330 + x331 * x2280 + x2281 * pr3)
+        - u5 * (x325 * x2283 + x324 * x2282)
+        - u3 * (x2 * x326 + x326 * x1530 + x334 * x2235) - x2286 * pr328;
+    let x2288 = x920 - x921 + u9 * (x35 * x2285 - x36 * x2284)
         + u3 * (x2 * x56 + x56 * x1530 - x62 * x2235)
         + u5 * (x2283 * pr31 - x2282 * pr32)
         - u4 * (x57 + x58 + x59 * x2280 - x52 * x2281);
-    let x2289 = ij11 * x2287 - ij31 * x2288 + x924 * pr0 - x468 * x879
-        - ij22 * (x295 * pr0 - x52 * x879);
+    let x2289 = ij11 * x2287 - ij31 * x2288 + x926 * pr0 - x470 * x881
+        - ij22 * (x295 * pr0 - x52 * x881);
     let x2290 = ij22
-        * (x953 + x954 + x2286 * pr327 - u5 * (x420 * x2282 + x419 * x2283)
-            - u4 * (x423 - x424 + x425 * x2280 + x2281 * pr0)
-            - u3 * (x427 * x2235 + x421 * (x2 + x1098 + x1528 - x1529))) + x52 * x957
-        + x924 * pr3 + x295 * x467 - x468 * x881;
-    let x2291 = ij22 * (x879 * pr3 + x881 * pr0);
+        * (x955 + x956 + x2286 * pr327 - u5 * (x422 * x2282 + x421 * x2283)
+            - u4 * (x425 - x426 + x427 * x2280 + x2281 * pr0)
+            - u3 * (x429 * x2235 + x423 * (x2 + x1100 + x1528 - x1529))) + x52 * x959
+        + x926 * pr3 + x295 * x469 - x470 * x883;
+    let x2291 = ij22 * (x881 * pr3 + x883 * pr0);
     let x2292 = ij31 * x2287;
     let x2293 = ij33 * x2288;
-    let x2294 = x957 * pr0;
-    let x2295 = x467 * x879;
+    let x2294 = x959 * pr0;
+    let x2295 = x469 * x881;
     let x2296 = x2291 + x2292 - x2293 - x2294 + x2295;
-    let x2297 = 2.0 * x199 - x200 + x1002 + ic22 * x187 + id22 * x187 + x6 * x244
+    let x2297 = 2.0 * x199 - x200 + x1004 + ic22 * x187 + id22 * x187 + x6 * x244
         + x7 * pr175 - x2265 - x2266 - ie22 * (x237 + x238)
         - if11 * (2.0 * x185 - 2.0 * x237 - x2259) - if22 * (x237 + x274);
     let x2298 = u3 * (x5 * x10 + pr312);
@@ -7536,67 +7537,67 @@ pub fn dynamics_jacobian(
     let x2303 = x217 - x2298;
     let x2304 = if11 * (x217 - 2.0 * x219 + 2.0 * x221 + x2298);
     let x2305 = pr133 - if11 * (x184 - pr390);
-    let x2306 = x1102 - if11 * (x216 - x2300);
-    let x2307 = u3 * (x41 * x316 + x33 * pr138);
-    let x2308 = x813 - x2307;
-    let x2309 = 2.0 * x289 + x817 * (ih11 - ih33)
-        + ih22 * (x283 + x816 - u3 * (x41 * x403 - x34 * pr138));
-    let x2310 = pr209 - ih33 * (x282 - x814 + x2307) - ih11 * x815;
-    let x2311 = x37 * x323 + x38 * x421;
-    let x2312 = x37 * x331 + x38 * x427;
-    let x2313 = x37 * x328 - x38 * x425;
-    let x2314 = x37 * x322 + x38 * x419;
-    let x2315 = x37 * x321 + x38 * x420;
-    let x2316 = u3 * (x1272 - x1273 - x331 * x2311 + x323 * x2312);
+    let x2306 = x1104 - if11 * (x216 - x2300);
+    let x2307 = u3 * (x41 * x319 + x33 * pr138);
+    let x2308 = x815 - x2307;
+    let x2309 = 2.0 * x289 + x819 * (ih11 - ih33)
+        + ih22 * (x283 + x818 - u3 * (x41 * x405 - x34 * pr138));
+    let x2310 = pr209 - ih33 * (x282 - x816 + x2307) - ih11 * x817;
+    let x2311 = x37 * x326 + x38 * x423;
+    let x2312 = x37 * x334 + x38 * x429;
+    let x2313 = x37 * x331 - x38 * x427;
+    let x2314 = x37 * x325 + x38 * x421;
+    let x2315 = x37 * x324 + x38 * x422;
+    let x2316 = u3 * (x1272 - x1273 - x334 * x2311 + x326 * x2312);
     let x2317 = u4 * (pr51 + x2313 * pr3);
-    let x2318 = u5 * (pr33 - x321 * x2314 + x322 * x2315);
-    let x2319 = x901 + x902;
+    let x2318 = u5 * (pr33 - x324 * x2314 + x325 * x2315);
+    let x2319 = x903 + x904;
     let x2320 = x2316 + x2317 + x2318 + x38 * x2319;
     let x2321 = u3 * (x109 + x110 + x56 * x2312 + x62 * x2311);
     let x2322 = u4 * (x104 - x105 - x52 * x2313);
     let x2323 = u5 * (x53 - x54 + x2314 * pr32 + x2315 * pr31);
-    let x2324 = x38 * (x304 + x923 - pr213);
+    let x2324 = x38 * (x304 + x925 - pr213);
     let x2325 = x2324 + ij11 * x2320
-        - ij31 * (x895 + x920 - x921 - x2321 - x2322 - x2323);
-    let x2326 = u3 * (x1734 - x1735 + x427 * x2311 - x421 * x2312);
+        - ij31 * (x897 + x922 - x923 - x2321 - x2322 - x2323);
+    let x2326 = u3 * (x1734 - x1735 + x429 * x2311 - x423 * x2312);
     let x2327 = u4 * (pr30 + x2313 * pr0);
-    let x2328 = u5 * (pr23 + x420 * x2314 - x419 * x2315);
-    let x2329 = x37 * (x304 + 2.0 * x923 - pr358);
+    let x2328 = u5 * (pr23 + x422 * x2314 - x421 * x2315);
+    let x2329 = x37 * (x304 + 2.0 * x925 - pr358);
     let x2330 = x2329 + ij22 * (x2326 + x2327 + x2328 + x37 * x2319);
-    let x2331 = ij22 * (x894 - x895);
+    let x2331 = ij22 * (x896 - x897);
     let x2332 = ij31 * x2320;
-    let x2333 = x879 * pr357;
-    let x2334 = x38 * x957;
-    let x2335 = ij33 * (x920 - x921 - x2321 - x2322 - x2323);
+    let x2333 = x881 * pr357;
+    let x2334 = x38 * x959;
+    let x2335 = ij33 * (x922 - x923 - x2321 - x2322 - x2323);
     let x2336 = x2331 + x2332 + x2333 - x2334 - x2335;
     let x2337 = x38 * x295 + x2316 + x2317 + x2318;
-    let x2338 = x2324 - ij31 * (x894 + 2.0 * x895 - x2321 - x2322 - x2323)
+    let x2338 = x2324 - ij31 * (x896 + 2.0 * x897 - x2321 - x2322 - x2323)
         + ij11 * x2337;
     let x2339 = x2329 + ij22 * (x37 * x295 + x2326 + x2327 + x2328);
     let x2340 = ij31 * x2337;
-    let x2341 = ij33 * (x894 + x895 - x2321 - x2322 - x2323);
+    let x2341 = ij33 * (x896 + x897 - x2321 - x2322 - x2323);
     let x2342 = x2331 + x2333 - x2334 + x2340 - x2341;
-    let x2343 = u4 * (x52 * x328 + x59 * pr3);
-    let x2344 = u5 * (x321 * pr31 + x322 * pr32);
-    let x2345 = u3 * (x56 * x331 + x62 * x323);
-    let x2346 = pr359 + ij11 * (x878 + x2343 - x2344 - x2345) - ij33 * x879;
-    let x2347 = 2.0 * x303 + x956
+    let x2343 = u4 * (x52 * x331 + x59 * pr3);
+    let x2344 = u5 * (x324 * pr31 + x325 * pr32);
+    let x2345 = u3 * (x56 * x334 + x62 * x326);
+    let x2346 = pr359 + ij11 * (x880 + x2343 - x2344 - x2345) - ij33 * x881;
+    let x2347 = 2.0 * x303 + x958
         - ij22
-            * (x880 + u3 * (x56 * x427 + x62 * x421) + u4 * (x52 * x425 + x59 * pr0)
-                + u5 * (x420 * pr31 + x419 * pr32)) - ij33 * x881;
-    let x2348 = x875 + x876 - x877 + x2343 - x2344 - x2345;
-    let x2349 = x1061 + x1062 + x2136 - x2137 - x2138 + x2148 - x2149;
+            * (x882 + u3 * (x56 * x429 + x62 * x423) + u4 * (x52 * x427 + x59 * pr0)
+                + u5 * (x422 * pr31 + x421 * pr32)) - ij33 * x883;
+    let x2348 = x877 + x878 - x879 + x2343 - x2344 - x2345;
+    let x2349 = x1063 + x1064 + x2136 - x2137 - x2138 + x2148 - x2149;
     let x2350 = if22 * x2150;
-    let x2351 = x1063 + x1064 - x1065 - x1066 + x2141 + x2350;
-    let x2352 = x1079 - x1080 - x2207 + x2208 - x2209 + x2215 - x2216;
+    let x2351 = x1065 + x1066 - x1067 - x1068 + x2141 + x2350;
+    let x2352 = x1081 - x1082 - x2207 + x2208 - x2209 + x2215 - x2216;
     let x2353 = if22 * x2217;
-    let x2354 = x1083 + x1084 - x1085 - x1086 + x2211 + x2353;
-    let x2355 = x1096 - x2260 - x2261 - x2262 - x2267;
+    let x2354 = x1085 + x1086 - x1087 - x1088 + x2211 + x2353;
+    let x2355 = x1098 - x2260 - x2261 - x2262 - x2267;
     let pr275 = if22 * pr141;
     let x2356 = x2263 + x2264 + pr275;
-    let x2357 = x245 + x276 - x1099 + x2299 - x2304;
+    let x2357 = x245 + x276 - x1101 + x2299 - x2304;
     let pr274 = if22 * x2301;
-    let x2358 = x242 + 2.0 * x243 - x1100 - x2302 - pr274;
+    let x2358 = x242 + 2.0 * x243 - x1102 - x2302 - pr274;
     let x2359 = x37 * x2188;
     let x2360 = x38 * x2189;
     let x2361 = x37 * x2247;
@@ -7612,31 +7613,31 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr289 = x1 * pr10;
-    let pr89 = rr * x485;
-    dq[2usize] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x604 - x1 * x580)
-        + mc * (x1 * x479 + x0 * x483) + me * (x1 * x527 + x0 * x535)
-        + mf * (x1 * x553 + x0 * x558)
-        - mj * (x0 * x743 - x1 * x689 + u10d * x439 + x440 * pr39) - u4d * x432
-        - u5d * x434 - u7d * x436 - u9d * x438 + u3d * x431 + x1 * x1116 + x0 * x1115;
-    let pr373 = u10d * x1168;
-    let pr286 = x1 * x453;
+    let pr89 = rr * x487;
+    dq[2usize] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x606 - x1 * x582)
+        + mc * (x1 * x481 + x0 * x485) + me * (x1 * x529 + x0 * x537)
+        + mf * (x1 * x555 + x0 * x560)
+        - mj * (x0 * x745 - x1 * x691 + u10d * x441 + x442 * pr39) - u4d * x434
+        - u5d * x436 - u7d * x438 - u9d * x440 + u3d * x433 + x1 * x1117 + x0 * x1116;
+    let pr373 = u10d * x1169;
+    let pr286 = x1 * x455;
     let pr67 = u3 * x0;
     let pr282 = x0 * pr7;
-    let pr281 = x0 * x1158;
-    let pr371 = u5d * x1162;
-    dq[3usize] = mj * (x0 * x1148 - x1 * x1155 - x1 * pr373 - pr39 * pr286)
-        + mc * (x1 * x1121 - x1118 * pr67) + md * (2.0 * (pr98 * pr282) + pr82 * pr89)
-        + me * (x1 * x1130 + x1127 * pr67) + mf * (x1 * x1137 + x1134 * pr67)
-        + mh * (x1 * x1146 - x1141 * pr67) - u3d * pr281 + u4d * x1159 - pr82 * pr371
-        + u7d * x1164 - u9d * x1167;
+    let pr281 = x0 * x1159;
+    let pr371 = u5d * x1163;
+    dq[3usize] = mj * (x0 * x1149 - x1 * x1156 - x1 * pr373 - pr39 * pr286)
+        + mc * (x1 * x1122 - x1119 * pr67) + md * (2.0 * (pr98 * pr282) + pr82 * pr89)
+        + me * (x1 * x1131 + x1128 * pr67) + mf * (x1 * x1138 + x1135 * pr67)
+        + mh * (x1 * x1147 - x1142 * pr67) - u3d * pr281 + u4d * x1160 - pr82 * pr371
+        + u7d * x1165 - u9d * x1168;
     let pr370 = u4d * x1226;
-    dq[4usize] = mc * (x1 * x1174 - x0 * x1172) + mf * (x1 * x1195 + x0 * x1193)
+    dq[4usize] = mc * (x1 * x1175 - x0 * x1173) + mf * (x1 * x1195 + x0 * x1193)
         + mh * (x0 * x1200 - x1 * x1207) - u3d * x1225 - pr82 * pr370 - u5d * x1227
         + u7d * x1229 - u9d * x1230 + me * (x0 * x1184 + x1 * x1186)
         - mj * (x0 * x1215 + x1 * x1224 - u10d * x1231 + x1232 * pr39);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x1241 - x0 * x1237) + mf * (x1 * x1252 - x0 * x1248)
-        + u3d * x1253 - u4d * x1164 - u5d * x1254 + u7d * x1256);
+        + u3d * x1253 - u4d * x1165 - u5d * x1254 + u7d * x1256);
     dq[7usize] = 0.0;
     dq[8usize] = -(mj * (x1 * x1342 + x0 * x1304 + u10d * x1359 + x1361)
         + mh * (x1 * x1270 + x0 * x1263) + u4d * x1346 + u5d * x1349 + u9d * x1355
@@ -7649,28 +7650,28 @@ pub fn dynamics_jacobian(
     let pr344 = l7 * u3d;
     dq[10usize] = mj
         * (x1 * x1400 - x0 * x1390 + pr115 * pr285 + u5d * x1401 + u9d * x1403
-            + x112 * pr375 + x440 * pr344 + x1404 * pr39);
+            + x112 * pr375 + x442 * pr344 + x1404 * pr39);
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     let pr283 = x0 * pr10;
-    dq[13usize] = mc * (x1 * x483 - x0 * x479)
-        - md * (2.0 * (pr98 * pr283) - pr15 * pr89) + me * (x1 * x535 - x0 * x527)
-        + mf * (x1 * x558 - x0 * x553) - mh * (x1 * x604 + x0 * x580) + x1 * x1115
-        + u4d * x371 + u5d * x398 + u9d * x412 - u3d * x351 - u7d * x401 - x0 * x1116
-        - mj * (x1 * x743 + x0 * x689 - u10d * x418 + x428 * pr39);
-    let pr280 = x0 * x453;
+    dq[13usize] = mc * (x1 * x485 - x0 * x481)
+        - md * (2.0 * (pr98 * pr283) - pr15 * pr89) + me * (x1 * x537 - x0 * x529)
+        + mf * (x1 * x560 - x0 * x555) - mh * (x1 * x606 + x0 * x582) + x1 * x1116
+        + u4d * x374 + u5d * x401 + u9d * x414 - u3d * x354 - u7d * x403 - x0 * x1117
+        - mj * (x1 * x745 + x0 * x691 - u10d * x420 + x430 * pr39);
+    let pr280 = x0 * x455;
     let pr288 = x1 * pr7;
     let pr68 = u3 * x1;
-    let pr287 = x1 * x1158;
-    dq[14usize] = mj * (x1 * x1148 + x0 * x1155 + x0 * pr373 + pr39 * pr280)
-        + md * (2.0 * (pr98 * pr288) - pr71 * pr89) + me * (x1127 * pr68 - x0 * x1130)
-        + mf * (x1134 * pr68 - x0 * x1137) - mh * (x0 * x1146 + x1141 * pr68)
+    let pr287 = x1 * x1159;
+    dq[14usize] = mj * (x1 * x1149 + x0 * x1156 + x0 * pr373 + pr39 * pr280)
+        + md * (2.0 * (pr98 * pr288) - pr71 * pr89) + me * (x1128 * pr68 - x0 * x1131)
+        + mf * (x1135 * pr68 - x0 * x1138) - mh * (x0 * x1147 + x1142 * pr68)
         - u3d * pr287 - u4d * x1405 + pr71 * pr371 - u7d * x1406 + u9d * x1408
-        - mc * (x1118 * pr68 + x0 * x1121);
+        - mc * (x1119 * pr68 + x0 * x1122);
     dq[15usize] = mj * (x0 * x1224 - x1 * x1215 + u10d * x1414 - x1415 * pr39)
         - me * (x0 * x1186 - x1 * x1184) - mf * (x0 * x1195 - x1 * x1193)
         + mh * (x0 * x1207 + x1 * x1200) + u3d * x1409 + pr71 * pr370 - u5d * x1410
-        + u7d * x1412 - u9d * x1413 - mc * (x1 * x1172 + x0 * x1174);
+        + u7d * x1412 - u9d * x1413 - mc * (x1 * x1173 + x0 * x1175);
     dq[16usize] = 0.0;
     dq[17usize] = -(u3d * x1416 + u4d * x1406 - u5d * x1417 + u7d * x1418
         - me * (x1 * x1237 + x0 * x1241) - mf * (x1 * x1248 + x0 * x1252));
@@ -7683,188 +7684,188 @@ pub fn dynamics_jacobian(
         * (x1425 + x0 * x1375 - x1 * x1368 + u3d * x1426 + x1362 * pr279 - u5d * x1427
             - u9d * x1428 - u10d * x1429);
     dq[21usize] = -(mj
-        * (x0 * x1400 + x1 * x1390 + pr115 * pr279 - u5d * x1430 - x428 * pr344
+        * (x0 * x1400 + x1 * x1390 + pr115 * pr279 - u5d * x1430 - x430 * pr344
             + u9d * x1431 - x113 * pr375 - x1432 * pr39));
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
-    dq[24usize] = fcl * (x1 * x307 + x310 * pr14) + u1d * x431 - u2d * x351;
+    dq[24usize] = fcl * (x1 * x307 + x310 * pr14) + u1d * x433 - u2d * x354;
     let pr377 = x98 * pr7;
-    let pr231 = u3 * x320;
+    let pr231 = u3 * x323;
     let pr127 = rf * pr6;
-    let pr232 = u3 * x342;
-    dq[25usize] = x1037
+    let pr232 = u3 * x345;
+    dq[25usize] = x1039
         + x2
-            * (x188 * x201 + x187 * x204 - ic22 * (x205 - x756) + x4 * x1568
-                + id22 * (u6d - x205 + x756) - x44 * x1521 + 2.0 * (pr10 * pr244)
+            * (x188 * x201 + x187 * x204 - ic22 * (x205 - x758) + x4 * x1568
+                + id22 * (u6d - x205 + x758) - x44 * x1521 + 2.0 * (pr10 * pr244)
                 - x5 * (x1448 + x1449 - x1450 + x1451 + x1461 + x1462))
-        + if22 * (x14 * x805 + x14 * u8d + x15 * x1499)
+        + if22 * (x14 * x807 + x14 * u8d + x15 * x1499)
         + mc
-            * (x2 * x98 * x479 + x1118 * pr377 - x3 * (x1433 + x1434)
-                - x2 * (x93 * x476 - x93 * x1120))
+            * (x2 * x98 * x481 + x1119 * pr377 - x3 * (x1433 + x1434)
+                - x2 * (x93 * x478 - x93 * x1121))
         + mf
-            * (x3 * (x1437 + x1438) - x1134 * pr159 - x553 * x1131
-                - x2 * (x143 * x544 + x143 * x1136))
+            * (x3 * (x1437 + x1438) - x1135 * pr159 - x555 * x1132
+                - x2 * (x143 * x546 + x143 * x1137))
         + mh
-            * (x2 * (x314 * x1143 - x314 * x603) + x3 * (x1439 - x314 * x1145)
-                + x580 * x1156 + x1141 * pr231)
+            * (x2 * (x317 * x1144 - x317 * x605) + x3 * (x1439 - x317 * x1146)
+                + x582 * x1157 + x1142 * pr231)
         + mj
-            * (x2 * (x325 * x1152 - x325 * x742) - x689 * x1113 + x338 * x1148
-                - x3 * (x325 * x1154 + x1440)) + x10 * x781
-        + x11 * (x1479 + x1480 - x1481 + x1482) + x14 * x789
-        - x15 * (x1485 + x1486 - x1487 + x1488) + x11 * (x1496 + x1497) + x403 * x865
-        - x449 * x1524 - x316 * x870 + x331 * x929 + x451 * x1542 - x453 * x1544
-        + x63 * x1549 - x62 * x962 - u1d * pr281 - u2d * pr287
+            * (x2 * (x328 * x1153 - x328 * x744) - x691 * x1114 + x341 * x1149
+                - x3 * (x328 * x1155 + x1440)) + x10 * x783
+        + x11 * (x1479 + x1480 - x1481 + x1482) + x14 * x791
+        - x15 * (x1485 + x1486 - x1487 + x1488) + x11 * (x1496 + x1497) + x405 * x867
+        - x451 * x1524 - x319 * x872 + x334 * x931 + x453 * x1542 - x455 * x1544
+        + x63 * x1549 - x62 * x964 - u1d * pr281 - u2d * pr287
         + u3d
-            * (x10 * x257 + x11 * x996 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
+            * (x10 * x257 + x11 * x998 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1550 + x445 * pr34
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1550 + x447 * pr34
                         - x44 * x1523)
-                + x3 * (x445 * pr41 - x455 - x4 * (x259 + x260 - x443))
-                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x320 * pr349)
-                + 2.0 * (x338 * pr353) + 2.0 * (x403 * pr149) - x316 * x450 + x331 * x452
-                - x62 * x454 - 2.0 * (x342 * pr261) - 2.0 * (x349 * pr264) + x447 * x1516
-                - x451 * x1543 - 2.0 * (x427 * pr151) - x63 * x1541) - u4d * x1552
+                + x3 * (x447 * pr41 - x457 - x4 * (x259 + x260 - x445))
+                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x323 * pr349)
+                + 2.0 * (x341 * pr353) + 2.0 * (x405 * pr149) - x319 * x452 + x334 * x454
+                - x62 * x456 - 2.0 * (x345 * pr261) - 2.0 * (x352 * pr264) + x449 * x1516
+                - x453 * x1543 - 2.0 * (x429 * pr151) - x63 * x1541) - u4d * x1552
         + u5d * x1553 + u7d * x1555 - u9d * x1558 - lam_5 * x1565 * pr127
         - me
-            * (x1127 * pr232 + x527 * x1157 + x3 * (x1435 - x1436)
-                + x2 * (x345 * x506 - x345 * x1129)) - x10 * x800 + x447 * x1525
-        - x427 * x961 - u10d * x1559 - u11d * x1560
-        - lam_4 * (x25 - x520 - rf * (x1114 - x1561 - x1562))
+            * (x1128 * pr232 + x529 * x1158 + x3 * (x1435 - x1436)
+                + x2 * (x348 * x508 - x348 * x1130)) - x10 * x802 + x449 * x1525
+        - x429 * x963 - u10d * x1559 - u11d * x1560
+        - lam_4 * (x25 - x522 - rf * (x1115 - x1561 - x1562))
         - x3
-            * (x963
+            * (x965
                 - x5
-                    * (x206 - x188 * pr131 - x188 * pr132 + x754 + x755
+                    * (x206 - x188 * pr131 - x188 * pr132 + x756 + x757
                         + id11
-                            * (x197 - x761 * pr57 + u3 * (x749 - x4 * x760)
+                            * (x197 - x763 * pr57 + u3 * (x751 - x4 * x762)
                                 + x188 * x214))
                 - x4
-                    * (x207 + x187 * pr131 + x187 * pr132 - x253 + x254 - x278 - x757
-                        - x758
+                    * (x207 + x187 * pr131 + x187 * pr132 - x253 + x254 - x278 - x759
+                        - x760
                         - id11
-                            * (x198 - u3 * (x752 + x5 * x760) + x761 * pr99
-                                + x187 * x214) + x790 + x791 + x809) + x1455 * pr7 + x1456
+                            * (x198 - u3 * (x754 + x5 * x762) + x763 * pr99
+                                + x187 * x214) + x792 + x793 + x811) + x1455 * pr7 + x1456
                 - x1457 + x1567 * pr7);
     let pr300 = x3 * x15;
     let pr308 = x5 * x15;
     let pr194 = x4.powi(2i32) * pr72;
-    dq[26usize] = -(x3 * (x1007 + x1008 - x1009 + x1010)
+    dq[26usize] = -(x3 * (x1009 + x1010 - x1011 + x1012)
         - mc
-            * (x2 * (x96 * x482 + x93 * x1173) + x479 * pr83 + x1172 * pr139
+            * (x2 * (x96 * x484 + x93 * x1174) + x481 * pr83 + x1173 * pr139
                 - x3 * (x1569 + x1570))
         - me
-            * (x527 * pr48 - x342 * x1184 - x3 * (x1571 + x1572)
-                - x2 * (x372 * x534 + x345 * x1185))
+            * (x529 * pr48 - x345 * x1184 - x3 * (x1571 + x1572)
+                - x2 * (x375 * x536 + x348 * x1185))
         - mf
-            * (x553 * pr47 - x349 * x1193 - x3 * (x1573 + x1574)
-                - x2 * (x140 * x557 + x143 * x1194))
+            * (x555 * pr47 - x352 * x1193 - x3 * (x1573 + x1574)
+                - x2 * (x140 * x559 + x143 * x1194))
         - mh
-            * (x3 * (x603 * x1198 + x314 * x1206) - x320 * x1200 - x580 * pr53
-                - x2 * (x314 * x1203 - x597 * x1198))
+            * (x3 * (x605 * x1198 + x317 * x1206) - x323 * x1200 - x582 * pr53
+                - x2 * (x317 * x1203 - x599 * x1198))
         - mj
-            * (x3 * (x742 * x1208 + x325 * x1223) - x338 * x1215 - x689 * pr27
-                - x2 * (x325 * x1220 + x725 * x1208))
+            * (x3 * (x744 * x1208 + x328 * x1223) - x341 * x1215 - x691 * pr27
+                - x2 * (x328 * x1220 + x727 * x1208))
         - x11 * (x1593 + x1594 - x1595 + x1596 - x1597)
-        + x15 * (x1013 + x1601 + x1602 - x1603 - x1604) + x1618 * pr90 + x449 * x1647
-        - x451 * x1666 + x453 * x1668 - x63 * x1674
+        + x15 * (x1015 + x1601 + x1602 - x1603 - x1604) + x1618 * pr90 + x451 * x1647
+        - x453 * x1666 + x455 * x1668 - x63 * x1674
         + fcl * (x0 * (x308 - x309) - x307 * pr15) + u1d * x1225 - u2d * x1409
         - u3d
             * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
-                + me * (2.0 * (x342 * pr48) + 2.0 * (x345 * x372))
-                + mf * (2.0 * (x140 * x143) + 2.0 * (x349 * pr47))
-                + mj * (2.0 * (x338 * pr27) - 2.0 * (x325 * x1208)) - x2 * x11 * x264
-                - x451 * pr136 - x63 * pr137
-                - mh * (2.0 * (x314 * x1198) + 2.0 * (x320 * pr53)) + x447 * pr185
+                + me * (2.0 * (x345 * pr48) + 2.0 * (x348 * x375))
+                + mf * (2.0 * (x140 * x143) + 2.0 * (x352 * pr47))
+                + mj * (2.0 * (x341 * pr27) - 2.0 * (x328 * x1208)) - x2 * x11 * x264
+                - x453 * pr136 - x63 * pr137
+                - mh * (2.0 * (x317 * x1198) + 2.0 * (x323 * pr53)) + x449 * pr185
                 - x2
-                    * (x41 * x448 + x323 * x452 + x56 * x454 - 2.0 * (pr2 * pr149)
-                        - x450 * pr4 - 2.0 * (x453 * pr116) + x459 * pr35
-                        + x5 * (x259 + x260 - x443 - x1676)
+                    * (x41 * x450 + x326 * x454 + x56 * x456 - 2.0 * (pr2 * pr149)
+                        - x452 * pr4 - 2.0 * (x455 * pr116) + x461 * pr35
+                        + x5 * (x259 + x260 - x445 - x1676)
                         + x4
-                            * (x446 + x6 * x257 + x1675 + x1677
+                            * (x448 + x6 * x257 + x1675 + x1677
                                 - x7 * (2.0 * x258 + 2.0 * x280)
-                                + if11 * (2.0 * x20 + 2.0 * x456)))) - u4d * x1678
+                                + if11 * (2.0 * x20 + 2.0 * x458)))) - u4d * x1678
         - u5d * x1679 + u7d * x1683 + u9d * x1686 + u10d * x1687 + u11d * x1689
         - lam_4 * (x89 + x4 * ((pr300 * ir0 - x2 * x1565) * pr69 + x1690))
-        + x11 * (x1616 + x1617) - x447 * x1648
+        + x11 * (x1616 + x1617) - x449 * x1648
         + lam_5 * (x27 - x139 - (pr308 * ir0 - x1692 * pr194) * pr69)
         + x2
-            * (x41 * x848 + x323 * x929 + x56 * x962 - x865 * pr2 - x870 * pr4
-                - x421 * x961
+            * (x41 * x850 + x326 * x931 + x56 * x964 - x867 * pr2 - x872 * pr4
+                - x423 * x963
                 - x5
-                    * (x207 - x253 + x254 - x278 - 2.0 * x757 - x758 + x790 + x791 + x809
-                        + x1004 + x1575) + x44 * x1645 + x4 * x1694));
+                    * (x207 - x253 + x254 - x278 - 2.0 * x759 - x760 + x792 + x793 + x811
+                        + x1006 + x1575) + x44 * x1645 + x4 * x1694));
     dq[27usize] = 0.0;
     let pr55 = x11 * x15;
     let pr193 = x4 * lam_5;
     dq[28usize] = me
-        * (x3 * (x506 * pr52 + x1695) + x527 * x982 - x342 * x1237
-            - x2 * (x345 * x1240 - x534 * pr52))
+        * (x3 * (x508 * pr52 + x1695) + x529 * x984 - x345 * x1237
+            - x2 * (x348 * x1240 - x536 * pr52))
         + mf
-            * (d3 * (x558 * pr6 + x14 * x553) - x349 * x1248 - x1251 * pr106
-                + x1245 * pr47) + x15 * x781 - x11 * (x252 - x1020 - x1021 - x1696)
-        - x11 * x789 - x15 * (x249 - x1022 + x1023 - x1697) - u1d * x1253 - u2d * x1416
+            * (d3 * (x560 * pr6 + x14 * x555) - x352 * x1248 - x1251 * pr106
+                + x1245 * pr47) + x15 * x783 - x11 * (x252 - x1022 - x1023 - x1696)
+        - x11 * x791 - x15 * (x249 - x1024 + x1025 - x1697) - u1d * x1253 - u2d * x1416
         + u3d
             * (x15 * x257 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
-                + me * (2.0 * (x342 * x982) - 2.0 * (x345 * pr52))
-                + (2.0 * (x14 * x349) - 2.0 * (x143 * pr6)) * pr22) + u5d * x1716
-        + u7d * x1717 + lam_4 * (x90 + rf * (x973 + x1718 + x1719)) - x15 * x800
-        + x11 * (x1029 + x1702) + u4d * x1714 + x1723 * pr193 - x1724 * pr28
-        - if22 * (x11 * x805 + x11 * u8d - x15 * x1706);
+                + me * (2.0 * (x345 * x984) - 2.0 * (x348 * pr52))
+                + (2.0 * (x14 * x352) - 2.0 * (x143 * pr6)) * pr22) + u5d * x1716
+        + u7d * x1717 + lam_4 * (x90 + rf * (x975 + x1718 + x1719)) - x15 * x802
+        + x11 * (x1031 + x1702) + u4d * x1714 + x1723 * pr193 - x1724 * pr28
+        - if22 * (x11 * x807 + x11 * u8d - x15 * x1706);
     dq[29usize] = 0.0;
     dq[30usize] = mh
-        * (l6 * (x604 * pr2 - x403 * x580) + x320 * x1263 - x1267 * pr73 + x1269 * pr53)
-        - x449 * (x869 - x1730 - x1731 - x1732) - x449 * x870 - x1819 - x451 * x1768
-        - x1820 - x453 * x1778 - x1821 - x63 * x1784
+        * (l6 * (x606 * pr2 - x405 * x582) + x323 * x1263 - x1267 * pr73 + x1269 * pr53)
+        - x451 * (x871 - x1730 - x1731 - x1732) - x451 * x872 - x1819 - x453 * x1768
+        - x1820 - x455 * x1778 - x1821 - x63 * x1784
         - u3d
-            * (x447 * (2.0 * pr149 - pr210) + (2.0 * x1684 + 2.0 * (x320 * x403)) * pr17
-                + x449 * pr212 + x449 * x450 + x1788 + x1789 + 2.0 * x1790 + x1791
-                + x1792 - mj * (2.0 * (x325 * x1280) + 2.0 * (x338 * x1343)))
+            * (x449 * (2.0 * pr149 - pr210) + (2.0 * x1684 + 2.0 * (x323 * x405)) * pr17
+                + x451 * pr212 + x451 * x452 + x1788 + x1789 + 2.0 * x1790 + x1791
+                + x1792 - mj * (2.0 * (x328 * x1280) + 2.0 * (x341 * x1343)))
         - u4d * x1800 + u5d * x1809 - u9d * x1812 - u10d * x1813 - u11d * x1817
         - mj
-            * (x689 * x1343 + x338 * x1304 + x3 * (x742 * x1280 + x325 * x1341)
-                + x2 * (x325 * x1333 - x725 * x1280)) - u1d * x1344 + u2d * x1419
-        - x447 * x1818 - x1729 * pr35;
+            * (x691 * x1343 + x341 * x1304 + x3 * (x744 * x1280 + x328 * x1341)
+                + x2 * (x328 * x1333 - x727 * x1280)) - u1d * x1344 + u2d * x1419
+        - x449 * x1818 - x1729 * pr35;
     dq[31usize] = -(x1819 + x1820 + x1821
         + mj
-            * (x2 * (x325 * x1373 - x725 * x1279) + x3 * (x742 * x1279 + x325 * x1374)
-                + x689 * x1320 + x338 * x1368 - u1d * x1376 - u2d * x1426) + x451 * x1829
-        + x453 * x1830 + x63 * x1833
+            * (x2 * (x328 * x1373 - x727 * x1279) + x3 * (x744 * x1279 + x328 * x1374)
+                + x691 * x1320 + x341 * x1368 - u1d * x1376 - u2d * x1426) + x453 * x1829
+        + x455 * x1830 + x63 * x1833
         + u3d
             * (x1788 + x1789 + 2.0 * x1790 + x1791 + x1792
-                - mj * (2.0 * (x325 * x1279) + 2.0 * (x338 * x1320))) + u4d * x1834
+                - mj * (2.0 * (x328 * x1279) + 2.0 * (x341 * x1320))) + u4d * x1834
         + u5d * x1835 + u9d * x1836 + u10d * x1837 + u11d * x1838);
-    dq[32usize] = x453 * x929 - x451 * x1842 - x451 * x961
-        - x453 * (x927 + x1843 - x1844 + x1845) + x63 * x1850
+    dq[32usize] = x455 * x931 - x453 * x1842 - x453 * x963
+        - x455 * (x929 + x1843 - x1844 + x1845) + x63 * x1850
         + u3d
-            * ((2.0 * x1688 + 2.0 * (x338 * x427)) * pr97 + x452 * x453 + x451 * pr150
-                - 2.0 * (x451 * pr151) + x63 * pr152) + u4d * x1853 + u5d * x1855
+            * ((2.0 * x1688 + 2.0 * (x341 * x429)) * pr97 + x454 * x455 + x453 * pr150
+                - 2.0 * (x453 * pr151) + x63 * pr152) + u4d * x1853 + u5d * x1855
         + u9d * x1861 + u10d * x1862 + u11d * x1863
         - mj
-            * (x338 * x1390 - x1396 * pr38 + x1399 * pr27
-                + l7 * (x427 * x689 + x421 * x743) - l7 * u1d * x440 - l7 * u2d * x428);
+            * (x341 * x1390 - x1396 * pr38 + x1399 * pr27
+                + l7 * (x429 * x691 + x423 * x745) - l7 * u1d * x442 - l7 * u2d * x430);
     dq[33usize] = 0.0;
     dq[34usize] = 0.0;
-    dq[35usize] = x1037 - u1d * x432 + u2d * x371;
-    let pr352 = mj * x369;
+    dq[35usize] = x1039 - u1d * x434 + u2d * x374;
+    let pr352 = mj * x372;
     let pr310 = x6 * x1565;
-    dq[36usize] = pr14 * pr324 - g * (x2 * x370 + pr148 + pr352 - me * x356 - pr174)
-        + x1120 * pr70
+    dq[36usize] = pr14 * pr324 - g * (x2 * x373 + pr148 + pr352 - me * x359 - pr174)
+        + x1121 * pr70
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr89
-            + x3.powi(2i32) * pr89) * pr62 + me * (x353 * x1129 + x1124 * pr13)
-        - mh * (x361 * x1143 - x1145 * pr43) - mj * (x365 * x1152 - x366 * x1154)
-        - x41 * x1521 + x323 * x1542 + x56 * x1549 + u1d * x1159 - u2d * x1405
+            + x3.powi(2i32) * pr89) * pr62 + me * (x356 * x1130 + x1125 * pr13)
+        - mh * (x364 * x1144 - x1146 * pr43) - mj * (x368 * x1153 - x369 * x1155)
+        - x41 * x1521 + x326 * x1542 + x56 * x1549 + u1d * x1160 - u2d * x1405
         - u3d * x1552
         + lam_5
             * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1865)
                 + x3 * (rr - x27 + x88 - rf * pr310))
-        - mf * (x357 * x1136 + x1133 * pr16) + x1524 * pr2 + x1525 * pr4 + x421 * x1544
+        - mf * (x360 * x1137 + x1134 * pr16) + x1524 * pr2 + x1525 * pr4 + x423 * x1544
         + lam_1
-            * (x25 - x520
+            * (x25 - x522
                 - rf
-                    * (2.0 * x1114 - 2.0 * x1561 - 5.0 * x1562 - x1691
+                    * (2.0 * x1115 - 2.0 * x1561 - 5.0 * x1562 - x1691
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr320 * ir0.powi(5i32)) + x1864
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
@@ -7873,161 +7874,161 @@ pub fn dynamics_jacobian(
     let pr368 = u1d * pr82;
     let pr369 = u2d * pr71;
     let pr303 = x3 * pr127;
-    dq[37usize] = x963 - x1038 + mc * (x1433 + x98 * x1173)
-        + mj * (x1440 + x365 * x1220 - x366 * x1223) - x41 * x1645 + x865 * pr5
-        + x870 * pr9 + x328 * x929 + x323 * x1666 + x425 * x961 + x59 * x962
+    dq[37usize] = x965 - x1040 + mc * (x1433 + x98 * x1174)
+        + mj * (x1440 + x368 * x1220 - x369 * x1223) - x41 * x1645 + x867 * pr5
+        + x872 * pr9 + x331 * x931 + x326 * x1666 + x427 * x963 + x59 * x964
         + x56 * x1674 - x1226 * pr368 + x1226 * pr369 + u3d * x1678
         + u4d
             * (2.0 * (x93 * pr70)
                 + x4
-                    * (2.0 * x211 + x212 + x265 + x266 - x444 - x6 * (x1039 - x1040)
+                    * (2.0 * x211 + x212 + x265 + x266 - x446 - x6 * (x1041 - x1042)
                         - x5
-                            * (if11 * (2.0 * x1095 - 2.0)
+                            * (if11 * (2.0 * x1097 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x353 * pr173) + 2.0 * (x357 * pr262) - 2.0 * (x361 * pr347)
-                - 2.0 * (x365 * pr350) + x44 * x459 + x41 * (x1042 + x1868) + x461 * pr9
-                + x328 * x463 + x323 * x1870 + x59 * x464 + x56 * x1872
-                - 2.0 * (x41 * x44 * pr354) - (x1043 + x1869) * pr4
-                - 2.0 * (x425 * pr116)
-                - x5 * (x208 + 2.0 * x209 - x441 + x6 * x264 + x1041 - ie33 * x4))
+                + 2.0 * (x356 * pr173) + 2.0 * (x360 * pr262) - 2.0 * (x364 * pr347)
+                - 2.0 * (x368 * pr350) + x44 * x461 + x41 * (x1044 + x1868) + x463 * pr9
+                + x331 * x465 + x326 * x1870 + x59 * x466 + x56 * x1872
+                - 2.0 * (x41 * x44 * pr354) - (x1045 + x1869) * pr4
+                - 2.0 * (x427 * pr116)
+                - x5 * (x208 + 2.0 * x209 - x443 + x6 * x264 + x1043 - ie33 * x4))
         - u5d * x1873 + u9d * x1877 + u10d * x1878 + u11d * x1879 - x1883
-        - me * (x1436 + x353 * x1185 - x1178 * pr13)
-        - mf * (x1437 + x357 * x1194 - x1191 * pr16)
-        - mh * (x1439 - x361 * x1203 + x1206 * pr43) + x1647 * pr2 + x1648 * pr4
-        + x421 * x1668 + u7d * x1874
+        - me * (x1436 + x356 * x1185 - x1178 * pr13)
+        - mf * (x1437 + x360 * x1194 - x1191 * pr16)
+        - mh * (x1439 - x364 * x1203 + x1206 * pr43) + x1647 * pr2 + x1648 * pr4
+        + x423 * x1668 + u7d * x1874
         - lam_5
             * (x1692 * pr91 * pr303
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x969 + x1692 * pr315) * pr69)
+                    * (x22 + x4 * (d1 + x29 + (x971 + x1692 * pr315) * pr69)
                         - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x1226
         - x4
-            * (x207 - x253 + x254 - x278 - 2.0 * x757 - x758 + x790 + x791 + x809 + x1004
+            * (x207 - x253 + x254 - x278 - 2.0 * x759 - x760 + x792 + x793 + x811 + x1006
                 + x1575 - x6 * x1880 - x7 * x1882) - x5 * x1694;
     dq[38usize] = 0.0;
     let pr255 = rf * pr55;
     dq[39usize] = -(x4
-        * (x6 * (x251 + x788 - x1020 - x1021 - x1029 + x1693 - x1696 - x1702)
+        * (x6 * (x251 + x790 - x1022 - x1023 - x1031 + x1693 - x1696 - x1702)
             - x7 * x1888)
-        + me * (x353 * x1240 - x506 * pr19 + x1236 * pr13 - x534 * pr110 - g * x399)
+        + me * (x356 * x1240 - x508 * pr19 + x1236 * pr13 - x536 * pr110 + g * x315)
         + mf
-            * (d3 * (x7 * (x1243 - x1244 - x5 * x557) - x6 * x544) + x357 * x1251
+            * (d3 * (x7 * (x1243 - x1244 - x5 * x559) - x6 * x546) + x360 * x1251
                 + x1889) + x5 * x1724 - x1890 + x1891
         + u4d
             * ((x262 + 2.0 * x263 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
-                * pr6 + me * (2.0 * (x353 * pr110) - 2.0 * (x129.powi(2i32) * pr195))
-                - (2.0 * x29 - 2.0 * (x5 * x357)) * pr104) - u5d * x1884 + u7d * x1885
+                * pr6 + me * (2.0 * (x356 * pr110) - 2.0 * (x129.powi(2i32) * pr195))
+                - (2.0 * x29 - 2.0 * (x5 * x360)) * pr104) - u5d * x1884 + u7d * x1885
         + x1892
         + lam_5
             * (pr255 * ir0.powi(3i32) - x1723 * pr41 - x3 * (x29 + rf * (x1886 + x1887)))
         - u3d * x1714);
     dq[40usize] = 0.0;
     dq[41usize] = x1915 * pr2
-        + mh * (l6 * (x597 * pr5 + x33 * x603 - x34 * x1269) + x361 * x1267)
-        + mj * (x365 * x1333 + x742 * x1284 - x725 * x1283 + x366 * x1341) - x41 * x1729
-        - x1916 - x323 * x1768 - x1917 - x56 * x1784 - u1d * x1346 + u2d * x1420
+        + mh * (l6 * (x599 * pr5 + x33 * x605 - x34 * x1269) + x364 * x1267)
+        + mj * (x368 * x1333 + x744 * x1284 - x727 * x1283 + x369 * x1341) - x41 * x1729
+        - x1916 - x326 * x1768 - x1917 - x56 * x1784 - u1d * x1346 + u2d * x1420
         - u3d * x1800
         + u4d
-            * ((2.0 * x291 - x460 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x361 * pr5) + 2.0 * (x33 * pr43)) * pr17
-                + mj * (2.0 * (x365 * x1283) + 2.0 * (x366 * x1284)) - x1896 - x1897
+            * ((2.0 * x291 - x462 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x364 * pr5) + 2.0 * (x33 * pr43)) * pr17
+                + mj * (2.0 * (x368 * x1283) + 2.0 * (x369 * x1284)) - x1896 - x1897
                 + 2.0 * x1898 - x1899 - x1900) + u5d * x1906 - u10d * x1910
-        - u11d * x1913 - x1918 + x421 * x1778 + u9d * x1909 - x1818 * pr4
+        - u11d * x1913 - x1918 + x423 * x1778 + u9d * x1909 - x1818 * pr4
         - g * (mj * (x3 * x1283 - x2 * x1284) - x1914);
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
-    dq[42usize] = -(x1916 + x1917 + x1918 + x323 * x1829 + x56 * x1833 + u3d * x1834
+    dq[42usize] = -(x1916 + x1917 + x1918 + x326 * x1829 + x56 * x1833 + u3d * x1834
         + u4d
             * (x1896 + x1897 - 2.0 * x1898 + x1899 + x1900
-                - mj * (2.0 * (x365 * x1282) + 2.0 * (x172 * x366))) + u5d * x1919
-        + u9d * x1920 + u10d * x1921 + u11d * x1922 - x421 * x1830
+                - mj * (2.0 * (x368 * x1282) + 2.0 * (x172 * x369))) + u5d * x1919
+        + u9d * x1920 + u10d * x1921 + u11d * x1922 - x423 * x1830
         - mj
-            * (x365 * x1373 + x172 * x742 + x366 * x1374 - x725 * x1282
+            * (x368 * x1373 + x172 * x744 + x369 * x1374 - x727 * x1282
                 - g * (x3 * x1282 - x2 * x172) - x1362 * pr181 + x1362 * pr180));
     dq[43usize] = -(mj
-        * (l7 * (x742 * pr0 - x425 * x725) + x365 * x1396 - x366 * x1399 - g * pr345
-            - pr115 * pr181 + pr115 * pr180) + x421 * x1933 + x323 * x1842 + x323 * x961
+        * (l7 * (x744 * pr0 - x427 * x727) + x368 * x1396 - x369 * x1399 - g * pr345
+            - pr115 * pr181 + pr115 * pr180) + x423 * x1933 + x326 * x1842 + x326 * x963
         - x56 * x1850 - u3d * x1853
         + u4d
-            * (x421 * (2.0 * x305 + 2.0 * x462 - 2.0 * x1923)
-                + (2.0 * (x365 * x425) + 2.0 * (x366 * pr0)) * pr97) - u5d * x1924
+            * (x423 * (2.0 * x305 + 2.0 * x464 - 2.0 * x1923)
+                + (2.0 * (x368 * x427) + 2.0 * (x369 * pr0)) * pr97) - u5d * x1924
         - u9d * x1930 - u10d * x1931 + u11d * x1932);
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
     dq[46usize] = -(fcl * (d5_lateral * (pr278 - x5 * pr15) - d4_lateral * x100)
-        + u1d * x434 - u2d * x398);
-    let pr233 = u3 * x372;
-    let pr234 = u3 * x380;
-    dq[47usize] = -(x1038 + x1456 - x1457 + x1883
-        + g * (mc * pr83 + me * pr48 + mf * pr47 + mh * pr188 - mj * pr189) + x1934 * pr7
-        + x6 * x1867 - mf * (x1438 + x1134 * pr158) - mj * (x393 * x1148 - x396 * x1154)
+        + u1d * x436 - u2d * x401);
+    let pr233 = u3 * x375;
+    let pr234 = u3 * x383;
+    dq[47usize] = -(x1040 + x1456 - x1457 + x1883
+        + g * (mc * pr83 + mf * pr47 + me * pr48 + mh * pr188 - mj * pr189) + x1934 * pr7
+        + x6 * x1867 - mf * (x1438 + x1135 * pr158) - mj * (x396 * x1149 - x399 * x1155)
         + x33 * x1524 - x34 * x1525 - x1542 * pr3 + x1544 * pr0 + x52 * x1549
-        + x1162 * pr368 - x1162 * pr369 - u3d * x1553
-        + lam_5 * (x2 * (x22 + x4 * x87) + x1565 * pr303) + mc * (x1434 + x1118 * pr157)
-        + me * (x1435 - x1127 * pr233) + mh * (x1141 * pr234 - x383 * x1145)
-        - lam_4 * (x1865 + rf * (x971 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1866);
+        + x1163 * pr368 - x1163 * pr369 - u3d * x1553
+        + lam_5 * (x2 * (x22 + x4 * x87) + x1565 * pr303) + mc * (x1434 + x1119 * pr157)
+        + me * (x1435 - x1128 * pr233) + mh * (x1142 * pr234 - x386 * x1146)
+        - lam_4 * (x1865 + rf * (x973 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1866);
     let pr182 = x2 * mj;
-    dq[48usize] = -(x1007 + x1008 - x1009 + x1010
+    dq[48usize] = -(x1009 + x1010 - x1011 + x1012
         - fcl * (d5_lateral * x101 + d4_lateral * x99) + x6 * x1882
-        + mj * (x396 * x689 - x396 * x1223 - x393 * x742 + x393 * x1215) + x33 * x1647
+        + mj * (x399 * x691 - x399 * x1223 - x396 * x744 + x396 * x1215) + x33 * x1647
         - x34 * x1648 - x1666 * pr3 + x1668 * pr0 + x52 * x1674 + u1d * x1227
         + u2d * x1410 - u3d * x1679 + u4d * x1873
         - x2 * lam_1
             * (x27 - x139
                 + ((2.0 * x17 + 5.0 * x1691 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x970)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x972)
                     * pr69)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr322 * ir0.powi(3i32))
-                + x5 * x1936) + mc * (x1569 + x1570 - x93 * x479 + x96 * x1172)
-        + me * (x1571 + x1572 - x372 * x1184 - x345 * x527)
-        + mf * (x1573 + x1574 - x140 * x1193 - x143 * x553)
-        - mh * (x380 * x1200 + x380 * x603 + x383 * x1935)
+                + x5 * x1936) + mc * (x1569 + x1570 - x93 * x481 + x96 * x1173)
+        + me * (x1571 + x1572 - x375 * x1184 - x348 * x529)
+        + mf * (x1573 + x1574 - x140 * x1193 - x143 * x555)
+        - mh * (x383 * x1200 + x383 * x605 + x386 * x1935)
         - x3 * lam_5 * (x88 - x4 * x1936) - x7 * x1880
         - g
-            * (mc * pr183 + me * x2 * x372 + mf * x2 * x140 + x2 * mh * x380
-                + x393 * pr182));
+            * (mc * pr183 + me * x2 * x375 + mf * x2 * x140 + x2 * mh * x383
+                + x396 * pr182));
     dq[49usize] = 0.0;
     dq[50usize] = -(x7
-        * (x251 + x788 - x1020 - x1021 - x1029 + x1693 - x1696 - x1702 + g * pr22 * pr28)
+        * (x251 + x790 - x1022 - x1023 - x1031 + x1693 - x1696 - x1702 + g * pr22 * pr28)
         + x6 * x1888
-        + mf * ((x5 * x553 - x4 * x544) * pr16 - x140 * x1248 - x143 * x1245)
+        + mf * ((x5 * x555 - x4 * x546) * pr16 - x140 * x1248 - x143 * x1245)
         - u1d * x1254 - u2d * x1417 - u3d * x1716 - u4d * x1884
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
-                + (2.0 * (x5 * x372) - 2.0 * (x4 * x345)) * pr130
+                + (2.0 * (x5 * x375) - 2.0 * (x4 * x348)) * pr130
                 - (2.0 * x1680 - 2.0 * x1681) * pr104) - u7d * x1937 + x1939
         - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1723) - lam_5 * x1723 * pr26
-        - me * (x1695 - (x5 * x527 - x4 * x506) * pr13 + x372 * x1237 - x1938));
+        - me * (x1695 - (x5 * x529 - x4 * x508) * pr13 + x375 * x1237 - x1938));
     dq[51usize] = 0.0;
     let pr154 = x33 * x34;
     dq[52usize] = -(x33 * x1915 + x34 * x1818
-        + mh * (x380 * x1263 - x580 * pr80 - x603 * pr60 + x383 * x1269)
-        + mj * (x393 * x1304 - x689 * x1347 - x742 * x1348 + x396 * x1341) + x1955
+        + mh * (x383 * x1263 - x582 * pr80 - x605 * pr60 + x386 * x1269)
+        + mj * (x396 * x1304 - x691 * x1347 - x744 * x1348 + x399 * x1341) + x1955
         + x1768 * pr3 + x1956 + x1778 * pr0 + x1957 - x52 * x1784 + u1d * x1349
         + u2d * x1421 - u3d * x1809 - u4d * x1906
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
-                + mj * (2.0 * (x393 * x1347) + 2.0 * (x396 * x1348)) + x1942
-                + 2.0 * x1943 - x1944 - mh * (2.0 * x1801 - 2.0 * (x380 * pr80)) - x1945
+                + mj * (2.0 * (x396 * x1347) + 2.0 * (x399 * x1348)) + x1942
+                + 2.0 * x1943 - x1944 - mh * (2.0 * x1801 - 2.0 * (x383 * pr80)) - x1945
                 - x1946) + u9d * x1949 + u10d * x1950 + u11d * x1953
         - g * (x1954 + x1348 * pr182));
     dq[53usize] = -(x1955 + x1956 + x1957 + x1829 * pr3 + x1830 * pr0 - x52 * x1833
         + u3d * x1835 + u4d * x1919
         + u5d
             * (x1942 + 2.0 * x1943 - x1944 - x1945 - x1946
-                + mj * (2.0 * (x393 * x1370) - 2.0 * (x396 * x1363))) + u9d * x1958
+                + mj * (2.0 * (x396 * x1370) - 2.0 * (x399 * x1363))) + u9d * x1958
         + u10d * x1959 + u11d * x1960
         - mj
-            * (x689 * x1370 - x396 * x1374 - x393 * x1368 - x742 * x1363 - u1d * x1377
+            * (x691 * x1370 - x399 * x1374 - x396 * x1368 - x744 * x1363 - u1d * x1377
                 - u2d * x1427 - x1363 * pr105));
     dq[54usize] = -(mj
-        * (x689 * pr64 + x396 * x1399 + x742 * pr56 + x393 * x1390 + pr56 * pr105
+        * (x691 * pr64 + x399 * x1399 + x744 * pr56 + x396 * x1390 + pr56 * pr105
             - u1d * x1401 - u2d * x1430) + x1967 * pr3 + x52 * x1850 - u3d * x1855
         - u4d * x1924
         - u5d
-            * (mj * (2.0 * x1854 + 2.0 * (x393 * pr64))
-                - (2.0 * x306 - x466 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1964
+            * (mj * (2.0 * x1854 + 2.0 * (x396 * pr64))
+                - (2.0 * x306 - x468 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1964
         - u10d * x1965 - u11d * x1966 - x1933 * pr0);
     dq[55usize] = 0.0;
     dq[56usize] = 0.0;
@@ -8042,7 +8043,7 @@ pub fn dynamics_jacobian(
     dq[65usize] = 0.0;
     dq[66usize] = 0.0;
     dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x436 + u2d * x401);
+    dq[68usize] = -(u1d * x438 + u2d * x403);
     let pr305 = x4 * lam_4;
     let pr378 = x129 * pr37;
     let pr276 = g * x129;
@@ -8054,14 +8055,14 @@ pub fn dynamics_jacobian(
                     * (pr55 * ir0 + x5 * pr59 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr197 * ir0.powi(3i32)))
         - rf * (pr310 - x2 * ir0 - x3 * pr59 * ir0.powi(3i32)) * pr305
-        - mf * (x1889 + d3 * (x7 * (x1134 * pr37 + x5 * x1133) + x6 * x1136))
-        - me * (x7 * (x1127 * pr378 - x1124 * pr50) - x1129 * pr19 + x14 * pr276);
+        - mf * (x1889 + d3 * (x7 * (x1135 * pr37 + x5 * x1134) + x6 * x1137))
+        - me * (x7 * (x1128 * pr378 - x1125 * pr50) - x1130 * pr19 + x14 * pr276);
     dq[70usize] = x1606 + x1607 + x1608 - x1939 + u1d * x1229 + u2d * x1412 - u3d * x1683
         - lam_4
             * (x5 * pr16
                 + rf
                     * ((x6 * x1692 - pr300 * ir0.powi(3i32)) * pr194
-                        + x5 * (x971 - x972)))
+                        + x5 * (x973 - x974)))
         + (x138
             + rf
                 * (x17
@@ -8072,30 +8073,30 @@ pub fn dynamics_jacobian(
         - mf
             * (d3
                 * (x6 * x1194
-                    - x7 * (x4 * (x539 - x542 + x1192) + x5 * (x552 + x1189 + x1190)))
+                    - x7 * (x4 * (x541 - x544 + x1192) + x5 * (x554 + x1189 + x1190)))
                 + pr105 * pr259)
         - me
             * (x1938
                 + x7
-                    * (x4 * (x129 * x1184 - x129 * x506)
-                        + x5 * (x129 * x527 - x129 * x1178)) + x1185 * pr19)
+                    * (x4 * (x129 * x1184 - x129 * x508)
+                        + x5 * (x129 * x529 - x129 * x1178)) + x1185 * pr19)
         - x1970 * pr78 - x1969 * pr84;
     dq[71usize] = 0.0;
     let pr319 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x1024 - x1025 - x1699 - x1700 + x1708 - x1709
+    dq[72usize] = -(x1026 - x1027 - x1699 - x1700 + x1708 - x1709
         - me
-            * (x6 * (x527 * pr49 + x506 * pr50 - x129 * x1240)
-                - x7 * (x1237 * pr49 + x1236 * pr50 - x129 * x534) + x11 * pr276)
+            * (x6 * (x529 * pr49 + x508 * pr50 - x129 * x1240)
+                - x7 * (x1237 * pr49 + x1236 * pr50 - x129 * x536) + x11 * pr276)
         - mf
             * (x11 * pr257
                 + d3
-                    * (x6 * (x4 * x553 + x5 * x544 - x1249 - x1250)
-                        + x7 * (x141 - x555 - x556 - x4 * x1248 - x5 * x1245)))
+                    * (x6 * (x4 * x555 + x5 * x546 - x1249 - x1250)
+                        + x7 * (x141 - x557 - x558 - x4 * x1248 - x5 * x1245)))
         + u2d * x1418 - u3d * x1717 + u4d * x1885 - u5d * x1937
         - lam_1
             * (x25
                 - rf
-                    * (2.0 * x1114 - x1691 + x1864 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x1115 - x1691 + x1864 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr319 * ir0.powi(5i32)) - 5.0 * (pr319 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -8115,7 +8116,7 @@ pub fn dynamics_jacobian(
     let pr389 = lam_5 * pr6;
     dq[80usize] = -(rf
         * (pr59 * pr389 * ir0.powi(3i32)
-            - lam_4 * (x969 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+            - lam_4 * (x971 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x1484 - x1498 + x14 * u3d));
     dq[81usize] = -(x1881
         + x7
@@ -8136,16 +8137,16 @@ pub fn dynamics_jacobian(
     dq[87usize] = 0.0;
     dq[88usize] = 0.0;
     dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x438 - u2d * x412);
+    dq[90usize] = -(u1d * x440 - u2d * x414);
     dq[91usize] = -(x1517 + x1518 + x1519 - x1520
-        + (x1141 * pr120 - x1145 * pr5 - x33 * x1143) * pr17
-        - mj * (x168 * x1152 - x409 * x1154 - x406 * x1148) - x1973 - x1974 + u1d * x1167
+        + (x1142 * pr120 - x1146 * pr5 - x33 * x1144) * pr17
+        - mj * (x168 * x1153 - x411 * x1155 - x408 * x1149) - x1973 - x1974 + u1d * x1168
         - u2d * x1408 + u3d * x1558 - g * (x1914 + mj * (x1971 + x1972)));
     dq[92usize] = -(x1640 - x1641 - x1642 - x1643 - x1644
-        - ((x598 + x599 - x1199) * pr2 + x1935 * pr5 - x33 * x1203) * pr17
-        + mj * (x406 * x1975 + x409 * x689 + x168 * x1220 - x409 * x1223) - x1976 - x1977
+        - ((x600 + x601 - x1199) * pr2 + x1935 * pr5 - x33 * x1203) * pr17
+        + mj * (x408 * x1975 + x411 * x691 + x168 * x1220 - x411 * x1223) - x1976 - x1977
         + u1d * x1230 + u2d * x1413 + u3d * x1686 - u4d * x1877
-        - g * (x1954 - x406 * pr182));
+        - g * (x1954 - x408 * pr182));
     dq[93usize] = 0.0;
     dq[94usize] = 0.0;
     dq[95usize] = 0.0;
@@ -8153,47 +8154,47 @@ pub fn dynamics_jacobian(
     let pr214 = c9 * damping_factor;
     dq[96usize] = -(x1725 + x1726 + x1727 + x1728
         + mj
-            * (x168 * x1333 - x742 * x1353 - x406 * x1304 + x689 * x1351 - x178 * x725
-                + x409 * x1341 - g * (x1978 - x157 * x447) - u10d * x1979 + x1983 * pr39)
+            * (x168 * x1333 - x744 * x1353 - x408 * x1304 + x691 * x1351 - x178 * x727
+                + x411 * x1341 - g * (x1978 - x157 * x449) - u10d * x1979 + x1983 * pr39)
         + x1984 - x1985 + u1d * x1355 - u2d * x1422 + u3d * x1812 + u5d * x1949
         + u9d
             * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
                 - 2.0 * (x41.powi(2i32) * pr154)) * pr343
                 - mj
-                    * (2.0 * (x168 * x178) - 2.0 * (x406 * x1351)
-                        - 2.0 * (x409 * x1353))) - u4d * x1909
+                    * (2.0 * (x168 * x178) - 2.0 * (x408 * x1351)
+                        - 2.0 * (x411 * x1353))) - u4d * x1909
         - mh
             * (l6
-                * (x603 * pr9 - x1269 * pr5 - x33 * x1267 + x34 * x597 - x580 * pr4
+                * (x605 * pr9 - x1269 * pr5 - x33 * x1267 + x34 * x599 - x582 * pr4
                     - x1263 * pr2) - g * pr339)
         - d5_flexible_rider
             * ((x33 * pr362 - pr36 * pr214) * pr145
                 - (x34 * pr362 + pr42 * pr214) * pr146));
     dq[97usize] = mj
-        * (x406 * x1368 - x168 * x1373 - x409 * x1374 + x742 * x1369 - x689 * x1371
-            + x725 * x990 + g * (x1978 - x74 * x447) - u2d * x1428 + u10d * x1986
+        * (x408 * x1368 - x168 * x1373 - x411 * x1374 + x744 * x1369 - x691 * x1371
+            + x727 * x992 + g * (x1978 - x74 * x449) - u2d * x1428 + u10d * x1986
             + u1d * x1379
-            + u9d * (2.0 * (x168 * x990) - 2.0 * (x406 * x1371) - 2.0 * (x409 * x1369))
+            + u9d * (2.0 * (x168 * x992) - 2.0 * (x408 * x1371) - 2.0 * (x411 * x1369))
             - x1987 * pr39) - x1988 + x1989 - u3d * x1836 - u4d * x1920 - u5d * x1958;
     let pr277 = g * pr8;
     dq[98usize] = -(x1993 + x1994 - u3d * x1861 - u4d * x1930 - u5d * x1964
         - u9d
-            * (mj * (2.0 * (x168 * pr87) + 2.0 * (x406 * pr66) + 2.0 * (x409 * pr65))
+            * (mj * (2.0 * (x168 * pr87) + 2.0 * (x408 * pr66) + 2.0 * (x411 * pr65))
                 - x1990) + u10d * x1991 + u11d * x1992
         - mj
-            * (x406 * x1390 + x168 * x1396 - x409 * x1399 - x742 * pr65 + x689 * pr66
-                + x725 * pr87 + u1d * x1403 + (x36 * x449 + x35 * x447) * pr277
+            * (x408 * x1390 + x168 * x1396 - x411 * x1399 - x744 * pr65 + x691 * pr66
+                + x727 * pr87 + u1d * x1403 + (x36 * x451 + x35 * x449) * pr277
                 - u2d * x1431));
     dq[99usize] = 0.0;
     dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x439 - u2d * x418));
+    dq[101usize] = -(mj * (u1d * x441 - u2d * x420));
     dq[102usize] = x1973 + x1974
         + mj
-            * (x175 * x1152 + x414 * x1148 - x416 * x1154 + g * (x162 + x163 + x1995)
-                - x1168 * pr181 + x1168 * pr180) - u3d * x1559;
+            * (x175 * x1153 + x416 * x1149 - x418 * x1155 + g * (x162 + x163 + x1995)
+                - x1169 * pr181 + x1169 * pr180) - u3d * x1559;
     dq[103usize] = x1976 + x1977
         + mj
-            * (x414 * x1975 - x175 * x1220 - x416 * (x681 - x682 + x1221 + x1222)
+            * (x416 * x1975 - x175 * x1220 - x418 * (x683 - x684 + x1221 + x1222)
                 + g * (x2 * x161 + pr44 * pr297) + u1d * x1231 + u2d * x1414)
         - u3d * x1687 + u4d * x1878;
     dq[104usize] = 0.0;
@@ -8201,39 +8202,39 @@ pub fn dynamics_jacobian(
     dq[106usize] = 0.0;
     dq[107usize] = -(x1984 - x1985 + u3d * x1813 + u4d * x1910 + u5d * x1950
         - mj
-            * (x689 * x1356 + x742 * x1357 - x416 * x1341 - x175 * x1333 - x414 * x1304
-                - x181 * x725 - u1d * x1359 + u2d * x1423 + u9d * x1979
+            * (x691 * x1356 + x744 * x1357 - x418 * x1341 - x175 * x1333 - x416 * x1304
+                - x181 * x727 - u1d * x1359 + u2d * x1423 + u9d * x1979
                 - u10d
-                    * (2.0 * (x175 * x181) + 2.0 * (x414 * x1356) + 2.0 * (x416 * x1357))
-                + x1999 * pr39 + g * (x66 + x1049 - x447 * pr44)));
+                    * (2.0 * (x175 * x181) + 2.0 * (x416 * x1356) + 2.0 * (x418 * x1357))
+                + x1999 * pr39 + g * (x66 + x1051 - x449 * pr44)));
     dq[108usize] = k10 * stiffness_factor - x1988 + x1989
         + mj
-            * (x689 * x991 - x414 * x1368 + x742 * x992 - x175 * x1373 - x416 * x1374
-                - x180 * x725 + g * (x66 + x1049) - u1d * x1381 + u9d * x1986
+            * (x691 * x993 - x416 * x1368 + x744 * x994 - x175 * x1373 - x418 * x1374
+                - x180 * x727 + g * (x66 + x1051) - u1d * x1381 + u9d * x1986
                 - u2d * x1429
                 - u10d
-                    * (2.0 * (x175 * x180) + 2.0 * (x414 * x991) + 2.0 * (x416 * x992))
+                    * (2.0 * (x175 * x180) + 2.0 * (x416 * x993) + 2.0 * (x418 * x994))
                 + x2000 * pr39) - u3d * x1837 - u4d * x1921 - u5d * x1959;
     dq[109usize] = -(x1993 + x1994
         + mj
-            * ((x56 * x689 + x59 * x742 - x52 * x725) * pr8 + x414 * x1390 - x175 * x1396
-                + x416 * x1399 + x63 * pr277 - u1d * x112 * pr8 - u2d * x113 * pr8)
+            * ((x56 * x691 + x59 * x744 - x52 * x727) * pr8 + x416 * x1390 - x175 * x1396
+                + x418 * x1399 + x63 * pr277 - u1d * x112 * pr8 - u2d * x113 * pr8)
         - u3d * x1862 - u4d * x1931 - u5d * x1965 + u9d * x1991
         + u10d
             * (x1990
-                - mj * (2.0 * (x52 * x175) + 2.0 * (x56 * x414) + 2.0 * (x59 * x416))
+                - mj * (2.0 * (x52 * x175) + 2.0 * (x56 * x416) + 2.0 * (x59 * x418))
                     * pr8) + u11d * x2001);
     dq[110usize] = 0.0;
     dq[111usize] = 0.0;
-    dq[112usize] = -(mj * (x440 * pr118 + x428 * pr119));
+    dq[112usize] = -(mj * (x442 * pr118 + x430 * pr119));
     dq[113usize] = x1545 + x1546 + x1547 + x1548
         + mj
-            * ((x1152 * pr0 + x425 * x1154 + x421 * x1148) * pr1 - x427 * pr179
+            * ((x1153 * pr0 + x427 * x1155 + x423 * x1149) * pr1 - x429 * pr179
                 - pr118 * pr286 + pr119 * pr280) - u3d * x1560;
     dq[114usize] = x1669 - x1670 + x1671 - x1672 - x1673 - u3d * x1689 + u4d * x1879
         - mj
-            * ((x1220 * pr0 - x425 * x689 + x425 * x1223 - x421 * x1975) * pr1
-                - x421 * pr1 * pr105 + x1232 * pr118 + x1415 * pr119);
+            * ((x1220 * pr0 - x427 * x691 + x427 * x1223 - x423 * x1975) * pr1
+                - x423 * pr1 * pr105 + x1232 * pr118 + x1415 * pr119);
     dq[115usize] = 0.0;
     dq[116usize] = 0.0;
     dq[117usize] = 0.0;
@@ -8241,21 +8242,21 @@ pub fn dynamics_jacobian(
     let pr374 = u10d * pr1;
     dq[118usize] = -(x1779 + x1780 + x1781 - x1782 - x1783
         + mj
-            * ((x1333 * pr0 - x2002 + x2003 + x2004 + x421 * x1304 - x425 * x1341) * pr1
+            * ((x1333 * pr0 - x2002 + x2003 + x2004 + x423 * x1304 - x427 * x1341) * pr1
                 - x2005 - x2006 + x2007 + x2008 + x1983 * pr372 - x1999 * pr374)
         + u3d * x1817 + u4d * x1913 + u5d * x1953);
     dq[119usize] = -(x1779 - x1782 - x1783 + x1831 + x1832 + u3d * x1838 + u4d * x1922
         + u5d * x1960
         - mj
             * (x2005 + x2006 - x2007 - x2008
-                + (x2002 - x2003 - x2004 - x1373 * pr0 - x421 * x1368 + x425 * x1374)
+                + (x2002 - x2003 - x2004 - x1373 * pr0 - x423 * x1368 + x427 * x1374)
                     * pr1 - x1987 * pr372 + x2000 * pr374));
     dq[120usize] = k11 * stiffness_factor + x1846 + x1847 - x1848 + x1849
         + mj
-            * ((x1396 * pr0 - x323 * x689 - x421 * x1390 + x425 * x1399 - x328 * x742
-                - x725 * pr3) * pr1
-                - (2.0 * (x55.powi(2i32) * pr367) + 2.0 * (x328 * x425)
-                    - 2.0 * (x323 * x421)) * pr385 - x451 * pr179 + x1404 * pr118
+            * ((x1396 * pr0 - x326 * x691 - x423 * x1390 + x427 * x1399 - x331 * x744
+                - x727 * pr3) * pr1
+                - (2.0 * (x55.powi(2i32) * pr367) + 2.0 * (x331 * x427)
+                    - 2.0 * (x326 * x423)) * pr385 - x453 * pr179 + x1404 * pr118
                 + x1432 * pr119) + u3d * x1863 + u5d * x1966 - u10d * x2001 - u4d * x1932
         - u9d * x1992;
     du[0usize] = 0.0;
@@ -8302,111 +8303,111 @@ pub fn dynamics_jacobian(
     du[23usize] = 0.0;
     du[24usize] = x2
         * (x3 * x1567 + x44 * x2171
-            - x5 * (x1055 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121) - x4 * x2196)
-        + mc * (x2012 * pr139 - x93 * x2010) + me * (x342 * x2015 - x345 * x2013)
-        + mf * (x349 * x2018 - x143 * x2016) + mh * (x320 * x2019 - x314 * x2020)
+            - x5 * (x1057 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121) - x4 * x2196)
+        + mc * (x2012 * pr139 - x93 * x2010) + me * (x345 * x2015 - x348 * x2013)
+        + mf * (x352 * x2018 - x143 * x2016) + mh * (x323 * x2019 - x317 * x2020)
         + x3 * (x2 * x1455 + x2116 - x2117)
-        + x11 * (x1061 + x1062 + x2136 - x2137 - x2138)
-        + x15 * (x1063 + x1064 - x1065 - x1066 + x2141) + x11 * (x2148 - x2149)
-        + x2150 * pr90 + x449 * x2172 + x451 * x2188 + x453 * x2189 + x63 * x2195
-        - mj * (x338 * x2021 + x325 * x2022) - x447 * x2173;
+        + x11 * (x1063 + x1064 + x2136 - x2137 - x2138)
+        + x15 * (x1065 + x1066 - x1067 - x1068 + x2141) + x11 * (x2148 - x2149)
+        + x2150 * pr90 + x451 * x2172 + x453 * x2188 + x455 * x2189 + x63 * x2195
+        - mj * (x341 * x2021 + x328 * x2022) - x449 * x2173;
     du[25usize] = x2
         * (x44 * x2230 + 2.0 * x2256
-            - x5 * (x1070 - x1071 - x1078 - x2198 + x2199 + x2201) - x4 * x2255)
+            - x5 * (x1072 - x1073 - x1080 - x2198 + x2199 + x2201) - x4 * x2255)
         + mc * (x2011 * pr376 - x93 * pr392 - x2024 * pr377)
-        + mj * (x2041 * pr27 - x338 * x2039 + x2040 * pr38)
-        + x11 * (x1079 - x1080 - x2207 + x2208 - x2209)
-        + x15 * (x1083 + x1084 - x1085 - x1086 + x2211) + x11 * (x2215 - x2216)
-        + x2217 * pr90 + x449 * x2231 - x451 * x2247 + x453 * x2248 - x63 * x2254
+        + mj * (x2041 * pr27 - x341 * x2039 + x2040 * pr38)
+        + x11 * (x1081 - x1082 - x2207 + x2208 - x2209)
+        + x15 * (x1085 + x1086 - x1087 - x1088 + x2211) + x11 * (x2215 - x2216)
+        + x2217 * pr90 + x451 * x2231 - x453 * x2247 + x455 * x2248 - x63 * x2254
         - me * (x2028 * pr107 + x2026 * pr48 + x2027 * pr232)
         - mf * (x2030 * pr47 + x2031 * pr159 - x2033 * pr106)
-        - mh * (x2035 * pr231 + x2036 * pr73 + x2037 * pr53) - x447 * x2232
-        - x3 * (x1073 - x1074 - x1075 - x1076 + x1077 + x1104);
+        - mh * (x2035 * pr231 + x2036 * pr73 + x2037 * pr53) - x449 * x2232
+        - x3 * (x1075 - x1076 - x1077 - x1078 + x1079 + x1106);
     du[26usize] = x2
-        * (x44 * x2277 - x5 * (x202 - 2.0 * x203 - x1005 - x1090 - x1091) - x4 * x2297)
+        * (x44 * x2277 - x5 * (x202 - 2.0 * x203 - x1007 - x1092 - x1093) - x4 * x2297)
         + mc * (x93 * pr296 + x2044 * pr139 + x2043 * pr83)
-        + me * (x342 * x2049 + x2050 * pr107 - x2048 * pr48)
-        + mf * (x349 * x2054 + x2055 * pr106 - x2053 * pr47)
-        - mh * (x320 * x2059 - x2061 * pr73 + x2062 * pr53)
-        - mj * (x338 * x2067 + x2069 * pr38 - x2070 * pr27) - x11 * (x1096 - x2267)
-        - x449 * x2278 + x451 * x2289 - x453 * x2290 + x63 * x2296
+        + me * (x345 * x2049 + x2050 * pr107 - x2048 * pr48)
+        + mf * (x352 * x2054 + x2055 * pr106 - x2053 * pr47)
+        - mh * (x323 * x2059 - x2061 * pr73 + x2062 * pr53)
+        - mj * (x341 * x2067 + x2069 * pr38 - x2070 * pr27) - x11 * (x1098 - x2267)
+        - x451 * x2278 + x453 * x2289 - x455 * x2290 + x63 * x2296
         + x11 * (x2260 + x2261 + x2262) - x15 * (x2263 + x2264) - pr90 * pr141
-        + x447 * x2279;
-    du[27usize] = x1103;
-    du[28usize] = me * (x342 * x2074 - x2075 * pr107 - x2073 * pr48)
-        + mf * (x349 * pr103 - pr106 * pr155 - pr47 * pr129)
-        - x11 * (x245 - x1099 + x2299) + x15 * (x242 + 2.0 * x243 - x1100 - x2302)
+        + x449 * x2279;
+    du[27usize] = x1105;
+    du[28usize] = me * (x345 * x2074 - x2075 * pr107 - x2073 * pr48)
+        + mf * (x352 * pr103 - pr106 * pr155 - pr47 * pr129)
+        - x11 * (x245 - x1101 + x2299) + x15 * (x242 + 2.0 * x243 - x1102 - x2302)
         - x2303 * pr178 - x11 * (x276 - x2304) - x2301 * pr90;
     du[29usize] = -(x11 * x2305 - x2306 * pr28);
-    du[30usize] = -(mh * (x320 * pr147 + pr73 * pr203 + pr53 * pr204)
-        + mj * (x2092 * pr38 + x2093 * pr27 - x338 * x2090) + x449 * x2309 + x451 * x2325
-        + x453 * x2330 + x63 * x2336 + x447 * x2310 - x2308 * pr212);
-    du[31usize] = -(mj * (x338 * x2098 - x2100 * pr38 + x2101 * pr27) + x451 * x2338
-        + x453 * x2339 + x63 * x2342);
+    du[30usize] = -(mh * (x323 * pr147 + pr73 * pr203 + pr53 * pr204)
+        + mj * (x2092 * pr38 + x2093 * pr27 - x341 * x2090) + x451 * x2309 + x453 * x2325
+        + x455 * x2330 + x63 * x2336 + x449 * x2310 - x2308 * pr212);
+    du[31usize] = -(mj * (x341 * x2098 - x2100 * pr38 + x2101 * pr27) + x453 * x2338
+        + x455 * x2339 + x63 * x2342);
     let pr153 = ij31 * x2348;
-    du[32usize] = mj * (x338 * x2105 + x2107 * pr27 - x2106 * pr38) - x451 * x2346
-        + x453 * x2347 - x63 * pr153;
+    du[32usize] = mj * (x341 * x2105 + x2107 * pr27 - x2106 * pr38) - x453 * x2346
+        + x455 * x2347 - x63 * pr153;
     du[33usize] = 0.0;
     du[34usize] = 0.0;
     du[35usize] = -(x5 * x2196 + x2 * (2.0 * x2256 + x2010 * pr70)
         + me * (x2013 * pr294 - x2013 * pr191) + mf * (x2016 * pr295 - x2016 * pr192)
-        - x41 * x2171 - x323 * x2188 - x56 * x2195 - x2020 * pr148 - x2022 * pr352
-        + x2172 * pr2 + x2173 * pr4 + x421 * x2189
+        - x41 * x2171 - x326 * x2188 - x56 * x2195 - x2020 * pr148 - x2022 * pr352
+        + x2172 * pr2 + x2173 * pr4 + x423 * x2189
         - x4
-            * (x1055 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121 - x7 * x2351
+            * (x1057 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121 - x7 * x2351
                 + x6 * x2349));
     du[36usize] = x4
-        * (x1070 - x1071 - x1078 - x2198 + x2199 + x2201 + x6 * x2352 - x7 * x2354)
-        + pr70 * pr250 - me * (x353 * x2028 - x2026 * pr13) + x41 * x2230 - x323 * x2247
-        - x56 * x2254 + mf * (x2030 * pr16 + x357 * x2033)
-        + mh * (x361 * x2036 + x2037 * pr43) - mj * (x366 * x2041 + x365 * x2040)
-        - x2231 * pr2 - x2232 * pr4 - x421 * x2248 - x5 * x2255;
-    du[37usize] = x1050 * pr70
-        + x4 * (x202 - 2.0 * x203 - x1005 - x1090 - x1091 + x7 * x2356 - x6 * x2355)
-        + me * (x353 * x2050 + x2048 * pr13) + mf * (x357 * x2055 + x2053 * pr16)
-        - mh * (x361 * x2061 - x2062 * pr43) + x323 * x2289 + x56 * x2296
-        + mj * (x365 * x2069 - x366 * x2070) + x41 * x2277 + x2278 * pr2 + x2279 * pr4
-        + x421 * x2290 - x5 * x2297;
+        * (x1072 - x1073 - x1080 - x2198 + x2199 + x2201 + x6 * x2352 - x7 * x2354)
+        + pr70 * pr250 - me * (x356 * x2028 - x2026 * pr13) + x41 * x2230 - x326 * x2247
+        - x56 * x2254 + mf * (x2030 * pr16 + x360 * x2033)
+        + mh * (x364 * x2036 + x2037 * pr43) - mj * (x369 * x2041 + x368 * x2040)
+        - x2231 * pr2 - x2232 * pr4 - x423 * x2248 - x5 * x2255;
+    du[37usize] = x1052 * pr70
+        + x4 * (x202 - 2.0 * x203 - x1007 - x1092 - x1093 + x7 * x2356 - x6 * x2355)
+        + me * (x356 * x2050 + x2048 * pr13) + mf * (x360 * x2055 + x2053 * pr16)
+        - mh * (x364 * x2061 - x2062 * pr43) + x326 * x2289 + x56 * x2296
+        + mj * (x368 * x2069 - x369 * x2070) + x41 * x2277 + x2278 * pr2 + x2279 * pr4
+        + x423 * x2290 - x5 * x2297;
     du[38usize] = -(id22 * x196);
-    du[39usize] = -(x4 * (x6 * x2357 + x7 * x2358) + me * (x353 * x2075 - x2073 * pr13)
-        + mf * (x357 * pr155 - d3.powi(2i32) * x7 * x2077) + x2303 * pr177);
+    du[39usize] = -(x4 * (x6 * x2357 + x7 * x2358) + me * (x356 * x2075 - x2073 * pr13)
+        + mf * (x360 * pr155 - d3.powi(2i32) * x7 * x2077) + x2303 * pr177);
     du[40usize] = -(x2305 * pr29 - x5 * x2306);
-    du[41usize] = mh * (x361 * pr203 + l6.powi(2i32) * x34 * x2083)
-        + mj * (x365 * x2092 + x366 * x2093) + x2308 * pr211 - x323 * x2325 - x56 * x2336
-        + x2309 * pr2 - x2310 * pr4 + x421 * x2330;
-    du[42usize] = -(mj * (x365 * x2100 - x366 * x2101) - x421 * x2339 + x323 * x2338
+    du[41usize] = mh * (x364 * pr203 + l6.powi(2i32) * x34 * x2083)
+        + mj * (x368 * x2092 + x369 * x2093) + x2308 * pr211 - x326 * x2325 - x56 * x2336
+        + x2309 * pr2 - x2310 * pr4 + x423 * x2330;
+    du[42usize] = -(mj * (x368 * x2100 - x369 * x2101) - x423 * x2339 + x326 * x2338
         + x56 * x2342);
-    du[43usize] = -(mj * (x366 * x2107 - x365 * x2106) + x323 * x2346 + x56 * pr153
-        + x421 * x2347);
+    du[43usize] = -(mj * (x369 * x2107 - x368 * x2106) + x326 * x2346 + x56 * pr153
+        + x423 * x2347);
     du[44usize] = 0.0;
     du[45usize] = 0.0;
     du[46usize] = x2116 - x2117 + x2 * x1934 + x6 * x2351 + x7 * x2349
-        - mc * (x96 * x2012 + x2010 * pr83) - me * (x372 * x2015 + x2013 * pr48)
-        - mf * (x140 * x2018 + x2016 * pr47) - mh * (x380 * x2019 - x2020 * pr188)
-        - mj * (x393 * x2021 + x2022 * pr189) + x33 * x2172 - x34 * x2173 + x2188 * pr3
+        - mc * (x96 * x2012 + x2010 * pr83) - me * (x375 * x2015 + x2013 * pr48)
+        - mf * (x140 * x2018 + x2016 * pr47) - mh * (x383 * x2019 - x2020 * pr188)
+        - mj * (x396 * x2021 + x2022 * pr189) + x33 * x2172 - x34 * x2173 + x2188 * pr3
         + x2189 * pr0 - x52 * x2195;
-    du[47usize] = -(x1073 - x1074 - x1075 - x1076 + x1077 + x1104
-        + mc * (x2023 * pr167 - x2024 * pr157) + me * (x345 * x2026 - x2027 * pr233)
-        + mf * (x143 * x2030 - x2031 * pr158) + mj * (x393 * x2039 - x396 * x2041)
+    du[47usize] = -(x1075 - x1076 - x1077 - x1078 + x1079 + x1106
+        + mc * (x2023 * pr167 - x2024 * pr157) + me * (x348 * x2026 - x2027 * pr233)
+        + mf * (x143 * x2030 - x2031 * pr158) + mj * (x396 * x2039 - x399 * x2041)
         - x33 * x2231 + x34 * x2232 + x2247 * pr3 - x2248 * pr0 - x52 * x2254
-        - mh * (x383 * x2037 + x2035 * pr234) - x7 * x2352 - x6 * x2354);
+        - mh * (x386 * x2037 + x2035 * pr234) - x7 * x2352 - x6 * x2354);
     du[48usize] = -(x6 * x2356 + x7 * x2355 + mc * (x96 * x2044 - x93 * x2043)
-        + me * (x372 * x2049 + x345 * x2048) + mf * (x140 * x2054 + x143 * x2053)
-        - mh * (x380 * x2059 + x383 * x2062) + x33 * x2278 - x34 * x2279 - x2289 * pr3
-        + x2290 * pr0 + x52 * x2296 + mj * (x393 * x2067 - x396 * x2070));
+        + me * (x375 * x2049 + x348 * x2048) + mf * (x140 * x2054 + x143 * x2053)
+        - mh * (x383 * x2059 + x386 * x2062) + x33 * x2278 - x34 * x2279 - x2289 * pr3
+        + x2290 * pr0 + x52 * x2296 + mj * (x396 * x2067 - x399 * x2070));
     du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2357 + me * (x372 * x2074 + x345 * x2073)
+    du[50usize] = -(x7 * x2357 + me * (x375 * x2074 + x348 * x2073)
         + mf * (x140 * pr103 + x143 * pr129) - x6 * x2358);
     du[51usize] = -(x7 * x2305);
-    du[52usize] = mh * (x380 * pr147 + x383 * pr204) + mj * (x393 * x2090 - x396 * x2093)
+    du[52usize] = mh * (x383 * pr147 + x386 * pr204) + mj * (x396 * x2090 - x399 * x2093)
         - x33 * x2309 - x34 * x2310 - x2325 * pr3 - x2330 * pr0 + x52 * x2336;
-    du[53usize] = -(mj * (x396 * x2101 + x393 * x2098) + x2338 * pr3 + x2339 * pr0
+    du[53usize] = -(mj * (x399 * x2101 + x396 * x2098) + x2338 * pr3 + x2339 * pr0
         - x52 * x2342);
     du[54usize] = -(x2346 * pr3 - x2347 * pr0 - x52 * pr153
-        - mj * (x396 * x2107 + x393 * x2105));
+        - mj * (x399 * x2107 + x396 * x2105));
     du[55usize] = 0.0;
     du[56usize] = 0.0;
-    du[57usize] = x1103;
+    du[57usize] = x1105;
     du[58usize] = -pr270;
     du[59usize] = 0.0;
     du[60usize] = 0.0;
@@ -8417,16 +8418,16 @@ pub fn dynamics_jacobian(
     du[65usize] = 0.0;
     du[66usize] = 0.0;
     du[67usize] = 0.0;
-    du[68usize] = -(x1067 + x1068 - x2143 - x2144 + x2145 + x2152 - x2153
+    du[68usize] = -(x1069 + x1070 - x2143 - x2144 + x2145 + x2152 - x2153
         - me * (x7 * (x2015 * pr49 + x129 * x2013 * pr34) - x2013 * pr187)
         - (x7 * (x4 * x2018 + x2016 * pr34) - x2016 * pr91) * pr22);
-    du[69usize] = -(x1087 + x2212 - x2213 - x2218 - x4 * (x7 * x1969 + x6 * x1970)
+    du[69usize] = -(x1089 + x2212 - x2213 - x2218 - x4 * (x7 * x1969 + x6 * x1970)
         - me * (x7 * (x2026 * pr50 - x2027 * pr378) - x2028 * pr19)
         - (x7 * (x5 * x2030 - x2031 * pr37) + x6 * x2033) * pr22);
     du[70usize] = x2265 + x2266 - x6 * x1969
         + me * (x7 * (x2049 * pr49 + x2048 * pr50) + x2050 * pr19)
         + (x7 * (x4 * x2054 + x5 * x2053) + x6 * x2055) * pr22
-        + if11 * (2.0 * x185 - x237 + x274 - x2259) + x7 * (x245 + x276 - pr175 - x1101);
+        + if11 * (2.0 * x185 - x237 + x274 - x2259) + x7 * (x245 + x276 - pr175 - x1103);
     du[71usize] = 0.0;
     du[72usize] = -(ie31 * x2303
         - me * (x7 * (x2074 * pr49 + x2073 * pr50) - x2075 * pr19)
@@ -8449,51 +8450,51 @@ pub fn dynamics_jacobian(
     du[88usize] = 0.0;
     du[89usize] = 0.0;
     du[90usize] = x2166 + x2167 - x2168 + x2169 + x2170
-        - mj * (x410 * x2022 - x406 * x2021) + x2359 - x2360
-        - (x2019 * pr2 + x403 * x2020) * pr17;
+        - mj * (x412 * x2022 - x408 * x2021) + x2359 - x2360
+        - (x2019 * pr2 + x405 * x2020) * pr17;
     du[91usize] = x2225 - x2226 + x2227 - x2228 - x2229
         + (x2035 * pr120 + x2037 * pr5 - x33 * x2036) * pr17 - x2361 - x2362
-        + mj * (x409 * x2041 + x406 * x2039 + x168 * x2040);
+        + mj * (x411 * x2041 + x408 * x2039 + x168 * x2040);
     du[92usize] = x2272 + x2273 - x2274 + x2275 + x2276
-        + mj * (x406 * x2067 - x168 * x2069 + x409 * x2070) + x2363 + x2364
+        + mj * (x408 * x2067 - x168 * x2069 + x411 * x2070) + x2363 + x2364
         + (x2062 * pr5 + x33 * x2061 + x2059 * pr2) * pr17;
     du[93usize] = 0.0;
     du[94usize] = 0.0;
     du[95usize] = 0.0;
     du[96usize] = d5_flexible_rider.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2308
         - x2365 + x2366 + (x2083 * pr80 - x2082 * pr114 + x2081 * pr60) * pr17
-        - mj * (x168 * x2092 + x409 * x2093 + x406 * x2090);
-    du[97usize] = mj * (x406 * x2098 + x168 * x2100 - x409 * x2101) - x2367 + x2368;
-    du[98usize] = -(mj * (x406 * x2105 - x409 * x2107 + x168 * x2106) + x2369 + x2370);
+        - mj * (x168 * x2092 + x411 * x2093 + x408 * x2090);
+    du[97usize] = mj * (x408 * x2098 + x168 * x2100 - x411 * x2101) - x2367 + x2368;
+    du[98usize] = -(mj * (x408 * x2105 - x411 * x2107 + x168 * x2106) + x2369 + x2370);
     du[99usize] = 0.0;
     du[100usize] = 0.0;
-    du[101usize] = x2359 - x2360 - mj * (x414 * x2021 + x417 * x2022);
-    du[102usize] = -(x2361 + x2362 + mj * (x414 * x2039 - x416 * x2041 - x175 * x2040));
-    du[103usize] = x2363 + x2364 - mj * (x414 * x2067 - x416 * x2070 + x175 * x2069);
+    du[101usize] = x2359 - x2360 - mj * (x416 * x2021 + x419 * x2022);
+    du[102usize] = -(x2361 + x2362 + mj * (x416 * x2039 - x418 * x2041 - x175 * x2040));
+    du[103usize] = x2363 + x2364 - mj * (x416 * x2067 - x418 * x2070 + x175 * x2069);
     du[104usize] = 0.0;
     du[105usize] = 0.0;
     du[106usize] = 0.0;
-    du[107usize] = -(x2365 - x2366 + mj * (x175 * x2092 - x414 * x2090 + x416 * x2093));
+    du[107usize] = -(x2365 - x2366 + mj * (x175 * x2092 - x416 * x2090 + x418 * x2093));
     du[108usize] = c10 * damping_factor - x2367 + x2368
-        - mj * (x414 * x2098 - x175 * x2100 + x416 * x2101);
-    du[109usize] = -(x2369 + x2370 - mj * (x414 * x2105 + x416 * x2107 - x175 * x2106));
+        - mj * (x416 * x2098 - x175 * x2100 + x418 * x2101);
+    du[109usize] = -(x2369 + x2370 - mj * (x416 * x2105 + x418 * x2107 - x175 * x2106));
     du[110usize] = 0.0;
     du[111usize] = 0.0;
     du[112usize] = x2190 + x2191 - x2192 - x2193 - x2194
-        + (x427 * x2022 - x421 * x2021) * pr25;
+        + (x429 * x2022 - x423 * x2021) * pr25;
     du[113usize] = -(x2249 + x2250 + x2251 - x2252 - x2253
-        + (x425 * x2041 - x2040 * pr0 + x421 * x2039) * pr25);
+        + (x427 * x2041 - x2040 * pr0 + x423 * x2039) * pr25);
     du[114usize] = x2291 + x2292 - x2293 - x2294 + x2295
-        - (x421 * x2067 + x2069 * pr0 + x425 * x2070) * pr25;
+        - (x423 * x2067 + x2069 * pr0 + x427 * x2070) * pr25;
     du[115usize] = 0.0;
     du[116usize] = 0.0;
     du[117usize] = 0.0;
     du[118usize] = -(x2331 + x2332 + x2333 - x2334 - x2335
-        + (x2092 * pr0 - x425 * x2093 - x421 * x2090) * pr25);
+        + (x2092 * pr0 - x427 * x2093 - x423 * x2090) * pr25);
     du[119usize] = -(x2331 + x2333 - x2334 + x2340 - x2341
-        - (x2100 * pr0 - x421 * x2098 + x425 * x2101) * pr25);
+        - (x2100 * pr0 - x423 * x2098 + x427 * x2101) * pr25);
     du[120usize] = c11 * damping_factor - pr153
-        + (x421 * x2105 - x425 * x2107 - x2106 * pr0) * pr25;
+        + (x423 * x2105 - x427 * x2107 - x2106 * pr0) * pr25;
     dr[0usize] = 0.0;
     dr[1usize] = 0.0;
     dr[2usize] = 0.0;
@@ -8908,49 +8909,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -8958,19 +8959,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -8978,8 +8979,8 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
     let x95 = x29 * pr2;
@@ -8998,7 +8999,7 @@ pub fn acceleration_constraint_jacobian(
     let x104 = pr51;
     let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
+    let x107 = x42 * pr11;
     let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x100 - x101;
@@ -9020,12 +9021,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
+    let x125 = x60 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
+    let x129 = x58 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -9036,13 +9037,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x55 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -9050,7 +9051,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -9059,7 +9060,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -9067,7 +9068,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
+    let x147 = x5 * x59;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -9077,18 +9078,18 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x157 = 2.0 * u4 + 2.0 * x43;
     let x158 = 2.0 * x98 + 2.0 * x99;
     let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x41;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
+    let pr15 = x11.powi(3i32) * x54;
     let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
@@ -9109,7 +9110,7 @@ pub fn acceleration_constraint_jacobian(
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
+    let x183 = x54 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -9124,24 +9125,24 @@ pub fn acceleration_constraint_jacobian(
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
     let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
+    let x196 = x54 * pr1 * ir0.powi(3i32);
+    let x197 = x51 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x51 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
+    let pr71 = x9 * x54;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
+    let pr79 = x11 * x51;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
+    let x210 = x48 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -9156,9 +9157,9 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x222 = 2.0 * x45 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
@@ -9167,18 +9168,18 @@ pub fn acceleration_constraint_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -9188,20 +9189,20 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
+    let pr92 = x54 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -9209,9 +9210,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -9222,28 +9223,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -9289,12 +9290,12 @@ pub fn acceleration_constraint_jacobian(
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
                     + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x51 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x49 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
@@ -9330,13 +9331,13 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                * (x209 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
                     + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
                     - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
@@ -9351,12 +9352,12 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[47usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
                 + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
@@ -9379,7 +9380,7 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
@@ -9407,9 +9408,9 @@ pub fn acceleration_constraint_jacobian(
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -9422,8 +9423,8 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x110);
     dq[51usize] = 0.0;
     dq[52usize] = 0.0;
     dq[53usize] = 0.0;
@@ -9432,7 +9433,7 @@ pub fn acceleration_constraint_jacobian(
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
@@ -9443,7 +9444,7 @@ pub fn acceleration_constraint_jacobian(
         * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -9468,7 +9469,7 @@ pub fn acceleration_constraint_jacobian(
     du[21usize] = 0.0;
     du[22usize] = x105;
     du[23usize] = x103;
-    du[24usize] = -x66;
+    du[24usize] = -x41;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
     du[27usize] = 0.0;
@@ -9479,9 +9480,9 @@ pub fn acceleration_constraint_jacobian(
     du[32usize] = 0.0;
     du[33usize] = x103;
     du[34usize] = x104;
-    du[35usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[35usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[36usize] = u3 * (x17 - x48)
+    du[36usize] = u3 * (x17 - x49)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
     du[37usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
@@ -9489,7 +9490,7 @@ pub fn acceleration_constraint_jacobian(
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    * pr0 + x59 * pr36));
     du[38usize] = 0.0;
     du[39usize] = -(rf
         * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
@@ -9670,169 +9671,169 @@ pub fn upright_jacobians(
     let x46 = x0 * d4_lateral + x1 * d5_lateral;
     let x47 = x0 * d5_lateral;
     let x48 = x1 * d4_lateral;
-    let x49 = bfr01 - 1.0;
-    let x50 = ic33 * x0;
-    let x51 = ic11 * x1;
-    let x52 = ie33 + if11;
-    let x53 = l6 * x8;
-    let x54 = u5.powi(2i32) * x27;
-    let x55 = x32 * pr13;
-    let x56 = x32 * pr9;
-    let pr5 = u5 * x8;
-    let x57 = l5 * pr5;
-    let pr7 = u5 * x11;
-    let x58 = l5 * pr7;
-    let x59 = if22 * u8d;
-    let x60 = ie31 * x0;
-    let x61 = ie33 * x0;
-    let x62 = ih11 * x11;
-    let x63 = ih31 * x11;
-    let x64 = ie11 * x0;
-    let x65 = x5 * x8;
-    let x66 = x4 * x8;
-    let x67 = l3 * x0;
-    let x68 = l3 * x1;
-    let x69 = l6 * x5;
-    let x70 = l6 * x4;
-    let x71 = l6 * x11;
-    let x72 = l7 * x4;
-    let x73 = l8 * x5;
-    let x74 = l7 * x5;
-    let x75 = l8 * x4;
-    let x76 = l7 * x11;
-    let x77 = l8 * x8;
-    let x78 = l7 * x8;
-    let x79 = l8 * x11;
+    let pr89 = mc * x27;
+    let x49 = pr89;
     let pr52 = mc * x24;
-    let x80 = pr52;
-    let x81 = x12 - x16 + x71;
-    let x82 = d5_flexible_rider * x11;
-    let x83 = x71 + x11 * x20 - x82;
-    let x84 = bfr01 * x83;
-    let x85 = x12 - x78 + x79 + x82 + x84;
-    let x86 = rr - x13 - x17 - x53;
-    let x87 = d5_flexible_rider * x8;
-    let x88 = x53 + x8 * x20 - x87;
-    let x89 = bfr01 * x88;
-    let x90 = rr - x13 - x76 - x77 - x87 - x89;
-    let x91 = d1 + d3 + l3;
-    let x92 = x1 * x91;
-    let x93 = x34 - x92;
-    let x94 = x0 * x91;
-    let x95 = x35 + x94;
-    let x96 = d1 + d3;
-    let x97 = x1 * x96;
-    let x98 = x3 - x97;
-    let x99 = x0 * x96;
-    let x100 = x2 + x99;
-    let x101 = x15 + x19 + x70;
-    let x102 = x14 - x18 + x69;
+    let x50 = pr52;
+    let x51 = fcl * x46;
+    let x52 = bfr01 - 1.0;
+    let x53 = ic33 * x0;
+    let x54 = ic11 * x1;
+    let x55 = ie33 + if11;
+    let x56 = l6 * x8;
+    let x57 = u5.powi(2i32) * x27;
+    let x58 = x32 * pr13;
+    let x59 = x32 * pr9;
+    let pr5 = u5 * x8;
+    let x60 = l5 * pr5;
+    let pr7 = u5 * x11;
+    let x61 = l5 * pr7;
+    let x62 = if22 * u8d;
+    let x63 = ie31 * x0;
+    let x64 = ie33 * x0;
+    let x65 = ih11 * x11;
+    let x66 = ih31 * x11;
+    let x67 = ie11 * x0;
+    let x68 = x5 * x8;
+    let x69 = x4 * x8;
+    let x70 = l3 * x0;
+    let x71 = l3 * x1;
+    let x72 = l6 * x5;
+    let x73 = l6 * x4;
+    let x74 = l6 * x11;
+    let x75 = l7 * x4;
+    let x76 = l8 * x5;
+    let x77 = l7 * x5;
+    let x78 = l8 * x4;
+    let x79 = l7 * x11;
+    let x80 = l8 * x8;
+    let x81 = l7 * x8;
+    let x82 = l8 * x11;
+    let x83 = x12 - x16 + x74;
+    let x84 = d5_flexible_rider * x11;
+    let x85 = x74 + x11 * x20 - x84;
+    let x86 = bfr01 * x85;
+    let x87 = x12 - x81 + x82 + x84 + x86;
+    let x88 = rr - x13 - x17 - x56;
+    let x89 = d5_flexible_rider * x8;
+    let x90 = x56 + x8 * x20 - x89;
+    let x91 = bfr01 * x90;
+    let x92 = rr - x13 - x79 - x80 - x89 - x91;
+    let x93 = d1 + d3 + l3;
+    let x94 = x1 * x93;
+    let x95 = x34 - x94;
+    let x96 = x0 * x93;
+    let x97 = x35 + x96;
+    let x98 = d1 + d3;
+    let x99 = x1 * x98;
+    let x100 = x3 - x99;
+    let x101 = x0 * x98;
+    let x102 = x2 + x101;
+    let x103 = x15 + x19 + x73;
+    let x104 = x14 - x18 + x72;
     let pr39 = me * x33;
     let pr18 = d3 * mf;
-    let x103 = pr39 + pr18;
-    let x104 = d5_flexible_rider + l8;
+    let x105 = pr39 + pr18;
+    let x106 = d5_flexible_rider + l8;
     let pr2 = l6 * mh;
-    let pr8 = mj * x104;
-    let x105 = pr2 + pr8;
-    let x106 = l8 + x37;
-    let x107 = x13 + x17 + x53;
-    let x108 = x13 + x76 + x77 + x87 + x89;
-    let pr21 = me * x95;
-    let x109 = pr21;
-    let pr26 = mf * x100;
-    let x110 = pr26;
-    let x111 = x11 * pr2 + x11 * pr8;
-    let x112 = x79 + x11 * pr59;
-    let x113 = x77 + x8 * pr59;
-    let pr89 = mc * x27;
-    let x114 = pr89;
-    let x115 = me * x93;
-    let x116 = mf * x98;
-    let x117 = u5 + u8;
+    let pr8 = mj * x106;
+    let x107 = pr2 + pr8;
+    let x108 = l8 + x37;
+    let x109 = x13 + x17 + x56;
+    let x110 = x13 + x79 + x80 + x89 + x91;
+    let pr21 = me * x97;
+    let x111 = pr21;
+    let pr26 = mf * x102;
+    let x112 = pr26;
+    let x113 = x11 * pr2 + x11 * pr8;
+    let x114 = x82 + x11 * pr59;
+    let x115 = x80 + x8 * pr59;
+    let x116 = me * x95;
+    let x117 = mf * x100;
+    let x118 = u5 + u8;
     let pr4 = u3 * x11;
-    let x118 = pr4;
+    let x119 = pr4;
     let pr1 = u3 * x8;
-    let x119 = pr1;
-    let x120 = ie11 * x1;
-    let x121 = x60 - x120;
-    let x122 = x42 - x61;
-    let x123 = x45 + x62;
-    let x124 = ih33 * x8;
-    let x125 = x63 + x124;
-    let x126 = ij11 * x11;
-    let x127 = ij31 * x8;
-    let x128 = x126 + x127;
-    let x129 = ij31 * x11;
-    let x130 = ij33 * x8;
-    let x131 = x129 + x130;
-    let x132 = x27 * x28;
-    let x133 = fcl * (x47 - x48);
-    let x134 = x42 + x64;
-    let x135 = x8 * x123;
-    let x136 = x44 - x63;
-    let x137 = x11 * x136;
-    let x138 = ih33 * x11;
-    let x139 = x45 - x138;
-    let x140 = x8 * x139;
-    let x141 = x8 * x128;
-    let x142 = ij11 * x8;
-    let x143 = x129 - x142;
-    let x144 = ij33 * x11;
-    let x145 = x127 - x144;
-    let x146 = x8 * x145;
-    let x147 = x27 * pr52;
-    let x148 = x11 * x125;
-    let x149 = x11 * x143;
-    let x150 = x11 * x131;
-    let x151 = x8 * x136;
-    let x152 = x11 * x139;
-    let x153 = x8 * x143;
-    let x154 = x11 * x145;
-    let x155 = x44 - x63 - x129 + x142 + x108 * pr8 + x107 * pr2;
-    let pr14 = mj * x106;
-    let x156 = x129 - x142 - x108 * pr14;
-    let x157 = x93 * pr39;
-    let x158 = x98 * pr18;
-    let x159 = d3 - rf * x1;
-    let x160 = u5.powi(2i32) * ij31;
-    let x161 = u1d * x105;
-    let x162 = ih22 * x8;
-    let x163 = ij22 * x8;
+    let x120 = pr1;
+    let x121 = ie11 * x1;
+    let x122 = x63 - x121;
+    let x123 = x42 - x64;
+    let x124 = x45 + x65;
+    let x125 = ih33 * x8;
+    let x126 = x66 + x125;
+    let x127 = ij11 * x11;
+    let x128 = ij31 * x8;
+    let x129 = x127 + x128;
+    let x130 = ij31 * x11;
+    let x131 = ij33 * x8;
+    let x132 = x130 + x131;
+    let x133 = x27 * x28;
+    let x134 = fcl * (x47 - x48);
+    let x135 = x42 + x67;
+    let x136 = x8 * x124;
+    let x137 = x44 - x66;
+    let x138 = x11 * x137;
+    let x139 = ih33 * x11;
+    let x140 = x45 - x139;
+    let x141 = x8 * x140;
+    let x142 = x8 * x129;
+    let x143 = ij11 * x8;
+    let x144 = x130 - x143;
+    let x145 = ij33 * x11;
+    let x146 = x128 - x145;
+    let x147 = x8 * x146;
+    let x148 = x27 * pr52;
+    let x149 = x11 * x126;
+    let x150 = x11 * x144;
+    let x151 = x11 * x132;
+    let x152 = x8 * x137;
+    let x153 = x11 * x140;
+    let x154 = x8 * x144;
+    let x155 = x11 * x146;
+    let x156 = x44 - x66 - x130 + x143 + x110 * pr8 + x109 * pr2;
+    let pr14 = mj * x108;
+    let x157 = x130 - x143 - x110 * pr14;
+    let x158 = x95 * pr39;
+    let x159 = x100 * pr18;
+    let x160 = d3 - rf * x1;
+    let x161 = u5.powi(2i32) * ij31;
+    let x162 = u1d * x107;
+    let x163 = ih22 * x8;
+    let x164 = ij22 * x8;
     let pr95 = ij22 * x11;
-    let x164 = pr95;
-    let x165 = fcl * x46;
-    let x166 = x45 + x62 + x126 + x127 + x85 * pr8 + x81 * pr2;
-    let x167 = x126 + x127 + x85 * pr14;
+    let x165 = pr95;
+    let x166 = x45 + x65 + x127 + x128 + x87 * pr8 + x83 * pr2;
+    let x167 = x127 + x128 + x87 * pr14;
     let x168 = x33 * pr21;
-    let x169 = x100 * pr18;
-    let pr100 = lam_1 * x159;
+    let x169 = x102 * pr18;
+    let pr100 = lam_1 * x160;
     let x170 = pr100;
     let pr94 = ih22 * x11;
     let x171 = pr94;
-    let x172 = lam_5 * x100;
+    let x172 = lam_5 * x102;
     let pr37 = rf * x0;
     let x173 = lam_5 * pr37;
-    let x174 = x91 * pr9;
-    let x175 = x91 * pr13;
-    let x176 = x96 * pr9;
-    let pr43 = u3 * x98;
+    let x174 = x93 * pr9;
+    let x175 = x93 * pr13;
+    let x176 = x98 * pr9;
+    let pr43 = u3 * x100;
     let x177 = pr43;
-    let x178 = x96 * pr13;
+    let x178 = x98 * pr13;
     let pr6 = u3 * mf;
     let pr38 = d3 * pr6;
     let x179 = pr38;
     let pr46 = u3 * pr2;
     let x180 = pr46;
-    let pr55 = if22 * x117;
+    let pr55 = if22 * x118;
     let x181 = x0 * pr55;
     let x182 = x5 * x11;
-    let x183 = x66 + x182;
+    let x183 = x69 + x182;
     let x184 = x4 * x11;
-    let x185 = x65 - x184;
-    let x186 = x123 * pr1;
-    let x187 = x125 * pr4;
-    let x188 = x128 * pr1;
-    let x189 = x131 * pr4;
+    let x185 = x68 - x184;
+    let x186 = x124 * pr1;
+    let x187 = x126 * pr4;
+    let x188 = x129 * pr1;
+    let x189 = x132 * pr4;
     let x190 = -u3;
     let x191 = pr55;
     let x192 = id22 * (u5 + u6);
@@ -9841,9 +9842,9 @@ pub fn upright_jacobians(
     let x195 = ij22 * pr1;
     let x196 = ij22 * pr4;
     let x197 = -u1;
-    let pr35 = u5 * x100;
+    let pr35 = u5 * x102;
     let x198 = pr35;
-    let x199 = -(u3 * x159);
+    let x199 = -(u3 * x160);
     let x200 = u2d - u1 * u3;
     let x201 = -(u1d + u2 * u3);
     let x202 = 2.0 * x25 - 2.0 * x26;
@@ -9851,24 +9852,24 @@ pub fn upright_jacobians(
     let x204 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
     let x205 = 2.0 * d2 + 2.0 * l4;
     let x206 = 2.0 * d3 + 2.0 * l3;
-    let pr0 = l7 * x49;
+    let pr0 = l7 * x52;
     let x207 = l7 - pr0;
-    let x208 = x0 - x66 - x182;
-    let x209 = x1 - x65 + x184;
+    let x208 = x0 - x69 - x182;
+    let x209 = x1 - x68 + x184;
     let x210 = l6 * pr5;
-    let x211 = x101 * pr13;
-    let x212 = x102 * pr9;
+    let x211 = x103 * pr13;
+    let x212 = x104 * pr9;
     let x213 = x211 + x212;
-    let x214 = x58 + d4_flexible_rider * pr5 + x210 + x211 + x212;
+    let x214 = x61 + d4_flexible_rider * pr5 + x210 + x211 + x212;
     let x215 = l7 * pr7;
     let x216 = d4_flexible_rider + d5_flexible_rider;
     let x217 = x4 * x216;
     let pr83 = u5 * bfr01;
-    let x218 = (x70 + x4 * x20 - d5_flexible_rider * x4) * pr83;
-    let x219 = u5 * (x74 + x75 + x217) + x218;
+    let x218 = (x73 + x4 * x20 - d5_flexible_rider * x4) * pr83;
+    let x219 = u5 * (x77 + x78 + x217) + x218;
     let x220 = x5 * x216;
-    let x221 = (x69 + x5 * x20 - d5_flexible_rider * x5) * pr83;
-    let x222 = x221 - u5 * (x72 - x73 - x220);
+    let x221 = (x72 + x5 * x20 - d5_flexible_rider * x5) * pr83;
+    let x222 = x221 - u5 * (x75 - x76 - x220);
     let x223 = x0 * x219;
     let x224 = x1 * x222;
     let x225 = x223 + x224;
@@ -9876,32 +9877,32 @@ pub fn upright_jacobians(
     let pr30 = u3 * bfr01;
     let x227 = (x210 + x20 * pr5 - d5_flexible_rider * pr5) * pr30;
     let x228 = x226 + x227;
-    let pr27 = mh * x81;
-    let pr22 = mj * x85;
-    let x229 = x80 - pr27 - pr22 + x109 + x110;
-    let x230 = rr - x34 + x92;
-    let x231 = rr - x3 + x97;
+    let pr27 = mh * x83;
+    let pr22 = mj * x87;
+    let x229 = x50 - pr27 - pr22 + x111 + x112;
+    let x230 = rr - x34 + x94;
+    let x231 = rr - x3 + x99;
     let pr51 = rr * md;
-    let pr58 = mh * x86;
-    let pr28 = mj * x90;
+    let pr58 = mh * x88;
+    let pr28 = mj * x92;
     let pr53 = me * x230;
     let pr54 = mf * x231;
     let x232 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
-    let x233 = x55 - x174;
-    let pr49 = u5 * x98;
+    let x233 = x58 - x174;
+    let pr49 = u5 * x100;
     let x234 = pr49;
-    let x235 = x55 - x174 + u5 * (x31 - x68) + x234;
+    let x235 = x58 - x174 + u5 * (x31 - x71) + x234;
     let x236 = x21 - x176;
     let x237 = x21 - x176 + x234;
-    let x238 = x56 + x175;
-    let x239 = x56 + x175 + x198 + u5 * (x30 + x67);
+    let x238 = x59 + x175;
+    let x239 = x59 + x175 + x198 + u5 * (x30 + x70);
     let x240 = x36 + x178;
     let x241 = x36 + x178 + x198;
     let x242 = l6 * pr7;
-    let x243 = x102 * pr13;
-    let x244 = x101 * pr9;
+    let x243 = x104 * pr13;
+    let x244 = x103 * pr9;
     let x245 = x243 - x244;
-    let x246 = x57 - d4_flexible_rider * pr7 - x242 - x243 + x244;
+    let x246 = x60 - d4_flexible_rider * pr7 - x242 - x243 + x244;
     let x247 = x0 * x222;
     let x248 = x1 * x219;
     let x249 = l7 * pr5;
@@ -9916,7 +9917,7 @@ pub fn upright_jacobians(
     let pr12 = u3 * mh;
     let x254 = x246 * pr12;
     let x255 = mj * x250;
-    let x256 = x54 + u3.powi(2i32) * x27;
+    let x256 = x57 + u3.powi(2i32) * x27;
     let x257 = d4_flexible_rider + l6;
     let x258 = x5 * x257;
     let x259 = x18 - x258;
@@ -9925,23 +9926,23 @@ pub fn upright_jacobians(
     let x262 = x1 * x261 + x0 * x259;
     let x263 = d4_flexible_rider + d5_flexible_rider + l8;
     let x264 = x5 * x263;
-    let x265 = x72 - x264;
+    let x265 = x75 - x264;
     let x266 = x4 * x263;
-    let x267 = x74 + x266;
+    let x267 = x77 + x266;
     let x268 = x1 * x267 + x0 * x265;
-    let x269 = x80 + x109 + x110 + mh * x262 + mj * x268;
+    let x269 = x50 + x111 + x112 + mh * x262 + mj * x268;
     let pr36 = u5 * x233;
     let x270 = pr36;
-    let x271 = u3.powi(2i32) * (x3 + x31 - x68 - x97) + x270;
+    let x271 = u3.powi(2i32) * (x3 + x31 - x71 - x99) + x270;
     let x272 = u5 * x236;
-    let x273 = x272 + u3.powi(2i32) * x98;
+    let x273 = x272 + u3.powi(2i32) * x100;
     let pr50 = u5 * x213;
     let x274 = pr50;
-    let x275 = x274 + u3.powi(2i32) * x107;
-    let x276 = x88 * pr30;
+    let x275 = x274 + u3.powi(2i32) * x109;
+    let x276 = x90 * pr30;
     let pr25 = u5 * x225;
     let x277 = pr25;
-    let x278 = x277 + u3 * (u3 * (x13 + x76 + x77 + x87) + x276);
+    let x278 = x277 + u3 * (u3 * (x13 + x79 + x80 + x89) + x276);
     let x279 = u5d * x269;
     let pr62 = u11d * pr0;
     let x280 = x11 * pr62;
@@ -9953,58 +9954,58 @@ pub fn upright_jacobians(
     let x286 = x1 * x265;
     let x287 = x285 - x286;
     let pr19 = mj * x287;
-    let x288 = x114 + x115 + x116 + mh * x284 + pr19;
+    let x288 = x49 + x116 + x117 + mh * x284 + pr19;
     let pr78 = u3.powi(2i32) * x24;
     let pr88 = u5.powi(2i32) * x24;
     let x289 = pr78 + pr88;
-    let x290 = u5 * x238 + u3.powi(2i32) * (x2 + x30 + x67 + x99);
+    let x290 = u5 * x238 + u3.powi(2i32) * (x2 + x30 + x70 + x101);
     let pr85 = u5 * x240;
-    let pr80 = u3.powi(2i32) * x100;
+    let pr80 = u3.powi(2i32) * x102;
     let x291 = pr85 + pr80;
     let pr86 = u5 * x245;
-    let pr48 = u3.powi(2i32) * x81;
+    let pr48 = u3.powi(2i32) * x83;
     let x292 = pr86 + pr48;
-    let x293 = x83 * pr30;
-    let x294 = u3 * (x12 - x78 + x79 + x82) + x293;
+    let x293 = x85 * pr30;
+    let x294 = u3 * (x12 - x81 + x82 + x84) + x293;
     let x295 = u5 * (x247 - x248);
     let pr76 = u3 * x294;
     let x296 = pr76;
     let x297 = x295 + x296;
     let x298 = u3.powi(2i32) * x231;
-    let x299 = rr - x3 - x31 + x68 + x97;
-    let x300 = u3.powi(2i32) * x86;
-    let x301 = x276 - u3 * (rr - x13 - x76 - x77 - x87);
-    let x302 = x114 + x115 + x116 + mh * x107 + mj * x108;
-    let x303 = u3 * (x39 - x50);
-    let x304 = u3 * (x40 - x51);
+    let x299 = rr - x3 - x31 + x71 + x99;
+    let x300 = u3.powi(2i32) * x88;
+    let x301 = x276 - u3 * (rr - x13 - x79 - x80 - x89);
+    let x302 = x49 + x116 + x117 + mh * x109 + mj * x110;
+    let x303 = u3 * (x39 - x53);
+    let x304 = u3 * (x40 - x54);
     let x305 = id11 - id22;
-    let x306 = u3 * x121;
-    let x307 = u3 * x122;
+    let x306 = u3 * x122;
+    let x307 = u3 * x123;
     let x308 = if11 - if22;
     let x309 = x11.powi(2i32) - 1.0 + x8.powi(2i32);
-    let x310 = u3 * x125;
+    let x310 = u3 * x126;
     let pr24 = u3 * x309;
-    let x311 = x193 - x310 - x136 * pr24;
-    let x312 = u3 * x123;
-    let x313 = x194 - x312 + x139 * pr24;
-    let x314 = u3 * x131;
-    let x315 = x143 * pr24;
+    let x311 = x193 - x310 - x137 * pr24;
+    let x312 = u3 * x124;
+    let x313 = x194 - x312 + x140 * pr24;
+    let x314 = u3 * x132;
+    let x315 = x144 * pr24;
     let x316 = x195 - x314 + x315;
-    let x317 = u3 * x128;
-    let x318 = x145 * pr24;
+    let x317 = u3 * x129;
+    let x318 = x146 * pr24;
     let x319 = x196 - x317 + x318;
-    let x320 = x95.powi(2i32);
-    let x321 = x93 * x230;
-    let x322 = x100.powi(2i32);
-    let x323 = x98 * x231;
-    let x324 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x132)
-        + me * (x320 - x321) + mf * (x322 - x323) - mh * (x86 * x284 + x81 * x262)
-        - mj * (x90 * x287 + x85 * x268);
+    let x320 = x97.powi(2i32);
+    let x321 = x95 * x230;
+    let x322 = x102.powi(2i32);
+    let x323 = x100 * x231;
+    let x324 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x133)
+        + me * (x320 - x321) + mf * (x322 - x323) - mh * (x88 * x284 + x83 * x262)
+        - mj * (x92 * x287 + x87 * x268);
     let pr29 = u3 * x0;
     let x325 = ie22 * pr29 + x307;
     let pr15 = u3 * x1;
     let x326 = ie22 * pr15 + x306;
-    let x327 = rf - rr + x3 - x97;
+    let x327 = rf - rr + x3 - x99;
     let x328 = x304 + x306;
     let x329 = x0 * x328;
     let x330 = x303 + x307;
@@ -10022,10 +10023,10 @@ pub fn upright_jacobians(
     let x339 = x1 * x338;
     let x340 = u3 * (x38 + x39);
     let x341 = x0 * x338;
-    let x342 = u3 * (x43 + x60);
+    let x342 = u3 * (x43 + x63);
     let x343 = ie11 + ie22;
     let x344 = x1 * x343;
-    let x345 = u3 * x134;
+    let x345 = u3 * x135;
     let x346 = ie22 + ie33;
     let x347 = x0 * x346;
     let x348 = x42 - x347;
@@ -10033,63 +10034,63 @@ pub fn upright_jacobians(
     let x349 = x183 * pr72;
     let pr73 = u3 * x5;
     let x350 = x185 * pr73;
-    let x351 = u5 * pr1 + u5 * (x119 - x349 - x350);
+    let x351 = u5 * pr1 + u5 * (x120 - x349 - x350);
     let x352 = x183 * pr73;
     let x353 = x185 * pr72;
-    let x354 = u5 * pr4 + u5 * (x118 - x352 + x353);
-    let x355 = u3 * x139;
+    let x354 = u5 * pr4 + u5 * (x119 - x352 + x353);
+    let x355 = u3 * x140;
     let x356 = ih31 * x351;
     let x357 = u5 * (x194 + x355) + x356 + ih11 * x354;
     let x358 = x356 - ih33 * x354 - u5 * (x194 - x312);
     let x359 = ih31 * x354;
-    let x360 = u5 * (x193 - u3 * x136) + ih33 * x351 + x359;
+    let x360 = u5 * (x193 - u3 * x137) + ih33 * x351 + x359;
     let x361 = ij11 * x351;
     let x362 = ij31 * x354;
     let x363 = x361 - x362 + u5 * (x195 - x314);
-    let x364 = x1 * x52 + x60 - x157 - x158;
+    let x364 = x1 * x55 + x63 - x158 - x159;
     let pr10 = mj * pr0;
-    let x365 = x127 - x144 + x108 * pr10;
+    let x365 = x128 - x145 + x110 * pr10;
     let x366 = x0 * x343;
     let x367 = x1 * x346;
     let x368 = x359 - u5 * (x193 - x310) - ih11 * x351;
-    let x369 = u3 * x145;
+    let x369 = u3 * x146;
     let x370 = u5 * (x196 + x369);
     let x371 = ij31 * x351;
     let x372 = ij11 * x354;
     let x373 = x370 + x371 + x372;
-    let x374 = u5 * (x195 + u3 * x143);
+    let x374 = u5 * (x195 + u3 * x144);
     let x375 = ij33 * x351;
     let x376 = x362 + x374 + x375;
     let x377 = x371 - u5 * (x196 - x317) - ij33 * x354;
-    let x378 = 2.0 * x40 + x41 + x43 - x51 + 2.0 * x60 - x120;
+    let x378 = 2.0 * x40 + x41 + x43 - x54 + 2.0 * x63 - x121;
     let x379 = x0 * x378;
-    let x380 = x38 + 2.0 * x39 + 2.0 * x42 - x50 - x61 + x64;
+    let x380 = x38 + 2.0 * x39 + 2.0 * x42 - x53 - x64 + x67;
     let x381 = x1 * x380;
-    let x382 = x11 * x123 - x151 + x8 * x125 + x11 * x128 + x8 * x131
-        + mh * (x86 * x107 + x81.powi(2i32)) + mj * (x90 * x108 + x85.powi(2i32)) + x152
-        + x153 + x154 + mc * (x29 + x132) - x0 * x380 - x1 * x378 + me * (x320 + x321)
+    let x382 = x11 * x124 - x152 + x8 * x126 + x11 * x129 + x8 * x132
+        + mh * (x88 * x109 + x83.powi(2i32)) + mj * (x92 * x110 + x87.powi(2i32)) + x153
+        + x154 + x155 + mc * (x29 + x133) - x0 * x380 - x1 * x378 + me * (x320 + x321)
         + mf * (x322 + x323);
     let x383 = u5 * (x303 + u3 * (x39 + x335)) + u5 * (x340 + u3 * (x39 - x341))
         + u5 * (x345 + u3 * x348) + u5 * (x307 + u3 * (x42 + x366));
     let x384 = u5 * (x336 + u3 * (x40 - x337)) + u5 * (x304 + u3 * (x40 + x339))
-        + u5 * (x342 + u3 * (x60 - x344)) + u5 * (x306 + u3 * (x60 + x367));
+        + u5 * (x342 + u3 * (x63 - x344)) + u5 * (x306 + u3 * (x63 + x367));
     let x385 = ie11 - ie22;
     let x386 = u5 * if11;
     let x387 = ie11 - ie22 + if11 - if22;
-    let x388 = x60 - x157 - x158 - x1 * x387;
-    let x389 = x59 - u5.powi(2i32) * ie31 + x325 * pr15 - x1 * pr92
-        + u3 * (x121 * pr29 - x122 * pr15);
+    let x388 = x63 - x158 - x159 - x1 * x387;
+    let x389 = x62 - u5.powi(2i32) * ie31 + x325 * pr15 - x1 * pr92
+        + u3 * (x122 * pr29 - x123 * pr15);
     let x390 = x326 * pr15 + u5.powi(2i32) * x385 - u5 * (x191 - x386)
         - x1.powi(2i32) * pr33;
     let x391 = x186 - x187;
     let x392 = u5.powi(2i32) * ih31 - u3 * (x186 - pr1 * pr94);
     let x393 = pr1 * pr95;
     let x394 = u3 * (x188 - x393);
-    let x395 = x160 - x394;
-    let x396 = x125 * pr1;
+    let x395 = x161 - x394;
+    let x396 = x126 * pr1;
     let pr93 = ih22 * x8.powi(2i32);
     let x397 = u3 * (x396 - u3 * pr93) + u5.powi(2i32) * (ih22 - ih33);
-    let x398 = x131 * pr1;
+    let x398 = x132 * pr1;
     let pr71 = u3 * ij22;
     let x399 = u3 * (x398 - x8.powi(2i32) * pr71);
     let x400 = ij22 - ij33;
@@ -10097,141 +10098,142 @@ pub fn upright_jacobians(
     let x402 = x399 + x401;
     let x403 = x188 - x189;
     let x404 = x284 * pr2;
-    let x405 = x63 + x124 + x129 + x130 - x162 - x163 - x404 - x287 * pr8;
+    let x405 = x66 + x125 + x130 + x131 - x163 - x164 - x404 - x287 * pr8;
     let x406 = x11 * x402;
     let x407 = x403 * pr1;
     let x408 = x8 * x395;
-    let x409 = x295 + x296 - u3.powi(2i32) * x85;
-    let x410 = x129 + x130 - x163 - l8 * pr19;
-    let x411 = x160 - u3 * (x189 - x393);
-    let x412 = x128 * pr4;
+    let x409 = x295 + x296 - u3.powi(2i32) * x87;
+    let x410 = x130 + x131 - x164 - l8 * pr19;
+    let x411 = x161 - u3 * (x189 - x393);
+    let x412 = x129 * pr4;
     let x413 = u3 * (x412 - x11.powi(2i32) * pr71);
     let x414 = u5.powi(2i32) * (ij11 - ij22);
     let x415 = x413 - x414;
-    let x416 = x126 + x127 - x164 - l7 * pr19;
+    let x416 = x127 + x128 - x165 - l7 * pr19;
     let x417 = x403 * pr4;
-    let x418 = x42 - x0 * x52 - x168 - x169;
-    let x419 = x129 + x130 + x85 * pr10;
+    let x418 = x42 - x0 * x55 - x168 - x169;
+    let x419 = x130 + x131 + x87 * pr10;
     let pr75 = u3 * x235;
-    let x420 = x95 * pr75;
-    let pr74 = u3 * x100;
+    let x420 = x97 * pr75;
+    let pr74 = u3 * x102;
     let x421 = x237 * pr74;
     let x422 = x42 - x168 - x169 + x0 * x387;
-    let x423 = x45 + x127 - x138 - x144 + x164 + x171 - x262 * pr2 - x268 * pr8;
+    let x423 = x45 + x128 - x139 - x145 + x165 + x171 - x262 * pr2 - x268 * pr8;
     let x424 = x8 * x402;
     let x425 = x11 * x395;
-    let x426 = g * x105;
-    let x427 = x277 + u3.powi(2i32) * x90;
+    let x426 = g * x107;
+    let x427 = x277 + u3.powi(2i32) * x92;
     let pr57 = l8 * mj;
-    let x428 = x127 - x144 + x164 - x268 * pr57;
+    let x428 = x128 - x145 + x165 - x268 * pr57;
     let pr56 = l7 * mj;
-    let x429 = x129 - x142 + x163 + x268 * pr56;
-    let x430 = x123 * pr4;
+    let x429 = x130 - x143 + x164 + x268 * pr56;
+    let x430 = x124 * pr4;
     let pr91 = x0 * x33;
-    let x431 = ie31 - me * (x93 * pr91 + x1 * x33 * x95) - (x0 * x98 + x1 * x100) * pr18;
-    let x432 = u3 * (x0 * x117 - u8 * x0);
-    let pr97 = x11 * x104;
+    let x431 = ie31 - me * (x95 * pr91 + x1 * x33 * x97)
+        - (x0 * x100 + x1 * x102) * pr18;
+    let x432 = u3 * (x0 * x118 - u8 * x0);
+    let pr97 = x11 * x106;
     let pr96 = x8 * x268;
-    let x433 = ih31 + ij31 - mj * (x287 * pr97 + x104 * pr96)
+    let x433 = ih31 + ij31 - mj * (x287 * pr97 + x106 * pr96)
         - (x11 * x284 + x8 * x262) * pr2;
-    let x434 = ij31 - mj * (x112 * x287 + x113 * x268);
+    let x434 = ij31 - mj * (x114 * x287 + x115 * x268);
     let x435 = x11 * x287 + pr96;
     let x436 = ij33 - x435 * pr10;
-    let x437 = x45 + x127 - x138 - x144 + x164 + x171;
+    let x437 = x45 + x128 - x139 - x145 + x165 + x171;
     let x438 = ih22 - ih33 + ij22 - ij33;
     let x439 = u11d * x436;
     let x440 = ij31 - x435 * pr57;
-    let x441 = x127 - x144 + x164;
+    let x441 = x128 - x145 + x165;
     let x442 = u5 * x441;
     let x443 = ij11 - ij22 - x435 * pr56;
     let x444 = ij31 + (x8 * x287 - x11 * x268) * pr10;
-    let x445 = x129 - x142 + x163;
+    let x445 = x130 - x143 + x164;
     let x446 = u5 * x445;
     let x447 = (ie22 - if11 + if22) * pr15;
-    let x448 = g * x103;
+    let x448 = g * x105;
     let x449 = ih11 + ij11;
     let x450 = x11 * x297;
     let pr103 = x225 * pr5;
     let x451 = pr103;
-    let pr32 = u3.powi(2i32) * x104;
+    let pr32 = u3.powi(2i32) * x106;
     let x452 = x450 - pr32 + x451;
     let x453 = g * x8 + x11 * u1d;
     let x454 = l8 * x453;
     let x455 = u5d * x440;
     let x456 = l7 * x453;
     let x457 = u5d * x443;
-    let x458 = x450 + x451 - u3.powi(2i32) * x106;
+    let x458 = x450 + x451 - u3.powi(2i32) * x108;
     let x459 = x453 * pr0;
     let x460 = u5d * x436;
-    let x461 = x2 + x30 + x35 + x67 + x94 + x99;
-    let x462 = 2.0 * x2 + 2.0 * x99;
-    let x463 = 2.0 * x12 - 2.0 * x16 + 2.0 * x71;
-    let x464 = x293 + u3 * (2.0 * x12 - 2.0 * x78 + 2.0 * x79 + 2.0 * x82 + x84);
-    let x465 = 2.0 * rr - x3 - x31 - x34 + x68 + x92 + x97;
-    let x466 = 2.0 * rr - 2.0 * x3 + 2.0 * x97;
-    let x467 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x53;
+    let x461 = x2 + x30 + x35 + x70 + x96 + x101;
+    let x462 = 2.0 * x2 + 2.0 * x101;
+    let x463 = 2.0 * x12 - 2.0 * x16 + 2.0 * x74;
+    let x464 = x293 + u3 * (2.0 * x12 - 2.0 * x81 + 2.0 * x82 + 2.0 * x84 + x86);
+    let x465 = 2.0 * rr - x3 - x31 - x34 + x71 + x94 + x99;
+    let x466 = 2.0 * rr - 2.0 * x3 + 2.0 * x99;
+    let x467 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x56;
     let x468 = x276
-        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x76 - 2.0 * x77 - 2.0 * x87 - x89);
-    let x469 = x14 - 2.0 * x18 + x69 + x258;
-    let x470 = x15 + 2.0 * x19 + x70 + x260;
+        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x79 - 2.0 * x80 - 2.0 * x89 - x91);
+    let x469 = x14 - 2.0 * x18 + x72 + x258;
+    let x470 = x15 + 2.0 * x19 + x73 + x260;
     let x471 = x469 * pr13 - x470 * pr9;
-    let x472 = x221 - u5 * (2.0 * x72 - x73 - x220 - x264);
-    let x473 = x218 + u5 * (2.0 * x74 + x75 + x217 + x266);
+    let x472 = x221 - u5 * (2.0 * x75 - x76 - x220 - x264);
+    let x473 = x218 + u5 * (2.0 * x77 + x78 + x217 + x266);
     let x474 = x0 * x472 - x1 * x473;
     let x475 = 2.0 * x175 + x205 * pr9;
-    let x476 = x178 + u5 * (2.0 * x2 + x99);
+    let x476 = x178 + u5 * (2.0 * x2 + x101);
     let pr20 = u5 * mc;
     let pr65 = x203 * pr20;
     let x477 = pr65;
     let x478 = mf * x476;
     let x479 = 2.0 * d5_flexible_rider + 2.0 * l8;
     let x480 = 2.0 * l8 + x37;
-    let x481 = x58 + x211 + x212 + x257 * pr5;
-    let x482 = x55 - x174 + u5 * x93;
-    let x483 = x176 - u5 * (2.0 * x3 - x97);
+    let x481 = x61 + x211 + x212 + x257 * pr5;
+    let x482 = x58 - x174 + u5 * x95;
+    let x483 = x176 - u5 * (2.0 * x3 - x99);
     let x484 = x215 + x223 + x224 + x263 * pr5;
     let x485 = x247 - x248 - x249 + x263 * pr7;
-    let pr84 = u5 * x95;
-    let x486 = x56 + x175 + pr84;
-    let x487 = x57 - x243 + x244 - x257 * pr7;
-    let x488 = x3 + x31 + x34 - x68 - x92 - x97;
-    let x489 = 2.0 * x3 - 2.0 * x97;
-    let x490 = x13 + x17 + x53 + x282 - x283;
-    let x491 = x276 + u3 * (x13 + x76 + x77 + x87 + x285 - x286);
+    let pr84 = u5 * x97;
+    let x486 = x59 + x175 + pr84;
+    let x487 = x60 - x243 + x244 - x257 * pr7;
+    let x488 = x3 + x31 + x34 - x71 - x94 - x99;
+    let x489 = 2.0 * x3 - 2.0 * x99;
+    let x490 = x13 + x17 + x56 + x282 - x283;
+    let x491 = x276 + u3 * (x13 + x79 + x80 + x89 + x285 - x286);
     let x492 = x6 + x7 + x4 * x208 + x5 * x209;
     let x493 = x9 - x10 - x4 * x209 + x5 * x208;
-    let x494 = x129 + x130 - x163;
+    let x494 = x130 + x131 - x164;
     let x495 = u5 * x494;
     let pr16 = u5 * x492;
     let x496 = ij11 * pr16;
     let pr17 = u5 * x493;
     let x497 = ij31 * pr17;
     let x498 = x495 - x496 + x497;
-    let x499 = x126 + x127 - x164;
+    let x499 = x127 + x128 - x165;
     let x500 = ij31 * pr16;
     let x501 = ij33 * pr17;
     let x502 = u5 * x499;
     let x503 = x500 - x501 + x502;
-    let x504 = u5 * (2.0 * x60 - x120 + x367);
-    let x505 = x63 + x124 - x162;
+    let x504 = u5 * (2.0 * x63 - x121 + x367);
+    let x505 = x66 + x125 - x163;
     let x506 = ih31 * pr17;
     let x507 = ih11 * pr16 - x506 - u5 * x505;
-    let x508 = x45 + x62 - x171;
+    let x508 = x45 + x65 - x171;
     let x509 = ih31 * pr16;
     let x510 = u5 * x508 + x509 - ih33 * pr17;
-    let x511 = u5 * (2.0 * x40 - x51 + x339) + x504;
-    let x512 = u5 * (2.0 * x42 - x61 + x366) + u5 * (2.0 * x39 - x50 + x335);
-    let x513 = x509 + u5 * (x45 - x138 + x171) + ih11 * pr17;
-    let x514 = x506 + ih33 * pr16 - u5 * (x44 - x63 - x162);
-    let x515 = u5 * (2.0 * x42 + x64 - x347);
+    let x511 = u5 * (2.0 * x40 - x54 + x339) + x504;
+    let x512 = u5 * (2.0 * x42 - x64 + x366) + u5 * (2.0 * x39 - x53 + x335);
+    let x513 = x509 + u5 * (x45 - x139 + x171) + ih11 * pr17;
+    let x514 = x506 + ih33 * pr16 - u5 * (x44 - x66 - x163);
+    let x515 = u5 * (2.0 * x42 + x67 - x347);
     let x516 = ij11 * pr17;
     let x517 = x442 + x500 + x516;
     let x518 = ij33 * pr16;
     let x519 = x446 + x497 + x518;
     let x520 = u5 * (x38 + 2.0 * x39 - x341) + x515;
-    let x521 = u5 * (2.0 * x40 + x41 - x337) + u5 * (x43 + 2.0 * x60 - x344);
-    let x522 = 2.0 * x118 - x352 + x353;
-    let x523 = 2.0 * x119 - x349 - x350;
+    let x521 = u5 * (2.0 * x40 + x41 - x337) + u5 * (x43 + 2.0 * x63 - x344);
+    let x522 = 2.0 * x119 - x352 + x353;
+    let x523 = 2.0 * x120 - x349 - x350;
     let x524 = u3 * x508 - ih33 * x522 + ih31 * x523;
     let x525 = u3 * x494;
     let x526 = ij11 * x523;
@@ -10245,7 +10247,7 @@ pub fn upright_jacobians(
     let x534 = ij33 * x522;
     let x535 = x532 + x533 - x534;
     let x536 = u3 * (2.0 * x40 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x60 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x63 - x1 * (ie11 - ie22 - ie33));
     let x537 = u3 * (2.0 * x39 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x42 + x0 * (ie11 + ie22 - ie33));
     let x538 = x191 - 2.0 * x386 - u5 * (ie11 - ie22 + ie33);
@@ -10257,13 +10259,13 @@ pub fn upright_jacobians(
     let x542 = pr105;
     let x543 = x540 * pr7;
     let x544 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x545 = x63 + x124 + x129 + x130 - x162 - x163;
+    let x545 = x66 + x125 + x130 + x131 - x163 - x164;
     let x546 = ih31 + ij31;
     let x547 = -pr87;
     let x548 = u3 * x327;
     let pr23 = u3 * u5;
-    let x549 = x100 * pr23;
-    let x550 = u5d * x100 + x272;
+    let x549 = x102 * pr23;
+    let x550 = u5d * x102 + x272;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -10508,17 +10510,17 @@ pub fn upright_jacobians(
     k_u[120usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr99 = u7d * x103;
+    let pr99 = u7d * x105;
     let pr40 = x27 * pr11;
-    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x105 - x214 * pr12 - u3d * x229
+    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x107 - x214 * pr12 - u3d * x229
         - u4d * x232 - 2.0 * (u5 * pr40) - x235 * pr3 - x237 * pr6
-        - mj * (x226 + x227 - u10d * x106 - pr62);
+        - mj * (x226 + x227 - u10d * x108 - pr62);
     r_q[3usize] = -(u3d * x232 + 2.0 * x251 + x252 + x253 + x254 - x255);
     r_q[4usize] = -(x279 + mf * x273 + mh * x275 + mj * x278 + mc * x256 + me * x271);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x103 + x0 * pr99);
+    r_q[6usize] = -(u3d * x105 + x0 * pr99);
     r_q[7usize] = 0.0;
-    r_q[8usize] = u3d * x105 + u9d * x111 + mj * (u10d * x112 + x280);
+    r_q[8usize] = u3d * x107 + u9d * x113 + mj * (u10d * x114 + x280);
     r_q[9usize] = mj * (x280 + l8 * x281);
     r_q[10usize] = -(mj * (l7 * x281 - x8 * pr62));
     r_q[11usize] = 0.0;
@@ -10528,7 +10530,7 @@ pub fn upright_jacobians(
     let pr77 = u3 * x301;
     let pr81 = u3.powi(2i32) * x299;
     r_q[14usize] = -(u3.powi(2i32) * pr51 - x279 - mf * (x272 - x298)
-        - mh * (x274 - x300) - mj * (x277 + pr77) - mc * (x54 - u3.powi(2i32) * x28)
+        - mh * (x274 - x300) - mj * (x277 + pr77) - mc * (x57 - u3.powi(2i32) * x28)
         - me * (x270 - pr81));
     r_q[15usize] = -(2.0 * x251 + x252 + x253 + x254 - x255 - u3d * x302 - u4d * x229);
     r_q[16usize] = 0.0;
@@ -10542,35 +10544,35 @@ pub fn upright_jacobians(
     r_q[23usize] = 0.0;
     r_q[24usize] = -(u1d * x229);
     let pr98 = u1d * x232;
-    r_q[25usize] = id22 * u6d + x59 + u3 * (x186 - x187 + x188 - x189 + x329 - x331)
+    r_q[25usize] = id22 * u6d + x62 + u3 * (x186 - x187 + x188 - x189 + x329 - x331)
         + x0 * x332 + x1 * x333 + mc * (x28 * x289 - x28 * pr78 + x27 * pr88)
-        + me * (x230 * x290 - x95 * pr81 + x95 * pr36)
+        + me * (x230 * x290 - x97 * pr81 + x97 * pr36)
         + mf * (x231 * x291 - x231 * pr80 + x236 * pr35) - x311 * pr4 + x319 * pr1 - pr98
-        + u5d * x324 - mh * (x81 * pr50 + x86 * x292 - x86 * pr48)
-        - mj * (x85 * pr25 + x90 * x297 + x85 * pr77) - lam_4 * x327 + x313 * pr1
+        + u5d * x324 - mh * (x83 * pr50 + x88 * x292 - x88 * pr48)
+        - mj * (x87 * pr25 + x92 * x297 + x87 * pr77) - lam_4 * x327 + x313 * pr1
         - x316 * pr4;
     let pr44 = u3 * x214;
     let pr31 = u3 * x246;
     let pr45 = u3 * x239;
-    r_q[26usize] = -(x133 + u9d * x155 - u10d * x156 - x0 * x383 - x1 * x384
+    r_q[26usize] = -(x134 + u9d * x156 - u10d * x157 - x0 * x383 - x1 * x384
         - (2.0 * (u5 * x27.powi(2i32)) - 2.0 * (u5 * x24.powi(2i32))) * pr11
-        - mh * (x107 * pr44 + x81 * pr31) - mj * (x108 * x228 - x85 * x250) + x11 * x357
+        - mh * (x109 * pr44 + x83 * pr31) - mj * (x110 * x228 - x87 * x250) + x11 * x357
         + x11 * x358 + x8 * x360 - u2d * x302 + u7d * x364 + u11d * x365
-        + me * (x95 * pr45 - x93 * pr75) + mf * (x241 * pr74 - x237 * pr43) + x11 * x373
+        + me * (x97 * pr45 - x95 * pr75) + mf * (x241 * pr74 - x237 * pr43) + x11 * x373
         + x8 * x376
         + u3d
-            * (x135 + x137 + x140 + x141 + x146 - 2.0 * x147 + 2.0 * (x107 * pr27)
-                + 2.0 * (x108 * pr22) - x148 - x149 - x150 + x379 - 2.0 * (x93 * pr21)
-                - 2.0 * (x98 * pr26) - x381) - x8 * x363 + lam_5 * x98 + x8 * x368
+            * (x136 + x138 + x141 + x142 + x147 - 2.0 * x148 + 2.0 * (x109 * pr27)
+                + 2.0 * (x110 * pr22) - x149 - x150 - x151 + x379 - 2.0 * (x95 * pr21)
+                - 2.0 * (x100 * pr26) - x381) - x8 * x363 + lam_5 * x100 + x8 * x368
         + x11 * x377 - u4d * x382);
     r_q[27usize] = 0.0;
-    let pr60 = u1d * x103;
-    let pr101 = lam_4 * x159;
+    let pr60 = u1d * x105;
+    let pr101 = lam_4 * x160;
     let pr79 = u3.powi(2i32) * x33;
-    r_q[28usize] = -(pr60 - pr101 - x1 * x389 - me * (x33 * x290 - x95 * pr79)
+    r_q[28usize] = -(pr60 - pr101 - x1 * x389 - me * (x33 * x290 - x97 * pr79)
         - pr18 * pr85 - u5d * x388 + x0 * x390);
     r_q[29usize] = 0.0;
-    r_q[30usize] = x161 + x391 * pr1 - mj * (x85 * pr32 - x104 * x297) + x11 * x397
+    r_q[30usize] = x162 + x391 * pr1 - mj * (x87 * pr32 - x106 * x297) + x11 * x397
         + x406 + x407 - u5d * x405 + x8 * x392 + x408 + pr2 * pr86;
     r_q[31usize] = x406 + x407 + x408 - u5d * x410 + mj * (l8 * x409 + l8 * u1d);
     r_q[32usize] = -(x417 - x8 * x415 - u5d * x416 - x11 * x411
@@ -10580,48 +10582,48 @@ pub fn upright_jacobians(
     r_q[35usize] = -pr98;
     r_q[36usize] = -(u3
         * (u3 * rr.powi(2i32) * md + x230 * x299 * pr3 + x231.powi(2i32) * pr6
-            - x301 * pr28 + x28.powi(2i32) * pr11 + x86.powi(2i32) * pr12) + g * x232
+            - x301 * pr28 + x28.powi(2i32) * pr11 + x88.powi(2i32) * pr12) + g * x232
         + x0 * x333 + x311 * pr1 + x319 * pr4 - lam_1 * x327 + x316 * pr1 + x313 * pr4
         - x1 * x332);
-    r_q[37usize] = -(x165 - u9d * x166 - u10d * x167 + x172 + x0 * x384 + x8 * x357
+    r_q[37usize] = -(x51 - u9d * x166 - u10d * x167 + x172 + x0 * x384 + x8 * x357
         - x11 * x376 - u2d * x229
         - u4d
-            * (2.0 * (x28 * pr52) + x135 + x137 + x140 + x141 + x146 - x148 - x149 - x150
-                - 2.0 * (x86 * pr27) - 2.0 * (x90 * pr22) + x379 - x381
+            * (2.0 * (x28 * pr52) + x136 + x138 + x141 + x142 + x147 - x149 - x150 - x151
+                - 2.0 * (x88 * pr27) - 2.0 * (x92 * pr22) + x379 - x381
                 + 2.0 * (x230 * pr21) + 2.0 * (x231 * pr26)) + u7d * x418 - u11d * x419
         + me * (x230 * pr45 - x420) + mf * (u3 * x231 * x241 - x421)
-        + mh * (x81 * pr44 + x86 * pr31) + mj * (x85 * x228 - x90 * x250) + x8 * x358
+        + mh * (x83 * pr44 + x88 * pr31) + mj * (x87 * x228 - x92 * x250) + x8 * x358
         - x11 * x360 + x8 * x373 + x11 * x363 + x8 * x377 - x11 * x368 - u3d * x382
         - (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 - x1 * x383);
     r_q[38usize] = 0.0;
     r_q[39usize] = -(x170 + x0 * x389 + me * (x230 * pr79 + x33 * pr36 + g * x33)
         + mf * (d3 * (x272 + x298) + d3 * g) + x1 * x390 - u5d * x422);
     r_q[40usize] = 0.0;
-    r_q[41usize] = -(x417 - (x274 + x300) * pr2 - mj * (x90 * pr32 + x104 * pr25)
+    r_q[41usize] = -(x417 - (x274 + x300) * pr2 - mj * (x92 * pr32 + x106 * pr25)
         - x8 * x397 + x391 * pr4 - x424 + u5d * x423 + x11 * x392 + x425 - x426);
     r_q[42usize] = -(x417 - x424 + x425 + u5d * x428 - mj * (l8 * x427 + g * l8));
     r_q[43usize] = -(x407 + mj * (l7 * x427 + g * l7) + x11 * x415 + u5d * x429
         - x8 * x411);
     r_q[44usize] = 0.0;
     r_q[45usize] = 0.0;
-    r_q[46usize] = -(x133 - u2d * x288);
-    r_q[47usize] = -(x165 + x172 - u2d * x269 - u3d * x324
-        + mh * (x284 * pr31 - x262 * pr44) - me * (x420 - x93 * pr45)
+    r_q[46usize] = -(x134 - u2d * x288);
+    r_q[47usize] = -(x51 + x172 - u2d * x269 - u3d * x324
+        + mh * (x284 * pr31 - x262 * pr44) - me * (x420 - x95 * pr45)
         - mf * (x421 - x241 * pr43) - mj * (x228 * x268 + x250 * x287));
-    r_q[48usize] = lam_4 * x100
+    r_q[48usize] = lam_4 * x102
         - u3
-            * (x136 * pr1 - x139 * pr4 - x145 * pr4 - x143 * pr1 - x396 - x398 - x412
+            * (x137 * pr1 - x140 * pr4 - x146 * pr4 - x144 * pr1 - x396 - x398 - x412
                 + x0 * (x303 + x307 + x340 + x345) + x1 * (x304 + x306 + x336 + x342)
                 - x430)
         + mc
             * (x24 * x289 - u5.powi(2i32) * x24.powi(2i32) - x27 * x256
                 + u5.powi(2i32) * x27.powi(2i32))
-        + me * (x95 * x290 - x238 * pr84 - x93 * x271 + x93 * pr36)
-        + mf * (x100 * x291 - x240 * pr35 - x98 * x273 + x236 * pr49) - u1d * x269
+        + me * (x97 * x290 - x238 * pr84 - x95 * x271 + x95 * pr36)
+        + mf * (x102 * x291 - x240 * pr35 - x100 * x273 + x236 * pr49) - u1d * x269
         + mh * (x284 * pr50 - x275 * x284 - x262 * pr48)
-        + mj * (x287 * pr25 - x278 * x287 - x268 * pr76) + lam_1 * x98 + g * x288;
+        + mj * (x287 * pr25 - x278 * x287 - x268 * pr76) + lam_1 * x100 + g * x288;
     r_q[49usize] = 0.0;
-    r_q[50usize] = -(if22 * (x117 * pr29 - x432) - u4d * x422 - u7d * x431 - u3d * x388);
+    r_q[50usize] = -(if22 * (x118 * pr29 - x432) - u4d * x422 - u7d * x431 - u3d * x388);
     r_q[51usize] = 0.0;
     r_q[52usize] = x356 + x371 + x354 * x438 - u9d * x433 - u10d * x434 - x439
         - u3d * x405 - u4d * x423 - x437 * pr23;
@@ -10644,7 +10646,7 @@ pub fn upright_jacobians(
     r_q[67usize] = 0.0;
     r_q[68usize] = -pr60;
     r_q[69usize] = -(x170 + u3 * (x306 + x447 + x299 * pr41 + x231 * pr38) + x448);
-    r_q[70usize] = x173 + x134 * pr23 - x239 * pr41 - x241 * pr38 - u3d * x364
+    r_q[70usize] = x173 + x135 * pr23 - x239 * pr41 - x241 * pr38 - u3d * x364
         - u4d * x418 - u3 * (x181 - u5 * x348);
     r_q[71usize] = 0.0;
     r_q[72usize] = -(x1 * (x448 + u3 * (x306 + x447))
@@ -10669,38 +10671,38 @@ pub fn upright_jacobians(
     r_q[87usize] = 0.0;
     r_q[88usize] = 0.0;
     r_q[89usize] = 0.0;
-    r_q[90usize] = x161;
+    r_q[90usize] = x162;
     r_q[91usize] = x426
         + u3
-            * (x310 + x314 - u3 * (x162 + x163) - x301 * pr8 + x86 * pr46
-                + (x44 - x63 - x129 + x142) * pr24);
-    r_q[92usize] = -(u3d * x155 - u4d * x166 + x356 + x371
-        + u5 * (x355 + x369 + u3 * (x164 + x171)) + x354 * x449 - pr2 * pr31
+            * (x310 + x314 - u3 * (x163 + x164) - x301 * pr8 + x88 * pr46
+                + (x44 - x66 - x130 + x143) * pr24);
+    r_q[92usize] = -(u3d * x156 - u4d * x166 + x356 + x371
+        + u5 * (x355 + x369 + u3 * (x165 + x171)) + x354 * x449 - pr2 * pr31
         + x250 * pr8);
     r_q[93usize] = 0.0;
     r_q[94usize] = 0.0;
     r_q[95usize] = 0.0;
-    r_q[96usize] = d5_flexible_rider.powi(2i32) * k9 * stiffness_factor + u1d * x111
+    r_q[96usize] = d5_flexible_rider.powi(2i32) * k9 * stiffness_factor + u1d * x113
         + u3 * (x396 + x398 - u3 * (pr93 + ij22 * x8.powi(2i32))) + u5.powi(2i32) * x438
         + g * (x8 * pr2 + x8 * pr8) - u5d * x433
-        + mj * (x297 * pr97 - u3.powi(2i32) * x104.powi(2i32) + x104 * pr103)
+        + mj * (x297 * pr97 - u3.powi(2i32) * x106.powi(2i32) + x106 * pr103)
         - (u3.powi(2i32) * l6 - x11 * x292 - x213 * pr5) * pr2;
     r_q[97usize] = x399 + x401 + mj * (l8 * x452 + x454) - x455;
-    r_q[98usize] = x160 - x394 - mj * (l7 * x452 + x456) + x457;
+    r_q[98usize] = x161 - x394 - mj * (l7 * x452 + x456) + x457;
     r_q[99usize] = 0.0;
     r_q[100usize] = 0.0;
     r_q[101usize] = u1d * pr14;
     r_q[102usize] = g * pr14 - u3 * (x195 - x314 + x315 + x301 * pr14);
-    r_q[103usize] = u4d * x167 + u3d * x156 - x370 - x371 - x372 - x250 * pr14;
+    r_q[103usize] = u4d * x167 + u3d * x157 - x370 - x371 - x372 - x250 * pr14;
     r_q[104usize] = 0.0;
     r_q[105usize] = 0.0;
     r_q[106usize] = 0.0;
     r_q[107usize] = x399 + x401
-        + mj * (x112 * x297 + x113 * pr25 - x106 * pr32 + g * x113 + u1d * x112)
+        + mj * (x114 * x297 + x115 * pr25 - x108 * pr32 + g * x115 + u1d * x114)
         - u5d * x434;
     r_q[108usize] = k10 * stiffness_factor + x399 + x401 - x455
         + mj * (x454 + l8 * x458);
-    r_q[109usize] = x160 - x394 + x457 - mj * (x456 + l7 * x458);
+    r_q[109usize] = x161 - x394 + x457 - mj * (x456 + l7 * x458);
     r_q[110usize] = 0.0;
     r_q[111usize] = 0.0;
     r_q[112usize] = u1d * pr10;
@@ -10709,8 +10711,8 @@ pub fn upright_jacobians(
     r_q[115usize] = 0.0;
     r_q[116usize] = 0.0;
     r_q[117usize] = 0.0;
-    r_q[118usize] = x160 - x394 - x460 + mj * (x452 * pr0 + x459);
-    r_q[119usize] = x160 - x394 - x460
+    r_q[118usize] = x161 - x394 - x460 + mj * (x452 * pr0 + x459);
+    r_q[119usize] = x161 - x394 - x460
         + mj * (x459 - (u3.powi(2i32) * l8 - x450 - x451) * pr0);
     r_q[120usize] = k11 * stiffness_factor + x413 - x414
         + mj
@@ -10752,8 +10754,8 @@ pub fn upright_jacobians(
     r_u[25usize] = x191 + x192 + x24 * pr65 + x486 * pr21 + x476 * pr26 + x11 * x513
         + x8 * x514 - x487 * pr27 + x11 * x517 + x8 * x519 + x485 * pr22 - x1 * x521
         - x0 * x520;
-    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x536 - x81 * pr68 - x491 * pr22 - x8 * x524
-        + x11 * x528 + x11 * x531 - x8 * x535 + x95 * pr66 + x100 * pr67 + x1 * x537;
+    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x536 - x83 * pr68 - x491 * pr22 - x8 * x524
+        + x11 * x528 + x11 * x531 - x8 * x535 + x97 * pr66 + x102 * pr67 + x1 * x537;
     r_u[27usize] = 0.0;
     r_u[28usize] = x1 * x538;
     r_u[29usize] = 0.0;
@@ -10767,7 +10769,7 @@ pub fn upright_jacobians(
         - x11 * x503);
     r_u[36usize] = x28 * pr65 + x0 * x521 + x8 * x513 - x11 * x519 + x486 * pr53
         + x476 * pr54 + x487 * pr58 - x11 * x514 + x8 * x517 - x485 * pr28 - x1 * x520;
-    r_u[37usize] = x8 * x528 + x11 * x535 + x86 * pr68 + x491 * pr28 + x8 * x531
+    r_u[37usize] = x8 * x528 + x11 * x535 + x88 * pr68 + x491 * pr28 + x8 * x531
         + x11 * x524 + x230 * pr66 + x231 * pr67 - x1 * x536 - x0 * x537
         - u3 * (id22 + if22 - 2.0 * (x28 * pr89));
     let pr69 = u3 * id22;
@@ -10780,35 +10782,35 @@ pub fn upright_jacobians(
     r_u[43usize] = x542;
     r_u[44usize] = 0.0;
     r_u[45usize] = 0.0;
-    let pr63 = x93 * pr3;
-    let pr102 = x98 * pr6;
+    let pr63 = x95 * pr3;
+    let pr102 = x100 * pr6;
     let pr104 = x284 * pr12;
     r_u[46usize] = x186 - x187 + x188 - x189 + x329 - x331
         + u3
-            * (x135 + x141 - 2.0 * x147 - x148 - x150 + x0 * (x40 - x51 + x60 - x120)
-                - x1 * (x39 + x42 - x50 - x61)) - x461 * pr63 - x462 * pr102
+            * (x136 + x142 - 2.0 * x148 - x149 - x151 + x0 * (x40 - x54 + x63 - x121)
+                - x1 * (x39 + x42 - x53 - x64)) - x461 * pr63 - x462 * pr102
         + x463 * pr104 + x464 * pr19;
     r_u[47usize] = -(x396 + x398 + x412 + x430
         - u3
-            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x151 - x152 - x153 - x154
-                + x0 * (x38 + x39 + x42 + x64) + x1 * (x40 + x41 + x43 + x60))
+            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x152 - x153 - x154 - x155
+                + x0 * (x38 + x39 + x42 + x67) + x1 * (x40 + x41 + x43 + x63))
         - x0 * x330 - x1 * x328 + x465 * pr63 + x466 * pr102 - x468 * pr19 + x204 * pr40
         + x467 * pr104);
-    r_u[48usize] = -(me * (x93 * x475 + x95 * (2.0 * x174 - x205 * pr13))
-        + mf * (x98 * x476 + x100 * x483)
+    r_u[48usize] = -(me * (x95 * x475 + x97 * (2.0 * x174 - x205 * pr13))
+        + mf * (x100 * x476 + x102 * x483)
         - mh * (x284 * x471 + x262 * (x469 * pr9 + x470 * pr13))
         - mj * (x287 * x474 + x268 * (x1 * x472 + x0 * x473))
         - mc * (x202 * pr34 - u5 * x27 * x203));
     r_u[49usize] = 0.0;
-    r_u[50usize] = u3 * (2.0 * x60 - 2.0 * x158 - x544) - x206 * pr63;
+    r_u[50usize] = u3 * (2.0 * x63 - 2.0 * x159 - x544) - x206 * pr63;
     r_u[51usize] = 0.0;
     let pr47 = u3 * pr19;
     r_u[52usize] = x479 * pr47
         + u3
-            * (x44 - 2.0 * x63 - x124 - 2.0 * x129 - x130 + x142 + x162 + x163
+            * (x44 - 2.0 * x66 - x125 - 2.0 * x130 - x131 + x143 + x163 + x164
                 + 2.0 * x404);
-    r_u[53usize] = -(u3 * (2.0 * x129 + x130 - x142 - x163) - x480 * pr47);
-    r_u[54usize] = u3 * (x126 + 2.0 * x127 - x144 - x164) - x207 * pr47;
+    r_u[53usize] = -(u3 * (2.0 * x130 + x131 - x143 - x164) - x480 * pr47);
+    r_u[54usize] = u3 * (x127 + 2.0 * x128 - x145 - x165) - x207 * pr47;
     r_u[55usize] = 0.0;
     r_u[56usize] = 0.0;
     r_u[57usize] = 0.0;
@@ -10824,7 +10826,7 @@ pub fn upright_jacobians(
     r_u[67usize] = 0.0;
     r_u[68usize] = -(x1 * pr55 + x504 - x482 * pr39 + x483 * pr18);
     r_u[69usize] = x181 - x515 + x486 * pr39 + x476 * pr18;
-    r_u[70usize] = -(u3 * (2.0 * x60 - x544) - x488 * pr41 - x489 * pr38);
+    r_u[70usize] = -(u3 * (2.0 * x63 - x544) - x488 * pr41 - x489 * pr38);
     r_u[71usize] = 0.0;
     r_u[72usize] = 0.0;
     let pr90 = if22 * pr15;
@@ -11011,11 +11013,11 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr61 = u7d * x159;
+    let pr61 = u7d * x160;
     c_q[3usize] = pr61 - u4d * x327;
-    c_q[4usize] = u5.powi(2i32) * x100 - u5d * x98;
+    c_q[4usize] = u5.powi(2i32) * x102 - u5d * x100;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x159 + x1 * pr61;
+    c_q[6usize] = u4d * x160 + x1 * pr61;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
@@ -11048,7 +11050,7 @@ pub fn upright_jacobians(
     c_q[36usize] = -(x549 - u3d * x327);
     c_q[37usize] = -x550;
     c_q[38usize] = 0.0;
-    c_q[39usize] = -(u3d * x159 - u3 * rf * pr13 + x0 * pr61);
+    c_q[39usize] = -(u3d * x160 - u3 * rf * pr13 + x0 * pr61);
     c_q[40usize] = 0.0;
     c_q[41usize] = 0.0;
     c_q[42usize] = 0.0;
@@ -11057,7 +11059,7 @@ pub fn upright_jacobians(
     c_q[45usize] = 0.0;
     c_q[46usize] = x201;
     c_q[47usize] = x550;
-    c_q[48usize] = -(u7d * pr37 + x549 - u4d * x100 - u3d * x98);
+    c_q[48usize] = -(u7d * pr37 + x549 - u4d * x102 - u3d * x100);
     c_q[49usize] = 0.0;
     c_q[50usize] = rf * (x0 * u8d - u8 * pr9);
     c_q[51usize] = 0.0;
@@ -11150,7 +11152,7 @@ pub fn upright_holonomic(
     jac[9usize] = 0.0;
     jac[10usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 3839 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 3825 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -11158,9 +11160,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 11usize],
-    pivots: &mut [f64; 17usize],
-    b: &mut [f64; 55usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -11456,60 +11456,60 @@ pub fn state_accelerations(
     let pr7 = x23 * x29;
     let x174 = d5_flexible_rider * pr7;
     let x175 = mc + md + me + mf + mh + mj;
-    let x176 = l6 * pr3;
-    let x177 = x31 - l5 * x29 + x176;
-    let x178 = x3 * x24 + x4 * pr7;
-    let x179 = l6 * x178;
-    let x180 = x4 * (rr - x32 - x44) - x179;
-    let x181 = x21 * x27 - x28 * pr48;
-    let x182 = x22 * x27 + x28 * pr47;
-    let x183 = x5 * x181 + x6 * x182;
-    let x184 = x31 - l8 * x35 + x173 - l7 * x183;
-    let x185 = x5 * x182 - x6 * x181;
-    let x186 = x3 * pr6 - x4 * x185;
-    let x187 = d5_flexible_rider * x178;
-    let x188 = x179 - x187 + x49 * x178;
-    let x189 = rr - x32;
-    let x190 = x4 * x189;
-    let x191 = l7 * x186;
-    let x192 = x39 + x187 - x190 - x191 + bfr01 * x188;
-    let x193 = x16 + x71 + x4 * (rr + x17 - x77);
-    let pr36 = x7 * x76;
-    let x194 = d1 + pr36;
-    let x195 = x6 * x75 + x5 * x194;
-    let x196 = rr + x17 - x18;
-    let x197 = x4 * x196;
-    let x198 = x16 + x197;
-    let x199 = x6 * x194;
-    let x200 = rr - x77 + x199;
     let pr9 = x8 * x76;
-    let x201 = x4 * pr9 - x3 * x200;
-    let x202 = rr - x18 + x82;
-    let x203 = x4 * pr11 - x3 * x202;
-    let x204 = l6 * pr7;
-    let x205 = rr - x32 - x44 - x204;
+    let x176 = x76 * pr14 - pr9 * pr25;
+    let x177 = l6 * pr3;
+    let x178 = x31 - l5 * x29 + x177;
+    let x179 = x3 * x24 + x4 * pr7;
+    let x180 = l6 * x179;
+    let x181 = x4 * (rr - x32 - x44) - x180;
+    let x182 = x21 * x27 - x28 * pr48;
+    let x183 = x22 * x27 + x28 * pr47;
+    let x184 = x5 * x182 + x6 * x183;
+    let x185 = x31 - l8 * x35 + x173 - l7 * x184;
+    let x186 = x5 * x183 - x6 * x182;
+    let x187 = x3 * pr6 - x4 * x186;
+    let x188 = d5_flexible_rider * x179;
+    let x189 = x180 - x188 + x49 * x179;
+    let x190 = rr - x32;
+    let x191 = x4 * x190;
+    let x192 = l7 * x187;
+    let x193 = x39 + x188 - x191 - x192 + bfr01 * x189;
+    let x194 = x16 + x71 + x4 * (rr + x17 - x77);
+    let pr36 = x7 * x76;
+    let x195 = d1 + pr36;
+    let x196 = x6 * x75 + x5 * x195;
+    let x197 = rr + x17 - x18;
+    let x198 = x4 * x197;
+    let x199 = x16 + x198;
+    let x200 = x6 * x195;
+    let x201 = rr - x77 + x200;
+    let x202 = x4 * pr9 - x3 * x201;
+    let x203 = rr - x18 + x82;
+    let x204 = x4 * pr11 - x3 * x203;
+    let x205 = l6 * pr7;
+    let x206 = rr - x32 - x44 - x205;
     let pr19 = l6 * x24;
-    let x206 = x4 * pr19 + x3 * x205;
-    let x207 = rr - x32 - l8 * x36 - x174 - l7 * x185;
-    let x208 = d5_flexible_rider * x24 + x40 - x98;
-    let x209 = x3 * x207 + x4 * x208;
+    let x207 = x4 * pr19 + x3 * x206;
+    let x208 = rr - x32 - l8 * x36 - x174 - l7 * x186;
+    let x209 = d5_flexible_rider * x24 + x40 - x98;
+    let x210 = x3 * x208 + x4 * x209;
     let pr56 = mc * x64;
     let pr43 = rr * md;
-    let x210 = pr56 + pr43;
-    let x211 = x77 - x199;
-    let x212 = d4_flexible_rider + pr69;
-    let x213 = x47 + x21 * x212;
-    let x214 = x45 - x22 * x212;
-    let x215 = x5 * x213 - x6 * x214;
-    let x216 = x6 * x213 + x5 * x214;
-    let x217 = d4_flexible_rider + x50 + x93;
-    let x218 = l7 * x182;
-    let x219 = x21 * x217 + x218;
-    let x220 = l7 * x181;
-    let x221 = x22 * x217 - x220;
-    let x222 = x5 * x219 + x6 * x221;
-    let x223 = x5 * x221 - x6 * x219;
-    let x224 = pr9 * pr25 - x76 * pr14;
+    let x211 = pr56 + pr43;
+    let x212 = x77 - x200;
+    let x213 = d4_flexible_rider + pr69;
+    let x214 = x47 + x21 * x213;
+    let x215 = x45 - x22 * x213;
+    let x216 = x5 * x214 - x6 * x215;
+    let x217 = x6 * x214 + x5 * x215;
+    let x218 = d4_flexible_rider + x50 + x93;
+    let x219 = l7 * x183;
+    let x220 = x21 * x218 + x219;
+    let x221 = l7 * x182;
+    let x222 = x22 * x218 - x221;
+    let x223 = x5 * x220 + x6 * x222;
+    let x224 = x5 * x222 - x6 * x220;
     let pr8 = x24 * x29;
     let x225 = x3 * x23 - x4 * pr8;
     let pr4 = x24 * x30;
@@ -11526,7 +11526,7 @@ pub fn state_accelerations(
     let x236 = x6 * x233 - x5 * x232;
     let pr5 = x27 * x34;
     let x237 = x4 * x236 - x3 * pr5;
-    let x238 = x195.powi(2i32);
+    let x238 = x196.powi(2i32);
     let x239 = x3 * (x115 - ic33 * x5);
     let x240 = x116 - ic11 * x6;
     let x241 = x4 * x24 - x3 * pr7;
@@ -11534,7 +11534,7 @@ pub fn state_accelerations(
     let x243 = x159 - x242;
     let x244 = x4 * x23 + x3 * pr8;
     let x245 = ih31 * pr102 - ih33 * x241;
-    let x246 = x4 * pr6 + x3 * x185;
+    let x246 = x4 * pr6 + x3 * x186;
     let x247 = ij31 * x38 + ij11 * x246;
     let x248 = x4 * pr5 + x3 * x236;
     let x249 = ij31 * x246;
@@ -11547,8 +11547,8 @@ pub fn state_accelerations(
     let x255 = x248 * pr70;
     let x256 = ih31 * pr3;
     let x257 = ih33 * pr3;
-    let x258 = ij31 * x35 + ij11 * x183;
-    let x259 = ij31 * x183;
+    let x258 = ij31 * x35 + ij11 * x184;
+    let x259 = ij31 * x184;
     let x260 = x167 + x259;
     let x261 = ie22 + if22;
     let x262 = x27 * x258;
@@ -11575,10 +11575,10 @@ pub fn state_accelerations(
     let x276 = u5 * x83;
     let pr27 = x5 * x8;
     let pr86 = u7 * l3;
-    let x277 = pr27 * pr86 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x197)
-        - x75 * pr1 + x194 * pr2 + x275 * pr27 - x276;
+    let x277 = pr27 * pr86 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x198)
+        - x75 * pr1 + x195 * pr2 + x275 * pr27 - x276;
     let x278 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x279 = u5.powi(2i32) * x194 + u7.powi(2i32) * pr36;
+    let x279 = u5.powi(2i32) * x195 + u7.powi(2i32) * pr36;
     let x280 = u4 * (u4 * x274 + 2.0 * (u7 * pr36)) + x6 * x279 + x277 * pr23
         - x278 * pr1;
     let x281 = u7 * x6;
@@ -11590,8 +11590,8 @@ pub fn state_accelerations(
     let x287 = x286 * pr14;
     let x288 = x285 + x287;
     let x289 = x75 * pr2;
-    let x290 = x194 * pr1;
-    let x291 = x196 * pr10;
+    let x290 = x195 * pr1;
+    let x291 = x197 * pr10;
     let x292 = (x14 + x15) * pr31;
     let x293 = d3 * x288;
     let pr29 = u4 * x4;
@@ -11607,15 +11607,15 @@ pub fn state_accelerations(
             * (pr86 * pr110 + u4 * pr9 - x289 - x290 - u5 * (x69 + x70) - x295
                 + x275 * pr110);
     let x297 = x4 * x280 + x3 * x296;
-    let x298 = x55 - 2.0 * x56 + x276 - u3 * x198 - x81 * pr2;
+    let x298 = x55 - 2.0 * x56 + x276 - u3 * x199 - x81 * pr2;
     let x299 = x74 - 2.0 * x80;
     let pr89 = u7.powi(2i32) * d3;
     let x300 = x7 * pr89 + u5.powi(2i32) * x81;
-    let x301 = u4 * (2.0 * x79 + u4 * x202) + x6 * x300 - x298 * pr23 - x299 * pr1;
+    let x301 = u4 * (2.0 * x79 + u4 * x203) + x6 * x300 - x298 * pr23 - x299 * pr1;
     let x302 = x81 * pr1;
     let x303 = x5 * x300 + x299 * pr2
         - u3
-            * (pr11 * pr29 - x291 - x292 - u3 * x85 - x202 * pr10 - x4 * (x78 + x302)
+            * (pr11 * pr29 - x291 - x292 - u3 * x85 - x203 * pr10 - x4 * (x78 + x302)
                 - d3 * (x285 + x287 + pr88));
     let x304 = u4 + 2.0 * x281;
     let x305 = u7.powi(2i32) * pr11 - u4 * (x78 + x295 + x302 - x304 * pr11)
@@ -11632,11 +11632,11 @@ pub fn state_accelerations(
     let pr118 = u9 * pr19;
     let x313 = 2.0 * (x21 * pr118) - u5 * x88;
     let x314 = 2.0 * (x22 * pr118) + u5 * x87;
-    let x315 = x189 * pr10;
+    let x315 = x190 * pr10;
     let x316 = pr31 * pr122;
     let pr119 = u9.powi(2i32) * l6;
     let x317 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x310 - u3 * x177 + x205 * pr10
+        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x310 - u3 * x178 + x206 * pr10
             + x4 * (x311 - x312) + x315 - u9 * l6 * x225 - x316) + x313 * pr1
         + x314 * pr2 - pr3 * pr119;
     let x318 = l6 * x308;
@@ -11649,13 +11649,13 @@ pub fn state_accelerations(
     let x323 = d4_flexible_rider * pr50;
     let pr51 = u5 * x30;
     let pr105 = x4 * x30;
-    let x324 = x322 + l5 * pr51 + u3 * (l5 * pr105 + x179 - x190) + x87 * pr1 + x88 * pr2
+    let x324 = x322 + l5 * pr51 + u3 * (l5 * pr105 + x180 - x191) + x87 * pr1 + x88 * pr2
         + x323 + l6 * pr64;
     let x325 = d4_flexible_rider * pr51;
     let x326 = u9.powi(2i32) * pr19
         + u4 * (x311 - x312 + l5 * pr50 - x318 + l6 * (x307 + u4 * x24) - x325)
         + x324 * pr17;
-    let x327 = u4 * (2.0 * (l6 * pr21) - u4 * x205) + x324 * pr23 - x313 * pr2
+    let x327 = u4 * (2.0 * (l6 * pr21) - u4 * x206) + x324 * pr23 - x313 * pr2
         + x314 * pr1 + pr7 * pr119;
     let x328 = x3 * x326 + x4 * x327;
     let x329 = u9 * x33 + u10 * x33;
@@ -11670,20 +11670,20 @@ pub fn state_accelerations(
     let pr66 = u11 * x28;
     let x337 = x22 * pr66 - x21 * x336;
     let x338 = x21 * pr66 + x22 * x336;
-    let x339 = u5 * x183 + x5 * x337 - x6 * x338;
+    let x339 = u5 * x184 + x5 * x337 - x6 * x338;
     let pr72 = x22 * x329;
     let pr71 = x21 * x329;
     let x340 = x6 * pr72 + x5 * pr71 + u5 * x35;
-    let x341 = u4 * x207;
+    let x341 = u4 * x208;
     let pr81 = u4 * bfr01;
-    let x342 = (x174 - x204 - x49 * pr7) * pr81;
+    let x342 = (x174 - x205 - x49 * pr7) * pr81;
     let x343 = d4_flexible_rider + x50;
-    let x344 = u5 * (l8 * pr40 + x218 + x21 * x343);
+    let x344 = u5 * (l8 * pr40 + x219 + x21 * x343);
     let pr133 = x23 * x49;
     let pr82 = u5 * bfr01;
     let x345 = (x21 * pr68 - x48 - x21 * pr133) * pr82;
     let x346 = x344 - x345;
-    let x347 = u5 * (l8 * pr41 - x220 + x22 * x343);
+    let x347 = u5 * (l8 * pr41 - x221 + x22 * x343);
     let x348 = (x22 * pr68 - x46 - x22 * pr133) * pr82;
     let x349 = x347 - x348;
     let x350 = x6 * x346;
@@ -11716,36 +11716,36 @@ pub fn state_accelerations(
     let x362 = x65 * pr121
         + u3
             * (x315 - x316 + l7 * (x3 * x332 + x4 * x339 - u4 * x246)
-                - l8 * (u4 * x38 + x3 * x335 - x4 * x340) - u3 * x184
-                + (x173 - x176 - x49 * pr3) * pr42 + x3 * (x341 + x342) + x208 * pr29
-                + x4 * (x350 - x351) - x225 * x354 - x178 * pr46
+                - l8 * (u4 * x38 + x3 * x335 - x4 * x340) - u3 * x185
+                + (x173 - x177 - x49 * pr3) * pr42 + x3 * (x341 + x342) + x209 * pr29
+                + x4 * (x350 - x351) - x225 * x354 - x179 * pr46
                 - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr16) - x355 + x237 * pr15)
         - (x310 + x49 * x309 - x355) * pr42 + x358 * pr2 + pr3 * pr116 - x35 * pr65
-        - x357 * pr1 - x359 * pr64 - x183 * pr67;
+        - x357 * pr1 - x359 * pr64 - x184 * pr67;
     let x363 = d5_flexible_rider * x308;
     let x364 = x5 * x338;
     let x365 = x6 * x337;
-    let x366 = u5 * x185;
+    let x366 = u5 * x186;
     let x367 = u5 * x36;
     let x368 = x6 * pr71;
     let x369 = x5 * pr72;
     let x370 = d5_flexible_rider * x321;
     let x371 = u3
-        * (x323 - l7 * (x364 + x365 - x366) + l8 * (x367 - x368 + x369) + x188 * pr42
-            + u3 * (x39 + x187 - x190 - x191) + x5 * x346 + x6 * x349 - pr3 * pr46
+        * (x323 - l7 * (x364 + x365 - x366) + l8 * (x367 - x368 + x369) + x189 * pr42
+            + u3 * (x39 + x188 - x191 - x192) + x5 * x346 + x6 * x349 - pr3 * pr46
             + x354 * pr4 + u10 * (x90 - x91) + x370 + x234 * pr15)
         + (x322 + x49 * x321 - x370) * pr42;
     let x372 = u10.powi(2i32) * pr124 - x3 * x371 + x359 * pr21 + x33 * pr65
         + (x318 + x49 * x308 - x363) * pr81 + x360 * pr37 - pr6 * pr67
         + u4
-            * (x325 - u4 * x208 - x350 + x351 - l7 * x339 - l8 * x340 + pr7 * pr46
+            * (x325 - u4 * x209 - x350 + x351 - l7 * x339 - l8 * x340 + pr7 * pr46
                 - x354 * pr8 + u10 * (x95 - x96) + x363 - x236 * pr15);
     let x373 = x66 * pr121
         + u4
             * (x41 * pr37 - x341 - x342 - l7 * x332 + l8 * x335 + x23 * x354
                 + u10 * (x93 + x94) + d5_flexible_rider * pr21 + pr5 * pr15) + x4 * x371
         + x358 * pr1 + x359 * pr117 - x36 * pr65 + x357 * pr2 - pr7 * pr116
-        - x185 * pr67;
+        - x186 * pr67;
     let x374 = x4 * x373 - x3 * x372;
     let x375 = x4 * x106;
     let x376 = u4 + x6 * x104 - x5 * x103;
@@ -11803,7 +11803,7 @@ pub fn state_accelerations(
     let x417 = pr83 + u3 * x244 - u4 * pr4;
     let pr84 = u5 * x24;
     let x418 = pr84 + u3 * x241 + u4 * pr3;
-    let x419 = x158 * pr105 - x225 * x417 - x178 * x418;
+    let x419 = x158 * pr105 - x225 * x417 - x179 * x418;
     let x420 = x29 * x158 + x418 * pr3 - x417 * pr4;
     let x421 = x30 * x158 + x417 * pr8 - x418 * pr7;
     let x422 = x23 * x417 + x24 * x418;
@@ -11812,7 +11812,7 @@ pub fn state_accelerations(
     let x425 = x21 * x158 - x22 * x423;
     let x426 = u9 + x22 * x424 + x21 * x425;
     let x427 = u4 * (x319 + x320 + x24 * x421 + x422 * pr7) + u9 * x417 - x426 * pr83
-        - u3 * (x4 * pr21 - x3 * x308 + u4 * x178 + x419 * pr3 + x178 * x420);
+        - u3 * (x4 * pr21 - x3 * x308 + u4 * x179 + x419 * pr3 + x179 * x420);
     let x428 = u3 * (x4 * (u4 * x30 + x30 * x420) + x3 * pr50 - x29 * x419)
         - u4 * (pr51 + x30 * x422) - u5 * (x21 * x424 - x22 * x425);
     let x429 = ih31 * x158 - ih33 * x418;
@@ -11831,21 +11831,21 @@ pub fn state_accelerations(
     let x437 = ih33 * x427 - ih31 * x428 + x158 * pr130 - x417 * x435;
     let x438 = u9 + u10;
     let x439 = u3 * x248 + u5 * pr5 - u4 * x234 - x28 * x438;
-    let x440 = x27 * x438 + u3 * x246 + u4 * x183 + u5 * pr6;
-    let x441 = x35 * x165 + x183 * x440 - x234 * x439;
-    let x442 = x37 * x165 - x186 * x440 + x237 * x439;
+    let x440 = x27 * x438 + u3 * x246 + u4 * x184 + u5 * pr6;
+    let x441 = x35 * x165 + x184 * x440 - x234 * x439;
+    let x442 = x37 * x165 - x187 * x440 + x237 * x439;
     let x443 = x33 * x165 - x440 * pr6 - x439 * pr5;
-    let x444 = x36 * x165 + x185 * x440 + x236 * x439;
-    let x445 = x165 * pr40 + x182 * x440 - x232 * x439;
-    let x446 = x165 * pr41 - x181 * x440 + x233 * x439;
+    let x444 = x36 * x165 + x186 * x440 + x236 * x439;
+    let x445 = x165 * pr40 + x183 * x440 - x232 * x439;
+    let x446 = x165 * pr41 - x182 * x440 + x233 * x439;
     let x447 = x28 * x440 + x27 * x439;
     let x448 = x26 * x165 - x25 * x447;
     let x449 = x25 * x165 + x26 * x447;
     let x450 = u9 * (u11 + x25 * x449 + x26 * x448)
         + u10 * (2.0 * u11 + x162 + x163 - x164);
-    let x451 = u3 * (u4 * x186 + x4 * x332 - x3 * x339 + x186 * x441 + x183 * x442)
-        + u5 * (x330 - x331 + x181 * x445 + x182 * x446) - u11 * x439
-        - u4 * (x364 + x365 - x366 + x444 * pr6 + x185 * x443) - x28 * x450;
+    let x451 = u3 * (u4 * x187 + x4 * x332 - x3 * x339 + x187 * x441 + x184 * x442)
+        + u5 * (x330 - x331 + x182 * x445 + x183 * x446) - u11 * x439
+        - u4 * (x364 + x365 - x366 + x444 * pr6 + x186 * x443) - x28 * x450;
     let x452 = u4 * (x367 - x368 + x369 + x33 * x444 - x36 * x443)
         + u9 * (x26 * x449 - x25 * x448) + u10 * x447
         - u5 * (x333 + x334 + x445 * pr41 - x446 * pr40)
@@ -11899,20 +11899,20 @@ pub fn state_accelerations(
     let x484 = x57 * pr1;
     let m_0_0_ = x175;
     let pr12 = x0 * x4;
-    let m_0_2_ = -(pr12 * pr43 - mh * (x1 * x177 - x0 * x180)
-        - mj * (x1 * x184 + x0 * x192) + mc * (x1 * x60 + x64 * pr12)
-        + me * (x0 * x193 + x1 * x195) + mf * (x0 * x198 + x1 * x85));
-    let pr93 = me * x201;
-    let pr94 = mf * x203;
-    let pr126 = mh * x206;
-    let pr127 = mj * x209;
-    let m_0_3_ = x1 * pr93 + x1 * pr94 - x1 * pr126 - x1 * pr127 - x1 * x3 * x210;
+    let m_0_2_ = -(pr12 * pr43 - mh * (x1 * x178 - x0 * x181)
+        - mj * (x1 * x185 + x0 * x193) + mc * (x1 * x60 + x64 * pr12)
+        + me * (x0 * x194 + x1 * x196) + mf * (x0 * x199 + x1 * x85));
+    let pr93 = me * x202;
+    let pr94 = mf * x204;
+    let pr126 = mh * x207;
+    let pr127 = mj * x210;
+    let m_0_3_ = x1 * pr93 + x1 * pr94 - x1 * pr126 - x1 * pr127 - x1 * x3 * x211;
     let pr13 = x1 * x4;
     let m_0_4_ = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
-        + me * (x0 * x211 - x195 * pr13) + mh * (x0 * x215 - x216 * pr13)
-        + mj * (x0 * x222 + x223 * pr13);
+        + me * (x0 * x212 - x196 * pr13) + mh * (x0 * x216 - x217 * pr13)
+        + mj * (x0 * x223 + x224 * pr13);
     let pr32 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * x5 * pr9 - x1 * x224) + (x0 * pr27 + x1 * x11) * pr32);
+    let m_0_6_ = -(me * (x0 * x5 * pr9 + x1 * x176) + (x0 * pr27 + x1 * x11) * pr32);
     let pr18 = l6 * mh;
     let m_0_8_ = (x1 * x225 + x0 * pr4) * pr18 + mj * (x1 * x228 - x0 * x226);
     let m_0_9_ = mj * (x1 * x231 + x0 * x229);
@@ -11920,15 +11920,15 @@ pub fn state_accelerations(
     let m_0_10_ = -((x1 * x237 - x0 * x234) * pr22);
     let m_1_1_ = x175;
     let m_1_2_ = -(pr13 * pr43 - mc * (x0 * x60 - x64 * pr13)
-        - me * (x0 * x195 - x1 * x193) - mf * (x0 * x85 - x1 * x198)
-        + mh * (x1 * x180 + x0 * x177) + mj * (x0 * x184 - x1 * x192));
+        - me * (x0 * x196 - x1 * x194) - mf * (x0 * x85 - x1 * x199)
+        + mh * (x1 * x181 + x0 * x178) + mj * (x0 * x185 - x1 * x193));
     let pr99 = x0 * x3;
-    let m_1_3_ = x210 * pr99 + x0 * pr126 + x0 * pr127 - x0 * pr93 - x0 * pr94;
+    let m_1_3_ = x211 * pr99 + x0 * pr126 + x0 * pr127 - x0 * pr93 - x0 * pr94;
     let m_1_4_ = mc * (x1 * x63 + x60 * pr12) + mf * (x1 * x83 + x85 * pr12)
-        + me * (x1 * x211 + x195 * pr12) + mh * (x1 * x215 + x216 * pr12)
-        + mj * (x1 * x222 - x223 * pr12);
+        + me * (x1 * x212 + x196 * pr12) + mh * (x1 * x216 + x217 * pr12)
+        + mj * (x1 * x223 - x224 * pr12);
     let pr100 = x1 * x5;
-    let m_1_6_ = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr100 + x0 * x224);
+    let m_1_6_ = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr100 - x0 * x176);
     let m_1_8_ = (x1 * pr4 - x0 * x225) * pr18 - mj * (x1 * x226 + x0 * x228);
     let m_1_9_ = mj * (x1 * x229 - x0 * x231);
     let m_1_10_ = (x1 * x234 + x0 * x237) * pr22;
@@ -11938,82 +11938,82 @@ pub fn state_accelerations(
         + x3
             * (x5 * (x146 + x147 + if11 * pr44 - x239) - x240 * pr101 + id11 * x3
                 + x30 * x243) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x193.powi(2i32) + x238)
-        + mf * (x86 + x198.powi(2i32)) + mh * (x180.powi(2i32) + x177.powi(2i32))
-        + mj * (x192.powi(2i32) + x184.powi(2i32)) + ih22 * x244.powi(2i32) + x246 * x247
+        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x194.powi(2i32) + x238)
+        + mf * (x86 + x199.powi(2i32)) + mh * (x181.powi(2i32) + x178.powi(2i32))
+        + mj * (x193.powi(2i32) + x185.powi(2i32)) + ih22 * x244.powi(2i32) + x246 * x247
         + ij22 * x248.powi(2i32) + x38 * x250 - x241 * x245;
     let pr58 = x3 * x60;
-    let pr61 = x3 * x195;
-    let pr108 = x4 * x195;
+    let pr61 = x3 * x196;
+    let pr108 = x4 * x196;
     let pr59 = x3 * x85;
     let pr107 = x4 * x85;
-    let pr60 = x3 * x177;
-    let pr45 = x4 * x177;
-    let pr33 = x3 * x184;
-    let pr26 = x4 * x184;
+    let pr60 = x3 * x178;
+    let pr45 = x4 * x178;
+    let pr33 = x3 * x185;
+    let pr26 = x4 * x185;
     let pr129 = ih22 * x244;
     let pr131 = ij22 * x234;
     let m_2_3_ = pr56 * pr58
         + x5 * (x3 * x240 + if11 * (pr101 + x7 * x10) + x7 * x145 - x8 * x251)
-        + x6 * (x146 + x147 - x239) + me * (x200 * pr61 - pr9 * pr108)
-        + mf * (x202 * pr59 - pr11 * pr107) + x29 * x243 + x183 * x247 + x35 * x250
-        - mh * (x205 * pr60 + pr19 * pr45) - mj * (x207 * pr33 + x208 * pr26)
+        + x6 * (x146 + x147 - x239) + me * (x201 * pr61 - pr9 * pr108)
+        + mf * (x203 * pr59 - pr11 * pr107) + x29 * x243 + x184 * x247 + x35 * x250
+        - mh * (x206 * pr60 + pr19 * pr45) - mj * (x208 * pr33 + x209 * pr26)
         - pr4 * pr129 - x245 * pr3 - x248 * pr131;
     let m_2_4_ = x4 * x252 + x7 * x251 + x8 * (x143 + x144 + if11 * x10)
         + mc * (x4 * x60.powi(2i32) - x64 * pr106)
-        + me * (x4 * x195.powi(2i32) - x193 * x211)
-        + mf * (x4 * x85.powi(2i32) - x83 * x198) + mj * (x223 * pr26 + x192 * x222)
+        + me * (x4 * x196.powi(2i32) - x194 * x212)
+        + mf * (x4 * x85.powi(2i32) - x83 * x199) + mj * (x224 * pr26 + x193 * x223)
         + x23 * pr129 - x24 * x245 + x247 * pr6 + ij22 * x248 * pr5 - x33 * x250
-        - mh * (x180 * x215 + x216 * pr45);
+        - mh * (x181 * x216 + x217 * pr45);
     let m_2_5_ = id22 * x4;
     let pr62 = x5 * x76;
-    let pr73 = x76 * x195;
+    let pr73 = x76 * x196;
     let m_2_6_ = x146 + x253 * pr44
-        + me * (x8 * (x193 * pr62 - pr25 * pr73) + pr14 * pr73)
-        + (x8 * (x5 * x198 - x85 * pr25) + x85 * pr14) * pr32;
+        + me * (x8 * (x194 * pr62 - pr25 * pr73) + pr14 * pr73)
+        + (x8 * (x5 * x199 - x85 * pr25) + x85 * pr14) * pr32;
     let m_2_7_ = x157;
-    let m_2_8_ = x159 - x242 + (x23 * pr60 - pr8 * pr45 - x180 * pr4) * pr18
-        + mj * (x92 * pr33 + x227 * pr26 - x192 * x226) + x254 - x255;
-    let m_2_9_ = x254 - x255 + mj * (x192 * x229 + x97 * pr33 + x230 * pr26);
-    let m_2_10_ = x166 + x249 - (x236 * pr26 - x192 * x234 - pr5 * pr33) * pr22;
+    let m_2_8_ = x159 - x242 + (x23 * pr60 - pr8 * pr45 - x181 * pr4) * pr18
+        + mj * (x92 * pr33 + x227 * pr26 - x193 * x226) + x254 - x255;
+    let m_2_9_ = x254 - x255 + mj * (x193 * x229 + x97 * pr33 + x230 * pr26);
+    let m_2_10_ = x166 + x249 - (x236 * pr26 - x193 * x234 - pr5 * pr33) * pr22;
     let pr134 = x24.powi(2i32) * x30.powi(2i32);
     let m_3_3_ = id11 + mc * x64.powi(2i32) + x68
         + x5
             * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x261)
                 + x7 * (x148 + x149))
         + x6 * (x116 + ic33 * x6 + x150 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x200.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x202.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x205.powi(2i32))
-        + mj * (x207.powi(2i32) + x208.powi(2i32)) + x29 * (x160 - x256) + ih22 * pr134
-        + x183 * x258 + ij22 * x234.powi(2i32) + x35 * x260 - (x161 - x257) * pr3;
-    let pr128 = mj * x223;
+        + me * (x8.powi(2i32) * x76.powi(2i32) + x201.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x203.powi(2i32))
+        + mh * (l6.powi(2i32) * x24.powi(2i32) + x206.powi(2i32))
+        + mj * (x208.powi(2i32) + x209.powi(2i32)) + x29 * (x160 - x256) + ih22 * pr134
+        + x184 * x258 + ij22 * x234.powi(2i32) + x35 * x260 - (x161 - x257) * pr3;
+    let pr128 = mj * x224;
     let m_3_4_ = x8 * (x148 + x149 - x85 * pr32 - (ie22 - if11 + if22) * pr35)
-        + x258 * pr6 - x33 * x260 - me * x195 * pr9 - x208 * pr128 - ih22 * x24 * pr3
-        - pr5 * pr131 - x24 * (x161 - x257 - x216 * pr18);
+        + x258 * pr6 - x33 * x260 - me * x196 * pr9 - x209 * pr128 - ih22 * x24 * pr3
+        - pr5 * pr131 - x24 * (x161 - x257 - x217 * pr18);
     let pr111 = x6 * x8.powi(2i32);
-    let m_3_6_ = x150 + x6 * x253 + me * (x200 * pr36 + x76.powi(2i32) * pr111)
-        + (d3 * pr111 + x7 * x202) * pr32;
+    let m_3_6_ = x150 + x6 * x253 + me * (x201 * pr36 + x76.powi(2i32) * pr111)
+        + (d3 * pr111 + x7 * x203) * pr32;
     let m_3_7_ = -(if22 * pr27);
-    let m_3_8_ = x160 - x256 + (l6 * x24.powi(2i32) * x29 - x23 * x205) * pr18 + x262
-        - mj * (x92 * x207 + x208 * x227) + x263;
-    let m_3_9_ = x262 + x263 - mj * (x97 * x207 + x208 * x230);
-    let m_3_10_ = x167 + x259 - (x207 * pr5 - x208 * x236) * pr22;
+    let m_3_8_ = x160 - x256 + (l6 * x24.powi(2i32) * x29 - x23 * x206) * pr18 + x262
+        - mj * (x92 * x208 + x209 * x227) + x263;
+    let m_3_9_ = x262 + x263 - mj * (x97 * x208 + x209 * x230);
+    let m_3_10_ = x167 + x259 - (x208 * pr5 - x209 * x236) * pr22;
     let pr136 = x27.powi(2i32) * x34.powi(2i32);
     let m_4_4_ = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
         + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x261
-        + x8.powi(2i32) * (ie11 + if11) + me * (x238 + x211.powi(2i32))
-        + mh * (x215.powi(2i32) + x216.powi(2i32))
-        + mj * (x222.powi(2i32) + x223.powi(2i32)) + ij22 * pr136 - x264 * pr6
+        + x8.powi(2i32) * (ie11 + if11) + me * (x238 + x212.powi(2i32))
+        + mh * (x216.powi(2i32) + x217.powi(2i32))
+        + mj * (x223.powi(2i32) + x224.powi(2i32)) + ij22 * pr136 - x264 * pr6
         + x33 * (x168 - x265);
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x211 * pr62 + x6 * pr73)
+    let m_4_6_ = ie31 * x8 - me * x8 * (x212 * pr62 + x6 * pr73)
         - mf * (x5 * x83 + x6 * x85) * pr11;
     let m_4_7_ = if22 * x7;
-    let m_4_8_ = -(ih31 * x24 - mj * (x223 * x227 - x222 * x226) + x266 + x267
-        - (x215 * pr4 + x216 * pr8) * pr18);
-    let m_4_9_ = -(x266 + x267 - mj * (x222 * x229 + x223 * x230));
-    let m_4_10_ = -(x168 - x265 + (x223 * x236 - x222 * x234) * pr22);
+    let m_4_8_ = -(ih31 * x24 - mj * (x224 * x227 - x223 * x226) + x266 + x267
+        - (x216 * pr4 + x217 * pr8) * pr18);
+    let m_4_9_ = -(x266 + x267 - mj * (x223 * x229 + x224 * x230));
+    let m_4_10_ = -(x168 - x265 + (x224 * x236 - x223 * x234) * pr22);
     let m_5_5_ = id22;
     let m_6_6_ = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
     let m_7_7_ = if22;
@@ -12042,30 +12042,30 @@ pub fn state_accelerations(
             - x6 * (x111 - x112 - x118 + x384 + x385 + x389) - x5 * x467)
         + x4 * (x113 + x114 - ic22 * x386 - x468)
         + mc * (x4 * x64 * x270 + x271 * pr58 - x60 * pr109)
-        + me * (x193 * x294 - x280 * pr108 - x296 * pr61)
-        + mf * (x198 * x303 - x301 * pr107 - x305 * pr59)
-        + mh * (x180 * x317 - x326 * pr60 - x327 * pr45)
+        + me * (x194 * x294 - x280 * pr108 - x296 * pr61)
+        + mf * (x199 * x303 - x301 * pr107 - x305 * pr59)
+        + mh * (x181 * x317 - x326 * pr60 - x327 * pr45)
         + x10 * (x137 - x138 - x400 - x401) + x12 * (x139 - x140 + x407) + x12 * pr57
         + x244 * x436 + x246 * x454 + x248 * x461 + x38 * x466
         - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x172 * pr13)
-        - mj * (x373 * pr26 + x192 * x362 - x372 * pr33) - x10 * (x155 + x414)
+        - mj * (x373 * pr26 + x193 * x362 - x372 * pr33) - x10 * (x155 + x414)
         - x241 * x437);
     let f_3_ = t4 + fcl * x172 * pr99
         + g
-            * (x4 * x210 + me * (x4 * x200 + x3 * pr9) + mf * (x3 * pr11 + x4 * x202)
-                + mj * (x4 * x207 - x3 * x208) - mh * (x3 * pr19 - x4 * x205))
+            * (x4 * x211 + me * (x4 * x201 + x3 * pr9) + mf * (x3 * pr11 + x4 * x203)
+                + mj * (x4 * x208 - x3 * x209) - mh * (x3 * pr19 - x4 * x206))
         + x6 * x467 - x271 * pr56 - x3 * (u4.powi(2i32) * pr55 - x273 * pr55) * pr43
-        - me * (x280 * pr9 - x200 * x296) - mf * (x301 * pr11 - x202 * x305)
-        - mh * (x205 * x326 + x327 * pr19) - mj * (x208 * x373 - x207 * x372)
-        - x29 * x434 - x183 * x454 - x35 * x466 + x436 * pr4 + x437 * pr3 + x234 * x461
+        - me * (x280 * pr9 - x201 * x296) - mf * (x301 * pr11 - x203 * x305)
+        - mh * (x206 * x326 + x327 * pr19) - mj * (x209 * x373 - x208 * x372)
+        - x29 * x434 - x184 * x454 - x35 * x466 + x436 * pr4 + x437 * pr3 + x234 * x461
         - x5 * (x111 - x112 - x118 + x384 + x385 + x389 - x8 * x470 + x7 * x469);
     let f_4_ = -(x113 + x114
         - fcl * (d5_lateral * (pr100 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
-        - x252 * x386 - mc * (x63 * x270 + x60 * x269) - me * (x211 * x294 + x195 * x280)
-        - mf * (x83 * x303 + x85 * x301) - mh * (x215 * x317 - x216 * x327)
-        - mj * (x222 * x362 + x223 * x373) + x23 * x436 - x24 * x437 + x454 * pr6
+        - x252 * x386 - mc * (x63 * x270 + x60 * x269) - me * (x212 * x294 + x196 * x280)
+        - mf * (x83 * x303 + x85 * x301) - mh * (x216 * x317 - x217 * x327)
+        - mj * (x223 * x362 + x224 * x373) + x23 * x436 - x24 * x437 + x454 * pr6
         + x461 * pr5 - x33 * x466 + x8 * x469 + x7 * x470
-        + g * (mc * pr58 + me * pr61 + mf * pr59 - x3 * pr128 + x3 * mh * x216));
+        + g * (mc * pr58 + me * pr61 + mf * pr59 - x3 * pr128 + x3 * mh * x217));
     let f_5_ = t6 + x468;
     let pr92 = d3 * x12;
     let f_6_ = t7 - x141 + x142 - x156 + x408 + x409 + x416
@@ -12087,7 +12087,7 @@ pub fn state_accelerations(
         - x463 - x464 + x465
         - mj * ((x236 * x373 + x372 * pr5 - x234 * x362) * pr0 + g * x248 * pr0);
     let pr113 = x11 * x12;
-    let b_0_3_ = x16 + x197
+    let b_0_3_ = x16 + x198
         - rf
             * (2.0 * (pr113 * ir0) - pr113 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -12111,7 +12111,7 @@ pub fn state_accelerations(
     let b_2_1_ = x0;
     let b_3_0_ = x0;
     let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr54 * ir0 + x197);
+    let b_3_2_ = -(x16 - x11 * pr54 * ir0 + x198);
     let b_3_4_ = x18 + rf * x3 * ir0 - x58;
     let b_3_6_ = -(x5 * (x19 + rf * x473));
     let b_3_7_ = rf * x11 * ir0;
@@ -12251,25 +12251,20 @@ pub fn state_accelerations(
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
     let x496 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x497 = m_2_5_ * elimination_53;
-    let x498 = m_0_6_ * elimination_69;
-    let x499 = m_1_6_ * elimination_64;
-    let x500 = m_2_6_ * elimination_54;
-    let x501 = m_4_6_ * elimination_73;
-    let x502 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x503 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x497 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x498 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x504 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x499 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x505 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x500 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x506 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x501 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x507 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x502 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x508 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x503 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x509 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let elimination_75 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -12288,228 +12283,173 @@ pub fn state_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x510 = elimination_68 * x490;
-    let x511 = elimination_63 * x492;
-    let x512 = elimination_53 * x494;
-    let x513 = elimination_58 * x502;
-    let x514 = elimination_69 * x491;
-    let x515 = elimination_64 * x493;
-    let x516 = elimination_54 * x495;
-    let x517 = elimination_73 * x496;
-    let x518 = elimination_59 * x503;
-    let elimination_75 = x509;
     let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
+    let elimination_76 = m_5_5_ + m_2_5_ * elimination_53 + elimination_68 * x490
+        + elimination_63 * x492 + elimination_53 * x494 + elimination_58 * x497;
+    let elimination_77 = m_6_6_ + m_0_6_ * elimination_69 + m_1_6_ * elimination_64
+        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x491
+        + elimination_64 * x493 + elimination_54 * x495 + elimination_73 * x496
+        + elimination_59 * x498;
+    let elimination_78 = i0;
+    let elimination_79 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
         + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x490
         + elimination_62 * x492 + elimination_52 * x494
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x502) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
+        + elimination_57 * x497) * elimination_78;
+    let elimination_80 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
         + elimination_67 * x491 + elimination_62 * x493 + elimination_52 * x495
-        + elimination_72 * x496 + elimination_57 * x503) * elimination_76;
-    let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
-        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
-    let elimination_80 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
-        + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_76;
-    let elimination_81 = (m_3_10_ + m_0_10_ * elimination_67 + m_1_10_ * elimination_62
-        + m_2_10_ * elimination_52 + m_4_10_ * elimination_72) * elimination_76;
-    let elimination_82 = m_5_5_ + x497 + x510 + x511 + x512 + x513
-        - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_82;
-    let elimination_83 = i1;
-    let pr49 = elimination_75 * elimination_77;
-    let elimination_84 = elimination_83
+        + elimination_72 * x496 + elimination_57 * x498) * elimination_78;
+    let elimination_81 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
+        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_78;
+    let elimination_82 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
+        + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_78;
+    let elimination_83 = (m_3_10_ + m_0_10_ * elimination_67 + m_1_10_ * elimination_62
+        + m_2_10_ * elimination_52 + m_4_10_ * elimination_72) * elimination_78;
+    let elimination_84 = elimination_76 - elimination_75 * elimination_79.powi(2i32);
+    let i1 = 1.0 / elimination_84;
+    let elimination_85 = i1;
+    let pr49 = elimination_75 * elimination_79;
+    let elimination_86 = elimination_85
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x491
-            + elimination_63 * x493 + elimination_53 * x495 + elimination_58 * x503
-            - elimination_78 * pr49);
-    let elimination_85 = elimination_83
-        * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_79 * pr49);
-    let elimination_86 = elimination_83
-        * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
+            + elimination_63 * x493 + elimination_53 * x495 + elimination_58 * x498
             - elimination_80 * pr49);
-    let elimination_87 = elimination_83
-        * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
+    let elimination_87 = elimination_85
+        * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
             - elimination_81 * pr49);
-    let elimination_88 = m_6_6_ + x498 + x499 + x500 + x501 + x514 + x515 + x516 + x517
-        + x518 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_82 * elimination_84.powi(2i32);
-    let i2 = 1.0 / elimination_88;
-    let elimination_89 = i2;
-    let pr74 = elimination_75 * elimination_78;
-    let pr75 = elimination_82 * elimination_84;
-    let elimination_90 = elimination_89
+    let elimination_88 = elimination_85
+        * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
+            - elimination_82 * pr49);
+    let elimination_89 = elimination_85
+        * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
+            - elimination_83 * pr49);
+    let elimination_90 = elimination_77 - elimination_75 * elimination_80.powi(2i32)
+        - elimination_84 * elimination_86.powi(2i32);
+    let i2 = 1.0 / elimination_90;
+    let elimination_91 = i2;
+    let pr74 = elimination_75 * elimination_80;
+    let pr75 = elimination_84 * elimination_86;
+    let elimination_92 = elimination_91
         * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
-            + m_4_8_ * elimination_73 - elimination_79 * pr74 - elimination_85 * pr75);
-    let elimination_91 = elimination_89
+            + m_4_8_ * elimination_73 - elimination_81 * pr74 - elimination_87 * pr75);
+    let elimination_93 = elimination_91
         * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
-            + m_4_9_ * elimination_73 - elimination_80 * pr74 - elimination_86 * pr75);
-    let elimination_92 = elimination_89
+            + m_4_9_ * elimination_73 - elimination_82 * pr74 - elimination_88 * pr75);
+    let elimination_94 = elimination_91
         * (m_0_10_ * elimination_69 + m_1_10_ * elimination_64 + m_2_10_ * elimination_54
-            + m_4_10_ * elimination_73 - elimination_81 * pr74 - elimination_87 * pr75);
-    let elimination_93 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
-        - elimination_82 * elimination_85.powi(2i32)
-        - elimination_88 * elimination_90.powi(2i32);
-    let i3 = 1.0 / elimination_93;
-    let elimination_94 = i3;
-    let pr137 = elimination_75 * elimination_79;
-    let pr138 = elimination_82 * elimination_85;
-    let pr139 = elimination_88 * elimination_90;
-    let elimination_95 = elimination_94
-        * (m_8_9_ - elimination_80 * pr137 - elimination_86 * pr138
-            - elimination_91 * pr139);
-    let elimination_96 = elimination_94
-        * (m_8_10_ - elimination_81 * pr137 - elimination_87 * pr138
-            - elimination_92 * pr139);
-    let elimination_97 = m_9_9_ - elimination_75 * elimination_80.powi(2i32)
-        - elimination_82 * elimination_86.powi(2i32)
-        - elimination_88 * elimination_91.powi(2i32)
-        - elimination_93 * elimination_95.powi(2i32);
-    let i4 = 1.0 / elimination_97;
-    let elimination_98 = i4;
-    let elimination_99 = elimination_98
-        * (m_9_10_ - elimination_75 * elimination_80 * elimination_81
-            - elimination_82 * elimination_86 * elimination_87
-            - elimination_88 * elimination_91 * elimination_92
-            - elimination_93 * elimination_95 * elimination_96);
-    let elimination_100 = m_10_10_ - elimination_75 * elimination_81.powi(2i32)
-        - elimination_82 * elimination_87.powi(2i32)
-        - elimination_88 * elimination_92.powi(2i32)
-        - elimination_93 * elimination_96.powi(2i32)
-        - elimination_97 * elimination_99.powi(2i32);
-    let i5 = 1.0 / elimination_100;
-    let elimination_102 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
+            + m_4_10_ * elimination_73 - elimination_83 * pr74 - elimination_89 * pr75);
+    let elimination_95 = m_8_8_ - elimination_75 * elimination_81.powi(2i32)
+        - elimination_84 * elimination_87.powi(2i32)
+        - elimination_90 * elimination_92.powi(2i32);
+    let i3 = 1.0 / elimination_95;
+    let elimination_96 = i3;
+    let pr137 = elimination_75 * elimination_81;
+    let pr138 = elimination_84 * elimination_87;
+    let pr139 = elimination_90 * elimination_92;
+    let elimination_97 = elimination_96
+        * (m_8_9_ - elimination_82 * pr137 - elimination_88 * pr138
+            - elimination_93 * pr139);
+    let elimination_98 = elimination_96
+        * (m_8_10_ - elimination_83 * pr137 - elimination_89 * pr138
+            - elimination_94 * pr139);
+    let elimination_99 = m_9_9_ - elimination_75 * elimination_82.powi(2i32)
+        - elimination_84 * elimination_88.powi(2i32)
+        - elimination_90 * elimination_93.powi(2i32)
+        - elimination_95 * elimination_97.powi(2i32);
+    let i4 = 1.0 / elimination_99;
+    let elimination_100 = i4;
+    let elimination_101 = elimination_100
+        * (m_9_10_ - elimination_75 * elimination_82 * elimination_83
+            - elimination_84 * elimination_88 * elimination_89
+            - elimination_90 * elimination_93 * elimination_94
+            - elimination_95 * elimination_97 * elimination_98);
+    let elimination_102 = m_10_10_ - elimination_75 * elimination_83.powi(2i32)
+        - elimination_84 * elimination_89.powi(2i32)
+        - elimination_90 * elimination_94.powi(2i32)
+        - elimination_95 * elimination_98.powi(2i32)
+        - elimination_99 * elimination_101.powi(2i32);
+    let i5 = 1.0 / elimination_102;
+    let elimination_104 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x504 + elimination_62 * x505 + elimination_52 * x506
-        + elimination_72 * x507 + elimination_57 * x508;
-    let elimination_103 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x504 + elimination_63 * x505 + elimination_53 * x506
-        + elimination_58 * x508 - elimination_77 * elimination_102;
-    let elimination_104 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x504
-        + elimination_64 * x505 + elimination_54 * x506 + elimination_73 * x507
-        + elimination_59 * x508 - elimination_78 * elimination_102
-        - elimination_84 * elimination_103;
-    let elimination_105 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
+        + elimination_67 * x499 + elimination_62 * x500 + elimination_52 * x501
+        + elimination_72 * x502 + elimination_57 * x503;
+    let elimination_105 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
+        + elimination_68 * x499 + elimination_63 * x500 + elimination_53 * x501
+        + elimination_58 * x503 - elimination_79 * elimination_104;
+    let elimination_106 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x499
+        + elimination_64 * x500 + elimination_54 * x501 + elimination_73 * x502
+        + elimination_59 * x503 - elimination_80 * elimination_104
+        - elimination_86 * elimination_105;
+    let elimination_107 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
         - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
-        - elimination_79 * elimination_102 - elimination_85 * elimination_103
-        - elimination_90 * elimination_104;
-    let elimination_106 = f_9_ - m_0_9_ * elimination_70 - m_1_9_ * elimination_65
+        - elimination_81 * elimination_104 - elimination_87 * elimination_105
+        - elimination_92 * elimination_106;
+    let elimination_108 = f_9_ - m_0_9_ * elimination_70 - m_1_9_ * elimination_65
         - m_2_9_ * elimination_55 - m_4_9_ * elimination_74
-        - elimination_80 * elimination_102 - elimination_86 * elimination_103
-        - elimination_91 * elimination_104 - elimination_95 * elimination_105;
-    let elimination_107 = f_10_ - m_0_10_ * elimination_70 - m_1_10_ * elimination_65
+        - elimination_82 * elimination_104 - elimination_88 * elimination_105
+        - elimination_93 * elimination_106 - elimination_97 * elimination_107;
+    let elimination_109 = f_10_ - m_0_10_ * elimination_70 - m_1_10_ * elimination_65
         - m_2_10_ * elimination_55 - m_4_10_ * elimination_74
-        - elimination_81 * elimination_102 - elimination_87 * elimination_103
-        - elimination_92 * elimination_104 - elimination_96 * elimination_105
-        - elimination_99 * elimination_106;
-    let elimination_108 = elimination_107 * i5;
-    let elimination_109 = elimination_106 * i4 - elimination_99 * elimination_108;
-    let elimination_110 = elimination_105 * i3 - elimination_95 * elimination_109
-        - elimination_96 * elimination_108;
-    let elimination_111 = elimination_104 * i2 - elimination_90 * elimination_110
-        - elimination_91 * elimination_109 - elimination_92 * elimination_108;
-    let elimination_112 = elimination_103 * i1 - elimination_84 * elimination_111
-        - elimination_85 * elimination_110 - elimination_86 * elimination_109
-        - elimination_87 * elimination_108;
-    let elimination_113 = elimination_102 * i0 - elimination_77 * elimination_112
-        - elimination_78 * elimination_111 - elimination_79 * elimination_110
-        - elimination_80 * elimination_109 - elimination_81 * elimination_108;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_113
-        + elimination_68 * elimination_112 + elimination_69 * elimination_111;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_113
-        + elimination_63 * elimination_112 + elimination_64 * elimination_111;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_113
-        + elimination_53 * elimination_112 + elimination_54 * elimination_111;
-    acc[3usize] = elimination_113;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_113
-        + elimination_73 * elimination_111;
-    acc[5usize] = elimination_112;
-    acc[6usize] = elimination_111;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_113
-        + elimination_58 * elimination_112 + elimination_59 * elimination_111;
-    acc[8usize] = elimination_110;
-    acc[9usize] = elimination_109;
-    acc[10usize] = elimination_108;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_82;
-    pivots[7usize] = elimination_88;
-    pivots[8usize] = elimination_93;
-    pivots[9usize] = elimination_97;
-    pivots[10usize] = elimination_100;
-    pivots[11usize] = x509;
-    pivots[12usize] = m_5_5_ + x497 + x510 + x511 + x512 + x513;
-    pivots[13usize] = m_6_6_ + x498 + x499 + x500 + x501 + x514 + x515 + x516 + x517
-        + x518;
-    pivots[14usize] = m_8_8_;
-    pivots[15usize] = m_9_9_;
-    pivots[16usize] = m_10_10_;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = b_1_0_;
-    b[12usize] = b_1_1_;
-    b[13usize] = 0.0;
-    b[14usize] = 0.0;
-    b[15usize] = b_1_4_;
-    b[16usize] = b_1_5_;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = b_2_0_;
-    b[23usize] = b_2_1_;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = b_3_0_;
-    b[34usize] = b_3_1_;
-    b[35usize] = b_3_2_;
-    b[36usize] = 0.0;
-    b[37usize] = b_3_4_;
-    b[38usize] = 0.0;
-    b[39usize] = b_3_6_;
-    b[40usize] = b_3_7_;
-    b[41usize] = 0.0;
-    b[42usize] = 0.0;
-    b[43usize] = 0.0;
-    b[44usize] = b_4_0_;
-    b[45usize] = b_4_1_;
-    b[46usize] = b_4_2_;
-    b[47usize] = b_4_3_;
-    b[48usize] = b_4_4_;
-    b[49usize] = 0.0;
-    b[50usize] = b_4_6_;
-    b[51usize] = b_4_7_;
-    b[52usize] = 0.0;
-    b[53usize] = 0.0;
-    b[54usize] = 0.0;
+        - elimination_83 * elimination_104 - elimination_89 * elimination_105
+        - elimination_94 * elimination_106 - elimination_98 * elimination_107
+        - elimination_101 * elimination_108;
+    let elimination_110 = elimination_109 * i5;
+    let elimination_111 = elimination_108 * i4 - elimination_101 * elimination_110;
+    let elimination_112 = elimination_107 * i3 - elimination_97 * elimination_111
+        - elimination_98 * elimination_110;
+    let elimination_113 = elimination_106 * i2 - elimination_92 * elimination_112
+        - elimination_93 * elimination_111 - elimination_94 * elimination_110;
+    let elimination_114 = elimination_105 * i1 - elimination_86 * elimination_113
+        - elimination_87 * elimination_112 - elimination_88 * elimination_111
+        - elimination_89 * elimination_110;
+    let elimination_115 = elimination_104 * i0 - elimination_79 * elimination_114
+        - elimination_80 * elimination_113 - elimination_81 * elimination_112
+        - elimination_82 * elimination_111 - elimination_83 * elimination_110;
+    acc[0usize] = elimination_70 + elimination_67 * elimination_115
+        + elimination_68 * elimination_114 + elimination_69 * elimination_113;
+    acc[1usize] = elimination_65 + elimination_62 * elimination_115
+        + elimination_63 * elimination_114 + elimination_64 * elimination_113;
+    acc[2usize] = elimination_55 + elimination_52 * elimination_115
+        + elimination_53 * elimination_114 + elimination_54 * elimination_113;
+    acc[3usize] = elimination_115;
+    acc[4usize] = elimination_74 + elimination_72 * elimination_115
+        + elimination_73 * elimination_113;
+    acc[5usize] = elimination_114;
+    acc[6usize] = elimination_113;
+    acc[7usize] = elimination_60 + elimination_57 * elimination_115
+        + elimination_58 * elimination_114 + elimination_59 * elimination_113;
+    acc[8usize] = elimination_112;
+    acc[9usize] = elimination_111;
+    acc[10usize] = elimination_110;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_1_, b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [b_2_0_, b_2_1_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_1_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_45,
+            [b_4_0_, b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [
+                elimination_75,
+                elimination_84,
+                elimination_90,
+                elimination_95,
+                elimination_99,
+                elimination_102,
+            ],
+            [elimination_75, elimination_76, elimination_77, m_8_8_, m_9_9_, m_10_10_],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1273 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1271 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -12517,9 +12457,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 100usize],
     b_r: &mut [f64; 60usize],
-    pivots: &mut [f64; 17usize],
-    b: &mut [f64; 55usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -12592,18 +12530,18 @@ pub fn upright_linear(
     let x17 = ie31 * x1;
     let x18 = ih11 * x5;
     let x19 = ih31 * x5;
-    let x20 = bfr01 - 1.0;
-    let x21 = ic33 * x0;
-    let x22 = ic11 * x1;
-    let x23 = ie33 + if11;
-    let x24 = ie31 * x0;
-    let x25 = ie33 * x0;
-    let x26 = ih11 * x6;
-    let x27 = ih31 * x6;
-    let x28 = if11 * x0;
-    let x29 = l8 * x5;
     let pr14 = mc * x10;
-    let x30 = pr14;
+    let x20 = pr14;
+    let x21 = bfr01 - 1.0;
+    let x22 = ic33 * x0;
+    let x23 = ic11 * x1;
+    let x24 = ie33 + if11;
+    let x25 = ie31 * x0;
+    let x26 = ie33 * x0;
+    let x27 = ih11 * x6;
+    let x28 = ih31 * x6;
+    let x29 = if11 * x0;
+    let x30 = l8 * x5;
     let x31 = x7 - l5 * x5 + l6 * x6;
     let x32 = rr - x8 - l5 * x6 - l6 * x5;
     let x33 = d1 + d3 + l3;
@@ -12625,8 +12563,8 @@ pub fn upright_linear(
     let pr16 = mf * x37;
     let x43 = pr16;
     let x44 = ie11 * x1;
-    let x45 = x19 + x26;
-    let x46 = x27 + ih33 * x5;
+    let x45 = x19 + x27;
+    let x46 = x28 + ih33 * x5;
     let x47 = ij11 * x6;
     let x48 = ij31 * x5;
     let x49 = x47 + x48;
@@ -12644,26 +12582,26 @@ pub fn upright_linear(
     let x59 = d4_flexible_rider + l6;
     let x60 = d4_flexible_rider + d5_flexible_rider + l8;
     let x61 = x7 - l7 * x5 + l8 * x6 + d5_flexible_rider * x6;
-    let x62 = rr - x8 - l7 * x6 - x29 - d5_flexible_rider * x5;
+    let x62 = rr - x8 - l7 * x6 - x30 - d5_flexible_rider * x5;
     let x63 = -(g * x40);
     let upright_1 = mc + md + me + mf + mh + mj;
     let pr20 = mh * x31;
     let pr11 = mj * x61;
-    let upright_4 = x30 - pr20 + x42 + x43 - pr11;
+    let upright_4 = x20 - pr20 + x42 + x43 - pr11;
     let pr21 = mj * x62;
     let x64 = mc * x11 + rr * md + mh * x32 + me * x57 + mf * x58 + pr21;
     let upright_5 = x64;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x10.powi(2i32) - x1 * (x16 - x22)
-        - x1 * (x24 - x44) + x6 * x45 + x5 * x46 + x6 * x49 + x5 * x52
-        - x0 * (x15 + x17 - x21 - x25 - x28) + me * x34.powi(2i32) + mf * x37.powi(2i32)
+    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x10.powi(2i32) - x1 * (x16 - x23)
+        - x1 * (x25 - x44) + x6 * x45 + x5 * x46 + x6 * x49 + x5 * x52
+        - x0 * (x15 + x17 - x22 - x26 - x29) + me * x34.powi(2i32) + mf * x37.powi(2i32)
         + mh * x31.powi(2i32) + mj * x61.powi(2i32);
     let upright_7 = x11 * pr14 + x5 * x45 + x5 * x49 - x6 * x46 - x6 * x52 - x32 * pr20
-        + x57 * pr15 + x58 * pr16 + x0 * (x16 - x22 + x24 - x44)
-        - x1 * (x15 + x17 - x21 - x25) - x62 * pr11;
-    let upright_8 = id11 + mc * x11.powi(2i32) + rr.powi(2i32) * md + x5 * (x18 - x27)
+        + x57 * pr15 + x58 * pr16 + x0 * (x16 - x23 + x25 - x44)
+        - x1 * (x15 + x17 - x22 - x26) - x62 * pr11;
+    let upright_8 = id11 + mc * x11.powi(2i32) + rr.powi(2i32) * md + x5 * (x18 - x28)
         - x6 * (x19 - ih33 * x6) - x5 * (x50 - x53) - x6 * (x48 - x54)
-        + x0 * (ic11 * x0 + x15 + x17 + x28 + ie11 * x0)
-        + x1 * (x16 + ic33 * x1 + ie33 * x1 + if11 * x1 + x24) + me * x57.powi(2i32)
+        + x0 * (ic11 * x0 + x15 + x17 + x29 + ie11 * x0)
+        + x1 * (x16 + ic33 * x1 + ie33 * x1 + if11 * x1 + x25) + me * x57.powi(2i32)
         + mf * x58.powi(2i32) + mh * x32.powi(2i32) + mj * x62.powi(2i32);
     let upright_10 = -x37;
     let upright_13 = rf + x2 - x36;
@@ -12678,374 +12616,372 @@ pub fn upright_linear(
     let upright_22 = 1.0 / upright_10;
     let x66 = upright_5 + upright_4 * upright_20;
     let x67 = upright_7 + upright_6 * upright_20;
-    let x68 = upright_8 + upright_7 * upright_20 + upright_20 * x67;
-    let upright_23 = x68;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x67;
     let i0 = 1.0 / upright_23;
     let upright_24 = rr * upright_21;
     let upright_25 = -rr;
-    let x69 = i0;
-    let upright_26 = x69;
+    let x68 = i0;
+    let upright_26 = x68;
     let upright_27 = x38;
-    let upright_28 = -(x17 - x0 * x23 - x34 * pr5 - x37 * pr4);
-    let upright_29 = x1 * x23 + x24 + x57 * pr5 + x58 * pr4;
+    let upright_28 = -(x17 - x0 * x24 - x34 * pr5 - x37 * pr4);
+    let upright_29 = x1 * x24 + x25 + x57 * pr5 + x58 * pr4;
     let upright_30 = x55;
     let upright_31 = -upright_30;
     let upright_32 = upright_19 * upright_31;
-    let x70 = upright_27 + upright_4 * upright_32;
-    let x71 = upright_28 + upright_6 * upright_32;
+    let x69 = upright_27 + upright_4 * upright_32;
+    let x70 = upright_28 + upright_6 * upright_32;
     let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x71);
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x70);
     let upright_34 = -x40;
-    let upright_35 = x19 + x26 + x47 + x48 + x31 * pr8 + x61 * pr3;
-    let upright_36 = x18 - x27 - x50 + x53 - x62 * pr3 - x32 * pr8;
+    let upright_35 = x19 + x27 + x47 + x48 + x31 * pr8 + x61 * pr3;
+    let upright_36 = x18 - x28 - x50 + x53 - x62 * pr3 - x32 * pr8;
     let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
     let pr9 = mj * x41;
     let upright_38 = -pr9;
     let upright_39 = x47 + x48 + x61 * pr9;
     let upright_40 = -(x50 - x53 + x62 * pr9);
     let upright_41 = upright_26 * (upright_40 + upright_20 * upright_39);
-    let pr1 = l7 * x20;
+    let pr1 = l7 * x21;
     let upright_42 = -(mj * pr1);
     let upright_43 = x50 + x51 + pr1 * pr11;
     let upright_44 = x48 - x54 - pr1 * pr21;
     let upright_45 = upright_26 * (upright_44 + upright_20 * upright_43);
     let upright_46 = u6 * upright_24;
     let upright_47 = -(g
-        * (x30 + x42 + x43 + mh * (x1 * (l5 * x4 + x3 * x59) + x0 * (l5 * x3 - x4 * x59))
+        * (x20 + x42 + x43 + mh * (x1 * (l5 * x4 + x3 * x59) + x0 * (l5 * x3 - x4 * x59))
             + mj * (x1 * (l7 * x4 + x3 * x60) + x0 * (l7 * x3 - x4 * x60))));
     let upright_48 = u6 * upright_25;
-    let upright_49 = ij33 + l7.powi(2i32) * mj * x20.powi(2i32);
-    let x72 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
-    let upright_50 = x72;
+    let upright_49 = ij33 + l7.powi(2i32) * mj * x21.powi(2i32);
+    let upright_50 = id22 + upright_1 * upright_25.powi(2i32)
+        + if22 * upright_24.powi(2i32);
     let upright_52 = ie33 + if11 + me * x13.powi(2i32) + d3.powi(2i32) * mf;
-    let x73 = upright_28 * upright_32;
-    let x74 = upright_32 * x71;
-    let upright_53 = upright_52 + x73 + x74 - upright_23 * upright_33.powi(2i32);
-    let i1 = 1.0 / upright_53;
-    let x75 = i1;
-    let upright_54 = x75;
+    let upright_53 = upright_52 + upright_28 * upright_32 + upright_32 * x70;
+    let upright_54 = upright_53 - upright_23 * upright_33.powi(2i32);
+    let i1 = 1.0 / upright_54;
+    let x71 = i1;
+    let upright_55 = x71;
     let pr12 = upright_23 * upright_33;
-    let upright_55 = upright_54 * (upright_32 * upright_43 - upright_45 * pr12);
-    let upright_56 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x39.powi(2i32);
-    let upright_57 = upright_54 * (upright_32 * upright_35 - upright_37 * pr12);
-    let upright_58 = upright_56 - upright_23 * upright_37.powi(2i32)
-        - upright_53 * upright_57.powi(2i32);
-    let i2 = 1.0 / upright_58;
-    let upright_59 = ij31 + pr1 * pr3;
-    let x76 = i2;
-    let upright_60 = x76;
+    let upright_56 = upright_55 * (upright_32 * upright_43 - upright_45 * pr12);
+    let upright_57 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x39.powi(2i32);
+    let upright_58 = upright_55 * (upright_32 * upright_35 - upright_37 * pr12);
+    let upright_59 = upright_57 - upright_23 * upright_37.powi(2i32)
+        - upright_54 * upright_58.powi(2i32);
+    let i2 = 1.0 / upright_59;
+    let upright_60 = ij31 + pr1 * pr3;
+    let x72 = i2;
+    let upright_61 = x72;
     let pr23 = upright_23 * upright_37;
-    let pr25 = upright_53 * upright_55;
-    let upright_61 = upright_60 * (upright_59 - upright_45 * pr23 - upright_57 * pr25);
-    let upright_62 = ij11 + mj * x41.powi(2i32);
-    let upright_63 = upright_54 * (upright_32 * upright_39 - upright_41 * pr12);
-    let upright_64 = ij11 + x41 * pr3;
-    let upright_65 = upright_60
-        * (upright_64 - upright_41 * pr23 - upright_53 * upright_57 * upright_63);
-    let upright_66 = upright_62 - upright_23 * upright_41.powi(2i32)
-        - upright_53 * upright_63.powi(2i32) - upright_58 * upright_65.powi(2i32);
-    let i3 = 1.0 / upright_66;
-    let upright_67 = ij31 + pr1 * pr9;
-    let x77 = i3;
-    let upright_68 = x77;
-    let upright_69 = upright_68
-        * (upright_67 - upright_23 * upright_41 * upright_45 - upright_63 * pr25
-            - upright_58 * upright_61 * upright_65);
-    let upright_70 = upright_49 - upright_23 * upright_45.powi(2i32)
-        - upright_53 * upright_55.powi(2i32) - upright_58 * upright_61.powi(2i32)
-        - upright_66 * upright_69.powi(2i32);
-    let i4 = 1.0 / upright_70;
-    let upright_74 = -(rf - rr - d1 * x1 + x2 - x14);
-    let upright_82 = -(upright_22 * upright_74);
-    let upright_84 = x55;
-    let upright_89 = -(upright_22 * upright_84);
-    let upright_90 = g * x64;
-    let upright_91 = upright_90 + upright_47 * upright_82;
+    let pr25 = upright_54 * upright_56;
+    let upright_62 = upright_61 * (upright_60 - upright_45 * pr23 - upright_58 * pr25);
+    let upright_63 = ij11 + mj * x41.powi(2i32);
+    let upright_64 = upright_55 * (upright_32 * upright_39 - upright_41 * pr12);
+    let upright_65 = ij11 + x41 * pr3;
+    let upright_66 = upright_61
+        * (upright_65 - upright_41 * pr23 - upright_54 * upright_58 * upright_64);
+    let upright_67 = upright_63 - upright_23 * upright_41.powi(2i32)
+        - upright_54 * upright_64.powi(2i32) - upright_59 * upright_66.powi(2i32);
+    let i3 = 1.0 / upright_67;
+    let upright_68 = ij31 + pr1 * pr9;
+    let x73 = i3;
+    let upright_69 = x73;
+    let upright_70 = upright_69
+        * (upright_68 - upright_23 * upright_41 * upright_45 - upright_64 * pr25
+            - upright_59 * upright_62 * upright_66);
+    let upright_71 = upright_49 - upright_23 * upright_45.powi(2i32)
+        - upright_54 * upright_56.powi(2i32) - upright_59 * upright_62.powi(2i32)
+        - upright_67 * upright_70.powi(2i32);
+    let i4 = 1.0 / upright_71;
+    let upright_75 = -(rf - rr - d1 * x1 + x2 - x14);
+    let upright_83 = -(upright_22 * upright_75);
+    let upright_85 = x55;
+    let upright_90 = -(upright_22 * upright_85);
+    let upright_91 = g * x64;
+    let upright_92 = upright_91 + upright_47 * upright_83;
     let pr26 = pr0 * pr1;
-    let upright_96 = -pr26;
-    let upright_97 = g * pr5 + g * pr4;
-    let upright_98 = upright_97 + upright_47 * upright_89 - upright_33 * upright_91;
-    let upright_99 = x63;
-    let upright_100 = upright_99 - upright_37 * upright_91 - upright_57 * upright_98;
-    let upright_101 = -(x41 * pr0);
-    let upright_102 = upright_101 - upright_41 * upright_91 - upright_63 * upright_98
-        - upright_65 * upright_100;
-    let upright_103 = upright_96 - upright_45 * upright_91 - upright_55 * upright_98
-        - upright_61 * upright_100 - upright_69 * upright_102;
-    let upright_104 = upright_103 * i4;
-    let upright_105 = upright_102 * i3 - upright_69 * upright_104;
-    let upright_106 = upright_100 * i2 - upright_61 * upright_104
-        - upright_65 * upright_105;
-    let upright_107 = upright_98 * i1 - upright_55 * upright_104
-        - upright_63 * upright_105 - upright_57 * upright_106;
-    let upright_108 = upright_91 * i0 - upright_45 * upright_104
-        - upright_41 * upright_105 - upright_37 * upright_106 - upright_33 * upright_107;
-    let upright_114 = x55;
+    let upright_97 = -pr26;
+    let upright_98 = g * pr4 + g * pr5;
+    let upright_99 = upright_98 + upright_47 * upright_90 - upright_33 * upright_92;
+    let upright_100 = x63;
+    let upright_101 = upright_100 - upright_37 * upright_92 - upright_58 * upright_99;
+    let upright_102 = -(x41 * pr0);
+    let upright_103 = upright_102 - upright_41 * upright_92 - upright_64 * upright_99
+        - upright_66 * upright_101;
+    let upright_104 = upright_97 - upright_45 * upright_92 - upright_56 * upright_99
+        - upright_62 * upright_101 - upright_70 * upright_103;
+    let upright_105 = upright_104 * i4;
+    let upright_106 = upright_103 * i3 - upright_70 * upright_105;
+    let upright_107 = upright_101 * i2 - upright_62 * upright_105
+        - upright_66 * upright_106;
+    let upright_108 = upright_99 * i1 - upright_56 * upright_105
+        - upright_64 * upright_106 - upright_58 * upright_107;
+    let upright_109 = upright_92 * i0 - upright_45 * upright_105
+        - upright_41 * upright_106 - upright_37 * upright_107 - upright_33 * upright_108;
+    let upright_115 = x55;
     let pr13 = rf * x0;
-    let upright_118 = pr13;
-    let upright_119 = upright_17 * upright_118;
-    let upright_122 = -(upright_22 * upright_114);
-    let upright_123 = -(rr * upright_119);
-    let upright_124 = upright_19 * upright_123;
-    let upright_128 = x14 - rf * x1.powi(2i32);
-    let upright_134 = -(upright_22 * upright_128);
-    let upright_135 = u6 * upright_124;
+    let upright_119 = pr13;
+    let upright_120 = upright_17 * upright_119;
+    let upright_123 = -(upright_22 * upright_115);
+    let upright_124 = -(rr * upright_120);
+    let upright_125 = upright_19 * upright_124;
+    let upright_129 = x14 - rf * x1.powi(2i32);
+    let upright_135 = -(upright_22 * upright_129);
+    let upright_136 = u6 * upright_125;
     let pr2 = if22 * upright_46;
     let pr6 = x1 * pr2;
-    let x78 = pr6;
+    let x74 = pr6;
     let pr7 = u6 * id22;
-    let x79 = x1 * pr7 + x78;
-    let x80 = x0 * x79;
-    let x81 = x0 * pr2;
+    let x75 = x1 * pr7 + x74;
+    let x76 = x0 * x75;
+    let x77 = x0 * pr2;
     let pr18 = x0 * pr7;
-    let x82 = x80 - x1 * pr18 - x0 * pr6;
-    let upright_136 = upright_135 * x82;
-    let x83 = pr18 + x81;
-    let x84 = x0 * x83;
-    let x85 = x1 * x79 + x84;
-    let upright_137 = g * x38 + upright_135 * x85;
-    let x86 = -(upright_48 * upright_135);
-    let upright_138 = x86;
-    let upright_139 = -upright_138;
-    let upright_140 = x86;
-    let upright_141 = -upright_140;
-    let upright_142 = -(upright_139 - upright_141);
-    let upright_143 = upright_19 * upright_142;
-    let upright_144 = upright_20 * upright_136 + upright_137 + upright_47 * upright_122
-        - x67 * upright_143 - x66 * upright_139;
+    let x78 = x76 - x1 * pr18 - x0 * pr6;
+    let upright_137 = upright_136 * x78;
+    let x79 = pr18 + x77;
+    let x80 = x0 * x79;
+    let x81 = x1 * x75 + x80;
+    let upright_138 = g * x38 + upright_136 * x81;
+    let x82 = -(upright_48 * upright_136);
+    let upright_139 = x82;
+    let upright_140 = -upright_139;
+    let upright_141 = x82;
+    let upright_142 = -upright_141;
+    let upright_143 = -(upright_140 - upright_142);
+    let upright_144 = upright_19 * upright_143;
+    let upright_145 = upright_20 * upright_137 + upright_138 + upright_47 * upright_123
+        - x67 * upright_144 - x66 * upright_140;
     let pr17 = g * x1;
-    let upright_149 = pr5 * pr17 + pr4 * pr17 + upright_135 * pr6;
-    let upright_150 = upright_32 * upright_136 + upright_149 + upright_47 * upright_134
-        - x71 * upright_143 - x70 * upright_139 - upright_33 * upright_144;
-    let upright_151 = -(upright_35 * upright_143 + upright_34 * upright_139
-        + upright_37 * upright_144 + upright_57 * upright_150);
-    let upright_152 = -(upright_39 * upright_143 + upright_38 * upright_139
-        + upright_41 * upright_144 + upright_63 * upright_150
-        + upright_65 * upright_151);
-    let upright_153 = -(upright_43 * upright_143 + upright_42 * upright_139
-        + upright_45 * upright_144 + upright_55 * upright_150 + upright_61 * upright_151
-        + upright_69 * upright_152);
-    let upright_154 = upright_153 * i4;
-    let upright_155 = upright_152 * i3 - upright_69 * upright_154;
-    let upright_156 = upright_151 * i2 - upright_61 * upright_154
-        - upright_65 * upright_155;
-    let upright_157 = upright_150 * i1 - upright_55 * upright_154
-        - upright_63 * upright_155 - upright_57 * upright_156;
-    let upright_158 = upright_144 * i0 - upright_45 * upright_154
-        - upright_41 * upright_155 - upright_37 * upright_156 - upright_33 * upright_157;
-    let upright_169 = x63;
-    let x87 = -(pr1 * pr10);
-    let upright_174 = x87;
-    let upright_175 = -(upright_33 * upright_169);
-    let upright_176 = -(d5_flexible_rider.powi(2i32) * k9 * stiffness_factor
+    let upright_150 = pr5 * pr17 + pr4 * pr17 + upright_136 * pr6;
+    let upright_151 = upright_32 * upright_137 + upright_150 + upright_47 * upright_135
+        - x70 * upright_144 - x69 * upright_140 - upright_33 * upright_145;
+    let upright_152 = -(upright_35 * upright_144 + upright_34 * upright_140
+        + upright_37 * upright_145 + upright_58 * upright_151);
+    let upright_153 = -(upright_39 * upright_144 + upright_38 * upright_140
+        + upright_41 * upright_145 + upright_64 * upright_151
+        + upright_66 * upright_152);
+    let upright_154 = -(upright_43 * upright_144 + upright_42 * upright_140
+        + upright_45 * upright_145 + upright_56 * upright_151 + upright_62 * upright_152
+        + upright_70 * upright_153);
+    let upright_155 = upright_154 * i4;
+    let upright_156 = upright_153 * i3 - upright_70 * upright_155;
+    let upright_157 = upright_152 * i2 - upright_62 * upright_155
+        - upright_66 * upright_156;
+    let upright_158 = upright_151 * i1 - upright_56 * upright_155
+        - upright_64 * upright_156 - upright_58 * upright_157;
+    let upright_159 = upright_145 * i0 - upright_45 * upright_155
+        - upright_41 * upright_156 - upright_37 * upright_157 - upright_33 * upright_158;
+    let upright_170 = x63;
+    let x83 = -(pr1 * pr10);
+    let upright_175 = x83;
+    let upright_176 = -(upright_33 * upright_170);
+    let upright_177 = -(d5_flexible_rider.powi(2i32) * k9 * stiffness_factor
         + g * (x5 * pr8 + x5 * pr3));
-    let upright_177 = upright_176 - upright_37 * upright_169 - upright_57 * upright_175;
-    let upright_178 = -((x29 + x5 * pr22) * pr0);
-    let upright_179 = upright_178 - upright_41 * upright_169 - upright_63 * upright_175
-        - upright_65 * upright_177;
-    let upright_180 = upright_174 - upright_45 * upright_169 - upright_55 * upright_175
-        - upright_61 * upright_177 - upright_69 * upright_179;
-    let upright_181 = upright_180 * i4;
-    let upright_182 = upright_179 * i3 - upright_69 * upright_181;
-    let upright_183 = upright_177 * i2 - upright_61 * upright_181
-        - upright_65 * upright_182;
-    let upright_184 = upright_175 * i1 - upright_55 * upright_181
-        - upright_63 * upright_182 - upright_57 * upright_183;
-    let upright_185 = upright_169 * i0 - upright_45 * upright_181
-        - upright_41 * upright_182 - upright_37 * upright_183 - upright_33 * upright_184;
-    let upright_196 = -(l8 * pr0);
-    let upright_201 = x87;
-    let upright_202 = -(upright_33 * upright_196);
+    let upright_178 = upright_177 - upright_37 * upright_170 - upright_58 * upright_176;
+    let upright_179 = -((x30 + x5 * pr22) * pr0);
+    let upright_180 = upright_179 - upright_41 * upright_170 - upright_64 * upright_176
+        - upright_66 * upright_178;
+    let upright_181 = upright_175 - upright_45 * upright_170 - upright_56 * upright_176
+        - upright_62 * upright_178 - upright_70 * upright_180;
+    let upright_182 = upright_181 * i4;
+    let upright_183 = upright_180 * i3 - upright_70 * upright_182;
+    let upright_184 = upright_178 * i2 - upright_62 * upright_182
+        - upright_66 * upright_183;
+    let upright_185 = upright_176 * i1 - upright_56 * upright_182
+        - upright_64 * upright_183 - upright_58 * upright_184;
+    let upright_186 = upright_170 * i0 - upright_45 * upright_182
+        - upright_41 * upright_183 - upright_37 * upright_184 - upright_33 * upright_185;
+    let upright_197 = -(l8 * pr0);
+    let upright_202 = x83;
+    let upright_203 = -(upright_33 * upright_197);
     let pr19 = l8 * pr10;
-    let upright_203 = -pr19;
-    let upright_204 = upright_203 - upright_37 * upright_196 - upright_57 * upright_202;
-    let upright_205 = -(k10 * stiffness_factor + pr19);
-    let upright_206 = upright_205 - upright_41 * upright_196 - upright_63 * upright_202
-        - upright_65 * upright_204;
-    let upright_207 = upright_201 - upright_45 * upright_196 - upright_55 * upright_202
-        - upright_61 * upright_204 - upright_69 * upright_206;
-    let upright_208 = upright_207 * i4;
-    let upright_209 = upright_206 * i3 - upright_69 * upright_208;
-    let upright_210 = upright_204 * i2 - upright_61 * upright_208
-        - upright_65 * upright_209;
-    let upright_211 = upright_202 * i1 - upright_55 * upright_208
-        - upright_63 * upright_209 - upright_57 * upright_210;
-    let upright_212 = upright_196 * i0 - upright_45 * upright_208
-        - upright_41 * upright_209 - upright_37 * upright_210 - upright_33 * upright_211;
-    let upright_223 = l7 * pr0;
-    let upright_228 = -(k11 * stiffness_factor - x6 * pr26);
-    let upright_229 = -(upright_33 * upright_223);
-    let upright_230 = x56;
-    let upright_231 = upright_230 - upright_37 * upright_223 - upright_57 * upright_229;
-    let upright_232 = x56;
-    let upright_233 = upright_232 - upright_41 * upright_223 - upright_63 * upright_229
-        - upright_65 * upright_231;
-    let upright_234 = upright_228 - upright_45 * upright_223 - upright_55 * upright_229
-        - upright_61 * upright_231 - upright_69 * upright_233;
-    let upright_235 = upright_234 * i4;
-    let upright_236 = upright_233 * i3 - upright_69 * upright_235;
-    let upright_237 = upright_231 * i2 - upright_61 * upright_235
-        - upright_65 * upright_236;
-    let upright_238 = upright_229 * i1 - upright_55 * upright_235
-        - upright_63 * upright_236 - upright_57 * upright_237;
-    let upright_239 = upright_223 * i0 - upright_45 * upright_235
-        - upright_41 * upright_236 - upright_37 * upright_237 - upright_33 * upright_238;
-    let upright_240 = -(x84 - upright_20 * x82 + x1.powi(2i32) * pr7
+    let upright_204 = -pr19;
+    let upright_205 = upright_204 - upright_37 * upright_197 - upright_58 * upright_203;
+    let upright_206 = -(k10 * stiffness_factor + pr19);
+    let upright_207 = upright_206 - upright_41 * upright_197 - upright_64 * upright_203
+        - upright_66 * upright_205;
+    let upright_208 = upright_202 - upright_45 * upright_197 - upright_56 * upright_203
+        - upright_62 * upright_205 - upright_70 * upright_207;
+    let upright_209 = upright_208 * i4;
+    let upright_210 = upright_207 * i3 - upright_70 * upright_209;
+    let upright_211 = upright_205 * i2 - upright_62 * upright_209
+        - upright_66 * upright_210;
+    let upright_212 = upright_203 * i1 - upright_56 * upright_209
+        - upright_64 * upright_210 - upright_58 * upright_211;
+    let upright_213 = upright_197 * i0 - upright_45 * upright_209
+        - upright_41 * upright_210 - upright_37 * upright_211 - upright_33 * upright_212;
+    let upright_224 = l7 * pr0;
+    let upright_229 = -(k11 * stiffness_factor - x6 * pr26);
+    let upright_230 = -(upright_33 * upright_224);
+    let upright_231 = x56;
+    let upright_232 = upright_231 - upright_37 * upright_224 - upright_58 * upright_230;
+    let upright_233 = x56;
+    let upright_234 = upright_233 - upright_41 * upright_224 - upright_64 * upright_230
+        - upright_66 * upright_232;
+    let upright_235 = upright_229 - upright_45 * upright_224 - upright_56 * upright_230
+        - upright_62 * upright_232 - upright_70 * upright_234;
+    let upright_236 = upright_235 * i4;
+    let upright_237 = upright_234 * i3 - upright_70 * upright_236;
+    let upright_238 = upright_232 * i2 - upright_62 * upright_236
+        - upright_66 * upright_237;
+    let upright_239 = upright_230 * i1 - upright_56 * upright_236
+        - upright_64 * upright_237 - upright_58 * upright_238;
+    let upright_240 = upright_224 * i0 - upright_45 * upright_236
+        - upright_41 * upright_237 - upright_37 * upright_238 - upright_33 * upright_239;
+    let upright_241 = -(x80 - upright_20 * x78 + x1.powi(2i32) * pr7
         + x1.powi(2i32) * pr2);
-    let upright_241 = x80 + upright_20 * x85 - x1 * x83;
-    let x88 = -(upright_20 * upright_48);
-    let upright_242 = x88;
-    let upright_243 = -upright_242;
-    let upright_244 = x88;
-    let upright_245 = -upright_244;
-    let upright_246 = -(upright_243 - upright_245);
-    let upright_247 = upright_19 * upright_246;
-    let upright_248 = upright_20 * upright_240 + upright_241 - x67 * upright_247
-        - x66 * upright_243;
-    let upright_249 = -(x81 - upright_20 * pr6);
-    let upright_250 = upright_32 * upright_240 + upright_249 - x71 * upright_247
-        - x70 * upright_243 - upright_33 * upright_248;
-    let upright_251 = -(upright_35 * upright_247 + upright_34 * upright_243
-        + upright_37 * upright_248 + upright_57 * upright_250);
-    let upright_252 = -(upright_39 * upright_247 + upright_38 * upright_243
-        + upright_41 * upright_248 + upright_63 * upright_250
-        + upright_65 * upright_251);
-    let upright_253 = -(upright_43 * upright_247 + upright_42 * upright_243
-        + upright_45 * upright_248 + upright_55 * upright_250 + upright_61 * upright_251
-        + upright_69 * upright_252);
-    let upright_254 = upright_253 * i4;
-    let upright_255 = upright_252 * i3 - upright_69 * upright_254;
-    let upright_256 = upright_251 * i2 - upright_61 * upright_254
-        - upright_65 * upright_255;
-    let upright_257 = upright_250 * i1 - upright_55 * upright_254
-        - upright_63 * upright_255 - upright_57 * upright_256;
-    let upright_258 = upright_248 * i0 - upright_45 * upright_254
-        - upright_41 * upright_255 - upright_37 * upright_256 - upright_33 * upright_257;
-    let upright_259 = -(x78 - upright_32 * x82);
-    let upright_260 = x81 + upright_32 * x85;
+    let upright_242 = x76 + upright_20 * x81 - x1 * x79;
+    let x84 = -(upright_20 * upright_48);
+    let upright_243 = x84;
+    let upright_244 = -upright_243;
+    let upright_245 = x84;
+    let upright_246 = -upright_245;
+    let upright_247 = -(upright_244 - upright_246);
+    let upright_248 = upright_19 * upright_247;
+    let upright_249 = upright_20 * upright_241 + upright_242 - x67 * upright_248
+        - x66 * upright_244;
+    let upright_250 = -(x77 - upright_20 * pr6);
+    let upright_251 = upright_32 * upright_241 + upright_250 - x70 * upright_248
+        - x69 * upright_244 - upright_33 * upright_249;
+    let upright_252 = -(upright_35 * upright_248 + upright_34 * upright_244
+        + upright_37 * upright_249 + upright_58 * upright_251);
+    let upright_253 = -(upright_39 * upright_248 + upright_38 * upright_244
+        + upright_41 * upright_249 + upright_64 * upright_251
+        + upright_66 * upright_252);
+    let upright_254 = -(upright_43 * upright_248 + upright_42 * upright_244
+        + upright_45 * upright_249 + upright_56 * upright_251 + upright_62 * upright_252
+        + upright_70 * upright_253);
+    let upright_255 = upright_254 * i4;
+    let upright_256 = upright_253 * i3 - upright_70 * upright_255;
+    let upright_257 = upright_252 * i2 - upright_62 * upright_255
+        - upright_66 * upright_256;
+    let upright_258 = upright_251 * i1 - upright_56 * upright_255
+        - upright_64 * upright_256 - upright_58 * upright_257;
+    let upright_259 = upright_249 * i0 - upright_45 * upright_255
+        - upright_41 * upright_256 - upright_37 * upright_257 - upright_33 * upright_258;
+    let upright_260 = -(x74 - upright_32 * x78);
+    let upright_261 = x77 + upright_32 * x81;
     let pr24 = upright_32 * upright_48;
-    let upright_261 = -pr24;
-    let upright_262 = -upright_261;
-    let upright_263 = -(pr24 - upright_46 * pr13);
-    let upright_264 = -upright_263;
-    let upright_265 = -(upright_262 - upright_264);
-    let upright_266 = upright_19 * upright_265;
-    let upright_267 = upright_20 * upright_259 + upright_260 - x67 * upright_266
-        - x66 * upright_262;
-    let upright_268 = upright_32 * pr6;
-    let upright_269 = upright_32 * upright_259 + upright_268 - x71 * upright_266
-        - x70 * upright_262 - upright_33 * upright_267;
-    let upright_270 = -(upright_35 * upright_266 + upright_34 * upright_262
-        + upright_37 * upright_267 + upright_57 * upright_269);
-    let upright_271 = -(upright_39 * upright_266 + upright_38 * upright_262
-        + upright_41 * upright_267 + upright_63 * upright_269
-        + upright_65 * upright_270);
-    let upright_272 = -(upright_43 * upright_266 + upright_42 * upright_262
-        + upright_45 * upright_267 + upright_55 * upright_269 + upright_61 * upright_270
-        + upright_69 * upright_271);
-    let upright_273 = upright_272 * i4;
-    let upright_274 = upright_271 * i3 - upright_69 * upright_273;
-    let upright_275 = upright_270 * i2 - upright_61 * upright_273
-        - upright_65 * upright_274;
-    let upright_276 = upright_269 * i1 - upright_55 * upright_273
-        - upright_63 * upright_274 - upright_57 * upright_275;
-    let upright_277 = upright_267 * i0 - upright_45 * upright_273
-        - upright_41 * upright_274 - upright_37 * upright_275 - upright_33 * upright_276;
-    let upright_278 = -(d5_flexible_rider.powi(2i32) * c9 * damping_factor);
-    let upright_279 = -(upright_65 * upright_278);
-    let upright_280 = -(upright_61 * upright_278 + upright_69 * upright_279);
-    let upright_281 = upright_280 * i4;
-    let upright_282 = upright_279 * i3 - upright_69 * upright_281;
-    let upright_283 = upright_278 * i2 - upright_61 * upright_281
-        - upright_65 * upright_282;
-    let upright_284 = -(upright_55 * upright_281 + upright_63 * upright_282
-        + upright_57 * upright_283);
-    let upright_285 = -(upright_45 * upright_281 + upright_41 * upright_282
-        + upright_37 * upright_283 + upright_33 * upright_284);
-    let upright_286 = -(c10 * damping_factor);
-    let upright_287 = -(upright_69 * upright_286);
-    let upright_288 = upright_287 * i4;
-    let upright_289 = upright_286 * i3 - upright_69 * upright_288;
-    let upright_290 = -(upright_61 * upright_288 + upright_65 * upright_289);
-    let upright_291 = -(upright_55 * upright_288 + upright_63 * upright_289
-        + upright_57 * upright_290);
-    let upright_292 = -(upright_45 * upright_288 + upright_41 * upright_289
-        + upright_37 * upright_290 + upright_33 * upright_291);
-    let upright_293 = -(c11 * damping_factor);
-    let upright_294 = upright_293 * i4;
-    let upright_295 = -(upright_69 * upright_294);
-    let upright_296 = -(upright_61 * upright_294 + upright_65 * upright_295);
-    let upright_297 = -(upright_55 * upright_294 + upright_63 * upright_295
-        + upright_57 * upright_296);
-    let upright_298 = -(upright_45 * upright_294 + upright_41 * upright_295
-        + upright_37 * upright_296 + upright_33 * upright_297);
-    let upright_299 = -upright_33;
-    let upright_300 = -(upright_37 + upright_57 * upright_299);
-    let upright_301 = -(upright_41 + upright_63 * upright_299
-        + upright_65 * upright_300);
-    let upright_302 = -(upright_45 + upright_55 * upright_299 + upright_61 * upright_300
-        + upright_69 * upright_301);
-    let upright_303 = upright_302 * i4;
-    let upright_304 = upright_301 * i3 - upright_69 * upright_303;
-    let upright_305 = upright_300 * i2 - upright_61 * upright_303
-        - upright_65 * upright_304;
-    let upright_306 = upright_299 * i1 - upright_55 * upright_303
-        - upright_63 * upright_304 - upright_57 * upright_305;
-    let upright_307 = x69 - upright_45 * upright_303 - upright_41 * upright_304
-        - upright_37 * upright_305 - upright_33 * upright_306;
-    let upright_308 = -upright_57;
-    let upright_309 = -(upright_63 + upright_65 * upright_308);
-    let upright_310 = -(upright_55 + upright_61 * upright_308
-        + upright_69 * upright_309);
-    let upright_311 = upright_310 * i4;
-    let upright_312 = upright_309 * i3 - upright_69 * upright_311;
-    let upright_313 = upright_308 * i2 - upright_61 * upright_311
-        - upright_65 * upright_312;
-    let upright_314 = x75 - upright_55 * upright_311 - upright_63 * upright_312
-        - upright_57 * upright_313;
-    let upright_315 = -(upright_45 * upright_311 + upright_41 * upright_312
-        + upright_37 * upright_313 + upright_33 * upright_314);
-    let upright_316 = x0 * d4_lateral + x1 * d5_lateral;
-    let upright_317 = rr - x0 * d5_lateral + x1 * d4_lateral;
-    let upright_318 = upright_20 * upright_316 + upright_317;
-    let upright_319 = upright_32 * upright_316 - upright_33 * upright_318;
-    let upright_320 = -(upright_37 * upright_318 + upright_57 * upright_319);
-    let upright_321 = -(upright_41 * upright_318 + upright_63 * upright_319
-        + upright_65 * upright_320);
-    let upright_322 = -(upright_45 * upright_318 + upright_55 * upright_319
-        + upright_61 * upright_320 + upright_69 * upright_321);
-    let upright_323 = upright_322 * i4;
-    let upright_324 = upright_321 * i3 - upright_69 * upright_323;
-    let upright_325 = upright_320 * i2 - upright_61 * upright_323
-        - upright_65 * upright_324;
-    let upright_326 = upright_319 * i1 - upright_55 * upright_323
-        - upright_63 * upright_324 - upright_57 * upright_325;
-    let upright_327 = upright_318 * i0 - upright_45 * upright_323
-        - upright_41 * upright_324 - upright_37 * upright_325 - upright_33 * upright_326;
-    let upright_328 = -upright_65;
-    let upright_329 = -(upright_61 + upright_69 * upright_328);
-    let upright_330 = upright_329 * i4;
-    let upright_331 = upright_328 * i3 - upright_69 * upright_330;
-    let upright_332 = x76 - upright_61 * upright_330 - upright_65 * upright_331;
-    let upright_333 = -(upright_55 * upright_330 + upright_63 * upright_331
-        + upright_57 * upright_332);
-    let upright_334 = -(upright_45 * upright_330 + upright_41 * upright_331
-        + upright_37 * upright_332 + upright_33 * upright_333);
-    let upright_335 = -upright_69;
-    let upright_336 = upright_335 * i4;
-    let upright_337 = x77 - upright_69 * upright_336;
-    let upright_338 = -(upright_61 * upright_336 + upright_65 * upright_337);
-    let upright_339 = -(upright_55 * upright_336 + upright_63 * upright_337
-        + upright_57 * upright_338);
-    let upright_340 = -(upright_45 * upright_336 + upright_41 * upright_337
-        + upright_37 * upright_338 + upright_33 * upright_339);
-    let upright_341 = i4;
-    let upright_342 = -(upright_69 * upright_341);
-    let upright_343 = -(upright_61 * upright_341 + upright_65 * upright_342);
-    let upright_344 = -(upright_55 * upright_341 + upright_63 * upright_342
-        + upright_57 * upright_343);
-    let upright_345 = -(upright_45 * upright_341 + upright_41 * upright_342
-        + upright_37 * upright_343 + upright_33 * upright_344);
+    let upright_262 = -pr24;
+    let upright_263 = -upright_262;
+    let upright_264 = -(pr24 - upright_46 * pr13);
+    let upright_265 = -upright_264;
+    let upright_266 = -(upright_263 - upright_265);
+    let upright_267 = upright_19 * upright_266;
+    let upright_268 = upright_20 * upright_260 + upright_261 - x67 * upright_267
+        - x66 * upright_263;
+    let upright_269 = upright_32 * pr6;
+    let upright_270 = upright_32 * upright_260 + upright_269 - x70 * upright_267
+        - x69 * upright_263 - upright_33 * upright_268;
+    let upright_271 = -(upright_35 * upright_267 + upright_34 * upright_263
+        + upright_37 * upright_268 + upright_58 * upright_270);
+    let upright_272 = -(upright_39 * upright_267 + upright_38 * upright_263
+        + upright_41 * upright_268 + upright_64 * upright_270
+        + upright_66 * upright_271);
+    let upright_273 = -(upright_43 * upright_267 + upright_42 * upright_263
+        + upright_45 * upright_268 + upright_56 * upright_270 + upright_62 * upright_271
+        + upright_70 * upright_272);
+    let upright_274 = upright_273 * i4;
+    let upright_275 = upright_272 * i3 - upright_70 * upright_274;
+    let upright_276 = upright_271 * i2 - upright_62 * upright_274
+        - upright_66 * upright_275;
+    let upright_277 = upright_270 * i1 - upright_56 * upright_274
+        - upright_64 * upright_275 - upright_58 * upright_276;
+    let upright_278 = upright_268 * i0 - upright_45 * upright_274
+        - upright_41 * upright_275 - upright_37 * upright_276 - upright_33 * upright_277;
+    let upright_279 = -(d5_flexible_rider.powi(2i32) * c9 * damping_factor);
+    let upright_280 = -(upright_66 * upright_279);
+    let upright_281 = -(upright_62 * upright_279 + upright_70 * upright_280);
+    let upright_282 = upright_281 * i4;
+    let upright_283 = upright_280 * i3 - upright_70 * upright_282;
+    let upright_284 = upright_279 * i2 - upright_62 * upright_282
+        - upright_66 * upright_283;
+    let upright_285 = -(upright_56 * upright_282 + upright_64 * upright_283
+        + upright_58 * upright_284);
+    let upright_286 = -(upright_45 * upright_282 + upright_41 * upright_283
+        + upright_37 * upright_284 + upright_33 * upright_285);
+    let upright_287 = -(c10 * damping_factor);
+    let upright_288 = -(upright_70 * upright_287);
+    let upright_289 = upright_288 * i4;
+    let upright_290 = upright_287 * i3 - upright_70 * upright_289;
+    let upright_291 = -(upright_62 * upright_289 + upright_66 * upright_290);
+    let upright_292 = -(upright_56 * upright_289 + upright_64 * upright_290
+        + upright_58 * upright_291);
+    let upright_293 = -(upright_45 * upright_289 + upright_41 * upright_290
+        + upright_37 * upright_291 + upright_33 * upright_292);
+    let upright_294 = -(c11 * damping_factor);
+    let upright_295 = upright_294 * i4;
+    let upright_296 = -(upright_70 * upright_295);
+    let upright_297 = -(upright_62 * upright_295 + upright_66 * upright_296);
+    let upright_298 = -(upright_56 * upright_295 + upright_64 * upright_296
+        + upright_58 * upright_297);
+    let upright_299 = -(upright_45 * upright_295 + upright_41 * upright_296
+        + upright_37 * upright_297 + upright_33 * upright_298);
+    let upright_300 = -upright_33;
+    let upright_301 = -(upright_37 + upright_58 * upright_300);
+    let upright_302 = -(upright_41 + upright_64 * upright_300
+        + upright_66 * upright_301);
+    let upright_303 = -(upright_45 + upright_56 * upright_300 + upright_62 * upright_301
+        + upright_70 * upright_302);
+    let upright_304 = upright_303 * i4;
+    let upright_305 = upright_302 * i3 - upright_70 * upright_304;
+    let upright_306 = upright_301 * i2 - upright_62 * upright_304
+        - upright_66 * upright_305;
+    let upright_307 = upright_300 * i1 - upright_56 * upright_304
+        - upright_64 * upright_305 - upright_58 * upright_306;
+    let upright_308 = x68 - upright_45 * upright_304 - upright_41 * upright_305
+        - upright_37 * upright_306 - upright_33 * upright_307;
+    let upright_309 = -upright_58;
+    let upright_310 = -(upright_64 + upright_66 * upright_309);
+    let upright_311 = -(upright_56 + upright_62 * upright_309
+        + upright_70 * upright_310);
+    let upright_312 = upright_311 * i4;
+    let upright_313 = upright_310 * i3 - upright_70 * upright_312;
+    let upright_314 = upright_309 * i2 - upright_62 * upright_312
+        - upright_66 * upright_313;
+    let upright_315 = x71 - upright_56 * upright_312 - upright_64 * upright_313
+        - upright_58 * upright_314;
+    let upright_316 = -(upright_45 * upright_312 + upright_41 * upright_313
+        + upright_37 * upright_314 + upright_33 * upright_315);
+    let upright_317 = x0 * d4_lateral + x1 * d5_lateral;
+    let upright_318 = rr - x0 * d5_lateral + x1 * d4_lateral;
+    let upright_319 = upright_20 * upright_317 + upright_318;
+    let upright_320 = upright_32 * upright_317 - upright_33 * upright_319;
+    let upright_321 = -(upright_37 * upright_319 + upright_58 * upright_320);
+    let upright_322 = -(upright_41 * upright_319 + upright_64 * upright_320
+        + upright_66 * upright_321);
+    let upright_323 = -(upright_45 * upright_319 + upright_56 * upright_320
+        + upright_62 * upright_321 + upright_70 * upright_322);
+    let upright_324 = upright_323 * i4;
+    let upright_325 = upright_322 * i3 - upright_70 * upright_324;
+    let upright_326 = upright_321 * i2 - upright_62 * upright_324
+        - upright_66 * upright_325;
+    let upright_327 = upright_320 * i1 - upright_56 * upright_324
+        - upright_64 * upright_325 - upright_58 * upright_326;
+    let upright_328 = upright_319 * i0 - upright_45 * upright_324
+        - upright_41 * upright_325 - upright_37 * upright_326 - upright_33 * upright_327;
+    let upright_329 = -upright_66;
+    let upright_330 = -(upright_62 + upright_70 * upright_329);
+    let upright_331 = upright_330 * i4;
+    let upright_332 = upright_329 * i3 - upright_70 * upright_331;
+    let upright_333 = x72 - upright_62 * upright_331 - upright_66 * upright_332;
+    let upright_334 = -(upright_56 * upright_331 + upright_64 * upright_332
+        + upright_58 * upright_333);
+    let upright_335 = -(upright_45 * upright_331 + upright_41 * upright_332
+        + upright_37 * upright_333 + upright_33 * upright_334);
+    let upright_336 = -upright_70;
+    let upright_337 = upright_336 * i4;
+    let upright_338 = x73 - upright_70 * upright_337;
+    let upright_339 = -(upright_62 * upright_337 + upright_66 * upright_338);
+    let upright_340 = -(upright_56 * upright_337 + upright_64 * upright_338
+        + upright_58 * upright_339);
+    let upright_341 = -(upright_45 * upright_337 + upright_41 * upright_338
+        + upright_37 * upright_339 + upright_33 * upright_340);
+    let upright_342 = i4;
+    let upright_343 = -(upright_70 * upright_342);
+    let upright_344 = -(upright_62 * upright_342 + upright_66 * upright_343);
+    let upright_345 = -(upright_56 * upright_342 + upright_64 * upright_343
+        + upright_58 * upright_344);
+    let upright_346 = -(upright_45 * upright_342 + upright_41 * upright_343
+        + upright_37 * upright_344 + upright_33 * upright_345);
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 0.0;
@@ -13096,56 +13032,56 @@ pub fn upright_linear(
     a_r[47usize] = 0.0;
     a_r[48usize] = 0.0;
     a_r[49usize] = 1.0;
-    a_r[50usize] = upright_108;
-    a_r[51usize] = upright_158;
-    a_r[52usize] = upright_185;
-    a_r[53usize] = upright_212;
-    a_r[54usize] = upright_239;
-    a_r[55usize] = upright_258;
-    a_r[56usize] = upright_277;
-    a_r[57usize] = upright_285;
-    a_r[58usize] = upright_292;
-    a_r[59usize] = upright_298;
-    a_r[60usize] = upright_107;
-    a_r[61usize] = upright_157;
-    a_r[62usize] = upright_184;
-    a_r[63usize] = upright_211;
-    a_r[64usize] = upright_238;
-    a_r[65usize] = upright_257;
-    a_r[66usize] = upright_276;
-    a_r[67usize] = upright_284;
-    a_r[68usize] = upright_291;
-    a_r[69usize] = upright_297;
-    a_r[70usize] = upright_106;
-    a_r[71usize] = upright_156;
-    a_r[72usize] = upright_183;
-    a_r[73usize] = upright_210;
-    a_r[74usize] = upright_237;
-    a_r[75usize] = upright_256;
-    a_r[76usize] = upright_275;
-    a_r[77usize] = upright_283;
-    a_r[78usize] = upright_290;
-    a_r[79usize] = upright_296;
-    a_r[80usize] = upright_105;
-    a_r[81usize] = upright_155;
-    a_r[82usize] = upright_182;
-    a_r[83usize] = upright_209;
-    a_r[84usize] = upright_236;
-    a_r[85usize] = upright_255;
-    a_r[86usize] = upright_274;
-    a_r[87usize] = upright_282;
-    a_r[88usize] = upright_289;
-    a_r[89usize] = upright_295;
-    a_r[90usize] = upright_104;
-    a_r[91usize] = upright_154;
-    a_r[92usize] = upright_181;
-    a_r[93usize] = upright_208;
-    a_r[94usize] = upright_235;
-    a_r[95usize] = upright_254;
-    a_r[96usize] = upright_273;
-    a_r[97usize] = upright_281;
-    a_r[98usize] = upright_288;
-    a_r[99usize] = upright_294;
+    a_r[50usize] = upright_109;
+    a_r[51usize] = upright_159;
+    a_r[52usize] = upright_186;
+    a_r[53usize] = upright_213;
+    a_r[54usize] = upright_240;
+    a_r[55usize] = upright_259;
+    a_r[56usize] = upright_278;
+    a_r[57usize] = upright_286;
+    a_r[58usize] = upright_293;
+    a_r[59usize] = upright_299;
+    a_r[60usize] = upright_108;
+    a_r[61usize] = upright_158;
+    a_r[62usize] = upright_185;
+    a_r[63usize] = upright_212;
+    a_r[64usize] = upright_239;
+    a_r[65usize] = upright_258;
+    a_r[66usize] = upright_277;
+    a_r[67usize] = upright_285;
+    a_r[68usize] = upright_292;
+    a_r[69usize] = upright_298;
+    a_r[70usize] = upright_107;
+    a_r[71usize] = upright_157;
+    a_r[72usize] = upright_184;
+    a_r[73usize] = upright_211;
+    a_r[74usize] = upright_238;
+    a_r[75usize] = upright_257;
+    a_r[76usize] = upright_276;
+    a_r[77usize] = upright_284;
+    a_r[78usize] = upright_291;
+    a_r[79usize] = upright_297;
+    a_r[80usize] = upright_106;
+    a_r[81usize] = upright_156;
+    a_r[82usize] = upright_183;
+    a_r[83usize] = upright_210;
+    a_r[84usize] = upright_237;
+    a_r[85usize] = upright_256;
+    a_r[86usize] = upright_275;
+    a_r[87usize] = upright_283;
+    a_r[88usize] = upright_290;
+    a_r[89usize] = upright_296;
+    a_r[90usize] = upright_105;
+    a_r[91usize] = upright_155;
+    a_r[92usize] = upright_182;
+    a_r[93usize] = upright_209;
+    a_r[94usize] = upright_236;
+    a_r[95usize] = upright_255;
+    a_r[96usize] = upright_274;
+    a_r[97usize] = upright_282;
+    a_r[98usize] = upright_289;
+    a_r[99usize] = upright_295;
     b_r[0usize] = 0.0;
     b_r[1usize] = 0.0;
     b_r[2usize] = 0.0;
@@ -13176,108 +13112,50 @@ pub fn upright_linear(
     b_r[27usize] = 0.0;
     b_r[28usize] = 0.0;
     b_r[29usize] = 0.0;
-    b_r[30usize] = upright_307;
-    b_r[31usize] = upright_315;
-    b_r[32usize] = upright_327;
-    b_r[33usize] = upright_334;
-    b_r[34usize] = upright_340;
-    b_r[35usize] = upright_345;
-    b_r[36usize] = upright_306;
-    b_r[37usize] = upright_314;
-    b_r[38usize] = upright_326;
-    b_r[39usize] = upright_333;
-    b_r[40usize] = upright_339;
-    b_r[41usize] = upright_344;
-    b_r[42usize] = upright_305;
-    b_r[43usize] = upright_313;
-    b_r[44usize] = upright_325;
-    b_r[45usize] = upright_332;
-    b_r[46usize] = upright_338;
-    b_r[47usize] = upright_343;
-    b_r[48usize] = upright_304;
-    b_r[49usize] = upright_312;
-    b_r[50usize] = upright_324;
-    b_r[51usize] = upright_331;
-    b_r[52usize] = upright_337;
-    b_r[53usize] = upright_342;
-    b_r[54usize] = upright_303;
-    b_r[55usize] = upright_311;
-    b_r[56usize] = upright_323;
-    b_r[57usize] = upright_330;
-    b_r[58usize] = upright_336;
-    b_r[59usize] = upright_341;
-    pivots[0usize] = upright_10;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_18;
-    pivots[5usize] = upright_23;
-    pivots[6usize] = upright_50;
-    pivots[7usize] = upright_53;
-    pivots[8usize] = upright_58;
-    pivots[9usize] = upright_66;
-    pivots[10usize] = upright_70;
-    pivots[11usize] = x68;
-    pivots[12usize] = x72;
-    pivots[13usize] = upright_52 + x73 + x74;
-    pivots[14usize] = upright_56;
-    pivots[15usize] = upright_62;
-    pivots[16usize] = upright_49;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_10;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = 1.0;
-    b[12usize] = 0.0;
-    b[13usize] = 0.0;
-    b[14usize] = 0.0;
-    b[15usize] = rr;
-    b[16usize] = rr;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 1.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = 1.0;
-    b[34usize] = 0.0;
-    b[35usize] = 0.0;
-    b[36usize] = 0.0;
-    b[37usize] = upright_13;
-    b[38usize] = 0.0;
-    b[39usize] = 0.0;
-    b[40usize] = rf;
-    b[41usize] = 0.0;
-    b[42usize] = 0.0;
-    b[43usize] = 0.0;
-    b[44usize] = 0.0;
-    b[45usize] = 1.0;
-    b[46usize] = upright_18;
-    b[47usize] = upright_15;
-    b[48usize] = 0.0;
-    b[49usize] = 0.0;
-    b[50usize] = upright_30;
-    b[51usize] = 0.0;
-    b[52usize] = 0.0;
-    b[53usize] = 0.0;
-    b[54usize] = 0.0;
+    b_r[30usize] = upright_308;
+    b_r[31usize] = upright_316;
+    b_r[32usize] = upright_328;
+    b_r[33usize] = upright_335;
+    b_r[34usize] = upright_341;
+    b_r[35usize] = upright_346;
+    b_r[36usize] = upright_307;
+    b_r[37usize] = upright_315;
+    b_r[38usize] = upright_327;
+    b_r[39usize] = upright_334;
+    b_r[40usize] = upright_340;
+    b_r[41usize] = upright_345;
+    b_r[42usize] = upright_306;
+    b_r[43usize] = upright_314;
+    b_r[44usize] = upright_326;
+    b_r[45usize] = upright_333;
+    b_r[46usize] = upright_339;
+    b_r[47usize] = upright_344;
+    b_r[48usize] = upright_305;
+    b_r[49usize] = upright_313;
+    b_r[50usize] = upright_325;
+    b_r[51usize] = upright_332;
+    b_r[52usize] = upright_338;
+    b_r[53usize] = upright_343;
+    b_r[54usize] = upright_304;
+    b_r[55usize] = upright_312;
+    b_r[56usize] = upright_324;
+    b_r[57usize] = upright_331;
+    b_r[58usize] = upright_337;
+    b_r[59usize] = upright_342;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_13]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_18,
+            [1.0, upright_15, upright_30],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_23, upright_50, upright_54, upright_59, upright_67, upright_71],
+            [upright_23, upright_50, upright_53, upright_57, upright_63, upright_49],
+        ),
+    ])
 }
 /// The `lateral+flexible_rider` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the de Lorenzo flexible rider: lower body leaning on a foot pivot with a lateral seat spring, upper body leaning and twisting at the hip (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -13479,21 +13357,14 @@ impl Model for LateralFlexibleRider {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 17usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -13561,21 +13432,14 @@ impl Model for LateralFlexibleRider {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 17usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

@@ -441,8 +441,8 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1317usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 2189usize),
-        ("upright_linear", 451usize),
+        ("state_accelerations", 2175usize),
+        ("upright_linear", 449usize),
     ],
     components: &["whipple", "lateral", "gyro"],
     roles: Roles {
@@ -966,82 +966,82 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x47 = mc + md + me + mf + mg;
     let x48 = x43 + x44;
     let x49 = if22 + ig22;
-    let x50 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x50 = x23 * pr5 - x23 * pr23;
+    let x51 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
     let pr24 = x6 * x23;
-    let x51 = d1 + pr24;
-    let x52 = x5 * x22 + x4 * x51;
-    let x53 = x12 + x3 * (rr + x13 - x14);
-    let x54 = x0 * x53 + x1 * x28;
+    let x52 = d1 + pr24;
+    let x53 = x5 * x22 + x4 * x52;
+    let x54 = x12 + x3 * (rr + x13 - x14);
+    let x55 = x0 * x54 + x1 * x28;
     let pr8 = rr * md;
-    let x55 = -(pr3 * pr8 + mc * (x1 * x15 + x19 * pr3) + me * (x0 * x50 + x1 * x52)
-        + mf * x54 + mg * x54);
-    let x56 = x5 * x51;
-    let x57 = rr - x24 + x56;
-    let pr18 = x2 * x57;
-    let x58 = x23 * pr0 - pr18;
-    let x59 = rr - x14 + x26;
+    let x56 = -(pr3 * pr8 + mc * (x1 * x15 + x19 * pr3) + me * (x0 * x51 + x1 * x53)
+        + mf * x55 + mg * x55);
+    let x57 = x5 * x52;
+    let x58 = rr - x24 + x57;
+    let pr18 = x2 * x58;
+    let x59 = x23 * pr0 - pr18;
+    let x60 = rr - x14 + x26;
     let pr12 = d3 * pr0;
-    let pr19 = x2 * x59;
-    let x60 = pr12 - pr19;
+    let pr19 = x2 * x60;
+    let x61 = pr12 - pr19;
     let pr13 = mc * x19;
-    let x61 = pr13 + pr8;
-    let x62 = mf + mg;
-    let pr25 = x60 * x62;
-    let pr15 = me * x58;
-    let pr20 = x2 * x61;
-    let x63 = x1 * pr25 + x1 * pr15 - x1 * pr20;
-    let x64 = x24 - x56;
-    let x65 = mc * (x0 * x18 - x15 * pr4) + mf * x29 + mg * x29
-        + me * (x0 * x64 - x52 * pr4);
-    let x66 = x23 * pr23 - x23 * pr5;
+    let x62 = pr13 + pr8;
+    let x63 = mf + mg;
+    let pr25 = x61 * x63;
+    let pr15 = me * x59;
+    let pr20 = x2 * x62;
+    let x64 = x1 * pr25 + x1 * pr15 - x1 * pr20;
+    let x65 = x24 - x57;
+    let x66 = mc * (x0 * x18 - x15 * pr4) + mf * x29 + mg * x29
+        + me * (x0 * x65 - x53 * pr4);
     let pr16 = x0 * pr1;
-    let pr2 = d3 * x62;
-    let x67 = -(me * (x23 * pr16 - x1 * x66) + (pr16 + x1 * x10) * pr2);
-    let x68 = x0 * x28 - x1 * x53;
-    let x69 = -(pr4 * pr8 - mc * (x0 * x15 - x19 * pr4) - me * (x0 * x52 - x1 * x50)
+    let pr2 = d3 * x63;
+    let x67 = -(me * (x23 * pr16 + x1 * x50) + (pr16 + x1 * x10) * pr2);
+    let x68 = x0 * x28 - x1 * x54;
+    let x69 = -(pr4 * pr8 - mc * (x0 * x15 - x19 * pr4) - me * (x0 * x53 - x1 * x51)
         - mf * x68 - mg * x68);
     let x70 = x0 * pr20 - x0 * pr15 - x0 * pr25;
     let x71 = mc * (x1 * x18 + x15 * pr3) + mf * x30 + mg * x30
-        + me * (x1 * x64 + x52 * pr3);
+        + me * (x1 * x65 + x53 * pr3);
     let pr17 = x1 * pr1;
-    let x72 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 + x0 * x66);
-    let x73 = x52.powi(2i32);
-    let x74 = x31 + x53.powi(2i32);
+    let x72 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 - x0 * x50);
+    let x73 = x53.powi(2i32);
+    let x74 = x31 + x54.powi(2i32);
     let x75 = x2 * (x33 - ic33 * x4);
     let x76 = x34 - ic11 * x5;
     let x77 = if11 + ig11;
     let x78 = x28 * pr19 - x28 * pr12;
     let x79 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x80 = ie22 * x11 + x43 + x44;
-    let pr6 = x23 * x52;
+    let pr6 = x23 * x53;
     let x81 = x2 * x15 * pr13 + x4 * (x2 * x76 + x6 * x79 + x77 * pr9 - x7 * x80)
-        + x5 * (x38 + x39 - x75) + me * (x52 * pr18 - pr0 * pr6) + mf * x78 + mg * x78;
-    let x82 = x3 * x28.powi(2i32) - x27 * x53;
+        + x5 * (x38 + x39 - x75) + me * (x53 * pr18 - pr0 * pr6) + mf * x78 + mg * x78;
+    let x82 = x3 * x28.powi(2i32) - x27 * x54;
     let x83 = x6 * x80 + x7 * x79 + x3 * (ic22 + id22)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x52.powi(2i32) - x50 * x64) + mf * x82 + mg * x82;
+        + me * (x3 * x53.powi(2i32) - x51 * x65) + mf * x82 + mg * x82;
     let x84 = ie33 + if11 + ig11;
     let pr21 = x4 * x23;
-    let x85 = x38 + x84 * pr7 + (x7 * (x4 * x53 - x28 * pr10) + x28 * pr5) * pr2
-        + me * (x7 * (x50 * pr21 - pr6 * pr10) + pr5 * pr6);
-    let x86 = d3.powi(2i32) * x7.powi(2i32) + x59.powi(2i32);
+    let x85 = x38 + x84 * pr7 + (x7 * (x4 * x54 - x28 * pr10) + x28 * pr5) * pr2
+        + me * (x7 * (x51 * pr21 - pr6 * pr10) + pr5 * pr6);
+    let x86 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
     let x87 = ie22 + if22 + ig22;
     let pr14 = me * x7;
     let x88 = x7
         * (x40 + x41 - d3 * (mf * x28 + mg * x28)
             - (ie22 - if11 + if22 - ig11 + ig22) * pr11) - pr6 * pr14;
     let pr22 = x5 * x7.powi(2i32);
-    let x89 = x42 + x5 * x84 + (d3 * pr22 + x6 * x59) * pr2
-        + me * (x57 * pr24 + x23.powi(2i32) * pr22);
+    let x89 = x42 + x5 * x84 + (d3 * pr22 + x6 * x60) * pr2
+        + me * (x58 * pr24 + x23.powi(2i32) * pr22);
     let x90 = -(x49 * pr1);
-    let x91 = ie31 * x7 - (x64 * pr21 + x5 * pr6) * pr14
+    let x91 = ie31 * x7 - (x65 * pr21 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr2;
     let x92 = x6 * x49;
     m[0usize] = x47;
     m[1usize] = 0.0;
-    m[2usize] = x55;
-    m[3usize] = x63;
-    m[4usize] = x65;
+    m[2usize] = x56;
+    m[3usize] = x64;
+    m[4usize] = x66;
     m[5usize] = 0.0;
     m[6usize] = x67;
     m[7usize] = 0.0;
@@ -1055,13 +1055,13 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[15usize] = x72;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x55;
+    m[18usize] = x56;
     m[19usize] = x69;
     m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
         + x2 * (x4 * (x38 + x39 - x75 + x77 * pr7) - x76 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x50.powi(2i32) + x73)
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x73)
         + mf * x74 + mg * x74;
     m[21usize] = x81;
     m[22usize] = x83;
@@ -1069,26 +1069,26 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[24usize] = x85;
     m[25usize] = x48;
     m[26usize] = x44;
-    m[27usize] = x63;
+    m[27usize] = x64;
     m[28usize] = x70;
     m[29usize] = x81;
     m[30usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
             * (ic11 * x4 + x33 + x4 * (x7.powi(2i32) * x87 + x6.powi(2i32) * x77)
                 + x6 * (x40 + x41)) + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x77)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x57.powi(2i32)) + mf * x86 + mg * x86;
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x58.powi(2i32)) + mf * x86 + mg * x86;
     m[31usize] = x88;
     m[32usize] = 0.0;
     m[33usize] = x89;
     m[34usize] = x90;
     m[35usize] = x45;
-    m[36usize] = x65;
+    m[36usize] = x66;
     m[37usize] = x71;
     m[38usize] = x83;
     m[39usize] = x88;
     m[40usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * x32 + mg * x32
         + x6.powi(2i32) * x87 + x7.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x73 + x64.powi(2i32));
+        + me * (x73 + x65.powi(2i32));
     m[41usize] = id22;
     m[42usize] = x91;
     m[43usize] = x92;
@@ -1108,7 +1108,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[57usize] = x89;
     m[58usize] = x91;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x62;
+    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x63;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
@@ -1926,84 +1926,84 @@ pub fn state_terms(
     let x126 = mc + md + me + mf + mg;
     let x127 = x115 + x122;
     let x128 = if22 + ig22;
-    let x129 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr19 = x7 * x44;
-    let x130 = d1 + pr19;
-    let x131 = x6 * x43 + x5 * x130;
-    let x132 = rr + x17 - x18;
-    let x133 = x4 * x132;
-    let x134 = x16 + x133;
-    let x135 = x0 * x134 + x1 * x53;
-    let pr21 = rr * md;
-    let x136 = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8) + me * (x0 * x129 + x1 * x131)
-        + mf * x135 + mg * x135);
-    let x137 = x6 * x130;
-    let x138 = rr - x45 + x137;
     let pr4 = x8 * x44;
-    let x139 = x4 * pr4 - x3 * x138;
-    let x140 = rr - x18 + x50;
-    let x141 = x4 * pr3 - x3 * x140;
+    let x129 = x44 * pr5 - pr4 * pr12;
+    let x130 = x16 + x39 + x4 * (rr + x17 - x45);
+    let pr19 = x7 * x44;
+    let x131 = d1 + pr19;
+    let x132 = x6 * x43 + x5 * x131;
+    let x133 = rr + x17 - x18;
+    let x134 = x4 * x133;
+    let x135 = x16 + x134;
+    let x136 = x0 * x135 + x1 * x53;
+    let pr21 = rr * md;
+    let x137 = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8) + me * (x0 * x130 + x1 * x132)
+        + mf * x136 + mg * x136);
+    let x138 = x6 * x131;
+    let x139 = rr - x45 + x138;
+    let x140 = x4 * pr4 - x3 * x139;
+    let x141 = rr - x18 + x50;
+    let x142 = x4 * pr3 - x3 * x141;
     let pr32 = mc * x34;
-    let x142 = pr32 + pr21;
-    let x143 = mf + mg;
-    let pr71 = x141 * x143;
-    let pr47 = me * x139;
-    let x144 = x1 * pr71 + x1 * pr47 - x1 * x3 * x142;
-    let x145 = x45 - x137;
-    let x146 = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
-        + me * (x0 * x145 - x131 * pr9);
-    let x147 = pr4 * pr12 - x44 * pr5;
+    let x143 = pr32 + pr21;
+    let x144 = mf + mg;
+    let pr71 = x142 * x144;
+    let pr47 = me * x140;
+    let x145 = x1 * pr71 + x1 * pr47 - x1 * x3 * x143;
+    let x146 = x45 - x138;
+    let x147 = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
+        + me * (x0 * x146 - x132 * pr9);
     let pr54 = x0 * pr0;
-    let pr16 = d3 * x143;
-    let x148 = -(me * (x44 * pr54 - x1 * x147) + (pr54 + x1 * x11) * pr16);
-    let x149 = x0 * x53 - x1 * x134;
-    let x150 = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9) - me * (x0 * x131 - x1 * x129)
+    let pr16 = d3 * x144;
+    let x148 = -(me * (x44 * pr54 + x1 * x129) + (pr54 + x1 * x11) * pr16);
+    let x149 = x0 * x53 - x1 * x135;
+    let x150 = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9) - me * (x0 * x132 - x1 * x130)
         - mf * x149 - mg * x149);
     let pr53 = x0 * x3;
-    let x151 = x142 * pr53 - x0 * pr47 - x0 * pr71;
+    let x151 = x143 * pr53 - x0 * pr47 - x0 * pr71;
     let x152 = mc * (x1 * x33 + x30 * pr8) + mf * x55 + mg * x55
-        + me * (x1 * x145 + x131 * pr8);
+        + me * (x1 * x146 + x132 * pr8);
     let pr55 = x1 * pr0;
-    let x153 = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 + x0 * x147);
-    let x154 = x131.powi(2i32);
-    let x155 = x56 + x134.powi(2i32);
+    let x153 = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 - x0 * x129);
+    let x154 = x132.powi(2i32);
+    let x155 = x56 + x135.powi(2i32);
     let x156 = x3 * (x73 - ic33 * x5);
     let x157 = x74 - ic11 * x6;
     let x158 = if11 + ig11;
     let pr34 = x3 * x53;
     let pr60 = x4 * x53;
-    let x159 = x140 * pr34 - pr3 * pr60;
+    let x159 = x141 * pr34 - pr3 * pr60;
     let x160 = x102 + x103 + if11 * x10 + x10 * ig11;
     let x161 = ie22 * x12 + x115 + x122;
     let pr33 = x3 * x30;
     let pr56 = x3 * x6;
-    let pr35 = x3 * x131;
-    let pr61 = x4 * x131;
+    let pr35 = x3 * x132;
+    let pr61 = x4 * x132;
     let x162 = pr32 * pr33 + x5 * (x3 * x157 + x7 * x160 + x158 * pr56 - x8 * x161)
-        + x6 * (x104 + x105 - x156) + me * (x138 * pr35 - pr4 * pr61) + mf * x159
+        + x6 * (x104 + x105 - x156) + me * (x139 * pr35 - pr4 * pr61) + mf * x159
         + mg * x159;
-    let x163 = x4 * x53.powi(2i32) - x51 * x134;
+    let x163 = x4 * x53.powi(2i32) - x51 * x135;
     let x164 = ic22 + id22;
     let pr59 = x4 * x33;
     let x165 = x7 * x161 + x8 * x160 + x4 * x164
         + mc * (x4 * x30.powi(2i32) - x34 * pr59)
-        + me * (x4 * x131.powi(2i32) - x129 * x145) + mf * x163 + mg * x163;
+        + me * (x4 * x132.powi(2i32) - x130 * x146) + mf * x163 + mg * x163;
     let x166 = ie33 + if11 + ig11;
     let pr36 = x5 * x44;
-    let pr38 = x44 * x131;
-    let x167 = x104 + x166 * pr22 + (x8 * (x5 * x134 - x53 * pr12) + x53 * pr5) * pr16
-        + me * (x8 * (x129 * pr36 - pr12 * pr38) + pr5 * pr38);
-    let x168 = d3.powi(2i32) * x8.powi(2i32) + x140.powi(2i32);
+    let pr38 = x44 * x132;
+    let x167 = x104 + x166 * pr22 + (x8 * (x5 * x135 - x53 * pr12) + x53 * pr5) * pr16
+        + me * (x8 * (x130 * pr36 - pr12 * pr38) + pr5 * pr38);
+    let x168 = d3.powi(2i32) * x8.powi(2i32) + x141.powi(2i32);
     let x169 = ie22 + if22 + ig22;
     let x170 = x8
         * (x106 + x107 - d3 * (mf * x53 + mg * x53)
-            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x131 * pr4;
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x132 * pr4;
     let pr64 = x6 * x8.powi(2i32);
-    let x171 = x108 + x6 * x166 + (d3 * pr64 + x7 * x140) * pr16
-        + me * (x138 * pr19 + x44.powi(2i32) * pr64);
+    let x171 = x108 + x6 * x166 + (d3 * pr64 + x7 * x141) * pr16
+        + me * (x139 * pr19 + x44.powi(2i32) * pr64);
     let x172 = -(x128 * pr0);
-    let x173 = ie31 * x8 - me * x8 * (x145 * pr36 + x6 * pr38)
-        - x143 * (x5 * x51 + x6 * x53) * pr3;
+    let x173 = ie31 * x8 - me * x8 * (x146 * pr36 + x6 * pr38)
+        - x144 * (x5 * x51 + x6 * x53) * pr3;
     let x174 = x7 * x128;
     let pr31 = rr * x4;
     let x175 = u3 * (pr31 - pr59) - 2.0 * (u5 * x33);
@@ -2021,10 +2021,10 @@ pub fn state_terms(
     let x182 = pr20 + u7 * x44;
     let x183 = u5 * x51;
     let pr42 = u7 * l3;
-    let x184 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x133)
-        - x43 * pr2 + x130 * pr1 + x182 * pr0 - x183;
+    let x184 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x134)
+        - x43 * pr2 + x131 * pr1 + x182 * pr0 - x183;
     let x185 = u5 * x43 - 2.0 * (u7 * pr4);
-    let x186 = u5.powi(2i32) * x130 + u7.powi(2i32) * pr19;
+    let x186 = u5.powi(2i32) * x131 + u7.powi(2i32) * pr19;
     let x187 = u4 * (u4 * x181 + 2.0 * (u7 * pr19)) + x6 * x186 + x184 * pr14
         - x185 * pr2;
     let x188 = u7 * x6;
@@ -2036,8 +2036,8 @@ pub fn state_terms(
     let x194 = x193 * pr5;
     let x195 = x192 + x194;
     let x196 = x43 * pr1;
-    let x197 = x130 * pr2;
-    let x198 = x132 * pr15;
+    let x197 = x131 * pr2;
+    let x198 = x133 * pr15;
     let x199 = (x14 + x15) * pr28;
     let x200 = d3 * x195;
     let pr25 = u4 * x4;
@@ -2053,21 +2053,21 @@ pub fn state_terms(
             * (pr42 * pr63 + u4 * pr4 - x196 - x197 - u5 * (x37 + x38) - x202
                 + x182 * pr63);
     let x204 = x4 * x187 + x3 * x203;
-    let x205 = x25 - 2.0 * x26 + x183 - u3 * x134 - x49 * pr1;
+    let x205 = x25 - 2.0 * x26 + x183 - u3 * x135 - x49 * pr1;
     let x206 = x42 - 2.0 * x48;
     let pr44 = u7.powi(2i32) * d3;
     let x207 = x7 * pr44 + u5.powi(2i32) * x49;
-    let x208 = u4 * (2.0 * x47 + u4 * x140) + x6 * x207 - x205 * pr14 - x206 * pr2;
+    let x208 = u4 * (2.0 * x47 + u4 * x141) + x6 * x207 - x205 * pr14 - x206 * pr2;
     let x209 = x49 * pr2;
     let x210 = x5 * x207 + x206 * pr1
         - u3
-            * (pr3 * pr25 - x198 - x199 - u3 * x53 - x140 * pr15 - x4 * (x46 + x209)
+            * (pr3 * pr25 - x198 - x199 - u3 * x53 - x141 * pr15 - x4 * (x46 + x209)
                 - d3 * (x192 + x194 + pr43));
     let x211 = u4 + 2.0 * x188;
     let x212 = u7.powi(2i32) * pr3 - u4 * (x46 + x202 + x209 - x211 * pr3) - x205 * pr6;
     let x213 = x4 * x208 + x3 * x212;
     let x214 = x1 * x213 - x0 * x210;
-    let x215 = x134 * x210 - x208 * pr60 - x212 * pr34;
+    let x215 = x135 * x210 - x208 * pr60 - x212 * pr34;
     let x216 = x4 * x64;
     let x217 = u4 + x6 * x62 - x5 * x61;
     let pr40 = u5 * x3;
@@ -2135,8 +2135,8 @@ pub fn state_terms(
         - id11 * (x66 - u3 * (x223 + x6 * x228) + x229 * pr7 + x61 * x75) + x249 + x250
         + x257 + x264;
     let x266 = id22 * x227;
-    let x267 = x208 * pr3 - x140 * x212;
-    let x268 = x3 * pr3 + x4 * x140;
+    let x267 = x208 * pr3 - x141 * x212;
+    let x268 = x3 * pr3 + x4 * x141;
     let x269 = x96 - x97 - x113 - x120 - x241 - x242 - x255 - x262;
     let x270 = if22 * x256;
     let x271 = ig22 * x263;
@@ -2160,9 +2160,9 @@ pub fn state_terms(
     let x285 = x27 * pr2;
     m[0usize] = x126;
     m[1usize] = 0.0;
-    m[2usize] = x136;
-    m[3usize] = x144;
-    m[4usize] = x146;
+    m[2usize] = x137;
+    m[3usize] = x145;
+    m[4usize] = x147;
     m[5usize] = 0.0;
     m[6usize] = x148;
     m[7usize] = 0.0;
@@ -2176,13 +2176,13 @@ pub fn state_terms(
     m[15usize] = x153;
     m[16usize] = 0.0;
     m[17usize] = 0.0;
-    m[18usize] = x136;
+    m[18usize] = x137;
     m[19usize] = x150;
     m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
         + x3 * (x5 * (x104 + x105 - x156 + x158 * pr22) - x157 * pr56 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x129.powi(2i32) + x154)
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x130.powi(2i32) + x154)
         + mf * x155 + mg * x155;
     m[21usize] = x162;
     m[22usize] = x165;
@@ -2190,7 +2190,7 @@ pub fn state_terms(
     m[24usize] = x167;
     m[25usize] = x127;
     m[26usize] = x122;
-    m[27usize] = x144;
+    m[27usize] = x145;
     m[28usize] = x151;
     m[29usize] = x162;
     m[30usize] = id11 + mc * x34.powi(2i32) + x36
@@ -2198,20 +2198,20 @@ pub fn state_terms(
             * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x169 + x7.powi(2i32) * x158)
                 + x7 * (x106 + x107))
         + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x158)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x138.powi(2i32)) + mf * x168
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x139.powi(2i32)) + mf * x168
         + mg * x168;
     m[31usize] = x170;
     m[32usize] = 0.0;
     m[33usize] = x171;
     m[34usize] = x172;
     m[35usize] = x123;
-    m[36usize] = x146;
+    m[36usize] = x147;
     m[37usize] = x152;
     m[38usize] = x165;
     m[39usize] = x170;
     m[40usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
         + x7.powi(2i32) * x169 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x154 + x145.powi(2i32));
+        + me * (x154 + x146.powi(2i32));
     m[41usize] = id22;
     m[42usize] = x173;
     m[43usize] = x174;
@@ -2231,7 +2231,7 @@ pub fn state_terms(
     m[57usize] = x171;
     m[58usize] = x173;
     m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x143;
+    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x144;
     m[61usize] = 0.0;
     m[62usize] = 0.0;
     m[63usize] = 0.0;
@@ -2256,26 +2256,26 @@ pub fn state_terms(
     let pr45 = rr * x180;
     f[0usize] = -(mc * (x1 * x179 - x0 * x177) - md * (2.0 * (x0 * pr72) - pr9 * pr45)
         + me * (x1 * x204 - x0 * x201) + mf * x214 + mg * x214);
-    f[1usize] = fcl + x143 * (x1 * x210 + x0 * x213)
+    f[1usize] = fcl + x144 * (x1 * x210 + x0 * x213)
         + md * (2.0 * (x1 * pr72) + pr8 * pr45) + mc * (x1 * x177 + x0 * x179)
         + me * (x1 * x201 + x0 * x204);
     f[2usize] = -(x3
         * (2.0 * (u4 * pr14 * pr46) - x6 * (x69 - x70 - x76 + x225 + x226 + x230)
             - x5 * x265) + x4 * (x71 + x72 - ic22 * x227 - x266)
         + mc * (x4 * x34 * x177 + x178 * pr33 - x30 * pr62)
-        + me * (x129 * x201 - x187 * pr61 - x203 * pr35) + mf * x215 + mg * x215
+        + me * (x130 * x201 - x187 * pr61 - x203 * pr35) + mf * x215 + mg * x215
         + x10 * (x96 - x97 - x241 - x242) + x12 * (x98 - x99 + x248) + x256 * pr51
         + x263 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x125 * pr9)
         - x10 * (x113 + x255) - x10 * (x120 + x262));
     f[3usize] = t4 + fcl * x125 * pr53
-        + g * (x4 * x142 + me * (x4 * x138 + x3 * pr4) + mf * x268 + mg * x268)
+        + g * (x4 * x143 + me * (x4 * x139 + x3 * pr4) + mf * x268 + mg * x268)
         + x6 * x265 - x178 * pr32 - x3 * (u4.powi(2i32) * pr31 - x180 * pr31) * pr21
-        - me * (x187 * pr4 - x138 * x203) - mf * x267 - mg * x267
+        - me * (x187 * pr4 - x139 * x203) - mf * x267 - mg * x267
         - x5 * (x69 - x70 - x76 + x225 + x226 + x230 - x8 * x272 + x7 * x269);
     f[4usize] = -(x71 + x72
         - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x164 * x227
-        - mc * (x33 * x177 + x30 * x176) - me * (x145 * x201 + x131 * x187) - mf * x273
-        - mg * x273 + x8 * x269 + x7 * x272 + g * (mc * pr33 + me * pr35 + x143 * pr34));
+        - mc * (x33 * x177 + x30 * x176) - me * (x146 * x201 + x132 * x187) - mf * x273
+        - mg * x273 + x8 * x269 + x7 * x272 + g * (mc * pr33 + me * pr35 + x144 * pr34));
     f[5usize] = t6 + x266;
     f[6usize] = t7 - x100 + x101 - x114 - x121 + x249 + x250 + x257 + x264
         + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
@@ -2287,7 +2287,7 @@ pub fn state_terms(
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr66 = x11 * x12;
-    b[3usize] = x16 + x133
+    b[3usize] = x16 + x134
         - rf
             * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2326,7 +2326,7 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x16 - x11 * pr30 * ir0 + x133);
+    b[29usize] = -(x16 - x11 * pr30 * ir0 + x134);
     b[30usize] = 0.0;
     b[31usize] = x18 + rf * x3 * ir0 - x28;
     b[32usize] = 0.0;
@@ -2481,50 +2481,50 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x44 = x11 * ig22;
     let x45 = mc + md + me + mf + mg;
     let x46 = if22 + ig22;
-    let x47 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x47 = x24 * pr6 - x24 * pr26;
+    let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
     let pr27 = x6 * x24;
-    let x48 = d1 + pr27;
-    let x49 = x5 * x23 + x4 * x48;
-    let x50 = x13 + x3 * (rr + x14 - x15);
-    let x51 = x0 * x50 + x1 * x29;
-    let x52 = x5 * x48;
-    let x53 = rr - x25 + x52;
-    let pr21 = x2 * x53;
-    let x54 = x24 * pr0 - pr21;
-    let x55 = rr - x15 + x27;
+    let x49 = d1 + pr27;
+    let x50 = x5 * x23 + x4 * x49;
+    let x51 = x13 + x3 * (rr + x14 - x15);
+    let x52 = x0 * x51 + x1 * x29;
+    let x53 = x5 * x49;
+    let x54 = rr - x25 + x53;
+    let pr21 = x2 * x54;
+    let x55 = x24 * pr0 - pr21;
+    let x56 = rr - x15 + x27;
     let pr15 = d3 * pr0;
-    let pr22 = x2 * x55;
-    let x56 = pr15 - pr22;
+    let pr22 = x2 * x56;
+    let x57 = pr15 - pr22;
     let pr16 = mc * x20;
     let pr8 = rr * md;
-    let x57 = pr16 + pr8;
-    let x58 = mf + mg;
-    let x59 = x25 - x52;
-    let x60 = x24 * pr26 - x24 * pr6;
-    let x61 = x0 * x29 - x1 * x50;
-    let x62 = x49.powi(2i32);
-    let x63 = x32 + x50.powi(2i32);
+    let x58 = pr16 + pr8;
+    let x59 = mf + mg;
+    let x60 = x25 - x53;
+    let x61 = x0 * x29 - x1 * x51;
+    let x62 = x50.powi(2i32);
+    let x63 = x32 + x51.powi(2i32);
     let x64 = x2 * (x34 - ic33 * x4);
     let x65 = x35 - ic11 * x5;
     let x66 = if11 + ig11;
     let x67 = x29 * pr22 - x29 * pr15;
     let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x69 = ie22 * x11 + x43 + x44;
-    let x70 = x3 * x29.powi(2i32) - x28 * x50;
+    let x70 = x3 * x29.powi(2i32) - x28 * x51;
     let x71 = ie33 + if11 + ig11;
-    let x72 = d3.powi(2i32) * x7.powi(2i32) + x55.powi(2i32);
+    let x72 = d3.powi(2i32) * x7.powi(2i32) + x56.powi(2i32);
     let x73 = ie22 + if22 + ig22;
     let x74 = x2 * (x14 - x15);
     let pr14 = u6 * id22;
     let pr9 = u9 * ig22;
-    let pr7 = x24 * x49;
-    let pr2 = d3 * x58;
+    let pr7 = x24 * x50;
+    let pr2 = d3 * x59;
     let pr24 = x4 * x24;
     let pr17 = me * x7;
     let pr10 = u8 * x46;
-    let pr28 = x56 * x58;
-    let pr18 = me * x54;
-    let pr23 = x2 * x57;
+    let pr28 = x57 * x59;
+    let pr18 = me * x55;
+    let pr23 = x2 * x58;
     let pr25 = x5 * x7.powi(2i32);
     let pr1 = x4 * x7;
     let pr20 = x1 * pr1;
@@ -2542,33 +2542,33 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                 * (x4 * (x38 + x39 - x64 + x66 * pr5) - x65 * pr11
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x47.powi(2i32) + x62) + mf * x63 + mg * x63))
+                            + me * (x48.powi(2i32) + x62) + mf * x63 + mg * x63))
                 + u4
                     * (x2 * x16 * pr16
                         + x4 * (x2 * x65 + x6 * x68 + x66 * pr11 - x7 * x69)
-                        + x5 * (x38 + x39 - x64) + me * (x49 * pr21 - pr0 * pr7)
+                        + x5 * (x38 + x39 - x64) + me * (x50 * pr21 - pr0 * pr7)
                         + mf * x67 + mg * x67)
                 + u5
                     * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x49.powi(2i32) - x47 * x59) + mf * x70 + mg * x70)
+                        + me * (x3 * x50.powi(2i32) - x48 * x60) + mf * x70 + mg * x70)
                 + u7
-                    * (x38 + x71 * pr5 + (x7 * (x4 * x50 - x29 * pr12) + x29 * pr6) * pr2
-                        + me * (x7 * (x47 * pr24 - pr7 * pr12) + pr6 * pr7))
+                    * (x38 + x71 * pr5 + (x7 * (x4 * x51 - x29 * pr12) + x29 * pr6) * pr2
+                        + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
                 - u1
                     * (pr3 * pr8 + mc * (x1 * x16 + x20 * pr3)
-                        + me * (x0 * x47 + x1 * x49) + mf * x51 + mg * x51)
+                        + me * (x0 * x48 + x1 * x50) + mf * x52 + mg * x52)
                 - u2
                     * (pr4 * pr8 - mc * (x0 * x16 - x20 * pr4)
-                        - me * (x0 * x49 - x1 * x47) - mf * x61 - mg * x61))
+                        - me * (x0 * x50 - x1 * x48) - mf * x61 - mg * x61))
         + u5
             * (pr14 + x6 * pr9
                 + u1
                     * (mc * (x0 * x19 - x16 * pr4) + mf * x30 + mg * x30
-                        + me * (x0 * x59 - x49 * pr4))
+                        + me * (x0 * x60 - x50 * pr4))
                 + u2
                     * (mc * (x1 * x19 + x16 * pr3) + mf * x31 + mg * x31
-                        + me * (x1 * x59 + x49 * pr3))
+                        + me * (x1 * x60 + x50 * pr3))
                 + u4
                     * (x7
                         * (x40 + x41 - d3 * (mf * x29 + mg * x29)
@@ -2578,9 +2578,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
                             + mg * x33 + x6.powi(2i32) * x73
                             + x7.powi(2i32) * (ie11 + if11 + ig11)
-                            + me * (x62 + x59.powi(2i32))))
+                            + me * (x62 + x60.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x59 * pr24 + x5 * pr7) * pr17
+                    * (ie31 * x7 - (x60 * pr24 + x5 * pr7) * pr17
                         - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
         + u4
             * (u1 * (x1 * pr28 + x1 * pr18 - x1 * pr23)
@@ -2593,21 +2593,21 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + x4 * (x7.powi(2i32) * x73 + x6.powi(2i32) * x66)
                                     + x6 * (x40 + x41))
                             + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x66)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x53.powi(2i32))
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x54.powi(2i32))
                             + mf * x72 + mg * x72))
                 + u7
-                    * (x42 + x5 * x71 + (d3 * pr25 + x6 * x55) * pr2
-                        + me * (x53 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
+                    * (x42 + x5 * x71 + (d3 * pr25 + x6 * x56) * pr2
+                        + me * (x54 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
                 - pr1 * pr9)
         + u7
-            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 + x0 * x60))
+            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 - x0 * x47))
                 + 0.5
                     * (u7
                         * (ie33 + if11 + ig11 + me * x24.powi(2i32)
-                            + d3.powi(2i32) * x58))
-                - u1 * (me * (x24 * pr19 - x1 * x60) + (pr19 + x1 * x10) * pr2))
+                            + d3.powi(2i32) * x59))
+                - u1 * (me * (x24 * pr19 + x1 * x47) + (pr19 + x1 * x10) * pr2))
         + u8 * (0.5 * pr10 + pr9);
-    out[1usize] = g * x2 * pr8 + g * x58 * (x12 - d3 * x9 + x74)
+    out[1usize] = g * x2 * pr8 + g * x59 * (x12 - d3 * x9 + x74)
         + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
@@ -2999,510 +2999,510 @@ pub fn dynamics_jacobian(
     let x194 = x5 * d4;
     let x195 = rr - x193 + x194;
     let x196 = if22 + ig22;
-    let x197 = rr + x24;
-    let x198 = rr + x24 - x63;
-    let x199 = x3 * x198;
-    let x200 = x22 + x52 + x199;
+    let x197 = pr13;
     let pr9 = x6 * x62;
-    let x201 = d1 + pr9;
-    let x202 = x4 * x201;
-    let x203 = x64 + x202;
-    let x204 = x1 * x203;
-    let x205 = rr + x24 - x25;
-    let x206 = x3 * x205;
-    let x207 = x22 + x206;
-    let x208 = x1 * x76;
-    let x209 = x0 * x207 + x208;
+    let pr96 = x2 * pr9;
+    let pr2 = x7 * x62;
+    let x198 = pr96 - pr2 * pr8;
+    let x199 = rr + x24;
+    let x200 = rr + x24 - x63;
+    let x201 = x3 * x200;
+    let x202 = x22 + x52 + x201;
+    let x203 = d1 + pr9;
+    let x204 = x4 * x203;
+    let x205 = x64 + x204;
+    let x206 = x1 * x205;
+    let x207 = rr + x24 - x25;
+    let x208 = x3 * x207;
+    let x209 = x22 + x208;
+    let x210 = x1 * x76;
+    let x211 = x0 * x209 + x210;
     let pr24 = x0 * x3;
     let pr27 = rr * md;
-    let x210 = pr24 * pr27 + mc * (x46 + x42 * pr24) + me * (x0 * x200 + x204)
-        + mf * x209 + mg * x209;
-    let x211 = x5 * x201;
-    let x212 = rr - x63 + x211;
-    let pr2 = x7 * x62;
+    let x212 = pr24 * pr27 + mc * (x46 + x42 * pr24) + me * (x0 * x202 + x206)
+        + mf * x211 + mg * x211;
+    let x213 = x5 * x203;
+    let x214 = rr - x63 + x213;
     let pr98 = x3 * pr2;
-    let x213 = pr98;
-    let pr158 = x2 * x212;
-    let x214 = pr158;
-    let x215 = x213 - x214;
-    let x216 = rr - x25 + x72;
-    let pr159 = x2 * x216;
-    let x217 = pr159;
-    let x218 = x71 - x217;
+    let x215 = pr98;
+    let pr158 = x2 * x214;
+    let x216 = pr158;
+    let x217 = x215 - x216;
+    let x218 = rr - x25 + x72;
+    let pr159 = x2 * x218;
+    let x219 = pr159;
+    let x220 = x71 - x219;
     let pr31 = mc * x42;
-    let x219 = pr31 + pr27;
-    let x220 = mf + mg;
-    let pr107 = x218 * x220;
+    let x221 = pr31 + pr27;
+    let x222 = mf + mg;
+    let pr107 = x220 * x222;
     let pr87 = me * x1;
     let pr45 = x1 * x2;
-    let x221 = x1 * pr107 + x215 * pr87 - x219 * pr45;
-    let x222 = x63 - x211;
-    let pr14 = x3 * x203;
-    let x223 = me * (x0 * x222 - x1 * pr14);
-    let x224 = x48 + mf * x77 + mg * x77 + x223;
-    let pr96 = x2 * pr9;
-    let x225 = pr2 * pr8 - pr96;
-    let pr4 = d3 * x220;
-    let x226 = (x0 * pr0 + x1 * x14) * pr4;
-    let x227 = me * (x65 - x1 * x225) + x226;
-    let x228 = x0 * x203;
-    let x229 = x0 * x76;
-    let x230 = x229 - x1 * x207;
-    let x231 = pr25 * pr27 - mc * (x47 - x42 * pr25) - me * (x228 - x1 * x200)
-        - mf * x230 - mg * x230;
+    let x223 = x1 * pr107 + x217 * pr87 - x221 * pr45;
+    let x224 = x63 - x213;
+    let pr14 = x3 * x205;
+    let x225 = me * (x0 * x224 - x1 * pr14);
+    let x226 = x48 + mf * x77 + mg * x77 + x225;
+    let pr4 = d3 * x222;
+    let x227 = (x0 * pr0 + x1 * x14) * pr4;
+    let x228 = me * (x65 + x1 * x198) + x227;
+    let x229 = x0 * x205;
+    let x230 = x0 * x76;
+    let x231 = x230 - x1 * x209;
+    let x232 = pr25 * pr27 - mc * (x47 - x42 * pr25) - me * (x229 - x1 * x202)
+        - mf * x231 - mg * x231;
     let pr33 = x0 * x2;
     let pr86 = me * x0;
-    let x232 = x219 * pr33 - x215 * pr86 - x0 * pr107;
-    let x233 = mc * (x1 * x40 + x37 * pr24) + mf * x78 + mg * x78
-        + me * (x1 * x222 + x0 * pr14);
-    let x234 = (x0 * x14 - x1 * pr0) * pr4;
-    let x235 = x234 - me * (x66 + x0 * x225);
+    let x233 = x221 * pr33 - x217 * pr86 - x0 * pr107;
+    let x234 = mc * (x1 * x40 + x37 * pr24) + mf * x78 + mg * x78
+        + me * (x1 * x224 + x0 * pr14);
+    let x235 = (x0 * x14 - x1 * pr0) * pr4;
+    let x236 = x235 - me * (x66 - x0 * x198);
     let pr139 = ic33 * x4;
-    let x236 = pr139;
-    let x237 = x106 - x236;
-    let x238 = x2 * x237;
+    let x237 = pr139;
+    let x238 = x106 - x237;
+    let x239 = x2 * x238;
     let pr138 = ic11 * x5;
-    let x239 = pr138;
-    let x240 = x108 - x239;
-    let x241 = x2 * x240;
-    let x242 = if11 + ig11;
-    let x243 = ie33 + if11 + ig11;
-    let x244 = ie22 - if11 + if22 - ig11 + ig22;
+    let x240 = pr138;
+    let x241 = x108 - x240;
+    let x242 = x2 * x241;
+    let x243 = if11 + ig11;
+    let x244 = ie33 + if11 + ig11;
+    let x245 = ie22 - if11 + if22 - ig11 + ig22;
     let pr137 = mf * x76;
-    let x245 = pr137;
+    let x246 = pr137;
     let pr183 = mg * x76;
-    let x246 = pr183;
-    let x247 = x5 * x76;
-    let x248 = x3 * x40;
+    let x247 = pr183;
+    let x248 = x5 * x76;
+    let x249 = x3 * x40;
     let pr125 = u5 * x40;
-    let x249 = u3 * (x18 - x248) - 2.0 * pr125;
-    let x250 = u4.powi(2i32) * x42;
-    let x251 = x249 * pr1;
-    let x252 = u5.powi(2i32) * x40;
-    let x253 = x250 + x251 - x252;
+    let x250 = u3 * (x18 - x249) - 2.0 * pr125;
+    let x251 = u4.powi(2i32) * x42;
+    let x252 = x250 * pr1;
+    let x253 = u5.powi(2i32) * x40;
+    let x254 = x251 + x252 - x253;
     let pr46 = u4 * rr;
-    let x254 = pr46 + u4 * x42;
-    let x255 = u5.powi(2i32) * x37;
+    let x255 = pr46 + u4 * x42;
+    let x256 = u5.powi(2i32) * x37;
     let pr32 = x3 * x37;
     let pr18 = u4 * x2;
-    let x256 = u3 * (x41 + 2.0 * (u5 * pr32) - x40 * pr18 + x2 * x254) + x255;
+    let x257 = u3 * (x41 + 2.0 * (u5 * pr32) - x40 * pr18 + x2 * x255) + x256;
     let pr81 = u4 * x37;
-    let x257 = u5 * pr81;
-    let x258 = x249 * pr10;
-    let x259 = 2.0 * x257 - x258;
-    let x260 = x3 * x253 - x2 * x259;
-    let x261 = u4.powi(2i32);
-    let x262 = u3.powi(2i32) + x261;
-    let x263 = rr - x25 - x56 + x57 + x72;
-    let x264 = u4 * x263;
+    let x258 = u5 * pr81;
+    let x259 = x250 * pr10;
+    let x260 = 2.0 * x258 - x259;
+    let x261 = x3 * x254 - x2 * x260;
+    let x262 = u4.powi(2i32);
+    let x263 = u3.powi(2i32) + x262;
+    let x264 = rr - x25 - x56 + x57 + x72;
+    let x265 = u4 * x264;
     let pr43 = u7 * x62;
-    let x265 = pr43;
-    let x266 = u5 * (x56 - x57);
-    let x267 = u5 * x61;
-    let x268 = x61 * pr42;
-    let x269 = x201 * pr29;
-    let x270 = pr84 + x265;
-    let x271 = x270 * pr0;
-    let x272 = u5 * x73;
-    let x273 = x59 - x266 + u3 * (x22 + x52 - x53 + x206) - x268 + x269 + x271 - x272;
-    let x274 = u7 * pr2;
-    let x275 = x267 - 2.0 * x274;
+    let x266 = pr43;
+    let x267 = u5 * (x56 - x57);
+    let x268 = u5 * x61;
+    let x269 = x61 * pr42;
+    let x270 = x203 * pr29;
+    let x271 = pr84 + x266;
+    let x272 = x271 * pr0;
+    let x273 = u5 * x73;
+    let x274 = x59 - x267 + u3 * (x22 + x52 - x53 + x208) - x269 + x270 + x272 - x273;
+    let x275 = u7 * pr2;
+    let x276 = x268 - 2.0 * x275;
     let pr129 = u7 * pr9;
-    let x276 = pr129;
-    let x277 = u4 * (x264 + 2.0 * x276);
-    let x278 = u7.powi(2i32) * pr9;
-    let x279 = u5.powi(2i32) * x201 + x278;
-    let x280 = x5 * x279;
-    let x281 = x273 * pr1;
-    let x282 = x275 * pr42;
-    let x283 = x277 + x280 + x281 - x282;
+    let x277 = pr129;
+    let x278 = u4 * (x265 + 2.0 * x277);
+    let x279 = u7.powi(2i32) * pr9;
+    let x280 = u5.powi(2i32) * x203 + x279;
+    let x281 = x5 * x280;
+    let x282 = x274 * pr1;
+    let x283 = x276 * pr42;
+    let x284 = x278 + x281 + x282 - x283;
     let pr85 = u7 * x5;
-    let x284 = pr85;
-    let x285 = u4 + x284;
+    let x285 = pr85;
+    let x286 = u4 + x285;
     let pr83 = u5 * pr3;
-    let x286 = pr83 - x7 * x285;
-    let x287 = x3 * x286;
-    let x288 = u7 + x83;
-    let x289 = x288 * pr51;
-    let x290 = x287 + x289;
-    let x291 = l3 * x290;
-    let x292 = x20 + x49 + x50 + x75;
+    let x287 = pr83 - x7 * x286;
+    let x288 = x3 * x287;
+    let x289 = u7 + x83;
+    let x290 = x289 * pr51;
+    let x291 = x288 + x290;
+    let x292 = l3 * x291;
+    let x293 = x20 + x49 + x50 + x75;
     let pr121 = u4 * pr2;
-    let x293 = pr121;
-    let x294 = x61 * pr29;
-    let x295 = x201 * pr42;
-    let x296 = x294 + x295;
-    let x297 = x2 * x205;
-    let x298 = x205 * pr18;
+    let x294 = pr121;
+    let x295 = x61 * pr29;
+    let x296 = x203 * pr42;
+    let x297 = x295 + x296;
+    let x298 = x2 * x207;
+    let x299 = x207 * pr18;
     let pr48 = u5 * x3;
-    let x299 = x21 * pr48;
-    let x300 = d3 * x290;
-    let x301 = x14 * pr43;
-    let x302 = x4 * x279;
-    let x303 = x275 * pr29;
+    let x300 = x21 * pr48;
+    let x301 = d3 * x291;
+    let x302 = x14 * pr43;
+    let x303 = x4 * x280;
+    let x304 = x276 * pr29;
     let pr16 = u4 * x3;
-    let x304 = u3
-        * (x291 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x292 + x263 * pr18 - pr2 * pr16
-            + x3 * x296 + x298 + x299 + x300 + x301) + x302 + x303;
-    let x305 = u5 * x51;
-    let x306 = u5 * x76;
-    let x307 = x270 * pr22;
-    let x308 = x273 * pr10;
-    let x309 = u7.powi(2i32) * pr2;
-    let x310 = u4 * (x60 + x293 - x294 - x295 - x305 - x306 + x307);
-    let x311 = x308 + x309 + x310;
-    let x312 = x3 * x283 + x2 * x311;
-    let x313 = x70 * pr29;
-    let pr78 = u3 * x207;
-    let x314 = x29 - 2.0 * x30 + x272 - pr78 - x313;
-    let x315 = x58 - 2.0 * x69;
-    let x316 = u4 * (2.0 * x68 + u4 * x216);
+    let x305 = u3
+        * (x292 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x293 + x264 * pr18 - pr2 * pr16
+            + x3 * x297 + x299 + x300 + x301 + x302) + x303 + x304;
+    let x306 = u5 * x51;
+    let x307 = u5 * x76;
+    let x308 = x271 * pr22;
+    let x309 = x274 * pr10;
+    let x310 = u7.powi(2i32) * pr2;
+    let x311 = u4 * (x60 + x294 - x295 - x296 - x306 - x307 + x308);
+    let x312 = x309 + x310 + x311;
+    let x313 = x3 * x284 + x2 * x312;
+    let x314 = x70 * pr29;
+    let pr78 = u3 * x209;
+    let x315 = x29 - 2.0 * x30 + x273 - pr78 - x314;
+    let x316 = x58 - 2.0 * x69;
+    let x317 = u4 * (2.0 * x68 + u4 * x218);
     let pr130 = u7.powi(2i32) * x6;
-    let x317 = d3 * pr130 + u5.powi(2i32) * x70;
-    let x318 = x5 * x317;
-    let x319 = x314 * pr1;
-    let x320 = x315 * pr42;
-    let x321 = x316 + x318 - x319 - x320;
-    let x322 = x216 * pr18;
-    let x323 = x70 * pr42;
-    let x324 = x67 + x323;
-    let x325 = u7 * x14;
-    let x326 = d3 * (x287 + x289 + x325);
-    let x327 = x4 * x317;
-    let x328 = x315 * pr29;
-    let x329 = u3 * (pr6 * pr16 - x298 - x299 - u3 * x76 - x322 - x3 * x324 - x326);
-    let x330 = x327 + x328 - x329;
-    let x331 = u4 + 2.0 * x284;
-    let x332 = u4 * (x67 + x306 + x323 - x331 * pr6);
-    let x333 = x314 * pr10;
-    let x334 = x74 - x332 - x333;
-    let x335 = x3 * x321 + x2 * x334;
-    let x336 = x1 * x335 - x0 * x330;
-    let x337 = x3 * x93;
-    let x338 = x90 - x337;
-    let x339 = u4 + x87 - x88;
+    let x318 = d3 * pr130 + u5.powi(2i32) * x70;
+    let x319 = x5 * x318;
+    let x320 = x315 * pr1;
+    let x321 = x316 * pr42;
+    let x322 = x317 + x319 - x320 - x321;
+    let x323 = x218 * pr18;
+    let x324 = x70 * pr42;
+    let x325 = x67 + x324;
+    let x326 = u7 * x14;
+    let x327 = d3 * (x288 + x290 + x326);
+    let x328 = x4 * x318;
+    let x329 = x316 * pr29;
+    let x330 = u3 * (pr6 * pr16 - x299 - x300 - u3 * x76 - x323 - x3 * x325 - x327);
+    let x331 = x328 + x329 - x330;
+    let x332 = u4 + 2.0 * x285;
+    let x333 = u4 * (x67 + x307 + x324 - x332 * pr6);
+    let x334 = x315 * pr10;
+    let x335 = x74 - x333 - x334;
+    let x336 = x3 * x322 + x2 * x335;
+    let x337 = x1 * x336 - x0 * x331;
+    let x338 = x3 * x93;
+    let x339 = x90 - x338;
+    let x340 = u4 + x87 - x88;
     let pr47 = u5 * x2;
-    let x340 = pr47;
-    let x341 = x90 - x337 + x340;
-    let x342 = x339 * pr8;
-    let x343 = 2.0 * u5 + x80;
-    let x344 = x94 - u3 * (x4 * x341 - x342) - x343 * pr19;
-    let x345 = x339 * pr5;
-    let x346 = x95 - u3 * (x345 + x5 * x341) + x343 * pr39;
-    let x347 = ic11 * x344;
-    let x348 = ic31 * x346;
-    let x349 = x339 * pr10;
-    let x350 = ic31 * x344;
-    let x351 = ic33 * x346;
-    let x352 = x112 - x337;
-    let x353 = x112 - x337 + x340;
-    let x354 = 2.0 * u5 + u6 + x80;
-    let x355 = x288 * pr35;
-    let x356 = x2 * x286;
-    let x357 = x355 - x356;
-    let x358 = x4 * x136;
-    let x359 = x122 + x358;
-    let x360 = x5 * x136;
-    let x361 = x133 - x360;
-    let x362 = u5 * (2.0 * u7 + x81);
+    let x341 = pr47;
+    let x342 = x90 - x338 + x341;
+    let x343 = x340 * pr8;
+    let x344 = 2.0 * u5 + x80;
+    let x345 = x94 - u3 * (x4 * x342 - x343) - x344 * pr19;
+    let x346 = x340 * pr5;
+    let x347 = x95 - u3 * (x346 + x5 * x342) + x344 * pr39;
+    let x348 = ic11 * x345;
+    let x349 = ic31 * x347;
+    let x350 = x340 * pr10;
+    let x351 = ic31 * x345;
+    let x352 = ic33 * x347;
+    let x353 = x112 - x338;
+    let x354 = x112 - x338 + x341;
+    let x355 = 2.0 * u5 + u6 + x80;
+    let x356 = x289 * pr35;
+    let x357 = x2 * x287;
+    let x358 = x356 - x357;
+    let x359 = x4 * x136;
+    let x360 = x122 + x359;
+    let x361 = x5 * x136;
+    let x362 = x133 - x361;
+    let x363 = u5 * (2.0 * u7 + x81);
     let pr12 = u3 * x4;
-    let x363 = x362 - x126 * pr12 - x132 * pr19;
-    let x364 = x10 * x359;
-    let x365 = u7 * x4;
-    let x366 = x133 - x360 + x365;
+    let x364 = x363 - x126 * pr12 - x132 * pr19;
+    let x365 = x10 * x360;
+    let x366 = u7 * x4;
+    let x367 = x133 - x361 + x366;
     let pr41 = u4 * x7;
-    let x367 = x137 - x6 * x363 - u3 * (x355 - x356 + x364) + x366 * pr41;
-    let x368 = u4 + x122 + x358;
-    let x369 = x123 + x124 - x125 + x340;
-    let x370 = u5 + x130 + x131;
-    let x371 = u5 * x136 + u3 * (x368 * pr5 + x5 * x369) - x370 * pr39;
-    let x372 = ie31 * x371;
-    let x373 = ie11 * x367;
-    let x374 = x146 - x147 - x372 - x373;
-    let x375 = u5 * pr0;
-    let x376 = x6 * x285 + x375;
-    let x377 = x2 * x376;
-    let x378 = x288 * pr161;
-    let x379 = x14 * x359;
+    let x368 = x137 - x6 * x364 - u3 * (x356 - x357 + x365) + x367 * pr41;
+    let x369 = u4 + x122 + x359;
+    let x370 = x123 + x124 - x125 + x341;
+    let x371 = u5 + x130 + x131;
+    let x372 = u5 * x136 + u3 * (x369 * pr5 + x5 * x370) - x371 * pr39;
+    let x373 = ie31 * x372;
+    let x374 = ie11 * x368;
+    let x375 = x146 - x147 - x373 - x374;
+    let x376 = u5 * pr0;
+    let x377 = x6 * x286 + x376;
+    let x378 = x2 * x377;
+    let x379 = x289 * pr161;
+    let x380 = x14 * x360;
     let pr40 = u4 * x6;
-    let x380 = x138 + u3 * (x377 - x378 + x379) - x366 * pr40 - x7 * x363;
-    let x381 = ie22 * x380;
-    let x382 = x148 - x149 + x381;
-    let x383 = ie33 * x371;
-    let x384 = ie31 * x367;
-    let x385 = x4 * x172;
-    let x386 = x122 + x385;
-    let x387 = x5 * x172;
-    let x388 = x133 - x387;
-    let x389 = x362 - x167 * pr12 - x170 * pr19;
-    let x390 = x10 * x386;
-    let x391 = x133 + x365 - x387;
-    let x392 = if11
-        * (u7 * x165 - x6 * x389 - u3 * (x355 - x356 + x390) + x391 * pr41
+    let x381 = x138 + u3 * (x378 - x379 + x380) - x367 * pr40 - x7 * x364;
+    let x382 = ie22 * x381;
+    let x383 = x148 - x149 + x382;
+    let x384 = ie33 * x372;
+    let x385 = ie31 * x368;
+    let x386 = x4 * x172;
+    let x387 = x122 + x386;
+    let x388 = x5 * x172;
+    let x389 = x133 - x388;
+    let x390 = x363 - x167 * pr12 - x170 * pr19;
+    let x391 = x10 * x387;
+    let x392 = x133 + x366 - x388;
+    let x393 = if11
+        * (u7 * x165 - x6 * x390 - u3 * (x356 - x357 + x391) + x392 * pr41
             - x121 * x165);
-    let x393 = x174 + x392;
-    let x394 = x14 * x386;
-    let x395 = x138 + u3 * (x377 - x378 + x394) - x391 * pr40 - x7 * x389;
-    let x396 = u4 + x122 + x385;
-    let x397 = x123 - x125 + x166 + x340;
-    let x398 = u5 + x130 + x169;
-    let x399 = if11
-        * (u5 * x172 + u3 * (x396 * pr5 + x5 * x397) - x398 * pr39 + x119 * x165);
-    let x400 = x4 * x185;
-    let x401 = x122 + x400;
-    let x402 = x5 * x185;
-    let x403 = x133 - x402;
-    let x404 = x362 - x180 * pr12 - x183 * pr19;
-    let x405 = x10 * x401;
-    let x406 = x133 + x365 - x402;
-    let x407 = ig11
-        * (u7 * x178 - x6 * x404 - u3 * (x355 - x356 + x405) + x406 * pr41
+    let x394 = x174 + x393;
+    let x395 = x14 * x387;
+    let x396 = x138 + u3 * (x378 - x379 + x395) - x392 * pr40 - x7 * x390;
+    let x397 = u4 + x122 + x386;
+    let x398 = x123 - x125 + x166 + x341;
+    let x399 = u5 + x130 + x169;
+    let x400 = if11
+        * (u5 * x172 + u3 * (x397 * pr5 + x5 * x398) - x399 * pr39 + x119 * x165);
+    let x401 = x4 * x185;
+    let x402 = x122 + x401;
+    let x403 = x5 * x185;
+    let x404 = x133 - x403;
+    let x405 = x363 - x180 * pr12 - x183 * pr19;
+    let x406 = x10 * x402;
+    let x407 = x133 + x366 - x403;
+    let x408 = ig11
+        * (u7 * x178 - x6 * x405 - u3 * (x356 - x357 + x406) + x407 * pr41
             - x121 * x178);
-    let x408 = x188 + x407;
-    let x409 = x14 * x401;
-    let x410 = u3 * (x377 - x378 + x409);
-    let x411 = x406 * pr40;
-    let x412 = x7 * x404;
-    let x413 = x138 + x410 - x411 - x412;
-    let x414 = u4 + x122 + x400;
-    let x415 = x123 - x125 + x179 + x340;
-    let x416 = u5 + x130 + x182;
-    let x417 = ig11
-        * (u5 * x185 + u3 * (x414 * pr5 + x5 * x415) - x416 * pr39 + x119 * x178);
-    let x418 = x2 * pr2;
-    let x419 = x3 * x212 + x418;
-    let x420 = x2 * pr6 + x3 * x216;
-    let x421 = if22 * x395;
-    let x422 = x15 * ir0;
-    let x423 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x422;
-    let x424 = x3 * ir0;
+    let x409 = x188 + x408;
+    let x410 = x14 * x402;
+    let x411 = u3 * (x378 - x379 + x410);
+    let x412 = x407 * pr40;
+    let x413 = x7 * x405;
+    let x414 = x138 + x411 - x412 - x413;
+    let x415 = u4 + x122 + x401;
+    let x416 = x123 - x125 + x179 + x341;
+    let x417 = u5 + x130 + x182;
+    let x418 = ig11
+        * (u5 * x185 + u3 * (x415 * pr5 + x5 * x416) - x417 * pr39 + x119 * x178);
+    let x419 = x2 * pr2;
+    let x420 = x3 * x214 + x419;
+    let x421 = x2 * pr6 + x3 * x218;
+    let x422 = if22 * x396;
+    let x423 = x15 * ir0;
+    let x424 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x423;
+    let x425 = x3 * ir0;
     let pr103 = x6 * x15;
-    let x425 = pr103 * ir0;
+    let x426 = pr103 * ir0;
     let pr174 = x10 * x15;
-    let x426 = pr174 * ir0;
-    let x427 = u7 * x11;
-    let x428 = u7 * x15;
-    let x429 = x3 * x376;
-    let x430 = x288 * pr34;
-    let x431 = x429 + x430;
-    let x432 = x229 + x73 * pr25;
-    let x433 = l3 * x14;
-    let x434 = x34 + x433;
-    let x435 = x208 - x73 * pr24;
-    let x436 = u3 * x14;
-    let x437 = ie11 * x10;
-    let x438 = ie31 * pr5;
-    let x439 = x437 - x438;
-    let x440 = ie31 * x10;
-    let x441 = ie33 * pr5;
-    let x442 = x440 - x441;
-    let x443 = if22 * x14;
-    let x444 = x14 * ig22;
-    let x445 = x443 + x444;
-    let x446 = ic33 * x84;
-    let x447 = x96 + x446;
-    let x448 = x86 * x447;
-    let x449 = ic11 * x85;
-    let x450 = x100 + x449;
-    let x451 = x84 * x98;
-    let x452 = x85 * x450;
-    let x453 = x85 * x101;
-    let x454 = x84 * x447;
-    let x455 = pr3 * pr16;
-    let x456 = pr0 * pr16;
-    let x457 = x84 * x141;
-    let x458 = x14 * x119;
-    let x459 = x10 * x120;
-    let x460 = ie31 * x120.powi(2i32);
-    let x461 = x121 * pr91;
+    let x427 = pr174 * ir0;
+    let x428 = u7 * x11;
+    let x429 = u7 * x15;
+    let x430 = x3 * x377;
+    let x431 = x289 * pr34;
+    let x432 = x430 + x431;
+    let x433 = x230 + x73 * pr25;
+    let x434 = l3 * x14;
+    let x435 = x34 + x434;
+    let x436 = x210 - x73 * pr24;
+    let x437 = u3 * x14;
+    let x438 = ie11 * x10;
+    let x439 = ie31 * pr5;
+    let x440 = x438 - x439;
+    let x441 = ie31 * x10;
+    let x442 = ie33 * pr5;
+    let x443 = x441 - x442;
+    let x444 = if22 * x14;
+    let x445 = x14 * ig22;
+    let x446 = x444 + x445;
+    let x447 = ic33 * x84;
+    let x448 = x96 + x447;
+    let x449 = x86 * x448;
+    let x450 = ic11 * x85;
+    let x451 = x100 + x450;
+    let x452 = x84 * x98;
+    let x453 = x85 * x451;
+    let x454 = x85 * x101;
+    let x455 = x84 * x448;
+    let x456 = pr3 * pr16;
+    let x457 = pr0 * pr16;
+    let x458 = x84 * x141;
+    let x459 = x14 * x119;
+    let x460 = x10 * x120;
+    let x461 = ie31 * x120.powi(2i32);
+    let x462 = x121 * pr91;
     let pr90 = ie11 * x120;
-    let x462 = x121 * pr90;
-    let x463 = x120 * pr145;
-    let x464 = ie11 * x120.powi(2i32);
-    let x465 = x119 * x141;
-    let x466 = x10 * x165;
-    let x467 = x458 + x466;
-    let x468 = x459 - x466;
-    let x469 = x119 * pr68;
-    let x470 = x130 - x169;
-    let x471 = x10 * x178;
-    let x472 = x458 + x471;
-    let x473 = x459 - x471;
-    let x474 = x119 * pr73;
-    let x475 = if22 * x11;
-    let x476 = x11 * ig22;
-    let x477 = x475 + x476;
+    let x463 = x121 * pr90;
+    let x464 = x120 * pr145;
+    let x465 = ie11 * x120.powi(2i32);
+    let x466 = x119 * x141;
+    let x467 = x10 * x165;
+    let x468 = x459 + x467;
+    let x469 = x460 - x467;
+    let x470 = x119 * pr68;
+    let x471 = x130 - x169;
+    let x472 = x10 * x178;
+    let x473 = x459 + x472;
+    let x474 = x460 - x472;
+    let x475 = x119 * pr73;
+    let x476 = if22 * x11;
+    let x477 = x11 * ig22;
+    let x478 = x476 + x477;
     let pr182 = fcl * x195;
-    let x478 = pr45 * pr182;
-    let x479 = fcl * x192 * pr33;
-    let x480 = ie11 * pr15;
-    let x481 = ie31 * x4;
-    let x482 = ie31 * pr15;
-    let x483 = 2.0 * pr81 + 2.0 * (x40 * pr10);
-    let x484 = 2.0 * x58 - 2.0 * x69;
-    let x485 = pr3 * pr43;
-    let x486 = x89 * pr8;
-    let x487 = x89 * pr5;
-    let x488 = x3 * x101;
-    let x489 = x7 * x11;
-    let x490 = pr103;
-    let x491 = x6 * x11;
+    let x479 = pr45 * pr182;
+    let x480 = fcl * x192 * pr33;
+    let x481 = ie11 * pr15;
+    let x482 = ie31 * x4;
+    let x483 = ie31 * pr15;
+    let x484 = 2.0 * pr81 + 2.0 * (x40 * pr10);
+    let x485 = 2.0 * x58 - 2.0 * x69;
+    let x486 = pr3 * pr43;
+    let x487 = x89 * pr8;
+    let x488 = x89 * pr5;
+    let x489 = x3 * x101;
+    let x490 = x7 * x11;
+    let x491 = pr103;
+    let x492 = x6 * x11;
     let pr171 = x7 * x15;
-    let x492 = pr171;
-    let x493 = x491 - x492;
-    let x494 = u5 * x493;
-    let x495 = x15 * x145;
-    let x496 = x120 * x158;
-    let x497 = x141 * pr7;
-    let x498 = x121 * x154;
-    let x499 = x11 * x145;
-    let x500 = x119 * x158;
-    let x501 = x15 * x141;
-    let x502 = x120 * x154;
-    let x503 = x86 * x110;
+    let x493 = pr171;
+    let x494 = x492 - x493;
+    let x495 = u5 * x494;
+    let x496 = x15 * x145;
+    let x497 = x120 * x158;
+    let x498 = x141 * pr7;
+    let x499 = x121 * x154;
+    let x500 = x11 * x145;
+    let x501 = x119 * x158;
+    let x502 = x15 * x141;
+    let x503 = x120 * x154;
+    let x504 = x86 * x110;
     let pr66 = ic22 * x86;
-    let x504 = x5 * pr66;
-    let x505 = x91 + x92 - 2.0 * pr10;
-    let x506 = ic22 * x505;
-    let x507 = x5 * x98;
-    let x508 = x85 * x107;
-    let x509 = x84 * x110;
-    let x510 = x4 * x101;
+    let x505 = x5 * pr66;
+    let x506 = x91 + x92 - 2.0 * pr10;
+    let x507 = ic22 * x506;
+    let x508 = x5 * x98;
+    let x509 = x85 * x107;
+    let x510 = x84 * x110;
+    let x511 = x4 * x101;
     let pr67 = id22 * x111;
-    let x511 = x5 * pr67;
-    let x512 = x120 * x164;
-    let x513 = x145 * pr0;
-    let x514 = u7 * pr3;
+    let x512 = x5 * pr67;
+    let x513 = x120 * x164;
+    let x514 = x145 * pr0;
+    let x515 = u7 * pr3;
     let pr127 = u5 * pr22;
-    let x515 = pr127;
-    let x516 = x5 * x141;
-    let x517 = x121 * x161;
-    let x518 = x145 * pr3;
-    let x519 = x119 * x164;
-    let x520 = x120 * x161;
-    let x521 = ic22 * x85;
-    let x522 = id22 * x85;
-    let x523 = x7 * x10;
-    let x524 = x6 * x14;
-    let x525 = x523 + x524;
-    let x526 = x6.powi(2i32);
-    let x527 = x6 * pr68;
-    let x528 = ie33 * x120;
-    let x529 = ie33 * x119;
-    let x530 = if11 * x165;
-    let x531 = ig11 * x178;
-    let x532 = pr68;
-    let x533 = pr146;
-    let x534 = pr73;
-    let x535 = pr184;
+    let x516 = pr127;
+    let x517 = x5 * x141;
+    let x518 = x121 * x161;
+    let x519 = x145 * pr3;
+    let x520 = x119 * x164;
+    let x521 = x120 * x161;
+    let x522 = ic22 * x85;
+    let x523 = id22 * x85;
+    let x524 = x7 * x10;
+    let x525 = x6 * x14;
+    let x526 = x524 + x525;
+    let x527 = x6.powi(2i32);
+    let x528 = x6 * pr68;
+    let x529 = ie33 * x120;
+    let x530 = ie33 * x119;
+    let x531 = if11 * x165;
+    let x532 = ig11 * x178;
+    let x533 = pr68;
+    let x534 = pr146;
+    let x535 = pr73;
+    let x536 = pr184;
     let pr142 = id22 * x89;
-    let x536 = x2 * pr142;
-    let pr143 = id22 * x505;
-    let x537 = pr143;
-    let x538 = u8 + u9;
+    let x537 = x2 * pr142;
+    let pr143 = id22 * x506;
+    let x538 = pr143;
+    let x539 = u8 + u9;
     let pr94 = x2 * x40;
-    let x539 = pr94;
-    let x540 = rr * x2 - x539;
-    let x541 = x15.powi(2i32) * ir0;
-    let x542 = lam_3 + lam_5;
-    let x543 = lam_2 + lam_4;
+    let x540 = pr94;
+    let x541 = rr * x2 - x540;
+    let x542 = x15.powi(2i32) * ir0;
+    let x543 = lam_3 + lam_5;
+    let x544 = lam_2 + lam_4;
     let pr80 = u3.powi(2i32) * x3;
-    let x544 = x540 * pr80;
+    let x545 = x541 * pr80;
     let pr187 = x37 * pr47;
-    let x545 = x40 * pr16 + 2.0 * pr187 - x3 * x254;
+    let x546 = x40 * pr16 + 2.0 * pr187 - x3 * x255;
     let pr79 = u3.powi(2i32) * x2;
-    let x546 = x540 * pr79;
-    let x547 = x251 - x546;
-    let x548 = x2 * (x250 - x252 + x546) + x3 * (2.0 * x257 + x544);
-    let x549 = x23 + x54 + x55 - x297;
-    let x550 = x549 * pr80;
-    let x551 = x308 - x550;
-    let x552 = x205 * pr16;
-    let x553 = x21 * pr47;
-    let x554 = l3 * x357 - l4 * (u4 * pr5 + u5 * pr11) + x263 * pr16 + pr2 * pr18
-        - x2 * x296 + x552 + d3 * x357 + x15 * pr43 - x553;
-    let x555 = x549 * pr79;
-    let x556 = x281 + x555;
-    let x557 = x2 * (x277 + x280 - x282 - x555) - x3 * (x309 + x310 + x550);
-    let x558 = x23 - x297;
-    let x559 = x558 * pr80;
-    let x560 = x333 + x559;
-    let x561 = pr6 * pr18 + x552 - x553 + x216 * pr16 - x2 * x324
-        + d3 * (x355 - x356 + x428);
-    let x562 = x558 * pr79;
-    let x563 = x319 - x562;
-    let x564 = x2 * (x316 + x318 - x320 - x562) - x3 * (x74 - x332 + x559);
+    let x547 = x541 * pr79;
+    let x548 = x252 - x547;
+    let x549 = x2 * (x251 - x253 + x547) + x3 * (2.0 * x258 + x545);
+    let x550 = x23 + x54 + x55 - x298;
+    let x551 = x550 * pr80;
+    let x552 = x309 - x551;
+    let x553 = x207 * pr16;
+    let x554 = x21 * pr47;
+    let x555 = l3 * x358 - l4 * (u4 * pr5 + u5 * pr11) + x264 * pr16 + pr2 * pr18
+        - x2 * x297 + x553 + d3 * x358 + x15 * pr43 - x554;
+    let x556 = x550 * pr79;
+    let x557 = x282 + x556;
+    let x558 = x2 * (x278 + x281 - x283 - x556) - x3 * (x310 + x311 + x551);
+    let x559 = x23 - x298;
+    let x560 = x559 * pr80;
+    let x561 = x334 + x560;
+    let x562 = pr6 * pr18 + x553 - x554 + x218 * pr16 - x2 * x325
+        + d3 * (x356 - x357 + x429);
+    let x563 = x559 * pr79;
+    let x564 = x320 - x563;
+    let x565 = x2 * (x317 + x319 - x321 - x563) - x3 * (x74 - x333 + x560);
     let pr37 = u3 * x0;
-    let x565 = x1 * x564 + x561 * pr37;
-    let pr192 = x220 * x420;
-    let x566 = x219 * pr25 + x1 * pr192 + x419 * pr87;
-    let pr89 = me * x203;
-    let x567 = x245 + x246 + mc * x37 + pr89;
-    let x568 = pr2 * pr11 + x3 * pr9;
+    let x566 = x1 * x565 + x562 * pr37;
+    let pr192 = x222 * x421;
+    let x567 = x221 * pr25 + x1 * pr192 + x420 * pr87;
+    let pr89 = me * x205;
+    let x568 = mc * x37 + x246 + x247 + pr89;
+    let x569 = pr2 * pr11 + x3 * pr9;
     let pr179 = x15 * pr4;
-    let x569 = x1 * pr179 + x568 * pr87;
-    let x570 = x23 + x54 - x2 * x198;
-    let pr136 = me * x570;
-    let x571 = x2 * pr27 + x2 * pr31 - pr136 - x220 * x558;
-    let x572 = x37 * pr1;
-    let x573 = 2.0 * (u5 * x37) + x572;
-    let x574 = x255 + u4.powi(2i32) * x37 + x573 * pr1;
+    let x570 = x1 * pr179 + x569 * pr87;
+    let x571 = x23 + x54 - x2 * x200;
+    let pr136 = me * x571;
+    let x572 = x2 * pr31 + x2 * pr27 - pr136 - x222 * x559;
+    let x573 = x37 * pr1;
+    let x574 = 2.0 * (u5 * x37) + x573;
+    let x575 = x256 + u4.powi(2i32) * x37 + x574 * pr1;
     let pr76 = u3 * x40;
-    let x575 = x252 + u3 * (pr76 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr48));
-    let x576 = 2.0 * (u4 * pr125) - x573 * pr10;
-    let x577 = x3 * x574 - x2 * x576;
-    let x578 = x3 * x51;
-    let x579 = pr13;
-    let x580 = x60 - x294 - x295 - x305 - x306 + x307 - u3 * (x578 + x579);
-    let x581 = x302 + x303 + u4.powi(2i32) * x292 - x580 * pr1;
+    let x576 = x253 + u3 * (pr76 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr48));
+    let x577 = 2.0 * (u4 * pr125) - x574 * pr10;
+    let x578 = x3 * x575 - x2 * x577;
+    let x579 = x3 * x51;
+    let x580 = x60 - x295 - x296 - x306 - x307 + x308 - u3 * (x197 + x579);
+    let x581 = x303 + x304 + u4.powi(2i32) * x293 - x580 * pr1;
     let x582 = u5 * pr15 + u7 * pr0;
     let x583 = pr3 * pr18 - x3 * x582;
     let x584 = u4 * x21;
     let x585 = u5 * (x24 - x25);
     let x586 = d3 * x583;
-    let x587 = x280 - x282
+    let x587 = x281 - x283
         - u3
             * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x583 + u3 * (x25 + x56 - x57 - x72)
-                + x3 * (x268 - x269) - x3 * (x585 + u7 * pr21) + x586
-                + x2 * (u4 * x292 + x584));
-    let x588 = u4 * (x59 - x266 - x268 + x269 + x271 - x272) - x580 * pr10;
+                + x3 * (x269 - x270) - x3 * (x585 + u7 * pr21) + x586
+                + x2 * (u4 * x293 + x584));
+    let x588 = u4 * (x59 - x267 - x269 + x270 + x272 - x273) - x580 * pr10;
     let x589 = x2 * x588 + x3 * x581;
     let x590 = x76 * pr1;
-    let x591 = x67 - 2.0 * (pr6 * pr85) + x306 + x323 + x590;
+    let x591 = x67 - 2.0 * (pr6 * pr85) + x307 + x324 + x590;
     let x592 = u4.powi(2i32) * x76;
     let x593 = x591 * pr1;
-    let x594 = x327 + x328 + x592 + x593;
+    let x594 = x328 + x329 + x592 + x593;
     let pr77 = u3 * x73;
     let x595 = u3
-        * (pr77 + x586 + x3 * (x29 - x313) - x3 * (x30 + x585) + x2 * (u4 * x76 + x584));
-    let x596 = x318 - x320 - x595;
-    let x597 = x591 * pr10 - u4 * (x29 - 2.0 * x30 + x272 - x313);
+        * (pr77 + x586 + x3 * (x29 - x314) - x3 * (x30 + x585) + x2 * (u4 * x76 + x584));
+    let x596 = x319 - x321 - x595;
+    let x597 = x591 * pr10 - u4 * (x29 - 2.0 * x30 + x273 - x314);
     let x598 = x3 * x594 + x2 * x597;
     let x599 = x1 * x598 + x0 * x596;
-    let x600 = mc * (x47 + x40 * pr25) + mf * x432 + mg * x432
-        + me * (x228 + x222 * pr25);
+    let x600 = mc * (x47 + x40 * pr25) + mf * x433 + mg * x433
+        + me * (x229 + x224 * pr25);
     let pr56 = x7 * pr4;
     let x601 = x44 * pr56;
     let pr151 = x1 * x62;
     let pr20 = x5 * x62;
     let pr135 = me * x7;
     let x602 = x601 + (pr5 * pr151 + x0 * pr20) * pr135;
-    let x603 = x514 - x515;
-    let x604 = x485 + l3 * x603 + u3 * x434 - pr2 * pr29 + d3 * x603;
-    let x605 = x309 + u5.powi(2i32) * pr2;
-    let x606 = u4 * (2.0 * x274 + pr2 * pr19) + x5 * x605 - x604 * pr1
+    let x603 = x515 - x516;
+    let x604 = x486 + l3 * x603 + u3 * x435 - pr2 * pr29 + d3 * x603;
+    let x605 = x310 + u5.powi(2i32) * pr2;
+    let x606 = u4 * (2.0 * x275 + pr2 * pr19) + x5 * x605 - x604 * pr1
         - 2.0 * (pr43 * pr83);
     let x607 = u3
-        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x431 + l3 * x431 + pr21 * pr48
+        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x432 + l3 * x432 + pr21 * pr48
             + x10 * pr43) + x4 * x605 + 2.0 * (pr29 * pr129);
     let x608 = u7 * pr15;
-    let x609 = x375 + x608;
-    let x610 = x278 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x609 + d3 * x609 + u5 * pr21)
+    let x609 = x376 + x608;
+    let x610 = x279 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x609 + d3 * x609 + u5 * pr21)
         + x604 * pr10;
     let x611 = x3 * x606 - x2 * x610;
-    let x612 = x436 + 2.0 * x514 - 2.0 * x515;
+    let x612 = x437 + 2.0 * x515 - 2.0 * x516;
     let x613 = d3
-        * (x7 * (x5 * (x261 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x262 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr83));
     let pr134 = d3 * x612;
     let x614 = pr1 * pr134;
@@ -3510,40 +3510,40 @@ pub fn dynamics_jacobian(
     let x616 = pr48;
     let x617 = u7 * x10;
     let x618 = d3
-        * (u3 * (x429 + x430 + (u3 + x616) * pr0 + x617) + u5 * (x375 + 2.0 * x608)
+        * (u3 * (x430 + x431 + (u3 + x616) * pr0 + x617) + u5 * (x376 + 2.0 * x608)
             + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
-    let x619 = d3 * (u4 * (2.0 * x375 + x6 * x331) + pr130);
+    let x619 = d3 * (u4 * (2.0 * x376 + x6 * x332) + pr130);
     let x620 = pr10 * pr134;
     let x621 = x619 + x620;
     let x622 = x3 * x615 - x2 * x621;
     let x623 = x1 * x622 - x0 * x618;
     let pr65 = me * pr2;
     let x624 = x601 + x44 * pr65;
-    let x625 = x418 + pr8 * pr9;
+    let x625 = x419 + pr8 * pr9;
     let pr147 = x0 * x62;
     let x626 = me * (pr3 * pr147 - x1 * x625) + (x0 * pr3 - x1 * x10) * pr4;
-    let x627 = x234 - me * (x66 - x0 * x434);
+    let x627 = x235 - me * (x66 - x0 * x435);
     let pr38 = u3 * x1;
-    let x628 = x561 * pr38 - x0 * x564;
-    let x629 = x219 * pr24 + x0 * pr192 + x419 * pr86;
-    let x630 = x0 * pr179 + x568 * pr86;
+    let x628 = x562 * pr38 - x0 * x565;
+    let x629 = x221 * pr24 + x0 * pr192 + x420 * pr86;
+    let x630 = x0 * pr179 + x569 * pr86;
     let x631 = x0 * x598 - x1 * x596;
-    let x632 = x48 + x223 + x77 * x220;
-    let x633 = mc * (x46 - x40 * pr24) + mf * x435 + mg * x435
-        + me * (x204 - x222 * pr24);
+    let x632 = x48 + x225 + x77 * x222;
+    let x633 = mc * (x46 - x40 * pr24) + mf * x436 + mg * x436
+        + me * (x206 - x224 * pr24);
     let x634 = x45 * pr56;
     let x635 = x634 + (x1 * pr20 - pr5 * pr147) * pr135;
-    let x636 = x226 + me * (x65 + x1 * x434);
+    let x636 = x227 + me * (x65 + x1 * x435);
     let x637 = x634 + x45 * pr65;
     let x638 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x625);
-    let x639 = x37 * x259;
-    let x640 = x37 * (x258 + x544);
-    let x641 = x203 * x551;
-    let x642 = x203 * x311;
-    let x643 = x76 * x334;
-    let x644 = x76 * x560;
-    let x645 = x3 * (x643 + x644) - x561 * pr78 - x330 * x558
-        - x2 * (x76 * x321 + x76 * x563);
+    let x639 = x37 * x260;
+    let x640 = x37 * (x259 + x545);
+    let x641 = x205 * x552;
+    let x642 = x205 * x312;
+    let x643 = x76 * x335;
+    let x644 = x76 * x561;
+    let x645 = x3 * (x643 + x644) - x562 * pr78 - x331 * x559
+        - x2 * (x76 * x322 + x76 * x564);
     let x646 = x2 * x93;
     let x647 = u3 - x3 * x86 - x646;
     let x648 = x89 * pr11;
@@ -3557,13 +3557,13 @@ pub fn dynamics_jacobian(
     let pr113 = u3 * ic31;
     let x655 = x651 * pr113;
     let pr190 = x86 * pr1;
-    let x656 = x237 * pr190;
+    let x656 = x238 * pr190;
     let x657 = ic22 * x89;
     let x658 = x4 * x98;
     let x659 = x5 * x101;
     let x660 = x657 + x658 + x659;
-    let x661 = x85 * x240 * pr1;
-    let x662 = x84 * x237 * pr1;
+    let x661 = x85 * x241 * pr1;
+    let x662 = x84 * x238 * pr1;
     let pr155 = x2 * x84;
     let x663 = pr155;
     let x664 = u3 - x3 * x111 - x646;
@@ -3583,15 +3583,15 @@ pub fn dynamics_jacobian(
     let pr195 = x671 * pr12;
     let x676 = x10 * pr195;
     let pr120 = u3 * x674;
-    let pr119 = u3 * x525;
+    let pr119 = u3 * x526;
     let x677 = u4 * (x7 * pr120 - pr15 * pr119);
-    let x678 = u3 * (x287 + x289 - x325 + x675 * pr3 - x11 * x359 - x676) + x677;
+    let x678 = u3 * (x288 + x290 - x326 + x675 * pr3 - x11 * x360 - x676) + x677;
     let pr166 = x4 * x671;
     let x679 = pr1 * pr166;
-    let pr193 = x525 * pr12;
+    let pr193 = x526 * pr12;
     let x680 = u4 * pr193;
     let x681 = u3 * u5 * x673;
-    let x682 = u3 * (x4 * (x2 * x368 - x679) - x5 * (x127 + x128 + x129 + x616 - x672))
+    let x682 = u3 * (x4 * (x2 * x369 - x679) - x5 * (x127 + x128 + x129 + x616 - x672))
         - x680 + x681;
     let pr177 = x14 * x121;
     let x683 = pr177;
@@ -3599,60 +3599,60 @@ pub fn dynamics_jacobian(
     let x685 = ie11 * x678;
     let x686 = ie31 * x682;
     let pr116 = u3 * x120;
-    let x687 = x442 * pr116;
+    let x687 = x443 * pr116;
     let x688 = x14 * pr195;
     let x689 = u4 * (pr22 * pr119 + x6 * pr120);
     let x690 = u3 * (x141 * pr5 + x10 * x145);
     let x691 = ie22
-        * (u3 * (x429 + x430 - x617 + x675 * pr0 + x15 * x359 + x688) - x689);
-    let x692 = u3 * x121 * x439;
-    let x693 = u3 * x119 * x442;
-    let x694 = ie22 * (x458 + x459);
+        * (u3 * (x430 + x431 - x617 + x675 * pr0 + x15 * x360 + x688) - x689);
+    let x692 = u3 * x121 * x440;
+    let x693 = u3 * x119 * x443;
+    let x694 = ie22 * (x459 + x460);
     let x695 = x14 * x141;
     let x696 = ie31 * x678;
     let x697 = ie33 * x682;
-    let x698 = x439 * pr116;
+    let x698 = x440 * pr116;
     let x699 = x127 + x129 + x168 - x616 - x672;
     let x700 = x683 - x165 * pr5;
     let x701 = u3 * (if11 * x700 - if22 * x700);
     let x702 = if11
-        * (x677 + u3 * (x287 + x289 - x325 - x676 + x699 * pr3 - x11 * x386));
-    let x703 = x689 - u3 * (x429 + x430 - x617 + x688 + x699 * pr0 + x15 * x386);
-    let x704 = if11 * x467;
-    let x705 = if22 * x467;
+        * (x677 + u3 * (x288 + x290 - x326 - x676 + x699 * pr3 - x11 * x387));
+    let x703 = x689 - u3 * (x430 + x431 - x617 + x688 + x699 * pr0 + x15 * x387);
+    let x704 = if11 * x468;
+    let x705 = if22 * x468;
     let x706 = if11
         * (x680 - x681
-            + u3 * (x4 * (x679 - x2 * x396) + x5 * (x127 + x129 + x168 + x616 - x672)));
+            + u3 * (x4 * (x679 - x2 * x397) + x5 * (x127 + x129 + x168 + x616 - x672)));
     let x707 = x127 + x129 + x181 - x616 - x672;
-    let x708 = x187 - x531;
+    let x708 = x187 - x532;
     let x709 = u3 * (x708 * pr5 + ig11 * pr177 - x14 * pr73);
     let x710 = ig11
-        * (x677 + u3 * (x287 + x289 - x325 - x676 + x707 * pr3 - x11 * x401));
-    let x711 = u3 * (x429 + x430 - x617 + x688 + x707 * pr0 + x15 * x401);
+        * (x677 + u3 * (x288 + x290 - x326 - x676 + x707 * pr3 - x11 * x402));
+    let x711 = u3 * (x430 + x431 - x617 + x688 + x707 * pr0 + x15 * x402);
     let x712 = x689 - x711;
-    let x713 = ig11 * x472;
-    let x714 = ig22 * x472;
+    let x713 = ig11 * x473;
+    let x714 = ig22 * x473;
     let x715 = ig11
         * (x680 - x681
-            + u3 * (x4 * (x679 - x2 * x414) + x5 * (x127 + x129 + x181 + x616 - x672)));
+            + u3 * (x4 * (x679 - x2 * x415) + x5 * (x127 + x129 + x181 + x616 - x672)));
     let x716 = 2.0 * if11 + 2.0 * ig11;
-    let x717 = x440 - x441 + x3 * x237;
+    let x717 = x441 - x442 + x3 * x238;
     let pr52 = x2 * x76;
-    let x718 = x216 * pr13 + pr6 * pr52;
-    let x719 = x437 - x438 + if11 * x10 + x10 * ig11;
-    let x720 = x443 + x444 + ie22 * x14;
-    let pr53 = x2 * x203;
-    let x721 = pr31 * pr32 + x4 * (x3 * x240 + x7 * x720 + x242 * pr8 - x6 * x719)
-        + me * (x212 * pr14 + pr2 * pr53) + mf * x718 + mg * x718 - x5 * x717;
-    let x722 = x2 * x76.powi(2i32) + x73 * x558;
+    let x718 = x218 * pr13 + pr6 * pr52;
+    let x719 = x438 - x439 + if11 * x10 + x10 * ig11;
+    let x720 = x444 + x445 + ie22 * x14;
+    let pr53 = x2 * x205;
+    let x721 = pr31 * pr32 + x4 * (x3 * x241 + x7 * x720 + x243 * pr8 - x6 * x719)
+        + me * (x214 * pr14 + pr2 * pr53) + mf * x718 + mg * x718 - x5 * x717;
+    let x722 = x2 * x76.powi(2i32) + x73 * x559;
     let x723 = x6 * x720 + x7 * x719 + x2 * (ic22 + id22)
         + mc * (x2 * x37.powi(2i32) - x42 * pr94)
-        + me * (x2 * x203.powi(2i32) + x222 * x570) + mf * x722 + mg * x722;
+        + me * (x2 * x205.powi(2i32) + x224 * x571) + mf * x722 + mg * x722;
     let x724 = x6 * pr13;
-    let pr106 = x62 * x203;
+    let pr106 = x62 * x205;
     let pr26 = x4 * x62;
-    let x725 = x440 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x570 * pr26))
-        - (x724 + x7 * (x76 * pr11 + x4 * x558)) * pr4 - x243 * pr5;
+    let x725 = x441 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x571 * pr26))
+        - (x724 + x7 * (x76 * pr11 + x4 * x559)) * pr4 - x244 * pr5;
     let x726 = x14.powi(2i32) * ir0;
     let pr178 = x14.powi(2i32) * x15.powi(2i32);
     let x727 = pr178 * ir0.powi(3i32);
@@ -3660,7 +3660,7 @@ pub fn dynamics_jacobian(
     let pr105 = x14 * x15.powi(2i32);
     let x729 = pr105 * ir0.powi(3i32);
     let x730 = x728 + x729;
-    let x731 = x649 * pr113 - u3 * ic33 * x651 + x240 * pr190
+    let x731 = x649 * pr113 - u3 * ic33 * x651 + x241 * pr190
         - u3 * (x2 * x98 + ic22 * (x663 - x86 * pr8)) - u3 * (id22 * x668 - id11 * x668)
         - (x650 + x5 * x664) * pr114 + u3 * (x694 - x695) + x696 - x697 - x698
         - u3 * (x704 - x705) + x706 - u3 * (x713 - x714) + x715;
@@ -3668,15 +3668,15 @@ pub fn dynamics_jacobian(
     let pr63 = rr.powi(2i32) * md;
     let pr122 = u4 * pr63;
     let x733 = x732 + 2.0 * pr122;
-    let x734 = x40 * x253;
-    let x735 = x37 * x574;
-    let x736 = x222 * x283;
-    let x737 = x203 * x581;
+    let x734 = x40 * x254;
+    let x735 = x37 * x575;
+    let x736 = x224 * x284;
+    let x737 = x205 * x581;
     let x738 = x76 * x594;
-    let x739 = x73 * x321;
-    let x740 = x330 * pr13 - x207 * x596 - x3 * (x738 + x739)
-        - x2 * (x73 * x334 + x76 * x597);
-    let x741 = ic11 * x346;
+    let x739 = x73 * x322;
+    let x740 = x331 * pr13 - x209 * x596 - x3 * (x738 + x739)
+        - x2 * (x73 * x335 + x76 * x597);
+    let x741 = ic11 * x347;
     let x742 = x2 * x582;
     let x743 = u7 + x81 + x83 - x85;
     let x744 = x79 - x82 + x134 - x135;
@@ -3691,13 +3691,13 @@ pub fn dynamics_jacobian(
     let x751 = x5 * x743;
     let pr60 = u3 * x5;
     let x752 = x95 - x126 * pr60
-        + x4 * (u3 * (x748 - x749 + x750 - x3 * x359) + u4 * x370);
-    let x753 = x284 + x747 + x751;
+        + x4 * (u3 * (x748 - x749 + x750 - x3 * x360) + u4 * x371);
+    let x753 = x285 + x747 + x751;
     let x754 = u7 * pr36;
-    let x755 = u3 * (x455 + x742 - x10 * x746) + x753 * pr41 - x754 - x6 * x752;
+    let x755 = u3 * (x456 + x742 - x10 * x746) + x753 * pr41 - x754 - x6 * x752;
     let x756 = x94
-        - u3 * (x4 * x369 + x5 * (x748 - x749 + x750) - x3 * (x4 * x746 + x5 * x368))
-        - x370 * pr19;
+        - u3 * (x4 * x370 + x5 * (x748 - x749 + x750) - x3 * (x4 * x746 + x5 * x369))
+        - x371 * pr19;
     let x757 = ie33 * x84 + ie31 * pr28;
     let x758 = x121 * pr36;
     let x759 = ie11 * x755;
@@ -3708,7 +3708,7 @@ pub fn dynamics_jacobian(
     let x764 = x2 * x603;
     let x765 = u7 * pr28;
     let x766 = ie31 * x84 + ie11 * pr28;
-    let x767 = ie22 * (u3 * (x456 - x764 + x14 * x746) + x765 - x753 * pr40 - x7 * x752);
+    let x767 = ie22 * (u3 * (x457 - x764 + x14 * x746) + x765 - x753 * pr40 - x7 * x752);
     let x768 = x121 * x766;
     let x769 = x145 * pr28;
     let x770 = x119 * x757;
@@ -3721,84 +3721,84 @@ pub fn dynamics_jacobian(
     let x777 = x4 * x775;
     let x778 = x3 * (x122 + x777);
     let x779 = x95 - x167 * pr60
-        - x4 * (u3 * (x749 - x750 - x778 + x3 * x386) - u4 * x398);
-    let x780 = x284 + x751 + x777;
+        - x4 * (u3 * (x749 - x750 - x778 + x3 * x387) - u4 * x399);
+    let x780 = x285 + x751 + x777;
     let x781 = x84 * x165;
     let x782 = if11
-        * (x754 - x758 - u3 * (x455 + x742 + x10 * x776) - x780 * pr41 + x6 * x779
+        * (x754 - x758 - u3 * (x456 + x742 + x10 * x776) - x780 * pr41 + x6 * x779
             + x781);
     let x783 = if22 * (x758 - x781);
-    let x784 = x765 + u3 * (x456 - x764 - x14 * x776) - x780 * pr40 - x7 * x779;
+    let x784 = x765 + u3 * (x457 - x764 - x14 * x776) - x780 * pr40 - x7 * x779;
     let x785 = u3
-        * (x3 * (x4 * x776 - x5 * x396) + x4 * x397 - x5 * (x749 - x750 - x778));
-    let x786 = x398 * pr19;
+        * (x3 * (x4 * x776 - x5 * x397) + x4 * x398 - x5 * (x749 - x750 - x778));
+    let x786 = x399 * pr19;
     let x787 = x165 * pr28;
     let x788 = x79 - x82 + x134 - x184;
     let x789 = x745 - x5 * x788;
     let x790 = x4 * x788;
     let x791 = x3 * (x122 + x790);
     let x792 = x95 - x180 * pr60
-        - x4 * (u3 * (x749 - x750 - x791 + x3 * x401) - u4 * x416);
-    let x793 = x284 + x751 + x790;
+        - x4 * (u3 * (x749 - x750 - x791 + x3 * x402) - u4 * x417);
+    let x793 = x285 + x751 + x790;
     let x794 = x84 * x178;
     let x795 = ig11
-        * (x754 - x758 - u3 * (x455 + x742 + x10 * x789) - x793 * pr41 + x6 * x792
+        * (x754 - x758 - u3 * (x456 + x742 + x10 * x789) - x793 * pr41 + x6 * x792
             + x794);
     let x796 = ig22 * (x758 - x794);
-    let x797 = u3 * (x456 - x764 - x14 * x789);
+    let x797 = u3 * (x457 - x764 - x14 * x789);
     let x798 = x793 * pr40;
     let x799 = x7 * x792;
     let x800 = x765 + x797 - x798 - x799;
     let x801 = u3
-        * (x3 * (x4 * x789 - x5 * x414) + x4 * x415 - x5 * (x749 - x750 - x791));
-    let x802 = x416 * pr19;
+        * (x3 * (x4 * x789 - x5 * x415) + x4 * x416 - x5 * (x749 - x750 - x791));
+    let x802 = x417 * pr19;
     let x803 = x178 * pr28;
-    let x804 = 2.0 * (x73 * x76) + 2.0 * (x207 * pr13);
+    let x804 = 2.0 * (x73 * x76) + 2.0 * (x209 * pr13);
     let x805 = x2 * x110;
     let x806 = x2 * x107;
     let x807 = x2 * x164;
-    let x808 = x2 * (x76.powi(2i32) + x73 * x216) - x73 * pr99;
-    let x809 = x526 - 1.0;
+    let x808 = x2 * (x76.powi(2i32) + x73 * x218) - x73 * pr99;
+    let x809 = x527 - 1.0;
     let x810 = x2
-        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x242
+        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x243
             - x4.powi(2i32)
                 * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x809 + ig11 * x809))
-        + x4 * (x156 + x157 - x238 - x806 - x161 * pr51)
-        + me * (x2 * (x203.powi(2i32) + x212 * x222) - x222 * pr98) + mf * x808
+        + x4 * (x156 + x157 - x239 - x806 - x161 * pr51)
+        + me * (x2 * (x205.powi(2i32) + x214 * x224) - x224 * pr98) + mf * x808
         + mg * x808
         - x5
-            * (x241 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x805
+            * (x242 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x805
                 + x807);
-    let x811 = x73 * pr13 + x76 * x207;
+    let x811 = x73 * pr13 + x76 * x209;
     let pr157 = x2 * x161;
-    let x812 = mc * (x40 * pr32 + x42 * pr32) + me * (x222 * pr14 + x200 * x203)
-        + mf * x811 + mg * x811 - x7 * (pr157 - x2 * x244 * pr3);
+    let x812 = mc * (x40 * pr32 + x42 * pr32) + me * (x224 * pr14 + x202 * x205)
+        + mf * x811 + mg * x811 - x7 * (pr157 - x2 * x245 * pr3);
     let x813 = x4 * x76;
     let x814 = x5 * x73;
-    let x815 = x5 * x207;
-    let x816 = x2 * (x162 + x5 * x243)
+    let x815 = x5 * x209;
+    let x816 = x2 * (x162 + x5 * x244)
         - me
-            * (x7 * (pr5 * pr106 - x200 * pr20 - x3 * (x203 * pr26 + x222 * pr20))
-                + x222 * pr96)
+            * (x7 * (pr5 * pr106 - x202 * pr20 - x3 * (x205 * pr26 + x224 * pr20))
+                + x224 * pr96)
         - (x7 * (x76 * pr5 - x815 - x3 * (x813 + x814)) + x73 * pr51) * pr4;
     let x817 = x3 * x70;
     let x818 = x15.powi(2i32) * ir0.powi(3i32);
     let x819 = x17 + x818;
-    let x820 = ig22 * (u9d + x138 + x410 - x411 - x412);
-    let x821 = x103 + x347 + 2.0 * x348
-        + x6 * (x146 - x147 - x174 - x188 - x372 - x373 - x392 - x407) - x86 * x450
-        - ic33 * x344 - ie22 * (x771 - x120 * pr28) - x772 + x141 * pr36 - x773 - x774
+    let x820 = ig22 * (u9d + x138 + x411 - x412 - x413);
+    let x821 = x103 + x348 + 2.0 * x349
+        + x6 * (x146 - x147 - x174 - x188 - x373 - x374 - x393 - x408) - x86 * x451
+        - ic33 * x345 - ie22 * (x771 - x120 * pr28) - x772 + x141 * pr36 - x773 - x774
         - if11 * (x94 - x771 - x785 - x786 + x787) - if22 * (x771 - x787)
         - ig11 * (x94 - x771 - x801 - x802 + x803) - ig22 * (x771 - x803)
-        - x7 * (x148 - x149 + x381 + x421 + x820);
-    let x822 = u1d * x233;
-    let x823 = x203 * x606;
-    let x824 = d3 * (x335 * pr0 + x14 * x330) - x207 * x618 - x621 * pr52 + x615 * pr13;
-    let x825 = ie11 * x380;
-    let x826 = ie22 * x367;
+        - x7 * (x148 - x149 + x382 + x422 + x820);
+    let x822 = u1d * x234;
+    let x823 = x205 * x606;
+    let x824 = d3 * (x336 * pr0 + x14 * x331) - x209 * x618 - x621 * pr52 + x615 * pr13;
+    let x825 = ie11 * x381;
+    let x826 = ie22 * x368;
     let x827 = x119.powi(2i32);
     let x828 = ie22 * (x120.powi(2i32) - x827);
-    let x829 = ie31 * x380;
+    let x829 = ie31 * x381;
     let x830 = 2.0 * u7 + x81 + x83;
     let x831 = x830 * pr124;
     let x832 = x119 * x121;
@@ -3806,51 +3806,51 @@ pub fn dynamics_jacobian(
     let pr104 = x7 * pr15;
     let pr131 = u8 * pr3;
     let x833 = if11
-        * (x138 + u4 * (x5 * (x7 * x398 + u8 * pr71) - u8 * pr104 - x6 * x391)
-            + u3 * (x377 - x378 + x394 + x4 * (x7 * x167 - x6 * x468) - x10 * pr131)
+        * (x138 + u4 * (x5 * (x7 * x399 + u8 * pr71) - u8 * pr104 - x6 * x392)
+            + u3 * (x378 - x379 + x395 + x4 * (x7 * x167 - x6 * x469) - x10 * pr131)
             - x831 - x832);
     let x834 = x830 * pr61;
     let pr168 = x5 * x6.powi(2i32);
     let x835 = x137
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x398) + u8 * pr168 - x7 * x391)
-        - u3 * (x355 - x356 + x390 + x14 * pr131 - x4 * (x6 * x167 + x7 * x468)) - x834;
+        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x399) + u8 * pr168 - x7 * x392)
+        - u3 * (x356 - x357 + x391 + x14 * pr131 - x4 * (x6 * x167 + x7 * x469)) - x834;
     let x836 = x120 * x165;
     let x837 = if22 * (x827 - x836);
     let pr102 = x4.powi(2i32) * pr35;
     let x838 = if11
-        * (x827 - u3 * (x5 * x468 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x836);
-    let pr194 = x538 * pr3;
+        * (x827 - u3 * (x5 * x469 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x836);
+    let pr194 = x539 * pr3;
     let x839 = ig11
         * (x138 - x831 - x832
-            + u4 * (x5 * (x7 * x416 + x538 * pr71) - x538 * pr104 - x6 * x406)
-            + u3 * (x377 - x378 + x409 + x4 * (x7 * x180 - x6 * x473) - x10 * pr194));
-    let x840 = u4 * (x5 * (x7.powi(2i32) * x538 - x6 * x416) + x538 * pr168 - x7 * x406);
-    let x841 = u3 * (x355 - x356 + x405 + x14 * pr194 - x4 * (x6 * x180 + x7 * x473));
+            + u4 * (x5 * (x7 * x417 + x539 * pr71) - x539 * pr104 - x6 * x407)
+            + u3 * (x378 - x379 + x410 + x4 * (x7 * x180 - x6 * x474) - x10 * pr194));
+    let x840 = u4 * (x5 * (x7.powi(2i32) * x539 - x6 * x417) + x539 * pr168 - x7 * x407);
+    let x841 = u3 * (x356 - x357 + x406 + x14 * pr194 - x4 * (x6 * x180 + x7 * x474));
     let x842 = x137 - x834 - x840 - x841;
     let x843 = x120 * x178;
     let x844 = ig22 * (x827 - x843);
     let x845 = ig11
-        * (x827 - u3 * (x5 * x473 - x538 * pr102) - x538 * pr82 + x538 * pr61 - x843);
-    let x846 = x203 * pr9;
+        * (x827 - u3 * (x5 * x474 - x539 * pr102) - x539 * pr82 + x539 * pr61 - x843);
+    let x846 = x205 * pr9;
     let pr164 = x4 * x7.powi(2i32);
     let x847 = x62.powi(2i32) * pr164;
     let x848 = x155 + x177 + x191 - ie11 * x15 - if11 * x15 - x15 * ig11;
-    let x849 = x152 + x153 + x176 + x190 - x475 - x476 - ie22 * x11;
+    let x849 = x152 + x153 + x176 + x190 - x476 - x477 - ie22 * x11;
     let pr163 = x3 * pr0;
     let pr70 = x5 * pr2;
     let x850 = x15 * pr92 - x4 * (x6 * x848 + x7 * x849)
-        - (x724 - x7 * (d3 * pr163 - x2 * (x247 + x4 * x216))) * pr4
-        - me * (x2 * (x212 * pr21 + x203 * pr70) + x3 * (x846 - x847));
+        - (x724 - x7 * (d3 * pr163 - x2 * (x248 + x4 * x218))) * pr4
+        - me * (x2 * (x214 * pr21 + x205 * pr70) + x3 * (x846 - x847));
     let x851 = 2.0 * x20 + 2.0 * x75;
     let x852 = x7 * x848 + (x7 * (x815 + x851 * pr5) + x14 * x73) * pr4
-        + me * (x222 * x434 + x200 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x849;
+        + me * (x224 * x435 + x202 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x849;
     let pr54 = x2 * pr0;
     let pr170 = x6 * x76;
     let x853 = ie31 * x15
         + me
-            * (x6 * (x200 * pr26 - pr8 * pr106 - x62.powi(2i32) * pr54)
-                + x7 * (x434 * pr26 - x62 * pr53 + x62.powi(2i32) * pr0 * pr8))
-        - (x76 * pr34 + pr8 * pr170 - x207 * pr3) * pr4;
+            * (x6 * (x202 * pr26 - pr8 * pr106 - x62.powi(2i32) * pr54)
+                + x7 * (x435 * pr26 - x62 * pr53 + x62.powi(2i32) * pr0 * pr8))
+        - (x76 * pr34 + pr8 * pr170 - x209 * pr3) * pr4;
     let pr58 = x11 * x14;
     let x854 = pr58 * ir0;
     let pr181 = x15.powi(2i32) * pr58;
@@ -3859,8 +3859,8 @@ pub fn dynamics_jacobian(
     let pr175 = x11 * x15.powi(2i32);
     let x857 = pr175 * ir0.powi(3i32);
     let x858 = x856 + x857;
-    let x859 = x26 - rf * (x425 - x7 * x858);
-    let x860 = x464 - x465 - x828 - x829 + x837 - x838 + x844 - x845;
+    let x859 = x26 - rf * (x426 - x7 * x858);
+    let x860 = x465 - x466 - x828 - x829 + x837 - x838 + x844 - x845;
     let x861 = x15.powi(4i32) * ir0.powi(3i32);
     let pr62 = rf * x730;
     let x862 = pr22 * pr62;
@@ -3868,17 +3868,17 @@ pub fn dynamics_jacobian(
     let x864 = if22 * x703;
     let x865 = ig22 * x712;
     let x866 = x690 + x691 - x692 + x693 - x864 - x865;
-    let x867 = 2.0 * x526 - 2.0;
-    let x868 = x7 * (x480 - x481 + d3 * (mf * x73 + mg * x73) - x244 * pr15)
-        + x222 * pr65;
-    let x869 = x4 * x243 - x482 + me * (x846 + x847) + (pr170 + d3 * pr164) * pr4;
+    let x867 = 2.0 * x527 - 2.0;
+    let x868 = x7 * (x481 - x482 + d3 * (mf * x73 + mg * x73) - x245 * pr15)
+        + x224 * pr65;
+    let x869 = x4 * x244 - x483 + me * (x846 + x847) + (pr170 + d3 * pr164) * pr4;
     let x870 = x759 + x760 - x761 + x762 - x763 - x782 - x783 - x795 - x796;
     let x871 = if22 * x784;
     let x872 = ig22 * x800;
-    let x873 = x457 + x767 + x768 - x769 - x770 + x871 + x872;
-    let pr110 = x567 * pr45;
+    let x873 = x458 + x767 + x768 - x769 - x770 + x871 + x872;
+    let pr110 = x568 * pr45;
     let x874 = u1d * pr110;
-    let pr109 = x567 * pr33;
+    let pr109 = x568 * pr33;
     let x875 = u2d * pr109;
     let x876 = lam_1
         * (x33
@@ -3887,104 +3887,104 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x728 + 5.0 * x729 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr105 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x423)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x424)
                         * pr30));
-    let x877 = d3 * (x7 * (x613 - x614 - x5 * x334) - x6 * x321) + x216 * x621;
+    let x877 = d3 * (x7 * (x613 - x614 - x5 * x335) - x6 * x322) + x218 * x621;
     let x878 = x4
-        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x244
+        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x245
             - x7.powi(2i32)
-                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x220))
-        + x6 * (x159 + x160 - d3 * (x245 + x246)) - pr9 * pr89;
+                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x222))
+        + x6 * (x159 + x160 - d3 * (x246 + x247)) - pr9 * pr89;
     let x879 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x72) * pr56
-        + me * (x212 * pr2 - x62.powi(2i32) * pr104);
+        + me * (x214 * pr2 - x62.powi(2i32) * pr104);
     let x880 = x6 * x858;
     let x881 = pr171 * ir0;
     let x882 = if22 * x835;
     let x883 = ig22 * x842;
-    let x884 = x147 + x174 + x188 + x372 + x373 + x392 + x407 - x462 + x463 - x826 - x882
+    let x884 = x147 + x174 + x188 + x373 + x374 + x393 + x408 - x463 + x464 - x826 - x882
         - x883;
-    let x885 = u1d * x569;
+    let x885 = u1d * x570;
     let x886 = u2d * x630;
     let x887 = lam_1
         * (x34
             + rf
-                * (2.0 * x426 + 2.0 * x854 + 5.0 * x855 - pr174 * ir0.powi(3i32)
+                * (2.0 * x427 + 2.0 * x854 + 5.0 * x855 - pr174 * ir0.powi(3i32)
                     - pr58 * ir0.powi(3i32) - 3.0 * (pr181 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr58 * ir0.powi(5i32))));
-    let x888 = x644 + x561 * pr77;
+    let x888 = x644 + x562 * pr77;
     let x889 = x657 + x658 + x659 + x732;
     let pr132 = rf * x819;
     let x890 = d2 + x7.powi(2i32) * pr7 * pr132;
-    let x891 = (x5 * x330 - x4 * x321) * pr6 - x73 * x618 - x76 * x615;
-    let x892 = ie31 * x6 - me * x6 * (x222 * pr26 + x203 * pr20)
-        - x6 * (x4 * x73 + x247) * pr4;
+    let x891 = (x5 * x331 - x4 * x322) * pr6 - x73 * x618 - x76 * x615;
+    let x892 = ie31 * x6 - me * x6 * (x224 * pr26 + x205 * pr20)
+        - x6 * (x4 * x73 + x248) * pr4;
     let x893 = lam_1
         * (x26
             + rf
                 * (x7
                     * (2.0 * x856 + 5.0 * x857 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr175 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x423))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x424))
         * pr7;
     let x894 = x10 * ir0;
-    let x895 = x139 + x140 + if11 * x119 + x186 - x533 - x535 - pr91;
-    let x896 = x142 + x173 + x187 - x530 - x531;
+    let x895 = x139 + x140 + if11 * x119 + x186 - x534 - x536 - pr91;
+    let x896 = x142 + x173 + x187 - x531 - x532;
     let x897 = u5 * (2.0 * x38 - 2.0 * x39);
     let pr69 = x3 * x42;
-    let x898 = u3 * (x18 + pr69 - x248) - x897;
+    let x898 = u3 * (x18 + pr69 - x249) - x897;
     let x899 = 2.0 * x35 + 2.0 * x36;
     let x900 = 2.0 * x41 + x899 * pr48 + 2.0 * (x42 * pr18);
-    let x901 = 2.0 * x269 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x199 + x3 * x197)
-        - x4 * (2.0 * x267 - 2.0 * x274 + d2 * pr1);
-    let x902 = x20 + x49 + x50 + x64 + x75 + x202;
-    let x903 = x291 + x300 + x301 + u3 * x902 + x2 * (x264 + u4 * x198)
-        - x3 * (x293 - x294 - x295 - u5 * (x19 + x64));
-    let x904 = 2.0 * x30 + x313 + u3 * (2.0 * x22 + 2.0 * x206) - u5 * (2.0 * x25 - x72);
+    let x901 = 2.0 * x270 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x201 + x3 * x199)
+        - x4 * (2.0 * x268 - 2.0 * x275 + d2 * pr1);
+    let x902 = x20 + x49 + x50 + x64 + x75 + x204;
+    let x903 = x292 + x301 + x302 + u3 * x902 + x2 * (x265 + u4 * x200)
+        - x3 * (x294 - x295 - x296 - u5 * (x19 + x64));
+    let x904 = 2.0 * x30 + x314 + u3 * (2.0 * x22 + 2.0 * x208) - u5 * (2.0 * x25 - x72);
     let x905 = 2.0 * x20 + x75;
-    let x906 = 2.0 * (pr8 * pr123) + x322 + x326
+    let x906 = 2.0 * (pr8 * pr123) + x323 + x327
         + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - d2 * pr18) + u3 * x905
-        - u4 * (x71 - x2 * x197);
+        - u4 * (x71 - x2 * x199);
     let x907 = x1 * x904 - x0 * x906;
     let x908 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
-    let x909 = x539 - x2 * (2.0 * rr - x38 + x39);
+    let x909 = x540 - x2 * (2.0 * rr - x38 + x39);
     let pr196 = x908 * pr16;
     let x910 = pr196 - x899 * pr47;
-    let x911 = 2.0 * x276 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x211);
-    let x912 = x23 + x54 + x55 + x213 - x214 - x297;
-    let x913 = 2.0 * x293 - 2.0 * x295 - x5 * (2.0 * x267 - 2.0 * x274);
+    let x911 = 2.0 * x277 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x213);
+    let x912 = x23 + x54 + x55 + x215 - x216 - x298;
+    let x913 = 2.0 * x294 - 2.0 * x296 - x5 * (2.0 * x268 - 2.0 * x275);
     let x914 = x3 * x911 + x2 * x913;
     let x915 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x72);
-    let x916 = x23 + x71 - x217 - x297;
-    let x917 = 2.0 * u4 + 2.0 * x284;
-    let x918 = x323 - x917 * pr6 + u5 * x905;
+    let x916 = x23 + x71 - x219 - x298;
+    let x917 = 2.0 * u4 + 2.0 * x285;
+    let x918 = x324 - x917 * pr6 + u5 * x905;
     let x919 = x3 * x915 - x2 * x918;
     let x920 = x1 * x919 + x916 * pr37;
     let x921 = 2.0 * (x40 * pr1) + x897;
     let pr126 = u5 * x899;
-    let x922 = 2.0 * x572 + pr126;
-    let pr160 = x2 * x483;
+    let x922 = 2.0 * x573 + pr126;
+    let pr160 = x2 * x484;
     let x923 = x3 * x921 + pr160;
-    let x924 = x25 + x56 - x57 + x63 - x72 - x211;
-    let x925 = 2.0 * x274 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x926 = 2.0 * x269 - x924 * pr1 + x4 * x925;
-    let x927 = 2.0 * x295 + u3 * (x578 + x579 + pr14) - x5 * x925;
+    let x924 = x25 + x56 - x57 + x63 - x72 - x213;
+    let x925 = 2.0 * x275 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x926 = 2.0 * x270 - x924 * pr1 + x4 * x925;
+    let x927 = 2.0 * x296 + u3 * (x197 + x579 + pr14) - x5 * x925;
     let x928 = u4 * x902 + x924 * pr10;
     let x929 = x3 * x926 - x2 * x928;
     let x930 = 2.0 * x25 - 2.0 * x72;
-    let x931 = 2.0 * x313 - x4 * x484 - x930 * pr1;
-    let x932 = 2.0 * x323 + x5 * x484 + 2.0 * x590;
+    let x931 = 2.0 * x314 - x4 * x485 - x930 * pr1;
+    let x932 = 2.0 * x324 + x5 * x485 + 2.0 * x590;
     let x933 = u4 * x851 + x930 * pr10;
     let x934 = x3 * x931 - x2 * x933;
     let x935 = x1 * x934 - x0 * x932;
     let x936 = 2.0 * d3 + 2.0 * l3;
     let pr111 = x936 * pr0;
     let x937 = x6 * (u4 * x936 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
-    let x938 = 2.0 * x485 + u3 * (x34 + x14 * x62 + x433) - x936 * pr127;
-    let x939 = x7 * (2.0 * x265 + x936 * pr19) + pr10 * pr111;
+    let x938 = 2.0 * x486 + u3 * (x34 + x14 * x62 + x434) - x936 * pr127;
+    let x939 = x7 * (2.0 * x266 + x936 * pr19) + pr10 * pr111;
     let x940 = x3 * x937 + x2 * x939;
     let x941 = (2.0 * u5 + 2.0 * x80) * pr0 + x6 * x917;
-    let x942 = 2.0 * x436 + 2.0 * x514 - 2.0 * x515;
+    let x942 = 2.0 * x437 + 2.0 * x515 - 2.0 * x516;
     let x943 = 2.0 * u7 + 2.0 * x81 + 2.0 * x83;
     let pr64 = d3 * x941;
     let pr75 = x943 * pr6;
@@ -3994,70 +3994,70 @@ pub fn dynamics_jacobian(
     let x946 = x1 * x906 + x0 * x904;
     let x947 = x0 * x919 - x916 * pr38;
     let x948 = x0 * x944 + x1 * pr49;
-    let x949 = x207 * x906 - x76 * x904;
-    let x950 = x486 - x4 * x338;
-    let x951 = x487 + x5 * x338;
+    let x949 = x209 * x906 - x76 * x904;
+    let x950 = x487 - x4 * x339;
+    let x951 = x488 + x5 * x339;
     let x952 = x3 * x85;
     let x953 = ic11 * x950;
     let x954 = ic31 * x951;
-    let x955 = x237 * pr95;
+    let x955 = x238 * pr95;
     let x956 = ic22 * (x86 * pr7 + x952);
-    let x957 = x240 * pr156;
-    let x958 = x237 * pr155;
+    let x957 = x241 * pr156;
+    let x958 = x238 * pr155;
     let x959 = x3 * x84;
     let x960 = x111 * pr7;
-    let x961 = id11 * (x486 + x952 - x4 * x352 + x960);
+    let x961 = id11 * (x487 + x952 - x4 * x353 + x960);
     let x962 = id22 * (x952 + x960);
     let x963 = x111 * pr11;
-    let x964 = pr11 + x491 - x492;
-    let x965 = (x3 - x489 - x490) * pr19;
+    let x964 = pr11 + x492 - x493;
+    let x965 = (x3 - x490 - x491) * pr19;
     let pr23 = x14 * x15;
     let pr57 = x10 * x11;
     let x966 = u3 * (pr23 - x2 * pr97 + pr57);
     let x967 = u7 * x3;
     let x968 = x965 + x967 - x4 * (x123 + x124 - x125 + x966);
-    let x969 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x493) + u7 * pr11;
+    let x969 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x494) + u7 * pr11;
     let x970 = x7 * x969;
     let pr112 = x964 * pr12;
     let x971 = x10 * pr112;
-    let x972 = x364 - x428 + x6 * x968 + x970 + x971;
+    let x972 = x365 - x429 + x6 * x968 + x970 + x971;
     let x973 = pr112;
-    let x974 = u4 * (x489 + x490);
-    let x975 = x494 + x4 * (x3 * (u4 + x122 + x358 + x973) - x974)
-        + x5 * (x123 + x124 - x125 + x340 + x966);
+    let x974 = u4 * (x490 + x491);
+    let x975 = x495 + x4 * (x3 * (u4 + x122 + x359 + x973) - x974)
+        + x5 * (x123 + x124 - x125 + x341 + x966);
     let x976 = x15 * x121;
     let x977 = ie11 * x972;
     let x978 = ie31 * x975;
     let x979 = ie22 * (x976 + x120 * pr7);
     let x980 = x6 * x969;
     let x981 = x14 * pr112;
-    let x982 = ie22 * (x379 + x427 + x980 + x981 - x7 * x968);
+    let x982 = ie22 * (x380 + x428 + x980 + x981 - x7 * x968);
     let x983 = x15 * x119;
     let x984 = ie22 * (x11 * x120 + x983);
     let x985 = ie31 * x972;
     let x986 = ie33 * x975;
     let x987 = x965 + x967 - x4 * (x123 - x125 + x166 + x966);
     let x988 = x165 * pr7;
-    let x989 = if11 * (x390 - x428 + x970 + x971 + x976 + x6 * x987 + x988);
+    let x989 = if11 * (x391 - x429 + x970 + x971 + x976 + x6 * x987 + x988);
     let x990 = if22 * (x976 + x988);
-    let x991 = x394 + x427 + x980 + x981 - x7 * x987;
+    let x991 = x395 + x428 + x980 + x981 - x7 * x987;
     let x992 = x11 * x165;
     let x993 = if11
-        * (x494 + x983 + x5 * (x123 - x125 + x166 + x340 + x966)
-            - x4 * (x974 - x3 * (u4 + x122 + x385 + x973)) + x992);
+        * (x495 + x983 + x5 * (x123 - x125 + x166 + x341 + x966)
+            - x4 * (x974 - x3 * (u4 + x122 + x386 + x973)) + x992);
     let x994 = if22 * (x983 + x992);
     let x995 = x965 + x967 - x4 * (x123 - x125 + x179 + x966);
     let x996 = x178 * pr7;
-    let x997 = ig11 * (x405 - x428 + x970 + x971 + x976 + x6 * x995 + x996);
+    let x997 = ig11 * (x406 - x429 + x970 + x971 + x976 + x6 * x995 + x996);
     let x998 = ig22 * (x976 + x996);
-    let x999 = x409 + x427 + x980 + x981 - x7 * x995;
+    let x999 = x410 + x428 + x980 + x981 - x7 * x995;
     let x1000 = x11 * x178;
     let x1001 = ig11
-        * (x494 + x983 + x5 * (x123 - x125 + x179 + x340 + x966)
-            - x4 * (x974 - x3 * (u4 + x122 + x400 + x973)) + x1000);
+        * (x495 + x983 + x5 * (x123 - x125 + x179 + x341 + x966)
+            - x4 * (x974 - x3 * (u4 + x122 + x401 + x973)) + x1000);
     let x1002 = ig22 * (x983 + x1000);
-    let x1003 = x3 * x98 + x501 + x502 - ic31 * x950 + ic33 * x951 + x240 * pr95
-        + ic22 * (x86 * pr11 + x959) + id11 * (x487 - x959 + x5 * x352 - x963)
+    let x1003 = x3 * x98 + x502 + x503 - ic31 * x950 + ic33 * x951 + x241 * pr95
+        + ic22 * (x86 * pr11 + x959) + id11 * (x488 - x959 + x5 * x353 - x963)
         + id22 * (x959 + x963) - x984 - x985 + x986 + x993 - x994 + x1001 - x1002;
     let x1004 = u5 - x80;
     let x1005 = x1004 * pr138;
@@ -4066,7 +4066,7 @@ pub fn dynamics_jacobian(
     let x1008 = id11 * (x5 * x111 - x5 * x1007);
     let pr167 = x4.powi(2i32) * x671;
     let x1009 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x1010 = x132 * pr15 - x1009 + x7 * x361;
+    let x1010 = x132 * pr15 - x1009 + x7 * x362;
     let x1011 = u3 * (2.0 * pr5 - x5 * pr166);
     let x1012 = x4 * x132 - x1011;
     let x1013 = x121 * pr0;
@@ -4074,26 +4074,26 @@ pub fn dynamics_jacobian(
     let x1015 = ie31 * x1012;
     let x1016 = ie22 * (x5 * x120 - x1013);
     let x1017 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x1018 = ie22 * (x132 * pr22 + x1017 - x6 * x361);
+    let x1018 = ie22 * (x132 * pr22 + x1017 - x6 * x362);
     let x1019 = ie31 * x1010;
     let x1020 = ie33 * x1012;
     let x1021 = x5 * x165;
     let x1022 = if22 * (x1013 - x1021);
-    let x1023 = if11 * (x170 * pr15 - x1009 + x1013 + x7 * x388 - x1021);
-    let x1024 = x170 * pr22 + x1017 - x6 * x388;
+    let x1023 = if11 * (x170 * pr15 - x1009 + x1013 + x7 * x389 - x1021);
+    let x1024 = x170 * pr22 + x1017 - x6 * x389;
     let x1025 = if11 * (x4 * x170 - x1011);
     let x1026 = x5 * x178;
     let x1027 = ig22 * (x1013 - x1026);
-    let x1028 = ig11 * (x183 * pr15 - x1009 + x1013 + x7 * x403 - x1026);
-    let x1029 = x183 * pr22 + x1017 - x6 * x403;
+    let x1028 = ig11 * (x183 * pr15 - x1009 + x1013 + x7 * x404 - x1026);
+    let x1029 = x183 * pr22 + x1017 - x6 * x404;
     let x1030 = ig11 * (x4 * x183 - x1011);
-    let x1031 = x86 * x107 - x4 * pr66 - x4 * pr67 + x520 + x1004 * pr141 - x1004 * pr139
+    let x1031 = x86 * x107 - x4 * pr66 - x4 * pr67 + x521 + x1004 * pr141 - x1004 * pr139
         + id11 * (x4 * x111 - x4 * x1007) - x4 * (x7 * x141 - ie22 * (x130 - x131))
-        + x1019 - x1020 + x4 * (if22 * x470 - if11 * x470) - x1025 - x1030
-        - x4 * (x6 * x708 + x7 * (x186 - x535));
+        + x1019 - x1020 + x4 * (if22 * x471 - if11 * x471) - x1025 - x1030
+        - x4 * (x6 * x708 + x7 * (x186 - x536));
     let x1032 = pr1 * pr63;
-    let x1033 = x207 * x932 + x933 * pr52 - x931 * pr13;
-    let x1034 = x2 + x523 + x524;
+    let x1033 = x209 * x932 + x933 * pr52 - x931 * pr13;
+    let x1034 = x2 + x524 + x525;
     let x1035 = u7 + x81 - x83 - x1034 * pr12;
     let x1036 = x1034 * pr60;
     let pr72 = x6 * x1035;
@@ -4108,11 +4108,11 @@ pub fn dynamics_jacobian(
     let x1044 = if11 * (x6 * x121 + pr72);
     let x1045 = 2.0 * x82 - 2.0 * x134 - x1036;
     let x1046 = ig11 * pr72;
-    let x1047 = x6 * (ig11 * x121 - x534);
-    let x1048 = 2.0 * x96 - x97 + x446 + ic22 * x84 + id22 * x84 + x6 * x141 + x7 * pr90
+    let x1047 = x6 * (ig11 * x121 - x535);
+    let x1048 = 2.0 * x96 - x97 + x447 + ic22 * x84 + id22 * x84 + x6 * x141 + x7 * pr90
         - x1042 - x1043 - ie22 * (x134 + x135) - if11 * x1045 - if22 * (x134 + x171)
         - ig11 * x1045 - ig22 * (x134 + x184);
-    let x1049 = x207 * pr49 - pr52 * pr75 - pr13 * pr64;
+    let x1049 = x209 * pr49 - pr52 * pr75 - pr13 * pr64;
     let x1050 = u3 * (x5 * x10 + pr102);
     let x1051 = ie11 * (x116 - x118 - x1050);
     let x1052 = u3 * (x7 * pr97 - x5 * x14);
@@ -4126,31 +4126,31 @@ pub fn dynamics_jacobian(
     let x1060 = if11 * x1059;
     let x1061 = x113 - x1052;
     let x1062 = ig11 * x1059;
-    let x1063 = x534 - x1062;
+    let x1063 = x535 - x1062;
     let x1064 = ig11 * x1061;
-    let x1065 = x535 - x1064;
-    let x1066 = x533 + x535 - if11 * x1061 - x1064;
+    let x1065 = x536 - x1064;
+    let x1066 = x534 + x536 - if11 * x1061 - x1064;
     let x1067 = x11 * x1063;
     let x1068 = x904 * pr159 - x904 * pr99;
-    let x1069 = x495 + x496 + x977 - x978 - x979 + x989 - x990 + x997 - x998;
+    let x1069 = x496 + x497 + x977 - x978 - x979 + x989 - x990 + x997 - x998;
     let x1070 = if22 * x991;
     let x1071 = ig22 * x999;
-    let x1072 = x497 + x498 - x499 - x500 + x982 + x1070 + x1071;
-    let x1073 = x512 - x513 - x1014 + x1015 - x1016 + x1022 - x1023 + x1027 - x1028;
+    let x1072 = x498 + x499 - x500 - x501 + x982 + x1070 + x1071;
+    let x1073 = x513 - x514 - x1014 + x1015 - x1016 + x1022 - x1023 + x1027 - x1028;
     let x1074 = if22 * x1024;
     let x1075 = ig22 * x1029;
-    let x1076 = x516 + x517 - x518 - x519 + x1018 + x1074 + x1075;
-    let x1077 = x216 * x933 + x931 * pr6;
-    let x1078 = x527 - x1037 - x1038 - x1039 - x1044 - x1046 - x1047;
+    let x1076 = x517 + x518 - x519 - x520 + x1018 + x1074 + x1075;
+    let x1077 = x218 * x933 + x931 * pr6;
+    let x1078 = x528 - x1037 - x1038 - x1039 - x1044 - x1046 - x1047;
     let pr191 = x196 * pr55;
     let x1079 = x1040 + x1041 + pr191;
-    let x1080 = x216 * pr75 - d3.powi(2i32) * x7 * x941;
-    let x1081 = x142 + x173 + x187 - x528 + x1051 - x1057 - x1058;
+    let x1080 = x218 * pr75 - d3.powi(2i32) * x7 * x941;
+    let x1081 = x142 + x173 + x187 - x529 + x1051 - x1057 - x1058;
     let x1082 = if22 * x1053;
     let pr185 = ig22 * x1053;
     let x1083 = pr185;
-    let x1084 = x139 + 2.0 * x140 - x529 - x1054 - x1082 - x1083;
-    let x1085 = x532 + x534 - x1060 - x1062;
+    let x1084 = x139 + 2.0 * x140 - x530 - x1054 - x1082 - x1083;
+    let x1085 = x533 + x535 - x1060 - x1062;
     let x1086 = x73 * x906 + x904 * pr13;
     let x1087 = x76 * x915 - x916 * pr77;
     let x1088 = x73 * x932 + x76 * x931;
@@ -4158,114 +4158,114 @@ pub fn dynamics_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr154 = x1 * pr10;
-    let pr44 = rr * x262;
-    dq[2usize] = x220 * (x1 * x330 + x0 * x335)
-        + md * (2.0 * (pr46 * pr154) + pr24 * pr44) + mc * (x1 * x256 + x0 * x260)
-        + me * (x1 * x304 + x0 * x312) - u4d * x232 - u5d * x233 - u7d * x235
-        + u3d * x231 + x1 * x543 + x0 * x542;
+    let pr44 = rr * x263;
+    dq[2usize] = x222 * (x1 * x331 + x0 * x336)
+        + md * (2.0 * (pr46 * pr154) + pr24 * pr44) + mc * (x1 * x257 + x0 * x261)
+        + me * (x1 * x305 + x0 * x313) - u4d * x233 - u5d * x234 - u7d * x236
+        + u3d * x232 + x1 * x544 + x0 * x543;
     let pr149 = x0 * pr1;
-    let pr148 = x0 * x571;
-    dq[3usize] = mc * (x1 * x548 - x545 * pr37)
-        + md * (2.0 * (pr46 * pr149) + pr44 * pr45) + me * (x1 * x557 + x554 * pr37)
-        + mf * x565 + mg * x565 + u4d * x566 - u5d * pr110 + u7d * x569 - u3d * pr148;
-    dq[4usize] = mc * (x1 * x577 - x0 * x575) + mf * x599 + mg * x599 - u4d * pr110
-        - u5d * x600 + u7d * x602 - u3d * x233 + me * (x0 * x587 + x1 * x589);
+    let pr148 = x0 * x572;
+    dq[3usize] = mc * (x1 * x549 - x546 * pr37)
+        + md * (2.0 * (pr46 * pr149) + pr44 * pr45) + me * (x1 * x558 + x555 * pr37)
+        + mf * x566 + mg * x566 + u4d * x567 - u5d * pr110 + u7d * x570 - u3d * pr148;
+    dq[4usize] = mc * (x1 * x578 - x0 * x576) + mf * x599 + mg * x599 - u4d * pr110
+        - u5d * x600 + u7d * x602 - u3d * x234 + me * (x0 * x587 + x1 * x589);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x611 - x0 * x607) + mf * x623 + mg * x623 - u4d * x569
+    dq[6usize] = -(me * (x1 * x611 - x0 * x607) + mf * x623 + mg * x623 - u4d * x570
         - u5d * x624 + u3d * x627 + u7d * x626);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr150 = x0 * pr10;
-    dq[11usize] = mc * (x1 * x260 - x0 * x256)
-        - md * (2.0 * (pr46 * pr150) - pr25 * pr44) + me * (x1 * x312 - x0 * x304)
-        + mf * x336 + mg * x336 + x1 * x542 + u4d * x221 + u5d * x224 - u3d * x210
-        - u7d * x227 - x0 * x543;
+    dq[11usize] = mc * (x1 * x261 - x0 * x257)
+        - md * (2.0 * (pr46 * pr150) - pr25 * pr44) + me * (x1 * x313 - x0 * x305)
+        + mf * x337 + mg * x337 + x1 * x543 + u4d * x223 + u5d * x226 - u3d * x212
+        - u7d * x228 - x0 * x544;
     let pr153 = x1 * pr1;
-    let pr152 = x1 * x571;
+    let pr152 = x1 * x572;
     dq[12usize] = md * (2.0 * (pr46 * pr153) - pr33 * pr44)
-        + me * (x554 * pr38 - x0 * x557) + mf * x628 + mg * x628 - u3d * pr152
-        - u4d * x629 + u5d * pr109 - u7d * x630 - mc * (x545 * pr38 + x0 * x548);
+        + me * (x555 * pr38 - x0 * x558) + mf * x628 + mg * x628 - u3d * pr152
+        - u4d * x629 + u5d * pr109 - u7d * x630 - mc * (x546 * pr38 + x0 * x549);
     dq[13usize] = -(me * (x0 * x589 - x1 * x587) + mf * x631 + mg * x631 - u3d * x632
-        - u4d * pr109 + u5d * x633 - u7d * x635 + mc * (x1 * x575 + x0 * x577));
+        - u4d * pr109 + u5d * x633 - u7d * x635 + mc * (x1 * x576 + x0 * x578));
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x636 + u4d * x630 - u5d * x637 + u7d * x638
-        - me * (x1 * x607 + x0 * x611) - x220 * (x1 * x618 + x0 * x622));
+        - me * (x1 * x607 + x0 * x611) - x222 * (x1 * x618 + x0 * x622));
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x192 + x195 * pr24) - u2d * x210 + u1d * x231;
+    dq[20usize] = fcl * (x1 * x192 + x195 * pr24) - u2d * x212 + u1d * x232;
     let pr188 = x42 * pr1;
     let pr108 = lam_5 * pr0;
-    let pr117 = u3 * x200;
-    dq[21usize] = u8d * x445 + x478
+    let pr117 = u3 * x202;
+    dq[21usize] = u8d * x446 + x479
         + x2
-            * (x85 * x98 + x84 * x101 - ic22 * (x102 - x349) + x4 * x731
-                + id22 * (u6d - x102 + x349) + 2.0 * (pr10 * pr122)
+            * (x85 * x98 + x84 * x101 - ic22 * (x102 - x350) + x4 * x731
+                + id22 * (u6d - x102 + x350) + 2.0 * (pr10 * pr122)
                 - x5 * (x653 + x654 - x655 + x656 + x666 + x667))
         + x3
             * (x5
-                * (x103 - x85 * pr66 - x85 * pr67 + x347 + x348
-                    + id11 * (x94 - x354 * pr19 + u3 * (x342 - x4 * x353) + x85 * x111))
+                * (x103 - x85 * pr66 - x85 * pr67 + x348 + x349
+                    + id11 * (x94 - x355 * pr19 + u3 * (x343 - x4 * x354) + x85 * x111))
                 + x4
-                    * (x104 + x84 * pr66 + x84 * pr67 - x150 + x151 - x175 - x189 - x350
-                        - x351
+                    * (x104 + x84 * pr66 + x84 * pr67 - x150 + x151 - x175 - x189 - x351
+                        - x352
                         - id11
-                            * (x95 - u3 * (x345 + x5 * x353) + x354 * pr39 + x84 * x111)
-                        + x383 + x384 + x399 + x417) - x660 * pr1 - x661 + x662
-                - x733 * pr1) + ig22 * (x14 * x413 + x14 * u9d + x15 * x712)
-        + if22 * (x14 * x395 + x15 * x703)
+                            * (x95 - u3 * (x346 + x5 * x354) + x355 * pr39 + x84 * x111)
+                        + x384 + x385 + x400 + x418) - x660 * pr1 - x661 + x662
+                - x733 * pr1) + ig22 * (x14 * x414 + x14 * u9d + x15 * x712)
+        + if22 * (x14 * x396 + x15 * x703)
         + mc
-            * (x2 * x42 * x256 + x545 * pr188 - x3 * (x639 + x640)
-                - x2 * (x37 * x253 - x37 * x547)) + mf * x645 + mg * x645 + x10 * x374
-        + x11 * (x684 + x685 - x686 + x687) + x14 * x382
+            * (x2 * x42 * x257 + x546 * pr188 - x3 * (x639 + x640)
+                - x2 * (x37 * x254 - x37 * x548)) + mf * x645 + mg * x645 + x10 * x375
+        + x11 * (x684 + x685 - x686 + x687) + x14 * x383
         - x15 * (x690 + x691 - x692 + x693) + x11 * (x701 + x702) + x11 * (x709 + x710)
         - u2d * pr152
         + u3d
-            * (x10 * x154 + x11 * x439 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr57)
+            * (x10 * x154 + x11 * x440 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr57)
                 + 2.0 * (if22 * pr23) + 2.0 * (ig11 * pr57) + 2.0 * (ig22 * pr23)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr63
-                            - x4.powi(2i32) * x716) + x4 * x717 + x240 * pr8)
-                + x3 * (x240 * pr11 - x4 * (x156 + x157 - x238))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x200 * pr136)
-                - x558 * (2.0 * (mf * x207) + 2.0 * (mg * x207))) - u4d * x721
+                            - x4.powi(2i32) * x716) + x4 * x717 + x241 * pr8)
+                + x3 * (x241 * pr11 - x4 * (x156 + x157 - x239))
+                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x202 * pr136)
+                - x559 * (2.0 * (mf * x209) + 2.0 * (mg * x209))) - u4d * x721
         + u5d * x723 + u7d * x725 - pr62 * pr108 - u1d * pr148
         - me
-            * (x554 * pr117 + x304 * x570 + x3 * (x641 - x642)
-                + x2 * (x203 * x283 - x203 * x556)) - x10 * x393 - x10 * x408
-        - lam_4 * (x23 - x297 - rf * (x541 - x726 - x727));
+            * (x555 * pr117 + x305 * x571 + x3 * (x641 - x642)
+                + x2 * (x205 * x284 - x205 * x557)) - x10 * x394 - x10 * x409
+        - lam_4 * (x23 - x298 - rf * (x542 - x726 - x727));
     let pr74 = u8d * x196;
     let pr162 = x3 * x15;
     let pr169 = x5 * x15;
     let pr101 = x4.powi(2i32) * pr34;
-    dq[22usize] = -(x3 * (x451 + x452 - x453 + x454)
+    dq[22usize] = -(x3 * (x452 + x453 - x454 + x455)
         - x2
             * (x5
-                * (x104 - x150 + x151 - x175 - x189 - 2.0 * x350 - x351 + x383 + x384
-                    + x399 + x417 + x448 + x741) - x4 * x821)
+                * (x104 - x150 + x151 - x175 - x189 - 2.0 * x351 - x352 + x384 + x385
+                    + x400 + x418 + x449 + x741) - x4 * x821)
         - mc
-            * (x2 * (x40 * x259 + x37 * x576) + x256 * pr32 + x575 * pr69
+            * (x2 * (x40 * x260 + x37 * x577) + x257 * pr32 + x576 * pr69
                 - x3 * (x734 + x735))
         - me
-            * (x304 * pr14 - x200 * x587 - x3 * (x736 + x737)
-                - x2 * (x222 * x311 + x203 * x588)) - mf * x740 - mg * x740
+            * (x305 * pr14 - x202 * x587 - x3 * (x736 + x737)
+                - x2 * (x224 * x312 + x205 * x588)) - mf * x740 - mg * x740
         - x11 * (x759 + x760 - x761 + x762 - x763)
-        + x15 * (x457 + x767 + x768 - x769 - x770) + x784 * pr50 + x800 * pr59
+        + x15 * (x458 + x767 + x768 - x769 - x770) + x784 * pr50 + x800 * pr59
         + fcl * (x0 * (x193 - x194) - x192 * pr25) - u2d * x632
         - u3d
             * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x200 * pr14) + 2.0 * (x203 * x222)) + mf * x804
+                + me * (2.0 * (x202 * pr14) + 2.0 * (x205 * x224)) + mf * x804
                 + mg * x804 - x11 * pr157
                 - x2
                     * (x4
-                        * (x241 + x805 + x807
+                        * (x242 + x805 + x807
                             - x7 * (2.0 * x155 + 2.0 * x177 + 2.0 * x191) + x716 * pr11
                             + x6 * (x152 + x153 + 2.0 * x176 + 2.0 * x190))
-                        + x5 * (x156 + x157 - x238 - x806))) - u4d * x810 - u5d * x812
+                        + x5 * (x156 + x157 - x239 - x806))) - u4d * x810 - u5d * x812
         + u7d * x816 - pr54 * pr74
         - lam_4 * (x33 + x4 * ((pr162 * ir0 - x2 * x730) * pr30 + x817)) + x822
         + x11 * (x782 + x783) + x11 * (x795 + x796)
@@ -4273,78 +4273,78 @@ pub fn dynamics_jacobian(
     dq[23usize] = 0.0;
     let pr17 = x11 * x15;
     let pr100 = x4 * lam_5;
-    dq[24usize] = -(u8d * x477
+    dq[24usize] = -(u8d * x478
         - me
-            * (x3 * (x283 * pr21 + x823) + x304 * x434 - x200 * x607
-                - x2 * (x203 * x610 - x311 * pr21)) - mf * x824 - mg * x824 - x15 * x374
-        + x11 * (x149 - x460 - x461 - x825) + x11 * x382
-        + x15 * (x146 - x462 + x463 - x826) + u2d * x636
+            * (x3 * (x284 * pr21 + x823) + x305 * x435 - x202 * x607
+                - x2 * (x205 * x610 - x312 * pr21)) - mf * x824 - mg * x824 - x15 * x375
+        + x11 * (x149 - x461 - x462 - x825) + x11 * x383
+        + x15 * (x146 - x463 + x464 - x826) + u2d * x636
         - u3d
             * (x15 * x154 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr93
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
-                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x207) - 2.0 * (x76 * pr0)) * pr4
-                + me * (2.0 * (x200 * x434) - 2.0 * (x203 * pr21))) + u5d * x852
-        - u7d * x853 - lam_4 * (x34 + rf * (x426 + x854 + x855)) + u1d * x627
-        + x15 * x393 - x11 * (x469 + x833) + x15 * x408 - x11 * (x474 + x839)
-        - u4d * x850 - x859 * pr100 + if22 * (x11 * x395 - x15 * x835)
-        + ig22 * (x11 * x413 + x11 * u9d - x15 * x842) + x860 * pr7);
+                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x209) - 2.0 * (x76 * pr0)) * pr4
+                + me * (2.0 * (x202 * x435) - 2.0 * (x205 * pr21))) + u5d * x852
+        - u7d * x853 - lam_4 * (x34 + rf * (x427 + x854 + x855)) + u1d * x627
+        + x15 * x394 - x11 * (x470 + x833) + x15 * x409 - x11 * (x475 + x839)
+        - u4d * x850 - x859 * pr100 + if22 * (x11 * x396 - x15 * x835)
+        + ig22 * (x11 * x414 + x11 * u9d - x15 * x842) + x860 * pr7);
     dq[25usize] = 0.0;
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x478 - u1d * x232 + u2d * x221;
-    dq[30usize] = pr24 * pr182 - g * (x2 * x219 - me * x215 - pr107)
-        - x220 * (x216 * x563 + x560 * pr6) + x547 * pr31
+    dq[29usize] = x479 - u1d * x233 + u2d * x223;
+    dq[30usize] = pr24 * pr182 - g * (x2 * x221 - me * x217 - pr107)
+        - x222 * (x218 * x564 + x561 * pr6) + x548 * pr31
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr44
-            + x3.powi(2i32) * pr44) * pr27 + me * (x212 * x556 + x551 * pr2) + u1d * x566
+            + x3.powi(2i32) * pr44) * pr27 + me * (x214 * x557 + x552 * pr2) + u1d * x567
         - u2d * x629 - u3d * x721
         + lam_5
             * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr103 * ir0 - x862)
                 + x3 * (rr - x25 + x32 - x6 * pr62))
         + lam_1
-            * (x23 - x297
+            * (x23 - x298
                 - rf
-                    * (2.0 * x541 - 2.0 * x726 - 5.0 * x727 - x818
+                    * (2.0 * x542 - 2.0 * x726 - 5.0 * x727 - x818
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr178 * ir0.powi(5i32)) + x861
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         + x5 * x731
         + x4 * (x653 + x654 - x655 + x656 + x666 + x667 + x7 * x866 + x6 * x863);
-    dq[31usize] = -(x479 - mc * (x639 + x42 * x576) + x874 - x875 - u3d * x810
+    dq[31usize] = -(x480 - mc * (x639 + x42 * x577) + x874 - x875 - u3d * x810
         - u4d
             * (2.0 * (x37 * pr31)
                 + x4
-                    * (2.0 * x108 + x109 + x162 + x163 - x239 - x6 * (x480 - x481)
+                    * (2.0 * x108 + x109 + x162 + x163 - x240 - x6 * (x481 - x482)
                         - x5
                             * (if11 * x867 + ig11 * x867
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (x212 * pr89) + 2.0 * (x216 * pr137) + 2.0 * (x216 * pr183)
-                - x5 * (x105 + 2.0 * x106 - x236 + x6 * x161 + x482 - ie33 * x4))
-        + u5d * x868 + x876 - pr22 * pr74 + me * (x642 + x212 * x588 - x581 * pr2)
+                + 2.0 * (x214 * pr89) + 2.0 * (x218 * pr137) + 2.0 * (x218 * pr183)
+                - x5 * (x105 + 2.0 * x106 - x237 + x6 * x161 + x483 - ie33 * x4))
+        + u5d * x868 + x876 - pr22 * pr74 + me * (x642 + x214 * x588 - x581 * pr2)
         - u7d * x869
         + lam_5
             * (pr35 * pr54 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + (x422 + x819 * pr173) * pr30)
+                    * (x20 + x4 * (d1 + x27 + (x423 + x819 * pr173) * pr30)
                         - rf * x15 * pr0 * ir0.powi(3i32)))
-        + x220 * (x643 + x216 * x597 - x594 * pr6) + g * x3 * x567
+        + x222 * (x643 + x218 * x597 - x594 * pr6) + g * x3 * x568
         + x4
-            * (x104 - x150 + x151 - x175 - x189 - 2.0 * x350 - x351 + x383 + x384 + x399
-                + x417 + x448 + x741 - x6 * x870 - x7 * x873) + x5 * x821);
+            * (x104 - x150 + x151 - x175 - x189 - 2.0 * x351 - x352 + x384 + x385 + x400
+                + x418 + x449 + x741 - x6 * x870 - x7 * x873) + x5 * x821);
     dq[32usize] = 0.0;
     let pr133 = rf * pr17;
     dq[33usize] = -(x4
         * (x6
-            * (x148 + x381 + x421 - x460 - x461 - x469 - x474 + x820 - x825 - x833
-                - x839) - x7 * x884) + g * (x14 * pr4 - me * x225) + x5 * x860
-        + me * (x212 * x610 - x283 * pr9 + x606 * pr2 - x311 * pr70) + mf * x877
+            * (x148 + x382 + x422 - x461 - x462 - x470 - x475 + x820 - x825 - x833
+                - x839) - x7 * x884) + g * (me * x198 + x14 * pr4) + x5 * x860
+        + me * (x214 * x610 - x284 * pr9 + x606 * pr2 - x312 * pr70) + mf * x877
         + mg * x877 - x885 + x886
         + u4d
             * ((x159 + 2.0 * x160
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
                     * pr3) * pr0
-                + me * (2.0 * (x212 * pr70) - 2.0 * (x62.powi(2i32) * pr71))
-                - (2.0 * x27 - 2.0 * (x5 * x216)) * pr56) - u5d * x878 + u7d * x879
+                + me * (2.0 * (x214 * pr70) - 2.0 * (x62.powi(2i32) * pr71))
+                - (2.0 * x27 - 2.0 * (x5 * x218)) * pr56) - u5d * x878 + u7d * x879
         + x887
         + lam_5
             * (pr133 * ir0.powi(3i32) - x859 * pr11 - x3 * (x27 + rf * (x880 + x881)))
@@ -4353,38 +4353,38 @@ pub fn dynamics_jacobian(
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x44) + x822 - u2d * x224);
-    let pr118 = u3 * x222;
-    dq[39usize] = -(x479 + x661 - x662 + x874 - x875 + x876 + x889 * pr1
-        + g * (x220 * pr13 + mc * pr32 + me * pr14) + x6 * x866 - mf * x888 - mg * x888
+    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x44) + x822 - u2d * x226);
+    let pr118 = u3 * x224;
+    dq[39usize] = -(x480 + x661 - x662 + x874 - x875 + x876 + x889 * pr1
+        + g * (mc * pr32 + x222 * pr13 + me * pr14) + x6 * x866 - mf * x888 - mg * x888
         - u3d * x723 + lam_5 * (x2 * (x20 + x4 * x31) + pr62 * pr163)
-        + mc * (x640 + x545 * pr76) + me * (x641 - x554 * pr118)
-        - lam_4 * (x862 + rf * (x424 - x2 * pr23 * ir0.powi(3i32))) - x7 * x863);
-    dq[40usize] = -(x451 + x452 - x453 + x454 - fcl * (d5 * x45 + d4 * x43) + x6 * x873
-        + x220 * (x738 + x739 - x73 * x596 - x76 * x330) + u1d * x600 + u2d * x633
+        + mc * (x640 + x546 * pr76) + me * (x641 - x555 * pr118)
+        - lam_4 * (x862 + rf * (x425 - x2 * pr23 * ir0.powi(3i32))) - x7 * x863);
+    dq[40usize] = -(x452 + x453 - x454 + x455 - fcl * (d5 * x45 + d4 * x43) + x6 * x873
+        + x222 * (x738 + x739 - x73 * x596 - x76 * x331) + u1d * x600 + u2d * x633
         - u3d * x812 + u4d * x868
         - x2 * lam_1
             * (x25 - x72
                 + ((2.0 * x17 + 5.0 * x818 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr101 + x5 * x423)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr101 + x5 * x424)
                     * pr30)
         - lam_4
             * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr180 * ir0.powi(3i32))
-                + x5 * x890) + mc * (x734 + x735 - x37 * x256 + x40 * x575)
-        + me * (x736 + x737 - x222 * x587 - x203 * x304) - x3 * lam_5 * (x32 - x4 * x890)
-        - x7 * x870 - g * (mc * pr94 + me * x2 * x222 + x2 * x73 * x220));
+                + x5 * x890) + mc * (x734 + x735 - x37 * x257 + x40 * x576)
+        + me * (x736 + x737 - x224 * x587 - x205 * x305) - x3 * lam_5 * (x32 - x4 * x890)
+        - x7 * x870 - g * (mc * pr94 + me * x2 * x224 + x2 * x73 * x222));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x148 + x381 + x421 - x460 - x461 - x469 - x474 + x820 - x825 - x833 - x839
+        * (x148 + x382 + x422 - x461 - x462 - x470 - x475 + x820 - x825 - x833 - x839
             + g * pr4 * pr7) + x6 * x884 + mf * x891 + mg * x891 - u1d * x624
         - u2d * x637 + u3d * x852 - u4d * x878
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x222) - 2.0 * (x4 * x203)) * pr65
+                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x224) - 2.0 * (x4 * x205)) * pr65
                 - (2.0 * x813 - 2.0 * x814) * pr56) - u7d * x892 + x7 * pr74 + x893
         - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x859) - lam_5 * x859 * pr5
-        - me * (x823 - (x5 * x304 - x4 * x283) * pr2 + x222 * x607 - g * x2 * pr21));
+        - me * (x823 - (x5 * x305 - x4 * x284) * pr2 + x224 * x607 - g * x2 * pr21));
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     dq[45usize] = 0.0;
@@ -4398,30 +4398,30 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x235 + u2d * x227);
+    dq[56usize] = -(u1d * x236 + u2d * x228);
     let pr189 = x62 * pr12;
     let pr165 = x4 * lam_4;
     let pr88 = me * x62;
     dq[57usize] = x696 - x697 - x698 + x706 + x715 + x885 - x886 - x887
         + u3 * (x694 - x695 - x704 + x705 - x713 + x714)
-        - me * (x7 * (x554 * pr189 - x551 * pr20) - x556 * pr9) + u3d * x725
+        - me * (x7 * (x555 * pr189 - x552 * pr20) - x557 * pr9) + u3d * x725
         + lam_5
             * (d3 * x15
                 + rf
                     * (pr17 * ir0 + x5 * pr23 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr105 * ir0.powi(3i32)))
         - rf * (x6 * x730 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr165
-        - (x7 * (x561 * pr12 + x5 * x560) + x6 * x563) * pr4
+        - (x7 * (x562 * pr12 + x5 * x561) + x6 * x564) * pr4
         - g * (x14 * pr88 + d3 * (mf * x14 + x14 * mg));
     dq[58usize] = x772 + x773 + x774 - x893
         - me
-            * (x7 * (x4 * (x62 * x587 - x62 * x283) + x5 * (x62 * x304 - x62 * x581))
+            * (x7 * (x4 * (x62 * x587 - x62 * x284) + x5 * (x62 * x305 - x62 * x581))
                 + x588 * pr9) + u1d * x602 + u2d * x635 - u3d * x816
         - lam_4
             * (x5 * pr6
                 + rf
                     * ((x6 * x819 - pr162 * ir0.powi(3i32)) * pr101
-                        + x5 * (x424 - x425)))
+                        + x5 * (x425 - x426)))
         + (x71
             + rf
                 * (x17
@@ -4429,22 +4429,22 @@ pub fn dynamics_jacobian(
                         - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr34
                     - x15 * pr35 * ir0)) * pr100 + if11 * (x94 - x785 - x786)
         + ig11 * (x94 - x801 - x802) + u4d * x869
-        - (x6 * x597 - x7 * (x4 * (x316 - x319 + x595) + x5 * (x329 + x592 + x593)))
+        - (x6 * x597 - x7 * (x4 * (x317 - x320 + x595) + x5 * (x330 + x592 + x593)))
             * pr4 - g * (pr4 + pr88) * pr54 - x896 * pr28 - x895 * pr36;
     dq[59usize] = 0.0;
     let pr176 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x464 - x465 - x828 - x829 + x837 - x838 + x844 - x845
+    dq[60usize] = -(x465 - x466 - x828 - x829 + x837 - x838 + x844 - x845
         - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr88)
-        - (x6 * (x4 * x330 + x5 * x321 - x619 - x620)
-            + x7 * (x74 - x332 - x333 - x4 * x618 - x5 * x615)) * pr4
+        - (x6 * (x4 * x331 + x5 * x322 - x619 - x620)
+            + x7 * (x74 - x333 - x334 - x4 * x618 - x5 * x615)) * pr4
         - me
-            * (x6 * (x304 * pr26 + x283 * pr20 - x62 * x610)
-                - x7 * (x607 * pr26 + x606 * pr20 - x62 * x311)) + u2d * x638
+            * (x6 * (x305 * pr26 + x284 * pr20 - x62 * x610)
+                - x7 * (x607 * pr26 + x606 * pr20 - x62 * x312)) + u2d * x638
         - u3d * x853 + u4d * x879 - u5d * x892
         - lam_1
             * (x23
                 - rf
-                    * (2.0 * x541 - x818 + x861 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x542 - x818 + x861 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr176 * ir0.powi(5i32)) - 5.0 * (pr176 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -4459,10 +4459,10 @@ pub fn dynamics_jacobian(
     dq[63usize] = 0.0;
     dq[64usize] = 0.0;
     dq[65usize] = 0.0;
-    dq[66usize] = u3d * x445 + x864 + x865
+    dq[66usize] = u3d * x446 + x864 + x865
         - rf
             * (pr23 * pr108 * ir0.powi(3i32)
-                - lam_4 * (x422 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
+                - lam_4 * (x423 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
     let pr186 = u4d * x196;
     dq[67usize] = -(x871 + x872
         + (x4
@@ -4471,7 +4471,7 @@ pub fn dynamics_jacobian(
         - pr22 * pr186);
     dq[68usize] = 0.0;
     let pr172 = x7 * u5d;
-    dq[69usize] = -(u3d * x477 - x882 - x883
+    dq[69usize] = -(u3d * x478 - x882 - x883
         + rf
             * ((x6 * ir0 - x7 * pr17 * ir0.powi(3i32)) * pr100
                 - lam_4 * (x894 + x14 * pr17 * ir0.powi(3i32))) + x196 * pr172
@@ -4509,7 +4509,7 @@ pub fn dynamics_jacobian(
         - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr27 - me * (x0 * x914 - x912 * pr38)
         - mf * x947 - mg * x947;
     du[13usize] = mc * (x0 * x923 - x1 * x922) - me * (x1 * x927 + x0 * x929)
-        - x220 * (x1 * x932 + x0 * x934);
+        - x222 * (x1 * x932 + x0 * x934);
     du[14usize] = 0.0;
     du[15usize] = -(me * (x0 * x940 + x1 * x938) + mf * x948 + mg * x948);
     du[16usize] = 0.0;
@@ -4517,70 +4517,70 @@ pub fn dynamics_jacobian(
     du[18usize] = 0.0;
     du[19usize] = 0.0;
     du[20usize] = x2
-        * (x3 * x733 - x5 * (x488 + x953 - x954 - x955 - x956 + x961 - x962)
+        * (x3 * x733 - x5 * (x489 + x953 - x954 - x955 - x956 + x961 - x962)
             - x4 * x1003) + mc * (x900 * pr69 - x37 * x898)
-        + me * (x200 * x903 - x203 * x901) + mf * x949 + mg * x949
-        + x3 * (x2 * x660 + x957 - x958) + x11 * (x495 + x496 + x977 - x978 - x979)
-        + x15 * (x497 + x498 - x499 - x500 + x982) + x11 * (x989 - x990) + x991 * pr50
+        + me * (x202 * x903 - x205 * x901) + mf * x949 + mg * x949
+        + x3 * (x2 * x660 + x957 - x958) + x11 * (x496 + x497 + x977 - x978 - x979)
+        + x15 * (x498 + x499 - x500 - x501 + x982) + x11 * (x989 - x990) + x991 * pr50
         + x11 * (x997 - x998) + x999 * pr59;
     du[21usize] = x2
-        * (2.0 * x1032 - x5 * (x503 - x504 - x511 - x1005 + x1006 + x1008) - x4 * x1031)
+        * (2.0 * x1032 - x5 * (x504 - x505 - x512 - x1005 + x1006 + x1008) - x4 * x1031)
         + mc * (x899 * pr187 - x37 * pr196 - x909 * pr188)
-        + x11 * (x512 - x513 - x1014 + x1015 - x1016)
-        + x15 * (x516 + x517 - x518 - x519 + x1018) + x11 * (x1022 - x1023)
+        + x11 * (x513 - x514 - x1014 + x1015 - x1016)
+        + x15 * (x517 + x518 - x519 - x520 + x1018) + x11 * (x1022 - x1023)
         + x1024 * pr50 + x11 * (x1027 - x1028) + x1029 * pr59
         - me * (x913 * pr53 + x911 * pr14 + x912 * pr117)
-        - x220 * (x915 * pr13 + x916 * pr78 - x918 * pr52)
-        - x3 * (x506 - x507 - x508 - x509 + x510 + x537);
+        - x222 * (x915 * pr13 + x916 * pr78 - x918 * pr52)
+        - x3 * (x507 - x508 - x509 - x510 + x511 + x538);
     du[22usize] = mc * (x37 * pr160 + x922 * pr69 + x921 * pr32)
-        + me * (x200 * x927 + x928 * pr53 - x926 * pr14) + mf * x1033 + mg * x1033
-        - x11 * (x527 - x1044) + x11 * (x1037 + x1038 + x1039) - x15 * (x1040 + x1041)
+        + me * (x202 * x927 + x928 * pr53 - x926 * pr14) + mf * x1033 + mg * x1033
+        - x11 * (x528 - x1044) + x11 * (x1037 + x1038 + x1039) - x15 * (x1040 + x1041)
         + x11 * (x1046 + x1047) - (x177 + x191) * pr55
-        - x2 * (x4 * x1048 + x5 * (x99 - 2.0 * x100 - x449 - x521 - x522));
-    du[23usize] = x536;
-    du[24usize] = me * (x200 * x938 - x939 * pr53 - x937 * pr14) + mf * x1049
-        + mg * x1049 - x11 * (x142 - x528 + x1051)
-        + x15 * (x139 + 2.0 * x140 - x529 - x1054) - x1055 * pr93 - x11 * (x173 - x1057)
+        - x2 * (x4 * x1048 + x5 * (x99 - 2.0 * x100 - x450 - x522 - x523));
+    du[23usize] = x537;
+    du[24usize] = me * (x202 * x938 - x939 * pr53 - x937 * pr14) + mf * x1049
+        + mg * x1049 - x11 * (x142 - x529 + x1051)
+        + x15 * (x139 + 2.0 * x140 - x530 - x1054) - x1055 * pr93 - x11 * (x173 - x1057)
         - x1053 * pr50 - x11 * (x187 - x1058) - x1053 * pr59;
-    du[25usize] = x1066 * pr7 - x11 * (x532 - x1060) - x1067;
+    du[25usize] = x1066 * pr7 - x11 * (x533 - x1060) - x1067;
     du[26usize] = -(x1067 - x1065 * pr7);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = -(x5 * x1003 + x2 * (2.0 * x1032 + x898 * pr31)
         + me * (x901 * pr158 - x901 * pr98) + mf * x1068 + mg * x1068
         - x4
-            * (x488 + x953 - x954 - x955 - x956 + x961 - x962 - x7 * x1072
+            * (x489 + x953 - x954 - x955 - x956 + x961 - x962 - x7 * x1072
                 + x6 * x1069));
     du[30usize] = x4
-        * (x503 - x504 - x511 - x1005 + x1006 + x1008 + x6 * x1073 - x7 * x1076)
-        + x220 * (x915 * pr6 + x216 * x918) + pr31 * pr126
-        - me * (x212 * x913 - x911 * pr2) - x5 * x1031;
-    du[31usize] = x483 * pr31
-        + x4 * (x99 - 2.0 * x100 - x449 - x521 - x522 + x7 * x1079 - x6 * x1078)
-        + me * (x212 * x928 + x926 * pr2) + mf * x1077 + mg * x1077 - x5 * x1048;
+        * (x504 - x505 - x512 - x1005 + x1006 + x1008 + x6 * x1073 - x7 * x1076)
+        + x222 * (x915 * pr6 + x218 * x918) + pr31 * pr126
+        - me * (x214 * x913 - x911 * pr2) - x5 * x1031;
+    du[31usize] = x484 * pr31
+        + x4 * (x99 - 2.0 * x100 - x450 - x522 - x523 + x7 * x1079 - x6 * x1078)
+        + me * (x214 * x928 + x926 * pr2) + mf * x1077 + mg * x1077 - x5 * x1048;
     du[32usize] = -(id22 * x93);
-    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x212 * x939 - x937 * pr2)
+    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x214 * x939 - x937 * pr2)
         + mf * x1080 + mg * x1080 + x1055 * pr92);
     du[34usize] = x5 * x1066 - x1085 * pr3;
     du[35usize] = -(x1063 * pr3 - x5 * x1065);
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x957 - x958 + x2 * x889 + x6 * x1072 + x7 * x1069
-        - mc * (x40 * x900 + x898 * pr32) - me * (x222 * x903 + x901 * pr14) - mf * x1086
+        - mc * (x40 * x900 + x898 * pr32) - me * (x224 * x903 + x901 * pr14) - mf * x1086
         - mg * x1086;
-    du[39usize] = -(x506 - x507 - x508 - x509 + x510 + x537
-        + mc * (x908 * pr81 - x909 * pr76) + me * (x203 * x911 - x912 * pr118)
+    du[39usize] = -(x507 - x508 - x509 - x510 + x511 + x538
+        + mc * (x908 * pr81 - x909 * pr76) + me * (x205 * x911 - x912 * pr118)
         + mf * x1087 + mg * x1087 - x7 * x1073 - x6 * x1076);
     du[40usize] = -(x6 * x1079 + x7 * x1078 + mc * (x40 * x922 - x37 * x921)
-        + me * (x222 * x927 + x203 * x926) + mf * x1088 + mg * x1088);
+        + me * (x224 * x927 + x205 * x926) + mf * x1088 + mg * x1088);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1081 + me * (x222 * x938 + x203 * x937) + mf * x1089
+    du[42usize] = -(x7 * x1081 + me * (x224 * x938 + x205 * x937) + mf * x1089
         + mg * x1089 - x6 * x1084);
     du[43usize] = -(x7 * x1085);
     du[44usize] = -(x7 * x1063);
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = x536;
+    du[47usize] = x537;
     du[48usize] = -pr143;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
@@ -4589,10 +4589,10 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x501 + x502 - x984 - x985 + x986 + x993 - x994 + x1001 - x1002
+    du[56usize] = -(x502 + x503 - x984 - x985 + x986 + x993 - x994 + x1001 - x1002
         - (x7 * (x4 * x906 + x904 * pr8) - x904 * pr51) * pr4
         - me * (x7 * (x903 * pr26 + x62 * x901 * pr8) - x901 * pr96));
-    du[57usize] = -(x520 + x1019 - x1020 - x1025 - x1030 - x4 * (x7 * x895 + x6 * x896)
+    du[57usize] = -(x521 + x1019 - x1020 - x1025 - x1030 - x4 * (x7 * x895 + x6 * x896)
         - (x7 * (x5 * x915 - x916 * pr12) + x6 * x918) * pr4
         - me * (x7 * (x911 * pr20 - x912 * pr189) - x913 * pr9));
     du[58usize] = x1042 + x1043 - x6 * x895
@@ -4600,7 +4600,7 @@ pub fn dynamics_jacobian(
         + if11 * (2.0 * x82 - x134 + x171 - x1036)
         + ig11 * (2.0 * x82 - x134 + x184 - x1036)
         + (x7 * (x4 * x932 + x5 * x931) + x6 * x933) * pr4
-        + x7 * (x142 + x173 + x187 - pr90 - x530 - x531);
+        + x7 * (x142 + x173 + x187 - pr90 - x531 - x532);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1055 - me * (x7 * (x938 * pr26 + x937 * pr20) - x939 * pr9)
         - (x7 * (x4 * pr49 + x5 * pr64) - x6 * pr75) * pr4);
@@ -4996,49 +4996,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -5046,19 +5046,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -5066,8 +5066,8 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
     let x95 = x29 * pr2;
@@ -5086,7 +5086,7 @@ pub fn acceleration_constraint_jacobian(
     let x104 = pr51;
     let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
+    let x107 = x42 * pr11;
     let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x100 - x101;
@@ -5108,12 +5108,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
+    let x125 = x60 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
+    let x129 = x58 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -5124,13 +5124,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x55 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -5138,7 +5138,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -5147,7 +5147,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -5155,7 +5155,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
+    let x147 = x5 * x59;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -5165,18 +5165,18 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x157 = 2.0 * u4 + 2.0 * x43;
     let x158 = 2.0 * x98 + 2.0 * x99;
     let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x41;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
+    let pr15 = x11.powi(3i32) * x54;
     let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
@@ -5197,7 +5197,7 @@ pub fn acceleration_constraint_jacobian(
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
+    let x183 = x54 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -5212,24 +5212,24 @@ pub fn acceleration_constraint_jacobian(
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
     let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
+    let x196 = x54 * pr1 * ir0.powi(3i32);
+    let x197 = x51 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x51 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
+    let pr71 = x9 * x54;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
+    let pr79 = x11 * x51;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
+    let x210 = x48 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -5244,9 +5244,9 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x222 = 2.0 * x45 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
@@ -5255,18 +5255,18 @@ pub fn acceleration_constraint_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -5276,20 +5276,20 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
+    let pr92 = x54 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -5297,9 +5297,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -5310,28 +5310,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -5371,12 +5371,12 @@ pub fn acceleration_constraint_jacobian(
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
                     + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x51 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x49 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
@@ -5412,13 +5412,13 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                * (x209 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
                     + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
                     - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
@@ -5431,12 +5431,12 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
                 + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
@@ -5459,7 +5459,7 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
@@ -5487,9 +5487,9 @@ pub fn acceleration_constraint_jacobian(
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -5502,15 +5502,15 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
@@ -5521,7 +5521,7 @@ pub fn acceleration_constraint_jacobian(
         * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -5542,7 +5542,7 @@ pub fn acceleration_constraint_jacobian(
     du[17usize] = 0.0;
     du[18usize] = x105;
     du[19usize] = x103;
-    du[20usize] = -x66;
+    du[20usize] = -x41;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
@@ -5551,9 +5551,9 @@ pub fn acceleration_constraint_jacobian(
     du[26usize] = 0.0;
     du[27usize] = x103;
     du[28usize] = x104;
-    du[29usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[29usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x48)
+    du[30usize] = u3 * (x17 - x49)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
     du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
@@ -5561,7 +5561,7 @@ pub fn acceleration_constraint_jacobian(
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    * pr0 + x59 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
         * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
@@ -5694,89 +5694,89 @@ pub fn upright_jacobians(
     let x27 = x0 * d5;
     let x28 = x1 * d4;
     let x29 = if22 + ig22;
-    let x30 = mf + mg;
-    let x31 = ic33 * x0;
-    let x32 = ic11 * x1;
-    let x33 = ie33 + if11 + ig11;
-    let x34 = u5.powi(2i32) * x10;
-    let x35 = x15 * pr6;
-    let x36 = x15 * pr4;
-    let x37 = ig22 * u9d;
-    let x38 = ie31 * x0;
-    let x39 = ie33 * x0;
-    let x40 = ie11 * x0;
-    let x41 = l3 * x0;
-    let x42 = l3 * x1;
-    let x43 = d1 + d3 + l3;
-    let x44 = x1 * x43;
-    let x45 = x17 - x44;
-    let x46 = x0 * x43;
-    let x47 = x18 + x46;
-    let x48 = d1 + d3;
-    let x49 = x1 * x48;
-    let x50 = x3 - x49;
-    let x51 = x0 * x48;
-    let x52 = x2 + x51;
-    let pr27 = mf * x52;
-    let x53 = pr27;
-    let pr28 = mg * x52;
-    let x54 = pr28;
-    let pr25 = mc * x7;
-    let pr7 = me * x47;
-    let x55 = pr25 + pr7 + x53 + x54;
-    let x56 = u5d * x55;
     let pr51 = mc * x10;
-    let x57 = pr51;
-    let x58 = me * x45;
-    let x59 = mf * x50;
-    let x60 = mg * x50;
-    let x61 = x57 + x58 + x59 + x60;
-    let x62 = u5 + u8;
-    let x63 = u5 + u8 + u9;
-    let x64 = ie11 * x1;
-    let x65 = x38 - x64;
-    let x66 = x24 - x39;
-    let x67 = x10 * x11;
-    let x68 = fcl * (x27 - x28);
-    let x69 = x24 + x40;
-    let x70 = x10 * pr25;
+    let x30 = pr51;
+    let x31 = fcl * x26;
+    let x32 = mf + mg;
+    let x33 = ic33 * x0;
+    let x34 = ic11 * x1;
+    let x35 = ie33 + if11 + ig11;
+    let x36 = u5.powi(2i32) * x10;
+    let x37 = x15 * pr6;
+    let x38 = x15 * pr4;
+    let x39 = ig22 * u9d;
+    let x40 = ie31 * x0;
+    let x41 = ie33 * x0;
+    let x42 = ie11 * x0;
+    let x43 = l3 * x0;
+    let x44 = l3 * x1;
+    let x45 = d1 + d3 + l3;
+    let x46 = x1 * x45;
+    let x47 = x17 - x46;
+    let x48 = x0 * x45;
+    let x49 = x18 + x48;
+    let x50 = d1 + d3;
+    let x51 = x1 * x50;
+    let x52 = x3 - x51;
+    let x53 = x0 * x50;
+    let x54 = x2 + x53;
+    let pr27 = mf * x54;
+    let x55 = pr27;
+    let pr28 = mg * x54;
+    let x56 = pr28;
+    let pr25 = mc * x7;
+    let pr7 = me * x49;
+    let x57 = pr25 + pr7 + x55 + x56;
+    let x58 = u5d * x57;
+    let x59 = me * x47;
+    let x60 = mf * x52;
+    let x61 = mg * x52;
+    let x62 = x30 + x59 + x60 + x61;
+    let x63 = u5 + u8;
+    let x64 = u5 + u8 + u9;
+    let x65 = ie11 * x1;
+    let x66 = x40 - x65;
+    let x67 = x24 - x41;
+    let x68 = x10 * x11;
+    let x69 = fcl * (x27 - x28);
+    let x70 = x24 + x42;
+    let x71 = x10 * pr25;
     let pr16 = me * x16;
-    let x71 = x45 * pr16;
-    let x72 = d3 - rf * x1;
-    let x73 = fcl * x26;
+    let x72 = x47 * pr16;
+    let x73 = d3 - rf * x1;
     let x74 = x16 * pr7;
-    let pr63 = lam_1 * x72;
+    let pr63 = lam_1 * x73;
     let x75 = pr63;
-    let x76 = u2d * x55;
-    let x77 = lam_5 * x52;
+    let x76 = u2d * x57;
+    let x77 = lam_5 * x54;
     let pr15 = rf * x0;
     let x78 = lam_5 * pr15;
-    let x79 = x43 * pr4;
-    let x80 = x43 * pr6;
-    let x81 = x48 * pr4;
-    let pr38 = u3 * x50;
+    let x79 = x45 * pr4;
+    let x80 = x45 * pr6;
+    let x81 = x50 * pr4;
+    let pr38 = u3 * x52;
     let x82 = pr38;
-    let x83 = x48 * pr6;
+    let x83 = x50 * pr6;
     let x84 = -u3;
-    let x85 = if22 * x62;
-    let x86 = ig22 * x63;
+    let x85 = if22 * x63;
+    let x86 = ig22 * x64;
     let x87 = id22 * (u5 + u6);
     let x88 = -u1;
-    let pr10 = u5 * x52;
+    let pr10 = u5 * x54;
     let x89 = pr10;
-    let x90 = -(u3 * x72);
+    let x90 = -(u3 * x73);
     let x91 = u2d - u1 * u3;
     let x92 = -(u1d + u2 * u3);
     let x93 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
-    let pr1 = d3 * x30;
+    let pr1 = d3 * x32;
     let x94 = pr1 + pr16;
     let x95 = 2.0 * x8 - 2.0 * x9;
     let x96 = 2.0 * x5 + 2.0 * x6;
     let x97 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
     let x98 = 2.0 * d2 + 2.0 * l4;
     let x99 = 2.0 * d3 + 2.0 * l3;
-    let x100 = rr - x17 + x44;
-    let x101 = rr - x3 + x49;
+    let x100 = rr - x17 + x46;
+    let x101 = rr - x3 + x51;
     let pr52 = mf * x101;
     let x102 = pr52;
     let pr57 = mg * x101;
@@ -5784,62 +5784,62 @@ pub fn upright_jacobians(
     let pr24 = rr * md;
     let pr26 = me * x100;
     let x104 = mc * x11 + pr24 + pr26 + x102 + x103;
-    let x105 = x35 - x79;
-    let pr23 = u5 * x50;
+    let x105 = x37 - x79;
+    let pr23 = u5 * x52;
     let x106 = pr23;
-    let x107 = x35 - x79 + u5 * (x14 - x42) + x106;
+    let x107 = x37 - x79 + u5 * (x14 - x44) + x106;
     let x108 = x4 - x81;
     let x109 = x4 - x81 + x106;
-    let x110 = x36 + x80;
-    let x111 = x36 + x80 + x89 + u5 * (x13 + x41);
+    let x110 = x38 + x80;
+    let x111 = x38 + x80 + x89 + u5 * (x13 + x43);
     let x112 = x19 + x83;
     let x113 = x19 + x83 + x89;
-    let pr8 = u3 * x30;
+    let pr8 = u3 * x32;
     let x114 = x113 * pr8;
     let pr2 = u3 * mc;
     let pr13 = u5 * x7;
     let x115 = pr2 * pr13;
     let pr0 = u3 * me;
     let x116 = x111 * pr0;
-    let x117 = x34 + u3.powi(2i32) * x10;
+    let x117 = x36 + u3.powi(2i32) * x10;
     let pr14 = u5 * x105;
     let x118 = pr14;
-    let x119 = u3.powi(2i32) * (x3 + x14 - x42 - x49) + x118;
+    let x119 = u3.powi(2i32) * (x3 + x14 - x44 - x51) + x118;
     let x120 = u5 * x108;
-    let x121 = x120 + u3.powi(2i32) * x50;
+    let x121 = x120 + u3.powi(2i32) * x52;
     let pr44 = u3.powi(2i32) * x7;
     let pr50 = u5.powi(2i32) * x7;
     let x122 = pr44 + pr50;
-    let x123 = u5 * x110 + u3.powi(2i32) * (x2 + x13 + x41 + x51);
+    let x123 = u5 * x110 + u3.powi(2i32) * (x2 + x13 + x43 + x53);
     let pr49 = u5 * x112;
-    let pr46 = u3.powi(2i32) * x52;
+    let pr46 = u3.powi(2i32) * x54;
     let x124 = pr49 + pr46;
     let x125 = u3.powi(2i32) * x101;
     let x126 = x120 - x125;
-    let x127 = rr - x3 - x14 + x42 + x49;
-    let x128 = x57 + x58 + x30 * x50;
+    let x127 = rr - x3 - x14 + x44 + x51;
+    let x128 = x30 + x59 + x32 * x52;
     let x129 = x101 * x124 - x101 * pr46 + x108 * pr10;
-    let x130 = u3 * (x21 - x31);
+    let x130 = u3 * (x21 - x33);
     let pr11 = u3 * x0;
     let x131 = u3 * (ic22 * pr11 + x130);
-    let x132 = u3 * (x22 - x32);
+    let x132 = u3 * (x22 - x34);
     let x133 = id11 - id22;
     let pr9 = u3.powi(2i32) * x0;
     let x134 = x133 * pr9;
     let pr22 = u3.powi(2i32) * x1;
     let x135 = x133 * pr22;
-    let x136 = u3 * x65;
-    let x137 = u3 * x66;
+    let x136 = u3 * x66;
+    let x137 = u3 * x67;
     let x138 = if11 - if22;
     let x139 = x138 * pr22;
     let x140 = ig11 - ig22;
     let x141 = x140 * pr22;
-    let x142 = x47.powi(2i32);
-    let x143 = x45 * x100;
-    let x144 = x52.powi(2i32);
-    let x145 = x50 * x101;
+    let x142 = x49.powi(2i32);
+    let x143 = x47 * x100;
+    let x144 = x54.powi(2i32);
+    let x145 = x52 * x101;
     let x146 = x144 - x145;
-    let x147 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x67) + me * (x142 - x143)
+    let x147 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x68) + me * (x142 - x143)
         + mf * x146 + mg * x146;
     let pr3 = u3 * x1;
     let x148 = u3 * (ic22 * pr3 + x132);
@@ -5849,7 +5849,7 @@ pub fn upright_jacobians(
     let x152 = u3 * x151;
     let x153 = x138 * pr9;
     let x154 = x140 * pr9;
-    let x155 = rf - rr + x3 - x49;
+    let x155 = rf - rr + x3 - x51;
     let x156 = x132 + x136;
     let x157 = x130 + x137;
     let x158 = ic11 + ic22;
@@ -5860,92 +5860,92 @@ pub fn upright_jacobians(
     let x163 = x1 * x162;
     let x164 = u3 * (x20 + x21);
     let x165 = x0 * x162;
-    let x166 = u3 * (x25 + x38);
+    let x166 = u3 * (x25 + x40);
     let x167 = ie11 + ie22;
     let x168 = x1 * x167;
-    let pr39 = u3 * x69;
+    let pr39 = u3 * x70;
     let x169 = pr39;
     let x170 = ie22 + ie33;
     let x171 = x0 * x170;
-    let x172 = x1 * x33 + x38 - x71 - x50 * pr1;
+    let x172 = x1 * x35 + x40 - x72 - x52 * pr1;
     let pr12 = u3 * x113;
-    let x173 = x52 * pr12 - x109 * pr38;
+    let x173 = x54 * pr12 - x109 * pr38;
     let x174 = x0 * x167;
     let x175 = x1 * x170;
-    let x176 = 2.0 * x22 + x23 + x25 - x32 + 2.0 * x38 - x64;
+    let x176 = 2.0 * x22 + x23 + x25 - x34 + 2.0 * x40 - x65;
     let x177 = x0 * x176;
-    let x178 = x20 + 2.0 * x21 + 2.0 * x24 - x31 - x39 + x40;
+    let x178 = x20 + 2.0 * x21 + 2.0 * x24 - x33 - x41 + x42;
     let x179 = x1 * x178;
     let x180 = x144 + x145;
-    let x181 = mc * (x12 + x67) - x0 * x178 - x1 * x176 + me * (x142 + x143) + mf * x180
+    let x181 = mc * (x12 + x68) - x0 * x178 - x1 * x176 + me * (x142 + x143) + mf * x180
         + mg * x180;
     let x182 = u5 * (x130 + u3 * (x21 + x159)) + u5 * (x164 + u3 * (x21 - x165))
         + u5 * (x169 + u3 * (x24 - x171)) + u5 * (x137 + u3 * (x24 + x174));
     let x183 = u5 * (x160 + u3 * (x22 - x161)) + u5 * (x132 + u3 * (x22 + x163))
-        + u5 * (x166 + u3 * (x38 - x168)) + u5 * (x136 + u3 * (x38 + x175));
-    let x184 = x59 + x60;
-    let x185 = x38 - x71 - x1 * x93 - d3 * x184;
+        + u5 * (x166 + u3 * (x40 - x168)) + u5 * (x136 + u3 * (x40 + x175));
+    let x184 = x60 + x61;
+    let x185 = x40 - x72 - x1 * x93 - d3 * x184;
     let x186 = ie11 - ie22;
     let x187 = u5 * if11;
     let x188 = u5 * ig11;
     let pr56 = x1 * pr9;
-    let x189 = x37 - u5.powi(2i32) * ie31 + x149 * pr3 - x138 * pr56 - x140 * pr56
-        + u3 * (x65 * pr11 - x66 * pr3);
+    let x189 = x39 - u5.powi(2i32) * ie31 + x149 * pr3 - x138 * pr56 - x140 * pr56
+        + u3 * (x66 * pr11 - x67 * pr3);
     let pr43 = u3.powi(2i32) * x1.powi(2i32);
     let x190 = x151 * pr3 + u5.powi(2i32) * x186 - u5 * (x85 - x187) - x138 * pr43
         - u5 * (x86 - x188) - x140 * pr43;
     let x191 = x102 + x103;
-    let x192 = x53 + x54;
+    let x192 = x55 + x56;
     let x193 = d3 * x192;
-    let x194 = x24 - x0 * x33 - x74 - x193;
+    let x194 = x24 - x0 * x35 - x74 - x193;
     let pr41 = u3 * x107;
-    let x195 = x47 * pr41;
-    let x196 = u3 * x52 * x109;
+    let x195 = x49 * pr41;
+    let x196 = u3 * x54 * x109;
     let x197 = x101 * pr12 - x196;
     let x198 = x24 - x74 - x193 + x0 * x93;
     let x199 = g * x94;
-    let x200 = x52 * x124 - x112 * pr10 - x50 * x121 + x108 * pr23;
+    let x200 = x54 * x124 - x112 * pr10 - x52 * x121 + x108 * pr23;
     let pr54 = x0 * x16;
-    let x201 = ie31 - me * (x45 * pr54 + x1 * x16 * x47) - (x0 * x50 + x1 * x52) * pr1;
-    let x202 = x0 * x63 - x0 * (u8 + u9);
+    let x201 = ie31 - me * (x47 * pr54 + x1 * x16 * x49) - (x0 * x52 + x1 * x54) * pr1;
+    let x202 = x0 * x64 - x0 * (u8 + u9);
     let x203 = x85 + x86;
-    let x204 = u3 * if22 * (x0 * x62 - u8 * x0);
+    let x204 = u3 * if22 * (x0 * x63 - u8 * x0);
     let pr19 = u3 * ig22;
     let x205 = x202 * pr19;
     let x206 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
-    let x207 = x2 + x13 + x18 + x41 + x46 + x51;
-    let x208 = 2.0 * x2 + 2.0 * x51;
-    let x209 = 2.0 * rr - x3 - x14 - x17 + x42 + x44 + x49;
-    let x210 = 2.0 * rr - 2.0 * x3 + 2.0 * x49;
+    let x207 = x2 + x13 + x18 + x43 + x48 + x53;
+    let x208 = 2.0 * x2 + 2.0 * x53;
+    let x209 = 2.0 * rr - x3 - x14 - x17 + x44 + x46 + x51;
+    let x210 = 2.0 * rr - 2.0 * x3 + 2.0 * x51;
     let x211 = 2.0 * x80 + x98 * pr4;
-    let x212 = x83 + u5 * (2.0 * x2 + x51);
+    let x212 = x83 + u5 * (2.0 * x2 + x53);
     let pr5 = u5 * mc;
     let pr34 = x96 * pr5;
     let x213 = pr34;
     let x214 = mf * x212;
     let x215 = mg * x212;
-    let x216 = x35 - x79 + u5 * x45;
-    let x217 = x81 - u5 * (2.0 * x3 - x49);
-    let pr48 = u5 * x47;
-    let x218 = x36 + x80 + pr48;
-    let x219 = x3 + x14 + x17 - x42 - x44 - x49;
-    let x220 = 2.0 * x3 - 2.0 * x49;
-    let x221 = u5 * (2.0 * x38 - x64 + x175);
-    let x222 = u5 * (2.0 * x22 - x32 + x163) + x221;
-    let x223 = u5 * (2.0 * x24 - x39 + x174) + u5 * (2.0 * x21 - x31 + x159);
-    let x224 = u5 * (2.0 * x24 + x40 - x171);
+    let x216 = x37 - x79 + u5 * x47;
+    let x217 = x81 - u5 * (2.0 * x3 - x51);
+    let pr48 = u5 * x49;
+    let x218 = x38 + x80 + pr48;
+    let x219 = x3 + x14 + x17 - x44 - x46 - x51;
+    let x220 = 2.0 * x3 - 2.0 * x51;
+    let x221 = u5 * (2.0 * x40 - x65 + x175);
+    let x222 = u5 * (2.0 * x22 - x34 + x163) + x221;
+    let x223 = u5 * (2.0 * x24 - x41 + x174) + u5 * (2.0 * x21 - x33 + x159);
+    let x224 = u5 * (2.0 * x24 + x42 - x171);
     let x225 = u5 * (x20 + 2.0 * x21 - x165) + x224;
-    let x226 = u5 * (2.0 * x22 + x23 - x161) + u5 * (x25 + 2.0 * x38 - x168);
+    let x226 = u5 * (2.0 * x22 + x23 - x161) + u5 * (x25 + 2.0 * x40 - x168);
     let x227 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x38 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x40 - x1 * (ie11 - ie22 - ie33));
     let x228 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
     let x229 = x85 + x86 - 2.0 * x187 - 2.0 * x188 - u5 * (ie11 - ie22 + ie33);
-    let x230 = x50 * x212 + x52 * x217;
+    let x230 = x52 * x212 + x54 * x217;
     let x231 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
     let x232 = u3 * x155;
     let x233 = u3 * pr10;
-    let x234 = u5d * x52 + x120;
+    let x234 = u5d * x54 + x120;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -6112,22 +6112,22 @@ pub fn upright_jacobians(
     r_q[1usize] = 0.0;
     let pr61 = u7d * x94;
     let pr17 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - u3d * x55 - u4d * x104 - pr61 - 2.0 * (u5 * pr17)
+    r_q[2usize] = lam_3 + lam_5 - u3d * x57 - u4d * x104 - pr61 - 2.0 * (u5 * pr17)
         - x107 * pr0 - x109 * pr8;
     r_q[3usize] = -(x114 + u3d * x104 + 2.0 * x115 + x116);
-    r_q[4usize] = -(x56 + mf * x121 + mg * x121 + mc * x117 + me * x119);
+    r_q[4usize] = -(x58 + mf * x121 + mg * x121 + mc * x117 + me * x119);
     r_q[5usize] = 0.0;
     r_q[6usize] = -(u3d * x94 + x0 * pr61);
     r_q[7usize] = 0.0;
     r_q[8usize] = 0.0;
     r_q[9usize] = 0.0;
     r_q[10usize] = 0.0;
-    r_q[11usize] = -(lam_2 + lam_4 - u5d * x61 + mc * x122 + me * x123 + mf * x124
+    r_q[11usize] = -(lam_2 + lam_4 - u5d * x62 + mc * x122 + me * x123 + mf * x124
         + mg * x124);
     let pr47 = u3.powi(2i32) * x127;
-    r_q[12usize] = x56 - u3.powi(2i32) * pr24 + mf * x126 + mg * x126
-        + mc * (x34 - u3.powi(2i32) * x11) + me * (x118 - pr47);
-    r_q[13usize] = -(x114 + 2.0 * x115 + x116 - u3d * x128 - u4d * x55);
+    r_q[12usize] = x58 - u3.powi(2i32) * pr24 + mf * x126 + mg * x126
+        + mc * (x36 - u3.powi(2i32) * x11) + me * (x118 - pr47);
+    r_q[13usize] = -(x114 + 2.0 * x115 + x116 - u3d * x128 - u4d * x57);
     r_q[14usize] = 0.0;
     let pr18 = x16 * pr0;
     r_q[15usize] = -(u3 * (u3 * pr1 + pr18));
@@ -6135,29 +6135,29 @@ pub fn upright_jacobians(
     r_q[17usize] = 0.0;
     r_q[18usize] = 0.0;
     r_q[19usize] = 0.0;
-    let pr59 = u1d * x55;
+    let pr59 = u1d * x57;
     r_q[20usize] = -pr59;
     let pr31 = u8d * x29;
     let pr60 = u1d * x104;
-    r_q[21usize] = id22 * u6d + pr31 + x37
+    r_q[21usize] = id22 * u6d + pr31 + x39
         + x0 * (x135 + x139 + x141 - x148 - x152 + u3 * x156)
         + x1 * (x131 - x134 + x150 - x153 - x154 - u3 * x157)
         + mc * (x11 * x122 - x11 * pr44 + x10 * pr50)
-        + me * (x100 * x123 - x47 * pr47 + x47 * pr14) + mf * x129 + mg * x129
+        + me * (x100 * x123 - x49 * pr47 + x49 * pr14) + mf * x129 + mg * x129
         + u5d * x147 - pr60 - lam_4 * x155;
     let pr20 = u3 * x111;
-    r_q[22usize] = -(x68 - x0 * x182 - x1 * x183
+    r_q[22usize] = -(x69 - x0 * x182 - x1 * x183
         - (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 - u2d * x128
-        + u7d * x172 + me * (x47 * pr20 - x45 * pr41) + mf * x173 + mg * x173
-        + lam_5 * x50
+        + u7d * x172 + me * (x49 * pr20 - x47 * pr41) + mf * x173 + mg * x173
+        + lam_5 * x52
         - u3d
-            * (2.0 * x70 - x177 + 2.0 * (x45 * pr7) + x50 * (2.0 * x53 + 2.0 * x54)
+            * (2.0 * x71 - x177 + 2.0 * (x47 * pr7) + x52 * (2.0 * x55 + 2.0 * x56)
                 + x179) - u4d * x181);
     r_q[23usize] = 0.0;
-    let pr64 = lam_4 * x72;
+    let pr64 = lam_4 * x73;
     let pr45 = u3.powi(2i32) * x16;
     let pr29 = u1d * x94;
-    r_q[24usize] = pr64 + x1 * x189 + pr1 * pr49 + me * (x16 * x123 - x47 * pr45) - pr29
+    r_q[24usize] = pr64 + x1 * x189 + pr1 * pr49 + me * (x16 * x123 - x49 * pr45) - pr29
         + x1 * pr31 + u5d * x185 - x0 * x190;
     r_q[25usize] = 0.0;
     r_q[26usize] = 0.0;
@@ -6169,7 +6169,7 @@ pub fn upright_jacobians(
         * (x191 * pr40 + u3 * rr.powi(2i32) * md + x100 * x127 * pr0
             + x11.powi(2i32) * pr2) + g * x104 + x0 * (x131 - x134 + x150 - x153 - x154)
         - lam_1 * x155 - x1 * (x135 + x139 + x141 - x148 - x152));
-    r_q[31usize] = -(x73 - x76 + x77 + x0 * x183
+    r_q[31usize] = -(x31 - x76 + x77 + x0 * x183
         - u4d
             * (2.0 * (x11 * pr25) + x177 - x179 + 2.0 * (x100 * pr7)
                 + 2.0 * (x101 * pr27) + 2.0 * (x101 * pr28)) + u7d * x194
@@ -6182,16 +6182,16 @@ pub fn upright_jacobians(
     r_q[35usize] = 0.0;
     r_q[36usize] = 0.0;
     r_q[37usize] = 0.0;
-    r_q[38usize] = -(x68 - u2d * x61);
-    r_q[39usize] = -(x73 - x76 + x77 - u3d * x147 - me * (x195 - x45 * pr20)
-        - x30 * (x196 - x50 * pr12));
-    r_q[40usize] = -(pr59 - lam_4 * x52
+    r_q[38usize] = -(x69 - u2d * x62);
+    r_q[39usize] = -(x31 - x76 + x77 - u3d * x147 - me * (x195 - x47 * pr20)
+        - x32 * (x196 - x52 * pr12));
+    r_q[40usize] = -(pr59 - lam_4 * x54
         + u3 * (x0 * (x130 + x137 + x164 + x169) + x1 * (x132 + x136 + x160 + x166))
         - mc
             * (x7 * x122 - u5.powi(2i32) * x7.powi(2i32) - x10 * x117
                 + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x47 * x123 - x110 * pr48 - x45 * x119 + x45 * pr14) - mf * x200
-        - mg * x200 - lam_1 * x50 - g * x61);
+        - me * (x49 * x123 - x110 * pr48 - x47 * x119 + x47 * pr14) - mf * x200
+        - mg * x200 - lam_1 * x52 - g * x62);
     r_q[41usize] = 0.0;
     r_q[42usize] = -(x203 * pr11 - u4d * x198 - u7d * x201 - x204 - x205 - u3d * x185);
     r_q[43usize] = 0.0;
@@ -6251,7 +6251,7 @@ pub fn upright_jacobians(
     r_u[9usize] = 0.0;
     r_u[10usize] = 0.0;
     let pr33 = x95 * pr5;
-    r_u[11usize] = pr33 + me * x216 - x30 * x217;
+    r_u[11usize] = pr33 + me * x216 - x32 * x217;
     r_u[12usize] = x213 + x214 + x215 + me * x218;
     let pr35 = x219 * pr0;
     r_u[13usize] = 2.0 * pr17 + x220 * pr8 + pr35;
@@ -6265,7 +6265,7 @@ pub fn upright_jacobians(
     r_u[21usize] = x85 + x86 + x87 + x7 * pr34 + x218 * pr7 + x212 * pr27 + x212 * pr28
         - x1 * x226 - x0 * x225;
     let pr21 = u3 * x220;
-    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x227 + x47 * pr35 + x192 * pr21 + x1 * x228;
+    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x227 + x49 * pr35 + x192 * pr21 + x1 * x228;
     r_u[23usize] = 0.0;
     r_u[24usize] = x1 * x229;
     r_u[25usize] = 0.0;
@@ -6286,18 +6286,18 @@ pub fn upright_jacobians(
     r_u[35usize] = -pr19;
     r_u[36usize] = 0.0;
     r_u[37usize] = 0.0;
-    let pr32 = x45 * pr0;
+    let pr32 = x47 * pr0;
     let pr42 = u3 * x184;
     r_u[38usize] = x0 * x156 - x207 * pr32 - x208 * pr42 - x1 * x157
-        - u3 * (2.0 * x70 - x0 * (x22 - x32 + x38 - x64) + x1 * (x21 + x24 - x31 - x39));
+        - u3 * (2.0 * x71 - x0 * (x22 - x34 + x40 - x65) + x1 * (x21 + x24 - x33 - x41));
     r_u[39usize] = u3
-        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x40)
-            + x1 * (x22 + x23 + x25 + x38)) + x0 * x157 + x1 * x156 - x209 * pr32
+        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x42)
+            + x1 * (x22 + x23 + x25 + x40)) + x0 * x157 + x1 * x156 - x209 * pr32
         - x97 * pr17 - x210 * pr42;
-    r_u[40usize] = -(me * (x45 * x211 + x47 * (2.0 * x79 - x98 * pr6)) + mf * x230
+    r_u[40usize] = -(me * (x47 * x211 + x49 * (2.0 * x79 - x98 * pr6)) + mf * x230
         + mg * x230 - mc * (x95 * pr13 - u5 * x10 * x96));
     r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x38 - d3 * (2.0 * x59 + 2.0 * x60) - x231) - x99 * pr32;
+    r_u[42usize] = u3 * (2.0 * x40 - d3 * (2.0 * x60 + 2.0 * x61) - x231) - x99 * pr32;
     r_u[43usize] = 0.0;
     r_u[44usize] = 0.0;
     r_u[45usize] = 0.0;
@@ -6313,7 +6313,7 @@ pub fn upright_jacobians(
     r_u[55usize] = 0.0;
     r_u[56usize] = -(x221 + x217 * pr1 + x1 * x203 - x216 * pr16);
     r_u[57usize] = x0 * x203 - x224 + x218 * pr16 + d3 * (x214 + x215);
-    r_u[58usize] = -(u3 * (2.0 * x38 - x231) - x219 * pr18 - pr1 * pr21);
+    r_u[58usize] = -(u3 * (2.0 * x40 - x231) - x219 * pr18 - pr1 * pr21);
     r_u[59usize] = 0.0;
     r_u[60usize] = 0.0;
     let pr62 = x29 * pr3;
@@ -6431,11 +6431,11 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr30 = u7d * x72;
+    let pr30 = u7d * x73;
     c_q[3usize] = pr30 - u4d * x155;
-    c_q[4usize] = u5.powi(2i32) * x52 - u5d * x50;
+    c_q[4usize] = u5.powi(2i32) * x54 - u5d * x52;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x72 + x1 * pr30;
+    c_q[6usize] = u4d * x73 + x1 * pr30;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
@@ -6462,14 +6462,14 @@ pub fn upright_jacobians(
     c_q[30usize] = -(x233 - u3d * x155);
     c_q[31usize] = -x234;
     c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x72 - u3 * rf * pr6 + x0 * pr30);
+    c_q[33usize] = -(u3d * x73 - u3 * rf * pr6 + x0 * pr30);
     c_q[34usize] = 0.0;
     c_q[35usize] = 0.0;
     c_q[36usize] = 0.0;
     c_q[37usize] = 0.0;
     c_q[38usize] = x92;
     c_q[39usize] = x234;
-    c_q[40usize] = -(u7d * pr15 + x233 - u4d * x52 - u3d * x50);
+    c_q[40usize] = -(u7d * pr15 + x233 - u4d * x54 - u3d * x52);
     c_q[41usize] = 0.0;
     c_q[42usize] = rf * (x0 * u8d - u8 * pr4);
     c_q[43usize] = 0.0;
@@ -6548,7 +6548,7 @@ pub fn upright_holonomic(
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2189 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 2175 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -6556,9 +6556,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 9usize],
-    pivots: &mut [f64; 13usize],
-    b: &mut [f64; 45usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -6764,41 +6762,41 @@ pub fn state_accelerations(
     let x122 = rr - x5 * d5 + x6 * d4;
     let x123 = mc + md + me + mf + mg;
     let x124 = if22 + ig22;
-    let x125 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr19 = x7 * x44;
-    let x126 = d1 + pr19;
-    let x127 = x6 * x43 + x5 * x126;
-    let x128 = rr + x17 - x18;
-    let x129 = x4 * x128;
-    let x130 = x16 + x129;
-    let x131 = x0 * x130 + x1 * x53;
-    let x132 = x6 * x126;
-    let x133 = rr - x45 + x132;
     let pr4 = x8 * x44;
-    let x134 = x4 * pr4 - x3 * x133;
-    let x135 = rr - x18 + x50;
-    let x136 = x4 * pr3 - x3 * x135;
+    let x125 = x44 * pr5 - pr4 * pr12;
+    let x126 = x16 + x39 + x4 * (rr + x17 - x45);
+    let pr19 = x7 * x44;
+    let x127 = d1 + pr19;
+    let x128 = x6 * x43 + x5 * x127;
+    let x129 = rr + x17 - x18;
+    let x130 = x4 * x129;
+    let x131 = x16 + x130;
+    let x132 = x0 * x131 + x1 * x53;
+    let x133 = x6 * x127;
+    let x134 = rr - x45 + x133;
+    let x135 = x4 * pr4 - x3 * x134;
+    let x136 = rr - x18 + x50;
+    let x137 = x4 * pr3 - x3 * x136;
     let pr32 = mc * x34;
     let pr21 = rr * md;
-    let x137 = pr32 + pr21;
-    let x138 = mf + mg;
-    let x139 = x45 - x132;
-    let x140 = pr4 * pr12 - x44 * pr5;
-    let x141 = x0 * x53 - x1 * x130;
-    let x142 = x127.powi(2i32);
-    let x143 = x56 + x130.powi(2i32);
+    let x138 = pr32 + pr21;
+    let x139 = mf + mg;
+    let x140 = x45 - x133;
+    let x141 = x0 * x53 - x1 * x131;
+    let x142 = x128.powi(2i32);
+    let x143 = x56 + x131.powi(2i32);
     let x144 = x3 * (x73 - ic33 * x5);
     let x145 = x74 - ic11 * x6;
     let x146 = if11 + ig11;
     let pr34 = x3 * x53;
     let pr60 = x4 * x53;
-    let x147 = x135 * pr34 - pr3 * pr60;
+    let x147 = x136 * pr34 - pr3 * pr60;
     let x148 = x101 + x102 + if11 * x10 + x10 * ig11;
     let x149 = ie22 * x12 + x114 + x121;
-    let x150 = x4 * x53.powi(2i32) - x51 * x130;
+    let x150 = x4 * x53.powi(2i32) - x51 * x131;
     let x151 = ic22 + id22;
     let x152 = ie33 + if11 + ig11;
-    let x153 = d3.powi(2i32) * x8.powi(2i32) + x135.powi(2i32);
+    let x153 = d3.powi(2i32) * x8.powi(2i32) + x136.powi(2i32);
     let x154 = ie22 + if22 + ig22;
     let pr31 = rr * x4;
     let pr59 = x4 * x33;
@@ -6817,10 +6815,10 @@ pub fn state_accelerations(
     let x162 = pr20 + u7 * x44;
     let x163 = u5 * x51;
     let pr42 = u7 * l3;
-    let x164 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x129)
-        - x43 * pr2 + x126 * pr1 + x162 * pr0 - x163;
+    let x164 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x130)
+        - x43 * pr2 + x127 * pr1 + x162 * pr0 - x163;
     let x165 = u5 * x43 - 2.0 * (u7 * pr4);
-    let x166 = u5.powi(2i32) * x126 + u7.powi(2i32) * pr19;
+    let x166 = u5.powi(2i32) * x127 + u7.powi(2i32) * pr19;
     let x167 = u4 * (u4 * x161 + 2.0 * (u7 * pr19)) + x6 * x166 + x164 * pr14
         - x165 * pr2;
     let x168 = u7 * x6;
@@ -6832,8 +6830,8 @@ pub fn state_accelerations(
     let x174 = x173 * pr5;
     let x175 = x172 + x174;
     let x176 = x43 * pr1;
-    let x177 = x126 * pr2;
-    let x178 = x128 * pr15;
+    let x177 = x127 * pr2;
+    let x178 = x129 * pr15;
     let x179 = (x14 + x15) * pr28;
     let x180 = d3 * x175;
     let pr25 = u4 * x4;
@@ -6849,21 +6847,21 @@ pub fn state_accelerations(
             * (pr42 * pr63 + u4 * pr4 - x176 - x177 - u5 * (x37 + x38) - x182
                 + x162 * pr63);
     let x184 = x4 * x167 + x3 * x183;
-    let x185 = x25 - 2.0 * x26 + x163 - u3 * x130 - x49 * pr1;
+    let x185 = x25 - 2.0 * x26 + x163 - u3 * x131 - x49 * pr1;
     let x186 = x42 - 2.0 * x48;
     let pr44 = u7.powi(2i32) * d3;
     let x187 = x7 * pr44 + u5.powi(2i32) * x49;
-    let x188 = u4 * (2.0 * x47 + u4 * x135) + x6 * x187 - x185 * pr14 - x186 * pr2;
+    let x188 = u4 * (2.0 * x47 + u4 * x136) + x6 * x187 - x185 * pr14 - x186 * pr2;
     let x189 = x49 * pr2;
     let x190 = x5 * x187 + x186 * pr1
         - u3
-            * (pr3 * pr25 - x178 - x179 - u3 * x53 - x135 * pr15 - x4 * (x46 + x189)
+            * (pr3 * pr25 - x178 - x179 - u3 * x53 - x136 * pr15 - x4 * (x46 + x189)
                 - d3 * (x172 + x174 + pr43));
     let x191 = u4 + 2.0 * x168;
     let x192 = u7.powi(2i32) * pr3 - u4 * (x46 + x182 + x189 - x191 * pr3) - x185 * pr6;
     let x193 = x4 * x188 + x3 * x192;
     let x194 = x1 * x193 - x0 * x190;
-    let x195 = x130 * x190 - x188 * pr60 - x192 * pr34;
+    let x195 = x131 * x190 - x188 * pr60 - x192 * pr34;
     let x196 = x4 * x64;
     let x197 = u4 + x6 * x62 - x5 * x61;
     let pr40 = u5 * x3;
@@ -6931,8 +6929,8 @@ pub fn state_accelerations(
         - id11 * (x66 - u3 * (x203 + x6 * x208) + x209 * pr7 + x61 * x75) + x229 + x230
         + x237 + x244;
     let x246 = id22 * x207;
-    let x247 = x188 * pr3 - x135 * x192;
-    let x248 = x3 * pr3 + x4 * x135;
+    let x247 = x188 * pr3 - x136 * x192;
+    let x248 = x3 * pr3 + x4 * x136;
     let x249 = x95 - x96 - x112 - x119 - x221 - x222 - x235 - x242;
     let x250 = if22 * x236;
     let x251 = ig22 * x243;
@@ -6956,45 +6954,45 @@ pub fn state_accelerations(
     let x265 = x27 * pr2;
     let m_0_0_ = x123;
     let m_0_2_ = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8)
-        + me * (x0 * x125 + x1 * x127) + mf * x131 + mg * x131);
-    let pr71 = x136 * x138;
-    let pr47 = me * x134;
-    let m_0_3_ = x1 * pr71 + x1 * pr47 - x1 * x3 * x137;
+        + me * (x0 * x126 + x1 * x128) + mf * x132 + mg * x132);
+    let pr71 = x137 * x139;
+    let pr47 = me * x135;
+    let m_0_3_ = x1 * pr71 + x1 * pr47 - x1 * x3 * x138;
     let m_0_4_ = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
-        + me * (x0 * x139 - x127 * pr9);
+        + me * (x0 * x140 - x128 * pr9);
     let pr54 = x0 * pr0;
-    let pr16 = d3 * x138;
-    let m_0_6_ = -(me * (x44 * pr54 - x1 * x140) + (pr54 + x1 * x11) * pr16);
+    let pr16 = d3 * x139;
+    let m_0_6_ = -(me * (x44 * pr54 + x1 * x125) + (pr54 + x1 * x11) * pr16);
     let m_1_1_ = x123;
     let m_1_2_ = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9)
-        - me * (x0 * x127 - x1 * x125) - mf * x141 - mg * x141);
+        - me * (x0 * x128 - x1 * x126) - mf * x141 - mg * x141);
     let pr53 = x0 * x3;
-    let m_1_3_ = x137 * pr53 - x0 * pr47 - x0 * pr71;
+    let m_1_3_ = x138 * pr53 - x0 * pr47 - x0 * pr71;
     let m_1_4_ = mc * (x1 * x33 + x30 * pr8) + mf * x55 + mg * x55
-        + me * (x1 * x139 + x127 * pr8);
+        + me * (x1 * x140 + x128 * pr8);
     let pr55 = x1 * pr0;
-    let m_1_6_ = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 + x0 * x140);
+    let m_1_6_ = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 - x0 * x125);
     let pr56 = x3 * x6;
     let m_2_2_ = x10 * (x101 + x102) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
         + x3 * (x5 * (x103 + x104 - x144 + x146 * pr22) - x145 * pr56 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x125.powi(2i32) + x142)
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x126.powi(2i32) + x142)
         + mf * x143 + mg * x143;
     let pr33 = x3 * x30;
-    let pr35 = x3 * x127;
-    let pr61 = x4 * x127;
+    let pr35 = x3 * x128;
+    let pr61 = x4 * x128;
     let m_2_3_ = pr32 * pr33 + x5 * (x3 * x145 + x7 * x148 + x146 * pr56 - x8 * x149)
-        + x6 * (x103 + x104 - x144) + me * (x133 * pr35 - pr4 * pr61) + mf * x147
+        + x6 * (x103 + x104 - x144) + me * (x134 * pr35 - pr4 * pr61) + mf * x147
         + mg * x147;
     let m_2_4_ = x7 * x149 + x8 * x148 + x4 * x151
         + mc * (x4 * x30.powi(2i32) - x34 * pr59)
-        + me * (x4 * x127.powi(2i32) - x125 * x139) + mf * x150 + mg * x150;
+        + me * (x4 * x128.powi(2i32) - x126 * x140) + mf * x150 + mg * x150;
     let m_2_5_ = id22 * x4;
     let pr36 = x5 * x44;
-    let pr38 = x44 * x127;
-    let m_2_6_ = x103 + x152 * pr22 + (x8 * (x5 * x130 - x53 * pr12) + x53 * pr5) * pr16
-        + me * (x8 * (x125 * pr36 - pr12 * pr38) + pr5 * pr38);
+    let pr38 = x44 * x128;
+    let m_2_6_ = x103 + x152 * pr22 + (x8 * (x5 * x131 - x53 * pr12) + x53 * pr5) * pr16
+        + me * (x8 * (x126 * pr36 - pr12 * pr38) + pr5 * pr38);
     let m_2_7_ = x114 + x121;
     let m_2_8_ = x121;
     let m_3_3_ = id11 + mc * x34.powi(2i32) + x36
@@ -7002,26 +7000,26 @@ pub fn state_accelerations(
             * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x154 + x7.powi(2i32) * x146)
                 + x7 * (x105 + x106))
         + x6 * (x74 + ic33 * x6 + x107 + ie33 * x6 + x6 * x146)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x133.powi(2i32)) + mf * x153
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x134.powi(2i32)) + mf * x153
         + mg * x153;
     let m_3_4_ = x8
         * (x105 + x106 - d3 * (mf * x53 + mg * x53)
-            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x127 * pr4;
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x128 * pr4;
     let pr64 = x6 * x8.powi(2i32);
-    let m_3_6_ = x107 + x6 * x152 + (d3 * pr64 + x7 * x135) * pr16
-        + me * (x133 * pr19 + x44.powi(2i32) * pr64);
+    let m_3_6_ = x107 + x6 * x152 + (d3 * pr64 + x7 * x136) * pr16
+        + me * (x134 * pr19 + x44.powi(2i32) * pr64);
     let m_3_7_ = -(x124 * pr0);
     let m_3_8_ = -(ig22 * pr0);
     let m_4_4_ = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
         + x7.powi(2i32) * x154 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x142 + x139.powi(2i32));
+        + me * (x142 + x140.powi(2i32));
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x139 * pr36 + x6 * pr38)
-        - x138 * (x5 * x51 + x6 * x53) * pr3;
+    let m_4_6_ = ie31 * x8 - me * x8 * (x140 * pr36 + x6 * pr38)
+        - x139 * (x5 * x51 + x6 * x53) * pr3;
     let m_4_7_ = x7 * x124;
     let m_4_8_ = x7 * ig22;
     let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x138;
+    let m_6_6_ = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x139;
     let m_7_7_ = x124;
     let m_7_8_ = ig22;
     let m_8_8_ = ig22;
@@ -7029,26 +7027,26 @@ pub fn state_accelerations(
     let pr45 = rr * x160;
     let f_0_ = -(mc * (x1 * x159 - x0 * x157) - md * (2.0 * (x0 * pr73) - pr9 * pr45)
         + me * (x1 * x184 - x0 * x181) + mf * x194 + mg * x194);
-    let f_1_ = fcl + x138 * (x1 * x190 + x0 * x193)
+    let f_1_ = fcl + x139 * (x1 * x190 + x0 * x193)
         + md * (2.0 * (x1 * pr73) + pr8 * pr45) + mc * (x1 * x157 + x0 * x159)
         + me * (x1 * x181 + x0 * x184);
     let f_2_ = -(x3
         * (2.0 * (u4 * pr14 * pr46) - x6 * (x69 - x70 - x76 + x205 + x206 + x210)
             - x5 * x245) + x4 * (x71 + x72 - ic22 * x207 - x246)
         + mc * (x4 * x34 * x157 + x158 * pr33 - x30 * pr62)
-        + me * (x125 * x181 - x167 * pr61 - x183 * pr35) + mf * x195 + mg * x195
+        + me * (x126 * x181 - x167 * pr61 - x183 * pr35) + mf * x195 + mg * x195
         + x10 * (x95 - x96 - x221 - x222) + x12 * (x97 - x98 + x228) + x236 * pr51
         + x243 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x122 * pr9)
         - x10 * (x112 + x235) - x10 * (x119 + x242));
     let f_3_ = t4 + fcl * x122 * pr53
-        + g * (x4 * x137 + me * (x4 * x133 + x3 * pr4) + mf * x248 + mg * x248)
+        + g * (x4 * x138 + me * (x4 * x134 + x3 * pr4) + mf * x248 + mg * x248)
         + x6 * x245 - x158 * pr32 - x3 * (u4.powi(2i32) * pr31 - x160 * pr31) * pr21
-        - me * (x167 * pr4 - x133 * x183) - mf * x247 - mg * x247
+        - me * (x167 * pr4 - x134 * x183) - mf * x247 - mg * x247
         - x5 * (x69 - x70 - x76 + x205 + x206 + x210 - x8 * x252 + x7 * x249);
     let f_4_ = -(x71 + x72
         - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x151 * x207
-        - mc * (x33 * x157 + x30 * x156) - me * (x139 * x181 + x127 * x167) - mf * x253
-        - mg * x253 + x8 * x249 + x7 * x252 + g * (mc * pr33 + me * pr35 + x138 * pr34));
+        - mc * (x33 * x157 + x30 * x156) - me * (x140 * x181 + x128 * x167) - mf * x253
+        - mg * x253 + x8 * x249 + x7 * x252 + g * (mc * pr33 + me * pr35 + x139 * pr34));
     let f_5_ = t6 + x246;
     let f_6_ = t7 - x99 + x100 - x113 - x120 + x229 + x230 + x237 + x244
         + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
@@ -7057,7 +7055,7 @@ pub fn state_accelerations(
     let f_7_ = -(x250 + x251);
     let f_8_ = t9 - x251;
     let pr66 = x11 * x12;
-    let b_0_3_ = x16 + x129
+    let b_0_3_ = x16 + x130
         - rf
             * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -7081,7 +7079,7 @@ pub fn state_accelerations(
     let b_2_1_ = x0;
     let b_3_0_ = x0;
     let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr30 * ir0 + x129);
+    let b_3_2_ = -(x16 - x11 * pr30 * ir0 + x130);
     let b_3_4_ = x18 + rf * x3 * ir0 - x28;
     let b_3_6_ = -(x5 * (x19 + rf * x254));
     let b_3_7_ = rf * x11 * ir0;
@@ -7221,25 +7219,20 @@ pub fn state_accelerations(
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
     let x277 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x278 = m_2_5_ * elimination_53;
-    let x279 = m_0_6_ * elimination_69;
-    let x280 = m_1_6_ * elimination_64;
-    let x281 = m_2_6_ * elimination_54;
-    let x282 = m_4_6_ * elimination_73;
-    let x283 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x284 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x278 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x279 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x285 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x280 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x286 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x281 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x287 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x282 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x288 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x283 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x289 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x284 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x290 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let elimination_75 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -7258,151 +7251,103 @@ pub fn state_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x291 = elimination_68 * x271;
-    let x292 = elimination_63 * x273;
-    let x293 = elimination_53 * x275;
-    let x294 = elimination_58 * x283;
-    let x295 = elimination_69 * x272;
-    let x296 = elimination_64 * x274;
-    let x297 = elimination_54 * x276;
-    let x298 = elimination_73 * x277;
-    let x299 = elimination_59 * x284;
-    let elimination_75 = x290;
     let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
+    let elimination_76 = m_5_5_ + m_2_5_ * elimination_53 + elimination_68 * x271
+        + elimination_63 * x273 + elimination_53 * x275 + elimination_58 * x278;
+    let elimination_77 = m_6_6_ + m_0_6_ * elimination_69 + m_1_6_ * elimination_64
+        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x272
+        + elimination_64 * x274 + elimination_54 * x276 + elimination_73 * x277
+        + elimination_59 * x279;
+    let elimination_78 = i0;
+    let elimination_79 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
         + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x271
         + elimination_62 * x273 + elimination_52 * x275
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x283) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
+        + elimination_57 * x278) * elimination_78;
+    let elimination_80 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
         + elimination_67 * x272 + elimination_62 * x274 + elimination_52 * x276
-        + elimination_72 * x277 + elimination_57 * x284) * elimination_76;
-    let elimination_79 = (m_3_8_ + m_2_8_ * elimination_52 + m_4_8_ * elimination_72
-        + m_7_8_ * elimination_57) * elimination_76;
-    let elimination_80 = m_5_5_ + x278 + x291 + x292 + x293 + x294
-        - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_80;
-    let elimination_81 = i1;
-    let pr72 = elimination_75 * elimination_77;
-    let elimination_82 = elimination_81
+        + elimination_72 * x277 + elimination_57 * x279) * elimination_78;
+    let elimination_81 = (m_3_8_ + m_2_8_ * elimination_52 + m_4_8_ * elimination_72
+        + m_7_8_ * elimination_57) * elimination_78;
+    let elimination_82 = elimination_76 - elimination_75 * elimination_79.powi(2i32);
+    let i1 = 1.0 / elimination_82;
+    let elimination_83 = i1;
+    let pr72 = elimination_75 * elimination_79;
+    let elimination_84 = elimination_83
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x272
-            + elimination_63 * x274 + elimination_53 * x276 + elimination_58 * x284
-            - elimination_78 * pr72);
-    let elimination_83 = elimination_81
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_79 * pr72);
-    let elimination_84 = m_6_6_ + x279 + x280 + x281 + x282 + x295 + x296 + x297 + x298
-        + x299 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_80 * elimination_82.powi(2i32);
-    let i2 = 1.0 / elimination_84;
-    let elimination_85 = i2;
-    let elimination_86 = elimination_85
+            + elimination_63 * x274 + elimination_53 * x276 + elimination_58 * x279
+            - elimination_80 * pr72);
+    let elimination_85 = elimination_83
+        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_81 * pr72);
+    let elimination_86 = elimination_77 - elimination_75 * elimination_80.powi(2i32)
+        - elimination_82 * elimination_84.powi(2i32);
+    let i2 = 1.0 / elimination_86;
+    let elimination_87 = i2;
+    let elimination_88 = elimination_87
         * (m_2_8_ * elimination_54 + m_4_8_ * elimination_73 + m_7_8_ * elimination_59
-            - elimination_75 * elimination_78 * elimination_79
-            - elimination_80 * elimination_82 * elimination_83);
-    let elimination_87 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
-        - elimination_80 * elimination_83.powi(2i32)
-        - elimination_84 * elimination_86.powi(2i32);
-    let i3 = 1.0 / elimination_87;
-    let elimination_89 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
+            - elimination_75 * elimination_80 * elimination_81
+            - elimination_82 * elimination_84 * elimination_85);
+    let elimination_89 = m_8_8_ - elimination_75 * elimination_81.powi(2i32)
+        - elimination_82 * elimination_85.powi(2i32)
+        - elimination_86 * elimination_88.powi(2i32);
+    let i3 = 1.0 / elimination_89;
+    let elimination_91 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x285 + elimination_62 * x286 + elimination_52 * x287
-        + elimination_72 * x288 + elimination_57 * x289;
-    let elimination_90 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x285 + elimination_63 * x286 + elimination_53 * x287
-        + elimination_58 * x289 - elimination_77 * elimination_89;
-    let elimination_91 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x285
-        + elimination_64 * x286 + elimination_54 * x287 + elimination_73 * x288
-        + elimination_59 * x289 - elimination_78 * elimination_89
-        - elimination_82 * elimination_90;
-    let elimination_92 = f_8_ - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
-        - m_7_8_ * elimination_60 - elimination_79 * elimination_89
-        - elimination_83 * elimination_90 - elimination_86 * elimination_91;
-    let elimination_93 = elimination_92 * i3;
-    let elimination_94 = elimination_91 * i2 - elimination_86 * elimination_93;
-    let elimination_95 = elimination_90 * i1 - elimination_82 * elimination_94
-        - elimination_83 * elimination_93;
-    let elimination_96 = elimination_89 * i0 - elimination_77 * elimination_95
-        - elimination_78 * elimination_94 - elimination_79 * elimination_93;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_96
-        + elimination_68 * elimination_95 + elimination_69 * elimination_94;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_96
-        + elimination_63 * elimination_95 + elimination_64 * elimination_94;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_96
-        + elimination_53 * elimination_95 + elimination_54 * elimination_94;
-    acc[3usize] = elimination_96;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_96
-        + elimination_73 * elimination_94;
-    acc[5usize] = elimination_95;
-    acc[6usize] = elimination_94;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_96
-        + elimination_58 * elimination_95 + elimination_59 * elimination_94;
-    acc[8usize] = elimination_93;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_80;
-    pivots[7usize] = elimination_84;
-    pivots[8usize] = elimination_87;
-    pivots[9usize] = x290;
-    pivots[10usize] = m_5_5_ + x278 + x291 + x292 + x293 + x294;
-    pivots[11usize] = m_6_6_ + x279 + x280 + x281 + x282 + x295 + x296 + x297 + x298
-        + x299;
-    pivots[12usize] = m_8_8_;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = b_1_0_;
-    b[10usize] = b_1_1_;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = b_1_4_;
-    b[14usize] = b_1_5_;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = b_2_0_;
-    b[19usize] = b_2_1_;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = b_3_0_;
-    b[28usize] = b_3_1_;
-    b[29usize] = b_3_2_;
-    b[30usize] = 0.0;
-    b[31usize] = b_3_4_;
-    b[32usize] = 0.0;
-    b[33usize] = b_3_6_;
-    b[34usize] = b_3_7_;
-    b[35usize] = 0.0;
-    b[36usize] = b_4_0_;
-    b[37usize] = b_4_1_;
-    b[38usize] = b_4_2_;
-    b[39usize] = b_4_3_;
-    b[40usize] = b_4_4_;
-    b[41usize] = 0.0;
-    b[42usize] = b_4_6_;
-    b[43usize] = b_4_7_;
-    b[44usize] = 0.0;
+        + elimination_67 * x280 + elimination_62 * x281 + elimination_52 * x282
+        + elimination_72 * x283 + elimination_57 * x284;
+    let elimination_92 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
+        + elimination_68 * x280 + elimination_63 * x281 + elimination_53 * x282
+        + elimination_58 * x284 - elimination_79 * elimination_91;
+    let elimination_93 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x280
+        + elimination_64 * x281 + elimination_54 * x282 + elimination_73 * x283
+        + elimination_59 * x284 - elimination_80 * elimination_91
+        - elimination_84 * elimination_92;
+    let elimination_94 = f_8_ - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
+        - m_7_8_ * elimination_60 - elimination_81 * elimination_91
+        - elimination_85 * elimination_92 - elimination_88 * elimination_93;
+    let elimination_95 = elimination_94 * i3;
+    let elimination_96 = elimination_93 * i2 - elimination_88 * elimination_95;
+    let elimination_97 = elimination_92 * i1 - elimination_84 * elimination_96
+        - elimination_85 * elimination_95;
+    let elimination_98 = elimination_91 * i0 - elimination_79 * elimination_97
+        - elimination_80 * elimination_96 - elimination_81 * elimination_95;
+    acc[0usize] = elimination_70 + elimination_67 * elimination_98
+        + elimination_68 * elimination_97 + elimination_69 * elimination_96;
+    acc[1usize] = elimination_65 + elimination_62 * elimination_98
+        + elimination_63 * elimination_97 + elimination_64 * elimination_96;
+    acc[2usize] = elimination_55 + elimination_52 * elimination_98
+        + elimination_53 * elimination_97 + elimination_54 * elimination_96;
+    acc[3usize] = elimination_98;
+    acc[4usize] = elimination_74 + elimination_72 * elimination_98
+        + elimination_73 * elimination_96;
+    acc[5usize] = elimination_97;
+    acc[6usize] = elimination_96;
+    acc[7usize] = elimination_60 + elimination_57 * elimination_98
+        + elimination_58 * elimination_97 + elimination_59 * elimination_96;
+    acc[8usize] = elimination_95;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_1_, b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [b_2_0_, b_2_1_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_1_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_45,
+            [b_4_0_, b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [elimination_75, elimination_82, elimination_86, elimination_89],
+            [elimination_75, elimination_76, elimination_77, m_8_8_],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 451 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 449 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -7410,9 +7355,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 16usize],
     b_r: &mut [f64; 12usize],
-    pivots: &mut [f64; 13usize],
-    b: &mut [f64; 45usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -7456,19 +7399,19 @@ pub fn upright_linear(
     let x8 = ic31 * x1;
     let x9 = ic31 * x0;
     let x10 = ie31 * x1;
-    let x11 = mc * x4;
-    let x12 = rr * md;
-    let x13 = mf + mg;
-    let x14 = ic33 * x0;
-    let x15 = ic11 * x1;
-    let x16 = if11 + ig11;
-    let x17 = x0 * x16;
-    let x18 = x1 * x16;
-    let x19 = ie33 + if11 + ig11;
-    let x20 = ie31 * x0;
-    let x21 = ie33 * x0;
     let pr7 = mc * x3;
-    let x22 = pr7;
+    let x11 = pr7;
+    let x12 = mc * x4;
+    let x13 = rr * md;
+    let x14 = mf + mg;
+    let x15 = ic33 * x0;
+    let x16 = ic11 * x1;
+    let x17 = if11 + ig11;
+    let x18 = x0 * x17;
+    let x19 = x1 * x17;
+    let x20 = ie33 + if11 + ig11;
+    let x21 = ie31 * x0;
+    let x22 = ie33 * x0;
     let x23 = d1 + d3 + l3;
     let x24 = x1 * x5 + x0 * x23;
     let x25 = d1 + d3;
@@ -7480,7 +7423,7 @@ pub fn upright_linear(
     let x29 = pr8;
     let x30 = ie11 * x1;
     let x31 = d3 - rf * x1;
-    let pr4 = d3 * x13;
+    let pr4 = d3 * x14;
     let x32 = pr4 + x28;
     let x33 = rr - x0 * x5 + x1 * x23;
     let x34 = rr - x2 + x26;
@@ -7488,18 +7431,18 @@ pub fn upright_linear(
     let upright_1 = mc + md + me + mf + mg;
     let pr9 = mf * x27;
     let pr10 = mg * x27;
-    let upright_4 = x22 + x29 + pr9 + pr10;
-    let upright_5 = x11 + x12 + x35 + x13 * x34;
+    let upright_4 = x11 + x29 + pr9 + pr10;
+    let upright_5 = x12 + x13 + x35 + x14 * x34;
     let upright_6 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11
-        + mc * x3.powi(2i32) - x1 * (x9 - x15) - x1 * (x20 - x30)
-        - x0 * (x8 + x10 - x14 - x17 - x21) + me * x24.powi(2i32) + mf * x27.powi(2i32)
+        + mc * x3.powi(2i32) - x1 * (x9 - x16) - x1 * (x21 - x30)
+        - x0 * (x8 + x10 - x15 - x18 - x22) + me * x24.powi(2i32) + mf * x27.powi(2i32)
         + mg * x27.powi(2i32);
     let upright_7 = x4 * pr7 + x33 * pr8 + x34 * pr9 + x34 * pr10
-        - x1 * (x8 + x10 - x14 - x21)
-        + x0 * (x9 - if11 * x1 - x1 * ig11 - x15 + x18 + x20 - x30);
+        - x1 * (x8 + x10 - x15 - x22)
+        + x0 * (x9 - if11 * x1 - x1 * ig11 - x16 + x19 + x21 - x30);
     let upright_8 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x8 + x10 + x17 + ie11 * x0)
-        + x1 * (x9 + ic33 * x1 + ie33 * x1 + x18 + x20) + me * x33.powi(2i32)
+        + x0 * (ic11 * x0 + x8 + x10 + x18 + ie11 * x0)
+        + x1 * (x9 + ic33 * x1 + ie33 * x1 + x19 + x21) + me * x33.powi(2i32)
         + mf * x34.powi(2i32) + mg * x34.powi(2i32);
     let upright_11 = if22 + ig22;
     let upright_12 = -x27;
@@ -7515,133 +7458,130 @@ pub fn upright_linear(
     let upright_24 = 1.0 / upright_12;
     let x37 = upright_5 + upright_4 * upright_22;
     let x38 = upright_7 + upright_6 * upright_22;
-    let x39 = upright_8 + upright_7 * upright_22 + upright_22 * x38;
-    let upright_25 = x39;
+    let upright_25 = upright_8 + upright_7 * upright_22 + upright_22 * x38;
     let i0 = 1.0 / upright_25;
     let upright_26 = rr * upright_23;
     let upright_27 = -rr;
-    let x40 = i0;
-    let upright_28 = x40;
+    let x39 = i0;
+    let upright_28 = x39;
     let upright_29 = x32;
-    let upright_30 = -(x10 - x0 * x19 - x24 * pr3 - x27 * pr4);
-    let upright_31 = x1 * x19 + x20 + x34 * pr4 + x33 * pr3;
+    let upright_30 = -(x10 - x0 * x20 - x24 * pr3 - x27 * pr4);
+    let upright_31 = x1 * x20 + x21 + x34 * pr4 + x33 * pr3;
     let upright_32 = x31;
     let upright_33 = -upright_32;
     let upright_34 = upright_21 * upright_33;
-    let x41 = upright_29 + upright_4 * upright_34;
-    let x42 = upright_30 + upright_6 * upright_34;
+    let x40 = upright_29 + upright_4 * upright_34;
+    let x41 = upright_30 + upright_6 * upright_34;
     let upright_35 = upright_28
-        * (upright_31 + upright_7 * upright_34 + upright_22 * x42);
+        * (upright_31 + upright_7 * upright_34 + upright_22 * x41);
     let upright_36 = u6 * upright_26;
-    let x43 = u9 + upright_36;
-    let upright_37 = -(g * (x22 + x29 + x13 * x27));
+    let x42 = u9 + upright_36;
+    let upright_37 = -(g * (x11 + x29 + x14 * x27));
     let upright_38 = u6 * upright_27;
-    let x44 = id22 + upright_1 * upright_27.powi(2i32)
+    let upright_39 = id22 + upright_1 * upright_27.powi(2i32)
         + upright_11 * upright_26.powi(2i32);
-    let upright_39 = x44;
     let upright_40 = 1.0 / upright_39;
     let upright_41 = ig22 * upright_26 * upright_40;
-    let upright_42 = ie33 + if11 + ig11 + me * x6.powi(2i32) + d3.powi(2i32) * x13;
-    let x45 = upright_30 * upright_34;
-    let x46 = upright_34 * x42;
-    let upright_43 = upright_42 + x45 + x46 - upright_25 * upright_35.powi(2i32);
-    let i1 = 1.0 / upright_43;
-    let upright_45 = ig22 - upright_39 * upright_41.powi(2i32);
-    let upright_50 = -(rf - rr - d1 * x1 + x2 - x7);
-    let upright_58 = -(upright_24 * upright_50);
-    let upright_60 = x31;
-    let upright_65 = -(upright_24 * upright_60);
-    let upright_67 = g * (x11 + x12 + x35 + mf * x34 + mg * x34);
-    let upright_68 = upright_67 + upright_37 * upright_58;
-    let upright_71 = g * x32;
-    let upright_72 = upright_71 + upright_37 * upright_65 - upright_35 * upright_68;
-    let upright_73 = upright_72 * i1;
-    let upright_74 = upright_68 * i0 - upright_35 * upright_73;
-    let upright_80 = x31;
+    let upright_42 = ie33 + if11 + ig11 + me * x6.powi(2i32) + d3.powi(2i32) * x14;
+    let upright_43 = upright_42 + upright_30 * upright_34 + upright_34 * x41;
+    let upright_44 = upright_43 - upright_25 * upright_35.powi(2i32);
+    let i1 = 1.0 / upright_44;
+    let upright_46 = ig22 - upright_39 * upright_41.powi(2i32);
+    let upright_51 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_59 = -(upright_24 * upright_51);
+    let upright_61 = x31;
+    let upright_66 = -(upright_24 * upright_61);
+    let upright_68 = g * (x12 + x13 + x35 + mf * x34 + mg * x34);
+    let upright_69 = upright_68 + upright_37 * upright_59;
+    let upright_72 = g * x32;
+    let upright_73 = upright_72 + upright_37 * upright_66 - upright_35 * upright_69;
+    let upright_74 = upright_73 * i1;
+    let upright_75 = upright_69 * i0 - upright_35 * upright_74;
+    let upright_81 = x31;
     let pr6 = rf * x0;
-    let upright_84 = pr6;
-    let upright_85 = upright_19 * upright_84;
-    let upright_88 = -(upright_24 * upright_80);
-    let upright_89 = -(rr * upright_85);
-    let upright_90 = upright_21 * upright_89;
-    let upright_94 = x7 - rf * x1.powi(2i32);
-    let upright_100 = -(upright_24 * upright_94);
-    let upright_104 = u6 * upright_90;
+    let upright_85 = pr6;
+    let upright_86 = upright_19 * upright_85;
+    let upright_89 = -(upright_24 * upright_81);
+    let upright_90 = -(rr * upright_86);
+    let upright_91 = upright_21 * upright_90;
+    let upright_95 = x7 - rf * x1.powi(2i32);
+    let upright_101 = -(upright_24 * upright_95);
+    let upright_105 = u6 * upright_91;
     let pr0 = if22 * upright_36;
-    let x47 = x1 * pr0;
-    let pr1 = ig22 * x43;
-    let x48 = x1 * pr1;
+    let x43 = x1 * pr0;
+    let pr1 = ig22 * x42;
+    let x44 = x1 * pr1;
     let pr2 = u6 * id22;
-    let x49 = x1 * pr2 + x47 + x48;
-    let x50 = x0 * x49;
-    let x51 = x0 * pr0;
-    let x52 = x0 * pr1;
+    let x45 = x1 * pr2 + x43 + x44;
+    let x46 = x0 * x45;
+    let x47 = x0 * pr0;
+    let x48 = x0 * pr1;
     let pr5 = x0 * x1;
-    let x53 = x50 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
-    let upright_105 = upright_104 * x53;
-    let x54 = x0 * pr2 + x51 + x52;
-    let x55 = x0 * x54;
-    let x56 = x1 * x49 + x55;
-    let upright_106 = upright_104 * x56 + g * (x28 + d3 * mf + d3 * mg);
-    let x57 = -(upright_38 * upright_104);
-    let upright_107 = x57;
-    let upright_108 = -upright_107;
-    let upright_109 = x57;
-    let upright_110 = -upright_109;
-    let upright_111 = -(upright_108 - upright_110);
-    let upright_112 = upright_21 * upright_111;
-    let upright_113 = upright_22 * upright_105 + upright_106 + upright_37 * upright_88
-        - x38 * upright_112 - x37 * upright_108;
-    let x58 = x47 + x48;
-    let upright_116 = upright_104 * x58 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
-    let upright_117 = upright_34 * upright_105 + upright_116 + upright_37 * upright_100
-        - x42 * upright_112 - x41 * upright_108 - upright_35 * upright_113;
-    let upright_118 = upright_117 * i1;
-    let upright_119 = upright_113 * i0 - upright_35 * upright_118;
-    let upright_120 = -(x55 - upright_22 * x53 + x1.powi(2i32) * pr2
+    let x49 = x46 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_106 = upright_105 * x49;
+    let x50 = x0 * pr2 + x47 + x48;
+    let x51 = x0 * x50;
+    let x52 = x1 * x45 + x51;
+    let upright_107 = upright_105 * x52 + g * (x28 + d3 * mf + d3 * mg);
+    let x53 = -(upright_38 * upright_105);
+    let upright_108 = x53;
+    let upright_109 = -upright_108;
+    let upright_110 = x53;
+    let upright_111 = -upright_110;
+    let upright_112 = -(upright_109 - upright_111);
+    let upright_113 = upright_21 * upright_112;
+    let upright_114 = upright_22 * upright_106 + upright_107 + upright_37 * upright_89
+        - x38 * upright_113 - x37 * upright_109;
+    let x54 = x43 + x44;
+    let upright_117 = upright_105 * x54 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+    let upright_118 = upright_34 * upright_106 + upright_117 + upright_37 * upright_101
+        - x41 * upright_113 - x40 * upright_109 - upright_35 * upright_114;
+    let upright_119 = upright_118 * i1;
+    let upright_120 = upright_114 * i0 - upright_35 * upright_119;
+    let upright_121 = -(x51 - upright_22 * x49 + x1.powi(2i32) * pr2
         + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_121 = x50 + upright_22 * x56 - x1 * x54;
-    let x59 = -(upright_22 * upright_38);
-    let upright_122 = x59;
-    let upright_123 = -upright_122;
-    let upright_124 = x59;
-    let upright_125 = -upright_124;
-    let upright_126 = -(upright_123 - upright_125);
-    let upright_127 = upright_21 * upright_126;
-    let upright_128 = upright_22 * upright_120 + upright_121 - x38 * upright_127
-        - x37 * upright_123;
-    let upright_129 = -(x51 + x52 - upright_22 * x58);
-    let upright_130 = upright_34 * upright_120 + upright_129 - x42 * upright_127
-        - x41 * upright_123 - upright_35 * upright_128;
-    let upright_131 = upright_130 * i1;
-    let upright_132 = upright_128 * i0 - upright_35 * upright_131;
-    let upright_133 = -(x47 + x48 - upright_34 * x53);
-    let upright_134 = upright_34 * x56 + x0 * (pr0 + pr1);
+    let upright_122 = x46 + upright_22 * x52 - x1 * x50;
+    let x55 = -(upright_22 * upright_38);
+    let upright_123 = x55;
+    let upright_124 = -upright_123;
+    let upright_125 = x55;
+    let upright_126 = -upright_125;
+    let upright_127 = -(upright_124 - upright_126);
+    let upright_128 = upright_21 * upright_127;
+    let upright_129 = upright_22 * upright_121 + upright_122 - x38 * upright_128
+        - x37 * upright_124;
+    let upright_130 = -(x47 + x48 - upright_22 * x54);
+    let upright_131 = upright_34 * upright_121 + upright_130 - x41 * upright_128
+        - x40 * upright_124 - upright_35 * upright_129;
+    let upright_132 = upright_131 * i1;
+    let upright_133 = upright_129 * i0 - upright_35 * upright_132;
+    let upright_134 = -(x43 + x44 - upright_34 * x49);
+    let upright_135 = upright_34 * x52 + x0 * (pr0 + pr1);
     let pr11 = upright_34 * upright_38;
-    let upright_135 = -pr11;
-    let upright_136 = -upright_135;
-    let upright_137 = -(pr11 - upright_36 * pr6);
-    let upright_138 = -upright_137;
-    let upright_139 = -(upright_136 - upright_138);
-    let upright_140 = upright_21 * upright_139;
-    let upright_141 = upright_22 * upright_133 + upright_134 - x38 * upright_140
-        - x37 * upright_136;
-    let upright_142 = upright_34 * x58;
-    let upright_143 = upright_34 * upright_133 + upright_142 - x42 * upright_140
-        - x41 * upright_136 - upright_35 * upright_141;
-    let upright_144 = upright_143 * i1;
-    let upright_145 = upright_141 * i0 - upright_35 * upright_144;
-    let upright_146 = -upright_35;
-    let upright_147 = upright_146 * i1;
-    let upright_148 = x40 - upright_35 * upright_147;
-    let upright_149 = i1;
-    let upright_150 = -(upright_35 * upright_149);
-    let upright_151 = x0 * d4 + x1 * d5;
-    let upright_152 = rr - x0 * d5 + x1 * d4;
-    let upright_153 = upright_22 * upright_151 + upright_152;
-    let upright_154 = upright_34 * upright_151 - upright_35 * upright_153;
-    let upright_155 = upright_154 * i1;
-    let upright_156 = upright_153 * i0 - upright_35 * upright_155;
+    let upright_136 = -pr11;
+    let upright_137 = -upright_136;
+    let upright_138 = -(pr11 - upright_36 * pr6);
+    let upright_139 = -upright_138;
+    let upright_140 = -(upright_137 - upright_139);
+    let upright_141 = upright_21 * upright_140;
+    let upright_142 = upright_22 * upright_134 + upright_135 - x38 * upright_141
+        - x37 * upright_137;
+    let upright_143 = upright_34 * x54;
+    let upright_144 = upright_34 * upright_134 + upright_143 - x41 * upright_141
+        - x40 * upright_137 - upright_35 * upright_142;
+    let upright_145 = upright_144 * i1;
+    let upright_146 = upright_142 * i0 - upright_35 * upright_145;
+    let upright_147 = -upright_35;
+    let upright_148 = upright_147 * i1;
+    let upright_149 = x39 - upright_35 * upright_148;
+    let upright_150 = i1;
+    let upright_151 = -(upright_35 * upright_150);
+    let upright_152 = x0 * d4 + x1 * d5;
+    let upright_153 = rr - x0 * d5 + x1 * d4;
+    let upright_154 = upright_22 * upright_152 + upright_153;
+    let upright_155 = upright_34 * upright_152 - upright_35 * upright_154;
+    let upright_156 = upright_155 * i1;
+    let upright_157 = upright_154 * i0 - upright_35 * upright_156;
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 1.0;
@@ -7650,84 +7590,40 @@ pub fn upright_linear(
     a_r[5usize] = 0.0;
     a_r[6usize] = 0.0;
     a_r[7usize] = 1.0;
-    a_r[8usize] = upright_74;
-    a_r[9usize] = upright_119;
-    a_r[10usize] = upright_132;
-    a_r[11usize] = upright_145;
-    a_r[12usize] = upright_73;
-    a_r[13usize] = upright_118;
-    a_r[14usize] = upright_131;
-    a_r[15usize] = upright_144;
+    a_r[8usize] = upright_75;
+    a_r[9usize] = upright_120;
+    a_r[10usize] = upright_133;
+    a_r[11usize] = upright_146;
+    a_r[12usize] = upright_74;
+    a_r[13usize] = upright_119;
+    a_r[14usize] = upright_132;
+    a_r[15usize] = upright_145;
     b_r[0usize] = 0.0;
     b_r[1usize] = 0.0;
     b_r[2usize] = 0.0;
     b_r[3usize] = 0.0;
     b_r[4usize] = 0.0;
     b_r[5usize] = 0.0;
-    b_r[6usize] = upright_148;
-    b_r[7usize] = upright_150;
-    b_r[8usize] = upright_156;
-    b_r[9usize] = upright_147;
-    b_r[10usize] = upright_149;
-    b_r[11usize] = upright_155;
-    pivots[0usize] = upright_12;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_20;
-    pivots[5usize] = upright_25;
-    pivots[6usize] = upright_39;
-    pivots[7usize] = upright_43;
-    pivots[8usize] = upright_45;
-    pivots[9usize] = x39;
-    pivots[10usize] = x44;
-    pivots[11usize] = upright_42 + x45 + x46;
-    pivots[12usize] = ig22;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_12;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 1.0;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 1.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 1.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = upright_15;
-    b[32usize] = 0.0;
-    b[33usize] = 0.0;
-    b[34usize] = rf;
-    b[35usize] = 0.0;
-    b[36usize] = 0.0;
-    b[37usize] = 1.0;
-    b[38usize] = upright_20;
-    b[39usize] = upright_17;
-    b[40usize] = 0.0;
-    b[41usize] = 0.0;
-    b[42usize] = upright_32;
-    b[43usize] = 0.0;
-    b[44usize] = 0.0;
+    b_r[6usize] = upright_149;
+    b_r[7usize] = upright_151;
+    b_r[8usize] = upright_157;
+    b_r[9usize] = upright_148;
+    b_r[10usize] = upright_150;
+    b_r[11usize] = upright_156;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_12, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_15]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_20,
+            [1.0, upright_17, upright_32],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_25, upright_39, upright_44, upright_46],
+            [upright_25, upright_39, upright_43, ig22],
+        ),
+    ])
 }
 /// The `lateral+gyro` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and a flywheel spinning in the front wheel, the GyroBike (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -7929,21 +7825,14 @@ impl Model for LateralGyro {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 13usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -8011,21 +7900,14 @@ impl Model for LateralGyro {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 13usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

@@ -497,8 +497,8 @@ pub static INFO: ModelInfo = ModelInfo {
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1775usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 2600usize),
-        ("upright_linear", 589usize),
+        ("state_accelerations", 2586usize),
+        ("upright_linear", 587usize),
     ],
     components: &["whipple", "lateral", "lean"],
     roles: Roles {
@@ -1081,70 +1081,70 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x52 = ig11 * x24;
     let x53 = ig31 * x24;
     let x54 = mc + md + me + mf + mg;
-    let x55 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x55 = x29 * pr6 - x29 * pr33;
+    let x56 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
     let pr34 = x6 * x29;
-    let x56 = d1 + pr34;
-    let x57 = x5 * x28 + x4 * x56;
-    let x58 = x12 + x3 * (rr + x13 - x14);
-    let x59 = d4_lean * x24;
+    let x57 = d1 + pr34;
+    let x58 = x5 * x28 + x4 * x57;
+    let x59 = x12 + x3 * (rr + x13 - x14);
+    let x60 = d4_lean * x24;
     let pr24 = x2 * x18;
     let pr30 = x3 * x17;
-    let x60 = x3 * (rr - x36 - x59) - l6 * (pr24 + x24 * pr30);
+    let x61 = x3 * (rr - x36 - x60) - l6 * (pr24 + x24 * pr30);
     let pr5 = x17 * x25;
-    let x61 = l5 * x24 - l6 * pr5 - d4_lean * x25;
+    let x62 = l5 * x24 - l6 * pr5 - d4_lean * x25;
     let pr2 = x0 * x3;
     let pr12 = rr * md;
-    let x62 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x55 + x1 * x57)
-        + mf * (x0 * x58 + x1 * x34) + mg * (x0 * x60 + x1 * x61));
-    let x63 = x5 * x56;
-    let x64 = rr - x30 + x63;
-    let pr26 = x2 * x64;
-    let x65 = x29 * pr0 - pr26;
-    let x66 = rr - x14 + x32;
+    let x63 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x56 + x1 * x58)
+        + mf * (x0 * x59 + x1 * x34) + mg * (x0 * x61 + x1 * x62));
+    let x64 = x5 * x57;
+    let x65 = rr - x30 + x64;
+    let pr26 = x2 * x65;
+    let x66 = x29 * pr0 - pr26;
+    let x67 = rr - x14 + x32;
     let pr17 = d3 * pr0;
-    let pr27 = x2 * x66;
-    let x67 = pr17 - pr27;
+    let pr27 = x2 * x67;
+    let x68 = pr17 - pr27;
     let pr35 = l6 * x17;
-    let x68 = rr - x36 - x59 - x24 * pr35;
+    let x69 = rr - x36 - x60 - x24 * pr35;
     let pr7 = x3 * x18;
     let pr36 = l6 * pr7;
-    let pr28 = x2 * x68;
-    let x69 = pr36 + pr28;
+    let pr28 = x2 * x69;
+    let x70 = pr36 + pr28;
     let pr18 = mc * x23;
-    let x70 = pr18 + pr12;
-    let pr20 = me * x65;
-    let pr21 = mf * x67;
-    let pr37 = mg * x69;
-    let pr29 = x2 * x70;
-    let x71 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
-    let x72 = x30 - x63;
-    let x73 = d4_lean + pr35;
-    let x74 = l5 * x16 + x15 * x73;
-    let x75 = l5 * x15 - x16 * x73;
-    let x76 = x4 * x74 - x5 * x75;
-    let x77 = x5 * x74 + x4 * x75;
+    let x71 = pr18 + pr12;
+    let pr20 = me * x66;
+    let pr21 = mf * x68;
+    let pr37 = mg * x70;
+    let pr29 = x2 * x71;
+    let x72 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
+    let x73 = x30 - x64;
+    let x74 = d4_lean + pr35;
+    let x75 = l5 * x16 + x15 * x74;
+    let x76 = l5 * x15 - x16 * x74;
+    let x77 = x4 * x75 - x5 * x76;
+    let x78 = x5 * x75 + x4 * x76;
     let pr3 = x1 * x3;
-    let x78 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
-        + me * (x0 * x72 - x57 * pr3) + mg * (x0 * x76 - x77 * pr3);
-    let x79 = x29 * pr33 - x29 * pr6;
+    let x79 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
+        + me * (x0 * x73 - x58 * pr3) + mg * (x0 * x77 - x78 * pr3);
     let pr22 = x0 * pr8;
     let pr1 = d3 * mf;
-    let x80 = -(me * (x29 * pr22 - x1 * x79) + (pr22 + x1 * x10) * pr1);
+    let x80 = -(me * (x29 * pr22 + x1 * x55) + (pr22 + x1 * x10) * pr1);
     let pr14 = x2 * x17;
     let pr40 = x24 * pr7;
     let x81 = pr14 - pr40;
     let pr9 = x18 * x25;
     let pr4 = l6 * mg;
     let x82 = (x1 * x81 + x0 * pr9) * pr4;
-    let x83 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x57 - x1 * x55)
-        - mf * (x0 * x34 - x1 * x58) - mg * (x0 * x61 - x1 * x60));
+    let x83 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x58 - x1 * x56)
+        - mf * (x0 * x34 - x1 * x59) - mg * (x0 * x62 - x1 * x61));
     let x84 = x0 * pr29 + x0 * pr37 - x0 * pr20 - x0 * pr21;
     let x85 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
-        + me * (x1 * x72 + x57 * pr2) + mg * (x1 * x76 + x77 * pr2);
+        + me * (x1 * x73 + x58 * pr2) + mg * (x1 * x77 + x78 * pr2);
     let pr23 = x1 * pr8;
-    let x86 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 + x0 * x79);
+    let x86 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 - x0 * x55);
     let x87 = (x1 * pr9 - x0 * x81) * pr4;
-    let x88 = x57.powi(2i32);
+    let x88 = x58.powi(2i32);
     let x89 = x2 * (x37 - ic33 * x4);
     let x90 = x38 - ic11 * x5;
     let x91 = pr7 - x24 * pr14;
@@ -1153,40 +1153,40 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x94 = pr30 + x24 * pr24;
     let x95 = ig31 * pr25 - ig33 * x91;
     let x96 = ie22 * x11 + x48;
-    let pr10 = x29 * x57;
+    let pr10 = x29 * x58;
     let pr38 = ig22 * x94;
     let x97 = x2 * x19 * pr18
         + x4 * (x2 * x90 + if11 * (pr13 + x6 * x9) + x6 * x42 - x7 * x96)
-        + x5 * (x43 + x44 - x89) + me * (x57 * pr26 - pr0 * pr10)
-        + mf * (x34 * pr27 - x34 * pr17) + mg * (x61 * pr28 + x61 * pr36) + x24 * x93
+        + x5 * (x43 + x44 - x89) + me * (x58 * pr26 - pr0 * pr10)
+        + mf * (x34 * pr27 - x34 * pr17) + mg * (x62 * pr28 + x62 * pr36) + x24 * x93
         - pr9 * pr38 - x95 * pr5;
     let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x57.powi(2i32) - x55 * x72) + mf * (x3 * x34.powi(2i32) - x33 * x58)
-        + x17 * pr38 - x18 * x95 - mg * (x60 * x76 - x3 * x61 * x77);
+        + me * (x3 * x58.powi(2i32) - x56 * x73) + mf * (x3 * x34.powi(2i32) - x33 * x59)
+        + x17 * pr38 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
     let x99 = ie33 + if11;
     let pr31 = x4 * x29;
-    let x100 = x43 + x99 * pr11 + me * (x7 * (x55 * pr31 - pr10 * pr15) + pr6 * pr10)
-        + (x7 * (x4 * x58 - x34 * pr15) + x34 * pr6) * pr1;
-    let x101 = x51 - x92 + (x61 * pr40 - x61 * pr14 - x60 * pr9) * pr4;
+    let x100 = x43 + x99 * pr11 + me * (x7 * (x56 * pr31 - pr10 * pr15) + pr6 * pr10)
+        + (x7 * (x4 * x59 - x34 * pr15) + x34 * pr6) * pr1;
+    let x101 = x51 - x92 + (x62 * pr40 - x62 * pr14 - x61 * pr9) * pr4;
     let x102 = ig31 * pr5;
     let x103 = ig33 * pr5;
     let x104 = ie22 + if22;
     let pr19 = me * x7;
     let x105 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
-        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x77 * pr4);
+        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x78 * pr4);
     let pr32 = x5 * x7.powi(2i32);
-    let x106 = x47 + x5 * x99 + me * (x64 * pr34 + x29.powi(2i32) * pr32)
-        + (d3 * pr32 + x6 * x66) * pr1;
-    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x68) * pr4;
-    let x108 = ie31 * x7 - (x72 * pr31 + x5 * pr10) * pr19
+    let x106 = x47 + x5 * x99 + me * (x65 * pr34 + x29.powi(2i32) * pr32)
+        + (d3 * pr32 + x6 * x67) * pr1;
+    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x69) * pr4;
+    let x108 = ie31 * x7 - (x73 * pr31 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr1;
-    let x109 = -(ig31 * x18 - (x76 * pr9 + x18 * x24 * x77) * pr4);
+    let x109 = -(ig31 * x18 - (x77 * pr9 + x18 * x24 * x78) * pr4);
     m[0usize] = x54;
     m[1usize] = 0.0;
-    m[2usize] = x62;
-    m[3usize] = x71;
-    m[4usize] = x78;
+    m[2usize] = x63;
+    m[3usize] = x72;
+    m[4usize] = x79;
     m[5usize] = 0.0;
     m[6usize] = x80;
     m[7usize] = 0.0;
@@ -1200,15 +1200,15 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[15usize] = x86;
     m[16usize] = 0.0;
     m[17usize] = x87;
-    m[18usize] = x62;
+    m[18usize] = x63;
     m[19usize] = x83;
     m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
             * (x4 * (x43 + x44 + if11 * pr11 - x89) - x90 * pr13 + id11 * x2 + x25 * x93)
         + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x55.powi(2i32) + x88)
-        + mf * (x35 + x58.powi(2i32)) + mg * (x60.powi(2i32) + x61.powi(2i32))
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x88)
+        + mf * (x35 + x59.powi(2i32)) + mg * (x61.powi(2i32) + x62.powi(2i32))
         + ig22 * x94.powi(2i32) - x91 * x95;
     m[21usize] = x97;
     m[22usize] = x98;
@@ -1216,7 +1216,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[24usize] = x100;
     m[25usize] = x48;
     m[26usize] = x101;
-    m[27usize] = x71;
+    m[27usize] = x72;
     m[28usize] = x84;
     m[29usize] = x97;
     let pr39 = x18.powi(2i32) * x25.powi(2i32);
@@ -1225,23 +1225,23 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
             * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104)
                 + x6 * (x45 + x46))
         + x5 * (x38 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x64.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x66.powi(2i32))
-        + mg * (l6.powi(2i32) * x18.powi(2i32) + x68.powi(2i32)) + x24 * (x52 - x102)
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x65.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x67.powi(2i32))
+        + mg * (l6.powi(2i32) * x18.powi(2i32) + x69.powi(2i32)) + x24 * (x52 - x102)
         + ig22 * pr39 - (x53 - x103) * pr5;
     m[31usize] = x105;
     m[32usize] = 0.0;
     m[33usize] = x106;
     m[34usize] = x49;
     m[35usize] = x107;
-    m[36usize] = x78;
+    m[36usize] = x79;
     m[37usize] = x85;
     m[38usize] = x98;
     m[39usize] = x105;
     m[40usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * (x33.powi(2i32) + x35)
         + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x104
-        + x7.powi(2i32) * (ie11 + if11) + me * (x88 + x72.powi(2i32))
-        + mg * (x76.powi(2i32) + x77.powi(2i32));
+        + x7.powi(2i32) * (ie11 + if11) + me * (x88 + x73.powi(2i32))
+        + mg * (x77.powi(2i32) + x78.powi(2i32));
     m[41usize] = id22;
     m[42usize] = x108;
     m[43usize] = x50;
@@ -2180,52 +2180,52 @@ pub fn state_terms(
     let x131 = ig31 * x40;
     let x132 = rr - x5 * d5 + x6 * d4_lateral;
     let x133 = mc + md + me + mf + mg;
-    let x134 = x17 + x46 + x4 * (rr + x18 - x52);
+    let pr4 = x8 * x51;
+    let x134 = x51 * pr8 - pr4 * pr17;
+    let x135 = x17 + x46 + x4 * (rr + x18 - x52);
     let pr26 = x7 * x51;
-    let x135 = d1 + pr26;
-    let x136 = x6 * x50 + x5 * x135;
-    let x137 = rr + x18 - x19;
-    let x138 = x4 * x137;
-    let x139 = x17 + x138;
+    let x136 = d1 + pr26;
+    let x137 = x6 * x50 + x5 * x136;
+    let x138 = rr + x18 - x19;
+    let x139 = x4 * x138;
+    let x140 = x17 + x139;
     let pr13 = x24 * x40;
-    let x140 = x3 * x25 + x4 * pr13;
+    let x141 = x3 * x25 + x4 * pr13;
     let pr91 = d4_lean * x40;
-    let x141 = pr91;
-    let x142 = l6 * x140;
-    let x143 = x4 * (rr - x62 - x141) - x142;
+    let x142 = pr91;
+    let x143 = l6 * x141;
+    let x144 = x4 * (rr - x62 - x142) - x143;
     let pr5 = x24 * x41;
-    let x144 = l5 * x40 - l6 * pr5 - d4_lean * x41;
+    let x145 = l5 * x40 - l6 * pr5 - d4_lean * x41;
     let pr7 = x0 * x4;
     let pr28 = rr * md;
-    let x145 = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7) + me * (x0 * x134 + x1 * x136)
-        + mf * (x0 * x139 + x1 * x60) + mg * (x0 * x143 + x1 * x144));
-    let x146 = x6 * x135;
-    let x147 = rr - x52 + x146;
-    let pr4 = x8 * x51;
-    let x148 = x4 * pr4 - x3 * x147;
-    let x149 = rr - x19 + x57;
-    let x150 = x4 * pr6 - x3 * x149;
-    let x151 = rr - x62 - x141 - l6 * pr13;
+    let x146 = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7) + me * (x0 * x135 + x1 * x137)
+        + mf * (x0 * x140 + x1 * x60) + mg * (x0 * x144 + x1 * x145));
+    let x147 = x6 * x136;
+    let x148 = rr - x52 + x147;
+    let x149 = x4 * pr4 - x3 * x148;
+    let x150 = rr - x19 + x57;
+    let x151 = x4 * pr6 - x3 * x150;
+    let x152 = rr - x62 - x142 - l6 * pr13;
     let pr12 = l6 * x25;
-    let x152 = x4 * pr12 + x3 * x151;
+    let x153 = x4 * pr12 + x3 * x152;
     let pr39 = mc * x39;
-    let x153 = pr39 + pr28;
-    let pr63 = me * x148;
-    let pr64 = mf * x150;
-    let pr92 = mg * x152;
-    let x154 = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x153;
-    let x155 = x52 - x146;
-    let x156 = d4_lean + pr31;
-    let x157 = x64 + x22 * x156;
-    let x158 = x63 - x23 * x156;
-    let x159 = x5 * x157 - x6 * x158;
-    let x160 = x6 * x157 + x5 * x158;
+    let x154 = pr39 + pr28;
+    let pr63 = me * x149;
+    let pr64 = mf * x151;
+    let pr92 = mg * x153;
+    let x155 = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x154;
+    let x156 = x52 - x147;
+    let x157 = d4_lean + pr31;
+    let x158 = x64 + x22 * x157;
+    let x159 = x63 - x23 * x157;
+    let x160 = x5 * x158 - x6 * x159;
+    let x161 = x6 * x158 + x5 * x159;
     let pr11 = x1 * x4;
-    let x161 = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
-        + me * (x0 * x155 - x136 * pr11) + mg * (x0 * x159 - x160 * pr11);
-    let x162 = pr4 * pr17 - x51 * pr8;
+    let x162 = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
+        + me * (x0 * x156 - x137 * pr11) + mg * (x0 * x160 - x161 * pr11);
     let pr23 = d3 * mf;
-    let x163 = -(me * (x0 * x5 * pr4 - x1 * x162) + (x0 * pr18 + x1 * x11) * pr23);
+    let x163 = -(me * (x0 * x5 * pr4 + x1 * x134) + (x0 * pr18 + x1 * x11) * pr23);
     let pr41 = x3 * x24;
     let pr9 = x25 * x40;
     let x164 = pr41 - x4 * pr9;
@@ -2233,16 +2233,16 @@ pub fn state_terms(
     let pr20 = l6 * mg;
     let x165 = (x1 * x164 + x0 * pr2) * pr20;
     let x166 = -(pr11 * pr28 - mc * (x0 * x35 - x39 * pr11)
-        - me * (x0 * x136 - x1 * x134) - mf * (x0 * x60 - x1 * x139)
-        - mg * (x0 * x144 - x1 * x143));
+        - me * (x0 * x137 - x1 * x135) - mf * (x0 * x60 - x1 * x140)
+        - mg * (x0 * x145 - x1 * x144));
     let pr69 = x0 * x3;
-    let x167 = x153 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
+    let x167 = x154 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
     let x168 = mc * (x1 * x38 + x35 * pr7) + mf * (x1 * x58 + x60 * pr7)
-        + me * (x1 * x155 + x136 * pr7) + mg * (x1 * x159 + x160 * pr7);
+        + me * (x1 * x156 + x137 * pr7) + mg * (x1 * x160 + x161 * pr7);
     let pr70 = x1 * x5;
-    let x169 = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 + x0 * x162);
+    let x169 = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 - x0 * x134);
     let x170 = (x1 * pr2 - x0 * x164) * pr20;
-    let x171 = x136.powi(2i32);
+    let x171 = x137.powi(2i32);
     let x172 = x3 * (x82 - ic33 * x5);
     let x173 = x83 - ic11 * x6;
     let x174 = x4 * x25 - x3 * pr13;
@@ -2253,43 +2253,43 @@ pub fn state_terms(
     let x179 = ie22 * x12 + x125;
     let pr42 = x3 * x35;
     let pr71 = x3 * x6;
-    let pr44 = x3 * x136;
-    let pr80 = x4 * x136;
+    let pr44 = x3 * x137;
+    let pr80 = x4 * x137;
     let pr43 = x3 * x60;
     let pr79 = x4 * x60;
-    let pr73 = x3 * x144;
-    let pr30 = x4 * x144;
+    let pr73 = x3 * x145;
+    let pr30 = x4 * x145;
     let x180 = pr39 * pr42
         + x5 * (x3 * x173 + if11 * (pr71 + x7 * x10) + x7 * x113 - x8 * x179)
-        + x6 * (x114 + x115 - x172) + me * (x147 * pr44 - pr4 * pr80)
-        + mf * (x149 * pr43 - pr6 * pr79) + mg * (x151 * pr73 + pr12 * pr30) + x40 * x176
+        + x6 * (x114 + x115 - x172) + me * (x148 * pr44 - pr4 * pr80)
+        + mf * (x150 * pr43 - pr6 * pr79) + mg * (x152 * pr73 + pr12 * pr30) + x40 * x176
         - ig22 * x177 * pr2 - x178 * pr5;
     let x181 = ic22 + id22;
     let pr77 = x4 * x38;
     let pr93 = ig22 * x24;
     let x182 = x4 * x181 + x7 * x179 + x8 * (x111 + x112 + if11 * x10)
         + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x136.powi(2i32) - x134 * x155)
-        + mf * (x4 * x60.powi(2i32) - x58 * x139) + x177 * pr93 - x25 * x178
-        - mg * (x143 * x159 - x160 * pr30);
+        + me * (x4 * x137.powi(2i32) - x135 * x156)
+        + mf * (x4 * x60.powi(2i32) - x58 * x140) + x177 * pr93 - x25 * x178
+        - mg * (x144 * x160 - x161 * pr30);
     let x183 = ie33 + if11;
     let pr45 = x5 * x51;
-    let pr47 = x51 * x136;
-    let x184 = x114 + x183 * pr29 + me * (x8 * (x134 * pr45 - pr17 * pr47) + pr8 * pr47)
-        + (x8 * (x5 * x139 - x60 * pr17) + x60 * pr8) * pr23;
-    let x185 = x129 - x175 + (pr9 * pr30 - x144 * pr41 - x143 * pr2) * pr20;
+    let pr47 = x51 * x137;
+    let x184 = x114 + x183 * pr29 + me * (x8 * (x135 * pr45 - pr17 * pr47) + pr8 * pr47)
+        + (x8 * (x5 * x140 - x60 * pr17) + x60 * pr8) * pr23;
+    let x185 = x129 - x175 + (pr9 * pr30 - x145 * pr41 - x144 * pr2) * pr20;
     let x186 = ig31 * pr5;
     let x187 = ig33 * pr5;
     let x188 = ie22 + if22;
     let x189 = x8 * (x116 + x117 - x60 * pr23 - (ie22 - if11 + if22) * pr25)
-        - me * x136 * pr4 - pr2 * pr93 - x25 * (x131 - x187 - x160 * pr20);
+        - me * x137 * pr4 - pr2 * pr93 - x25 * (x131 - x187 - x161 * pr20);
     let pr83 = x6 * x8.powi(2i32);
-    let x190 = x118 + x6 * x183 + me * (x147 * pr26 + x51.powi(2i32) * pr83)
-        + (d3 * pr83 + x7 * x149) * pr23;
-    let x191 = x130 - x186 + (l6 * x25.powi(2i32) * x40 - x24 * x151) * pr20;
-    let x192 = ie31 * x8 - me * x8 * (x155 * pr45 + x6 * pr47)
+    let x190 = x118 + x6 * x183 + me * (x148 * pr26 + x51.powi(2i32) * pr83)
+        + (d3 * pr83 + x7 * x150) * pr23;
+    let x191 = x130 - x186 + (l6 * x25.powi(2i32) * x40 - x24 * x152) * pr20;
+    let x192 = ie31 * x8 - me * x8 * (x156 * pr45 + x6 * pr47)
         - mf * (x5 * x58 + x6 * x60) * pr6;
-    let x193 = -(ig31 * x25 - (x159 * pr2 + x160 * pr9) * pr20);
+    let x193 = -(ig31 * x25 - (x160 * pr2 + x161 * pr9) * pr20);
     let x194 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
     let x195 = u4.powi(2i32) * x39 + x194 * pr15 - u5.powi(2i32) * x38;
     let pr22 = u5 * x4;
@@ -2305,10 +2305,10 @@ pub fn state_terms(
     let x201 = pr34 + u7 * x51;
     let x202 = u5 * x58;
     let pr56 = u7 * l3;
-    let x203 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x138)
-        - x50 * pr0 + x135 * pr1 + x201 * pr18 - x202;
+    let x203 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x139)
+        - x50 * pr0 + x136 * pr1 + x201 * pr18 - x202;
     let x204 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x205 = u5.powi(2i32) * x135 + u7.powi(2i32) * pr26;
+    let x205 = u5.powi(2i32) * x136 + u7.powi(2i32) * pr26;
     let x206 = u4 * (u4 * x200 + 2.0 * (u7 * pr26)) + x6 * x205 + x203 * pr15
         - x204 * pr0;
     let x207 = u7 * x6;
@@ -2320,8 +2320,8 @@ pub fn state_terms(
     let x213 = x212 * pr8;
     let x214 = x211 + x213;
     let x215 = x50 * pr1;
-    let x216 = x135 * pr0;
-    let x217 = x137 * pr3;
+    let x216 = x136 * pr0;
+    let x217 = x138 * pr3;
     let x218 = (x15 + x16) * pr22;
     let x219 = d3 * x214;
     let pr27 = u4 * x4;
@@ -2337,15 +2337,15 @@ pub fn state_terms(
             * (pr56 * pr82 + u4 * pr4 - x215 - x216 - u5 * (x44 + x45) - x221
                 + x201 * pr82);
     let x223 = x4 * x206 + x3 * x222;
-    let x224 = x30 - 2.0 * x31 + x202 - u3 * x139 - x56 * pr1;
+    let x224 = x30 - 2.0 * x31 + x202 - u3 * x140 - x56 * pr1;
     let x225 = x49 - 2.0 * x55;
     let pr59 = u7.powi(2i32) * d3;
     let x226 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x227 = u4 * (2.0 * x54 + u4 * x149) + x6 * x226 - x224 * pr15 - x225 * pr0;
+    let x227 = u4 * (2.0 * x54 + u4 * x150) + x6 * x226 - x224 * pr15 - x225 * pr0;
     let x228 = x56 * pr0;
     let x229 = x5 * x226 + x225 * pr1
         - u3
-            * (pr6 * pr27 - x217 - x218 - u3 * x60 - x149 * pr3 - x4 * (x53 + x228)
+            * (pr6 * pr27 - x217 - x218 - u3 * x60 - x150 * pr3 - x4 * (x53 + x228)
                 - d3 * (x211 + x213 + pr58));
     let x230 = u4 + 2.0 * x207;
     let x231 = u7.powi(2i32) * pr6 - u4 * (x53 + x221 + x228 - x230 * pr6) - x224 * pr10;
@@ -2361,7 +2361,7 @@ pub fn state_terms(
     let pr78 = x4 * x41;
     let pr88 = u9 * l6;
     let x239 = d4_lean * pr32 + l6 * (x237 + x238) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x142 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
+        - u3 * (x14 - l5 * pr78 - x143 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
     let x240 = u9.powi(2i32) * pr12
         - u4
             * (d4_lean * pr33 - l5 * pr32 + l6 * x234 + x235 - x236
@@ -2374,9 +2374,9 @@ pub fn state_terms(
     let x243 = u3
         * (pr38 + pr12 * pr27 - d4_lean * (x40 * pr3 + x41 * pr22)
             - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u9 * pr41 + x4 * x234 - u4 * x174)
-            + u3 * x144 + x151 * pr3 - x4 * (x235 - x236) - x164 * pr88) + x241 * pr0
+            + u3 * x145 + x152 * pr3 - x4 * (x235 - x236) - x164 * pr88) + x241 * pr0
         + x242 * pr1 - pr5 * pr90;
-    let x244 = u4 * (2.0 * (u9 * pr31) - u4 * x151) + x239 * pr15 - x241 * pr1
+    let x244 = u4 * (2.0 * (u9 * pr31) - u4 * x152) + x239 * pr15 - x241 * pr1
         + x242 * pr0 + pr13 * pr90;
     let x245 = x4 * x244 + x3 * x240;
     let x246 = x4 * x73;
@@ -2434,7 +2434,7 @@ pub fn state_terms(
     let x288 = pr53 + u3 * x177 - u4 * pr2;
     let pr54 = u5 * x25;
     let x289 = pr54 + u3 * x174 + u4 * pr5;
-    let x290 = x128 * pr78 - x164 * x288 - x140 * x289;
+    let x290 = x128 * pr78 - x164 * x288 - x141 * x289;
     let x291 = x40 * x128 + x289 * pr5 - x288 * pr2;
     let x292 = x41 * x128 + x288 * pr9 - x289 * pr13;
     let x293 = x24 * x288 + x25 * x289;
@@ -2444,7 +2444,7 @@ pub fn state_terms(
     let x297 = u9 + x23 * x295 + x22 * x296;
     let pr76 = x4 * u9;
     let x298 = u4 * (x237 + x238 + x25 * x292 + x293 * pr13) + u9 * x288 - x297 * pr53
-        - u3 * (x24 * pr76 - x3 * x234 + u4 * x140 + x290 * pr5 + x140 * x291);
+        - u3 * (x24 * pr76 - x3 * x234 + u4 * x141 + x290 * pr5 + x141 * x291);
     let x299 = u3 * (x4 * (u4 * x41 + x41 * x291) + x3 * pr32 - x40 * x290)
         - u4 * (pr33 + x41 * x293) - u5 * (x22 * x295 - x23 * x296);
     let x300 = ig31 * x128 - ig33 * x289;
@@ -2486,9 +2486,9 @@ pub fn state_terms(
     let x324 = x32 * pr0;
     m[0usize] = x133;
     m[1usize] = 0.0;
-    m[2usize] = x145;
-    m[3usize] = x154;
-    m[4usize] = x161;
+    m[2usize] = x146;
+    m[3usize] = x155;
+    m[4usize] = x162;
     m[5usize] = 0.0;
     m[6usize] = x163;
     m[7usize] = 0.0;
@@ -2502,15 +2502,15 @@ pub fn state_terms(
     m[15usize] = x169;
     m[16usize] = 0.0;
     m[17usize] = x170;
-    m[18usize] = x145;
+    m[18usize] = x146;
     m[19usize] = x166;
     m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
             * (x5 * (x114 + x115 + if11 * pr29 - x172) - x173 * pr71 + id11 * x3
                 + x41 * x176) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x134.powi(2i32) + x171)
-        + mf * (x61 + x139.powi(2i32)) + mg * (x143.powi(2i32) + x144.powi(2i32))
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x135.powi(2i32) + x171)
+        + mf * (x61 + x140.powi(2i32)) + mg * (x144.powi(2i32) + x145.powi(2i32))
         + ig22 * x177.powi(2i32) - x174 * x178;
     m[21usize] = x180;
     m[22usize] = x182;
@@ -2518,7 +2518,7 @@ pub fn state_terms(
     m[24usize] = x184;
     m[25usize] = x125;
     m[26usize] = x185;
-    m[27usize] = x154;
+    m[27usize] = x155;
     m[28usize] = x167;
     m[29usize] = x180;
     let pr95 = x25.powi(2i32) * x41.powi(2i32);
@@ -2527,23 +2527,23 @@ pub fn state_terms(
             * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x188)
                 + x7 * (x116 + x117))
         + x6 * (x83 + ic33 * x6 + x118 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x147.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x149.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x151.powi(2i32)) + x40 * (x130 - x186)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x148.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x150.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x152.powi(2i32)) + x40 * (x130 - x186)
         + ig22 * pr95 - (x131 - x187) * pr5;
     m[31usize] = x189;
     m[32usize] = 0.0;
     m[33usize] = x190;
     m[34usize] = x126;
     m[35usize] = x191;
-    m[36usize] = x161;
+    m[36usize] = x162;
     m[37usize] = x168;
     m[38usize] = x182;
     m[39usize] = x189;
     m[40usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
         + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x188
-        + x8.powi(2i32) * (ie11 + if11) + me * (x171 + x155.powi(2i32))
-        + mg * (x159.powi(2i32) + x160.powi(2i32));
+        + x8.powi(2i32) * (ie11 + if11) + me * (x171 + x156.powi(2i32))
+        + mg * (x160.powi(2i32) + x161.powi(2i32));
     m[41usize] = id22;
     m[42usize] = x192;
     m[43usize] = x127;
@@ -2598,26 +2598,26 @@ pub fn state_terms(
             - x6 * (x78 - x79 - x85 + x255 + x256 + x260) - x5 * x309)
         + x4 * (x80 + x81 - ic22 * x257 - x310)
         + mc * (x4 * x39 * x196 + x197 * pr42 - x35 * pr81)
-        + me * (x134 * x220 - x206 * pr80 - x222 * pr44)
-        + mf * (x139 * x229 - x227 * pr79 - x231 * pr43)
-        + mg * (x143 * x243 + x244 * pr30 + x240 * pr73)
+        + me * (x135 * x220 - x206 * pr80 - x222 * pr44)
+        + mf * (x140 * x229 - x227 * pr79 - x231 * pr43)
+        + mg * (x144 * x243 + x244 * pr30 + x240 * pr73)
         + x10 * (x105 - x106 - x271 - x272) + x12 * (x107 - x108 + x278) + x12 * pr40
         + x177 * x307 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x132 * pr11)
         - x10 * (x123 + x285) - x174 * x308);
     f[3usize] = t4 + fcl * x132 * pr69
         + g
-            * (x4 * x153 + me * (x4 * x147 + x3 * pr4) + mf * (x3 * pr6 + x4 * x149)
-                - mg * (x3 * pr12 - x4 * x151)) + x6 * x309 - x197 * pr39
+            * (x4 * x154 + me * (x4 * x148 + x3 * pr4) + mf * (x3 * pr6 + x4 * x150)
+                - mg * (x3 * pr12 - x4 * x152)) + x6 * x309 - x197 * pr39
         - x3 * (u4.powi(2i32) * pr37 - x199 * pr37) * pr28
-        - me * (x206 * pr4 - x147 * x222) - mf * (x227 * pr6 - x149 * x231)
-        - mg * (x244 * pr12 + x151 * x240) - x40 * x305 + x307 * pr2 + x308 * pr5
+        - me * (x206 * pr4 - x148 * x222) - mf * (x227 * pr6 - x150 * x231)
+        - mg * (x244 * pr12 + x152 * x240) - x40 * x305 + x307 * pr2 + x308 * pr5
         - x5 * (x78 - x79 - x85 + x255 + x256 + x260 - x8 * x312 + x7 * x311);
     f[4usize] = -(x80 + x81
         - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
-        - x181 * x257 - mc * (x38 * x196 + x35 * x195) - me * (x155 * x220 + x136 * x206)
-        - mf * (x58 * x229 + x60 * x227) - mg * (x159 * x243 - x160 * x244) + x24 * x307
+        - x181 * x257 - mc * (x38 * x196 + x35 * x195) - me * (x156 * x220 + x137 * x206)
+        - mf * (x58 * x229 + x60 * x227) - mg * (x160 * x243 - x161 * x244) + x24 * x307
         - x25 * x308 + x8 * x311 + x7 * x312
-        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x160));
+        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x161));
     f[5usize] = t6 + x310;
     let pr62 = d3 * x12;
     f[6usize] = t7 - x109 + x110 - x124 + x279 + x280 + x287
@@ -2630,7 +2630,7 @@ pub fn state_terms(
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr85 = x11 * x12;
-    b[3usize] = x17 + x138
+    b[3usize] = x17 + x139
         - rf
             * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2669,7 +2669,7 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x17 - x11 * pr36 * ir0 + x138);
+    b[29usize] = -(x17 - x11 * pr36 * ir0 + x139);
     b[30usize] = 0.0;
     b[31usize] = x19 + rf * x3 * ir0 - x33;
     b[32usize] = 0.0;
@@ -2836,46 +2836,46 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x49 = ig11 * x25;
     let x50 = ig31 * x25;
     let x51 = mc + md + me + mf + mg;
-    let x52 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x52 = x30 * pr7 - x30 * pr35;
+    let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
     let pr36 = x6 * x30;
-    let x53 = d1 + pr36;
-    let x54 = x5 * x29 + x4 * x53;
-    let x55 = x13 + x3 * (rr + x14 - x15);
+    let x54 = d1 + pr36;
+    let x55 = x5 * x29 + x4 * x54;
+    let x56 = x13 + x3 * (rr + x14 - x15);
     let pr38 = d4_lean * x25;
-    let x56 = pr38;
+    let x57 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x57 = x3 * (rr - x37 - x56) - l6 * (pr27 + x25 * pr32);
+    let x58 = x3 * (rr - x37 - x57) - l6 * (pr27 + x25 * pr32);
     let pr5 = x18 * x26;
-    let x58 = l5 * x25 - l6 * pr5 - d4_lean * x26;
-    let x59 = x5 * x53;
-    let x60 = rr - x31 + x59;
-    let pr28 = x2 * x60;
-    let x61 = x30 * pr0 - pr28;
-    let x62 = rr - x15 + x33;
+    let x59 = l5 * x25 - l6 * pr5 - d4_lean * x26;
+    let x60 = x5 * x54;
+    let x61 = rr - x31 + x60;
+    let pr28 = x2 * x61;
+    let x62 = x30 * pr0 - pr28;
+    let x63 = rr - x15 + x33;
     let pr20 = d3 * pr0;
-    let pr29 = x2 * x62;
-    let x63 = pr20 - pr29;
+    let pr29 = x2 * x63;
+    let x64 = pr20 - pr29;
     let pr39 = l6 * x18;
-    let x64 = rr - x37 - x56 - x25 * pr39;
+    let x65 = rr - x37 - x57 - x25 * pr39;
     let pr8 = x3 * x19;
     let pr40 = l6 * pr8;
-    let pr30 = x2 * x64;
-    let x65 = pr40 + pr30;
+    let pr30 = x2 * x65;
+    let x66 = pr40 + pr30;
     let pr21 = mc * x24;
     let pr12 = rr * md;
-    let x66 = pr21 + pr12;
-    let x67 = x31 - x59;
-    let x68 = d4_lean + pr39;
-    let x69 = l5 * x17 + x16 * x68;
-    let x70 = l5 * x16 - x17 * x68;
-    let x71 = x4 * x69 - x5 * x70;
-    let x72 = x5 * x69 + x4 * x70;
-    let x73 = x30 * pr35 - x30 * pr7;
+    let x67 = pr21 + pr12;
+    let x68 = x31 - x60;
+    let x69 = d4_lean + pr39;
+    let x70 = l5 * x17 + x16 * x69;
+    let x71 = l5 * x16 - x17 * x69;
+    let x72 = x4 * x70 - x5 * x71;
+    let x73 = x5 * x70 + x4 * x71;
     let pr15 = x2 * x18;
     let pr44 = x25 * pr8;
     let x74 = pr15 - pr44;
-    let x75 = x54.powi(2i32);
+    let x75 = x55.powi(2i32);
     let x76 = x2 * (x38 - ic33 * x4);
     let x77 = x39 - ic11 * x5;
     let x78 = pr8 - x25 * pr15;
@@ -2891,7 +2891,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x88 = x2 * (x14 - x15);
     let pr19 = u6 * id22;
     let pr13 = u8 * if22;
-    let pr11 = x30 * x54;
+    let pr11 = x30 * x55;
     let pr10 = x19 * x26;
     let pr42 = ig22 * x81;
     let pr33 = x4 * x30;
@@ -2900,10 +2900,10 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr22 = me * x7;
-    let pr23 = me * x61;
-    let pr24 = mf * x63;
-    let pr41 = mg * x65;
-    let pr31 = x2 * x66;
+    let pr23 = me * x62;
+    let pr24 = mf * x64;
+    let pr41 = mg * x66;
+    let pr31 = x2 * x67;
     let pr43 = x19.powi(2i32) * x26.powi(2i32);
     let pr34 = x5 * x7.powi(2i32);
     let pr9 = x4 * x7;
@@ -2925,56 +2925,56 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + id11 * x2 + x26 * x80)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x52.powi(2i32) + x75) + mf * (x36 + x55.powi(2i32))
-                            + mg * (x57.powi(2i32) + x58.powi(2i32))
+                            + me * (x53.powi(2i32) + x75) + mf * (x36 + x56.powi(2i32))
+                            + mg * (x58.powi(2i32) + x59.powi(2i32))
                             + ig22 * x81.powi(2i32) - x78 * x82))
                 + u4
                     * (x2 * x20 * pr21
                         + x4 * (x2 * x77 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x83)
-                        + x5 * (x43 + x44 - x76) + me * (x54 * pr28 - pr0 * pr11)
-                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x58 * pr30 + x58 * pr40)
+                        + x5 * (x43 + x44 - x76) + me * (x55 * pr28 - pr0 * pr11)
+                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x59 * pr30 + x59 * pr40)
                         + x25 * x80 - pr10 * pr42 - x82 * pr5)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x54.powi(2i32) - x52 * x67)
-                        + mf * (x3 * x35.powi(2i32) - x34 * x55) + x18 * pr42 - x19 * x82
-                        - mg * (x57 * x71 - x3 * x58 * x72))
+                        + me * (x3 * x55.powi(2i32) - x53 * x68)
+                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + x18 * pr42 - x19 * x82
+                        - mg * (x58 * x72 - x3 * x59 * x73))
                 + u7
                     * (x43 + x84 * pr6
-                        + me * (x7 * (x52 * pr33 - pr11 * pr17) + pr7 * pr11)
-                        + (x7 * (x4 * x55 - x35 * pr17) + x35 * pr7) * pr1)
-                + u9 * (x48 - x79 + (x58 * pr44 - x58 * pr15 - x57 * pr10) * pr4)
+                        + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
+                        + (x7 * (x4 * x56 - x35 * pr17) + x35 * pr7) * pr1)
+                + u9 * (x48 - x79 + (x59 * pr44 - x59 * pr15 - x58 * pr10) * pr4)
                 - u1
                     * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
-                        + me * (x0 * x52 + x1 * x54) + mf * (x0 * x55 + x1 * x35)
-                        + mg * (x0 * x57 + x1 * x58))
+                        + me * (x0 * x53 + x1 * x55) + mf * (x0 * x56 + x1 * x35)
+                        + mg * (x0 * x58 + x1 * x59))
                 - u2
                     * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
-                        - me * (x0 * x54 - x1 * x52) - mf * (x0 * x35 - x1 * x55)
-                        - mg * (x0 * x58 - x1 * x57)))
+                        - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
+                        - mg * (x0 * x59 - x1 * x58)))
         + u5
             * (pr19 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
-                        + me * (x0 * x67 - x54 * pr3) + mg * (x0 * x71 - x72 * pr3))
+                        + me * (x0 * x68 - x55 * pr3) + mg * (x0 * x72 - x73 * pr3))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
-                        + me * (x1 * x67 + x54 * pr2) + mg * (x1 * x71 + x72 * pr2))
+                        + me * (x1 * x68 + x55 * pr2) + mg * (x1 * x72 + x73 * pr2))
                 + u4
                     * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
-                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x72 * pr4))
+                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x73 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
                             + mf * (x34.powi(2i32) + x36) + ig22 * x18.powi(2i32)
                             + ig33 * x19.powi(2i32) + x6.powi(2i32) * x87
-                            + x7.powi(2i32) * (ie11 + if11) + me * (x75 + x67.powi(2i32))
-                            + mg * (x71.powi(2i32) + x72.powi(2i32))))
+                            + x7.powi(2i32) * (ie11 + if11) + me * (x75 + x68.powi(2i32))
+                            + mg * (x72.powi(2i32) + x73.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x67 * pr33 + x5 * pr11) * pr22
+                    * (ie31 * x7 - (x68 * pr33 + x5 * pr11) * pr22
                         - x7 * (x4 * x34 + x5 * x35) * pr1)
-                - u9 * (ig31 * x19 - (x71 * pr10 + x19 * x25 * x72) * pr4))
+                - u9 * (ig31 * x19 - (x72 * pr10 + x19 * x25 * x73) * pr4))
         + u4
             * (u1 * (x1 * pr23 + x1 * pr24 - x1 * pr41 - x1 * pr31)
                 + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr23 - x0 * pr24)
@@ -2986,21 +2986,21 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87)
                                     + x6 * (x45 + x46))
                             + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x60.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x62.powi(2i32))
-                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x64.powi(2i32))
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x61.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32))
+                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x65.powi(2i32))
                             + x25 * (x49 - x85) + ig22 * pr43 - (x50 - x86) * pr5))
                 + u7
-                    * (x47 + x5 * x84 + me * (x60 * pr36 + x30.powi(2i32) * pr34)
-                        + (d3 * pr34 + x6 * x62) * pr1)
-                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x64) * pr4)
+                    * (x47 + x5 * x84 + me * (x61 * pr36 + x30.powi(2i32) * pr34)
+                        + (d3 * pr34 + x6 * x63) * pr1)
+                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x65) * pr4)
                 - pr9 * pr13)
         + u1
             * (0.5 * (u1 * x51) + (x1 * x74 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 - x1 * x73) + (pr25 + x1 * x10) * pr1))
+                - u7 * (me * (x30 * pr25 + x1 * x52) + (pr25 + x1 * x10) * pr1))
         + u2
             * (0.5 * (u2 * x51)
-                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 + x0 * x73))
+                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 - x0 * x52))
                 + (x1 * pr10 - x0 * x74) * pr37)
         + 0.5
             * (u9.powi(2i32)
@@ -3451,671 +3451,671 @@ pub fn dynamics_jacobian(
     let x223 = x4 * d5;
     let x224 = x5 * d4_lateral;
     let x225 = rr - x223 + x224;
-    let x226 = rr + x27;
-    let x227 = rr + x27 - x81;
-    let x228 = x3 * x227;
-    let x229 = x25 + x70 + x228;
+    let x226 = mc * x46;
+    let pr26 = x3 * x94;
+    let x227 = pr26;
     let pr9 = x6 * x80;
-    let x230 = d1 + pr9;
-    let x231 = x4 * x230;
-    let x232 = x82 + x231;
-    let x233 = x1 * x232;
-    let x234 = rr + x27 - x28;
-    let x235 = x3 * x234;
-    let x236 = x25 + x235;
-    let x237 = x1 * x94;
-    let pr10 = x34 * x59;
-    let x238 = x3 * pr10;
-    let x239 = x64 + x238;
-    let pr91 = d4_lean * x59;
-    let x240 = pr91;
-    let x241 = rr - x100 - x240;
-    let x242 = x3 * x241;
-    let x243 = l6 * x239;
-    let x244 = x242 - x243;
-    let pr2 = x34 * x62;
-    let x245 = l6 * pr2;
-    let x246 = d4_lean * x62;
-    let x247 = x97 - x245 - x246;
-    let pr39 = rr * md;
-    let x248 = pr16 * pr39 + mc * (x55 + x51 * pr16) + me * (x0 * x229 + x233)
-        + mf * (x0 * x236 + x237) + mg * (x0 * x244 + x1 * x247);
-    let x249 = x5 * x230;
-    let x250 = rr - x81 + x249;
-    let pr5 = x7 * x80;
-    let pr121 = x3 * pr5;
-    let x251 = pr121;
-    let pr205 = x2 * x250;
-    let x252 = pr205;
-    let x253 = x251 - x252;
-    let x254 = rr - x28 + x90;
-    let pr206 = x2 * x254;
-    let x255 = pr206;
-    let x256 = x89 - x255;
-    let x257 = l6 * pr10;
-    let x258 = rr - x100 - x240 - x257;
-    let x259 = x2 * x258;
-    let x260 = x111 + x259;
-    let pr44 = mc * x51;
-    let x261 = pr44 + pr39;
-    let pr108 = me * x1;
-    let pr110 = mf * x256;
-    let pr93 = mg * x260;
-    let pr51 = x1 * x2;
-    let x262 = x253 * pr108 + x1 * pr110 - x1 * pr93 - x261 * pr51;
-    let x263 = x81 - x249;
-    let x264 = d4_lean + pr58;
-    let x265 = x32 * x264;
-    let x266 = x103 + x265;
-    let x267 = x33 * x264;
-    let x268 = x101 - x267;
-    let x269 = x4 * x266;
-    let x270 = x5 * x268;
-    let x271 = x269 - x270;
-    let x272 = x5 * x266;
-    let x273 = x4 * x268;
-    let x274 = x272 + x273;
-    let x275 = me * (x0 * x263 - x232 * pr17);
-    let x276 = x65 + x95 + x275 + mg * (x0 * x271 - x274 * pr17);
     let pr119 = x2 * pr9;
-    let x277 = pr5 * pr19 - pr119;
+    let pr5 = x7 * x80;
+    let x228 = pr119 - pr5 * pr19;
+    let x229 = rr + x27;
+    let x230 = rr + x27 - x81;
+    let x231 = x3 * x230;
+    let x232 = x25 + x70 + x231;
+    let x233 = d1 + pr9;
+    let x234 = x4 * x233;
+    let x235 = x82 + x234;
+    let x236 = x1 * x235;
+    let x237 = rr + x27 - x28;
+    let x238 = x3 * x237;
+    let x239 = x25 + x238;
+    let x240 = x1 * x94;
+    let pr10 = x34 * x59;
+    let x241 = x3 * pr10;
+    let x242 = x64 + x241;
+    let pr91 = d4_lean * x59;
+    let x243 = pr91;
+    let x244 = rr - x100 - x243;
+    let x245 = x3 * x244;
+    let x246 = l6 * x242;
+    let x247 = x245 - x246;
+    let pr2 = x34 * x62;
+    let x248 = l6 * pr2;
+    let x249 = d4_lean * x62;
+    let x250 = x97 - x248 - x249;
+    let pr39 = rr * md;
+    let x251 = pr16 * pr39 + mc * (x55 + x51 * pr16) + me * (x0 * x232 + x236)
+        + mf * (x0 * x239 + x240) + mg * (x0 * x247 + x1 * x250);
+    let x252 = x5 * x233;
+    let x253 = rr - x81 + x252;
+    let pr121 = x3 * pr5;
+    let x254 = pr121;
+    let pr205 = x2 * x253;
+    let x255 = pr205;
+    let x256 = x254 - x255;
+    let x257 = rr - x28 + x90;
+    let pr206 = x2 * x257;
+    let x258 = pr206;
+    let x259 = x89 - x258;
+    let x260 = l6 * pr10;
+    let x261 = rr - x100 - x243 - x260;
+    let x262 = x2 * x261;
+    let x263 = x111 + x262;
+    let pr44 = mc * x51;
+    let x264 = pr44 + pr39;
+    let pr108 = me * x1;
+    let pr110 = mf * x259;
+    let pr93 = mg * x263;
+    let pr51 = x1 * x2;
+    let x265 = x256 * pr108 + x1 * pr110 - x1 * pr93 - x264 * pr51;
+    let x266 = x81 - x252;
+    let x267 = d4_lean + pr58;
+    let x268 = x32 * x267;
+    let x269 = x103 + x268;
+    let x270 = x33 * x267;
+    let x271 = x101 - x270;
+    let x272 = x4 * x269;
+    let x273 = x5 * x271;
+    let x274 = x272 - x273;
+    let x275 = x5 * x269;
+    let x276 = x4 * x271;
+    let x277 = x275 + x276;
+    let x278 = me * (x0 * x266 - x235 * pr17);
+    let x279 = x65 + x95 + x278 + mg * (x0 * x274 - x277 * pr17);
     let pr12 = d3 * mf;
-    let x278 = (x0 * pr1 + x1 * x14) * pr12;
-    let x279 = me * (x83 - x1 * x277) + x278;
+    let x280 = (x0 * pr1 + x1 * x14) * pr12;
+    let x281 = me * (x83 + x1 * x228) + x280;
     let pr3 = x35 * x59;
-    let x280 = x3 * pr3;
-    let x281 = x63 - x280;
+    let x282 = x3 * pr3;
+    let x283 = x63 - x282;
     let pr0 = x35 * x62;
-    let x282 = x1 * x281 + x0 * pr0;
-    let x283 = x0 * x232;
-    let x284 = x0 * x94;
-    let x285 = pr17 * pr39 - mc * (x56 - x51 * pr17) - me * (x283 - x1 * x229)
-        - mf * (x284 - x1 * x236) - mg * (x0 * x247 - x1 * x244);
+    let x284 = x1 * x283 + x0 * pr0;
+    let x285 = x0 * x235;
+    let x286 = x0 * x94;
+    let x287 = pr17 * pr39 - mc * (x56 - x51 * pr17) - me * (x285 - x1 * x232)
+        - mf * (x286 - x1 * x239) - mg * (x0 * x250 - x1 * x247);
     let pr45 = x0 * x2;
     let pr107 = me * x0;
-    let x286 = x261 * pr45 + x0 * pr93 - x253 * pr107 - x0 * pr110;
-    let x287 = me * (x1 * x263 + x232 * pr16);
-    let x288 = x66 + x96 + x287 + mg * (x1 * x271 + x274 * pr16);
-    let x289 = (x0 * x14 - x1 * pr1) * pr12;
-    let x290 = x289 - me * (x84 + x0 * x277);
-    let x291 = x1 * pr0 - x0 * x281;
+    let x288 = x264 * pr45 + x0 * pr93 - x256 * pr107 - x0 * pr110;
+    let x289 = me * (x1 * x266 + x235 * pr16);
+    let x290 = x66 + x96 + x289 + mg * (x1 * x274 + x277 * pr16);
+    let x291 = (x0 * x14 - x1 * pr1) * pr12;
+    let x292 = x291 - me * (x84 - x0 * x228);
+    let x293 = x1 * pr0 - x0 * x283;
     let pr178 = ic33 * x4;
-    let x292 = pr178;
-    let x293 = x140 - x292;
-    let x294 = x2 * x293;
+    let x294 = pr178;
+    let x295 = x140 - x294;
+    let x296 = x2 * x295;
     let pr177 = ic11 * x5;
-    let x295 = pr177;
-    let x296 = x142 - x295;
-    let x297 = x2 * x296;
-    let x298 = x3 * x35 - x2 * pr10;
-    let x299 = ig11 * pr22 - ig31 * x298;
-    let x300 = x3 * x34 + x2 * pr3;
+    let x297 = pr177;
+    let x298 = x142 - x297;
+    let x299 = x2 * x298;
+    let x300 = x3 * x35 - x2 * pr10;
+    let x301 = ig11 * pr22 - ig31 * x300;
+    let x302 = x3 * x34 + x2 * pr3;
     let pr137 = ig31 * pr22;
-    let x301 = pr137 - ig33 * x298;
-    let x302 = x62 * x299;
-    let x303 = x6 * x11;
-    let x304 = ie33 + if11;
-    let x305 = ig11 * x59 - ig31 * pr2;
-    let x306 = ig33 * pr2;
-    let x307 = x221 - x306;
-    let x308 = ie22 - if11 + if22;
-    let x309 = x5 * x94;
-    let x310 = x3 * x49;
+    let x303 = pr137 - ig33 * x300;
+    let x304 = x62 * x301;
+    let x305 = x6 * x11;
+    let x306 = ie33 + if11;
+    let x307 = ig11 * x59 - ig31 * pr2;
+    let x308 = ig33 * pr2;
+    let x309 = x221 - x308;
+    let x310 = ie22 - if11 + if22;
+    let x311 = x5 * x94;
+    let x312 = x3 * x49;
     let pr161 = u5 * x49;
-    let x311 = u3 * (x18 - x310) - 2.0 * pr161;
-    let x312 = u4.powi(2i32) * x51;
-    let x313 = x311 * pr4;
-    let x314 = u5.powi(2i32) * x49;
-    let x315 = x312 + x313 - x314;
+    let x313 = u3 * (x18 - x312) - 2.0 * pr161;
+    let x314 = u4.powi(2i32) * x51;
+    let x315 = x313 * pr4;
+    let x316 = u5.powi(2i32) * x49;
+    let x317 = x314 + x315 - x316;
     let pr60 = u4 * rr;
-    let x316 = pr60 + u4 * x51;
-    let x317 = u5.powi(2i32) * x46;
+    let x318 = pr60 + u4 * x51;
+    let x319 = u5.powi(2i32) * x46;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x318 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x316) + x317;
+    let x320 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x318) + x319;
     let pr102 = u4 * x46;
-    let x319 = u5 * pr102;
-    let x320 = x311 * pr6;
-    let x321 = 2.0 * x319 - x320;
-    let x322 = x3 * x315 - x2 * x321;
-    let x323 = u4.powi(2i32);
-    let x324 = u3.powi(2i32) + x323;
-    let x325 = rr - x28 - x74 + x75 + x90;
-    let x326 = u4 * x325;
+    let x321 = u5 * pr102;
+    let x322 = x313 * pr6;
+    let x323 = 2.0 * x321 - x322;
+    let x324 = x3 * x317 - x2 * x323;
+    let x325 = u4.powi(2i32);
+    let x326 = u3.powi(2i32) + x325;
+    let x327 = rr - x28 - x74 + x75 + x90;
+    let x328 = u4 * x327;
     let pr77 = u7 * x80;
-    let x327 = pr77;
-    let x328 = u5 * (x74 - x75);
-    let x329 = u5 * x79;
-    let x330 = x79 * pr24;
-    let x331 = x230 * pr13;
-    let x332 = pr105 + x327;
-    let x333 = x332 * pr1;
-    let x334 = u5 * x91;
-    let x335 = x77 - x328 + u3 * (x25 + x70 - x71 + x235) - x330 + x331 + x333 - x334;
-    let x336 = u7 * pr5;
-    let x337 = x329 - 2.0 * x336;
+    let x329 = pr77;
+    let x330 = u5 * (x74 - x75);
+    let x331 = u5 * x79;
+    let x332 = x79 * pr24;
+    let x333 = x233 * pr13;
+    let x334 = pr105 + x329;
+    let x335 = x334 * pr1;
+    let x336 = u5 * x91;
+    let x337 = x77 - x330 + u3 * (x25 + x70 - x71 + x238) - x332 + x333 + x335 - x336;
+    let x338 = u7 * pr5;
+    let x339 = x331 - 2.0 * x338;
     let pr64 = u7 * pr9;
-    let x338 = pr64;
-    let x339 = u4 * (x326 + 2.0 * x338);
-    let x340 = u7.powi(2i32) * pr9;
-    let x341 = u5.powi(2i32) * x230 + x340;
-    let x342 = x5 * x341;
-    let x343 = x335 * pr4;
-    let x344 = x337 * pr24;
-    let x345 = x339 + x342 + x343 - x344;
+    let x340 = pr64;
+    let x341 = u4 * (x328 + 2.0 * x340);
+    let x342 = u7.powi(2i32) * pr9;
+    let x343 = u5.powi(2i32) * x233 + x342;
+    let x344 = x5 * x343;
+    let x345 = x337 * pr4;
+    let x346 = x339 * pr24;
+    let x347 = x341 + x344 + x345 - x346;
     let pr166 = u7 * x5;
-    let x346 = pr166;
-    let x347 = u4 + x346;
+    let x348 = pr166;
+    let x349 = u4 + x348;
     let pr164 = u5 * pr15;
-    let x348 = pr164 - x7 * x347;
-    let x349 = x3 * x348;
-    let x350 = u7 + x117;
-    let x351 = x350 * pr57;
-    let x352 = x349 + x351;
-    let x353 = l3 * x352;
-    let x354 = x23 + x67 + x68 + x93;
-    let x355 = u4 * pr5;
-    let x356 = x79 * pr13;
-    let x357 = x230 * pr24;
-    let x358 = x356 + x357;
-    let x359 = x2 * x234;
-    let x360 = x234 * pr11;
-    let x361 = x24 * pr42;
-    let x362 = d3 * x352;
-    let x363 = x14 * pr77;
-    let x364 = x4 * x341;
-    let x365 = x337 * pr13;
+    let x350 = pr164 - x7 * x349;
+    let x351 = x3 * x350;
+    let x352 = u7 + x117;
+    let x353 = x352 * pr57;
+    let x354 = x351 + x353;
+    let x355 = l3 * x354;
+    let x356 = x23 + x67 + x68 + x93;
+    let x357 = u4 * pr5;
+    let x358 = x79 * pr13;
+    let x359 = x233 * pr24;
+    let x360 = x358 + x359;
+    let x361 = x2 * x237;
+    let x362 = x237 * pr11;
+    let x363 = x24 * pr42;
+    let x364 = d3 * x354;
+    let x365 = x14 * pr77;
+    let x366 = x4 * x343;
+    let x367 = x339 * pr13;
     let pr14 = u4 * x3;
-    let x366 = u3
-        * (x353 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x354 + x325 * pr11 - pr5 * pr14
-            + x3 * x358 + x360 + x361 + x362 + x363) + x364 + x365;
-    let x367 = u5 * x69;
-    let x368 = u5 * x94;
-    let x369 = x332 * pr70;
-    let x370 = x335 * pr6;
-    let x371 = u7.powi(2i32) * pr5;
-    let x372 = u4 * (x78 + x355 - x356 - x357 - x367 - x368 + x369);
-    let x373 = x370 + x371 + x372;
-    let x374 = x3 * x345 + x2 * x373;
-    let x375 = x88 * pr13;
-    let pr101 = u3 * x236;
-    let x376 = x38 - 2.0 * x39 + x334 - pr101 - x375;
-    let x377 = x76 - 2.0 * x87;
-    let x378 = u4 * (2.0 * x86 + u4 * x254);
+    let x368 = u3
+        * (x355 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x356 + x327 * pr11 - pr5 * pr14
+            + x3 * x360 + x362 + x363 + x364 + x365) + x366 + x367;
+    let x369 = u5 * x69;
+    let x370 = u5 * x94;
+    let x371 = x334 * pr70;
+    let x372 = x337 * pr6;
+    let x373 = u7.powi(2i32) * pr5;
+    let x374 = u4 * (x78 + x357 - x358 - x359 - x369 - x370 + x371);
+    let x375 = x372 + x373 + x374;
+    let x376 = x3 * x347 + x2 * x375;
+    let x377 = x88 * pr13;
+    let pr101 = u3 * x239;
+    let x378 = x38 - 2.0 * x39 + x336 - pr101 - x377;
+    let x379 = x76 - 2.0 * x87;
+    let x380 = u4 * (2.0 * x86 + u4 * x257);
     let pr167 = u7.powi(2i32) * x6;
-    let x379 = d3 * pr167 + u5.powi(2i32) * x88;
-    let x380 = x5 * x379;
-    let x381 = x376 * pr4;
-    let x382 = x377 * pr24;
-    let x383 = x378 + x380 - x381 - x382;
-    let x384 = x254 * pr11;
-    let x385 = x88 * pr24;
-    let x386 = x85 + x385;
-    let x387 = u7 * x14;
-    let x388 = d3 * (x349 + x351 + x387);
-    let x389 = x4 * x379;
-    let x390 = x377 * pr13;
-    let x391 = u3 * (pr7 * pr14 - x360 - x361 - u3 * x94 - x384 - x3 * x386 - x388);
-    let x392 = x389 + x390 - x391;
-    let x393 = u4 + 2.0 * x346;
-    let x394 = u4 * (x85 + x368 + x385 - x393 * pr7);
-    let x395 = x376 * pr6;
-    let x396 = x92 - x394 - x395;
-    let x397 = x3 * x383 + x2 * x396;
+    let x381 = d3 * pr167 + u5.powi(2i32) * x88;
+    let x382 = x5 * x381;
+    let x383 = x378 * pr4;
+    let x384 = x379 * pr24;
+    let x385 = x380 + x382 - x383 - x384;
+    let x386 = x257 * pr11;
+    let x387 = x88 * pr24;
+    let x388 = x85 + x387;
+    let x389 = u7 * x14;
+    let x390 = d3 * (x351 + x353 + x389);
+    let x391 = x4 * x381;
+    let x392 = x379 * pr13;
+    let x393 = u3 * (pr7 * pr14 - x362 - x363 - u3 * x94 - x386 - x3 * x388 - x390);
+    let x394 = x391 + x392 - x393;
+    let x395 = u4 + 2.0 * x348;
+    let x396 = u4 * (x85 + x370 + x387 - x395 * pr7);
+    let x397 = x378 * pr6;
+    let x398 = x92 - x396 - x397;
+    let x399 = x3 * x385 + x2 * x398;
     let pr104 = u5 * x62;
-    let x398 = d4_lean * pr104;
+    let x400 = d4_lean * pr104;
     let pr162 = u5 * x59;
-    let x399 = pr162;
-    let x400 = u5 * pr2;
-    let x401 = u9 * pr3;
-    let x402 = x400 - x401;
-    let x403 = l5 * pr162;
-    let x404 = l6 * x402;
-    let x405 = x110 * pr24;
-    let x406 = x109 * pr13;
-    let x407 = x405 - x406;
-    let x408 = u5 * pr91;
-    let x409 = u5 * pr10;
-    let x410 = u9 * pr0;
-    let x411 = x409 + x410;
-    let x412 = l6 * x411;
-    let x413 = l5 * pr104;
-    let x414 = x3 * pr91;
-    let x415 = x109 * pr24;
-    let x416 = x110 * pr13;
+    let x401 = pr162;
+    let x402 = u5 * pr2;
+    let x403 = u9 * pr3;
+    let x404 = x402 - x403;
+    let x405 = l5 * pr162;
+    let x406 = l6 * x404;
+    let x407 = x110 * pr24;
+    let x408 = x109 * pr13;
+    let x409 = x407 - x408;
+    let x410 = u5 * pr91;
+    let x411 = u5 * pr10;
+    let x412 = u9 * pr0;
+    let x413 = x411 + x412;
+    let x414 = l6 * x413;
+    let x415 = l5 * pr104;
+    let x416 = x3 * pr91;
+    let x417 = x109 * pr24;
+    let x418 = x110 * pr13;
     let pr29 = l6 * pr0;
-    let x417 = u9 * pr29;
-    let x418 = x408 + x412 + x413 - u3 * (x18 - x98 - x243 - x414) + x415 + x416 + x417;
-    let x419 = u4 * x35;
-    let x420 = u4 * (x398 - x403 + x404 + x405 - x406 - l6 * (x401 + x419));
-    let x421 = x418 * pr6;
-    let x422 = x112 - x420 + x421;
-    let x423 = x59 * pr11 + u5 * pr31;
-    let x424 = x3 * x402;
-    let x425 = u4 * x298;
-    let x426 = x62 * pr11 - x59 * pr42;
-    let x427 = u4 * x258;
-    let x428 = 2.0 * x107 - u5 * x110;
-    let x429 = 2.0 * x106 + u5 * x109;
-    let pr130 = l6 * x281;
-    let x430 = u3
-        * (rr * pr11 + pr14 * pr20 - d4_lean * x423 - l5 * x426
-            - l6 * (x108 + x424 - x425) + u3 * x247 + x258 * pr11 - x3 * x407
+    let x419 = u9 * pr29;
+    let x420 = x410 + x414 + x415 - u3 * (x18 - x98 - x246 - x416) + x417 + x418 + x419;
+    let x421 = u4 * x35;
+    let x422 = u4 * (x400 - x405 + x406 + x407 - x408 - l6 * (x403 + x421));
+    let x423 = x420 * pr6;
+    let x424 = x112 - x422 + x423;
+    let x425 = x59 * pr11 + u5 * pr31;
+    let x426 = x3 * x404;
+    let x427 = u4 * x300;
+    let x428 = x62 * pr11 - x59 * pr42;
+    let x429 = u4 * x261;
+    let x430 = 2.0 * x107 - u5 * x110;
+    let x431 = 2.0 * x106 + u5 * x109;
+    let pr130 = l6 * x283;
+    let x432 = u3
+        * (rr * pr11 + pr14 * pr20 - d4_lean * x425 - l5 * x428
+            - l6 * (x108 + x426 - x427) + u3 * x250 + x261 * pr11 - x3 * x409
             - u9 * pr130);
-    let x431 = x428 * pr24;
-    let x432 = x429 * pr13;
+    let x433 = x430 * pr24;
+    let x434 = x431 * pr13;
     let pr237 = u9.powi(2i32) * l6;
-    let x433 = pr2 * pr237;
-    let x434 = x430 + x431 + x432 - x433;
-    let x435 = u4 * (2.0 * x105 - x427);
-    let x436 = x418 * pr4;
-    let x437 = x428 * pr13;
-    let x438 = x429 * pr24;
-    let x439 = pr10 * pr237;
-    let x440 = x435 + x436 - x437 + x438 + x439;
-    let x441 = x3 * x440 + x2 * x422;
-    let x442 = x3 * x127;
-    let x443 = x124 - x442;
-    let x444 = u4 + x121 - x122;
+    let x435 = pr2 * pr237;
+    let x436 = x432 + x433 + x434 - x435;
+    let x437 = u4 * (2.0 * x105 - x429);
+    let x438 = x420 * pr4;
+    let x439 = x430 * pr13;
+    let x440 = x431 * pr24;
+    let x441 = pr10 * pr237;
+    let x442 = x437 + x438 - x439 + x440 + x441;
+    let x443 = x3 * x442 + x2 * x424;
+    let x444 = x3 * x127;
+    let x445 = x124 - x444;
+    let x446 = u4 + x121 - x122;
     let pr54 = u5 * x2;
-    let x445 = pr54;
-    let x446 = x124 - x442 + x445;
-    let x447 = x444 * pr19;
-    let x448 = 2.0 * u5 + x114;
-    let x449 = x128 - u3 * (x4 * x446 - x447) - x448 * pr35;
-    let x450 = x444 * pr8;
-    let x451 = x129 - u3 * (x450 + x5 * x446) + x448 * pr61;
-    let x452 = ic11 * x449;
-    let x453 = ic31 * x451;
-    let x454 = x444 * pr6;
-    let x455 = ic31 * x449;
-    let x456 = ic33 * x451;
-    let x457 = x146 - x442;
-    let x458 = x146 - x442 + x445;
-    let x459 = 2.0 * u5 + u6 + x114;
-    let x460 = x350 * pr210;
-    let x461 = x2 * x348;
-    let x462 = x460 - x461;
-    let x463 = x4 * x170;
-    let x464 = x156 + x463;
-    let x465 = x5 * x170;
-    let x466 = x167 - x465;
-    let x467 = u5 * (2.0 * u7 + x115);
+    let x447 = pr54;
+    let x448 = x124 - x444 + x447;
+    let x449 = x446 * pr19;
+    let x450 = 2.0 * u5 + x114;
+    let x451 = x128 - u3 * (x4 * x448 - x449) - x450 * pr35;
+    let x452 = x446 * pr8;
+    let x453 = x129 - u3 * (x452 + x5 * x448) + x450 * pr61;
+    let x454 = ic11 * x451;
+    let x455 = ic31 * x453;
+    let x456 = x446 * pr6;
+    let x457 = ic31 * x451;
+    let x458 = ic33 * x453;
+    let x459 = x146 - x444;
+    let x460 = x146 - x444 + x447;
+    let x461 = 2.0 * u5 + u6 + x114;
+    let x462 = x352 * pr210;
+    let x463 = x2 * x350;
+    let x464 = x462 - x463;
+    let x465 = x4 * x170;
+    let x466 = x156 + x465;
+    let x467 = x5 * x170;
+    let x468 = x167 - x467;
+    let x469 = u5 * (2.0 * u7 + x115);
     let pr21 = u3 * x4;
-    let x468 = x467 - x160 * pr21 - x166 * pr35;
-    let x469 = x10 * x464;
-    let x470 = u7 * x4;
-    let x471 = x167 - x465 + x470;
+    let x470 = x469 - x160 * pr21 - x166 * pr35;
+    let x471 = x10 * x466;
+    let x472 = u7 * x4;
+    let x473 = x167 - x467 + x472;
     let pr76 = u4 * x7;
-    let x472 = x171 - x6 * x468 - u3 * (x460 - x461 + x469) + x471 * pr76;
-    let x473 = u4 + x156 + x463;
-    let x474 = x157 + x158 - x159 + x445;
-    let x475 = u5 + x164 + x165;
-    let x476 = u5 * x170 + u3 * (x473 * pr8 + x5 * x474) - x475 * pr61;
-    let x477 = ie31 * x476;
-    let x478 = ie11 * x472;
-    let x479 = x180 - x181 - x477 - x478;
-    let x480 = u5 * pr1;
-    let x481 = x6 * x347 + x480;
-    let x482 = x2 * x481;
-    let x483 = x350 * pr211;
-    let x484 = x14 * x464;
+    let x474 = x171 - x6 * x470 - u3 * (x462 - x463 + x471) + x473 * pr76;
+    let x475 = u4 + x156 + x465;
+    let x476 = x157 + x158 - x159 + x447;
+    let x477 = u5 + x164 + x165;
+    let x478 = u5 * x170 + u3 * (x475 * pr8 + x5 * x476) - x477 * pr61;
+    let x479 = ie31 * x478;
+    let x480 = ie11 * x474;
+    let x481 = x180 - x181 - x479 - x480;
+    let x482 = u5 * pr1;
+    let x483 = x6 * x349 + x482;
+    let x484 = x2 * x483;
+    let x485 = x352 * pr211;
+    let x486 = x14 * x466;
     let pr62 = u4 * x6;
-    let x485 = x172 + u3 * (x482 - x483 + x484) - x471 * pr62 - x7 * x468;
-    let x486 = ie22 * x485;
-    let x487 = x182 - x183 + x486;
-    let x488 = ie33 * x476;
-    let x489 = ie31 * x472;
-    let x490 = x4 * x206;
-    let x491 = x156 + x490;
-    let x492 = x5 * x206;
-    let x493 = x167 - x492;
-    let x494 = x467 - x201 * pr21 - x204 * pr35;
-    let x495 = x10 * x491;
-    let x496 = x167 + x470 - x492;
-    let x497 = if11
-        * (u7 * x199 - x6 * x494 - u3 * (x460 - x461 + x495) + x496 * pr76
+    let x487 = x172 + u3 * (x484 - x485 + x486) - x473 * pr62 - x7 * x470;
+    let x488 = ie22 * x487;
+    let x489 = x182 - x183 + x488;
+    let x490 = ie33 * x478;
+    let x491 = ie31 * x474;
+    let x492 = x4 * x206;
+    let x493 = x156 + x492;
+    let x494 = x5 * x206;
+    let x495 = x167 - x494;
+    let x496 = x469 - x201 * pr21 - x204 * pr35;
+    let x497 = x10 * x493;
+    let x498 = x167 + x472 - x494;
+    let x499 = if11
+        * (u7 * x199 - x6 * x496 - u3 * (x462 - x463 + x497) + x498 * pr76
             - x155 * x199);
-    let x498 = x208 + x497;
-    let x499 = x14 * x491;
-    let x500 = u3 * (x482 - x483 + x499);
-    let x501 = x496 * pr62;
-    let x502 = x7 * x494;
-    let x503 = x172 + x500 - x501 - x502;
-    let x504 = u4 + x156 + x490;
-    let x505 = x157 - x159 + x200 + x445;
-    let x506 = u5 + x164 + x203;
-    let x507 = if11
-        * (u5 * x206 + u3 * (x504 * pr8 + x5 * x505) - x506 * pr61 + x153 * x199);
-    let x508 = x2 * x402;
-    let x509 = u4 * x239;
-    let x510 = u3 * x300;
-    let x511 = u4 * pr0;
-    let x512 = x213 + x510 - x511;
-    let x513 = u4 * pr2;
-    let x514 = x214 + u3 * x298 + x513;
-    let x515 = x215 * pr31 - x281 * x512 - x239 * x514;
-    let x516 = x514 * pr2;
-    let x517 = x512 * pr0;
-    let x518 = x216 + x516 - x517;
-    let x519 = x512 * pr3;
-    let x520 = x514 * pr10;
-    let x521 = x217 + x519 - x520;
-    let x522 = x34 * x512 + x35 * x514;
-    let pr248 = x35 * x512;
-    let x523 = pr248;
-    let x524 = x34 * x514;
-    let x525 = x523 - x524;
-    let x526 = x33 * x215 + x32 * x525;
-    let x527 = x32 * x215 - x33 * x525;
-    let x528 = x515 * pr2;
-    let x529 = x239 * x518;
-    let x530 = x522 * pr10;
-    let x531 = x33 * x526;
-    let x532 = x32 * x527;
-    let x533 = u9 + x531 + x532;
-    let x534 = u4 * (x409 + x410 + x35 * x521 + x530) + u9 * x512 - x533 * pr63
-        - u3 * (x218 - x508 + x509 + x528 + x529);
+    let x500 = x208 + x499;
+    let x501 = x14 * x493;
+    let x502 = u3 * (x484 - x485 + x501);
+    let x503 = x498 * pr62;
+    let x504 = x7 * x496;
+    let x505 = x172 + x502 - x503 - x504;
+    let x506 = u4 + x156 + x492;
+    let x507 = x157 - x159 + x200 + x447;
+    let x508 = u5 + x164 + x203;
+    let x509 = if11
+        * (u5 * x206 + u3 * (x506 * pr8 + x5 * x507) - x508 * pr61 + x153 * x199);
+    let x510 = x2 * x404;
+    let x511 = u4 * x242;
+    let x512 = u3 * x302;
+    let x513 = u4 * pr0;
+    let x514 = x213 + x512 - x513;
+    let x515 = u4 * pr2;
+    let x516 = x214 + u3 * x300 + x515;
+    let x517 = x215 * pr31 - x283 * x514 - x242 * x516;
+    let x518 = x516 * pr2;
+    let x519 = x514 * pr0;
+    let x520 = x216 + x518 - x519;
+    let x521 = x514 * pr3;
+    let x522 = x516 * pr10;
+    let x523 = x217 + x521 - x522;
+    let x524 = x34 * x514 + x35 * x516;
+    let pr248 = x35 * x514;
+    let x525 = pr248;
+    let x526 = x34 * x516;
+    let x527 = x525 - x526;
+    let x528 = x33 * x215 + x32 * x527;
+    let x529 = x32 * x215 - x33 * x527;
+    let x530 = x517 * pr2;
+    let x531 = x242 * x520;
+    let x532 = x524 * pr10;
+    let x533 = x33 * x528;
+    let x534 = x32 * x529;
+    let x535 = u9 + x533 + x534;
+    let x536 = u4 * (x411 + x412 + x35 * x523 + x532) + u9 * x514 - x535 * pr63
+        - u3 * (x218 - x510 + x511 + x530 + x531);
     let pr157 = u4 * x62;
-    let x535 = pr157;
-    let x536 = x62 * x518;
-    let x537 = x535 + x536;
-    let x538 = x59 * pr54;
-    let x539 = x59 * x515;
-    let x540 = x62 * x522;
-    let x541 = x32 * x526;
-    let x542 = x33 * x527;
-    let x543 = u3 * (x3 * x537 + x538 - x539) - u4 * (pr104 + x540) - u5 * (x541 - x542);
-    let x544 = x220 - ig33 * x514;
-    let pr134 = ig22 * x512;
-    let x545 = ig31 * x534 - ig11 * x543 + x512 * x544 + x514 * pr134;
-    let x546 = u5 * pr0;
-    let x547 = u9 * pr10;
-    let x548 = x546 + x547;
-    let x549 = x2 * x548;
-    let x550 = u5 * pr3;
-    let x551 = u9 * pr2;
-    let x552 = x281 * x518;
-    let x553 = x515 * pr0;
-    let x554 = x522 * pr3;
-    let x555 = u4 * (x550 - x551 + x554 - x34 * x521) + u9 * x514 - x533 * pr38
-        - u3 * (x35 * pr85 - u4 * x281 - x549 - x552 + x553);
-    let pr247 = ig31 * x514;
-    let x556 = pr247;
-    let x557 = x219 - x556;
-    let x558 = ig22 * x555;
-    let x559 = x215 * x544;
-    let x560 = x514 * x557;
-    let x561 = x558 - x559 - x560;
-    let x562 = ig33 * x534;
-    let x563 = ig31 * x543;
-    let x564 = x215 * pr134;
-    let x565 = x512 * x557;
-    let x566 = x562 - x563 + x564 - x565;
-    let x567 = x62 * x545;
-    let x568 = x2 * pr5;
-    let x569 = x3 * x250 + x568;
-    let x570 = x2 * pr7 + x3 * x254;
-    let x571 = x2 * pr20 - x3 * x258;
-    let x572 = x15 * ir0;
-    let x573 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x572;
-    let x574 = x3 * ir0;
+    let x537 = pr157;
+    let x538 = x62 * x520;
+    let x539 = x537 + x538;
+    let x540 = x59 * pr54;
+    let x541 = x59 * x517;
+    let x542 = x62 * x524;
+    let x543 = x32 * x528;
+    let x544 = x33 * x529;
+    let x545 = u3 * (x3 * x539 + x540 - x541) - u4 * (pr104 + x542) - u5 * (x543 - x544);
+    let x546 = x220 - ig33 * x516;
+    let pr134 = ig22 * x514;
+    let x547 = ig31 * x536 - ig11 * x545 + x514 * x546 + x516 * pr134;
+    let x548 = u5 * pr0;
+    let x549 = u9 * pr10;
+    let x550 = x548 + x549;
+    let x551 = x2 * x550;
+    let x552 = u5 * pr3;
+    let x553 = u9 * pr2;
+    let x554 = x283 * x520;
+    let x555 = x517 * pr0;
+    let x556 = x524 * pr3;
+    let x557 = u4 * (x552 - x553 + x556 - x34 * x523) + u9 * x516 - x535 * pr38
+        - u3 * (x35 * pr85 - u4 * x283 - x551 - x554 + x555);
+    let pr247 = ig31 * x516;
+    let x558 = pr247;
+    let x559 = x219 - x558;
+    let x560 = ig22 * x557;
+    let x561 = x215 * x546;
+    let x562 = x516 * x559;
+    let x563 = x560 - x561 - x562;
+    let x564 = ig33 * x536;
+    let x565 = ig31 * x545;
+    let x566 = x215 * pr134;
+    let x567 = x514 * x559;
+    let x568 = x564 - x565 + x566 - x567;
+    let x569 = x62 * x547;
+    let x570 = x2 * pr5;
+    let x571 = x3 * x253 + x570;
+    let x572 = x2 * pr7 + x3 * x257;
+    let x573 = x2 * pr20 - x3 * x261;
+    let x574 = x15 * ir0;
+    let x575 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x574;
+    let x576 = x3 * ir0;
     let pr88 = x6 * x15;
-    let x575 = pr88 * ir0;
+    let x577 = pr88 * ir0;
     let pr227 = x10 * x15;
-    let x576 = pr227 * ir0;
-    let x577 = u7 * x11;
-    let x578 = u7 * x15;
-    let x579 = x3 * x481;
-    let x580 = x350 * pr46;
-    let x581 = x579 + x580;
-    let x582 = l3 * x14;
-    let x583 = x43 + x582;
-    let x584 = u9 * pr116;
-    let x585 = u3 * x14;
-    let x586 = ie11 * x10;
-    let x587 = ie31 * pr8;
-    let x588 = x586 - x587;
-    let x589 = ie31 * x10;
-    let x590 = ie33 * pr8;
-    let x591 = x589 - x590;
-    let x592 = ig11 * pr31;
-    let x593 = ic33 * x118;
-    let x594 = x130 + x593;
-    let x595 = x120 * x594;
-    let x596 = ic11 * x119;
-    let x597 = x134 + x596;
-    let x598 = x118 * x132;
-    let x599 = x119 * x597;
-    let x600 = x119 * x135;
-    let x601 = x118 * x594;
-    let x602 = pr8 * pr62;
-    let x603 = pr1 * pr14;
-    let x604 = x118 * x175;
-    let x605 = x535 - x59 * pr6;
-    let x606 = x62 * x605;
-    let x607 = x14 * x153;
-    let x608 = x10 * x154;
-    let x609 = ie31 * x154.powi(2i32);
-    let x610 = x155 * pr112;
+    let x578 = pr227 * ir0;
+    let x579 = u7 * x11;
+    let x580 = u7 * x15;
+    let x581 = x3 * x483;
+    let x582 = x352 * pr46;
+    let x583 = x581 + x582;
+    let x584 = l3 * x14;
+    let x585 = x43 + x584;
+    let x586 = u9 * pr116;
+    let x587 = u3 * x14;
+    let x588 = ie11 * x10;
+    let x589 = ie31 * pr8;
+    let x590 = x588 - x589;
+    let x591 = ie31 * x10;
+    let x592 = ie33 * pr8;
+    let x593 = x591 - x592;
+    let x594 = ig11 * pr31;
+    let x595 = ic33 * x118;
+    let x596 = x130 + x595;
+    let x597 = x120 * x596;
+    let x598 = ic11 * x119;
+    let x599 = x134 + x598;
+    let x600 = x118 * x132;
+    let x601 = x119 * x599;
+    let x602 = x119 * x135;
+    let x603 = x118 * x596;
+    let x604 = pr8 * pr62;
+    let x605 = pr1 * pr14;
+    let x606 = x118 * x175;
+    let x607 = x537 - x59 * pr6;
+    let x608 = x62 * x607;
+    let x609 = x14 * x153;
+    let x610 = x10 * x154;
+    let x611 = ie31 * x154.powi(2i32);
+    let x612 = x155 * pr112;
     let pr111 = ie11 * x154;
-    let x611 = x155 * pr111;
-    let x612 = x154 * pr184;
-    let x613 = ie11 * x154.powi(2i32);
-    let x614 = x153 * x175;
-    let x615 = x10 * x199;
-    let x616 = x607 + x615;
-    let x617 = x608 - x615;
-    let x618 = x153 * pr84;
-    let x619 = x164 - x203;
+    let x613 = x155 * pr111;
+    let x614 = x154 * pr184;
+    let x615 = ie11 * x154.powi(2i32);
+    let x616 = x153 * x175;
+    let x617 = x10 * x199;
+    let x618 = x609 + x617;
+    let x619 = x610 - x617;
+    let x620 = x153 * pr84;
+    let x621 = x164 - x203;
     let pr234 = fcl * x225;
-    let x620 = pr51 * pr234;
-    let x621 = fcl * x222 * pr45;
-    let x622 = ie11 * pr33;
-    let x623 = ie31 * x4;
-    let x624 = ie31 * pr33;
-    let x625 = ig11 * x62;
-    let x626 = ig31 * x62;
-    let x627 = 2.0 * pr102 + 2.0 * (x49 * pr6);
-    let x628 = 2.0 * x76 - 2.0 * x87;
-    let x629 = x4 * pr64;
-    let x630 = x123 * pr19;
-    let x631 = x123 * pr8;
-    let x632 = x3 * x135;
-    let x633 = x7 * x11;
-    let x634 = pr88;
+    let x622 = pr51 * pr234;
+    let x623 = fcl * x222 * pr45;
+    let x624 = ie11 * pr33;
+    let x625 = ie31 * x4;
+    let x626 = ie31 * pr33;
+    let x627 = ig11 * x62;
+    let x628 = ig31 * x62;
+    let x629 = 2.0 * pr102 + 2.0 * (x49 * pr6);
+    let x630 = 2.0 * x76 - 2.0 * x87;
+    let x631 = x4 * pr64;
+    let x632 = x123 * pr19;
+    let x633 = x123 * pr8;
+    let x634 = x3 * x135;
+    let x635 = x7 * x11;
+    let x636 = pr88;
     let pr223 = x7 * x15;
-    let x635 = pr223;
-    let x636 = x303 - x635;
-    let x637 = u5 * x636;
-    let x638 = x15 * x179;
-    let x639 = x154 * x192;
-    let x640 = x175 * pr18;
-    let x641 = x155 * x188;
-    let x642 = x11 * x179;
-    let x643 = x153 * x192;
-    let x644 = x15 * x175;
-    let x645 = x154 * x188;
-    let x646 = x120 * x144;
+    let x637 = pr223;
+    let x638 = x305 - x637;
+    let x639 = u5 * x638;
+    let x640 = x15 * x179;
+    let x641 = x154 * x192;
+    let x642 = x175 * pr18;
+    let x643 = x155 * x188;
+    let x644 = x11 * x179;
+    let x645 = x153 * x192;
+    let x646 = x15 * x175;
+    let x647 = x154 * x188;
+    let x648 = x120 * x144;
     let pr82 = ic22 * x120;
-    let x647 = x5 * pr82;
-    let x648 = x125 + x126 - 2.0 * pr6;
-    let x649 = ic22 * x648;
-    let x650 = x5 * x132;
-    let x651 = x119 * x141;
-    let x652 = x118 * x144;
-    let x653 = x4 * x135;
+    let x649 = x5 * pr82;
+    let x650 = x125 + x126 - 2.0 * pr6;
+    let x651 = ic22 * x650;
+    let x652 = x5 * x132;
+    let x653 = x119 * x141;
+    let x654 = x118 * x144;
+    let x655 = x4 * x135;
     let pr83 = id22 * x145;
-    let x654 = x5 * pr83;
-    let x655 = x154 * x198;
-    let x656 = x179 * pr1;
-    let x657 = u7 * pr15;
+    let x656 = x5 * pr83;
+    let x657 = x154 * x198;
+    let x658 = x179 * pr1;
+    let x659 = u7 * pr15;
     let pr224 = x7 * pr13;
-    let x658 = pr224;
-    let x659 = x5 * x175;
-    let x660 = x155 * x195;
-    let x661 = x179 * pr15;
-    let x662 = x153 * x198;
-    let x663 = x154 * x195;
-    let x664 = ic22 * x119;
-    let x665 = id22 * x119;
-    let x666 = x7 * x10;
-    let x667 = x6 * x14;
-    let x668 = x666 + x667;
-    let x669 = x6.powi(2i32);
-    let x670 = x6 * pr84;
-    let x671 = u9 * x35;
-    let x672 = ie33 * x154;
-    let x673 = ie33 * x153;
-    let x674 = if11 * x199;
-    let x675 = pr185;
+    let x660 = pr224;
+    let x661 = x5 * x175;
+    let x662 = x155 * x195;
+    let x663 = x179 * pr15;
+    let x664 = x153 * x198;
+    let x665 = x154 * x195;
+    let x666 = ic22 * x119;
+    let x667 = id22 * x119;
+    let x668 = x7 * x10;
+    let x669 = x6 * x14;
+    let x670 = x668 + x669;
+    let x671 = x6.powi(2i32);
+    let x672 = x6 * pr84;
+    let x673 = u9 * x35;
+    let x674 = ie33 * x154;
+    let x675 = ie33 * x153;
+    let x676 = if11 * x199;
+    let x677 = pr185;
     let pr181 = id22 * x123;
-    let x676 = x2 * pr181;
-    let pr182 = id22 * x648;
-    let x677 = pr182;
-    let x678 = mc * x46;
-    let x679 = x62.powi(2i32) + x59.powi(2i32);
+    let x678 = x2 * pr181;
+    let pr182 = id22 * x650;
+    let x679 = pr182;
+    let x680 = x62.powi(2i32) + x59.powi(2i32);
     let pr117 = x2 * x49;
-    let x680 = pr117;
-    let x681 = x19 - x680;
-    let x682 = x2 * pr91;
-    let pr239 = l6 * x298;
-    let x683 = pr239;
-    let x684 = x19 - x99 - x682 + x683;
-    let x685 = x15.powi(2i32) * ir0;
-    let x686 = lam_3 + lam_5;
-    let x687 = lam_2 + lam_4;
+    let x681 = pr117;
+    let x682 = x19 - x681;
+    let x683 = x2 * pr91;
+    let pr239 = l6 * x300;
+    let x684 = pr239;
+    let x685 = x19 - x99 - x683 + x684;
+    let x686 = x15.powi(2i32) * ir0;
+    let x687 = lam_3 + lam_5;
+    let x688 = lam_2 + lam_4;
     let pr75 = u3.powi(2i32) * x3;
-    let x688 = x681 * pr75;
+    let x689 = x682 * pr75;
     let pr253 = x46 * pr54;
-    let x689 = x49 * pr14 + 2.0 * pr253 - x3 * x316;
+    let x690 = x49 * pr14 + 2.0 * pr253 - x3 * x318;
     let pr74 = u3.powi(2i32) * x2;
-    let x690 = x681 * pr74;
-    let x691 = x313 - x690;
-    let x692 = x2 * (x312 - x314 + x690) + x3 * (2.0 * x319 + x688);
-    let x693 = x26 + x72 + x73 - x359;
-    let x694 = x693 * pr75;
-    let x695 = x370 - x694;
-    let x696 = x234 * pr14;
-    let x697 = x24 * pr54;
-    let x698 = l3 * x462 - l4 * (u4 * pr8 + x2 * pr13) + x325 * pr14 + pr5 * pr11
-        - x2 * x358 + x696 + d3 * x462 + x15 * pr77 - x697;
-    let x699 = x693 * pr74;
-    let x700 = x343 + x699;
-    let x701 = x2 * (x339 + x342 - x344 - x699) - x3 * (x371 + x372 + x694);
-    let x702 = x26 - x359;
-    let x703 = x702 * pr75;
-    let x704 = x395 + x703;
-    let x705 = pr7 * pr11 + x696 - x697 + x254 * pr14 - x2 * x386
-        + d3 * (x460 - x461 + x578);
-    let x706 = x702 * pr74;
-    let x707 = x381 - x706;
-    let x708 = x2 * (x378 + x380 - x382 - x706) - x3 * (x92 - x394 + x703);
-    let x709 = x684 * pr74;
-    let x710 = x436 + x709;
-    let x711 = u5 * pr22;
-    let pr59 = l6 * x300;
-    let x712 = rr * pr14 - pr11 * pr20 - d4_lean * (x59 * pr14 - x711)
-        - l5 * (x538 + x62 * pr14) - l6 * (x218 - x508 + x509) + x258 * pr14 + x2 * x407
+    let x691 = x682 * pr74;
+    let x692 = x315 - x691;
+    let x693 = x2 * (x314 - x316 + x691) + x3 * (2.0 * x321 + x689);
+    let x694 = x26 + x72 + x73 - x361;
+    let x695 = x694 * pr75;
+    let x696 = x372 - x695;
+    let x697 = x237 * pr14;
+    let x698 = x24 * pr54;
+    let x699 = l3 * x464 - l4 * (u4 * pr8 + x2 * pr13) + x327 * pr14 + pr5 * pr11
+        - x2 * x360 + x697 + d3 * x464 + x15 * pr77 - x698;
+    let x700 = x694 * pr74;
+    let x701 = x345 + x700;
+    let x702 = x2 * (x341 + x344 - x346 - x700) - x3 * (x373 + x374 + x695);
+    let x703 = x26 - x361;
+    let x704 = x703 * pr75;
+    let x705 = x397 + x704;
+    let x706 = pr7 * pr11 + x697 - x698 + x257 * pr14 - x2 * x388
+        + d3 * (x462 - x463 + x580);
+    let x707 = x703 * pr74;
+    let x708 = x383 - x707;
+    let x709 = x2 * (x380 + x382 - x384 - x707) - x3 * (x92 - x396 + x704);
+    let x710 = x685 * pr74;
+    let x711 = x438 + x710;
+    let x712 = u5 * pr22;
+    let pr59 = l6 * x302;
+    let x713 = rr * pr14 - pr11 * pr20 - d4_lean * (x59 * pr14 - x712)
+        - l5 * (x540 + x62 * pr14) - l6 * (x218 - x510 + x511) + x261 * pr14 + x2 * x409
         - u9 * pr59;
-    let x713 = x684 * pr75;
-    let x714 = x421 - x713;
-    let x715 = x3 * (x112 - x420 + x713) - x2 * (x435 - x437 + x438 + x439 - x709);
-    let pr175 = mf * x570;
-    let pr243 = mg * x571;
-    let x716 = x261 * pr17 + x569 * pr108 + x1 * pr175 - x1 * pr243;
-    let pr109 = me * x232;
-    let x717 = pr109;
+    let x714 = x685 * pr75;
+    let x715 = x423 - x714;
+    let x716 = x3 * (x112 - x422 + x714) - x2 * (x437 - x439 + x440 + x441 - x710);
+    let pr175 = mf * x572;
+    let pr243 = mg * x573;
+    let x717 = x264 * pr17 + x571 * pr108 + x1 * pr175 - x1 * pr243;
+    let pr109 = me * x235;
+    let x718 = pr109;
     let pr174 = mf * x94;
-    let x718 = pr174;
-    let x719 = x678 + x717 + x718 + mg * x274;
-    let x720 = pr5 * pr25 + x3 * pr9;
+    let x719 = pr174;
+    let x720 = x226 + x718 + x719 + mg * x277;
+    let x721 = pr5 * pr25 + x3 * pr9;
     let pr231 = x15 * pr12;
-    let x721 = x720 * pr108 + x1 * pr231;
-    let x722 = x26 + x72 - x2 * x227;
-    let x723 = x683 + x2 * x241;
-    let pr244 = mg * x723;
-    let pr173 = me * x722;
-    let pr176 = mf * x702;
-    let x724 = x2 * pr39 + x2 * pr44 + pr244 - pr173 - pr176;
-    let x725 = x46 * pr4;
-    let x726 = 2.0 * (u5 * x46) + x725;
-    let x727 = x317 + u4.powi(2i32) * x46 + x726 * pr4;
+    let x722 = x721 * pr108 + x1 * pr231;
+    let x723 = x26 + x72 - x2 * x230;
+    let x724 = x684 + x2 * x244;
+    let pr244 = mg * x724;
+    let pr173 = me * x723;
+    let pr176 = mf * x703;
+    let x725 = x2 * pr44 + x2 * pr39 + pr244 - pr173 - pr176;
+    let x726 = x46 * pr4;
+    let x727 = 2.0 * (u5 * x46) + x726;
+    let x728 = x319 + u4.powi(2i32) * x46 + x727 * pr4;
     let pr98 = u3 * x49;
-    let x728 = x314 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
-    let x729 = 2.0 * (u4 * pr161) - x726 * pr6;
-    let x730 = x3 * x727 - x2 * x729;
-    let x731 = x3 * x69;
-    let pr26 = x3 * x94;
-    let x732 = pr26;
-    let x733 = x78 - x356 - x357 - x367 - x368 + x369 - u3 * (x731 + x732);
-    let x734 = x364 + x365 + u4.powi(2i32) * x354 - x733 * pr4;
+    let x729 = x316 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
+    let x730 = 2.0 * (u4 * pr161) - x727 * pr6;
+    let x731 = x3 * x728 - x2 * x730;
+    let x732 = x3 * x69;
+    let x733 = x78 - x358 - x359 - x369 - x370 + x371 - u3 * (x227 + x732);
+    let x734 = x366 + x367 + u4.powi(2i32) * x356 - x733 * pr4;
     let x735 = x6 * pr13 + u7 * pr1;
     let x736 = pr11 * pr15 - x3 * x735;
     let x737 = u4 * x24;
     let x738 = u5 * (x27 - x28);
     let x739 = d3 * x736;
-    let x740 = x342 - x344
+    let x740 = x344 - x346
         - u3
             * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x736 + u3 * (x28 + x74 - x75 - x90)
-                + x3 * (x330 - x331) - x3 * (x738 + u7 * pr30) + x739
-                + x2 * (u4 * x354 + x737));
-    let x741 = u4 * (x77 - x328 - x330 + x331 + x333 - x334) - x733 * pr6;
+                + x3 * (x332 - x333) - x3 * (x738 + u7 * pr30) + x739
+                + x2 * (u4 * x356 + x737));
+    let x741 = u4 * (x77 - x330 - x332 + x333 + x335 - x336) - x733 * pr6;
     let x742 = x2 * x741 + x3 * x734;
     let x743 = x94 * pr4;
-    let x744 = x85 - 2.0 * (pr7 * pr166) + x368 + x385 + x743;
+    let x744 = x85 - 2.0 * (pr7 * pr166) + x370 + x387 + x743;
     let x745 = u4.powi(2i32) * x94;
     let x746 = x744 * pr4;
-    let x747 = x389 + x390 + x745 + x746;
+    let x747 = x391 + x392 + x745 + x746;
     let pr100 = u3 * x91;
     let x748 = u3
-        * (pr100 + x739 + x3 * (x38 - x375) - x3 * (x39 + x738)
+        * (pr100 + x739 + x3 * (x38 - x377) - x3 * (x39 + x738)
             + x2 * (u4 * x94 + x737));
-    let x749 = x380 - x382 - x748;
-    let x750 = x744 * pr6 - u4 * (x38 - 2.0 * x39 + x334 - x375);
+    let x749 = x382 - x384 - x748;
+    let x750 = x744 * pr6 - u4 * (x38 - 2.0 * x39 + x336 - x377);
     let x751 = x3 * x747 + x2 * x750;
     let x752 = d4_lean * pr31;
-    let x753 = x3 * (x97 - x245);
+    let x753 = x3 * (x97 - x248);
     let pr50 = l6 * pr3;
-    let x754 = x398 - x403 + x404 + x405 - x406 + u3 * (x752 - x753) - u9 * pr50;
-    let x755 = u4 * (x408 + x412 + x413 + x415 + x416 + x417) + x754 * pr6;
-    let x756 = x100 + x240 + x257;
+    let x754 = x400 - x405 + x406 + x407 - x408 + u3 * (x752 - x753) - u9 * pr50;
+    let x755 = u4 * (x410 + x414 + x415 + x417 + x418 + x419) + x754 * pr6;
+    let x756 = x100 + x243 + x260;
     let x757 = u3
-        * (d4_lean * x426 - l5 * x423 - l6 * (x3 * x411 - pr2 * pr11) - u3 * x756
-            - x3 * (x415 + x416) - x247 * pr11 - pr29 * pr85);
-    let x758 = x437 - x438 - x439 + x757;
-    let x759 = u4.powi(2i32) * x247;
+        * (d4_lean * x428 - l5 * x425 - l6 * (x3 * x413 - pr2 * pr11) - u3 * x756
+            - x3 * (x417 + x418) - x250 * pr11 - pr29 * pr85);
+    let x758 = x439 - x440 - x441 + x757;
+    let x759 = u4.powi(2i32) * x250;
     let x760 = x754 * pr4;
-    let x761 = x431 + x432 - x433 + x759 - x760;
+    let x761 = x433 + x434 - x435 + x759 - x760;
     let x762 = x2 * x755 - x3 * x761;
-    let pr242 = mg * x247;
-    let x763 = x678 + x717 + x718 + pr242;
-    let x764 = mc * (x56 + x49 * pr17) + mf * (x284 + x91 * pr17)
-        + me * (x283 + x263 * pr17) + mg * (x271 * pr17 + x0 * x274);
+    let pr242 = mg * x250;
+    let x763 = x226 + x718 + x719 + pr242;
+    let x764 = mc * (x56 + x49 * pr17) + mf * (x286 + x91 * pr17)
+        + me * (x285 + x266 * pr17) + mg * (x274 * pr17 + x0 * x277);
     let pr66 = mf * pr7;
     let x765 = x53 * pr66;
     let pr28 = x5 * x80;
     let pr172 = me * x7;
     let x766 = (x80 * pr200 + x0 * pr28) * pr172 + x765;
     let x767 = x0 * pr3 + pr0 * pr17;
-    let x768 = x66 + x96 + x287 + mg * (x1 * x756 + x247 * pr16);
-    let x769 = x657 - x658;
-    let x770 = x629 + l3 * x769 + u3 * x583 - pr5 * pr13 + d3 * x769;
-    let x771 = x371 + u5.powi(2i32) * pr5;
-    let x772 = u4 * (2.0 * x336 + pr5 * pr35) + x5 * x771 - x770 * pr4
+    let x768 = x66 + x96 + x289 + mg * (x1 * x756 + x250 * pr16);
+    let x769 = x659 - x660;
+    let x770 = x631 + l3 * x769 + u3 * x585 - pr5 * pr13 + d3 * x769;
+    let x771 = x373 + u5.powi(2i32) * pr5;
+    let x772 = u4 * (2.0 * x338 + pr5 * pr35) + x5 * x771 - x770 * pr4
         - 2.0 * (pr24 * pr64);
     let pr71 = x5 * pr5;
     let x773 = u3
-        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x581 + l3 * x581 + pr30 * pr42
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x583 + l3 * x583 + pr30 * pr42
             + x10 * pr77) + x4 * x771 + 2.0 * (pr13 * pr64);
     let x774 = u7 * pr33;
-    let x775 = x480 + x774;
-    let x776 = x340 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x775 + d3 * x775 + u5 * pr30)
+    let x775 = x482 + x774;
+    let x776 = x342 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x775 + d3 * x775 + u5 * pr30)
         + x770 * pr6;
     let x777 = x3 * x772 - x2 * x776;
-    let x778 = x585 + 2.0 * x657 - 2.0 * x658;
+    let x778 = x587 + 2.0 * x659 - 2.0 * x660;
     let x779 = d3
-        * (x7 * (x5 * (x323 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+        * (x7 * (x5 * (x325 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr164));
     let pr171 = d3 * x778;
     let x780 = pr4 * pr171;
@@ -4123,60 +4123,60 @@ pub fn dynamics_jacobian(
     let x782 = pr42;
     let x783 = u7 * x10;
     let x784 = d3
-        * (u3 * (x579 + x580 + (u3 + x782) * pr1 + x783) + u5 * (x480 + 2.0 * x774)
+        * (u3 * (x581 + x582 + (u3 + x782) * pr1 + x783) + u5 * (x482 + 2.0 * x774)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
-    let x785 = d3 * (u4 * (2.0 * x480 + x6 * x393) + pr167);
+    let x785 = d3 * (u4 * (2.0 * x482 + x6 * x395) + pr167);
     let x786 = pr6 * pr171;
     let x787 = x785 + x786;
     let x788 = x3 * x781 - x2 * x787;
     let pr81 = me * pr5;
     let x789 = x765 + x53 * pr81;
-    let x790 = x568 + pr9 * pr19;
+    let x790 = x570 + pr9 * pr19;
     let pr190 = x0 * x4;
     let x791 = me * (pr9 * pr190 - x1 * x790) + (x0 * pr15 - x1 * x10) * pr12;
-    let x792 = x289 - me * (x84 - x0 * x583);
-    let pr151 = u3 * x281;
+    let x792 = x291 - me * (x84 - x0 * x585);
+    let pr151 = u3 * x283;
     let x793 = pr151;
-    let x794 = u5 * pr50 + l6 * (x550 - 2.0 * x551 - x793);
+    let x794 = u5 * pr50 + l6 * (x552 - 2.0 * x553 - x793);
     let x795 = u4 * x34;
-    let x796 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x546 + 2.0 * x547 + x795))
+    let x796 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x548 + 2.0 * x549 + x795))
         - x794 * pr6;
-    let x797 = u4 * x300;
-    let x798 = x3 * x548;
+    let x797 = u4 * x302;
+    let x798 = x3 * x550;
     let x799 = 2.0 * (x34 * pr235) + x33 * pr38;
     let x800 = 2.0 * (x34 * pr236) - x32 * pr38;
-    let x801 = u9 * x239;
+    let x801 = u9 * x242;
     let pr73 = u3 * pr0;
     let pr240 = l6 * x799;
     let pr241 = l6 * x800;
-    let x802 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x584 + x797 + x798 + x801 + pr73))
+    let x802 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x586 + x797 + x798 + x801 + pr73))
         + pr24 * pr240 + pr13 * pr241 + u9.powi(2i32) * pr29;
     let x803 = u4 * pr3;
-    let x804 = l6 * (u4 * (2.0 * x671 + x803) + u9.powi(2i32) * pr3) + x794 * pr4
+    let x804 = l6 * (u4 * (2.0 * x673 + x803) + u9.powi(2i32) * pr3) + x794 * pr4
         + pr13 * pr240 - pr24 * pr241;
     let x805 = x2 * x796 - x3 * x804;
     let x806 = x0 * pr50 + pr17 * pr29;
-    let x807 = x1 * x239 - x0 * pr2;
-    let x808 = x261 * pr16 + x569 * pr107 + x0 * pr175 - x0 * pr243;
-    let x809 = x720 * pr107 + x0 * pr231;
-    let x810 = x65 + x95 + x275 + mg * (x0 * x756 - x247 * pr17);
-    let x811 = mc * (x55 - x49 * pr16) + mf * (x237 - x91 * pr16)
-        + me * (x233 - x263 * pr16) - mg * (x271 * pr16 - x1 * x274);
+    let x807 = x1 * x242 - x0 * pr2;
+    let x808 = x264 * pr16 + x571 * pr107 + x0 * pr175 - x0 * pr243;
+    let x809 = x721 * pr107 + x0 * pr231;
+    let x810 = x65 + x95 + x278 + mg * (x0 * x756 - x250 * pr17);
+    let x811 = mc * (x55 - x49 * pr16) + mf * (x240 - x91 * pr16)
+        + me * (x236 - x266 * pr16) - mg * (x274 * pr16 - x1 * x277);
     let x812 = x54 * pr66;
     let x813 = (x1 * pr28 - x80 * pr194) * pr172 + x812;
     let x814 = x1 * pr3 - pr0 * pr16;
-    let x815 = x278 + me * (x83 + x1 * x583);
+    let x815 = x280 + me * (x83 + x1 * x585);
     let x816 = x812 + x54 * pr81;
     let x817 = me * (pr9 * pr196 + x0 * x790) + (x1 * pr15 + x0 * x10) * pr12;
     let x818 = x1 * pr50 - pr16 * pr29;
-    let x819 = x0 * x239 + x1 * pr2;
-    let x820 = x46 * x321;
-    let x821 = x46 * (x320 + x688);
-    let x822 = x232 * x695;
-    let x823 = x232 * x373;
-    let x824 = x94 * x396;
-    let x825 = x94 * x704;
-    let x826 = x247 * x422;
+    let x819 = x0 * x242 + x1 * pr2;
+    let x820 = x46 * x323;
+    let x821 = x46 * (x322 + x689);
+    let x822 = x235 * x696;
+    let x823 = x235 * x375;
+    let x824 = x94 * x398;
+    let x825 = x94 * x705;
+    let x826 = x250 * x424;
     let x827 = x2 * x127;
     let x828 = u3 - x3 * x120 - x827;
     let x829 = x123 * pr25;
@@ -4190,13 +4190,13 @@ pub fn dynamics_jacobian(
     let pr141 = u3 * ic31;
     let x836 = x832 * pr141;
     let pr256 = x120 * pr4;
-    let x837 = x293 * pr256;
+    let x837 = x295 * pr256;
     let x838 = ic22 * x123;
     let x839 = x4 * x132;
     let x840 = x5 * x135;
     let x841 = x838 + x839 + x840;
-    let x842 = x119 * x296 * pr4;
-    let x843 = x118 * x293 * pr4;
+    let x842 = x119 * x298 * pr4;
+    let x843 = x118 * x295 * pr4;
     let pr203 = x2 * x118;
     let x844 = pr203;
     let x845 = u3 - x3 * x145 - x827;
@@ -4216,112 +4216,112 @@ pub fn dynamics_jacobian(
     let pr261 = x852 * pr21;
     let x857 = x10 * pr261;
     let pr154 = u3 * x855;
-    let pr153 = u3 * x668;
+    let pr153 = u3 * x670;
     let x858 = u4 * (x7 * pr154 - pr33 * pr153);
-    let x859 = u3 * (x349 + x351 - x387 + x856 * pr15 - x11 * x464 - x857) + x858;
+    let x859 = u3 * (x351 + x353 - x389 + x856 * pr15 - x11 * x466 - x857) + x858;
     let pr217 = x4 * x852;
     let x860 = pr4 * pr217;
-    let pr260 = x668 * pr21;
+    let pr260 = x670 * pr21;
     let x861 = u4 * pr260;
     let x862 = u3 * u5 * x854;
-    let x863 = u3 * (x4 * (x2 * x473 - x860) - x5 * (x161 + x162 + x163 + x782 - x853))
+    let x863 = u3 * (x4 * (x2 * x475 - x860) - x5 * (x161 + x162 + x163 + x782 - x853))
         - x861 + x862;
     let x864 = x14 * x155;
     let x865 = u3 * (x14 * x179 - ie22 * (x864 - x154 * pr8));
     let x866 = ie11 * x859;
     let x867 = ie31 * x863;
     let pr146 = u3 * x154;
-    let x868 = x591 * pr146;
+    let x868 = x593 * pr146;
     let x869 = x14 * pr261;
     let x870 = u4 * (pr70 * pr153 + x6 * pr154);
     let x871 = u3 * (x175 * pr8 + x10 * x179);
     let x872 = ie22
-        * (u3 * (x579 + x580 - x783 + x856 * pr1 + x15 * x464 + x869) - x870);
-    let x873 = u3 * x155 * x588;
-    let x874 = u3 * x153 * x591;
-    let x875 = ie22 * (x607 + x608);
+        * (u3 * (x581 + x582 - x783 + x856 * pr1 + x15 * x466 + x869) - x870);
+    let x873 = u3 * x155 * x590;
+    let x874 = u3 * x153 * x593;
+    let x875 = ie22 * (x609 + x610);
     let x876 = x14 * x175;
     let x877 = ie31 * x859;
     let x878 = ie33 * x863;
-    let x879 = x588 * pr146;
+    let x879 = x590 * pr146;
     let x880 = x161 + x163 + x202 - x782 - x853;
     let x881 = x864 - x199 * pr8;
     let x882 = u3 * (if11 * x881 - if22 * x881);
     let x883 = if11
-        * (x858 + u3 * (x349 + x351 - x387 - x857 + x880 * pr15 - x11 * x491));
-    let x884 = u3 * (x579 + x580 - x783 + x869 + x880 * pr1 + x15 * x491);
+        * (x858 + u3 * (x351 + x353 - x389 - x857 + x880 * pr15 - x11 * x493));
+    let x884 = u3 * (x581 + x582 - x783 + x869 + x880 * pr1 + x15 * x493);
     let x885 = x870 - x884;
-    let x886 = if11 * x616;
-    let x887 = if22 * x616;
+    let x886 = if11 * x618;
+    let x887 = if22 * x618;
     let x888 = if11
         * (x861 - x862
-            + u3 * (x4 * (x860 - x2 * x504) + x5 * (x161 + x163 + x202 + x782 - x853)));
-    let x889 = x215 * pr22 + x300 * x512 + x298 * x514
-        - u3 * (x281.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x239.powi(2i32));
-    let pr257 = x281 * pr0;
-    let x890 = x59 * pr31 + pr257 - x239 * pr2;
+            + u3 * (x4 * (x860 - x2 * x506) + x5 * (x161 + x163 + x202 + x782 - x853)));
+    let x889 = x215 * pr22 + x302 * x514 + x300 * x516
+        - u3 * (x283.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x242.powi(2i32));
+    let pr257 = x283 * pr0;
+    let x890 = x59 * pr31 + pr257 - x242 * pr2;
     let pr87 = x3 * x62.powi(2i32);
-    let x891 = pr87 - x281 * pr3 + x239 * pr10;
-    let x892 = x34 * x281;
-    let x893 = x35 * x239;
+    let x891 = pr87 - x283 * pr3 + x242 * pr10;
+    let x892 = x34 * x283;
+    let x893 = x35 * x242;
     let x894 = x892 + x893;
-    let x895 = x35 * x281 - x34 * x239;
+    let x895 = x35 * x283 - x34 * x242;
     let x896 = x33 * pr31 - x32 * x895;
     let x897 = x33 * x895 + x32 * pr31;
-    let x898 = u9 * x281;
+    let x898 = u9 * x283;
     let pr145 = u3 * x33;
     let pr144 = u3 * x32;
     let x899 = x896 * pr145 + x897 * pr144;
     let pr155 = u3 * x891;
     let pr156 = u3 * x894;
     let x900 = u3
-        * (x108 + x424 - x425 - x898 - u3 * x239 * x890 + x889 * pr2 - x298 * x518)
+        * (x108 + x426 - x427 - x898 - u3 * x242 * x890 + x889 * pr2 - x300 * x520)
         + u4 * (x35 * pr155 - pr10 * pr156) - x899 * pr63;
     let pr99 = u3 * x62;
-    let x901 = u3 * (x2 * x537 - x59 * x889 - x3 * (x399 + x890 * pr99))
+    let x901 = u3 * (x2 * x539 - x59 * x889 - x3 * (x401 + x890 * pr99))
         + u5 * (x896 * pr144 - x897 * pr145) - u4 * x894 * pr99;
-    let x902 = ig31 * pr31 + ig33 * x239;
+    let x902 = ig31 * pr31 + ig33 * x242;
     let x903 = ig31 * x900;
     let x904 = ig11 * x901;
-    let pr152 = u3 * x512;
+    let pr152 = u3 * x514;
     let x905 = x902 * pr152;
-    let x906 = u3 * (x281 * x544 + ig22 * (x239 * x512 + x281 * x514));
+    let x906 = u3 * (x283 * x546 + ig22 * (x242 * x514 + x283 * x516));
     let x907 = x903 + x904 + x905 - x906;
-    let x908 = ig31 * x239;
-    let x909 = x592 + x908;
-    let x910 = u3 * (x239 * x557 - x544 * pr31)
+    let x908 = ig31 * x242;
+    let x909 = x594 + x908;
+    let x910 = u3 * (x242 * x559 - x546 * pr31)
         + ig22
-            * (u3 * (x584 + x797 + x798 - x801 + x300 * x518 + x890 * pr151 + x889 * pr0)
+            * (u3 * (x586 + x797 + x798 - x801 + x302 * x520 + x890 * pr151 + x889 * pr0)
                 - u4 * (pr3 * pr156 + x34 * pr155) - x899 * pr38) - u3 * x215 * x902
-        - u3 * x514 * x909;
-    let x911 = u3 * (x281 * x557 - ig22 * (x215 * x281 - x512 * pr31)) + ig33 * x900
+        - u3 * x516 * x909;
+    let x911 = u3 * (x283 * x559 - ig22 * (x215 * x283 - x514 * pr31)) + ig33 * x900
         + ig31 * x901 - x909 * pr152;
-    let x912 = x589 - x590 + x3 * x293;
+    let x912 = x591 - x592 + x3 * x295;
     let x913 = ie22 * x14 + if22 * x14;
     let pr52 = x3 * x46;
-    let pr27 = x3 * x232;
-    let pr68 = x2 * x232;
+    let pr27 = x3 * x235;
+    let pr68 = x2 * x235;
     let pr67 = x2 * x94;
-    let pr32 = x3 * x247;
-    let pr47 = x2 * x247;
+    let pr32 = x3 * x250;
+    let pr47 = x2 * x250;
     let x914 = pr44 * pr52
-        + x4 * (x3 * x296 + if11 * (x20 - x850) + x7 * x913 - x6 * x588)
-        + me * (x250 * pr27 + pr5 * pr68) + mf * (x254 * pr26 + pr7 * pr67)
-        + mg * (x258 * pr32 - pr20 * pr47) + x59 * x909 + ig22 * pr257 - x902 * pr2
+        + x4 * (x3 * x298 + if11 * (x20 - x850) + x7 * x913 - x6 * x590)
+        + me * (x253 * pr27 + pr5 * pr68) + mf * (x257 * pr26 + pr7 * pr67)
+        + mg * (x261 * pr32 - pr20 * pr47) + x59 * x909 + ig22 * pr257 - x902 * pr2
         - x5 * x912;
     let pr133 = ig22 * x34;
-    let x915 = x2 * (ic22 + id22) + x6 * x913 + x7 * (x586 - x587 + if11 * x10)
+    let x915 = x2 * (ic22 + id22) + x6 * x913 + x7 * (x588 - x589 + if11 * x10)
         + mc * (x2 * x46.powi(2i32) - x51 * pr117)
-        + me * (x2 * x232.powi(2i32) + x263 * x722)
-        + mf * (x2 * x94.powi(2i32) + x91 * x702) + x281 * pr133 + x35 * x902
-        - mg * (x271 * x723 - x274 * pr47);
+        + me * (x2 * x235.powi(2i32) + x266 * x723)
+        + mf * (x2 * x94.powi(2i32) + x91 * x703) + x283 * pr133 + x35 * x902
+        - mg * (x274 * x724 - x277 * pr47);
     let x916 = x6 * pr26;
-    let pr138 = x80 * x232;
+    let pr138 = x80 * x235;
     let pr36 = x4 * x80;
-    let x917 = x589 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x722 * pr36))
-        - (x916 + x7 * (x94 * pr25 + x4 * x702)) * pr12 - x304 * pr8;
+    let x917 = x591 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x723 * pr36))
+        - (x916 + x7 * (x94 * pr25 + x4 * x703)) * pr12 - x306 * pr8;
     let pr23 = l6 * mg;
-    let x918 = x592 + x908 - (pr3 * pr47 + x34 * pr32 - x723 * pr0) * pr23;
+    let x918 = x594 + x908 - (pr3 * pr47 + x34 * pr32 - x724 * pr0) * pr23;
     let x919 = x14.powi(2i32) * ir0;
     let pr230 = x14.powi(2i32) * x15.powi(2i32);
     let x920 = pr230 * ir0.powi(3i32);
@@ -4329,7 +4329,7 @@ pub fn dynamics_jacobian(
     let pr127 = x14 * x15.powi(2i32);
     let x922 = pr127 * ir0.powi(3i32);
     let x923 = x921 + x922;
-    let x924 = x830 * pr141 - u3 * ic33 * x832 + x296 * pr256
+    let x924 = x830 * pr141 - u3 * ic33 * x832 + x298 * pr256
         - u3 * (x2 * x132 + ic22 * (x844 - x120 * pr19))
         - u3 * (id22 * x849 - id11 * x849) - (x831 + x5 * x845) * pr142
         + u3 * (x875 - x876) + x877 - x878 - x879 - u3 * (x886 - x887) + x888;
@@ -4337,13 +4337,13 @@ pub fn dynamics_jacobian(
     let pr79 = rr.powi(2i32) * md;
     let pr159 = u4 * pr79;
     let x926 = x925 + 2.0 * pr159;
-    let x927 = x49 * x315;
-    let x928 = x46 * x727;
-    let x929 = x263 * x345;
-    let x930 = x232 * x734;
+    let x927 = x49 * x317;
+    let x928 = x46 * x728;
+    let x929 = x266 * x347;
+    let x930 = x235 * x734;
     let x931 = x94 * x747;
-    let x932 = x91 * x383;
-    let x933 = ic11 * x451;
+    let x932 = x91 * x385;
+    let x933 = ic11 * x453;
     let x934 = x2 * x735;
     let x935 = u7 + x115 + x117 - x119;
     let x936 = x113 - x116 + x168 - x169;
@@ -4358,13 +4358,13 @@ pub fn dynamics_jacobian(
     let x943 = x5 * x935;
     let pr97 = u3 * x5;
     let x944 = x129 - x160 * pr97
-        + x4 * (u3 * (x940 - x941 + x942 - x3 * x464) + u4 * x475);
-    let x945 = x346 + x939 + x943;
+        + x4 * (u3 * (x940 - x941 + x942 - x3 * x466) + u4 * x477);
+    let x945 = x348 + x939 + x943;
     let x946 = u7 * pr53;
-    let x947 = u3 * (x602 + x934 - x10 * x938) + x945 * pr76 - x946 - x6 * x944;
+    let x947 = u3 * (x604 + x934 - x10 * x938) + x945 * pr76 - x946 - x6 * x944;
     let x948 = x128
-        - u3 * (x4 * x474 + x5 * (x940 - x941 + x942) - x3 * (x4 * x938 + x5 * x473))
-        - x475 * pr35;
+        - u3 * (x4 * x476 + x5 * (x940 - x941 + x942) - x3 * (x4 * x938 + x5 * x475))
+        - x477 * pr35;
     let x949 = ie33 * x118 + ie31 * pr48;
     let x950 = x155 * pr53;
     let x951 = ie11 * x947;
@@ -4375,7 +4375,7 @@ pub fn dynamics_jacobian(
     let x956 = x2 * x769;
     let x957 = u7 * pr48;
     let x958 = ie31 * x118 + ie11 * pr48;
-    let x959 = ie22 * (u3 * (x603 - x956 + x14 * x938) + x957 - x945 * pr62 - x7 * x944);
+    let x959 = ie22 * (u3 * (x605 - x956 + x14 * x938) + x957 - x945 * pr62 - x7 * x944);
     let x960 = x155 * x958;
     let x961 = x179 * pr48;
     let x962 = x153 * x949;
@@ -4388,137 +4388,137 @@ pub fn dynamics_jacobian(
     let x969 = x4 * x967;
     let x970 = x3 * (x156 + x969);
     let x971 = x129 - x201 * pr97
-        - x4 * (u3 * (x941 - x942 - x970 + x3 * x491) - u4 * x506);
-    let x972 = x346 + x943 + x969;
+        - x4 * (u3 * (x941 - x942 - x970 + x3 * x493) - u4 * x508);
+    let x972 = x348 + x943 + x969;
     let x973 = x118 * x199;
     let x974 = if11
-        * (x946 - x950 - u3 * (x602 + x934 + x10 * x968) - x972 * pr76 + x6 * x971
+        * (x946 - x950 - u3 * (x604 + x934 + x10 * x968) - x972 * pr76 + x6 * x971
             + x973);
     let x975 = if22 * (x950 - x973);
-    let x976 = x957 + u3 * (x603 - x956 - x14 * x968) - x972 * pr62 - x7 * x971;
+    let x976 = x957 + u3 * (x605 - x956 - x14 * x968) - x972 * pr62 - x7 * x971;
     let x977 = u3
-        * (x3 * (x4 * x968 - x5 * x504) + x4 * x505 - x5 * (x941 - x942 - x970));
-    let x978 = x506 * pr35;
+        * (x3 * (x4 * x968 - x5 * x506) + x4 * x507 - x5 * (x941 - x942 - x970));
+    let x978 = x508 * pr35;
     let x979 = x199 * pr48;
     let x980 = pr0 * pr6;
     let x981 = x803 + x980;
     let x982 = u4 * pr10;
     let x983 = x982 + pr2 * pr6;
-    let x984 = x3 * (x216 + x516 - x517 - x606);
-    let x985 = x281 * x981;
-    let x986 = x239 * x983;
-    let x987 = x217 + x519 - x520 + x59 * x605 - x981 * pr0 - x983 * pr2;
-    let x988 = x216 + x516 - x517 - x606 - x981 * pr3 - x983 * pr10;
+    let x984 = x3 * (x216 + x518 - x519 - x608);
+    let x985 = x283 * x981;
+    let x986 = x242 * x983;
+    let x987 = x217 + x521 - x522 + x59 * x607 - x981 * pr0 - x983 * pr2;
+    let x988 = x216 + x518 - x519 - x608 - x981 * pr3 - x983 * pr10;
     let x989 = x34 * x981 - x35 * x983;
     let x990 = x35 * x981 + x34 * x983;
-    let x991 = x33 * x605 + x32 * x990;
-    let x992 = x32 * x605 - x33 * x990;
-    let x993 = x984 + x985 - x986 - x3 * x518;
+    let x991 = x33 * x607 + x32 * x990;
+    let x992 = x32 * x607 - x33 * x990;
+    let x993 = x984 + x985 - x986 - x3 * x520;
     let x994 = x33 * x991 + x32 * x992;
-    let x995 = u3 * (x2 * x411 + pr2 * pr14 + x239 * x987 - x515 * pr10 - x993 * pr2)
+    let x995 = u3 * (x2 * x413 + pr2 * pr14 + x242 * x987 - x517 * pr10 - x993 * pr2)
         + x994 * pr63 - u9 * x981
-        - u4 * (x400 - x401 - x35 * x988 + x522 * pr2 + x989 * pr10);
-    let x996 = u5 * (x32 * x991 - x33 * x992) - u4 * (x399 + x59 * x522 - x62 * x989)
+        - u4 * (x402 - x403 - x35 * x988 + x524 * pr2 + x989 * pr10);
+    let x996 = u5 * (x32 * x991 - x33 * x992) - u4 * (x401 + x59 * x524 - x62 * x989)
         - u3
-            * (x711 - x3 * (x212 - x62 * x987 + x59 * x518) + x59 * (x984 + x985 - x986)
-                - x62 * x515);
-    let x997 = ig31 * x605 + ig33 * x983;
+            * (x712 - x3 * (x212 - x62 * x987 + x59 * x520) + x59 * (x984 + x985 - x986)
+                - x62 * x517);
+    let x997 = ig31 * x607 + ig33 * x983;
     let x998 = ig31 * x995;
     let x999 = ig11 * x996;
-    let x1000 = x512 * x997;
-    let x1001 = x544 * x981;
-    let x1002 = ig22 * (x514 * x981 - x512 * x983);
+    let x1000 = x514 * x997;
+    let x1001 = x546 * x981;
+    let x1002 = ig22 * (x516 * x981 - x514 * x983);
     let x1003 = x998 - x999 - x1000 - x1001 - x1002;
-    let x1004 = ig11 * x605 + ig31 * x983;
+    let x1004 = ig11 * x607 + ig31 * x983;
     let x1005 = ig22
-        * (u3 * (x2 * (x550 - x551) + pr0 * pr14 - x281 * x987 - x515 * pr3 - x993 * pr0)
+        * (u3 * (x2 * (x552 - x553) + pr0 * pr14 - x283 * x987 - x517 * pr3 - x993 * pr0)
             + x994 * pr38 + u9 * x983
-            - u4 * (x546 + x547 + x34 * x988 + x522 * pr0 + x989 * pr3)) + x544 * x605
-        + x215 * x997 + x514 * x1004 - x557 * x983;
-    let x1006 = ig33 * x995 - ig31 * x996 + x512 * x1004 + x557 * x981
-        - ig22 * (x512 * x605 + x215 * x981);
+            - u4 * (x548 + x549 + x34 * x988 + x524 * pr0 + x989 * pr3)) + x546 * x607
+        + x215 * x997 + x516 * x1004 - x559 * x983;
+    let x1006 = ig33 * x995 - ig31 * x996 + x514 * x1004 + x559 * x981
+        - ig22 * (x514 * x607 + x215 * x981);
     let x1007 = x2 * x144;
     let x1008 = x2 * x141;
     let x1009 = x2 * x198;
     let pr202 = x2 * x59;
-    let pr94 = ig22 * x300;
-    let pr207 = x2 * x307;
+    let pr94 = ig22 * x302;
+    let pr207 = x2 * x309;
     let pr245 = ig22 * x35.powi(2i32);
-    let x1010 = x302 + x4 * (x190 + x191 - x294 - x1008 - x195 * pr57)
-        + me * (x2 * (x232.powi(2i32) + x250 * x263) - x263 * pr121)
-        + mf * (x2 * (x94.powi(2i32) + x91 * x254) - x91 * pr122)
-        + mg * (x2 * (x247.powi(2i32) + x258 * x756) + x756 * pr213) - x305 * pr202
-        + pr3 * pr94 + x301 * pr10 + pr2 * pr207
-        - x5 * (x297 - x7 * (x189 + x211) + x1007 + x1009 + x6 * (x186 + x187 + x210))
+    let x1010 = x304 + x4 * (x190 + x191 - x296 - x1008 - x195 * pr57)
+        + me * (x2 * (x235.powi(2i32) + x253 * x266) - x266 * pr121)
+        + mf * (x2 * (x94.powi(2i32) + x91 * x257) - x91 * pr122)
+        + mg * (x2 * (x250.powi(2i32) + x261 * x756) + x756 * pr213) - x307 * pr202
+        + pr3 * pr94 + x303 * pr10 + pr2 * pr207
+        - x5 * (x299 - x7 * (x189 + x211) + x1007 + x1009 + x6 * (x186 + x187 + x210))
         - x2
             * (if11 * x5.powi(2i32) + x62.powi(2i32) * pr245
                 - mc * (x46.powi(2i32) + x49 * x51)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x669 - 1.0)));
-    let x1011 = x2 * (pr0 * pr133 + x6 * x308 * pr1) + mc * (x49 * pr52 + x51 * pr52)
-        + me * (x263 * pr27 + x229 * x232) + mf * (x91 * pr26 + x94 * x236) - x195 * pr46
-        + x307 * pr116
-        + mg * (x244 * x274 - x271 * pr32 + x3 * (x247 * x271 + x274 * x756));
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x671 - 1.0)));
+    let x1011 = x2 * (pr0 * pr133 + x6 * x310 * pr1) + mc * (x49 * pr52 + x51 * pr52)
+        + me * (x266 * pr27 + x232 * x235) + mf * (x91 * pr26 + x94 * x239) - x195 * pr46
+        + x309 * pr116
+        + mg * (x247 * x277 - x274 * pr32 + x3 * (x250 * x274 + x277 * x756));
     let x1012 = x4 * x94;
     let x1013 = x5 * x91;
-    let x1014 = x5 * x236;
-    let x1015 = x2 * (x196 + x5 * x304)
+    let x1014 = x5 * x239;
+    let x1015 = x2 * (x196 + x5 * x306)
         - me
-            * (x7 * (pr8 * pr138 - x229 * pr28 - x3 * (x232 * pr36 + x263 * pr28))
-                + x263 * pr119)
+            * (x7 * (pr8 * pr138 - x232 * pr28 - x3 * (x235 * pr36 + x266 * pr28))
+                + x266 * pr119)
         - (x7 * (x94 * pr8 - x1014 - x3 * (x1012 + x1013)) + x91 * pr57) * pr12;
-    let x1016 = x247 * pr0;
-    let x1017 = x2 * x305
-        - (x3 * (x756 * pr3 + x1016) + x244 * pr3 - pr0 * pr32 - x756 * pr115) * pr23;
+    let x1016 = x250 * pr0;
+    let x1017 = x2 * x307
+        - (x3 * (x756 * pr3 + x1016) + x247 * pr3 - pr0 * pr32 - x756 * pr115) * pr23;
     let x1018 = x3 * x88;
     let x1019 = x15.powi(2i32) * ir0.powi(3i32);
     let x1020 = x17 + x1019;
-    let x1021 = if22 * (u8d + x172 + x500 - x501 - x502);
-    let x1022 = x137 + x452 + 2.0 * x453 + x6 * (x180 - x181 - x208 - x477 - x478 - x497)
-        - x120 * x597 - ic33 * x449 - ie22 * (x963 - x154 * pr48) - x964 + x175 * pr53
+    let x1021 = if22 * (u8d + x172 + x502 - x503 - x504);
+    let x1022 = x137 + x454 + 2.0 * x455 + x6 * (x180 - x181 - x208 - x479 - x480 - x499)
+        - x120 * x599 - ic33 * x451 - ie22 * (x963 - x154 * pr48) - x964 + x175 * pr53
         - x965 - x966 - if11 * (x128 - x963 - x977 - x978 + x979) - if22 * (x963 - x979)
-        - x7 * (x182 - x183 + x486 + x1021);
-    let x1023 = x232 * x772;
-    let x1024 = ie11 * x485;
-    let x1025 = ie22 * x472;
+        - x7 * (x182 - x183 + x488 + x1021);
+    let x1023 = x235 * x772;
+    let x1024 = ie11 * x487;
+    let x1025 = ie22 * x474;
     let x1026 = x153.powi(2i32);
     let x1027 = ie22 * (x154.powi(2i32) - x1026);
-    let x1028 = ie31 * x485;
+    let x1028 = ie31 * x487;
     let x1029 = 2.0 * u7 + x115 + x117;
     let pr125 = x6 * x7;
     let pr226 = x7 * pr33;
     let pr168 = u8 * pr15;
     let x1030 = if11
-        * (x172 + u4 * (x5 * (x7 * x506 + u8 * pr125) - u8 * pr226 - x6 * x496)
-            + u3 * (x482 - x483 + x499 + x4 * (x7 * x201 - x6 * x617) - x10 * pr168)
+        * (x172 + u4 * (x5 * (x7 * x508 + u8 * pr125) - u8 * pr226 - x6 * x498)
+            + u3 * (x484 - x485 + x501 + x4 * (x7 * x201 - x6 * x619) - x10 * pr168)
             - x1029 * pr160 - x153 * x155);
     let x1031 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x506) + u8 * x5 * x6.powi(2i32) - x7 * x496);
-    let x1032 = u3 * (x460 - x461 + x495 + x14 * pr168 - x4 * (x6 * x201 + x7 * x617));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x508) + u8 * x5 * x6.powi(2i32) - x7 * x498);
+    let x1032 = u3 * (x462 - x463 + x497 + x14 * pr168 - x4 * (x6 * x201 + x7 * x619));
     let x1033 = x1029 * pr103;
     let x1034 = x171 - x1031 - x1032 - x1033;
     let x1035 = x154 * x199;
     let x1036 = if22 * (x1026 - x1035);
     let pr222 = x6 * pr69;
     let x1037 = if11
-        * (x1026 - u3 * (x5 * x617 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x1035);
-    let x1038 = x232 * pr9;
+        * (x1026 - u3 * (x5 * x619 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x1035);
+    let x1038 = x235 * pr9;
     let pr215 = x4 * x7.powi(2i32);
     let x1039 = x80.powi(2i32) * pr215;
     let x1040 = x189 + x211 - ie11 * x15 - if11 * x15;
     let x1041 = x186 + x187 + x210 - ie22 * x11 - if22 * x11;
     let x1042 = x15 * pr113 - x4 * (x6 * x1040 + x7 * x1041)
-        - me * (x2 * (x250 * pr30 + x232 * pr71) + x3 * (x1038 - x1039))
-        - (x916 - x7 * (d3 * x3 * pr1 - x2 * (x309 + x4 * x254))) * pr12;
+        - me * (x2 * (x253 * pr30 + x235 * pr71) + x3 * (x1038 - x1039))
+        - (x916 - x7 * (d3 * x3 * pr1 - x2 * (x311 + x4 * x257))) * pr12;
     let x1043 = 2.0 * x23 + 2.0 * x93;
-    let x1044 = x6 * x1041 - me * (x263 * x583 + x229 * pr71 + 2.0 * (pr27 * pr30))
+    let x1044 = x6 * x1041 - me * (x266 * x585 + x232 * pr71 + 2.0 * (pr27 * pr30))
         - (x7 * (x1014 + x1043 * pr8) + x14 * x91) * pr12 - x7 * x1040;
     let pr209 = x2 * pr1;
     let pr220 = x6 * x94;
     let x1045 = ie31 * x15
         + me
-            * (x6 * (x229 * pr36 - pr19 * pr138 - x80.powi(2i32) * pr209)
-                + x7 * (x583 * pr36 - x80 * pr68 + x80.powi(2i32) * pr1 * pr19))
-        - (x94 * pr46 + pr19 * pr220 - x236 * pr15) * pr12;
+            * (x6 * (x232 * pr36 - pr19 * pr138 - x80.powi(2i32) * pr209)
+                + x7 * (x585 * pr36 - x80 * pr68 + x80.powi(2i32) * pr1 * pr19))
+        - (x94 * pr46 + pr19 * pr220 - x239 * pr15) * pr12;
     let pr72 = x11 * x14;
     let x1046 = pr72 * ir0;
     let pr233 = x15.powi(2i32) * pr72;
@@ -4527,49 +4527,49 @@ pub fn dynamics_jacobian(
     let pr228 = x11 * x15.powi(2i32);
     let x1049 = pr228 * ir0.powi(3i32);
     let x1050 = x1048 + x1049;
-    let x1051 = x29 - rf * (x575 - x7 * x1050);
-    let x1052 = x613 - x614 - x1027 - x1028 + x1036 - x1037;
-    let x1053 = ig22 * (x514.powi(2i32) - x512.powi(2i32));
-    let x1054 = ig31 * x555;
-    let x1055 = ig33 * x512.powi(2i32);
-    let x1056 = x514 * x544;
+    let x1051 = x29 - rf * (x577 - x7 * x1050);
+    let x1052 = x615 - x616 - x1027 - x1028 + x1036 - x1037;
+    let x1053 = ig22 * (x516.powi(2i32) - x514.powi(2i32));
+    let x1054 = ig31 * x557;
+    let x1055 = ig33 * x514.powi(2i32);
+    let x1056 = x516 * x546;
     let x1057 = x1053 + x1054 + x1055 + x1056;
-    let x1058 = ig22 * x534;
+    let x1058 = ig22 * x536;
     let pr246 = ig33 * x215;
-    let x1059 = x512 * pr246;
-    let x1060 = x512 * pr247;
-    let x1061 = x219 - x556 - ig22 * x215;
-    let x1062 = x34 * x247;
+    let x1059 = x514 * pr246;
+    let x1060 = x514 * pr247;
+    let x1061 = x219 - x558 - ig22 * x215;
+    let x1062 = x34 * x250;
     let x1063 = l6 * x35.powi(2i32) * x62;
-    let pr135 = ig33 * x300;
-    let x1064 = ig22 * (x298 * pr0 - x300 * pr2)
-        + (x2 * (x247 * pr3 + x258 * pr0) + x3 * (x1062 + x1063)) * pr23 - x300 * pr136
-        + x301 * pr0 + pr2 * pr135;
-    let x1065 = x274 * pr29;
-    let x1066 = x35 * x300;
-    let x1067 = x34 * x298;
-    let x1068 = x34 * x301 - x35 * pr135
-        - mg * (x3 * (x1065 + x247 * pr29) + x271 * pr130 + x244 * pr50)
+    let pr135 = ig33 * x302;
+    let x1064 = ig22 * (x300 * pr0 - x302 * pr2)
+        + (x2 * (x250 * pr3 + x261 * pr0) + x3 * (x1062 + x1063)) * pr23 - x302 * pr136
+        + x303 * pr0 + pr2 * pr135;
+    let x1065 = x277 * pr29;
+    let x1066 = x35 * x302;
+    let x1067 = x34 * x300;
+    let x1068 = x34 * x303 - x35 * pr135
+        - mg * (x3 * (x1065 + x250 * pr29) + x274 * pr130 + x247 * pr50)
         + ig22 * (x1066 + x1067);
-    let x1069 = ig31 * x300 - (x35 * pr47 + pr10 * pr32 - x244 * pr2) * pr23;
+    let x1069 = ig31 * x302 - (x35 * pr47 + pr10 * pr32 - x247 * pr2) * pr23;
     let pr129 = l6 * u2d;
-    let x1070 = x282 * pr129;
+    let x1070 = x284 * pr129;
     let pr128 = l6 * u1d;
-    let x1071 = x291 * pr128;
-    let x1072 = x558 - x559 - x560 - ig33 * x555 + ig31 * x512.powi(2i32) + x514 * x1061;
+    let x1071 = x293 * pr128;
+    let x1072 = x560 - x561 - x562 - ig33 * x557 + ig31 * x514.powi(2i32) + x516 * x1061;
     let x1073 = x15.powi(4i32) * ir0.powi(3i32);
     let x1074 = x5 * x923 * pr43;
     let x1075 = x865 + x866 - x867 + x868 + x882 + x883;
     let x1076 = x871 + x872 - x873 + x874 - if22 * x885;
     let x1077 = ig31 * pr10;
     let x1078 = ig33 * pr10;
-    let x1079 = x7 * (x622 - x623 + x91 * pr12 - x308 * pr33)
-        + x35 * (x626 + x1078 - x271 * pr23) - pr3 * pr133 + x263 * pr81;
-    let x1080 = x4 * x304 - x624 + me * (x1038 + x1039) + (pr220 + d3 * pr215) * pr12;
-    let x1081 = x625 + x1077 - (x1062 - x1063) * pr23;
+    let x1079 = x7 * (x624 - x625 + x91 * pr12 - x310 * pr33)
+        + x35 * (x628 + x1078 - x274 * pr23) - pr3 * pr133 + x266 * pr81;
+    let x1080 = x4 * x306 - x626 + me * (x1038 + x1039) + (pr220 + d3 * pr215) * pr12;
+    let x1081 = x627 + x1077 - (x1062 - x1063) * pr23;
     let x1082 = x951 + x952 - x953 + x954 - x955 - x974 - x975;
     let x1083 = if22 * x976;
-    let x1084 = x604 + x959 + x960 - x961 - x962 + x1083;
+    let x1084 = x606 + x959 + x960 - x961 - x962 + x1083;
     let x1085 = lam_1
         * (x42
             + x4
@@ -4577,42 +4577,42 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x921 + 5.0 * x922 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr127 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x573)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x575)
                         * pr43));
     let x1086 = x4
-        * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x308
+        * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x310
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x193 + x194 - x94 * pr12) - pr9 * pr109;
-    let x1087 = ie31 * pr1 + me * (x250 * pr5 - x80.powi(2i32) * pr226)
+    let x1087 = ie31 * pr1 + me * (x253 * pr5 - x80.powi(2i32) * pr226)
         + (rr - x28 - d3 * pr33 + x90) * pr66;
     let x1088 = x6 * x1050;
     let x1089 = pr223 * ir0;
-    let x1090 = x181 + x208 + x477 + x478 + x497 - x611 + x612 - x1025 - if22 * x1034;
+    let x1090 = x181 + x208 + x479 + x480 + x499 - x613 + x614 - x1025 - if22 * x1034;
     let pr106 = d3 * g;
     let x1091 = x14 * pr106;
-    let x1092 = u1d * x721;
+    let x1092 = u1d * x722;
     let x1093 = u2d * x809;
     let x1094 = lam_1
         * (x43
             + rf
-                * (2.0 * x576 + 2.0 * x1046 + 5.0 * x1047 - pr227 * ir0.powi(3i32)
+                * (2.0 * x578 + 2.0 * x1046 + 5.0 * x1047 - pr227 * ir0.powi(3i32)
                     - pr72 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
     let x1095 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
-        - x34 * (x221 - x306 - x274 * pr23 + ig22 * pr2);
-    let x1096 = mg * x241 * pr20 + ig31 * pr0;
+        - x34 * (x221 - x308 - x277 * pr23 + ig22 * pr2);
+    let x1096 = mg * x244 * pr20 + ig31 * pr0;
     let pr201 = x1 * pr59;
     let x1097 = u1d * pr201;
     let pr195 = x0 * pr59;
     let x1098 = u2d * pr195;
     let x1099 = g * pr130;
-    let x1100 = x562 - x563 + x564 - x1058 - x1059 - x1060;
+    let x1100 = x564 - x565 + x566 - x1058 - x1059 - x1060;
     let x1101 = x838 + x839 + x840 + x925;
-    let x1102 = x430 - x759 + x760;
+    let x1102 = x432 - x759 + x760;
     let x1103 = d2 + rf * x7.powi(2i32) * x1020 * pr18;
-    let x1104 = ie31 * x6 - me * x6 * (x263 * pr36 + x232 * pr28)
-        - x6 * (x4 * x91 + x309) * pr12;
+    let x1104 = ie31 * x6 - me * x6 * (x266 * pr36 + x235 * pr28)
+        - x6 * (x4 * x91 + x311) * pr12;
     let pr188 = g * x2;
     let x1105 = pr30 * pr188;
     let x1106 = lam_1
@@ -4621,173 +4621,173 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x1048 + 5.0 * x1049 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr228 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x573))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x575))
         * pr18;
-    let x1107 = ig31 * x34 - (x271 * pr2 + x274 * pr10) * pr23;
+    let x1107 = ig31 * x34 - (x274 * pr2 + x277 * pr10) * pr23;
     let x1108 = pr29 * pr188;
     let x1109 = x10 * ir0;
-    let x1110 = x173 + x174 + if11 * x153 - x675 - pr112;
-    let x1111 = x176 + x207 - x674;
+    let x1110 = x173 + x174 + if11 * x153 - x677 - pr112;
+    let x1111 = x176 + x207 - x676;
     let x1112 = u5 * (2.0 * x47 - 2.0 * x48);
     let pr86 = x3 * x51;
-    let x1113 = u3 * (x18 + pr86 - x310) - x1112;
+    let x1113 = u3 * (x18 + pr86 - x312) - x1112;
     let x1114 = 2.0 * x44 + 2.0 * x45;
     let x1115 = 2.0 * x50 + x1114 * pr42 + 2.0 * (x51 * pr11);
-    let x1116 = 2.0 * x331 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x228 + x3 * x226)
-        - x4 * (2.0 * x329 - 2.0 * x336 + d2 * pr4);
-    let x1117 = x23 + x67 + x68 + x82 + x93 + x231;
-    let x1118 = x353 + x362 + x363 + u3 * x1117 + x2 * (x326 + u4 * x227)
-        - x3 * (x355 - x356 - x357 - u5 * (x22 + x82));
-    let x1119 = 2.0 * x39 + x375 + u3 * (2.0 * x25 + 2.0 * x235)
+    let x1116 = 2.0 * x333 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x231 + x3 * x229)
+        - x4 * (2.0 * x331 - 2.0 * x338 + d2 * pr4);
+    let x1117 = x23 + x67 + x68 + x82 + x93 + x234;
+    let x1118 = x355 + x364 + x365 + u3 * x1117 + x2 * (x328 + u4 * x230)
+        - x3 * (x357 - x358 - x359 - u5 * (x22 + x82));
+    let x1119 = 2.0 * x39 + x377 + u3 * (2.0 * x25 + 2.0 * x238)
         - u5 * (2.0 * x28 - x90);
     let x1120 = 2.0 * x23 + x93;
-    let x1121 = 2.0 * (x3 * pr170) + x384 + x388
+    let x1121 = 2.0 * (x3 * pr170) + x386 + x390
         + x4 * (u3 * x88 + x3 * (u5 * d1 + u5 * x88) - d2 * pr11) + u3 * x1120
-        - u4 * (x89 - x2 * x226);
-    let x1122 = x2 * (x427 + u4 * x241) + u3 * (2.0 * x97 - 2.0 * x245 - 2.0 * x246)
-        - l6 * (x108 + x424 - x425 + x898)
-        - x3 * (x398 - x403 + x405 - x406 - u4 * pr20);
-    let x1123 = x408 + x413 + x415 + x416 - u3 * (x18 - x98 + x242 - 2.0 * x243 - x414)
-        + l6 * (x409 + 2.0 * x410);
+        - u4 * (x89 - x2 * x229);
+    let x1122 = x2 * (x429 + u4 * x244) + u3 * (2.0 * x97 - 2.0 * x248 - 2.0 * x249)
+        - l6 * (x108 + x426 - x427 + x898)
+        - x3 * (x400 - x405 + x407 - x408 - u4 * pr20);
+    let x1123 = x410 + x415 + x417 + x418 - u3 * (x18 - x98 + x245 - 2.0 * x246 - x416)
+        + l6 * (x411 + 2.0 * x412);
     let x1124 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
-    let x1125 = x680 - x2 * (2.0 * rr - x47 + x48);
+    let x1125 = x681 - x2 * (2.0 * rr - x47 + x48);
     let pr262 = x1124 * pr14;
     let x1126 = pr262 - x1114 * pr54;
-    let x1127 = 2.0 * x338 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x249);
-    let x1128 = x26 + x72 + x73 + x251 - x252 - x359;
-    let x1129 = 2.0 * x355 - 2.0 * x357 - x5 * (2.0 * x329 - 2.0 * x336);
+    let x1127 = 2.0 * x340 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x252);
+    let x1128 = x26 + x72 + x73 + x254 - x255 - x361;
+    let x1129 = 2.0 * x357 - 2.0 * x359 - x5 * (2.0 * x331 - 2.0 * x338);
     let x1130 = x3 * x1127 + x2 * x1129;
     let x1131 = 2.0 * x86 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x90);
-    let x1132 = x26 + x89 - x255 - x359;
-    let x1133 = 2.0 * u4 + 2.0 * x346;
-    let x1134 = x385 - x1133 * pr7 + u5 * x1120;
+    let x1132 = x26 + x89 - x258 - x361;
+    let x1133 = 2.0 * u4 + 2.0 * x348;
+    let x1134 = x387 - x1133 * pr7 + u5 * x1120;
     let x1135 = x3 * x1131 - x2 * x1134;
-    let x1136 = x398 - x403 + x405 - x406 + l6 * (x400 - 2.0 * x401 - 2.0 * x419);
-    let x1137 = x19 - x99 + x111 + x259 - x682 + x683;
-    let x1138 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x240 - 2.0 * x257);
+    let x1136 = x400 - x405 + x407 - x408 + l6 * (x402 - 2.0 * x403 - 2.0 * x421);
+    let x1137 = x19 - x99 + x111 + x262 - x683 + x684;
+    let x1138 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x243 - 2.0 * x260);
     let x1139 = x2 * x1136 - x3 * x1138;
     let x1140 = 2.0 * (x49 * pr4) + x1112;
     let pr163 = u5 * x1114;
-    let x1141 = 2.0 * x725 + pr163;
-    let pr208 = x2 * x627;
+    let x1141 = 2.0 * x726 + pr163;
+    let pr208 = x2 * x629;
     let x1142 = x3 * x1140 + pr208;
-    let x1143 = x28 + x74 - x75 + x81 - x90 - x249;
-    let x1144 = 2.0 * x336 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1145 = 2.0 * x331 - x1143 * pr4 + x4 * x1144;
-    let x1146 = 2.0 * x357 + u3 * (x731 + x732 + pr27) - x5 * x1144;
+    let x1143 = x28 + x74 - x75 + x81 - x90 - x252;
+    let x1144 = 2.0 * x338 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1145 = 2.0 * x333 - x1143 * pr4 + x4 * x1144;
+    let x1146 = 2.0 * x359 + u3 * (x227 + x732 + pr27) - x5 * x1144;
     let x1147 = u4 * x1117 + x1143 * pr6;
     let x1148 = x3 * x1145 - x2 * x1147;
     let x1149 = 2.0 * x28 - 2.0 * x90;
-    let x1150 = 2.0 * x375 - x4 * x628 - x1149 * pr4;
-    let x1151 = 2.0 * x385 + x5 * x628 + 2.0 * x743;
+    let x1150 = 2.0 * x377 - x4 * x630 - x1149 * pr4;
+    let x1151 = 2.0 * x387 + x5 * x630 + 2.0 * x743;
     let x1152 = u4 * x1043 + x1149 * pr6;
     let x1153 = x3 * x1150 - x2 * x1152;
-    let x1154 = x100 + x240 + x257 + x269 - x270;
-    let x1155 = u4 * (x97 - x245 - x246 + x272 + x273) + x1154 * pr6;
-    let x1156 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x267);
-    let x1157 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x265);
-    let pr120 = x3 * x274;
+    let x1154 = x100 + x243 + x260 + x272 - x273;
+    let x1155 = u4 * (x97 - x248 - x249 + x275 + x276) + x1154 * pr6;
+    let x1156 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x270);
+    let x1157 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x268);
+    let pr120 = x3 * x277;
     let x1158 = u3 * (x752 - x753 - pr120) - x5 * x1157 - x4 * x1156;
     let x1159 = x1154 * pr4 + x4 * x1157 - x5 * x1156;
     let x1160 = x2 * x1155 + x3 * x1159;
     let x1161 = 2.0 * d3 + 2.0 * l3;
     let pr139 = x1161 * pr1;
     let x1162 = x6 * (u4 * x1161 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1163 = 2.0 * x629 + u3 * (x43 + x14 * x80 + x582) - x1161 * pr224;
-    let x1164 = x7 * (2.0 * x327 + x1161 * pr35) + pr6 * pr139;
+    let x1163 = 2.0 * x631 + u3 * (x43 + x14 * x80 + x584) - x1161 * pr224;
+    let x1164 = x7 * (2.0 * x329 + x1161 * pr35) + pr6 * pr139;
     let x1165 = x3 * x1162 + x2 * x1164;
     let x1166 = (2.0 * u5 + 2.0 * x114) * pr1 + x6 * x1133;
-    let x1167 = 2.0 * x585 + 2.0 * x657 - 2.0 * x658;
+    let x1167 = 2.0 * x587 + 2.0 * x659 - 2.0 * x660;
     let x1168 = 2.0 * u7 + 2.0 * x115 + 2.0 * x117;
     let pr80 = d3 * x1166;
     let pr96 = x1168 * pr7;
     let x1169 = x3 * pr80 + x2 * pr96;
-    let x1170 = 2.0 * x671 + 2.0 * x803 + 2.0 * x980;
-    let x1171 = 2.0 * x551 + 2.0 * x793 - (2.0 * x57 + 2.0 * x58) * pr38;
-    let x1172 = 2.0 * x547 + 2.0 * x795 + (2.0 * x60 - 2.0 * x61) * pr38
+    let x1170 = 2.0 * x673 + 2.0 * x803 + 2.0 * x980;
+    let x1171 = 2.0 * x553 + 2.0 * x793 - (2.0 * x57 + 2.0 * x58) * pr38;
+    let x1172 = 2.0 * x549 + 2.0 * x795 + (2.0 * x60 - 2.0 * x61) * pr38
         + 2.0 * (pr0 * pr4);
     let pr131 = l6 * x1170;
     let pr132 = l6 * x1172;
     let x1173 = x2 * pr131 + x3 * pr132;
-    let x1174 = x630 - x4 * x443;
-    let x1175 = x631 + x5 * x443;
+    let x1174 = x632 - x4 * x445;
+    let x1175 = x633 + x5 * x445;
     let x1176 = x3 * x119;
     let x1177 = ic11 * x1174;
     let x1178 = ic31 * x1175;
-    let x1179 = x293 * pr118;
+    let x1179 = x295 * pr118;
     let x1180 = ic22 * (x120 * pr18 + x1176);
-    let x1181 = x296 * pr204;
-    let x1182 = x293 * pr203;
+    let x1181 = x298 * pr204;
+    let x1182 = x295 * pr203;
     let x1183 = x3 * x118;
     let x1184 = x145 * pr18;
-    let x1185 = id11 * (x630 + x1176 - x4 * x457 + x1184);
+    let x1185 = id11 * (x632 + x1176 - x4 * x459 + x1184);
     let x1186 = id22 * (x1176 + x1184);
     let x1187 = x145 * pr25;
-    let x1188 = x21 + x303 - x635;
-    let x1189 = (x3 - x633 - x634) * pr35;
+    let x1188 = x21 + x305 - x637;
+    let x1189 = (x3 - x635 - x636) * pr35;
     let pr37 = x14 * x15;
     let pr90 = x10 * x11;
     let x1190 = u3 * (pr37 - x2 * pr69 + pr90);
     let x1191 = u7 * x3;
     let x1192 = x1189 + x1191 - x4 * (x157 + x158 - x159 + x1190);
-    let x1193 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x636) + u7 * pr25;
+    let x1193 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x638) + u7 * pr25;
     let x1194 = x7 * x1193;
     let pr140 = x1188 * pr21;
     let x1195 = x10 * pr140;
-    let x1196 = x469 - x578 + x6 * x1192 + x1194 + x1195;
+    let x1196 = x471 - x580 + x6 * x1192 + x1194 + x1195;
     let x1197 = pr140;
-    let x1198 = u4 * (x633 + x634);
-    let x1199 = x637 + x4 * (x3 * (u4 + x156 + x463 + x1197) - x1198)
-        + x5 * (x157 + x158 - x159 + x445 + x1190);
+    let x1198 = u4 * (x635 + x636);
+    let x1199 = x639 + x4 * (x3 * (u4 + x156 + x465 + x1197) - x1198)
+        + x5 * (x157 + x158 - x159 + x447 + x1190);
     let x1200 = x15 * x155;
     let x1201 = ie11 * x1196;
     let x1202 = ie31 * x1199;
     let x1203 = ie22 * (x1200 + x154 * pr18);
     let x1204 = x6 * x1193;
     let x1205 = x14 * pr140;
-    let x1206 = ie22 * (x484 + x577 + x1204 + x1205 - x7 * x1192);
+    let x1206 = ie22 * (x486 + x579 + x1204 + x1205 - x7 * x1192);
     let x1207 = x15 * x153;
     let x1208 = ie22 * (x11 * x154 + x1207);
     let x1209 = ie31 * x1196;
     let x1210 = ie33 * x1199;
     let x1211 = x1189 + x1191 - x4 * (x157 - x159 + x200 + x1190);
     let x1212 = x199 * pr18;
-    let x1213 = if11 * (x495 - x578 + x1194 + x1195 + x1200 + x6 * x1211 + x1212);
+    let x1213 = if11 * (x497 - x580 + x1194 + x1195 + x1200 + x6 * x1211 + x1212);
     let x1214 = if22 * (x1200 + x1212);
-    let x1215 = x499 + x577 + x1204 + x1205 - x7 * x1211;
+    let x1215 = x501 + x579 + x1204 + x1205 - x7 * x1211;
     let x1216 = x11 * x199;
     let x1217 = if11
-        * (x637 + x1207 + x5 * (x157 - x159 + x200 + x445 + x1190)
-            - x4 * (x1198 - x3 * (u4 + x156 + x490 + x1197)) + x1216);
+        * (x639 + x1207 + x5 * (x157 - x159 + x200 + x447 + x1190)
+            - x4 * (x1198 - x3 * (u4 + x156 + x492 + x1197)) + x1216);
     let x1218 = if22 * (x1207 + x1216);
-    let x1219 = x2 * pr87 - x281 * x300 - x239 * x298;
-    let x1220 = x59 * pr22 + x298 * pr2 - x300 * pr0;
-    let x1221 = x34 * x300;
-    let x1222 = x35 * x298;
+    let x1219 = x2 * pr87 - x283 * x302 - x242 * x300;
+    let x1220 = x59 * pr22 + x300 * pr2 - x302 * pr0;
+    let x1221 = x34 * x302;
+    let x1222 = x35 * x300;
     let x1223 = x1066 - x1067;
     let x1224 = x33 * pr22 + x32 * x1223;
     let x1225 = x32 * pr22 - x33 * x1223;
-    let x1226 = x2 - x2 * x62.powi(2i32) - x300 * pr3 + x298 * pr10;
+    let x1226 = x2 - x2 * x62.powi(2i32) - x302 * pr3 + x300 * pr10;
     let x1227 = x3 - x1221 - x1222;
     let x1228 = pr85 + u5 * (x33 * x1224 + x32 * x1225);
-    let x1229 = x508 - x528 - x529 + u9 * x300 - u3 * (x1219 * pr2 + x239 * x1220)
+    let x1229 = x510 - x530 - x531 + u9 * x302 - u3 * (x1219 * pr2 + x242 * x1220)
         - x34 * x1228 - u4 * (x35 * x1226 + x1227 * pr10);
-    let x1230 = x538 - x539 + x3 * (x535 + x536 + x1220 * pr99) - (x1221 + x1222) * pr157
+    let x1230 = x540 - x541 + x3 * (x537 + x538 + x1220 * pr99) - (x1221 + x1222) * pr157
         - u3 * x59 * x1219 - u5 * (x32 * x1224 - x33 * x1225);
-    let x1231 = ig22 * (x300 * x514 + x298 * x512);
+    let x1231 = ig22 * (x302 * x516 + x300 * x514);
     let x1232 = ig31 * x1229;
     let x1233 = ig11 * x1230;
-    let x1234 = x300 * x544;
-    let x1235 = x301 * x512;
+    let x1234 = x302 * x546;
+    let x1235 = x303 * x514;
     let x1236 = x1231 + x1232 - x1233 + x1234 + x1235;
     let x1237 = ig22
-        * (x549 + x552 - x553 + u4 * (x34 * x1226 - x1227 * pr3)
-            + u3 * (x281 * x1220 - x1219 * pr0) + u9 * x298 - x35 * x1228) - x544 * pr22
-        - x215 * x301 - x298 * x557 - x299 * x514;
-    let x1238 = ig22 * (x215 * x300 + x512 * pr22) + ig33 * x1229 - ig31 * x1230
-        - x300 * x557 - x299 * x512;
-    let x1239 = x3 * x132 + x644 + x645 - ic31 * x1174 + ic33 * x1175 + x296 * pr118
-        + ic22 * (x120 * pr25 + x1183) + id11 * (x631 - x1183 + x5 * x457 - x1187)
+        * (x551 + x554 - x555 + u4 * (x34 * x1226 - x1227 * pr3)
+            + u3 * (x283 * x1220 - x1219 * pr0) + u9 * x300 - x35 * x1228) - x546 * pr22
+        - x215 * x303 - x300 * x559 - x301 * x516;
+    let x1238 = ig22 * (x215 * x302 + x514 * pr22) + ig33 * x1229 - ig31 * x1230
+        - x302 * x559 - x301 * x514;
+    let x1239 = x3 * x132 + x646 + x647 - ic31 * x1174 + ic33 * x1175 + x298 * pr118
+        + ic22 * (x120 * pr25 + x1183) + id11 * (x633 - x1183 + x5 * x459 - x1187)
         + id22 * (x1183 + x1187) - x1208 - x1209 + x1210 + x1217 - x1218;
     let x1240 = u5 - x114;
     let x1241 = x1240 * pr177;
@@ -4796,7 +4796,7 @@ pub fn dynamics_jacobian(
     let x1244 = id11 * (x5 * x145 - x5 * x1243);
     let pr218 = x4.powi(2i32) * x852;
     let x1245 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
-    let x1246 = x166 * pr33 - x1245 + x7 * x466;
+    let x1246 = x166 * pr33 - x1245 + x7 * x468;
     let x1247 = u3 * (2.0 * pr8 - x5 * pr217);
     let x1248 = x4 * x166 - x1247;
     let x1249 = x155 * pr1;
@@ -4804,39 +4804,39 @@ pub fn dynamics_jacobian(
     let x1251 = ie31 * x1248;
     let x1252 = ie22 * (x5 * x154 - x1249);
     let x1253 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
-    let x1254 = ie22 * (x166 * pr70 + x1253 - x6 * x466);
+    let x1254 = ie22 * (x166 * pr70 + x1253 - x6 * x468);
     let x1255 = ie31 * x1246;
     let x1256 = ie33 * x1248;
     let x1257 = x5 * x199;
     let x1258 = if22 * (x1249 - x1257);
-    let x1259 = if11 * (x204 * pr33 - x1245 + x1249 + x7 * x493 - x1257);
-    let x1260 = x204 * pr70 + x1253 - x6 * x493;
+    let x1259 = if11 * (x204 * pr33 - x1245 + x1249 + x7 * x495 - x1257);
+    let x1260 = x204 * pr70 + x1253 - x6 * x495;
     let x1261 = if11 * (x4 * x204 - x1247);
     let x1262 = x4 - x32 * x59 - x33 * x62;
     let x1263 = x5 - x33 * x59 + x32 * x62;
     let x1264 = x32 * x1262 + x33 * x1263;
-    let x1265 = x217 + x519 - x520 + u9 * x62;
-    let x1266 = x410 - x530 - x1264 * pr63 - x35 * x1265
-        + u3 * (x64 + x238 + x890 * pr2 + x239 * x679);
-    let x1267 = x540 - u5 * (x32 * x1263 - x33 * x1262)
-        - u3 * (x3 * (x60 - x61 + x62 * x679) - x59 * x890);
-    let x1268 = x307 * x512;
+    let x1265 = x217 + x521 - x522 + u9 * x62;
+    let x1266 = x412 - x532 - x1264 * pr63 - x35 * x1265
+        + u3 * (x64 + x241 + x890 * pr2 + x242 * x680);
+    let x1267 = x542 - u5 * (x32 * x1263 - x33 * x1262)
+        - u3 * (x3 * (x60 - x61 + x62 * x680) - x59 * x890);
+    let x1268 = x309 * x514;
     let x1269 = ig31 * x1266;
     let x1270 = ig11 * x1267;
-    let x1271 = x544 * pr0;
-    let x1272 = ig22 * (x514 * pr0 - x512 * pr2);
+    let x1271 = x546 * pr0;
+    let x1272 = ig22 * (x516 * pr0 - x514 * pr2);
     let x1273 = x1268 - x1269 + x1270 - x1271 - x1272;
     let x1274 = ig22
-        * (x551 + x554 + x1264 * pr38 + u3 * (x63 - x280 + x281 * x679 - x890 * pr0)
-            - x34 * x1265) - x59 * x544 - x215 * x307 - x557 * pr2 - x305 * x514;
-    let x1275 = ig22 * (x59 * x512 - x215 * pr0) - x305 * x512 - ig33 * x1266
-        + ig31 * x1267 + x557 * pr0;
-    let x1276 = x120 * x141 - x4 * pr82 - x4 * pr83 + x663 + x1240 * pr180
+        * (x553 + x556 + x1264 * pr38 + u3 * (x63 - x282 + x283 * x680 - x890 * pr0)
+            - x34 * x1265) - x59 * x546 - x215 * x309 - x559 * pr2 - x307 * x516;
+    let x1275 = ig22 * (x59 * x514 - x215 * pr0) - x307 * x514 - ig33 * x1266
+        + ig31 * x1267 + x559 * pr0;
+    let x1276 = x120 * x141 - x4 * pr82 - x4 * pr83 + x665 + x1240 * pr180
         - x1240 * pr178 + id11 * (x4 * x145 - x4 * x1243)
         - x4 * (x7 * x175 - ie22 * (x164 - x165)) + x1255 - x1256
-        + x4 * (if22 * x619 - if11 * x619) - x1261;
+        + x4 * (if22 * x621 - if11 * x621) - x1261;
     let x1277 = pr4 * pr79;
-    let x1278 = x2 + x666 + x667;
+    let x1278 = x2 + x668 + x669;
     let x1279 = u7 + x115 - x117 - x1278 * pr21;
     let x1280 = x1278 * pr97;
     let pr126 = x6 * x1279;
@@ -4850,20 +4850,20 @@ pub fn dynamics_jacobian(
     let x1287 = ie33 * (2.0 * x116 - x168 + x169 - x1280);
     let x1288 = if11 * (x6 * x155 + pr126);
     let x1289 = x2 + x892 + x893;
-    let x1290 = x531 + x532;
+    let x1290 = x533 + x534;
     let x1291 = 2.0 * x982 - x34 * x1290 + u3 * x1289 * pr2;
     let x1292 = u3 * (pr202 + x59 * x894);
-    let x1293 = ig11 * (2.0 * x535 + x541 - x542 - x1292);
-    let x1294 = x34 * x544;
+    let x1293 = ig11 * (2.0 * x537 + x543 - x544 - x1292);
+    let x1294 = x34 * x546;
     let x1295 = ig33 * pr248;
     let x1296 = ig31 * x1291;
-    let x1297 = ig22 * (x523 + x524);
+    let x1297 = ig22 * (x525 + x526);
     let x1298 = x1293 + x1294 - x1295 + x1296 + x1297;
-    let x1299 = x35 * (x219 - 2.0 * x556 - pr246)
+    let x1299 = x35 * (x219 - 2.0 * x558 - pr246)
         - ig22 * (2.0 * x803 - x35 * x1290 + x1289 * pr73);
     let x1300 = x34 * x1061 - ig33 * x1291
-        - ig31 * (x523 + 2.0 * x535 + x541 - x542 - x1292);
-    let x1301 = 2.0 * x130 - x131 + x593 + ic22 * x118 + id22 * x118 + x6 * x175
+        - ig31 * (x525 + 2.0 * x537 + x543 - x544 - x1292);
+    let x1301 = 2.0 * x130 - x131 + x595 + ic22 * x118 + id22 * x118 + x6 * x175
         + x7 * pr111 - x1286 - x1287 - ie22 * (x168 + x169)
         - if11 * (2.0 * x116 - 2.0 * x168 - x1280) - if22 * (x168 + x205);
     let x1302 = u3 * (x5 * x10 + pr222);
@@ -4874,216 +4874,216 @@ pub fn dynamics_jacobian(
     let x1307 = x148 - x1302;
     let x1308 = if11 * (x148 - 2.0 * x150 + 2.0 * x152 + x1302);
     let x1309 = pr84 - if11 * (x115 - pr260);
-    let x1310 = x675 - if11 * (x147 - x1304);
-    let x1311 = u3 * (x59 * x239 + x34 * pr87);
-    let x1312 = x510 - x1311;
-    let x1313 = 2.0 * x220 + x514 * (ig11 - ig33)
-        + ig22 * (x214 + x513 - u3 * (x59 * x281 - x35 * pr87));
-    let x1314 = pr134 - ig33 * (x213 - x511 + x1311) - ig11 * x512;
-    let x1315 = x638 + x639 + x1201 - x1202 - x1203 + x1213 - x1214;
+    let x1310 = x677 - if11 * (x147 - x1304);
+    let x1311 = u3 * (x59 * x242 + x34 * pr87);
+    let x1312 = x512 - x1311;
+    let x1313 = 2.0 * x220 + x516 * (ig11 - ig33)
+        + ig22 * (x214 + x515 - u3 * (x59 * x283 - x35 * pr87));
+    let x1314 = pr134 - ig33 * (x213 - x513 + x1311) - ig11 * x514;
+    let x1315 = x640 + x641 + x1201 - x1202 - x1203 + x1213 - x1214;
     let x1316 = if22 * x1215;
-    let x1317 = x640 + x641 - x642 - x643 + x1206 + x1316;
-    let x1318 = x655 - x656 - x1250 + x1251 - x1252 + x1258 - x1259;
+    let x1317 = x642 + x643 - x644 - x645 + x1206 + x1316;
+    let x1318 = x657 - x658 - x1250 + x1251 - x1252 + x1258 - x1259;
     let x1319 = if22 * x1260;
-    let x1320 = x659 + x660 - x661 - x662 + x1254 + x1319;
-    let x1321 = x670 - x1281 - x1282 - x1283 - x1288;
+    let x1320 = x661 + x662 - x663 - x664 + x1254 + x1319;
+    let x1321 = x672 - x1281 - x1282 - x1283 - x1288;
     let pr187 = if22 * pr89;
     let x1322 = x1284 + x1285 + pr187;
-    let x1323 = x176 + x207 - x672 + x1303 - x1308;
+    let x1323 = x176 + x207 - x674 + x1303 - x1308;
     let pr186 = if22 * x1305;
-    let x1324 = x173 + 2.0 * x174 - x673 - x1306 - pr186;
+    let x1324 = x173 + 2.0 * x174 - x675 - x1306 - pr186;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr199 = x1 * pr6;
-    let pr55 = rr * x324;
+    let pr55 = rr * x326;
     let pr49 = l6 * u9d;
-    dq[2usize] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x318 + x0 * x322)
-        + me * (x1 * x366 + x0 * x374) + mf * (x1 * x392 + x0 * x397)
-        - mg * (x0 * x441 - x1 * x434 + x291 * pr49) - u4d * x286 - u5d * x288
-        - u7d * x290 + u3d * x285 + x1 * x687 + x0 * x686;
+    dq[2usize] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x320 + x0 * x324)
+        + me * (x1 * x368 + x0 * x376) + mf * (x1 * x394 + x0 * x399)
+        - mg * (x0 * x443 - x1 * x436 + x293 * pr49) - u4d * x288 - u5d * x290
+        - u7d * x292 + u3d * x287 + x1 * x688 + x0 * x687;
     let pr40 = u3 * x0;
-    let pr258 = x300 * pr49;
+    let pr258 = x302 * pr49;
     let pr192 = x0 * pr4;
-    let pr252 = u5d * x719;
-    let pr191 = x0 * x724;
-    dq[3usize] = mg * (x1 * x715 + x712 * pr40 - x1 * pr258)
-        + mc * (x1 * x692 - x689 * pr40) + md * (2.0 * (pr60 * pr192) + pr51 * pr55)
-        + me * (x1 * x701 + x698 * pr40) + mf * (x1 * x708 + x705 * pr40) + u4d * x716
-        - pr51 * pr252 + u7d * x721 - u3d * pr191;
+    let pr252 = u5d * x720;
+    let pr191 = x0 * x725;
+    dq[3usize] = mg * (x1 * x716 + x713 * pr40 - x1 * pr258)
+        + mc * (x1 * x693 - x690 * pr40) + md * (2.0 * (pr60 * pr192) + pr51 * pr55)
+        + me * (x1 * x702 + x699 * pr40) + mf * (x1 * x709 + x706 * pr40) + u4d * x717
+        - pr51 * pr252 + u7d * x722 - u3d * pr191;
     let pr251 = u4d * x763;
-    dq[4usize] = mc * (x1 * x730 - x0 * x728) + mf * (x1 * x751 + x0 * x749)
+    dq[4usize] = mc * (x1 * x731 - x0 * x729) + mf * (x1 * x751 + x0 * x749)
         - pr51 * pr251 - u5d * x764 + u7d * x766 - u3d * x768
         + me * (x0 * x740 + x1 * x742) - mg * (x1 * x762 - x0 * x758 + x767 * pr49);
     dq[5usize] = 0.0;
     dq[6usize] = -(me * (x1 * x777 - x0 * x773) + mf * (x1 * x788 - x0 * x784)
-        - u4d * x721 - u5d * x789 + u3d * x792 + u7d * x791);
+        - u4d * x722 - u5d * x789 + u3d * x792 + u7d * x791);
     dq[7usize] = 0.0;
     let pr238 = l6 * u3d;
     dq[8usize] = -(mg
         * (x1 * x805 + x0 * x802 + u4d * pr201 + u5d * x806 + x807 * pr49
-            + x291 * pr238));
+            + x293 * pr238));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr193 = x0 * pr6;
-    dq[11usize] = mc * (x1 * x322 - x0 * x318)
-        - md * (2.0 * (pr60 * pr193) - pr17 * pr55) + me * (x1 * x374 - x0 * x366)
-        + mf * (x1 * x397 - x0 * x392) + x1 * x686 + u4d * x262 + u5d * x276 - u3d * x248
-        - u7d * x279 - mg * (x0 * x434 + x1 * x441 - x282 * pr49) - x0 * x687;
+    dq[11usize] = mc * (x1 * x324 - x0 * x320)
+        - md * (2.0 * (pr60 * pr193) - pr17 * pr55) + me * (x1 * x376 - x0 * x368)
+        + mf * (x1 * x399 - x0 * x394) + x1 * x687 + u4d * x265 + u5d * x279 - u3d * x251
+        - u7d * x281 - mg * (x0 * x436 + x1 * x443 - x284 * pr49) - x0 * x688;
     let pr41 = u3 * x1;
     let pr198 = x1 * pr4;
-    let pr197 = x1 * x724;
-    dq[12usize] = mg * (x712 * pr41 - x0 * x715 + x0 * pr258)
-        + md * (2.0 * (pr60 * pr198) - pr45 * pr55) + me * (x698 * pr41 - x0 * x701)
-        + mf * (x705 * pr41 - x0 * x708) - u3d * pr197 - u4d * x808 + pr45 * pr252
-        - u7d * x809 - mc * (x689 * pr41 + x0 * x692);
+    let pr197 = x1 * x725;
+    dq[12usize] = mg * (x713 * pr41 - x0 * x716 + x0 * pr258)
+        + md * (2.0 * (pr60 * pr198) - pr45 * pr55) + me * (x699 * pr41 - x0 * x702)
+        + mf * (x706 * pr41 - x0 * x709) - u3d * pr197 - u4d * x808 + pr45 * pr252
+        - u7d * x809 - mc * (x690 * pr41 + x0 * x693);
     dq[13usize] = mg * (x1 * x758 + x0 * x762 - x814 * pr49)
         - me * (x0 * x742 - x1 * x740) - mf * (x0 * x751 - x1 * x749) + u3d * x810
-        + pr45 * pr251 - u5d * x811 + u7d * x813 - mc * (x1 * x728 + x0 * x730);
+        + pr45 * pr251 - u5d * x811 + u7d * x813 - mc * (x1 * x729 + x0 * x731);
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x815 + u4d * x809 - u5d * x816 + u7d * x817
         - me * (x1 * x773 + x0 * x777) - mf * (x1 * x784 + x0 * x788));
     dq[16usize] = 0.0;
     dq[17usize] = -(mg
         * (x1 * x802 - x0 * x805 - u4d * pr195 + u5d * x818 - x819 * pr49
-            - x282 * pr238));
+            - x284 * pr238));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x222 + x225 * pr16) - u2d * x248 + u1d * x285;
+    dq[20usize] = fcl * (x1 * x222 + x225 * pr16) - u2d * x251 + u1d * x287;
     let pr254 = x51 * pr4;
-    let pr148 = u3 * x244;
+    let pr148 = u3 * x247;
     let pr78 = rf * pr1;
-    let pr147 = u3 * x229;
-    dq[21usize] = x620
+    let pr147 = u3 * x232;
+    dq[21usize] = x622
         + x2
-            * (x119 * x132 + x118 * x135 - ic22 * (x136 - x454) + x4 * x924
-                + id22 * (u6d - x136 + x454) - x62 * x907 + 2.0 * (pr6 * pr159)
+            * (x119 * x132 + x118 * x135 - ic22 * (x136 - x456) + x4 * x924
+                + id22 * (u6d - x136 + x456) - x62 * x907 + 2.0 * (pr6 * pr159)
                 - x5 * (x834 + x835 - x836 + x837 + x847 + x848))
-        + if22 * (x14 * x503 + x14 * u8d + x15 * x885)
+        + if22 * (x14 * x505 + x14 * u8d + x15 * x885)
         + mc
-            * (x2 * x51 * x318 + x689 * pr254 - x3 * (x820 + x821)
-                - x2 * (x46 * x315 - x46 * x691))
+            * (x2 * x51 * x320 + x690 * pr254 - x3 * (x820 + x821)
+                - x2 * (x46 * x317 - x46 * x692))
         + mf
-            * (x3 * (x824 + x825) - x705 * pr101 - x392 * x702
-                - x2 * (x94 * x383 + x94 * x707))
+            * (x3 * (x824 + x825) - x706 * pr101 - x394 * x703
+                - x2 * (x94 * x385 + x94 * x708))
         + mg
-            * (x2 * (x247 * x440 - x247 * x710) + x3 * (x247 * x714 - x826) + x434 * x723
-                - x712 * pr148) + x10 * x479 + x11 * (x865 + x866 - x867 + x868)
-        + x14 * x487 - x15 * (x871 + x872 - x873 + x874) + x11 * (x882 + x883)
-        + x281 * x561 - x300 * x910 - x239 * x566 - u2d * pr197
+            * (x2 * (x250 * x442 - x250 * x711) + x3 * (x250 * x715 - x826) + x436 * x724
+                - x713 * pr148) + x10 * x481 + x11 * (x865 + x866 - x867 + x868)
+        + x14 * x489 - x15 * (x871 + x872 - x873 + x874) + x11 * (x882 + x883)
+        + x283 * x563 - x302 * x910 - x242 * x568 - u2d * pr197
         + u3d
-            * (x10 * x188 + x11 * x588 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
+            * (x10 * x188 + x11 * x590 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
                 + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x912 + x296 * pr19
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x912 + x298 * pr19
                         - x62 * x909)
-                + x3 * (x296 * pr25 - x302 - x4 * (x190 + x191 - x294))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x244 * pr244)
-                + 2.0 * (x281 * pr94) - x239 * x301 - 2.0 * (x229 * pr173)
-                - 2.0 * (x236 * pr176) + x298 * x902) - u4d * x914 + u5d * x915
+                + x3 * (x298 * pr25 - x304 - x4 * (x190 + x191 - x296))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x247 * pr244)
+                + 2.0 * (x283 * pr94) - x242 * x303 - 2.0 * (x232 * pr173)
+                - 2.0 * (x239 * pr176) + x300 * x902) - u4d * x914 + u5d * x915
         + u7d * x917 - u9d * x918 - lam_5 * x923 * pr78 - u1d * pr191
         - me
-            * (x698 * pr147 + x366 * x722 + x3 * (x822 - x823)
-                + x2 * (x232 * x345 - x232 * x700)) - x10 * x498 + x298 * x911
-        - lam_4 * (x26 - x359 - rf * (x685 - x919 - x920))
+            * (x699 * pr147 + x368 * x723 + x3 * (x822 - x823)
+                + x2 * (x235 * x347 - x235 * x701)) - x10 * x500 + x300 * x911
+        - lam_4 * (x26 - x361 - rf * (x686 - x919 - x920))
         - x3
-            * (x567
+            * (x569
                 - x5
-                    * (x137 - x119 * pr82 - x119 * pr83 + x452 + x453
+                    * (x137 - x119 * pr82 - x119 * pr83 + x454 + x455
                         + id11
-                            * (x128 - x459 * pr35 + u3 * (x447 - x4 * x458)
+                            * (x128 - x461 * pr35 + u3 * (x449 - x4 * x460)
                                 + x119 * x145))
                 - x4
-                    * (x138 + x118 * pr82 + x118 * pr83 - x184 + x185 - x209 - x455
-                        - x456
+                    * (x138 + x118 * pr82 + x118 * pr83 - x184 + x185 - x209 - x457
+                        - x458
                         - id11
-                            * (x129 - u3 * (x450 + x5 * x458) + x459 * pr61
-                                + x118 * x145) + x488 + x489 + x507) + x841 * pr4 + x842
+                            * (x129 - u3 * (x452 + x5 * x460) + x461 * pr61
+                                + x118 * x145) + x490 + x491 + x509) + x841 * pr4 + x842
                 - x843 + x926 * pr4);
     let pr212 = x3 * x15;
     let pr219 = x5 * x15;
     let pr124 = x4.powi(2i32) * pr46;
-    dq[22usize] = -(x3 * (x598 + x599 - x600 + x601)
+    dq[22usize] = -(x3 * (x600 + x601 - x602 + x603)
         - mc
-            * (x2 * (x49 * x321 + x46 * x729) + x318 * pr52 + x728 * pr86
+            * (x2 * (x49 * x323 + x46 * x730) + x320 * pr52 + x729 * pr86
                 - x3 * (x927 + x928))
         - me
-            * (x366 * pr27 - x229 * x740 - x3 * (x929 + x930)
-                - x2 * (x263 * x373 + x232 * x741))
+            * (x368 * pr27 - x232 * x740 - x3 * (x929 + x930)
+                - x2 * (x266 * x375 + x235 * x741))
         - mf
-            * (x392 * pr26 - x236 * x749 - x3 * (x931 + x932)
-                - x2 * (x91 * x396 + x94 * x750))
+            * (x394 * pr26 - x239 * x749 - x3 * (x931 + x932)
+                - x2 * (x91 * x398 + x94 * x750))
         + mg
-            * (x244 * x758 - x434 * pr32 - x3 * (x440 * x756 - x247 * x761)
-                - x2 * (x247 * x755 + x422 * x756))
+            * (x247 * x758 - x436 * pr32 - x3 * (x442 * x756 - x250 * x761)
+                - x2 * (x250 * x755 + x424 * x756))
         - x11 * (x951 + x952 - x953 + x954 - x955)
-        + x15 * (x604 + x959 + x960 - x961 - x962) + x976 * pr56 + x300 * x1005
+        + x15 * (x606 + x959 + x960 - x961 - x962) + x976 * pr56 + x302 * x1005
         + fcl * (x0 * (x223 - x224) - x222 * pr17) - u2d * x810
         - u3d
             * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x229 * pr27) + 2.0 * (x232 * x263))
-                + mf * (2.0 * (x91 * x94) + 2.0 * (x236 * pr26)) - x2 * x11 * x195
-                + mg * (2.0 * (x247 * x756) + 2.0 * (x244 * pr32)) + x298 * pr207
+                + me * (2.0 * (x232 * pr27) + 2.0 * (x235 * x266))
+                + mf * (2.0 * (x91 * x94) + 2.0 * (x239 * pr26)) - x2 * x11 * x195
+                + mg * (2.0 * (x250 * x756) + 2.0 * (x247 * pr32)) + x300 * pr207
                 - x2
-                    * (x59 * x299 - 2.0 * (pr0 * pr94) - x301 * pr2 + x305 * pr22
-                        + x5 * (x190 + x191 - x294 - x1008)
+                    * (x59 * x301 - 2.0 * (pr0 * pr94) - x303 * pr2 + x307 * pr22
+                        + x5 * (x190 + x191 - x296 - x1008)
                         + x4
-                            * (x297 + x6 * x188 + x1007 + x1009
+                            * (x299 + x6 * x188 + x1007 + x1009
                                 - x7 * (2.0 * x189 + 2.0 * x211)
-                                + if11 * (2.0 * x21 + 2.0 * x303)))) - u4d * x1010
+                                + if11 * (2.0 * x21 + 2.0 * x305)))) - u4d * x1010
         - u5d * x1011 + u7d * x1015 + u9d * x1017
         - lam_4 * (x42 + x4 * ((pr212 * ir0 - x2 * x923) * pr43 + x1018)) + u1d * x768
-        + x11 * (x974 + x975) - x298 * x1006
+        + x11 * (x974 + x975) - x300 * x1006
         + lam_5 * (x28 - x90 - (pr219 * ir0 - x1020 * pr124) * pr43)
         + x2
-            * (x59 * x545 - x561 * pr0 - x566 * pr2
+            * (x59 * x547 - x563 * pr0 - x568 * pr2
                 - x5
-                    * (x138 - x184 + x185 - x209 - 2.0 * x455 - x456 + x488 + x489 + x507
-                        + x595 + x933) + x62 * x1003 + x4 * x1022));
+                    * (x138 - x184 + x185 - x209 - 2.0 * x457 - x458 + x490 + x491 + x509
+                        + x597 + x933) + x62 * x1003 + x4 * x1022));
     dq[23usize] = 0.0;
     let pr34 = x11 * x15;
     let pr123 = x4 * lam_5;
     dq[24usize] = me
-        * (x3 * (x345 * pr30 + x1023) + x366 * x583 - x229 * x773
-            - x2 * (x232 * x776 - x373 * pr30))
-        + mf * (d3 * (x397 * pr1 + x14 * x392) - x236 * x784 - x787 * pr67 + x781 * pr26)
-        + x15 * x479 - x11 * (x183 - x609 - x610 - x1024) - x11 * x487
-        - x15 * (x180 - x611 + x612 - x1025) - u2d * x815
+        * (x3 * (x347 * pr30 + x1023) + x368 * x585 - x232 * x773
+            - x2 * (x235 * x776 - x375 * pr30))
+        + mf * (d3 * (x399 * pr1 + x14 * x394) - x239 * x784 - x787 * pr67 + x781 * pr26)
+        + x15 * x481 - x11 * (x183 - x611 - x612 - x1024) - x11 * x489
+        - x15 * (x180 - x613 + x614 - x1025) - u2d * x815
         + u3d
             * (x15 * x188 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
-                + me * (2.0 * (x229 * x583) - 2.0 * (x232 * pr30))
-                + (2.0 * (x14 * x236) - 2.0 * (x94 * pr1)) * pr12) + u5d * x1044
-        + u7d * x1045 + lam_4 * (x43 + rf * (x576 + x1046 + x1047)) - u1d * x792
-        - x15 * x498 + x11 * (x618 + x1030) + u4d * x1042 + x1051 * pr123 - x1052 * pr18
-        - if22 * (x11 * x503 + x11 * u8d - x15 * x1034);
+                + me * (2.0 * (x232 * x585) - 2.0 * (x235 * pr30))
+                + (2.0 * (x14 * x239) - 2.0 * (x94 * pr1)) * pr12) + u5d * x1044
+        + u7d * x1045 + lam_4 * (x43 + rf * (x578 + x1046 + x1047)) - u1d * x792
+        - x15 * x500 + x11 * (x620 + x1030) + u4d * x1042 + x1051 * pr123 - x1052 * pr18
+        - if22 * (x11 * x505 + x11 * u8d - x15 * x1034);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x441 * pr0 - x281 * x434) + x244 * x802 - x804 * pr32 + x796 * pr47
-            + x1070 - x1071) - x1057 * pr22 - x300 * (x565 - x1058 - x1059 - x1060)
-        - x300 * x566
+        * (l6 * (x443 * pr0 - x283 * x436) + x247 * x802 - x804 * pr32 + x796 * pr47
+            + x1070 - x1071) - x1057 * pr22 - x302 * (x567 - x1058 - x1059 - x1060)
+        - x302 * x568
         - u3d
-            * (x298 * (2.0 * pr94 - pr135) + x300 * pr137 + x300 * x301
-                - (2.0 * x1016 - 2.0 * (x244 * x281)) * pr23) + u4d * x1064 - u9d * x1069
-        - u5d * x1068 - x298 * x1072;
+            * (x300 * (2.0 * pr94 - pr135) + x302 * pr137 + x302 * x303
+                - (2.0 * x1016 - 2.0 * (x247 * x283)) * pr23) + u4d * x1064 - u9d * x1069
+        - u5d * x1068 - x300 * x1072;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x620 - u1d * x286 + u2d * x262;
+    dq[29usize] = x622 - u1d * x288 + u2d * x265;
     let pr221 = x6 * x923;
-    dq[30usize] = pr16 * pr234 - g * (x2 * x261 + pr93 - me * x253 - pr110) + x691 * pr44
+    dq[30usize] = pr16 * pr234 - g * (x2 * x264 + pr93 - me * x256 - pr110) + x692 * pr44
         + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr55
-            + x3.powi(2i32) * pr55) * pr39 + me * (x250 * x700 + x695 * pr5)
-        + mg * (x714 * pr20 - x258 * x710) - x59 * x907 + u1d * x716 - u2d * x808
+            + x3.powi(2i32) * pr55) * pr39 + me * (x253 * x701 + x696 * pr5)
+        + mg * (x715 * pr20 - x261 * x711) - x59 * x907 + u1d * x717 - u2d * x808
         - u3d * x914
         + lam_5
             * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1074)
-                + x3 * (rr - x28 + x41 - rf * pr221)) - mf * (x254 * x707 + x704 * pr7)
+                + x3 * (rr - x28 + x41 - rf * pr221)) - mf * (x257 * x708 + x705 * pr7)
         + x910 * pr0 + x911 * pr2
         + lam_1
-            * (x26 - x359
+            * (x26 - x361
                 - rf
-                    * (2.0 * x685 - 2.0 * x919 - 5.0 * x920 - x1019
+                    * (2.0 * x686 - 2.0 * x919 - 5.0 * x920 - x1019
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr230 * ir0.powi(5i32)) + x1073
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
@@ -5092,103 +5092,103 @@ pub fn dynamics_jacobian(
     let pr249 = u1d * pr51;
     let pr250 = u2d * pr45;
     let pr214 = x3 * pr78;
-    dq[31usize] = x567 - x621 + mc * (x820 + x51 * x729) - x59 * x1003 + x561 * pr3
-        + x566 * pr10 - x763 * pr249 + x763 * pr250 + u3d * x1010
+    dq[31usize] = x569 - x623 + mc * (x820 + x51 * x730) - x59 * x1003 + x563 * pr3
+        + x568 * pr10 - x763 * pr249 + x763 * pr250 + u3d * x1010
         + u4d
             * (2.0 * (x46 * pr44)
                 + x4
-                    * (2.0 * x142 + x143 + x196 + x197 - x295 - x6 * (x622 - x623)
+                    * (2.0 * x142 + x143 + x196 + x197 - x297 - x6 * (x624 - x625)
                         - x5
-                            * (if11 * (2.0 * x669 - 2.0)
+                            * (if11 * (2.0 * x671 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x250 * pr109) + 2.0 * (x254 * pr174) + 2.0 * (x258 * pr242)
-                + x62 * x305 + x59 * (x625 + x1077) + x307 * pr10
-                - 2.0 * (x59 * x62 * pr245) - (x626 + x1078) * pr2
-                - x5 * (x139 + 2.0 * x140 - x292 + x6 * x195 + x624 - ie33 * x4))
-        - u5d * x1079 + u9d * x1081 - x1085 - me * (x823 + x250 * x741 - x734 * pr5)
-        - mf * (x824 + x254 * x750 - x747 * pr7)
-        + mg * (x826 - x761 * pr20 + x258 * x755) + x1005 * pr0 + x1006 * pr2
+                + 2.0 * (x253 * pr109) + 2.0 * (x257 * pr174) + 2.0 * (x261 * pr242)
+                + x62 * x307 + x59 * (x627 + x1077) + x309 * pr10
+                - 2.0 * (x59 * x62 * pr245) - (x628 + x1078) * pr2
+                - x5 * (x139 + 2.0 * x140 - x294 + x6 * x195 + x626 - ie33 * x4))
+        - u5d * x1079 + u9d * x1081 - x1085 - me * (x823 + x253 * x741 - x734 * pr5)
+        - mf * (x824 + x257 * x750 - x747 * pr7)
+        + mg * (x826 - x761 * pr20 + x261 * x755) + x1005 * pr0 + x1006 * pr2
         + u7d * x1080
         - lam_5
             * (x1020 * pr57 * pr214
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x572 + x1020 * pr225) * pr43)
+                    * (x23 + x4 * (d1 + x30 + (x574 + x1020 * pr225) * pr43)
                         - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x763
         - x4
-            * (x138 - x184 + x185 - x209 - 2.0 * x455 - x456 + x488 + x489 + x507 + x595
+            * (x138 - x184 + x185 - x209 - 2.0 * x457 - x458 + x490 + x491 + x509 + x597
                 + x933 - x6 * x1082 - x7 * x1084) - x5 * x1022;
     dq[32usize] = 0.0;
     let pr169 = rf * pr34;
     dq[33usize] = -(x4
-        * (x6 * (x182 + x486 - x609 - x610 - x618 + x1021 - x1024 - x1030) - x7 * x1090)
-        + me * (x250 * x776 - x345 * pr9 + x772 * pr5 - x373 * pr71 - g * x277)
-        + mf * (d3 * (x7 * (x779 - x780 - x5 * x396) - x6 * x383) + x254 * x787 + x1091)
+        * (x6 * (x182 + x488 - x611 - x612 - x620 + x1021 - x1024 - x1030) - x7 * x1090)
+        + me * (x253 * x776 - x347 * pr9 + x772 * pr5 - x375 * pr71 + g * x228)
+        + mf * (d3 * (x7 * (x779 - x780 - x5 * x398) - x6 * x385) + x257 * x787 + x1091)
         + x5 * x1052 - x1092 + x1093
         + u4d
             * ((x193 + 2.0 * x194 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
-                * pr1 + me * (2.0 * (x250 * pr71) - 2.0 * (x80.powi(2i32) * pr125))
-                - (2.0 * x30 - 2.0 * (x5 * x254)) * pr66) - u5d * x1086 + u7d * x1087
+                * pr1 + me * (2.0 * (x253 * pr71) - 2.0 * (x80.powi(2i32) * pr125))
+                - (2.0 * x30 - 2.0 * (x5 * x257)) * pr66) - u5d * x1086 + u7d * x1087
         + x1094
         + lam_5
             * (pr169 * ir0.powi(3i32) - x1051 * pr25 - x3 * (x30 + rf * (x1088 + x1089)))
         - u3d * x1042);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (x34 * x440 - x35 * x804 + x422 * pr3) + x258 * x796 - x1097 + x1098
+        * (l6 * (x34 * x442 - x35 * x804 + x424 * pr3) + x261 * x796 - x1097 + x1098
             + x1099) + x1100 * pr0 - x59 * x1057 + u3d * x1064
         + u4d
-            * ((2.0 * x221 - x306 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x258 * pr3) + 2.0 * (x34 * pr20)) * pr23) + u5d * x1095
+            * ((2.0 * x221 - x308 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x261 * pr3) + 2.0 * (x34 * pr20)) * pr23) + u5d * x1095
         + u9d * x1096 - x1072 * pr2;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x53) + u1d * x288
-        - u2d * x276);
-    let pr150 = u3 * x271;
-    let pr149 = u3 * x263;
-    dq[39usize] = -(x621 + x842 - x843 + x1085 + x1101 * pr4
-        + g * (mc * pr52 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1076
-        - mf * (x825 + x705 * pr100) - mg * (x712 * pr150 + x274 * x714) + x34 * x910
-        - x35 * x911 + x719 * pr249 - x719 * pr250 - u3d * x915
-        + lam_5 * (x2 * (x23 + x4 * x40) + x923 * pr214) + mc * (x821 + x689 * pr98)
-        + me * (x822 - x698 * pr149)
-        - lam_4 * (x1074 + rf * (x574 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1075);
-    dq[40usize] = -(x598 + x599 - x600 + x601 - fcl * (d5 * x54 + d4_lateral * x52)
+    dq[38usize] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x53) + u1d * x290
+        - u2d * x279);
+    let pr150 = u3 * x274;
+    let pr149 = u3 * x266;
+    dq[39usize] = -(x623 + x842 - x843 + x1085 + x1101 * pr4
+        + g * (mc * pr52 + mf * pr26 + me * pr27 + mg * pr120) + x6 * x1076
+        - mf * (x825 + x706 * pr100) - mg * (x713 * pr150 + x277 * x715) + x34 * x910
+        - x35 * x911 + x720 * pr249 - x720 * pr250 - u3d * x915
+        + lam_5 * (x2 * (x23 + x4 * x40) + x923 * pr214) + mc * (x821 + x690 * pr98)
+        + me * (x822 - x699 * pr149)
+        - lam_4 * (x1074 + rf * (x576 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1075);
+    dq[40usize] = -(x600 + x601 - x602 + x603 - fcl * (d5 * x54 + d4_lateral * x52)
         + x6 * x1084 + x34 * x1005 - x35 * x1006 + u1d * x764 + u2d * x811 - u3d * x1011
         + u4d * x1079
         - x2 * lam_1
             * (x28 - x90
                 + ((2.0 * x17 + 5.0 * x1019 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x573)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x575)
                     * pr43)
         - lam_4
             * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
-                + x5 * x1103) + mc * (x927 + x928 - x46 * x318 + x49 * x728)
-        + me * (x929 + x930 - x263 * x740 - x232 * x366)
-        + mf * (x931 + x932 - x91 * x749 - x94 * x392)
-        - mg * (x271 * x758 + x271 * x440 + x274 * x1102)
+                + x5 * x1103) + mc * (x927 + x928 - x46 * x320 + x49 * x729)
+        + me * (x929 + x930 - x266 * x740 - x235 * x368)
+        + mf * (x931 + x932 - x91 * x749 - x94 * x394)
+        - mg * (x274 * x758 + x274 * x442 + x277 * x1102)
         - x3 * lam_5 * (x41 - x4 * x1103) - x7 * x1082
-        - g * (mc * pr117 + me * x2 * x263 + mf * x2 * x91 + x2 * mg * x271));
+        - g * (mc * pr117 + me * x2 * x266 + mf * x2 * x91 + x2 * mg * x274));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x182 + x486 - x609 - x610 - x618 + x1021 - x1024 - x1030 + g * pr12 * pr18)
-        + x6 * x1090 + mf * ((x5 * x392 - x4 * x383) * pr7 - x91 * x784 - x94 * x781)
+        * (x182 + x488 - x611 - x612 - x620 + x1021 - x1024 - x1030 + g * pr12 * pr18)
+        + x6 * x1090 + mf * ((x5 * x394 - x4 * x385) * pr7 - x91 * x784 - x94 * x781)
         - u1d * x789 - u2d * x816 - u3d * x1044 - u4d * x1086
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
-                + (2.0 * (x5 * x263) - 2.0 * (x4 * x232)) * pr81
+                + (2.0 * (x5 * x266) - 2.0 * (x4 * x235)) * pr81
                 - (2.0 * x1012 - 2.0 * x1013) * pr66) - u7d * x1104 + x1106
         - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1051) - lam_5 * x1051 * pr8
-        - me * (x1023 - (x5 * x366 - x4 * x345) * pr5 + x263 * x773 - x1105));
+        - me * (x1023 - (x5 * x368 - x4 * x347) * pr5 + x266 * x773 - x1105));
     dq[43usize] = 0.0;
     let pr95 = x34 * x35;
     dq[44usize] = -(mg
-        * (x271 * x802 - x434 * pr50 - x440 * pr29 + x274 * x804 - x1108 + u1d * x806
+        * (x274 * x802 - x436 * pr50 - x442 * pr29 + x277 * x804 - x1108 + u1d * x806
             + u2d * x818) + x34 * x1100 + x35 * x1072 - u4d * x1095
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
-                - mg * (2.0 * x1065 - 2.0 * (x271 * pr50))) + u9d * x1107 + u3d * x1068);
+                - mg * (2.0 * x1065 - 2.0 * (x274 * pr50))) + u9d * x1107 + u3d * x1068);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
@@ -5200,7 +5200,7 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x290 + u2d * x279);
+    dq[56usize] = -(u1d * x292 + u2d * x281);
     let pr216 = x4 * lam_4;
     let pr255 = x80 * pr21;
     let pr189 = g * x80;
@@ -5212,14 +5212,14 @@ pub fn dynamics_jacobian(
                     * (pr34 * ir0 + x5 * pr37 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr127 * ir0.powi(3i32)))
         - rf * (pr221 - x2 * ir0 - x3 * pr37 * ir0.powi(3i32)) * pr216
-        - mf * (x1091 + d3 * (x7 * (x705 * pr21 + x5 * x704) + x6 * x707))
-        - me * (x7 * (x698 * pr255 - x695 * pr28) - x700 * pr9 + x14 * pr189);
+        - mf * (x1091 + d3 * (x7 * (x706 * pr21 + x5 * x705) + x6 * x708))
+        - me * (x7 * (x699 * pr255 - x696 * pr28) - x701 * pr9 + x14 * pr189);
     dq[58usize] = x964 + x965 + x966 - x1106 + u1d * x766 + u2d * x813 - u3d * x1015
         - lam_4
             * (x5 * pr7
                 + rf
                     * ((x6 * x1020 - pr212 * ir0.powi(3i32)) * pr124
-                        + x5 * (x574 - x575)))
+                        + x5 * (x576 - x577)))
         + (x89
             + rf
                 * (x17
@@ -5230,28 +5230,28 @@ pub fn dynamics_jacobian(
         - mf
             * (d3
                 * (x6 * x750
-                    - x7 * (x4 * (x378 - x381 + x748) + x5 * (x391 + x745 + x746)))
+                    - x7 * (x4 * (x380 - x383 + x748) + x5 * (x393 + x745 + x746)))
                 + pr106 * pr209)
         - me
             * (x1105
-                + x7 * (x4 * (x80 * x740 - x80 * x345) + x5 * (x80 * x366 - x80 * x734))
+                + x7 * (x4 * (x80 * x740 - x80 * x347) + x5 * (x80 * x368 - x80 * x734))
                 + x741 * pr9) - x1111 * pr48 - x1110 * pr53;
     dq[59usize] = 0.0;
     let pr229 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x613 - x614 - x1027 - x1028 + x1036 - x1037
+    dq[60usize] = -(x615 - x616 - x1027 - x1028 + x1036 - x1037
         - me
-            * (x6 * (x366 * pr36 + x345 * pr28 - x80 * x776)
-                - x7 * (x773 * pr36 + x772 * pr28 - x80 * x373) + x11 * pr189)
+            * (x6 * (x368 * pr36 + x347 * pr28 - x80 * x776)
+                - x7 * (x773 * pr36 + x772 * pr28 - x80 * x375) + x11 * pr189)
         - mf
             * (x11 * pr106
                 + d3
-                    * (x6 * (x4 * x392 + x5 * x383 - x785 - x786)
-                        + x7 * (x92 - x394 - x395 - x4 * x784 - x5 * x781))) + u2d * x817
+                    * (x6 * (x4 * x394 + x5 * x385 - x785 - x786)
+                        + x7 * (x92 - x396 - x397 - x4 * x784 - x5 * x781))) + u2d * x817
         - u3d * x1045 + u4d * x1087 - u5d * x1104
         - lam_1
             * (x26
                 - rf
-                    * (2.0 * x685 - x1019 + x1073 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x686 - x1019 + x1073 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr229 * ir0.powi(5i32)) - 5.0 * (pr229 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -5269,7 +5269,7 @@ pub fn dynamics_jacobian(
     let pr259 = lam_5 * pr1;
     dq[66usize] = -(rf
         * (pr37 * pr259 * ir0.powi(3i32)
-            - lam_4 * (x572 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+            - lam_4 * (x574 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x870 - x884 + x14 * u3d));
     dq[67usize] = -(x1083
         + x7
@@ -5290,11 +5290,11 @@ pub fn dynamics_jacobian(
     dq[73usize] = 0.0;
     dq[74usize] = mg * (x1070 - x1071);
     dq[75usize] = -(x903 + x904 + x905 - x906
-        + mg * (x1097 - x1098 - x1099 - l6 * (x34 * x710 + x714 * pr3 + x712 * pr73))
+        + mg * (x1097 - x1098 - x1099 - l6 * (x34 * x711 + x715 * pr3 + x713 * pr73))
         + u3d * x918);
     dq[76usize] = -(x998 - x999 - x1000 - x1001 - x1002 + u3d * x1017 - u4d * x1081
         - mg
-            * (x1108 + l6 * ((x435 + x436 + x757) * pr0 + x1102 * pr3 - x34 * x755)
+            * (x1108 + l6 * ((x437 + x438 + x757) * pr0 + x1102 * pr3 - x34 * x755)
                 - x767 * pr128 - x814 * pr129));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
@@ -5303,8 +5303,8 @@ pub fn dynamics_jacobian(
         + u4d * x1096
         - mg
             * (l6
-                * (x34 * x796 - x440 * pr10 + x804 * pr3 + x434 * pr2 + x802 * pr0
-                    - x35 * x422) + x807 * pr128 - x819 * pr129
+                * (x34 * x796 - x442 * pr10 + x804 * pr3 + x436 * pr2 + x802 * pr0
+                    - x35 * x424) + x807 * pr128 - x819 * pr129
                 + l6.powi(2i32) * u9d
                     * (2.0 * pr95 - 2.0 * (x62.powi(2i32) * pr95)
                         - 2.0 * (x59.powi(2i32) * pr95)) + g * pr239);
@@ -5342,83 +5342,83 @@ pub fn dynamics_jacobian(
     du[19usize] = 0.0;
     du[20usize] = x2
         * (x3 * x926 + x62 * x1236
-            - x5 * (x632 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186) - x4 * x1239)
-        + mc * (x1115 * pr86 - x46 * x1113) + me * (x229 * x1118 - x232 * x1116)
-        + mf * (x236 * x1121 - x94 * x1119) + mg * (x244 * x1122 + x247 * x1123)
-        + x3 * (x2 * x841 + x1181 - x1182) + x11 * (x638 + x639 + x1201 - x1202 - x1203)
-        + x15 * (x640 + x641 - x642 - x643 + x1206) + x11 * (x1213 - x1214)
-        + x1215 * pr56 + x300 * x1237 - x298 * x1238;
+            - x5 * (x634 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186) - x4 * x1239)
+        + mc * (x1115 * pr86 - x46 * x1113) + me * (x232 * x1118 - x235 * x1116)
+        + mf * (x239 * x1121 - x94 * x1119) + mg * (x247 * x1122 + x250 * x1123)
+        + x3 * (x2 * x841 + x1181 - x1182) + x11 * (x640 + x641 + x1201 - x1202 - x1203)
+        + x15 * (x642 + x643 - x644 - x645 + x1206) + x11 * (x1213 - x1214)
+        + x1215 * pr56 + x302 * x1237 - x300 * x1238;
     du[21usize] = x2
-        * (x62 * x1273 + 2.0 * x1277 - x5 * (x646 - x647 - x654 - x1241 + x1242 + x1244)
+        * (x62 * x1273 + 2.0 * x1277 - x5 * (x648 - x649 - x656 - x1241 + x1242 + x1244)
             - x4 * x1276) + mc * (x1114 * pr253 - x46 * pr262 - x1125 * pr254)
         + mg * (x1137 * pr148 - x1136 * pr47 + x1138 * pr32)
-        + x11 * (x655 - x656 - x1250 + x1251 - x1252)
-        + x15 * (x659 + x660 - x661 - x662 + x1254) + x11 * (x1258 - x1259)
-        + x1260 * pr56 + x300 * x1274
+        + x11 * (x657 - x658 - x1250 + x1251 - x1252)
+        + x15 * (x661 + x662 - x663 - x664 + x1254) + x11 * (x1258 - x1259)
+        + x1260 * pr56 + x302 * x1274
         - me * (x1129 * pr68 + x1127 * pr27 + x1128 * pr147)
-        - mf * (x1131 * pr26 + x1132 * pr101 - x1134 * pr67) - x298 * x1275
-        - x3 * (x649 - x650 - x651 - x652 + x653 + x677);
+        - mf * (x1131 * pr26 + x1132 * pr101 - x1134 * pr67) - x300 * x1275
+        - x3 * (x651 - x652 - x653 - x654 + x655 + x679);
     du[22usize] = x2
-        * (x62 * x1298 - x5 * (x133 - 2.0 * x134 - x596 - x664 - x665) - x4 * x1301)
+        * (x62 * x1298 - x5 * (x133 - 2.0 * x134 - x598 - x666 - x667) - x4 * x1301)
         + mc * (x46 * pr208 + x1141 * pr86 + x1140 * pr52)
-        + me * (x229 * x1146 + x1147 * pr68 - x1145 * pr27)
-        + mf * (x236 * x1151 + x1152 * pr67 - x1150 * pr26)
-        - mg * (x244 * x1158 - x1159 * pr32 - x1155 * pr47) - x11 * (x670 - x1288)
-        - x300 * x1299 + x11 * (x1281 + x1282 + x1283) - x15 * (x1284 + x1285)
-        - pr56 * pr89 + x298 * x1300;
-    du[23usize] = x676;
-    du[24usize] = me * (x229 * x1163 - x1164 * pr68 - x1162 * pr27)
-        + mf * (x236 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x176 - x672 + x1303)
-        + x15 * (x173 + 2.0 * x174 - x673 - x1306) - x1307 * pr114 - x11 * (x207 - x1308)
+        + me * (x232 * x1146 + x1147 * pr68 - x1145 * pr27)
+        + mf * (x239 * x1151 + x1152 * pr67 - x1150 * pr26)
+        - mg * (x247 * x1158 - x1159 * pr32 - x1155 * pr47) - x11 * (x672 - x1288)
+        - x302 * x1299 + x11 * (x1281 + x1282 + x1283) - x15 * (x1284 + x1285)
+        - pr56 * pr89 + x300 * x1300;
+    du[23usize] = x678;
+    du[24usize] = me * (x232 * x1163 - x1164 * pr68 - x1162 * pr27)
+        + mf * (x239 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x176 - x674 + x1303)
+        + x15 * (x173 + 2.0 * x174 - x675 - x1306) - x1307 * pr114 - x11 * (x207 - x1308)
         - x1305 * pr56;
     du[25usize] = -(x11 * x1309 - x1310 * pr18);
-    du[26usize] = -(mg * (x244 * pr92 - pr32 * pr132 - pr47 * pr131) - x1312 * pr137
-        + x300 * x1313 + x298 * x1314);
+    du[26usize] = -(mg * (x247 * pr92 - pr32 * pr132 - pr47 * pr131) - x1312 * pr137
+        + x302 * x1313 + x300 * x1314);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = -(x5 * x1239 + x2 * (2.0 * x1277 + x1113 * pr44)
         + me * (x1116 * pr205 - x1116 * pr121) + mf * (x1119 * pr206 - x1119 * pr122)
         - x59 * x1236 - x1123 * pr93 + x1237 * pr0 + x1238 * pr2
         - x4
-            * (x632 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186 - x7 * x1317
+            * (x634 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186 - x7 * x1317
                 + x6 * x1315));
     du[30usize] = x4
-        * (x646 - x647 - x654 - x1241 + x1242 + x1244 + x6 * x1318 - x7 * x1320)
-        + pr44 * pr163 - me * (x250 * x1129 - x1127 * pr5)
-        - mg * (x258 * x1136 - x1138 * pr20) + x59 * x1273
-        + mf * (x1131 * pr7 + x254 * x1134) - x1274 * pr0 - x1275 * pr2 - x5 * x1276;
-    du[31usize] = x627 * pr44
-        + x4 * (x133 - 2.0 * x134 - x596 - x664 - x665 + x7 * x1322 - x6 * x1321)
-        + me * (x250 * x1147 + x1145 * pr5) + mf * (x254 * x1152 + x1150 * pr7)
-        + mg * (x1159 * pr20 + x258 * x1155) + x59 * x1298 + x1299 * pr0 + x1300 * pr2
+        * (x648 - x649 - x656 - x1241 + x1242 + x1244 + x6 * x1318 - x7 * x1320)
+        + pr44 * pr163 - me * (x253 * x1129 - x1127 * pr5)
+        - mg * (x261 * x1136 - x1138 * pr20) + x59 * x1273
+        + mf * (x1131 * pr7 + x257 * x1134) - x1274 * pr0 - x1275 * pr2 - x5 * x1276;
+    du[31usize] = x629 * pr44
+        + x4 * (x133 - 2.0 * x134 - x598 - x666 - x667 + x7 * x1322 - x6 * x1321)
+        + me * (x253 * x1147 + x1145 * pr5) + mf * (x257 * x1152 + x1150 * pr7)
+        + mg * (x1159 * pr20 + x261 * x1155) + x59 * x1298 + x1299 * pr0 + x1300 * pr2
         - x5 * x1301;
     du[32usize] = -(id22 * x127);
-    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324) + me * (x250 * x1164 - x1162 * pr5)
-        + mf * (x254 * pr96 - d3.powi(2i32) * x7 * x1166) + x1307 * pr113);
+    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324) + me * (x253 * x1164 - x1162 * pr5)
+        + mf * (x257 * pr96 - d3.powi(2i32) * x7 * x1166) + x1307 * pr113);
     du[34usize] = -(x1309 * pr15 - x5 * x1310);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1172 + x258 * pr131) + x1312 * pr136
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1172 + x261 * pr131) + x1312 * pr136
         + x1313 * pr0 - x1314 * pr2;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x1181 - x1182 + x2 * x1101 + x6 * x1317 + x7 * x1315
-        - mc * (x49 * x1115 + x1113 * pr52) - me * (x263 * x1118 + x1116 * pr27)
-        - mf * (x91 * x1121 + x1119 * pr26) - mg * (x271 * x1122 - x1123 * pr120)
+        - mc * (x49 * x1115 + x1113 * pr52) - me * (x266 * x1118 + x1116 * pr27)
+        - mf * (x91 * x1121 + x1119 * pr26) - mg * (x274 * x1122 - x1123 * pr120)
         + x34 * x1237 - x35 * x1238;
-    du[39usize] = -(x649 - x650 - x651 - x652 + x653 + x677
-        + mc * (x1124 * pr102 - x1125 * pr98) + me * (x232 * x1127 - x1128 * pr149)
-        + mf * (x94 * x1131 - x1132 * pr100) + mg * (x1137 * pr150 - x274 * x1138)
+    du[39usize] = -(x651 - x652 - x653 - x654 + x655 + x679
+        + mc * (x1124 * pr102 - x1125 * pr98) + me * (x235 * x1127 - x1128 * pr149)
+        + mf * (x94 * x1131 - x1132 * pr100) + mg * (x1137 * pr150 - x277 * x1138)
         - x34 * x1274 + x35 * x1275 - x7 * x1318 - x6 * x1320);
     du[40usize] = -(x6 * x1322 + x7 * x1321 + mc * (x49 * x1141 - x46 * x1140)
-        + me * (x263 * x1146 + x232 * x1145) + mf * (x91 * x1151 + x94 * x1150)
-        - mg * (x271 * x1158 + x274 * x1159) + x34 * x1299 - x35 * x1300);
+        + me * (x266 * x1146 + x235 * x1145) + mf * (x91 * x1151 + x94 * x1150)
+        - mg * (x274 * x1158 + x277 * x1159) + x34 * x1299 - x35 * x1300);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1323 + me * (x263 * x1163 + x232 * x1162)
+    du[42usize] = -(x7 * x1323 + me * (x266 * x1163 + x235 * x1162)
         + mf * (x91 * pr65 + x94 * pr80) - x6 * x1324);
     du[43usize] = -(x7 * x1309);
-    du[44usize] = mg * (x271 * pr92 + x274 * pr132) - x34 * x1313 - x35 * x1314;
+    du[44usize] = mg * (x274 * pr92 + x277 * pr132) - x34 * x1313 - x35 * x1314;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = x676;
+    du[47usize] = x678;
     du[48usize] = -pr182;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
@@ -5427,16 +5427,16 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x644 + x645 - x1208 - x1209 + x1210 + x1217 - x1218
+    du[56usize] = -(x646 + x647 - x1208 - x1209 + x1210 + x1217 - x1218
         - me * (x7 * (x1118 * pr36 + x80 * x1116 * pr19) - x1116 * pr119)
         - (x7 * (x4 * x1121 + x1119 * pr19) - x1119 * pr57) * pr12);
-    du[57usize] = -(x663 + x1255 - x1256 - x1261 - x4 * (x7 * x1110 + x6 * x1111)
+    du[57usize] = -(x665 + x1255 - x1256 - x1261 - x4 * (x7 * x1110 + x6 * x1111)
         - me * (x7 * (x1127 * pr28 - x1128 * pr255) - x1129 * pr9)
         - (x7 * (x5 * x1131 - x1132 * pr21) + x6 * x1134) * pr12);
     du[58usize] = x1286 + x1287 - x6 * x1110
         + me * (x7 * (x1146 * pr36 + x1145 * pr28) + x1147 * pr9)
         + (x7 * (x4 * x1151 + x5 * x1150) + x6 * x1152) * pr12
-        + if11 * (2.0 * x116 - x168 + x205 - x1280) + x7 * (x176 + x207 - pr111 - x674);
+        + if11 * (2.0 * x116 - x168 + x205 - x1280) + x7 * (x176 + x207 - pr111 - x676);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1307
         - me * (x7 * (x1163 * pr36 + x1162 * pr28) - x1164 * pr9)
@@ -5455,7 +5455,7 @@ pub fn dynamics_jacobian(
     du[72usize] = 0.0;
     du[73usize] = 0.0;
     du[74usize] = x1231 + x1232 - x1233 + x1234 + x1235
-        - (x1122 * pr0 + x281 * x1123) * pr23;
+        - (x1122 * pr0 + x283 * x1123) * pr23;
     du[75usize] = x1268 - x1269 + x1270 - x1271 - x1272
         + (x34 * x1136 - x1137 * pr73 + x1138 * pr3) * pr23;
     du[76usize] = x1293 + x1294 - x1295 + x1296 + x1297
@@ -5837,49 +5837,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -5887,19 +5887,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -5907,8 +5907,8 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
     let x95 = x29 * pr2;
@@ -5927,7 +5927,7 @@ pub fn acceleration_constraint_jacobian(
     let x104 = pr51;
     let x105 = -pr51;
     let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
+    let x107 = x42 * pr11;
     let x108 = x98 + x99;
     let x109 = pr4 * pr39 - x3 * x108;
     let x110 = x100 - x101;
@@ -5949,12 +5949,12 @@ pub fn acceleration_constraint_jacobian(
     let x123 = pr22 * ir0;
     let pr73 = x9 * pr10;
     let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
+    let x125 = x60 + x123 + x124;
     let x126 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
     let x127 = pr18 * ir0.powi(3i32);
     let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
+    let x129 = x58 - x7 * x128;
     let x130 = x20 - rf * x129;
     let x131 = x11.powi(4i32) * ir0.powi(3i32);
     let pr32 = x118 * pr6;
@@ -5965,13 +5965,13 @@ pub fn acceleration_constraint_jacobian(
                 - (x2
                     * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
+    let x134 = x4 * (d1 + x21 + (x55 + x122 * pr67) * pr6);
     let x135 = x15 + x134;
     let x136 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
@@ -5979,7 +5979,7 @@ pub fn acceleration_constraint_jacobian(
     let x138 = x7 * x11 * ir0;
     let x139 = x137 + x138;
     let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x141 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
     let pr30 = x7.powi(2i32) * x122;
     let x142 = d2 + x2 * pr28 * pr30;
@@ -5988,7 +5988,7 @@ pub fn acceleration_constraint_jacobian(
             * (x7
                 * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
     let pr41 = x6 * x118;
     let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
@@ -5996,7 +5996,7 @@ pub fn acceleration_constraint_jacobian(
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
     let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
+    let x147 = x5 * x59;
     let x148 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
@@ -6006,18 +6006,18 @@ pub fn acceleration_constraint_jacobian(
     let x152 = x137 + x138 - x151;
     let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x154 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
     let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
     let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
+    let x157 = 2.0 * u4 + 2.0 * x43;
     let x158 = 2.0 * x98 + 2.0 * x99;
     let x159 = 2.0 * x100 - 2.0 * x101;
     let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
     let x161 = x16 * pr4;
     let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
+    let x163 = x0 * u2d - x1 * u1d - u3 * x41;
     let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
+    let pr15 = x11.powi(3i32) * x54;
     let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
     let x166 = x7 * x165 + x118 * pr12;
@@ -6038,7 +6038,7 @@ pub fn acceleration_constraint_jacobian(
     let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
     let pr37 = x2 * x4;
     let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
+    let x183 = x54 * ir0.powi(3i32);
     let x184 = pr5 * ir0.powi(5i32);
     let x185 = x183 + 3.0 * x184;
     let x186 = x6 * x178;
@@ -6053,24 +6053,24 @@ pub fn acceleration_constraint_jacobian(
     let pr47 = x11 * x119;
     let x194 = pr47 * ir0.powi(3i32);
     let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
+    let x196 = x54 * pr1 * ir0.powi(3i32);
+    let x197 = x51 * ir0;
     let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
+    let x199 = x11.powi(2i32) * x51 * ir0.powi(3i32);
     let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
     let x201 = x71 + x72 - u7 * x128;
     let x202 = x7 * x200 - x6 * x201;
     let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
+    let pr71 = x9 * x54;
     let x204 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
     let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
+    let pr79 = x11 * x51;
     let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
     let x207 = x7 * x201;
     let x208 = x6 * x200;
     let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
+    let x210 = x48 * ir0;
     let x211 = u3 * x118;
     let x212 = u8 * pr3 * ir0.powi(3i32);
     let x213 = x211 + x212;
@@ -6085,9 +6085,9 @@ pub fn acceleration_constraint_jacobian(
     let x219 = u3 * x129;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
     let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x222 = 2.0 * x45 - x7 * x157;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x157;
     let x225 = x3 * x224 + x223 * pr7;
     let x226 = 2.0 * x97 - x2 * x159;
     let x227 = x223 * pr8 - x2 * x222;
@@ -6096,18 +6096,18 @@ pub fn acceleration_constraint_jacobian(
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -6117,20 +6117,20 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
                 + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
                     * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
                         + x131
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
+    let pr92 = x54 * x119;
     let pr98 = x119 * pr5;
     let pr83 = x11 * x160;
     let pr40 = x4.powi(2i32) * pr7;
@@ -6138,9 +6138,9 @@ pub fn acceleration_constraint_jacobian(
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
             + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
@@ -6151,28 +6151,28 @@ pub fn acceleration_constraint_jacobian(
             * (x19 - x38
                 + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x136 - u5d * pr99
         + u7d
             * (x17
                 - rf
@@ -6212,12 +6212,12 @@ pub fn acceleration_constraint_jacobian(
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
                     + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
+            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x51 - x16 * pr9)
         - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+        + u3d * (x17 - x49 - rf * x115) + u7d * x144 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
     let pr54 = u5 * x182;
@@ -6253,13 +6253,13 @@ pub fn acceleration_constraint_jacobian(
             * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
             + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
+                * (x209 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
                     + x210 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
                     - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
         + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
         - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
@@ -6272,12 +6272,12 @@ pub fn acceleration_constraint_jacobian(
     let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
+            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
                 + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
                 - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
             * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
                 + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
@@ -6300,7 +6300,7 @@ pub fn acceleration_constraint_jacobian(
                         - u7
                             * (3.0 * x209 + x210
                                 - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
                                 + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
                 + x5 * x192)
             + u7
@@ -6328,9 +6328,9 @@ pub fn acceleration_constraint_jacobian(
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
                         - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                + x5 * x206 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
                 * (x6 * x192
                     - x7
@@ -6343,15 +6343,15 @@ pub fn acceleration_constraint_jacobian(
         + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
         - u7d * (d3 * x8 - rf * x153) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x110);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
             * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
@@ -6362,7 +6362,7 @@ pub fn acceleration_constraint_jacobian(
         * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
@@ -6383,7 +6383,7 @@ pub fn acceleration_constraint_jacobian(
     du[17usize] = 0.0;
     du[18usize] = x105;
     du[19usize] = x103;
-    du[20usize] = -x66;
+    du[20usize] = -x41;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
@@ -6392,9 +6392,9 @@ pub fn acceleration_constraint_jacobian(
     du[26usize] = 0.0;
     du[27usize] = x103;
     du[28usize] = x104;
-    du[29usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[29usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x48)
+    du[30usize] = u3 * (x17 - x49)
         - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
     du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
@@ -6402,7 +6402,7 @@ pub fn acceleration_constraint_jacobian(
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
                     - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    * pr0 + x59 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
         * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
@@ -6557,117 +6557,117 @@ pub fn upright_jacobians(
     let x42 = x0 * d4_lateral + x1 * d5;
     let x43 = x0 * d5;
     let x44 = x1 * d4_lateral;
-    let x45 = d4_lean * x18;
-    let x46 = d4_lean * x21;
-    let x47 = ic33 * x0;
-    let x48 = ic11 * x1;
-    let x49 = ie33 + if11;
-    let x50 = l6 * x18;
-    let x51 = u5.powi(2i32) * x14;
-    let x52 = x25 * pr6;
-    let x53 = x25 * pr3;
-    let x54 = if22 * u8d;
-    let x55 = ie31 * x0;
-    let x56 = ie33 * x0;
-    let x57 = ig11 * x21;
-    let x58 = ig31 * x21;
-    let x59 = ie11 * x0;
-    let x60 = x5 * x18;
-    let x61 = x4 * x18;
-    let x62 = l3 * x0;
-    let x63 = l3 * x1;
-    let x64 = l6 * x4;
-    let x65 = l6 * x5;
-    let x66 = l6 * x21;
+    let pr69 = mc * x14;
+    let x45 = pr69;
     let pr38 = mc * x11;
-    let x67 = pr38;
-    let x68 = d1 + d3 + l3;
-    let x69 = x1 * x68;
-    let x70 = x27 - x69;
-    let x71 = x0 * x68;
-    let x72 = x28 + x71;
-    let x73 = d1 + d3;
-    let x74 = x1 * x73;
-    let x75 = x3 - x74;
-    let x76 = x0 * x73;
-    let x77 = x2 + x76;
-    let x78 = x7 + x33 + x64;
-    let x79 = x6 - x32 + x65;
+    let x46 = pr38;
+    let x47 = fcl * x42;
+    let x48 = d4_lean * x18;
+    let x49 = d4_lean * x21;
+    let x50 = ic33 * x0;
+    let x51 = ic11 * x1;
+    let x52 = ie33 + if11;
+    let x53 = l6 * x18;
+    let x54 = u5.powi(2i32) * x14;
+    let x55 = x25 * pr6;
+    let x56 = x25 * pr3;
+    let x57 = if22 * u8d;
+    let x58 = ie31 * x0;
+    let x59 = ie33 * x0;
+    let x60 = ig11 * x21;
+    let x61 = ig31 * x21;
+    let x62 = ie11 * x0;
+    let x63 = x5 * x18;
+    let x64 = x4 * x18;
+    let x65 = l3 * x0;
+    let x66 = l3 * x1;
+    let x67 = l6 * x4;
+    let x68 = l6 * x5;
+    let x69 = l6 * x21;
+    let x70 = d1 + d3 + l3;
+    let x71 = x1 * x70;
+    let x72 = x27 - x71;
+    let x73 = x0 * x70;
+    let x74 = x28 + x73;
+    let x75 = d1 + d3;
+    let x76 = x1 * x75;
+    let x77 = x3 - x76;
+    let x78 = x0 * x75;
+    let x79 = x2 + x78;
+    let x80 = x7 + x33 + x67;
+    let x81 = x6 - x32 + x68;
     let pr26 = me * x26;
     let pr10 = d3 * mf;
-    let x80 = pr26 + pr10;
-    let pr12 = me * x72;
-    let x81 = pr12;
-    let pr15 = mf * x77;
-    let x82 = pr15;
-    let pr69 = mc * x14;
-    let x83 = pr69;
-    let x84 = me * x70;
-    let x85 = mf * x75;
-    let x86 = u5 + u8;
+    let x82 = pr26 + pr10;
+    let pr12 = me * x74;
+    let x83 = pr12;
+    let pr15 = mf * x79;
+    let x84 = pr15;
+    let x85 = me * x72;
+    let x86 = mf * x77;
+    let x87 = u5 + u8;
     let pr8 = u3 * x21;
-    let x87 = pr8;
+    let x88 = pr8;
     let pr5 = u3 * x18;
-    let x88 = pr5;
-    let x89 = ie11 * x1;
-    let x90 = x55 - x89;
-    let x91 = x38 - x56;
-    let x92 = x41 + x57;
-    let x93 = ig33 * x18;
-    let x94 = x58 + x93;
-    let x95 = x14 * x15;
-    let x96 = fcl * (x43 - x44);
-    let x97 = x38 + x59;
-    let x98 = x18 * x92;
-    let x99 = x40 - x58;
-    let x100 = x21 * x99;
-    let x101 = ig33 * x21;
-    let x102 = x41 - x101;
-    let x103 = x18 * x102;
-    let x104 = x14 * pr38;
-    let x105 = x21 * x94;
-    let x106 = x18 * x99;
-    let x107 = x21 * x102;
-    let x108 = x70 * pr26;
-    let x109 = x75 * pr10;
-    let x110 = d3 - rf * x1;
-    let x111 = ig22 * x18;
-    let x112 = fcl * x42;
+    let x89 = pr5;
+    let x90 = ie11 * x1;
+    let x91 = x58 - x90;
+    let x92 = x38 - x59;
+    let x93 = x41 + x60;
+    let x94 = ig33 * x18;
+    let x95 = x61 + x94;
+    let x96 = x14 * x15;
+    let x97 = fcl * (x43 - x44);
+    let x98 = x38 + x62;
+    let x99 = x18 * x93;
+    let x100 = x40 - x61;
+    let x101 = x21 * x100;
+    let x102 = ig33 * x21;
+    let x103 = x41 - x102;
+    let x104 = x18 * x103;
+    let x105 = x14 * pr38;
+    let x106 = x21 * x95;
+    let x107 = x18 * x100;
+    let x108 = x21 * x103;
+    let x109 = x72 * pr26;
+    let x110 = x77 * pr10;
+    let x111 = d3 - rf * x1;
+    let x112 = ig22 * x18;
     let x113 = x26 * pr12;
-    let x114 = x77 * pr10;
-    let pr76 = lam_1 * x110;
+    let x114 = x79 * pr10;
+    let pr76 = lam_1 * x111;
     let x115 = pr76;
     let pr73 = ig22 * x21;
     let x116 = pr73;
-    let x117 = lam_5 * x77;
+    let x117 = lam_5 * x79;
     let pr24 = rf * x0;
     let x118 = lam_5 * pr24;
-    let x119 = x68 * pr3;
-    let x120 = x68 * pr6;
-    let x121 = x73 * pr3;
-    let pr29 = u3 * x75;
+    let x119 = x70 * pr3;
+    let x120 = x70 * pr6;
+    let x121 = x75 * pr3;
+    let pr29 = u3 * x77;
     let x122 = pr29;
-    let x123 = x73 * pr6;
+    let x123 = x75 * pr6;
     let pr2 = u3 * mf;
     let pr25 = d3 * pr2;
     let x124 = pr25;
-    let pr41 = if22 * x86;
+    let pr41 = if22 * x87;
     let x125 = x0 * pr41;
     let x126 = x5 * x21;
-    let x127 = x61 + x126;
+    let x127 = x64 + x126;
     let x128 = x4 * x21;
-    let x129 = x60 - x128;
-    let x130 = x92 * pr5;
-    let x131 = x94 * pr8;
+    let x129 = x63 - x128;
+    let x130 = x93 * pr5;
+    let x131 = x95 * pr8;
     let x132 = -u3;
     let x133 = pr41;
     let x134 = id22 * (u5 + u6);
     let x135 = ig22 * pr5;
     let x136 = ig22 * pr8;
     let x137 = -u1;
-    let pr14 = u5 * x77;
+    let pr14 = u5 * x79;
     let x138 = pr14;
-    let x139 = -(u3 * x110);
+    let x139 = -(u3 * x111);
     let x140 = u2d - u1 * u3;
     let x141 = -(u1d + u2 * u3);
     let x142 = ig22 - ig33;
@@ -6676,37 +6676,37 @@ pub fn upright_jacobians(
     let x145 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
     let x146 = 2.0 * d2 + 2.0 * l4;
     let x147 = 2.0 * d3 + 2.0 * l3;
-    let x148 = x0 - x61 - x126;
-    let x149 = x1 - x60 + x128;
-    let x150 = x78 * pr6;
-    let x151 = x79 * pr3;
+    let x148 = x0 - x64 - x126;
+    let x149 = x1 - x63 + x128;
+    let x150 = x80 * pr6;
+    let x151 = x81 * pr3;
     let x152 = x150 + x151;
     let pr13 = u5 * x18;
     let pr22 = u5 * x21;
     let x153 = d4_lean * pr13 + l5 * pr22 + l6 * pr13 + x150 + x151;
-    let x154 = x30 - x46 - x66;
+    let x154 = x30 - x49 - x69;
     let pr16 = mg * x154;
-    let x155 = x67 + x81 + x82 + pr16;
-    let x156 = rr - x27 + x69;
-    let x157 = rr - x3 + x74;
-    let x158 = rr - x31 - x45 - x50;
+    let x155 = x46 + x83 + x84 + pr16;
+    let x156 = rr - x27 + x71;
+    let x157 = rr - x3 + x76;
+    let x158 = rr - x31 - x48 - x53;
     let pr37 = rr * md;
     let pr39 = me * x156;
     let pr40 = mf * x157;
     let pr42 = mg * x158;
     let x159 = mc * x15 + pr37 + pr39 + pr40 + pr42;
-    let x160 = x52 - x119;
-    let pr33 = u5 * x75;
+    let x160 = x55 - x119;
+    let pr33 = u5 * x77;
     let x161 = pr33;
-    let x162 = x52 - x119 + u5 * (x24 - x63) + x161;
+    let x162 = x55 - x119 + u5 * (x24 - x66) + x161;
     let x163 = x8 - x121;
     let x164 = x8 - x121 + x161;
-    let x165 = x79 * pr6;
-    let x166 = x78 * pr3;
+    let x165 = x81 * pr6;
+    let x166 = x80 * pr3;
     let x167 = x165 - x166;
     let x168 = d4_lean * pr22 - l5 * pr13 + l6 * pr22 + x165 - x166;
-    let x169 = x53 + x120;
-    let x170 = x53 + x120 + x138 + u5 * (x23 + x62);
+    let x169 = x56 + x120;
+    let x170 = x56 + x120 + x138 + u5 * (x23 + x65);
     let x171 = x29 + x123;
     let x172 = x29 + x123 + x138;
     let pr7 = u3 * mg;
@@ -6717,8 +6717,8 @@ pub fn upright_jacobians(
     let pr0 = u3 * me;
     let x175 = x170 * pr0;
     let x176 = x172 * pr2;
-    let x177 = x51 + u3.powi(2i32) * x14;
-    let x178 = x31 + x45 + x50;
+    let x177 = x54 + u3.powi(2i32) * x14;
+    let x178 = x31 + x48 + x53;
     let pr34 = u5 * x152;
     let x179 = pr34;
     let x180 = x179 + u3.powi(2i32) * x178;
@@ -6728,56 +6728,56 @@ pub fn upright_jacobians(
     let x184 = x4 * x181;
     let x185 = x33 + x184;
     let x186 = x1 * x185 + x0 * x183;
-    let x187 = x67 + x81 + x82 + mg * x186;
+    let x187 = x46 + x83 + x84 + mg * x186;
     let pr23 = u5 * x160;
     let x188 = pr23;
-    let x189 = u3.powi(2i32) * (x3 + x24 - x63 - x74) + x188;
+    let x189 = u3.powi(2i32) * (x3 + x24 - x66 - x76) + x188;
     let x190 = u5 * x163;
-    let x191 = x190 + u3.powi(2i32) * x75;
+    let x191 = x190 + u3.powi(2i32) * x77;
     let x192 = u5d * x187;
     let x193 = x0 * x185;
     let x194 = x1 * x183;
     let x195 = x193 - x194;
-    let x196 = x83 + x84 + x85 + mg * x195;
+    let x196 = x45 + x85 + x86 + mg * x195;
     let pr60 = u3.powi(2i32) * x11;
     let pr68 = u5.powi(2i32) * x11;
     let x197 = pr60 + pr68;
-    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x62 + x76);
+    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x65 + x78);
     let pr67 = u5 * x171;
-    let pr62 = u3.powi(2i32) * x77;
+    let pr62 = u3.powi(2i32) * x79;
     let x199 = pr67 + pr62;
     let pr32 = u3.powi(2i32) * x154;
     let pr66 = u5 * x167;
     let x200 = pr32 - pr66;
     let x201 = u3.powi(2i32) * x157;
     let x202 = u3.powi(2i32) * x158;
-    let x203 = rr - x3 - x24 + x63 + x74;
-    let x204 = x83 + x84 + x85 + mg * x178;
-    let x205 = u3 * (x35 - x47);
-    let x206 = u3 * (x36 - x48);
+    let x203 = rr - x3 - x24 + x66 + x76;
+    let x204 = x45 + x85 + x86 + mg * x178;
+    let x205 = u3 * (x35 - x50);
+    let x206 = u3 * (x36 - x51);
     let x207 = id11 - id22;
-    let x208 = u3 * x90;
-    let x209 = u3 * x91;
+    let x208 = u3 * x91;
+    let x209 = u3 * x92;
     let x210 = if11 - if22;
     let x211 = x21.powi(2i32) - 1.0 + x18.powi(2i32);
-    let x212 = u3 * x94;
-    let pr57 = u3 * x99;
+    let x212 = u3 * x95;
+    let pr57 = u3 * x100;
     let x213 = x211 * pr57;
     let x214 = x135 - x212 - x213;
-    let x215 = u3 * x92;
-    let pr58 = u3 * x102;
+    let x215 = u3 * x93;
+    let pr58 = u3 * x103;
     let x216 = x136 - x215 + x211 * pr58;
-    let x217 = x72.powi(2i32);
-    let x218 = x70 * x156;
-    let x219 = x77.powi(2i32);
-    let x220 = x75 * x157;
-    let x221 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x95) + me * (x217 - x218)
+    let x217 = x74.powi(2i32);
+    let x218 = x72 * x156;
+    let x219 = x79.powi(2i32);
+    let x220 = x77 * x157;
+    let x221 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x96) + me * (x217 - x218)
         + mf * (x219 - x220) - mg * (x158 * x195 - x154 * x186);
     let pr17 = u3 * x0;
     let x222 = ie22 * pr17 + x209;
     let pr9 = u3 * x1;
     let x223 = ie22 * pr9 + x208;
-    let x224 = rf - rr + x3 - x74;
+    let x224 = rf - rr + x3 - x76;
     let x225 = x206 + x208;
     let x226 = x0 * x225;
     let x227 = x205 + x209;
@@ -6796,10 +6796,10 @@ pub fn upright_jacobians(
     let x237 = x1 * x236;
     let x238 = u3 * (x34 + x35);
     let x239 = x0 * x236;
-    let x240 = u3 * (x39 + x55);
+    let x240 = u3 * (x39 + x58);
     let x241 = ie11 + ie22;
     let x242 = x1 * x241;
-    let x243 = u3 * x97;
+    let x243 = u3 * x98;
     let x244 = ie22 + ie33;
     let x245 = x0 * x244;
     let x246 = x38 - x245;
@@ -6807,10 +6807,10 @@ pub fn upright_jacobians(
     let x247 = x127 * pr54;
     let pr55 = u3 * x5;
     let x248 = x129 * pr55;
-    let x249 = u5 * pr5 + u5 * (x88 - x247 - x248);
+    let x249 = u5 * pr5 + u5 * (x89 - x247 - x248);
     let x250 = x127 * pr55;
     let x251 = x129 * pr54;
-    let x252 = u5 * pr8 + u5 * (x87 - x250 + x251);
+    let x252 = u5 * pr8 + u5 * (x88 - x250 + x251);
     let x253 = u5 * (x136 + pr58);
     let x254 = ig31 * x249;
     let x255 = ig11 * x252;
@@ -6818,107 +6818,107 @@ pub fn upright_jacobians(
     let x257 = x254 - ig33 * x252 - u5 * (x136 - x215);
     let x258 = ig31 * x252;
     let x259 = u5 * (x135 - pr57) + ig33 * x249 + x258;
-    let x260 = x1 * x49 + x55 - x108 - x109;
+    let x260 = x1 * x52 + x58 - x109 - x110;
     let pr1 = l6 * mg;
-    let x261 = x40 - x58 + x178 * pr1;
+    let x261 = x40 - x61 + x178 * pr1;
     let x262 = x0 * x241;
     let x263 = x1 * x244;
     let x264 = x258 - u5 * (x135 - x212) - ig11 * x249;
-    let x265 = 2.0 * x36 + x37 + x39 - x48 + 2.0 * x55 - x89;
+    let x265 = 2.0 * x36 + x37 + x39 - x51 + 2.0 * x58 - x90;
     let x266 = x0 * x265;
-    let x267 = x34 + 2.0 * x35 + 2.0 * x38 - x47 - x56 + x59;
+    let x267 = x34 + 2.0 * x35 + 2.0 * x38 - x50 - x59 + x62;
     let x268 = x1 * x267;
-    let x269 = x21 * x92 - x106 + x18 * x94 + x107 + mc * (x22 + x95) - x0 * x267
+    let x269 = x21 * x93 - x107 + x18 * x95 + x108 + mc * (x22 + x96) - x0 * x267
         - x1 * x265 + me * (x217 + x218) + mf * (x219 + x220)
         + mg * (x158 * x178 + x154.powi(2i32));
     let x270 = u5 * (x205 + u3 * (x35 + x233)) + u5 * (x238 + u3 * (x35 - x239))
         + u5 * (x243 + u3 * x246) + u5 * (x209 + u3 * (x38 + x262));
     let x271 = u5 * (x234 + u3 * (x36 - x235)) + u5 * (x206 + u3 * (x36 + x237))
-        + u5 * (x240 + u3 * (x55 - x242)) + u5 * (x208 + u3 * (x55 + x263));
+        + u5 * (x240 + u3 * (x58 - x242)) + u5 * (x208 + u3 * (x58 + x263));
     let x272 = ie11 - ie22;
     let x273 = u5 * if11;
     let x274 = ie11 - ie22 + if11 - if22;
-    let x275 = x55 - x108 - x109 - x1 * x274;
-    let x276 = x54 - u5.powi(2i32) * ie31 + x222 * pr9 - x1 * pr72
-        + u3 * (x90 * pr17 - x91 * pr9);
+    let x275 = x58 - x109 - x110 - x1 * x274;
+    let x276 = x57 - u5.powi(2i32) * ie31 + x222 * pr9 - x1 * pr72
+        + u3 * (x91 * pr17 - x92 * pr9);
     let x277 = x223 * pr9 + u5.powi(2i32) * x272 - u5 * (x133 - x273)
         - x1.powi(2i32) * pr20;
     let x278 = u5.powi(2i32) * ig31 - u3 * (x130 - pr5 * pr73);
-    let x279 = x94 * pr5;
+    let x279 = x95 * pr5;
     let x280 = u3 * (x279 - u3 * ig22 * x18.powi(2i32));
     let x281 = u5.powi(2i32) * x142;
     let x282 = x280 + x281;
     let x283 = x195 * pr1;
-    let x284 = x58 + x93 - x111 - x283;
-    let x285 = x38 - x0 * x49 - x113 - x114;
-    let x286 = x41 + x57 - x154 * pr1;
+    let x284 = x61 + x94 - x112 - x283;
+    let x285 = x38 - x0 * x52 - x113 - x114;
+    let x286 = x41 + x60 - x154 * pr1;
     let pr59 = u3 * x162;
-    let x287 = x72 * pr59;
-    let pr56 = u3 * x77;
+    let x287 = x74 * pr59;
+    let pr56 = u3 * x79;
     let x288 = x164 * pr56;
     let x289 = x38 - x113 - x114 + x0 * x274;
-    let x290 = x41 - x101 + x116 - x186 * pr1;
-    let x291 = x92 * pr8;
+    let x290 = x41 - x102 + x116 - x186 * pr1;
+    let x291 = x93 * pr8;
     let pr71 = x0 * x26;
-    let x292 = ie31 - me * (x70 * pr71 + x1 * x26 * x72) - (x0 * x75 + x1 * x77) * pr10;
-    let x293 = u3 * (x0 * x86 - u8 * x0);
+    let x292 = ie31 - me * (x72 * pr71 + x1 * x26 * x74) - (x0 * x77 + x1 * x79) * pr10;
+    let x293 = u3 * (x0 * x87 - u8 * x0);
     let x294 = ig31 - (x21 * x195 + x18 * x186) * pr1;
-    let x295 = x41 - x101 + x116;
+    let x295 = x41 - x102 + x116;
     let x296 = (ie22 - if11 + if22) * pr9;
-    let x297 = g * x80;
-    let x298 = 2.0 * x30 - 2.0 * x46 - 2.0 * x66;
-    let x299 = x2 + x23 + x28 + x62 + x71 + x76;
-    let x300 = 2.0 * x2 + 2.0 * x76;
-    let x301 = 2.0 * rr - 2.0 * x31 - 2.0 * x45 - 2.0 * x50;
-    let x302 = 2.0 * rr - x3 - x24 - x27 + x63 + x69 + x74;
-    let x303 = 2.0 * rr - 2.0 * x3 + 2.0 * x74;
+    let x297 = g * x82;
+    let x298 = 2.0 * x30 - 2.0 * x49 - 2.0 * x69;
+    let x299 = x2 + x23 + x28 + x65 + x73 + x78;
+    let x300 = 2.0 * x2 + 2.0 * x78;
+    let x301 = 2.0 * rr - 2.0 * x31 - 2.0 * x48 - 2.0 * x53;
+    let x302 = 2.0 * rr - x3 - x24 - x27 + x66 + x71 + x76;
+    let x303 = 2.0 * rr - 2.0 * x3 + 2.0 * x76;
     let x304 = 2.0 * x120 + x146 * pr3;
-    let x305 = x123 + u5 * (2.0 * x2 + x76);
-    let x306 = x6 - 2.0 * x32 + x65 + x182;
-    let x307 = x7 + 2.0 * x33 + x64 + x184;
+    let x305 = x123 + u5 * (2.0 * x2 + x78);
+    let x306 = x6 - 2.0 * x32 + x68 + x182;
+    let x307 = x7 + 2.0 * x33 + x67 + x184;
     let x308 = x306 * pr6 - x307 * pr3;
     let pr11 = u5 * mc;
     let pr47 = x144 * pr11;
     let x309 = pr47;
     let x310 = mf * x305;
-    let x311 = x52 - x119 + u5 * x70;
-    let x312 = x121 - u5 * (2.0 * x3 - x74);
-    let pr65 = u5 * x72;
-    let x313 = x53 + x120 + pr65;
-    let x314 = x31 + x45 + x50 + x193 - x194;
-    let x315 = x3 + x24 + x27 - x63 - x69 - x74;
-    let x316 = 2.0 * x3 - 2.0 * x74;
-    let x317 = u5 * (2.0 * x55 - x89 + x263);
+    let x311 = x55 - x119 + u5 * x72;
+    let x312 = x121 - u5 * (2.0 * x3 - x76);
+    let pr65 = u5 * x74;
+    let x313 = x56 + x120 + pr65;
+    let x314 = x31 + x48 + x53 + x193 - x194;
+    let x315 = x3 + x24 + x27 - x66 - x71 - x76;
+    let x316 = 2.0 * x3 - 2.0 * x76;
+    let x317 = u5 * (2.0 * x58 - x90 + x263);
     let x318 = x16 + x17 + x4 * x148 + x5 * x149;
     let x319 = x19 - x20 - x4 * x149 + x5 * x148;
-    let x320 = x58 + x93 - x111;
+    let x320 = x61 + x94 - x112;
     let pr35 = u5 * x318;
     let x321 = ig11 * pr35;
     let pr36 = u5 * x319;
     let x322 = ig31 * pr36;
     let x323 = u5 * x320;
     let x324 = x321 - x322 - x323;
-    let x325 = x41 + x57 - x116;
+    let x325 = x41 + x60 - x116;
     let x326 = ig31 * pr35;
     let x327 = u5 * x325 + x326 - ig33 * pr36;
-    let x328 = u5 * (2.0 * x36 - x48 + x237) + x317;
-    let x329 = u5 * (2.0 * x38 - x56 + x262) + u5 * (2.0 * x35 - x47 + x233);
+    let x328 = u5 * (2.0 * x36 - x51 + x237) + x317;
+    let x329 = u5 * (2.0 * x38 - x59 + x262) + u5 * (2.0 * x35 - x50 + x233);
     let x330 = u5 * x295;
     let x331 = ig11 * pr36;
     let x332 = x326 + x330 + x331;
-    let x333 = x322 + ig33 * pr35 - u5 * (x40 - x58 - x111);
-    let x334 = u5 * (2.0 * x38 + x59 - x245);
+    let x333 = x322 + ig33 * pr35 - u5 * (x40 - x61 - x112);
+    let x334 = u5 * (2.0 * x38 + x62 - x245);
     let x335 = u5 * (x34 + 2.0 * x35 - x239) + x334;
-    let x336 = u5 * (2.0 * x36 + x37 - x235) + u5 * (x39 + 2.0 * x55 - x242);
-    let x337 = 2.0 * x87 - x250 + x251;
-    let x338 = 2.0 * x88 - x247 - x248;
+    let x336 = u5 * (2.0 * x36 + x37 - x235) + u5 * (x39 + 2.0 * x58 - x242);
+    let x337 = 2.0 * x88 - x250 + x251;
+    let x338 = 2.0 * x89 - x247 - x248;
     let x339 = u3 * x325 - ig33 * x337 + ig31 * x338;
     let x340 = u3 * x320;
     let x341 = ig31 * x337;
     let x342 = ig11 * x338;
     let x343 = x340 + x341 - x342;
     let x344 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x55 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x58 - x1 * (ie11 - ie22 - ie33));
     let x345 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
     let x346 = x133 - 2.0 * x273 - u5 * (ie11 - ie22 + ie33);
@@ -6926,7 +6926,7 @@ pub fn upright_jacobians(
     let x348 = x1 * (ie11 - ie22 - ie33 - if22);
     let x349 = u3 * x224;
     let x350 = u3 * pr14;
-    let x351 = u5d * x77 + x190;
+    let x351 = u5d * x79 + x190;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -7091,7 +7091,7 @@ pub fn upright_jacobians(
     k_u[80usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr75 = u7d * x80;
+    let pr75 = u7d * x82;
     let pr18 = u3 * x153;
     let pr27 = x14 * pr4;
     r_q[2usize] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x155 - u4d * x159
@@ -7099,7 +7099,7 @@ pub fn upright_jacobians(
     r_q[3usize] = x173 - u3d * x159 - 2.0 * x174 - x175 - x176;
     r_q[4usize] = -(mg * x180 + x192 + mf * x191 + mc * x177 + me * x189);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x80 + x0 * pr75);
+    r_q[6usize] = -(u3d * x82 + x0 * pr75);
     r_q[7usize] = 0.0;
     r_q[8usize] = (u3d + u9d * x21) * pr1;
     r_q[9usize] = 0.0;
@@ -7108,7 +7108,7 @@ pub fn upright_jacobians(
         + mg * x200);
     let pr63 = u3.powi(2i32) * x203;
     r_q[12usize] = -(u3.powi(2i32) * pr37 - x192 - mf * (x190 - x201)
-        - mg * (x179 - x202) - mc * (x51 - u3.powi(2i32) * x15) - me * (x188 - pr63));
+        - mg * (x179 - x202) - mc * (x54 - u3.powi(2i32) * x15) - me * (x188 - pr63));
     r_q[13usize] = x173 - 2.0 * x174 - x175 - x176 + u3d * x204 + u4d * x155;
     r_q[14usize] = 0.0;
     let pr28 = x26 * pr0;
@@ -7119,28 +7119,28 @@ pub fn upright_jacobians(
     r_q[19usize] = 0.0;
     r_q[20usize] = -(u1d * x155);
     let pr74 = u1d * x159;
-    r_q[21usize] = id22 * u6d + x54 + u3 * (x130 - x131 + x226 - x229) + x0 * x230
+    r_q[21usize] = id22 * u6d + x57 + u3 * (x130 - x131 + x226 - x229) + x0 * x230
         + x1 * x231 + mc * (x15 * x197 - x15 * pr60 + x14 * pr68)
-        + me * (x156 * x198 - x72 * pr63 + x72 * pr23)
+        + me * (x156 * x198 - x74 * pr63 + x74 * pr23)
         + mf * (x157 * x199 - x157 * pr62 + x163 * pr14)
         + mg * (x158 * x200 + x154 * pr34 - x158 * pr32) - x214 * pr8 + u5d * x221 - pr74
         - lam_4 * x224 + x216 * pr5;
     let pr30 = u3 * x170;
     let pr19 = u3 * x168;
-    r_q[22usize] = -(x96 - x0 * x270 - x1 * x271
+    r_q[22usize] = -(x97 - x0 * x270 - x1 * x271
         - (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 + x21 * x256
         + x21 * x257 + x18 * x259 - u2d * x204 + u7d * x260 + u9d * x261
-        + me * (x72 * pr30 - x70 * pr59) + mf * (x172 * pr56 - x164 * pr29)
+        + me * (x74 * pr30 - x72 * pr59) + mf * (x172 * pr56 - x164 * pr29)
         - mg * (x154 * pr19 + x178 * pr18)
         + u3d
-            * (x98 + x100 + x103 - 2.0 * x104 - x105 + x266 - 2.0 * (x178 * pr16)
-                - 2.0 * (x70 * pr12) - 2.0 * (x75 * pr15) - x268) + lam_5 * x75
+            * (x99 + x101 + x104 - 2.0 * x105 - x106 + x266 - 2.0 * (x178 * pr16)
+                - 2.0 * (x72 * pr12) - 2.0 * (x77 * pr15) - x268) + lam_5 * x77
         + x18 * x264 - u4d * x269);
     r_q[23usize] = 0.0;
-    let pr77 = lam_4 * x110;
-    let pr43 = u1d * x80;
+    let pr77 = lam_4 * x111;
+    let pr43 = u1d * x82;
     let pr61 = u3.powi(2i32) * x26;
-    r_q[24usize] = pr77 - pr43 + x1 * x276 + me * (x26 * x198 - x72 * pr61) + pr10 * pr67
+    r_q[24usize] = pr77 - pr43 + x1 * x276 + me * (x26 * x198 - x74 * pr61) + pr10 * pr67
         + u5d * x275 - x0 * x277;
     r_q[25usize] = 0.0;
     r_q[26usize] = mg * (l6 * pr66 + l6 * u1d) + x228 * pr5 + x21 * x282 - u5d * x284
@@ -7152,9 +7152,9 @@ pub fn upright_jacobians(
         * (u3 * rr.powi(2i32) * md + x156 * x203 * pr0 + x157.powi(2i32) * pr2
             + x15.powi(2i32) * pr4 + x158.powi(2i32) * pr7) + g * x159 + x0 * x231
         + x214 * pr5 - lam_1 * x224 + x216 * pr8 - x1 * x230);
-    r_q[31usize] = -(x112 + x117 + x0 * x271 + x18 * x256 - u2d * x155
+    r_q[31usize] = -(x47 + x117 + x0 * x271 + x18 * x256 - u2d * x155
         - u4d
-            * (2.0 * (x15 * pr38) + x98 + x100 + x103 - x105 + x266 - x268
+            * (2.0 * (x15 * pr38) + x99 + x101 + x104 - x106 + x266 - x268
                 + 2.0 * (x156 * pr12) + 2.0 * (x157 * pr15) + 2.0 * (x158 * pr16))
         + u7d * x285 - u9d * x286 + me * (x156 * pr30 - x287)
         + mf * (u3 * x157 * x172 - x288) - mg * (x158 * pr19 + x154 * pr18) + x18 * x257
@@ -7168,21 +7168,21 @@ pub fn upright_jacobians(
         - u5d * x290 - x21 * x278;
     r_q[36usize] = 0.0;
     r_q[37usize] = 0.0;
-    r_q[38usize] = -(x96 - u2d * x196);
-    r_q[39usize] = -(x112 + x117 - mg * (x195 * pr19 + x186 * pr18) - u2d * x187
-        - u3d * x221 - me * (x287 - x70 * pr30) - mf * (x288 - x172 * pr29));
-    r_q[40usize] = lam_4 * x77
+    r_q[38usize] = -(x97 - u2d * x196);
+    r_q[39usize] = -(x47 + x117 - mg * (x195 * pr19 + x186 * pr18) - u2d * x187
+        - u3d * x221 - me * (x287 - x72 * pr30) - mf * (x288 - x172 * pr29));
+    r_q[40usize] = lam_4 * x79
         - u3
-            * (x99 * pr5 - x102 * pr8 - x279 + x0 * (x205 + x209 + x238 + x243)
+            * (x100 * pr5 - x103 * pr8 - x279 + x0 * (x205 + x209 + x238 + x243)
                 + x1 * (x206 + x208 + x234 + x240) - x291)
         + mc
             * (x11 * x197 - u5.powi(2i32) * x11.powi(2i32) - x14 * x177
                 + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x72 * x198 - x169 * pr65 - x70 * x189 + x70 * pr23)
-        + mf * (x77 * x199 - x171 * pr14 - x75 * x191 + x163 * pr33) - u1d * x187
-        + mg * (x195 * pr34 - x180 * x195 + x186 * pr32) + lam_1 * x75 + g * x196;
+        + me * (x74 * x198 - x169 * pr65 - x72 * x189 + x72 * pr23)
+        + mf * (x79 * x199 - x171 * pr14 - x77 * x191 + x163 * pr33) - u1d * x187
+        + mg * (x195 * pr34 - x180 * x195 + x186 * pr32) + lam_1 * x77 + g * x196;
     r_q[41usize] = 0.0;
-    r_q[42usize] = -(if22 * (x86 * pr17 - x293) - u4d * x289 - u7d * x292 - u3d * x275);
+    r_q[42usize] = -(if22 * (x87 * pr17 - x293) - u4d * x289 - u7d * x292 - u3d * x275);
     r_q[43usize] = 0.0;
     let pr51 = u3 * u5;
     r_q[44usize] = x254 + x142 * x252 - u9d * x294 - u3d * x284 - u4d * x290
@@ -7200,7 +7200,7 @@ pub fn upright_jacobians(
     r_q[55usize] = 0.0;
     r_q[56usize] = -pr43;
     r_q[57usize] = -(x115 + u3 * (x208 + x296 + x203 * pr28 + x157 * pr25) + x297);
-    r_q[58usize] = x118 + x97 * pr51 - x170 * pr28 - x172 * pr25 - u3d * x260
+    r_q[58usize] = x118 + x98 * pr51 - x170 * pr28 - x172 * pr25 - u3d * x260
         - u4d * x285 - u3 * (x125 - u5 * x246);
     r_q[59usize] = 0.0;
     r_q[60usize] = -(x1 * (x297 + u3 * (x208 + x296))
@@ -7262,7 +7262,7 @@ pub fn upright_jacobians(
     r_u[21usize] = x133 + x134 + x11 * pr47 + x313 * pr12 + x305 * pr15 + x21 * x332
         + x18 * x333 - x168 * pr16 - x1 * x336 - x0 * x335;
     r_u[22usize] = 2.0 * (x11 * pr27) - x0 * x344 - x18 * x339 + x154 * pr48 + x21 * x343
-        + x72 * pr49 + x77 * pr50 + x1 * x345;
+        + x74 * pr49 + x79 * pr50 + x1 * x345;
     r_u[23usize] = 0.0;
     r_u[24usize] = x1 * x346;
     r_u[25usize] = 0.0;
@@ -7283,27 +7283,27 @@ pub fn upright_jacobians(
     r_u[35usize] = x347 * pr22;
     r_u[36usize] = 0.0;
     r_u[37usize] = 0.0;
-    let pr45 = x70 * pr0;
-    let pr78 = x75 * pr2;
+    let pr45 = x72 * pr0;
+    let pr78 = x77 * pr2;
     let pr79 = x195 * pr7;
     r_u[38usize] = x130 - x131 + x226 - x229
         + u3
-            * (x98 - 2.0 * x104 - x105 + x0 * (x36 - x48 + x55 - x89)
-                - x1 * (x35 + x38 - x47 - x56)) - x299 * pr45 - x300 * pr78
+            * (x99 - 2.0 * x105 - x106 + x0 * (x36 - x51 + x58 - x90)
+                - x1 * (x35 + x38 - x50 - x59)) - x299 * pr45 - x300 * pr78
         - x298 * pr79;
     r_u[39usize] = -(x279 + x291
         - u3
-            * (ic22 + id22 + ie22 + if22 + ig22 + x106 - x107
-                + x0 * (x34 + x35 + x38 + x59) + x1 * (x36 + x37 + x39 + x55))
+            * (ic22 + id22 + ie22 + if22 + ig22 + x107 - x108
+                + x0 * (x34 + x35 + x38 + x62) + x1 * (x36 + x37 + x39 + x58))
         - x0 * x227 - x1 * x225 + x302 * pr45 + x303 * pr78 + x145 * pr27 + x301 * pr79);
-    r_u[40usize] = -(me * (x70 * x304 + x72 * (2.0 * x119 - x146 * pr6))
-        + mf * (x75 * x305 + x77 * x312)
+    r_u[40usize] = -(me * (x72 * x304 + x74 * (2.0 * x119 - x146 * pr6))
+        + mf * (x77 * x305 + x79 * x312)
         - mg * (x195 * x308 + x186 * (x306 * pr3 + x307 * pr6))
         - mc * (x143 * pr21 - u5 * x14 * x144));
     r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x55 - 2.0 * x109 - x348) - x147 * pr45;
+    r_u[42usize] = u3 * (2.0 * x58 - 2.0 * x110 - x348) - x147 * pr45;
     r_u[43usize] = 0.0;
-    r_u[44usize] = u3 * (x40 - 2.0 * x58 - x93 + x111 + 2.0 * x283);
+    r_u[44usize] = u3 * (x40 - 2.0 * x61 - x94 + x112 + 2.0 * x283);
     r_u[45usize] = 0.0;
     r_u[46usize] = 0.0;
     r_u[47usize] = 0.0;
@@ -7317,7 +7317,7 @@ pub fn upright_jacobians(
     r_u[55usize] = 0.0;
     r_u[56usize] = -(x1 * pr41 + x317 - x311 * pr26 + x312 * pr10);
     r_u[57usize] = x125 - x334 + x313 * pr26 + x305 * pr10;
-    r_u[58usize] = -(u3 * (2.0 * x55 - x348) - x315 * pr28 - x316 * pr25);
+    r_u[58usize] = -(u3 * (2.0 * x58 - x348) - x315 * pr28 - x316 * pr25);
     r_u[59usize] = 0.0;
     r_u[60usize] = 0.0;
     let pr70 = if22 * pr9;
@@ -7434,11 +7434,11 @@ pub fn upright_jacobians(
     c_q[0usize] = 0.0;
     c_q[1usize] = 0.0;
     c_q[2usize] = 0.0;
-    let pr44 = u7d * x110;
+    let pr44 = u7d * x111;
     c_q[3usize] = pr44 - u4d * x224;
-    c_q[4usize] = u5.powi(2i32) * x77 - u5d * x75;
+    c_q[4usize] = u5.powi(2i32) * x79 - u5d * x77;
     c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x110 + x1 * pr44;
+    c_q[6usize] = u4d * x111 + x1 * pr44;
     c_q[7usize] = 0.0;
     c_q[8usize] = 0.0;
     c_q[9usize] = 0.0;
@@ -7465,14 +7465,14 @@ pub fn upright_jacobians(
     c_q[30usize] = -(x350 - u3d * x224);
     c_q[31usize] = -x351;
     c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x110 - u3 * rf * pr6 + x0 * pr44);
+    c_q[33usize] = -(u3d * x111 - u3 * rf * pr6 + x0 * pr44);
     c_q[34usize] = 0.0;
     c_q[35usize] = 0.0;
     c_q[36usize] = 0.0;
     c_q[37usize] = 0.0;
     c_q[38usize] = x141;
     c_q[39usize] = x351;
-    c_q[40usize] = -(u7d * pr24 + x350 - u4d * x77 - u3d * x75);
+    c_q[40usize] = -(u7d * pr24 + x350 - u4d * x79 - u3d * x77);
     c_q[41usize] = 0.0;
     c_q[42usize] = rf * (x0 * u8d - u8 * pr3);
     c_q[43usize] = 0.0;
@@ -7551,7 +7551,7 @@ pub fn upright_holonomic(
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2600 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 2586 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -7559,9 +7559,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 9usize],
-    pivots: &mut [f64; 13usize],
-    b: &mut [f64; 45usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -7780,44 +7778,44 @@ pub fn state_accelerations(
     let x128 = ig31 * x40;
     let x129 = rr - x5 * d5 + x6 * d4_lateral;
     let x130 = mc + md + me + mf + mg;
-    let x131 = x17 + x46 + x4 * (rr + x18 - x52);
-    let pr26 = x7 * x51;
-    let x132 = d1 + pr26;
-    let x133 = x6 * x50 + x5 * x132;
-    let x134 = rr + x18 - x19;
-    let x135 = x4 * x134;
-    let x136 = x17 + x135;
-    let pr13 = x24 * x40;
-    let x137 = x3 * x25 + x4 * pr13;
-    let pr91 = d4_lean * x40;
-    let x138 = pr91;
-    let x139 = l6 * x137;
-    let x140 = x4 * (rr - x62 - x138) - x139;
-    let pr5 = x24 * x41;
-    let x141 = l5 * x40 - l6 * pr5 - d4_lean * x41;
-    let x142 = x6 * x132;
-    let x143 = rr - x52 + x142;
     let pr4 = x8 * x51;
-    let x144 = x4 * pr4 - x3 * x143;
-    let x145 = rr - x19 + x57;
-    let x146 = x4 * pr6 - x3 * x145;
-    let x147 = rr - x62 - x138 - l6 * pr13;
+    let x131 = x51 * pr8 - pr4 * pr17;
+    let x132 = x17 + x46 + x4 * (rr + x18 - x52);
+    let pr26 = x7 * x51;
+    let x133 = d1 + pr26;
+    let x134 = x6 * x50 + x5 * x133;
+    let x135 = rr + x18 - x19;
+    let x136 = x4 * x135;
+    let x137 = x17 + x136;
+    let pr13 = x24 * x40;
+    let x138 = x3 * x25 + x4 * pr13;
+    let pr91 = d4_lean * x40;
+    let x139 = pr91;
+    let x140 = l6 * x138;
+    let x141 = x4 * (rr - x62 - x139) - x140;
+    let pr5 = x24 * x41;
+    let x142 = l5 * x40 - l6 * pr5 - d4_lean * x41;
+    let x143 = x6 * x133;
+    let x144 = rr - x52 + x143;
+    let x145 = x4 * pr4 - x3 * x144;
+    let x146 = rr - x19 + x57;
+    let x147 = x4 * pr6 - x3 * x146;
+    let x148 = rr - x62 - x139 - l6 * pr13;
     let pr12 = l6 * x25;
-    let x148 = x4 * pr12 + x3 * x147;
+    let x149 = x4 * pr12 + x3 * x148;
     let pr39 = mc * x39;
     let pr28 = rr * md;
-    let x149 = pr39 + pr28;
-    let x150 = x52 - x142;
-    let x151 = d4_lean + pr31;
-    let x152 = x64 + x22 * x151;
-    let x153 = x63 - x23 * x151;
-    let x154 = x5 * x152 - x6 * x153;
-    let x155 = x6 * x152 + x5 * x153;
-    let x156 = pr4 * pr17 - x51 * pr8;
+    let x150 = pr39 + pr28;
+    let x151 = x52 - x143;
+    let x152 = d4_lean + pr31;
+    let x153 = x64 + x22 * x152;
+    let x154 = x63 - x23 * x152;
+    let x155 = x5 * x153 - x6 * x154;
+    let x156 = x6 * x153 + x5 * x154;
     let pr41 = x3 * x24;
     let pr9 = x25 * x40;
     let x157 = pr41 - x4 * pr9;
-    let x158 = x133.powi(2i32);
+    let x158 = x134.powi(2i32);
     let x159 = x3 * (x82 - ic33 * x5);
     let x160 = x83 - ic11 * x6;
     let x161 = x4 * x25 - x3 * pr13;
@@ -7848,10 +7846,10 @@ pub fn state_accelerations(
     let x180 = u5 * x58;
     let pr18 = x5 * x8;
     let pr56 = u7 * l3;
-    let x181 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x135)
-        - x50 * pr0 + x132 * pr1 + x179 * pr18 - x180;
+    let x181 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x136)
+        - x50 * pr0 + x133 * pr1 + x179 * pr18 - x180;
     let x182 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x183 = u5.powi(2i32) * x132 + u7.powi(2i32) * pr26;
+    let x183 = u5.powi(2i32) * x133 + u7.powi(2i32) * pr26;
     let x184 = u4 * (u4 * x178 + 2.0 * (u7 * pr26)) + x6 * x183 + x181 * pr15
         - x182 * pr0;
     let x185 = u7 * x6;
@@ -7863,8 +7861,8 @@ pub fn state_accelerations(
     let x191 = x190 * pr8;
     let x192 = x189 + x191;
     let x193 = x50 * pr1;
-    let x194 = x132 * pr0;
-    let x195 = x134 * pr3;
+    let x194 = x133 * pr0;
+    let x195 = x135 * pr3;
     let x196 = (x15 + x16) * pr22;
     let x197 = d3 * x192;
     let pr27 = u4 * x4;
@@ -7880,15 +7878,15 @@ pub fn state_accelerations(
             * (pr56 * pr82 + u4 * pr4 - x193 - x194 - u5 * (x44 + x45) - x199
                 + x179 * pr82);
     let x201 = x4 * x184 + x3 * x200;
-    let x202 = x30 - 2.0 * x31 + x180 - u3 * x136 - x56 * pr1;
+    let x202 = x30 - 2.0 * x31 + x180 - u3 * x137 - x56 * pr1;
     let x203 = x49 - 2.0 * x55;
     let pr59 = u7.powi(2i32) * d3;
     let x204 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x205 = u4 * (2.0 * x54 + u4 * x145) + x6 * x204 - x202 * pr15 - x203 * pr0;
+    let x205 = u4 * (2.0 * x54 + u4 * x146) + x6 * x204 - x202 * pr15 - x203 * pr0;
     let x206 = x56 * pr0;
     let x207 = x5 * x204 + x203 * pr1
         - u3
-            * (pr6 * pr27 - x195 - x196 - u3 * x60 - x145 * pr3 - x4 * (x53 + x206)
+            * (pr6 * pr27 - x195 - x196 - u3 * x60 - x146 * pr3 - x4 * (x53 + x206)
                 - d3 * (x189 + x191 + pr58));
     let x208 = u4 + 2.0 * x185;
     let x209 = u7.powi(2i32) * pr6 - u4 * (x53 + x199 + x206 - x208 * pr6) - x202 * pr10;
@@ -7905,7 +7903,7 @@ pub fn state_accelerations(
     let pr78 = x4 * x41;
     let pr88 = u9 * l6;
     let x217 = d4_lean * pr32 + l6 * (x215 + x216) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x139 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
+        - u3 * (x14 - l5 * pr78 - x140 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
     let x218 = u9.powi(2i32) * pr12
         - u4
             * (d4_lean * pr33 - l5 * pr32 + l6 * x212 + x213 - x214
@@ -7918,9 +7916,9 @@ pub fn state_accelerations(
     let x221 = u3
         * (pr38 + pr12 * pr27 - d4_lean * (x40 * pr3 + x41 * pr22)
             - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u9 * pr41 + x4 * x212 - u4 * x161)
-            + u3 * x141 + x147 * pr3 - x4 * (x213 - x214) - x157 * pr88) + x219 * pr0
+            + u3 * x142 + x148 * pr3 - x4 * (x213 - x214) - x157 * pr88) + x219 * pr0
         + x220 * pr1 - pr5 * pr90;
-    let x222 = u4 * (2.0 * (u9 * pr31) - u4 * x147) + x217 * pr15 - x219 * pr1
+    let x222 = u4 * (2.0 * (u9 * pr31) - u4 * x148) + x217 * pr15 - x219 * pr1
         + x220 * pr0 + pr13 * pr90;
     let x223 = x4 * x222 + x3 * x218;
     let x224 = x4 * x73;
@@ -7978,7 +7976,7 @@ pub fn state_accelerations(
     let x266 = pr53 + u3 * x164 - u4 * pr2;
     let pr54 = u5 * x25;
     let x267 = pr54 + u3 * x161 + u4 * pr5;
-    let x268 = x125 * pr78 - x157 * x266 - x137 * x267;
+    let x268 = x125 * pr78 - x157 * x266 - x138 * x267;
     let x269 = x40 * x125 + x267 * pr5 - x266 * pr2;
     let x270 = x41 * x125 + x266 * pr9 - x267 * pr13;
     let x271 = x24 * x266 + x25 * x267;
@@ -7988,7 +7986,7 @@ pub fn state_accelerations(
     let x275 = u9 + x23 * x273 + x22 * x274;
     let pr76 = x4 * u9;
     let x276 = u4 * (x215 + x216 + x25 * x270 + x271 * pr13) + u9 * x266 - x275 * pr53
-        - u3 * (x24 * pr76 - x3 * x212 + u4 * x137 + x268 * pr5 + x137 * x269);
+        - u3 * (x24 * pr76 - x3 * x212 + u4 * x138 + x268 * pr5 + x138 * x269);
     let x277 = u3 * (x4 * (u4 * x41 + x41 * x269) + x3 * pr32 - x40 * x268)
         - u4 * (pr33 + x41 * x271) - u5 * (x22 * x273 - x23 * x274);
     let x278 = ig31 * x125 - ig33 * x267;
@@ -8031,29 +8029,29 @@ pub fn state_accelerations(
     let m_0_0_ = x130;
     let pr7 = x0 * x4;
     let m_0_2_ = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7)
-        + me * (x0 * x131 + x1 * x133) + mf * (x0 * x136 + x1 * x60)
-        + mg * (x0 * x140 + x1 * x141));
-    let pr63 = me * x144;
-    let pr64 = mf * x146;
-    let pr92 = mg * x148;
-    let m_0_3_ = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x149;
+        + me * (x0 * x132 + x1 * x134) + mf * (x0 * x137 + x1 * x60)
+        + mg * (x0 * x141 + x1 * x142));
+    let pr63 = me * x145;
+    let pr64 = mf * x147;
+    let pr92 = mg * x149;
+    let m_0_3_ = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x150;
     let pr11 = x1 * x4;
     let m_0_4_ = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
-        + me * (x0 * x150 - x133 * pr11) + mg * (x0 * x154 - x155 * pr11);
+        + me * (x0 * x151 - x134 * pr11) + mg * (x0 * x155 - x156 * pr11);
     let pr23 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * x5 * pr4 - x1 * x156) + (x0 * pr18 + x1 * x11) * pr23);
+    let m_0_6_ = -(me * (x0 * x5 * pr4 + x1 * x131) + (x0 * pr18 + x1 * x11) * pr23);
     let pr20 = l6 * mg;
     let m_0_8_ = (x1 * x157 + x0 * pr2) * pr20;
     let m_1_1_ = x130;
     let m_1_2_ = -(pr11 * pr28 - mc * (x0 * x35 - x39 * pr11)
-        - me * (x0 * x133 - x1 * x131) - mf * (x0 * x60 - x1 * x136)
-        - mg * (x0 * x141 - x1 * x140));
+        - me * (x0 * x134 - x1 * x132) - mf * (x0 * x60 - x1 * x137)
+        - mg * (x0 * x142 - x1 * x141));
     let pr69 = x0 * x3;
-    let m_1_3_ = x149 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
+    let m_1_3_ = x150 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
     let m_1_4_ = mc * (x1 * x38 + x35 * pr7) + mf * (x1 * x58 + x60 * pr7)
-        + me * (x1 * x150 + x133 * pr7) + mg * (x1 * x154 + x155 * pr7);
+        + me * (x1 * x151 + x134 * pr7) + mg * (x1 * x155 + x156 * pr7);
     let pr70 = x1 * x5;
-    let m_1_6_ = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 + x0 * x156);
+    let m_1_6_ = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 - x0 * x131);
     let m_1_8_ = (x1 * pr2 - x0 * x157) * pr20;
     let pr71 = x3 * x6;
     let m_2_2_ = x10 * x112 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
@@ -8061,61 +8059,61 @@ pub fn state_accelerations(
         + x3
             * (x5 * (x113 + x114 + if11 * pr29 - x159) - x160 * pr71 + id11 * x3
                 + x41 * x163) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x131.powi(2i32) + x158)
-        + mf * (x61 + x136.powi(2i32)) + mg * (x140.powi(2i32) + x141.powi(2i32))
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x132.powi(2i32) + x158)
+        + mf * (x61 + x137.powi(2i32)) + mg * (x141.powi(2i32) + x142.powi(2i32))
         + ig22 * x164.powi(2i32) - x161 * x165;
     let pr42 = x3 * x35;
-    let pr44 = x3 * x133;
-    let pr80 = x4 * x133;
+    let pr44 = x3 * x134;
+    let pr80 = x4 * x134;
     let pr43 = x3 * x60;
     let pr79 = x4 * x60;
-    let pr73 = x3 * x141;
-    let pr30 = x4 * x141;
+    let pr73 = x3 * x142;
+    let pr30 = x4 * x142;
     let m_2_3_ = pr39 * pr42
         + x5 * (x3 * x160 + if11 * (pr71 + x7 * x10) + x7 * x112 - x8 * x166)
-        + x6 * (x113 + x114 - x159) + me * (x143 * pr44 - pr4 * pr80)
-        + mf * (x145 * pr43 - pr6 * pr79) + mg * (x147 * pr73 + pr12 * pr30) + x40 * x163
+        + x6 * (x113 + x114 - x159) + me * (x144 * pr44 - pr4 * pr80)
+        + mf * (x146 * pr43 - pr6 * pr79) + mg * (x148 * pr73 + pr12 * pr30) + x40 * x163
         - ig22 * x164 * pr2 - x165 * pr5;
     let pr93 = ig22 * x24;
     let m_2_4_ = x4 * x167 + x7 * x166 + x8 * (x110 + x111 + if11 * x10)
         + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x133.powi(2i32) - x131 * x150)
-        + mf * (x4 * x60.powi(2i32) - x58 * x136) + x164 * pr93 - x25 * x165
-        - mg * (x140 * x154 - x155 * pr30);
+        + me * (x4 * x134.powi(2i32) - x132 * x151)
+        + mf * (x4 * x60.powi(2i32) - x58 * x137) + x164 * pr93 - x25 * x165
+        - mg * (x141 * x155 - x156 * pr30);
     let m_2_5_ = id22 * x4;
     let pr45 = x5 * x51;
-    let pr47 = x51 * x133;
+    let pr47 = x51 * x134;
     let m_2_6_ = x113 + x168 * pr29
-        + me * (x8 * (x131 * pr45 - pr17 * pr47) + pr8 * pr47)
-        + (x8 * (x5 * x136 - x60 * pr17) + x60 * pr8) * pr23;
+        + me * (x8 * (x132 * pr45 - pr17 * pr47) + pr8 * pr47)
+        + (x8 * (x5 * x137 - x60 * pr17) + x60 * pr8) * pr23;
     let m_2_7_ = x124;
-    let m_2_8_ = x126 - x162 + (pr9 * pr30 - x141 * pr41 - x140 * pr2) * pr20;
+    let m_2_8_ = x126 - x162 + (pr9 * pr30 - x142 * pr41 - x141 * pr2) * pr20;
     let pr95 = x25.powi(2i32) * x41.powi(2i32);
     let m_3_3_ = id11 + mc * x39.powi(2i32) + x43
         + x5
             * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x171)
                 + x7 * (x115 + x116))
         + x6 * (x83 + ic33 * x6 + x117 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x143.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x145.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x147.powi(2i32)) + x40 * (x127 - x169)
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x144.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x146.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x148.powi(2i32)) + x40 * (x127 - x169)
         + ig22 * pr95 - (x128 - x170) * pr5;
     let m_3_4_ = x8 * (x115 + x116 - x60 * pr23 - (ie22 - if11 + if22) * pr25)
-        - me * x133 * pr4 - pr2 * pr93 - x25 * (x128 - x170 - x155 * pr20);
+        - me * x134 * pr4 - pr2 * pr93 - x25 * (x128 - x170 - x156 * pr20);
     let pr83 = x6 * x8.powi(2i32);
-    let m_3_6_ = x117 + x6 * x168 + me * (x143 * pr26 + x51.powi(2i32) * pr83)
-        + (d3 * pr83 + x7 * x145) * pr23;
+    let m_3_6_ = x117 + x6 * x168 + me * (x144 * pr26 + x51.powi(2i32) * pr83)
+        + (d3 * pr83 + x7 * x146) * pr23;
     let m_3_7_ = -(if22 * pr18);
-    let m_3_8_ = x127 - x169 + (l6 * x25.powi(2i32) * x40 - x24 * x147) * pr20;
+    let m_3_8_ = x127 - x169 + (l6 * x25.powi(2i32) * x40 - x24 * x148) * pr20;
     let m_4_4_ = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
         + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x171
-        + x8.powi(2i32) * (ie11 + if11) + me * (x158 + x150.powi(2i32))
-        + mg * (x154.powi(2i32) + x155.powi(2i32));
+        + x8.powi(2i32) * (ie11 + if11) + me * (x158 + x151.powi(2i32))
+        + mg * (x155.powi(2i32) + x156.powi(2i32));
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x150 * pr45 + x6 * pr47)
+    let m_4_6_ = ie31 * x8 - me * x8 * (x151 * pr45 + x6 * pr47)
         - mf * (x5 * x58 + x6 * x60) * pr6;
     let m_4_7_ = if22 * x7;
-    let m_4_8_ = -(ig31 * x25 - (x154 * pr2 + x155 * pr9) * pr20);
+    let m_4_8_ = -(ig31 * x25 - (x155 * pr2 + x156 * pr9) * pr20);
     let m_5_5_ = id22;
     let m_6_6_ = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
     let m_7_7_ = if22;
@@ -8134,26 +8132,26 @@ pub fn state_accelerations(
             - x6 * (x78 - x79 - x85 + x233 + x234 + x238) - x5 * x287)
         + x4 * (x80 + x81 - ic22 * x235 - x288)
         + mc * (x4 * x39 * x174 + x175 * pr42 - x35 * pr81)
-        + me * (x131 * x198 - x184 * pr80 - x200 * pr44)
-        + mf * (x136 * x207 - x205 * pr79 - x209 * pr43)
-        + mg * (x140 * x221 + x222 * pr30 + x218 * pr73)
+        + me * (x132 * x198 - x184 * pr80 - x200 * pr44)
+        + mf * (x137 * x207 - x205 * pr79 - x209 * pr43)
+        + mg * (x141 * x221 + x222 * pr30 + x218 * pr73)
         + x10 * (x104 - x105 - x249 - x250) + x12 * (x106 - x107 + x256) + x12 * pr40
         + x164 * x285 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x129 * pr11)
         - x10 * (x122 + x263) - x161 * x286);
     let f_3_ = t4 + fcl * x129 * pr69
         + g
-            * (x4 * x149 + me * (x4 * x143 + x3 * pr4) + mf * (x3 * pr6 + x4 * x145)
-                - mg * (x3 * pr12 - x4 * x147)) + x6 * x287 - x175 * pr39
+            * (x4 * x150 + me * (x4 * x144 + x3 * pr4) + mf * (x3 * pr6 + x4 * x146)
+                - mg * (x3 * pr12 - x4 * x148)) + x6 * x287 - x175 * pr39
         - x3 * (u4.powi(2i32) * pr37 - x177 * pr37) * pr28
-        - me * (x184 * pr4 - x143 * x200) - mf * (x205 * pr6 - x145 * x209)
-        - mg * (x222 * pr12 + x147 * x218) - x40 * x283 + x285 * pr2 + x286 * pr5
+        - me * (x184 * pr4 - x144 * x200) - mf * (x205 * pr6 - x146 * x209)
+        - mg * (x222 * pr12 + x148 * x218) - x40 * x283 + x285 * pr2 + x286 * pr5
         - x5 * (x78 - x79 - x85 + x233 + x234 + x238 - x8 * x290 + x7 * x289);
     let f_4_ = -(x80 + x81
         - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
-        - x167 * x235 - mc * (x38 * x174 + x35 * x173) - me * (x150 * x198 + x133 * x184)
-        - mf * (x58 * x207 + x60 * x205) - mg * (x154 * x221 - x155 * x222) + x24 * x285
+        - x167 * x235 - mc * (x38 * x174 + x35 * x173) - me * (x151 * x198 + x134 * x184)
+        - mf * (x58 * x207 + x60 * x205) - mg * (x155 * x221 - x156 * x222) + x24 * x285
         - x25 * x286 + x8 * x289 + x7 * x290
-        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x155));
+        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x156));
     let f_5_ = t6 + x288;
     let pr62 = d3 * x12;
     let f_6_ = t7 - x108 + x109 - x123 + x257 + x258 + x265
@@ -8163,7 +8161,7 @@ pub fn state_accelerations(
     let f_8_ = t9 - q9 * k9 - u9 * c9 - x279 + x280 - x281 - x282
         - mg * (l6 * (x222 * pr9 - x221 * pr2 - x24 * x218) + g * l6 * x164);
     let pr85 = x11 * x12;
-    let b_0_3_ = x17 + x135
+    let b_0_3_ = x17 + x136
         - rf
             * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -8187,7 +8185,7 @@ pub fn state_accelerations(
     let b_2_1_ = x0;
     let b_3_0_ = x0;
     let b_3_1_ = x1;
-    let b_3_2_ = -(x17 - x11 * pr36 * ir0 + x135);
+    let b_3_2_ = -(x17 - x11 * pr36 * ir0 + x136);
     let b_3_4_ = x19 + rf * x3 * ir0 - x33;
     let b_3_6_ = -(x5 * (x20 + rf * x291));
     let b_3_7_ = rf * x11 * ir0;
@@ -8327,25 +8325,20 @@ pub fn state_accelerations(
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
     let x314 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x315 = m_2_5_ * elimination_53;
-    let x316 = m_0_6_ * elimination_69;
-    let x317 = m_1_6_ * elimination_64;
-    let x318 = m_2_6_ * elimination_54;
-    let x319 = m_4_6_ * elimination_73;
-    let x320 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x321 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
+    let x315 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
+    let x316 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
         + m_7_7_ * elimination_59;
-    let x322 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x317 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x323 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x318 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x324 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x319 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x325 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x320 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x326 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+    let x321 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
         - m_7_7_ * elimination_60;
-    let x327 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
+    let elimination_75 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
             * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
@@ -8364,153 +8357,105 @@ pub fn state_accelerations(
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
                 + m_7_7_ * elimination_57);
-    let x328 = elimination_68 * x308;
-    let x329 = elimination_63 * x310;
-    let x330 = elimination_53 * x312;
-    let x331 = elimination_58 * x320;
-    let x332 = elimination_69 * x309;
-    let x333 = elimination_64 * x311;
-    let x334 = elimination_54 * x313;
-    let x335 = elimination_73 * x314;
-    let x336 = elimination_59 * x321;
-    let elimination_75 = x327;
     let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
+    let elimination_76 = m_5_5_ + m_2_5_ * elimination_53 + elimination_68 * x308
+        + elimination_63 * x310 + elimination_53 * x312 + elimination_58 * x315;
+    let elimination_77 = m_6_6_ + m_0_6_ * elimination_69 + m_1_6_ * elimination_64
+        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x309
+        + elimination_64 * x311 + elimination_54 * x313 + elimination_73 * x314
+        + elimination_59 * x316;
+    let elimination_78 = i0;
+    let elimination_79 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
         + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x308
         + elimination_62 * x310 + elimination_52 * x312
         + elimination_72
             * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x320) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
+        + elimination_57 * x315) * elimination_78;
+    let elimination_80 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
         + elimination_67 * x309 + elimination_62 * x311 + elimination_52 * x313
-        + elimination_72 * x314 + elimination_57 * x321) * elimination_76;
-    let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
-        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
-    let elimination_80 = m_5_5_ + x315 + x328 + x329 + x330 + x331
-        - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_80;
-    let elimination_81 = i1;
-    let pr96 = elimination_75 * elimination_77;
-    let elimination_82 = elimination_81
+        + elimination_72 * x314 + elimination_57 * x316) * elimination_78;
+    let elimination_81 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
+        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_78;
+    let elimination_82 = elimination_76 - elimination_75 * elimination_79.powi(2i32);
+    let i1 = 1.0 / elimination_82;
+    let elimination_83 = i1;
+    let pr96 = elimination_75 * elimination_79;
+    let elimination_84 = elimination_83
         * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x309
-            + elimination_63 * x311 + elimination_53 * x313 + elimination_58 * x321
-            - elimination_78 * pr96);
-    let elimination_83 = elimination_81
+            + elimination_63 * x311 + elimination_53 * x313 + elimination_58 * x316
+            - elimination_80 * pr96);
+    let elimination_85 = elimination_83
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_79 * pr96);
-    let elimination_84 = m_6_6_ + x316 + x317 + x318 + x319 + x332 + x333 + x334 + x335
-        + x336 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_80 * elimination_82.powi(2i32);
-    let i2 = 1.0 / elimination_84;
-    let elimination_85 = i2;
-    let elimination_86 = elimination_85
+            - elimination_81 * pr96);
+    let elimination_86 = elimination_77 - elimination_75 * elimination_80.powi(2i32)
+        - elimination_82 * elimination_84.powi(2i32);
+    let i2 = 1.0 / elimination_86;
+    let elimination_87 = i2;
+    let elimination_88 = elimination_87
         * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
-            + m_4_8_ * elimination_73 - elimination_75 * elimination_78 * elimination_79
-            - elimination_80 * elimination_82 * elimination_83);
-    let elimination_87 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
-        - elimination_80 * elimination_83.powi(2i32)
-        - elimination_84 * elimination_86.powi(2i32);
-    let i3 = 1.0 / elimination_87;
-    let elimination_89 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
+            + m_4_8_ * elimination_73 - elimination_75 * elimination_80 * elimination_81
+            - elimination_82 * elimination_84 * elimination_85);
+    let elimination_89 = m_8_8_ - elimination_75 * elimination_81.powi(2i32)
+        - elimination_82 * elimination_85.powi(2i32)
+        - elimination_86 * elimination_88.powi(2i32);
+    let i3 = 1.0 / elimination_89;
+    let elimination_91 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x322 + elimination_62 * x323 + elimination_52 * x324
-        + elimination_72 * x325 + elimination_57 * x326;
-    let elimination_90 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x322 + elimination_63 * x323 + elimination_53 * x324
-        + elimination_58 * x326 - elimination_77 * elimination_89;
-    let elimination_91 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x322
-        + elimination_64 * x323 + elimination_54 * x324 + elimination_73 * x325
-        + elimination_59 * x326 - elimination_78 * elimination_89
-        - elimination_82 * elimination_90;
-    let elimination_92 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
+        + elimination_67 * x317 + elimination_62 * x318 + elimination_52 * x319
+        + elimination_72 * x320 + elimination_57 * x321;
+    let elimination_92 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
+        + elimination_68 * x317 + elimination_63 * x318 + elimination_53 * x319
+        + elimination_58 * x321 - elimination_79 * elimination_91;
+    let elimination_93 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x317
+        + elimination_64 * x318 + elimination_54 * x319 + elimination_73 * x320
+        + elimination_59 * x321 - elimination_80 * elimination_91
+        - elimination_84 * elimination_92;
+    let elimination_94 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
         - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
-        - elimination_79 * elimination_89 - elimination_83 * elimination_90
-        - elimination_86 * elimination_91;
-    let elimination_93 = elimination_92 * i3;
-    let elimination_94 = elimination_91 * i2 - elimination_86 * elimination_93;
-    let elimination_95 = elimination_90 * i1 - elimination_82 * elimination_94
-        - elimination_83 * elimination_93;
-    let elimination_96 = elimination_89 * i0 - elimination_77 * elimination_95
-        - elimination_78 * elimination_94 - elimination_79 * elimination_93;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_96
-        + elimination_68 * elimination_95 + elimination_69 * elimination_94;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_96
-        + elimination_63 * elimination_95 + elimination_64 * elimination_94;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_96
-        + elimination_53 * elimination_95 + elimination_54 * elimination_94;
-    acc[3usize] = elimination_96;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_96
-        + elimination_73 * elimination_94;
-    acc[5usize] = elimination_95;
-    acc[6usize] = elimination_94;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_96
-        + elimination_58 * elimination_95 + elimination_59 * elimination_94;
-    acc[8usize] = elimination_93;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_80;
-    pivots[7usize] = elimination_84;
-    pivots[8usize] = elimination_87;
-    pivots[9usize] = x327;
-    pivots[10usize] = m_5_5_ + x315 + x328 + x329 + x330 + x331;
-    pivots[11usize] = m_6_6_ + x316 + x317 + x318 + x319 + x332 + x333 + x334 + x335
-        + x336;
-    pivots[12usize] = m_8_8_;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = b_1_0_;
-    b[10usize] = b_1_1_;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = b_1_4_;
-    b[14usize] = b_1_5_;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = b_2_0_;
-    b[19usize] = b_2_1_;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = b_3_0_;
-    b[28usize] = b_3_1_;
-    b[29usize] = b_3_2_;
-    b[30usize] = 0.0;
-    b[31usize] = b_3_4_;
-    b[32usize] = 0.0;
-    b[33usize] = b_3_6_;
-    b[34usize] = b_3_7_;
-    b[35usize] = 0.0;
-    b[36usize] = b_4_0_;
-    b[37usize] = b_4_1_;
-    b[38usize] = b_4_2_;
-    b[39usize] = b_4_3_;
-    b[40usize] = b_4_4_;
-    b[41usize] = 0.0;
-    b[42usize] = b_4_6_;
-    b[43usize] = b_4_7_;
-    b[44usize] = 0.0;
+        - elimination_81 * elimination_91 - elimination_85 * elimination_92
+        - elimination_88 * elimination_93;
+    let elimination_95 = elimination_94 * i3;
+    let elimination_96 = elimination_93 * i2 - elimination_88 * elimination_95;
+    let elimination_97 = elimination_92 * i1 - elimination_84 * elimination_96
+        - elimination_85 * elimination_95;
+    let elimination_98 = elimination_91 * i0 - elimination_79 * elimination_97
+        - elimination_80 * elimination_96 - elimination_81 * elimination_95;
+    acc[0usize] = elimination_70 + elimination_67 * elimination_98
+        + elimination_68 * elimination_97 + elimination_69 * elimination_96;
+    acc[1usize] = elimination_65 + elimination_62 * elimination_98
+        + elimination_63 * elimination_97 + elimination_64 * elimination_96;
+    acc[2usize] = elimination_55 + elimination_52 * elimination_98
+        + elimination_53 * elimination_97 + elimination_54 * elimination_96;
+    acc[3usize] = elimination_98;
+    acc[4usize] = elimination_74 + elimination_72 * elimination_98
+        + elimination_73 * elimination_96;
+    acc[5usize] = elimination_97;
+    acc[6usize] = elimination_96;
+    acc[7usize] = elimination_60 + elimination_57 * elimination_98
+        + elimination_58 * elimination_97 + elimination_59 * elimination_96;
+    acc[8usize] = elimination_95;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_1_, b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [b_2_0_, b_2_1_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_1_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_45,
+            [b_4_0_, b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [elimination_75, elimination_82, elimination_86, elimination_89],
+            [elimination_75, elimination_76, elimination_77, m_8_8_],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 589 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 587 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -8518,9 +8463,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 36usize],
     b_r: &mut [f64; 24usize],
-    pivots: &mut [f64; 13usize],
-    b: &mut [f64; 45usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -8576,16 +8519,16 @@ pub fn upright_linear(
     let x14 = ie31 * x1;
     let x15 = ig11 * x7;
     let x16 = ig31 * x7;
-    let x17 = ic33 * x0;
-    let x18 = ic11 * x1;
-    let x19 = ie33 + if11;
-    let x20 = ie31 * x0;
-    let x21 = ie33 * x0;
-    let x22 = ig11 * x8;
-    let x23 = ig31 * x8;
-    let x24 = if11 * x0;
     let pr7 = mc * x5;
-    let x25 = pr7;
+    let x17 = pr7;
+    let x18 = ic33 * x0;
+    let x19 = ic11 * x1;
+    let x20 = ie33 + if11;
+    let x21 = ie31 * x0;
+    let x22 = ie33 * x0;
+    let x23 = ig11 * x8;
+    let x24 = ig31 * x8;
+    let x25 = if11 * x0;
     let x26 = d1 + d3 + l3;
     let x27 = x1 * x9 + x0 * x26;
     let x28 = d1 + d3;
@@ -8599,8 +8542,8 @@ pub fn upright_linear(
     let pr9 = mf * x30;
     let x33 = pr9;
     let x34 = ie11 * x1;
-    let x35 = x16 + x22;
-    let x36 = x23 + ig33 * x7;
+    let x35 = x16 + x23;
+    let x36 = x24 + ig33 * x7;
     let x37 = d3 - rf * x1;
     let pr4 = l6 * mg;
     let pr11 = g * pr4;
@@ -8613,16 +8556,16 @@ pub fn upright_linear(
     let x44 = d4_lean + l6;
     let upright_1 = mc + md + me + mf + mg;
     let pr13 = mg * x39;
-    let upright_4 = x25 + x32 + x33 + pr13;
+    let upright_4 = x17 + x32 + x33 + pr13;
     let upright_5 = x43;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x5.powi(2i32) - x1 * (x13 - x18)
-        - x1 * (x20 - x34) + x8 * x35 + x7 * x36 - x0 * (x12 + x14 - x17 - x21 - x24)
+    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x5.powi(2i32) - x1 * (x13 - x19)
+        - x1 * (x21 - x34) + x8 * x35 + x7 * x36 - x0 * (x12 + x14 - x18 - x22 - x25)
         + me * x27.powi(2i32) + mf * x30.powi(2i32) + mg * x39.powi(2i32);
     let upright_7 = x6 * pr7 + x7 * x35 - x8 * x36 + x40 * pr8 + x41 * pr9 + x42 * pr13
-        + x0 * (x13 - x18 + x20 - x34) - x1 * (x12 + x14 - x17 - x21);
-    let upright_8 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x23)
-        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x24 + ie11 * x0)
-        + x1 * (x13 + ic33 * x1 + ie33 * x1 + if11 * x1 + x20) + me * x40.powi(2i32)
+        + x0 * (x13 - x19 + x21 - x34) - x1 * (x12 + x14 - x18 - x22);
+    let upright_8 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x24)
+        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x25 + ie11 * x0)
+        + x1 * (x13 + ic33 * x1 + ie33 * x1 + if11 * x1 + x21) + me * x40.powi(2i32)
         + mf * x41.powi(2i32) + mg * x42.powi(2i32);
     let upright_10 = -x30;
     let upright_13 = rf + x2 - x29;
@@ -8637,177 +8580,175 @@ pub fn upright_linear(
     let upright_22 = 1.0 / upright_10;
     let x46 = upright_5 + upright_4 * upright_20;
     let x47 = upright_7 + upright_6 * upright_20;
-    let x48 = upright_8 + upright_7 * upright_20 + upright_20 * x47;
-    let upright_23 = x48;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x47;
     let i0 = 1.0 / upright_23;
     let upright_24 = rr * upright_21;
     let upright_25 = -rr;
-    let x49 = i0;
-    let upright_26 = x49;
+    let x48 = i0;
+    let upright_26 = x48;
     let upright_27 = x31;
-    let upright_28 = -(x14 - x0 * x19 - x27 * pr2 - x30 * pr1);
-    let upright_29 = x1 * x19 + x20 + x40 * pr2 + x41 * pr1;
+    let upright_28 = -(x14 - x0 * x20 - x27 * pr2 - x30 * pr1);
+    let upright_29 = x1 * x20 + x21 + x40 * pr2 + x41 * pr1;
     let upright_30 = x37;
     let upright_31 = -upright_30;
     let upright_32 = upright_19 * upright_31;
-    let x50 = upright_27 + upright_4 * upright_32;
-    let x51 = upright_28 + upright_6 * upright_32;
+    let x49 = upright_27 + upright_4 * upright_32;
+    let x50 = upright_28 + upright_6 * upright_32;
     let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x51);
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x50);
     let upright_34 = -pr4;
-    let upright_35 = x16 + x22 - x39 * pr4;
-    let upright_36 = x15 - x23 - x42 * pr4;
+    let upright_35 = x16 + x23 - x39 * pr4;
+    let upright_36 = x15 - x24 - x42 * pr4;
     let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
     let upright_38 = u6 * upright_24;
     let upright_39 = -(g
-        * (x25 + x32 + x33
+        * (x17 + x32 + x33
             + mg * (x1 * (l5 * x4 + x3 * x44) + x0 * (l5 * x3 - x4 * x44))));
     let upright_40 = u6 * upright_25;
     let upright_41 = ig11 + l6.powi(2i32) * mg;
-    let x52 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
-    let upright_42 = x52;
+    let upright_42 = id22 + upright_1 * upright_25.powi(2i32)
+        + if22 * upright_24.powi(2i32);
     let upright_44 = ie33 + if11 + me * x10.powi(2i32) + d3.powi(2i32) * mf;
-    let x53 = upright_28 * upright_32;
-    let x54 = upright_32 * x51;
-    let upright_45 = upright_44 + x53 + x54 - upright_23 * upright_33.powi(2i32);
-    let i1 = 1.0 / upright_45;
-    let x55 = i1;
-    let upright_46 = x55;
-    let upright_47 = upright_46
+    let upright_45 = upright_44 + upright_28 * upright_32 + upright_32 * x50;
+    let upright_46 = upright_45 - upright_23 * upright_33.powi(2i32);
+    let i1 = 1.0 / upright_46;
+    let x51 = i1;
+    let upright_47 = x51;
+    let upright_48 = upright_47
         * (upright_32 * upright_35 - upright_23 * upright_33 * upright_37);
-    let upright_48 = upright_41 - upright_23 * upright_37.powi(2i32)
-        - upright_45 * upright_47.powi(2i32);
-    let i2 = 1.0 / upright_48;
-    let upright_52 = -(rf - rr - d1 * x1 + x2 - x11);
-    let upright_60 = -(upright_22 * upright_52);
-    let upright_62 = x37;
-    let upright_67 = -(upright_22 * upright_62);
-    let upright_68 = g * x43;
-    let upright_69 = upright_68 + upright_39 * upright_60;
-    let upright_72 = x38;
-    let upright_73 = g * pr2 + g * pr1;
-    let upright_74 = upright_73 + upright_39 * upright_67 - upright_33 * upright_69;
-    let upright_75 = upright_72 - upright_37 * upright_69 - upright_47 * upright_74;
-    let upright_76 = upright_75 * i2;
-    let upright_77 = upright_74 * i1 - upright_47 * upright_76;
-    let upright_78 = upright_69 * i0 - upright_37 * upright_76 - upright_33 * upright_77;
-    let upright_84 = x37;
+    let upright_49 = upright_41 - upright_23 * upright_37.powi(2i32)
+        - upright_46 * upright_48.powi(2i32);
+    let i2 = 1.0 / upright_49;
+    let upright_53 = -(rf - rr - d1 * x1 + x2 - x11);
+    let upright_61 = -(upright_22 * upright_53);
+    let upright_63 = x37;
+    let upright_68 = -(upright_22 * upright_63);
+    let upright_69 = g * x43;
+    let upright_70 = upright_69 + upright_39 * upright_61;
+    let upright_73 = x38;
+    let upright_74 = g * pr1 + g * pr2;
+    let upright_75 = upright_74 + upright_39 * upright_68 - upright_33 * upright_70;
+    let upright_76 = upright_73 - upright_37 * upright_70 - upright_48 * upright_75;
+    let upright_77 = upright_76 * i2;
+    let upright_78 = upright_75 * i1 - upright_48 * upright_77;
+    let upright_79 = upright_70 * i0 - upright_37 * upright_77 - upright_33 * upright_78;
+    let upright_85 = x37;
     let pr6 = rf * x0;
-    let upright_88 = pr6;
-    let upright_89 = upright_17 * upright_88;
-    let upright_92 = -(upright_22 * upright_84);
-    let upright_93 = -(rr * upright_89);
-    let upright_94 = upright_19 * upright_93;
-    let upright_98 = x11 - rf * x1.powi(2i32);
-    let upright_104 = -(upright_22 * upright_98);
-    let upright_105 = u6 * upright_94;
+    let upright_89 = pr6;
+    let upright_90 = upright_17 * upright_89;
+    let upright_93 = -(upright_22 * upright_85);
+    let upright_94 = -(rr * upright_90);
+    let upright_95 = upright_19 * upright_94;
+    let upright_99 = x11 - rf * x1.powi(2i32);
+    let upright_105 = -(upright_22 * upright_99);
+    let upright_106 = u6 * upright_95;
     let pr0 = if22 * upright_38;
     let pr3 = x1 * pr0;
-    let x56 = pr3;
+    let x52 = pr3;
     let pr5 = u6 * id22;
-    let x57 = x1 * pr5 + x56;
-    let x58 = x0 * x57;
-    let x59 = x0 * pr0;
+    let x53 = x1 * pr5 + x52;
+    let x54 = x0 * x53;
+    let x55 = x0 * pr0;
     let pr12 = x0 * pr5;
-    let x60 = x58 - x1 * pr12 - x0 * pr3;
-    let upright_106 = upright_105 * x60;
-    let x61 = pr12 + x59;
-    let x62 = x0 * x61;
-    let x63 = x1 * x57 + x62;
-    let upright_107 = g * x31 + upright_105 * x63;
-    let x64 = -(upright_40 * upright_105);
-    let upright_108 = x64;
-    let upright_109 = -upright_108;
-    let upright_110 = x64;
-    let upright_111 = -upright_110;
-    let upright_112 = -(upright_109 - upright_111);
-    let upright_113 = upright_19 * upright_112;
-    let upright_114 = upright_20 * upright_106 + upright_107 + upright_39 * upright_92
-        - x47 * upright_113 - x46 * upright_109;
+    let x56 = x54 - x1 * pr12 - x0 * pr3;
+    let upright_107 = upright_106 * x56;
+    let x57 = pr12 + x55;
+    let x58 = x0 * x57;
+    let x59 = x1 * x53 + x58;
+    let upright_108 = g * x31 + upright_106 * x59;
+    let x60 = -(upright_40 * upright_106);
+    let upright_109 = x60;
+    let upright_110 = -upright_109;
+    let upright_111 = x60;
+    let upright_112 = -upright_111;
+    let upright_113 = -(upright_110 - upright_112);
+    let upright_114 = upright_19 * upright_113;
+    let upright_115 = upright_20 * upright_107 + upright_108 + upright_39 * upright_93
+        - x47 * upright_114 - x46 * upright_110;
     let pr10 = g * x1;
-    let upright_117 = pr2 * pr10 + pr1 * pr10 + upright_105 * pr3;
-    let upright_118 = upright_32 * upright_106 + upright_117 + upright_39 * upright_104
-        - x51 * upright_113 - x50 * upright_109 - upright_33 * upright_114;
-    let upright_119 = -(upright_35 * upright_113 + upright_34 * upright_109
-        + upright_37 * upright_114 + upright_47 * upright_118);
-    let upright_120 = upright_119 * i2;
-    let upright_121 = upright_118 * i1 - upright_47 * upright_120;
-    let upright_122 = upright_114 * i0 - upright_37 * upright_120
-        - upright_33 * upright_121;
-    let upright_129 = x38;
-    let upright_132 = -(k9 + x7 * pr11);
-    let upright_133 = -(upright_33 * upright_129);
-    let upright_134 = upright_132 - upright_37 * upright_129 - upright_47 * upright_133;
-    let upright_135 = upright_134 * i2;
-    let upright_136 = upright_133 * i1 - upright_47 * upright_135;
-    let upright_137 = upright_129 * i0 - upright_37 * upright_135
-        - upright_33 * upright_136;
-    let upright_138 = -(x62 - upright_20 * x60 + x1.powi(2i32) * pr5
+    let upright_118 = pr2 * pr10 + pr1 * pr10 + upright_106 * pr3;
+    let upright_119 = upright_32 * upright_107 + upright_118 + upright_39 * upright_105
+        - x50 * upright_114 - x49 * upright_110 - upright_33 * upright_115;
+    let upright_120 = -(upright_35 * upright_114 + upright_34 * upright_110
+        + upright_37 * upright_115 + upright_48 * upright_119);
+    let upright_121 = upright_120 * i2;
+    let upright_122 = upright_119 * i1 - upright_48 * upright_121;
+    let upright_123 = upright_115 * i0 - upright_37 * upright_121
+        - upright_33 * upright_122;
+    let upright_130 = x38;
+    let upright_133 = -(k9 + x7 * pr11);
+    let upright_134 = -(upright_33 * upright_130);
+    let upright_135 = upright_133 - upright_37 * upright_130 - upright_48 * upright_134;
+    let upright_136 = upright_135 * i2;
+    let upright_137 = upright_134 * i1 - upright_48 * upright_136;
+    let upright_138 = upright_130 * i0 - upright_37 * upright_136
+        - upright_33 * upright_137;
+    let upright_139 = -(x58 - upright_20 * x56 + x1.powi(2i32) * pr5
         + x1.powi(2i32) * pr0);
-    let upright_139 = x58 + upright_20 * x63 - x1 * x61;
-    let x65 = -(upright_20 * upright_40);
-    let upright_140 = x65;
-    let upright_141 = -upright_140;
-    let upright_142 = x65;
-    let upright_143 = -upright_142;
-    let upright_144 = -(upright_141 - upright_143);
-    let upright_145 = upright_19 * upright_144;
-    let upright_146 = upright_20 * upright_138 + upright_139 - x47 * upright_145
-        - x46 * upright_141;
-    let upright_147 = -(x59 - upright_20 * pr3);
-    let upright_148 = upright_32 * upright_138 + upright_147 - x51 * upright_145
-        - x50 * upright_141 - upright_33 * upright_146;
-    let upright_149 = -(upright_35 * upright_145 + upright_34 * upright_141
-        + upright_37 * upright_146 + upright_47 * upright_148);
-    let upright_150 = upright_149 * i2;
-    let upright_151 = upright_148 * i1 - upright_47 * upright_150;
-    let upright_152 = upright_146 * i0 - upright_37 * upright_150
-        - upright_33 * upright_151;
-    let upright_153 = -(x56 - upright_32 * x60);
-    let upright_154 = x59 + upright_32 * x63;
+    let upright_140 = x54 + upright_20 * x59 - x1 * x57;
+    let x61 = -(upright_20 * upright_40);
+    let upright_141 = x61;
+    let upright_142 = -upright_141;
+    let upright_143 = x61;
+    let upright_144 = -upright_143;
+    let upright_145 = -(upright_142 - upright_144);
+    let upright_146 = upright_19 * upright_145;
+    let upright_147 = upright_20 * upright_139 + upright_140 - x47 * upright_146
+        - x46 * upright_142;
+    let upright_148 = -(x55 - upright_20 * pr3);
+    let upright_149 = upright_32 * upright_139 + upright_148 - x50 * upright_146
+        - x49 * upright_142 - upright_33 * upright_147;
+    let upright_150 = -(upright_35 * upright_146 + upright_34 * upright_142
+        + upright_37 * upright_147 + upright_48 * upright_149);
+    let upright_151 = upright_150 * i2;
+    let upright_152 = upright_149 * i1 - upright_48 * upright_151;
+    let upright_153 = upright_147 * i0 - upright_37 * upright_151
+        - upright_33 * upright_152;
+    let upright_154 = -(x52 - upright_32 * x56);
+    let upright_155 = x55 + upright_32 * x59;
     let pr14 = upright_32 * upright_40;
-    let upright_155 = -pr14;
-    let upright_156 = -upright_155;
-    let upright_157 = -(pr14 - upright_38 * pr6);
-    let upright_158 = -upright_157;
-    let upright_159 = -(upright_156 - upright_158);
-    let upright_160 = upright_19 * upright_159;
-    let upright_161 = upright_20 * upright_153 + upright_154 - x47 * upright_160
-        - x46 * upright_156;
-    let upright_162 = upright_32 * pr3;
-    let upright_163 = upright_32 * upright_153 + upright_162 - x51 * upright_160
-        - x50 * upright_156 - upright_33 * upright_161;
-    let upright_164 = -(upright_35 * upright_160 + upright_34 * upright_156
-        + upright_37 * upright_161 + upright_47 * upright_163);
-    let upright_165 = upright_164 * i2;
-    let upright_166 = upright_163 * i1 - upright_47 * upright_165;
-    let upright_167 = upright_161 * i0 - upright_37 * upright_165
-        - upright_33 * upright_166;
-    let upright_168 = -c9;
-    let upright_169 = upright_168 * i2;
-    let upright_170 = -(upright_47 * upright_169);
-    let upright_171 = -(upright_37 * upright_169 + upright_33 * upright_170);
-    let upright_172 = -upright_33;
-    let upright_173 = -(upright_37 + upright_47 * upright_172);
-    let upright_174 = upright_173 * i2;
-    let upright_175 = upright_172 * i1 - upright_47 * upright_174;
-    let upright_176 = x49 - upright_37 * upright_174 - upright_33 * upright_175;
-    let upright_177 = -upright_47;
-    let upright_178 = upright_177 * i2;
-    let upright_179 = x55 - upright_47 * upright_178;
-    let upright_180 = -(upright_37 * upright_178 + upright_33 * upright_179);
-    let upright_181 = x0 * d4_lateral + x1 * d5;
-    let upright_182 = rr - x0 * d5 + x1 * d4_lateral;
-    let upright_183 = upright_20 * upright_181 + upright_182;
-    let upright_184 = upright_32 * upright_181 - upright_33 * upright_183;
-    let upright_185 = -(upright_37 * upright_183 + upright_47 * upright_184);
-    let upright_186 = upright_185 * i2;
-    let upright_187 = upright_184 * i1 - upright_47 * upright_186;
-    let upright_188 = upright_183 * i0 - upright_37 * upright_186
-        - upright_33 * upright_187;
-    let upright_189 = i2;
-    let upright_190 = -(upright_47 * upright_189);
-    let upright_191 = -(upright_37 * upright_189 + upright_33 * upright_190);
+    let upright_156 = -pr14;
+    let upright_157 = -upright_156;
+    let upright_158 = -(pr14 - upright_38 * pr6);
+    let upright_159 = -upright_158;
+    let upright_160 = -(upright_157 - upright_159);
+    let upright_161 = upright_19 * upright_160;
+    let upright_162 = upright_20 * upright_154 + upright_155 - x47 * upright_161
+        - x46 * upright_157;
+    let upright_163 = upright_32 * pr3;
+    let upright_164 = upright_32 * upright_154 + upright_163 - x50 * upright_161
+        - x49 * upright_157 - upright_33 * upright_162;
+    let upright_165 = -(upright_35 * upright_161 + upright_34 * upright_157
+        + upright_37 * upright_162 + upright_48 * upright_164);
+    let upright_166 = upright_165 * i2;
+    let upright_167 = upright_164 * i1 - upright_48 * upright_166;
+    let upright_168 = upright_162 * i0 - upright_37 * upright_166
+        - upright_33 * upright_167;
+    let upright_169 = -c9;
+    let upright_170 = upright_169 * i2;
+    let upright_171 = -(upright_48 * upright_170);
+    let upright_172 = -(upright_37 * upright_170 + upright_33 * upright_171);
+    let upright_173 = -upright_33;
+    let upright_174 = -(upright_37 + upright_48 * upright_173);
+    let upright_175 = upright_174 * i2;
+    let upright_176 = upright_173 * i1 - upright_48 * upright_175;
+    let upright_177 = x48 - upright_37 * upright_175 - upright_33 * upright_176;
+    let upright_178 = -upright_48;
+    let upright_179 = upright_178 * i2;
+    let upright_180 = x51 - upright_48 * upright_179;
+    let upright_181 = -(upright_37 * upright_179 + upright_33 * upright_180);
+    let upright_182 = x0 * d4_lateral + x1 * d5;
+    let upright_183 = rr - x0 * d5 + x1 * d4_lateral;
+    let upright_184 = upright_20 * upright_182 + upright_183;
+    let upright_185 = upright_32 * upright_182 - upright_33 * upright_184;
+    let upright_186 = -(upright_37 * upright_184 + upright_48 * upright_185);
+    let upright_187 = upright_186 * i2;
+    let upright_188 = upright_185 * i1 - upright_48 * upright_187;
+    let upright_189 = upright_184 * i0 - upright_37 * upright_187
+        - upright_33 * upright_188;
+    let upright_190 = i2;
+    let upright_191 = -(upright_48 * upright_190);
+    let upright_192 = -(upright_37 * upright_190 + upright_33 * upright_191);
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 0.0;
@@ -8826,24 +8767,24 @@ pub fn upright_linear(
     a_r[15usize] = 0.0;
     a_r[16usize] = 0.0;
     a_r[17usize] = 1.0;
-    a_r[18usize] = upright_78;
-    a_r[19usize] = upright_122;
-    a_r[20usize] = upright_137;
-    a_r[21usize] = upright_152;
-    a_r[22usize] = upright_167;
-    a_r[23usize] = upright_171;
-    a_r[24usize] = upright_77;
-    a_r[25usize] = upright_121;
-    a_r[26usize] = upright_136;
-    a_r[27usize] = upright_151;
-    a_r[28usize] = upright_166;
-    a_r[29usize] = upright_170;
-    a_r[30usize] = upright_76;
-    a_r[31usize] = upright_120;
-    a_r[32usize] = upright_135;
-    a_r[33usize] = upright_150;
-    a_r[34usize] = upright_165;
-    a_r[35usize] = upright_169;
+    a_r[18usize] = upright_79;
+    a_r[19usize] = upright_123;
+    a_r[20usize] = upright_138;
+    a_r[21usize] = upright_153;
+    a_r[22usize] = upright_168;
+    a_r[23usize] = upright_172;
+    a_r[24usize] = upright_78;
+    a_r[25usize] = upright_122;
+    a_r[26usize] = upright_137;
+    a_r[27usize] = upright_152;
+    a_r[28usize] = upright_167;
+    a_r[29usize] = upright_171;
+    a_r[30usize] = upright_77;
+    a_r[31usize] = upright_121;
+    a_r[32usize] = upright_136;
+    a_r[33usize] = upright_151;
+    a_r[34usize] = upright_166;
+    a_r[35usize] = upright_170;
     b_r[0usize] = 0.0;
     b_r[1usize] = 0.0;
     b_r[2usize] = 0.0;
@@ -8856,76 +8797,32 @@ pub fn upright_linear(
     b_r[9usize] = 0.0;
     b_r[10usize] = 0.0;
     b_r[11usize] = 0.0;
-    b_r[12usize] = upright_176;
-    b_r[13usize] = upright_180;
-    b_r[14usize] = upright_188;
-    b_r[15usize] = upright_191;
-    b_r[16usize] = upright_175;
-    b_r[17usize] = upright_179;
-    b_r[18usize] = upright_187;
-    b_r[19usize] = upright_190;
-    b_r[20usize] = upright_174;
-    b_r[21usize] = upright_178;
-    b_r[22usize] = upright_186;
-    b_r[23usize] = upright_189;
-    pivots[0usize] = upright_10;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_18;
-    pivots[5usize] = upright_23;
-    pivots[6usize] = upright_42;
-    pivots[7usize] = upright_45;
-    pivots[8usize] = upright_48;
-    pivots[9usize] = x48;
-    pivots[10usize] = x52;
-    pivots[11usize] = upright_44 + x53 + x54;
-    pivots[12usize] = upright_41;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_10;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 1.0;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 1.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 1.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = upright_13;
-    b[32usize] = 0.0;
-    b[33usize] = 0.0;
-    b[34usize] = rf;
-    b[35usize] = 0.0;
-    b[36usize] = 0.0;
-    b[37usize] = 1.0;
-    b[38usize] = upright_18;
-    b[39usize] = upright_15;
-    b[40usize] = 0.0;
-    b[41usize] = 0.0;
-    b[42usize] = upright_30;
-    b[43usize] = 0.0;
-    b[44usize] = 0.0;
+    b_r[12usize] = upright_177;
+    b_r[13usize] = upright_181;
+    b_r[14usize] = upright_189;
+    b_r[15usize] = upright_192;
+    b_r[16usize] = upright_176;
+    b_r[17usize] = upright_180;
+    b_r[18usize] = upright_188;
+    b_r[19usize] = upright_191;
+    b_r[20usize] = upright_175;
+    b_r[21usize] = upright_179;
+    b_r[22usize] = upright_187;
+    b_r[23usize] = upright_190;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_13]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_18,
+            [1.0, upright_15, upright_30],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_23, upright_42, upright_46, upright_49],
+            [upright_23, upright_42, upright_45, upright_41],
+        ),
+    ])
 }
 /// The `lateral+lean` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -9127,21 +9024,14 @@ impl Model for LateralLean {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 13usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -9209,21 +9099,14 @@ impl Model for LateralLean {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 13usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

@@ -471,13 +471,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("outputs", 749usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 7204usize),
+        ("dynamics_jacobian", 7206usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1756usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 2572usize),
-        ("upright_linear", 564usize),
+        ("state_accelerations", 2298usize),
+        ("upright_linear", 559usize),
     ],
     components: &["whipple", "lean"],
     roles: Roles {
@@ -1048,171 +1048,171 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x52 = ig11 * x24;
     let x53 = ig31 * x24;
     let x54 = mc + md + me + mf + mg;
-    let x55 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
-    let pr34 = x6 * x29;
-    let x56 = d1 + pr34;
-    let x57 = x5 * x28 + x4 * x56;
-    let x58 = x12 + x3 * (rr + x13 - x14);
-    let x59 = d4 * x24;
+    let x55 = x29 * pr6 - x29 * pr33;
+    let x56 = x12 + l3 * x8 + x3 * (rr + x13 - x30);
+    let x57 = x12 + x3 * (rr + x13 - x14);
+    let x58 = d4 * x24;
     let pr24 = x2 * x18;
     let pr30 = x3 * x17;
-    let x60 = x3 * (rr - x36 - x59) - l6 * (pr24 + x24 * pr30);
-    let pr5 = x17 * x25;
-    let x61 = l5 * x24 - l6 * pr5 - d4 * x25;
-    let pr2 = x0 * x3;
-    let pr12 = rr * md;
-    let x62 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x55 + x1 * x57)
-        + mf * (x0 * x58 + x1 * x34) + mg * (x0 * x60 + x1 * x61));
-    let x63 = x5 * x56;
-    let x64 = rr - x30 + x63;
-    let pr26 = x2 * x64;
-    let x65 = x29 * pr0 - pr26;
-    let x66 = rr - x14 + x32;
-    let pr17 = d3 * pr0;
-    let pr27 = x2 * x66;
-    let x67 = pr17 - pr27;
+    let x59 = x3 * (rr - x36 - x58) - l6 * (pr24 + x24 * pr30);
+    let pr34 = x6 * x29;
+    let x60 = d1 + pr34;
+    let x61 = x5 * x60;
+    let x62 = x30 - x61;
     let pr35 = l6 * x17;
-    let x68 = rr - x36 - x59 - x24 * pr35;
+    let x63 = d4 + pr35;
+    let x64 = l5 * x16 + x15 * x63;
+    let x65 = l5 * x15 - x16 * x63;
+    let x66 = x4 * x64 - x5 * x65;
+    let x67 = x5 * x28 + x4 * x60;
+    let pr5 = x17 * x25;
+    let x68 = l5 * x24 - l6 * pr5 - d4 * x25;
+    let x69 = rr - x30 + x61;
+    let pr26 = x2 * x69;
+    let x70 = pr26 - x29 * pr0;
+    let x71 = rr - x14 + x32;
+    let pr17 = d3 * pr0;
+    let pr27 = x2 * x71;
+    let x72 = pr17 - pr27;
+    let x73 = rr - x36 - x58 - x24 * pr35;
     let pr7 = x3 * x18;
     let pr36 = l6 * pr7;
-    let pr28 = x2 * x68;
-    let x69 = pr36 + pr28;
+    let pr28 = x2 * x73;
+    let x74 = pr36 + pr28;
     let pr18 = mc * x23;
-    let x70 = pr18 + pr12;
-    let pr20 = me * x65;
-    let pr21 = mf * x67;
-    let pr37 = mg * x69;
-    let pr29 = x2 * x70;
-    let x71 = x1 * pr20 + x1 * pr21 - x1 * pr37 - x1 * pr29;
-    let x72 = x30 - x63;
-    let x73 = d4 + pr35;
-    let x74 = l5 * x16 + x15 * x73;
-    let x75 = l5 * x15 - x16 * x73;
-    let x76 = x4 * x74 - x5 * x75;
-    let x77 = x5 * x74 + x4 * x75;
-    let pr3 = x1 * x3;
-    let x78 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
-        + me * (x0 * x72 - x57 * pr3) + mg * (x0 * x76 - x77 * pr3);
-    let x79 = x29 * pr33 - x29 * pr6;
-    let pr22 = x0 * pr8;
-    let pr1 = d3 * mf;
-    let x80 = -(me * (x29 * pr22 - x1 * x79) + (pr22 + x1 * x10) * pr1);
+    let pr12 = rr * md;
+    let x75 = pr18 + pr12;
+    let x76 = x5 * x64 + x4 * x65;
     let pr14 = x2 * x17;
     let pr40 = x24 * pr7;
-    let x81 = pr14 - pr40;
+    let x77 = pr14 - pr40;
+    let x78 = x67.powi(2i32);
+    let x79 = x2 * (x37 - ic33 * x4);
+    let x80 = x38 - ic11 * x5;
+    let x81 = pr7 - x24 * pr14;
+    let x82 = ig31 * x81;
+    let x83 = x51 - x82;
+    let x84 = pr30 + x24 * pr24;
+    let x85 = ig31 * pr25 - ig33 * x81;
+    let x86 = ie22 * x11 + x48;
+    let pr10 = x29 * x67;
     let pr9 = x18 * x25;
-    let pr4 = l6 * mg;
-    let x82 = (x1 * x81 + x0 * pr9) * pr4;
-    let x83 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x57 - x1 * x55)
-        - mf * (x0 * x34 - x1 * x58) - mg * (x0 * x61 - x1 * x60));
-    let x84 = x0 * pr29 + x0 * pr37 - x0 * pr20 - x0 * pr21;
-    let x85 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
-        + me * (x1 * x72 + x57 * pr2) + mg * (x1 * x76 + x77 * pr2);
-    let pr23 = x1 * pr8;
-    let x86 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 + x0 * x79);
-    let x87 = (x1 * pr9 - x0 * x81) * pr4;
-    let x88 = x57.powi(2i32);
-    let x89 = x2 * (x37 - ic33 * x4);
-    let x90 = x38 - ic11 * x5;
-    let x91 = pr7 - x24 * pr14;
-    let x92 = ig31 * x91;
-    let x93 = x51 - x92;
-    let x94 = pr30 + x24 * pr24;
-    let x95 = ig31 * pr25 - ig33 * x91;
-    let x96 = ie22 * x11 + x48;
-    let pr10 = x29 * x57;
-    let pr38 = ig22 * x94;
-    let x97 = x2 * x19 * pr18
-        + x4 * (x2 * x90 + if11 * (pr13 + x6 * x9) + x6 * x42 - x7 * x96)
-        + x5 * (x43 + x44 - x89) + me * (x57 * pr26 - pr0 * pr10)
-        + mf * (x34 * pr27 - x34 * pr17) + mg * (x61 * pr28 + x61 * pr36) + x24 * x93
-        - pr9 * pr38 - x95 * pr5;
-    let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
+    let pr38 = ig22 * x84;
+    let x87 = x2 * x19 * pr18
+        + x4 * (x2 * x80 + if11 * (pr13 + x6 * x9) + x6 * x42 - x7 * x86)
+        + x5 * (x43 + x44 - x79) + me * (x67 * pr26 - pr0 * pr10)
+        + mf * (x34 * pr27 - x34 * pr17) + mg * (x68 * pr28 + x68 * pr36) + x24 * x83
+        - pr9 * pr38 - x85 * pr5;
+    let x88 = x3 * (ic22 + id22) + x6 * x86 + x7 * (x40 + x41 + if11 * x9)
         + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x57.powi(2i32) - x55 * x72) + mf * (x3 * x34.powi(2i32) - x33 * x58)
-        + x17 * pr38 - x18 * x95 - mg * (x60 * x76 - x3 * x61 * x77);
-    let x99 = ie33 + if11;
+        + me * (x3 * x67.powi(2i32) - x56 * x62) + mf * (x3 * x34.powi(2i32) - x33 * x57)
+        + x17 * pr38 - x18 * x85 - mg * (x59 * x66 - x3 * x68 * x76);
+    let x89 = ie33 + if11;
     let pr31 = x4 * x29;
-    let x100 = x43 + x99 * pr11 + me * (x7 * (x55 * pr31 - pr10 * pr15) + pr6 * pr10)
-        + (x7 * (x4 * x58 - x34 * pr15) + x34 * pr6) * pr1;
-    let x101 = x51 - x92 + (x61 * pr40 - x61 * pr14 - x60 * pr9) * pr4;
-    let x102 = ig31 * pr5;
-    let x103 = ig33 * pr5;
-    let x104 = ie22 + if22;
+    let pr1 = d3 * mf;
+    let x90 = x43 + x89 * pr11 + me * (x7 * (x56 * pr31 - pr10 * pr15) + pr6 * pr10)
+        + (x7 * (x4 * x57 - x34 * pr15) + x34 * pr6) * pr1;
+    let pr4 = l6 * mg;
+    let x91 = x51 - x82 + (x68 * pr40 - x68 * pr14 - x59 * pr9) * pr4;
+    let x92 = ig31 * pr5;
+    let x93 = ig33 * pr5;
+    let x94 = ie22 + if22;
     let pr19 = me * x7;
-    let x105 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
-        - ig22 * x18 * pr5 - x18 * (x53 - x103 - x77 * pr4);
+    let x95 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
+        - ig22 * x18 * pr5 - x18 * (x53 - x93 - x76 * pr4);
     let pr32 = x5 * x7.powi(2i32);
-    let x106 = x47 + x5 * x99 + me * (x64 * pr34 + x29.powi(2i32) * pr32)
-        + (d3 * pr32 + x6 * x66) * pr1;
-    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x68) * pr4;
-    let x108 = ie31 * x7 - (x72 * pr31 + x5 * pr10) * pr19
+    let x96 = x47 + x5 * x89 + me * (x69 * pr34 + x29.powi(2i32) * pr32)
+        + (d3 * pr32 + x6 * x71) * pr1;
+    let x97 = x52 - x92 + (l6 * x18.powi(2i32) * x24 - x17 * x73) * pr4;
+    let x98 = ie31 * x7 - (x62 * pr31 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr1;
-    let x109 = -(ig31 * x18 - (x76 * pr9 + x18 * x24 * x77) * pr4);
+    let x99 = -(ig31 * x18 - (x66 * pr9 + x18 * x24 * x76) * pr4);
+    let pr2 = x0 * x3;
+    let x100 = -(pr2 * pr12 + mc * (x1 * x19 + x23 * pr2) + me * (x0 * x56 + x1 * x67)
+        + mf * (x1 * x34 + x0 * x57) + mg * (x0 * x59 + x1 * x68));
+    let pr21 = mf * x72;
+    let pr37 = mg * x74;
+    let pr20 = me * x70;
+    let pr29 = x2 * x75;
+    let x101 = x1 * pr21 - x1 * pr37 - x1 * pr20 - x1 * pr29;
+    let pr3 = x1 * x3;
+    let x102 = mc * (x0 * x22 - x19 * pr3) + mf * (x0 * x33 - x34 * pr3)
+        + me * (x0 * x62 - x67 * pr3) + mg * (x0 * x66 - x76 * pr3);
+    let pr22 = x0 * pr8;
+    let x103 = -(me * (x29 * pr22 + x1 * x55) + (pr22 + x1 * x10) * pr1);
+    let x104 = (x1 * x77 + x0 * pr9) * pr4;
+    let x105 = -(pr3 * pr12 - mc * (x0 * x19 - x23 * pr3) - me * (x0 * x67 - x1 * x56)
+        - mf * (x0 * x34 - x1 * x57) - mg * (x0 * x68 - x1 * x59));
+    let x106 = x0 * pr29 + x0 * pr20 + x0 * pr37 - x0 * pr21;
+    let x107 = mc * (x1 * x22 + x19 * pr2) + mf * (x1 * x33 + x34 * pr2)
+        + me * (x1 * x62 + x67 * pr2) + mg * (x1 * x66 + x76 * pr2);
+    let pr23 = x1 * pr8;
+    let x108 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 - x0 * x55);
+    let x109 = (x1 * pr9 - x0 * x77) * pr4;
     m[0usize] = x54;
     m[1usize] = 0.0;
-    m[2usize] = x62;
-    m[3usize] = x71;
-    m[4usize] = x78;
+    m[2usize] = x100;
+    m[3usize] = x101;
+    m[4usize] = x102;
     m[5usize] = 0.0;
-    m[6usize] = x80;
+    m[6usize] = x103;
     m[7usize] = 0.0;
-    m[8usize] = x82;
+    m[8usize] = x104;
     m[9usize] = 0.0;
     m[10usize] = x54;
-    m[11usize] = x83;
-    m[12usize] = x84;
-    m[13usize] = x85;
+    m[11usize] = x105;
+    m[12usize] = x106;
+    m[13usize] = x107;
     m[14usize] = 0.0;
-    m[15usize] = x86;
+    m[15usize] = x108;
     m[16usize] = 0.0;
-    m[17usize] = x87;
-    m[18usize] = x62;
-    m[19usize] = x83;
+    m[17usize] = x109;
+    m[18usize] = x100;
+    m[19usize] = x105;
     m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
         + x2
-            * (x4 * (x43 + x44 + if11 * pr11 - x89) - x90 * pr13 + id11 * x2 + x25 * x93)
+            * (x4 * (x43 + x44 + if11 * pr11 - x79) - x80 * pr13 + id11 * x2 + x25 * x83)
         + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x55.powi(2i32) + x88)
-        + mf * (x35 + x58.powi(2i32)) + mg * (x60.powi(2i32) + x61.powi(2i32))
-        + ig22 * x94.powi(2i32) - x91 * x95;
-    m[21usize] = x97;
-    m[22usize] = x98;
+        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x78)
+        + mf * (x35 + x57.powi(2i32)) + mg * (x59.powi(2i32) + x68.powi(2i32))
+        + ig22 * x84.powi(2i32) - x81 * x85;
+    m[21usize] = x87;
+    m[22usize] = x88;
     m[23usize] = x39;
-    m[24usize] = x100;
+    m[24usize] = x90;
     m[25usize] = x48;
-    m[26usize] = x101;
-    m[27usize] = x71;
-    m[28usize] = x84;
-    m[29usize] = x97;
+    m[26usize] = x91;
+    m[27usize] = x101;
+    m[28usize] = x106;
+    m[29usize] = x87;
     let pr39 = x18.powi(2i32) * x25.powi(2i32);
     m[30usize] = id11 + mc * x23.powi(2i32) + x27
         + x4
-            * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104)
+            * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x94)
                 + x6 * (x45 + x46))
         + x5 * (x38 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x64.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x66.powi(2i32))
-        + mg * (l6.powi(2i32) * x18.powi(2i32) + x68.powi(2i32)) + x24 * (x52 - x102)
-        + ig22 * pr39 - (x53 - x103) * pr5;
-    m[31usize] = x105;
+        + me * (x7.powi(2i32) * x29.powi(2i32) + x69.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x71.powi(2i32))
+        + mg * (l6.powi(2i32) * x18.powi(2i32) + x73.powi(2i32)) + x24 * (x52 - x92)
+        + ig22 * pr39 - (x53 - x93) * pr5;
+    m[31usize] = x95;
     m[32usize] = 0.0;
-    m[33usize] = x106;
+    m[33usize] = x96;
     m[34usize] = x49;
-    m[35usize] = x107;
-    m[36usize] = x78;
-    m[37usize] = x85;
-    m[38usize] = x98;
-    m[39usize] = x105;
+    m[35usize] = x97;
+    m[36usize] = x102;
+    m[37usize] = x107;
+    m[38usize] = x88;
+    m[39usize] = x95;
     m[40usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * (x33.powi(2i32) + x35)
-        + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x104
-        + x7.powi(2i32) * (ie11 + if11) + me * (x88 + x72.powi(2i32))
-        + mg * (x76.powi(2i32) + x77.powi(2i32));
+        + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x94
+        + x7.powi(2i32) * (ie11 + if11) + me * (x78 + x62.powi(2i32))
+        + mg * (x66.powi(2i32) + x76.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x108;
+    m[42usize] = x98;
     m[43usize] = x50;
-    m[44usize] = x109;
+    m[44usize] = x99;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
     m[47usize] = x39;
@@ -1222,11 +1222,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x80;
-    m[55usize] = x86;
-    m[56usize] = x100;
-    m[57usize] = x106;
-    m[58usize] = x108;
+    m[54usize] = x103;
+    m[55usize] = x108;
+    m[56usize] = x90;
+    m[57usize] = x96;
+    m[58usize] = x98;
     m[59usize] = 0.0;
     m[60usize] = ie33 + if11 + me * x29.powi(2i32) + d3.powi(2i32) * mf;
     m[61usize] = 0.0;
@@ -1240,11 +1240,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x82;
-    m[73usize] = x87;
-    m[74usize] = x101;
-    m[75usize] = x107;
-    m[76usize] = x109;
+    m[72usize] = x104;
+    m[73usize] = x109;
+    m[74usize] = x91;
+    m[75usize] = x97;
+    m[76usize] = x99;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = 0.0;
@@ -1425,125 +1425,125 @@ pub fn forcing(
     let x92 = x69 * pr43;
     let x93 = x67 * pr43;
     let x94 = u9 + x27 * pr3 + u4 * x26;
-    let pr19 = x6 * x34;
-    let x95 = d1 + pr19;
-    let x96 = x5 * x33 + x4 * x95;
-    let x97 = rr + x15 - x16;
-    let x98 = x3 * x97;
-    let x99 = x14 + x98;
+    let x95 = rr + x15 - x16;
+    let x96 = x3 * x95;
+    let x97 = x14 + x96;
     let pr12 = x19 * x26;
-    let x100 = x2 * x20 + x3 * pr12;
+    let x98 = x2 * x20 + x3 * pr12;
     let pr60 = d4 * x26;
-    let x101 = pr60;
-    let x102 = l6 * x100;
-    let x103 = l5 * x26 - x27 * pr4 - d4 * x27;
-    let x104 = x5 * x95;
-    let x105 = rr - x35 + x104;
-    let x106 = rr - x16 + x38;
-    let x107 = rr - x42 - x101 - x26 * pr4;
-    let x108 = d4 + pr4;
-    let x109 = x44 + x17 * x108;
-    let x110 = x43 - x18 * x108;
-    let x111 = x5 * x109 + x4 * x110;
+    let x99 = pr60;
+    let x100 = l6 * x98;
+    let pr19 = x6 * x34;
+    let x101 = d1 + pr19;
+    let x102 = x5 * x101;
+    let x103 = d4 + pr4;
+    let x104 = x44 + x17 * x103;
+    let x105 = x43 - x18 * x103;
+    let x106 = x5 * x33 + x4 * x101;
+    let x107 = l5 * x26 - x27 * pr4 - d4 * x27;
+    let x108 = rr - x35 + x102;
+    let x109 = rr - x16 + x38;
+    let x110 = rr - x42 - x99 - x26 * pr4;
+    let x111 = x5 * x104 + x4 * x105;
     let pr45 = x2 * x19;
     let pr8 = x20 * x26;
     let x112 = pr45 - x3 * pr8;
     let x113 = x3 * x20 - x2 * pr12;
     let x114 = x3 * x19 + x2 * pr8;
-    let x115 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x116 = u4.powi(2i32) * x25 + x115 * pr9 - u5.powi(2i32) * x24;
     let pr17 = u5 * x3;
     let pr1 = u4 * x2;
-    let x117 = u3
+    let x115 = u3
         * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
         + u5.powi(2i32) * x21;
-    let x118 = 2.0 * (u4 * u5 * x21) - x115 * pr3;
-    let pr53 = x3 * x116;
-    let x119 = pr53 - x2 * x118;
-    let x120 = u3.powi(2i32) + u4.powi(2i32);
-    let x121 = rr - x16 - x31 + x32 + x38;
-    let x122 = u7 * d3 + u7 * x34;
-    let x123 = u5 * x39;
-    let pr23 = u7 * x4;
+    let x116 = u7 * x5;
+    let x117 = u4 + x116;
     let pr0 = u5 * x4;
-    let x124 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr16 + x98)
-        - x33 * pr0 + x95 * pr2 + x4 * x7 * x122 - x123;
+    let x118 = x6 * pr0 - x7 * x117;
+    let x119 = x3 * x118;
+    let x120 = u7 + x49;
+    let x121 = x120 * pr27;
+    let x122 = x119 + x121;
+    let x123 = rr - x16 - x31 + x32 + x38;
+    let x124 = x33 * pr2;
+    let x125 = x101 * pr0;
     let pr10 = x7 * x34;
-    let x125 = u5 * x33 - 2.0 * (u7 * pr10);
-    let x126 = u5.powi(2i32) * x95 + u7.powi(2i32) * pr19;
-    let x127 = u4 * (u4 * x121 + 2.0 * (u7 * pr19)) + x5 * x126 + x124 * pr9
-        - x125 * pr0;
-    let x128 = u7 * x5;
-    let x129 = u4 + x128;
-    let x130 = x6 * pr0 - x7 * x129;
-    let x131 = x3 * x130;
-    let x132 = u7 + x49;
-    let x133 = x132 * pr27;
-    let x134 = x131 + x133;
-    let x135 = x33 * pr2;
-    let x136 = x95 * pr0;
-    let x137 = x97 * pr1;
-    let x138 = (d1 * x4 + x13) * pr17;
+    let x126 = u5 * x33 - 2.0 * (u7 * pr10);
+    let x127 = x95 * pr1;
+    let x128 = (d1 * x4 + x13) * pr17;
+    let x129 = u5.powi(2i32) * x101 + u7.powi(2i32) * pr19;
     let pr20 = u4 * x3;
     let pr36 = u7 * x10;
-    let x139 = u3
-        * (l3 * x134 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
-            + x121 * pr1 - pr10 * pr20 + x3 * (x135 + x136) + x137 + x138 + d3 * x134
-            + x34 * pr36) + x4 * x126 + x125 * pr2;
-    let x140 = u5 * x41;
-    let x141 = x124 * pr3 + u7.powi(2i32) * pr10
-        + u4
-            * (u7 * l3 * pr18 + u4 * pr10 - x135 - x136 - u5 * (x28 + x29) - x140
-                + x122 * pr18);
-    let pr54 = x3 * x127;
-    let x142 = pr54 + x2 * x141;
+    let x130 = u3
+        * (l3 * x122 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
+            + x123 * pr1 - pr10 * pr20 + x3 * (x124 + x125) + x127 + x128 + d3 * x122
+            + x34 * pr36) + x4 * x129 + x126 * pr2;
+    let x131 = x37 * pr0;
     let pr7 = d3 * x7;
-    let x143 = d2 * pr0 - 2.0 * (pr7 * pr23) + x123 - u3 * x99 - x37 * pr2;
-    let x144 = u5 * d2 - 2.0 * (u7 * pr7);
-    let x145 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
-    let x146 = u4 * (2.0 * (u7 * pr25) + u4 * x106) + x5 * x145 - x143 * pr9
-        - x144 * pr0;
-    let x147 = x37 * pr0;
-    let x148 = x4 * x145 + x144 * pr2
+    let x132 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x133 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
+    let x134 = x4 * x133 + x132 * pr2
         - u3
-            * (pr7 * pr20 - x137 - x138 - u3 * x41 - x106 * pr1 - x3 * (x36 + x147)
-                - d3 * (x131 + x133 + pr36));
-    let x149 = u7.powi(2i32) * pr7 - u4 * (x36 + x140 + x147 - (u4 + 2.0 * x128) * pr7)
-        - x143 * pr3;
-    let pr55 = x3 * x146;
-    let x150 = pr55 + x2 * x149;
-    let x151 = u9 * pr8;
+            * (pr7 * pr20 - x127 - x128 - u3 * x41 - x109 * pr1 - x3 * (x36 + x131)
+                - d3 * (x119 + x121 + pr36));
+    let x135 = u9 * pr8;
     let pr13 = x19 * x27;
-    let x152 = u5 * pr13 - x151;
-    let x153 = x46 * pr0;
-    let x154 = x45 * pr2;
-    let x155 = u5 * pr12;
+    let x136 = u5 * pr13 - x135;
+    let x137 = x45 * pr2;
+    let x138 = x46 * pr0;
+    let pr11 = l6 * x20;
+    let pr58 = u9 * pr11;
+    let x139 = 2.0 * (x17 * pr58) - u5 * x46;
+    let x140 = 2.0 * (x18 * pr58) + u5 * x45;
+    let pr24 = rr * pr1;
+    let pr57 = u9 * l6;
+    let pr59 = u9.powi(2i32) * pr4;
+    let x141 = u3
+        * (pr24 + pr11 * pr20 - d4 * (x26 * pr1 + x27 * pr17)
+            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x136 - u4 * x113)
+            + u3 * x107 + x110 * pr1 + x3 * (x137 - x138) - x112 * pr57) + x139 * pr0
+        + x140 * pr2 - x27 * pr59;
+    let x142 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
+    let x143 = 2.0 * (u4 * u5 * x21) - x142 * pr3;
+    let x144 = u4.powi(2i32) * x25 + x142 * pr9 - u5.powi(2i32) * x24;
+    let pr53 = x3 * x144;
+    let x145 = x2 * x143 - pr53;
+    let x146 = u3.powi(2i32) + u4.powi(2i32);
+    let x147 = u7 * d3 + u7 * x34;
+    let x148 = u5 * x39;
+    let pr23 = u7 * x4;
+    let x149 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr16 + x96)
+        - x33 * pr0 + x101 * pr2 + x4 * x7 * x147 - x148;
+    let x150 = u5 * x41;
+    let x151 = x149 * pr3 + u7.powi(2i32) * pr10
+        + u4
+            * (u7 * l3 * pr18 + u4 * pr10 - x124 - x125 - u5 * (x28 + x29) - x150
+                + x147 * pr18);
+    let x152 = u4 * (u4 * x123 + 2.0 * (u7 * pr19)) + x5 * x129 + x149 * pr9
+        - x126 * pr0;
+    let pr54 = x3 * x152;
+    let x153 = pr54 + x2 * x151;
+    let x154 = d2 * pr0 - 2.0 * (pr7 * pr23) + x148 - u3 * x97 - x37 * pr2;
+    let x155 = u7.powi(2i32) * pr7 - u4 * (x36 + x131 + x150 - (u4 + 2.0 * x116) * pr7)
+        - x154 * pr3;
+    let x156 = u4 * (2.0 * (u7 * pr25) + u4 * x109) + x5 * x133 - x154 * pr9
+        - x132 * pr0;
+    let pr55 = x3 * x156;
+    let x157 = pr55 + x2 * x155;
+    let x158 = u5 * pr12;
     let pr5 = x20 * x27;
-    let x156 = u9 * pr5;
+    let x159 = u9 * pr5;
     let pr21 = u5 * x26;
     let pr22 = u5 * x27;
     let pr52 = x3 * x27;
-    let pr57 = u9 * l6;
-    let x157 = d4 * pr21 + l6 * (x155 + x156) + l5 * pr22
-        - u3 * (x12 - l5 * pr52 - x102 - x3 * pr60) + x45 * pr0 + x46 * pr2 + pr5 * pr57;
-    let pr11 = l6 * x20;
-    let x158 = u9.powi(2i32) * pr11
-        - u4 * (d4 * pr22 - l5 * pr21 + l6 * x152 + x153 - x154 - l6 * (x151 + u4 * x20))
-        + x157 * pr3;
-    let pr58 = u9 * pr11;
-    let x159 = 2.0 * (x17 * pr58) - u5 * x46;
-    let x160 = 2.0 * (x18 * pr58) + u5 * x45;
-    let pr24 = rr * pr1;
-    let pr59 = u9.powi(2i32) * pr4;
-    let x161 = u3
-        * (pr24 + pr11 * pr20 - d4 * (x26 * pr1 + x27 * pr17)
-            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x152 - u4 * x113)
-            + u3 * x103 + x107 * pr1 - x3 * (x153 - x154) - x112 * pr57) + x159 * pr0
-        + x160 * pr2 - x27 * pr59;
-    let x162 = u4 * (2.0 * (u9 * pr4) - u4 * x107) + x157 * pr9 - x159 * pr2 + x160 * pr0
+    let x160 = d4 * pr21 + l6 * (x158 + x159) + l5 * pr22
+        - u3 * (x12 - l5 * pr52 - x100 - x3 * pr60) + x45 * pr0 + x46 * pr2 + pr5 * pr57;
+    let x161 = u4 * (2.0 * (u9 * pr4) - u4 * x110) + x160 * pr9 - x139 * pr2 + x140 * pr0
         + x26 * pr59;
-    let pr56 = x3 * x162;
-    let pr49 = x2 * x158;
+    let x162 = u9.powi(2i32) * pr11 + x160 * pr3
+        + u4
+            * (x137 - x138 - d4 * pr22 + l5 * pr21 - l6 * x136 + l6 * (x135 + u4 * x20));
+    let pr56 = x3 * x161;
+    let pr49 = x2 * x162;
     let x163 = pr56 + pr49;
     let x164 = x3 * x53;
     let x165 = u4 + x5 * x51 - x4 * x50;
@@ -1560,8 +1560,8 @@ pub fn forcing(
     let x176 = x2 * x62 - x164 + x166;
     let x177 = 2.0 * u5 + u6 + x47;
     let x178 = id11 * (x54 - x177 * pr14 + u3 * (x168 - x4 * x176) + x51 * x62);
-    let x179 = x132 * pr28;
-    let x180 = x2 * x130;
+    let x179 = x120 * pr28;
+    let x180 = x2 * x118;
     let x181 = x4 * x78;
     let x182 = x70 + x181;
     let x183 = u5 * (2.0 * u7 + x48);
@@ -1575,8 +1575,8 @@ pub fn forcing(
         - (u5 + x74 + x75) * pr6;
     let x189 = ie31 * x188;
     let x190 = ie11 * x187;
-    let x191 = x2 * (x6 * x129 + x7 * pr0);
-    let x192 = x132 * pr50;
+    let x191 = x2 * (x6 * x117 + x7 * pr0);
+    let x192 = x120 * pr50;
     let pr32 = u4 * x6;
     let x193 = ie22 * (x79 + u3 * (x191 - x192 + x10 * x182) - x186 * pr32 - x7 * x184);
     let x194 = ie33 * x188;
@@ -1596,7 +1596,7 @@ pub fn forcing(
     let x203 = pr34 + u3 * x114 - u4 * pr5;
     let pr35 = u5 * x20;
     let x204 = pr35 + u3 * x113 + u4 * pr13;
-    let x205 = x94 * pr52 - x112 * x203 - x100 * x204;
+    let x205 = x94 * pr52 - x112 * x203 - x98 * x204;
     let x206 = x26 * x94 + x204 * pr13 - x203 * pr5;
     let x207 = x27 * x94 + x203 * pr8 - x204 * pr12;
     let x208 = x19 * x203 + x20 * x204;
@@ -1605,8 +1605,8 @@ pub fn forcing(
     let x211 = x17 * x94 - x18 * x209;
     let x212 = u9 + x18 * x210 + x17 * x211;
     let pr51 = x3 * u9;
-    let x213 = u4 * (x155 + x156 + x20 * x207 + x208 * pr12) + u9 * x203 - x212 * pr34
-        - u3 * (x19 * pr51 - x2 * x152 + u4 * x100 + x205 * pr13 + x100 * x206);
+    let x213 = u4 * (x158 + x159 + x20 * x207 + x208 * pr12) + u9 * x203 - x212 * pr34
+        - u3 * (x19 * pr51 - x2 * x136 + u4 * x98 + x205 * pr13 + x98 * x206);
     let x214 = u3 * (x3 * (u4 * x27 + x27 * x206) + x2 * pr21 - x26 * x205)
         - u4 * (pr22 + x27 * x208) - u5 * (x17 * x210 - x18 * x211);
     let x215 = ig31 * x94 - ig33 * x204;
@@ -1632,49 +1632,49 @@ pub fn forcing(
     let pr26 = if22 * x201;
     let x227 = x84 - x85 + x193 + pr26;
     let pr31 = u3 * pr24;
-    let pr29 = x120 * pr15;
-    f[0usize] = -(mc * (x1 * x119 - x0 * x117) - md * (2.0 * (x0 * pr31) - x1 * pr29)
-        + me * (x1 * x142 - x0 * x139) + mf * (x1 * x150 - x0 * x148)
-        - mg * (x0 * x161 + x1 * x163));
-    f[1usize] = md * (2.0 * (x1 * pr31) + x0 * pr29) - mg * (x0 * x163 - x1 * x161)
-        + mc * (x1 * x117 + x0 * x119) + me * (x1 * x139 + x0 * x142)
-        + mf * (x1 * x148 + x0 * x150);
+    let pr29 = x146 * pr15;
+    f[0usize] = md * (2.0 * (x0 * pr31) - x1 * pr29) - me * (x1 * x153 - x0 * x130)
+        - mf * (x1 * x157 - x0 * x134) + mc * (x0 * x115 + x1 * x145)
+        + mg * (x0 * x141 + x1 * x163);
+    f[1usize] = -(mc * (x0 * x145 - x1 * x115) - md * (2.0 * (x1 * pr31) + x0 * pr29)
+        + mg * (x0 * x163 - x1 * x141) - me * (x1 * x130 + x0 * x153)
+        - mf * (x1 * x134 + x0 * x157));
     let pr46 = x2 * x21;
-    let pr48 = x2 * x96;
+    let pr48 = x2 * x106;
     let pr47 = x2 * x41;
     f[2usize] = -(x2
         * (x27 * x220 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
             - x5 * (x58 - x59 - x63 + x173 + x174 + x178) - x4 * x224)
         + x3 * (x60 + x61 - ic22 * x175 - x225)
-        + mc * (x3 * x25 * x117 + x118 * pr46 - x21 * pr53)
-        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x139 - x96 * pr54 - x141 * pr48)
-        + mf * (x99 * x148 - x41 * pr55 - x149 * pr47)
-        + mg * ((x3 * (rr - x42 - x101) - x102) * x161 + x103 * pr56 + x103 * pr49)
+        + mc * (x3 * x25 * x115 + x143 * pr46 - x21 * pr53)
+        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x130 - x106 * pr54 - x151 * pr48)
+        + mf * (x97 * x134 - x41 * pr55 - x155 * pr47)
+        + mg * ((x3 * (rr - x42 - x99) - x100) * x141 + x107 * pr56 + x107 * pr49)
         + x9 * (x82 - x83 - x189 - x190) + x11 * (x84 - x85 + x193) + x11 * pr26
         + x114 * x222 - x9 * (x92 + x200) - x113 * x223);
     let pr39 = mc * x25;
     let pr37 = rr * md;
     f[3usize] = t4
         + g
-            * (x3 * (pr39 + pr37) + me * (x3 * x105 + x2 * pr10)
-                + mf * (x2 * pr7 + x3 * x106) - mg * (x2 * pr11 - x3 * x107)) + x5 * x224
-        - x118 * pr39 - x2 * (u4.powi(2i32) * pr15 - pr29) * pr37
-        - me * (x127 * pr10 - x105 * x141) - mf * (x146 * pr7 - x106 * x149)
-        - mg * (x162 * pr11 + x107 * x158) - x26 * x220 + x222 * pr5 + x223 * pr13
+            * (x3 * (pr39 + pr37) + me * (x3 * x108 + x2 * pr10)
+                + mf * (x2 * pr7 + x3 * x109) - mg * (x2 * pr11 - x3 * x110)) + x5 * x224
+        - x143 * pr39 - x2 * (u4.powi(2i32) * pr15 - pr29) * pr37
+        - me * (x152 * pr10 - x108 * x151) - mf * (x156 * pr7 - x109 * x155)
+        - mg * (x161 * pr11 + x110 * x162) - x26 * x220 + x222 * pr5 + x223 * pr13
         - x4 * (x58 - x59 - x63 + x173 + x174 + x178 - x7 * x227 + x6 * x226);
-    f[4usize] = -(x60 + x61 - (ic22 + id22) * x175 - mc * (x24 * x117 + x21 * x116)
-        - me * ((x35 - x104) * x139 + x96 * x127) - mf * (x39 * x148 + x41 * x146)
-        - mg * ((x4 * x109 - x5 * x110) * x161 - x111 * x162) + x19 * x222 - x20 * x223
+    f[4usize] = -(x60 + x61 - (ic22 + id22) * x175 - mc * (x24 * x115 + x21 * x144)
+        - me * ((x35 - x102) * x130 + x106 * x152) - mf * (x39 * x134 + x41 * x156)
+        - mg * ((x4 * x104 - x5 * x105) * x141 - x111 * x161) + x19 * x222 - x20 * x223
         + x7 * x226 + x6 * x227
         + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x111));
     f[5usize] = t6 + x225;
     let pr44 = g * x11;
     f[6usize] = t7 - x86 + x87 - x93 + x194 + x195 + x202
-        - mf * (d3 * (x7 * (x4 * x148 + x5 * x146) - x6 * x149) - d3 * pr44)
-        - me * (x7 * (x4 * x34 * x139 + x5 * x34 * x127) - x141 * pr19 - x34 * pr44);
+        - mf * (d3 * (x7 * (x4 * x134 + x5 * x156) - x6 * x155) - d3 * pr44)
+        - me * (x7 * (x4 * x34 * x130 + x5 * x34 * x152) - x151 * pr19 - x34 * pr44);
     f[7usize] = -pr26;
     f[8usize] = t9 - q9 * k9 - u9 * c9 - x216 + x217 - x218 - x219
-        - mg * (l6 * (x162 * pr8 - x161 * pr5 - x19 * x158) + g * l6 * x114);
+        - mg * (l6 * (x161 * pr8 - x141 * pr5 - x19 * x162) + g * l6 * x114);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
@@ -1895,11 +1895,11 @@ pub fn constraint_bias(
             + x7
                 * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
+            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
         - x2
             * (u4 * (x43 + x5 * (x22 - x23 + x39))
                 + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
@@ -2134,373 +2134,373 @@ pub fn state_terms(
     let x130 = ig11 * x40;
     let x131 = ig31 * x40;
     let x132 = mc + md + me + mf + mg;
-    let x133 = x17 + x46 + x4 * (rr + x18 - x52);
-    let pr27 = x7 * x51;
-    let x134 = d1 + pr27;
-    let x135 = x6 * x50 + x5 * x134;
-    let x136 = rr + x18 - x19;
-    let x137 = x4 * x136;
-    let x138 = x17 + x137;
-    let pr11 = x24 * x40;
-    let x139 = x3 * x25 + x4 * pr11;
-    let pr92 = d4 * x40;
-    let x140 = pr92;
-    let x141 = l6 * x139;
-    let x142 = x4 * (rr - x62 - x140) - x141;
-    let pr5 = x24 * x41;
-    let x143 = l5 * x40 - l6 * pr5 - d4 * x41;
-    let pr63 = md * pr13;
-    let pr23 = x0 * x4;
-    let x144 = -(x0 * pr63 + mc * (x1 * x35 + x39 * pr23) + me * (x0 * x133 + x1 * x135)
-        + mf * (x0 * x138 + x1 * x60) + mg * (x0 * x142 + x1 * x143));
-    let x145 = x6 * x134;
-    let x146 = rr - x52 + x145;
     let pr4 = x8 * x51;
-    let x147 = x4 * pr4 - x3 * x146;
-    let x148 = rr - x19 + x57;
-    let x149 = x4 * pr6 - x3 * x148;
-    let x150 = rr - x62 - x140 - l6 * pr11;
+    let x133 = x51 * pr7 - pr4 * pr16;
+    let x134 = x17 + x46 + x4 * (rr + x18 - x52);
+    let x135 = rr + x18 - x19;
+    let x136 = x4 * x135;
+    let x137 = x17 + x136;
+    let pr11 = x24 * x40;
+    let x138 = x3 * x25 + x4 * pr11;
+    let pr92 = d4 * x40;
+    let x139 = pr92;
+    let x140 = l6 * x138;
+    let x141 = x4 * (rr - x62 - x139) - x140;
+    let pr27 = x7 * x51;
+    let x142 = d1 + pr27;
+    let x143 = x6 * x142;
+    let x144 = x52 - x143;
+    let x145 = d4 + pr31;
+    let x146 = x64 + x22 * x145;
+    let x147 = x63 - x23 * x145;
+    let x148 = x5 * x146 - x6 * x147;
+    let x149 = x6 * x50 + x5 * x142;
+    let pr5 = x24 * x41;
+    let x150 = l5 * x40 - l6 * pr5 - d4 * x41;
+    let x151 = rr - x52 + x143;
+    let x152 = x3 * x151 - x4 * pr4;
+    let x153 = rr - x19 + x57;
+    let x154 = x4 * pr6 - x3 * x153;
+    let x155 = rr - x62 - x139 - l6 * pr11;
     let pr10 = l6 * x25;
-    let x151 = x4 * pr10 + x3 * x150;
+    let x156 = x4 * pr10 + x3 * x155;
     let pr38 = mc * x39;
     let pr60 = rr * md;
-    let x152 = pr38 + pr60;
-    let pr64 = me * x147;
-    let pr65 = mf * x149;
-    let pr93 = mg * x151;
-    let pr73 = x3 * x152;
-    let x153 = x1 * pr64 + x1 * pr65 - x1 * pr93 - x1 * pr73;
-    let x154 = x52 - x145;
-    let x155 = d4 + pr31;
-    let x156 = x64 + x22 * x155;
-    let x157 = x63 - x23 * x155;
-    let x158 = x5 * x156 - x6 * x157;
-    let x159 = x6 * x156 + x5 * x157;
-    let pr24 = x1 * x4;
-    let x160 = mc * (x0 * x38 - x35 * pr24) + mf * (x0 * x58 - x60 * pr24)
-        + me * (x0 * x154 - x135 * pr24) + mg * (x0 * x158 - x159 * pr24);
-    let x161 = pr4 * pr16 - x51 * pr7;
-    let pr82 = x5 * pr4;
-    let pr22 = d3 * mf;
-    let x162 = -(me * (x0 * pr82 - x1 * x161) + (x0 * pr17 + x1 * x11) * pr22);
+    let x157 = pr38 + pr60;
+    let x158 = x6 * x146 + x5 * x147;
     let pr40 = x3 * x24;
     let pr8 = x25 * x40;
-    let x163 = pr40 - x4 * pr8;
-    let pr2 = x25 * x41;
-    let pr19 = l6 * mg;
-    let x164 = (x1 * x163 + x0 * pr2) * pr19;
-    let x165 = -(x1 * pr63 - mc * (x0 * x35 - x39 * pr24) - me * (x0 * x135 - x1 * x133)
-        - mf * (x0 * x60 - x1 * x138) - mg * (x0 * x143 - x1 * x142));
-    let x166 = x0 * pr73 + x0 * pr93 - x0 * pr64 - x0 * pr65;
-    let x167 = mc * (x1 * x38 + x35 * pr23) + mf * (x1 * x58 + x60 * pr23)
-        + me * (x1 * x154 + x135 * pr23) + mg * (x1 * x158 + x159 * pr23);
-    let x168 = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 + x0 * x161);
-    let x169 = (x1 * pr2 - x0 * x163) * pr19;
-    let x170 = x135.powi(2i32);
-    let x171 = x3 * (x82 - ic33 * x5);
-    let x172 = x83 - ic11 * x6;
-    let x173 = x4 * x25 - x3 * pr11;
-    let x174 = ig31 * x173;
-    let x175 = x129 - x174;
-    let x176 = x4 * x24 + x3 * pr8;
-    let x177 = ig31 * pr71 - ig33 * x173;
-    let x178 = ie22 * x12 + x125;
+    let x159 = pr40 - x4 * pr8;
+    let x160 = x149.powi(2i32);
+    let x161 = x3 * (x82 - ic33 * x5);
+    let x162 = x83 - ic11 * x6;
+    let x163 = x4 * x25 - x3 * pr11;
+    let x164 = ig31 * x163;
+    let x165 = x129 - x164;
+    let x166 = x4 * x24 + x3 * pr8;
+    let x167 = ig31 * pr71 - ig33 * x163;
+    let x168 = ie22 * x12 + x125;
     let pr41 = x3 * x35;
     let pr70 = x3 * x6;
-    let pr43 = x3 * x135;
-    let pr80 = x4 * x135;
+    let pr43 = x3 * x149;
+    let pr80 = x4 * x149;
     let pr42 = x3 * x60;
     let pr79 = x4 * x60;
-    let pr72 = x3 * x143;
-    let pr30 = x4 * x143;
-    let x179 = pr38 * pr41
-        + x5 * (x3 * x172 + if11 * (pr70 + x7 * x10) + x7 * x113 - x8 * x178)
-        + x6 * (x114 + x115 - x171) + me * (x146 * pr43 - pr4 * pr80)
-        + mf * (x148 * pr42 - pr6 * pr79) + mg * (x150 * pr72 + pr10 * pr30) + x40 * x175
-        - ig22 * x176 * pr2 - x177 * pr5;
-    let x180 = ic22 + id22;
+    let pr72 = x3 * x150;
+    let pr30 = x4 * x150;
+    let pr2 = x25 * x41;
+    let x169 = pr38 * pr41
+        + x5 * (x3 * x162 + if11 * (pr70 + x7 * x10) + x7 * x113 - x8 * x168)
+        + x6 * (x114 + x115 - x161) + me * (x151 * pr43 - pr4 * pr80)
+        + mf * (x153 * pr42 - pr6 * pr79) + mg * (x155 * pr72 + pr10 * pr30) + x40 * x165
+        - ig22 * x166 * pr2 - x167 * pr5;
+    let x170 = ic22 + id22;
     let pr77 = x4 * x38;
     let pr94 = ig22 * x24;
-    let x181 = x4 * x180 + x7 * x178 + x8 * (x111 + x112 + if11 * x10)
+    let x171 = x4 * x170 + x7 * x168 + x8 * (x111 + x112 + if11 * x10)
         + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x135.powi(2i32) - x133 * x154)
-        + mf * (x4 * x60.powi(2i32) - x58 * x138) + x176 * pr94 - x25 * x177
-        - mg * (x142 * x158 - x159 * pr30);
-    let x182 = ie33 + if11;
+        + me * (x4 * x149.powi(2i32) - x134 * x144)
+        + mf * (x4 * x60.powi(2i32) - x58 * x137) + x166 * pr94 - x25 * x167
+        - mg * (x141 * x148 - x158 * pr30);
+    let x172 = ie33 + if11;
     let pr44 = x5 * x51;
-    let pr46 = x51 * x135;
-    let x183 = x114 + x182 * pr29 + me * (x8 * (x133 * pr44 - pr16 * pr46) + pr7 * pr46)
-        + (x8 * (x5 * x138 - x60 * pr16) + x60 * pr7) * pr22;
-    let x184 = x129 - x174 + (pr8 * pr30 - x143 * pr40 - x142 * pr2) * pr19;
-    let x185 = ig31 * pr5;
-    let x186 = ig33 * pr5;
-    let x187 = ie22 + if22;
-    let x188 = x8 * (x116 + x117 - x60 * pr22 - (ie22 - if11 + if22) * pr26)
-        - me * x135 * pr4 - pr2 * pr94 - x25 * (x131 - x186 - x159 * pr19);
+    let pr46 = x51 * x149;
+    let pr22 = d3 * mf;
+    let x173 = x114 + x172 * pr29 + me * (x8 * (x134 * pr44 - pr16 * pr46) + pr7 * pr46)
+        + (x8 * (x5 * x137 - x60 * pr16) + x60 * pr7) * pr22;
+    let pr19 = l6 * mg;
+    let x174 = x129 - x164 + (pr8 * pr30 - x150 * pr40 - x141 * pr2) * pr19;
+    let x175 = ig31 * pr5;
+    let x176 = ig33 * pr5;
+    let x177 = ie22 + if22;
+    let x178 = x8 * (x116 + x117 - x60 * pr22 - (ie22 - if11 + if22) * pr26)
+        - me * x149 * pr4 - pr2 * pr94 - x25 * (x131 - x176 - x158 * pr19);
     let pr84 = x6 * x8.powi(2i32);
-    let x189 = x118 + x6 * x182 + me * (x146 * pr27 + x51.powi(2i32) * pr84)
-        + (d3 * pr84 + x7 * x148) * pr22;
-    let x190 = x130 - x185 + (l6 * x25.powi(2i32) * x40 - x24 * x150) * pr19;
-    let x191 = ie31 * x8 - me * x8 * (x154 * pr44 + x6 * pr46)
+    let x179 = x118 + x6 * x172 + me * (x151 * pr27 + x51.powi(2i32) * pr84)
+        + (d3 * pr84 + x7 * x153) * pr22;
+    let x180 = x130 - x175 + (l6 * x25.powi(2i32) * x40 - x24 * x155) * pr19;
+    let x181 = ie31 * x8 - me * x8 * (x144 * pr44 + x6 * pr46)
         - mf * (x5 * x58 + x6 * x60) * pr6;
-    let x192 = -(ig31 * x25 - (x158 * pr2 + x159 * pr8) * pr19);
-    let x193 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
-    let x194 = u4.powi(2i32) * x39 + x193 * pr14 - u5.powi(2i32) * x38;
+    let x182 = -(ig31 * x25 - (x148 * pr2 + x158 * pr8) * pr19);
     let pr21 = u5 * x4;
     let pr3 = u4 * x3;
-    let x195 = u3
+    let x183 = u3
         * (u3 * x35 + 2.0 * (x35 * pr21) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
         + u5.powi(2i32) * x35;
-    let x196 = 2.0 * (u4 * u5 * x35) - x193 * pr9;
-    let pr81 = x4 * x194;
-    let x197 = pr81 - x3 * x196;
-    let x198 = u3.powi(2i32) + u4.powi(2i32);
-    let x199 = rr - x19 - x47 + x48 + x57;
-    let x200 = pr34 + u7 * x51;
-    let x201 = u5 * x58;
-    let pr56 = u7 * l3;
-    let x202 = pr17 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr25 + x137)
-        - x50 * pr0 + x134 * pr1 + x200 * pr17 - x201;
-    let x203 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x204 = u5.powi(2i32) * x134 + u7.powi(2i32) * pr27;
-    let x205 = u4 * (u4 * x199 + 2.0 * (u7 * pr27)) + x6 * x204 + x202 * pr14
-        - x203 * pr0;
-    let x206 = u7 * x6;
-    let x207 = u4 + x206;
-    let x208 = x7 * pr0;
-    let x209 = x208 - x8 * x207;
-    let x210 = x4 * x209;
-    let x211 = u7 + x69;
-    let x212 = x211 * pr7;
-    let x213 = x210 + x212;
-    let x214 = x50 * pr1;
-    let x215 = x134 * pr0;
-    let x216 = x136 * pr3;
-    let x217 = (x15 + x16) * pr21;
-    let x218 = d3 * x213;
+    let x184 = u7 * x6;
+    let x185 = u4 + x184;
+    let x186 = x7 * pr0;
+    let x187 = x186 - x8 * x185;
+    let x188 = x4 * x187;
+    let x189 = u7 + x69;
+    let x190 = x189 * pr7;
+    let x191 = x188 + x190;
+    let x192 = rr - x19 - x47 + x48 + x57;
+    let x193 = x50 * pr1;
+    let x194 = x142 * pr0;
+    let x195 = u5 * x50 - 2.0 * (u7 * pr4);
+    let x196 = x135 * pr3;
+    let x197 = (x15 + x16) * pr21;
+    let x198 = d3 * x191;
+    let x199 = u5.powi(2i32) * x142 + u7.powi(2i32) * pr27;
     let pr28 = u4 * x4;
     let pr58 = u7 * x11;
-    let x219 = u3
-        * (l3 * x213 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x199 * pr3 - pr4 * pr28 + x4 * (x214 + x215) + x216 + x217 + x218
-            + x51 * pr58) + x5 * x204 + x203 * pr1;
+    let x200 = u3
+        * (l3 * x191 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
+            + x192 * pr3 - pr4 * pr28 + x4 * (x193 + x194) + x196 + x197 + x198
+            + x51 * pr58) + x5 * x199 + x195 * pr1;
+    let x201 = x56 * pr0;
+    let x202 = x49 - 2.0 * x55;
+    let pr59 = u7.powi(2i32) * d3;
+    let x203 = x7 * pr59 + u5.powi(2i32) * x56;
+    let x204 = x5 * x203 + x202 * pr1
+        - u3
+            * (pr6 * pr28 - x196 - x197 - u3 * x60 - x153 * pr3 - x4 * (x53 + x201)
+                - d3 * (x188 + x190 + pr58));
+    let x205 = u9 * pr8;
+    let x206 = u5 * pr5 - x205;
+    let x207 = x65 * pr1;
+    let x208 = x66 * pr0;
+    let pr90 = u9 * pr10;
+    let x209 = 2.0 * (x22 * pr90) - u5 * x66;
+    let x210 = 2.0 * (x23 * pr90) + u5 * x65;
+    let pr37 = rr * pr3;
+    let pr89 = u9 * l6;
+    let pr91 = u9.powi(2i32) * l6;
+    let x211 = u3
+        * (pr37 + pr10 * pr28 - d4 * (x40 * pr3 + x41 * pr21)
+            - l5 * (x41 * pr3 - x40 * pr21) - l6 * (u9 * pr40 + x4 * x206 - u4 * x163)
+            + u3 * x150 + x155 * pr3 + x4 * (x207 - x208) - x159 * pr89) + x209 * pr0
+        + x210 * pr1 - pr5 * pr91;
+    let x212 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
+    let x213 = 2.0 * (u4 * u5 * x35) - x212 * pr9;
+    let x214 = u4.powi(2i32) * x39 + x212 * pr14 - u5.powi(2i32) * x38;
+    let pr81 = x4 * x214;
+    let x215 = x3 * x213 - pr81;
+    let x216 = u3.powi(2i32) + u4.powi(2i32);
+    let x217 = pr34 + u7 * x51;
+    let x218 = u5 * x58;
+    let pr56 = u7 * l3;
+    let x219 = pr17 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr25 + x136)
+        - x50 * pr0 + x142 * pr1 + x217 * pr17 - x218;
     let x220 = u5 * x60;
     let pr83 = x6 * x8;
-    let x221 = x202 * pr9 + u7.powi(2i32) * pr4
+    let x221 = x219 * pr9 + u7.powi(2i32) * pr4
         + u4
-            * (pr56 * pr83 + u4 * pr4 - x214 - x215 - u5 * (x44 + x45) - x220
-                + x200 * pr83);
-    let x222 = x4 * x205 + x3 * x221;
-    let x223 = x30 - 2.0 * x31 + x201 - u3 * x138 - x56 * pr1;
-    let x224 = x49 - 2.0 * x55;
-    let pr59 = u7.powi(2i32) * d3;
-    let x225 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x226 = u4 * (2.0 * x54 + u4 * x148) + x6 * x225 - x223 * pr14 - x224 * pr0;
-    let x227 = x56 * pr0;
-    let x228 = x5 * x225 + x224 * pr1
-        - u3
-            * (pr6 * pr28 - x216 - x217 - u3 * x60 - x148 * pr3 - x4 * (x53 + x227)
-                - d3 * (x210 + x212 + pr58));
-    let x229 = u4 + 2.0 * x206;
-    let x230 = u7.powi(2i32) * pr6 - u4 * (x53 + x220 + x227 - x229 * pr6) - x223 * pr9;
-    let x231 = x4 * x226 + x3 * x230;
-    let x232 = u9 * pr8;
-    let x233 = u5 * pr5 - x232;
-    let x234 = x66 * pr0;
-    let x235 = x65 * pr1;
-    let x236 = u5 * pr11;
-    let x237 = u9 * pr2;
+            * (pr56 * pr83 + u4 * pr4 - x193 - x194 - u5 * (x44 + x45) - x220
+                + x217 * pr83);
+    let x222 = u4 * (u4 * x192 + 2.0 * (u7 * pr27)) + x6 * x199 + x219 * pr14
+        - x195 * pr0;
+    let x223 = x4 * x222 + x3 * x221;
+    let x224 = x30 - 2.0 * x31 + x218 - u3 * x137 - x56 * pr1;
+    let x225 = u4 + 2.0 * x184;
+    let x226 = u7.powi(2i32) * pr6 - u4 * (x53 + x201 + x220 - x225 * pr6) - x224 * pr9;
+    let x227 = u4 * (2.0 * x54 + u4 * x153) + x6 * x203 - x224 * pr14 - x202 * pr0;
+    let x228 = x4 * x227 + x3 * x226;
+    let x229 = u5 * pr11;
+    let x230 = u9 * pr2;
     let pr32 = u5 * x40;
     let pr33 = u5 * x41;
     let pr78 = x4 * x41;
-    let pr89 = u9 * l6;
-    let x238 = d4 * pr32 + l6 * (x236 + x237) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x141 - x4 * pr92) + x65 * pr0 + x66 * pr1 + pr2 * pr89;
-    let x239 = u9.powi(2i32) * pr10
-        - u4 * (d4 * pr33 - l5 * pr32 + l6 * x233 + x234 - x235 - l6 * (x232 + u4 * x25))
-        + x238 * pr9;
-    let pr90 = u9 * pr10;
-    let x240 = 2.0 * (x22 * pr90) - u5 * x66;
-    let x241 = 2.0 * (x23 * pr90) + u5 * x65;
-    let pr37 = rr * pr3;
-    let pr91 = u9.powi(2i32) * l6;
-    let x242 = u3
-        * (pr37 + pr10 * pr28 - d4 * (x40 * pr3 + x41 * pr21)
-            - l5 * (x41 * pr3 - x40 * pr21) - l6 * (u9 * pr40 + x4 * x233 - u4 * x173)
-            + u3 * x143 + x150 * pr3 - x4 * (x234 - x235) - x163 * pr89) + x240 * pr0
-        + x241 * pr1 - pr5 * pr91;
-    let x243 = u4 * (2.0 * (u9 * pr31) - u4 * x150) + x238 * pr14 - x240 * pr1
-        + x241 * pr0 + pr11 * pr91;
-    let x244 = x4 * x243 + x3 * x239;
-    let x245 = x4 * x73;
-    let x246 = u4 + x6 * x71 - x5 * x70;
-    let x247 = u5 * x3;
-    let x248 = x3 * x72 - x245 + x247;
-    let x249 = x246 * pr16;
-    let x250 = 2.0 * u5 + x67;
-    let x251 = x74 - u3 * (x5 * x248 - x249) - x250 * pr20;
-    let x252 = x246 * pr25;
-    let x253 = x75 - u3 * (x252 + x6 * x248) + x250 * pr12;
-    let x254 = ic11 * x251;
-    let x255 = ic31 * x253;
-    let x256 = u4 * x73 - x246 * pr9;
-    let x257 = x3 * x84 - x245 + x247;
-    let x258 = 2.0 * u5 + u6 + x67;
-    let x259 = id11 * (x74 - x258 * pr20 + u3 * (x249 - x5 * x257) + x71 * x84);
-    let x260 = x211 * pr74;
-    let x261 = x3 * x209;
-    let x262 = x5 * x101;
-    let x263 = x93 + x262;
-    let x264 = u5 * (2.0 * u7 + x68);
+    let x231 = d4 * pr32 + l6 * (x229 + x230) + l5 * pr33
+        - u3 * (x14 - l5 * pr78 - x140 - x4 * pr92) + x65 * pr0 + x66 * pr1 + pr2 * pr89;
+    let x232 = u4 * (2.0 * (u9 * pr31) - u4 * x155) + x231 * pr14 - x209 * pr1
+        + x210 * pr0 + pr11 * pr91;
+    let x233 = u9.powi(2i32) * pr10 + x231 * pr9
+        + u4
+            * (x207 - x208 - d4 * pr33 + l5 * pr32 - l6 * x206 + l6 * (x205 + u4 * x25));
+    let x234 = x4 * x232 + x3 * x233;
+    let x235 = x4 * x73;
+    let x236 = u4 + x6 * x71 - x5 * x70;
+    let x237 = u5 * x3;
+    let x238 = x3 * x72 - x235 + x237;
+    let x239 = x236 * pr16;
+    let x240 = 2.0 * u5 + x67;
+    let x241 = x74 - u3 * (x5 * x238 - x239) - x240 * pr20;
+    let x242 = x236 * pr25;
+    let x243 = x75 - u3 * (x242 + x6 * x238) + x240 * pr12;
+    let x244 = ic11 * x241;
+    let x245 = ic31 * x243;
+    let x246 = u4 * x73 - x236 * pr9;
+    let x247 = x3 * x84 - x235 + x237;
+    let x248 = 2.0 * u5 + u6 + x67;
+    let x249 = id11 * (x74 - x248 * pr20 + u3 * (x239 - x5 * x247) + x71 * x84);
+    let x250 = x189 * pr74;
+    let x251 = x3 * x187;
+    let x252 = x5 * x101;
+    let x253 = x93 + x252;
+    let x254 = u5 * (2.0 * u7 + x68);
     let pr48 = u3 * x5;
-    let x265 = x264 - (x94 + x95 - x96) * pr48 - (x97 + x98) * pr20;
-    let x266 = pr57;
-    let x267 = x99 - x6 * x101 + x266;
+    let x255 = x254 - (x94 + x95 - x96) * pr48 - (x97 + x98) * pr20;
+    let x256 = pr57;
+    let x257 = x99 - x6 * x101 + x256;
     let pr52 = u4 * x8;
-    let x268 = u7 * x91 - x7 * x265 - u3 * (x260 - x261 + x9 * x263) + x267 * pr52;
-    let x269 = u5 * x101
-        + u3 * ((u4 + x93 + x262) * pr25 + x6 * (x94 + x95 - x96 + x247))
+    let x258 = u7 * x91 - x7 * x255 - u3 * (x250 - x251 + x9 * x253) + x257 * pr52;
+    let x259 = u5 * x101
+        + u3 * ((u4 + x93 + x252) * pr25 + x6 * (x94 + x95 - x96 + x237))
         - (u5 + x97 + x98) * pr12;
-    let x270 = ie31 * x269;
-    let x271 = ie11 * x268;
-    let x272 = x8 * pr0;
-    let x273 = x7 * x207 + x272;
-    let x274 = x3 * x273;
-    let x275 = x211 * pr75;
-    let x276 = x274 - x275;
+    let x260 = ie31 * x259;
+    let x261 = ie11 * x258;
+    let x262 = x8 * pr0;
+    let x263 = x7 * x185 + x262;
+    let x264 = x3 * x263;
+    let x265 = x189 * pr75;
+    let x266 = x264 - x265;
     let pr51 = u4 * x7;
-    let x277 = ie22 * (x102 + u3 * (x274 - x275 + x11 * x263) - x267 * pr51 - x8 * x265);
-    let x278 = ie33 * x269;
-    let x279 = ie31 * x268;
-    let x280 = x5 * x122;
-    let x281 = x93 + x280;
-    let x282 = x264 - (x94 - x96 + x120) * pr48 - (x97 + x121) * pr20;
-    let x283 = x99 + x266 - x6 * x122;
-    let x284 = if11
-        * (u7 * x119 - x7 * x282 - u3 * (x260 - x261 + x9 * x281) + x283 * pr52
+    let x267 = ie22 * (x102 + u3 * (x264 - x265 + x11 * x253) - x257 * pr51 - x8 * x255);
+    let x268 = ie33 * x259;
+    let x269 = ie31 * x258;
+    let x270 = x5 * x122;
+    let x271 = x93 + x270;
+    let x272 = x254 - (x94 - x96 + x120) * pr48 - (x97 + x121) * pr20;
+    let x273 = x99 + x256 - x6 * x122;
+    let x274 = if11
+        * (u7 * x119 - x7 * x272 - u3 * (x250 - x251 + x9 * x271) + x273 * pr52
             - x92 * x119);
-    let x285 = x102 + u3 * (x274 - x275 + x11 * x281) - x283 * pr51 - x8 * x282;
-    let x286 = if11
-        * (u5 * x122 + u3 * ((u4 + x93 + x280) * pr25 + x6 * (x94 - x96 + x120 + x247))
+    let x275 = x102 + u3 * (x264 - x265 + x11 * x271) - x273 * pr51 - x8 * x272;
+    let x276 = if11
+        * (u5 * x122 + u3 * ((u4 + x93 + x270) * pr25 + x6 * (x94 - x96 + x120 + x237))
             - (u5 + x97 + x121) * pr12 + x90 * x119);
     let pr53 = u5 * x24;
-    let x287 = pr53 + u3 * x176 - u4 * pr2;
+    let x277 = pr53 + u3 * x166 - u4 * pr2;
     let pr54 = u5 * x25;
-    let x288 = pr54 + u3 * x173 + u4 * pr5;
-    let x289 = x128 * pr78 - x163 * x287 - x139 * x288;
-    let x290 = x40 * x128 + x288 * pr5 - x287 * pr2;
-    let x291 = x41 * x128 + x287 * pr8 - x288 * pr11;
-    let x292 = x24 * x287 + x25 * x288;
-    let x293 = x25 * x287 - x24 * x288;
-    let x294 = x23 * x128 + x22 * x293;
-    let x295 = x22 * x128 - x23 * x293;
-    let x296 = u9 + x23 * x294 + x22 * x295;
+    let x278 = pr54 + u3 * x163 + u4 * pr5;
+    let x279 = x128 * pr78 - x159 * x277 - x138 * x278;
+    let x280 = x40 * x128 + x278 * pr5 - x277 * pr2;
+    let x281 = x41 * x128 + x277 * pr8 - x278 * pr11;
+    let x282 = x24 * x277 + x25 * x278;
+    let x283 = x25 * x277 - x24 * x278;
+    let x284 = x23 * x128 + x22 * x283;
+    let x285 = x22 * x128 - x23 * x283;
+    let x286 = u9 + x23 * x284 + x22 * x285;
     let pr76 = x4 * u9;
-    let x297 = u4 * (x236 + x237 + x25 * x291 + x292 * pr11) + u9 * x287 - x296 * pr53
-        - u3 * (x24 * pr76 - x3 * x233 + u4 * x139 + x289 * pr5 + x139 * x290);
-    let x298 = u3 * (x4 * (u4 * x41 + x41 * x290) + x3 * pr32 - x40 * x289)
-        - u4 * (pr33 + x41 * x292) - u5 * (x22 * x294 - x23 * x295);
-    let x299 = ig31 * x128 - ig33 * x288;
-    let x300 = ig31 * x297;
-    let x301 = ig11 * x298;
-    let x302 = x287 * x299;
-    let pr95 = ig22 * x287;
-    let x303 = x288 * pr95;
-    let x304 = x300 - x301 + x302 + x303;
-    let x305 = ig11 * x128 - ig31 * x288;
-    let x306 = ig22
-        * (u4 * (u5 * pr8 - u9 * pr5 + x292 * pr8 - x24 * x291) + u9 * x288 - x296 * pr54
+    let x287 = u4 * (x229 + x230 + x25 * x281 + x282 * pr11) + u9 * x277 - x286 * pr53
+        - u3 * (x24 * pr76 - x3 * x206 + u4 * x138 + x279 * pr5 + x138 * x280);
+    let x288 = u3 * (x4 * (u4 * x41 + x41 * x280) + x3 * pr32 - x40 * x279)
+        - u4 * (pr33 + x41 * x282) - u5 * (x22 * x284 - x23 * x285);
+    let x289 = ig31 * x128 - ig33 * x278;
+    let x290 = ig31 * x287;
+    let x291 = ig11 * x288;
+    let x292 = x277 * x289;
+    let pr95 = ig22 * x277;
+    let x293 = x278 * pr95;
+    let x294 = x290 - x291 + x292 + x293;
+    let x295 = ig11 * x128 - ig31 * x278;
+    let x296 = ig22
+        * (u4 * (u5 * pr8 - u9 * pr5 + x282 * pr8 - x24 * x281) + u9 * x278 - x286 * pr54
             - u3
-                * (x25 * pr76 - u4 * x163 - x3 * (u5 * pr2 + u9 * pr11) - x163 * x290
-                    + x289 * pr2)) - x128 * x299 - x288 * x305;
-    let x307 = ig33 * x297 - ig31 * x298 + x128 * pr95 - x287 * x305;
-    let x308 = x72 * x76 + x70 * pr66 + x70 * pr67 - x109 + x110 - x124 - ic31 * x251
-        - ic33 * x253 - id11 * (x75 - u3 * (x252 + x6 * x257) + x258 * pr12 + x70 * x84)
-        + x278 + x279 + x286;
-    let x309 = id22 * x256;
-    let x310 = x105 - x106 - x123 - x270 - x271 - x284;
-    let pr39 = if22 * x285;
-    let x311 = x107 - x108 + x277 + pr39;
-    let x312 = x4 * ir0 - x7 * x12 * ir0;
-    let x313 = x16 + x5 * x32;
-    let x314 = rr - x19 + x33;
-    let x315 = 2.0 * u7 + x69;
+                * (x25 * pr76 - u4 * x159 - x3 * (u5 * pr2 + u9 * pr11) - x159 * x280
+                    + x279 * pr2)) - x128 * x289 - x278 * x295;
+    let x297 = ig33 * x287 - ig31 * x288 + x128 * pr95 - x277 * x295;
+    let x298 = x72 * x76 + x70 * pr66 + x70 * pr67 - x109 + x110 - x124 - ic31 * x241
+        - ic33 * x243 - id11 * (x75 - u3 * (x242 + x6 * x247) + x248 * pr12 + x70 * x84)
+        + x268 + x269 + x276;
+    let x299 = id22 * x246;
+    let x300 = x105 - x106 - x123 - x260 - x261 - x274;
+    let pr39 = if22 * x275;
+    let x301 = x107 - x108 + x267 + pr39;
+    let x302 = x4 * ir0 - x7 * x12 * ir0;
+    let x303 = x16 + x5 * x32;
+    let x304 = rr - x19 + x33;
+    let x305 = 2.0 * u7 + x69;
     let pr55 = u5.powi(2i32) * x6;
     let pr35 = u7 * x12;
-    let x316 = pr15 * pr55 + u4 * (x4 * (2.0 * x272 + x7 * x229) + x315 * pr15)
+    let x306 = pr15 * pr55 + u4 * (x4 * (2.0 * x262 + x7 * x225) + x305 * pr15)
         - u7 * (2.0 * (pr0 * pr7) - pr35);
-    let x317 = x4 * x273 + x211 * pr15;
-    let pr45 = x12.powi(2i32) * x276;
-    let x318 = x276 * ir0 + pr45 * ir0.powi(3i32);
-    let x319 = rf * (x7 * pr35 * ir0 + x8 * x318);
-    let x320 = x55 - x319;
-    let x321 = x8 * pr35 * ir0;
-    let x322 = x7 * x318;
-    let x323 = x32 * pr0;
+    let x307 = x4 * x263 + x189 * pr15;
+    let pr45 = x12.powi(2i32) * x266;
+    let x308 = x266 * ir0 + pr45 * ir0.powi(3i32);
+    let x309 = rf * (x7 * pr35 * ir0 + x8 * x308);
+    let x310 = x55 - x309;
+    let x311 = x8 * pr35 * ir0;
+    let x312 = x7 * x308;
+    let x313 = x32 * pr0;
+    let pr63 = md * pr13;
+    let pr23 = x0 * x4;
+    let x314 = -(x0 * pr63 + mc * (x1 * x35 + x39 * pr23) + me * (x0 * x134 + x1 * x149)
+        + mf * (x1 * x60 + x0 * x137) + mg * (x0 * x141 + x1 * x150));
+    let pr65 = mf * x154;
+    let pr93 = mg * x156;
+    let pr64 = me * x152;
+    let pr73 = x3 * x157;
+    let x315 = x1 * pr65 - x1 * pr93 - x1 * pr64 - x1 * pr73;
+    let pr24 = x1 * x4;
+    let x316 = mc * (x0 * x38 - x35 * pr24) + mf * (x0 * x58 - x60 * pr24)
+        + me * (x0 * x144 - x149 * pr24) + mg * (x0 * x148 - x158 * pr24);
+    let pr82 = x5 * pr4;
+    let x317 = -(me * (x0 * pr82 + x1 * x133) + (x0 * pr17 + x1 * x11) * pr22);
+    let x318 = (x1 * x159 + x0 * pr2) * pr19;
+    let x319 = -(x1 * pr63 - mc * (x0 * x35 - x39 * pr24) - me * (x0 * x149 - x1 * x134)
+        - mf * (x0 * x60 - x1 * x137) - mg * (x0 * x150 - x1 * x141));
+    let x320 = x0 * pr73 + x0 * pr64 + x0 * pr93 - x0 * pr65;
+    let x321 = mc * (x1 * x38 + x35 * pr23) + mf * (x1 * x58 + x60 * pr23)
+        + me * (x1 * x144 + x149 * pr23) + mg * (x1 * x148 + x158 * pr23);
+    let x322 = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 - x0 * x133);
+    let x323 = (x1 * pr2 - x0 * x159) * pr19;
     m[0usize] = x132;
     m[1usize] = 0.0;
-    m[2usize] = x144;
-    m[3usize] = x153;
-    m[4usize] = x160;
+    m[2usize] = x314;
+    m[3usize] = x315;
+    m[4usize] = x316;
     m[5usize] = 0.0;
-    m[6usize] = x162;
+    m[6usize] = x317;
     m[7usize] = 0.0;
-    m[8usize] = x164;
+    m[8usize] = x318;
     m[9usize] = 0.0;
     m[10usize] = x132;
-    m[11usize] = x165;
-    m[12usize] = x166;
-    m[13usize] = x167;
+    m[11usize] = x319;
+    m[12usize] = x320;
+    m[13usize] = x321;
     m[14usize] = 0.0;
-    m[15usize] = x168;
+    m[15usize] = x322;
     m[16usize] = 0.0;
-    m[17usize] = x169;
-    m[18usize] = x144;
-    m[19usize] = x165;
+    m[17usize] = x323;
+    m[18usize] = x314;
+    m[19usize] = x319;
     m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
         + x3
-            * (x5 * (x114 + x115 + if11 * pr29 - x171) - x172 * pr70 + id11 * x3
-                + x41 * x175) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x133.powi(2i32) + x170)
-        + mf * (x61 + x138.powi(2i32)) + mg * (x142.powi(2i32) + x143.powi(2i32))
-        + ig22 * x176.powi(2i32) - x173 * x177;
-    m[21usize] = x179;
-    m[22usize] = x181;
+            * (x5 * (x114 + x115 + if11 * pr29 - x161) - x162 * pr70 + id11 * x3
+                + x41 * x165) + x4.powi(2i32) * (ic22 + id22 + x43)
+        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x134.powi(2i32) + x160)
+        + mf * (x61 + x137.powi(2i32)) + mg * (x141.powi(2i32) + x150.powi(2i32))
+        + ig22 * x166.powi(2i32) - x163 * x167;
+    m[21usize] = x169;
+    m[22usize] = x171;
     m[23usize] = x86;
-    m[24usize] = x183;
+    m[24usize] = x173;
     m[25usize] = x125;
-    m[26usize] = x184;
-    m[27usize] = x153;
-    m[28usize] = x166;
-    m[29usize] = x179;
+    m[26usize] = x174;
+    m[27usize] = x315;
+    m[28usize] = x320;
+    m[29usize] = x169;
     let pr96 = x25.powi(2i32) * x41.powi(2i32);
     m[30usize] = id11 + mc * x39.powi(2i32) + x43
         + x5
-            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x187)
+            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x177)
                 + x7 * (x116 + x117))
         + x6 * (x83 + ic33 * x6 + x118 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x146.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x148.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x150.powi(2i32)) + x40 * (x130 - x185)
-        + ig22 * pr96 - (x131 - x186) * pr5;
-    m[31usize] = x188;
+        + me * (x8.powi(2i32) * x51.powi(2i32) + x151.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x153.powi(2i32))
+        + mg * (l6.powi(2i32) * x25.powi(2i32) + x155.powi(2i32)) + x40 * (x130 - x175)
+        + ig22 * pr96 - (x131 - x176) * pr5;
+    m[31usize] = x178;
     m[32usize] = 0.0;
-    m[33usize] = x189;
+    m[33usize] = x179;
     m[34usize] = x126;
-    m[35usize] = x190;
-    m[36usize] = x160;
-    m[37usize] = x167;
-    m[38usize] = x181;
-    m[39usize] = x188;
+    m[35usize] = x180;
+    m[36usize] = x316;
+    m[37usize] = x321;
+    m[38usize] = x171;
+    m[39usize] = x178;
     m[40usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
-        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x187
-        + x8.powi(2i32) * (ie11 + if11) + me * (x170 + x154.powi(2i32))
-        + mg * (x158.powi(2i32) + x159.powi(2i32));
+        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x177
+        + x8.powi(2i32) * (ie11 + if11) + me * (x160 + x144.powi(2i32))
+        + mg * (x148.powi(2i32) + x158.powi(2i32));
     m[41usize] = id22;
-    m[42usize] = x191;
+    m[42usize] = x181;
     m[43usize] = x127;
-    m[44usize] = x192;
+    m[44usize] = x182;
     m[45usize] = 0.0;
     m[46usize] = 0.0;
     m[47usize] = x86;
@@ -2510,11 +2510,11 @@ pub fn state_terms(
     m[51usize] = 0.0;
     m[52usize] = 0.0;
     m[53usize] = 0.0;
-    m[54usize] = x162;
-    m[55usize] = x168;
-    m[56usize] = x183;
-    m[57usize] = x189;
-    m[58usize] = x191;
+    m[54usize] = x317;
+    m[55usize] = x322;
+    m[56usize] = x173;
+    m[57usize] = x179;
+    m[58usize] = x181;
     m[59usize] = 0.0;
     m[60usize] = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
     m[61usize] = 0.0;
@@ -2528,59 +2528,59 @@ pub fn state_terms(
     m[69usize] = 0.0;
     m[70usize] = if22;
     m[71usize] = 0.0;
-    m[72usize] = x164;
-    m[73usize] = x169;
-    m[74usize] = x184;
-    m[75usize] = x190;
-    m[76usize] = x192;
+    m[72usize] = x318;
+    m[73usize] = x323;
+    m[74usize] = x174;
+    m[75usize] = x180;
+    m[76usize] = x182;
     m[77usize] = 0.0;
     m[78usize] = 0.0;
     m[79usize] = 0.0;
     m[80usize] = ig11
         + l6.powi(2i32) * mg * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
     let pr50 = u3 * pr37;
-    let pr47 = x198 * pr13;
-    f[0usize] = -(mc * (x1 * x197 - x0 * x195) - md * (2.0 * (x0 * pr50) - x1 * pr47)
-        + me * (x1 * x222 - x0 * x219) + mf * (x1 * x231 - x0 * x228)
-        - mg * (x0 * x242 + x1 * x244));
-    f[1usize] = md * (2.0 * (x1 * pr50) + x0 * pr47) - mg * (x0 * x244 - x1 * x242)
-        + mc * (x1 * x195 + x0 * x197) + me * (x1 * x219 + x0 * x222)
-        + mf * (x1 * x228 + x0 * x231);
+    let pr47 = x216 * pr13;
+    f[0usize] = md * (2.0 * (x0 * pr50) - x1 * pr47) - me * (x1 * x223 - x0 * x200)
+        - mf * (x1 * x228 - x0 * x204) + mc * (x0 * x183 + x1 * x215)
+        + mg * (x0 * x211 + x1 * x234);
+    f[1usize] = -(mc * (x0 * x215 - x1 * x183) - md * (2.0 * (x1 * pr50) + x0 * pr47)
+        + mg * (x0 * x234 - x1 * x211) - me * (x1 * x200 + x0 * x223)
+        - mf * (x1 * x204 + x0 * x228));
     f[2usize] = -(x3
-        * (x41 * x304 + 2.0 * (u4 * pr14 * pr61)
-            - x6 * (x78 - x79 - x85 + x254 + x255 + x259) - x5 * x308)
-        + x4 * (x80 + x81 - ic22 * x256 - x309)
-        + mc * (x4 * x39 * x195 + x196 * pr41 - x35 * pr81)
-        + me * (x133 * x219 - x205 * pr80 - x221 * pr43)
-        + mf * (x138 * x228 - x226 * pr79 - x230 * pr42)
-        + mg * (x142 * x242 + x243 * pr30 + x239 * pr72)
-        + x10 * (x105 - x106 - x270 - x271) + x12 * (x107 - x108 + x277) + x12 * pr39
-        + x176 * x306 - x10 * (x123 + x284) - x173 * x307);
+        * (x41 * x294 + 2.0 * (u4 * pr14 * pr61)
+            - x6 * (x78 - x79 - x85 + x244 + x245 + x249) - x5 * x298)
+        + x4 * (x80 + x81 - ic22 * x246 - x299)
+        + mc * (x4 * x39 * x183 + x213 * pr41 - x35 * pr81)
+        + me * (x134 * x200 - x222 * pr80 - x221 * pr43)
+        + mf * (x137 * x204 - x227 * pr79 - x226 * pr42)
+        + mg * (x141 * x211 + x232 * pr30 + x233 * pr72)
+        + x10 * (x105 - x106 - x260 - x261) + x12 * (x107 - x108 + x267) + x12 * pr39
+        + x166 * x296 - x10 * (x123 + x274) - x163 * x297);
     f[3usize] = t4
         + g
-            * (x4 * x152 + me * (x4 * x146 + x3 * pr4) + mf * (x3 * pr6 + x4 * x148)
-                - mg * (x3 * pr10 - x4 * x150)) + x6 * x308 - x196 * pr38
-        - x3 * (u4.powi(2i32) * pr13 - pr47) * pr60 - me * (x205 * pr4 - x146 * x221)
-        - mf * (x226 * pr6 - x148 * x230) - mg * (x243 * pr10 + x150 * x239) - x40 * x304
-        + x306 * pr2 + x307 * pr5
-        - x5 * (x78 - x79 - x85 + x254 + x255 + x259 - x8 * x311 + x7 * x310);
-    f[4usize] = -(x80 + x81 - x180 * x256 - mc * (x38 * x195 + x35 * x194)
-        - me * (x154 * x219 + x135 * x205) - mf * (x58 * x228 + x60 * x226)
-        - mg * (x158 * x242 - x159 * x243) + x24 * x306 - x25 * x307 + x8 * x310
-        + x7 * x311 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x159));
-    f[5usize] = t6 + x309;
+            * (x4 * x157 + me * (x4 * x151 + x3 * pr4) + mf * (x3 * pr6 + x4 * x153)
+                - mg * (x3 * pr10 - x4 * x155)) + x6 * x298 - x213 * pr38
+        - x3 * (u4.powi(2i32) * pr13 - pr47) * pr60 - me * (x222 * pr4 - x151 * x221)
+        - mf * (x227 * pr6 - x153 * x226) - mg * (x232 * pr10 + x155 * x233) - x40 * x294
+        + x296 * pr2 + x297 * pr5
+        - x5 * (x78 - x79 - x85 + x244 + x245 + x249 - x8 * x301 + x7 * x300);
+    f[4usize] = -(x80 + x81 - x170 * x246 - mc * (x38 * x183 + x35 * x214)
+        - me * (x144 * x200 + x149 * x222) - mf * (x58 * x204 + x60 * x227)
+        - mg * (x148 * x211 - x158 * x232) + x24 * x296 - x25 * x297 + x8 * x300
+        + x7 * x301 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x158));
+    f[5usize] = t6 + x299;
     let pr62 = d3 * x12;
-    f[6usize] = t7 - x109 + x110 - x124 + x278 + x279 + x286
-        - mf * (d3 * (x8 * (x5 * x228 + x6 * x226) - x7 * x230) - g * pr62)
-        - me * (x8 * (x219 * pr44 + x6 * x51 * x205) - x221 * pr27 - g * x12 * x51);
+    f[6usize] = t7 - x109 + x110 - x124 + x268 + x269 + x276
+        - mf * (d3 * (x8 * (x5 * x204 + x6 * x227) - x7 * x226) - g * pr62)
+        - me * (x8 * (x200 * pr44 + x6 * x51 * x222) - x221 * pr27 - g * x12 * x51);
     f[7usize] = -pr39;
-    f[8usize] = t9 - q9 * k9 - u9 * c9 - x300 + x301 - x302 - x303
-        - mg * (l6 * (x243 * pr8 - x242 * pr2 - x24 * x239) + g * l6 * x176);
+    f[8usize] = t9 - q9 * k9 - u9 * c9 - x290 + x291 - x292 - x293
+        - mg * (l6 * (x232 * pr8 - x211 * pr2 - x24 * x233) + g * l6 * x166);
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr86 = x11 * x12;
-    b[3usize] = x17 + x137
+    b[3usize] = x17 + x136
         - rf
             * (2.0 * (pr86 * ir0) - pr86 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2619,60 +2619,60 @@ pub fn state_terms(
     b[26usize] = 0.0;
     b[27usize] = x0;
     b[28usize] = x1;
-    b[29usize] = -(x17 - x11 * pr36 * ir0 + x137);
+    b[29usize] = -(x17 - x11 * pr36 * ir0 + x136);
     b[30usize] = 0.0;
     b[31usize] = x19 + rf * x3 * ir0 - x33;
     b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x20 + rf * x312));
+    b[33usize] = -(x5 * (x20 + rf * x302));
     b[34usize] = rf * x11 * ir0;
     b[35usize] = 0.0;
     b[36usize] = x2;
     b[37usize] = x0;
-    b[38usize] = x313;
-    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x314);
-    b[40usize] = x4 * x313;
+    b[38usize] = x303;
+    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x304);
+    b[40usize] = x4 * x303;
     b[41usize] = 0.0;
     b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[43usize] = rf * pr17 * ir0;
     b[44usize] = 0.0;
-    let pr88 = x12.powi(2i32) * x276.powi(2i32);
-    let pr87 = x12 * x316;
+    let pr88 = x12.powi(2i32) * x266.powi(2i32);
+    let pr87 = x12 * x306;
     bias[0usize] = d3
-        * (pr7 * pr55 + u4 * (x4 * (2.0 * x208 - x8 * x229) + x315 * pr7)
+        * (pr7 * pr55 + u4 * (x4 * (2.0 * x186 - x8 * x225) + x305 * pr7)
             + u7 * (2.0 * (pr0 * pr15) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x216 + (2.0 * x15 + 2.0 * x16) * pr21)
+        + u4 * (x196 + (2.0 * x15 + 2.0 * x16) * pr21)
         + rf
-            * (x276.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
+            * (x266.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
                 - 5.0 * (pr88 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x276.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x276.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
-                + x12.powi(3i32) * x316 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
+                - 3.0 * (x12.powi(4i32) * x266.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x266.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
+                + x12.powi(3i32) * x306 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
     bias[1usize] = u3 * (x28 - x29);
     bias[2usize] = -(u3 * (x26 + x27));
-    let pr18 = x12 * x276;
+    let pr18 = x12 * x266;
     bias[3usize] = -(pr26 * pr59
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3i32) + x321 - x322)
-                    - x312 * pr1) - u5 * (x3 * pr18 * ir0.powi(3i32) - pr28 * ir0)
-                - u8 * (x11 * pr18 * ir0.powi(3i32) - x317 * ir0)
+                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3i32) + x311 - x312)
+                    - x302 * pr1) - u5 * (x3 * pr18 * ir0.powi(3i32) - pr28 * ir0)
+                - u8 * (x11 * pr18 * ir0.powi(3i32) - x307 * ir0)
                 - u3
-                    * (x11 * x276 * ir0 + x11 * pr45 * ir0.powi(3i32)
-                        - x12 * x317 * ir0)) + u5 * (x6 * (x49 - x55) + x323)
-        - x320 * pr1 - u3 * (x28 - x29 - x216 - x217 - x218));
+                    * (x11 * x266 * ir0 + x11 * pr45 * ir0.powi(3i32)
+                        - x12 * x307 * ir0)) + u5 * (x6 * (x49 - x55) + x313)
+        - x310 * pr1 - u3 * (x28 - x29 - x196 - x197 - x198));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
-                + x6 * pr18 * ir0.powi(3i32) - x12 * x213 * ir0 - x9 * x276 * ir0
+                + x6 * pr18 * ir0.powi(3i32) - x12 * x191 * ir0 - x9 * x266 * ir0
                 - x9 * pr45 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x318)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x308)
                     - u8 * (x5 * pr18 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr18 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x201)
+            + u4 * pr18 * ir0.powi(3i32)) + x307 * pr34 + u3 * (x26 + x27 + x31 - x218)
         + x4
-            * (u4 * (x54 + rf * (x321 - x322)) + u4.powi(2i32) * x314 + x320 * pr0
-                - u5 * (x30 - x32 * pr1)) + x317 * pr34
-        - x3 * (u4 * (x323 + x6 * (x49 - x55 + x319)) + u4 * (x53 + x323 - u4 * x34)));
+            * (u4 * (x54 + rf * (x311 - x312)) + x310 * pr0 + u4.powi(2i32) * x304
+                - u5 * (x30 - x32 * pr1))
+        - x3 * (u4 * (x313 + x6 * (x49 - x55 + x309)) + u4 * (x53 + x313 - u4 * x34)));
 }
 /// The named outputs of `INFO.outputs` at a state. 749 operations.
 #[inline(never)]
@@ -2786,46 +2786,46 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x49 = ig11 * x25;
     let x50 = ig31 * x25;
     let x51 = mc + md + me + mf + mg;
-    let x52 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
-    let pr36 = x6 * x30;
-    let x53 = d1 + pr36;
-    let x54 = x5 * x29 + x4 * x53;
-    let x55 = x13 + x3 * (rr + x14 - x15);
+    let x52 = x30 * pr7 - x30 * pr35;
+    let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
+    let x54 = x13 + x3 * (rr + x14 - x15);
     let pr38 = d4 * x25;
-    let x56 = pr38;
+    let x55 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x57 = x3 * (rr - x37 - x56) - l6 * (pr27 + x25 * pr32);
-    let pr5 = x18 * x26;
-    let x58 = l5 * x25 - l6 * pr5 - d4 * x26;
-    let x59 = x5 * x53;
-    let x60 = rr - x31 + x59;
-    let pr28 = x2 * x60;
-    let x61 = x30 * pr0 - pr28;
-    let x62 = rr - x15 + x33;
-    let pr20 = d3 * pr0;
-    let pr29 = x2 * x62;
-    let x63 = pr20 - pr29;
+    let x56 = x3 * (rr - x37 - x55) - l6 * (pr27 + x25 * pr32);
+    let pr36 = x6 * x30;
+    let x57 = d1 + pr36;
+    let x58 = x5 * x57;
+    let x59 = x31 - x58;
     let pr39 = l6 * x18;
-    let x64 = rr - x37 - x56 - x25 * pr39;
+    let x60 = d4 + pr39;
+    let x61 = l5 * x17 + x16 * x60;
+    let x62 = l5 * x16 - x17 * x60;
+    let x63 = x4 * x61 - x5 * x62;
+    let x64 = x5 * x29 + x4 * x57;
+    let pr5 = x18 * x26;
+    let x65 = l5 * x25 - l6 * pr5 - d4 * x26;
+    let x66 = rr - x31 + x58;
+    let pr28 = x2 * x66;
+    let x67 = pr28 - x30 * pr0;
+    let x68 = rr - x15 + x33;
+    let pr20 = d3 * pr0;
+    let pr29 = x2 * x68;
+    let x69 = pr20 - pr29;
+    let x70 = rr - x37 - x55 - x25 * pr39;
     let pr8 = x3 * x19;
     let pr40 = l6 * pr8;
-    let pr30 = x2 * x64;
-    let x65 = pr40 + pr30;
+    let pr30 = x2 * x70;
+    let x71 = pr40 + pr30;
     let pr21 = mc * x24;
     let pr12 = rr * md;
-    let x66 = pr21 + pr12;
-    let x67 = x31 - x59;
-    let x68 = d4 + pr39;
-    let x69 = l5 * x17 + x16 * x68;
-    let x70 = l5 * x16 - x17 * x68;
-    let x71 = x4 * x69 - x5 * x70;
-    let x72 = x5 * x69 + x4 * x70;
-    let x73 = x30 * pr35 - x30 * pr7;
+    let x72 = pr21 + pr12;
+    let x73 = x5 * x61 + x4 * x62;
     let pr15 = x2 * x18;
     let pr44 = x25 * pr8;
     let x74 = pr15 - pr44;
-    let x75 = x54.powi(2i32);
+    let x75 = x64.powi(2i32);
     let x76 = x2 * (x38 - ic33 * x4);
     let x77 = x39 - ic11 * x5;
     let x78 = pr8 - x25 * pr15;
@@ -2841,7 +2841,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x88 = x2 * (x14 - x15);
     let pr19 = u6 * id22;
     let pr13 = u8 * if22;
-    let pr11 = x30 * x54;
+    let pr11 = x30 * x64;
     let pr10 = x19 * x26;
     let pr42 = ig22 * x81;
     let pr33 = x4 * x30;
@@ -2850,10 +2850,10 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr22 = me * x7;
-    let pr23 = me * x61;
-    let pr24 = mf * x63;
-    let pr41 = mg * x65;
-    let pr31 = x2 * x66;
+    let pr24 = mf * x69;
+    let pr41 = mg * x71;
+    let pr23 = me * x67;
+    let pr31 = x2 * x72;
     let pr43 = x19.powi(2i32) * x26.powi(2i32);
     let pr34 = x5 * x7.powi(2i32);
     let pr9 = x4 * x7;
@@ -2875,59 +2875,59 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + id11 * x2 + x26 * x80)
                             + x3.powi(2i32) * (ic22 + id22 + x28)
                             + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x52.powi(2i32) + x75) + mf * (x36 + x55.powi(2i32))
-                            + mg * (x57.powi(2i32) + x58.powi(2i32))
+                            + me * (x53.powi(2i32) + x75) + mf * (x36 + x54.powi(2i32))
+                            + mg * (x56.powi(2i32) + x65.powi(2i32))
                             + ig22 * x81.powi(2i32) - x78 * x82))
                 + u4
                     * (x2 * x20 * pr21
                         + x4 * (x2 * x77 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x83)
-                        + x5 * (x43 + x44 - x76) + me * (x54 * pr28 - pr0 * pr11)
-                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x58 * pr30 + x58 * pr40)
+                        + x5 * (x43 + x44 - x76) + me * (x64 * pr28 - pr0 * pr11)
+                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x65 * pr30 + x65 * pr40)
                         + x25 * x80 - pr10 * pr42 - x82 * pr5)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
                         + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x54.powi(2i32) - x52 * x67)
-                        + mf * (x3 * x35.powi(2i32) - x34 * x55) + x18 * pr42 - x19 * x82
-                        - mg * (x57 * x71 - x3 * x58 * x72))
+                        + me * (x3 * x64.powi(2i32) - x53 * x59)
+                        + mf * (x3 * x35.powi(2i32) - x34 * x54) + x18 * pr42 - x19 * x82
+                        - mg * (x56 * x63 - x3 * x65 * x73))
                 + u7
                     * (x43 + x84 * pr6
-                        + me * (x7 * (x52 * pr33 - pr11 * pr17) + pr7 * pr11)
-                        + (x7 * (x4 * x55 - x35 * pr17) + x35 * pr7) * pr1)
-                + u9 * (x48 - x79 + (x58 * pr44 - x58 * pr15 - x57 * pr10) * pr4)
+                        + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
+                        + (x7 * (x4 * x54 - x35 * pr17) + x35 * pr7) * pr1)
+                + u9 * (x48 - x79 + (x65 * pr44 - x65 * pr15 - x56 * pr10) * pr4)
                 - u1
                     * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
-                        + me * (x0 * x52 + x1 * x54) + mf * (x0 * x55 + x1 * x35)
-                        + mg * (x0 * x57 + x1 * x58))
+                        + me * (x0 * x53 + x1 * x64) + mf * (x1 * x35 + x0 * x54)
+                        + mg * (x0 * x56 + x1 * x65))
                 - u2
                     * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
-                        - me * (x0 * x54 - x1 * x52) - mf * (x0 * x35 - x1 * x55)
-                        - mg * (x0 * x58 - x1 * x57)))
+                        - me * (x0 * x64 - x1 * x53) - mf * (x0 * x35 - x1 * x54)
+                        - mg * (x0 * x65 - x1 * x56)))
         + u5
             * (pr19 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
-                        + me * (x0 * x67 - x54 * pr3) + mg * (x0 * x71 - x72 * pr3))
+                        + me * (x0 * x59 - x64 * pr3) + mg * (x0 * x63 - x73 * pr3))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
-                        + me * (x1 * x67 + x54 * pr2) + mg * (x1 * x71 + x72 * pr2))
+                        + me * (x1 * x59 + x64 * pr2) + mg * (x1 * x63 + x73 * pr2))
                 + u4
                     * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
-                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x72 * pr4))
+                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x73 * pr4))
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
                             + mf * (x34.powi(2i32) + x36) + ig22 * x18.powi(2i32)
                             + ig33 * x19.powi(2i32) + x6.powi(2i32) * x87
-                            + x7.powi(2i32) * (ie11 + if11) + me * (x75 + x67.powi(2i32))
-                            + mg * (x71.powi(2i32) + x72.powi(2i32))))
+                            + x7.powi(2i32) * (ie11 + if11) + me * (x75 + x59.powi(2i32))
+                            + mg * (x63.powi(2i32) + x73.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x67 * pr33 + x5 * pr11) * pr22
+                    * (ie31 * x7 - (x59 * pr33 + x5 * pr11) * pr22
                         - x7 * (x4 * x34 + x5 * x35) * pr1)
-                - u9 * (ig31 * x19 - (x71 * pr10 + x19 * x25 * x72) * pr4))
+                - u9 * (ig31 * x19 - (x63 * pr10 + x19 * x25 * x73) * pr4))
         + u4
-            * (u1 * (x1 * pr23 + x1 * pr24 - x1 * pr41 - x1 * pr31)
-                + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr23 - x0 * pr24)
+            * (u1 * (x1 * pr24 - x1 * pr41 - x1 * pr23 - x1 * pr31)
+                + u2 * (x0 * pr31 + x0 * pr23 + x0 * pr41 - x0 * pr24)
                 + 0.5
                     * (u4
                         * (id11 + mc * x24.powi(2i32) + x28
@@ -2936,21 +2936,21 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87)
                                     + x6 * (x45 + x46))
                             + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x60.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x62.powi(2i32))
-                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x64.powi(2i32))
+                            + me * (x7.powi(2i32) * x30.powi(2i32) + x66.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x68.powi(2i32))
+                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x70.powi(2i32))
                             + x25 * (x49 - x85) + ig22 * pr43 - (x50 - x86) * pr5))
                 + u7
-                    * (x47 + x5 * x84 + me * (x60 * pr36 + x30.powi(2i32) * pr34)
-                        + (d3 * pr34 + x6 * x62) * pr1)
-                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x64) * pr4)
+                    * (x47 + x5 * x84 + me * (x66 * pr36 + x30.powi(2i32) * pr34)
+                        + (d3 * pr34 + x6 * x68) * pr1)
+                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x70) * pr4)
                 - pr9 * pr13)
         + u1
             * (0.5 * (u1 * x51) + (x1 * x74 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 - x1 * x73) + (pr25 + x1 * x10) * pr1))
+                - u7 * (me * (x30 * pr25 + x1 * x52) + (pr25 + x1 * x10) * pr1))
         + u2
             * (0.5 * (u2 * x51)
-                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 + x0 * x73))
+                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 - x0 * x52))
                 + (x1 * pr10 - x0 * x74) * pr37)
         + 0.5
             * (u9.powi(2i32)
@@ -3034,7 +3034,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7204 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7206 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -3392,728 +3392,728 @@ pub fn dynamics_jacobian(
     let x219 = ig31 * x214;
     let pr136 = ig31 * x58;
     let x220 = pr136;
-    let x221 = rr + x27;
-    let x222 = rr + x27 - x80;
-    let x223 = x3 * x222;
-    let x224 = x25 + x69 + x223;
+    let x221 = mc * x46;
+    let pr26 = x3 * x93;
+    let x222 = pr26;
     let pr9 = x6 * x79;
-    let x225 = d1 + pr9;
-    let x226 = x4 * x225;
-    let x227 = x81 + x226;
-    let x228 = x1 * x227;
-    let x229 = rr + x27 - x28;
-    let x230 = x3 * x229;
-    let x231 = x25 + x230;
-    let x232 = x1 * x93;
-    let pr10 = x34 * x58;
-    let x233 = x3 * pr10;
-    let x234 = x63 + x233;
-    let pr91 = d4 * x58;
-    let x235 = pr91;
-    let x236 = rr - x99 - x235;
-    let x237 = x3 * x236;
-    let x238 = l6 * x234;
-    let x239 = x237 - x238;
-    let pr2 = x34 * x61;
-    let x240 = l6 * pr2;
-    let x241 = d4 * x61;
-    let x242 = x96 - x240 - x241;
-    let pr39 = rr * md;
-    let x243 = pr19 * pr39 + mc * (x54 + x51 * pr19) + me * (x0 * x224 + x228)
-        + mf * (x0 * x231 + x232) + mg * (x0 * x239 + x1 * x242);
-    let x244 = x5 * x225;
-    let x245 = rr - x80 + x244;
-    let pr5 = x7 * x79;
-    let pr121 = x3 * pr5;
-    let x246 = pr121;
-    let pr203 = x2 * x245;
-    let x247 = pr203;
-    let x248 = x246 - x247;
-    let x249 = rr - x28 + x89;
-    let pr204 = x2 * x249;
-    let x250 = pr204;
-    let x251 = x88 - x250;
-    let x252 = l6 * pr10;
-    let x253 = rr - x99 - x235 - x252;
-    let x254 = x2 * x253;
-    let x255 = x110 + x254;
-    let pr44 = mc * x51;
-    let x256 = pr44 + pr39;
-    let pr108 = me * x1;
-    let pr110 = mf * x251;
-    let pr93 = mg * x255;
-    let pr56 = x1 * x2;
-    let x257 = x248 * pr108 + x1 * pr110 - x1 * pr93 - x256 * pr56;
-    let x258 = x80 - x244;
-    let x259 = d4 + pr58;
-    let x260 = x32 * x259;
-    let x261 = x102 + x260;
-    let x262 = x33 * x259;
-    let x263 = x100 - x262;
-    let x264 = x4 * x261;
-    let x265 = x5 * x263;
-    let x266 = x264 - x265;
-    let x267 = x5 * x261;
-    let x268 = x4 * x263;
-    let x269 = x267 + x268;
-    let x270 = me * (x0 * x258 - x227 * pr20);
-    let x271 = x64 + x94 + x270 + mg * (x0 * x266 - x269 * pr20);
     let pr119 = x2 * pr9;
-    let x272 = pr5 * pr17 - pr119;
-    let pr12 = d3 * mf;
-    let x273 = (x0 * pr1 + x1 * x14) * pr12;
-    let x274 = me * (x82 - x1 * x272) + x273;
+    let pr5 = x7 * x79;
+    let x223 = pr119 - pr5 * pr17;
+    let x224 = rr + x27;
+    let x225 = rr + x27 - x80;
+    let x226 = x3 * x225;
+    let x227 = x25 + x69 + x226;
+    let x228 = rr + x27 - x28;
+    let x229 = x3 * x228;
+    let x230 = x25 + x229;
+    let pr10 = x34 * x58;
+    let x231 = x3 * pr10;
+    let x232 = x63 + x231;
+    let pr91 = d4 * x58;
+    let x233 = pr91;
+    let x234 = rr - x99 - x233;
+    let x235 = x3 * x234;
+    let x236 = l6 * x232;
+    let x237 = x235 - x236;
+    let x238 = d1 + pr9;
+    let x239 = x5 * x238;
+    let x240 = x80 - x239;
+    let x241 = d4 + pr58;
+    let x242 = x32 * x241;
+    let x243 = x102 + x242;
+    let x244 = x33 * x241;
+    let x245 = x100 - x244;
+    let x246 = x4 * x243;
+    let x247 = x5 * x245;
+    let x248 = x246 - x247;
+    let x249 = x4 * x238;
+    let x250 = x81 + x249;
+    let pr2 = x34 * x61;
+    let x251 = l6 * pr2;
+    let x252 = d4 * x61;
+    let x253 = x96 - x251 - x252;
+    let pr109 = me * x250;
+    let x254 = pr109;
+    let pr174 = mf * x93;
+    let x255 = pr174;
+    let pr240 = mg * x253;
+    let x256 = x221 + x254 + x255 + pr240;
+    let x257 = rr - x80 + x239;
+    let pr203 = x2 * x257;
+    let x258 = pr203;
+    let pr121 = x3 * pr5;
+    let x259 = pr121;
+    let x260 = x258 - x259;
+    let x261 = rr - x28 + x89;
+    let pr204 = x2 * x261;
+    let x262 = pr204;
+    let x263 = x88 - x262;
+    let x264 = l6 * pr10;
+    let x265 = rr - x99 - x233 - x264;
+    let x266 = x2 * x265;
+    let x267 = x110 + x266;
+    let pr44 = mc * x51;
+    let pr39 = rr * md;
+    let x268 = pr44 + pr39;
+    let x269 = x5 * x243;
+    let x270 = x4 * x245;
+    let x271 = x269 + x270;
+    let x272 = x221 + x254 + x255 + mg * x271;
     let pr3 = x35 * x58;
-    let x275 = x3 * pr3;
-    let x276 = x62 - x275;
-    let pr0 = x35 * x61;
-    let x277 = x1 * x276 + x0 * pr0;
-    let x278 = x0 * x227;
-    let x279 = x0 * x93;
-    let x280 = pr20 * pr39 - mc * (x55 - x51 * pr20) - me * (x278 - x1 * x224)
-        - mf * (x279 - x1 * x231) - mg * (x0 * x242 - x1 * x239);
-    let pr55 = x0 * x2;
-    let pr107 = me * x0;
-    let x281 = x256 * pr55 + x0 * pr93 - x248 * pr107 - x0 * pr110;
-    let x282 = me * (x1 * x258 + x227 * pr19);
-    let x283 = x65 + x95 + x282 + mg * (x1 * x266 + x269 * pr19);
-    let x284 = (x0 * x14 - x1 * pr1) * pr12;
-    let x285 = x284 - me * (x83 + x0 * x272);
-    let x286 = x1 * pr0 - x0 * x276;
+    let x273 = x3 * pr3;
+    let x274 = x62 - x273;
     let pr178 = ic33 * x4;
-    let x287 = pr178;
-    let x288 = x139 - x287;
-    let x289 = x2 * x288;
+    let x275 = pr178;
+    let x276 = x139 - x275;
+    let x277 = x2 * x276;
     let pr177 = ic11 * x5;
-    let x290 = pr177;
-    let x291 = x141 - x290;
-    let x292 = x2 * x291;
-    let x293 = x3 * x35 - x2 * pr10;
-    let x294 = ig11 * pr22 - ig31 * x293;
-    let x295 = x3 * x34 + x2 * pr3;
+    let x278 = pr177;
+    let x279 = x141 - x278;
+    let x280 = x2 * x279;
+    let x281 = x3 * x35 - x2 * pr10;
+    let x282 = ig11 * pr22 - ig31 * x281;
+    let x283 = x3 * x34 + x2 * pr3;
     let pr137 = ig31 * pr22;
-    let x296 = pr137 - ig33 * x293;
-    let x297 = x61 * x294;
-    let x298 = x6 * x11;
-    let x299 = ie33 + if11;
-    let x300 = ig11 * x58 - ig31 * pr2;
-    let x301 = ig33 * pr2;
-    let x302 = x220 - x301;
-    let x303 = ie22 - if11 + if22;
-    let x304 = x5 * x93;
-    let x305 = x3 * x49;
-    let pr161 = u5 * x49;
-    let x306 = u3 * (x18 - x305) - 2.0 * pr161;
-    let x307 = u4.powi(2i32) * x51;
-    let x308 = x306 * pr4;
-    let x309 = u5.powi(2i32) * x49;
-    let x310 = x307 + x308 - x309;
+    let x284 = pr137 - ig33 * x281;
+    let x285 = x61 * x282;
+    let x286 = x6 * x11;
+    let x287 = ie33 + if11;
+    let x288 = ig11 * x58 - ig31 * pr2;
+    let x289 = ig33 * pr2;
+    let x290 = x220 - x289;
+    let x291 = ie22 - if11 + if22;
+    let x292 = x5 * x93;
     let pr60 = u4 * rr;
-    let x311 = pr60 + u4 * x51;
-    let x312 = u5.powi(2i32) * x46;
+    let x293 = pr60 + u4 * x51;
+    let x294 = u5.powi(2i32) * x46;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x313 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x311) + x312;
-    let pr102 = u4 * x46;
-    let x314 = u5 * pr102;
-    let x315 = x306 * pr6;
-    let x316 = 2.0 * x314 - x315;
-    let x317 = x3 * x310 - x2 * x316;
-    let x318 = u4.powi(2i32);
-    let x319 = u3.powi(2i32) + x318;
-    let x320 = rr - x28 - x73 + x74 + x89;
-    let x321 = u4 * x320;
-    let pr77 = u7 * x79;
-    let x322 = pr77;
-    let x323 = u5 * (x73 - x74);
-    let x324 = u5 * x78;
-    let x325 = x78 * pr24;
-    let x326 = x225 * pr13;
-    let x327 = pr105 + x322;
-    let x328 = x327 * pr1;
-    let x329 = u5 * x90;
-    let x330 = x76 - x323 + u3 * (x25 + x69 - x70 + x230) - x325 + x326 + x328 - x329;
-    let x331 = u7 * pr5;
-    let x332 = x324 - 2.0 * x331;
-    let pr64 = u7 * pr9;
-    let x333 = pr64;
-    let x334 = u4 * (x321 + 2.0 * x333);
-    let x335 = u7.powi(2i32) * pr9;
-    let x336 = u5.powi(2i32) * x225 + x335;
-    let x337 = x5 * x336;
-    let x338 = x330 * pr4;
-    let x339 = x332 * pr24;
-    let x340 = x334 + x337 + x338 - x339;
+    let x295 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x293) + x294;
     let pr166 = u7 * x5;
-    let x341 = pr166;
-    let x342 = u4 + x341;
+    let x296 = pr166;
+    let x297 = u4 + x296;
     let pr164 = u5 * pr15;
-    let x343 = pr164 - x7 * x342;
-    let x344 = x3 * x343;
-    let x345 = u7 + x116;
-    let x346 = x345 * pr57;
-    let x347 = x344 + x346;
-    let x348 = l3 * x347;
-    let x349 = x23 + x66 + x67 + x92;
-    let x350 = u4 * pr5;
-    let x351 = x78 * pr13;
-    let x352 = x225 * pr24;
-    let x353 = x351 + x352;
-    let x354 = x2 * x229;
-    let x355 = x229 * pr11;
-    let x356 = x24 * pr42;
-    let x357 = d3 * x347;
-    let x358 = x14 * pr77;
-    let x359 = x4 * x336;
-    let x360 = x332 * pr13;
+    let x298 = pr164 - x7 * x297;
+    let x299 = x3 * x298;
+    let x300 = u7 + x116;
+    let x301 = x300 * pr57;
+    let x302 = x299 + x301;
+    let x303 = l3 * x302;
+    let x304 = x23 + x66 + x67 + x92;
+    let x305 = rr - x28 - x73 + x74 + x89;
+    let x306 = u4 * x305;
+    let x307 = u4 * pr5;
+    let x308 = u5 * x78;
+    let x309 = x78 * pr13;
+    let x310 = x238 * pr24;
+    let x311 = x309 + x310;
+    let pr77 = u7 * x79;
+    let x312 = pr77;
+    let x313 = u7 * pr5;
+    let x314 = x308 - 2.0 * x313;
+    let x315 = x2 * x228;
+    let x316 = x228 * pr11;
+    let x317 = x24 * pr42;
+    let x318 = d3 * x302;
+    let x319 = x14 * pr77;
+    let x320 = u7.powi(2i32) * pr9;
+    let x321 = u5.powi(2i32) * x238 + x320;
+    let x322 = x4 * x321;
+    let x323 = x314 * pr13;
     let pr14 = u4 * x3;
-    let x361 = u3
-        * (x348 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x349 + x320 * pr11 - pr5 * pr14
-            + x3 * x353 + x355 + x356 + x357 + x358) + x359 + x360;
-    let x362 = u5 * x68;
-    let x363 = u5 * x93;
-    let x364 = x327 * pr70;
-    let x365 = x330 * pr6;
-    let x366 = u7.powi(2i32) * pr5;
-    let x367 = u4 * (x77 + x350 - x351 - x352 - x362 - x363 + x364);
-    let x368 = x365 + x366 + x367;
-    let x369 = x3 * x340 + x2 * x368;
-    let x370 = x87 * pr13;
-    let pr101 = u3 * x231;
-    let x371 = x38 - 2.0 * x39 + x329 - pr101 - x370;
-    let x372 = x75 - 2.0 * x86;
-    let x373 = u4 * (2.0 * x85 + u4 * x249);
+    let x324 = u3
+        * (x303 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x304 + x305 * pr11 - pr5 * pr14
+            + x3 * x311 + x316 + x317 + x318 + x319) + x322 + x323;
+    let x325 = x261 * pr11;
+    let x326 = x87 * pr24;
+    let x327 = x84 + x326;
+    let x328 = x75 - 2.0 * x86;
+    let x329 = u7 * x14;
+    let x330 = d3 * (x299 + x301 + x329);
     let pr167 = u7.powi(2i32) * x6;
-    let x374 = d3 * pr167 + u5.powi(2i32) * x87;
-    let x375 = x5 * x374;
-    let x376 = x371 * pr4;
-    let x377 = x372 * pr24;
-    let x378 = x373 + x375 - x376 - x377;
-    let x379 = x249 * pr11;
-    let x380 = x87 * pr24;
-    let x381 = x84 + x380;
-    let x382 = u7 * x14;
-    let x383 = d3 * (x344 + x346 + x382);
-    let x384 = x4 * x374;
-    let x385 = x372 * pr13;
-    let x386 = u3 * (pr7 * pr14 - x355 - x356 - u3 * x93 - x379 - x3 * x381 - x383);
-    let x387 = x384 + x385 - x386;
-    let x388 = u4 + 2.0 * x341;
-    let x389 = u4 * (x84 + x363 + x380 - x388 * pr7);
-    let x390 = x371 * pr6;
-    let x391 = x91 - x389 - x390;
-    let x392 = x3 * x378 + x2 * x391;
-    let pr104 = u5 * x61;
-    let x393 = d4 * pr104;
+    let x331 = d3 * pr167 + u5.powi(2i32) * x87;
+    let x332 = x4 * x331;
+    let x333 = x328 * pr13;
+    let x334 = u3 * (pr7 * pr14 - x316 - x317 - u3 * x93 - x325 - x3 * x327 - x330);
+    let x335 = x332 + x333 - x334;
+    let x336 = x58 * pr11 + u5 * pr31;
     let pr162 = u5 * x58;
-    let x394 = pr162;
-    let x395 = u5 * pr2;
-    let x396 = u9 * pr3;
-    let x397 = x395 - x396;
-    let x398 = l5 * pr162;
-    let x399 = l6 * x397;
-    let x400 = x109 * pr24;
-    let x401 = x108 * pr13;
-    let x402 = x400 - x401;
-    let x403 = u5 * pr91;
-    let x404 = u5 * pr10;
-    let x405 = u9 * pr0;
-    let x406 = x404 + x405;
-    let x407 = l6 * x406;
-    let x408 = l5 * pr104;
-    let x409 = x3 * pr91;
-    let x410 = x108 * pr24;
-    let x411 = x109 * pr13;
-    let pr29 = l6 * pr0;
-    let x412 = u9 * pr29;
-    let x413 = x403 + x407 + x408 - u3 * (x18 - x97 - x238 - x409) + x410 + x411 + x412;
-    let x414 = u4 * x35;
-    let x415 = u4 * (x393 - x398 + x399 + x400 - x401 - l6 * (x396 + x414));
-    let x416 = x413 * pr6;
-    let x417 = x111 - x415 + x416;
-    let x418 = x58 * pr11 + u5 * pr31;
-    let x419 = x3 * x397;
-    let x420 = u4 * x293;
-    let x421 = x61 * pr11 - x58 * pr42;
-    let x422 = u4 * x253;
-    let x423 = 2.0 * x106 - u5 * x109;
-    let x424 = 2.0 * x105 + u5 * x108;
-    let pr130 = l6 * x276;
-    let x425 = u3
-        * (rr * pr11 + pr14 * pr18 - d4 * x418 - l5 * x421 - l6 * (x107 + x419 - x420)
-            + u3 * x242 + x253 * pr11 - x3 * x402 - u9 * pr130);
-    let x426 = x423 * pr24;
-    let x427 = x424 * pr13;
+    let x337 = pr162;
+    let x338 = u5 * pr2;
+    let x339 = u9 * pr3;
+    let x340 = x338 - x339;
+    let x341 = x3 * x340;
+    let x342 = u4 * x281;
+    let x343 = x61 * pr11 - x58 * pr42;
+    let x344 = u4 * x265;
+    let x345 = x108 * pr13;
+    let x346 = x109 * pr24;
+    let x347 = x345 - x346;
+    let x348 = 2.0 * x106 - u5 * x109;
+    let x349 = 2.0 * x105 + u5 * x108;
+    let pr130 = l6 * x274;
+    let x350 = u3
+        * (rr * pr11 + pr14 * pr18 - d4 * x336 - l5 * x343 - l6 * (x107 + x341 - x342)
+            + u3 * x253 + x265 * pr11 + x3 * x347 - u9 * pr130);
+    let x351 = x348 * pr24;
+    let x352 = x349 * pr13;
     let pr235 = u9.powi(2i32) * l6;
-    let x428 = pr2 * pr235;
-    let x429 = x425 + x426 + x427 - x428;
-    let x430 = u4 * (2.0 * x104 - x422);
-    let x431 = x413 * pr4;
-    let x432 = x423 * pr13;
-    let x433 = x424 * pr24;
-    let x434 = pr10 * pr235;
-    let x435 = x430 + x431 - x432 + x433 + x434;
-    let x436 = x3 * x435 + x2 * x417;
-    let x437 = x3 * x126;
-    let x438 = x123 - x437;
-    let x439 = u4 + x120 - x121;
+    let x353 = pr2 * pr235;
+    let x354 = x350 + x351 + x352 - x353;
+    let x355 = x3 * x49;
+    let pr161 = u5 * x49;
+    let x356 = u3 * (x18 - x355) - 2.0 * pr161;
+    let pr102 = u4 * x46;
+    let x357 = u5 * pr102;
+    let x358 = x356 * pr6;
+    let x359 = 2.0 * x357 - x358;
+    let x360 = u4.powi(2i32) * x51;
+    let x361 = x356 * pr4;
+    let x362 = u5.powi(2i32) * x49;
+    let x363 = x360 + x361 - x362;
+    let x364 = x2 * x359 - x3 * x363;
+    let x365 = u4.powi(2i32);
+    let x366 = u3.powi(2i32) + x365;
+    let x367 = u5 * x68;
+    let x368 = u5 * (x73 - x74);
+    let x369 = x78 * pr24;
+    let x370 = x238 * pr13;
+    let x371 = pr105 + x312;
+    let x372 = x371 * pr1;
+    let x373 = u5 * x90;
+    let x374 = x76 - x368 + u3 * (x25 + x69 - x70 + x229) - x369 + x370 + x372 - x373;
+    let x375 = u5 * x93;
+    let x376 = x371 * pr70;
+    let x377 = x374 * pr6;
+    let x378 = u7.powi(2i32) * pr5;
+    let x379 = u4 * (x77 + x307 - x309 - x310 - x367 - x375 + x376);
+    let x380 = x377 + x378 + x379;
+    let pr64 = u7 * pr9;
+    let x381 = pr64;
+    let x382 = u4 * (x306 + 2.0 * x381);
+    let x383 = x5 * x321;
+    let x384 = x374 * pr4;
+    let x385 = x314 * pr24;
+    let x386 = x382 + x383 + x384 - x385;
+    let x387 = x3 * x386 + x2 * x380;
+    let x388 = x87 * pr13;
+    let pr101 = u3 * x230;
+    let x389 = x38 - 2.0 * x39 + x373 - pr101 - x388;
+    let x390 = u4 + 2.0 * x296;
+    let x391 = u4 * (x84 + x326 + x375 - x390 * pr7);
+    let x392 = x389 * pr6;
+    let x393 = x91 - x391 - x392;
+    let x394 = u4 * (2.0 * x85 + u4 * x261);
+    let x395 = x5 * x331;
+    let x396 = x389 * pr4;
+    let x397 = x328 * pr24;
+    let x398 = x394 + x395 - x396 - x397;
+    let x399 = x3 * x398 + x2 * x393;
+    let x400 = u5 * pr91;
+    let x401 = u5 * pr10;
+    let pr0 = x35 * x61;
+    let x402 = u9 * pr0;
+    let x403 = x401 + x402;
+    let x404 = l6 * x403;
+    let pr104 = u5 * x61;
+    let x405 = l5 * pr104;
+    let x406 = x3 * pr91;
+    let x407 = x108 * pr24;
+    let x408 = x109 * pr13;
+    let pr29 = l6 * pr0;
+    let x409 = u9 * pr29;
+    let x410 = x400 + x404 + x405 - u3 * (x18 - x97 - x236 - x406) + x407 + x408 + x409;
+    let x411 = u4 * (2.0 * x104 - x344);
+    let x412 = x410 * pr4;
+    let x413 = x348 * pr13;
+    let x414 = x349 * pr24;
+    let x415 = pr10 * pr235;
+    let x416 = x411 + x412 - x413 + x414 + x415;
+    let x417 = d4 * pr104;
+    let x418 = l5 * pr162;
+    let x419 = l6 * x340;
+    let x420 = u4 * x35;
+    let x421 = x410 * pr6;
+    let x422 = u4 * (x345 - x346 - x417 + x418 - x419 + l6 * (x339 + x420));
+    let x423 = x111 + x421 + x422;
+    let x424 = x3 * x416 + x2 * x423;
+    let x425 = x3 * x126;
+    let x426 = x123 - x425;
+    let x427 = u4 + x120 - x121;
     let pr52 = u5 * x2;
-    let x440 = pr52;
-    let x441 = x123 - x437 + x440;
-    let x442 = x439 * pr17;
-    let x443 = 2.0 * u5 + x113;
-    let x444 = x127 - u3 * (x4 * x441 - x442) - x443 * pr35;
-    let x445 = x439 * pr8;
-    let x446 = x128 - u3 * (x445 + x5 * x441) + x443 * pr61;
-    let x447 = ic11 * x444;
-    let x448 = ic31 * x446;
-    let x449 = x439 * pr6;
-    let x450 = ic31 * x444;
-    let x451 = ic33 * x446;
-    let x452 = x145 - x437;
-    let x453 = x145 - x437 + x440;
-    let x454 = 2.0 * u5 + u6 + x113;
-    let x455 = x345 * pr208;
-    let x456 = x2 * x343;
-    let x457 = x455 - x456;
-    let x458 = x4 * x169;
-    let x459 = x155 + x458;
-    let x460 = x5 * x169;
-    let x461 = x166 - x460;
-    let x462 = u5 * (2.0 * u7 + x114);
+    let x428 = pr52;
+    let x429 = x123 - x425 + x428;
+    let x430 = x427 * pr17;
+    let x431 = 2.0 * u5 + x113;
+    let x432 = x127 - u3 * (x4 * x429 - x430) - x431 * pr35;
+    let x433 = x427 * pr8;
+    let x434 = x128 - u3 * (x433 + x5 * x429) + x431 * pr61;
+    let x435 = ic11 * x432;
+    let x436 = ic31 * x434;
+    let x437 = x427 * pr6;
+    let x438 = ic31 * x432;
+    let x439 = ic33 * x434;
+    let x440 = x145 - x425;
+    let x441 = x145 - x425 + x428;
+    let x442 = 2.0 * u5 + u6 + x113;
+    let x443 = x300 * pr208;
+    let x444 = x2 * x298;
+    let x445 = x443 - x444;
+    let x446 = x4 * x169;
+    let x447 = x155 + x446;
+    let x448 = x5 * x169;
+    let x449 = x166 - x448;
+    let x450 = u5 * (2.0 * u7 + x114);
     let pr21 = u3 * x4;
-    let x463 = x462 - x159 * pr21 - x165 * pr35;
-    let x464 = x10 * x459;
-    let x465 = u7 * x4;
-    let x466 = x166 - x460 + x465;
+    let x451 = x450 - x159 * pr21 - x165 * pr35;
+    let x452 = x10 * x447;
+    let x453 = u7 * x4;
+    let x454 = x166 - x448 + x453;
     let pr76 = u4 * x7;
-    let x467 = x170 - x6 * x463 - u3 * (x455 - x456 + x464) + x466 * pr76;
-    let x468 = u4 + x155 + x458;
-    let x469 = x156 + x157 - x158 + x440;
-    let x470 = u5 + x163 + x164;
-    let x471 = u5 * x169 + u3 * (x468 * pr8 + x5 * x469) - x470 * pr61;
-    let x472 = ie31 * x471;
-    let x473 = ie11 * x467;
-    let x474 = x179 - x180 - x472 - x473;
-    let x475 = u5 * pr1;
-    let x476 = x6 * x342 + x475;
-    let x477 = x2 * x476;
-    let x478 = x345 * pr209;
-    let x479 = x14 * x459;
+    let x455 = x170 - x6 * x451 - u3 * (x443 - x444 + x452) + x454 * pr76;
+    let x456 = u4 + x155 + x446;
+    let x457 = x156 + x157 - x158 + x428;
+    let x458 = u5 + x163 + x164;
+    let x459 = u5 * x169 + u3 * (x456 * pr8 + x5 * x457) - x458 * pr61;
+    let x460 = ie31 * x459;
+    let x461 = ie11 * x455;
+    let x462 = x179 - x180 - x460 - x461;
+    let x463 = u5 * pr1;
+    let x464 = x6 * x297 + x463;
+    let x465 = x2 * x464;
+    let x466 = x300 * pr209;
+    let x467 = x14 * x447;
     let pr62 = u4 * x6;
-    let x480 = x171 + u3 * (x477 - x478 + x479) - x466 * pr62 - x7 * x463;
-    let x481 = ie22 * x480;
-    let x482 = x181 - x182 + x481;
-    let x483 = ie33 * x471;
-    let x484 = ie31 * x467;
-    let x485 = x4 * x205;
-    let x486 = x155 + x485;
-    let x487 = x5 * x205;
-    let x488 = x166 - x487;
-    let x489 = x462 - x200 * pr21 - x203 * pr35;
-    let x490 = x10 * x486;
-    let x491 = x166 + x465 - x487;
-    let x492 = if11
-        * (u7 * x198 - x6 * x489 - u3 * (x455 - x456 + x490) + x491 * pr76
+    let x468 = x171 + u3 * (x465 - x466 + x467) - x454 * pr62 - x7 * x451;
+    let x469 = ie22 * x468;
+    let x470 = x181 - x182 + x469;
+    let x471 = ie33 * x459;
+    let x472 = ie31 * x455;
+    let x473 = x4 * x205;
+    let x474 = x155 + x473;
+    let x475 = x5 * x205;
+    let x476 = x166 - x475;
+    let x477 = x450 - x200 * pr21 - x203 * pr35;
+    let x478 = x10 * x474;
+    let x479 = x166 + x453 - x475;
+    let x480 = if11
+        * (u7 * x198 - x6 * x477 - u3 * (x443 - x444 + x478) + x479 * pr76
             - x154 * x198);
-    let x493 = x207 + x492;
-    let x494 = x14 * x486;
-    let x495 = u3 * (x477 - x478 + x494);
-    let x496 = x491 * pr62;
-    let x497 = x7 * x489;
-    let x498 = x171 + x495 - x496 - x497;
-    let x499 = u4 + x155 + x485;
-    let x500 = x156 - x158 + x199 + x440;
-    let x501 = u5 + x163 + x202;
-    let x502 = if11
-        * (u5 * x205 + u3 * (x499 * pr8 + x5 * x500) - x501 * pr61 + x152 * x198);
-    let x503 = x2 * x397;
-    let x504 = u4 * x234;
-    let x505 = u3 * x295;
-    let x506 = u4 * pr0;
-    let x507 = x212 + x505 - x506;
-    let x508 = u4 * pr2;
-    let x509 = x213 + u3 * x293 + x508;
-    let x510 = x214 * pr31 - x276 * x507 - x234 * x509;
-    let x511 = x509 * pr2;
-    let x512 = x507 * pr0;
-    let x513 = x215 + x511 - x512;
-    let x514 = x507 * pr3;
-    let x515 = x509 * pr10;
-    let x516 = x216 + x514 - x515;
-    let x517 = x34 * x507 + x35 * x509;
-    let pr246 = x35 * x507;
-    let x518 = pr246;
-    let x519 = x34 * x509;
-    let x520 = x518 - x519;
-    let x521 = x33 * x214 + x32 * x520;
-    let x522 = x32 * x214 - x33 * x520;
-    let x523 = x510 * pr2;
-    let x524 = x234 * x513;
-    let x525 = x517 * pr10;
-    let x526 = x33 * x521;
-    let x527 = x32 * x522;
-    let x528 = u9 + x526 + x527;
-    let x529 = u4 * (x404 + x405 + x35 * x516 + x525) + u9 * x507 - x528 * pr63
-        - u3 * (x217 - x503 + x504 + x523 + x524);
+    let x481 = x207 + x480;
+    let x482 = x14 * x474;
+    let x483 = u3 * (x465 - x466 + x482);
+    let x484 = x479 * pr62;
+    let x485 = x7 * x477;
+    let x486 = x171 + x483 - x484 - x485;
+    let x487 = u4 + x155 + x473;
+    let x488 = x156 - x158 + x199 + x428;
+    let x489 = u5 + x163 + x202;
+    let x490 = if11
+        * (u5 * x205 + u3 * (x487 * pr8 + x5 * x488) - x489 * pr61 + x152 * x198);
+    let x491 = x2 * x340;
+    let x492 = u4 * x232;
+    let x493 = u3 * x283;
+    let x494 = u4 * pr0;
+    let x495 = x212 + x493 - x494;
+    let x496 = u4 * pr2;
+    let x497 = x213 + u3 * x281 + x496;
+    let x498 = x214 * pr31 - x274 * x495 - x232 * x497;
+    let x499 = x497 * pr2;
+    let x500 = x495 * pr0;
+    let x501 = x215 + x499 - x500;
+    let x502 = x495 * pr3;
+    let x503 = x497 * pr10;
+    let x504 = x216 + x502 - x503;
+    let x505 = x34 * x495 + x35 * x497;
+    let pr246 = x35 * x495;
+    let x506 = pr246;
+    let x507 = x34 * x497;
+    let x508 = x506 - x507;
+    let x509 = x33 * x214 + x32 * x508;
+    let x510 = x32 * x214 - x33 * x508;
+    let x511 = x498 * pr2;
+    let x512 = x232 * x501;
+    let x513 = x505 * pr10;
+    let x514 = x33 * x509;
+    let x515 = x32 * x510;
+    let x516 = u9 + x514 + x515;
+    let x517 = u4 * (x401 + x402 + x35 * x504 + x513) + u9 * x495 - x516 * pr63
+        - u3 * (x217 - x491 + x492 + x511 + x512);
     let pr157 = u4 * x61;
-    let x530 = pr157;
-    let x531 = x61 * x513;
-    let x532 = x530 + x531;
-    let x533 = x58 * pr52;
-    let x534 = x58 * x510;
-    let x535 = x61 * x517;
-    let x536 = x32 * x521;
-    let x537 = x33 * x522;
-    let x538 = u3 * (x3 * x532 + x533 - x534) - u4 * (pr104 + x535) - u5 * (x536 - x537);
-    let x539 = x219 - ig33 * x509;
-    let pr134 = ig22 * x507;
-    let x540 = ig31 * x529 - ig11 * x538 + x507 * x539 + x509 * pr134;
-    let x541 = u5 * pr0;
-    let x542 = u9 * pr10;
-    let x543 = x541 + x542;
-    let x544 = x2 * x543;
-    let x545 = u5 * pr3;
-    let x546 = u9 * pr2;
-    let x547 = x276 * x513;
-    let x548 = x510 * pr0;
-    let x549 = x517 * pr3;
-    let x550 = u4 * (x545 - x546 + x549 - x34 * x516) + u9 * x509 - x528 * pr38
-        - u3 * (x35 * pr85 - u4 * x276 - x544 - x547 + x548);
-    let pr245 = ig31 * x509;
-    let x551 = pr245;
-    let x552 = x218 - x551;
-    let x553 = ig22 * x550;
-    let x554 = x214 * x539;
-    let x555 = x509 * x552;
-    let x556 = x553 - x554 - x555;
-    let x557 = ig33 * x529;
-    let x558 = ig31 * x538;
-    let x559 = x214 * pr134;
-    let x560 = x507 * x552;
-    let x561 = x557 - x558 + x559 - x560;
-    let x562 = x61 * x540;
-    let x563 = x2 * pr5;
-    let x564 = x3 * x245 + x563;
-    let x565 = x2 * pr7 + x3 * x249;
-    let x566 = x2 * pr18 - x3 * x253;
-    let x567 = x15 * ir0;
-    let x568 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x567;
-    let x569 = x3 * ir0;
+    let x518 = pr157;
+    let x519 = x61 * x501;
+    let x520 = x518 + x519;
+    let x521 = x58 * pr52;
+    let x522 = x58 * x498;
+    let x523 = x61 * x505;
+    let x524 = x32 * x509;
+    let x525 = x33 * x510;
+    let x526 = u3 * (x3 * x520 + x521 - x522) - u4 * (pr104 + x523) - u5 * (x524 - x525);
+    let x527 = x219 - ig33 * x497;
+    let pr134 = ig22 * x495;
+    let x528 = ig31 * x517 - ig11 * x526 + x495 * x527 + x497 * pr134;
+    let x529 = u5 * pr0;
+    let x530 = u9 * pr10;
+    let x531 = x529 + x530;
+    let x532 = x2 * x531;
+    let x533 = u5 * pr3;
+    let x534 = u9 * pr2;
+    let x535 = x274 * x501;
+    let x536 = x498 * pr0;
+    let x537 = x505 * pr3;
+    let x538 = u4 * (x533 - x534 + x537 - x34 * x504) + u9 * x497 - x516 * pr38
+        - u3 * (x35 * pr85 - u4 * x274 - x532 - x535 + x536);
+    let pr245 = ig31 * x497;
+    let x539 = pr245;
+    let x540 = x218 - x539;
+    let x541 = ig22 * x538;
+    let x542 = x214 * x527;
+    let x543 = x497 * x540;
+    let x544 = x541 - x542 - x543;
+    let x545 = ig33 * x517;
+    let x546 = ig31 * x526;
+    let x547 = x214 * pr134;
+    let x548 = x495 * x540;
+    let x549 = x545 - x546 + x547 - x548;
+    let x550 = x61 * x528;
+    let x551 = x2 * pr5;
+    let x552 = x3 * x257 + x551;
+    let x553 = x2 * pr7 + x3 * x261;
+    let x554 = x2 * pr18 - x3 * x265;
+    let x555 = x15 * ir0;
+    let x556 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x555;
+    let x557 = x3 * ir0;
     let pr88 = x6 * x15;
-    let x570 = pr88 * ir0;
+    let x558 = pr88 * ir0;
     let pr226 = x10 * x15;
-    let x571 = pr226 * ir0;
-    let x572 = u7 * x11;
-    let x573 = u7 * x15;
-    let x574 = x3 * x476;
-    let x575 = x345 * pr45;
-    let x576 = x574 + x575;
-    let x577 = l3 * x14;
-    let x578 = x43 + x577;
-    let x579 = u9 * pr116;
-    let x580 = u3 * x14;
-    let x581 = ie11 * x10;
-    let x582 = ie31 * pr8;
-    let x583 = x581 - x582;
-    let x584 = ie31 * x10;
-    let x585 = ie33 * pr8;
-    let x586 = x584 - x585;
-    let x587 = ig11 * pr31;
-    let x588 = ic33 * x117;
-    let x589 = x129 + x588;
-    let x590 = x119 * x589;
-    let x591 = ic11 * x118;
-    let x592 = x133 + x591;
-    let x593 = x117 * x131;
-    let x594 = x118 * x592;
-    let x595 = x118 * x134;
-    let x596 = x117 * x589;
-    let x597 = pr8 * pr62;
-    let x598 = pr1 * pr14;
-    let x599 = x117 * x174;
-    let x600 = x530 - x58 * pr6;
-    let x601 = x61 * x600;
-    let x602 = x14 * x152;
-    let x603 = x10 * x153;
-    let x604 = ie31 * x153.powi(2i32);
-    let x605 = x154 * pr112;
+    let x559 = pr226 * ir0;
+    let x560 = u7 * x11;
+    let x561 = u7 * x15;
+    let x562 = x3 * x464;
+    let x563 = x300 * pr45;
+    let x564 = x562 + x563;
+    let x565 = pr42;
+    let x566 = x0 * x93;
+    let x567 = l3 * x14;
+    let x568 = x43 + x567;
+    let x569 = u9 * pr116;
+    let x570 = x1 * x93;
+    let x571 = u3 * x14;
+    let x572 = ie11 * x10;
+    let x573 = ie31 * pr8;
+    let x574 = x572 - x573;
+    let x575 = ie31 * x10;
+    let x576 = ie33 * pr8;
+    let x577 = x575 - x576;
+    let x578 = ig11 * pr31;
+    let x579 = ic33 * x117;
+    let x580 = x129 + x579;
+    let x581 = x119 * x580;
+    let x582 = ic11 * x118;
+    let x583 = x133 + x582;
+    let x584 = x117 * x131;
+    let x585 = x118 * x583;
+    let x586 = x118 * x134;
+    let x587 = x117 * x580;
+    let x588 = pr8 * pr62;
+    let x589 = pr1 * pr14;
+    let x590 = x117 * x174;
+    let x591 = x518 - x58 * pr6;
+    let x592 = x61 * x591;
+    let x593 = x14 * x152;
+    let x594 = x10 * x153;
+    let x595 = ie31 * x153.powi(2i32);
+    let x596 = x154 * pr112;
     let pr111 = ie11 * x153;
-    let x606 = x154 * pr111;
-    let x607 = x153 * pr184;
-    let x608 = ie11 * x153.powi(2i32);
-    let x609 = x152 * x174;
-    let x610 = x10 * x198;
-    let x611 = x602 + x610;
-    let x612 = x603 - x610;
-    let x613 = x152 * pr84;
-    let x614 = x163 - x202;
-    let x615 = ie11 * pr33;
-    let x616 = ie31 * x4;
-    let x617 = ie31 * pr33;
-    let x618 = ig11 * x61;
-    let x619 = ig31 * x61;
-    let x620 = 2.0 * pr102 + 2.0 * (x49 * pr6);
-    let x621 = 2.0 * x75 - 2.0 * x86;
-    let x622 = x4 * pr64;
-    let x623 = x122 * pr17;
-    let x624 = x122 * pr8;
-    let x625 = x3 * x134;
-    let x626 = x7 * x11;
-    let x627 = pr88;
+    let x597 = x154 * pr111;
+    let x598 = x153 * pr184;
+    let x599 = ie11 * x153.powi(2i32);
+    let x600 = x152 * x174;
+    let x601 = x10 * x198;
+    let x602 = x593 + x601;
+    let x603 = x594 - x601;
+    let x604 = x152 * pr84;
+    let x605 = x163 - x202;
+    let x606 = ie11 * pr33;
+    let x607 = ie31 * x4;
+    let x608 = ie31 * pr33;
+    let x609 = ig11 * x61;
+    let x610 = ig31 * x61;
+    let x611 = 2.0 * pr102 + 2.0 * (x49 * pr6);
+    let x612 = 2.0 * x75 - 2.0 * x86;
+    let x613 = x4 * pr64;
+    let x614 = x122 * pr17;
+    let x615 = x122 * pr8;
+    let x616 = x3 * x134;
+    let x617 = x7 * x11;
+    let x618 = pr88;
     let pr222 = x7 * x15;
-    let x628 = pr222;
-    let x629 = x298 - x628;
-    let x630 = u5 * x629;
-    let x631 = x15 * x178;
-    let x632 = x153 * x191;
-    let x633 = x174 * pr16;
-    let x634 = x154 * x187;
-    let x635 = x11 * x178;
-    let x636 = x152 * x191;
-    let x637 = x15 * x174;
-    let x638 = x153 * x187;
-    let x639 = x119 * x143;
+    let x619 = pr222;
+    let x620 = x286 - x619;
+    let x621 = u5 * x620;
+    let x622 = x15 * x178;
+    let x623 = x153 * x191;
+    let x624 = x174 * pr16;
+    let x625 = x154 * x187;
+    let x626 = x11 * x178;
+    let x627 = x152 * x191;
+    let x628 = x15 * x174;
+    let x629 = x153 * x187;
+    let x630 = x119 * x143;
     let pr82 = ic22 * x119;
-    let x640 = x5 * pr82;
-    let x641 = x124 + x125 - 2.0 * pr6;
-    let x642 = ic22 * x641;
-    let x643 = x5 * x131;
-    let x644 = x118 * x140;
-    let x645 = x117 * x143;
-    let x646 = x4 * x134;
+    let x631 = x5 * pr82;
+    let x632 = x124 + x125 - 2.0 * pr6;
+    let x633 = ic22 * x632;
+    let x634 = x5 * x131;
+    let x635 = x118 * x140;
+    let x636 = x117 * x143;
+    let x637 = x4 * x134;
     let pr83 = id22 * x144;
-    let x647 = x5 * pr83;
-    let x648 = x153 * x197;
-    let x649 = x178 * pr1;
-    let x650 = u7 * pr15;
+    let x638 = x5 * pr83;
+    let x639 = x153 * x197;
+    let x640 = x178 * pr1;
+    let x641 = u7 * pr15;
     let pr223 = x7 * pr13;
-    let x651 = pr223;
-    let x652 = x5 * x174;
-    let x653 = x154 * x194;
-    let x654 = x178 * pr15;
-    let x655 = x152 * x197;
-    let x656 = x153 * x194;
-    let x657 = ic22 * x118;
-    let x658 = id22 * x118;
-    let x659 = x7 * x10;
-    let x660 = x6 * x14;
-    let x661 = x659 + x660;
-    let x662 = x6.powi(2i32);
-    let x663 = x6 * pr84;
-    let x664 = u9 * x35;
-    let x665 = ie33 * x153;
-    let x666 = ie33 * x152;
-    let x667 = if11 * x198;
-    let x668 = pr185;
+    let x642 = pr223;
+    let x643 = x5 * x174;
+    let x644 = x154 * x194;
+    let x645 = x178 * pr15;
+    let x646 = x152 * x197;
+    let x647 = x153 * x194;
+    let x648 = ic22 * x118;
+    let x649 = id22 * x118;
+    let x650 = x7 * x10;
+    let x651 = x6 * x14;
+    let x652 = x650 + x651;
+    let x653 = x6.powi(2i32);
+    let x654 = x6 * pr84;
+    let x655 = u9 * x35;
+    let x656 = ie33 * x153;
+    let x657 = ie33 * x152;
+    let x658 = if11 * x198;
+    let x659 = pr185;
     let pr181 = id22 * x122;
-    let x669 = x2 * pr181;
-    let pr182 = id22 * x641;
-    let x670 = pr182;
-    let x671 = mc * x46;
-    let x672 = x61.powi(2i32) + x58.powi(2i32);
+    let x660 = x2 * pr181;
+    let pr182 = id22 * x632;
+    let x661 = pr182;
+    let x662 = x61.powi(2i32) + x58.powi(2i32);
+    let x663 = x1 * x250;
+    let x664 = pr19 * pr39 + mc * (x54 + x51 * pr19) + me * (x0 * x227 + x663)
+        + mf * (x570 + x0 * x230) + mg * (x0 * x237 + x1 * x253);
+    let pr110 = mf * x263;
+    let pr93 = mg * x267;
+    let pr108 = me * x1;
+    let pr56 = x1 * x2;
+    let x665 = x1 * pr110 - x1 * pr93 - x260 * pr108 - x268 * pr56;
+    let x666 = me * (x0 * x240 - x250 * pr20);
+    let x667 = x64 + x94 + x666 + mg * (x0 * x248 - x271 * pr20);
+    let pr12 = d3 * mf;
+    let x668 = (x0 * pr1 + x1 * x14) * pr12;
+    let x669 = me * (x82 + x1 * x223) + x668;
+    let x670 = x1 * x274 + x0 * pr0;
+    let x671 = x0 * x250;
+    let x672 = pr20 * pr39 - mc * (x55 - x51 * pr20) - me * (x671 - x1 * x227)
+        - mf * (x566 - x1 * x230) - mg * (x0 * x253 - x1 * x237);
+    let pr55 = x0 * x2;
+    let pr107 = me * x0;
+    let x673 = x268 * pr55 + x260 * pr107 + x0 * pr93 - x0 * pr110;
+    let x674 = me * (x1 * x240 + x250 * pr19);
+    let x675 = x65 + x95 + x674 + mg * (x1 * x248 + x271 * pr19);
+    let x676 = (x0 * x14 - x1 * pr1) * pr12;
+    let x677 = x676 - me * (x83 - x0 * x223);
+    let x678 = x1 * pr0 - x0 * x274;
     let pr117 = x2 * x49;
-    let x673 = pr117;
-    let x674 = x19 - x673;
-    let x675 = x2 * pr91;
-    let pr237 = l6 * x293;
-    let x676 = pr237;
-    let x677 = x19 - x98 - x675 + x676;
-    let x678 = x15.powi(2i32) * ir0;
-    let x679 = lam_3 + lam_5;
-    let x680 = lam_2 + lam_4;
+    let x679 = pr117;
+    let x680 = x19 - x679;
+    let x681 = x2 * pr91;
+    let pr237 = l6 * x281;
+    let x682 = pr237;
+    let x683 = x19 - x98 - x681 + x682;
+    let x684 = x15.powi(2i32) * ir0;
+    let x685 = lam_3 + lam_5;
+    let x686 = lam_2 + lam_4;
     let pr75 = u3.powi(2i32) * x3;
-    let x681 = x674 * pr75;
+    let x687 = x680 * pr75;
     let pr251 = x46 * pr52;
-    let x682 = x49 * pr14 + 2.0 * pr251 - x3 * x311;
+    let x688 = x49 * pr14 + 2.0 * pr251 - x3 * x293;
     let pr74 = u3.powi(2i32) * x2;
-    let x683 = x674 * pr74;
-    let x684 = x308 - x683;
-    let x685 = x2 * (x307 - x309 + x683) + x3 * (2.0 * x314 + x681);
-    let x686 = x26 + x71 + x72 - x354;
-    let x687 = x686 * pr75;
-    let x688 = x365 - x687;
-    let x689 = x229 * pr14;
-    let x690 = x24 * pr52;
-    let x691 = l3 * x457 - l4 * (u4 * pr8 + x2 * pr13) + x320 * pr14 + pr5 * pr11
-        - x2 * x353 + x689 + d3 * x457 + x15 * pr77 - x690;
-    let x692 = x686 * pr74;
-    let x693 = x338 + x692;
-    let x694 = x2 * (x334 + x337 - x339 - x692) - x3 * (x366 + x367 + x687);
-    let x695 = x26 - x354;
-    let x696 = x695 * pr75;
-    let x697 = x390 + x696;
-    let x698 = pr7 * pr11 + x689 - x690 + x249 * pr14 - x2 * x381
-        + d3 * (x455 - x456 + x573);
-    let x699 = x695 * pr74;
-    let x700 = x376 - x699;
-    let x701 = x2 * (x373 + x375 - x377 - x699) - x3 * (x91 - x389 + x696);
-    let x702 = x677 * pr74;
-    let x703 = x431 + x702;
-    let x704 = u5 * pr22;
-    let pr59 = l6 * x295;
-    let x705 = rr * pr14 - pr11 * pr18 - d4 * (x58 * pr14 - x704)
-        - l5 * (x533 + x61 * pr14) - l6 * (x217 - x503 + x504) + x253 * pr14 + x2 * x402
+    let x689 = x680 * pr74;
+    let x690 = x361 - x689;
+    let x691 = x2 * (x360 - x362 + x689) + x3 * (2.0 * x357 + x687);
+    let x692 = x26 + x71 + x72 - x315;
+    let x693 = x692 * pr75;
+    let x694 = x377 - x693;
+    let x695 = x228 * pr14;
+    let x696 = x24 * pr52;
+    let x697 = l3 * x445 - l4 * (u4 * pr8 + x2 * pr13) + x305 * pr14 + pr5 * pr11
+        - x2 * x311 + x695 + d3 * x445 + x15 * pr77 - x696;
+    let x698 = x692 * pr74;
+    let x699 = x384 + x698;
+    let x700 = x2 * (x382 + x383 - x385 - x698) - x3 * (x378 + x379 + x693);
+    let x701 = x26 - x315;
+    let x702 = x701 * pr75;
+    let x703 = x392 + x702;
+    let x704 = pr7 * pr11 + x695 - x696 + x261 * pr14 - x2 * x327
+        + d3 * (x443 - x444 + x561);
+    let x705 = x701 * pr74;
+    let x706 = x396 - x705;
+    let x707 = x2 * (x394 + x395 - x397 - x705) - x3 * (x91 - x391 + x702);
+    let x708 = x683 * pr74;
+    let x709 = x412 + x708;
+    let x710 = u5 * pr22;
+    let pr59 = l6 * x283;
+    let x711 = rr * pr14 - pr11 * pr18 - d4 * (x58 * pr14 - x710)
+        - l5 * (x521 + x61 * pr14) - l6 * (x217 - x491 + x492) + x265 * pr14 - x2 * x347
         - u9 * pr59;
-    let x706 = x677 * pr75;
-    let x707 = x416 - x706;
-    let x708 = x3 * (x111 - x415 + x706) - x2 * (x430 - x432 + x433 + x434 - x702);
-    let pr175 = mf * x565;
-    let pr241 = mg * x566;
-    let x709 = x256 * pr20 + x564 * pr108 + x1 * pr175 - x1 * pr241;
-    let pr109 = me * x227;
-    let x710 = pr109;
-    let pr174 = mf * x93;
-    let x711 = pr174;
-    let x712 = x671 + x710 + x711 + mg * x269;
-    let x713 = pr5 * pr25 + x3 * pr9;
+    let x712 = x683 * pr75;
+    let x713 = x421 - x712;
+    let x714 = x3 * (x111 + x422 + x712) - x2 * (x411 - x413 + x414 + x415 - x708);
+    let pr175 = mf * x553;
+    let pr241 = mg * x554;
+    let x715 = x268 * pr20 + x552 * pr108 + x1 * pr175 - x1 * pr241;
+    let x716 = pr5 * pr25 + x3 * pr9;
     let pr230 = x15 * pr12;
-    let x714 = x713 * pr108 + x1 * pr230;
-    let x715 = x26 + x71 - x2 * x222;
-    let x716 = x676 + x2 * x236;
-    let pr242 = mg * x716;
-    let pr173 = me * x715;
-    let pr176 = mf * x695;
-    let x717 = x2 * pr39 + x2 * pr44 + pr242 - pr173 - pr176;
-    let x718 = x46 * pr4;
-    let x719 = 2.0 * (u5 * x46) + x718;
-    let x720 = x312 + u4.powi(2i32) * x46 + x719 * pr4;
+    let x717 = x716 * pr108 + x1 * pr230;
+    let x718 = x26 + x71 - x2 * x225;
+    let x719 = x682 + x2 * x234;
+    let pr242 = mg * x719;
+    let pr173 = me * x718;
+    let pr176 = mf * x701;
+    let x720 = x2 * pr44 + x2 * pr39 + pr242 - pr173 - pr176;
+    let x721 = x46 * pr4;
+    let x722 = 2.0 * (u5 * x46) + x721;
+    let x723 = x294 + u4.powi(2i32) * x46 + x722 * pr4;
     let pr98 = u3 * x49;
-    let x721 = x309 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
-    let x722 = 2.0 * (u4 * pr161) - x719 * pr6;
-    let x723 = x3 * x720 - x2 * x722;
-    let x724 = x3 * x68;
-    let pr26 = x3 * x93;
-    let x725 = pr26;
-    let x726 = x77 - x351 - x352 - x362 - x363 + x364 - u3 * (x724 + x725);
-    let x727 = x359 + x360 + u4.powi(2i32) * x349 - x726 * pr4;
-    let x728 = x6 * pr13 + u7 * pr1;
-    let x729 = pr11 * pr15 - x3 * x728;
-    let x730 = u4 * x24;
-    let x731 = u5 * (x27 - x28);
-    let x732 = d3 * x729;
-    let x733 = x337 - x339
+    let x724 = x362 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
+    let x725 = 2.0 * (u4 * pr161) - x722 * pr6;
+    let x726 = x3 * x723 - x2 * x725;
+    let x727 = x3 * x68;
+    let x728 = x77 - x309 - x310 - x367 - x375 + x376 - u3 * (x222 + x727);
+    let x729 = x322 + x323 + u4.powi(2i32) * x304 - x728 * pr4;
+    let x730 = x6 * pr13 + u7 * pr1;
+    let x731 = pr11 * pr15 - x3 * x730;
+    let x732 = u4 * x24;
+    let x733 = u5 * (x27 - x28);
+    let x734 = d3 * x731;
+    let x735 = x383 - x385
         - u3
-            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x729 + u3 * (x28 + x73 - x74 - x89)
-                + x3 * (x325 - x326) - x3 * (x731 + u7 * pr30) + x732
-                + x2 * (u4 * x349 + x730));
-    let x734 = u4 * (x76 - x323 - x325 + x326 + x328 - x329) - x726 * pr6;
-    let x735 = x2 * x734 + x3 * x727;
-    let x736 = x93 * pr4;
-    let x737 = x84 - 2.0 * (pr7 * pr166) + x363 + x380 + x736;
-    let x738 = u4.powi(2i32) * x93;
-    let x739 = x737 * pr4;
-    let x740 = x384 + x385 + x738 + x739;
+            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x731 + u3 * (x28 + x73 - x74 - x89)
+                + x3 * (x369 - x370) - x3 * (x733 + u7 * pr30) + x734
+                + x2 * (u4 * x304 + x732));
+    let x736 = u4 * (x76 - x368 - x369 + x370 + x372 - x373) - x728 * pr6;
+    let x737 = x2 * x736 + x3 * x729;
+    let x738 = x93 * pr4;
+    let x739 = x84 - 2.0 * (pr7 * pr166) + x326 + x375 + x738;
+    let x740 = u4.powi(2i32) * x93;
+    let x741 = x739 * pr4;
+    let x742 = x332 + x333 + x740 + x741;
     let pr100 = u3 * x90;
-    let x741 = u3
-        * (pr100 + x732 + x3 * (x38 - x370) - x3 * (x39 + x731)
-            + x2 * (u4 * x93 + x730));
-    let x742 = x375 - x377 - x741;
-    let x743 = x737 * pr6 - u4 * (x38 - 2.0 * x39 + x329 - x370);
-    let x744 = x3 * x740 + x2 * x743;
-    let x745 = d4 * pr31;
-    let x746 = x3 * (x96 - x240);
+    let x743 = u3
+        * (pr100 + x734 + x3 * (x38 - x388) - x3 * (x39 + x733)
+            + x2 * (u4 * x93 + x732));
+    let x744 = x395 - x397 - x743;
+    let x745 = x739 * pr6 - u4 * (x38 - 2.0 * x39 + x373 - x388);
+    let x746 = x3 * x742 + x2 * x745;
+    let x747 = d4 * pr31;
+    let x748 = x3 * (x96 - x251);
     let pr49 = l6 * pr3;
-    let x747 = x393 - x398 + x399 + x400 - x401 + u3 * (x745 - x746) - u9 * pr49;
-    let x748 = u4 * (x403 + x407 + x408 + x410 + x411 + x412) + x747 * pr6;
-    let x749 = x99 + x235 + x252;
-    let x750 = u3
-        * (d4 * x421 - l5 * x418 - l6 * (x3 * x406 - pr2 * pr11) - u3 * x749
-            - x3 * (x410 + x411) - x242 * pr11 - pr29 * pr85);
-    let x751 = x432 - x433 - x434 + x750;
-    let x752 = u4.powi(2i32) * x242;
-    let x753 = x747 * pr4;
-    let x754 = x426 + x427 - x428 + x752 - x753;
-    let x755 = x2 * x748 - x3 * x754;
-    let pr240 = mg * x242;
-    let x756 = x671 + x710 + x711 + pr240;
-    let x757 = mc * (x55 + x49 * pr20) + mf * (x279 + x90 * pr20)
-        + me * (x278 + x258 * pr20) + mg * (x266 * pr20 + x0 * x269);
+    let x749 = x345 - x346 - x417 + x418 - x419 - u3 * (x747 - x748) + u9 * pr49;
+    let x750 = u4 * (x400 + x404 + x405 + x407 + x408 + x409) - x749 * pr6;
+    let x751 = x99 + x233 + x264;
+    let x752 = u3
+        * (d4 * x343 - l5 * x336 - l6 * (x3 * x403 - pr2 * pr11) - u3 * x751
+            - x3 * (x407 + x408) - x253 * pr11 - pr29 * pr85);
+    let x753 = x413 - x414 - x415 + x752;
+    let x754 = u4.powi(2i32) * x253;
+    let x755 = x749 * pr4;
+    let x756 = x351 + x352 - x353 + x754 + x755;
+    let x757 = x2 * x750 - x3 * x756;
+    let x758 = mc * (x55 + x49 * pr20) + mf * (x566 + x90 * pr20)
+        + me * (x671 + x240 * pr20) + mg * (x248 * pr20 + x0 * x271);
     let pr66 = mf * pr7;
-    let x758 = x52 * pr66;
+    let x759 = x52 * pr66;
     let pr28 = x5 * x79;
     let pr172 = me * x7;
-    let x759 = (x79 * pr198 + x0 * pr28) * pr172 + x758;
-    let x760 = x0 * pr3 + pr0 * pr20;
-    let x761 = x65 + x95 + x282 + mg * (x1 * x749 + x242 * pr19);
-    let x762 = x650 - x651;
-    let x763 = x622 + l3 * x762 + u3 * x578 - pr5 * pr13 + d3 * x762;
-    let x764 = x366 + u5.powi(2i32) * pr5;
-    let x765 = u4 * (2.0 * x331 + pr5 * pr35) + x5 * x764 - x763 * pr4
+    let x760 = (x79 * pr198 + x0 * pr28) * pr172 + x759;
+    let x761 = x0 * pr3 + pr0 * pr20;
+    let x762 = x65 + x95 + x674 + mg * (x1 * x751 + x253 * pr19);
+    let x763 = x641 - x642;
+    let x764 = x613 + l3 * x763 + u3 * x568 - pr5 * pr13 + d3 * x763;
+    let x765 = x378 + u5.powi(2i32) * pr5;
+    let x766 = u4 * (2.0 * x313 + pr5 * pr35) + x5 * x765 - x764 * pr4
         - 2.0 * (pr24 * pr64);
     let pr71 = x5 * pr5;
-    let x766 = u3
-        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x576 + l3 * x576 + pr30 * pr42
-            + x10 * pr77) + x4 * x764 + 2.0 * (pr13 * pr64);
-    let x767 = u7 * pr33;
-    let x768 = x475 + x767;
-    let x769 = x335 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x768 + d3 * x768 + u5 * pr30)
-        + x763 * pr6;
-    let x770 = x3 * x765 - x2 * x769;
-    let x771 = x580 + 2.0 * x650 - 2.0 * x651;
-    let x772 = d3
-        * (x7 * (x5 * (x318 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x767 = u3
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x564 + l3 * x564 + pr30 * pr42
+            + x10 * pr77) + x4 * x765 + 2.0 * (pr13 * pr64);
+    let x768 = u7 * pr33;
+    let x769 = x463 + x768;
+    let x770 = x320 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x769 + d3 * x769 + u5 * pr30)
+        + x764 * pr6;
+    let x771 = x3 * x766 - x2 * x770;
+    let x772 = x571 + 2.0 * x641 - 2.0 * x642;
+    let x773 = d3
+        * (x7 * (x5 * (x365 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr164));
-    let pr171 = d3 * x771;
-    let x773 = pr4 * pr171;
-    let x774 = x772 - x773;
-    let x775 = pr42;
+    let pr171 = d3 * x772;
+    let x774 = pr4 * pr171;
+    let x775 = x773 - x774;
     let x776 = u7 * x10;
     let x777 = d3
-        * (u3 * (x574 + x575 + (u3 + x775) * pr1 + x776) + u5 * (x475 + 2.0 * x767)
+        * (u3 * (x562 + x563 + (u3 + x565) * pr1 + x776) + u5 * (x463 + 2.0 * x768)
             + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
-    let x778 = d3 * (u4 * (2.0 * x475 + x6 * x388) + pr167);
+    let x778 = d3 * (u4 * (2.0 * x463 + x6 * x390) + pr167);
     let x779 = pr6 * pr171;
     let x780 = x778 + x779;
-    let x781 = x3 * x774 - x2 * x780;
+    let x781 = x3 * x775 - x2 * x780;
     let pr81 = me * pr5;
-    let x782 = x758 + x52 * pr81;
-    let x783 = x563 + pr9 * pr17;
+    let x782 = x759 + x52 * pr81;
+    let x783 = x551 + pr9 * pr17;
     let pr216 = x4 * pr9;
     let x784 = me * (x0 * pr216 - x1 * x783) + (x0 * pr15 - x1 * x10) * pr12;
-    let x785 = x284 - me * (x83 - x0 * x578);
-    let pr151 = u3 * x276;
+    let x785 = x676 - me * (x83 - x0 * x568);
+    let pr151 = u3 * x274;
     let x786 = pr151;
-    let x787 = u5 * pr49 + l6 * (x545 - 2.0 * x546 - x786);
+    let x787 = u5 * pr49 + l6 * (x533 - 2.0 * x534 - x786);
     let x788 = u4 * x34;
-    let x789 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x541 + 2.0 * x542 + x788))
+    let x789 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x529 + 2.0 * x530 + x788))
         - x787 * pr6;
-    let x790 = u4 * x295;
-    let x791 = x3 * x543;
+    let x790 = u4 * x283;
+    let x791 = x3 * x531;
     let x792 = 2.0 * (x34 * pr233) + x33 * pr38;
     let x793 = 2.0 * (x34 * pr234) - x32 * pr38;
-    let x794 = u9 * x234;
+    let x794 = u9 * x232;
     let pr73 = u3 * pr0;
     let pr238 = l6 * x792;
     let pr239 = l6 * x793;
-    let x795 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x579 + x790 + x791 + x794 + pr73))
+    let x795 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x569 + x790 + x791 + x794 + pr73))
         + pr24 * pr238 + pr13 * pr239 + u9.powi(2i32) * pr29;
     let x796 = u4 * pr3;
-    let x797 = l6 * (u4 * (2.0 * x664 + x796) + u9.powi(2i32) * pr3) + x787 * pr4
+    let x797 = l6 * (u4 * (2.0 * x655 + x796) + u9.powi(2i32) * pr3) + x787 * pr4
         + pr13 * pr238 - pr24 * pr239;
     let x798 = x2 * x789 - x3 * x797;
     let x799 = x0 * pr49 + pr20 * pr29;
-    let x800 = x1 * x234 - x0 * pr2;
-    let x801 = x256 * pr19 + x564 * pr107 + x0 * pr175 - x0 * pr241;
-    let x802 = x713 * pr107 + x0 * pr230;
-    let x803 = x64 + x94 + x270 + mg * (x0 * x749 - x242 * pr20);
-    let x804 = mc * (x54 - x49 * pr19) + mf * (x232 - x90 * pr19)
-        + me * (x228 - x258 * pr19) - mg * (x266 * pr19 - x1 * x269);
+    let x800 = x1 * x232 - x0 * pr2;
+    let x801 = x268 * pr19 + x552 * pr107 + x0 * pr175 - x0 * pr241;
+    let x802 = x716 * pr107 + x0 * pr230;
+    let x803 = x64 + x94 + x666 + mg * (x0 * x751 - x253 * pr20);
+    let x804 = mc * (x54 - x49 * pr19) + mf * (x570 - x90 * pr19)
+        + me * (x663 - x240 * pr19) - mg * (x248 * pr19 - x1 * x271);
     let x805 = x53 * pr66;
     let x806 = (x1 * pr28 - x79 * pr193) * pr172 + x805;
     let x807 = x1 * pr3 - pr0 * pr19;
-    let x808 = x273 + me * (x82 + x1 * x578);
+    let x808 = x668 + me * (x82 + x1 * x568);
     let x809 = x805 + x53 * pr81;
     let x810 = me * (x1 * pr216 + x0 * x783) + (x1 * pr15 + x0 * x10) * pr12;
     let x811 = x1 * pr49 - pr19 * pr29;
-    let x812 = x0 * x234 + x1 * pr2;
-    let x813 = x46 * x316;
-    let x814 = x46 * (x315 + x681);
-    let x815 = x227 * x688;
-    let x816 = x227 * x368;
-    let x817 = x93 * x391;
-    let x818 = x93 * x697;
-    let x819 = x242 * x417;
+    let x812 = x0 * x232 + x1 * pr2;
+    let x813 = x46 * x359;
+    let x814 = x46 * (x358 + x687);
+    let x815 = x250 * x694;
+    let x816 = x250 * x380;
+    let x817 = x93 * x393;
+    let x818 = x93 * x703;
+    let x819 = x253 * x423;
     let x820 = x2 * x126;
     let x821 = u3 - x3 * x119 - x820;
     let x822 = x122 * pr25;
@@ -4127,13 +4127,13 @@ pub fn dynamics_jacobian(
     let pr141 = u3 * ic31;
     let x829 = x825 * pr141;
     let pr254 = x119 * pr4;
-    let x830 = x288 * pr254;
+    let x830 = x276 * pr254;
     let x831 = ic22 * x122;
     let x832 = x4 * x131;
     let x833 = x5 * x134;
     let x834 = x831 + x832 + x833;
-    let x835 = x118 * x291 * pr4;
-    let x836 = x117 * x288 * pr4;
+    let x835 = x118 * x279 * pr4;
+    let x836 = x117 * x276 * pr4;
     let pr201 = x2 * x117;
     let x837 = pr201;
     let x838 = u3 - x3 * x144 - x820;
@@ -4149,116 +4149,116 @@ pub fn dynamics_jacobian(
     let x847 = x843 - x844;
     let pr69 = x3 * x4.powi(2i32);
     let x848 = x5 * x847 + pr69;
-    let x849 = x160 + x161 + x162 - x775 - x846;
+    let x849 = x160 + x161 + x162 - x565 - x846;
     let pr259 = x845 * pr21;
     let x850 = x10 * pr259;
     let pr154 = u3 * x848;
-    let pr153 = u3 * x661;
+    let pr153 = u3 * x652;
     let x851 = u4 * (x7 * pr154 - pr33 * pr153);
-    let x852 = u3 * (x344 + x346 - x382 + x849 * pr15 - x11 * x459 - x850) + x851;
+    let x852 = u3 * (x299 + x301 - x329 + x849 * pr15 - x11 * x447 - x850) + x851;
     let pr215 = x4 * x845;
     let x853 = pr4 * pr215;
-    let pr258 = x661 * pr21;
+    let pr258 = x652 * pr21;
     let x854 = u4 * pr258;
     let x855 = u3 * u5 * x847;
-    let x856 = u3 * (x4 * (x2 * x468 - x853) - x5 * (x160 + x161 + x162 + x775 - x846))
+    let x856 = u3 * (x4 * (x2 * x456 - x853) - x5 * (x160 + x161 + x162 + x565 - x846))
         - x854 + x855;
     let x857 = x14 * x154;
     let x858 = u3 * (x14 * x178 - ie22 * (x857 - x153 * pr8));
     let x859 = ie11 * x852;
     let x860 = ie31 * x856;
     let pr146 = u3 * x153;
-    let x861 = x586 * pr146;
+    let x861 = x577 * pr146;
     let x862 = x14 * pr259;
     let x863 = u4 * (pr70 * pr153 + x6 * pr154);
     let x864 = u3 * (x174 * pr8 + x10 * x178);
     let x865 = ie22
-        * (u3 * (x574 + x575 - x776 + x849 * pr1 + x15 * x459 + x862) - x863);
-    let x866 = u3 * x154 * x583;
-    let x867 = u3 * x152 * x586;
-    let x868 = ie22 * (x602 + x603);
+        * (u3 * (x562 + x563 - x776 + x849 * pr1 + x15 * x447 + x862) - x863);
+    let x866 = u3 * x154 * x574;
+    let x867 = u3 * x152 * x577;
+    let x868 = ie22 * (x593 + x594);
     let x869 = x14 * x174;
     let x870 = ie31 * x852;
     let x871 = ie33 * x856;
-    let x872 = x583 * pr146;
-    let x873 = x160 + x162 + x201 - x775 - x846;
+    let x872 = x574 * pr146;
+    let x873 = x160 + x162 + x201 - x565 - x846;
     let x874 = x857 - x198 * pr8;
     let x875 = u3 * (if11 * x874 - if22 * x874);
     let x876 = if11
-        * (x851 + u3 * (x344 + x346 - x382 - x850 + x873 * pr15 - x11 * x486));
-    let x877 = u3 * (x574 + x575 - x776 + x862 + x873 * pr1 + x15 * x486);
+        * (x851 + u3 * (x299 + x301 - x329 - x850 + x873 * pr15 - x11 * x474));
+    let x877 = u3 * (x562 + x563 - x776 + x862 + x873 * pr1 + x15 * x474);
     let x878 = x863 - x877;
-    let x879 = if11 * x611;
-    let x880 = if22 * x611;
+    let x879 = if11 * x602;
+    let x880 = if22 * x602;
     let x881 = if11
         * (x854 - x855
-            + u3 * (x4 * (x853 - x2 * x499) + x5 * (x160 + x162 + x201 + x775 - x846)));
-    let x882 = x214 * pr22 + x295 * x507 + x293 * x509
-        - u3 * (x276.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x234.powi(2i32));
-    let pr255 = x276 * pr0;
-    let x883 = x58 * pr31 + pr255 - x234 * pr2;
+            + u3 * (x4 * (x853 - x2 * x487) + x5 * (x160 + x162 + x201 + x565 - x846)));
+    let x882 = x214 * pr22 + x283 * x495 + x281 * x497
+        - u3 * (x274.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x232.powi(2i32));
+    let pr255 = x274 * pr0;
+    let x883 = x58 * pr31 + pr255 - x232 * pr2;
     let pr87 = x3 * x61.powi(2i32);
-    let x884 = pr87 - x276 * pr3 + x234 * pr10;
-    let x885 = x34 * x276;
-    let x886 = x35 * x234;
+    let x884 = pr87 - x274 * pr3 + x232 * pr10;
+    let x885 = x34 * x274;
+    let x886 = x35 * x232;
     let x887 = x885 + x886;
-    let x888 = x35 * x276 - x34 * x234;
+    let x888 = x35 * x274 - x34 * x232;
     let x889 = x33 * pr31 - x32 * x888;
     let x890 = x33 * x888 + x32 * pr31;
-    let x891 = u9 * x276;
+    let x891 = u9 * x274;
     let pr145 = u3 * x33;
     let pr144 = u3 * x32;
     let x892 = x889 * pr145 + x890 * pr144;
     let pr155 = u3 * x884;
     let pr156 = u3 * x887;
     let x893 = u3
-        * (x107 + x419 - x420 - x891 - u3 * x234 * x883 + x882 * pr2 - x293 * x513)
+        * (x107 + x341 - x342 - x891 - u3 * x232 * x883 + x882 * pr2 - x281 * x501)
         + u4 * (x35 * pr155 - pr10 * pr156) - x892 * pr63;
     let pr99 = u3 * x61;
-    let x894 = u3 * (x2 * x532 - x58 * x882 - x3 * (x394 + x883 * pr99))
+    let x894 = u3 * (x2 * x520 - x58 * x882 - x3 * (x337 + x883 * pr99))
         + u5 * (x889 * pr144 - x890 * pr145) - u4 * x887 * pr99;
-    let x895 = ig31 * pr31 + ig33 * x234;
+    let x895 = ig31 * pr31 + ig33 * x232;
     let x896 = ig31 * x893;
     let x897 = ig11 * x894;
-    let pr152 = u3 * x507;
+    let pr152 = u3 * x495;
     let x898 = x895 * pr152;
-    let x899 = u3 * (x276 * x539 + ig22 * (x234 * x507 + x276 * x509));
+    let x899 = u3 * (x274 * x527 + ig22 * (x232 * x495 + x274 * x497));
     let x900 = x896 + x897 + x898 - x899;
-    let x901 = ig31 * x234;
-    let x902 = x587 + x901;
-    let x903 = u3 * (x234 * x552 - x539 * pr31)
+    let x901 = ig31 * x232;
+    let x902 = x578 + x901;
+    let x903 = u3 * (x232 * x540 - x527 * pr31)
         + ig22
-            * (u3 * (x579 + x790 + x791 - x794 + x295 * x513 + x883 * pr151 + x882 * pr0)
+            * (u3 * (x569 + x790 + x791 - x794 + x283 * x501 + x883 * pr151 + x882 * pr0)
                 - u4 * (pr3 * pr156 + x34 * pr155) - x892 * pr38) - u3 * x214 * x895
-        - u3 * x509 * x902;
-    let x904 = u3 * (x276 * x552 - ig22 * (x214 * x276 - x507 * pr31)) + ig33 * x893
+        - u3 * x497 * x902;
+    let x904 = u3 * (x274 * x540 - ig22 * (x214 * x274 - x495 * pr31)) + ig33 * x893
         + ig31 * x894 - x902 * pr152;
-    let x905 = x584 - x585 + x3 * x288;
+    let x905 = x575 - x576 + x3 * x276;
     let x906 = ie22 * x14 + if22 * x14;
     let pr50 = x3 * x46;
-    let pr27 = x3 * x227;
-    let pr68 = x2 * x227;
+    let pr27 = x3 * x250;
+    let pr68 = x2 * x250;
     let pr67 = x2 * x93;
-    let pr32 = x3 * x242;
-    let pr46 = x2 * x242;
+    let pr32 = x3 * x253;
+    let pr46 = x2 * x253;
     let x907 = pr44 * pr50
-        + x4 * (x3 * x291 + if11 * (x20 - x843) + x7 * x906 - x6 * x583)
-        + me * (x245 * pr27 + pr5 * pr68) + mf * (x249 * pr26 + pr7 * pr67)
-        + mg * (x253 * pr32 - pr18 * pr46) + x58 * x902 + ig22 * pr255 - x895 * pr2
+        + x4 * (x3 * x279 + if11 * (x20 - x843) + x7 * x906 - x6 * x574)
+        + me * (x257 * pr27 + pr5 * pr68) + mf * (x261 * pr26 + pr7 * pr67)
+        + mg * (x265 * pr32 - pr18 * pr46) + x58 * x902 + ig22 * pr255 - x895 * pr2
         - x5 * x905;
     let pr133 = ig22 * x34;
-    let x908 = x2 * (ic22 + id22) + x6 * x906 + x7 * (x581 - x582 + if11 * x10)
+    let x908 = x2 * (ic22 + id22) + x6 * x906 + x7 * (x572 - x573 + if11 * x10)
         + mc * (x2 * x46.powi(2i32) - x51 * pr117)
-        + me * (x2 * x227.powi(2i32) + x258 * x715)
-        + mf * (x2 * x93.powi(2i32) + x90 * x695) + x276 * pr133 + x35 * x895
-        - mg * (x266 * x716 - x269 * pr46);
+        + me * (x2 * x250.powi(2i32) + x240 * x718)
+        + mf * (x2 * x93.powi(2i32) + x90 * x701) + x274 * pr133 + x35 * x895
+        - mg * (x248 * x719 - x271 * pr46);
     let x909 = x6 * pr26;
-    let pr138 = x79 * x227;
+    let pr138 = x79 * x250;
     let pr36 = x4 * x79;
-    let x910 = x584 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x715 * pr36))
-        - (x909 + x7 * (x93 * pr25 + x4 * x695)) * pr12 - x299 * pr8;
+    let x910 = x575 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x718 * pr36))
+        - (x909 + x7 * (x93 * pr25 + x4 * x701)) * pr12 - x287 * pr8;
     let pr23 = l6 * mg;
-    let x911 = x587 + x901 - (pr3 * pr46 + x34 * pr32 - x716 * pr0) * pr23;
+    let x911 = x578 + x901 - (pr3 * pr46 + x34 * pr32 - x719 * pr0) * pr23;
     let x912 = x14.powi(2i32) * ir0;
     let pr229 = x14.powi(2i32) * x15.powi(2i32);
     let x913 = pr229 * ir0.powi(3i32);
@@ -4266,7 +4266,7 @@ pub fn dynamics_jacobian(
     let pr127 = x14 * x15.powi(2i32);
     let x915 = pr127 * ir0.powi(3i32);
     let x916 = x914 + x915;
-    let x917 = x823 * pr141 - u3 * ic33 * x825 + x291 * pr254
+    let x917 = x823 * pr141 - u3 * ic33 * x825 + x279 * pr254
         - u3 * (x2 * x131 + ic22 * (x837 - x119 * pr17))
         - u3 * (id22 * x842 - id11 * x842) - (x824 + x5 * x838) * pr142
         + u3 * (x868 - x869) + x870 - x871 - x872 - u3 * (x879 - x880) + x881;
@@ -4274,14 +4274,14 @@ pub fn dynamics_jacobian(
     let pr79 = rr.powi(2i32) * md;
     let pr159 = u4 * pr79;
     let x919 = x918 + 2.0 * pr159;
-    let x920 = x49 * x310;
-    let x921 = x46 * x720;
-    let x922 = x258 * x340;
-    let x923 = x227 * x727;
-    let x924 = x93 * x740;
-    let x925 = x90 * x378;
-    let x926 = ic11 * x446;
-    let x927 = x2 * x728;
+    let x920 = x49 * x363;
+    let x921 = x46 * x723;
+    let x922 = x240 * x386;
+    let x923 = x250 * x729;
+    let x924 = x93 * x742;
+    let x925 = x90 * x398;
+    let x926 = ic11 * x434;
+    let x927 = x2 * x730;
     let x928 = u7 + x114 + x116 - x118;
     let x929 = x112 - x115 + x167 - x168;
     let x930 = x4 * x928;
@@ -4295,13 +4295,13 @@ pub fn dynamics_jacobian(
     let x936 = x5 * x928;
     let pr97 = u3 * x5;
     let x937 = x128 - x159 * pr97
-        + x4 * (u3 * (x933 - x934 + x935 - x3 * x459) + u4 * x470);
-    let x938 = x341 + x932 + x936;
+        + x4 * (u3 * (x933 - x934 + x935 - x3 * x447) + u4 * x458);
+    let x938 = x296 + x932 + x936;
     let x939 = u7 * pr51;
-    let x940 = u3 * (x597 + x927 - x10 * x931) + x938 * pr76 - x939 - x6 * x937;
+    let x940 = u3 * (x588 + x927 - x10 * x931) + x938 * pr76 - x939 - x6 * x937;
     let x941 = x127
-        - u3 * (x4 * x469 + x5 * (x933 - x934 + x935) - x3 * (x4 * x931 + x5 * x468))
-        - x470 * pr35;
+        - u3 * (x4 * x457 + x5 * (x933 - x934 + x935) - x3 * (x4 * x931 + x5 * x456))
+        - x458 * pr35;
     let x942 = ie33 * x117 + ie31 * pr47;
     let x943 = x154 * pr51;
     let x944 = ie11 * x940;
@@ -4309,10 +4309,10 @@ pub fn dynamics_jacobian(
     let x946 = x153 * x942;
     let x947 = ie31 * x941;
     let x948 = ie22 * (x943 - x117 * x153);
-    let x949 = x2 * x762;
+    let x949 = x2 * x763;
     let x950 = u7 * pr47;
     let x951 = ie31 * x117 + ie11 * pr47;
-    let x952 = ie22 * (u3 * (x598 - x949 + x14 * x931) + x950 - x938 * pr62 - x7 * x937);
+    let x952 = ie22 * (u3 * (x589 - x949 + x14 * x931) + x950 - x938 * pr62 - x7 * x937);
     let x953 = x154 * x951;
     let x954 = x178 * pr47;
     let x955 = x152 * x942;
@@ -4325,137 +4325,137 @@ pub fn dynamics_jacobian(
     let x962 = x4 * x960;
     let x963 = x3 * (x155 + x962);
     let x964 = x128 - x200 * pr97
-        - x4 * (u3 * (x934 - x935 - x963 + x3 * x486) - u4 * x501);
-    let x965 = x341 + x936 + x962;
+        - x4 * (u3 * (x934 - x935 - x963 + x3 * x474) - u4 * x489);
+    let x965 = x296 + x936 + x962;
     let x966 = x117 * x198;
     let x967 = if11
-        * (x939 - x943 - u3 * (x597 + x927 + x10 * x961) - x965 * pr76 + x6 * x964
+        * (x939 - x943 - u3 * (x588 + x927 + x10 * x961) - x965 * pr76 + x6 * x964
             + x966);
     let x968 = if22 * (x943 - x966);
-    let x969 = x950 + u3 * (x598 - x949 - x14 * x961) - x965 * pr62 - x7 * x964;
+    let x969 = x950 + u3 * (x589 - x949 - x14 * x961) - x965 * pr62 - x7 * x964;
     let x970 = u3
-        * (x3 * (x4 * x961 - x5 * x499) + x4 * x500 - x5 * (x934 - x935 - x963));
-    let x971 = x501 * pr35;
+        * (x3 * (x4 * x961 - x5 * x487) + x4 * x488 - x5 * (x934 - x935 - x963));
+    let x971 = x489 * pr35;
     let x972 = x198 * pr47;
     let x973 = pr0 * pr6;
     let x974 = x796 + x973;
     let x975 = u4 * pr10;
     let x976 = x975 + pr2 * pr6;
-    let x977 = x3 * (x215 + x511 - x512 - x601);
-    let x978 = x276 * x974;
-    let x979 = x234 * x976;
-    let x980 = x216 + x514 - x515 + x58 * x600 - x974 * pr0 - x976 * pr2;
-    let x981 = x215 + x511 - x512 - x601 - x974 * pr3 - x976 * pr10;
+    let x977 = x3 * (x215 + x499 - x500 - x592);
+    let x978 = x274 * x974;
+    let x979 = x232 * x976;
+    let x980 = x216 + x502 - x503 + x58 * x591 - x974 * pr0 - x976 * pr2;
+    let x981 = x215 + x499 - x500 - x592 - x974 * pr3 - x976 * pr10;
     let x982 = x34 * x974 - x35 * x976;
     let x983 = x35 * x974 + x34 * x976;
-    let x984 = x33 * x600 + x32 * x983;
-    let x985 = x32 * x600 - x33 * x983;
-    let x986 = x977 + x978 - x979 - x3 * x513;
+    let x984 = x33 * x591 + x32 * x983;
+    let x985 = x32 * x591 - x33 * x983;
+    let x986 = x977 + x978 - x979 - x3 * x501;
     let x987 = x33 * x984 + x32 * x985;
-    let x988 = u3 * (x2 * x406 + pr2 * pr14 + x234 * x980 - x510 * pr10 - x986 * pr2)
+    let x988 = u3 * (x2 * x403 + pr2 * pr14 + x232 * x980 - x498 * pr10 - x986 * pr2)
         + x987 * pr63 - u9 * x974
-        - u4 * (x395 - x396 - x35 * x981 + x517 * pr2 + x982 * pr10);
-    let x989 = u5 * (x32 * x984 - x33 * x985) - u4 * (x394 + x58 * x517 - x61 * x982)
+        - u4 * (x338 - x339 - x35 * x981 + x505 * pr2 + x982 * pr10);
+    let x989 = u5 * (x32 * x984 - x33 * x985) - u4 * (x337 + x58 * x505 - x61 * x982)
         - u3
-            * (x704 - x3 * (x211 - x61 * x980 + x58 * x513) + x58 * (x977 + x978 - x979)
-                - x61 * x510);
-    let x990 = ig31 * x600 + ig33 * x976;
+            * (x710 - x3 * (x211 - x61 * x980 + x58 * x501) + x58 * (x977 + x978 - x979)
+                - x61 * x498);
+    let x990 = ig31 * x591 + ig33 * x976;
     let x991 = ig31 * x988;
     let x992 = ig11 * x989;
-    let x993 = x507 * x990;
-    let x994 = x539 * x974;
-    let x995 = ig22 * (x509 * x974 - x507 * x976);
+    let x993 = x495 * x990;
+    let x994 = x527 * x974;
+    let x995 = ig22 * (x497 * x974 - x495 * x976);
     let x996 = x991 - x992 - x993 - x994 - x995;
-    let x997 = ig11 * x600 + ig31 * x976;
+    let x997 = ig11 * x591 + ig31 * x976;
     let x998 = ig22
-        * (u3 * (x2 * (x545 - x546) + pr0 * pr14 - x276 * x980 - x510 * pr3 - x986 * pr0)
+        * (u3 * (x2 * (x533 - x534) + pr0 * pr14 - x274 * x980 - x498 * pr3 - x986 * pr0)
             + x987 * pr38 + u9 * x976
-            - u4 * (x541 + x542 + x34 * x981 + x517 * pr0 + x982 * pr3)) + x539 * x600
-        + x214 * x990 + x509 * x997 - x552 * x976;
-    let x999 = ig33 * x988 - ig31 * x989 + x507 * x997 + x552 * x974
-        - ig22 * (x507 * x600 + x214 * x974);
+            - u4 * (x529 + x530 + x34 * x981 + x505 * pr0 + x982 * pr3)) + x527 * x591
+        + x214 * x990 + x497 * x997 - x540 * x976;
+    let x999 = ig33 * x988 - ig31 * x989 + x495 * x997 + x540 * x974
+        - ig22 * (x495 * x591 + x214 * x974);
     let x1000 = x2 * x143;
     let x1001 = x2 * x140;
     let x1002 = x2 * x197;
     let pr200 = x2 * x58;
-    let pr94 = ig22 * x295;
-    let pr205 = x2 * x302;
+    let pr94 = ig22 * x283;
+    let pr205 = x2 * x290;
     let pr243 = ig22 * x35.powi(2i32);
-    let x1003 = x297 + x4 * (x189 + x190 - x289 - x1001 - x194 * pr57)
-        + me * (x2 * (x227.powi(2i32) + x245 * x258) - x258 * pr121)
-        + mf * (x2 * (x93.powi(2i32) + x90 * x249) - x90 * pr122)
-        + mg * (x2 * (x242.powi(2i32) + x253 * x749) + x749 * pr211) - x300 * pr200
-        + pr3 * pr94 + x296 * pr10 + pr2 * pr205
-        - x5 * (x292 - x7 * (x188 + x210) + x1000 + x1002 + x6 * (x185 + x186 + x209))
+    let x1003 = x285 + x4 * (x189 + x190 - x277 - x1001 - x194 * pr57)
+        + me * (x2 * (x250.powi(2i32) + x240 * x257) - x240 * pr121)
+        + mf * (x2 * (x93.powi(2i32) + x90 * x261) - x90 * pr122)
+        + mg * (x2 * (x253.powi(2i32) + x265 * x751) + x751 * pr211) - x288 * pr200
+        + pr3 * pr94 + x284 * pr10 + pr2 * pr205
+        - x5 * (x280 - x7 * (x188 + x210) + x1000 + x1002 + x6 * (x185 + x186 + x209))
         - x2
             * (if11 * x5.powi(2i32) + x61.powi(2i32) * pr243
                 - mc * (x46.powi(2i32) + x49 * x51)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x662 - 1.0)));
-    let x1004 = x2 * (pr0 * pr133 + x6 * x303 * pr1) + mc * (x49 * pr50 + x51 * pr50)
-        + me * (x258 * pr27 + x224 * x227) + mf * (x90 * pr26 + x93 * x231) - x194 * pr45
-        + x302 * pr116
-        + mg * (x239 * x269 - x266 * pr32 + x3 * (x242 * x266 + x269 * x749));
+                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x653 - 1.0)));
+    let x1004 = x2 * (pr0 * pr133 + x6 * x291 * pr1) + mc * (x49 * pr50 + x51 * pr50)
+        + me * (x240 * pr27 + x227 * x250) + mf * (x90 * pr26 + x93 * x230) - x194 * pr45
+        + x290 * pr116
+        + mg * (x237 * x271 - x248 * pr32 + x3 * (x248 * x253 + x271 * x751));
     let x1005 = x4 * x93;
     let x1006 = x5 * x90;
-    let x1007 = x5 * x231;
-    let x1008 = x2 * (x195 + x5 * x299)
+    let x1007 = x5 * x230;
+    let x1008 = x2 * (x195 + x5 * x287)
         - me
-            * (x7 * (pr8 * pr138 - x224 * pr28 - x3 * (x227 * pr36 + x258 * pr28))
-                + x258 * pr119)
+            * (x7 * (pr8 * pr138 - x227 * pr28 - x3 * (x250 * pr36 + x240 * pr28))
+                + x240 * pr119)
         - (x7 * (x93 * pr8 - x1007 - x3 * (x1005 + x1006)) + x90 * pr57) * pr12;
-    let x1009 = x242 * pr0;
-    let x1010 = x2 * x300
-        - (x3 * (x749 * pr3 + x1009) + x239 * pr3 - pr0 * pr32 - x749 * pr115) * pr23;
+    let x1009 = x253 * pr0;
+    let x1010 = x2 * x288
+        - (x3 * (x751 * pr3 + x1009) + x237 * pr3 - pr0 * pr32 - x751 * pr115) * pr23;
     let x1011 = x3 * x87;
     let x1012 = x15.powi(2i32) * ir0.powi(3i32);
     let x1013 = x17 + x1012;
-    let x1014 = if22 * (u8d + x171 + x495 - x496 - x497);
-    let x1015 = x136 + x447 + 2.0 * x448 + x6 * (x179 - x180 - x207 - x472 - x473 - x492)
-        - x119 * x592 - ic33 * x444 - ie22 * (x956 - x153 * pr47) - x957 + x174 * pr51
+    let x1014 = if22 * (u8d + x171 + x483 - x484 - x485);
+    let x1015 = x136 + x435 + 2.0 * x436 + x6 * (x179 - x180 - x207 - x460 - x461 - x480)
+        - x119 * x583 - ic33 * x432 - ie22 * (x956 - x153 * pr47) - x957 + x174 * pr51
         - x958 - x959 - if11 * (x127 - x956 - x970 - x971 + x972) - if22 * (x956 - x972)
-        - x7 * (x181 - x182 + x481 + x1014);
-    let x1016 = x227 * x765;
-    let x1017 = ie11 * x480;
-    let x1018 = ie22 * x467;
+        - x7 * (x181 - x182 + x469 + x1014);
+    let x1016 = x250 * x766;
+    let x1017 = ie11 * x468;
+    let x1018 = ie22 * x455;
     let x1019 = x152.powi(2i32);
     let x1020 = ie22 * (x153.powi(2i32) - x1019);
-    let x1021 = ie31 * x480;
+    let x1021 = ie31 * x468;
     let x1022 = 2.0 * u7 + x114 + x116;
     let pr125 = x6 * x7;
     let pr225 = x7 * pr33;
     let pr168 = u8 * pr15;
     let x1023 = if11
-        * (x171 + u4 * (x5 * (x7 * x501 + u8 * pr125) - u8 * pr225 - x6 * x491)
-            + u3 * (x477 - x478 + x494 + x4 * (x7 * x200 - x6 * x612) - x10 * pr168)
+        * (x171 + u4 * (x5 * (x7 * x489 + u8 * pr125) - u8 * pr225 - x6 * x479)
+            + u3 * (x465 - x466 + x482 + x4 * (x7 * x200 - x6 * x603) - x10 * pr168)
             - x1022 * pr160 - x152 * x154);
     let x1024 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x501) + u8 * x5 * x6.powi(2i32) - x7 * x491);
-    let x1025 = u3 * (x455 - x456 + x490 + x14 * pr168 - x4 * (x6 * x200 + x7 * x612));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x489) + u8 * x5 * x6.powi(2i32) - x7 * x479);
+    let x1025 = u3 * (x443 - x444 + x478 + x14 * pr168 - x4 * (x6 * x200 + x7 * x603));
     let x1026 = x1022 * pr103;
     let x1027 = x170 - x1024 - x1025 - x1026;
     let x1028 = x153 * x198;
     let x1029 = if22 * (x1019 - x1028);
     let pr221 = x6 * pr69;
     let x1030 = if11
-        * (x1019 - u3 * (x5 * x612 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x1028);
-    let x1031 = x227 * pr9;
+        * (x1019 - u3 * (x5 * x603 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x1028);
+    let x1031 = x250 * pr9;
     let pr213 = x4 * x7.powi(2i32);
     let x1032 = x79.powi(2i32) * pr213;
     let x1033 = x188 + x210 - ie11 * x15 - if11 * x15;
     let x1034 = x185 + x186 + x209 - ie22 * x11 - if22 * x11;
     let x1035 = x15 * pr113 - x4 * (x6 * x1033 + x7 * x1034)
-        - me * (x2 * (x245 * pr30 + x227 * pr71) + x3 * (x1031 - x1032))
-        - (x909 - x7 * (d3 * x3 * pr1 - x2 * (x304 + x4 * x249))) * pr12;
+        - me * (x2 * (x257 * pr30 + x250 * pr71) + x3 * (x1031 - x1032))
+        - (x909 - x7 * (d3 * x3 * pr1 - x2 * (x292 + x4 * x261))) * pr12;
     let x1036 = 2.0 * x23 + 2.0 * x92;
-    let x1037 = x6 * x1034 - me * (x258 * x578 + x224 * pr71 + 2.0 * (pr27 * pr30))
+    let x1037 = x6 * x1034 - me * (x240 * x568 + x227 * pr71 + 2.0 * (pr27 * pr30))
         - (x7 * (x1007 + x1036 * pr8) + x14 * x90) * pr12 - x7 * x1033;
     let pr207 = x2 * pr1;
     let pr219 = x6 * x93;
     let x1038 = ie31 * x15
         + me
-            * (x6 * (x224 * pr36 - pr17 * pr138 - x79.powi(2i32) * pr207)
-                + x7 * (x578 * pr36 - x79 * pr68 + x79.powi(2i32) * pr1 * pr17))
-        - (x93 * pr45 + pr17 * pr219 - x231 * pr15) * pr12;
+            * (x6 * (x227 * pr36 - pr17 * pr138 - x79.powi(2i32) * pr207)
+                + x7 * (x568 * pr36 - x79 * pr68 + x79.powi(2i32) * pr1 * pr17))
+        - (x93 * pr45 + pr17 * pr219 - x230 * pr15) * pr12;
     let pr72 = x11 * x14;
     let x1039 = pr72 * ir0;
     let pr232 = x15.powi(2i32) * pr72;
@@ -4464,49 +4464,49 @@ pub fn dynamics_jacobian(
     let pr227 = x11 * x15.powi(2i32);
     let x1042 = pr227 * ir0.powi(3i32);
     let x1043 = x1041 + x1042;
-    let x1044 = x29 - rf * (x570 - x7 * x1043);
-    let x1045 = x608 - x609 - x1020 - x1021 + x1029 - x1030;
-    let x1046 = ig22 * (x509.powi(2i32) - x507.powi(2i32));
-    let x1047 = ig31 * x550;
-    let x1048 = ig33 * x507.powi(2i32);
-    let x1049 = x509 * x539;
+    let x1044 = x29 - rf * (x558 - x7 * x1043);
+    let x1045 = x599 - x600 - x1020 - x1021 + x1029 - x1030;
+    let x1046 = ig22 * (x497.powi(2i32) - x495.powi(2i32));
+    let x1047 = ig31 * x538;
+    let x1048 = ig33 * x495.powi(2i32);
+    let x1049 = x497 * x527;
     let x1050 = x1046 + x1047 + x1048 + x1049;
-    let x1051 = ig22 * x529;
+    let x1051 = ig22 * x517;
     let pr244 = ig33 * x214;
-    let x1052 = x507 * pr244;
-    let x1053 = x507 * pr245;
-    let x1054 = x218 - x551 - ig22 * x214;
-    let x1055 = x34 * x242;
+    let x1052 = x495 * pr244;
+    let x1053 = x495 * pr245;
+    let x1054 = x218 - x539 - ig22 * x214;
+    let x1055 = x34 * x253;
     let x1056 = l6 * x35.powi(2i32) * x61;
-    let pr135 = ig33 * x295;
-    let x1057 = ig22 * (x293 * pr0 - x295 * pr2)
-        + (x2 * (x242 * pr3 + x253 * pr0) + x3 * (x1055 + x1056)) * pr23 - x295 * pr136
-        + x296 * pr0 + pr2 * pr135;
-    let x1058 = x269 * pr29;
-    let x1059 = x35 * x295;
-    let x1060 = x34 * x293;
-    let x1061 = x34 * x296 - x35 * pr135
-        - mg * (x3 * (x1058 + x242 * pr29) + x266 * pr130 + x239 * pr49)
+    let pr135 = ig33 * x283;
+    let x1057 = ig22 * (x281 * pr0 - x283 * pr2)
+        + (x2 * (x253 * pr3 + x265 * pr0) + x3 * (x1055 + x1056)) * pr23 - x283 * pr136
+        + x284 * pr0 + pr2 * pr135;
+    let x1058 = x271 * pr29;
+    let x1059 = x35 * x283;
+    let x1060 = x34 * x281;
+    let x1061 = x34 * x284 - x35 * pr135
+        - mg * (x3 * (x1058 + x253 * pr29) + x248 * pr130 + x237 * pr49)
         + ig22 * (x1059 + x1060);
-    let x1062 = ig31 * x295 - (x35 * pr46 + pr10 * pr32 - x239 * pr2) * pr23;
+    let x1062 = ig31 * x283 - (x35 * pr46 + pr10 * pr32 - x237 * pr2) * pr23;
     let pr129 = l6 * u2d;
-    let x1063 = x277 * pr129;
+    let x1063 = x670 * pr129;
     let pr128 = l6 * u1d;
-    let x1064 = x286 * pr128;
-    let x1065 = x553 - x554 - x555 - ig33 * x550 + ig31 * x507.powi(2i32) + x509 * x1054;
+    let x1064 = x678 * pr128;
+    let x1065 = x541 - x542 - x543 - ig33 * x538 + ig31 * x495.powi(2i32) + x497 * x1054;
     let x1066 = x15.powi(4i32) * ir0.powi(3i32);
     let x1067 = x5 * x916 * pr43;
     let x1068 = x858 + x859 - x860 + x861 + x875 + x876;
     let x1069 = x864 + x865 - x866 + x867 - if22 * x878;
     let x1070 = ig31 * pr10;
     let x1071 = ig33 * pr10;
-    let x1072 = x7 * (x615 - x616 + x90 * pr12 - x303 * pr33)
-        + x35 * (x619 + x1071 - x266 * pr23) - pr3 * pr133 + x258 * pr81;
-    let x1073 = x4 * x299 - x617 + me * (x1031 + x1032) + (pr219 + d3 * pr213) * pr12;
-    let x1074 = x618 + x1070 - (x1055 - x1056) * pr23;
+    let x1072 = x7 * (x606 - x607 + x90 * pr12 - x291 * pr33)
+        + x35 * (x610 + x1071 - x248 * pr23) - pr3 * pr133 + x240 * pr81;
+    let x1073 = x4 * x287 - x608 + me * (x1031 + x1032) + (pr219 + d3 * pr213) * pr12;
+    let x1074 = x609 + x1070 - (x1055 - x1056) * pr23;
     let x1075 = x944 + x945 - x946 + x947 - x948 - x967 - x968;
     let x1076 = if22 * x969;
-    let x1077 = x599 + x952 + x953 - x954 - x955 + x1076;
+    let x1077 = x590 + x952 + x953 - x954 - x955 + x1076;
     let x1078 = lam_1
         * (x42
             + x4
@@ -4514,42 +4514,42 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x914 + 5.0 * x915 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr127 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x568)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x556)
                         * pr43));
     let x1079 = x4
-        * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x303
+        * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x291
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x192 + x193 - x93 * pr12) - pr9 * pr109;
-    let x1080 = ie31 * pr1 + me * (x245 * pr5 - x79.powi(2i32) * pr225)
+    let x1080 = ie31 * pr1 + me * (x257 * pr5 - x79.powi(2i32) * pr225)
         + (rr - x28 - d3 * pr33 + x89) * pr66;
     let x1081 = x6 * x1043;
     let x1082 = pr222 * ir0;
-    let x1083 = x180 + x207 + x472 + x473 + x492 - x606 + x607 - x1018 - if22 * x1027;
+    let x1083 = x180 + x207 + x460 + x461 + x480 - x597 + x598 - x1018 - if22 * x1027;
     let pr106 = d3 * g;
     let x1084 = x14 * pr106;
-    let x1085 = u1d * x714;
+    let x1085 = u1d * x717;
     let x1086 = u2d * x802;
     let x1087 = lam_1
         * (x43
             + rf
-                * (2.0 * x571 + 2.0 * x1039 + 5.0 * x1040 - pr226 * ir0.powi(3i32)
+                * (2.0 * x559 + 2.0 * x1039 + 5.0 * x1040 - pr226 * ir0.powi(3i32)
                     - pr72 * ir0.powi(3i32) - 3.0 * (pr232 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
     let x1088 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
-        - x34 * (x220 - x301 - x269 * pr23 + ig22 * pr2);
-    let x1089 = mg * x236 * pr18 + ig31 * pr0;
+        - x34 * (x220 - x289 - x271 * pr23 + ig22 * pr2);
+    let x1089 = mg * x234 * pr18 + ig31 * pr0;
     let pr199 = x1 * pr59;
     let x1090 = u1d * pr199;
     let pr194 = x0 * pr59;
     let x1091 = u2d * pr194;
     let x1092 = g * pr130;
-    let x1093 = x557 - x558 + x559 - x1051 - x1052 - x1053;
+    let x1093 = x545 - x546 + x547 - x1051 - x1052 - x1053;
     let x1094 = x831 + x832 + x833 + x918;
-    let x1095 = x425 - x752 + x753;
+    let x1095 = x350 - x754 - x755;
     let x1096 = d2 + rf * x7.powi(2i32) * x1013 * pr16;
-    let x1097 = ie31 * x6 - me * x6 * (x258 * pr36 + x227 * pr28)
-        - x6 * (x4 * x90 + x304) * pr12;
+    let x1097 = ie31 * x6 - me * x6 * (x240 * pr36 + x250 * pr28)
+        - x6 * (x4 * x90 + x292) * pr12;
     let pr188 = g * x2;
     let x1098 = pr30 * pr188;
     let x1099 = lam_1
@@ -4558,173 +4558,172 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x1041 + 5.0 * x1042 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr227 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x568))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x556))
         * pr16;
-    let x1100 = ig31 * x34 - (x266 * pr2 + x269 * pr10) * pr23;
+    let x1100 = ig31 * x34 - (x248 * pr2 + x271 * pr10) * pr23;
     let x1101 = pr29 * pr188;
     let x1102 = x10 * ir0;
-    let x1103 = x172 + x173 + if11 * x152 - x668 - pr112;
-    let x1104 = x175 + x206 - x667;
+    let x1103 = x172 + x173 + if11 * x152 - x659 - pr112;
+    let x1104 = x175 + x206 - x658;
     let x1105 = u5 * (2.0 * x47 - 2.0 * x48);
     let pr86 = x3 * x51;
-    let x1106 = u3 * (x18 + pr86 - x305) - x1105;
+    let x1106 = u3 * (x18 + pr86 - x355) - x1105;
     let x1107 = 2.0 * x44 + 2.0 * x45;
     let x1108 = 2.0 * x50 + x1107 * pr42 + 2.0 * (x51 * pr11);
-    let x1109 = 2.0 * x326 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x223 + x3 * x221)
-        - x4 * (2.0 * x324 - 2.0 * x331 + d2 * pr4);
-    let x1110 = x23 + x66 + x67 + x81 + x92 + x226;
-    let x1111 = x348 + x357 + x358 + u3 * x1110 + x2 * (x321 + u4 * x222)
-        - x3 * (x350 - x351 - x352 - u5 * (x22 + x81));
-    let x1112 = 2.0 * x39 + x370 + u3 * (2.0 * x25 + 2.0 * x230)
+    let x1109 = 2.0 * x370 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x226 + x3 * x224)
+        - x4 * (2.0 * x308 - 2.0 * x313 + d2 * pr4);
+    let x1110 = x23 + x66 + x67 + x81 + x92 + x249;
+    let x1111 = x303 + x318 + x319 + u3 * x1110 + x2 * (x306 + u4 * x225)
+        - x3 * (x307 - x309 - x310 - u5 * (x22 + x81));
+    let x1112 = 2.0 * x39 + x388 + u3 * (2.0 * x25 + 2.0 * x229)
         - u5 * (2.0 * x28 - x89);
     let x1113 = 2.0 * x23 + x92;
-    let x1114 = 2.0 * (x3 * pr170) + x379 + x383
-        + x4 * (u3 * x87 + x3 * (u5 * d1 + u5 * x87) - d2 * pr11) + u3 * x1113
-        - u4 * (x88 - x2 * x221);
-    let x1115 = x2 * (x422 + u4 * x236) + u3 * (2.0 * x96 - 2.0 * x240 - 2.0 * x241)
-        - l6 * (x107 + x419 - x420 + x891)
-        - x3 * (x393 - x398 + x400 - x401 - u4 * pr18);
-    let x1116 = x403 + x408 + x410 + x411 - u3 * (x18 - x97 + x237 - 2.0 * x238 - x409)
-        + l6 * (x404 + 2.0 * x405);
+    let x1114 = 2.0 * (x3 * pr170) + x325 + x330
+        + x4 * (u3 * x87 - d2 * pr11 + x3 * (u5 * d1 + u5 * x87)) + u3 * x1113
+        - u4 * (x88 - x2 * x224);
+    let x1115 = x3 * (x345 - x346 - x417 + x418 + u4 * pr18) + x2 * (x344 + u4 * x234)
+        + u3 * (2.0 * x96 - 2.0 * x251 - 2.0 * x252) - l6 * (x107 + x341 - x342 + x891);
+    let x1116 = x400 + x405 + x407 + x408 - u3 * (x18 - x97 + x235 - 2.0 * x236 - x406)
+        + l6 * (x401 + 2.0 * x402);
     let x1117 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
-    let x1118 = x673 - x2 * (2.0 * rr - x47 + x48);
+    let x1118 = x679 - x2 * (2.0 * rr - x47 + x48);
     let pr260 = x1117 * pr14;
     let x1119 = pr260 - x1107 * pr52;
-    let x1120 = 2.0 * x333 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x244);
-    let x1121 = x26 + x71 + x72 + x246 - x247 - x354;
-    let x1122 = 2.0 * x350 - 2.0 * x352 - x5 * (2.0 * x324 - 2.0 * x331);
+    let x1120 = 2.0 * x381 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x239);
+    let x1121 = x26 + x71 + x72 - x258 + x259 - x315;
+    let x1122 = 2.0 * x307 - 2.0 * x310 - x5 * (2.0 * x308 - 2.0 * x313);
     let x1123 = x3 * x1120 + x2 * x1122;
     let x1124 = 2.0 * x85 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x89);
-    let x1125 = x26 + x88 - x250 - x354;
-    let x1126 = 2.0 * u4 + 2.0 * x341;
-    let x1127 = x380 - x1126 * pr7 + u5 * x1113;
+    let x1125 = x26 + x88 - x262 - x315;
+    let x1126 = 2.0 * u4 + 2.0 * x296;
+    let x1127 = x326 - x1126 * pr7 + u5 * x1113;
     let x1128 = x3 * x1124 - x2 * x1127;
-    let x1129 = x393 - x398 + x400 - x401 + l6 * (x395 - 2.0 * x396 - 2.0 * x414);
-    let x1130 = x19 - x98 + x110 + x254 - x675 + x676;
-    let x1131 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x235 - 2.0 * x252);
-    let x1132 = x2 * x1129 - x3 * x1131;
+    let x1129 = x345 - x346 - x417 + x418 - l6 * (x338 - 2.0 * x339 - 2.0 * x420);
+    let x1130 = x19 - x98 + x110 + x266 - x681 + x682;
+    let x1131 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x233 - 2.0 * x264);
+    let x1132 = x2 * x1129 + x3 * x1131;
     let x1133 = 2.0 * (x49 * pr4) + x1105;
     let pr163 = u5 * x1107;
-    let x1134 = 2.0 * x718 + pr163;
-    let pr206 = x2 * x620;
+    let x1134 = 2.0 * x721 + pr163;
+    let pr206 = x2 * x611;
     let x1135 = x3 * x1133 + pr206;
-    let x1136 = x28 + x73 - x74 + x80 - x89 - x244;
-    let x1137 = 2.0 * x331 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1138 = 2.0 * x326 - x1136 * pr4 + x4 * x1137;
-    let x1139 = 2.0 * x352 + u3 * (x724 + x725 + pr27) - x5 * x1137;
+    let x1136 = x28 + x73 - x74 + x80 - x89 - x239;
+    let x1137 = 2.0 * x313 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1138 = 2.0 * x370 - x1136 * pr4 + x4 * x1137;
+    let x1139 = 2.0 * x310 + u3 * (x222 + x727 + pr27) - x5 * x1137;
     let x1140 = u4 * x1110 + x1136 * pr6;
     let x1141 = x3 * x1138 - x2 * x1140;
     let x1142 = 2.0 * x28 - 2.0 * x89;
-    let x1143 = 2.0 * x370 - x4 * x621 - x1142 * pr4;
-    let x1144 = 2.0 * x380 + x5 * x621 + 2.0 * x736;
+    let x1143 = 2.0 * x388 - x4 * x612 - x1142 * pr4;
+    let x1144 = 2.0 * x326 + x5 * x612 + 2.0 * x738;
     let x1145 = u4 * x1036 + x1142 * pr6;
     let x1146 = x3 * x1143 - x2 * x1145;
-    let x1147 = x99 + x235 + x252 + x264 - x265;
-    let x1148 = u4 * (x96 - x240 - x241 + x267 + x268) + x1147 * pr6;
-    let x1149 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x262);
-    let x1150 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x260);
-    let pr120 = x3 * x269;
-    let x1151 = u3 * (x745 - x746 - pr120) - x5 * x1150 - x4 * x1149;
+    let x1147 = x99 + x233 + x246 - x247 + x264;
+    let x1148 = u4 * (x96 - x251 - x252 + x269 + x270) + x1147 * pr6;
+    let x1149 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x244);
+    let x1150 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x242);
+    let pr120 = x3 * x271;
+    let x1151 = u3 * (x747 - x748 - pr120) - x5 * x1150 - x4 * x1149;
     let x1152 = x1147 * pr4 + x4 * x1150 - x5 * x1149;
     let x1153 = x2 * x1148 + x3 * x1152;
     let x1154 = 2.0 * d3 + 2.0 * l3;
     let pr139 = x1154 * pr1;
     let x1155 = x6 * (u4 * x1154 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1156 = 2.0 * x622 + u3 * (x43 + x14 * x79 + x577) - x1154 * pr223;
-    let x1157 = x7 * (2.0 * x322 + x1154 * pr35) + pr6 * pr139;
+    let x1156 = 2.0 * x613 + u3 * (x43 + x14 * x79 + x567) - x1154 * pr223;
+    let x1157 = x7 * (2.0 * x312 + x1154 * pr35) + pr6 * pr139;
     let x1158 = x3 * x1155 + x2 * x1157;
     let x1159 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1126;
-    let x1160 = 2.0 * x580 + 2.0 * x650 - 2.0 * x651;
+    let x1160 = 2.0 * x571 + 2.0 * x641 - 2.0 * x642;
     let x1161 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
     let pr80 = d3 * x1159;
     let pr96 = x1161 * pr7;
     let x1162 = x3 * pr80 + x2 * pr96;
-    let x1163 = 2.0 * x664 + 2.0 * x796 + 2.0 * x973;
-    let x1164 = 2.0 * x546 + 2.0 * x786 - (2.0 * x56 + 2.0 * x57) * pr38;
-    let x1165 = 2.0 * x542 + 2.0 * x788 + (2.0 * x59 - 2.0 * x60) * pr38
+    let x1163 = 2.0 * x655 + 2.0 * x796 + 2.0 * x973;
+    let x1164 = 2.0 * x534 + 2.0 * x786 - (2.0 * x56 + 2.0 * x57) * pr38;
+    let x1165 = 2.0 * x530 + 2.0 * x788 + (2.0 * x59 - 2.0 * x60) * pr38
         + 2.0 * (pr0 * pr4);
     let pr131 = l6 * x1163;
     let pr132 = l6 * x1165;
     let x1166 = x2 * pr131 + x3 * pr132;
-    let x1167 = x623 - x4 * x438;
-    let x1168 = x624 + x5 * x438;
+    let x1167 = x614 - x4 * x426;
+    let x1168 = x615 + x5 * x426;
     let x1169 = x3 * x118;
     let x1170 = ic11 * x1167;
     let x1171 = ic31 * x1168;
-    let x1172 = x288 * pr118;
+    let x1172 = x276 * pr118;
     let x1173 = ic22 * (x119 * pr16 + x1169);
-    let x1174 = x291 * pr202;
-    let x1175 = x288 * pr201;
+    let x1174 = x279 * pr202;
+    let x1175 = x276 * pr201;
     let x1176 = x3 * x117;
     let x1177 = x144 * pr16;
-    let x1178 = id11 * (x623 + x1169 - x4 * x452 + x1177);
+    let x1178 = id11 * (x614 + x1169 - x4 * x440 + x1177);
     let x1179 = id22 * (x1169 + x1177);
     let x1180 = x144 * pr25;
-    let x1181 = x21 + x298 - x628;
-    let x1182 = (x3 - x626 - x627) * pr35;
+    let x1181 = x21 + x286 - x619;
+    let x1182 = (x3 - x617 - x618) * pr35;
     let pr37 = x14 * x15;
     let pr90 = x10 * x11;
     let x1183 = u3 * (pr37 - x2 * pr69 + pr90);
     let x1184 = u7 * x3;
     let x1185 = x1182 + x1184 - x4 * (x156 + x157 - x158 + x1183);
-    let x1186 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x629) + u7 * pr25;
+    let x1186 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x620) + u7 * pr25;
     let x1187 = x7 * x1186;
     let pr140 = x1181 * pr21;
     let x1188 = x10 * pr140;
-    let x1189 = x464 - x573 + x6 * x1185 + x1187 + x1188;
+    let x1189 = x452 - x561 + x6 * x1185 + x1187 + x1188;
     let x1190 = pr140;
-    let x1191 = u4 * (x626 + x627);
-    let x1192 = x630 + x4 * (x3 * (u4 + x155 + x458 + x1190) - x1191)
-        + x5 * (x156 + x157 - x158 + x440 + x1183);
+    let x1191 = u4 * (x617 + x618);
+    let x1192 = x621 + x4 * (x3 * (u4 + x155 + x446 + x1190) - x1191)
+        + x5 * (x156 + x157 - x158 + x428 + x1183);
     let x1193 = x15 * x154;
     let x1194 = ie11 * x1189;
     let x1195 = ie31 * x1192;
     let x1196 = ie22 * (x1193 + x153 * pr16);
     let x1197 = x6 * x1186;
     let x1198 = x14 * pr140;
-    let x1199 = ie22 * (x479 + x572 + x1197 + x1198 - x7 * x1185);
+    let x1199 = ie22 * (x467 + x560 + x1197 + x1198 - x7 * x1185);
     let x1200 = x15 * x152;
     let x1201 = ie22 * (x11 * x153 + x1200);
     let x1202 = ie31 * x1189;
     let x1203 = ie33 * x1192;
     let x1204 = x1182 + x1184 - x4 * (x156 - x158 + x199 + x1183);
     let x1205 = x198 * pr16;
-    let x1206 = if11 * (x490 - x573 + x1187 + x1188 + x1193 + x6 * x1204 + x1205);
+    let x1206 = if11 * (x478 - x561 + x1187 + x1188 + x1193 + x6 * x1204 + x1205);
     let x1207 = if22 * (x1193 + x1205);
-    let x1208 = x494 + x572 + x1197 + x1198 - x7 * x1204;
+    let x1208 = x482 + x560 + x1197 + x1198 - x7 * x1204;
     let x1209 = x11 * x198;
     let x1210 = if11
-        * (x630 + x1200 + x5 * (x156 - x158 + x199 + x440 + x1183)
-            - x4 * (x1191 - x3 * (u4 + x155 + x485 + x1190)) + x1209);
+        * (x621 + x1200 + x5 * (x156 - x158 + x199 + x428 + x1183)
+            - x4 * (x1191 - x3 * (u4 + x155 + x473 + x1190)) + x1209);
     let x1211 = if22 * (x1200 + x1209);
-    let x1212 = x2 * pr87 - x276 * x295 - x234 * x293;
-    let x1213 = x58 * pr22 + x293 * pr2 - x295 * pr0;
-    let x1214 = x34 * x295;
-    let x1215 = x35 * x293;
+    let x1212 = x2 * pr87 - x274 * x283 - x232 * x281;
+    let x1213 = x58 * pr22 + x281 * pr2 - x283 * pr0;
+    let x1214 = x34 * x283;
+    let x1215 = x35 * x281;
     let x1216 = x1059 - x1060;
     let x1217 = x33 * pr22 + x32 * x1216;
     let x1218 = x32 * pr22 - x33 * x1216;
-    let x1219 = x2 - x2 * x61.powi(2i32) - x295 * pr3 + x293 * pr10;
+    let x1219 = x2 - x2 * x61.powi(2i32) - x283 * pr3 + x281 * pr10;
     let x1220 = x3 - x1214 - x1215;
     let x1221 = pr85 + u5 * (x33 * x1217 + x32 * x1218);
-    let x1222 = x503 - x523 - x524 + u9 * x295 - u3 * (x1212 * pr2 + x234 * x1213)
+    let x1222 = x491 - x511 - x512 + u9 * x283 - u3 * (x1212 * pr2 + x232 * x1213)
         - x34 * x1221 - u4 * (x35 * x1219 + x1220 * pr10);
-    let x1223 = x533 - x534 + x3 * (x530 + x531 + x1213 * pr99) - (x1214 + x1215) * pr157
+    let x1223 = x521 - x522 + x3 * (x518 + x519 + x1213 * pr99) - (x1214 + x1215) * pr157
         - u3 * x58 * x1212 - u5 * (x32 * x1217 - x33 * x1218);
-    let x1224 = ig22 * (x295 * x509 + x293 * x507);
+    let x1224 = ig22 * (x283 * x497 + x281 * x495);
     let x1225 = ig31 * x1222;
     let x1226 = ig11 * x1223;
-    let x1227 = x295 * x539;
-    let x1228 = x296 * x507;
+    let x1227 = x283 * x527;
+    let x1228 = x284 * x495;
     let x1229 = x1224 + x1225 - x1226 + x1227 + x1228;
     let x1230 = ig22
-        * (x544 + x547 - x548 + u4 * (x34 * x1219 - x1220 * pr3)
-            + u3 * (x276 * x1213 - x1212 * pr0) + u9 * x293 - x35 * x1221) - x539 * pr22
-        - x214 * x296 - x293 * x552 - x294 * x509;
-    let x1231 = ig22 * (x214 * x295 + x507 * pr22) + ig33 * x1222 - ig31 * x1223
-        - x295 * x552 - x294 * x507;
-    let x1232 = x3 * x131 + x637 + x638 - ic31 * x1167 + ic33 * x1168 + x291 * pr118
-        + ic22 * (x119 * pr25 + x1176) + id11 * (x624 - x1176 + x5 * x452 - x1180)
+        * (x532 + x535 - x536 + u4 * (x34 * x1219 - x1220 * pr3)
+            + u3 * (x274 * x1213 - x1212 * pr0) + u9 * x281 - x35 * x1221) - x527 * pr22
+        - x214 * x284 - x281 * x540 - x282 * x497;
+    let x1231 = ig22 * (x214 * x283 + x495 * pr22) + ig33 * x1222 - ig31 * x1223
+        - x283 * x540 - x282 * x495;
+    let x1232 = x3 * x131 + x628 + x629 - ic31 * x1167 + ic33 * x1168 + x279 * pr118
+        + ic22 * (x119 * pr25 + x1176) + id11 * (x615 - x1176 + x5 * x440 - x1180)
         + id22 * (x1176 + x1180) - x1201 - x1202 + x1203 + x1210 - x1211;
     let x1233 = u5 - x113;
     let x1234 = x1233 * pr177;
@@ -4733,7 +4732,7 @@ pub fn dynamics_jacobian(
     let x1237 = id11 * (x5 * x144 - x5 * x1236);
     let pr217 = x4.powi(2i32) * x845;
     let x1238 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr217);
-    let x1239 = x165 * pr33 - x1238 + x7 * x461;
+    let x1239 = x165 * pr33 - x1238 + x7 * x449;
     let x1240 = u3 * (2.0 * pr8 - x5 * pr215);
     let x1241 = x4 * x165 - x1240;
     let x1242 = x154 * pr1;
@@ -4741,39 +4740,39 @@ pub fn dynamics_jacobian(
     let x1244 = ie31 * x1241;
     let x1245 = ie22 * (x5 * x153 - x1242);
     let x1246 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr217);
-    let x1247 = ie22 * (x165 * pr70 + x1246 - x6 * x461);
+    let x1247 = ie22 * (x165 * pr70 + x1246 - x6 * x449);
     let x1248 = ie31 * x1239;
     let x1249 = ie33 * x1241;
     let x1250 = x5 * x198;
     let x1251 = if22 * (x1242 - x1250);
-    let x1252 = if11 * (x203 * pr33 - x1238 + x1242 + x7 * x488 - x1250);
-    let x1253 = x203 * pr70 + x1246 - x6 * x488;
+    let x1252 = if11 * (x203 * pr33 - x1238 + x1242 + x7 * x476 - x1250);
+    let x1253 = x203 * pr70 + x1246 - x6 * x476;
     let x1254 = if11 * (x4 * x203 - x1240);
     let x1255 = x4 - x32 * x58 - x33 * x61;
     let x1256 = x5 - x33 * x58 + x32 * x61;
     let x1257 = x32 * x1255 + x33 * x1256;
-    let x1258 = x216 + x514 - x515 + u9 * x61;
-    let x1259 = x405 - x525 - x1257 * pr63 - x35 * x1258
-        + u3 * (x63 + x233 + x883 * pr2 + x234 * x672);
-    let x1260 = x535 - u5 * (x32 * x1256 - x33 * x1255)
-        - u3 * (x3 * (x59 - x60 + x61 * x672) - x58 * x883);
-    let x1261 = x302 * x507;
+    let x1258 = x216 + x502 - x503 + u9 * x61;
+    let x1259 = x402 - x513 - x1257 * pr63 - x35 * x1258
+        + u3 * (x63 + x231 + x883 * pr2 + x232 * x662);
+    let x1260 = x523 - u5 * (x32 * x1256 - x33 * x1255)
+        - u3 * (x3 * (x59 - x60 + x61 * x662) - x58 * x883);
+    let x1261 = x290 * x495;
     let x1262 = ig31 * x1259;
     let x1263 = ig11 * x1260;
-    let x1264 = x539 * pr0;
-    let x1265 = ig22 * (x509 * pr0 - x507 * pr2);
+    let x1264 = x527 * pr0;
+    let x1265 = ig22 * (x497 * pr0 - x495 * pr2);
     let x1266 = x1261 - x1262 + x1263 - x1264 - x1265;
     let x1267 = ig22
-        * (x546 + x549 + x1257 * pr38 + u3 * (x62 - x275 + x276 * x672 - x883 * pr0)
-            - x34 * x1258) - x58 * x539 - x214 * x302 - x552 * pr2 - x300 * x509;
-    let x1268 = ig22 * (x58 * x507 - x214 * pr0) - x300 * x507 - ig33 * x1259
-        + ig31 * x1260 + x552 * pr0;
-    let x1269 = x119 * x140 - x4 * pr82 - x4 * pr83 + x656 + x1233 * pr180
+        * (x534 + x537 + x1257 * pr38 + u3 * (x62 - x273 + x274 * x662 - x883 * pr0)
+            - x34 * x1258) - x58 * x527 - x214 * x290 - x540 * pr2 - x288 * x497;
+    let x1268 = ig22 * (x58 * x495 - x214 * pr0) - x288 * x495 - ig33 * x1259
+        + ig31 * x1260 + x540 * pr0;
+    let x1269 = x119 * x140 - x4 * pr82 - x4 * pr83 + x647 + x1233 * pr180
         - x1233 * pr178 + id11 * (x4 * x144 - x4 * x1236)
         - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1248 - x1249
-        + x4 * (if22 * x614 - if11 * x614) - x1254;
+        + x4 * (if22 * x605 - if11 * x605) - x1254;
     let x1270 = pr4 * pr79;
-    let x1271 = x2 + x659 + x660;
+    let x1271 = x2 + x650 + x651;
     let x1272 = u7 + x114 - x116 - x1271 * pr21;
     let x1273 = x1271 * pr97;
     let pr126 = x6 * x1272;
@@ -4787,20 +4786,20 @@ pub fn dynamics_jacobian(
     let x1280 = ie33 * (2.0 * x115 - x167 + x168 - x1273);
     let x1281 = if11 * (x6 * x154 + pr126);
     let x1282 = x2 + x885 + x886;
-    let x1283 = x526 + x527;
+    let x1283 = x514 + x515;
     let x1284 = 2.0 * x975 - x34 * x1283 + u3 * x1282 * pr2;
     let x1285 = u3 * (pr200 + x58 * x887);
-    let x1286 = ig11 * (2.0 * x530 + x536 - x537 - x1285);
-    let x1287 = x34 * x539;
+    let x1286 = ig11 * (2.0 * x518 + x524 - x525 - x1285);
+    let x1287 = x34 * x527;
     let x1288 = ig33 * pr246;
     let x1289 = ig31 * x1284;
-    let x1290 = ig22 * (x518 + x519);
+    let x1290 = ig22 * (x506 + x507);
     let x1291 = x1286 + x1287 - x1288 + x1289 + x1290;
-    let x1292 = x35 * (x218 - 2.0 * x551 - pr244)
+    let x1292 = x35 * (x218 - 2.0 * x539 - pr244)
         - ig22 * (2.0 * x796 - x35 * x1283 + x1282 * pr73);
     let x1293 = x34 * x1054 - ig33 * x1284
-        - ig31 * (x518 + 2.0 * x530 + x536 - x537 - x1285);
-    let x1294 = 2.0 * x129 - x130 + x588 + ic22 * x117 + id22 * x117 + x6 * x174
+        - ig31 * (x506 + 2.0 * x518 + x524 - x525 - x1285);
+    let x1294 = 2.0 * x129 - x130 + x579 + ic22 * x117 + id22 * x117 + x6 * x174
         + x7 * pr111 - x1279 - x1280 - ie22 * (x167 + x168)
         - if11 * (2.0 * x115 - 2.0 * x167 - x1273) - if22 * (x167 + x204);
     let x1295 = u3 * (x5 * x10 + pr221);
@@ -4811,215 +4810,215 @@ pub fn dynamics_jacobian(
     let x1300 = x147 - x1295;
     let x1301 = if11 * (x147 - 2.0 * x149 + 2.0 * x151 + x1295);
     let x1302 = pr84 - if11 * (x114 - pr258);
-    let x1303 = x668 - if11 * (x146 - x1297);
-    let x1304 = u3 * (x58 * x234 + x34 * pr87);
-    let x1305 = x505 - x1304;
-    let x1306 = 2.0 * x219 + x509 * (ig11 - ig33)
-        + ig22 * (x213 + x508 - u3 * (x58 * x276 - x35 * pr87));
-    let x1307 = pr134 - ig33 * (x212 - x506 + x1304) - ig11 * x507;
-    let x1308 = x631 + x632 + x1194 - x1195 - x1196 + x1206 - x1207;
+    let x1303 = x659 - if11 * (x146 - x1297);
+    let x1304 = u3 * (x58 * x232 + x34 * pr87);
+    let x1305 = x493 - x1304;
+    let x1306 = 2.0 * x219 + x497 * (ig11 - ig33)
+        + ig22 * (x213 + x496 - u3 * (x58 * x274 - x35 * pr87));
+    let x1307 = pr134 - ig33 * (x212 - x494 + x1304) - ig11 * x495;
+    let x1308 = x622 + x623 + x1194 - x1195 - x1196 + x1206 - x1207;
     let x1309 = if22 * x1208;
-    let x1310 = x633 + x634 - x635 - x636 + x1199 + x1309;
-    let x1311 = x648 - x649 - x1243 + x1244 - x1245 + x1251 - x1252;
+    let x1310 = x624 + x625 - x626 - x627 + x1199 + x1309;
+    let x1311 = x639 - x640 - x1243 + x1244 - x1245 + x1251 - x1252;
     let x1312 = if22 * x1253;
-    let x1313 = x652 + x653 - x654 - x655 + x1247 + x1312;
-    let x1314 = x663 - x1274 - x1275 - x1276 - x1281;
+    let x1313 = x643 + x644 - x645 - x646 + x1247 + x1312;
+    let x1314 = x654 - x1274 - x1275 - x1276 - x1281;
     let pr187 = if22 * pr89;
     let x1315 = x1277 + x1278 + pr187;
-    let x1316 = x175 + x206 - x665 + x1296 - x1301;
+    let x1316 = x175 + x206 - x656 + x1296 - x1301;
     let pr186 = if22 * x1298;
-    let x1317 = x172 + 2.0 * x173 - x666 - x1299 - pr186;
+    let x1317 = x172 + 2.0 * x173 - x657 - x1299 - pr186;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr197 = x1 * pr6;
-    let pr53 = rr * x319;
+    let pr53 = rr * x366;
     let pr48 = l6 * u9d;
-    dq[2usize] = md * (2.0 * (pr60 * pr197) + pr19 * pr53) + mc * (x1 * x313 + x0 * x317)
-        + me * (x1 * x361 + x0 * x369) + mf * (x1 * x387 + x0 * x392)
-        - mg * (x0 * x436 - x1 * x429 + x286 * pr48) - u4d * x281 - u5d * x283
-        - u7d * x285 + u3d * x280 + x1 * x680 + x0 * x679;
+    dq[2usize] = -(mc * (x0 * x364 - x1 * x295)
+        - md * (2.0 * (pr60 * pr197) + pr19 * pr53) - me * (x1 * x324 + x0 * x387)
+        - mf * (x1 * x335 + x0 * x399) + mg * (x0 * x424 - x1 * x354 + x678 * pr48)
+        + u4d * x673 + u5d * x675 + u7d * x677 - u3d * x672 - x1 * x686 - x0 * x685);
     let pr40 = u3 * x0;
-    let pr256 = x295 * pr48;
+    let pr256 = x283 * pr48;
     let pr191 = x0 * pr4;
-    let pr250 = u5d * x712;
-    let pr190 = x0 * x717;
-    dq[3usize] = mg * (x1 * x708 + x705 * pr40 - x1 * pr256)
-        + mc * (x1 * x685 - x682 * pr40) + md * (2.0 * (pr60 * pr191) + pr53 * pr56)
-        + me * (x1 * x694 + x691 * pr40) + mf * (x1 * x701 + x698 * pr40) + u4d * x709
-        - pr56 * pr250 + u7d * x714 - u3d * pr190;
-    let pr249 = u4d * x756;
-    dq[4usize] = mc * (x1 * x723 - x0 * x721) + mf * (x1 * x744 + x0 * x742)
-        - pr56 * pr249 - u5d * x757 + u7d * x759 - u3d * x761
-        + me * (x0 * x733 + x1 * x735) - mg * (x1 * x755 - x0 * x751 + x760 * pr48);
+    let pr250 = u5d * x272;
+    let pr190 = x0 * x720;
+    dq[3usize] = mg * (x1 * x714 + x711 * pr40 - x1 * pr256)
+        + mc * (x1 * x691 - x688 * pr40) + md * (2.0 * (pr60 * pr191) + pr53 * pr56)
+        + me * (x1 * x700 + x697 * pr40) + mf * (x1 * x707 + x704 * pr40) + u4d * x715
+        - pr56 * pr250 + u7d * x717 - u3d * pr190;
+    let pr249 = u4d * x256;
+    dq[4usize] = mc * (x1 * x726 - x0 * x724) + mf * (x1 * x746 + x0 * x744)
+        - pr56 * pr249 - u5d * x758 + u7d * x760 - u3d * x762
+        + me * (x0 * x735 + x1 * x737) - mg * (x1 * x757 - x0 * x753 + x761 * pr48);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x770 - x0 * x766) + mf * (x1 * x781 - x0 * x777)
-        - u4d * x714 - u5d * x782 + u3d * x785 + u7d * x784);
+    dq[6usize] = -(me * (x1 * x771 - x0 * x767) + mf * (x1 * x781 - x0 * x777)
+        - u4d * x717 - u5d * x782 + u3d * x785 + u7d * x784);
     dq[7usize] = 0.0;
     let pr236 = l6 * u3d;
     dq[8usize] = -(mg
         * (x1 * x798 + x0 * x795 + u4d * pr199 + u5d * x799 + x800 * pr48
-            + x286 * pr236));
+            + x678 * pr236));
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
     let pr192 = x0 * pr6;
-    dq[11usize] = mc * (x1 * x317 - x0 * x313)
-        - md * (2.0 * (pr60 * pr192) - pr20 * pr53) + me * (x1 * x369 - x0 * x361)
-        + mf * (x1 * x392 - x0 * x387) + x1 * x679 + u4d * x257 + u5d * x271 - u3d * x243
-        - u7d * x274 - mg * (x0 * x429 + x1 * x436 - x277 * pr48) - x0 * x680;
+    dq[11usize] = -(md * (2.0 * (pr60 * pr192) - pr20 * pr53)
+        - me * (x1 * x387 - x0 * x324) - mf * (x1 * x399 - x0 * x335)
+        + mc * (x0 * x295 + x1 * x364) - x1 * x685 - u4d * x665 - u5d * x667 + u3d * x664
+        + u7d * x669 + mg * (x0 * x354 + x1 * x424 - x670 * pr48) + x0 * x686);
     let pr41 = u3 * x1;
     let pr196 = x1 * pr4;
-    let pr195 = x1 * x717;
-    dq[12usize] = mg * (x705 * pr41 - x0 * x708 + x0 * pr256)
-        + md * (2.0 * (pr60 * pr196) - pr53 * pr55) + me * (x691 * pr41 - x0 * x694)
-        + mf * (x698 * pr41 - x0 * x701) - u3d * pr195 - u4d * x801 + pr55 * pr250
-        - u7d * x802 - mc * (x682 * pr41 + x0 * x685);
-    dq[13usize] = mg * (x1 * x751 + x0 * x755 - x807 * pr48)
-        - me * (x0 * x735 - x1 * x733) - mf * (x0 * x744 - x1 * x742) + u3d * x803
-        + pr55 * pr249 - u5d * x804 + u7d * x806 - mc * (x1 * x721 + x0 * x723);
+    let pr195 = x1 * x720;
+    dq[12usize] = mg * (x711 * pr41 - x0 * x714 + x0 * pr256)
+        + md * (2.0 * (pr60 * pr196) - pr53 * pr55) + me * (x697 * pr41 - x0 * x700)
+        + mf * (x704 * pr41 - x0 * x707) - u3d * pr195 - u4d * x801 + pr55 * pr250
+        - u7d * x802 - mc * (x688 * pr41 + x0 * x691);
+    dq[13usize] = mg * (x1 * x753 + x0 * x757 - x807 * pr48)
+        - me * (x0 * x737 - x1 * x735) - mf * (x0 * x746 - x1 * x744) + u3d * x803
+        + pr55 * pr249 - u5d * x804 + u7d * x806 - mc * (x1 * x724 + x0 * x726);
     dq[14usize] = 0.0;
     dq[15usize] = -(u3d * x808 + u4d * x802 - u5d * x809 + u7d * x810
-        - me * (x1 * x766 + x0 * x770) - mf * (x1 * x777 + x0 * x781));
+        - me * (x1 * x767 + x0 * x771) - mf * (x1 * x777 + x0 * x781));
     dq[16usize] = 0.0;
     dq[17usize] = -(mg
         * (x1 * x795 - x0 * x798 - u4d * pr194 + u5d * x811 - x812 * pr48
-            - x277 * pr236));
+            - x670 * pr236));
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = -(u2d * x243 - u1d * x280);
+    dq[20usize] = -(u2d * x664 - u1d * x672);
     let pr252 = x51 * pr4;
-    let pr148 = u3 * x239;
+    let pr148 = u3 * x237;
     let pr78 = rf * pr1;
-    let pr147 = u3 * x224;
+    let pr147 = u3 * x227;
     dq[21usize] = x2
-        * (x118 * x131 + x117 * x134 - ic22 * (x135 - x449) + x4 * x917
-            + id22 * (u6d - x135 + x449) - x61 * x900 + 2.0 * (pr6 * pr159)
+        * (x118 * x131 + x117 * x134 - ic22 * (x135 - x437) + x4 * x917
+            + id22 * (u6d - x135 + x437) - x61 * x900 + 2.0 * (pr6 * pr159)
             - x5 * (x827 + x828 - x829 + x830 + x840 + x841))
-        + if22 * (x14 * x498 + x14 * u8d + x15 * x878)
+        + if22 * (x14 * x486 + x14 * u8d + x15 * x878)
         + mc
-            * (x2 * x51 * x313 + x682 * pr252 - x3 * (x813 + x814)
-                - x2 * (x46 * x310 - x46 * x684))
+            * (x2 * x51 * x295 + x688 * pr252 - x3 * (x813 + x814)
+                - x2 * (x46 * x363 - x46 * x690))
         + mf
-            * (x3 * (x817 + x818) - x698 * pr101 - x387 * x695
-                - x2 * (x93 * x378 + x93 * x700))
+            * (x3 * (x817 + x818) - x704 * pr101 - x335 * x701
+                - x2 * (x93 * x398 + x93 * x706))
         + mg
-            * (x2 * (x242 * x435 - x242 * x703) + x3 * (x242 * x707 - x819) + x429 * x716
-                - x705 * pr148) + x10 * x474 + x11 * (x858 + x859 - x860 + x861)
-        + x14 * x482 - x15 * (x864 + x865 - x866 + x867) + x11 * (x875 + x876)
-        + x276 * x556 - x295 * x903 - x234 * x561 - u2d * pr195
+            * (x2 * (x253 * x416 - x253 * x709) + x3 * (x253 * x713 - x819) + x354 * x719
+                - x711 * pr148) + x10 * x462 + x11 * (x858 + x859 - x860 + x861)
+        + x14 * x470 - x15 * (x864 + x865 - x866 + x867) + x11 * (x875 + x876)
+        + x274 * x544 - x283 * x903 - x232 * x549 - u2d * pr195
         + u3d
-            * (x10 * x187 + x11 * x583 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
+            * (x10 * x187 + x11 * x574 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
                 + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x905 + x291 * pr17
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x905 + x279 * pr17
                         - x61 * x902)
-                + x3 * (x291 * pr25 - x297 - x4 * (x189 + x190 - x289))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x239 * pr242)
-                + 2.0 * (x276 * pr94) - x234 * x296 - 2.0 * (x224 * pr173)
-                - 2.0 * (x231 * pr176) + x293 * x895) - u4d * x907 + u5d * x908
+                + x3 * (x279 * pr25 - x285 - x4 * (x189 + x190 - x277))
+                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x237 * pr242)
+                + 2.0 * (x274 * pr94) - x232 * x284 - 2.0 * (x227 * pr173)
+                - 2.0 * (x230 * pr176) + x281 * x895) - u4d * x907 + u5d * x908
         + u7d * x910 - u9d * x911 - lam_5 * x916 * pr78 - u1d * pr190
         - me
-            * (x691 * pr147 + x361 * x715 + x3 * (x815 - x816)
-                + x2 * (x227 * x340 - x227 * x693)) - x10 * x493 + x293 * x904
-        - lam_4 * (x26 - x354 - rf * (x678 - x912 - x913))
+            * (x697 * pr147 + x324 * x718 + x3 * (x815 - x816)
+                + x2 * (x250 * x386 - x250 * x699)) - x10 * x481 + x281 * x904
+        - lam_4 * (x26 - x315 - rf * (x684 - x912 - x913))
         - x3
-            * (x562
+            * (x550
                 - x5
-                    * (x136 - x118 * pr82 - x118 * pr83 + x447 + x448
+                    * (x136 - x118 * pr82 - x118 * pr83 + x435 + x436
                         + id11
-                            * (x127 - x454 * pr35 + u3 * (x442 - x4 * x453)
+                            * (x127 - x442 * pr35 + u3 * (x430 - x4 * x441)
                                 + x118 * x144))
                 - x4
-                    * (x137 + x117 * pr82 + x117 * pr83 - x183 + x184 - x208 - x450
-                        - x451
+                    * (x137 + x117 * pr82 + x117 * pr83 - x183 + x184 - x208 - x438
+                        - x439
                         - id11
-                            * (x128 - u3 * (x445 + x5 * x453) + x454 * pr61
-                                + x117 * x144) + x483 + x484 + x502) + x834 * pr4 + x835
+                            * (x128 - u3 * (x433 + x5 * x441) + x442 * pr61
+                                + x117 * x144) + x471 + x472 + x490) + x834 * pr4 + x835
                 - x836 + x919 * pr4);
     let pr210 = x3 * x15;
     let pr218 = x5 * x15;
     let pr124 = x4.powi(2i32) * pr45;
-    dq[22usize] = -(x3 * (x593 + x594 - x595 + x596)
+    dq[22usize] = -(x3 * (x584 + x585 - x586 + x587)
         - mc
-            * (x2 * (x49 * x316 + x46 * x722) + x313 * pr50 + x721 * pr86
+            * (x2 * (x49 * x359 + x46 * x725) + x295 * pr50 + x724 * pr86
                 - x3 * (x920 + x921))
         - me
-            * (x361 * pr27 - x224 * x733 - x3 * (x922 + x923)
-                - x2 * (x258 * x368 + x227 * x734))
+            * (x324 * pr27 - x227 * x735 - x3 * (x922 + x923)
+                - x2 * (x240 * x380 + x250 * x736))
         - mf
-            * (x387 * pr26 - x231 * x742 - x3 * (x924 + x925)
-                - x2 * (x90 * x391 + x93 * x743))
+            * (x335 * pr26 - x230 * x744 - x3 * (x924 + x925)
+                - x2 * (x90 * x393 + x93 * x745))
         + mg
-            * (x239 * x751 - x429 * pr32 - x3 * (x435 * x749 - x242 * x754)
-                - x2 * (x242 * x748 + x417 * x749))
+            * (x237 * x753 - x354 * pr32 - x3 * (x416 * x751 - x253 * x756)
+                - x2 * (x253 * x750 + x423 * x751))
         - x11 * (x944 + x945 - x946 + x947 - x948)
-        + x15 * (x599 + x952 + x953 - x954 - x955) + x969 * pr54 + x295 * x998
+        + x15 * (x590 + x952 + x953 - x954 - x955) + x969 * pr54 + x283 * x998
         - u2d * x803
         - u3d
             * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x224 * pr27) + 2.0 * (x227 * x258))
-                + mf * (2.0 * (x90 * x93) + 2.0 * (x231 * pr26)) - x2 * x11 * x194
-                + mg * (2.0 * (x242 * x749) + 2.0 * (x239 * pr32)) + x293 * pr205
+                + me * (2.0 * (x227 * pr27) + 2.0 * (x240 * x250))
+                + mf * (2.0 * (x90 * x93) + 2.0 * (x230 * pr26)) - x2 * x11 * x194
+                + mg * (2.0 * (x253 * x751) + 2.0 * (x237 * pr32)) + x281 * pr205
                 - x2
-                    * (x58 * x294 - 2.0 * (pr0 * pr94) - x296 * pr2 + x300 * pr22
-                        + x5 * (x189 + x190 - x289 - x1001)
+                    * (x58 * x282 - 2.0 * (pr0 * pr94) - x284 * pr2 + x288 * pr22
+                        + x5 * (x189 + x190 - x277 - x1001)
                         + x4
-                            * (x292 + x6 * x187 + x1000 + x1002
+                            * (x280 + x6 * x187 + x1000 + x1002
                                 - x7 * (2.0 * x188 + 2.0 * x210)
-                                + if11 * (2.0 * x21 + 2.0 * x298)))) - u4d * x1003
+                                + if11 * (2.0 * x21 + 2.0 * x286)))) - u4d * x1003
         - u5d * x1004 + u7d * x1008 + u9d * x1010
-        - lam_4 * (x42 + x4 * ((pr210 * ir0 - x2 * x916) * pr43 + x1011)) + u1d * x761
-        + x11 * (x967 + x968) - x293 * x999
+        - lam_4 * (x42 + x4 * ((pr210 * ir0 - x2 * x916) * pr43 + x1011)) + u1d * x762
+        + x11 * (x967 + x968) - x281 * x999
         + lam_5 * (x28 - x89 - (pr218 * ir0 - x1013 * pr124) * pr43)
         + x2
-            * (x58 * x540 - x556 * pr0 - x561 * pr2
+            * (x58 * x528 - x544 * pr0 - x549 * pr2
                 - x5
-                    * (x137 - x183 + x184 - x208 - 2.0 * x450 - x451 + x483 + x484 + x502
-                        + x590 + x926) + x61 * x996 + x4 * x1015));
+                    * (x137 - x183 + x184 - x208 - 2.0 * x438 - x439 + x471 + x472 + x490
+                        + x581 + x926) + x61 * x996 + x4 * x1015));
     dq[23usize] = 0.0;
     let pr34 = x11 * x15;
     let pr123 = x4 * lam_5;
     dq[24usize] = me
-        * (x3 * (x340 * pr30 + x1016) + x361 * x578 - x224 * x766
-            - x2 * (x227 * x769 - x368 * pr30))
-        + mf * (d3 * (x392 * pr1 + x14 * x387) - x231 * x777 - x780 * pr67 + x774 * pr26)
-        + x15 * x474 - x11 * (x182 - x604 - x605 - x1017) - x11 * x482
-        - x15 * (x179 - x606 + x607 - x1018) - u2d * x808
+        * (x3 * (x386 * pr30 + x1016) + x324 * x568 - x227 * x767
+            - x2 * (x250 * x770 - x380 * pr30))
+        + mf * (d3 * (x399 * pr1 + x14 * x335) - x230 * x777 - x780 * pr67 + x775 * pr26)
+        + x15 * x462 - x11 * (x182 - x595 - x596 - x1017) - x11 * x470
+        - x15 * (x179 - x597 + x598 - x1018) - u2d * x808
         + u3d
             * (x15 * x187 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
-                + me * (2.0 * (x224 * x578) - 2.0 * (x227 * pr30))
-                + (2.0 * (x14 * x231) - 2.0 * (x93 * pr1)) * pr12) + u5d * x1037
-        + u7d * x1038 + lam_4 * (x43 + rf * (x571 + x1039 + x1040)) - u1d * x785
-        - x15 * x493 + x11 * (x613 + x1023) + u4d * x1035 + x1044 * pr123 - x1045 * pr16
-        - if22 * (x11 * x498 + x11 * u8d - x15 * x1027);
+                + me * (2.0 * (x227 * x568) - 2.0 * (x250 * pr30))
+                + (2.0 * (x14 * x230) - 2.0 * (x93 * pr1)) * pr12) + u5d * x1037
+        + u7d * x1038 + lam_4 * (x43 + rf * (x559 + x1039 + x1040)) - u1d * x785
+        - x15 * x481 + x11 * (x604 + x1023) + u4d * x1035 + x1044 * pr123 - x1045 * pr16
+        - if22 * (x11 * x486 + x11 * u8d - x15 * x1027);
     dq[25usize] = 0.0;
     dq[26usize] = mg
-        * (l6 * (x436 * pr0 - x276 * x429) + x239 * x795 - x797 * pr32 + x789 * pr46
-            + x1063 - x1064) - x1050 * pr22 - x295 * (x560 - x1051 - x1052 - x1053)
-        - x295 * x561
+        * (l6 * (x424 * pr0 - x274 * x354) + x237 * x795 - x797 * pr32 + x789 * pr46
+            + x1063 - x1064) - x1050 * pr22 - x283 * (x548 - x1051 - x1052 - x1053)
+        - x283 * x549
         - u3d
-            * (x293 * (2.0 * pr94 - pr135) + x295 * pr137 + x295 * x296
-                - (2.0 * x1009 - 2.0 * (x239 * x276)) * pr23) + u4d * x1057 - u9d * x1062
-        - u5d * x1061 - x293 * x1065;
+            * (x281 * (2.0 * pr94 - pr135) + x283 * pr137 + x283 * x284
+                - (2.0 * x1009 - 2.0 * (x237 * x274)) * pr23) + u4d * x1057 - u9d * x1062
+        - u5d * x1061 - x281 * x1065;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = -(u1d * x281 - u2d * x257);
+    dq[29usize] = -(u1d * x673 - u2d * x665);
     let pr220 = x6 * x916;
-    dq[30usize] = -(g * (x2 * x256 + pr93 - me * x248 - pr110) - x684 * pr44
+    dq[30usize] = -(g * (x2 * x268 + me * x260 + pr93 - pr110) - x690 * pr44
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr53
-            + x3.powi(2i32) * pr53) * pr39 - me * (x245 * x693 + x688 * pr5)
-        - mg * (x707 * pr18 - x253 * x703) + x58 * x900 - u1d * x709 + u2d * x801
+            + x3.powi(2i32) * pr53) * pr39 - me * (x257 * x699 + x694 * pr5)
+        - mg * (x713 * pr18 - x265 * x709) + x58 * x900 - u1d * x715 + u2d * x801
         + u3d * x907
         - lam_5
             * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1067)
-                + x3 * (rr - x28 + x41 - rf * pr220)) + mf * (x249 * x700 + x697 * pr7)
+                + x3 * (rr - x28 + x41 - rf * pr220)) + mf * (x261 * x706 + x703 * pr7)
         - x903 * pr0 - x904 * pr2
         - lam_1
-            * (x26 - x354
+            * (x26 - x315
                 - rf
-                    * (2.0 * x678 - 2.0 * x912 - 5.0 * x913 - x1012
+                    * (2.0 * x684 - 2.0 * x912 - 5.0 * x913 - x1012
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr229 * ir0.powi(5i32)) + x1066
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
@@ -5028,100 +5027,100 @@ pub fn dynamics_jacobian(
     let pr247 = u1d * pr56;
     let pr248 = u2d * pr55;
     let pr212 = x3 * pr78;
-    dq[31usize] = x562 + mc * (x813 + x51 * x722) - x58 * x996 + x556 * pr3 + x561 * pr10
-        - x756 * pr247 + x756 * pr248 + u3d * x1003
+    dq[31usize] = x550 + mc * (x813 + x51 * x725) - x58 * x996 + x544 * pr3 + x549 * pr10
+        - x256 * pr247 + x256 * pr248 + u3d * x1003
         + u4d
             * (2.0 * (x46 * pr44)
                 + x4
-                    * (2.0 * x141 + x142 + x195 + x196 - x290 - x6 * (x615 - x616)
+                    * (2.0 * x141 + x142 + x195 + x196 - x278 - x6 * (x606 - x607)
                         - x5
-                            * (if11 * (2.0 * x662 - 2.0)
+                            * (if11 * (2.0 * x653 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x245 * pr109) + 2.0 * (x249 * pr174) + 2.0 * (x253 * pr240)
-                + x61 * x300 + x58 * (x618 + x1070) + x302 * pr10
-                - 2.0 * (x58 * x61 * pr243) - (x619 + x1071) * pr2
-                - x5 * (x138 + 2.0 * x139 - x287 + x6 * x194 + x617 - ie33 * x4))
-        - u5d * x1072 + u9d * x1074 - x1078 - me * (x816 + x245 * x734 - x727 * pr5)
-        - mf * (x817 + x249 * x743 - x740 * pr7)
-        + mg * (x819 - x754 * pr18 + x253 * x748) + x998 * pr0 + x999 * pr2 + u7d * x1073
+                + 2.0 * (x257 * pr109) + 2.0 * (x261 * pr174) + 2.0 * (x265 * pr240)
+                + x61 * x288 + x58 * (x609 + x1070) + x290 * pr10
+                - 2.0 * (x58 * x61 * pr243) - (x610 + x1071) * pr2
+                - x5 * (x138 + 2.0 * x139 - x275 + x6 * x194 + x608 - ie33 * x4))
+        - u5d * x1072 + u9d * x1074 - x1078 - me * (x816 + x257 * x736 - x729 * pr5)
+        - mf * (x817 + x261 * x745 - x742 * pr7)
+        + mg * (x819 - x756 * pr18 + x265 * x750) + x998 * pr0 + x999 * pr2 + u7d * x1073
         - lam_5
             * (x1013 * pr57 * pr212
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x567 + x1013 * pr224) * pr43)
-                        - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x756
+                    * (x23 + x4 * (d1 + x30 + (x555 + x1013 * pr224) * pr43)
+                        - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x256
         - x4
-            * (x137 - x183 + x184 - x208 - 2.0 * x450 - x451 + x483 + x484 + x502 + x590
+            * (x137 - x183 + x184 - x208 - 2.0 * x438 - x439 + x471 + x472 + x490 + x581
                 + x926 - x6 * x1075 - x7 * x1077) - x5 * x1015;
     dq[32usize] = 0.0;
     let pr169 = rf * pr34;
     dq[33usize] = -(x4
-        * (x6 * (x181 + x481 - x604 - x605 - x613 + x1014 - x1017 - x1023) - x7 * x1083)
-        + me * (x245 * x769 - x340 * pr9 + x765 * pr5 - x368 * pr71 - g * x272)
-        + mf * (d3 * (x7 * (x772 - x773 - x5 * x391) - x6 * x378) + x249 * x780 + x1084)
+        * (x6 * (x181 + x469 - x595 - x596 - x604 + x1014 - x1017 - x1023) - x7 * x1083)
+        + me * (x257 * x770 - x386 * pr9 + x766 * pr5 - x380 * pr71 + g * x223)
+        + mf * (d3 * (x7 * (x773 - x774 - x5 * x393) - x6 * x398) + x261 * x780 + x1084)
         + x5 * x1045 - x1085 + x1086
         + u4d
             * ((x192 + 2.0 * x193 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
-                * pr1 + me * (2.0 * (x245 * pr71) - 2.0 * (x79.powi(2i32) * pr125))
-                - (2.0 * x30 - 2.0 * (x5 * x249)) * pr66) - u5d * x1079 + u7d * x1080
+                * pr1 + me * (2.0 * (x257 * pr71) - 2.0 * (x79.powi(2i32) * pr125))
+                - (2.0 * x30 - 2.0 * (x5 * x261)) * pr66) - u5d * x1079 + u7d * x1080
         + x1087
         + lam_5
             * (pr169 * ir0.powi(3i32) - x1044 * pr25 - x3 * (x30 + rf * (x1081 + x1082)))
         - u3d * x1035);
     dq[34usize] = 0.0;
     dq[35usize] = mg
-        * (l6 * (x34 * x435 - x35 * x797 + x417 * pr3) + x253 * x789 - x1090 + x1091
+        * (l6 * (x34 * x416 - x35 * x797 + x423 * pr3) + x265 * x789 - x1090 + x1091
             + x1092) + x1093 * pr0 - x58 * x1050 + u3d * x1057
         + u4d
-            * ((2.0 * x220 - x301 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x253 * pr3) + 2.0 * (x34 * pr18)) * pr23) + u5d * x1088
+            * ((2.0 * x220 - x289 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x265 * pr3) + 2.0 * (x34 * pr18)) * pr23) + u5d * x1088
         + u9d * x1089 - x1065 * pr2;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = -(u1d * x283 - u2d * x271);
-    let pr150 = u3 * x266;
-    let pr149 = u3 * x258;
+    dq[38usize] = -(u1d * x675 - u2d * x667);
+    let pr150 = u3 * x248;
+    let pr149 = u3 * x240;
     dq[39usize] = -(x835 - x836 + x1078 + x1094 * pr4
-        + g * (mc * pr50 + me * pr27 + mf * pr26 + mg * pr120) + x6 * x1069
-        - mf * (x818 + x698 * pr100) - mg * (x705 * pr150 + x269 * x707) + x34 * x903
-        - x35 * x904 + x712 * pr247 - x712 * pr248 - u3d * x908
-        + lam_5 * (x2 * (x23 + x4 * x40) + x916 * pr212) + mc * (x814 + x682 * pr98)
-        + me * (x815 - x691 * pr149)
-        - lam_4 * (x1067 + rf * (x569 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1068);
-    dq[40usize] = -(x593 + x594 - x595 + x596 + x6 * x1077 + x34 * x998 - x35 * x999
-        + u1d * x757 + u2d * x804 - u3d * x1004 + u4d * x1072
+        + g * (mc * pr50 + mf * pr26 + me * pr27 + mg * pr120) + x6 * x1069
+        - mf * (x818 + x704 * pr100) - mg * (x711 * pr150 + x271 * x713) + x34 * x903
+        - x35 * x904 + x272 * pr247 - x272 * pr248 - u3d * x908
+        + lam_5 * (x2 * (x23 + x4 * x40) + x916 * pr212) + mc * (x814 + x688 * pr98)
+        + me * (x815 - x697 * pr149)
+        - lam_4 * (x1067 + rf * (x557 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1068);
+    dq[40usize] = -(x584 + x585 - x586 + x587 + x6 * x1077 + x34 * x998 - x35 * x999
+        + u1d * x758 + u2d * x804 - u3d * x1004 + u4d * x1072
         - x2 * lam_1
             * (x28 - x89
                 + ((2.0 * x17 + 5.0 * x1012 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x568)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x556)
                     * pr43)
         - lam_4
             * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr231 * ir0.powi(3i32))
-                + x5 * x1096) + mc * (x920 + x921 - x46 * x313 + x49 * x721)
-        + me * (x922 + x923 - x258 * x733 - x227 * x361)
-        + mf * (x924 + x925 - x90 * x742 - x93 * x387)
-        - mg * (x266 * x751 + x266 * x435 + x269 * x1095)
+                + x5 * x1096) + mc * (x920 + x921 - x46 * x295 + x49 * x724)
+        + me * (x922 + x923 - x240 * x735 - x250 * x324)
+        + mf * (x924 + x925 - x90 * x744 - x93 * x335)
+        - mg * (x248 * x753 + x248 * x416 + x271 * x1095)
         - x3 * lam_5 * (x41 - x4 * x1096) - x7 * x1075
-        - g * (mc * pr117 + me * x2 * x258 + mf * x2 * x90 + x2 * mg * x266));
+        - g * (mc * pr117 + me * x2 * x240 + mf * x2 * x90 + x2 * mg * x248));
     dq[41usize] = 0.0;
     dq[42usize] = -(x7
-        * (x181 + x481 - x604 - x605 - x613 + x1014 - x1017 - x1023 + g * pr12 * pr16)
-        + x6 * x1083 + mf * ((x5 * x387 - x4 * x378) * pr7 - x90 * x777 - x93 * x774)
+        * (x181 + x469 - x595 - x596 - x604 + x1014 - x1017 - x1023 + g * pr12 * pr16)
+        + x6 * x1083 + mf * ((x5 * x335 - x4 * x398) * pr7 - x90 * x777 - x93 * x775)
         - u1d * x782 - u2d * x809 - u3d * x1037 - u4d * x1079
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
-                + (2.0 * (x5 * x258) - 2.0 * (x4 * x227)) * pr81
+                + (2.0 * (x5 * x240) - 2.0 * (x4 * x250)) * pr81
                 - (2.0 * x1005 - 2.0 * x1006) * pr66) - u7d * x1097 + x1099
         - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1044) - lam_5 * x1044 * pr8
-        - me * (x1016 - (x5 * x361 - x4 * x340) * pr5 + x258 * x766 - x1098));
+        - me * (x1016 - (x5 * x324 - x4 * x386) * pr5 + x240 * x767 - x1098));
     dq[43usize] = 0.0;
     let pr95 = x34 * x35;
     dq[44usize] = -(mg
-        * (x266 * x795 - x429 * pr49 - x435 * pr29 + x269 * x797 - x1101 + u1d * x799
+        * (x248 * x795 - x354 * pr49 - x416 * pr29 + x271 * x797 - x1101 + u1d * x799
             + u2d * x811) + x34 * x1093 + x35 * x1065 - u4d * x1088
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
-                - mg * (2.0 * x1058 - 2.0 * (x266 * pr49))) + u9d * x1100 + u3d * x1061);
+                - mg * (2.0 * x1058 - 2.0 * (x248 * pr49))) + u9d * x1100 + u3d * x1061);
     dq[45usize] = 0.0;
     dq[46usize] = 0.0;
     dq[47usize] = 0.0;
@@ -5133,7 +5132,7 @@ pub fn dynamics_jacobian(
     dq[53usize] = 0.0;
     dq[54usize] = 0.0;
     dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x285 + u2d * x274);
+    dq[56usize] = -(u1d * x677 + u2d * x669);
     let pr214 = x4 * lam_4;
     let pr253 = x79 * pr21;
     let pr189 = g * x79;
@@ -5145,14 +5144,14 @@ pub fn dynamics_jacobian(
                     * (pr34 * ir0 + x5 * pr37 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr127 * ir0.powi(3i32)))
         - rf * (pr220 - x2 * ir0 - x3 * pr37 * ir0.powi(3i32)) * pr214
-        - mf * (x1084 + d3 * (x7 * (x698 * pr21 + x5 * x697) + x6 * x700))
-        - me * (x7 * (x691 * pr253 - x688 * pr28) - x693 * pr9 + x14 * pr189);
-    dq[58usize] = x957 + x958 + x959 - x1099 + u1d * x759 + u2d * x806 - u3d * x1008
+        - mf * (x1084 + d3 * (x7 * (x704 * pr21 + x5 * x703) + x6 * x706))
+        - me * (x7 * (x697 * pr253 - x694 * pr28) - x699 * pr9 + x14 * pr189);
+    dq[58usize] = x957 + x958 + x959 - x1099 + u1d * x760 + u2d * x806 - u3d * x1008
         - lam_4
             * (x5 * pr7
                 + rf
                     * ((x6 * x1013 - pr210 * ir0.powi(3i32)) * pr124
-                        + x5 * (x569 - x570)))
+                        + x5 * (x557 - x558)))
         + (x88
             + rf
                 * (x17
@@ -5162,29 +5161,29 @@ pub fn dynamics_jacobian(
         + u4d * x1073
         - mf
             * (d3
-                * (x6 * x743
-                    - x7 * (x4 * (x373 - x376 + x741) + x5 * (x386 + x738 + x739)))
+                * (x6 * x745
+                    - x7 * (x4 * (x394 - x396 + x743) + x5 * (x334 + x740 + x741)))
                 + pr106 * pr207)
         - me
             * (x1098
-                + x7 * (x4 * (x79 * x733 - x79 * x340) + x5 * (x79 * x361 - x79 * x727))
-                + x734 * pr9) - x1104 * pr47 - x1103 * pr51;
+                + x7 * (x4 * (x79 * x735 - x79 * x386) + x5 * (x79 * x324 - x79 * x729))
+                + x736 * pr9) - x1104 * pr47 - x1103 * pr51;
     dq[59usize] = 0.0;
     let pr228 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x608 - x609 - x1020 - x1021 + x1029 - x1030
+    dq[60usize] = -(x599 - x600 - x1020 - x1021 + x1029 - x1030
         - me
-            * (x6 * (x361 * pr36 + x340 * pr28 - x79 * x769)
-                - x7 * (x766 * pr36 + x765 * pr28 - x79 * x368) + x11 * pr189)
+            * (x6 * (x324 * pr36 + x386 * pr28 - x79 * x770)
+                - x7 * (x767 * pr36 + x766 * pr28 - x79 * x380) + x11 * pr189)
         - mf
             * (x11 * pr106
                 + d3
-                    * (x6 * (x4 * x387 + x5 * x378 - x778 - x779)
-                        + x7 * (x91 - x389 - x390 - x4 * x777 - x5 * x774))) + u2d * x810
+                    * (x6 * (x4 * x335 + x5 * x398 - x778 - x779)
+                        + x7 * (x91 - x391 - x392 - x4 * x777 - x5 * x775))) + u2d * x810
         - u3d * x1038 + u4d * x1080 - u5d * x1097
         - lam_1
             * (x26
                 - rf
-                    * (2.0 * x678 - x1012 + x1066 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x684 - x1012 + x1066 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr228 * ir0.powi(5i32)) - 5.0 * (pr228 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -5202,7 +5201,7 @@ pub fn dynamics_jacobian(
     let pr257 = lam_5 * pr1;
     dq[66usize] = -(rf
         * (pr37 * pr257 * ir0.powi(3i32)
-            - lam_4 * (x567 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+            - lam_4 * (x555 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x863 - x877 + x14 * u3d));
     dq[67usize] = -(x1076
         + x7
@@ -5223,12 +5222,12 @@ pub fn dynamics_jacobian(
     dq[73usize] = 0.0;
     dq[74usize] = mg * (x1063 - x1064);
     dq[75usize] = -(x896 + x897 + x898 - x899
-        + mg * (x1090 - x1091 - x1092 - l6 * (x34 * x703 + x707 * pr3 + x705 * pr73))
+        + mg * (x1090 - x1091 - x1092 - l6 * (x34 * x709 + x713 * pr3 + x711 * pr73))
         + u3d * x911);
     dq[76usize] = -(x991 - x992 - x993 - x994 - x995 + u3d * x1010 - u4d * x1074
         - mg
-            * (x1101 + l6 * ((x430 + x431 + x750) * pr0 + x1095 * pr3 - x34 * x748)
-                - x760 * pr128 - x807 * pr129));
+            * (x1101 + l6 * ((x411 + x412 + x752) * pr0 + x1095 * pr3 - x34 * x750)
+                - x761 * pr128 - x807 * pr129));
     dq[77usize] = 0.0;
     dq[78usize] = 0.0;
     dq[79usize] = 0.0;
@@ -5236,8 +5235,8 @@ pub fn dynamics_jacobian(
         + u4d * x1089
         - mg
             * (l6
-                * (x34 * x789 - x435 * pr10 + x797 * pr3 + x429 * pr2 + x795 * pr0
-                    - x35 * x417) + x800 * pr128 - x812 * pr129
+                * (x34 * x789 - x416 * pr10 + x797 * pr3 + x354 * pr2 + x795 * pr0
+                    - x35 * x423) + x800 * pr128 - x812 * pr129
                 + l6.powi(2i32) * u9d
                     * (2.0 * pr95 - 2.0 * (x61.powi(2i32) * pr95)
                         - 2.0 * (x58.powi(2i32) * pr95)) + g * pr237);
@@ -5248,7 +5247,7 @@ pub fn dynamics_jacobian(
         + mf * (x1 * x1112 - x0 * x1114) - mg * (x0 * x1115 + x1 * x1116);
     du[3usize] = mc * (x1 * x1119 + x1118 * pr40)
         - (2.0 * pr192 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1123 + x1121 * pr40)
-        + mf * (x1 * x1128 + x1125 * pr40) + mg * (x1 * x1132 - x1130 * pr40);
+        + mf * (x1 * x1128 + x1125 * pr40) - mg * (x1130 * pr40 + x1 * x1132);
     du[4usize] = -(mc * (x1 * x1135 + x0 * x1134) - me * (x1 * x1141 - x0 * x1139)
         - mf * (x1 * x1146 - x0 * x1144) + mg * (x1 * x1153 - x0 * x1151));
     du[5usize] = 0.0;
@@ -5264,7 +5263,7 @@ pub fn dynamics_jacobian(
         + mf * (x1 * x1114 + x0 * x1112) + mg * (x1 * x1115 - x0 * x1116));
     du[12usize] = mc * (x1118 * pr41 - x0 * x1119)
         - (2.0 * pr197 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1123 - x1121 * pr41)
-        - mf * (x0 * x1128 - x1125 * pr41) - mg * (x0 * x1132 + x1130 * pr41);
+        - mf * (x0 * x1128 - x1125 * pr41) - mg * (x1130 * pr41 - x0 * x1132);
     du[13usize] = mc * (x0 * x1135 - x1 * x1134) + mg * (x0 * x1153 + x1 * x1151)
         - me * (x1 * x1139 + x0 * x1141) - mf * (x1 * x1144 + x0 * x1146);
     du[14usize] = 0.0;
@@ -5275,83 +5274,83 @@ pub fn dynamics_jacobian(
     du[19usize] = 0.0;
     du[20usize] = x2
         * (x3 * x919 + x61 * x1229
-            - x5 * (x625 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179) - x4 * x1232)
-        + mc * (x1108 * pr86 - x46 * x1106) + me * (x224 * x1111 - x227 * x1109)
-        + mf * (x231 * x1114 - x93 * x1112) + mg * (x239 * x1115 + x242 * x1116)
-        + x3 * (x2 * x834 + x1174 - x1175) + x11 * (x631 + x632 + x1194 - x1195 - x1196)
-        + x15 * (x633 + x634 - x635 - x636 + x1199) + x11 * (x1206 - x1207)
-        + x1208 * pr54 + x295 * x1230 - x293 * x1231;
+            - x5 * (x616 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179) - x4 * x1232)
+        + mc * (x1108 * pr86 - x46 * x1106) + me * (x227 * x1111 - x250 * x1109)
+        + mf * (x230 * x1114 - x93 * x1112) + mg * (x237 * x1115 + x253 * x1116)
+        + x3 * (x2 * x834 + x1174 - x1175) + x11 * (x622 + x623 + x1194 - x1195 - x1196)
+        + x15 * (x624 + x625 - x626 - x627 + x1199) + x11 * (x1206 - x1207)
+        + x1208 * pr54 + x283 * x1230 - x281 * x1231;
     du[21usize] = x2
-        * (x61 * x1266 + 2.0 * x1270 - x5 * (x639 - x640 - x647 - x1234 + x1235 + x1237)
+        * (x61 * x1266 + 2.0 * x1270 - x5 * (x630 - x631 - x638 - x1234 + x1235 + x1237)
             - x4 * x1269) + mc * (x1107 * pr251 - x46 * pr260 - x1118 * pr252)
-        + mg * (x1130 * pr148 - x1129 * pr46 + x1131 * pr32)
-        + x11 * (x648 - x649 - x1243 + x1244 - x1245)
-        + x15 * (x652 + x653 - x654 - x655 + x1247) + x11 * (x1251 - x1252)
-        + x1253 * pr54 + x295 * x1267
+        + mg * (x1130 * pr148 + x1131 * pr32 + x1129 * pr46)
+        + x11 * (x639 - x640 - x1243 + x1244 - x1245)
+        + x15 * (x643 + x644 - x645 - x646 + x1247) + x11 * (x1251 - x1252)
+        + x1253 * pr54 + x283 * x1267
         - me * (x1122 * pr68 + x1120 * pr27 + x1121 * pr147)
-        - mf * (x1124 * pr26 + x1125 * pr101 - x1127 * pr67) - x293 * x1268
-        - x3 * (x642 - x643 - x644 - x645 + x646 + x670);
+        - mf * (x1124 * pr26 + x1125 * pr101 - x1127 * pr67) - x281 * x1268
+        - x3 * (x633 - x634 - x635 - x636 + x637 + x661);
     du[22usize] = x2
-        * (x61 * x1291 - x5 * (x132 - 2.0 * x133 - x591 - x657 - x658) - x4 * x1294)
+        * (x61 * x1291 - x5 * (x132 - 2.0 * x133 - x582 - x648 - x649) - x4 * x1294)
         + mc * (x46 * pr206 + x1134 * pr86 + x1133 * pr50)
-        + me * (x224 * x1139 + x1140 * pr68 - x1138 * pr27)
-        + mf * (x231 * x1144 + x1145 * pr67 - x1143 * pr26)
-        - mg * (x239 * x1151 - x1152 * pr32 - x1148 * pr46) - x11 * (x663 - x1281)
-        - x295 * x1292 + x11 * (x1274 + x1275 + x1276) - x15 * (x1277 + x1278)
-        - pr54 * pr89 + x293 * x1293;
-    du[23usize] = x669;
-    du[24usize] = me * (x224 * x1156 - x1157 * pr68 - x1155 * pr27)
-        + mf * (x231 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x175 - x665 + x1296)
-        + x15 * (x172 + 2.0 * x173 - x666 - x1299) - x1300 * pr114 - x11 * (x206 - x1301)
+        + me * (x227 * x1139 + x1140 * pr68 - x1138 * pr27)
+        + mf * (x230 * x1144 + x1145 * pr67 - x1143 * pr26)
+        - mg * (x237 * x1151 - x1152 * pr32 - x1148 * pr46) - x11 * (x654 - x1281)
+        - x283 * x1292 + x11 * (x1274 + x1275 + x1276) - x15 * (x1277 + x1278)
+        - pr54 * pr89 + x281 * x1293;
+    du[23usize] = x660;
+    du[24usize] = me * (x227 * x1156 - x1157 * pr68 - x1155 * pr27)
+        + mf * (x230 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x175 - x656 + x1296)
+        + x15 * (x172 + 2.0 * x173 - x657 - x1299) - x1300 * pr114 - x11 * (x206 - x1301)
         - x1298 * pr54;
     du[25usize] = -(x11 * x1302 - x1303 * pr16);
-    du[26usize] = -(mg * (x239 * pr92 - pr32 * pr132 - pr46 * pr131) - x1305 * pr137
-        + x295 * x1306 + x293 * x1307);
+    du[26usize] = -(mg * (x237 * pr92 - pr32 * pr132 - pr46 * pr131) - x1305 * pr137
+        + x283 * x1306 + x281 * x1307);
     du[27usize] = 0.0;
     du[28usize] = 0.0;
     du[29usize] = -(x5 * x1232 + x2 * (2.0 * x1270 + x1106 * pr44)
         + me * (x1109 * pr203 - x1109 * pr121) + mf * (x1112 * pr204 - x1112 * pr122)
         - x58 * x1229 - x1116 * pr93 + x1230 * pr0 + x1231 * pr2
         - x4
-            * (x625 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179 - x7 * x1310
+            * (x616 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179 - x7 * x1310
                 + x6 * x1308));
     du[30usize] = x4
-        * (x639 - x640 - x647 - x1234 + x1235 + x1237 + x6 * x1311 - x7 * x1313)
-        + pr44 * pr163 - me * (x245 * x1122 - x1120 * pr5)
-        - mg * (x253 * x1129 - x1131 * pr18) + x58 * x1266
-        + mf * (x1124 * pr7 + x249 * x1127) - x1267 * pr0 - x1268 * pr2 - x5 * x1269;
-    du[31usize] = x620 * pr44
-        + x4 * (x132 - 2.0 * x133 - x591 - x657 - x658 + x7 * x1315 - x6 * x1314)
-        + me * (x245 * x1140 + x1138 * pr5) + mf * (x249 * x1145 + x1143 * pr7)
-        + mg * (x1152 * pr18 + x253 * x1148) + x58 * x1291 + x1292 * pr0 + x1293 * pr2
+        * (x630 - x631 - x638 - x1234 + x1235 + x1237 + x6 * x1311 - x7 * x1313)
+        + pr44 * pr163 - me * (x257 * x1122 - x1120 * pr5) + x58 * x1266
+        + mf * (x1124 * pr7 + x261 * x1127) + mg * (x1131 * pr18 + x265 * x1129)
+        - x1267 * pr0 - x1268 * pr2 - x5 * x1269;
+    du[31usize] = x611 * pr44
+        + x4 * (x132 - 2.0 * x133 - x582 - x648 - x649 + x7 * x1315 - x6 * x1314)
+        + me * (x257 * x1140 + x1138 * pr5) + mf * (x261 * x1145 + x1143 * pr7)
+        + mg * (x1152 * pr18 + x265 * x1148) + x58 * x1291 + x1292 * pr0 + x1293 * pr2
         - x5 * x1294;
     du[32usize] = -(id22 * x126);
-    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317) + me * (x245 * x1157 - x1155 * pr5)
-        + mf * (x249 * pr96 - d3.powi(2i32) * x7 * x1159) + x1300 * pr113);
+    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317) + me * (x257 * x1157 - x1155 * pr5)
+        + mf * (x261 * pr96 - d3.powi(2i32) * x7 * x1159) + x1300 * pr113);
     du[34usize] = -(x1302 * pr15 - x5 * x1303);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1165 + x253 * pr131) + x1305 * pr136
+    du[35usize] = mg * (l6.powi(2i32) * x35 * x1165 + x265 * pr131) + x1305 * pr136
         + x1306 * pr0 - x1307 * pr2;
     du[36usize] = 0.0;
     du[37usize] = 0.0;
     du[38usize] = x1174 - x1175 + x2 * x1094 + x6 * x1310 + x7 * x1308
-        - mc * (x49 * x1108 + x1106 * pr50) - me * (x258 * x1111 + x1109 * pr27)
-        - mf * (x90 * x1114 + x1112 * pr26) - mg * (x266 * x1115 - x1116 * pr120)
+        - mc * (x49 * x1108 + x1106 * pr50) - me * (x240 * x1111 + x1109 * pr27)
+        - mf * (x90 * x1114 + x1112 * pr26) - mg * (x248 * x1115 - x1116 * pr120)
         + x34 * x1230 - x35 * x1231;
-    du[39usize] = -(x642 - x643 - x644 - x645 + x646 + x670
-        + mc * (x1117 * pr102 - x1118 * pr98) + me * (x227 * x1120 - x1121 * pr149)
-        + mf * (x93 * x1124 - x1125 * pr100) + mg * (x1130 * pr150 - x269 * x1131)
+    du[39usize] = -(x633 - x634 - x635 - x636 + x637 + x661
+        + mc * (x1117 * pr102 - x1118 * pr98) + me * (x250 * x1120 - x1121 * pr149)
+        + mf * (x93 * x1124 - x1125 * pr100) + mg * (x1130 * pr150 - x271 * x1131)
         - x34 * x1267 + x35 * x1268 - x7 * x1311 - x6 * x1313);
     du[40usize] = -(x6 * x1315 + x7 * x1314 + mc * (x49 * x1134 - x46 * x1133)
-        + me * (x258 * x1139 + x227 * x1138) + mf * (x90 * x1144 + x93 * x1143)
-        - mg * (x266 * x1151 + x269 * x1152) + x34 * x1292 - x35 * x1293);
+        + me * (x240 * x1139 + x250 * x1138) + mf * (x90 * x1144 + x93 * x1143)
+        - mg * (x248 * x1151 + x271 * x1152) + x34 * x1292 - x35 * x1293);
     du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1316 + me * (x258 * x1156 + x227 * x1155)
+    du[42usize] = -(x7 * x1316 + me * (x240 * x1156 + x250 * x1155)
         + mf * (x90 * pr65 + x93 * pr80) - x6 * x1317);
     du[43usize] = -(x7 * x1302);
-    du[44usize] = mg * (x266 * pr92 + x269 * pr132) - x34 * x1306 - x35 * x1307;
+    du[44usize] = mg * (x248 * pr92 + x271 * pr132) - x34 * x1306 - x35 * x1307;
     du[45usize] = 0.0;
     du[46usize] = 0.0;
-    du[47usize] = x669;
+    du[47usize] = x660;
     du[48usize] = -pr182;
     du[49usize] = 0.0;
     du[50usize] = 0.0;
@@ -5360,16 +5359,16 @@ pub fn dynamics_jacobian(
     du[53usize] = 0.0;
     du[54usize] = 0.0;
     du[55usize] = 0.0;
-    du[56usize] = -(x637 + x638 - x1201 - x1202 + x1203 + x1210 - x1211
+    du[56usize] = -(x628 + x629 - x1201 - x1202 + x1203 + x1210 - x1211
         - me * (x7 * (x1111 * pr36 + x79 * x1109 * pr17) - x1109 * pr119)
         - (x7 * (x4 * x1114 + x1112 * pr17) - x1112 * pr57) * pr12);
-    du[57usize] = -(x656 + x1248 - x1249 - x1254 - x4 * (x7 * x1103 + x6 * x1104)
+    du[57usize] = -(x647 + x1248 - x1249 - x1254 - x4 * (x7 * x1103 + x6 * x1104)
         - me * (x7 * (x1120 * pr28 - x1121 * pr253) - x1122 * pr9)
         - (x7 * (x5 * x1124 - x1125 * pr21) + x6 * x1127) * pr12);
     du[58usize] = x1279 + x1280 - x6 * x1103
         + me * (x7 * (x1139 * pr36 + x1138 * pr28) + x1140 * pr9)
         + (x7 * (x4 * x1144 + x5 * x1143) + x6 * x1145) * pr12
-        + if11 * (2.0 * x115 - x167 + x204 - x1273) + x7 * (x175 + x206 - pr111 - x667);
+        + if11 * (2.0 * x115 - x167 + x204 - x1273) + x7 * (x175 + x206 - pr111 - x658);
     du[59usize] = 0.0;
     du[60usize] = -(ie31 * x1300
         - me * (x7 * (x1156 * pr36 + x1155 * pr28) - x1157 * pr9)
@@ -5388,9 +5387,9 @@ pub fn dynamics_jacobian(
     du[72usize] = 0.0;
     du[73usize] = 0.0;
     du[74usize] = x1224 + x1225 - x1226 + x1227 + x1228
-        - (x1115 * pr0 + x276 * x1116) * pr23;
+        - (x1115 * pr0 + x274 * x1116) * pr23;
     du[75usize] = x1261 - x1262 + x1263 - x1264 - x1265
-        + (x34 * x1129 - x1130 * pr73 + x1131 * pr3) * pr23;
+        - (x1130 * pr73 + x34 * x1129 - x1131 * pr3) * pr23;
     du[76usize] = x1286 + x1287 - x1288 + x1289 + x1290
         - (x34 * x1148 - x1152 * pr3 - x1151 * pr0) * pr23;
     du[77usize] = 0.0;
@@ -5761,49 +5760,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -5811,19 +5810,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -5831,207 +5830,207 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x95 = d2 * pr4;
+    let pr19 = u5 * x3;
+    let x96 = x29 * pr19;
+    let x97 = x76 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x98 = pr0 * pr11;
+    let x99 = x6 * pr2;
+    let x100 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
+    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x102 = pr69;
+    let x103 = pr0 * pr4;
+    let x104 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
+    let x105 = pr51;
+    let x106 = -pr51;
+    let x107 = x29 * pr2;
+    let x108 = x11.powi(2i32) * ir0;
+    let x109 = x42 * pr11;
+    let x110 = x99 + x100;
+    let x111 = pr4 * pr39 - x3 * x110;
+    let x112 = x101 - x102;
+    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x114 = u7 * x8;
+    let x115 = x10.powi(2i32) * ir0;
     let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
+    let x116 = pr78 * ir0.powi(3i32);
+    let x117 = x108 - x115 - x116;
+    let x118 = x10 * ir0;
     let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x119 = pr10 * ir0.powi(3i32);
+    let x120 = x118 + x119;
+    let x121 = x98 - x2 * x112;
+    let x122 = x3 * x37;
+    let x123 = x11.powi(2i32) * ir0.powi(3i32);
+    let x124 = x13 + x123;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x125 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
-    let x126 = x9 * ir0;
+    let x126 = pr73 * ir0.powi(3i32);
+    let x127 = x60 + x125 + x126;
+    let x128 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x129 = pr18 * ir0.powi(3i32);
+    let x130 = x128 + x129;
+    let x131 = x58 - x7 * x130;
+    let x132 = x20 - rf * x131;
+    let x133 = x11.powi(4i32) * ir0.powi(3i32);
+    let pr32 = x120 * pr6;
+    let x134 = x5 * pr32;
+    let x135 = x31
         + x4
-            * (x120
+            * (x122
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
+    let x137 = x15 + x136;
+    let x138 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x139 = x6 * x130;
+    let x140 = x7 * x11 * ir0;
+    let x141 = x139 + x140;
+    let x142 = x21 + rf * x141;
+    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2i32) * x124;
+    let x144 = d2 + x2 * pr28 * pr30;
+    let x145 = x20
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
+    let pr41 = x6 * x120;
+    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
-    let x148 = x8 * ir0;
+    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
+    let x149 = x5 * x59;
+    let x150 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
+    let x152 = x11 * pr8 * ir0;
+    let x153 = x3 * pr1 * ir0.powi(3i32);
+    let x154 = x139 + x140 - x153;
+    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
+    let x158 = 2.0 * u4 + 2.0 * x43;
+    let x159 = 2.0 * x99 + 2.0 * x100;
+    let x160 = 2.0 * x101 - 2.0 * x102;
+    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
+    let x162 = x16 * pr4;
+    let x163 = 2.0 * x18 - 2.0 * x19;
+    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
+    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let pr15 = x11.powi(3i32) * x54;
+    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x167 = x7 * x166 + x120 * pr12;
+    let x168 = pr45 * ir0.powi(3i32);
+    let x169 = pr76 * ir0.powi(5i32);
+    let x170 = pr82 * ir0.powi(3i32);
+    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
+    let x172 = x6 * x166;
+    let x173 = u4 * pr3 * ir0.powi(3i32);
+    let x174 = pr14 * ir0.powi(3i32);
+    let x175 = x173 + x174;
+    let x176 = x120 * pr27;
+    let x177 = x3 * x112;
+    let x178 = x103 + x177;
+    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x180 = x124 * pr12 + x7 * x179;
+    let x181 = x121 * ir0;
+    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x183 = x180 * pr37 - x181 - x182;
+    let x184 = x54 * ir0.powi(3i32);
+    let x185 = pr5 * ir0.powi(5i32);
+    let x186 = x184 + 3.0 * x185;
+    let x187 = x6 * x179;
+    let x188 = x124 * pr27;
+    let x189 = u3 * x166;
+    let x190 = x168 + 3.0 * x169 - x170;
+    let x191 = u8 * x190;
+    let x192 = u8d * pr3 * ir0.powi(3i32);
+    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x194 = x181 + x182 + pr53 * ir0;
+    let pr47 = x11 * x121;
+    let x195 = pr47 * ir0.powi(3i32);
+    let x196 = x91 + x195;
+    let x197 = x54 * pr1 * ir0.powi(3i32);
+    let x198 = x51 * ir0;
+    let x199 = x9 * pr15 * ir0.powi(5i32);
+    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
+    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
+    let x202 = x71 + x72 - u7 * x130;
+    let x203 = x7 * x201 - x6 * x202;
+    let x204 = x35 + rf * x203;
+    let pr71 = x9 * x54;
+    let x205 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x206 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x51;
+    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
+    let x208 = x7 * x202;
+    let x209 = x6 * x201;
+    let x210 = x8 * pr14 * ir0.powi(3i32);
+    let x211 = x48 * ir0;
+    let x212 = u3 * x120;
+    let x213 = u8 * pr3 * ir0.powi(3i32);
+    let x214 = x212 + x213;
+    let x215 = pr71 * ir0;
+    let x216 = pr72 * ir0.powi(3i32);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
+    let pr33 = x120 * pr13;
+    let x217 = u5 * pr33;
+    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
+    let x219 = u3 * x131;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x221 = u4 * x142 + x132 * pr16;
+    let x222 = 2.0 * x45 - x7 * x158;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x158;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
+    let x226 = 2.0 * x98 - x2 * x160;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
+    let x229 = x71 + x72 + u4 * x120;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -6041,66 +6040,66 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
+                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
+                        + x133
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
+    let pr92 = x54 * x121;
+    let pr98 = x121 * pr5;
+    let pr83 = x11 * x161;
     let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
+    let pr99 = x145 * pr37;
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
         - x2 * u5d
             * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
         + u7d
             * (x17
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
@@ -6108,7 +6107,7 @@ pub fn acceleration_constraint_jacobian(
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     dq[10usize] = 0.0;
-    dq[11usize] = x163;
+    dq[11usize] = x164;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
     dq[14usize] = 0.0;
@@ -6117,7 +6116,7 @@ pub fn acceleration_constraint_jacobian(
     dq[17usize] = 0.0;
     dq[18usize] = 0.0;
     dq[19usize] = 0.0;
-    dq[20usize] = x164;
+    dq[20usize] = x165;
     dq[21usize] = 0.0;
     dq[22usize] = 0.0;
     dq[23usize] = 0.0;
@@ -6126,124 +6125,124 @@ pub fn acceleration_constraint_jacobian(
     dq[26usize] = 0.0;
     dq[27usize] = 0.0;
     dq[28usize] = 0.0;
-    dq[29usize] = x163;
-    let pr57 = rf * x166;
+    dq[29usize] = x164;
+    let pr57 = rf * x167;
     dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
                     - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
+            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
+        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[31usize] = x96
+    let pr54 = u5 * x183;
+    dq[31usize] = x97
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
+                                - x148 * pr2) + x189
+                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
+                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
                 + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
+                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
+                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
+                        + x11 * x178 * ir0))
         + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
+        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
     dq[32usize] = 0.0;
-    let pr64 = x4 * x130;
+    let pr64 = x4 * x132;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x132;
     let pr63 = x4 * u7d;
     dq[33usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x210 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
+                    + x211 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
+        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
     dq[34usize] = 0.0;
     dq[35usize] = 0.0;
     dq[36usize] = 0.0;
     dq[37usize] = 0.0;
-    dq[38usize] = x164;
+    dq[38usize] = x165;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
     dq[39usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
                 + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
+                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
+    let pr49 = x124 * pr13;
     let pr101 = pr4 * pr49;
     dq[40usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x218 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
+                        + u4 * x186
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x210 + x211
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
+                + x5 * x193)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
+                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
+                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
             - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
+        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
+        + (x103 + x177 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
+        + x3 * u5d * (x30 - x4 * x144)
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
                 + pr13 * pr54));
     dq[41usize] = 0.0;
     dq[42usize] = rf
@@ -6251,53 +6250,53 @@ pub fn acceleration_constraint_jacobian(
             * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
+                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
-                * (x6 * x192
+                * (x6 * x193
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
+                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
             - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
+                - x4 * (u5 * x204 + u5d * x132))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
+        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
     dq[43usize] = 0.0;
     dq[44usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
             - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
             - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
         - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
     du[8usize] = 0.0;
-    du[9usize] = x103;
-    du[10usize] = x104;
+    du[9usize] = x104;
+    du[10usize] = x105;
     du[11usize] = x28;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
@@ -6305,52 +6304,52 @@ pub fn acceleration_constraint_jacobian(
     du[15usize] = 0.0;
     du[16usize] = 0.0;
     du[17usize] = 0.0;
-    du[18usize] = x105;
-    du[19usize] = x103;
-    du[20usize] = -x66;
+    du[18usize] = x106;
+    du[19usize] = x104;
+    du[20usize] = -x41;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = 0.0;
-    du[27usize] = x103;
-    du[28usize] = x104;
-    du[29usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[27usize] = x104;
+    du[28usize] = x105;
+    du[29usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x48)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[30usize] = u3 * (x17 - x49)
+        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
     du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
+                    * pr0 + x59 * pr36));
     du[32usize] = 0.0;
     du[33usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
+            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
     du[34usize] = rf * (x84 - x85);
     du[35usize] = 0.0;
-    du[36usize] = x105;
-    du[37usize] = x103;
-    du[38usize] = -(x24 + x25 + x95 - x4 * x89);
+    du[36usize] = x106;
+    du[37usize] = x104;
+    du[38usize] = -(x24 + x25 + x107 - x4 * x89);
     du[39usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
+        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
+        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
     du[40usize] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
+            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
+                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
+        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
     du[41usize] = 0.0;
     du[42usize] = -(rf
         * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
     du[44usize] = 0.0;
@@ -6475,68 +6474,68 @@ pub fn upright_jacobians(
     let x39 = ie33 * x1;
     let x40 = ig11 * x18;
     let x41 = ig31 * x18;
-    let x42 = d4 * x18;
-    let x43 = d4 * x21;
-    let x44 = ic33 * x0;
-    let x45 = ic11 * x1;
-    let x46 = ie33 + if11;
-    let x47 = l6 * x18;
-    let x48 = u5.powi(2i32) * x14;
-    let x49 = x25 * pr6;
-    let x50 = x25 * pr3;
-    let x51 = if22 * u8d;
-    let x52 = ie31 * x0;
-    let x53 = ie33 * x0;
-    let x54 = ig11 * x21;
-    let x55 = ig31 * x21;
-    let x56 = ie11 * x0;
-    let x57 = x5 * x18;
-    let x58 = x4 * x18;
-    let x59 = l3 * x0;
-    let x60 = l3 * x1;
-    let x61 = l6 * x4;
-    let x62 = l6 * x5;
-    let x63 = l6 * x21;
+    let pr69 = mc * x14;
+    let x42 = pr69;
     let pr38 = mc * x11;
-    let x64 = pr38;
-    let x65 = d1 + d3 + l3;
-    let x66 = x1 * x65;
-    let x67 = x27 - x66;
-    let x68 = x0 * x65;
-    let x69 = x28 + x68;
-    let x70 = d1 + d3;
-    let x71 = x1 * x70;
-    let x72 = x3 - x71;
-    let x73 = x0 * x70;
-    let x74 = x2 + x73;
-    let x75 = x7 + x33 + x61;
-    let x76 = x6 - x32 + x62;
+    let x43 = pr38;
+    let x44 = d4 * x18;
     let pr26 = me * x26;
     let pr10 = d3 * mf;
-    let x77 = pr26 + pr10;
-    let pr12 = me * x69;
-    let x78 = pr12;
-    let pr15 = mf * x74;
-    let x79 = pr15;
-    let pr69 = mc * x14;
-    let x80 = pr69;
-    let x81 = me * x67;
-    let x82 = mf * x72;
+    let x45 = pr26 + pr10;
+    let x46 = d4 * x21;
+    let x47 = ic33 * x0;
+    let x48 = ic11 * x1;
+    let x49 = ie33 + if11;
+    let x50 = l6 * x18;
+    let x51 = x25 * pr3;
+    let x52 = u5.powi(2i32) * x14;
+    let x53 = x25 * pr6;
+    let x54 = if22 * u8d;
+    let x55 = ie31 * x0;
+    let x56 = ie33 * x0;
+    let x57 = ig11 * x21;
+    let x58 = ig31 * x21;
+    let x59 = ie11 * x0;
+    let x60 = x5 * x18;
+    let x61 = x4 * x18;
+    let x62 = l3 * x0;
+    let x63 = l3 * x1;
+    let x64 = l6 * x4;
+    let x65 = l6 * x5;
+    let x66 = l6 * x21;
+    let x67 = d1 + d3 + l3;
+    let x68 = x1 * x67;
+    let x69 = x27 - x68;
+    let x70 = x0 * x67;
+    let x71 = x28 + x70;
+    let x72 = d1 + d3;
+    let x73 = x1 * x72;
+    let x74 = x3 - x73;
+    let x75 = x0 * x72;
+    let x76 = x2 + x75;
+    let x77 = x7 + x33 + x64;
+    let x78 = x6 - x32 + x65;
+    let pr12 = me * x71;
+    let x79 = pr12;
+    let pr15 = mf * x76;
+    let x80 = pr15;
+    let x81 = me * x69;
+    let x82 = mf * x74;
     let x83 = u5 + u8;
     let pr8 = u3 * x21;
     let x84 = pr8;
     let pr5 = u3 * x18;
     let x85 = pr5;
     let x86 = ie11 * x1;
-    let x87 = x52 - x86;
-    let x88 = x38 - x53;
-    let x89 = x41 + x54;
+    let x87 = x55 - x86;
+    let x88 = x38 - x56;
+    let x89 = x41 + x57;
     let x90 = ig33 * x18;
-    let x91 = x55 + x90;
+    let x91 = x58 + x90;
     let x92 = x14 * x15;
-    let x93 = x38 + x56;
+    let x93 = x38 + x59;
     let x94 = x18 * x89;
-    let x95 = x40 - x55;
+    let x95 = x40 - x58;
     let x96 = x21 * x95;
     let x97 = ig33 * x21;
     let x98 = x41 - x97;
@@ -6545,34 +6544,34 @@ pub fn upright_jacobians(
     let x101 = x21 * x91;
     let x102 = x18 * x95;
     let x103 = x21 * x98;
-    let x104 = x67 * pr26;
-    let x105 = x72 * pr10;
+    let x104 = x69 * pr26;
+    let x105 = x74 * pr10;
     let x106 = d3 - rf * x1;
     let x107 = ig22 * x18;
     let x108 = x26 * pr12;
-    let x109 = x74 * pr10;
+    let x109 = x76 * pr10;
     let pr76 = lam_1 * x106;
     let x110 = pr76;
     let pr73 = ig22 * x21;
     let x111 = pr73;
-    let x112 = lam_5 * x74;
+    let x112 = lam_5 * x76;
     let pr24 = rf * x0;
     let x113 = lam_5 * pr24;
-    let x114 = x65 * pr3;
-    let x115 = x65 * pr6;
-    let x116 = x70 * pr3;
-    let pr29 = u3 * x72;
+    let x114 = x67 * pr3;
+    let x115 = x67 * pr6;
+    let x116 = x72 * pr3;
+    let pr29 = u3 * x74;
     let x117 = pr29;
-    let x118 = x70 * pr6;
+    let x118 = x72 * pr6;
     let pr2 = u3 * mf;
     let pr25 = d3 * pr2;
     let x119 = pr25;
     let pr41 = if22 * x83;
     let x120 = x0 * pr41;
     let x121 = x5 * x21;
-    let x122 = x58 + x121;
+    let x122 = x61 + x121;
     let x123 = x4 * x21;
-    let x124 = x57 - x123;
+    let x124 = x60 - x123;
     let x125 = x89 * pr5;
     let x126 = x91 * pr8;
     let x127 = -u3;
@@ -6581,7 +6580,7 @@ pub fn upright_jacobians(
     let x130 = ig22 * pr5;
     let x131 = ig22 * pr8;
     let x132 = -u1;
-    let pr14 = u5 * x74;
+    let pr14 = u5 * x76;
     let x133 = pr14;
     let x134 = -(u3 * x106);
     let x135 = u2d - u1 * u3;
@@ -6592,37 +6591,37 @@ pub fn upright_jacobians(
     let x140 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
     let x141 = 2.0 * d2 + 2.0 * l4;
     let x142 = 2.0 * d3 + 2.0 * l3;
-    let x143 = x0 - x58 - x121;
-    let x144 = x1 - x57 + x123;
-    let x145 = x75 * pr6;
-    let x146 = x76 * pr3;
+    let x143 = x0 - x61 - x121;
+    let x144 = x1 - x60 + x123;
+    let x145 = x77 * pr6;
+    let x146 = x78 * pr3;
     let x147 = x145 + x146;
     let pr13 = u5 * x18;
     let pr22 = u5 * x21;
     let x148 = d4 * pr13 + l5 * pr22 + l6 * pr13 + x145 + x146;
-    let x149 = x30 - x43 - x63;
+    let x149 = x30 - x46 - x66;
     let pr16 = mg * x149;
-    let x150 = x64 + x78 + x79 + pr16;
-    let x151 = rr - x27 + x66;
-    let x152 = rr - x3 + x71;
-    let x153 = rr - x31 - x42 - x47;
+    let x150 = x43 + x79 + x80 + pr16;
+    let x151 = rr - x27 + x68;
+    let x152 = rr - x3 + x73;
+    let x153 = rr - x31 - x44 - x50;
     let pr37 = rr * md;
     let pr39 = me * x151;
     let pr40 = mf * x152;
     let pr42 = mg * x153;
     let x154 = mc * x15 + pr37 + pr39 + pr40 + pr42;
-    let x155 = x49 - x114;
-    let pr33 = u5 * x72;
+    let x155 = x53 - x114;
+    let pr33 = u5 * x74;
     let x156 = pr33;
-    let x157 = x49 - x114 + u5 * (x24 - x60) + x156;
+    let x157 = x53 - x114 + u5 * (x24 - x63) + x156;
     let x158 = x8 - x116;
     let x159 = x8 - x116 + x156;
-    let x160 = x76 * pr6;
-    let x161 = x75 * pr3;
+    let x160 = x78 * pr6;
+    let x161 = x77 * pr3;
     let x162 = x160 - x161;
     let x163 = d4 * pr22 - l5 * pr13 + l6 * pr22 + x160 - x161;
-    let x164 = x50 + x115;
-    let x165 = x50 + x115 + x133 + u5 * (x23 + x59);
+    let x164 = x51 + x115;
+    let x165 = x51 + x115 + x133 + u5 * (x23 + x62);
     let x166 = x29 + x118;
     let x167 = x29 + x118 + x133;
     let pr7 = u3 * mg;
@@ -6633,8 +6632,8 @@ pub fn upright_jacobians(
     let pr0 = u3 * me;
     let x170 = x165 * pr0;
     let x171 = x167 * pr2;
-    let x172 = x48 + u3.powi(2i32) * x14;
-    let x173 = x31 + x42 + x47;
+    let x172 = x52 + u3.powi(2i32) * x14;
+    let x173 = x31 + x44 + x50;
     let pr34 = u5 * x147;
     let x174 = pr34;
     let x175 = x174 + u3.powi(2i32) * x173;
@@ -6644,33 +6643,33 @@ pub fn upright_jacobians(
     let x179 = x4 * x176;
     let x180 = x33 + x179;
     let x181 = x1 * x180 + x0 * x178;
-    let x182 = x64 + x78 + x79 + mg * x181;
+    let x182 = x43 + x79 + x80 + mg * x181;
     let pr23 = u5 * x155;
     let x183 = pr23;
-    let x184 = u3.powi(2i32) * (x3 + x24 - x60 - x71) + x183;
+    let x184 = u3.powi(2i32) * (x3 + x24 - x63 - x73) + x183;
     let x185 = u5 * x158;
-    let x186 = x185 + u3.powi(2i32) * x72;
+    let x186 = x185 + u3.powi(2i32) * x74;
     let x187 = u5d * x182;
     let x188 = x0 * x180;
     let x189 = x1 * x178;
     let x190 = x188 - x189;
-    let x191 = x80 + x81 + x82 + mg * x190;
+    let x191 = x42 + x81 + x82 + mg * x190;
     let pr60 = u3.powi(2i32) * x11;
     let pr68 = u5.powi(2i32) * x11;
     let x192 = pr60 + pr68;
-    let x193 = u5 * x164 + u3.powi(2i32) * (x2 + x23 + x59 + x73);
+    let x193 = u5 * x164 + u3.powi(2i32) * (x2 + x23 + x62 + x75);
     let pr67 = u5 * x166;
-    let pr62 = u3.powi(2i32) * x74;
+    let pr62 = u3.powi(2i32) * x76;
     let x194 = pr67 + pr62;
     let pr32 = u3.powi(2i32) * x149;
     let pr66 = u5 * x162;
     let x195 = pr32 - pr66;
     let x196 = u3.powi(2i32) * x152;
     let x197 = u3.powi(2i32) * x153;
-    let x198 = rr - x3 - x24 + x60 + x71;
-    let x199 = x80 + x81 + x82 + mg * x173;
-    let x200 = u3 * (x35 - x44);
-    let x201 = u3 * (x36 - x45);
+    let x198 = rr - x3 - x24 + x63 + x73;
+    let x199 = x42 + x81 + x82 + mg * x173;
+    let x200 = u3 * (x35 - x47);
+    let x201 = u3 * (x36 - x48);
     let x202 = id11 - id22;
     let x203 = u3 * x87;
     let x204 = u3 * x88;
@@ -6683,17 +6682,17 @@ pub fn upright_jacobians(
     let x210 = u3 * x89;
     let pr58 = u3 * x98;
     let x211 = x131 - x210 + x206 * pr58;
-    let x212 = x69.powi(2i32);
-    let x213 = x67 * x151;
-    let x214 = x74.powi(2i32);
-    let x215 = x72 * x152;
+    let x212 = x71.powi(2i32);
+    let x213 = x69 * x151;
+    let x214 = x76.powi(2i32);
+    let x215 = x74 * x152;
     let x216 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x92) + me * (x212 - x213)
         + mf * (x214 - x215) - mg * (x153 * x190 - x149 * x181);
     let pr17 = u3 * x0;
     let x217 = ie22 * pr17 + x204;
     let pr9 = u3 * x1;
     let x218 = ie22 * pr9 + x203;
-    let x219 = rf - rr + x3 - x71;
+    let x219 = rf - rr + x3 - x73;
     let x220 = x201 + x203;
     let x221 = x0 * x220;
     let x222 = x200 + x204;
@@ -6712,7 +6711,7 @@ pub fn upright_jacobians(
     let x232 = x1 * x231;
     let x233 = u3 * (x34 + x35);
     let x234 = x0 * x231;
-    let x235 = u3 * (x39 + x52);
+    let x235 = u3 * (x39 + x55);
     let x236 = ie11 + ie22;
     let x237 = x1 * x236;
     let x238 = u3 * x93;
@@ -6734,15 +6733,15 @@ pub fn upright_jacobians(
     let x252 = x249 - ig33 * x247 - u5 * (x131 - x210);
     let x253 = ig31 * x247;
     let x254 = u5 * (x130 - pr57) + ig33 * x244 + x253;
-    let x255 = x1 * x46 + x52 - x104 - x105;
+    let x255 = x1 * x49 + x55 - x104 - x105;
     let pr1 = l6 * mg;
-    let x256 = x40 - x55 + x173 * pr1;
+    let x256 = x40 - x58 + x173 * pr1;
     let x257 = x0 * x236;
     let x258 = x1 * x239;
     let x259 = x253 - u5 * (x130 - x207) - ig11 * x244;
-    let x260 = 2.0 * x36 + x37 + x39 - x45 + 2.0 * x52 - x86;
+    let x260 = 2.0 * x36 + x37 + x39 - x48 + 2.0 * x55 - x86;
     let x261 = x0 * x260;
-    let x262 = x34 + 2.0 * x35 + 2.0 * x38 - x44 - x53 + x56;
+    let x262 = x34 + 2.0 * x35 + 2.0 * x38 - x47 - x56 + x59;
     let x263 = x1 * x262;
     let x264 = x21 * x89 - x102 + x18 * x91 + x103 + mc * (x22 + x92) - x0 * x262
         - x1 * x260 + me * (x212 + x213) + mf * (x214 + x215)
@@ -6750,12 +6749,12 @@ pub fn upright_jacobians(
     let x265 = u5 * (x200 + u3 * (x35 + x228)) + u5 * (x233 + u3 * (x35 - x234))
         + u5 * (x238 + u3 * x241) + u5 * (x204 + u3 * (x38 + x257));
     let x266 = u5 * (x229 + u3 * (x36 - x230)) + u5 * (x201 + u3 * (x36 + x232))
-        + u5 * (x235 + u3 * (x52 - x237)) + u5 * (x203 + u3 * (x52 + x258));
+        + u5 * (x235 + u3 * (x55 - x237)) + u5 * (x203 + u3 * (x55 + x258));
     let x267 = ie11 - ie22;
     let x268 = u5 * if11;
     let x269 = ie11 - ie22 + if11 - if22;
-    let x270 = x52 - x104 - x105 - x1 * x269;
-    let x271 = x51 - u5.powi(2i32) * ie31 + x217 * pr9 - x1 * pr72
+    let x270 = x55 - x104 - x105 - x1 * x269;
+    let x271 = x54 - u5.powi(2i32) * ie31 + x217 * pr9 - x1 * pr72
         + u3 * (x87 * pr17 - x88 * pr9);
     let x272 = x218 * pr9 + u5.powi(2i32) * x267 - u5 * (x128 - x268)
         - x1.powi(2i32) * pr20;
@@ -6765,67 +6764,67 @@ pub fn upright_jacobians(
     let x276 = u5.powi(2i32) * x137;
     let x277 = x275 + x276;
     let x278 = x190 * pr1;
-    let x279 = x55 + x90 - x107 - x278;
-    let x280 = x38 - x0 * x46 - x108 - x109;
-    let x281 = x41 + x54 - x149 * pr1;
+    let x279 = x58 + x90 - x107 - x278;
+    let x280 = x38 - x0 * x49 - x108 - x109;
+    let x281 = x41 + x57 - x149 * pr1;
     let pr59 = u3 * x157;
-    let x282 = x69 * pr59;
-    let pr56 = u3 * x74;
+    let x282 = x71 * pr59;
+    let pr56 = u3 * x76;
     let x283 = x159 * pr56;
     let x284 = x38 - x108 - x109 + x0 * x269;
     let x285 = x41 - x97 + x111 - x181 * pr1;
     let x286 = x89 * pr8;
     let pr71 = x0 * x26;
-    let x287 = ie31 - me * (x67 * pr71 + x1 * x26 * x69) - (x0 * x72 + x1 * x74) * pr10;
+    let x287 = ie31 - me * (x69 * pr71 + x1 * x26 * x71) - (x0 * x74 + x1 * x76) * pr10;
     let x288 = u3 * (x0 * x83 - u8 * x0);
     let x289 = ig31 - (x21 * x190 + x18 * x181) * pr1;
     let x290 = x41 - x97 + x111;
     let x291 = (ie22 - if11 + if22) * pr9;
-    let x292 = g * x77;
-    let x293 = 2.0 * x30 - 2.0 * x43 - 2.0 * x63;
-    let x294 = x2 + x23 + x28 + x59 + x68 + x73;
-    let x295 = 2.0 * x2 + 2.0 * x73;
-    let x296 = 2.0 * rr - 2.0 * x31 - 2.0 * x42 - 2.0 * x47;
-    let x297 = 2.0 * rr - x3 - x24 - x27 + x60 + x66 + x71;
-    let x298 = 2.0 * rr - 2.0 * x3 + 2.0 * x71;
+    let x292 = g * x45;
+    let x293 = 2.0 * x30 - 2.0 * x46 - 2.0 * x66;
+    let x294 = x2 + x23 + x28 + x62 + x70 + x75;
+    let x295 = 2.0 * x2 + 2.0 * x75;
+    let x296 = 2.0 * rr - 2.0 * x31 - 2.0 * x44 - 2.0 * x50;
+    let x297 = 2.0 * rr - x3 - x24 - x27 + x63 + x68 + x73;
+    let x298 = 2.0 * rr - 2.0 * x3 + 2.0 * x73;
     let x299 = 2.0 * x115 + x141 * pr3;
-    let x300 = x118 + u5 * (2.0 * x2 + x73);
-    let x301 = x6 - 2.0 * x32 + x62 + x177;
-    let x302 = x7 + 2.0 * x33 + x61 + x179;
+    let x300 = x118 + u5 * (2.0 * x2 + x75);
+    let x301 = x6 - 2.0 * x32 + x65 + x177;
+    let x302 = x7 + 2.0 * x33 + x64 + x179;
     let x303 = x301 * pr6 - x302 * pr3;
     let pr11 = u5 * mc;
     let pr47 = x139 * pr11;
     let x304 = pr47;
     let x305 = mf * x300;
-    let x306 = x49 - x114 + u5 * x67;
-    let x307 = x116 - u5 * (2.0 * x3 - x71);
-    let pr65 = u5 * x69;
-    let x308 = x50 + x115 + pr65;
-    let x309 = x31 + x42 + x47 + x188 - x189;
-    let x310 = x3 + x24 + x27 - x60 - x66 - x71;
-    let x311 = 2.0 * x3 - 2.0 * x71;
-    let x312 = u5 * (2.0 * x52 - x86 + x258);
+    let x306 = x53 - x114 + u5 * x69;
+    let x307 = x116 - u5 * (2.0 * x3 - x73);
+    let pr65 = u5 * x71;
+    let x308 = x51 + x115 + pr65;
+    let x309 = x31 + x44 + x50 + x188 - x189;
+    let x310 = x3 + x24 + x27 - x63 - x68 - x73;
+    let x311 = 2.0 * x3 - 2.0 * x73;
+    let x312 = u5 * (2.0 * x55 - x86 + x258);
     let x313 = x16 + x17 + x4 * x143 + x5 * x144;
     let x314 = x19 - x20 - x4 * x144 + x5 * x143;
-    let x315 = x55 + x90 - x107;
+    let x315 = x58 + x90 - x107;
     let pr35 = u5 * x313;
     let x316 = ig11 * pr35;
     let pr36 = u5 * x314;
     let x317 = ig31 * pr36;
     let x318 = u5 * x315;
     let x319 = x316 - x317 - x318;
-    let x320 = x41 + x54 - x111;
+    let x320 = x41 + x57 - x111;
     let x321 = ig31 * pr35;
     let x322 = u5 * x320 + x321 - ig33 * pr36;
-    let x323 = u5 * (2.0 * x36 - x45 + x232) + x312;
-    let x324 = u5 * (2.0 * x38 - x53 + x257) + u5 * (2.0 * x35 - x44 + x228);
+    let x323 = u5 * (2.0 * x36 - x48 + x232) + x312;
+    let x324 = u5 * (2.0 * x38 - x56 + x257) + u5 * (2.0 * x35 - x47 + x228);
     let x325 = u5 * x290;
     let x326 = ig11 * pr36;
     let x327 = x321 + x325 + x326;
-    let x328 = x317 + ig33 * pr35 - u5 * (x40 - x55 - x107);
-    let x329 = u5 * (2.0 * x38 + x56 - x240);
+    let x328 = x317 + ig33 * pr35 - u5 * (x40 - x58 - x107);
+    let x329 = u5 * (2.0 * x38 + x59 - x240);
     let x330 = u5 * (x34 + 2.0 * x35 - x234) + x329;
-    let x331 = u5 * (2.0 * x36 + x37 - x230) + u5 * (x39 + 2.0 * x52 - x237);
+    let x331 = u5 * (2.0 * x36 + x37 - x230) + u5 * (x39 + 2.0 * x55 - x237);
     let x332 = 2.0 * x84 - x245 + x246;
     let x333 = 2.0 * x85 - x242 - x243;
     let x334 = u3 * x320 - ig33 * x332 + ig31 * x333;
@@ -6834,7 +6833,7 @@ pub fn upright_jacobians(
     let x337 = ig11 * x333;
     let x338 = x335 + x336 - x337;
     let x339 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x52 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x55 - x1 * (ie11 - ie22 - ie33));
     let x340 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
     let x341 = x128 - 2.0 * x268 - u5 * (ie11 - ie22 + ie33);
@@ -6842,7 +6841,7 @@ pub fn upright_jacobians(
     let x343 = x1 * (ie11 - ie22 - ie33 - if22);
     let x344 = u3 * x219;
     let x345 = u3 * pr14;
-    let x346 = u5d * x74 + x185;
+    let x346 = u5d * x76 + x185;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -7007,7 +7006,7 @@ pub fn upright_jacobians(
     k_u[80usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr75 = u7d * x77;
+    let pr75 = u7d * x45;
     let pr18 = u3 * x148;
     let pr27 = x14 * pr4;
     r_q[2usize] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x150 - u4d * x154
@@ -7015,7 +7014,7 @@ pub fn upright_jacobians(
     r_q[3usize] = x168 - u3d * x154 - 2.0 * x169 - x170 - x171;
     r_q[4usize] = -(mg * x175 + x187 + mf * x186 + mc * x172 + me * x184);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x77 + x0 * pr75);
+    r_q[6usize] = -(u3d * x45 + x0 * pr75);
     r_q[7usize] = 0.0;
     r_q[8usize] = (u3d + u9d * x21) * pr1;
     r_q[9usize] = 0.0;
@@ -7024,7 +7023,7 @@ pub fn upright_jacobians(
         + mg * x195);
     let pr63 = u3.powi(2i32) * x198;
     r_q[12usize] = -(u3.powi(2i32) * pr37 - x187 - mf * (x185 - x196)
-        - mg * (x174 - x197) - mc * (x48 - u3.powi(2i32) * x15) - me * (x183 - pr63));
+        - mg * (x174 - x197) - mc * (x52 - u3.powi(2i32) * x15) - me * (x183 - pr63));
     r_q[13usize] = x168 - 2.0 * x169 - x170 - x171 + u3d * x199 + u4d * x150;
     r_q[14usize] = 0.0;
     let pr28 = x26 * pr0;
@@ -7035,9 +7034,9 @@ pub fn upright_jacobians(
     r_q[19usize] = 0.0;
     r_q[20usize] = -(u1d * x150);
     let pr74 = u1d * x154;
-    r_q[21usize] = id22 * u6d + x51 + u3 * (x125 - x126 + x221 - x224) + x0 * x225
+    r_q[21usize] = id22 * u6d + x54 + u3 * (x125 - x126 + x221 - x224) + x0 * x225
         + x1 * x226 + mc * (x15 * x192 - x15 * pr60 + x14 * pr68)
-        + me * (x151 * x193 - x69 * pr63 + x69 * pr23)
+        + me * (x151 * x193 - x71 * pr63 + x71 * pr23)
         + mf * (x152 * x194 - x152 * pr62 + x158 * pr14)
         + mg * (x153 * x195 + x149 * pr34 - x153 * pr32) - x209 * pr8 + u5d * x216 - pr74
         - lam_4 * x219 + x211 * pr5;
@@ -7046,17 +7045,17 @@ pub fn upright_jacobians(
     r_q[22usize] = x0 * x265 + x1 * x266
         + (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 - x21 * x251
         - x21 * x252 - x18 * x254 + u2d * x199 - u7d * x255 - u9d * x256
-        - me * (x69 * pr30 - x67 * pr59) - mf * (x167 * pr56 - x159 * pr29)
+        - me * (x71 * pr30 - x69 * pr59) - mf * (x167 * pr56 - x159 * pr29)
         + mg * (x149 * pr19 + x173 * pr18)
         - u3d
             * (x94 + x96 + x99 - 2.0 * x100 - x101 + x261 - 2.0 * (x173 * pr16)
-                - 2.0 * (x67 * pr12) - 2.0 * (x72 * pr15) - x263) - lam_5 * x72
+                - 2.0 * (x69 * pr12) - 2.0 * (x74 * pr15) - x263) - lam_5 * x74
         - x18 * x259 + u4d * x264;
     r_q[23usize] = 0.0;
     let pr77 = lam_4 * x106;
-    let pr43 = u1d * x77;
+    let pr43 = u1d * x45;
     let pr61 = u3.powi(2i32) * x26;
-    r_q[24usize] = pr77 - pr43 + x1 * x271 + me * (x26 * x193 - x69 * pr61) + pr10 * pr67
+    r_q[24usize] = pr77 - pr43 + x1 * x271 + me * (x26 * x193 - x71 * pr61) + pr10 * pr67
         + u5d * x270 - x0 * x272;
     r_q[25usize] = 0.0;
     r_q[26usize] = mg * (l6 * pr66 + l6 * u1d) + x223 * pr5 + x21 * x277 - u5d * x279
@@ -7086,17 +7085,17 @@ pub fn upright_jacobians(
     r_q[37usize] = 0.0;
     r_q[38usize] = u2d * x191;
     r_q[39usize] = -(x112 - mg * (x190 * pr19 + x181 * pr18) - u2d * x182 - u3d * x216
-        - me * (x282 - x67 * pr30) - mf * (x283 - x167 * pr29));
-    r_q[40usize] = lam_4 * x74
+        - me * (x282 - x69 * pr30) - mf * (x283 - x167 * pr29));
+    r_q[40usize] = lam_4 * x76
         - u3
             * (x95 * pr5 - x98 * pr8 - x274 + x0 * (x200 + x204 + x233 + x238)
                 + x1 * (x201 + x203 + x229 + x235) - x286)
         + mc
             * (x11 * x192 - u5.powi(2i32) * x11.powi(2i32) - x14 * x172
                 + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x69 * x193 - x164 * pr65 - x67 * x184 + x67 * pr23)
-        + mf * (x74 * x194 - x166 * pr14 - x72 * x186 + x158 * pr33) - u1d * x182
-        + mg * (x190 * pr34 - x175 * x190 + x181 * pr32) + lam_1 * x72 + g * x191;
+        + me * (x71 * x193 - x164 * pr65 - x69 * x184 + x69 * pr23)
+        + mf * (x76 * x194 - x166 * pr14 - x74 * x186 + x158 * pr33) - u1d * x182
+        + mg * (x190 * pr34 - x175 * x190 + x181 * pr32) + lam_1 * x74 + g * x191;
     r_q[41usize] = 0.0;
     r_q[42usize] = -(if22 * (x83 * pr17 - x288) - u4d * x284 - u7d * x287 - u3d * x270);
     r_q[43usize] = 0.0;
@@ -7178,7 +7177,7 @@ pub fn upright_jacobians(
     r_u[21usize] = x128 + x129 + x11 * pr47 + x308 * pr12 + x300 * pr15 + x21 * x327
         + x18 * x328 - x163 * pr16 - x1 * x331 - x0 * x330;
     r_u[22usize] = 2.0 * (x11 * pr27) - x0 * x339 - x18 * x334 + x149 * pr48 + x21 * x338
-        + x69 * pr49 + x74 * pr50 + x1 * x340;
+        + x71 * pr49 + x76 * pr50 + x1 * x340;
     r_u[23usize] = 0.0;
     r_u[24usize] = x1 * x341;
     r_u[25usize] = 0.0;
@@ -7199,27 +7198,27 @@ pub fn upright_jacobians(
     r_u[35usize] = x342 * pr22;
     r_u[36usize] = 0.0;
     r_u[37usize] = 0.0;
-    let pr45 = x67 * pr0;
-    let pr78 = x72 * pr2;
+    let pr45 = x69 * pr0;
+    let pr78 = x74 * pr2;
     let pr79 = x190 * pr7;
     r_u[38usize] = x125 - x126 + x221 - x224
         + u3
-            * (x94 - 2.0 * x100 - x101 + x0 * (x36 - x45 + x52 - x86)
-                - x1 * (x35 + x38 - x44 - x53)) - x294 * pr45 - x295 * pr78
+            * (x94 - 2.0 * x100 - x101 + x0 * (x36 - x48 + x55 - x86)
+                - x1 * (x35 + x38 - x47 - x56)) - x294 * pr45 - x295 * pr78
         - x293 * pr79;
     r_u[39usize] = -(x274 + x286
         - u3
             * (ic22 + id22 + ie22 + if22 + ig22 + x102 - x103
-                + x0 * (x34 + x35 + x38 + x56) + x1 * (x36 + x37 + x39 + x52))
+                + x0 * (x34 + x35 + x38 + x59) + x1 * (x36 + x37 + x39 + x55))
         - x0 * x222 - x1 * x220 + x297 * pr45 + x298 * pr78 + x140 * pr27 + x296 * pr79);
-    r_u[40usize] = -(me * (x67 * x299 + x69 * (2.0 * x114 - x141 * pr6))
-        + mf * (x72 * x300 + x74 * x307)
+    r_u[40usize] = -(me * (x69 * x299 + x71 * (2.0 * x114 - x141 * pr6))
+        + mf * (x74 * x300 + x76 * x307)
         - mg * (x190 * x303 + x181 * (x301 * pr3 + x302 * pr6))
         - mc * (x138 * pr21 - u5 * x14 * x139));
     r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x52 - 2.0 * x105 - x343) - x142 * pr45;
+    r_u[42usize] = u3 * (2.0 * x55 - 2.0 * x105 - x343) - x142 * pr45;
     r_u[43usize] = 0.0;
-    r_u[44usize] = u3 * (x40 - 2.0 * x55 - x90 + x107 + 2.0 * x278);
+    r_u[44usize] = u3 * (x40 - 2.0 * x58 - x90 + x107 + 2.0 * x278);
     r_u[45usize] = 0.0;
     r_u[46usize] = 0.0;
     r_u[47usize] = 0.0;
@@ -7233,7 +7232,7 @@ pub fn upright_jacobians(
     r_u[55usize] = 0.0;
     r_u[56usize] = -(x1 * pr41 + x312 - x306 * pr26 + x307 * pr10);
     r_u[57usize] = x120 - x329 + x308 * pr26 + x300 * pr10;
-    r_u[58usize] = -(u3 * (2.0 * x52 - x343) - x310 * pr28 - x311 * pr25);
+    r_u[58usize] = -(u3 * (2.0 * x55 - x343) - x310 * pr28 - x311 * pr25);
     r_u[59usize] = 0.0;
     r_u[60usize] = 0.0;
     let pr70 = if22 * pr9;
@@ -7343,7 +7342,7 @@ pub fn upright_jacobians(
     c_q[2usize] = 0.0;
     let pr44 = u7d * x106;
     c_q[3usize] = pr44 - u4d * x219;
-    c_q[4usize] = u5.powi(2i32) * x74 - u5d * x72;
+    c_q[4usize] = u5.powi(2i32) * x76 - u5d * x74;
     c_q[5usize] = 0.0;
     c_q[6usize] = u4d * x106 + x1 * pr44;
     c_q[7usize] = 0.0;
@@ -7379,7 +7378,7 @@ pub fn upright_jacobians(
     c_q[37usize] = 0.0;
     c_q[38usize] = x136;
     c_q[39usize] = x346;
-    c_q[40usize] = -(u7d * pr24 + x345 - u4d * x74 - u3d * x72);
+    c_q[40usize] = -(u7d * pr24 + x345 - u4d * x76 - u3d * x74);
     c_q[41usize] = 0.0;
     c_q[42usize] = rf * (x0 * u8d - u8 * pr3);
     c_q[43usize] = 0.0;
@@ -7458,7 +7457,7 @@ pub fn upright_holonomic(
     jac[7usize] = 0.0;
     jac[8usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 2572 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 2298 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -7466,9 +7465,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 9usize],
-    pivots: &mut [f64; 13usize],
-    b: &mut [f64; 45usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -7526,618 +7523,585 @@ pub fn state_accelerations(
     let t9 = r[3usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
-    let x2 = -x1;
-    let x3 = q4.cos();
-    let x4 = q4.sin();
-    let x5 = q5.cos();
-    let x6 = q5.sin();
-    let x7 = q7.cos();
-    let x8 = q7.sin();
-    let pr15 = x3 * x8;
-    let pr16 = x4 * x6;
-    let x9 = pr15 + x7 * pr16;
-    let pr75 = x4 * x8;
-    let pr7 = x3 * x7;
-    let x10 = pr75 - x6 * pr7;
-    let x11 = pr7 - x8 * pr16;
-    let pr74 = x4 * x7;
-    let x12 = pr74 + x6 * pr15;
-    let x13 = -(x12.powi(2i32) - 1.0);
-    let r0 = x13.sqrt();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr15 = x2 * x7;
+    let pr16 = x3 * x5;
+    let x8 = pr15 + x6 * pr16;
+    let pr68 = x3 * x7;
+    let pr7 = x2 * x6;
+    let x9 = pr68 - x5 * pr7;
+    let x10 = pr7 - x7 * pr16;
+    let pr67 = x3 * x6;
+    let x11 = pr67 + x5 * pr15;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let pr13 = rr * x4;
-    let x14 = pr13;
-    let x15 = d1 * x5;
-    let x16 = d2 * x6;
-    let x17 = d3 * x9;
-    let x18 = d1 * x6;
-    let x19 = d2 * x5;
-    let pr6 = d3 * x8;
-    let x20 = pr6;
-    let x21 = d3 * x7;
-    let x22 = lam_.cos();
-    let x23 = lam_.sin();
-    let x24 = q9.cos();
-    let x25 = q9.sin();
-    let x26 = u1 * x0;
-    let x27 = u2 * x1;
-    let x28 = u2 * x0;
-    let x29 = u1 * x1;
-    let pr0 = u5 * x5;
-    let x30 = d2 * pr0;
-    let pr57 = u7 * x5;
-    let x31 = pr6 * pr57;
-    let pr36 = rf * x12;
-    let x32 = d1 + x21 + x8 * pr36 * ir0;
-    let x33 = x6 * x32;
-    let x34 = x20 - x7 * pr36 * ir0;
-    let x35 = l1 * x5 + l2 * x6;
-    let x36 = l2 * x5;
-    let x37 = l1 * x6;
-    let x38 = x36 - x37;
-    let x39 = rr - x36 + x37;
-    let x40 = x5 * x22 + x6 * x23;
-    let x41 = x5 * x23 - x6 * x22;
-    let x42 = x35.powi(2i32);
-    let pr61 = rr.powi(2i32) * md;
-    let x43 = pr61;
-    let pr26 = x5 * x7;
-    let x44 = l3 * pr26;
-    let x45 = l4 * x6;
-    let x46 = l3 * x9;
-    let x47 = l4 * x5;
-    let x48 = l3 * x6 * x7;
-    let x49 = u5 * d2;
-    let x50 = d2 + l4;
-    let x51 = d3 + l3;
-    let x52 = x5 * x50;
-    let pr1 = u5 * x6;
-    let x53 = d2 * pr1;
-    let pr34 = u7 * d3;
-    let x54 = x7 * pr34;
-    let x55 = u7 * pr6;
-    let x56 = d1 + x21;
-    let x57 = x6 * x56;
-    let x58 = x19 - x57;
-    let x59 = x5 * x56;
-    let x60 = x16 + x59;
-    let x61 = x60.powi(2i32);
-    let x62 = l5 * x41;
-    let x63 = l5 * x22;
-    let x64 = l5 * x23;
-    let pr31 = l6 * x24;
-    let x65 = d4 * x22 + x64 + x22 * pr31;
-    let x66 = d4 * x23 - x63 + x23 * pr31;
-    let pr14 = u3 * x4;
-    let x67 = pr14;
-    let pr9 = u3 * x3;
-    let x68 = x5 * pr9;
-    let pr20 = u4 * x6;
-    let x69 = pr20;
-    let pr12 = u4 * x5;
-    let x70 = x6 * pr9 - pr12;
-    let x71 = x68 + x69;
-    let x72 = u5 + x67;
-    let x73 = x6 * x70 + x5 * x71;
-    let x74 = u5 * x71;
-    let x75 = u5 * x70;
-    let x76 = ic31 * x71 - ic11 * x70;
-    let x77 = ic33 * x71 - ic31 * x70;
-    let x78 = x72 * x77;
-    let pr66 = ic22 * x72;
-    let x79 = x71 * pr66;
-    let x80 = x71 * x76;
-    let x81 = x70 * x77;
-    let x82 = ic31 * x6;
-    let x83 = ic31 * x5;
-    let x84 = u5 + u6 + x67;
-    let pr67 = id22 * x84;
-    let x85 = x71 * pr67;
-    let pr49 = u3 * x12;
-    let x86 = pr49;
-    let x87 = x8 * pr12;
-    let x88 = u5 * x7;
-    let x89 = u3 * x10 + x7 * pr12 + u5 * x8;
-    let x90 = x86 - x87 + x88;
-    let x91 = u7 + x68 + x69;
-    let x92 = x6 * x91;
-    let x93 = x9 * x89;
-    let x94 = x11 * x90;
-    let pr25 = x4 * x5;
-    let x95 = x91 * pr25;
-    let x96 = x8 * x89;
-    let x97 = x7 * x90;
-    let x98 = x5 * x91;
-    let x99 = x7 * x89;
-    let x100 = x99 - x8 * x90;
-    let x101 = u7 * x89;
-    let x102 = ie11 * x89 + ie31 * x91;
-    let x103 = ie31 * x89 + ie33 * x91;
-    let x104 = x90 * x103;
-    let pr68 = ie22 * x90;
-    let x105 = x91 * pr68;
-    let x106 = x91 * x102;
-    let x107 = x89 * x103;
-    let x108 = x89 * pr68;
-    let x109 = x90 * x102;
-    let x110 = ie11 * x10;
-    let pr29 = x3 * x5;
-    let x111 = ie31 * pr29;
-    let x112 = x110 + x111;
-    let x113 = ie31 * x10;
-    let x114 = ie33 * pr29;
-    let x115 = ie11 * pr26;
-    let x116 = ie31 * x6;
-    let x117 = ie31 * pr26;
-    let x118 = u8 + x86 - x87 + x88;
-    let x119 = x11 * x118;
-    let x120 = x7 * x118;
-    let x121 = x99 - x8 * x118;
-    let pr69 = if22 * x118;
-    let x122 = x91 * pr69;
-    let x123 = x89 * pr69;
-    let x124 = if22 * x12;
-    let x125 = u9 + x41 * pr9 + u4 * x40;
-    let pr71 = x3 * x41;
-    let x126 = ig11 * pr71;
-    let x127 = ig11 * x40;
-    let x128 = ig31 * x40;
-    let x129 = mc + md + me + mf + mg;
-    let x130 = x17 + x46 + x4 * (rr + x18 - x52);
-    let pr27 = x7 * x51;
-    let x131 = d1 + pr27;
-    let x132 = x6 * x50 + x5 * x131;
-    let x133 = rr + x18 - x19;
-    let x134 = x4 * x133;
-    let x135 = x17 + x134;
-    let pr11 = x24 * x40;
-    let x136 = x3 * x25 + x4 * pr11;
-    let pr92 = d4 * x40;
-    let x137 = pr92;
-    let x138 = l6 * x136;
-    let x139 = x4 * (rr - x62 - x137) - x138;
-    let pr5 = x24 * x41;
-    let x140 = l5 * x40 - l6 * pr5 - d4 * x41;
-    let x141 = x6 * x131;
-    let x142 = rr - x52 + x141;
-    let pr4 = x8 * x51;
-    let x143 = x4 * pr4 - x3 * x142;
-    let x144 = rr - x19 + x57;
-    let x145 = x4 * pr6 - x3 * x144;
-    let x146 = rr - x62 - x137 - l6 * pr11;
-    let pr10 = l6 * x25;
-    let x147 = x4 * pr10 + x3 * x146;
-    let pr38 = mc * x39;
-    let pr60 = rr * md;
-    let x148 = pr38 + pr60;
-    let x149 = x52 - x141;
-    let x150 = d4 + pr31;
-    let x151 = x64 + x22 * x150;
-    let x152 = x63 - x23 * x150;
-    let x153 = x5 * x151 - x6 * x152;
-    let x154 = x6 * x151 + x5 * x152;
-    let x155 = pr4 * pr16 - x51 * pr7;
-    let pr40 = x3 * x24;
-    let pr8 = x25 * x40;
-    let x156 = pr40 - x4 * pr8;
-    let x157 = x132.powi(2i32);
-    let x158 = x3 * (x82 - ic33 * x5);
-    let x159 = x83 - ic11 * x6;
-    let x160 = x4 * x25 - x3 * pr11;
-    let x161 = ig31 * x160;
-    let x162 = x126 - x161;
-    let x163 = x4 * x24 + x3 * pr8;
-    let x164 = ig31 * pr71 - ig33 * x160;
-    let x165 = ie22 * x12 + x124;
-    let x166 = ic22 + id22;
-    let x167 = ie33 + if11;
-    let x168 = ig31 * pr5;
-    let x169 = ig33 * pr5;
-    let x170 = ie22 + if22;
-    let pr77 = x4 * x38;
-    let x171 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
-    let x172 = u4.powi(2i32) * x39 + x171 * pr14 - u5.powi(2i32) * x38;
-    let pr21 = u5 * x4;
-    let pr3 = u4 * x3;
-    let x173 = u3
-        * (u3 * x35 + 2.0 * (x35 * pr21) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
-        + u5.powi(2i32) * x35;
-    let x174 = 2.0 * (u4 * u5 * x35) - x171 * pr9;
-    let pr81 = x4 * x172;
-    let x175 = pr81 - x3 * x174;
-    let x176 = u3.powi(2i32) + u4.powi(2i32);
-    let x177 = rr - x19 - x47 + x48 + x57;
-    let x178 = pr34 + u7 * x51;
-    let x179 = u5 * x58;
-    let pr17 = x5 * x8;
-    let pr56 = u7 * l3;
-    let x180 = pr17 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr25 + x134)
-        - x50 * pr0 + x131 * pr1 + x178 * pr17 - x179;
-    let x181 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x182 = u5.powi(2i32) * x131 + u7.powi(2i32) * pr27;
-    let x183 = u4 * (u4 * x177 + 2.0 * (u7 * pr27)) + x6 * x182 + x180 * pr14
-        - x181 * pr0;
-    let x184 = u7 * x6;
-    let x185 = u4 + x184;
-    let x186 = x7 * pr0;
-    let x187 = x186 - x8 * x185;
-    let x188 = x4 * x187;
-    let x189 = u7 + x69;
-    let x190 = x189 * pr7;
-    let x191 = x188 + x190;
-    let x192 = x50 * pr1;
-    let x193 = x131 * pr0;
-    let x194 = x133 * pr3;
-    let x195 = (x15 + x16) * pr21;
-    let x196 = d3 * x191;
-    let pr28 = u4 * x4;
-    let pr58 = u7 * x11;
-    let x197 = u3
-        * (l3 * x191 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x177 * pr3 - pr4 * pr28 + x4 * (x192 + x193) + x194 + x195 + x196
-            + x51 * pr58) + x5 * x182 + x181 * pr1;
-    let x198 = u5 * x60;
-    let pr83 = x6 * x8;
-    let x199 = x180 * pr9 + u7.powi(2i32) * pr4
-        + u4
-            * (pr56 * pr83 + u4 * pr4 - x192 - x193 - u5 * (x44 + x45) - x198
-                + x178 * pr83);
-    let x200 = x4 * x183 + x3 * x199;
-    let x201 = x30 - 2.0 * x31 + x179 - u3 * x135 - x56 * pr1;
-    let x202 = x49 - 2.0 * x55;
-    let pr59 = u7.powi(2i32) * d3;
-    let x203 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x204 = u4 * (2.0 * x54 + u4 * x144) + x6 * x203 - x201 * pr14 - x202 * pr0;
-    let x205 = x56 * pr0;
-    let x206 = x5 * x203 + x202 * pr1
+    let pr36 = rr * x3;
+    let x13 = pr36;
+    let x14 = d1 * x4;
+    let x15 = d2 * x5;
+    let x16 = d3 * x8;
+    let x17 = d1 * x5;
+    let pr57 = d2 * x4;
+    let x18 = pr57;
+    let pr5 = d3 * x7;
+    let x19 = pr5;
+    let x20 = d3 * x6;
+    let x21 = lam_.cos();
+    let x22 = lam_.sin();
+    let x23 = q9.cos();
+    let x24 = q9.sin();
+    let pr53 = u7 * x4;
+    let x25 = pr5 * pr53;
+    let pr35 = rf * x11;
+    let x26 = d1 + x20 + x7 * pr35 * ir0;
+    let x27 = x5 * x26;
+    let x28 = x19 - x6 * pr35 * ir0;
+    let x29 = l1 * x4 + l2 * x5;
+    let x30 = l2 * x4;
+    let x31 = l1 * x5;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x4 * x21 + x5 * x22;
+    let x35 = x4 * x22 - x5 * x21;
+    let x36 = x29.powi(2i32);
+    let pr56 = rr.powi(2i32) * md;
+    let x37 = pr56;
+    let pr24 = x4 * x6;
+    let x38 = l3 * pr24;
+    let x39 = l4 * x5;
+    let x40 = l3 * x8;
+    let x41 = l4 * x4;
+    let x42 = l3 * x5 * x6;
+    let x43 = u5 * d2;
+    let x44 = d2 + l4;
+    let x45 = d3 + l3;
+    let x46 = x4 * x44;
+    let pr1 = u5 * x5;
+    let x47 = d2 * pr1;
+    let pr33 = u7 * d3;
+    let x48 = x6 * pr33;
+    let x49 = u7 * pr5;
+    let x50 = d1 + x20;
+    let x51 = x5 * x50;
+    let x52 = x18 - x51;
+    let x53 = x4 * x50;
+    let x54 = x15 + x53;
+    let x55 = x54.powi(2i32);
+    let x56 = l5 * x35;
+    let x57 = l5 * x21;
+    let x58 = l5 * x22;
+    let pr30 = l6 * x23;
+    let x59 = d4 * x21 + x58 + x21 * pr30;
+    let x60 = d4 * x22 - x57 + x22 * pr30;
+    let pr14 = u3 * x3;
+    let x61 = pr14;
+    let pr9 = u3 * x2;
+    let x62 = x4 * pr9;
+    let pr20 = u4 * x5;
+    let x63 = pr20;
+    let pr12 = u4 * x4;
+    let x64 = x5 * pr9 - pr12;
+    let x65 = x62 + x63;
+    let x66 = u5 + x61;
+    let x67 = x5 * x64 + x4 * x65;
+    let x68 = u5 * x65;
+    let x69 = u5 * x64;
+    let x70 = ic31 * x65 - ic11 * x64;
+    let x71 = ic33 * x65 - ic31 * x64;
+    let x72 = x66 * x71;
+    let pr59 = ic22 * x66;
+    let x73 = x65 * pr59;
+    let x74 = x65 * x70;
+    let x75 = x64 * x71;
+    let x76 = ic31 * x5;
+    let x77 = ic31 * x4;
+    let x78 = u5 + u6 + x61;
+    let pr60 = id22 * x78;
+    let x79 = x65 * pr60;
+    let pr46 = u3 * x11;
+    let x80 = pr46;
+    let x81 = x7 * pr12;
+    let x82 = u5 * x6;
+    let x83 = u3 * x9 + x6 * pr12 + u5 * x7;
+    let x84 = x80 - x81 + x82;
+    let x85 = u7 + x62 + x63;
+    let x86 = x5 * x85;
+    let x87 = x8 * x83;
+    let x88 = x10 * x84;
+    let pr23 = x3 * x4;
+    let x89 = x85 * pr23;
+    let x90 = x7 * x83;
+    let x91 = x6 * x84;
+    let x92 = x4 * x85;
+    let x93 = x6 * x83;
+    let x94 = x93 - x7 * x84;
+    let x95 = u7 * x83;
+    let x96 = ie11 * x83 + ie31 * x85;
+    let x97 = ie31 * x83 + ie33 * x85;
+    let x98 = x84 * x97;
+    let pr61 = ie22 * x84;
+    let x99 = x85 * pr61;
+    let x100 = x85 * x96;
+    let x101 = x83 * x97;
+    let x102 = x83 * pr61;
+    let x103 = x84 * x96;
+    let x104 = ie11 * x9;
+    let pr28 = x2 * x4;
+    let x105 = ie31 * pr28;
+    let x106 = x104 + x105;
+    let x107 = ie31 * x9;
+    let x108 = ie33 * pr28;
+    let x109 = ie11 * pr24;
+    let x110 = ie31 * x5;
+    let x111 = ie31 * pr24;
+    let x112 = u8 + x80 - x81 + x82;
+    let x113 = x10 * x112;
+    let x114 = x6 * x112;
+    let x115 = x93 - x7 * x112;
+    let pr62 = if22 * x112;
+    let x116 = x85 * pr62;
+    let x117 = x83 * pr62;
+    let x118 = if22 * x11;
+    let x119 = u9 + x35 * pr9 + u4 * x34;
+    let pr64 = x2 * x35;
+    let x120 = ig11 * pr64;
+    let x121 = ig11 * x34;
+    let x122 = ig31 * x34;
+    let x123 = mc + md + me + mf + mg;
+    let x124 = mc * x29;
+    let heading_ux = u1 * x0 + u2 * x1;
+    let heading_uy = u2 * x0 - u1 * x1;
+    let x125 = x16 + x40 + x3 * (rr + x17 - x46);
+    let x126 = rr + x17 - x18;
+    let x127 = x3 * x126;
+    let x128 = x16 + x127;
+    let pr11 = x23 * x34;
+    let x129 = x2 * x24 + x3 * pr11;
+    let pr85 = d4 * x34;
+    let x130 = pr85;
+    let x131 = l6 * x129;
+    let x132 = x3 * (rr - x56 - x130) - x131;
+    let pr26 = x6 * x45;
+    let x133 = d1 + pr26;
+    let x134 = x5 * x133;
+    let x135 = x46 - x134;
+    let x136 = d4 + pr30;
+    let x137 = x58 + x21 * x136;
+    let x138 = x57 - x22 * x136;
+    let x139 = x4 * x137 - x5 * x138;
+    let x140 = x5 * x44 + x4 * x133;
+    let pr3 = x23 * x35;
+    let x141 = l5 * x34 - l6 * pr3 - d4 * x35;
+    let pr37 = me * x140;
+    let x142 = pr37;
+    let x143 = mf * x54;
+    let x144 = rr - x46 + x134;
+    let x145 = rr - x18 + x51;
+    let x146 = rr - x56 - x130 - l6 * pr11;
+    let pr27 = mc * x33;
+    let pr21 = rr * md;
+    let x147 = pr27 + pr21;
+    let x148 = x5 * x137 + x4 * x138;
+    let pr39 = x2 * x23;
+    let pr8 = x24 * x34;
+    let x149 = pr39 - x3 * pr8;
+    let x150 = x140.powi(2i32);
+    let x151 = x2 * (x76 - ic33 * x4);
+    let x152 = x77 - ic11 * x5;
+    let x153 = x3 * x24 - x2 * pr11;
+    let x154 = ig31 * x153;
+    let x155 = x120 - x154;
+    let x156 = x3 * x23 + x2 * pr8;
+    let x157 = ig31 * pr64 - ig33 * x153;
+    let x158 = ie22 * x11 + x118;
+    let x159 = ic22 + id22;
+    let x160 = ie33 + if11;
+    let x161 = ig31 * pr3;
+    let x162 = ig33 * pr3;
+    let x163 = ie22 + if22;
+    let pr13 = u5 * x3;
+    let pr2 = u4 * x2;
+    let x164 = u3
+        * (u3 * x29 + 2.0 * (x29 * pr13) - x32 * pr2 + x2 * (u4 * rr + u4 * x33))
+        + u5.powi(2i32) * x29;
+    let x165 = u7 * x5;
+    let x166 = u4 + x165;
+    let pr0 = u5 * x4;
+    let x167 = x6 * pr0;
+    let x168 = x167 - x7 * x166;
+    let x169 = x3 * x168;
+    let x170 = u7 + x63;
+    let x171 = x170 * pr7;
+    let x172 = x169 + x171;
+    let x173 = rr - x18 - x41 + x42 + x51;
+    let x174 = x44 * pr1;
+    let x175 = x133 * pr0;
+    let pr6 = x7 * x45;
+    let x176 = u5 * x44 - 2.0 * (u7 * pr6);
+    let x177 = x126 * pr2;
+    let x178 = (x14 + x15) * pr13;
+    let x179 = d3 * x172;
+    let x180 = u5.powi(2i32) * x133 + u7.powi(2i32) * pr26;
+    let pr19 = u4 * x3;
+    let pr54 = u7 * x10;
+    let x181 = u3
+        * (l3 * x172 - l4 * (x4 * pr2 - x3 * pr1) + u3 * (x15 + x38 + x39 + x53)
+            + x173 * pr2 - pr6 * pr19 + x3 * (x174 + x175) + x177 + x178 + x179
+            + x45 * pr54) + x4 * x180 + x176 * pr1;
+    let x182 = x50 * pr0;
+    let x183 = x43 - 2.0 * x49;
+    let pr55 = u7.powi(2i32) * d3;
+    let x184 = x6 * pr55 + u5.powi(2i32) * x50;
+    let x185 = x4 * x184 + x183 * pr1
         - u3
-            * (pr6 * pr28 - x194 - x195 - u3 * x60 - x144 * pr3 - x4 * (x53 + x205)
-                - d3 * (x188 + x190 + pr58));
-    let x207 = u4 + 2.0 * x184;
-    let x208 = u7.powi(2i32) * pr6 - u4 * (x53 + x198 + x205 - x207 * pr6) - x201 * pr9;
-    let x209 = x4 * x204 + x3 * x208;
-    let x210 = u9 * pr8;
-    let x211 = u5 * pr5 - x210;
-    let x212 = x66 * pr0;
-    let x213 = x65 * pr1;
-    let x214 = u5 * pr11;
-    let pr2 = x25 * x41;
-    let x215 = u9 * pr2;
-    let pr32 = u5 * x40;
-    let pr33 = u5 * x41;
-    let pr78 = x4 * x41;
-    let pr89 = u9 * l6;
-    let x216 = d4 * pr32 + l6 * (x214 + x215) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x138 - x4 * pr92) + x65 * pr0 + x66 * pr1 + pr2 * pr89;
-    let x217 = u9.powi(2i32) * pr10
-        - u4 * (d4 * pr33 - l5 * pr32 + l6 * x211 + x212 - x213 - l6 * (x210 + u4 * x25))
-        + x216 * pr9;
-    let pr90 = u9 * pr10;
-    let x218 = 2.0 * (x22 * pr90) - u5 * x66;
-    let x219 = 2.0 * (x23 * pr90) + u5 * x65;
-    let pr37 = rr * pr3;
-    let pr91 = u9.powi(2i32) * l6;
-    let x220 = u3
-        * (pr37 + pr10 * pr28 - d4 * (x40 * pr3 + x41 * pr21)
-            - l5 * (x41 * pr3 - x40 * pr21) - l6 * (u9 * pr40 + x4 * x211 - u4 * x160)
-            + u3 * x140 + x146 * pr3 - x4 * (x212 - x213) - x156 * pr89) + x218 * pr0
-        + x219 * pr1 - pr5 * pr91;
-    let x221 = u4 * (2.0 * (u9 * pr31) - u4 * x146) + x216 * pr14 - x218 * pr1
-        + x219 * pr0 + pr11 * pr91;
-    let x222 = x4 * x221 + x3 * x217;
-    let x223 = x4 * x73;
-    let x224 = u4 + x6 * x71 - x5 * x70;
-    let x225 = u5 * x3;
-    let x226 = x3 * x72 - x223 + x225;
-    let x227 = x224 * pr16;
-    let x228 = 2.0 * u5 + x67;
-    let x229 = x74 - u3 * (x5 * x226 - x227) - x228 * pr20;
-    let x230 = x224 * pr25;
-    let x231 = x75 - u3 * (x230 + x6 * x226) + x228 * pr12;
-    let x232 = ic11 * x229;
-    let x233 = ic31 * x231;
-    let x234 = u4 * x73 - x224 * pr9;
-    let x235 = x3 * x84 - x223 + x225;
-    let x236 = 2.0 * u5 + u6 + x67;
-    let x237 = id11 * (x74 - x236 * pr20 + u3 * (x227 - x5 * x235) + x71 * x84);
-    let x238 = x189 * pr74;
-    let x239 = x3 * x187;
-    let x240 = x5 * x100;
-    let x241 = x92 + x240;
-    let x242 = u5 * (2.0 * u7 + x68);
-    let pr48 = u3 * x5;
-    let x243 = x242 - (x93 + x94 - x95) * pr48 - (x96 + x97) * pr20;
-    let x244 = pr57;
-    let x245 = x98 - x6 * x100 + x244;
-    let pr52 = u4 * x8;
-    let x246 = u7 * x90 - x7 * x243 - u3 * (x238 - x239 + x9 * x241) + x245 * pr52;
-    let x247 = u5 * x100
-        + u3 * ((u4 + x92 + x240) * pr25 + x6 * (x93 + x94 - x95 + x225))
-        - (u5 + x96 + x97) * pr12;
-    let x248 = ie31 * x247;
-    let x249 = ie11 * x246;
-    let x250 = x8 * pr0;
-    let x251 = x7 * x185 + x250;
-    let x252 = x3 * x251;
-    let x253 = x189 * pr75;
-    let x254 = x252 - x253;
-    let pr51 = u4 * x7;
-    let x255 = ie22 * (x101 + u3 * (x252 - x253 + x11 * x241) - x245 * pr51 - x8 * x243);
-    let x256 = ie33 * x247;
-    let x257 = ie31 * x246;
-    let x258 = x5 * x121;
-    let x259 = x92 + x258;
-    let x260 = x242 - (x93 - x95 + x119) * pr48 - (x96 + x120) * pr20;
-    let x261 = x98 + x244 - x6 * x121;
-    let x262 = if11
-        * (u7 * x118 - x7 * x260 - u3 * (x238 - x239 + x9 * x259) + x261 * pr52
-            - x91 * x118);
-    let x263 = x101 + u3 * (x252 - x253 + x11 * x259) - x261 * pr51 - x8 * x260;
-    let x264 = if11
-        * (u5 * x121 + u3 * ((u4 + x92 + x258) * pr25 + x6 * (x93 - x95 + x119 + x225))
-            - (u5 + x96 + x120) * pr12 + x89 * x118);
-    let pr53 = u5 * x24;
-    let x265 = pr53 + u3 * x163 - u4 * pr2;
-    let pr54 = u5 * x25;
-    let x266 = pr54 + u3 * x160 + u4 * pr5;
-    let x267 = x125 * pr78 - x156 * x265 - x136 * x266;
-    let x268 = x40 * x125 + x266 * pr5 - x265 * pr2;
-    let x269 = x41 * x125 + x265 * pr8 - x266 * pr11;
-    let x270 = x24 * x265 + x25 * x266;
-    let x271 = x25 * x265 - x24 * x266;
-    let x272 = x23 * x125 + x22 * x271;
-    let x273 = x22 * x125 - x23 * x271;
-    let x274 = u9 + x23 * x272 + x22 * x273;
-    let pr76 = x4 * u9;
-    let x275 = u4 * (x214 + x215 + x25 * x269 + x270 * pr11) + u9 * x265 - x274 * pr53
-        - u3 * (x24 * pr76 - x3 * x211 + u4 * x136 + x267 * pr5 + x136 * x268);
-    let x276 = u3 * (x4 * (u4 * x41 + x41 * x268) + x3 * pr32 - x40 * x267)
-        - u4 * (pr33 + x41 * x270) - u5 * (x22 * x272 - x23 * x273);
-    let x277 = ig31 * x125 - ig33 * x266;
-    let x278 = ig31 * x275;
-    let x279 = ig11 * x276;
-    let x280 = x265 * x277;
-    let pr95 = ig22 * x265;
-    let x281 = x266 * pr95;
-    let x282 = x278 - x279 + x280 + x281;
-    let x283 = ig11 * x125 - ig31 * x266;
-    let x284 = ig22
-        * (u4 * (u5 * pr8 - u9 * pr5 + x270 * pr8 - x24 * x269) + u9 * x266 - x274 * pr54
+            * (pr5 * pr19 - x177 - x178 - u3 * x54 - x145 * pr2 - x3 * (x47 + x182)
+                - d3 * (x169 + x171 + pr54));
+    let x186 = u9 * pr8;
+    let x187 = u5 * pr3 - x186;
+    let x188 = x59 * pr1;
+    let x189 = x60 * pr0;
+    let pr10 = l6 * x24;
+    let pr83 = u9 * pr10;
+    let x190 = 2.0 * (x21 * pr83) - u5 * x60;
+    let x191 = 2.0 * (x22 * pr83) + u5 * x59;
+    let pr82 = u9 * l6;
+    let pr84 = u9.powi(2i32) * l6;
+    let x192 = u3
+        * (rr * pr2 + pr10 * pr19 - d4 * (x34 * pr2 + x35 * pr13)
+            - l5 * (x35 * pr2 - x34 * pr13) - l6 * (u9 * pr39 + x3 * x187 - u4 * x153)
+            + u3 * x141 + x146 * pr2 + x3 * (x188 - x189) - x149 * pr82) + x190 * pr0
+        + x191 * pr1 - pr3 * pr84;
+    let pr70 = x3 * x32;
+    let x193 = u3 * (x13 - pr70) - 2.0 * (u5 * x32);
+    let x194 = 2.0 * (u4 * u5 * x29) - x193 * pr9;
+    let x195 = u4.powi(2i32) * x33 + x193 * pr14 - u5.powi(2i32) * x32;
+    let x196 = u3.powi(2i32) + u4.powi(2i32);
+    let x197 = pr33 + u7 * x45;
+    let x198 = u5 * x52;
+    let pr25 = x4 * x7;
+    let pr52 = u7 * l3;
+    let x199 = pr25 * pr52 - u5 * (x41 - x42) + u3 * (x16 + x40 - l4 * pr23 + x127)
+        - x44 * pr0 + x133 * pr1 + x197 * pr25 - x198;
+    let x200 = u5 * x54;
+    let pr76 = x5 * x7;
+    let x201 = x199 * pr9 + u7.powi(2i32) * pr6
+        + u4
+            * (pr52 * pr76 + u4 * pr6 - x174 - x175 - u5 * (x38 + x39) - x200
+                + x197 * pr76);
+    let x202 = u4 * (u4 * x173 + 2.0 * (u7 * pr26)) + x5 * x180 + x199 * pr14
+        - x176 * pr0;
+    let x203 = d2 * pr0 - 2.0 * x25 + x198 - u3 * x128 - x50 * pr1;
+    let x204 = u4 + 2.0 * x165;
+    let x205 = u7.powi(2i32) * pr5 - u4 * (x47 + x182 + x200 - x204 * pr5) - x203 * pr9;
+    let x206 = u4 * (2.0 * x48 + u4 * x145) + x5 * x184 - x203 * pr14 - x183 * pr0;
+    let x207 = u5 * pr11;
+    let pr4 = x24 * x35;
+    let x208 = u9 * pr4;
+    let pr31 = u5 * x34;
+    let pr32 = u5 * x35;
+    let pr71 = x3 * x35;
+    let x209 = d4 * pr31 + l6 * (x207 + x208) + l5 * pr32
+        - u3 * (x13 - l5 * pr71 - x131 - x3 * pr85) + x59 * pr0 + x60 * pr1 + pr4 * pr82;
+    let x210 = u4 * (2.0 * (u9 * pr30) - u4 * x146) + x209 * pr14 - x190 * pr1
+        + x191 * pr0 + pr11 * pr84;
+    let x211 = u9.powi(2i32) * pr10 + x209 * pr9
+        + u4
+            * (x188 - x189 - d4 * pr32 + l5 * pr31 - l6 * x187 + l6 * (x186 + u4 * x24));
+    let x212 = x3 * x67;
+    let x213 = u4 + x5 * x65 - x4 * x64;
+    let x214 = u5 * x2;
+    let x215 = x2 * x66 - x212 + x214;
+    let x216 = x213 * pr16;
+    let x217 = 2.0 * u5 + x61;
+    let x218 = x68 - u3 * (x4 * x215 - x216) - x217 * pr20;
+    let x219 = x213 * pr23;
+    let x220 = x69 - u3 * (x219 + x5 * x215) + x217 * pr12;
+    let x221 = ic11 * x218;
+    let x222 = ic31 * x220;
+    let x223 = u4 * x67 - x213 * pr9;
+    let x224 = x2 * x78 - x212 + x214;
+    let x225 = 2.0 * u5 + u6 + x61;
+    let x226 = id11 * (x68 - x225 * pr20 + u3 * (x216 - x4 * x224) + x65 * x78);
+    let x227 = x170 * pr67;
+    let x228 = x2 * x168;
+    let x229 = x4 * x94;
+    let x230 = x86 + x229;
+    let x231 = u5 * (2.0 * u7 + x62);
+    let pr45 = u3 * x4;
+    let x232 = x231 - (x87 + x88 - x89) * pr45 - (x90 + x91) * pr20;
+    let x233 = pr53;
+    let x234 = x92 - x5 * x94 + x233;
+    let pr48 = u4 * x7;
+    let x235 = u7 * x84 - x6 * x232 - u3 * (x227 - x228 + x8 * x230) + x234 * pr48;
+    let x236 = u5 * x94 + u3 * ((u4 + x86 + x229) * pr23 + x5 * (x87 + x88 - x89 + x214))
+        - (u5 + x90 + x91) * pr12;
+    let x237 = ie31 * x236;
+    let x238 = ie11 * x235;
+    let x239 = x7 * pr0;
+    let x240 = x6 * x166 + x239;
+    let x241 = x2 * x240;
+    let x242 = x170 * pr68;
+    let x243 = x241 - x242;
+    let pr47 = u4 * x6;
+    let x244 = ie22 * (x95 + u3 * (x241 - x242 + x10 * x230) - x234 * pr47 - x7 * x232);
+    let x245 = ie33 * x236;
+    let x246 = ie31 * x235;
+    let x247 = x4 * x115;
+    let x248 = x86 + x247;
+    let x249 = x231 - (x87 - x89 + x113) * pr45 - (x90 + x114) * pr20;
+    let x250 = x92 + x233 - x5 * x115;
+    let x251 = if11
+        * (u7 * x112 - x6 * x249 - u3 * (x227 - x228 + x8 * x248) + x250 * pr48
+            - x85 * x112);
+    let x252 = x95 + u3 * (x241 - x242 + x10 * x248) - x250 * pr47 - x7 * x249;
+    let x253 = if11
+        * (u5 * x115 + u3 * ((u4 + x86 + x247) * pr23 + x5 * (x87 - x89 + x113 + x214))
+            - (u5 + x90 + x114) * pr12 + x83 * x112);
+    let pr49 = u5 * x23;
+    let x254 = pr49 + u3 * x156 - u4 * pr4;
+    let pr50 = u5 * x24;
+    let x255 = pr50 + u3 * x153 + u4 * pr3;
+    let x256 = x119 * pr71 - x149 * x254 - x129 * x255;
+    let x257 = x34 * x119 + x255 * pr3 - x254 * pr4;
+    let x258 = x35 * x119 + x254 * pr8 - x255 * pr11;
+    let x259 = x23 * x254 + x24 * x255;
+    let x260 = x24 * x254 - x23 * x255;
+    let x261 = x22 * x119 + x21 * x260;
+    let x262 = x21 * x119 - x22 * x260;
+    let x263 = u9 + x22 * x261 + x21 * x262;
+    let pr69 = x3 * u9;
+    let x264 = u4 * (x207 + x208 + x24 * x258 + x259 * pr11) + u9 * x254 - x263 * pr49
+        - u3 * (x23 * pr69 - x2 * x187 + u4 * x129 + x256 * pr3 + x129 * x257);
+    let x265 = u3 * (x3 * (u4 * x35 + x35 * x257) + x2 * pr31 - x34 * x256)
+        - u4 * (pr32 + x35 * x259) - u5 * (x21 * x261 - x22 * x262);
+    let x266 = ig31 * x119 - ig33 * x255;
+    let x267 = ig31 * x264;
+    let x268 = ig11 * x265;
+    let x269 = x254 * x266;
+    let pr88 = ig22 * x254;
+    let x270 = x255 * pr88;
+    let x271 = x267 - x268 + x269 + x270;
+    let x272 = ig11 * x119 - ig31 * x255;
+    let x273 = ig22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x259 * pr8 - x23 * x258) + u9 * x255 - x263 * pr50
             - u3
-                * (x25 * pr76 - u4 * x156 - x3 * (u5 * pr2 + u9 * pr11) - x156 * x268
-                    + x267 * pr2)) - x125 * x277 - x266 * x283;
-    let x285 = ig33 * x275 - ig31 * x276 + x125 * pr95 - x265 * x283;
-    let x286 = x72 * x76 + x70 * pr66 + x70 * pr67 - x108 + x109 - x123 - ic31 * x229
-        - ic33 * x231 - id11 * (x75 - u3 * (x230 + x6 * x235) + x236 * pr12 + x70 * x84)
-        + x256 + x257 + x264;
-    let x287 = id22 * x234;
-    let x288 = x104 - x105 - x122 - x248 - x249 - x262;
-    let pr39 = if22 * x263;
-    let x289 = x106 - x107 + x255 + pr39;
-    let x290 = x4 * ir0 - x7 * x12 * ir0;
-    let x291 = x16 + x5 * x32;
-    let x292 = rr - x19 + x33;
-    let x293 = 2.0 * u7 + x69;
-    let pr55 = u5.powi(2i32) * x6;
-    let pr35 = u7 * x12;
-    let x294 = pr15 * pr55 + u4 * (x4 * (2.0 * x250 + x7 * x207) + x293 * pr15)
-        - u7 * (2.0 * (pr0 * pr7) - pr35);
-    let x295 = x4 * x251 + x189 * pr15;
-    let pr45 = x12.powi(2i32) * x254;
-    let x296 = x254 * ir0 + pr45 * ir0.powi(3i32);
-    let x297 = rf * (x7 * pr35 * ir0 + x8 * x296);
-    let x298 = x55 - x297;
-    let x299 = x8 * pr35 * ir0;
-    let x300 = x7 * x296;
-    let x301 = x32 * pr0;
-    let m_0_0_ = x129;
-    let pr63 = md * pr13;
-    let pr23 = x0 * x4;
-    let m_0_2_ = -(x0 * pr63 + mc * (x1 * x35 + x39 * pr23)
-        + me * (x0 * x130 + x1 * x132) + mf * (x0 * x135 + x1 * x60)
-        + mg * (x0 * x139 + x1 * x140));
-    let pr64 = me * x143;
-    let pr65 = mf * x145;
-    let pr93 = mg * x147;
-    let pr73 = x3 * x148;
-    let m_0_3_ = x1 * pr64 + x1 * pr65 - x1 * pr93 - x1 * pr73;
-    let pr24 = x1 * x4;
-    let m_0_4_ = mc * (x0 * x38 - x35 * pr24) + mf * (x0 * x58 - x60 * pr24)
-        + me * (x0 * x149 - x132 * pr24) + mg * (x0 * x153 - x154 * pr24);
-    let pr82 = x5 * pr4;
+                * (x24 * pr69 - u4 * x149 - x2 * (u5 * pr4 + u9 * pr11) - x149 * x257
+                    + x256 * pr4)) - x119 * x266 - x255 * x272;
+    let x274 = ig33 * x264 - ig31 * x265 + x119 * pr88 - x254 * x272;
+    let x275 = x66 * x70 + x64 * pr59 + x64 * pr60 - x102 + x103 - x117 - ic31 * x218
+        - ic33 * x220 - id11 * (x69 - u3 * (x219 + x5 * x224) + x225 * pr12 + x64 * x78)
+        + x245 + x246 + x253;
+    let x276 = id22 * x223;
+    let x277 = x98 - x99 - x116 - x237 - x238 - x251;
+    let pr38 = if22 * x252;
+    let x278 = x100 - x101 + x244 + pr38;
+    let x279 = x3 * ir0 - x6 * x11 * ir0;
+    let x280 = x15 + x4 * x26;
+    let x281 = rr - x18 + x27;
+    let x282 = 2.0 * u7 + x63;
+    let pr51 = u5.powi(2i32) * x5;
+    let pr34 = u7 * x11;
+    let x283 = pr15 * pr51 + u4 * (x3 * (2.0 * x239 + x6 * x204) + x282 * pr15)
+        - u7 * (2.0 * (pr0 * pr7) - pr34);
+    let x284 = x3 * x240 + x170 * pr15;
+    let pr43 = x11.powi(2i32) * x243;
+    let x285 = x243 * ir0 + pr43 * ir0.powi(3i32);
+    let x286 = rf * (x6 * pr34 * ir0 + x7 * x285);
+    let x287 = x49 - x286;
+    let x288 = x7 * pr34 * ir0;
+    let x289 = x6 * x285;
+    let x290 = x26 * pr0;
+    let m_0_0_ = x123;
+    let pr75 = x3 * pr21;
+    let m_0_2_ = -(pr75 + x3 * pr27 + me * x125 + mf * x128 + mg * x132);
+    let m_0_4_ = mc * x32 + mf * x52 + me * x135 + mg * x139;
     let pr22 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * pr82 - x1 * x155) + (x0 * pr17 + x1 * x11) * pr22);
-    let pr19 = l6 * mg;
-    let m_0_8_ = (x1 * x156 + x0 * pr2) * pr19;
-    let m_1_1_ = x129;
-    let m_1_2_ = -(x1 * pr63 - mc * (x0 * x35 - x39 * pr24)
-        - me * (x0 * x132 - x1 * x130) - mf * (x0 * x60 - x1 * x135)
-        - mg * (x0 * x140 - x1 * x139));
-    let m_1_3_ = x0 * pr73 + x0 * pr93 - x0 * pr64 - x0 * pr65;
-    let m_1_4_ = mc * (x1 * x38 + x35 * pr23) + mf * (x1 * x58 + x60 * pr23)
-        + me * (x1 * x149 + x132 * pr23) + mg * (x1 * x153 + x154 * pr23);
-    let m_1_6_ = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 + x0 * x155);
-    let m_1_8_ = (x1 * pr2 - x0 * x156) * pr19;
-    let pr70 = x3 * x6;
-    let m_2_2_ = x10 * x112 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
-        + x3
-            * (x5 * (x113 + x114 + if11 * pr29 - x158) - x159 * pr70 + id11 * x3
-                + x41 * x162) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x130.powi(2i32) + x157)
-        + mf * (x61 + x135.powi(2i32)) + mg * (x139.powi(2i32) + x140.powi(2i32))
-        + ig22 * x163.powi(2i32) - x160 * x164;
-    let pr41 = x3 * x35;
-    let pr43 = x3 * x132;
-    let pr80 = x4 * x132;
-    let pr42 = x3 * x60;
-    let pr79 = x4 * x60;
-    let pr72 = x3 * x140;
-    let pr30 = x4 * x140;
-    let m_2_3_ = pr38 * pr41
-        + x5 * (x3 * x159 + if11 * (pr70 + x7 * x10) + x7 * x112 - x8 * x165)
-        + x6 * (x113 + x114 - x158) + me * (x142 * pr43 - pr4 * pr80)
-        + mf * (x144 * pr42 - pr6 * pr79) + mg * (x146 * pr72 + pr10 * pr30) + x40 * x162
-        - ig22 * x163 * pr2 - x164 * pr5;
-    let pr94 = ig22 * x24;
-    let m_2_4_ = x4 * x166 + x7 * x165 + x8 * (x110 + x111 + if11 * x10)
-        + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x132.powi(2i32) - x130 * x149)
-        + mf * (x4 * x60.powi(2i32) - x58 * x135) + x163 * pr94 - x25 * x164
-        - mg * (x139 * x153 - x154 * pr30);
-    let m_2_5_ = id22 * x4;
-    let pr44 = x5 * x51;
-    let pr46 = x51 * x132;
-    let m_2_6_ = x113 + x167 * pr29
-        + me * (x8 * (x130 * pr44 - pr16 * pr46) + pr7 * pr46)
-        + (x8 * (x5 * x135 - x60 * pr16) + x60 * pr7) * pr22;
-    let m_2_7_ = x124;
-    let m_2_8_ = x126 - x161 + (pr8 * pr30 - x140 * pr40 - x139 * pr2) * pr19;
-    let pr96 = x25.powi(2i32) * x41.powi(2i32);
-    let m_3_3_ = id11 + mc * x39.powi(2i32) + x43
-        + x5
-            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x170)
-                + x7 * (x115 + x116))
-        + x6 * (x83 + ic33 * x6 + x117 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x142.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x144.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x146.powi(2i32)) + x40 * (x127 - x168)
-        + ig22 * pr96 - (x128 - x169) * pr5;
-    let m_3_4_ = x8 * (x115 + x116 - x60 * pr22 - (ie22 - if11 + if22) * pr26)
-        - me * x132 * pr4 - pr2 * pr94 - x25 * (x128 - x169 - x154 * pr19);
-    let pr84 = x6 * x8.powi(2i32);
-    let m_3_6_ = x117 + x6 * x167 + me * (x142 * pr27 + x51.powi(2i32) * pr84)
-        + (d3 * pr84 + x7 * x144) * pr22;
-    let m_3_7_ = -(if22 * pr17);
-    let m_3_8_ = x127 - x168 + (l6 * x25.powi(2i32) * x40 - x24 * x146) * pr19;
-    let m_4_4_ = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
-        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x170
-        + x8.powi(2i32) * (ie11 + if11) + me * (x157 + x149.powi(2i32))
-        + mg * (x153.powi(2i32) + x154.powi(2i32));
+    let m_0_6_ = -((me * x45 + pr22) * pr25);
+    let pr18 = l6 * mg;
+    let m_0_8_ = pr4 * pr18;
+    let m_1_2_ = x124 + x142 + x143 + mg * x141;
+    let m_1_3_ = x2 * x147 + me * (x2 * x144 - x3 * pr6) + mg * (x3 * pr10 + x2 * x146)
+        - mf * (x3 * pr5 - x2 * x145);
+    let pr86 = mg * x148;
+    let m_1_4_ = x3 * (x124 + x142 + x143 + pr86);
+    let m_1_6_ = me * (x45 * pr7 - pr6 * pr16) + x10 * pr22;
+    let m_1_8_ = -(x149 * pr18);
+    let pr63 = x2 * x5;
+    let m_2_2_ = x9 * x106 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
+        + x2
+            * (x4 * (x107 + x108 + if11 * pr28 - x151) - x152 * pr63 + id11 * x2
+                + x35 * x155) + x3.powi(2i32) * (ic22 + id22 + x37)
+        + mc * (x36 + x3.powi(2i32) * x33.powi(2i32)) + me * (x125.powi(2i32) + x150)
+        + mf * (x55 + x128.powi(2i32)) + mg * (x132.powi(2i32) + x141.powi(2i32))
+        + ig22 * x156.powi(2i32) - x153 * x157;
+    let pr40 = x2 * x29;
+    let pr65 = x2 * x140;
+    let pr73 = x3 * x140;
+    let pr41 = x2 * x54;
+    let pr72 = x3 * x54;
+    let pr66 = x2 * x141;
+    let pr29 = x3 * x141;
+    let pr87 = ig22 * x156;
+    let m_2_3_ = pr27 * pr40
+        + x4 * (x2 * x152 + if11 * (pr63 + x6 * x9) + x6 * x106 - x7 * x158)
+        + x5 * (x107 + x108 - x151) + me * (x144 * pr65 - pr6 * pr73)
+        + mf * (x145 * pr41 - pr5 * pr72) + mg * (x146 * pr66 + pr10 * pr29) + x34 * x155
+        - pr4 * pr87 - x157 * pr3;
+    let m_2_4_ = x3 * x159 + x6 * x158 + x7 * (x104 + x105 + if11 * x9)
+        + mc * (x3 * x29.powi(2i32) - x33 * pr70)
+        + me * (x3 * x140.powi(2i32) - x125 * x135)
+        + mf * (x3 * x54.powi(2i32) - x52 * x128) + x23 * pr87 - x24 * x157
+        - mg * (x132 * x139 - x148 * pr29);
+    let m_2_5_ = id22 * x3;
+    let pr42 = x4 * x45;
+    let pr44 = x45 * x140;
+    let m_2_6_ = x107 + x160 * pr28
+        + me * (x7 * (x125 * pr42 - pr16 * pr44) + pr7 * pr44)
+        + (x7 * (x4 * x128 - x54 * pr16) + x54 * pr7) * pr22;
+    let m_2_7_ = x118;
+    let m_2_8_ = x120 - x154 + (pr8 * pr29 - x141 * pr39 - x132 * pr4) * pr18;
+    let pr89 = x24.powi(2i32) * x35.powi(2i32);
+    let m_3_3_ = id11 + mc * x33.powi(2i32) + x37
+        + x4
+            * (ic11 * x4 + x76 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x163)
+                + x6 * (x109 + x110))
+        + x5 * (x77 + ic33 * x5 + x111 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x45.powi(2i32) + x144.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x145.powi(2i32))
+        + mg * (l6.powi(2i32) * x24.powi(2i32) + x146.powi(2i32)) + x34 * (x121 - x161)
+        + ig22 * pr89 - (x122 - x162) * pr3;
+    let m_3_4_ = x7 * (x109 + x110 - x54 * pr22 - (ie22 - if11 + if22) * pr24)
+        - pr6 * pr37 - ig22 * x24 * pr3 - x24 * (x122 - x162 - x148 * pr18);
+    let pr77 = x5 * x7.powi(2i32);
+    let m_3_6_ = x111 + x5 * x160 + me * (x144 * pr26 + x45.powi(2i32) * pr77)
+        + (d3 * pr77 + x6 * x145) * pr22;
+    let m_3_7_ = -(if22 * pr25);
+    let m_3_8_ = x121 - x161 + (l6 * x24.powi(2i32) * x34 - x23 * x146) * pr18;
+    let m_4_4_ = ic22 + id22 + mc * (x36 + x32.powi(2i32)) + mf * (x52.powi(2i32) + x55)
+        + ig22 * x23.powi(2i32) + ig33 * x24.powi(2i32) + x6.powi(2i32) * x163
+        + x7.powi(2i32) * (ie11 + if11) + me * (x150 + x135.powi(2i32))
+        + mg * (x139.powi(2i32) + x148.powi(2i32));
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x149 * pr44 + x6 * pr46)
-        - mf * (x5 * x58 + x6 * x60) * pr6;
-    let m_4_7_ = if22 * x7;
-    let m_4_8_ = -(ig31 * x25 - (x153 * pr2 + x154 * pr8) * pr19);
+    let m_4_6_ = ie31 * x7 - me * x7 * (x135 * pr42 + x5 * pr44)
+        - mf * (x4 * x52 + x5 * x54) * pr5;
+    let m_4_7_ = if22 * x6;
+    let m_4_8_ = -(ig31 * x24 - (x139 * pr4 + x148 * pr8) * pr18);
     let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
+    let m_6_6_ = ie33 + if11 + me * x45.powi(2i32) + d3.powi(2i32) * mf;
     let m_7_7_ = if22;
     let m_8_8_ = ig11
-        + l6.powi(2i32) * mg * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
-    let pr50 = u3 * pr37;
-    let pr47 = x176 * pr13;
-    let f_0_ = -(mc * (x1 * x175 - x0 * x173) - md * (2.0 * (x0 * pr50) - x1 * pr47)
-        + me * (x1 * x200 - x0 * x197) + mf * (x1 * x209 - x0 * x206)
-        - mg * (x0 * x220 + x1 * x222));
-    let f_1_ = md * (2.0 * (x1 * pr50) + x0 * pr47) - mg * (x0 * x222 - x1 * x220)
-        + mc * (x1 * x173 + x0 * x175) + me * (x1 * x197 + x0 * x200)
-        + mf * (x1 * x206 + x0 * x209);
-    let f_2_ = -(x3
-        * (x41 * x282 + 2.0 * (u4 * pr14 * pr61)
-            - x6 * (x78 - x79 - x85 + x232 + x233 + x237) - x5 * x286)
-        + x4 * (x80 + x81 - ic22 * x234 - x287)
-        + mc * (x4 * x39 * x173 + x174 * pr41 - x35 * pr81)
-        + me * (x130 * x197 - x183 * pr80 - x199 * pr43)
-        + mf * (x135 * x206 - x204 * pr79 - x208 * pr42)
-        + mg * (x139 * x220 + x221 * pr30 + x217 * pr72)
-        + x10 * (x104 - x105 - x248 - x249) + x12 * (x106 - x107 + x255) + x12 * pr39
-        + x163 * x284 - x10 * (x122 + x262) - x160 * x285);
+        + l6.powi(2i32) * mg * (x23.powi(2i32) + pr89 + x24.powi(2i32) * x34.powi(2i32));
+    let f_0_ = 2.0 * (u3 * pr2 * pr21) + mc * x164 + me * x181 + mf * x185 + mg * x192;
+    let pr74 = x3 * x195;
+    let f_2_ = -(x2
+        * (x35 * x271 + 2.0 * (u4 * pr14 * pr56)
+            - x5 * (x72 - x73 - x79 + x221 + x222 + x226) - x4 * x275)
+        + x3 * (x74 + x75 - ic22 * x223 - x276)
+        + mc * (x3 * x33 * x164 + x194 * pr40 - x29 * pr74)
+        + me * (x125 * x181 - x202 * pr73 - x201 * pr65)
+        + mf * (x128 * x185 - x206 * pr72 - x205 * pr41)
+        + mg * (x132 * x192 + x210 * pr29 + x211 * pr66) + x9 * (x98 - x99 - x237 - x238)
+        + x11 * (x100 - x101 + x244) + x11 * pr38 + x156 * x273 - x9 * (x116 + x251)
+        - x153 * x274);
     let f_3_ = t4
         + g
-            * (x4 * x148 + me * (x4 * x142 + x3 * pr4) + mf * (x3 * pr6 + x4 * x144)
-                - mg * (x3 * pr10 - x4 * x146)) + x6 * x286 - x174 * pr38
-        - x3 * (u4.powi(2i32) * pr13 - pr47) * pr60 - me * (x183 * pr4 - x142 * x199)
-        - mf * (x204 * pr6 - x144 * x208) - mg * (x221 * pr10 + x146 * x217) - x40 * x282
-        + x284 * pr2 + x285 * pr5
-        - x5 * (x78 - x79 - x85 + x232 + x233 + x237 - x8 * x289 + x7 * x288);
-    let f_4_ = -(x80 + x81 - x166 * x234 - mc * (x38 * x173 + x35 * x172)
-        - me * (x149 * x197 + x132 * x183) - mf * (x58 * x206 + x60 * x204)
-        - mg * (x153 * x220 - x154 * x221) + x24 * x284 - x25 * x285 + x8 * x288
-        + x7 * x289 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x154));
-    let f_5_ = t6 + x287;
-    let pr62 = d3 * x12;
-    let f_6_ = t7 - x108 + x109 - x123 + x256 + x257 + x264
-        - mf * (d3 * (x8 * (x5 * x206 + x6 * x204) - x7 * x208) - g * pr62)
-        - me * (x8 * (x197 * pr44 + x6 * x51 * x183) - x199 * pr27 - g * x12 * x51);
-    let f_7_ = -pr39;
-    let f_8_ = t9 - q9 * k9 - u9 * c9 - x278 + x279 - x280 - x281
-        - mg * (l6 * (x221 * pr8 - x220 * pr2 - x24 * x217) + g * l6 * x163);
-    let pr86 = x11 * x12;
-    let b_0_3_ = x17 + x134
+            * (x3 * x147 + me * (x3 * x144 + x2 * pr6) + mf * (x2 * pr5 + x3 * x145)
+                - mg * (x2 * pr10 - x3 * x146)) + x5 * x275 - x194 * pr27
+        - x2 * (u4.powi(2i32) * pr36 - x196 * pr36) * pr21
+        - me * (x202 * pr6 - x144 * x201) - mf * (x206 * pr5 - x145 * x205)
+        - mg * (x210 * pr10 + x146 * x211) - x34 * x271 + x273 * pr4 + x274 * pr3
+        - x4 * (x72 - x73 - x79 + x221 + x222 + x226 - x7 * x278 + x6 * x277);
+    let f_4_ = -(x74 + x75 - x159 * x223 - mc * (x32 * x164 + x29 * x195)
+        - me * (x135 * x181 + x140 * x202) - mf * (x52 * x185 + x54 * x206)
+        - mg * (x139 * x192 - x148 * x210) + x23 * x273 - x24 * x274 + x7 * x277
+        + x6 * x278 + g * (mc * pr40 + x2 * pr37 + mf * pr41 + x2 * pr86));
+    let f_5_ = t6 + x276;
+    let pr58 = d3 * x11;
+    let f_6_ = t7 - x102 + x103 - x117 + x245 + x246 + x253
+        - mf * (d3 * (x7 * (x4 * x185 + x5 * x206) - x6 * x205) - g * pr58)
+        - me * (x7 * (x181 * pr42 + x5 * x45 * x202) - x201 * pr26 - g * x11 * x45);
+    let f_7_ = -pr38;
+    let f_8_ = t9 - q9 * k9 - u9 * c9 - x267 + x268 - x269 - x270
+        - mg * (l6 * (x210 * pr8 - x192 * pr4 - x23 * x211) + g * l6 * x156);
+    let pr79 = x10 * x11;
+    let b_0_3_ = x16 + x127
         - rf
-            * (2.0 * (pr86 * ir0) - pr86 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    let b_0_4_ = -(x3
-        * (x16
-            + x5
-                * (d1 + x21
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
-    let pr85 = x10 * x12;
-    let b_0_6_ = pr62
+            * (2.0 * (pr79 * ir0) - pr79 * ir0.powi(3i32)
+                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x2
+        * (x15
+            + x4
+                * (d1 + x20
+                    - rf * x7
+                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x11 * ir0)))));
+    let pr78 = x9 * x11;
+    let b_0_6_ = pr58
         - rf
-            * (pr85 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr85 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
+            * (pr78 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr78 * ir0));
+    let b_1_0_ = 1.0;
     let b_1_4_ = rr;
     let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x17 - x11 * pr36 * ir0 + x134);
-    let b_3_4_ = x19 + rf * x3 * ir0 - x33;
-    let b_3_6_ = -(x5 * (x20 + rf * x290));
-    let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x291;
-    let b_4_3_ = -(rf * ir0 + x4 * x34 - x3 * x292);
-    let b_4_4_ = x4 * x291;
-    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    let b_4_7_ = rf * pr17 * ir0;
-    let pr88 = x12.powi(2i32) * x254.powi(2i32);
-    let pr87 = x12 * x294;
+    let b_2_1_ = 1.0;
+    let b_3_0_ = 1.0;
+    let b_3_2_ = -(x16 - x10 * pr35 * ir0 + x127);
+    let b_3_4_ = x18 + rf * x2 * ir0 - x27;
+    let b_3_6_ = -(x4 * (x19 + rf * x279));
+    let b_3_7_ = rf * x10 * ir0;
+    let b_4_1_ = 1.0;
+    let b_4_2_ = x280;
+    let b_4_3_ = -(rf * ir0 + x3 * x28 - x2 * x281);
+    let b_4_4_ = x3 * x280;
+    let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
+    let b_4_7_ = rf * pr25 * ir0;
+    let pr81 = x11.powi(2i32) * x243.powi(2i32);
+    let pr80 = x11 * x283;
     let b_0_ = d3
-        * (pr7 * pr55 + u4 * (x4 * (2.0 * x186 - x8 * x207) + x293 * pr7)
-            + u7 * (2.0 * (pr0 * pr15) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x194 + (2.0 * x15 + 2.0 * x16) * pr21)
+        * (pr7 * pr51 + u4 * (x3 * (2.0 * x167 - x7 * x204) + x282 * pr7)
+            + u7 * (2.0 * (pr0 * pr15) - u7 * x9)) + u5.powi(2i32) * x2 * (x17 - x18)
+        + u4 * (x177 + (2.0 * x14 + 2.0 * x15) * pr13)
         + rf
-            * (x254.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
-                - 5.0 * (pr88 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x254.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x254.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
-                + x12.powi(3i32) * x294 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
-    let b_1_ = u3 * (x28 - x29);
-    let b_2_ = -(u3 * (x26 + x27));
-    let pr18 = x12 * x254;
-    let b_3_ = -(pr26 * pr59
+            * (x243.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr81 * ir0.powi(5i32))
+                - 5.0 * (pr81 * ir0.powi(3i32))
+                - 3.0 * (x11.powi(4i32) * x243.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x243.powi(2i32) * ir0) - pr80 * ir0.powi(3i32)
+                + x11.powi(3i32) * x283 * ir0.powi(3i32) + 2.0 * (pr80 * ir0));
+    let b_1_ = u3 * heading_uy;
+    let b_2_ = -(u3 * heading_ux);
+    let pr17 = x11 * x243;
+    let b_3_ = -(pr24 * pr55
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3i32) + x299 - x300)
-                    - x290 * pr1) - u5 * (x3 * pr18 * ir0.powi(3i32) - pr28 * ir0)
-                - u8 * (x11 * pr18 * ir0.powi(3i32) - x295 * ir0)
+                * (x4 * (pr2 * ir0 + x3 * pr17 * ir0.powi(3i32) + x288 - x289)
+                    - x279 * pr1) - u5 * (x2 * pr17 * ir0.powi(3i32) - pr19 * ir0)
+                - u8 * (x10 * pr17 * ir0.powi(3i32) - x284 * ir0)
                 - u3
-                    * (x11 * x254 * ir0 + x11 * pr45 * ir0.powi(3i32)
-                        - x12 * x295 * ir0)) + u5 * (x6 * (x49 - x55) + x301)
-        - x298 * pr1 - u3 * (x28 - x29 - x194 - x195 - x196));
+                    * (x10 * x243 * ir0 + x10 * pr43 * ir0.powi(3i32)
+                        - x11 * x284 * ir0)) + u5 * (x5 * (x43 - x49) + x290)
+        - x287 * pr1 - u3 * (heading_uy - x177 - x178 - x179));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
-                + x6 * pr18 * ir0.powi(3i32) - x12 * x191 * ir0 - x9 * x254 * ir0
-                - x9 * pr45 * ir0.powi(3i32))
-            + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x296)
-                    - u8 * (x5 * pr18 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr18 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x179)
-        + x4
-            * (u4 * (x54 + rf * (x299 - x300)) + u4.powi(2i32) * x292 + x298 * pr0
-                - u5 * (x30 - x32 * pr1)) + x295 * pr34
-        - x3 * (u4 * (x301 + x6 * (x49 - x55 + x297)) + u4 * (x53 + x301 - u4 * x34)));
-    let x302 = 1.0 / b_0_4_;
-    let elimination_0 = x302;
+            * (x4 * (u5 * ir0 - x6 * (pr46 * ir0 + u8 * ir0))
+                + x5 * pr17 * ir0.powi(3i32) - x11 * x172 * ir0 - x8 * x243 * ir0
+                - x8 * pr43 * ir0.powi(3i32))
+            + x7
+                * (u3 * (x11 * pr1 * ir0 - x4 * x285)
+                    - u8 * (x4 * pr17 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr17 * ir0.powi(3i32))
+        + u5 * (x5 * (u3 * x50 - d2 * pr2 + x26 * pr13) - (u3 + pr13) * pr57)
+        + u4 * (x281 * pr19 - x2 * (x290 - u4 * x28)) + u3 * (x25 + heading_ux)
+        + x3 * (u4 * (x48 + rf * (x288 - x289)) + x287 * pr0) + x284 * pr33
+        - (x290 + x5 * (x43 - x49 + x286)) * pr2);
+    let x291 = 1.0 / b_0_4_;
+    let elimination_0 = x291;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -8150,267 +8114,172 @@ pub fn state_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x303 = 1.0 / b_1_0_;
-    let elimination_13 = x303;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
-    let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
-    let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
-    let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
-    let elimination_24 = elimination_7 - elimination_3 * elimination_20;
-    let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
-    let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
-    let elimination_30 = elimination_11 - elimination_3 * elimination_26;
-    let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x304 = 1.0 / elimination_15;
-    let elimination_32 = x304;
-    let elimination_33 = elimination_21 * elimination_32;
-    let elimination_34 = elimination_22 - elimination_16 * elimination_33;
-    let elimination_35 = elimination_23 - elimination_17 * elimination_33;
-    let elimination_36 = elimination_24 - elimination_18 * elimination_33;
-    let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
-    let elimination_39 = elimination_28 - elimination_16 * elimination_38;
-    let elimination_40 = elimination_29 - elimination_17 * elimination_38;
-    let elimination_41 = elimination_30 - elimination_18 * elimination_38;
-    let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x305 = 1.0 / b_3_7_;
-    let elimination_43 = x305;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
-    let elimination_46 = elimination_39 - elimination_34 * elimination_44;
-    let elimination_47 = elimination_40 - elimination_35 * elimination_44;
-    let elimination_48 = elimination_41 - elimination_36 * elimination_44;
-    let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x306 = 1.0 / elimination_45;
-    let elimination_51 = x306;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x305;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x304;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x303;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x302;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x307 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x308 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
-        + m_0_4_ * elimination_73;
-    let x309 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x310 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
-        + m_1_4_ * elimination_73;
-    let x311 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
-        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x312 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
-        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x313 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
-        + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x314 = m_2_5_ * elimination_53;
-    let x315 = m_0_6_ * elimination_69;
-    let x316 = m_1_6_ * elimination_64;
-    let x317 = m_2_6_ * elimination_54;
-    let x318 = m_4_6_ * elimination_73;
-    let x319 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x320 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x321 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
-        - m_0_4_ * elimination_74;
-    let x322 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
-        - m_1_4_ * elimination_74;
-    let x323 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
-        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x324 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
-        - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x325 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
-    let x326 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
-        + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
-        + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
-                + m_0_4_ * elimination_72)
-        + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
-                + m_1_4_ * elimination_72)
-        + elimination_52
-            * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
-                + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
-                + m_2_7_ * elimination_57)
-        + elimination_72
-            * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
-                + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
-                + m_4_7_ * elimination_57)
-        + elimination_57
-            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
-    let x327 = elimination_68 * x307;
-    let x328 = elimination_63 * x309;
-    let x329 = elimination_53 * x311;
-    let x330 = elimination_58 * x319;
-    let x331 = elimination_69 * x308;
-    let x332 = elimination_64 * x310;
-    let x333 = elimination_54 * x312;
-    let x334 = elimination_73 * x313;
-    let x335 = elimination_59 * x320;
-    let elimination_75 = x326;
-    let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x307
-        + elimination_62 * x309 + elimination_52 * x311
-        + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
-                + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x319) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
-        + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x308 + elimination_62 * x310 + elimination_52 * x312
-        + elimination_72 * x313 + elimination_57 * x320) * elimination_76;
-    let elimination_79 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
-        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_76;
-    let elimination_80 = m_5_5_ + x314 + x327 + x328 + x329 + x330
-        - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_80;
-    let elimination_81 = i1;
-    let pr97 = elimination_75 * elimination_77;
-    let elimination_82 = elimination_81
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x308
-            + elimination_63 * x310 + elimination_53 * x312 + elimination_58 * x320
-            - elimination_78 * pr97);
-    let elimination_83 = elimination_81
-        * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
-            - elimination_79 * pr97);
-    let elimination_84 = m_6_6_ + x315 + x316 + x317 + x318 + x331 + x332 + x333 + x334
-        + x335 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_80 * elimination_82.powi(2i32);
-    let i2 = 1.0 / elimination_84;
-    let elimination_85 = i2;
-    let elimination_86 = elimination_85
-        * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
-            + m_4_8_ * elimination_73 - elimination_75 * elimination_78 * elimination_79
-            - elimination_80 * elimination_82 * elimination_83);
-    let elimination_87 = m_8_8_ - elimination_75 * elimination_79.powi(2i32)
-        - elimination_80 * elimination_83.powi(2i32)
-        - elimination_84 * elimination_86.powi(2i32);
-    let i3 = 1.0 / elimination_87;
-    let elimination_89 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
-        - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x321 + elimination_62 * x322 + elimination_52 * x323
-        + elimination_72 * x324 + elimination_57 * x325;
-    let elimination_90 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x321 + elimination_63 * x322 + elimination_53 * x323
-        + elimination_58 * x325 - elimination_77 * elimination_89;
-    let elimination_91 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x321
-        + elimination_64 * x322 + elimination_54 * x323 + elimination_73 * x324
-        + elimination_59 * x325 - elimination_78 * elimination_89
-        - elimination_82 * elimination_90;
-    let elimination_92 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
-        - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
-        - elimination_79 * elimination_89 - elimination_83 * elimination_90
-        - elimination_86 * elimination_91;
-    let elimination_93 = elimination_92 * i3;
-    let elimination_94 = elimination_91 * i2 - elimination_86 * elimination_93;
-    let elimination_95 = elimination_90 * i1 - elimination_82 * elimination_94
-        - elimination_83 * elimination_93;
-    let elimination_96 = elimination_89 * i0 - elimination_77 * elimination_95
-        - elimination_78 * elimination_94 - elimination_79 * elimination_93;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_96
-        + elimination_68 * elimination_95 + elimination_69 * elimination_94;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_96
-        + elimination_63 * elimination_95 + elimination_64 * elimination_94;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_96
-        + elimination_53 * elimination_95 + elimination_54 * elimination_94;
-    acc[3usize] = elimination_96;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_96
-        + elimination_73 * elimination_94;
-    acc[5usize] = elimination_95;
-    acc[6usize] = elimination_94;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_96
-        + elimination_58 * elimination_95 + elimination_59 * elimination_94;
-    acc[8usize] = elimination_93;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_80;
-    pivots[7usize] = elimination_84;
-    pivots[8usize] = elimination_87;
-    pivots[9usize] = x326;
-    pivots[10usize] = m_5_5_ + x314 + x327 + x328 + x329 + x330;
-    pivots[11usize] = m_6_6_ + x315 + x316 + x317 + x318 + x331 + x332 + x333 + x334
-        + x335;
-    pivots[12usize] = m_8_8_;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = b_1_0_;
-    b[10usize] = b_1_1_;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = b_1_4_;
-    b[14usize] = b_1_5_;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = b_2_0_;
-    b[19usize] = b_2_1_;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = b_3_0_;
-    b[28usize] = b_3_1_;
-    b[29usize] = b_3_2_;
-    b[30usize] = 0.0;
-    b[31usize] = b_3_4_;
-    b[32usize] = 0.0;
-    b[33usize] = b_3_6_;
-    b[34usize] = b_3_7_;
-    b[35usize] = 0.0;
-    b[36usize] = b_4_0_;
-    b[37usize] = b_4_1_;
-    b[38usize] = b_4_2_;
-    b[39usize] = b_4_3_;
-    b[40usize] = b_4_4_;
-    b[41usize] = 0.0;
-    b[42usize] = b_4_6_;
-    b[43usize] = b_4_7_;
-    b[44usize] = 0.0;
+    let x292 = 1.0 / b_1_0_;
+    let elimination_13 = x292;
+    let elimination_14 = b_3_0_ * elimination_13;
+    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
+    let elimination_16 = b_1_5_ * elimination_14;
+    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
+    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
+    let x293 = 1.0 / b_2_1_;
+    let elimination_19 = x293;
+    let elimination_20 = b_4_1_ * elimination_19;
+    let elimination_21 = elimination_12 + b_2_ * elimination_20;
+    let x294 = 1.0 / b_3_7_;
+    let elimination_22 = x294;
+    let elimination_23 = b_4_7_ * elimination_22;
+    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_25 = elimination_10 - elimination_15 * elimination_23;
+    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_27 = elimination_11 - elimination_17 * elimination_23;
+    let elimination_28 = elimination_21 - elimination_18 * elimination_23;
+    let x295 = 1.0 / elimination_24;
+    let elimination_30 = x295;
+    let elimination_31 = elimination_25 * elimination_30;
+    let elimination_32 = elimination_26 * elimination_30;
+    let elimination_33 = elimination_27 * elimination_30;
+    let elimination_34 = elimination_28 * elimination_30;
+    let elimination_35 = x294;
+    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
+    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_40 = x293;
+    let elimination_41 = -(b_2_ * elimination_40);
+    let elimination_42 = x292;
+    let elimination_43 = elimination_2 * elimination_42;
+    let elimination_44 = -(b_1_5_ * elimination_42);
+    let elimination_45 = elimination_3 * elimination_42;
+    let elimination_46 = elimination_4 * elimination_42;
+    let elimination_47 = x291;
+    let elimination_48 = -(b_0_3_ * elimination_47);
+    let elimination_49 = -(b_0_6_ * elimination_47);
+    let elimination_50 = -(b_0_ * elimination_47);
+    let x296 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
+    let x297 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+        + m_0_4_ * elimination_49;
+    let x298 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+        + m_2_7_ * elimination_37;
+    let x299 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
+        + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
+    let x300 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+        + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
+    let x301 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
+    let x302 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
+        + m_7_7_ * elimination_38;
+    let x303 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+        - m_0_4_ * elimination_50;
+    let x304 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
+        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
+    let x305 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+        - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
+    let x306 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
+        - m_7_7_ * elimination_39;
+    let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
+        + m_3_7_ * elimination_36
+        + elimination_43
+            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
+                + m_0_4_ * elimination_48)
+        + elimination_31
+            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
+                + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
+        + elimination_48
+            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+                + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
+        + elimination_36
+            * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
+                + m_7_7_ * elimination_36);
+    let i0 = 1.0 / elimination_51;
+    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x296
+        + elimination_32 * x298 + elimination_37 * x301;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_45 * x297 + elimination_33 * x299
+        + elimination_49 * x300 + elimination_38 * x302;
+    let elimination_54 = i0;
+    let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
+        + elimination_43 * x296 + elimination_31 * x298
+        + elimination_48
+            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x301) * elimination_54;
+    let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
+        + m_3_7_ * elimination_38 + elimination_43 * x297 + elimination_31 * x299
+        + elimination_48 * x300 + elimination_36 * x302) * elimination_54;
+    let elimination_57 = (m_3_8_ + m_0_8_ * elimination_43 + m_2_8_ * elimination_31
+        + m_4_8_ * elimination_48) * elimination_54;
+    let elimination_58 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+    let i1 = 1.0 / elimination_58;
+    let elimination_59 = i1;
+    let pr90 = elimination_51 * elimination_55;
+    let elimination_60 = elimination_59
+        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x297
+            + elimination_32 * x299 + elimination_37 * x302 - elimination_56 * pr90);
+    let elimination_61 = elimination_59
+        * (m_0_8_ * elimination_44 + m_2_8_ * elimination_32 - elimination_57 * pr90);
+    let elimination_62 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
+        - elimination_58 * elimination_60.powi(2i32);
+    let i2 = 1.0 / elimination_62;
+    let elimination_63 = i2;
+    let elimination_64 = elimination_63
+        * (m_0_8_ * elimination_45 + m_2_8_ * elimination_33 + m_4_8_ * elimination_49
+            - elimination_51 * elimination_56 * elimination_57
+            - elimination_58 * elimination_60 * elimination_61);
+    let elimination_65 = m_8_8_ - elimination_51 * elimination_57.powi(2i32)
+        - elimination_58 * elimination_61.powi(2i32)
+        - elimination_62 * elimination_64.powi(2i32);
+    let i3 = 1.0 / elimination_65;
+    let elimination_67 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x303
+        + elimination_31 * x304 + elimination_48 * x305 + elimination_36 * x306;
+    let elimination_68 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
+        + elimination_44 * x303 + elimination_32 * x304 + elimination_37 * x306
+        - elimination_55 * elimination_67;
+    let elimination_69 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x303
+        + elimination_33 * x304 + elimination_49 * x305 + elimination_38 * x306
+        - elimination_56 * elimination_67 - elimination_60 * elimination_68;
+    let elimination_70 = f_8_ - m_0_8_ * elimination_46 - m_1_8_ * elimination_41
+        - m_2_8_ * elimination_34 - m_4_8_ * elimination_50
+        - elimination_57 * elimination_67 - elimination_61 * elimination_68
+        - elimination_64 * elimination_69;
+    let elimination_71 = elimination_70 * i3;
+    let elimination_72 = elimination_69 * i2 - elimination_64 * elimination_71;
+    let elimination_73 = elimination_68 * i1 - elimination_60 * elimination_72
+        - elimination_61 * elimination_71;
+    let elimination_74 = elimination_67 * i0 - elimination_55 * elimination_73
+        - elimination_56 * elimination_72 - elimination_57 * elimination_71;
+    let x307 = elimination_46 + elimination_43 * elimination_74
+        + elimination_44 * elimination_73 + elimination_45 * elimination_72;
+    acc[0usize] = x0 * x307 - x1 * elimination_41;
+    acc[1usize] = x1 * x307 + x0 * elimination_41;
+    acc[2usize] = elimination_34 + elimination_31 * elimination_74
+        + elimination_32 * elimination_73 + elimination_33 * elimination_72;
+    acc[3usize] = elimination_74;
+    acc[4usize] = elimination_50 + elimination_48 * elimination_74
+        + elimination_49 * elimination_72;
+    acc[5usize] = elimination_73;
+    acc[6usize] = elimination_72;
+    acc[7usize] = elimination_39 + elimination_36 * elimination_74
+        + elimination_37 * elimination_73 + elimination_38 * elimination_72;
+    acc[8usize] = elimination_71;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_24,
+            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [elimination_51, elimination_58, elimination_62, elimination_65],
+            [elimination_51, elimination_52, elimination_53, m_8_8_],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 564 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 559 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -8418,9 +8287,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 36usize],
     b_r: &mut [f64; 18usize],
-    pivots: &mut [f64; 13usize],
-    b: &mut [f64; 45usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -8474,229 +8341,227 @@ pub fn upright_linear(
     let x14 = ie31 * x1;
     let x15 = ig11 * x7;
     let x16 = ig31 * x7;
-    let x17 = ic33 * x0;
-    let x18 = ic11 * x1;
-    let x19 = ie33 + if11;
-    let x20 = ie31 * x0;
-    let x21 = ie33 * x0;
-    let x22 = ig11 * x8;
-    let x23 = ig31 * x8;
-    let x24 = if11 * x0;
     let pr7 = mc * x5;
-    let x25 = pr7;
-    let x26 = d1 + d3 + l3;
-    let x27 = x1 * x9 + x0 * x26;
-    let x28 = d1 + d3;
-    let x29 = x1 * x28;
-    let x30 = d2 * x1 + x0 * x28;
+    let x17 = pr7;
     let pr2 = me * x10;
     let pr1 = d3 * mf;
-    let x31 = pr2 + pr1;
-    let pr8 = me * x27;
+    let x18 = pr2 + pr1;
+    let x19 = ic33 * x0;
+    let x20 = ic11 * x1;
+    let x21 = ie33 + if11;
+    let x22 = ie31 * x0;
+    let x23 = ie33 * x0;
+    let x24 = ig11 * x8;
+    let x25 = ig31 * x8;
+    let x26 = if11 * x0;
+    let x27 = d1 + d3 + l3;
+    let x28 = x1 * x9 + x0 * x27;
+    let x29 = d1 + d3;
+    let x30 = x1 * x29;
+    let x31 = d2 * x1 + x0 * x29;
+    let pr8 = me * x28;
     let x32 = pr8;
-    let pr9 = mf * x30;
+    let pr9 = mf * x31;
     let x33 = pr9;
     let x34 = ie11 * x1;
-    let x35 = x16 + x22;
-    let x36 = x23 + ig33 * x7;
+    let x35 = x16 + x24;
+    let x36 = x25 + ig33 * x7;
     let x37 = d3 - rf * x1;
     let pr4 = l6 * mg;
     let pr11 = g * pr4;
     let x38 = -pr11;
     let x39 = l5 * x7 - d4 * x8 - l6 * x8;
-    let x40 = rr - x0 * x9 + x1 * x26;
-    let x41 = rr - x2 + x29;
+    let x40 = rr - x0 * x9 + x1 * x27;
+    let x41 = rr - x2 + x30;
     let x42 = rr - l5 * x8 - d4 * x7 - l6 * x7;
     let x43 = mc * x6 + rr * md + me * x40 + mf * x41 + mg * x42;
     let x44 = d4 + l6;
     let upright_1 = mc + md + me + mf + mg;
+    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x5.powi(2i32) - x1 * (x13 - x20)
+        - x1 * (x22 - x34) + x8 * x35 + x7 * x36 - x0 * (x12 + x14 - x19 - x23 - x26)
+        + me * x28.powi(2i32) + mf * x31.powi(2i32) + mg * x39.powi(2i32);
     let pr13 = mg * x39;
-    let upright_4 = x25 + x32 + x33 + pr13;
-    let upright_5 = x43;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x5.powi(2i32) - x1 * (x13 - x18)
-        - x1 * (x20 - x34) + x8 * x35 + x7 * x36 - x0 * (x12 + x14 - x17 - x21 - x24)
-        + me * x27.powi(2i32) + mf * x30.powi(2i32) + mg * x39.powi(2i32);
-    let upright_7 = x6 * pr7 + x7 * x35 - x8 * x36 + x40 * pr8 + x41 * pr9 + x42 * pr13
-        + x0 * (x13 - x18 + x20 - x34) - x1 * (x12 + x14 - x17 - x21);
-    let upright_8 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x23)
-        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x24 + ie11 * x0)
-        + x1 * (x13 + ic33 * x1 + ie33 * x1 + if11 * x1 + x20) + me * x40.powi(2i32)
+    let upright_4 = x6 * pr7 + x7 * x35 - x8 * x36 + x40 * pr8 + x41 * pr9 + x42 * pr13
+        + x0 * (x13 - x20 + x22 - x34) - x1 * (x12 + x14 - x19 - x23);
+    let upright_5 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x25)
+        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x26 + ie11 * x0)
+        + x1 * (x13 + ic33 * x1 + ie33 * x1 + if11 * x1 + x22) + me * x40.powi(2i32)
         + mf * x41.powi(2i32) + mg * x42.powi(2i32);
-    let upright_10 = -x30;
-    let upright_13 = rf + x2 - x29;
-    let upright_15 = -(rf - rr + x2 - x29);
-    let upright_16 = -upright_15;
+    let upright_7 = -(rf - rr + x2 - x30);
+    let upright_8 = -x31;
+    let upright_10 = -upright_7;
+    let upright_12 = rf + x2 - x30;
     let x45 = 1.0 / rf;
-    let upright_17 = x45;
-    let upright_18 = x30;
-    let upright_19 = 1.0 / upright_18;
-    let upright_20 = upright_16 * upright_19;
-    let upright_21 = x45;
-    let upright_22 = 1.0 / upright_10;
-    let x46 = upright_5 + upright_4 * upright_20;
-    let x47 = upright_7 + upright_6 * upright_20;
-    let x48 = upright_8 + upright_7 * upright_20 + upright_20 * x47;
-    let upright_23 = x48;
-    let i0 = 1.0 / upright_23;
-    let upright_24 = rr * upright_21;
-    let upright_25 = -rr;
-    let x49 = i0;
-    let upright_26 = x49;
-    let upright_27 = x31;
-    let upright_28 = -(x14 - x0 * x19 - x27 * pr2 - x30 * pr1);
-    let upright_29 = x1 * x19 + x20 + x40 * pr2 + x41 * pr1;
-    let upright_30 = x37;
-    let upright_31 = -upright_30;
-    let upright_32 = upright_19 * upright_31;
-    let x50 = upright_27 + upright_4 * upright_32;
-    let x51 = upright_28 + upright_6 * upright_32;
-    let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x51);
-    let upright_34 = -pr4;
-    let upright_35 = x16 + x22 - x39 * pr4;
-    let upright_36 = x15 - x23 - x42 * pr4;
-    let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
-    let upright_38 = u6 * upright_24;
-    let upright_39 = -(g
-        * (x25 + x32 + x33
+    let upright_14 = x45;
+    let upright_15 = x31;
+    let upright_16 = 1.0 / upright_15;
+    let upright_17 = upright_10 * upright_16;
+    let upright_18 = x45;
+    let upright_19 = 1.0 / upright_8;
+    let x46 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x46;
+    let i0 = 1.0 / upright_20;
+    let upright_21 = rr * upright_18;
+    let upright_22 = -rr;
+    let x47 = i0;
+    let upright_23 = x47;
+    let upright_24 = -(x14 - x0 * x21 - x28 * pr2 - x31 * pr1);
+    let upright_25 = x1 * x21 + x22 + x40 * pr2 + x41 * pr1;
+    let upright_26 = x37;
+    let upright_27 = -upright_26;
+    let upright_28 = upright_16 * upright_27;
+    let x48 = upright_24 + upright_3 * upright_28;
+    let upright_29 = upright_23
+        * (upright_25 + upright_4 * upright_28 + upright_17 * x48);
+    let upright_30 = x16 + x24 - x39 * pr4;
+    let upright_31 = x15 - x25 - x42 * pr4;
+    let upright_32 = upright_23 * (upright_31 + upright_17 * upright_30);
+    let upright_33 = x17 + x32 + x33 + pr13;
+    let upright_34 = x43;
+    let upright_35 = u6 * upright_21;
+    let upright_36 = -(g
+        * (x17 + x32 + x33
             + mg * (x1 * (l5 * x4 + x3 * x44) + x0 * (l5 * x3 - x4 * x44))));
-    let upright_40 = u6 * upright_25;
-    let upright_41 = ig11 + l6.powi(2i32) * mg;
-    let x52 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
-    let upright_42 = x52;
-    let upright_44 = ie33 + if11 + me * x10.powi(2i32) + d3.powi(2i32) * mf;
-    let x53 = upright_28 * upright_32;
-    let x54 = upright_32 * x51;
-    let upright_45 = upright_44 + x53 + x54 - upright_23 * upright_33.powi(2i32);
-    let i1 = 1.0 / upright_45;
-    let x55 = i1;
-    let upright_46 = x55;
-    let upright_47 = upright_46
-        * (upright_32 * upright_35 - upright_23 * upright_33 * upright_37);
-    let upright_48 = upright_41 - upright_23 * upright_37.powi(2i32)
-        - upright_45 * upright_47.powi(2i32);
-    let i2 = 1.0 / upright_48;
-    let upright_52 = -(rf - rr - d1 * x1 + x2 - x11);
-    let upright_60 = -(upright_22 * upright_52);
-    let upright_62 = x37;
-    let upright_67 = -(upright_22 * upright_62);
+    let upright_37 = u6 * upright_22;
+    let upright_38 = ig11 + l6.powi(2i32) * mg;
+    let upright_39 = id22 + upright_1 * upright_22.powi(2i32)
+        + if22 * upright_21.powi(2i32);
+    let upright_41 = ie33 + if11 + me * x10.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_42 = upright_41 + upright_24 * upright_28 + upright_28 * x48;
+    let upright_43 = upright_42 - upright_20 * upright_29.powi(2i32);
+    let i1 = 1.0 / upright_43;
+    let x49 = i1;
+    let upright_44 = x49;
+    let upright_45 = upright_44
+        * (upright_28 * upright_30 - upright_20 * upright_29 * upright_32);
+    let upright_46 = upright_38 - upright_20 * upright_32.powi(2i32)
+        - upright_43 * upright_45.powi(2i32);
+    let i2 = 1.0 / upright_46;
+    let upright_47 = -pr4;
+    let upright_48 = x18;
+    let upright_51 = -(rf - rr - d1 * x1 + x2 - x11);
+    let upright_59 = -(upright_19 * upright_51);
+    let upright_61 = x37;
+    let upright_66 = -(upright_19 * upright_61);
     let upright_68 = g * x43;
-    let upright_69 = upright_68 + upright_39 * upright_60;
+    let upright_69 = upright_68 + upright_36 * upright_59;
     let upright_72 = x38;
-    let upright_73 = g * pr2 + g * pr1;
-    let upright_74 = upright_73 + upright_39 * upright_67 - upright_33 * upright_69;
-    let upright_75 = upright_72 - upright_37 * upright_69 - upright_47 * upright_74;
+    let upright_73 = g * pr1 + g * pr2;
+    let upright_74 = upright_73 + upright_36 * upright_66 - upright_29 * upright_69;
+    let upright_75 = upright_72 - upright_32 * upright_69 - upright_45 * upright_74;
     let upright_76 = upright_75 * i2;
-    let upright_77 = upright_74 * i1 - upright_47 * upright_76;
-    let upright_78 = upright_69 * i0 - upright_37 * upright_76 - upright_33 * upright_77;
+    let upright_77 = upright_74 * i1 - upright_45 * upright_76;
+    let upright_78 = upright_69 * i0 - upright_32 * upright_76 - upright_29 * upright_77;
     let upright_84 = x37;
     let pr6 = rf * x0;
     let upright_88 = pr6;
-    let upright_89 = upright_17 * upright_88;
-    let upright_92 = -(upright_22 * upright_84);
+    let upright_89 = upright_14 * upright_88;
+    let upright_92 = -(upright_19 * upright_84);
     let upright_93 = -(rr * upright_89);
-    let upright_94 = upright_19 * upright_93;
+    let upright_94 = upright_16 * upright_93;
     let upright_98 = x11 - rf * x1.powi(2i32);
-    let upright_104 = -(upright_22 * upright_98);
+    let upright_104 = -(upright_19 * upright_98);
     let upright_105 = u6 * upright_94;
-    let pr0 = if22 * upright_38;
+    let pr0 = if22 * upright_35;
     let pr3 = x1 * pr0;
-    let x56 = pr3;
+    let x50 = pr3;
     let pr5 = u6 * id22;
-    let x57 = x1 * pr5 + x56;
-    let x58 = x0 * x57;
-    let x59 = x0 * pr0;
+    let x51 = x1 * pr5 + x50;
+    let x52 = x0 * x51;
+    let x53 = x0 * pr0;
     let pr12 = x0 * pr5;
-    let x60 = x58 - x1 * pr12 - x0 * pr3;
-    let upright_106 = upright_105 * x60;
-    let x61 = pr12 + x59;
-    let x62 = x0 * x61;
-    let x63 = x1 * x57 + x62;
-    let upright_107 = g * x31 + upright_105 * x63;
-    let x64 = -(upright_40 * upright_105);
-    let upright_108 = x64;
-    let upright_109 = -upright_108;
-    let upright_110 = x64;
-    let upright_111 = -upright_110;
-    let upright_112 = -(upright_109 - upright_111);
-    let upright_113 = upright_19 * upright_112;
-    let upright_114 = upright_20 * upright_106 + upright_107 + upright_39 * upright_92
-        - x47 * upright_113 - x46 * upright_109;
+    let x54 = x52 - x1 * pr12 - x0 * pr3;
+    let upright_106 = upright_105 * x54;
+    let x55 = pr12 + x53;
+    let x56 = x0 * x55;
+    let x57 = x1 * x51 + x56;
+    let upright_107 = g * x18 + upright_105 * x57;
+    let x58 = -(upright_37 * upright_105);
+    let upright_108 = x58;
+    let upright_109 = x58;
+    let upright_110 = -upright_109;
+    let upright_111 = upright_108 + upright_110;
+    let upright_112 = upright_16 * upright_111;
+    let upright_113 = -upright_108;
+    let x59 = upright_34 + upright_17 * upright_33;
+    let upright_114 = upright_17 * upright_106 + upright_107 + upright_36 * upright_92
+        - x46 * upright_112 - upright_113 * x59;
     let pr10 = g * x1;
     let upright_117 = pr2 * pr10 + pr1 * pr10 + upright_105 * pr3;
-    let upright_118 = upright_32 * upright_106 + upright_117 + upright_39 * upright_104
-        - x51 * upright_113 - x50 * upright_109 - upright_33 * upright_114;
-    let upright_119 = -(upright_35 * upright_113 + upright_34 * upright_109
-        + upright_37 * upright_114 + upright_47 * upright_118);
+    let x60 = upright_48 + upright_28 * upright_33;
+    let upright_118 = upright_28 * upright_106 + upright_117 + upright_36 * upright_104
+        - x48 * upright_112 - upright_113 * x60 - upright_29 * upright_114;
+    let upright_119 = -(upright_30 * upright_112 + upright_47 * upright_113
+        + upright_32 * upright_114 + upright_45 * upright_118);
     let upright_120 = upright_119 * i2;
-    let upright_121 = upright_118 * i1 - upright_47 * upright_120;
-    let upright_122 = upright_114 * i0 - upright_37 * upright_120
-        - upright_33 * upright_121;
+    let upright_121 = upright_118 * i1 - upright_45 * upright_120;
+    let upright_122 = upright_114 * i0 - upright_32 * upright_120
+        - upright_29 * upright_121;
     let upright_129 = x38;
     let upright_132 = -(k9 + x7 * pr11);
-    let upright_133 = -(upright_33 * upright_129);
-    let upright_134 = upright_132 - upright_37 * upright_129 - upright_47 * upright_133;
+    let upright_133 = -(upright_29 * upright_129);
+    let upright_134 = upright_132 - upright_32 * upright_129 - upright_45 * upright_133;
     let upright_135 = upright_134 * i2;
-    let upright_136 = upright_133 * i1 - upright_47 * upright_135;
-    let upright_137 = upright_129 * i0 - upright_37 * upright_135
-        - upright_33 * upright_136;
-    let upright_138 = -(x62 - upright_20 * x60 + x1.powi(2i32) * pr5
+    let upright_136 = upright_133 * i1 - upright_45 * upright_135;
+    let upright_137 = upright_129 * i0 - upright_32 * upright_135
+        - upright_29 * upright_136;
+    let upright_138 = -(x56 - upright_17 * x54 + x1.powi(2i32) * pr5
         + x1.powi(2i32) * pr0);
-    let upright_139 = x58 + upright_20 * x63 - x1 * x61;
-    let x65 = -(upright_20 * upright_40);
-    let upright_140 = x65;
-    let upright_141 = -upright_140;
-    let upright_142 = x65;
-    let upright_143 = -upright_142;
-    let upright_144 = -(upright_141 - upright_143);
-    let upright_145 = upright_19 * upright_144;
-    let upright_146 = upright_20 * upright_138 + upright_139 - x47 * upright_145
-        - x46 * upright_141;
-    let upright_147 = -(x59 - upright_20 * pr3);
-    let upright_148 = upright_32 * upright_138 + upright_147 - x51 * upright_145
-        - x50 * upright_141 - upright_33 * upright_146;
-    let upright_149 = -(upright_35 * upright_145 + upright_34 * upright_141
-        + upright_37 * upright_146 + upright_47 * upright_148);
+    let upright_139 = x52 + upright_17 * x57 - x1 * x55;
+    let x61 = -(upright_17 * upright_37);
+    let upright_140 = x61;
+    let upright_141 = x61;
+    let upright_142 = -upright_141;
+    let upright_143 = upright_140 + upright_142;
+    let upright_144 = upright_16 * upright_143;
+    let upright_145 = -upright_140;
+    let upright_146 = upright_17 * upright_138 + upright_139 - x46 * upright_144
+        - x59 * upright_145;
+    let upright_147 = -(x53 - upright_17 * pr3);
+    let upright_148 = upright_28 * upright_138 + upright_147 - x48 * upright_144
+        - x60 * upright_145 - upright_29 * upright_146;
+    let upright_149 = -(upright_30 * upright_144 + upright_47 * upright_145
+        + upright_32 * upright_146 + upright_45 * upright_148);
     let upright_150 = upright_149 * i2;
-    let upright_151 = upright_148 * i1 - upright_47 * upright_150;
-    let upright_152 = upright_146 * i0 - upright_37 * upright_150
-        - upright_33 * upright_151;
-    let upright_153 = -(x56 - upright_32 * x60);
-    let upright_154 = x59 + upright_32 * x63;
-    let pr14 = upright_32 * upright_40;
+    let upright_151 = upright_148 * i1 - upright_45 * upright_150;
+    let upright_152 = upright_146 * i0 - upright_32 * upright_150
+        - upright_29 * upright_151;
+    let upright_153 = -(x50 - upright_28 * x54);
+    let upright_154 = x53 + upright_28 * x57;
+    let pr14 = upright_28 * upright_37;
     let upright_155 = -pr14;
-    let upright_156 = -upright_155;
-    let upright_157 = -(pr14 - upright_38 * pr6);
-    let upright_158 = -upright_157;
-    let upright_159 = -(upright_156 - upright_158);
-    let upright_160 = upright_19 * upright_159;
-    let upright_161 = upright_20 * upright_153 + upright_154 - x47 * upright_160
-        - x46 * upright_156;
-    let upright_162 = upright_32 * pr3;
-    let upright_163 = upright_32 * upright_153 + upright_162 - x51 * upright_160
-        - x50 * upright_156 - upright_33 * upright_161;
-    let upright_164 = -(upright_35 * upright_160 + upright_34 * upright_156
-        + upright_37 * upright_161 + upright_47 * upright_163);
+    let upright_156 = -(pr14 - upright_35 * pr6);
+    let upright_157 = -upright_156;
+    let upright_158 = upright_155 + upright_157;
+    let upright_159 = upright_16 * upright_158;
+    let upright_160 = -upright_155;
+    let upright_161 = upright_17 * upright_153 + upright_154 - x46 * upright_159
+        - x59 * upright_160;
+    let upright_162 = upright_28 * pr3;
+    let upright_163 = upright_28 * upright_153 + upright_162 - x48 * upright_159
+        - x60 * upright_160 - upright_29 * upright_161;
+    let upright_164 = -(upright_30 * upright_159 + upright_47 * upright_160
+        + upright_32 * upright_161 + upright_45 * upright_163);
     let upright_165 = upright_164 * i2;
-    let upright_166 = upright_163 * i1 - upright_47 * upright_165;
-    let upright_167 = upright_161 * i0 - upright_37 * upright_165
-        - upright_33 * upright_166;
+    let upright_166 = upright_163 * i1 - upright_45 * upright_165;
+    let upright_167 = upright_161 * i0 - upright_32 * upright_165
+        - upright_29 * upright_166;
     let upright_168 = -c9;
     let upright_169 = upright_168 * i2;
-    let upright_170 = -(upright_47 * upright_169);
-    let upright_171 = -(upright_37 * upright_169 + upright_33 * upright_170);
-    let upright_172 = -upright_33;
-    let upright_173 = -(upright_37 + upright_47 * upright_172);
+    let upright_170 = -(upright_45 * upright_169);
+    let upright_171 = -(upright_32 * upright_169 + upright_29 * upright_170);
+    let upright_172 = -upright_29;
+    let upright_173 = -(upright_32 + upright_45 * upright_172);
     let upright_174 = upright_173 * i2;
-    let upright_175 = upright_172 * i1 - upright_47 * upright_174;
-    let upright_176 = x49 - upright_37 * upright_174 - upright_33 * upright_175;
-    let upright_177 = -upright_47;
+    let upright_175 = upright_172 * i1 - upright_45 * upright_174;
+    let upright_176 = x47 - upright_32 * upright_174 - upright_29 * upright_175;
+    let upright_177 = -upright_45;
     let upright_178 = upright_177 * i2;
-    let upright_179 = x55 - upright_47 * upright_178;
-    let upright_180 = -(upright_37 * upright_178 + upright_33 * upright_179);
+    let upright_179 = x49 - upright_45 * upright_178;
+    let upright_180 = -(upright_32 * upright_178 + upright_29 * upright_179);
     let upright_181 = i2;
-    let upright_182 = -(upright_47 * upright_181);
-    let upright_183 = -(upright_37 * upright_181 + upright_33 * upright_182);
+    let upright_182 = -(upright_45 * upright_181);
+    let upright_183 = -(upright_32 * upright_181 + upright_29 * upright_182);
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 0.0;
@@ -8751,64 +8616,20 @@ pub fn upright_linear(
     b_r[15usize] = upright_174;
     b_r[16usize] = upright_178;
     b_r[17usize] = upright_181;
-    pivots[0usize] = upright_10;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_18;
-    pivots[5usize] = upright_23;
-    pivots[6usize] = upright_42;
-    pivots[7usize] = upright_45;
-    pivots[8usize] = upright_48;
-    pivots[9usize] = x48;
-    pivots[10usize] = x52;
-    pivots[11usize] = upright_44 + x53 + x54;
-    pivots[12usize] = upright_41;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_10;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 1.0;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 1.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 1.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = upright_13;
-    b[32usize] = 0.0;
-    b[33usize] = 0.0;
-    b[34usize] = rf;
-    b[35usize] = 0.0;
-    b[36usize] = 0.0;
-    b[37usize] = 1.0;
-    b[38usize] = upright_18;
-    b[39usize] = upright_15;
-    b[40usize] = 0.0;
-    b[41usize] = 0.0;
-    b[42usize] = upright_30;
-    b[43usize] = 0.0;
-    b[44usize] = 0.0;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_8, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_12]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_15,
+            [1.0, upright_7, upright_26],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_20, upright_39, upright_43, upright_46],
+            [upright_20, upright_39, upright_42, upright_38],
+        ),
+    ])
 }
 /// The `lean` model: The Whipple bicycle with the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
@@ -9010,21 +8831,14 @@ impl Model for Lean {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 13usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -9092,21 +8906,14 @@ impl Model for Lean {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 13usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

@@ -373,13 +373,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("outputs", 516usize),
         ("holonomic", 30usize),
         ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 5033usize),
+        ("dynamics_jacobian", 5035usize),
         ("velocity_constraint_jacobian", 536usize),
         ("acceleration_constraint_jacobian", 2038usize),
         ("upright_jacobians", 1176usize),
         ("upright_holonomic", 12usize),
-        ("state_accelerations", 1974usize),
-        ("upright_linear", 374usize),
+        ("state_accelerations", 1736usize),
+        ("upright_linear", 369usize),
     ],
     components: &["whipple"],
     roles: Roles {
@@ -827,121 +827,121 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x42 = -(if22 * pr5);
     let x43 = if22 * x6;
     let x44 = mc + md + me + mf;
-    let x45 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x45 = x23 * pr4 - x23 * pr24;
+    let x46 = x12 + l3 * x8 + x3 * (rr + x13 - x24);
+    let x47 = x12 + x3 * (rr + x13 - x14);
     let pr25 = x6 * x23;
-    let x46 = d1 + pr25;
-    let x47 = x5 * x22 + x4 * x46;
-    let x48 = x12 + x3 * (rr + x13 - x14);
-    let pr2 = x0 * x3;
-    let pr8 = rr * md;
-    let x49 = -(pr2 * pr8 + mc * (x1 * x15 + x19 * pr2) + me * (x0 * x45 + x1 * x47)
-        + mf * (x0 * x48 + x1 * x28));
-    let x50 = x5 * x46;
-    let x51 = rr - x24 + x50;
-    let pr19 = x2 * x51;
-    let x52 = x23 * pr0 - pr19;
-    let x53 = rr - x14 + x26;
+    let x48 = d1 + pr25;
+    let x49 = x5 * x48;
+    let x50 = x24 - x49;
+    let x51 = x5 * x22 + x4 * x48;
+    let x52 = rr - x24 + x49;
+    let pr19 = x2 * x52;
+    let x53 = pr19 - x23 * pr0;
+    let x54 = rr - x14 + x26;
     let pr12 = d3 * pr0;
-    let pr20 = x2 * x53;
-    let x54 = pr12 - pr20;
+    let pr20 = x2 * x54;
+    let x55 = pr12 - pr20;
     let pr13 = mc * x19;
-    let x55 = pr13 + pr8;
-    let pr15 = me * x52;
-    let pr16 = mf * x54;
-    let pr21 = x2 * x55;
-    let x56 = x1 * pr15 + x1 * pr16 - x1 * pr21;
-    let x57 = x24 - x50;
-    let pr3 = x1 * x3;
-    let x58 = mc * (x0 * x18 - x15 * pr3) + mf * (x0 * x27 - x28 * pr3)
-        + me * (x0 * x57 - x47 * pr3);
-    let x59 = x23 * pr24 - x23 * pr4;
-    let pr17 = x0 * pr5;
-    let pr1 = d3 * mf;
-    let x60 = -(me * (x23 * pr17 - x1 * x59) + (pr17 + x1 * x10) * pr1);
-    let x61 = -(pr3 * pr8 - mc * (x0 * x15 - x19 * pr3) - me * (x0 * x47 - x1 * x45)
-        - mf * (x0 * x28 - x1 * x48));
-    let x62 = x0 * pr21 - x0 * pr15 - x0 * pr16;
-    let x63 = mc * (x1 * x18 + x15 * pr2) + mf * (x1 * x27 + x28 * pr2)
-        + me * (x1 * x57 + x47 * pr2);
-    let pr18 = x1 * pr5;
-    let x64 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 + x0 * x59);
-    let x65 = x47.powi(2i32);
-    let x66 = x2 * (x30 - ic33 * x4);
-    let x67 = x31 - ic11 * x5;
-    let x68 = ie22 * x11 + x41;
-    let pr6 = x23 * x47;
-    let x69 = x2 * x15 * pr13
-        + x4 * (x2 * x67 + if11 * (pr9 + x6 * x9) + x6 * x35 - x7 * x68)
-        + x5 * (x36 + x37 - x66) + me * (x47 * pr19 - pr0 * pr6)
+    let pr8 = rr * md;
+    let x56 = pr13 + pr8;
+    let x57 = x51.powi(2i32);
+    let x58 = x2 * (x30 - ic33 * x4);
+    let x59 = x31 - ic11 * x5;
+    let x60 = ie22 * x11 + x41;
+    let pr6 = x23 * x51;
+    let x61 = x2 * x15 * pr13
+        + x4 * (x2 * x59 + if11 * (pr9 + x6 * x9) + x6 * x35 - x7 * x60)
+        + x5 * (x36 + x37 - x58) + me * (x51 * pr19 - pr0 * pr6)
         + mf * (x28 * pr20 - x28 * pr12);
-    let x70 = x3 * (ic22 + id22) + x6 * x68 + x7 * (x33 + x34 + if11 * x9)
+    let x62 = x3 * (ic22 + id22) + x6 * x60 + x7 * (x33 + x34 + if11 * x9)
         + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x47.powi(2i32) - x45 * x57)
-        + mf * (x3 * x28.powi(2i32) - x27 * x48);
-    let x71 = ie33 + if11;
+        + me * (x3 * x51.powi(2i32) - x46 * x50)
+        + mf * (x3 * x28.powi(2i32) - x27 * x47);
+    let x63 = ie33 + if11;
     let pr22 = x4 * x23;
-    let x72 = x36 + x71 * pr7 + me * (x7 * (x45 * pr22 - pr6 * pr10) + pr4 * pr6)
-        + (x7 * (x4 * x48 - x28 * pr10) + x28 * pr4) * pr1;
-    let x73 = ie22 + if22;
+    let pr1 = d3 * mf;
+    let x64 = x36 + x63 * pr7 + me * (x7 * (x46 * pr22 - pr6 * pr10) + pr4 * pr6)
+        + (x7 * (x4 * x47 - x28 * pr10) + x28 * pr4) * pr1;
+    let x65 = ie22 + if22;
     let pr14 = me * x7;
-    let x74 = x7 * (x38 + x39 - x28 * pr1 - (ie22 - if11 + if22) * pr11) - pr6 * pr14;
+    let x66 = x7 * (x38 + x39 - x28 * pr1 - (ie22 - if11 + if22) * pr11) - pr6 * pr14;
     let pr23 = x5 * x7.powi(2i32);
-    let x75 = x40 + x5 * x71 + me * (x51 * pr25 + x23.powi(2i32) * pr23)
-        + (d3 * pr23 + x6 * x53) * pr1;
-    let x76 = ie31 * x7 - (x57 * pr22 + x5 * pr6) * pr14
+    let x67 = x40 + x5 * x63 + me * (x52 * pr25 + x23.powi(2i32) * pr23)
+        + (d3 * pr23 + x6 * x54) * pr1;
+    let x68 = ie31 * x7 - (x50 * pr22 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr1;
+    let pr2 = x0 * x3;
+    let x69 = -(pr2 * pr8 + mc * (x1 * x15 + x19 * pr2) + me * (x0 * x46 + x1 * x51)
+        + mf * (x1 * x28 + x0 * x47));
+    let pr16 = mf * x55;
+    let pr15 = me * x53;
+    let pr21 = x2 * x56;
+    let x70 = x1 * pr16 - x1 * pr15 - x1 * pr21;
+    let pr3 = x1 * x3;
+    let x71 = mc * (x0 * x18 - x15 * pr3) + mf * (x0 * x27 - x28 * pr3)
+        + me * (x0 * x50 - x51 * pr3);
+    let pr17 = x0 * pr5;
+    let x72 = -(me * (x23 * pr17 + x1 * x45) + (pr17 + x1 * x10) * pr1);
+    let x73 = -(pr3 * pr8 - mc * (x0 * x15 - x19 * pr3) - me * (x0 * x51 - x1 * x46)
+        - mf * (x0 * x28 - x1 * x47));
+    let x74 = x0 * pr21 + x0 * pr15 - x0 * pr16;
+    let x75 = mc * (x1 * x18 + x15 * pr2) + mf * (x1 * x27 + x28 * pr2)
+        + me * (x1 * x50 + x51 * pr2);
+    let pr18 = x1 * pr5;
+    let x76 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 - x0 * x45);
     m[0usize] = x44;
     m[1usize] = 0.0;
-    m[2usize] = x49;
-    m[3usize] = x56;
-    m[4usize] = x58;
+    m[2usize] = x69;
+    m[3usize] = x70;
+    m[4usize] = x71;
     m[5usize] = 0.0;
-    m[6usize] = x60;
+    m[6usize] = x72;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = x44;
-    m[10usize] = x61;
-    m[11usize] = x62;
-    m[12usize] = x63;
+    m[10usize] = x73;
+    m[11usize] = x74;
+    m[12usize] = x75;
     m[13usize] = 0.0;
-    m[14usize] = x64;
+    m[14usize] = x76;
     m[15usize] = 0.0;
-    m[16usize] = x49;
-    m[17usize] = x61;
+    m[16usize] = x69;
+    m[17usize] = x73;
     m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
         + if22 * x11.powi(2i32)
-        + x2 * (x4 * (x36 + x37 + if11 * pr7 - x66) - x67 * pr9 + id11 * x2)
+        + x2 * (x4 * (x36 + x37 + if11 * pr7 - x58) - x59 * pr9 + id11 * x2)
         + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x45.powi(2i32) + x65)
-        + mf * (x29 + x48.powi(2i32));
-    m[19usize] = x69;
-    m[20usize] = x70;
+        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x57)
+        + mf * (x29 + x47.powi(2i32));
+    m[19usize] = x61;
+    m[20usize] = x62;
     m[21usize] = x32;
-    m[22usize] = x72;
+    m[22usize] = x64;
     m[23usize] = x41;
-    m[24usize] = x56;
-    m[25usize] = x62;
-    m[26usize] = x69;
+    m[24usize] = x70;
+    m[25usize] = x74;
+    m[26usize] = x61;
     m[27usize] = id11 + mc * x19.powi(2i32) + x21
         + x4
-            * (ic11 * x4 + x30 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x73)
+            * (ic11 * x4 + x30 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x65)
                 + x6 * (x38 + x39))
         + x5 * (x31 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x51.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x53.powi(2i32));
-    m[28usize] = x74;
+        + me * (x7.powi(2i32) * x23.powi(2i32) + x52.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x54.powi(2i32));
+    m[28usize] = x66;
     m[29usize] = 0.0;
-    m[30usize] = x75;
+    m[30usize] = x67;
     m[31usize] = x42;
-    m[32usize] = x58;
-    m[33usize] = x63;
-    m[34usize] = x70;
-    m[35usize] = x74;
+    m[32usize] = x71;
+    m[33usize] = x75;
+    m[34usize] = x62;
+    m[35usize] = x66;
     m[36usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * (x27.powi(2i32) + x29)
-        + x6.powi(2i32) * x73 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x65 + x57.powi(2i32));
+        + x6.powi(2i32) * x65 + x7.powi(2i32) * (ie11 + if11)
+        + me * (x57 + x50.powi(2i32));
     m[37usize] = id22;
-    m[38usize] = x76;
+    m[38usize] = x68;
     m[39usize] = x43;
     m[40usize] = 0.0;
     m[41usize] = 0.0;
@@ -951,11 +951,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     m[45usize] = id22;
     m[46usize] = 0.0;
     m[47usize] = 0.0;
-    m[48usize] = x60;
-    m[49usize] = x64;
-    m[50usize] = x72;
-    m[51usize] = x75;
-    m[52usize] = x76;
+    m[48usize] = x72;
+    m[49usize] = x76;
+    m[50usize] = x64;
+    m[51usize] = x67;
+    m[52usize] = x68;
     m[53usize] = 0.0;
     m[54usize] = ie33 + if11 + me * x23.powi(2i32) + d3.powi(2i32) * mf;
     m[55usize] = 0.0;
@@ -1113,76 +1113,76 @@ pub fn forcing(
     let pr32 = if22 * x76;
     let x80 = x57 * pr32;
     let x81 = x55 * pr32;
+    let x82 = rr + x14 - x15;
+    let x83 = x3 * x82;
+    let x84 = x13 + x83;
     let pr12 = x6 * x27;
-    let x82 = d1 + pr12;
-    let x83 = x5 * x26 + x4 * x82;
-    let x84 = rr + x14 - x15;
-    let x85 = x3 * x84;
-    let x86 = x13 + x85;
-    let x87 = x5 * x82;
-    let x88 = rr - x28 + x87;
+    let x85 = d1 + pr12;
+    let x86 = x5 * x85;
+    let x87 = x5 * x26 + x4 * x85;
+    let x88 = rr - x28 + x86;
     let x89 = rr - x15 + x31;
-    let pr8 = rr * x3;
-    let x90 = u3 * (pr8 - x3 * x19) - 2.0 * (u5 * x19);
-    let x91 = u4.powi(2i32) * x20 + x90 * pr6 - u5.powi(2i32) * x19;
     let pr24 = u5 * x3;
     let pr10 = u4 * x2;
     let pr13 = u4 * rr;
-    let x92 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
+    let x90 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
         + u5.powi(2i32) * x16;
-    let x93 = 2.0 * (u4 * u5 * x16) - x90 * pr0;
-    let pr38 = x3 * x91;
-    let x94 = pr38 - x2 * x93;
-    let x95 = u3.powi(2i32) + u4.powi(2i32);
-    let x96 = rr - x15 - x24 + x25 + x31;
-    let x97 = u7 * d3 + u7 * x27;
-    let x98 = u5 * x32;
-    let pr14 = u7 * x4;
+    let x91 = u7 * x5;
+    let x92 = u4 + x91;
     let pr2 = u5 * x4;
-    let x99 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr9 + x85)
-        - x26 * pr2 + x82 * pr3 + x4 * x7 * x97 - x98;
+    let x93 = x6 * pr2 - x7 * x92;
+    let x94 = x3 * x93;
+    let x95 = u7 + x37;
+    let x96 = x95 * pr17;
+    let x97 = x94 + x96;
+    let x98 = rr - x15 - x24 + x25 + x31;
+    let x99 = x26 * pr3;
+    let x100 = x85 * pr2;
     let pr5 = x7 * x27;
-    let x100 = u5 * x26 - 2.0 * (u7 * pr5);
-    let x101 = u5.powi(2i32) * x82 + u7.powi(2i32) * pr12;
-    let x102 = u4 * (u4 * x96 + 2.0 * (u7 * pr12)) + x5 * x101 + x99 * pr6 - x100 * pr2;
-    let x103 = u7 * x5;
-    let x104 = u4 + x103;
-    let x105 = x6 * pr2 - x7 * x104;
-    let x106 = x3 * x105;
-    let x107 = u7 + x37;
-    let x108 = x107 * pr17;
-    let x109 = x106 + x108;
-    let x110 = x26 * pr3;
-    let x111 = x82 * pr2;
-    let x112 = x84 * pr10;
-    let x113 = (d1 * x4 + x12) * pr24;
+    let x101 = u5 * x26 - 2.0 * (u7 * pr5);
+    let x102 = x82 * pr10;
+    let x103 = (d1 * x4 + x12) * pr24;
+    let x104 = u5.powi(2i32) * x85 + u7.powi(2i32) * pr12;
     let pr21 = u4 * x3;
     let pr25 = u7 * x10;
-    let x114 = u3
-        * (l3 * x109 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
-            + x96 * pr10 - pr5 * pr21 + x3 * (x110 + x111) + x112 + x113 + d3 * x109
-            + x27 * pr25) + x4 * x101 + x100 * pr3;
-    let x115 = u5 * x34;
-    let x116 = x99 * pr0 + u7.powi(2i32) * pr5
-        + u4
-            * (u7 * l3 * pr11 + u4 * pr5 - x110 - x111 - u5 * (x21 + x22) - x115
-                + x97 * pr11);
-    let pr39 = x3 * x102;
-    let x117 = pr39 + x2 * x116;
+    let x105 = u3
+        * (l3 * x97 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x98 * pr10 - pr5 * pr21 + x3 * (x99 + x100) + x102 + x103 + d3 * x97
+            + x27 * pr25) + x4 * x104 + x101 * pr3;
+    let x106 = x30 * pr2;
     let pr4 = d3 * x7;
-    let x118 = d2 * pr2 - 2.0 * (pr4 * pr14) + x98 - u3 * x86 - x30 * pr3;
-    let x119 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x120 = u7.powi(2i32) * pr15 + u5.powi(2i32) * x30;
-    let x121 = u4 * (2.0 * (u7 * pr15) + u4 * x89) + x5 * x120 - x118 * pr6 - x119 * pr2;
-    let x122 = x30 * pr2;
-    let x123 = x4 * x120 + x119 * pr3
+    let x107 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x108 = u7.powi(2i32) * pr15 + u5.powi(2i32) * x30;
+    let x109 = x4 * x108 + x107 * pr3
         - u3
-            * (pr4 * pr21 - x112 - x113 - u3 * x34 - x89 * pr10 - x3 * (x29 + x122)
-                - d3 * (x106 + x108 + pr25));
-    let x124 = u7.powi(2i32) * pr4 - u4 * (x29 + x115 + x122 - (u4 + 2.0 * x103) * pr4)
-        - x118 * pr0;
-    let pr40 = x3 * x121;
-    let x125 = pr40 + x2 * x124;
+            * (pr4 * pr21 - x102 - x103 - u3 * x34 - x89 * pr10 - x3 * (x29 + x106)
+                - d3 * (x94 + x96 + pr25));
+    let pr8 = rr * x3;
+    let x110 = u3 * (pr8 - x3 * x19) - 2.0 * (u5 * x19);
+    let x111 = 2.0 * (u4 * u5 * x16) - x110 * pr0;
+    let x112 = u4.powi(2i32) * x20 + x110 * pr6 - u5.powi(2i32) * x19;
+    let pr38 = x3 * x112;
+    let x113 = x2 * x111 - pr38;
+    let x114 = u3.powi(2i32) + u4.powi(2i32);
+    let x115 = u7 * d3 + u7 * x27;
+    let x116 = u5 * x32;
+    let pr14 = u7 * x4;
+    let x117 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr9 + x83)
+        - x26 * pr2 + x85 * pr3 + x4 * x7 * x115 - x116;
+    let x118 = u5 * x34;
+    let x119 = x117 * pr0 + u7.powi(2i32) * pr5
+        + u4
+            * (u7 * l3 * pr11 + u4 * pr5 - x99 - x100 - u5 * (x21 + x22) - x118
+                + x115 * pr11);
+    let x120 = u4 * (u4 * x98 + 2.0 * (u7 * pr12)) + x5 * x104 + x117 * pr6 - x101 * pr2;
+    let pr39 = x3 * x120;
+    let x121 = pr39 + x2 * x119;
+    let x122 = d2 * pr2 - 2.0 * (pr4 * pr14) + x116 - u3 * x84 - x30 * pr3;
+    let x123 = u7.powi(2i32) * pr4 - u4 * (x29 + x106 + x118 - (u4 + 2.0 * x91) * pr4)
+        - x122 * pr0;
+    let x124 = u4 * (2.0 * (u7 * pr15) + u4 * x89) + x5 * x108 - x122 * pr6 - x107 * pr2;
+    let pr40 = x3 * x124;
+    let x125 = pr40 + x2 * x123;
     let x126 = x3 * x41;
     let x127 = u4 + x5 * x39 - x4 * x38;
     let x128 = u5 * x2;
@@ -1198,8 +1198,8 @@ pub fn forcing(
     let x138 = x2 * x50 - x126 + x128;
     let x139 = 2.0 * u5 + u6 + x35;
     let x140 = id11 * (x42 - x139 * pr7 + u3 * (x130 - x4 * x138) + x39 * x50);
-    let x141 = x107 * pr18;
-    let x142 = x2 * x105;
+    let x141 = x95 * pr18;
+    let x142 = x2 * x93;
     let x143 = x4 * x66;
     let x144 = x58 + x143;
     let x145 = u5 * (2.0 * u7 + x36);
@@ -1213,8 +1213,8 @@ pub fn forcing(
         - (u5 + x62 + x63) * pr1;
     let x151 = ie31 * x150;
     let x152 = ie11 * x149;
-    let x153 = x2 * (x6 * x104 + x7 * pr2);
-    let x154 = x107 * pr37;
+    let x153 = x2 * (x6 * x92 + x7 * pr2);
+    let x154 = x95 * pr37;
     let pr22 = u4 * x6;
     let x155 = ie22 * (x67 + u3 * (x153 - x154 + x10 * x144) - x148 * pr22 - x7 * x146);
     let x156 = ie33 * x150;
@@ -1238,39 +1238,39 @@ pub fn forcing(
     let pr16 = if22 * x163;
     let x168 = x72 - x73 + x155 + pr16;
     let pr41 = pr0 * pr13;
-    let pr19 = x95 * pr8;
-    f[0usize] = -(mc * (x1 * x94 - x0 * x92) - md * (2.0 * (x0 * pr41) - x1 * pr19)
-        + me * (x1 * x117 - x0 * x114) + mf * (x1 * x125 - x0 * x123));
-    f[1usize] = md * (2.0 * (x1 * pr41) + x0 * pr19) + mc * (x1 * x92 + x0 * x94)
-        + me * (x1 * x114 + x0 * x117) + mf * (x1 * x123 + x0 * x125);
+    let pr19 = x114 * pr8;
+    f[0usize] = md * (2.0 * (x0 * pr41) - x1 * pr19) - me * (x1 * x121 - x0 * x105)
+        - mf * (x1 * x125 - x0 * x109) + mc * (x0 * x90 + x1 * x113);
+    f[1usize] = -(mc * (x0 * x113 - x1 * x90) - md * (2.0 * (x1 * pr41) + x0 * pr19)
+        - me * (x1 * x105 + x0 * x121) - mf * (x1 * x109 + x0 * x125));
     let pr34 = x2 * x16;
-    let pr36 = x2 * x83;
+    let pr36 = x2 * x87;
     let pr35 = x2 * x34;
     f[2usize] = -(x2
         * (2.0 * (u4 * rr.powi(2i32) * md * pr6)
             - x5 * (x46 - x47 - x51 + x135 + x136 + x140) - x4 * x165)
         + x3 * (x48 + x49 - ic22 * x137 - x166)
-        + mc * (x3 * x20 * x92 + x93 * pr34 - x16 * pr38)
-        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x114 - x83 * pr39 - x116 * pr36)
-        + mf * (x86 * x123 - x34 * pr40 - x124 * pr35) + x9 * (x70 - x71 - x151 - x152)
+        + mc * (x3 * x20 * x90 + x111 * pr34 - x16 * pr38)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x105 - x87 * pr39 - x119 * pr36)
+        + mf * (x84 * x109 - x34 * pr40 - x123 * pr35) + x9 * (x70 - x71 - x151 - x152)
         + x11 * (x72 - x73 + x155) + x11 * pr16 - x9 * (x80 + x162));
     let pr28 = mc * x20;
     let pr26 = rr * md;
     f[3usize] = t4
         + g
             * (x3 * (pr28 + pr26) + me * (x3 * x88 + x2 * pr5)
-                + mf * (x2 * pr4 + x3 * x89)) + x5 * x165 - x93 * pr28
-        - x2 * (u4.powi(2i32) * pr8 - pr19) * pr26 - me * (x102 * pr5 - x88 * x116)
-        - mf * (x121 * pr4 - x89 * x124)
+                + mf * (x2 * pr4 + x3 * x89)) + x5 * x165 - x111 * pr28
+        - x2 * (u4.powi(2i32) * pr8 - pr19) * pr26 - me * (x120 * pr5 - x88 * x119)
+        - mf * (x124 * pr4 - x89 * x123)
         - x4 * (x46 - x47 - x51 + x135 + x136 + x140 - x7 * x168 + x6 * x167);
-    f[4usize] = -(x48 + x49 - (ic22 + id22) * x137 - mc * (x19 * x92 + x16 * x91)
-        - me * ((x28 - x87) * x114 + x83 * x102) - mf * (x32 * x123 + x34 * x121)
+    f[4usize] = -(x48 + x49 - (ic22 + id22) * x137 - mc * (x19 * x90 + x16 * x112)
+        - me * ((x28 - x86) * x105 + x87 * x120) - mf * (x32 * x109 + x34 * x124)
         + x7 * x167 + x6 * x168 + g * (mc * pr34 + me * pr36 + mf * pr35));
     f[5usize] = t6 + x166;
     let pr33 = g * x11;
     f[6usize] = t7 - x74 + x75 - x81 + x156 + x157 + x164
-        - mf * (d3 * (x7 * (x4 * x123 + x5 * x121) - x6 * x124) - d3 * pr33)
-        - me * (x7 * (x4 * x27 * x114 + x5 * x27 * x102) - x116 * pr12 - x27 * pr33);
+        - mf * (d3 * (x7 * (x4 * x109 + x5 * x124) - x6 * x123) - d3 * pr33)
+        - me * (x7 * (x4 * x27 * x105 + x5 * x27 * x120) - x119 * pr12 - x27 * pr33);
     f[7usize] = -pr16;
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
@@ -1487,11 +1487,11 @@ pub fn constraint_bias(
             + x7
                 * (u3 * (x10 * pr1 * ir0 - x4 * x38)
                     - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
+            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
         + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
+                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
         - x2
             * (u4 * (x43 + x5 * (x22 - x23 + x39))
                 + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
@@ -1693,263 +1693,263 @@ pub fn state_terms(
     let x114 = -(if22 * pr10);
     let x115 = if22 * x7;
     let x116 = mc + md + me + mf;
-    let x117 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr18 = x7 * x44;
-    let x118 = d1 + pr18;
-    let x119 = x6 * x43 + x5 * x118;
-    let x120 = rr + x17 - x18;
-    let x121 = x4 * x120;
-    let x122 = x16 + x121;
-    let pr7 = rr * x4;
-    let pr49 = md * pr7;
-    let pr19 = x0 * x4;
-    let x123 = -(x0 * pr49 + mc * (x1 * x30 + x34 * pr19) + me * (x0 * x117 + x1 * x119)
-        + mf * (x0 * x122 + x1 * x53));
-    let x124 = x6 * x118;
-    let x125 = rr - x45 + x124;
     let pr2 = x8 * x44;
-    let x126 = x4 * pr2 - x3 * x125;
-    let x127 = rr - x18 + x50;
-    let x128 = x4 * pr3 - x3 * x127;
+    let x117 = x44 * pr4 - pr2 * pr9;
+    let x118 = x16 + x39 + x4 * (rr + x17 - x45);
+    let x119 = rr + x17 - x18;
+    let x120 = x4 * x119;
+    let x121 = x16 + x120;
+    let pr18 = x7 * x44;
+    let x122 = d1 + pr18;
+    let x123 = x6 * x122;
+    let x124 = x45 - x123;
+    let x125 = x6 * x43 + x5 * x122;
+    let x126 = rr - x45 + x123;
+    let x127 = x3 * x126 - x4 * pr2;
+    let x128 = rr - x18 + x50;
+    let x129 = x4 * pr3 - x3 * x128;
     let pr28 = mc * x34;
     let pr46 = rr * md;
-    let x129 = pr28 + pr46;
-    let pr50 = me * x126;
-    let pr51 = mf * x128;
-    let pr57 = x3 * x129;
-    let x130 = x1 * pr50 + x1 * pr51 - x1 * pr57;
-    let x131 = x45 - x124;
-    let pr20 = x1 * x4;
-    let x132 = mc * (x0 * x33 - x30 * pr20) + mf * (x0 * x51 - x53 * pr20)
-        + me * (x0 * x131 - x119 * pr20);
-    let x133 = pr2 * pr9 - x44 * pr4;
-    let pr64 = x5 * pr2;
-    let pr15 = d3 * mf;
-    let x134 = -(me * (x0 * pr64 - x1 * x133) + (x0 * pr10 + x1 * x11) * pr15);
-    let x135 = -(x1 * pr49 - mc * (x0 * x30 - x34 * pr20) - me * (x0 * x119 - x1 * x117)
-        - mf * (x0 * x53 - x1 * x122));
-    let x136 = x0 * pr57 - x0 * pr50 - x0 * pr51;
-    let x137 = mc * (x1 * x33 + x30 * pr19) + mf * (x1 * x51 + x53 * pr19)
-        + me * (x1 * x131 + x119 * pr19);
-    let x138 = (x0 * x11 - x1 * pr10) * pr15 - me * (x1 * pr64 + x0 * x133);
-    let x139 = x119.powi(2i32);
-    let x140 = x3 * (x70 - ic33 * x5);
-    let x141 = x71 - ic11 * x6;
-    let x142 = ie22 * x12 + x113;
+    let x130 = pr28 + pr46;
+    let x131 = x125.powi(2i32);
+    let x132 = x3 * (x70 - ic33 * x5);
+    let x133 = x71 - ic11 * x6;
+    let x134 = ie22 * x12 + x113;
     let pr30 = x3 * x30;
     let pr56 = x3 * x6;
-    let pr32 = x3 * x119;
-    let pr62 = x4 * x119;
+    let pr32 = x3 * x125;
+    let pr62 = x4 * x125;
     let pr31 = x3 * x53;
     let pr61 = x4 * x53;
-    let x143 = pr28 * pr30
-        + x5 * (x3 * x141 + if11 * (pr56 + x7 * x10) + x7 * x101 - x8 * x142)
-        + x6 * (x102 + x103 - x140) + me * (x125 * pr32 - pr2 * pr62)
-        + mf * (x127 * pr31 - pr3 * pr61);
-    let x144 = ic22 + id22;
+    let x135 = pr28 * pr30
+        + x5 * (x3 * x133 + if11 * (pr56 + x7 * x10) + x7 * x101 - x8 * x134)
+        + x6 * (x102 + x103 - x132) + me * (x126 * pr32 - pr2 * pr62)
+        + mf * (x128 * pr31 - pr3 * pr61);
+    let x136 = ic22 + id22;
     let pr60 = x4 * x33;
-    let x145 = x4 * x144 + x7 * x142 + x8 * (x99 + x100 + if11 * x10)
+    let x137 = x4 * x136 + x7 * x134 + x8 * (x99 + x100 + if11 * x10)
         + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x119.powi(2i32) - x117 * x131)
-        + mf * (x4 * x53.powi(2i32) - x51 * x122);
-    let x146 = ie33 + if11;
+        + me * (x4 * x125.powi(2i32) - x118 * x124)
+        + mf * (x4 * x53.powi(2i32) - x51 * x121);
+    let x138 = ie33 + if11;
     let pr33 = x5 * x44;
-    let pr35 = x44 * x119;
-    let x147 = x102 + x146 * pr21 + me * (x8 * (x117 * pr33 - pr9 * pr35) + pr4 * pr35)
-        + (x8 * (x5 * x122 - x53 * pr9) + x53 * pr4) * pr15;
-    let x148 = ie22 + if22;
-    let x149 = x8 * (x104 + x105 - x53 * pr15 - (ie22 - if11 + if22) * pr17)
-        - me * x119 * pr2;
+    let pr35 = x44 * x125;
+    let pr15 = d3 * mf;
+    let x139 = x102 + x138 * pr21 + me * (x8 * (x118 * pr33 - pr9 * pr35) + pr4 * pr35)
+        + (x8 * (x5 * x121 - x53 * pr9) + x53 * pr4) * pr15;
+    let x140 = ie22 + if22;
+    let x141 = x8 * (x104 + x105 - x53 * pr15 - (ie22 - if11 + if22) * pr17)
+        - me * x125 * pr2;
     let pr66 = x6 * x8.powi(2i32);
-    let x150 = x106 + x6 * x146 + me * (x125 * pr18 + x44.powi(2i32) * pr66)
-        + (d3 * pr66 + x7 * x127) * pr15;
-    let x151 = ie31 * x8 - me * x8 * (x131 * pr33 + x6 * pr35)
+    let x142 = x106 + x6 * x138 + me * (x126 * pr18 + x44.powi(2i32) * pr66)
+        + (d3 * pr66 + x7 * x128) * pr15;
+    let x143 = ie31 * x8 - me * x8 * (x124 * pr33 + x6 * pr35)
         - mf * (x5 * x51 + x6 * x53) * pr3;
-    let x152 = u3 * (pr7 - pr60) - 2.0 * (u5 * x33);
-    let x153 = u4.powi(2i32) * x34 + x152 * pr12 - u5.powi(2i32) * x33;
     let pr24 = u5 * x4;
     let pr13 = u4 * x3;
     let pr22 = u4 * rr;
-    let x154 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr13 + x3 * (pr22 + u4 * x34))
+    let x144 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr13 + x3 * (pr22 + u4 * x34))
         + u5.powi(2i32) * x30;
-    let x155 = 2.0 * (u4 * u5 * x30) - x152 * pr5;
-    let pr63 = x4 * x153;
-    let x156 = pr63 - x3 * x155;
-    let x157 = u3.powi(2i32) + u4.powi(2i32);
-    let x158 = rr - x18 - x40 + x41 + x50;
-    let x159 = pr25 + u7 * x44;
-    let x160 = u5 * x51;
-    let pr42 = u7 * l3;
-    let x161 = pr10 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr16 + x121)
-        - x43 * pr0 + x118 * pr1 + x159 * pr10 - x160;
-    let x162 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x163 = u5.powi(2i32) * x118 + u7.powi(2i32) * pr18;
-    let x164 = u4 * (u4 * x158 + 2.0 * (u7 * pr18)) + x6 * x163 + x161 * pr12
-        - x162 * pr0;
-    let x165 = u7 * x6;
-    let x166 = u4 + x165;
-    let x167 = x7 * pr0;
-    let x168 = x167 - x8 * x166;
-    let x169 = x4 * x168;
-    let x170 = u7 + x57;
-    let x171 = x170 * pr4;
-    let x172 = x169 + x171;
-    let x173 = x43 * pr1;
-    let x174 = x118 * pr0;
-    let x175 = x120 * pr13;
-    let x176 = (x14 + x15) * pr24;
-    let x177 = d3 * x172;
+    let x145 = u7 * x6;
+    let x146 = u4 + x145;
+    let x147 = x7 * pr0;
+    let x148 = x147 - x8 * x146;
+    let x149 = x4 * x148;
+    let x150 = u7 + x57;
+    let x151 = x150 * pr4;
+    let x152 = x149 + x151;
+    let x153 = rr - x18 - x40 + x41 + x50;
+    let x154 = x43 * pr1;
+    let x155 = x122 * pr0;
+    let x156 = u5 * x43 - 2.0 * (u7 * pr2);
+    let x157 = x119 * pr13;
+    let x158 = (x14 + x15) * pr24;
+    let x159 = d3 * x152;
+    let x160 = u5.powi(2i32) * x122 + u7.powi(2i32) * pr18;
     let pr23 = u4 * x4;
     let pr44 = u7 * x11;
-    let x178 = u3
-        * (l3 * x172 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x158 * pr13 - pr2 * pr23 + x4 * (x173 + x174) + x175 + x176 + x177
-            + x44 * pr44) + x5 * x163 + x162 * pr1;
-    let x179 = u5 * x53;
-    let pr65 = x6 * x8;
-    let x180 = x161 * pr5 + u7.powi(2i32) * pr2
-        + u4
-            * (pr42 * pr65 + u4 * pr2 - x173 - x174 - u5 * (x37 + x38) - x179
-                + x159 * pr65);
-    let x181 = x4 * x164 + x3 * x180;
-    let x182 = x25 - 2.0 * x26 + x160 - u3 * x122 - x49 * pr1;
-    let x183 = x42 - 2.0 * x48;
+    let x161 = u3
+        * (l3 * x152 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
+            + x153 * pr13 - pr2 * pr23 + x4 * (x154 + x155) + x157 + x158 + x159
+            + x44 * pr44) + x5 * x160 + x156 * pr1;
+    let x162 = x49 * pr0;
+    let x163 = x42 - 2.0 * x48;
     let pr45 = u7.powi(2i32) * d3;
-    let x184 = x7 * pr45 + u5.powi(2i32) * x49;
-    let x185 = u4 * (2.0 * x47 + u4 * x127) + x6 * x184 - x182 * pr12 - x183 * pr0;
-    let x186 = x49 * pr0;
-    let x187 = x5 * x184 + x183 * pr1
+    let x164 = x7 * pr45 + u5.powi(2i32) * x49;
+    let x165 = x5 * x164 + x163 * pr1
         - u3
-            * (pr3 * pr23 - x175 - x176 - u3 * x53 - x127 * pr13 - x4 * (x46 + x186)
-                - d3 * (x169 + x171 + pr44));
-    let x188 = u4 + 2.0 * x165;
-    let x189 = u7.powi(2i32) * pr3 - u4 * (x46 + x179 + x186 - x188 * pr3) - x182 * pr5;
-    let x190 = x4 * x185 + x3 * x189;
-    let x191 = x4 * x61;
-    let x192 = u4 + x6 * x59 - x5 * x58;
-    let x193 = u5 * x3;
-    let x194 = x3 * x60 - x191 + x193;
-    let x195 = x192 * pr9;
-    let x196 = 2.0 * u5 + x55;
-    let x197 = x62 - u3 * (x5 * x194 - x195) - x196 * pr14;
-    let x198 = x192 * pr16;
-    let x199 = x63 - u3 * (x198 + x6 * x194) + x196 * pr6;
-    let x200 = ic11 * x197;
-    let x201 = ic31 * x199;
-    let x202 = u4 * x61 - x192 * pr5;
-    let x203 = x3 * x72 - x191 + x193;
-    let x204 = 2.0 * u5 + u6 + x55;
-    let x205 = id11 * (x62 - x204 * pr14 + u3 * (x195 - x5 * x203) + x59 * x72);
-    let x206 = x170 * pr58;
-    let x207 = x3 * x168;
-    let x208 = x5 * x89;
-    let x209 = x81 + x208;
-    let x210 = u5 * (2.0 * u7 + x56);
+            * (pr3 * pr23 - x157 - x158 - u3 * x53 - x128 * pr13 - x4 * (x46 + x162)
+                - d3 * (x149 + x151 + pr44));
+    let pr7 = rr * x4;
+    let x166 = u3 * (pr7 - pr60) - 2.0 * (u5 * x33);
+    let x167 = 2.0 * (u4 * u5 * x30) - x166 * pr5;
+    let x168 = u4.powi(2i32) * x34 + x166 * pr12 - u5.powi(2i32) * x33;
+    let pr63 = x4 * x168;
+    let x169 = x3 * x167 - pr63;
+    let x170 = u3.powi(2i32) + u4.powi(2i32);
+    let x171 = pr25 + u7 * x44;
+    let x172 = u5 * x51;
+    let pr42 = u7 * l3;
+    let x173 = pr10 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr16 + x120)
+        - x43 * pr0 + x122 * pr1 + x171 * pr10 - x172;
+    let x174 = u5 * x53;
+    let pr65 = x6 * x8;
+    let x175 = x173 * pr5 + u7.powi(2i32) * pr2
+        + u4
+            * (pr42 * pr65 + u4 * pr2 - x154 - x155 - u5 * (x37 + x38) - x174
+                + x171 * pr65);
+    let x176 = u4 * (u4 * x153 + 2.0 * (u7 * pr18)) + x6 * x160 + x173 * pr12
+        - x156 * pr0;
+    let x177 = x4 * x176 + x3 * x175;
+    let x178 = x25 - 2.0 * x26 + x172 - u3 * x121 - x49 * pr1;
+    let x179 = u4 + 2.0 * x145;
+    let x180 = u7.powi(2i32) * pr3 - u4 * (x46 + x162 + x174 - x179 * pr3) - x178 * pr5;
+    let x181 = u4 * (2.0 * x47 + u4 * x128) + x6 * x164 - x178 * pr12 - x163 * pr0;
+    let x182 = x4 * x181 + x3 * x180;
+    let x183 = x4 * x61;
+    let x184 = u4 + x6 * x59 - x5 * x58;
+    let x185 = u5 * x3;
+    let x186 = x3 * x60 - x183 + x185;
+    let x187 = x184 * pr9;
+    let x188 = 2.0 * u5 + x55;
+    let x189 = x62 - u3 * (x5 * x186 - x187) - x188 * pr14;
+    let x190 = x184 * pr16;
+    let x191 = x63 - u3 * (x190 + x6 * x186) + x188 * pr6;
+    let x192 = ic11 * x189;
+    let x193 = ic31 * x191;
+    let x194 = u4 * x61 - x184 * pr5;
+    let x195 = x3 * x72 - x183 + x185;
+    let x196 = 2.0 * u5 + u6 + x55;
+    let x197 = id11 * (x62 - x196 * pr14 + u3 * (x187 - x5 * x195) + x59 * x72);
+    let x198 = x150 * pr58;
+    let x199 = x3 * x148;
+    let x200 = x5 * x89;
+    let x201 = x81 + x200;
+    let x202 = u5 * (2.0 * u7 + x56);
     let pr37 = u3 * x5;
-    let x211 = x210 - (x82 + x83 - x84) * pr37 - (x85 + x86) * pr14;
-    let x212 = pr43;
-    let x213 = x87 - x6 * x89 + x212;
+    let x203 = x202 - (x82 + x83 - x84) * pr37 - (x85 + x86) * pr14;
+    let x204 = pr43;
+    let x205 = x87 - x6 * x89 + x204;
     let pr40 = u4 * x8;
-    let x214 = u7 * x79 - x7 * x211 - u3 * (x206 - x207 + x9 * x209) + x213 * pr40;
-    let x215 = u5 * x89 + u3 * ((u4 + x81 + x208) * pr16 + x6 * (x82 + x83 - x84 + x193))
+    let x206 = u7 * x79 - x7 * x203 - u3 * (x198 - x199 + x9 * x201) + x205 * pr40;
+    let x207 = u5 * x89 + u3 * ((u4 + x81 + x200) * pr16 + x6 * (x82 + x83 - x84 + x185))
         - (u5 + x85 + x86) * pr6;
-    let x216 = ie31 * x215;
-    let x217 = ie11 * x214;
-    let x218 = x8 * pr0;
-    let x219 = x7 * x166 + x218;
-    let x220 = x3 * x219;
-    let x221 = x170 * pr59;
-    let x222 = x220 - x221;
+    let x208 = ie31 * x207;
+    let x209 = ie11 * x206;
+    let x210 = x8 * pr0;
+    let x211 = x7 * x146 + x210;
+    let x212 = x3 * x211;
+    let x213 = x150 * pr59;
+    let x214 = x212 - x213;
     let pr39 = u4 * x7;
-    let x223 = ie22 * (x90 + u3 * (x220 - x221 + x11 * x209) - x213 * pr39 - x8 * x211);
-    let x224 = ie33 * x215;
-    let x225 = ie31 * x214;
-    let x226 = x5 * x110;
-    let x227 = x81 + x226;
-    let x228 = x210 - (x82 - x84 + x108) * pr37 - (x85 + x109) * pr14;
-    let x229 = x87 + x212 - x6 * x110;
-    let x230 = if11
-        * (u7 * x107 - x7 * x228 - u3 * (x206 - x207 + x9 * x227) + x229 * pr40
+    let x215 = ie22 * (x90 + u3 * (x212 - x213 + x11 * x201) - x205 * pr39 - x8 * x203);
+    let x216 = ie33 * x207;
+    let x217 = ie31 * x206;
+    let x218 = x5 * x110;
+    let x219 = x81 + x218;
+    let x220 = x202 - (x82 - x84 + x108) * pr37 - (x85 + x109) * pr14;
+    let x221 = x87 + x204 - x6 * x110;
+    let x222 = if11
+        * (u7 * x107 - x7 * x220 - u3 * (x198 - x199 + x9 * x219) + x221 * pr40
             - x80 * x107);
-    let x231 = x90 + u3 * (x220 - x221 + x11 * x227) - x229 * pr39 - x8 * x228;
-    let x232 = if11
-        * (u5 * x110 + u3 * ((u4 + x81 + x226) * pr16 + x6 * (x82 - x84 + x108 + x193))
+    let x223 = x90 + u3 * (x212 - x213 + x11 * x219) - x221 * pr39 - x8 * x220;
+    let x224 = if11
+        * (u5 * x110 + u3 * ((u4 + x81 + x218) * pr16 + x6 * (x82 - x84 + x108 + x185))
             - (u5 + x85 + x109) * pr6 + x78 * x107);
-    let x233 = x60 * x64 + x58 * pr52 + x58 * pr53 - x97 + x98 - x112 - ic31 * x197
-        - ic33 * x199 - id11 * (x63 - u3 * (x198 + x6 * x203) + x204 * pr6 + x58 * x72)
-        + x224 + x225 + x232;
-    let x234 = id22 * x202;
-    let x235 = x93 - x94 - x111 - x216 - x217 - x230;
-    let pr29 = if22 * x231;
-    let x236 = x95 - x96 + x223 + pr29;
-    let x237 = x4 * ir0 - x7 * x12 * ir0;
-    let x238 = x15 + x5 * x27;
-    let x239 = rr - x18 + x28;
-    let x240 = 2.0 * u7 + x57;
+    let x225 = x60 * x64 + x58 * pr52 + x58 * pr53 - x97 + x98 - x112 - ic31 * x189
+        - ic33 * x191 - id11 * (x63 - u3 * (x190 + x6 * x195) + x196 * pr6 + x58 * x72)
+        + x216 + x217 + x224;
+    let x226 = id22 * x194;
+    let x227 = x93 - x94 - x111 - x208 - x209 - x222;
+    let pr29 = if22 * x223;
+    let x228 = x95 - x96 + x215 + pr29;
+    let x229 = x4 * ir0 - x7 * x12 * ir0;
+    let x230 = x15 + x5 * x27;
+    let x231 = rr - x18 + x28;
+    let x232 = 2.0 * u7 + x57;
     let pr41 = u5.powi(2i32) * x6;
     let pr26 = u7 * x12;
-    let x241 = pr8 * pr41 + u4 * (x4 * (2.0 * x218 + x7 * x188) + x240 * pr8)
+    let x233 = pr8 * pr41 + u4 * (x4 * (2.0 * x210 + x7 * x179) + x232 * pr8)
         - u7 * (2.0 * (pr0 * pr4) - pr26);
-    let x242 = x4 * x219 + x170 * pr8;
-    let pr34 = x12.powi(2i32) * x222;
-    let x243 = x222 * ir0 + pr34 * ir0.powi(3i32);
-    let x244 = rf * (x7 * pr26 * ir0 + x8 * x243);
-    let x245 = x48 - x244;
-    let x246 = x8 * pr26 * ir0;
-    let x247 = x7 * x243;
-    let x248 = x27 * pr0;
+    let x234 = x4 * x211 + x150 * pr8;
+    let pr34 = x12.powi(2i32) * x214;
+    let x235 = x214 * ir0 + pr34 * ir0.powi(3i32);
+    let x236 = rf * (x7 * pr26 * ir0 + x8 * x235);
+    let x237 = x48 - x236;
+    let x238 = x8 * pr26 * ir0;
+    let x239 = x7 * x235;
+    let x240 = x27 * pr0;
+    let pr49 = md * pr7;
+    let pr19 = x0 * x4;
+    let x241 = -(x0 * pr49 + mc * (x1 * x30 + x34 * pr19) + me * (x0 * x118 + x1 * x125)
+        + mf * (x1 * x53 + x0 * x121));
+    let pr51 = mf * x129;
+    let pr50 = me * x127;
+    let pr57 = x3 * x130;
+    let x242 = x1 * pr51 - x1 * pr50 - x1 * pr57;
+    let pr20 = x1 * x4;
+    let x243 = mc * (x0 * x33 - x30 * pr20) + mf * (x0 * x51 - x53 * pr20)
+        + me * (x0 * x124 - x125 * pr20);
+    let pr64 = x5 * pr2;
+    let x244 = -(me * (x0 * pr64 + x1 * x117) + (x0 * pr10 + x1 * x11) * pr15);
+    let x245 = -(x1 * pr49 - mc * (x0 * x30 - x34 * pr20) - me * (x0 * x125 - x1 * x118)
+        - mf * (x0 * x53 - x1 * x121));
+    let x246 = x0 * pr57 + x0 * pr50 - x0 * pr51;
+    let x247 = mc * (x1 * x33 + x30 * pr19) + mf * (x1 * x51 + x53 * pr19)
+        + me * (x1 * x124 + x125 * pr19);
+    let x248 = (x0 * x11 - x1 * pr10) * pr15 - me * (x1 * pr64 - x0 * x117);
     m[0usize] = x116;
     m[1usize] = 0.0;
-    m[2usize] = x123;
-    m[3usize] = x130;
-    m[4usize] = x132;
+    m[2usize] = x241;
+    m[3usize] = x242;
+    m[4usize] = x243;
     m[5usize] = 0.0;
-    m[6usize] = x134;
+    m[6usize] = x244;
     m[7usize] = 0.0;
     m[8usize] = 0.0;
     m[9usize] = x116;
-    m[10usize] = x135;
-    m[11usize] = x136;
-    m[12usize] = x137;
+    m[10usize] = x245;
+    m[11usize] = x246;
+    m[12usize] = x247;
     m[13usize] = 0.0;
-    m[14usize] = x138;
+    m[14usize] = x248;
     m[15usize] = 0.0;
-    m[16usize] = x123;
-    m[17usize] = x135;
+    m[16usize] = x241;
+    m[17usize] = x245;
     m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
         + if22 * x12.powi(2i32)
-        + x3 * (x5 * (x102 + x103 + if11 * pr21 - x140) - x141 * pr56 + id11 * x3)
+        + x3 * (x5 * (x102 + x103 + if11 * pr21 - x132) - x133 * pr56 + id11 * x3)
         + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x117.powi(2i32) + x139)
-        + mf * (x54 + x122.powi(2i32));
-    m[19usize] = x143;
-    m[20usize] = x145;
+        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x118.powi(2i32) + x131)
+        + mf * (x54 + x121.powi(2i32));
+    m[19usize] = x135;
+    m[20usize] = x137;
     m[21usize] = x74;
-    m[22usize] = x147;
+    m[22usize] = x139;
     m[23usize] = x113;
-    m[24usize] = x130;
-    m[25usize] = x136;
-    m[26usize] = x143;
+    m[24usize] = x242;
+    m[25usize] = x246;
+    m[26usize] = x135;
     m[27usize] = id11 + mc * x34.powi(2i32) + x36
         + x5
-            * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x148)
+            * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x140)
                 + x7 * (x104 + x105))
         + x6 * (x71 + ic33 * x6 + x106 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x125.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x127.powi(2i32));
-    m[28usize] = x149;
+        + me * (x8.powi(2i32) * x44.powi(2i32) + x126.powi(2i32))
+        + mf * (d3.powi(2i32) * x8.powi(2i32) + x128.powi(2i32));
+    m[28usize] = x141;
     m[29usize] = 0.0;
-    m[30usize] = x150;
+    m[30usize] = x142;
     m[31usize] = x114;
-    m[32usize] = x132;
-    m[33usize] = x137;
-    m[34usize] = x145;
-    m[35usize] = x149;
+    m[32usize] = x243;
+    m[33usize] = x247;
+    m[34usize] = x137;
+    m[35usize] = x141;
     m[36usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
-        + x7.powi(2i32) * x148 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x139 + x131.powi(2i32));
+        + x7.powi(2i32) * x140 + x8.powi(2i32) * (ie11 + if11)
+        + me * (x131 + x124.powi(2i32));
     m[37usize] = id22;
-    m[38usize] = x151;
+    m[38usize] = x143;
     m[39usize] = x115;
     m[40usize] = 0.0;
     m[41usize] = 0.0;
@@ -1959,11 +1959,11 @@ pub fn state_terms(
     m[45usize] = id22;
     m[46usize] = 0.0;
     m[47usize] = 0.0;
-    m[48usize] = x134;
-    m[49usize] = x138;
-    m[50usize] = x147;
-    m[51usize] = x150;
-    m[52usize] = x151;
+    m[48usize] = x244;
+    m[49usize] = x248;
+    m[50usize] = x139;
+    m[51usize] = x142;
+    m[52usize] = x143;
     m[53usize] = 0.0;
     m[54usize] = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
     m[55usize] = 0.0;
@@ -1976,38 +1976,38 @@ pub fn state_terms(
     m[62usize] = 0.0;
     m[63usize] = if22;
     let pr71 = pr5 * pr22;
-    let pr36 = x157 * pr7;
-    f[0usize] = -(mc * (x1 * x156 - x0 * x154) - md * (2.0 * (x0 * pr71) - x1 * pr36)
-        + me * (x1 * x181 - x0 * x178) + mf * (x1 * x190 - x0 * x187));
-    f[1usize] = md * (2.0 * (x1 * pr71) + x0 * pr36) + mc * (x1 * x154 + x0 * x156)
-        + me * (x1 * x178 + x0 * x181) + mf * (x1 * x187 + x0 * x190);
+    let pr36 = x170 * pr7;
+    f[0usize] = md * (2.0 * (x0 * pr71) - x1 * pr36) - me * (x1 * x177 - x0 * x161)
+        - mf * (x1 * x182 - x0 * x165) + mc * (x0 * x144 + x1 * x169);
+    f[1usize] = -(mc * (x0 * x169 - x1 * x144) - md * (2.0 * (x1 * pr71) + x0 * pr36)
+        - me * (x1 * x161 + x0 * x177) - mf * (x1 * x165 + x0 * x182));
     f[2usize] = -(x3
-        * (2.0 * (u4 * pr12 * pr47) - x6 * (x66 - x67 - x73 + x200 + x201 + x205)
-            - x5 * x233) + x4 * (x68 + x69 - ic22 * x202 - x234)
-        + mc * (x4 * x34 * x154 + x155 * pr30 - x30 * pr63)
-        + me * (x117 * x178 - x164 * pr62 - x180 * pr32)
-        + mf * (x122 * x187 - x185 * pr61 - x189 * pr31)
-        + x10 * (x93 - x94 - x216 - x217) + x12 * (x95 - x96 + x223) + x12 * pr29
-        - x10 * (x111 + x230));
+        * (2.0 * (u4 * pr12 * pr47) - x6 * (x66 - x67 - x73 + x192 + x193 + x197)
+            - x5 * x225) + x4 * (x68 + x69 - ic22 * x194 - x226)
+        + mc * (x4 * x34 * x144 + x167 * pr30 - x30 * pr63)
+        + me * (x118 * x161 - x176 * pr62 - x175 * pr32)
+        + mf * (x121 * x165 - x181 * pr61 - x180 * pr31)
+        + x10 * (x93 - x94 - x208 - x209) + x12 * (x95 - x96 + x215) + x12 * pr29
+        - x10 * (x111 + x222));
     f[3usize] = t4
-        + g * (x4 * x129 + me * (x4 * x125 + x3 * pr2) + mf * (x3 * pr3 + x4 * x127))
-        + x6 * x233 - x155 * pr28 - x3 * (u4.powi(2i32) * pr7 - pr36) * pr46
-        - me * (x164 * pr2 - x125 * x180) - mf * (x185 * pr3 - x127 * x189)
-        - x5 * (x66 - x67 - x73 + x200 + x201 + x205 - x8 * x236 + x7 * x235);
-    f[4usize] = -(x68 + x69 - x144 * x202 - mc * (x33 * x154 + x30 * x153)
-        - me * (x131 * x178 + x119 * x164) - mf * (x51 * x187 + x53 * x185) + x8 * x235
-        + x7 * x236 + g * (mc * pr30 + me * pr32 + mf * pr31));
-    f[5usize] = t6 + x234;
+        + g * (x4 * x130 + me * (x4 * x126 + x3 * pr2) + mf * (x3 * pr3 + x4 * x128))
+        + x6 * x225 - x167 * pr28 - x3 * (u4.powi(2i32) * pr7 - pr36) * pr46
+        - me * (x176 * pr2 - x126 * x175) - mf * (x181 * pr3 - x128 * x180)
+        - x5 * (x66 - x67 - x73 + x192 + x193 + x197 - x8 * x228 + x7 * x227);
+    f[4usize] = -(x68 + x69 - x136 * x194 - mc * (x33 * x144 + x30 * x168)
+        - me * (x124 * x161 + x125 * x176) - mf * (x51 * x165 + x53 * x181) + x8 * x227
+        + x7 * x228 + g * (mc * pr30 + me * pr32 + mf * pr31));
+    f[5usize] = t6 + x226;
     let pr48 = d3 * x12;
-    f[6usize] = t7 - x97 + x98 - x112 + x224 + x225 + x232
-        - mf * (d3 * (x8 * (x5 * x187 + x6 * x185) - x7 * x189) - g * pr48)
-        - me * (x8 * (x178 * pr33 + x6 * x44 * x164) - x180 * pr18 - g * x12 * x44);
+    f[6usize] = t7 - x97 + x98 - x112 + x216 + x217 + x224
+        - mf * (d3 * (x8 * (x5 * x165 + x6 * x181) - x7 * x180) - g * pr48)
+        - me * (x8 * (x161 * pr33 + x6 * x44 * x176) - x175 * pr18 - g * x12 * x44);
     f[7usize] = -pr29;
     b[0usize] = 0.0;
     b[1usize] = 0.0;
     b[2usize] = 0.0;
     let pr68 = x11 * x12;
-    b[3usize] = x16 + x121
+    b[3usize] = x16 + x120
         - rf
             * (2.0 * (pr68 * ir0) - pr68 * ir0.powi(3i32)
                 + x11 * x12.powi(3i32) * ir0.powi(3i32));
@@ -2043,58 +2043,58 @@ pub fn state_terms(
     b[23usize] = 0.0;
     b[24usize] = x0;
     b[25usize] = x1;
-    b[26usize] = -(x16 - x11 * pr27 * ir0 + x121);
+    b[26usize] = -(x16 - x11 * pr27 * ir0 + x120);
     b[27usize] = 0.0;
     b[28usize] = x18 + rf * x3 * ir0 - x28;
     b[29usize] = 0.0;
-    b[30usize] = -(x5 * (x19 + rf * x237));
+    b[30usize] = -(x5 * (x19 + rf * x229));
     b[31usize] = rf * x11 * ir0;
     b[32usize] = x2;
     b[33usize] = x0;
-    b[34usize] = x238;
-    b[35usize] = -(rf * ir0 + x4 * x29 - x3 * x239);
-    b[36usize] = x4 * x238;
+    b[34usize] = x230;
+    b[35usize] = -(rf * ir0 + x4 * x29 - x3 * x231);
+    b[36usize] = x4 * x230;
     b[37usize] = 0.0;
     b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     b[39usize] = rf * pr10 * ir0;
-    let pr70 = x12.powi(2i32) * x222.powi(2i32);
-    let pr69 = x12 * x241;
+    let pr70 = x12.powi(2i32) * x214.powi(2i32);
+    let pr69 = x12 * x233;
     bias[0usize] = d3
-        * (pr4 * pr41 + u4 * (x4 * (2.0 * x167 - x8 * x188) + x240 * pr4)
+        * (pr4 * pr41 + u4 * (x4 * (2.0 * x147 - x8 * x179) + x232 * pr4)
             + u7 * (2.0 * (pr0 * pr8) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x175 + (2.0 * x14 + 2.0 * x15) * pr24)
+        + u4 * (x157 + (2.0 * x14 + 2.0 * x15) * pr24)
         + rf
-            * (x222.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
+            * (x214.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
                 - 5.0 * (pr70 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x222.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x222.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
-                + x12.powi(3i32) * x241 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
+                - 3.0 * (x12.powi(4i32) * x214.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x214.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
+                + x12.powi(3i32) * x233 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
     bias[1usize] = u3 * (x23 - x24);
     bias[2usize] = -(u3 * (x21 + x22));
-    let pr11 = x12 * x222;
+    let pr11 = x12 * x214;
     bias[3usize] = -(pr17 * pr45
         + rf
             * (u7
-                * (x5 * (pr13 * ir0 + x4 * pr11 * ir0.powi(3i32) + x246 - x247)
-                    - x237 * pr1) - u5 * (x3 * pr11 * ir0.powi(3i32) - pr23 * ir0)
-                - u8 * (x11 * pr11 * ir0.powi(3i32) - x242 * ir0)
+                * (x5 * (pr13 * ir0 + x4 * pr11 * ir0.powi(3i32) + x238 - x239)
+                    - x229 * pr1) - u5 * (x3 * pr11 * ir0.powi(3i32) - pr23 * ir0)
+                - u8 * (x11 * pr11 * ir0.powi(3i32) - x234 * ir0)
                 - u3
-                    * (x11 * x222 * ir0 + x11 * pr34 * ir0.powi(3i32)
-                        - x12 * x242 * ir0)) + u5 * (x6 * (x42 - x48) + x248)
-        - x245 * pr1 - u3 * (x23 - x24 - x175 - x176 - x177));
+                    * (x11 * x214 * ir0 + x11 * pr34 * ir0.powi(3i32)
+                        - x12 * x234 * ir0)) + u5 * (x6 * (x42 - x48) + x240)
+        - x237 * pr1 - u3 * (x23 - x24 - x157 - x158 - x159));
     bias[4usize] = -(rf
         * (u7
             * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
-                + x6 * pr11 * ir0.powi(3i32) - x12 * x172 * ir0 - x9 * x222 * ir0
+                + x6 * pr11 * ir0.powi(3i32) - x12 * x152 * ir0 - x9 * x214 * ir0
                 - x9 * pr34 * ir0.powi(3i32))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x243)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x235)
                     - u8 * (x5 * pr11 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr11 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x160)
+            + u4 * pr11 * ir0.powi(3i32)) + x234 * pr25 + u3 * (x21 + x22 + x26 - x172)
         + x4
-            * (u4 * (x47 + rf * (x246 - x247)) + u4.powi(2i32) * x239 + x245 * pr0
-                - u5 * (x25 - x27 * pr1)) + x242 * pr25
-        - x3 * (u4 * (x248 + x6 * (x42 - x48 + x244)) + u4 * (x46 + x248 - u4 * x29)));
+            * (u4 * (x47 + rf * (x238 - x239)) + x237 * pr0 + u4.powi(2i32) * x231
+                - u5 * (x25 - x27 * pr1))
+        - x3 * (u4 * (x240 + x6 * (x42 - x48 + x236)) + u4 * (x46 + x240 - u4 * x29)));
 }
 /// The named outputs of `INFO.outputs` at a state. 516 operations.
 #[inline(never)]
@@ -2185,25 +2185,25 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x39 = ie31 * x5;
     let x40 = ie31 * pr12;
     let x41 = mc + md + me + mf;
-    let x42 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x42 = x24 * pr5 - x24 * pr26;
+    let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
+    let x44 = x13 + x3 * (rr + x14 - x15);
     let pr27 = x6 * x24;
-    let x43 = d1 + pr27;
-    let x44 = x5 * x23 + x4 * x43;
-    let x45 = x13 + x3 * (rr + x14 - x15);
-    let x46 = x5 * x43;
-    let x47 = rr - x25 + x46;
-    let pr21 = x2 * x47;
-    let x48 = x24 * pr0 - pr21;
-    let x49 = rr - x15 + x27;
+    let x45 = d1 + pr27;
+    let x46 = x5 * x45;
+    let x47 = x25 - x46;
+    let x48 = x5 * x23 + x4 * x45;
+    let x49 = rr - x25 + x46;
+    let pr21 = x2 * x49;
+    let x50 = pr21 - x24 * pr0;
+    let x51 = rr - x15 + x27;
     let pr14 = d3 * pr0;
-    let pr22 = x2 * x49;
-    let x50 = pr14 - pr22;
+    let pr22 = x2 * x51;
+    let x52 = pr14 - pr22;
     let pr15 = mc * x20;
     let pr8 = rr * md;
-    let x51 = pr15 + pr8;
-    let x52 = x25 - x46;
-    let x53 = x24 * pr26 - x24 * pr5;
-    let x54 = x44.powi(2i32);
+    let x53 = pr15 + pr8;
+    let x54 = x48.powi(2i32);
     let x55 = x2 * (x31 - ic33 * x4);
     let x56 = x32 - ic11 * x5;
     let x57 = ie22 * x11 + if22 * x11;
@@ -2212,15 +2212,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x60 = x2 * (x14 - x15);
     let pr13 = u6 * id22;
     let pr9 = u8 * if22;
-    let pr7 = x24 * x44;
+    let pr7 = x24 * x48;
     let pr24 = x4 * x24;
     let pr1 = d3 * mf;
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr16 = me * x7;
-    let pr17 = me * x48;
-    let pr18 = mf * x50;
-    let pr23 = x2 * x51;
+    let pr18 = mf * x52;
+    let pr17 = me * x50;
+    let pr23 = x2 * x53;
     let pr25 = x5 * x7.powi(2i32);
     let pr6 = x4 * x7;
     let pr20 = x1 * pr6;
@@ -2237,35 +2237,35 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                 * (x4 * (x36 + x37 + if11 * pr4 - x55) - x56 * pr10
                                     + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
                             + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x42.powi(2i32) + x54) + mf * (x30 + x45.powi(2i32))))
+                            + me * (x43.powi(2i32) + x54) + mf * (x30 + x44.powi(2i32))))
                 + u4
                     * (x2 * x16 * pr15
                         + x4 * (x2 * x56 + if11 * (pr10 + x6 * x9) + x6 * x35 - x7 * x57)
-                        + x5 * (x36 + x37 - x55) + me * (x44 * pr21 - pr0 * pr7)
+                        + x5 * (x36 + x37 - x55) + me * (x48 * pr21 - pr0 * pr7)
                         + mf * (x29 * pr22 - x29 * pr14))
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
                         + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x44.powi(2i32) - x42 * x52)
-                        + mf * (x3 * x29.powi(2i32) - x28 * x45))
+                        + me * (x3 * x48.powi(2i32) - x43 * x47)
+                        + mf * (x3 * x29.powi(2i32) - x28 * x44))
                 + u7
                     * (x36 + x58 * pr4
-                        + me * (x7 * (x42 * pr24 - pr7 * pr11) + pr5 * pr7)
-                        + (x7 * (x4 * x45 - x29 * pr11) + x29 * pr5) * pr1)
+                        + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
+                        + (x7 * (x4 * x44 - x29 * pr11) + x29 * pr5) * pr1)
                 - u1
                     * (pr2 * pr8 + mc * (x1 * x16 + x20 * pr2)
-                        + me * (x0 * x42 + x1 * x44) + mf * (x0 * x45 + x1 * x29))
+                        + me * (x0 * x43 + x1 * x48) + mf * (x1 * x29 + x0 * x44))
                 - u2
                     * (pr3 * pr8 - mc * (x0 * x16 - x20 * pr3)
-                        - me * (x0 * x44 - x1 * x42) - mf * (x0 * x29 - x1 * x45)))
+                        - me * (x0 * x48 - x1 * x43) - mf * (x0 * x29 - x1 * x44)))
         + u5
             * (pr13 + x6 * pr9
                 + u1
                     * (mc * (x0 * x19 - x16 * pr3) + mf * (x0 * x28 - x29 * pr3)
-                        + me * (x0 * x52 - x44 * pr3))
+                        + me * (x0 * x47 - x48 * pr3))
                 + u2
                     * (mc * (x1 * x19 + x16 * pr2) + mf * (x1 * x28 + x29 * pr2)
-                        + me * (x1 * x52 + x44 * pr2))
+                        + me * (x1 * x47 + x48 * pr2))
                 + u4
                     * (x7 * (x38 + x39 - x29 * pr1 - (ie22 - if11 + if22) * pr12)
                         - pr7 * pr16)
@@ -2274,13 +2274,13 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
                             + mf * (x28.powi(2i32) + x30) + x6.powi(2i32) * x59
                             + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x54 + x52.powi(2i32))))
+                            + me * (x54 + x47.powi(2i32))))
                 + u7
-                    * (ie31 * x7 - (x52 * pr24 + x5 * pr7) * pr16
+                    * (ie31 * x7 - (x47 * pr24 + x5 * pr7) * pr16
                         - x7 * (x4 * x28 + x5 * x29) * pr1))
         + u4
-            * (u1 * (x1 * pr17 + x1 * pr18 - x1 * pr23)
-                + u2 * (x0 * pr23 - x0 * pr17 - x0 * pr18)
+            * (u1 * (x1 * pr18 - x1 * pr17 - x1 * pr23)
+                + u2 * (x0 * pr23 + x0 * pr17 - x0 * pr18)
                 + 0.5
                     * (u4
                         * (id11 + mc * x20.powi(2i32) + x22
@@ -2289,15 +2289,15 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                                     + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x59)
                                     + x6 * (x38 + x39))
                             + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x47.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x49.powi(2i32))))
+                            + me * (x7.powi(2i32) * x24.powi(2i32) + x49.powi(2i32))
+                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x51.powi(2i32))))
                 + u7
-                    * (x40 + x5 * x58 + me * (x47 * pr27 + x24.powi(2i32) * pr25)
-                        + (d3 * pr25 + x6 * x49) * pr1) - pr6 * pr9)
+                    * (x40 + x5 * x58 + me * (x49 * pr27 + x24.powi(2i32) * pr25)
+                        + (d3 * pr25 + x6 * x51) * pr1) - pr6 * pr9)
         + u7
             * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
-                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 + x0 * x53))
-                - u1 * (me * (x24 * pr19 - x1 * x53) + (pr19 + x1 * x10) * pr1));
+                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 - x0 * x42))
+                - u1 * (me * (x24 * pr19 + x1 * x42) + (pr19 + x1 * x10) * pr1));
     out[1usize] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
         + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
 }
@@ -2373,7 +2373,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
                 - 2.0 * (pr2 * ir0));
     jac[7usize] = 0.0;
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5033 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5035 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -2656,496 +2656,496 @@ pub fn dynamics_jacobian(
     let x173 = x163 * pr138;
     let pr39 = if22 * x15;
     let x174 = pr39;
-    let x175 = rr + x26;
-    let x176 = rr + x26 - x63;
-    let x177 = x3 * x176;
-    let x178 = x24 + x52 + x177;
-    let pr5 = x6 * x62;
-    let x179 = d1 + pr5;
-    let x180 = x4 * x179;
-    let x181 = x64 + x180;
-    let x182 = x1 * x181;
-    let x183 = rr + x26 - x27;
-    let x184 = x3 * x183;
-    let x185 = x24 + x184;
-    let x186 = x1 * x76;
-    let pr26 = rr * md;
-    let pr31 = x0 * x3;
-    let x187 = pr26 * pr31 + mc * (x47 + x44 * pr31) + me * (x0 * x178 + x182)
-        + mf * (x0 * x185 + x186);
-    let x188 = x5 * x179;
-    let x189 = rr - x63 + x188;
-    let pr2 = x7 * x62;
-    let pr93 = x3 * pr2;
-    let x190 = pr93;
-    let pr154 = x2 * x189;
-    let x191 = pr154;
-    let x192 = x190 - x191;
-    let x193 = rr - x27 + x72;
-    let pr155 = x2 * x193;
-    let x194 = pr155;
-    let x195 = x71 - x194;
-    let pr28 = mc * x44;
-    let x196 = pr28 + pr26;
-    let pr81 = me * x1;
-    let pr83 = mf * x195;
-    let pr91 = x2 * x196;
-    let x197 = x192 * pr81 + x1 * pr83 - x1 * pr91;
-    let x198 = x63 - x188;
-    let pr20 = x3 * x39;
     let pr12 = x3 * x76;
-    let pr13 = x3 * x181;
-    let x199 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x73 - x1 * pr12)
-        + me * (x0 * x198 - x1 * pr13);
+    let x175 = pr12;
+    let pr5 = x6 * x62;
     let pr92 = x2 * pr5;
-    let x200 = pr2 * pr9 - pr92;
-    let pr7 = d3 * mf;
-    let x201 = (x0 * pr0 + x1 * x14) * pr7;
-    let x202 = me * (x65 - x1 * x200) + x201;
-    let x203 = x0 * x181;
-    let x204 = x0 * x76;
-    let pr32 = x1 * x3;
-    let x205 = pr26 * pr32 - mc * (x48 - x44 * pr32) - me * (x203 - x1 * x178)
-        - mf * (x204 - x1 * x185);
-    let pr80 = me * x0;
-    let x206 = x0 * pr91 - x192 * pr80 - x0 * pr83;
-    let x207 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x73 + x0 * pr12)
-        + me * (x1 * x198 + x0 * pr13);
-    let x208 = (x0 * x14 - x1 * pr0) * pr7;
-    let x209 = x208 - me * (x66 + x0 * x200);
-    let pr131 = ic33 * x4;
-    let x210 = pr131;
-    let x211 = x104 - x210;
-    let x212 = x2 * x211;
-    let pr130 = ic11 * x5;
-    let x213 = pr130;
-    let x214 = x106 - x213;
-    let x215 = x2 * x214;
-    let x216 = x6 * x11;
-    let x217 = x6 * x152;
-    let x218 = ie33 + if11;
-    let x219 = ie22 - if11 + if22;
-    let x220 = x5 * x76;
-    let x221 = x3 * x42;
-    let pr116 = u5 * x42;
-    let x222 = u3 * (x18 - x221) - 2.0 * pr116;
-    let x223 = u4.powi(2i32) * x44;
-    let x224 = x222 * pr1;
-    let x225 = u5.powi(2i32) * x42;
-    let x226 = x223 + x224 - x225;
-    let pr42 = u4 * rr;
-    let x227 = pr42 + u4 * x44;
-    let x228 = u5.powi(2i32) * x39;
-    let pr19 = u4 * x2;
-    let x229 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x227) + x228;
-    let pr75 = u4 * x39;
-    let x230 = u5 * pr75;
-    let x231 = x222 * pr8;
-    let x232 = 2.0 * x230 - x231;
-    let x233 = x3 * x226 - x2 * x232;
-    let x234 = u4.powi(2i32);
-    let x235 = u3.powi(2i32) + x234;
-    let x236 = rr - x27 - x56 + x57 + x72;
-    let x237 = u4 * x236;
-    let pr55 = u7 * x62;
-    let x238 = pr55;
-    let x239 = u5 * (x56 - x57);
-    let x240 = u5 * x61;
-    let x241 = x61 * pr30;
-    let x242 = x179 * pr23;
-    let x243 = pr77 + x238;
-    let x244 = x243 * pr0;
-    let x245 = u5 * x73;
-    let x246 = x59 - x239 + u3 * (x24 + x52 - x53 + x184) - x241 + x242 + x244 - x245;
-    let x247 = u7 * pr2;
-    let x248 = x240 - 2.0 * x247;
-    let pr46 = u7 * pr5;
-    let x249 = pr46;
-    let x250 = u4 * (x237 + 2.0 * x249);
-    let x251 = u7.powi(2i32) * pr5;
-    let x252 = u5.powi(2i32) * x179 + x251;
-    let x253 = x5 * x252;
-    let x254 = x246 * pr1;
-    let x255 = x248 * pr30;
-    let x256 = x250 + x253 + x254 - x255;
-    let pr120 = u7 * x5;
-    let x257 = pr120;
-    let x258 = u4 + x257;
-    let pr118 = u5 * pr10;
-    let x259 = pr118 - x7 * x258;
-    let x260 = x3 * x259;
-    let x261 = u7 + x81;
-    let x262 = x261 * pr40;
-    let x263 = x260 + x262;
-    let x264 = l3 * x263;
-    let x265 = x22 + x49 + x50 + x75;
-    let pr112 = u4 * pr2;
-    let x266 = pr112;
-    let x267 = x61 * pr23;
-    let x268 = x179 * pr30;
-    let x269 = x267 + x268;
-    let x270 = x2 * x183;
-    let x271 = x183 * pr19;
-    let pr45 = u5 * x3;
-    let x272 = x23 * pr45;
-    let x273 = d3 * x263;
-    let x274 = x14 * pr55;
-    let x275 = x4 * x252;
-    let x276 = x248 * pr23;
-    let pr15 = u4 * x3;
-    let x277 = u3
-        * (x264 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x265 + x236 * pr19 - pr2 * pr15
-            + x3 * x269 + x271 + x272 + x273 + x274) + x275 + x276;
-    let x278 = u5 * x51;
-    let x279 = u5 * x76;
-    let x280 = x243 * pr52;
-    let x281 = x246 * pr8;
-    let x282 = u7.powi(2i32) * pr2;
-    let x283 = u4 * (x60 + x266 - x267 - x268 - x278 - x279 + x280);
-    let x284 = x281 + x282 + x283;
-    let x285 = x3 * x256 + x2 * x284;
-    let x286 = x70 * pr23;
-    let pr72 = u3 * x185;
-    let x287 = x31 - 2.0 * x32 + x245 - pr72 - x286;
-    let x288 = x58 - 2.0 * x69;
-    let x289 = u4 * (2.0 * x68 + u4 * x193);
-    let pr121 = u7.powi(2i32) * x6;
-    let x290 = d3 * pr121 + u5.powi(2i32) * x70;
-    let x291 = x5 * x290;
-    let x292 = x287 * pr1;
-    let x293 = x288 * pr30;
-    let x294 = x289 + x291 - x292 - x293;
-    let x295 = x193 * pr19;
-    let x296 = x70 * pr30;
-    let x297 = x67 + x296;
-    let x298 = u7 * x14;
-    let x299 = d3 * (x260 + x262 + x298);
-    let x300 = x4 * x290;
-    let x301 = x288 * pr23;
-    let x302 = u3 * (pr3 * pr15 - x271 - x272 - u3 * x76 - x295 - x3 * x297 - x299);
-    let x303 = x300 + x301 - x302;
-    let x304 = u4 + 2.0 * x257;
-    let x305 = u4 * (x67 + x279 + x296 - x304 * pr3);
-    let x306 = x287 * pr8;
-    let x307 = x74 - x305 - x306;
-    let x308 = x3 * x294 + x2 * x307;
-    let x309 = x3 * x91;
-    let x310 = x88 - x309;
-    let x311 = u4 + x85 - x86;
-    let pr44 = u5 * x2;
-    let x312 = pr44;
-    let x313 = x88 - x309 + x312;
-    let x314 = x311 * pr9;
-    let x315 = 2.0 * u5 + x78;
-    let x316 = x92 - u3 * (x4 * x313 - x314) - x315 * pr22;
-    let x317 = x311 * pr4;
-    let x318 = x93 - u3 * (x317 + x5 * x313) + x315 * pr43;
-    let x319 = ic11 * x316;
-    let x320 = ic31 * x318;
-    let x321 = x311 * pr8;
-    let x322 = ic31 * x316;
-    let x323 = ic33 * x318;
-    let x324 = x110 - x309;
-    let x325 = x110 - x309 + x312;
-    let x326 = 2.0 * u5 + u6 + x78;
-    let x327 = x261 * pr159;
-    let x328 = x2 * x259;
-    let x329 = x327 - x328;
-    let x330 = x4 * x134;
-    let x331 = x120 + x330;
-    let x332 = x5 * x134;
-    let x333 = x131 - x332;
-    let x334 = u5 * (2.0 * u7 + x79);
-    let pr14 = u3 * x4;
-    let x335 = x334 - x124 * pr14 - x130 * pr22;
-    let x336 = x10 * x331;
-    let x337 = u7 * x4;
-    let x338 = x131 - x332 + x337;
-    let pr54 = u4 * x7;
-    let x339 = x135 - x6 * x335 - u3 * (x327 - x328 + x336) + x338 * pr54;
-    let x340 = u4 + x120 + x330;
-    let x341 = x121 + x122 - x123 + x312;
-    let x342 = u5 + x128 + x129;
-    let x343 = u5 * x134 + u3 * (x340 * pr4 + x5 * x341) - x342 * pr43;
-    let x344 = ie31 * x343;
-    let x345 = ie11 * x339;
-    let x346 = x144 - x145 - x344 - x345;
-    let x347 = u5 * pr0;
-    let x348 = x6 * x258 + x347;
-    let x349 = x2 * x348;
-    let x350 = x261 * pr160;
-    let x351 = x14 * x331;
-    let pr37 = u4 * x6;
-    let x352 = x136 + u3 * (x349 - x350 + x351) - x338 * pr37 - x7 * x335;
-    let x353 = ie22 * x352;
-    let x354 = x146 - x147 + x353;
-    let x355 = ie33 * x343;
-    let x356 = ie31 * x339;
-    let x357 = x4 * x170;
-    let x358 = x120 + x357;
-    let x359 = x5 * x170;
-    let x360 = x131 - x359;
-    let x361 = x334 - x165 * pr14 - x168 * pr22;
-    let x362 = x10 * x358;
-    let x363 = x131 + x337 - x359;
-    let x364 = if11
-        * (u7 * x163 - x6 * x361 - u3 * (x327 - x328 + x362) + x363 * pr54
-            - x119 * x163);
-    let x365 = x172 + x364;
-    let x366 = x14 * x358;
-    let x367 = u3 * (x349 - x350 + x366);
-    let x368 = x363 * pr37;
-    let x369 = x7 * x361;
-    let x370 = x136 + x367 - x368 - x369;
-    let x371 = u4 + x120 + x357;
-    let x372 = x121 - x123 + x164 + x312;
-    let x373 = u5 + x128 + x167;
-    let x374 = if11
-        * (u5 * x170 + u3 * (x371 * pr4 + x5 * x372) - x373 * pr43 + x117 * x163);
-    let x375 = x2 * pr2;
-    let x376 = x3 * x189 + x375;
-    let x377 = x2 * pr3 + x3 * x193;
-    let x378 = x15 * ir0;
-    let x379 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x378;
-    let x380 = x3 * ir0;
-    let pr65 = x6 * x15;
-    let x381 = pr65 * ir0;
-    let pr176 = x10 * x15;
-    let x382 = pr176 * ir0;
-    let x383 = u7 * x11;
-    let x384 = u7 * x15;
-    let x385 = x3 * x348;
-    let x386 = x261 * pr33;
-    let x387 = x385 + x386;
-    let x388 = l3 * x14;
-    let x389 = x36 + x388;
-    let x390 = u3 * x14;
-    let x391 = ie11 * x10;
-    let x392 = ie31 * pr4;
-    let x393 = x391 - x392;
-    let x394 = ie31 * x10;
-    let x395 = ie33 * pr4;
-    let x396 = x394 - x395;
-    let x397 = ic33 * x82;
-    let x398 = x94 + x397;
-    let x399 = x84 * x398;
-    let x400 = ic11 * x83;
-    let x401 = x98 + x400;
-    let x402 = x82 * x96;
-    let x403 = x83 * x401;
-    let x404 = x83 * x99;
-    let x405 = x82 * x398;
-    let x406 = pr4 * pr37;
-    let x407 = pr0 * pr15;
-    let x408 = x82 * x139;
-    let x409 = x14 * x117;
-    let x410 = x10 * x118;
-    let x411 = ie31 * x118.powi(2i32);
-    let x412 = x119 * pr85;
-    let pr84 = ie11 * x118;
-    let x413 = x119 * pr84;
-    let x414 = x118 * pr137;
-    let x415 = ie11 * x118.powi(2i32);
-    let x416 = x117 * x139;
-    let x417 = x10 * x163;
-    let x418 = x409 + x417;
-    let x419 = x410 - x417;
-    let x420 = x117 * pr62;
-    let x421 = x128 - x167;
-    let x422 = ie11 * pr16;
-    let x423 = ie31 * x4;
-    let x424 = ie31 * pr16;
-    let x425 = 2.0 * pr75 + 2.0 * (x42 * pr8);
-    let x426 = 2.0 * x58 - 2.0 * x69;
-    let x427 = x4 * pr46;
-    let x428 = x87 * pr9;
-    let x429 = x87 * pr4;
-    let x430 = x3 * x99;
-    let x431 = x7 * x11;
-    let x432 = pr65;
-    let pr172 = x7 * x15;
-    let x433 = pr172;
-    let x434 = x216 - x433;
-    let x435 = u5 * x434;
-    let x436 = x15 * x143;
-    let x437 = x118 * x156;
-    let x438 = x139 * pr6;
-    let x439 = x119 * x152;
-    let x440 = x11 * x143;
-    let x441 = x117 * x156;
-    let x442 = x15 * x139;
-    let x443 = x118 * x152;
-    let x444 = x84 * x108;
-    let pr60 = ic22 * x84;
-    let x445 = x5 * pr60;
-    let x446 = x89 + x90 - 2.0 * pr8;
-    let x447 = ic22 * x446;
-    let x448 = x5 * x96;
-    let x449 = x83 * x105;
-    let x450 = x82 * x108;
-    let x451 = x4 * x99;
-    let pr61 = id22 * x109;
-    let x452 = x5 * pr61;
-    let x453 = x118 * x162;
-    let x454 = x143 * pr0;
-    let x455 = u7 * pr10;
-    let pr175 = x7 * pr23;
-    let x456 = pr175;
-    let x457 = x5 * x139;
-    let x458 = x119 * x159;
-    let x459 = x143 * pr10;
-    let x460 = x117 * x162;
-    let x461 = x118 * x159;
-    let x462 = ic22 * x83;
-    let x463 = id22 * x83;
-    let x464 = x7 * x10;
-    let x465 = x6 * x14;
-    let x466 = x464 + x465;
-    let x467 = x6.powi(2i32);
-    let x468 = x6 * pr62;
-    let x469 = ie33 * x118;
-    let x470 = ie33 * x117;
-    let x471 = if11 * x163;
-    let x472 = pr138;
-    let pr134 = id22 * x87;
-    let x473 = x2 * pr134;
-    let pr135 = id22 * x446;
-    let x474 = pr135;
-    let pr150 = x2 * x42;
-    let x475 = pr150;
-    let x476 = rr * x2 - x475;
-    let x477 = x15.powi(2i32) * ir0;
-    let x478 = lam_3 + lam_5;
-    let x479 = lam_2 + lam_4;
-    let pr74 = u3.powi(2i32) * x3;
-    let x480 = x476 * pr74;
-    let pr183 = x39 * pr44;
-    let x481 = x42 * pr15 + 2.0 * pr183 - x3 * x227;
-    let pr73 = u3.powi(2i32) * x2;
-    let x482 = x476 * pr73;
-    let x483 = x224 - x482;
-    let x484 = x2 * (x223 - x225 + x482) + x3 * (2.0 * x230 + x480);
-    let x485 = x25 + x54 + x55 - x270;
-    let x486 = x485 * pr74;
-    let x487 = x281 - x486;
-    let x488 = x183 * pr15;
-    let x489 = x23 * pr44;
-    let x490 = l3 * x329 - l4 * (u4 * pr4 + u5 * pr11) + x236 * pr15 + pr2 * pr19
-        - x2 * x269 + x488 + d3 * x329 + x15 * pr55 - x489;
-    let x491 = x485 * pr73;
-    let x492 = x254 + x491;
-    let x493 = x2 * (x250 + x253 - x255 - x491) - x3 * (x282 + x283 + x486);
-    let x494 = x25 - x270;
-    let x495 = x494 * pr74;
-    let x496 = x306 + x495;
-    let x497 = pr3 * pr19 + x488 - x489 + x193 * pr15 - x2 * x297
-        + d3 * (x327 - x328 + x384);
-    let x498 = x494 * pr73;
-    let x499 = x292 - x498;
-    let x500 = x2 * (x289 + x291 - x293 - x498) - x3 * (x74 - x305 + x495);
-    let pr128 = mf * x377;
-    let x501 = x196 * pr32 + x376 * pr81 + x1 * pr128;
-    let pr82 = me * x181;
+    let pr2 = x7 * x62;
+    let x176 = pr92 - pr2 * pr9;
+    let x177 = rr + x26;
+    let x178 = rr + x26 - x63;
+    let x179 = x3 * x178;
+    let x180 = x24 + x52 + x179;
+    let x181 = rr + x26 - x27;
+    let x182 = x3 * x181;
+    let x183 = x24 + x182;
+    let x184 = d1 + pr5;
+    let x185 = x5 * x184;
+    let x186 = x63 - x185;
+    let x187 = x4 * x184;
+    let x188 = x64 + x187;
+    let pr82 = me * x188;
     let pr127 = mf * x76;
-    let x502 = mc * x39 + pr82 + pr127;
-    let x503 = pr2 * pr11 + x3 * pr5;
+    let x189 = mc * x39 + pr82 + pr127;
+    let x190 = rr - x63 + x185;
+    let pr154 = x2 * x190;
+    let x191 = pr154;
+    let pr93 = x3 * pr2;
+    let x192 = pr93;
+    let x193 = x191 - x192;
+    let x194 = rr - x27 + x72;
+    let pr155 = x2 * x194;
+    let x195 = pr155;
+    let x196 = x71 - x195;
+    let pr28 = mc * x44;
+    let pr26 = rr * md;
+    let x197 = pr28 + pr26;
+    let pr131 = ic33 * x4;
+    let x198 = pr131;
+    let x199 = x104 - x198;
+    let x200 = x2 * x199;
+    let pr130 = ic11 * x5;
+    let x201 = pr130;
+    let x202 = x106 - x201;
+    let x203 = x2 * x202;
+    let x204 = x6 * x11;
+    let x205 = x6 * x152;
+    let x206 = ie33 + if11;
+    let x207 = ie22 - if11 + if22;
+    let x208 = x5 * x76;
+    let pr42 = u4 * rr;
+    let x209 = pr42 + u4 * x44;
+    let x210 = u5.powi(2i32) * x39;
+    let pr20 = x3 * x39;
+    let pr19 = u4 * x2;
+    let x211 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x209) + x210;
+    let pr120 = u7 * x5;
+    let x212 = pr120;
+    let x213 = u4 + x212;
+    let pr118 = u5 * pr10;
+    let x214 = pr118 - x7 * x213;
+    let x215 = x3 * x214;
+    let x216 = u7 + x81;
+    let x217 = x216 * pr40;
+    let x218 = x215 + x217;
+    let x219 = l3 * x218;
+    let x220 = x22 + x49 + x50 + x75;
+    let x221 = rr - x27 - x56 + x57 + x72;
+    let x222 = u4 * x221;
+    let pr112 = u4 * pr2;
+    let x223 = pr112;
+    let x224 = u5 * x61;
+    let x225 = x61 * pr23;
+    let x226 = x184 * pr30;
+    let x227 = x225 + x226;
+    let pr55 = u7 * x62;
+    let x228 = pr55;
+    let x229 = u7 * pr2;
+    let x230 = x224 - 2.0 * x229;
+    let x231 = x2 * x181;
+    let x232 = x181 * pr19;
+    let pr45 = u5 * x3;
+    let x233 = x23 * pr45;
+    let x234 = d3 * x218;
+    let x235 = x14 * pr55;
+    let x236 = u7.powi(2i32) * pr5;
+    let x237 = u5.powi(2i32) * x184 + x236;
+    let x238 = x4 * x237;
+    let x239 = x230 * pr23;
+    let pr15 = u4 * x3;
+    let x240 = u3
+        * (x219 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x220 + x221 * pr19 - pr2 * pr15
+            + x3 * x227 + x232 + x233 + x234 + x235) + x238 + x239;
+    let x241 = x194 * pr19;
+    let x242 = x70 * pr30;
+    let x243 = x67 + x242;
+    let x244 = x58 - 2.0 * x69;
+    let x245 = u7 * x14;
+    let x246 = d3 * (x215 + x217 + x245);
+    let pr121 = u7.powi(2i32) * x6;
+    let x247 = d3 * pr121 + u5.powi(2i32) * x70;
+    let x248 = x4 * x247;
+    let x249 = x244 * pr23;
+    let x250 = u3 * (pr3 * pr15 - x232 - x233 - u3 * x76 - x241 - x3 * x243 - x246);
+    let x251 = x248 + x249 - x250;
+    let x252 = x3 * x42;
+    let pr116 = u5 * x42;
+    let x253 = u3 * (x18 - x252) - 2.0 * pr116;
+    let pr75 = u4 * x39;
+    let x254 = u5 * pr75;
+    let x255 = x253 * pr8;
+    let x256 = 2.0 * x254 - x255;
+    let x257 = u4.powi(2i32) * x44;
+    let x258 = x253 * pr1;
+    let x259 = u5.powi(2i32) * x42;
+    let x260 = x257 + x258 - x259;
+    let x261 = x2 * x256 - x3 * x260;
+    let x262 = u4.powi(2i32);
+    let x263 = u3.powi(2i32) + x262;
+    let x264 = u5 * x51;
+    let x265 = u5 * (x56 - x57);
+    let x266 = x61 * pr30;
+    let x267 = x184 * pr23;
+    let x268 = pr77 + x228;
+    let x269 = x268 * pr0;
+    let x270 = u5 * x73;
+    let x271 = x59 - x265 + u3 * (x24 + x52 - x53 + x182) - x266 + x267 + x269 - x270;
+    let x272 = u5 * x76;
+    let x273 = x268 * pr52;
+    let x274 = x271 * pr8;
+    let x275 = u7.powi(2i32) * pr2;
+    let x276 = u4 * (x60 + x223 - x225 - x226 - x264 - x272 + x273);
+    let x277 = x274 + x275 + x276;
+    let pr46 = u7 * pr5;
+    let x278 = pr46;
+    let x279 = u4 * (x222 + 2.0 * x278);
+    let x280 = x5 * x237;
+    let x281 = x271 * pr1;
+    let x282 = x230 * pr30;
+    let x283 = x279 + x280 + x281 - x282;
+    let x284 = x3 * x283 + x2 * x277;
+    let x285 = x70 * pr23;
+    let pr72 = u3 * x183;
+    let x286 = x31 - 2.0 * x32 + x270 - pr72 - x285;
+    let x287 = u4 + 2.0 * x212;
+    let x288 = u4 * (x67 + x242 + x272 - x287 * pr3);
+    let x289 = x286 * pr8;
+    let x290 = x74 - x288 - x289;
+    let x291 = u4 * (2.0 * x68 + u4 * x194);
+    let x292 = x5 * x247;
+    let x293 = x286 * pr1;
+    let x294 = x244 * pr30;
+    let x295 = x291 + x292 - x293 - x294;
+    let x296 = x3 * x295 + x2 * x290;
+    let x297 = x3 * x91;
+    let x298 = x88 - x297;
+    let x299 = u4 + x85 - x86;
+    let pr44 = u5 * x2;
+    let x300 = pr44;
+    let x301 = x88 - x297 + x300;
+    let x302 = x299 * pr9;
+    let x303 = 2.0 * u5 + x78;
+    let x304 = x92 - u3 * (x4 * x301 - x302) - x303 * pr22;
+    let x305 = x299 * pr4;
+    let x306 = x93 - u3 * (x305 + x5 * x301) + x303 * pr43;
+    let x307 = ic11 * x304;
+    let x308 = ic31 * x306;
+    let x309 = x299 * pr8;
+    let x310 = ic31 * x304;
+    let x311 = ic33 * x306;
+    let x312 = x110 - x297;
+    let x313 = x110 - x297 + x300;
+    let x314 = 2.0 * u5 + u6 + x78;
+    let x315 = x216 * pr159;
+    let x316 = x2 * x214;
+    let x317 = x315 - x316;
+    let x318 = x4 * x134;
+    let x319 = x120 + x318;
+    let x320 = x5 * x134;
+    let x321 = x131 - x320;
+    let x322 = u5 * (2.0 * u7 + x79);
+    let pr14 = u3 * x4;
+    let x323 = x322 - x124 * pr14 - x130 * pr22;
+    let x324 = x10 * x319;
+    let x325 = u7 * x4;
+    let x326 = x131 - x320 + x325;
+    let pr54 = u4 * x7;
+    let x327 = x135 - x6 * x323 - u3 * (x315 - x316 + x324) + x326 * pr54;
+    let x328 = u4 + x120 + x318;
+    let x329 = x121 + x122 - x123 + x300;
+    let x330 = u5 + x128 + x129;
+    let x331 = u5 * x134 + u3 * (x328 * pr4 + x5 * x329) - x330 * pr43;
+    let x332 = ie31 * x331;
+    let x333 = ie11 * x327;
+    let x334 = x144 - x145 - x332 - x333;
+    let x335 = u5 * pr0;
+    let x336 = x6 * x213 + x335;
+    let x337 = x2 * x336;
+    let x338 = x216 * pr160;
+    let x339 = x14 * x319;
+    let pr37 = u4 * x6;
+    let x340 = x136 + u3 * (x337 - x338 + x339) - x326 * pr37 - x7 * x323;
+    let x341 = ie22 * x340;
+    let x342 = x146 - x147 + x341;
+    let x343 = ie33 * x331;
+    let x344 = ie31 * x327;
+    let x345 = x4 * x170;
+    let x346 = x120 + x345;
+    let x347 = x5 * x170;
+    let x348 = x131 - x347;
+    let x349 = x322 - x165 * pr14 - x168 * pr22;
+    let x350 = x10 * x346;
+    let x351 = x131 + x325 - x347;
+    let x352 = if11
+        * (u7 * x163 - x6 * x349 - u3 * (x315 - x316 + x350) + x351 * pr54
+            - x119 * x163);
+    let x353 = x172 + x352;
+    let x354 = x14 * x346;
+    let x355 = u3 * (x337 - x338 + x354);
+    let x356 = x351 * pr37;
+    let x357 = x7 * x349;
+    let x358 = x136 + x355 - x356 - x357;
+    let x359 = u4 + x120 + x345;
+    let x360 = x121 - x123 + x164 + x300;
+    let x361 = u5 + x128 + x167;
+    let x362 = if11
+        * (u5 * x170 + u3 * (x359 * pr4 + x5 * x360) - x361 * pr43 + x117 * x163);
+    let x363 = x2 * pr2;
+    let x364 = x3 * x190 + x363;
+    let x365 = x2 * pr3 + x3 * x194;
+    let x366 = x15 * ir0;
+    let x367 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x366;
+    let x368 = x3 * ir0;
+    let pr65 = x6 * x15;
+    let x369 = pr65 * ir0;
+    let pr176 = x10 * x15;
+    let x370 = pr176 * ir0;
+    let x371 = u7 * x11;
+    let x372 = u7 * x15;
+    let x373 = x3 * x336;
+    let x374 = x216 * pr33;
+    let x375 = x373 + x374;
+    let x376 = pr45;
+    let x377 = x0 * x76;
+    let x378 = l3 * x14;
+    let x379 = x36 + x378;
+    let x380 = x1 * x76;
+    let x381 = u3 * x14;
+    let x382 = ie11 * x10;
+    let x383 = ie31 * pr4;
+    let x384 = x382 - x383;
+    let x385 = ie31 * x10;
+    let x386 = ie33 * pr4;
+    let x387 = x385 - x386;
+    let x388 = ic33 * x82;
+    let x389 = x94 + x388;
+    let x390 = x84 * x389;
+    let x391 = ic11 * x83;
+    let x392 = x98 + x391;
+    let x393 = x82 * x96;
+    let x394 = x83 * x392;
+    let x395 = x83 * x99;
+    let x396 = x82 * x389;
+    let x397 = pr4 * pr37;
+    let x398 = pr0 * pr15;
+    let x399 = x82 * x139;
+    let x400 = x14 * x117;
+    let x401 = x10 * x118;
+    let x402 = ie31 * x118.powi(2i32);
+    let x403 = x119 * pr85;
+    let pr84 = ie11 * x118;
+    let x404 = x119 * pr84;
+    let x405 = x118 * pr137;
+    let x406 = ie11 * x118.powi(2i32);
+    let x407 = x117 * x139;
+    let x408 = x10 * x163;
+    let x409 = x400 + x408;
+    let x410 = x401 - x408;
+    let x411 = x117 * pr62;
+    let x412 = x128 - x167;
+    let x413 = ie11 * pr16;
+    let x414 = ie31 * x4;
+    let x415 = ie31 * pr16;
+    let x416 = 2.0 * pr75 + 2.0 * (x42 * pr8);
+    let x417 = 2.0 * x58 - 2.0 * x69;
+    let x418 = x4 * pr46;
+    let x419 = x87 * pr9;
+    let x420 = x87 * pr4;
+    let x421 = x3 * x99;
+    let x422 = x7 * x11;
+    let x423 = pr65;
+    let pr172 = x7 * x15;
+    let x424 = pr172;
+    let x425 = x204 - x424;
+    let x426 = u5 * x425;
+    let x427 = x15 * x143;
+    let x428 = x118 * x156;
+    let x429 = x139 * pr6;
+    let x430 = x119 * x152;
+    let x431 = x11 * x143;
+    let x432 = x117 * x156;
+    let x433 = x15 * x139;
+    let x434 = x118 * x152;
+    let x435 = x84 * x108;
+    let pr60 = ic22 * x84;
+    let x436 = x5 * pr60;
+    let x437 = x89 + x90 - 2.0 * pr8;
+    let x438 = ic22 * x437;
+    let x439 = x5 * x96;
+    let x440 = x83 * x105;
+    let x441 = x82 * x108;
+    let x442 = x4 * x99;
+    let pr61 = id22 * x109;
+    let x443 = x5 * pr61;
+    let x444 = x118 * x162;
+    let x445 = x143 * pr0;
+    let x446 = u7 * pr10;
+    let pr175 = x7 * pr23;
+    let x447 = pr175;
+    let x448 = x5 * x139;
+    let x449 = x119 * x159;
+    let x450 = x143 * pr10;
+    let x451 = x117 * x162;
+    let x452 = x118 * x159;
+    let x453 = ic22 * x83;
+    let x454 = id22 * x83;
+    let x455 = x7 * x10;
+    let x456 = x6 * x14;
+    let x457 = x455 + x456;
+    let x458 = x6.powi(2i32);
+    let x459 = x6 * pr62;
+    let x460 = ie33 * x118;
+    let x461 = ie33 * x117;
+    let x462 = if11 * x163;
+    let x463 = pr138;
+    let pr134 = id22 * x87;
+    let x464 = x2 * pr134;
+    let pr135 = id22 * x437;
+    let x465 = pr135;
+    let x466 = x1 * x188;
+    let pr31 = x0 * x3;
+    let x467 = pr26 * pr31 + mc * (x47 + x44 * pr31) + me * (x0 * x180 + x466)
+        + mf * (x380 + x0 * x183);
+    let pr83 = mf * x196;
+    let pr81 = me * x1;
+    let pr91 = x2 * x197;
+    let x468 = x1 * pr83 - x193 * pr81 - x1 * pr91;
+    let pr13 = x3 * x188;
+    let x469 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x73 - x1 * pr12)
+        + me * (x0 * x186 - x1 * pr13);
+    let pr7 = d3 * mf;
+    let x470 = (x0 * pr0 + x1 * x14) * pr7;
+    let x471 = me * (x65 + x1 * x176) + x470;
+    let x472 = x0 * x188;
+    let pr32 = x1 * x3;
+    let x473 = pr26 * pr32 - mc * (x48 - x44 * pr32) - me * (x472 - x1 * x180)
+        - mf * (x377 - x1 * x183);
+    let pr80 = me * x0;
+    let x474 = x0 * pr91 + x193 * pr80 - x0 * pr83;
+    let x475 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x73 + x0 * pr12)
+        + me * (x1 * x186 + x0 * pr13);
+    let x476 = (x0 * x14 - x1 * pr0) * pr7;
+    let x477 = x476 - me * (x66 - x0 * x176);
+    let pr150 = x2 * x42;
+    let x478 = pr150;
+    let x479 = rr * x2 - x478;
+    let x480 = x15.powi(2i32) * ir0;
+    let x481 = lam_3 + lam_5;
+    let x482 = lam_2 + lam_4;
+    let pr74 = u3.powi(2i32) * x3;
+    let x483 = x479 * pr74;
+    let pr183 = x39 * pr44;
+    let x484 = x42 * pr15 + 2.0 * pr183 - x3 * x209;
+    let pr73 = u3.powi(2i32) * x2;
+    let x485 = x479 * pr73;
+    let x486 = x258 - x485;
+    let x487 = x2 * (x257 - x259 + x485) + x3 * (2.0 * x254 + x483);
+    let x488 = x25 + x54 + x55 - x231;
+    let x489 = x488 * pr74;
+    let x490 = x274 - x489;
+    let x491 = x181 * pr15;
+    let x492 = x23 * pr44;
+    let x493 = l3 * x317 - l4 * (u4 * pr4 + u5 * pr11) + x221 * pr15 + pr2 * pr19
+        - x2 * x227 + x491 + d3 * x317 + x15 * pr55 - x492;
+    let x494 = x488 * pr73;
+    let x495 = x281 + x494;
+    let x496 = x2 * (x279 + x280 - x282 - x494) - x3 * (x275 + x276 + x489);
+    let x497 = x25 - x231;
+    let x498 = x497 * pr74;
+    let x499 = x289 + x498;
+    let x500 = pr3 * pr19 + x491 - x492 + x194 * pr15 - x2 * x243
+        + d3 * (x315 - x316 + x372);
+    let x501 = x497 * pr73;
+    let x502 = x293 - x501;
+    let x503 = x2 * (x291 + x292 - x294 - x501) - x3 * (x74 - x288 + x498);
+    let pr128 = mf * x365;
+    let x504 = x197 * pr32 + x364 * pr81 + x1 * pr128;
+    let x505 = pr2 * pr11 + x3 * pr5;
     let pr180 = x15 * pr7;
-    let x504 = x503 * pr81 + x1 * pr180;
-    let x505 = x25 + x54 - x2 * x176;
-    let pr126 = me * x505;
-    let pr129 = mf * x494;
-    let x506 = x2 * pr26 + x2 * pr28 - pr126 - pr129;
-    let x507 = x39 * pr1;
-    let x508 = 2.0 * (u5 * x39) + x507;
-    let x509 = x228 + u4.powi(2i32) * x39 + x508 * pr1;
+    let x506 = x505 * pr81 + x1 * pr180;
+    let x507 = x25 + x54 - x2 * x178;
+    let pr126 = me * x507;
+    let pr129 = mf * x497;
+    let x508 = x2 * pr28 + x2 * pr26 - pr126 - pr129;
+    let x509 = x39 * pr1;
+    let x510 = 2.0 * (u5 * x39) + x509;
+    let x511 = x210 + u4.powi(2i32) * x39 + x510 * pr1;
     let pr70 = u3 * x42;
-    let x510 = x225 + u3 * (pr70 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr45));
-    let x511 = 2.0 * (u4 * pr116) - x508 * pr8;
-    let x512 = x3 * x509 - x2 * x511;
-    let x513 = x3 * x51;
-    let x514 = pr12;
-    let x515 = x60 - x267 - x268 - x278 - x279 + x280 - u3 * (x513 + x514);
-    let x516 = x275 + x276 + u4.powi(2i32) * x265 - x515 * pr1;
-    let x517 = u5 * pr16 + u7 * pr0;
-    let x518 = pr6 * pr37 - x3 * x517;
-    let x519 = u4 * x23;
-    let x520 = u5 * (x26 - x27);
-    let x521 = d3 * x518;
-    let x522 = x253 - x255
+    let x512 = x259 + u3 * (pr70 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr45));
+    let x513 = 2.0 * (u4 * pr116) - x510 * pr8;
+    let x514 = x3 * x511 - x2 * x513;
+    let x515 = x3 * x51;
+    let x516 = x60 - x225 - x226 - x264 - x272 + x273 - u3 * (x175 + x515);
+    let x517 = x238 + x239 + u4.powi(2i32) * x220 - x516 * pr1;
+    let x518 = u5 * pr16 + u7 * pr0;
+    let x519 = pr6 * pr37 - x3 * x518;
+    let x520 = u4 * x23;
+    let x521 = u5 * (x26 - x27);
+    let x522 = d3 * x519;
+    let x523 = x280 - x282
         - u3
-            * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x518 + u3 * (x27 + x56 - x57 - x72)
-                + x3 * (x241 - x242) - x3 * (x520 + u7 * pr18) + x521
-                + x2 * (u4 * x265 + x519));
-    let x523 = u4 * (x59 - x239 - x241 + x242 + x244 - x245) - x515 * pr8;
-    let x524 = x2 * x523 + x3 * x516;
-    let x525 = x76 * pr1;
-    let x526 = x67 - 2.0 * (pr3 * pr120) + x279 + x296 + x525;
-    let x527 = u4.powi(2i32) * x76;
-    let x528 = x526 * pr1;
-    let x529 = x300 + x301 + x527 + x528;
+            * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x519 + u3 * (x27 + x56 - x57 - x72)
+                + x3 * (x266 - x267) - x3 * (x521 + u7 * pr18) + x522
+                + x2 * (u4 * x220 + x520));
+    let x524 = u4 * (x59 - x265 - x266 + x267 + x269 - x270) - x516 * pr8;
+    let x525 = x2 * x524 + x3 * x517;
+    let x526 = x76 * pr1;
+    let x527 = x67 - 2.0 * (pr3 * pr120) + x242 + x272 + x526;
+    let x528 = u4.powi(2i32) * x76;
+    let x529 = x527 * pr1;
+    let x530 = x248 + x249 + x528 + x529;
     let pr71 = u3 * x73;
-    let x530 = u3
-        * (pr71 + x521 + x3 * (x31 - x286) - x3 * (x32 + x520) + x2 * (u4 * x76 + x519));
-    let x531 = x291 - x293 - x530;
-    let x532 = x526 * pr8 - u4 * (x31 - 2.0 * x32 + x245 - x286);
-    let x533 = x3 * x529 + x2 * x532;
-    let x534 = mc * (x48 + x42 * pr32) + mf * (x204 + x73 * pr32)
-        + me * (x203 + x198 * pr32);
+    let x531 = u3
+        * (pr71 + x522 + x3 * (x31 - x285) - x3 * (x32 + x521) + x2 * (u4 * x76 + x520));
+    let x532 = x292 - x294 - x531;
+    let x533 = x527 * pr8 - u4 * (x31 - 2.0 * x32 + x270 - x285);
+    let x534 = x3 * x530 + x2 * x533;
+    let x535 = mc * (x48 + x42 * pr32) + mf * (x377 + x73 * pr32)
+        + me * (x472 + x186 * pr32);
     let pr48 = mf * pr3;
-    let x535 = x45 * pr48;
+    let x536 = x45 * pr48;
     let pr17 = x5 * x62;
     let pr125 = me * x7;
-    let x536 = (x62 * pr148 + x0 * pr17) * pr125 + x535;
-    let x537 = x455 - x456;
-    let x538 = x427 + l3 * x537 + u3 * x389 - pr2 * pr23 + d3 * x537;
-    let x539 = x282 + u5.powi(2i32) * pr2;
-    let x540 = u4 * (2.0 * x247 + pr2 * pr22) + x5 * x539 - x538 * pr1
+    let x537 = (x62 * pr148 + x0 * pr17) * pr125 + x536;
+    let x538 = x446 - x447;
+    let x539 = x418 + l3 * x538 + u3 * x379 - pr2 * pr23 + d3 * x538;
+    let x540 = x275 + u5.powi(2i32) * pr2;
+    let x541 = u4 * (2.0 * x229 + pr2 * pr22) + x5 * x540 - x539 * pr1
         - 2.0 * (pr30 * pr46);
-    let x541 = u3
-        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x387 + l3 * x387 + pr18 * pr45
-            + x10 * pr55) + x4 * x539 + 2.0 * (pr23 * pr46);
-    let x542 = u7 * pr16;
-    let x543 = x347 + x542;
-    let x544 = x251 + u4 * (u4 * pr5 + x5 * pr46 + l3 * x543 + d3 * x543 + u5 * pr18)
-        + x538 * pr8;
-    let x545 = x3 * x540 - x2 * x544;
-    let x546 = x390 + 2.0 * x455 - 2.0 * x456;
-    let x547 = d3
-        * (x7 * (x5 * (x234 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x542 = u3
+        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x375 + l3 * x375 + pr18 * pr45
+            + x10 * pr55) + x4 * x540 + 2.0 * (pr23 * pr46);
+    let x543 = u7 * pr16;
+    let x544 = x335 + x543;
+    let x545 = x236 + u4 * (u4 * pr5 + x5 * pr46 + l3 * x544 + d3 * x544 + u5 * pr18)
+        + x539 * pr8;
+    let x546 = x3 * x541 - x2 * x545;
+    let x547 = x381 + 2.0 * x446 - 2.0 * x447;
+    let x548 = d3
+        * (x7 * (x5 * (x262 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr118));
-    let pr124 = d3 * x546;
-    let x548 = pr1 * pr124;
-    let x549 = x547 - x548;
-    let x550 = pr45;
+    let pr124 = d3 * x547;
+    let x549 = pr1 * pr124;
+    let x550 = x548 - x549;
     let x551 = u7 * x10;
     let x552 = d3
-        * (u3 * (x385 + x386 + (u3 + x550) * pr0 + x551) + u5 * (x347 + 2.0 * x542)
+        * (u3 * (x373 + x374 + (u3 + x376) * pr0 + x551) + u5 * (x335 + 2.0 * x543)
             + u7.powi(2i32) * pr0) + u4 * d3 * pr105;
-    let x553 = d3 * (u4 * (2.0 * x347 + x6 * x304) + pr121);
+    let x553 = d3 * (u4 * (2.0 * x335 + x6 * x287) + pr121);
     let x554 = pr8 * pr124;
     let x555 = x553 + x554;
-    let x556 = x3 * x549 - x2 * x555;
+    let x556 = x3 * x550 - x2 * x555;
     let pr59 = me * pr2;
-    let x557 = x535 + x45 * pr59;
-    let x558 = x375 + pr5 * pr9;
+    let x557 = x536 + x45 * pr59;
+    let x558 = x363 + pr5 * pr9;
     let pr166 = x4 * pr5;
     let x559 = me * (x0 * pr166 - x1 * x558) + (x0 * pr10 - x1 * x10) * pr7;
-    let x560 = x208 - me * (x66 - x0 * x389);
-    let x561 = x196 * pr31 + x376 * pr80 + x0 * pr128;
-    let x562 = x503 * pr80 + x0 * pr180;
-    let x563 = mc * (x47 - x42 * pr31) + mf * (x186 - x73 * pr31)
-        + me * (x182 - x198 * pr31);
+    let x560 = x476 - me * (x66 - x0 * x379);
+    let x561 = x197 * pr31 + x364 * pr80 + x0 * pr128;
+    let x562 = x505 * pr80 + x0 * pr180;
+    let x563 = mc * (x47 - x42 * pr31) + mf * (x380 - x73 * pr31)
+        + me * (x466 - x186 * pr31);
     let x564 = x46 * pr48;
     let x565 = (x1 * pr17 - x62 * pr144) * pr125 + x564;
-    let x566 = x201 + me * (x65 + x1 * x389);
+    let x566 = x470 + me * (x65 + x1 * x379);
     let x567 = x564 + x46 * pr59;
     let x568 = me * (x1 * pr166 + x0 * x558) + (x1 * pr10 + x0 * x10) * pr7;
-    let x569 = x39 * x232;
-    let x570 = x39 * (x231 + x480);
-    let x571 = x181 * x487;
-    let x572 = x181 * x284;
-    let x573 = x76 * x307;
-    let x574 = x76 * x496;
+    let x569 = x39 * x256;
+    let x570 = x39 * (x255 + x483);
+    let x571 = x188 * x490;
+    let x572 = x188 * x277;
+    let x573 = x76 * x290;
+    let x574 = x76 * x499;
     let x575 = x2 * x91;
     let x576 = u3 - x3 * x84 - x575;
     let x577 = x87 * pr11;
@@ -3159,13 +3159,13 @@ pub fn dynamics_jacobian(
     let pr103 = u3 * ic31;
     let x584 = x580 * pr103;
     let pr186 = x84 * pr1;
-    let x585 = x211 * pr186;
+    let x585 = x199 * pr186;
     let x586 = ic22 * x87;
     let x587 = x4 * x96;
     let x588 = x5 * x99;
     let x589 = x586 + x587 + x588;
-    let x590 = x83 * x214 * pr1;
-    let x591 = x82 * x211 * pr1;
+    let x590 = x83 * x202 * pr1;
+    let x591 = x82 * x199 * pr1;
     let pr151 = x2 * x82;
     let x592 = pr151;
     let x593 = u3 - x3 * x109 - x575;
@@ -3181,66 +3181,66 @@ pub fn dynamics_jacobian(
     let x602 = x598 - x599;
     let pr51 = x3 * x4.powi(2i32);
     let x603 = x5 * x602 + pr51;
-    let x604 = x125 + x126 + x127 - x550 - x601;
+    let x604 = x125 + x126 + x127 - x376 - x601;
     let pr189 = x600 * pr14;
     let x605 = x10 * pr189;
     let pr110 = u3 * x603;
-    let pr109 = u3 * x466;
+    let pr109 = u3 * x457;
     let x606 = u4 * (x7 * pr110 - pr16 * pr109);
-    let x607 = u3 * (x260 + x262 - x298 + x604 * pr10 - x11 * x331 - x605) + x606;
+    let x607 = u3 * (x215 + x217 - x245 + x604 * pr10 - x11 * x319 - x605) + x606;
     let pr165 = x4 * x600;
     let x608 = pr1 * pr165;
-    let pr188 = x466 * pr14;
+    let pr188 = x457 * pr14;
     let x609 = u4 * pr188;
     let x610 = u3 * u5 * x602;
-    let x611 = u3 * (x4 * (x2 * x340 - x608) - x5 * (x125 + x126 + x127 + x550 - x601))
+    let x611 = u3 * (x4 * (x2 * x328 - x608) - x5 * (x125 + x126 + x127 + x376 - x601))
         - x609 + x610;
     let x612 = x14 * x119;
     let x613 = u3 * (x14 * x143 - ie22 * (x612 - x118 * pr4));
     let x614 = ie11 * x607;
     let x615 = ie31 * x611;
     let pr106 = u3 * x118;
-    let x616 = x396 * pr106;
+    let x616 = x387 * pr106;
     let x617 = x14 * pr189;
     let x618 = u4 * (pr52 * pr109 + x6 * pr110);
     let x619 = u3 * (x139 * pr4 + x10 * x143);
     let x620 = ie22
-        * (u3 * (x385 + x386 - x551 + x604 * pr0 + x15 * x331 + x617) - x618);
-    let x621 = u3 * x119 * x393;
-    let x622 = u3 * x117 * x396;
-    let x623 = ie22 * (x409 + x410);
+        * (u3 * (x373 + x374 - x551 + x604 * pr0 + x15 * x319 + x617) - x618);
+    let x621 = u3 * x119 * x384;
+    let x622 = u3 * x117 * x387;
+    let x623 = ie22 * (x400 + x401);
     let x624 = x14 * x139;
     let x625 = ie31 * x607;
     let x626 = ie33 * x611;
-    let x627 = x393 * pr106;
-    let x628 = x125 + x127 + x166 - x550 - x601;
+    let x627 = x384 * pr106;
+    let x628 = x125 + x127 + x166 - x376 - x601;
     let x629 = x612 - x163 * pr4;
     let x630 = u3 * (if11 * x629 - if22 * x629);
     let x631 = if11
-        * (x606 + u3 * (x260 + x262 - x298 - x605 + x628 * pr10 - x11 * x358));
-    let x632 = u3 * (x385 + x386 - x551 + x617 + x628 * pr0 + x15 * x358);
+        * (x606 + u3 * (x215 + x217 - x245 - x605 + x628 * pr10 - x11 * x346));
+    let x632 = u3 * (x373 + x374 - x551 + x617 + x628 * pr0 + x15 * x346);
     let x633 = x618 - x632;
-    let x634 = if11 * x418;
-    let x635 = if22 * x418;
+    let x634 = if11 * x409;
+    let x635 = if22 * x409;
     let x636 = if11
         * (x609 - x610
-            + u3 * (x4 * (x608 - x2 * x371) + x5 * (x125 + x127 + x166 + x550 - x601)));
-    let x637 = x394 - x395 + x3 * x211;
+            + u3 * (x4 * (x608 - x2 * x359) + x5 * (x125 + x127 + x166 + x376 - x601)));
+    let x637 = x385 - x386 + x3 * x199;
     let x638 = ie22 * x14 + if22 * x14;
-    let pr50 = x2 * x181;
+    let pr50 = x2 * x188;
     let pr49 = x2 * x76;
     let x639 = pr20 * pr28
-        + x4 * (x3 * x214 + if11 * (x19 - x598) + x7 * x638 - x6 * x393)
-        + me * (x189 * pr13 + pr2 * pr50) + mf * (x193 * pr12 + pr3 * pr49) - x5 * x637;
-    let x640 = x2 * (ic22 + id22) + x6 * x638 + x7 * (x391 - x392 + if11 * x10)
+        + x4 * (x3 * x202 + if11 * (x19 - x598) + x7 * x638 - x6 * x384)
+        + me * (x190 * pr13 + pr2 * pr50) + mf * (x194 * pr12 + pr3 * pr49) - x5 * x637;
+    let x640 = x2 * (ic22 + id22) + x6 * x638 + x7 * (x382 - x383 + if11 * x10)
         + mc * (x2 * x39.powi(2i32) - x44 * pr150)
-        + me * (x2 * x181.powi(2i32) + x198 * x505)
-        + mf * (x2 * x76.powi(2i32) + x73 * x494);
+        + me * (x2 * x188.powi(2i32) + x186 * x507)
+        + mf * (x2 * x76.powi(2i32) + x73 * x497);
     let x641 = x6 * pr12;
-    let pr100 = x62 * x181;
+    let pr100 = x62 * x188;
     let pr24 = x4 * x62;
-    let x642 = x394 - me * (pr5 * pr13 + x7 * (pr11 * pr100 + x505 * pr24))
-        - (x641 + x7 * (x76 * pr11 + x4 * x494)) * pr7 - x218 * pr4;
+    let x642 = x385 - me * (pr5 * pr13 + x7 * (pr11 * pr100 + x507 * pr24))
+        - (x641 + x7 * (x76 * pr11 + x4 * x497)) * pr7 - x206 * pr4;
     let x643 = x14.powi(2i32) * ir0;
     let pr179 = x14.powi(2i32) * x15.powi(2i32);
     let x644 = pr179 * ir0.powi(3i32);
@@ -3248,7 +3248,7 @@ pub fn dynamics_jacobian(
     let pr99 = x14 * x15.powi(2i32);
     let x646 = pr99 * ir0.powi(3i32);
     let x647 = x645 + x646;
-    let x648 = x578 * pr103 - u3 * ic33 * x580 + x214 * pr186
+    let x648 = x578 * pr103 - u3 * ic33 * x580 + x202 * pr186
         - u3 * (x2 * x96 + ic22 * (x592 - x84 * pr9)) - u3 * (id22 * x597 - id11 * x597)
         - (x579 + x5 * x593) * pr104 + u3 * (x623 - x624) + x625 - x626 - x627
         - u3 * (x634 - x635) + x636;
@@ -3256,14 +3256,14 @@ pub fn dynamics_jacobian(
     let pr57 = rr.powi(2i32) * md;
     let pr113 = u4 * pr57;
     let x650 = x649 + 2.0 * pr113;
-    let x651 = x42 * x226;
-    let x652 = x39 * x509;
-    let x653 = x198 * x256;
-    let x654 = x181 * x516;
-    let x655 = x76 * x529;
-    let x656 = x73 * x294;
-    let x657 = ic11 * x318;
-    let x658 = x2 * x517;
+    let x651 = x42 * x260;
+    let x652 = x39 * x511;
+    let x653 = x186 * x283;
+    let x654 = x188 * x517;
+    let x655 = x76 * x530;
+    let x656 = x73 * x295;
+    let x657 = ic11 * x306;
+    let x658 = x2 * x518;
     let x659 = u7 + x79 + x81 - x83;
     let x660 = x77 - x80 + x132 - x133;
     let x661 = x4 * x659;
@@ -3277,13 +3277,13 @@ pub fn dynamics_jacobian(
     let x667 = x5 * x659;
     let pr69 = u3 * x5;
     let x668 = x93 - x124 * pr69
-        + x4 * (u3 * (x664 - x665 + x666 - x3 * x331) + u4 * x342);
-    let x669 = x257 + x663 + x667;
+        + x4 * (u3 * (x664 - x665 + x666 - x3 * x319) + u4 * x330);
+    let x669 = x212 + x663 + x667;
     let x670 = u7 * pr34;
-    let x671 = u3 * (x406 + x658 - x10 * x662) + x669 * pr54 - x670 - x6 * x668;
+    let x671 = u3 * (x397 + x658 - x10 * x662) + x669 * pr54 - x670 - x6 * x668;
     let x672 = x92
-        - u3 * (x4 * x341 + x5 * (x664 - x665 + x666) - x3 * (x4 * x662 + x5 * x340))
-        - x342 * pr22;
+        - u3 * (x4 * x329 + x5 * (x664 - x665 + x666) - x3 * (x4 * x662 + x5 * x328))
+        - x330 * pr22;
     let x673 = ie33 * x82 + ie31 * pr29;
     let x674 = x119 * pr34;
     let x675 = ie11 * x671;
@@ -3291,10 +3291,10 @@ pub fn dynamics_jacobian(
     let x677 = x118 * x673;
     let x678 = ie31 * x672;
     let x679 = ie22 * (x674 - x82 * x118);
-    let x680 = x2 * x537;
+    let x680 = x2 * x538;
     let x681 = u7 * pr29;
     let x682 = ie31 * x82 + ie11 * pr29;
-    let x683 = ie22 * (u3 * (x407 - x680 + x14 * x662) + x681 - x669 * pr37 - x7 * x668);
+    let x683 = ie22 * (u3 * (x398 - x680 + x14 * x662) + x681 - x669 * pr37 - x7 * x668);
     let x684 = x119 * x682;
     let x685 = x143 * pr29;
     let x686 = x117 * x673;
@@ -3307,93 +3307,93 @@ pub fn dynamics_jacobian(
     let x693 = x4 * x691;
     let x694 = x3 * (x120 + x693);
     let x695 = x93 - x165 * pr69
-        - x4 * (u3 * (x665 - x666 - x694 + x3 * x358) - u4 * x373);
-    let x696 = x257 + x667 + x693;
+        - x4 * (u3 * (x665 - x666 - x694 + x3 * x346) - u4 * x361);
+    let x696 = x212 + x667 + x693;
     let x697 = x82 * x163;
     let x698 = if11
-        * (x670 - x674 - u3 * (x406 + x658 + x10 * x692) - x696 * pr54 + x6 * x695
+        * (x670 - x674 - u3 * (x397 + x658 + x10 * x692) - x696 * pr54 + x6 * x695
             + x697);
     let x699 = if22 * (x674 - x697);
-    let x700 = x681 + u3 * (x407 - x680 - x14 * x692) - x696 * pr37 - x7 * x695;
+    let x700 = x681 + u3 * (x398 - x680 - x14 * x692) - x696 * pr37 - x7 * x695;
     let x701 = u3
-        * (x3 * (x4 * x692 - x5 * x371) + x4 * x372 - x5 * (x665 - x666 - x694));
-    let x702 = x373 * pr22;
+        * (x3 * (x4 * x692 - x5 * x359) + x4 * x360 - x5 * (x665 - x666 - x694));
+    let x702 = x361 * pr22;
     let x703 = x163 * pr29;
     let x704 = x2 * x108;
     let x705 = x2 * x105;
     let x706 = x2 * x162;
     let pr79 = mc * x2;
     let x707 = x4
-        * (x154 + x155 - x212 - x705 - x159 * pr40
-            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x467 - 1.0)) * pr6)
+        * (x154 + x155 - x200 - x705 - x159 * pr40
+            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x458 - 1.0)) * pr6)
         + (x39.powi(2i32) + x42 * x44) * pr79
-        + me * (x2 * (x181.powi(2i32) + x189 * x198) - x198 * pr93)
-        + mf * (x2 * (x76.powi(2i32) + x73 * x193) - x73 * pr94)
-        - x5 * (x215 + if11 * (x20 + x216) + x217 - x7 * (x153 + x174) + x704 + x706);
+        + me * (x2 * (x188.powi(2i32) + x186 * x190) - x186 * pr93)
+        + mf * (x2 * (x76.powi(2i32) + x73 * x194) - x73 * pr94)
+        - x5 * (x203 + if11 * (x20 + x204) + x205 - x7 * (x153 + x174) + x704 + x706);
     let pr153 = x2 * x159;
-    let x708 = mc * (x42 * pr20 + x44 * pr20) + me * (x198 * pr13 + x178 * x181)
-        + mf * (x73 * pr12 + x76 * x185) - x7 * (pr153 - x6 * x219 * pr6);
+    let x708 = mc * (x42 * pr20 + x44 * pr20) + me * (x186 * pr13 + x180 * x188)
+        + mf * (x73 * pr12 + x76 * x183) - x7 * (pr153 - x6 * x207 * pr6);
     let x709 = x4 * x76;
     let x710 = x5 * x73;
-    let x711 = x5 * x185;
-    let x712 = x2 * (x160 + x5 * x218)
+    let x711 = x5 * x183;
+    let x712 = x2 * (x160 + x5 * x206)
         - me
-            * (x7 * (pr4 * pr100 - x178 * pr17 - x3 * (x181 * pr24 + x198 * pr17))
-                + x198 * pr92)
+            * (x7 * (pr4 * pr100 - x180 * pr17 - x3 * (x188 * pr24 + x186 * pr17))
+                + x186 * pr92)
         - (x7 * (x76 * pr4 - x711 - x3 * (x709 + x710)) + x73 * pr40) * pr7;
     let x713 = x3 * x70;
     let x714 = x15.powi(2i32) * ir0.powi(3i32);
     let x715 = x17 + x714;
-    let x716 = if22 * (u8d + x136 + x367 - x368 - x369);
-    let x717 = x101 + x319 + 2.0 * x320 + x6 * (x144 - x145 - x172 - x344 - x345 - x364)
-        - x84 * x401 - ic33 * x316 - ie22 * (x687 - x118 * pr29) - x688 + x139 * pr34
+    let x716 = if22 * (u8d + x136 + x355 - x356 - x357);
+    let x717 = x101 + x307 + 2.0 * x308 + x6 * (x144 - x145 - x172 - x332 - x333 - x352)
+        - x84 * x392 - ic33 * x304 - ie22 * (x687 - x118 * pr29) - x688 + x139 * pr34
         - x689 - x690 - if11 * (x92 - x687 - x701 - x702 + x703) - if22 * (x687 - x703)
-        - x7 * (x146 - x147 + x353 + x716);
-    let x718 = u2d * x199;
-    let x719 = u1d * x207;
-    let x720 = x181 * x540;
-    let x721 = ie11 * x352;
-    let x722 = ie22 * x339;
+        - x7 * (x146 - x147 + x341 + x716);
+    let x718 = u2d * x469;
+    let x719 = u1d * x475;
+    let x720 = x188 * x541;
+    let x721 = ie11 * x340;
+    let x722 = ie22 * x327;
     let x723 = x117.powi(2i32);
     let x724 = ie22 * (x118.powi(2i32) - x723);
-    let x725 = ie31 * x352;
+    let x725 = ie31 * x340;
     let x726 = 2.0 * u7 + x79 + x81;
     let pr97 = x6 * x7;
     let pr174 = x7 * pr16;
     let pr122 = u8 * pr10;
     let x727 = if11
-        * (x136 + u4 * (x5 * (x7 * x373 + u8 * pr97) - u8 * pr174 - x6 * x363)
-            + u3 * (x349 - x350 + x366 + x4 * (x7 * x165 - x6 * x419) - x10 * pr122)
+        * (x136 + u4 * (x5 * (x7 * x361 + u8 * pr97) - u8 * pr174 - x6 * x351)
+            + u3 * (x337 - x338 + x354 + x4 * (x7 * x165 - x6 * x410) - x10 * pr122)
             - x726 * pr115 - x117 * x119);
     let x728 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x373) + u8 * x5 * x6.powi(2i32) - x7 * x363);
-    let x729 = u3 * (x327 - x328 + x362 + x14 * pr122 - x4 * (x6 * x165 + x7 * x419));
+        * (x5 * (u8 * x7.powi(2i32) - x6 * x361) + u8 * x5 * x6.powi(2i32) - x7 * x351);
+    let x729 = u3 * (x315 - x316 + x350 + x14 * pr122 - x4 * (x6 * x165 + x7 * x410));
     let x730 = x726 * pr76;
     let x731 = x135 - x728 - x729 - x730;
     let x732 = x118 * x163;
     let x733 = if22 * (x723 - x732);
     let pr171 = x6 * pr51;
     let x734 = if11
-        * (x723 - u3 * (x5 * x419 - u8 * pr171) - u8 * pr111 + u8 * pr76 - x732);
-    let x735 = x181 * pr5;
+        * (x723 - u3 * (x5 * x410 - u8 * pr171) - u8 * pr111 + u8 * pr76 - x732);
+    let x735 = x188 * pr5;
     let pr163 = x4 * x7.powi(2i32);
     let x736 = x62.powi(2i32) * pr163;
     let x737 = x153 + x174 - ie11 * x15 - if11 * x15;
     let x738 = x150 + x151 + if11 * x11 - ie22 * x11 - if22 * x11;
     let pr64 = x5 * pr2;
     let x739 = x15 * pr86 - x4 * (x6 * x737 + x7 * x738)
-        - me * (x2 * (x189 * pr18 + x181 * pr64) + x3 * (x735 - x736))
-        - (x641 - x7 * (d3 * x3 * pr0 - x2 * (x220 + x4 * x193))) * pr7;
+        - me * (x2 * (x190 * pr18 + x188 * pr64) + x3 * (x735 - x736))
+        - (x641 - x7 * (d3 * x3 * pr0 - x2 * (x208 + x4 * x194))) * pr7;
     let x740 = 2.0 * x22 + 2.0 * x75;
-    let x741 = x6 * x738 - me * (x198 * x389 + x178 * pr64 + 2.0 * (pr13 * pr18))
+    let x741 = x6 * x738 - me * (x186 * x379 + x180 * pr64 + 2.0 * (pr13 * pr18))
         - (x7 * (x711 + x740 * pr4) + x14 * x73) * pr7 - x7 * x737;
     let pr157 = x2 * pr0;
     let pr169 = x6 * x76;
     let x742 = ie31 * x15
         + me
-            * (x6 * (x178 * pr24 - pr9 * pr100 - x62.powi(2i32) * pr157)
-                + x7 * (x389 * pr24 - x62 * pr50 + x62.powi(2i32) * pr0 * pr9))
-        - (x76 * pr33 + pr9 * pr169 - x185 * pr10) * pr7;
+            * (x6 * (x180 * pr24 - pr9 * pr100 - x62.powi(2i32) * pr157)
+                + x7 * (x379 * pr24 - x62 * pr50 + x62.powi(2i32) * pr0 * pr9))
+        - (x76 * pr33 + pr9 * pr169 - x183 * pr10) * pr7;
     let pr53 = x11 * x14;
     let x743 = pr53 * ir0;
     let pr182 = x15.powi(2i32) * pr53;
@@ -3402,18 +3402,18 @@ pub fn dynamics_jacobian(
     let pr177 = x11 * x15.powi(2i32);
     let x746 = pr177 * ir0.powi(3i32);
     let x747 = x745 + x746;
-    let x748 = x28 - rf * (x381 - x7 * x747);
-    let x749 = x415 - x416 - x724 - x725 + x733 - x734;
+    let x748 = x28 - rf * (x369 - x7 * x747);
+    let x749 = x406 - x407 - x724 - x725 + x733 - x734;
     let x750 = x15.powi(4i32) * ir0.powi(3i32);
     let x751 = x5 * x647 * pr27;
     let x752 = x613 + x614 - x615 + x616 + x630 + x631;
     let x753 = x619 + x620 - x621 + x622 - if22 * x633;
-    let x754 = x7 * (x422 - x423 + x73 * pr7 - x219 * pr16) + x198 * pr59;
-    let x755 = x4 * x218 - x424 + me * (x735 + x736) + (pr169 + d3 * pr163) * pr7;
+    let x754 = x7 * (x413 - x414 + x73 * pr7 - x207 * pr16) + x186 * pr59;
+    let x755 = x4 * x206 - x415 + me * (x735 + x736) + (pr169 + d3 * pr163) * pr7;
     let x756 = x675 + x676 - x677 + x678 - x679 - x698 - x699;
     let x757 = if22 * x700;
-    let x758 = x408 + x683 + x684 - x685 - x686 + x757;
-    let pr41 = x2 * x502;
+    let x758 = x399 + x683 + x684 - x685 - x686 + x757;
+    let pr41 = x2 * x189;
     let pr89 = x1 * pr41;
     let x759 = u1d * pr89;
     let pr88 = x0 * pr41;
@@ -3425,32 +3425,32 @@ pub fn dynamics_jacobian(
                     - (x2
                         * (2.0 * x645 + 5.0 * x646 - x14 * ir0.powi(3i32)
                             - 3.0 * (pr99 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x379)
+                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x367)
                         * pr27));
     let x762 = x4
-        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x219
+        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x207
             - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
         + x6 * (x157 + x158 - x76 * pr7) - pr5 * pr82;
-    let x763 = ie31 * pr0 + me * (x189 * pr2 - x62.powi(2i32) * pr174)
+    let x763 = ie31 * pr0 + me * (x190 * pr2 - x62.powi(2i32) * pr174)
         + (rr - x27 - d3 * pr16 + x72) * pr48;
     let x764 = x6 * x747;
     let x765 = pr172 * ir0;
-    let x766 = x145 + x172 + x344 + x345 + x364 - x413 + x414 - x722 - if22 * x731;
+    let x766 = x145 + x172 + x332 + x333 + x352 - x404 + x405 - x722 - if22 * x731;
     let pr78 = d3 * g;
     let x767 = x14 * pr78;
-    let x768 = u1d * x504;
+    let x768 = u1d * x506;
     let x769 = u2d * x562;
     let x770 = lam_1
         * (x36
             + rf
-                * (2.0 * x382 + 2.0 * x743 + 5.0 * x744 - pr176 * ir0.powi(3i32)
+                * (2.0 * x370 + 2.0 * x743 + 5.0 * x744 - pr176 * ir0.powi(3i32)
                     - pr53 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
                     + x10 * x15.powi(3i32) * ir0.powi(3i32)
                     + 3.0 * (x15.powi(4i32) * pr53 * ir0.powi(5i32))));
     let x771 = x586 + x587 + x588 + x649;
     let x772 = d2 + rf * x7.powi(2i32) * x715 * pr6;
-    let x773 = ie31 * x6 - me * x6 * (x198 * pr24 + x181 * pr17)
-        - x6 * (x4 * x73 + x220) * pr7;
+    let x773 = ie31 * x6 - me * x6 * (x186 * pr24 + x188 * pr17)
+        - x6 * (x4 * x73 + x208) * pr7;
     let x774 = g * x2 * pr18;
     let x775 = lam_1
         * (x28
@@ -3458,120 +3458,120 @@ pub fn dynamics_jacobian(
                 * (x7
                     * (2.0 * x745 + 5.0 * x746 - x11 * ir0.powi(3i32)
                         - 3.0 * (pr177 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x379))
+                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x367))
         * pr6;
     let x776 = x10 * ir0;
-    let x777 = x137 + x138 + if11 * x117 - x472 - pr85;
-    let x778 = x140 + x171 - x471;
+    let x777 = x137 + x138 + if11 * x117 - x463 - pr85;
+    let x778 = x140 + x171 - x462;
     let x779 = u5 * (2.0 * x40 - 2.0 * x41);
     let pr63 = x3 * x44;
-    let x780 = u3 * (x18 + pr63 - x221) - x779;
+    let x780 = u3 * (x18 + pr63 - x252) - x779;
     let x781 = 2.0 * x37 + 2.0 * x38;
     let x782 = 2.0 * x43 + x781 * pr45 + 2.0 * (x44 * pr19);
-    let x783 = 2.0 * x242 + u3 * (2.0 * x24 + 2.0 * x52 - x53 + x177 + x3 * x175)
-        - x4 * (2.0 * x240 - 2.0 * x247 + d2 * pr1);
-    let x784 = x22 + x49 + x50 + x64 + x75 + x180;
-    let x785 = x264 + x273 + x274 + u3 * x784 + x2 * (x237 + u4 * x176)
-        - x3 * (x266 - x267 - x268 - u5 * (x21 + x64));
-    let x786 = 2.0 * x32 + x286 + u3 * (2.0 * x24 + 2.0 * x184) - u5 * (2.0 * x27 - x72);
+    let x783 = 2.0 * x267 + u3 * (2.0 * x24 + 2.0 * x52 - x53 + x179 + x3 * x177)
+        - x4 * (2.0 * x224 - 2.0 * x229 + d2 * pr1);
+    let x784 = x22 + x49 + x50 + x64 + x75 + x187;
+    let x785 = x219 + x234 + x235 + u3 * x784 + x2 * (x222 + u4 * x178)
+        - x3 * (x223 - x225 - x226 - u5 * (x21 + x64));
+    let x786 = 2.0 * x32 + x285 + u3 * (2.0 * x24 + 2.0 * x182) - u5 * (2.0 * x27 - x72);
     let x787 = 2.0 * x22 + x75;
-    let x788 = 2.0 * (pr9 * pr114) + x295 + x299
-        + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - d2 * pr19) + u3 * x787
-        - u4 * (x71 - x2 * x175);
+    let x788 = 2.0 * (pr9 * pr114) + x241 + x246
+        + x4 * (u3 * x70 - d2 * pr19 + x3 * (u5 * d1 + u5 * x70)) + u3 * x787
+        - u4 * (x71 - x2 * x177);
     let x789 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
-    let x790 = x475 - x2 * (2.0 * rr - x40 + x41);
+    let x790 = x478 - x2 * (2.0 * rr - x40 + x41);
     let pr190 = x789 * pr15;
     let x791 = pr190 - x781 * pr44;
-    let x792 = 2.0 * x249 + u4 * (2.0 * rr - x27 - x56 + x57 - x63 + x72 + x188);
-    let x793 = x25 + x54 + x55 + x190 - x191 - x270;
-    let x794 = 2.0 * x266 - 2.0 * x268 - x5 * (2.0 * x240 - 2.0 * x247);
+    let x792 = 2.0 * x278 + u4 * (2.0 * rr - x27 - x56 + x57 - x63 + x72 + x185);
+    let x793 = x25 + x54 + x55 - x191 + x192 - x231;
+    let x794 = 2.0 * x223 - 2.0 * x226 - x5 * (2.0 * x224 - 2.0 * x229);
     let x795 = x3 * x792 + x2 * x794;
     let x796 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x72);
-    let x797 = x25 + x71 - x194 - x270;
-    let x798 = 2.0 * u4 + 2.0 * x257;
-    let x799 = x296 - x798 * pr3 + u5 * x787;
+    let x797 = x25 + x71 - x195 - x231;
+    let x798 = 2.0 * u4 + 2.0 * x212;
+    let x799 = x242 - x798 * pr3 + u5 * x787;
     let x800 = x3 * x796 - x2 * x799;
     let x801 = 2.0 * (x42 * pr1) + x779;
     let pr117 = u5 * x781;
-    let x802 = 2.0 * x507 + pr117;
-    let pr156 = x2 * x425;
+    let x802 = 2.0 * x509 + pr117;
+    let pr156 = x2 * x416;
     let x803 = x3 * x801 + pr156;
-    let x804 = x27 + x56 - x57 + x63 - x72 - x188;
-    let x805 = 2.0 * x247 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x806 = 2.0 * x242 - x804 * pr1 + x4 * x805;
-    let x807 = 2.0 * x268 + u3 * (x513 + x514 + pr13) - x5 * x805;
+    let x804 = x27 + x56 - x57 + x63 - x72 - x185;
+    let x805 = 2.0 * x229 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x806 = 2.0 * x267 - x804 * pr1 + x4 * x805;
+    let x807 = 2.0 * x226 + u3 * (x175 + x515 + pr13) - x5 * x805;
     let x808 = u4 * x784 + x804 * pr8;
     let x809 = x3 * x806 - x2 * x808;
     let x810 = 2.0 * x27 - 2.0 * x72;
-    let x811 = 2.0 * x286 - x4 * x426 - x810 * pr1;
-    let x812 = 2.0 * x296 + x5 * x426 + 2.0 * x525;
+    let x811 = 2.0 * x285 - x4 * x417 - x810 * pr1;
+    let x812 = 2.0 * x242 + x5 * x417 + 2.0 * x526;
     let x813 = u4 * x740 + x810 * pr8;
     let x814 = x3 * x811 - x2 * x813;
     let x815 = 2.0 * d3 + 2.0 * l3;
     let pr101 = x815 * pr0;
     let x816 = x6 * (u4 * x815 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
-    let x817 = 2.0 * x427 + u3 * (x36 + x14 * x62 + x388) - x815 * pr175;
-    let x818 = x7 * (2.0 * x238 + x815 * pr22) + pr8 * pr101;
+    let x817 = 2.0 * x418 + u3 * (x36 + x14 * x62 + x378) - x815 * pr175;
+    let x818 = x7 * (2.0 * x228 + x815 * pr22) + pr8 * pr101;
     let x819 = x3 * x816 + x2 * x818;
     let x820 = (2.0 * u5 + 2.0 * x78) * pr0 + x6 * x798;
-    let x821 = 2.0 * x390 + 2.0 * x455 - 2.0 * x456;
+    let x821 = 2.0 * x381 + 2.0 * x446 - 2.0 * x447;
     let x822 = 2.0 * u7 + 2.0 * x79 + 2.0 * x81;
     let pr58 = d3 * x820;
     let pr68 = x822 * pr3;
     let x823 = x3 * pr58 + x2 * pr68;
-    let x824 = x428 - x4 * x310;
-    let x825 = x429 + x5 * x310;
+    let x824 = x419 - x4 * x298;
+    let x825 = x420 + x5 * x298;
     let x826 = x3 * x83;
     let x827 = ic11 * x824;
     let x828 = ic31 * x825;
-    let x829 = x211 * pr90;
+    let x829 = x199 * pr90;
     let x830 = ic22 * (x84 * pr6 + x826);
-    let x831 = x214 * pr152;
-    let x832 = x211 * pr151;
+    let x831 = x202 * pr152;
+    let x832 = x199 * pr151;
     let x833 = x3 * x82;
     let x834 = x109 * pr6;
-    let x835 = id11 * (x428 + x826 - x4 * x324 + x834);
+    let x835 = id11 * (x419 + x826 - x4 * x312 + x834);
     let x836 = id22 * (x826 + x834);
     let x837 = x109 * pr11;
-    let x838 = x20 + x216 - x433;
-    let x839 = (x3 - x431 - x432) * pr22;
+    let x838 = x20 + x204 - x424;
+    let x839 = (x3 - x422 - x423) * pr22;
     let pr25 = x14 * x15;
     let pr67 = x10 * x11;
     let x840 = u3 * (pr25 - x2 * pr51 + pr67);
     let x841 = u7 * x3;
     let x842 = x839 + x841 - x4 * (x121 + x122 - x123 + x840);
-    let x843 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x434) + u7 * pr11;
+    let x843 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x425) + u7 * pr11;
     let x844 = x7 * x843;
     let pr102 = x838 * pr14;
     let x845 = x10 * pr102;
-    let x846 = x336 - x384 + x6 * x842 + x844 + x845;
+    let x846 = x324 - x372 + x6 * x842 + x844 + x845;
     let x847 = pr102;
-    let x848 = u4 * (x431 + x432);
-    let x849 = x435 + x4 * (x3 * (u4 + x120 + x330 + x847) - x848)
-        + x5 * (x121 + x122 - x123 + x312 + x840);
+    let x848 = u4 * (x422 + x423);
+    let x849 = x426 + x4 * (x3 * (u4 + x120 + x318 + x847) - x848)
+        + x5 * (x121 + x122 - x123 + x300 + x840);
     let x850 = x15 * x119;
     let x851 = ie11 * x846;
     let x852 = ie31 * x849;
     let x853 = ie22 * (x850 + x118 * pr6);
     let x854 = x6 * x843;
     let x855 = x14 * pr102;
-    let x856 = ie22 * (x351 + x383 + x854 + x855 - x7 * x842);
+    let x856 = ie22 * (x339 + x371 + x854 + x855 - x7 * x842);
     let x857 = x15 * x117;
     let x858 = ie22 * (x11 * x118 + x857);
     let x859 = ie31 * x846;
     let x860 = ie33 * x849;
     let x861 = x839 + x841 - x4 * (x121 - x123 + x164 + x840);
     let x862 = x163 * pr6;
-    let x863 = if11 * (x362 - x384 + x844 + x845 + x850 + x6 * x861 + x862);
+    let x863 = if11 * (x350 - x372 + x844 + x845 + x850 + x6 * x861 + x862);
     let x864 = if22 * (x850 + x862);
-    let x865 = x366 + x383 + x854 + x855 - x7 * x861;
+    let x865 = x354 + x371 + x854 + x855 - x7 * x861;
     let x866 = x11 * x163;
     let x867 = if11
-        * (x435 + x857 + x5 * (x121 - x123 + x164 + x312 + x840)
-            - x4 * (x848 - x3 * (u4 + x120 + x357 + x847)) + x866);
+        * (x426 + x857 + x5 * (x121 - x123 + x164 + x300 + x840)
+            - x4 * (x848 - x3 * (u4 + x120 + x345 + x847)) + x866);
     let x868 = if22 * (x857 + x866);
-    let x869 = x3 * x96 + x442 + x443 - ic31 * x824 + ic33 * x825 + x214 * pr90
-        + ic22 * (x84 * pr11 + x833) + id11 * (x429 - x833 + x5 * x324 - x837)
+    let x869 = x3 * x96 + x433 + x434 - ic31 * x824 + ic33 * x825 + x202 * pr90
+        + ic22 * (x84 * pr11 + x833) + id11 * (x420 - x833 + x5 * x312 - x837)
         + id22 * (x833 + x837) - x858 - x859 + x860 + x867 - x868;
     let x870 = u5 - x78;
     let x871 = x870 * pr130;
@@ -3580,7 +3580,7 @@ pub fn dynamics_jacobian(
     let x874 = id11 * (x5 * x109 - x5 * x873);
     let pr167 = x4.powi(2i32) * x600;
     let x875 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x876 = x130 * pr16 - x875 + x7 * x333;
+    let x876 = x130 * pr16 - x875 + x7 * x321;
     let x877 = u3 * (2.0 * pr4 - x5 * pr165);
     let x878 = x4 * x130 - x877;
     let x879 = x119 * pr0;
@@ -3588,19 +3588,19 @@ pub fn dynamics_jacobian(
     let x881 = ie31 * x878;
     let x882 = ie22 * (x5 * x118 - x879);
     let x883 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x884 = ie22 * (x130 * pr52 + x883 - x6 * x333);
+    let x884 = ie22 * (x130 * pr52 + x883 - x6 * x321);
     let x885 = ie31 * x876;
     let x886 = ie33 * x878;
     let x887 = x5 * x163;
     let x888 = if22 * (x879 - x887);
-    let x889 = if11 * (x168 * pr16 - x875 + x879 + x7 * x360 - x887);
-    let x890 = x168 * pr52 + x883 - x6 * x360;
+    let x889 = if11 * (x168 * pr16 - x875 + x879 + x7 * x348 - x887);
+    let x890 = x168 * pr52 + x883 - x6 * x348;
     let x891 = if11 * (x4 * x168 - x877);
-    let x892 = x84 * x105 - x4 * pr60 - x4 * pr61 + x461 + x870 * pr133 - x870 * pr131
+    let x892 = x84 * x105 - x4 * pr60 - x4 * pr61 + x452 + x870 * pr133 - x870 * pr131
         + id11 * (x4 * x109 - x4 * x873) - x4 * (x7 * x139 - ie22 * (x128 - x129)) + x885
-        - x886 + x4 * (if22 * x421 - if11 * x421) - x891;
+        - x886 + x4 * (if22 * x412 - if11 * x412) - x891;
     let x893 = pr1 * pr57;
-    let x894 = x2 + x464 + x465;
+    let x894 = x2 + x455 + x456;
     let x895 = u7 + x79 - x81 - x894 * pr14;
     let x896 = x894 * pr69;
     let pr98 = x6 * x895;
@@ -3613,7 +3613,7 @@ pub fn dynamics_jacobian(
     let x902 = ie31 * pr98;
     let x903 = ie33 * (2.0 * x80 - x132 + x133 - x896);
     let x904 = if11 * (x6 * x119 + pr98);
-    let x905 = 2.0 * x94 - x95 + x397 + ic22 * x82 + id22 * x82 + x6 * x139 + x7 * pr84
+    let x905 = 2.0 * x94 - x95 + x388 + ic22 * x82 + id22 * x82 + x6 * x139 + x7 * pr84
         - x902 - x903 - ie22 * (x132 + x133) - if11 * (2.0 * x80 - 2.0 * x132 - x896)
         - if22 * (x132 + x169);
     let x906 = u3 * (x5 * x10 + pr171);
@@ -3624,131 +3624,132 @@ pub fn dynamics_jacobian(
     let x911 = x112 - x906;
     let x912 = if11 * (x112 - 2.0 * x114 + 2.0 * x116 + x906);
     let x913 = pr62 - if11 * (x79 - pr188);
-    let x914 = x472 - if11 * (x111 - x908);
-    let x915 = x436 + x437 + x851 - x852 - x853 + x863 - x864;
+    let x914 = x463 - if11 * (x111 - x908);
+    let x915 = x427 + x428 + x851 - x852 - x853 + x863 - x864;
     let x916 = if22 * x865;
-    let x917 = x438 + x439 - x440 - x441 + x856 + x916;
-    let x918 = x453 - x454 - x880 + x881 - x882 + x888 - x889;
+    let x917 = x429 + x430 - x431 - x432 + x856 + x916;
+    let x918 = x444 - x445 - x880 + x881 - x882 + x888 - x889;
     let x919 = if22 * x890;
-    let x920 = x457 + x458 - x459 - x460 + x884 + x919;
-    let x921 = x468 - x897 - x898 - x899 - x904;
+    let x920 = x448 + x449 - x450 - x451 + x884 + x919;
+    let x921 = x459 - x897 - x898 - x899 - x904;
     let pr140 = if22 * pr66;
     let x922 = x900 + x901 + pr140;
-    let x923 = x140 + x171 - x469 + x907 - x912;
+    let x923 = x140 + x171 - x460 + x907 - x912;
     let pr139 = if22 * x909;
-    let x924 = x137 + 2.0 * x138 - x470 - x910 - pr139;
+    let x924 = x137 + 2.0 * x138 - x461 - x910 - pr139;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     let pr149 = x1 * pr8;
-    let pr38 = rr * x235;
-    dq[2usize] = md * (2.0 * (pr42 * pr149) + pr31 * pr38) + mc * (x1 * x229 + x0 * x233)
-        + me * (x1 * x277 + x0 * x285) + mf * (x1 * x303 + x0 * x308) - u4d * x206
-        - u5d * x207 - u7d * x209 + u3d * x205 + x1 * x479 + x0 * x478;
+    let pr38 = rr * x263;
+    dq[2usize] = -(mc * (x0 * x261 - x1 * x211)
+        - md * (2.0 * (pr42 * pr149) + pr31 * pr38) - me * (x1 * x240 + x0 * x284)
+        - mf * (x1 * x251 + x0 * x296) + u4d * x474 + u5d * x475 + u7d * x477
+        - u3d * x473 - x1 * x482 - x0 * x481);
     let pr35 = u3 * x0;
     let pr143 = x0 * pr1;
     let pr158 = x2 * pr38;
-    let pr142 = x0 * x506;
-    dq[3usize] = mc * (x1 * x484 - x481 * pr35)
-        + md * (2.0 * (pr42 * pr143) + x1 * pr158) + me * (x1 * x493 + x490 * pr35)
-        + mf * (x1 * x500 + x497 * pr35) + u4d * x501 - u5d * pr89 + u7d * x504
+    let pr142 = x0 * x508;
+    dq[3usize] = mc * (x1 * x487 - x484 * pr35)
+        + md * (2.0 * (pr42 * pr143) + x1 * pr158) + me * (x1 * x496 + x493 * pr35)
+        + mf * (x1 * x503 + x500 * pr35) + u4d * x504 - u5d * pr89 + u7d * x506
         - u3d * pr142;
-    dq[4usize] = mc * (x1 * x512 - x0 * x510) + mf * (x1 * x533 + x0 * x531) - u4d * pr89
-        - u5d * x534 + u7d * x536 - u3d * x207 + me * (x0 * x522 + x1 * x524);
+    dq[4usize] = mc * (x1 * x514 - x0 * x512) + mf * (x1 * x534 + x0 * x532) - u4d * pr89
+        - u5d * x535 + u7d * x537 - u3d * x475 + me * (x0 * x523 + x1 * x525);
     dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x545 - x0 * x541) + mf * (x1 * x556 - x0 * x552)
-        - u4d * x504 - u5d * x557 + u3d * x560 + u7d * x559);
+    dq[6usize] = -(me * (x1 * x546 - x0 * x542) + mf * (x1 * x556 - x0 * x552)
+        - u4d * x506 - u5d * x557 + u3d * x560 + u7d * x559);
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
     let pr145 = x0 * pr8;
-    dq[10usize] = mc * (x1 * x233 - x0 * x229)
-        - md * (2.0 * (pr42 * pr145) - pr32 * pr38) + me * (x1 * x285 - x0 * x277)
-        + mf * (x1 * x308 - x0 * x303) + x1 * x478 + u4d * x197 + u5d * x199 - u3d * x187
-        - u7d * x202 - x0 * x479;
+    dq[10usize] = -(md * (2.0 * (pr42 * pr145) - pr32 * pr38)
+        - me * (x1 * x284 - x0 * x240) - mf * (x1 * x296 - x0 * x251)
+        + mc * (x0 * x211 + x1 * x261) - x1 * x481 - u4d * x468 - u5d * x469 + u3d * x467
+        + u7d * x471 + x0 * x482);
     let pr147 = x1 * pr1;
     let pr36 = u3 * x1;
-    let pr146 = x1 * x506;
+    let pr146 = x1 * x508;
     dq[11usize] = md * (2.0 * (pr42 * pr147) - x0 * pr158)
-        + me * (x490 * pr36 - x0 * x493) + mf * (x497 * pr36 - x0 * x500) - u3d * pr146
-        - u4d * x561 + u5d * pr88 - u7d * x562 - mc * (x481 * pr36 + x0 * x484);
-    dq[12usize] = -(me * (x0 * x524 - x1 * x522) + mf * (x0 * x533 - x1 * x531)
-        - u3d * x199 - u4d * pr88 + u5d * x563 - u7d * x565
-        + mc * (x1 * x510 + x0 * x512));
+        + me * (x493 * pr36 - x0 * x496) + mf * (x500 * pr36 - x0 * x503) - u3d * pr146
+        - u4d * x561 + u5d * pr88 - u7d * x562 - mc * (x484 * pr36 + x0 * x487);
+    dq[12usize] = -(me * (x0 * x525 - x1 * x523) + mf * (x0 * x534 - x1 * x532)
+        - u3d * x469 - u4d * pr88 + u5d * x563 - u7d * x565
+        + mc * (x1 * x512 + x0 * x514));
     dq[13usize] = 0.0;
     dq[14usize] = -(u3d * x566 + u4d * x562 - u5d * x567 + u7d * x568
-        - me * (x1 * x541 + x0 * x545) - mf * (x1 * x552 + x0 * x556));
+        - me * (x1 * x542 + x0 * x546) - mf * (x1 * x552 + x0 * x556));
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = -(u2d * x187 - u1d * x205);
+    dq[18usize] = -(u2d * x467 - u1d * x473);
     let pr184 = x44 * pr1;
     let pr56 = rf * pr0;
-    let pr107 = u3 * x178;
+    let pr107 = u3 * x180;
     dq[19usize] = x2
-        * (x83 * x96 + x82 * x99 - ic22 * (x100 - x321) + x4 * x648
-            + id22 * (u6d - x100 + x321) + 2.0 * (pr8 * pr113)
+        * (x83 * x96 + x82 * x99 - ic22 * (x100 - x309) + x4 * x648
+            + id22 * (u6d - x100 + x309) + 2.0 * (pr8 * pr113)
             - x5 * (x582 + x583 - x584 + x585 + x595 + x596))
         + x3
             * (x5
-                * (x101 - x83 * pr60 - x83 * pr61 + x319 + x320
-                    + id11 * (x92 - x326 * pr22 + u3 * (x314 - x4 * x325) + x83 * x109))
+                * (x101 - x83 * pr60 - x83 * pr61 + x307 + x308
+                    + id11 * (x92 - x314 * pr22 + u3 * (x302 - x4 * x313) + x83 * x109))
                 + x4
-                    * (x102 + x82 * pr60 + x82 * pr61 - x148 + x149 - x173 - x322 - x323
+                    * (x102 + x82 * pr60 + x82 * pr61 - x148 + x149 - x173 - x310 - x311
                         - id11
-                            * (x93 - u3 * (x317 + x5 * x325) + x326 * pr43 + x82 * x109)
-                        + x355 + x356 + x374) - x589 * pr1 - x590 + x591 - x650 * pr1)
-        + if22 * (x14 * x370 + x14 * u8d + x15 * x633)
+                            * (x93 - u3 * (x305 + x5 * x313) + x314 * pr43 + x82 * x109)
+                        + x343 + x344 + x362) - x589 * pr1 - x590 + x591 - x650 * pr1)
+        + if22 * (x14 * x358 + x14 * u8d + x15 * x633)
         + mc
-            * (x2 * x44 * x229 + x481 * pr184 - x3 * (x569 + x570)
-                - x2 * (x39 * x226 - x39 * x483))
+            * (x2 * x44 * x211 + x484 * pr184 - x3 * (x569 + x570)
+                - x2 * (x39 * x260 - x39 * x486))
         + mf
-            * (x3 * (x573 + x574) - x497 * pr72 - x303 * x494
-                - x2 * (x76 * x294 + x76 * x499)) + x10 * x346
-        + x11 * (x613 + x614 - x615 + x616) + x14 * x354
+            * (x3 * (x573 + x574) - x500 * pr72 - x251 * x497
+                - x2 * (x76 * x295 + x76 * x502)) + x10 * x334
+        + x11 * (x613 + x614 - x615 + x616) + x14 * x342
         - x15 * (x619 + x620 - x621 + x622) + x11 * (x630 + x631) - u2d * pr146
         + u3d
-            * (x10 * x152 + x11 * x393 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr67)
+            * (x10 * x152 + x11 * x384 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr67)
                 + 2.0 * (if22 * pr25)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr57
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x637 + x214 * pr9)
-                + x3 * (x214 * pr11 - x4 * (x154 + x155 - x212))
-                + 2.0 * (x3 * x44.powi(2i32) * pr79) - 2.0 * (x178 * pr126)
-                - 2.0 * (x185 * pr129)) - u4d * x639 + u5d * x640 + u7d * x642
+                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x637 + x202 * pr9)
+                + x3 * (x202 * pr11 - x4 * (x154 + x155 - x200))
+                + 2.0 * (x3 * x44.powi(2i32) * pr79) - 2.0 * (x180 * pr126)
+                - 2.0 * (x183 * pr129)) - u4d * x639 + u5d * x640 + u7d * x642
         - lam_5 * x647 * pr56 - u1d * pr142
         - me
-            * (x490 * pr107 + x277 * x505 + x3 * (x571 - x572)
-                + x2 * (x181 * x256 - x181 * x492)) - x10 * x365
-        - lam_4 * (x25 - x270 - rf * (x477 - x643 - x644));
+            * (x493 * pr107 + x240 * x507 + x3 * (x571 - x572)
+                + x2 * (x188 * x283 - x188 * x495)) - x10 * x353
+        - lam_4 * (x25 - x231 - rf * (x480 - x643 - x644));
     let pr161 = x3 * x15;
     let pr168 = x5 * x15;
     let pr96 = x4.powi(2i32) * pr33;
-    dq[20usize] = -(x3 * (x402 + x403 - x404 + x405)
+    dq[20usize] = -(x3 * (x393 + x394 - x395 + x396)
         - x2
             * (x5
-                * (x102 - x148 + x149 - x173 - 2.0 * x322 - x323 + x355 + x356 + x374
-                    + x399 + x657) - x4 * x717)
+                * (x102 - x148 + x149 - x173 - 2.0 * x310 - x311 + x343 + x344 + x362
+                    + x390 + x657) - x4 * x717)
         - mc
-            * (x2 * (x42 * x232 + x39 * x511) + x229 * pr20 + x510 * pr63
+            * (x2 * (x42 * x256 + x39 * x513) + x211 * pr20 + x512 * pr63
                 - x3 * (x651 + x652))
         - me
-            * (x277 * pr13 - x178 * x522 - x3 * (x653 + x654)
-                - x2 * (x198 * x284 + x181 * x523))
+            * (x240 * pr13 - x180 * x523 - x3 * (x653 + x654)
+                - x2 * (x186 * x277 + x188 * x524))
         - mf
-            * (x303 * pr12 - x185 * x531 - x3 * (x655 + x656)
-                - x2 * (x73 * x307 + x76 * x532))
+            * (x251 * pr12 - x183 * x532 - x3 * (x655 + x656)
+                - x2 * (x73 * x290 + x76 * x533))
         - x11 * (x675 + x676 - x677 + x678 - x679)
-        + x15 * (x408 + x683 + x684 - x685 - x686) + x700 * pr39 - x718
+        + x15 * (x399 + x683 + x684 - x685 - x686) + x700 * pr39 - x718
         - u3d
             * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
-                + me * (2.0 * (x178 * pr13) + 2.0 * (x181 * x198))
-                + mf * (2.0 * (x73 * x76) + 2.0 * (x185 * pr12)) - x11 * pr153
+                + me * (2.0 * (x180 * pr13) + 2.0 * (x186 * x188))
+                + mf * (2.0 * (x73 * x76) + 2.0 * (x183 * pr12)) - x11 * pr153
                 - x2
                     * (x4
-                        * (x215 + x217 + x704 + x706 - x7 * (2.0 * x153 + 2.0 * x174)
-                            + if11 * (2.0 * x20 + 2.0 * x216))
-                        + x5 * (x154 + x155 - x212 - x705))) - u4d * x707 - u5d * x708
+                        * (x203 + x205 + x704 + x706 - x7 * (2.0 * x153 + 2.0 * x174)
+                            + if11 * (2.0 * x20 + 2.0 * x204))
+                        + x5 * (x154 + x155 - x200 - x705))) - u4d * x707 - u5d * x708
         + u7d * x712 - lam_4 * (x35 + x4 * ((pr161 * ir0 - x2 * x647) * pr27 + x713))
         + x719 + x11 * (x698 + x699)
         + lam_5 * (x27 - x72 - (pr168 * ir0 - x715 * pr96) * pr27));
@@ -3756,73 +3757,73 @@ pub fn dynamics_jacobian(
     let pr21 = x11 * x15;
     let pr95 = x4 * lam_5;
     dq[22usize] = me
-        * (x3 * (x256 * pr18 + x720) + x277 * x389 - x178 * x541
-            - x2 * (x181 * x544 - x284 * pr18))
-        + mf * (d3 * (x308 * pr0 + x14 * x303) - x185 * x552 - x555 * pr49 + x549 * pr12)
-        + x15 * x346 - x11 * (x147 - x411 - x412 - x721) - x11 * x354
-        - x15 * (x144 - x413 + x414 - x722) - u2d * x566
+        * (x3 * (x283 * pr18 + x720) + x240 * x379 - x180 * x542
+            - x2 * (x188 * x545 - x277 * pr18))
+        + mf * (d3 * (x296 * pr0 + x14 * x251) - x183 * x552 - x555 * pr49 + x550 * pr12)
+        + x15 * x334 - x11 * (x147 - x402 - x403 - x721) - x11 * x342
+        - x15 * (x144 - x404 + x405 - x722) - u2d * x566
         + u3d
             * (x15 * x152 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x15 * pr87
                 + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
-                + me * (2.0 * (x178 * x389) - 2.0 * (x181 * pr18))
-                + (2.0 * (x14 * x185) - 2.0 * (x76 * pr0)) * pr7) + u5d * x741
-        + u7d * x742 + lam_4 * (x36 + rf * (x382 + x743 + x744)) - u1d * x560
-        - x15 * x365 + x11 * (x420 + x727) + u4d * x739 + x748 * pr95 - x749 * pr6
-        - if22 * (x11 * x370 + x11 * u8d - x15 * x731);
+                + me * (2.0 * (x180 * x379) - 2.0 * (x188 * pr18))
+                + (2.0 * (x14 * x183) - 2.0 * (x76 * pr0)) * pr7) + u5d * x741
+        + u7d * x742 + lam_4 * (x36 + rf * (x370 + x743 + x744)) - u1d * x560
+        - x15 * x353 + x11 * (x411 + x727) + u4d * x739 + x748 * pr95 - x749 * pr6
+        - if22 * (x11 * x358 + x11 * u8d - x15 * x731);
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = -(u1d * x206 - u2d * x197);
+    dq[26usize] = -(u1d * x474 - u2d * x468);
     let pr170 = x6 * x647;
-    dq[27usize] = -(g * (pr91 - me * x192 - pr83) - x483 * pr28
+    dq[27usize] = -(g * (pr91 + me * x193 - pr83) - x486 * pr28
         - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr38
-            + x3.powi(2i32) * pr38) * pr26 - me * (x189 * x492 + x487 * pr2) - u1d * x501
+            + x3.powi(2i32) * pr38) * pr26 - me * (x190 * x495 + x490 * pr2) - u1d * x504
         + u2d * x561 + u3d * x639
         - lam_5
             * (rf * pr25 * ir0.powi(3i32) + x2 * (x28 - rf * pr65 * ir0 - x751)
-                + x3 * (rr - x27 + x34 - rf * pr170)) + mf * (x193 * x499 + x496 * pr3)
+                + x3 * (rr - x27 + x34 - rf * pr170)) + mf * (x194 * x502 + x499 * pr3)
         - lam_1
-            * (x25 - x270
+            * (x25 - x231
                 - rf
-                    * (2.0 * x477 - 2.0 * x643 - 5.0 * x644 - x714
+                    * (2.0 * x480 - 2.0 * x643 - 5.0 * x644 - x714
                         + x14.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr179 * ir0.powi(5i32)) + x750
                         - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
         - x5 * x648
         - x4 * (x582 + x583 - x584 + x585 + x595 + x596 + x7 * x753 + x6 * x752));
     let pr162 = x3 * pr56;
-    dq[28usize] = mc * (x569 + x44 * x511 - g * pr20) - x759 + x760 + u3d * x707
+    dq[28usize] = mc * (x569 + x44 * x513 - g * pr20) - x759 + x760 + u3d * x707
         + u4d
             * (2.0 * (x39 * pr28)
                 + x4
-                    * (2.0 * x106 + x107 + x160 + x161 - x213 - x6 * (x422 - x423)
+                    * (2.0 * x106 + x107 + x160 + x161 - x201 - x6 * (x413 - x414)
                         - x5
-                            * (if11 * (2.0 * x467 - 2.0)
+                            * (if11 * (2.0 * x458 - 2.0)
                                 + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x189 * pr82) + 2.0 * (x193 * pr127)
-                - x5 * (x103 + 2.0 * x104 - x210 + x6 * x159 + x424 - ie33 * x4))
+                + 2.0 * (x190 * pr82) + 2.0 * (x194 * pr127)
+                - x5 * (x103 + 2.0 * x104 - x198 + x6 * x159 + x415 - ie33 * x4))
         - u5d * x754 - x761 + u7d * x755
         - lam_5
             * (x715 * pr40 * pr162
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x378 + x715 * pr173) * pr27)
+                    * (x22 + x4 * (d1 + x29 + (x366 + x715 * pr173) * pr27)
                         - x15 * pr56 * ir0.powi(3i32)))
-        - mf * (x573 + x193 * x532 - x529 * pr3 + g * pr12)
-        - me * (x572 + x189 * x523 - x516 * pr2 + g * pr13)
+        - mf * (x573 + x194 * x533 - x530 * pr3 + g * pr12)
+        - me * (x572 + x190 * x524 - x517 * pr2 + g * pr13)
         - x4
-            * (x102 - x148 + x149 - x173 - 2.0 * x322 - x323 + x355 + x356 + x374 + x399
+            * (x102 - x148 + x149 - x173 - 2.0 * x310 - x311 + x343 + x344 + x362 + x390
                 + x657 - x6 * x756 - x7 * x758) - x5 * x717;
     dq[29usize] = 0.0;
     let pr123 = rf * pr21;
     dq[30usize] = -(x4
-        * (x6 * (x146 + x353 - x411 - x412 - x420 + x716 - x721 - x727) - x7 * x766)
-        + me * (x189 * x544 - x256 * pr5 + x540 * pr2 - x284 * pr64 - g * x200)
-        + mf * (d3 * (x7 * (x547 - x548 - x5 * x307) - x6 * x294) + x193 * x555 + x767)
+        * (x6 * (x146 + x341 - x402 - x403 - x411 + x716 - x721 - x727) - x7 * x766)
+        + me * (x190 * x545 - x283 * pr5 + x541 * pr2 - x277 * pr64 + g * x176)
+        + mf * (d3 * (x7 * (x548 - x549 - x5 * x290) - x6 * x295) + x194 * x555 + x767)
         + x5 * x749 - x768 + x769
         + u4d
             * ((x157 + 2.0 * x158 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
-                * pr0 + me * (2.0 * (x189 * pr64) - 2.0 * (x62.powi(2i32) * pr97))
-                - (2.0 * x29 - 2.0 * (x5 * x193)) * pr48) - u5d * x762 + u7d * x763
+                * pr0 + me * (2.0 * (x190 * pr64) - 2.0 * (x62.powi(2i32) * pr97))
+                - (2.0 * x29 - 2.0 * (x5 * x194)) * pr48) - u5d * x762 + u7d * x763
         + x770
         + lam_5
             * (pr123 * ir0.powi(3i32) - x748 * pr11 - x3 * (x29 + rf * (x764 + x765)))
@@ -3831,37 +3832,37 @@ pub fn dynamics_jacobian(
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
     dq[34usize] = x718 - x719;
-    let pr108 = u3 * x198;
+    let pr108 = u3 * x186;
     dq[35usize] = -(x590 - x591 + x759 - x760 + x761 + x771 * pr1
-        + g * (mc * pr20 + me * pr13 + mf * pr12) + x6 * x753 - mf * (x574 + x497 * pr71)
+        + g * (mc * pr20 + mf * pr12 + me * pr13) + x6 * x753 - mf * (x574 + x500 * pr71)
         - u3d * x640 + lam_5 * (x2 * (x22 + x4 * x33) + x647 * pr162)
-        + mc * (x570 + x481 * pr70) + me * (x571 - x490 * pr108)
-        - lam_4 * (x751 + rf * (x380 - x2 * pr25 * ir0.powi(3i32))) - x7 * x752);
-    dq[36usize] = -(x402 + x403 - x404 + x405 + x6 * x758 + u1d * x534 + u2d * x563
+        + mc * (x570 + x484 * pr70) + me * (x571 - x493 * pr108)
+        - lam_4 * (x751 + rf * (x368 - x2 * pr25 * ir0.powi(3i32))) - x7 * x752);
+    dq[36usize] = -(x393 + x394 - x395 + x396 + x6 * x758 + u1d * x535 + u2d * x563
         - u3d * x708 + u4d * x754
         - x2 * lam_1
             * (x27 - x72
                 + ((2.0 * x17 + 5.0 * x714 - ir0.powi(3i32)
                     - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr96 + x5 * x379)
+                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr96 + x5 * x367)
                     * pr27)
         - lam_4
             * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
-                + x5 * x772) + mc * (x651 + x652 - x39 * x229 + x42 * x510)
-        + me * (x653 + x654 - x198 * x522 - x181 * x277)
-        + mf * (x655 + x656 - x73 * x531 - x76 * x303) - x3 * lam_5 * (x34 - x4 * x772)
-        - x7 * x756 - g * (x42 * pr79 + me * x2 * x198 + mf * x2 * x73));
+                + x5 * x772) + mc * (x651 + x652 - x39 * x211 + x42 * x512)
+        + me * (x653 + x654 - x186 * x523 - x188 * x240)
+        + mf * (x655 + x656 - x73 * x532 - x76 * x251) - x3 * lam_5 * (x34 - x4 * x772)
+        - x7 * x756 - g * (x42 * pr79 + me * x2 * x186 + mf * x2 * x73));
     dq[37usize] = 0.0;
     dq[38usize] = -(x7
-        * (x146 + x353 - x411 - x412 - x420 + x716 - x721 - x727 + g * pr6 * pr7)
-        + x6 * x766 + mf * ((x5 * x303 - x4 * x294) * pr3 - x73 * x552 - x76 * x549)
+        * (x146 + x341 - x402 - x403 - x411 + x716 - x721 - x727 + g * pr6 * pr7)
+        + x6 * x766 + mf * ((x5 * x251 - x4 * x295) * pr3 - x73 * x552 - x76 * x550)
         - u1d * x557 - u2d * x567 - u3d * x741 - u4d * x762
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr97
-                + (2.0 * (x5 * x198) - 2.0 * (x4 * x181)) * pr59
+                + (2.0 * (x5 * x186) - 2.0 * (x4 * x188)) * pr59
                 - (2.0 * x709 - 2.0 * x710) * pr48) - u7d * x773 + x775
         - lam_4 * (x2 * pr123 * ir0.powi(3i32) - x5 * x748) - lam_5 * x748 * pr4
-        - me * (x720 - (x5 * x277 - x4 * x256) * pr2 + x198 * x541 - x774));
+        - me * (x720 - (x5 * x240 - x4 * x283) * pr2 + x186 * x542 - x774));
     dq[39usize] = 0.0;
     dq[40usize] = 0.0;
     dq[41usize] = 0.0;
@@ -3873,7 +3874,7 @@ pub fn dynamics_jacobian(
     dq[47usize] = 0.0;
     dq[48usize] = 0.0;
     dq[49usize] = 0.0;
-    dq[50usize] = -(u1d * x209 + u2d * x202);
+    dq[50usize] = -(u1d * x477 + u2d * x471);
     let pr164 = x4 * lam_4;
     let pr185 = x62 * pr14;
     let pr141 = g * x62;
@@ -3885,13 +3886,13 @@ pub fn dynamics_jacobian(
                     * (pr21 * ir0 + x5 * pr25 * ir0.powi(3i32) - x10 * x14 * ir0
                         - x10 * pr99 * ir0.powi(3i32)))
         - rf * (pr170 - x2 * ir0 - x3 * pr25 * ir0.powi(3i32)) * pr164
-        - mf * (x767 + d3 * (x7 * (x497 * pr14 + x5 * x496) + x6 * x499))
-        - me * (x7 * (x490 * pr185 - x487 * pr17) - x492 * pr5 + x14 * pr141);
-    dq[52usize] = x688 + x689 + x690 - x775 + u1d * x536 + u2d * x565 - u3d * x712
+        - mf * (x767 + d3 * (x7 * (x500 * pr14 + x5 * x499) + x6 * x502))
+        - me * (x7 * (x493 * pr185 - x490 * pr17) - x495 * pr5 + x14 * pr141);
+    dq[52usize] = x688 + x689 + x690 - x775 + u1d * x537 + u2d * x565 - u3d * x712
         - lam_4
             * (x5 * pr3
                 + rf
-                    * ((x6 * x715 - pr161 * ir0.powi(3i32)) * pr96 + x5 * (x380 - x381)))
+                    * ((x6 * x715 - pr161 * ir0.powi(3i32)) * pr96 + x5 * (x368 - x369)))
         + (x71
             + rf
                 * (x17
@@ -3900,29 +3901,29 @@ pub fn dynamics_jacobian(
                     - x3 * pr65 * ir0)) * pr95 + if11 * (x92 - x701 - x702) + u4d * x755
         - mf
             * (d3
-                * (x6 * x532
-                    - x7 * (x4 * (x289 - x292 + x530) + x5 * (x302 + x527 + x528)))
+                * (x6 * x533
+                    - x7 * (x4 * (x291 - x293 + x531) + x5 * (x250 + x528 + x529)))
                 + pr78 * pr157)
         - me
             * (x774
-                + x7 * (x4 * (x62 * x522 - x62 * x256) + x5 * (x62 * x277 - x62 * x516))
-                + x523 * pr5) - x778 * pr29 - x777 * pr34;
+                + x7 * (x4 * (x62 * x523 - x62 * x283) + x5 * (x62 * x240 - x62 * x517))
+                + x524 * pr5) - x778 * pr29 - x777 * pr34;
     dq[53usize] = 0.0;
     let pr178 = x11.powi(2i32) * x15.powi(2i32);
-    dq[54usize] = -(x415 - x416 - x724 - x725 + x733 - x734
+    dq[54usize] = -(x406 - x407 - x724 - x725 + x733 - x734
         - me
-            * (x6 * (x277 * pr24 + x256 * pr17 - x62 * x544)
-                - x7 * (x541 * pr24 + x540 * pr17 - x62 * x284) + x11 * pr141)
+            * (x6 * (x240 * pr24 + x283 * pr17 - x62 * x545)
+                - x7 * (x542 * pr24 + x541 * pr17 - x62 * x277) + x11 * pr141)
         - mf
             * (x11 * pr78
                 + d3
-                    * (x6 * (x4 * x303 + x5 * x294 - x553 - x554)
-                        + x7 * (x74 - x305 - x306 - x4 * x552 - x5 * x549))) + u2d * x568
+                    * (x6 * (x4 * x251 + x5 * x295 - x553 - x554)
+                        + x7 * (x74 - x288 - x289 - x4 * x552 - x5 * x550))) + u2d * x568
         - u3d * x742 + u4d * x763 - u5d * x773
         - lam_1
             * (x25
                 - rf
-                    * (2.0 * x477 - x714 + x750 + x11.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x480 - x714 + x750 + x11.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr178 * ir0.powi(5i32)) - 5.0 * (pr178 * ir0.powi(3i32))
                         - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x11.powi(2i32) * ir0)))
@@ -3939,7 +3940,7 @@ pub fn dynamics_jacobian(
     let pr187 = lam_5 * pr0;
     dq[59usize] = -(rf
         * (pr25 * pr187 * ir0.powi(3i32)
-            - lam_4 * (x378 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
+            - lam_4 * (x366 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
         - if22 * (x618 - x632 + x14 * u3d));
     dq[60usize] = -(x757
         + x7
@@ -3984,62 +3985,62 @@ pub fn dynamics_jacobian(
     du[16usize] = 0.0;
     du[17usize] = 0.0;
     du[18usize] = x2
-        * (x3 * x650 - x5 * (x430 + x827 - x828 - x829 - x830 + x835 - x836) - x4 * x869)
-        + mc * (x782 * pr63 - x39 * x780) + me * (x178 * x785 - x181 * x783)
-        + mf * (x185 * x788 - x76 * x786) + x3 * (x2 * x589 + x831 - x832)
-        + x11 * (x436 + x437 + x851 - x852 - x853)
-        + x15 * (x438 + x439 - x440 - x441 + x856) + x11 * (x863 - x864) + x865 * pr39;
+        * (x3 * x650 - x5 * (x421 + x827 - x828 - x829 - x830 + x835 - x836) - x4 * x869)
+        + mc * (x782 * pr63 - x39 * x780) + me * (x180 * x785 - x188 * x783)
+        + mf * (x183 * x788 - x76 * x786) + x3 * (x2 * x589 + x831 - x832)
+        + x11 * (x427 + x428 + x851 - x852 - x853)
+        + x15 * (x429 + x430 - x431 - x432 + x856) + x11 * (x863 - x864) + x865 * pr39;
     du[19usize] = x2
-        * (2.0 * x893 - x5 * (x444 - x445 - x452 - x871 + x872 + x874) - x4 * x892)
+        * (2.0 * x893 - x5 * (x435 - x436 - x443 - x871 + x872 + x874) - x4 * x892)
         + mc * (x781 * pr183 - x39 * pr190 - x790 * pr184)
-        + x11 * (x453 - x454 - x880 + x881 - x882)
-        + x15 * (x457 + x458 - x459 - x460 + x884) + x11 * (x888 - x889) + x890 * pr39
+        + x11 * (x444 - x445 - x880 + x881 - x882)
+        + x15 * (x448 + x449 - x450 - x451 + x884) + x11 * (x888 - x889) + x890 * pr39
         - me * (x794 * pr50 + x792 * pr13 + x793 * pr107)
         - mf * (x796 * pr12 + x797 * pr72 - x799 * pr49)
-        - x3 * (x447 - x448 - x449 - x450 + x451 + x474);
+        - x3 * (x438 - x439 - x440 - x441 + x442 + x465);
     du[20usize] = mc * (x39 * pr156 + x802 * pr63 + x801 * pr20)
-        + me * (x178 * x807 + x808 * pr50 - x806 * pr13)
-        + mf * (x185 * x812 + x813 * pr49 - x811 * pr12) - x11 * (x468 - x904)
+        + me * (x180 * x807 + x808 * pr50 - x806 * pr13)
+        + mf * (x183 * x812 + x813 * pr49 - x811 * pr12) - x11 * (x459 - x904)
         + x11 * (x897 + x898 + x899) - x15 * (x900 + x901) - pr39 * pr66
-        - x2 * (x4 * x905 + x5 * (x97 - 2.0 * x98 - x400 - x462 - x463));
-    du[21usize] = x473;
-    du[22usize] = me * (x178 * x817 - x818 * pr50 - x816 * pr13)
-        + mf * (x185 * pr47 - pr49 * pr68 - pr12 * pr58) - x11 * (x140 - x469 + x907)
-        + x15 * (x137 + 2.0 * x138 - x470 - x910) - x911 * pr87 - x11 * (x171 - x912)
+        - x2 * (x4 * x905 + x5 * (x97 - 2.0 * x98 - x391 - x453 - x454));
+    du[21usize] = x464;
+    du[22usize] = me * (x180 * x817 - x818 * pr50 - x816 * pr13)
+        + mf * (x183 * pr47 - pr49 * pr68 - pr12 * pr58) - x11 * (x140 - x460 + x907)
+        + x15 * (x137 + 2.0 * x138 - x461 - x910) - x911 * pr87 - x11 * (x171 - x912)
         - x909 * pr39;
     du[23usize] = -(x11 * x913 - x914 * pr6);
     du[24usize] = 0.0;
     du[25usize] = 0.0;
     du[26usize] = -(x5 * x869 + x2 * (2.0 * x893 + x780 * pr28)
         + me * (x783 * pr154 - x783 * pr93) + mf * (x786 * pr155 - x786 * pr94)
-        - x4 * (x430 + x827 - x828 - x829 - x830 + x835 - x836 - x7 * x917 + x6 * x915));
-    du[27usize] = x4 * (x444 - x445 - x452 - x871 + x872 + x874 + x6 * x918 - x7 * x920)
-        + pr28 * pr117 - me * (x189 * x794 - x792 * pr2)
-        + mf * (x796 * pr3 + x193 * x799) - x5 * x892;
-    du[28usize] = x425 * pr28
-        + x4 * (x97 - 2.0 * x98 - x400 - x462 - x463 + x7 * x922 - x6 * x921)
-        + me * (x189 * x808 + x806 * pr2) + mf * (x193 * x813 + x811 * pr3) - x5 * x905;
+        - x4 * (x421 + x827 - x828 - x829 - x830 + x835 - x836 - x7 * x917 + x6 * x915));
+    du[27usize] = x4 * (x435 - x436 - x443 - x871 + x872 + x874 + x6 * x918 - x7 * x920)
+        + pr28 * pr117 - me * (x190 * x794 - x792 * pr2)
+        + mf * (x796 * pr3 + x194 * x799) - x5 * x892;
+    du[28usize] = x416 * pr28
+        + x4 * (x97 - 2.0 * x98 - x391 - x453 - x454 + x7 * x922 - x6 * x921)
+        + me * (x190 * x808 + x806 * pr2) + mf * (x194 * x813 + x811 * pr3) - x5 * x905;
     du[29usize] = -(id22 * x91);
-    du[30usize] = -(x4 * (x6 * x923 + x7 * x924) + me * (x189 * x818 - x816 * pr2)
-        + mf * (x193 * pr68 - d3.powi(2i32) * x7 * x820) + x911 * pr86);
+    du[30usize] = -(x4 * (x6 * x923 + x7 * x924) + me * (x190 * x818 - x816 * pr2)
+        + mf * (x194 * pr68 - d3.powi(2i32) * x7 * x820) + x911 * pr86);
     du[31usize] = -(x913 * pr10 - x5 * x914);
     du[32usize] = 0.0;
     du[33usize] = 0.0;
     du[34usize] = x831 - x832 + x2 * x771 + x6 * x917 + x7 * x915
-        - mc * (x42 * x782 + x780 * pr20) - me * (x198 * x785 + x783 * pr13)
+        - mc * (x42 * x782 + x780 * pr20) - me * (x186 * x785 + x783 * pr13)
         - mf * (x73 * x788 + x786 * pr12);
-    du[35usize] = -(x447 - x448 - x449 - x450 + x451 + x474
-        + mc * (x789 * pr75 - x790 * pr70) + me * (x181 * x792 - x793 * pr108)
+    du[35usize] = -(x438 - x439 - x440 - x441 + x442 + x465
+        + mc * (x789 * pr75 - x790 * pr70) + me * (x188 * x792 - x793 * pr108)
         + mf * (x76 * x796 - x797 * pr71) - x7 * x918 - x6 * x920);
     du[36usize] = -(x6 * x922 + x7 * x921 + mc * (x42 * x802 - x39 * x801)
-        + me * (x198 * x807 + x181 * x806) + mf * (x73 * x812 + x76 * x811));
+        + me * (x186 * x807 + x188 * x806) + mf * (x73 * x812 + x76 * x811));
     du[37usize] = 0.0;
-    du[38usize] = -(x7 * x923 + me * (x198 * x817 + x181 * x816)
+    du[38usize] = -(x7 * x923 + me * (x186 * x817 + x188 * x816)
         + mf * (x73 * pr47 + x76 * pr58) - x6 * x924);
     du[39usize] = -(x7 * x913);
     du[40usize] = 0.0;
     du[41usize] = 0.0;
-    du[42usize] = x473;
+    du[42usize] = x464;
     du[43usize] = -pr135;
     du[44usize] = 0.0;
     du[45usize] = 0.0;
@@ -4047,16 +4048,16 @@ pub fn dynamics_jacobian(
     du[47usize] = 0.0;
     du[48usize] = 0.0;
     du[49usize] = 0.0;
-    du[50usize] = -(x442 + x443 - x858 - x859 + x860 + x867 - x868
+    du[50usize] = -(x433 + x434 - x858 - x859 + x860 + x867 - x868
         - me * (x7 * (x785 * pr24 + x62 * x783 * pr9) - x783 * pr92)
         - (x7 * (x4 * x788 + x786 * pr9) - x786 * pr40) * pr7);
-    du[51usize] = -(x461 + x885 - x886 - x891 - x4 * (x7 * x777 + x6 * x778)
+    du[51usize] = -(x452 + x885 - x886 - x891 - x4 * (x7 * x777 + x6 * x778)
         - me * (x7 * (x792 * pr17 - x793 * pr185) - x794 * pr5)
         - (x7 * (x5 * x796 - x797 * pr14) + x6 * x799) * pr7);
     du[52usize] = x902 + x903 - x6 * x777
         + me * (x7 * (x807 * pr24 + x806 * pr17) + x808 * pr5)
         + (x7 * (x4 * x812 + x5 * x811) + x6 * x813) * pr7
-        + if11 * (2.0 * x80 - x132 + x169 - x896) + x7 * (x140 + x171 - pr84 - x471);
+        + if11 * (2.0 * x80 - x132 + x169 - x896) + x7 * (x140 + x171 - pr84 - x462);
     du[53usize] = 0.0;
     du[54usize] = -(ie31 * x911 - me * (x7 * (x817 * pr24 + x816 * pr17) - x818 * pr5)
         - (x7 * (x4 * pr47 + x5 * pr58) - x6 * pr68) * pr7);
@@ -4415,49 +4416,49 @@ pub fn acceleration_constraint_jacobian(
     let x39 = pr34;
     let pr52 = u4 * x5;
     let x40 = pr52;
-    let x41 = rr + x18 - x19;
+    let x41 = x24 + x25;
+    let x42 = rr + x18 - x19;
     let pr36 = u7 * x5;
-    let x42 = pr36;
-    let x43 = u4 + x42;
+    let x43 = pr36;
+    let x44 = u4 + x43;
     let pr16 = u5 * x4;
-    let x44 = x6 * pr16;
-    let x45 = x44 - x7 * x43;
-    let x46 = u7 + x40;
-    let x47 = x3 * x45 + x46 * pr21;
-    let x48 = x2 * x41;
-    let x49 = u4 + 2.0 * x42;
-    let x50 = x46 * pr8 - x2 * x45;
+    let x45 = x6 * pr16;
+    let x46 = x45 - x7 * x44;
+    let x47 = u7 + x40;
+    let x48 = x3 * x46 + x47 * pr21;
+    let x49 = x2 * x42;
+    let x50 = u4 + 2.0 * x43;
+    let x51 = x47 * pr8 - x2 * x46;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x51 = pr35;
-    let x52 = x6 * x43 + x51;
-    let x53 = x2 * x52 - x46 * pr17;
-    let x54 = x11 * ir0;
-    let x55 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x54;
-    let x56 = x3 * ir0;
-    let x57 = pr68 * ir0;
-    let x58 = x56 - x57;
+    let x52 = pr35;
+    let x53 = x6 * x44 + x52;
+    let x54 = x2 * x53 - x47 * pr17;
+    let x55 = x11 * ir0;
+    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
+    let x57 = x3 * ir0;
+    let x58 = pr68 * ir0;
+    let x59 = x57 - x58;
     let pr70 = x8 * x11;
-    let x59 = pr70 * ir0;
-    let x60 = 2.0 * x44 - x7 * x49;
-    let x61 = 2.0 * u7 + x40;
+    let x60 = pr70 * ir0;
+    let x61 = 2.0 * x45 - x7 * x50;
+    let x62 = 2.0 * u7 + x40;
     let pr20 = u5.powi(2i32) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x62 = pr20 * pr21 + u4 * (x3 * x60 + x61 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x63 = 2.0 * x51 + x6 * x49;
+    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x64 = 2.0 * x52 + x6 * x50;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x64 = pr7 * pr20 + u4 * (x3 * x63 + x61 * pr7)
+    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x65 = 2.0 * x14 + 2.0 * x15;
-    let x66 = x24 + x25;
-    let x67 = x3 * x52;
-    let x68 = x46 * pr7;
+    let x66 = 2.0 * x14 + 2.0 * x15;
+    let x67 = x3 * x53;
+    let x68 = x47 * pr7;
     let x69 = x67 + x68;
     let x70 = u5 * x29;
-    let x71 = x53 * ir0;
-    let pr5 = x11.powi(2i32) * x53;
+    let x71 = x54 * ir0;
+    let pr5 = x11.powi(2i32) * x54;
     let x72 = pr5 * ir0.powi(3i32);
     let x73 = x71 + x72;
     let x74 = x11 * pr12 * ir0;
@@ -4465,19 +4466,19 @@ pub fn acceleration_constraint_jacobian(
     let x76 = x36 - x75;
     let pr4 = u4 * x2;
     let x77 = pr4 * ir0;
-    let pr14 = x11 * x53;
+    let pr14 = x11 * x54;
     let x78 = x3 * pr14 * ir0.powi(3i32);
     let pr27 = u7 * x7;
     let x79 = x11 * pr27 * ir0;
     let x80 = x6 * x73;
-    let pr45 = x10 * x53;
+    let pr45 = x10 * x54;
     let x81 = pr45 * ir0;
     let pr76 = x10 * pr5;
     let x82 = pr76 * ir0.powi(3i32);
     let pr82 = x11 * x69;
     let x83 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x53 * pr3 * ir0.powi(3i32);
+    let x84 = x54 * pr3 * ir0.powi(3i32);
     let x85 = x69 * ir0;
     let x86 = x29 * pr16;
     let x87 = u4 * (rr - x19 + x30);
@@ -4485,207 +4486,207 @@ pub fn acceleration_constraint_jacobian(
     let x89 = x33 - x36 + x75;
     let x90 = u3 * x11 * ir0 + u8 * ir0;
     let x91 = u5 * ir0;
-    let x92 = x11 * x47 * ir0;
-    let pr42 = x8 * x53;
+    let x92 = x11 * x48 * ir0;
+    let pr42 = x8 * x54;
     let x93 = pr42 * ir0;
     let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x95 = d2 * pr4;
+    let pr19 = u5 * x3;
+    let x96 = x29 * pr19;
+    let x97 = x76 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x98 = pr0 * pr11;
+    let x99 = x6 * pr2;
+    let x100 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
+    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x102 = pr69;
+    let x103 = pr0 * pr4;
+    let x104 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x41 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
+    let x105 = pr51;
+    let x106 = -pr51;
+    let x107 = x29 * pr2;
+    let x108 = x11.powi(2i32) * ir0;
+    let x109 = x42 * pr11;
+    let x110 = x99 + x100;
+    let x111 = pr4 * pr39 - x3 * x110;
+    let x112 = x101 - x102;
+    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
+    let x114 = u7 * x8;
+    let x115 = x10.powi(2i32) * ir0;
     let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
+    let x116 = pr78 * ir0.powi(3i32);
+    let x117 = x108 - x115 - x116;
+    let x118 = x10 * ir0;
     let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x119 = pr10 * ir0.powi(3i32);
+    let x120 = x118 + x119;
+    let x121 = x98 - x2 * x112;
+    let x122 = x3 * x37;
+    let x123 = x11.powi(2i32) * ir0.powi(3i32);
+    let x124 = x13 + x123;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x125 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x59 + x123 + x124;
-    let x126 = x9 * ir0;
+    let x126 = pr73 * ir0.powi(3i32);
+    let x127 = x60 + x125 + x126;
+    let x128 = x9 * ir0;
     let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x57 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x129 = pr18 * ir0.powi(3i32);
+    let x130 = x128 + x129;
+    let x131 = x58 - x7 * x130;
+    let x132 = x20 - rf * x131;
+    let x133 = x11.powi(4i32) * ir0.powi(3i32);
+    let pr32 = x120 * pr6;
+    let x134 = x5 * pr32;
+    let x135 = x31
         + x4
-            * (x120
+            * (x122
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
+                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
                         - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x55)
+                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
                     * pr6);
-    let x134 = x4 * (d1 + x21 + (x54 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
+    let x137 = x15 + x136;
+    let x138 = x32
         + rf
-            * (2.0 * x59 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
+            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
                 - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
                 + x8 * x11.powi(3i32) * ir0.powi(3i32)
                 + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x56 - x2 * pr3 * ir0.powi(3i32);
+    let x139 = x6 * x130;
+    let x140 = x7 * x11 * ir0;
+    let x141 = x139 + x140;
+    let x142 = x21 + rf * x141;
+    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2i32) * x124;
+    let x144 = d2 + x2 * pr28 * pr30;
+    let x145 = x20
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
+                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
                     - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x55);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
+    let pr41 = x6 * x120;
+    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
+    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
         - x8 * pr10 * ir0.powi(3i32);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x58;
-    let x148 = x8 * ir0;
+    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
+    let x149 = x5 * x59;
+    let x150 = x8 * ir0;
     let pr66 = x5 * x11;
     let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
+    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
+    let x152 = x11 * pr8 * ir0;
+    let x153 = x3 * pr1 * ir0.powi(3i32);
+    let x154 = x139 + x140 - x153;
+    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
         - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x54 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x42;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x66;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x53;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
+    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
+    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
+    let x158 = 2.0 * u4 + 2.0 * x43;
+    let x159 = 2.0 * x99 + 2.0 * x100;
+    let x160 = 2.0 * x101 - 2.0 * x102;
+    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
+    let x162 = x16 * pr4;
+    let x163 = 2.0 * x18 - 2.0 * x19;
+    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
+    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
+    let pr15 = x11.powi(3i32) * x54;
+    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
         - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let x167 = x7 * x166 + x120 * pr12;
+    let x168 = pr45 * ir0.powi(3i32);
+    let x169 = pr76 * ir0.powi(5i32);
+    let x170 = pr82 * ir0.powi(3i32);
+    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
+    let x172 = x6 * x166;
+    let x173 = u4 * pr3 * ir0.powi(3i32);
+    let x174 = pr14 * ir0.powi(3i32);
+    let x175 = x173 + x174;
+    let x176 = x120 * pr27;
+    let x177 = x3 * x112;
+    let x178 = x103 + x177;
+    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
+    let x180 = x124 * pr12 + x7 * x179;
+    let x181 = x121 * ir0;
+    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x53 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x183 = x180 * pr37 - x181 - x182;
+    let x184 = x54 * ir0.powi(3i32);
+    let x185 = pr5 * ir0.powi(5i32);
+    let x186 = x184 + 3.0 * x185;
+    let x187 = x6 * x179;
+    let x188 = x124 * pr27;
+    let x189 = u3 * x166;
+    let x190 = x168 + 3.0 * x169 - x170;
+    let x191 = u8 * x190;
+    let x192 = u8d * pr3 * ir0.powi(3i32);
+    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x53 * pr1 * ir0.powi(3i32);
-    let x197 = x50 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x50 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x53;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x194 = x181 + x182 + pr53 * ir0;
+    let pr47 = x11 * x121;
+    let x195 = pr47 * ir0.powi(3i32);
+    let x196 = x91 + x195;
+    let x197 = x54 * pr1 * ir0.powi(3i32);
+    let x198 = x51 * ir0;
+    let x199 = x9 * pr15 * ir0.powi(5i32);
+    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
+    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
+    let x202 = x71 + x72 - u7 * x130;
+    let x203 = x7 * x201 - x6 * x202;
+    let x204 = x35 + rf * x203;
+    let pr71 = x9 * x54;
+    let x205 = pr71 * ir0.powi(3i32);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x50;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x47 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x206 = pr72 * ir0.powi(5i32);
+    let pr79 = x11 * x51;
+    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
+    let x208 = x7 * x202;
+    let x209 = x6 * x201;
+    let x210 = x8 * pr14 * ir0.powi(3i32);
+    let x211 = x48 * ir0;
+    let x212 = u3 * x120;
+    let x213 = u8 * pr3 * ir0.powi(3i32);
+    let x214 = x212 + x213;
+    let x215 = pr71 * ir0;
+    let x216 = pr72 * ir0.powi(3i32);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
-    let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
+    let pr33 = x120 * pr13;
+    let x217 = u5 * pr33;
+    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
+    let x219 = u3 * x131;
     let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x44 - x7 * x157;
+    let x221 = u4 * x142 + x132 * pr16;
+    let x222 = 2.0 * x45 - x7 * x158;
     let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x51 + x6 * x157;
+    let x224 = 2.0 * x52 + x6 * x158;
     let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
+    let x226 = 2.0 * x98 - x2 * x160;
     let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
+    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
+    let x229 = x71 + x72 + u4 * x120;
     dq[0usize] = 0.0;
     dq[1usize] = 0.0;
     dq[2usize] = 0.0;
-    let pr94 = x53.powi(2i32) * pr3;
-    let pr91 = x53 * x69;
-    let pr23 = x11.powi(3i32) * x53.powi(2i32);
+    let pr94 = x54.powi(2i32) * pr3;
+    let pr91 = x54 * x69;
+    let pr23 = x11.powi(3i32) * x54.powi(2i32);
     let pr77 = x10 * pr23;
     let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x53.powi(2i32);
-    let pr24 = x11.powi(4i32) * x53;
-    let pr46 = x10 * x64;
-    let pr95 = x64 * pr10;
+    let pr48 = x11.powi(5i32) * x54.powi(2i32);
+    let pr24 = x11.powi(4i32) * x54;
+    let pr46 = x10 * x65;
+    let pr95 = x65 * pr10;
     dq[3usize] = rf
-        * (x55
-            * (pr17 * pr20 - u4 * (x2 * x63 - x61 * pr17)
+        * (x56
+            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
                 - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
             - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
             - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
@@ -4695,73 +4696,73 @@ pub fn acceleration_constraint_jacobian(
             + 5.0 * (pr95 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x61 * pr8 - x2 * x60)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
+                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
         - u4d
-            * (x17 - x48
+            * (x17 - x49
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
+                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
                         + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
+                        + x133
                         - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x65 * pr9);
-    let pr80 = x11 * x53.powi(2i32);
-    let pr88 = x11.powi(2i32) * x64;
+        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
+    let pr80 = x11 * x54.powi(2i32);
+    let pr88 = x11.powi(2i32) * x65;
     let pr38 = x2 * pr0;
-    let pr92 = x53 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
+    let pr92 = x54 * x121;
+    let pr98 = x121 * pr5;
+    let pr83 = x11 * x161;
     let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
+    let pr99 = x145 * pr37;
     dq[4usize] = rf
         * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
             - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x64 * ir0.powi(3i32)
+            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
             - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x64 * ir0.powi(5i32)) + 2.0 * (x64 * ir0)) * pr38
+            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
             - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
+            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
             + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
+        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
         - x2 * u5d
             * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
+                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
                     - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x55) * pr6)
+                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
         + u7d * pr99;
     dq[5usize] = 0.0;
-    let pr93 = x53.powi(2i32) * pr1;
-    let pr89 = x50 * x53;
+    let pr93 = x54.powi(2i32) * pr1;
+    let pr89 = x51 * x54;
     let pr74 = x9 * pr23;
-    let pr90 = x50 * pr5;
-    let pr81 = x11 * x62;
-    let pr44 = x9 * x64;
-    let pr96 = x64 * pr18;
+    let pr90 = x51 * pr5;
+    let pr81 = x11 * x63;
+    let pr44 = x9 * x65;
+    let pr96 = x65 * pr18;
     let pr75 = x9.powi(2i32) * x11.powi(2i32);
     dq[6usize] = -(rf
         * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
             + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
             - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
             - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x50 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
+            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
             + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x62 * ir0.powi(3i32)
+            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
             + 5.0 * (pr96 * ir0.powi(3i32))
             + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x64 - u4d * x136 - u5d * pr99
+            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
         + u7d
             * (x17
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
+                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
                         + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
                         - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
                         - 2.0 * (x9.powi(2i32) * ir0))));
     dq[7usize] = 0.0;
     dq[8usize] = 0.0;
     dq[9usize] = 0.0;
-    dq[10usize] = x163;
+    dq[10usize] = x164;
     dq[11usize] = 0.0;
     dq[12usize] = 0.0;
     dq[13usize] = 0.0;
@@ -4769,7 +4770,7 @@ pub fn acceleration_constraint_jacobian(
     dq[15usize] = 0.0;
     dq[16usize] = 0.0;
     dq[17usize] = 0.0;
-    dq[18usize] = x164;
+    dq[18usize] = x165;
     dq[19usize] = 0.0;
     dq[20usize] = 0.0;
     dq[21usize] = 0.0;
@@ -4777,123 +4778,123 @@ pub fn acceleration_constraint_jacobian(
     dq[23usize] = 0.0;
     dq[24usize] = 0.0;
     dq[25usize] = 0.0;
-    dq[26usize] = x163;
-    let pr57 = rf * x166;
+    dq[26usize] = x164;
+    let pr57 = rf * x167;
     dq[27usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
             + u3
                 * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
                     - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
                     + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
                     - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x53 * ir0.powi(3i32)
+                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
                     - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x50 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x48 - rf * x115) + u7d * x144 * pr28;
+                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
+            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
+        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
+        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[28usize] = x96
+    let pr54 = u5 * x183;
+    dq[28usize] = x97
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
                             * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
+                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
+                                - x148 * pr2) + x189
+                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
+                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
                 + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
+                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
                 - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
+                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
+                        + x11 * x178 * ir0))
         + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
         + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
         - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
+            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
+        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
+        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
     dq[29usize] = 0.0;
-    let pr64 = x4 * x130;
+    let pr64 = x4 * x132;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x132;
     let pr63 = x4 * u7d;
     dq[30usize] = rf
         * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
             - u8
-                * (x209 + x53 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x50 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x210 + x54 * pr22 * ir0.powi(3i32)
+                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
+                    + x211 - x69 * pr1 * ir0.powi(3i32))
             - u3
                 * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x50 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x50 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
+                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
+                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
+                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
+        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
+        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
     dq[31usize] = 0.0;
     dq[32usize] = 0.0;
     dq[33usize] = 0.0;
-    dq[34usize] = x164;
+    dq[34usize] = x165;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
     dq[35usize] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x47 * ir0
-                + x47 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
+            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
+                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
                 + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x53 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
+        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
+                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
+            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
                 + u4 * (x34 + x86 - x88 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
+                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
+    let pr49 = x124 * pr13;
     let pr101 = pr4 * pr49;
     dq[36usize] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x218 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
+                        + u4 * x186
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x47 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x210 + x211
+                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
+                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
+                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
+                + x5 * x193)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
+                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
+                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
             - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
+        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
+        + (x103 + x177 - u3 * x5 * x7) * pr25
         + (pr0 * pr25 - u5 * (x19 - x38)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
+        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
+        + x3 * u5d * (x30 - x4 * x144)
+        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
                 + pr13 * pr54));
     dq[37usize] = 0.0;
     dq[38usize] = rf
@@ -4901,101 +4902,101 @@ pub fn acceleration_constraint_jacobian(
             * (x81 + x82 - x83
                 + x4
                     * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x47 * ir0 - x47 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x50 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x50 * pr31 * ir0.powi(3i32))
+                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
+                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
+                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
+                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
             + x4
-                * (x6 * x192
+                * (x6 * x193
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
+                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
+                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
             - (x219 + x220) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
+                - x4 * (u5 * x204 + u5d * x132))
+        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
+        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x51 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x47 + u3 * x110);
+            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
+                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
     dq[39usize] = 0.0;
     du[0usize] = 0.0;
     du[1usize] = 0.0;
     du[2usize] = 0.0;
     let pr84 = x11 * x225;
-    du[3usize] = x65 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
+    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
         + d3 * (x3 * x222 + x223 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
+            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
                 + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
                 - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
     let pr85 = x11 * x226;
     du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
+        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
             + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
             - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x65 * pr11);
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
     du[5usize] = 0.0;
     let pr86 = x11 * x227;
     du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
+        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
             - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
             - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
         - d3 * (x2 * x224 - x223 * pr17));
     du[7usize] = 0.0;
-    du[8usize] = x103;
-    du[9usize] = x104;
+    du[8usize] = x104;
+    du[9usize] = x105;
     du[10usize] = x28;
     du[11usize] = 0.0;
     du[12usize] = 0.0;
     du[13usize] = 0.0;
     du[14usize] = 0.0;
     du[15usize] = 0.0;
-    du[16usize] = x105;
-    du[17usize] = x103;
-    du[18usize] = -x66;
+    du[16usize] = x106;
+    du[17usize] = x104;
+    du[18usize] = -x41;
     du[19usize] = 0.0;
     du[20usize] = 0.0;
     du[21usize] = 0.0;
     du[22usize] = 0.0;
     du[23usize] = 0.0;
-    du[24usize] = x103;
-    du[25usize] = x104;
-    du[26usize] = x26 - x27 - x41 * pr4 - x16 * pr19 - d3 * x47 + rf * (x81 + x82 - x83);
+    du[24usize] = x104;
+    du[25usize] = x105;
+    du[26usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
     let pr55 = u7 * x4;
-    du[27usize] = u3 * (x17 - x48)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
+    du[27usize] = u3 * (x17 - x49)
+        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
     du[28usize] = -(x4 * (2.0 * x70 + x37 * pr34)
         - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
         - rf
             * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
                 - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x58 * pr36));
+                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
+                    * pr0 + x59 * pr36));
     du[29usize] = 0.0;
     du[30usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
+        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
+            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
+        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
     du[31usize] = rf * (x84 - x85);
-    du[32usize] = x105;
-    du[33usize] = x103;
-    du[34usize] = -(x24 + x25 + x95 - x4 * x89);
+    du[32usize] = x106;
+    du[33usize] = x104;
+    du[34usize] = -(x24 + x25 + x107 - x4 * x89);
     du[35usize] = -(x11 * pr25
         - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
+        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
+        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
     du[36usize] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
+            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
+                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
+            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
+        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
     du[37usize] = 0.0;
     du[38usize] = -(rf
         * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
+            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
         + x3 * x221 + pr4 * pr29);
     du[39usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
 }
@@ -5091,63 +5092,63 @@ pub fn upright_jacobians(
     let x23 = ic33 * x1;
     let x24 = ie31 * x1;
     let x25 = ie33 * x1;
-    let x26 = ic33 * x0;
-    let x27 = ic11 * x1;
-    let x28 = ie33 + if11;
-    let x29 = u5.powi(2i32) * x10;
-    let x30 = x15 * pr7;
-    let x31 = x15 * pr4;
-    let x32 = if22 * u8d;
-    let x33 = ie31 * x0;
-    let x34 = ie33 * x0;
-    let x35 = ie11 * x0;
-    let x36 = l3 * x0;
-    let x37 = l3 * x1;
-    let x38 = d1 + d3 + l3;
-    let x39 = x1 * x38;
-    let x40 = x17 - x39;
-    let x41 = x0 * x38;
-    let x42 = x18 + x41;
-    let x43 = d1 + d3;
-    let x44 = x1 * x43;
-    let x45 = x3 - x44;
-    let x46 = x0 * x43;
-    let x47 = x2 + x46;
     let pr17 = me * x16;
     let pr5 = d3 * mf;
-    let x48 = pr17 + pr5;
+    let x26 = pr17 + pr5;
+    let x27 = ic33 * x0;
+    let x28 = ic11 * x1;
+    let x29 = ie33 + if11;
+    let x30 = x15 * pr4;
+    let x31 = u5.powi(2i32) * x10;
+    let x32 = x15 * pr7;
+    let x33 = if22 * u8d;
+    let x34 = ie31 * x0;
+    let x35 = ie33 * x0;
+    let x36 = ie11 * x0;
+    let x37 = l3 * x0;
+    let x38 = l3 * x1;
+    let x39 = d1 + d3 + l3;
+    let x40 = x1 * x39;
+    let x41 = x17 - x40;
+    let x42 = x0 * x39;
+    let x43 = x18 + x42;
+    let x44 = d1 + d3;
+    let x45 = x1 * x44;
+    let x46 = x3 - x45;
+    let x47 = x0 * x44;
+    let x48 = x2 + x47;
     let pr24 = mc * x7;
-    let pr8 = me * x42;
-    let pr10 = mf * x47;
+    let pr8 = me * x43;
+    let pr10 = mf * x48;
     let x49 = pr24 + pr8 + pr10;
     let x50 = u5d * x49;
     let pr48 = mc * x10;
-    let x51 = pr48 + me * x40 + mf * x45;
+    let x51 = pr48 + me * x41 + mf * x46;
     let x52 = u5 + u8;
     let x53 = ie11 * x1;
-    let x54 = x33 - x53;
-    let x55 = x24 - x34;
+    let x54 = x34 - x53;
+    let x55 = x24 - x35;
     let x56 = x10 * x11;
-    let x57 = x24 + x35;
+    let x57 = x24 + x36;
     let x58 = x10 * pr24;
-    let x59 = x40 * pr17;
-    let x60 = x45 * pr5;
+    let x59 = x41 * pr17;
+    let x60 = x46 * pr5;
     let x61 = d3 - rf * x1;
     let x62 = x16 * pr8;
-    let x63 = x47 * pr5;
+    let x63 = x48 * pr5;
     let pr55 = lam_1 * x61;
     let x64 = pr55;
     let x65 = u2d * x51;
     let x66 = u2d * x49;
-    let x67 = lam_5 * x47;
+    let x67 = lam_5 * x48;
     let pr15 = rf * x0;
     let x68 = lam_5 * pr15;
-    let x69 = x38 * pr4;
-    let x70 = x38 * pr7;
-    let x71 = x43 * pr4;
-    let pr20 = u3 * x45;
+    let x69 = x39 * pr4;
+    let x70 = x39 * pr7;
+    let x71 = x44 * pr4;
+    let pr20 = u3 * x46;
     let x72 = pr20;
-    let x73 = x43 * pr7;
+    let x73 = x44 * pr7;
     let pr1 = u3 * mf;
     let pr16 = d3 * pr1;
     let x74 = pr16;
@@ -5157,7 +5158,7 @@ pub fn upright_jacobians(
     let x77 = pr27;
     let x78 = id22 * (u5 + u6);
     let x79 = -u1;
-    let pr9 = u5 * x47;
+    let pr9 = u5 * x48;
     let x80 = pr9;
     let x81 = -(u3 * x61);
     let x82 = u2d - u1 * u3;
@@ -5167,20 +5168,20 @@ pub fn upright_jacobians(
     let x86 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
     let x87 = 2.0 * d2 + 2.0 * l4;
     let x88 = 2.0 * d3 + 2.0 * l3;
-    let x89 = rr - x17 + x39;
-    let x90 = rr - x3 + x44;
+    let x89 = rr - x17 + x40;
+    let x90 = rr - x3 + x45;
     let pr23 = rr * md;
     let pr25 = me * x89;
     let pr26 = mf * x90;
     let x91 = mc * x11 + pr23 + pr25 + pr26;
-    let x92 = x30 - x69;
-    let pr22 = u5 * x45;
+    let x92 = x32 - x69;
+    let pr22 = u5 * x46;
     let x93 = pr22;
-    let x94 = x30 - x69 + u5 * (x14 - x37) + x93;
+    let x94 = x32 - x69 + u5 * (x14 - x38) + x93;
     let x95 = x4 - x71;
     let x96 = x4 - x71 + x93;
-    let x97 = x31 + x70;
-    let x98 = x31 + x70 + x80 + u5 * (x13 + x36);
+    let x97 = x30 + x70;
+    let x98 = x30 + x70 + x80 + u5 * (x13 + x37);
     let x99 = x19 + x73;
     let x100 = x19 + x73 + x80;
     let pr2 = u3 * mc;
@@ -5189,25 +5190,25 @@ pub fn upright_jacobians(
     let pr0 = u3 * me;
     let x102 = x98 * pr0;
     let x103 = x100 * pr1;
-    let x104 = x29 + u3.powi(2i32) * x10;
+    let x104 = x31 + u3.powi(2i32) * x10;
     let pr14 = u5 * x92;
     let x105 = pr14;
-    let x106 = u3.powi(2i32) * (x3 + x14 - x37 - x44) + x105;
+    let x106 = u3.powi(2i32) * (x3 + x14 - x38 - x45) + x105;
     let x107 = u5 * x95;
-    let x108 = x107 + u3.powi(2i32) * x45;
+    let x108 = x107 + u3.powi(2i32) * x46;
     let pr40 = u3.powi(2i32) * x7;
     let pr47 = u5.powi(2i32) * x7;
     let x109 = pr40 + pr47;
-    let x110 = u5 * x97 + u3.powi(2i32) * (x2 + x13 + x36 + x46);
+    let x110 = u5 * x97 + u3.powi(2i32) * (x2 + x13 + x37 + x47);
     let pr46 = u5 * x99;
-    let pr42 = u3.powi(2i32) * x47;
+    let pr42 = u3.powi(2i32) * x48;
     let x111 = pr46 + pr42;
     let x112 = u3.powi(2i32) * x90;
-    let x113 = rr - x3 - x14 + x37 + x44;
-    let x114 = u3 * (x21 - x26);
+    let x113 = rr - x3 - x14 + x38 + x45;
+    let x114 = u3 * (x21 - x27);
     let pr11 = u3 * x0;
     let x115 = u3 * (ic22 * pr11 + x114);
-    let x116 = u3 * (x22 - x27);
+    let x116 = u3 * (x22 - x28);
     let x117 = id11 - id22;
     let pr44 = u3.powi(2i32) * x117;
     let x118 = x0 * pr44;
@@ -5217,10 +5218,10 @@ pub fn upright_jacobians(
     let x122 = if11 - if22;
     let pr12 = u3.powi(2i32) * x122;
     let x123 = x1 * pr12;
-    let x124 = x42.powi(2i32);
-    let x125 = x40 * x89;
-    let x126 = x47.powi(2i32);
-    let x127 = x45 * x90;
+    let x124 = x43.powi(2i32);
+    let x125 = x41 * x89;
+    let x126 = x48.powi(2i32);
+    let x127 = x46 * x90;
     let x128 = ic22 + id22 + ie22 + if22 + mc * (x12 - x56) + me * (x124 - x125)
         + mf * (x126 - x127);
     let pr3 = u3 * x1;
@@ -5231,7 +5232,7 @@ pub fn upright_jacobians(
     let x133 = u3 * x132;
     let pr51 = x0 * pr12;
     let x134 = pr51;
-    let x135 = rf - rr + x3 - x44;
+    let x135 = rf - rr + x3 - x45;
     let x136 = x116 + x120;
     let x137 = x114 + x121;
     let x138 = ic11 + ic22;
@@ -5242,7 +5243,7 @@ pub fn upright_jacobians(
     let x143 = x1 * x142;
     let x144 = u3 * (x20 + x21);
     let x145 = x0 * x142;
-    let x146 = u3 * (x25 + x33);
+    let x146 = u3 * (x25 + x34);
     let x147 = ie11 + ie22;
     let x148 = x1 * x147;
     let pr38 = u3 * x57;
@@ -5250,69 +5251,69 @@ pub fn upright_jacobians(
     let x150 = ie22 + ie33;
     let x151 = x0 * x150;
     let x152 = x24 - x151;
-    let x153 = x1 * x28 + x33 - x59 - x60;
+    let x153 = x1 * x29 + x34 - x59 - x60;
     let x154 = x0 * x147;
     let x155 = x1 * x150;
-    let x156 = 2.0 * x22 + x23 + x25 - x27 + 2.0 * x33 - x53;
+    let x156 = 2.0 * x22 + x23 + x25 - x28 + 2.0 * x34 - x53;
     let x157 = x0 * x156;
-    let x158 = x20 + 2.0 * x21 + 2.0 * x24 - x26 - x34 + x35;
+    let x158 = x20 + 2.0 * x21 + 2.0 * x24 - x27 - x35 + x36;
     let x159 = x1 * x158;
     let x160 = x0 * x158 + x1 * x156 - me * (x124 + x125) - mf * (x126 + x127)
         - mc * (x12 + x56);
     let x161 = u5 * (x114 + u3 * (x21 + x139)) + u5 * (x144 + u3 * (x21 - x145))
         + u5 * (x149 + u3 * x152) + u5 * (x121 + u3 * (x24 + x154));
     let x162 = u5 * (x140 + u3 * (x22 - x141)) + u5 * (x116 + u3 * (x22 + x143))
-        + u5 * (x146 + u3 * (x33 - x148)) + u5 * (x120 + u3 * (x33 + x155));
+        + u5 * (x146 + u3 * (x34 - x148)) + u5 * (x120 + u3 * (x34 + x155));
     let x163 = ie11 - ie22;
     let x164 = u5 * if11;
     let x165 = ie11 - ie22 + if11 - if22;
-    let x166 = x33 - x59 - x60 - x1 * x165;
-    let x167 = x32 - u5.powi(2i32) * ie31 + x130 * pr3 - x1 * pr51
+    let x166 = x34 - x59 - x60 - x1 * x165;
+    let x167 = x33 - u5.powi(2i32) * ie31 + x130 * pr3 - x1 * pr51
         + u3 * (x54 * pr11 - x55 * pr3);
     let x168 = x132 * pr3 + u5.powi(2i32) * x163 - u5 * (x77 - x164)
         - x1.powi(2i32) * pr12;
-    let x169 = x24 - x0 * x28 - x62 - x63;
+    let x169 = x24 - x0 * x29 - x62 - x63;
     let pr39 = u3 * x94;
-    let x170 = x42 * pr39;
-    let pr37 = u3 * x47;
+    let x170 = x43 * pr39;
+    let pr37 = u3 * x48;
     let x171 = x96 * pr37;
     let x172 = x24 - x62 - x63 + x0 * x165;
     let pr50 = x0 * x16;
-    let x173 = ie31 - me * (x40 * pr50 + x1 * x16 * x42) - (x0 * x45 + x1 * x47) * pr5;
+    let x173 = ie31 - me * (x41 * pr50 + x1 * x16 * x43) - (x0 * x46 + x1 * x48) * pr5;
     let x174 = u3 * (x0 * x52 - u8 * x0);
     let x175 = (ie22 - if11 + if22) * pr3;
-    let x176 = g * x48;
-    let x177 = x2 + x13 + x18 + x36 + x41 + x46;
-    let x178 = 2.0 * x2 + 2.0 * x46;
-    let x179 = 2.0 * rr - x3 - x14 - x17 + x37 + x39 + x44;
-    let x180 = 2.0 * rr - 2.0 * x3 + 2.0 * x44;
+    let x176 = g * x26;
+    let x177 = x2 + x13 + x18 + x37 + x42 + x47;
+    let x178 = 2.0 * x2 + 2.0 * x47;
+    let x179 = 2.0 * rr - x3 - x14 - x17 + x38 + x40 + x45;
+    let x180 = 2.0 * rr - 2.0 * x3 + 2.0 * x45;
     let x181 = 2.0 * x70 + x87 * pr4;
-    let x182 = x73 + u5 * (2.0 * x2 + x46);
+    let x182 = x73 + u5 * (2.0 * x2 + x47);
     let pr6 = u5 * mc;
     let pr32 = x85 * pr6;
     let x183 = pr32;
     let x184 = mf * x182;
-    let x185 = x30 - x69 + u5 * x40;
-    let x186 = x71 - u5 * (2.0 * x3 - x44);
-    let pr45 = u5 * x42;
-    let x187 = x31 + x70 + pr45;
-    let x188 = x3 + x14 + x17 - x37 - x39 - x44;
-    let x189 = 2.0 * x3 - 2.0 * x44;
-    let x190 = u5 * (2.0 * x33 - x53 + x155);
-    let x191 = u5 * (2.0 * x22 - x27 + x143) + x190;
-    let x192 = u5 * (2.0 * x24 - x34 + x154) + u5 * (2.0 * x21 - x26 + x139);
-    let x193 = u5 * (2.0 * x24 + x35 - x151);
+    let x185 = x32 - x69 + u5 * x41;
+    let x186 = x71 - u5 * (2.0 * x3 - x45);
+    let pr45 = u5 * x43;
+    let x187 = x30 + x70 + pr45;
+    let x188 = x3 + x14 + x17 - x38 - x40 - x45;
+    let x189 = 2.0 * x3 - 2.0 * x45;
+    let x190 = u5 * (2.0 * x34 - x53 + x155);
+    let x191 = u5 * (2.0 * x22 - x28 + x143) + x190;
+    let x192 = u5 * (2.0 * x24 - x35 + x154) + u5 * (2.0 * x21 - x27 + x139);
+    let x193 = u5 * (2.0 * x24 + x36 - x151);
     let x194 = u5 * (x20 + 2.0 * x21 - x145) + x193;
-    let x195 = u5 * (2.0 * x22 + x23 - x141) + u5 * (x25 + 2.0 * x33 - x148);
+    let x195 = u5 * (2.0 * x22 + x23 - x141) + u5 * (x25 + 2.0 * x34 - x148);
     let x196 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x33 - x1 * (ie11 - ie22 - ie33));
+        + u3 * (2.0 * x34 - x1 * (ie11 - ie22 - ie33));
     let x197 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
     let x198 = x77 - 2.0 * x164 - u5 * (ie11 - ie22 + ie33);
     let x199 = x1 * (ie11 - ie22 - ie33 - if22);
     let x200 = u3 * x135;
     let x201 = u3 * pr9;
-    let x202 = u5d * x47 + x107;
+    let x202 = u5d * x48 + x107;
     k_q[0usize] = 0.0;
     k_q[1usize] = 0.0;
     k_q[2usize] = 0.0;
@@ -5443,21 +5444,21 @@ pub fn upright_jacobians(
     k_u[63usize] = 1.0;
     r_q[0usize] = 0.0;
     r_q[1usize] = 0.0;
-    let pr54 = u7d * x48;
+    let pr54 = u7d * x26;
     let pr18 = x10 * pr2;
     r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x49 - u4d * x91 - 2.0 * (u5 * pr18)
         - x94 * pr0 - x96 * pr1;
     r_q[3usize] = -(u3d * x91 + 2.0 * x101 + x102 + x103);
     r_q[4usize] = -(x50 + mf * x108 + mc * x104 + me * x106);
     r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x48 + x0 * pr54);
+    r_q[6usize] = -(u3d * x26 + x0 * pr54);
     r_q[7usize] = 0.0;
     r_q[8usize] = 0.0;
     r_q[9usize] = 0.0;
     r_q[10usize] = -(lam_2 + lam_4 - u5d * x51 + mc * x109 + me * x110 + mf * x111);
     let pr43 = u3.powi(2i32) * x113;
     r_q[11usize] = x50 - u3.powi(2i32) * pr23 + mf * (x107 - x112)
-        + mc * (x29 - u3.powi(2i32) * x11) + me * (x105 - pr43);
+        + mc * (x31 - u3.powi(2i32) * x11) + me * (x105 - pr43);
     r_q[12usize] = -(2.0 * x101 + x102 + x103 - u3d * x51 - u4d * x49);
     r_q[13usize] = 0.0;
     let pr19 = x16 * pr0;
@@ -5468,22 +5469,22 @@ pub fn upright_jacobians(
     let pr52 = u1d * x49;
     r_q[18usize] = -pr52;
     let pr53 = u1d * x91;
-    r_q[19usize] = id22 * u6d + x32 + x0 * (x119 + x123 - x129 - x133 + u3 * x136)
+    r_q[19usize] = id22 * u6d + x33 + x0 * (x119 + x123 - x129 - x133 + u3 * x136)
         + x1 * (x115 - x118 + x131 - x134 - u3 * x137)
         + mc * (x11 * x109 - x11 * pr40 + x10 * pr47)
-        + me * (x89 * x110 - x42 * pr43 + x42 * pr14)
+        + me * (x89 * x110 - x43 * pr43 + x43 * pr14)
         + mf * (x90 * x111 - x90 * pr42 + x95 * pr9) + u5d * x128 - pr53 - lam_4 * x135;
     let pr21 = u3 * x98;
     r_q[20usize] = x65 + x0 * x161 + x1 * x162
         + (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 - u7d * x153
-        - me * (x42 * pr21 - x40 * pr39) - mf * (x100 * pr37 - x96 * pr20) - u4d * x160
-        - lam_5 * x45
-        + u3d * (2.0 * x58 - x157 + 2.0 * (x40 * pr8) + 2.0 * (x45 * pr10) + x159);
+        - me * (x43 * pr21 - x41 * pr39) - mf * (x100 * pr37 - x96 * pr20) - u4d * x160
+        - lam_5 * x46
+        + u3d * (2.0 * x58 - x157 + 2.0 * (x41 * pr8) + 2.0 * (x46 * pr10) + x159);
     r_q[21usize] = 0.0;
     let pr56 = lam_4 * x61;
-    let pr28 = u1d * x48;
+    let pr28 = u1d * x26;
     let pr41 = u3.powi(2i32) * x16;
-    r_q[22usize] = pr56 - pr28 + x1 * x167 + me * (x16 * x110 - x42 * pr41) + pr5 * pr46
+    r_q[22usize] = pr56 - pr28 + x1 * x167 + me * (x16 * x110 - x43 * pr41) + pr5 * pr46
         + u5d * x166 - x0 * x168;
     r_q[23usize] = 0.0;
     r_q[24usize] = 0.0;
@@ -5505,15 +5506,15 @@ pub fn upright_jacobians(
     r_q[32usize] = 0.0;
     r_q[33usize] = 0.0;
     r_q[34usize] = x65;
-    r_q[35usize] = x66 - x67 + u3d * x128 + me * (x170 - x40 * pr21)
+    r_q[35usize] = x66 - x67 + u3d * x128 + me * (x170 - x41 * pr21)
         + mf * (x171 - x100 * pr20);
-    r_q[36usize] = -(pr52 - lam_4 * x47
+    r_q[36usize] = -(pr52 - lam_4 * x48
         + u3 * (x0 * (x114 + x121 + x144 + x149) + x1 * (x116 + x120 + x140 + x146))
         - mc
             * (x7 * x109 - u5.powi(2i32) * x7.powi(2i32) - x10 * x104
                 + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x42 * x110 - x97 * pr45 - x40 * x106 + x40 * pr14)
-        - mf * (x47 * x111 - x99 * pr9 - x45 * x108 + x95 * pr22) - lam_1 * x45
+        - me * (x43 * x110 - x97 * pr45 - x41 * x106 + x41 * pr14)
+        - mf * (x48 * x111 - x99 * pr9 - x46 * x108 + x95 * pr22) - lam_1 * x46
         - g * x51);
     r_q[37usize] = 0.0;
     r_q[38usize] = -(if22 * (x52 * pr11 - x174) - u4d * x172 - u7d * x173 - u3d * x166);
@@ -5571,7 +5572,7 @@ pub fn upright_jacobians(
     r_u[18usize] = x1 * x192 + x7 * pr31 + x185 * pr8 - x186 * pr10 - x0 * x191;
     r_u[19usize] = x77 + x78 + x7 * pr32 + x187 * pr8 + x182 * pr10 - x1 * x195
         - x0 * x194;
-    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x196 + x42 * pr33 + x47 * pr34 + x1 * x197;
+    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x196 + x43 * pr33 + x48 * pr34 + x1 * x197;
     r_u[21usize] = 0.0;
     r_u[22usize] = x1 * x198;
     r_u[23usize] = 0.0;
@@ -5589,18 +5590,18 @@ pub fn upright_jacobians(
     r_u[31usize] = -pr36;
     r_u[32usize] = 0.0;
     r_u[33usize] = 0.0;
-    let pr30 = x40 * pr0;
-    let pr57 = x45 * pr1;
+    let pr30 = x41 * pr0;
+    let pr57 = x46 * pr1;
     r_u[34usize] = x0 * x136 - x177 * pr30 - x178 * pr57 - x1 * x137
-        - u3 * (2.0 * x58 - x0 * (x22 - x27 + x33 - x53) + x1 * (x21 + x24 - x26 - x34));
+        - u3 * (2.0 * x58 - x0 * (x22 - x28 + x34 - x53) + x1 * (x21 + x24 - x27 - x35));
     r_u[35usize] = u3
-        * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x35)
-            + x1 * (x22 + x23 + x25 + x33)) + x0 * x137 + x1 * x136 - x179 * pr30
+        * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x36)
+            + x1 * (x22 + x23 + x25 + x34)) + x0 * x137 + x1 * x136 - x179 * pr30
         - x180 * pr57 - x86 * pr18;
-    r_u[36usize] = -(me * (x40 * x181 + x42 * (2.0 * x69 - x87 * pr7))
-        + mf * (x45 * x182 + x47 * x186) - mc * (x84 * pr13 - u5 * x10 * x85));
+    r_u[36usize] = -(me * (x41 * x181 + x43 * (2.0 * x69 - x87 * pr7))
+        + mf * (x46 * x182 + x48 * x186) - mc * (x84 * pr13 - u5 * x10 * x85));
     r_u[37usize] = 0.0;
-    r_u[38usize] = u3 * (2.0 * x33 - 2.0 * x60 - x199) - x88 * pr30;
+    r_u[38usize] = u3 * (2.0 * x34 - 2.0 * x60 - x199) - x88 * pr30;
     r_u[39usize] = 0.0;
     r_u[40usize] = 0.0;
     r_u[41usize] = 0.0;
@@ -5614,7 +5615,7 @@ pub fn upright_jacobians(
     r_u[49usize] = 0.0;
     r_u[50usize] = -(x1 * pr27 + x190 - x185 * pr17 + x186 * pr5);
     r_u[51usize] = x75 - x193 + x187 * pr17 + x182 * pr5;
-    r_u[52usize] = -(u3 * (2.0 * x33 - x199) - x188 * pr19 - x189 * pr16);
+    r_u[52usize] = -(u3 * (2.0 * x34 - x199) - x188 * pr19 - x189 * pr16);
     r_u[53usize] = 0.0;
     r_u[54usize] = 0.0;
     let pr49 = if22 * pr3;
@@ -5696,7 +5697,7 @@ pub fn upright_jacobians(
     c_q[2usize] = 0.0;
     let pr29 = u7d * x61;
     c_q[3usize] = pr29 - u4d * x135;
-    c_q[4usize] = u5.powi(2i32) * x47 - u5d * x45;
+    c_q[4usize] = u5.powi(2i32) * x48 - u5d * x46;
     c_q[5usize] = 0.0;
     c_q[6usize] = u4d * x61 + x1 * pr29;
     c_q[7usize] = 0.0;
@@ -5728,7 +5729,7 @@ pub fn upright_jacobians(
     c_q[33usize] = 0.0;
     c_q[34usize] = x83;
     c_q[35usize] = x202;
-    c_q[36usize] = -(u7d * pr15 + x201 - u4d * x47 - u3d * x45);
+    c_q[36usize] = -(u7d * pr15 + x201 - u4d * x48 - u3d * x46);
     c_q[37usize] = 0.0;
     c_q[38usize] = rf * (x0 * u8d - u8 * pr4);
     c_q[39usize] = 0.0;
@@ -5800,7 +5801,7 @@ pub fn upright_holonomic(
     jac[6usize] = 0.0;
     jac[7usize] = 0.0;
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, with its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the reduced mass matrix and its diagonal) and `B` for their scale: valid only when every pivot is large. 1974 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 1736 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -5808,9 +5809,7 @@ pub fn state_accelerations(
     r: &[f64; NR],
     p: &[f64; NP],
     acc: &mut [f64; 8usize],
-    pivots: &mut [f64; 11usize],
-    b: &mut [f64; 40usize],
-) {
+) -> bool {
     let u1 = u[0usize];
     let u2 = u[1usize];
     let q3 = q[2usize];
@@ -5854,480 +5853,451 @@ pub fn state_accelerations(
     let g = p[25usize];
     let x0 = q3.cos();
     let x1 = q3.sin();
-    let x2 = -x1;
-    let x3 = q4.cos();
-    let x4 = q4.sin();
-    let x5 = q5.cos();
-    let x6 = q5.sin();
-    let x7 = q7.cos();
-    let x8 = q7.sin();
-    let pr8 = x3 * x8;
-    let pr9 = x4 * x6;
-    let x9 = pr8 + x7 * pr9;
-    let pr59 = x4 * x8;
-    let pr4 = x3 * x7;
-    let x10 = pr59 - x6 * pr4;
-    let x11 = pr4 - x8 * pr9;
-    let pr58 = x4 * x7;
-    let x12 = pr58 + x6 * pr8;
-    let x13 = -(x12.powi(2i32) - 1.0);
-    let r0 = x13.sqrt();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr8 = x2 * x7;
+    let pr9 = x3 * x5;
+    let x8 = pr8 + x6 * pr9;
+    let pr53 = x3 * x7;
+    let pr5 = x2 * x6;
+    let x9 = pr53 - x5 * pr5;
+    let x10 = pr5 - x7 * pr9;
+    let pr52 = x3 * x6;
+    let x11 = pr52 + x5 * pr8;
+    let x12 = -(x11.powi(2i32) - 1.0);
+    let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x14 = d1 * x5;
-    let x15 = d2 * x6;
-    let x16 = d3 * x9;
-    let x17 = d1 * x6;
-    let x18 = d2 * x5;
-    let pr3 = d3 * x8;
-    let x19 = pr3;
-    let x20 = d3 * x7;
-    let x21 = u1 * x0;
-    let x22 = u2 * x1;
-    let x23 = u2 * x0;
-    let x24 = u1 * x1;
-    let pr0 = u5 * x5;
-    let x25 = d2 * pr0;
-    let pr43 = u7 * x5;
-    let x26 = pr3 * pr43;
-    let pr27 = rf * x12;
-    let x27 = d1 + x20 + x8 * pr27 * ir0;
-    let x28 = x6 * x27;
-    let x29 = x19 - x7 * pr27 * ir0;
-    let x30 = l1 * x5 + l2 * x6;
-    let x31 = l2 * x5;
-    let x32 = l1 * x6;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = x30.powi(2i32);
-    let pr47 = rr.powi(2i32) * md;
-    let x36 = pr47;
-    let pr17 = x5 * x7;
-    let x37 = l3 * pr17;
-    let x38 = l4 * x6;
-    let x39 = l3 * x9;
-    let x40 = l4 * x5;
-    let x41 = l3 * x6 * x7;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x5 * x43;
-    let pr1 = u5 * x6;
-    let x46 = d2 * pr1;
-    let pr25 = u7 * d3;
-    let x47 = x7 * pr25;
-    let x48 = u7 * pr3;
-    let x49 = d1 + x20;
-    let x50 = x6 * x49;
-    let x51 = x18 - x50;
-    let x52 = x5 * x49;
-    let x53 = x15 + x52;
-    let x54 = x53.powi(2i32);
-    let pr12 = u3 * x4;
-    let x55 = pr12;
-    let pr5 = u3 * x3;
-    let x56 = x5 * pr5;
-    let pr14 = u4 * x6;
-    let x57 = pr14;
-    let pr6 = u4 * x5;
-    let x58 = x6 * pr5 - pr6;
-    let x59 = x56 + x57;
-    let x60 = u5 + x55;
-    let x61 = x6 * x58 + x5 * x59;
-    let x62 = u5 * x59;
-    let x63 = u5 * x58;
-    let x64 = ic31 * x59 - ic11 * x58;
-    let x65 = ic33 * x59 - ic31 * x58;
-    let x66 = x60 * x65;
-    let pr52 = ic22 * x60;
-    let x67 = x59 * pr52;
-    let x68 = x59 * x64;
-    let x69 = x58 * x65;
-    let x70 = ic31 * x6;
-    let x71 = ic31 * x5;
-    let x72 = u5 + u6 + x55;
-    let pr53 = id22 * x72;
-    let x73 = x59 * pr53;
-    let pr38 = u3 * x12;
-    let x74 = pr38;
-    let x75 = x8 * pr6;
-    let x76 = u5 * x7;
-    let x77 = u3 * x10 + x7 * pr6 + u5 * x8;
-    let x78 = x74 - x75 + x76;
-    let x79 = u7 + x56 + x57;
-    let x80 = x6 * x79;
-    let x81 = x9 * x77;
-    let x82 = x11 * x78;
-    let pr16 = x4 * x5;
-    let x83 = x79 * pr16;
-    let x84 = x8 * x77;
-    let x85 = x7 * x78;
-    let x86 = x5 * x79;
-    let x87 = x7 * x77;
-    let x88 = x87 - x8 * x78;
-    let x89 = u7 * x77;
-    let x90 = ie11 * x77 + ie31 * x79;
-    let x91 = ie31 * x77 + ie33 * x79;
-    let x92 = x78 * x91;
-    let pr54 = ie22 * x78;
-    let x93 = x79 * pr54;
-    let x94 = x79 * x90;
-    let x95 = x77 * x91;
-    let x96 = x77 * pr54;
-    let x97 = x78 * x90;
-    let x98 = ie11 * x10;
-    let pr21 = x3 * x5;
-    let x99 = ie31 * pr21;
-    let x100 = x98 + x99;
-    let x101 = ie31 * x10;
-    let x102 = ie33 * pr21;
-    let x103 = ie11 * pr17;
-    let x104 = ie31 * x6;
-    let x105 = ie31 * pr17;
-    let x106 = u8 + x74 - x75 + x76;
-    let x107 = x11 * x106;
-    let x108 = x7 * x106;
-    let x109 = x87 - x8 * x106;
-    let pr55 = if22 * x106;
-    let x110 = x79 * pr55;
-    let x111 = x77 * pr55;
-    let x112 = if22 * x12;
-    let x113 = mc + md + me + mf;
-    let x114 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr18 = x7 * x44;
-    let x115 = d1 + pr18;
-    let x116 = x6 * x43 + x5 * x115;
-    let x117 = rr + x17 - x18;
-    let x118 = x4 * x117;
-    let x119 = x16 + x118;
-    let x120 = x6 * x115;
-    let x121 = rr - x45 + x120;
-    let pr2 = x8 * x44;
-    let x122 = x4 * pr2 - x3 * x121;
-    let x123 = rr - x18 + x50;
-    let x124 = x4 * pr3 - x3 * x123;
-    let pr28 = mc * x34;
-    let pr46 = rr * md;
-    let x125 = pr28 + pr46;
-    let x126 = x45 - x120;
-    let x127 = pr2 * pr9 - x44 * pr4;
-    let x128 = x116.powi(2i32);
-    let x129 = x3 * (x70 - ic33 * x5);
-    let x130 = x71 - ic11 * x6;
-    let x131 = ie22 * x12 + x112;
-    let x132 = ic22 + id22;
-    let x133 = ie33 + if11;
-    let x134 = ie22 + if22;
-    let pr7 = rr * x4;
-    let pr60 = x4 * x33;
-    let x135 = u3 * (pr7 - pr60) - 2.0 * (u5 * x33);
-    let x136 = u4.powi(2i32) * x34 + x135 * pr12 - u5.powi(2i32) * x33;
-    let pr24 = u5 * x4;
-    let pr13 = u4 * x3;
-    let pr22 = u4 * rr;
-    let x137 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr13 + x3 * (pr22 + u4 * x34))
-        + u5.powi(2i32) * x30;
-    let x138 = 2.0 * (u4 * u5 * x30) - x135 * pr5;
-    let pr63 = x4 * x136;
-    let x139 = pr63 - x3 * x138;
-    let x140 = u3.powi(2i32) + u4.powi(2i32);
-    let x141 = rr - x18 - x40 + x41 + x50;
-    let x142 = pr25 + u7 * x44;
-    let x143 = u5 * x51;
-    let pr10 = x5 * x8;
-    let pr42 = u7 * l3;
-    let x144 = pr10 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr16 + x118)
-        - x43 * pr0 + x115 * pr1 + x142 * pr10 - x143;
-    let x145 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x146 = u5.powi(2i32) * x115 + u7.powi(2i32) * pr18;
-    let x147 = u4 * (u4 * x141 + 2.0 * (u7 * pr18)) + x6 * x146 + x144 * pr12
-        - x145 * pr0;
-    let x148 = u7 * x6;
-    let x149 = u4 + x148;
-    let x150 = x7 * pr0;
-    let x151 = x150 - x8 * x149;
-    let x152 = x4 * x151;
-    let x153 = u7 + x57;
-    let x154 = x153 * pr4;
-    let x155 = x152 + x154;
-    let x156 = x43 * pr1;
-    let x157 = x115 * pr0;
-    let x158 = x117 * pr13;
-    let x159 = (x14 + x15) * pr24;
-    let x160 = d3 * x155;
-    let pr23 = u4 * x4;
-    let pr44 = u7 * x11;
-    let x161 = u3
-        * (l3 * x155 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x141 * pr13 - pr2 * pr23 + x4 * (x156 + x157) + x158 + x159 + x160
-            + x44 * pr44) + x5 * x146 + x145 * pr1;
-    let x162 = u5 * x53;
-    let pr65 = x6 * x8;
-    let x163 = x144 * pr5 + u7.powi(2i32) * pr2
-        + u4
-            * (pr42 * pr65 + u4 * pr2 - x156 - x157 - u5 * (x37 + x38) - x162
-                + x142 * pr65);
-    let x164 = x4 * x147 + x3 * x163;
-    let x165 = x25 - 2.0 * x26 + x143 - u3 * x119 - x49 * pr1;
-    let x166 = x42 - 2.0 * x48;
-    let pr45 = u7.powi(2i32) * d3;
-    let x167 = x7 * pr45 + u5.powi(2i32) * x49;
-    let x168 = u4 * (2.0 * x47 + u4 * x123) + x6 * x167 - x165 * pr12 - x166 * pr0;
-    let x169 = x49 * pr0;
-    let x170 = x5 * x167 + x166 * pr1
+    let x13 = d1 * x4;
+    let x14 = d2 * x5;
+    let x15 = d3 * x8;
+    let x16 = d1 * x5;
+    let pr44 = d2 * x4;
+    let x17 = pr44;
+    let pr2 = d3 * x7;
+    let x18 = pr2;
+    let x19 = d3 * x6;
+    let pr40 = u7 * x4;
+    let x20 = pr2 * pr40;
+    let pr25 = rf * x11;
+    let x21 = d1 + x19 + x7 * pr25 * ir0;
+    let x22 = x5 * x21;
+    let x23 = x18 - x6 * pr25 * ir0;
+    let x24 = l1 * x4 + l2 * x5;
+    let x25 = l2 * x4;
+    let x26 = l1 * x5;
+    let x27 = x25 - x26;
+    let x28 = rr - x25 + x26;
+    let x29 = x24.powi(2i32);
+    let pr43 = rr.powi(2i32) * md;
+    let x30 = pr43;
+    let pr17 = x4 * x6;
+    let x31 = l3 * pr17;
+    let x32 = l4 * x5;
+    let x33 = l3 * x8;
+    let x34 = l4 * x4;
+    let x35 = l3 * x5 * x6;
+    let x36 = u5 * d2;
+    let x37 = d2 + l4;
+    let x38 = d3 + l3;
+    let x39 = x4 * x37;
+    let pr1 = u5 * x5;
+    let x40 = d2 * pr1;
+    let pr23 = u7 * d3;
+    let x41 = x6 * pr23;
+    let x42 = u7 * pr2;
+    let x43 = d1 + x19;
+    let x44 = x5 * x43;
+    let x45 = x17 - x44;
+    let x46 = x4 * x43;
+    let x47 = x14 + x46;
+    let x48 = x47.powi(2i32);
+    let pr11 = u3 * x3;
+    let x49 = pr11;
+    let pr7 = u3 * x2;
+    let x50 = x4 * pr7;
+    let pr12 = u4 * x5;
+    let x51 = pr12;
+    let pr6 = u4 * x4;
+    let x52 = x5 * pr7 - pr6;
+    let x53 = x50 + x51;
+    let x54 = u5 + x49;
+    let x55 = x5 * x52 + x4 * x53;
+    let x56 = u5 * x53;
+    let x57 = u5 * x52;
+    let x58 = ic31 * x53 - ic11 * x52;
+    let x59 = ic33 * x53 - ic31 * x52;
+    let x60 = x54 * x59;
+    let pr46 = ic22 * x54;
+    let x61 = x53 * pr46;
+    let x62 = x53 * x58;
+    let x63 = x52 * x59;
+    let x64 = ic31 * x5;
+    let x65 = ic31 * x4;
+    let x66 = u5 + u6 + x49;
+    let pr47 = id22 * x66;
+    let x67 = x53 * pr47;
+    let pr35 = u3 * x11;
+    let x68 = pr35;
+    let x69 = x7 * pr6;
+    let x70 = u5 * x6;
+    let x71 = u3 * x9 + x6 * pr6 + u5 * x7;
+    let x72 = x68 - x69 + x70;
+    let x73 = u7 + x50 + x51;
+    let x74 = x5 * x73;
+    let x75 = x8 * x71;
+    let x76 = x10 * x72;
+    let pr16 = x3 * x4;
+    let x77 = x73 * pr16;
+    let x78 = x7 * x71;
+    let x79 = x6 * x72;
+    let x80 = x4 * x73;
+    let x81 = x6 * x71;
+    let x82 = x81 - x7 * x72;
+    let x83 = u7 * x71;
+    let x84 = ie11 * x71 + ie31 * x73;
+    let x85 = ie31 * x71 + ie33 * x73;
+    let x86 = x72 * x85;
+    let pr48 = ie22 * x72;
+    let x87 = x73 * pr48;
+    let x88 = x73 * x84;
+    let x89 = x71 * x85;
+    let x90 = x71 * pr48;
+    let x91 = x72 * x84;
+    let x92 = ie11 * x9;
+    let pr22 = x2 * x4;
+    let x93 = ie31 * pr22;
+    let x94 = x92 + x93;
+    let x95 = ie31 * x9;
+    let x96 = ie33 * pr22;
+    let x97 = ie11 * pr17;
+    let x98 = ie31 * x5;
+    let x99 = ie31 * pr17;
+    let x100 = u8 + x68 - x69 + x70;
+    let x101 = x10 * x100;
+    let x102 = x6 * x100;
+    let x103 = x81 - x7 * x100;
+    let pr49 = if22 * x100;
+    let x104 = x73 * pr49;
+    let x105 = x71 * pr49;
+    let x106 = if22 * x11;
+    let x107 = mc + md + me + mf;
+    let heading_ux = u1 * x0 + u2 * x1;
+    let heading_uy = u2 * x0 - u1 * x1;
+    let x108 = x15 + x33 + x3 * (rr + x16 - x39);
+    let x109 = rr + x16 - x17;
+    let x110 = x3 * x109;
+    let x111 = x15 + x110;
+    let pr19 = x6 * x38;
+    let x112 = d1 + pr19;
+    let x113 = x5 * x112;
+    let x114 = x39 - x113;
+    let x115 = x5 * x37 + x4 * x112;
+    let pr27 = me * x115;
+    let x116 = mc * x24 + pr27 + mf * x47;
+    let x117 = rr - x39 + x113;
+    let x118 = rr - x17 + x44;
+    let pr21 = mc * x28;
+    let pr14 = rr * md;
+    let x119 = pr21 + pr14;
+    let x120 = x115.powi(2i32);
+    let x121 = x2 * (x64 - ic33 * x4);
+    let x122 = x65 - ic11 * x5;
+    let x123 = ie22 * x11 + x106;
+    let x124 = ic22 + id22;
+    let x125 = ie33 + if11;
+    let x126 = ie22 + if22;
+    let pr13 = u5 * x3;
+    let pr4 = u4 * x2;
+    let x127 = u3
+        * (u3 * x24 + 2.0 * (x24 * pr13) - x27 * pr4 + x2 * (u4 * rr + u4 * x28))
+        + u5.powi(2i32) * x24;
+    let x128 = u7 * x5;
+    let x129 = u4 + x128;
+    let pr0 = u5 * x4;
+    let x130 = x6 * pr0;
+    let x131 = x130 - x7 * x129;
+    let x132 = x3 * x131;
+    let x133 = u7 + x51;
+    let x134 = x133 * pr5;
+    let x135 = x132 + x134;
+    let x136 = rr - x17 - x34 + x35 + x44;
+    let x137 = x37 * pr1;
+    let x138 = x112 * pr0;
+    let pr3 = x7 * x38;
+    let x139 = u5 * x37 - 2.0 * (u7 * pr3);
+    let x140 = x109 * pr4;
+    let x141 = (x13 + x14) * pr13;
+    let x142 = d3 * x135;
+    let x143 = u5.powi(2i32) * x112 + u7.powi(2i32) * pr19;
+    let pr20 = u4 * x3;
+    let pr41 = u7 * x10;
+    let x144 = u3
+        * (l3 * x135 - l4 * (x4 * pr4 - x3 * pr1) + u3 * (x14 + x31 + x32 + x46)
+            + x136 * pr4 - pr3 * pr20 + x3 * (x137 + x138) + x140 + x141 + x142
+            + x38 * pr41) + x4 * x143 + x139 * pr1;
+    let x145 = x43 * pr0;
+    let x146 = x36 - 2.0 * x42;
+    let pr42 = u7.powi(2i32) * d3;
+    let x147 = x6 * pr42 + u5.powi(2i32) * x43;
+    let x148 = x4 * x147 + x146 * pr1
         - u3
-            * (pr3 * pr23 - x158 - x159 - u3 * x53 - x123 * pr13 - x4 * (x46 + x169)
-                - d3 * (x152 + x154 + pr44));
-    let x171 = u4 + 2.0 * x148;
-    let x172 = u7.powi(2i32) * pr3 - u4 * (x46 + x162 + x169 - x171 * pr3) - x165 * pr5;
-    let x173 = x4 * x168 + x3 * x172;
-    let x174 = x4 * x61;
-    let x175 = u4 + x6 * x59 - x5 * x58;
-    let x176 = u5 * x3;
-    let x177 = x3 * x60 - x174 + x176;
-    let x178 = x175 * pr9;
-    let x179 = 2.0 * u5 + x55;
-    let x180 = x62 - u3 * (x5 * x177 - x178) - x179 * pr14;
-    let x181 = x175 * pr16;
-    let x182 = x63 - u3 * (x181 + x6 * x177) + x179 * pr6;
-    let x183 = ic11 * x180;
-    let x184 = ic31 * x182;
-    let x185 = u4 * x61 - x175 * pr5;
-    let x186 = x3 * x72 - x174 + x176;
-    let x187 = 2.0 * u5 + u6 + x55;
-    let x188 = id11 * (x62 - x187 * pr14 + u3 * (x178 - x5 * x186) + x59 * x72);
-    let x189 = x153 * pr58;
-    let x190 = x3 * x151;
-    let x191 = x5 * x88;
-    let x192 = x80 + x191;
-    let x193 = u5 * (2.0 * u7 + x56);
-    let pr37 = u3 * x5;
-    let x194 = x193 - (x81 + x82 - x83) * pr37 - (x84 + x85) * pr14;
-    let x195 = pr43;
-    let x196 = x86 - x6 * x88 + x195;
-    let pr40 = u4 * x8;
-    let x197 = u7 * x78 - x7 * x194 - u3 * (x189 - x190 + x9 * x192) + x196 * pr40;
-    let x198 = u5 * x88 + u3 * ((u4 + x80 + x191) * pr16 + x6 * (x81 + x82 - x83 + x176))
-        - (u5 + x84 + x85) * pr6;
-    let x199 = ie31 * x198;
-    let x200 = ie11 * x197;
-    let x201 = x8 * pr0;
-    let x202 = x7 * x149 + x201;
-    let x203 = x3 * x202;
-    let x204 = x153 * pr59;
-    let x205 = x203 - x204;
-    let pr39 = u4 * x7;
-    let x206 = ie22 * (x89 + u3 * (x203 - x204 + x11 * x192) - x196 * pr39 - x8 * x194);
-    let x207 = ie33 * x198;
-    let x208 = ie31 * x197;
-    let x209 = x5 * x109;
-    let x210 = x80 + x209;
-    let x211 = x193 - (x81 - x83 + x107) * pr37 - (x84 + x108) * pr14;
-    let x212 = x86 + x195 - x6 * x109;
-    let x213 = if11
-        * (u7 * x106 - x7 * x211 - u3 * (x189 - x190 + x9 * x210) + x212 * pr40
-            - x79 * x106);
-    let x214 = x89 + u3 * (x203 - x204 + x11 * x210) - x212 * pr39 - x8 * x211;
-    let x215 = if11
-        * (u5 * x109 + u3 * ((u4 + x80 + x209) * pr16 + x6 * (x81 - x83 + x107 + x176))
-            - (u5 + x84 + x108) * pr6 + x77 * x106);
-    let x216 = x60 * x64 + x58 * pr52 + x58 * pr53 - x96 + x97 - x111 - ic31 * x180
-        - ic33 * x182 - id11 * (x63 - u3 * (x181 + x6 * x186) + x187 * pr6 + x58 * x72)
-        + x207 + x208 + x215;
-    let x217 = id22 * x185;
-    let x218 = x92 - x93 - x110 - x199 - x200 - x213;
-    let pr29 = if22 * x214;
-    let x219 = x94 - x95 + x206 + pr29;
-    let x220 = x4 * ir0 - x7 * x12 * ir0;
-    let x221 = x15 + x5 * x27;
-    let x222 = rr - x18 + x28;
-    let x223 = 2.0 * u7 + x57;
-    let pr41 = u5.powi(2i32) * x6;
-    let pr26 = u7 * x12;
-    let x224 = pr8 * pr41 + u4 * (x4 * (2.0 * x201 + x7 * x171) + x223 * pr8)
-        - u7 * (2.0 * (pr0 * pr4) - pr26);
-    let x225 = x4 * x202 + x153 * pr8;
-    let pr34 = x12.powi(2i32) * x205;
-    let x226 = x205 * ir0 + pr34 * ir0.powi(3i32);
-    let x227 = rf * (x7 * pr26 * ir0 + x8 * x226);
-    let x228 = x48 - x227;
-    let x229 = x8 * pr26 * ir0;
-    let x230 = x7 * x226;
-    let x231 = x27 * pr0;
-    let m_0_0_ = x113;
-    let pr49 = md * pr7;
-    let pr19 = x0 * x4;
-    let m_0_2_ = -(x0 * pr49 + mc * (x1 * x30 + x34 * pr19)
-        + me * (x0 * x114 + x1 * x116) + mf * (x0 * x119 + x1 * x53));
-    let pr50 = me * x122;
-    let pr51 = mf * x124;
-    let pr57 = x3 * x125;
-    let m_0_3_ = x1 * pr50 + x1 * pr51 - x1 * pr57;
-    let pr20 = x1 * x4;
-    let m_0_4_ = mc * (x0 * x33 - x30 * pr20) + mf * (x0 * x51 - x53 * pr20)
-        + me * (x0 * x126 - x116 * pr20);
-    let pr64 = x5 * pr2;
+            * (pr2 * pr20 - x140 - x141 - u3 * x47 - x118 * pr4 - x3 * (x40 + x145)
+                - d3 * (x132 + x134 + pr41));
+    let pr26 = rr * x3;
+    let pr54 = x3 * x27;
+    let x149 = u3 * (pr26 - pr54) - 2.0 * (u5 * x27);
+    let x150 = 2.0 * (u4 * u5 * x24) - x149 * pr7;
+    let x151 = u4.powi(2i32) * x28 + x149 * pr11 - u5.powi(2i32) * x27;
+    let x152 = u3.powi(2i32) + u4.powi(2i32);
+    let x153 = pr23 + u7 * x38;
+    let x154 = u5 * x45;
+    let pr18 = x4 * x7;
+    let pr39 = u7 * l3;
+    let x155 = pr18 * pr39 - u5 * (x34 - x35) + u3 * (x15 + x33 - l4 * pr16 + x110)
+        - x37 * pr0 + x112 * pr1 + x153 * pr18 - x154;
+    let x156 = u5 * x47;
+    let pr59 = x5 * x7;
+    let x157 = x155 * pr7 + u7.powi(2i32) * pr3
+        + u4
+            * (pr39 * pr59 + u4 * pr3 - x137 - x138 - u5 * (x31 + x32) - x156
+                + x153 * pr59);
+    let x158 = u4 * (u4 * x136 + 2.0 * (u7 * pr19)) + x5 * x143 + x155 * pr11
+        - x139 * pr0;
+    let x159 = d2 * pr0 - 2.0 * x20 + x154 - u3 * x111 - x43 * pr1;
+    let x160 = u4 + 2.0 * x128;
+    let x161 = u7.powi(2i32) * pr2 - u4 * (x40 + x145 + x156 - x160 * pr2) - x159 * pr7;
+    let x162 = u4 * (2.0 * x41 + u4 * x118) + x5 * x147 - x159 * pr11 - x146 * pr0;
+    let x163 = x3 * x55;
+    let x164 = u4 + x5 * x53 - x4 * x52;
+    let x165 = u5 * x2;
+    let x166 = x2 * x54 - x163 + x165;
+    let x167 = x164 * pr9;
+    let x168 = 2.0 * u5 + x49;
+    let x169 = x56 - u3 * (x4 * x166 - x167) - x168 * pr12;
+    let x170 = x164 * pr16;
+    let x171 = x57 - u3 * (x170 + x5 * x166) + x168 * pr6;
+    let x172 = ic11 * x169;
+    let x173 = ic31 * x171;
+    let x174 = u4 * x55 - x164 * pr7;
+    let x175 = x2 * x66 - x163 + x165;
+    let x176 = 2.0 * u5 + u6 + x49;
+    let x177 = id11 * (x56 - x176 * pr12 + u3 * (x167 - x4 * x175) + x53 * x66);
+    let x178 = x133 * pr52;
+    let x179 = x2 * x131;
+    let x180 = x4 * x82;
+    let x181 = x74 + x180;
+    let x182 = u5 * (2.0 * u7 + x50);
+    let pr34 = u3 * x4;
+    let x183 = x182 - (x75 + x76 - x77) * pr34 - (x78 + x79) * pr12;
+    let x184 = pr40;
+    let x185 = x80 - x5 * x82 + x184;
+    let pr37 = u4 * x7;
+    let x186 = u7 * x72 - x6 * x183 - u3 * (x178 - x179 + x8 * x181) + x185 * pr37;
+    let x187 = u5 * x82 + u3 * ((u4 + x74 + x180) * pr16 + x5 * (x75 + x76 - x77 + x165))
+        - (u5 + x78 + x79) * pr6;
+    let x188 = ie31 * x187;
+    let x189 = ie11 * x186;
+    let x190 = x7 * pr0;
+    let x191 = x6 * x129 + x190;
+    let x192 = x2 * x191;
+    let x193 = x133 * pr53;
+    let x194 = x192 - x193;
+    let pr36 = u4 * x6;
+    let x195 = ie22 * (x83 + u3 * (x192 - x193 + x10 * x181) - x185 * pr36 - x7 * x183);
+    let x196 = ie33 * x187;
+    let x197 = ie31 * x186;
+    let x198 = x4 * x103;
+    let x199 = x74 + x198;
+    let x200 = x182 - (x75 - x77 + x101) * pr34 - (x78 + x102) * pr12;
+    let x201 = x80 + x184 - x5 * x103;
+    let x202 = if11
+        * (u7 * x100 - x6 * x200 - u3 * (x178 - x179 + x8 * x199) + x201 * pr37
+            - x73 * x100);
+    let x203 = x83 + u3 * (x192 - x193 + x10 * x199) - x201 * pr36 - x7 * x200;
+    let x204 = if11
+        * (u5 * x103 + u3 * ((u4 + x74 + x198) * pr16 + x5 * (x75 - x77 + x101 + x165))
+            - (u5 + x78 + x102) * pr6 + x71 * x100);
+    let x205 = x54 * x58 + x52 * pr46 + x52 * pr47 - x90 + x91 - x105 - ic31 * x169
+        - ic33 * x171 - id11 * (x57 - u3 * (x170 + x5 * x175) + x176 * pr6 + x52 * x66)
+        + x196 + x197 + x204;
+    let x206 = id22 * x174;
+    let x207 = x86 - x87 - x104 - x188 - x189 - x202;
+    let pr28 = if22 * x203;
+    let x208 = x88 - x89 + x195 + pr28;
+    let x209 = x3 * ir0 - x6 * x11 * ir0;
+    let x210 = x14 + x4 * x21;
+    let x211 = rr - x17 + x22;
+    let x212 = 2.0 * u7 + x51;
+    let pr38 = u5.powi(2i32) * x5;
+    let pr24 = u7 * x11;
+    let x213 = pr8 * pr38 + u4 * (x3 * (2.0 * x190 + x6 * x160) + x212 * pr8)
+        - u7 * (2.0 * (pr0 * pr5) - pr24);
+    let x214 = x3 * x191 + x133 * pr8;
+    let pr32 = x11.powi(2i32) * x194;
+    let x215 = x194 * ir0 + pr32 * ir0.powi(3i32);
+    let x216 = rf * (x6 * pr24 * ir0 + x7 * x215);
+    let x217 = x42 - x216;
+    let x218 = x7 * pr24 * ir0;
+    let x219 = x6 * x215;
+    let x220 = x21 * pr0;
+    let m_0_0_ = x107;
+    let pr58 = x3 * pr14;
+    let m_0_2_ = -(pr58 + x3 * pr21 + me * x108 + mf * x111);
+    let m_0_4_ = mc * x27 + mf * x45 + me * x114;
     let pr15 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * pr64 - x1 * x127) + (x0 * pr10 + x1 * x11) * pr15);
-    let m_1_1_ = x113;
-    let m_1_2_ = -(x1 * pr49 - mc * (x0 * x30 - x34 * pr20)
-        - me * (x0 * x116 - x1 * x114) - mf * (x0 * x53 - x1 * x119));
-    let m_1_3_ = x0 * pr57 - x0 * pr50 - x0 * pr51;
-    let m_1_4_ = mc * (x1 * x33 + x30 * pr19) + mf * (x1 * x51 + x53 * pr19)
-        + me * (x1 * x126 + x116 * pr19);
-    let m_1_6_ = (x0 * x11 - x1 * pr10) * pr15 - me * (x1 * pr64 + x0 * x127);
-    let pr56 = x3 * x6;
-    let m_2_2_ = x10 * x100 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
-        + x3 * (x5 * (x101 + x102 + if11 * pr21 - x129) - x130 * pr56 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x114.powi(2i32) + x128)
-        + mf * (x54 + x119.powi(2i32));
-    let pr30 = x3 * x30;
-    let pr32 = x3 * x116;
-    let pr62 = x4 * x116;
-    let pr31 = x3 * x53;
-    let pr61 = x4 * x53;
-    let m_2_3_ = pr28 * pr30
-        + x5 * (x3 * x130 + if11 * (pr56 + x7 * x10) + x7 * x100 - x8 * x131)
-        + x6 * (x101 + x102 - x129) + me * (x121 * pr32 - pr2 * pr62)
-        + mf * (x123 * pr31 - pr3 * pr61);
-    let m_2_4_ = x4 * x132 + x7 * x131 + x8 * (x98 + x99 + if11 * x10)
-        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x116.powi(2i32) - x114 * x126)
-        + mf * (x4 * x53.powi(2i32) - x51 * x119);
-    let m_2_5_ = id22 * x4;
-    let pr33 = x5 * x44;
-    let pr35 = x44 * x116;
-    let m_2_6_ = x101 + x133 * pr21 + me * (x8 * (x114 * pr33 - pr9 * pr35) + pr4 * pr35)
-        + (x8 * (x5 * x119 - x53 * pr9) + x53 * pr4) * pr15;
-    let m_2_7_ = x112;
-    let m_3_3_ = id11 + mc * x34.powi(2i32) + x36
-        + x5
-            * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x134)
-                + x7 * (x103 + x104))
-        + x6 * (x71 + ic33 * x6 + x105 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x121.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x123.powi(2i32));
-    let m_3_4_ = x8 * (x103 + x104 - x53 * pr15 - (ie22 - if11 + if22) * pr17)
-        - me * x116 * pr2;
-    let pr66 = x6 * x8.powi(2i32);
-    let m_3_6_ = x105 + x6 * x133 + me * (x121 * pr18 + x44.powi(2i32) * pr66)
-        + (d3 * pr66 + x7 * x123) * pr15;
-    let m_3_7_ = -(if22 * pr10);
-    let m_4_4_ = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
-        + x7.powi(2i32) * x134 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x128 + x126.powi(2i32));
+    let m_0_6_ = -((me * x38 + pr15) * pr18);
+    let m_1_2_ = x116;
+    let m_1_3_ = x2 * x119 + me * (x2 * x117 - x3 * pr3) - mf * (x3 * pr2 - x2 * x118);
+    let m_1_4_ = x3 * x116;
+    let m_1_6_ = me * (x38 * pr5 - pr3 * pr9) + x10 * pr15;
+    let pr50 = x2 * x5;
+    let m_2_2_ = x9 * x94 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
+        + if22 * x11.powi(2i32)
+        + x2 * (x4 * (x95 + x96 + if11 * pr22 - x121) - x122 * pr50 + id11 * x2)
+        + x3.powi(2i32) * (ic22 + id22 + x30)
+        + mc * (x29 + x3.powi(2i32) * x28.powi(2i32)) + me * (x108.powi(2i32) + x120)
+        + mf * (x48 + x111.powi(2i32));
+    let pr29 = x2 * x24;
+    let pr51 = x2 * x115;
+    let pr56 = x3 * x115;
+    let pr30 = x2 * x47;
+    let pr55 = x3 * x47;
+    let m_2_3_ = pr21 * pr29
+        + x4 * (x2 * x122 + if11 * (pr50 + x6 * x9) + x6 * x94 - x7 * x123)
+        + x5 * (x95 + x96 - x121) + me * (x117 * pr51 - pr3 * pr56)
+        + mf * (x118 * pr30 - pr2 * pr55);
+    let m_2_4_ = x3 * x124 + x6 * x123 + x7 * (x92 + x93 + if11 * x9)
+        + mc * (x3 * x24.powi(2i32) - x28 * pr54)
+        + me * (x3 * x115.powi(2i32) - x108 * x114)
+        + mf * (x3 * x47.powi(2i32) - x45 * x111);
+    let m_2_5_ = id22 * x3;
+    let pr31 = x4 * x38;
+    let pr33 = x38 * x115;
+    let m_2_6_ = x95 + x125 * pr22 + me * (x7 * (x108 * pr31 - pr9 * pr33) + pr5 * pr33)
+        + (x7 * (x4 * x111 - x47 * pr9) + x47 * pr5) * pr15;
+    let m_2_7_ = x106;
+    let m_3_3_ = id11 + mc * x28.powi(2i32) + x30
+        + x4
+            * (ic11 * x4 + x64 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x126)
+                + x6 * (x97 + x98))
+        + x5 * (x65 + ic33 * x5 + x99 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2i32) * x38.powi(2i32) + x117.powi(2i32))
+        + mf * (d3.powi(2i32) * x7.powi(2i32) + x118.powi(2i32));
+    let m_3_4_ = x7 * (x97 + x98 - x47 * pr15 - (ie22 - if11 + if22) * pr17)
+        - pr3 * pr27;
+    let pr60 = x5 * x7.powi(2i32);
+    let m_3_6_ = x99 + x5 * x125 + me * (x117 * pr19 + x38.powi(2i32) * pr60)
+        + (d3 * pr60 + x6 * x118) * pr15;
+    let m_3_7_ = -(if22 * pr18);
+    let m_4_4_ = ic22 + id22 + mc * (x29 + x27.powi(2i32)) + mf * (x45.powi(2i32) + x48)
+        + x6.powi(2i32) * x126 + x7.powi(2i32) * (ie11 + if11)
+        + me * (x120 + x114.powi(2i32));
     let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x126 * pr33 + x6 * pr35)
-        - mf * (x5 * x51 + x6 * x53) * pr3;
-    let m_4_7_ = if22 * x7;
+    let m_4_6_ = ie31 * x7 - me * x7 * (x114 * pr31 + x5 * pr33)
+        - mf * (x4 * x45 + x5 * x47) * pr2;
+    let m_4_7_ = if22 * x6;
     let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
+    let m_6_6_ = ie33 + if11 + me * x38.powi(2i32) + d3.powi(2i32) * mf;
     let m_7_7_ = if22;
-    let pr71 = pr5 * pr22;
-    let pr36 = x140 * pr7;
-    let f_0_ = -(mc * (x1 * x139 - x0 * x137) - md * (2.0 * (x0 * pr71) - x1 * pr36)
-        + me * (x1 * x164 - x0 * x161) + mf * (x1 * x173 - x0 * x170));
-    let f_1_ = md * (2.0 * (x1 * pr71) + x0 * pr36) + mc * (x1 * x137 + x0 * x139)
-        + me * (x1 * x161 + x0 * x164) + mf * (x1 * x170 + x0 * x173);
-    let f_2_ = -(x3
-        * (2.0 * (u4 * pr12 * pr47) - x6 * (x66 - x67 - x73 + x183 + x184 + x188)
-            - x5 * x216) + x4 * (x68 + x69 - ic22 * x185 - x217)
-        + mc * (x4 * x34 * x137 + x138 * pr30 - x30 * pr63)
-        + me * (x114 * x161 - x147 * pr62 - x163 * pr32)
-        + mf * (x119 * x170 - x168 * pr61 - x172 * pr31)
-        + x10 * (x92 - x93 - x199 - x200) + x12 * (x94 - x95 + x206) + x12 * pr29
-        - x10 * (x110 + x213));
+    let f_0_ = 2.0 * (u3 * pr4 * pr14) + mc * x127 + me * x144 + mf * x148;
+    let pr57 = x3 * x151;
+    let f_2_ = -(x2
+        * (2.0 * (u4 * pr11 * pr43) - x5 * (x60 - x61 - x67 + x172 + x173 + x177)
+            - x4 * x205) + x3 * (x62 + x63 - ic22 * x174 - x206)
+        + mc * (x3 * x28 * x127 + x150 * pr29 - x24 * pr57)
+        + me * (x108 * x144 - x158 * pr56 - x157 * pr51)
+        + mf * (x111 * x148 - x162 * pr55 - x161 * pr30) + x9 * (x86 - x87 - x188 - x189)
+        + x11 * (x88 - x89 + x195) + x11 * pr28 - x9 * (x104 + x202));
     let f_3_ = t4
-        + g * (x4 * x125 + me * (x4 * x121 + x3 * pr2) + mf * (x3 * pr3 + x4 * x123))
-        + x6 * x216 - x138 * pr28 - x3 * (u4.powi(2i32) * pr7 - pr36) * pr46
-        - me * (x147 * pr2 - x121 * x163) - mf * (x168 * pr3 - x123 * x172)
-        - x5 * (x66 - x67 - x73 + x183 + x184 + x188 - x8 * x219 + x7 * x218);
-    let f_4_ = -(x68 + x69 - x132 * x185 - mc * (x33 * x137 + x30 * x136)
-        - me * (x126 * x161 + x116 * x147) - mf * (x51 * x170 + x53 * x168) + x8 * x218
-        + x7 * x219 + g * (mc * pr30 + me * pr32 + mf * pr31));
-    let f_5_ = t6 + x217;
-    let pr48 = d3 * x12;
-    let f_6_ = t7 - x96 + x97 - x111 + x207 + x208 + x215
-        - mf * (d3 * (x8 * (x5 * x170 + x6 * x168) - x7 * x172) - g * pr48)
-        - me * (x8 * (x161 * pr33 + x6 * x44 * x147) - x163 * pr18 - g * x12 * x44);
-    let f_7_ = -pr29;
-    let pr68 = x11 * x12;
-    let b_0_3_ = x16 + x118
+        + g * (x3 * x119 + me * (x3 * x117 + x2 * pr3) + mf * (x2 * pr2 + x3 * x118))
+        + x5 * x205 - x150 * pr21 - x2 * (u4.powi(2i32) * pr26 - x152 * pr26) * pr14
+        - me * (x158 * pr3 - x117 * x157) - mf * (x162 * pr2 - x118 * x161)
+        - x4 * (x60 - x61 - x67 + x172 + x173 + x177 - x7 * x208 + x6 * x207);
+    let f_4_ = -(x62 + x63 - x124 * x174 - mc * (x27 * x127 + x24 * x151)
+        - me * (x114 * x144 + x115 * x158) - mf * (x45 * x148 + x47 * x162) + x7 * x207
+        + x6 * x208 + g * (mc * pr29 + x2 * pr27 + mf * pr30));
+    let f_5_ = t6 + x206;
+    let pr45 = d3 * x11;
+    let f_6_ = t7 - x90 + x91 - x105 + x196 + x197 + x204
+        - mf * (d3 * (x7 * (x4 * x148 + x5 * x162) - x6 * x161) - g * pr45)
+        - me * (x7 * (x144 * pr31 + x5 * x38 * x158) - x157 * pr19 - g * x11 * x38);
+    let f_7_ = -pr28;
+    let pr62 = x10 * x11;
+    let b_0_3_ = x15 + x110
         - rf
-            * (2.0 * (pr68 * ir0) - pr68 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    let b_0_4_ = -(x3
-        * (x15
-            + x5
-                * (d1 + x20
-                    - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                            - 2.0 * (x12 * ir0)))));
-    let pr67 = x10 * x12;
-    let b_0_6_ = pr48
+            * (2.0 * (pr62 * ir0) - pr62 * ir0.powi(3i32)
+                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+    let b_0_4_ = -(x2
+        * (x14
+            + x4
+                * (d1 + x19
+                    - rf * x7
+                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                            - 2.0 * (x11 * ir0)))));
+    let pr61 = x9 * x11;
+    let b_0_6_ = pr45
         - rf
-            * (pr67 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr67 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
+            * (pr61 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
+                - 2.0 * (pr61 * ir0));
+    let b_1_0_ = 1.0;
     let b_1_4_ = rr;
     let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr27 * ir0 + x118);
-    let b_3_4_ = x18 + rf * x3 * ir0 - x28;
-    let b_3_6_ = -(x5 * (x19 + rf * x220));
-    let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x221;
-    let b_4_3_ = -(rf * ir0 + x4 * x29 - x3 * x222);
-    let b_4_4_ = x4 * x221;
-    let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    let b_4_7_ = rf * pr10 * ir0;
-    let pr70 = x12.powi(2i32) * x205.powi(2i32);
-    let pr69 = x12 * x224;
+    let b_2_1_ = 1.0;
+    let b_3_0_ = 1.0;
+    let b_3_2_ = -(x15 - x10 * pr25 * ir0 + x110);
+    let b_3_4_ = x17 + rf * x2 * ir0 - x22;
+    let b_3_6_ = -(x4 * (x18 + rf * x209));
+    let b_3_7_ = rf * x10 * ir0;
+    let b_4_1_ = 1.0;
+    let b_4_2_ = x210;
+    let b_4_3_ = -(rf * ir0 + x3 * x23 - x2 * x211);
+    let b_4_4_ = x3 * x210;
+    let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
+    let b_4_7_ = rf * pr18 * ir0;
+    let pr64 = x11.powi(2i32) * x194.powi(2i32);
+    let pr63 = x11 * x213;
     let b_0_ = d3
-        * (pr4 * pr41 + u4 * (x4 * (2.0 * x150 - x8 * x171) + x223 * pr4)
-            + u7 * (2.0 * (pr0 * pr8) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x158 + (2.0 * x14 + 2.0 * x15) * pr24)
+        * (pr5 * pr38 + u4 * (x3 * (2.0 * x130 - x7 * x160) + x212 * pr5)
+            + u7 * (2.0 * (pr0 * pr8) - u7 * x9)) + u5.powi(2i32) * x2 * (x16 - x17)
+        + u4 * (x140 + (2.0 * x13 + 2.0 * x14) * pr13)
         + rf
-            * (x205.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
-                - 5.0 * (pr70 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x205.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x205.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
-                + x12.powi(3i32) * x224 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
-    let b_1_ = u3 * (x23 - x24);
-    let b_2_ = -(u3 * (x21 + x22));
-    let pr11 = x12 * x205;
-    let b_3_ = -(pr17 * pr45
+            * (x194.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr64 * ir0.powi(5i32))
+                - 5.0 * (pr64 * ir0.powi(3i32))
+                - 3.0 * (x11.powi(4i32) * x194.powi(2i32) * ir0.powi(5i32))
+                - 2.0 * (x194.powi(2i32) * ir0) - pr63 * ir0.powi(3i32)
+                + x11.powi(3i32) * x213 * ir0.powi(3i32) + 2.0 * (pr63 * ir0));
+    let b_1_ = u3 * heading_uy;
+    let b_2_ = -(u3 * heading_ux);
+    let pr10 = x11 * x194;
+    let b_3_ = -(pr17 * pr42
         + rf
             * (u7
-                * (x5 * (pr13 * ir0 + x4 * pr11 * ir0.powi(3i32) + x229 - x230)
-                    - x220 * pr1) - u5 * (x3 * pr11 * ir0.powi(3i32) - pr23 * ir0)
-                - u8 * (x11 * pr11 * ir0.powi(3i32) - x225 * ir0)
+                * (x4 * (pr4 * ir0 + x3 * pr10 * ir0.powi(3i32) + x218 - x219)
+                    - x209 * pr1) - u5 * (x2 * pr10 * ir0.powi(3i32) - pr20 * ir0)
+                - u8 * (x10 * pr10 * ir0.powi(3i32) - x214 * ir0)
                 - u3
-                    * (x11 * x205 * ir0 + x11 * pr34 * ir0.powi(3i32)
-                        - x12 * x225 * ir0)) + u5 * (x6 * (x42 - x48) + x231)
-        - x228 * pr1 - u3 * (x23 - x24 - x158 - x159 - x160));
+                    * (x10 * x194 * ir0 + x10 * pr32 * ir0.powi(3i32)
+                        - x11 * x214 * ir0)) + u5 * (x5 * (x36 - x42) + x220)
+        - x217 * pr1 - u3 * (heading_uy - x140 - x141 - x142));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
-                + x6 * pr11 * ir0.powi(3i32) - x12 * x155 * ir0 - x9 * x205 * ir0
-                - x9 * pr34 * ir0.powi(3i32))
-            + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x226)
-                    - u8 * (x5 * pr11 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr11 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x143)
-        + x4
-            * (u4 * (x47 + rf * (x229 - x230)) + u4.powi(2i32) * x222 + x228 * pr0
-                - u5 * (x25 - x27 * pr1)) + x225 * pr25
-        - x3 * (u4 * (x231 + x6 * (x42 - x48 + x227)) + u4 * (x46 + x231 - u4 * x29)));
-    let x232 = 1.0 / b_0_4_;
-    let elimination_0 = x232;
+            * (x4 * (u5 * ir0 - x6 * (pr35 * ir0 + u8 * ir0))
+                + x5 * pr10 * ir0.powi(3i32) - x11 * x135 * ir0 - x8 * x194 * ir0
+                - x8 * pr32 * ir0.powi(3i32))
+            + x7
+                * (u3 * (x11 * pr1 * ir0 - x4 * x215)
+                    - u8 * (x4 * pr10 * ir0.powi(3i32) - pr1 * ir0))
+            + u4 * pr10 * ir0.powi(3i32))
+        + u5 * (x5 * (u3 * x43 - d2 * pr4 + x21 * pr13) - (u3 + pr13) * pr44)
+        + u4 * (x211 * pr20 - x2 * (x220 - u4 * x23)) + u3 * (x20 + heading_ux)
+        + x3 * (u4 * (x41 + rf * (x218 - x219)) + x217 * pr0) + x214 * pr23
+        - (x220 + x5 * (x36 - x42 + x216)) * pr4);
+    let x221 = 1.0 / b_0_4_;
+    let elimination_0 = x221;
     let elimination_1 = b_1_4_ * elimination_0;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
@@ -6340,238 +6310,152 @@ pub fn state_accelerations(
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x233 = 1.0 / b_1_0_;
-    let elimination_13 = x233;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
-    let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
-    let elimination_18 = -(elimination_3 * elimination_14);
-    let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
-    let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
-    let elimination_24 = elimination_7 - elimination_3 * elimination_20;
-    let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
-    let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
-    let elimination_30 = elimination_11 - elimination_3 * elimination_26;
-    let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x234 = 1.0 / elimination_15;
-    let elimination_32 = x234;
-    let elimination_33 = elimination_21 * elimination_32;
-    let elimination_34 = elimination_22 - elimination_16 * elimination_33;
-    let elimination_35 = elimination_23 - elimination_17 * elimination_33;
-    let elimination_36 = elimination_24 - elimination_18 * elimination_33;
-    let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
-    let elimination_39 = elimination_28 - elimination_16 * elimination_38;
-    let elimination_40 = elimination_29 - elimination_17 * elimination_38;
-    let elimination_41 = elimination_30 - elimination_18 * elimination_38;
-    let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x235 = 1.0 / b_3_7_;
-    let elimination_43 = x235;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
-    let elimination_46 = elimination_39 - elimination_34 * elimination_44;
-    let elimination_47 = elimination_40 - elimination_35 * elimination_44;
-    let elimination_48 = elimination_41 - elimination_36 * elimination_44;
-    let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x236 = 1.0 / elimination_45;
-    let elimination_51 = x236;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x235;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x234;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x233;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x232;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x237 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x238 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
-        + m_0_4_ * elimination_73;
-    let x239 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x240 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
-        + m_1_4_ * elimination_73;
-    let x241 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
-        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x242 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
-        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x243 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
-        + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x244 = m_2_5_ * elimination_53;
-    let x245 = m_0_6_ * elimination_69;
-    let x246 = m_1_6_ * elimination_64;
-    let x247 = m_2_6_ * elimination_54;
-    let x248 = m_4_6_ * elimination_73;
-    let x249 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x250 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x251 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
-        - m_0_4_ * elimination_74;
-    let x252 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
-        - m_1_4_ * elimination_74;
-    let x253 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
-        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x254 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
-        - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x255 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
-    let x256 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
-        + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
-        + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
-                + m_0_4_ * elimination_72)
-        + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
-                + m_1_4_ * elimination_72)
-        + elimination_52
-            * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
-                + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
-                + m_2_7_ * elimination_57)
-        + elimination_72
-            * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
-                + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
-                + m_4_7_ * elimination_57)
-        + elimination_57
-            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
-    let x257 = elimination_68 * x237;
-    let x258 = elimination_63 * x239;
-    let x259 = elimination_53 * x241;
-    let x260 = elimination_58 * x249;
-    let x261 = elimination_69 * x238;
-    let x262 = elimination_64 * x240;
-    let x263 = elimination_54 * x242;
-    let x264 = elimination_73 * x243;
-    let x265 = elimination_59 * x250;
-    let elimination_75 = x256;
-    let i0 = 1.0 / elimination_75;
-    let elimination_76 = i0;
-    let elimination_77 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x237
-        + elimination_62 * x239 + elimination_52 * x241
-        + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
-                + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x249) * elimination_76;
-    let elimination_78 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
-        + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x238 + elimination_62 * x240 + elimination_52 * x242
-        + elimination_72 * x243 + elimination_57 * x250) * elimination_76;
-    let elimination_79 = m_5_5_ + x244 + x257 + x258 + x259 + x260
-        - elimination_75 * elimination_77.powi(2i32);
-    let i1 = 1.0 / elimination_79;
-    let elimination_80 = i1;
-    let elimination_81 = elimination_80
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x238
-            + elimination_63 * x240 + elimination_53 * x242 + elimination_58 * x250
-            - elimination_75 * elimination_77 * elimination_78);
-    let elimination_82 = m_6_6_ + x245 + x246 + x247 + x248 + x261 + x262 + x263 + x264
-        + x265 - elimination_75 * elimination_78.powi(2i32)
-        - elimination_79 * elimination_81.powi(2i32);
-    let i2 = 1.0 / elimination_82;
-    let elimination_84 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
-        - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x251 + elimination_62 * x252 + elimination_52 * x253
-        + elimination_72 * x254 + elimination_57 * x255;
-    let elimination_85 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x251 + elimination_63 * x252 + elimination_53 * x253
-        + elimination_58 * x255 - elimination_77 * elimination_84;
-    let elimination_86 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x251
-        + elimination_64 * x252 + elimination_54 * x253 + elimination_73 * x254
-        + elimination_59 * x255 - elimination_78 * elimination_84
-        - elimination_81 * elimination_85;
-    let elimination_87 = elimination_86 * i2;
-    let elimination_88 = elimination_85 * i1 - elimination_81 * elimination_87;
-    let elimination_89 = elimination_84 * i0 - elimination_77 * elimination_88
-        - elimination_78 * elimination_87;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_89
-        + elimination_68 * elimination_88 + elimination_69 * elimination_87;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_89
-        + elimination_63 * elimination_88 + elimination_64 * elimination_87;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_89
-        + elimination_53 * elimination_88 + elimination_54 * elimination_87;
-    acc[3usize] = elimination_89;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_89
-        + elimination_73 * elimination_87;
-    acc[5usize] = elimination_88;
-    acc[6usize] = elimination_87;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_89
-        + elimination_58 * elimination_88 + elimination_59 * elimination_87;
-    pivots[0usize] = b_0_4_;
-    pivots[1usize] = b_1_0_;
-    pivots[2usize] = elimination_15;
-    pivots[3usize] = b_3_7_;
-    pivots[4usize] = elimination_45;
-    pivots[5usize] = elimination_75;
-    pivots[6usize] = elimination_79;
-    pivots[7usize] = elimination_82;
-    pivots[8usize] = x256;
-    pivots[9usize] = m_5_5_ + x244 + x257 + x258 + x259 + x260;
-    pivots[10usize] = m_6_6_ + x245 + x246 + x247 + x248 + x261 + x262 + x263 + x264
-        + x265;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = b_0_3_;
-    b[4usize] = b_0_4_;
-    b[5usize] = 0.0;
-    b[6usize] = b_0_6_;
-    b[7usize] = 0.0;
-    b[8usize] = b_1_0_;
-    b[9usize] = b_1_1_;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = b_1_4_;
-    b[13usize] = b_1_5_;
-    b[14usize] = 0.0;
-    b[15usize] = 0.0;
-    b[16usize] = b_2_0_;
-    b[17usize] = b_2_1_;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = b_3_0_;
-    b[25usize] = b_3_1_;
-    b[26usize] = b_3_2_;
-    b[27usize] = 0.0;
-    b[28usize] = b_3_4_;
-    b[29usize] = 0.0;
-    b[30usize] = b_3_6_;
-    b[31usize] = b_3_7_;
-    b[32usize] = b_4_0_;
-    b[33usize] = b_4_1_;
-    b[34usize] = b_4_2_;
-    b[35usize] = b_4_3_;
-    b[36usize] = b_4_4_;
-    b[37usize] = 0.0;
-    b[38usize] = b_4_6_;
-    b[39usize] = b_4_7_;
+    let x222 = 1.0 / b_1_0_;
+    let elimination_13 = x222;
+    let elimination_14 = b_3_0_ * elimination_13;
+    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
+    let elimination_16 = b_1_5_ * elimination_14;
+    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
+    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
+    let x223 = 1.0 / b_2_1_;
+    let elimination_19 = x223;
+    let elimination_20 = b_4_1_ * elimination_19;
+    let elimination_21 = elimination_12 + b_2_ * elimination_20;
+    let x224 = 1.0 / b_3_7_;
+    let elimination_22 = x224;
+    let elimination_23 = b_4_7_ * elimination_22;
+    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_25 = elimination_10 - elimination_15 * elimination_23;
+    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_27 = elimination_11 - elimination_17 * elimination_23;
+    let elimination_28 = elimination_21 - elimination_18 * elimination_23;
+    let x225 = 1.0 / elimination_24;
+    let elimination_30 = x225;
+    let elimination_31 = elimination_25 * elimination_30;
+    let elimination_32 = elimination_26 * elimination_30;
+    let elimination_33 = elimination_27 * elimination_30;
+    let elimination_34 = elimination_28 * elimination_30;
+    let elimination_35 = x224;
+    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
+    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_40 = x223;
+    let elimination_41 = -(b_2_ * elimination_40);
+    let elimination_42 = x222;
+    let elimination_43 = elimination_2 * elimination_42;
+    let elimination_44 = -(b_1_5_ * elimination_42);
+    let elimination_45 = elimination_3 * elimination_42;
+    let elimination_46 = elimination_4 * elimination_42;
+    let elimination_47 = x221;
+    let elimination_48 = -(b_0_3_ * elimination_47);
+    let elimination_49 = -(b_0_6_ * elimination_47);
+    let elimination_50 = -(b_0_ * elimination_47);
+    let x226 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
+    let x227 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+        + m_0_4_ * elimination_49;
+    let x228 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+        + m_2_7_ * elimination_37;
+    let x229 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
+        + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
+    let x230 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+        + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
+    let x231 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
+    let x232 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
+        + m_7_7_ * elimination_38;
+    let x233 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+        - m_0_4_ * elimination_50;
+    let x234 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
+        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
+    let x235 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+        - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
+    let x236 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
+        - m_7_7_ * elimination_39;
+    let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
+        + m_3_7_ * elimination_36
+        + elimination_43
+            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
+                + m_0_4_ * elimination_48)
+        + elimination_31
+            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
+                + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
+        + elimination_48
+            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+                + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
+        + elimination_36
+            * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
+                + m_7_7_ * elimination_36);
+    let i0 = 1.0 / elimination_51;
+    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x226
+        + elimination_32 * x228 + elimination_37 * x231;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_45 * x227 + elimination_33 * x229
+        + elimination_49 * x230 + elimination_38 * x232;
+    let elimination_54 = i0;
+    let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
+        + elimination_43 * x226 + elimination_31 * x228
+        + elimination_48
+            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x231) * elimination_54;
+    let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
+        + m_3_7_ * elimination_38 + elimination_43 * x227 + elimination_31 * x229
+        + elimination_48 * x230 + elimination_36 * x232) * elimination_54;
+    let elimination_57 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+    let i1 = 1.0 / elimination_57;
+    let elimination_58 = i1;
+    let elimination_59 = elimination_58
+        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x227
+            + elimination_32 * x229 + elimination_37 * x232
+            - elimination_51 * elimination_55 * elimination_56);
+    let elimination_60 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
+        - elimination_57 * elimination_59.powi(2i32);
+    let i2 = 1.0 / elimination_60;
+    let elimination_62 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x233
+        + elimination_31 * x234 + elimination_48 * x235 + elimination_36 * x236;
+    let elimination_63 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
+        + elimination_44 * x233 + elimination_32 * x234 + elimination_37 * x236
+        - elimination_55 * elimination_62;
+    let elimination_64 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x233
+        + elimination_33 * x234 + elimination_49 * x235 + elimination_38 * x236
+        - elimination_56 * elimination_62 - elimination_59 * elimination_63;
+    let elimination_65 = elimination_64 * i2;
+    let elimination_66 = elimination_63 * i1 - elimination_59 * elimination_65;
+    let elimination_67 = elimination_62 * i0 - elimination_55 * elimination_66
+        - elimination_56 * elimination_65;
+    let x237 = elimination_46 + elimination_43 * elimination_67
+        + elimination_44 * elimination_66 + elimination_45 * elimination_65;
+    acc[0usize] = x0 * x237 - x1 * elimination_41;
+    acc[1usize] = x1 * x237 + x0 * elimination_41;
+    acc[2usize] = elimination_34 + elimination_31 * elimination_67
+        + elimination_32 * elimination_66 + elimination_33 * elimination_65;
+    acc[3usize] = elimination_67;
+    acc[4usize] = elimination_50 + elimination_48 * elimination_67
+        + elimination_49 * elimination_65;
+    acc[5usize] = elimination_66;
+    acc[6usize] = elimination_65;
+    acc[7usize] = elimination_39 + elimination_36 * elimination_67
+        + elimination_37 * elimination_66 + elimination_38 * elimination_65;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            b_3_7_,
+            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            elimination_24,
+            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [elimination_51, elimination_57, elimination_60],
+            [elimination_51, elimination_52, elimination_53],
+        ),
+    ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, with the elimination's pivots and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 374 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 369 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -6579,9 +6463,7 @@ pub fn upright_linear(
     p: &[f64; NP],
     a_r: &mut [f64; 16usize],
     b_r: &mut [f64; 8usize],
-    pivots: &mut [f64; 11usize],
-    b: &mut [f64; 40usize],
-) {
+) -> bool {
     let q5 = q[4usize];
     let u6 = u[5usize];
     let rf = p[0usize];
@@ -6619,168 +6501,166 @@ pub fn upright_linear(
     let x8 = ic31 * x1;
     let x9 = ic31 * x0;
     let x10 = ie31 * x1;
-    let x11 = ic33 * x0;
-    let x12 = ic11 * x1;
-    let x13 = ie33 + if11;
-    let x14 = ie31 * x0;
-    let x15 = ie33 * x0;
-    let x16 = if11 * x0;
-    let x17 = d1 + d3 + l3;
-    let x18 = x1 * x5 + x0 * x17;
-    let x19 = d1 + d3;
-    let x20 = x1 * x19;
-    let x21 = d2 * x1 + x0 * x19;
     let pr2 = me * x6;
     let pr1 = d3 * mf;
-    let x22 = pr2 + pr1;
+    let x11 = pr2 + pr1;
+    let x12 = ic33 * x0;
+    let x13 = ic11 * x1;
+    let x14 = ie33 + if11;
+    let x15 = ie31 * x0;
+    let x16 = ie33 * x0;
+    let x17 = if11 * x0;
+    let x18 = d1 + d3 + l3;
+    let x19 = x1 * x5 + x0 * x18;
+    let x20 = d1 + d3;
+    let x21 = x1 * x20;
+    let x22 = d2 * x1 + x0 * x20;
     let pr6 = mc * x3;
-    let pr7 = me * x18;
-    let pr8 = mf * x21;
+    let pr7 = me * x19;
+    let pr8 = mf * x22;
     let x23 = pr6 + pr7 + pr8;
     let x24 = ie11 * x1;
     let x25 = d3 - rf * x1;
-    let x26 = rr - x0 * x5 + x1 * x17;
-    let x27 = rr - x2 + x20;
+    let x26 = rr - x0 * x5 + x1 * x18;
+    let x27 = rr - x2 + x21;
     let x28 = mc * x4 + rr * md + me * x26 + mf * x27;
     let upright_1 = mc + md + me + mf;
-    let upright_4 = x23;
-    let upright_5 = x28;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x3.powi(2i32) - x1 * (x9 - x12)
-        - x1 * (x14 - x24) - x0 * (x8 + x10 - x11 - x15 - x16) + me * x18.powi(2i32)
-        + mf * x21.powi(2i32);
-    let upright_7 = x4 * pr6 + x26 * pr7 + x27 * pr8 + x0 * (x9 - x12 + x14 - x24)
-        - x1 * (x8 + x10 - x11 - x15);
-    let upright_8 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x8 + x10 + x16 + ie11 * x0)
-        + x1 * (x9 + ic33 * x1 + ie33 * x1 + if11 * x1 + x14) + me * x26.powi(2i32)
+    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x3.powi(2i32) - x1 * (x9 - x13)
+        - x1 * (x15 - x24) - x0 * (x8 + x10 - x12 - x16 - x17) + me * x19.powi(2i32)
+        + mf * x22.powi(2i32);
+    let upright_4 = x4 * pr6 + x26 * pr7 + x27 * pr8 + x0 * (x9 - x13 + x15 - x24)
+        - x1 * (x8 + x10 - x12 - x16);
+    let upright_5 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
+        + x0 * (ic11 * x0 + x8 + x10 + x17 + ie11 * x0)
+        + x1 * (x9 + ic33 * x1 + ie33 * x1 + if11 * x1 + x15) + me * x26.powi(2i32)
         + mf * x27.powi(2i32);
-    let upright_10 = -x21;
-    let upright_13 = rf + x2 - x20;
-    let upright_15 = -(rf - rr + x2 - x20);
-    let upright_16 = -upright_15;
+    let upright_7 = -(rf - rr + x2 - x21);
+    let upright_8 = -x22;
+    let upright_10 = -upright_7;
+    let upright_12 = rf + x2 - x21;
     let x29 = 1.0 / rf;
-    let upright_17 = x29;
-    let upright_18 = x21;
-    let upright_19 = 1.0 / upright_18;
-    let upright_20 = upright_16 * upright_19;
-    let upright_21 = x29;
-    let upright_22 = 1.0 / upright_10;
-    let x30 = upright_5 + upright_4 * upright_20;
-    let x31 = upright_7 + upright_6 * upright_20;
-    let x32 = upright_8 + upright_7 * upright_20 + upright_20 * x31;
-    let upright_23 = x32;
-    let i0 = 1.0 / upright_23;
-    let upright_24 = rr * upright_21;
-    let upright_25 = -rr;
-    let x33 = i0;
-    let upright_26 = x33;
-    let upright_27 = x22;
-    let upright_28 = -(x10 - x0 * x13 - x18 * pr2 - x21 * pr1);
-    let upright_29 = x1 * x13 + x14 + x26 * pr2 + x27 * pr1;
-    let upright_30 = x25;
-    let upright_31 = -upright_30;
-    let upright_32 = upright_19 * upright_31;
-    let x34 = upright_27 + upright_4 * upright_32;
-    let x35 = upright_28 + upright_6 * upright_32;
-    let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x35);
-    let upright_34 = u6 * upright_24;
-    let upright_35 = -(g * x23);
-    let upright_36 = u6 * upright_25;
-    let upright_37 = ie33 + if11 + me * x6.powi(2i32) + d3.powi(2i32) * mf;
-    let x36 = id22 + upright_1 * upright_25.powi(2i32) + if22 * upright_24.powi(2i32);
-    let upright_38 = x36;
-    let x37 = upright_28 * upright_32;
-    let x38 = upright_32 * x35;
-    let upright_40 = upright_37 + x37 + x38 - upright_23 * upright_33.powi(2i32);
-    let i1 = 1.0 / upright_40;
-    let upright_44 = -(rf - rr - d1 * x1 + x2 - x7);
-    let upright_52 = -(upright_22 * upright_44);
-    let upright_54 = x25;
-    let upright_59 = -(upright_22 * upright_54);
+    let upright_14 = x29;
+    let upright_15 = x22;
+    let upright_16 = 1.0 / upright_15;
+    let upright_17 = upright_10 * upright_16;
+    let upright_18 = x29;
+    let upright_19 = 1.0 / upright_8;
+    let x30 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x30;
+    let i0 = 1.0 / upright_20;
+    let upright_21 = rr * upright_18;
+    let upright_22 = -rr;
+    let x31 = i0;
+    let upright_23 = x31;
+    let upright_24 = -(x10 - x0 * x14 - x19 * pr2 - x22 * pr1);
+    let upright_25 = x1 * x14 + x15 + x26 * pr2 + x27 * pr1;
+    let upright_26 = x25;
+    let upright_27 = -upright_26;
+    let upright_28 = upright_16 * upright_27;
+    let x32 = upright_24 + upright_3 * upright_28;
+    let upright_29 = upright_23
+        * (upright_25 + upright_4 * upright_28 + upright_17 * x32);
+    let upright_30 = x23;
+    let upright_31 = x28;
+    let upright_32 = u6 * upright_21;
+    let upright_33 = -(g * x23);
+    let upright_34 = u6 * upright_22;
+    let upright_35 = ie33 + if11 + me * x6.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_36 = upright_35 + upright_24 * upright_28 + upright_28 * x32;
+    let upright_37 = id22 + upright_1 * upright_22.powi(2i32)
+        + if22 * upright_21.powi(2i32);
+    let upright_39 = upright_36 - upright_20 * upright_29.powi(2i32);
+    let i1 = 1.0 / upright_39;
+    let upright_40 = x11;
+    let upright_43 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_51 = -(upright_19 * upright_43);
+    let upright_53 = x25;
+    let upright_58 = -(upright_19 * upright_53);
     let upright_60 = g * x28;
-    let upright_61 = upright_60 + upright_35 * upright_52;
-    let upright_63 = g * pr2 + g * pr1;
-    let upright_64 = upright_63 + upright_35 * upright_59 - upright_33 * upright_61;
+    let upright_61 = upright_60 + upright_33 * upright_51;
+    let upright_63 = g * pr1 + g * pr2;
+    let upright_64 = upright_63 + upright_33 * upright_58 - upright_29 * upright_61;
     let upright_65 = upright_64 * i1;
-    let upright_66 = upright_61 * i0 - upright_33 * upright_65;
+    let upright_66 = upright_61 * i0 - upright_29 * upright_65;
     let upright_72 = x25;
     let pr5 = rf * x0;
     let upright_76 = pr5;
-    let upright_77 = upright_17 * upright_76;
-    let upright_80 = -(upright_22 * upright_72);
+    let upright_77 = upright_14 * upright_76;
+    let upright_80 = -(upright_19 * upright_72);
     let upright_81 = -(rr * upright_77);
-    let upright_82 = upright_19 * upright_81;
+    let upright_82 = upright_16 * upright_81;
     let upright_86 = x7 - rf * x1.powi(2i32);
-    let upright_92 = -(upright_22 * upright_86);
+    let upright_92 = -(upright_19 * upright_86);
     let upright_93 = u6 * upright_82;
-    let pr0 = if22 * upright_34;
+    let pr0 = if22 * upright_32;
     let pr3 = x1 * pr0;
-    let x39 = pr3;
+    let x33 = pr3;
     let pr4 = u6 * id22;
-    let x40 = x1 * pr4 + x39;
-    let x41 = x0 * x40;
-    let x42 = x0 * pr0;
+    let x34 = x1 * pr4 + x33;
+    let x35 = x0 * x34;
+    let x36 = x0 * pr0;
     let pr10 = x0 * pr4;
-    let x43 = x41 - x1 * pr10 - x0 * pr3;
-    let upright_94 = upright_93 * x43;
-    let x44 = pr10 + x42;
-    let x45 = x0 * x44;
-    let x46 = x1 * x40 + x45;
-    let upright_95 = g * x22 + upright_93 * x46;
-    let x47 = -(upright_36 * upright_93);
-    let upright_96 = x47;
-    let upright_97 = -upright_96;
-    let upright_98 = x47;
-    let upright_99 = -upright_98;
-    let upright_100 = -(upright_97 - upright_99);
-    let upright_101 = upright_19 * upright_100;
-    let upright_102 = upright_20 * upright_94 + upright_95 + upright_35 * upright_80
-        - x31 * upright_101 - x30 * upright_97;
+    let x37 = x35 - x1 * pr10 - x0 * pr3;
+    let upright_94 = upright_93 * x37;
+    let x38 = pr10 + x36;
+    let x39 = x0 * x38;
+    let x40 = x1 * x34 + x39;
+    let upright_95 = g * x11 + upright_93 * x40;
+    let x41 = -(upright_34 * upright_93);
+    let upright_96 = x41;
+    let upright_97 = x41;
+    let upright_98 = -upright_97;
+    let upright_99 = upright_96 + upright_98;
+    let upright_100 = upright_16 * upright_99;
+    let upright_101 = -upright_96;
+    let x42 = upright_31 + upright_17 * upright_30;
+    let upright_102 = upright_17 * upright_94 + upright_95 + upright_33 * upright_80
+        - x30 * upright_100 - upright_101 * x42;
     let pr9 = g * x1;
     let upright_104 = pr2 * pr9 + pr1 * pr9 + upright_93 * pr3;
-    let upright_105 = upright_32 * upright_94 + upright_104 + upright_35 * upright_92
-        - x35 * upright_101 - x34 * upright_97 - upright_33 * upright_102;
+    let x43 = upright_40 + upright_28 * upright_30;
+    let upright_105 = upright_28 * upright_94 + upright_104 + upright_33 * upright_92
+        - x32 * upright_100 - upright_101 * x43 - upright_29 * upright_102;
     let upright_106 = upright_105 * i1;
-    let upright_107 = upright_102 * i0 - upright_33 * upright_106;
-    let upright_108 = -(x45 - upright_20 * x43 + x1.powi(2i32) * pr4
+    let upright_107 = upright_102 * i0 - upright_29 * upright_106;
+    let upright_108 = -(x39 - upright_17 * x37 + x1.powi(2i32) * pr4
         + x1.powi(2i32) * pr0);
-    let upright_109 = x41 + upright_20 * x46 - x1 * x44;
-    let x48 = -(upright_20 * upright_36);
-    let upright_110 = x48;
-    let upright_111 = -upright_110;
-    let upright_112 = x48;
-    let upright_113 = -upright_112;
-    let upright_114 = -(upright_111 - upright_113);
-    let upright_115 = upright_19 * upright_114;
-    let upright_116 = upright_20 * upright_108 + upright_109 - x31 * upright_115
-        - x30 * upright_111;
-    let upright_117 = -(x42 - upright_20 * pr3);
-    let upright_118 = upright_32 * upright_108 + upright_117 - x35 * upright_115
-        - x34 * upright_111 - upright_33 * upright_116;
+    let upright_109 = x35 + upright_17 * x40 - x1 * x38;
+    let x44 = -(upright_17 * upright_34);
+    let upright_110 = x44;
+    let upright_111 = x44;
+    let upright_112 = -upright_111;
+    let upright_113 = upright_110 + upright_112;
+    let upright_114 = upright_16 * upright_113;
+    let upright_115 = -upright_110;
+    let upright_116 = upright_17 * upright_108 + upright_109 - x30 * upright_114
+        - x42 * upright_115;
+    let upright_117 = -(x36 - upright_17 * pr3);
+    let upright_118 = upright_28 * upright_108 + upright_117 - x32 * upright_114
+        - x43 * upright_115 - upright_29 * upright_116;
     let upright_119 = upright_118 * i1;
-    let upright_120 = upright_116 * i0 - upright_33 * upright_119;
-    let upright_121 = -(x39 - upright_32 * x43);
-    let upright_122 = x42 + upright_32 * x46;
-    let pr11 = upright_32 * upright_36;
+    let upright_120 = upright_116 * i0 - upright_29 * upright_119;
+    let upright_121 = -(x33 - upright_28 * x37);
+    let upright_122 = x36 + upright_28 * x40;
+    let pr11 = upright_28 * upright_34;
     let upright_123 = -pr11;
-    let upright_124 = -upright_123;
-    let upright_125 = -(pr11 - upright_34 * pr5);
-    let upright_126 = -upright_125;
-    let upright_127 = -(upright_124 - upright_126);
-    let upright_128 = upright_19 * upright_127;
-    let upright_129 = upright_20 * upright_121 + upright_122 - x31 * upright_128
-        - x30 * upright_124;
-    let upright_130 = upright_32 * pr3;
-    let upright_131 = upright_32 * upright_121 + upright_130 - x35 * upright_128
-        - x34 * upright_124 - upright_33 * upright_129;
+    let upright_124 = -(pr11 - upright_32 * pr5);
+    let upright_125 = -upright_124;
+    let upright_126 = upright_123 + upright_125;
+    let upright_127 = upright_16 * upright_126;
+    let upright_128 = -upright_123;
+    let upright_129 = upright_17 * upright_121 + upright_122 - x30 * upright_127
+        - x42 * upright_128;
+    let upright_130 = upright_28 * pr3;
+    let upright_131 = upright_28 * upright_121 + upright_130 - x32 * upright_127
+        - x43 * upright_128 - upright_29 * upright_129;
     let upright_132 = upright_131 * i1;
-    let upright_133 = upright_129 * i0 - upright_33 * upright_132;
-    let upright_134 = -upright_33;
+    let upright_133 = upright_129 * i0 - upright_29 * upright_132;
+    let upright_134 = -upright_29;
     let upright_135 = upright_134 * i1;
-    let upright_136 = x33 - upright_33 * upright_135;
+    let upright_136 = x31 - upright_29 * upright_135;
     let upright_137 = i1;
-    let upright_138 = -(upright_33 * upright_137);
+    let upright_138 = -(upright_29 * upright_137);
     a_r[0usize] = 0.0;
     a_r[1usize] = 0.0;
     a_r[2usize] = 1.0;
@@ -6805,57 +6685,20 @@ pub fn upright_linear(
     b_r[5usize] = upright_138;
     b_r[6usize] = upright_135;
     b_r[7usize] = upright_137;
-    pivots[0usize] = upright_10;
-    pivots[1usize] = 1.0;
-    pivots[2usize] = 1.0;
-    pivots[3usize] = rf;
-    pivots[4usize] = upright_18;
-    pivots[5usize] = upright_23;
-    pivots[6usize] = upright_38;
-    pivots[7usize] = upright_40;
-    pivots[8usize] = x32;
-    pivots[9usize] = x36;
-    pivots[10usize] = upright_37 + x37 + x38;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
-    b[3usize] = 0.0;
-    b[4usize] = upright_10;
-    b[5usize] = 0.0;
-    b[6usize] = 0.0;
-    b[7usize] = 0.0;
-    b[8usize] = 1.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = rr;
-    b[13usize] = rr;
-    b[14usize] = 0.0;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 1.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 1.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = upright_13;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = rf;
-    b[32usize] = 0.0;
-    b[33usize] = 1.0;
-    b[34usize] = upright_18;
-    b[35usize] = upright_15;
-    b[36usize] = 0.0;
-    b[37usize] = 0.0;
-    b[38usize] = upright_30;
-    b[39usize] = 0.0;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_8, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_12]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_15,
+            [1.0, upright_7, upright_26],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_20, upright_37, upright_39],
+            [upright_20, upright_37, upright_36],
+        ),
+    ])
 }
 /// The `whipple` model: The Carvallo-Whipple bicycle in Moore's (2012) formulation: four rigid bodies, knife-edge wheels rolling without slip.
 #[derive(Clone, Copy, Debug, Default)]
@@ -7057,21 +6900,14 @@ impl Model for Whipple {
         p: &[f64],
         acc: &mut [f64],
     ) -> Option<bool> {
-        let (mut pivots, mut b) = ([0.0; 11usize], [0.0; NC * NU]);
-        state_accelerations(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            r.try_into().ok()?,
-            p.try_into().ok()?,
-            acc.try_into().ok()?,
-            &mut pivots,
-            &mut b,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&b, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            state_accelerations(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                r.try_into().ok()?,
+                p.try_into().ok()?,
+                acc.try_into().ok()?,
+            ),
         )
     }
     fn upright_jacobians(
@@ -7139,21 +6975,14 @@ impl Model for Whipple {
             a.try_into().ok()?,
             b.try_into().ok()?,
         );
-        let (mut pivots, mut bm) = ([0.0; 11usize], [0.0; NC * NU]);
-        upright_linear(
-            q.try_into().ok()?,
-            u.try_into().ok()?,
-            p.try_into().ok()?,
-            a_r,
-            b_r,
-            &mut pivots,
-            &mut bm,
-        );
         Some(
-            kane_runtime::fixed::pivots_are_safe::<
-                NU,
-                NC,
-            >(&bm, &pivots, &[0usize, 1usize, 2usize, 3usize, 4usize]),
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
         )
     }
 }

@@ -294,15 +294,20 @@ fn generated_eliminations_equal_the_general_solve() {
         let mut rng = Rng(0x51ab_7e00_0000_0001);
         let mut ws = kane_runtime::Workspace::new(model);
         let (mut compared, mut refused) = (0, 0);
+        let heading =
+            info.coordinates.iter().position(|c| c.name == "q3").expect("every bicycle has a heading");
         for _ in 0..200 {
             let mut draw =
                 |n: usize, lo: f64, hi: f64| (0..n).map(|_| rng.range(lo, hi)).collect::<Vec<f64>>();
-            let (q, u, r, p) = (
+            let (mut q, u, r, p) = (
                 draw(info.nq(), -1.0, 1.0),
                 draw(info.nu(), -1.0, 1.0),
                 draw(info.nr(), -1.0, 1.0),
                 draw(info.np(), 0.2, 1.5),
             );
+            // The heading over the whole circle: the elimination is evaluated at zero heading and
+            // its ground-plane accelerations turned back (`kane::heading`).
+            q[heading] = rng.range(-std::f64::consts::PI, std::f64::consts::PI);
             let Ok((general, _)) = kane_runtime::accelerations(model, &q, &u, &r, &p, &mut ws) else {
                 continue;
             };
@@ -321,5 +326,19 @@ fn generated_eliminations_equal_the_general_solve() {
             }
         }
         assert!(compared > 0, "{name}: the fixed pivots were never safe ({refused} refused)");
+    }
+}
+
+/// The heading symmetry (`kane::heading`) is used wherever it holds and only there: every catalogue
+/// model but those with the lateral force, which acts along the ground's `n2`.
+#[test]
+fn state_accelerations_are_at_zero_heading_where_no_force_is_fixed_in_the_ground() {
+    for (file, text) in models::generate_all().expect("the catalogue generates") {
+        let Some(doc) = text.lines().find(|l| l.starts_with("/// The constrained accelerations at a state"))
+        else {
+            continue;
+        };
+        let lateral = file.starts_with("lateral");
+        assert_eq!(doc.contains("at zero heading"), !lateral, "{file}: {doc}");
     }
 }

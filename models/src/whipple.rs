@@ -218,6 +218,7 @@ impl Bicycle {
         sys.set_coordinate_role("pitch", q[4]);
         sys.set_coordinate_role("steer", q[6]);
         sys.set_forward_speed(u[5], rr, -1.0);
+        sys.set_heading(q[2], u[0], u[1]);
         sys.add_reduced_coordinate(q[3]);
         sys.add_reduced_coordinate(q[6]);
         sys.add_reduced_input(t4);

@@ -50,6 +50,9 @@ pub struct Roles {
     pub reduced_inputs: Vec<Expr>,
     /// Starting values of dependent coordinates for solving the nominal configuration.
     pub guesses: Vec<(Expr, f64)>,
+    /// The heading angle about the ground's vertical and the ground-plane speeds it turns (along
+    /// `n1`, `n2`), for the heading symmetry (see [`crate::heading`]).
+    pub heading: Option<(Expr, Expr, Expr)>,
 }
 
 /// A model ready for code generation.
@@ -125,6 +128,11 @@ impl ModelDescription {
                     expected: "an independent coordinate with an independent speed",
                 });
             }
+        }
+        if let Some((q, ux, uy)) = self.roles.heading {
+            check("heading", q, &eqs.coordinates, "a coordinate")?;
+            check("heading's ground-plane speed", ux, &eqs.speeds, "a speed")?;
+            check("heading's ground-plane speed", uy, &eqs.speeds, "a speed")?;
         }
         for &(q, _) in &self.roles.guesses {
             check("starting guess", q, &eqs.coordinates, "a coordinate")?;

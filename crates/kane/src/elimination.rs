@@ -245,9 +245,11 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
     // L D L^T of the reduced mass matrix, then the independent accelerations.
     let mut l = vec![vec![Expr::zero(); ni]; ni];
     let mut d = vec![Expr::zero(); ni];
+    // The diagonal bound once: its pivot's scale (below) reads it too.
+    let diagonal: Vec<Expr> = (0..ni).map(|k| lets.bind(mr[k][k])).collect();
     for k in 0..ni {
         d[k] = lets
-            .bind(Expr::sum(std::iter::once(mr[k][k]).chain((0..k).map(|j| -(l[k][j] * l[k][j] * d[j])))));
+            .bind(Expr::sum(std::iter::once(diagonal[k]).chain((0..k).map(|j| -(l[k][j] * l[k][j] * d[j])))));
         let inverse = lets.bind(d[k].recip());
         for i in k + 1..ni {
             let s = Expr::sum(std::iter::once(mr[i][k]).chain((0..k).map(|j| -(l[i][j] * l[k][j] * d[j]))));
@@ -271,7 +273,7 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
         acc[dk] = Expr::sum(std::iter::once(c0(k)).chain((0..ni).map(|a| cmat(k, a) * ai[a])));
     }
     pivots.extend(d.iter().copied());
-    pivots.extend((0..ni).map(|k| mr[k][k]));
+    pivots.extend(diagonal);
     let pivot_rows = order.iter().map(|&(r, _)| r).collect();
     let c = (0..nc).map(|k| (0..ni).map(|a| cmat(k, a)).collect()).collect();
     Some(Elimination { m, f, b, bias, acc, c, pivots, pivot_rows, lets: lets.0 })

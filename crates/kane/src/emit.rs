@@ -9,6 +9,7 @@
 use crate::arena::{self, Expr, Node};
 use crate::description::{ModelDescription, Output as NamedOutput, Roles, Variable};
 use crate::elimination::Elimination;
+use crate::heading::ZeroHeading;
 use crate::kanes_method::{EquationSet, ExprMatrix};
 use crate::lower::{children, lower_for_code, reachable_in, Lowering, Term};
 use crate::subs::Substitution;
@@ -63,6 +64,42 @@ struct Function {
     /// Intermediate values bound to symbols, in order, before the outputs (the elimination's steps);
     /// such a function is emitted as written, without Horner factoring.
     lets: Vec<(Expr, Expr)>,
+    /// The safety test of a fixed elimination, which the function returns.
+    guard: Option<Guard>,
+}
+
+/// Whether the pivots of an elimination fixed at generation are safe (see `kane_runtime::fixed`).
+struct Guard {
+    /// Each constraint pivot with the structurally nonzero entries of the row of `B` it was taken
+    /// from (the pivot itself left out).
+    constraint: Vec<(Expr, Vec<Expr>)>,
+    /// Each `D` of the reduced mass matrix's `L D L^T` with that matrix's diagonal entry.
+    mass: Vec<(Expr, Expr)>,
+}
+
+impl Guard {
+    /// The guard of `pivots` (as [`Elimination::pivots`]) with `b`, `B` row-major, for their scale.
+    fn new(pivots: &[Expr], rows: &[usize], b: &[Expr]) -> Guard {
+        let nc = rows.len();
+        let nu = b.len() / nc.max(1);
+        let ni = (pivots.len() - nc) / 2;
+        let constraint = rows
+            .iter()
+            .zip(pivots)
+            .map(|(&row, &pivot)| {
+                let entries = &b[row * nu..(row + 1) * nu];
+                (pivot, entries.iter().copied().filter(|&e| !e.is_zero() && e != pivot).collect())
+            })
+            .collect();
+        let mass = (0..ni).map(|k| (pivots[nc + k], pivots[nc + ni + k])).collect();
+        Guard { constraint, mass }
+    }
+
+    fn exprs(&self) -> impl Iterator<Item = Expr> + '_ {
+        let constraint =
+            self.constraint.iter().flat_map(|(p, row)| std::iter::once(*p).chain(row.iter().copied()));
+        constraint.chain(self.mass.iter().flat_map(|&(d, m)| [d, m]))
+    }
 }
 
 fn flatten(m: &ExprMatrix) -> Vec<Expr> {
@@ -162,6 +199,7 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
     let lets: HashMap<Symbol, Expr> =
         f.lets.iter().map(|&(s, v)| (s.as_symbol().expect("lets bind symbols"), v)).collect();
     roots.extend(f.lets.iter().map(|l| l.1));
+    roots.extend(f.guard.iter().flat_map(Guard::exprs));
     arena::with(|a| {
         let order = reachable_in(a, &roots);
         let mut uses: HashMap<Expr, usize> = HashMap::new();
@@ -277,6 +315,23 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
                 body.extend(shared.pending.take());
                 body.extend(quote!(#arr[#i] = #code;));
             }
+        }
+        if let Some(g) = &f.guard {
+            let mut code = |e: Expr| {
+                let t = expr_tokens(a, e, &bound, &shared, &mut ops, 0);
+                body.extend(shared.pending.take());
+                t
+            };
+            let mut checks = Vec::new();
+            for (pivot, row) in &g.constraint {
+                let pivot = code(*pivot);
+                let row: Vec<TokenStream> = row.iter().map(|&e| code(e)).collect();
+                checks.push(quote!(kane_runtime::fixed::constraint_pivot_is_safe(#pivot, [#(#row),*])));
+            }
+            let (d, diagonal): (Vec<TokenStream>, Vec<TokenStream>) =
+                g.mass.iter().map(|&(d, m)| (code(d), code(m))).unzip();
+            checks.push(quote!(kane_runtime::fixed::mass_pivots_are_safe([#(#d),*], [#(#diagonal),*])));
+            body.extend(quote!(kane_runtime::fixed::all([#(#checks),*])));
         }
         (body, ops)
     })
@@ -433,6 +488,7 @@ fn functions(
     outputs: &[NamedOutput],
     elimination: Option<&Elimination>,
     factored_state_terms: &[Expr],
+    heading: Option<&ZeroHeading>,
 ) -> Vec<Function> {
     use Arg::*;
     let (kq, ku) = eqs.kinematics_jacobian();
@@ -445,6 +501,7 @@ fn functions(
         outputs,
         in_trait: true,
         lets: Vec::new(),
+        guard: None,
     };
     let o = |name, values| Output { name, values };
     let mut functions = vec![
@@ -556,6 +613,7 @@ fn functions(
         ],
         in_trait: false,
         lets: Vec::new(),
+        guard: None,
     });
     if !eqs.holonomic.is_empty() {
         functions.push(Function {
@@ -571,14 +629,16 @@ fn functions(
             ],
             in_trait: false,
             lets: Vec::new(),
+            guard: None,
         });
     }
     if let Some(e) = elimination {
         // The elimination's symbols for the numbers of M, F, B and b bound to their (factored)
         // expressions: one function from the state to the accelerations, so those numbers stay in
-        // registers and the two halves interleave.
+        // registers and the two halves interleave. With the heading symmetry the values are at zero
+        // heading over the turned ground-plane speeds, which are bound first.
         let symbols = [&e.m[..], &e.f, &e.b, &e.bias].concat();
-        let mut lets: Vec<(Expr, Expr)> = Vec::new();
+        let mut lets: Vec<(Expr, Expr)> = heading.map_or(Vec::new(), |h| h.lets.clone());
         for (&symbol, &value) in symbols.iter().zip(factored_state_terms) {
             if symbol.as_symbol().is_some() && !lets.iter().any(|l| l.0 == symbol) {
                 lets.push((symbol, value));
@@ -587,15 +647,22 @@ fn functions(
         lets.extend(e.lets.iter().copied());
         functions.push(Function {
             name: "state_accelerations",
-            doc: "The constrained accelerations at a state by the elimination fixed at generation, with \
-                  its pivots (those of `B_d`, taken from the rows `PIVOT_ROWS`, then the `D` of the \
-                  reduced mass matrix and its diagonal) and `B` for their scale: valid only when every \
-                  pivot is large."
-                .to_string(),
+            doc: "The constrained accelerations at a state by the elimination fixed at generation, and \
+                  whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` \
+                  of the reduced mass matrix against its diagonal): the accelerations are valid only \
+                  when it returns `true`."
+                .to_string()
+                + if heading.is_some() {
+                    " Evaluated at zero heading, the ground-plane accelerations turned back (see \
+                     `kane::heading`)."
+                } else {
+                    ""
+                },
             args: vec![Q, U, R, P],
-            outputs: vec![o("acc", e.acc.clone()), o("pivots", e.pivots.clone()), o("b", e.b.clone())],
+            outputs: vec![o("acc", heading.map_or(e.acc.clone(), |h| h.turn_back(&e.acc)))],
             in_trait: false,
             lets,
+            guard: Some(Guard::new(&e.pivots, &e.pivot_rows, &e.b)),
         });
     }
     functions
@@ -608,14 +675,31 @@ fn upright_function(l: &UprightLinear) -> Function {
         name: "upright_linear",
         doc: "The reduced linear model at an upright motion with zero inputs: `A` over the reduced \
               coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), \
-              the derivative of the state derivative taken at generation, with the elimination's pivots \
-              and `B` for their scale (as `state_accelerations`). `q` holds the solved dependent \
+              the derivative of the state derivative taken at generation, and whether the elimination's \
+              pivots are safe there (as `state_accelerations`). `q` holds the solved dependent \
               coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed."
             .to_string(),
         args: vec![Arg::Q, Arg::U, Arg::P],
-        outputs: vec![o("a_r", &l.a), o("b_r", &l.b), o("pivots", &l.pivots), o("b", &l.constraint_matrix)],
+        outputs: vec![o("a_r", &l.a), o("b_r", &l.b)],
         in_trait: false,
         lets: l.lets.clone(),
+        guard: Some(Guard::new(&l.pivots, &l.pivot_rows, &l.constraint_matrix)),
+    }
+}
+
+/// `eqs` with `M`, `F`, `B` and `b` replaced by `terms` (as [`state_term_values`] orders them).
+fn with_state_terms(eqs: &EquationSet, terms: &[Expr]) -> EquationSet {
+    let (nu, nc) = (eqs.speeds.len(), eqs.constraint_matrix.len());
+    let (m, rest) = terms.split_at(nu * nu);
+    let (f, rest) = rest.split_at(nu);
+    let (b, bias) = rest.split_at(nc * nu);
+    let rows = |flat: &[Expr]| flat.chunks(nu).map(<[Expr]>::to_vec).collect();
+    EquationSet {
+        mass_matrix: rows(m),
+        forcing: f.to_vec(),
+        constraint_matrix: rows(b),
+        constraint_bias: bias.to_vec(),
+        ..eqs.clone()
     }
 }
 
@@ -696,11 +780,27 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let eqs = &model.equations;
     let docs: HashMap<String, Variable> =
         model.variables.iter().map(|v| (v.name.clone(), v.clone())).collect();
+    // The accelerations at zero heading where the model has that symmetry (see `crate::heading`).
+    let terms = state_term_values(eqs);
+    let heading = crate::heading::zero_heading(eqs, &model.roles, &terms);
     // Factored before the elimination makes its symbols, so a function binding those symbols to
     // these values meets the values' nodes first (increasing id order is the emission order).
-    let factored_state_terms = crate::optimize::factor_sums(&state_term_values(eqs));
-    let elimination = crate::elimination::eliminate(eqs);
+    let (factored_state_terms, elimination) = match &heading {
+        Some(h) => {
+            let factored = crate::optimize::factor_sums(&h.turned_terms);
+            (factored, crate::elimination::eliminate(&with_state_terms(eqs, &h.terms)))
+        }
+        None => (crate::optimize::factor_sums(&terms), crate::elimination::eliminate(eqs)),
+    };
+    // The upright model is at zero heading, where the turned speeds are the speeds.
+    let upright_terms = match &heading {
+        Some(h) => h.unturned(&factored_state_terms),
+        None => factored_state_terms.clone(),
+    };
     let mut table = SymbolTable::new(eqs, elimination.as_ref());
+    if let Some(h) = &heading {
+        table.add(&h.lets.iter().map(|l| l.0).collect::<Vec<_>>(), None, "");
+    }
     let (nq, nu, nr, np, nc, nh) = (
         eqs.coordinates.len(),
         eqs.speeds.len(),
@@ -720,6 +820,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
         let mut params = Vec::new();
         let mut call_args = Vec::new();
         let mut trait_params = Vec::new();
+        let ret = if f.guard.is_some() { quote!(-> bool) } else { TokenStream::new() };
         for &arg in &f.args {
             let id = arg.ident();
             let size = arg_size(arg);
@@ -741,7 +842,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
         items.extend(quote! {
             #[doc = #doc]
             #[inline(never)]
-            pub fn #name(#(#params),*) { #body }
+            pub fn #name(#(#params),*) #ret { #body }
         });
         if f.in_trait {
             trait_methods.extend(quote! {
@@ -749,53 +850,50 @@ pub fn emit_model(model: &ModelDescription) -> String {
             });
         }
     };
-    for f in functions(eqs, &model.roles, &model.outputs, elimination.as_ref(), &factored_state_terms) {
+    for f in functions(
+        eqs,
+        &model.roles,
+        &model.outputs,
+        elimination.as_ref(),
+        &factored_state_terms,
+        heading.as_ref(),
+    ) {
         emit(&f, &table);
     }
     // Derived after the other functions are emitted, so their nodes (and so their text) do not move.
     let upright = elimination
         .as_ref()
-        .and_then(|e| crate::upright::upright_linear(eqs, &model.roles, e, &factored_state_terms));
+        .and_then(|e| crate::upright::upright_linear(eqs, &model.roles, e, &upright_terms));
     if let Some(l) = &upright {
         table.add(&l.lets.iter().map(|l| l.0).collect::<Vec<_>>(), None, "");
         emit(&upright_function(l), &table);
     }
     let fixed = match &elimination {
-        Some(e) => {
-            let rows = &e.pivot_rows;
-            let np = e.pivots.len();
-            quote! {
-                fn fixed_accelerations(
-                    &self,
-                    q: &[f64],
-                    u: &[f64],
-                    r: &[f64],
-                    p: &[f64],
-                    acc: &mut [f64],
-                ) -> Option<bool> {
-                    let (mut pivots, mut b) = ([0.0; #np], [0.0; NC * NU]);
-                    state_accelerations(q.try_into().ok()?, u.try_into().ok()?, r.try_into().ok()?, p.try_into().ok()?, acc.try_into().ok()?, &mut pivots, &mut b);
-                    Some(kane_runtime::fixed::pivots_are_safe::<NU, NC>(&b, &pivots, &[#(#rows),*]))
-                }
+        Some(_) => quote! {
+            fn fixed_accelerations(
+                &self,
+                q: &[f64],
+                u: &[f64],
+                r: &[f64],
+                p: &[f64],
+                acc: &mut [f64],
+            ) -> Option<bool> {
+                Some(state_accelerations(q.try_into().ok()?, u.try_into().ok()?, r.try_into().ok()?, p.try_into().ok()?, acc.try_into().ok()?))
             }
-        }
+        },
         None => TokenStream::new(),
     };
-    let linear = match (&elimination, &upright) {
-        (Some(e), Some(l)) => {
-            let rows = &e.pivot_rows;
-            let np = e.pivots.len();
+    let linear = match &upright {
+        Some(l) => {
             let (na, nb) = (l.a.len(), l.b.len());
             quote! {
                 fn upright_linear(&self, q: &[f64], u: &[f64], p: &[f64], a: &mut [f64], b: &mut [f64]) -> Option<bool> {
                     let (a_r, b_r): (&mut [f64; #na], &mut [f64; #nb]) = (a.try_into().ok()?, b.try_into().ok()?);
-                    let (mut pivots, mut bm) = ([0.0; #np], [0.0; NC * NU]);
-                    upright_linear(q.try_into().ok()?, u.try_into().ok()?, p.try_into().ok()?, a_r, b_r, &mut pivots, &mut bm);
-                    Some(kane_runtime::fixed::pivots_are_safe::<NU, NC>(&bm, &pivots, &[#(#rows),*]))
+                    Some(upright_linear(q.try_into().ok()?, u.try_into().ok()?, p.try_into().ok()?, a_r, b_r))
                 }
             }
         }
-        _ => TokenStream::new(),
+        None => TokenStream::new(),
     };
     let holonomic = if eqs.holonomic.is_empty() {
         TokenStream::new()

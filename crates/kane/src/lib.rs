@@ -71,6 +71,7 @@ mod elimination;
 mod emit;
 mod error;
 mod frame;
+pub mod heading;
 mod kanes_method;
 mod optimize;
 mod point;

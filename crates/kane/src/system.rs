@@ -297,6 +297,13 @@ impl System {
         self.roles.forward_speed = Some((speed, parameter, coefficient));
     }
 
+    /// The coordinate `q` turns the whole system about the ground's vertical `n3` (positive from `n1`
+    /// to `n2`), and `ux`, `uy` are velocity components along `n1`, `n2`. Generation then evaluates
+    /// the accelerations at zero heading where that is a symmetry (see [`crate::heading`]).
+    pub fn set_heading(&mut self, q: Expr, ux: Expr, uy: Expr) {
+        self.roles.heading = Some((q, ux, uy));
+    }
+
     /// The speed `u` may be nonzero at a steady operating point (a flywheel's spin rate).
     pub fn add_nominal_rate(&mut self, u: Expr) {
         self.roles.nominal_rates.push(u);

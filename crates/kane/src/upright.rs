@@ -29,6 +29,8 @@ pub struct UprightLinear {
     pub b: Vec<Expr>,
     /// The elimination's pivots at the upright motion (as [`Elimination::pivots`]).
     pub pivots: Vec<Expr>,
+    /// The rows of `B` its constraint pivots were taken from (as [`Elimination::pivot_rows`]).
+    pub pivot_rows: Vec<usize>,
     /// `B` at the upright motion, row-major (the scale of its pivots).
     pub constraint_matrix: Vec<Expr>,
 }
@@ -115,7 +117,14 @@ pub fn upright_linear(
     let pivots: Vec<Expr> = elimination.pivots.iter().map(|&p| b.at_point(p)).collect();
     let constraint_matrix: Vec<Expr> = elimination.b.iter().map(|&e| b.at_point(e)).collect();
     let roots = [&a[..], &bm, &pivots, &constraint_matrix].concat();
-    Some(UprightLinear { lets: needed(b.lets, &roots), a, b: bm, pivots, constraint_matrix })
+    Some(UprightLinear {
+        lets: needed(b.lets, &roots),
+        a,
+        b: bm,
+        pivots,
+        pivot_rows: elimination.pivot_rows.clone(),
+        constraint_matrix,
+    })
 }
 
 /// The variables that are zero at an upright motion, paired with zero: the independent

@@ -125,11 +125,13 @@ pub enum RuntimeError {
 }
 
 /// Index of the first non-finite value, if any.
+#[inline]
 pub(crate) fn first_non_finite(values: &[f64]) -> Option<usize> {
     values.iter().position(|v| !v.is_finite())
 }
 
 /// Checks that `values` has `expected` entries.
+#[inline]
 pub(crate) fn check_len(what: &str, values: &[f64], expected: usize) -> Result<(), RuntimeError> {
     if values.len() == expected {
         Ok(())

@@ -12,32 +12,31 @@ use crate::lu::PIVOT_TOLERANCE;
 /// solves instead.
 pub const PIVOT_RATIO: f64 = 1e-3;
 
-/// Whether the pivots of a generated elimination are safe: each of the `NC` constraint pivots
-/// (`pivots[..NC]`, taken from rows `rows` of `B`, `NC x NU` row-major) is above [`PIVOT_RATIO`]
-/// times the largest entry of its row of `B`, and each `D` of the reduced mass matrix's `L D L^T`
-/// (the next `NI` entries) is positive and above `PIVOT_TOLERANCE * NI` times that matrix's diagonal
-/// entry (the last `NI`). Non-finite pivots are never safe.
-pub fn pivots_are_safe<const NU: usize, const NC: usize>(
-    b: &[f64],
-    pivots: &[f64],
-    rows: &[usize; NC],
-) -> bool {
-    let ni = (pivots.len() - NC) / 2;
-    for (k, &row) in rows.iter().enumerate() {
-        // pivot > PIVOT_RATIO * max |b_row|, as independent comparisons (no chain of maxima).
-        let pivot = pivots[k].abs();
-        if !(pivot.is_finite() && pivot > 0.0) {
-            return false;
-        }
-        let bound = pivot / PIVOT_RATIO;
-        if !b[row * NU..(row + 1) * NU].iter().fold(true, |ok, v| ok & (v.abs() < bound)) {
-            return false;
-        }
-    }
-    let (d, diagonal) = pivots[NC..].split_at(ni);
+/// Whether a constraint pivot of a generated elimination is safe: finite, nonzero and above
+/// [`PIVOT_RATIO`] times every other entry of the row of `B` it was taken from (`row`, only the
+/// structurally nonzero entries; a non-finite entry is never below it).
+#[inline(always)]
+pub fn constraint_pivot_is_safe<const N: usize>(pivot: f64, row: [f64; N]) -> bool {
+    let pivot = pivot.abs();
+    let bound = pivot / PIVOT_RATIO;
+    // Independent comparisons, no chain of maxima.
+    pivot.is_finite() && pivot > 0.0 && row.iter().fold(true, |ok, v| ok & (v.abs() < bound))
+}
+
+/// Whether every check holds (each evaluated: no branches between them).
+#[inline(always)]
+pub fn all<const N: usize>(checks: [bool; N]) -> bool {
+    checks.iter().fold(true, |ok, &c| ok & c)
+}
+
+/// Whether the `D` of a generated elimination's reduced mass matrix `L D L^T` are safe: each finite,
+/// positive and above `PIVOT_TOLERANCE * NI` times that matrix's (finite) diagonal entry.
+#[inline(always)]
+pub fn mass_pivots_are_safe<const NI: usize>(d: [f64; NI], diagonal: [f64; NI]) -> bool {
+    let tolerance = PIVOT_TOLERANCE * NI as f64;
     d.iter()
-        .zip(diagonal)
-        .all(|(&d, &m)| d.is_finite() && m.is_finite() && d > PIVOT_TOLERANCE * ni as f64 * m.abs())
+        .zip(&diagonal)
+        .fold(true, |ok, (&d, &m)| ok & d.is_finite() & m.is_finite() & (d > tolerance * m.abs()))
 }
 
 #[cfg(test)]
@@ -46,14 +45,15 @@ mod tests {
 
     #[test]
     fn small_or_non_finite_pivots_are_not_safe() {
-        // B = [[2, 1, 0], [0, 1e-20, 1]] (rows 0, 1 pivoted in order), one independent speed.
-        let b = [2.0, 1.0, 0.0, 0.0, 1e-20, 1.0];
-        assert!(pivots_are_safe::<3, 2>(&b, &[2.0, 1.0, 0.5, 1.0], &[0, 1]));
-        assert!(
-            !pivots_are_safe::<3, 2>(&b, &[2.0, 1e-20, 0.5, 1.0], &[0, 1]),
-            "a vanishing constraint pivot"
-        );
-        assert!(!pivots_are_safe::<3, 2>(&b, &[2.0, 1.0, -0.5, 1.0], &[0, 1]), "a negative mass pivot");
-        assert!(!pivots_are_safe::<3, 2>(&b, &[2.0, f64::NAN, 0.5, 1.0], &[0, 1]));
+        // B = [[2, 1, 0], [0, 1e-20, 1]], pivoted on its diagonal.
+        assert!(constraint_pivot_is_safe(2.0, [1.0]));
+        assert!(!constraint_pivot_is_safe(1e-20, [1.0]), "a vanishing constraint pivot");
+        assert!(!constraint_pivot_is_safe(0.0, []), "a zero constraint pivot");
+        assert!(!constraint_pivot_is_safe(f64::NAN, [1.0]));
+        assert!(!constraint_pivot_is_safe(2.0, [f64::INFINITY]), "a non-finite row entry");
+        assert!(mass_pivots_are_safe([0.5], [1.0]));
+        assert!(!mass_pivots_are_safe([-0.5], [1.0]), "a negative mass pivot");
+        assert!(!mass_pivots_are_safe([1e-20], [1.0]), "a vanishing mass pivot");
+        assert!(!mass_pivots_are_safe([0.5], [f64::NAN]));
     }
 }
