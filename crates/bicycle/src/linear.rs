@@ -6,7 +6,7 @@ use crate::error::BicycleError;
 use crate::system::System;
 use kane_runtime::{
     dependent_speeds, eigenvalues, solve_configuration, Complex, DMatrix, EigenvalueSolver, LinearSystem,
-    Linearizer, Model, SecondOrderSystem, Workspace,
+    Linearizer, Model, ModelInfo, SecondOrderSystem, Workspace,
 };
 
 /// The upright operating point at forward speed `v`, with the system's other nominal speeds (for
@@ -72,6 +72,8 @@ struct Scratch {
     am: DMatrix<f64>,
     bm: DMatrix<f64>,
     eigen: EigenvalueSolver,
+    /// The model's [`reduced_indices`], found once.
+    reduced: Option<(Vec<usize>, Vec<usize>)>,
 }
 
 impl Scratch {
@@ -156,6 +158,7 @@ fn with_scratch<T>(model: &'static dyn Model, f: impl FnOnce(&mut Scratch) -> T)
             am: DMatrix::zeros(0, 0),
             bm: DMatrix::zeros(0, 0),
             eigen: EigenvalueSolver::new(),
+            reduced: reduced_indices(info),
         })
     });
     let out = f(&mut scratch);
@@ -253,33 +256,33 @@ pub(crate) fn reduced_matrices(
     a: &mut DMatrix<f64>,
     b: &mut DMatrix<f64>,
 ) -> Result<(), BicycleError> {
-    let Some((states, inputs)) = reduced_indices(system) else {
-        // A reduced state that is not an independent one: `select` says which.
-        let lin = linearize_full(system, v)?;
-        let (states, inputs) = reduced_variables(system);
-        let states: Vec<&str> = states.iter().map(String::as_str).collect();
-        let inputs: Vec<&str> = inputs.iter().map(String::as_str).collect();
-        let reduced = lin.select(&states, &inputs)?;
-        (*a, *b) = (reduced.a, reduced.b);
-        return Ok(());
-    };
-    with_scratch(system.model, |s| reduced_into(system, v, s, &states, &inputs, a, b))
+    let done = with_scratch(system.model, |s| s.reduced.is_some().then(|| reduced_into(system, v, s, a, b)));
+    if let Some(done) = done {
+        return done;
+    }
+    // A reduced state that is not an independent one: `select` says which.
+    let lin = linearize_full(system, v)?;
+    let (states, inputs) = reduced_variables(system);
+    let states: Vec<&str> = states.iter().map(String::as_str).collect();
+    let inputs: Vec<&str> = inputs.iter().map(String::as_str).collect();
+    let reduced = lin.select(&states, &inputs)?;
+    (*a, *b) = (reduced.a, reduced.b);
+    Ok(())
 }
 
 /// The reduced `A` and `B` at speed `v` with the buffers of `s`: the generated upright model where
 /// the model has one and it is safe, else the runtime's linearisation and its selection of the
-/// reduced states (`states`) and inputs.
+/// reduced states and inputs (`s.reduced`, which must be known).
 fn reduced_into(
     system: &System,
     v: f64,
     s: &mut Scratch,
-    states: &[usize],
-    inputs: &[usize],
     a: &mut DMatrix<f64>,
     b: &mut DMatrix<f64>,
 ) -> Result<(), BicycleError> {
     if !s.generated(system, v, a, b)? {
         linearize_into(system, v, s)?;
+        let (states, inputs) = s.reduced.as_ref().expect("the caller checked the reduced states");
         s.lin.select_into(states, inputs, a, b)?;
     }
     Ok(())
@@ -288,27 +291,29 @@ fn reduced_into(
 /// The eigenvalues of the reduced `A` at speed `v`, as [`eigenvalues`] of [`reduced_a`] gives them,
 /// with this thread's buffers (no allocation but the result).
 pub(crate) fn reduced_eigenvalues(system: &System, v: f64) -> Result<Vec<Complex<f64>>, BicycleError> {
-    let Some((states, inputs)) = reduced_indices(system) else {
-        return Ok(eigenvalues(&reduced_a(system, v)?)?);
-    };
-    with_scratch(system.model, |s| {
-        let (mut a, mut b) = (std::mem::take(&mut s.am), std::mem::take(&mut s.bm));
-        let done = reduced_into(system, v, s, &states, &inputs, &mut a, &mut b);
-        let mut values = Vec::new();
-        let solved = done.and_then(|()| {
-            s.eigen.reset();
-            Ok(s.eigen.eigenvalues(&a, &mut values)?)
-        });
-        (s.am, s.bm) = (a, b);
-        solved.map(|()| values)
-    })
+    let solved = with_scratch(system.model, |s| {
+        s.reduced.is_some().then(|| {
+            let (mut a, mut b) = (std::mem::take(&mut s.am), std::mem::take(&mut s.bm));
+            let done = reduced_into(system, v, s, &mut a, &mut b);
+            let mut values = Vec::new();
+            let solved = done.and_then(|()| {
+                s.eigen.reset();
+                Ok(s.eigen.eigenvalues(&a, &mut values)?)
+            });
+            (s.am, s.bm) = (a, b);
+            solved.map(|()| values)
+        })
+    });
+    match solved {
+        Some(values) => values,
+        None => Ok(eigenvalues(&reduced_a(system, v)?)?),
+    }
 }
 
 /// The reduced states as indices into the full linear model's states (independent coordinates,
 /// then independent speeds) and the reduced inputs; `None` if a reduced coordinate or its speed is
 /// a dependent one.
-fn reduced_indices(system: &System) -> Option<(Vec<usize>, Vec<usize>)> {
-    let info = system.info();
+fn reduced_indices(info: &ModelInfo) -> Option<(Vec<usize>, Vec<usize>)> {
     let (qi, ui) = (info.independent_coordinates(), info.independent_speeds());
     let roles = &info.roles;
     let coordinates = roles.reduced_coordinates.iter().map(|c| qi.iter().position(|i| i == c));
@@ -490,7 +495,7 @@ mod tests {
             if model.contains("gyro") {
                 s = s.with_nominal(&[("u9".to_string(), -30.0)]);
             }
-            let (states, inputs) = reduced_indices(&s).unwrap();
+            let (states, inputs) = reduced_indices(s.info()).unwrap();
             let mut rng = 0x2545_f491_4f6c_dd1du64;
             for round in 0..3 {
                 if round > 0 {

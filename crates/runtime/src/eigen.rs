@@ -97,21 +97,14 @@ impl EigenvalueSolver {
         // The eigenvalues of A^T are A's: the column-major entries are taken as a row-major matrix.
         self.h.clear();
         self.h.extend_from_slice(a.as_slice());
-        if !balance(&mut self.h, n, &mut self.scale) {
-            // The previous scaling overflows on this matrix: balance it afresh.
-            self.h.copy_from_slice(a.as_slice());
-            self.scale.fill(1.0);
-            balance(&mut self.h, n, &mut self.scale);
-        }
-        let fast = n <= crate::hqr::MAX_N && {
-            crate::hqr::hessenberg(&mut self.h, n);
-            if n == crate::hqr::QUARTIC {
-                // A bicycle's 4 x 4: its characteristic polynomial's roots are near-exact first
-                // shifts, better than a sweep's extrapolated eigenvalues (a cold solve takes 3 QR
-                // iterations instead of 6; the Whipple 1,000-speed sweep 1,642 instead of 3,007).
-                crate::hqr::quartic_shifts(&self.h, &mut self.hints);
-            }
-            crate::hqr::hessenberg_eigenvalues(&mut self.h, n, out, &self.hints)
+        // The bicycles' sizes (4 x 4, a leaning rider's 6 x 6, the flexible rider's 10 x 10) get
+        // their own copies of the kernels, compiled for that size (loops unrolled, no index checks).
+        let (h, scale, hints) = (&mut self.h, &mut self.scale, &mut self.hints);
+        let fast = match n {
+            4 => small_eigenvalues(h, a.as_slice(), 4, scale, hints, out),
+            6 => small_eigenvalues(h, a.as_slice(), 6, scale, hints, out),
+            10 => small_eigenvalues(h, a.as_slice(), 10, scale, hints, out),
+            _ => small_eigenvalues(h, a.as_slice(), n, scale, hints, out),
         };
         std::mem::swap(&mut self.before, &mut self.previous);
         self.previous.clear();
@@ -126,6 +119,37 @@ impl EigenvalueSolver {
         out.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
         self.previous.extend_from_slice(out);
         Ok(())
+    }
+}
+
+/// Balancing (from `scale`, afresh if that overflows), Hessenberg reduction and QR of the row-major
+/// `h` (a copy of `a`); `false` where the caller's general Schur must decide (too large, or no
+/// convergence). Inlined, so a constant `n` compiles it for that size.
+#[inline(always)]
+fn small_eigenvalues(
+    h: &mut [f64],
+    a: &[f64],
+    n: usize,
+    scale: &mut [f64],
+    hints: &mut Vec<Complex<f64>>,
+    out: &mut [Complex<f64>],
+) -> bool {
+    let (h, a, out) = (&mut h[..n * n], &a[..n * n], &mut out[..n]);
+    if !balance(h, n, scale) {
+        // The previous scaling overflows on this matrix: balance it afresh.
+        h.copy_from_slice(a);
+        scale.fill(1.0);
+        balance(h, n, scale);
+    }
+    n <= crate::hqr::MAX_N && {
+        crate::hqr::hessenberg(h, n);
+        if n == crate::hqr::QUARTIC {
+            // A bicycle's 4 x 4: its characteristic polynomial's roots are near-exact first
+            // shifts, better than a sweep's extrapolated eigenvalues (a cold solve takes 3 QR
+            // iterations instead of 6; the Whipple 1,000-speed sweep 1,642 instead of 3,007).
+            crate::hqr::quartic_shifts(h, hints);
+        }
+        crate::hqr::hessenberg_eigenvalues(h, n, out, hints)
     }
 }
 
@@ -348,6 +372,7 @@ fn assign(cost: &[f64], n: usize) -> Vec<usize> {
 /// `b` is `n x n`, balanced in place; either storage order (balancing the transpose is balancing).
 /// `scale` holds `D`'s diagonal: it starts as a previous matrix's (all ones for none), applied first
 /// so a nearby matrix needs about one pass; `false` if applying it overflowed (`b` is then spoilt).
+#[inline(always)]
 fn balance(b: &mut [f64], n: usize, scale: &mut [f64]) -> bool {
     if scale.iter().any(|&d| d != 1.0) {
         for i in 0..n {

@@ -12,6 +12,7 @@ const ITERATIONS_PER_VALUE: usize = 60;
 
 /// Reduces the `n x n` row-major `a` to upper Hessenberg form in place by Householder similarity
 /// transformations (the entries below the subdiagonal are set to zero); `n` is at most [`MAX_N`].
+#[inline(always)]
 pub(crate) fn hessenberg(a: &mut [f64], n: usize) {
     debug_assert!(n <= MAX_N, "hessenberg takes at most {MAX_N} x {MAX_N}");
     for k in 0..n.saturating_sub(2) {
@@ -73,6 +74,7 @@ pub(crate) const MAX_N: usize = 32;
 /// none) choose the first shifts for each eigenvalue: near-exact shifts converge in fewer
 /// iterations, and any shift is valid, so poor hints cost only speed.
 #[allow(clippy::many_single_char_names)] // the textbook's names for the shift and reflector
+#[inline(always)]
 pub(crate) fn hessenberg_eigenvalues(
     h: &mut [f64],
     n: usize,
