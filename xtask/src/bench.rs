@@ -223,7 +223,8 @@ impl Runs {
                 self.models.iter().map(|m| cell(self.stats(m, what), &human)).collect(),
             ));
             if IN_STATE_DERIVATIVES.contains(&what) {
-                let count = |x: f64| format!("{x:.0}");
+                // Two significant digits at least: 2.3 state derivatives, not 2.
+                let count = |x: f64| if x < 10.0 { format!("{x:.1}") } else { format!("{x:.0}") };
                 let cells = self.models.iter().map(|m| cell(self.in_state_derivatives(m, what), &count));
                 rows.push(("  in state derivatives".into(), cells.collect()));
             }

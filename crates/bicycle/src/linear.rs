@@ -365,13 +365,21 @@ impl SpeedPolynomial {
 
     /// `A(v)`, in Newton's form (stable for `v` between the nodes).
     pub fn at(&self, v: f64) -> DMatrix<f64> {
+        let mut a = DMatrix::zeros(0, 0);
+        self.at_into(v, &mut a);
+        a
+    }
+
+    /// [`Self::at`] into `a`, reusing its storage where the shape fits.
+    pub fn at_into(&self, v: f64, a: &mut DMatrix<f64>) {
         let [v0, v1, _] = self.nodes;
         let [d0, d1, d2] = &self.differences;
-        let mut a = d0.clone();
-        for ((a, d1), d2) in a.iter_mut().zip(d1.iter()).zip(d2.iter()) {
-            *a += (d1 + d2 * (v - v1)) * (v - v0);
+        if a.shape() != d0.shape() {
+            *a = DMatrix::zeros(d0.nrows(), d0.ncols());
         }
-        a
+        for (((a, d0), d1), d2) in a.iter_mut().zip(d0.iter()).zip(d1.iter()).zip(d2.iter()) {
+            *a = d0 + (d1 + d2 * (v - v1)) * (v - v0);
+        }
     }
 }
 

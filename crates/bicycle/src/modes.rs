@@ -56,7 +56,7 @@ fn sweep(
     values: &[f64],
     vectors: Vectors,
     progress: &dyn Progress,
-    at: impl Fn(f64) -> Result<DMatrix<f64>, BicycleError> + Sync,
+    at: impl Fn(f64, &mut DMatrix<f64>) -> Result<(), BicycleError> + Sync,
 ) -> Result<Sweep, BicycleError> {
     let phase = match vectors {
         Vectors::Phase(Some(k)) => Phase::Component(k),
@@ -67,20 +67,24 @@ fn sweep(
         value: x,
         source: Box::new(e),
     };
-    // Each thread's solver starts from its previous step: the steps of a sweep are close.
-    let analyse = |solver: &mut EigenvalueSolver, x: f64| -> Result<StepModes, BicycleError> {
-        let a = at(x).map_err(|e| here(x, e))?;
+    // Each thread's solver starts from its previous step: the steps of a sweep are close. Its
+    // matrix is reused from step to step.
+    type State = (EigenvalueSolver, DMatrix<f64>);
+    let analyse = |(solver, a): &mut State, x: f64| -> Result<StepModes, BicycleError> {
+        at(x, a).map_err(|e| here(x, e))?;
         if vectors == Vectors::None {
             let mut values = Vec::new();
-            solver.eigenvalues(&a, &mut values).map_err(|e| here(x, e.into()))?;
+            solver.eigenvalues(a, &mut values).map_err(|e| here(x, e.into()))?;
             Ok((values, Vec::new()))
         } else {
-            let e = eigensystem(&a, phase).map_err(|e| here(x, e.into()))?;
+            let e = eigensystem(a, phase).map_err(|e| here(x, e.into()))?;
             Ok((e.values, e.vectors))
         }
     };
     let (mut eigenvalues, raw_vectors): (Vec<_>, Vec<_>) =
-        parallel_map(values, progress, EigenvalueSolver::new, analyse)?.into_iter().unzip();
+        parallel_map(values, progress, || (EigenvalueSolver::new(), DMatrix::zeros(0, 0)), analyse)?
+            .into_iter()
+            .unzip();
     let order = mode_order(&eigenvalues)?;
     // Each step's eigenvalues put in tracked order where they are (no copy of the sweep).
     let mut scratch = Vec::new();
@@ -104,7 +108,11 @@ fn sweep(
         if vectors != Vectors::None {
             return Some(eigenvectors[step].clone());
         }
-        let compute = || kane_runtime::eigenvectors(&at(values[step]).ok()?, &eigenvalues[step], phase).ok();
+        let compute = || {
+            let mut a = DMatrix::zeros(0, 0);
+            at(values[step], &mut a).ok()?;
+            kane_runtime::eigenvectors(&a, &eigenvalues[step], phase).ok()
+        };
         computed[step].get_or_init(compute).clone()
     };
     let names = names_by(system, &states, &eigenvalues, &vectors_at);
@@ -259,16 +267,15 @@ pub fn speed_sweep_with(
     } else {
         None
     };
-    sweep(system, "speed", speeds, vectors, progress, |v| match &fitted {
-        Some(fit) => {
-            let a = fit.at(v);
+    sweep(system, "speed", speeds, vectors, progress, |v, a| {
+        if let Some(fit) = &fitted {
+            fit.at_into(v, a);
             if a.iter().all(|x| x.is_finite()) {
-                Ok(a)
-            } else {
-                reduced_a(system, v)
+                return Ok(());
             }
         }
-        None => reduced_a(system, v),
+        *a = reduced_a(system, v)?;
+        Ok(())
     })
 }
 
@@ -294,14 +301,16 @@ pub fn parameter_sweep_with(
     progress: &dyn Progress,
 ) -> Result<Sweep, BicycleError> {
     match system.info().parameter(name) {
-        Some(_) => {
-            sweep(system, name, values, vectors, progress, |x| reduced_a(&system.with_parameter(name, x)?, v))
-        }
-        None => sweep(system, name, values, vectors, progress, |x| {
+        Some(_) => sweep(system, name, values, vectors, progress, |x, a| {
+            *a = reduced_a(&system.with_parameter(name, x)?, v)?;
+            Ok(())
+        }),
+        None => sweep(system, name, values, vectors, progress, |x, a| {
             let mut nominal: Vec<(String, f64)> =
                 system.nominal.iter().filter(|(n, _)| n != name).cloned().collect();
             nominal.push((name.to_string(), x));
-            reduced_a(&system.clone().with_nominal(&nominal), v)
+            *a = reduced_a(&system.clone().with_nominal(&nominal), v)?;
+            Ok(())
         }),
     }
 }

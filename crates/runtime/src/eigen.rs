@@ -431,7 +431,8 @@ fn check_square(a: &DMatrix<f64>) -> Result<(), RuntimeError> {
             a.ncols()
         )));
     }
-    if a.iter().any(|v| !v.is_finite()) {
+    // One pass without a branch per entry.
+    if !a.as_slice().iter().fold(true, |ok, v| ok & v.is_finite()) {
         return Err(RuntimeError::InvalidArgument("the matrix has a non-finite entry".to_string()));
     }
     Ok(())

@@ -356,7 +356,7 @@ fn largest_cubic_root(a: f64, b: f64, c: f64) -> Option<f64> {
     let s = if disc > 0.0 {
         let root = disc.sqrt();
         // The two cube roots without cancellation: u = cbrt(-q/2 -+ root), v = -p / (3 u).
-        let u = (-half - root.copysign(half)).cbrt();
+        let u = cube_root(-half - root.copysign(half));
         if u != 0.0 {
             u - third / u
         } else {
@@ -377,6 +377,22 @@ fn largest_cubic_root(a: f64, b: f64, c: f64) -> Option<f64> {
         t -= f / df;
     }
     t.is_finite().then_some(t)
+}
+
+/// The real cube root to about 1e-14 relative: a first guess from the exponent's bits (within 4%)
+/// and two Halley steps. Cheaper than `f64::cbrt`, and enough for a shift (the Newton step on the
+/// cubic after it polishes the root anyway).
+fn cube_root(x: f64) -> f64 {
+    let a = x.abs();
+    if a == 0.0 || !a.is_finite() {
+        return x;
+    }
+    let mut y = f64::from_bits(a.to_bits() / 3 + 0x2A9F_7893_782D_A1CE);
+    for _ in 0..2 {
+        let y3 = y * y * y;
+        y *= (y3 + 2.0 * a) / (2.0 * y3 + a);
+    }
+    y.copysign(x)
 }
 
 /// The double shift `(x, y, w)` (the shifts are the eigenvalues of `[[y, .], [., x]]` with `w` the
@@ -463,6 +479,18 @@ mod tests {
     fn nalgebras(a: &[f64], n: usize) -> Vec<Complex<f64>> {
         let m = nalgebra::DMatrix::from_row_slice(n, n, a);
         sorted(nalgebra::Schur::new(m).complex_eigenvalues().iter().copied().collect())
+    }
+
+    #[test]
+    fn the_cube_root_is_the_standard_one_to_1e_14() {
+        let mut next = numbers(7);
+        for _ in 0..100_000 {
+            let x = next() * 10f64.powi((next() * 200.0) as i32 - 100);
+            assert!((cube_root(x) / x.cbrt() - 1.0).abs() < 1e-14, "{x:e}");
+        }
+        assert_eq!(cube_root(0.0), 0.0);
+        assert!((cube_root(-8.0) + 2.0).abs() < 1e-14, "the sign is kept");
+        assert!(cube_root(f64::NAN).is_nan());
     }
 
     #[test]
