@@ -624,7 +624,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 2755usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 3481usize),
-        ("upright_linear", 1213usize),
+        ("upright_linear", 1218usize),
     ],
     components: &["whipple", "flexible_rider"],
     roles: Roles {
@@ -12260,7 +12260,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1213 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1218 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -12321,172 +12321,173 @@ pub fn upright_linear(
     let bfr01 = p[51usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = lam_.cos();
-    let x4 = lam_.sin();
-    let x5 = x0 * x3 + x1 * x4;
-    let x6 = x0 * x4 - x1 * x3;
-    let x7 = d4 * x6;
-    let x8 = d4 * x5;
-    let x9 = d5 - l6;
-    let x10 = l1 * x0 + l2 * x1;
-    let x11 = rr - l2 * x0 + l1 * x1;
-    let x12 = d2 + l4;
-    let x13 = d3 + l3;
-    let x14 = d3 * x1;
-    let x15 = ic31 * x1;
-    let x16 = ic31 * x0;
-    let x17 = ie31 * x1;
-    let x18 = ih11 * x5;
-    let x19 = ih31 * x5;
-    let pr14 = mc * x10;
-    let x20 = pr14;
-    let pr5 = me * x13;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = x0 * x4 + x1 * x5;
+    let x7 = x0 * x5 - x1 * x4;
+    let x8 = d4 * x7;
+    let x9 = d4 * x6;
+    let x10 = d5 - l6;
+    let x11 = l1 * x0 + l2 * x1;
+    let x12 = rr - l2 * x0 + l1 * x1;
+    let x13 = d2 + l4;
+    let x14 = d3 + l3;
+    let x15 = d3 * x1;
+    let x16 = ic31 * x1;
+    let x17 = ic31 * x0;
+    let x18 = ie31 * x1;
+    let x19 = ih11 * x6;
+    let x20 = ih31 * x6;
+    let pr14 = mc * x11;
+    let x21 = pr14;
+    let pr5 = me * x14;
     let pr4 = d3 * mf;
-    let x21 = pr5 + pr4;
-    let x22 = bfr01 - 1.0;
-    let x23 = ic33 * x0;
-    let x24 = ic11 * x1;
-    let x25 = ie33 + if11;
-    let x26 = ie31 * x0;
-    let x27 = ie33 * x0;
-    let x28 = ih11 * x6;
-    let x29 = ih31 * x6;
-    let x30 = if11 * x0;
-    let x31 = l8 * x5;
-    let x32 = x7 - l5 * x5 + l6 * x6;
-    let x33 = rr - x8 - l5 * x6 - l6 * x5;
-    let x34 = d1 + d3 + l3;
-    let x35 = x1 * x12 + x0 * x34;
-    let x36 = d1 + d3;
-    let x37 = x1 * x36;
-    let x38 = d2 * x1 + x0 * x36;
-    let x39 = d5 + l8;
+    let x22 = pr5 + pr4;
+    let x23 = bfr01 - 1.0;
+    let x24 = ic33 * x0;
+    let x25 = ic11 * x1;
+    let x26 = ie33 + if11;
+    let x27 = ie31 * x0;
+    let x28 = ie33 * x0;
+    let x29 = ih11 * x7;
+    let x30 = ih31 * x7;
+    let x31 = if11 * x0;
+    let x32 = l8 * x6;
+    let x33 = x8 - l5 * x6 + l6 * x7;
+    let x34 = rr - x9 - l5 * x7 - l6 * x6;
+    let x35 = d1 + d3 + l3;
+    let x36 = x1 * x13 + x0 * x35;
+    let x37 = d1 + d3;
+    let x38 = x1 * x37;
+    let x39 = x2 + x0 * x37;
+    let x40 = d5 + l8;
     let pr8 = l6 * mh;
-    let pr3 = mj * x39;
-    let x40 = pr8 + pr3;
-    let pr22 = bfr01 * x9;
-    let x41 = l8 + pr22;
-    let pr15 = me * x35;
-    let x42 = pr15;
-    let pr16 = mf * x38;
-    let x43 = pr16;
-    let x44 = ie11 * x1;
-    let x45 = x19 + x28;
-    let x46 = x29 + ih33 * x5;
-    let x47 = ij11 * x6;
-    let x48 = ij31 * x5;
-    let x49 = x47 + x48;
-    let x50 = ij31 * x6;
-    let x51 = ij33 * x5;
-    let x52 = x50 + x51;
-    let x53 = ij11 * x5;
-    let x54 = ij33 * x6;
-    let x55 = d3 - rf * x1;
+    let pr3 = mj * x40;
+    let x41 = pr8 + pr3;
+    let pr22 = bfr01 * x10;
+    let x42 = l8 + pr22;
+    let pr15 = me * x36;
+    let x43 = pr15;
+    let pr16 = mf * x39;
+    let x44 = pr16;
+    let x45 = ie11 * x1;
+    let x46 = x20 + x29;
+    let x47 = x30 + ih33 * x6;
+    let x48 = ij11 * x7;
+    let x49 = ij31 * x6;
+    let x50 = x48 + x49;
+    let x51 = ij31 * x7;
+    let x52 = ij33 * x6;
+    let x53 = x51 + x52;
+    let x54 = ij11 * x6;
+    let x55 = ij33 * x7;
+    let x56 = d3 - rf * x1;
     let pr0 = g * mj;
-    let pr10 = x5 * pr0;
-    let x56 = l7 * pr10;
-    let x57 = rr - x0 * x12 + x1 * x34;
-    let x58 = rr - x2 + x37;
-    let x59 = d4 + l6;
-    let x60 = d4 + d5 + l8;
-    let x61 = x7 - l7 * x5 + l8 * x6 + d5 * x6;
-    let x62 = rr - x8 - l7 * x6 - x31 - d5 * x5;
-    let x63 = -(g * x40);
+    let pr10 = x6 * pr0;
+    let x57 = l7 * pr10;
+    let x58 = rr - x0 * x13 + x1 * x35;
+    let x59 = rr - x3 + x38;
+    let x60 = d4 + l6;
+    let x61 = d4 + d5 + l8;
+    let x62 = x8 - l7 * x6 + l8 * x7 + d5 * x7;
+    let x63 = rr - x9 - l7 * x7 - x32 - d5 * x6;
+    let x64 = -(g * x41);
     let upright_1 = mc + md + me + mf + mh + mj;
-    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x10.powi(2i32) - x1 * (x16 - x24)
-        - x1 * (x26 - x44) + x6 * x45 + x5 * x46 + x6 * x49 + x5 * x52
-        - x0 * (x15 + x17 - x23 - x27 - x30) + me * x35.powi(2i32) + mf * x38.powi(2i32)
-        + mh * x32.powi(2i32) + mj * x61.powi(2i32);
-    let pr20 = mh * x32;
-    let pr11 = mj * x61;
-    let upright_4 = x11 * pr14 + x5 * x45 + x5 * x49 - x6 * x46 - x6 * x52 - x33 * pr20
-        + x57 * pr15 + x58 * pr16 + x0 * (x16 - x24 + x26 - x44)
-        - x1 * (x15 + x17 - x23 - x27) - x62 * pr11;
-    let upright_5 = id11 + mc * x11.powi(2i32) + rr.powi(2i32) * md + x5 * (x18 - x29)
-        - x6 * (x19 - ih33 * x6) - x5 * (x50 - x53) - x6 * (x48 - x54)
-        + x0 * (ic11 * x0 + x15 + x17 + x30 + ie11 * x0)
-        + x1 * (x16 + ic33 * x1 + ie33 * x1 + if11 * x1 + x26) + me * x57.powi(2i32)
-        + mf * x58.powi(2i32) + mh * x33.powi(2i32) + mj * x62.powi(2i32);
-    let upright_7 = -(rf - rr + x2 - x37);
-    let upright_8 = -x38;
+    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x11.powi(2i32) - x1 * (x17 - x25)
+        - x1 * (x27 - x45) + x7 * x46 + x6 * x47 + x7 * x50 + x6 * x53
+        - x0 * (x16 + x18 - x24 - x28 - x31) + me * x36.powi(2i32) + mf * x39.powi(2i32)
+        + mh * x33.powi(2i32) + mj * x62.powi(2i32);
+    let pr20 = mh * x33;
+    let pr11 = mj * x62;
+    let upright_4 = x12 * pr14 + x6 * x46 + x6 * x50 - x7 * x47 - x7 * x53 - x34 * pr20
+        + x58 * pr15 + x59 * pr16 + x0 * (x17 - x25 + x27 - x45)
+        - x1 * (x16 + x18 - x24 - x28) - x63 * pr11;
+    let upright_5 = id11 + mc * x12.powi(2i32) + rr.powi(2i32) * md + x6 * (x19 - x30)
+        - x7 * (x20 - ih33 * x7) - x6 * (x51 - x54) - x7 * (x49 - x55)
+        + x0 * (ic11 * x0 + x16 + x18 + x31 + ie11 * x0)
+        + x1 * (x17 + ic33 * x1 + ie33 * x1 + if11 * x1 + x27) + me * x58.powi(2i32)
+        + mf * x59.powi(2i32) + mh * x34.powi(2i32) + mj * x63.powi(2i32);
+    let upright_7 = -(rf - rr + x3 - x38);
+    let upright_8 = -x39;
     let upright_10 = -upright_7;
-    let upright_12 = rf + x2 - x37;
-    let x64 = 1.0 / rf;
-    let upright_14 = x64;
-    let upright_15 = x38;
+    let upright_12 = rf + x3 - x38;
+    let x65 = 1.0 / rf;
+    let upright_14 = x65;
+    let upright_15 = x39;
     let upright_16 = 1.0 / upright_15;
     let upright_17 = upright_10 * upright_16;
-    let upright_18 = x64;
+    let upright_18 = x65;
     let upright_19 = 1.0 / upright_8;
-    let x65 = upright_4 + upright_3 * upright_17;
-    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x65;
+    let x66 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x66;
     let i0 = 1.0 / upright_20;
     let upright_21 = rr * upright_18;
     let upright_22 = -rr;
-    let x66 = i0;
-    let upright_23 = x66;
-    let upright_24 = -(x17 - x0 * x25 - x35 * pr5 - x38 * pr4);
-    let upright_25 = x1 * x25 + x26 + x57 * pr5 + x58 * pr4;
-    let upright_26 = x55;
+    let x67 = i0;
+    let upright_23 = x67;
+    let upright_24 = -(x18 - x0 * x26 - x36 * pr5 - x39 * pr4);
+    let upright_25 = x1 * x26 + x27 + x58 * pr5 + x59 * pr4;
+    let upright_26 = x56;
     let upright_27 = -upright_26;
     let upright_28 = upright_16 * upright_27;
-    let x67 = upright_24 + upright_3 * upright_28;
+    let x68 = upright_24 + upright_3 * upright_28;
     let upright_29 = upright_23
-        * (upright_25 + upright_4 * upright_28 + upright_17 * x67);
-    let upright_30 = x19 + x28 + x47 + x48 + x32 * pr8 + x61 * pr3;
-    let upright_31 = x18 - x29 - x50 + x53 - x62 * pr3 - x33 * pr8;
+        * (upright_25 + upright_4 * upright_28 + upright_17 * x68);
+    let upright_30 = x20 + x29 + x48 + x49 + x33 * pr8 + x62 * pr3;
+    let upright_31 = x19 - x30 - x51 + x54 - x63 * pr3 - x34 * pr8;
     let upright_32 = upright_23 * (upright_31 + upright_17 * upright_30);
-    let pr9 = mj * x41;
-    let upright_33 = x47 + x48 + x61 * pr9;
-    let upright_34 = -(x50 - x53 + x62 * pr9);
+    let pr9 = mj * x42;
+    let upright_33 = x48 + x49 + x62 * pr9;
+    let upright_34 = -(x51 - x54 + x63 * pr9);
     let upright_35 = upright_23 * (upright_34 + upright_17 * upright_33);
-    let pr1 = l7 * x22;
-    let upright_36 = x50 + x51 + pr1 * pr11;
-    let pr21 = mj * x62;
-    let upright_37 = x48 - x54 - pr1 * pr21;
+    let pr1 = l7 * x23;
+    let upright_36 = x51 + x52 + pr1 * pr11;
+    let pr21 = mj * x63;
+    let upright_37 = x49 - x55 - pr1 * pr21;
     let upright_38 = upright_23 * (upright_37 + upright_17 * upright_36);
-    let upright_39 = x20 - pr20 + x42 + x43 - pr11;
-    let x68 = mc * x11 + rr * md + mh * x33 + me * x57 + mf * x58 + pr21;
-    let upright_40 = x68;
+    let upright_39 = x21 - pr20 + x43 + x44 - pr11;
+    let x69 = mc * x12 + rr * md + mh * x34 + me * x58 + mf * x59 + pr21;
+    let upright_40 = x69;
     let upright_41 = u6 * upright_21;
     let upright_42 = -(g
-        * (x20 + x42 + x43 + mh * (x1 * (l5 * x4 + x3 * x59) + x0 * (l5 * x3 - x4 * x59))
-            + mj * (x1 * (l7 * x4 + x3 * x60) + x0 * (l7 * x3 - x4 * x60))));
+        * (x21 + x43 + x44 + mh * (x1 * (l5 * x5 + x4 * x60) + x0 * (l5 * x4 - x5 * x60))
+            + mj * (x1 * (l7 * x5 + x4 * x61) + x0 * (l7 * x4 - x5 * x61))));
     let upright_43 = u6 * upright_22;
-    let upright_44 = ij33 + l7.powi(2i32) * mj * x22.powi(2i32);
+    let upright_44 = ij33 + l7.powi(2i32) * mj * x23.powi(2i32);
     let upright_45 = id22 + upright_1 * upright_22.powi(2i32)
         + if22 * upright_21.powi(2i32);
-    let upright_47 = ie33 + if11 + me * x13.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_48 = upright_47 + upright_24 * upright_28 + upright_28 * x67;
+    let upright_47 = ie33 + if11 + me * x14.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_48 = upright_47 + upright_24 * upright_28 + upright_28 * x68;
     let upright_49 = upright_48 - upright_20 * upright_29.powi(2i32);
     let i1 = 1.0 / upright_49;
-    let x69 = i1;
-    let upright_50 = x69;
+    let x70 = i1;
+    let upright_50 = x70;
     let pr12 = upright_20 * upright_29;
     let upright_51 = upright_50 * (upright_28 * upright_36 - upright_38 * pr12);
-    let upright_52 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x39.powi(2i32);
+    let upright_52 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x40.powi(2i32);
     let upright_53 = upright_50 * (upright_28 * upright_30 - upright_32 * pr12);
     let upright_54 = upright_52 - upright_20 * upright_32.powi(2i32)
         - upright_49 * upright_53.powi(2i32);
     let i2 = 1.0 / upright_54;
     let upright_55 = ij31 + pr1 * pr3;
-    let x70 = i2;
-    let upright_56 = x70;
+    let x71 = i2;
+    let upright_56 = x71;
     let pr23 = upright_20 * upright_32;
     let pr25 = upright_49 * upright_51;
     let upright_57 = upright_56 * (upright_55 - upright_38 * pr23 - upright_53 * pr25);
-    let upright_58 = ij11 + mj * x41.powi(2i32);
+    let upright_58 = ij11 + mj * x42.powi(2i32);
     let upright_59 = upright_50 * (upright_28 * upright_33 - upright_35 * pr12);
-    let upright_60 = ij11 + x41 * pr3;
+    let upright_60 = ij11 + x42 * pr3;
     let upright_61 = upright_56
         * (upright_60 - upright_35 * pr23 - upright_49 * upright_53 * upright_59);
     let upright_62 = upright_58 - upright_20 * upright_35.powi(2i32)
         - upright_49 * upright_59.powi(2i32) - upright_54 * upright_61.powi(2i32);
     let i3 = 1.0 / upright_62;
     let upright_63 = ij31 + pr1 * pr9;
-    let x71 = i3;
-    let upright_64 = x71;
+    let x72 = i3;
+    let upright_64 = x72;
     let upright_65 = upright_64
         * (upright_63 - upright_20 * upright_35 * upright_38 - upright_59 * pr25
             - upright_54 * upright_57 * upright_61);
@@ -12495,22 +12496,22 @@ pub fn upright_linear(
         - upright_62 * upright_65.powi(2i32);
     let i4 = 1.0 / upright_66;
     let upright_67 = -(mj * pr1);
-    let upright_68 = x21;
-    let upright_69 = -x40;
+    let upright_68 = x22;
+    let upright_69 = -x41;
     let upright_70 = -pr9;
-    let upright_73 = -(rf - rr - d1 * x1 + x2 - x14);
+    let upright_73 = -(rf - rr - d1 * x1 + x3 - x15);
     let upright_81 = -(upright_19 * upright_73);
-    let upright_83 = x55;
+    let upright_83 = x56;
     let upright_88 = -(upright_19 * upright_83);
-    let upright_90 = g * x68;
+    let upright_90 = g * x69;
     let upright_91 = upright_90 + upright_42 * upright_81;
     let pr26 = pr0 * pr1;
     let upright_96 = -pr26;
     let upright_97 = g * pr4 + g * pr5;
     let upright_98 = upright_97 + upright_42 * upright_88 - upright_29 * upright_91;
-    let upright_99 = x63;
+    let upright_99 = x64;
     let upright_100 = upright_99 - upright_32 * upright_91 - upright_53 * upright_98;
-    let upright_101 = -(x41 * pr0);
+    let upright_101 = -(x42 * pr0);
     let upright_102 = upright_101 - upright_35 * upright_91 - upright_59 * upright_98
         - upright_61 * upright_100;
     let upright_103 = upright_96 - upright_38 * upright_91 - upright_51 * upright_98
@@ -12523,45 +12524,45 @@ pub fn upright_linear(
         - upright_59 * upright_105 - upright_53 * upright_106;
     let upright_108 = upright_91 * i0 - upright_38 * upright_104
         - upright_35 * upright_105 - upright_32 * upright_106 - upright_29 * upright_107;
-    let upright_114 = x55;
+    let upright_114 = x56;
     let pr13 = rf * x0;
     let upright_118 = pr13;
     let upright_119 = upright_14 * upright_118;
     let upright_122 = -(upright_19 * upright_114);
     let upright_123 = -(rr * upright_119);
     let upright_124 = upright_16 * upright_123;
-    let upright_128 = x14 - rf * x1.powi(2i32);
+    let upright_128 = x15 - rf * x1.powi(2i32);
     let upright_134 = -(upright_19 * upright_128);
     let upright_135 = u6 * upright_124;
     let pr2 = if22 * upright_41;
     let pr6 = x1 * pr2;
-    let x72 = pr6;
+    let x73 = pr6;
     let pr7 = u6 * id22;
-    let x73 = x1 * pr7 + x72;
-    let x74 = x0 * x73;
-    let x75 = x0 * pr2;
+    let x74 = x1 * pr7 + x73;
+    let x75 = x0 * x74;
+    let x76 = x0 * pr2;
     let pr18 = x0 * pr7;
-    let x76 = x74 - x1 * pr18 - x0 * pr6;
-    let upright_136 = upright_135 * x76;
-    let x77 = pr18 + x75;
-    let x78 = x0 * x77;
-    let x79 = x1 * x73 + x78;
-    let upright_137 = g * x21 + upright_135 * x79;
-    let x80 = -(upright_43 * upright_135);
-    let upright_138 = x80;
-    let upright_139 = x80;
+    let x77 = x75 - x1 * pr18 - x0 * pr6;
+    let upright_136 = upright_135 * x77;
+    let x78 = pr18 + x76;
+    let x79 = x0 * x78;
+    let x80 = x1 * x74 + x79;
+    let upright_137 = g * x22 + upright_135 * x80;
+    let x81 = -(upright_43 * upright_135);
+    let upright_138 = x81;
+    let upright_139 = x81;
     let upright_140 = -upright_139;
     let upright_141 = upright_138 + upright_140;
     let upright_142 = upright_16 * upright_141;
     let upright_143 = -upright_138;
-    let x81 = upright_40 + upright_17 * upright_39;
+    let x82 = upright_40 + upright_17 * upright_39;
     let upright_144 = upright_17 * upright_136 + upright_137 + upright_42 * upright_122
-        - x65 * upright_142 - upright_143 * x81;
+        - x66 * upright_142 - upright_143 * x82;
     let pr17 = g * x1;
     let upright_149 = pr5 * pr17 + pr4 * pr17 + upright_135 * pr6;
-    let x82 = upright_68 + upright_28 * upright_39;
+    let x83 = upright_68 + upright_28 * upright_39;
     let upright_150 = upright_28 * upright_136 + upright_149 + upright_42 * upright_134
-        - x67 * upright_142 - upright_143 * x82 - upright_29 * upright_144;
+        - x68 * upright_142 - upright_143 * x83 - upright_29 * upright_144;
     let upright_151 = -(upright_30 * upright_142 + upright_69 * upright_143
         + upright_32 * upright_144 + upright_53 * upright_150);
     let upright_152 = -(upright_33 * upright_142 + upright_70 * upright_143
@@ -12578,14 +12579,14 @@ pub fn upright_linear(
         - upright_59 * upright_155 - upright_53 * upright_156;
     let upright_158 = upright_144 * i0 - upright_38 * upright_154
         - upright_35 * upright_155 - upright_32 * upright_156 - upright_29 * upright_157;
-    let upright_169 = x63;
-    let x83 = -(pr1 * pr10);
-    let upright_174 = x83;
+    let upright_169 = x64;
+    let x84 = -(pr1 * pr10);
+    let upright_174 = x84;
     let upright_175 = -(upright_29 * upright_169);
     let upright_176 = -(d5.powi(2i32) * k9 * stiffness_factor
-        + g * (x5 * pr8 + x5 * pr3));
+        + g * (x6 * pr8 + x6 * pr3));
     let upright_177 = upright_176 - upright_32 * upright_169 - upright_53 * upright_175;
-    let upright_178 = -((x31 + x5 * pr22) * pr0);
+    let upright_178 = -((x32 + x6 * pr22) * pr0);
     let upright_179 = upright_178 - upright_35 * upright_169 - upright_59 * upright_175
         - upright_61 * upright_177;
     let upright_180 = upright_174 - upright_38 * upright_169 - upright_51 * upright_175
@@ -12599,7 +12600,7 @@ pub fn upright_linear(
     let upright_185 = upright_169 * i0 - upright_38 * upright_181
         - upright_35 * upright_182 - upright_32 * upright_183 - upright_29 * upright_184;
     let upright_196 = -(l8 * pr0);
-    let upright_201 = x83;
+    let upright_201 = x84;
     let upright_202 = -(upright_29 * upright_196);
     let pr19 = l8 * pr10;
     let upright_203 = -pr19;
@@ -12618,11 +12619,11 @@ pub fn upright_linear(
     let upright_212 = upright_196 * i0 - upright_38 * upright_208
         - upright_35 * upright_209 - upright_32 * upright_210 - upright_29 * upright_211;
     let upright_223 = l7 * pr0;
-    let upright_228 = -(k11 * stiffness_factor - x6 * pr26);
+    let upright_228 = -(k11 * stiffness_factor - x7 * pr26);
     let upright_229 = -(upright_29 * upright_223);
-    let upright_230 = x56;
+    let upright_230 = x57;
     let upright_231 = upright_230 - upright_32 * upright_223 - upright_53 * upright_229;
-    let upright_232 = x56;
+    let upright_232 = x57;
     let upright_233 = upright_232 - upright_35 * upright_223 - upright_59 * upright_229
         - upright_61 * upright_231;
     let upright_234 = upright_228 - upright_38 * upright_223 - upright_51 * upright_229
@@ -12635,21 +12636,21 @@ pub fn upright_linear(
         - upright_59 * upright_236 - upright_53 * upright_237;
     let upright_239 = upright_223 * i0 - upright_38 * upright_235
         - upright_35 * upright_236 - upright_32 * upright_237 - upright_29 * upright_238;
-    let upright_240 = -(x78 - upright_17 * x76 + x1.powi(2i32) * pr7
+    let upright_240 = -(x79 - upright_17 * x77 + x1.powi(2i32) * pr7
         + x1.powi(2i32) * pr2);
-    let upright_241 = x74 + upright_17 * x79 - x1 * x77;
-    let x84 = -(upright_17 * upright_43);
-    let upright_242 = x84;
-    let upright_243 = x84;
+    let upright_241 = x75 + upright_17 * x80 - x1 * x78;
+    let x85 = -(upright_17 * upright_43);
+    let upright_242 = x85;
+    let upright_243 = x85;
     let upright_244 = -upright_243;
     let upright_245 = upright_242 + upright_244;
     let upright_246 = upright_16 * upright_245;
     let upright_247 = -upright_242;
-    let upright_248 = upright_17 * upright_240 + upright_241 - x65 * upright_246
-        - x81 * upright_247;
-    let upright_249 = -(x75 - upright_17 * pr6);
-    let upright_250 = upright_28 * upright_240 + upright_249 - x67 * upright_246
-        - x82 * upright_247 - upright_29 * upright_248;
+    let upright_248 = upright_17 * upright_240 + upright_241 - x66 * upright_246
+        - x82 * upright_247;
+    let upright_249 = -(x76 - upright_17 * pr6);
+    let upright_250 = upright_28 * upright_240 + upright_249 - x68 * upright_246
+        - x83 * upright_247 - upright_29 * upright_248;
     let upright_251 = -(upright_30 * upright_246 + upright_69 * upright_247
         + upright_32 * upright_248 + upright_53 * upright_250);
     let upright_252 = -(upright_33 * upright_246 + upright_70 * upright_247
@@ -12666,8 +12667,8 @@ pub fn upright_linear(
         - upright_59 * upright_255 - upright_53 * upright_256;
     let upright_258 = upright_248 * i0 - upright_38 * upright_254
         - upright_35 * upright_255 - upright_32 * upright_256 - upright_29 * upright_257;
-    let upright_259 = -(x72 - upright_28 * x76);
-    let upright_260 = x75 + upright_28 * x79;
+    let upright_259 = -(x73 - upright_28 * x77);
+    let upright_260 = x76 + upright_28 * x80;
     let pr24 = upright_28 * upright_43;
     let upright_261 = -pr24;
     let upright_262 = -(pr24 - upright_41 * pr13);
@@ -12675,11 +12676,11 @@ pub fn upright_linear(
     let upright_264 = upright_261 + upright_263;
     let upright_265 = upright_16 * upright_264;
     let upright_266 = -upright_261;
-    let upright_267 = upright_17 * upright_259 + upright_260 - x65 * upright_265
-        - x81 * upright_266;
+    let upright_267 = upright_17 * upright_259 + upright_260 - x66 * upright_265
+        - x82 * upright_266;
     let upright_268 = upright_28 * pr6;
-    let upright_269 = upright_28 * upright_259 + upright_268 - x67 * upright_265
-        - x82 * upright_266 - upright_29 * upright_267;
+    let upright_269 = upright_28 * upright_259 + upright_268 - x68 * upright_265
+        - x83 * upright_266 - upright_29 * upright_267;
     let upright_270 = -(upright_30 * upright_265 + upright_69 * upright_266
         + upright_32 * upright_267 + upright_53 * upright_269);
     let upright_271 = -(upright_33 * upright_265 + upright_70 * upright_266
@@ -12736,7 +12737,7 @@ pub fn upright_linear(
         - upright_61 * upright_304;
     let upright_306 = upright_299 * i1 - upright_51 * upright_303
         - upright_59 * upright_304 - upright_53 * upright_305;
-    let upright_307 = x66 - upright_38 * upright_303 - upright_35 * upright_304
+    let upright_307 = x67 - upright_38 * upright_303 - upright_35 * upright_304
         - upright_32 * upright_305 - upright_29 * upright_306;
     let upright_308 = -upright_53;
     let upright_309 = -(upright_59 + upright_61 * upright_308);
@@ -12746,7 +12747,7 @@ pub fn upright_linear(
     let upright_312 = upright_309 * i3 - upright_65 * upright_311;
     let upright_313 = upright_308 * i2 - upright_57 * upright_311
         - upright_61 * upright_312;
-    let upright_314 = x69 - upright_51 * upright_311 - upright_59 * upright_312
+    let upright_314 = x70 - upright_51 * upright_311 - upright_59 * upright_312
         - upright_53 * upright_313;
     let upright_315 = -(upright_38 * upright_311 + upright_35 * upright_312
         + upright_32 * upright_313 + upright_29 * upright_314);
@@ -12754,14 +12755,14 @@ pub fn upright_linear(
     let upright_317 = -(upright_57 + upright_65 * upright_316);
     let upright_318 = upright_317 * i4;
     let upright_319 = upright_316 * i3 - upright_65 * upright_318;
-    let upright_320 = x70 - upright_57 * upright_318 - upright_61 * upright_319;
+    let upright_320 = x71 - upright_57 * upright_318 - upright_61 * upright_319;
     let upright_321 = -(upright_51 * upright_318 + upright_59 * upright_319
         + upright_53 * upright_320);
     let upright_322 = -(upright_38 * upright_318 + upright_35 * upright_319
         + upright_32 * upright_320 + upright_29 * upright_321);
     let upright_323 = -upright_65;
     let upright_324 = upright_323 * i4;
-    let upright_325 = x71 - upright_65 * upright_324;
+    let upright_325 = x72 - upright_65 * upright_324;
     let upright_326 = -(upright_57 * upright_324 + upright_61 * upright_325);
     let upright_327 = -(upright_51 * upright_324 + upright_59 * upright_325
         + upright_53 * upright_326);
@@ -12933,6 +12934,7 @@ pub fn upright_linear(
             upright_15,
             [1.0, upright_7, upright_26],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_20, upright_45, upright_49, upright_54, upright_62, upright_66],
             [upright_20, upright_45, upright_48, upright_52, upright_58, upright_44],

@@ -421,7 +421,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 1296usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 1919usize),
-        ("upright_linear", 430usize),
+        ("upright_linear", 435usize),
     ],
     components: &["whipple", "gyro"],
     roles: Roles {
@@ -7184,7 +7184,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 430 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 435 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -7225,173 +7225,174 @@ pub fn upright_linear(
     let ig22 = p[28usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = l1 * x0 + l2 * x1;
-    let x4 = rr - l2 * x0 + l1 * x1;
-    let x5 = d2 + l4;
-    let x6 = d3 + l3;
-    let x7 = d3 * x1;
-    let x8 = ic31 * x1;
-    let x9 = ic31 * x0;
-    let x10 = ie31 * x1;
-    let pr7 = mc * x3;
-    let x11 = pr7;
-    let x12 = mf + mg;
-    let pr3 = me * x6;
-    let x13 = pr3;
-    let pr4 = d3 * x12;
-    let x14 = pr4 + x13;
-    let x15 = mc * x4;
-    let x16 = rr * md;
-    let x17 = ic33 * x0;
-    let x18 = ic11 * x1;
-    let x19 = if11 + ig11;
-    let x20 = x0 * x19;
-    let x21 = x1 * x19;
-    let x22 = ie33 + if11 + ig11;
-    let x23 = ie31 * x0;
-    let x24 = ie33 * x0;
-    let x25 = d1 + d3 + l3;
-    let x26 = x1 * x5 + x0 * x25;
-    let x27 = d1 + d3;
-    let x28 = x1 * x27;
-    let x29 = d2 * x1 + x0 * x27;
-    let pr8 = me * x26;
-    let x30 = pr8;
-    let x31 = ie11 * x1;
-    let x32 = d3 - rf * x1;
-    let x33 = rr - x0 * x5 + x1 * x25;
-    let x34 = rr - x2 + x28;
-    let x35 = me * x33;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = rr - l2 * x0 + l1 * x1;
+    let x6 = d2 + l4;
+    let x7 = d3 + l3;
+    let x8 = d3 * x1;
+    let x9 = ic31 * x1;
+    let x10 = ic31 * x0;
+    let x11 = ie31 * x1;
+    let pr7 = mc * x4;
+    let x12 = pr7;
+    let x13 = mf + mg;
+    let pr3 = me * x7;
+    let x14 = pr3;
+    let pr4 = d3 * x13;
+    let x15 = pr4 + x14;
+    let x16 = mc * x5;
+    let x17 = rr * md;
+    let x18 = ic33 * x0;
+    let x19 = ic11 * x1;
+    let x20 = if11 + ig11;
+    let x21 = x0 * x20;
+    let x22 = x1 * x20;
+    let x23 = ie33 + if11 + ig11;
+    let x24 = ie31 * x0;
+    let x25 = ie33 * x0;
+    let x26 = d1 + d3 + l3;
+    let x27 = x1 * x6 + x0 * x26;
+    let x28 = d1 + d3;
+    let x29 = x1 * x28;
+    let x30 = x2 + x0 * x28;
+    let pr8 = me * x27;
+    let x31 = pr8;
+    let x32 = ie11 * x1;
+    let x33 = d3 - rf * x1;
+    let x34 = rr - x0 * x6 + x1 * x26;
+    let x35 = rr - x3 + x29;
+    let x36 = me * x34;
     let upright_1 = mc + md + me + mf + mg;
     let upright_3 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11
-        + mc * x3.powi(2i32) - x1 * (x9 - x18) - x1 * (x23 - x31)
-        - x0 * (x8 + x10 - x17 - x20 - x24) + me * x26.powi(2i32) + mf * x29.powi(2i32)
-        + mg * x29.powi(2i32);
-    let pr9 = mf * x29;
-    let pr10 = mg * x29;
-    let upright_4 = x4 * pr7 + x33 * pr8 + x34 * pr9 + x34 * pr10
-        - x1 * (x8 + x10 - x17 - x24)
-        + x0 * (x9 - if11 * x1 - x1 * ig11 - x18 + x21 + x23 - x31);
-    let upright_5 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x8 + x10 + x20 + ie11 * x0)
-        + x1 * (x9 + ic33 * x1 + ie33 * x1 + x21 + x23) + me * x33.powi(2i32)
-        + mf * x34.powi(2i32) + mg * x34.powi(2i32);
+        + mc * x4.powi(2i32) - x1 * (x10 - x19) - x1 * (x24 - x32)
+        - x0 * (x9 + x11 - x18 - x21 - x25) + me * x27.powi(2i32) + mf * x30.powi(2i32)
+        + mg * x30.powi(2i32);
+    let pr9 = mf * x30;
+    let pr10 = mg * x30;
+    let upright_4 = x5 * pr7 + x34 * pr8 + x35 * pr9 + x35 * pr10
+        - x1 * (x9 + x11 - x18 - x25)
+        + x0 * (x10 - if11 * x1 - x1 * ig11 - x19 + x22 + x24 - x32);
+    let upright_5 = id11 + mc * x5.powi(2i32) + rr.powi(2i32) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x21 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + x22 + x24) + me * x34.powi(2i32)
+        + mf * x35.powi(2i32) + mg * x35.powi(2i32);
     let upright_8 = if22 + ig22;
-    let upright_9 = -(rf - rr + x2 - x28);
-    let upright_10 = -x29;
+    let upright_9 = -(rf - rr + x3 - x29);
+    let upright_10 = -x30;
     let upright_12 = -upright_9;
-    let upright_14 = rf + x2 - x28;
-    let x36 = 1.0 / rf;
-    let upright_16 = x36;
-    let upright_17 = x29;
+    let upright_14 = rf + x3 - x29;
+    let x37 = 1.0 / rf;
+    let upright_16 = x37;
+    let upright_17 = x30;
     let upright_18 = 1.0 / upright_17;
     let upright_19 = upright_12 * upright_18;
-    let upright_20 = x36;
+    let upright_20 = x37;
     let upright_21 = 1.0 / upright_10;
-    let x37 = upright_4 + upright_3 * upright_19;
-    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x37;
+    let x38 = upright_4 + upright_3 * upright_19;
+    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x38;
     let i0 = 1.0 / upright_22;
     let upright_23 = rr * upright_20;
     let upright_24 = -rr;
-    let x38 = i0;
-    let upright_25 = x38;
-    let upright_26 = -(x10 - x0 * x22 - x26 * pr3 - x29 * pr4);
-    let upright_27 = x1 * x22 + x23 + x34 * pr4 + x33 * pr3;
-    let upright_28 = x32;
+    let x39 = i0;
+    let upright_25 = x39;
+    let upright_26 = -(x11 - x0 * x23 - x27 * pr3 - x30 * pr4);
+    let upright_27 = x1 * x23 + x24 + x35 * pr4 + x34 * pr3;
+    let upright_28 = x33;
     let upright_29 = -upright_28;
     let upright_30 = upright_18 * upright_29;
-    let x39 = upright_26 + upright_3 * upright_30;
+    let x40 = upright_26 + upright_3 * upright_30;
     let upright_31 = upright_25
-        * (upright_27 + upright_4 * upright_30 + upright_19 * x39);
-    let upright_32 = x11 + x30 + pr9 + pr10;
-    let upright_33 = x15 + x16 + x35 + x12 * x34;
+        * (upright_27 + upright_4 * upright_30 + upright_19 * x40);
+    let upright_32 = x12 + x31 + pr9 + pr10;
+    let upright_33 = x16 + x17 + x36 + x13 * x35;
     let upright_34 = u6 * upright_23;
-    let x40 = u9 + upright_34;
-    let upright_35 = -(g * (x11 + x30 + x12 * x29));
+    let x41 = u9 + upright_34;
+    let upright_35 = -(g * (x12 + x31 + x13 * x30));
     let upright_36 = u6 * upright_24;
     let upright_37 = id22 + upright_1 * upright_24.powi(2i32)
         + upright_8 * upright_23.powi(2i32);
     let upright_38 = 1.0 / upright_37;
     let upright_39 = ig22 * upright_23 * upright_38;
-    let upright_40 = ie33 + if11 + ig11 + me * x6.powi(2i32) + d3.powi(2i32) * x12;
-    let upright_41 = upright_40 + upright_26 * upright_30 + upright_30 * x39;
+    let upright_40 = ie33 + if11 + ig11 + me * x7.powi(2i32) + d3.powi(2i32) * x13;
+    let upright_41 = upright_40 + upright_26 * upright_30 + upright_30 * x40;
     let upright_42 = upright_41 - upright_22 * upright_31.powi(2i32);
     let i1 = 1.0 / upright_42;
     let upright_44 = ig22 - upright_37 * upright_39.powi(2i32);
-    let upright_45 = x14;
-    let upright_49 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_45 = x15;
+    let upright_49 = -(rf - rr - d1 * x1 + x3 - x8);
     let upright_57 = -(upright_21 * upright_49);
-    let upright_59 = x32;
+    let upright_59 = x33;
     let upright_64 = -(upright_21 * upright_59);
-    let upright_67 = g * (x15 + x16 + x35 + mf * x34 + mg * x34);
+    let upright_67 = g * (x16 + x17 + x36 + mf * x35 + mg * x35);
     let upright_68 = upright_67 + upright_35 * upright_57;
-    let upright_71 = g * x14;
+    let upright_71 = g * x15;
     let upright_72 = upright_71 + upright_35 * upright_64 - upright_31 * upright_68;
     let upright_73 = upright_72 * i1;
     let upright_74 = upright_68 * i0 - upright_31 * upright_73;
-    let upright_80 = x32;
+    let upright_80 = x33;
     let pr6 = rf * x0;
     let upright_84 = pr6;
     let upright_85 = upright_16 * upright_84;
     let upright_88 = -(upright_21 * upright_80);
     let upright_89 = -(rr * upright_85);
     let upright_90 = upright_18 * upright_89;
-    let upright_94 = x7 - rf * x1.powi(2i32);
+    let upright_94 = x8 - rf * x1.powi(2i32);
     let upright_100 = -(upright_21 * upright_94);
     let upright_104 = u6 * upright_90;
     let pr0 = if22 * upright_34;
-    let x41 = x1 * pr0;
-    let pr1 = ig22 * x40;
-    let x42 = x1 * pr1;
+    let x42 = x1 * pr0;
+    let pr1 = ig22 * x41;
+    let x43 = x1 * pr1;
     let pr2 = u6 * id22;
-    let x43 = x1 * pr2 + x41 + x42;
-    let x44 = x0 * x43;
-    let x45 = x0 * pr0;
-    let x46 = x0 * pr1;
+    let x44 = x1 * pr2 + x42 + x43;
+    let x45 = x0 * x44;
+    let x46 = x0 * pr0;
+    let x47 = x0 * pr1;
     let pr5 = x0 * x1;
-    let x47 = x44 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
-    let upright_105 = upright_104 * x47;
-    let x48 = x0 * pr2 + x45 + x46;
-    let x49 = x0 * x48;
-    let x50 = x1 * x43 + x49;
-    let upright_106 = upright_104 * x50 + g * (x13 + d3 * mf + d3 * mg);
-    let x51 = -(upright_36 * upright_104);
-    let upright_107 = x51;
-    let upright_108 = x51;
+    let x48 = x45 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_105 = upright_104 * x48;
+    let x49 = x0 * pr2 + x46 + x47;
+    let x50 = x0 * x49;
+    let x51 = x1 * x44 + x50;
+    let upright_106 = upright_104 * x51 + g * (x14 + d3 * mf + d3 * mg);
+    let x52 = -(upright_36 * upright_104);
+    let upright_107 = x52;
+    let upright_108 = x52;
     let upright_109 = -upright_108;
     let upright_110 = upright_107 + upright_109;
     let upright_111 = upright_18 * upright_110;
     let upright_112 = -upright_107;
-    let x52 = upright_33 + upright_19 * upright_32;
+    let x53 = upright_33 + upright_19 * upright_32;
     let upright_113 = upright_19 * upright_105 + upright_106 + upright_35 * upright_88
-        - x37 * upright_111 - upright_112 * x52;
-    let x53 = x41 + x42;
-    let upright_116 = upright_104 * x53 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
-    let x54 = upright_45 + upright_30 * upright_32;
+        - x38 * upright_111 - upright_112 * x53;
+    let x54 = x42 + x43;
+    let upright_116 = upright_104 * x54 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+    let x55 = upright_45 + upright_30 * upright_32;
     let upright_117 = upright_30 * upright_105 + upright_116 + upright_35 * upright_100
-        - x39 * upright_111 - upright_112 * x54 - upright_31 * upright_113;
+        - x40 * upright_111 - upright_112 * x55 - upright_31 * upright_113;
     let upright_118 = upright_117 * i1;
     let upright_119 = upright_113 * i0 - upright_31 * upright_118;
-    let upright_120 = -(x49 - upright_19 * x47 + x1.powi(2i32) * pr2
+    let upright_120 = -(x50 - upright_19 * x48 + x1.powi(2i32) * pr2
         + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_121 = x44 + upright_19 * x50 - x1 * x48;
-    let x55 = -(upright_19 * upright_36);
-    let upright_122 = x55;
-    let upright_123 = x55;
+    let upright_121 = x45 + upright_19 * x51 - x1 * x49;
+    let x56 = -(upright_19 * upright_36);
+    let upright_122 = x56;
+    let upright_123 = x56;
     let upright_124 = -upright_123;
     let upright_125 = upright_122 + upright_124;
     let upright_126 = upright_18 * upright_125;
     let upright_127 = -upright_122;
-    let upright_128 = upright_19 * upright_120 + upright_121 - x37 * upright_126
-        - x52 * upright_127;
-    let upright_129 = -(x45 + x46 - upright_19 * x53);
-    let upright_130 = upright_30 * upright_120 + upright_129 - x39 * upright_126
-        - x54 * upright_127 - upright_31 * upright_128;
+    let upright_128 = upright_19 * upright_120 + upright_121 - x38 * upright_126
+        - x53 * upright_127;
+    let upright_129 = -(x46 + x47 - upright_19 * x54);
+    let upright_130 = upright_30 * upright_120 + upright_129 - x40 * upright_126
+        - x55 * upright_127 - upright_31 * upright_128;
     let upright_131 = upright_130 * i1;
     let upright_132 = upright_128 * i0 - upright_31 * upright_131;
-    let upright_133 = -(x41 + x42 - upright_30 * x47);
-    let upright_134 = upright_30 * x50 + x0 * (pr0 + pr1);
+    let upright_133 = -(x42 + x43 - upright_30 * x48);
+    let upright_134 = upright_30 * x51 + x0 * (pr0 + pr1);
     let pr11 = upright_30 * upright_36;
     let upright_135 = -pr11;
     let upright_136 = -(pr11 - upright_34 * pr6);
@@ -7399,16 +7400,16 @@ pub fn upright_linear(
     let upright_138 = upright_135 + upright_137;
     let upright_139 = upright_18 * upright_138;
     let upright_140 = -upright_135;
-    let upright_141 = upright_19 * upright_133 + upright_134 - x37 * upright_139
-        - x52 * upright_140;
-    let upright_142 = upright_30 * x53;
-    let upright_143 = upright_30 * upright_133 + upright_142 - x39 * upright_139
-        - x54 * upright_140 - upright_31 * upright_141;
+    let upright_141 = upright_19 * upright_133 + upright_134 - x38 * upright_139
+        - x53 * upright_140;
+    let upright_142 = upright_30 * x54;
+    let upright_143 = upright_30 * upright_133 + upright_142 - x40 * upright_139
+        - x55 * upright_140 - upright_31 * upright_141;
     let upright_144 = upright_143 * i1;
     let upright_145 = upright_141 * i0 - upright_31 * upright_144;
     let upright_146 = -upright_31;
     let upright_147 = upright_146 * i1;
-    let upright_148 = x38 - upright_31 * upright_147;
+    let upright_148 = x39 - upright_31 * upright_147;
     let upright_149 = i1;
     let upright_150 = -(upright_31 * upright_149);
     a_r[0usize] = 0.0;
@@ -7444,6 +7445,7 @@ pub fn upright_linear(
             upright_17,
             [1.0, upright_9, upright_28],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_22, upright_37, upright_42, upright_44],
             [upright_22, upright_37, upright_41, ig22],

@@ -519,7 +519,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 1881usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 2497usize),
-        ("upright_linear", 619usize),
+        ("upright_linear", 624usize),
     ],
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
@@ -9059,7 +9059,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 619 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 624 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -9110,124 +9110,125 @@ pub fn upright_linear(
     let c9 = p[39usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = lam_.cos();
-    let x4 = lam_.sin();
-    let x5 = l1 * x0 + l2 * x1;
-    let x6 = rr - l2 * x0 + l1 * x1;
-    let x7 = x0 * x3 + x1 * x4;
-    let x8 = x0 * x4 - x1 * x3;
-    let x9 = d2 + l4;
-    let x10 = d3 + l3;
-    let x11 = d3 * x1;
-    let x12 = ic31 * x1;
-    let x13 = ic31 * x0;
-    let x14 = ie31 * x1;
-    let x15 = ig11_lean * x7;
-    let x16 = ig31 * x7;
-    let pr8 = mc * x5;
-    let x17 = pr8;
-    let x18 = mf + mg_gyro;
-    let pr4 = me * x10;
-    let x19 = pr4;
-    let pr5 = d3 * x18;
-    let x20 = pr5 + x19;
-    let x21 = mc * x6;
-    let x22 = rr * md;
-    let x23 = ic33 * x0;
-    let x24 = ic11 * x1;
-    let x25 = if11 + ig11_gyro;
-    let x26 = x0 * x25;
-    let x27 = x1 * x25;
-    let x28 = ie33 + if11 + ig11_gyro;
-    let x29 = ie31 * x0;
-    let x30 = ie33 * x0;
-    let x31 = ig11_lean * x8;
-    let x32 = ig31 * x8;
-    let x33 = d1 + d3 + l3;
-    let x34 = x1 * x9 + x0 * x33;
-    let x35 = d1 + d3;
-    let x36 = x1 * x35;
-    let x37 = d2 * x1 + x0 * x35;
-    let pr9 = me * x34;
-    let x38 = pr9;
-    let x39 = ie11 * x1;
-    let x40 = x16 + x31;
-    let x41 = x32 + ig33 * x7;
-    let x42 = d3 - rf * x1;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = l1 * x0 + l2 * x1;
+    let x7 = rr - l2 * x0 + l1 * x1;
+    let x8 = x0 * x4 + x1 * x5;
+    let x9 = x0 * x5 - x1 * x4;
+    let x10 = d2 + l4;
+    let x11 = d3 + l3;
+    let x12 = d3 * x1;
+    let x13 = ic31 * x1;
+    let x14 = ic31 * x0;
+    let x15 = ie31 * x1;
+    let x16 = ig11_lean * x8;
+    let x17 = ig31 * x8;
+    let pr8 = mc * x6;
+    let x18 = pr8;
+    let x19 = mf + mg_gyro;
+    let pr4 = me * x11;
+    let x20 = pr4;
+    let pr5 = d3 * x19;
+    let x21 = pr5 + x20;
+    let x22 = mc * x7;
+    let x23 = rr * md;
+    let x24 = ic33 * x0;
+    let x25 = ic11 * x1;
+    let x26 = if11 + ig11_gyro;
+    let x27 = x0 * x26;
+    let x28 = x1 * x26;
+    let x29 = ie33 + if11 + ig11_gyro;
+    let x30 = ie31 * x0;
+    let x31 = ie33 * x0;
+    let x32 = ig11_lean * x9;
+    let x33 = ig31 * x9;
+    let x34 = d1 + d3 + l3;
+    let x35 = x1 * x10 + x0 * x34;
+    let x36 = d1 + d3;
+    let x37 = x1 * x36;
+    let x38 = x2 + x0 * x36;
+    let pr9 = me * x35;
+    let x39 = pr9;
+    let x40 = ie11 * x1;
+    let x41 = x17 + x32;
+    let x42 = x33 + ig33 * x8;
+    let x43 = d3 - rf * x1;
     let pr2 = l6 * mg_lean;
     let pr11 = g * pr2;
-    let x43 = -pr11;
-    let x44 = l5 * x7 - d4 * x8 - l6 * x8;
-    let x45 = rr - x0 * x9 + x1 * x33;
-    let x46 = rr - x2 + x36;
-    let x47 = rr - l5 * x8 - d4 * x7 - l6 * x7;
-    let x48 = me * x45;
-    let x49 = mg_lean * x47;
-    let x50 = d4 + l6;
+    let x44 = -pr11;
+    let x45 = l5 * x8 - d4 * x9 - l6 * x9;
+    let x46 = rr - x0 * x10 + x1 * x34;
+    let x47 = rr - x3 + x37;
+    let x48 = rr - l5 * x9 - d4 * x8 - l6 * x8;
+    let x49 = me * x46;
+    let x50 = mg_lean * x48;
+    let x51 = d4 + l6;
     let upright_1 = mc + md + me + mf + mg_gyro + mg_lean;
     let upright_3 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11_gyro
-        + mc * x5.powi(2i32) - x1 * (x13 - x24) - x1 * (x29 - x39) + x8 * x40 + x7 * x41
-        - x0 * (x12 + x14 - x23 - x26 - x30) + me * x34.powi(2i32) + mf * x37.powi(2i32)
-        + mg_gyro * x37.powi(2i32) + mg_lean * x44.powi(2i32);
-    let pr10 = mf * x37;
-    let pr12 = mg_gyro * x37;
-    let pr13 = mg_lean * x44;
-    let upright_4 = x6 * pr8 + x7 * x40 - x8 * x41 + x45 * pr9 + x46 * pr10 + x46 * pr12
-        + x47 * pr13 - x1 * (x12 + x14 - x23 - x30)
-        + x0 * (x13 - if11 * x1 - x1 * ig11_gyro - x24 + x27 + x29 - x39);
-    let upright_5 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x32)
-        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x26 + ie11 * x0)
-        + x1 * (x13 + ic33 * x1 + ie33 * x1 + x27 + x29) + me * x45.powi(2i32)
-        + mf * x46.powi(2i32) + mg_gyro * x46.powi(2i32) + mg_lean * x47.powi(2i32);
+        + mc * x6.powi(2i32) - x1 * (x14 - x25) - x1 * (x30 - x40) + x9 * x41 + x8 * x42
+        - x0 * (x13 + x15 - x24 - x27 - x31) + me * x35.powi(2i32) + mf * x38.powi(2i32)
+        + mg_gyro * x38.powi(2i32) + mg_lean * x45.powi(2i32);
+    let pr10 = mf * x38;
+    let pr12 = mg_gyro * x38;
+    let pr13 = mg_lean * x45;
+    let upright_4 = x7 * pr8 + x8 * x41 - x9 * x42 + x46 * pr9 + x47 * pr10 + x47 * pr12
+        + x48 * pr13 - x1 * (x13 + x15 - x24 - x31)
+        + x0 * (x14 - if11 * x1 - x1 * ig11_gyro - x25 + x28 + x30 - x40);
+    let upright_5 = id11 + mc * x7.powi(2i32) + rr.powi(2i32) * md + x8 * (x16 - x33)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x27 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + x28 + x30) + me * x46.powi(2i32)
+        + mf * x47.powi(2i32) + mg_gyro * x47.powi(2i32) + mg_lean * x48.powi(2i32);
     let upright_8 = if22 + ig22_gyro;
-    let upright_9 = -(rf - rr + x2 - x36);
-    let upright_10 = -x37;
+    let upright_9 = -(rf - rr + x3 - x37);
+    let upright_10 = -x38;
     let upright_12 = -upright_9;
-    let upright_14 = rf + x2 - x36;
-    let x51 = 1.0 / rf;
-    let upright_16 = x51;
-    let upright_17 = x37;
+    let upright_14 = rf + x3 - x37;
+    let x52 = 1.0 / rf;
+    let upright_16 = x52;
+    let upright_17 = x38;
     let upright_18 = 1.0 / upright_17;
     let upright_19 = upright_12 * upright_18;
-    let upright_20 = x51;
+    let upright_20 = x52;
     let upright_21 = 1.0 / upright_10;
-    let x52 = upright_4 + upright_3 * upright_19;
-    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x52;
+    let x53 = upright_4 + upright_3 * upright_19;
+    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x53;
     let i0 = 1.0 / upright_22;
     let upright_23 = rr * upright_20;
     let upright_24 = -rr;
-    let x53 = i0;
-    let upright_25 = x53;
-    let upright_26 = -(x14 - x0 * x28 - x34 * pr4 - x37 * pr5);
-    let upright_27 = x1 * x28 + x29 + x46 * pr5 + x45 * pr4;
-    let upright_28 = x42;
+    let x54 = i0;
+    let upright_25 = x54;
+    let upright_26 = -(x15 - x0 * x29 - x35 * pr4 - x38 * pr5);
+    let upright_27 = x1 * x29 + x30 + x47 * pr5 + x46 * pr4;
+    let upright_28 = x43;
     let upright_29 = -upright_28;
     let upright_30 = upright_18 * upright_29;
-    let x54 = upright_26 + upright_3 * upright_30;
+    let x55 = upright_26 + upright_3 * upright_30;
     let upright_31 = upright_25
-        * (upright_27 + upright_4 * upright_30 + upright_19 * x54);
-    let upright_32 = x16 + x31 - x44 * pr2;
-    let upright_33 = x15 - x32 - x47 * pr2;
+        * (upright_27 + upright_4 * upright_30 + upright_19 * x55);
+    let upright_32 = x17 + x32 - x45 * pr2;
+    let upright_33 = x16 - x33 - x48 * pr2;
     let upright_34 = upright_25 * (upright_33 + upright_19 * upright_32);
-    let upright_35 = x17 + x38 + pr10 + pr12 + pr13;
-    let upright_36 = x21 + x22 + x48 + x49 + x18 * x46;
+    let upright_35 = x18 + x39 + pr10 + pr12 + pr13;
+    let upright_36 = x22 + x23 + x49 + x50 + x19 * x47;
     let upright_37 = u6 * upright_23;
-    let x55 = u9 + upright_37;
+    let x56 = u9 + upright_37;
     let upright_38 = -(g
-        * (x17 + x38 + mg_lean * (x1 * (l5 * x4 + x3 * x50) + x0 * (l5 * x3 - x4 * x50))
-            + x18 * x37));
+        * (x18 + x39 + mg_lean * (x1 * (l5 * x5 + x4 * x51) + x0 * (l5 * x4 - x5 * x51))
+            + x19 * x38));
     let upright_39 = u6 * upright_24;
     let upright_40 = ig11_lean + l6.powi(2i32) * mg_lean;
     let upright_41 = id22 + upright_1 * upright_24.powi(2i32)
         + upright_8 * upright_23.powi(2i32);
     let upright_42 = 1.0 / upright_41;
-    let upright_43 = ie33 + if11 + ig11_gyro + me * x10.powi(2i32) + d3.powi(2i32) * x18;
-    let upright_44 = upright_43 + upright_26 * upright_30 + upright_30 * x54;
+    let upright_43 = ie33 + if11 + ig11_gyro + me * x11.powi(2i32) + d3.powi(2i32) * x19;
+    let upright_44 = upright_43 + upright_26 * upright_30 + upright_30 * x55;
     let upright_45 = upright_44 - upright_22 * upright_31.powi(2i32);
     let i1 = 1.0 / upright_45;
-    let x56 = i1;
-    let upright_46 = x56;
+    let x57 = i1;
+    let upright_46 = x57;
     let upright_47 = upright_46
         * (upright_30 * upright_32 - upright_22 * upright_31 * upright_34);
     let upright_48 = ig22_gyro * upright_23 * upright_42;
@@ -9236,98 +9237,98 @@ pub fn upright_linear(
         - upright_45 * upright_47.powi(2i32);
     let i2 = 1.0 / upright_51;
     let upright_52 = -pr2;
-    let upright_53 = x20;
-    let upright_57 = -(rf - rr - d1 * x1 + x2 - x11);
+    let upright_53 = x21;
+    let upright_57 = -(rf - rr - d1 * x1 + x3 - x12);
     let upright_65 = -(upright_21 * upright_57);
-    let upright_67 = x42;
+    let upright_67 = x43;
     let upright_72 = -(upright_21 * upright_67);
-    let upright_75 = g * (x21 + x22 + x48 + mf * x46 + mg_gyro * x46 + x49);
+    let upright_75 = g * (x22 + x23 + x49 + mf * x47 + mg_gyro * x47 + x50);
     let upright_76 = upright_75 + upright_38 * upright_65;
-    let upright_81 = x43;
-    let upright_82 = g * x20;
+    let upright_81 = x44;
+    let upright_82 = g * x21;
     let upright_83 = upright_82 + upright_38 * upright_72 - upright_31 * upright_76;
     let upright_84 = upright_81 - upright_34 * upright_76 - upright_47 * upright_83;
     let upright_85 = upright_84 * i2;
     let upright_86 = upright_83 * i1 - upright_47 * upright_85;
     let upright_87 = upright_76 * i0 - upright_34 * upright_85 - upright_31 * upright_86;
-    let upright_93 = x42;
+    let upright_93 = x43;
     let pr7 = rf * x0;
     let upright_97 = pr7;
     let upright_98 = upright_16 * upright_97;
     let upright_101 = -(upright_21 * upright_93);
     let upright_102 = -(rr * upright_98);
     let upright_103 = upright_18 * upright_102;
-    let upright_107 = x11 - rf * x1.powi(2i32);
+    let upright_107 = x12 - rf * x1.powi(2i32);
     let upright_113 = -(upright_21 * upright_107);
     let upright_117 = u6 * upright_103;
     let pr0 = if22 * upright_37;
-    let x57 = x1 * pr0;
-    let pr1 = ig22_gyro * x55;
-    let x58 = x1 * pr1;
+    let x58 = x1 * pr0;
+    let pr1 = ig22_gyro * x56;
+    let x59 = x1 * pr1;
     let pr3 = u6 * id22;
-    let x59 = x1 * pr3 + x57 + x58;
-    let x60 = x0 * x59;
-    let x61 = x0 * pr0;
-    let x62 = x0 * pr1;
+    let x60 = x1 * pr3 + x58 + x59;
+    let x61 = x0 * x60;
+    let x62 = x0 * pr0;
+    let x63 = x0 * pr1;
     let pr6 = x0 * x1;
-    let x63 = x60 - pr3 * pr6 - pr0 * pr6 - pr1 * pr6;
-    let upright_118 = upright_117 * x63;
-    let x64 = x0 * pr3 + x61 + x62;
-    let x65 = x0 * x64;
-    let x66 = x1 * x59 + x65;
-    let upright_119 = upright_117 * x66 + g * (x19 + d3 * mf + d3 * mg_gyro);
-    let x67 = -(upright_39 * upright_117);
-    let upright_120 = x67;
-    let upright_121 = x67;
+    let x64 = x61 - pr3 * pr6 - pr0 * pr6 - pr1 * pr6;
+    let upright_118 = upright_117 * x64;
+    let x65 = x0 * pr3 + x62 + x63;
+    let x66 = x0 * x65;
+    let x67 = x1 * x60 + x66;
+    let upright_119 = upright_117 * x67 + g * (x20 + d3 * mf + d3 * mg_gyro);
+    let x68 = -(upright_39 * upright_117);
+    let upright_120 = x68;
+    let upright_121 = x68;
     let upright_122 = -upright_121;
     let upright_123 = upright_120 + upright_122;
     let upright_124 = upright_18 * upright_123;
     let upright_125 = -upright_120;
-    let x68 = upright_36 + upright_19 * upright_35;
+    let x69 = upright_36 + upright_19 * upright_35;
     let upright_126 = upright_19 * upright_118 + upright_119 + upright_38 * upright_101
-        - x52 * upright_124 - upright_125 * x68;
-    let x69 = x57 + x58;
-    let upright_131 = upright_117 * x69 + g * (d3 * (mf * x1 + x1 * mg_gyro) + x1 * pr4);
-    let x70 = upright_53 + upright_30 * upright_35;
+        - x53 * upright_124 - upright_125 * x69;
+    let x70 = x58 + x59;
+    let upright_131 = upright_117 * x70 + g * (d3 * (mf * x1 + x1 * mg_gyro) + x1 * pr4);
+    let x71 = upright_53 + upright_30 * upright_35;
     let upright_132 = upright_30 * upright_118 + upright_131 + upright_38 * upright_113
-        - x54 * upright_124 - upright_125 * x70 - upright_31 * upright_126;
+        - x55 * upright_124 - upright_125 * x71 - upright_31 * upright_126;
     let upright_133 = -(upright_32 * upright_124 + upright_52 * upright_125
         + upright_34 * upright_126 + upright_47 * upright_132);
     let upright_134 = upright_133 * i2;
     let upright_135 = upright_132 * i1 - upright_47 * upright_134;
     let upright_136 = upright_126 * i0 - upright_34 * upright_134
         - upright_31 * upright_135;
-    let upright_143 = x43;
-    let upright_148 = -(k9 + x7 * pr11);
+    let upright_143 = x44;
+    let upright_148 = -(k9 + x8 * pr11);
     let upright_149 = -(upright_31 * upright_143);
     let upright_150 = upright_148 - upright_34 * upright_143 - upright_47 * upright_149;
     let upright_151 = upright_150 * i2;
     let upright_152 = upright_149 * i1 - upright_47 * upright_151;
     let upright_153 = upright_143 * i0 - upright_34 * upright_151
         - upright_31 * upright_152;
-    let upright_154 = -(x65 - upright_19 * x63 + x1.powi(2i32) * pr3
+    let upright_154 = -(x66 - upright_19 * x64 + x1.powi(2i32) * pr3
         + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_155 = x60 + upright_19 * x66 - x1 * x64;
-    let x71 = -(upright_19 * upright_39);
-    let upright_156 = x71;
-    let upright_157 = x71;
+    let upright_155 = x61 + upright_19 * x67 - x1 * x65;
+    let x72 = -(upright_19 * upright_39);
+    let upright_156 = x72;
+    let upright_157 = x72;
     let upright_158 = -upright_157;
     let upright_159 = upright_156 + upright_158;
     let upright_160 = upright_18 * upright_159;
     let upright_161 = -upright_156;
-    let upright_162 = upright_19 * upright_154 + upright_155 - x52 * upright_160
-        - x68 * upright_161;
-    let upright_163 = -(x61 + x62 - upright_19 * x69);
-    let upright_164 = upright_30 * upright_154 + upright_163 - x54 * upright_160
-        - x70 * upright_161 - upright_31 * upright_162;
+    let upright_162 = upright_19 * upright_154 + upright_155 - x53 * upright_160
+        - x69 * upright_161;
+    let upright_163 = -(x62 + x63 - upright_19 * x70);
+    let upright_164 = upright_30 * upright_154 + upright_163 - x55 * upright_160
+        - x71 * upright_161 - upright_31 * upright_162;
     let upright_165 = -(upright_32 * upright_160 + upright_52 * upright_161
         + upright_34 * upright_162 + upright_47 * upright_164);
     let upright_166 = upright_165 * i2;
     let upright_167 = upright_164 * i1 - upright_47 * upright_166;
     let upright_168 = upright_162 * i0 - upright_34 * upright_166
         - upright_31 * upright_167;
-    let upright_169 = -(x57 + x58 - upright_30 * x63);
-    let upright_170 = upright_30 * x66 + x0 * (pr0 + pr1);
+    let upright_169 = -(x58 + x59 - upright_30 * x64);
+    let upright_170 = upright_30 * x67 + x0 * (pr0 + pr1);
     let pr14 = upright_30 * upright_39;
     let upright_171 = -pr14;
     let upright_172 = -(pr14 - upright_37 * pr7);
@@ -9335,11 +9336,11 @@ pub fn upright_linear(
     let upright_174 = upright_171 + upright_173;
     let upright_175 = upright_18 * upright_174;
     let upright_176 = -upright_171;
-    let upright_177 = upright_19 * upright_169 + upright_170 - x52 * upright_175
-        - x68 * upright_176;
-    let upright_178 = upright_30 * x69;
-    let upright_179 = upright_30 * upright_169 + upright_178 - x54 * upright_175
-        - x70 * upright_176 - upright_31 * upright_177;
+    let upright_177 = upright_19 * upright_169 + upright_170 - x53 * upright_175
+        - x69 * upright_176;
+    let upright_178 = upright_30 * x70;
+    let upright_179 = upright_30 * upright_169 + upright_178 - x55 * upright_175
+        - x71 * upright_176 - upright_31 * upright_177;
     let upright_180 = -(upright_32 * upright_175 + upright_52 * upright_176
         + upright_34 * upright_177 + upright_47 * upright_179);
     let upright_181 = upright_180 * i2;
@@ -9354,10 +9355,10 @@ pub fn upright_linear(
     let upright_189 = -(upright_34 + upright_47 * upright_188);
     let upright_190 = upright_189 * i2;
     let upright_191 = upright_188 * i1 - upright_47 * upright_190;
-    let upright_192 = x53 - upright_34 * upright_190 - upright_31 * upright_191;
+    let upright_192 = x54 - upright_34 * upright_190 - upright_31 * upright_191;
     let upright_193 = -upright_47;
     let upright_194 = upright_193 * i2;
-    let upright_195 = x56 - upright_47 * upright_194;
+    let upright_195 = x57 - upright_47 * upright_194;
     let upright_196 = -(upright_34 * upright_194 + upright_31 * upright_195);
     let upright_197 = i2;
     let upright_198 = -(upright_47 * upright_197);
@@ -9425,6 +9426,7 @@ pub fn upright_linear(
             upright_17,
             [1.0, upright_9, upright_28],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_22, upright_41, upright_45, upright_49, upright_51],
             [upright_22, upright_41, upright_44, ig22_gyro, upright_40],

@@ -400,7 +400,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 1197usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 1988usize),
-        ("upright_linear", 388usize),
+        ("upright_linear", 393usize),
     ],
     components: &["whipple", "lateral"],
     roles: Roles {
@@ -6612,7 +6612,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 388 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 393 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -6651,156 +6651,157 @@ pub fn upright_linear(
     let d5 = p[27usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = l1 * x0 + l2 * x1;
-    let x4 = rr - l2 * x0 + l1 * x1;
-    let x5 = d2 + l4;
-    let x6 = d3 + l3;
-    let x7 = d3 * x1;
-    let x8 = ic31 * x1;
-    let x9 = ic31 * x0;
-    let x10 = ie31 * x1;
-    let x11 = ic33 * x0;
-    let x12 = ic11 * x1;
-    let x13 = ie33 + if11;
-    let x14 = ie31 * x0;
-    let x15 = ie33 * x0;
-    let x16 = if11 * x0;
-    let x17 = d1 + d3 + l3;
-    let x18 = x1 * x5 + x0 * x17;
-    let x19 = d1 + d3;
-    let x20 = x1 * x19;
-    let x21 = d2 * x1 + x0 * x19;
-    let pr2 = me * x6;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = rr - l2 * x0 + l1 * x1;
+    let x6 = d2 + l4;
+    let x7 = d3 + l3;
+    let x8 = d3 * x1;
+    let x9 = ic31 * x1;
+    let x10 = ic31 * x0;
+    let x11 = ie31 * x1;
+    let x12 = ic33 * x0;
+    let x13 = ic11 * x1;
+    let x14 = ie33 + if11;
+    let x15 = ie31 * x0;
+    let x16 = ie33 * x0;
+    let x17 = if11 * x0;
+    let x18 = d1 + d3 + l3;
+    let x19 = x1 * x6 + x0 * x18;
+    let x20 = d1 + d3;
+    let x21 = x1 * x20;
+    let x22 = x2 + x0 * x20;
+    let pr2 = me * x7;
     let pr1 = d3 * mf;
-    let x22 = pr2 + pr1;
-    let pr6 = mc * x3;
-    let pr7 = me * x18;
-    let pr8 = mf * x21;
-    let x23 = pr6 + pr7 + pr8;
-    let x24 = ie11 * x1;
-    let x25 = d3 - rf * x1;
-    let x26 = rr - x0 * x5 + x1 * x17;
-    let x27 = rr - x2 + x20;
-    let x28 = mc * x4 + rr * md + me * x26 + mf * x27;
+    let x23 = pr2 + pr1;
+    let pr6 = mc * x4;
+    let pr7 = me * x19;
+    let pr8 = mf * x22;
+    let x24 = pr6 + pr7 + pr8;
+    let x25 = ie11 * x1;
+    let x26 = d3 - rf * x1;
+    let x27 = rr - x0 * x6 + x1 * x18;
+    let x28 = rr - x3 + x21;
+    let x29 = mc * x5 + rr * md + me * x27 + mf * x28;
     let upright_1 = mc + md + me + mf;
-    let upright_4 = x23;
-    let upright_5 = x28;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x3.powi(2i32) - x1 * (x9 - x12)
-        - x1 * (x14 - x24) - x0 * (x8 + x10 - x11 - x15 - x16) + me * x18.powi(2i32)
-        + mf * x21.powi(2i32);
-    let upright_7 = x4 * pr6 + x26 * pr7 + x27 * pr8 + x0 * (x9 - x12 + x14 - x24)
-        - x1 * (x8 + x10 - x11 - x15);
-    let upright_8 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x8 + x10 + x16 + ie11 * x0)
-        + x1 * (x9 + ic33 * x1 + ie33 * x1 + if11 * x1 + x14) + me * x26.powi(2i32)
-        + mf * x27.powi(2i32);
-    let upright_10 = -x21;
-    let upright_13 = rf + x2 - x20;
-    let upright_15 = -(rf - rr + x2 - x20);
+    let upright_4 = x24;
+    let upright_5 = x29;
+    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x4.powi(2i32) - x1 * (x10 - x13)
+        - x1 * (x15 - x25) - x0 * (x9 + x11 - x12 - x16 - x17) + me * x19.powi(2i32)
+        + mf * x22.powi(2i32);
+    let upright_7 = x5 * pr6 + x27 * pr7 + x28 * pr8 + x0 * (x10 - x13 + x15 - x25)
+        - x1 * (x9 + x11 - x12 - x16);
+    let upright_8 = id11 + mc * x5.powi(2i32) + rr.powi(2i32) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x17 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + if11 * x1 + x15) + me * x27.powi(2i32)
+        + mf * x28.powi(2i32);
+    let upright_10 = -x22;
+    let upright_13 = rf + x3 - x21;
+    let upright_15 = -(rf - rr + x3 - x21);
     let upright_16 = -upright_15;
-    let x29 = 1.0 / rf;
-    let upright_17 = x29;
-    let upright_18 = x21;
+    let x30 = 1.0 / rf;
+    let upright_17 = x30;
+    let upright_18 = x22;
     let upright_19 = 1.0 / upright_18;
     let upright_20 = upright_16 * upright_19;
-    let upright_21 = x29;
+    let upright_21 = x30;
     let upright_22 = 1.0 / upright_10;
-    let x30 = upright_5 + upright_4 * upright_20;
-    let x31 = upright_7 + upright_6 * upright_20;
-    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x31;
+    let x31 = upright_5 + upright_4 * upright_20;
+    let x32 = upright_7 + upright_6 * upright_20;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x32;
     let i0 = 1.0 / upright_23;
     let upright_24 = rr * upright_21;
     let upright_25 = -rr;
-    let x32 = i0;
-    let upright_26 = x32;
-    let upright_27 = x22;
-    let upright_28 = -(x10 - x0 * x13 - x18 * pr2 - x21 * pr1);
-    let upright_29 = x1 * x13 + x14 + x26 * pr2 + x27 * pr1;
-    let upright_30 = x25;
+    let x33 = i0;
+    let upright_26 = x33;
+    let upright_27 = x23;
+    let upright_28 = -(x11 - x0 * x14 - x19 * pr2 - x22 * pr1);
+    let upright_29 = x1 * x14 + x15 + x27 * pr2 + x28 * pr1;
+    let upright_30 = x26;
     let upright_31 = -upright_30;
     let upright_32 = upright_19 * upright_31;
-    let x33 = upright_27 + upright_4 * upright_32;
-    let x34 = upright_28 + upright_6 * upright_32;
+    let x34 = upright_27 + upright_4 * upright_32;
+    let x35 = upright_28 + upright_6 * upright_32;
     let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x34);
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x35);
     let upright_34 = u6 * upright_24;
-    let upright_35 = -(g * x23);
+    let upright_35 = -(g * x24);
     let upright_36 = u6 * upright_25;
-    let upright_37 = ie33 + if11 + me * x6.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_38 = upright_37 + upright_28 * upright_32 + upright_32 * x34;
+    let upright_37 = ie33 + if11 + me * x7.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_38 = upright_37 + upright_28 * upright_32 + upright_32 * x35;
     let upright_39 = id22 + upright_1 * upright_25.powi(2i32)
         + if22 * upright_24.powi(2i32);
     let upright_41 = upright_38 - upright_23 * upright_33.powi(2i32);
     let i1 = 1.0 / upright_41;
-    let upright_45 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_45 = -(rf - rr - d1 * x1 + x3 - x8);
     let upright_53 = -(upright_22 * upright_45);
-    let upright_55 = x25;
+    let upright_55 = x26;
     let upright_60 = -(upright_22 * upright_55);
-    let upright_61 = g * x28;
+    let upright_61 = g * x29;
     let upright_62 = upright_61 + upright_35 * upright_53;
     let upright_64 = g * pr1 + g * pr2;
     let upright_65 = upright_64 + upright_35 * upright_60 - upright_33 * upright_62;
     let upright_66 = upright_65 * i1;
     let upright_67 = upright_62 * i0 - upright_33 * upright_66;
-    let upright_73 = x25;
+    let upright_73 = x26;
     let pr5 = rf * x0;
     let upright_77 = pr5;
     let upright_78 = upright_17 * upright_77;
     let upright_81 = -(upright_22 * upright_73);
     let upright_82 = -(rr * upright_78);
     let upright_83 = upright_19 * upright_82;
-    let upright_87 = x7 - rf * x1.powi(2i32);
+    let upright_87 = x8 - rf * x1.powi(2i32);
     let upright_93 = -(upright_22 * upright_87);
     let upright_94 = u6 * upright_83;
     let pr0 = if22 * upright_34;
     let pr3 = x1 * pr0;
-    let x35 = pr3;
+    let x36 = pr3;
     let pr4 = u6 * id22;
-    let x36 = x1 * pr4 + x35;
-    let x37 = x0 * x36;
-    let x38 = x0 * pr0;
+    let x37 = x1 * pr4 + x36;
+    let x38 = x0 * x37;
+    let x39 = x0 * pr0;
     let pr10 = x0 * pr4;
-    let x39 = x37 - x1 * pr10 - x0 * pr3;
-    let upright_95 = upright_94 * x39;
-    let x40 = pr10 + x38;
-    let x41 = x0 * x40;
-    let x42 = x1 * x36 + x41;
-    let upright_96 = g * x22 + upright_94 * x42;
-    let x43 = -(upright_36 * upright_94);
-    let upright_97 = x43;
+    let x40 = x38 - x1 * pr10 - x0 * pr3;
+    let upright_95 = upright_94 * x40;
+    let x41 = pr10 + x39;
+    let x42 = x0 * x41;
+    let x43 = x1 * x37 + x42;
+    let upright_96 = g * x23 + upright_94 * x43;
+    let x44 = -(upright_36 * upright_94);
+    let upright_97 = x44;
     let upright_98 = -upright_97;
-    let upright_99 = x43;
+    let upright_99 = x44;
     let upright_100 = -upright_99;
     let upright_101 = -(upright_98 - upright_100);
     let upright_102 = upright_19 * upright_101;
     let upright_103 = upright_20 * upright_95 + upright_96 + upright_35 * upright_81
-        - x31 * upright_102 - x30 * upright_98;
+        - x32 * upright_102 - x31 * upright_98;
     let pr9 = g * x1;
     let upright_105 = pr2 * pr9 + pr1 * pr9 + upright_94 * pr3;
     let upright_106 = upright_32 * upright_95 + upright_105 + upright_35 * upright_93
-        - x34 * upright_102 - x33 * upright_98 - upright_33 * upright_103;
+        - x35 * upright_102 - x34 * upright_98 - upright_33 * upright_103;
     let upright_107 = upright_106 * i1;
     let upright_108 = upright_103 * i0 - upright_33 * upright_107;
-    let upright_109 = -(x41 - upright_20 * x39 + x1.powi(2i32) * pr4
+    let upright_109 = -(x42 - upright_20 * x40 + x1.powi(2i32) * pr4
         + x1.powi(2i32) * pr0);
-    let upright_110 = x37 + upright_20 * x42 - x1 * x40;
-    let x44 = -(upright_20 * upright_36);
-    let upright_111 = x44;
+    let upright_110 = x38 + upright_20 * x43 - x1 * x41;
+    let x45 = -(upright_20 * upright_36);
+    let upright_111 = x45;
     let upright_112 = -upright_111;
-    let upright_113 = x44;
+    let upright_113 = x45;
     let upright_114 = -upright_113;
     let upright_115 = -(upright_112 - upright_114);
     let upright_116 = upright_19 * upright_115;
-    let upright_117 = upright_20 * upright_109 + upright_110 - x31 * upright_116
-        - x30 * upright_112;
-    let upright_118 = -(x38 - upright_20 * pr3);
-    let upright_119 = upright_32 * upright_109 + upright_118 - x34 * upright_116
-        - x33 * upright_112 - upright_33 * upright_117;
+    let upright_117 = upright_20 * upright_109 + upright_110 - x32 * upright_116
+        - x31 * upright_112;
+    let upright_118 = -(x39 - upright_20 * pr3);
+    let upright_119 = upright_32 * upright_109 + upright_118 - x35 * upright_116
+        - x34 * upright_112 - upright_33 * upright_117;
     let upright_120 = upright_119 * i1;
     let upright_121 = upright_117 * i0 - upright_33 * upright_120;
-    let upright_122 = -(x35 - upright_32 * x39);
-    let upright_123 = x38 + upright_32 * x42;
+    let upright_122 = -(x36 - upright_32 * x40);
+    let upright_123 = x39 + upright_32 * x43;
     let pr11 = upright_32 * upright_36;
     let upright_124 = -pr11;
     let upright_125 = -upright_124;
@@ -6808,16 +6809,16 @@ pub fn upright_linear(
     let upright_127 = -upright_126;
     let upright_128 = -(upright_125 - upright_127);
     let upright_129 = upright_19 * upright_128;
-    let upright_130 = upright_20 * upright_122 + upright_123 - x31 * upright_129
-        - x30 * upright_125;
+    let upright_130 = upright_20 * upright_122 + upright_123 - x32 * upright_129
+        - x31 * upright_125;
     let upright_131 = upright_32 * pr3;
-    let upright_132 = upright_32 * upright_122 + upright_131 - x34 * upright_129
-        - x33 * upright_125 - upright_33 * upright_130;
+    let upright_132 = upright_32 * upright_122 + upright_131 - x35 * upright_129
+        - x34 * upright_125 - upright_33 * upright_130;
     let upright_133 = upright_132 * i1;
     let upright_134 = upright_130 * i0 - upright_33 * upright_133;
     let upright_135 = -upright_33;
     let upright_136 = upright_135 * i1;
-    let upright_137 = x32 - upright_33 * upright_136;
+    let upright_137 = x33 - upright_33 * upright_136;
     let upright_138 = i1;
     let upright_139 = -(upright_33 * upright_138);
     let upright_140 = x0 * d4 + x1 * d5;
@@ -6863,6 +6864,7 @@ pub fn upright_linear(
             upright_18,
             [1.0, upright_15, upright_30],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_23, upright_39, upright_41],
             [upright_23, upright_39, upright_38],

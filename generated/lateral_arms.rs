@@ -671,6 +671,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 22286usize),
         ("upright_holonomic", 230usize),
         ("state_accelerations", 7119usize),
+        ("upright_linear", 8228usize),
     ],
     components: &["whipple", "lateral", "arms"],
     roles: Roles {
@@ -28506,6 +28507,2805 @@ pub fn state_accelerations(
         ),
     ])
 }
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 8228 operations.
+#[inline(never)]
+pub fn upright_linear(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    a_r: &mut [f64; 16usize],
+    b_r: &mut [f64; 12usize],
+) -> bool {
+    let q5 = q[4usize];
+    let u6 = u[5usize];
+    let rf = p[0usize];
+    let rr = p[1usize];
+    let d1 = p[2usize];
+    let d2 = p[3usize];
+    let d3 = p[4usize];
+    let l1 = p[5usize];
+    let l2 = p[6usize];
+    let l3 = p[7usize];
+    let l4 = p[8usize];
+    let mc = p[9usize];
+    let md = p[10usize];
+    let me = p[11usize];
+    let mf = p[12usize];
+    let ic11 = p[13usize];
+    let ic33 = p[15usize];
+    let ic31 = p[16usize];
+    let id11 = p[17usize];
+    let id22 = p[18usize];
+    let ie11 = p[19usize];
+    let ie33 = p[21usize];
+    let ie31 = p[22usize];
+    let if11 = p[23usize];
+    let if22 = p[24usize];
+    let g = p[25usize];
+    let d4 = p[26usize];
+    let d5 = p[27usize];
+    let d6 = p[28usize];
+    let d7 = p[29usize];
+    let d8 = p[30usize];
+    let d9 = p[31usize];
+    let d10 = p[32usize];
+    let d12 = p[34usize];
+    let d13 = p[35usize];
+    let l5 = p[36usize];
+    let l6 = p[37usize];
+    let mg = p[38usize];
+    let ig11 = p[39usize];
+    let ig33 = p[40usize];
+    let mh = p[41usize];
+    let ih11 = p[42usize];
+    let ih33 = p[43usize];
+    let mi = p[44usize];
+    let ii11 = p[45usize];
+    let ii33 = p[46usize];
+    let mj = p[47usize];
+    let ij11 = p[48usize];
+    let ij33 = p[49usize];
+    let q9 = q[8usize];
+    let q10 = q[9usize];
+    let q11 = q[10usize];
+    let q12 = q[11usize];
+    let q13 = q[12usize];
+    let q14 = q[13usize];
+    let q15 = q[14usize];
+    let q16 = q[15usize];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = -rr;
+    let x3 = d2 * x1;
+    let x4 = d1 * x1;
+    let x5 = d2 * x0;
+    let x6 = q9.cos();
+    let x7 = q9.sin();
+    let x8 = q10.cos();
+    let x9 = q10.sin();
+    let x10 = q11.cos();
+    let x11 = q11.sin();
+    let pr59 = x7 * x9;
+    let x12 = x10 * pr59 + x6 * x11;
+    let pr100 = x6 * x9;
+    let x13 = x7 * x11 - x10 * pr100;
+    let x14 = x6 * x10 - x11 * pr59;
+    let x15 = x11 * pr100 + x7 * x10;
+    let x16 = q12.cos();
+    let x17 = q12.sin();
+    let x18 = 1.0 * d10;
+    let x19 = d3 + d9;
+    let x20 = -x19;
+    let x21 = -(1.0 * d10);
+    let x22 = d12 * x9;
+    let pr9 = x7 * x8;
+    let x23 = d12 * pr9;
+    let pr146 = x6 * x8;
+    let x24 = d12 * pr146;
+    let pr24 = x8 * x10;
+    let x25 = x16 * pr24 - x9 * x17;
+    let x26 = x12 * x16 + x17 * pr9;
+    let x27 = x13 * x16 - x17 * pr146;
+    let x28 = x17 * pr24 + x9 * x16;
+    let x29 = x12 * x17 - x16 * pr9;
+    let x30 = x13 * x17 + x16 * pr146;
+    let x31 = x0 * pr24 + x1 * x13;
+    let x32 = x0 * x13;
+    let x33 = x1 * pr24;
+    let x34 = x32 - x33;
+    let pr206 = x1 * x15;
+    let pr2 = x8 * x11;
+    let x35 = pr206 - x0 * pr2;
+    let pr152 = x0 * x15;
+    let x36 = x1 * pr2 + pr152;
+    let x37 = x0 * x9 + x1 * pr146;
+    let x38 = x0 * pr146 - x1 * x9;
+    let x39 = q13.cos();
+    let x40 = q13.sin();
+    let x41 = q14.cos();
+    let x42 = q14.sin();
+    let x43 = q15.cos();
+    let x44 = q15.sin();
+    let pr60 = x40 * x42;
+    let x45 = x43 * pr60 + x39 * x44;
+    let pr102 = x39 * x42;
+    let x46 = x40 * x44 - x43 * pr102;
+    let x47 = x39 * x43 - x44 * pr60;
+    let x48 = x44 * pr102 + x40 * x43;
+    let x49 = q16.cos();
+    let x50 = q16.sin();
+    let x51 = d12 * x42;
+    let pr10 = x40 * x41;
+    let x52 = d12 * pr10;
+    let pr148 = x39 * x41;
+    let x53 = d12 * pr148;
+    let pr26 = x41 * x43;
+    let x54 = x49 * pr26 - x42 * x50;
+    let x55 = x45 * x49 + x50 * pr10;
+    let x56 = x46 * x49 - x50 * pr148;
+    let x57 = x50 * pr26 + x42 * x49;
+    let x58 = x45 * x50 - x49 * pr10;
+    let x59 = x46 * x50 + x49 * pr148;
+    let x60 = x0 * pr26 + x1 * x46;
+    let x61 = x0 * x46;
+    let x62 = x1 * pr26;
+    let x63 = x61 - x62;
+    let pr207 = x1 * x48;
+    let pr3 = x41 * x44;
+    let x64 = pr207 - x0 * pr3;
+    let pr153 = x0 * x48;
+    let x65 = x1 * pr3 + pr153;
+    let x66 = x0 * x42 + x1 * pr148;
+    let x67 = x0 * pr148 - x1 * x42;
+    let pr118 = x9 * x10;
+    let x68 = x17 * pr118 - x8 * x16;
+    let pr210 = d13 * x68;
+    let x69 = d12 * x8 - pr210;
+    let pr27 = d13 * x17;
+    let pr422 = pr2 * pr27;
+    let x70 = -pr422;
+    let pr285 = d13 * x25;
+    let x71 = pr285;
+    let x72 = x24 + d13 * x30;
+    let x73 = -x72;
+    let x74 = d12 * pr59;
+    let pr236 = x10 * pr9;
+    let x75 = x17 * pr236 + x16 * pr59;
+    let x76 = x74 + d13 * x75;
+    let pr303 = x14 * pr27;
+    let x77 = pr303;
+    let pr286 = d13 * x26;
+    let x78 = pr286;
+    let x79 = x23 - d13 * x29;
+    let x80 = -x79;
+    let x81 = d12 * pr100;
+    let pr147 = x6 * pr24;
+    let x82 = x17 * pr147 + x16 * pr100;
+    let x83 = x81 + d13 * x82;
+    let pr305 = x15 * pr27;
+    let x84 = pr305;
+    let pr287 = d13 * x27;
+    let x85 = pr287;
+    let x86 = -x35;
+    let pr21 = x0 * x14;
+    let x87 = pr21;
+    let pr173 = x9 * x11;
+    let pr172 = x6 * pr2;
+    let x88 = x1 * pr173 - x0 * pr172;
+    let x89 = -x34;
+    let pr123 = x42 * x43;
+    let x90 = x50 * pr123 - x41 * x49;
+    let pr211 = d13 * x90;
+    let x91 = d12 * x41 - pr211;
+    let pr28 = d13 * x50;
+    let pr423 = pr3 * pr28;
+    let x92 = -pr423;
+    let pr288 = d13 * x54;
+    let x93 = pr288;
+    let x94 = x53 + d13 * x59;
+    let x95 = -x94;
+    let x96 = d12 * pr60;
+    let pr244 = x43 * pr10;
+    let x97 = x50 * pr244 + x49 * pr60;
+    let x98 = x96 + d13 * x97;
+    let pr315 = x47 * pr28;
+    let x99 = pr315;
+    let pr289 = d13 * x55;
+    let x100 = pr289;
+    let x101 = x52 - d13 * x58;
+    let x102 = -x101;
+    let x103 = d12 * pr102;
+    let pr149 = x39 * pr26;
+    let x104 = x50 * pr149 + x49 * pr102;
+    let x105 = x103 + d13 * x104;
+    let pr317 = x48 * pr28;
+    let x106 = pr317;
+    let pr290 = d13 * x56;
+    let x107 = pr290;
+    let x108 = -x64;
+    let pr22 = x0 * x47;
+    let x109 = pr22;
+    let pr178 = x42 * x44;
+    let pr177 = x39 * pr3;
+    let x110 = x1 * pr178 - x0 * pr177;
+    let x111 = -x63;
+    let x112 = l1 * x0 + l2 * x1;
+    let x113 = l2 * x0;
+    let x114 = l1 * x1;
+    let x115 = rr - x113 + x114;
+    let x116 = x0 * x25 + x1 * x27;
+    let x117 = x0 * x27 - x1 * x25;
+    let x118 = x0 * x28 + x1 * x30;
+    let x119 = x0 * x30 - x1 * x28;
+    let x120 = x0 * x54 + x1 * x56;
+    let x121 = x0 * x56 - x1 * x54;
+    let x122 = x0 * x57 + x1 * x59;
+    let x123 = x0 * x59 - x1 * x57;
+    let x124 = d2 + l4;
+    let x125 = d3 + l3;
+    let x126 = x0 * x124;
+    let x127 = d3 * x1;
+    let x128 = x0 * d6;
+    let x129 = x1 * d8;
+    let x130 = x0 * d8;
+    let x131 = x1 * d6;
+    let x132 = x128 + x129 + l5 * x37;
+    let x133 = rr - x130 + x131 - l5 * x38;
+    let x134 = 1.0 * d7 - l5 * pr9;
+    let pr12 = l5 * x8;
+    let x135 = d8 + x6 * pr12;
+    let pr291 = l5 * x9;
+    let x136 = d6 + pr291;
+    let x137 = x0 * x135 - x1 * x136;
+    let x138 = x1 * x135 + x0 * x136;
+    let x139 = x134.powi(2i32);
+    let x140 = l6 * x30;
+    let x141 = x128 + x129 + d12 * x37 + l6 * x118;
+    let x142 = rr - x130 + x131 - d12 * x38 - l6 * x119;
+    let x143 = 1.0 * d7 - x23 + l6 * x29;
+    let x144 = d8 + x24 + x140;
+    let pr220 = l6 * x28;
+    let x145 = d6 + x22 + pr220;
+    let pr83 = x16 * pr2;
+    let pr222 = l6 * pr83;
+    let x146 = d12 * pr2 + pr222;
+    let x147 = x0 * x144 - x1 * x145;
+    let x148 = x1 * x144 + x0 * x145;
+    let x149 = x14 * x142 + x36 * x143;
+    let x150 = x143.powi(2i32);
+    let x151 = x128 + x129 + l5 * x66;
+    let x152 = rr - x130 + x131 - l5 * x67;
+    let x153 = 1.0 * d7 + l5 * pr10;
+    let pr13 = l5 * x41;
+    let x154 = d8 + x39 * pr13;
+    let pr292 = l5 * x42;
+    let x155 = d6 + pr292;
+    let x156 = x0 * x154 - x1 * x155;
+    let x157 = x1 * x154 + x0 * x155;
+    let x158 = x153.powi(2i32);
+    let x159 = l6 * x59;
+    let x160 = x128 + x129 + d12 * x66 + l6 * x122;
+    let x161 = rr - x130 + x131 - d12 * x67 - l6 * x123;
+    let x162 = 1.0 * d7 + x52 - l6 * x58;
+    let x163 = d8 + x53 + x159;
+    let pr221 = l6 * x57;
+    let x164 = d6 + x51 + pr221;
+    let pr84 = x49 * pr3;
+    let pr223 = l6 * pr84;
+    let x165 = d12 * pr3 + pr223;
+    let x166 = x0 * x163 - x1 * x164;
+    let x167 = x1 * x163 + x0 * x164;
+    let x168 = x47 * x161 - x65 * x162;
+    let x169 = x162.powi(2i32);
+    let x170 = ic31 * x1;
+    let x171 = ic31 * x0;
+    let x172 = ie31 * x1;
+    let x173 = ig11 * x31;
+    let x174 = ig11 * x35;
+    let pr43 = ig33 * pr9;
+    let x175 = x37 * pr43;
+    let x176 = pr43;
+    let x177 = ih11 * x35;
+    let pr45 = ih33 * x118;
+    let x178 = x29 * pr45;
+    let pr36 = ih33 * x16;
+    let x179 = x118 * pr36;
+    let pr35 = ih11 * x17;
+    let x180 = x116 * pr35;
+    let x181 = ih11 * x14;
+    let pr44 = ih11 * x25;
+    let x182 = x26 * pr44;
+    let pr41 = ih33 * x28;
+    let x183 = x29 * pr41;
+    let x184 = x29 * pr36;
+    let x185 = x26 * pr35;
+    let x186 = x28 * pr36;
+    let x187 = ii11 * x60;
+    let x188 = ii11 * x64;
+    let pr46 = ii33 * pr10;
+    let x189 = x66 * pr46;
+    let x190 = pr46;
+    let x191 = ij11 * x64;
+    let pr48 = ij33 * x122;
+    let x192 = x58 * pr48;
+    let pr38 = ij33 * x49;
+    let x193 = x122 * pr38;
+    let pr37 = ij11 * x50;
+    let x194 = x120 * pr37;
+    let x195 = ij11 * x47;
+    let pr47 = ij11 * x54;
+    let x196 = x55 * pr47;
+    let pr42 = ij33 * x57;
+    let x197 = x58 * pr42;
+    let x198 = x58 * pr38;
+    let x199 = x55 * pr37;
+    let x200 = x57 * pr38;
+    let pr276 = mc * x112;
+    let x201 = pr276;
+    let x202 = mc * x115;
+    let x203 = rr * md;
+    let x204 = x11 * x12 + x10 * x14;
+    let x205 = x11 * x31 + x10 * x35;
+    let x206 = x11 * x34 + x10 * x36;
+    let pr137 = l6 * x16;
+    let x207 = d12 + pr137;
+    let x208 = d12 * pr24 + l6 * x25;
+    let pr0 = l6 * x17;
+    let pr106 = pr0 * pr2;
+    let pr61 = x207 * pr2;
+    let x209 = x37 * pr106 - x31 * pr61 - x35 * x208;
+    let pr18 = x11 * pr0;
+    let pr117 = x7 * x8.powi(2i32);
+    let pr273 = pr18 * pr117;
+    let x210 = pr273 + x12 * pr61 + x14 * x208;
+    let x211 = x38 * pr106 - x34 * pr61 - x36 * x208;
+    let x212 = x10 * x31 - x11 * x35;
+    let x213 = x10 * x34 - x11 * x36;
+    let x214 = x10 * x12 - x11 * x14;
+    let pr49 = x10 * pr0;
+    let pr87 = x10 * x207;
+    let pr50 = x11 * x207;
+    let x215 = x37 * pr49 - x31 * pr87 + x35 * pr50;
+    let x216 = x38 * pr49 - x34 * pr87 + x36 * pr50;
+    let x217 = pr9 * pr49 + x12 * pr87 - x14 * pr50;
+    let x218 = x44 * x45 + x43 * x47;
+    let x219 = x44 * x60 + x43 * x64;
+    let x220 = x44 * x63 + x43 * x65;
+    let pr139 = l6 * x49;
+    let x221 = d12 + pr139;
+    let x222 = d12 * pr26 + l6 * x54;
+    let pr1 = l6 * x50;
+    let pr107 = pr1 * pr3;
+    let pr62 = x221 * pr3;
+    let x223 = x66 * pr107 - x60 * pr62 - x64 * x222;
+    let pr19 = x44 * pr1;
+    let pr122 = x40 * x41.powi(2i32);
+    let pr274 = pr19 * pr122;
+    let x224 = pr274 + x45 * pr62 + x47 * x222;
+    let x225 = x67 * pr107 - x63 * pr62 - x65 * x222;
+    let x226 = x43 * x60 - x44 * x64;
+    let x227 = x43 * x63 - x44 * x65;
+    let x228 = x43 * x45 - x44 * x47;
+    let pr51 = x43 * pr1;
+    let pr88 = x43 * x221;
+    let pr52 = x44 * x221;
+    let x229 = x66 * pr51 - x60 * pr88 + x64 * pr52;
+    let x230 = x67 * pr51 - x63 * pr88 + x65 * pr52;
+    let x231 = pr10 * pr51 + x45 * pr88 - x47 * pr52;
+    let x232 = ic33 * x0;
+    let x233 = ic11 * x1;
+    let x234 = ie33 + if11;
+    let x235 = x35.powi(2i32);
+    let x236 = x116.powi(2i32);
+    let x237 = x64.powi(2i32);
+    let x238 = x120.powi(2i32);
+    let x239 = x14 * x35;
+    let x240 = ig11 * (x12 * x31 + x239);
+    let x241 = ih11 * (x239 + x26 * x116);
+    let x242 = x47 * x64;
+    let x243 = ii11 * (x45 * x60 + x242);
+    let x244 = ij11 * (x242 + x55 * x120);
+    let pr55 = ih11 * x11;
+    let x245 = ig11 * x212 - x35 * pr55;
+    let pr29 = ih11 * x16;
+    let pr323 = x116 * pr29;
+    let x246 = pr323;
+    let pr16 = ih33 * x17;
+    let x247 = x118 * pr16;
+    let x248 = x173 + x246 + x247;
+    let x249 = x174 + x177;
+    let pr57 = ij11 * x44;
+    let x250 = ii11 * x226 - x64 * pr57;
+    let pr30 = ij11 * x49;
+    let pr325 = x120 * pr30;
+    let x251 = pr325;
+    let pr17 = ij33 * x50;
+    let x252 = x122 * pr17;
+    let x253 = x187 + x251 + x252;
+    let x254 = x188 + x191;
+    let x255 = ig11 * x214;
+    let x256 = x14 * pr55;
+    let x257 = x11 * (ig11 * x12 + x26 * pr29 + x29 * pr16);
+    let x258 = x10 * (ig11 * x14 + x181);
+    let x259 = ii11 * x228;
+    let x260 = x47 * pr57;
+    let x261 = x44 * (ii11 * x45 + x55 * pr30 + x58 * pr17);
+    let x262 = x43 * (ii11 * x47 + x195);
+    let x263 = x28 * pr16;
+    let x264 = x263 - ih11 * (pr24 - x16 * x25);
+    let x265 = x35 * x209 + x36 * x211 - x14 * x210;
+    let x266 = x14 * x217 - x35 * x215 - x36 * x216;
+    let x267 = ih11 - ih33;
+    let x268 = x36.powi(2i32);
+    let x269 = x235 + x14.powi(2i32) + x268;
+    let x270 = x35 * x116 + x14 * x26 + x36 * x117;
+    let x271 = x117.powi(2i32);
+    let x272 = x57 * pr17;
+    let x273 = x272 - ij11 * (pr26 - x49 * x54);
+    let x274 = x64 * x223 + x65 * x225 - x47 * x224;
+    let x275 = x47 * x231 - x64 * x229 - x65 * x230;
+    let x276 = ij11 - ij33;
+    let x277 = x65.powi(2i32);
+    let x278 = x237 + x47.powi(2i32) + x277;
+    let x279 = x64 * x120 + x47 * x55 + x65 * x121;
+    let x280 = x121.powi(2i32);
+    let pr208 = d13 * x28;
+    let x281 = x74 + x7 * pr208;
+    let x282 = x81 + x6 * pr208;
+    let pr209 = d13 * x57;
+    let x283 = x96 + x40 * pr209;
+    let x284 = x103 + x39 * pr209;
+    let x285 = x24 + x140;
+    let pr132 = x0 * pr9;
+    let pr110 = x0 * x29;
+    let x286 = d12 * pr132 - l6 * pr110;
+    let pr134 = x1 * pr9;
+    let pr112 = x1 * x29;
+    let x287 = d12 * pr134 - l6 * pr112;
+    let x288 = x0 * pr100 + x1 * x8;
+    let x289 = x0 * x8 - x1 * pr100;
+    let x290 = x0 * pr147 - x1 * pr118;
+    let x291 = x0 * pr118 + x1 * pr147;
+    let x292 = x1 * pr172 + x0 * pr173;
+    let x293 = x0 * x82 - x1 * x68;
+    let x294 = x0 * x68 + x1 * x82;
+    let x295 = x16 * pr236 - x17 * pr59;
+    let x296 = x16 * pr147 - x17 * pr100;
+    let x297 = x16 * pr118 + x8 * x17;
+    let x298 = x0 * x296 - x1 * x297;
+    let x299 = x0 * x297 + x1 * x296;
+    let x300 = x74 + l6 * x75;
+    let x301 = d12 * x288 + l6 * x293;
+    let x302 = d12 * x289 - l6 * x294;
+    let pr239 = x17 * pr2;
+    let x303 = x17 * pr152 + x1 * pr239;
+    let x304 = x0 * pr239 - x17 * pr206;
+    let x305 = x16 * pr152 + x1 * pr83;
+    let x306 = x0 * pr83 - x16 * pr206;
+    let x307 = x31 * pr49 - x35 * pr18 + x10 * x37 * pr137;
+    let pr301 = x10 * x38;
+    let x308 = x34 * pr49 - x36 * pr18 + pr137 * pr301;
+    let x309 = x12 * pr49 - pr137 * pr236 - x14 * pr18;
+    let pr133 = x0 * pr10;
+    let pr111 = x0 * x58;
+    let x310 = d12 * pr133 - l6 * pr111;
+    let x311 = x53 + x159;
+    let pr135 = x1 * pr10;
+    let pr113 = x1 * x58;
+    let x312 = d12 * pr135 - l6 * pr113;
+    let x313 = x0 * pr102 + x1 * x41;
+    let x314 = x0 * x41 - x1 * pr102;
+    let x315 = x0 * pr149 - x1 * pr123;
+    let x316 = x0 * pr123 + x1 * pr149;
+    let x317 = x1 * pr177 + x0 * pr178;
+    let x318 = x0 * x104 - x1 * x90;
+    let x319 = x0 * x90 + x1 * x104;
+    let x320 = x49 * pr244 - x50 * pr60;
+    let x321 = x49 * pr149 - x50 * pr102;
+    let x322 = x49 * pr123 + x41 * x50;
+    let x323 = x0 * x321 - x1 * x322;
+    let x324 = x0 * x322 + x1 * x321;
+    let x325 = d12 * x313 + l6 * x318;
+    let x326 = x96 + l6 * x97;
+    let x327 = d12 * x314 - l6 * x319;
+    let pr247 = x50 * pr3;
+    let x328 = x50 * pr153 + x1 * pr247;
+    let x329 = x0 * pr247 - x50 * pr207;
+    let x330 = x49 * pr153 + x1 * pr84;
+    let x331 = x0 * pr84 - x49 * pr207;
+    let x332 = x60 * pr51 - x64 * pr19 + x43 * x66 * pr139;
+    let pr313 = x43 * x67;
+    let x333 = x63 * pr51 - x65 * pr19 + pr139 * pr313;
+    let x334 = x45 * pr51 - pr139 * pr244 - x47 * pr19;
+    let x335 = ie31 * x0;
+    let x336 = ie33 * x0;
+    let x337 = x38 * pr43;
+    let pr56 = ih33 * x119;
+    let x338 = x29 * pr56;
+    let x339 = x67 * pr46;
+    let pr58 = ij33 * x123;
+    let x340 = x58 * pr58;
+    let x341 = if11 * x0;
+    let x342 = x119 * pr36;
+    let x343 = x117 * pr35;
+    let x344 = ih11 * x36;
+    let x345 = x123 * pr38;
+    let x346 = x121 * pr37;
+    let x347 = ij11 * x65;
+    let pr104 = x134 * pr12;
+    let x348 = x6 * pr104;
+    let x349 = x143 * x285;
+    let pr33 = x1 * x14;
+    let x350 = ih11 * pr33;
+    let pr77 = l5 * x134;
+    let x351 = pr59 * pr77;
+    let x352 = x143 * x300;
+    let x353 = ih11 * x292;
+    let pr67 = x14 * pr0;
+    let x354 = x143 * pr67;
+    let x355 = ih11 * x31;
+    let pr81 = l6 * x26;
+    let x356 = x143 * pr81;
+    let pr105 = x153 * pr13;
+    let x357 = x39 * pr105;
+    let x358 = x162 * x311;
+    let pr34 = x1 * x47;
+    let x359 = ij11 * pr34;
+    let pr80 = l5 * x153;
+    let x360 = pr60 * pr80;
+    let x361 = x162 * x326;
+    let x362 = ij11 * x317;
+    let pr68 = x47 * pr1;
+    let x363 = x162 * pr68;
+    let x364 = ij11 * x60;
+    let pr82 = l6 * x55;
+    let x365 = x162 * pr82;
+    let x366 = x35 * x36;
+    let x367 = x64 * x65;
+    let x368 = x12 * x34;
+    let x369 = x14 * x36;
+    let x370 = x26 * x117;
+    let x371 = x45 * x63;
+    let x372 = x47 * x65;
+    let x373 = x55 * x121;
+    let x374 = x11 * x13 + x10 * x15;
+    let x375 = x44 * x46 + x43 * x48;
+    let x376 = mg * x133;
+    let x377 = mh * x142;
+    let x378 = mi * x152;
+    let x379 = mj * x161;
+    let x380 = d1 + d3 + l3;
+    let x381 = x1 * x380;
+    let x382 = x1 * x124 + x0 * x380;
+    let x383 = d1 + d3;
+    let x384 = x1 * x383;
+    let x385 = x3 + x0 * x383;
+    let pr109 = me * x125;
+    let x386 = pr109;
+    let pr108 = d3 * mf;
+    let x387 = pr108;
+    let x388 = x386 + x387;
+    let pr277 = me * x382;
+    let x389 = pr277;
+    let pr278 = mf * x385;
+    let x390 = pr278;
+    let pr98 = mg * pr12;
+    let x391 = x6 * pr98 + mh * x285;
+    let pr73 = l5 * mg;
+    let x392 = pr59 * pr73 + mh * x300;
+    let pr99 = mi * pr13;
+    let x393 = x39 * pr99 + mj * x311;
+    let pr74 = l5 * mi;
+    let x394 = pr60 * pr74 + mj * x326;
+    let pr140 = mg * x134;
+    let pr142 = mh * x143;
+    let pr143 = mi * x153;
+    let pr145 = mj * x162;
+    let x395 = pr140 + pr142 - pr143 - pr145;
+    let x396 = ie11 * x1;
+    let x397 = rf - rr - x4 + x5 - x127;
+    let x398 = d3 - rf * x1;
+    let x399 = ih11 * pr21;
+    let x400 = ih11 * x88;
+    let x401 = ih11 * x34;
+    let pr324 = x117 * pr29;
+    let x402 = pr324;
+    let x403 = x119 * pr16;
+    let x404 = ij11 * pr22;
+    let x405 = ij11 * x110;
+    let x406 = ij11 * x63;
+    let pr326 = x121 * pr30;
+    let x407 = pr326;
+    let x408 = x123 * pr17;
+    let x409 = x6 * x8.powi(2i32) * pr18 - x13 * pr61 - x15 * x208;
+    let x410 = x10 * x13 - x11 * x15;
+    let x411 = pr0 * pr147 - x13 * pr87 + x15 * pr50;
+    let x412 = d12 * pr118 + l6 * x297;
+    let x413 = x39 * x41.powi(2i32) * pr19 - x46 * pr62 - x48 * x222;
+    let x414 = x43 * x46 - x44 * x48;
+    let x415 = pr1 * pr149 - x46 * pr88 + x48 * pr52;
+    let x416 = d12 * pr123 + l6 * x322;
+    let x417 = x36 * pr55 - ig11 * x213;
+    let x418 = ig11 * x34;
+    let x419 = x402 + x403 + x418;
+    let x420 = ig11 * x36;
+    let x421 = x344 + x420;
+    let x422 = x14 * x141 - x35 * x143;
+    let x423 = x65 * pr57 - ii11 * x227;
+    let x424 = ii11 * x63;
+    let x425 = x407 + x408 + x424;
+    let x426 = ii11 * x65;
+    let x427 = x347 + x426;
+    let x428 = x47 * x160 + x64 * x162;
+    let x429 = x31 * x35;
+    let x430 = x60 * x64;
+    let x431 = x35 * pr33;
+    let x432 = x36 * pr21;
+    let x433 = x34 * x36;
+    let pr65 = x1 * x26;
+    let x434 = x116 * pr65;
+    let pr63 = x0 * x26;
+    let x435 = x117 * pr63;
+    let x436 = x64 * pr34;
+    let x437 = x65 * pr22;
+    let x438 = x63 * x65;
+    let pr66 = x1 * x55;
+    let x439 = x120 * pr66;
+    let pr64 = x0 * x55;
+    let x440 = x121 * pr64;
+    let pr293 = mg * x132;
+    let pr294 = mh * x141;
+    let pr296 = mi * x151;
+    let pr297 = mj * x160;
+    let x441 = x201 + pr293 + pr294 + pr296 + pr297 + x389 + x390;
+    let x442 = rr - x126 + x381;
+    let x443 = rr - x5 + x384;
+    let x444 = x202 + x203 + x376 + x377 + x378 + x379 + me * x442 + mf * x443;
+    let x445 = x214 * pr73 + mh * x217;
+    let x446 = x228 * pr74 + mj * x231;
+    let x447 = x204 * pr98 + mh * x210;
+    let x448 = x218 * pr99 + mj * x224;
+    let upright_1 = 1.0 / x69;
+    let upright_2 = -(upright_1 * pr422);
+    let upright_3 = upright_1 * pr285;
+    let upright_4 = -(1.0 * d10 * upright_1);
+    let upright_5 = x77 - x76 * upright_2;
+    let upright_6 = x78 - x76 * upright_3;
+    let upright_7 = d3 + d9 - x76 * upright_4;
+    let upright_8 = x84 + x83 * upright_2;
+    let upright_9 = x85 + x83 * upright_3;
+    let upright_10 = x83 * upright_4;
+    let upright_11 = -(x32 - x33 - x88 * upright_2);
+    let upright_12 = x88 * upright_3;
+    let upright_13 = x88 * upright_4;
+    let upright_14 = -(1.0 / x72);
+    let upright_15 = upright_5 * upright_14;
+    let upright_16 = upright_6 * upright_14;
+    let upright_17 = upright_7 * upright_14;
+    let upright_18 = upright_8 + x79 * upright_15;
+    let upright_19 = upright_9 + x79 * upright_16;
+    let upright_20 = upright_10 + x79 * upright_17;
+    let upright_21 = upright_11 - upright_15 * pr21;
+    let upright_22 = upright_12 - upright_16 * pr21;
+    let upright_23 = upright_13 - upright_17 * pr21;
+    let upright_24 = 1.0 / upright_19;
+    let upright_25 = upright_18 * upright_24;
+    let upright_26 = upright_20 * upright_24;
+    let upright_27 = upright_2 - upright_3 * upright_25;
+    let upright_28 = upright_4 - upright_3 * upright_26;
+    let upright_29 = upright_15 - upright_16 * upright_25;
+    let upright_30 = upright_17 - upright_16 * upright_26;
+    let upright_31 = upright_21 - upright_22 * upright_25;
+    let upright_32 = upright_23 - upright_22 * upright_26;
+    let upright_33 = 1.0 / upright_31;
+    let upright_34 = upright_32 * upright_33;
+    let upright_35 = upright_28 - upright_27 * upright_34;
+    let upright_36 = upright_30 - upright_29 * upright_34;
+    let upright_37 = upright_26 - upright_25 * upright_34;
+    let upright_38 = 1.0 / x91;
+    let upright_39 = -(upright_38 * pr423);
+    let upright_40 = upright_38 * pr288;
+    let upright_41 = 1.0 * d10 * upright_38;
+    let upright_42 = x99 - x98 * upright_39;
+    let upright_43 = x100 - x98 * upright_40;
+    let upright_44 = d3 + d9 - x98 * upright_41;
+    let upright_45 = x106 + x105 * upright_39;
+    let upright_46 = x107 + x105 * upright_40;
+    let upright_47 = x105 * upright_41;
+    let upright_48 = -(x61 - x62 - x110 * upright_39);
+    let upright_49 = x110 * upright_40;
+    let upright_50 = x110 * upright_41;
+    let upright_51 = -(1.0 / x94);
+    let upright_52 = upright_42 * upright_51;
+    let upright_53 = upright_43 * upright_51;
+    let upright_54 = upright_44 * upright_51;
+    let upright_55 = upright_45 + x101 * upright_52;
+    let upright_56 = upright_46 + x101 * upright_53;
+    let upright_57 = upright_47 + x101 * upright_54;
+    let upright_58 = upright_48 - upright_52 * pr22;
+    let upright_59 = upright_49 - upright_53 * pr22;
+    let upright_60 = upright_50 - upright_54 * pr22;
+    let upright_61 = 1.0 / upright_56;
+    let upright_62 = upright_55 * upright_61;
+    let upright_63 = upright_57 * upright_61;
+    let upright_64 = upright_39 - upright_40 * upright_62;
+    let upright_65 = upright_41 - upright_40 * upright_63;
+    let upright_66 = upright_52 - upright_53 * upright_62;
+    let upright_67 = upright_54 - upright_53 * upright_63;
+    let upright_68 = upright_58 - upright_59 * upright_62;
+    let upright_69 = upright_60 - upright_59 * upright_63;
+    let upright_70 = 1.0 / upright_68;
+    let upright_71 = upright_69 * upright_70;
+    let upright_72 = upright_65 - upright_64 * upright_71;
+    let upright_73 = upright_67 - upright_66 * upright_71;
+    let upright_74 = upright_63 - upright_62 * upright_71;
+    let upright_75 = mc + md + me + mf + mg + mh + mi + mj;
+    let upright_76 = -x395;
+    let upright_77 = mc * (x113 - x114) + mg * x137 + mh * x147 + mi * x156 + mj * x166
+        + me * (x126 - x381) + mf * (x5 - x384);
+    let upright_78 = mh * x209 - x205 * pr98;
+    let upright_79 = x212 * pr73 - mh * x215;
+    let pr7 = mh * pr0;
+    let upright_80 = x35 * pr7;
+    let pr4 = l6 * mh;
+    let upright_81 = x116 * pr4;
+    let upright_82 = mj * x223 - x219 * pr99;
+    let upright_83 = x226 * pr74 - mj * x229;
+    let pr8 = mj * pr1;
+    let upright_84 = x64 * pr8;
+    let pr5 = l6 * mj;
+    let upright_85 = x120 * pr5;
+    let upright_87 = x441;
+    let upright_88 = x444;
+    let upright_89 = -x447;
+    let upright_90 = x445;
+    let pr238 = x14 * pr7;
+    let upright_91 = pr238;
+    let pr310 = x26 * pr4;
+    let upright_92 = pr310;
+    let upright_93 = -x448;
+    let upright_94 = x446;
+    let pr246 = x47 * pr8;
+    let upright_95 = pr246;
+    let pr322 = x55 * pr5;
+    let upright_96 = pr322;
+    let upright_97 = id11 + if11 * x1.powi(2i32) + mc * x112.powi(2i32)
+        - x1 * (x171 - x233) - x1 * (x335 - x396) + ig33 * x38.powi(2i32)
+        + ih33 * x119.powi(2i32) + ii33 * x67.powi(2i32) + ij33 * x123.powi(2i32)
+        - x0 * (x170 + x172 - x232 - x336 - x341) + ig11 * (x268 + x34.powi(2i32))
+        + ih11 * (x268 + x271) + ii11 * (x277 + x63.powi(2i32)) + ij11 * (x277 + x280)
+        + me * x382.powi(2i32) + mf * x385.powi(2i32) + mg * (x132.powi(2i32) + x139)
+        + mh * (x141.powi(2i32) + x150) + mi * (x151.powi(2i32) + x158)
+        + mj * (x160.powi(2i32) + x169);
+    let pr141 = ig33 * x37;
+    let pr144 = ii33 * x66;
+    let upright_98 = x115 * pr276 + x133 * pr293 + x142 * pr294 + x152 * pr296
+        + x161 * pr297 + x38 * pr141 + x119 * pr45 + x67 * pr144 + x123 * pr48
+        + x442 * pr277 + x443 * pr278 + x0 * (x171 - x233 + x335 - x396)
+        - x1 * (x170 + x172 - x232 - x336) + ig11 * (x31 * x34 + x366)
+        + ih11 * (x366 + x116 * x117) + ii11 * (x60 * x63 + x367)
+        + ij11 * (x367 + x120 * x121);
+    let upright_99 = x156 * pr143 + x166 * pr145 - x337 + x338 - x339 + x340
+        - x137 * pr140 - x147 * pr142 + ig11 * (x368 + x369) + ih11 * (x369 + x370)
+        + ii11 * (x371 + x372) + ij11 * (x372 + x373);
+    let pr115 = ig33 * x9;
+    let pr248 = x132 * pr12;
+    let upright_100 = x38 * pr115 + x117 * pr44 + x119 * pr41 - x8 * x417
+        - mh * (x143 * x209 + x141 * x210) - mg * (x204 * pr248 - x205 * pr104);
+    let pr75 = l5 * x132;
+    let upright_101 = x11 * x419 + x10 * x421 + mg * (x214 * pr75 - x212 * pr77)
+        + mh * (x141 * x217 + x143 * x215);
+    let pr168 = ig33 * x38;
+    let upright_102 = pr168 + x342 - x343 + x422 * pr7;
+    let upright_103 = x344 + (x26 * x141 - x116 * x143) * pr4;
+    let pr116 = ii33 * x42;
+    let pr250 = x151 * pr13;
+    let upright_104 = x67 * pr116 + x121 * pr47 + x123 * pr42 - x41 * x423
+        - mi * (x219 * pr105 + x218 * pr250) - mj * (x160 * x224 - x162 * x223);
+    let pr78 = l5 * x151;
+    let upright_105 = x44 * x425 + x43 * x427 + mi * (x228 * pr78 + x226 * pr80)
+        + mj * (x160 * x231 - x162 * x229);
+    let pr170 = ii33 * x67;
+    let upright_106 = pr170 + x345 - x346 + x428 * pr8;
+    let upright_107 = x347 + (x55 * x160 + x120 * x162) * pr5;
+    let upright_108 = id11 + mc * x115.powi(2i32) + rr.powi(2i32) * md
+        + mg * (x133.powi(2i32) + x139) + mh * (x142.powi(2i32) + x150)
+        + mi * (x152.powi(2i32) + x158) + mj * (x161.powi(2i32) + x169)
+        + ig33 * x37.powi(2i32) + ih33 * x118.powi(2i32) + ii33 * x66.powi(2i32)
+        + ij33 * x122.powi(2i32) + ig11 * (x31.powi(2i32) + x235) + ih11 * (x235 + x236)
+        + ii11 * (x60.powi(2i32) + x237) + ij11 * (x237 + x238)
+        + x0 * (ic11 * x0 + x170 + x172 + x341 + ie11 * x0)
+        + x1 * (x171 + ic33 * x1 + ie33 * x1 + if11 * x1 + x335) + me * x442.powi(2i32)
+        + mf * x443.powi(2i32);
+    let upright_109 = x157 * pr143 + x167 * pr145 - x175 + x178 - x189 + x192
+        - x138 * pr140 - x148 * pr142 + x240 + x241 + x243 + x244;
+    let pr249 = x133 * pr12;
+    let upright_110 = x37 * pr115 + x116 * pr44 + x118 * pr41 + x8 * x245
+        + mh * (x143 * x211 - x142 * x210) - mg * (x204 * pr249 + x206 * pr104);
+    let pr76 = l5 * x133;
+    let upright_111 = x11 * x248 + x10 * x249 + mg * (x214 * pr76 + x213 * pr77)
+        + mh * (x142 * x217 - x143 * x216);
+    let upright_112 = pr141 + x179 - x180 + x149 * pr7;
+    let upright_113 = x177 + (x26 * x142 + x117 * x143) * pr4;
+    let pr251 = x152 * pr13;
+    let upright_114 = x66 * pr116 + x120 * pr47 + x122 * pr42 + x41 * x250
+        + mi * (x220 * pr105 - x218 * pr251) - mj * (x161 * x224 + x162 * x225);
+    let pr79 = l5 * x152;
+    let upright_115 = x44 * x253 + x43 * x254 + mi * (x228 * pr79 - x227 * pr80)
+        + mj * (x161 * x231 + x162 * x230);
+    let upright_116 = pr144 + x193 - x194 + x168 * pr8;
+    let upright_117 = x191 + (x55 * x161 - x121 * x162) * pr5;
+    let upright_119 = x182 + x183 + x8 * (x255 - ig33 * pr59 - x256)
+        + mg * (x138 * x206 * pr12 - x137 * x205 * pr12)
+        + mh * (x147 * x209 - x148 * x211);
+    let upright_120 = x257 + x258 + mg * (l5 * x137 * x212 - l5 * x138 * x213)
+        - mh * (x147 * x215 - x148 * x216);
+    let upright_121 = -(x176 - x184 + x185 - (x35 * x147 - x36 * x148) * pr7);
+    let upright_122 = x181 + (x116 * x147 - x117 * x148) * pr4;
+    let upright_123 = x196 + x197 + x41 * (x259 - ii33 * pr60 - x260)
+        + mi * (x157 * x220 * pr13 - x156 * x219 * pr13)
+        + mj * (x166 * x223 - x167 * x225);
+    let upright_124 = x261 + x262 + mi * (l5 * x156 * x226 - l5 * x157 * x227)
+        - mj * (x166 * x229 - x167 * x230);
+    let upright_125 = -(x190 - x198 + x199 - (x64 * x166 - x65 * x167) * pr8);
+    let upright_126 = x195 + (x120 * x166 - x121 * x167) * pr5;
+    let pr39 = l5.powi(2i32) * x8.powi(2i32);
+    let upright_127 = ig33 * x9.powi(2i32) + ig11 * x8.powi(2i32) + ih33 * x28.powi(2i32)
+        + ih11 * (x25.powi(2i32) + x8.powi(2i32) * x11.powi(2i32))
+        + mg * (x205.powi(2i32) * pr39 + x204.powi(2i32) * pr39 + x206.powi(2i32) * pr39)
+        + mh * (x209.powi(2i32) + x210.powi(2i32) + x211.powi(2i32));
+    let pr14 = l5.powi(2i32) * x8;
+    let pr184 = x212 * pr14;
+    let pr182 = x204 * pr14;
+    let pr185 = x213 * pr14;
+    let upright_128 = x11 * x264 - mg * (x205 * pr184 + x214 * pr182 + x206 * pr185)
+        - mh * (x210 * x217 + x209 * x215 + x211 * x216);
+    let upright_129 = pr115 + x186 - x25 * pr35 + x265 * pr7;
+    let upright_130 = -(ih11 * pr2 - (x116 * x209 + x117 * x211 - x26 * x210) * pr4);
+    let pr227 = ih33 * x17.powi(2i32);
+    let upright_131 = ig11 + x11.powi(2i32) * pr227
+        + ih11 * (x11.powi(2i32) * x16.powi(2i32) + x10.powi(2i32))
+        + mg
+            * (l5.powi(2i32) * x212.powi(2i32) + l5.powi(2i32) * x214.powi(2i32)
+                + l5.powi(2i32) * x213.powi(2i32))
+        + mh * (x215.powi(2i32) + x217.powi(2i32) + x216.powi(2i32));
+    let pr237 = x11 * x267;
+    let pr306 = x16 * x17;
+    let upright_132 = x266 * pr7 - pr237 * pr306;
+    let pr224 = ih11 * x10;
+    let upright_133 = pr224 + (x26 * x217 - x116 * x215 - x117 * x216) * pr4;
+    let pr31 = l6.powi(2i32) * mh;
+    let pr176 = x17.powi(2i32) * pr31;
+    let upright_134 = ig33 + ih11 * x17.powi(2i32) + ih33 * x16.powi(2i32)
+        + x269 * pr176;
+    let pr119 = x17 * pr31;
+    let upright_135 = x270 * pr119;
+    let upright_136 = ih11 + (x236 + x26.powi(2i32) + x271) * pr31;
+    let pr40 = l5.powi(2i32) * x41.powi(2i32);
+    let upright_137 = ii33 * x42.powi(2i32) + ii11 * x41.powi(2i32)
+        + ij33 * x57.powi(2i32)
+        + ij11 * (x54.powi(2i32) + x41.powi(2i32) * x44.powi(2i32))
+        + mi * (x219.powi(2i32) * pr40 + x218.powi(2i32) * pr40 + x220.powi(2i32) * pr40)
+        + mj * (x223.powi(2i32) + x224.powi(2i32) + x225.powi(2i32));
+    let pr15 = l5.powi(2i32) * x41;
+    let pr188 = x226 * pr15;
+    let pr186 = x218 * pr15;
+    let pr189 = x227 * pr15;
+    let upright_138 = x44 * x273 - mi * (x219 * pr188 + x228 * pr186 + x220 * pr189)
+        - mj * (x224 * x231 + x223 * x229 + x225 * x230);
+    let upright_139 = pr116 + x200 - x54 * pr37 + x274 * pr8;
+    let upright_140 = -(ij11 * pr3 - (x120 * x223 + x121 * x225 - x55 * x224) * pr5);
+    let pr231 = ij33 * x50.powi(2i32);
+    let upright_141 = ii11 + x44.powi(2i32) * pr231
+        + ij11 * (x44.powi(2i32) * x49.powi(2i32) + x43.powi(2i32))
+        + mi
+            * (l5.powi(2i32) * x226.powi(2i32) + l5.powi(2i32) * x228.powi(2i32)
+                + l5.powi(2i32) * x227.powi(2i32))
+        + mj * (x229.powi(2i32) + x231.powi(2i32) + x230.powi(2i32));
+    let pr245 = x44 * x276;
+    let pr318 = x49 * x50;
+    let upright_142 = x275 * pr8 - pr245 * pr318;
+    let pr228 = ij11 * x43;
+    let upright_143 = pr228 + (x55 * x231 - x120 * x229 - x121 * x230) * pr5;
+    let pr32 = l6.powi(2i32) * mj;
+    let pr181 = x50.powi(2i32) * pr32;
+    let upright_144 = ii33 + ij11 * x50.powi(2i32) + ij33 * x49.powi(2i32)
+        + x278 * pr181;
+    let pr124 = x50 * pr32;
+    let upright_145 = x279 * pr124;
+    let upright_146 = ij11 + (x238 + x55.powi(2i32) + x280) * pr32;
+    let upright_147 = x108;
+    let upright_148 = -x385;
+    let x449 = 1.0 / upright_148;
+    let upright_149 = x449;
+    let upright_150 = upright_147 * upright_149;
+    let upright_151 = x92;
+    let upright_152 = x99;
+    let upright_153 = x283;
+    let upright_154 = x91;
+    let i0 = 1.0 / upright_154;
+    let x450 = i0;
+    let upright_155 = x450;
+    let upright_156 = upright_153 * upright_155;
+    let upright_157 = upright_152 - upright_151 * upright_156;
+    let upright_158 = x106;
+    let upright_159 = -x284;
+    let upright_160 = upright_155 * upright_159;
+    let upright_161 = upright_158 - upright_151 * upright_160;
+    let upright_162 = x102;
+    let upright_163 = x95;
+    let i1 = 1.0 / upright_163;
+    let x451 = i1;
+    let upright_164 = x451;
+    let upright_165 = upright_162 * upright_164;
+    let upright_166 = upright_161 - upright_157 * upright_165;
+    let upright_167 = x111;
+    let pr314 = x44 * x67;
+    let upright_168 = pr314;
+    let upright_169 = upright_155 * upright_168;
+    let upright_170 = upright_167 - upright_151 * upright_169;
+    let upright_171 = x109;
+    let upright_172 = upright_164 * upright_171;
+    let upright_173 = upright_170 - upright_157 * upright_172;
+    let upright_174 = x93;
+    let upright_175 = x100;
+    let upright_176 = upright_175 - upright_156 * upright_174;
+    let upright_177 = -(upright_169 * upright_174);
+    let upright_178 = upright_177 - upright_172 * upright_176;
+    let upright_179 = x107;
+    let upright_180 = upright_179 - upright_160 * upright_174;
+    let upright_181 = upright_180 - upright_165 * upright_176;
+    let i2 = 1.0 / upright_181;
+    let x452 = i2;
+    let upright_182 = x452;
+    let upright_183 = upright_178 * upright_182;
+    let upright_184 = upright_173 - upright_166 * upright_183;
+    let i3 = 1.0 / upright_184;
+    let upright_185 = i3;
+    let upright_186 = x452;
+    let upright_187 = x86;
+    let upright_188 = upright_149 * upright_187;
+    let upright_189 = x70;
+    let upright_190 = x77;
+    let upright_191 = x281;
+    let upright_192 = x69;
+    let i4 = 1.0 / upright_192;
+    let x453 = i4;
+    let upright_193 = x453;
+    let upright_194 = upright_191 * upright_193;
+    let upright_195 = upright_190 - upright_189 * upright_194;
+    let upright_196 = x84;
+    let upright_197 = -x282;
+    let upright_198 = upright_193 * upright_197;
+    let upright_199 = upright_196 - upright_189 * upright_198;
+    let upright_200 = x80;
+    let upright_201 = x73;
+    let i5 = 1.0 / upright_201;
+    let x454 = i5;
+    let upright_202 = x454;
+    let upright_203 = upright_200 * upright_202;
+    let upright_204 = upright_199 - upright_195 * upright_203;
+    let upright_205 = x89;
+    let pr302 = x11 * x38;
+    let upright_206 = pr302;
+    let upright_207 = upright_193 * upright_206;
+    let upright_208 = upright_205 - upright_189 * upright_207;
+    let upright_209 = x87;
+    let upright_210 = upright_202 * upright_209;
+    let upright_211 = upright_208 - upright_195 * upright_210;
+    let upright_212 = x71;
+    let upright_213 = x78;
+    let upright_214 = upright_213 - upright_194 * upright_212;
+    let upright_215 = -(upright_207 * upright_212);
+    let upright_216 = upright_215 - upright_210 * upright_214;
+    let upright_217 = x85;
+    let upright_218 = upright_217 - upright_198 * upright_212;
+    let upright_219 = upright_218 - upright_203 * upright_214;
+    let i6 = 1.0 / upright_219;
+    let x455 = i6;
+    let upright_220 = x455;
+    let upright_221 = upright_216 * upright_220;
+    let upright_222 = upright_211 - upright_204 * upright_221;
+    let i7 = 1.0 / upright_222;
+    let upright_223 = i7;
+    let upright_224 = x455;
+    let upright_225 = rr * upright_149;
+    let upright_226 = rf + x5 - x384;
+    let upright_227 = upright_149 * upright_226;
+    let upright_228 = -(rf - rr + x5 - x384);
+    let upright_229 = -upright_228;
+    let x456 = 1.0 / rf;
+    let upright_230 = x456;
+    let upright_231 = x385;
+    let upright_232 = 1.0 / upright_231;
+    let upright_233 = upright_229 * upright_232;
+    let upright_234 = x456;
+    let upright_235 = x451;
+    let upright_236 = x450;
+    let upright_237 = x454;
+    let upright_238 = x453;
+    let upright_239 = x449;
+    let x457 = upright_88 + upright_87 * upright_233;
+    let x458 = upright_98 + upright_97 * upright_233;
+    let x459 = upright_99 * upright_233;
+    let x460 = upright_109 + x459;
+    let x461 = upright_100 * upright_233;
+    let x462 = upright_110 + x461;
+    let x463 = upright_101 * upright_233;
+    let x464 = upright_111 + x463;
+    let x465 = upright_102 * upright_233;
+    let x466 = upright_112 + x465;
+    let x467 = upright_103 * upright_233;
+    let x468 = upright_113 + x467;
+    let x469 = upright_104 * upright_233;
+    let x470 = upright_114 + x469;
+    let x471 = upright_105 * upright_233;
+    let x472 = upright_115 + x471;
+    let x473 = upright_106 * upright_233;
+    let x474 = upright_116 + x473;
+    let x475 = upright_107 * upright_233;
+    let x476 = upright_117 + x475;
+    let upright_240 = upright_108 + upright_98 * upright_233 + upright_233 * x458;
+    let i8 = 1.0 / upright_240;
+    let upright_241 = rr * upright_234;
+    let upright_242 = x2;
+    let x477 = i8;
+    let upright_243 = x477;
+    let pr91 = if22 * upright_241;
+    let x478 = id22 + upright_77 * upright_242 + pr91;
+    let pr11 = upright_233 * upright_243;
+    let pr85 = upright_76 * upright_242;
+    let upright_244 = pr11 * pr85;
+    let upright_245 = x388;
+    let upright_246 = -(x172 - x0 * x234 - x382 * pr109 - x385 * pr108);
+    let upright_247 = x1 * x234 + x335 + x442 * pr109 + x443 * pr108;
+    let upright_248 = x21;
+    let upright_249 = x20;
+    let upright_250 = -(upright_249 - upright_156 * upright_248);
+    let upright_251 = upright_160 * upright_248;
+    let upright_252 = upright_251 - upright_165 * upright_250;
+    let upright_253 = upright_169 * upright_248;
+    let upright_254 = upright_253 - upright_172 * upright_250;
+    let upright_255 = upright_254 - upright_183 * upright_252;
+    let upright_256 = upright_185 * upright_255;
+    let x479 = upright_252 - upright_166 * upright_256;
+    let upright_257 = upright_186 * x479;
+    let upright_258 = x18;
+    let upright_259 = x20;
+    let upright_260 = -(upright_259 - upright_194 * upright_258);
+    let upright_261 = upright_198 * upright_258;
+    let upright_262 = upright_261 - upright_203 * upright_260;
+    let upright_263 = upright_207 * upright_258;
+    let upright_264 = upright_263 - upright_210 * upright_260;
+    let upright_265 = upright_264 - upright_221 * upright_262;
+    let upright_266 = upright_223 * upright_265;
+    let x480 = upright_262 - upright_204 * upright_266;
+    let upright_267 = upright_224 * x480;
+    let upright_268 = x398;
+    let upright_269 = -upright_268;
+    let upright_270 = upright_232 * upright_269;
+    let x481 = upright_250 - upright_176 * upright_257 - upright_157 * upright_256;
+    let upright_271 = upright_235 * x481;
+    let x482 = upright_248 + upright_174 * upright_257 + upright_151 * upright_256;
+    let upright_272 = -(upright_236 * x482);
+    let x483 = upright_260 - upright_214 * upright_267 - upright_195 * upright_266;
+    let upright_273 = upright_237 * x483;
+    let x484 = upright_258 + upright_212 * upright_267 + upright_189 * upright_266;
+    let upright_274 = -(upright_238 * x484);
+    let x485 = upright_76 * upright_270;
+    let x486 = upright_78 * upright_273;
+    let x487 = upright_79 * upright_274;
+    let x488 = upright_80 * upright_266;
+    let x489 = upright_81 * upright_267;
+    let x490 = upright_82 * upright_271;
+    let x491 = upright_83 * upright_272;
+    let x492 = upright_84 * upright_256;
+    let x493 = upright_85 * upright_257;
+    let x494 = x485 + x486 + x487 + x488 + x489 + x490 + x491 + x492 + x493;
+    let x495 = upright_245 + upright_87 * upright_270 + upright_89 * upright_273
+        + upright_90 * upright_274 + upright_91 * upright_266 + upright_92 * upright_267
+        + upright_93 * upright_271 + upright_94 * upright_272 + upright_95 * upright_256
+        + upright_96 * upright_257;
+    let x496 = upright_246 + upright_97 * upright_270 + upright_100 * upright_273
+        + upright_101 * upright_274 + upright_102 * upright_266
+        + upright_103 * upright_267 + upright_104 * upright_271
+        + upright_105 * upright_272 + upright_106 * upright_256
+        + upright_107 * upright_257;
+    let x497 = upright_99 * upright_270;
+    let x498 = upright_119 * upright_273;
+    let x499 = upright_120 * upright_274;
+    let x500 = upright_121 * upright_266;
+    let x501 = upright_122 * upright_267;
+    let x502 = upright_123 * upright_271;
+    let x503 = upright_124 * upright_272;
+    let x504 = upright_125 * upright_256;
+    let x505 = upright_126 * upright_257;
+    let x506 = x497 + x498 + x499 + x500 + x501 + x502 + x503 + x504 + x505;
+    let x507 = upright_100 * upright_270;
+    let x508 = upright_127 * upright_273;
+    let x509 = upright_128 * upright_274;
+    let x510 = upright_129 * upright_266;
+    let x511 = upright_130 * upright_267;
+    let x512 = x507 + x508 + x509 + x510 + x511;
+    let x513 = upright_101 * upright_270;
+    let x514 = upright_128 * upright_273;
+    let x515 = upright_131 * upright_274;
+    let x516 = upright_132 * upright_266;
+    let x517 = upright_133 * upright_267;
+    let x518 = x513 + x514 + x515 + x516 + x517;
+    let x519 = upright_102 * upright_270;
+    let x520 = upright_129 * upright_273;
+    let x521 = upright_132 * upright_274;
+    let x522 = upright_134 * upright_266;
+    let x523 = upright_135 * upright_267;
+    let x524 = x519 + x520 + x521 + x522 + x523;
+    let x525 = upright_103 * upright_270;
+    let x526 = upright_130 * upright_273;
+    let x527 = upright_133 * upright_274;
+    let x528 = upright_135 * upright_266;
+    let x529 = upright_136 * upright_267;
+    let x530 = x525 + x526 + x527 + x528 + x529;
+    let x531 = upright_104 * upright_270;
+    let x532 = upright_137 * upright_271;
+    let x533 = upright_138 * upright_272;
+    let x534 = upright_139 * upright_256;
+    let x535 = upright_140 * upright_257;
+    let x536 = x531 + x532 + x533 + x534 + x535;
+    let x537 = upright_105 * upright_270;
+    let x538 = upright_138 * upright_271;
+    let x539 = upright_141 * upright_272;
+    let x540 = upright_142 * upright_256;
+    let x541 = upright_143 * upright_257;
+    let x542 = x537 + x538 + x539 + x540 + x541;
+    let x543 = upright_106 * upright_270;
+    let x544 = upright_139 * upright_271;
+    let x545 = upright_142 * upright_272;
+    let x546 = upright_144 * upright_256;
+    let x547 = upright_145 * upright_257;
+    let x548 = x543 + x544 + x545 + x546 + x547;
+    let x549 = upright_107 * upright_270;
+    let x550 = upright_140 * upright_271;
+    let x551 = upright_143 * upright_272;
+    let x552 = upright_145 * upright_256;
+    let x553 = upright_146 * upright_257;
+    let x554 = x549 + x550 + x551 + x552 + x553;
+    let x555 = upright_247 + upright_98 * upright_270 + upright_110 * upright_273
+        + upright_111 * upright_274 + upright_112 * upright_266
+        + upright_113 * upright_267 + upright_114 * upright_271
+        + upright_115 * upright_272 + upright_116 * upright_256
+        + upright_117 * upright_257 + upright_233 * x496;
+    let upright_275 = upright_243 * x555;
+    let upright_276 = u6 * upright_241;
+    let upright_277 = g * x395;
+    let upright_278 = -(g
+        * (x201 + x389 + x390 + mg * x138 + mh * x148 + mi * x157 + mj * x167));
+    let upright_279 = -(g * (x206 * pr98 - mh * x211));
+    let upright_280 = g * (x213 * pr73 - mh * x216);
+    let pr92 = g * pr7;
+    let upright_281 = x36 * pr92;
+    let pr130 = g * pr4;
+    let upright_282 = x117 * pr130;
+    let upright_283 = -(g * (x220 * pr99 - mj * x225));
+    let upright_284 = g * (x227 * pr74 - mj * x230);
+    let pr93 = g * pr8;
+    let upright_285 = x65 * pr93;
+    let pr131 = g * pr5;
+    let upright_286 = x121 * pr131;
+    let upright_287 = u6 * upright_242;
+    let upright_288 = ie33 + if11 + me * x125.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_289 = upright_288 + upright_246 * upright_270 + upright_270 * x496
+        + upright_273 * x512 + upright_274 * x518 + upright_266 * x524
+        + upright_267 * x530 + upright_271 * x536 + upright_272 * x542
+        + upright_256 * x548 + upright_257 * x554;
+    let upright_290 = id22 + upright_75 * upright_242.powi(2i32)
+        + if22 * upright_241.powi(2i32);
+    let upright_291 = upright_290 - upright_240 * upright_244.powi(2i32);
+    let i9 = 1.0 / upright_291;
+    let upright_292 = i9;
+    let pr127 = upright_240 * upright_244;
+    let x556 = upright_242 * x494 - upright_275 * pr127;
+    let upright_293 = upright_292 * x556;
+    let upright_294 = upright_289 - upright_240 * upright_275.powi(2i32)
+        - upright_291 * upright_293.powi(2i32);
+    let i10 = 1.0 / upright_294;
+    let upright_295 = -(upright_244 * upright_277);
+    let upright_296 = upright_273 * upright_279 + upright_274 * upright_280
+        + upright_266 * upright_281 + upright_267 * upright_282
+        + upright_271 * upright_283 + upright_272 * upright_284
+        + upright_256 * upright_285 + upright_257 * upright_286
+        - upright_275 * upright_277 - upright_293 * upright_295;
+    let upright_297 = upright_296 * i10;
+    let upright_298 = upright_295 * i9 - upright_293 * upright_297;
+    let upright_300 = -(x202 + x203 + mf * (rr + x4 - x5 + x127) + x376 + x377 + x378
+        + x379 + me * (rr + x4 - x126 + x127 + l3 * x1));
+    let upright_311 = -(2.0 * x337 - 2.0 * x338 + 2.0 * x339 - 2.0 * x340
+        - 2.0 * (x133 * pr140) - 2.0 * (x142 * pr142) + 2.0 * (x152 * pr143)
+        + 2.0 * (x161 * pr145) - ig11 * (2.0 * x368 + 2.0 * x369)
+        - ih11 * (2.0 * x369 + 2.0 * x370) - ii11 * (2.0 * x371 + 2.0 * x372)
+        - ij11 * (2.0 * x372 + 2.0 * x373));
+    let upright_312 = -(x175 - x178 + x189 - x192 - x240 - x241 - x243 - x244
+        + x132 * pr140 + x141 * pr142 - x151 * pr143 - x160 * pr145);
+    let upright_314 = -(x9 * pr43 - x182 - x183 - mg * (x205 * pr249 + x206 * pr248)
+        + mh * (x142 * x209 + x141 * x211) - x8 * (x255 - x256));
+    let upright_315 = x257 + x258 - mg * (x212 * pr76 + x213 * pr75)
+        + mh * (x142 * x215 + x141 * x216);
+    let upright_316 = -(x176 - x184 + x185 + (x35 * x142 + x36 * x141) * pr7);
+    let upright_317 = x181 - (x117 * x141 + x116 * x142) * pr4;
+    let upright_318 = -(x42 * pr46 - x196 - x197 - mi * (x219 * pr251 + x220 * pr250)
+        + mj * (x161 * x223 + x160 * x225) - x41 * (x259 - x260));
+    let upright_319 = x261 + x262 - mi * (x226 * pr79 + x227 * pr78)
+        + mj * (x161 * x229 + x160 * x230);
+    let upright_320 = -(x190 - x198 + x199 + (x64 * x161 + x65 * x160) * pr8);
+    let upright_321 = x195 - (x121 * x160 + x120 * x161) * pr5;
+    let upright_322 = -x397;
+    let upright_323 = upright_150 * upright_322;
+    let upright_324 = upright_185 * upright_323;
+    let x557 = 2.0 * upright_116 + 2.0 * x473;
+    let pr192 = upright_166 * upright_186;
+    let upright_325 = -(upright_324 * pr192);
+    let x558 = 2.0 * upright_117 + 2.0 * x475;
+    let upright_326 = upright_188 * upright_322;
+    let upright_327 = upright_223 * upright_326;
+    let x559 = 2.0 * upright_112 + 2.0 * x465;
+    let pr197 = upright_204 * upright_224;
+    let upright_328 = -(upright_327 * pr197);
+    let x560 = 2.0 * upright_113 + 2.0 * x467;
+    let upright_329 = upright_225 * upright_322;
+    let upright_330 = upright_227 * upright_322;
+    let upright_331 = -(upright_329 - upright_330);
+    let upright_334 = x397;
+    let pr361 = upright_233 * upright_234;
+    let upright_335 = upright_234 * upright_331 - upright_334 * pr361;
+    let pr191 = upright_157 * upright_235;
+    let pr194 = upright_176 * upright_235;
+    let upright_336 = -(upright_324 * pr191 + upright_325 * pr194);
+    let x561 = 2.0 * upright_114 + 2.0 * x469;
+    let pr190 = upright_151 * upright_236;
+    let pr193 = upright_174 * upright_236;
+    let upright_337 = -(upright_324 * pr190 + upright_325 * pr193);
+    let x562 = 2.0 * upright_115 + 2.0 * x471;
+    let pr196 = upright_195 * upright_237;
+    let pr199 = upright_214 * upright_237;
+    let upright_338 = -(upright_327 * pr196 + upright_328 * pr199);
+    let x563 = 2.0 * upright_110 + 2.0 * x461;
+    let pr195 = upright_189 * upright_238;
+    let pr198 = upright_212 * upright_238;
+    let upright_339 = -(upright_327 * pr195 + upright_328 * pr198);
+    let x564 = 2.0 * upright_111 + 2.0 * x463;
+    let upright_340 = -(upright_239 * upright_322);
+    let x565 = 2.0 * upright_109 + 2.0 * x459;
+    let pr343 = upright_76 * upright_233;
+    let upright_341 = upright_233.powi(2i32) * upright_311 + upright_324 * x557
+        + upright_325 * x558 + upright_327 * x559 + upright_328 * x560
+        + upright_336 * x561 + upright_337 * x562 + upright_338 * x563
+        + upright_339 * x564 + upright_340 * x565 + 2.0 * (upright_233 * upright_312)
+        + 2.0 * (upright_329 * pr343);
+    let upright_342 = -(upright_341 * i8.powi(2i32));
+    let pr266 = upright_242 * pr11;
+    let pr20 = upright_242 * upright_243;
+    let pr358 = upright_84 * pr20;
+    let pr360 = upright_85 * pr20;
+    let pr350 = upright_80 * pr20;
+    let pr352 = upright_81 * pr20;
+    let pr387 = upright_243 * pr91;
+    let pr342 = upright_75 * pr20;
+    let pr354 = upright_82 * pr20;
+    let pr356 = upright_83 * pr20;
+    let pr346 = upright_78 * pr20;
+    let pr348 = upright_79 * pr20;
+    let pr375 = upright_243 * x478;
+    let pr362 = upright_233 * pr85;
+    let upright_343 = upright_300 * pr266 + id22 * pr11 + pr11 * pr91
+        + upright_324 * pr358 + upright_325 * pr360 + upright_327 * pr350
+        + upright_328 * pr352 + upright_335 * pr387 + upright_329 * pr342
+        + upright_336 * pr354 + upright_337 * pr356 + upright_338 * pr346
+        + upright_339 * pr348 + upright_340 * pr375 + upright_342 * pr362;
+    let upright_344 = x398;
+    let upright_345 = upright_150 * upright_344;
+    let upright_346 = upright_185 * upright_345;
+    let upright_347 = -(upright_346 * pr192);
+    let upright_348 = upright_188 * upright_344;
+    let upright_349 = upright_223 * upright_348;
+    let upright_350 = -(upright_349 * pr197);
+    let upright_351 = upright_225 * upright_344;
+    let upright_352 = upright_227 * upright_344;
+    let upright_353 = -(upright_351 - upright_352);
+    let pr363 = upright_234 * upright_270;
+    let upright_354 = upright_234 * upright_353 - upright_334 * pr363;
+    let upright_355 = -(upright_346 * pr191 + upright_347 * pr194);
+    let upright_356 = -(upright_346 * pr190 + upright_347 * pr193);
+    let upright_357 = -(upright_349 * pr196 + upright_350 * pr199);
+    let upright_358 = -(upright_349 * pr195 + upright_350 * pr198);
+    let upright_359 = -(upright_239 * upright_344);
+    let pr407 = upright_270 * pr11;
+    let pr376 = upright_243 * upright_270;
+    let pr413 = upright_273 * pr11;
+    let pr415 = upright_274 * pr11;
+    let pr398 = upright_266 * pr11;
+    let pr401 = upright_267 * pr11;
+    let pr409 = upright_271 * pr11;
+    let pr411 = upright_272 * pr11;
+    let pr392 = upright_256 * pr11;
+    let pr395 = upright_257 * pr11;
+    let pr385 = upright_243 * x548;
+    let pr372 = x474 * upright_243;
+    let pr386 = upright_243 * x554;
+    let pr373 = x476 * upright_243;
+    let pr381 = upright_243 * x524;
+    let pr368 = x466 * upright_243;
+    let pr382 = upright_243 * x530;
+    let pr369 = x468 * upright_243;
+    let pr377 = upright_243 * x494;
+    let pr344 = upright_76 * pr11;
+    let pr383 = upright_243 * x536;
+    let pr370 = x470 * upright_243;
+    let pr384 = upright_243 * x542;
+    let pr371 = x472 * upright_243;
+    let pr379 = upright_243 * x512;
+    let pr366 = x462 * upright_243;
+    let pr380 = upright_243 * x518;
+    let pr367 = x464 * upright_243;
+    let pr378 = upright_243 * x506;
+    let pr365 = x460 * upright_243;
+    let upright_360 = upright_311 * pr407 + upright_312 * pr376 + upright_314 * pr413
+        + upright_315 * pr415 + upright_316 * pr398 + upright_317 * pr401
+        + upright_318 * pr409 + upright_319 * pr411 + upright_320 * pr392
+        + upright_321 * pr395 + upright_324 * pr385 + upright_346 * pr372
+        + upright_325 * pr386 + upright_347 * pr373 + upright_327 * pr381
+        + upright_349 * pr368 + upright_328 * pr382 + upright_350 * pr369
+        + upright_329 * pr377 + upright_351 * pr344 + upright_336 * pr383
+        + upright_355 * pr370 + upright_337 * pr384 + upright_356 * pr371
+        + upright_338 * pr379 + upright_357 * pr366 + upright_339 * pr380
+        + upright_358 * pr367 + upright_340 * pr378 + upright_359 * pr365
+        + x555 * upright_342;
+    let upright_361 = g * x444;
+    let upright_362 = -(g * x447);
+    let upright_363 = g * x445;
+    let upright_364 = x14 * pr92;
+    let upright_365 = x26 * pr130;
+    let upright_366 = -(g * x448);
+    let upright_367 = g * x446;
+    let upright_368 = x47 * pr93;
+    let upright_369 = x55 * pr131;
+    let upright_370 = upright_361 + upright_285 * upright_324 + upright_286 * upright_325
+        + upright_281 * upright_327 + upright_282 * upright_328
+        + upright_283 * upright_336 + upright_284 * upright_337
+        + upright_279 * upright_338 + upright_280 * upright_339
+        + upright_278 * upright_340;
+    let x566 = 2.0 * x543 + 2.0 * x544 + 2.0 * x545 + 2.0 * x546 + 2.0 * x547;
+    let x567 = 2.0 * x549 + 2.0 * x550 + 2.0 * x551 + 2.0 * x552 + 2.0 * x553;
+    let x568 = 2.0 * x519 + 2.0 * x520 + 2.0 * x521 + 2.0 * x522 + 2.0 * x523;
+    let x569 = 2.0 * x525 + 2.0 * x526 + 2.0 * x527 + 2.0 * x528 + 2.0 * x529;
+    let x570 = 2.0 * x485 + 2.0 * x486 + 2.0 * x487 + 2.0 * x488 + 2.0 * x489
+        + 2.0 * x490 + 2.0 * x491 + 2.0 * x492 + 2.0 * x493;
+    let x571 = 2.0 * x531 + 2.0 * x532 + 2.0 * x533 + 2.0 * x534 + 2.0 * x535;
+    let x572 = 2.0 * x537 + 2.0 * x538 + 2.0 * x539 + 2.0 * x540 + 2.0 * x541;
+    let x573 = 2.0 * x507 + 2.0 * x508 + 2.0 * x509 + 2.0 * x510 + 2.0 * x511;
+    let x574 = 2.0 * x513 + 2.0 * x514 + 2.0 * x515 + 2.0 * x516 + 2.0 * x517;
+    let x575 = 2.0 * x497 + 2.0 * x498 + 2.0 * x499 + 2.0 * x500 + 2.0 * x501
+        + 2.0 * x502 + 2.0 * x503 + 2.0 * x504 + 2.0 * x505;
+    let pr404 = upright_270 * upright_273;
+    let pr405 = upright_270 * upright_274;
+    let pr396 = upright_266 * upright_270;
+    let pr399 = upright_267 * upright_270;
+    let pr402 = upright_270 * upright_271;
+    let pr403 = upright_270 * upright_272;
+    let pr390 = upright_256 * upright_270;
+    let pr393 = upright_257 * upright_270;
+    let upright_371 = upright_270.powi(2i32) * upright_311 + upright_346 * x566
+        + upright_347 * x567 + upright_349 * x568 + upright_350 * x569
+        + upright_351 * x570 + upright_355 * x571 + upright_356 * x572
+        + upright_357 * x573 + upright_358 * x574 + upright_359 * x575
+        + 2.0 * (upright_314 * pr404) + 2.0 * (upright_315 * pr405)
+        + 2.0 * (upright_316 * pr396) + 2.0 * (upright_317 * pr399)
+        + 2.0 * (upright_318 * pr402) + 2.0 * (upright_319 * pr403)
+        + 2.0 * (upright_320 * pr390) + 2.0 * (upright_321 * pr393);
+    let upright_372 = -(upright_244.powi(2i32) * upright_341
+        + 2.0 * (upright_343 * pr127));
+    let upright_373 = -(upright_372 * i9.powi(2i32));
+    let pr6 = upright_242 * upright_292;
+    let pr268 = upright_270 * pr6;
+    let pr267 = upright_270 * upright_292;
+    let pr357 = upright_84 * pr6;
+    let pr359 = upright_85 * pr6;
+    let pr349 = upright_80 * pr6;
+    let pr351 = upright_81 * pr6;
+    let pr417 = upright_292 * pr91;
+    let pr341 = upright_75 * pr6;
+    let pr353 = upright_82 * pr6;
+    let pr355 = upright_83 * pr6;
+    let pr345 = upright_78 * pr6;
+    let pr347 = upright_79 * pr6;
+    let pr388 = x478 * upright_292;
+    let pr389 = upright_244 * upright_275;
+    let pr419 = upright_292 * pr389;
+    let pr150 = upright_240 * upright_275;
+    let pr270 = upright_292 * pr150;
+    let pr418 = upright_292 * pr127;
+    let upright_374 = upright_300 * pr268 + id22 * pr267 + pr91 * pr267
+        + upright_346 * pr357 + upright_347 * pr359 + upright_349 * pr349
+        + upright_350 * pr351 + upright_354 * pr417 + upright_351 * pr341
+        + upright_355 * pr353 + upright_356 * pr355 + upright_357 * pr345
+        + upright_358 * pr347 + upright_359 * pr388 + x556 * upright_373
+        - upright_341 * pr419 - upright_343 * pr270 - upright_360 * pr418;
+    let pr269 = upright_291 * upright_293;
+    let upright_375 = upright_371 - upright_275.powi(2i32) * upright_341
+        - 2.0 * (upright_360 * pr150) - upright_293.powi(2i32) * upright_372
+        - 2.0 * (upright_374 * pr269);
+    let upright_376 = g * pr108 + g * pr109;
+    let upright_377 = -(upright_277 * upright_343 + upright_244 * upright_370);
+    let upright_378 = upright_376 + upright_273 * upright_362 + upright_274 * upright_363
+        + upright_266 * upright_364 + upright_267 * upright_365
+        + upright_271 * upright_366 + upright_272 * upright_367
+        + upright_256 * upright_368 + upright_257 * upright_369
+        + upright_285 * upright_346 + upright_286 * upright_347
+        + upright_281 * upright_349 + upright_282 * upright_350
+        + upright_283 * upright_355 + upright_284 * upright_356
+        + upright_279 * upright_357 + upright_280 * upright_358
+        + upright_278 * upright_359 - upright_277 * upright_360
+        - upright_295 * upright_374 - upright_275 * upright_370
+        - upright_293 * upright_377;
+    let upright_379 = upright_378 * i10 - upright_296 * upright_375 * i10.powi(2i32);
+    let upright_380 = upright_377 * i9 - upright_295 * upright_372 * i9.powi(2i32)
+        - upright_297 * upright_374 - upright_293 * upright_379;
+    let upright_381 = upright_370 * i8 - upright_277 * upright_341 * i8.powi(2i32)
+        - upright_298 * upright_343 - upright_297 * upright_360
+        - upright_275 * upright_379 - upright_244 * upright_380;
+    let pr69 = upright_37 * pr4;
+    let pr70 = upright_74 * pr5;
+    let upright_382 = -(x386 + x387 - x391 * upright_36 - x393 * upright_73
+        + x392 * upright_35 + upright_34 * pr238 + x26 * pr69 + x394 * upright_72
+        + upright_71 * pr246 + x55 * pr70);
+    let pr71 = x0 * x12;
+    let x576 = x11 * pr71 + x10 * pr21;
+    let pr94 = x1 * x12;
+    let x577 = x11 * pr94 + x10 * pr33;
+    let x578 = x0 * pr273 + pr61 * pr71 + x208 * pr21;
+    let x579 = x1 * pr273 + pr61 * pr94 + x208 * pr33;
+    let x580 = x11 * x290 + x10 * x88;
+    let x581 = x11 * x291 - x10 * x292;
+    let pr23 = x7 * pr2;
+    let pr128 = pr0 * pr23;
+    let pr235 = x9 * pr50;
+    let x582 = 2.0 * (x9 * pr128) + x12 * pr235 + x14 * x412 - x10 * pr50 * pr117
+        + x208 * pr23;
+    let pr121 = x38 * pr18;
+    let x583 = x9 * pr121 + x288 * pr106 - x34 * pr235 - x36 * x412 - x290 * pr61
+        - x88 * x208;
+    let pr120 = x37 * pr18;
+    let x584 = x289 * pr106 - x9 * pr120 + x31 * pr235 + x35 * x412 + x291 * pr61
+        - x208 * x292;
+    let pr254 = x207 * pr24;
+    let x585 = x14 * x146 - pr49 * pr117 - x12 * pr254 + x12 * x208 - x14 * pr61;
+    let pr420 = pr0 * pr24;
+    let x586 = x38 * pr420 + x36 * x146 - x34 * pr254 + x34 * x208 - x36 * pr61;
+    let x587 = x37 * pr420 + x35 * x146 - x31 * pr254 + x31 * x208 - x35 * pr61;
+    let pr136 = l6 * x14;
+    let x588 = x12 * pr106 - x11 * pr117 * pr137 + x28 * pr136;
+    let x589 = x38 * pr222 + x34 * pr106 + x36 * pr220;
+    let x590 = x37 * pr222 + x31 * pr106 + x35 * pr220;
+    let pr295 = mh * upright_34;
+    let pr169 = mh * upright_37;
+    let upright_384 = upright_35 * (mg * (x205 * pr291 + x581 * pr12) + mh * x584)
+        + x587 * pr295 + x590 * pr169 - upright_36 * (x577 * pr98 + mh * x579);
+    let x591 = x10 * pr71 - x11 * pr21;
+    let x592 = x10 * pr94 - x11 * pr33;
+    let x593 = pr49 * pr134 + pr87 * pr94 - pr33 * pr50;
+    let x594 = pr49 * pr132 + pr71 * pr87 - pr21 * pr50;
+    let x595 = x10 * x290 - x11 * x88;
+    let x596 = x10 * x291 + x11 * x292;
+    let x597 = x289 * pr49 + x291 * pr87 + x292 * pr50;
+    let x598 = pr49 * pr59 - x207 * pr9;
+    let x599 = x288 * pr49 - x290 * pr87 + x88 * pr50;
+    let pr335 = upright_34 * pr7;
+    let upright_385 = upright_36 * (x592 * pr73 + mh * x593) + x11 * x37 * pr335
+        - upright_35 * (x596 * pr73 + mh * x597) - x307 * pr169;
+    let pr261 = upright_36 * pr7;
+    let pr337 = upright_35 * pr7;
+    let upright_386 = pr33 * pr261 + x292 * pr337 + x16 * x35 * pr69 - x31 * pr335;
+    let pr260 = upright_36 * pr4;
+    let pr336 = upright_35 * pr4;
+    let upright_387 = pr65 * pr260 - x299 * pr336 - x306 * upright_34 * pr4
+        - x118 * pr69;
+    let pr72 = x0 * x45;
+    let x600 = x44 * pr72 + x43 * pr22;
+    let pr95 = x1 * x45;
+    let x601 = x44 * pr95 + x43 * pr34;
+    let x602 = x0 * pr274 + pr62 * pr72 + x222 * pr22;
+    let x603 = x1 * pr274 + pr62 * pr95 + x222 * pr34;
+    let x604 = x44 * x315 + x43 * x110;
+    let x605 = x44 * x316 - x43 * x317;
+    let pr25 = x40 * pr3;
+    let pr129 = pr1 * pr25;
+    let pr243 = x42 * pr52;
+    let x606 = 2.0 * (x42 * pr129) + x45 * pr243 + x47 * x416 - x43 * pr52 * pr122
+        + x222 * pr25;
+    let pr126 = x67 * pr19;
+    let x607 = x42 * pr126 + x313 * pr107 - x63 * pr243 - x65 * x416 - x315 * pr62
+        - x110 * x222;
+    let pr125 = x66 * pr19;
+    let x608 = x314 * pr107 - x42 * pr125 + x60 * pr243 + x64 * x416 + x316 * pr62
+        - x222 * x317;
+    let pr257 = x221 * pr26;
+    let x609 = x47 * x165 - pr51 * pr122 - x45 * pr257 + x45 * x222 - x47 * pr62;
+    let pr421 = pr1 * pr26;
+    let x610 = x67 * pr421 + x65 * x165 - x63 * pr257 + x63 * x222 - x65 * pr62;
+    let x611 = x66 * pr421 + x64 * x165 - x60 * pr257 + x60 * x222 - x64 * pr62;
+    let pr138 = l6 * x47;
+    let x612 = x45 * pr107 - x44 * pr122 * pr139 + x57 * pr138;
+    let x613 = x67 * pr223 + x63 * pr107 + x65 * pr221;
+    let x614 = x66 * pr223 + x60 * pr107 + x64 * pr221;
+    let pr298 = mj * upright_71;
+    let pr171 = mj * upright_74;
+    let upright_388 = upright_72 * (mi * (x219 * pr292 + x605 * pr13) + mj * x608)
+        + x611 * pr298 + x614 * pr171 - upright_73 * (x601 * pr99 + mj * x603);
+    let x615 = x43 * pr72 - x44 * pr22;
+    let x616 = x43 * pr95 - x44 * pr34;
+    let x617 = pr51 * pr135 + pr88 * pr95 - pr34 * pr52;
+    let x618 = pr51 * pr133 + pr72 * pr88 - pr22 * pr52;
+    let x619 = x43 * x315 - x44 * x110;
+    let x620 = x43 * x316 + x44 * x317;
+    let x621 = x314 * pr51 + x316 * pr88 + x317 * pr52;
+    let x622 = pr51 * pr60 - x221 * pr10;
+    let x623 = x313 * pr51 - x315 * pr88 + x110 * pr52;
+    let pr338 = upright_71 * pr8;
+    let upright_389 = upright_73 * (x616 * pr74 + mj * x617) + x44 * x66 * pr338
+        - upright_72 * (x620 * pr74 + mj * x621) - x332 * pr171;
+    let pr265 = upright_73 * pr8;
+    let pr340 = upright_72 * pr8;
+    let upright_390 = pr34 * pr265 + x317 * pr340 + x49 * x64 * pr70 - x60 * pr338;
+    let pr264 = upright_73 * pr5;
+    let pr339 = upright_72 * pr5;
+    let upright_391 = pr66 * pr264 - x324 * pr339 - x331 * upright_71 * pr5
+        - x122 * pr70;
+    let x624 = x36 * x88;
+    let x625 = x117 * x298;
+    let x626 = x117 * x305;
+    let x627 = x65 * x110;
+    let x628 = x121 * x323;
+    let x629 = x121 * x330;
+    let pr165 = l6 * x304;
+    let pr160 = l6 * x116;
+    let pr226 = ih11 * x117;
+    let pr167 = l6 * x329;
+    let pr162 = l6 * x120;
+    let pr230 = ij11 * x121;
+    let pr154 = x0 * pr43;
+    let pr155 = x0 * pr46;
+    let upright_402 = upright_35
+        * (mg * (2.0 * (x289 * pr75) + 2.0 * x351)
+            + mh * (2.0 * (x141 * x302) + 2.0 * x352) - 2.0 * (x288 * pr168)
+            - 2.0 * (x293 * pr56) - ih11 * (2.0 * x624 + 2.0 * x625)
+            - ig11 * (2.0 * x624 + 2.0 * (x34 * x290)))
+        + upright_34
+            * (2.0 * (x303 * pr56) - mh * (2.0 * (x141 * pr165) - 2.0 * x354)
+                - ih11 * (2.0 * x433 - 2.0 * x626))
+        + (mh * (2.0 * (x141 * pr160) + 2.0 * x356) - 2.0 * (x119 * pr226)
+            + 2.0 * (x117 * pr56)) * upright_37
+        + upright_72
+            * (mi * (2.0 * (x314 * pr78) - 2.0 * x360)
+                + mj * (2.0 * (x160 * x327) - 2.0 * x361) - 2.0 * (x313 * pr170)
+                - 2.0 * (x318 * pr58) - ij11 * (2.0 * x627 + 2.0 * x628)
+                - ii11 * (2.0 * x627 + 2.0 * (x63 * x315)))
+        + upright_71
+            * (2.0 * (x328 * pr58) - mj * (2.0 * (x160 * pr167) + 2.0 * x363)
+                - ij11 * (2.0 * x438 - 2.0 * x629))
+        + (mj * (2.0 * (x160 * pr162) - 2.0 * x365) - 2.0 * (x123 * pr230)
+            + 2.0 * (x121 * pr58)) * upright_74
+        - upright_36
+            * (mg * (2.0 * (pr75 * pr134) + 2.0 * x348)
+                + mh * (2.0 * (x141 * x287) + 2.0 * x349) + 2.0 * (x38 * pr154)
+                - 2.0 * (pr56 * pr110) - ig11 * (2.0 * x432 + 2.0 * (x34 * pr71))
+                - ih11 * (2.0 * x432 + 2.0 * x435))
+        - upright_73
+            * (mi * (2.0 * (pr78 * pr135) - 2.0 * x357)
+                + mj * (2.0 * (x160 * x312) - 2.0 * x358) + 2.0 * (x67 * pr155)
+                - 2.0 * (pr58 * pr111) - ii11 * (2.0 * x437 + 2.0 * (x63 * pr72))
+                - ij11 * (2.0 * x437 + 2.0 * x440));
+    let x630 = x36 * pr33;
+    let x631 = x35 * pr21;
+    let x632 = x36 * x292;
+    let x633 = x35 * x88;
+    let x634 = x65 * pr34;
+    let x635 = x64 * pr22;
+    let x636 = x65 * x317;
+    let x637 = x64 * x110;
+    let pr156 = x1 * pr43;
+    let pr161 = l6 * x117;
+    let pr157 = x1 * pr46;
+    let pr163 = l6 * x121;
+    let pr164 = l6 * x303;
+    let pr166 = l6 * x328;
+    let upright_403 = upright_36
+        * (mg * (pr75 * pr132 - pr76 * pr134) + mh * (x141 * x286 - x142 * x287)
+            - x38 * pr156 - x37 * pr154 + pr56 * pr112 + pr45 * pr110
+            + ig11 * (x34 * pr94 + x630 + x31 * pr71 + x631)
+            + ih11 * (x630 + x631 + x117 * pr65 + x116 * pr63))
+        + upright_35
+            * (mg * (x289 * pr76 + x288 * pr75) + mh * (x142 * x302 + x141 * x301)
+                + x289 * pr168 - x288 * pr141 - x294 * pr56 - x293 * pr45
+                + ih11 * (x632 - x633 - x117 * x299 - x116 * x298)
+                - ig11 * (x34 * x291 - x632 + x633 + x31 * x290))
+        + upright_37
+            * (x116 * pr56 + x117 * pr45 + mh * (x142 * pr160 - x141 * pr161)
+                - ih11 * (x117 * x118 + x116 * x119))
+        + upright_73
+            * (mi * (pr78 * pr133 - pr79 * pr135) + mj * (x160 * x310 - x161 * x312)
+                - x67 * pr157 - x66 * pr155 + pr58 * pr113 + pr48 * pr111
+                + ii11 * (x63 * pr95 + x634 + x60 * pr72 + x635)
+                + ij11 * (x634 + x635 + x121 * pr66 + x120 * pr64))
+        + upright_72
+            * (mi * (x314 * pr79 + x313 * pr78) + mj * (x161 * x327 + x160 * x325)
+                + x314 * pr170 - x313 * pr144 - x319 * pr58 - x318 * pr48
+                + ij11 * (x636 - x637 - x121 * x324 - x120 * x323)
+                - ii11 * (x63 * x316 - x636 + x637 + x60 * x315))
+        + upright_74
+            * (x120 * pr58 + x121 * pr48 + mj * (x161 * pr162 - x160 * pr163)
+                - ij11 * (x121 * x122 + x120 * x123))
+        - upright_34
+            * (mh * (x142 * pr165 + x141 * pr164) - x303 * pr45 + x304 * pr56
+                + ih11 * (x31 * x36 + x34 * x35 - x116 * x305 + x117 * x306))
+        - upright_71
+            * (mj * (x161 * pr167 + x160 * pr166) - x328 * pr48 + x329 * pr58
+                + ij11 * (x60 * x65 + x63 * x64 - x120 * x330 + x121 * x331));
+    let upright_405 = if22 * x1;
+    let pr233 = x9 * x204;
+    let pr158 = l5.powi(2i32) * x9;
+    let pr328 = x205 * pr158;
+    let pr271 = pr2 * pr16;
+    let pr252 = x205 * pr39;
+    let pr183 = x204 * pr39;
+    let pr232 = x7 * pr183;
+    let upright_406 = upright_35
+        * (x8 * pr168 - x288 * pr115 - x297 * pr226 - x68 * pr56 - x298 * pr44
+            - x293 * pr41 + x8 * (x88 * pr55 - ig11 * x595)
+            - mg
+                * (x9 * x205 * pr77 - pr75 * pr233 - pr9 * pr328 + x581 * pr104
+                    + x289 * pr182)
+            - mh * (x209 * x300 + x143 * x584 + x210 * x302 - x141 * x582) + x9 * x417)
+        + upright_34
+            * (x305 * pr44 - pr2 * pr324 + x303 * pr41 - x119 * pr271
+                - x8 * (x36 * pr224 - x34 * pr55)
+                - mh * (x209 * pr67 + x143 * x587 - x210 * pr165 - x141 * x585))
+        - upright_36
+            * (x9 * pr154 - pr44 * pr63 - pr41 * pr110
+                - mg * (x374 * pr248 + x577 * pr104 - x6 * pr252 + x1 * pr232)
+                + x8 * (pr21 * pr55 - ig11 * x591)
+                + mh * (x141 * x409 - x209 * x285 - x143 * x579 - x210 * x287))
+        - upright_37
+            * (x28 * pr226 + x119 * pr44 - x25 * pr56 - x117 * pr41
+                + mh * (x209 * pr81 + x143 * x590 + x210 * pr160 - x141 * x588));
+    let pr96 = l5.powi(2i32) * x214;
+    let pr216 = l5.powi(2i32) * x212;
+    let upright_407 = upright_34
+        * (x10 * x419 + x11 * (x420 + x305 * pr29 + x303 * pr16) - x11 * x421
+            - x10 * (x401 + x418)
+            - mh * (x141 * pr128 + x143 * pr120 + x217 * pr165 - x215 * pr67))
+        + upright_37
+            * (x11 * (x342 - x343 - x119 * pr29 + x117 * pr16)
+                - mh * (x141 * x309 - x143 * x307 - x217 * pr160 - x215 * pr81))
+        - upright_36
+            * (mg * (x410 * pr75 + pr96 * pr134 + x592 * pr77 - x6 * pr184)
+                - mh * (x141 * x411 - x215 * x285 - x217 * x287 - x143 * x593)
+                - x11 * (ig11 * pr71 + pr29 * pr63 + pr16 * pr110)
+                - x10 * (x399 + ig11 * pr21))
+        - upright_35
+            * (x10 * (x400 + ig11 * x88)
+                - mg * (pr9 * pr75 + x289 * pr96 - pr59 * pr216 + x596 * pr77)
+                - mh * (x217 * x302 - x141 * x598 + x215 * x300 + x143 * x597)
+                + x11 * (ig11 * x290 + x298 * pr29 + x293 * pr16));
+    let pr175 = x16 * pr4;
+    let upright_408 = upright_34
+        * (x303 * pr36 - x305 * pr35
+            - (x12 * x141 - x31 * x143 + x304 * pr136 + x35 * pr67) * pr7)
+        - upright_36
+            * (pr154 - pr36 * pr110 + pr35 * pr63
+                + (x15 * x141 + x143 * pr33 - x35 * x285 + x14 * x287) * pr7)
+        - upright_35
+            * (ig33 * x288 + x293 * pr36 - x298 * pr35
+                + (x141 * pr23 - x14 * x302 + x143 * x292 + x35 * x300) * pr7)
+        - upright_37
+            * (x402 + x403 - x117 * pr36 - x119 * pr35 - x422 * pr175
+                - (x116 * pr136 - x35 * pr81) * pr7);
+    let pr101 = x14 * x16;
+    let upright_409 = upright_36
+        * (x399 - (x27 * x141 + x143 * pr65 - x116 * x285 + x26 * x287) * pr4)
+        - upright_35
+            * (x400 - (x141 * x295 + x26 * x302 - x116 * x300 + x143 * x299) * pr4)
+        - upright_34
+            * (x401 - (x141 * pr101 - x304 * pr81 - x116 * pr67 + x143 * x306) * pr4)
+        - (x29 * x141 - x118 * x143) * pr69;
+    let pr241 = x42 * x218;
+    let pr159 = l5.powi(2i32) * x42;
+    let pr332 = x219 * pr159;
+    let pr272 = pr3 * pr17;
+    let pr187 = x218 * pr40;
+    let pr240 = x40 * pr187;
+    let pr255 = x219 * pr40;
+    let upright_410 = upright_72
+        * (x41 * pr170 - x313 * pr116 - x322 * pr230 - x90 * pr58 - x323 * pr47
+            - x318 * pr42 + x41 * (x110 * pr57 - ii11 * x619)
+            - mj * (x224 * x327 - x160 * x606 - x162 * x608 + x223 * x326) + x42 * x423
+            + mi
+                * (pr78 * pr241 + x42 * x219 * pr80 - x314 * pr186 + pr10 * pr332
+                    + x605 * pr105))
+        + upright_71
+            * (x330 * pr47 - pr3 * pr326 + x328 * pr42 - x123 * pr272
+                - x41 * (x65 * pr228 - x63 * pr57)
+                + mj * (x224 * pr167 + x160 * x609 + x162 * x611 - x223 * pr68))
+        - upright_73
+            * (x42 * pr155 - pr47 * pr64 - pr42 * pr111
+                - mi * (x375 * pr250 + x1 * pr240 - x39 * pr255 - x601 * pr105)
+                + mj * (x160 * x413 - x223 * x311 - x224 * x312 + x162 * x603)
+                + x41 * (pr22 * pr57 - ii11 * x615))
+        - upright_74
+            * (x57 * pr230 + x123 * pr47 - x54 * pr58 - x121 * pr42
+                + mj * (x224 * pr162 - x160 * x612 - x162 * x614 + x223 * pr82));
+    let pr97 = l5.powi(2i32) * x228;
+    let pr218 = l5.powi(2i32) * x226;
+    let upright_411 = upright_71
+        * (x43 * x425 + x44 * (x426 + x330 * pr30 + x328 * pr17) - x44 * x427
+            - x43 * (x406 + x424)
+            - mj * (x160 * pr129 - x162 * pr125 + x231 * pr167 - x229 * pr68))
+        + upright_74
+            * (x44 * (x345 - x346 - x123 * pr30 + x121 * pr17)
+                - mj * (x160 * x334 + x162 * x332 - x231 * pr162 - x229 * pr82))
+        - upright_73
+            * (mi * (x414 * pr78 + pr97 * pr135 - x39 * pr188 - x616 * pr80)
+                - mj * (x160 * x415 - x229 * x311 - x231 * x312 + x162 * x617)
+                - x44 * (ii11 * pr72 + pr30 * pr64 + pr17 * pr111)
+                - x43 * (x404 + ii11 * pr22))
+        - upright_72
+            * (x43 * (x405 + ii11 * x110)
+                - mi * (pr10 * pr78 + x314 * pr97 - pr60 * pr218 - x620 * pr80)
+                - mj * (x231 * x327 - x160 * x622 - x162 * x621 + x229 * x326)
+                + x44 * (ii11 * x315 + x323 * pr30 + x318 * pr17));
+    let pr180 = x49 * pr5;
+    let upright_412 = upright_71
+        * (x328 * pr38 - x330 * pr37
+            - (x45 * x160 + x60 * x162 + x329 * pr138 + x64 * pr68) * pr8)
+        - upright_73
+            * (pr155 - pr38 * pr111 + pr37 * pr64
+                + (x48 * x160 - x64 * x311 - x162 * pr34 + x47 * x312) * pr8)
+        - upright_72
+            * (ii33 * x313 + x318 * pr38 - x323 * pr37
+                + (x160 * pr25 - x47 * x327 - x162 * x317 + x64 * x326) * pr8)
+        - upright_74
+            * (x407 + x408 - x121 * pr38 - x123 * pr37 - x428 * pr180
+                - (x120 * pr138 - x64 * pr82) * pr8);
+    let pr103 = x47 * x49;
+    let upright_413 = upright_73
+        * (x404 - (x56 * x160 - x120 * x311 - x162 * pr66 + x55 * x312) * pr5)
+        - upright_72
+            * (x405 - (x160 * x320 + x55 * x327 - x162 * x324 - x120 * x326) * pr5)
+        - upright_71
+            * (x406 - (x160 * pr103 - x329 * pr82 - x162 * x331 - x120 * pr68) * pr5)
+        - (x58 * x160 + x122 * x162) * pr70;
+    let x638 = x35 * x292;
+    let x639 = x116 * x299;
+    let x640 = x116 * x306;
+    let x641 = x64 * x317;
+    let x642 = x120 * x324;
+    let x643 = x120 * x331;
+    let pr225 = ih11 * x116;
+    let pr229 = ij11 * x120;
+    let upright_414 = upright_36
+        * (mg * (2.0 * (pr76 * pr132) - 2.0 * x348)
+            + mh * (2.0 * (x142 * x286) - 2.0 * x349) - 2.0 * (x37 * pr156)
+            + 2.0 * (pr45 * pr112) + ig11 * (2.0 * x431 + 2.0 * (x31 * pr94))
+            + ih11 * (2.0 * x431 + 2.0 * x434))
+        + upright_35
+            * (mg * (2.0 * (x288 * pr76) + 2.0 * x351)
+                + mh * (2.0 * (x142 * x301) + 2.0 * x352) + 2.0 * (x289 * pr141)
+                - 2.0 * (x294 * pr45) - ig11 * (2.0 * (x31 * x291) - 2.0 * x638)
+                + ih11 * (2.0 * x638 - 2.0 * x639))
+        + upright_73
+            * (mi * (2.0 * (pr79 * pr133) + 2.0 * x357)
+                + mj * (2.0 * (x161 * x310) + 2.0 * x358) - 2.0 * (x66 * pr157)
+                + 2.0 * (pr48 * pr113) + ii11 * (2.0 * x436 + 2.0 * (x60 * pr95))
+                + ij11 * (2.0 * x436 + 2.0 * x439))
+        + upright_72
+            * (mi * (2.0 * (x313 * pr79) - 2.0 * x360)
+                + mj * (2.0 * (x161 * x325) - 2.0 * x361) + 2.0 * (x314 * pr144)
+                - 2.0 * (x319 * pr48) - ii11 * (2.0 * (x60 * x316) - 2.0 * x641)
+                + ij11 * (2.0 * x641 - 2.0 * x642))
+        - upright_34
+            * (mh * (2.0 * (x142 * pr164) - 2.0 * x354) + 2.0 * (x304 * pr45)
+                + ih11 * (2.0 * x429 + 2.0 * x640))
+        - (mh * (2.0 * (x142 * pr161) - 2.0 * x356) + 2.0 * (x118 * pr225)
+            - 2.0 * (x116 * pr45)) * upright_37
+        - upright_71
+            * (mj * (2.0 * (x161 * pr166) + 2.0 * x363) + 2.0 * (x329 * pr48)
+                + ij11 * (2.0 * x430 + 2.0 * x643))
+        - (mj * (2.0 * (x161 * pr163) + 2.0 * x365) + 2.0 * (x122 * pr229)
+            - 2.0 * (x120 * pr48)) * upright_74;
+    let upright_416 = -(if22 * x0);
+    let pr300 = x9 * x206;
+    let pr330 = x206 * pr158;
+    let pr253 = x206 * pr39;
+    let upright_417 = upright_35
+        * (x8 * pr141 + x289 * pr115 - x297 * pr225 - x299 * pr44 - x68 * pr45
+            - x294 * pr41 - x9 * x245 - x8 * (ig11 * x596 + x292 * pr55)
+            + mh * (x211 * x300 - x143 * x583 - x210 * x301 + x142 * x582)
+            + mg
+                * (pr76 * pr233 + pr77 * pr300 - x288 * pr182 - pr9 * pr330
+                    + x580 * pr104))
+        - upright_36
+            * (x9 * pr156 - pr44 * pr65 - pr41 * pr112 - x8 * (ig11 * x592 - pr33 * pr55)
+                + mh * (x211 * x285 + x142 * x409 + x143 * x578 + x210 * x286)
+                - mg * (x374 * pr249 - x0 * pr232 - x576 * pr104 + x6 * pr253))
+        - upright_34
+            * (pr2 * pr323 + x306 * pr44 + x118 * pr271 + x304 * pr41
+                + x8 * (x35 * pr224 - x31 * pr55)
+                - mh * (x211 * pr67 + x143 * x586 + x210 * pr164 + x142 * x585))
+        - upright_37
+            * (x28 * pr225 + x118 * pr44 - x25 * pr45 - x116 * pr41
+                - mh * (x211 * pr81 + x143 * x589 + x210 * pr161 + x142 * x588));
+    let pr217 = l5.powi(2i32) * x213;
+    let upright_418 = upright_36
+        * (x11 * (ig11 * pr94 + pr29 * pr65 + pr16 * pr112) + x10 * (x350 + ig11 * pr33)
+            - mg * (x410 * pr76 - pr96 * pr132 - x591 * pr77 + x6 * pr185)
+            + mh * (x142 * x411 + x216 * x285 + x217 * x286 + x143 * x594))
+        + upright_34
+            * (x10 * x248 + x11 * (x174 - x306 * pr29 - x304 * pr16) - x11 * x249
+                - x10 * (x173 + x355)
+                - mh * (x142 * pr128 - x143 * pr121 + x217 * pr164 + x216 * pr67))
+        + upright_37
+            * (x11 * (x179 - x180 - x118 * pr29 + x116 * pr16)
+                - mh * (x142 * x309 + x143 * x308 + x217 * pr161 + x216 * pr81))
+        - upright_35
+            * (x11 * (ig11 * x291 + x299 * pr29 + x294 * pr16)
+                - x10 * (x353 + ig11 * x292)
+                - mg * (pr9 * pr76 + x288 * pr96 + pr59 * pr217 - x595 * pr77)
+                - mh * (x217 * x301 - x142 * x598 - x216 * x300 + x143 * x599));
+    let upright_419 = upright_35
+        * (ig33 * x289 - x294 * pr36 + x299 * pr35
+            - (x142 * pr23 - x14 * x301 - x36 * x300 + x88 * x143) * pr7)
+        - upright_36
+            * (pr156 - pr36 * pr112 + pr35 * pr65
+                + (x15 * x142 - x143 * pr21 + x36 * x285 - x14 * x286) * pr7)
+        - upright_34
+            * (x304 * pr36 - x306 * pr35
+                + (x12 * x142 + x34 * x143 + x303 * pr136 - x36 * pr67) * pr7)
+        - upright_37
+            * (x246 + x247 - x116 * pr36 - x118 * pr35 - x149 * pr175
+                + (x117 * pr136 - x36 * pr81) * pr7);
+    let upright_420 = upright_36
+        * (x350 - (x27 * x142 - x143 * pr63 + x117 * x285 - x26 * x286) * pr4)
+        + upright_35
+            * (x353 + (x142 * x295 + x26 * x301 + x117 * x300 - x143 * x298) * pr4)
+        - upright_34
+            * (x355 - (x142 * pr101 - x303 * pr81 + x143 * x305 + x117 * pr67) * pr4)
+        - (x29 * x142 + x119 * x143) * pr69;
+    let pr312 = x42 * x220;
+    let pr334 = x220 * pr159;
+    let pr256 = x220 * pr40;
+    let upright_421 = upright_72
+        * (x41 * pr144 + x314 * pr116 - x322 * pr229 - x324 * pr47 - x90 * pr48
+            - x319 * pr42 - x42 * x250 - x41 * (ii11 * x620 + x317 * pr57)
+            - mi
+                * (pr80 * pr312 - pr79 * pr241 + pr10 * pr334 + x604 * pr105
+                    + x313 * pr186)
+            - mj * (x224 * x325 - x161 * x606 - x225 * x326 - x162 * x607))
+        - upright_73
+            * (x42 * pr157 - pr47 * pr66 - pr42 * pr113
+                - x41 * (ii11 * x616 - pr34 * pr57)
+                - mi * (x375 * pr251 + x39 * pr256 + x600 * pr105 - x0 * pr240)
+                + mj * (x161 * x413 + x225 * x311 + x224 * x310 - x162 * x602))
+        - upright_71
+            * (pr3 * pr325 + x331 * pr47 + x122 * pr272 + x329 * pr42
+                + x41 * (x64 * pr228 - x60 * pr57)
+                - mj * (x224 * pr166 + x161 * x609 - x162 * x610 + x225 * pr68))
+        - upright_74
+            * (x57 * pr229 + x122 * pr47 - x54 * pr48 - x120 * pr42
+                - mj * (x224 * pr163 + x161 * x612 - x162 * x613 + x225 * pr82));
+    let pr219 = l5.powi(2i32) * x227;
+    let upright_422 = upright_73
+        * (x44 * (ii11 * pr95 + pr30 * pr66 + pr17 * pr113) + x43 * (x359 + ii11 * pr34)
+            - mi * (x414 * pr79 - pr97 * pr133 + x39 * pr189 + x615 * pr80)
+            + mj * (x161 * x415 + x230 * x311 + x231 * x310 - x162 * x618))
+        + upright_71
+            * (x43 * x253 + x44 * (x188 - x331 * pr30 - x329 * pr17) - x44 * x254
+                - x43 * (x187 + x364)
+                - mj * (x161 * pr129 + x162 * pr126 + x231 * pr166 + x230 * pr68))
+        + upright_74
+            * (x44 * (x193 - x194 - x122 * pr30 + x120 * pr17)
+                - mj * (x161 * x334 - x162 * x333 + x231 * pr163 + x230 * pr82))
+        - upright_72
+            * (x44 * (ii11 * x316 + x324 * pr30 + x319 * pr17)
+                - x43 * (x362 + ii11 * x317)
+                - mi * (pr10 * pr79 + x313 * pr97 + pr60 * pr219 + x619 * pr80)
+                - mj * (x231 * x325 - x161 * x622 - x230 * x326 - x162 * x623));
+    let upright_423 = upright_72
+        * (ii33 * x314 - x319 * pr38 + x324 * pr37
+            - (x161 * pr25 - x47 * x325 - x110 * x162 - x65 * x326) * pr8)
+        - upright_73
+            * (pr157 - pr38 * pr113 + pr37 * pr66
+                + (x48 * x161 + x162 * pr22 + x65 * x311 - x47 * x310) * pr8)
+        - upright_71
+            * (x329 * pr38 - x331 * pr37
+                + (x45 * x161 - x63 * x162 + x328 * pr138 - x65 * pr68) * pr8)
+        - upright_74
+            * (x251 + x252 - x120 * pr38 - x122 * pr37 - x168 * pr180
+                + (x121 * pr138 - x65 * pr82) * pr8);
+    let upright_424 = upright_73
+        * (x359 - (x56 * x161 + x162 * pr64 + x121 * x311 - x55 * x310) * pr5)
+        + upright_72
+            * (x362 + (x161 * x320 + x55 * x325 + x162 * x323 + x121 * x326) * pr5)
+        - upright_71
+            * (x364 - (x161 * pr103 - x328 * pr82 - x162 * x330 + x121 * pr68) * pr5)
+        - (x58 * x161 - x123 * x162) * pr70;
+    let pr299 = x8 * x9;
+    let pr234 = x9 * pr14;
+    let pr174 = x10 * x11;
+    let upright_434 = upright_35
+        * (2.0 * (x8 * pr115) - 2.0 * (ig11 * pr299) - 2.0 * (x68 * pr41)
+            - ih11 * (2.0 * (x25 * x297) + 2.0 * (x11.powi(2i32) * pr299))
+            - mg
+                * (2.0 * (x205.powi(2i32) * pr234) + 2.0 * (x204.powi(2i32) * pr234)
+                    + 2.0 * (x206.powi(2i32) * pr234) + 2.0 * (x581 * pr252)
+                    + 2.0 * (x580 * pr253))
+            + mh * (2.0 * (x209 * x584) - 2.0 * (x210 * x582) - 2.0 * (x211 * x583)))
+        - upright_36
+            * (mg * (2.0 * (x374 * pr183) - 2.0 * (x577 * pr252) - 2.0 * (x576 * pr253))
+                - mh * (2.0 * (x210 * x409) - 2.0 * (x209 * x579) - 2.0 * (x211 * x578)))
+        - upright_34
+            * (2.0 * (x28 * pr271)
+                + ih11 * (2.0 * (x25 * pr83) - 2.0 * (x8.powi(2i32) * pr174))
+                - mh * (2.0 * (x209 * x587) - 2.0 * (x210 * x585) + 2.0 * (x211 * x586)))
+        - upright_37
+            * (2.0 * (x28 * pr44) - 2.0 * (x25 * pr41)
+                - mh
+                    * (2.0 * (x209 * x590) - 2.0 * (x210 * x588) + 2.0 * (x211 * x589)));
+    let pr327 = x205 * pr14;
+    let pr329 = x206 * pr14;
+    let upright_435 = upright_36
+        * (mg
+            * (x214 * x374 * pr14 + x410 * pr182 - x577 * pr184 - x592 * pr327
+                - x576 * pr185 - x591 * pr329)
+            - mh
+                * (x217 * x409 + x210 * x411 - x215 * x579 - x209 * x593 - x216 * x578
+                    - x211 * x594))
+        + upright_34
+            * (x10 * x264 - x11 * (pr2 * pr227 - ih11 * (pr2 - x16.powi(2i32) * pr2))
+                + mh
+                    * (x217 * x585 + x210 * pr128 - x215 * x587 + x209 * pr120
+                        - x216 * x586 + x211 * pr121))
+        + upright_37
+            * (x11 * (x186 - ih11 * (x16 * x28 + x17 * x25) + x25 * pr16)
+                + mh
+                    * (x217 * x588 + x210 * x309 - x215 * x590 - x209 * x307
+                        - x216 * x589 - x211 * x308))
+        - upright_35
+            * (x11 * (x68 * pr16 + ih11 * (x16 * x297 - pr118))
+                - mg
+                    * (x212 * pr328 - pr232 + pr96 * pr233 + x213 * pr330 + x581 * pr184
+                        + x596 * pr327 + x580 * pr185 + x595 * pr329)
+                - mh
+                    * (x217 * x582 + x210 * x598 - x215 * x584 - x209 * x597
+                        + x216 * x583 + x211 * x599));
+    let upright_436 = (x209 * pr33 + x211 * pr21 - x14 * x409 + x15 * x210 - x35 * x579
+        - x36 * x578) * pr261
+        + upright_35
+            * (ig33 * x8 - x68 * pr36 + x297 * pr35
+                + (x210 * pr23 + x209 * x292 + x35 * x584 - x88 * x211 - x36 * x583
+                    + x14 * x582) * pr7)
+        - upright_34
+            * (pr16 * pr83 - pr29 * pr239
+                + (x31 * x209 + x34 * x211 - x12 * x210 - x35 * x587 - x36 * x586
+                    - x14 * x585) * pr7)
+        - upright_37
+            * (x263 - x25 * pr36 + x25 * pr29 - x28 * pr35 - x265 * pr175
+                - (x35 * x590 + x36 * x589 + x14 * x588) * pr7);
+    let upright_437 = (x209 * pr65 + x211 * pr63 - x26 * x409 + x27 * x210 - x116 * x579
+        - x117 * x578) * pr260
+        + upright_35
+            * (x9 * pr55
+                + (x116 * x584 - x209 * x299 - x211 * x298 - x117 * x583 - x210 * x295
+                    + x26 * x582) * pr4)
+        - upright_34
+            * (ih11 * pr24
+                + (x210 * pr101 - x116 * x587 + x209 * x306 - x211 * x305 - x117 * x586
+                    - x26 * x585) * pr4)
+        - (x118 * x209 + x119 * x211 - x29 * x210 - x116 * x590 - x117 * x589
+            - x26 * x588) * pr69;
+    let pr308 = x17 * pr29;
+    let pr307 = x16 * pr16;
+    let upright_438 = upright_35
+        * (mg * (2.0 * (pr9 * pr96) - 2.0 * (x596 * pr216) - 2.0 * (x595 * pr217))
+            + mh * (2.0 * (x215 * x597) - 2.0 * (x217 * x598) - 2.0 * (x216 * x599)))
+        + upright_34
+            * (2.0 * (pr174 * pr227)
+                + ih11 * (2.0 * (x16.powi(2i32) * pr174) - 2.0 * pr174)
+                - mh
+                    * (2.0 * (x215 * pr120) + 2.0 * (x217 * pr128)
+                        + 2.0 * (x216 * pr121)))
+        - upright_36
+            * (mg * (2.0 * (x410 * pr96) - 2.0 * (x592 * pr216) - 2.0 * (x591 * pr217))
+                - mh * (2.0 * (x217 * x411) - 2.0 * (x215 * x593) - 2.0 * (x216 * x594)))
+        - upright_37
+            * (2.0 * (x11.powi(2i32) * pr308) - 2.0 * (x11.powi(2i32) * pr307)
+                - mh
+                    * (2.0 * (x215 * x307) - 2.0 * (x217 * x309) + 2.0 * (x216 * x308)));
+    let upright_439 = upright_37
+        * (x266 * pr175 - (x14 * x309 + x35 * x307 + x36 * x308) * pr7
+            - x16.powi(2i32) * pr237 + x17.powi(2i32) * pr237)
+        - (x15 * x217 + x215 * pr33 - x14 * x411 + x216 * pr21 - x35 * x593 - x36 * x594)
+            * pr261
+        - (x217 * pr23 + x14 * x598 + x215 * x292 + x35 * x597 - x88 * x216 - x36 * x599)
+            * pr337
+        - upright_34
+            * (x10 * x267 * pr306
+                + (x12 * x217 - x31 * x215 - x34 * x216 + pr23 * pr67 - x35 * pr120
+                    - x36 * pr121) * pr7);
+    let upright_440 = (x217 * x295 - x26 * x598 - x116 * x597 + x215 * x299 + x216 * x298
+        + x117 * x599) * pr336
+        - (x27 * x217 + x215 * pr65 - x26 * x411 + x216 * pr63 - x116 * x593
+            - x117 * x594) * pr260
+        - upright_34
+            * (pr55
+                - (x217 * pr101 - x26 * pr128 + x215 * x306 + x116 * pr120 - x216 * x305
+                    + x117 * pr121) * pr4)
+        - (x29 * x217 - x118 * x215 - x119 * x216 + x26 * x309 + x116 * x307
+            + x117 * x308) * pr69;
+    let upright_441 = upright_37
+        * (2.0 * pr308 - 2.0 * pr307 + 2.0 * (x16 * x269 * pr119))
+        - (2.0 * (x14 * x15) - 2.0 * x431 - 2.0 * x432) * upright_36 * pr176
+        - upright_35 * (2.0 * (x14 * pr23) + 2.0 * x624 - 2.0 * x638) * pr176
+        - (2.0 * x429 + 2.0 * (x12 * x14) + 2.0 * x433) * upright_34 * pr176;
+    let upright_442 = upright_37
+        * (x16 * x270 * pr31 - (x35 * x118 + x14 * x29 + x36 * x119) * pr119)
+        - upright_36
+            * (x15 * x26 + x14 * x27 - x116 * pr33 - x35 * pr65 - x117 * pr21
+                - x36 * pr63) * pr119
+        - upright_35
+            * (x26 * pr23 - x116 * x292 + x35 * x299 - x14 * x295 + x88 * x117
+                + x36 * x298) * pr119
+        - upright_34
+            * (x31 * x116 - x14.powi(2i32) * x16 + x12 * x26 + x34 * x117 + x35 * x306
+                - x36 * x305) * pr119;
+    let upright_443 = upright_34 * (2.0 * (x26 * pr101) + 2.0 * x626 - 2.0 * x640) * pr31
+        - (2.0 * (x26 * x27) - 2.0 * x434 - 2.0 * x435) * upright_36 * pr31
+        - upright_35 * (2.0 * x625 + 2.0 * x639 - 2.0 * (x26 * x295)) * pr31
+        - (2.0 * (x116 * x118) + 2.0 * (x26 * x29) + 2.0 * (x117 * x119)) * upright_37
+            * pr31;
+    let pr311 = x41 * x42;
+    let pr242 = x42 * pr15;
+    let pr179 = x43 * x44;
+    let upright_444 = upright_72
+        * (2.0 * (x41 * pr116) - 2.0 * (ii11 * pr311) - 2.0 * (x90 * pr42)
+            - ij11 * (2.0 * (x54 * x322) + 2.0 * (x44.powi(2i32) * pr311))
+            - mi
+                * (2.0 * (x219.powi(2i32) * pr242) + 2.0 * (x218.powi(2i32) * pr242)
+                    + 2.0 * (x220.powi(2i32) * pr242) + 2.0 * (x605 * pr255)
+                    + 2.0 * (x604 * pr256))
+            + mj * (2.0 * (x223 * x608) - 2.0 * (x224 * x606) - 2.0 * (x225 * x607)))
+        - upright_73
+            * (mi * (2.0 * (x375 * pr187) - 2.0 * (x601 * pr255) - 2.0 * (x600 * pr256))
+                - mj * (2.0 * (x224 * x413) - 2.0 * (x223 * x603) - 2.0 * (x225 * x602)))
+        - upright_71
+            * (2.0 * (x57 * pr272)
+                + ij11 * (2.0 * (x54 * pr84) - 2.0 * (x41.powi(2i32) * pr179))
+                - mj * (2.0 * (x223 * x611) - 2.0 * (x224 * x609) + 2.0 * (x225 * x610)))
+        - upright_74
+            * (2.0 * (x57 * pr47) - 2.0 * (x54 * pr42)
+                - mj
+                    * (2.0 * (x223 * x614) - 2.0 * (x224 * x612) + 2.0 * (x225 * x613)));
+    let pr331 = x219 * pr15;
+    let pr333 = x220 * pr15;
+    let upright_445 = upright_73
+        * (mi
+            * (x228 * x375 * pr15 + x414 * pr186 - x601 * pr188 - x616 * pr331
+                - x600 * pr189 - x615 * pr333)
+            - mj
+                * (x231 * x413 + x224 * x415 - x229 * x603 - x223 * x617 - x230 * x602
+                    - x225 * x618))
+        + upright_71
+            * (x43 * x273 - x44 * (pr3 * pr231 - ij11 * (pr3 - x49.powi(2i32) * pr3))
+                + mj
+                    * (x231 * x609 + x224 * pr129 - x229 * x611 + x223 * pr125
+                        - x230 * x610 + x225 * pr126))
+        + upright_74
+            * (x44 * (x200 - ij11 * (x49 * x57 + x50 * x54) + x54 * pr17)
+                + mj
+                    * (x231 * x612 + x224 * x334 - x229 * x614 - x223 * x332
+                        - x230 * x613 - x225 * x333))
+        - upright_72
+            * (x44 * (x90 * pr17 + ij11 * (x49 * x322 - pr123))
+                - mi
+                    * (x226 * pr332 - pr240 + pr97 * pr241 + x227 * pr334 + x605 * pr188
+                        + x620 * pr331 + x604 * pr189 + x619 * pr333)
+                - mj
+                    * (x231 * x606 + x224 * x622 - x229 * x608 - x223 * x621
+                        + x230 * x607 + x225 * x623));
+    let upright_446 = (x223 * pr34 + x225 * pr22 - x47 * x413 + x48 * x224 - x64 * x603
+        - x65 * x602) * pr265
+        + upright_72
+            * (ii33 * x41 - x90 * pr38 + x322 * pr37
+                + (x224 * pr25 + x223 * x317 + x64 * x608 - x110 * x225 - x65 * x607
+                    + x47 * x606) * pr8)
+        - upright_71
+            * (pr17 * pr84 - pr30 * pr247
+                + (x60 * x223 + x63 * x225 - x45 * x224 - x64 * x611 - x65 * x610
+                    - x47 * x609) * pr8)
+        - upright_74
+            * (x272 - x54 * pr38 + x54 * pr30 - x57 * pr37 - x274 * pr180
+                - (x64 * x614 + x65 * x613 + x47 * x612) * pr8);
+    let upright_447 = (x223 * pr66 + x225 * pr64 - x55 * x413 + x56 * x224 - x120 * x603
+        - x121 * x602) * pr264
+        + upright_72
+            * (x42 * pr57
+                + (x120 * x608 - x223 * x324 - x225 * x323 - x121 * x607 - x224 * x320
+                    + x55 * x606) * pr5)
+        - upright_71
+            * (ij11 * pr26
+                + (x224 * pr103 - x120 * x611 + x223 * x331 - x225 * x330 - x121 * x610
+                    - x55 * x609) * pr5)
+        - (x122 * x223 + x123 * x225 - x58 * x224 - x120 * x614 - x121 * x613
+            - x55 * x612) * pr70;
+    let pr320 = x50 * pr30;
+    let pr319 = x49 * pr17;
+    let upright_448 = upright_72
+        * (mi * (2.0 * (pr10 * pr97) - 2.0 * (x620 * pr218) - 2.0 * (x619 * pr219))
+            + mj * (2.0 * (x229 * x621) - 2.0 * (x231 * x622) - 2.0 * (x230 * x623)))
+        + upright_71
+            * (2.0 * (pr179 * pr231)
+                + ij11 * (2.0 * (x49.powi(2i32) * pr179) - 2.0 * pr179)
+                - mj
+                    * (2.0 * (x229 * pr125) + 2.0 * (x231 * pr129)
+                        + 2.0 * (x230 * pr126)))
+        - upright_73
+            * (mi * (2.0 * (x414 * pr97) - 2.0 * (x616 * pr218) - 2.0 * (x615 * pr219))
+                - mj * (2.0 * (x231 * x415) - 2.0 * (x229 * x617) - 2.0 * (x230 * x618)))
+        - upright_74
+            * (2.0 * (x44.powi(2i32) * pr320) - 2.0 * (x44.powi(2i32) * pr319)
+                - mj
+                    * (2.0 * (x229 * x332) - 2.0 * (x231 * x334) + 2.0 * (x230 * x333)));
+    let upright_449 = upright_74
+        * (x275 * pr180 - (x47 * x334 + x64 * x332 + x65 * x333) * pr8
+            - x49.powi(2i32) * pr245 + x50.powi(2i32) * pr245)
+        - (x48 * x231 + x229 * pr34 - x47 * x415 + x230 * pr22 - x64 * x617 - x65 * x618)
+            * pr265
+        - (x231 * pr25 + x47 * x622 + x229 * x317 + x64 * x621 - x110 * x230
+            - x65 * x623) * pr340
+        - upright_71
+            * (x43 * x276 * pr318
+                + (x45 * x231 - x60 * x229 - x63 * x230 + pr25 * pr68 - x64 * pr125
+                    - x65 * pr126) * pr8);
+    let upright_450 = (x231 * x320 - x55 * x622 - x120 * x621 + x229 * x324 + x230 * x323
+        + x121 * x623) * pr339
+        - (x56 * x231 + x229 * pr66 - x55 * x415 + x230 * pr64 - x120 * x617
+            - x121 * x618) * pr264
+        - upright_71
+            * (pr57
+                - (x231 * pr103 - x55 * pr129 + x229 * x331 + x120 * pr125 - x230 * x330
+                    + x121 * pr126) * pr5)
+        - (x58 * x231 - x122 * x229 - x123 * x230 + x55 * x334 + x120 * x332
+            + x121 * x333) * pr70;
+    let upright_451 = upright_74
+        * (2.0 * pr320 - 2.0 * pr319 + 2.0 * (x49 * x278 * pr124))
+        - (2.0 * (x47 * x48) - 2.0 * x436 - 2.0 * x437) * upright_73 * pr181
+        - upright_72 * (2.0 * (x47 * pr25) + 2.0 * x627 - 2.0 * x641) * pr181
+        - (2.0 * x430 + 2.0 * (x45 * x47) + 2.0 * x438) * upright_71 * pr181;
+    let upright_452 = upright_74
+        * (x49 * x279 * pr32 - (x64 * x122 + x47 * x58 + x65 * x123) * pr124)
+        - upright_73
+            * (x48 * x55 + x47 * x56 - x120 * pr34 - x64 * pr66 - x121 * pr22
+                - x65 * pr64) * pr124
+        - upright_72
+            * (x55 * pr25 - x120 * x317 + x64 * x324 - x47 * x320 + x110 * x121
+                + x65 * x323) * pr124
+        - upright_71
+            * (x60 * x120 - x47.powi(2i32) * x49 + x45 * x55 + x63 * x121 + x64 * x331
+                - x65 * x330) * pr124;
+    let upright_453 = upright_71 * (2.0 * (x55 * pr103) + 2.0 * x629 - 2.0 * x643) * pr32
+        - (2.0 * (x55 * x56) - 2.0 * x439 - 2.0 * x440) * upright_73 * pr32
+        - upright_72 * (2.0 * x628 + 2.0 * x642 - 2.0 * (x55 * x320)) * pr32
+        - (2.0 * (x120 * x122) + 2.0 * (x55 * x58) + 2.0 * (x121 * x123)) * upright_74
+            * pr32;
+    let upright_454 = x398;
+    let upright_457 = upright_150 * upright_454;
+    let pr263 = upright_72 * pr28;
+    let pr90 = upright_71 * pr28;
+    let pr54 = d13 * upright_74;
+    let upright_458 = pr178 * pr263 - pr26 * pr90 - pr54 * pr84;
+    let upright_459 = pr54 * pr103 - upright_73 * pr317 - pr25 * pr263 - x45 * pr90;
+    let pr321 = x54 * pr54;
+    let upright_460 = x284 * upright_73 + (x52 - x40 * pr211) * upright_72 + x40 * pr321
+        - pr25 * pr90;
+    let upright_461 = pr90 * pr178 - (x51 + pr209) * upright_72 - x322 * pr54;
+    let x644 = -(upright_461 * i0.powi(2i32));
+    let upright_462 = x644;
+    let upright_463 = upright_155 * upright_460 + upright_153 * upright_462;
+    let upright_464 = upright_459 - upright_156 * upright_458
+        - upright_151 * upright_463;
+    let pr316 = x48 * x49;
+    let upright_465 = upright_73 * pr315 + pr177 * pr263 + pr54 * pr316 - x46 * pr90;
+    let upright_466 = x283 * upright_73 + pr90 * pr177 - (x53 - x39 * pr211) * upright_72
+        - x39 * pr321;
+    let upright_467 = upright_155 * upright_466 + upright_159 * upright_462;
+    let upright_468 = upright_465 - upright_160 * upright_458
+        - upright_151 * upright_467;
+    let upright_469 = x98 * upright_72 + x47 * pr90 + x55 * pr54 - x94 * upright_73;
+    let upright_470 = x101 * upright_73 + x105 * upright_72 - x48 * pr90 - x56 * pr54;
+    let x645 = -(upright_470 * i1.powi(2i32));
+    let upright_471 = x645;
+    let upright_472 = upright_164 * upright_469 + upright_162 * upright_471;
+    let upright_473 = upright_468 - upright_165 * upright_464
+        - upright_157 * upright_472;
+    let upright_474 = x315 * upright_72 - upright_73 * pr72 - x65 * upright_71;
+    let pr283 = x0 * pr25;
+    let upright_475 = upright_71 * pr313 - upright_73 * pr283 - x44 * x313 * upright_72;
+    let upright_476 = upright_155 * upright_475 + upright_168 * upright_462;
+    let upright_477 = upright_474 - upright_169 * upright_458
+        - upright_151 * upright_476;
+    let upright_478 = -(upright_73 * pr153 + upright_72 * pr283 + upright_71 * pr72);
+    let upright_479 = upright_164 * upright_478 + upright_171 * upright_471;
+    let upright_480 = upright_477 - upright_172 * upright_464
+        - upright_157 * upright_479;
+    let pr215 = d13 * upright_72;
+    let pr214 = d13 * upright_71;
+    let upright_481 = -(x322 * pr215 + pr84 * pr214 + x57 * pr54);
+    let upright_482 = x320 * pr215 + pr103 * pr214 - upright_73 * pr290 - x58 * pr54;
+    let upright_483 = upright_482 - upright_156 * upright_481
+        - upright_174 * upright_463;
+    let upright_484 = -(upright_169 * upright_481 + upright_174 * upright_476);
+    let upright_485 = upright_484 - upright_172 * upright_483
+        - upright_176 * upright_479;
+    let upright_486 = upright_73 * pr289 + pr214 * pr316 - x321 * pr215 - x59 * pr54;
+    let upright_487 = upright_486 - upright_160 * upright_481
+        - upright_174 * upright_467;
+    let upright_488 = upright_487 - upright_165 * upright_483
+        - upright_176 * upright_472;
+    let x646 = -(upright_488 * i2.powi(2i32));
+    let upright_489 = x646;
+    let upright_490 = upright_182 * upright_485 + upright_178 * upright_489;
+    let upright_491 = upright_480 - upright_183 * upright_473
+        - upright_166 * upright_490;
+    let upright_492 = -(upright_491 * i3.powi(2i32));
+    let upright_493 = upright_185 * upright_457;
+    let upright_494 = x646;
+    let upright_495 = -(upright_493 * pr192);
+    let upright_498 = upright_188 * upright_454;
+    let pr259 = upright_35 * pr27;
+    let pr89 = upright_34 * pr27;
+    let pr53 = d13 * upright_37;
+    let upright_499 = pr173 * pr259 - pr24 * pr89 - pr53 * pr83;
+    let upright_500 = pr53 * pr101 - upright_36 * pr305 - pr23 * pr259 - x12 * pr89;
+    let pr309 = x25 * pr53;
+    let upright_501 = x282 * upright_36 + (x23 - x7 * pr210) * upright_35 + x7 * pr309
+        - pr23 * pr89;
+    let upright_502 = pr89 * pr173 - (x22 + pr208) * upright_35 - x297 * pr53;
+    let x647 = -(upright_502 * i4.powi(2i32));
+    let upright_503 = x647;
+    let upright_504 = upright_193 * upright_501 + upright_191 * upright_503;
+    let upright_505 = upright_500 - upright_194 * upright_499
+        - upright_189 * upright_504;
+    let pr304 = x15 * x16;
+    let upright_506 = upright_36 * pr303 + pr172 * pr259 + pr53 * pr304 - x13 * pr89;
+    let upright_507 = x281 * upright_36 + pr89 * pr172 - (x24 - x6 * pr210) * upright_35
+        - x6 * pr309;
+    let upright_508 = upright_193 * upright_507 + upright_197 * upright_503;
+    let upright_509 = upright_506 - upright_198 * upright_499
+        - upright_189 * upright_508;
+    let upright_510 = x76 * upright_35 + x14 * pr89 + x26 * pr53 - x72 * upright_36;
+    let upright_511 = x79 * upright_36 + x83 * upright_35 - x15 * pr89 - x27 * pr53;
+    let x648 = -(upright_511 * i5.powi(2i32));
+    let upright_512 = x648;
+    let upright_513 = upright_202 * upright_510 + upright_200 * upright_512;
+    let upright_514 = upright_509 - upright_203 * upright_505
+        - upright_195 * upright_513;
+    let upright_515 = x290 * upright_35 - upright_36 * pr71 - x36 * upright_34;
+    let pr282 = x0 * pr23;
+    let upright_516 = upright_34 * pr301 - upright_36 * pr282 - x11 * x288 * upright_35;
+    let upright_517 = upright_193 * upright_516 + upright_206 * upright_503;
+    let upright_518 = upright_515 - upright_207 * upright_499
+        - upright_189 * upright_517;
+    let upright_519 = -(upright_36 * pr152 + upright_35 * pr282 + upright_34 * pr71);
+    let upright_520 = upright_202 * upright_519 + upright_209 * upright_512;
+    let upright_521 = upright_518 - upright_210 * upright_505
+        - upright_195 * upright_520;
+    let pr213 = d13 * upright_35;
+    let pr212 = d13 * upright_34;
+    let upright_522 = -(x297 * pr213 + pr83 * pr212 + x28 * pr53);
+    let upright_523 = x295 * pr213 + pr101 * pr212 - upright_36 * pr287 - x29 * pr53;
+    let upright_524 = upright_523 - upright_194 * upright_522
+        - upright_212 * upright_504;
+    let upright_525 = -(upright_207 * upright_522 + upright_212 * upright_517);
+    let upright_526 = upright_525 - upright_210 * upright_524
+        - upright_214 * upright_520;
+    let upright_527 = upright_36 * pr286 + pr212 * pr304 - x296 * pr213 - x30 * pr53;
+    let upright_528 = upright_527 - upright_198 * upright_522
+        - upright_212 * upright_508;
+    let upright_529 = upright_528 - upright_203 * upright_524
+        - upright_214 * upright_513;
+    let x649 = -(upright_529 * i6.powi(2i32));
+    let upright_530 = x649;
+    let upright_531 = upright_220 * upright_526 + upright_216 * upright_530;
+    let upright_532 = upright_521 - upright_221 * upright_514
+        - upright_204 * upright_531;
+    let upright_533 = -(upright_532 * i7.powi(2i32));
+    let upright_534 = upright_223 * upright_498;
+    let upright_535 = x649;
+    let upright_536 = -(upright_534 * pr197);
+    let upright_537 = upright_225 * upright_454;
+    let upright_538 = upright_227 * upright_454;
+    let upright_539 = -(upright_537 - upright_538);
+    let pr275 = rf * x0;
+    let upright_540 = pr275;
+    let upright_541 = upright_230 * upright_540;
+    let upright_542 = -x398;
+    let upright_543 = upright_234 * upright_539 - upright_542 * pr361;
+    let upright_544 = x645;
+    let upright_545 = -(upright_493 * pr191 + upright_495 * pr194);
+    let upright_546 = x644;
+    let upright_547 = -(upright_493 * pr190 + upright_495 * pr193);
+    let upright_548 = x648;
+    let upright_549 = -(upright_534 * pr196 + upright_536 * pr199);
+    let upright_550 = x647;
+    let upright_551 = -(upright_534 * pr195 + upright_536 * pr198);
+    let upright_552 = -(upright_239 * upright_454);
+    let upright_553 = upright_233.powi(2i32) * upright_402 + upright_414
+        + x557 * upright_493 + x558 * upright_495 + x559 * upright_534
+        + x560 * upright_536 + x561 * upright_545 + x562 * upright_547
+        + x563 * upright_549 + x564 * upright_551 + x565 * upright_552
+        + 2.0 * (upright_233 * upright_403) + 2.0 * (upright_537 * pr343);
+    let upright_554 = -(rr * upright_541);
+    let upright_555 = upright_232 * upright_554;
+    let upright_556 = -(upright_553 * i8.powi(2i32));
+    let pr374 = upright_241 * upright_405;
+    let pr364 = x458 * upright_243;
+    let upright_557 = upright_382 * pr266 + pr11 * pr374
+        + upright_241 * upright_243 * upright_416 + upright_493 * pr358
+        + upright_495 * pr360 + upright_534 * pr350 + upright_536 * pr352
+        + upright_555 * pr364 + upright_543 * pr387 + upright_537 * pr342
+        + upright_545 * pr354 + upright_547 * pr356 + upright_549 * pr346
+        + upright_551 * pr348 + upright_552 * pr375 + upright_556 * pr362;
+    let upright_558 = -(x0 * pr109 + x0 * pr108);
+    let upright_560 = x19;
+    let upright_561 = x21;
+    let upright_562 = upright_156 * upright_560 - upright_561
+        + upright_248 * upright_463;
+    let upright_563 = upright_160 * upright_560 + upright_248 * upright_467;
+    let upright_564 = upright_563 - upright_165 * upright_562
+        - upright_250 * upright_472;
+    let upright_565 = x127 - rf * x1.powi(2i32);
+    let upright_566 = upright_150 * upright_565;
+    let upright_567 = upright_169 * upright_560 + upright_566
+        + upright_248 * upright_476;
+    let upright_568 = upright_567 - upright_172 * upright_562
+        - upright_250 * upright_479;
+    let upright_569 = upright_568 - upright_183 * upright_564
+        - upright_252 * upright_490;
+    let upright_570 = upright_185 * upright_569 + upright_255 * upright_492;
+    let upright_571 = upright_186 * upright_564 + x479 * upright_494
+        - upright_186 * upright_256 * upright_473 - upright_570 * pr192;
+    let upright_572 = x19;
+    let upright_573 = x18;
+    let upright_574 = upright_194 * upright_572 - upright_573
+        + upright_258 * upright_504;
+    let upright_575 = upright_198 * upright_572 + upright_258 * upright_508;
+    let upright_576 = upright_575 - upright_203 * upright_574
+        - upright_260 * upright_513;
+    let upright_577 = upright_188 * upright_565;
+    let upright_578 = upright_207 * upright_572 + upright_577
+        + upright_258 * upright_517;
+    let upright_579 = upright_578 - upright_210 * upright_574
+        - upright_260 * upright_520;
+    let upright_580 = upright_579 - upright_221 * upright_576
+        - upright_262 * upright_531;
+    let upright_581 = upright_223 * upright_580 + upright_265 * upright_533;
+    let upright_582 = upright_224 * upright_576 + x480 * upright_535
+        - upright_224 * upright_266 * upright_514 - upright_581 * pr197;
+    let upright_583 = upright_225 * upright_565;
+    let upright_584 = -(x0 * x398);
+    let upright_585 = upright_227 * upright_565 - upright_584;
+    let upright_586 = -(upright_583 - upright_585);
+    let upright_587 = upright_234 * upright_586 - upright_542 * pr363;
+    let upright_588 = upright_235 * upright_562 + x481 * upright_544
+        - upright_235 * upright_256 * upright_464
+        - upright_235 * upright_257 * upright_483 - upright_570 * pr191
+        - upright_571 * pr194;
+    let upright_589 = -(upright_236 * upright_560
+        + upright_236 * upright_256 * upright_458
+        + upright_236 * upright_257 * upright_481 + upright_570 * pr190
+        + upright_571 * pr193 + x482 * upright_546);
+    let upright_590 = upright_237 * upright_574 + x483 * upright_548
+        - upright_237 * upright_266 * upright_505
+        - upright_237 * upright_267 * upright_524 - upright_581 * pr196
+        - upright_582 * pr199;
+    let upright_591 = -(upright_238 * upright_572
+        + upright_238 * upright_266 * upright_499
+        + upright_238 * upright_267 * upright_522 + upright_581 * pr195
+        + upright_582 * pr198 + x484 * upright_550);
+    let upright_592 = -(upright_239 * upright_565);
+    let upright_593 = upright_402 * pr407 + upright_403 * pr376 + upright_406 * pr413
+        + upright_407 * pr415 + upright_408 * pr398 + upright_409 * pr401
+        + upright_410 * pr409 + upright_411 * pr411 + upright_412 * pr392
+        + upright_413 * pr395 + upright_243 * upright_273 * upright_417
+        + upright_243 * upright_274 * upright_418
+        + upright_243 * upright_266 * upright_419
+        + upright_243 * upright_267 * upright_420
+        + upright_243 * upright_271 * upright_421
+        + upright_243 * upright_272 * upright_422
+        + upright_243 * upright_256 * upright_423
+        + upright_243 * upright_257 * upright_424 + upright_493 * pr385
+        + upright_570 * pr372 + upright_495 * pr386 + upright_571 * pr373
+        + upright_534 * pr381 + upright_581 * pr368 + upright_536 * pr382
+        + upright_582 * pr369 + upright_537 * pr377 + upright_583 * pr344
+        + upright_545 * pr383 + upright_588 * pr370 + upright_547 * pr384
+        + upright_589 * pr371 + upright_549 * pr379 + upright_590 * pr366
+        + upright_551 * pr380 + upright_591 * pr367 + upright_552 * pr378
+        + upright_592 * pr365 + x555 * upright_556;
+    let upright_594 = u6 * upright_555;
+    let pr86 = if22 * upright_276;
+    let pr114 = x1 * pr86;
+    let x650 = pr114;
+    let pr151 = u6 * id22;
+    let x651 = x1 * pr151 + x650;
+    let x652 = x0 * x651;
+    let x653 = x0 * pr86;
+    let pr284 = x0 * pr151;
+    let x654 = x652 - x1 * pr284 - x0 * pr114;
+    let upright_595 = upright_594 * x654;
+    let x655 = pr284 + x653;
+    let x656 = x0 * x655;
+    let x657 = x1 * x651 + x656;
+    let pr200 = g * upright_35;
+    let pr258 = upright_34 * pr92;
+    let pr204 = g * pr69;
+    let pr202 = g * upright_72;
+    let pr262 = upright_71 * pr93;
+    let pr205 = g * pr70;
+    let pr201 = g * upright_36;
+    let pr203 = g * upright_73;
+    let upright_596 = g * x388 + upright_594 * x657 + x392 * pr200 + x14 * pr258
+        + x26 * pr204 + x394 * pr202 + x47 * pr262 + x55 * pr205 - x391 * pr201
+        - x393 * pr203;
+    let pr280 = g * pr169;
+    let upright_598 = (pr73 * pr300 - mh * x583 + x580 * pr98) * pr200 + g * x586 * pr295
+        + x589 * pr280 - (mh * x578 + x576 * pr98) * pr201;
+    let upright_599 = (mh * x594 + x591 * pr73) * pr201
+        + (mh * x599 - x595 * pr73) * pr200 + pr258 * pr302 - x308 * pr280;
+    let upright_600 = upright_36 * pr21 * pr92 + x16 * x36 * pr204
+        - x88 * upright_35 * pr92 - x34 * pr258;
+    let upright_601 = upright_36 * pr63 * pr130 + x305 * upright_34 * pr130
+        - x298 * upright_35 * pr130 - x119 * pr204;
+    let pr281 = g * pr171;
+    let upright_602 = (pr74 * pr312 - mj * x607 + x604 * pr99) * pr202 + g * x610 * pr298
+        + x613 * pr281 - (mj * x602 + x600 * pr99) * pr203;
+    let upright_603 = (mj * x618 + x615 * pr74) * pr203
+        + (mj * x623 - x619 * pr74) * pr202 + pr262 * pr314 - x333 * pr281;
+    let upright_604 = upright_73 * pr22 * pr93 + x49 * x65 * pr205
+        - x110 * upright_72 * pr93 - x63 * pr262;
+    let upright_605 = upright_73 * pr64 * pr131 + x330 * upright_71 * pr131
+        - x323 * upright_72 * pr131 - x123 * pr205;
+    let x658 = -(upright_287 * upright_594);
+    let upright_606 = x658;
+    let upright_607 = -upright_606;
+    let upright_608 = x658;
+    let upright_609 = -upright_608;
+    let upright_610 = -(upright_607 - upright_609);
+    let upright_611 = upright_232 * upright_610;
+    let upright_612 = upright_233 * upright_595 + upright_596 + upright_285 * upright_493
+        + upright_286 * upright_495 + upright_281 * upright_534
+        + upright_282 * upright_536 + upright_283 * upright_545
+        + upright_284 * upright_547 + upright_279 * upright_549
+        + upright_280 * upright_551 + upright_278 * upright_552 - x458 * upright_611
+        - x457 * upright_607;
+    let upright_613 = upright_270.powi(2i32) * upright_402
+        + upright_273.powi(2i32) * upright_434 + upright_274.powi(2i32) * upright_438
+        + upright_266.powi(2i32) * upright_441 + upright_267.powi(2i32) * upright_443
+        + upright_271.powi(2i32) * upright_444 + upright_272.powi(2i32) * upright_448
+        + upright_256.powi(2i32) * upright_451 + upright_257.powi(2i32) * upright_453
+        + x566 * upright_570 + x567 * upright_571 + x568 * upright_581
+        + x569 * upright_582 + x570 * upright_583 + x571 * upright_588
+        + x572 * upright_589 + x573 * upright_590 + x574 * upright_591
+        + x575 * upright_592 + 2.0 * (upright_406 * pr404) + 2.0 * (upright_407 * pr405)
+        + 2.0 * (upright_408 * pr396) + 2.0 * (upright_409 * pr399)
+        + 2.0 * (upright_410 * pr402) + 2.0 * (upright_411 * pr403)
+        + 2.0 * (upright_412 * pr390) + 2.0 * (upright_413 * pr393)
+        + 2.0 * (upright_273 * upright_274 * upright_435)
+        + 2.0 * (upright_266 * upright_273 * upright_436)
+        + 2.0 * (upright_267 * upright_273 * upright_437)
+        + 2.0 * (upright_266 * upright_274 * upright_439)
+        + 2.0 * (upright_267 * upright_274 * upright_440)
+        + 2.0 * (upright_266 * upright_267 * upright_442)
+        + 2.0 * (upright_271 * upright_272 * upright_445)
+        + 2.0 * (upright_256 * upright_271 * upright_446)
+        + 2.0 * (upright_257 * upright_271 * upright_447)
+        + 2.0 * (upright_256 * upright_272 * upright_449)
+        + 2.0 * (upright_257 * upright_272 * upright_450)
+        + 2.0 * (upright_256 * upright_257 * upright_452);
+    let upright_614 = 2.0 * upright_555 * pr85;
+    let upright_615 = upright_614 - upright_244.powi(2i32) * upright_553
+        - 2.0 * (upright_557 * pr127);
+    let upright_616 = -(upright_615 * i9.powi(2i32));
+    let pr412 = upright_273 * pr6;
+    let pr414 = upright_274 * pr6;
+    let pr397 = upright_266 * pr6;
+    let pr400 = upright_267 * pr6;
+    let pr408 = upright_271 * pr6;
+    let pr410 = upright_272 * pr6;
+    let pr391 = upright_256 * pr6;
+    let pr394 = upright_257 * pr6;
+    let pr416 = x496 * upright_292;
+    let upright_617 = upright_382 * pr268 + upright_558 * pr6 + upright_384 * pr412
+        + upright_385 * pr414 + upright_386 * pr397 + upright_387 * pr400
+        + upright_388 * pr408 + upright_389 * pr410 + upright_390 * pr391
+        + upright_391 * pr394 + pr267 * pr374 + upright_570 * pr357 + upright_571 * pr359
+        + upright_581 * pr349 + upright_582 * pr351 + upright_555 * pr416
+        + upright_587 * pr417 + upright_583 * pr341 + upright_588 * pr353
+        + upright_589 * pr355 + upright_590 * pr345 + upright_591 * pr347
+        + upright_592 * pr388 + x556 * upright_616 - upright_553 * pr419
+        - upright_557 * pr270 - upright_593 * pr418;
+    let upright_618 = upright_613 - upright_275.powi(2i32) * upright_553
+        - 2.0 * (upright_593 * pr150) - upright_293.powi(2i32) * upright_615
+        - 2.0 * (upright_617 * pr269);
+    let pr279 = g * x1;
+    let upright_619 = pr109 * pr279 + pr108 * pr279 + upright_594 * pr114;
+    let upright_620 = -(upright_611 * pr85 + upright_277 * upright_557
+        + upright_244 * upright_612);
+    let upright_621 = upright_270 * upright_595 + upright_619 + upright_273 * upright_598
+        + upright_274 * upright_599 + upright_266 * upright_600
+        + upright_267 * upright_601 + upright_271 * upright_602
+        + upright_272 * upright_603 + upright_256 * upright_604
+        + upright_257 * upright_605 + upright_285 * upright_570
+        + upright_286 * upright_571 + upright_281 * upright_581
+        + upright_282 * upright_582 + upright_283 * upright_588
+        + upright_284 * upright_589 + upright_279 * upright_590
+        + upright_280 * upright_591 + upright_278 * upright_592 - x496 * upright_611
+        - x495 * upright_607 - upright_277 * upright_593 - upright_295 * upright_617
+        - upright_275 * upright_612 - upright_293 * upright_620;
+    let upright_622 = upright_621 * i10 - upright_296 * upright_618 * i10.powi(2i32);
+    let upright_623 = upright_620 * i9 - upright_295 * upright_615 * i9.powi(2i32)
+        - upright_297 * upright_617 - upright_293 * upright_622;
+    let upright_624 = upright_612 * i8 - upright_277 * upright_553 * i8.powi(2i32)
+        - upright_298 * upright_557 - upright_297 * upright_593
+        - upright_275 * upright_622 - upright_244 * upright_623;
+    let upright_625 = -(x656 - upright_233 * x654 + x1.powi(2i32) * pr151
+        + x1.powi(2i32) * pr86);
+    let upright_626 = x652 + upright_233 * x657 - x1 * x655;
+    let x659 = -(upright_233 * upright_287);
+    let upright_627 = x659;
+    let upright_628 = -upright_627;
+    let upright_629 = x659;
+    let upright_630 = -upright_629;
+    let upright_631 = -(upright_628 - upright_630);
+    let upright_632 = upright_232 * upright_631;
+    let upright_633 = upright_233 * upright_625 + upright_626 - x458 * upright_632
+        - x457 * upright_628;
+    let upright_634 = -(x653 - upright_233 * pr114);
+    let upright_635 = -(upright_632 * pr85 + upright_244 * upright_633);
+    let upright_636 = upright_270 * upright_625 + upright_634 - x496 * upright_632
+        - x495 * upright_628 - upright_275 * upright_633 - upright_293 * upright_635;
+    let upright_637 = upright_636 * i10;
+    let upright_638 = upright_635 * i9 - upright_293 * upright_637;
+    let upright_639 = upright_633 * i8 - upright_275 * upright_637
+        - upright_244 * upright_638;
+    let upright_640 = -(x650 - upright_270 * x654);
+    let upright_641 = x653 + upright_270 * x657;
+    let pr406 = upright_270 * upright_287;
+    let upright_642 = -pr406;
+    let upright_643 = -upright_642;
+    let upright_644 = -(pr406 - upright_276 * pr275);
+    let upright_645 = -upright_644;
+    let upright_646 = -(upright_643 - upright_645);
+    let upright_647 = upright_232 * upright_646;
+    let upright_648 = upright_233 * upright_640 + upright_641 - x458 * upright_647
+        - x457 * upright_643;
+    let upright_649 = upright_270 * pr114;
+    let upright_650 = -(upright_647 * pr85 + upright_244 * upright_648);
+    let upright_651 = upright_270 * upright_640 + upright_649 - x496 * upright_647
+        - x495 * upright_643 - upright_275 * upright_648 - upright_293 * upright_650;
+    let upright_652 = upright_651 * i10;
+    let upright_653 = upright_650 * i9 - upright_293 * upright_652;
+    let upright_654 = upright_648 * i8 - upright_275 * upright_652
+        - upright_244 * upright_653;
+    let upright_655 = -upright_244;
+    let upright_656 = -(upright_275 + upright_293 * upright_655);
+    let upright_657 = upright_656 * i10;
+    let upright_658 = upright_655 * i9 - upright_293 * upright_657;
+    let upright_659 = x477 - upright_275 * upright_657 - upright_244 * upright_658;
+    let upright_660 = i10;
+    let upright_661 = -(upright_293 * upright_660);
+    let upright_662 = -(upright_275 * upright_660 + upright_244 * upright_661);
+    let upright_663 = x0 * d4 + x1 * d5;
+    let upright_664 = rr - x0 * d5 + x1 * d4;
+    let upright_665 = upright_233 * upright_663 + upright_664;
+    let upright_666 = -(upright_244 * upright_665);
+    let upright_667 = upright_270 * upright_663 - upright_275 * upright_665
+        - upright_293 * upright_666;
+    let upright_668 = upright_667 * i10;
+    let upright_669 = upright_666 * i9 - upright_293 * upright_668;
+    let upright_670 = upright_665 * i8 - upright_275 * upright_668
+        - upright_244 * upright_669;
+    let upright_671 = -x441;
+    let upright_672 = -x444;
+    let upright_673 = x447;
+    let upright_674 = -x445;
+    let upright_675 = -pr238;
+    let upright_676 = -pr310;
+    let upright_677 = x448;
+    let upright_678 = -x446;
+    let upright_679 = -pr246;
+    let upright_680 = -pr322;
+    let upright_691 = x2;
+    let upright_692 = x2;
+    let upright_693 = -(upright_691 - upright_692);
+    let upright_694 = upright_232 * upright_693;
+    let upright_695 = upright_671 * pr266 + upright_672 * pr20 + upright_694 * pr364
+        + x457 * upright_243 * upright_691;
+    let upright_696 = -x388;
+    let upright_697 = u6 * upright_694;
+    let upright_698 = x654 * upright_697;
+    let upright_699 = x657 * upright_697;
+    let x660 = -(upright_287 * upright_697);
+    let upright_701 = x660;
+    let upright_702 = -upright_701;
+    let upright_703 = x660;
+    let upright_704 = -upright_703;
+    let upright_705 = -(upright_702 - upright_704);
+    let upright_706 = upright_232 * upright_705;
+    let upright_707 = upright_233 * upright_698 + upright_699 - x458 * upright_706
+        - x457 * upright_702;
+    let upright_708 = 2.0 * upright_694 * pr85;
+    let upright_709 = upright_708 - 2.0 * (upright_695 * pr127);
+    let upright_710 = -(upright_709 * i9.powi(2i32));
+    let upright_711 = upright_671 * pr268 + upright_696 * pr6 + upright_673 * pr412
+        + upright_674 * pr414 + upright_675 * pr397 + upright_676 * pr400
+        + upright_677 * pr408 + upright_678 * pr410 + upright_679 * pr391
+        + upright_680 * pr394 + upright_694 * pr416 + x495 * upright_292 * upright_691
+        + x556 * upright_710 - upright_695 * pr270;
+    let upright_712 = -(upright_293.powi(2i32) * upright_709
+        + 2.0 * (upright_711 * pr269));
+    let upright_713 = upright_697 * pr114;
+    let upright_714 = -(upright_706 * pr85 + upright_277 * upright_695
+        + upright_244 * upright_707);
+    let upright_715 = upright_270 * upright_698 + upright_713 - x496 * upright_706
+        - x495 * upright_702 - upright_295 * upright_711 - upright_275 * upright_707
+        - upright_293 * upright_714;
+    let upright_716 = upright_715 * i10 - upright_296 * upright_712 * i10.powi(2i32);
+    let upright_717 = upright_714 * i9 - upright_295 * upright_709 * i9.powi(2i32)
+        - upright_297 * upright_711 - upright_293 * upright_716;
+    let upright_718 = upright_707 * i8 - upright_298 * upright_695
+        - upright_275 * upright_716 - upright_244 * upright_717;
+    a_r[0usize] = 0.0;
+    a_r[1usize] = 0.0;
+    a_r[2usize] = 1.0;
+    a_r[3usize] = 0.0;
+    a_r[4usize] = 0.0;
+    a_r[5usize] = 0.0;
+    a_r[6usize] = 0.0;
+    a_r[7usize] = 1.0;
+    a_r[8usize] = upright_381;
+    a_r[9usize] = upright_624;
+    a_r[10usize] = upright_639;
+    a_r[11usize] = upright_654;
+    a_r[12usize] = upright_379;
+    a_r[13usize] = upright_622;
+    a_r[14usize] = upright_637;
+    a_r[15usize] = upright_652;
+    b_r[0usize] = 0.0;
+    b_r[1usize] = 0.0;
+    b_r[2usize] = 0.0;
+    b_r[3usize] = 0.0;
+    b_r[4usize] = 0.0;
+    b_r[5usize] = 0.0;
+    b_r[6usize] = upright_659;
+    b_r[7usize] = upright_662;
+    b_r[8usize] = upright_670;
+    b_r[9usize] = upright_657;
+    b_r[10usize] = upright_660;
+    b_r[11usize] = upright_668;
+    kane_runtime::fixed::all([
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_148, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_192,
+            [upright_258, upright_189, upright_212],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_201,
+            [upright_259, upright_191, upright_190, upright_213],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_154,
+            [upright_248, upright_151, upright_174],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_163,
+            [upright_249, upright_153, upright_152, upright_175],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_226]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_231,
+            [1.0, upright_228, upright_268],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_219,
+            [upright_200, upright_197, upright_196, upright_217],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_222,
+            [upright_187, upright_209, upright_206, upright_205],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_181,
+            [upright_162, upright_159, upright_158, upright_179],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_184,
+            [upright_147, upright_171, upright_168, upright_167],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x3 + d3 * x0), []),
+        kane_runtime::fixed::constraint_pivot_is_safe(x69, [x70, x71]),
+        kane_runtime::fixed::constraint_pivot_is_safe(x73, [x76, x77, x78]),
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_19, [x80, -x83, x84, x85]),
+        kane_runtime::fixed::constraint_pivot_is_safe(upright_31, [x86, x87, -x88, x89]),
+        kane_runtime::fixed::constraint_pivot_is_safe(x91, [x92, x93]),
+        kane_runtime::fixed::constraint_pivot_is_safe(x95, [x98, x99, x100]),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_56,
+            [x102, -x105, x106, x107],
+        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(
+            upright_68,
+            [x108, x109, -x110, x111],
+        ),
+        kane_runtime::fixed::mass_pivots_are_safe(
+            [upright_240, upright_291, upright_294],
+            [upright_240, upright_290, upright_289],
+        ),
+        kane_runtime::fixed::negligible(
+            [
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                upright_718,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                upright_716,
+                0.0,
+                0.0,
+                0.0,
+            ],
+            [
+                0.0,
+                0.0,
+                1.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                1.0,
+                upright_381,
+                upright_624,
+                upright_639,
+                upright_654,
+                upright_379,
+                upright_622,
+                upright_637,
+                upright_652,
+            ],
+        ),
+    ])
+}
 /// The `lateral+arms` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the rider's arms from the shoulders to the handlebar grips (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LateralArms;
@@ -28768,5 +31568,27 @@ impl Model for LateralArms {
         };
         upright_holonomic(q, p, fh, jac);
         true
+    }
+    fn upright_linear(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        a: &mut [f64],
+        b: &mut [f64],
+    ) -> Option<bool> {
+        let (a_r, b_r): (&mut [f64; 16usize], &mut [f64; 12usize]) = (
+            a.try_into().ok()?,
+            b.try_into().ok()?,
+        );
+        Some(
+            upright_linear(
+                q.try_into().ok()?,
+                u.try_into().ok()?,
+                p.try_into().ok()?,
+                a_r,
+                b_r,
+            ),
+        )
     }
 }

@@ -645,7 +645,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 2774usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 3825usize),
-        ("upright_linear", 1271usize),
+        ("upright_linear", 1276usize),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
@@ -12449,7 +12449,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1271 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 1276 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -12512,178 +12512,179 @@ pub fn upright_linear(
     let bfr01 = p[53usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = lam_.cos();
-    let x4 = lam_.sin();
-    let x5 = x0 * x3 + x1 * x4;
-    let x6 = x0 * x4 - x1 * x3;
-    let x7 = d4_flexible_rider * x6;
-    let x8 = d4_flexible_rider * x5;
-    let x9 = d5_flexible_rider - l6;
-    let x10 = l1 * x0 + l2 * x1;
-    let x11 = rr - l2 * x0 + l1 * x1;
-    let x12 = d2 + l4;
-    let x13 = d3 + l3;
-    let x14 = d3 * x1;
-    let x15 = ic31 * x1;
-    let x16 = ic31 * x0;
-    let x17 = ie31 * x1;
-    let x18 = ih11 * x5;
-    let x19 = ih31 * x5;
-    let pr14 = mc * x10;
-    let x20 = pr14;
-    let x21 = bfr01 - 1.0;
-    let x22 = ic33 * x0;
-    let x23 = ic11 * x1;
-    let x24 = ie33 + if11;
-    let x25 = ie31 * x0;
-    let x26 = ie33 * x0;
-    let x27 = ih11 * x6;
-    let x28 = ih31 * x6;
-    let x29 = if11 * x0;
-    let x30 = l8 * x5;
-    let x31 = x7 - l5 * x5 + l6 * x6;
-    let x32 = rr - x8 - l5 * x6 - l6 * x5;
-    let x33 = d1 + d3 + l3;
-    let x34 = x1 * x12 + x0 * x33;
-    let x35 = d1 + d3;
-    let x36 = x1 * x35;
-    let x37 = d2 * x1 + x0 * x35;
-    let pr5 = me * x13;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = x0 * x4 + x1 * x5;
+    let x7 = x0 * x5 - x1 * x4;
+    let x8 = d4_flexible_rider * x7;
+    let x9 = d4_flexible_rider * x6;
+    let x10 = d5_flexible_rider - l6;
+    let x11 = l1 * x0 + l2 * x1;
+    let x12 = rr - l2 * x0 + l1 * x1;
+    let x13 = d2 + l4;
+    let x14 = d3 + l3;
+    let x15 = d3 * x1;
+    let x16 = ic31 * x1;
+    let x17 = ic31 * x0;
+    let x18 = ie31 * x1;
+    let x19 = ih11 * x6;
+    let x20 = ih31 * x6;
+    let pr14 = mc * x11;
+    let x21 = pr14;
+    let x22 = bfr01 - 1.0;
+    let x23 = ic33 * x0;
+    let x24 = ic11 * x1;
+    let x25 = ie33 + if11;
+    let x26 = ie31 * x0;
+    let x27 = ie33 * x0;
+    let x28 = ih11 * x7;
+    let x29 = ih31 * x7;
+    let x30 = if11 * x0;
+    let x31 = l8 * x6;
+    let x32 = x8 - l5 * x6 + l6 * x7;
+    let x33 = rr - x9 - l5 * x7 - l6 * x6;
+    let x34 = d1 + d3 + l3;
+    let x35 = x1 * x13 + x0 * x34;
+    let x36 = d1 + d3;
+    let x37 = x1 * x36;
+    let x38 = x2 + x0 * x36;
+    let pr5 = me * x14;
     let pr4 = d3 * mf;
-    let x38 = pr5 + pr4;
-    let x39 = d5_flexible_rider + l8;
+    let x39 = pr5 + pr4;
+    let x40 = d5_flexible_rider + l8;
     let pr8 = l6 * mh;
-    let pr3 = mj * x39;
-    let x40 = pr8 + pr3;
-    let pr22 = bfr01 * x9;
-    let x41 = l8 + pr22;
-    let pr15 = me * x34;
-    let x42 = pr15;
-    let pr16 = mf * x37;
-    let x43 = pr16;
-    let x44 = ie11 * x1;
-    let x45 = x19 + x27;
-    let x46 = x28 + ih33 * x5;
-    let x47 = ij11 * x6;
-    let x48 = ij31 * x5;
-    let x49 = x47 + x48;
-    let x50 = ij31 * x6;
-    let x51 = ij33 * x5;
-    let x52 = x50 + x51;
-    let x53 = ij11 * x5;
-    let x54 = ij33 * x6;
-    let x55 = d3 - rf * x1;
+    let pr3 = mj * x40;
+    let x41 = pr8 + pr3;
+    let pr22 = bfr01 * x10;
+    let x42 = l8 + pr22;
+    let pr15 = me * x35;
+    let x43 = pr15;
+    let pr16 = mf * x38;
+    let x44 = pr16;
+    let x45 = ie11 * x1;
+    let x46 = x20 + x28;
+    let x47 = x29 + ih33 * x6;
+    let x48 = ij11 * x7;
+    let x49 = ij31 * x6;
+    let x50 = x48 + x49;
+    let x51 = ij31 * x7;
+    let x52 = ij33 * x6;
+    let x53 = x51 + x52;
+    let x54 = ij11 * x6;
+    let x55 = ij33 * x7;
+    let x56 = d3 - rf * x1;
     let pr0 = g * mj;
-    let pr10 = x5 * pr0;
-    let x56 = l7 * pr10;
-    let x57 = rr - x0 * x12 + x1 * x33;
-    let x58 = rr - x2 + x36;
-    let x59 = d4_flexible_rider + l6;
-    let x60 = d4_flexible_rider + d5_flexible_rider + l8;
-    let x61 = x7 - l7 * x5 + l8 * x6 + d5_flexible_rider * x6;
-    let x62 = rr - x8 - l7 * x6 - x30 - d5_flexible_rider * x5;
-    let x63 = -(g * x40);
+    let pr10 = x6 * pr0;
+    let x57 = l7 * pr10;
+    let x58 = rr - x0 * x13 + x1 * x34;
+    let x59 = rr - x3 + x37;
+    let x60 = d4_flexible_rider + l6;
+    let x61 = d4_flexible_rider + d5_flexible_rider + l8;
+    let x62 = x8 - l7 * x6 + l8 * x7 + d5_flexible_rider * x7;
+    let x63 = rr - x9 - l7 * x7 - x31 - d5_flexible_rider * x6;
+    let x64 = -(g * x41);
     let upright_1 = mc + md + me + mf + mh + mj;
-    let pr20 = mh * x31;
-    let pr11 = mj * x61;
-    let upright_4 = x20 - pr20 + x42 + x43 - pr11;
-    let pr21 = mj * x62;
-    let x64 = mc * x11 + rr * md + mh * x32 + me * x57 + mf * x58 + pr21;
-    let upright_5 = x64;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x10.powi(2i32) - x1 * (x16 - x23)
-        - x1 * (x25 - x44) + x6 * x45 + x5 * x46 + x6 * x49 + x5 * x52
-        - x0 * (x15 + x17 - x22 - x26 - x29) + me * x34.powi(2i32) + mf * x37.powi(2i32)
-        + mh * x31.powi(2i32) + mj * x61.powi(2i32);
-    let upright_7 = x11 * pr14 + x5 * x45 + x5 * x49 - x6 * x46 - x6 * x52 - x32 * pr20
-        + x57 * pr15 + x58 * pr16 + x0 * (x16 - x23 + x25 - x44)
-        - x1 * (x15 + x17 - x22 - x26) - x62 * pr11;
-    let upright_8 = id11 + mc * x11.powi(2i32) + rr.powi(2i32) * md + x5 * (x18 - x28)
-        - x6 * (x19 - ih33 * x6) - x5 * (x50 - x53) - x6 * (x48 - x54)
-        + x0 * (ic11 * x0 + x15 + x17 + x29 + ie11 * x0)
-        + x1 * (x16 + ic33 * x1 + ie33 * x1 + if11 * x1 + x25) + me * x57.powi(2i32)
-        + mf * x58.powi(2i32) + mh * x32.powi(2i32) + mj * x62.powi(2i32);
-    let upright_10 = -x37;
-    let upright_13 = rf + x2 - x36;
-    let upright_15 = -(rf - rr + x2 - x36);
+    let pr20 = mh * x32;
+    let pr11 = mj * x62;
+    let upright_4 = x21 - pr20 + x43 + x44 - pr11;
+    let pr21 = mj * x63;
+    let x65 = mc * x12 + rr * md + mh * x33 + me * x58 + mf * x59 + pr21;
+    let upright_5 = x65;
+    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x11.powi(2i32) - x1 * (x17 - x24)
+        - x1 * (x26 - x45) + x7 * x46 + x6 * x47 + x7 * x50 + x6 * x53
+        - x0 * (x16 + x18 - x23 - x27 - x30) + me * x35.powi(2i32) + mf * x38.powi(2i32)
+        + mh * x32.powi(2i32) + mj * x62.powi(2i32);
+    let upright_7 = x12 * pr14 + x6 * x46 + x6 * x50 - x7 * x47 - x7 * x53 - x33 * pr20
+        + x58 * pr15 + x59 * pr16 + x0 * (x17 - x24 + x26 - x45)
+        - x1 * (x16 + x18 - x23 - x27) - x63 * pr11;
+    let upright_8 = id11 + mc * x12.powi(2i32) + rr.powi(2i32) * md + x6 * (x19 - x29)
+        - x7 * (x20 - ih33 * x7) - x6 * (x51 - x54) - x7 * (x49 - x55)
+        + x0 * (ic11 * x0 + x16 + x18 + x30 + ie11 * x0)
+        + x1 * (x17 + ic33 * x1 + ie33 * x1 + if11 * x1 + x26) + me * x58.powi(2i32)
+        + mf * x59.powi(2i32) + mh * x33.powi(2i32) + mj * x63.powi(2i32);
+    let upright_10 = -x38;
+    let upright_13 = rf + x3 - x37;
+    let upright_15 = -(rf - rr + x3 - x37);
     let upright_16 = -upright_15;
-    let x65 = 1.0 / rf;
-    let upright_17 = x65;
-    let upright_18 = x37;
+    let x66 = 1.0 / rf;
+    let upright_17 = x66;
+    let upright_18 = x38;
     let upright_19 = 1.0 / upright_18;
     let upright_20 = upright_16 * upright_19;
-    let upright_21 = x65;
+    let upright_21 = x66;
     let upright_22 = 1.0 / upright_10;
-    let x66 = upright_5 + upright_4 * upright_20;
-    let x67 = upright_7 + upright_6 * upright_20;
-    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x67;
+    let x67 = upright_5 + upright_4 * upright_20;
+    let x68 = upright_7 + upright_6 * upright_20;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x68;
     let i0 = 1.0 / upright_23;
     let upright_24 = rr * upright_21;
     let upright_25 = -rr;
-    let x68 = i0;
-    let upright_26 = x68;
-    let upright_27 = x38;
-    let upright_28 = -(x17 - x0 * x24 - x34 * pr5 - x37 * pr4);
-    let upright_29 = x1 * x24 + x25 + x57 * pr5 + x58 * pr4;
-    let upright_30 = x55;
+    let x69 = i0;
+    let upright_26 = x69;
+    let upright_27 = x39;
+    let upright_28 = -(x18 - x0 * x25 - x35 * pr5 - x38 * pr4);
+    let upright_29 = x1 * x25 + x26 + x58 * pr5 + x59 * pr4;
+    let upright_30 = x56;
     let upright_31 = -upright_30;
     let upright_32 = upright_19 * upright_31;
-    let x69 = upright_27 + upright_4 * upright_32;
-    let x70 = upright_28 + upright_6 * upright_32;
+    let x70 = upright_27 + upright_4 * upright_32;
+    let x71 = upright_28 + upright_6 * upright_32;
     let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x70);
-    let upright_34 = -x40;
-    let upright_35 = x19 + x27 + x47 + x48 + x31 * pr8 + x61 * pr3;
-    let upright_36 = x18 - x28 - x50 + x53 - x62 * pr3 - x32 * pr8;
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x71);
+    let upright_34 = -x41;
+    let upright_35 = x20 + x28 + x48 + x49 + x32 * pr8 + x62 * pr3;
+    let upright_36 = x19 - x29 - x51 + x54 - x63 * pr3 - x33 * pr8;
     let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
-    let pr9 = mj * x41;
+    let pr9 = mj * x42;
     let upright_38 = -pr9;
-    let upright_39 = x47 + x48 + x61 * pr9;
-    let upright_40 = -(x50 - x53 + x62 * pr9);
+    let upright_39 = x48 + x49 + x62 * pr9;
+    let upright_40 = -(x51 - x54 + x63 * pr9);
     let upright_41 = upright_26 * (upright_40 + upright_20 * upright_39);
-    let pr1 = l7 * x21;
+    let pr1 = l7 * x22;
     let upright_42 = -(mj * pr1);
-    let upright_43 = x50 + x51 + pr1 * pr11;
-    let upright_44 = x48 - x54 - pr1 * pr21;
+    let upright_43 = x51 + x52 + pr1 * pr11;
+    let upright_44 = x49 - x55 - pr1 * pr21;
     let upright_45 = upright_26 * (upright_44 + upright_20 * upright_43);
     let upright_46 = u6 * upright_24;
     let upright_47 = -(g
-        * (x20 + x42 + x43 + mh * (x1 * (l5 * x4 + x3 * x59) + x0 * (l5 * x3 - x4 * x59))
-            + mj * (x1 * (l7 * x4 + x3 * x60) + x0 * (l7 * x3 - x4 * x60))));
+        * (x21 + x43 + x44 + mh * (x1 * (l5 * x5 + x4 * x60) + x0 * (l5 * x4 - x5 * x60))
+            + mj * (x1 * (l7 * x5 + x4 * x61) + x0 * (l7 * x4 - x5 * x61))));
     let upright_48 = u6 * upright_25;
-    let upright_49 = ij33 + l7.powi(2i32) * mj * x21.powi(2i32);
+    let upright_49 = ij33 + l7.powi(2i32) * mj * x22.powi(2i32);
     let upright_50 = id22 + upright_1 * upright_25.powi(2i32)
         + if22 * upright_24.powi(2i32);
-    let upright_52 = ie33 + if11 + me * x13.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_53 = upright_52 + upright_28 * upright_32 + upright_32 * x70;
+    let upright_52 = ie33 + if11 + me * x14.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_53 = upright_52 + upright_28 * upright_32 + upright_32 * x71;
     let upright_54 = upright_53 - upright_23 * upright_33.powi(2i32);
     let i1 = 1.0 / upright_54;
-    let x71 = i1;
-    let upright_55 = x71;
+    let x72 = i1;
+    let upright_55 = x72;
     let pr12 = upright_23 * upright_33;
     let upright_56 = upright_55 * (upright_32 * upright_43 - upright_45 * pr12);
-    let upright_57 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x39.powi(2i32);
+    let upright_57 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x40.powi(2i32);
     let upright_58 = upright_55 * (upright_32 * upright_35 - upright_37 * pr12);
     let upright_59 = upright_57 - upright_23 * upright_37.powi(2i32)
         - upright_54 * upright_58.powi(2i32);
     let i2 = 1.0 / upright_59;
     let upright_60 = ij31 + pr1 * pr3;
-    let x72 = i2;
-    let upright_61 = x72;
+    let x73 = i2;
+    let upright_61 = x73;
     let pr23 = upright_23 * upright_37;
     let pr25 = upright_54 * upright_56;
     let upright_62 = upright_61 * (upright_60 - upright_45 * pr23 - upright_58 * pr25);
-    let upright_63 = ij11 + mj * x41.powi(2i32);
+    let upright_63 = ij11 + mj * x42.powi(2i32);
     let upright_64 = upright_55 * (upright_32 * upright_39 - upright_41 * pr12);
-    let upright_65 = ij11 + x41 * pr3;
+    let upright_65 = ij11 + x42 * pr3;
     let upright_66 = upright_61
         * (upright_65 - upright_41 * pr23 - upright_54 * upright_58 * upright_64);
     let upright_67 = upright_63 - upright_23 * upright_41.powi(2i32)
         - upright_54 * upright_64.powi(2i32) - upright_59 * upright_66.powi(2i32);
     let i3 = 1.0 / upright_67;
     let upright_68 = ij31 + pr1 * pr9;
-    let x73 = i3;
-    let upright_69 = x73;
+    let x74 = i3;
+    let upright_69 = x74;
     let upright_70 = upright_69
         * (upright_68 - upright_23 * upright_41 * upright_45 - upright_64 * pr25
             - upright_59 * upright_62 * upright_66);
@@ -12691,19 +12692,19 @@ pub fn upright_linear(
         - upright_54 * upright_56.powi(2i32) - upright_59 * upright_62.powi(2i32)
         - upright_67 * upright_70.powi(2i32);
     let i4 = 1.0 / upright_71;
-    let upright_75 = -(rf - rr - d1 * x1 + x2 - x14);
+    let upright_75 = -(rf - rr - d1 * x1 + x3 - x15);
     let upright_83 = -(upright_22 * upright_75);
-    let upright_85 = x55;
+    let upright_85 = x56;
     let upright_90 = -(upright_22 * upright_85);
-    let upright_91 = g * x64;
+    let upright_91 = g * x65;
     let upright_92 = upright_91 + upright_47 * upright_83;
     let pr26 = pr0 * pr1;
     let upright_97 = -pr26;
     let upright_98 = g * pr4 + g * pr5;
     let upright_99 = upright_98 + upright_47 * upright_90 - upright_33 * upright_92;
-    let upright_100 = x63;
+    let upright_100 = x64;
     let upright_101 = upright_100 - upright_37 * upright_92 - upright_58 * upright_99;
-    let upright_102 = -(x41 * pr0);
+    let upright_102 = -(x42 * pr0);
     let upright_103 = upright_102 - upright_41 * upright_92 - upright_64 * upright_99
         - upright_66 * upright_101;
     let upright_104 = upright_97 - upright_45 * upright_92 - upright_56 * upright_99
@@ -12716,43 +12717,43 @@ pub fn upright_linear(
         - upright_64 * upright_106 - upright_58 * upright_107;
     let upright_109 = upright_92 * i0 - upright_45 * upright_105
         - upright_41 * upright_106 - upright_37 * upright_107 - upright_33 * upright_108;
-    let upright_115 = x55;
+    let upright_115 = x56;
     let pr13 = rf * x0;
     let upright_119 = pr13;
     let upright_120 = upright_17 * upright_119;
     let upright_123 = -(upright_22 * upright_115);
     let upright_124 = -(rr * upright_120);
     let upright_125 = upright_19 * upright_124;
-    let upright_129 = x14 - rf * x1.powi(2i32);
+    let upright_129 = x15 - rf * x1.powi(2i32);
     let upright_135 = -(upright_22 * upright_129);
     let upright_136 = u6 * upright_125;
     let pr2 = if22 * upright_46;
     let pr6 = x1 * pr2;
-    let x74 = pr6;
+    let x75 = pr6;
     let pr7 = u6 * id22;
-    let x75 = x1 * pr7 + x74;
-    let x76 = x0 * x75;
-    let x77 = x0 * pr2;
+    let x76 = x1 * pr7 + x75;
+    let x77 = x0 * x76;
+    let x78 = x0 * pr2;
     let pr18 = x0 * pr7;
-    let x78 = x76 - x1 * pr18 - x0 * pr6;
-    let upright_137 = upright_136 * x78;
-    let x79 = pr18 + x77;
-    let x80 = x0 * x79;
-    let x81 = x1 * x75 + x80;
-    let upright_138 = g * x38 + upright_136 * x81;
-    let x82 = -(upright_48 * upright_136);
-    let upright_139 = x82;
+    let x79 = x77 - x1 * pr18 - x0 * pr6;
+    let upright_137 = upright_136 * x79;
+    let x80 = pr18 + x78;
+    let x81 = x0 * x80;
+    let x82 = x1 * x76 + x81;
+    let upright_138 = g * x39 + upright_136 * x82;
+    let x83 = -(upright_48 * upright_136);
+    let upright_139 = x83;
     let upright_140 = -upright_139;
-    let upright_141 = x82;
+    let upright_141 = x83;
     let upright_142 = -upright_141;
     let upright_143 = -(upright_140 - upright_142);
     let upright_144 = upright_19 * upright_143;
     let upright_145 = upright_20 * upright_137 + upright_138 + upright_47 * upright_123
-        - x67 * upright_144 - x66 * upright_140;
+        - x68 * upright_144 - x67 * upright_140;
     let pr17 = g * x1;
     let upright_150 = pr5 * pr17 + pr4 * pr17 + upright_136 * pr6;
     let upright_151 = upright_32 * upright_137 + upright_150 + upright_47 * upright_135
-        - x70 * upright_144 - x69 * upright_140 - upright_33 * upright_145;
+        - x71 * upright_144 - x70 * upright_140 - upright_33 * upright_145;
     let upright_152 = -(upright_35 * upright_144 + upright_34 * upright_140
         + upright_37 * upright_145 + upright_58 * upright_151);
     let upright_153 = -(upright_39 * upright_144 + upright_38 * upright_140
@@ -12769,14 +12770,14 @@ pub fn upright_linear(
         - upright_64 * upright_156 - upright_58 * upright_157;
     let upright_159 = upright_145 * i0 - upright_45 * upright_155
         - upright_41 * upright_156 - upright_37 * upright_157 - upright_33 * upright_158;
-    let upright_170 = x63;
-    let x83 = -(pr1 * pr10);
-    let upright_175 = x83;
+    let upright_170 = x64;
+    let x84 = -(pr1 * pr10);
+    let upright_175 = x84;
     let upright_176 = -(upright_33 * upright_170);
     let upright_177 = -(d5_flexible_rider.powi(2i32) * k9 * stiffness_factor
-        + g * (x5 * pr8 + x5 * pr3));
+        + g * (x6 * pr8 + x6 * pr3));
     let upright_178 = upright_177 - upright_37 * upright_170 - upright_58 * upright_176;
-    let upright_179 = -((x30 + x5 * pr22) * pr0);
+    let upright_179 = -((x31 + x6 * pr22) * pr0);
     let upright_180 = upright_179 - upright_41 * upright_170 - upright_64 * upright_176
         - upright_66 * upright_178;
     let upright_181 = upright_175 - upright_45 * upright_170 - upright_56 * upright_176
@@ -12790,7 +12791,7 @@ pub fn upright_linear(
     let upright_186 = upright_170 * i0 - upright_45 * upright_182
         - upright_41 * upright_183 - upright_37 * upright_184 - upright_33 * upright_185;
     let upright_197 = -(l8 * pr0);
-    let upright_202 = x83;
+    let upright_202 = x84;
     let upright_203 = -(upright_33 * upright_197);
     let pr19 = l8 * pr10;
     let upright_204 = -pr19;
@@ -12809,11 +12810,11 @@ pub fn upright_linear(
     let upright_213 = upright_197 * i0 - upright_45 * upright_209
         - upright_41 * upright_210 - upright_37 * upright_211 - upright_33 * upright_212;
     let upright_224 = l7 * pr0;
-    let upright_229 = -(k11 * stiffness_factor - x6 * pr26);
+    let upright_229 = -(k11 * stiffness_factor - x7 * pr26);
     let upright_230 = -(upright_33 * upright_224);
-    let upright_231 = x56;
+    let upright_231 = x57;
     let upright_232 = upright_231 - upright_37 * upright_224 - upright_58 * upright_230;
-    let upright_233 = x56;
+    let upright_233 = x57;
     let upright_234 = upright_233 - upright_41 * upright_224 - upright_64 * upright_230
         - upright_66 * upright_232;
     let upright_235 = upright_229 - upright_45 * upright_224 - upright_56 * upright_230
@@ -12826,21 +12827,21 @@ pub fn upright_linear(
         - upright_64 * upright_237 - upright_58 * upright_238;
     let upright_240 = upright_224 * i0 - upright_45 * upright_236
         - upright_41 * upright_237 - upright_37 * upright_238 - upright_33 * upright_239;
-    let upright_241 = -(x80 - upright_20 * x78 + x1.powi(2i32) * pr7
+    let upright_241 = -(x81 - upright_20 * x79 + x1.powi(2i32) * pr7
         + x1.powi(2i32) * pr2);
-    let upright_242 = x76 + upright_20 * x81 - x1 * x79;
-    let x84 = -(upright_20 * upright_48);
-    let upright_243 = x84;
+    let upright_242 = x77 + upright_20 * x82 - x1 * x80;
+    let x85 = -(upright_20 * upright_48);
+    let upright_243 = x85;
     let upright_244 = -upright_243;
-    let upright_245 = x84;
+    let upright_245 = x85;
     let upright_246 = -upright_245;
     let upright_247 = -(upright_244 - upright_246);
     let upright_248 = upright_19 * upright_247;
-    let upright_249 = upright_20 * upright_241 + upright_242 - x67 * upright_248
-        - x66 * upright_244;
-    let upright_250 = -(x77 - upright_20 * pr6);
-    let upright_251 = upright_32 * upright_241 + upright_250 - x70 * upright_248
-        - x69 * upright_244 - upright_33 * upright_249;
+    let upright_249 = upright_20 * upright_241 + upright_242 - x68 * upright_248
+        - x67 * upright_244;
+    let upright_250 = -(x78 - upright_20 * pr6);
+    let upright_251 = upright_32 * upright_241 + upright_250 - x71 * upright_248
+        - x70 * upright_244 - upright_33 * upright_249;
     let upright_252 = -(upright_35 * upright_248 + upright_34 * upright_244
         + upright_37 * upright_249 + upright_58 * upright_251);
     let upright_253 = -(upright_39 * upright_248 + upright_38 * upright_244
@@ -12857,8 +12858,8 @@ pub fn upright_linear(
         - upright_64 * upright_256 - upright_58 * upright_257;
     let upright_259 = upright_249 * i0 - upright_45 * upright_255
         - upright_41 * upright_256 - upright_37 * upright_257 - upright_33 * upright_258;
-    let upright_260 = -(x74 - upright_32 * x78);
-    let upright_261 = x77 + upright_32 * x81;
+    let upright_260 = -(x75 - upright_32 * x79);
+    let upright_261 = x78 + upright_32 * x82;
     let pr24 = upright_32 * upright_48;
     let upright_262 = -pr24;
     let upright_263 = -upright_262;
@@ -12866,11 +12867,11 @@ pub fn upright_linear(
     let upright_265 = -upright_264;
     let upright_266 = -(upright_263 - upright_265);
     let upright_267 = upright_19 * upright_266;
-    let upright_268 = upright_20 * upright_260 + upright_261 - x67 * upright_267
-        - x66 * upright_263;
+    let upright_268 = upright_20 * upright_260 + upright_261 - x68 * upright_267
+        - x67 * upright_263;
     let upright_269 = upright_32 * pr6;
-    let upright_270 = upright_32 * upright_260 + upright_269 - x70 * upright_267
-        - x69 * upright_263 - upright_33 * upright_268;
+    let upright_270 = upright_32 * upright_260 + upright_269 - x71 * upright_267
+        - x70 * upright_263 - upright_33 * upright_268;
     let upright_271 = -(upright_35 * upright_267 + upright_34 * upright_263
         + upright_37 * upright_268 + upright_58 * upright_270);
     let upright_272 = -(upright_39 * upright_267 + upright_38 * upright_263
@@ -12927,7 +12928,7 @@ pub fn upright_linear(
         - upright_66 * upright_305;
     let upright_307 = upright_300 * i1 - upright_56 * upright_304
         - upright_64 * upright_305 - upright_58 * upright_306;
-    let upright_308 = x68 - upright_45 * upright_304 - upright_41 * upright_305
+    let upright_308 = x69 - upright_45 * upright_304 - upright_41 * upright_305
         - upright_37 * upright_306 - upright_33 * upright_307;
     let upright_309 = -upright_58;
     let upright_310 = -(upright_64 + upright_66 * upright_309);
@@ -12937,7 +12938,7 @@ pub fn upright_linear(
     let upright_313 = upright_310 * i3 - upright_70 * upright_312;
     let upright_314 = upright_309 * i2 - upright_62 * upright_312
         - upright_66 * upright_313;
-    let upright_315 = x71 - upright_56 * upright_312 - upright_64 * upright_313
+    let upright_315 = x72 - upright_56 * upright_312 - upright_64 * upright_313
         - upright_58 * upright_314;
     let upright_316 = -(upright_45 * upright_312 + upright_41 * upright_313
         + upright_37 * upright_314 + upright_33 * upright_315);
@@ -12962,14 +12963,14 @@ pub fn upright_linear(
     let upright_330 = -(upright_62 + upright_70 * upright_329);
     let upright_331 = upright_330 * i4;
     let upright_332 = upright_329 * i3 - upright_70 * upright_331;
-    let upright_333 = x72 - upright_62 * upright_331 - upright_66 * upright_332;
+    let upright_333 = x73 - upright_62 * upright_331 - upright_66 * upright_332;
     let upright_334 = -(upright_56 * upright_331 + upright_64 * upright_332
         + upright_58 * upright_333);
     let upright_335 = -(upright_45 * upright_331 + upright_41 * upright_332
         + upright_37 * upright_333 + upright_33 * upright_334);
     let upright_336 = -upright_70;
     let upright_337 = upright_336 * i4;
-    let upright_338 = x73 - upright_70 * upright_337;
+    let upright_338 = x74 - upright_70 * upright_337;
     let upright_339 = -(upright_62 * upright_337 + upright_66 * upright_338);
     let upright_340 = -(upright_56 * upright_337 + upright_64 * upright_338
         + upright_58 * upright_339);
@@ -13151,6 +13152,7 @@ pub fn upright_linear(
             upright_18,
             [1.0, upright_15, upright_30],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_23, upright_50, upright_54, upright_59, upright_67, upright_71],
             [upright_23, upright_50, upright_53, upright_57, upright_63, upright_49],

@@ -442,7 +442,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 1317usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 2175usize),
-        ("upright_linear", 449usize),
+        ("upright_linear", 454usize),
     ],
     components: &["whipple", "lateral", "gyro"],
     roles: Roles {
@@ -7347,7 +7347,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 449 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 454 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -7390,173 +7390,174 @@ pub fn upright_linear(
     let ig22 = p[30usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = l1 * x0 + l2 * x1;
-    let x4 = rr - l2 * x0 + l1 * x1;
-    let x5 = d2 + l4;
-    let x6 = d3 + l3;
-    let x7 = d3 * x1;
-    let x8 = ic31 * x1;
-    let x9 = ic31 * x0;
-    let x10 = ie31 * x1;
-    let pr7 = mc * x3;
-    let x11 = pr7;
-    let x12 = mc * x4;
-    let x13 = rr * md;
-    let x14 = mf + mg;
-    let x15 = ic33 * x0;
-    let x16 = ic11 * x1;
-    let x17 = if11 + ig11;
-    let x18 = x0 * x17;
-    let x19 = x1 * x17;
-    let x20 = ie33 + if11 + ig11;
-    let x21 = ie31 * x0;
-    let x22 = ie33 * x0;
-    let x23 = d1 + d3 + l3;
-    let x24 = x1 * x5 + x0 * x23;
-    let x25 = d1 + d3;
-    let x26 = x1 * x25;
-    let x27 = d2 * x1 + x0 * x25;
-    let pr3 = me * x6;
-    let x28 = pr3;
-    let pr8 = me * x24;
-    let x29 = pr8;
-    let x30 = ie11 * x1;
-    let x31 = d3 - rf * x1;
-    let pr4 = d3 * x14;
-    let x32 = pr4 + x28;
-    let x33 = rr - x0 * x5 + x1 * x23;
-    let x34 = rr - x2 + x26;
-    let x35 = me * x33;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = rr - l2 * x0 + l1 * x1;
+    let x6 = d2 + l4;
+    let x7 = d3 + l3;
+    let x8 = d3 * x1;
+    let x9 = ic31 * x1;
+    let x10 = ic31 * x0;
+    let x11 = ie31 * x1;
+    let pr7 = mc * x4;
+    let x12 = pr7;
+    let x13 = mc * x5;
+    let x14 = rr * md;
+    let x15 = mf + mg;
+    let x16 = ic33 * x0;
+    let x17 = ic11 * x1;
+    let x18 = if11 + ig11;
+    let x19 = x0 * x18;
+    let x20 = x1 * x18;
+    let x21 = ie33 + if11 + ig11;
+    let x22 = ie31 * x0;
+    let x23 = ie33 * x0;
+    let x24 = d1 + d3 + l3;
+    let x25 = x1 * x6 + x0 * x24;
+    let x26 = d1 + d3;
+    let x27 = x1 * x26;
+    let x28 = x2 + x0 * x26;
+    let pr3 = me * x7;
+    let x29 = pr3;
+    let pr8 = me * x25;
+    let x30 = pr8;
+    let x31 = ie11 * x1;
+    let x32 = d3 - rf * x1;
+    let pr4 = d3 * x15;
+    let x33 = pr4 + x29;
+    let x34 = rr - x0 * x6 + x1 * x24;
+    let x35 = rr - x3 + x27;
+    let x36 = me * x34;
     let upright_1 = mc + md + me + mf + mg;
-    let pr9 = mf * x27;
-    let pr10 = mg * x27;
-    let upright_4 = x11 + x29 + pr9 + pr10;
-    let upright_5 = x12 + x13 + x35 + x14 * x34;
+    let pr9 = mf * x28;
+    let pr10 = mg * x28;
+    let upright_4 = x12 + x30 + pr9 + pr10;
+    let upright_5 = x13 + x14 + x36 + x15 * x35;
     let upright_6 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11
-        + mc * x3.powi(2i32) - x1 * (x9 - x16) - x1 * (x21 - x30)
-        - x0 * (x8 + x10 - x15 - x18 - x22) + me * x24.powi(2i32) + mf * x27.powi(2i32)
-        + mg * x27.powi(2i32);
-    let upright_7 = x4 * pr7 + x33 * pr8 + x34 * pr9 + x34 * pr10
-        - x1 * (x8 + x10 - x15 - x22)
-        + x0 * (x9 - if11 * x1 - x1 * ig11 - x16 + x19 + x21 - x30);
-    let upright_8 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x8 + x10 + x18 + ie11 * x0)
-        + x1 * (x9 + ic33 * x1 + ie33 * x1 + x19 + x21) + me * x33.powi(2i32)
-        + mf * x34.powi(2i32) + mg * x34.powi(2i32);
+        + mc * x4.powi(2i32) - x1 * (x10 - x17) - x1 * (x22 - x31)
+        - x0 * (x9 + x11 - x16 - x19 - x23) + me * x25.powi(2i32) + mf * x28.powi(2i32)
+        + mg * x28.powi(2i32);
+    let upright_7 = x5 * pr7 + x34 * pr8 + x35 * pr9 + x35 * pr10
+        - x1 * (x9 + x11 - x16 - x23)
+        + x0 * (x10 - if11 * x1 - x1 * ig11 - x17 + x20 + x22 - x31);
+    let upright_8 = id11 + mc * x5.powi(2i32) + rr.powi(2i32) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x19 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + x20 + x22) + me * x34.powi(2i32)
+        + mf * x35.powi(2i32) + mg * x35.powi(2i32);
     let upright_11 = if22 + ig22;
-    let upright_12 = -x27;
-    let upright_15 = rf + x2 - x26;
-    let upright_17 = -(rf - rr + x2 - x26);
+    let upright_12 = -x28;
+    let upright_15 = rf + x3 - x27;
+    let upright_17 = -(rf - rr + x3 - x27);
     let upright_18 = -upright_17;
-    let x36 = 1.0 / rf;
-    let upright_19 = x36;
-    let upright_20 = x27;
+    let x37 = 1.0 / rf;
+    let upright_19 = x37;
+    let upright_20 = x28;
     let upright_21 = 1.0 / upright_20;
     let upright_22 = upright_18 * upright_21;
-    let upright_23 = x36;
+    let upright_23 = x37;
     let upright_24 = 1.0 / upright_12;
-    let x37 = upright_5 + upright_4 * upright_22;
-    let x38 = upright_7 + upright_6 * upright_22;
-    let upright_25 = upright_8 + upright_7 * upright_22 + upright_22 * x38;
+    let x38 = upright_5 + upright_4 * upright_22;
+    let x39 = upright_7 + upright_6 * upright_22;
+    let upright_25 = upright_8 + upright_7 * upright_22 + upright_22 * x39;
     let i0 = 1.0 / upright_25;
     let upright_26 = rr * upright_23;
     let upright_27 = -rr;
-    let x39 = i0;
-    let upright_28 = x39;
-    let upright_29 = x32;
-    let upright_30 = -(x10 - x0 * x20 - x24 * pr3 - x27 * pr4);
-    let upright_31 = x1 * x20 + x21 + x34 * pr4 + x33 * pr3;
-    let upright_32 = x31;
+    let x40 = i0;
+    let upright_28 = x40;
+    let upright_29 = x33;
+    let upright_30 = -(x11 - x0 * x21 - x25 * pr3 - x28 * pr4);
+    let upright_31 = x1 * x21 + x22 + x35 * pr4 + x34 * pr3;
+    let upright_32 = x32;
     let upright_33 = -upright_32;
     let upright_34 = upright_21 * upright_33;
-    let x40 = upright_29 + upright_4 * upright_34;
-    let x41 = upright_30 + upright_6 * upright_34;
+    let x41 = upright_29 + upright_4 * upright_34;
+    let x42 = upright_30 + upright_6 * upright_34;
     let upright_35 = upright_28
-        * (upright_31 + upright_7 * upright_34 + upright_22 * x41);
+        * (upright_31 + upright_7 * upright_34 + upright_22 * x42);
     let upright_36 = u6 * upright_26;
-    let x42 = u9 + upright_36;
-    let upright_37 = -(g * (x11 + x29 + x14 * x27));
+    let x43 = u9 + upright_36;
+    let upright_37 = -(g * (x12 + x30 + x15 * x28));
     let upright_38 = u6 * upright_27;
     let upright_39 = id22 + upright_1 * upright_27.powi(2i32)
         + upright_11 * upright_26.powi(2i32);
     let upright_40 = 1.0 / upright_39;
     let upright_41 = ig22 * upright_26 * upright_40;
-    let upright_42 = ie33 + if11 + ig11 + me * x6.powi(2i32) + d3.powi(2i32) * x14;
-    let upright_43 = upright_42 + upright_30 * upright_34 + upright_34 * x41;
+    let upright_42 = ie33 + if11 + ig11 + me * x7.powi(2i32) + d3.powi(2i32) * x15;
+    let upright_43 = upright_42 + upright_30 * upright_34 + upright_34 * x42;
     let upright_44 = upright_43 - upright_25 * upright_35.powi(2i32);
     let i1 = 1.0 / upright_44;
     let upright_46 = ig22 - upright_39 * upright_41.powi(2i32);
-    let upright_51 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_51 = -(rf - rr - d1 * x1 + x3 - x8);
     let upright_59 = -(upright_24 * upright_51);
-    let upright_61 = x31;
+    let upright_61 = x32;
     let upright_66 = -(upright_24 * upright_61);
-    let upright_68 = g * (x12 + x13 + x35 + mf * x34 + mg * x34);
+    let upright_68 = g * (x13 + x14 + x36 + mf * x35 + mg * x35);
     let upright_69 = upright_68 + upright_37 * upright_59;
-    let upright_72 = g * x32;
+    let upright_72 = g * x33;
     let upright_73 = upright_72 + upright_37 * upright_66 - upright_35 * upright_69;
     let upright_74 = upright_73 * i1;
     let upright_75 = upright_69 * i0 - upright_35 * upright_74;
-    let upright_81 = x31;
+    let upright_81 = x32;
     let pr6 = rf * x0;
     let upright_85 = pr6;
     let upright_86 = upright_19 * upright_85;
     let upright_89 = -(upright_24 * upright_81);
     let upright_90 = -(rr * upright_86);
     let upright_91 = upright_21 * upright_90;
-    let upright_95 = x7 - rf * x1.powi(2i32);
+    let upright_95 = x8 - rf * x1.powi(2i32);
     let upright_101 = -(upright_24 * upright_95);
     let upright_105 = u6 * upright_91;
     let pr0 = if22 * upright_36;
-    let x43 = x1 * pr0;
-    let pr1 = ig22 * x42;
-    let x44 = x1 * pr1;
+    let x44 = x1 * pr0;
+    let pr1 = ig22 * x43;
+    let x45 = x1 * pr1;
     let pr2 = u6 * id22;
-    let x45 = x1 * pr2 + x43 + x44;
-    let x46 = x0 * x45;
-    let x47 = x0 * pr0;
-    let x48 = x0 * pr1;
+    let x46 = x1 * pr2 + x44 + x45;
+    let x47 = x0 * x46;
+    let x48 = x0 * pr0;
+    let x49 = x0 * pr1;
     let pr5 = x0 * x1;
-    let x49 = x46 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
-    let upright_106 = upright_105 * x49;
-    let x50 = x0 * pr2 + x47 + x48;
-    let x51 = x0 * x50;
-    let x52 = x1 * x45 + x51;
-    let upright_107 = upright_105 * x52 + g * (x28 + d3 * mf + d3 * mg);
-    let x53 = -(upright_38 * upright_105);
-    let upright_108 = x53;
+    let x50 = x47 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_106 = upright_105 * x50;
+    let x51 = x0 * pr2 + x48 + x49;
+    let x52 = x0 * x51;
+    let x53 = x1 * x46 + x52;
+    let upright_107 = upright_105 * x53 + g * (x29 + d3 * mf + d3 * mg);
+    let x54 = -(upright_38 * upright_105);
+    let upright_108 = x54;
     let upright_109 = -upright_108;
-    let upright_110 = x53;
+    let upright_110 = x54;
     let upright_111 = -upright_110;
     let upright_112 = -(upright_109 - upright_111);
     let upright_113 = upright_21 * upright_112;
     let upright_114 = upright_22 * upright_106 + upright_107 + upright_37 * upright_89
-        - x38 * upright_113 - x37 * upright_109;
-    let x54 = x43 + x44;
-    let upright_117 = upright_105 * x54 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+        - x39 * upright_113 - x38 * upright_109;
+    let x55 = x44 + x45;
+    let upright_117 = upright_105 * x55 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
     let upright_118 = upright_34 * upright_106 + upright_117 + upright_37 * upright_101
-        - x41 * upright_113 - x40 * upright_109 - upright_35 * upright_114;
+        - x42 * upright_113 - x41 * upright_109 - upright_35 * upright_114;
     let upright_119 = upright_118 * i1;
     let upright_120 = upright_114 * i0 - upright_35 * upright_119;
-    let upright_121 = -(x51 - upright_22 * x49 + x1.powi(2i32) * pr2
+    let upright_121 = -(x52 - upright_22 * x50 + x1.powi(2i32) * pr2
         + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_122 = x46 + upright_22 * x52 - x1 * x50;
-    let x55 = -(upright_22 * upright_38);
-    let upright_123 = x55;
+    let upright_122 = x47 + upright_22 * x53 - x1 * x51;
+    let x56 = -(upright_22 * upright_38);
+    let upright_123 = x56;
     let upright_124 = -upright_123;
-    let upright_125 = x55;
+    let upright_125 = x56;
     let upright_126 = -upright_125;
     let upright_127 = -(upright_124 - upright_126);
     let upright_128 = upright_21 * upright_127;
-    let upright_129 = upright_22 * upright_121 + upright_122 - x38 * upright_128
-        - x37 * upright_124;
-    let upright_130 = -(x47 + x48 - upright_22 * x54);
-    let upright_131 = upright_34 * upright_121 + upright_130 - x41 * upright_128
-        - x40 * upright_124 - upright_35 * upright_129;
+    let upright_129 = upright_22 * upright_121 + upright_122 - x39 * upright_128
+        - x38 * upright_124;
+    let upright_130 = -(x48 + x49 - upright_22 * x55);
+    let upright_131 = upright_34 * upright_121 + upright_130 - x42 * upright_128
+        - x41 * upright_124 - upright_35 * upright_129;
     let upright_132 = upright_131 * i1;
     let upright_133 = upright_129 * i0 - upright_35 * upright_132;
-    let upright_134 = -(x43 + x44 - upright_34 * x49);
-    let upright_135 = upright_34 * x52 + x0 * (pr0 + pr1);
+    let upright_134 = -(x44 + x45 - upright_34 * x50);
+    let upright_135 = upright_34 * x53 + x0 * (pr0 + pr1);
     let pr11 = upright_34 * upright_38;
     let upright_136 = -pr11;
     let upright_137 = -upright_136;
@@ -7564,16 +7565,16 @@ pub fn upright_linear(
     let upright_139 = -upright_138;
     let upright_140 = -(upright_137 - upright_139);
     let upright_141 = upright_21 * upright_140;
-    let upright_142 = upright_22 * upright_134 + upright_135 - x38 * upright_141
-        - x37 * upright_137;
-    let upright_143 = upright_34 * x54;
-    let upright_144 = upright_34 * upright_134 + upright_143 - x41 * upright_141
-        - x40 * upright_137 - upright_35 * upright_142;
+    let upright_142 = upright_22 * upright_134 + upright_135 - x39 * upright_141
+        - x38 * upright_137;
+    let upright_143 = upright_34 * x55;
+    let upright_144 = upright_34 * upright_134 + upright_143 - x42 * upright_141
+        - x41 * upright_137 - upright_35 * upright_142;
     let upright_145 = upright_144 * i1;
     let upright_146 = upright_142 * i0 - upright_35 * upright_145;
     let upright_147 = -upright_35;
     let upright_148 = upright_147 * i1;
-    let upright_149 = x39 - upright_35 * upright_148;
+    let upright_149 = x40 - upright_35 * upright_148;
     let upright_150 = i1;
     let upright_151 = -(upright_35 * upright_150);
     let upright_152 = x0 * d4 + x1 * d5;
@@ -7619,6 +7620,7 @@ pub fn upright_linear(
             upright_20,
             [1.0, upright_17, upright_32],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_25, upright_39, upright_44, upright_46],
             [upright_25, upright_39, upright_43, ig22],

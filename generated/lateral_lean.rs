@@ -498,7 +498,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 1775usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 2586usize),
-        ("upright_linear", 587usize),
+        ("upright_linear", 592usize),
     ],
     components: &["whipple", "lateral", "lean"],
     roles: Roles {
@@ -8455,7 +8455,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 587 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 592 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -8504,208 +8504,209 @@ pub fn upright_linear(
     let c9 = p[38usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = lam_.cos();
-    let x4 = lam_.sin();
-    let x5 = l1 * x0 + l2 * x1;
-    let x6 = rr - l2 * x0 + l1 * x1;
-    let x7 = x0 * x3 + x1 * x4;
-    let x8 = x0 * x4 - x1 * x3;
-    let x9 = d2 + l4;
-    let x10 = d3 + l3;
-    let x11 = d3 * x1;
-    let x12 = ic31 * x1;
-    let x13 = ic31 * x0;
-    let x14 = ie31 * x1;
-    let x15 = ig11 * x7;
-    let x16 = ig31 * x7;
-    let pr7 = mc * x5;
-    let x17 = pr7;
-    let x18 = ic33 * x0;
-    let x19 = ic11 * x1;
-    let x20 = ie33 + if11;
-    let x21 = ie31 * x0;
-    let x22 = ie33 * x0;
-    let x23 = ig11 * x8;
-    let x24 = ig31 * x8;
-    let x25 = if11 * x0;
-    let x26 = d1 + d3 + l3;
-    let x27 = x1 * x9 + x0 * x26;
-    let x28 = d1 + d3;
-    let x29 = x1 * x28;
-    let x30 = d2 * x1 + x0 * x28;
-    let pr2 = me * x10;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = l1 * x0 + l2 * x1;
+    let x7 = rr - l2 * x0 + l1 * x1;
+    let x8 = x0 * x4 + x1 * x5;
+    let x9 = x0 * x5 - x1 * x4;
+    let x10 = d2 + l4;
+    let x11 = d3 + l3;
+    let x12 = d3 * x1;
+    let x13 = ic31 * x1;
+    let x14 = ic31 * x0;
+    let x15 = ie31 * x1;
+    let x16 = ig11 * x8;
+    let x17 = ig31 * x8;
+    let pr7 = mc * x6;
+    let x18 = pr7;
+    let x19 = ic33 * x0;
+    let x20 = ic11 * x1;
+    let x21 = ie33 + if11;
+    let x22 = ie31 * x0;
+    let x23 = ie33 * x0;
+    let x24 = ig11 * x9;
+    let x25 = ig31 * x9;
+    let x26 = if11 * x0;
+    let x27 = d1 + d3 + l3;
+    let x28 = x1 * x10 + x0 * x27;
+    let x29 = d1 + d3;
+    let x30 = x1 * x29;
+    let x31 = x2 + x0 * x29;
+    let pr2 = me * x11;
     let pr1 = d3 * mf;
-    let x31 = pr2 + pr1;
-    let pr8 = me * x27;
-    let x32 = pr8;
-    let pr9 = mf * x30;
-    let x33 = pr9;
-    let x34 = ie11 * x1;
-    let x35 = x16 + x23;
-    let x36 = x24 + ig33 * x7;
-    let x37 = d3 - rf * x1;
+    let x32 = pr2 + pr1;
+    let pr8 = me * x28;
+    let x33 = pr8;
+    let pr9 = mf * x31;
+    let x34 = pr9;
+    let x35 = ie11 * x1;
+    let x36 = x17 + x24;
+    let x37 = x25 + ig33 * x8;
+    let x38 = d3 - rf * x1;
     let pr4 = l6 * mg;
     let pr11 = g * pr4;
-    let x38 = -pr11;
-    let x39 = l5 * x7 - d4_lean * x8 - l6 * x8;
-    let x40 = rr - x0 * x9 + x1 * x26;
-    let x41 = rr - x2 + x29;
-    let x42 = rr - l5 * x8 - d4_lean * x7 - l6 * x7;
-    let x43 = mc * x6 + rr * md + me * x40 + mf * x41 + mg * x42;
-    let x44 = d4_lean + l6;
+    let x39 = -pr11;
+    let x40 = l5 * x8 - d4_lean * x9 - l6 * x9;
+    let x41 = rr - x0 * x10 + x1 * x27;
+    let x42 = rr - x3 + x30;
+    let x43 = rr - l5 * x9 - d4_lean * x8 - l6 * x8;
+    let x44 = mc * x7 + rr * md + me * x41 + mf * x42 + mg * x43;
+    let x45 = d4_lean + l6;
     let upright_1 = mc + md + me + mf + mg;
-    let pr13 = mg * x39;
-    let upright_4 = x17 + x32 + x33 + pr13;
-    let upright_5 = x43;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x5.powi(2i32) - x1 * (x13 - x19)
-        - x1 * (x21 - x34) + x8 * x35 + x7 * x36 - x0 * (x12 + x14 - x18 - x22 - x25)
-        + me * x27.powi(2i32) + mf * x30.powi(2i32) + mg * x39.powi(2i32);
-    let upright_7 = x6 * pr7 + x7 * x35 - x8 * x36 + x40 * pr8 + x41 * pr9 + x42 * pr13
-        + x0 * (x13 - x19 + x21 - x34) - x1 * (x12 + x14 - x18 - x22);
-    let upright_8 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x24)
-        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x25 + ie11 * x0)
-        + x1 * (x13 + ic33 * x1 + ie33 * x1 + if11 * x1 + x21) + me * x40.powi(2i32)
-        + mf * x41.powi(2i32) + mg * x42.powi(2i32);
-    let upright_10 = -x30;
-    let upright_13 = rf + x2 - x29;
-    let upright_15 = -(rf - rr + x2 - x29);
+    let pr13 = mg * x40;
+    let upright_4 = x18 + x33 + x34 + pr13;
+    let upright_5 = x44;
+    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x6.powi(2i32) - x1 * (x14 - x20)
+        - x1 * (x22 - x35) + x9 * x36 + x8 * x37 - x0 * (x13 + x15 - x19 - x23 - x26)
+        + me * x28.powi(2i32) + mf * x31.powi(2i32) + mg * x40.powi(2i32);
+    let upright_7 = x7 * pr7 + x8 * x36 - x9 * x37 + x41 * pr8 + x42 * pr9 + x43 * pr13
+        + x0 * (x14 - x20 + x22 - x35) - x1 * (x13 + x15 - x19 - x23);
+    let upright_8 = id11 + mc * x7.powi(2i32) + rr.powi(2i32) * md + x8 * (x16 - x25)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x26 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + if11 * x1 + x22) + me * x41.powi(2i32)
+        + mf * x42.powi(2i32) + mg * x43.powi(2i32);
+    let upright_10 = -x31;
+    let upright_13 = rf + x3 - x30;
+    let upright_15 = -(rf - rr + x3 - x30);
     let upright_16 = -upright_15;
-    let x45 = 1.0 / rf;
-    let upright_17 = x45;
-    let upright_18 = x30;
+    let x46 = 1.0 / rf;
+    let upright_17 = x46;
+    let upright_18 = x31;
     let upright_19 = 1.0 / upright_18;
     let upright_20 = upright_16 * upright_19;
-    let upright_21 = x45;
+    let upright_21 = x46;
     let upright_22 = 1.0 / upright_10;
-    let x46 = upright_5 + upright_4 * upright_20;
-    let x47 = upright_7 + upright_6 * upright_20;
-    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x47;
+    let x47 = upright_5 + upright_4 * upright_20;
+    let x48 = upright_7 + upright_6 * upright_20;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x48;
     let i0 = 1.0 / upright_23;
     let upright_24 = rr * upright_21;
     let upright_25 = -rr;
-    let x48 = i0;
-    let upright_26 = x48;
-    let upright_27 = x31;
-    let upright_28 = -(x14 - x0 * x20 - x27 * pr2 - x30 * pr1);
-    let upright_29 = x1 * x20 + x21 + x40 * pr2 + x41 * pr1;
-    let upright_30 = x37;
+    let x49 = i0;
+    let upright_26 = x49;
+    let upright_27 = x32;
+    let upright_28 = -(x15 - x0 * x21 - x28 * pr2 - x31 * pr1);
+    let upright_29 = x1 * x21 + x22 + x41 * pr2 + x42 * pr1;
+    let upright_30 = x38;
     let upright_31 = -upright_30;
     let upright_32 = upright_19 * upright_31;
-    let x49 = upright_27 + upright_4 * upright_32;
-    let x50 = upright_28 + upright_6 * upright_32;
+    let x50 = upright_27 + upright_4 * upright_32;
+    let x51 = upright_28 + upright_6 * upright_32;
     let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x50);
+        * (upright_29 + upright_7 * upright_32 + upright_20 * x51);
     let upright_34 = -pr4;
-    let upright_35 = x16 + x23 - x39 * pr4;
-    let upright_36 = x15 - x24 - x42 * pr4;
+    let upright_35 = x17 + x24 - x40 * pr4;
+    let upright_36 = x16 - x25 - x43 * pr4;
     let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
     let upright_38 = u6 * upright_24;
     let upright_39 = -(g
-        * (x17 + x32 + x33
-            + mg * (x1 * (l5 * x4 + x3 * x44) + x0 * (l5 * x3 - x4 * x44))));
+        * (x18 + x33 + x34
+            + mg * (x1 * (l5 * x5 + x4 * x45) + x0 * (l5 * x4 - x5 * x45))));
     let upright_40 = u6 * upright_25;
     let upright_41 = ig11 + l6.powi(2i32) * mg;
     let upright_42 = id22 + upright_1 * upright_25.powi(2i32)
         + if22 * upright_24.powi(2i32);
-    let upright_44 = ie33 + if11 + me * x10.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_45 = upright_44 + upright_28 * upright_32 + upright_32 * x50;
+    let upright_44 = ie33 + if11 + me * x11.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_45 = upright_44 + upright_28 * upright_32 + upright_32 * x51;
     let upright_46 = upright_45 - upright_23 * upright_33.powi(2i32);
     let i1 = 1.0 / upright_46;
-    let x51 = i1;
-    let upright_47 = x51;
+    let x52 = i1;
+    let upright_47 = x52;
     let upright_48 = upright_47
         * (upright_32 * upright_35 - upright_23 * upright_33 * upright_37);
     let upright_49 = upright_41 - upright_23 * upright_37.powi(2i32)
         - upright_46 * upright_48.powi(2i32);
     let i2 = 1.0 / upright_49;
-    let upright_53 = -(rf - rr - d1 * x1 + x2 - x11);
+    let upright_53 = -(rf - rr - d1 * x1 + x3 - x12);
     let upright_61 = -(upright_22 * upright_53);
-    let upright_63 = x37;
+    let upright_63 = x38;
     let upright_68 = -(upright_22 * upright_63);
-    let upright_69 = g * x43;
+    let upright_69 = g * x44;
     let upright_70 = upright_69 + upright_39 * upright_61;
-    let upright_73 = x38;
+    let upright_73 = x39;
     let upright_74 = g * pr1 + g * pr2;
     let upright_75 = upright_74 + upright_39 * upright_68 - upright_33 * upright_70;
     let upright_76 = upright_73 - upright_37 * upright_70 - upright_48 * upright_75;
     let upright_77 = upright_76 * i2;
     let upright_78 = upright_75 * i1 - upright_48 * upright_77;
     let upright_79 = upright_70 * i0 - upright_37 * upright_77 - upright_33 * upright_78;
-    let upright_85 = x37;
+    let upright_85 = x38;
     let pr6 = rf * x0;
     let upright_89 = pr6;
     let upright_90 = upright_17 * upright_89;
     let upright_93 = -(upright_22 * upright_85);
     let upright_94 = -(rr * upright_90);
     let upright_95 = upright_19 * upright_94;
-    let upright_99 = x11 - rf * x1.powi(2i32);
+    let upright_99 = x12 - rf * x1.powi(2i32);
     let upright_105 = -(upright_22 * upright_99);
     let upright_106 = u6 * upright_95;
     let pr0 = if22 * upright_38;
     let pr3 = x1 * pr0;
-    let x52 = pr3;
+    let x53 = pr3;
     let pr5 = u6 * id22;
-    let x53 = x1 * pr5 + x52;
-    let x54 = x0 * x53;
-    let x55 = x0 * pr0;
+    let x54 = x1 * pr5 + x53;
+    let x55 = x0 * x54;
+    let x56 = x0 * pr0;
     let pr12 = x0 * pr5;
-    let x56 = x54 - x1 * pr12 - x0 * pr3;
-    let upright_107 = upright_106 * x56;
-    let x57 = pr12 + x55;
-    let x58 = x0 * x57;
-    let x59 = x1 * x53 + x58;
-    let upright_108 = g * x31 + upright_106 * x59;
-    let x60 = -(upright_40 * upright_106);
-    let upright_109 = x60;
+    let x57 = x55 - x1 * pr12 - x0 * pr3;
+    let upright_107 = upright_106 * x57;
+    let x58 = pr12 + x56;
+    let x59 = x0 * x58;
+    let x60 = x1 * x54 + x59;
+    let upright_108 = g * x32 + upright_106 * x60;
+    let x61 = -(upright_40 * upright_106);
+    let upright_109 = x61;
     let upright_110 = -upright_109;
-    let upright_111 = x60;
+    let upright_111 = x61;
     let upright_112 = -upright_111;
     let upright_113 = -(upright_110 - upright_112);
     let upright_114 = upright_19 * upright_113;
     let upright_115 = upright_20 * upright_107 + upright_108 + upright_39 * upright_93
-        - x47 * upright_114 - x46 * upright_110;
+        - x48 * upright_114 - x47 * upright_110;
     let pr10 = g * x1;
     let upright_118 = pr2 * pr10 + pr1 * pr10 + upright_106 * pr3;
     let upright_119 = upright_32 * upright_107 + upright_118 + upright_39 * upright_105
-        - x50 * upright_114 - x49 * upright_110 - upright_33 * upright_115;
+        - x51 * upright_114 - x50 * upright_110 - upright_33 * upright_115;
     let upright_120 = -(upright_35 * upright_114 + upright_34 * upright_110
         + upright_37 * upright_115 + upright_48 * upright_119);
     let upright_121 = upright_120 * i2;
     let upright_122 = upright_119 * i1 - upright_48 * upright_121;
     let upright_123 = upright_115 * i0 - upright_37 * upright_121
         - upright_33 * upright_122;
-    let upright_130 = x38;
-    let upright_133 = -(k9 + x7 * pr11);
+    let upright_130 = x39;
+    let upright_133 = -(k9 + x8 * pr11);
     let upright_134 = -(upright_33 * upright_130);
     let upright_135 = upright_133 - upright_37 * upright_130 - upright_48 * upright_134;
     let upright_136 = upright_135 * i2;
     let upright_137 = upright_134 * i1 - upright_48 * upright_136;
     let upright_138 = upright_130 * i0 - upright_37 * upright_136
         - upright_33 * upright_137;
-    let upright_139 = -(x58 - upright_20 * x56 + x1.powi(2i32) * pr5
+    let upright_139 = -(x59 - upright_20 * x57 + x1.powi(2i32) * pr5
         + x1.powi(2i32) * pr0);
-    let upright_140 = x54 + upright_20 * x59 - x1 * x57;
-    let x61 = -(upright_20 * upright_40);
-    let upright_141 = x61;
+    let upright_140 = x55 + upright_20 * x60 - x1 * x58;
+    let x62 = -(upright_20 * upright_40);
+    let upright_141 = x62;
     let upright_142 = -upright_141;
-    let upright_143 = x61;
+    let upright_143 = x62;
     let upright_144 = -upright_143;
     let upright_145 = -(upright_142 - upright_144);
     let upright_146 = upright_19 * upright_145;
-    let upright_147 = upright_20 * upright_139 + upright_140 - x47 * upright_146
-        - x46 * upright_142;
-    let upright_148 = -(x55 - upright_20 * pr3);
-    let upright_149 = upright_32 * upright_139 + upright_148 - x50 * upright_146
-        - x49 * upright_142 - upright_33 * upright_147;
+    let upright_147 = upright_20 * upright_139 + upright_140 - x48 * upright_146
+        - x47 * upright_142;
+    let upright_148 = -(x56 - upright_20 * pr3);
+    let upright_149 = upright_32 * upright_139 + upright_148 - x51 * upright_146
+        - x50 * upright_142 - upright_33 * upright_147;
     let upright_150 = -(upright_35 * upright_146 + upright_34 * upright_142
         + upright_37 * upright_147 + upright_48 * upright_149);
     let upright_151 = upright_150 * i2;
     let upright_152 = upright_149 * i1 - upright_48 * upright_151;
     let upright_153 = upright_147 * i0 - upright_37 * upright_151
         - upright_33 * upright_152;
-    let upright_154 = -(x52 - upright_32 * x56);
-    let upright_155 = x55 + upright_32 * x59;
+    let upright_154 = -(x53 - upright_32 * x57);
+    let upright_155 = x56 + upright_32 * x60;
     let pr14 = upright_32 * upright_40;
     let upright_156 = -pr14;
     let upright_157 = -upright_156;
@@ -8713,11 +8714,11 @@ pub fn upright_linear(
     let upright_159 = -upright_158;
     let upright_160 = -(upright_157 - upright_159);
     let upright_161 = upright_19 * upright_160;
-    let upright_162 = upright_20 * upright_154 + upright_155 - x47 * upright_161
-        - x46 * upright_157;
+    let upright_162 = upright_20 * upright_154 + upright_155 - x48 * upright_161
+        - x47 * upright_157;
     let upright_163 = upright_32 * pr3;
-    let upright_164 = upright_32 * upright_154 + upright_163 - x50 * upright_161
-        - x49 * upright_157 - upright_33 * upright_162;
+    let upright_164 = upright_32 * upright_154 + upright_163 - x51 * upright_161
+        - x50 * upright_157 - upright_33 * upright_162;
     let upright_165 = -(upright_35 * upright_161 + upright_34 * upright_157
         + upright_37 * upright_162 + upright_48 * upright_164);
     let upright_166 = upright_165 * i2;
@@ -8732,10 +8733,10 @@ pub fn upright_linear(
     let upright_174 = -(upright_37 + upright_48 * upright_173);
     let upright_175 = upright_174 * i2;
     let upright_176 = upright_173 * i1 - upright_48 * upright_175;
-    let upright_177 = x48 - upright_37 * upright_175 - upright_33 * upright_176;
+    let upright_177 = x49 - upright_37 * upright_175 - upright_33 * upright_176;
     let upright_178 = -upright_48;
     let upright_179 = upright_178 * i2;
-    let upright_180 = x51 - upright_48 * upright_179;
+    let upright_180 = x52 - upright_48 * upright_179;
     let upright_181 = -(upright_37 * upright_179 + upright_33 * upright_180);
     let upright_182 = x0 * d4_lateral + x1 * d5;
     let upright_183 = rr - x0 * d5 + x1 * d4_lateral;
@@ -8818,6 +8819,7 @@ pub fn upright_linear(
             upright_18,
             [1.0, upright_15, upright_30],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_23, upright_42, upright_46, upright_49],
             [upright_23, upright_42, upright_45, upright_41],

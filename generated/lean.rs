@@ -477,7 +477,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 1756usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 2298usize),
-        ("upright_linear", 559usize),
+        ("upright_linear", 564usize),
     ],
     components: &["whipple", "lean"],
     roles: Roles {
@@ -8279,7 +8279,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 559 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 564 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -8326,208 +8326,209 @@ pub fn upright_linear(
     let c9 = p[36usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = lam_.cos();
-    let x4 = lam_.sin();
-    let x5 = l1 * x0 + l2 * x1;
-    let x6 = rr - l2 * x0 + l1 * x1;
-    let x7 = x0 * x3 + x1 * x4;
-    let x8 = x0 * x4 - x1 * x3;
-    let x9 = d2 + l4;
-    let x10 = d3 + l3;
-    let x11 = d3 * x1;
-    let x12 = ic31 * x1;
-    let x13 = ic31 * x0;
-    let x14 = ie31 * x1;
-    let x15 = ig11 * x7;
-    let x16 = ig31 * x7;
-    let pr7 = mc * x5;
-    let x17 = pr7;
-    let pr2 = me * x10;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = l1 * x0 + l2 * x1;
+    let x7 = rr - l2 * x0 + l1 * x1;
+    let x8 = x0 * x4 + x1 * x5;
+    let x9 = x0 * x5 - x1 * x4;
+    let x10 = d2 + l4;
+    let x11 = d3 + l3;
+    let x12 = d3 * x1;
+    let x13 = ic31 * x1;
+    let x14 = ic31 * x0;
+    let x15 = ie31 * x1;
+    let x16 = ig11 * x8;
+    let x17 = ig31 * x8;
+    let pr7 = mc * x6;
+    let x18 = pr7;
+    let pr2 = me * x11;
     let pr1 = d3 * mf;
-    let x18 = pr2 + pr1;
-    let x19 = ic33 * x0;
-    let x20 = ic11 * x1;
-    let x21 = ie33 + if11;
-    let x22 = ie31 * x0;
-    let x23 = ie33 * x0;
-    let x24 = ig11 * x8;
-    let x25 = ig31 * x8;
-    let x26 = if11 * x0;
-    let x27 = d1 + d3 + l3;
-    let x28 = x1 * x9 + x0 * x27;
-    let x29 = d1 + d3;
-    let x30 = x1 * x29;
-    let x31 = d2 * x1 + x0 * x29;
-    let pr8 = me * x28;
-    let x32 = pr8;
-    let pr9 = mf * x31;
-    let x33 = pr9;
-    let x34 = ie11 * x1;
-    let x35 = x16 + x24;
-    let x36 = x25 + ig33 * x7;
-    let x37 = d3 - rf * x1;
+    let x19 = pr2 + pr1;
+    let x20 = ic33 * x0;
+    let x21 = ic11 * x1;
+    let x22 = ie33 + if11;
+    let x23 = ie31 * x0;
+    let x24 = ie33 * x0;
+    let x25 = ig11 * x9;
+    let x26 = ig31 * x9;
+    let x27 = if11 * x0;
+    let x28 = d1 + d3 + l3;
+    let x29 = x1 * x10 + x0 * x28;
+    let x30 = d1 + d3;
+    let x31 = x1 * x30;
+    let x32 = x2 + x0 * x30;
+    let pr8 = me * x29;
+    let x33 = pr8;
+    let pr9 = mf * x32;
+    let x34 = pr9;
+    let x35 = ie11 * x1;
+    let x36 = x17 + x25;
+    let x37 = x26 + ig33 * x8;
+    let x38 = d3 - rf * x1;
     let pr4 = l6 * mg;
     let pr11 = g * pr4;
-    let x38 = -pr11;
-    let x39 = l5 * x7 - d4 * x8 - l6 * x8;
-    let x40 = rr - x0 * x9 + x1 * x27;
-    let x41 = rr - x2 + x30;
-    let x42 = rr - l5 * x8 - d4 * x7 - l6 * x7;
-    let x43 = mc * x6 + rr * md + me * x40 + mf * x41 + mg * x42;
-    let x44 = d4 + l6;
+    let x39 = -pr11;
+    let x40 = l5 * x8 - d4 * x9 - l6 * x9;
+    let x41 = rr - x0 * x10 + x1 * x28;
+    let x42 = rr - x3 + x31;
+    let x43 = rr - l5 * x9 - d4 * x8 - l6 * x8;
+    let x44 = mc * x7 + rr * md + me * x41 + mf * x42 + mg * x43;
+    let x45 = d4 + l6;
     let upright_1 = mc + md + me + mf + mg;
-    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x5.powi(2i32) - x1 * (x13 - x20)
-        - x1 * (x22 - x34) + x8 * x35 + x7 * x36 - x0 * (x12 + x14 - x19 - x23 - x26)
-        + me * x28.powi(2i32) + mf * x31.powi(2i32) + mg * x39.powi(2i32);
-    let pr13 = mg * x39;
-    let upright_4 = x6 * pr7 + x7 * x35 - x8 * x36 + x40 * pr8 + x41 * pr9 + x42 * pr13
-        + x0 * (x13 - x20 + x22 - x34) - x1 * (x12 + x14 - x19 - x23);
-    let upright_5 = id11 + mc * x6.powi(2i32) + rr.powi(2i32) * md + x7 * (x15 - x25)
-        - x8 * (x16 - ig33 * x8) + x0 * (ic11 * x0 + x12 + x14 + x26 + ie11 * x0)
-        + x1 * (x13 + ic33 * x1 + ie33 * x1 + if11 * x1 + x22) + me * x40.powi(2i32)
-        + mf * x41.powi(2i32) + mg * x42.powi(2i32);
-    let upright_7 = -(rf - rr + x2 - x30);
-    let upright_8 = -x31;
+    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x6.powi(2i32) - x1 * (x14 - x21)
+        - x1 * (x23 - x35) + x9 * x36 + x8 * x37 - x0 * (x13 + x15 - x20 - x24 - x27)
+        + me * x29.powi(2i32) + mf * x32.powi(2i32) + mg * x40.powi(2i32);
+    let pr13 = mg * x40;
+    let upright_4 = x7 * pr7 + x8 * x36 - x9 * x37 + x41 * pr8 + x42 * pr9 + x43 * pr13
+        + x0 * (x14 - x21 + x23 - x35) - x1 * (x13 + x15 - x20 - x24);
+    let upright_5 = id11 + mc * x7.powi(2i32) + rr.powi(2i32) * md + x8 * (x16 - x26)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x27 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + if11 * x1 + x23) + me * x41.powi(2i32)
+        + mf * x42.powi(2i32) + mg * x43.powi(2i32);
+    let upright_7 = -(rf - rr + x3 - x31);
+    let upright_8 = -x32;
     let upright_10 = -upright_7;
-    let upright_12 = rf + x2 - x30;
-    let x45 = 1.0 / rf;
-    let upright_14 = x45;
-    let upright_15 = x31;
+    let upright_12 = rf + x3 - x31;
+    let x46 = 1.0 / rf;
+    let upright_14 = x46;
+    let upright_15 = x32;
     let upright_16 = 1.0 / upright_15;
     let upright_17 = upright_10 * upright_16;
-    let upright_18 = x45;
+    let upright_18 = x46;
     let upright_19 = 1.0 / upright_8;
-    let x46 = upright_4 + upright_3 * upright_17;
-    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x46;
+    let x47 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x47;
     let i0 = 1.0 / upright_20;
     let upright_21 = rr * upright_18;
     let upright_22 = -rr;
-    let x47 = i0;
-    let upright_23 = x47;
-    let upright_24 = -(x14 - x0 * x21 - x28 * pr2 - x31 * pr1);
-    let upright_25 = x1 * x21 + x22 + x40 * pr2 + x41 * pr1;
-    let upright_26 = x37;
+    let x48 = i0;
+    let upright_23 = x48;
+    let upright_24 = -(x15 - x0 * x22 - x29 * pr2 - x32 * pr1);
+    let upright_25 = x1 * x22 + x23 + x41 * pr2 + x42 * pr1;
+    let upright_26 = x38;
     let upright_27 = -upright_26;
     let upright_28 = upright_16 * upright_27;
-    let x48 = upright_24 + upright_3 * upright_28;
+    let x49 = upright_24 + upright_3 * upright_28;
     let upright_29 = upright_23
-        * (upright_25 + upright_4 * upright_28 + upright_17 * x48);
-    let upright_30 = x16 + x24 - x39 * pr4;
-    let upright_31 = x15 - x25 - x42 * pr4;
+        * (upright_25 + upright_4 * upright_28 + upright_17 * x49);
+    let upright_30 = x17 + x25 - x40 * pr4;
+    let upright_31 = x16 - x26 - x43 * pr4;
     let upright_32 = upright_23 * (upright_31 + upright_17 * upright_30);
-    let upright_33 = x17 + x32 + x33 + pr13;
-    let upright_34 = x43;
+    let upright_33 = x18 + x33 + x34 + pr13;
+    let upright_34 = x44;
     let upright_35 = u6 * upright_21;
     let upright_36 = -(g
-        * (x17 + x32 + x33
-            + mg * (x1 * (l5 * x4 + x3 * x44) + x0 * (l5 * x3 - x4 * x44))));
+        * (x18 + x33 + x34
+            + mg * (x1 * (l5 * x5 + x4 * x45) + x0 * (l5 * x4 - x5 * x45))));
     let upright_37 = u6 * upright_22;
     let upright_38 = ig11 + l6.powi(2i32) * mg;
     let upright_39 = id22 + upright_1 * upright_22.powi(2i32)
         + if22 * upright_21.powi(2i32);
-    let upright_41 = ie33 + if11 + me * x10.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_42 = upright_41 + upright_24 * upright_28 + upright_28 * x48;
+    let upright_41 = ie33 + if11 + me * x11.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_42 = upright_41 + upright_24 * upright_28 + upright_28 * x49;
     let upright_43 = upright_42 - upright_20 * upright_29.powi(2i32);
     let i1 = 1.0 / upright_43;
-    let x49 = i1;
-    let upright_44 = x49;
+    let x50 = i1;
+    let upright_44 = x50;
     let upright_45 = upright_44
         * (upright_28 * upright_30 - upright_20 * upright_29 * upright_32);
     let upright_46 = upright_38 - upright_20 * upright_32.powi(2i32)
         - upright_43 * upright_45.powi(2i32);
     let i2 = 1.0 / upright_46;
     let upright_47 = -pr4;
-    let upright_48 = x18;
-    let upright_51 = -(rf - rr - d1 * x1 + x2 - x11);
+    let upright_48 = x19;
+    let upright_51 = -(rf - rr - d1 * x1 + x3 - x12);
     let upright_59 = -(upright_19 * upright_51);
-    let upright_61 = x37;
+    let upright_61 = x38;
     let upright_66 = -(upright_19 * upright_61);
-    let upright_68 = g * x43;
+    let upright_68 = g * x44;
     let upright_69 = upright_68 + upright_36 * upright_59;
-    let upright_72 = x38;
+    let upright_72 = x39;
     let upright_73 = g * pr1 + g * pr2;
     let upright_74 = upright_73 + upright_36 * upright_66 - upright_29 * upright_69;
     let upright_75 = upright_72 - upright_32 * upright_69 - upright_45 * upright_74;
     let upright_76 = upright_75 * i2;
     let upright_77 = upright_74 * i1 - upright_45 * upright_76;
     let upright_78 = upright_69 * i0 - upright_32 * upright_76 - upright_29 * upright_77;
-    let upright_84 = x37;
+    let upright_84 = x38;
     let pr6 = rf * x0;
     let upright_88 = pr6;
     let upright_89 = upright_14 * upright_88;
     let upright_92 = -(upright_19 * upright_84);
     let upright_93 = -(rr * upright_89);
     let upright_94 = upright_16 * upright_93;
-    let upright_98 = x11 - rf * x1.powi(2i32);
+    let upright_98 = x12 - rf * x1.powi(2i32);
     let upright_104 = -(upright_19 * upright_98);
     let upright_105 = u6 * upright_94;
     let pr0 = if22 * upright_35;
     let pr3 = x1 * pr0;
-    let x50 = pr3;
+    let x51 = pr3;
     let pr5 = u6 * id22;
-    let x51 = x1 * pr5 + x50;
-    let x52 = x0 * x51;
-    let x53 = x0 * pr0;
+    let x52 = x1 * pr5 + x51;
+    let x53 = x0 * x52;
+    let x54 = x0 * pr0;
     let pr12 = x0 * pr5;
-    let x54 = x52 - x1 * pr12 - x0 * pr3;
-    let upright_106 = upright_105 * x54;
-    let x55 = pr12 + x53;
-    let x56 = x0 * x55;
-    let x57 = x1 * x51 + x56;
-    let upright_107 = g * x18 + upright_105 * x57;
-    let x58 = -(upright_37 * upright_105);
-    let upright_108 = x58;
-    let upright_109 = x58;
+    let x55 = x53 - x1 * pr12 - x0 * pr3;
+    let upright_106 = upright_105 * x55;
+    let x56 = pr12 + x54;
+    let x57 = x0 * x56;
+    let x58 = x1 * x52 + x57;
+    let upright_107 = g * x19 + upright_105 * x58;
+    let x59 = -(upright_37 * upright_105);
+    let upright_108 = x59;
+    let upright_109 = x59;
     let upright_110 = -upright_109;
     let upright_111 = upright_108 + upright_110;
     let upright_112 = upright_16 * upright_111;
     let upright_113 = -upright_108;
-    let x59 = upright_34 + upright_17 * upright_33;
+    let x60 = upright_34 + upright_17 * upright_33;
     let upright_114 = upright_17 * upright_106 + upright_107 + upright_36 * upright_92
-        - x46 * upright_112 - upright_113 * x59;
+        - x47 * upright_112 - upright_113 * x60;
     let pr10 = g * x1;
     let upright_117 = pr2 * pr10 + pr1 * pr10 + upright_105 * pr3;
-    let x60 = upright_48 + upright_28 * upright_33;
+    let x61 = upright_48 + upright_28 * upright_33;
     let upright_118 = upright_28 * upright_106 + upright_117 + upright_36 * upright_104
-        - x48 * upright_112 - upright_113 * x60 - upright_29 * upright_114;
+        - x49 * upright_112 - upright_113 * x61 - upright_29 * upright_114;
     let upright_119 = -(upright_30 * upright_112 + upright_47 * upright_113
         + upright_32 * upright_114 + upright_45 * upright_118);
     let upright_120 = upright_119 * i2;
     let upright_121 = upright_118 * i1 - upright_45 * upright_120;
     let upright_122 = upright_114 * i0 - upright_32 * upright_120
         - upright_29 * upright_121;
-    let upright_129 = x38;
-    let upright_132 = -(k9 + x7 * pr11);
+    let upright_129 = x39;
+    let upright_132 = -(k9 + x8 * pr11);
     let upright_133 = -(upright_29 * upright_129);
     let upright_134 = upright_132 - upright_32 * upright_129 - upright_45 * upright_133;
     let upright_135 = upright_134 * i2;
     let upright_136 = upright_133 * i1 - upright_45 * upright_135;
     let upright_137 = upright_129 * i0 - upright_32 * upright_135
         - upright_29 * upright_136;
-    let upright_138 = -(x56 - upright_17 * x54 + x1.powi(2i32) * pr5
+    let upright_138 = -(x57 - upright_17 * x55 + x1.powi(2i32) * pr5
         + x1.powi(2i32) * pr0);
-    let upright_139 = x52 + upright_17 * x57 - x1 * x55;
-    let x61 = -(upright_17 * upright_37);
-    let upright_140 = x61;
-    let upright_141 = x61;
+    let upright_139 = x53 + upright_17 * x58 - x1 * x56;
+    let x62 = -(upright_17 * upright_37);
+    let upright_140 = x62;
+    let upright_141 = x62;
     let upright_142 = -upright_141;
     let upright_143 = upright_140 + upright_142;
     let upright_144 = upright_16 * upright_143;
     let upright_145 = -upright_140;
-    let upright_146 = upright_17 * upright_138 + upright_139 - x46 * upright_144
-        - x59 * upright_145;
-    let upright_147 = -(x53 - upright_17 * pr3);
-    let upright_148 = upright_28 * upright_138 + upright_147 - x48 * upright_144
-        - x60 * upright_145 - upright_29 * upright_146;
+    let upright_146 = upright_17 * upright_138 + upright_139 - x47 * upright_144
+        - x60 * upright_145;
+    let upright_147 = -(x54 - upright_17 * pr3);
+    let upright_148 = upright_28 * upright_138 + upright_147 - x49 * upright_144
+        - x61 * upright_145 - upright_29 * upright_146;
     let upright_149 = -(upright_30 * upright_144 + upright_47 * upright_145
         + upright_32 * upright_146 + upright_45 * upright_148);
     let upright_150 = upright_149 * i2;
     let upright_151 = upright_148 * i1 - upright_45 * upright_150;
     let upright_152 = upright_146 * i0 - upright_32 * upright_150
         - upright_29 * upright_151;
-    let upright_153 = -(x50 - upright_28 * x54);
-    let upright_154 = x53 + upright_28 * x57;
+    let upright_153 = -(x51 - upright_28 * x55);
+    let upright_154 = x54 + upright_28 * x58;
     let pr14 = upright_28 * upright_37;
     let upright_155 = -pr14;
     let upright_156 = -(pr14 - upright_35 * pr6);
@@ -8535,11 +8536,11 @@ pub fn upright_linear(
     let upright_158 = upright_155 + upright_157;
     let upright_159 = upright_16 * upright_158;
     let upright_160 = -upright_155;
-    let upright_161 = upright_17 * upright_153 + upright_154 - x46 * upright_159
-        - x59 * upright_160;
+    let upright_161 = upright_17 * upright_153 + upright_154 - x47 * upright_159
+        - x60 * upright_160;
     let upright_162 = upright_28 * pr3;
-    let upright_163 = upright_28 * upright_153 + upright_162 - x48 * upright_159
-        - x60 * upright_160 - upright_29 * upright_161;
+    let upright_163 = upright_28 * upright_153 + upright_162 - x49 * upright_159
+        - x61 * upright_160 - upright_29 * upright_161;
     let upright_164 = -(upright_30 * upright_159 + upright_47 * upright_160
         + upright_32 * upright_161 + upright_45 * upright_163);
     let upright_165 = upright_164 * i2;
@@ -8554,10 +8555,10 @@ pub fn upright_linear(
     let upright_173 = -(upright_32 + upright_45 * upright_172);
     let upright_174 = upright_173 * i2;
     let upright_175 = upright_172 * i1 - upright_45 * upright_174;
-    let upright_176 = x47 - upright_32 * upright_174 - upright_29 * upright_175;
+    let upright_176 = x48 - upright_32 * upright_174 - upright_29 * upright_175;
     let upright_177 = -upright_45;
     let upright_178 = upright_177 * i2;
-    let upright_179 = x49 - upright_45 * upright_178;
+    let upright_179 = x50 - upright_45 * upright_178;
     let upright_180 = -(upright_32 * upright_178 + upright_29 * upright_179);
     let upright_181 = i2;
     let upright_182 = -(upright_45 * upright_181);
@@ -8625,6 +8626,7 @@ pub fn upright_linear(
             upright_15,
             [1.0, upright_7, upright_26],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_20, upright_39, upright_43, upright_46],
             [upright_20, upright_39, upright_42, upright_38],

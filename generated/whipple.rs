@@ -379,7 +379,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ("upright_jacobians", 1176usize),
         ("upright_holonomic", 12usize),
         ("state_accelerations", 1736usize),
-        ("upright_linear", 369usize),
+        ("upright_linear", 374usize),
     ],
     components: &["whipple"],
     roles: Roles {
@@ -6455,7 +6455,7 @@ pub fn state_accelerations(
         ),
     ])
 }
-/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 369 operations.
+/// The reduced linear model at an upright motion with zero inputs: `A` over the reduced coordinates and their speeds and `B` against the reduced inputs (see `ModelInfo::roles`), the derivative of the state derivative taken at generation, and whether the elimination's pivots are safe there (as `state_accelerations`). `q` holds the solved dependent coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed. 374 operations.
 #[inline(never)]
 pub fn upright_linear(
     q: &[f64; NQ],
@@ -6492,156 +6492,157 @@ pub fn upright_linear(
     let g = p[25usize];
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d2 * x0;
-    let x3 = l1 * x0 + l2 * x1;
-    let x4 = rr - l2 * x0 + l1 * x1;
-    let x5 = d2 + l4;
-    let x6 = d3 + l3;
-    let x7 = d3 * x1;
-    let x8 = ic31 * x1;
-    let x9 = ic31 * x0;
-    let x10 = ie31 * x1;
-    let pr2 = me * x6;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = rr - l2 * x0 + l1 * x1;
+    let x6 = d2 + l4;
+    let x7 = d3 + l3;
+    let x8 = d3 * x1;
+    let x9 = ic31 * x1;
+    let x10 = ic31 * x0;
+    let x11 = ie31 * x1;
+    let pr2 = me * x7;
     let pr1 = d3 * mf;
-    let x11 = pr2 + pr1;
-    let x12 = ic33 * x0;
-    let x13 = ic11 * x1;
-    let x14 = ie33 + if11;
-    let x15 = ie31 * x0;
-    let x16 = ie33 * x0;
-    let x17 = if11 * x0;
-    let x18 = d1 + d3 + l3;
-    let x19 = x1 * x5 + x0 * x18;
-    let x20 = d1 + d3;
-    let x21 = x1 * x20;
-    let x22 = d2 * x1 + x0 * x20;
-    let pr6 = mc * x3;
-    let pr7 = me * x19;
-    let pr8 = mf * x22;
-    let x23 = pr6 + pr7 + pr8;
-    let x24 = ie11 * x1;
-    let x25 = d3 - rf * x1;
-    let x26 = rr - x0 * x5 + x1 * x18;
-    let x27 = rr - x2 + x21;
-    let x28 = mc * x4 + rr * md + me * x26 + mf * x27;
+    let x12 = pr2 + pr1;
+    let x13 = ic33 * x0;
+    let x14 = ic11 * x1;
+    let x15 = ie33 + if11;
+    let x16 = ie31 * x0;
+    let x17 = ie33 * x0;
+    let x18 = if11 * x0;
+    let x19 = d1 + d3 + l3;
+    let x20 = x1 * x6 + x0 * x19;
+    let x21 = d1 + d3;
+    let x22 = x1 * x21;
+    let x23 = x2 + x0 * x21;
+    let pr6 = mc * x4;
+    let pr7 = me * x20;
+    let pr8 = mf * x23;
+    let x24 = pr6 + pr7 + pr8;
+    let x25 = ie11 * x1;
+    let x26 = d3 - rf * x1;
+    let x27 = rr - x0 * x6 + x1 * x19;
+    let x28 = rr - x3 + x22;
+    let x29 = mc * x5 + rr * md + me * x27 + mf * x28;
     let upright_1 = mc + md + me + mf;
-    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x3.powi(2i32) - x1 * (x9 - x13)
-        - x1 * (x15 - x24) - x0 * (x8 + x10 - x12 - x16 - x17) + me * x19.powi(2i32)
-        + mf * x22.powi(2i32);
-    let upright_4 = x4 * pr6 + x26 * pr7 + x27 * pr8 + x0 * (x9 - x13 + x15 - x24)
-        - x1 * (x8 + x10 - x12 - x16);
-    let upright_5 = id11 + mc * x4.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x8 + x10 + x17 + ie11 * x0)
-        + x1 * (x9 + ic33 * x1 + ie33 * x1 + if11 * x1 + x15) + me * x26.powi(2i32)
-        + mf * x27.powi(2i32);
-    let upright_7 = -(rf - rr + x2 - x21);
-    let upright_8 = -x22;
+    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x4.powi(2i32) - x1 * (x10 - x14)
+        - x1 * (x16 - x25) - x0 * (x9 + x11 - x13 - x17 - x18) + me * x20.powi(2i32)
+        + mf * x23.powi(2i32);
+    let upright_4 = x5 * pr6 + x27 * pr7 + x28 * pr8 + x0 * (x10 - x14 + x16 - x25)
+        - x1 * (x9 + x11 - x13 - x17);
+    let upright_5 = id11 + mc * x5.powi(2i32) + rr.powi(2i32) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x18 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + if11 * x1 + x16) + me * x27.powi(2i32)
+        + mf * x28.powi(2i32);
+    let upright_7 = -(rf - rr + x3 - x22);
+    let upright_8 = -x23;
     let upright_10 = -upright_7;
-    let upright_12 = rf + x2 - x21;
-    let x29 = 1.0 / rf;
-    let upright_14 = x29;
-    let upright_15 = x22;
+    let upright_12 = rf + x3 - x22;
+    let x30 = 1.0 / rf;
+    let upright_14 = x30;
+    let upright_15 = x23;
     let upright_16 = 1.0 / upright_15;
     let upright_17 = upright_10 * upright_16;
-    let upright_18 = x29;
+    let upright_18 = x30;
     let upright_19 = 1.0 / upright_8;
-    let x30 = upright_4 + upright_3 * upright_17;
-    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x30;
+    let x31 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x31;
     let i0 = 1.0 / upright_20;
     let upright_21 = rr * upright_18;
     let upright_22 = -rr;
-    let x31 = i0;
-    let upright_23 = x31;
-    let upright_24 = -(x10 - x0 * x14 - x19 * pr2 - x22 * pr1);
-    let upright_25 = x1 * x14 + x15 + x26 * pr2 + x27 * pr1;
-    let upright_26 = x25;
+    let x32 = i0;
+    let upright_23 = x32;
+    let upright_24 = -(x11 - x0 * x15 - x20 * pr2 - x23 * pr1);
+    let upright_25 = x1 * x15 + x16 + x27 * pr2 + x28 * pr1;
+    let upright_26 = x26;
     let upright_27 = -upright_26;
     let upright_28 = upright_16 * upright_27;
-    let x32 = upright_24 + upright_3 * upright_28;
+    let x33 = upright_24 + upright_3 * upright_28;
     let upright_29 = upright_23
-        * (upright_25 + upright_4 * upright_28 + upright_17 * x32);
-    let upright_30 = x23;
-    let upright_31 = x28;
+        * (upright_25 + upright_4 * upright_28 + upright_17 * x33);
+    let upright_30 = x24;
+    let upright_31 = x29;
     let upright_32 = u6 * upright_21;
-    let upright_33 = -(g * x23);
+    let upright_33 = -(g * x24);
     let upright_34 = u6 * upright_22;
-    let upright_35 = ie33 + if11 + me * x6.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_36 = upright_35 + upright_24 * upright_28 + upright_28 * x32;
+    let upright_35 = ie33 + if11 + me * x7.powi(2i32) + d3.powi(2i32) * mf;
+    let upright_36 = upright_35 + upright_24 * upright_28 + upright_28 * x33;
     let upright_37 = id22 + upright_1 * upright_22.powi(2i32)
         + if22 * upright_21.powi(2i32);
     let upright_39 = upright_36 - upright_20 * upright_29.powi(2i32);
     let i1 = 1.0 / upright_39;
-    let upright_40 = x11;
-    let upright_43 = -(rf - rr - d1 * x1 + x2 - x7);
+    let upright_40 = x12;
+    let upright_43 = -(rf - rr - d1 * x1 + x3 - x8);
     let upright_51 = -(upright_19 * upright_43);
-    let upright_53 = x25;
+    let upright_53 = x26;
     let upright_58 = -(upright_19 * upright_53);
-    let upright_60 = g * x28;
+    let upright_60 = g * x29;
     let upright_61 = upright_60 + upright_33 * upright_51;
     let upright_63 = g * pr1 + g * pr2;
     let upright_64 = upright_63 + upright_33 * upright_58 - upright_29 * upright_61;
     let upright_65 = upright_64 * i1;
     let upright_66 = upright_61 * i0 - upright_29 * upright_65;
-    let upright_72 = x25;
+    let upright_72 = x26;
     let pr5 = rf * x0;
     let upright_76 = pr5;
     let upright_77 = upright_14 * upright_76;
     let upright_80 = -(upright_19 * upright_72);
     let upright_81 = -(rr * upright_77);
     let upright_82 = upright_16 * upright_81;
-    let upright_86 = x7 - rf * x1.powi(2i32);
+    let upright_86 = x8 - rf * x1.powi(2i32);
     let upright_92 = -(upright_19 * upright_86);
     let upright_93 = u6 * upright_82;
     let pr0 = if22 * upright_32;
     let pr3 = x1 * pr0;
-    let x33 = pr3;
+    let x34 = pr3;
     let pr4 = u6 * id22;
-    let x34 = x1 * pr4 + x33;
-    let x35 = x0 * x34;
-    let x36 = x0 * pr0;
+    let x35 = x1 * pr4 + x34;
+    let x36 = x0 * x35;
+    let x37 = x0 * pr0;
     let pr10 = x0 * pr4;
-    let x37 = x35 - x1 * pr10 - x0 * pr3;
-    let upright_94 = upright_93 * x37;
-    let x38 = pr10 + x36;
-    let x39 = x0 * x38;
-    let x40 = x1 * x34 + x39;
-    let upright_95 = g * x11 + upright_93 * x40;
-    let x41 = -(upright_34 * upright_93);
-    let upright_96 = x41;
-    let upright_97 = x41;
+    let x38 = x36 - x1 * pr10 - x0 * pr3;
+    let upright_94 = upright_93 * x38;
+    let x39 = pr10 + x37;
+    let x40 = x0 * x39;
+    let x41 = x1 * x35 + x40;
+    let upright_95 = g * x12 + upright_93 * x41;
+    let x42 = -(upright_34 * upright_93);
+    let upright_96 = x42;
+    let upright_97 = x42;
     let upright_98 = -upright_97;
     let upright_99 = upright_96 + upright_98;
     let upright_100 = upright_16 * upright_99;
     let upright_101 = -upright_96;
-    let x42 = upright_31 + upright_17 * upright_30;
+    let x43 = upright_31 + upright_17 * upright_30;
     let upright_102 = upright_17 * upright_94 + upright_95 + upright_33 * upright_80
-        - x30 * upright_100 - upright_101 * x42;
+        - x31 * upright_100 - upright_101 * x43;
     let pr9 = g * x1;
     let upright_104 = pr2 * pr9 + pr1 * pr9 + upright_93 * pr3;
-    let x43 = upright_40 + upright_28 * upright_30;
+    let x44 = upright_40 + upright_28 * upright_30;
     let upright_105 = upright_28 * upright_94 + upright_104 + upright_33 * upright_92
-        - x32 * upright_100 - upright_101 * x43 - upright_29 * upright_102;
+        - x33 * upright_100 - upright_101 * x44 - upright_29 * upright_102;
     let upright_106 = upright_105 * i1;
     let upright_107 = upright_102 * i0 - upright_29 * upright_106;
-    let upright_108 = -(x39 - upright_17 * x37 + x1.powi(2i32) * pr4
+    let upright_108 = -(x40 - upright_17 * x38 + x1.powi(2i32) * pr4
         + x1.powi(2i32) * pr0);
-    let upright_109 = x35 + upright_17 * x40 - x1 * x38;
-    let x44 = -(upright_17 * upright_34);
-    let upright_110 = x44;
-    let upright_111 = x44;
+    let upright_109 = x36 + upright_17 * x41 - x1 * x39;
+    let x45 = -(upright_17 * upright_34);
+    let upright_110 = x45;
+    let upright_111 = x45;
     let upright_112 = -upright_111;
     let upright_113 = upright_110 + upright_112;
     let upright_114 = upright_16 * upright_113;
     let upright_115 = -upright_110;
-    let upright_116 = upright_17 * upright_108 + upright_109 - x30 * upright_114
-        - x42 * upright_115;
-    let upright_117 = -(x36 - upright_17 * pr3);
-    let upright_118 = upright_28 * upright_108 + upright_117 - x32 * upright_114
-        - x43 * upright_115 - upright_29 * upright_116;
+    let upright_116 = upright_17 * upright_108 + upright_109 - x31 * upright_114
+        - x43 * upright_115;
+    let upright_117 = -(x37 - upright_17 * pr3);
+    let upright_118 = upright_28 * upright_108 + upright_117 - x33 * upright_114
+        - x44 * upright_115 - upright_29 * upright_116;
     let upright_119 = upright_118 * i1;
     let upright_120 = upright_116 * i0 - upright_29 * upright_119;
-    let upright_121 = -(x33 - upright_28 * x37);
-    let upright_122 = x36 + upright_28 * x40;
+    let upright_121 = -(x34 - upright_28 * x38);
+    let upright_122 = x37 + upright_28 * x41;
     let pr11 = upright_28 * upright_34;
     let upright_123 = -pr11;
     let upright_124 = -(pr11 - upright_32 * pr5);
@@ -6649,16 +6650,16 @@ pub fn upright_linear(
     let upright_126 = upright_123 + upright_125;
     let upright_127 = upright_16 * upright_126;
     let upright_128 = -upright_123;
-    let upright_129 = upright_17 * upright_121 + upright_122 - x30 * upright_127
-        - x42 * upright_128;
+    let upright_129 = upright_17 * upright_121 + upright_122 - x31 * upright_127
+        - x43 * upright_128;
     let upright_130 = upright_28 * pr3;
-    let upright_131 = upright_28 * upright_121 + upright_130 - x32 * upright_127
-        - x43 * upright_128 - upright_29 * upright_129;
+    let upright_131 = upright_28 * upright_121 + upright_130 - x33 * upright_127
+        - x44 * upright_128 - upright_29 * upright_129;
     let upright_132 = upright_131 * i1;
     let upright_133 = upright_129 * i0 - upright_29 * upright_132;
     let upright_134 = -upright_29;
     let upright_135 = upright_134 * i1;
-    let upright_136 = x31 - upright_29 * upright_135;
+    let upright_136 = x32 - upright_29 * upright_135;
     let upright_137 = i1;
     let upright_138 = -(upright_29 * upright_137);
     a_r[0usize] = 0.0;
@@ -6694,6 +6695,7 @@ pub fn upright_linear(
             upright_15,
             [1.0, upright_7, upright_26],
         ),
+        kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_20, upright_37, upright_39],
             [upright_20, upright_37, upright_36],

@@ -497,12 +497,13 @@ mod tests {
     /// every model that has one, at the chapter's parameters and at perturbed ones.
     #[test]
     fn the_generated_upright_model_is_the_runtime_linearisation() {
-        let mut generated = 0;
         for (model, params) in MODELS {
+            let mut generated = 0;
             let mut s = System::new(model, params, &[]).unwrap();
             if model.contains("gyro") {
                 s = s.with_nominal(&[("u9".to_string(), -30.0)]);
             }
+            let has_it = s.model.info().operation_counts.iter().any(|(f, _)| *f == "upright_linear");
             let (states, inputs) = reduced_indices(s.info()).unwrap();
             let mut rng = 0x2545_f491_4f6c_dd1du64;
             for round in 0..3 {
@@ -521,12 +522,6 @@ mod tests {
                     with_scratch(s.model, |scratch| {
                         let (mut a, mut b) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
                         if !scratch.generated(&s, v, &mut a, &mut b).unwrap() {
-                            assert!(s
-                                .model
-                                .info()
-                                .operation_counts
-                                .iter()
-                                .all(|(f, _)| *f != "upright_linear"));
                             return;
                         }
                         generated += 1;
@@ -543,8 +538,9 @@ mod tests {
                     });
                 }
             }
+            // Every model that has the function takes it at its chapter's parameters at least.
+            assert_eq!(generated >= 5, has_it, "{model}: the generated model was used {generated} times");
         }
-        assert!(generated > 0, "no model has a generated upright linear model");
     }
 
     #[test]

@@ -75,6 +75,8 @@ struct Guard {
     constraint: Vec<(Expr, Vec<Expr>)>,
     /// Each `D` of the reduced mass matrix's `L D L^T` with that matrix's diagonal entry.
     mass: Vec<(Expr, Expr)>,
+    /// Values that must be negligible against the others, if any.
+    negligible: Option<(Vec<Expr>, Vec<Expr>)>,
 }
 
 impl Guard {
@@ -92,13 +94,14 @@ impl Guard {
             })
             .collect();
         let mass = (0..ni).map(|k| (pivots[nc + k], pivots[nc + ni + k])).collect();
-        Guard { constraint, mass }
+        Guard { constraint, mass, negligible: None }
     }
 
     fn exprs(&self) -> impl Iterator<Item = Expr> + '_ {
         let constraint =
             self.constraint.iter().flat_map(|(p, row)| std::iter::once(*p).chain(row.iter().copied()));
-        constraint.chain(self.mass.iter().flat_map(|&(d, m)| [d, m]))
+        let negligible = self.negligible.iter().flat_map(|(small, scale)| small.iter().chain(scale).copied());
+        constraint.chain(self.mass.iter().flat_map(|&(d, m)| [d, m])).chain(negligible)
     }
 }
 
@@ -331,6 +334,11 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
             let (d, diagonal): (Vec<TokenStream>, Vec<TokenStream>) =
                 g.mass.iter().map(|&(d, m)| (code(d), code(m))).unzip();
             checks.push(quote!(kane_runtime::fixed::mass_pivots_are_safe([#(#d),*], [#(#diagonal),*])));
+            if let Some((small, scale)) = &g.negligible {
+                let small: Vec<TokenStream> = small.iter().map(|&e| code(e)).collect();
+                let scale: Vec<TokenStream> = scale.iter().map(|&e| code(e)).collect();
+                checks.push(quote!(kane_runtime::fixed::negligible([#(#small),*], [#(#scale),*])));
+            }
             body.extend(quote!(kane_runtime::fixed::all([#(#checks),*])));
         }
         (body, ops)
@@ -683,7 +691,14 @@ fn upright_function(l: &UprightLinear) -> Function {
         outputs: vec![o("a_r", &l.a), o("b_r", &l.b)],
         in_trait: false,
         lets: l.lets.clone(),
-        guard: Some(Guard::new(&l.pivots, &l.pivot_rows, &l.constraint_matrix)),
+        guard: Some({
+            let mut guard = Guard::new(&l.pivots, &l.pivot_rows, &l.constraint_matrix);
+            guard.constraint.extend(l.holonomic_pivots.iter().cloned());
+            if !l.coupling.is_empty() {
+                guard.negligible = Some((l.coupling.clone(), l.a.clone()));
+            }
+            guard
+        }),
     }
 }
 

@@ -33,6 +33,13 @@ pub struct UprightLinear {
     pub pivot_rows: Vec<usize>,
     /// `B` at the upright motion, row-major (the scale of its pivots).
     pub constraint_matrix: Vec<Expr>,
+    /// The pivots of the holonomic solve for the dependent coordinates' motion, each with the other
+    /// structurally nonzero entries of its row of `J_d` (their scale).
+    pub holonomic_pivots: Vec<(Expr, Vec<Expr>)>,
+    /// The dropped states' coupling into the kept ones where generation could not check that it
+    /// vanishes (empty otherwise): the function's result holds only where every entry is negligible
+    /// against `a`.
+    pub coupling: Vec<Expr>,
 }
 
 /// A perturbation the linear model is differentiated along.
@@ -43,10 +50,12 @@ enum Direction {
     Input(Expr),
 }
 
-/// The reduced upright linear model of `eqs`, or `None` where it cannot be written this way: more
-/// than one holonomic constraint, a reduced coordinate whose own speed is dependent, or a dropped
-/// state that feeds a kept one at a sample upright motion (then the runtime's linearisation, which
-/// checks the coupling at the operating point, is the one to use).
+/// The reduced upright linear model of `eqs`, or `None` where it cannot be written this way: a
+/// reduced coordinate whose own speed is dependent, a structurally singular `J_d`, or (with one
+/// holonomic constraint) a dropped state that feeds a kept one at a sample upright motion (then the
+/// runtime's linearisation, which checks the coupling at the operating point, is the one to use).
+/// With several holonomic constraints the samples would have to be solved on them (a rider's arms
+/// are symmetric only there), so the coupling is emitted and checked at run time instead.
 ///
 /// `state_terms` are the values of the elimination's symbols for `M`, `F`, `B` and `b` (row-major,
 /// in that order), as `state_accelerations` binds them.
@@ -56,9 +65,6 @@ pub fn upright_linear(
     elimination: &Elimination,
     state_terms: &[Expr],
 ) -> Option<UprightLinear> {
-    if eqs.holonomic.len() > 1 {
-        return None;
-    }
     let independent = |n: usize, dependent: &[usize]| (0..n).filter(|i| !dependent.contains(i)).collect();
     let qi: Vec<usize> = independent(eqs.coordinates.len(), &eqs.dependent_coordinates);
     let ui: Vec<usize> = independent(eqs.speeds.len(), &eqs.dependent_speeds);
@@ -72,17 +78,9 @@ pub fn upright_linear(
     }
 
     let mut b = Builder::new(eqs, roles, elimination, state_terms, &qi, &ui);
-    // The dependent coordinate's motion per independent one, from the holonomic constraint: a
-    // division by its one dependent entry, as the runtime's linearisation does (a vanishing entry
-    // gives a non-finite result, which the runtime does not use).
-    if let (Some(&f), Some(&d)) = (eqs.holonomic.first(), eqs.dependent_coordinates.first()) {
-        let entry = |b: &mut Builder, i: usize| b.at_point(f.diff(eqs.coordinates[i]));
-        let pivot = entry(&mut b, d);
-        let inverse = b.bind(pivot.recip());
-        let moves = qi.iter().map(|&i| (eqs.coordinates[i], entry(&mut b, i))).collect::<Vec<_>>();
-        let moves = moves.into_iter().map(|(q, e)| (q, b.bind(-(e * inverse)))).collect();
-        b.dependent_coordinate = Some((eqs.coordinates[d], moves));
-    }
+    // The dependent coordinates' motion per independent one, from the holonomic constraints:
+    // `J_d x = -J_i`, solved with pivots fixed at generation and checked at run time.
+    let holonomic_pivots = dependent_coordinate_moves(&mut b, eqs, roles, &qi)?;
 
     // The reduced states' rates, and every direction they could depend on.
     let rates: Vec<Expr> = (reduced.iter().map(|&c| eqs.kinematics[c]))
@@ -111,12 +109,17 @@ pub fn upright_linear(
         .flat_map(|&rate| dropped.iter().map(move |&d| (rate, d)))
         .map(|(r, d)| b.derivative(r, d))
         .collect();
-    if !vanishes(&b.lets, &coupling, &a, eqs, roles) {
+    let coupling = if eqs.holonomic.len() > 1 {
+        coupling
+    } else if vanishes(&b.lets, &coupling, &a, eqs, roles) {
+        Vec::new()
+    } else {
         return None;
-    }
+    };
     let pivots: Vec<Expr> = elimination.pivots.iter().map(|&p| b.at_point(p)).collect();
     let constraint_matrix: Vec<Expr> = elimination.b.iter().map(|&e| b.at_point(e)).collect();
-    let roots = [&a[..], &bm, &pivots, &constraint_matrix].concat();
+    let mut roots = [&a[..], &bm, &pivots, &constraint_matrix, &coupling].concat();
+    roots.extend(holonomic_pivots.iter().flat_map(|(p, row)| std::iter::once(*p).chain(row.iter().copied())));
     Some(UprightLinear {
         lets: needed(b.lets, &roots),
         a,
@@ -124,7 +127,112 @@ pub fn upright_linear(
         pivots,
         pivot_rows: elimination.pivot_rows.clone(),
         constraint_matrix,
+        holonomic_pivots,
+        coupling,
     })
+}
+
+/// Solves `J_d x = -J_i` at the upright motion for the dependent coordinates' motion along each
+/// independent coordinate (`b.dependent_coordinates`), by Gauss-Jordan elimination with the pivots
+/// chosen at generation: scaled complete pivoting on `J_d` at a sample state (the guesses for the
+/// dependent coordinates, random parameters). Returns each pivot with the rest of its row for the
+/// run-time check; `None` if `J_d` is structurally singular.
+fn dependent_coordinate_moves(
+    b: &mut Builder,
+    eqs: &EquationSet,
+    roles: &Roles,
+    qi: &[usize],
+) -> Option<Vec<(Expr, Vec<Expr>)>> {
+    let (dep, nh) = (&eqs.dependent_coordinates, eqs.holonomic.len());
+    if nh == 0 {
+        return Some(Vec::new());
+    }
+    let jacobian = eqs.holonomic_jacobian();
+    let jd: Vec<Vec<Expr>> = jacobian.iter().map(|row| dep.iter().map(|&d| row[d]).collect()).collect();
+    let mut numeric = sample_values(eqs, roles, &jd.concat());
+    // The augmented rows [J_d | -J_i] at the upright motion.
+    let mut rows: Vec<Vec<Expr>> = jacobian
+        .iter()
+        .map(|row| {
+            let mut r: Vec<Expr> = dep.iter().map(|&d| b.at_point(row[d])).collect();
+            r.extend(qi.iter().map(|&i| -b.at_point(row[i])));
+            r
+        })
+        .collect();
+    let scales: Vec<Vec<Expr>> = rows.iter().map(|r| r[..nh].to_vec()).collect();
+    let (mut free_rows, mut free_cols): (Vec<usize>, Vec<usize>) = ((0..nh).collect(), (0..nh).collect());
+    let mut order = Vec::with_capacity(nh);
+    for _ in 0..nh {
+        let mut best: Option<(f64, usize, usize)> = None;
+        for &r in &free_rows {
+            let row_max = free_cols.iter().fold(0.0f64, |m, &c| m.max(numeric[r * nh + c].abs()));
+            for &c in &free_cols {
+                if rows[r][c].is_zero() || row_max == 0.0 {
+                    continue;
+                }
+                let score = numeric[r * nh + c].abs() / row_max;
+                if best.is_none_or(|(s, _, _)| score > s) {
+                    best = Some((score, r, c));
+                }
+            }
+        }
+        let (_, r, c) = best?;
+        let pivot = rows[r][c];
+        let inverse = b.bind(pivot.recip());
+        for j in 0..rows[r].len() {
+            if j != c && !rows[r][j].is_zero() {
+                rows[r][j] = b.bind(rows[r][j] * inverse);
+            }
+        }
+        rows[r][c] = Expr::one();
+        for i in (0..nh).filter(|&i| i != r) {
+            let l = rows[i][c];
+            if l.is_zero() {
+                continue;
+            }
+            for j in 0..rows[r].len() {
+                if j != c && !rows[r][j].is_zero() {
+                    rows[i][j] = b.bind(rows[i][j] - l * rows[r][j]);
+                }
+            }
+            rows[i][c] = Expr::zero();
+        }
+        let value = numeric[r * nh + c];
+        for i in (0..nh).filter(|&i| i != r) {
+            let l = numeric[i * nh + c] / value;
+            for j in 0..nh {
+                numeric[i * nh + j] -= l * numeric[r * nh + j];
+            }
+        }
+        free_rows.retain(|&x| x != r);
+        free_cols.retain(|&x| x != c);
+        order.push((r, c, pivot));
+    }
+    let mut pivots = Vec::with_capacity(nh);
+    for &(r, c, pivot) in &order {
+        let moves = qi.iter().enumerate().map(|(k, &i)| (eqs.coordinates[i], rows[r][nh + k])).collect();
+        b.dependent_coordinates.push((eqs.coordinates[dep[c]], moves));
+        // Its scale: the rest of its row of J_d.
+        let row = scales[r].iter().copied().filter(|e| !e.is_zero() && *e != pivot).collect();
+        pivots.push((pivot, row));
+    }
+    Some(pivots)
+}
+
+/// The values of `exprs` at a sample state: the dependent coordinates at their guesses (zero
+/// without one) plus a little noise, the others zero, random parameters.
+fn sample_values(eqs: &EquationSet, roles: &Roles, exprs: &[Expr]) -> Vec<f64> {
+    let mut rng = crate::elimination::Rng(0x0b1c_7c1e_5eed_0004);
+    let mut values: HashMap<Symbol, f64> = HashMap::new();
+    for &d in &eqs.dependent_coordinates {
+        let q = eqs.coordinates[d];
+        let guess = roles.guesses.iter().find(|g| g.0 == q).map_or(0.0, |g| g.1);
+        values.insert(q.as_symbol().expect("coordinates are symbols"), guess + 0.02 * rng.next() - 0.01);
+    }
+    for &p in &eqs.parameters {
+        values.insert(p.as_symbol().expect("parameters are symbols"), 0.5 + rng.next());
+    }
+    Interpreter::new(exprs).eval(|s| values.get(&s).copied().unwrap_or(0.0))
 }
 
 /// The variables that are zero at an upright motion, paired with zero: the independent
@@ -203,8 +311,8 @@ struct Builder {
     coordinates: Vec<Expr>,
     /// The independent speeds.
     speeds: Vec<Expr>,
-    /// The dependent coordinate and its derivative along each independent coordinate.
-    dependent_coordinate: Option<(Expr, Vec<(Expr, Expr)>)>,
+    /// The dependent coordinates, each with its derivative along each independent coordinate.
+    dependent_coordinates: Vec<(Expr, Vec<(Expr, Expr)>)>,
     lets: Vec<(Expr, Expr)>,
 }
 
@@ -240,7 +348,7 @@ impl Builder {
             directions: Vec::new(),
             coordinates: qi.iter().map(|&i| eqs.coordinates[i]).collect(),
             speeds: ui.iter().map(|&i| eqs.speeds[i]).collect(),
-            dependent_coordinate: None,
+            dependent_coordinates: Vec::new(),
             lets: Vec::new(),
         }
     }
@@ -323,12 +431,12 @@ impl Builder {
             let unit = |hit: bool| if hit { Expr::one() } else { Expr::zero() };
             match self.directions[k] {
                 Direction::Coordinate(q) if self.coordinates.contains(&s) => unit(s == q),
-                Direction::Coordinate(q) => match &self.dependent_coordinate {
-                    Some((d, moves)) if *d == s => {
-                        moves.iter().find(|m| m.0 == q).map_or(Expr::zero(), |m| m.1)
-                    }
-                    _ => Expr::zero(),
-                },
+                Direction::Coordinate(q) => self
+                    .dependent_coordinates
+                    .iter()
+                    .find(|(d, _)| *d == s)
+                    .and_then(|(_, moves)| moves.iter().find(|m| m.0 == q))
+                    .map_or(Expr::zero(), |m| m.1),
                 Direction::Speed(u) => unit(self.speeds.contains(&s) && s == u),
                 Direction::Input(r) => unit(s == r),
             }

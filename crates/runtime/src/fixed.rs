@@ -23,6 +23,16 @@ pub fn constraint_pivot_is_safe<const N: usize>(pivot: f64, row: [f64; N]) -> bo
     pivot.is_finite() && pivot > 0.0 && row.iter().fold(true, |ok, v| ok & (v.abs() < bound))
 }
 
+/// Whether every entry of `small` is negligible (below `1e-12` times the largest of `scale`, which
+/// must be finite and not all zero): a generated linear model's check that the dropped states do not
+/// feed the kept ones, where generation could not show it.
+#[inline(always)]
+pub fn negligible<const N: usize, const M: usize>(small: [f64; N], scale: [f64; M]) -> bool {
+    let largest = scale.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let bound = 1e-12 * largest;
+    largest.is_finite() && largest > 0.0 && small.iter().fold(true, |ok, v| ok & (v.abs() <= bound))
+}
+
 /// Whether every check holds (each evaluated: no branches between them).
 #[inline(always)]
 pub fn all<const N: usize>(checks: [bool; N]) -> bool {
@@ -55,5 +65,9 @@ mod tests {
         assert!(!mass_pivots_are_safe([-0.5], [1.0]), "a negative mass pivot");
         assert!(!mass_pivots_are_safe([1e-20], [1.0]), "a vanishing mass pivot");
         assert!(!mass_pivots_are_safe([0.5], [f64::NAN]));
+        assert!(negligible([1e-13, -1e-13], [0.5, -2.0]));
+        assert!(!negligible([1e-11], [0.5, -2.0]), "a coupling that matters");
+        assert!(!negligible([0.0], [0.0]), "no scale");
+        assert!(!negligible([f64::NAN], [1.0]));
     }
 }
