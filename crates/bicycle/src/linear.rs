@@ -377,7 +377,8 @@ impl SpeedPolynomial {
         if a.shape() != d0.shape() {
             *a = DMatrix::zeros(d0.nrows(), d0.ncols());
         }
-        for (((a, d0), d1), d2) in a.iter_mut().zip(d0.iter()).zip(d1.iter()).zip(d2.iter()) {
+        let (d0, d1, d2) = (d0.as_slice(), d1.as_slice(), d2.as_slice());
+        for (((a, d0), d1), d2) in a.as_mut_slice().iter_mut().zip(d0).zip(d1).zip(d2) {
             *a = d0 + (d1 + d2 * (v - v1)) * (v - v0);
         }
     }
