@@ -135,69 +135,64 @@ type StepModes = (Vec<Complex<f64>>, StepVectors);
 /// Fewest steps per thread worth a thread of its own.
 const STEPS_PER_THREAD: usize = 32;
 
-/// Steps a thread finishes between reports of its progress.
-const PROGRESS_BATCH: usize = 32;
-
-/// Steps one state from `init` serves (a warm-started solver): it starts afresh at every multiple
-/// of this step index and chunks begin at such steps, so each step's result is the same whatever
-/// the number of cores.
+/// Steps one state from `init` serves (a warm-started solver): every block of this many steps
+/// starts afresh, so each step's result is the same whatever the number of cores.
 const STATE_RUN: usize = 32;
 
-/// `f` of every value, in order, spread over the available cores in contiguous chunks, with a
-/// state from `init` for every [`STATE_RUN`] steps; the first error in the order of the values is
-/// returned. `progress` hears from this thread how many steps all threads have finished.
-fn parallel_map<T: Send, S>(
+/// `f` of every value, in order, spread over the available cores: the values go in blocks of
+/// [`STATE_RUN`] steps, each with a fresh state from `init`, to whichever thread is free next (a
+/// pool thread wakes tens of microseconds late and may run slower, so a fixed split left one core
+/// idle for a fifth of a sweep). The first error in the order of the values is returned.
+/// `progress` hears from this thread how many steps all threads have finished.
+fn parallel_map<T: Send + Sync, S>(
     values: &[f64],
     progress: &dyn Progress,
     init: impl Fn() -> S + Sync,
     f: impl Fn(&mut S, f64) -> Result<T, BicycleError> + Sync,
 ) -> Result<Vec<T>, BicycleError> {
-    use std::sync::atomic::{AtomicU64, Ordering};
-    let total = values.len() as u64;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::OnceLock;
+    let total = values.len();
     // Asked once: the standard library reads the cgroup limits from files on every call.
-    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    static CORES: OnceLock<usize> = OnceLock::new();
     let cores = *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, usize::from));
-    let threads = cores.min(values.len() / STEPS_PER_THREAD).max(1);
-    let chunk = values.len().div_ceil(threads).max(1).next_multiple_of(STATE_RUN);
-    let done = AtomicU64::new(0);
-    // Each thread counts its steps in batches: one shared counter bumped at every step keeps its
-    // cache line travelling between the cores.
-    let run = |part: &[f64], progress: Option<&dyn Progress>| -> Result<Vec<T>, BicycleError> {
+    let threads = cores.min(total / STEPS_PER_THREAD).max(1);
+    let blocks: Vec<&[f64]> = values.chunks(STATE_RUN).collect();
+    let slots: Vec<OnceLock<Result<Vec<T>, BicycleError>>> = blocks.iter().map(|_| OnceLock::new()).collect();
+    let (next, finished) = (AtomicUsize::new(0), AtomicUsize::new(0));
+    /// Counts a block's steps as finished when dropped, so a panicking block still ends the wait.
+    struct Finished<'a>(&'a AtomicUsize, usize);
+    impl Drop for Finished<'_> {
+        fn drop(&mut self) {
+            self.0.fetch_add(self.1, Ordering::AcqRel);
+        }
+    }
+    let work = |progress: Option<&dyn Progress>| loop {
+        let b = next.fetch_add(1, Ordering::Relaxed);
+        let Some(block) = blocks.get(b) else { break };
+        let counted = Finished(&finished, block.len());
         let mut state = init();
-        let mut out = Vec::with_capacity(part.len());
-        for (k, &x) in part.iter().enumerate() {
-            if k > 0 && k % STATE_RUN == 0 {
-                state = init();
-            }
-            out.push(f(&mut state, x)?);
-            if (k + 1) % PROGRESS_BATCH == 0 || k + 1 == part.len() {
-                let batch = (k % PROGRESS_BATCH + 1) as u64;
-                let finished = done.fetch_add(batch, Ordering::Relaxed) + batch;
-                if let Some(progress) = progress {
-                    progress.update("eigenvalues", finished, total);
-                }
-            }
+        let _ = slots[b].set(block.iter().map(|&x| f(&mut state, x)).collect());
+        drop(counted);
+        if let Some(progress) = progress {
+            progress.update("eigenvalues", finished.load(Ordering::Acquire) as u64, total as u64);
         }
-        Ok(out)
     };
-    let mut parts = values.chunks(chunk);
-    let first = parts.next().unwrap_or(&[]);
-    // The other chunks go to rayon's persistent threads (starting and joining a thread costs about
-    // 100 us on the development machine, an eighth of a 1,000-speed sweep); this thread works on
-    // the first and reports progress.
-    let mut rest: Vec<Option<Result<Vec<T>, BicycleError>>> = parts.clone().map(|_| None).collect();
-    let mine = rayon::in_place_scope(|scope| {
-        for (slot, part) in rest.iter_mut().zip(parts) {
-            scope.spawn(|_| *slot = Some(run(part, None)));
+    rayon::in_place_scope(|scope| {
+        for _ in 1..threads {
+            scope.spawn(|_| work(None));
         }
-        run(first, Some(progress))
+        work(Some(progress));
+        // The other threads' last blocks: waited for spinning (a block takes microseconds, while a
+        // thread put to sleep takes about a hundred to wake).
+        while finished.load(Ordering::Acquire) < total {
+            std::hint::spin_loop();
+        }
     });
-    let mut results = vec![mine];
-    results.extend(rest.into_iter().map(|r| r.expect("every chunk ran")));
-    progress.update("eigenvalues", total, total);
-    let mut out = Vec::with_capacity(values.len());
-    for part in results {
-        out.extend(part?);
+    progress.update("eigenvalues", total as u64, total as u64);
+    let mut out = Vec::with_capacity(total);
+    for slot in slots {
+        out.extend(slot.into_inner().expect("every block ran")?);
     }
     Ok(out)
 }
