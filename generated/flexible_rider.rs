@@ -11346,9 +11346,9 @@ pub fn state_accelerations(
     let pr7 = x22 * x28;
     let x167 = d5 * pr7;
     let x168 = mc + md + me + mf + mh + mj;
-    let x169 = mc * x54;
     let heading_ux = u1 * x0 + u2 * x1;
     let heading_uy = u2 * x0 - u1 * x1;
+    let x169 = mc * x54;
     let x170 = x15 + x65 + x3 * (rr + x16 - x71);
     let x171 = rr + x16 - x17;
     let x172 = x3 * x171;

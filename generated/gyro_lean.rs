@@ -8389,9 +8389,9 @@ pub fn state_accelerations(
     let x129 = ig31 * x34;
     let x130 = mc + md + me + mf + mg_gyro + mg_lean;
     let x131 = if22 + ig22_gyro;
-    let x132 = mc * x29;
     let heading_ux = u1 * x0 + u2 * x1;
     let heading_uy = u2 * x0 - u1 * x1;
+    let x132 = mc * x29;
     let x133 = x16 + x40 + x3 * (rr + x17 - x46);
     let x134 = rr + x17 - x18;
     let x135 = x3 * x134;

@@ -7674,9 +7674,9 @@ pub fn state_accelerations(
     let x121 = ig11 * x34;
     let x122 = ig31 * x34;
     let x123 = mc + md + me + mf + mg;
-    let x124 = mc * x29;
     let heading_ux = u1 * x0 + u2 * x1;
     let heading_uy = u2 * x0 - u1 * x1;
+    let x124 = mc * x29;
     let x125 = x16 + x40 + x3 * (rr + x17 - x46);
     let x126 = rr + x17 - x18;
     let x127 = x3 * x126;

@@ -803,7 +803,8 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let (factored_state_terms, elimination) = match &heading {
         Some(h) => {
             let factored = crate::optimize::factor_sums(&h.turned_terms);
-            (factored, crate::elimination::eliminate(&with_state_terms(eqs, &h.terms)))
+            // The elimination reads the terms' sparsity and `B` (which has no speeds) only.
+            (factored, crate::elimination::eliminate(&with_state_terms(eqs, &h.turned_terms)))
         }
         None => (crate::optimize::factor_sums(&terms), crate::elimination::eliminate(eqs)),
     };

@@ -20,10 +20,8 @@ use std::collections::HashMap;
 
 /// `M`, `F`, `B` and `b` at zero heading, and how to turn them into the accelerations at any heading.
 pub struct ZeroHeading {
-    /// `M`, `F`, `B` and `b` (row-major, in that order) at zero heading, over the model's speeds.
-    pub terms: Vec<Expr>,
-    /// The same over the turned ground-plane speeds: each `u_x`, `u_y` replaced by its symbol in
-    /// `lets`.
+    /// `M`, `F`, `B` and `b` (row-major, in that order) at zero heading, over the turned
+    /// ground-plane speeds: each `u_x`, `u_y` replaced by its symbol in `lets`.
     pub turned_terms: Vec<Expr>,
     /// The turned ground-plane speeds bound to their values: `c u_x + s u_y` and `c u_y - s u_x`.
     pub lets: Vec<(Expr, Expr)>,
@@ -61,12 +59,12 @@ pub fn zero_heading(eqs: &EquationSet, roles: &Roles, terms: &[Expr]) -> Option<
     let index = |u: Expr| eqs.speeds.iter().position(|&s| s == u);
     let planar = [index(ux)?, index(uy)?];
     let zero = Expr::zero();
-    let at_zero: Vec<Expr> = terms.iter().map(|e| e.subs(&[(heading, zero)])).collect();
     let turned = [Expr::constant("heading_ux"), Expr::constant("heading_uy")];
-    let turned_terms = at_zero.iter().map(|e| e.subs(&[(ux, turned[0]), (uy, turned[1])])).collect();
+    let turned_terms =
+        terms.iter().map(|e| e.subs(&[(heading, zero)]).subs(&[(ux, turned[0]), (uy, turned[1])])).collect();
     let (c, s) = (heading.cos(), heading.sin());
     let lets = vec![(turned[0], c * ux + s * uy), (turned[1], c * uy - s * ux)];
-    let z = ZeroHeading { terms: at_zero, turned_terms, lets, heading, planar, speeds: [ux, uy] };
+    let z = ZeroHeading { turned_terms, lets, heading, planar, speeds: [ux, uy] };
     holds(eqs, terms, &z).then_some(z)
 }
 
