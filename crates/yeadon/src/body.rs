@@ -17,7 +17,7 @@ use crate::stadium::{Fit, Stadium};
 /// numbers the yeadon package printed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Emulation {
-    /// This crate's model: the acromion as in yeadon 1.0-1.5 (`r = 0.57 r(Ls4)`), exact solid
+    /// This crate's model: the acromion as in yeadon 1.0-2.0.1 (`r = 0.57 r(Ls4)`), exact solid
     /// integrals, inertias rotated as `R I R^T`.
     #[default]
     None,
@@ -28,12 +28,17 @@ pub enum Emulation {
     /// yeadon 1.0 (2013, before 1.1): the published x-moment term and the mirrored mass centres of
     /// circle-to-circle solids (below), inertias rotated correctly.
     Yeadon10,
-    /// yeadon 1.1-1.5 (2014 on): the published x-moment term; the mass centre of every
-    /// circle-to-circle solid mirrored about its mid-height; and every solid's and segment's inertia
-    /// rotated into the Yeadon frame as `R^T I R` (yeadon 1.1 changed `rotate_inertia` and its
-    /// callers kept passing `v_yeadon = R v_segment` matrices), which is wrong unless a segment's
-    /// rotation is a half turn or its inertia is axisymmetric about the rotation axis.
-    Yeadon15,
+    /// yeadon 1.1 through 2.0.1 (2014 on; 2.0.1 is the newest release): the published x-moment
+    /// term; the mass centre of every circle-to-circle solid mirrored about its mid-height; and every
+    /// solid's and segment's inertia rotated into the Yeadon frame as `R^T I R` (yeadon 1.1 changed
+    /// `rotate_inertia` and its callers kept passing `v_yeadon = R v_segment` matrices), which is
+    /// wrong unless a segment's rotation is a half turn or its inertia is axisymmetric about the
+    /// rotation axis. All three are unchanged in 2.0.1, which this reproduces to round-off (masses
+    /// and inertias of the body and its segments within 1e-15 relative, mass centres within
+    /// 3e-16 m, posed or not, with left and right averaged as the package's default does). Seated on
+    /// the Rigid, Jason's benchmark inertia is 2.0% larger in `IBxx` and 1.9% in `IByy` with it than
+    /// with [`Emulation::None`].
+    Yeadon11To201,
     /// Any combination of the slips, to see what each one does.
     Custom(Quirks),
 }
@@ -46,7 +51,7 @@ pub struct Quirks {
     pub acromion_06: bool,
     /// Solid arithmetic: see [`Arithmetic`].
     pub arithmetic: Arithmetic,
-    /// Solid and segment inertias rotated into the Yeadon frame as `R^T I R` (yeadon 1.1-1.5).
+    /// Solid and segment inertias rotated into the Yeadon frame as `R^T I R` (yeadon 1.1-2.0.1).
     pub transposed_rotation: bool,
 }
 
@@ -66,7 +71,7 @@ impl Emulation {
             Emulation::Yeadon10 => {
                 Quirks { acromion_06: false, arithmetic: published(false, true), transposed_rotation: false }
             }
-            Emulation::Yeadon15 => {
+            Emulation::Yeadon11To201 => {
                 Quirks { acromion_06: false, arithmetic: published(false, true), transposed_rotation: true }
             }
             Emulation::Custom(q) => q,

@@ -8,7 +8,8 @@
 //! on the yeadon version the file was written for, which the file's form tells:
 //! - `name: value` (YAML, read by yeadon 1.0 and later): the names were corrected in yeadon 1.1
 //!   (commit d54a60e, 2014-01-05) without changing any computation, so an old name is a pure rename
-//!   (`A1A2flexion: -0.5` is `A1A2extension: -0.5`), exactly as yeadon 1.1-1.5 read them.
+//!   (`A1A2flexion: -0.5` is `A1A2extension: -0.5`), exactly as yeadon 1.1-1.5 read them (yeadon
+//!   2.0 dropped the old names and rejects them).
 //! - `name = value` (read by yeadon 0.8-0.95, 2011-2012, the dissertation's files): yeadon 1.0
 //!   (April 2013, "the rotations now match Yeadon's definitions") had already changed the sense of
 //!   several angles under their old names. Such a file is read with the 0.8 sense, derived from the 0.8

@@ -17,14 +17,15 @@ use crate::stadium::{Alignment, Stadium};
 /// Choices that reproduce the yeadon package's arithmetic where it differs from exact integration.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Arithmetic {
-    /// Use the published `4 r t^3 / 3` term in the moment about x (all yeadon versions).
+    /// Use the published `4 r t^3 / 3` term in the moment about x (every yeadon release, 0.8 through
+    /// 2.0.1).
     pub yeadon_x_moment: bool,
     /// When the stadium at the solid's origin end is a circle, treat the whole solid as a truncated
     /// cone, ignoring the other end's straight sides (yeadon 0.8-0.95, which set `b = 1` when
     /// `t0 = 0`).
     pub cone_from_circle: bool,
     /// Place the mass centre of a circle-to-circle solid (a truncated cone) at its mirror image about
-    /// mid-height (yeadon 1.0-1.5: since 2013-02 such solids swap their stadia to avoid `t0 = 0` and
+    /// mid-height (yeadon 1.0-2.0.1: since 2013-02 such solids swap their stadia to avoid `t0 = 0` and
     /// then keep the mass centre measured from the wrong end).
     pub mirrored_cone_center: bool,
 }

@@ -62,9 +62,9 @@ fn turning_the_whole_body_only_rotates_its_inertia() {
 
 #[test]
 fn the_package_transposed_rotation_breaks_rigid_invariance() {
-    // yeadon 1.1-1.5 rotate each segment's inertia the wrong way round, so a whole-body somersault
+    // yeadon 1.1-2.0.1 rotate each segment's inertia the wrong way round, so a whole-body somersault
     // changes the body's principal moments (the trace survives: it is rotation invariant either way).
-    let (error, moved) = rigid_rotation_errors(Emulation::Yeadon15, [0.2845, 0.0, 0.0]);
+    let (error, moved) = rigid_rotation_errors(Emulation::Yeadon11To201, [0.2845, 0.0, 0.0]);
     assert!(error > 1e-2 && moved > 1e-2, "{error:e} {moved:e}");
 }
 

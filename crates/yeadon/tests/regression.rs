@@ -1,6 +1,6 @@
 //! The yeadon package's own regression numbers (yeadon/tests/test_human.py at
-//! chrisdembia/yeadon@9740437) on its sample subject male1, reproduced with
-//! [`Emulation::Yeadon15`], and what this crate's exact model gives instead.
+//! chrisdembia/yeadon@9740437, the same numbers in yeadon 2.0.1's) on its sample subject male1,
+//! reproduced with [`Emulation::Yeadon11To201`], and what this crate's exact model gives instead.
 #![allow(clippy::excessive_precision)] // the package's numbers, digit for digit as published
 
 use nalgebra::{Matrix3, Vector3};
@@ -30,7 +30,7 @@ fn diagonal(x: f64, y: f64, z: f64) -> [[f64; 3]; 3] {
 
 #[test]
 fn male1_dempster_zero_configuration() {
-    let h = human(DensitySet::Dempster, Emulation::Yeadon15, &Configuration::zero());
+    let h = human(DensitySet::Dempster, Emulation::Yeadon11To201, &Configuration::zero());
     check(
         &h,
         58.200488588422544,
@@ -42,7 +42,7 @@ fn male1_dempster_zero_configuration() {
 
 #[test]
 fn male1_chandler_and_clauser() {
-    let h = human(DensitySet::Chandler, Emulation::Yeadon15, &Configuration::zero());
+    let h = human(DensitySet::Chandler, Emulation::Yeadon11To201, &Configuration::zero());
     check(
         &h,
         54.639701113740323,
@@ -50,7 +50,7 @@ fn male1_chandler_and_clauser() {
         diagonal(9.26910316, 9.61346162, 0.512454528),
         1e-8,
     );
-    let h = human(DensitySet::Clauser, Emulation::Yeadon15, &Configuration::zero());
+    let h = human(DensitySet::Clauser, Emulation::Yeadon11To201, &Configuration::zero());
     check(
         &h,
         59.061501074879487,
@@ -101,7 +101,7 @@ const CRAZY_INERTIA: [[f64; 3]; 3] = [
 
 #[test]
 fn male1_in_a_configuration_with_every_angle_nonzero() {
-    let h = human(DensitySet::Dempster, Emulation::Yeadon15, &crazy());
+    let h = human(DensitySet::Dempster, Emulation::Yeadon11To201, &crazy());
     check(&h, 58.2004885884, CRAZY_CENTER, CRAZY_INERTIA, 1e-8);
 }
 
@@ -118,26 +118,27 @@ fn male1_exact_model_differs_where_the_package_slips() {
         diagonal(9.460449042080, 9.809604041474, 0.545117742),
         1e-8,
     );
-    let package = human(DensitySet::Dempster, Emulation::Yeadon15, &Configuration::zero());
+    let package = human(DensitySet::Dempster, Emulation::Yeadon11To201, &Configuration::zero());
     assert!((h.center_of_mass().z - package.center_of_mass().z - 0.005044307).abs() < 1e-8);
 }
 
 #[test]
 fn the_emulations_are_their_quirks() {
-    for e in [Emulation::Yeadon095, Emulation::Yeadon10, Emulation::Yeadon15] {
+    for e in [Emulation::Yeadon095, Emulation::Yeadon10, Emulation::Yeadon11To201] {
         let a = human(DensitySet::Dempster, e, &crazy());
         let b = human(DensitySet::Dempster, Emulation::Custom(e.quirks()), &crazy());
         assert_eq!((a.mass(), a.center_of_mass(), a.inertia()), (b.mass(), b.center_of_mass(), b.inertia()));
     }
-    // yeadon 1.0 differs from 1.5 only in the rotation, which a zero configuration does not see.
+    // yeadon 1.0 differs from 1.1-2.0.1 only in the rotation, which a zero configuration does not
+    // see.
     let (a, b) = (
         human(DensitySet::Dempster, Emulation::Yeadon10, &Configuration::zero()),
-        human(DensitySet::Dempster, Emulation::Yeadon15, &Configuration::zero()),
+        human(DensitySet::Dempster, Emulation::Yeadon11To201, &Configuration::zero()),
     );
     assert_eq!(a.inertia(), b.inertia());
     let (a, b) = (
         human(DensitySet::Dempster, Emulation::Yeadon10, &crazy()),
-        human(DensitySet::Dempster, Emulation::Yeadon15, &crazy()),
+        human(DensitySet::Dempster, Emulation::Yeadon11To201, &crazy()),
     );
     assert_eq!(a.center_of_mass(), b.center_of_mass());
     assert!((a.inertia() - b.inertia()).abs().max() > 1e-2);

@@ -1,4 +1,4 @@
-//! Each solid against closed forms and an independent slice-by-slice integration.
+//! Each solid against closed forms (`quadrature.rs` integrates every solid over its volume).
 
 use std::f64::consts::PI;
 
@@ -21,49 +21,6 @@ fn check(s: &Solid, mass: f64, center: f64, moments: [f64; 3], rel: f64) {
     }
 }
 
-/// Mass, centre and moments by Simpson's rule over slices, each slice a stadium of linearly varying
-/// radius and thickness with its own area and second moments (rectangle plus two half discs).
-fn slices(near: Stadium, far: Stadium, h: f64) -> (f64, f64, [f64; 3]) {
-    let n = 2000;
-    let (mut m, mut mz, mut mzz, mut jx, mut jy, mut jz) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    for i in 0..=n {
-        let s = i as f64 / n as f64;
-        let w = if i == 0 || i == n {
-            1.0
-        } else if i % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        } * h
-            / (3.0 * n as f64);
-        let r = near.radius + (far.radius - near.radius) * s;
-        let t = near.thickness + (far.thickness - near.thickness) * s;
-        let z = h * s;
-        let rect = 4.0 * r * t;
-        let disc = PI * r * r;
-        let area = rect + disc;
-        // Rectangle 2t x 2r; two half discs whose centroids are 4r/(3 pi) beyond x = +-t.
-        let y2 = rect * r * r / 3.0 + disc * r * r / 4.0;
-        let d = 4.0 * r / (3.0 * PI);
-        let half_disc_x2 = disc * (r * r / 4.0 - d * d) + disc * (t + d) * (t + d);
-        let x2 = rect * t * t / 3.0 + half_disc_x2;
-        m += w * D * area;
-        mz += w * D * area * z;
-        mzz += w * D * area * z * z;
-        jx += w * D * y2;
-        jy += w * D * x2;
-        jz += w * D * (x2 + y2);
-    }
-    let c = mz / m;
-    let zz = mzz - m * c * c;
-    (m, c, [jx + zz, jy + zz, jz])
-}
-
-fn check_against_slices(near: Stadium, far: Stadium, h: f64) {
-    let (m, c, moments) = slices(near, far, h);
-    check(&solid(near, far, h), m, c, moments, 1e-10);
-}
-
 #[test]
 fn equal_stadia_make_a_prism() {
     let (t, r, h) = (0.06, 0.09, 0.2);
@@ -84,9 +41,14 @@ fn circle_to_circle_is_a_truncated_cone() {
     let mass = D * PI * h * sum / 3.0;
     let center = h * (r0 * r0 + 2.0 * r0 * r1 + 3.0 * r1 * r1) / (4.0 * sum);
     let axial = 3.0 * mass / 10.0 * (r0.powi(5) - r1.powi(5)) / (r0.powi(3) - r1.powi(3));
-    let (_, _, [ix, iy, _]) = slices(a, b, h);
-    check(&solid(a, b, h), mass, center, [ix, iy, axial], 1e-10);
-    assert!((ix - iy).abs() < 1e-15, "a cone is axisymmetric");
+    // About the near face: discs of radius r(s) = r0 + (r1 - r0) s at z = h s, each pi r^4 / 4 about
+    // a diameter and pi r^2 z^2 from the face's axis.
+    let r4 = (r0.powi(4) + r0.powi(3) * r1 + r0 * r0 * r1 * r1 + r0 * r1.powi(3) + r1.powi(4)) / 5.0;
+    let r2s2 = r0 * r0 / 30.0 + r0 * r1 / 10.0 + r1 * r1 / 5.0;
+    let transverse = D * h * (PI / 4.0 * r4 + PI * h * h * r2s2) - mass * center * center;
+    let cone = solid(a, b, h);
+    check(&cone, mass, center, [transverse, transverse, axial], 1e-13);
+    assert_eq!(cone.moments.x, cone.moments.y, "a cone is axisymmetric");
 }
 
 #[test]
@@ -95,13 +57,6 @@ fn a_cone_reversed_has_its_centre_at_the_mirror_image() {
     let (forward, backward) = (solid(a, b, h), solid(b, a, h));
     assert!((forward.center + backward.center - h).abs() < 1e-15);
     assert!((forward.moments - backward.moments).norm() < 1e-15);
-}
-
-#[test]
-fn general_stadium_solids_match_slice_integration() {
-    check_against_slices(Stadium::new(0.065, 0.097), Stadium::new(0.05, 0.094), 0.049);
-    check_against_slices(Stadium::new(0.0, 0.03), Stadium::new(0.02, 0.025), 0.1);
-    check_against_slices(Stadium::new(0.03, 0.02), Stadium::circle(0.15), 0.05);
 }
 
 #[test]
@@ -126,34 +81,13 @@ fn a_thin_slice_obeys_the_perpendicular_axis_theorem() {
 }
 
 #[test]
-fn semi_ellipsoid_against_its_formulas_and_slices() {
+fn semi_ellipsoid_against_its_formulas() {
     let (r, h) = (0.09, 0.11);
     let s = Solid::semi_ellipsoid("s7", "above ear", 2.0 * PI * r, h, D);
     let mass = D * 2.0 / 3.0 * PI * r * r * h;
     let axial = D * 4.0 / 15.0 * PI * r.powi(4) * h;
     let transverse = D * PI * (2.0 / 15.0 * r * r * h * (r * r + h * h) - 3.0 / 32.0 * r * r * h.powi(3));
     check(&s, mass, 3.0 * h / 8.0, [transverse, transverse, axial], 1e-14);
-    // Discs of radius r sqrt(1 - z^2/h^2), by Simpson's rule.
-    let n = 4000;
-    let (mut m, mut mz, mut mzz, mut j) = (0.0, 0.0, 0.0, 0.0);
-    for i in 0..=n {
-        let z = h * i as f64 / n as f64;
-        let w = if i == 0 || i == n {
-            1.0
-        } else if i % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        } * h
-            / (3.0 * n as f64);
-        let rr = r * r * (1.0 - z * z / (h * h));
-        m += w * D * PI * rr;
-        mz += w * D * PI * rr * z;
-        mzz += w * D * PI * rr * z * z;
-        j += w * D * PI * rr * rr / 4.0;
-    }
-    let c = mz / m;
-    check(&s, m, c, [j + mzz - m * c * c, j + mzz - m * c * c, 2.0 * j], 1e-9);
 }
 
 #[test]
