@@ -3,9 +3,10 @@
 //! chapter's findings for the rider with its realistic joints, which come from the 2007 model's
 //! kinematics (`delorenzo-2007`, `bfr01 = 1`).
 
+use bicycle::linear::linearize_reduced;
 use bicycle::modes::{critical_speeds, eigenvalues_at, linspace, speed_sweep, Sweep, Vectors};
 use bicycle::System;
-use kane_runtime::Complex;
+use kane_runtime::{eigensystem, Complex, DMatrix, Phase, SecondOrderSystem};
 
 fn set(pairs: &[(&str, f64)]) -> Vec<(String, f64)> {
     pairs.iter().map(|&(n, x)| (n.to_string(), x)).collect()
@@ -89,8 +90,19 @@ fn rider(factors: (f64, f64)) -> System {
     System::new("flexible_rider", "delorenzo", &factors).unwrap()
 }
 
+/// The `delorenzo` rider with these parameters changed.
+fn rider_with(overrides: &[(&str, f64)]) -> System {
+    System::new("flexible_rider", "delorenzo", &set(overrides)).unwrap()
+}
+
 fn largest_real_part(system: &System, v: f64) -> f64 {
     eigenvalues_at(system, v).unwrap().iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// The largest real eigenvalue at `v`.
+fn largest_real_root(system: &System, v: f64) -> f64 {
+    let values = eigenvalues_at(system, v).unwrap();
+    values.iter().filter(|z| z.im == 0.0).map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
 }
 
 #[test]
@@ -141,42 +153,164 @@ fn stiffer_and_more_damped_joints_approach_the_rigid_rider_and_a_stable_speed_ra
 #[test]
 fn with_the_realistic_joints_there_is_no_stable_speed() {
     // "... no stable speed range is present": with the exact kinematics too, though not through
-    // the weave but through the rider toppling off its foot pivot (the next test); the chapter's
-    // account of it comes from the 2007 kinematics (tests below).
+    // the weave but through the upper body toppling in lean and twist (the next tests); the
+    // chapter's account of it comes from the 2007 kinematics (tests below).
     let realistic = rider((1.0, 1.0));
     for v in linspace(0.0, 10.0, 41) {
         assert!(largest_real_part(&realistic, v) > 0.0, "stable at {v} m/s");
     }
 }
 
+/// The rider's coordinates in the reduced linear model, in its order: frame roll, steer, lower body
+/// lean, upper body lean, upper body twist.
+const COORDINATES: [&str; 5] = ["q4", "q7", "q9", "q10", "q11"];
+const ROLL: usize = 0;
+const LOWER: usize = 2;
+const LEAN: usize = 3;
+const TWIST: usize = 4;
+
+/// The reduced linear model at `v` as `M q'' + C q' + K q = T` over [`COORDINATES`], each row the
+/// equation its own torque (`T4`, `T7`, `T9`, `T10`, `T11`) enters alone.
+fn second_order(system: &System, v: f64) -> SecondOrderSystem {
+    let lin = linearize_reduced(system, v).unwrap();
+    let states: Vec<&str> = lin.states.iter().map(String::as_str).collect();
+    let own: Vec<&str> = lin.inputs[..COORDINATES.len()].iter().map(String::as_str).collect();
+    let second = lin.select(&states, &own).unwrap().canonical_second_order().unwrap();
+    assert_eq!(second.coordinates, COORDINATES);
+    second
+}
+
+/// The largest real root of `M q'' + C q' + K q = 0` (`K` given, `M` and `C` those of `second`)
+/// over the coordinates `keep`, the others held at zero by their torques, with its eigenvector's
+/// shares over `keep` (each component's magnitude over their sum); `None` if no root is real.
+fn real_root(second: &SecondOrderSystem, k: &DMatrix<f64>, keep: &[usize]) -> Option<(f64, Vec<f64>)> {
+    let n = keep.len();
+    let pick = |x: &DMatrix<f64>| x.select_rows(keep).select_columns(keep);
+    let inverse = pick(&second.m).try_inverse().unwrap();
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    a.view_mut((0, n), (n, n)).fill_with_identity();
+    a.view_mut((n, 0), (n, n)).copy_from(&(-&inverse * pick(k)));
+    a.view_mut((n, n), (n, n)).copy_from(&(-&inverse * pick(&second.c)));
+    let e = eigensystem(&a, Phase::Largest).unwrap();
+    let (i, root) =
+        e.values.iter().enumerate().filter(|(_, z)| z.im == 0.0).max_by(|a, b| a.1.re.total_cmp(&b.1.re))?;
+    let total: f64 = (0..n).map(|j| e.vectors[i][j].norm()).sum();
+    Some((root.re, (0..n).map(|j| e.vectors[i][j].norm() / total).collect()))
+}
+
+/// [`real_root`] of the whole reduced model at `v`.
+fn free_root(system: &System, v: f64) -> (f64, Vec<f64>) {
+    let second = second_order(system, v);
+    real_root(&second, &second.k, &[0, 1, 2, 3, 4]).expect("a real root")
+}
+
+/// [`real_root`] of the rider on a frame held upright and straight (roll and steer held at zero by
+/// their torques): the frame then moves straight at constant speed, so this is the same at any.
+fn held_root(system: &System) -> Option<(f64, Vec<f64>)> {
+    let second = second_order(system, 0.0);
+    real_root(&second, &second.k, &[LOWER, LEAN, TWIST])
+}
+
+fn close(x: f64, y: f64, tol: f64) -> bool {
+    (x - y).abs() <= tol
+}
+
 #[test]
-fn the_rider_is_statically_unstable_on_these_numbers() {
-    // Why the 2007 numbers give a real unstable root at every speed, which the chapter does not
-    // describe: about the foot pivot the seat spring's restoring stiffness k9 d5^2 is 519.4 N m/rad,
-    // less than the toppling stiffness of the rider's weight, g (mh l6 + mj (d5 + l8)) = 552.3 N m/rad
-    // (heights above the pivot, so with the signs of d3 pointing down).
+fn the_exact_riders_real_root_is_its_upper_body_toppling_in_lean_and_twist() {
+    // The unstable real root of the delorenzo numbers (every speed; the chapter does not describe
+    // it) is the upper body falling over on the hip, lean and twist together. Its mass centre is
+    // l7 = 0.51 m ahead of its twist axis, so a twist moves it sideways (a lean torque) and a lean
+    // of the upper body over the ground (q4 + q9 + q10) tilts that axis (a twist torque): gravity
+    // couples them by -mj g l7 = -200.1 N m/rad, where the twist spring is k11 = 20.5 and the lean's
+    // net stiffness k10 + mj g l8 = 10.1. Not the seat spring being too soft for the rider's weight
+    // about the foot pivot (k9 d5^2 = 519.4 < 552.3 N m/rad, as this test once said): the root is
+    // as fast with a rigid seat, and goes without the coupling (l7 = 0) with the seat as it is.
     let s = rider((1.0, 1.0));
     let p = |n: &str| s.parameter(n).unwrap();
-    let restoring = p("k9") * p("d5") * p("d5");
-    let toppling = -p("g") * (p("mh") * p("l6") + p("mj") * (p("d5") + p("l8")));
+    let k = second_order(&s, 0.0).k;
+    let coupling = -p("mj") * p("g") * p("l7");
+    assert!(close(coupling, -200.124, 1e-9), "{coupling}");
+    for j in [ROLL, LOWER, LEAN] {
+        assert!(close(k[(TWIST, j)], coupling, 1e-9) && close(k[(j, TWIST)], coupling, 1e-9), "{k}");
+    }
+    let lean = p("k10") + p("mj") * p("g") * p("l8");
+    let lower = p("k9") * p("d5") * p("d5") + p("g") * (p("mh") * p("l6") + p("mj") * (p("d5") + p("l8")));
+    assert!(close(k[(TWIST, TWIST)], p("k11"), 1e-9) && close(k[(LEAN, LEAN)], lean, 1e-9), "{k}");
     assert!(
-        (restoring - 519.3804).abs() < 1e-3 && (toppling - 552.303).abs() < 1e-3,
-        "{restoring} {toppling}"
+        close(lean, 10.08, 1e-9) && close(k[(LOWER, LOWER)], lower, 1e-9) && close(lower, -32.9226, 1e-4)
     );
-    // The unstable real root is the rider falling off the seat spring: it stays above 1.5 1/s at
-    // every speed, where the bicycle's own capsize root would be slow or stable.
-    let rates: Vec<f64> = [2.0, 5.0, 8.0]
-        .iter()
-        .map(|&v| {
-            eigenvalues_at(&s, v)
-                .unwrap()
-                .iter()
-                .filter(|z| z.im == 0.0)
-                .map(|z| z.re)
-                .fold(f64::NEG_INFINITY, f64::max)
-        })
-        .collect();
-    assert!(rates.iter().all(|&r| r > 1.5), "{rates:?}");
+
+    // The root at 2, 5 and 8 m/s, and its eigenvector: upper body lean and twist (with frame roll),
+    // hardly the lower body.
+    let measured = [
+        (2.0, 2.3328, 0.548, 0.017, 2.3459),
+        (5.0, 2.4438, 0.677, 0.027, 2.4543),
+        (8.0, 2.5527, 0.760, 0.034, 2.5527),
+    ];
+    let rigid_seat = rider_with(&[("k9", 1e5)]);
+    let no_coupling = rider_with(&[("l7", 0.0)]);
+    for (v, rate, upper, lower, rigid) in measured {
+        let (root, share) = free_root(&s, v);
+        assert!(close(root, rate, 5e-4), "{root} at {v} m/s");
+        assert!(close(root, largest_real_root(&s, v), 1e-8), "{root} at {v} m/s");
+        assert!(
+            close(share[LEAN] + share[TWIST], upper, 5e-3) && close(share[LOWER], lower, 3e-3),
+            "{share:?}"
+        );
+        // A seat 100 times stiffer (k9 d5^2 = 59,290 N m/rad) leaves it, a little faster.
+        let (stiff, share) = free_root(&rigid_seat, v);
+        assert!(close(stiff, rigid, 5e-4) && share[LOWER] < 1e-3, "{stiff} at {v} m/s: {share:?}");
+        // Without the coupling no real root is unstable but the bicycle's capsize at 8 m/s (0.2994,
+        // roll 0.78 of the eigenvector; 2 m/s: -0.513, 5 m/s: -9.110).
+        let (free, share) = free_root(&no_coupling, v);
+        if v < 8.0 {
+            assert!(free < 0.0, "l7 = 0: {free} at {v} m/s");
+        } else {
+            assert!(close(free, 0.2994, 5e-4) && share[ROLL] > 0.75, "l7 = 0: {free} at {v} m/s {share:?}");
+        }
+    }
+    // A twist spring as stiff as the coupling is not enough (k11 = 200: 1.2877 at 5 m/s); the root
+    // crosses zero at k11 = 1336.5 N m/rad at 5 m/s (1127.7 at 2 m/s).
+    let twist = |k11: f64| free_root(&rider_with(&[("k11", k11)]), 5.0).0;
+    assert!(close(twist(200.0), 1.2877, 5e-4) && close(twist(1000.0), 0.1549, 5e-4));
+    assert!(twist(1300.0) > 0.0 && twist(1375.0) < 0.0, "{} {}", twist(1300.0), twist(1375.0));
+}
+
+#[test]
+fn on_a_held_frame_the_upper_body_topples_on_a_rigid_seat_unless_k11_beats_its_static_bound() {
+    // The rider alone, on a frame held upright and straight: 2.7355 1/s at any speed, 0.43 upper
+    // lean and 0.53 twist; with a rigid seat (k9 = 1e7 N/m) 2.7157.
+    let s = rider((1.0, 1.0));
+    let (root, share) = held_root(&s).unwrap();
+    assert!(close(root, 2.7355, 5e-4) && close(share[1], 0.429, 5e-3) && close(share[2], 0.526, 5e-3));
+    let at_8 = second_order(&s, 8.0);
+    assert!(close(real_root(&at_8, &at_8.k, &[LOWER, LEAN, TWIST]).unwrap().0, root, 1e-9));
+    let rigid = |k11: f64| held_root(&rider_with(&[("k9", 1e7), ("k11", k11)])).unwrap().0;
+    assert!(close(rigid(20.5), 2.7157, 5e-4));
+    // With the lower body held the upper body stands if its lean-twist stiffness is positive
+    // definite, k11 (k10 + mj g l8) > (mj g l7)^2: k11 > 3973.2 N m/rad. The model agrees (the
+    // root is +0.004 at 2% below, -0.004 at 2% above; with k9 = 1e5, 3973.2 becomes 4085.4).
+    let p = |n: &str| s.parameter(n).unwrap();
+    let (mg, lean) = (p("mj") * p("g"), p("k10") + p("mj") * p("g") * p("l8"));
+    let bound = (mg * p("l7")).powi(2) / lean;
+    assert!(close(bound, 3973.2, 0.05), "{bound}");
+    assert!(
+        rigid(0.98 * bound) > 0.0 && rigid(1.02 * bound) < 0.0,
+        "{} {}",
+        rigid(0.98 * bound),
+        rigid(1.02 * bound)
+    );
+    // The seat deficit is a second instability of the held rider, not the moving one's (l7 = 0 has
+    // no unstable real root but capsize on the moving bicycle): without the coupling the lower body
+    // and the upper body's lean fall together about the foot pivot, 1.2816 1/s. Its bound is not
+    // k9 d5^2 > 552.3 N m/rad (k9 > 931.5 N/m) but the positive definite lean block,
+    // K99 (k10 + mj g l8) > (mj g l8)^2: k9 > 3250.3 N/m.
+    let uncoupled = |k9: f64| held_root(&rider_with(&[("l7", 0.0), ("k9", k9)])).unwrap().0;
+    assert!(close(uncoupled(p("k9")), 1.2816, 5e-4));
+    let toppling = -p("g") * (p("mh") * p("l6") + p("mj") * (p("d5") + p("l8")));
+    let seat = ((mg * p("l8")).powi(2) / lean + toppling) / (p("d5") * p("d5"));
+    assert!(close(seat, 3250.3, 0.05), "{seat}");
+    assert!(uncoupled(1000.0) > 1.0 && uncoupled(0.95 * seat) > 0.0 && uncoupled(1.05 * seat) < 0.0);
 }
 
 /// The 2007 computation: BFR_01.AL's velocity of the upper body's mass centre and the dampers of
@@ -260,20 +394,55 @@ fn the_weave_at_5_m_s_beside_the_chapters() {
 
 #[test]
 fn the_chapters_findings_come_from_the_2007_kinematics() {
-    // The same numbers with the exact kinematics: the rider falls off its foot pivot (a real root
-    // above 1.5 1/s at every speed, see the_rider_is_statically_unstable_on_these_numbers); with
-    // BFR_01.AL's no real root is above 0.5 1/s from 2 m/s on (capsize reaches 0.19 at 10 m/s).
-    let largest_real_root = |s: &System, v: f64| {
-        eigenvalues_at(s, v)
-            .unwrap()
-            .iter()
-            .filter(|z| z.im == 0.0)
-            .map(|z| z.re)
-            .fold(f64::NEG_INFINITY, f64::max)
-    };
+    // The same numbers with the exact kinematics: the upper body topples in lean and twist (a real
+    // root above 1.5 1/s at every speed, see
+    // the_exact_riders_real_root_is_its_upper_body_toppling_in_lean_and_twist and
+    // the_2007_slip_takes_the_gravity_coupling_out_of_the_twist_equation); with BFR_01.AL's no real
+    // root is above 0.5 1/s from 2 m/s on (capsize reaches 0.19 at 10 m/s).
     let (exact, slipped) = (rider_2007(&[("bfr01", 0.0)]), rider_2007(&[]));
     for v in [2.0, 4.0, 6.0, 8.0, 10.0] {
         assert!(largest_real_root(&exact, v) > 1.5, "exact kinematics at {v} m/s");
         assert!(largest_real_root(&slipped, v) < 0.5, "2007 kinematics at {v} m/s");
+    }
+}
+
+#[test]
+fn the_2007_slip_takes_the_gravity_coupling_out_of_the_twist_equation() {
+    // BFR_01.AL's upper body mass centre moves with the lean frame I, which does not twist: the
+    // twist's partial velocity of it is zero, so gravity gives the twist equation no lean terms
+    // (its row of K), while the lean equations keep the twist's (its column). K is triangular in
+    // the twist, which is then its own spring (k11 = 20.5, inertia ij33 = 1.1103 for the exact
+    // ij33 + mj l7^2 = 11.5143), and the real root is gone. The lean also swings about the lower
+    // body's mass centre: its gravity term in q9 is mj g (l8 + d5 - l6) = -243.3, not mj g l8.
+    let (exact, slipped) = (rider_2007(&[("bfr01", 0.0)]), rider_2007(&[]));
+    let p = |n: &str| exact.parameter(n).unwrap();
+    let coupling = -p("mj") * p("g") * p("l7");
+    let (e, s) = (second_order(&exact, 0.0), second_order(&slipped, 0.0));
+    for j in [ROLL, LOWER, LEAN] {
+        assert!(s.k[(TWIST, j)].abs() < 1e-9 && close(s.k[(j, TWIST)], coupling, 1e-9), "{}", s.k);
+        assert!(close(e.k[(TWIST, j)], coupling, 1e-9), "{}", e.k);
+    }
+    let swung = p("mj") * p("g") * (p("l8") + p("d5") - p("l6"));
+    assert!(close(s.k[(LEAN, LOWER)], swung, 1e-9) && close(swung, -243.2880, 1e-4), "{}", s.k);
+    assert!(close(e.k[(LEAN, LOWER)], p("mj") * p("g") * p("l8"), 1e-9), "{}", e.k);
+    let twist_inertia = p("ij33") + p("mj") * p("l7") * p("l7");
+    assert!(close(s.m[(TWIST, TWIST)], p("ij33"), 1e-9) && close(e.m[(TWIST, TWIST)], twist_inertia, 1e-9));
+    // That row alone switches the root (same dampers, c10 = c11 = 0): the exact model without it
+    // has no unstable real root, the 2007 one with it a faster one than the exact.
+    let measured =
+        [(2.0, 4.9071, -3.6097, 7.0064), (5.0, 4.8406, -3.9493, 6.8823), (8.0, 4.7713, -3.1043, 6.8371)];
+    for (v, exact_rate, without, with) in measured {
+        let (e, s) = (second_order(&exact, v), second_order(&slipped, v));
+        let toggled = |second: &SecondOrderSystem, by: f64| {
+            let mut k = second.k.clone();
+            for j in [ROLL, LOWER, LEAN] {
+                k[(TWIST, j)] += by;
+            }
+            real_root(second, &k, &[0, 1, 2, 3, 4]).unwrap().0
+        };
+        let (root, share) = real_root(&e, &e.k, &[0, 1, 2, 3, 4]).unwrap();
+        assert!(close(root, exact_rate, 5e-4) && share[LEAN] + share[TWIST] > 0.7, "{root} {share:?}");
+        assert!(close(toggled(&e, -coupling), without, 5e-4), "exact without the row at {v} m/s");
+        assert!(close(toggled(&s, coupling), with, 5e-4), "2007 with the row at {v} m/s");
     }
 }

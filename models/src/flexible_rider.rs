@@ -11,6 +11,13 @@
 //! turned back by `lam`, the nominal pitch, so they are level and upright in the nominal
 //! configuration. Torques `T9`, `T10`, `T11` act at the three joints. Every stiffness is multiplied
 //! by `stiffness_factor` and every damping by `damping_factor`, so one sweep scales them all.
+//!
+//! With the 2007 numbers (the `delorenzo` set) the upright rider is unstable at every speed through
+//! a real root, the upper body toppling in lean and twist together: its mass centre is `l7` ahead
+//! of the twist axis, so gravity couples the twist with the upper body's lean over the ground by
+//! `-mj g l7` (-200 N m/rad), against `k11` (20.5) and the lean's net stiffness `k10 + mj g l8`
+//! (10.1). The seat spring is not the cause (the root is as fast with a rigid seat). `bfr01 = 1`
+//! takes the coupling out of the twist equation (`tests/flexible_rider.rs`).
 
 use crate::whipple::Bicycle;
 use crate::Component;
@@ -88,7 +95,9 @@ pub fn add(bike: &mut Bicycle) -> Result<(), MechanicsError> {
     // V2PTS(N,I,HO,JO): as if the mass centre were fixed in the lean frame I about the lower body's
     // mass centre, so the twist does not move it and the lean swings it about the wrong point.
     // `bfr01 = 1` reproduces that (the velocity, hence the partial velocities and the linear
-    // model, are BFR_01's); `bfr01 = 0` is the exact kinematics.
+    // model, are BFR_01's); `bfr01 = 0` is the exact kinematics. The twist's partial velocity of the
+    // mass centre is then zero: the twist equation loses gravity's lean terms (-mj g l7, which the
+    // lean equations keep) and the inertia mj l7^2, and with them the exact model's real root.
     let n = bike.frames.n;
     let exact = upper_center.vel(n)?;
     let slipped = lower_center.vel(n)? + i.ang_vel_in(n)?.cross(&upper_center.pos_from(lower_center)?)?;
