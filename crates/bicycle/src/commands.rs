@@ -36,32 +36,11 @@ impl SystemSpec {
         Ok(System::new(&self.model, &self.params, &self.set)?.with_nominal(&self.nominal))
     }
 
-    /// What the user should know but that does not stop the analysis, one sentence each: values
-    /// of the parameter set that the model does not use (they are ignored). Empty if the system
-    /// cannot be built (the command itself then says why).
+    /// What the user should know but that does not stop the analysis (see [`System::warnings`]).
+    /// Empty if the system cannot be built (the command itself then says why).
     pub fn warnings(&self) -> Vec<String> {
-        self.system().ok().and_then(|system| unused_warning(&system)).into_iter().collect()
+        self.system().map(|system| system.warnings()).unwrap_or_default()
     }
-}
-
-/// The warning that `system`'s parameter set has values its model does not use, naming them.
-pub fn unused_warning(system: &System) -> Option<String> {
-    let unused = system.unused_parameters();
-    if unused.is_empty() {
-        return None;
-    }
-    let shown: Vec<&str> = unused.iter().take(12).map(String::as_str).collect();
-    let more = if unused.len() > shown.len() {
-        format!(" and {} more", unused.len() - shown.len())
-    } else {
-        String::new()
-    };
-    Some(format!(
-        "parameter set `{}` has values that model `{}` does not use, and they are ignored: {}{more}",
-        crate::limits::clip(&system.set.name),
-        system.info().name,
-        shown.join(", ")
-    ))
 }
 
 fn pairs(z: &[Complex<f64>]) -> Vec<[f64; 2]> {

@@ -12,19 +12,20 @@ pub enum BicycleError {
     /// A numerical problem (configuration, constraints, dynamics).
     #[error(transparent)]
     Runtime(#[from] RuntimeError),
-    /// A parameter set lacks a parameter the model needs.
-    #[error("parameter set `{set}`{origin} has no value for `{name}`, which model `{model}` needs (built-in sets that fit it: {fits}; or add it with --set {name}=VALUE)")]
+    /// A parameter set lacks parameters the model needs.
+    #[error("parameter set `{set}`{origin} has no value for {names}, which model `{model}` needs {advice}")]
     MissingParameter {
         /// The set.
         set: String,
         /// Empty, or ` (file `x.toml`)` when the set was read from a file.
         origin: String,
-        /// The missing parameter.
-        name: String,
+        /// The missing parameters, quoted and joined (`` `d4` and `d5` ``).
+        names: String,
         /// The model.
         model: String,
-        /// Built-in sets with every parameter of the model.
-        fits: String,
+        /// What the first missing parameter is, which sets have them all (or that none has), and
+        /// the `--set` arguments that would add them.
+        advice: String,
     },
     /// A parameter that others determine disagrees with them.
     #[error("parameter `{name}` = {} should be {}: {why}", crate::report::number(*.value), crate::report::number(*.expected))]
@@ -52,6 +53,18 @@ pub enum BicycleError {
     /// No such model in the catalogue.
     #[error("there is no model `{name}` (the models are: {known})")]
     UnknownModel {
+        /// The name asked for.
+        name: String,
+        /// The catalogue's names.
+        known: String,
+    },
+    /// Known components in a combination the catalogue does not have.
+    #[error(
+        "model `{name}` combines known components, but the catalogue has no such model (its models \
+         are: {known}); to add it, put its name in `CATALOGUE` in models/src/lib.rs and run \
+         `cargo xtask generate`"
+    )]
+    UncataloguedModel {
         /// The name asked for.
         name: String,
         /// The catalogue's names.

@@ -18,6 +18,8 @@ pub const MAX_DURATION: f64 = 1e5;
 pub const MAX_DECADES: f64 = 30.0;
 /// Largest parameter, measurement or configuration file [bytes].
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
+/// Most parameter files in one chain of `base` references (a file starting from a file ...).
+pub const MAX_BASE_DEPTH: usize = 16;
 /// Most characters of a user's text echoed in a message.
 pub const MAX_ECHO: usize = 60;
 

@@ -3,7 +3,7 @@
 use crate::error::BicycleError;
 use crate::models;
 use crate::params::{
-    benchmark_to_moore, builtin, check_geometry, check_physical, key, ParamError, ParameterSet,
+    self, benchmark_to_moore, builtin, check_geometry, check_physical, key, ParamError, ParameterSet,
     BUILTIN_NAMES, CONVERSION,
 };
 use crate::rider;
@@ -33,15 +33,14 @@ impl System {
     /// joined by `+`) and `overrides` (`name = value`, each a parameter of the model or of the set).
     pub fn new(model: &str, params: &str, overrides: &[(String, f64)]) -> Result<System, BicycleError> {
         let set = load_parameters(params, Some(find_model(model)?.info()))?;
-        System::from_set(model, set, overrides).map_err(|e| match e {
+        System::from_set(model, set, overrides).map_err(|mut e| {
             // A file is named as the user named it, not by the set name written inside it.
-            BicycleError::MissingParameter { set, name, model, fits, .. }
-                if std::path::Path::new(params).exists() =>
-            {
-                let origin = format!(" (file `{}`)", crate::limits::clip(params));
-                BicycleError::MissingParameter { set, origin, name, model, fits }
+            if let BicycleError::MissingParameter { origin, .. } = &mut e {
+                if std::path::Path::new(params).exists() {
+                    *origin = format!(" (file `{}`)", crate::limits::clip(params));
+                }
             }
-            other => other,
+            e
         })
     }
 
@@ -57,21 +56,7 @@ impl System {
         set.normalize(m.info());
         set.apply_overrides(overrides, Some(m.info()))?;
         let p = parameter_vector(&set, m.info()).map_err(|e| match e {
-            BicycleError::Params(ParamError::Missing { set, name }) => {
-                // Point at the built-in sets that do fit the model.
-                let fits: Vec<&str> = BUILTIN_NAMES
-                    .iter()
-                    .copied()
-                    .filter(|b| builtin(b).is_some_and(|s| parameter_vector(&s, m.info()).is_ok()))
-                    .collect();
-                BicycleError::MissingParameter {
-                    set,
-                    origin: String::new(),
-                    name,
-                    model: model.to_string(),
-                    fits: fits.join(", "),
-                }
-            }
+            BicycleError::Params(ParamError::Missing { set: name, .. }) => missing(&set, name, m.info()),
             other => other,
         })?;
         Ok(System { model: m, set, p, nominal: Vec::new() })
@@ -116,6 +101,29 @@ impl System {
             .collect()
     }
 
+    /// What the user should know that does not stop an analysis, one sentence each: an inertia
+    /// outside the triangle inequality by as much as a measurement can be (see
+    /// [`params::physical_warnings`]), and values of the set that the model does not use (they are
+    /// ignored).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut warnings = params::physical_warnings(self.info(), &self.p);
+        let unused = self.unused_parameters();
+        if !unused.is_empty() {
+            let shown: Vec<&str> = unused.iter().take(12).map(String::as_str).collect();
+            let more = match unused.len() - shown.len() {
+                0 => String::new(),
+                n => format!(" and {n} more"),
+            };
+            warnings.push(format!(
+                "parameter set `{}` has values that model `{}` does not use, and they are ignored: {}{more}",
+                crate::limits::clip(&self.set.name),
+                self.info().name,
+                shown.join(", ")
+            ));
+        }
+        warnings
+    }
+
     /// The model's metadata.
     pub fn info(&self) -> &'static ModelInfo {
         self.model.info()
@@ -144,12 +152,58 @@ impl System {
     }
 }
 
-/// The catalogue model called `model` (or an alias), or an error listing the catalogue.
+/// The error for a set that lacks some of the model's parameters: all of them, what the first is,
+/// and which shipped sets (built-in sets, built-in bicycles with built-in riders) would fit.
+fn missing(set: &ParameterSet, name: String, info: &'static ModelInfo) -> BicycleError {
+    let mut derived = set.clone();
+    derived.normalize(info);
+    // What `parameter_vector` would have derived, so a derived parameter is not called missing.
+    let _ = derive_missing(&mut derived, info);
+    let absent: Vec<usize> = (0..info.np()).filter(|&i| !derived.contains(&key(info, i))).collect();
+    let quoted: Vec<String> = absent.iter().map(|&i| format!("`{}`", info.parameters[i].name)).collect();
+    let names = match quoted.as_slice() {
+        [] => String::new(),
+        [one] => one.clone(),
+        [first @ .., last] => format!("{} and {last}", first.join(", ")),
+    };
+    let what = absent.first().map_or(String::new(), |&i| {
+        let v = &info.parameters[i];
+        format!("{}: {}", v.name, v.doc)
+    });
+    let seated = rider::BUILTIN_BICYCLES
+        .iter()
+        .flat_map(|b| rider::BUILTIN_RIDERS.iter().map(move |r| format!("{b}+{r}")));
+    let fitting: Vec<String> = BUILTIN_NAMES
+        .iter()
+        .map(|s| s.to_string())
+        .chain(seated)
+        .filter(|s| load_parameters(s, Some(info)).is_ok_and(|set| parameter_vector(&set, info).is_ok()))
+        .collect();
+    let fits = match fitting.as_slice() {
+        [] => "none of the built-in sets and bicycle+rider pairs has them all".to_string(),
+        many => format!("the built-in sets and bicycle+rider pairs that have them all: {}", many.join(", ")),
+    };
+    let sets = match absent.as_slice() {
+        few @ ([_] | [_, _] | [_, _, _]) => few
+            .iter()
+            .map(|&i| format!("--set {}=VALUE", info.parameters[i].name))
+            .collect::<Vec<_>>()
+            .join(" "),
+        _ => "--set NAME=VALUE for each".to_string(),
+    };
+    let them = if absent.len() == 1 { "it" } else { "them" };
+    BicycleError::MissingParameter {
+        set: name,
+        origin: String::new(),
+        names,
+        model: info.name.to_string(),
+        advice: format!("({what}); {fits}; or add {them} with {sets}"),
+    }
+}
+
+/// The catalogue model called `model` (see [`models::lookup`]).
 fn find_model(model: &str) -> Result<&'static dyn Model, BicycleError> {
-    models::find(model).ok_or_else(|| BicycleError::UnknownModel {
-        name: crate::limits::clip(model),
-        known: models::catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", "),
-    })
+    models::lookup(model)
 }
 
 /// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`): a built-in

@@ -10,7 +10,7 @@ use bicycle::response::parse_log_range;
 use bicycle::{parse_assignments, System};
 use proptest::prelude::*;
 
-const BENCHMARK_TXT: &str = include_str!("data/BenchmarkBenchmark.txt");
+const BENCHMARK_TXT: &str = include_str!("data/bicycleparameters/BenchmarkBenchmark.txt");
 
 const MEASUREMENTS: &str = include_str!("../data/riders/JasonYeadonMeas.txt");
 const CONFIGURATION: &str = include_str!("../data/riders/JasonBrowserYeadonCFG.txt");

@@ -50,7 +50,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// The benchmark bicycle (Meijaard et al. 2007) as a BicycleParameters text file.
-const BENCHMARK_TXT: &str = include_str!("../../bicycle/tests/data/BenchmarkBenchmark.txt");
+const BENCHMARK_TXT: &str = include_str!("../../bicycle/tests/data/bicycleparameters/BenchmarkBenchmark.txt");
 
 /// The benchmark bicycle as a text file in `dir`, with `edit` applied to each line.
 fn benchmark_file(dir: &std::path::Path, name: &str, edit: impl Fn(&str) -> String) -> String {
@@ -339,4 +339,76 @@ fn long_input_is_cut_in_messages() {
     }
     let set = format!("{long}=1");
     refused(&["eig", "--speeds", "1:2:2", "--set", &set], &["xxx..."]);
+}
+
+// ---- 7. A second look (issue 22)
+
+#[test]
+fn a_chain_of_base_files_that_closes_on_itself_is_one_sentence() {
+    let dir = scratch("base-cycle");
+    let own = dir.join("own.toml");
+    std::fs::write(&own, format!("base = {:?}\n", own.to_str().unwrap())).unwrap();
+    let own = own.to_str().unwrap();
+    refused(&["eig", "--speeds", "1:2:2", "--params", own], &["in a circle", &format!("{own} -> {own}")]);
+    let (a, b) = (dir.join("a.toml"), dir.join("b.toml"));
+    std::fs::write(&a, format!("base = {:?}\n", b.to_str().unwrap())).unwrap();
+    std::fs::write(&b, format!("base = {:?}\nrr = 0.31\n", a.to_str().unwrap())).unwrap();
+    let (a, b) = (a.to_str().unwrap(), b.to_str().unwrap());
+    refused(&["params", a], &[&format!("{a} -> {b} -> {a}")]);
+}
+
+#[test]
+fn a_benchmark_file_is_checked_in_its_own_terms() {
+    let dir = scratch("benchmark-geometry");
+    let zero =
+        benchmark_file(&dir, "zero.txt", |l| if l.starts_with("w ") { "w = 0.0".into() } else { l.into() });
+    refused(&["eig", "--speeds", "1:2:2", "--params", &zero], &[&zero, "line 1", "`w = 0`", "wheelbase"]);
+    let sunk =
+        benchmark_file(&dir, "sunk.txt", |l| if l.starts_with("zB ") { "zB = 0.1".into() } else { l.into() });
+    refused(&["eig", "--speeds", "1:2:2", "--params", &sunk], &[&sunk, "`zB = 0.1`", "above the ground"]);
+}
+
+#[test]
+fn a_set_without_a_models_values_says_which_and_what_fits() {
+    // The Gyro's measurements give no lateral-force point, which the arms model (with the lateral
+    // force) needs; the pairs that have one are listed.
+    let err = refused(
+        &["eig", "--model", "arms", "--params", "gyro+child", "--speeds", "1:2:2"],
+        &["`d4` and `d5`", "lateral-force point", "rigid+jason", "--set d4=VALUE --set d5=VALUE"],
+    );
+    assert!(!err.contains(": ;"), "{err}");
+    let err =
+        refused(&["eig", "--model", "gyro", "--params", "rigid", "--speeds", "1:2:2"], &["`mg`", "gyrobike"]);
+    assert!(!err.contains("rigid+"), "no bicycle+rider pair has a flywheel: {err}");
+}
+
+#[test]
+fn a_model_is_a_set_of_components() {
+    let params =
+        ["--params", "browser-jason-lean+gyrobike-flywheel", "--speeds", "1:3:3", "--format", "json"];
+    let named = |model: &str| {
+        let mut args = vec!["eig", "--model", model];
+        args.extend(params);
+        json(&args)
+    };
+    let gyro_lean = named("gyro+lean");
+    assert_eq!(named("lean+gyro"), gyro_lean);
+    assert_eq!(named("whipple+lean+gyro"), gyro_lean);
+    refused(
+        &["eig", "--model", "gyro+arms", "--speeds", "1:2:2"],
+        &["gyro+arms", "CATALOGUE", "cargo xtask generate"],
+    );
+    refused(&["eig", "--model", "gyro+wings", "--speeds", "1:2:2"], &["no model `gyro+wings`"]);
+}
+
+#[test]
+fn measured_bicycles_slightly_outside_the_triangle_inequality_load_with_a_warning() {
+    let browser =
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../bicycle/tests/data/bicycleparameters/BrowserBenchmark.txt");
+    let (code, out, err) = bicycle(&["eig", "--params", browser, "--speeds", "1:2:2", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    serde_json::from_str::<Value>(&out).expect("valid JSON");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with("warning: the inertia of the rear frame"), "{err}");
+    assert!(err.contains("by 2.3%"), "{err}");
 }

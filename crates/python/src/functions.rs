@@ -24,11 +24,10 @@ pub fn models() -> Vec<&'static str> {
     bicycle::models::catalogue().iter().map(|m| m.info().name).collect()
 }
 
-/// The catalogue model called `name` (or an alias such as `arms`), or the command line's error.
+/// The catalogue model called `name` (or an alias such as `arms`, or its components in any
+/// order), or the command line's error.
 pub(crate) fn find(name: &str) -> PyResult<&'static dyn kane_runtime::Model> {
-    bicycle::models::find(name).ok_or_else(|| {
-        bad(bicycle::BicycleError::UnknownModel { name: name.to_string(), known: models().join(", ") })
-    })
+    bicycle::models::lookup(name).map_err(bad)
 }
 
 /// A description of model `name`, as `bicycle models --format json` gives it.

@@ -254,13 +254,13 @@ impl System {
                 }
             }
             let model = model.to_string();
-            let (set, p, warning) = detached(py, move || {
+            let (set, p, warnings) = detached(py, move || {
                 let set = load_set(&parts, Some(info))?;
                 let system = bicycle::System::from_set(&model, set, &overrides).map_err(sentence)?;
-                let warning = bicycle::commands::unused_warning(&system);
-                Ok((system.set, system.p, warning))
+                let warnings = system.warnings();
+                Ok((system.set, system.p, warnings))
             })?;
-            if let Some(warning) = warning {
+            for warning in warnings {
                 let message = std::ffi::CString::new(warning).unwrap_or_default();
                 PyErr::warn(py, &py.get_type::<pyo3::exceptions::PyUserWarning>(), &message, 1)?;
             }

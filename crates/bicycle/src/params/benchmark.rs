@@ -3,6 +3,8 @@
 //! Benchmark axes: origin at the rear contact point, `x` forward, `z` down. Moore's frames are
 //! pitched by the steer axis tilt `lam`, so the rear frame's `c3` axis is the steer axis.
 
+use std::borrow::Cow;
+
 use nalgebra::Matrix3;
 
 use super::set::ParameterSet;
@@ -169,17 +171,48 @@ impl Benchmark {
     }
 }
 
-/// The physical rule a benchmark parameter must satisfy, if any: `Some((must_be_positive, rule))`,
-/// where a `false` flag means non-negative.
-pub(crate) fn benchmark_rule(name: &str) -> Option<(bool, &'static str)> {
-    match name {
-        "mR" | "mB" | "mH" | "mF" => Some((true, "a mass must be positive")),
-        "rR" | "rF" => Some((true, "a wheel radius must be positive")),
-        "IRxx" | "IRyy" | "IBxx" | "IByy" | "IBzz" | "IHxx" | "IHyy" | "IHzz" | "IFxx" | "IFyy" => {
-            Some((false, "a moment of inertia must not be negative"))
+/// Whether the benchmark parameter `name` may have `value`, or the rule it breaks: masses and
+/// radii positive, the wheelbase positive, moments of inertia and gravity not negative, both
+/// frames' mass centres above the ground (`z` points down), the steer axis tilt strictly within
+/// a right angle of vertical. Names without a rule (trail, products of inertia, `x` coordinates)
+/// may have any value. The parts of a front frame that a BicycleParameters file may list (fork
+/// `G`, handlebar `S`) follow the same rules.
+pub(crate) fn check_benchmark_value(name: &str, value: f64) -> Result<(), Cow<'static, str>> {
+    let broken = match name {
+        "mR" | "mB" | "mH" | "mF" | "mG" | "mS" if value <= 0.0 => "a mass must be positive",
+        "rR" | "rF" if value <= 0.0 => "a wheel radius must be positive",
+        "w" if value <= 0.0 => "the wheelbase must be positive",
+        "g" if value < 0.0 => "gravity must not be negative (z points down)",
+        "zB" if value >= 0.0 => "the rear frame's mass centre must be above the ground, where z (down) is negative",
+        "zH" if value >= 0.0 => "the front frame's mass centre must be above the ground, where z (down) is negative",
+        "IRxx" | "IRyy" | "IBxx" | "IByy" | "IBzz" | "IHxx" | "IHyy" | "IHzz" | "IFxx" | "IFyy" | "IGxx"
+        | "IGyy" | "IGzz" | "ISxx" | "ISyy" | "ISzz"
+            if value < 0.0 =>
+        {
+            "a moment of inertia must not be negative"
         }
-        _ => None,
+        "lam" if value.abs() >= std::f64::consts::FRAC_PI_2 => {
+            let hint = if value.abs() < 90.0 {
+                format!(" (it looks like degrees: {value} degrees is {:.6} rad)", value.to_radians())
+            } else {
+                String::new()
+            };
+            return Err(
+                format!("the steer axis tilt must be strictly between -pi/2 and pi/2 rad{hint}").into()
+            );
+        }
+        _ => return Ok(()),
+    };
+    Err(broken.into())
+}
+
+/// The first of `b`'s values that breaks its rule (see [`check_benchmark_value`]): its name, value
+/// and the rule.
+pub(crate) fn check_benchmark(b: &Benchmark) -> Result<(), (&'static str, f64, Cow<'static, str>)> {
+    for (name, value) in BENCHMARK_NAMES.iter().zip(b.values()) {
+        check_benchmark_value(name, value).map_err(|rule| (*name, value, rule))?;
     }
+    Ok(())
 }
 
 /// Converts a benchmark bicycle to Moore (2012) form, exactly with the formulas of

@@ -39,6 +39,20 @@ pub enum ParamError {
         /// The built-in set names, comma separated.
         builtins: String,
     },
+    /// A chain of `base` files that comes back to a file already in it.
+    #[error("parameter files that start from each other in a circle cannot be read: {chain}")]
+    BaseCycle {
+        /// The files, outermost first, the repeated one last (`a.toml -> b.toml -> a.toml`).
+        chain: String,
+    },
+    /// A chain of `base` files longer than the limit.
+    #[error("a parameter file's chain of `base` sets may be at most {limit} files long: {chain}")]
+    BaseTooDeep {
+        /// The files, outermost first.
+        chain: String,
+        /// The limit.
+        limit: usize,
+    },
     /// A model needs a parameter the set does not have.
     #[error("parameter set `{set}` has no value for `{name}`, which the model needs")]
     Missing {
@@ -179,6 +193,21 @@ pub enum Problem {
         value: f64,
         /// The rule it breaks, e.g. "a mass must be positive".
         rule: std::borrow::Cow<'static, str>,
+    },
+    /// A front frame value that its parts in the same file (fork and handlebar) contradict.
+    #[error(
+        "`{name} = {}` is not the front frame that the file's fork (G) and handlebar (S) make, which \
+         have {}",
+        crate::report::number(*.value),
+        crate::report::number(*.expected)
+    )]
+    PartsDisagree {
+        /// The front frame's parameter.
+        name: String,
+        /// Its value in the file.
+        value: f64,
+        /// The value its parts give.
+        expected: f64,
     },
     /// A TOML value of the wrong type.
     #[error("`{key}` is {} {found}, but {expected}", article(.found))]

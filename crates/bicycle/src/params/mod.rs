@@ -31,11 +31,14 @@ mod text;
 
 use std::path::Path;
 
+pub(crate) use benchmark::check_benchmark;
 pub use benchmark::{benchmark_to_moore, Benchmark, BENCHMARK_NAMES, CONVERSION, MOORE_NAMES};
 pub use builtin::{builtin, known_keys, BUILTIN_NAMES};
 pub use error::{ParamError, Problem};
 pub use moore_toml::{parse_moore_toml, write_moore_toml, TomlContext};
-pub use physical::{check as check_physical, check_geometry};
+pub use physical::{
+    check as check_physical, check_geometry, warnings as physical_warnings, TRIANGLE_TOLERANCE,
+};
 pub use set::{key, parse_override, ParameterSet};
 pub use text::parse_benchmark_text;
 
@@ -45,10 +48,17 @@ impl ParameterSet {
     /// joined by `+` are combined in order, a later part's values winning where both have one
     /// (`browser-jason-lean+gyrobike-flywheel`).
     pub fn load(spec: &str) -> Result<ParameterSet, ParamError> {
+        Self::load_within(spec, &[])
+    }
+
+    /// [`load`](Self::load) inside the chain of files whose `base` led here (outermost first), so a
+    /// file that is its own base, directly or through others, is refused rather than read for ever.
+    fn load_within(spec: &str, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
         if builtin(spec).is_some() || Path::new(spec).exists() || !spec.contains('+') {
-            return Self::load_one(spec);
+            return Self::load_one(spec, chain);
         }
-        let parts: Vec<ParameterSet> = spec.split('+').map(Self::load_one).collect::<Result<_, _>>()?;
+        let parts: Vec<ParameterSet> =
+            spec.split('+').map(|part| Self::load_one(part, chain)).collect::<Result<_, _>>()?;
         let mut set =
             ParameterSet::new(spec, parts.iter().map(|p| p.source.as_str()).collect::<Vec<_>>().join(" + "));
         for part in &parts {
@@ -57,7 +67,7 @@ impl ParameterSet {
         Ok(set)
     }
 
-    fn load_one(name_or_path: &str) -> Result<ParameterSet, ParamError> {
+    fn load_one(name_or_path: &str, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
         if let Some(set) = builtin(name_or_path) {
             return Ok(set);
         }
@@ -74,7 +84,8 @@ impl ParameterSet {
         })?;
         let is_toml = path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("toml"));
         if is_toml {
-            Self::from_toml(&text, name_or_path)
+            let chain = BaseLink::extend(chain, name_or_path)?;
+            Self::from_toml_within(&text, name_or_path, &chain)
         } else {
             Self::from_benchmark_text(&text, name_or_path)
         }
@@ -83,7 +94,13 @@ impl ParameterSet {
     /// Reads Moore-form TOML (see [`parse_moore_toml`]); `file` names it in errors, and a `base` it
     /// names is loaded as `--params` would load it.
     pub fn from_toml(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
-        let context = TomlContext { base: &|base| ParameterSet::load(base), keys: known_keys() };
+        let chain = if Path::new(file).exists() { BaseLink::extend(&[], file)? } else { Vec::new() };
+        Self::from_toml_within(text, file, &chain)
+    }
+
+    fn from_toml_within(text: &str, file: &str, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
+        let base = |base: &str| ParameterSet::load_within(base, chain);
+        let context = TomlContext { base: &base, keys: known_keys() };
         parse_moore_toml(text, file, &context)
     }
 
@@ -101,6 +118,37 @@ impl ParameterSet {
         set.name = stem.unwrap_or_else(|| file.to_string());
         set.source = format!("BicycleParameters benchmark file {file}; {CONVERSION}");
         Ok(set)
+    }
+}
+
+/// One file of a chain of `base` references: as the user or the file named it, and where it is.
+#[derive(Clone)]
+struct BaseLink {
+    named: String,
+    path: std::path::PathBuf,
+}
+
+impl BaseLink {
+    /// `chain` with the file `named` appended, or the error if `named` is already in it (a cycle)
+    /// or the chain is already [`MAX_BASE_DEPTH`](crate::limits::MAX_BASE_DEPTH) files long.
+    fn extend(chain: &[BaseLink], named: &str) -> Result<Vec<BaseLink>, ParamError> {
+        let path = std::fs::canonicalize(named).unwrap_or_else(|_| Path::new(named).to_path_buf());
+        let shown = |last: &str| {
+            let names = chain.iter().map(|l| crate::limits::clip(&l.named));
+            names.chain([crate::limits::clip(last)]).collect::<Vec<_>>().join(" -> ")
+        };
+        if chain.iter().any(|l| l.path == path) {
+            return Err(ParamError::BaseCycle { chain: shown(named) });
+        }
+        if chain.len() >= crate::limits::MAX_BASE_DEPTH {
+            return Err(ParamError::BaseTooDeep {
+                chain: shown(named),
+                limit: crate::limits::MAX_BASE_DEPTH,
+            });
+        }
+        let mut chain = chain.to_vec();
+        chain.push(BaseLink { named: named.to_string(), path });
+        Ok(chain)
     }
 }
 
@@ -175,6 +223,48 @@ mod tests {
         let file = TempFile::new("broken.txt", &text.replace("mB = 85.0", "mB = abc"));
         let err = ParameterSet::load(file.path()).unwrap_err();
         assert_eq!(err.to_string(), format!("{} line 11: `mB = abc` is not a number", file.path()));
+    }
+
+    #[test]
+    fn a_file_that_is_its_own_base_is_refused() {
+        let dir = std::env::temp_dir().join(format!("bicycle-params-{}", std::process::id()));
+        let own = dir.join("own.toml");
+        let own = TempFile::new("own.toml", &format!("base = {:?}\nrr = 0.3\n", own.to_str().unwrap()));
+        let err = ParameterSet::load(own.path()).unwrap_err().to_string();
+        let chain = format!("{0} -> {0}", own.path());
+        assert_eq!(
+            err,
+            format!("parameter files that start from each other in a circle cannot be read: {chain}")
+        );
+
+        // Two files naming each other, entered from either; and as a part of a `+` combination.
+        let b = dir.join("cycle-b.toml");
+        let a = TempFile::new("cycle-a.toml", &format!("base = {:?}\n", b.to_str().unwrap()));
+        let b = TempFile::new("cycle-b.toml", &format!("base = \"benchmark+{}\"\n", a.path()));
+        let err = ParameterSet::load(&format!("benchmark+{}", b.path())).unwrap_err().to_string();
+        let chain = format!("{0} -> {1} -> {0}", b.path(), a.path());
+        assert!(err.ends_with(&chain), "{err}");
+    }
+
+    #[test]
+    fn a_chain_of_bases_is_bounded() {
+        let limit = crate::limits::MAX_BASE_DEPTH;
+        let files: Vec<TempFile> = (0..=limit)
+            .map(|i| {
+                let base = if i == limit {
+                    "benchmark".to_string()
+                } else {
+                    let dir = std::env::temp_dir().join(format!("bicycle-params-{}", std::process::id()));
+                    dir.join(format!("chain-{}.toml", i + 1)).to_str().unwrap().to_string()
+                };
+                TempFile::new(&format!("chain-{i}.toml"), &format!("base = {base:?}\n"))
+            })
+            .collect();
+        // The last `limit` files are a chain that may be read; one more is refused.
+        assert_eq!(ParameterSet::load(files[1].path()).unwrap().get("rr"), Some(0.3));
+        let err = ParameterSet::load(files[0].path()).unwrap_err().to_string();
+        let expected = format!("a parameter file's chain of `base` sets may be at most {limit} files long: ");
+        assert!(err.starts_with(&expected) && err.ends_with(files[limit].path()), "{err}");
     }
 
     #[test]

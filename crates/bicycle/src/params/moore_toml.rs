@@ -183,8 +183,11 @@ pub fn parse_moore_toml(text: &str, file: &str, context: &TomlContext) -> Result
                 "name" => set.name = value,
                 "source" => set.source = value,
                 _ => {
-                    let base = (context.base)(&value)
-                        .map_err(|e| at(Problem::BadBase { base: value.clone(), reason: e.to_string() }))?;
+                    let base = (context.base)(&value).map_err(|e| match e {
+                        // A chain's error names every file of it already.
+                        e @ (ParamError::BaseCycle { .. } | ParamError::BaseTooDeep { .. }) => e,
+                        e => at(Problem::BadBase { base: value.clone(), reason: e.to_string() }),
+                    })?;
                     values.merge(&base);
                 }
             },

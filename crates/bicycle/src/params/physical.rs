@@ -1,8 +1,10 @@
 //! Physical validation of a model's parameter vector, in one place: every path into one (built-in
 //! sets, TOML and BicycleParameters files, `--set`, each step of `--vary`, seated riders) goes
 //! through [`check`]. Masses and radii must be positive, inertia tensors positive (semi)definite
-//! with principal moments within the triangle inequality; the bicycle's geometry (wheelbase, mass
-//! centres above the ground) is checked where the nominal pitch is known (`crate::system`).
+//! with principal moments within the triangle inequality, or outside it by no more than a
+//! measurement can be ([`TRIANGLE_TOLERANCE`]; [`warnings`] names such a tensor); the bicycle's
+//! geometry (wheelbase, mass centres above the ground) is checked where the nominal pitch is known
+//! (`crate::system`).
 
 use kane_runtime::ModelInfo;
 
@@ -114,45 +116,97 @@ pub fn check(info: &ModelInfo, p: &[f64]) -> Result<(), ParamError> {
         }
     }
     for t in &TENSORS {
-        let values: Option<Vec<f64>> =
-            t.keys.iter().map(|k| if k.is_empty() { Some(0.0) } else { get(k) }).collect();
-        let Some(v) = values else { continue };
-        let (xx, yy, zz, zx) = (v[0], v[1], v[2], v[3]);
-        // Principal moments of [[xx, 0, zx], [0, yy, 0], [zx, 0, zz]].
-        let (mean, half) = (0.5 * (xx + zz), (0.25 * (xx - zz) * (xx - zz) + zx * zx).sqrt());
-        let moments = [mean - half, yy, mean + half];
+        let Some(tensor) = principal_moments(t, &get) else { continue };
         let names: Vec<String> = t.keys.iter().filter(|k| !k.is_empty()).map(|k| name_of(k)).collect();
         let mut names = names;
         names.dedup();
-        let scale = moments.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let slack = 1e-12 * scale;
-        let broken = |why: &str| ParamError::Inertia {
+        let broken = |why: String| ParamError::Inertia {
             body: t.body.to_string(),
             names: names.join(", "),
-            moments: moments.map(crate::report::number).join(", "),
-            why: why.to_string(),
+            moments: tensor.moments.map(crate::report::number).join(", "),
+            why,
         };
-        let smallest = moments[0].min(moments[1]);
+        let (smallest, slack) = (tensor.moments[0].min(tensor.moments[1]), 1e-12 * tensor.scale);
         if smallest < -slack || (t.definite && smallest <= 0.0) {
             let what = if t.definite {
                 "its principal moments must be positive"
             } else {
                 "its principal moments must not be negative"
             };
-            return Err(broken(what));
+            return Err(broken(what.into()));
         }
-        let sorted = {
-            let mut m = moments;
-            m.sort_by(f64::total_cmp);
-            m
-        };
-        if sorted[2] > sorted[0] + sorted[1] + slack {
-            return Err(broken(
-                "no principal moment may exceed the sum of the other two (the triangle inequality)",
-            ));
+        if tensor.excess > TRIANGLE_TOLERANCE {
+            return Err(broken(format!(
+                "its largest exceeds the sum of the other two by {}, more than the {} a measured \
+                 inertia may (the triangle inequality)",
+                percent(tensor.excess),
+                percent(TRIANGLE_TOLERANCE)
+            )));
         }
     }
     Ok(())
+}
+
+/// How far a measured inertia may break the triangle inequality, as a fraction of the sum of the
+/// two smaller principal moments: BicycleParameters' pendulum measurements break it by 2.3% (the
+/// Browser's rear frame), 1.6% and 2.4% (the Yellow's front frame, before and after its fork was
+/// reversed), within their uncertainty; beyond a tenth, the tensor is no body's, measured or not.
+pub const TRIANGLE_TOLERANCE: f64 = 0.1;
+
+/// What the user should know about `p` that does not stop an analysis: each inertia tensor that is
+/// positive definite but outside the triangle inequality (within [`TRIANGLE_TOLERANCE`]), naming
+/// the body and by how much, one sentence each.
+pub fn warnings(info: &ModelInfo, p: &[f64]) -> Vec<String> {
+    let keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
+    let get = |k: &str| keys.iter().position(|x| x == k).map(|i| p[i]);
+    TENSORS
+        .iter()
+        .filter_map(|t| {
+            let tensor = principal_moments(t, &get)?;
+            (tensor.excess > 0.0).then(|| {
+                let [a, b, c] = tensor.moments.map(|m| format!("{m:.4}"));
+                format!(
+                    "the inertia of {} (principal moments {a}, {b}, {c}) breaks the triangle inequality: \
+                     its largest moment exceeds the sum of the other two by {}, as measured inertias \
+                     can within their uncertainty; it is used as given",
+                    t.body,
+                    percent(tensor.excess)
+                )
+            })
+        })
+        .collect()
+}
+
+/// A tensor's principal moments (sorted), their largest magnitude, and by how much the largest
+/// exceeds the sum of the other two, relative to that sum (zero or less: within the triangle
+/// inequality, up to rounding).
+struct Principal {
+    moments: [f64; 3],
+    scale: f64,
+    excess: f64,
+}
+
+/// The principal moments of tensor `t` with its values from `get`, if the model has them.
+fn principal_moments(t: &Tensor, get: &dyn Fn(&str) -> Option<f64>) -> Option<Principal> {
+    let v: Vec<f64> =
+        t.keys.iter().map(|k| if k.is_empty() { Some(0.0) } else { get(k) }).collect::<Option<_>>()?;
+    let (xx, yy, zz, zx) = (v[0], v[1], v[2], v[3]);
+    // Principal moments of [[xx, 0, zx], [0, yy, 0], [zx, 0, zz]].
+    let (mean, half) = (0.5 * (xx + zz), (0.25 * (xx - zz) * (xx - zz) + zx * zx).sqrt());
+    let mut moments = [mean - half, yy, mean + half];
+    moments.sort_by(f64::total_cmp);
+    let scale = moments.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let others = moments[0] + moments[1];
+    let over = moments[2] - others - 1e-12 * scale;
+    let excess = if over <= 0.0 { 0.0 } else { over / others.max(f64::MIN_POSITIVE) };
+    Some(Principal { moments, scale, excess })
+}
+
+/// `x` as a percentage with two significant figures (`0.0233` -> `2.3%`).
+fn percent(x: f64) -> String {
+    let p = 100.0 * x;
+    let digits = if p >= 10.0 { 0 } else { 1 };
+    format!("{p:.digits$}%")
 }
 
 /// Checks the Whipple bicycle's geometry at its nominal pitch `pitch` (the steer axis tilt): the
@@ -168,8 +222,11 @@ pub fn check_geometry(get: impl Fn(&str) -> f64, pitch: f64) -> Result<(), Param
     }
     let (sin, cos, tan) = (pitch.sin(), pitch.cos(), pitch.tan());
     let (rr, rf) = (get("rr"), get("rf"));
-    let wheelbase = (get("d1") + get("d3")) / cos + (rr - rf) * tan;
-    if wheelbase <= 0.0 {
+    let (d1, d3) = (get("d1"), get("d3"));
+    let wheelbase = (d1 + d3) / cos + (rr - rf) * tan;
+    // A wheelbase of zero computes to rounding noise of the lengths it cancels from.
+    let noise = 1e-12 * ((d1.abs() + d3.abs()) / cos + (rr + rf) * tan.abs());
+    if wheelbase <= noise {
         return broken(format!(
             "its wheelbase (from rr, rf, d1, d3 at the nominal pitch {pitch:.6} rad) is {wheelbase:.6} m, \
              and it must be positive"

@@ -2,19 +2,32 @@
 //! line (the uncertainty is ignored), blank lines and `#` comments allowed.
 //!
 //! Besides the 26 required [`BENCHMARK_NAMES`] a file may give the lateral-force point `xcl, zcl`
-//! (both or neither), and the names BicycleParameters writes that the benchmark fixes: `yB`, `yH`
+//! (both or neither), the names BicycleParameters writes that the benchmark fixes: `yB`, `yH`
 //! (must be zero, up to measurement noise: the model is laterally symmetric) and `IRzz`, `IFzz` (must
-//! equal `IRxx`, `IFxx`: the wheels are axisymmetric).
+//! equal `IRxx`, `IFxx`: the wheels are axisymmetric), and the two parts of the front frame that
+//! BicycleParameters measures separately on some bicycles (the Davis Rigid's fork `G` and handlebar
+//! `S`: `mG, xG, zG, IGxx, IGyy, IGzz, IGxz` and the same for `S`), all or none, which must add up to
+//! the front frame `H` the file gives.
 
-use super::benchmark::{benchmark_rule, Benchmark, BENCHMARK_NAMES};
+use super::benchmark::{check_benchmark_value, Benchmark, BENCHMARK_NAMES};
 use super::error::{did_you_mean, ParamError, Problem};
 use crate::limits::clip;
 
 /// Largest `|yB|`, `|yH|` [m] accepted as zero (BicycleParameters writes e.g. `yB = 2.8e-08`).
 const LATERAL_TOLERANCE: f64 = 1e-6;
 
-/// Optional names: the lateral-force point, and those the benchmark fixes.
-const OPTIONAL_NAMES: [&str; 6] = ["xcl", "zcl", "yB", "yH", "IRzz", "IFzz"];
+/// Optional names: the lateral-force point, those the benchmark fixes, and the front frame's parts.
+const OPTIONAL_NAMES: [&str; 20] = [
+    "xcl", "zcl", "yB", "yH", "IRzz", "IFzz", "mG", "xG", "zG", "IGxx", "IGyy", "IGzz", "IGxz", "mS", "xS",
+    "zS", "ISxx", "ISyy", "ISzz", "ISxz",
+];
+
+/// The front frame's values, in the order a part's follow (`mG, xG, zG, IGxx, IGyy, IGzz, IGxz`).
+const FRONT_FRAME: [&str; 7] = ["mH", "xH", "zH", "IHxx", "IHyy", "IHzz", "IHxz"];
+
+/// Largest relative difference accepted between the front frame a file gives and the one its
+/// parts make: BicycleParameters writes twelve digits, which its own sums meet to 5e-12.
+const PARTS_TOLERANCE: f64 = 1e-9;
 
 /// One `Name = value` entry of a benchmark file, with its line.
 pub(crate) struct Entry<'a> {
@@ -65,6 +78,55 @@ pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamEr
     benchmark_from_entries(&entries, file)
 }
 
+/// Checks that the front frame's parts, if the file gives them, add up to its front frame: masses
+/// summed, mass centres weighted, inertias moved to the joint mass centre (parallel axes) and
+/// summed.
+fn front_frame_parts(entries: &[Entry], file: &str) -> Result<(), ParamError> {
+    let find = |name: &str| entries.iter().find(|e| e.name == name);
+    let part = |body: char| FRONT_FRAME.map(|n| find(&n.replacen('H', &body.to_string(), 1)));
+    let (fork, handlebar) = (part('G'), part('S'));
+    let mut given: Vec<&Entry> = fork.iter().chain(&handlebar).flatten().copied().collect();
+    given.sort_by_key(|e| e.line);
+    if given.is_empty() {
+        return Ok(());
+    }
+    if given.len() < 2 * FRONT_FRAME.len() {
+        let missing = FRONT_FRAME
+            .iter()
+            .flat_map(|n| ['G', 'S'].map(|b| n.replacen('H', &b.to_string(), 1)))
+            .find(|n| find(n).is_none())
+            .unwrap_or_default();
+        let problem = Problem::Unpaired { given: given[0].name.to_string(), missing };
+        return Err(ParamError::AtLine { file: file.to_string(), line: given[0].line, problem });
+    }
+    let values = |p: [Option<&Entry>; 7]| p.map(|e| e.map_or(0.0, |e| e.value));
+    let [mg, xg, zg, gxx, gyy, gzz, gxz] = values(fork);
+    let [ms, xs, zs, sxx, syy, szz, sxz] = values(handlebar);
+    let m = mg + ms;
+    let (x, z) = ((mg * xg + ms * xs) / m, (mg * zg + ms * zs) / m);
+    // Each part's inertia about the joint mass centre, from its offset (dx, 0, dz) there.
+    let moved = |mass: f64, dx: f64, dz: f64, [xx, yy, zz, xz]: [f64; 4]| {
+        [xx + mass * dz * dz, yy + mass * (dx * dx + dz * dz), zz + mass * dx * dx, xz - mass * dx * dz]
+    };
+    let g = moved(mg, xg - x, zg - z, [gxx, gyy, gzz, gxz]);
+    let s = moved(ms, xs - x, zs - z, [sxx, syy, szz, sxz]);
+    let made = [m, x, z, g[0] + s[0], g[1] + s[1], g[2] + s[2], g[3] + s[3]];
+    let inertia_scale = made[3..].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    for (i, (name, expected)) in FRONT_FRAME.iter().zip(made).enumerate() {
+        let e = find(name).expect("the front frame's values are required");
+        let scale = match i {
+            0 => m,
+            1 | 2 => x.abs().max(z.abs()),
+            _ => inertia_scale,
+        };
+        if (e.value - expected).abs() > PARTS_TOLERANCE * scale {
+            let problem = Problem::PartsDisagree { name: name.to_string(), value: e.value, expected };
+            return Err(ParamError::AtLine { file: file.to_string(), line: e.line, problem });
+        }
+    }
+    Ok(())
+}
+
 /// The finite number `text` is, or why not (for the value of `name`).
 fn finite(name: &str, text: &str) -> Result<f64, Problem> {
     let value: f64 =
@@ -88,14 +150,8 @@ pub(crate) fn benchmark_from_entries(entries: &[Entry], file: &str) -> Result<Be
         if let Some(first) = entries[..i].iter().find(|e| e.name == name) {
             return Err(at(line, Problem::Duplicate { name: name.to_string(), first: first.line }));
         }
-        if let Some((positive, rule)) = benchmark_rule(name) {
-            if value < 0.0 || (positive && value == 0.0) {
-                return Err(at(
-                    line,
-                    Problem::Unphysical { name: name.to_string(), value, rule: rule.into() },
-                ));
-            }
-        }
+        check_benchmark_value(name, value)
+            .map_err(|rule| at(line, Problem::Unphysical { name: name.to_string(), value, rule }))?;
     }
 
     let find = |name: &str| entries.iter().find(|e| e.name == name);
@@ -128,18 +184,7 @@ pub(crate) fn benchmark_from_entries(entries: &[Entry], file: &str) -> Result<Be
             ));
         }
     }
-    if let Some(e) = find("lam").filter(|e| e.value.abs() >= std::f64::consts::FRAC_PI_2) {
-        let hint = if e.value.abs() < 90.0 {
-            format!(" (it looks like degrees: {} degrees is {:.6} rad)", e.value, e.value.to_radians())
-        } else {
-            String::new()
-        };
-        let rule = format!("the steer axis tilt must be strictly between -pi/2 and pi/2 rad{hint}");
-        return Err(at(
-            e.line,
-            Problem::Unphysical { name: "lam".to_string(), value: e.value, rule: rule.into() },
-        ));
-    }
+    front_frame_parts(entries, file)?;
     match (find("xcl"), find("zcl")) {
         (Some(x), Some(z)) => (bicycle.xcl, bicycle.zcl) = (Some(x.value), Some(z.value)),
         (Some(e), None) | (None, Some(e)) => {
@@ -158,7 +203,7 @@ mod tests {
 
     /// moorepants/BicycleParameters@e061bc9:data/bicycles/Benchmark/Parameters/BenchmarkBenchmark.txt,
     /// verbatim.
-    const BENCHMARK_TXT: &str = include_str!("../../tests/data/BenchmarkBenchmark.txt");
+    const BENCHMARK_TXT: &str = include_str!("../../tests/data/bicycleparameters/BenchmarkBenchmark.txt");
 
     /// moorepants/BicycleParameters@e061bc9:data/riders/Jason/Parameters/JasonRigidBenchmark.txt, verbatim:
     /// the rider alone, so not a whole bicycle.

@@ -103,6 +103,9 @@ impl BicycleGeometry {
         let get = |name: &str| values.iter().find(|(n, _)| n == name).map(|&(_, v)| v);
         let mut benchmark =
             Benchmark::from_values(BENCHMARK_NAMES.map(|n| get(n).expect("required names checked")));
+        crate::params::check_benchmark(&benchmark).map_err(|(name, value, rule)| {
+            error(format!("`[benchmark] {name} = {}` is not physical: {rule}", crate::report::number(value)))
+        })?;
         benchmark.xcl = get("xcl");
         benchmark.zcl = get("zcl");
         let m =
