@@ -3,8 +3,9 @@
 
 use bicycle::commands::FiguresRequest;
 use bicycle::figures::{figures, write_figures, write_figures_with, Figure, FIGURES, NOT_DRAWN};
-use bicycle::plot::ImageFormat;
+use bicycle::plot::{ImageFormat, PanelKind, Series};
 use bicycle::progress::Silent;
+use bicycle::report::Cell;
 
 fn figure(number: &str) -> Figure {
     FIGURES.iter().find(|f| f.number == number).expect("a drawable figure").draw().unwrap()
@@ -137,4 +138,54 @@ fn plots_and_tables_name_the_modes_the_same_way() {
     // The leaning rider's extra mode is named by its coordinate.
     let f = figure("4.15");
     assert!(f.data.header.iter().any(|h| h.contains("(q9)")), "{:?}", f.data.header);
+}
+
+#[test]
+fn the_phasor_figures_are_polar_as_published_a_panel_per_mode_with_its_eigenvalue() {
+    // The chapter's Figures 4.6 to 4.9: polar plots, radius 0 to 1, the angle in degrees, one plot
+    // per mode titled with its eigenvalue; the arms model has three modes at every speed, two real
+    // and one oscillatory, and the roll and steer angles are its coordinates.
+    for number in ["4.6", "4.7", "4.8", "4.9", "4.20"] {
+        let f = figure(number);
+        let panels = &f.chart.panels;
+        let expected = if number == "4.20" { 2 } else { 3 };
+        assert_eq!((panels.len(), f.chart.columns), (expected, expected), "figure {number}: a row of panels");
+        for p in panels {
+            assert_eq!(p.kind, PanelKind::Polar, "figure {number}: {}", p.title);
+            let labels: Vec<&str> = p.series.iter().map(|s| s.label.as_str()).collect();
+            assert_eq!(
+                labels[..2],
+                ["q4 roll", "q7 steer"],
+                "figure {number}: a legend entry per coordinate"
+            );
+            // Each phasor a line from the origin at its angle [deg], the largest of length 1.
+            let tip = |s: &Series| -> (f64, f64) {
+                let [(a0, r0), (a1, r1)] = s.points[..] else { panic!("figure {number}: {:?}", s.points) };
+                assert!(r0 == 0.0 && a0 == a1 && s.tip, "figure {number}: {:?}", s.points);
+                assert!((-180.0..=180.0).contains(&a1) && (0.0..=1.0 + 1e-12).contains(&r1));
+                (a1, r1)
+            };
+            let largest = p.series.iter().map(|s| tip(s).1).fold(0.0, f64::max);
+            assert!((largest - 1.0).abs() < 1e-12, "figure {number}: {largest}");
+        }
+        // Titled with the mode's name and eigenvalue, as the data names them (one of each pair).
+        for row in &f.data.rows {
+            let (Cell::Text(name), Cell::Number(re), Cell::Number(im)) = (&row[1], &row[2], &row[3]) else {
+                panic!("figure {number}: {row:?}")
+            };
+            let value = if *im == 0.0 { format!("{re:.3}") } else { format!("{re:.3}±{:.3}j", im.abs()) };
+            let title = format!("{name}: λ = {value} 1/s");
+            assert!(panels.iter().any(|p| p.title.ends_with(&title)), "figure {number}: no panel `{title}`");
+        }
+        let svg = f.chart.to_svg();
+        for label in [">0°<", ">90°<", ">180°<", ">270°<", ">0.2<", ">1<"] {
+            assert!(svg.contains(label), "figure {number} has the polar axes' {label}");
+        }
+    }
+    let names = |number: &str| -> Vec<String> {
+        let f = figure(number);
+        f.chart.panels.iter().map(|p| p.title.split(": λ").next().unwrap().to_string()).collect()
+    };
+    assert_eq!(names("4.6"), ["castor", "weave", "capsize"]);
+    assert_eq!(names("4.20"), ["Whipple: weave", "flexible rider: weave (most in roll and steer at 1 m/s)"]);
 }

@@ -10,7 +10,9 @@
 use crate::commands::FiguresRequest;
 use crate::error::BicycleError;
 use crate::modes::{linspace, parameter_sweep, speed_sweep, state_index, Sweep, Vectors};
-use crate::plot::{band_label, sweep_chart, write_atomic, Axis, Band, Chart, ImageFormat, Panel, Series};
+use crate::plot::{
+    band_label, sweep_chart, write_atomic, Axis, Band, Chart, ImageFormat, Panel, PanelKind, Series,
+};
 use crate::progress::{Progress, Silent};
 use crate::report::{csv, Cell, Table};
 use crate::response::{bode, parse_log_range, time_response, FrequencyResponse};
@@ -383,11 +385,11 @@ fn lateral_bode() -> Result<Drawn, BicycleError> {
     }
     let x = Axis { label: "frequency [rad/s]".into(), log: true, range: None };
     let chart = Chart {
-        title: String::new(),
         panels: vec![
             Panel { x: x.clone(), y: Axis::new("magnitude [dB]"), series: magnitude, ..Panel::default() },
             Panel { x, y: Axis::new("phase [deg]"), series: phase, ..Panel::default() },
         ],
+        ..Chart::default()
     };
     let data = numbers_table(
         &[
@@ -483,7 +485,7 @@ fn gyro_simulation() -> Result<Drawn, BicycleError> {
             ]
         }),
     );
-    Ok(Drawn { chart: Chart { title: String::new(), panels: vec![rates, motion] }, data })
+    Ok(Drawn { chart: Chart { panels: vec![rates, motion], ..Chart::default() }, data })
 }
 
 /// Speed bands a root locus is coloured by.
@@ -584,32 +586,74 @@ fn sweep_at(system: &System, v: f64) -> Result<Sweep, BicycleError> {
     one_step(tracked_sweep(system)?, v)
 }
 
-/// One panel of phasors, a colour per coordinate.
+/// One polar panel of phasors, as the chapter draws them: each component a line from the origin
+/// at its phase angle [deg] with its length (radius 0 to 1) and a dot at its tip, a colour and a
+/// legend entry per coordinate.
 fn phasor_panel(title: String, phasors: &[(String, kane_runtime::Complex<f64>)]) -> Panel {
     let series = phasors
         .iter()
         .enumerate()
-        .map(|(k, (label, c))| Series {
-            label: label.clone(),
-            points: vec![(0.0, 0.0), (c.re, c.im)],
-            color: k,
-            arrow: true,
-            ..Series::default()
+        .map(|(k, (label, c))| {
+            let angle = c.arg().to_degrees();
+            Series {
+                label: label.clone(),
+                points: vec![(angle, 0.0), (angle, c.norm())],
+                color: k,
+                tip: true,
+                ..Series::default()
+            }
         })
         .collect();
-    let range = Some((-1.1, 1.1));
-    Panel {
-        title,
-        x: Axis { label: "real".into(), log: false, range },
-        y: Axis { label: "imaginary".into(), log: false, range },
-        square: true,
-        series,
-        ..Panel::default()
+    Panel { kind: PanelKind::Polar, title, series, ..Panel::default() }
+}
+
+/// A phasor panel's title: the mode's name and its eigenvalue.
+fn phasor_title(name: &str, z: kane_runtime::Complex<f64>) -> String {
+    format!("{name}: λ = {} 1/s", eigenvalue_text(z))
+}
+
+/// Panels per row of a grid of `n` phasor panels: one row up to three, then rows of two or three.
+fn phasor_columns(n: usize) -> usize {
+    match n {
+        0..=3 => n,
+        4 => 2,
+        _ => 3,
     }
 }
 
-const PHASOR_HEADER: [&str; 7] =
-    ["mode", "name", "eigenvalue_re", "eigenvalue_im", "state", "component_re", "component_im"];
+/// A row of the phasor table: the mode (or model), its name and eigenvalue, and the state's
+/// component as drawn (real and imaginary parts, length and angle in degrees).
+fn phasor_row(
+    first: Cell,
+    name: &str,
+    z: kane_runtime::Complex<f64>,
+    state: &str,
+    c: kane_runtime::Complex<f64>,
+) -> Vec<Cell> {
+    vec![
+        first,
+        name.into(),
+        z.re.into(),
+        z.im.into(),
+        state.into(),
+        c.re.into(),
+        c.im.into(),
+        c.norm().into(),
+        c.arg().to_degrees().into(),
+    ]
+}
+
+const PHASOR_HEADER: [&str; 9] = [
+    "mode",
+    "name",
+    "eigenvalue_re",
+    "eigenvalue_im",
+    "state",
+    "component_re",
+    "component_im",
+    "magnitude",
+    "angle_deg",
+];
 
 /// Phasors of each mode's eigenvector at speed `v`, a panel per mode (one of each complex pair):
 /// its components on the coordinates of the reduced model, phase fixed on the roll angle and
@@ -625,19 +669,12 @@ fn phasor_figure(system: &System, v: f64) -> Result<Drawn, BicycleError> {
         }
         let phasors = phasors(system, &sweep, mode);
         for (state, c) in &phasors {
-            data.row(vec![
-                Cell::Number((mode + 1) as f64),
-                sweep.names[mode].as_str().into(),
-                z.re.into(),
-                z.im.into(),
-                state.as_str().into(),
-                c.re.into(),
-                c.im.into(),
-            ]);
+            data.row(phasor_row(Cell::Number((mode + 1) as f64), &sweep.names[mode], *z, state, *c));
         }
-        panels.push(phasor_panel(format!("{} {} [1/s]", sweep.names[mode], eigenvalue_text(*z)), &phasors));
+        panels.push(phasor_panel(phasor_title(&sweep.names[mode], *z), &phasors));
     }
-    Ok(Drawn { chart: Chart { title: String::new(), panels }, data })
+    let columns = phasor_columns(panels.len());
+    Ok(Drawn { chart: Chart { panels, columns, ..Chart::default() }, data })
 }
 
 /// The real parts of the eigenvalues against speed, the stable band shaded.
@@ -676,19 +713,12 @@ fn weave_vectors_figure(flexible: &System) -> Result<Drawn, BicycleError> {
             if sweep.names[mode] == "weave" { "weave" } else { "weave (most in roll and steer at 1 m/s)" };
         let phasors = phasors(system, &sweep, mode);
         for (state, c) in &phasors {
-            data.row(vec![
-                label.into(),
-                name.into(),
-                z.re.into(),
-                z.im.into(),
-                state.as_str().into(),
-                c.re.into(),
-                c.im.into(),
-            ]);
+            data.row(phasor_row(label.into(), name, *z, state, *c));
         }
-        panels.push(phasor_panel(format!("{label}: {name} {} [1/s]", eigenvalue_text(*z)), &phasors));
+        panels.push(phasor_panel(phasor_title(&format!("{label}: {name}"), *z), &phasors));
     }
-    Ok(Drawn { chart: Chart { title: String::new(), panels }, data })
+    // The Whipple model left, the flexible rider right, as the chapter's.
+    Ok(Drawn { chart: Chart { panels, columns: 2, ..Chart::default() }, data })
 }
 
 /// The tracked mode of `sweep` that at 1 m/s is the oscillatory one most in roll and steer.

@@ -1,10 +1,11 @@
 //! Charts as SVG and PNG: a small SVG writer whose output is the same bytes on every run, and a
 //! rasteriser (resvg) with a bundled font (DejaVu Sans), so a PNG is the same bytes on any machine.
 //!
-//! Enough for the chapter's figures: stacked panels of lines, markers or arrows over linear or
-//! logarithmic axes with "nice" ticks labelled in the axis's own units, an optional fixed range
-//! (lines leaving it are clipped), an optional second vertical axis on the right, shaded bands
-//! (the stable range of a sweep), axis labels, a title and a legend.
+//! Enough for the chapter's figures: stacked panels (or a grid of them) of lines, markers or arrows
+//! over linear or logarithmic axes with "nice" ticks labelled in the axis's own units, an optional
+//! fixed range (lines leaving it are clipped), an optional second vertical axis on the right,
+//! shaded bands (the stable range of a sweep), axis labels, a title and a legend; and polar panels
+//! (phasors: radius 0 to 1 with rings, the angle in degrees with spokes).
 
 use crate::error::BicycleError;
 use crate::modes::Sweep;
@@ -25,8 +26,10 @@ pub struct Series {
     pub color: usize,
     /// A dot at each point instead of a line through them (a root locus).
     pub markers: bool,
-    /// An arrowhead at the last point (a phasor).
+    /// An arrowhead at the last point.
     pub arrow: bool,
+    /// A dot at the last point (a phasor's tip).
+    pub tip: bool,
     /// Drawn against the panel's right-hand axis.
     pub right: bool,
 }
@@ -58,9 +61,23 @@ pub struct Band {
     pub to: f64,
 }
 
+/// How a panel places its points.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum PanelKind {
+    /// `(x, y)` against the panel's axes.
+    #[default]
+    Cartesian,
+    /// `(angle [deg], radius)` in a disc of radius 1, with rings every 0.2 and spokes every 45
+    /// degrees, the angle counter-clockwise from the right (a phasor plot); the axes and bands are
+    /// not drawn, and the legend stands right of the disc.
+    Polar,
+}
+
 /// One panel: axes, bands and series.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Panel {
+    /// How the points are placed.
+    pub kind: PanelKind,
     /// A line above the panel (none when empty).
     pub title: String,
     /// Horizontal axis.
@@ -79,13 +96,15 @@ pub struct Panel {
     pub series: Vec<Series>,
 }
 
-/// A chart: a title over panels stacked vertically.
+/// A chart: a title over panels stacked vertically, or in rows of `columns`.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Chart {
     /// Title above the panels.
     pub title: String,
-    /// The panels, top to bottom.
+    /// The panels, top to bottom (left to right within a row).
     pub panels: Vec<Panel>,
+    /// Panels per row; 0 or 1 stacks them.
+    pub columns: usize,
 }
 
 /// A colour-blind-safe palette (Okabe and Ito), then darker shades for more modes.
@@ -105,6 +124,14 @@ const RIGHT_AXIS: f64 = 62.0;
 const CHAR: f64 = 7.0;
 /// Raster scale of PNG output (pixels per SVG unit).
 const PNG_SCALE: f32 = 2.0;
+/// Radius of a polar panel's disc.
+const POLAR_RADIUS: f64 = 100.0;
+/// Room left of a polar disc and above and below it, for the angle labels.
+const POLAR_MARGIN: f64 = 44.0;
+/// Rings of a polar panel (its radius axis, 0 to 1).
+const POLAR_RINGS: [f64; 5] = [0.2, 0.4, 0.6, 0.8, 1.0];
+/// Angle of a polar panel's spokes and labels, in degrees.
+const POLAR_SPOKES: [u32; 8] = [0, 45, 90, 135, 180, 225, 270, 315];
 
 /// Tick positions covering `[lo, hi]` at a step of 1, 2 or 5 times a power of ten.
 fn ticks(lo: f64, hi: f64) -> Vec<f64> {
@@ -233,19 +260,34 @@ fn legend_width(panel: &Panel) -> f64 {
 impl Chart {
     /// A chart of one panel.
     pub fn single(title: impl Into<String>, panel: Panel) -> Chart {
-        Chart { title: title.into(), panels: vec![panel] }
+        Chart { title: title.into(), panels: vec![panel], columns: 0 }
     }
 
     /// The chart as an SVG document.
     pub fn to_svg(&self) -> String {
+        let columns = self.columns.clamp(1, self.panels.len().max(1));
+        let rows = self.panels.len().div_ceil(columns);
         let panel_height = if self.panels.len() > 1 { 250.0 } else { 385.0 };
         let right_axis = |p: &Panel| if p.y2.is_some() { RIGHT_AXIS } else { 0.0 };
-        let right = self.panels.iter().map(|p| right_axis(p) + legend_width(p)).fold(0.0, f64::max);
+        let cartesian = || self.panels.iter().filter(|p| p.kind == PanelKind::Cartesian);
+        let polar = || self.panels.iter().filter(|p| p.kind == PanelKind::Polar);
+        let right = cartesian().map(|p| right_axis(p) + legend_width(p)).fold(0.0, f64::max);
+        // Each cell of the grid as wide and as high as its widest and highest panel.
+        let (mut cell_width, mut cell_height) = (0.0f64, 0.0f64);
+        if cartesian().next().is_some() {
+            cell_width = LEFT + PLOT_WIDTH + right + 12.0;
+            cell_height = panel_height + BOTTOM + GAP;
+        }
+        for p in polar() {
+            let title = CHAR * p.title.chars().count() as f64 + 12.0;
+            cell_width = cell_width.max(polar_width(p).max(title));
+            cell_height = cell_height.max(2.0 * (POLAR_RADIUS + POLAR_MARGIN) + GAP);
+        }
         let title_width = LEFT + CHAR * 1.25 * self.title.chars().count() as f64;
-        let width = (LEFT + PLOT_WIDTH + right + 12.0).max(title_width).ceil();
+        let width = (columns as f64 * cell_width).max(title_width).ceil();
         // Room for a title above the first panel.
         let top = TOP + if self.panels.iter().any(|p| !p.title.is_empty()) { 14.0 } else { 0.0 };
-        let height = top + self.panels.len() as f64 * (panel_height + BOTTOM + GAP) - GAP;
+        let height = top + rows as f64 * cell_height - GAP;
         let mut svg = String::new();
         let w = &mut svg;
         let _ = writeln!(
@@ -253,15 +295,20 @@ impl Chart {
             r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="DejaVu Sans, sans-serif" font-size="12">"#
         );
         let _ = writeln!(w, r#"<rect width="{width}" height="{height}" fill="white"/>"#);
+        let middle = if columns == 1 { LEFT + PLOT_WIDTH / 2.0 } else { width / 2.0 };
         let _ = writeln!(
             w,
             r#"<text x="{:.1}" y="24" text-anchor="middle" font-size="15">{}</text>"#,
-            (LEFT + PLOT_WIDTH / 2.0).max(title_width / 2.0 + 4.0),
+            middle.max(title_width / 2.0 + 4.0),
             escape(&self.title)
         );
         for (k, panel) in self.panels.iter().enumerate() {
-            let top = top + k as f64 * (panel_height + BOTTOM + GAP);
-            draw_panel(w, panel, k, top, panel_height);
+            let (row, column) = (k / columns, k % columns);
+            let (x0, top) = (column as f64 * cell_width, top + row as f64 * cell_height);
+            match panel.kind {
+                PanelKind::Cartesian => draw_panel(w, panel, k, x0, top, panel_height),
+                PanelKind::Polar => draw_polar_panel(w, panel, k, x0, top),
+            }
         }
         let _ = writeln!(w, "</svg>");
         svg
@@ -376,8 +423,9 @@ fn runs<'a>(s: &'a Series, x: &'a Scale, y: &'a Scale) -> impl Iterator<Item = V
     runs.into_iter().filter(|r| !r.is_empty())
 }
 
-fn draw_panel(w: &mut String, panel: &Panel, index: usize, top: f64, height: f64) {
-    let (left, pw) = (LEFT, PLOT_WIDTH);
+/// Draw a cartesian panel whose cell starts at `x0` and whose plot starts at `top`.
+fn draw_panel(w: &mut String, panel: &Panel, index: usize, x0: f64, top: f64, height: f64) {
+    let (left, pw) = (x0 + LEFT, PLOT_WIDTH);
     let points = |right: bool| {
         panel.series.iter().filter(move |s| s.right == right).flat_map(|s| s.points.iter().copied())
     };
@@ -512,6 +560,12 @@ fn draw_panel(w: &mut String, panel: &Panel, index: usize, top: f64, height: f64
     let _ = writeln!(w, "</g>");
     // The legend, right of the plot (and of a right-hand axis).
     let lx = left + pw + if panel.y2.is_some() { RIGHT_AXIS } else { 0.0 } + 14.0;
+    legend(w, panel, lx, top);
+}
+
+/// The legend of `panel` at `(lx, top)`, an entry a line: the bands' entry first, then each
+/// labelled series.
+fn legend(w: &mut String, panel: &Panel, lx: f64, top: f64) {
     let mut row = 0;
     let mut entry = |w: &mut String, symbol: String, label: &str| {
         let ly = top + 10.0 + 18.0 * row as f64;
@@ -531,13 +585,105 @@ fn draw_panel(w: &mut String, panel: &Panel, index: usize, top: f64, height: f64
             format!(r#"<circle cx="{:.2}" cy="{{ly}}" r="3" fill="{color}"/>"#, lx + 13.0)
         } else {
             let dash = if s.dashed { r#" stroke-dasharray="6 4""# } else { "" };
+            let tip = if s.tip {
+                format!(r#"<circle cx="{:.2}" cy="{{ly}}" r="3" fill="{color}"/>"#, lx + 26.0)
+            } else {
+                String::new()
+            };
             format!(
-                r#"<line x1="{lx:.2}" y1="{{ly}}" x2="{:.2}" y2="{{ly}}" stroke="{color}" stroke-width="1.8"{dash}/>"#,
+                r#"<line x1="{lx:.2}" y1="{{ly}}" x2="{:.2}" y2="{{ly}}" stroke="{color}" stroke-width="1.8"{dash}/>{tip}"#,
                 lx + 26.0
             )
         };
         entry(w, symbol, &s.label);
     }
+}
+
+/// Width of a polar panel's cell: the disc with its angle labels and the legend.
+fn polar_width(panel: &Panel) -> f64 {
+    2.0 * (POLAR_RADIUS + POLAR_MARGIN) + legend_width(panel)
+}
+
+/// Draw a polar panel whose cell starts at `x0` and whose disc's room starts at `top` (its title
+/// above): rings at [`POLAR_RINGS`] labelled along the spoke at 22.5 degrees, spokes at
+/// [`POLAR_SPOKES`] labelled outside the disc, then each series through its `(angle [deg],
+/// radius)` points, wider the earlier it is (so a phasor drawn over another leaves it visible),
+/// with a dot at its last point if `tip`; points outside the disc are clipped.
+fn draw_polar_panel(w: &mut String, panel: &Panel, index: usize, x0: f64, top: f64) {
+    let r = POLAR_RADIUS;
+    let (cx, cy) = (x0 + POLAR_MARGIN + r, top + POLAR_MARGIN + r);
+    let at = |angle: f64, radius: f64| {
+        let a = angle.to_radians();
+        (cx + r * radius * a.cos(), cy - r * radius * a.sin())
+    };
+    if !panel.title.is_empty() {
+        let _ =
+            writeln!(w, r#"<text x="{:.2}" y="{:.2}">{}</text>"#, x0 + 10.0, top - 6.0, escape(&panel.title));
+    }
+    let clip = format!("clip{index}");
+    let _ = writeln!(
+        w,
+        r#"<clipPath id="{clip}"><circle cx="{cx:.2}" cy="{cy:.2}" r="{:.2}"/></clipPath>"#,
+        r * 1.04
+    );
+    for ring in POLAR_RINGS {
+        let stroke = if ring == 1.0 { "#000000" } else { "#d0d0d0" };
+        let _ = writeln!(
+            w,
+            r#"<circle cx="{cx:.2}" cy="{cy:.2}" r="{:.2}" fill="none" stroke="{stroke}"/>"#,
+            r * ring
+        );
+    }
+    for spoke in POLAR_SPOKES {
+        let (ex, ey) = at(spoke.into(), 1.0);
+        let _ =
+            writeln!(w, r##"<line x1="{cx:.2}" y1="{cy:.2}" x2="{ex:.2}" y2="{ey:.2}" stroke="#d0d0d0"/>"##);
+        // Outside the disc, anchored on the side facing it.
+        let (lx, ly) = at(spoke.into(), 1.0 + 8.0 / r);
+        let (anchor, dy) = match f64::from(spoke).to_radians().cos() {
+            c if c > 0.3 => ("start", 4.0),
+            c if c < -0.3 => ("end", 4.0),
+            _ if spoke == 90 => ("middle", -2.0),
+            _ => ("middle", 12.0),
+        };
+        let _ = writeln!(w, r#"<text x="{lx:.2}" y="{:.2}" text-anchor="{anchor}">{spoke}°</text>"#, ly + dy);
+    }
+    for ring in POLAR_RINGS {
+        let (lx, ly) = at(22.5, ring);
+        let _ = writeln!(
+            w,
+            r##"<text x="{:.2}" y="{:.2}" font-size="10" fill="#606060">{}</text>"##,
+            lx + 2.0,
+            ly - 2.0,
+            tick_label(ring)
+        );
+    }
+    let _ = writeln!(w, r#"<g clip-path="url(#{clip})">"#);
+    let n = panel.series.len();
+    for (k, s) in panel.series.iter().enumerate() {
+        let color = PALETTE[s.color % PALETTE.len()];
+        let points: Vec<(f64, f64)> =
+            s.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(|&(a, d)| at(a, d)).collect();
+        let width = 1.8 + 1.2 * (n - 1 - k).min(3) as f64;
+        if s.markers {
+            for (px, py) in &points {
+                let _ = writeln!(w, r#"<circle cx="{px:.2}" cy="{py:.2}" r="2.2" fill="{color}"/>"#);
+            }
+        } else if points.len() > 1 {
+            let dash = if s.dashed { r#" stroke-dasharray="6 4""# } else { "" };
+            let text: Vec<String> = points.iter().map(|(px, py)| format!("{px:.2},{py:.2}")).collect();
+            let _ = writeln!(
+                w,
+                r#"<polyline fill="none" stroke="{color}" stroke-width="{width:.1}" stroke-linecap="round"{dash} points="{}"/>"#,
+                text.join(" ")
+            );
+        }
+        if let (true, Some((px, py))) = (s.tip, points.last()) {
+            let _ = writeln!(w, r#"<circle cx="{px:.2}" cy="{py:.2}" r="3.5" fill="{color}"/>"#);
+        }
+    }
+    let _ = writeln!(w, "</g>");
+    legend(w, panel, cx + r + POLAR_MARGIN, top);
 }
 
 /// A filled arrowhead at `tip`, pointing along the segment from `from`.
@@ -705,6 +851,7 @@ pub fn bode_chart(f: &crate::response::FrequencyResponse, title: &str) -> Chart 
     Chart {
         title: title.to_string(),
         panels: vec![panel(&f.magnitude_db, "magnitude [dB]"), panel(&f.phase_deg, "phase [deg]")],
+        columns: 0,
     }
 }
 
@@ -801,6 +948,75 @@ mod tests {
             .collect();
         assert_eq!(stable_bands(&values, &eigs), [Band { from: 0.5, to: 2.25 }]);
         assert_eq!(band_label(&stable_bands(&values, &eigs), "m/s"), "stable 0.5-2.25 m/s");
+    }
+
+    /// Three polar panels of two phasors each: roll at 0 degrees and length 1, steer at 90 and 0.5.
+    fn polar_chart(columns: usize) -> Chart {
+        let phasor = |label: &str, angle: f64, radius: f64, color: usize| Series {
+            label: label.into(),
+            points: vec![(angle, 0.0), (angle, radius)],
+            color,
+            tip: true,
+            ..Series::default()
+        };
+        let panel = |title: &str| Panel {
+            kind: PanelKind::Polar,
+            title: title.into(),
+            series: vec![phasor("q4 roll", 0.0, 1.0, 0), phasor("q7 steer", 90.0, 0.5, 1)],
+            ..Panel::default()
+        };
+        let panels = vec![panel("weave: λ = -1.000±2.000j 1/s"), panel("capsize"), panel("castor")];
+        Chart { title: "phasors".into(), panels, columns }
+    }
+
+    #[test]
+    fn polar_panels_have_rings_spokes_in_degrees_and_phasors_from_the_centre() {
+        let chart = polar_chart(3);
+        let svg = chart.to_svg();
+        assert_eq!(svg, chart.to_svg(), "the same bytes every run");
+        // The radius axis 0 to 1: a ring every 0.2 (the disc's radius is 100), labelled, per panel.
+        for (ring, label) in [(20, ">0.2<"), (40, ">0.4<"), (60, ">0.6<"), (80, ">0.8<"), (100, ">1<")] {
+            assert_eq!(svg.matches(&format!(r#"r="{ring}.00" fill="none""#)).count(), 3, "ring {ring}");
+            assert_eq!(svg.matches(label).count(), 3, "{label}");
+        }
+        for spoke in POLAR_SPOKES {
+            assert_eq!(svg.matches(&format!(">{spoke}°<")).count(), 3, "spoke {spoke}");
+        }
+        // Each phasor a line from the disc's centre, angle counter-clockwise from the right, with a
+        // dot at its tip; the three discs side by side, a cell apart.
+        let cell = polar_width(&chart.panels[0]);
+        let cy = TOP + 14.0 + POLAR_MARGIN + POLAR_RADIUS;
+        for k in 0..3 {
+            let cx = k as f64 * cell + POLAR_MARGIN + POLAR_RADIUS;
+            let roll = format!(r#"points="{cx:.2},{cy:.2} {:.2},{cy:.2}""#, cx + 100.0);
+            let steer = format!(r#"points="{cx:.2},{cy:.2} {cx:.2},{:.2}""#, cy - 50.0);
+            assert!(svg.contains(&roll) && svg.contains(&steer), "panel {k}: {svg}");
+            assert!(svg.contains(&format!(r#"<circle cx="{:.2}" cy="{cy:.2}" r="3.5""#, cx + 100.0)));
+        }
+        assert!(svg.contains(&format!(r#"viewBox="0 0 {} "#, (3.0 * cell).ceil())), "one row");
+        // A legend per panel, a line per coordinate; each panel's title; no cartesian frame.
+        assert_eq!((svg.matches(">q4 roll<").count(), svg.matches(">q7 steer<").count()), (3, 3));
+        assert!(svg.contains(">weave: λ = -1.000±2.000j 1/s<") && svg.contains(">castor<"));
+        assert!(!svg.contains(r#"fill="none" stroke="black""#));
+        let (a, b) = (chart.to_png().unwrap(), chart.to_png().unwrap());
+        assert!(a == b && a.starts_with(b"\x89PNG"), "the PNG is the same bytes every run");
+    }
+
+    #[test]
+    fn a_grid_of_panels_fills_rows_of_its_columns() {
+        let (one_row, two_rows) = (polar_chart(3).to_svg(), polar_chart(2).to_svg());
+        let height = |svg: &str| -> f64 {
+            let at = svg.find(" height=\"").expect("a height") + 9;
+            svg[at..].split('"').next().unwrap().parse().unwrap()
+        };
+        let row = 2.0 * (POLAR_RADIUS + POLAR_MARGIN) + GAP;
+        assert_eq!(height(&two_rows) - height(&one_row), row);
+        // The third panel starts the second row, under the first.
+        let cy = TOP + 14.0 + POLAR_MARGIN + POLAR_RADIUS + row;
+        assert!(two_rows.contains(&format!(
+            r#"<circle cx="{:.2}" cy="{cy:.2}" r="100.00""#,
+            POLAR_MARGIN + POLAR_RADIUS
+        )));
     }
 
     #[test]
