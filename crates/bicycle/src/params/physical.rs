@@ -178,8 +178,8 @@ pub fn warnings(info: &ModelInfo, p: &[f64]) -> Vec<String> {
 }
 
 /// A tensor's principal moments (sorted), their largest magnitude, and by how much the largest
-/// exceeds the sum of the other two, relative to that sum (zero or less: within the triangle
-/// inequality, up to rounding).
+/// exceeds the sum of the other two, relative to that sum (zero within the triangle inequality, up
+/// to rounding).
 struct Principal {
     moments: [f64; 3],
     scale: f64,
@@ -202,7 +202,7 @@ fn principal_moments(t: &Tensor, get: &dyn Fn(&str) -> Option<f64>) -> Option<Pr
     Some(Principal { moments, scale, excess })
 }
 
-/// `x` as a percentage with two significant figures (`0.0233` -> `2.3%`).
+/// `x` as a percentage, to a tenth below 10% (`0.0233` -> `2.3%`, `0.15` -> `15%`).
 fn percent(x: f64) -> String {
     let p = 100.0 * x;
     let digits = if p >= 10.0 { 0 } else { 1 };
