@@ -3,9 +3,11 @@
 
 use bicycle::commands::FiguresRequest;
 use bicycle::figures::{figures, write_figures, write_figures_with, Figure, FIGURES, NOT_DRAWN};
+use bicycle::modes::{linspace, speed_sweep, Sweep, Vectors};
 use bicycle::plot::{ImageFormat, PanelKind, Series};
 use bicycle::progress::Silent;
 use bicycle::report::Cell;
+use bicycle::System;
 
 fn figure(number: &str) -> Figure {
     FIGURES.iter().find(|f| f.number == number).expect("a drawable figure").draw().unwrap()
@@ -140,6 +142,11 @@ fn plots_and_tables_name_the_modes_the_same_way() {
     assert!(f.data.header.iter().any(|h| h.contains("(q9)")), "{:?}", f.data.header);
 }
 
+/// The legend entries of a figure's first panel, in order.
+fn legend(f: &Figure) -> Vec<&str> {
+    f.chart.panels[0].series.iter().map(|s| s.label.as_str()).filter(|l| !l.is_empty()).collect()
+}
+
 #[test]
 fn the_phasor_figures_are_polar_as_published_a_panel_per_mode_with_its_eigenvalue() {
     // The chapter's Figures 4.6 to 4.9: polar plots, radius 0 to 1, the angle in degrees, one plot
@@ -187,5 +194,151 @@ fn the_phasor_figures_are_polar_as_published_a_panel_per_mode_with_its_eigenvalu
         f.chart.panels.iter().map(|p| p.title.split(": λ").next().unwrap().to_string()).collect()
     };
     assert_eq!(names("4.6"), ["castor", "weave", "capsize"]);
-    assert_eq!(names("4.20"), ["Whipple: weave", "flexible rider: weave (most in roll and steer at 1 m/s)"]);
+    assert_eq!(names("4.20"), ["Whipple: weave", "flexible rider: weave"]);
+}
+
+/// The share of roll and steer in mode `m`'s eigenvector at `step`, over the coordinates.
+fn roll_steer_share(system: &System, sweep: &Sweep, step: usize, m: usize) -> f64 {
+    let info = system.info();
+    let v = &sweep.eigenvectors[step][m];
+    let coordinates: Vec<usize> =
+        (0..sweep.states.len()).filter(|&i| info.coordinate(&sweep.states[i]).is_some()).collect();
+    let lateral = |i: &&usize| ["q4", "q7"].contains(&sweep.states[**i].as_str());
+    let total: f64 = coordinates.iter().map(|&i| v[i].norm()).sum();
+    coordinates.iter().filter(lateral).map(|&i| v[i].norm()).sum::<f64>() / total
+}
+
+#[test]
+fn the_flexible_riders_weave_is_the_chapters_in_its_sweep_and_its_figures() {
+    // The chapter's weave of the flexible rider: "at low speeds the weave mode is dominated by frame
+    // roll and steer" and it "has become unstable for all velocities"; the oscillatory mode most in
+    // roll and steer at 1 m/s, as tests/flexible_rider.rs finds it, is what the sweep names weave.
+    let system = System::new("flexible_rider", "delorenzo-2007", &[]).unwrap();
+    let sweep = speed_sweep(&system, &linspace(0.0, 10.0, 101), Vectors::Phase(None)).unwrap();
+    let at_1 = 10;
+    let oscillatory = (0..sweep.names.len()).filter(|&m| sweep.eigenvalues[at_1][m].im > 0.0);
+    let share = |m: &usize| roll_steer_share(&system, &sweep, at_1, *m);
+    let weave = oscillatory.max_by(|a, b| share(a).total_cmp(&share(b))).unwrap();
+    assert_eq!(sweep.names[weave], "weave", "{:?}", sweep.names);
+    // The weave's two tracks alone are named weave, unstable at every speed, in roll and steer at
+    // low speed and in the upper body at high speed.
+    let named: Vec<usize> = (0..sweep.names.len()).filter(|&m| sweep.names[m] == "weave").collect();
+    assert_eq!(named.len(), 2, "{:?}", sweep.names);
+    for step in 0..sweep.values.len() {
+        assert!(named.iter().all(|&m| sweep.eigenvalues[step][m].re > 0.0), "step {step}");
+    }
+    assert!(share(&weave) > 0.75 && roll_steer_share(&system, &sweep, 80, weave) < 0.35);
+    // The rider modes are named by the rider's coordinates; none of the rider's oscillations is
+    // called a Whipple mode (the track near -7 1/s, in the lower body's lean, was called weave).
+    let near_7 = (0..sweep.names.len()).find(|&m| (sweep.eigenvalues[50][m].re + 6.6).abs() < 0.2).unwrap();
+    assert_eq!(sweep.names[near_7], "lower body lean (q9)");
+    // Figure 4.18 draws the weave with that name: the line its legend calls the weave is above zero
+    // at every speed, 1.27 1/s at 5 m/s (the chapter reads 1.11).
+    let f = figure("4.18");
+    let line = f.chart.panels[0].series.iter().find(|s| s.label == "weave").expect("a weave line");
+    assert!(line.points.iter().all(|p| p.1 > 0.0), "{:?}", line.points);
+    let at_5 = line.points.iter().find(|p| (p.0 - 5.0).abs() < 1e-9).unwrap().1;
+    assert!((at_5 - 1.267).abs() < 0.01, "{at_5}");
+    // Figure 4.20 shows that mode at 5 m/s: 1.267 +- 3.392j (the chapter reads 1.11 +- 3.43j).
+    let f20 = figure("4.20");
+    assert!(
+        f20.chart.panels[1].title.ends_with("weave: λ = 1.267±3.392j 1/s"),
+        "{}",
+        f20.chart.panels[1].title
+    );
+    // The table names the modes as the plot does.
+    for name in legend(&f) {
+        assert!(
+            f.data.header.iter().any(|h| h.ends_with(&format!(" {name}"))),
+            "{name}: {:?}",
+            f.data.header
+        );
+    }
+}
+
+#[test]
+fn each_figures_weave_is_the_mode_that_becomes_stable_at_the_weave_speed() {
+    // Where a figure's stable band starts (the weave speed), the line its legend calls the weave
+    // crosses zero falling: the Whipple-like GyroBike, the leaning rider with its passive joint and
+    // the stiff flexible rider, each "the stable speed range observed in the Whipple model".
+    for number in ["4.10", "4.12", "4.16", "4.21"] {
+        let f = figure(number);
+        let panel = &f.chart.panels[0];
+        let from = panel.bands.first().unwrap_or_else(|| panic!("figure {number} has a stable band")).from;
+        let weave = panel.series.iter().find(|s| s.label == "weave real" || s.label == "weave").unwrap();
+        let p = &weave.points;
+        let k = p.windows(2).position(|w| w[0].0 <= from && from <= w[1].0).unwrap();
+        assert!(
+            p[k].1 > 0.0 && p[k + 1].1 <= 0.0,
+            "figure {number}: the weave at {from} m/s: {:?}",
+            &p[k..k + 2]
+        );
+    }
+}
+
+#[test]
+fn legends_list_only_the_modes_on_the_plot() {
+    // Figure 4.21's axis shows the bicycle's modes; the stiff rider's own modes (to -900 1/s) lie
+    // off it, and its legend does not list them.
+    let f = figure("4.21");
+    let panel = &f.chart.panels[0];
+    let (lo, hi) = panel.y.range.unwrap();
+    for s in panel.series.iter().filter(|s| !s.label.is_empty()) {
+        assert!(s.points.iter().any(|p| p.1 >= lo && p.1 <= hi), "{} is off the plot", s.label);
+    }
+    assert_eq!(legend(&f), ["castor", "capsize", "weave"]);
+    // The table keeps every mode.
+    assert!(f.data.header.iter().any(|h| h.contains("upper body twist (q11)")), "{:?}", f.data.header);
+}
+
+#[test]
+fn the_eigenvalue_figures_legends_read_as_the_chapters() {
+    // Weave, capsize, castor and the rider's modes by their coordinates, as the chapter names them;
+    // `A or B` where two modes are one complex pair somewhere (see modes::mode_names). Figures 4.18
+    // and 4.21 show real parts alone, as the chapter's captions say.
+    let expected: [(&str, &[&str]); 10] = [
+        ("4.5", &["castor real", "weave real", "weave imaginary", "capsize real"]),
+        ("4.10", &["castor or capsize real", "castor or capsize imaginary", "weave real", "weave imaginary"]),
+        ("4.11", &["weave real", "weave imaginary", "castor or capsize real", "castor or capsize imaginary"]),
+        ("4.12", &["castor real", "capsize real", "weave real", "weave imaginary"]),
+        ("4.13", &["weave real", "weave imaginary", "castor or capsize real", "castor or capsize imaginary"]),
+        (
+            "4.15",
+            &[
+                "castor or upper body lean (q9) real",
+                "castor or upper body lean (q9) imaginary",
+                "capsize real",
+                "weave real",
+                "weave imaginary",
+                "upper body lean (q9) real",
+            ],
+        ),
+        (
+            "4.16",
+            &[
+                "castor or upper body lean (q9) real",
+                "castor or upper body lean (q9) imaginary",
+                "capsize or upper body lean (q9) real",
+                "capsize or upper body lean (q9) imaginary",
+                "weave real",
+                "weave imaginary",
+            ],
+        ),
+        (
+            "4.18",
+            &[
+                "lower body lean (q9)",
+                "castor",
+                "capsize or upper body lean (q10)",
+                "upper body twist (q11)",
+                "weave",
+            ],
+        ),
+        ("4.21", &["castor", "capsize", "weave"]),
+        ("4.4", &["0-2 m/s", "2-4 m/s", "4-6 m/s", "6-8 m/s", "8-10 m/s"]),
+    ];
+    for (number, legend_expected) in expected {
+        let f = figure(number);
+        assert_eq!(legend(&f), legend_expected, "figure {number}");
+    }
 }

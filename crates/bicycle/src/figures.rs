@@ -201,10 +201,10 @@ pub const FIGURES: [FigureSpec; 19] = [
     FigureSpec {
         number: "4.18",
         name: "fig-4-18-flexible-rider-real-parts",
-        caption: "Figure 4.18: flexible rider (2007 model), real parts; the chapter's weave ends as the upper body twist (q11)",
+        caption: "Figure 4.18: flexible rider (2007 model), real parts of the eigenvalues against speed; the weave is unstable at every speed",
         model: "flexible_rider",
         params: "delorenzo-2007",
-        draw: || real_parts_figure(&flexible_2007()?),
+        draw: || real_parts_figure(&flexible_2007()?, None),
     },
     FigureSpec {
         number: "4.19",
@@ -225,12 +225,12 @@ pub const FIGURES: [FigureSpec; 19] = [
     FigureSpec {
         number: "4.21",
         name: "fig-4-21-flexible-rider-stiff",
-        caption: "Figure 4.21: flexible rider, stiffness x1000 and damping x30 (the rider modes lie off the axis)",
+        caption: "Figure 4.21: flexible rider, stiffness x1000 and damping x30, real parts of the eigenvalues against speed (the rider modes lie off the axis)",
         model: "flexible_rider",
         params: "delorenzo with --set stiffness_factor=1000 --set damping_factor=30",
         // The bicycle's modes, which the stiff rider brings back, within the Whipple range; the
         // stiff rider's own modes (to -900 1/s) lie off the axis.
-        draw: || speed_figure(&stiff_rider()?, Some((-10.0, 10.0))),
+        draw: || real_parts_figure(&stiff_rider()?, Some((-10.0, 10.0))),
     },
 ];
 
@@ -677,72 +677,52 @@ fn phasor_figure(system: &System, v: f64) -> Result<Drawn, BicycleError> {
     Ok(Drawn { chart: Chart { panels, columns, ..Chart::default() }, data })
 }
 
-/// The real parts of the eigenvalues against speed, the stable band shaded.
-fn real_parts_figure(system: &System) -> Result<Drawn, BicycleError> {
-    let mut drawn = speed_figure(system, None)?;
+/// The real parts of the eigenvalues against speed, the stable band shaded, the vertical axis
+/// limited to `y_range` when given; the legend names the modes alone, as every line is a real part.
+fn real_parts_figure(system: &System, y_range: Option<(f64, f64)>) -> Result<Drawn, BicycleError> {
+    let mut drawn = speed_figure(system, y_range)?;
     for panel in &mut drawn.chart.panels {
         panel.series.retain(|s| !s.dashed);
+        for s in &mut panel.series {
+            if let Some(name) = s.label.strip_suffix(" real") {
+                s.label = name.to_string();
+            }
+        }
         panel.y.label = "real part of the eigenvalues [1/s]".into();
     }
     Ok(drawn)
 }
 
 /// The weave eigenvector at 5 m/s of the Whipple model (the benchmark bicycle, which the chapter
-/// says the locked rider reproduces) beside the flexible rider's. The weave is found as the chapter
-/// describes it, "dominated by frame roll and steer" at low speed: the oscillatory mode most in
-/// roll and steer at 1 m/s, followed to 5 m/s (the flexible rider's is in the upper body's lean and
-/// twist by then, so the naming rules, which read the fastest step, call it a rider mode).
+/// says the locked rider reproduces, left) beside the flexible rider's (right), each the mode its
+/// 0 to 10 m/s sweep names the weave (for the flexible rider the mode that is the weave where the
+/// classic modes are most recognisable, "dominated by frame roll and steer" at low speed, and in
+/// the upper body's lean and twist by 5 m/s, as the chapter finds).
 fn weave_vectors_figure(flexible: &System) -> Result<Drawn, BicycleError> {
     let whipple = System::new("whipple", "benchmark", &[])?;
     let mut panels = Vec::new();
     let mut data = Table::new(&PHASOR_HEADER);
     data.header[0] = "model".into();
     for (label, system) in [("Whipple", &whipple), ("flexible rider", flexible)] {
-        let full = tracked_sweep(system)?;
-        let mode = weave_track(system, &full)?;
-        let sweep = one_step(full, 5.0)?;
+        let sweep = sweep_at(system, 5.0)?;
         // The pair's member with the positive imaginary part (its vector's conjugate is the other's).
+        let weave = |m: &usize| sweep.names[*m] == "weave";
+        let modes = 0..sweep.names.len();
+        let mode = modes
+            .clone()
+            .filter(weave)
+            .find(|&m| sweep.eigenvalues[0][m].im >= 0.0)
+            .or_else(|| modes.clone().find(weave))
+            .ok_or(BicycleError::NoRole { role: "weave mode" })?;
         let z = sweep.eigenvalues[0][mode];
-        let mode = if z.im >= 0.0 {
-            mode
-        } else {
-            sweep.eigenvalues[0].iter().position(|w| *w == z.conj()).unwrap_or(mode)
-        };
-        let z = &sweep.eigenvalues[0][mode];
-        let name =
-            if sweep.names[mode] == "weave" { "weave" } else { "weave (most in roll and steer at 1 m/s)" };
         let phasors = phasors(system, &sweep, mode);
         for (state, c) in &phasors {
-            data.row(phasor_row(label.into(), name, *z, state, *c));
+            data.row(phasor_row(label.into(), &sweep.names[mode], z, state, *c));
         }
-        panels.push(phasor_panel(phasor_title(&format!("{label}: {name}"), *z), &phasors));
+        panels.push(phasor_panel(phasor_title(&format!("{label}: {}", sweep.names[mode]), z), &phasors));
     }
     // The Whipple model left, the flexible rider right, as the chapter's.
     Ok(Drawn { chart: Chart { panels, columns: 2, ..Chart::default() }, data })
-}
-
-/// The tracked mode of `sweep` that at 1 m/s is the oscillatory one most in roll and steer.
-fn weave_track(system: &System, sweep: &Sweep) -> Result<usize, BicycleError> {
-    let info = system.info();
-    let (roll, steer) =
-        (info.coordinates[system.role("roll")?].name, info.coordinates[system.role("steer")?].name);
-    let step = step_at(sweep, 1.0)?;
-    let coordinates = coordinates(system, sweep);
-    let share = |mode: usize| -> f64 {
-        let v = &sweep.eigenvectors[step][mode];
-        let total: f64 = coordinates.iter().map(|&i| v[i].norm()).sum();
-        let lateral: f64 = coordinates
-            .iter()
-            .filter(|&&i| [roll, steer].contains(&sweep.states[i].as_str()))
-            .map(|&i| v[i].norm())
-            .sum();
-        lateral / total
-    };
-    let oscillatory = sweep.eigenvalues[step].iter().enumerate().filter(|(_, z)| z.im > 0.0);
-    oscillatory
-        .map(|(m, _)| m)
-        .max_by(|&a, &b| share(a).total_cmp(&share(b)))
-        .ok_or(BicycleError::NoRole { role: "weave mode" })
 }
 
 impl FigureSpec {

@@ -514,7 +514,8 @@ fn coordinate_mode_name(name: &str, doc: &str) -> String {
     }
 }
 
-/// Names of the modes at one step, if the bicycle's own four form the Whipple pattern there.
+/// Names of the modes at one step, if the bicycle's own four form the Whipple pattern there, and
+/// how recognisable the bicycle's modes are there: the smallest share of roll and steer among them.
 /// Each mode belongs to the group of coordinates its eigenvector is most in (the bicycle owns four
 /// eigenvalues, every other coordinate two); the bicycle's four are named by [`whipple_modes`] and
 /// every other group's by its coordinate.
@@ -522,7 +523,7 @@ fn names_at(
     groups: &[Group],
     values: &[Complex<f64>],
     vectors: &[DVector<Complex<f64>>],
-) -> Option<Vec<String>> {
+) -> Option<(Vec<String>, f64)> {
     let units = units(values);
     let share = |unit: &[usize], g: &Group| -> f64 {
         let v = &vectors[unit[0]];
@@ -555,6 +556,12 @@ fn names_at(
     let mut names = vec![String::new(); values.len()];
     let bicycle: Vec<usize> =
         units.iter().zip(&owner).filter(|(_, o)| **o == Some(0)).flat_map(|(u, _)| u.clone()).collect();
+    let recognisable = units
+        .iter()
+        .zip(&owner)
+        .filter(|(_, o)| **o == Some(0))
+        .map(|(u, _)| share(u, &groups[0]))
+        .fold(f64::INFINITY, f64::min);
     let own: Vec<Complex<f64>> = bicycle.iter().map(|&k| values[k]).collect();
     let modes = whipple_modes(&own)?;
     // The Whipple pattern: one complex pair and two real roots, or four real roots.
@@ -576,19 +583,44 @@ fn names_at(
             }
         }
     }
-    names.iter().all(|n| !n.is_empty()).then_some(names)
+    names.iter().all(|n| !n.is_empty()).then_some((names, recognisable))
 }
 
-/// The name of each tracked mode of a sweep, the same in every plot and table:
-/// - at the last step where the bicycle's own four eigenvalues (the modes most in roll and steer)
-///   have the Whipple pattern (a complex pair and two real roots, or else four real roots; the
-///   last, because at high speed the bicycle's modes are most distinct: castor fast and in steer,
-///   capsize slow and in roll), the
-///   bicycle's modes are `weave`, `capsize` and `castor` as [`whipple_modes`] names them, and each
-///   other mode is named by the coordinate it is most in (`upper body lean (q9)`);
+/// Most steps of a sweep whose eigenvectors [`mode_names`] reads when a model has coordinates
+/// besides roll and steer: every step of a sweep of up to this many, else this many evenly spread.
+const NAMING_STEPS: usize = 101;
+
+/// The steps [`mode_names`] compares, in increasing order: every step, or [`NAMING_STEPS`] of them
+/// evenly spread from the first to the last.
+fn naming_steps(len: usize) -> Vec<usize> {
+    if len <= NAMING_STEPS {
+        (0..len).collect()
+    } else {
+        (0..NAMING_STEPS).map(|i| i * (len - 1) / (NAMING_STEPS - 1)).collect()
+    }
+}
+
+/// The name of each tracked mode of a sweep, the same in every plot and table. The names are read
+/// at one step and carried along each track (the tracks continue each other step to step), so a
+/// mode keeps its name wherever its motion drifts to:
+/// - at each step where the bicycle's own four eigenvalues (the modes most in roll and steer, four
+///   of them, as a coordinate of a rider owns two) have the Whipple pattern (a complex pair and two
+///   real roots, or else four real roots), the bicycle's modes are `weave`, `capsize` and `castor`
+///   as [`whipple_modes`] names them, and each other mode is named by the coordinate it is most in
+///   (`upper body lean (q9)`);
+/// - the names are those of the step where the classic modes are most recognisable: with a complex
+///   weave if any step has one, the step where the bicycle's four are most in roll and steer (the
+///   least share among them largest; compared over [`NAMING_STEPS`] steps at most), the last such
+///   of equal ones. Where roll and steer are the model's only coordinates every step is equal,
+///   so the last: at high speed the bicycle's modes are most distinct, castor fast and in steer,
+///   capsize slow and in roll. Where a rider's modes mix with the bicycle's at some speeds (the
+///   flexible rider's weave is in the upper body's lean and twist at high speed), the weave is the
+///   mode that is the weave where it is most in roll and steer, as the chapter follows it;
 /// - two tracks with different names that are one complex pair somewhere in the sweep cannot be
 ///   told apart there, so both are named `A or B` (the GyroBike's castor and capsize at high
-///   flywheel rates) rather than guessed;
+///   flywheel rates) rather than guessed, and so is every track joined to them through such pairs
+///   (the flexible rider's capsize meets a pair of the rider's, and its other root leaves it as
+///   the capsize of the higher speeds);
 /// - without such a step, the modes are `mode 1`, `mode 2`, ...
 pub fn mode_names(
     system: &System,
@@ -635,40 +667,64 @@ fn names_by(
     }
     let at = |step: usize| names_at(&groups, &eigenvalues[step], &vectors_at(step)?);
     let pattern = |step: usize, complex: usize| {
-        let names = at(step)?;
+        let (names, recognisable) = at(step)?;
         let count = (0..n).filter(|&k| names[k] == "weave" && eigenvalues[step][k].im != 0.0).count();
-        (count == complex).then_some(names)
+        (count == complex).then_some((names, recognisable))
     };
-    let steps = (0..eigenvalues.len()).rev();
-    let Some(mut names) =
-        steps.clone().find_map(|s| pattern(s, 2)).or_else(|| steps.clone().find_map(|s| pattern(s, 0)))
-    else {
+    let named = |complex: usize| -> Option<Vec<String>> {
+        if groups.len() == 1 {
+            // Every step is as recognisable: the last with the pattern, found from the end.
+            return (0..eigenvalues.len()).rev().find_map(|s| Some(pattern(s, complex)?.0));
+        }
+        let mut best: Option<(f64, Vec<String>)> = None;
+        for step in naming_steps(eigenvalues.len()) {
+            if let Some((names, recognisable)) = pattern(step, complex) {
+                if best.as_ref().is_none_or(|b| recognisable >= b.0) {
+                    best = Some((recognisable, names));
+                }
+            }
+        }
+        best.map(|b| b.1)
+    };
+    let Some(mut names) = named(2).or_else(|| named(0)) else {
         return fallback;
     };
-    // Tracks that are one complex pair where their names differ.
-    let mut merged: Vec<(usize, usize)> = Vec::new();
+    // Tracks that are one complex pair somewhere are one mode there: joined through such pairs,
+    // tracks of different names cannot be told apart, and each is named by all their names.
+    let mut joined: Vec<usize> = (0..n).collect();
+    fn root(joined: &mut [usize], mut k: usize) -> usize {
+        while joined[k] != k {
+            joined[k] = joined[joined[k]];
+            k = joined[k];
+        }
+        k
+    }
     let mut used = Vec::new();
     for step in eigenvalues {
         for_each_unit(step, &mut used, |unit| {
             if let [a, b] = unit[..] {
-                if names[a] != names[b] && !merged.contains(&(a.min(b), a.max(b))) {
-                    merged.push((a.min(b), a.max(b)));
-                }
+                let (a, b) = (root(&mut joined, a), root(&mut joined, b));
+                joined[a.max(b)] = a.min(b);
             }
         });
     }
     let original = names.clone();
-    for (a, b) in merged {
-        let mut pair = [original[a].clone(), original[b].clone()];
-        pair.sort_by_key(|n| match n.as_str() {
+    for (k, name) in names.iter_mut().enumerate() {
+        let group = root(&mut joined, k);
+        let mut all: Vec<&str> = Vec::new();
+        for (j, other) in original.iter().enumerate() {
+            if root(&mut joined, j) == group && !all.contains(&other.as_str()) {
+                all.push(other);
+            }
+        }
+        // The Whipple modes first, in the order weave, castor, capsize; the others by track.
+        all.sort_by_key(|n| match *n {
             "weave" => 0,
             "castor" => 1,
             "capsize" => 2,
             _ => 3,
         });
-        let joint = format!("{} or {}", pair[0], pair[1]);
-        names[a].clone_from(&joint);
-        names[b] = joint;
+        *name = all.join(" or ");
     }
     names
 }

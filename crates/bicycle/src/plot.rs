@@ -758,9 +758,23 @@ fn round_for_legend(x: f64) -> String {
     tick_label(format!("{x:.digits$}").parse().unwrap_or(x))
 }
 
+/// Whether a line through `points` shows within the ranges (`None`: the data's): a point inside,
+/// or a segment crossing the vertical range, at horizontal values inside.
+fn shows_within(points: &[(f64, f64)], y: Option<(f64, f64)>, x: Option<(f64, f64)>) -> bool {
+    let (lo, hi) = y.unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+    let inside_x = |p: &(f64, f64)| x.is_none_or(|(a, b)| p.0 >= a.min(b) && p.0 <= a.max(b));
+    let finite = |p: &&(f64, f64)| p.0.is_finite() && p.1.is_finite();
+    let points: Vec<(f64, f64)> = points.iter().filter(finite).copied().collect();
+    points.iter().any(|p| inside_x(p) && p.1 >= lo && p.1 <= hi)
+        || points.windows(2).any(|w| {
+            (inside_x(&w[0]) || inside_x(&w[1])) && w[0].1.min(w[1].1) <= hi && w[0].1.max(w[1].1) >= lo
+        })
+}
+
 /// The eigenvalues of a sweep against the swept quantity: real parts solid, positive imaginary
 /// parts dashed, one colour per mode name (the two roots of a pair share one), the stable band
-/// shaded, the vertical axis limited to `y_range` when given.
+/// shaded, the vertical axis limited to `y_range` when given; a line that lies wholly outside
+/// that range is neither drawn nor in the legend.
 pub fn sweep_chart(
     sweep: &Sweep,
     names: &[String],
@@ -769,10 +783,27 @@ pub fn sweep_chart(
     y_range: Option<(f64, f64)>,
     unit: &str,
 ) -> Chart {
-    let mut colors: Vec<&str> = Vec::new();
-    let mut series = Vec::new();
+    // Every line first: a real part per mode, and of a complex pair the positive imaginary part;
+    // each as (mode name, points, dashed).
+    type Line<'a> = (&'a str, Vec<(f64, f64)>, bool);
+    let mut lines: Vec<Line> = Vec::new();
     for (mode, name) in names.iter().enumerate() {
-        let label = name.as_str();
+        let line = |part: fn(&kane_runtime::Complex<f64>) -> f64| -> Vec<(f64, f64)> {
+            sweep.values.iter().zip(&sweep.eigenvalues).map(|(&x, e)| (x, part(&e[mode]))).collect()
+        };
+        lines.push((name.as_str(), line(|z| z.re), false));
+        let im = line(|z| z.im);
+        // Of a complex pair only the root with the positive imaginary part draws it.
+        if im.iter().any(|p| p.1 > 0.0) {
+            lines.push((name.as_str(), im.into_iter().map(|(x, y)| (x, y.max(0.0))).collect(), true));
+        }
+    }
+    // Only the lines that show within the vertical range are drawn, and only they are in the legend
+    // and take colours.
+    lines.retain(|(_, points, _)| shows_within(points, y_range, x.range));
+    let mut colors: Vec<&str> = Vec::new();
+    let mut series: Vec<Series> = Vec::new();
+    for (label, points, dashed) in lines {
         let color = match colors.iter().position(|c| *c == label) {
             Some(c) => c,
             None => {
@@ -780,22 +811,11 @@ pub fn sweep_chart(
                 colors.len() - 1
             }
         };
-        let line = |part: fn(&kane_runtime::Complex<f64>) -> f64| -> Vec<(f64, f64)> {
-            sweep.values.iter().zip(&sweep.eigenvalues).map(|(&x, e)| (x, part(&e[mode]))).collect()
-        };
         // One legend entry per colour and line style.
-        let mut push = |points: Vec<(f64, f64)>, dashed: bool| {
-            let seen = series.iter().any(|s: &Series| s.color == color && s.dashed == dashed);
-            let what = if dashed { "imaginary" } else { "real" };
-            let label = if seen { String::new() } else { format!("{label} {what}") };
-            series.push(Series { label, points, dashed, color, ..Series::default() });
-        };
-        push(line(|z| z.re), false);
-        let im = line(|z| z.im);
-        // Of a complex pair only the root with the positive imaginary part draws it.
-        if im.iter().any(|p| p.1 > 0.0) {
-            push(im.into_iter().map(|(x, y)| (x, y.max(0.0))).collect(), true);
-        }
+        let seen = series.iter().any(|s| s.color == color && s.dashed == dashed);
+        let what = if dashed { "imaginary" } else { "real" };
+        let label = if seen { String::new() } else { format!("{label} {what}") };
+        series.push(Series { label, points, dashed, color, ..Series::default() });
     }
     let bands = stable_bands(&sweep.values, &sweep.eigenvalues);
     let panel = Panel {
@@ -1017,6 +1037,40 @@ mod tests {
             r#"<circle cx="{:.2}" cy="{cy:.2}" r="100.00""#,
             POLAR_MARGIN + POLAR_RADIUS
         )));
+    }
+
+    #[test]
+    fn sweep_legends_list_only_the_modes_within_the_range() {
+        use kane_runtime::Complex;
+        // A weave pair within the range, a fast real root far below it, and a root that jumps
+        // across the range between two samples (so its line crosses the plot).
+        let values = vec![0.0, 1.0, 2.0];
+        let step = |x: f64| {
+            vec![
+                Complex::new(-1.0, 2.0 + x),
+                Complex::new(-1.0, -2.0 - x),
+                Complex::new(-900.0 - x, 0.0),
+                Complex::new(if x < 1.5 { -50.0 } else { 50.0 }, 0.0),
+            ]
+        };
+        let sweep = Sweep {
+            variable: "speed".into(),
+            values: values.clone(),
+            states: Vec::new(),
+            eigenvalues: values.iter().map(|&x| step(x)).collect(),
+            eigenvectors: Vec::new(),
+            names: ["weave", "weave", "rider", "jumper"].map(String::from).to_vec(),
+        };
+        let legend = |range| -> Vec<String> {
+            let chart = sweep_chart(&sweep, &sweep.names, "", Axis::new("speed [m/s]"), range, "m/s");
+            chart.panels[0].series.iter().map(|s| s.label.clone()).filter(|l| !l.is_empty()).collect()
+        };
+        assert_eq!(legend(Some((-10.0, 10.0))), ["weave real", "weave imaginary", "jumper real"]);
+        assert_eq!(legend(None), ["weave real", "weave imaginary", "rider real", "jumper real"]);
+        // The colours go to the modes shown, in order.
+        let chart = sweep_chart(&sweep, &sweep.names, "", Axis::new("x"), Some((-10.0, 10.0)), "m/s");
+        let colors: Vec<usize> = chart.panels[0].series.iter().map(|s| s.color).collect();
+        assert_eq!(colors, [0, 0, 0, 1]);
     }
 
     #[test]
