@@ -133,7 +133,7 @@ fn plots_and_tables_name_the_modes_the_same_way() {
     let legend: Vec<&str> =
         f.chart.panels[0].series.iter().map(|s| s.label.as_str()).filter(|l| !l.is_empty()).collect();
     let header = &f.data.header;
-    for name in ["weave", "capsize", "castor"] {
+    for name in ["weave", "capsize", "caster"] {
         assert!(legend.iter().any(|l| l.starts_with(name)), "legend {legend:?} names {name}");
         assert!(header.iter().any(|h| h.ends_with(name)), "table {header:?} names {name}");
     }
@@ -193,7 +193,7 @@ fn the_phasor_figures_are_polar_as_published_a_panel_per_mode_with_its_eigenvalu
         let f = figure(number);
         f.chart.panels.iter().map(|p| p.title.split(": λ").next().unwrap().to_string()).collect()
     };
-    assert_eq!(names("4.6"), ["castor", "weave", "capsize"]);
+    assert_eq!(names("4.6"), ["caster", "weave", "capsize"]);
     assert_eq!(names("4.20"), ["Whipple: weave", "flexible rider: weave"]);
 }
 
@@ -286,27 +286,27 @@ fn legends_list_only_the_modes_on_the_plot() {
     for s in panel.series.iter().filter(|s| !s.label.is_empty()) {
         assert!(s.points.iter().any(|p| p.1 >= lo && p.1 <= hi), "{} is off the plot", s.label);
     }
-    assert_eq!(legend(&f), ["castor", "capsize", "weave"]);
+    assert_eq!(legend(&f), ["caster", "capsize", "weave"]);
     // The table keeps every mode.
     assert!(f.data.header.iter().any(|h| h.contains("upper body twist (q11)")), "{:?}", f.data.header);
 }
 
 #[test]
 fn the_eigenvalue_figures_legends_read_as_the_chapters() {
-    // Weave, capsize, castor and the rider's modes by their coordinates, as the chapter names them;
+    // Weave, capsize, caster and the rider's modes by their coordinates, as the chapter names them;
     // `A or B` where two modes are one complex pair somewhere (see modes::mode_names). Figures 4.18
     // and 4.21 show real parts alone, as the chapter's captions say.
     let expected: [(&str, &[&str]); 10] = [
-        ("4.5", &["castor real", "weave real", "weave imaginary", "capsize real"]),
-        ("4.10", &["castor or capsize real", "castor or capsize imaginary", "weave real", "weave imaginary"]),
-        ("4.11", &["weave real", "weave imaginary", "castor or capsize real", "castor or capsize imaginary"]),
-        ("4.12", &["castor real", "capsize real", "weave real", "weave imaginary"]),
-        ("4.13", &["weave real", "weave imaginary", "castor or capsize real", "castor or capsize imaginary"]),
+        ("4.5", &["caster real", "weave real", "weave imaginary", "capsize real"]),
+        ("4.10", &["caster or capsize real", "caster or capsize imaginary", "weave real", "weave imaginary"]),
+        ("4.11", &["weave real", "weave imaginary", "caster or capsize real", "caster or capsize imaginary"]),
+        ("4.12", &["caster real", "capsize real", "weave real", "weave imaginary"]),
+        ("4.13", &["weave real", "weave imaginary", "caster or capsize real", "caster or capsize imaginary"]),
         (
             "4.15",
             &[
-                "castor or upper body lean (q9) real",
-                "castor or upper body lean (q9) imaginary",
+                "caster or upper body lean (q9) real",
+                "caster or upper body lean (q9) imaginary",
                 "capsize real",
                 "weave real",
                 "weave imaginary",
@@ -316,8 +316,8 @@ fn the_eigenvalue_figures_legends_read_as_the_chapters() {
         (
             "4.16",
             &[
-                "castor or upper body lean (q9) real",
-                "castor or upper body lean (q9) imaginary",
+                "caster or upper body lean (q9) real",
+                "caster or upper body lean (q9) imaginary",
                 "capsize or upper body lean (q9) real",
                 "capsize or upper body lean (q9) imaginary",
                 "weave real",
@@ -328,13 +328,13 @@ fn the_eigenvalue_figures_legends_read_as_the_chapters() {
             "4.18",
             &[
                 "lower body lean (q9)",
-                "castor",
+                "caster",
                 "capsize or upper body lean (q10)",
                 "upper body twist (q11)",
                 "weave",
             ],
         ),
-        ("4.21", &["castor", "capsize", "weave"]),
+        ("4.21", &["caster", "capsize", "weave"]),
         ("4.4", &["0-2 m/s", "2-4 m/s", "4-6 m/s", "6-8 m/s", "8-10 m/s"]),
     ];
     for (number, legend_expected) in expected {

@@ -351,7 +351,7 @@ fn with_the_2007_model_the_weave_is_unstable_at_every_speed_and_the_rider_modes_
     for (step, values) in sweep.eigenvalues.iter().enumerate() {
         let v = sweep.values[step];
         assert!(values[weave].re > 0.0, "the weave is stable at {v} m/s: {}", values[weave]);
-        // The bicycle owns at most four real roots (castor, capsize and, below the weave's
+        // The bicycle owns at most four real roots (caster, capsize and, below the weave's
         // onset, its two real roots); the rider's six eigenvalues are complex.
         let real = values.iter().filter(|z| z.im == 0.0).count();
         assert!(real <= 4, "{real} real eigenvalues at {v} m/s: {values:?}");

@@ -55,7 +55,7 @@ fn canonical_matrices_equal_the_benchmark_to_1e_12() {
 
 /// Table 2 (b, c): eigenvalues at 0..10 m/s, recomputed to 17 digits.
 const EIGENVALUES: [(f64, [f64; 4], f64); 11] = [
-    // (speed, [castor, capsize, weave re (or second positive real root), third], weave |im|)
+    // (speed, [caster, capsize, weave re (or second positive real root), third], weave |im|)
     (0.0, [-5.5309437176539346, -3.1316432479065557, 3.1316432479065557, 5.5309437176539346], 0.0),
     (
         1.0,
@@ -116,7 +116,7 @@ fn close(got: f64, expected: f64, tol: f64) -> bool {
 #[test]
 fn eigenvalues_equal_table_2_to_1e_11() {
     let system = benchmark();
-    for (v, [castor, capsize, w1, w2], weave_im) in EIGENVALUES {
+    for (v, [caster, capsize, w1, w2], weave_im) in EIGENVALUES {
         let modes = whipple_modes(&eigenvalues_at(&system, v).unwrap()).expect("four eigenvalues");
         let check = |what: &str, got: f64, expected: f64| {
             assert!(
@@ -124,7 +124,7 @@ fn eigenvalues_equal_table_2_to_1e_11() {
                 "{what} at {v} m/s is {got:.16} but Table 2 gives {expected:.16}"
             );
         };
-        check("castor", modes.castor.re, castor);
+        check("caster", modes.caster.re, caster);
         check("capsize", modes.capsize.re, capsize);
         check("weave (first root)", modes.weave[0].re, w1);
         check("weave (second root)", modes.weave[1].re, w2);

@@ -1187,7 +1187,7 @@ mod tests {
             variable: "speed".into(),
             unit: "m/s".into(),
             values: vec![1e200],
-            modes: vec!["weave".into(), "weave".into(), "capsize".into(), "castor".into()],
+            modes: vec!["weave".into(), "weave".into(), "capsize".into(), "caster".into()],
             eigenvalues: vec![vec![[1.0, 2.0], [1.0, -2.0], [f64::NAN, 0.0], [-3.0, 0.0]]],
             states: vec!["q4".into(), "q7".into(), "u4".into(), "u7".into()],
             eigenvectors: None,

@@ -317,11 +317,11 @@ pub struct WhippleModes {
     pub weave: [Complex<f64>; 2],
     /// The capsize root (real).
     pub capsize: Complex<f64>,
-    /// The castor root (real, most negative).
-    pub castor: Complex<f64>,
+    /// The caster root (real, most negative).
+    pub caster: Complex<f64>,
 }
 
-/// Name the four eigenvalues of a two-degree-of-freedom bicycle: castor is the most negative real
+/// Name the four eigenvalues of a two-degree-of-freedom bicycle: caster is the most negative real
 /// root; capsize the other real root when there is a complex pair (the weave), else the second most
 /// negative; the remaining two are the weave. `None` for any other number of eigenvalues.
 pub fn whipple_modes(values: &[Complex<f64>]) -> Option<WhippleModes> {
@@ -333,8 +333,8 @@ pub fn whipple_modes(values: &[Complex<f64>]) -> Option<WhippleModes> {
     let complex: Vec<Complex<f64>> = v.iter().copied().filter(|z| z.im != 0.0).collect();
     let real: Vec<Complex<f64>> = v.iter().copied().filter(|z| z.im == 0.0).collect();
     match (complex.len(), real.len()) {
-        (2, 2) => Some(WhippleModes { weave: [complex[0], complex[1]], capsize: real[1], castor: real[0] }),
-        (0, 4) => Some(WhippleModes { weave: [real[2], real[3]], capsize: real[1], castor: real[0] }),
+        (2, 2) => Some(WhippleModes { weave: [complex[0], complex[1]], capsize: real[1], caster: real[0] }),
+        (0, 4) => Some(WhippleModes { weave: [real[2], real[3]], capsize: real[1], caster: real[0] }),
         _ => None,
     }
 }
@@ -567,8 +567,8 @@ fn names_at(
     // The Whipple pattern: one complex pair and two real roots, or four real roots.
     for &k in &bicycle {
         let z = values[k];
-        names[k] = if z == modes.castor {
-            "castor"
+        names[k] = if z == modes.caster {
+            "caster"
         } else if z == modes.capsize {
             "capsize"
         } else {
@@ -605,19 +605,19 @@ fn naming_steps(len: usize) -> Vec<usize> {
 /// mode keeps its name wherever its motion drifts to:
 /// - at each step where the bicycle's own four eigenvalues (the modes most in roll and steer, four
 ///   of them, as a coordinate of a rider owns two) have the Whipple pattern (a complex pair and two
-///   real roots, or else four real roots), the bicycle's modes are `weave`, `capsize` and `castor`
+///   real roots, or else four real roots), the bicycle's modes are `weave`, `capsize` and `caster`
 ///   as [`whipple_modes`] names them, and each other mode is named by the coordinate it is most in
 ///   (`upper body lean (q9)`);
 /// - the names are those of the step where the classic modes are most recognisable: with a complex
 ///   weave if any step has one, the step where the bicycle's four are most in roll and steer (the
 ///   least share among them largest; compared over [`NAMING_STEPS`] steps at most), the last such
 ///   of equal ones. Where roll and steer are the model's only coordinates every step is equal,
-///   so the last: at high speed the bicycle's modes are most distinct, castor fast and in steer,
+///   so the last: at high speed the bicycle's modes are most distinct, caster fast and in steer,
 ///   capsize slow and in roll. Where a rider's modes mix with the bicycle's at some speeds (the
 ///   flexible rider's weave is in the upper body's lean and twist at high speed), the weave is the
 ///   mode that is the weave where it is most in roll and steer, as the chapter follows it;
 /// - two tracks with different names that are one complex pair somewhere in the sweep cannot be
-///   told apart there, so both are named `A or B` (the GyroBike's castor and capsize at high
+///   told apart there, so both are named `A or B` (the GyroBike's caster and capsize at high
 ///   flywheel rates) rather than guessed, and so is every track joined to them through such pairs
 ///   (the flexible rider's capsize meets a pair of the rider's, and its other root leaves it as
 ///   the capsize of the higher speeds);
@@ -717,10 +717,10 @@ fn names_by(
                 all.push(other);
             }
         }
-        // The Whipple modes first, in the order weave, castor, capsize; the others by track.
+        // The Whipple modes first, in the order weave, caster, capsize; the others by track.
         all.sort_by_key(|n| match *n {
             "weave" => 0,
-            "castor" => 1,
+            "caster" => 1,
             "capsize" => 2,
             _ => 3,
         });

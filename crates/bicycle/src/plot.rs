@@ -985,7 +985,7 @@ mod tests {
             series: vec![phasor("q4 roll", 0.0, 1.0, 0), phasor("q7 steer", 90.0, 0.5, 1)],
             ..Panel::default()
         };
-        let panels = vec![panel("weave: λ = -1.000±2.000j 1/s"), panel("capsize"), panel("castor")];
+        let panels = vec![panel("weave: λ = -1.000±2.000j 1/s"), panel("capsize"), panel("caster")];
         Chart { title: "phasors".into(), panels, columns }
     }
 
@@ -1016,7 +1016,7 @@ mod tests {
         assert!(svg.contains(&format!(r#"viewBox="0 0 {} "#, (3.0 * cell).ceil())), "one row");
         // A legend per panel, a line per coordinate; each panel's title; no cartesian frame.
         assert_eq!((svg.matches(">q4 roll<").count(), svg.matches(">q7 steer<").count()), (3, 3));
-        assert!(svg.contains(">weave: λ = -1.000±2.000j 1/s<") && svg.contains(">castor<"));
+        assert!(svg.contains(">weave: λ = -1.000±2.000j 1/s<") && svg.contains(">caster<"));
         assert!(!svg.contains(r#"fill="none" stroke="black""#));
         let (a, b) = (chart.to_png().unwrap(), chart.to_png().unwrap());
         assert!(a == b && a.starts_with(b"\x89PNG"), "the PNG is the same bytes every run");

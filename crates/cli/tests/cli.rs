@@ -177,7 +177,7 @@ fn eig_plot_writes_a_deterministic_svg_with_named_modes() {
     }
     let (sa, sb) = (std::fs::read_to_string(&a).unwrap(), std::fs::read_to_string(&b).unwrap());
     assert_eq!(sa, sb, "the same plot twice is the same bytes");
-    for name in ["weave real", "weave imaginary", "capsize real", "castor real"] {
+    for name in ["weave real", "weave imaginary", "capsize real", "caster real"] {
         assert!(sa.contains(name), "legend has `{name}`");
     }
     std::fs::remove_file(a).unwrap();
@@ -248,10 +248,10 @@ fn eig_tables_name_the_modes_and_show_vectors_in_every_format() {
     let csv = check_csv(&["eig", "--speeds", "5:6:2", "--format", "csv"]);
     assert_eq!(
         csv[0],
-        "speed,re1 castor,im1 castor,re2 weave,im2 weave,re3 weave,im3 weave,re4 capsize,im4 capsize"
+        "speed,re1 caster,im1 caster,re2 weave,im2 weave,re3 weave,im3 weave,re4 capsize,im4 capsize"
     );
     let v = json(&["eig", "--speeds", "5:6:2", "--format", "json"]);
-    assert_eq!(v["modes"], serde_json::json!(["castor", "weave", "weave", "capsize"]));
+    assert_eq!(v["modes"], serde_json::json!(["caster", "weave", "weave", "capsize"]));
     // --vectors: a row per speed and mode with each state's component, in text and CSV too.
     let csv = check_csv(&["eig", "--speeds", "5:6:2", "--vectors", "--format", "csv"]);
     assert_eq!(csv[0], "speed,mode,name,re,im,q4 re,q4 im,q7 re,q7 im,u4 re,u4 im,u7 re,u7 im");

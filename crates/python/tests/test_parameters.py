@@ -180,3 +180,19 @@ def test_catalogue_descriptions():
 def test_values_the_model_does_not_use_are_a_warning():
     with pytest.warns(UserWarning, match=r"model `whipple` does not use.*gyro\.mg"):
         bk.System("whipple", "gyrobike")
+
+
+def test_a_measured_inertia_a_little_outside_the_triangle_inequality_is_a_warning():
+    # moorepants/BicycleParameters' BrowserBenchmark.txt, verbatim: its rear frame's largest principal
+    # moment exceeds the sum of the other two by 2.3%, within the pendulum measurement's uncertainty.
+    import pathlib
+
+    browser = pathlib.Path(__file__).parents[2] / "bicycle/tests/data/bicycleparameters/BrowserBenchmark.txt"
+    with pytest.warns(UserWarning, match=r"the inertia of the rear frame .* by 2\.3%"):
+        system = bk.System("whipple", str(browser))
+    assert len(system.eig([5.0])[0]) == 4
+
+
+def test_components_in_any_order_name_one_model():
+    a = bk.System("lean+gyro", "browser-jason-lean+gyrobike-flywheel")
+    assert a.info == bk.model_info("gyro+lean")

@@ -183,8 +183,12 @@ pub(crate) fn check_benchmark_value(name: &str, value: f64) -> Result<(), Cow<'s
         "rR" | "rF" if value <= 0.0 => "a wheel radius must be positive",
         "w" if value <= 0.0 => "the wheelbase must be positive",
         "g" if value < 0.0 => "gravity must not be negative (z points down)",
-        "zB" if value >= 0.0 => "the rear frame's mass centre must be above the ground, where z (down) is negative",
-        "zH" if value >= 0.0 => "the front frame's mass centre must be above the ground, where z (down) is negative",
+        "zB" if value >= 0.0 => {
+            "the rear frame's mass centre must be above the ground, where z (down) is negative"
+        }
+        "zH" if value >= 0.0 => {
+            "the front frame's mass centre must be above the ground, where z (down) is negative"
+        }
         "IRxx" | "IRyy" | "IBxx" | "IByy" | "IBzz" | "IHxx" | "IHyy" | "IHzz" | "IFxx" | "IFyy" | "IGxx"
         | "IGyy" | "IGzz" | "ISxx" | "ISyy" | "ISzz"
             if value < 0.0 =>

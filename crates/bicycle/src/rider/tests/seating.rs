@@ -145,6 +145,11 @@ fn bad_geometry_is_one_sentence() {
         "there is no built-in bicycle geometry `bmx` (the built-in bicycles are: rigid, rigidcl, gyro, browser)"
     );
     assert!(err("[measured").starts_with("mine.toml: not valid TOML ("));
+    // The benchmark table is checked in its own terms, as a benchmark file is.
+    assert_eq!(
+        err(&text.replace("w = 1.06378677685", "w = 0.0")),
+        "mine.toml: `[benchmark] w = 0` is not physical: the wheelbase must be positive"
+    );
 }
 
 #[test]
