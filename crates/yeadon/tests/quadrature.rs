@@ -17,6 +17,8 @@
 //! error far below round-off (`doubling_the_rule_changes_nothing` checks). What remains is the
 //! rounding of a few thousand terms: the tolerances are 1e-13 relative.
 
+mod common;
+use common::crazy;
 use std::f64::consts::PI;
 
 use nalgebra::{Matrix3, Vector3};
@@ -288,36 +290,6 @@ fn posed_cloud(human: &Human) -> Vec<Vec<(Vector3<f64>, f64)>> {
             points
         })
         .collect()
-}
-
-fn crazy() -> Configuration {
-    let mut cfg = Configuration::zero();
-    for (name, fraction) in [
-        ("somersault", 0.20),
-        ("tilt", 0.10),
-        ("twist", 0.30),
-        ("PTsagittalFlexion", 0.35),
-        ("PTbending", -0.18),
-        ("TCspinalTorsion", -0.08),
-        ("TCsagittalSpinalFlexion", 0.13),
-        ("CA1extension", -0.42),
-        ("CA1adduction", 0.19),
-        ("CA1rotation", 0.38),
-        ("CB1extension", -0.13),
-        ("CB1abduction", 0.32),
-        ("CB1rotation", 0.48),
-        ("A1A2extension", -0.45),
-        ("B1B2extension", -0.31),
-        ("PJ1extension", 0.26),
-        ("PJ1adduction", 0.37),
-        ("PK1extension", -0.21),
-        ("PK1abduction", 0.29),
-        ("J1J2flexion", 0.23),
-        ("K1K2flexion", 0.41),
-    ] {
-        cfg.set(name, fraction * PI).unwrap();
-    }
-    cfg
 }
 
 fn configurations() -> [Configuration; 3] {

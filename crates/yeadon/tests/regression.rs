@@ -3,6 +3,8 @@
 //! reproduced with [`Emulation::Yeadon11To201`], and what this crate's exact model gives instead.
 #![allow(clippy::excessive_precision)] // the package's numbers, digit for digit as published
 
+mod common;
+use common::crazy;
 use nalgebra::{Matrix3, Vector3};
 use yeadon::{Configuration, DensitySet, Emulation, Human, Measurements, Options};
 
@@ -58,38 +60,6 @@ fn male1_chandler_and_clauser() {
         diagonal(9.6382444, 10.002298, 0.550455953),
         1e-7,
     );
-}
-
-/// yeadon/tests/test_human.py `test_crazy_CFG_regression`: all 21 angles nonzero.
-fn crazy() -> Configuration {
-    let pi = std::f64::consts::PI;
-    let mut cfg = Configuration::zero();
-    for (name, fraction) in [
-        ("somersault", 0.20),
-        ("tilt", 0.10),
-        ("twist", 0.30),
-        ("PTsagittalFlexion", 0.35),
-        ("PTbending", -0.18),
-        ("TCspinalTorsion", -0.08),
-        ("TCsagittalSpinalFlexion", 0.13),
-        ("CA1extension", -0.42),
-        ("CA1adduction", 0.19),
-        ("CA1rotation", 0.38),
-        ("CB1extension", -0.13),
-        ("CB1abduction", 0.32),
-        ("CB1rotation", 0.48),
-        ("A1A2extension", -0.45),
-        ("B1B2extension", -0.31),
-        ("PJ1extension", 0.26),
-        ("PJ1adduction", 0.37),
-        ("PK1extension", -0.21),
-        ("PK1abduction", 0.29),
-        ("J1J2flexion", 0.23),
-        ("K1K2flexion", 0.41),
-    ] {
-        cfg.set(name, fraction * pi).unwrap();
-    }
-    cfg
 }
 
 const CRAZY_CENTER: [f64; 3] = [-0.04602766, -0.17716871, -0.05332974];
