@@ -28,6 +28,9 @@ pub const MEASUREMENT_NAMES: [&str; 95] = [
 pub const CONVERSION_FACTOR: &str = "measurementconversionfactor";
 /// Name of the optional measured total mass \[kg\].
 pub const TOTAL_MASS: &str = "totalmass";
+/// The total mass the yeadon package writes when none was measured (its `Human.meas_mass`
+/// default, saved as is by `write_measurements`): read as no total mass, as the package reads it.
+pub const NO_TOTAL_MASS: f64 = -1.0;
 
 /// Index of a measurement name in [`MEASUREMENT_NAMES`].
 pub(crate) fn index_of(name: &str) -> Option<usize> {
@@ -55,6 +58,9 @@ impl Measurements {
         for a in assignments(text, file)? {
             let at = |problem| YeadonError::at(file, Some(a.line), problem);
             let duplicate = |first: usize| at(Problem::Duplicate { name: a.name.to_string(), first });
+            if a.name == TOTAL_MASS && a.value == NO_TOTAL_MASS {
+                continue;
+            }
             if a.value <= 0.0 {
                 return Err(at(Problem::NotPositive { name: a.name.to_string(), value: a.value }));
             }
