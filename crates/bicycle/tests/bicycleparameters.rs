@@ -140,3 +140,17 @@ fn an_inertia_far_outside_the_triangle_inequality_is_refused() {
     );
     assert!(err.ends_with("its largest exceeds the sum of the other two by 15%, more than the 10% a measured inertia may (the triangle inequality)"), "{err}");
 }
+
+#[test]
+fn a_riders_file_and_a_raw_measurement_file_say_what_they_are() {
+    let err = whipple("JasonRigidBenchmark.txt").unwrap_err();
+    assert!(
+        err.starts_with(&format!("{}: it holds only a rider's body", file("JasonRigidBenchmark.txt"))),
+        "{err}"
+    );
+    let err = whipple("RigidMeasured.txt").unwrap_err();
+    assert!(
+        err.starts_with(&format!("{} line 1: `dF` is a raw measurement", file("RigidMeasured.txt"))),
+        "{err}"
+    );
+}

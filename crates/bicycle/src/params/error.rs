@@ -176,6 +176,22 @@ pub enum Problem {
         /// The first missing name, in the format's canonical order.
         name: String,
     },
+    /// A benchmark file with only the rear body's values: a BicycleParameters rider file.
+    #[error(
+        "it holds only a rider's body (`mB`, `xB`, `zB`, `IB..`, as BicycleParameters' \
+         <Rider><Bike>Benchmark.txt files), not a bicycle: give the bicycle's benchmark file, or a \
+         built-in bicycle and rider as BICYCLE+RIDER"
+    )]
+    RiderOnly,
+    /// A name of BicycleParameters' raw measurement form in a benchmark file.
+    #[error(
+        "`{name}` is a raw measurement (BicycleParameters' RawData/<Bike>Measured.txt form), which \
+         cannot be read yet: give the bicycle's Parameters/<Bike>Benchmark.txt"
+    )]
+    RawMeasurements {
+        /// The first raw name.
+        name: String,
+    },
     /// One of a pair of parameters that only make sense together is absent.
     #[error("`{given}` is given without `{missing}`, and the one needs the other")]
     Unpaired {

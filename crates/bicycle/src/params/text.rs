@@ -25,6 +25,14 @@ const OPTIONAL_NAMES: [&str; 20] = [
 /// The front frame's values, in the order a part's follow (`mG, xG, zG, IGxx, IGyy, IGzz, IGxz`).
 const FRONT_FRAME: [&str; 7] = ["mH", "xH", "zH", "IHxx", "IHyy", "IHzz", "IHxz"];
 
+/// Names of BicycleParameters' raw measurement form (`RawData/<Bike>Measured.txt`) that no benchmark
+/// file has: rolled wheel distances and rotations, the pendulum rod, the seating geometry.
+const RAW_NAMES: [&str; 13] =
+    ["dF", "dR", "nF", "nR", "lP", "dP", "lst", "lsp", "lamst", "hbb", "lcs", "whb", "LhbF"];
+
+/// The rear body's names: all that BicycleParameters' rider files (`<Rider><Bike>Benchmark.txt`) hold.
+const RIDER_NAMES: [&str; 8] = ["mB", "xB", "yB", "zB", "IBxx", "IByy", "IBzz", "IBxz"];
+
 /// Largest relative difference accepted between the front frame a file gives and the one its
 /// parts make: BicycleParameters writes twelve digits, which its own sums meet to 5e-12.
 const PARTS_TOLERANCE: f64 = 1e-9;
@@ -55,6 +63,10 @@ pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamEr
         let name = name.trim();
         if name.is_empty() || name.contains(char::is_whitespace) {
             return Err(not_assignment());
+        }
+        if RAW_NAMES.contains(&name) {
+            let problem = Problem::RawMeasurements { name: name.to_string() };
+            return Err(ParamError::AtLine { file: file.to_string(), line, problem });
         }
         let shown = clip(name);
         let (nominal, uncertainty) = match value.split_once("+/-") {
@@ -157,12 +169,13 @@ pub(crate) fn benchmark_from_entries(entries: &[Entry], file: &str) -> Result<Be
     let find = |name: &str| entries.iter().find(|e| e.name == name);
     let mut values = [0.0; 26];
     for (slot, name) in values.iter_mut().zip(BENCHMARK_NAMES) {
-        *slot = find(name)
-            .ok_or_else(|| ParamError::InFile {
-                file: file.to_string(),
-                problem: Problem::MissingRequired { name: name.to_string() },
-            })?
-            .value;
+        let missing = || {
+            let rider = !entries.is_empty() && entries.iter().all(|e| RIDER_NAMES.contains(&e.name));
+            let problem =
+                if rider { Problem::RiderOnly } else { Problem::MissingRequired { name: name.to_string() } };
+            ParamError::InFile { file: file.to_string(), problem }
+        };
+        *slot = find(name).ok_or_else(missing)?.value;
     }
     let mut bicycle = Benchmark::from_values(values);
 
@@ -275,7 +288,17 @@ mod tests {
     #[test]
     fn missing_names_name_the_first() {
         check_edit("IHxx", "", "bike.txt: required parameter `IHxx` is missing");
-        check(JASON_RIGID_TXT, "bike.txt: required parameter `w` is missing");
+        check(
+            JASON_RIGID_TXT,
+            "bike.txt: it holds only a rider's body (`mB`, `xB`, `zB`, `IB..`, as BicycleParameters' \
+             <Rider><Bike>Benchmark.txt files), not a bicycle: give the bicycle's benchmark file, or a \
+             built-in bicycle and rider as BICYCLE+RIDER",
+        );
+        check(
+            "dF = 21.0780313+/-0.001, 21.0859688+/-0.001\n",
+            "bike.txt line 1: `dF` is a raw measurement (BicycleParameters' RawData/<Bike>Measured.txt \
+             form), which cannot be read yet: give the bicycle's Parameters/<Bike>Benchmark.txt",
+        );
         check("", "bike.txt: required parameter `w` is missing");
     }
 
