@@ -177,25 +177,68 @@ pub fn eigenvectors(
         }
     }
     let ac = a.map(|v| Complex::new(v, 0.0));
-    let mut vectors = Vec::with_capacity(n);
-    for &lambda in values {
-        let shifted = &ac - DMatrix::from_diagonal_element(n, n, lambda);
-        let svd =
-            nalgebra::SVD::try_new_unordered(shifted, false, true, f64::EPSILON, ITERATIONS_PER_DIM * n)
-                .ok_or(RuntimeError::EigenNotConverged(n))?;
-        let smallest = svd
-            .singular_values
-            .iter()
-            .enumerate()
-            .min_by(|x, y| x.1.total_cmp(y.1))
-            .map(|(i, _)| i)
-            .expect("a non-empty matrix has singular values");
-        let v_t = svd.v_t.as_ref().expect("right singular vectors were requested");
-        let mut v: DVector<Complex<f64>> = v_t.row(smallest).transpose().map(|z| z.conj());
+    let mut vectors: Vec<DVector<Complex<f64>>> = Vec::with_capacity(n);
+    for (i, &lambda) in values.iter().enumerate() {
+        // A real matrix's eigenvector for the conjugate of an eigenvalue is the conjugate vector:
+        // one solve serves both of a complex pair.
+        let pair = (lambda.im != 0.0).then(|| values[..i].iter().position(|z| *z == lambda.conj())).flatten();
+        if let Some(j) = pair {
+            let mut v = vectors[j].map(|z| z.conj());
+            normalise(&mut v, phase);
+            vectors.push(v);
+            continue;
+        }
+        let mut v = null_vector(&ac, lambda)?;
         normalise(&mut v, phase);
         vectors.push(v);
     }
     Ok(vectors)
+}
+
+/// A vector `v` with `(a - lambda I) v = 0` for an eigenvalue `lambda` of `a`, by inverse iteration:
+/// two solves with `a - (lambda + d) I`, `d` a rounding-sized shift so the factorisation never meets
+/// an exact zero pivot; each solve multiplies the error by `d / gap` to the nearest other eigenvalue.
+/// Falls back to the SVD's smallest right singular vector if the solve fails.
+fn null_vector(
+    a: &DMatrix<Complex<f64>>,
+    lambda: Complex<f64>,
+) -> Result<DVector<Complex<f64>>, RuntimeError> {
+    let n = a.nrows();
+    let scale = a.iter().fold(lambda.norm(), |m, z| m.max(z.norm())).max(f64::MIN_POSITIVE);
+    let shift = lambda + Complex::new(1e-14 * scale, 0.0);
+    let lu = (a - DMatrix::from_diagonal_element(n, n, shift)).lu();
+    // A start with every component nonzero and no symmetry a bicycle's vectors share.
+    let mut v = DVector::from_fn(n, |i, _| Complex::new(1.0 + 0.1 * i as f64, 0.0));
+    for _ in 0..2 {
+        let solved = lu.solve(&v).filter(|x| x.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+        let Some(x) = solved else { return smallest_singular_vector(a, lambda) };
+        let norm = x.norm();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return smallest_singular_vector(a, lambda);
+        }
+        v = x / Complex::new(norm, 0.0);
+    }
+    Ok(v)
+}
+
+/// The right singular vector of `a - lambda I` for its smallest singular value.
+fn smallest_singular_vector(
+    a: &DMatrix<Complex<f64>>,
+    lambda: Complex<f64>,
+) -> Result<DVector<Complex<f64>>, RuntimeError> {
+    let n = a.nrows();
+    let shifted = a - DMatrix::from_diagonal_element(n, n, lambda);
+    let svd = nalgebra::SVD::try_new_unordered(shifted, false, true, f64::EPSILON, ITERATIONS_PER_DIM * n)
+        .ok_or(RuntimeError::EigenNotConverged(n))?;
+    let smallest = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .min_by(|x, y| x.1.total_cmp(y.1))
+        .map(|(i, _)| i)
+        .expect("a non-empty matrix has singular values");
+    let v_t = svd.v_t.as_ref().expect("right singular vectors were requested");
+    Ok(v_t.row(smallest).transpose().map(|z| z.conj()))
 }
 
 /// Scales `v` to unit length and rotates it so the reference component is real and positive.
