@@ -629,6 +629,7 @@ pub static INFO: ModelInfo = ModelInfo {
     components: &["whipple", "flexible_rider"],
     roles: Roles {
         coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        parameters: &[("gravity", 25usize)],
         forward_speed: Some(ForwardSpeed {
             speed: 5usize,
             parameter: 1usize,
@@ -638,6 +639,122 @@ pub static INFO: ModelInfo = ModelInfo {
         reduced_coordinates: &[3usize, 6usize, 8usize, 9usize, 10usize],
         reduced_inputs: &[0usize, 2usize, 3usize, 4usize, 5usize],
         guesses: &[],
+    },
+    physics: kane_runtime::Physics {
+        rules: &[
+            kane_runtime::ParameterRule {
+                parameter: 0usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a wheel radius must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 1usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a wheel radius must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 9usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 10usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 11usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 12usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 25usize,
+                rule: kane_runtime::Rule::NonNegative,
+                why: "gravity must not be negative (n3 points down)",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 51usize,
+                rule: kane_runtime::Rule::OneOf(&[0.0, 1.0]),
+                why: "it must be 0 (exact kinematics) or 1 (the 2007 model's kinematic slip)",
+            },
+        ],
+        bodies: &[
+            kane_runtime::Body {
+                name: "rear frame",
+                component: "whipple",
+                mass: 9usize,
+                inertia: [
+                    Some(13usize),
+                    Some(14usize),
+                    Some(15usize),
+                    None,
+                    None,
+                    Some(16usize),
+                ],
+            },
+            kane_runtime::Body {
+                name: "rear wheel",
+                component: "whipple",
+                mass: 10usize,
+                inertia: [Some(17usize), Some(18usize), Some(17usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "front frame",
+                component: "whipple",
+                mass: 11usize,
+                inertia: [
+                    Some(19usize),
+                    Some(20usize),
+                    Some(21usize),
+                    None,
+                    None,
+                    Some(22usize),
+                ],
+            },
+            kane_runtime::Body {
+                name: "front wheel",
+                component: "whipple",
+                mass: 12usize,
+                inertia: [Some(23usize), Some(24usize), Some(23usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "lower body",
+                component: "flexible_rider",
+                mass: 33usize,
+                inertia: [
+                    Some(35usize),
+                    Some(36usize),
+                    Some(37usize),
+                    None,
+                    None,
+                    Some(38usize),
+                ],
+            },
+            kane_runtime::Body {
+                name: "upper body",
+                component: "flexible_rider",
+                mass: 34usize,
+                inertia: [
+                    Some(39usize),
+                    Some(40usize),
+                    Some(41usize),
+                    None,
+                    None,
+                    Some(42usize),
+                ],
+            },
+        ],
+        derived: &[
+            kane_runtime::DerivedParameter {
+                parameter: 26usize,
+                derivation: kane_runtime::Derivation::NominalPitch,
+            },
+        ],
     },
 };
 /// The model's parameters by name; `to_array` gives the vector every function takes.

@@ -524,6 +524,7 @@ pub static INFO: ModelInfo = ModelInfo {
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
         coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        parameters: &[("gravity", 25usize)],
         forward_speed: Some(ForwardSpeed {
             speed: 5usize,
             parameter: 1usize,
@@ -533,6 +534,110 @@ pub static INFO: ModelInfo = ModelInfo {
         reduced_coordinates: &[3usize, 6usize, 9usize],
         reduced_inputs: &[0usize, 2usize, 4usize],
         guesses: &[],
+    },
+    physics: kane_runtime::Physics {
+        rules: &[
+            kane_runtime::ParameterRule {
+                parameter: 0usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a wheel radius must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 1usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a wheel radius must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 9usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 10usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 11usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 12usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 25usize,
+                rule: kane_runtime::Rule::NonNegative,
+                why: "gravity must not be negative (n3 points down)",
+            },
+        ],
+        bodies: &[
+            kane_runtime::Body {
+                name: "rear frame",
+                component: "whipple",
+                mass: 9usize,
+                inertia: [
+                    Some(13usize),
+                    Some(14usize),
+                    Some(15usize),
+                    None,
+                    None,
+                    Some(16usize),
+                ],
+            },
+            kane_runtime::Body {
+                name: "rear wheel",
+                component: "whipple",
+                mass: 10usize,
+                inertia: [Some(17usize), Some(18usize), Some(17usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "front frame",
+                component: "whipple",
+                mass: 11usize,
+                inertia: [
+                    Some(19usize),
+                    Some(20usize),
+                    Some(21usize),
+                    None,
+                    None,
+                    Some(22usize),
+                ],
+            },
+            kane_runtime::Body {
+                name: "front wheel",
+                component: "whipple",
+                mass: 12usize,
+                inertia: [Some(23usize), Some(24usize), Some(23usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "flywheel",
+                component: "gyro",
+                mass: 26usize,
+                inertia: [Some(27usize), Some(28usize), Some(27usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "upper body",
+                component: "lean",
+                mass: 33usize,
+                inertia: [
+                    Some(34usize),
+                    Some(35usize),
+                    Some(36usize),
+                    None,
+                    None,
+                    Some(37usize),
+                ],
+            },
+        ],
+        derived: &[
+            kane_runtime::DerivedParameter {
+                parameter: 32usize,
+                derivation: kane_runtime::Derivation::NominalPitch,
+            },
+        ],
     },
 };
 /// The model's parameters by name; `to_array` gives the vector every function takes.

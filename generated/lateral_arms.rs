@@ -676,6 +676,7 @@ pub static INFO: ModelInfo = ModelInfo {
     components: &["whipple", "lateral", "arms"],
     roles: Roles {
         coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        parameters: &[("gravity", 25usize)],
         forward_speed: Some(ForwardSpeed {
             speed: 5usize,
             parameter: 1usize,
@@ -693,6 +694,127 @@ pub static INFO: ModelInfo = ModelInfo {
             (13usize, -0.2245),
             (14usize, -0.2572),
             (15usize, 1.288),
+        ],
+    },
+    physics: kane_runtime::Physics {
+        rules: &[
+            kane_runtime::ParameterRule {
+                parameter: 0usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a wheel radius must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 1usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a wheel radius must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 9usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 10usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 11usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 12usize,
+                rule: kane_runtime::Rule::Positive,
+                why: "a mass must be positive",
+            },
+            kane_runtime::ParameterRule {
+                parameter: 25usize,
+                rule: kane_runtime::Rule::NonNegative,
+                why: "gravity must not be negative (n3 points down)",
+            },
+        ],
+        bodies: &[
+            kane_runtime::Body {
+                name: "rear frame",
+                component: "whipple",
+                mass: 9usize,
+                inertia: [
+                    Some(13usize),
+                    Some(14usize),
+                    Some(15usize),
+                    None,
+                    None,
+                    Some(16usize),
+                ],
+            },
+            kane_runtime::Body {
+                name: "rear wheel",
+                component: "whipple",
+                mass: 10usize,
+                inertia: [Some(17usize), Some(18usize), Some(17usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "front frame",
+                component: "whipple",
+                mass: 11usize,
+                inertia: [
+                    Some(19usize),
+                    Some(20usize),
+                    Some(21usize),
+                    None,
+                    None,
+                    Some(22usize),
+                ],
+            },
+            kane_runtime::Body {
+                name: "front wheel",
+                component: "whipple",
+                mass: 12usize,
+                inertia: [Some(23usize), Some(24usize), Some(23usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "right upper arm",
+                component: "arms",
+                mass: 38usize,
+                inertia: [Some(39usize), Some(39usize), Some(40usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "right lower arm",
+                component: "arms",
+                mass: 41usize,
+                inertia: [Some(42usize), Some(42usize), Some(43usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "left upper arm",
+                component: "arms",
+                mass: 44usize,
+                inertia: [Some(45usize), Some(45usize), Some(46usize), None, None, None],
+            },
+            kane_runtime::Body {
+                name: "left lower arm",
+                component: "arms",
+                mass: 47usize,
+                inertia: [Some(48usize), Some(48usize), Some(49usize), None, None, None],
+            },
+        ],
+        derived: &[
+            kane_runtime::DerivedParameter {
+                parameter: 26usize,
+                derivation: kane_runtime::Derivation::BenchmarkPoint {
+                    x: "xcl",
+                    z: "zcl",
+                    axis: 1usize,
+                },
+            },
+            kane_runtime::DerivedParameter {
+                parameter: 27usize,
+                derivation: kane_runtime::Derivation::BenchmarkPoint {
+                    x: "xcl",
+                    z: "zcl",
+                    axis: 3usize,
+                },
+            },
         ],
     },
 };

@@ -21,7 +21,7 @@
 
 use crate::whipple::Bicycle;
 use crate::Component;
-use kane::{Element, Expr, Inertia, MechanicsError, ReferenceFrame, RigidBody};
+use kane::{Derivation, Element, Expr, Inertia, MechanicsError, ReferenceFrame, RigidBody, Rule};
 
 /// The `flexible_rider` component.
 pub const COMPONENT: Component = Component {
@@ -76,6 +76,9 @@ pub fn add(bike: &mut Bicycle) -> Result<(), MechanicsError> {
         "1: the upper body's mass centre moves as in the 2007 model BFR_01.AL (fixed in the lean frame about the lower body's mass centre, not twisting), to compare with numbers published from it; 0: exact",
         "",
     )?;
+    sys.add_derived(lam, Derivation::NominalPitch);
+    let why = "it must be 0 (exact kinematics) or 1 (the 2007 model's kinematic slip)";
+    sys.add_rule(bfr01, Rule::OneOf(vec![0.0, 1.0]), why);
     let t_lower = sys.add_input(&format!("T{k}"), "torque on the lower body from the rear frame", "N m")?;
     let t_upper =
         sys.add_input(&format!("T{}", k + 1), "lean torque on the upper body from the lower body", "N m")?;

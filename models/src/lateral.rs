@@ -6,7 +6,7 @@
 
 use crate::whipple::Bicycle;
 use crate::Component;
-use kane::{Element, MechanicsError};
+use kane::{Derivation, Element, MechanicsError};
 
 /// The `lateral` component.
 pub const COMPONENT: Component = Component {
@@ -21,6 +21,10 @@ pub fn add(bike: &mut Bicycle) -> Result<(), MechanicsError> {
     let sys = &mut bike.system;
     let d4 = sys.add_parameter("d4", "lateral-force point from the rear wheel centre along c1", "m")?;
     let d5 = sys.add_parameter("d5", "lateral-force point from the rear wheel centre along c3", "m")?;
+    // BicycleParameters gives the point as `xcl`, `zcl`: from the rear contact in the benchmark frame.
+    for (d, axis) in [(d4, 1), (d5, 3)] {
+        sys.add_derived(d, Derivation::BenchmarkPoint { x: "xcl".into(), z: "zcl".into(), axis });
+    }
     let fcl = sys.add_input("Fcl", "lateral force on the rear frame at c_l, along n2", "N")?;
     let (c, n) = (bike.frames.c, bike.frames.n);
     let point = bike.points.rear_wheel_center.locate_new("cl", d4 * c.x() + d5 * c.z());

@@ -9,7 +9,7 @@
 
 use crate::whipple::Bicycle;
 use crate::Component;
-use kane::{Element, Expr, Inertia, MechanicsError, ReferenceFrame, RigidBody};
+use kane::{Derivation, Element, Expr, Inertia, MechanicsError, ReferenceFrame, RigidBody};
 
 /// The `lean` component.
 pub const COMPONENT: Component = Component {
@@ -30,6 +30,7 @@ pub fn add(bike: &mut Bicycle) -> Result<(), MechanicsError> {
     let l5 = sys.add_parameter("l5", "upper body mass centre from the hinge along g1", "m")?;
     let l6 = sys.add_parameter("l6", "upper body mass centre from the hinge along g3", "m")?;
     let lam = sys.add_parameter("lam", "nominal pitch of the rear frame (steer axis tilt)", "rad")?;
+    sys.add_derived(lam, Derivation::NominalPitch);
     let mg = sys.add_parameter("mg", "upper body mass", "kg")?;
     let ig11 = sys.add_parameter("ig11", "upper body moment of inertia about g1", "kg m^2")?;
     let ig22 = sys.add_parameter("ig22", "upper body moment of inertia about g2", "kg m^2")?;

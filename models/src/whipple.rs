@@ -11,7 +11,7 @@
 //! add themselves to it without touching this file.
 
 use kane::{
-    Element, Expr, Inertia, MechanicsError, ModelDescription, Point, ReferenceFrame, RigidBody, System,
+    Element, Expr, Inertia, MechanicsError, ModelDescription, Point, ReferenceFrame, RigidBody, Rule, System,
 };
 
 /// The Whipple bicycle under construction: the `kane` system with the bicycle's frames and points,
@@ -146,6 +146,13 @@ impl Bicycle {
         let (rf, rr, d1, d2, d3) = (s("rf"), s("rr"), s("d1"), s("d2"), s("d3"));
         let (l1, l2, l3, l4) = (s("l1"), s("l2"), s("l3"), s("l4"));
         let z = Expr::zero();
+        for radius in ["rf", "rr"] {
+            sys.add_rule(s(radius), Rule::Positive, "a wheel radius must be positive");
+        }
+        for mass in ["mc", "md", "me", "mf"] {
+            sys.add_rule(s(mass), Rule::Positive, "a mass must be positive");
+        }
+        sys.add_rule(s("g"), Rule::NonNegative, "gravity must not be negative (n3 points down)");
 
         let a = ReferenceFrame::new("A").orient_axis(n, &n.z(), q[2]);
         let b = ReferenceFrame::new("B").orient_axis(a, &a.x(), q[3]);
@@ -177,6 +184,7 @@ impl Bicycle {
         }
 
         sys.set_gravity(s("g") * a.z());
+        sys.set_parameter_role("gravity", s("g"));
         let inertia = |frame, xx: &str, yy: &str, zz: &str, zx: Option<&str>| {
             Inertia::new(frame, s(xx), s(yy), s(zz), z, z, zx.map_or(z, s))
         };

@@ -3,6 +3,8 @@
 #![warn(missing_docs)]
 
 pub mod commands;
+pub mod components;
+pub mod data;
 pub mod error;
 pub mod evaluate;
 pub mod figures;

@@ -435,7 +435,8 @@ fn second_order(system: &System, v: f64) -> Result<(LinearSystem, SecondOrderSys
 /// linear form is exactly quadratic in `v`, so two speeds determine it), and `H = M B_u` from the
 /// input matrix's speed rows.
 pub fn canonical(system: &System) -> Result<Canonical, BicycleError> {
-    let g = system.parameter("g").ok_or(BicycleError::NoRole { role: "gravity parameter `g`" })?;
+    let gravity = system.info().roles.parameter("gravity").ok_or(BicycleError::NoRole { role: "gravity" })?;
+    let g = system.p[gravity];
     let (lin, at0) = second_order(system, 0.0)?;
     let (_, at1) = second_order(system, 1.0)?;
     let n = at0.m.nrows();
@@ -471,7 +472,7 @@ mod tests {
     /// `B_d`) against the general Jacobians and the saddle-point matrix.
     #[test]
     fn the_upright_elimination_agrees_with_the_general_saddle_point_for_every_model() {
-        for (model, params) in MODELS {
+        for (model, params) in MODELS.iter() {
             let mut s = System::new(model, params, &[]).unwrap();
             if model.contains("gyro") {
                 s = s.with_nominal(&[("u9".to_string(), -30.0)]);
@@ -498,7 +499,7 @@ mod tests {
     /// every model that has one, at the chapter's parameters and at perturbed ones.
     #[test]
     fn the_generated_upright_model_is_the_runtime_linearisation() {
-        for (model, params) in MODELS {
+        for (model, params) in MODELS.iter() {
             let mut generated = 0;
             let mut s = System::new(model, params, &[]).unwrap();
             if model.contains("gyro") {
@@ -546,7 +547,7 @@ mod tests {
 
     #[test]
     fn the_speed_polynomial_is_the_exact_linearisation_for_every_model() {
-        for (model, params) in MODELS {
+        for (model, params) in MODELS.iter() {
             let mut s = System::new(model, params, &[]).unwrap();
             if model.contains("gyro") {
                 s = s.with_nominal(&[("u9".to_string(), -30.0)]);

@@ -7,30 +7,28 @@ mod generated;
 use crate::error::BicycleError;
 pub use generated::*;
 use kane_runtime::Model;
+use std::sync::LazyLock;
 
-/// Short names of the chapter's models that are combinations: its arms model has the lateral force.
-pub const ALIASES: [(&str, &str); 1] = [("arms", "lateral+arms")];
+/// The parameter set the chapter analyses each catalogue model with (see
+/// [`crate::components::chapter_set`]), for benchmarks and tests that go through the whole catalogue.
+pub static CHAPTER_SETS: LazyLock<Vec<(&'static str, String)>> = LazyLock::new(|| {
+    catalogue().iter().map(|m| (m.info().name, crate::components::chapter_set(m.info().components))).collect()
+});
 
-/// The parameter set the chapter analyses each catalogue model with (combinations join their
-/// parts' sets), for benchmarks and tests that go through the whole catalogue.
-pub const CHAPTER_SETS: [(&str, &str); 10] = [
-    ("whipple", "benchmark"),
-    ("lateral", "benchmark+lateral-1m"),
-    ("gyro", "gyrobike"),
-    ("lean", "browser-jason-lean"),
-    ("flexible_rider", "delorenzo"),
-    ("gyro+lean", "browser-jason-lean+gyrobike-flywheel"),
-    ("lateral+lean", "browser-jason-lean+lateral-1m"),
-    ("lateral+gyro", "gyrobike+lateral-1m"),
-    ("lateral+flexible_rider", "delorenzo+lateral-1m"),
-    ("lateral+arms", "rigid+jason"),
-];
+/// The base model every other extends (the Whipple bicycle): the catalogue's model of one component.
+pub fn base() -> &'static dyn Model {
+    catalogue()
+        .into_iter()
+        .find(|m| m.info().components.len() == 1)
+        .expect("the catalogue has its base model")
+}
 
 /// The model called `name`, if there is one: a catalogue name or an alias, or the same components
 /// in any order (a model is a set of components: `lean+gyro` is `gyro+lean`, and the base
 /// `whipple` may be named among them).
 pub fn find(name: &str) -> Option<&'static dyn Model> {
-    let name = ALIASES.iter().find(|a| a.0 == name).map_or(name, |a| a.1);
+    let alias = crate::components::ALL.iter().flat_map(|c| c.aliases()).find(|a| a.0 == name);
+    let name = alias.map_or(name, |a| a.1);
     let wanted = extensions(name.split('+').map(str::trim));
     catalogue().into_iter().find(|m| {
         let info = m.info();
@@ -96,5 +94,28 @@ mod tests {
         );
         let err = lookup("tricycle").map(|_| ()).unwrap_err().to_string();
         assert!(err.starts_with("there is no model `tricycle` (the models are: whipple, lateral,"), "{err}");
+    }
+}
+
+#[cfg(test)]
+mod chapter_sets {
+    use super::CHAPTER_SETS;
+
+    #[test]
+    fn the_chapter_sets_are_those_of_the_chapter() {
+        let want = [
+            ("whipple", "benchmark"),
+            ("lateral", "benchmark+lateral-1m"),
+            ("gyro", "gyrobike"),
+            ("lean", "browser-jason-lean"),
+            ("flexible_rider", "delorenzo"),
+            ("gyro+lean", "browser-jason-lean+gyrobike-flywheel"),
+            ("lateral+lean", "browser-jason-lean+lateral-1m"),
+            ("lateral+gyro", "gyrobike+lateral-1m"),
+            ("lateral+flexible_rider", "delorenzo+lateral-1m"),
+            ("lateral+arms", "rigid+jason"),
+        ];
+        let got: Vec<(&str, &str)> = CHAPTER_SETS.iter().map(|(m, s)| (*m, s.as_str())).collect();
+        assert_eq!(got, want);
     }
 }

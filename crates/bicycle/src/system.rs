@@ -1,13 +1,14 @@
 //! A model with its parameters: the object every analysis starts from.
 
+use crate::components;
 use crate::error::BicycleError;
 use crate::models;
 use crate::params::{
-    self, benchmark_to_moore, builtin, check_geometry, check_physical, key, ParamError, ParameterSet,
-    BUILTIN_NAMES, CONVERSION,
+    self, benchmark_to_moore, check_physical, key, ParamError, ParamSpec, ParameterSet, BUILTIN_NAMES,
+    CONVERSION,
 };
 use crate::rider;
-use kane_runtime::{solve_configuration, Model, ModelInfo, Workspace};
+use kane_runtime::{solve_configuration, Derivation, Model, ModelInfo, Workspace};
 
 /// A generated model together with a parameter set filled in its order.
 #[derive(Clone)]
@@ -32,13 +33,20 @@ impl System {
     /// The model called `model` with parameters from `params` (a built-in set, a file, or parts
     /// joined by `+`) and `overrides` (`name = value`, each a parameter of the model or of the set).
     pub fn new(model: &str, params: &str, overrides: &[(String, f64)]) -> Result<System, BicycleError> {
-        let set = load_parameters(params, Some(find_model(model)?.info()))?;
+        System::from_spec(model, &ParamSpec::parse(params), overrides)
+    }
+
+    /// [`System::new`] with the parameters already parsed.
+    pub fn from_spec(
+        model: &str,
+        params: &ParamSpec,
+        overrides: &[(String, f64)],
+    ) -> Result<System, BicycleError> {
+        let set = load_spec(params, Some(find_model(model)?.info()))?;
         System::from_set(model, set, overrides).map_err(|mut e| {
             // A file is named as the user named it, not by the set name written inside it.
-            if let BicycleError::MissingParameter { origin, .. } = &mut e {
-                if std::path::Path::new(params).exists() {
-                    *origin = format!(" (file `{}`)", crate::limits::clip(params));
-                }
+            if let (BicycleError::MissingParameter { origin, .. }, ParamSpec::File(file)) = (&mut e, params) {
+                *origin = format!(" (file `{}`)", crate::limits::clip(file));
             }
             e
         })
@@ -87,18 +95,12 @@ impl System {
 
     /// The keys of the set's values that the model does not use (the flywheel's in a Whipple model
     /// given the `gyrobike` set), in the set's order; values the model derives its own from (a
-    /// lateral-force point `lateral.xcl`, `lateral.zcl`) count as used.
+    /// benchmark-frame point, see `ModelInfo::physics`) count as used.
     pub fn unused_parameters(&self) -> Vec<String> {
         let info = self.info();
-        let keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
-        let derives_from =
-            |k: &str| matches!(k, "lateral.xcl" | "lateral.zcl") && keys.iter().any(|x| x == "lateral.d4");
-        self.set
-            .iter()
-            .map(|(k, _)| k)
-            .filter(|k| !keys.iter().any(|x| x == k) && !derives_from(k))
-            .map(String::from)
-            .collect()
+        let mut keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
+        keys.extend((0..info.np()).filter_map(|i| params::point_keys(info, i)).flat_map(|(x, z, _)| [x, z]));
+        self.set.iter().map(|(k, _)| k).filter(|k| !keys.iter().any(|x| x == k)).map(String::from).collect()
     }
 
     /// What the user should know that does not stop an analysis, one sentence each: an inertia
@@ -158,7 +160,9 @@ fn missing(set: &ParameterSet, name: String, info: &'static ModelInfo) -> Bicycl
     let mut derived = set.clone();
     derived.normalize(info);
     // What `parameter_vector` would have derived, so a derived parameter is not called missing.
-    let _ = derive_missing(&mut derived, info);
+    if let Ok(pitch) = nominal_pitch(&derived, info) {
+        let _ = derive_missing(&mut derived, info, pitch);
+    }
     let absent: Vec<usize> = (0..info.np()).filter(|&i| !derived.contains(&key(info, i))).collect();
     let quoted: Vec<String> = absent.iter().map(|&i| format!("`{}`", info.parameters[i].name)).collect();
     let names = match quoted.as_slice() {
@@ -206,105 +210,103 @@ fn find_model(model: &str) -> Result<&'static dyn Model, BicycleError> {
     models::lookup(model)
 }
 
-/// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`): a built-in
-/// set or a file (see [`ParameterSet::load`]), a built-in bicycle's geometry (`rigid`), a built-in
-/// bicycle with a built-in rider seated on it (`rigid+jason`, or `rigid+jason@2011` with the 2011
-/// seating rules, see [`rider::seated_set`]), or parts of
-/// these joined by `+`, a later part winning where two overlap (`rigid+jason+lateral-1m`).
+/// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`), parsed
+/// by [`ParamSpec::parse`] and loaded by [`load_spec`].
 pub fn load_parameters(spec: &str, model: Option<&ModelInfo>) -> Result<ParameterSet, BicycleError> {
+    load_spec(&ParamSpec::parse(spec), model)
+}
+
+/// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`): built-in
+/// sets, files and sets in memory as `params` loads them; a built-in bicycle's geometry (`rigid`);
+/// a built-in rider seated on a built-in bicycle as the model's components take a rider (see
+/// [`rider::seated_set`]); parts combined in order.
+pub fn load_spec(spec: &ParamSpec, model: Option<&ModelInfo>) -> Result<ParameterSet, BicycleError> {
     let components: Vec<&str> = model.map_or_else(|| vec!["whipple"], |m| m.components.to_vec());
-    let is_bicycle = |p: &str| rider::BUILTIN_BICYCLES.contains(&p);
-    // A rider may name the seating rules: `jason@2011` seats Jason as BicycleParameters did in 2011
-    // (the dissertation's numbers), `jason` as it does today.
-    let seating = |p: &str| match p.split_once('@') {
-        Some((name, "2011")) => (name.to_string(), rider::Seating::bicycleparameters_2011()),
-        _ => (p.to_string(), rider::Seating::bicycleparameters()),
-    };
-    let is_rider = |p: &str| rider::BUILTIN_RIDERS.contains(&seating(p).0.as_str());
-    if builtin(spec).is_some()
-        || (!spec.contains('+') && !is_bicycle(spec) && !is_rider(spec))
-        || std::path::Path::new(spec).exists()
-    {
-        return Ok(ParameterSet::load(spec)?);
-    }
-    let parts: Vec<&str> = spec.split('+').collect();
-    let mut sets = Vec::new();
-    let mut i = 0;
-    while i < parts.len() {
-        let part = parts[i];
-        if is_bicycle(part) && parts.get(i + 1).is_some_and(|r| is_rider(r)) {
-            let (name, rules) = seating(parts[i + 1]);
-            sets.push(rider::seated_set_with(part, &name, &components, &rules)?);
-            i += 2;
-            continue;
+    match spec {
+        ParamSpec::Seated { bicycle, rider, rules } => {
+            let seating = match rules.as_deref() {
+                Some("2011") => rider::Seating::bicycleparameters_2011(),
+                _ => rider::Seating::bicycleparameters(),
+            };
+            Ok(rider::seated_set_with(bicycle, rider, &components, &seating)?)
         }
-        if is_bicycle(part) {
-            let bicycle = rider::BicycleGeometry::builtin(part)?;
+        ParamSpec::Bicycle(name) => {
+            let bicycle = rider::BicycleGeometry::builtin(name)?;
             let mut set = benchmark_to_moore(&bicycle.benchmark);
-            set.name = part.to_string();
+            set.name = name.to_string();
             set.source = format!(
-                "bicycle geometry {part} without a rider (crates/bicycle/data/bicycles); {CONVERSION}"
+                "bicycle geometry {name} without a rider (crates/bicycle/data/bicycles); {CONVERSION}"
             );
-            sets.push(set);
-        } else if is_rider(part) {
-            return Err(BicycleError::RiderWithoutBicycle {
-                rider: part.to_string(),
-                bicycles: rider::BUILTIN_BICYCLES.join(", "),
-            });
-        } else {
-            sets.push(ParameterSet::load(part)?);
+            Ok(set)
         }
-        i += 1;
+        ParamSpec::Rider(name) => Err(BicycleError::RiderWithoutBicycle {
+            rider: name.to_string(),
+            bicycles: rider::BUILTIN_BICYCLES.join(", "),
+        }),
+        ParamSpec::Combination { name, parts } => {
+            let sets: Vec<ParameterSet> =
+                parts.iter().map(|p| load_spec(p, model)).collect::<Result<_, _>>()?;
+            Ok(ParameterSet::combine(name, &sets))
+        }
+        ParamSpec::Builtin(_) | ParamSpec::File(_) | ParamSpec::Set(_) => Ok(ParameterSet::from_spec(spec)?),
     }
-    if let [one] = sets.as_slice() {
-        return Ok(one.clone());
-    }
-    let source = sets.iter().map(|s| s.source.as_str()).collect::<Vec<_>>().join(" + ");
-    let mut set = ParameterSet::new(spec, source);
-    for part in &sets {
-        set.merge(part);
-    }
-    Ok(set)
 }
 
 /// The model's parameter vector from `set`, with the parameters the set may leave out derived from
-/// the others (see [`derive_missing`]).
+/// the others (see [`derive_missing`]), checked against the physical rules and each component's
+/// geometry.
 fn parameter_vector(set: &ParameterSet, info: &ModelInfo) -> Result<Vec<f64>, BicycleError> {
     let mut set = set.clone();
     set.normalize(info);
-    derive_missing(&mut set, info)?;
+    let parts = components::of(info.components);
+    // The nominal pitch, solved at most once: before the derivations that need it, else after the
+    // physical checks (whose sentence names the culprit better than a failed solve would).
+    let mut pitch = None;
+    if needs_pitch(&set, info) {
+        let solved = nominal_pitch(&set, info)?;
+        derive_missing(&mut set, info, solved)?;
+        pitch = Some(solved);
+    }
     let p = set.model_vector(info)?;
     check_physical(info, &p)?;
-    if info.components.first() == Some(&"whipple") {
-        let pitch = nominal_pitch(&set, info)?;
-        check_geometry(|name| info.parameter(name).map_or(f64::NAN, |i| p[i]), pitch)?;
+    for c in parts.iter().filter(|c| c.checks_geometry()) {
+        let value = |local: &str| {
+            let wanted = (0..info.np()).find(|&i| {
+                let v = &info.parameters[i];
+                v.local == local && (v.component == c.name() || v.component.is_empty())
+            });
+            wanted.map_or(f64::NAN, |i| p[i])
+        };
+        let pitch = match pitch {
+            Some(pitch) => pitch,
+            None => *pitch.insert(nominal_pitch(&set, info)?),
+        };
+        c.check(&value, pitch)?;
     }
     Ok(p)
+}
+
+/// Whether a parameter of `info` is derived from the nominal pitch and must be computed or checked.
+fn needs_pitch(set: &ParameterSet, info: &ModelInfo) -> bool {
+    info.physics.derived.iter().any(|d| match d.derivation {
+        Derivation::NominalPitch => true,
+        Derivation::BenchmarkPoint { .. } => !set.contains(&key(info, d.parameter)),
+    })
 }
 
 /// Largest difference [rad] accepted between a given `lam` and the nominal pitch it stands for.
 const PITCH_TOLERANCE: f64 = 1e-9;
 
-/// Parameters a set may leave out because the bicycle determines them, computed where missing:
-/// a rider component's `lam` is the bicycle's nominal pitch (and, where given, must equal it), and a
-/// lateral-force point given in the benchmark frame (`xcl`, `zcl`) gives the lateral component's
-/// `d4`, `d5` (the conversion of `benchmark_to_moore`, with the nominal pitch as the steer axis tilt).
-fn derive_missing(set: &mut ParameterSet, info: &ModelInfo) -> Result<(), BicycleError> {
-    let keys: Vec<String> = (0..info.np()).map(|i| key(info, i)).collect();
-    let wants = |k: &str| keys.iter().any(|x| x == k);
-    let lateral_point = (set.get("lateral.xcl"), set.get("lateral.zcl"));
-    // A rider component's `lam` (the leaning and the flexible rider's) is the nominal pitch.
-    let pitches: Vec<(usize, &String)> =
-        keys.iter().enumerate().filter(|(_, k)| k.ends_with(".lam")).collect();
-    let needs_pitch = !pitches.is_empty() || (wants("lateral.d4") && !set.contains("lateral.d4"));
-    if !needs_pitch {
-        return Ok(());
-    }
-    let pitch = nominal_pitch(set, info)?;
-    for (i, k) in pitches {
-        match set.get(k) {
-            None => set.set(k, pitch),
-            Some(lam) if (lam - pitch).abs() > PITCH_TOLERANCE => {
+/// Parameters a set may leave out because the bicycle determines them (the model declares them,
+/// `ModelInfo::physics`), computed where missing: a nominal pitch (a rider's hinge tilt `lam`; where
+/// given, it must equal the bicycle's), and a rear-frame point given in the benchmark frame (the
+/// lateral force's `xcl`, `zcl` give its `d4`, `d5`).
+fn derive_missing(set: &mut ParameterSet, info: &ModelInfo, pitch: f64) -> Result<(), BicycleError> {
+    for d in info.physics.derived {
+        let (i, k) = (d.parameter, key(info, d.parameter));
+        match (d.derivation, set.get(&k)) {
+            (Derivation::NominalPitch, None) => set.set(&k, pitch),
+            (Derivation::NominalPitch, Some(lam)) if (lam - pitch).abs() > PITCH_TOLERANCE => {
                 return Err(BicycleError::Inconsistent {
                     name: info.parameters[i].name.to_string(),
                     value: lam,
@@ -312,16 +314,15 @@ fn derive_missing(set: &mut ParameterSet, info: &ModelInfo) -> Result<(), Bicycl
                     why: "a rider's lam is the bicycle's nominal pitch (leave it out to have it computed)",
                 });
             }
-            Some(_) => {}
+            (Derivation::BenchmarkPoint { .. }, None) => {
+                let Some((kx, kz, axis)) = params::point_keys(info, i) else { continue };
+                if let (Some(x), Some(z)) = (set.get(&kx), set.get(&kz)) {
+                    let point = components::set_rear_frame_point(set, pitch, x, z)?;
+                    set.set(&k, if axis == 1 { point[0] } else { point[1] });
+                }
+            }
+            _ => {}
         }
-    }
-    if let (true, false, (Some(x), Some(z))) =
-        (wants("lateral.d4"), set.contains("lateral.d4"), lateral_point)
-    {
-        let rr = set.get("rr").ok_or(ParamError::Missing { set: set.name.clone(), name: "rr".into() })?;
-        let (sin, cos) = pitch.sin_cos();
-        set.set("lateral.d4", x * cos - z * sin - rr * sin);
-        set.set("lateral.d5", x * sin + z * cos + rr * cos);
     }
     Ok(())
 }

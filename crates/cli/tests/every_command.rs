@@ -183,7 +183,7 @@ fn the_commands_without_a_model() {
             }
         }
     }
-    for set in BUILTIN_NAMES {
+    for &set in BUILTIN_NAMES.iter() {
         check_no_null(&json(&["params", set]), "params", &[]);
     }
 }

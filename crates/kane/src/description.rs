@@ -40,6 +40,8 @@ pub struct Output {
 pub struct Roles {
     /// Coordinates with a role (`roll`, `steer`).
     pub coordinates: Vec<(String, Expr)>,
+    /// Parameters with a role (`gravity`).
+    pub parameters: Vec<(String, Expr)>,
     /// The forward speed `v = coefficient * parameter * speed`: (speed, parameter, coefficient).
     pub forward_speed: Option<(Expr, Expr, f64)>,
     /// Speeds that may be nonzero at a steady operating point (a flywheel's rate).
@@ -53,6 +55,58 @@ pub struct Roles {
     /// The heading angle about the ground's vertical and the ground-plane speeds it turns (along
     /// `n1`, `n2`), for the heading symmetry (see [`crate::heading`]).
     pub heading: Option<(Expr, Expr, Expr)>,
+}
+
+/// What a parameter's value must be (see `kane_runtime::Rule`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Rule {
+    /// Strictly positive.
+    Positive,
+    /// Zero or positive.
+    NonNegative,
+    /// Exactly one of these values.
+    OneOf(Vec<f64>),
+}
+
+/// A [`Rule`] on a parameter, with the sentence that says it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterRule {
+    /// The parameter.
+    pub parameter: Expr,
+    /// What its value must be.
+    pub rule: Rule,
+    /// The rule as a sentence ("a wheel radius must be positive").
+    pub why: String,
+}
+
+/// How a parameter a set may leave out is computed (see `kane_runtime::Derivation`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Derivation {
+    /// The base model's nominal pitch.
+    NominalPitch,
+    /// Coordinate `axis` (1 or 3) of a rear-frame point from the rear wheel centre, which a set may
+    /// give as the benchmark frame's `(x, z)` from the rear contact under the keys `x`, `z`.
+    BenchmarkPoint {
+        /// Local key of the benchmark x.
+        x: String,
+        /// Local key of the benchmark z.
+        z: String,
+        /// The rear-frame axis.
+        axis: usize,
+    },
+}
+
+/// A body as declared, with the component that added it (see `kane_runtime::Body`).
+#[derive(Clone, Debug)]
+pub struct BodyDescription {
+    /// Its name.
+    pub name: String,
+    /// The component that added it.
+    pub component: String,
+    /// Its mass.
+    pub mass: Expr,
+    /// Its central inertia, `[xx, yy, zz, xy, yz, zx]` in its frame.
+    pub inertia: [Expr; 6],
 }
 
 /// A model ready for code generation.
@@ -74,6 +128,12 @@ pub struct ModelDescription {
     pub outputs: Vec<Output>,
     /// Roles of variables.
     pub roles: Roles,
+    /// Rules on parameter values.
+    pub rules: Vec<ParameterRule>,
+    /// The bodies.
+    pub bodies: Vec<BodyDescription>,
+    /// Parameters computed from others where a set leaves them out.
+    pub derived: Vec<(Expr, Derivation)>,
 }
 
 impl ModelDescription {
@@ -111,6 +171,9 @@ impl ModelDescription {
         for (role, q) in &self.roles.coordinates {
             check(role, *q, &eqs.coordinates, "a coordinate")?;
         }
+        for (role, p) in &self.roles.parameters {
+            check(role, *p, &eqs.parameters, "a parameter")?;
+        }
         if let Some((u, p, _)) = self.roles.forward_speed {
             check("forward speed", u, &eqs.speeds, "a speed")?;
             check("forward speed", p, &eqs.parameters, "a parameter")?;
@@ -139,6 +202,12 @@ impl ModelDescription {
         }
         for &r in &self.roles.reduced_inputs {
             check("reduced input", r, &eqs.inputs, "an input")?;
+        }
+        for rule in &self.rules {
+            check("parameter rule", rule.parameter, &eqs.parameters, "a parameter")?;
+        }
+        for (p, _) in &self.derived {
+            check("derived parameter", *p, &eqs.parameters, "a parameter")?;
         }
         Ok(())
     }

@@ -7,7 +7,7 @@
 //! deterministic Rust.
 
 use crate::arena::{self, Expr, Node};
-use crate::description::{ModelDescription, Output as NamedOutput, Roles, Variable};
+use crate::description::{Derivation, ModelDescription, Output as NamedOutput, Roles, Rule, Variable};
 use crate::elimination::Elimination;
 use crate::heading::ZeroHeading;
 use crate::kanes_method::{EquationSet, ExprMatrix};
@@ -766,6 +766,10 @@ fn roles_tokens(model: &ModelDescription) -> TokenStream {
         let i = index(&eqs.coordinates, *q);
         quote!((#role, #i))
     });
+    let parameters = model.roles.parameters.iter().map(|(role, p)| {
+        let i = index(&eqs.parameters, *p);
+        quote!((#role, #i))
+    });
     let forward = match model.roles.forward_speed {
         Some((u, p, c)) => {
             let (u, p, c) = (index(&eqs.speeds, u), index(&eqs.parameters, p), float_lit(c));
@@ -782,12 +786,58 @@ fn roles_tokens(model: &ModelDescription) -> TokenStream {
     });
     quote!(Roles {
         coordinates: &[#(#coordinates),*],
+        parameters: &[#(#parameters),*],
         forward_speed: #forward,
         nominal_rates: &[#(#rates),*],
         reduced_coordinates: &[#(#reduced_q),*],
         reduced_inputs: &[#(#reduced_r),*],
         guesses: &[#(#guesses),*],
     })
+}
+
+/// `ModelInfo::physics` as tokens: the rules, the bodies whose mass and inertia are parameters (a
+/// body with an expression among them is left out: no set can be checked against it), and the
+/// derived parameters, all as indices into the parameters.
+fn physics_tokens(model: &ModelDescription) -> TokenStream {
+    let params = &model.equations.parameters;
+    let index = |e: Expr| params.iter().position(|&x| x == e);
+    let rules = model.rules.iter().map(|r| {
+        let i = index(r.parameter).expect("rules are validated");
+        let rule = match &r.rule {
+            Rule::Positive => quote!(kane_runtime::Rule::Positive),
+            Rule::NonNegative => quote!(kane_runtime::Rule::NonNegative),
+            Rule::OneOf(values) => {
+                let values = values.iter().map(|&x| float_lit(x));
+                quote!(kane_runtime::Rule::OneOf(&[#(#values),*]))
+            }
+        };
+        let why = &r.why;
+        quote!(kane_runtime::ParameterRule { parameter: #i, rule: #rule, why: #why })
+    });
+    let bodies = model.bodies.iter().filter_map(|b| {
+        let mass = index(b.mass)?;
+        let entries: Vec<TokenStream> = b
+            .inertia
+            .iter()
+            .map(|&e| match index(e) {
+                Some(i) => Some(quote!(Some(#i))),
+                None => e.is_zero().then(|| quote!(None)),
+            })
+            .collect::<Option<_>>()?;
+        let (name, component) = (&b.name, &b.component);
+        Some(quote!(kane_runtime::Body { name: #name, component: #component, mass: #mass, inertia: [#(#entries),*] }))
+    });
+    let derived = model.derived.iter().map(|(p, d)| {
+        let i = index(*p).expect("derived parameters are validated");
+        let derivation = match d {
+            Derivation::NominalPitch => quote!(kane_runtime::Derivation::NominalPitch),
+            Derivation::BenchmarkPoint { x, z, axis } => {
+                quote!(kane_runtime::Derivation::BenchmarkPoint { x: #x, z: #z, axis: #axis })
+            }
+        };
+        quote!(kane_runtime::DerivedParameter { parameter: #i, derivation: #derivation })
+    });
+    quote!(kane_runtime::Physics { rules: &[#(#rules),*], bodies: &[#(#bodies),*], derived: &[#(#derived),*] })
 }
 
 /// Generate the Rust module for a model: deterministic text, formatted by `prettyplease`.
@@ -959,6 +1009,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
     let output_vars = model.outputs.iter().map(|o| var_tokens(&o.name, &o.doc, &o.unit, "", &o.name));
     let components = &model.components;
     let roles = roles_tokens(model);
+    let physics = physics_tokens(model);
     let no = model.outputs.len();
     let (coords, speeds, inputs, params) = (
         var_list(&eqs.coordinates, &docs),
@@ -1002,6 +1053,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
             operation_counts: &[#(#count_items),*],
             components: &[#(#components),*],
             roles: #roles,
+            physics: #physics,
         };
 
         #parameters

@@ -80,7 +80,9 @@ mod upright;
 mod vector;
 
 pub use body::{Inertia, Load, Particle, RigidBody};
-pub use description::{ModelDescription, Output, Roles, Variable};
+pub use description::{
+    BodyDescription, Derivation, ModelDescription, Output, ParameterRule, Roles, Rule, Variable,
+};
 pub use element::Element;
 pub use elimination::{eliminate, Elimination};
 pub use emit::{emit_catalogue, emit_model, module_name};

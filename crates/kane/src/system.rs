@@ -12,7 +12,9 @@
 
 use crate::arena::Expr;
 use crate::body::{Load, Particle, RigidBody};
-use crate::description::{ModelDescription, Output, Roles, Variable};
+use crate::description::{
+    BodyDescription, Derivation, ModelDescription, Output, ParameterRule, Roles, Rule, Variable,
+};
 use crate::element::Element;
 use crate::error::MechanicsError;
 use crate::frame::ReferenceFrame;
@@ -46,6 +48,7 @@ pub struct System {
     declared: Vec<Declared>,
     dependent: Vec<Expr>,
     bodies: Vec<RigidBody>,
+    body_components: Vec<String>,
     particles: Vec<Particle>,
     gravity: Option<Vector>,
     loads: Vec<Load>,
@@ -54,6 +57,8 @@ pub struct System {
     nonholonomic: Vec<Expr>,
     outputs: Vec<Output>,
     roles: Roles,
+    rules: Vec<ParameterRule>,
+    derived: Vec<(Expr, Derivation)>,
 }
 
 /// The speed's name for a coordinate's: `q9` gives `u9`, any other `x` gives `u_x`.
@@ -77,6 +82,7 @@ impl System {
             declared: Vec::new(),
             dependent: Vec::new(),
             bodies: Vec::new(),
+            body_components: Vec::new(),
             particles: Vec::new(),
             gravity: None,
             loads: Vec::new(),
@@ -85,6 +91,8 @@ impl System {
             nonholonomic: Vec::new(),
             outputs: Vec::new(),
             roles: Roles::default(),
+            rules: Vec::new(),
+            derived: Vec::new(),
         }
     }
 
@@ -254,6 +262,19 @@ impl System {
     /// A rigid body (its weight comes from [`System::set_gravity`]).
     pub fn add_body(&mut self, body: RigidBody) {
         self.bodies.push(body);
+        self.body_components.push(self.component().to_string());
+    }
+
+    /// A rule the value of parameter `p` must obey, with the sentence that says it (`rr` positive:
+    /// "a wheel radius must be positive"); parameter sets are checked against it.
+    pub fn add_rule(&mut self, p: Expr, rule: Rule, why: &str) {
+        self.rules.push(ParameterRule { parameter: p, rule, why: why.to_string() });
+    }
+
+    /// Parameter `p` may be left out of a parameter set and is then computed by `derivation` (a
+    /// rider's hinge tilt is the bicycle's nominal pitch).
+    pub fn add_derived(&mut self, p: Expr, derivation: Derivation) {
+        self.derived.push((p, derivation));
     }
 
     /// A particle (its weight comes from [`System::set_gravity`]).
@@ -290,6 +311,12 @@ impl System {
     /// Give the coordinate `q` the role `role` (`roll`, `steer`).
     pub fn set_coordinate_role(&mut self, role: &str, q: Expr) {
         self.roles.coordinates.push((role.to_string(), q));
+    }
+
+    /// Gives parameter `p` a role analyses look it up by (`gravity`, the magnitude the canonical
+    /// form's stiffness is divided by).
+    pub fn set_parameter_role(&mut self, role: &str, p: Expr) {
+        self.roles.parameters.push((role.to_string(), p));
     }
 
     /// The forward speed is `coefficient * parameter * speed` (the bicycle: `-1 * rr * u6`).
@@ -415,8 +442,22 @@ impl System {
             variables: self.declared.iter().map(|d| d.variable.clone()).collect(),
             outputs,
             roles: self.roles.clone(),
+            rules: self.rules.clone(),
+            bodies: self.bodies.iter().zip(&self.body_components).map(|(b, c)| describe_body(b, c)).collect(),
+            derived: self.derived.clone(),
         };
         description.validate()?;
         Ok(description)
+    }
+}
+
+/// A body's mass and central inertia `[xx, yy, zz, xy, yz, zx]` in its inertia's frame.
+fn describe_body(body: &RigidBody, component: &str) -> BodyDescription {
+    let m = &body.inertia.matrix;
+    BodyDescription {
+        name: body.name.clone(),
+        component: component.to_string(),
+        mass: body.mass,
+        inertia: [m[0][0], m[1][1], m[2][2], m[0][1], m[1][2], m[2][0]],
     }
 }

@@ -4,9 +4,10 @@
 use std::borrow::Cow;
 
 use bicycle::params::{
-    benchmark_to_moore, parse_benchmark_text, ParamError, ParameterSet, BENCHMARK_NAMES, CONVERSION,
+    benchmark_to_moore, parse_benchmark_text, ParamError, ParamSpec, ParameterSet, BENCHMARK_NAMES,
+    CONVERSION,
 };
-use bicycle::system::load_parameters;
+use bicycle::system::load_spec;
 use kane_runtime::{DMatrix, ModelInfo, Var};
 use numpy::ndarray::{Array2, ArrayD, IxDyn};
 use numpy::{
@@ -18,20 +19,10 @@ use pyo3::types::{PyDict, PyList, PyMapping, PyString, PyTuple};
 
 use crate::error::{bad, sentence, Outcome};
 
-/// One part of a parameter set as Python gave it: a name or file for the library to load, or a set
-/// already built from a dict.
-#[derive(Clone, Debug)]
-pub(crate) enum Part {
-    /// A built-in set, a file, a `BICYCLE+RIDER`, or such parts joined by `+` (as `--params`).
-    Spec(String),
-    /// A set built from a dict.
-    Set(ParameterSet),
-}
-
 /// The parts of `params`: a string or path, a dict (Moore or benchmark form), an object with a
 /// `parameters` dict (BicycleParameters' `Meijaard2007ParameterSet`), or a list or tuple of these
 /// (combined in order, a later part winning, as `+` does).
-pub(crate) fn parameter_parts(params: &Bound<'_, PyAny>) -> PyResult<Vec<Part>> {
+pub(crate) fn parameter_parts(params: &Bound<'_, PyAny>) -> PyResult<Vec<ParamSpec>> {
     if let Ok(list) = params.cast::<PyList>() {
         return list.iter().map(|p| one_part(&p)).collect();
     }
@@ -41,15 +32,15 @@ pub(crate) fn parameter_parts(params: &Bound<'_, PyAny>) -> PyResult<Vec<Part>> 
     Ok(vec![one_part(params)?])
 }
 
-fn one_part(params: &Bound<'_, PyAny>) -> PyResult<Part> {
+fn one_part(params: &Bound<'_, PyAny>) -> PyResult<ParamSpec> {
     if let Ok(s) = params.cast::<PyString>() {
-        return Ok(Part::Spec(s.to_cow()?.into_owned()));
+        return Ok(ParamSpec::parse(&s.to_cow()?));
     }
     if let Ok(mapping) = params.cast::<PyMapping>() {
-        return Ok(Part::Set(set_from_mapping(mapping)?));
+        return Ok(ParamSpec::Set(set_from_mapping(mapping)?));
     }
     if let Ok(path) = params.extract::<std::path::PathBuf>() {
-        return Ok(Part::Spec(path.to_string_lossy().into_owned()));
+        return Ok(ParamSpec::parse(&path.to_string_lossy()));
     }
     // BicycleParameters objects: a `Meijaard2007ParameterSet` has its dict in `parameters`, a
     // `Bicycle` its benchmark dict in `parameters["Benchmark"]`.
@@ -57,10 +48,10 @@ fn one_part(params: &Bound<'_, PyAny>) -> PyResult<Part> {
         if let Ok(mapping) = inner.cast::<PyMapping>() {
             if let Ok(benchmark) = mapping.get_item("Benchmark") {
                 if let Ok(benchmark) = benchmark.cast::<PyMapping>() {
-                    return Ok(Part::Set(set_from_mapping(benchmark)?));
+                    return Ok(ParamSpec::Set(set_from_mapping(benchmark)?));
                 }
             }
-            return Ok(Part::Set(set_from_mapping(mapping)?));
+            return Ok(ParamSpec::Set(set_from_mapping(mapping)?));
         }
     }
     let kind = params.get_type().name()?.to_string();
@@ -138,26 +129,15 @@ pub(crate) fn number(value: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
 }
 
 /// The set the parts make for `model` (any model's bicycle when `None`): one part as loaded, several
-/// merged in order, as `--params` merges the parts of `a+b`.
-pub(crate) fn load_set(parts: &[Part], model: Option<&ModelInfo>) -> Outcome<ParameterSet> {
-    let load = |part: &Part| match part {
-        Part::Spec(spec) => load_parameters(spec, model).map_err(sentence),
-        Part::Set(set) => Ok(set.clone()),
-    };
-    match parts {
-        [] => Err("params is an empty list: give at least one parameter set".to_string()),
-        [one] => load(one),
-        many => {
-            let sets: Vec<ParameterSet> = many.iter().map(load).collect::<Outcome<_>>()?;
-            let name = sets.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join("+");
-            let source = sets.iter().map(|s| s.source.as_str()).collect::<Vec<_>>().join(" + ");
-            let mut set = ParameterSet::new(name, source);
-            for part in &sets {
-                set.merge(part);
-            }
-            Ok(set)
-        }
+/// combined in order, as `--params` combines the parts of `a+b`, named after their sets.
+pub(crate) fn load_set(parts: &[ParamSpec], model: Option<&ModelInfo>) -> Outcome<ParameterSet> {
+    if parts.is_empty() {
+        return Err("params is an empty list: give at least one parameter set".to_string());
     }
+    let sets: Vec<ParameterSet> =
+        parts.iter().map(|part| load_spec(part, model).map_err(sentence)).collect::<Outcome<_>>()?;
+    let name = sets.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join("+");
+    Ok(ParameterSet::combine(&name, &sets))
 }
 
 /// `name = value` pairs from a dict (`{"k9": 128}`) or the command line's text (`"k9=128,c9=50"`);

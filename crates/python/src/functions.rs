@@ -232,7 +232,10 @@ pub fn rider<'py>(
                     BENCHMARK_NAMES.iter().copied().zip(seated.combined.values()).collect();
                 d.set_item("combined", pairs(&combined)?)?;
                 let arms: Vec<(&str, f64)> =
-                    seated.arms.moore(&geometry.benchmark).into_iter().map(|(n, x, _)| (n, x)).collect();
+                    bicycle::components::arms_parameters(&seated.arms, &geometry.benchmark)
+                        .into_iter()
+                        .map(|(n, x, _)| (n, x))
+                        .collect();
                 d.set_item("arms", pairs(&arms)?)?;
                 Ok(d)
             }

@@ -238,7 +238,7 @@ impl System {
             let m = crate::functions::find(model)?;
             let parts = match params {
                 Some(p) => parameter_parts(p)?,
-                None => vec![crate::convert::Part::Spec("benchmark".to_string())],
+                None => vec![bicycle::params::ParamSpec::Builtin("benchmark".to_string())],
             };
             let overrides = assignments(set, "set")?;
             let nominal = assignments(nominal, "nominal")?;

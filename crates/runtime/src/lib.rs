@@ -55,7 +55,10 @@ pub use eigen::{
 };
 pub use error::RuntimeError;
 pub use linearize::{linearize, LinearSystem, Linearizer, SecondOrderSystem};
-pub use model::{ForwardSpeed, Jacobians, Model, ModelInfo, Roles, Var};
+pub use model::{
+    Body, Derivation, DerivedParameter, ForwardSpeed, Jacobians, Model, ModelInfo, ParameterRule, Physics,
+    Roles, Rule, Var,
+};
 pub use nalgebra::{Complex, DMatrix, DVector};
 pub use ode::{integrate, EventFn, OdeEvent, OdeOptions, OdeSolution, OdeStats};
 pub use response::{frequency_response, impulse_response, step_response, Trajectory};

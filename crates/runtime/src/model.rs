@@ -51,6 +51,8 @@ pub struct ForwardSpeed {
 pub struct Roles {
     /// Coordinates with a role (`roll`, `steer`), as (role, index into `coordinates`).
     pub coordinates: &'static [(&'static str, usize)],
+    /// Parameters with a role (`gravity`), as (role, index into `parameters`).
+    pub parameters: &'static [(&'static str, usize)],
     /// How a forward speed maps to a speed of the model, for vehicles.
     pub forward_speed: Option<ForwardSpeed>,
     /// Speeds that may be nonzero at a steady operating point besides the forward speed (a
@@ -71,6 +73,7 @@ impl Roles {
     /// No roles.
     pub const NONE: Roles = Roles {
         coordinates: &[],
+        parameters: &[],
         forward_speed: None,
         nominal_rates: &[],
         reduced_coordinates: &[],
@@ -81,6 +84,104 @@ impl Roles {
     /// The coordinate with role `role`, if the model declares one.
     pub fn coordinate(&self, role: &str) -> Option<usize> {
         self.coordinates.iter().find(|c| c.0 == role).map(|c| c.1)
+    }
+
+    /// The parameter with role `role`, if the model declares one.
+    pub fn parameter(&self, role: &str) -> Option<usize> {
+        self.parameters.iter().find(|c| c.0 == role).map(|c| c.1)
+    }
+}
+
+/// What a parameter's value must be, declared by the model that owns the parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rule {
+    /// Strictly positive (a wheel radius, a base body's mass).
+    Positive,
+    /// Zero or positive (gravity along the model's down).
+    NonNegative,
+    /// Exactly one of these values (a switch between two models: values between mean nothing).
+    OneOf(&'static [f64]),
+}
+
+/// A [`Rule`] on one parameter, with the sentence that says it ("a wheel radius must be positive").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParameterRule {
+    /// Index into `parameters`.
+    pub parameter: usize,
+    /// What the value must be.
+    pub rule: Rule,
+    /// The rule as a sentence, for messages.
+    pub why: &'static str,
+}
+
+/// A rigid body whose mass and central inertia are parameters, so a parameter set can be checked
+/// for a body that exists: a non-negative mass and a positive semidefinite inertia tensor within
+/// the triangle inequality (definite where the mass must be positive).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    /// Its name in the model (`rear frame`, `upper body`).
+    pub name: &'static str,
+    /// The component that added it.
+    pub component: &'static str,
+    /// Index of its mass into `parameters`.
+    pub mass: usize,
+    /// Its central inertia in a body-fixed frame, `[xx, yy, zz, xy, yz, zx]`, each an index into
+    /// `parameters` or `None` for an entry that is zero.
+    pub inertia: [Option<usize>; 6],
+}
+
+/// How a parameter that a set may leave out is computed from the others.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Derivation {
+    /// The base model's nominal pitch: the `pitch` coordinate solved at the upright configuration
+    /// (a rider's hinge tilted back by the steer axis tilt).
+    NominalPitch,
+    /// Coordinate `axis` (1 or 3) of a point fixed in the rear frame, measured from the rear wheel
+    /// centre, which a set may give instead as the benchmark frame's `(x, z)` of the point from the
+    /// rear contact (the component-local keys `x`, `z`).
+    BenchmarkPoint {
+        /// Key of the point's benchmark x (forward).
+        x: &'static str,
+        /// Key of the point's benchmark z (down).
+        z: &'static str,
+        /// Which rear-frame axis this parameter is the coordinate along.
+        axis: usize,
+    },
+}
+
+/// A parameter with its [`Derivation`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DerivedParameter {
+    /// Index into `parameters`.
+    pub parameter: usize,
+    /// How it is computed.
+    pub derivation: Derivation,
+}
+
+/// What the model declares about its parameters' physics, so a parameter set is checked and
+/// completed without matching names: rules on values, bodies with their inertia, derived values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Physics {
+    /// Rules on single parameters.
+    pub rules: &'static [ParameterRule],
+    /// The bodies whose mass and inertia are parameters.
+    pub bodies: &'static [Body],
+    /// Parameters a set may leave out.
+    pub derived: &'static [DerivedParameter],
+}
+
+impl Physics {
+    /// Nothing declared.
+    pub const NONE: Physics = Physics { rules: &[], bodies: &[], derived: &[] };
+
+    /// The rules on parameter `i`.
+    pub fn rules_of(&self, i: usize) -> impl Iterator<Item = &ParameterRule> {
+        self.rules.iter().filter(move |r| r.parameter == i)
+    }
+
+    /// How parameter `i` is derived, if a set may leave it out.
+    pub fn derivation(&self, i: usize) -> Option<Derivation> {
+        self.derived.iter().find(|d| d.parameter == i).map(|d| d.derivation)
     }
 }
 
@@ -111,6 +212,8 @@ pub struct ModelInfo {
     pub components: &'static [&'static str],
     /// What some variables mean.
     pub roles: Roles,
+    /// What the parameters' values must be, and which are derived.
+    pub physics: Physics,
 }
 
 impl ModelInfo {

@@ -281,8 +281,10 @@ pub fn benchmark_to_moore(b: &Benchmark) -> ParameterSet {
         set.set(name, value);
     }
     if let (Some(xcl), Some(zcl)) = (b.xcl, b.zcl) {
-        set.set("lateral.d4", xcl * cos - zcl * sin - b.rR * sin);
-        set.set("lateral.d5", xcl * sin + zcl * cos + b.rR * cos);
+        let point = crate::components::rear_frame_point(b.rR, b.lam, xcl, zcl);
+        for (key, axis) in super::builtin::benchmark_point_keys("xcl", "zcl") {
+            set.set(&key, if axis == 1 { point[0] } else { point[1] });
+        }
     }
     set
 }

@@ -1,75 +1,97 @@
 //! The parameter sets that ship with the library: TOML files in `crates/bicycle/data/params/`, each
-//! saying where its numbers come from. A set may start from another (`base`), and parts combine
+//! saying where its numbers come from, brought by the component they are for (`crate::components`). A set may start from another (`base`), and parts combine
 //! with `+` (`browser-jason-lean+gyrobike-flywheel`).
 
 use super::error::ParamError;
 use super::moore_toml::{parse_moore_toml, TomlContext};
 use super::set::{key, ParameterSet};
+use super::spec::ParamSpec;
+use kane_runtime::{Derivation, ModelInfo};
+use std::sync::LazyLock;
 
-/// The built-in sets: name and TOML text.
-const BUILTINS: [(&str, &str); 10] = [
-    ("benchmark", include_str!("../../data/params/benchmark.toml")),
-    ("rigid-jason", include_str!("../../data/params/rigid-jason.toml")),
-    ("gyrobike", include_str!("../../data/params/gyrobike.toml")),
-    ("gyrobike-child", include_str!("../../data/params/gyrobike-child.toml")),
-    ("browser-jason-lean", include_str!("../../data/params/browser-jason-lean.toml")),
-    ("gyrobike-frame", include_str!("../../data/params/gyrobike-frame.toml")),
-    ("gyrobike-flywheel", include_str!("../../data/params/gyrobike-flywheel.toml")),
-    ("lateral-1m", include_str!("../../data/params/lateral-1m.toml")),
-    ("delorenzo", include_str!("../../data/params/delorenzo.toml")),
-    ("delorenzo-2007", include_str!("../../data/params/delorenzo-2007.toml")),
-];
+/// The built-in sets, name and TOML text: each component's (`crate::components`).
+fn builtins() -> impl Iterator<Item = &'static (&'static str, &'static str)> {
+    crate::components::ALL.iter().flat_map(|c| c.sets().iter())
+}
 
 /// Names of the built-in sets, as `--params` takes them.
-pub const BUILTIN_NAMES: [&str; BUILTINS.len()] = {
-    let mut names = [""; BUILTINS.len()];
-    let mut i = 0;
-    while i < BUILTINS.len() {
-        names[i] = BUILTINS[i].0;
-        i += 1;
-    }
-    names
-};
+pub static BUILTIN_NAMES: LazyLock<Vec<&'static str>> = LazyLock::new(|| builtins().map(|b| b.0).collect());
 
 /// Every key a set may hold: the parameters of every catalogue model (`rr`, `lean.k9`, see
-/// [`key`]), and the lateral-force point in the benchmark frame (`lateral.xcl`, `lateral.zcl`) from
-/// which the lateral component's `d4`, `d5` are derived.
+/// [`key`]), and the keys a derived parameter may be given under instead (the lateral-force point
+/// in the benchmark frame, `lateral.xcl`, `lateral.zcl`, see [`benchmark_point_keys`]).
 pub fn known_keys() -> &'static [String] {
-    static KEYS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
-    KEYS.get_or_init(|| {
+    static KEYS: LazyLock<Vec<String>> = LazyLock::new(|| {
         let mut keys: Vec<String> = Vec::new();
         for info in crate::models::catalogue().iter().map(|m| m.info()) {
-            for k in (0..info.np()).map(|i| key(info, i)) {
+            let derived = info.physics.derived.iter().filter_map(|d| point_keys(info, d.parameter));
+            for k in (0..info.np()).map(|i| key(info, i)).chain(derived.flat_map(|(x, z, _)| [x, z])) {
                 if !keys.contains(&k) {
                     keys.push(k);
                 }
             }
         }
-        keys.extend(["lateral.xcl".to_string(), "lateral.zcl".to_string()]);
         keys
-    })
+    });
+    &KEYS
+}
+
+/// The set keys of the benchmark-frame point parameter `i` of `info` may be given as, and the
+/// rear-frame axis it is the coordinate along, if it is such a parameter.
+pub fn point_keys(info: &ModelInfo, i: usize) -> Option<(String, String, usize)> {
+    let Some(Derivation::BenchmarkPoint { x, z, axis }) = info.physics.derivation(i) else { return None };
+    let k = key(info, i);
+    let prefix = k.rsplit_once('.').map_or(String::new(), |(c, _)| format!("{c}."));
+    Some((format!("{prefix}{x}"), format!("{prefix}{z}"), axis))
+}
+
+/// The catalogue's parameter keys that a benchmark-frame point `(x, z)` (BicycleParameters' names,
+/// `xcl`, `zcl`) gives, with the rear-frame axis of each: (`lateral.d4`, 1), (`lateral.d5`, 3).
+pub fn benchmark_point_keys(x: &str, z: &str) -> Vec<(String, usize)> {
+    let mut keys: Vec<(String, usize)> = Vec::new();
+    for info in crate::models::catalogue().iter().map(|m| m.info()) {
+        for i in 0..info.np() {
+            let Some(Derivation::BenchmarkPoint { x: px, z: pz, axis }) = info.physics.derivation(i) else {
+                continue;
+            };
+            let k = key(info, i);
+            if px == x && pz == z && !keys.iter().any(|(have, _)| *have == k) {
+                keys.push((k, axis));
+            }
+        }
+    }
+    keys
 }
 
 /// The built-in set called `name`, if there is one.
 pub fn builtin(name: &str) -> Option<ParameterSet> {
-    let text = BUILTINS.iter().find(|b| b.0 == name)?.1;
+    let text = builtins().find(|b| b.0 == name)?.1;
     let base = |base: &str| builtin_or_combination(base);
     let context = TomlContext { base: &base, keys: known_keys() };
     let file = format!("crates/bicycle/data/params/{name}.toml");
     Some(parse_moore_toml(text, &file, &context).unwrap_or_else(|e| panic!("built-in set {e}")))
 }
 
-/// A built-in set, or built-in parts joined by `+` (later parts win where they overlap).
+/// A built-in set, or built-in parts joined by `+` (later parts win where they overlap): what a
+/// built-in set's `base` may name.
 fn builtin_or_combination(name: &str) -> Result<ParameterSet, ParamError> {
-    let not_found =
-        |part: &str| ParamError::NotFound { name: part.to_string(), builtins: BUILTIN_NAMES.join(", ") };
-    let mut parts = name.split('+');
-    let first = parts.next().unwrap_or_default();
-    let mut set = builtin(first).ok_or_else(|| not_found(first))?;
-    for part in parts {
-        set.merge(&builtin(part).ok_or_else(|| not_found(part))?);
-    }
-    Ok(set)
+    let spec = ParamSpec::parse(name);
+    let parts = match &spec {
+        ParamSpec::Combination { parts, .. } => parts.iter().collect(),
+        one => vec![one],
+    };
+    let sets: Vec<ParameterSet> = parts
+        .iter()
+        .map(|part| match part {
+            ParamSpec::Builtin(name) => builtin(name).ok_or_else(|| not_found(name)),
+            other => Err(not_found(&other.name())),
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(ParameterSet::combine(&spec.name(), &sets))
+}
+
+fn not_found(name: &str) -> ParamError {
+    ParamError::NotFound { name: crate::limits::clip(name), builtins: BUILTIN_NAMES.join(", ") }
 }
 
 #[cfg(test)]
@@ -78,7 +100,7 @@ mod tests {
 
     #[test]
     fn every_builtin_exists_and_says_where_it_comes_from() {
-        for name in BUILTIN_NAMES {
+        for &name in BUILTIN_NAMES.iter() {
             let set = builtin(name).unwrap();
             assert_eq!(set.name, name);
             let cited = set.source.contains('@') || set.source.contains("records no commit");

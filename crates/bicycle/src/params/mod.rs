@@ -27,19 +27,19 @@ mod error;
 mod moore_toml;
 mod physical;
 mod set;
+mod spec;
 mod text;
 
 use std::path::Path;
 
 pub(crate) use benchmark::check_benchmark;
 pub use benchmark::{benchmark_to_moore, Benchmark, BENCHMARK_NAMES, CONVERSION, MOORE_NAMES};
-pub use builtin::{builtin, known_keys, BUILTIN_NAMES};
+pub use builtin::{benchmark_point_keys, builtin, known_keys, point_keys, BUILTIN_NAMES};
 pub use error::{ParamError, Problem};
 pub use moore_toml::{parse_moore_toml, write_moore_toml, TomlContext};
-pub use physical::{
-    check as check_physical, check_geometry, warnings as physical_warnings, TRIANGLE_TOLERANCE,
-};
+pub use physical::{check as check_physical, warnings as physical_warnings, TRIANGLE_TOLERANCE};
 pub use set::{key, parse_override, ParameterSet};
+pub use spec::ParamSpec;
 pub use text::parse_benchmark_text;
 
 impl ParameterSet {
@@ -54,23 +54,49 @@ impl ParameterSet {
     /// [`load`](Self::load) inside the chain of files whose `base` led here (outermost first), so a
     /// file that is its own base, directly or through others, is refused rather than read for ever.
     fn load_within(spec: &str, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
-        if builtin(spec).is_some() || Path::new(spec).exists() || !spec.contains('+') {
-            return Self::load_one(spec, chain);
-        }
-        let parts: Vec<ParameterSet> =
-            spec.split('+').map(|part| Self::load_one(part, chain)).collect::<Result<_, _>>()?;
-        let mut set =
-            ParameterSet::new(spec, parts.iter().map(|p| p.source.as_str()).collect::<Vec<_>>().join(" + "));
-        for part in &parts {
-            set.merge(part);
-        }
-        Ok(set)
+        Self::from_spec_within(&ParamSpec::parse(spec), chain)
     }
 
-    fn load_one(name_or_path: &str, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
-        if let Some(set) = builtin(name_or_path) {
-            return Ok(set);
+    /// The set `spec` names where it names built-in sets, files and sets in memory (bicycles and
+    /// riders are `crate::system`'s to load: here they are sets not found).
+    pub fn from_spec(spec: &ParamSpec) -> Result<ParameterSet, ParamError> {
+        Self::from_spec_within(spec, &[])
+    }
+
+    fn from_spec_within(spec: &ParamSpec, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
+        match spec {
+            ParamSpec::Builtin(name) => Ok(builtin(name).expect("parsed as a built-in set")),
+            ParamSpec::File(name) => Self::load_file(name, chain),
+            ParamSpec::Set(set) => Ok(set.clone()),
+            ParamSpec::Combination { name, parts } => {
+                let parts: Vec<ParameterSet> =
+                    parts.iter().map(|p| Self::from_spec_within(p, chain)).collect::<Result<_, _>>()?;
+                Ok(ParameterSet::combine(name, &parts))
+            }
+            ParamSpec::Bicycle(name) | ParamSpec::Rider(name) | ParamSpec::Seated { bicycle: name, .. } => {
+                Err(ParamError::NotFound {
+                    name: crate::limits::clip(name),
+                    builtins: BUILTIN_NAMES.join(", "),
+                })
+            }
         }
+    }
+
+    /// `parts` combined in order into a set named `name`, a later part's values winning where two
+    /// have one; its source names every part's.
+    pub fn combine(name: &str, parts: &[ParameterSet]) -> ParameterSet {
+        if let [one] = parts {
+            return one.clone();
+        }
+        let source = parts.iter().map(|p| p.source.as_str()).collect::<Vec<_>>().join(" + ");
+        let mut set = ParameterSet::new(name, source);
+        for part in parts {
+            set.merge(part);
+        }
+        set
+    }
+
+    fn load_file(name_or_path: &str, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
         let path = Path::new(name_or_path);
         let text = crate::limits::read_file(path).map_err(|e| {
             if e.kind() == std::io::ErrorKind::NotFound {
@@ -191,7 +217,7 @@ mod tests {
         let err = ParameterSet::load("no-such-bike.toml").unwrap_err();
         assert_eq!(
             err.to_string(),
-            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, gyrobike, gyrobike-child, browser-jason-lean, gyrobike-frame, gyrobike-flywheel, lateral-1m, delorenzo, delorenzo-2007)"
+            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, lateral-1m, gyrobike, gyrobike-child, gyrobike-frame, gyrobike-flywheel, browser-jason-lean, delorenzo, delorenzo-2007)"
         );
     }
 

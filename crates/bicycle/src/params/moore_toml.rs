@@ -15,6 +15,7 @@
 
 use std::fmt::{self, Write as _};
 
+use kane_runtime::Rule;
 use serde::de::{Deserialize, Deserializer, MapAccess, Visitor};
 use toml::{Spanned, Value};
 
@@ -23,17 +24,17 @@ use super::error::{did_you_mean, ParamError, Problem};
 use super::set::ParameterSet;
 use super::text::{benchmark_from_entries, Entry};
 
-/// The physical rule a Whipple parameter in Moore form must satisfy, if any: `Some((must_be_positive,
-/// rule))`, where a `false` flag means non-negative.
+/// The physical rule a base parameter in Moore form must satisfy, as the base model declares it
+/// (`ModelInfo::physics`), checked at its line: `Some((must_be_positive, rule))`, where a `false`
+/// flag means non-negative (a body's moment of inertia).
 fn moore_rule(name: &str) -> Option<(bool, &'static str)> {
-    match name {
-        "mc" | "md" | "me" | "mf" => Some((true, "a mass must be positive")),
-        "rf" | "rr" => Some((true, "a wheel radius must be positive")),
-        "ic11" | "ic22" | "ic33" | "id11" | "id22" | "ie11" | "ie22" | "ie33" | "if11" | "if22" => {
-            Some((false, "a moment of inertia must not be negative"))
-        }
-        _ => None,
+    let base = crate::models::base().info();
+    let i = base.parameter(name)?;
+    if let Some(r) = base.physics.rules_of(i).find(|r| r.rule == Rule::Positive) {
+        return Some((true, r.why));
     }
+    let moment = base.physics.bodies.iter().any(|b| b.inertia[..3].contains(&Some(i)));
+    moment.then_some((false, "a moment of inertia must not be negative"))
 }
 
 /// A TOML value, with tables kept as their entries in file order (so every key has its span).

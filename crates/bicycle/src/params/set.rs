@@ -229,7 +229,7 @@ mod tests {
     /// A model of `whipple` parameters `rr`, `g` and a `lean` extension whose `k9`, `mg` it calls
     /// `k9`, `mg_lean`.
     fn model() -> ModelInfo {
-        use kane_runtime::{Roles, Var};
+        use kane_runtime::{Physics, Roles, Var};
         static PARAMETERS: [Var; 4] = [
             Var { name: "rr", doc: "rear wheel radius", unit: "m", component: "whipple", local: "rr" },
             Var { name: "g", doc: "gravity", unit: "m/s^2", component: "whipple", local: "g" },
@@ -249,6 +249,7 @@ mod tests {
             operation_counts: &[],
             components: &["whipple", "lean"],
             roles: Roles::NONE,
+            physics: Physics::NONE,
         }
     }
 

@@ -9,7 +9,7 @@
 //! arm's 2-axis (the elbow hinge), its 3-axis from the elbow to the hand. The model treats each arm
 //! segment as symmetric about its 3-axis (`inertia g, ig11, ig11, ig33`).
 
-use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use nalgebra::{Matrix3, Vector3};
 use yeadon::{Human, Landmark, MassProperties, SegmentId, Side};
 
 use super::frames::{lump_into_rear_frame, yeadon_to_benchmark, Contacts};
@@ -127,57 +127,6 @@ impl ArmsParameters {
         [&self.right_upper, &self.right_lower, &self.left_upper, &self.left_lower]
     }
 
-    /// The arms model's parameters by its names, with what each is, from the formulas of
-    /// `arms_model_numeric_hints` (arms.py). `bicycle` is the bicycle without rider (for `lam`, `rR`,
-    /// `rF`, `w`).
-    pub fn moore(&self, bicycle: &Benchmark) -> Vec<(&'static str, f64, &'static str)> {
-        let (s, c) = bicycle.lam.sin_cos();
-        let [shoulder, _] = self.shoulders;
-        let [hand, _] = self.hands;
-        let d11 = (hand.z + bicycle.rF) * c + (hand.x - bicycle.w) * s;
-        let (g, h, i, j) = (&self.right_upper, &self.right_lower, &self.left_upper, &self.left_lower);
-        vec![
-            (
-                "d6",
-                shoulder.x * c - shoulder.z * s - bicycle.rR * s,
-                "right shoulder from the rear wheel centre along c1 [m]",
-            ),
-            (
-                "d7",
-                shoulder.y.abs(),
-                "shoulders from the rear wheel centre along -/+c2 (half the shoulder width) [m]",
-            ),
-            (
-                "d8",
-                shoulder.x * s + shoulder.z * c + bicycle.rR * c,
-                "right shoulder from the rear wheel centre along c3 [m]",
-            ),
-            (
-                "d9",
-                (hand.x - bicycle.w - d11 * s) / c,
-                "right grip (the hand point) from the front wheel centre along e1 [m]",
-            ),
-            ("d10", hand.y.abs(), "grips from the front wheel centre along -/+e2 [m]"),
-            ("d11", d11, "right grip from the front wheel centre along e3 [m]"),
-            ("d12", g.length, "upper arm length, shoulder to elbow [m]"),
-            ("d13", h.length, "lower arm length, elbow to the hand point [m]"),
-            ("l5", g.center_distance, "upper arm mass centre from the shoulder along g3 [m]"),
-            ("l6", h.center_distance, "lower arm mass centre from the elbow along h3 [m]"),
-            ("mg", g.mass, "right upper arm mass [kg]"),
-            ("mh", h.mass, "right lower arm and hand mass [kg]"),
-            ("mi", i.mass, "left upper arm mass [kg]"),
-            ("mj", j.mass, "left lower arm and hand mass [kg]"),
-            ("ig11", g.symmetric.0, "right upper arm moment about g1 = g2 through its mass centre [kg m^2]"),
-            ("ig33", g.symmetric.1, "right upper arm moment about g3 [kg m^2]"),
-            ("ih11", h.symmetric.0, "right lower arm moment about h1 = h2 through its mass centre [kg m^2]"),
-            ("ih33", h.symmetric.1, "right lower arm moment about h3 [kg m^2]"),
-            ("ii11", i.symmetric.0, "left upper arm moment about i1 = i2 through its mass centre [kg m^2]"),
-            ("ii33", i.symmetric.1, "left upper arm moment about i3 [kg m^2]"),
-            ("ij11", j.symmetric.0, "left lower arm moment about j1 = j2 through its mass centre [kg m^2]"),
-            ("ij33", j.symmetric.1, "left lower arm moment about j3 [kg m^2]"),
-        ]
-    }
-
     /// The right arm's angles in Moore's coordinates implied by the seated pose: `q9, q10, q11` the
     /// body-fixed 1-2-3 rotation of G in C, `q12` the elbow about g2, with g2 along the Yeadon elbow
     /// hinge signed so that `q12 >= 0`. `lam` is the pitch of C (the steer axis tilt).
@@ -203,46 +152,4 @@ impl ArmsParameters {
 pub fn y_rot(angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
-}
-
-/// The residual of the arms model's right-arm holonomic constraints (hand on the grip, three
-/// components in C, and g2 horizontal) at zero roll and steer and pitch `q5`, for the parameters
-/// `p` (by name). Written from the model's kinematics in Arms.al.
-pub fn right_arm_residual(q: &[f64; 4], q5: f64, p: &dyn Fn(&str) -> f64) -> [f64; 4] {
-    let [q9, q10, q11, q12] = *q;
-    let g = yeadon::euler_123(q9, q10, q11);
-    let h = g * yeadon::inertia::rot_y(q12);
-    let shoulder = Vector3::new(p("d6"), p("d7"), p("d8"));
-    let grip = Vector3::new(p("d1") + p("d3") + p("d9"), p("d10"), p("d2") + p("d11"));
-    let hand = shoulder + g.column(2) * p("d12") + h.column(2) * p("d13");
-    let b3 = Vector3::new(-q5.sin(), 0.0, q5.cos());
-    let miss = hand - grip;
-    [miss.x, miss.y, miss.z, g.column(1).dot(&b3)]
-}
-
-/// Solves [`right_arm_residual`] by Newton's method from `guess` (as arms_linear.m does with fsolve);
-/// `None` if it does not converge.
-pub fn solve_right_arm(guess: [f64; 4], q5: f64, p: &dyn Fn(&str) -> f64) -> Option<[f64; 4]> {
-    let mut q = guess;
-    for _ in 0..50 {
-        let r = right_arm_residual(&q, q5, p);
-        let rv = DVector::from_column_slice(&r);
-        if rv.norm() < 1e-13 {
-            return Some(q);
-        }
-        let mut jac = DMatrix::zeros(4, 4);
-        for k in 0..4 {
-            let mut qh = q;
-            qh[k] += 1e-7;
-            let rh = right_arm_residual(&qh, q5, p);
-            for row in 0..4 {
-                jac[(row, k)] = (rh[row] - r[row]) / 1e-7;
-            }
-        }
-        let step = jac.lu().solve(&(-rv))?;
-        for k in 0..4 {
-            q[k] += step[k];
-        }
-    }
-    (DVector::from_column_slice(&right_arm_residual(&q, q5, p)).norm() < 1e-10).then_some(q)
 }

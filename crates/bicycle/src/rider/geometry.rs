@@ -24,7 +24,7 @@ use crate::params::{Benchmark, BENCHMARK_NAMES};
 pub const MEASURED_NAMES: [&str; 8] = ["lst", "lsp", "lamst", "hbb", "lcs", "whb", "LhbR", "LhbF"];
 
 /// The built-in bicycle geometries.
-pub const BUILTIN_BICYCLES: [&str; 4] = ["rigid", "rigidcl", "gyro", "browser"];
+pub use crate::data::BUILTIN_BICYCLES;
 
 /// The measurements BicycleParameters seats a rider with \[m, rad\].
 #[allow(non_snake_case)]

@@ -26,7 +26,7 @@ mod riders;
 mod seat;
 mod sets;
 
-pub use arms::{right_arm_residual, solve_right_arm, y_rot, ArmSegment, ArmsParameters};
+pub use arms::{y_rot, ArmSegment, ArmsParameters};
 pub use error::RiderError;
 pub use frames::{lump_into_rear_frame, rear_frame, with_rear_frame, yeadon_to_benchmark, Contacts};
 pub use geometry::{BicycleGeometry, SeatGeometry, BUILTIN_BICYCLES, MEASURED_NAMES};

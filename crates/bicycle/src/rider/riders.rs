@@ -8,7 +8,7 @@ use yeadon::{Configuration, Measurements, Options};
 use super::error::RiderError;
 
 /// The built-in riders.
-pub const BUILTIN_RIDERS: [&str; 3] = ["jason", "charlie", "child"];
+pub use crate::data::BUILTIN_RIDERS;
 
 /// A rider: body measurements, the configuration whose torso angles (somersault = hunch) are kept
 /// when seated, and how to build the body.

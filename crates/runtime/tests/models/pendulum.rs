@@ -7,7 +7,7 @@
 
 use kane_runtime::{
     accelerations, dependent_speeds, eigenvalues, integrate, linearize, projected_state_derivative,
-    solve_configuration, Model, ModelInfo, OdeOptions, Roles, RuntimeError, Var, Workspace,
+    solve_configuration, Model, ModelInfo, OdeOptions, Physics, Roles, RuntimeError, Var, Workspace,
 };
 
 use crate::check::{assert_matrix, check_linearization};
@@ -30,6 +30,7 @@ static INFO: ModelInfo = ModelInfo {
     operation_counts: &[],
     components: &[],
     roles: Roles::NONE,
+    physics: Physics::NONE,
 };
 
 pub struct Pendulum;

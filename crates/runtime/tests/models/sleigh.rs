@@ -8,7 +8,9 @@
 //! force `lam e2` at P gives, for the forward speed `V = v . e1` and `w = theta'`:
 //! `m (V' - a w^2) = Fp`, `(I + m a^2) w' = tau - m a V w`, `lam = m (V w + a w')`.
 
-use kane_runtime::{accelerations, dependent_speeds, eigenvalues, Model, ModelInfo, Roles, Var, Workspace};
+use kane_runtime::{
+    accelerations, dependent_speeds, eigenvalues, Model, ModelInfo, Physics, Roles, Var, Workspace,
+};
 
 use crate::check::check_linearization;
 
@@ -38,6 +40,7 @@ static INFO: ModelInfo = ModelInfo {
     operation_counts: &[],
     components: &[],
     roles: Roles::NONE,
+    physics: Physics::NONE,
 };
 
 pub struct Sleigh;

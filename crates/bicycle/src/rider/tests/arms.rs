@@ -1,13 +1,11 @@
 //! The arms data: segments that add back up to the whole rider, left-right symmetry, Moore's
 //! parameters for Jason on Rigid, and the right arm's angles against the chapter's guesses.
 
+use nalgebra::{DMatrix, DVector, Vector3};
 use yeadon::MassProperties;
 
 use crate::params::benchmark_to_moore;
-use crate::rider::{
-    rear_frame, right_arm_residual, seat, seat_with, solve_right_arm, BicycleGeometry, HandPoint, Rider,
-    Seated, Seating,
-};
+use crate::rider::{rear_frame, seat, seat_with, BicycleGeometry, HandPoint, Rider, Seated, Seating};
 
 fn jason_on_rigid(seating: &Seating) -> (Seated, BicycleGeometry) {
     let rigid = BicycleGeometry::builtin("rigid").unwrap();
@@ -16,7 +14,7 @@ fn jason_on_rigid(seating: &Seating) -> (Seated, BicycleGeometry) {
 
 /// The arms model's parameter `name`: an arm parameter, or one of the armless bicycle's.
 fn parameter(s: &Seated, rigid: &BicycleGeometry) -> impl Fn(&str) -> f64 {
-    let pairs = s.arms.moore(&rigid.benchmark);
+    let pairs = crate::components::arms_parameters(&s.arms, &rigid.benchmark);
     let armless = benchmark_to_moore(&s.arms.armless);
     move |n: &str| pairs.iter().find(|(k, _, _)| *k == n).map(|t| t.1).or_else(|| armless.get(n)).unwrap()
 }
@@ -58,7 +56,7 @@ fn shoulders_elbows_and_hands_are_left_right_symmetric() {
 #[test]
 fn moore_arm_parameters_of_jason_on_rigid() {
     let (s, rigid) = jason_on_rigid(&Seating::default());
-    let got = s.arms.moore(&rigid.benchmark);
+    let got = crate::components::arms_parameters(&s.arms, &rigid.benchmark);
     let expected = [
         ("d6", 0.6764899817306202),
         ("d7", 0.1715),
@@ -142,4 +140,49 @@ fn the_chapters_guesses_are_jasons_arms_seated_by_the_2011_rules() {
     let implied = s.arms.right_arm_angles(rigid.benchmark.lam);
     assert!((implied[3] - solved[3]).abs() < 1e-12);
     assert!(right_arm_residual(&implied, rigid.benchmark.lam, &p)[3].abs() > 0.1);
+}
+
+// The right arm's constraints written out independently of the generated model (from Arms.al), the
+// oracle the seated pose is checked against.
+
+/// The residual of the arms model's right-arm holonomic constraints (hand on the grip, three
+/// components in C, and g2 horizontal) at zero roll and steer and pitch `q5`, for the parameters
+/// `p` (by name). Written from the model's kinematics in Arms.al.
+fn right_arm_residual(q: &[f64; 4], q5: f64, p: &dyn Fn(&str) -> f64) -> [f64; 4] {
+    let [q9, q10, q11, q12] = *q;
+    let g = yeadon::euler_123(q9, q10, q11);
+    let h = g * yeadon::inertia::rot_y(q12);
+    let shoulder = Vector3::new(p("d6"), p("d7"), p("d8"));
+    let grip = Vector3::new(p("d1") + p("d3") + p("d9"), p("d10"), p("d2") + p("d11"));
+    let hand = shoulder + g.column(2) * p("d12") + h.column(2) * p("d13");
+    let b3 = Vector3::new(-q5.sin(), 0.0, q5.cos());
+    let miss = hand - grip;
+    [miss.x, miss.y, miss.z, g.column(1).dot(&b3)]
+}
+
+/// Solves [`right_arm_residual`] by Newton's method from `guess` (as arms_linear.m does with fsolve);
+/// `None` if it does not converge.
+fn solve_right_arm(guess: [f64; 4], q5: f64, p: &dyn Fn(&str) -> f64) -> Option<[f64; 4]> {
+    let mut q = guess;
+    for _ in 0..50 {
+        let r = right_arm_residual(&q, q5, p);
+        let rv = DVector::from_column_slice(&r);
+        if rv.norm() < 1e-13 {
+            return Some(q);
+        }
+        let mut jac = DMatrix::zeros(4, 4);
+        for k in 0..4 {
+            let mut qh = q;
+            qh[k] += 1e-7;
+            let rh = right_arm_residual(&qh, q5, p);
+            for row in 0..4 {
+                jac[(row, k)] = (rh[row] - r[row]) / 1e-7;
+            }
+        }
+        let step = jac.lu().solve(&(-rv))?;
+        for k in 0..4 {
+            q[k] += step[k];
+        }
+    }
+    (DVector::from_column_slice(&right_arm_residual(&q, q5, p)).norm() < 1e-10).then_some(q)
 }

@@ -1,0 +1,26 @@
+//! The de Lorenzo flexible rider (`models/src/flexible_rider.rs`): the published sets. Its bodies
+//! (lower body on the seat spring, upper body leaning and twisting) are not Yeadon segments, so no
+//! Yeadon rider seats on it.
+
+use super::{Component, RiderPart};
+
+/// The `flexible_rider` component.
+pub struct FlexibleRider;
+
+impl Component for FlexibleRider {
+    fn name(&self) -> &'static str {
+        "flexible_rider"
+    }
+    fn sets(&self) -> &'static [(&'static str, &'static str)] {
+        &[
+            ("delorenzo", include_str!("../../data/params/delorenzo.toml")),
+            ("delorenzo-2007", include_str!("../../data/params/delorenzo-2007.toml")),
+        ]
+    }
+    fn chapter_set(&self) -> &'static str {
+        "delorenzo"
+    }
+    fn rider(&self) -> RiderPart {
+        RiderPart::Unsupported
+    }
+}
