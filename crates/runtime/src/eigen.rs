@@ -1,16 +1,16 @@
-//! Eigenvalues and eigenvectors of a real state matrix, and continuous mode tracking across a sweep.
+//! Eigenvalues and eigenvectors of a real state matrix (following modes across a sweep is
+//! `tracking`'s job).
 //!
 //! Eigenvalues come from Francis' double-shift QR iteration on the balanced matrix's Hessenberg
 //! form (`hqr`; nalgebra's real Schur decomposition where it does not converge) and are sorted by real part, then
-//! imaginary part, so the same matrix always gives the same order. Each eigenvector is the right
-//! singular vector of the smallest singular value of the complex matrix `A - lambda I`, unit-normalised
-//! with its phase fixed so a reference component is real and positive (so eigenvectors of a sweep
-//! can be compared and plotted). Tracking matches each step's eigenvalues to a linear extrapolation of
-//! the previous two steps by a minimum-total-distance assignment (Hungarian algorithm), so modes that
-//! cross keep their identity.
+//! imaginary part, so the same matrix always gives the same order. Each eigenvector comes from inverse
+//! iteration on the complex matrix `A - lambda I` (its smallest right singular vector where that fails),
+//! unit-normalised with its phase fixed so a reference component is real and positive (so eigenvectors
+//! of a sweep can be compared and plotted).
 
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::{Complex, Const, DMatrix, DVector, Dim, Dyn};
 
+use crate::hqr::{hessenberg, hessenberg_eigenvalues, quartic_shifts, MAX_N, QUARTIC};
 use crate::RuntimeError;
 
 /// Iteration budget per matrix dimension for the Schur and SVD iterations.
@@ -83,34 +83,24 @@ impl EigenvalueSolver {
             self.previous.clear();
             self.before.clear();
         }
-        self.hints.clear();
-        // (A 4 x 4 takes its characteristic polynomial's roots instead, below.)
-        if n != crate::hqr::QUARTIC {
-            if self.before.len() == n {
-                self.hints.extend(self.previous.iter().zip(&self.before).map(|(p, b)| p * 2.0 - b));
-            } else {
-                self.hints.extend_from_slice(&self.previous);
-            }
-        }
         out.clear();
         out.resize(n, Complex::new(0.0, 0.0));
         // The eigenvalues of A^T are A's: the column-major entries are taken as a row-major matrix.
         self.h.clear();
         self.h.extend_from_slice(a.as_slice());
-        // The bicycles' sizes (4 x 4, a leaning rider's 6 x 6, the flexible rider's 10 x 10) get
-        // their own copies of the kernels, compiled for that size (loops unrolled, no index checks).
-        let (h, scale, hints) = (&mut self.h, &mut self.scale, &mut self.hints);
+        // The bicycles' sizes (4 x 4, a leaning rider's 6 x 6, the flexible rider's 10 x 10) get their
+        // own copies of the kernels, compiled for that size (loops unrolled, no index checks).
         let fast = match n {
-            4 => small_eigenvalues(h, a.as_slice(), 4, scale, hints, out),
-            6 => small_eigenvalues(h, a.as_slice(), 6, scale, hints, out),
-            10 => small_eigenvalues(h, a.as_slice(), 10, scale, hints, out),
-            _ => small_eigenvalues(h, a.as_slice(), n, scale, hints, out),
+            4 => self.small_eigenvalues(Const::<4>, a.as_slice(), out),
+            6 => self.small_eigenvalues(Const::<6>, a.as_slice(), out),
+            10 => self.small_eigenvalues(Const::<10>, a.as_slice(), out),
+            _ => self.small_eigenvalues(Dyn(n), a.as_slice(), out),
         };
         std::mem::swap(&mut self.before, &mut self.previous);
         self.previous.clear();
         if !fast {
             let mut balanced = a.clone();
-            balance(balanced.as_mut_slice(), n, &mut vec![1.0; n]);
+            balance(balanced.as_mut_slice(), Dyn(n), &mut vec![1.0; n]);
             let schur = nalgebra::Schur::try_new(balanced, f64::EPSILON, ITERATIONS_PER_DIM * n)
                 .ok_or(RuntimeError::EigenNotConverged(n))?;
             out.clear();
@@ -120,36 +110,50 @@ impl EigenvalueSolver {
         self.previous.extend_from_slice(out);
         Ok(())
     }
+
+    /// Balancing (from the previous scale, afresh if that overflows), Hessenberg reduction and QR of
+    /// the row-major `h` (a copy of `a`, `n x n` for `n = dim.value()`) into `out`; `false` where the
+    /// caller's general Schur must decide (too large, or no convergence). A `Const` dimension compiles
+    /// it for that size; inlined so the slices' lengths are known to the kernels too.
+    #[inline(always)]
+    fn small_eigenvalues<D: Dim>(&mut self, dim: D, a: &[f64], out: &mut [Complex<f64>]) -> bool {
+        let n = dim.value();
+        let (h, a, out, scale) = (&mut self.h[..n * n], &a[..n * n], &mut out[..n], &mut self.scale[..n]);
+        if !balance(h, dim, scale) {
+            // The previous scaling overflows on this matrix: balance it afresh.
+            h.copy_from_slice(a);
+            scale.fill(1.0);
+            balance(h, dim, scale);
+        }
+        n <= MAX_N && {
+            hessenberg(h, dim);
+            first_shifts(h, dim, &self.previous, &self.before, &mut self.hints);
+            hessenberg_eigenvalues(h, dim, out, &self.hints)
+        }
+    }
 }
 
-/// Balancing (from `scale`, afresh if that overflows), Hessenberg reduction and QR of the row-major
-/// `h` (a copy of `a`); `false` where the caller's general Schur must decide (too large, or no
-/// convergence). Inlined, so a constant `n` compiles it for that size.
+/// The first shifts of the QR iteration on the upper Hessenberg `h`, into `hints`: the previous
+/// eigenvalues, extrapolated linearly where the two before are known; for a 4 x 4, the roots of its
+/// characteristic polynomial.
 #[inline(always)]
-fn small_eigenvalues(
-    h: &mut [f64],
-    a: &[f64],
-    n: usize,
-    scale: &mut [f64],
+fn first_shifts<D: Dim>(
+    h: &[f64],
+    dim: D,
+    previous: &[Complex<f64>],
+    before: &[Complex<f64>],
     hints: &mut Vec<Complex<f64>>,
-    out: &mut [Complex<f64>],
-) -> bool {
-    let (h, a, out) = (&mut h[..n * n], &a[..n * n], &mut out[..n]);
-    if !balance(h, n, scale) {
-        // The previous scaling overflows on this matrix: balance it afresh.
-        h.copy_from_slice(a);
-        scale.fill(1.0);
-        balance(h, n, scale);
-    }
-    n <= crate::hqr::MAX_N && {
-        crate::hqr::hessenberg(h, n);
-        if n == crate::hqr::QUARTIC {
-            // A bicycle's 4 x 4: its characteristic polynomial's roots are near-exact first
-            // shifts, better than a sweep's extrapolated eigenvalues (a cold solve takes 3 QR
-            // iterations instead of 6; the Whipple 1,000-speed sweep 1,642 instead of 3,007).
-            crate::hqr::quartic_shifts(h, hints);
-        }
-        crate::hqr::hessenberg_eigenvalues(h, n, out, hints)
+) {
+    hints.clear();
+    if dim.value() == QUARTIC {
+        // A bicycle's 4 x 4: its characteristic polynomial's roots are near-exact first shifts,
+        // better than a sweep's extrapolated eigenvalues (a cold solve takes 3 QR iterations instead
+        // of 6; the Whipple 1,000-speed sweep 1,642 instead of 3,007).
+        quartic_shifts(h, hints);
+    } else if before.len() == dim.value() {
+        hints.extend(previous.iter().zip(before).map(|(p, b)| p * 2.0 - b));
+    } else {
+        hints.extend_from_slice(previous);
     }
 }
 
@@ -266,145 +270,6 @@ fn normalise(v: &mut DVector<Complex<f64>>, phase: Phase) {
     v[k].im = 0.0;
 }
 
-/// For each step of a sweep, the order of its eigenvalues that continues the previous step's modes:
-/// `order[s][mode]` is the index into `sweep[s]` of that mode. The first step keeps its order.
-pub fn mode_order(sweep: &[Vec<Complex<f64>>]) -> Result<Vec<Vec<usize>>, RuntimeError> {
-    order_modes(sweep, true)
-}
-
-/// [`mode_order`], with the nearest-neighbour shortcut or (for the test that compares them) without.
-fn order_modes(sweep: &[Vec<Complex<f64>>], shortcut: bool) -> Result<Vec<Vec<usize>>, RuntimeError> {
-    let Some(first) = sweep.first() else { return Ok(Vec::new()) };
-    let n = first.len();
-    for (s, values) in sweep.iter().enumerate() {
-        if values.len() != n {
-            return Err(RuntimeError::InvalidArgument(format!(
-                "sweep step {s} has {} eigenvalues but step 0 has {n}",
-                values.len()
-            )));
-        }
-        if values.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
-            return Err(RuntimeError::InvalidArgument(format!("sweep step {s} has a non-finite eigenvalue")));
-        }
-    }
-    let mut order: Vec<Vec<usize>> = vec![(0..n).collect()];
-    let mut cost = vec![0.0; n * n];
-    let mut predicted = vec![Complex::new(0.0, 0.0); n];
-    for s in 1..sweep.len() {
-        let mode = |step: usize, m: usize| sweep[step][order[step][m]];
-        for (m, p) in predicted.iter_mut().enumerate() {
-            *p = if s >= 2 { mode(s - 1, m) * 2.0 - mode(s - 2, m) } else { mode(s - 1, m) };
-        }
-        let nearest = if shortcut { nearest_is_a_permutation(&predicted, &sweep[s]) } else { None };
-        let next = match nearest {
-            Some(next) => next,
-            None => {
-                for (m, p) in predicted.iter().enumerate() {
-                    for (j, z) in sweep[s].iter().enumerate() {
-                        cost[m * n + j] = (z - p).norm();
-                    }
-                }
-                assign(&cost, n)
-            }
-        };
-        order.push(next);
-    }
-    Ok(order)
-}
-
-/// The assignment of each prediction to its nearest eigenvalue, if every prediction has a clearly
-/// nearest one (the runner-up at least 1e-6 farther in squared distance, far beyond rounding) and
-/// no two share it. Then that assignment is the unique minimum-total-distance one (the sum of the
-/// row minima bounds every assignment's cost from below, and any other misses a strict minimum),
-/// so it is what [`assign`] would return, found in `n^2` comparisons: most steps of a fine sweep.
-fn nearest_is_a_permutation(predicted: &[Complex<f64>], values: &[Complex<f64>]) -> Option<Vec<usize>> {
-    let n = values.len();
-    let mut next = Vec::with_capacity(n);
-    for p in predicted {
-        let (mut best, mut best_d, mut second_d) = (0, f64::INFINITY, f64::INFINITY);
-        for (j, z) in values.iter().enumerate() {
-            let d = (z - p).norm_sqr();
-            if d < best_d {
-                (second_d, best_d, best) = (best_d, d, j);
-            } else if d < second_d {
-                second_d = d;
-            }
-        }
-        let clear = second_d > best_d * (1.0 + 1e-6) && second_d - best_d > f64::MIN_POSITIVE;
-        if !clear || next.contains(&best) {
-            return None;
-        }
-        next.push(best);
-    }
-    Some(next)
-}
-
-/// The eigenvalues of a sweep reordered by [`mode_order`], so `tracked[s][mode]` is continuous in `s`.
-pub fn track_modes(sweep: &[Vec<Complex<f64>>]) -> Result<Vec<Vec<Complex<f64>>>, RuntimeError> {
-    let order = mode_order(sweep)?;
-    Ok(sweep.iter().zip(&order).map(|(values, o)| o.iter().map(|&j| values[j]).collect()).collect())
-}
-
-/// Minimum-cost assignment of rows to columns of the square `n x n` row-major `cost` (Hungarian
-/// algorithm with potentials, `O(n^3)`): `result[row] = column`.
-fn assign(cost: &[f64], n: usize) -> Vec<usize> {
-    // 1-based arrays; index 0 is the virtual start column.
-    let mut u = vec![0.0; n + 1];
-    let mut v = vec![0.0; n + 1];
-    let mut row_of = vec![0usize; n + 1];
-    let mut way = vec![0usize; n + 1];
-    for row in 1..=n {
-        row_of[0] = row;
-        let mut col0 = 0;
-        let mut min_to = vec![f64::INFINITY; n + 1];
-        let mut used = vec![false; n + 1];
-        loop {
-            used[col0] = true;
-            let r = row_of[col0];
-            let mut delta = f64::INFINITY;
-            let mut col1 = 0;
-            for col in 1..=n {
-                if !used[col] {
-                    let reduced = cost[(r - 1) * n + col - 1] - u[r] - v[col];
-                    if reduced < min_to[col] {
-                        min_to[col] = reduced;
-                        way[col] = col0;
-                    }
-                    if min_to[col] < delta {
-                        delta = min_to[col];
-                        col1 = col;
-                    }
-                }
-            }
-            for col in 0..=n {
-                if used[col] {
-                    u[row_of[col]] += delta;
-                    v[col] -= delta;
-                } else {
-                    min_to[col] -= delta;
-                }
-            }
-            col0 = col1;
-            if row_of[col0] == 0 {
-                break;
-            }
-        }
-        loop {
-            let col1 = way[col0];
-            row_of[col0] = row_of[col1];
-            col0 = col1;
-            if col0 == 0 {
-                break;
-            }
-        }
-    }
-    let mut result = vec![0; n];
-    for col in 1..=n {
-        result[row_of[col] - 1] = col - 1;
-    }
-    result
-}
-
 /// `D^-1 A D` for the diagonal `D` of powers of two that makes each row and column of comparable
 /// size (Parlett and Reinsch's balancing, as LAPACK's `gebal` does before its QR iteration). The
 /// eigenvalues are the same (powers of two scale exactly); their rounding error, about
@@ -412,11 +277,12 @@ fn assign(cost: &[f64], n: usize) -> Vec<usize> {
 /// `k/m ~ 5e11` beside entries of order one, and unbalanced the real part of its mode (0.1479 at
 /// 1 m/s) had only four correct digits.
 ///
-/// `b` is `n x n`, balanced in place; either storage order (balancing the transpose is balancing).
+/// `b` is `n x n` (`n = dim.value()`), balanced in place; either storage order (balancing the transpose is balancing).
 /// `scale` holds `D`'s diagonal: it starts as a previous matrix's (all ones for none), applied first
 /// so a nearby matrix needs about one pass; `false` if applying it overflowed (`b` is then spoilt).
 #[inline(always)]
-fn balance(b: &mut [f64], n: usize, scale: &mut [f64]) -> bool {
+fn balance<D: Dim>(b: &mut [f64], dim: D, scale: &mut [f64]) -> bool {
+    let n = dim.value();
     if scale.iter().any(|&d| d != 1.0) {
         for i in 0..n {
             let inverse = 1.0 / scale[i];
@@ -548,79 +414,6 @@ mod tests {
             let residual = a.map(|x| c(x, 0.0)) * v - v * *lambda;
             assert!(residual.norm() < 1e-12);
         }
-    }
-
-    fn check_tracking(sweep: Vec<Vec<Complex<f64>>>, expected: Vec<Vec<Complex<f64>>>) {
-        let tracked = track_modes(&sweep).unwrap();
-        assert_eq!(tracked, expected);
-    }
-
-    #[test]
-    fn tracking_follows_crossing_modes() {
-        // Two real modes s and 1 - s cross at s = 0.5, and a complex pair drifts; each step is sorted.
-        let steps: Vec<f64> = (0..=10).map(|i| i as f64 / 10.0).collect();
-        let truth: Vec<Vec<Complex<f64>>> = steps
-            .iter()
-            .map(|&s| vec![c(s, 0.0), c(1.0 - s, 0.0), c(-s, 1.0 + s), c(-s, -1.0 - s)])
-            .collect();
-        let sorted: Vec<Vec<Complex<f64>>> = truth
-            .iter()
-            .map(|v| {
-                let mut v = v.clone();
-                v.sort_by(|x, y| x.re.total_cmp(&y.re).then(x.im.total_cmp(&y.im)));
-                v
-            })
-            .collect();
-        let first_order = sorted[0].clone();
-        let expected: Vec<Vec<Complex<f64>>> = truth
-            .iter()
-            .map(|t| first_order.iter().map(|z0| t[truth[0].iter().position(|w| w == z0).unwrap()]).collect())
-            .collect();
-        check_tracking(sorted, expected);
-    }
-
-    #[test]
-    fn tracking_rejects_ragged_sweeps() {
-        let err = mode_order(&[vec![c(0.0, 0.0)], vec![]]).unwrap_err();
-        assert!(err.to_string().contains("sweep step 1 has 0 eigenvalues"), "{err}");
-        assert_eq!(mode_order(&[]).unwrap(), Vec::<Vec<usize>>::new());
-    }
-
-    #[test]
-    fn assignment_is_optimal() {
-        // Greedy (row 0 takes column 0 at cost 1) would pay 1 + 10; the optimum pays 2 + 2.
-        assert_eq!(assign(&[1.0, 2.0, 2.0, 10.0], 2), vec![1, 0]);
-        assert_eq!(assign(&[4.0, 1.0, 3.0, 2.0, 0.0, 5.0, 3.0, 2.0, 2.0], 3), vec![1, 0, 2]);
-    }
-
-    #[test]
-    fn the_nearest_neighbour_shortcut_orders_as_the_hungarian_algorithm() {
-        // Four modes on crossing, meeting and splitting paths (a real pair becoming a complex pair,
-        // as the weave does), sampled coarsely and finely, with steps listed in scrambled order.
-        for steps in [7, 40, 400] {
-            let sweep: Vec<Vec<Complex<f64>>> = (0..steps)
-                .map(|k| {
-                    let t = k as f64 / (steps - 1) as f64 * 4.0 - 2.0;
-                    let split = (t * t - 1.0).max(0.0).sqrt();
-                    let pair = (1.0 - t * t).max(0.0).sqrt();
-                    let mut v = vec![
-                        c(-1.0 + split, pair),
-                        c(-1.0 - split, -pair),
-                        c(t, 0.0),
-                        c(-t * 0.5 - 3.0, 0.0),
-                    ];
-                    v.rotate_left(k % 4);
-                    v
-                })
-                .collect();
-            assert_eq!(order_modes(&sweep, true).unwrap(), order_modes(&sweep, false).unwrap());
-        }
-        // The shortcut answers clear cases and leaves ties and shared neighbours to the algorithm.
-        let values = [c(0.0, 1.0), c(0.0, -1.0), c(-2.0, 0.0)];
-        let clear = nearest_is_a_permutation(&[c(-1.9, 0.0), c(0.1, 0.9), c(0.0, -1.1)], &values);
-        assert_eq!(clear, Some(vec![2, 0, 1]));
-        assert_eq!(nearest_is_a_permutation(&[c(0.0, 0.0), c(0.0, 1.0), c(-2.0, 0.0)], &values), None);
-        assert_eq!(nearest_is_a_permutation(&[c(0.0, 0.9), c(0.0, 1.1), c(-2.0, 0.0)], &values), None);
     }
 
     #[test]

@@ -5,15 +5,16 @@
 //! The bicycle's state matrices are 4 x 4 to 10 x 10: a general Schur decomposition that also
 //! accumulates the orthogonal factor costs several times this. Matrices are row-major slices.
 
-use nalgebra::Complex;
+use nalgebra::{Complex, Dim};
 
 /// Iterations allowed per eigenvalue before giving up (then the caller's general Schur decides).
 const ITERATIONS_PER_VALUE: usize = 60;
 
-/// Reduces the `n x n` row-major `a` to upper Hessenberg form in place by Householder similarity
-/// transformations (the entries below the subdiagonal are set to zero); `n` is at most [`MAX_N`].
+/// Reduces the `n x n` row-major `a` (`n = dim.value()`, at most [`MAX_N`]) to upper Hessenberg form
+/// in place by Householder similarity transformations (the entries below the subdiagonal are set to zero).
 #[inline(always)]
-pub(crate) fn hessenberg(a: &mut [f64], n: usize) {
+pub(crate) fn hessenberg<D: Dim>(a: &mut [f64], dim: D) {
+    let n = dim.value();
     debug_assert!(n <= MAX_N, "hessenberg takes at most {MAX_N} x {MAX_N}");
     for k in 0..n.saturating_sub(2) {
         // The reflector that zeroes a[k+2.., k]: v = x - alpha e1 with alpha = -sign(x0) |x|.
@@ -69,18 +70,19 @@ pub(crate) fn hessenberg(a: &mut [f64], n: usize) {
 /// Largest dimension [`hessenberg`] and [`eigenvalues`] take (their scratch lives on the stack).
 pub(crate) const MAX_N: usize = 32;
 
-/// The eigenvalues of the upper Hessenberg `h` (`n x n` row-major, destroyed), unsorted, written
+/// The eigenvalues of the upper Hessenberg `h` (`n x n` row-major for `n = dim.value()`, destroyed), unsorted, written
 /// into `out`; `false` if the iteration did not converge. `hints` (a nearby matrix's eigenvalues, or
 /// none) choose the first shifts for each eigenvalue: near-exact shifts converge in fewer
 /// iterations, and any shift is valid, so poor hints cost only speed.
 #[allow(clippy::many_single_char_names)] // the textbook's names for the shift and reflector
 #[inline(always)]
-pub(crate) fn hessenberg_eigenvalues(
+pub(crate) fn hessenberg_eigenvalues<D: Dim>(
     h: &mut [f64],
-    n: usize,
+    dim: D,
     out: &mut [Complex<f64>],
     hints: &[Complex<f64>],
 ) -> bool {
+    let n = dim.value();
     let at = |i: usize, j: usize| i * n + j;
     let norm: f64 = (0..n).map(|i| (i.saturating_sub(1)..n).map(|j| h[at(i, j)].abs()).sum::<f64>()).sum();
     if norm == 0.0 {
@@ -429,6 +431,7 @@ fn hinted_shifts(x: f64, y: f64, w: f64, shift: f64, hints: &[Complex<f64>]) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::{Const, Dyn};
 
     /// A deterministic pseudo-random sequence in [-1, 1) (a linear congruential generator).
     fn numbers(seed: u64) -> impl FnMut() -> f64 {
@@ -446,11 +449,11 @@ mod tests {
         let mut next = numbers(7);
         for trial in 0..200 {
             let mut h: Vec<f64> = (0..QUARTIC * QUARTIC).map(|_| 3.0 * next()).collect();
-            hessenberg(&mut h, QUARTIC);
+            hessenberg(&mut h, Const::<QUARTIC>);
             let mut shifts = Vec::new();
             quartic_shifts(&h, &mut shifts);
             let mut exact = vec![Complex::new(0.0, 0.0); QUARTIC];
-            assert!(hessenberg_eigenvalues(&mut h.clone(), QUARTIC, &mut exact, &[]));
+            assert!(hessenberg_eigenvalues(&mut h.clone(), Const::<QUARTIC>, &mut exact, &[]));
             assert_eq!(shifts.len(), QUARTIC, "trial {trial}: no shifts");
             let scale = exact.iter().fold(0.0f64, |m, z| m.max(z.norm()));
             for z in &exact {
@@ -470,9 +473,9 @@ mod tests {
 
     fn ours(a: &[f64], n: usize) -> Vec<Complex<f64>> {
         let mut h = a.to_vec();
-        hessenberg(&mut h, n);
+        hessenberg(&mut h, Dyn(n));
         let mut out = vec![Complex::new(0.0, 0.0); n];
-        assert!(hessenberg_eigenvalues(&mut h, n, &mut out, &[]), "no convergence for {a:?}");
+        assert!(hessenberg_eigenvalues(&mut h, Dyn(n), &mut out, &[]), "no convergence for {a:?}");
         sorted(out)
     }
 
@@ -499,7 +502,7 @@ mod tests {
         let n = 6;
         let a: Vec<f64> = (0..n * n).map(|_| next()).collect();
         let mut h = a.clone();
-        hessenberg(&mut h, n);
+        hessenberg(&mut h, Dyn(n));
         for i in 0..n {
             for j in 0..i.saturating_sub(1) {
                 assert_eq!(h[i * n + j], 0.0);

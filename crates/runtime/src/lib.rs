@@ -46,17 +46,17 @@ mod lu;
 mod model;
 mod ode;
 mod response;
+mod tracking;
 mod workspace;
 
 pub use configuration::{solve_configuration, ConfigurationReport, NewtonOptions};
 pub use dynamics::{accelerations, dependent_speeds, project, projected_state_derivative, state_derivative};
-pub use eigen::{
-    eigensystem, eigenvalues, eigenvectors, mode_order, track_modes, Eigensystem, EigenvalueSolver, Phase,
-};
+pub use eigen::{eigensystem, eigenvalues, eigenvectors, Eigensystem, EigenvalueSolver, Phase};
 pub use error::RuntimeError;
 pub use linearize::{linearize, LinearSystem, Linearizer, SecondOrderSystem};
 pub use model::{ForwardSpeed, Jacobians, Model, ModelInfo, Roles, Var};
 pub use nalgebra::{Complex, DMatrix, DVector};
 pub use ode::{integrate, EventFn, OdeEvent, OdeOptions, OdeSolution, OdeStats};
 pub use response::{frequency_response, impulse_response, step_response, Trajectory};
+pub use tracking::{mode_order, track_modes};
 pub use workspace::Workspace;
