@@ -241,7 +241,6 @@ impl Linearizer {
 
     /// Linearises `model` (the model these buffers were made for) about `(q, u, r)`, which must
     /// satisfy the constraints.
-    #[allow(clippy::needless_range_loop)] // numeric kernels read best with indices
     pub fn linearize<M: Model + ?Sized>(
         &mut self,
         model: &M,
@@ -252,16 +251,33 @@ impl Linearizer {
     ) -> Result<(), RuntimeError> {
         let info = model.info();
         self.ws.check(info)?;
-        let (nq, nu, nc, nh, nr) = (info.nq(), info.nu(), info.nc(), info.nh(), info.nr());
-        check_len("q", q, nq)?;
-        check_len("u", u, nu)?;
-        check_len("r", r, nr)?;
+        check_len("q", q, info.nq())?;
+        check_len("u", u, info.nu())?;
+        check_len("r", r, info.nr())?;
         check_len("p", p, info.np())?;
-        let (qd, ud) = (info.dependent_coordinates, info.dependent_speeds);
-        let (nqi, nui) = (self.qi.len(), self.ui.len());
-        let nx = nqi + nui;
+        self.check_operating_point(model, q, u, p)?;
+        self.operating_accelerations(model, q, u, r, p)?;
+        self.jacobians(model, q, u, r, p)?;
+        self.dependent_coordinate_rows(info)?;
+        if !self.ws.eliminated || self.saddle_point_only {
+            return self.saddle_point(info);
+        }
+        self.dependent_speed_rows(info);
+        self.kinematic_rows(info);
+        self.dynamic_rows(info);
+        self.input_matrix(info);
+        Ok(())
+    }
 
-        // The operating point must lie on the constraint manifold.
+    /// Fails unless the operating point lies on the constraint manifold (`f_h(q) = 0`, `B(q) u = 0`);
+    /// leaves `f_h`, `J_h` and `B` in the buffers.
+    fn check_operating_point<M: Model + ?Sized>(
+        &mut self,
+        model: &M,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+    ) -> Result<(), RuntimeError> {
         model.holonomic(q, p, &mut self.fh);
         model.holonomic_jacobian(q, p, &mut self.jh);
         let residual = max_abs(&self.fh) / residual_scale(&self.jh, q);
@@ -273,12 +289,35 @@ impl Linearizer {
         if residual.is_nan() || residual > CONSISTENCY {
             return Err(RuntimeError::InconsistentOperatingPoint { constraint: "velocity", residual });
         }
+        Ok(())
+    }
 
-        {
-            let (a0, lam0) = accelerations(model, q, u, r, p, &mut self.ws)?;
-            self.a0.copy_from_slice(a0);
-            self.lam0.copy_from_slice(lam0);
-        }
+    /// The constrained accelerations `a0` and multipliers `lam0` at the operating point.
+    fn operating_accelerations<M: Model + ?Sized>(
+        &mut self,
+        model: &M,
+        q: &[f64],
+        u: &[f64],
+        r: &[f64],
+        p: &[f64],
+    ) -> Result<(), RuntimeError> {
+        let (a0, lam0) = accelerations(model, q, u, r, p, &mut self.ws)?;
+        self.a0.copy_from_slice(a0);
+        self.lam0.copy_from_slice(lam0);
+        Ok(())
+    }
+
+    /// The Jacobians at the operating point (the upright ones about an upright motion, where most
+    /// terms vanish), checked finite.
+    fn jacobians<M: Model + ?Sized>(
+        &mut self,
+        model: &M,
+        q: &[f64],
+        u: &[f64],
+        r: &[f64],
+        p: &[f64],
+    ) -> Result<(), RuntimeError> {
+        let info = model.info();
         let jacobians = Jacobians {
             kq: &mut self.kq,
             ku: &mut self.ku,
@@ -289,7 +328,6 @@ impl Linearizer {
             cq: &mut self.cq,
             cu: &mut self.cu,
         };
-        // About an upright motion (a bicycle's usual operating point) most terms vanish.
         let upright = !self.general_jacobians_only
             && info.is_upright(q, u)
             && model.upright_jacobians(q, u, &self.a0, &self.lam0, r, p, jacobians);
@@ -324,8 +362,15 @@ impl Linearizer {
                 return Err(RuntimeError::NonFinite { quantity: "Jacobian from", name: what.into() });
             }
         }
+        Ok(())
+    }
 
-        // The dependent rows of dq = Pq dq_i, from J_d dq_d = -J_i dq_i.
+    /// The dependent rows of `dq = Pq dq_i` into `pq`, from the holonomic constraints'
+    /// `J_d dq_d = -J_i dq_i`.
+    fn dependent_coordinate_rows(&mut self, info: &ModelInfo) -> Result<(), RuntimeError> {
+        let (nq, nh) = (info.nq(), info.nh());
+        let qd = info.dependent_coordinates;
+        let nqi = self.qi.len();
         if nh > 0 {
             for i in 0..nh {
                 let row = &self.jh[i * nq..(i + 1) * nq];
@@ -342,17 +387,20 @@ impl Linearizer {
             })?;
             self.lu_h.solve_rows(&mut self.pq, nqi);
         }
+        Ok(())
+    }
 
-        if !self.ws.eliminated || self.saddle_point_only {
-            return self.saddle_point(info);
-        }
-
+    /// The dependent rows `[W, C]` of `du` over the independent states into `d`, through the
+    /// elimination's factors of `B_d` and `C`.
+    fn dependent_speed_rows(&mut self, info: &ModelInfo) {
         // With the independent states x = [dq_i; du_i]: dq = [I, 0; pq, 0] x on the rows [qi; qd],
         // and du = [0, I; W, C] x on the rows [ui; ud], where W = -B_d^-1 G_q Pq (the dependent speeds
         // a change of configuration takes, from B_d du_d = -G_q dq) and C = -B_d^-1 B_i. `d` holds the
         // dependent rows of du, [W, C] (nc x nx).
-        let lu_c = &self.ws.lu_c;
-        let cmat = &self.ws.cmat;
+        let (nq, nc) = (info.nq(), info.nc());
+        let qd = info.dependent_coordinates;
+        let (nqi, nui) = (self.qi.len(), self.ui.len());
+        let nx = nqi + nui;
         let d = &mut self.d;
         for k in 0..nc {
             let row = &mut d[k * nx..(k + 1) * nx];
@@ -365,8 +413,9 @@ impl Linearizer {
             }
         }
         if nc > 0 {
-            lu_c.solve_rows(d, nx);
+            self.ws.lu_c.solve_rows(d, nx);
         }
+        let cmat = &self.ws.cmat;
         for k in 0..nc {
             let row = &mut d[k * nx..(k + 1) * nx];
             for v in &mut row[..nqi] {
@@ -374,23 +423,35 @@ impl Linearizer {
             }
             row[nqi..].copy_from_slice(&cmat[k * nui..(k + 1) * nui]);
         }
-        let d = &self.d;
-        let basis = Basis { qi: &self.qi, ui: &self.ui, qd, ud, pq: &self.pq, d };
+    }
 
-        // The rates of the independent coordinates.
+    /// The rows of `A` for the independent coordinates: their rates `K_q dq + K_u du`.
+    fn kinematic_rows(&mut self, info: &ModelInfo) {
+        let (nq, nu) = (info.nq(), info.nu());
+        let (qd, ud) = (info.dependent_coordinates, info.dependent_speeds);
+        let nx = self.states();
+        let basis = Basis { qi: &self.qi, ui: &self.ui, qd, ud, pq: &self.pq, d: &self.d };
         for (row, &i) in self.qi.iter().enumerate() {
             let out = &mut self.a[row * nx..(row + 1) * nx];
             basis.apply(&self.kq[i * nq..(i + 1) * nq], &self.ku[i * nu..(i + 1) * nu], out);
         }
-        // da = T da_i + dt with dt_d = -B_d^-1 (C_q dq + C_u du), then
-        // T^T M T da_i = -T^T (R_q dq + R_u du + M dt).
+    }
+
+    /// The rows of `A` for the independent speeds: their accelerations, with `da = T da_i + dt`,
+    /// `dt_d = -B_d^-1 (C_q dq + C_u du)` and `T^T M T da_i = -T^T (R_q dq + R_u du + M dt)`.
+    fn dynamic_rows(&mut self, info: &ModelInfo) {
+        let (nq, nu, nc) = (info.nq(), info.nu(), info.nc());
+        let (qd, ud) = (info.dependent_coordinates, info.dependent_speeds);
+        let (nqi, nui) = (self.qi.len(), self.ui.len());
+        let nx = nqi + nui;
+        let basis = Basis { qi: &self.qi, ui: &self.ui, qd, ud, pq: &self.pq, d: &self.d };
         let dt = &mut self.dt;
         for k in 0..nc {
             let out = &mut dt[k * nx..(k + 1) * nx];
             basis.apply(&self.cq[k * nq..(k + 1) * nq], &self.cu[k * nu..(k + 1) * nu], out);
         }
         if nc > 0 {
-            lu_c.solve_rows(dt, nx);
+            self.ws.lu_c.solve_rows(dt, nx);
         }
         let mass = &self.ws.mass;
         let rhs = &mut self.rhs;
@@ -402,7 +463,7 @@ impl Linearizer {
                 axpy(-mass[i * nu + dep], &dt[k * nx..(k + 1) * nx], out);
             }
         }
-        reduce(rhs, nx, &self.ui, ud, cmat, &mut self.f);
+        reduce(rhs, nx, &self.ui, ud, &self.ws.cmat, &mut self.f);
         if nui > 0 {
             self.ws.lu_r.solve_rows(&mut self.f, nx);
         }
@@ -411,10 +472,16 @@ impl Linearizer {
                 *a = -f;
             }
         }
-        // B: the inputs drive the independent accelerations only.
+    }
+
+    /// `B`: the inputs drive the independent accelerations only, through `T^T M T da_i = -T^T R_r dr`.
+    fn input_matrix(&mut self, info: &ModelInfo) {
+        let nr = info.nr();
+        let ud = info.dependent_speeds;
+        let (nqi, nui) = (self.qi.len(), self.ui.len());
         self.b.fill(0.0);
         if nr > 0 {
-            reduce(&self.rr, nr, &self.ui, ud, cmat, &mut self.f);
+            reduce(&self.rr, nr, &self.ui, ud, &self.ws.cmat, &mut self.f);
             if nui > 0 {
                 self.ws.lu_r.solve_rows(&mut self.f[..nui * nr], nr);
             }
@@ -424,7 +491,6 @@ impl Linearizer {
                 }
             }
         }
-        Ok(())
     }
 
     /// `A` and `B` through the saddle-point matrix `[[M, -B^T], [B, 0]]`, where the elimination
