@@ -98,7 +98,6 @@ fn symbols(name: &str, rows: &[Vec<Expr>], symmetric: bool) -> Vec<Expr> {
 
 /// The elimination of `eqs` (see the module documentation); `None` if the dependent block of `B` is
 /// structurally singular (no fixed pivot order exists: the runtime's partial pivoting is left to fail).
-#[allow(clippy::needless_range_loop)] // numeric kernels read best with indices
 pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
     let (nu, nc) = (eqs.speeds.len(), eqs.constraint_matrix.len());
     let dep = &eqs.dependent_speeds;
@@ -120,6 +119,44 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
             })
             .collect();
 
+    let mut lets = Lets(Vec::new());
+    let triangular = forward_eliminate(eqs, &ind, &b, &bias, &mut lets)?;
+    let dependent = back_substitute(&triangular, ni, &mut lets);
+    let (mr, fr) = reduced_dynamics(&m, &f, dep, &ind, &dependent);
+    let (l, d, diagonal) = ldlt(&mr, &mut lets);
+    let ai = independent_accelerations(&l, &d, &fr, &mut lets);
+    let acc = accelerations(nu, dep, &ind, &dependent, &ai);
+    let Triangular { order, mut pivots, .. } = triangular;
+    pivots.extend(d.iter().copied());
+    pivots.extend(diagonal);
+    let pivot_rows = order.iter().map(|&(r, _)| r).collect();
+    let c = (0..nc).map(|k| (0..ni).map(|a| dependent.c(k, a)).collect()).collect();
+    Some(Elimination { m, f, b, bias, acc, c, pivots, pivot_rows, lets: lets.0 })
+}
+
+/// The augmented constraint rows `[B_d | -B_i | -b]` after forward elimination.
+struct Triangular {
+    /// The rows, each pivot's column zero in the rows not yet eliminated when it was taken.
+    rows: Vec<Vec<Expr>>,
+    /// The pivots' (row, column), in elimination order.
+    order: Vec<(usize, usize)>,
+    /// The pivots themselves, in the same order.
+    pivots: Vec<Expr>,
+}
+
+/// Forward elimination of `[B_d | -B_i | -b]` (`ind` the independent speeds), each pivot chosen by
+/// scaled complete pivoting on the sample states; `None` if `B_d` is structurally singular.
+#[allow(clippy::needless_range_loop)] // numeric kernels read best with indices
+fn forward_eliminate(
+    eqs: &EquationSet,
+    ind: &[usize],
+    b: &[Expr],
+    bias: &[Expr],
+    lets: &mut Lets,
+) -> Option<Triangular> {
+    let (nu, nc) = (eqs.speeds.len(), eqs.constraint_matrix.len());
+    let dep = &eqs.dependent_speeds;
+    let ni = ind.len();
     // The augmented rows [B_d | -B_i | -b], symbolic and at the two samples.
     let samples = sample_constraints(eqs);
     let width = nc + ni + 1;
@@ -138,7 +175,6 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
     let (mut free_rows, mut free_cols): (Vec<usize>, Vec<usize>) = ((0..nc).collect(), (0..nc).collect());
     let mut order: Vec<(usize, usize)> = Vec::with_capacity(nc);
     let mut pivots = Vec::with_capacity(nc + 2 * ni);
-    let mut lets = Lets(Vec::new());
     for _ in 0..nc {
         // Scaled complete pivoting on the samples, among structurally nonzero entries: the largest
         // mean over the samples of an entry's size against its row.
@@ -194,7 +230,30 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
         order.push((r, c));
         pivots.push(pivot);
     }
-    // Back substitution: the dependent accelerations as C a_i + c0, column by column of the RHS.
+    Some(Triangular { rows, order, pivots })
+}
+
+/// The dependent accelerations as `C a_i + c0`: row `k` holds the `ni` entries of `C`'s row `k`,
+/// then `c0[k]`.
+struct Dependent(Vec<Vec<Expr>>);
+
+impl Dependent {
+    /// `C[k][a]`.
+    fn c(&self, k: usize, a: usize) -> Expr {
+        self.0[k][a]
+    }
+
+    /// `c0[k]`.
+    fn c0(&self, k: usize) -> Expr {
+        self.0[k][self.0[k].len() - 1]
+    }
+}
+
+/// Back substitution through the triangular rows, column by column of their right-hand side: the
+/// dependent accelerations in terms of the `ni` independent ones.
+fn back_substitute(triangular: &Triangular, ni: usize, lets: &mut Lets) -> Dependent {
+    let Triangular { rows, order, .. } = triangular;
+    let nc = order.len();
     let mut solution: Vec<Vec<Expr>> = vec![vec![Expr::zero(); ni + 1]; nc];
     for (k, &(r, c)) in order.iter().enumerate().rev() {
         let inverse = lets.bind(rows[r][c].recip());
@@ -208,10 +267,22 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
             solution[c][col] = lets.bind(Expr::sum(terms) * inverse);
         }
     }
-    let cmat = |k: usize, a: usize| solution[k][a];
-    let c0 = |k: usize| solution[k][ni];
+    Dependent(solution)
+}
 
-    // M T, F - M t, then T^T M T and T^T (F - M t).
+/// The reduced mass matrix `T^T M T` and forcing `T^T (F - M t)`, with `T = [I; C]` over the
+/// independent speeds `ind` and the dependent `dep`, and `t = [0; c0]`.
+fn reduced_dynamics(
+    m: &[Expr],
+    f: &[Expr],
+    dep: &[usize],
+    ind: &[usize],
+    dependent: &Dependent,
+) -> (Vec<Vec<Expr>>, Vec<Expr>) {
+    let (nu, nc, ni) = (f.len(), dep.len(), ind.len());
+    let cmat = |k: usize, a: usize| dependent.c(k, a);
+    let c0 = |k: usize| dependent.c0(k);
+    // M T and F - M t first.
     let mij = |i: usize, j: usize| m[i * nu + j];
     let mt: Vec<Vec<Expr>> = (0..nu)
         .map(|row| {
@@ -241,11 +312,15 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
     let fr: Vec<Expr> = (0..ni)
         .map(|a| Expr::sum(std::iter::once(g[ind[a]]).chain((0..nc).map(|k| cmat(k, a) * g[dep[k]]))))
         .collect();
+    (mr, fr)
+}
 
-    // L D L^T of the reduced mass matrix, then the independent accelerations.
+/// `L D L^T` of the reduced mass matrix `mr`: `(L, D, the diagonal of mr)`, the diagonal bound once
+/// since its pivot's scale (in the pivots) reads it too.
+fn ldlt(mr: &[Vec<Expr>], lets: &mut Lets) -> (Vec<Vec<Expr>>, Vec<Expr>, Vec<Expr>) {
+    let ni = mr.len();
     let mut l = vec![vec![Expr::zero(); ni]; ni];
     let mut d = vec![Expr::zero(); ni];
-    // The diagonal bound once: its pivot's scale (below) reads it too.
     let diagonal: Vec<Expr> = (0..ni).map(|k| lets.bind(mr[k][k])).collect();
     for k in 0..ni {
         d[k] = lets
@@ -256,6 +331,13 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
             l[i][k] = lets.bind(s * inverse);
         }
     }
+    (l, d, diagonal)
+}
+
+/// The independent accelerations from `L D L^T a_i = fr`: forward substitution, the diagonal, then
+/// back substitution.
+fn independent_accelerations(l: &[Vec<Expr>], d: &[Expr], fr: &[Expr], lets: &mut Lets) -> Vec<Expr> {
+    let ni = fr.len();
     let mut y = vec![Expr::zero(); ni];
     for i in 0..ni {
         y[i] = lets.bind(Expr::sum(std::iter::once(fr[i]).chain((0..i).map(|j| -(l[i][j] * y[j])))));
@@ -265,16 +347,19 @@ pub fn eliminate(eqs: &EquationSet) -> Option<Elimination> {
         let z = y[i] * d[i].recip();
         ai[i] = lets.bind(Expr::sum(std::iter::once(z).chain((i + 1..ni).map(|j| -(l[j][i] * ai[j])))));
     }
+    ai
+}
+
+/// All `nu` accelerations: the independent `ai`, and the dependent `C a_i + c0`.
+fn accelerations(nu: usize, dep: &[usize], ind: &[usize], dependent: &Dependent, ai: &[Expr]) -> Vec<Expr> {
     let mut acc = vec![Expr::zero(); nu];
     for (a, &i) in ind.iter().enumerate() {
         acc[i] = ai[a];
     }
     for (k, &dk) in dep.iter().enumerate() {
-        acc[dk] = Expr::sum(std::iter::once(c0(k)).chain((0..ni).map(|a| cmat(k, a) * ai[a])));
+        acc[dk] = Expr::sum(
+            std::iter::once(dependent.c0(k)).chain((0..ind.len()).map(|a| dependent.c(k, a) * ai[a])),
+        );
     }
-    pivots.extend(d.iter().copied());
-    pivots.extend(diagonal);
-    let pivot_rows = order.iter().map(|&(r, _)| r).collect();
-    let c = (0..nc).map(|k| (0..ni).map(|a| cmat(k, a)).collect()).collect();
-    Some(Elimination { m, f, b, bias, acc, c, pivots, pivot_rows, lets: lets.0 })
+    acc
 }

@@ -157,7 +157,32 @@ impl KanesMethod {
 
     /// Derive the equation set.
     pub fn equations(&self) -> Result<EquationSet, MechanicsError> {
-        let n = self.frame;
+        let (dependent_coordinates, dependent_speeds) = self.dependent_indices()?;
+        let kinematics = self.kinematics_in_coordinate_order()?;
+        let (mut kde, mut drop_udot) = self.substitutions(&kinematics);
+        let (constraint_matrix, constraint_bias) = self.velocity_constraints(&mut kde, &mut drop_udot)?;
+        let (mass_matrix, forcing) = self.mass_matrix_and_forcing(&mut kde, &mut drop_udot)?;
+        let eqs = EquationSet {
+            coordinates: self.coordinates.clone(),
+            dependent_coordinates,
+            speeds: self.speeds.clone(),
+            dependent_speeds,
+            inputs: self.inputs.clone(),
+            parameters: self.parameters.clone(),
+            kinematics,
+            mass_matrix,
+            forcing,
+            constraint_matrix,
+            constraint_bias,
+            holonomic: self.holonomic.clone(),
+        };
+        eqs.check_symbols()?;
+        Ok(eqs)
+    }
+
+    /// The indices of the dependent coordinates and speeds, checked against the numbers of
+    /// holonomic and of all velocity constraints.
+    fn dependent_indices(&self) -> Result<(Vec<usize>, Vec<usize>), MechanicsError> {
         let index_of = |list: &[Expr], x: Expr| list.iter().position(|&y| y == x);
         let dependent_coordinates: Vec<usize> =
             self.dependent_coordinates.iter().filter_map(|&q| index_of(&self.coordinates, q)).collect();
@@ -180,8 +205,11 @@ impl KanesMethod {
                 constraints: nc,
             });
         }
+        Ok((dependent_coordinates, dependent_speeds))
+    }
 
-        // Kinematic differential equations, in coordinate order.
+    /// The kinematic differential equations' right-hand sides, one per coordinate in its order.
+    fn kinematics_in_coordinate_order(&self) -> Result<Vec<Expr>, MechanicsError> {
         let mut kinematics = Vec::with_capacity(self.coordinates.len());
         for &q in &self.coordinates {
             match self.kinematics.iter().find(|k| k.0 == q) {
@@ -189,15 +217,28 @@ impl KanesMethod {
                 None => return Err(MechanicsError::MissingKinematics(name_of(q))),
             }
         }
+        Ok(kinematics)
+    }
+
+    /// The substitutions of `q'` by the kinematic differential equations and of every `u'` by zero
+    /// (what is left of an acceleration is its velocity-dependent part).
+    fn substitutions(&self, kinematics: &[Expr]) -> (Substitution, Substitution) {
         let pairs: Vec<(Expr, Expr)> =
             self.coordinates.iter().map(|q| q.dt()).zip(kinematics.iter().copied()).collect();
-        let mut kde = Substitution::new(&pairs);
+        let kde = Substitution::new(&pairs);
         let udots: Vec<Expr> = self.speeds.iter().map(|u| u.dt()).collect();
         let no_udot: Vec<(Expr, Expr)> = udots.iter().map(|&a| (a, Expr::zero())).collect();
-        let mut drop_udot = Substitution::new(&no_udot);
-        let nu = self.speeds.len();
+        (kde, Substitution::new(&no_udot))
+    }
 
-        // Velocity constraints.
+    /// `B` and `b` of the velocity constraints (the differentiated holonomic ones, then the
+    /// nonholonomic ones), each checked linear in the speeds with no remainder.
+    fn velocity_constraints(
+        &self,
+        kde: &mut Substitution,
+        drop_udot: &mut Substitution,
+    ) -> Result<(ExprMatrix, Vec<Expr>), MechanicsError> {
+        let nc = self.holonomic.len() + self.nonholonomic.len();
         let mut rows: Vec<Expr> = self.holonomic.iter().map(|f| kde.apply(f.dt())).collect();
         rows.extend(self.nonholonomic.iter().map(|&c| kde.apply(c)));
         let zero_speeds: Vec<(Expr, Expr)> = self.speeds.iter().map(|&u| (u, Expr::zero())).collect();
@@ -232,113 +273,160 @@ impl KanesMethod {
             constraint_bias.push(drop_udot.apply(kde.apply(c.dt())));
             constraint_matrix.push(row);
         }
+        Ok((constraint_matrix, constraint_bias))
+    }
 
-        // Generalised inertia and active forces over all speeds.
-        let mut mass_matrix = vec![vec![Expr::zero(); nu]; nu];
-        let mut forcing = vec![Expr::zero(); nu];
-        let mut mass_terms: Vec<Vec<Vec<Expr>>> = vec![vec![Vec::new(); nu]; nu];
-        let mut force_terms: Vec<Vec<Expr>> = vec![Vec::new(); nu];
-        let partials = |v: &Vector| -> Vec<Vector> { self.speeds.iter().map(|&u| v.diff(u)).collect() };
-
-        // Each body's velocity, acceleration and partial velocities are expressed in the one frame
-        // where they cost the fewest operations, so every dot product is three multiplications.
+    /// The generalised inertia matrix `M` and forces `F` over all speeds: the bodies' and particles'
+    /// translational terms, the bodies' rotational terms, then the loads.
+    fn mass_matrix_and_forcing(
+        &self,
+        kde: &mut Substitution,
+        drop_udot: &mut Substitution,
+    ) -> Result<(ExprMatrix, Vec<Expr>), MechanicsError> {
+        let n = self.frame;
+        let mut terms = Terms::new(self.speeds.len());
         let frames = ReferenceFrame::all();
-        let mut translational = |m: Expr, v: Vector, kde: &mut Substitution, drop: &mut Substitution| {
-            let acc0 = v.dt(n)?.subs(kde).subs(drop);
-            let vr = partials(&v);
-            let mut best: Option<(usize, Vector, Vec<Vector>)> = None;
-            for &x in &frames {
-                let (Ok(a), Ok(p)) =
-                    (acc0.express(x), vr.iter().map(|w| w.express(x)).collect::<Result<Vec<_>, _>>())
-                else {
-                    continue;
-                };
-                let mut all: Vec<Expr> = a.components(x).to_vec();
-                all.extend(p.iter().flat_map(|w| w.components(x)));
-                let cost = crate::count_ops(&all);
-                if best.as_ref().is_none_or(|b| cost < b.0) {
-                    best = Some((cost, a, p));
-                }
-            }
-            let (_, acc0, vr) = best.expect("the inertial frame is always a candidate");
-            for r in 0..nu {
-                if vr[r].is_zero() {
-                    continue;
-                }
-                for s in r..nu {
-                    if !vr[s].is_zero() {
-                        mass_terms[r][s].push(m * vr[r].dot(&vr[s])?);
-                    }
-                }
-                force_terms[r].push(-(m * acc0.dot(&vr[r])?));
-            }
-            Ok::<(), MechanicsError>(())
-        };
         for b in &self.bodies {
-            let v = b.mass_center.vel(n)?.subs(&mut kde);
-            translational(b.mass, v, &mut kde, &mut drop_udot)?;
+            let v = b.mass_center.vel(n)?.subs(kde);
+            self.translational(b.mass, v, &frames, kde, drop_udot, &mut terms)?;
         }
         for p in &self.particles {
-            let v = p.point.vel(n)?.subs(&mut kde);
-            translational(p.mass, v, &mut kde, &mut drop_udot)?;
+            let v = p.point.vel(n)?.subs(kde);
+            self.translational(p.mass, v, &frames, kde, drop_udot, &mut terms)?;
         }
         for b in &self.bodies {
-            // Everything rotational in the inertia's frame: I w, w x I w and the dots stay there.
-            let w = b.frame.ang_vel_in(n)?.subs(&mut kde).express(b.inertia.frame)?;
-            let alpha0 = w.dt(n)?.subs(&mut kde).subs(&mut drop_udot);
-            let wr = partials(&w);
-            let iw = b.inertia.dot(&w)?;
-            let torque = b.inertia.dot(&alpha0)? + w.cross(&iw)?;
-            for r in 0..nu {
-                if wr[r].is_zero() {
-                    continue;
-                }
-                let iwr = b.inertia.dot(&wr[r])?;
-                for s in r..nu {
-                    if !wr[s].is_zero() {
-                        mass_terms[r][s].push(wr[s].dot(&iwr)?);
-                    }
-                }
-                force_terms[r].push(-torque.dot(&wr[r])?);
-            }
+            self.rotational(b, kde, drop_udot, &mut terms)?;
         }
         for load in &self.loads {
-            let (v, f) = match load {
-                Load::Force(p, f) => (p.vel(n)?.subs(&mut kde), f.subs(&mut kde)),
-                Load::Torque(frame, t) => (frame.ang_vel_in(n)?.subs(&mut kde), t.subs(&mut kde)),
+            self.active(load, kde, &mut terms)?;
+        }
+        Ok(terms.sum())
+    }
+
+    /// The partial velocities (or angular velocities) `dv/du_r` of `v`, one per speed.
+    fn partials(&self, v: &Vector) -> Vec<Vector> {
+        self.speeds.iter().map(|&u| v.diff(u)).collect()
+    }
+
+    /// The terms of a mass `m` moving at `v`: `m v_r . v_s` in `M` and `-m a . v_r` in `F`, with the
+    /// acceleration and partial velocities expressed in the one frame of `frames` where they cost
+    /// the fewest operations, so every dot product is three multiplications.
+    fn translational(
+        &self,
+        m: Expr,
+        v: Vector,
+        frames: &[ReferenceFrame],
+        kde: &mut Substitution,
+        drop_udot: &mut Substitution,
+        terms: &mut Terms,
+    ) -> Result<(), MechanicsError> {
+        let nu = self.speeds.len();
+        let acc0 = v.dt(self.frame)?.subs(kde).subs(drop_udot);
+        let vr = self.partials(&v);
+        let mut best: Option<(usize, Vector, Vec<Vector>)> = None;
+        for &x in frames {
+            let (Ok(a), Ok(p)) =
+                (acc0.express(x), vr.iter().map(|w| w.express(x)).collect::<Result<Vec<_>, _>>())
+            else {
+                continue;
             };
-            let vr = partials(&v);
-            for r in 0..nu {
-                if !vr[r].is_zero() {
-                    force_terms[r].push(f.dot(&vr[r])?);
-                }
+            let mut all: Vec<Expr> = a.components(x).to_vec();
+            all.extend(p.iter().flat_map(|w| w.components(x)));
+            let cost = crate::count_ops(&all);
+            if best.as_ref().is_none_or(|b| cost < b.0) {
+                best = Some((cost, a, p));
             }
         }
+        let (_, acc0, vr) = best.expect("the inertial frame is always a candidate");
+        for r in 0..nu {
+            if vr[r].is_zero() {
+                continue;
+            }
+            for s in r..nu {
+                if !vr[s].is_zero() {
+                    terms.mass[r][s].push(m * vr[r].dot(&vr[s])?);
+                }
+            }
+            terms.force[r].push(-(m * acc0.dot(&vr[r])?));
+        }
+        Ok(())
+    }
+
+    /// The rotational terms of body `b`: `w_s . I w_r` in `M` and `-(I alpha + w x I w) . w_r` in
+    /// `F`, everything in the inertia's frame.
+    fn rotational(
+        &self,
+        b: &RigidBody,
+        kde: &mut Substitution,
+        drop_udot: &mut Substitution,
+        terms: &mut Terms,
+    ) -> Result<(), MechanicsError> {
+        let (n, nu) = (self.frame, self.speeds.len());
+        let w = b.frame.ang_vel_in(n)?.subs(kde).express(b.inertia.frame)?;
+        let alpha0 = w.dt(n)?.subs(kde).subs(drop_udot);
+        let wr = self.partials(&w);
+        let iw = b.inertia.dot(&w)?;
+        let torque = b.inertia.dot(&alpha0)? + w.cross(&iw)?;
+        for r in 0..nu {
+            if wr[r].is_zero() {
+                continue;
+            }
+            let iwr = b.inertia.dot(&wr[r])?;
+            for (s, ws) in wr.iter().enumerate().skip(r) {
+                if !ws.is_zero() {
+                    terms.mass[r][s].push(ws.dot(&iwr)?);
+                }
+            }
+            terms.force[r].push(-torque.dot(&wr[r])?);
+        }
+        Ok(())
+    }
+
+    /// The generalised active force of `load`: the force or torque dotted with the partial
+    /// velocities of its point or angular velocities of its frame.
+    fn active(&self, load: &Load, kde: &mut Substitution, terms: &mut Terms) -> Result<(), MechanicsError> {
+        let n = self.frame;
+        let (v, f) = match load {
+            Load::Force(p, f) => (p.vel(n)?.subs(kde), f.subs(kde)),
+            Load::Torque(frame, t) => (frame.ang_vel_in(n)?.subs(kde), t.subs(kde)),
+        };
+        let vr = self.partials(&v);
+        for (r, vr) in vr.iter().enumerate() {
+            if !vr.is_zero() {
+                terms.force[r].push(f.dot(vr)?);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The terms of `M` (its upper triangle) and `F`, collected body by body and summed once at the end.
+struct Terms {
+    mass: Vec<Vec<Vec<Expr>>>,
+    force: Vec<Vec<Expr>>,
+}
+
+impl Terms {
+    /// No terms yet, for `nu` speeds.
+    fn new(nu: usize) -> Terms {
+        Terms { mass: vec![vec![Vec::new(); nu]; nu], force: vec![Vec::new(); nu] }
+    }
+
+    /// `M` (symmetric) and `F`, each entry the sum of its terms.
+    #[allow(clippy::needless_range_loop)] // the symmetric fill reads best with indices
+    fn sum(mut self) -> (ExprMatrix, Vec<Expr>) {
+        let nu = self.force.len();
+        let mut mass_matrix = vec![vec![Expr::zero(); nu]; nu];
+        let mut forcing = vec![Expr::zero(); nu];
         for r in 0..nu {
             for s in r..nu {
-                let m = Expr::sum(std::mem::take(&mut mass_terms[r][s]));
+                let m = Expr::sum(std::mem::take(&mut self.mass[r][s]));
                 mass_matrix[r][s] = m;
                 mass_matrix[s][r] = m;
             }
-            forcing[r] = Expr::sum(std::mem::take(&mut force_terms[r]));
+            forcing[r] = Expr::sum(std::mem::take(&mut self.force[r]));
         }
-
-        let eqs = EquationSet {
-            coordinates: self.coordinates.clone(),
-            dependent_coordinates,
-            speeds: self.speeds.clone(),
-            dependent_speeds,
-            inputs: self.inputs.clone(),
-            parameters: self.parameters.clone(),
-            kinematics,
-            mass_matrix,
-            forcing,
-            constraint_matrix,
-            constraint_bias,
-            holonomic: self.holonomic.clone(),
-        };
-        eqs.check_symbols()?;
-        Ok(eqs)
+        (mass_matrix, forcing)
     }
 }
 
