@@ -308,9 +308,9 @@ impl KanesMethod {
         self.speeds.iter().map(|&u| v.diff(u)).collect()
     }
 
-    /// The terms of a mass `m` moving at `v`: `m v_r . v_s` in `M` and `-m a . v_r` in `F`, with the
-    /// acceleration and partial velocities expressed in the one frame of `frames` where they cost
-    /// the fewest operations, so every dot product is three multiplications.
+    /// The terms of a mass `m` moving at `v`: `m v_r . v_s` in `M` and `-m a0 . v_r` in `F` (`a0` the
+    /// acceleration without its `u'` terms, which `M` carries), in the one frame of `frames` where
+    /// they cost the fewest operations, so every dot product is three multiplications.
     fn translational(
         &self,
         m: Expr,
@@ -352,8 +352,8 @@ impl KanesMethod {
         Ok(())
     }
 
-    /// The rotational terms of body `b`: `w_s . I w_r` in `M` and `-(I alpha + w x I w) . w_r` in
-    /// `F`, everything in the inertia's frame.
+    /// The rotational terms of body `b`: `w_s . I w_r` in `M` and `-(I alpha0 + w x I w) . w_r` in
+    /// `F` (`alpha0` without its `u'` terms), everything in the inertia's frame.
     fn rotational(
         &self,
         b: &RigidBody,
