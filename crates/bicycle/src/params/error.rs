@@ -276,34 +276,14 @@ fn article(word: &str) -> &'static str {
 /// characters or more), so short names do not get far-fetched suggestions.
 pub(crate) fn did_you_mean<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> String {
     let limit = if name.chars().count() >= 6 { 2 } else { 1 };
-    let mut best: Option<(usize, &str)> = None;
-    for candidate in candidates {
-        let distance = if candidate.eq_ignore_ascii_case(name) { 0 } else { edit_distance(name, candidate) };
-        let better = match best {
-            Some((d, _)) => distance < d,
-            None => distance <= limit,
-        };
-        if better {
-            best = Some((distance, candidate));
-        }
-    }
-    best.map(|(_, c)| format!(" (did you mean `{c}`?)")).unwrap_or_default()
-}
-
-/// Levenshtein distance over chars (names are short, so the quadratic table is fine).
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut diagonal = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let substitute = diagonal + usize::from(ca != cb);
-            diagonal = row[j + 1];
-            row[j + 1] = substitute.min(row[j] + 1).min(row[j + 1] + 1);
-        }
-    }
-    row[b.len()]
+    let distance = |c: &str| if c.eq_ignore_ascii_case(name) { 0 } else { strsim::levenshtein(name, c) };
+    candidates
+        .into_iter()
+        .map(|c| (distance(c), c))
+        .filter(|&(d, _)| d <= limit)
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, c)| format!(" (did you mean `{c}`?)"))
+        .unwrap_or_default()
 }
 
 #[cfg(test)]
@@ -319,7 +299,5 @@ mod tests {
         assert_eq!(did_you_mean("stiffness", names), "");
         assert_eq!(did_you_mean("d1", ["w", "c", "g"]), "");
         assert_eq!(did_you_mean("IBxxxx", names), " (did you mean `IBxx`?)");
-        assert_eq!(edit_distance("", "abc"), 3);
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
     }
 }
