@@ -1,10 +1,10 @@
 //! The chapter's rider-arms model (Moore 2012, "Rider Arms") with Jason seated on the Rigid bicycle,
 //! computed from his body measurements (`--params rigid+jason`).
 
-use bicycle::linear::{linearize_full, upright};
+use bicycle::linear::upright;
 use bicycle::modes::{eigenvalues_at, linspace};
 use bicycle::System;
-use kane_runtime::{projected_state_derivative, Complex, Workspace};
+use kane_runtime::Complex;
 
 fn arms(overrides: &[(&str, f64)]) -> System {
     let set: Vec<(String, f64)> = overrides.iter().map(|&(n, x)| (n.to_string(), x)).collect();
@@ -92,42 +92,12 @@ fn the_nominal_arms_reach_the_grips_as_the_seated_rider_does() {
     }
 }
 
-/// The exact linearisation with eight dependent arm coordinates against central differences of the
-/// nonlinear state derivative that re-solve all nine holonomic constraints after each perturbation.
+/// The exact linearisation with eight dependent arm coordinates, `A` and `B`, against central
+/// differences of the nonlinear state derivative that re-solve all nine holonomic constraints after
+/// each perturbation.
 #[test]
 fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
-    let system = arms(&[]);
-    let info = system.info();
-    let (nq, nu) = (info.nq(), info.nu());
-    let v = 4.0;
-    let lin = linearize_full(&system, v).unwrap();
-    let (q0, u0) = upright(&system, v).unwrap();
-    let x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
-    let index = |name: &str| {
-        info.coordinate(name).or_else(|| info.speed(name).map(|i| nq + i)).expect("a state of the model")
-    };
-    let mut ws = Workspace::new(system.model);
-    let r = vec![0.0; info.nr()];
-    let derivative = |x: &[f64], ws: &mut Workspace| {
-        let mut d = vec![0.0; nq + nu];
-        projected_state_derivative(system.model, x, &r, &system.p, ws, &mut d).unwrap();
-        d
-    };
-    let h = 1e-6;
-    for (j, sj) in lin.states.iter().enumerate() {
-        let (mut xp, mut xm) = (x0.clone(), x0.clone());
-        xp[index(sj)] += h;
-        xm[index(sj)] -= h;
-        let (dp, dm) = (derivative(&xp, &mut ws), derivative(&xm, &mut ws));
-        for (i, si) in lin.states.iter().enumerate() {
-            let fd = (dp[index(si)] - dm[index(si)]) / (2.0 * h);
-            let exact = lin.a[(i, j)];
-            assert!(
-                (fd - exact).abs() <= 1e-6 * (1.0 + exact.abs()),
-                "dA[{si}]/d{sj}: exact {exact} vs central {fd}"
-            );
-        }
-    }
+    validation::assert_full_linearisation_agrees_with_central_differences(&arms(&[]), 4.0);
 }
 
 #[test]

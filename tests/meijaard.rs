@@ -9,7 +9,7 @@
 // Reference values keep every digit of their source.
 #![allow(clippy::excessive_precision)]
 
-use bicycle::linear::{canonical, linearize_full, linearize_reduced};
+use bicycle::linear::{canonical, linearize_reduced};
 use bicycle::modes::{critical_speeds, eigenvalues_at, whipple_modes};
 use bicycle::System;
 use kane_runtime::DMatrix;
@@ -171,43 +171,12 @@ fn state_space_at_5_2_m_per_s_equals_the_printed_digits() {
     printed("B", &lin.b, &b.iter().map(|r| &r[..]).collect::<Vec<_>>());
 }
 
-/// The exact linearisation of the full model (dependent pitch, dependent speeds) agrees with central
-/// differences of the nonlinear state derivative that re-solve the constraints after each perturbation.
+/// The exact linearisation of the full model (dependent pitch, dependent speeds), `A` and `B`, agrees
+/// with central differences of the nonlinear state derivative that re-solve the constraints after each
+/// perturbation.
 #[test]
 fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
-    use kane_runtime::{projected_state_derivative, Workspace};
-    let system = benchmark();
-    let info = system.info();
-    let (nq, nu) = (info.nq(), info.nu());
-    let v = 3.7;
-    let lin = linearize_full(&system, v).unwrap();
-    let (q0, u0) = bicycle::linear::upright(&system, v).unwrap();
-    let x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
-    let index = |name: &str| {
-        info.coordinate(name).or_else(|| info.speed(name).map(|i| nq + i)).expect("a state of the model")
-    };
-    let mut ws = Workspace::new(system.model);
-    let r = vec![0.0; info.nr()];
-    let derivative = |x: &[f64], ws: &mut Workspace| {
-        let mut d = vec![0.0; nq + nu];
-        projected_state_derivative(system.model, x, &r, &system.p, ws, &mut d).unwrap();
-        d
-    };
-    let h = 1e-6;
-    for (j, sj) in lin.states.iter().enumerate() {
-        let (mut xp, mut xm) = (x0.clone(), x0.clone());
-        xp[index(sj)] += h;
-        xm[index(sj)] -= h;
-        let (dp, dm) = (derivative(&xp, &mut ws), derivative(&xm, &mut ws));
-        for (i, si) in lin.states.iter().enumerate() {
-            let fd = (dp[index(si)] - dm[index(si)]) / (2.0 * h);
-            let exact = lin.a[(i, j)];
-            assert!(
-                (fd - exact).abs() <= 1e-6 * (1.0 + exact.abs()),
-                "dA[{si}]/d{sj}: exact {exact} vs central {fd}"
-            );
-        }
-    }
+    validation::assert_full_linearisation_agrees_with_central_differences(&benchmark(), 3.7);
 }
 
 /// Eigenvectors of the benchmark at 5 m/s: `A v = lambda v`, unit length, roll component real and
