@@ -1,6 +1,7 @@
 //! The chapter's rider-arms model (Moore 2012, "Rider Arms") with Jason seated on the Rigid bicycle,
 //! computed from his body measurements (`--params rigid+jason`).
 
+use approx::abs_diff_eq;
 use bicycle::linear::upright;
 use bicycle::modes::{eigenvalues_at, linspace};
 use bicycle::System;
@@ -83,12 +84,12 @@ fn the_nominal_arms_reach_the_grips_as_the_seated_rider_does() {
     .unwrap();
     let expected = seated.arms.right_arm_angles(at("q5"));
     for (name, want) in ["q9", "q10", "q11", "q12"].iter().zip(expected) {
-        assert!((at(name) - want).abs() < 1e-9, "{name}: solved {} seated {want}", at(name));
+        assert!(abs_diff_eq!(at(name), want, epsilon = 1e-9), "{name}: solved {} seated {want}", at(name));
     }
     for (right, left, sign) in
         [("q9", "q13", -1.0), ("q10", "q14", 1.0), ("q11", "q15", -1.0), ("q12", "q16", 1.0)]
     {
-        assert!((at(left) - sign * at(right)).abs() < 1e-12, "{left} mirrors {right}");
+        assert!(abs_diff_eq!(at(left), sign * at(right), epsilon = 1e-12), "{left} mirrors {right}");
     }
 }
 
@@ -119,7 +120,7 @@ fn seated_by_the_2011_rules_jason_gives_the_chapters_eigenvalues() {
         let (mut ours, pairs) = modes(&system, v);
         ours.sort_by(f64::total_cmp);
         for (a, b) in ours.iter().zip(real).chain([(&pairs[0].re, pair[0]), (&pairs[0].im, pair[1])]) {
-            assert!((a - b).abs() < 0.07, "at {v} m/s: ours {a}, the chapter's {b}");
+            assert!(abs_diff_eq!(*a, b, epsilon = 0.07), "at {v} m/s: ours {a}, the chapter's {b}");
         }
     }
 }

@@ -6,6 +6,7 @@
 //! (sources: moorepants/DynamicistToolKit@95e401d dtk/bicycle.py basu_to_moore_input, and
 //! mechmotum/symbrim@47b954c tests/test_bicycle/test_whipple_bicycle.py).
 
+use approx::relative_eq;
 use bicycle::models::whipple::Whipple;
 use bicycle::params::ParameterSet;
 use kane_runtime::Model;
@@ -75,8 +76,14 @@ fn every_acceleration_matches_table_1() {
     }
     let a = accelerations(&Q, &U, &p);
     for i in 0..8 {
-        let rel = (a[i] - UDOT[i]).abs() / UDOT[i].abs();
-        assert!(rel < 1e-11, "u{}' = {} but Table 1 gives {} (relative error {rel:e})", i + 1, a[i], UDOT[i]);
+        assert!(
+            relative_eq!(a[i], UDOT[i], max_relative = 1e-11),
+            "u{}' = {} but Table 1 gives {} (relative error {:e})",
+            i + 1,
+            a[i],
+            UDOT[i],
+            (a[i] - UDOT[i]).abs() / UDOT[i].abs()
+        );
     }
 }
 
@@ -113,10 +120,10 @@ fn second_derivatives_match_table_1_in_its_own_coordinates() {
     let basu = to_basu(&accelerations(&Q, &U, &p), set.get("rr").unwrap());
     for ((name, published, figures), ours) in TABLE_1.iter().zip(basu) {
         // Agreement to at least 11 significant figures (the table has 13-14).
-        let rel = (ours - published).abs() / published.abs();
         assert!(
-            rel < 1e-11,
-            "{name} = {ours} but Table 1 gives {published} ({figures} figures; relative error {rel:e})"
+            relative_eq!(ours, *published, max_relative = 1e-11),
+            "{name} = {ours} but Table 1 gives {published} ({figures} figures; relative error {:e})",
+            (ours - published).abs() / published.abs()
         );
     }
 }

@@ -1,6 +1,7 @@
 //! Combinations of the chapter's extensions reduce to their parts (issue: composable extensions), and
 //! their parameter sets are assembled from the parts' sets.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use bicycle::linear::linearize_reduced;
 use bicycle::modes::eigenvalues_at;
 use bicycle::System;
@@ -94,12 +95,13 @@ fn lateral_and_gyro_has_the_flywheel_dynamics_and_the_lateral_input() {
     for v in [0.5, 3.0, 7.0] {
         let (g, gl) = (linearize_reduced(&gyro, v).unwrap(), linearize_reduced(&both, v).unwrap());
         assert_eq!(g.states, gl.states);
-        assert!(max_abs(&(&g.a - &gl.a)) <= 1e-12 * max_abs(&g.a), "A differs from gyro's at {v} m/s");
+        // The same states, so the same shape (approx compares matrices entry by entry only).
+        assert!(abs_diff_eq!(g.a, gl.a, epsilon = 1e-12 * max_abs(&g.a)), "A differs from gyro's at {v} m/s");
         let (l, ll) = (linearize_reduced(&lateral, v).unwrap(), linearize_reduced(&light, v).unwrap());
         assert_eq!(l.states, ll.states);
         let inputs = ["T4", "T7", "Fcl"];
         let (bl, bll) = (columns(&l, &inputs), columns(&ll, &inputs));
-        assert!(max_abs(&(&bl - &bll)) <= 1e-12 * max_abs(&bl), "B differs from lateral's at {v} m/s");
+        assert!(abs_diff_eq!(bl, bll, epsilon = 1e-12 * max_abs(&bl)), "B differs from lateral's at {v} m/s");
     }
 }
 
@@ -112,13 +114,13 @@ fn lateral_and_lean_has_the_lean_dynamics_and_a_force_one_metre_up_is_a_roll_tor
     for v in [0.5, 3.0, 6.0] {
         let (l, b) = (linearize_reduced(&lean, v).unwrap(), linearize_reduced(&both, v).unwrap());
         assert_eq!(l.states, b.states);
-        assert!(max_abs(&(&l.a - &b.a)) <= 1e-12 * max_abs(&l.a), "A differs from lean's at {v} m/s");
+        assert!(abs_diff_eq!(l.a, b.a, epsilon = 1e-12 * max_abs(&l.a)), "A differs from lean's at {v} m/s");
         let inputs = ["T4", "T7", "T9"];
         let (bl, bb) = (columns(&l, &inputs), columns(&b, &inputs));
-        assert!(max_abs(&(&bl - &bb)) <= 1e-12 * max_abs(&bl), "B differs from lean's at {v} m/s");
+        assert!(abs_diff_eq!(bl, bb, epsilon = 1e-12 * max_abs(&bl)), "B differs from lean's at {v} m/s");
         // lateral-1m is given in the benchmark frame; its d4, d5 follow from this bicycle.
         let (t4, fcl) = (columns(&b, &["T4"]), columns(&b, &["Fcl"]));
-        assert!(max_abs(&(&t4 - &fcl)) <= 1e-12 * max_abs(&t4), "Fcl is not a roll torque at {v} m/s");
+        assert!(abs_diff_eq!(t4, fcl, epsilon = 1e-12 * max_abs(&t4)), "Fcl is not a roll torque at {v} m/s");
     }
 }
 
@@ -129,7 +131,7 @@ fn the_leaning_riders_lam_is_the_nominal_pitch() {
     let derived = System::new("lean", "browser-jason-lean", &[]).unwrap();
     assert!(!bicycle::params::ParameterSet::load("browser-jason-lean").unwrap().contains("lean.lam"));
     let lam = derived.parameter("lam").unwrap();
-    assert!((lam - published).abs() < 1e-11, "computed {lam}, published {published}");
+    assert_abs_diff_eq!(lam, published, epsilon = 1e-11);
     let given = System::new("lean", "browser-jason-lean", &set_lam(published)).unwrap();
     assert_eq!(given.parameter("lam"), Some(published));
     let err = System::new("lean", "browser-jason-lean", &set_lam(0.3)).unwrap_err();

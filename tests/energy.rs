@@ -1,6 +1,7 @@
 //! Physics check of the nonlinear Whipple model and the runtime together: the unforced bicycle
 //! conserves energy along a trajectory, and the integrated state stays on its constraint manifold.
 
+use approx::relative_eq;
 use bicycle::linear::upright;
 use bicycle::modes::linspace;
 use bicycle::System;
@@ -71,9 +72,13 @@ fn check_energy(name: &str, params: &str, overrides: &[(&str, f64)], speeds: &[(
     let mut fh = vec![0.0; info.nh()];
     let mut roll_max: f64 = 0.0;
     for (t, x) in solution.t.iter().zip(&solution.x) {
-        let drift = (energy(x, &mut ws) - e0).abs() / e0.abs();
+        let e = energy(x, &mut ws);
         // Measured: 2e-13 after 5 s with these tolerances.
-        assert!(drift < 1e-11, "{name}: energy drifted by {drift:e} (relative) at t = {t}");
+        assert!(
+            relative_eq!(e, e0, max_relative = 1e-11),
+            "{name}: energy drifted by {:e} (relative) at t = {t}",
+            (e - e0).abs() / e0.abs()
+        );
         // The integrated pitch itself stays on the manifold (measured: 2e-14 after 5 s).
         model.holonomic(&x[..nq], &p, &mut fh);
         assert!(fh[0].abs() < 1e-12, "{name}: holonomic residual {} at t = {t}", fh[0]);

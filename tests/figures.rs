@@ -1,6 +1,7 @@
 //! `bicycle figures`: every drawable figure of the chapter, with its data, the same bytes every run,
 //! drawn as the chapter shows it.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use bicycle::commands::FiguresRequest;
 use bicycle::figures::{figures, write_figures, write_figures_with, Figure, FIGURES, NOT_DRAWN};
 use bicycle::modes::{linspace, speed_sweep, Sweep, Vectors};
@@ -118,7 +119,8 @@ fn figure_4_14_is_the_childs_gyrobike_run() {
     let speed = &f.chart.panels[1].series[0].points;
     let rpm = &f.chart.panels[1].series[1].points;
     assert_eq!(speed.last().unwrap().0, 5.0, "5 s");
-    assert!((speed[0].1 - 0.5).abs() < 1e-12 && (rpm[0].1 + 5000.0).abs() < 1e-9);
+    assert_abs_diff_eq!(speed[0].1, 0.5, epsilon = 1e-12);
+    assert_abs_diff_eq!(rpm[0].1, -5000.0, epsilon = 1e-9);
     // The chapter: the steer decays into the fall, the forward speed rises slightly and the
     // flywheel's rate relative to the front wheel falls (it is measured against the front wheel).
     assert!(speed.last().unwrap().1 > speed[0].1);
@@ -173,7 +175,7 @@ fn the_phasor_figures_are_polar_as_published_a_panel_per_mode_with_its_eigenvalu
                 (a1, r1)
             };
             let largest = p.series.iter().map(|s| tip(s).1).fold(0.0, f64::max);
-            assert!((largest - 1.0).abs() < 1e-12, "figure {number}: {largest}");
+            assert!(abs_diff_eq!(largest, 1.0, epsilon = 1e-12), "figure {number}: {largest}");
         }
         // Titled with the mode's name and eigenvalue, as the data names them (one of each pair).
         for row in &f.data.rows {
@@ -238,7 +240,7 @@ fn the_flexible_riders_weave_is_the_chapters_in_its_sweep_and_its_figures() {
     let line = f.chart.panels[0].series.iter().find(|s| s.label == "weave").expect("a weave line");
     assert!(line.points.iter().all(|p| p.1 > 0.0), "{:?}", line.points);
     let at_5 = line.points.iter().find(|p| (p.0 - 5.0).abs() < 1e-9).unwrap().1;
-    assert!((at_5 - 1.267).abs() < 0.01, "{at_5}");
+    assert_abs_diff_eq!(at_5, 1.267, epsilon = 0.01);
     // Figure 4.20 shows that mode at 5 m/s: 1.267 +- 3.392j (the chapter reads 1.11 +- 3.43j).
     let f20 = figure("4.20");
     assert!(

@@ -3,6 +3,7 @@
 //! chapter's findings for the rider with its realistic joints, which come from the 2007 model's
 //! kinematics (`delorenzo-2007`, `bfr01 = 1`).
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use bicycle::linear::linearize_reduced;
 use bicycle::modes::{critical_speeds, eigenvalues_at, linspace, speed_sweep, Sweep, Vectors};
 use bicycle::System;
@@ -146,7 +147,8 @@ fn stiffer_and_more_damped_joints_approach_the_rigid_rider_and_a_stable_speed_ra
     let (c, rigid) = (critical_speeds(&stiff, 10.0).unwrap(), critical_speeds(&whipple, 10.0).unwrap());
     let (weave, capsize) = (c.weave.expect("a weave speed"), c.capsize.expect("a capsize speed"));
     assert!(weave < capsize, "stable between {weave} and {capsize} m/s");
-    assert!((weave - rigid.weave.unwrap()).abs() < 0.01 && (capsize - rigid.capsize.unwrap()).abs() < 0.01);
+    assert_abs_diff_eq!(weave, rigid.weave.unwrap(), epsilon = 0.01);
+    assert_abs_diff_eq!(capsize, rigid.capsize.unwrap(), epsilon = 0.01);
     assert!(largest_real_part(&stiff, 0.5 * (weave + capsize)) < 0.0);
 }
 
@@ -211,10 +213,6 @@ fn held_root(system: &System) -> Option<(f64, Vec<f64>)> {
     real_root(&second, &second.k, &[LOWER, LEAN, TWIST])
 }
 
-fn close(x: f64, y: f64, tol: f64) -> bool {
-    (x - y).abs() <= tol
-}
-
 #[test]
 fn the_exact_riders_real_root_is_its_upper_body_toppling_in_lean_and_twist() {
     // The unstable real root of the delorenzo numbers (every speed; the chapter does not describe
@@ -229,15 +227,25 @@ fn the_exact_riders_real_root_is_its_upper_body_toppling_in_lean_and_twist() {
     let p = |n: &str| s.parameter(n).unwrap();
     let k = second_order(&s, 0.0).k;
     let coupling = -p("mj") * p("g") * p("l7");
-    assert!(close(coupling, -200.124, 1e-9), "{coupling}");
+    assert!(abs_diff_eq!(coupling, -200.124, epsilon = 1e-9), "{coupling}");
     for j in [ROLL, LOWER, LEAN] {
-        assert!(close(k[(TWIST, j)], coupling, 1e-9) && close(k[(j, TWIST)], coupling, 1e-9), "{k}");
+        assert!(
+            abs_diff_eq!(k[(TWIST, j)], coupling, epsilon = 1e-9)
+                && abs_diff_eq!(k[(j, TWIST)], coupling, epsilon = 1e-9),
+            "{k}"
+        );
     }
     let lean = p("k10") + p("mj") * p("g") * p("l8");
     let lower = p("k9") * p("d5") * p("d5") + p("g") * (p("mh") * p("l6") + p("mj") * (p("d5") + p("l8")));
-    assert!(close(k[(TWIST, TWIST)], p("k11"), 1e-9) && close(k[(LEAN, LEAN)], lean, 1e-9), "{k}");
     assert!(
-        close(lean, 10.08, 1e-9) && close(k[(LOWER, LOWER)], lower, 1e-9) && close(lower, -32.9226, 1e-4)
+        abs_diff_eq!(k[(TWIST, TWIST)], p("k11"), epsilon = 1e-9)
+            && abs_diff_eq!(k[(LEAN, LEAN)], lean, epsilon = 1e-9),
+        "{k}"
+    );
+    assert!(
+        abs_diff_eq!(lean, 10.08, epsilon = 1e-9)
+            && abs_diff_eq!(k[(LOWER, LOWER)], lower, epsilon = 1e-9)
+            && abs_diff_eq!(lower, -32.9226, epsilon = 1e-4)
     );
 
     // The root at 2, 5 and 8 m/s, and its eigenvector: upper body lean and twist (with frame roll),
@@ -251,28 +259,38 @@ fn the_exact_riders_real_root_is_its_upper_body_toppling_in_lean_and_twist() {
     let no_coupling = rider_with(&[("l7", 0.0)]);
     for (v, rate, upper, lower, rigid) in measured {
         let (root, share) = free_root(&s, v);
-        assert!(close(root, rate, 5e-4), "{root} at {v} m/s");
-        assert!(close(root, largest_real_root(&s, v), 1e-8), "{root} at {v} m/s");
+        assert!(abs_diff_eq!(root, rate, epsilon = 5e-4), "{root} at {v} m/s");
+        assert!(abs_diff_eq!(root, largest_real_root(&s, v), epsilon = 1e-8), "{root} at {v} m/s");
         assert!(
-            close(share[LEAN] + share[TWIST], upper, 5e-3) && close(share[LOWER], lower, 3e-3),
+            abs_diff_eq!(share[LEAN] + share[TWIST], upper, epsilon = 5e-3)
+                && abs_diff_eq!(share[LOWER], lower, epsilon = 3e-3),
             "{share:?}"
         );
         // A seat 100 times stiffer (k9 d5^2 = 59,290 N m/rad) leaves it, a little faster.
         let (stiff, share) = free_root(&rigid_seat, v);
-        assert!(close(stiff, rigid, 5e-4) && share[LOWER] < 1e-3, "{stiff} at {v} m/s: {share:?}");
+        assert!(
+            abs_diff_eq!(stiff, rigid, epsilon = 5e-4) && share[LOWER] < 1e-3,
+            "{stiff} at {v} m/s: {share:?}"
+        );
         // Without the coupling no real root is unstable but the bicycle's capsize at 8 m/s (0.2994,
         // roll 0.78 of the eigenvector; 2 m/s: -0.513, 5 m/s: -9.110).
         let (free, share) = free_root(&no_coupling, v);
         if v < 8.0 {
             assert!(free < 0.0, "l7 = 0: {free} at {v} m/s");
         } else {
-            assert!(close(free, 0.2994, 5e-4) && share[ROLL] > 0.75, "l7 = 0: {free} at {v} m/s {share:?}");
+            assert!(
+                abs_diff_eq!(free, 0.2994, epsilon = 5e-4) && share[ROLL] > 0.75,
+                "l7 = 0: {free} at {v} m/s {share:?}"
+            );
         }
     }
     // A twist spring as stiff as the coupling is not enough (k11 = 200: 1.2877 at 5 m/s); the root
     // crosses zero at k11 = 1336.5 N m/rad at 5 m/s (1127.7 at 2 m/s).
     let twist = |k11: f64| free_root(&rider_with(&[("k11", k11)]), 5.0).0;
-    assert!(close(twist(200.0), 1.2877, 5e-4) && close(twist(1000.0), 0.1549, 5e-4));
+    assert!(
+        abs_diff_eq!(twist(200.0), 1.2877, epsilon = 5e-4)
+            && abs_diff_eq!(twist(1000.0), 0.1549, epsilon = 5e-4)
+    );
     assert!(twist(1300.0) > 0.0 && twist(1375.0) < 0.0, "{} {}", twist(1300.0), twist(1375.0));
 }
 
@@ -282,18 +300,22 @@ fn on_a_held_frame_the_upper_body_topples_on_a_rigid_seat_unless_k11_beats_its_s
     // lean and 0.53 twist; with a rigid seat (k9 = 1e7 N/m) 2.7157.
     let s = rider((1.0, 1.0));
     let (root, share) = held_root(&s).unwrap();
-    assert!(close(root, 2.7355, 5e-4) && close(share[1], 0.429, 5e-3) && close(share[2], 0.526, 5e-3));
+    assert!(
+        abs_diff_eq!(root, 2.7355, epsilon = 5e-4)
+            && abs_diff_eq!(share[1], 0.429, epsilon = 5e-3)
+            && abs_diff_eq!(share[2], 0.526, epsilon = 5e-3)
+    );
     let at_8 = second_order(&s, 8.0);
-    assert!(close(real_root(&at_8, &at_8.k, &[LOWER, LEAN, TWIST]).unwrap().0, root, 1e-9));
+    assert_abs_diff_eq!(real_root(&at_8, &at_8.k, &[LOWER, LEAN, TWIST]).unwrap().0, root, epsilon = 1e-9);
     let rigid = |k11: f64| held_root(&rider_with(&[("k9", 1e7), ("k11", k11)])).unwrap().0;
-    assert!(close(rigid(20.5), 2.7157, 5e-4));
+    assert_abs_diff_eq!(rigid(20.5), 2.7157, epsilon = 5e-4);
     // With the lower body held the upper body stands if its lean-twist stiffness is positive
     // definite, k11 (k10 + mj g l8) > (mj g l7)^2: k11 > 3973.2 N m/rad. The model agrees (the
     // root is +0.004 at 2% below, -0.004 at 2% above; with k9 = 1e5, 3973.2 becomes 4085.4).
     let p = |n: &str| s.parameter(n).unwrap();
     let (mg, lean) = (p("mj") * p("g"), p("k10") + p("mj") * p("g") * p("l8"));
     let bound = (mg * p("l7")).powi(2) / lean;
-    assert!(close(bound, 3973.2, 0.05), "{bound}");
+    assert!(abs_diff_eq!(bound, 3973.2, epsilon = 0.05), "{bound}");
     assert!(
         rigid(0.98 * bound) > 0.0 && rigid(1.02 * bound) < 0.0,
         "{} {}",
@@ -306,10 +328,10 @@ fn on_a_held_frame_the_upper_body_topples_on_a_rigid_seat_unless_k11_beats_its_s
     // k9 d5^2 > 552.3 N m/rad (k9 > 931.5 N/m) but the positive definite lean block,
     // K99 (k10 + mj g l8) > (mj g l8)^2: k9 > 3250.3 N/m.
     let uncoupled = |k9: f64| held_root(&rider_with(&[("l7", 0.0), ("k9", k9)])).unwrap().0;
-    assert!(close(uncoupled(p("k9")), 1.2816, 5e-4));
+    assert_abs_diff_eq!(uncoupled(p("k9")), 1.2816, epsilon = 5e-4);
     let toppling = -p("g") * (p("mh") * p("l6") + p("mj") * (p("d5") + p("l8")));
     let seat = ((mg * p("l8")).powi(2) / lean + toppling) / (p("d5") * p("d5"));
-    assert!(close(seat, 3250.3, 0.05), "{seat}");
+    assert!(abs_diff_eq!(seat, 3250.3, epsilon = 0.05), "{seat}");
     assert!(uncoupled(1000.0) > 1.0 && uncoupled(0.95 * seat) > 0.0 && uncoupled(1.05 * seat) < 0.0);
 }
 
@@ -385,11 +407,17 @@ fn the_weave_at_5_m_s_beside_the_chapters() {
     // testconstants.m's upper body of 38 kg gives 1.233 +- 3.433j.
     let whipple = eigenvalues_at(&System::new("whipple", "benchmark", &[]).unwrap(), 5.0).unwrap();
     let weave = whipple.iter().find(|z| z.im > 0.0).unwrap();
-    assert!((weave.re + 0.76).abs() < 0.03 && (weave.im - 4.33).abs() < 0.15, "{weave}");
+    assert!(
+        abs_diff_eq!(weave.re, -0.76, epsilon = 0.03) && abs_diff_eq!(weave.im, 4.33, epsilon = 0.15),
+        "{weave}"
+    );
     let (sweep, m) = weave_2007(&rider_2007(&[]));
     let flexible = sweep.eigenvalues[50][m];
     let flexible = if flexible.im < 0.0 { flexible.conj() } else { flexible };
-    assert!((flexible.re - 1.11).abs() < 0.2 && (flexible.im - 3.43).abs() < 0.1, "{flexible}");
+    assert!(
+        abs_diff_eq!(flexible.re, 1.11, epsilon = 0.2) && abs_diff_eq!(flexible.im, 3.43, epsilon = 0.1),
+        "{flexible}"
+    );
 }
 
 #[test]
@@ -419,14 +447,26 @@ fn the_2007_slip_takes_the_gravity_coupling_out_of_the_twist_equation() {
     let coupling = -p("mj") * p("g") * p("l7");
     let (e, s) = (second_order(&exact, 0.0), second_order(&slipped, 0.0));
     for j in [ROLL, LOWER, LEAN] {
-        assert!(s.k[(TWIST, j)].abs() < 1e-9 && close(s.k[(j, TWIST)], coupling, 1e-9), "{}", s.k);
-        assert!(close(e.k[(TWIST, j)], coupling, 1e-9), "{}", e.k);
+        assert!(
+            s.k[(TWIST, j)].abs() < 1e-9 && abs_diff_eq!(s.k[(j, TWIST)], coupling, epsilon = 1e-9),
+            "{}",
+            s.k
+        );
+        assert!(abs_diff_eq!(e.k[(TWIST, j)], coupling, epsilon = 1e-9), "{}", e.k);
     }
     let swung = p("mj") * p("g") * (p("l8") + p("d5") - p("l6"));
-    assert!(close(s.k[(LEAN, LOWER)], swung, 1e-9) && close(swung, -243.2880, 1e-4), "{}", s.k);
-    assert!(close(e.k[(LEAN, LOWER)], p("mj") * p("g") * p("l8"), 1e-9), "{}", e.k);
+    assert!(
+        abs_diff_eq!(s.k[(LEAN, LOWER)], swung, epsilon = 1e-9)
+            && abs_diff_eq!(swung, -243.2880, epsilon = 1e-4),
+        "{}",
+        s.k
+    );
+    assert!(abs_diff_eq!(e.k[(LEAN, LOWER)], p("mj") * p("g") * p("l8"), epsilon = 1e-9), "{}", e.k);
     let twist_inertia = p("ij33") + p("mj") * p("l7") * p("l7");
-    assert!(close(s.m[(TWIST, TWIST)], p("ij33"), 1e-9) && close(e.m[(TWIST, TWIST)], twist_inertia, 1e-9));
+    assert!(
+        abs_diff_eq!(s.m[(TWIST, TWIST)], p("ij33"), epsilon = 1e-9)
+            && abs_diff_eq!(e.m[(TWIST, TWIST)], twist_inertia, epsilon = 1e-9)
+    );
     // That row alone switches the root (same dampers, c10 = c11 = 0): the exact model without it
     // has no unstable real root, the 2007 one with it a faster one than the exact.
     let measured =
@@ -441,8 +481,14 @@ fn the_2007_slip_takes_the_gravity_coupling_out_of_the_twist_equation() {
             real_root(second, &k, &[0, 1, 2, 3, 4]).unwrap().0
         };
         let (root, share) = real_root(&e, &e.k, &[0, 1, 2, 3, 4]).unwrap();
-        assert!(close(root, exact_rate, 5e-4) && share[LEAN] + share[TWIST] > 0.7, "{root} {share:?}");
-        assert!(close(toggled(&e, -coupling), without, 5e-4), "exact without the row at {v} m/s");
-        assert!(close(toggled(&s, coupling), with, 5e-4), "2007 with the row at {v} m/s");
+        assert!(
+            abs_diff_eq!(root, exact_rate, epsilon = 5e-4) && share[LEAN] + share[TWIST] > 0.7,
+            "{root} {share:?}"
+        );
+        assert!(
+            abs_diff_eq!(toggled(&e, -coupling), without, epsilon = 5e-4),
+            "exact without the row at {v} m/s"
+        );
+        assert!(abs_diff_eq!(toggled(&s, coupling), with, epsilon = 5e-4), "2007 with the row at {v} m/s");
     }
 }

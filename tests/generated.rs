@@ -1,5 +1,6 @@
 //! The checked-in `generated/` code: fresh, deterministic, and equal to the engine's interpreter.
 
+use approx::abs_diff_eq;
 use kane::Interpreter;
 use std::path::Path;
 
@@ -43,8 +44,9 @@ impl Rng {
 /// is not within 1e-12 of the output's scale: the chains of operations are a few dozen deep.
 const ROUNDING: f64 = 64.0;
 
+/// Within 1e-12 of `scale` (at least one).
 fn close(a: f64, b: f64, scale: f64) -> bool {
-    (a - b).abs() <= 1e-12 * scale.max(1.0)
+    abs_diff_eq!(a, b, epsilon = 1e-12 * scale.max(1.0))
 }
 
 /// Every generated function of every catalogue model against the interpreter of the engine's own
@@ -318,7 +320,10 @@ fn generated_eliminations_equal_the_general_solve() {
                     compared += 1;
                     let scale = general.iter().fold(1.0f64, |m, x| m.max(x.abs()));
                     for (i, (g, f)) in general.iter().zip(&fast).enumerate() {
-                        assert!((g - f).abs() <= 1e-9 * scale, "{name}: u{i}' general {g}, fixed {f}");
+                        assert!(
+                            abs_diff_eq!(g, f, epsilon = 1e-9 * scale),
+                            "{name}: u{i}' general {g}, fixed {f}"
+                        );
                     }
                 }
                 Some(false) => refused += 1,

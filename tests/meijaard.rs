@@ -9,6 +9,7 @@
 // Reference values keep every digit of their source.
 #![allow(clippy::excessive_precision)]
 
+use approx::{abs_diff_eq, assert_abs_diff_eq, relative_eq};
 use bicycle::linear::{canonical, linearize_reduced};
 use bicycle::modes::{critical_speeds, eigenvalues_at, whipple_modes};
 use bicycle::System;
@@ -23,8 +24,11 @@ fn check_matrix(name: &str, got: &DMatrix<f64>, expected: [[f64; 2]; 2], tol: f6
     for i in 0..2 {
         for j in 0..2 {
             let (g, e) = (got[(i, j)], expected[i][j]);
-            let err = if e == 0.0 { g.abs() } else { (g - e).abs() / e.abs() };
-            assert!(err < tol, "{name}[{i}][{j}] = {g:.17} but the benchmark gives {e:.17} (error {err:e})");
+            let (absolute, error) = if e == 0.0 { (tol, g.abs()) } else { (0.0, (g - e).abs() / e.abs()) };
+            assert!(
+                relative_eq!(g, e, epsilon = absolute, max_relative = tol),
+                "{name}[{i}][{j}] = {g:.17} but the benchmark gives {e:.17} (error {error:e})"
+            );
         }
     }
 }
@@ -109,10 +113,6 @@ const EIGENVALUES: [(f64, [f64; 4], f64); 11] = [
     ),
 ];
 
-fn close(got: f64, expected: f64, tol: f64) -> bool {
-    (got - expected).abs() <= tol * expected.abs().max(1.0)
-}
-
 #[test]
 fn eigenvalues_equal_table_2_to_1e_11() {
     let system = benchmark();
@@ -120,7 +120,7 @@ fn eigenvalues_equal_table_2_to_1e_11() {
         let modes = whipple_modes(&eigenvalues_at(&system, v).unwrap()).expect("four eigenvalues");
         let check = |what: &str, got: f64, expected: f64| {
             assert!(
-                close(got, expected, 1e-11),
+                relative_eq!(got, expected, epsilon = 1e-11, max_relative = 1e-11),
                 "{what} at {v} m/s is {got:.16} but Table 2 gives {expected:.16}"
             );
         };
@@ -138,7 +138,10 @@ fn critical_speeds_equal_table_2a_to_1e_10() {
     let c = critical_speeds(&benchmark(), 10.0).unwrap();
     let check = |what: &str, got: Option<f64>, expected: f64| {
         let got = got.unwrap_or_else(|| panic!("no {what} speed found"));
-        assert!(close(got, expected, 1e-10), "{what} speed {got:.16} but Table 2(a) gives {expected:.16}");
+        assert!(
+            relative_eq!(got, expected, epsilon = 1e-10, max_relative = 1e-10),
+            "{what} speed {got:.16} but Table 2(a) gives {expected:.16}"
+        );
     };
     check("weave", c.weave, 4.2923825363411039587);
     check("capsize", c.capsize, 6.0242620153883588899);
@@ -163,7 +166,10 @@ fn state_space_at_5_2_m_per_s_equals_the_printed_digits() {
         for (i, row) in expected.iter().enumerate() {
             for (j, &e) in row.iter().enumerate() {
                 let g = got[(i, j)];
-                assert!((g - e).abs() <= 5e-9, "{name}[{i}][{j}] = {g} but the printed value is {e}");
+                assert!(
+                    abs_diff_eq!(g, e, epsilon = 5e-9),
+                    "{name}[{i}][{j}] = {g} but the printed value is {e}"
+                );
             }
         }
     };
@@ -191,7 +197,7 @@ fn eigenvectors_are_unit_phase_fixed_and_tracked() {
     for (lambda, v) in sweep.eigenvalues[1].iter().zip(&sweep.eigenvectors[1]) {
         let residual = (&a * v - v * *lambda).norm();
         assert!(residual < 1e-12 * (1.0 + lambda.norm()), "A v - lambda v = {residual:e} for {lambda}");
-        assert!((v.norm() - 1.0).abs() < 1e-14);
+        assert_abs_diff_eq!(v.norm(), 1.0, epsilon = 1e-14);
         assert!(v[roll].im == 0.0 && v[roll].re > 0.0, "roll component {} is not real and positive", v[roll]);
     }
 }

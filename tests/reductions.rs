@@ -1,5 +1,6 @@
 //! Reductions of the chapter's extensions to the Whipple bicycle (DESIGN section 7, rung 4).
 
+use approx::abs_diff_eq;
 use bicycle::linear::linearize_reduced;
 use bicycle::System;
 use kane_runtime::DMatrix;
@@ -22,7 +23,8 @@ fn lateral_force_model_without_the_force_is_the_whipple_model() {
     for v in [0.5, 3.0, 6.0] {
         let (w, l) = (linearize_reduced(&whipple, v).unwrap(), linearize_reduced(&lateral, v).unwrap());
         assert_eq!(l.states, w.states);
-        assert!(max_abs(&(&l.a - &w.a)) <= 1e-12 * max_abs(&w.a), "A differs at {v} m/s");
+        // The same states, so the same shape (approx compares matrices entry by entry only).
+        assert!(abs_diff_eq!(l.a, w.a, epsilon = 1e-12 * max_abs(&w.a)), "A differs at {v} m/s");
     }
 }
 
@@ -33,8 +35,10 @@ fn lateral_force_one_metre_above_the_rear_contact_is_a_roll_torque() {
         let l = linearize_reduced(&lateral, v).unwrap();
         assert_eq!(l.inputs, ["T4", "T7", "Fcl"]);
         let (t4, fcl) = (l.b.column(0), l.b.column(2));
-        let diff = (t4 - fcl).abs().max();
-        assert!(diff <= 1e-12 * t4.abs().max(), "at {v} m/s the Fcl column {fcl} differs from T4's {t4}");
+        assert!(
+            abs_diff_eq!(fcl, t4, epsilon = 1e-12 * t4.abs().max()),
+            "at {v} m/s the Fcl column {fcl} differs from T4's {t4}"
+        );
     }
 }
 
@@ -67,8 +71,10 @@ fn flywheel_turning_with_the_front_wheel_is_extra_front_wheel_inertia() {
     for v in [0.5, 3.0, 6.0] {
         let (g, w) = (linearize_reduced(&gyro, v).unwrap(), linearize_reduced(&whipple, v).unwrap());
         assert_eq!(g.states, w.states, "the flywheel angle and rate decouple");
-        assert!(max_abs(&(&g.a - &w.a)) <= 1e-12 * max_abs(&w.a), "A differs at {v} m/s");
-        assert!(max_abs(&(g.b.columns(0, 2) - &w.b)) <= 1e-12 * max_abs(&w.b), "B differs at {v} m/s");
+        assert!(abs_diff_eq!(g.a, w.a, epsilon = 1e-12 * max_abs(&w.a)), "A differs at {v} m/s");
+        let b = g.b.columns(0, 2).into_owned();
+        assert_eq!(b.shape(), w.b.shape());
+        assert!(abs_diff_eq!(b, w.b, epsilon = 1e-12 * max_abs(&w.b)), "B differs at {v} m/s");
     }
 }
 

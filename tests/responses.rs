@@ -1,5 +1,6 @@
 //! Linear responses (`bicycle::response`) checked against each other and the chapter's claim.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq, relative_eq};
 use bicycle::response::{bode, time_response};
 use bicycle::System;
 
@@ -14,7 +15,7 @@ fn a_lateral_force_one_metre_above_the_rear_contact_responds_like_a_roll_torque(
     let force = time_response(&lateral, 5.0, "Fcl", false, 4.0, 201).unwrap();
     let scale = torque.x.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
     for (a, b) in torque.x.iter().flatten().zip(force.x.iter().flatten()) {
-        assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
+        assert_abs_diff_eq!(a, b, epsilon = 1e-12 * scale);
     }
 }
 
@@ -29,7 +30,7 @@ fn the_impulse_response_is_the_rate_of_the_step_response() {
             let rate = (step.x[k + 1][s] - step.x[k - 1][s]) / (2.0 * h);
             let exact = impulse.x[k][s];
             assert!(
-                (rate - exact).abs() < 1e-4 * (1.0 + exact.abs()),
+                abs_diff_eq!(rate, exact, epsilon = 1e-4 * (1.0 + exact.abs())),
                 "state {s} at step {k}: {rate} vs {exact}"
             );
         }
@@ -46,7 +47,7 @@ fn the_step_response_settles_to_the_zero_frequency_gain() {
         let final_value = settled.x.last().unwrap()[s];
         let magnitude = 10f64.powf(gain.magnitude_db[0][s] / 20.0);
         assert!(
-            (final_value.abs() - magnitude).abs() < 1e-6 * magnitude,
+            relative_eq!(final_value.abs(), magnitude, max_relative = 1e-6),
             "{name}: {final_value} vs |H(0)| = {magnitude}"
         );
     }

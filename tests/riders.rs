@@ -1,6 +1,7 @@
 //! Riders from body measurements in every analysis: `--params BICYCLE+RIDER` seats a Yeadon rider,
 //! and each model takes the parts of the rider it models as its own bodies.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq};
 use bicycle::modes::eigenvalues_at;
 use bicycle::params::benchmark_to_moore;
 use bicycle::rider::{seat, BicycleGeometry, Rider};
@@ -22,12 +23,12 @@ fn a_seated_rider_is_lumped_into_the_whipple_rear_frame() {
     for (v, &x) in system.info().parameters.iter().zip(&system.p) {
         assert_eq!(Some(x), expected.get(v.name), "{}", v.name);
     }
-    assert!((system.parameter("mc").unwrap() - (83.5 + 22.9)).abs() < 1e-12);
+    assert_abs_diff_eq!(system.parameter("mc").unwrap(), 83.5 + 22.9, epsilon = 1e-12);
     // The bicycle alone is a set too, and the lateral-force point comes with the Rigid bicycle.
     let bare = System::new("whipple", "rigid", &[]).unwrap();
     assert_eq!(bare.parameter("mc"), Some(22.9));
     let lateral = System::new("lateral", "rigid+jason", &[]).unwrap();
-    assert!((lateral.parameter("d4").unwrap() - 0.37909067323015344).abs() < 1e-14);
+    assert_abs_diff_eq!(lateral.parameter("d4").unwrap(), 0.37909067323015344, epsilon = 1e-14);
 }
 
 #[test]
@@ -38,7 +39,10 @@ fn a_leaning_rider_is_the_seated_riders_upper_body_and_a_stiff_hinge_welds_it_ba
     let stiff = [("k9".to_string(), 1e7), ("c9".to_string(), 0.0)];
     let lean = System::new("lean", "gyro+child", &stiff).unwrap();
     let mass = lean.parameter("mc").unwrap() + lean.parameter("mg").unwrap();
-    assert!((mass - rigid.parameter("mc").unwrap()).abs() < 1e-12, "the rider is split, not lost");
+    assert!(
+        abs_diff_eq!(mass, rigid.parameter("mc").unwrap(), epsilon = 1e-12),
+        "the rider is split, not lost"
+    );
     // Torso, head and arms: 44% of the child (Jason's are 58% of him).
     assert!(
         (0.4..0.5).contains(&(lean.parameter("mg").unwrap() / 18.96)),

@@ -1,5 +1,6 @@
 //! Nonlinear simulation from the upright motion (`bicycle::simulate`).
 
+use approx::assert_relative_eq;
 use bicycle::simulate::{simulate, SimulationConfig};
 use bicycle::System;
 
@@ -19,7 +20,7 @@ fn inside_the_stable_speed_range_a_roll_kick_dies_away() {
     assert!(peak > 0.02 && late < peak / 10.0, "roll peak {peak}, late {late}");
     let e0 = sim.energy[0];
     for (e, r) in sim.energy.iter().zip(&sim.residual) {
-        assert!((e - e0).abs() < 1e-9 * e0, "energy {e} vs {e0}");
+        assert_relative_eq!(*e, e0, max_relative = 1e-9);
         assert!(*r < 1e-10, "constraint residual {r}");
     }
     assert_eq!(sim.lateral, ["q4", "q7"]);

@@ -1,6 +1,7 @@
 //! The command-line contract of DESIGN section 6: outputs scripts rely on, and bad input reported as
 //! one sentence with exit status 2.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use serde_json::Value;
 use std::process::Command;
 
@@ -61,10 +62,10 @@ fn eval_reproduces_basu_mandal_from_the_independent_state() {
     let expected = [("u4", 7.855528112824374), ("u7", 4.6198904039391895), ("u3", -0.8353281706376822)];
     for (name, x) in expected {
         let got = v["udot"][name].as_f64().unwrap();
-        assert!((got - x).abs() < 1e-11 * x.abs(), "{name}' = {got}, expected {x}");
+        assert!(relative_eq!(got, x, max_relative = 1e-11), "{name}' = {got}, expected {x}");
     }
-    assert!((v["q"]["q5"].as_f64().unwrap() - 0.3300446174593725).abs() < 1e-12);
-    assert!((v["u"]["u3"].as_f64().unwrap() + 0.7830033527065).abs() < 1e-12);
+    assert_abs_diff_eq!(v["q"]["q5"].as_f64().unwrap(), 0.3300446174593725, epsilon = 1e-12);
+    assert_abs_diff_eq!(v["u"]["u3"].as_f64().unwrap(), -0.7830033527065, epsilon = 1e-12);
 }
 
 #[test]
@@ -72,8 +73,8 @@ fn linearize_json_has_the_benchmark_state_space() {
     let v = json(&["linearize", "--speed", "5.2", "--format", "json"]);
     assert_eq!(v["states"], serde_json::json!(["q4", "q7", "u4", "u7"]));
     assert_eq!(v["inputs"], serde_json::json!(["T4", "T7"]));
-    assert!((v["A"][2][0].as_f64().unwrap() - 9.48977445).abs() < 5e-9);
-    assert!((v["B"][3][1].as_f64().unwrap() - 4.32384018).abs() < 5e-9);
+    assert_abs_diff_eq!(v["A"][2][0].as_f64().unwrap(), 9.48977445, epsilon = 5e-9);
+    assert_abs_diff_eq!(v["B"][3][1].as_f64().unwrap(), 4.32384018, epsilon = 5e-9);
 }
 
 #[test]
@@ -95,8 +96,8 @@ fn sweep_varies_a_parameter() {
 #[test]
 fn critical_speeds_json() {
     let v = json(&["critical-speeds", "--format", "json"]);
-    assert!((v["weave"].as_f64().unwrap() - 4.2923825363411).abs() < 1e-10);
-    assert!((v["capsize"].as_f64().unwrap() - 6.0242620153884).abs() < 1e-10);
+    assert_abs_diff_eq!(v["weave"].as_f64().unwrap(), 4.2923825363411, epsilon = 1e-10);
+    assert_abs_diff_eq!(v["capsize"].as_f64().unwrap(), 6.0242620153884, epsilon = 1e-10);
 }
 
 #[test]
@@ -137,10 +138,10 @@ fn params_shows_a_set_in_moore_form() {
 fn linearize_canonical_gives_the_benchmark_matrices() {
     let v = json(&["linearize", "--canonical", "--format", "json"]);
     // Meijaard et al. 2007, section 5.3.
-    assert!((v["M"][0][0].as_f64().unwrap() - 80.81722).abs() < 1e-10);
-    assert!((v["C1"][0][1].as_f64().unwrap() - 33.86641391492494).abs() < 1e-10);
-    assert!((v["K0"][1][1].as_f64().unwrap() + 0.80329488458618).abs() < 1e-12);
-    assert!((v["K2"][0][1].as_f64().unwrap() - 76.59734589573222).abs() < 1e-10);
+    assert_abs_diff_eq!(v["M"][0][0].as_f64().unwrap(), 80.81722, epsilon = 1e-10);
+    assert_abs_diff_eq!(v["C1"][0][1].as_f64().unwrap(), 33.86641391492494, epsilon = 1e-10);
+    assert_abs_diff_eq!(v["K0"][1][1].as_f64().unwrap(), -0.80329488458618, epsilon = 1e-12);
+    assert_abs_diff_eq!(v["K2"][0][1].as_f64().unwrap(), 76.59734589573222, epsilon = 1e-10);
 }
 
 #[test]
@@ -157,7 +158,7 @@ fn params_accepts_a_bicycleparameters_text_file() {
     let from_file = json(&["critical-speeds", "--params", file, "--format", "json"]);
     let builtin = json(&["critical-speeds", "--format", "json"]);
     let (a, b) = (from_file["weave"].as_f64().unwrap(), builtin["weave"].as_f64().unwrap());
-    assert!((a - b).abs() < 1e-12, "weave speed from the file {a} vs built-in {b}");
+    assert!(abs_diff_eq!(a, b, epsilon = 1e-12), "weave speed from the file {a} vs built-in {b}");
     // A typo in the file is reported with the file and line.
     std::fs::write(&path, text.replace("mB = 85.0", "mB = 85.o")).unwrap();
     check_error(&["critical-speeds", "--params", file], "line 11");
@@ -315,7 +316,7 @@ fn a_simulation_that_falls_ends_at_the_fall() {
     assert_eq!(t.last().unwrap().as_f64().unwrap(), fell, "the series ends at the fall");
     let roll = v["q"]["q4"].as_array().unwrap().last().unwrap().as_f64().unwrap();
     assert!(
-        (roll.abs() - std::f64::consts::FRAC_PI_3).abs() < 1e-6,
+        abs_diff_eq!(roll.abs(), std::f64::consts::FRAC_PI_3, epsilon = 1e-6),
         "roll at the fall is the fall angle: {roll}"
     );
     assert_eq!(v["energy"].as_array().unwrap().len(), t.len());
@@ -381,7 +382,7 @@ fn simulate_reports_the_trajectory_energy_and_residual() {
     assert_eq!(v["q"]["q4"].as_array().unwrap().len(), 11);
     assert!(v["fell"].is_null());
     let e: Vec<f64> = v["energy"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-    assert!((e[10] - e[0]).abs() < 1e-8 * e[0]);
+    assert_relative_eq!(e[10], e[0], max_relative = 1e-8);
     check_error(&["simulate", "--speed", "5", "--t-end", "0"], "duration");
 }
 
@@ -438,17 +439,23 @@ fn a_set_written_as_toml_reads_back_to_the_same_bicycle() {
 #[test]
 fn rider_reports_the_body_and_its_segments_in_the_yeadon_frame() {
     let v = json(&["rider", "jason", "--format", "json"]);
-    assert!((v["mass"].as_f64().unwrap() - 83.5).abs() < 1e-9, "scaled to the file's totalmass");
+    assert!(
+        abs_diff_eq!(v["mass"].as_f64().unwrap(), 83.5, epsilon = 1e-9),
+        "scaled to the file's totalmass"
+    );
     assert_eq!(v["com"].as_array().unwrap().len(), 3);
     assert_eq!(v["inertia"].as_array().unwrap().len(), 3);
     let segments = v["segments"].as_object().unwrap();
     let names: Vec<&str> = segments.keys().map(String::as_str).collect();
     assert_eq!(names, ["P", "T", "C", "A1", "A2", "B1", "B2", "J1", "J2", "K1", "K2"]);
     let total: f64 = segments.values().map(|s| s["mass"].as_f64().unwrap()).sum();
-    assert!((total - 83.5).abs() < 1e-9);
+    assert_abs_diff_eq!(total, 83.5, epsilon = 1e-9);
     // Another density set changes the body, and a measurement file works as a name does.
     let chandler = json(&["rider", "jason", "--densities", "chandler", "--format", "json"]);
-    assert!((chandler["mass"].as_f64().unwrap() - 83.5).abs() < 1e-9, "totalmass fixes the mass");
+    assert!(
+        abs_diff_eq!(chandler["mass"].as_f64().unwrap(), 83.5, epsilon = 1e-9),
+        "totalmass fixes the mass"
+    );
     assert_ne!(chandler["com"], v["com"]);
 }
 
@@ -456,8 +463,8 @@ fn rider_reports_the_body_and_its_segments_in_the_yeadon_frame() {
 fn rider_seated_on_a_bicycle_gives_the_benchmark_rider_and_the_arms() {
     let v = json(&["rider", "jason", "--seat-on", "rigid", "--format", "json"]);
     assert_eq!(v["configuration"].as_object().unwrap().len(), 21);
-    assert!((v["rider"]["mB"].as_f64().unwrap() - 83.5).abs() < 1e-9);
-    assert!((v["combined"]["mB"].as_f64().unwrap() - 106.4).abs() < 1e-9);
+    assert_abs_diff_eq!(v["rider"]["mB"].as_f64().unwrap(), 83.5, epsilon = 1e-9);
+    assert_abs_diff_eq!(v["combined"]["mB"].as_f64().unwrap(), 106.4, epsilon = 1e-9);
     assert_eq!(v["configuration"]["somersault"], 0.284488668, "the hunch of Jason's Rigid file");
     for name in ["d6", "d7", "d8", "d9", "d10", "d11", "d12", "d13", "l5", "l6", "mg", "mh", "mi", "mj"] {
         assert!(v["arms"][name].is_number(), "arms parameter {name}");
@@ -472,6 +479,6 @@ fn params_seat_a_rider_computed_from_measurements() {
     let published = json(&["critical-speeds", "--params", "rigid-jason", "--format", "json"]);
     // Today's seating rules against the 2011 ones behind the published set (see crates/bicycle/src/rider).
     let (a, b) = (seated["weave"].as_f64().unwrap(), published["weave"].as_f64().unwrap());
-    assert!((a - b).abs() < 0.1, "weave {a} from measurements, {b} published");
+    assert!(abs_diff_eq!(a, b, epsilon = 0.1), "weave {a} from measurements, {b} published");
     check_error(&["eig", "--params", "jason", "--speeds", "0:1:2"], "`jason`");
 }

@@ -3,7 +3,8 @@
 
 mod common;
 
-use common::{assert_close, eval, Rng};
+use approx::{assert_relative_eq, relative_eq};
+use common::{eval, Rng};
 use kane::{Expr, Mat3, Point, ReferenceFrame, UnrelatedFrames, Vector};
 use std::f64::consts::PI;
 
@@ -80,18 +81,18 @@ fn eval_v3(v: &[Expr; 3], values: &[(Expr, f64)]) -> [f64; 3] {
     [v[0], v[1], v[2]]
 }
 
+/// `got` is `want` to `tol`, absolute near zero and relative beyond one, entry by entry.
 fn assert_m3(what: &str, got: &M3, want: &M3, tol: f64) {
-    for i in 0..3 {
-        for j in 0..3 {
-            assert_close(&format!("{what}[{i}][{j}]"), got[i][j], want[i][j], tol);
-        }
-    }
+    let (g, w) = (got.as_flattened(), want.as_flattened());
+    assert!(relative_eq!(g, w, epsilon = tol, max_relative = tol), "{what}: {got:?} vs {want:?}");
 }
 
+/// [`assert_m3`] for vectors.
 fn assert_v3(what: &str, got: &[f64; 3], want: &[f64; 3], tol: f64) {
-    for i in 0..3 {
-        assert_close(&format!("{what}[{i}]"), got[i], want[i], tol);
-    }
+    assert!(
+        relative_eq!(got[..], want[..], epsilon = tol, max_relative = tol),
+        "{what}: {got:?} vs {want:?}"
+    );
 }
 
 const IDENTITY: M3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
@@ -310,11 +311,16 @@ fn check_axis_rotation(axis: [f64; 3], angle: f64) {
         let c = eval_m3(&b.dcm(n).unwrap(), &values);
         let ck: Vec<f64> = (0..3).map(|i| (0..3).map(|j| c[i][j] * axis[j]).sum()).collect();
         assert_v3("axis is invariant", &[ck[0], ck[1], ck[2]], &axis, 1e-13);
-        assert_close("trace", c[0][0] + c[1][1] + c[2][2], 1.0 + 2.0 * angle.cos(), 1e-13);
+        assert_relative_eq!(
+            c[0][0] + c[1][1] + c[2][2],
+            1.0 + 2.0 * angle.cos(),
+            epsilon = 1e-13,
+            max_relative = 1e-13
+        );
         let s = -2.0 * angle.sin();
-        assert_close("skew 32", c[2][1] - c[1][2], s * axis[0], 1e-13);
-        assert_close("skew 13", c[0][2] - c[2][0], s * axis[1], 1e-13);
-        assert_close("skew 21", c[1][0] - c[0][1], s * axis[2], 1e-13);
+        assert_relative_eq!(c[2][1] - c[1][2], s * axis[0], epsilon = 1e-13, max_relative = 1e-13);
+        assert_relative_eq!(c[0][2] - c[2][0], s * axis[1], epsilon = 1e-13, max_relative = 1e-13);
+        assert_relative_eq!(c[1][0] - c[0][1], s * axis[2], epsilon = 1e-13, max_relative = 1e-13);
         assert_m3("Q R3 Q^T", &c, &about_axis(axis, angle), 1e-13);
         let w = eval_v3(&b.ang_vel_in(n).unwrap().to_matrix(n).unwrap(), &values);
         assert_v3("angular velocity", &w, &axis.map(|x| 0.7 * x), 1e-13);

@@ -4,7 +4,8 @@
 mod common;
 mod systems;
 
-use common::{assert_all_close, assert_close, assert_matrix_close, Numeric, Rng};
+use approx::{assert_abs_diff_eq, assert_relative_eq, relative_eq};
+use common::{rows, Numeric, Rng};
 use kane::{EquationSet, Expr, KanesMethod, MechanicsError, Particle, Point, ReferenceFrame, Vector};
 use std::f64::consts::PI;
 use systems::{Angles, Links, System};
@@ -57,9 +58,14 @@ fn check_pendulum(states: &[State]) {
     for (s, num) in states.iter().zip(derive_and_eval(systems::pendulum, states)) {
         let (m, l, g, k, c, t) = (s.p("m"), s.p("l"), s.p("g"), s.p("k"), s.p("c"), s.p("T"));
         let (q, u) = (s.q[0], s.u[0]);
-        assert_close("pendulum M", num.mass_matrix[0][0], m * l * l, TOL);
-        assert_close("pendulum F", num.forcing[0], -m * g * l * q.sin() - k * q - c * u + t, TOL);
-        assert_close("pendulum q'", num.kinematics[0], u, TOL);
+        assert_relative_eq!(num.mass_matrix[0][0], m * l * l, epsilon = TOL, max_relative = TOL);
+        assert_relative_eq!(
+            num.forcing[0],
+            -m * g * l * q.sin() - k * q - c * u + t,
+            epsilon = TOL,
+            max_relative = TOL
+        );
+        assert_relative_eq!(num.kinematics[0], u, epsilon = TOL, max_relative = TOL);
     }
 }
 
@@ -137,8 +143,16 @@ fn check_double_pendulum(links: Links, angles: Angles, seed: u64) {
     for (s, num) in states.iter().zip(derive_and_eval(|| systems::double_pendulum(links, angles), &states)) {
         let (m, f) = double_pendulum_closed_form(links, angles, s);
         let what = format!("double pendulum {links:?} {angles:?}");
-        assert_matrix_close(&format!("{what} M"), &num.mass_matrix, &m.map(|r| r.to_vec()), TOL);
-        assert_all_close(&format!("{what} F"), &num.forcing, &f, TOL);
+        let (got, want) = (rows(&num.mass_matrix), m.map(|r| r.to_vec()));
+        assert!(
+            relative_eq!(got[..], rows(&want)[..], epsilon = TOL, max_relative = TOL),
+            "{what} M: {got:?} vs {want:?}"
+        );
+        assert!(
+            relative_eq!(num.forcing[..], f[..], epsilon = TOL, max_relative = TOL),
+            "{what} F: {:?} vs {f:?}",
+            num.forcing
+        );
     }
 }
 
@@ -198,8 +212,17 @@ fn check_rigid_body(sequence: &'static str, products: bool, seed: u64) {
         let h: Vec<f64> = (0..3).map(|r| (0..3).map(|c| i[r][c] * w[c]).sum()).collect();
         let gyro = [w[1] * h[2] - w[2] * h[1], w[2] * h[0] - w[0] * h[2], w[0] * h[1] - w[1] * h[0]];
         let what = format!("rigid body {sequence} (products: {products})");
-        assert_matrix_close(&format!("{what} M"), &num.mass_matrix, &i.map(|r| r.to_vec()), TOL);
-        assert_all_close(&format!("{what} F"), &num.forcing, &gyro.map(|x| -x), TOL);
+        let (got, want) = (rows(&num.mass_matrix), i.map(|r| r.to_vec()));
+        assert!(
+            relative_eq!(got[..], rows(&want)[..], epsilon = TOL, max_relative = TOL),
+            "{what} M: {got:?} vs {want:?}"
+        );
+        let want = gyro.map(|x| -x);
+        assert!(
+            relative_eq!(num.forcing[..], want[..], epsilon = TOL, max_relative = TOL),
+            "{what} F: {:?} vs {want:?}",
+            num.forcing
+        );
     }
 }
 
@@ -287,16 +310,21 @@ fn check_rolling_disc(states: &[State]) -> Vec<Vec<f64>> {
         // The rows are v_contact . Y.x and v_contact . Y.y, by hand:
         //   x' cos(yaw) + y' sin(yaw) - r spin' and -x' sin(yaw) + y' cos(yaw).
         let b = vec![vec![0.0, 0.0, -r, cy, sy], vec![0.0, 0.0, 0.0, -sy, cy]];
-        assert_matrix_close("disc B", &num.constraint_matrix, &b, TOL);
-        assert_all_close("disc B u", &num.constraint_residual(&s.u), &[0.0, 0.0], TOL);
+        assert_relative_eq!(
+            rows(&num.constraint_matrix)[..],
+            rows(&b)[..],
+            epsilon = TOL,
+            max_relative = TOL
+        );
+        assert_abs_diff_eq!(num.constraint_residual(&s.u)[..], [0.0; 2][..], epsilon = TOL);
         // b = (dB/dt) u: yaw' (-x' sin + y' cos), -yaw' (x' cos + y' sin).
         let (dyaw, dx, dy) = (s.u[0], s.u[3], s.u[4]);
         let bias = [dyaw * (-dx * sy + dy * cy), -dyaw * (dx * cy + dy * sy)];
-        assert_all_close("disc b", &num.constraint_bias, &bias, TOL);
+        assert_relative_eq!(num.constraint_bias[..], bias[..], epsilon = TOL, max_relative = TOL);
         let (acc, lam) = num.reduce();
         let want = disc_closed_form(s);
-        assert_all_close("disc accelerations", &acc, &want.accelerations, 1e-9);
-        assert_all_close("disc friction", &lam, &want.friction, 1e-9);
+        assert_relative_eq!(acc[..], want.accelerations[..], epsilon = 1e-9, max_relative = 1e-9);
+        assert_relative_eq!(lam[..], want.friction[..], epsilon = 1e-9, max_relative = 1e-9);
         out.push(acc);
     }
     out
@@ -322,7 +350,7 @@ fn rolling_disc_upright_rolling_straight_is_steady() {
     let params = vec![("m", 2.0), ("r", 0.5), ("g", 9.81), ("id", 0.125), ("ia", 0.25)];
     let s = disc_state(params, [0.4, 0.0, 1.0], [0.0, 0.0], [0.0, 0.0, 4.0]);
     let acc = &check_rolling_disc(std::slice::from_ref(&s))[0];
-    assert_all_close("upright disc accelerations", acc, &[0.0; 5], TOL);
+    assert_abs_diff_eq!(acc[..], [0.0; 5][..], epsilon = TOL);
 }
 
 /// Steady turning: constant lean with lean' = 0 and yaw rate `yaw'`; the lean equation vanishes when
@@ -348,7 +376,7 @@ fn rolling_disc_steady_turn() {
         let lean = rng.uniform(0.1, 0.8) * if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
         let dyaw = rng.uniform(0.5, 3.0) * if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
         let steady = check_steady_turn(params.clone(), lean, dyaw, 0.0);
-        assert_all_close("steady turn angle accelerations", &steady, &[0.0; 3], 1e-9);
+        assert_abs_diff_eq!(steady[..], [0.0; 3][..], epsilon = 1e-9);
         // The check discriminates: a wrong spin rate makes the disc fall or rise.
         let detuned = check_steady_turn(params, lean, dyaw, 0.5);
         assert!(detuned[1].abs() > 1e-3, "detuned lean acceleration {}", detuned[1]);
@@ -499,16 +527,28 @@ fn four_bar_state(rng: &mut Rng, q1: f64) -> State {
 fn check_four_bar(states: &[State]) {
     for (s, num) in states.iter().zip(derive_and_eval(systems::four_bar, states)) {
         let bars = Bars::new(s);
-        assert_all_close("four-bar assembled loop (hand)", &bars.loop_closure(&s.q), &[0.0; 2], TOL);
-        assert_all_close("four-bar f_h", &num.holonomic, &[0.0; 2], TOL);
-        assert_matrix_close("four-bar B = df_h/dq", &num.constraint_matrix, &bars.jacobian(&s.q), TOL);
-        assert_all_close("four-bar B u", &num.constraint_residual(&s.u), &[0.0; 2], TOL);
-        assert_all_close("four-bar b", &num.constraint_bias, &bars.bias(&s.q, &s.u), TOL);
+        assert_abs_diff_eq!(bars.loop_closure(&s.q)[..], [0.0; 2][..], epsilon = TOL);
+        assert_abs_diff_eq!(num.holonomic[..], [0.0; 2][..], epsilon = TOL);
+        // B = df_h/dq
+        let jacobian = bars.jacobian(&s.q);
+        assert_relative_eq!(
+            rows(&num.constraint_matrix)[..],
+            rows(&jacobian)[..],
+            epsilon = TOL,
+            max_relative = TOL
+        );
+        assert_abs_diff_eq!(num.constraint_residual(&s.u)[..], [0.0; 2][..], epsilon = TOL);
+        assert_relative_eq!(
+            num.constraint_bias[..],
+            bars.bias(&s.q, &s.u)[..],
+            epsilon = TOL,
+            max_relative = TOL
+        );
         let (acc, _) = num.reduce();
         let (k, dk) = bars.coefficients(&s.q);
         let dd1 = bars.crank_acceleration(&s.q, s.u[0]);
         let want: Vec<f64> = (0..3).map(|i| k[i] * dd1 + dk[i] * s.u[0] * s.u[0]).collect();
-        assert_all_close("four-bar accelerations", &acc, &want, 1e-9);
+        assert_relative_eq!(acc[..], want[..], epsilon = 1e-9, max_relative = 1e-9);
     }
 }
 
@@ -531,7 +571,12 @@ fn four_bar_f_h_off_the_constraint_surface() {
     let mut s = four_bar_state(&mut rng, 0.5);
     s.q = vec![0.5, 0.3, 1.9];
     let num = &derive_and_eval(systems::four_bar, std::slice::from_ref(&s))[0];
-    assert_all_close("four-bar f_h", &num.holonomic, &Bars::new(&s).loop_closure(&s.q), TOL);
+    assert_relative_eq!(
+        num.holonomic[..],
+        Bars::new(&s).loop_closure(&s.q)[..],
+        epsilon = TOL,
+        max_relative = TOL
+    );
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -554,8 +599,14 @@ fn spring_particle_random_states() {
         let rho = x.hypot(y);
         let drho = (x * s.u[0] + y * s.u[1]) / rho;
         let tension = k * (rho - rest) + c * drho;
-        assert_matrix_close("spring M", &num.mass_matrix, &[vec![m, 0.0], vec![0.0, m]], TOL);
-        assert_all_close("spring F", &num.forcing, &[-tension * x / rho, -tension * y / rho], TOL);
+        assert_relative_eq!(
+            rows(&num.mass_matrix)[..],
+            [&[m, 0.0][..], &[0.0, m]][..],
+            epsilon = TOL,
+            max_relative = TOL
+        );
+        let want = [-tension * x / rho, -tension * y / rho];
+        assert_relative_eq!(num.forcing[..], want[..], epsilon = TOL, max_relative = TOL);
     }
 }
 

@@ -9,6 +9,7 @@
 //! `tan` and the branch cut of `atan2`, so that the naive value is well conditioned and any
 //! disagreement is the engine's fault.
 
+use approx::abs_diff_eq;
 use kane::{count_ops, with_new_arena, Expr, Interpreter, Node, Num};
 use proptest::prelude::*;
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -389,7 +390,7 @@ fn naive_checked<S: Scalar>(t: &Tree, env: &[S; NSYM]) -> Result<(S, f64), TestC
 
 /// `a` and `b` agree to 1e-10 relative to the magnitude of the computation (absolute near zero).
 fn close(a: f64, b: f64, scale: f64) -> bool {
-    (a - b).abs() <= 1e-10 * (1.0 + scale.max(a.abs()).max(b.abs()))
+    abs_diff_eq!(a, b, epsilon = 1e-10 * (1.0 + scale.max(a.abs()).max(b.abs())))
 }
 
 fn seeds(vals: &[f64; NSYM], slopes: &[f64; NSYM]) -> [Dual; NSYM] {

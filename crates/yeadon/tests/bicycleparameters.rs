@@ -2,6 +2,7 @@
 //! `crates/bicycle/data/riders`): each measurement file builds a body, each configuration file
 //! poses its rider.
 
+use approx::relative_eq;
 use std::path::PathBuf;
 
 use yeadon::{Human, Measurements, Options};
@@ -48,7 +49,7 @@ fn every_rider_and_configuration_loads() {
         for cfg in configurations {
             let posed = Human::from_files(&meas, Some(&path(cfg)), &Options::default())
                 .unwrap_or_else(|e| panic!("{cfg}: {e}"));
-            assert!((posed.mass() - mass).abs() < 1e-9 * mass, "{cfg}: posing keeps the mass");
+            assert!(relative_eq!(posed.mass(), mass, max_relative = 1e-9), "{cfg}: posing keeps the mass");
         }
     }
 }

@@ -1,6 +1,7 @@
 //! Physical invariants of the whole body: rigid rotations only rotate the inertia, mass does not
 //! depend on the pose, principal moments obey the triangle inequality.
 
+use approx::{assert_abs_diff_eq, assert_relative_eq};
 use nalgebra::{Matrix3, SymmetricEigen};
 use yeadon::{euler_123, Configuration, Emulation, Human, Measurements, Options, SegmentId};
 
@@ -44,9 +45,9 @@ fn rigid_rotation_errors(emulation: Emulation, a: [f64; 3]) -> (f64, f64) {
     angles.extend([("somersault", a[0]), ("tilt", a[1]), ("twist", a[2])]);
     let turned = jason(emulation, &angles);
     let r = euler_123(a[0], a[1], a[2]);
-    assert!((turned.mass() - upright.mass()).abs() < 1e-12);
+    assert_abs_diff_eq!(turned.mass(), upright.mass(), epsilon = 1e-12);
     assert!((turned.center_of_mass() - r * upright.center_of_mass()).norm() < 1e-14);
-    assert!((turned.inertia().trace() - upright.inertia().trace()).abs() < 1e-12);
+    assert_abs_diff_eq!(turned.inertia().trace(), upright.inertia().trace(), epsilon = 1e-12);
     let (e, f) = (sorted_eigenvalues(&turned.inertia()), sorted_eigenvalues(&upright.inertia()));
     let moved = e.iter().zip(f).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     ((turned.inertia() - r * upright.inertia() * r.transpose()).abs().max(), moved)
@@ -72,7 +73,7 @@ fn the_package_transposed_rotation_breaks_rigid_invariance() {
 fn mass_does_not_depend_on_the_pose() {
     let m0 = jason(Emulation::None, &[]).mass();
     for angles in [&LIMBS[..], &[("somersault", 3.0), ("J1J2flexion", 3.1)], &[("CB1abduction", 4.0)]] {
-        assert!((jason(Emulation::None, angles).mass() - m0).abs() < 1e-12 * m0);
+        assert_relative_eq!(jason(Emulation::None, angles).mass(), m0, max_relative = 1e-12);
     }
 }
 
@@ -100,8 +101,8 @@ fn segment_inertia_in_its_own_frame_rotates_to_the_global_one() {
     let h = jason(Emulation::None, &LIMBS);
     for s in h.segments() {
         let r = s.orientation;
-        assert!((r.transpose() * r - Matrix3::identity()).abs().max() < 1e-15);
-        assert!((s.global.inertia - r * s.local.inertia * r.transpose()).abs().max() < 1e-15);
+        assert_abs_diff_eq!(r.transpose() * r, Matrix3::identity(), epsilon = 1e-15);
+        assert_abs_diff_eq!(s.global.inertia, r * s.local.inertia * r.transpose(), epsilon = 1e-15);
         assert!((s.global.center - (s.origin + r * s.local.center)).norm() < 1e-15);
         assert!(s.local.center.x == 0.0 && s.local.center.y == 0.0);
     }

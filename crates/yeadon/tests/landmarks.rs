@@ -1,6 +1,7 @@
 //! Joint centres and measured levels: where callers find shoulders, elbows, hands, hips, knees and
 //! feet.
 
+use approx::assert_abs_diff_eq;
 use nalgebra::Vector3;
 use yeadon::{Configuration, Human, Landmark, Measurements, Options, SegmentId, Side};
 
@@ -24,10 +25,10 @@ fn avg(left: f64, right: f64) -> f64 {
 fn the_package_segment_positions() {
     // yeadon/tests/test_human.py test_segment_pos.
     let h = male1(&Configuration::zero());
-    assert!((h.segment(SegmentId::A1).origin.z - 0.472).abs() < 1e-12);
-    assert!((h.segment(SegmentId::A2).origin.z - 0.2085).abs() < 1e-12);
-    assert!((h.segment(SegmentId::J2).origin.z + 0.424).abs() < 1e-12);
-    assert!((h.landmark(Landmark::ToeNails(Side::Left)).z + 1.02).abs() < 1e-12);
+    assert_abs_diff_eq!(h.segment(SegmentId::A1).origin.z, 0.472, epsilon = 1e-12);
+    assert_abs_diff_eq!(h.segment(SegmentId::A2).origin.z, 0.2085, epsilon = 1e-12);
+    assert_abs_diff_eq!(h.segment(SegmentId::J2).origin.z, -0.424, epsilon = 1e-12);
+    assert_abs_diff_eq!(h.landmark(Landmark::ToeNails(Side::Left)).z, -1.02, epsilon = 1e-12);
 }
 
 #[test]
@@ -82,7 +83,7 @@ fn landmarks_follow_the_joints() {
         assert!(((b - a).normalize() - s.axis()).norm() < 1e-14);
     }
     let upper = h.segment(SegmentId::B1);
-    assert!((upper.length - avg(26.1, 26.6)).abs() < 1e-15);
+    assert_abs_diff_eq!(upper.length, avg(26.1, 26.6), epsilon = 1e-15);
     assert!(
         (h.landmark(Landmark::Elbow(Side::Right)) - (upper.origin + upper.axis() * upper.length)).norm()
             < 1e-15

@@ -18,6 +18,7 @@
 //! rounding of a few thousand terms: the tolerances are 1e-13 relative.
 
 mod common;
+use approx::{abs_diff_eq, assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use common::crazy;
 use std::f64::consts::PI;
 
@@ -133,13 +134,14 @@ fn differences(got: &MassProperties, want: &MassProperties) -> (f64, f64, f64) {
 /// (each relative to itself), and no products of inertia or sideways centre.
 fn check_solid(s: &Solid) {
     let q = mass_properties(&cloud(s, 24));
-    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
-    assert!(rel(s.mass, q.mass) < 1e-13, "{}: mass {} vs {}", s.name, s.mass, q.mass);
-    assert!(rel(s.center, q.center.z) < 1e-13, "{}: centre {} vs {}", s.name, s.center, q.center.z);
+    // Relative to the quadrature's value alone: no absolute floor, as the moments can be tiny.
+    let close = |a: f64, b: f64| relative_eq!(a, b, epsilon = 0.0, max_relative = 1e-13);
+    assert!(close(s.mass, q.mass), "{}: mass {} vs {}", s.name, s.mass, q.mass);
+    assert!(close(s.center, q.center.z), "{}: centre {} vs {}", s.name, s.center, q.center.z);
     assert!(q.center.xy().norm() < 1e-15 * s.height, "{}: centre {:?}", s.name, q.center);
     for k in 0..3 {
         let (got, want) = (s.moments[k], q.inertia[(k, k)]);
-        assert!(rel(got, want) < 1e-13, "{}: moment {k} {got} vs {want}", s.name);
+        assert!(close(got, want), "{}: moment {k} {got} vs {want}", s.name);
     }
     let products = q.inertia - Matrix3::from_diagonal(&q.inertia.diagonal());
     assert!(products.abs().max() < 1e-15 * q.inertia.abs().max(), "{}: {products}", s.name);
@@ -223,15 +225,17 @@ fn the_published_arithmetic_departs_from_the_quadrature() {
         })
         .sum();
     assert!(slip.abs() > 1e-3 * q.inertia[(0, 0)], "{slip}");
-    assert!((published.moments.x - q.inertia[(0, 0)] - slip).abs() < 1e-13 * q.inertia[(0, 0)]);
-    assert!((published.moments.y - q.inertia[(1, 1)]).abs() < 1e-13 * q.inertia[(1, 1)]);
-    assert!((published.mass - q.mass).abs() < 1e-13 * q.mass);
+    let x_moment = q.inertia[(0, 0)];
+    assert_abs_diff_eq!(published.moments.x - x_moment, slip, epsilon = 1e-13 * x_moment);
+    assert_relative_eq!(published.moments.y, q.inertia[(1, 1)], epsilon = 0.0, max_relative = 1e-13);
+    assert_relative_eq!(published.mass, q.mass, epsilon = 0.0, max_relative = 1e-13);
 
     // The mirrored cone centre: a truncated cone's centre at `h - c` for `c`.
     let (a, b) = (Stadium::circle(0.4), Stadium::circle(0.25));
     let mirrored = stadium_solid(a, b, 0.3, Arithmetic { mirrored_cone_center: true, ..Default::default() });
     let c = mass_properties(&cloud(&mirrored, 24)).center.z;
-    assert!((mirrored.center - (0.3 - c)).abs() < 1e-15 && (mirrored.center - c).abs() > 0.01, "{c}");
+    assert_abs_diff_eq!(mirrored.center, 0.3 - c, epsilon = 1e-15);
+    assert!((mirrored.center - c).abs() > 0.01, "{c}");
 
     // yeadon 0.95's cone rule: a circle at the origin end makes the whole solid a cone.
     let coned = stadium_solid(
@@ -337,7 +341,7 @@ fn the_rule_is_right() {
         for k in 0..2 * n {
             let got: f64 = gauss_legendre(n).iter().map(|(x, w)| w * x.powi(k as i32)).sum();
             let want = if k % 2 == 0 { 2.0 / (k as f64 + 1.0) } else { 0.0 };
-            assert!((got - want).abs() < 1e-14, "n {n}, x^{k}: {got} vs {want}");
+            assert!(abs_diff_eq!(got, want, epsilon = 1e-14), "n {n}, x^{k}: {got} vs {want}");
         }
     }
 }

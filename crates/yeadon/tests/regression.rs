@@ -4,6 +4,7 @@
 #![allow(clippy::excessive_precision)] // the package's numbers, digit for digit as published
 
 mod common;
+use approx::assert_abs_diff_eq;
 use common::crazy;
 use nalgebra::{Matrix3, Vector3};
 use yeadon::{Configuration, DensitySet, Emulation, Human, Measurements, Options};
@@ -18,12 +19,10 @@ fn human(density: DensitySet, emulation: Emulation, cfg: &Configuration) -> Huma
 
 /// Mass, mass centre and inertia (about the mass centre, Yeadon frame) within `tol` (absolute).
 fn check(h: &Human, mass: f64, center: [f64; 3], inertia: [[f64; 3]; 3], tol: f64) {
-    assert!((h.mass() - mass).abs() <= tol, "mass {} vs {mass}", h.mass());
-    let c = h.center_of_mass() - Vector3::from(center);
-    assert!(c.abs().max() <= tol, "center {:?} vs {center:?}", h.center_of_mass());
+    assert_abs_diff_eq!(h.mass(), mass, epsilon = tol);
+    assert_abs_diff_eq!(h.center_of_mass(), Vector3::from(center), epsilon = tol);
     let want = Matrix3::from_row_slice(&inertia.concat());
-    let d = h.inertia() - want;
-    assert!(d.abs().max() <= tol, "inertia {} vs {want}", h.inertia());
+    assert_abs_diff_eq!(h.inertia(), want, epsilon = tol);
 }
 
 fn diagonal(x: f64, y: f64, z: f64) -> [[f64; 3]; 3] {
@@ -89,7 +88,7 @@ fn male1_exact_model_differs_where_the_package_slips() {
         1e-8,
     );
     let package = human(DensitySet::Dempster, Emulation::Yeadon11To201, &Configuration::zero());
-    assert!((h.center_of_mass().z - package.center_of_mass().z - 0.005044307).abs() < 1e-8);
+    assert_abs_diff_eq!(h.center_of_mass().z - package.center_of_mass().z, 0.005044307, epsilon = 1e-8);
 }
 
 #[test]

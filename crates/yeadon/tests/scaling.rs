@@ -1,5 +1,6 @@
 //! Scaling every density to the measured total mass, per instance.
 
+use approx::{abs_diff_eq, assert_abs_diff_eq, assert_relative_eq};
 use yeadon::{Configuration, Human, Measurements, Options};
 
 fn jason(total_mass: Option<f64>) -> Human {
@@ -14,12 +15,12 @@ fn check(total_mass: f64) {
     let unscaled = jason(None);
     let scaled = jason(Some(total_mass));
     let k = total_mass / unscaled.mass();
-    assert!((scaled.mass() - total_mass).abs() <= 1e-13 * total_mass, "{}", scaled.mass());
-    assert!((scaled.body().density_scale() - k).abs() < 1e-15);
+    assert_relative_eq!(scaled.mass(), total_mass, max_relative = 1e-13);
+    assert_abs_diff_eq!(scaled.body().density_scale(), k, epsilon = 1e-15);
     assert!((scaled.center_of_mass() - unscaled.center_of_mass()).norm() < 1e-15);
-    assert!((scaled.inertia() - unscaled.inertia() * k).abs().max() < 1e-13);
+    assert_abs_diff_eq!(scaled.inertia(), unscaled.inertia() * k, epsilon = 1e-13);
     for (a, b) in scaled.solids().iter().zip(unscaled.solids()) {
-        assert!((a.density / b.density - k).abs() < 1e-14, "{}", a.name);
+        assert!(abs_diff_eq!(a.density / b.density, k, epsilon = 1e-14), "{}", a.name);
     }
 }
 
@@ -40,6 +41,6 @@ fn instances_do_not_share_densities() {
     let (light, heavy) = (jason(Some(50.0)), jason(Some(100.0)));
     let again = jason(Some(50.0));
     assert_eq!(light.mass(), again.mass());
-    assert!((heavy.mass() - 100.0).abs() < 1e-12);
+    assert_abs_diff_eq!(heavy.mass(), 100.0, epsilon = 1e-12);
     assert!(jason(None).mass() > 60.0 && jason(None).body().density_scale() == 1.0);
 }

@@ -1,5 +1,6 @@
 //! Each solid against closed forms (`quadrature.rs` integrates every solid over its volume).
 
+use approx::{assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use std::f64::consts::PI;
 
 use yeadon::solid::{Arithmetic, Solid};
@@ -13,7 +14,7 @@ fn solid(near: Stadium, far: Stadium, h: f64) -> Solid {
 
 /// Mass, mass centre (from the near face) and principal moments about the mass centre, within `rel`.
 fn check(s: &Solid, mass: f64, center: f64, moments: [f64; 3], rel: f64) {
-    let close = |a: f64, b: f64| (a - b).abs() <= rel * b.abs().max(1e-12);
+    let close = |a: f64, b: f64| relative_eq!(a, b, epsilon = rel * 1e-12, max_relative = rel);
     assert!(close(s.mass, mass), "mass {} vs {mass}", s.mass);
     assert!(close(s.center, center), "center {} vs {center}", s.center);
     for (k, (got, want)) in s.moments.iter().zip(moments).enumerate() {
@@ -55,7 +56,7 @@ fn circle_to_circle_is_a_truncated_cone() {
 fn a_cone_reversed_has_its_centre_at_the_mirror_image() {
     let (a, b, h) = (Stadium::circle(0.4), Stadium::circle(0.25), 0.3);
     let (forward, backward) = (solid(a, b, h), solid(b, a, h));
-    assert!((forward.center + backward.center - h).abs() < 1e-15);
+    assert_abs_diff_eq!(forward.center + backward.center, h, epsilon = 1e-15);
     assert!((forward.moments - backward.moments).norm() < 1e-15);
 }
 
@@ -64,7 +65,7 @@ fn a_thin_slice_obeys_the_perpendicular_axis_theorem() {
     let s = Stadium::new(0.08, 0.05);
     let thin = solid(s, s, 1e-6);
     let m = thin.moments;
-    assert!((m.x + m.y - m.z).abs() < 1e-9 * m.z, "{m:?}");
+    assert_relative_eq!(m.x + m.y, m.z, epsilon = 0.0, max_relative = 1e-9);
     // The published x-moment term (4 r t^3 / 3 for 4 t r^3 / 3) breaks it whenever t != r.
     let published = Solid::stadium_solid(
         "x",
@@ -77,7 +78,7 @@ fn a_thin_slice_obeys_the_perpendicular_axis_theorem() {
     );
     let p = published.moments;
     let expected = D * 1e-6 * 4.0 / 3.0 * (0.05 * 0.08f64.powi(3) - 0.08 * 0.05f64.powi(3));
-    assert!((p.x + p.y - p.z - expected).abs() < 1e-6 * expected, "{p:?}");
+    assert_relative_eq!(p.x + p.y - p.z, expected, epsilon = 0.0, max_relative = 1e-6);
 }
 
 #[test]

@@ -1,5 +1,5 @@
 //! Numeric helpers for the mechanics tests: a deterministic PRNG, evaluation of expressions at a state,
-//! a tiny dense linear solver and tolerance checks. Nothing here knows any mechanics.
+//! a tiny dense linear solver and matrix rows for `approx`. Nothing here knows any mechanics.
 #![allow(dead_code)]
 
 use kane::{EquationSet, Expr, Interpreter, Symbol};
@@ -122,27 +122,7 @@ pub fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
     x
 }
 
-/// `|got - want| <= tol * (1 + |want|)`, with a message naming what was compared.
-pub fn assert_close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!(
-        (got - want).abs() <= tol * (1.0 + want.abs()),
-        "{what}: got {got:.15e}, want {want:.15e} (difference {:.3e})",
-        got - want
-    );
-}
-
-/// [`assert_close`] element by element.
-pub fn assert_all_close(what: &str, got: &[f64], want: &[f64], tol: f64) {
-    assert_eq!(got.len(), want.len(), "{what}: lengths differ");
-    for (i, (&g, &w)) in got.iter().zip(want).enumerate() {
-        assert_close(&format!("{what}[{i}]"), g, w, tol);
-    }
-}
-
-/// [`assert_close`] for matrices.
-pub fn assert_matrix_close(what: &str, got: &[Vec<f64>], want: &[Vec<f64>], tol: f64) {
-    assert_eq!(got.len(), want.len(), "{what}: row counts differ");
-    for (i, (g, w)) in got.iter().zip(want).enumerate() {
-        assert_all_close(&format!("{what}[{i}]"), g, w, tol);
-    }
+/// A matrix's rows as slices, which `approx` compares element by element (and by shape).
+pub fn rows(m: &[Vec<f64>]) -> Vec<&[f64]> {
+    m.iter().map(Vec::as_slice).collect()
 }

@@ -1,8 +1,7 @@
 //! Shared checks: the exact linearisation against central differences of the nonlinear model.
 
-use kane_runtime::{
-    dependent_speeds, linearize, solve_configuration, state_derivative, DMatrix, Model, Workspace,
-};
+use approx::abs_diff_eq;
+use kane_runtime::{dependent_speeds, linearize, solve_configuration, state_derivative, Model, Workspace};
 
 /// Derivative of the independent states `[q_i..., u_i...]` after re-solving the dependent coordinates
 /// (warm-started from `q0`) and speeds for the independent values `x` and inputs `r`.
@@ -66,24 +65,13 @@ pub fn check_linearization<M: Model>(
     for (exact, columns, name) in [(&lin.a, &columns_a, "A"), (&lin.b, &columns_b, "B")] {
         for (j, column) in columns.iter().enumerate() {
             for (i, fd) in column.iter().enumerate() {
-                let error = (exact[(i, j)] - fd).abs();
                 assert!(
-                    error <= tolerance * scale,
-                    "{name}[{i}, {j}] = {} but central differences give {fd} (error {error:e})\n{exact}",
-                    exact[(i, j)]
+                    abs_diff_eq!(exact[(i, j)], *fd, epsilon = tolerance * scale),
+                    "{name}[{i}, {j}] = {} but central differences give {fd} (error {:e})\n{exact}",
+                    exact[(i, j)],
+                    (exact[(i, j)] - fd).abs()
                 );
             }
-        }
-    }
-}
-
-/// Every entry of `actual` is within `tolerance` of the row-major `expected`.
-pub fn assert_matrix(actual: &DMatrix<f64>, expected: &[&[f64]], tolerance: f64) {
-    assert_eq!(actual.nrows(), expected.len(), "{actual}");
-    for (i, row) in expected.iter().enumerate() {
-        assert_eq!(actual.ncols(), row.len(), "{actual}");
-        for (j, e) in row.iter().enumerate() {
-            assert!((actual[(i, j)] - e).abs() <= tolerance, "entry ({i}, {j}) should be {e}: {actual}");
         }
     }
 }

@@ -5,12 +5,13 @@
 //! `B = [x, y]` (u2 dependent), `b = u1^2 + u2^2`, `M = m I`, `F = [Fx, -m g]`, so `lam` is the rod
 //! tension divided by `-l` (the constraint force is `lam [x, y]`).
 
+use approx::{abs_diff_eq, assert_abs_diff_eq, assert_relative_eq};
 use kane_runtime::{
     accelerations, dependent_speeds, eigenvalues, integrate, linearize, projected_state_derivative,
-    solve_configuration, Model, ModelInfo, OdeOptions, Roles, RuntimeError, Var, Workspace,
+    solve_configuration, DMatrix, Model, ModelInfo, OdeOptions, Roles, RuntimeError, Var, Workspace,
 };
 
-use crate::check::{assert_matrix, check_linearization};
+use crate::check::check_linearization;
 
 /// A variable of this hand-written model (its unit is written in the doc).
 const fn var(name: &'static str, doc: &'static str) -> Var {
@@ -118,7 +119,7 @@ fn check_configuration(x: f64, y_guess: f64, expected_y: f64) {
     let report = solve_configuration(&Pendulum, &mut q, &P, &mut ws).unwrap();
     assert_eq!(q[0], x, "the independent coordinate is kept");
     // The expected value itself carries round-off amplified by 1 / |df_h/dy|.
-    assert!((q[1] - expected_y).abs() <= 1e-14 * L, "y = {} but expected {expected_y}", q[1]);
+    assert!(abs_diff_eq!(q[1], expected_y, epsilon = 1e-14 * L), "y = {} but expected {expected_y}", q[1]);
     assert!(report.residual <= 1e-14 * L * L, "{report:?}");
     assert!(report.iterations <= 20, "{report:?}");
 }
@@ -173,7 +174,7 @@ fn bad_arguments_are_errors() {
 
 fn check_accelerations(theta: f64, v: f64, fx: f64) {
     let (q, u) = state(theta, v);
-    assert!((u[1] - v * theta.sin()).abs() < 1e-14, "dependent speed {u:?}");
+    assert!(abs_diff_eq!(u[1], v * theta.sin(), epsilon = 1e-14), "dependent speed {u:?}");
     let mut ws = Workspace::new(&Pendulum);
     let (a, lam) = accelerations(&Pendulum, &q, &u, &[fx], &P, &mut ws).unwrap();
     let (e_t, e_r) = ([theta.cos(), theta.sin()], [theta.sin(), -theta.cos()]);
@@ -181,11 +182,11 @@ fn check_accelerations(theta: f64, v: f64, fx: f64) {
     let radial = -v * v / L;
     for i in 0..2 {
         let expected = tangential * e_t[i] + radial * e_r[i];
-        assert!((a[i] - expected).abs() < 1e-13, "a = {a:?} at theta = {theta}");
+        assert!(abs_diff_eq!(a[i], expected, epsilon = 1e-13), "a = {a:?} at theta = {theta}");
     }
     let applied_radial = fx * e_r[0] - M * G * e_r[1];
     let expected_lam = (M * radial - applied_radial) / L;
-    assert!((lam[0] - expected_lam).abs() < 1e-12, "lam = {lam:?}, expected {expected_lam}");
+    assert!(abs_diff_eq!(lam[0], expected_lam, epsilon = 1e-12), "lam = {lam:?}, expected {expected_lam}");
 }
 
 #[test]
@@ -204,15 +205,17 @@ fn linearization_about_the_bottom_is_the_small_angle_oscillator() {
     assert_eq!(lin.states, ["x", "u1"]);
     assert_eq!(lin.inputs, ["Fx"]);
     let w2 = G / L;
-    assert_matrix(&lin.a, &[&[0.0, 1.0], &[-w2, 0.0]], 1e-13);
-    assert_matrix(&lin.b, &[&[0.0], &[1.0 / M]], 1e-15);
+    // The names fix the shapes: A is 2 x 2, B is 2 x 1.
+    assert_abs_diff_eq!(lin.a, DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -w2, 0.0]), epsilon = 1e-13);
+    assert_abs_diff_eq!(lin.b, DMatrix::from_row_slice(2, 1, &[0.0, 1.0 / M]), epsilon = 1e-15);
     let values = eigenvalues(&lin.a).unwrap();
-    assert!(values[0].re.abs() < 1e-14 && (values[0].im + w2.sqrt()).abs() < 1e-13, "{values:?}");
-    assert!(values[1].re.abs() < 1e-14 && (values[1].im - w2.sqrt()).abs() < 1e-13, "{values:?}");
+    for (z, sign) in values.iter().zip([-1.0, 1.0]) {
+        assert!(z.re.abs() < 1e-14 && abs_diff_eq!(z.im, sign * w2.sqrt(), epsilon = 1e-13), "{values:?}");
+    }
     let so = lin.canonical_second_order().unwrap();
-    assert!((so.m[(0, 0)] - M).abs() < 1e-14);
+    assert_abs_diff_eq!(so.m[(0, 0)], M, epsilon = 1e-14);
     assert!(so.c[(0, 0)].abs() < 1e-14);
-    assert!((so.k[(0, 0)] - M * G / L).abs() < 1e-12);
+    assert_abs_diff_eq!(so.k[(0, 0)], M * G / L, epsilon = 1e-12);
 }
 
 #[test]
@@ -251,8 +254,8 @@ fn simulation_conserves_energy_and_stops_at_the_bottom() {
     for x in &solution.x {
         let mut x = x.clone();
         kane_runtime::project(&Pendulum, &mut x, &P, &mut ws).unwrap();
-        assert!((energy(&x) - e0).abs() <= 1e-9 * e0.abs(), "energy {} vs {e0}", energy(&x));
-        assert!((x[0] * x[0] + x[1] * x[1] - L * L).abs() < 1e-14);
+        assert_relative_eq!(energy(&x), e0, max_relative = 1e-9);
+        assert_abs_diff_eq!(x[0] * x[0] + x[1] * x[1], L * L, epsilon = 1e-14);
     }
 
     // Released at theta0 from rest, the mass first passes the bottom after a quarter period.
@@ -264,6 +267,10 @@ fn simulation_conserves_energy_and_stops_at_the_bottom() {
     let mut crosses_bottom = |_t: f64, x: &[f64]| x[0];
     let solution = integrate(rhs, &x0, &times, &options, Some(&mut crosses_bottom)).unwrap();
     let event = solution.event.expect("the pendulum swings through the bottom");
-    assert!((event.t - quarter).abs() < 1e-9, "event at {} but quarter period is {quarter}", event.t);
+    assert!(
+        abs_diff_eq!(event.t, quarter, epsilon = 1e-9),
+        "event at {} but quarter period is {quarter}",
+        event.t
+    );
     assert!(event.x[0].abs() < 1e-9);
 }

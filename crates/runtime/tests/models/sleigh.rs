@@ -8,6 +8,7 @@
 //! force `lam e2` at P gives, for the forward speed `V = v . e1` and `w = theta'`:
 //! `m (V' - a w^2) = Fp`, `(I + m a^2) w' = tau - m a V w`, `lam = m (V w + a w')`.
 
+use approx::abs_diff_eq;
 use kane_runtime::{accelerations, dependent_speeds, eigenvalues, Model, ModelInfo, Roles, Var, Workspace};
 
 use crate::check::check_linearization;
@@ -128,7 +129,7 @@ fn state(theta: f64, v: f64, w: f64) -> ([f64; 3], [f64; 3]) {
     let mut u = [v * c - OFFSET * w * s, v * s + OFFSET * w * c, 0.0];
     let q = [0.7, -1.3, theta];
     dependent_speeds(&Sleigh, &q, &mut u, &P, &mut Workspace::new(&Sleigh)).unwrap();
-    assert!((u[2] - w).abs() < 1e-14, "dependent yaw rate {} vs {w}", u[2]);
+    assert!(abs_diff_eq!(u[2], w, epsilon = 1e-14), "dependent yaw rate {} vs {w}", u[2]);
     (q, u)
 }
 
@@ -142,9 +143,9 @@ fn check_accelerations(theta: f64, v: f64, w: f64, push: f64, tau: f64) {
     let (s, c) = theta.sin_cos();
     let expected = [along * c - across * s, along * s + across * c, w_dot];
     for i in 0..3 {
-        assert!((acc[i] - expected[i]).abs() < 1e-13, "a = {acc:?}, expected {expected:?}");
+        assert!(abs_diff_eq!(acc[i], expected[i], epsilon = 1e-13), "a = {acc:?}, expected {expected:?}");
     }
-    assert!((lam[0] - MASS * across).abs() < 1e-13, "lam = {lam:?}");
+    assert!(abs_diff_eq!(lam[0], MASS * across, epsilon = 1e-13), "lam = {lam:?}");
 }
 
 #[test]
@@ -174,7 +175,7 @@ fn straight_running_is_stable_with_the_known_yaw_eigenvalue() {
     assert_eq!(lin.states, ["x", "y", "theta", "u1", "u2"]);
     let values = eigenvalues(&lin.a).unwrap();
     let expected = -MASS * OFFSET * v / (INERTIA + MASS * OFFSET * OFFSET);
-    assert!((values[0].re - expected).abs() < 1e-12 && values[0].im == 0.0, "{values:?}");
+    assert!(abs_diff_eq!(values[0].re, expected, epsilon = 1e-12) && values[0].im == 0.0, "{values:?}");
     for z in &values[1..] {
         assert!(z.norm() < 1e-6, "{values:?}");
     }
