@@ -1,10 +1,12 @@
-//! Basu-Mandal, Chatterjee and Papadopoulos (2007) Table 1: the nonlinear benchmark.
+//! Basu-Mandal, Chatterjee and Papadopoulos (2007), "Hands-free circular motions of a benchmark
+//! bicycle", Proc. R. Soc. A 463:1983-2003, Table 1: the nonlinear benchmark.
 //!
 //! One strongly nonlinear state of the benchmark bicycle (roll 35.6 degrees, steer -13 degrees) and its
 //! accelerations from two independent derivations, to 12-14 significant figures. The state and the
-//! expected `u'` in Moore's coordinates come from `../shared/reference/basu_mandal2007_table1.json`
-//! (sources: moorepants/DynamicistToolKit@95e401d dtk/bicycle.py basu_to_moore_input, and
-//! mechmotum/symbrim@47b954c tests/test_bicycle/test_whipple_bicycle.py).
+//! expected `u'` in Moore's coordinates, written out below as `Q`, `U` and `UDOT`, are Table 1's
+//! converted by DynamicistToolKit (moorepants/DynamicistToolKit@95e401d, dtk/bicycle.py
+//! `basu_to_moore_input`) and checked by SymBRiM (mechmotum/symbrim@47b954c,
+//! tests/test_bicycle/test_whipple_bicycle.py); `TABLE_1` is the table in its own coordinates.
 
 use approx::relative_eq;
 use bicycle::models::whipple::Whipple;

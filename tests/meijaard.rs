@@ -1,10 +1,11 @@
 //! Meijaard, Papadopoulos, Ruina and Schwab (2007): the linear benchmark, from the exact
 //! linearisation of the nonlinear Whipple model.
 //!
-//! Oracle values from `../shared/reference/meijaard2007_benchmark.json`: the canonical matrices and
-//! eigenvalues recomputed to 20 (17) digits with 40-digit arithmetic from the exact parameters, which
-//! agree with the paper's printed digits; the critical speeds of Table 2(a); the state-space matrices
-//! at 5.2 m/s printed to 8 digits (dtk.bicycle.benchmark_state_space, DynamicistToolKit@95e401d).
+//! The oracle values, written out below: the paper's canonical matrices and Table 2 eigenvalues
+//! (Proc. R. Soc. A 463:1955-1982), recomputed to 20 (17) digits with 40-digit arithmetic
+//! from the exact benchmark parameters, which agree with the paper's printed digits; the critical
+//! speeds of Table 2(a); and the state-space matrices at 5.2 m/s as DynamicistToolKit prints them, to
+//! 8 digits (dtk.bicycle.benchmark_state_space, moorepants/DynamicistToolKit@95e401d).
 
 // Reference values keep every digit of their source.
 #![allow(clippy::excessive_precision)]

@@ -1,4 +1,6 @@
-//! Reductions of the chapter's extensions to the Whipple bicycle (DESIGN section 7, rung 4).
+//! Reductions of the chapter's extensions to the Whipple bicycle: each extension, with what it adds
+//! switched off, placed where it is a known input, or made rigid, is the Whipple model (with the
+//! addition's mass lumped into the part that carries it).
 
 use approx::abs_diff_eq;
 use bicycle::linear::linearize_reduced;

@@ -1,5 +1,5 @@
-//! The command-line contract of DESIGN section 6: outputs scripts rely on, and bad input reported as
-//! one sentence with exit status 2.
+//! The command-line contract (README.md, "Set up and run"; the report types of `bicycle::commands`):
+//! outputs scripts rely on, and bad input reported as one sentence with exit status 2.
 
 use approx::{abs_diff_eq, assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use serde_json::Value;

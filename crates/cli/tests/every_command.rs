@@ -1,8 +1,8 @@
 //! Every command on every catalogue model with every shipped parameter set that fits it (built-in
 //! sets, and built-in bicycles with a built-in rider seated on them): the output parses, holds no
 //! non-finite number (JSON `null` only where the contract says "none"), and has the documented shape
-//! (DESIGN section 6): as many eigenvalues as reduced states at every speed, square `A`, every
-//! coordinate and speed in `eval`.
+//! (the report types of `bicycle::commands`, rendered as README.md describes): as many eigenvalues as
+//! reduced states at every speed, square `A`, every coordinate and speed in `eval`.
 
 use bicycle::params::BUILTIN_NAMES;
 use bicycle::System;

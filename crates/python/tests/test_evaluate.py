@@ -64,10 +64,10 @@ def test_agrees_with_evaluate(benchmark):
 
 
 def test_basu_mandal_nonlinear_benchmark(benchmark):
-    # ../shared/reference/basu_mandal2007_table1.json: Basu-Mandal, Chatterjee, Papadopoulos (2007)
-    # Table 1, in Moore's coordinates ("moore_state_from_basu", via dtk.bicycle.basu_to_moore_input,
-    # moorepants/DynamicistToolKit@95e401d) and the expected u' ("moore_udot_expected",
-    # mechmotum/symbrim@47b954c): a strongly nonlinear state (35.6 degrees of roll).
+    # Basu-Mandal, Chatterjee, Papadopoulos (2007), Proc. R. Soc. A 463:1983-2003, Table 1, in Moore's
+    # coordinates (via dtk.bicycle.basu_to_moore_input, moorepants/DynamicistToolKit@95e401d) and the
+    # expected u' (mechmotum/symbrim@47b954c), as tests/basu_mandal.rs has them: a strongly nonlinear
+    # state (35.6 degrees of roll).
     q = [-0.0, -0.17447337661787718, -0.0, 0.6206670416476966, 0.3300446174593725, -0.0, -0.2311385135743, -0.0]
     u = [2.6703213326046784, -2.453592884421596e-14, -0.7830033527065, -0.6068425835418,
          0.0119185528069, -8.912989661489, -0.4859824687093, -8.0133620584155]

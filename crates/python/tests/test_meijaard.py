@@ -6,9 +6,9 @@ import pytest
 
 import bicycle_kane as bk
 
-# ../shared/reference/meijaard2007_benchmark.json "eigenvalues_recomputed_17_digits": Meijaard,
-# Papadopoulos, Ruina, Schwab (2007) Proc. R. Soc. A 463:1955-1982, Table 2, recomputed with 40-digit
-# arithmetic from the exact parameters (they agree with the published 14 digits).
+# Meijaard, Papadopoulos, Ruina, Schwab (2007) Proc. R. Soc. A 463:1955-1982, Table 2, recomputed to
+# 17 digits with 40-digit arithmetic from the exact parameters (they agree with the published 14
+# digits), as tests/meijaard.rs has them.
 EIGENVALUES = {
     0: [-5.5309437176539346, -3.1316432479065557, 3.1316432479065557, 5.5309437176539346],
     1: [-7.1100801463744077, -3.1342312506657842, 3.5269617099006942 + 0.80774027519931005j],

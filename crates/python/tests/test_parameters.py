@@ -8,7 +8,8 @@ import bicycle_kane as bk
 
 # The benchmark bicycle as BicycleParameters writes it (Meijaard2007ParameterSet's keys, with the
 # speed `v` that set carries): moorepants/BicycleParameters@e061bc9:data/bicycles/Benchmark/
-# Parameters/BenchmarkBenchmark.txt, via ../shared/reference/meijaard2007_benchmark.json "parameters".
+# Parameters/BenchmarkBenchmark.txt, copied verbatim to
+# crates/bicycle/tests/data/bicycleparameters/BenchmarkBenchmark.txt: Meijaard et al. (2007) Table 1.
 BENCHMARK = {
     "w": 1.02, "c": 0.08, "lam": np.pi / 10, "g": 9.81, "rR": 0.3, "mR": 2.0, "IRxx": 0.0603,
     "IRyy": 0.12, "xB": 0.3, "zB": -0.9, "mB": 85.0, "IBxx": 9.2, "IByy": 11.0, "IBzz": 2.8,
@@ -16,7 +17,7 @@ BENCHMARK = {
     "IHxz": -0.00756, "rF": 0.35, "mF": 3.0, "IFxx": 0.1405, "IFyy": 0.28,
 }
 
-# The same bicycle in Moore form: the file's "benchmark_to_moore2012" (dtk.bicycle.benchmark_to_moore,
+# The same bicycle in Moore form, as DynamicistToolKit converts it (dtk.bicycle.benchmark_to_moore,
 # moorepants/DynamicistToolKit@95e401d:dtk/bicycle.py).
 MOORE = {
     "rf": 0.35, "rr": 0.3, "d1": 0.9534570696121849, "d2": 0.2676445084476887,
