@@ -1,10 +1,11 @@
 //! The chapter's rider-arms model (Moore 2012, "Rider Arms") with Jason seated on the Rigid bicycle,
 //! computed from his body measurements (`--params rigid+jason`).
 
-use bicycle::linear::{linearize_full, upright};
+use approx::abs_diff_eq;
+use bicycle::linear::upright;
 use bicycle::modes::{eigenvalues_at, linspace};
 use bicycle::System;
-use kane_runtime::{projected_state_derivative, Complex, Workspace};
+use kane_runtime::Complex;
 
 fn arms(overrides: &[(&str, f64)]) -> System {
     let set: Vec<(String, f64)> = overrides.iter().map(|&(n, x)| (n.to_string(), x)).collect();
@@ -83,51 +84,21 @@ fn the_nominal_arms_reach_the_grips_as_the_seated_rider_does() {
     .unwrap();
     let expected = seated.arms.right_arm_angles(at("q5"));
     for (name, want) in ["q9", "q10", "q11", "q12"].iter().zip(expected) {
-        assert!((at(name) - want).abs() < 1e-9, "{name}: solved {} seated {want}", at(name));
+        assert!(abs_diff_eq!(at(name), want, epsilon = 1e-9), "{name}: solved {} seated {want}", at(name));
     }
     for (right, left, sign) in
         [("q9", "q13", -1.0), ("q10", "q14", 1.0), ("q11", "q15", -1.0), ("q12", "q16", 1.0)]
     {
-        assert!((at(left) - sign * at(right)).abs() < 1e-12, "{left} mirrors {right}");
+        assert!(abs_diff_eq!(at(left), sign * at(right), epsilon = 1e-12), "{left} mirrors {right}");
     }
 }
 
-/// The exact linearisation with eight dependent arm coordinates against central differences of the
-/// nonlinear state derivative that re-solve all nine holonomic constraints after each perturbation.
+/// The exact linearisation with eight dependent arm coordinates, `A` and `B`, against central
+/// differences of the nonlinear state derivative that re-solve all nine holonomic constraints after
+/// each perturbation.
 #[test]
 fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
-    let system = arms(&[]);
-    let info = system.info();
-    let (nq, nu) = (info.nq(), info.nu());
-    let v = 4.0;
-    let lin = linearize_full(&system, v).unwrap();
-    let (q0, u0) = upright(&system, v).unwrap();
-    let x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
-    let index = |name: &str| {
-        info.coordinate(name).or_else(|| info.speed(name).map(|i| nq + i)).expect("a state of the model")
-    };
-    let mut ws = Workspace::new(system.model);
-    let r = vec![0.0; info.nr()];
-    let derivative = |x: &[f64], ws: &mut Workspace| {
-        let mut d = vec![0.0; nq + nu];
-        projected_state_derivative(system.model, x, &r, &system.p, ws, &mut d).unwrap();
-        d
-    };
-    let h = 1e-6;
-    for (j, sj) in lin.states.iter().enumerate() {
-        let (mut xp, mut xm) = (x0.clone(), x0.clone());
-        xp[index(sj)] += h;
-        xm[index(sj)] -= h;
-        let (dp, dm) = (derivative(&xp, &mut ws), derivative(&xm, &mut ws));
-        for (i, si) in lin.states.iter().enumerate() {
-            let fd = (dp[index(si)] - dm[index(si)]) / (2.0 * h);
-            let exact = lin.a[(i, j)];
-            assert!(
-                (fd - exact).abs() <= 1e-6 * (1.0 + exact.abs()),
-                "dA[{si}]/d{sj}: exact {exact} vs central {fd}"
-            );
-        }
-    }
+    validation::assert_full_linearisation_agrees_with_central_differences(&arms(&[]), 4.0);
 }
 
 #[test]
@@ -149,7 +120,7 @@ fn seated_by_the_2011_rules_jason_gives_the_chapters_eigenvalues() {
         let (mut ours, pairs) = modes(&system, v);
         ours.sort_by(f64::total_cmp);
         for (a, b) in ours.iter().zip(real).chain([(&pairs[0].re, pair[0]), (&pairs[0].im, pair[1])]) {
-            assert!((a - b).abs() < 0.07, "at {v} m/s: ours {a}, the chapter's {b}");
+            assert!(abs_diff_eq!(*a, b, epsilon = 0.07), "at {v} m/s: ours {a}, the chapter's {b}");
         }
     }
 }

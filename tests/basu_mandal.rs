@@ -1,11 +1,14 @@
-//! Basu-Mandal, Chatterjee and Papadopoulos (2007) Table 1: the nonlinear benchmark.
+//! Basu-Mandal, Chatterjee and Papadopoulos (2007), "Hands-free circular motions of a benchmark
+//! bicycle", Proc. R. Soc. A 463:1983-2003, Table 1: the nonlinear benchmark.
 //!
 //! One strongly nonlinear state of the benchmark bicycle (roll 35.6 degrees, steer -13 degrees) and its
 //! accelerations from two independent derivations, to 12-14 significant figures. The state and the
-//! expected `u'` in Moore's coordinates come from `../shared/reference/basu_mandal2007_table1.json`
-//! (sources: moorepants/DynamicistToolKit@95e401d dtk/bicycle.py basu_to_moore_input, and
-//! mechmotum/symbrim@47b954c tests/test_bicycle/test_whipple_bicycle.py).
+//! expected `u'` in Moore's coordinates, written out below as `Q`, `U` and `UDOT`, are Table 1's
+//! converted by DynamicistToolKit (moorepants/DynamicistToolKit@95e401d, dtk/bicycle.py
+//! `basu_to_moore_input`) and checked by SymBRiM (mechmotum/symbrim@47b954c,
+//! tests/test_bicycle/test_whipple_bicycle.py); `TABLE_1` is the table in its own coordinates.
 
+use approx::relative_eq;
 use bicycle::models::whipple::Whipple;
 use bicycle::params::ParameterSet;
 use kane_runtime::Model;
@@ -75,8 +78,14 @@ fn every_acceleration_matches_table_1() {
     }
     let a = accelerations(&Q, &U, &p);
     for i in 0..8 {
-        let rel = (a[i] - UDOT[i]).abs() / UDOT[i].abs();
-        assert!(rel < 1e-11, "u{}' = {} but Table 1 gives {} (relative error {rel:e})", i + 1, a[i], UDOT[i]);
+        assert!(
+            relative_eq!(a[i], UDOT[i], max_relative = 1e-11),
+            "u{}' = {} but Table 1 gives {} (relative error {:e})",
+            i + 1,
+            a[i],
+            UDOT[i],
+            (a[i] - UDOT[i]).abs() / UDOT[i].abs()
+        );
     }
 }
 
@@ -113,10 +122,10 @@ fn second_derivatives_match_table_1_in_its_own_coordinates() {
     let basu = to_basu(&accelerations(&Q, &U, &p), set.get("rr").unwrap());
     for ((name, published, figures), ours) in TABLE_1.iter().zip(basu) {
         // Agreement to at least 11 significant figures (the table has 13-14).
-        let rel = (ours - published).abs() / published.abs();
         assert!(
-            rel < 1e-11,
-            "{name} = {ours} but Table 1 gives {published} ({figures} figures; relative error {rel:e})"
+            relative_eq!(ours, *published, max_relative = 1e-11),
+            "{name} = {ours} but Table 1 gives {published} ({figures} figures; relative error {:e})",
+            (ours - published).abs() / published.abs()
         );
     }
 }

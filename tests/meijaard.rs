@@ -1,15 +1,17 @@
 //! Meijaard, Papadopoulos, Ruina and Schwab (2007): the linear benchmark, from the exact
 //! linearisation of the nonlinear Whipple model.
 //!
-//! Oracle values from `../shared/reference/meijaard2007_benchmark.json`: the canonical matrices and
-//! eigenvalues recomputed to 20 (17) digits with 40-digit arithmetic from the exact parameters, which
-//! agree with the paper's printed digits; the critical speeds of Table 2(a); the state-space matrices
-//! at 5.2 m/s printed to 8 digits (dtk.bicycle.benchmark_state_space, DynamicistToolKit@95e401d).
+//! The oracle values, written out below: the paper's canonical matrices and Table 2 eigenvalues
+//! (Proc. R. Soc. A 463:1955-1982), recomputed to 20 (17) digits with 40-digit arithmetic
+//! from the exact benchmark parameters, which agree with the paper's printed digits; the critical
+//! speeds of Table 2(a); and the state-space matrices at 5.2 m/s as DynamicistToolKit prints them, to
+//! 8 digits (dtk.bicycle.benchmark_state_space, moorepants/DynamicistToolKit@95e401d).
 
 // Reference values keep every digit of their source.
 #![allow(clippy::excessive_precision)]
 
-use bicycle::linear::{canonical, linearize_full, linearize_reduced};
+use approx::{abs_diff_eq, assert_abs_diff_eq, relative_eq};
+use bicycle::linear::{canonical, linearize_reduced};
 use bicycle::modes::{critical_speeds, eigenvalues_at, whipple_modes};
 use bicycle::System;
 use kane_runtime::DMatrix;
@@ -23,8 +25,11 @@ fn check_matrix(name: &str, got: &DMatrix<f64>, expected: [[f64; 2]; 2], tol: f6
     for i in 0..2 {
         for j in 0..2 {
             let (g, e) = (got[(i, j)], expected[i][j]);
-            let err = if e == 0.0 { g.abs() } else { (g - e).abs() / e.abs() };
-            assert!(err < tol, "{name}[{i}][{j}] = {g:.17} but the benchmark gives {e:.17} (error {err:e})");
+            let (absolute, error) = if e == 0.0 { (tol, g.abs()) } else { (0.0, (g - e).abs() / e.abs()) };
+            assert!(
+                relative_eq!(g, e, epsilon = absolute, max_relative = tol),
+                "{name}[{i}][{j}] = {g:.17} but the benchmark gives {e:.17} (error {error:e})"
+            );
         }
     }
 }
@@ -109,10 +114,6 @@ const EIGENVALUES: [(f64, [f64; 4], f64); 11] = [
     ),
 ];
 
-fn close(got: f64, expected: f64, tol: f64) -> bool {
-    (got - expected).abs() <= tol * expected.abs().max(1.0)
-}
-
 #[test]
 fn eigenvalues_equal_table_2_to_1e_11() {
     let system = benchmark();
@@ -120,7 +121,7 @@ fn eigenvalues_equal_table_2_to_1e_11() {
         let modes = whipple_modes(&eigenvalues_at(&system, v).unwrap()).expect("four eigenvalues");
         let check = |what: &str, got: f64, expected: f64| {
             assert!(
-                close(got, expected, 1e-11),
+                relative_eq!(got, expected, epsilon = 1e-11, max_relative = 1e-11),
                 "{what} at {v} m/s is {got:.16} but Table 2 gives {expected:.16}"
             );
         };
@@ -138,7 +139,10 @@ fn critical_speeds_equal_table_2a_to_1e_10() {
     let c = critical_speeds(&benchmark(), 10.0).unwrap();
     let check = |what: &str, got: Option<f64>, expected: f64| {
         let got = got.unwrap_or_else(|| panic!("no {what} speed found"));
-        assert!(close(got, expected, 1e-10), "{what} speed {got:.16} but Table 2(a) gives {expected:.16}");
+        assert!(
+            relative_eq!(got, expected, epsilon = 1e-10, max_relative = 1e-10),
+            "{what} speed {got:.16} but Table 2(a) gives {expected:.16}"
+        );
     };
     check("weave", c.weave, 4.2923825363411039587);
     check("capsize", c.capsize, 6.0242620153883588899);
@@ -163,7 +167,10 @@ fn state_space_at_5_2_m_per_s_equals_the_printed_digits() {
         for (i, row) in expected.iter().enumerate() {
             for (j, &e) in row.iter().enumerate() {
                 let g = got[(i, j)];
-                assert!((g - e).abs() <= 5e-9, "{name}[{i}][{j}] = {g} but the printed value is {e}");
+                assert!(
+                    abs_diff_eq!(g, e, epsilon = 5e-9),
+                    "{name}[{i}][{j}] = {g} but the printed value is {e}"
+                );
             }
         }
     };
@@ -171,43 +178,12 @@ fn state_space_at_5_2_m_per_s_equals_the_printed_digits() {
     printed("B", &lin.b, &b.iter().map(|r| &r[..]).collect::<Vec<_>>());
 }
 
-/// The exact linearisation of the full model (dependent pitch, dependent speeds) agrees with central
-/// differences of the nonlinear state derivative that re-solve the constraints after each perturbation.
+/// The exact linearisation of the full model (dependent pitch, dependent speeds), `A` and `B`, agrees
+/// with central differences of the nonlinear state derivative that re-solve the constraints after each
+/// perturbation.
 #[test]
 fn exact_linearisation_agrees_with_constraint_solving_central_differences() {
-    use kane_runtime::{projected_state_derivative, Workspace};
-    let system = benchmark();
-    let info = system.info();
-    let (nq, nu) = (info.nq(), info.nu());
-    let v = 3.7;
-    let lin = linearize_full(&system, v).unwrap();
-    let (q0, u0) = bicycle::linear::upright(&system, v).unwrap();
-    let x0: Vec<f64> = q0.iter().chain(&u0).copied().collect();
-    let index = |name: &str| {
-        info.coordinate(name).or_else(|| info.speed(name).map(|i| nq + i)).expect("a state of the model")
-    };
-    let mut ws = Workspace::new(system.model);
-    let r = vec![0.0; info.nr()];
-    let derivative = |x: &[f64], ws: &mut Workspace| {
-        let mut d = vec![0.0; nq + nu];
-        projected_state_derivative(system.model, x, &r, &system.p, ws, &mut d).unwrap();
-        d
-    };
-    let h = 1e-6;
-    for (j, sj) in lin.states.iter().enumerate() {
-        let (mut xp, mut xm) = (x0.clone(), x0.clone());
-        xp[index(sj)] += h;
-        xm[index(sj)] -= h;
-        let (dp, dm) = (derivative(&xp, &mut ws), derivative(&xm, &mut ws));
-        for (i, si) in lin.states.iter().enumerate() {
-            let fd = (dp[index(si)] - dm[index(si)]) / (2.0 * h);
-            let exact = lin.a[(i, j)];
-            assert!(
-                (fd - exact).abs() <= 1e-6 * (1.0 + exact.abs()),
-                "dA[{si}]/d{sj}: exact {exact} vs central {fd}"
-            );
-        }
-    }
+    validation::assert_full_linearisation_agrees_with_central_differences(&benchmark(), 3.7);
 }
 
 /// Eigenvectors of the benchmark at 5 m/s: `A v = lambda v`, unit length, roll component real and
@@ -222,7 +198,7 @@ fn eigenvectors_are_unit_phase_fixed_and_tracked() {
     for (lambda, v) in sweep.eigenvalues[1].iter().zip(&sweep.eigenvectors[1]) {
         let residual = (&a * v - v * *lambda).norm();
         assert!(residual < 1e-12 * (1.0 + lambda.norm()), "A v - lambda v = {residual:e} for {lambda}");
-        assert!((v.norm() - 1.0).abs() < 1e-14);
+        assert_abs_diff_eq!(v.norm(), 1.0, epsilon = 1e-14);
         assert!(v[roll].im == 0.0 && v[roll].re > 0.0, "roll component {} is not real and positive", v[roll]);
     }
 }
