@@ -1,6 +1,6 @@
 //! Kane's method: from bodies, loads and constraints to the equation set.
 //!
-//! The result is left unreduced, as the runtime wants it (see `../shared/DESIGN.md` section 3):
+//! The result is left unreduced, as the runtime wants it (ARCHITECTURE.md, the `EquationSet` invariant):
 //! `M(q) u' = F(q, u, r)` over all speeds, `B(q) u = 0` (differentiated holonomic constraints first,
 //! then the nonholonomic ones), `B u' + b(q, u) = 0`, and `f_h(q) = 0`. No symbolic inversion or
 //! elimination is done, so generated code never divides by a pivot that can vanish.

@@ -307,8 +307,8 @@ mod tests {
 
     #[test]
     fn benchmark_bicycle_in_moore_form() {
-        // ../shared/reference/meijaard2007_benchmark.json "benchmark_to_moore2012": the docstring of
-        // dtk.bicycle.benchmark_to_moore(benchmark_parameters()), moorepants/DynamicistToolKit@95e401d:
+        // The benchmark bicycle in Moore form as the docstring of
+        // dtk.bicycle.benchmark_to_moore(benchmark_parameters()) gives it, moorepants/DynamicistToolKit@95e401d:
         // dtk/bicycle.py (the same values are in mechmotum/symbrim and the pydy Carvallo-Whipple example).
         let expected = [
             ("rf", 0.35),
@@ -341,8 +341,7 @@ mod tests {
         check(&benchmark_to_moore(&Benchmark::meijaard2007()), &expected, 1e-14);
     }
 
-    /// The RigidJason row of ../shared/reference/benchmark_parameter_sets.csv
-    /// (moorepants/HumanControl@37107d2:parameters/RigidJasonPar.txt): Davis "Rigid" bicycle with
+    /// The RigidJason parameters of moorepants/HumanControl@37107d2:parameters/RigidJasonPar.txt: Davis "Rigid" bicycle with
     /// rider Jason lumped into B, and its lateral-force point xcl, zcl.
     fn rigid_jason() -> Benchmark {
         Benchmark {
@@ -379,8 +378,8 @@ mod tests {
 
     #[test]
     fn rigid_jason_lateral_force_point() {
-        // ../shared/reference/moore2012_parameter_sets.json
-        // "lateral_force_points.recomputed_RigidJason_moore".
+        // RigidJasonPar.txt in Moore form, its lateral-force point xcl, zcl as d4, d5 (Moore 2012,
+        // "Lateral Force Input"), recomputed with DynamicistToolKit's benchmark_to_moore.
         let set = benchmark_to_moore(&rigid_jason());
         let expected = [
             ("d1", 0.9637560850033059),
