@@ -1,13 +1,21 @@
 //! `bicycle figures`: every drawable figure of the chapter, with its data, the same bytes every run,
 //! drawn as the chapter shows it.
 
-use bicycle::commands::FiguresRequest;
-use bicycle::figures::{figures, write_figures, write_figures_with, Figure, FIGURES, NOT_DRAWN};
+use bicycle::chart::{ImageFormat, PanelKind, Series};
+use bicycle::commands::{self, FiguresRequest};
+use bicycle::figures::{figures, Figure, FIGURES, NOT_DRAWN};
+use bicycle::files;
 use bicycle::modes::{linspace, speed_sweep, Sweep, Vectors};
-use bicycle::plot::{ImageFormat, PanelKind, Series};
 use bicycle::progress::Silent;
 use bicycle::report::Cell;
 use bicycle::System;
+
+/// `bicycle figures` as `request` asks: drawn, then written; the files written.
+fn write_figures(request: &FiguresRequest) -> Vec<String> {
+    let report = commands::figures(request, &Silent).unwrap();
+    files::write_figures(&report).unwrap();
+    report.files
+}
 
 fn figure(number: &str) -> Figure {
     FIGURES.iter().find(|f| f.number == number).expect("a drawable figure").draw().unwrap()
@@ -16,7 +24,8 @@ fn figure(number: &str) -> Figure {
 #[test]
 fn figures_are_written_with_their_data_and_an_index() {
     let dir = std::env::temp_dir().join(format!("bicycle-figures-{}", std::process::id()));
-    let written = write_figures(&dir).unwrap();
+    let svg = FiguresRequest { out: dir.clone(), ..Default::default() };
+    let written = write_figures(&svg);
     let all = figures().unwrap();
     let names: Vec<&str> = all.iter().map(|f| f.name()).collect();
     // 4.1, 4.2, 4.4-4.16 and 4.18-4.21: every figure but the diagrams (4.3, 4.17) and 4.22's data.
@@ -54,7 +63,7 @@ fn figures_are_written_with_their_data_and_an_index() {
     }
     // Deterministic: a second run writes the same bytes.
     let first: Vec<String> = written.iter().map(|p| std::fs::read_to_string(p).unwrap()).collect();
-    write_figures(&dir).unwrap();
+    write_figures(&svg);
     let second: Vec<String> = written.iter().map(|p| std::fs::read_to_string(p).unwrap()).collect();
     assert!(first == second, "figures differ between runs");
     // PNG: the same bytes every run, and beside the SVG.
@@ -64,10 +73,10 @@ fn figures_are_written_with_their_data_and_an_index() {
         only: vec!["4.14".into()],
         ..Default::default()
     };
-    let files = write_figures_with(&png, &Silent).unwrap();
+    let files = write_figures(&png);
     let image = std::fs::read(&files[0]).unwrap();
     assert!(files[0].ends_with("fig-4-14-gyrobike-simulation.png") && image.starts_with(b"\x89PNG"));
-    write_figures_with(&png, &Silent).unwrap();
+    write_figures(&png);
     assert!(std::fs::read(&files[0]).unwrap() == image, "PNG differs between runs");
     std::fs::remove_dir_all(&dir).unwrap();
 }

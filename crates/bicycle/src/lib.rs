@@ -1,17 +1,24 @@
 //! `bicycle`: bicycle-rider dynamics in Moore's (2012) formulation: the generated models, parameter
 //! sets and conversions, and the named analyses of the chapter.
+//!
+//! Layers, each using only those before it: parameters and models (`params`, `rider`, `models`,
+//! `system`); analyses (`evaluate`, `linear`, `modes`, `response`, `simulate`); output (`report`,
+//! `chart`, `plots`, `figures`); the command line's commands (`commands`); and `files`, the one
+//! place a file is written.
 #![warn(missing_docs)]
 
+pub mod chart;
 pub mod commands;
 pub mod error;
 pub mod evaluate;
 pub mod figures;
+pub mod files;
 pub mod limits;
 pub mod linear;
 pub mod models;
 pub mod modes;
 pub mod params;
-pub mod plot;
+pub mod plots;
 pub mod progress;
 pub mod report;
 pub mod response;

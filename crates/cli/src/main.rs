@@ -5,13 +5,13 @@
 mod output;
 
 use anyhow::Result;
+use bicycle::chart::ImageFormat;
 use bicycle::commands::{self, FiguresRequest, ResponseKind, ResponseRequest, SystemSpec, VectorRequest};
-use bicycle::plot::ImageFormat;
 use bicycle::report::Format;
 use bicycle::simulate::SimulationConfig;
 use bicycle::{modes, params, parse_assignments, response};
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use output::{emit, Bar};
+use output::{emit, emit_figures, emit_plotted, Bar};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -56,6 +56,15 @@ enum Image {
     Svg,
     /// PNG, drawn with a bundled font (the same bytes on any machine).
     Png,
+}
+
+impl From<Image> for ImageFormat {
+    fn from(f: Image) -> ImageFormat {
+        match f {
+            Image::Svg => ImageFormat::Svg,
+            Image::Png => ImageFormat::Png,
+        }
+    }
 }
 
 #[derive(Args)]
@@ -106,6 +115,16 @@ enum Densities {
     Clauser,
 }
 
+impl From<Densities> for yeadon::DensitySet {
+    fn from(d: Densities) -> yeadon::DensitySet {
+        match d {
+            Densities::Dempster => yeadon::DensitySet::Dempster,
+            Densities::Chandler => yeadon::DensitySet::Chandler,
+            Densities::Clauser => yeadon::DensitySet::Clauser,
+        }
+    }
+}
+
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum Kind {
     /// Response to a unit impulse at t = 0.
@@ -114,6 +133,16 @@ enum Kind {
     Step,
     /// Bode magnitude and phase of every state.
     Frequency,
+}
+
+impl From<Kind> for ResponseKind {
+    fn from(k: Kind) -> ResponseKind {
+        match k {
+            Kind::Impulse => ResponseKind::Impulse,
+            Kind::Step => ResponseKind::Step,
+            Kind::Frequency => ResponseKind::Frequency,
+        }
+    }
 }
 
 #[derive(Args)]
@@ -346,49 +375,44 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
         }
         Command::Eig { common, speeds, vectors, plot } => {
             let speeds = modes::parse_range(&speeds)?;
-            let report = commands::eig(&common.spec()?, &speeds, &vectors.request(), plot.as_deref(), bar)?;
-            emit(&report, common.format.into())
+            let report = commands::eig(&common.spec()?, &speeds, &vectors.request(), bar)?;
+            emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Sweep { common, speed, vary, vectors, plot } => {
-            let report =
-                commands::sweep(&common.spec()?, speed, &vary, &vectors.request(), plot.as_deref(), bar)?;
-            emit(&report, common.format.into())
+            let report = commands::sweep(&common.spec()?, speed, &vary, &vectors.request(), bar)?;
+            emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Response { kind, common, speed, input, t_end, outputs, frequencies, plot } => {
-            let kind = match kind {
-                Kind::Impulse => ResponseKind::Impulse,
-                Kind::Step => ResponseKind::Step,
-                Kind::Frequency => ResponseKind::Frequency,
-            };
+            let kind = ResponseKind::from(kind);
             let frequencies = if kind == ResponseKind::Frequency {
                 response::parse_log_range(&frequencies)?
             } else {
                 Vec::new()
             };
             let request = ResponseRequest { kind, speed, input, t_end, outputs, frequencies };
-            emit(&commands::response(&common.spec()?, &request, plot.as_deref())?, common.format.into())
+            emit_plotted(
+                &commands::response(&common.spec()?, &request)?,
+                plot.as_deref(),
+                common.format.into(),
+            )
         }
         Command::Simulate { common, speed, t_end, init, outputs, fall_angle, plot } => {
             let initial = parse_assignments(&init)?;
             let config =
                 SimulationConfig { speed, t_end, outputs, initial, fall_angle, ..Default::default() };
-            emit(&commands::simulate(&common.spec()?, &config, plot.as_deref(), bar)?, common.format.into())
+            emit_plotted(
+                &commands::simulate(&common.spec()?, &config, bar)?,
+                plot.as_deref(),
+                common.format.into(),
+            )
         }
         Command::Figures { out, format, force, only } => {
-            let format = match format {
-                Image::Svg => ImageFormat::Svg,
-                Image::Png => ImageFormat::Png,
-            };
-            let request = FiguresRequest { out: PathBuf::from(out), format, force, only };
-            emit(&commands::figures(&request, bar)?, Format::Text)
+            let request = FiguresRequest { out: PathBuf::from(out), format: format.into(), force, only };
+            emit_figures(&commands::figures(&request, bar)?)
         }
         Command::Rider { rider, cfg, densities, seat_on, format } => {
-            let density = match densities {
-                Densities::Dempster => yeadon::DensitySet::Dempster,
-                Densities::Chandler => yeadon::DensitySet::Chandler,
-                Densities::Clauser => yeadon::DensitySet::Clauser,
-            };
-            emit(&commands::rider(&rider, cfg.as_deref(), density, seat_on.as_deref())?, format.into())
+            let report = commands::rider(&rider, cfg.as_deref(), densities.into(), seat_on.as_deref())?;
+            emit(&report, format.into())
         }
         Command::CriticalSpeeds { common, max_speed } => {
             emit(&commands::critical_speeds(&common.spec()?, max_speed, bar)?, common.format.into())

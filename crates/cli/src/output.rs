@@ -1,12 +1,17 @@
-//! Where reports go: standard output (a closed pipe ends the program quietly), warnings to standard
-//! error, and a progress bar on standard error for commands that run longer than a second.
+//! Where reports go: standard output (a closed pipe ends the program quietly), their charts and
+//! figures to the files named (written by the library's `files`), warnings to standard error, and
+//! a progress bar on standard error for commands that run longer than a second.
 
 use anyhow::Result;
+use bicycle::commands::FiguresReport;
+use bicycle::files;
+use bicycle::plots::Plot;
 use bicycle::progress::Progress;
 use bicycle::report::{render, Format, Report};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::cell::RefCell;
 use std::io::{IsTerminal, Write};
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 /// Write `text` to standard output. A closed pipe (`bicycle eig ... | head`) ends the program
@@ -27,6 +32,20 @@ pub fn emit<R: Report>(report: &R, format: Format) -> Result<()> {
         eprintln!("warning: {w}");
     }
     write(&text)
+}
+
+/// Draw `report` into `file` when one is given (`--plot`), then print it as [`emit`] does.
+pub fn emit_plotted<R: Report + Plot>(report: &R, file: Option<&Path>, format: Format) -> Result<()> {
+    if let Some(file) = file {
+        files::write_chart(&report.chart(), file)?;
+    }
+    emit(report, format)
+}
+
+/// Write the figures `report` drew, then list their files.
+pub fn emit_figures(report: &FiguresReport) -> Result<()> {
+    files::write_figures(report)?;
+    emit(report, Format::Text)
 }
 
 /// How long a command runs before it shows a progress bar.

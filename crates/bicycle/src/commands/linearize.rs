@@ -1,0 +1,143 @@
+//! `linearize`: the linear model `x' = A x + B r` about the upright motion at a speed, reduced or
+//! with every independent state, or the benchmark's canonical matrices.
+
+use super::{rows, SystemSpec};
+use crate::error::BicycleError;
+use crate::report::{number, Block, Cell, Key, Report, Table};
+use serde::Serialize;
+
+/// `linearize`: `x' = A x + B r` over the reduced (or full) states.
+#[derive(Clone, Debug, Serialize)]
+pub struct LinearizeReport {
+    /// The states, in order.
+    pub states: Vec<String>,
+    /// The inputs, in order.
+    pub inputs: Vec<String>,
+    /// State matrix, row-major.
+    #[serde(rename = "A")]
+    pub a: Vec<Vec<f64>>,
+    /// Input matrix, row-major.
+    #[serde(rename = "B")]
+    pub b: Vec<Vec<f64>>,
+    /// The speed of the operating point.
+    pub speed: f64,
+}
+
+/// `linearize`: the linear model at speed `speed`, reduced or with every independent state.
+pub fn linearize(spec: &SystemSpec, speed: f64, full: bool) -> Result<LinearizeReport, BicycleError> {
+    let system = spec.system()?;
+    let lin = if full {
+        crate::linear::linearize_full(&system, speed)?
+    } else {
+        crate::linear::linearize_reduced(&system, speed)?
+    };
+    Ok(LinearizeReport { a: rows(&lin.a), b: rows(&lin.b), states: lin.states, inputs: lin.inputs, speed })
+}
+
+impl Report for LinearizeReport {
+    fn command(&self) -> &'static str {
+        "linearize"
+    }
+
+    /// Both matrices in one table, an entry a row: `matrix,row,column,value`.
+    fn table(&self) -> Table {
+        let mut t = Table::new(&["matrix", "row", "column", "value"]);
+        for (name, m, columns) in [("A", &self.a, &self.states), ("B", &self.b, &self.inputs)] {
+            for (i, row) in m.iter().enumerate() {
+                for (j, x) in row.iter().enumerate() {
+                    t.row(vec![
+                        name.into(),
+                        self.states[i].as_str().into(),
+                        columns[j].as_str().into(),
+                        (*x).into(),
+                    ]);
+                }
+            }
+        }
+        t
+    }
+
+    /// A table per matrix, rows by state and columns by state or input.
+    fn text(&self) -> Vec<Block> {
+        let mut blocks = Vec::new();
+        for (name, m, columns) in [("A", &self.a, &self.states), ("B", &self.b, &self.inputs)] {
+            let mut header = vec![name.to_string()];
+            header.extend(columns.iter().cloned());
+            let mut t = Table::new(&header);
+            t.title = Some(format!("{name}:"));
+            for (i, row) in m.iter().enumerate() {
+                let mut cells = vec![Cell::from(self.states[i].as_str())];
+                cells.extend(row.iter().map(|&x| Cell::Number(x)));
+                t.row(cells);
+            }
+            blocks.push(Block::Table(t));
+        }
+        blocks
+    }
+
+    fn describe(&self, path: &[Key]) -> Option<String> {
+        match path {
+            [Key::Field(m), Key::Index(i), Key::Index(j)] => {
+                let columns = if *m == "A" { &self.states } else { &self.inputs };
+                Some(format!(
+                    "{m}[{}, {}] at speed {} m/s",
+                    self.states.get(*i)?,
+                    columns.get(*j)?,
+                    number(self.speed)
+                ))
+            }
+            _ => None,
+        }
+    }
+}
+
+/// `linearize --canonical`: the benchmark matrices.
+#[derive(Clone, Debug, Serialize)]
+#[allow(non_snake_case)]
+pub struct CanonicalReport {
+    /// Mass matrix.
+    pub M: Vec<Vec<f64>>,
+    /// Velocity damping.
+    pub C1: Vec<Vec<f64>>,
+    /// Gravity stiffness.
+    pub K0: Vec<Vec<f64>>,
+    /// Velocity-squared stiffness.
+    pub K2: Vec<Vec<f64>>,
+    /// The inputs, in the order of the columns of `H`.
+    pub inputs: Vec<String>,
+    /// Generalised forces on roll and steer per unit input (`M q'' + ... = H r`).
+    pub H: Vec<Vec<f64>>,
+}
+
+/// `linearize --canonical`: `M, C1, K0, K2` and the input matrix `H` of a two-degree-of-freedom
+/// model.
+pub fn canonical(spec: &SystemSpec) -> Result<CanonicalReport, BicycleError> {
+    let c = crate::linear::canonical(&spec.system()?)?;
+    Ok(CanonicalReport {
+        M: rows(&c.m),
+        C1: rows(&c.c1),
+        K0: rows(&c.k0),
+        K2: rows(&c.k2),
+        inputs: c.inputs,
+        H: rows(&c.h),
+    })
+}
+
+impl Report for CanonicalReport {
+    fn command(&self) -> &'static str {
+        "linearize"
+    }
+    fn table(&self) -> Table {
+        let mut t = Table::new(&["matrix", "row", "roll", "steer"]);
+        for (name, m) in [("M", &self.M), ("C1", &self.C1), ("K0", &self.K0), ("K2", &self.K2)] {
+            for (i, row) in ["roll", "steer"].iter().enumerate() {
+                t.row(vec![name.into(), (*row).into(), m[i][0].into(), m[i][1].into()]);
+            }
+        }
+        // H by input: the generalised force of one unit of it on roll and on steer.
+        for (j, input) in self.inputs.iter().enumerate() {
+            t.row(vec!["H".into(), input.as_str().into(), self.H[0][j].into(), self.H[1][j].into()]);
+        }
+        t
+    }
+}

@@ -1,0 +1,247 @@
+//! `sweep` (and the report `eig` shares): eigenvalues at one speed against a parameter or a nominal
+//! speed, modes named and tracked, eigenvectors when asked for; drawn as eigenvalues against the
+//! varied quantity.
+
+use super::SystemSpec;
+use crate::chart::{Axis, Chart};
+use crate::error::BicycleError;
+use crate::modes::{self, Sweep, Vectors};
+use crate::plots::{self, Plot};
+use crate::progress::Progress;
+use crate::report::{number, Cell, Key, Report, Table};
+use crate::system::System;
+use kane_runtime::Complex;
+use serde::ser::{SerializeMap, Serializer};
+use serde::Serialize;
+
+/// Whether eigenvectors are reported, and whose component fixes their phase.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct VectorRequest {
+    /// Report the eigenvectors.
+    pub vectors: bool,
+    /// Make this state's component real and positive (implies `vectors`); the largest when `None`.
+    pub phase: Option<String>,
+}
+
+impl VectorRequest {
+    /// What the sweep computes of the eigenvectors of `system` at speed `v`.
+    pub(super) fn choice(&self, system: &System, v: f64) -> Result<Vectors, BicycleError> {
+        if !self.vectors && self.phase.is_none() {
+            return Ok(Vectors::None);
+        }
+        let k = self.phase.as_deref().map(|s| modes::state_index(system, v, s)).transpose()?;
+        Ok(Vectors::Phase(k))
+    }
+}
+
+/// `eig` and `sweep`: eigenvalues (and eigenvectors) against speed or a parameter, modes named.
+#[derive(Clone, Debug)]
+pub struct SweepReport {
+    /// `eig` or `sweep`.
+    pub command: &'static str,
+    /// The model.
+    pub model: String,
+    /// The unit of the varied quantity.
+    pub unit: String,
+    /// What was varied and its values, the modes' names, the eigenvalues and (when asked for)
+    /// the eigenvectors.
+    pub sweep: Sweep,
+    /// The run, as a chart's title names it (`whipple eigenvalues (benchmark)`).
+    pub title: String,
+}
+
+impl SweepReport {
+    /// The report of `command` on `system`'s `sweep` of a quantity in `unit`.
+    pub(super) fn new(
+        command: &'static str,
+        system: &System,
+        sweep: Sweep,
+        unit: &str,
+        title: String,
+    ) -> Self {
+        SweepReport { command, model: system.info().name.to_string(), unit: unit.to_string(), sweep, title }
+    }
+
+    fn at(&self, step: usize) -> String {
+        let unit = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
+        self.sweep
+            .values
+            .get(step)
+            .map_or_else(String::new, |x| format!(" at {} {}{unit}", self.sweep.variable, number(*x)))
+    }
+}
+
+/// A sequence serialised from the iterator a closure makes.
+struct Seq<F>(F);
+
+impl<F: Fn() -> I, I: IntoIterator<Item: Serialize>> Serialize for Seq<F> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq((self.0)())
+    }
+}
+
+/// A complex number as `[re, im]`.
+fn pair(z: &Complex<f64>) -> [f64; 2] {
+    [z.re, z.im]
+}
+
+/// The contract's shapes: `eig` `{"model", "speeds", "modes", "eigenvalues"}`, `sweep` `{"model",
+/// "variable", "values", "modes", "eigenvalues"}`, with `"states", "eigenvectors"` when asked for;
+/// each complex number as `[re, im]`.
+impl Serialize for SweepReport {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let sweep = &self.sweep;
+        let mut map = s.serialize_map(None)?;
+        map.serialize_entry("model", &self.model)?;
+        if self.command == "eig" {
+            map.serialize_entry("speeds", &sweep.values)?;
+        } else {
+            map.serialize_entry("variable", &sweep.variable)?;
+            map.serialize_entry("values", &sweep.values)?;
+        }
+        map.serialize_entry("modes", &sweep.names)?;
+        let eigenvalues = Seq(|| sweep.eigenvalues.iter().map(|step| Seq(move || step.iter().map(pair))));
+        map.serialize_entry("eigenvalues", &eigenvalues)?;
+        if !sweep.eigenvectors.is_empty() {
+            map.serialize_entry("states", &sweep.states)?;
+            let vectors = Seq(|| {
+                sweep
+                    .eigenvectors
+                    .iter()
+                    .map(|step| Seq(move || step.iter().map(|v| Seq(move || v.iter().map(pair)))))
+            });
+            map.serialize_entry("eigenvectors", &vectors)?;
+        }
+        map.end()
+    }
+}
+
+impl Report for SweepReport {
+    fn command(&self) -> &'static str {
+        self.command
+    }
+
+    /// A row per step (`re1 weave`, `im1 weave`, ...), or with eigenvectors a row per step and
+    /// mode, with the eigenvalue and each state's component.
+    fn table(&self) -> Table {
+        let sweep = &self.sweep;
+        if sweep.eigenvectors.is_empty() {
+            return sweep.table(&sweep.variable);
+        }
+        let mut header = vec![sweep.variable.clone(), "mode".into(), "name".into(), "re".into(), "im".into()];
+        for s in &sweep.states {
+            header.push(format!("{s} re"));
+            header.push(format!("{s} im"));
+        }
+        let mut t = Table::new(&header);
+        for (step, x) in sweep.values.iter().enumerate() {
+            for (k, z) in sweep.eigenvalues[step].iter().enumerate() {
+                let mut row = vec![
+                    Cell::Number(*x),
+                    Cell::Number((k + 1) as f64),
+                    sweep.names[k].as_str().into(),
+                    z.re.into(),
+                    z.im.into(),
+                ];
+                row.extend(
+                    sweep.eigenvectors[step][k].iter().flat_map(|c| [Cell::Number(c.re), Cell::Number(c.im)]),
+                );
+                t.row(row);
+            }
+        }
+        t
+    }
+
+    fn describe(&self, path: &[Key]) -> Option<String> {
+        let sweep = &self.sweep;
+        let mode = |k: usize| {
+            format!("mode {}{}", k + 1, sweep.names.get(k).map_or(String::new(), |n| format!(" ({n})")))
+        };
+        match path {
+            [Key::Name(n), Key::Index(step)] if n == "speeds" || n == "values" => {
+                Some(format!("{} number {}", sweep.variable, step + 1))
+            }
+            [Key::Name(n), Key::Index(step), Key::Index(k), ..] if n == "eigenvalues" => {
+                Some(format!("the eigenvalue of {}{}", mode(*k), self.at(*step)))
+            }
+            [Key::Name(n), Key::Index(step), Key::Index(k), Key::Index(i), ..] if n == "eigenvectors" => {
+                Some(format!(
+                    "the {} component of the eigenvector of {}{}",
+                    sweep.states.get(*i)?,
+                    mode(*k),
+                    self.at(*step)
+                ))
+            }
+            _ => None,
+        }
+    }
+}
+
+/// The eigenvalues against the varied quantity, its axis labelled with its unit.
+impl Plot for SweepReport {
+    fn chart(&self) -> Chart {
+        let variable = &self.sweep.variable;
+        let label =
+            if self.unit.is_empty() { variable.clone() } else { format!("{variable} [{}]", self.unit) };
+        plots::sweep(&self.sweep, &self.title, Axis::new(label), None, &self.unit)
+    }
+}
+
+/// The unit of a parameter or speed of the model.
+fn unit_of(system: &System, name: &str) -> String {
+    let info = system.info();
+    let var = info.parameters.iter().chain(info.speeds).find(|v| v.name == name);
+    var.map_or(String::new(), |v| v.unit.to_string())
+}
+
+/// `sweep`: eigenvalues at speed `speed` against `vary` (`NAME=START:STOP:COUNT`, a parameter or
+/// a nominal speed).
+pub fn sweep(
+    spec: &SystemSpec,
+    speed: f64,
+    vary: &str,
+    vectors: &VectorRequest,
+    progress: &dyn Progress,
+) -> Result<SweepReport, BicycleError> {
+    let (name, range) = vary.split_once('=').ok_or_else(|| BicycleError::BadRange {
+        input: vary.to_string(),
+        reason: "--vary takes NAME=START:STOP:COUNT, for example k9=0:200:21".into(),
+    })?;
+    let values = modes::parse_range(range)?;
+    let system = spec.system()?;
+    let choice = vectors.choice(&system, speed)?;
+    let sweep = modes::parameter_sweep_with(&system, speed, name, &values, choice, progress)?;
+    let title = format!("{} eigenvalues at {speed} m/s ({})", system.info().name, system.set.name);
+    Ok(SweepReport::new("sweep", &system, sweep, &unit_of(&system, name), title))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::report::{render, Format};
+
+    #[test]
+    fn a_non_finite_eigenvalue_is_an_error_naming_the_mode_and_speed() {
+        let z = Complex::new;
+        let report = SweepReport {
+            command: "eig",
+            model: "whipple".into(),
+            unit: "m/s".into(),
+            sweep: Sweep {
+                variable: "speed".into(),
+                values: vec![1e200],
+                states: vec!["q4".into(), "q7".into(), "u4".into(), "u7".into()],
+                eigenvalues: vec![vec![z(1.0, 2.0), z(1.0, -2.0), z(f64::NAN, 0.0), z(-3.0, 0.0)]],
+                eigenvectors: Vec::new(),
+                names: vec!["weave".into(), "weave".into(), "capsize".into(), "caster".into()],
+            },
+            title: String::new(),
+        };
+        for format in [Format::Text, Format::Csv, Format::Json] {
+            assert_eq!(
+                render(&report, format).unwrap_err().to_string(),
+                "eig: the eigenvalue of mode 3 (capsize) at speed 1e200 m/s is not finite"
+            );
+        }
+    }
+}
