@@ -9,9 +9,9 @@ use bicycle::plots::Plot;
 use bicycle::progress::Progress;
 use bicycle::report::{render, Format, Report};
 use indicatif::{ProgressBar, ProgressStyle};
-use std::cell::RefCell;
 use std::io::{IsTerminal, Write};
 use std::path::Path;
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 /// Write `text` to standard output. A closed pipe (`bicycle eig ... | head`) ends the program
@@ -56,18 +56,18 @@ const QUIET: Duration = Duration::from_secs(1);
 pub struct Bar {
     start: Instant,
     terminal: bool,
-    bar: RefCell<Option<(String, ProgressBar)>>,
+    bar: Mutex<Option<(String, ProgressBar)>>,
 }
 
 impl Bar {
     /// A bar that has not been shown.
     pub fn new() -> Bar {
-        Bar { start: Instant::now(), terminal: std::io::stderr().is_terminal(), bar: RefCell::new(None) }
+        Bar { start: Instant::now(), terminal: std::io::stderr().is_terminal(), bar: Mutex::new(None) }
     }
 
     /// Clear the bar, if it was shown.
     pub fn finish(&self) {
-        if let Some((_, bar)) = self.bar.borrow_mut().take() {
+        if let Some((_, bar)) = self.bar.lock().unwrap_or_else(|e| e.into_inner()).take() {
             bar.finish_and_clear();
         }
     }
@@ -78,7 +78,7 @@ impl Progress for Bar {
         if !self.terminal || self.start.elapsed() < QUIET {
             return;
         }
-        let mut slot = self.bar.borrow_mut();
+        let mut slot = self.bar.lock().unwrap_or_else(|e| e.into_inner());
         if slot.as_ref().is_some_and(|(t, _)| t != task) {
             if let Some((_, bar)) = slot.take() {
                 bar.finish_and_clear();
