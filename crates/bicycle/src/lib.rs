@@ -1,8 +1,8 @@
 //! `bicycle`: bicycle-rider dynamics in Moore's (2012) formulation: the generated models, parameter
 //! sets and conversions, and the named analyses of the chapter.
 //!
-//! Layers, each using only those before it: parameters and models (`params`, `rider`, `models`,
-//! `system`); analyses (`evaluate`, `linear`, `modes`, `response`, `simulate`); output (`report`,
+//! By layer: parameters and models (`params`, `rider`, `models`, `system`, `limits`, `error`);
+//! analyses (`evaluate`, `linear`, `modes`, `response`, `simulate`, `progress`); output (`report`,
 //! `chart`, `plots`, `figures`); the command line's commands (`commands`); and `files`, the one
 //! place a file is written.
 #![warn(missing_docs)]

@@ -1,6 +1,6 @@
 //! The `bicycle` command line: parses arguments into the `bicycle` library's typed requests, calls
-//! one command, and prints its report with the library's renderer. No physics, no labels and no
-//! printing code of its own live here.
+//! one command, and prints its report with the library's renderer (the library writing its chart
+//! or figures first). No physics, no labels and no printing code of its own live here.
 
 mod output;
 
@@ -390,21 +390,15 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
                 Vec::new()
             };
             let request = ResponseRequest { kind, speed, input, t_end, outputs, frequencies };
-            emit_plotted(
-                &commands::response(&common.spec()?, &request)?,
-                plot.as_deref(),
-                common.format.into(),
-            )
+            let report = commands::response(&common.spec()?, &request)?;
+            emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Simulate { common, speed, t_end, init, outputs, fall_angle, plot } => {
             let initial = parse_assignments(&init)?;
             let config =
                 SimulationConfig { speed, t_end, outputs, initial, fall_angle, ..Default::default() };
-            emit_plotted(
-                &commands::simulate(&common.spec()?, &config, bar)?,
-                plot.as_deref(),
-                common.format.into(),
-            )
+            let report = commands::simulate(&common.spec()?, &config, bar)?;
+            emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Figures { out, format, force, only } => {
             let request = FiguresRequest { out: PathBuf::from(out), format: format.into(), force, only };

@@ -35,8 +35,8 @@ use crate::report::Named;
 use crate::system::System;
 use kane_runtime::DMatrix;
 
-/// Which model with which parameters, as the command line names them. Only its own methods read
-/// it: the commands take the [`System`] it names, or its warnings.
+/// Which model with which parameters, as the command line names them. Only its methods read its
+/// fields: a command builds the [`System`] it names with [`SystemSpec::system`].
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct SystemSpec {
     /// A catalogue model (`whipple`, `gyro+lean`).
