@@ -1,19 +1,26 @@
 //! `bicycle`: bicycle-rider dynamics in Moore's (2012) formulation: the generated models, parameter
 //! sets and conversions, and the named analyses of the chapter.
+//!
+//! By layer: parameters and models (`params`, `rider`, `models`, `system`, `limits`, `error`);
+//! analyses (`evaluate`, `linear`, `modes`, `response`, `simulate`, `progress`); output (`report`,
+//! `chart`, `plots`, `figures`); the command line's commands (`commands`); and `files`, the one
+//! place a file is written.
 #![warn(missing_docs)]
 
+pub mod chart;
 pub mod commands;
 pub mod components;
 pub mod data;
 pub mod error;
 pub mod evaluate;
 pub mod figures;
+pub mod files;
 pub mod limits;
 pub mod linear;
 pub mod models;
 pub mod modes;
 pub mod params;
-pub mod plot;
+pub mod plots;
 pub mod progress;
 pub mod report;
 pub mod response;

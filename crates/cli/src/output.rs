@@ -1,12 +1,17 @@
-//! Where reports go: standard output (a closed pipe ends the program quietly), warnings to standard
-//! error, and a progress bar on standard error for commands that run longer than a second.
+//! Where reports go: standard output (a closed pipe ends the program quietly), their charts and
+//! figures to the files named (written by the library's `files`), warnings to standard error, and
+//! a progress bar on standard error for commands that run longer than a second.
 
 use anyhow::Result;
+use bicycle::commands::FiguresReport;
+use bicycle::files;
+use bicycle::plots::Plot;
 use bicycle::progress::Progress;
 use bicycle::report::{render, Format, Report};
 use indicatif::{ProgressBar, ProgressStyle};
-use std::cell::RefCell;
 use std::io::{IsTerminal, Write};
+use std::path::Path;
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 /// Write `text` to standard output. A closed pipe (`bicycle eig ... | head`) ends the program
@@ -29,6 +34,20 @@ pub fn emit<R: Report>(report: &R, format: Format) -> Result<()> {
     write(&text)
 }
 
+/// Draw `report` into `file` when one is given (`--plot`), then print it as [`emit`] does.
+pub fn emit_plotted<R: Report + Plot>(report: &R, file: Option<&Path>, format: Format) -> Result<()> {
+    if let Some(file) = file {
+        files::write_chart(&report.chart(), file)?;
+    }
+    emit(report, format)
+}
+
+/// Write the figures `report` drew, then list their files.
+pub fn emit_figures(report: &FiguresReport) -> Result<()> {
+    files::write_figures(report)?;
+    emit(report, Format::Text)
+}
+
 /// How long a command runs before it shows a progress bar.
 const QUIET: Duration = Duration::from_secs(1);
 
@@ -37,18 +56,18 @@ const QUIET: Duration = Duration::from_secs(1);
 pub struct Bar {
     start: Instant,
     terminal: bool,
-    bar: RefCell<Option<(String, ProgressBar)>>,
+    bar: Mutex<Option<(String, ProgressBar)>>,
 }
 
 impl Bar {
     /// A bar that has not been shown.
     pub fn new() -> Bar {
-        Bar { start: Instant::now(), terminal: std::io::stderr().is_terminal(), bar: RefCell::new(None) }
+        Bar { start: Instant::now(), terminal: std::io::stderr().is_terminal(), bar: Mutex::new(None) }
     }
 
     /// Clear the bar, if it was shown.
     pub fn finish(&self) {
-        if let Some((_, bar)) = self.bar.borrow_mut().take() {
+        if let Some((_, bar)) = self.bar.lock().unwrap_or_else(|e| e.into_inner()).take() {
             bar.finish_and_clear();
         }
     }
@@ -59,7 +78,7 @@ impl Progress for Bar {
         if !self.terminal || self.start.elapsed() < QUIET {
             return;
         }
-        let mut slot = self.bar.borrow_mut();
+        let mut slot = self.bar.lock().unwrap_or_else(|e| e.into_inner());
         if slot.as_ref().is_some_and(|(t, _)| t != task) {
             if let Some((_, bar)) = slot.take() {
                 bar.finish_and_clear();
