@@ -43,7 +43,7 @@ fn rider_arms_conserve_energy() {
 fn check_energy(name: &str, params: &str, overrides: &[(&str, f64)], speeds: &[(&str, f64)], t_end: f64) {
     let overrides: Vec<(String, f64)> = overrides.iter().map(|&(n, x)| (n.to_string(), x)).collect();
     let system = System::new(name, params, &overrides).unwrap();
-    let (model, p, info) = (system.model, system.p.clone(), system.info());
+    let (model, p, info) = (system.model(), system.p().to_vec(), system.info());
     let nq = info.nq();
     // 4.6 m/s (inside the stable speed range) with a 0.5 rad/s roll rate kick.
     let extra: Vec<(String, f64)> = speeds.iter().map(|&(n, x)| (n.to_string(), x)).collect();

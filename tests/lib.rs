@@ -82,10 +82,10 @@ pub fn assert_full_linearisation_agrees_with_central_differences(system: &System
     let (q0, u0) = upright(system, v).unwrap();
     let r0 = vec![0.0; system.info().nr()];
     assert_linearisation_agrees_with_central_differences(
-        system.model,
+        system.model(),
         &lin,
         (&q0, &u0, &r0),
-        &system.p,
+        system.p(),
         1e-6,
     );
 }

@@ -20,7 +20,7 @@ fn a_seated_rider_is_lumped_into_the_whipple_rear_frame() {
     let seated =
         seat(&Rider::builtin("jason").unwrap(), &BicycleGeometry::builtin("rigid").unwrap()).unwrap();
     let expected = benchmark_to_moore(&seated.combined);
-    for (v, &x) in system.info().parameters.iter().zip(&system.p) {
+    for (v, &x) in system.info().parameters.iter().zip(system.p()) {
         assert_eq!(Some(x), expected.get(v.name), "{}", v.name);
     }
     assert_abs_diff_eq!(system.parameter("mc").unwrap(), 83.5 + 22.9, epsilon = 1e-12);

@@ -34,7 +34,7 @@ fn state_terms(bencher: divan::Bencher) {
     let (q, u) = upright(&s, 4.0).unwrap();
     let (mut m, mut f, mut b, mut bias) = ([0.0; 64], [0.0; 8], [0.0; 40], [0.0; 5]);
     bencher.bench_local(|| {
-        s.model.state_terms(divan::black_box(&q), &u, &[0.0; 3], &s.p, &mut m, &mut f, &mut b, &mut bias);
+        s.model().state_terms(divan::black_box(&q), &u, &[0.0; 3], s.p(), &mut m, &mut f, &mut b, &mut bias);
         m[0] + f[0] + b[0] + bias[0]
     });
 }
@@ -44,9 +44,9 @@ fn state_terms(bencher: divan::Bencher) {
 fn accelerations_one_state(bencher: divan::Bencher) {
     let s = benchmark();
     let (q, u) = upright(&s, 4.0).unwrap();
-    let mut ws = Workspace::new(s.model);
+    let mut ws = Workspace::new(s.model());
     bencher.bench_local(|| {
-        accelerations(s.model, divan::black_box(&q), &u, &[0.0; 3], &s.p, &mut ws).unwrap().0[3]
+        accelerations(s.model(), divan::black_box(&q), &u, &[0.0; 3], s.p(), &mut ws).unwrap().0[3]
     });
 }
 
@@ -58,9 +58,10 @@ fn projected_state_derivative_one_state(bencher: divan::Bencher) {
     let (q, u) = upright(&s, 4.0).unwrap();
     let x: Vec<f64> = q.iter().chain(&u).copied().collect();
     let mut dx = vec![0.0; x.len()];
-    let mut ws = Workspace::new(s.model);
+    let mut ws = Workspace::new(s.model());
     bencher.bench_local(|| {
-        projected_state_derivative(s.model, divan::black_box(&x), &[0.0; 3], &s.p, &mut ws, &mut dx).unwrap();
+        projected_state_derivative(s.model(), divan::black_box(&x), &[0.0; 3], s.p(), &mut ws, &mut dx)
+            .unwrap();
         dx[11]
     });
 }
@@ -70,8 +71,9 @@ fn projected_state_derivative_one_state(bencher: divan::Bencher) {
 /// `solve_ivp(method='RK45')` in `cargo xtask bench --peers`.
 fn simulate_10_s_run(s: &System, x0: &[f64], ws: &mut Workspace) -> kane_runtime::OdeSolution {
     let options = OdeOptions { rtol: 1e-8, atol: 1e-8, ..OdeOptions::default() };
-    let rhs =
-        |_t: f64, x: &[f64], dx: &mut [f64]| projected_state_derivative(s.model, x, &[0.0; 3], &s.p, ws, dx);
+    let rhs = |_t: f64, x: &[f64], dx: &mut [f64]| {
+        projected_state_derivative(s.model(), x, &[0.0; 3], s.p(), ws, dx)
+    };
     integrate(rhs, x0, &[0.0, 10.0], &options, None).unwrap()
 }
 
@@ -80,7 +82,7 @@ fn simulate_10_s_start(s: &System, ws: &mut Workspace) -> Vec<f64> {
     let (q, mut u) = upright(s, 5.0).unwrap();
     u[s.info().speed("u4").unwrap()] = 0.5;
     let mut x0: Vec<f64> = q.iter().chain(&u).copied().collect();
-    project(s.model, &mut x0, &s.p, ws).unwrap();
+    project(s.model(), &mut x0, s.p(), ws).unwrap();
     x0
 }
 
@@ -88,7 +90,7 @@ fn simulate_10_s_start(s: &System, ws: &mut Workspace) -> Vec<f64> {
 /// --peers` reads this line).
 fn print_simulate_10_s_work() {
     let s = benchmark();
-    let mut ws = Workspace::new(s.model);
+    let mut ws = Workspace::new(s.model());
     let x0 = simulate_10_s_start(&s, &mut ws);
     let solution = simulate_10_s_run(&s, &x0, &mut ws);
     let q4 = s.info().coordinate("q4").unwrap();
@@ -104,7 +106,7 @@ fn print_simulate_10_s_work() {
 #[divan::bench(sample_count = 10)]
 fn simulate_10_s(bencher: divan::Bencher) {
     let s = benchmark();
-    let mut ws = Workspace::new(s.model);
+    let mut ws = Workspace::new(s.model());
     let x0 = simulate_10_s_start(&s, &mut ws);
     bencher.bench_local(|| simulate_10_s_run(&s, divan::black_box(&x0), &mut ws));
 }
@@ -115,10 +117,10 @@ fn state_derivative_one_state(bencher: divan::Bencher) {
     let s = benchmark();
     let (q, u) = upright(&s, 4.0).unwrap();
     let x: Vec<f64> = q.iter().chain(&u).copied().collect();
-    let mut ws = Workspace::new(s.model);
+    let mut ws = Workspace::new(s.model());
     let mut dx = vec![0.0; x.len()];
     bencher.bench_local(|| {
-        kane_runtime::state_derivative(s.model, divan::black_box(&x), &[0.0; 3], &s.p, &mut ws, &mut dx)
+        kane_runtime::state_derivative(s.model(), divan::black_box(&x), &[0.0; 3], s.p(), &mut ws, &mut dx)
             .unwrap();
         dx[11]
     });

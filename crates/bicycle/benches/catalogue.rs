@@ -16,9 +16,9 @@ mod sampling;
 use bicycle::linear::upright;
 // Each model is measured with the chapter's set for it; a model not listed, with the first
 // built-in set that fits it.
-use bicycle::models::CHAPTER_SETS as PARAMETERS;
 use bicycle::modes::{eigenvalues_at, linspace, speed_sweep, Vectors};
 use bicycle::simulate::{simulate, SimulationConfig};
+use bicycle::system::CHAPTER_SETS as PARAMETERS;
 use bicycle::System;
 use kane_runtime::{state_derivative, DMatrix, DVector, Workspace};
 use sampling::Run;
@@ -58,7 +58,7 @@ fn system(name: &str) -> Result<System, bicycle::BicycleError> {
 fn measure_model(s: &System) {
     let info = s.info();
     let name = info.name;
-    println!("note\t{name}\tparameters {}", s.set.name);
+    println!("note\t{name}\tparameters {}", s.set().name);
     for (function, ops) in info.operation_counts {
         println!("ops\t{name}\t{function}\t{ops}");
     }
@@ -67,9 +67,9 @@ fn measure_model(s: &System) {
     let x: Vec<f64> = q.iter().chain(&u).copied().collect();
     let r = vec![0.0; info.nr()];
     let mut dx = vec![0.0; x.len()];
-    let mut ws = Workspace::new(s.model);
+    let mut ws = Workspace::new(s.model());
     let one = move || {
-        state_derivative(s.model, black_box(&x), &r, &s.p, &mut ws, &mut dx).expect("a state derivative");
+        state_derivative(s.model(), black_box(&x), &r, s.p(), &mut ws, &mut dx).expect("a state derivative");
     };
     let eig = || {
         black_box(eigenvalues_at(s, black_box(5.0)).expect("eigenvalues at 5 m/s"));

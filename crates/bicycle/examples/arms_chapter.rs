@@ -3,9 +3,10 @@
 //! parameter (the change for a 10% change of the parameter). Run:
 //! `cargo run --release -p bicycle --example arms_chapter`.
 
+use bicycle::components::seated_set_with;
 use bicycle::modes::eigenvalues_at;
 use bicycle::params::ParameterSet;
-use bicycle::rider::{seated_set_with, Seating};
+use bicycle::rider::Seating;
 use bicycle::System;
 
 /// The chapter's eigenvalues: speed, then the real modes and the oscillatory pair (re, im).

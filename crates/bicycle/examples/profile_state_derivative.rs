@@ -11,11 +11,11 @@ fn main() {
     let s = System::new("whipple", "benchmark", &[]).expect("the benchmark set fits the Whipple model");
     let (q, u) = upright(&s, 4.0).expect("the upright motion");
     let x: Vec<f64> = q.iter().chain(&u).copied().collect();
-    let mut ws = Workspace::new(s.model);
+    let mut ws = Workspace::new(s.model());
     let mut dx = vec![0.0; x.len()];
     let mut sum = 0.0;
     for _ in 0..n {
-        state_derivative(s.model, std::hint::black_box(&x), &[0.0; 3], &s.p, &mut ws, &mut dx)
+        state_derivative(s.model(), std::hint::black_box(&x), &[0.0; 3], s.p(), &mut ws, &mut dx)
             .expect("a state");
         sum += dx[11];
     }

@@ -40,13 +40,13 @@ fn main() {
     let r = [0.0; 3];
     let (mut m, mut f, mut b, mut bias) = ([0.0; 64], [0.0; 8], [0.0; 40], [0.0; 5]);
     let terms = time_it("state_terms", repetitions, || {
-        s.model.state_terms(black_box(&q), &u, &r, &s.p, &mut m, &mut f, &mut b, &mut bias);
+        s.model().state_terms(black_box(&q), &u, &r, s.p(), &mut m, &mut f, &mut b, &mut bias);
         black_box((&m, &f, &b, &bias));
     });
-    let mut ws = Workspace::new(s.model);
+    let mut ws = Workspace::new(s.model());
     let mut dx = vec![0.0; x.len()];
     let derivative = time_it("state_derivative", repetitions, || {
-        state_derivative(s.model, black_box(&x), &r, &s.p, &mut ws, &mut dx).expect("a state derivative");
+        state_derivative(s.model(), black_box(&x), &r, s.p(), &mut ws, &mut dx).expect("a state derivative");
         black_box(&dx);
     });
     println!("{{{terms}, {derivative}}}");

@@ -28,7 +28,7 @@ pub enum BicycleError {
         advice: String,
     },
     /// A parameter that others determine disagrees with them.
-    #[error("parameter `{name}` = {} should be {}: {why}", crate::report::number(*.value), crate::report::number(*.expected))]
+    #[error("parameter `{name}` = {} should be {}: {why}", crate::number::number(*.value), crate::number::number(*.expected))]
     Inconsistent {
         /// The parameter.
         name: String,
@@ -115,7 +115,7 @@ pub enum BicycleError {
         why: String,
     },
     /// A configuration outside the model's branch (a roll past pi/2, a flipped bicycle).
-    #[error("{name} = {} is not a configuration of the model: {why}", crate::report::number(*.value))]
+    #[error("{name} = {} is not a configuration of the model: {why}", crate::number::number(*.value))]
     Branch {
         /// The coordinate.
         name: String,
@@ -139,7 +139,7 @@ pub enum BicycleError {
         name: &'static str,
     },
     /// An analysis failed at one value of a sweep.
-    #[error("at {variable} = {}: {source}", crate::report::number(*value))]
+    #[error("at {variable} = {}: {source}", crate::number::number(*value))]
     AtSweepValue {
         /// The swept variable.
         variable: String,

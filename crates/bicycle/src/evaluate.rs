@@ -89,12 +89,12 @@ pub fn evaluate(
     assign(system, info.coordinates, "coordinate", q, &mut qv)?;
     assign(system, info.speeds, "speed", u, &mut uv)?;
     assign(system, info.inputs, "input", r, &mut rv)?;
-    let mut ws = Workspace::new(system.model);
+    let mut ws = Workspace::new(system.model());
     check_roll(system, &qv)?;
-    let report = solve_configuration(system.model, &mut qv, &system.p, &mut ws)?;
+    let report = solve_configuration(system.model(), &mut qv, system.p(), &mut ws)?;
     check_branch(system, &qv)?;
-    dependent_speeds(system.model, &qv, &mut uv, &system.p, &mut ws)?;
-    let (a, _) = accelerations(system.model, &qv, &uv, &rv, &system.p, &mut ws)?;
+    dependent_speeds(system.model(), &qv, &mut uv, system.p(), &mut ws)?;
+    let (a, _) = accelerations(system.model(), &qv, &uv, &rv, system.p(), &mut ws)?;
     Ok(Evaluation {
         q: named(info.coordinates, &qv),
         u: named(info.speeds, &uv),
@@ -134,7 +134,7 @@ pub(crate) fn check_branch(system: &System, q: &[f64]) -> Result<(), BicycleErro
         for &(i, x) in info.roles.guesses {
             nominal[i] = x;
         }
-        solve_configuration(system.model, &mut nominal, &system.p, &mut Workspace::new(system.model))?;
+        solve_configuration(system.model(), &mut nominal, system.p(), &mut Workspace::new(system.model()))?;
         let turn = std::f64::consts::TAU;
         let off = (q[pitch] - nominal[pitch]).rem_euclid(turn);
         let off = off.min(turn - off);

@@ -8,6 +8,7 @@
 #![warn(missing_docs)]
 
 pub mod chart;
+pub mod checks;
 pub mod commands;
 pub mod components;
 pub mod data;
@@ -19,6 +20,7 @@ pub mod limits;
 pub mod linear;
 pub mod models;
 pub mod modes;
+pub mod number;
 pub mod params;
 pub mod plots;
 pub mod progress;

@@ -14,7 +14,7 @@ use kane_runtime::{
 pub fn upright(system: &System, v: f64) -> Result<(Vec<f64>, Vec<f64>), BicycleError> {
     let info = system.info();
     let (mut q, mut u) = (vec![0.0; info.nq()], vec![0.0; info.nu()]);
-    upright_into(system, v, &mut Workspace::new(system.model), &mut q, &mut u)?;
+    upright_into(system, v, &mut Workspace::new(system.model()), &mut q, &mut u)?;
     Ok((q, u))
 }
 
@@ -28,20 +28,20 @@ fn upright_into(
 ) -> Result<(), BicycleError> {
     operating_speeds(system, v, u)?;
     upright_configuration(system, ws, q)?;
-    dependent_speeds(system.model, q, u, &system.p, ws)?;
+    dependent_speeds(system.model(), q, u, system.p(), ws)?;
     Ok(())
 }
 
 /// The independent speeds of the upright motion at forward speed `v` into `u`: the forward rate
 /// and the system's nominal rates, every other speed zero (the dependent ones are not solved).
 fn operating_speeds(system: &System, v: f64, u: &mut [f64]) -> Result<(), BicycleError> {
-    crate::limits::check_speed(v)?;
+    crate::checks::check_speed(v)?;
     let info = system.info();
     u.fill(0.0);
     let (speed, rate) = system.forward_rate(v)?;
     u[speed] = rate;
     check_nominal(system, speed)?;
-    crate::evaluate::assign(system, info.speeds, "speed", &system.nominal, u)?;
+    crate::evaluate::assign(system, info.speeds, "speed", system.nominal(), u)?;
     Ok(())
 }
 
@@ -52,7 +52,7 @@ fn upright_configuration(system: &System, ws: &mut Workspace, q: &mut [f64]) -> 
     for &(i, x) in system.info().roles.guesses {
         q[i] = x;
     }
-    solve_configuration(system.model, q, &system.p, ws)?;
+    solve_configuration(system.model(), q, system.p(), ws)?;
     Ok(())
 }
 
@@ -83,12 +83,12 @@ impl Scratch {
         let same = |x: &[f64], y: &[f64]| {
             x.len() == y.len() && x.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits())
         };
-        if same(&self.solved_for, &system.p) {
+        if same(&self.solved_for, system.p()) {
             return Ok(());
         }
         self.solved_for.clear();
         upright_configuration(system, self.lin.workspace(), &mut self.q)?;
-        self.solved_for.extend_from_slice(&system.p);
+        self.solved_for.extend_from_slice(system.p());
         Ok(())
     }
 
@@ -108,7 +108,7 @@ impl Scratch {
         self.b.resize(n * nr, 0.0);
         operating_speeds(system, v, &mut self.u)?;
         self.configure(system)?;
-        let safe = system.model.upright_linear(&self.q, &self.u, &system.p, &mut self.a, &mut self.b);
+        let safe = system.model().upright_linear(&self.q, &self.u, system.p(), &mut self.a, &mut self.b);
         if safe != Some(true) || !self.a.iter().chain(&self.b).all(|x| x.is_finite()) {
             return Ok(false);
         }
@@ -170,8 +170,8 @@ fn with_scratch<T>(model: &'static dyn Model, f: impl FnOnce(&mut Scratch) -> T)
 fn linearize_into(system: &System, v: f64, s: &mut Scratch) -> Result<(), BicycleError> {
     operating_speeds(system, v, &mut s.u)?;
     s.configure(system)?;
-    dependent_speeds(system.model, &s.q, &mut s.u, &system.p, s.lin.workspace())?;
-    s.lin.linearize(system.model, &s.q, &s.u, &s.r, &system.p)?;
+    dependent_speeds(system.model(), &s.q, &mut s.u, system.p(), s.lin.workspace())?;
+    s.lin.linearize(system.model(), &s.q, &s.u, &s.r, system.p())?;
     if s.lin.a().iter().chain(s.lin.b()).any(|x| !x.is_finite()) {
         check_finite(system, v, &s.lin.system())?;
     }
@@ -183,7 +183,7 @@ fn linearize_into(system: &System, v: f64, s: &mut Scratch) -> Result<(), Bicycl
 fn check_nominal(system: &System, forward: usize) -> Result<(), BicycleError> {
     let info = system.info();
     let is_rate = |name: &str| info.roles.nominal_rates.iter().any(|&i| info.speeds[i].name == name);
-    for (name, _) in &system.nominal {
+    for (name, _) in system.nominal() {
         if is_rate(name) {
             continue;
         }
@@ -208,7 +208,7 @@ fn check_nominal(system: &System, forward: usize) -> Result<(), BicycleError> {
 
 /// The full linear model over the independent states at speed `v`.
 pub fn linearize_full(system: &System, v: f64) -> Result<LinearSystem, BicycleError> {
-    with_scratch(system.model, |s| {
+    with_scratch(system.model(), |s| {
         linearize_into(system, v, s)?;
         Ok(s.lin.system())
     })
@@ -227,9 +227,9 @@ fn check_finite(system: &System, v: f64, lin: &LinearSystem) -> Result<(), Bicyc
         return Ok(());
     };
     let info = system.info();
-    let largest = (0..info.np()).max_by(|&i, &j| system.p[i].abs().total_cmp(&system.p[j].abs()));
+    let largest = (0..info.np()).max_by(|&i, &j| system.p()[i].abs().total_cmp(&system.p()[j].abs()));
     let culprit = largest
-        .map(|i| format!(" (the largest parameter is {} = {:e})", info.parameters[i].name, system.p[i]))
+        .map(|i| format!(" (the largest parameter is {} = {:e})", info.parameters[i].name, system.p()[i]))
         .unwrap_or_default();
     Err(BicycleError::NotFiniteResult {
         command: "linearize",
@@ -256,7 +256,8 @@ pub(crate) fn reduced_matrices(
     a: &mut DMatrix<f64>,
     b: &mut DMatrix<f64>,
 ) -> Result<(), BicycleError> {
-    let done = with_scratch(system.model, |s| s.reduced.is_some().then(|| reduced_into(system, v, s, a, b)));
+    let done =
+        with_scratch(system.model(), |s| s.reduced.is_some().then(|| reduced_into(system, v, s, a, b)));
     if let Some(done) = done {
         return done;
     }
@@ -291,7 +292,7 @@ fn reduced_into(
 /// The eigenvalues of the reduced `A` at speed `v`, as [`eigenvalues`] of [`reduced_a`] gives them,
 /// with this thread's buffers (no allocation but the result).
 pub(crate) fn reduced_eigenvalues(system: &System, v: f64) -> Result<Vec<Complex<f64>>, BicycleError> {
-    let solved = with_scratch(system.model, |s| {
+    let solved = with_scratch(system.model(), |s| {
         s.reduced.is_some().then(|| {
             let (mut a, mut b) = (std::mem::take(&mut s.am), std::mem::take(&mut s.bm));
             let done = reduced_into(system, v, s, &mut a, &mut b);
@@ -436,7 +437,7 @@ fn second_order(system: &System, v: f64) -> Result<(LinearSystem, SecondOrderSys
 /// input matrix's speed rows.
 pub fn canonical(system: &System) -> Result<Canonical, BicycleError> {
     let gravity = system.info().roles.parameter("gravity").ok_or(BicycleError::NoRole { role: "gravity" })?;
-    let g = system.p[gravity];
+    let g = system.p()[gravity];
     let (lin, at0) = second_order(system, 0.0)?;
     let (_, at1) = second_order(system, 1.0)?;
     let n = at0.m.nrows();
@@ -449,7 +450,7 @@ mod tests {
     use super::*;
     use kane_runtime::Linearizer;
 
-    use crate::models::CHAPTER_SETS as MODELS;
+    use crate::system::CHAPTER_SETS as MODELS;
 
     /// Largest `|x - y|` over entries, relative to the largest entry of `y`'s row (a row's entries
     /// are sums of terms of that row's size, so that is the scale of their round-off), or to a
@@ -478,15 +479,15 @@ mod tests {
                 s = s.with_nominal(&[("u9".to_string(), -30.0)]);
             }
             let r = vec![0.0; s.info().nr()];
-            let mut fast = Linearizer::new(s.model);
-            let mut oracle = Linearizer::new(s.model);
+            let mut fast = Linearizer::new(s.model());
+            let mut oracle = Linearizer::new(s.model());
             oracle.set_saddle_point_only(true);
             oracle.set_general_jacobians_only(true);
             for v in [0.0, 1.5, 4.3, 9.0] {
                 let (q, u) = upright(&s, v).unwrap();
                 assert!(s.info().is_upright(&q, &u), "{model} at {v} m/s: the operating point is upright");
-                fast.linearize(s.model, &q, &u, &r, &s.p).unwrap();
-                oracle.linearize(s.model, &q, &u, &r, &s.p).unwrap();
+                fast.linearize(s.model(), &q, &u, &r, s.p()).unwrap();
+                oracle.linearize(s.model(), &q, &u, &r, s.p()).unwrap();
                 let nx = fast.states();
                 let ea = row_error(fast.a(), oracle.a(), nx);
                 let eb = row_error(fast.b(), oracle.b(), s.info().nr());
@@ -505,23 +506,26 @@ mod tests {
             if model.contains("gyro") {
                 s = s.with_nominal(&[("u9".to_string(), -30.0)]);
             }
-            let has_it = s.model.info().operation_counts.iter().any(|(f, _)| *f == "upright_linear");
+            let has_it = s.model().info().operation_counts.iter().any(|(f, _)| *f == "upright_linear");
             let (states, inputs) = reduced_indices(s.info()).unwrap();
             let mut rng = 0x2545_f491_4f6c_dd1du64;
             for round in 0..3 {
                 if round > 0 {
                     // Every parameter but gravity moved by up to 5%.
-                    for (p, info) in s.p.iter_mut().zip(s.model.info().parameters) {
+                    let gravity = s.info().roles.parameter("gravity");
+                    s = s.with_unchecked_values(|i, p| {
                         rng ^= rng << 13;
                         rng ^= rng >> 7;
                         rng ^= rng << 17;
-                        if info.name != "g" {
-                            *p *= 1.0 + 0.1 * ((rng >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+                        if Some(i) == gravity {
+                            p
+                        } else {
+                            p * (1.0 + 0.1 * ((rng >> 11) as f64 / (1u64 << 53) as f64 - 0.5))
                         }
-                    }
+                    });
                 }
                 for v in [0.0, 1.5, 4.3, -2.0, 9.0] {
-                    with_scratch(s.model, |scratch| {
+                    with_scratch(s.model(), |scratch| {
                         let (mut a, mut b) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
                         if !scratch.generated(&s, v, &mut a, &mut b).unwrap() {
                             return;

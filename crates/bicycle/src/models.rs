@@ -1,19 +1,15 @@
-//! The generated models (from `generated/`, written by `cargo xtask generate`) and their catalogue.
+//! The generated models (from `generated/`, written by `cargo xtask generate`) and their catalogue,
+//! found by name (below every module of the crate: it imports none).
 
 #[rustfmt::skip]
 #[path = "../../../generated/mod.rs"]
 mod generated;
 
-use crate::error::BicycleError;
 pub use generated::*;
 use kane_runtime::Model;
-use std::sync::LazyLock;
 
-/// The parameter set the chapter analyses each catalogue model with (see
-/// [`crate::components::chapter_set`]), for benchmarks and tests that go through the whole catalogue.
-pub static CHAPTER_SETS: LazyLock<Vec<(&'static str, String)>> = LazyLock::new(|| {
-    catalogue().iter().map(|m| (m.info().name, crate::components::chapter_set(m.info().components))).collect()
-});
+/// Short names of the catalogue's combinations: the chapter's arms model has the lateral force.
+pub const ALIASES: [(&str, &str); 1] = [("arms", "lateral+arms")];
 
 /// The base model every other extends (the Whipple bicycle): the catalogue's model of one component.
 pub fn base() -> &'static dyn Model {
@@ -27,8 +23,7 @@ pub fn base() -> &'static dyn Model {
 /// in any order (a model is a set of components: `lean+gyro` is `gyro+lean`, and the base
 /// `whipple` may be named among them).
 pub fn find(name: &str) -> Option<&'static dyn Model> {
-    let alias = crate::components::ALL.iter().flat_map(|c| c.aliases()).find(|a| a.0 == name);
-    let name = alias.map_or(name, |a| a.1);
+    let name = ALIASES.iter().find(|a| a.0 == name).map_or(name, |a| a.1);
     let wanted = extensions(name.split('+').map(str::trim));
     catalogue().into_iter().find(|m| {
         let info = m.info();
@@ -36,28 +31,12 @@ pub fn find(name: &str) -> Option<&'static dyn Model> {
     })
 }
 
-/// The model called `name` (see [`find`]), or one sentence saying why there is none: a name that
-/// is not a model, or components that the catalogue does not combine, with how to add them.
-pub fn lookup(name: &str) -> Result<&'static dyn Model, BicycleError> {
-    find(name).ok_or_else(|| {
-        let known = catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", ");
-        let components: Vec<&str> =
-            catalogue().iter().flat_map(|m| m.info().components.iter().copied()).collect();
-        let parts: Vec<&str> = name.split('+').map(str::trim).collect();
-        let distinct = parts.iter().enumerate().all(|(i, p)| !parts[..i].contains(p));
-        if parts.len() > 1 && distinct && parts.iter().all(|p| components.contains(p)) {
-            BicycleError::UncataloguedModel { name: crate::limits::clip(name), known }
-        } else {
-            BicycleError::UnknownModel { name: crate::limits::clip(name), known }
-        }
-    })
-}
-
-/// A model's extension components, sorted: `whipple` (the base) left out unless it is alone.
+/// A model's extension components, sorted: the base left out unless it is alone.
 fn extensions<'a>(parts: impl Iterator<Item = &'a str>) -> Vec<&'a str> {
     let mut parts: Vec<&str> = parts.collect();
+    let base = base().info().components[0];
     if parts.len() > 1 {
-        parts.retain(|p| *p != "whipple");
+        parts.retain(|p| *p != base);
     }
     parts.sort_unstable();
     parts
@@ -82,40 +61,5 @@ mod tests {
         assert_eq!(name("whipple"), Some("whipple"));
         assert_eq!(name("gyro+gyro"), None);
         assert_eq!(name("gyro+wings"), None);
-    }
-
-    #[test]
-    fn a_combination_the_catalogue_lacks_says_how_to_add_it() {
-        let err = lookup("gyro+arms").map(|_| ()).unwrap_err().to_string();
-        assert!(err
-            .starts_with("model `gyro+arms` combines known components, but the catalogue has no such model"));
-        assert!(
-            err.ends_with("put its name in `CATALOGUE` in models/src/lib.rs and run `cargo xtask generate`")
-        );
-        let err = lookup("tricycle").map(|_| ()).unwrap_err().to_string();
-        assert!(err.starts_with("there is no model `tricycle` (the models are: whipple, lateral,"), "{err}");
-    }
-}
-
-#[cfg(test)]
-mod chapter_sets {
-    use super::CHAPTER_SETS;
-
-    #[test]
-    fn the_chapter_sets_are_those_of_the_chapter() {
-        let want = [
-            ("whipple", "benchmark"),
-            ("lateral", "benchmark+lateral-1m"),
-            ("gyro", "gyrobike"),
-            ("lean", "browser-jason-lean"),
-            ("flexible_rider", "delorenzo"),
-            ("gyro+lean", "browser-jason-lean+gyrobike-flywheel"),
-            ("lateral+lean", "browser-jason-lean+lateral-1m"),
-            ("lateral+gyro", "gyrobike+lateral-1m"),
-            ("lateral+flexible_rider", "delorenzo+lateral-1m"),
-            ("lateral+arms", "rigid+jason"),
-        ];
-        let got: Vec<(&str, &str)> = CHAPTER_SETS.iter().map(|(m, s)| (*m, s.as_str())).collect();
-        assert_eq!(got, want);
     }
 }

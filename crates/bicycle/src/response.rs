@@ -40,8 +40,8 @@ pub fn time_response(
     t_end: f64,
     outputs: usize,
 ) -> Result<TimeResponse, BicycleError> {
-    crate::limits::check_duration(t_end)?;
-    crate::limits::check_outputs(outputs)?;
+    crate::checks::check_duration(t_end)?;
+    crate::checks::check_outputs(outputs)?;
     let lin = linearize_reduced(system, v)?;
     let t = linspace(0.0, t_end, outputs.max(2));
     let x = if step { step_response(&lin, input, &t)? } else { impulse_response(&lin, input, &t)? };

@@ -73,8 +73,8 @@ pub fn simulate_with(
     config: &SimulationConfig,
     progress: &dyn Progress,
 ) -> Result<Simulation, BicycleError> {
-    crate::limits::check_duration(config.t_end)?;
-    crate::limits::check_outputs(config.outputs)?;
+    crate::checks::check_duration(config.t_end)?;
+    crate::checks::check_outputs(config.outputs)?;
     let fall = config.fall_angle;
     if !(fall > 0.0 && fall < std::f64::consts::FRAC_PI_2) {
         return Err(BicycleError::Limit {
@@ -82,7 +82,7 @@ pub fn simulate_with(
             limit: "must be positive and below pi/2 (where the wheel's contact leaves its branch)".into(),
         });
     }
-    let (model, p, info) = (system.model, &system.p, system.info());
+    let (model, p, info) = (system.model(), system.p(), system.info());
     let (nq, nu) = (info.nq(), info.nu());
     let (mut q, mut u) = upright(system, config.speed)?;
     let (initial_q, initial_u): (Vec<_>, Vec<_>) =

@@ -9,18 +9,17 @@ use crate::params::{
 };
 use crate::rider;
 use kane_runtime::{solve_configuration, Derivation, Model, ModelInfo, Workspace};
+use std::sync::LazyLock;
 
-/// A generated model together with a parameter set filled in its order.
+/// A generated model together with a parameter set filled in its order. Its fields are private:
+/// every parameter vector comes through [`System::from_set`] (or a constructor built on it) and is
+/// derived and checked there.
 #[derive(Clone)]
 pub struct System {
-    /// The model.
-    pub model: &'static dyn Model,
-    /// The parameter set (with any overrides applied).
-    pub set: ParameterSet,
-    /// The parameter vector in the model's order.
-    pub p: Vec<f64>,
-    /// Nominal speeds of the operating point besides the forward speed (a flywheel rate `u9`).
-    pub nominal: Vec<(String, f64)>,
+    model: &'static dyn Model,
+    set: ParameterSet,
+    p: Vec<f64>,
+    nominal: Vec<(String, f64)>,
 }
 
 impl std::fmt::Debug for System {
@@ -42,7 +41,7 @@ impl System {
         params: &ParamSpec,
         overrides: &[(String, f64)],
     ) -> Result<System, BicycleError> {
-        let set = load_spec(params, Some(find_model(model)?.info()))?;
+        let set = load_spec(params, Some(lookup(model)?.info()))?;
         System::from_set(model, set, overrides).map_err(|mut e| {
             // A file is named as the user named it, not by the set name written inside it.
             if let (BicycleError::MissingParameter { origin, .. }, ParamSpec::File(file)) = (&mut e, params) {
@@ -60,7 +59,7 @@ impl System {
         mut set: ParameterSet,
         overrides: &[(String, f64)],
     ) -> Result<System, BicycleError> {
-        let m = find_model(model)?;
+        let m = lookup(model)?;
         set.normalize(m.info());
         set.apply_overrides(overrides, Some(m.info()))?;
         let p = parameter_vector(&set, m.info()).map_err(|e| match e {
@@ -91,6 +90,14 @@ impl System {
         set.set(&key(info, i), value);
         let p = parameter_vector(&set, info)?;
         Ok(System { set, p, ..self.clone() })
+    }
+
+    /// [`System::with_values`] without the derivations and checks, for tests of identities that
+    /// hold for any numbers (a perturbed `lam` that no longer is the nominal pitch).
+    #[cfg(test)]
+    pub(crate) fn with_unchecked_values(&self, mut f: impl FnMut(usize, f64) -> f64) -> System {
+        let p = self.p.iter().enumerate().map(|(i, &x)| f(i, x)).collect();
+        System { p, ..self.clone() }
     }
 
     /// The keys of the set's values that the model does not use (the flywheel's in a Whipple model
@@ -129,6 +136,38 @@ impl System {
     /// The model's metadata.
     pub fn info(&self) -> &'static ModelInfo {
         self.model.info()
+    }
+
+    /// The generated model.
+    pub fn model(&self) -> &'static dyn Model {
+        self.model
+    }
+
+    /// The parameter set (with any overrides applied).
+    pub fn set(&self) -> &ParameterSet {
+        &self.set
+    }
+
+    /// The parameter vector in the model's order, derived and checked.
+    pub fn p(&self) -> &[f64] {
+        &self.p
+    }
+
+    /// Nominal speeds of the operating point besides the forward speed (a flywheel rate `u9`).
+    pub fn nominal(&self) -> &[(String, f64)] {
+        &self.nominal
+    }
+
+    /// The same system with each parameter value `x` of index `i` replaced by `f(i, x)`, checked
+    /// as a loaded set is: what a perturbation study goes through.
+    pub fn with_values(&self, mut f: impl FnMut(usize, f64) -> f64) -> Result<System, BicycleError> {
+        let info = self.info();
+        let mut set = self.set.clone();
+        for (i, &x) in self.p.iter().enumerate() {
+            set.set(&key(info, i), f(i, x));
+        }
+        let p = parameter_vector(&set, info)?;
+        Ok(System { set, p, ..self.clone() })
     }
 
     /// A parameter's value by name.
@@ -205,9 +244,21 @@ fn missing(set: &ParameterSet, name: String, info: &'static ModelInfo) -> Bicycl
     }
 }
 
-/// The catalogue model called `model` (see [`models::lookup`]).
-fn find_model(model: &str) -> Result<&'static dyn Model, BicycleError> {
-    models::lookup(model)
+/// The model called `name` (see [`models::find`]), or one sentence saying why there is none: a name that
+/// is not a model, or components that the catalogue does not combine, with how to add them.
+pub fn lookup(name: &str) -> Result<&'static dyn Model, BicycleError> {
+    models::find(name).ok_or_else(|| {
+        let known = models::catalogue().iter().map(|m| m.info().name).collect::<Vec<_>>().join(", ");
+        let components: Vec<&str> =
+            models::catalogue().iter().flat_map(|m| m.info().components.iter().copied()).collect();
+        let parts: Vec<&str> = name.split('+').map(str::trim).collect();
+        let distinct = parts.iter().enumerate().all(|(i, p)| !parts[..i].contains(p));
+        if parts.len() > 1 && distinct && parts.iter().all(|p| components.contains(p)) {
+            BicycleError::UncataloguedModel { name: crate::limits::clip(name), known }
+        } else {
+            BicycleError::UnknownModel { name: crate::limits::clip(name), known }
+        }
+    })
 }
 
 /// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`), parsed
@@ -219,7 +270,7 @@ pub fn load_parameters(spec: &str, model: Option<&ModelInfo>) -> Result<Paramete
 /// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`): built-in
 /// sets, files and sets in memory as `params` loads them; a built-in bicycle's geometry (`rigid`);
 /// a built-in rider seated on a built-in bicycle as the model's components take a rider (see
-/// [`rider::seated_set`]); parts combined in order.
+/// [`components::seated_set`]); parts combined in order.
 pub fn load_spec(spec: &ParamSpec, model: Option<&ModelInfo>) -> Result<ParameterSet, BicycleError> {
     let components: Vec<&str> = model.map_or_else(|| vec!["whipple"], |m| m.components.to_vec());
     match spec {
@@ -228,7 +279,7 @@ pub fn load_spec(spec: &ParamSpec, model: Option<&ModelInfo>) -> Result<Paramete
                 Some("2011") => rider::Seating::bicycleparameters_2011(),
                 _ => rider::Seating::bicycleparameters(),
             };
-            Ok(rider::seated_set_with(bicycle, rider, &components, &seating)?)
+            Ok(components::seated_set_with(bicycle, rider, &components, &seating)?)
         }
         ParamSpec::Bicycle(name) => {
             let bicycle = rider::BicycleGeometry::builtin(name)?;
@@ -340,4 +391,64 @@ fn nominal_pitch(set: &ParameterSet, info: &ModelInfo) -> Result<f64, BicycleErr
     let mut q = vec![0.0; base.info().nq()];
     solve_configuration(base, &mut q, &p, &mut Workspace::new(base))?;
     Ok(q[pitch])
+}
+
+/// The parameter set the chapter analyses a model of `components` with: the last component's
+/// chapter set, joined with the own set of each other component whose values that set lacks
+/// (`gyro+lean`: the leaning rider's set and the flywheel's).
+pub fn chapter_set(components: &[&str]) -> String {
+    let parts = components::of(components);
+    let Some(last) = parts.last() else { return String::new() };
+    let mut spec = last.chapter_set().to_string();
+    for part in &parts[..parts.len() - 1] {
+        if let Some(own) = part.own_set() {
+            let lacks = load_parameters(&spec, None)
+                .is_ok_and(|set| !set.iter().any(|(k, _)| k.starts_with(&format!("{}.", part.name()))));
+            if lacks {
+                spec = format!("{spec}+{own}");
+            }
+        }
+    }
+    spec
+}
+
+/// The parameter set the chapter analyses each catalogue model with (see [`chapter_set`]), for
+/// benchmarks and tests that go through the whole catalogue.
+pub static CHAPTER_SETS: LazyLock<Vec<(&'static str, String)>> = LazyLock::new(|| {
+    models::catalogue().iter().map(|m| (m.info().name, chapter_set(m.info().components))).collect()
+});
+
+#[cfg(test)]
+mod catalogue_tests {
+    use super::*;
+
+    #[test]
+    fn a_combination_the_catalogue_lacks_says_how_to_add_it() {
+        let err = lookup("gyro+arms").map(|_| ()).unwrap_err().to_string();
+        assert!(err
+            .starts_with("model `gyro+arms` combines known components, but the catalogue has no such model"));
+        assert!(
+            err.ends_with("put its name in `CATALOGUE` in models/src/lib.rs and run `cargo xtask generate`")
+        );
+        let err = lookup("tricycle").map(|_| ()).unwrap_err().to_string();
+        assert!(err.starts_with("there is no model `tricycle` (the models are: whipple, lateral,"), "{err}");
+    }
+
+    #[test]
+    fn the_chapter_sets_are_those_of_the_chapter() {
+        let want = [
+            ("whipple", "benchmark"),
+            ("lateral", "benchmark+lateral-1m"),
+            ("gyro", "gyrobike"),
+            ("lean", "browser-jason-lean"),
+            ("flexible_rider", "delorenzo"),
+            ("gyro+lean", "browser-jason-lean+gyrobike-flywheel"),
+            ("lateral+lean", "browser-jason-lean+lateral-1m"),
+            ("lateral+gyro", "gyrobike+lateral-1m"),
+            ("lateral+flexible_rider", "delorenzo+lateral-1m"),
+            ("lateral+arms", "rigid+jason"),
+        ];
+        let got: Vec<(&str, &str)> = CHAPTER_SETS.iter().map(|(m, s)| (*m, s.as_str())).collect();
+        assert_eq!(got, want);
+    }
 }

@@ -6,22 +6,6 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-/// Imports that close cycles through modules another engineer is redesigning (parameters, riders,
-/// the system, the error type, the models), as `(importer, imported)`. They are reported, not
-/// failed; a listed import that no longer exists fails, so the list only shrinks. Empty it as
-/// those modules are untangled.
-const OWNED_ELSEWHERE: [(&str, &str); 3] = [
-    // `error` wraps the parameter and rider errors (`ParamError`, `RiderError`) and formats
-    // numbers with `report::number`, while `params`, `rider`, `limits`, `models` and `report`
-    // return a `BicycleError`: a leaf error module (or those modules' own errors) breaks these.
-    ("error", "params"),
-    ("error", "rider"),
-    ("error", "report"),
-];
-
-/// The modules whose imports `OWNED_ELSEWHERE` may list.
-const OTHER_OWNERS: [&str; 5] = ["params", "rider", "system", "error", "models"];
-
 /// Where an import is: a file and a line.
 type Site = String;
 
@@ -32,21 +16,7 @@ type Graph = BTreeMap<String, BTreeMap<String, Vec<Site>>>;
 fn no_module_imports_one_that_imports_it_back() {
     let graph = crate_graph(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"));
     assert!(graph.len() > 10, "the crate's modules were read: {:?}", graph.keys().collect::<Vec<_>>());
-    for (from, to) in OWNED_ELSEWHERE {
-        assert!(OTHER_OWNERS.contains(&from), "OWNED_ELSEWHERE lists `{from} -> {to}`, which is ours to fix");
-        assert!(
-            graph.get(from).is_some_and(|t| t.contains_key(to)),
-            "`{from}` no longer imports `{to}`: remove it from OWNED_ELSEWHERE"
-        );
-    }
-    for cycle in cycles(&graph) {
-        eprintln!("cycle owned elsewhere (allowed by OWNED_ELSEWHERE): {}", describe(&graph, &cycle));
-    }
-    let mut ours = graph.clone();
-    for (from, to) in OWNED_ELSEWHERE {
-        ours.get_mut(from).map(|t| t.remove(to));
-    }
-    let found: Vec<String> = cycles(&ours).iter().map(|c| describe(&ours, c)).collect();
+    let found: Vec<String> = cycles(&graph).iter().map(|c| describe(&graph, c)).collect();
     assert!(found.is_empty(), "modules import each other back:\n{}", found.join("\n"));
 }
 

@@ -42,7 +42,7 @@ fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
 }
 
 /// The string literals of a file's code: comments, doc comments and `#[cfg(test)]` modules (from
-/// the first one to the end of the file, where this crate keeps them) left out.
+/// the first one to the end of the file, where this crate keeps them, or test files) left out.
 fn literals(text: &str) -> Vec<(usize, String)> {
     let code = text.split("#[cfg(test)]").next().unwrap_or_default();
     let mut found = Vec::new();
@@ -64,7 +64,8 @@ fn the_library_matches_variable_names_only_in_component_files() {
     let mut offending = Vec::new();
     for file in files {
         let relative = file.strip_prefix(&root).unwrap().to_string_lossy().replace('\\', "/");
-        if relative.contains("/tests/") || EXEMPT.iter().any(|(prefix, _)| relative.starts_with(prefix)) {
+        let test_file = relative.contains("tests/") || relative.ends_with("tests.rs");
+        if test_file || EXEMPT.iter().any(|(prefix, _)| relative.starts_with(prefix)) {
             continue;
         }
         for (line, literal) in literals(&std::fs::read_to_string(&file).unwrap()) {
@@ -87,4 +88,23 @@ fn the_scan_finds_a_name_where_there_is_one() {
     let found = literals("let x = set.get(\"rr\"); // \"d4\" in a comment\n#[cfg(test)]\nmod t { \"q4\" }");
     let hits: Vec<&str> = found.iter().filter(|(_, l)| names.contains(l)).map(|(_, l)| l.as_str()).collect();
     assert_eq!(hits, ["rr"]);
+}
+
+#[test]
+fn every_chapter_set_fits_its_model() {
+    for info in bicycle::models::catalogue().iter().map(|m| m.info()) {
+        let spec = bicycle::system::chapter_set(info.components);
+        bicycle::System::new(info.name, &spec, &[]).unwrap_or_else(|e| panic!("{}: {spec}: {e}", info.name));
+    }
+}
+
+#[test]
+fn every_set_a_component_names_is_built_in() {
+    use bicycle::params::{builtin, ParamSpec};
+    for c in bicycle::components::ALL {
+        for part in c.chapter_set().split('+').chain(c.own_set()) {
+            let known = builtin(part).is_some() || !matches!(ParamSpec::parse(part), ParamSpec::File(_));
+            assert!(known, "{}: `{part}` is not built in", c.name());
+        }
+    }
 }

@@ -75,7 +75,7 @@ fn edits() -> impl Strategy<Value = Vec<(usize, usize, usize, f64)>> {
 fn analyse(set: ParameterSet) {
     match System::from_set("whipple", set, &[]) {
         Ok(system) => {
-            assert!(system.p.iter().all(|x| x.is_finite()));
+            assert!(system.p().iter().all(|x| x.is_finite()));
             for v in [0.5, 5.0] {
                 match eigenvalues_at(&system, v) {
                     Ok(values) => {
@@ -187,8 +187,8 @@ proptest! {
         let overrides: Vec<(String, f64)> = changes
             .iter()
             .map(|&(i, f)| {
-                let i = i % base.p.len();
-                (base.info().parameters[i].name.to_string(), base.p[i] * factors[f])
+                let i = i % base.p().len();
+                (base.info().parameters[i].name.to_string(), base.p()[i] * factors[f])
             })
             .collect();
         let n = bicycle::linear::reduced_variables(&base).0.len();

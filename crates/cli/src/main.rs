@@ -6,10 +6,11 @@ mod output;
 
 use anyhow::Result;
 use bicycle::chart::ImageFormat;
-use bicycle::commands::{self, FiguresRequest, ResponseKind, ResponseRequest, SystemSpec, VectorRequest};
+use bicycle::commands::{self, FiguresRequest, ResponseKind, ResponseRequest, VectorRequest};
+use bicycle::params::ParamSpec;
 use bicycle::report::Format;
 use bicycle::simulate::SimulationConfig;
-use bicycle::{modes, params, parse_assignments, response};
+use bicycle::{modes, params, parse_assignments, response, System};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use output::{emit, emit_figures, emit_plotted, Bar};
 use std::path::PathBuf;
@@ -88,18 +89,16 @@ struct Common {
 }
 
 impl Common {
-    /// The system the options name; its warnings go to stderr.
-    fn spec(&self) -> Result<SystemSpec> {
-        let spec = SystemSpec {
-            model: self.model.clone(),
-            params: self.params.clone(),
-            set: self.set.iter().map(|s| params::parse_override(s)).collect::<Result<Vec<_>, _>>()?,
-            nominal: parse_assignments(&self.nominal)?,
-        };
-        for warning in spec.warnings() {
+    /// The system the options name, built once; its warnings go to stderr.
+    fn system(&self) -> Result<System> {
+        let set = self.set.iter().map(|s| params::parse_override(s)).collect::<Result<Vec<_>, _>>()?;
+        let nominal = parse_assignments(&self.nominal)?;
+        let system =
+            System::from_spec(&self.model, &ParamSpec::parse(&self.params), &set)?.with_nominal(&nominal);
+        for warning in system.warnings() {
             eprintln!("warning: {warning}");
         }
-        Ok(spec)
+        Ok(system)
     }
 }
 
@@ -364,22 +363,23 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
         }
         Command::Eval { common, q, u, r } => {
             let [q, u, r] = [q, u, r].map(|s| parse_assignments(&s));
-            emit(&commands::eval(&common.spec()?, &q?, &u?, &r?)?, common.format.into())
+            emit(&commands::eval(&common.system()?, &q?, &u?, &r?)?, common.format.into())
         }
         Command::Linearize { common, canonical: true, .. } => {
-            emit(&commands::canonical(&common.spec()?)?, common.format.into())
+            emit(&commands::canonical(&common.system()?)?, common.format.into())
         }
         Command::Linearize { common, speed, full, .. } => {
             let speed = speed.expect("clap requires --speed unless --canonical is given");
-            emit(&commands::linearize(&common.spec()?, speed, full)?, common.format.into())
+            emit(&commands::linearize(&common.system()?, speed, full)?, common.format.into())
         }
         Command::Eig { common, speeds, vectors, plot } => {
             let speeds = modes::parse_range(&speeds)?;
-            let report = commands::eig(&common.spec()?, &speeds, &vectors.request(), bar)?;
+            let report = commands::eig(&common.system()?, &speeds, &vectors.request(), bar)?;
             emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Sweep { common, speed, vary, vectors, plot } => {
-            let report = commands::sweep(&common.spec()?, speed, &vary, &vectors.request(), bar)?;
+            let (name, values) = modes::parse_vary(&vary)?;
+            let report = commands::sweep(&common.system()?, speed, &name, &values, &vectors.request(), bar)?;
             emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Response { kind, common, speed, input, t_end, outputs, frequencies, plot } => {
@@ -390,14 +390,14 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
                 Vec::new()
             };
             let request = ResponseRequest { kind, speed, input, t_end, outputs, frequencies };
-            let report = commands::response(&common.spec()?, &request)?;
+            let report = commands::response(&common.system()?, &request)?;
             emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Simulate { common, speed, t_end, init, outputs, fall_angle, plot } => {
             let initial = parse_assignments(&init)?;
             let config =
                 SimulationConfig { speed, t_end, outputs, initial, fall_angle, ..Default::default() };
-            let report = commands::simulate(&common.spec()?, &config, bar)?;
+            let report = commands::simulate(&common.system()?, &config, bar)?;
             emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Figures { out, format, force, only } => {
@@ -409,7 +409,7 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
             emit(&report, format.into())
         }
         Command::CriticalSpeeds { common, max_speed } => {
-            emit(&commands::critical_speeds(&common.spec()?, max_speed, bar)?, common.format.into())
+            emit(&commands::critical_speeds(&common.system()?, max_speed, bar)?, common.format.into())
         }
     }
 }

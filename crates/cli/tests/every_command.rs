@@ -132,7 +132,7 @@ fn every_command_on_every_model_and_set() {
         run(&with(&["eig", "--speeds", "0:8:5"], &common));
 
         let first = info.parameters.iter().position(|v| v.name == "rf").unwrap_or(0);
-        let (name, x) = (info.parameters[first].name, system.p[first]);
+        let (name, x) = (info.parameters[first].name, system.p()[first]);
         let vary = format!("{name}={}:{}:3", x, x * 1.1);
         let sweep = json(&with(&["sweep", "--speed", "4", "--vary", &vary], &common));
         check_no_null(&sweep, "sweep", &[]);
@@ -183,7 +183,7 @@ fn the_commands_without_a_model() {
             }
         }
     }
-    for &set in BUILTIN_NAMES.iter() {
+    for set in BUILTIN_NAMES {
         check_no_null(&json(&["params", set]), "params", &[]);
     }
 }

@@ -27,7 +27,7 @@ pub fn models() -> Vec<&'static str> {
 /// The catalogue model called `name` (or an alias such as `arms`, or its components in any
 /// order), or the command line's error.
 pub(crate) fn find(name: &str) -> PyResult<&'static dyn kane_runtime::Model> {
-    bicycle::models::lookup(name).map_err(bad)
+    bicycle::system::lookup(name).map_err(bad)
 }
 
 /// A description of model `name`, as `bicycle models --format json` gives it.
@@ -124,7 +124,7 @@ pub fn parameter_set<'py>(
                 Some(name) => {
                     let system = bicycle::System::from_set(name, set, &[]).map_err(sentence)?;
                     let names = system.info().parameters.iter().map(|v| v.name.to_string());
-                    Ok(names.zip(system.p.iter().copied()).collect())
+                    Ok(names.zip(system.p().iter().copied()).collect())
                 }
             }
         })?;

@@ -3,7 +3,6 @@
 use std::sync::Mutex;
 
 use bicycle::modes::{self, Sweep, Vectors};
-use bicycle::params::ParameterSet;
 use bicycle::simulate::SimulationConfig;
 use bicycle::{linear, response, simulate, BicycleError as LibraryError};
 use kane_runtime::{project, state_derivative, Model, ModelInfo, Workspace};
@@ -45,11 +44,8 @@ use crate::functions::info_dict;
 ///     (a `ValueError`) naming the unknown model, parameter, file or value, as the command line does.
 #[pyclass(frozen, module = "bicycle_kane")]
 pub struct System {
-    /// Index of the model in the catalogue.
-    model: usize,
-    set: ParameterSet,
-    p: Vec<f64>,
-    nominal: Vec<(String, f64)>,
+    /// The library's system: its parameter vector came through the library's checked door.
+    system: bicycle::System,
     /// A workspace kept for the next call (one call at a time uses it; others make their own).
     workspace: Mutex<Option<Workspace>>,
 }
@@ -57,7 +53,7 @@ pub struct System {
 impl System {
     /// The generated model.
     fn generated(&self) -> &'static dyn Model {
-        bicycle::models::catalogue()[self.model]
+        self.system.model()
     }
 
     /// The model's metadata.
@@ -66,13 +62,8 @@ impl System {
     }
 
     /// The library's system.
-    fn system(&self) -> bicycle::System {
-        bicycle::System {
-            model: self.generated(),
-            set: self.set.clone(),
-            p: self.p.clone(),
-            nominal: self.nominal.clone(),
-        }
+    fn system(&self) -> &bicycle::System {
+        &self.system
     }
 
     /// Runs `f` with the kept workspace, or a new one while another call uses it.
@@ -116,9 +107,9 @@ impl System {
                 x[nq..].copy_from_slice(&u[k * nu..(k + 1) * nu]);
                 let rk = if r_rows { &r[k * nr..(k + 1) * nr] } else { r };
                 let row = &mut out[k * (nq + nu)..(k + 1) * (nq + nu)];
-                let result = project(model, &mut x, &self.p, ws).and_then(|()| {
+                let result = project(model, &mut x, self.system.p(), ws).and_then(|()| {
                     if derivative {
-                        state_derivative(model, &x, rk, &self.p, ws, row)
+                        state_derivative(model, &x, rk, self.system.p(), ws, row)
                     } else {
                         row.copy_from_slice(&x);
                         Ok(())
@@ -254,26 +245,22 @@ impl System {
                 }
             }
             let model = model.to_string();
-            let (set, p, warnings) = detached(py, move || {
+            let (system, warnings) = detached(py, move || {
                 let set = load_set(&parts, Some(info))?;
                 let system = bicycle::System::from_set(&model, set, &overrides).map_err(sentence)?;
                 let warnings = system.warnings();
-                Ok((system.set, system.p, warnings))
+                Ok((system.with_nominal(&nominal), warnings))
             })?;
             for warning in warnings {
                 let message = std::ffi::CString::new(warning).unwrap_or_default();
                 PyErr::warn(py, &py.get_type::<pyo3::exceptions::PyUserWarning>(), &message, 1)?;
             }
-            let index = bicycle::models::catalogue()
-                .iter()
-                .position(|m| m.info().name == info.name)
-                .expect("the model is in the catalogue");
-            Ok(System { model: index, set, p, nominal, workspace: Mutex::new(None) })
+            Ok(System { system, workspace: Mutex::new(None) })
         })
     }
 
     fn __repr__(&self) -> String {
-        format!("System(model='{}', params='{}')", self.metadata().name, self.set.name)
+        format!("System(model='{}', params='{}')", self.metadata().name, self.system.set().name)
     }
 
     /// The model's catalogue name.
@@ -292,25 +279,25 @@ impl System {
     #[getter]
     fn parameters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let names = self.metadata().parameters.iter().map(|v| v.name.to_string());
-        named(py, &names.zip(self.p.iter().copied()).collect::<Vec<_>>())
+        named(py, &names.zip(self.system.p().iter().copied()).collect::<Vec<_>>())
     }
 
     /// The parameter set's name (`benchmark`, a file's stem, `benchmark-dict`, ...).
     #[getter]
     fn set_name(&self) -> &str {
-        &self.set.name
+        &self.system.set().name
     }
 
     /// Where the parameter set's numbers come from.
     #[getter]
     fn source(&self) -> &str {
-        &self.set.source
+        &self.system.set().source
     }
 
     /// The nominal speeds of the operating point besides the forward speed.
     #[getter]
     fn nominal<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        named(py, &self.nominal)
+        named(py, self.system.nominal())
     }
 
     /// The names of the coordinates, in the order of `q`.
@@ -335,7 +322,7 @@ impl System {
     /// from `linearize` and the components of eigenvectors.
     #[getter]
     fn states(&self) -> Vec<String> {
-        linear::reduced_variables(&self.system()).0
+        linear::reduced_variables(self.system()).0
     }
 
     /// The upright, straight-ahead steady motion at forward speed `speed` [m/s].
@@ -345,7 +332,7 @@ impl System {
     /// (q, u) : tuple of ndarray
     ///     Every coordinate and speed, dependent ones solved (the operating point of `linearize`).
     fn upright<'py>(&self, py: Python<'py>, speed: f64) -> PyResult<Pair<'py, PyArray1<f64>>> {
-        let (q, u) = detached(py, || linear::upright(&self.system(), speed).map_err(sentence))?;
+        let (q, u) = detached(py, || linear::upright(self.system(), speed).map_err(sentence))?;
         Ok((vector(py, &q), vector(py, &u)))
     }
 
@@ -432,7 +419,7 @@ impl System {
     ) -> PyResult<Bound<'py, PyDict>> {
         attached(|| {
             let (q, u, r) = (assignments(q, "q")?, assignments(u, "u")?, assignments(r, "r")?);
-            let e = detached(py, || bicycle::evaluate(&self.system(), &q, &u, &r).map_err(sentence))?;
+            let e = detached(py, || bicycle::evaluate(self.system(), &q, &u, &r).map_err(sentence))?;
             let d = PyDict::new(py);
             d.set_item("q", named(py, &e.q)?)?;
             d.set_item("u", named(py, &e.u)?)?;
@@ -461,9 +448,9 @@ impl System {
         let lin = detached(py, || {
             let system = self.system();
             if full {
-                linear::linearize_full(&system, speed)
+                linear::linearize_full(system, speed)
             } else {
-                linear::linearize_reduced(&system, speed)
+                linear::linearize_reduced(system, speed)
             }
             .map_err(sentence)
         })?;
@@ -486,7 +473,7 @@ impl System {
     /// -------
     /// (M, C1, K0, K2) : tuple of ndarray, each (n, n), 2 x 2 for the Whipple bicycle
     fn canonical<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let c = detached(py, || linear::canonical(&self.system()).map_err(sentence))?;
+        let c = detached(py, || linear::canonical(self.system()).map_err(sentence))?;
         PyTuple::new(py, [matrix(py, &c.m), matrix(py, &c.c1), matrix(py, &c.k0), matrix(py, &c.k2)])
     }
 
@@ -518,8 +505,8 @@ impl System {
         let (speeds, scalar) = values(speeds, "speeds")?;
         let sweep = detached(py, || {
             let system = self.system();
-            let choice = Self::vectors(&system, speeds.first().copied().unwrap_or(0.0), vectors, phase)?;
-            modes::speed_sweep(&system, &speeds, choice).map_err(sentence)
+            let choice = Self::vectors(system, speeds.first().copied().unwrap_or(0.0), vectors, phase)?;
+            modes::speed_sweep(system, &speeds, choice).map_err(sentence)
         })?;
         eig_result(py, &sweep, scalar, vectors)
     }
@@ -553,8 +540,8 @@ impl System {
         let (values, scalar) = crate::convert::values(values, "values")?;
         let sweep = detached(py, || {
             let system = self.system();
-            let choice = Self::vectors(&system, speed, vectors, phase)?;
-            modes::parameter_sweep(&system, speed, name, &values, choice).map_err(sentence)
+            let choice = Self::vectors(system, speed, vectors, phase)?;
+            modes::parameter_sweep(system, speed, name, &values, choice).map_err(sentence)
         })?;
         eig_result(py, &sweep, scalar, vectors)
     }
@@ -568,7 +555,7 @@ impl System {
     ///     `{"weave": v, "capsize": v, "bifurcation": v}` [m/s], `None` where there is none.
     #[pyo3(signature = (max_speed = 10.0))]
     fn critical_speeds<'py>(&self, py: Python<'py>, max_speed: f64) -> PyResult<Bound<'py, PyDict>> {
-        let c = detached(py, || modes::critical_speeds(&self.system(), max_speed).map_err(sentence))?;
+        let c = detached(py, || modes::critical_speeds(self.system(), max_speed).map_err(sentence))?;
         let d = PyDict::new(py);
         d.set_item("weave", c.weave)?;
         d.set_item("capsize", c.capsize)?;
@@ -618,7 +605,7 @@ impl System {
             "impulse" | "step" => {
                 let step = kind == "step";
                 let r = detached(py, || {
-                    response::time_response(&self.system(), speed, input, step, t_end, outputs)
+                    response::time_response(self.system(), speed, input, step, t_end, outputs)
                         .map_err(sentence)
                 })?;
                 d.set_item("t", vector(py, &r.t))?;
@@ -632,7 +619,7 @@ impl System {
                     None => response::parse_log_range("0.1:100:200").map_err(bad)?,
                 };
                 let f = detached(py, || {
-                    response::bode(&self.system(), speed, input, &frequencies).map_err(sentence)
+                    response::bode(self.system(), speed, input, &frequencies).map_err(sentence)
                 })?;
                 d.set_item("frequencies", vector(py, &f.frequencies))?;
                 d.set_item("states", f.states.clone())?;
@@ -690,7 +677,7 @@ impl System {
             tolerance: (rtol, atol),
             fall_angle,
         };
-        let sim = detached(py, || simulate::simulate(&self.system(), &config).map_err(sentence))?;
+        let sim = detached(py, || simulate::simulate(self.system(), &config).map_err(sentence))?;
         let info = self.metadata();
         let names = |vars: &[kane_runtime::Var]| vars.iter().map(|v| v.name).collect::<Vec<_>>();
         let d = PyDict::new(py);

@@ -1,10 +1,10 @@
 //! `critical-speeds`: where the bicycle's stability changes (bifurcation, weave, capsize).
 
-use super::SystemSpec;
 use crate::error::BicycleError;
 use crate::modes;
 use crate::progress::Progress;
 use crate::report::{Key, Report, Table};
+use crate::system::System;
 use serde::Serialize;
 
 /// `critical-speeds`: `null` (JSON) or `none` (tables) where a speed does not exist.
@@ -20,11 +20,11 @@ pub struct CriticalSpeedsReport {
 
 /// `critical-speeds`: bifurcation, weave and capsize speeds up to `max_speed`.
 pub fn critical_speeds(
-    spec: &SystemSpec,
+    system: &System,
     max_speed: f64,
     progress: &dyn Progress,
 ) -> Result<CriticalSpeedsReport, BicycleError> {
-    let c = modes::critical_speeds_with(&spec.system()?, max_speed, progress)?;
+    let c = modes::critical_speeds_with(system, max_speed, progress)?;
     Ok(CriticalSpeedsReport { weave: c.weave, capsize: c.capsize, bifurcation: c.bifurcation })
 }
 

@@ -1,8 +1,9 @@
 //! `eval`: the state derivative at one state, dependent coordinates and speeds solved.
 
-use super::{named, SystemSpec};
+use super::named;
 use crate::error::BicycleError;
 use crate::report::{Key, Named, Report, Table};
+use crate::system::System;
 use serde::Serialize;
 
 /// `eval`: a solved state and its accelerations.
@@ -21,12 +22,12 @@ pub struct EvalReport {
 /// `eval`: the state derivative at a state. Every speed is given in `u` (a flywheel's rate too),
 /// so the nominal speeds of an operating point do not apply and are refused.
 pub fn eval(
-    spec: &SystemSpec,
+    system: &System,
     q: &[(String, f64)],
     u: &[(String, f64)],
     r: &[(String, f64)],
 ) -> Result<EvalReport, BicycleError> {
-    if spec.has_nominal() {
+    if !system.nominal().is_empty() {
         return Err(BicycleError::Unsupported {
             command: "eval",
             option: "--nominal",
@@ -34,7 +35,7 @@ pub fn eval(
                 "it evaluates the state it is given, so give every speed with --u (for example --u u9=-104.7)",
         });
     }
-    let e = crate::evaluate(&spec.system()?, q, u, r)?;
+    let e = crate::evaluate(system, q, u, r)?;
     Ok(EvalReport { q: named(&e.q), u: named(&e.u), udot: named(&e.udot), residual: e.residual })
 }
 

@@ -1,9 +1,10 @@
 //! `linearize`: the linear model `x' = A x + B r` about the upright motion at a speed, reduced or
 //! with every independent state, or the benchmark's canonical matrices.
 
-use super::{rows, SystemSpec};
+use super::rows;
 use crate::error::BicycleError;
 use crate::report::{number, Block, Cell, Key, Report, Table};
+use crate::system::System;
 use serde::Serialize;
 
 /// `linearize`: `x' = A x + B r` over the reduced (or full) states.
@@ -24,12 +25,11 @@ pub struct LinearizeReport {
 }
 
 /// `linearize`: the linear model at speed `speed`, reduced or with every independent state.
-pub fn linearize(spec: &SystemSpec, speed: f64, full: bool) -> Result<LinearizeReport, BicycleError> {
-    let system = spec.system()?;
+pub fn linearize(system: &System, speed: f64, full: bool) -> Result<LinearizeReport, BicycleError> {
     let lin = if full {
-        crate::linear::linearize_full(&system, speed)?
+        crate::linear::linearize_full(system, speed)?
     } else {
-        crate::linear::linearize_reduced(&system, speed)?
+        crate::linear::linearize_reduced(system, speed)?
     };
     Ok(LinearizeReport { a: rows(&lin.a), b: rows(&lin.b), states: lin.states, inputs: lin.inputs, speed })
 }
@@ -111,8 +111,8 @@ pub struct CanonicalReport {
 
 /// `linearize --canonical`: `M, C1, K0, K2` and the input matrix `H` of a two-degree-of-freedom
 /// model.
-pub fn canonical(spec: &SystemSpec) -> Result<CanonicalReport, BicycleError> {
-    let c = crate::linear::canonical(&spec.system()?)?;
+pub fn canonical(system: &System) -> Result<CanonicalReport, BicycleError> {
+    let c = crate::linear::canonical(system)?;
     Ok(CanonicalReport {
         M: rows(&c.m),
         C1: rows(&c.c1),

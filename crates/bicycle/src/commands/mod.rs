@@ -30,42 +30,8 @@ pub use rider::{rider, MassReport, RiderReport};
 pub use simulate::{simulate, SimulationReport};
 pub use sweep::{sweep, SweepReport, VectorRequest};
 
-use crate::error::BicycleError;
 use crate::report::Named;
-use crate::system::System;
 use kane_runtime::DMatrix;
-
-/// Which model with which parameters, as the command line names them. Only its methods read its
-/// fields: a command builds the [`System`] it names with [`SystemSpec::system`].
-#[derive(Clone, Debug, PartialEq, Default)]
-pub struct SystemSpec {
-    /// A catalogue model (`whipple`, `gyro+lean`).
-    pub model: String,
-    /// A parameter set or file (`benchmark`, `rigid+jason`).
-    pub params: String,
-    /// Overrides `name = value`.
-    pub set: Vec<(String, f64)>,
-    /// Nominal speeds of the operating point besides the forward speed (`u9 = -104.7`).
-    pub nominal: Vec<(String, f64)>,
-}
-
-impl SystemSpec {
-    /// The system it names.
-    pub fn system(&self) -> Result<System, BicycleError> {
-        Ok(System::new(&self.model, &self.params, &self.set)?.with_nominal(&self.nominal))
-    }
-
-    /// What the user should know but that does not stop the analysis (see [`System::warnings`]).
-    /// Empty if the system cannot be built (the command itself then says why).
-    pub fn warnings(&self) -> Vec<String> {
-        self.system().map(|system| system.warnings()).unwrap_or_default()
-    }
-
-    /// Whether it names nominal speeds of an operating point.
-    fn has_nominal(&self) -> bool {
-        !self.nominal.is_empty()
-    }
-}
 
 /// A matrix as its rows.
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {

@@ -37,15 +37,15 @@ pub fn params(source: &str, model: Option<&str>) -> Result<ParamsReport, Bicycle
     };
     let system = System::new(model, source, &[])?;
     let info = system.info();
-    let mut only = ParameterSet::new(system.set.name.clone(), system.set.source.clone());
-    for (k, &x) in system.p.iter().enumerate() {
+    let mut only = ParameterSet::new(system.set().name.clone(), system.set().source.clone());
+    for (k, &x) in system.p().iter().enumerate() {
         only.set(&params::key(info, k), x);
     }
     let parameters =
-        Named(info.parameters.iter().zip(&system.p).map(|(v, &x)| (v.name.to_string(), x)).collect());
+        Named(info.parameters.iter().zip(system.p()).map(|(v, &x)| (v.name.to_string(), x)).collect());
     Ok(ParamsReport {
-        name: system.set.name.clone(),
-        source: system.set.source.clone(),
+        name: system.set().name.clone(),
+        source: system.set().source.clone(),
         parameters,
         set: only,
     })

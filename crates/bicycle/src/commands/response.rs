@@ -1,12 +1,13 @@
 //! `response`: the linear model's impulse, step or frequency response to one input, by state;
 //! drawn as every state against time, or as a Bode plot.
 
-use super::{columns, SystemSpec};
+use super::columns;
 use crate::chart::Chart;
 use crate::error::BicycleError;
 use crate::plots::{self, Plot};
 use crate::report::{number, Cell, Key, Named, Report, Table};
 use crate::response::{self, FrequencyResponse, TimeResponse};
+use crate::system::System;
 use serde::Serialize;
 
 /// Which response of the linear model.
@@ -78,12 +79,11 @@ pub enum ResponseReport {
 }
 
 /// `response`: the linear model's response to one input.
-pub fn response(spec: &SystemSpec, request: &ResponseRequest) -> Result<ResponseReport, BicycleError> {
-    let system = spec.system()?;
+pub fn response(system: &System, request: &ResponseRequest) -> Result<ResponseReport, BicycleError> {
     let r = request;
-    let title = format!("{} {} at {} m/s ({})", system.info().name, r.input, r.speed, system.set.name);
+    let title = format!("{} {} at {} m/s ({})", system.info().name, r.input, r.speed, system.set().name);
     if r.kind == ResponseKind::Frequency {
-        let f: FrequencyResponse = response::bode(&system, r.speed, &r.input, &r.frequencies)?;
+        let f: FrequencyResponse = response::bode(system, r.speed, &r.input, &r.frequencies)?;
         return Ok(ResponseReport::Frequency(FrequencyResponseReport {
             magnitude_db: columns(&f.states, &f.magnitude_db),
             phase_deg: columns(&f.states, &f.phase_deg),
@@ -93,7 +93,7 @@ pub fn response(spec: &SystemSpec, request: &ResponseRequest) -> Result<Response
         }));
     }
     let step = r.kind == ResponseKind::Step;
-    let t: TimeResponse = response::time_response(&system, r.speed, &r.input, step, r.t_end, r.outputs)?;
+    let t: TimeResponse = response::time_response(system, r.speed, &r.input, step, r.t_end, r.outputs)?;
     Ok(ResponseReport::Time(TimeResponseReport {
         response: columns(&t.states, &t.x),
         t: t.t,

@@ -96,7 +96,12 @@ pub fn rider(
         configuration: object(seated.configuration.iter().collect()),
         rider: object(seated.rider.named().to_vec()),
         combined: object(params::BENCHMARK_NAMES.iter().copied().zip(seated.combined.values()).collect()),
-        arms: object(crate::components::arms_parameters(&seated.arms, &geometry.benchmark).into_iter().map(|(n, x, _)| (n, x)).collect()),
+        arms: object(
+            crate::components::arms_parameters(&seated.arms, &geometry.benchmark)
+                .into_iter()
+                .map(|(n, x, _)| (n, x))
+                .collect(),
+        ),
         warnings,
     })
 }

@@ -1,13 +1,14 @@
 //! `simulate`: the nonlinear model from its upright motion, with energy and constraint residuals;
 //! drawn as the lateral coordinates against time.
 
-use super::{columns, SystemSpec};
+use super::columns;
 use crate::chart::Chart;
 use crate::error::BicycleError;
 use crate::plots::{self, Plot};
 use crate::progress::Progress;
 use crate::report::{number, Block, Cell, Key, Named, Report, Table};
 use crate::simulate::{self, Simulation, SimulationConfig};
+use crate::system::System;
 use kane_runtime::Var;
 use serde::Serialize;
 
@@ -38,12 +39,11 @@ pub struct SimulationReport {
 
 /// `simulate`: the nonlinear model from its upright motion.
 pub fn simulate(
-    spec: &SystemSpec,
+    system: &System,
     config: &SimulationConfig,
     progress: &dyn Progress,
 ) -> Result<SimulationReport, BicycleError> {
-    let system = spec.system()?;
-    let sim: Simulation = simulate::simulate_with(&system, config, progress)?;
+    let sim: Simulation = simulate::simulate_with(system, config, progress)?;
     let info = system.info();
     let names = |v: &[Var]| v.iter().map(|v| v.name.to_string()).collect::<Vec<_>>();
     Ok(SimulationReport {
@@ -55,7 +55,7 @@ pub fn simulate(
         residual: sim.residual,
         fell: sim.fell,
         lateral: sim.lateral,
-        title: format!("{} at {} m/s ({})", info.name, config.speed, system.set.name),
+        title: format!("{} at {} m/s ({})", info.name, config.speed, system.set().name),
     })
 }
 

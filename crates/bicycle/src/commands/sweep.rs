@@ -2,7 +2,6 @@
 //! speed, modes named and tracked, eigenvectors when asked for; drawn as eigenvalues against the
 //! varied quantity.
 
-use super::SystemSpec;
 use crate::chart::{Axis, Chart};
 use crate::error::BicycleError;
 use crate::modes::{self, Sweep, Vectors};
@@ -194,25 +193,20 @@ fn unit_of(system: &System, name: &str) -> String {
     var.map_or(String::new(), |v| v.unit.to_string())
 }
 
-/// `sweep`: eigenvalues at speed `speed` against `vary` (`NAME=START:STOP:COUNT`, a parameter or
-/// a nominal speed).
+/// `sweep`: eigenvalues at speed `speed` against `name` (a parameter or a nominal speed) at
+/// `values` (see [`modes::parse_vary`]).
 pub fn sweep(
-    spec: &SystemSpec,
+    system: &System,
     speed: f64,
-    vary: &str,
+    name: &str,
+    values: &[f64],
     vectors: &VectorRequest,
     progress: &dyn Progress,
 ) -> Result<SweepReport, BicycleError> {
-    let (name, range) = vary.split_once('=').ok_or_else(|| BicycleError::BadRange {
-        input: vary.to_string(),
-        reason: "--vary takes NAME=START:STOP:COUNT, for example k9=0:200:21".into(),
-    })?;
-    let values = modes::parse_range(range)?;
-    let system = spec.system()?;
-    let choice = vectors.choice(&system, speed)?;
-    let sweep = modes::parameter_sweep_with(&system, speed, name, &values, choice, progress)?;
-    let title = format!("{} eigenvalues at {speed} m/s ({})", system.info().name, system.set.name);
-    Ok(SweepReport::new("sweep", &system, sweep, &unit_of(&system, name), title))
+    let choice = vectors.choice(system, speed)?;
+    let sweep = modes::parameter_sweep_with(system, speed, name, values, choice, progress)?;
+    let title = format!("{} eigenvalues at {speed} m/s ({})", system.info().name, system.set().name);
+    Ok(SweepReport::new("sweep", system, sweep, &unit_of(system, name), title))
 }
 
 #[cfg(test)]

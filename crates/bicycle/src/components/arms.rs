@@ -1,6 +1,5 @@
 //! The rider's arms (`models/src/arms.rs`): a seated Yeadon rider's four arm segments as the arms,
-//! the rest of the rider lumped into the rear frame. The chapter's arms model carries the lateral
-//! force, so `arms` names `lateral+arms`.
+//! the rest of the rider lumped into the rear frame.
 
 use super::{Component, RiderPart};
 use crate::params::{benchmark_to_moore, Benchmark, ParameterSet};
@@ -13,9 +12,6 @@ impl Component for Arms {
     fn name(&self) -> &'static str {
         "arms"
     }
-    fn sets(&self) -> &'static [(&'static str, &'static str)] {
-        &[]
-    }
     fn chapter_set(&self) -> &'static str {
         "rigid+jason"
     }
@@ -24,9 +20,6 @@ impl Component for Arms {
             set: with_arms,
             how: "the arm segments (hand point: knuckles) as the arms, the rest of the rider lumped into the rear frame",
         }
-    }
-    fn aliases(&self) -> &'static [(&'static str, &'static str)] {
-        &[("arms", "lateral+arms")]
     }
 }
 
@@ -90,3 +83,7 @@ pub fn arms_parameters(arms: &ArmsParameters, bicycle: &Benchmark) -> Vec<(&'sta
         ("ij33", j.symmetric.1, "left lower arm moment about j3 [kg m^2]"),
     ]
 }
+
+#[cfg(test)]
+#[path = "arms_tests.rs"]
+mod tests;

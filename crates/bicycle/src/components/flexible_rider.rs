@@ -11,12 +11,6 @@ impl Component for FlexibleRider {
     fn name(&self) -> &'static str {
         "flexible_rider"
     }
-    fn sets(&self) -> &'static [(&'static str, &'static str)] {
-        &[
-            ("delorenzo", include_str!("../../data/params/delorenzo.toml")),
-            ("delorenzo-2007", include_str!("../../data/params/delorenzo-2007.toml")),
-        ]
-    }
     fn chapter_set(&self) -> &'static str {
         "delorenzo"
     }

@@ -10,14 +10,6 @@ impl Component for Gyro {
     fn name(&self) -> &'static str {
         "gyro"
     }
-    fn sets(&self) -> &'static [(&'static str, &'static str)] {
-        &[
-            ("gyrobike", include_str!("../../data/params/gyrobike.toml")),
-            ("gyrobike-child", include_str!("../../data/params/gyrobike-child.toml")),
-            ("gyrobike-frame", include_str!("../../data/params/gyrobike-frame.toml")),
-            ("gyrobike-flywheel", include_str!("../../data/params/gyrobike-flywheel.toml")),
-        ]
-    }
     fn chapter_set(&self) -> &'static str {
         "gyrobike"
     }

@@ -10,12 +10,6 @@ impl Component for Lateral {
     fn name(&self) -> &'static str {
         "lateral"
     }
-    fn sets(&self) -> &'static [(&'static str, &'static str)] {
-        &[
-            ("rigid-jason", include_str!("../../data/params/rigid-jason.toml")),
-            ("lateral-1m", include_str!("../../data/params/lateral-1m.toml")),
-        ]
-    }
     fn chapter_set(&self) -> &'static str {
         "benchmark+lateral-1m"
     }

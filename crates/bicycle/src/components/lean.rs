@@ -14,9 +14,6 @@ impl Component for Lean {
     fn name(&self) -> &'static str {
         "lean"
     }
-    fn sets(&self) -> &'static [(&'static str, &'static str)] {
-        &[("browser-jason-lean", include_str!("../../data/params/browser-jason-lean.toml"))]
-    }
     fn chapter_set(&self) -> &'static str {
         "browser-jason-lean"
     }

@@ -12,20 +12,16 @@ mod lateral;
 mod lean;
 mod whipple;
 
-use crate::params::{ParamError, ParameterSet};
-use crate::rider::{BicycleGeometry, Seated};
+use crate::params::{ParamError, ParameterSet, CONVERSION};
+use crate::rider::{seat_with, BicycleGeometry, Rider, RiderError, Seated, Seating};
 
 pub use arms::arms_parameters;
-pub use whipple::{check_geometry, rear_frame_point, set_rear_frame_point};
+pub use whipple::{check_geometry, set_rear_frame_point};
 
 /// A model component as the analyses see it (the equations' side is `models/src/<name>.rs`).
 pub trait Component: Sync {
     /// Its name in model names (`lean`).
     fn name(&self) -> &'static str;
-
-    /// The built-in parameter sets it brings: name (as `--params` takes it) and TOML text, from
-    /// `crates/bicycle/data/params/`.
-    fn sets(&self) -> &'static [(&'static str, &'static str)];
 
     /// The whole parameter set (built-in names joined by `+`) the chapter analyses the bicycle with
     /// this component alone with.
@@ -54,11 +50,6 @@ pub trait Component: Sync {
     /// Whether [`Component::check`] checks anything (then the nominal pitch is solved for it).
     fn checks_geometry(&self) -> bool {
         false
-    }
-
-    /// Short model names that stand for a combination (`arms` for `lateral+arms`).
-    fn aliases(&self) -> &'static [(&'static str, &'static str)] {
-        &[]
     }
 }
 
@@ -101,23 +92,37 @@ pub fn of(components: &[&str]) -> Vec<&'static dyn Component> {
     components.iter().filter_map(|c| find(c)).collect()
 }
 
-/// The parameter set the chapter analyses a model of `components` with: the last component's
-/// chapter set, joined with the own set of each other component whose values that set lacks
-/// (`gyro+lean`: the leaning rider's set and the flywheel's).
-pub fn chapter_set(components: &[&str]) -> String {
-    let parts = of(components);
-    let Some(last) = parts.last() else { return String::new() };
-    let mut spec = last.chapter_set().to_string();
-    for part in &parts[..parts.len() - 1] {
-        if let Some(own) = part.own_set() {
-            let lacks = crate::system::load_parameters(&spec, None)
-                .is_ok_and(|set| !set.iter().any(|(k, _)| k.starts_with(&format!("{}.", part.name()))));
-            if lacks {
-                spec = format!("{spec}+{own}");
-            }
-        }
-    }
-    spec
+/// The built-in rider `rider` seated on the built-in bicycle `bicycle`, as the parameters of a model
+/// with `components` (the first is the base, the Whipple bicycle).
+pub fn seated_set(bicycle: &str, rider: &str, components: &[&str]) -> Result<ParameterSet, RiderError> {
+    seated_set_with(bicycle, rider, components, &Seating::default())
+}
+
+/// [`seated_set`] with other seating rules (the 2011 ones behind the dissertation's numbers). The
+/// last component that makes something of a rider says what (the base lumps it).
+pub fn seated_set_with(
+    bicycle: &str,
+    rider: &str,
+    components: &[&str],
+    seating: &Seating,
+) -> Result<ParameterSet, RiderError> {
+    let geometry = BicycleGeometry::builtin(bicycle)?;
+    let seated = seat_with(&Rider::builtin(rider)?, &geometry, seating)?;
+    let part = of(components).into_iter().rev().find_map(|c| match c.rider() {
+        RiderPart::None => None,
+        RiderPart::Unsupported => Some(Err(RiderError::NotForModel { component: c.name() })),
+        RiderPart::Seats { set, how } => Some(Ok((set, how))),
+    });
+    let (make, how) = part.unwrap_or(Err(RiderError::NotForModel { component: "whipple" }))?;
+    let mut set = make(&seated, &geometry);
+    let rules = if *seating == Seating::bicycleparameters_2011() { "@2011" } else { "" };
+    set.name = format!("{bicycle}+{rider}{rules}");
+    set.source = format!(
+        "rider {rider} (Yeadon measurements) seated on bicycle {bicycle} by bicycle::rider as \
+         BicycleParameters does, {how}; the sources are in crates/bicycle/data/riders and \
+         data/bicycles; {CONVERSION}"
+    );
+    Ok(set)
 }
 
 #[cfg(test)]
@@ -134,32 +139,6 @@ mod tests {
                     "component `{c}` of model `{}` has no file in components/",
                     info.name
                 );
-            }
-        }
-    }
-
-    #[test]
-    fn every_chapter_set_fits_its_model() {
-        for info in catalogue().iter().map(|m| m.info()) {
-            let spec = chapter_set(info.components);
-            crate::System::new(info.name, &spec, &[])
-                .unwrap_or_else(|e| panic!("{}: {spec}: {e}", info.name));
-        }
-    }
-
-    #[test]
-    fn every_component_set_is_a_builtin_of_one_component() {
-        let mut names: Vec<&str> = ALL.iter().flat_map(|c| c.sets().iter().map(|s| s.0)).collect();
-        let n = names.len();
-        names.sort_unstable();
-        names.dedup();
-        assert_eq!(names.len(), n, "two components bring a set of the same name");
-        for c in ALL {
-            for part in c.chapter_set().split('+').chain(c.own_set()) {
-                let known = crate::params::builtin(part).is_some()
-                    || crate::rider::BUILTIN_BICYCLES.contains(&part)
-                    || crate::rider::BUILTIN_RIDERS.contains(&part);
-                assert!(known, "{}: `{part}` is not built in", c.name());
             }
         }
     }

@@ -3,7 +3,7 @@
 //! rear frame given in the benchmark frame.
 
 use super::{Component, RiderPart};
-use crate::params::{benchmark_to_moore, ParamError, ParameterSet};
+use crate::params::{benchmark_to_moore, rear_frame_point, ParamError, ParameterSet};
 use crate::rider::{BicycleGeometry, Seated};
 
 /// The `whipple` component.
@@ -12,9 +12,6 @@ pub struct Whipple;
 impl Component for Whipple {
     fn name(&self) -> &'static str {
         "whipple"
-    }
-    fn sets(&self) -> &'static [(&'static str, &'static str)] {
-        &[("benchmark", include_str!("../../data/params/benchmark.toml"))]
     }
     fn chapter_set(&self) -> &'static str {
         "benchmark"
@@ -33,14 +30,6 @@ impl Component for Whipple {
 /// The bicycle with the rigid rider lumped into its rear frame.
 fn lumped(seated: &Seated, _: &BicycleGeometry) -> ParameterSet {
     benchmark_to_moore(&seated.combined)
-}
-
-/// A point of the rear frame given in the benchmark frame, `(x, z)` from the rear contact point
-/// (x forward, z down), as its `(c1, c3)` coordinates from the rear wheel centre, the rear frame
-/// pitched by `pitch` (the steer axis tilt) on a rear wheel of radius `rr`.
-pub fn rear_frame_point(rr: f64, pitch: f64, x: f64, z: f64) -> [f64; 2] {
-    let (sin, cos) = pitch.sin_cos();
-    [x * cos - z * sin - rr * sin, x * sin + z * cos + rr * cos]
 }
 
 /// [`rear_frame_point`] with the rear wheel radius of `set`.

@@ -41,3 +41,13 @@ pub fn linspace(start: f64, stop: f64, count: usize) -> Vec<f64> {
         n => (0..n).map(|i| start + (stop - start) * i as f64 / (n - 1) as f64).collect(),
     }
 }
+
+/// What `--vary` names: `NAME=START:STOP:COUNT` (a parameter or a nominal speed, and its values as
+/// [`parse_range`] gives them).
+pub fn parse_vary(input: &str) -> Result<(String, Vec<f64>), BicycleError> {
+    let (name, range) = input.split_once('=').ok_or_else(|| BicycleError::BadRange {
+        input: crate::limits::clip(input),
+        reason: "--vary takes NAME=START:STOP:COUNT, for example k9=0:200:21".into(),
+    })?;
+    Ok((name.to_string(), parse_range(range)?))
+}

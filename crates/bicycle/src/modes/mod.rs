@@ -11,7 +11,7 @@ mod scheduler;
 mod sweep;
 
 pub use critical::{critical_speeds, critical_speeds_with, CriticalSpeeds};
-pub use grid::{linspace, parse_range};
+pub use grid::{linspace, parse_range, parse_vary};
 pub(crate) use names::short_doc;
 pub use names::{mode_names, whipple_modes, WhippleModes};
 pub use sweep::{

@@ -176,7 +176,7 @@ pub fn speed_sweep_with(
     let lo = speeds.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     // Three linearisations instead of one per speed, where the model's A is quadratic in v.
-    let fitted = if speeds.len() > 8 && speeds.iter().all(|&v| crate::limits::check_speed(v).is_ok()) {
+    let fitted = if speeds.len() > 8 && speeds.iter().all(|&v| crate::checks::check_speed(v).is_ok()) {
         SpeedPolynomial::fit(system, lo, hi).ok().flatten()
     } else {
         None
@@ -221,7 +221,7 @@ pub fn parameter_sweep_with(
         }),
         None => sweep(system, name, values, vectors, progress, |x, a| {
             let mut nominal: Vec<(String, f64)> =
-                system.nominal.iter().filter(|(n, _)| n != name).cloned().collect();
+                system.nominal().iter().filter(|(n, _)| n != name).cloned().collect();
             nominal.push((name.to_string(), x));
             *a = reduced_a(&system.clone().with_nominal(&nominal), v)?;
             Ok(())

@@ -281,12 +281,20 @@ pub fn benchmark_to_moore(b: &Benchmark) -> ParameterSet {
         set.set(name, value);
     }
     if let (Some(xcl), Some(zcl)) = (b.xcl, b.zcl) {
-        let point = crate::components::rear_frame_point(b.rR, b.lam, xcl, zcl);
+        let point = rear_frame_point(b.rR, b.lam, xcl, zcl);
         for (key, axis) in super::builtin::benchmark_point_keys("xcl", "zcl") {
             set.set(&key, if axis == 1 { point[0] } else { point[1] });
         }
     }
     set
+}
+
+/// A point of the rear frame given in the benchmark frame, `(x, z)` from the rear contact point
+/// (x forward, z down), as its `(c1, c3)` coordinates from the rear wheel centre, the rear frame
+/// pitched by `pitch` (the steer axis tilt) on a rear wheel of radius `rr`.
+pub fn rear_frame_point(rr: f64, pitch: f64, x: f64, z: f64) -> [f64; 2] {
+    let (sin, cos) = pitch.sin_cos();
+    [x * cos - z * sin - rr * sin, x * sin + z * cos + rr * cos]
 }
 
 #[cfg(test)]

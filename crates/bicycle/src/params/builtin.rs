@@ -1,5 +1,5 @@
 //! The parameter sets that ship with the library: TOML files in `crates/bicycle/data/params/`, each
-//! saying where its numbers come from, brought by the component they are for (`crate::components`). A set may start from another (`base`), and parts combine
+//! saying where its numbers come from. A set may start from another (`base`), and parts combine
 //! with `+` (`browser-jason-lean+gyrobike-flywheel`).
 
 use super::error::ParamError;
@@ -9,13 +9,31 @@ use super::spec::ParamSpec;
 use kane_runtime::{Derivation, ModelInfo};
 use std::sync::LazyLock;
 
-/// The built-in sets, name and TOML text: each component's (`crate::components`).
-fn builtins() -> impl Iterator<Item = &'static (&'static str, &'static str)> {
-    crate::components::ALL.iter().flat_map(|c| c.sets().iter())
-}
+/// The built-in sets: name and TOML text. Each component names the ones it is analysed with
+/// (`crate::components`).
+const BUILTINS: [(&str, &str); 10] = [
+    ("benchmark", include_str!("../../data/params/benchmark.toml")),
+    ("rigid-jason", include_str!("../../data/params/rigid-jason.toml")),
+    ("gyrobike", include_str!("../../data/params/gyrobike.toml")),
+    ("gyrobike-child", include_str!("../../data/params/gyrobike-child.toml")),
+    ("browser-jason-lean", include_str!("../../data/params/browser-jason-lean.toml")),
+    ("gyrobike-frame", include_str!("../../data/params/gyrobike-frame.toml")),
+    ("gyrobike-flywheel", include_str!("../../data/params/gyrobike-flywheel.toml")),
+    ("lateral-1m", include_str!("../../data/params/lateral-1m.toml")),
+    ("delorenzo", include_str!("../../data/params/delorenzo.toml")),
+    ("delorenzo-2007", include_str!("../../data/params/delorenzo-2007.toml")),
+];
 
 /// Names of the built-in sets, as `--params` takes them.
-pub static BUILTIN_NAMES: LazyLock<Vec<&'static str>> = LazyLock::new(|| builtins().map(|b| b.0).collect());
+pub const BUILTIN_NAMES: [&str; BUILTINS.len()] = {
+    let mut names = [""; BUILTINS.len()];
+    let mut i = 0;
+    while i < BUILTINS.len() {
+        names[i] = BUILTINS[i].0;
+        i += 1;
+    }
+    names
+};
 
 /// Every key a set may hold: the parameters of every catalogue model (`rr`, `lean.k9`, see
 /// [`key`]), and the keys a derived parameter may be given under instead (the lateral-force point
@@ -65,7 +83,7 @@ pub fn benchmark_point_keys(x: &str, z: &str) -> Vec<(String, usize)> {
 
 /// The built-in set called `name`, if there is one.
 pub fn builtin(name: &str) -> Option<ParameterSet> {
-    let text = builtins().find(|b| b.0 == name)?.1;
+    let text = BUILTINS.iter().find(|b| b.0 == name)?.1;
     let base = |base: &str| builtin_or_combination(base);
     let context = TomlContext { base: &base, keys: known_keys() };
     let file = format!("crates/bicycle/data/params/{name}.toml");
@@ -100,7 +118,7 @@ mod tests {
 
     #[test]
     fn every_builtin_exists_and_says_where_it_comes_from() {
-        for &name in BUILTIN_NAMES.iter() {
+        for name in BUILTIN_NAMES {
             let set = builtin(name).unwrap();
             assert_eq!(set.name, name);
             let cited = set.source.contains('@') || set.source.contains("records no commit");

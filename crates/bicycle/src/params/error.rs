@@ -88,7 +88,7 @@ pub enum ParamError {
         name: String,
     },
     /// A model parameter that cannot describe a real bicycle.
-    #[error("parameter `{name} = {}` is not physical: {rule}", crate::report::number(*.value))]
+    #[error("parameter `{name} = {}` is not physical: {rule}", crate::number::number(*.value))]
     Unphysical {
         /// Parameter name, as the model calls it.
         name: String,
@@ -201,7 +201,7 @@ pub enum Problem {
         missing: String,
     },
     /// A value that cannot describe a real bicycle.
-    #[error("`{name} = {}` is not physical: {rule}", crate::report::number(*.value))]
+    #[error("`{name} = {}` is not physical: {rule}", crate::number::number(*.value))]
     Unphysical {
         /// Parameter name.
         name: String,
@@ -214,8 +214,8 @@ pub enum Problem {
     #[error(
         "`{name} = {}` is not the front frame that the file's fork (G) and handlebar (S) make, which \
          have {}",
-        crate::report::number(*.value),
-        crate::report::number(*.expected)
+        crate::number::number(*.value),
+        crate::number::number(*.expected)
     )]
     PartsDisagree {
         /// The front frame's parameter.

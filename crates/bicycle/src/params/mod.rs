@@ -33,7 +33,9 @@ mod text;
 use std::path::Path;
 
 pub(crate) use benchmark::check_benchmark;
-pub use benchmark::{benchmark_to_moore, Benchmark, BENCHMARK_NAMES, CONVERSION, MOORE_NAMES};
+pub use benchmark::{
+    benchmark_to_moore, rear_frame_point, Benchmark, BENCHMARK_NAMES, CONVERSION, MOORE_NAMES,
+};
 pub use builtin::{benchmark_point_keys, builtin, known_keys, point_keys, BUILTIN_NAMES};
 pub use error::{ParamError, Problem};
 pub use moore_toml::{parse_moore_toml, write_moore_toml, TomlContext};
@@ -217,7 +219,7 @@ mod tests {
         let err = ParameterSet::load("no-such-bike.toml").unwrap_err();
         assert_eq!(
             err.to_string(),
-            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, lateral-1m, gyrobike, gyrobike-child, gyrobike-frame, gyrobike-flywheel, browser-jason-lean, delorenzo, delorenzo-2007)"
+            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, gyrobike, gyrobike-child, browser-jason-lean, gyrobike-frame, gyrobike-flywheel, lateral-1m, delorenzo, delorenzo-2007)"
         );
     }
 

@@ -51,7 +51,7 @@ pub fn check(info: &ModelInfo, p: &[f64]) -> Result<(), ParamError> {
         let broken = |why: String| ParamError::Inertia {
             body: format!("the {}", body.name),
             names: names.join(", "),
-            moments: tensor.moments.map(crate::report::number).join(", "),
+            moments: tensor.moments.map(crate::number::number).join(", "),
             why,
         };
         let definite = massive(info, body);

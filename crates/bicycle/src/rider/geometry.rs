@@ -104,7 +104,7 @@ impl BicycleGeometry {
         let mut benchmark =
             Benchmark::from_values(BENCHMARK_NAMES.map(|n| get(n).expect("required names checked")));
         crate::params::check_benchmark(&benchmark).map_err(|(name, value, rule)| {
-            error(format!("`[benchmark] {name} = {}` is not physical: {rule}", crate::report::number(value)))
+            error(format!("`[benchmark] {name} = {}` is not physical: {rule}", crate::number::number(value)))
         })?;
         benchmark.xcl = get("xcl");
         benchmark.zcl = get("zcl");

@@ -24,7 +24,6 @@ mod frames;
 mod geometry;
 mod riders;
 mod seat;
-mod sets;
 
 pub use arms::{y_rot, ArmSegment, ArmsParameters};
 pub use error::RiderError;
@@ -32,7 +31,6 @@ pub use frames::{lump_into_rear_frame, rear_frame, with_rear_frame, yeadon_to_be
 pub use geometry::{BicycleGeometry, SeatGeometry, BUILTIN_BICYCLES, MEASURED_NAMES};
 pub use riders::{Rider, BUILTIN_RIDERS};
 pub use seat::{seat, seat_with, ArmTwist, FootPoint, HandPoint, RiderInertia, Seated, Seating};
-pub use sets::{seated_set, seated_set_with};
 
 #[cfg(test)]
 mod tests;

@@ -1,7 +1,6 @@
-//! Tests of seating riders: the built-in data's derivations, the seated pose, the arms data, and
+//! Tests of seating riders: the built-in data's derivations, the seated pose, and
 //! comparisons with published parameter sets.
 
-mod arms;
 mod data;
 mod published;
 mod seating;

@@ -14,7 +14,7 @@ fn jason_on_rigid(seating: &Seating) -> (Seated, BicycleGeometry) {
 
 /// The arms model's parameter `name`: an arm parameter, or one of the armless bicycle's.
 fn parameter(s: &Seated, rigid: &BicycleGeometry) -> impl Fn(&str) -> f64 {
-    let pairs = crate::components::arms_parameters(&s.arms, &rigid.benchmark);
+    let pairs = super::arms_parameters(&s.arms, &rigid.benchmark);
     let armless = benchmark_to_moore(&s.arms.armless);
     move |n: &str| pairs.iter().find(|(k, _, _)| *k == n).map(|t| t.1).or_else(|| armless.get(n)).unwrap()
 }
@@ -56,7 +56,7 @@ fn shoulders_elbows_and_hands_are_left_right_symmetric() {
 #[test]
 fn moore_arm_parameters_of_jason_on_rigid() {
     let (s, rigid) = jason_on_rigid(&Seating::default());
-    let got = crate::components::arms_parameters(&s.arms, &rigid.benchmark);
+    let got = super::arms_parameters(&s.arms, &rigid.benchmark);
     let expected = [
         ("d6", 0.6764899817306202),
         ("d7", 0.1715),
