@@ -1,4 +1,4 @@
-//! The checked-in `generated/` code: fresh, deterministic, and equal to the engine's interpreter.
+//! The checked-in `generated` crate: fresh, deterministic, and equal to the engine's interpreter.
 
 use kane::Interpreter;
 use std::path::Path;
@@ -231,7 +231,7 @@ fn upright_jacobians_equal_the_general_ones(
 }
 
 /// The operation count in each generated function's doc comment is what its body executes: count
-/// arithmetic operators, negations and `f64` method calls in the parsed source of `generated/`.
+/// arithmetic operators, negations and `f64` method calls in the parsed source of `generated/src/`.
 #[test]
 fn documented_operation_counts_are_what_the_code_executes() {
     use syn::visit::Visit;
@@ -247,9 +247,9 @@ fn documented_operation_counts_are_what_the_code_executes() {
             syn::visit::visit_expr(self, e);
         }
     }
-    // Every model file (`mod.rs` is the catalogue, with no model functions).
+    // Every model file (`src/lib.rs` is the catalogue, with no model functions).
     let files = models::generate_all().expect("the catalogue generates");
-    for (file, text) in files.into_iter().filter(|(file, _)| file != "mod.rs") {
+    for (file, text) in files.into_iter().filter(|(file, _)| file != "src/lib.rs") {
         let parsed = syn::parse_file(&text).expect("generated code parses");
         let mut checked = 0;
         for item in parsed.items {
@@ -338,7 +338,7 @@ fn state_accelerations_are_at_zero_heading_where_no_force_is_fixed_in_the_ground
         else {
             continue;
         };
-        let lateral = file.starts_with("lateral");
+        let lateral = file.starts_with("src/lateral");
         assert_eq!(doc.contains("at zero heading"), !lateral, "{file}: {doc}");
     }
 }

@@ -6,7 +6,7 @@
 //! flywheel is `q9`, `T9` and the lean `q10`, `T10`); parameters keep the chapter's names unless two
 //! components both declare one, which then carries its component's name in both (`mg_gyro`,
 //! `mg_lean`; see `kane::System`). `cargo xtask generate` turns every entry of [`CATALOGUE`] into a
-//! file in `generated/`.
+//! file in `generated/src/`.
 #![warn(missing_docs)]
 
 pub mod arms;
@@ -144,12 +144,13 @@ pub fn generate(model: &str) -> Result<String, ModelError> {
     kane::with_new_arena(|| derive(model).map(|m| kane::emit_model(&m)))
 }
 
-/// Every generated file of the catalogue: (file name under `generated/`, contents).
+/// Every generated file of the catalogue: (path under `generated/`, contents). The crate's
+/// `Cargo.toml` is kept by hand; everything in `src/` is generated.
 pub fn generate_all() -> Result<Vec<(String, String)>, ModelError> {
     let mut files = Vec::new();
     for name in CATALOGUE {
-        files.push((format!("{}.rs", kane::module_name(name)), generate(name)?));
+        files.push((format!("src/{}.rs", kane::module_name(name)), generate(name)?));
     }
-    files.push(("mod.rs".to_string(), kane::emit_catalogue(&CATALOGUE)));
+    files.push(("src/lib.rs".to_string(), kane::emit_catalogue(&CATALOGUE)));
     Ok(files)
 }

@@ -36,15 +36,18 @@ fn report() -> Result<()> {
     Ok(())
 }
 
+/// Write (or with `check`, compare) every generated file under `generated/`: the sources in
+/// `generated/src/`, where a `.rs` file no catalogue model generates is stale. The crate's
+/// `Cargo.toml` is kept by hand and left alone.
 fn generate(check: bool) -> Result<()> {
-    let dir = workspace_root().join("generated");
+    let root = workspace_root().join("generated");
+    let src = root.join("src");
     let mut stale = Vec::new();
     report()?;
     let files = models::generate_all()?;
-    // A file no catalogue model generates any more is stale too.
-    for entry in std::fs::read_dir(&dir).with_context(|| format!("reading {}", dir.display()))? {
+    for entry in std::fs::read_dir(&src).with_context(|| format!("reading {}", src.display()))? {
         let path = entry?.path();
-        let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = path.file_name().map(|n| format!("src/{}", n.to_string_lossy())).unwrap_or_default();
         if name.ends_with(".rs") && !files.iter().any(|(f, _)| *f == name) {
             if check {
                 stale.push(name);
@@ -55,7 +58,7 @@ fn generate(check: bool) -> Result<()> {
         }
     }
     for (file, text) in files {
-        let path = dir.join(&file);
+        let path = root.join(&file);
         let old = std::fs::read_to_string(&path).unwrap_or_default();
         if old != text {
             if check {

@@ -235,7 +235,7 @@ fn seconds(text: &str) -> Option<f64> {
 
 /// The operation count our generated code documents for `state_terms`.
 fn ops_of_state_terms(root: &Path) -> Option<u64> {
-    let text = std::fs::read_to_string(root.join("generated/whipple.rs")).ok()?;
+    let text = std::fs::read_to_string(root.join("generated/src/whipple.rs")).ok()?;
     let line = text.lines().find(|l| l.starts_with("/// Everything one state derivative needs"))?;
     line.trim_end_matches(" operations.").rsplit(' ').next()?.parse().ok()
 }

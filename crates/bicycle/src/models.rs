@@ -1,12 +1,13 @@
-//! The generated models (from `generated/`, written by `cargo xtask generate`) and their catalogue.
-
-#[rustfmt::skip]
-#[path = "../../../generated/mod.rs"]
-mod generated;
+//! The generated models (the `generated` crate, written by `cargo xtask generate`) and their catalogue.
 
 use crate::error::BicycleError;
 pub use generated::*;
 use kane_runtime::Model;
+
+/// Every generated model, in catalogue order.
+pub fn catalogue() -> &'static [&'static dyn Model] {
+    CATALOGUE
+}
 
 /// Short names of the chapter's models that are combinations: its arms model has the lateral force.
 pub const ALIASES: [(&str, &str); 1] = [("arms", "lateral+arms")];
@@ -32,7 +33,7 @@ pub const CHAPTER_SETS: [(&str, &str); 10] = [
 pub fn find(name: &str) -> Option<&'static dyn Model> {
     let name = ALIASES.iter().find(|a| a.0 == name).map_or(name, |a| a.1);
     let wanted = extensions(name.split('+').map(str::trim));
-    catalogue().into_iter().find(|m| {
+    catalogue().iter().copied().find(|m| {
         let info = m.info();
         info.name == name || extensions(info.components.iter().copied()) == wanted
     })
